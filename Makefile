@@ -1,0 +1,43 @@
+# Skypilot: two commands for a user, `make demo` and `make test`. Every target does the set-up
+# it needs, and the set-up is stamp-driven, so a second run does nothing when nothing changed.
+SHELL := /bin/bash
+VENV_STAMP := .venv/.skypilot-stamp
+WS_STAMP := install/.skypilot-stamp
+ROS_PKGS := skypilot_msgs skypilot_localization skypilot_planner skypilot_bridge
+WS_SOURCES := $(shell find $(ROS_PKGS) -type f -not -name '*.pyc' -not -path '*/__pycache__/*' 2>/dev/null)
+RUN := scripts/run.sh
+PYTEST_ARGS ?=
+
+.PHONY: setup test test-slow test-all demo bench clean distclean
+
+setup: $(WS_STAMP)
+
+$(VENV_STAMP): requirements/ros-wheels.txt requirements/core.txt requirements/ml.txt requirements/lock.txt pyproject.toml scripts/setup_venv.sh
+	scripts/setup_venv.sh
+	scripts/fix_cmake_paths.sh
+	touch $@
+
+$(WS_STAMP): $(VENV_STAMP) $(WS_SOURCES) scripts/build_ws.sh
+	scripts/build_ws.sh
+	touch $@
+
+test: setup
+	$(RUN) python -m pytest $(PYTEST_ARGS)
+
+test-slow: setup
+	$(RUN) python -m pytest -m slow $(PYTEST_ARGS)
+
+test-all: setup
+	$(RUN) python -m pytest -m '' $(PYTEST_ARGS)
+
+demo: setup
+	$(RUN) skypilot demo
+
+bench: setup
+	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench
+
+clean:
+	rm -rf build install log out
+
+distclean: clean
+	rm -rf .venv

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# colcon build of the ROS packages (interfaces + ament_python nodes) into install/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+. .venv/bin/activate
+if [ "${ROS_DISTRO:-}" != "jazzy" ]; then
+  # The venv is the ROS prefix when ROS comes from wheels.
+  export AMENT_PREFIX_PATH=$VIRTUAL_ENV CMAKE_PREFIX_PATH=$VIRTUAL_ENV
+fi
+# --base-paths keeps colcon from crawling .venv; the wheels' colcon has no package selection.
+colcon --log-base log build --symlink-install \
+  --event-handlers console_direct- \
+  --base-paths skypilot_msgs skypilot_localization skypilot_planner skypilot_bridge \
+  --cmake-args -DPython3_EXECUTABLE="$VIRTUAL_ENV/bin/python" -DBUILD_TESTING=OFF

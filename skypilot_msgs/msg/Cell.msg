@@ -1,0 +1,3 @@
+# One grid cell: x east (column), y north (row counted from the south edge).
+int32 x
+int32 y

@@ -1,0 +1,29 @@
+from glob import glob
+
+from setuptools import setup
+
+package_name = 'skypilot_planner'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=[package_name],
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/launch', glob('launch/*.py')),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='Skypilot developers',
+    maintainer_email='dev@skypilot-robotics.org',
+    description='Skypilot coverage_mapper and planner nodes (thin adapters over the skypilot core).',
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'coverage_mapper = skypilot_planner.coverage_mapper_node:main',
+            'planner = skypilot_planner.planner_node:main',
+        ],
+    },
+)

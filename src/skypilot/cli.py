@@ -1,0 +1,53 @@
+"""``skypilot`` command line: one sub-command family per core area.
+
+Each area owns a module with ``register(subparsers)``; this file only collects them, so areas
+can grow without touching each other.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+# module path -> registers one or more sub-commands
+COMMAND_MODULES = (
+    "skypilot.commands.plan",
+    "skypilot.commands.demo",
+    "skypilot.commands.bench",
+    "skypilot.commands.instruction",
+    "skypilot.commands.mavlink",
+    "skypilot.commands.sim",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="skypilot", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name == name:  # area not built yet
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        return 130
+    except (ValueError, FileNotFoundError) as exc:  # user errors: say what, no traceback
+        print(f"skypilot {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

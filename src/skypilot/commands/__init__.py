@@ -1,0 +1,1 @@
+"""Sub-commands of the ``skypilot`` CLI, one module per area."""
