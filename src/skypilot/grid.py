@@ -1,0 +1,421 @@
+"""Grid world: the occupancy grid the drone plans on, its cells, named regions and map families.
+
+Conventions (DESIGN.md): a cell is ``(x, y)`` with x east (column) and y north (row counted from
+the SOUTH edge), so ``obstacles[y, x]`` and ``index = y * width + x`` as in
+``nav_msgs/OccupancyGrid``. Metres are ENU. Moves are 4-connected (N, E, S, W). Text forms print
+the top (north) row first, like an image and like ROS map_server PGMs.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import zlib
+from collections import deque
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy import ndimage
+
+Cell = tuple[int, int]
+
+# N, E, S, W: the only moves a plan may make
+MOVES: tuple[Cell, ...] = ((0, 1), (1, 0), (0, -1), (-1, 0))
+_FOUR = ndimage.generate_binary_structure(2, 1)  # 4-connectivity for labelling
+
+# Documented obstacle fractions of the map families (the paper only says sparse/medium/dense).
+DENSITIES: dict[str, float] = {"sparse": 0.10, "medium": 0.20, "dense": 0.30}
+FAMILIES: tuple[str, ...] = ("blocks", "scattered")
+
+
+class GridError(ValueError):
+    """Any invalid map or cell; the message names the problem (the CLI prints it as is)."""
+
+
+@dataclass(frozen=True, eq=False)
+class GridMap:
+    """A rectangular occupancy grid. ``obstacles[y, x]`` is True where the drone may not fly;
+    row 0 is the SOUTH edge. ``origin`` is the ENU position (m) of the south-west corner of
+    cell (0, 0); ``resolution`` is the cell side in metres."""
+
+    obstacles: np.ndarray
+    resolution: float = 2.0
+    origin: tuple[float, float] = (0.0, 0.0)
+    _free_list: list[Cell] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        obs = np.asarray(self.obstacles)
+        if obs.ndim != 2:
+            raise GridError(f"non-rectangular grid: expected a 2-D obstacle mask, got shape {obs.shape}")
+        if obs.size == 0:
+            raise GridError(f"empty map: {obs.shape[1] if obs.ndim == 2 else 0} x {obs.shape[0]} cells")
+        if obs.dtype != bool:
+            if not np.isin(obs, (0, 1)).all():
+                raise GridError("obstacle mask must be boolean (or 0/1)")
+            obs = obs.astype(bool)
+        obs = obs.copy()
+        obs.setflags(write=False)  # frozen means frozen: nobody edits a shared map in place
+        if not (math.isfinite(self.resolution) and self.resolution > 0):
+            raise GridError(f"resolution must be a positive number of metres, got {self.resolution}")
+        object.__setattr__(self, "obstacles", obs)
+        object.__setattr__(self, "origin", (float(self.origin[0]), float(self.origin[1])))
+        object.__setattr__(self, "resolution", float(self.resolution))
+        ys, xs = np.nonzero(~obs)
+        object.__setattr__(self, "_free_list", [(int(x), int(y)) for y, x in zip(ys, xs)])
+
+    # --- identity: arrays do not compare with ==, so compare contents -------------------------
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, GridMap):
+            return NotImplemented
+        return (
+            self.obstacles.shape == other.obstacles.shape
+            and bool(np.array_equal(self.obstacles, other.obstacles))
+            and self.resolution == other.resolution
+            and self.origin == other.origin
+        )
+
+    def __hash__(self) -> int:
+        return hash((self.obstacles.shape, self.obstacles.tobytes(), self.resolution, self.origin))
+
+    # --- shape ---------------------------------------------------------------------------------
+    @property
+    def width(self) -> int:
+        return int(self.obstacles.shape[1])
+
+    @property
+    def height(self) -> int:
+        return int(self.obstacles.shape[0])
+
+    @property
+    def free_count(self) -> int:
+        return len(self._free_list)
+
+    @property
+    def obstacle_fraction(self) -> float:
+        return 1.0 - self.free_count / self.obstacles.size
+
+    def in_bounds(self, c: Cell) -> bool:
+        return 0 <= c[0] < self.width and 0 <= c[1] < self.height
+
+    def is_free(self, c: Cell) -> bool:
+        return self.in_bounds(c) and not self.obstacles[c[1], c[0]]
+
+    def neighbours(self, c: Cell) -> list[Cell]:
+        """Free in-bounds 4-neighbours of ``c`` in the order N, E, S, W."""
+        x, y = c
+        return [(x + dx, y + dy) for dx, dy in MOVES if self.is_free((x + dx, y + dy))]
+
+    def free_cells(self) -> list[Cell]:
+        """All free cells, row by row from the south edge (index order)."""
+        return list(self._free_list)
+
+    def index(self, c: Cell) -> int:
+        return c[1] * self.width + c[0]
+
+    # --- metres --------------------------------------------------------------------------------
+    def cell_center(self, c: Cell) -> tuple[float, float]:
+        """ENU metres of the centre of cell ``c``."""
+        return (
+            self.origin[0] + (c[0] + 0.5) * self.resolution,
+            self.origin[1] + (c[1] + 0.5) * self.resolution,
+        )
+
+    def cell_at(self, x_m: float, y_m: float, clamp: bool = False) -> Cell:
+        """The cell containing ENU point (x_m, y_m). Outside the map: GridError, or the nearest
+        border cell with ``clamp=True`` (a drone drifting just past the fence still has a cell)."""
+        cx = math.floor((x_m - self.origin[0]) / self.resolution)
+        cy = math.floor((y_m - self.origin[1]) / self.resolution)
+        if clamp:
+            return (min(max(cx, 0), self.width - 1), min(max(cy, 0), self.height - 1))
+        if not self.in_bounds((cx, cy)):
+            raise GridError(f"point ({x_m:.2f}, {y_m:.2f}) m is outside the {self.width} x {self.height} map")
+        return (cx, cy)
+
+    # --- text ----------------------------------------------------------------------------------
+    @classmethod
+    def from_text(cls, text: str, resolution: float = 2.0, origin: tuple[float, float] = (0.0, 0.0)) -> GridMap:
+        """Parse a text map: one line per row, TOP (north) row FIRST, ``#`` obstacle, ``.`` free.
+        Surrounding blank lines and indentation are ignored; every row must have the same length."""
+        rows = [line.strip() for line in text.strip().splitlines()]
+        rows = [r for r in rows if r]
+        if not rows:
+            raise GridError("empty map: no rows in text")
+        width = len(rows[0])
+        for i, r in enumerate(rows):
+            if len(r) != width:
+                raise GridError(f"non-rectangular grid: row {i} (from the top) has {len(r)} cells, expected {width}")
+            bad = set(r) - {"#", "."}
+            if bad:
+                raise GridError(f"unknown map character(s) {sorted(bad)} in row {i}; use '#' and '.'")
+        top_first = np.array([[ch == "#" for ch in r] for r in rows], dtype=bool)
+        return cls(np.flipud(top_first), resolution=resolution, origin=origin)
+
+    def to_text(self, marks: dict[Cell, str] | None = None) -> str:
+        """Text form, TOP (north) row FIRST, ``#`` obstacle, ``.`` free; ``marks`` overrides cells."""
+        marks = marks or {}
+        lines = []
+        for y in range(self.height - 1, -1, -1):
+            lines.append("".join(marks.get((x, y), "#" if self.obstacles[y, x] else ".") for x in range(self.width)))
+        return "\n".join(lines)
+
+    # --- connectivity --------------------------------------------------------------------------
+    def reachable_from(self, start: Cell, blocked: Iterable[Cell] = ()) -> set[Cell]:
+        """Free cells reachable from ``start`` by 4-moves, never entering ``blocked``."""
+        blocked = set(blocked)
+        if not self.is_free(start) or start in blocked:
+            return set()
+        seen = {start}
+        queue = deque([start])
+        while queue:
+            c = queue.popleft()
+            for n in self.neighbours(c):
+                if n not in seen and n not in blocked:
+                    seen.add(n)
+                    queue.append(n)
+        return seen
+
+    def is_connected(self) -> bool:
+        """True when every free cell can reach every other (what the generators guarantee)."""
+        _, count = ndimage.label(~self.obstacles, structure=_FOUR)
+        return count == 1
+
+
+# --- start checks shared by planners and the validator ----------------------------------------
+def check_start(grid: GridMap, start: Cell) -> Cell:
+    """Return ``start`` as an int tuple or raise GridError naming why it cannot be a start."""
+    try:
+        s = (int(start[0]), int(start[1]))
+    except (TypeError, ValueError, IndexError):
+        raise GridError(f"start must be a cell (x, y), got {start!r}") from None
+    if not grid.in_bounds(s):
+        raise GridError(f"start {s} is outside the {grid.width} x {grid.height} map")
+    if grid.obstacles[s[1], s[0]]:
+        raise GridError(f"start {s} is on an obstacle")
+    return s
+
+
+# --- named regions (the instruction parser maps words onto these) ----------------------------
+def _halves(n: int) -> int:
+    return (n + 1) // 2  # lower half gets the middle row/column of an odd side
+
+
+def region_cells(grid: GridMap, name: str) -> frozenset[Cell]:
+    """Cells (free or not) of a named region: quadrants 'I'..'IV' (I = top-right, II = top-left,
+    III = bottom-left, IV = bottom-right), halves 'top'/'bottom'/'left'/'right' (also 'north' ...),
+    'all'. On odd sides the middle row/column belongs to the bottom/left half."""
+    key = name.strip().lower().replace("quadrant", "").strip()
+    mx, my = _halves(grid.width), _halves(grid.height)
+    xs_left, xs_right = range(0, mx), range(mx, grid.width)
+    ys_bottom, ys_top = range(0, my), range(my, grid.height)
+    table = {
+        "i": (xs_right, ys_top), "1": (xs_right, ys_top),
+        "ii": (xs_left, ys_top), "2": (xs_left, ys_top),
+        "iii": (xs_left, ys_bottom), "3": (xs_left, ys_bottom),
+        "iv": (xs_right, ys_bottom), "4": (xs_right, ys_bottom),
+        "top": (range(grid.width), ys_top), "north": (range(grid.width), ys_top),
+        "bottom": (range(grid.width), ys_bottom), "south": (range(grid.width), ys_bottom),
+        "left": (xs_left, range(grid.height)), "west": (xs_left, range(grid.height)),
+        "right": (xs_right, range(grid.height)), "east": (xs_right, range(grid.height)),
+        "all": (range(grid.width), range(grid.height)),
+    }
+    if key not in table:
+        raise GridError(f"unknown region {name!r}; known: quadrants I-IV, top/bottom/left/right, all")
+    xs, ys = table[key]
+    return frozenset((x, y) for x in xs for y in ys)
+
+
+def rect_cells(grid: GridMap, x0: int, y0: int, x1: int, y1: int) -> frozenset[Cell]:
+    """Cells of the inclusive rectangle between corners (x0, y0) and (x1, y1), clipped to the map."""
+    xa, xb = sorted((x0, x1))
+    ya, yb = sorted((y0, y1))
+    return frozenset(
+        (x, y) for x in range(max(xa, 0), min(xb, grid.width - 1) + 1) for y in range(max(ya, 0), min(yb, grid.height - 1) + 1)
+    )
+
+
+def row_cells(grid: GridMap, y: int) -> frozenset[Cell]:
+    """Row ``y`` counted from the south edge."""
+    if not 0 <= y < grid.height:
+        raise GridError(f"row {y} is outside the map (0..{grid.height - 1})")
+    return frozenset((x, y) for x in range(grid.width))
+
+
+def column_cells(grid: GridMap, x: int) -> frozenset[Cell]:
+    if not 0 <= x < grid.width:
+        raise GridError(f"column {x} is outside the map (0..{grid.width - 1})")
+    return frozenset((x, y) for y in range(grid.height))
+
+
+# --- files -----------------------------------------------------------------------------------
+def _read_pgm(path: Path) -> np.ndarray:
+    """8-bit PGM (P5 binary or P2 ASCII) as uint8 array, first row = top of the image."""
+    data = path.read_bytes()
+    magic = data[:2]
+    if magic not in (b"P5", b"P2"):
+        from PIL import Image  # other formats (PNG ...) map_server also accepts
+
+        with Image.open(path) as im:
+            return np.asarray(im.convert("L"), dtype=np.uint8)
+    tokens: list[bytes] = []
+    i = 2
+    # header: width, height, maxval, with '#' comments anywhere
+    while len(tokens) < 3:
+        while i < len(data) and data[i : i + 1].isspace():
+            i += 1
+        if data[i : i + 1] == b"#":
+            while i < len(data) and data[i : i + 1] not in (b"\n", b"\r"):
+                i += 1
+            continue
+        j = i
+        while j < len(data) and not data[j : j + 1].isspace():
+            j += 1
+        tokens.append(data[i:j])
+        i = j
+    w, h, maxval = (int(t) for t in tokens)
+    if maxval > 255:
+        raise GridError(f"{path}: 16-bit PGM is not supported")
+    if magic == b"P5":
+        pixels = np.frombuffer(data[i + 1 : i + 1 + w * h], dtype=np.uint8)
+    else:
+        pixels = np.array(data[i:].split()[: w * h], dtype=np.int64).astype(np.uint8)
+    if pixels.size != w * h:
+        raise GridError(f"{path}: PGM has {pixels.size} pixels, header says {w} x {h}")
+    img = pixels.reshape(h, w)
+    if maxval != 255:
+        img = (img.astype(np.float64) * 255.0 / maxval).round().astype(np.uint8)
+    return img
+
+
+def load_map(path: str | Path) -> GridMap:
+    """Load a ROS map_server map (YAML + image, one pixel per cell) or a Skypilot JSON map.
+
+    map_server rules: occupancy p = (255 - v) / 255 (or v / 255 with ``negate: 1``); p above
+    ``occupied_thresh`` is an obstacle. Unknown pixels (between ``free_thresh`` and
+    ``occupied_thresh``) are treated as obstacles too: a drone does not fly where nobody looked.
+    ``origin`` is [x, y, yaw] of the lower-left pixel; a non-zero yaw is refused.
+    """
+    import yaml
+
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"map file not found: {path}")
+    if path.suffix.lower() == ".json":
+        doc = json.loads(path.read_text())
+        try:
+            return GridMap.from_text(
+                "\n".join(doc["rows"]),
+                resolution=float(doc.get("resolution", 2.0)),
+                origin=tuple(doc.get("origin", (0.0, 0.0))[:2]),  # type: ignore[arg-type]
+            )
+        except KeyError as exc:
+            raise GridError(f"{path}: JSON map needs key {exc}") from None
+    doc = yaml.safe_load(path.read_text())
+    if not isinstance(doc, dict) or "image" not in doc:
+        raise GridError(f"{path}: not a map_server YAML (no 'image' key)")
+    image = (path.parent / doc["image"]).resolve()
+    if not image.exists():
+        raise FileNotFoundError(f"map image not found: {image} (named by {path})")
+    img = _read_pgm(image).astype(np.float64)
+    occ = img / 255.0 if int(doc.get("negate", 0)) else (255.0 - img) / 255.0
+    occupied_thresh = float(doc.get("occupied_thresh", 0.65))
+    free_thresh = float(doc.get("free_thresh", 0.196))
+    obstacles = (occ > occupied_thresh) | (occ >= free_thresh)  # unknown counts as obstacle
+    origin = doc.get("origin", [0.0, 0.0, 0.0])
+    if len(origin) > 2 and abs(float(origin[2])) > 1e-9:
+        raise GridError(f"{path}: rotated maps (origin yaw {origin[2]}) are not supported")
+    return GridMap(np.flipud(obstacles), resolution=float(doc.get("resolution", 2.0)), origin=(float(origin[0]), float(origin[1])))
+
+
+def save_map(grid: GridMap, path: str | Path) -> Path:
+    """Write ``grid`` as map_server YAML + PGM (``.yaml``; the PGM gets the same stem) or JSON."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if path.suffix.lower() == ".json":
+        doc = {
+            "width": grid.width,
+            "height": grid.height,
+            "resolution": grid.resolution,
+            "origin": list(grid.origin),
+            "rows_note": "top (north) row first; '#' obstacle, '.' free",
+            "rows": grid.to_text().splitlines(),
+        }
+        path.write_text(json.dumps(doc, indent=1) + "\n")
+        return path
+    if path.suffix.lower() not in (".yaml", ".yml"):
+        raise GridError(f"save_map: unknown map format {path.suffix!r}; use .yaml or .json")
+    pgm = path.with_suffix(".pgm")
+    pixels = np.where(np.flipud(grid.obstacles), 0, 254).astype(np.uint8)
+    pgm.write_bytes(b"P5\n%d %d\n255\n" % (grid.width, grid.height) + pixels.tobytes())
+    path.write_text(
+        f"image: {pgm.name}\nmode: trinary\nresolution: {grid.resolution}\n"
+        f"origin: [{grid.origin[0]}, {grid.origin[1]}, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"
+    )
+    return path
+
+
+# --- map families ----------------------------------------------------------------------------
+def _shapes(rng: np.random.Generator) -> np.ndarray:
+    """One random obstacle: a 1-3 x 1-3 rectangle or an L (two bars sharing a corner)."""
+    if rng.random() < 0.5:
+        return np.ones((int(rng.integers(1, 4)), int(rng.integers(1, 4))), dtype=bool)
+    h, w = int(rng.integers(2, 5)), int(rng.integers(2, 5))
+    shape = np.zeros((h, w), dtype=bool)
+    shape[:, 0] = True
+    shape[0, :] = True
+    return shape[:: rng.choice([1, -1]), :: rng.choice([1, -1])]
+
+
+def generate_map(
+    family: str, density: str, width: int = 10, height: int = 10, seed: int = 0, resolution: float = 2.0
+) -> GridMap:
+    """A seeded random map of ``family`` ('blocks': rectangles and L shapes like the paper's
+    fields; 'scattered': single cells) at ``density`` ('sparse' 10 %, 'medium' 20 %, 'dense'
+    30 % obstacle cells, exactly rounded). Obstacles that would cut the free space are refused,
+    so every free cell is reachable from every other and CR over free cells = over reachable."""
+    if family not in FAMILIES:
+        raise GridError(f"unknown map family {family!r}; known: {', '.join(FAMILIES)}")
+    if density not in DENSITIES:
+        raise GridError(f"unknown density {density!r}; known: {', '.join(DENSITIES)}")
+    if width < 2 or height < 2:
+        raise GridError(f"map must be at least 2 x 2, got {width} x {height}")
+    target = round(DENSITIES[density] * width * height)
+    salt = zlib.crc32(f"{family}/{density}/{width}x{height}".encode())
+    rng = np.random.default_rng([int(seed) & 0xFFFFFFFF, salt])
+    obs = np.zeros((height, width), dtype=bool)
+    count = 0
+    for _ in range(200 * max(target, 1)):
+        if count >= target:
+            break
+        if family == "scattered":
+            shape = np.ones((1, 1), dtype=bool)
+        else:
+            shape = _shapes(rng)
+            extra = count + int(shape.sum()) - target
+            if extra > 0:  # trim so the density is hit exactly
+                ys, xs = np.nonzero(shape)
+                keep = shape.copy()
+                for k in range(extra):
+                    keep[ys[-1 - k], xs[-1 - k]] = False
+                shape = keep
+                if not shape.any():
+                    continue
+        sh, sw = shape.shape
+        if sh > height or sw > width:
+            continue
+        y0 = int(rng.integers(0, height - sh + 1))
+        x0 = int(rng.integers(0, width - sw + 1))
+        window = obs[y0 : y0 + sh, x0 : x0 + sw]
+        if (window & shape).any():
+            continue  # keep shapes distinct so the density is what we say
+        trial = obs.copy()
+        trial[y0 : y0 + sh, x0 : x0 + sw] |= shape
+        _, parts = ndimage.label(~trial, structure=_FOUR)
+        if parts != 1:
+            continue  # would cut off free cells
+        obs = trial
+        count = int(obs.sum())
+    if count < target:
+        raise GridError(f"could not place {target} obstacle cells in a connected {width} x {height} {family} map")
+    return GridMap(obs, resolution=resolution)
