@@ -1,0 +1,435 @@
+"""MissionSpec: the typed meaning of an operator's instruction.
+
+An instruction is a list of :class:`Directive` s, each a *kind* over a :class:`Region`:
+
+``cover``  visit every free cell of the region (a normal sweep).
+``focus``  search carefully: cover it first and densely, ``focus_factor`` x ``focus_factor``
+           sub-cells per cell (the paper's fine-grained quadrant).
+``rapid``  transit: cross with the fewest cells, no sweeping; need not be covered.
+``avoid``  no-fly: hard, never entered.
+``skip``   need not be covered, may be crossed.
+
+Cells no directive names get ``default_kind`` (``cover`` for the usual complete-coverage
+mission, ``skip`` when the operator said "only ..."). Where directives overlap, ``avoid``
+always wins; otherwise the more specific (smaller) region wins, and ``focus`` beats ``cover``
+on equal regions. Any other overlap is a contradiction that :meth:`MissionSpec.validate`
+rejects, e.g. "avoid quadrant I" with "search quadrant I carefully".
+
+``order`` is an explicit step (0 first) from words such as first / then / before; directives
+sharing a step, or with ``order=None``, are unordered among themselves. Hard limits from the
+operator's configuration are applied with :func:`merge_with_hard_limits`, which can only add
+restrictions.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
+from enum import Enum
+from typing import Any
+
+from skypilot.regions import Cell, Region, RegionError, cells_region, check_field, in_field
+
+MAX_FOCUS_FACTOR = 4
+DEFAULT_FOCUS_FACTOR = 2
+SCHEMA_VERSION = 1
+
+
+class MissionSpecError(ValueError):
+    """A spec that cannot be flown as written: out of bounds, empty, contradictory."""
+
+
+class DirectiveKind(str, Enum):
+    COVER = "cover"
+    FOCUS = "focus"
+    RAPID = "rapid"
+    AVOID = "avoid"
+    SKIP = "skip"
+
+
+# tasks are what a planner visits; avoid / skip only constrain
+TASK_KINDS = (DirectiveKind.FOCUS, DirectiveKind.COVER, DirectiveKind.RAPID)
+# unordered tasks: focus first ("cover it first and densely"), then cover, then transit
+_TASK_RANK = {DirectiveKind.FOCUS: 0, DirectiveKind.COVER: 1, DirectiveKind.RAPID: 2}
+
+ORIGIN_INSTRUCTION = "instruction"
+ORIGIN_HARD_LIMIT = "hard_limit"
+
+
+@dataclass(frozen=True)
+class Directive:
+    kind: DirectiveKind
+    region: Region
+    order: int | None = None  # explicit step, 0 first; None = no ordering word applied
+    focus_factor: int = 1  # sub-cells per cell side; >= 2 for focus, 1 otherwise
+    source: str = ""  # the words it came from, echoed back to the operator
+    origin: str = ORIGIN_INSTRUCTION  # or ORIGIN_HARD_LIMIT (configured, never lifted)
+
+    @property
+    def cells(self) -> frozenset[Cell]:
+        return self.region.cells
+
+    @property
+    def is_task(self) -> bool:
+        return self.kind in TASK_KINDS
+
+    def describe(self) -> str:
+        extra = f" x{self.focus_factor}" if self.kind is DirectiveKind.FOCUS else ""
+        step = f" [step {self.order}]" if self.order is not None else ""
+        return f"{self.kind.value}{extra} {self.region.name}{step}"
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind.value,
+            "region": self.region.name,
+            "cells": [[x, y] for x, y in self.region.sorted_cells()],
+            "order": self.order,
+            "focus_factor": self.focus_factor,
+            "source": self.source,
+            "origin": self.origin,
+        }
+
+    @classmethod
+    def from_dict(cls, data: object, width: int, height: int) -> Directive:
+        if not isinstance(data, dict):
+            raise MissionSpecError(f"a directive must be an object, got {type(data).__name__}")
+        try:
+            kind = DirectiveKind(data.get("kind"))
+        except ValueError:
+            raise MissionSpecError(
+                f"unknown directive kind {data.get('kind')!r}; expected one of "
+                + ", ".join(k.value for k in DirectiveKind)
+            ) from None
+        region = Region.from_dict({"name": data.get("region"), "cells": data.get("cells")}, width, height)
+        order = data.get("order")
+        factor = data.get("focus_factor", DEFAULT_FOCUS_FACTOR if kind is DirectiveKind.FOCUS else 1)
+        for label, v in (("order", order), ("focus_factor", factor)):
+            if v is not None and (not isinstance(v, int) or isinstance(v, bool)):
+                raise MissionSpecError(f"directive {label} must be an integer, got {v!r}")
+        source, origin = data.get("source", ""), data.get("origin", ORIGIN_INSTRUCTION)
+        if not isinstance(source, str) or origin not in (ORIGIN_INSTRUCTION, ORIGIN_HARD_LIMIT):
+            raise MissionSpecError("directive 'source' must be a string and 'origin' instruction|hard_limit")
+        return cls(kind, region, order, factor, source, origin)
+
+
+@dataclass(frozen=True)
+class MissionSpec:
+    width: int
+    height: int
+    directives: tuple[Directive, ...] = ()
+    default_kind: DirectiveKind = DirectiveKind.COVER  # for cells no directive names
+    start: Region | None = None
+    end: Region | None = None
+    return_home: bool = False  # "come back to the start"
+    text: str = ""  # the (sanitised) instruction it was parsed from
+    unparsed: tuple[str, ...] = ()  # fragments the parser did not understand, reported not guessed
+    notes: tuple[str, ...] = ()  # what the parser / merge did on the way (typo fixes, trims)
+
+    # --- queries for planners --------------------------------------------------------------
+    def of_kind(self, kind: DirectiveKind) -> tuple[Directive, ...]:
+        return tuple(d for d in self.directives if d.kind is kind)
+
+    def avoid_cells(self) -> frozenset[Cell]:
+        """Cells that must never be entered (hard): every avoid directive, configured ones too."""
+        return frozenset().union(*(d.cells for d in self.of_kind(DirectiveKind.AVOID)))
+
+    def directives_in_order(self) -> tuple[Directive, ...]:
+        """Tasks (focus / cover / rapid) in the order to fly them: explicit steps first, by step;
+        then unordered tasks, focus before cover before rapid, in the order they were said."""
+        tasks = [(i, d) for i, d in enumerate(self.directives) if d.is_task]
+
+        def key(item: tuple[int, Directive]) -> tuple:
+            i, d = item
+            if d.order is not None:
+                return (0, d.order, _TASK_RANK[d.kind], i)
+            return (1, 0, _TASK_RANK[d.kind], i)
+
+        return tuple(d for _, d in sorted(tasks, key=key))
+
+    def effective_kinds(self) -> dict[Cell, DirectiveKind]:
+        """The kind that governs each cell of the field (see the module docstring)."""
+        out: dict[Cell, DirectiveKind] = {}
+        owner_size: dict[Cell, int] = {}
+        for d in self.directives:
+            size = len(d.cells)
+            for c in d.cells:
+                prev = out.get(c)
+                if prev is DirectiveKind.AVOID:
+                    continue
+                if (
+                    prev is None
+                    or d.kind is DirectiveKind.AVOID
+                    or size < owner_size[c]
+                    or (size == owner_size[c] and d.kind is DirectiveKind.FOCUS)
+                ):
+                    out[c] = d.kind
+                    owner_size[c] = size
+        for y in range(self.height):
+            for x in range(self.width):
+                out.setdefault((x, y), self.default_kind)
+        return out
+
+    def kind_at(self, cell: Cell) -> DirectiveKind:
+        return self.effective_kinds()[cell]
+
+    def effective_cells(self, directive: Directive) -> frozenset[Cell]:
+        """The cells of ``directive`` that it actually governs (holes punched by avoid or by a
+        more specific directive removed). Planners sweep these, not ``directive.cells``."""
+        kinds = self.effective_kinds()
+        # a cell shared with a smaller directive of the same kind stays in both
+        return frozenset(c for c in directive.cells if kinds[c] is directive.kind)
+
+    def focus_factor_at(self, cell: Cell) -> int:
+        """Sub-cells per cell side the plan should sweep at ``cell`` (1 = cell centres only)."""
+        if self.kind_at(cell) is not DirectiveKind.FOCUS:
+            return 1
+        return max((d.focus_factor for d in self.of_kind(DirectiveKind.FOCUS) if cell in d.cells), default=1)
+
+    def required_cells(self, free: Iterable[Cell] | None = None) -> frozenset[Cell]:
+        """Cells the mission must cover: effective cover / focus cells (incl. the default)."""
+        kinds = self.effective_kinds()
+        req = {c for c, k in kinds.items() if k in (DirectiveKind.COVER, DirectiveKind.FOCUS)}
+        return frozenset(req if free is None else req & set(free))
+
+    # --- checks ------------------------------------------------------------------------------
+    def validate(self, obstacles: Any = None) -> MissionSpec:
+        """Raise :class:`MissionSpecError` listing every problem; return ``self`` when sound.
+
+        ``obstacles`` is an optional bool mask indexed ``[y][x]`` (True = obstacle), e.g.
+        ``GridMap.obstacles``; with it, a task over obstacle cells only is an error too."""
+        problems = spec_problems(self, obstacles)
+        if problems:
+            raise MissionSpecError("; ".join(problems))
+        return self
+
+    # --- JSON ----------------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        def reg(r: Region | None) -> dict | None:
+            return None if r is None else r.to_dict()
+
+        return {
+            "schema": SCHEMA_VERSION,
+            "width": self.width,
+            "height": self.height,
+            "default_kind": self.default_kind.value,
+            "directives": [d.to_dict() for d in self.directives],
+            "start": reg(self.start),
+            "end": reg(self.end),
+            "return_home": self.return_home,
+            "text": self.text,
+            "unparsed": list(self.unparsed),
+            "notes": list(self.notes),
+        }
+
+    def to_json(self, indent: int | None = None) -> str:
+        return json.dumps(self.to_dict(), indent=indent)
+
+    @classmethod
+    def from_dict(cls, data: object, validate: bool = True) -> MissionSpec:
+        """Parse and (by default) validate a spec; anything malformed is a MissionSpecError."""
+        if not isinstance(data, dict):
+            raise MissionSpecError("a mission spec must be a JSON object")
+        width, height = data.get("width"), data.get("height")
+        try:
+            check_field(width, height)  # type: ignore[arg-type]
+            raw = data.get("directives", [])
+            if not isinstance(raw, list):
+                raise MissionSpecError("'directives' must be a list")
+            directives = tuple(Directive.from_dict(d, width, height) for d in raw)
+            start = None if data.get("start") is None else Region.from_dict(data["start"], width, height)
+            end = None if data.get("end") is None else Region.from_dict(data["end"], width, height)
+        except RegionError as exc:
+            raise MissionSpecError(str(exc)) from None
+        try:
+            default = DirectiveKind(data.get("default_kind", "cover"))
+        except ValueError:
+            raise MissionSpecError(f"bad default_kind {data.get('default_kind')!r}") from None
+        if default not in (DirectiveKind.COVER, DirectiveKind.SKIP):
+            raise MissionSpecError("default_kind must be 'cover' or 'skip'")
+        strs = {k: data.get(k, [] if k != "text" else "") for k in ("text", "unparsed", "notes")}
+        if not isinstance(strs["text"], str) or not all(
+            isinstance(v, list) and all(isinstance(s, str) for s in v) for v in (strs["unparsed"], strs["notes"])
+        ):
+            raise MissionSpecError("'text' must be a string, 'unparsed' and 'notes' lists of strings")
+        if not isinstance(data.get("return_home", False), bool):
+            raise MissionSpecError("'return_home' must be true or false")
+        spec = cls(
+            width, height, directives, default, start, end, data.get("return_home", False),  # type: ignore[arg-type]
+            strs["text"], tuple(strs["unparsed"]), tuple(strs["notes"]),
+        )
+        return spec.validate() if validate else spec
+
+    @classmethod
+    def from_json(cls, text: str, validate: bool = True) -> MissionSpec:
+        try:
+            data = json.loads(text)
+        except (json.JSONDecodeError, RecursionError) as exc:
+            raise MissionSpecError(f"mission spec is not valid JSON: {exc}") from None
+        return cls.from_dict(data, validate=validate)
+
+    def summary(self) -> str:
+        """One line per directive, for the operator's echo."""
+        lines = [d.describe() for d in self.directives]
+        if self.start is not None:
+            lines.append(f"start in {self.start.name}")
+        if self.end is not None:
+            lines.append(f"end in {self.end.name}")
+        if self.return_home:
+            lines.append("return to the start")
+        if self.default_kind is DirectiveKind.SKIP:
+            lines.append("cells not named need not be covered")
+        return "\n".join(lines) or "complete coverage"
+
+
+# --- contradictions ------------------------------------------------------------------------------
+def _conflict(a: Directive, b: Directive) -> str | None:
+    """Why ``a`` and ``b`` cannot both hold, or None. See the precedence rule in the docstring."""
+    overlap = a.cells & b.cells
+    if not overlap or a.kind is b.kind:
+        return None
+    kinds = {a.kind, b.kind}
+    if kinds == {DirectiveKind.FOCUS, DirectiveKind.COVER}:
+        return None  # focus is cover and more
+    if DirectiveKind.AVOID in kinds:
+        av, other = (a, b) if a.kind is DirectiveKind.AVOID else (b, a)
+        if other.kind is DirectiveKind.SKIP or av.cells < other.cells:
+            return None  # a no-fly hole inside a task region is fine; the reverse is not
+    elif a.cells < b.cells or b.cells < a.cells:
+        return None  # the more specific region refines the larger one
+    x, y = min(overlap)
+    return (
+        f"contradiction: '{a.source or a.describe()}' ({a.kind.value} {a.region.name}) and "
+        f"'{b.source or b.describe()}' ({b.kind.value} {b.region.name}) both claim "
+        f"{len(overlap)} cell(s), e.g. ({x}, {y})"
+    )
+
+
+def spec_problems(spec: MissionSpec, obstacles: Any = None) -> list[str]:
+    problems: list[str] = []
+    try:
+        check_field(spec.width, spec.height)
+    except RegionError as exc:
+        return [str(exc)]
+    w, h = spec.width, spec.height
+
+    def free(c: Cell) -> bool:
+        return obstacles is None or not bool(obstacles[c[1]][c[0]])
+
+    regions = [(d.region, d.describe()) for d in spec.directives]
+    regions += [(r, label) for r, label in ((spec.start, "start"), (spec.end, "end")) if r is not None]
+    for region, label in regions:
+        if not region.cells:
+            problems.append(f"{label}: region {region.name} has no cells")
+        bad = [c for c in region.cells if not in_field(c, w, h)]
+        if bad:
+            problems.append(f"{label}: cell {min(bad)} is outside the {w} x {h} field")
+    if problems:
+        return problems
+    for d in spec.directives:
+        if d.order is not None and d.order < 0:
+            problems.append(f"{d.describe()}: order must be >= 0")
+        if d.kind is DirectiveKind.FOCUS and not 2 <= d.focus_factor <= MAX_FOCUS_FACTOR:
+            problems.append(f"{d.describe()}: focus factor must be 2..{MAX_FOCUS_FACTOR}")
+        if d.kind is not DirectiveKind.FOCUS and d.focus_factor != 1:
+            problems.append(f"{d.describe()}: only focus directives take a focus factor")
+        if obstacles is not None and d.is_task and not any(free(c) for c in d.cells):
+            problems.append(f"{d.describe()}: every cell of {d.region.name} is an obstacle")
+    ds = spec.directives
+    for i in range(len(ds)):
+        for j in range(i + 1, len(ds)):
+            msg = _conflict(ds[i], ds[j])
+            if msg:
+                problems.append(msg)
+    avoid = spec.avoid_cells()
+    for region, label in ((spec.start, "start"), (spec.end, "end")):
+        if region is not None and region.cells <= avoid:
+            problems.append(f"the {label} region {region.name} lies entirely inside an avoid (no-fly) region")
+    if len(avoid) >= w * h:
+        problems.append("every cell of the field is avoided: nothing can be flown")
+    return problems
+
+
+# --- hard limits ---------------------------------------------------------------------------------
+def merge_with_hard_limits(
+    spec: MissionSpec,
+    hard_no_fly: Iterable[Cell] = (),
+    geofence: Iterable[Cell] | None = None,
+) -> MissionSpec:
+    """Apply the operator's configured limits to an instruction's spec. Only ever adds
+    restrictions: the result avoids every cell ``spec`` avoids, every ``hard_no_fly`` cell and,
+    when ``geofence`` (the allowed cells) is given, every cell outside it. Task regions, start
+    and end lose those cells (with a note); a task left with no cell is dropped, never moved."""
+    w, h = spec.width, spec.height
+    no_fly = frozenset(c for c in hard_no_fly if in_field(c, w, h))
+    fence_out: frozenset[Cell] = frozenset()
+    if geofence is not None:
+        allowed = frozenset(geofence)
+        fence_out = frozenset((x, y) for y in range(h) for x in range(w) if (x, y) not in allowed)
+    hard = no_fly | fence_out
+    if not hard:
+        return spec
+    notes = list(spec.notes)
+    kept: list[Directive] = []
+    for d in spec.directives:
+        if d.kind is DirectiveKind.AVOID:
+            kept.append(d)
+            continue
+        trimmed = d.region.minus(hard, "(outside configured limits removed)")
+        if not trimmed.cells:
+            notes.append(f"dropped '{d.describe()}': all of it is inside a configured no-fly zone or outside the geofence")
+            continue
+        if trimmed is not d.region:
+            notes.append(f"'{d.describe()}' loses {len(d.cells - trimmed.cells)} cell(s) to configured limits")
+        kept.append(replace(d, region=trimmed))
+    if no_fly:
+        kept.append(Directive(DirectiveKind.AVOID, Region("configured no-fly zone", no_fly),
+                              source="configuration", origin=ORIGIN_HARD_LIMIT))
+    if fence_out:
+        kept.append(Directive(DirectiveKind.AVOID, Region("outside the geofence", fence_out),
+                              source="configuration", origin=ORIGIN_HARD_LIMIT))
+
+    def trim_end(region: Region | None, label: str) -> Region | None:
+        if region is None:
+            return None
+        t = region.minus(hard, "(outside configured limits removed)")
+        if not t.cells:
+            notes.append(f"dropped the {label} region {region.name}: it is inside configured limits")
+            return None
+        return t
+
+    out = replace(
+        spec,
+        directives=tuple(kept),
+        start=trim_end(spec.start, "start"),
+        end=trim_end(spec.end, "end"),
+        notes=tuple(notes),
+    )
+    problems = spec_problems(out)
+    if problems:
+        raise MissionSpecError("; ".join(problems))
+    return out
+
+
+def spec_from_directives(
+    width: int, height: int, directives: Sequence[Directive], **kwargs: Any
+) -> MissionSpec:
+    """Build and validate a spec (handy in tests and for the planner side)."""
+    return MissionSpec(width, height, tuple(directives), **kwargs).validate()
+
+
+__all__ = [
+    "DEFAULT_FOCUS_FACTOR",
+    "MAX_FOCUS_FACTOR",
+    "Directive",
+    "DirectiveKind",
+    "MissionSpec",
+    "MissionSpecError",
+    "ORIGIN_HARD_LIMIT",
+    "ORIGIN_INSTRUCTION",
+    "TASK_KINDS",
+    "cells_region",
+    "merge_with_hard_limits",
+    "spec_from_directives",
+    "spec_problems",
+]
