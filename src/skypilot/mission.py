@@ -11,9 +11,11 @@ An instruction is a list of :class:`Directive` s, each a *kind* over a :class:`R
 
 Cells no directive names get ``default_kind`` (``cover`` for the usual complete-coverage
 mission, ``skip`` when the operator said "only ..."). Where directives overlap, ``avoid``
-always wins; otherwise the more specific (smaller) region wins, and ``focus`` beats ``cover``
-on equal regions. Any other overlap is a contradiction that :meth:`MissionSpec.validate`
-rejects, e.g. "avoid quadrant I" with "search quadrant I carefully".
+always wins (it may punch holes in a task region, but a task lying wholly inside an avoid
+region is a contradiction); otherwise the more specific (strictly smaller) region wins, and
+``focus`` beats ``cover`` on any overlap. Any other overlap (equal regions of different kinds,
+partial overlaps) is a contradiction that :meth:`MissionSpec.validate` rejects, e.g.
+"avoid quadrant I" with "search quadrant I carefully".
 
 ``order`` is an explicit step (0 first) from words such as first / then / before; directives
 sharing a step, or with ``order=None``, are unordered among themselves. Hard limits from the
@@ -293,8 +295,8 @@ def _conflict(a: Directive, b: Directive) -> str | None:
         return None  # focus is cover and more
     if DirectiveKind.AVOID in kinds:
         av, other = (a, b) if a.kind is DirectiveKind.AVOID else (b, a)
-        if other.kind is DirectiveKind.SKIP or av.cells < other.cells:
-            return None  # a no-fly hole inside a task region is fine; the reverse is not
+        if other.kind is DirectiveKind.SKIP or not other.cells <= av.cells:
+            return None  # no-fly holes in a task region are fine; swallowing the task is not
     elif a.cells < b.cells or b.cells < a.cells:
         return None  # the more specific region refines the larger one
     x, y = min(overlap)
