@@ -550,7 +550,7 @@ class _RegionReader:
             return None
         region, k = r
         # trailing nouns that add nothing: "the top-left quadrant of the field"
-        while self.tok(k) in ("quadrant", "corner", "area", "part", "section", "region", "zone", "square", "block", "sector"):
+        while self.tok(k) in _QUAD_WORDS | {"corner", "area", "part", "section", "region", "zone", "square", "block", "sector"}:
             k += 1
         if self.tok(k) == "of" and self.tok(k + 1) == "the" and self.tok(k + 2) in ("field", "map", "grid", "area"):
             k += 3

@@ -225,4 +225,7 @@ def union(regions: Iterable[Region], name: str | None = None) -> Region:
     if len(regs) == 1 and name is None:
         return regs[0]
     cells: frozenset[Cell] = frozenset().union(*(r.cells for r in regs))
-    return Region(name or " and ".join(r.name for r in regs), cells)
+    if name is None:
+        names = list(dict.fromkeys(r.name for r in regs))  # unique, in the order said
+        name = " and ".join(names) if len(names) <= 6 else f"{' and '.join(names[:5])} and {len(names) - 5} more"
+    return Region(name, cells)
