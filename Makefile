@@ -30,8 +30,9 @@ test-slow: setup
 test-all: setup
 	$(RUN) python -m pytest -m '' $(PYTEST_ARGS)
 
+# The graph in one process over real DDS (`ros2 run skypilot_planner demo` on a full ROS install).
 demo: setup
-	$(RUN) skypilot demo
+	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map config/maps/sample_field.yaml --start 0,0
 
 bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench

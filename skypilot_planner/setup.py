@@ -24,6 +24,7 @@ setup(
         'console_scripts': [
             'coverage_mapper = skypilot_planner.coverage_mapper_node:main',
             'planner = skypilot_planner.planner_node:main',
+            'demo = skypilot_planner.demo:main',
         ],
     },
 )

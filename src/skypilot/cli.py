@@ -14,7 +14,6 @@ from collections.abc import Sequence
 # module path -> registers one or more sub-commands
 COMMAND_MODULES = (
     "skypilot.commands.plan",
-    "skypilot.commands.demo",
     "skypilot.commands.bench",
     "skypilot.commands.instruction",
     "skypilot.commands.mavlink",

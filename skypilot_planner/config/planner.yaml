@@ -1,0 +1,19 @@
+# Parameters of the planner and coverage_mapper nodes: ros2 run ... --ros-args --params-file planner.yaml
+planner:
+  ros__parameters:
+    planner: grounded            # grounded (default) | lawnmower | greedy | reference
+    horizon: 0                   # cells per plan; 0 = the whole remaining coverage
+    replan_on_cell_change: true  # the paper's receding horizon: replan each time a cell is reached
+    altitude_m: 0.8              # z of /skypilot/path and /skypilot/waypoint (the paper flies 0.8 m)
+    frame_id: map
+    no_fly_cells: [-1, -1]       # hard no-fly cells as flat x, y pairs, e.g. [3, 4, 3, 5]; no instruction lifts them
+    c1: 1.0                      # score = c1 CR - c2 DR + c3 E
+    c2: 0.0                      # > 0: stop before back-tracking that costs more DR than it gains CR
+    c3: 1.0
+    instruction: ""              # instruction in force at start (operators publish /skypilot/instruction)
+
+coverage_mapper:
+  ros__parameters:
+    map_yaml: ""                 # map_server YAML to load and publish on /skypilot/map; empty = subscribe to it
+    frame_id: map
+    publish_period_s: 1.0        # /diagnostics period

@@ -1,0 +1,131 @@
+"""coverage_mapper: turns the pose stream into the coverage map M_t.
+
+Subscribes /skypilot/pose (PoseWithCovarianceStamped) and /skypilot/map (OccupancyGrid,
+transient local). With the ``map_yaml`` parameter it loads a map_server map itself and
+publishes it on /skypilot/map (nav2's map_server is the alternative on a full ROS install).
+Publishes /skypilot/coverage_map (skypilot_msgs/CoverageMap, transient local) and
+/skypilot/coverage_grid (OccupancyGrid: obstacles 100, covered 0, not yet covered -1).
+Serves /skypilot/reset_coverage (std_srvs/Trigger).
+"""
+
+from __future__ import annotations
+
+import rclpy
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from nav_msgs.msg import OccupancyGrid
+from rclpy.node import Node
+from skypilot.grid import GridMap, load_map
+from skypilot.tracker import CoverageTracker
+from skypilot_msgs.msg import CoverageMap
+from std_msgs.msg import Header
+from std_srvs.srv import Trigger
+
+from skypilot_planner import conversions
+from skypilot_planner.diagnostics import ERROR, OK, WARN, Health
+from skypilot_planner.qos import LATCHED, RELIABLE
+
+
+class CoverageMapperNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("coverage_mapper", **kwargs)
+        self.declare_parameter("map_yaml", "")
+        self.declare_parameter("frame_id", "map")
+        self.declare_parameter("publish_period_s", 1.0)
+        self.frame_id = self.get_parameter("frame_id").value
+        self.tracker: CoverageTracker | None = None
+        self.health = Health(self)
+
+        self.map_pub = self.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED)
+        self.coverage_pub = self.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED)
+        self.grid_pub = self.create_publisher(OccupancyGrid, "/skypilot/coverage_grid", LATCHED)
+        self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
+        self.create_service(Trigger, "/skypilot/reset_coverage", self.on_reset)
+        self.create_timer(float(self.get_parameter("publish_period_s").value), self.on_timer)
+
+        map_yaml = self.get_parameter("map_yaml").value
+        if map_yaml:
+            grid = load_map(map_yaml)  # a bad file fails the start loudly: nothing to map without it
+            self.get_logger().info(
+                f"loaded {map_yaml}: {grid.width} x {grid.height} cells of {grid.resolution} m, "
+                f"{grid.free_count} free"
+            )
+            self.set_grid(grid)
+            self.map_pub.publish(conversions.occupancy_from_grid(grid, self.header()))
+        else:
+            self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
+            self.health.set(WARN, "waiting for /skypilot/map")
+
+    def header(self) -> Header:
+        return Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
+
+    def set_grid(self, grid: GridMap) -> None:
+        same = self.tracker is not None and self.tracker.grid.obstacles.shape == grid.obstacles.shape
+        trajectory = list(self.tracker.trajectory) if same else []
+        self.tracker = CoverageTracker(grid)
+        for cell in trajectory:  # a re-published map keeps the flight so far
+            self.tracker.update(cell)
+        self.health.set(OK, "mapping", free_cells=grid.free_count)
+        self.publish_coverage()
+
+    def on_map(self, msg: OccupancyGrid) -> None:
+        try:
+            self.set_grid(conversions.grid_from_occupancy(msg))
+        except ValueError as exc:
+            self.health.set(ERROR, f"map rejected: {exc}")
+            self.get_logger().error(f"map rejected: {exc}")
+
+    def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        if self.tracker is None:
+            return
+        try:
+            cell = conversions.cell_of_pose(self.tracker.grid, msg.pose.pose)
+        except ValueError as exc:
+            self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
+            return
+        if self.tracker.update(cell):
+            if not self.tracker.grid.is_free(cell):
+                self.get_logger().error(f"vehicle reported inside obstacle cell {cell}")
+            self.publish_coverage()
+
+    def on_reset(self, _request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        if self.tracker is None:
+            response.success, response.message = False, "no map yet"
+            return response
+        self.tracker.reset()
+        self.publish_coverage()
+        response.success, response.message = True, "coverage cleared"
+        self.get_logger().info("coverage cleared by service call")
+        return response
+
+    def publish_coverage(self) -> None:
+        if self.tracker is None:
+            return
+        header = self.header()
+        t = self.tracker
+        self.coverage_pub.publish(conversions.coverage_map_msg(t.grid, t.coverage, t.trajectory, header))
+        self.grid_pub.publish(conversions.occupancy_from_grid(t.grid, header, t.coverage.visits))
+        metrics = t.metrics()
+        if metrics is not None:
+            level = WARN if t.obstacle_entries else OK
+            self.health.set(level, "mapping", cr=f"{metrics.coverage_rate:.3f}",
+                            dr=f"{metrics.duplicate_rate:.3f}", cells=len(t.trajectory),
+                            obstacle_entries=t.obstacle_entries)
+
+    def on_timer(self) -> None:
+        self.health.publish()
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = CoverageMapperNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

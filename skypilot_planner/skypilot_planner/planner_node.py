@@ -1,0 +1,186 @@
+"""planner: the receding-horizon loop of the paper, P_t from (M_t, I_t, p_t).
+
+Subscribes /skypilot/instruction (std_msgs/String), /skypilot/coverage_map and
+/skypilot/pose. Publishes /skypilot/path_plan (skypilot_msgs/PathPlan), /skypilot/path
+(nav_msgs/Path), /skypilot/waypoint (geometry_msgs/PointStamped, g_t in ENU metres) and
+/skypilot/mission_spec (std_msgs/String, JSON: how the instruction was understood).
+Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at once; with
+``replan_on_cell_change`` every new cell in the coverage map replans too.
+"""
+
+from __future__ import annotations
+
+import rclpy
+from geometry_msgs.msg import PointStamped, PoseWithCovarianceStamped
+from nav_msgs.msg import Path
+from rclpy.node import Node
+from skypilot.session import PlanningSession, PlanResult, SessionError
+from skypilot_msgs.msg import CoverageMap, PathPlan
+from skypilot_msgs.srv import PlanPath
+from std_msgs.msg import Header, String
+
+from skypilot_planner import conversions
+from skypilot_planner.diagnostics import ERROR, OK, WARN, Health
+from skypilot_planner.qos import LATCHED, RELIABLE
+
+
+def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
+    if len(flat) % 2:
+        raise ValueError(f"no_fly_cells needs x, y pairs; got {len(flat)} numbers")
+    return frozenset((int(flat[i]), int(flat[i + 1])) for i in range(0, len(flat), 2))
+
+
+class PlannerNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("planner", **kwargs)
+        self.declare_parameter("planner", "grounded")
+        self.declare_parameter("horizon", 0)  # cells per plan; 0 = all remaining coverage
+        self.declare_parameter("replan_on_cell_change", True)
+        self.declare_parameter("altitude_m", 0.8)
+        self.declare_parameter("frame_id", "map")
+        self.declare_parameter("no_fly_cells", [-1, -1])  # flat x, y pairs; (-1, -1) = none
+        self.declare_parameter("c1", 1.0)  # weight of CR in the score
+        self.declare_parameter("c2", 0.0)  # weight of DR; 0 = complete coverage whatever it costs
+        self.declare_parameter("c3", 1.0)  # weight of compliance E
+        self.declare_parameter("instruction", "")
+
+        p = lambda name: self.get_parameter(name).value  # noqa: E731
+        no_fly = {c for c in _cells_param(list(p("no_fly_cells"))) if c != (-1, -1)}
+        weights = {"c1": float(p("c1")), "c2": float(p("c2")), "c3": float(p("c3"))}
+        self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly))
+        self.horizon = int(p("horizon")) or None
+        self.replan_on_cell_change = bool(p("replan_on_cell_change"))
+        self.altitude_m = float(p("altitude_m"))
+        self.frame_id = p("frame_id")
+        self.health = Health(self)
+        self.health.set(WARN, "waiting for /skypilot/coverage_map and /skypilot/pose",
+                        planner=p("planner"), hard_no_fly=len(no_fly))
+        self._last_cell = None
+
+        self.plan_pub = self.create_publisher(PathPlan, "/skypilot/path_plan", RELIABLE)
+        self.path_pub = self.create_publisher(Path, "/skypilot/path", RELIABLE)
+        self.waypoint_pub = self.create_publisher(PointStamped, "/skypilot/waypoint", RELIABLE)
+        self.spec_pub = self.create_publisher(String, "/skypilot/mission_spec", LATCHED)
+        self.create_subscription(String, "/skypilot/instruction", self.on_instruction, RELIABLE)
+        self.create_subscription(CoverageMap, "/skypilot/coverage_map", self.on_coverage, LATCHED)
+        self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
+        self.create_service(PlanPath, "/skypilot/plan", self.on_plan_request)
+        self.create_timer(1.0, self.health.publish)
+        if p("instruction"):
+            self.adopt_instruction(p("instruction"))
+        self.get_logger().info(f"planner '{p('planner')}' ready, {len(no_fly)} hard no-fly cells")
+
+    # -- inputs -----------------------------------------------------------------------------
+    def on_instruction(self, msg: String) -> None:
+        if self.adopt_instruction(msg.data) is None:
+            self.replan("new instruction")
+
+    def adopt_instruction(self, text: str) -> str | None:
+        """Adopt the instruction; returns why it was refused, or None."""
+        try:
+            spec_json = self.session.set_instruction(text)
+        except ValueError as exc:  # refused: the old instruction stays in force
+            self.get_logger().error(f"instruction refused: {exc}")
+            self.health.set(WARN, f"instruction refused: {exc}")
+            return str(exc)
+        self.spec_pub.publish(String(data=spec_json))
+        self.get_logger().info(f"instruction adopted: {text[:120]!r}")
+        return None
+
+    def on_coverage(self, msg: CoverageMap) -> None:
+        try:
+            grid, visits = conversions.grid_from_coverage_map(msg)
+            self.session.set_map(grid)
+            self.session.set_visits(visits)
+        except (ValueError, SessionError) as exc:
+            self.health.set(ERROR, f"coverage map rejected: {exc}")
+            self.get_logger().error(f"coverage map rejected: {exc}")
+            return
+        if msg.has_current_cell:
+            self.update_cell((msg.current_cell.x, msg.current_cell.y))
+
+    def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        if self.session.grid is None:
+            return
+        try:
+            self.update_cell(conversions.cell_of_pose(self.session.grid, msg.pose.pose))
+        except (ValueError, SessionError) as exc:
+            self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
+
+    def update_cell(self, cell: tuple[int, int]) -> None:
+        self.session.set_pose(cell)
+        if cell != self._last_cell:
+            self._last_cell = cell
+            if self.replan_on_cell_change:
+                self.replan(f"reached {cell}")
+
+    # -- outputs ----------------------------------------------------------------------------
+    def replan(self, reason: str) -> PlanResult:
+        result = self.session.plan(self.horizon)
+        if not result.success:
+            self.health.set(WARN, result.message)
+            self.get_logger().warn(f"no plan ({reason}): {result.message}", throttle_duration_sec=2.0)
+            return result
+        self.publish_plan(result)
+        self.get_logger().debug(f"plan {result.plan_id} ({reason}): {result.message}")
+        return result
+
+    def to_msg(self, result: PlanResult) -> PathPlan:
+        plan = result.plan
+        msg = PathPlan()
+        msg.header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
+        msg.plan_id = result.plan_id
+        msg.start = conversions.cell_msg(self.session.pose)
+        msg.cells = [conversions.cell_msg(c) for c in plan.cells]
+        msg.instruction = result.instruction
+        msg.mission_spec_json = result.spec_json
+        msg.backend = plan.planner
+        msg.predicted_coverage_rate = float(plan.predicted_coverage_rate)
+        msg.predicted_duplicate_rate = float(plan.predicted_duplicate_rate)
+        msg.compliance = float(result.compliance)
+        msg.planning_latency_s = float(plan.latency_s)
+        msg.explanation = plan.explanation
+        return msg
+
+    def publish_plan(self, result: PlanResult) -> PathPlan:
+        msg = self.to_msg(result)
+        grid = self.session.grid
+        self.plan_pub.publish(msg)
+        self.path_pub.publish(conversions.path_msg(grid, result.plan.cells, msg.header, self.altitude_m))
+        if result.plan.cells:
+            x, y = grid.cell_center(result.plan.cells[0])
+            waypoint = PointStamped(header=msg.header)
+            waypoint.point.x, waypoint.point.y, waypoint.point.z = float(x), float(y), self.altitude_m
+            self.waypoint_pub.publish(waypoint)
+        self.health.set(OK, "planning", plan_id=result.plan_id, cells=len(result.plan.cells),
+                        latency_ms=f"{result.plan.latency_s * 1e3:.2f}",
+                        predicted_cr=f"{result.plan.predicted_coverage_rate:.3f}")
+        return msg
+
+    def on_plan_request(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
+        refused = self.adopt_instruction(request.instruction) if request.instruction else None
+        if refused is not None:
+            response.success, response.message = False, f"instruction refused: {refused}"
+            return response
+        horizon = int(request.horizon) or self.horizon
+        result = self.session.plan(horizon)
+        response.success, response.message = result.success, result.message
+        if result.success:
+            response.plan = self.publish_plan(result)
+        return response
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = PlannerNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,156 @@
+"""A planning session: the state the planner node keeps between messages, without ROS.
+
+The planner node owns one ``PlanningSession``; every callback turns its message into core
+types and calls one method here. Keeping the state machine in the core makes it testable
+without a DDS graph and keeps the node a thin adapter.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from skypilot.coverage import CoverageState, validate_plan
+from skypilot.grid import Cell, GridMap
+from skypilot.planners import Plan, Planner, make_planner
+
+
+class SessionError(RuntimeError):
+    """The session cannot plan yet (no map, no pose) or the instruction was refused."""
+
+
+@dataclass
+class PlanResult:
+    """What one planning request produced: a validated plan, or why there is none."""
+
+    success: bool
+    message: str
+    plan: Plan | None = None
+    plan_id: int = 0
+    instruction: str = ""
+    spec_json: str = ""
+    compliance: float = float("nan")
+
+
+@dataclass
+class PlanningSession:
+    """Map, coverage, pose and instruction as last received, and the planner to use."""
+
+    planner_name: str = "grounded"
+    planner_params: dict[str, object] = field(default_factory=dict)
+    hard_no_fly: frozenset[Cell] = frozenset()  # from operator YAML: no instruction lifts it
+    grid: GridMap | None = None
+    coverage: CoverageState | None = None
+    pose: Cell | None = None
+    instruction: str = ""
+    spec: object | None = None
+    spec_json: str = ""
+    plans_made: int = 0
+    _planner: Planner | None = None
+
+    def __post_init__(self) -> None:
+        self._planner = _configured_planner(self.planner_name, self.planner_params)
+
+    # -- inputs -----------------------------------------------------------------------------
+    def set_map(self, grid: GridMap) -> None:
+        """A new map resets coverage unless the shape is unchanged (a re-published map)."""
+        if self.grid is None or self.grid.obstacles.shape != grid.obstacles.shape:
+            self.coverage = CoverageState.empty(grid)
+        self.grid = grid
+
+    def set_visits(self, visits: np.ndarray) -> None:
+        if self.grid is None:
+            raise SessionError("coverage received before the map")
+        if visits.shape != self.grid.obstacles.shape:
+            raise SessionError(
+                f"coverage is {visits.shape[1]} x {visits.shape[0]} cells, map is "
+                f"{self.grid.width} x {self.grid.height}"
+            )
+        self.coverage = CoverageState(visits=visits.astype(np.int32, copy=True))
+
+    def set_pose(self, cell: Cell) -> None:
+        if self.grid is not None and not self.grid.in_bounds(cell):
+            raise SessionError(f"pose cell {cell} is outside the {self.grid.width} x {self.grid.height} map")
+        self.pose = cell
+
+    def set_instruction(self, text: str) -> str:
+        """Parse and adopt an instruction; returns the spec as JSON. Refused text keeps the old one."""
+        spec, spec_json = _parse_instruction(text, self.grid)
+        self.instruction, self.spec, self.spec_json = text, spec, spec_json
+        return spec_json
+
+    # -- planning ---------------------------------------------------------------------------
+    def no_fly(self) -> frozenset[Cell]:
+        cells = set(self.hard_no_fly)
+        avoid = getattr(self.spec, "avoid_cells", None)
+        if callable(avoid):
+            cells |= set(avoid())
+        return frozenset(cells)
+
+    def plan(self, horizon: int | None = None) -> PlanResult:
+        if self.grid is None:
+            return PlanResult(False, "no map received yet (/skypilot/map or map_yaml parameter)")
+        if self.pose is None:
+            return PlanResult(False, "no pose received yet (/skypilot/pose)")
+        coverage = self.coverage if self.coverage is not None else CoverageState.empty(self.grid)
+        no_fly = self.no_fly()
+        started = time.perf_counter()
+        try:
+            plan = self._planner.plan(
+                self.grid, coverage, self.pose, spec=self.spec, horizon=horizon, no_fly=no_fly
+            )
+        except ValueError as exc:
+            return PlanResult(False, f"planner {self.planner_name} failed: {exc}")
+        plan.latency_s = time.perf_counter() - started
+        # Nothing leaves this session without the validator's say-so.
+        errors = validate_plan(self.grid, self.pose, plan.cells, no_fly=no_fly)
+        if errors:
+            return PlanResult(False, "; ".join(errors[:5]), plan=plan)
+        self.plans_made += 1
+        return PlanResult(
+            True,
+            f"{len(plan.cells)} cells, predicted CR {plan.predicted_coverage_rate:.1%}",
+            plan=plan,
+            plan_id=self.plans_made,
+            instruction=self.instruction,
+            spec_json=self.spec_json,
+            compliance=_compliance(self.spec, self.grid, self.pose, plan.cells),
+        )
+
+
+def _configured_planner(name: str, params: dict[str, object]) -> Planner:
+    """The named planner with those of ``params`` it has (weights a backend ignores are
+    dropped with no error: a node declares c1..c3 whatever backend it runs)."""
+    planner = make_planner(name)
+    if not dataclasses.is_dataclass(planner):
+        return planner
+    known = {f.name for f in dataclasses.fields(planner) if f.init}
+    return dataclasses.replace(planner, **{k: v for k, v in params.items() if k in known})
+
+
+def _parse_instruction(text: str, grid: GridMap | None) -> tuple[object | None, str]:
+    """English -> MissionSpec through the core parser, when that module is present."""
+    if not text.strip():
+        return None, ""
+    try:
+        from skypilot import instruction as parser  # noqa: PLC0415 - optional area
+    except ModuleNotFoundError:
+        return None, json.dumps({"text": text, "directives": []})
+    width = grid.width if grid is not None else 10
+    height = grid.height if grid is not None else 10
+    spec = parser.parse_instruction(text, width=width, height=height)
+    return spec, spec.to_json()
+
+
+def _compliance(spec: object | None, grid: GridMap, start: Cell, cells: list[Cell]) -> float:
+    if spec is None:
+        return 1.0
+    try:
+        from skypilot.compliance import compliance_score  # noqa: PLC0415 - optional area
+    except ModuleNotFoundError:
+        return float("nan")
+    return float(compliance_score(spec, [start, *cells], obstacles=grid.obstacles).overall)

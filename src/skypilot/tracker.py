@@ -1,0 +1,51 @@
+"""Coverage tracking from a stream of poses: the coverage map M_t of the paper.
+
+Poses arrive far faster than cells change; a cell is counted once per entry, so hovering in a
+cell is one visit and leaving and coming back is a revisit (the paper's DR).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from skypilot.coverage import CoverageState, CoverageMetrics, evaluate_trajectory
+from skypilot.grid import Cell, GridMap
+
+
+@dataclass
+class CoverageTracker:
+    grid: GridMap
+    coverage: CoverageState = field(init=False)
+    trajectory: list[Cell] = field(default_factory=list)
+    obstacle_entries: int = 0  # poses inside an obstacle cell: a collision, or a bad fix
+    out_of_bounds: int = 0
+
+    def __post_init__(self) -> None:
+        self.coverage = CoverageState.empty(self.grid)
+
+    def update(self, cell: Cell) -> bool:
+        """Feed the vehicle's current cell; True when it entered a new cell."""
+        if not self.grid.in_bounds(cell):
+            self.out_of_bounds += 1
+            return False
+        if self.trajectory and self.trajectory[-1] == cell:
+            return False
+        if not self.grid.is_free(cell):
+            self.obstacle_entries += 1
+        self.trajectory.append(cell)
+        self.coverage.visit(cell)
+        return True
+
+    def reset(self) -> None:
+        """Forget the flight so far (new mission over the same field)."""
+        self.coverage = CoverageState.empty(self.grid)
+        self.trajectory.clear()
+        self.obstacle_entries = 0
+        self.out_of_bounds = 0
+
+    @property
+    def current(self) -> Cell | None:
+        return self.trajectory[-1] if self.trajectory else None
+
+    def metrics(self) -> CoverageMetrics | None:
+        return evaluate_trajectory(self.grid, self.trajectory) if self.trajectory else None
