@@ -50,10 +50,10 @@ class PlanningSession:
     spec: object | None = None
     spec_json: str = ""
     plans_made: int = 0
-    _planner: Planner | None = None
+    planner: Planner | None = field(default=None, init=False)
 
     def __post_init__(self) -> None:
-        self._planner = _configured_planner(self.planner_name, self.planner_params)
+        self.planner = _configured_planner(self.planner_name, self.planner_params)
 
     # -- inputs -----------------------------------------------------------------------------
     def set_map(self, grid: GridMap) -> None:
@@ -100,7 +100,7 @@ class PlanningSession:
         no_fly = self.no_fly()
         started = time.perf_counter()
         try:
-            plan = self._planner.plan(
+            plan = self.planner.plan(
                 self.grid, coverage, self.pose, spec=self.spec, horizon=horizon, no_fly=no_fly
             )
         except ValueError as exc:

@@ -1,0 +1,107 @@
+"""PlanningSession: the planner node's state machine, without ROS."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.grid import GridMap, load_map
+from skypilot.session import PlanningSession, SessionError
+from skypilot.tracker import CoverageTracker
+
+
+@pytest.fixture
+def grid(sample_map) -> GridMap:
+    return load_map(sample_map)
+
+
+def test_plan_needs_map_and_pose(grid):
+    session = PlanningSession()
+    assert "no map" in session.plan().message
+    session.set_map(grid)
+    assert "no pose" in session.plan().message
+
+
+def test_full_plan_is_valid_and_complete(grid):
+    session = PlanningSession()
+    session.set_map(grid)
+    start = grid.free_cells()[0]
+    session.set_pose(start)
+    result = session.plan()
+    assert result.success, result.message
+    assert result.plan_id == 1
+    assert validate_plan(grid, start, result.plan.cells) == []
+    assert evaluate_trajectory(grid, [start, *result.plan.cells]).coverage_rate == pytest.approx(1.0)
+
+
+def test_horizon_limits_plan_length(grid):
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose(grid.free_cells()[0])
+    assert len(session.plan(horizon=4).plan.cells) == 4
+
+
+def test_hard_no_fly_is_never_entered(grid):
+    start = (0, 0)
+    no_fly = frozenset({(5, 0), (5, 1), (6, 1)})
+    session = PlanningSession(hard_no_fly=no_fly)
+    session.set_map(grid)
+    session.set_pose(start)
+    result = session.plan()
+    assert result.success, result.message
+    assert not set(result.plan.cells) & no_fly
+    assert validate_plan(grid, start, result.plan.cells, no_fly=no_fly) == []
+
+
+def test_visits_of_the_wrong_shape_are_refused(grid):
+    session = PlanningSession()
+    session.set_map(grid)
+    with pytest.raises(SessionError, match="coverage is 3 x 2 cells, map is 10 x 10"):
+        session.set_visits(np.zeros((2, 3), dtype=np.int32))
+
+
+def test_pose_outside_the_map_is_refused(grid):
+    session = PlanningSession()
+    session.set_map(grid)
+    with pytest.raises(SessionError, match="outside"):
+        session.set_pose((10, 3))
+
+
+def test_weights_a_backend_lacks_are_dropped():
+    # The node declares c1..c3 for every backend; lawnmower has none of them.
+    session = PlanningSession("lawnmower", planner_params={"c1": 1.0, "c2": 2.0, "c3": 1.0})
+    assert session.planner.name == "lawnmower"
+    with pytest.raises(ValueError, match="unknown planner"):
+        PlanningSession("astar")
+
+
+def test_replanning_from_covered_cells_covers_the_rest(grid):
+    # The receding horizon as the nodes run it: mapper tracks, session replans from its visits.
+    tracker = CoverageTracker(grid)
+    session = PlanningSession()
+    session.set_map(grid)
+    cell = grid.free_cells()[0]
+    tracker.update(cell)
+    for _ in range(4 * grid.free_count):
+        session.set_visits(tracker.coverage.visits)
+        session.set_pose(cell)
+        result = session.plan(horizon=3)
+        assert result.success, result.message
+        if not result.plan.cells:
+            break
+        cell = result.plan.cells[0]
+        tracker.update(cell)
+    metrics = tracker.metrics()
+    assert metrics.coverage_rate == pytest.approx(1.0)
+    assert tracker.obstacle_entries == 0
+
+
+def test_tracker_counts_entries_not_poses(grid):
+    tracker = CoverageTracker(grid)
+    a = grid.free_cells()[0]
+    b = grid.neighbours(a)[0]
+    for cell in (a, a, a, b, b, a):
+        tracker.update(cell)
+    assert tracker.trajectory == [a, b, a]
+    assert tracker.coverage.visits[a[1], a[0]] == 2
+    assert not tracker.update((-1, 0)) and tracker.out_of_bounds == 1
