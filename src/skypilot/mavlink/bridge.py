@@ -1,0 +1,557 @@
+"""The vehicle bridge: everything the ``mavlink_bridge`` node does, without ROS.
+
+It owns the link, keeps a telemetry snapshot in ENU, enforces the safety limits on every plan
+and waypoint, and flies plans either as a PX4 mission (``link_mode = "mission"``: upload,
+read back, AUTO.MISSION) or cell by cell in OFFBOARD (``link_mode = "offboard"``: stream
+setpoints, wait for each cell, advance). Breach of the geofence or loss of the link stops the
+plan and holds; a returning link is reported and the vehicle kept in hold until ``start()``.
+
+Every action returns an ``Outcome`` (ok + a sentence saying what happened), which the node
+turns into service responses and the CLI into exit codes.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field, replace
+
+from .commands import CommandClient, CommandResult, CommandTimeouts
+from .frames import (FieldFrame, GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler,
+                     yaw_enu_to_ned, yaw_ned_to_enu)
+from .link import LinkConfig, MavLink
+from .mission import (MissionClient, MissionItem, MissionProgress, MissionTimeouts,
+                      missions_equal, waypoint_mission)
+from .offboard import OffboardConfig, OffboardStreamer
+from .params import SAFETY_PARAMS, check_safety_params, read_param
+from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, mode_name
+from .safety import BreachMonitor, PlanCheck, SafetyLimits, check_cells, check_points
+
+log = logging.getLogger("skypilot.mavlink.bridge")
+
+LINK_MODES = ("mission", "offboard")
+
+
+@dataclass(frozen=True)
+class Outcome:
+    ok: bool
+    message: str
+
+    def __bool__(self) -> bool:
+        return self.ok
+
+
+@dataclass
+class BridgeConfig:
+    link: LinkConfig = field(default_factory=LinkConfig)
+    link_mode: str = "mission"
+    limits: SafetyLimits = field(default_factory=SafetyLimits)
+    origin_lat: float = math.nan   # geodetic ENU origin of the field; NaN: use HOME_POSITION
+    origin_lon: float = math.nan
+    altitude_m: float = 0.8
+    acceptance_radius_m: float = 0.3
+    hold_s: float = 0.0
+    mission: MissionTimeouts = field(default_factory=MissionTimeouts)
+    commands: CommandTimeouts = field(default_factory=CommandTimeouts)
+    offboard_rate_hz: float = 20.0
+    offboard_warmup_s: float = 1.5
+    verify_upload: bool = True     # read the mission back and compare before flying it
+    param_check: str = "warn"      # "warn", "refuse" (arming) or "off"
+    auto_start: bool = False       # fly a new plan at once when already airborne
+
+    def validate(self) -> None:
+        self.link.validate()
+        self.limits.validate()
+        if self.link_mode not in LINK_MODES:
+            raise ValueError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
+        if self.param_check not in ("warn", "refuse", "off"):
+            raise ValueError("param_check must be warn, refuse or off")
+        if not 0 < self.acceptance_radius_m <= self.limits.resolution / 2:
+            raise ValueError(f"acceptance_radius_m must be in (0, {self.limits.resolution / 2}] "
+                             "(at most half a cell)")
+        if not self.limits.min_altitude_m <= self.altitude_m <= self.limits.max_altitude_m:
+            raise ValueError("altitude_m outside the altitude band")
+
+
+@dataclass(frozen=True)
+class VehicleStatus:
+    """A snapshot for the node to publish; positions in field ENU metres."""
+
+    connected: bool = False
+    armed: bool = False
+    flight_mode: str = ""
+    link_mode: str = ""
+    position_enu: tuple[float, float, float] = (math.nan, math.nan, math.nan)
+    velocity_enu: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    heading_enu: float = math.nan
+    attitude_enu: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)  # w, x, y, z (FLU)
+    battery_remaining: float = math.nan  # fraction 0..1
+    battery_voltage: float = math.nan
+    mission_current: int = 0
+    mission_total: int = 0
+    cells_reached: int = 0
+    plan_cells: int = 0
+    plan_active: bool = False
+    holding: bool = False
+    home_known: bool = False
+    status_text: str = ""
+    last_statustext: str = ""
+    param_warnings: tuple[str, ...] = ()
+    stats: dict = field(default_factory=dict)
+
+
+class VehicleBridge:
+    def __init__(self, config: BridgeConfig) -> None:
+        config.validate()
+        self.config = config
+        self.link = MavLink(config.link)
+        self.commands = CommandClient(self.link, config.commands)
+        self.missions = MissionClient(self.link, config.mission, self.commands)
+        self.offboard = OffboardStreamer(self.link, OffboardConfig(
+            config.offboard_rate_hz, config.offboard_warmup_s, config.limits.max_speed_m_s))
+        self.breach = BreachMonitor(config.limits)
+        self.progress = MissionProgress()
+        self._lock = threading.RLock()
+        self._pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="bridge-react")
+        self._frame: LocalFrameLink | None = None
+        self._home: GeoPoint | None = None
+        self._armed = False
+        self._custom_mode = 0
+        self._pos_ned: tuple[float, float, float] | None = None
+        self._vel_ned = (0.0, 0.0, 0.0)
+        self._yaw_ned = math.nan
+        self._att = (1.0, 0.0, 0.0, 0.0)
+        self._battery = (math.nan, math.nan)
+        self._status = "starting"
+        self._statustext = ""
+        self._param_warnings: tuple[str, ...] = ()
+        self._plan: list[tuple[float, float]] = []   # ENU targets of the accepted plan
+        self._next_cell = 0
+        self._cells_reached = 0
+        self._uploaded: list[MissionItem] = []
+        self._fly_thread: threading.Thread | None = None
+        self._fly_stop = threading.Event()
+        self._paused = False
+        self._was_lost = False
+        self.on_progress: list[Callable[[VehicleStatus], None]] = []
+        self.link.add_handler(self._on_message)
+        self.link.on_connection_change.append(self._on_connection)
+
+    # --- lifecycle ---
+    def open(self) -> "VehicleBridge":
+        """Open the link (the thread starts; discovery and checks follow on connect)."""
+        self.link.start()
+        return self
+
+    def close(self) -> None:
+        self._stop_flying()
+        self.offboard.stop()
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        self.link.close()
+
+    def __enter__(self) -> "VehicleBridge":
+        return self.open()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def wait_ready(self, timeout_s: float) -> bool:
+        """Connected and HOME_POSITION known (needed to place anything)."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            if self.link.connected and self._frame is not None and self._pos_ned is not None:
+                return True
+            time.sleep(0.02)
+        return False
+
+    # --- telemetry ---
+    def _on_message(self, msg) -> None:  # link thread: keep short, never block
+        t = msg.get_type()
+        if t == "HEARTBEAT":
+            self._armed = bool(msg.base_mode & MAV_MODE_FLAG_SAFETY_ARMED)
+            self._custom_mode = msg.custom_mode
+        elif t == "LOCAL_POSITION_NED":
+            self._pos_ned = (msg.x, msg.y, msg.z)
+            self._vel_ned = (msg.vx, msg.vy, msg.vz)
+            self._check_breach()
+        elif t == "ATTITUDE":
+            self._yaw_ned = msg.yaw
+            self._att = attitude_enu_from_px4_euler(msg.roll, msg.pitch, msg.yaw)
+        elif t == "HOME_POSITION":
+            home = GeoPoint.from_e7(msg.latitude, msg.longitude, msg.altitude / 1000.0)
+            if home != self._home:
+                self._home = home
+                origin = home if math.isnan(self.config.origin_lat) else GeoPoint(
+                    self.config.origin_lat, self.config.origin_lon, home.alt_m)
+                field_frame = FieldFrame(origin, self.config.limits.resolution,
+                                         self.config.limits.origin)
+                self._frame = LocalFrameLink(field_frame, home, (msg.x, msg.y, msg.z))
+                log.info("home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
+                         home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
+        elif t == "SYS_STATUS":
+            remaining = msg.battery_remaining / 100.0 if msg.battery_remaining >= 0 else math.nan
+            self._battery = (remaining, msg.voltage_battery / 1000.0
+                             if msg.voltage_battery != 65535 else math.nan)
+        elif t in ("MISSION_CURRENT", "MISSION_ITEM_REACHED"):
+            if self.progress.on_message(msg) and self.config.link_mode == "mission":
+                with self._lock:
+                    self._cells_reached = self.progress.cells_reached
+                if t == "MISSION_ITEM_REACHED":
+                    log.info("mission item %d reached (%d cells)", msg.seq, self._cells_reached)
+                    if self.progress.done and self._plan:
+                        self._status = f"plan complete: {self._cells_reached} cells reached"
+                self._emit_progress()
+        elif t == "STATUSTEXT":
+            text = msg.text if isinstance(msg.text, str) else msg.text.decode("utf-8", "replace")
+            self._statustext = text.rstrip("\x00")
+            log.info("PX4: %s", self._statustext)
+
+    def _emit_progress(self) -> None:
+        if self.on_progress:
+            st = self.status()
+            for cb in list(self.on_progress):
+                try:
+                    cb(st)
+                except Exception:
+                    log.exception("progress callback failed")
+
+    def position_enu(self) -> tuple[float, float, float] | None:
+        frame, ned = self._frame, self._pos_ned
+        if frame is None or ned is None:
+            return None
+        return frame.local_ned_to_enu(*ned)
+
+    def status(self) -> VehicleStatus:
+        pos = self.position_enu()
+        v = self._vel_ned
+        with self._lock:
+            return VehicleStatus(
+                connected=self.link.connected, armed=self._armed,
+                flight_mode=mode_name(self._custom_mode) if self.link.connected or self._custom_mode else "",
+                link_mode=self.config.link_mode,
+                position_enu=pos if pos is not None else (math.nan,) * 3,
+                velocity_enu=(v[1], v[0], -v[2]),
+                heading_enu=yaw_ned_to_enu(self._yaw_ned) if math.isfinite(self._yaw_ned) else math.nan,
+                attitude_enu=self._att, battery_remaining=self._battery[0],
+                battery_voltage=self._battery[1],
+                mission_current=self.progress.current if self.config.link_mode == "mission" else self._next_cell,
+                mission_total=self.progress.total if self.config.link_mode == "mission" else len(self._plan),
+                cells_reached=self._cells_reached, plan_cells=len(self._plan),
+                plan_active=self._fly_thread is not None and self._fly_thread.is_alive(),
+                holding=self._paused or mode_name(self._custom_mode) == "AUTO.LOITER",
+                home_known=self._frame is not None, status_text=self._status,
+                last_statustext=self._statustext, param_warnings=self._param_warnings,
+                stats=self.link.stats.as_dict())
+
+    # --- link events ---
+    def _on_connection(self, up: bool) -> None:
+        if not up:
+            self._was_lost = True
+            with self._lock:
+                flying = self._fly_thread is not None and self._fly_thread.is_alive()
+                self._paused = self._paused or flying or self.offboard.streaming
+            self._fly_stop.set()
+            self._pool.submit(self.offboard.stop)
+            self._status = ("link lost: plan paused; PX4 holds on its offboard-loss failsafe"
+                            if self.config.link_mode == "offboard" else
+                            "link lost: PX4 continues per NAV_DLL_ACT; plan paused")
+            log.warning(self._status)
+            self._emit_progress()
+        else:
+            self._pool.submit(self._after_connect)
+
+    def _after_connect(self) -> None:
+        self.commands.request_message(242)  # HOME_POSITION (PX4 also streams it)
+        if self.config.param_check != "off" and not self._param_warnings:
+            values = {name: read_param(self.link, name) for name in SAFETY_PARAMS}
+            self._param_warnings = tuple(check_safety_params(values))
+            for w in self._param_warnings:
+                log.warning("PX4 parameter check: %s", w)
+        if self._was_lost:
+            if self._paused and self._armed:
+                res = self.commands.set_mode("hold")
+                self._status = ("link restored: holding; call start to resume"
+                                if res.ok else f"link restored; hold failed: {res.describe()}")
+            else:
+                self._status = "link restored"
+            if self._uploaded:  # the mission may have changed while we were away
+                result, items = self.missions.download()
+                if result.ok and not missions_equal(items, self._uploaded):
+                    self._status += "; mission on vehicle differs from ours"
+                    log.warning("mission on vehicle differs from the one uploaded")
+            log.warning(self._status)
+            self._emit_progress()
+        else:
+            self._status = "connected"
+
+    # --- safety ---
+    def _check_breach(self) -> None:
+        if not self._armed:
+            return
+        pos = self.position_enu()
+        if pos is None:
+            return
+        action = self.breach.update(*pos)
+        if action is not None:
+            log.error("geofence breach: %s -> %s", self.breach.reason, action)
+            self._status = f"geofence breach: {self.breach.reason}; {action}"
+            self._paused = True
+            self._fly_stop.set()
+            self._pool.submit(self._react, action)
+
+    def _react(self, action: str) -> None:
+        self.offboard.stop()
+        self.commands.set_mode(action)
+
+    def check_plan(self, cells: Sequence[tuple[int, int]],
+                   altitude_m: float | None = None) -> PlanCheck:
+        return check_cells(self.config.limits, list(cells),
+                           self.config.altitude_m if altitude_m is None else altitude_m)
+
+    # --- plans ---
+    def submit_plan(self, cells: Sequence[tuple[int, int]]) -> Outcome:
+        """Validate a whole cell plan; nothing is sent unless every cell passes."""
+        cells = [(int(c[0]), int(c[1])) for c in cells]
+        check = self.check_plan(cells)
+        if not check.ok:
+            log.warning(check.message)
+            self._status = check.message
+            return Outcome(False, check.message)
+        if self._frame is None:
+            return Outcome(False, "plan refused: no HOME_POSITION from the vehicle yet")
+        frame = self._frame.field
+        targets = [frame.cell_to_enu(c) for c in cells]
+        return self._accept_targets(targets, f"{len(cells)} cells")
+
+    def submit_waypoint(self, x: float, y: float) -> Outcome:
+        check = check_points(self.config.limits, [(x, y)], self.config.altitude_m)
+        if not check.ok:
+            self._status = check.message
+            return Outcome(False, check.message)
+        if self._frame is None:
+            return Outcome(False, "waypoint refused: no HOME_POSITION from the vehicle yet")
+        return self._accept_targets([(x, y)], f"waypoint ({x:.2f}, {y:.2f})")
+
+    def _accept_targets(self, targets: list[tuple[float, float]], what: str) -> Outcome:
+        assert self._frame is not None
+        was_flying = self._fly_thread is not None and self._fly_thread.is_alive()
+        if self.config.link_mode == "mission":
+            frame = self._frame.field
+            items = waypoint_mission([frame.enu_to_geo(x, y) for x, y in targets],
+                                     self.config.altitude_m, self.config.acceptance_radius_m,
+                                     self.config.hold_s, self.config.limits.max_speed_m_s)
+            result = self.missions.upload(items)
+            if not result.ok:
+                self._status = f"mission upload failed: {result.message}"
+                return Outcome(False, self._status)
+            if self.config.verify_upload:
+                got_result, got = self.missions.download()
+                if not got_result.ok or not missions_equal(got, items):
+                    self._status = f"mission read-back mismatch ({got_result.message})"
+                    return Outcome(False, self._status)
+            with self._lock:
+                self._uploaded = items
+                self._plan = targets
+                self._cells_reached = 0
+                self.progress.reset(len(items), first_waypoint_seq=1)
+            self._status = (f"mission of {what} uploaded ({len(items)} items, "
+                            f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
+            log.info(self._status)
+            if self.config.auto_start and self._armed and mode_name(self._custom_mode) in (
+                    "AUTO.MISSION", "AUTO.LOITER"):
+                return self.start()
+            return Outcome(True, self._status)
+        # offboard: keep the targets; fly them now if we were flying, else on start()
+        self._stop_flying()
+        with self._lock:
+            self._plan = targets
+            self._next_cell = 0
+            self._cells_reached = 0
+        self._status = f"plan of {what} accepted for offboard"
+        log.info(self._status)
+        if was_flying or (self.config.auto_start and self._armed):
+            return self.start()
+        return Outcome(True, self._status)
+
+    # --- commands ---
+    def _cmd(self, res: CommandResult, what: str) -> Outcome:
+        text = f"{what}: {res.result_name}"
+        if res.status_text:
+            text += f" ({' | '.join(res.status_text)})"
+        self._status = text
+        return Outcome(res.ok, text)
+
+    def _need_link(self) -> Outcome | None:
+        if not self.link.connected:
+            return Outcome(False, "no link to the autopilot")
+        return None
+
+    def _engage_offboard(self, hold_ned: tuple[float, float, float] | None = None) -> Outcome:
+        """Stream setpoints (at the current position), wait warmup_s, switch to OFFBOARD."""
+        if self._pos_ned is None:
+            return Outcome(False, "offboard refused: no position from the vehicle yet")
+        if mode_name(self._custom_mode) == "OFFBOARD" and self.offboard.streaming:
+            return Outcome(True, "already in OFFBOARD")
+        start_at = hold_ned or self._pos_ned
+        yaw = self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0
+        if not self.offboard.streaming:
+            self.offboard.start(start_at, yaw)
+        wait = self.config.offboard_warmup_s - self.offboard.streaming_for_s
+        if wait > 0:
+            time.sleep(wait)  # PX4 wants proof of life before it accepts OFFBOARD
+        res = self.commands.set_mode("offboard")
+        if not res.ok:
+            self.offboard.stop()
+        return self._cmd(res, "OFFBOARD")
+
+    def arm(self) -> Outcome:
+        if (bad := self._need_link()) is not None:
+            return bad
+        if self.config.param_check == "refuse" and self._param_warnings:
+            return Outcome(False, "arming refused by param_check: " + "; ".join(self._param_warnings))
+        if self.config.link_mode == "offboard":
+            engaged = self._engage_offboard()
+            if not engaged:
+                return engaged
+        res = self.commands.arm(True)
+        return self._cmd(res, "arm")
+
+    def disarm(self) -> Outcome:
+        res = self.commands.arm(False)
+        if res.ok:
+            self.offboard.stop()
+        return self._cmd(res, "disarm")
+
+    def takeoff(self, altitude_m: float) -> Outcome:
+        lim = self.config.limits
+        if not (math.isfinite(altitude_m) and lim.min_altitude_m <= altitude_m <= lim.max_altitude_m):
+            return Outcome(False, f"takeoff refused: {altitude_m} m outside "
+                                  f"[{lim.min_altitude_m}, {lim.max_altitude_m}] m")
+        if (bad := self._need_link()) is not None:
+            return bad
+        if self._frame is None or self._home is None or self._pos_ned is None:
+            return Outcome(False, "takeoff refused: no HOME_POSITION yet")
+        if self.config.link_mode == "offboard":
+            armed = self.arm() if not self._armed else Outcome(True, "armed")
+            if not armed:
+                return armed
+            n, e, _ = self._pos_ned
+            self.offboard.set_target((n, e, self._frame.home_ned[2] - altitude_m))
+            self._paused = False
+            self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
+            return Outcome(True, self._status)
+        if not self._armed:
+            armed = self.arm()
+            if not armed:
+                return armed
+        return self._cmd(self.commands.takeoff(self._home.alt_m + altitude_m),
+                         f"takeoff to {altitude_m:.2f} m")
+
+    def hold(self) -> Outcome:
+        self._paused = True
+        self._stop_flying()
+        self.offboard.stop()
+        return self._cmd(self.commands.set_mode("hold"), "hold")
+
+    def land(self) -> Outcome:
+        self._paused = True
+        self._stop_flying()
+        self.offboard.stop()
+        return self._cmd(self.commands.set_mode("land"), "land")
+
+    def rtl(self) -> Outcome:
+        self._paused = True
+        self._stop_flying()
+        self.offboard.stop()
+        return self._cmd(self.commands.set_mode("rtl"), "RTL")
+
+    def clear_mission(self) -> Outcome:
+        self._stop_flying()
+        with self._lock:
+            self._plan, self._uploaded, self._next_cell = [], [], 0
+        result = self.missions.clear()
+        self._status = f"clear mission: {result.message}"
+        return Outcome(result.ok, self._status)
+
+    def start(self) -> Outcome:
+        """Fly the accepted plan (resume from the next unreached cell after a hold)."""
+        if (bad := self._need_link()) is not None:
+            return bad
+        if not self._plan:
+            return Outcome(False, "start refused: no accepted plan")
+        self._paused = False
+        self.breach.breach_since = None
+        if self.config.link_mode == "mission":
+            mode = self._cmd(self.commands.set_mode("mission"), "AUTO.MISSION")
+            if not mode:
+                return mode
+            if not self._armed:
+                armed = self.arm()
+                if not armed:
+                    return armed
+            self._status = f"flying mission of {len(self._plan)} cells"
+            return Outcome(True, self._status)
+        if self._frame is None:
+            return Outcome(False, "start refused: no HOME_POSITION yet")
+        if not self._armed or mode_name(self._custom_mode) != "OFFBOARD" or not self.offboard.streaming:
+            engaged = self.arm() if not self._armed else self._engage_offboard()
+            if not engaged:
+                return engaged
+        self._stop_flying()
+        self._fly_stop.clear()
+        self._fly_thread = threading.Thread(target=self._fly_offboard, name="offboard-plan",
+                                            daemon=True)
+        self._fly_thread.start()
+        self._status = f"flying {len(self._plan) - self._next_cell} cells in OFFBOARD"
+        return Outcome(True, self._status)
+
+    def _stop_flying(self) -> None:
+        self._fly_stop.set()
+        t = self._fly_thread
+        if t is not None and t is not threading.current_thread():
+            t.join(timeout=2.0)
+        self._fly_thread = None
+
+    def _fly_offboard(self) -> None:
+        frame = self._frame
+        assert frame is not None
+        alt = self.config.altitude_m
+        acc = self.config.acceptance_radius_m
+        # climb where we are before the first cell
+        pos = self.position_enu()
+        if pos is not None and pos[2] < alt - 0.2:
+            if not self._goto(frame, (pos[0], pos[1], alt), acc):
+                return
+        while self._next_cell < len(self._plan):
+            x, y = self._plan[self._next_cell]
+            if not self._goto(frame, (x, y, alt), acc):
+                return
+            with self._lock:
+                self._next_cell += 1
+                self._cells_reached += 1
+            self._emit_progress()
+        self._status = f"plan complete: {self._cells_reached} cells reached; holding"
+        log.info(self._status)
+        self._paused = True
+        self.offboard.stop()
+        self.commands.set_mode("hold")
+        self._emit_progress()
+
+    def _goto(self, frame: LocalFrameLink, enu: tuple[float, float, float], acc: float) -> bool:
+        target_ned = frame.enu_to_local_ned(*enu)
+        self.offboard.set_target(target_ned, yaw_enu_to_ned(math.pi / 2))
+        while not self._fly_stop.is_set():
+            pos = self.position_enu()
+            if pos is not None and math.hypot(pos[0] - enu[0], pos[1] - enu[1]) <= acc \
+                    and abs(pos[2] - enu[2]) <= 0.3:
+                return True
+            self._fly_stop.wait(0.005)
+        return False
+
+
+def config_with(config: BridgeConfig, **changes) -> BridgeConfig:
+    return replace(config, **changes)

@@ -1,0 +1,120 @@
+"""COMMAND_LONG with COMMAND_ACK matching (MAVLink command protocol).
+
+An ACK matches when its ``command`` equals ours (and it is addressed to us or to everyone).
+No ACK within ``timeout_s``: re-send with ``confirmation`` + 1, up to ``retries`` times.
+``IN_PROGRESS`` means "still working": stop re-sending and wait ``in_progress_timeout_s`` more
+for the final result. Every outcome carries the STATUSTEXTs the autopilot sent meanwhile,
+because PX4 explains a DENIED only there ("Arming denied: ...").
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+from dataclasses import dataclass, field
+
+from .link import MavLink
+from .px4 import (MAV_CMD_COMPONENT_ARM_DISARM, MAV_CMD_DO_SET_MODE,
+                  MAV_RESULT_ACCEPTED, MAV_RESULT_IN_PROGRESS, px4_mode, result_name)
+
+log = logging.getLogger("skypilot.mavlink.commands")
+
+
+@dataclass(frozen=True)
+class CommandResult:
+    command: int
+    result: int           # MAV_RESULT, or -1 when no ACK came
+    attempts: int
+    status_text: tuple[str, ...] = ()
+    progress: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return self.result == MAV_RESULT_ACCEPTED
+
+    @property
+    def result_name(self) -> str:
+        return result_name(self.result)
+
+    def describe(self) -> str:
+        text = f"command {self.command}: {self.result_name} after {self.attempts} attempt(s)"
+        if self.status_text:
+            text += ": " + " | ".join(self.status_text)
+        return text
+
+
+@dataclass
+class CommandTimeouts:
+    timeout_s: float = 1.5
+    retries: int = 3
+    in_progress_timeout_s: float = 5.0
+
+
+@dataclass
+class CommandClient:
+    link: MavLink
+    timeouts: CommandTimeouts = field(default_factory=CommandTimeouts)
+    _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+
+    def command_long(self, command: int, params: tuple[float, ...] = ()) -> CommandResult:
+        p = list(params) + [0.0] * (7 - len(params))
+        if len(p) != 7:
+            raise ValueError("COMMAND_LONG has 7 params")
+        # one command in flight at a time: ACKs carry only the command id, not a sequence
+        with self._lock, self.link.subscribe({"COMMAND_ACK", "STATUSTEXT"}) as sub:
+            texts: list[str] = []
+            attempts = 0
+            while attempts <= self.timeouts.retries:
+                self.link.send(self.link.mav.command_long_encode(
+                    self.link.target_system, self.link.target_component, command,
+                    attempts, *p))  # confirmation = 0 first, +1 on every re-send
+                attempts += 1
+                deadline = time.monotonic() + self.timeouts.timeout_s
+                while (remaining := deadline - time.monotonic()) > 0:
+                    msg = sub.get(remaining)
+                    if msg is None:
+                        continue
+                    if msg.get_type() == "STATUSTEXT":
+                        texts.append(_text(msg))
+                        continue
+                    if msg.command != command:
+                        continue
+                    if msg.result == MAV_RESULT_IN_PROGRESS:
+                        # still working: no re-send, give it longer
+                        deadline = time.monotonic() + self.timeouts.in_progress_timeout_s
+                        log.info("command %d in progress (%d%%)", command, msg.progress)
+                        continue
+                    res = CommandResult(command, msg.result, attempts, tuple(texts),
+                                        msg.progress)
+                    (log.info if res.ok else log.warning)("%s", res.describe())
+                    return res
+            res = CommandResult(command, -1, attempts, tuple(texts))
+            log.warning("%s", res.describe())
+            return res
+
+    # --- the commands a PX4 user expects ---
+    def set_mode(self, name: str) -> CommandResult:
+        return self.command_long(MAV_CMD_DO_SET_MODE, px4_mode(name).set_mode_params())
+
+    def arm(self, arm: bool = True) -> CommandResult:
+        # param2 = 0: never the 21196 force magic; PX4's pre-arm checks stand
+        return self.command_long(MAV_CMD_COMPONENT_ARM_DISARM, (1.0 if arm else 0.0, 0.0))
+
+    def takeoff(self, altitude_amsl_m: float) -> CommandResult:
+        from .px4 import MAV_CMD_NAV_TAKEOFF
+        # PX4 reads param7 as AMSL altitude; params 5/6 NaN = here
+        return self.command_long(MAV_CMD_NAV_TAKEOFF, (0.0, 0.0, 0.0, math.nan, math.nan,
+                                                       math.nan, altitude_amsl_m))
+
+    def request_message(self, message_id: int) -> CommandResult:
+        from .px4 import MAV_CMD_REQUEST_MESSAGE
+        return self.command_long(MAV_CMD_REQUEST_MESSAGE, (float(message_id),))
+
+
+def _text(msg) -> str:
+    text = msg.text
+    if isinstance(text, bytes):
+        text = text.decode("utf-8", "replace")
+    return text.rstrip("\x00").strip()

@@ -1,0 +1,327 @@
+"""Mission upload, download and clear per the MAVLink mission protocol, and mission progress.
+
+Upload: MISSION_COUNT -> the vehicle asks MISSION_REQUEST_INT(seq) (or the deprecated
+MISSION_REQUEST, answered with MISSION_ITEM_INT all the same) -> we send MISSION_ITEM_INT(seq)
+-> ... -> MISSION_ACK. We answer every request, including repeats (the vehicle re-requests
+every 250 ms when an item is lost). When nothing comes, we re-send what we sent last
+(MISSION_COUNT, or the last item: PX4 re-ACKs a duplicate last item, which recovers a lost
+final ACK). ``retries`` counts consecutive silent timeouts; any request resets it.
+
+Only one transfer runs at a time on this client; a second one is refused locally at once.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from .commands import CommandClient, CommandResult
+from .link import MavLink
+from .px4 import (MAV_CMD_DO_CHANGE_SPEED, MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_NAV_WAYPOINT,
+                  MAV_FRAME_GLOBAL_RELATIVE_ALT_INT, MAV_FRAME_MISSION, MAV_MISSION_ACCEPTED,
+                  mission_result_name)
+
+log = logging.getLogger("skypilot.mavlink.mission")
+
+MISSION_TYPE_MISSION = 0
+
+
+@dataclass(frozen=True)
+class MissionItem:
+    """One MISSION_ITEM_INT, minus the addressing. x/y are lat/lon * 1e7 for global frames."""
+
+    seq: int
+    command: int
+    frame: int = MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
+    param1: float = 0.0
+    param2: float = 0.0
+    param3: float = 0.0
+    param4: float = math.nan
+    x: int = 0
+    y: int = 0
+    z: float = 0.0
+    autocontinue: int = 1
+    current: int = 0
+    mission_type: int = MISSION_TYPE_MISSION
+
+    def encode(self, mav, target_system: int, target_component: int):
+        return mav.mission_item_int_encode(
+            target_system, target_component, self.seq, self.frame, self.command, self.current,
+            self.autocontinue, self.param1, self.param2, self.param3, self.param4,
+            self.x, self.y, self.z, self.mission_type)
+
+    @staticmethod
+    def from_msg(msg) -> "MissionItem":
+        return MissionItem(seq=msg.seq, command=msg.command, frame=msg.frame,
+                           param1=msg.param1, param2=msg.param2, param3=msg.param3,
+                           param4=msg.param4, x=msg.x, y=msg.y, z=msg.z,
+                           autocontinue=msg.autocontinue, current=msg.current,
+                           mission_type=getattr(msg, "mission_type", 0))
+
+    def same_as(self, other: "MissionItem", ignore_current: bool = True) -> bool:
+        """Field-wise equality after the float32 round trip on the wire (NaN == NaN)."""
+        def f32eq(a: float, b: float) -> bool:
+            if math.isnan(a) or math.isnan(b):
+                return math.isnan(a) and math.isnan(b)
+            return abs(a - b) <= 1e-6 * max(1.0, abs(a))
+        return (self.seq == other.seq and self.command == other.command
+                and self.frame == other.frame and self.x == other.x and self.y == other.y
+                and self.autocontinue == other.autocontinue
+                and self.mission_type == other.mission_type
+                and (ignore_current or self.current == other.current)
+                and all(f32eq(a, b) for a, b in ((self.param1, other.param1),
+                                                  (self.param2, other.param2),
+                                                  (self.param3, other.param3),
+                                                  (self.param4, other.param4),
+                                                  (self.z, other.z))))
+
+
+def missions_equal(a: Sequence[MissionItem], b: Sequence[MissionItem]) -> bool:
+    return len(a) == len(b) and all(x.same_as(y) for x, y in zip(a, b))
+
+
+def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: float,
+                     acceptance_radius_m: float, hold_s: float = 0.0,
+                     speed_m_s: float | None = None) -> list[MissionItem]:
+    """NAV_WAYPOINT items in GLOBAL_RELATIVE_ALT_INT (PX4 rejects LOCAL_NED mission items),
+    optionally preceded by DO_CHANGE_SPEED so the speed limit travels with the mission."""
+    items: list[MissionItem] = []
+    if speed_m_s is not None:
+        # param1 1 = ground speed, param2 speed, param3 -1 = throttle unchanged
+        items.append(MissionItem(seq=0, command=MAV_CMD_DO_CHANGE_SPEED, frame=MAV_FRAME_MISSION,
+                                 param1=1.0, param2=float(speed_m_s), param3=-1.0, param4=0.0))
+    for lat, lon in points_latlon:
+        items.append(MissionItem(seq=len(items), command=MAV_CMD_NAV_WAYPOINT,
+                                 param1=float(hold_s), param2=float(acceptance_radius_m),
+                                 param3=0.0, param4=math.nan,
+                                 x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
+                                 z=float(altitude_m)))
+    return items
+
+
+@dataclass(frozen=True)
+class MissionResult:
+    ok: bool
+    message: str
+    code: int | None = None        # MAV_MISSION_RESULT from the vehicle's ACK, if any
+    elapsed_s: float = 0.0
+    items: int = 0
+    resends: int = 0
+
+    @property
+    def code_name(self) -> str:
+        return mission_result_name(self.code) if self.code is not None else ""
+
+
+@dataclass
+class MissionTimeouts:
+    initial_s: float = 1.5   # waiting for the first request, and for the final ACK
+    item_s: float = 0.25     # waiting for the next request
+    retries: int = 5
+
+
+class MissionClient:
+    """Upload / download / clear the mission on the link's autopilot."""
+
+    def __init__(self, link: MavLink, timeouts: MissionTimeouts | None = None,
+                 commands: CommandClient | None = None) -> None:
+        self.link = link
+        self.timeouts = timeouts or MissionTimeouts()
+        self.commands = commands or CommandClient(link)
+        self._busy = threading.Lock()
+
+    def _target(self) -> tuple[int, int]:
+        return self.link.target_system, self.link.target_component
+
+    # --- upload ---
+    def upload(self, items: Sequence[MissionItem]) -> MissionResult:
+        if not self._busy.acquire(blocking=False):
+            return MissionResult(False, "refused: another mission transfer is in progress")
+        try:
+            return self._upload(list(items))
+        finally:
+            self._busy.release()
+
+    def _upload(self, items: list[MissionItem]) -> MissionResult:
+        for i, it in enumerate(items):
+            if it.seq != i:
+                raise ValueError(f"mission item {i} has seq {it.seq}")
+        t = self.timeouts
+        start = time.monotonic()
+        count = len(items)
+        ts, tc = self._target()
+        mav = self.link.mav
+        with self.link.subscribe({"MISSION_REQUEST_INT", "MISSION_REQUEST", "MISSION_ACK"}) as sub:
+            last = mav.mission_count_encode(ts, tc, count, MISSION_TYPE_MISSION)
+            self.link.send(last)
+            sent_any_item = False
+            highest = -1
+            silent, resends = 0, 0
+            deadline = time.monotonic() + t.initial_s
+            while True:
+                msg = sub.get(deadline - time.monotonic())
+                if msg is None:
+                    if time.monotonic() < deadline:
+                        continue
+                    silent += 1
+                    if silent > t.retries:
+                        what = "final ACK" if highest == count - 1 else (
+                            f"request for item {highest + 1}" if sent_any_item else "first request")
+                        return MissionResult(False, f"timeout waiting for {what} after "
+                                             f"{t.retries} retries", None,
+                                             time.monotonic() - start, count, resends)
+                    self.link.send(last)
+                    resends += 1
+                    waiting_ack = highest == count - 1 or not sent_any_item
+                    deadline = time.monotonic() + (t.initial_s if waiting_ack else t.item_s)
+                    continue
+                if getattr(msg, "mission_type", 0) != MISSION_TYPE_MISSION:
+                    continue
+                if msg.get_type() == "MISSION_ACK":
+                    if msg.type == MAV_MISSION_ACCEPTED:
+                        if count == 0 or highest == count - 1:
+                            elapsed = time.monotonic() - start
+                            log.info("mission of %d items accepted in %.2f s (%d resends)",
+                                     count, elapsed, resends)
+                            return MissionResult(True, "accepted", msg.type, elapsed, count,
+                                                 resends)
+                        continue  # an ACCEPTED for an earlier transfer; not ours
+                    name = mission_result_name(msg.type)
+                    log.warning("mission upload rejected: %s", name)
+                    return MissionResult(False, f"rejected by vehicle: {name}", msg.type,
+                                         time.monotonic() - start, count, resends)
+                seq = msg.seq
+                if not 0 <= seq < count:
+                    log.warning("vehicle requested item %d of %d; ignored", seq, count)
+                    continue
+                last = items[seq].encode(mav, ts, tc)
+                self.link.send(last)
+                sent_any_item = True
+                highest = max(highest, seq)
+                silent = 0
+                deadline = time.monotonic() + (t.initial_s if seq == count - 1 else t.item_s)
+
+    def clear(self) -> MissionResult:
+        """MISSION_CLEAR_ALL, answered by MISSION_ACK."""
+        if not self._busy.acquire(blocking=False):
+            return MissionResult(False, "refused: another mission transfer is in progress")
+        try:
+            ts, tc = self._target()
+            start = time.monotonic()
+            with self.link.subscribe({"MISSION_ACK"}) as sub:
+                for attempt in range(self.timeouts.retries + 1):
+                    self.link.send(self.link.mav.mission_clear_all_encode(ts, tc,
+                                                                          MISSION_TYPE_MISSION))
+                    msg = sub.get(self.timeouts.initial_s)
+                    if msg is not None and getattr(msg, "mission_type", 0) == 0:
+                        ok = msg.type == MAV_MISSION_ACCEPTED
+                        return MissionResult(ok, "cleared" if ok else
+                                             f"clear rejected: {mission_result_name(msg.type)}",
+                                             msg.type, time.monotonic() - start, 0, attempt)
+            return MissionResult(False, "timeout waiting for MISSION_ACK to MISSION_CLEAR_ALL")
+        finally:
+            self._busy.release()
+
+    # --- download ---
+    def download(self) -> tuple[MissionResult, list[MissionItem]]:
+        if not self._busy.acquire(blocking=False):
+            return MissionResult(False, "refused: another mission transfer is in progress"), []
+        try:
+            return self._download()
+        finally:
+            self._busy.release()
+
+    def _download(self) -> tuple[MissionResult, list[MissionItem]]:
+        t = self.timeouts
+        ts, tc = self._target()
+        mav = self.link.mav
+        start = time.monotonic()
+        resends = 0
+        with self.link.subscribe({"MISSION_COUNT", "MISSION_ITEM_INT", "MISSION_ACK"}) as sub:
+            count = None
+            for _ in range(t.retries + 1):
+                self.link.send(mav.mission_request_list_encode(ts, tc, MISSION_TYPE_MISSION))
+                msg = _wait_for(sub, "MISSION_COUNT", t.initial_s)
+                if msg is not None:
+                    count = msg.count
+                    break
+                resends += 1
+            if count is None:
+                return MissionResult(False, "timeout waiting for MISSION_COUNT"), []
+            items: list[MissionItem] = []
+            for seq in range(count):
+                got = None
+                for _ in range(t.retries + 1):
+                    self.link.send(mav.mission_request_int_encode(ts, tc, seq,
+                                                                  MISSION_TYPE_MISSION))
+                    got = _wait_for(sub, "MISSION_ITEM_INT", t.item_s,
+                                    lambda m, s=seq: m.seq == s)
+                    if got is not None:
+                        break
+                    resends += 1
+                if got is None:
+                    return MissionResult(False, f"timeout waiting for item {seq} of {count}",
+                                         None, time.monotonic() - start, seq, resends), items
+                items.append(MissionItem.from_msg(got))
+            self.link.send(mav.mission_ack_encode(ts, tc, MAV_MISSION_ACCEPTED,
+                                                  MISSION_TYPE_MISSION))
+            return MissionResult(True, "downloaded", MAV_MISSION_ACCEPTED,
+                                 time.monotonic() - start, count, resends), items
+
+    def set_current(self, seq: int) -> CommandResult:
+        return self.commands.command_long(MAV_CMD_DO_SET_MISSION_CURRENT, (float(seq),))
+
+
+def _wait_for(sub, mtype: str, timeout_s: float, pred=None):
+    deadline = time.monotonic() + timeout_s
+    while (remaining := deadline - time.monotonic()) > 0:
+        msg = sub.get(remaining)
+        if msg is None:
+            continue
+        if msg.get_type() == mtype and getattr(msg, "mission_type", 0) == 0 and (
+                pred is None or pred(msg)):
+            return msg
+    return None
+
+
+@dataclass
+class MissionProgress:
+    """Progress of the active mission from MISSION_CURRENT and MISSION_ITEM_REACHED.
+    PX4 repeats MISSION_ITEM_REACHED, so reached items are a set, not a count of messages."""
+
+    total: int = 0
+    current: int = 0
+    reached: set[int] = field(default_factory=set)
+    first_waypoint_seq: int = 0   # items before it (DO_CHANGE_SPEED) are not cells
+
+    def reset(self, total: int, first_waypoint_seq: int = 0) -> None:
+        self.total, self.current, self.first_waypoint_seq = total, 0, first_waypoint_seq
+        self.reached = set()
+
+    def on_message(self, msg) -> bool:
+        """Update from a message; True when something changed."""
+        mtype = msg.get_type()
+        if mtype == "MISSION_CURRENT":
+            changed = msg.seq != self.current
+            self.current = msg.seq
+            if getattr(msg, "total", 0) and msg.total != 65535:
+                self.total = msg.total
+            return changed
+        if mtype == "MISSION_ITEM_REACHED":
+            if msg.seq in self.reached:
+                return False
+            self.reached.add(msg.seq)
+            return True
+        return False
+
+    @property
+    def cells_reached(self) -> int:
+        return sum(1 for s in self.reached if s >= self.first_waypoint_seq)
+
+    @property
+    def done(self) -> bool:
+        return self.total > 0 and (self.total - 1) in self.reached

@@ -1,0 +1,113 @@
+"""Offboard setpoint stream: SET_POSITION_TARGET_LOCAL_NED, frame LOCAL_NED, position + yaw
+(type_mask 2552), at ``rate_hz`` (20 Hz; PX4 wants > 2 Hz for > 1 s before it accepts OFFBOARD
+or arms in it, and fails safe after COM_OF_LOSS_T without it).
+
+The streamed setpoint walks toward the commanded target by at most ``max_speed_m_s * dt`` per
+tick, so a far target never becomes a step input. ``stop()`` returns within one period.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from dataclasses import dataclass
+
+from .link import MavLink
+from .px4 import MAV_FRAME_LOCAL_NED, TYPE_MASK_POSITION_YAW
+from .safety import limit_step
+
+log = logging.getLogger("skypilot.mavlink.offboard")
+
+Ned = tuple[float, float, float]
+
+
+@dataclass
+class OffboardConfig:
+    rate_hz: float = 20.0
+    warmup_s: float = 1.5        # stream this long before asking for OFFBOARD
+    max_speed_m_s: float = 1.0
+
+    def validate(self) -> None:
+        if self.rate_hz < 5.0:
+            raise ValueError("offboard rate_hz must be at least 5 Hz (PX4 needs > 2 Hz)")
+        if self.warmup_s < 1.0:
+            raise ValueError("offboard warmup_s must be at least 1 s")
+
+
+class OffboardStreamer:
+    def __init__(self, link: MavLink, config: OffboardConfig | None = None) -> None:
+        self.link = link
+        self.config = config or OffboardConfig()
+        self.config.validate()
+        self._lock = threading.Lock()
+        self._setpoint: Ned | None = None
+        self._target: Ned | None = None
+        self._yaw_ned = 0.0
+        self._thread: threading.Thread | None = None
+        self._stop = threading.Event()
+        self._kick = threading.Event()
+        self.started_at: float | None = None
+        self.sent = 0
+
+    @property
+    def streaming(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
+    @property
+    def streaming_for_s(self) -> float:
+        return time.monotonic() - self.started_at if self.streaming and self.started_at else 0.0
+
+    @property
+    def setpoint(self) -> Ned | None:
+        with self._lock:
+            return self._setpoint
+
+    def start(self, initial_ned: Ned, yaw_ned: float = 0.0) -> None:
+        """Start streaming at ``initial_ned`` (the vehicle's own position: no jump)."""
+        with self._lock:
+            self._setpoint = initial_ned
+            self._target = initial_ned
+            self._yaw_ned = yaw_ned
+        if self.streaming:
+            return
+        self._stop.clear()
+        self.started_at = time.monotonic()
+        self._thread = threading.Thread(target=self._run, name="offboard-stream", daemon=True)
+        self._thread.start()
+        log.info("offboard stream started at %.1f Hz", self.config.rate_hz)
+
+    def set_target(self, target_ned: Ned, yaw_ned: float | None = None) -> None:
+        with self._lock:
+            self._target = target_ned
+            if yaw_ned is not None:
+                self._yaw_ned = yaw_ned
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._kick.set()
+        if self._thread is not None:
+            self._thread.join(timeout=1.0)
+            self._thread = None
+            log.info("offboard stream stopped after %d setpoints", self.sent)
+        self.started_at = None
+
+    def _run(self) -> None:
+        period = 1.0 / self.config.rate_hz
+        last = time.monotonic()
+        while not self._stop.is_set():
+            now = time.monotonic()
+            dt = min(now - last, 2 * period)
+            last = now
+            with self._lock:
+                assert self._setpoint is not None and self._target is not None
+                self._setpoint = limit_step(self._setpoint, self._target,
+                                            self.config.max_speed_m_s * max(dt, 1e-3))
+                sp, yaw = self._setpoint, self._yaw_ned
+            self.link.send(self.link.mav.set_position_target_local_ned_encode(
+                int(now * 1000) & 0xFFFFFFFF, self.link.target_system,
+                self.link.target_component, MAV_FRAME_LOCAL_NED, TYPE_MASK_POSITION_YAW,
+                sp[0], sp[1], sp[2], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, yaw, 0.0))
+            self.sent += 1
+            self._kick.wait(period)
+            self._kick.clear()

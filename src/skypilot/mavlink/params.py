@@ -1,0 +1,60 @@
+"""Reading PX4 parameters (PARAM_REQUEST_READ -> PARAM_VALUE) and the start-up safety check.
+
+PX4 sends integer parameters byte-wise in PARAM_VALUE's float field
+(MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE), so INT32 values are re-interpreted, not cast.
+"""
+
+from __future__ import annotations
+
+import struct
+import time
+
+from .link import MavLink
+
+MAV_PARAM_TYPE_INT32 = 6
+INT_TYPES = {1, 2, 3, 4, 5, 6}  # UINT8..INT32
+
+
+def decode_param_value(value: float, param_type: int) -> float:
+    if param_type in INT_TYPES:
+        return float(struct.unpack("<i", struct.pack("<f", value))[0])
+    return float(value)
+
+
+def read_param(link: MavLink, name: str, timeout_s: float = 1.0, retries: int = 2) -> float | None:
+    with link.subscribe({"PARAM_VALUE"}) as sub:
+        for _ in range(retries + 1):
+            link.send(link.mav.param_request_read_encode(link.target_system, link.target_component,
+                                                         name.encode(), -1))
+            deadline = time.monotonic() + timeout_s
+            while (remaining := deadline - time.monotonic()) > 0:
+                msg = sub.get(remaining)
+                if msg is None:
+                    continue
+                pid = msg.param_id if isinstance(msg.param_id, str) else msg.param_id.decode()
+                if pid.rstrip("\x00") == name:
+                    return decode_param_value(msg.param_value, msg.param_type)
+    return None
+
+
+# What the bridge expects of PX4 (see docs/notes R13): offboard loss acted on within a second,
+# and a real reaction to data-link loss and geofence breach.
+SAFETY_PARAMS = ("COM_OF_LOSS_T", "COM_OBL_RC_ACT", "NAV_DLL_ACT", "GF_ACTION")
+
+
+def check_safety_params(values: dict[str, float | None]) -> list[str]:
+    """Human-readable problems; empty when the autopilot is configured as the bridge expects."""
+    problems: list[str] = []
+    v = values.get("COM_OF_LOSS_T")
+    if v is None or not 0.5 <= v <= 1.0:
+        problems.append(f"COM_OF_LOSS_T={v} (want 0.5..1.0 s: offboard loss must act fast)")
+    v = values.get("COM_OBL_RC_ACT")
+    if v is None or int(v) not in (0, 1, 3, 4, 5):
+        problems.append(f"COM_OBL_RC_ACT={v} (want hold/position, RTL or land, not terminate/disarm)")
+    v = values.get("NAV_DLL_ACT")
+    if v is None or int(v) == 0:
+        problems.append(f"NAV_DLL_ACT={v} (0 disables the data-link-loss failsafe)")
+    v = values.get("GF_ACTION")
+    if v is None or int(v) < 2:
+        problems.append(f"GF_ACTION={v} (want >= 2: hold, RTL, terminate or land on breach)")
+    return problems

@@ -1,0 +1,159 @@
+"""Safety the bridge enforces whatever the planner sends: geofence, altitude band, speed limit,
+whole-plan validation, and the breach reaction (hold at once, land if it persists).
+
+A plan is checked completely before anything is sent, and rejected whole on any violation,
+with one message per problem (the planner's feedback text, "cell (12, 3) is outside ...").
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class SafetyLimits:
+    field_width: int = 10             # cells
+    field_height: int = 10
+    resolution: float = 2.0           # metres per cell
+    origin: tuple[float, float] = (0.0, 0.0)  # ENU of cell (0,0)'s SW corner
+    plan_margin_m: float = 0.5        # a planned point must lie this far inside the field
+    breach_margin_m: float = 1.0      # flying this far outside the field is a breach
+    min_altitude_m: float = 0.5
+    max_altitude_m: float = 3.0
+    max_speed_m_s: float = 1.0
+    max_plan_cells: int = 500
+    land_after_breach_s: float = 5.0
+
+    def validate(self) -> None:
+        if self.field_width <= 0 or self.field_height <= 0 or self.resolution <= 0:
+            raise ValueError("field width, height and resolution must be positive")
+        if not 0 < self.min_altitude_m < self.max_altitude_m:
+            raise ValueError("need 0 < min_altitude_m < max_altitude_m")
+        if self.max_speed_m_s <= 0:
+            raise ValueError("max_speed_m_s must be positive")
+
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(xmin, ymin, xmax, ymax) of the field in ENU metres."""
+        x0, y0 = self.origin
+        return x0, y0, x0 + self.field_width * self.resolution, y0 + self.field_height * self.resolution
+
+
+@dataclass(frozen=True)
+class PlanCheck:
+    ok: bool
+    problems: tuple[str, ...] = ()
+
+    @property
+    def message(self) -> str:
+        return "plan accepted" if self.ok else "plan rejected: " + "; ".join(self.problems)
+
+
+def inside(limits: SafetyLimits, x: float, y: float, margin: float) -> bool:
+    """Inside the field shrunk by ``margin`` (negative margin = grown)."""
+    xmin, ymin, xmax, ymax = limits.bounds
+    return xmin + margin <= x <= xmax - margin and ymin + margin <= y <= ymax - margin
+
+
+def check_points(limits: SafetyLimits, points: Sequence[tuple[float, float]],
+                 altitude_m: float, max_problems: int = 10) -> PlanCheck:
+    problems: list[str] = []
+    if not points:
+        problems.append("plan is empty")
+    if len(points) > limits.max_plan_cells:
+        problems.append(f"plan has {len(points)} points, more than {limits.max_plan_cells}")
+    if not math.isfinite(altitude_m) or not limits.min_altitude_m <= altitude_m <= limits.max_altitude_m:
+        problems.append(f"altitude {altitude_m} m outside [{limits.min_altitude_m}, "
+                        f"{limits.max_altitude_m}] m")
+    xmin, ymin, xmax, ymax = limits.bounds
+    for i, (x, y) in enumerate(points):
+        if not (math.isfinite(x) and math.isfinite(y)):
+            problems.append(f"point {i} is not a number")
+        elif not inside(limits, x, y, limits.plan_margin_m):
+            problems.append(f"point {i} ({x:.2f}, {y:.2f}) m is outside the geofence "
+                            f"(field {xmin:g}..{xmax:g} x {ymin:g}..{ymax:g} m, "
+                            f"margin {limits.plan_margin_m:g} m)")
+        if len(problems) >= max_problems:
+            break
+    return PlanCheck(not problems, tuple(problems))
+
+
+def check_cells(limits: SafetyLimits, cells: Sequence[tuple[int, int]],
+                altitude_m: float, max_problems: int = 10) -> PlanCheck:
+    """Whole-plan check of a cell path: count, altitude, every cell inside the geofence,
+    4-connected steps (no jump of more than one cell)."""
+    from .frames import cell_to_enu
+    problems: list[str] = []
+    bad_cells: list[str] = []
+    for i, c in enumerate(cells):
+        if not (isinstance(c[0], int) and isinstance(c[1], int)):
+            problems.append(f"cell {i} {c!r} is not an integer pair")
+            continue
+        x, y = cell_to_enu((c[0], c[1]), limits.resolution, limits.origin)
+        if not inside(limits, x, y, limits.plan_margin_m):
+            bad_cells.append(f"({c[0]}, {c[1]})")
+        if i > 0:
+            px, py = cells[i - 1]
+            if abs(c[0] - px) + abs(c[1] - py) > 1:
+                problems.append(f"jump from ({px}, {py}) to ({c[0]}, {c[1]}) at step {i}: "
+                                "moves are to a 4-neighbour")
+    if bad_cells:
+        xmin, ymin, xmax, ymax = limits.bounds
+        problems.insert(0, f"cell {', '.join(bad_cells[:max_problems])}"
+                        f"{' ...' if len(bad_cells) > max_problems else ''} outside the geofence "
+                        f"(field {limits.field_width}x{limits.field_height} cells, "
+                        f"{xmin:g}..{xmax:g} x {ymin:g}..{ymax:g} m, margin {limits.plan_margin_m:g} m)")
+    if not cells:
+        problems.append("plan is empty")
+    if len(cells) > limits.max_plan_cells:
+        problems.append(f"plan has {len(cells)} cells, more than {limits.max_plan_cells}")
+    if not math.isfinite(altitude_m) or not limits.min_altitude_m <= altitude_m <= limits.max_altitude_m:
+        problems.append(f"altitude {altitude_m} m outside [{limits.min_altitude_m}, "
+                        f"{limits.max_altitude_m}] m")
+    return PlanCheck(not problems, tuple(problems[:max_problems]))
+
+
+def limit_step(current: tuple[float, float, float], target: tuple[float, float, float],
+               max_step: float) -> tuple[float, float, float]:
+    """Move ``current`` toward ``target`` by at most ``max_step`` metres (the speed limit
+    applied to streamed setpoints: v_max * dt per tick)."""
+    d = [t - c for c, t in zip(current, target)]
+    dist = math.sqrt(sum(v * v for v in d))
+    if dist <= max_step or dist == 0.0:
+        return target
+    k = max_step / dist
+    return tuple(c + v * k for c, v in zip(current, d))  # type: ignore[return-value]
+
+
+class BreachMonitor:
+    """Feed it positions; it says when to hold (breach started) and when to land (breach has
+    lasted ``land_after_breach_s``). Altitude above max, or outside field + breach margin."""
+
+    def __init__(self, limits: SafetyLimits) -> None:
+        self.limits = limits
+        self.breach_since: float | None = None
+        self.reason = ""
+        self._landed_ordered = False
+
+    def update(self, x: float, y: float, z: float, now: float | None = None) -> str | None:
+        """Returns "hold", "land" or None (nothing new to do)."""
+        now = time.monotonic() if now is None else now
+        reason = ""
+        if not inside(self.limits, x, y, -self.limits.breach_margin_m):
+            reason = f"position ({x:.1f}, {y:.1f}) m outside the field + {self.limits.breach_margin_m:g} m"
+        elif z > self.limits.max_altitude_m:
+            reason = f"altitude {z:.1f} m above {self.limits.max_altitude_m:g} m"
+        if not reason:
+            self.breach_since, self.reason, self._landed_ordered = None, "", False
+            return None
+        self.reason = reason
+        if self.breach_since is None:
+            self.breach_since = now
+            return "hold"
+        if not self._landed_ordered and now - self.breach_since > self.limits.land_after_breach_s:
+            self._landed_ordered = True
+            return "land"
+        return None

@@ -1,0 +1,1 @@
+"""Simulation stand-ins: the PX4-like vehicle (``skypilot.sim.vehicle``) and friends."""

@@ -1,0 +1,114 @@
+"""Fault injection on the simulated vehicle's link: drop, duplicate, reorder, delay, cut.
+
+It wraps a transport and works per datagram (one MAVLink frame each from the sim), so "20 %
+drop in each direction" means what it says. Protocol-level faults (NACKs) live in
+``FaultConfig`` too and are applied by the vehicle. All randomness comes from one seeded RNG.
+"""
+
+from __future__ import annotations
+
+import heapq
+import random
+import threading
+import time
+from dataclasses import dataclass, field
+
+from skypilot.mavlink.transport import Transport
+
+
+@dataclass
+class FaultConfig:
+    drop_in: float = 0.0        # probability a datagram to the vehicle is lost
+    drop_out: float = 0.0       # probability a datagram from the vehicle is lost
+    duplicate: float = 0.0      # probability an outgoing datagram is sent twice
+    reorder: float = 0.0        # probability an outgoing datagram is held and sent after the next
+    delay_s: float = 0.0        # latency added to every outgoing datagram
+    link_cut: bool = False      # nothing in, nothing out
+    mission_nack: int | None = None   # answer the next upload's MISSION_COUNT with this result
+    command_nack: dict[int, int] = field(default_factory=dict)          # command -> MAV_RESULT
+    command_in_progress_s: dict[int, float] = field(default_factory=dict)  # command -> seconds
+    preflight_fail: str = ""    # non-empty: arming denied with this reason
+    seed: int = 0
+
+    def validate(self) -> None:
+        for name in ("drop_in", "drop_out", "duplicate", "reorder"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ValueError(f"{name} must be a probability in [0, 1]")
+        if self.delay_s < 0:
+            raise ValueError("delay_s must be >= 0")
+
+
+@dataclass
+class FaultCounters:
+    dropped_in: int = 0
+    dropped_out: int = 0
+    duplicated: int = 0
+    reordered: int = 0
+    cut_in: int = 0
+    cut_out: int = 0
+
+
+class FaultyTransport:
+    """A transport with faults applied; call ``poll()`` often to release delayed datagrams."""
+
+    def __init__(self, inner: Transport, faults: FaultConfig) -> None:
+        self.inner = inner
+        self.faults = faults
+        self.counters = FaultCounters()
+        self._rng = random.Random(faults.seed)
+        self._held: bytes | None = None
+        self._delayed: list[tuple[float, int, bytes]] = []
+        self._n = 0
+        self._lock = threading.Lock()
+
+    @property
+    def local_address(self) -> tuple[str, int]:
+        return self.inner.local_address
+
+    def recv(self, timeout_s: float) -> bytes | None:
+        data = self.inner.recv(timeout_s)
+        if data is None:
+            return None
+        if self.faults.link_cut:
+            self.counters.cut_in += 1
+            return None
+        if self.faults.drop_in and self._rng.random() < self.faults.drop_in:
+            self.counters.dropped_in += 1
+            return None
+        return data
+
+    def send(self, data: bytes) -> None:
+        with self._lock:
+            f = self.faults
+            if f.link_cut:
+                self.counters.cut_out += 1
+                return
+            if f.drop_out and self._rng.random() < f.drop_out:
+                self.counters.dropped_out += 1
+                return
+            out = [data]
+            if f.duplicate and self._rng.random() < f.duplicate:
+                out.append(data)
+                self.counters.duplicated += 1
+            if self._held is not None:  # a held datagram goes after this one: reordered
+                out.append(self._held)
+                self._held = None
+            elif f.reorder and self._rng.random() < f.reorder:
+                self._held = out.pop(0)
+                self.counters.reordered += 1
+            for d in out:
+                if f.delay_s > 0:
+                    self._n += 1
+                    heapq.heappush(self._delayed, (time.monotonic() + f.delay_s, self._n, d))
+                else:
+                    self.inner.send(d)
+
+    def poll(self) -> None:
+        now = time.monotonic()
+        with self._lock:
+            while self._delayed and self._delayed[0][0] <= now:
+                _, _, d = heapq.heappop(self._delayed)
+                self.inner.send(d)
+
+    def close(self) -> None:
+        self.inner.close()
