@@ -700,7 +700,7 @@ _CONFIGURED_WORDS = {("no", "fly", "zone"), ("no", "fly", "zones"), ("no", "fly"
                      ("no", "go", "zone"), ("no", "go", "zones")}
 
 
-def _lex(toks: list[Token], width: int, height: int) -> list[Item]:
+def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Item]:
     reader = _RegionReader(toks, width, height)
     items: list[Item] = []
     i, n = 0, len(toks)
@@ -729,7 +729,8 @@ def _lex(toks: list[Token], width: int, height: int) -> list[Item]:
         try:
             found = configured or reader.read(i)
         except RegionError as exc:
-            raise InstructionError(f"{exc} (in '{_span(toks, i, min(i + 6, n))}')") from None
+            shown = text[toks[i].start:toks[min(i + 6, n) - 1].end] if text else _span(toks, i, min(i + 6, n))
+            raise InstructionError(f"{exc} (in '{shown}')") from None
         if found is not None:
             region, j = found
             items.append(Item(It.REGION, region, i, j))
@@ -995,7 +996,7 @@ def parse_instruction(
             fixed.append(t)
     toks = fixed
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
-    items = _lex(toks, width, height)
+    items = _lex(toks, width, height, clean)
     phrases, unknown = _phrases(items)
     unparsed: list[str] = _unknown_spans(clean, toks, unknown)
 

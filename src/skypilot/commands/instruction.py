@@ -1,0 +1,60 @@
+"""``skypilot instruction parse "TEXT" --width W --height H [--json]``: show how words are understood.
+
+Exit codes: 0 parsed, 2 user error (the message says why; printed by ``skypilot.cli``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from skypilot.instruction import parse_instruction
+from skypilot.mission import DEFAULT_FOCUS_FACTOR, merge_with_hard_limits
+
+
+def _cells(text: str) -> list[tuple[int, int]]:
+    """``"3,4;5,6"`` -> [(3, 4), (5, 6)] for --no-fly."""
+    out = []
+    for part in filter(None, (p.strip() for p in text.replace(" ", "").split(";"))):
+        try:
+            x, y = (int(v) for v in part.strip("()[]").split(","))
+        except ValueError:
+            raise ValueError(f"--no-fly: bad cell {part!r}, expected 'x,y;x,y'") from None
+        out.append((x, y))
+    return out
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("instruction", help="operator instructions -> MissionSpec")
+    sub = p.add_subparsers(dest="instruction_command", metavar="ACTION")
+    sub.required = True
+    parse = sub.add_parser("parse", help="parse an instruction and print the mission spec")
+    parse.add_argument("text", help="the instruction; '-' reads it from stdin")
+    parse.add_argument("--width", type=int, default=10, help="field width in cells (default 10)")
+    parse.add_argument("--height", type=int, default=10, help="field height in cells (default 10)")
+    parse.add_argument("--json", action="store_true", help="print the spec as JSON")
+    parse.add_argument("--strict", action="store_true", help="fail on any word not understood")
+    parse.add_argument("--focus-factor", type=int, default=DEFAULT_FOCUS_FACTOR,
+                       help=f"sub-cells per cell side for 'carefully' (default {DEFAULT_FOCUS_FACTOR})")
+    parse.add_argument("--no-fly", default="", metavar="CELLS",
+                       help="configured hard no-fly cells 'x,y;x,y' (never lifted by the text)")
+    parse.set_defaults(func=_parse)
+
+
+def _parse(args: argparse.Namespace) -> int:
+    text: str | bytes = args.text
+    if text == "-":
+        text = sys.stdin.buffer.read(64 * 1024)
+    spec = parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=args.strict)
+    if args.no_fly:
+        spec = merge_with_hard_limits(spec, _cells(args.no_fly))
+    if args.json:
+        print(json.dumps(spec.to_dict(), indent=2))
+    else:
+        print(spec.summary())
+        for u in spec.unparsed:
+            print(f"not understood: {u}", file=sys.stderr)
+        for n in spec.notes:
+            print(f"note: {n}", file=sys.stderr)
+    return 0
