@@ -153,4 +153,4 @@ def _compliance(spec: object | None, grid: GridMap, start: Cell, cells: list[Cel
         from skypilot.compliance import compliance_score  # noqa: PLC0415 - optional area
     except ModuleNotFoundError:
         return float("nan")
-    return float(compliance_score(spec, [start, *cells], obstacles=grid.obstacles).overall)
+    return float(compliance_score(spec, [start, *cells], obstacles=grid.obstacles))
