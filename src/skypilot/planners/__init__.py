@@ -1,0 +1,91 @@
+"""Planners behind one protocol, and the receding-horizon loop that flies them.
+
+``make_planner(name, **params)`` builds one of ``PLANNER_NAMES``:
+
+* ``grounded`` (default): near-optimal covering walk, CR/DR trade-off via c1, c2
+* ``lawnmower``: boustrophedon rows with BFS transitions
+* ``greedy``: nearest unvisited cell, again and again
+* ``reference``: exact minimum covering walk by integer programming (slow; the lower bound)
+
+Every planner expands its cell order through BFS paths on free, non-no-fly cells, so every
+returned plan passes ``skypilot.coverage.validate_plan``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from skypilot.coverage import CoverageState
+from skypilot.grid import Cell, GridMap, check_start
+from skypilot.planners.base import Plan, Planner
+from skypilot.planners.baselines import GreedyPlanner, LawnmowerPlanner
+from skypilot.planners.grounded import GroundedPlanner
+from skypilot.planners.reference import ReferencePlanner
+
+PLANNER_NAMES: tuple[str, ...] = ("grounded", "lawnmower", "greedy", "reference")
+DEFAULT_PLANNER = "grounded"
+
+_FACTORIES: dict[str, Callable[..., Planner]] = {
+    "grounded": GroundedPlanner,
+    "lawnmower": LawnmowerPlanner,
+    "greedy": GreedyPlanner,
+    "reference": ReferencePlanner,
+}
+
+
+def make_planner(name: str = DEFAULT_PLANNER, **params: Any) -> Planner:
+    """A planner by name; ``params`` are its dataclass fields (e.g. c1=1, c2=4 for grounded)."""
+    key = name.strip().lower()
+    if key not in _FACTORIES:
+        raise ValueError(f"unknown planner {name!r}; choose one of {', '.join(PLANNER_NAMES)}")
+    try:
+        return _FACTORIES[key](**params)
+    except TypeError as exc:
+        raise ValueError(f"bad parameter for planner {key!r}: {exc}") from None
+
+
+def run_receding_horizon(
+    planner: Planner,
+    grid: GridMap,
+    start: Cell,
+    coverage: CoverageState | None = None,
+    spec: Any = None,
+    horizon: int | None = 1,
+    max_steps: int | None = None,
+    no_fly: frozenset[Cell] = frozenset(),
+    on_plan: Callable[[Plan], None] | None = None,
+) -> list[Cell]:
+    """The paper's loop: plan P_t, fly its first cell g_t, mark it covered, replan. Stops when
+    a plan is empty (covered, or the score says stop) or after ``max_steps`` moves. Returns the
+    flown trajectory INCLUDING the start (what ``evaluate_trajectory`` takes)."""
+    pos = check_start(grid, start)
+    coverage = CoverageState.empty(grid) if coverage is None else coverage.copy()
+    if not coverage.visited(pos):
+        coverage.visit(pos)
+    limit = max_steps if max_steps is not None else 4 * grid.width * grid.height
+    trajectory = [pos]
+    for _ in range(limit):
+        plan = planner.plan(grid, coverage, pos, spec=spec, horizon=horizon, no_fly=no_fly)
+        if on_plan is not None:
+            on_plan(plan)
+        if not plan.cells:
+            break
+        pos = plan.cells[0]
+        coverage.visit(pos)
+        trajectory.append(pos)
+    return trajectory
+
+
+__all__ = [
+    "DEFAULT_PLANNER",
+    "PLANNER_NAMES",
+    "GreedyPlanner",
+    "GroundedPlanner",
+    "LawnmowerPlanner",
+    "Plan",
+    "Planner",
+    "ReferencePlanner",
+    "make_planner",
+    "run_receding_horizon",
+]

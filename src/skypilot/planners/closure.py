@@ -1,0 +1,93 @@
+"""Shortest-path metric closure of the free space: BFS distances between all flyable cells and
+the paths behind them. Every planner orders cells on this closure and expands consecutive
+cells into 4-moves through free cells, which is why no plan can ever hit an obstacle."""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import shortest_path
+
+from skypilot.grid import Cell, GridError, GridMap, MOVES
+
+_CACHE: OrderedDict[tuple[GridMap, frozenset[Cell]], Closure] = OrderedDict()
+_CACHE_SIZE = 8  # one mission map and a few no-fly variants stay warm for replanning
+
+
+@dataclass(frozen=True, eq=False)
+class Closure:
+    """All-pairs 4-move distances over the flyable cells (free, not no-fly) of a grid."""
+
+    cells: list[Cell]  # node id -> cell, index order
+    index: dict[Cell, int]  # cell -> node id
+    dist: np.ndarray  # int32 (n, n); -1 where unreachable
+    pred: np.ndarray  # int32 (n, n) predecessor on a shortest path, -9999 on the diagonal/unreachable
+    neighbours: list[list[int]]  # 4-neighbour node ids, order N, E, S, W
+
+    @property
+    def size(self) -> int:
+        return len(self.cells)
+
+    def component(self, start: int) -> np.ndarray:
+        """Node ids reachable from ``start``."""
+        return np.flatnonzero(self.dist[start] >= 0)
+
+    def path(self, a: int, b: int) -> list[int]:
+        """Node ids of a shortest path a -> b, excluding a, including b."""
+        out: list[int] = []
+        row = self.pred[a]
+        while b != a:
+            out.append(b)
+            b = int(row[b])
+            if b < 0:
+                raise GridError("internal: no path between cells")
+        out.reverse()
+        return out
+
+    def expand(self, order: Sequence[int]) -> list[int]:
+        """Node walk visiting ``order`` in turn (order[0] is where the walk starts; not repeated)."""
+        walk: list[int] = []
+        for a, b in zip(order, order[1:]):
+            if self.dist[a, b] == 1:
+                walk.append(int(b))
+            else:
+                walk.extend(self.path(int(a), int(b)))
+        return walk
+
+
+def closure_for(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> Closure:
+    """The (cached) closure of ``grid`` with ``no_fly`` cells removed from the flyable space."""
+    key = (grid, frozenset(no_fly))
+    hit = _CACHE.get(key)
+    if hit is not None:
+        _CACHE.move_to_end(key)
+        return hit
+    cells = [c for c in grid.free_cells() if c not in no_fly]
+    if not cells:
+        raise GridError("map has no free cells to fly" + (" outside the no-fly zone" if no_fly else ""))
+    index = {c: i for i, c in enumerate(cells)}
+    rows: list[int] = []
+    cols: list[int] = []
+    nbrs: list[list[int]] = []
+    for i, (x, y) in enumerate(cells):
+        mine = []
+        for dx, dy in MOVES:
+            j = index.get((x + dx, y + dy))
+            if j is not None:
+                mine.append(j)
+                rows.append(i)
+                cols.append(j)
+        nbrs.append(mine)
+    n = len(cells)
+    adj = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n)).tocsr()
+    dist_f, pred = shortest_path(adj, method="D", unweighted=True, directed=False, return_predecessors=True)
+    dist = np.where(np.isfinite(dist_f), dist_f, -1).astype(np.int32)
+    closure = Closure(cells, index, dist, pred.astype(np.int32), nbrs)
+    _CACHE[key] = closure
+    if len(_CACHE) > _CACHE_SIZE:
+        _CACHE.popitem(last=False)
+    return closure

@@ -1,0 +1,131 @@
+"""What every planner needs from (map, coverage, start, no-fly): checked inputs, the closure,
+the cells still to cover, and the means to turn a cell order into a scored plan."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from skypilot.coverage import CoverageMetrics, CoverageState, metrics_from_visits
+from skypilot.grid import Cell, GridError, GridMap, check_start
+from skypilot.planners.closure import Closure, closure_for
+from skypilot.planners.tour import with_dummy
+
+LENGTH_TIE_BREAK = 1e-6  # among equal scores prefer the shorter flight
+
+
+@dataclass
+class Problem:
+    grid: GridMap
+    coverage: CoverageState
+    start: Cell
+    no_fly: frozenset[Cell]
+    closure: Closure
+    s: int  # closure id of the start
+    targets: np.ndarray  # closure ids of flyable, reachable, unvisited cells (start excluded)
+    cut_off: list[Cell]  # free cells the no-fly zone separates from the start (cannot be covered)
+
+    @property
+    def nodes(self) -> np.ndarray:
+        """Tour nodes: start first, then targets (local id i -> closure id nodes[i])."""
+        return np.concatenate(([self.s], self.targets)).astype(np.int64)
+
+    def local_dist(self) -> np.ndarray:
+        nodes = self.nodes
+        return with_dummy(self.closure.dist[np.ix_(nodes, nodes)])
+
+    def local_adjacency(self) -> tuple[list[np.ndarray], np.ndarray]:
+        """4-neighbours among tour nodes (local ids) and their count per node."""
+        nodes = self.nodes
+        loc = {int(g): i for i, g in enumerate(nodes)}
+        adj = [np.array([loc[j] for j in self.closure.neighbours[int(g)] if j in loc], dtype=np.int64) for g in nodes]
+        return adj, np.array([len(a) for a in adj], dtype=np.int64)
+
+    def cells_of_order(self, order_local: Sequence[int]) -> list[Cell]:
+        """Expand a local-id order (start first, dummy dropped) into the flown cells (start excluded)."""
+        nodes = self.nodes
+        m = len(nodes)
+        glob = [int(nodes[i]) for i in order_local if i < m]
+        return [self.closure.cells[i] for i in self.closure.expand(glob)]
+
+
+def build_problem(
+    grid: GridMap,
+    coverage: CoverageState | None,
+    start: Cell,
+    no_fly: frozenset[Cell] | set[Cell] | Sequence[Cell] = frozenset(),
+    allow_unreachable: bool = False,
+) -> Problem:
+    """Check the inputs (clear GridError messages) and collect what is left to cover."""
+    start = check_start(grid, start)
+    no_fly = frozenset((int(c[0]), int(c[1])) for c in no_fly)
+    if start in no_fly:
+        raise GridError(f"start {start} is inside the no-fly zone")
+    if coverage is None:
+        coverage = CoverageState.empty(grid)
+    elif coverage.visits.shape != grid.obstacles.shape:
+        raise GridError(f"coverage is {coverage.visits.shape[1]} x {coverage.visits.shape[0]} but the map is {grid.width} x {grid.height}")
+    if not allow_unreachable:
+        walled = closure_for(grid)  # obstacles only: unreachable free cells are a map problem
+        sid = walled.index[start]
+        cut = np.flatnonzero(walled.dist[sid] < 0)
+        if cut.size:
+            shown = ", ".join(str(walled.cells[i]) for i in cut[:6])
+            more = f" and {cut.size - 6} more" if cut.size > 6 else ""
+            raise GridError(f"{cut.size} free cell(s) unreachable from start {start}: {shown}{more} (walled in by obstacles)")
+    closure = closure_for(grid, no_fly)
+    s = closure.index[start]
+    comp = closure.component(s)
+    visited = coverage.visits > 0
+    cells = closure.cells
+    targets = np.array([i for i in comp if i != s and not visited[cells[i][1], cells[i][0]]], dtype=np.int64)
+    in_comp = set(int(i) for i in comp)
+    cut_off = [c for i, c in enumerate(cells) if i not in in_comp and not visited[c[1], c[0]]]
+    return Problem(grid, coverage, start, no_fly, closure, s, targets, cut_off)
+
+
+def prefix_metrics(problem: Problem, cells: Sequence[Cell]) -> tuple[np.ndarray, np.ndarray, int]:
+    """Mission CR and DR after each prefix of ``cells`` (index k = after k cells flown).
+    Incremental, so scoring every possible stopping point costs one pass."""
+    visits = problem.coverage.visits.copy()
+    free = problem.grid.obstacles
+    if not visits[problem.start[1], problem.start[0]]:
+        visits[problem.start[1], problem.start[0]] = 1  # the drone is there: covered
+    n_free = max(problem.grid.free_count, 1)
+    v = visits[~free]
+    visited = int((v > 0).sum())
+    revisited = int((v > 1).sum())
+    cr = np.empty(len(cells) + 1)
+    dr = np.empty(len(cells) + 1)
+    cr[0] = visited / n_free
+    dr[0] = revisited / visited if visited else 0.0
+    for k, (x, y) in enumerate(cells, start=1):
+        before = visits[y, x]
+        visits[y, x] = before + 1
+        if before == 0:
+            visited += 1
+        elif before == 1:
+            revisited += 1
+        cr[k] = visited / n_free
+        dr[k] = revisited / visited
+    return cr, dr, n_free
+
+
+def best_stop(cr: np.ndarray, dr: np.ndarray, c1: float, c2: float) -> tuple[int, float]:
+    """Where to stop flying a walk: the prefix maximising c1 CR - c2 DR (ties: the shorter)."""
+    score = c1 * cr - c2 * dr - LENGTH_TIE_BREAK * np.arange(len(cr))
+    k = int(np.argmax(score))
+    return k, float(c1 * cr[k] - c2 * dr[k])
+
+
+def plan_metrics(problem: Problem, cells: Sequence[Cell]) -> CoverageMetrics:
+    """Mission metrics if ``cells`` are flown from the start on top of the coverage so far."""
+    visits = problem.coverage.visits.astype(np.int64)
+    sx, sy = problem.start
+    if visits[sy, sx] == 0:
+        visits[sy, sx] = 1
+    for x, y in cells:
+        visits[y, x] += 1
+    return metrics_from_visits(problem.grid, visits, len(cells))

@@ -1,0 +1,201 @@
+"""Open-tour search on a distance matrix: the core of the grounded planner.
+
+A covering walk is an order of cells; its length is the sum of closure distances between
+consecutive cells (the shortest Hamiltonian path of the closure = the shortest covering walk).
+Node 0 is the drone's cell and stays first; the walk may end anywhere. We build orders greedily
+and improve them with 2-opt and Or-opt moves restricted to near neighbours (candidate lists),
+vectorised with numpy so a 10 x 10 field takes a few milliseconds, then kick (segment
+reversal) and re-improve while the budget lasts (iterated local search).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+BIG = np.int32(1 << 28)
+
+
+def with_dummy(dist: np.ndarray) -> np.ndarray:
+    """Append a node at distance 0 from all: an open path = a path ending at the dummy."""
+    m = dist.shape[0]
+    out = np.zeros((m + 1, m + 1), dtype=np.int32)
+    out[:m, :m] = dist
+    return out
+
+
+def candidate_lists(dist: np.ndarray, k: int) -> np.ndarray:
+    """(m + 1, k) nearest other nodes per node of the dummy-extended matrix (dummy excluded;
+    rows padded with the node itself, which the moves treat as 'no candidate')."""
+    m = dist.shape[0] - 1
+    k = max(1, min(k, m - 1))
+    d = dist[:m, :m].astype(np.int64) * (m + 1) + np.arange(m)[None, :] % (m + 1)  # stable tie-break
+    np.fill_diagonal(d, np.iinfo(np.int64).max)
+    if m - 1 > k:
+        idx = np.argpartition(d, k - 1, axis=1)[:, :k]
+    else:
+        idx = np.argsort(d, axis=1)[:, : m - 1] if m > 1 else np.zeros((m, 0), dtype=np.int64)
+    cand = np.empty((m + 1, k), dtype=np.int64)
+    cand[:] = np.arange(m + 1)[:, None]
+    cand[:m, : idx.shape[1]] = idx
+    return cand
+
+
+def tour_length(order: np.ndarray, dist: np.ndarray) -> int:
+    return int(dist[order[:-1], order[1:]].sum())
+
+
+def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) -> tuple[int, tuple]:
+    """Best improving 2-opt / Or-opt move for the path P (P[0] fixed, P[-1] the dummy).
+
+    Pruning that loses nothing: every added edge costs >= 1, so a move that removes only unit
+    edges cannot shorten the walk; an improving move removes at least one transit (an edge of
+    length > 1, or the free end). Few transits remain in a good walk, so each call is cheap.
+    Variants are stacked into a few array operations (numpy call overhead dominates here)."""
+    N = len(P)
+    W = D.shape[0]
+    Df = D.ravel()
+    K = cand.shape[1]
+    best: tuple[int, tuple] = (0, ())
+
+    def d(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return Df[a * W + b]
+
+    edge_len = d(P[:-1], P[1:])  # edge k = (P[k], P[k+1]), k = 0..N-2
+    T = np.flatnonzero(edge_len != 1)  # transits and the free end (cost 0 to the dummy)
+    if T.size == 0:
+        return best
+    # 2-opt: remove edges k (a transit) and m (any, |k - m| >= 2); add (P[k], P[m]), (P[k+1], P[m+1])
+    m = np.arange(N - 1)
+    k = T[:, None]
+    ok = np.abs(m[None, :] - k) >= 2
+    delta = d(P[k], P[m][None, :]) + d(P[k + 1], P[m + 1][None, :]) - edge_len[k] - edge_len[m][None, :]
+    delta = np.where(ok, delta, BIG)
+    i = int(delta.argmin())
+    if delta.flat[i] < best[0]:
+        r, c = divmod(i, N - 1)
+        kk, mm = int(T[r]), c
+        best = (int(delta.flat[i]), ("2opt", min(kk, mm) + 1, max(kk, mm)))
+    if N < 4:
+        return best
+    # Or-opt (a): a segment next to a transit (lengths 1..MAX_SEGMENT) moves next to a
+    # candidate c of one of its ends; c precedes (k = pos c) or follows (k + 1 = pos c) it.
+    Tin = T[T <= N - 3]  # transit edges with a movable node after them
+    L = np.arange(MAX_SEGMENT)
+    s0 = (Tin + 1)[:, None] + 0 * L  # segments starting right after a transit
+    e0 = s0 + L
+    Tout = T[T >= 1]
+    e1 = Tout[:, None] + 0 * L  # segments ending right before a transit
+    s1 = e1 - L
+    seg_s = np.concatenate((s0.ravel(), s1.ravel()))
+    seg_e = np.concatenate((e0.ravel(), e1.ravel()))
+    keep = (seg_s >= 1) & (seg_e <= N - 2)
+    seg_s, seg_e = seg_s[keep], seg_e[keep]
+    if seg_s.size:
+        ps, pe = P[seg_s], P[seg_e]
+        before, after = P[seg_s - 1], P[seg_e + 1]
+        gain = edge_len[seg_s - 1] + edge_len[seg_e] - d(before, after)  # (G,)
+        ends = np.stack((ps, pe))  # (2, G): end 0 = segment start, 1 = segment end
+        Cx = cand[ends]  # (2, G, K)
+        pcx = pos[Cx]
+        kk = np.stack((pcx, pcx - 1))  # (2 precedes/follows, 2, G, K)
+        s4, e4 = seg_s[None, None, :, None], seg_e[None, None, :, None]
+        ok = (Cx != ends[..., None])[None] & (kk >= 0) & (kk <= N - 2) & ((kk < s4 - 1) | (kk > e4))
+        kc = np.clip(kk, 0, N - 2)
+        pk, pk1 = P[kc], P[kc + 1]
+        first = np.where(_FIRST_IS_S, ps[None, None, :, None], pe[None, None, :, None])
+        last = np.where(_FIRST_IS_S, pe[None, None, :, None], ps[None, None, :, None])
+        delta = d(pk, first) + d(last, pk1) - edge_len[kc] - gain[None, None, :, None]
+        delta = np.where(ok, delta, BIG)
+        io = int(delta.argmin())
+        if delta.flat[io] < best[0]:
+            pi, ei, gi, ci = np.unravel_index(io, delta.shape)
+            rev = not bool(_FIRST_IS_S[pi, ei, 0, 0])
+            best = (int(delta.flat[io]), ("oropt", int(seg_s[gi]), int(seg_e[gi]), int(kc[pi, ei, gi, ci]), rev))
+    # Or-opt (b): any short segment (1-3 cells) goes into a transit edge k, either way round
+    base = np.arange(1, N - 1)
+    ss = np.concatenate((base, base[:-1], base[:-2]))
+    ee = np.concatenate((base, base[:-1] + 1, base[:-2] + 2))
+    ps, pe = P[ss], P[ee]
+    gain = edge_len[ss - 1] + edge_len[ee] - d(P[ss - 1], P[ee + 1])
+    k = T[:, None]
+    ok = (k < ss[None, :] - 1) | (k > ee[None, :])
+    pk, pk1 = P[k], P[k + 1]
+    fwd = d(pk, ps[None, :]) + d(pe[None, :], pk1)
+    rev_ = d(pk, pe[None, :]) + d(ps[None, :], pk1)
+    delta = np.where(ok, np.minimum(fwd, rev_) - edge_len[k] - gain[None, :], BIG)
+    io = int(delta.argmin())
+    if delta.flat[io] < best[0]:
+        r, c = divmod(io, len(ss))
+        is_rev = bool(rev_[r, c] < fwd[r, c])
+        best = (int(delta.flat[io]), ("oropt", int(ss[c]), int(ee[c]), int(T[r]), is_rev))
+    return best
+
+
+_FIRST_IS_S = np.array([True, False])[:, None, None, None] == np.array([True, False])[None, :, None, None]
+MAX_SEGMENT = 16
+
+
+def _apply(P: np.ndarray, move: tuple) -> np.ndarray:
+    if move[0] == "2opt":
+        _, i, j = move
+        P = P.copy()
+        P[i : j + 1] = P[i : j + 1][::-1]
+        return P
+    _, s, e, k, rev = move
+    seg = P[s : e + 1][::-1] if rev else P[s : e + 1]
+    rest = np.concatenate((P[:s], P[e + 1 :]))
+    kk = k if k < s else k - (e - s + 1)
+    return np.concatenate((rest[: kk + 1], seg, rest[kk + 1 :]))
+
+
+def local_search(P: np.ndarray, D: np.ndarray, cand: np.ndarray, max_moves: int = 100_000, deadline: float | None = None) -> np.ndarray:
+    """Apply best improving moves until none is left (or the move/time budget runs out)."""
+    pos = np.empty(len(P), dtype=np.int64)
+    for it in range(max_moves):
+        pos[P] = np.arange(len(P))
+        delta, move = _best_move(P, pos, D, cand)
+        if delta >= 0:
+            break
+        P = _apply(P, move)
+        if deadline is not None and (it & 7) == 7 and time.perf_counter() > deadline:
+            break
+    return P
+
+
+def greedy_order(D: np.ndarray, free_deg: np.ndarray, rng: np.random.Generator | None, adj: np.ndarray | None = None) -> np.ndarray:
+    """Nearest-unvisited order from node 0 (dummy excluded). Ties go to the candidate with
+    fewest unvisited neighbours (Warnsdorff: hug walls, do not strand cells), then at random."""
+    m = D.shape[0] - 1
+    unvisited = np.ones(m, dtype=bool)
+    unvisited[0] = False
+    deg = free_deg.astype(np.int64).copy()
+    order = [0]
+    cur = 0
+    noise = rng.random(m) if rng is not None else np.zeros(m)
+    for _ in range(m - 1):
+        if adj is not None:
+            deg[adj[cur]] -= 1  # cur is now visited: its neighbours lost an unvisited neighbour
+        row = np.where(unvisited, D[cur, :m], BIG).astype(np.float64)
+        row += deg * (1.0 / 8.0) + noise * 0.01
+        nxt = int(row.argmin())
+        unvisited[nxt] = False
+        order.append(nxt)
+        cur = nxt
+        noise = rng.random(m) if rng is not None else noise
+    return np.array(order + [m], dtype=np.int64)
+
+
+def kick(P: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Perturb: reverse a random inner segment, or move one (double-bridge style) elsewhere."""
+    N = len(P)
+    if N < 5:
+        return P
+    if rng.random() < 0.5:
+        i, j = sorted(rng.choice(np.arange(1, N - 1), size=2, replace=False))
+        Q = P.copy()
+        Q[i : j + 1] = Q[i : j + 1][::-1]
+        return Q
+    a, b, c = sorted(rng.choice(np.arange(1, N - 1), size=3, replace=False))
+    return np.concatenate((P[:a], P[b:c], P[a:b], P[c:]))
