@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections import Counter
 import struct
 import threading
 import time
@@ -170,6 +171,7 @@ class SimVehicle:
         self._deferred: dict[tuple[int, tuple[int, int]], object] = {}
         self._dl_lost = False
         self.rx_count = 0
+        self.received: Counter[str] = Counter()  # message types heard (tests: "nothing sent")
 
     # --- lifecycle ---
     def start(self) -> "SimVehicle":
@@ -291,6 +293,7 @@ class SimVehicle:
         src = (msg.get_srcSystem(), msg.get_srcComponent())
         self.rx_count += 1
         mtype = msg.get_type()
+        self.received[mtype] += 1
         tgt_sys = getattr(msg, "target_system", None)
         tgt_comp = getattr(msg, "target_component", None)
         if tgt_sys not in (None, 0, self.config.sysid):
@@ -555,7 +558,9 @@ class SimVehicle:
         if src != up.partner or item.mission_type != 0:
             return  # PX4 only listens to its transfer partner
         expected = len(up.items)
-        if item.seq != expected:
+        if item.seq < expected:
+            return  # a duplicate of an item we have: ignore (re-requesting would echo it)
+        if item.seq > expected:
             self._request_item(up, now)  # out of order: drop and ask again
             return
         error = self._check_item(item)
