@@ -1,0 +1,108 @@
+"""Scan-to-SDF least squares (the paper's Eq. 1):
+
+    p* = argmin_p  sum_i rho( g( R(yaw) [r_i cos a_i, r_i sin a_i]^T + p )^2 )
+
+with the attitude's yaw known (the paper takes attitude from the autopilot), g the signed
+distance field, rho a robust loss (beams that hit something not on the map should not drag the
+fix). An optional correlative search over a window around the prior seeds the solver, since
+gradient methods only converge from about a cell away (hector, Cartographer, LaMa all say so).
+
+The covariance is s^2 (J^T J)^-1 with s^2 the residual variance over inliers: the Gauss-Newton
+estimate, large along directions the scan cannot see (a corridor) rather than silently small.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from skypilot.localization.scan import Scan
+from skypilot.localization.sdf import SignedDistanceField
+
+
+class LocalizationError(ValueError):
+    """No trustworthy fix from this scan; the message says why."""
+
+
+@dataclass(frozen=True)
+class MatcherConfig:
+    min_beams: int = 8             # fewer valid returns than this: no fix
+    loss_scale_m: float = 0.15     # soft-L1 scale: residuals beyond it count linearly
+    inlier_m: float = 0.3          # residuals under this count as inliers for rmse / covariance
+    max_rmse_m: float = 0.25       # inlier rmse above this: the fix is rejected
+    min_inlier_ratio: float = 0.5
+    search_radius_m: float = 0.0   # correlative pre-search half-width around the prior (0 = off)
+    search_step_m: float = 0.1
+    max_iterations: int = 50
+
+
+@dataclass(frozen=True)
+class LocalizationResult:
+    x: float
+    y: float
+    covariance: np.ndarray         # 2 x 2, m^2
+    rmse_m: float                  # over inliers
+    beams: int                     # valid returns used
+    inliers: int
+    iterations: int
+
+    @property
+    def position(self) -> tuple[float, float]:
+        return (self.x, self.y)
+
+
+def _correlative_seed(sdf: SignedDistanceField, pts: np.ndarray, prior: np.ndarray, cfg: MatcherConfig) -> np.ndarray:
+    steps = np.arange(-cfg.search_radius_m, cfg.search_radius_m + 1e-9, cfg.search_step_m)
+    best, best_cost = prior, np.inf
+    for dx in steps:
+        for dy in steps:
+            r = sdf(pts + prior + (dx, dy))
+            cost = np.sum(np.minimum(np.abs(r), cfg.inlier_m))  # truncated: outliers cost a constant
+            if cost < best_cost:
+                best, best_cost = prior + (dx, dy), cost
+    return best
+
+
+def localize(sdf: SignedDistanceField, scan: Scan, yaw: float, prior_xy: tuple[float, float],
+             config: MatcherConfig | None = None) -> LocalizationResult:
+    """The position of the sensor given its yaw (rad, ENU) and a prior position (m)."""
+    cfg = config or MatcherConfig()
+    prior = np.asarray(prior_xy, dtype=float)
+    if prior.shape != (2,) or not np.all(np.isfinite(prior)) or not np.isfinite(yaw):
+        raise LocalizationError(f"prior pose must be finite, got xy={prior_xy}, yaw={yaw}")
+    pts = scan.endpoints(yaw)
+    if len(pts) < cfg.min_beams:
+        raise LocalizationError(
+            f"only {len(pts)} of {scan.ranges.size} beams are valid returns (need {cfg.min_beams}); "
+            "NaN, inf and out-of-range beams are discarded"
+        )
+    x0 = _correlative_seed(sdf, pts, prior, cfg) if cfg.search_radius_m > 0 else prior
+    sol = least_squares(
+        lambda p: sdf(pts + p),
+        x0,
+        jac=lambda p: sdf.gradient(pts + p),
+        loss="soft_l1",
+        f_scale=cfg.loss_scale_m,
+        max_nfev=cfg.max_iterations,
+        method="trf",
+    )
+    residuals = sdf(pts + sol.x)
+    inlier = np.abs(residuals) < cfg.inlier_m
+    n_in = int(inlier.sum())
+    if n_in < max(cfg.min_beams, cfg.min_inlier_ratio * len(pts)):
+        raise LocalizationError(
+            f"scan does not fit the map: {n_in} of {len(pts)} beams within {cfg.inlier_m} m of an obstacle face"
+        )
+    rmse = float(np.sqrt(np.mean(residuals[inlier] ** 2)))
+    if rmse > cfg.max_rmse_m:
+        raise LocalizationError(f"scan fits the map poorly: rmse {rmse:.3f} m > {cfg.max_rmse_m} m")
+    jac = sdf.gradient(pts[inlier] + sol.x)
+    s2 = float(np.sum(residuals[inlier] ** 2) / max(1, n_in - 2))
+    # The small ridge keeps an unobservable direction (corridor) at a huge variance, not zero.
+    covariance = max(s2, 1e-6) * np.linalg.inv(jac.T @ jac + 1e-6 * np.eye(2))
+    return LocalizationResult(
+        x=float(sol.x[0]), y=float(sol.x[1]), covariance=covariance, rmse_m=rmse,
+        beams=len(pts), inliers=n_in, iterations=int(sol.nfev),
+    )
