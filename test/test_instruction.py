@@ -153,6 +153,23 @@ TABLE: list[tuple[str, list[tuple], dict]] = [
     ("cover the whole field, start from the bottom-right corner cell, and return home",
      [d(K.COVER, ALL)], {"start": C((9, 0)), "home": True}),
     ("I want you to search quadrant two thoroughly please", [d(K.FOCUS, Q(2))], {}),
+    # --- phrasings seen in chat ---------------------------------------------------------------------
+    ("it is forbidden to enter (3,4)", [d(K.AVOID, C((3, 4)))], {}),
+    ("entering (3,4) is not allowed", [d(K.AVOID, C((3, 4)))], {}),
+    ("(3,4) must not be entered", [d(K.AVOID, C((3, 4)))], {}),
+    ("please stay inside quadrant II", [d(K.AVOID, ALL - Q(2))], {}),
+    ("don't leave the left half", [d(K.AVOID, HALF("east"))], {}),
+    ("do not search quadrant I or quadrant II", [d(K.SKIP, Q(1, 2))], {}),
+    ("search quadrant II carefully, not quadrant III", [d(K.FOCUS, Q(2)), d(K.SKIP, Q(3))], {}),
+    ("Quadrant 2 carefully, quadrant 4 quickly", [d(K.FOCUS, Q(2)), d(K.RAPID, Q(4))], {}),
+    ("carefully search quadrant II and quickly pass quadrant I", [d(K.FOCUS, Q(2)), d(K.RAPID, Q(1))], {}),
+    ("avoid quadrants I and II, cover the rest", [d(K.AVOID, Q(1, 2)), d(K.COVER, Q(3, 4))], {}),
+    ("search the top-right, top-left, and bottom-left quadrants", [d(K.COVER, Q(1, 2, 3))], {}),
+    ("search quadrant I, then II, then III carefully",
+     [d(K.COVER, Q(1), 0), d(K.COVER, Q(2), 1), d(K.FOCUS, Q(3), 2)], {}),
+    ("start with quadrant IV", [d(K.COVER, Q(4), 0)], {}),
+    ("start in quadrant IV", [], {"start": Q(4)}),
+    ("the drone should avoid the northern half", [d(K.AVOID, HALF("north"))], {}),
     ("avoid the no-fly zone", [], {}),
 ]
 

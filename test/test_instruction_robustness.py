@@ -82,6 +82,16 @@ def test_unknown_words_are_reported_not_guessed() -> None:
         parse_instruction("search quadrant II carefully unless it rains", W, H, strict=True)
 
 
+def test_unread_words_never_widen_to_the_whole_field() -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction("patrol the perimeter", W, H)  # not "patrol everything"
+    spec = parse_instruction("avoid (1,1). search the perimeter.", W, H)
+    assert [x.kind for x in spec.directives] == [K.AVOID]
+    assert any("region not understood" in u for u in spec.unparsed)
+    spec = parse_instruction("search quadrant I or quadrant II", W, H)
+    assert "or" in spec.unparsed  # a choice between regions is not ours to make
+
+
 def test_region_without_action_is_reported() -> None:
     spec = parse_instruction("avoid (1,1). quadrant II.", W, H)
     assert [x.kind for x in spec.directives] == [K.AVOID]

@@ -177,6 +177,7 @@ class Cat(str, Enum):
     FOCUS = "focus"
     RAPID = "rapid"
     AVOID = "avoid"
+    STAY = "stay"  # stay inside X: avoid everything else
     SKIP = "skip"
 
 
@@ -263,6 +264,10 @@ _add(It.CUE, Cat.AVOID, False,
      "off limits", "forbidden", "prohibited", "restricted", "out of bounds", "dangerous",
      "a hazard", "hazardous", "keep out", "stay out", "no fly zone", "a no fly zone", "no fly",
      "is a no go", "banned", "not allowed", "closed")
+_add(It.CUE, Cat.STAY, True,
+     "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
+     "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
+     "never leave", "confine yourself to", "operate only in", "fly only in", "fly only within")
 _add(It.CUE, Cat.SKIP, True,
      "skip", "skips", "skipping", "ignore", "ignoring", "omit", "leave out", "leave alone", "leave",
      "don't bother with", "do not bother with", "no need to search", "no need to cover",
@@ -311,6 +316,7 @@ _add(It.HOME, True, False,
      "go home", "fly home", "head home", "come back home", "return to the starting point",
      "return to where you started", "return", "head back", "fly back", "go back")
 _add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also", "as well")
+_add(It.CONN, "or", False, "or", "nor")
 _add(It.CONN, "but", False, "but", "however", "though", "although", "while", "whereas")
 
 # words that carry no meaning for us (kept out of "unparsed")
@@ -319,7 +325,7 @@ _FILLER = set(
     regions zone zones part parts section sections field map grid this that these those it its
     is are be being been was were will would could can you your i we me us our my let's want
     need needs like should must make sure okay ok hey hi drone uav aav copter quadcopter
-    cells there here as well so way same time by from up over through around across mission
+    cells there here as well so way same time by from up over through across mission
     task tasks job thanks thank also too ever again entire whole full all both any each every
     whilst meanwhile sector sectors block blocks square squares portion portions bit piece
     yourself try attempt continue keep stay remain remains stays nicely properly thing things
@@ -787,6 +793,7 @@ class _Phrase:
     marker: str | None = None  # first / then / finally
     swap_prev: bool = False  # "X after Y": Y is flown before X
     ordered: bool = False  # named in an ordering ("after Y, ...") even without a marker
+    has_unknown: bool = False  # words we could not read: never widen such a phrase to the field
     sentence: int = 0
 
     @property
@@ -844,6 +851,12 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
         nxt = items[idx + 1] if idx + 1 < len(items) else None
         if it.kind is It.UNKNOWN:
             unknown.append(it)
+            cur.has_unknown = True
+        elif it.kind is It.CONN and it.value == "or":
+            # "do not search I or II" lists; a positive "I or II" is a choice we do not make
+            if not (cur.neg_pending or any(n for _, n, _ in cur.cues)):
+                unknown.append(it)
+                cur.has_unknown = True
         elif it.kind is It.SEP:
             close()
             sentence += 1
@@ -930,11 +943,15 @@ def _phrase_kind(p: _Phrase, text: str) -> DirectiveKind | None:
     negs = {c for c, neg, _ in cats if neg}
     if Cat.AVOID in negs or Cat.FOCUS in negs or Cat.RAPID in negs:
         raise InstructionError(f"'{text}': cannot tell what a negated '{'avoid' if Cat.AVOID in negs else 'careful/quick'}' asks for; say it plainly")
-    if Cat.AVOID in pos:
-        if pos & {Cat.SEARCH, Cat.MOVE, Cat.TRANSIT, Cat.FOCUS, Cat.RAPID} - {Cat.AVOID}:
-            entering = pos - {Cat.AVOID, Cat.SKIP}
-            if entering and not (entering <= {Cat.MOVE} and any(v for c, n, v in cats if c is Cat.AVOID and v)):
-                raise ContradictionError(f"contradiction in '{text}': it asks both to avoid and to fly there")
+    if Cat.AVOID in pos or Cat.STAY in pos:
+        entering = pos - {Cat.AVOID, Cat.SKIP, Cat.STAY}
+        # "it is forbidden to enter (3, 4)": a predicate forbids the movement; but a
+        # no-fly noun next to "search" / "fly into" asks for both, and we do not pick one
+        predicate_only = not any(v for c, n, v in cats if c is Cat.AVOID)
+        if entering and not (entering <= {Cat.MOVE, Cat.TRANSIT} and predicate_only):
+            raise ContradictionError(f"contradiction in '{text}': it asks both to avoid and to fly there")
+        if Cat.STAY in pos and Cat.AVOID in pos:
+            raise ContradictionError(f"'{text}': both 'stay inside' and 'avoid'; say one")
         return DirectiveKind.AVOID
     if negs & {Cat.MOVE, Cat.TRANSIT}:
         return DirectiveKind.AVOID
@@ -1099,6 +1116,9 @@ def parse_instruction(
                 continue
             if kind is DirectiveKind.AVOID:
                 raise InstructionError(f"'{s}': avoid what? name a region, e.g. 'avoid (3, 4)'")
+            if p.has_unknown:
+                unparsed.append(f"{s} (region not understood)")
+                continue
             regs = [R.whole(width, height)]
         ex_regs = [e for e in p.excepts if isinstance(e, Region)]
         if Special.REST in p.excepts:
@@ -1116,9 +1136,15 @@ def parse_instruction(
             region = R.union(regs)
             if ex_regs:
                 ex = R.union(ex_regs)
-                region = Region(f"{region.name} except {ex.name}", region.cells - ex.cells)
+                if region.cells & ex.cells:
+                    region = Region(f"{region.name} except {ex.name}", region.cells - ex.cells)
                 if not region.cells:
                     raise InstructionError(f"'{s}': nothing is left after the exception")
+            if any(c is Cat.STAY and not n for c, n, _ in p.cues):
+                inside = region
+                region = Region(f"everything outside {inside.name}", R.whole(width, height).cells - inside.cells)
+                if not region.cells:
+                    continue  # staying inside the whole field restricts nothing
         order_key = None
         if any_marker and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS, DirectiveKind.RAPID):
             if p.marker == "first":
