@@ -266,7 +266,7 @@ class SimVehicle:
             self.transport.send(self.codec.pack(msg))
 
     def _text(self, text: str, severity: int = 4) -> None:
-        """STATUSTEXT (4 = WARNING, 6 = INFO) and the event log."""
+        """STATUSTEXT (4 = WARNING, 6 = INFO) and the event log; the wire holds 50 chars."""
         self.statustexts.append(text)
         self.events.append((time.monotonic(), text))
         log.info("sim: %s", text)
@@ -372,7 +372,7 @@ class SimVehicle:
         if cmd == R.MAV_CMD_DO_SET_MISSION_CURRENT:
             seq = int(msg.param1)
             if not 0 <= seq < len(self.mission):
-                self._text(f"Mission current {seq} invalid: mission has {len(self.mission)} items")
+                self._text(f"Mission current {seq} invalid ({len(self.mission)} items)")
                 return R.MAV_RESULT_DENIED
             self.mission_current, self.mission_done = seq, False
             self._wp_hold_until = None
@@ -437,13 +437,13 @@ class SimVehicle:
             self._text(f"Mode change denied: unknown mode {main}/{sub}")
             return R.MAV_RESULT_DENIED
         if name in ("MANUAL", "ALTCTL", "POSCTL", "STABILIZED", "ACRO"):
-            self._text(f"Switching to {name} is currently not possible: no RC")
+            self._text(f"{name} denied: no RC")
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         if name == "OFFBOARD" and not self.offboard_signal_ok():
-            self._text("Switching to Offboard is currently not possible: no offboard signal")
+            self._text("Offboard denied: no offboard signal")
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         if name == "AUTO.MISSION" and not self.mission:
-            self._text("Switching to Mission is currently not possible: no valid mission")
+            self._text("Mission denied: no valid mission")
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         if name == "AUTO.TAKEOFF" and not self.armed:
             self._text("Takeoff denied: disarmed")
@@ -519,7 +519,7 @@ class SimVehicle:
             return
         if self.faults.mission_nack is not None:
             code, self.faults.mission_nack = self.faults.mission_nack, None
-            self._text(f"sim: injected mission NACK {px4.mission_result_name(code)}")
+            self._text(f"sim: injected mission NACK {code}")
             self._mission_ack(src, code)
             return
         if msg.count == 0:
@@ -565,7 +565,7 @@ class SimVehicle:
             return
         error = self._check_item(item)
         if error is not None:
-            self._text(f"Mission item {item.seq} rejected: {px4.mission_result_name(error)}")
+            self._text(f"Mission item {item.seq} rejected: code {error}")
             self._mission_ack(src, error)
             self._upload = None  # the old mission stays
             return
@@ -679,7 +679,7 @@ class SimVehicle:
                   hold_codes: tuple[int, ...] = ()) -> None:
         target = mapping.get(action, "AUTO.LOITER")
         self.failsafe = why
-        self._text(f"Failsafe activated: {why}, switching to {target}", 2)
+        self._text(f"Failsafe: {why} -> {target}", 2)
         self._set_mode(target, "failsafe")
 
     # --- physics ---

@@ -1,0 +1,200 @@
+"""Flying against the simulated PX4: offboard engagement, a 10x10 coverage plan cell by cell
+(at accelerated speed so the test takes seconds), link cut -> hold -> reconnect, missions."""
+
+import math
+import time
+
+import pytest
+
+from skypilot.mavlink import px4
+from skypilot.mavlink.commands import CommandClient
+from skypilot.mavlink.offboard import OffboardConfig, OffboardStreamer
+
+from test_mavlink_support import lawnmower, start_bridge, start_link, start_sim, wait_until
+
+# accelerated: the sim may fly 100 m/s and the bridge lets setpoints move that fast
+FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0)
+
+
+def fast_offboard_bridge(sim, **kw):
+    return start_bridge(sim, "offboard", limits=dict(max_speed_m_s=100.0),
+                        offboard_rate_hz=100.0, **kw)
+
+
+def test_offboard_and_arming_refused_without_stream_accepted_after():
+    sim = start_sim()
+    link = start_link(sim)
+    try:
+        cmd = CommandClient(link)
+        res = cmd.set_mode("offboard")
+        assert res.result == px4.MAV_RESULT_TEMPORARILY_REJECTED
+        assert any("offboard signal" in t for t in res.status_text)
+        streamer = OffboardStreamer(link, OffboardConfig(rate_hz=20.0))
+        streamer.start((0.0, 0.0, 0.0))
+        time.sleep(0.5)  # streaming, but not for a second yet
+        assert cmd.set_mode("offboard").result == px4.MAV_RESULT_TEMPORARILY_REJECTED
+        time.sleep(1.0)
+        assert cmd.set_mode("offboard").ok
+        assert cmd.arm(True).ok
+        assert wait_until(lambda: sim.snapshot()["armed"] and sim.snapshot()["mode"] == "OFFBOARD", 2.0)
+        # the stream is what PX4 asked for: 20 Hz position+yaw in LOCAL_NED
+        n0 = sim.setpoints_received
+        time.sleep(1.0)
+        assert 15 <= sim.setpoints_received - n0 <= 25
+        # stopping the stream: PX4 fails safe to hold after COM_OF_LOSS_T (1 s)
+        t0 = time.monotonic()
+        streamer.stop()
+        assert time.monotonic() - t0 < 0.2
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 2.0)
+        assert "offboard signal lost" in sim.snapshot()["failsafe"]
+    finally:
+        link.close()
+        sim.stop()
+
+
+def test_bridge_arms_only_after_streaming_warmup():
+    sim = start_sim()
+    bridge = start_bridge(sim, "offboard")
+    try:
+        t0 = time.monotonic()
+        out = bridge.arm()
+        assert out.ok, out.message
+        assert time.monotonic() - t0 >= 1.5
+        first_sp_to_offboard = [t for t, m in sim.mode_changes if m == "OFFBOARD"][0] - t0
+        assert first_sp_to_offboard >= 1.5
+        assert sim.snapshot()["armed"]
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_fly_10x10_coverage_plan_cell_by_cell_with_progress():
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = fast_offboard_bridge(sim)
+    progress = []
+    bridge.on_progress.append(lambda st: progress.append(st.cells_reached))
+    try:
+        plan = lawnmower()
+        assert bridge.submit_plan(plan).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached == 100, 30.0), bridge.status()
+        assert wait_until(lambda: not bridge.status().plan_active, 2.0)
+        st = bridge.status()
+        assert "plan complete: 100 cells" in st.status_text
+        assert progress[:3] == [1, 2, 3] and max(progress) == 100  # reported cell by cell
+        # it ended over the last cell's centre (1, 19) m ENU, at 0.8 m, and holds there
+        x, y, z = st.position_enu
+        assert math.hypot(x - 1.0, y - 19.0) < 0.3 and abs(z - 0.8) < 0.3
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 2.0)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_link_cut_holds_vehicle_and_bridge_reconnects():
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = start_bridge(sim, "offboard", link=dict(link_timeout_s=1.0, reconnect_interval_s=0.3),
+                          limits=dict(max_speed_m_s=2.0), offboard_rate_hz=50.0)
+    try:
+        assert bridge.submit_plan(lawnmower()).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached >= 2, 15.0)
+        sim.faults.link_cut = True
+        # the vehicle: offboard lost for COM_OF_LOSS_T -> hold, and it stays put
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)
+        held_at = sim.snapshot()["pos_ned"]
+        # the bridge: link lost after link_timeout_s, plan paused
+        assert wait_until(lambda: not bridge.status().connected, 3.0)
+        assert "link lost" in bridge.status().status_text and bridge.status().holding
+        reached_at_cut = bridge.status().cells_reached
+        time.sleep(0.5)
+        sim.faults.link_cut = False
+        assert wait_until(lambda: bridge.status().connected, 3.0)
+        assert wait_until(lambda: "link restored" in bridge.status().status_text, 3.0)
+        assert bridge.link.stats.reconnects == 1
+        now = sim.snapshot()
+        assert now["mode"] == "AUTO.LOITER" and now["armed"]
+        assert math.dist(now["pos_ned"], held_at) < 0.1  # held, did not wander off
+        assert bridge.status().cells_reached == reached_at_cut
+        # resume picks up at the next cell
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached > reached_at_cut, 10.0)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_plan_with_one_cell_outside_geofence_rejected_whole_nothing_sent():
+    sim = start_sim()
+    for mode in ("mission", "offboard"):
+        bridge = start_bridge(sim, mode)
+        try:
+            before = dict(sim.received)
+            plan = lawnmower()[:29] + [(9, 2), (10, 2)]  # x = 10 is one past the east edge
+            out = bridge.submit_plan(plan)
+            assert not out.ok and "(10, 2)" in out.message and "geofence" in out.message
+            time.sleep(0.2)
+            after = dict(sim.received)
+            for mtype in ("MISSION_COUNT", "MISSION_ITEM_INT", "SET_POSITION_TARGET_LOCAL_NED",
+                          "COMMAND_LONG", "MISSION_CLEAR_ALL"):
+                assert after.get(mtype, 0) == before.get(mtype, 0), mtype
+            assert bridge.status().plan_cells == 0
+            assert sim.snapshot()["mission"] == []
+        finally:
+            bridge.close()
+    sim.stop()
+
+
+def test_mission_mode_flies_plan_with_progress_from_item_reached():
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0), acceptance_radius_m=0.3)
+    try:
+        plan = lawnmower(10, 3)
+        out = bridge.submit_plan(plan)
+        assert out.ok and "verified" in out.message, out.message
+        items = sim.snapshot()["mission"]
+        assert len(items) == 31 and items[0].command == px4.MAV_CMD_DO_CHANGE_SPEED
+        assert items[0].param2 == pytest.approx(100.0)  # the speed limit travels with the mission
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached == 30, 20.0), bridge.status()
+        assert bridge.progress.done and bridge.status().mission_current == 30
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_geofence_breach_holds_then_lands_if_it_persists():
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = start_bridge(sim, "offboard", limits=dict(land_after_breach_s=0.5))
+    try:
+        assert bridge.arm().ok
+        # something outside the bridge (a GCS, a gust) puts the vehicle outside the field
+        sim.pos = [-5.0, -5.0, -1.0]
+        t0 = time.monotonic()
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 1.0)
+        assert time.monotonic() - t0 < 0.5
+        assert "geofence breach" in bridge.status().status_text
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 3.0)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_services_hold_land_rtl_clear_and_takeoff():
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0))
+    try:
+        assert not bridge.takeoff(5.0).ok  # above the 3 m band: refused before sending
+        out = bridge.takeoff(1.5)
+        assert out.ok, out.message
+        assert wait_until(lambda: abs(sim.snapshot()["pos_ned"][2] + 1.5) < 0.1, 5.0)
+        assert bridge.hold().ok and sim.snapshot()["mode"] == "AUTO.LOITER"
+        assert bridge.submit_plan(lawnmower(3, 1)).ok
+        assert bridge.clear_mission().ok and sim.snapshot()["mission"] == []
+        assert not bridge.start().ok  # nothing to fly
+        assert bridge.rtl().ok and sim.snapshot()["mode"] == "AUTO.RTL"
+        assert bridge.land().ok
+        assert wait_until(lambda: not sim.snapshot()["armed"], 10.0)  # landed, auto-disarmed
+    finally:
+        bridge.close()
+        sim.stop()
