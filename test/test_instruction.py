@@ -198,3 +198,13 @@ def test_table(text: str, expected: list[tuple], extra: dict) -> None:
 
 def test_table_is_big_enough() -> None:
     assert len(TABLE) >= 60
+
+
+def test_seeded_instruction_sets_parse_cleanly_and_repeat() -> None:
+    from skypilot.instruction import instruction_set
+
+    texts = instruction_set(seed=7, n=40)
+    assert texts == instruction_set(seed=7, n=40) and texts != instruction_set(seed=8, n=40)
+    for text in texts:
+        spec = parse_instruction(text, W, H)
+        assert spec.directives and spec.unparsed == (), text

@@ -28,6 +28,7 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 from enum import Enum
 from typing import Any
 
@@ -151,6 +152,11 @@ class MissionSpec:
 
     def effective_kinds(self) -> dict[Cell, DirectiveKind]:
         """The kind that governs each cell of the field (see the module docstring)."""
+        return dict(self._kinds)
+
+    @cached_property
+    def _kinds(self) -> dict[Cell, DirectiveKind]:
+        # computed once per (immutable) spec: planners call kind_at in their inner loops
         out: dict[Cell, DirectiveKind] = {}
         owner_size: dict[Cell, int] = {}
         for d in self.directives:
@@ -173,12 +179,12 @@ class MissionSpec:
         return out
 
     def kind_at(self, cell: Cell) -> DirectiveKind:
-        return self.effective_kinds()[cell]
+        return self._kinds[cell]
 
     def effective_cells(self, directive: Directive) -> frozenset[Cell]:
         """The cells of ``directive`` that it actually governs (holes punched by avoid or by a
         more specific directive removed). Planners sweep these, not ``directive.cells``."""
-        kinds = self.effective_kinds()
+        kinds = self._kinds
         # a cell shared with a smaller directive of the same kind stays in both
         return frozenset(c for c in directive.cells if kinds[c] is directive.kind)
 
@@ -190,7 +196,7 @@ class MissionSpec:
 
     def required_cells(self, free: Iterable[Cell] | None = None) -> frozenset[Cell]:
         """Cells the mission must cover: effective cover / focus cells (incl. the default)."""
-        kinds = self.effective_kinds()
+        kinds = self._kinds
         req = {c for c, k in kinds.items() if k in (DirectiveKind.COVER, DirectiveKind.FOCUS)}
         return frozenset(req if free is None else req & set(free))
 
