@@ -5,12 +5,7 @@ from __future__ import annotations
 import pytest
 
 from skypilot import regions as R
-from skypilot.instruction import (
-    ContradictionError,
-    InstructionError,
-    UnsafeInstructionError,
-    parse_instruction,
-)
+from skypilot.instruction import parse_instruction
 from skypilot.mission import DirectiveKind as K
 
 W = H = 10

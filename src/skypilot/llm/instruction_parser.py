@@ -1,0 +1,235 @@
+"""An LLM reads the instruction; the same checks as the rule parser decide whether to trust it.
+
+The model is any backend wrapped as ``complete(prompt) -> text`` (a local transformers model,
+an OpenAI-compatible server, llama.cpp); nothing here loads or downloads weights. The model
+must answer with one JSON object under :data:`SCHEMA`, whose regions are *named* (quadrant,
+half, rows, columns, rectangle, cells, all, centre) so that this module, not the model, turns
+them into cells. The answer is then checked field by field and validated like any spec:
+
+* the text is sanitised and screened for injection *before* the model sees it
+  (:func:`skypilot.instruction.sanitize`, :func:`skypilot.instruction.check_unsafe`);
+* anything off-schema, off the field or contradictory is an :class:`InstructionError`;
+* hard limits still go through :func:`skypilot.mission.merge_with_hard_limits` afterwards,
+  so whatever the model says, configured no-fly cells and the geofence stay.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from typing import Any
+
+from skypilot import regions as R
+from skypilot.instruction import ContradictionError, InstructionError, check_unsafe, sanitize
+from skypilot.mission import (
+    DEFAULT_FOCUS_FACTOR,
+    MAX_FOCUS_FACTOR,
+    Directive,
+    DirectiveKind,
+    MissionSpec,
+    MissionSpecError,
+)
+from skypilot.regions import Region, RegionError
+
+Complete = Callable[[str], str]
+MAX_REPLY_CHARS = 20_000
+
+_CELL = {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2}
+_REGION = {
+    "type": "object",
+    "description": "exactly one key",
+    "properties": {
+        "quadrant": {"type": "integer", "minimum": 1, "maximum": 4},
+        "half": {"enum": ["north", "south", "east", "west"]},
+        "rows": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2},
+        "columns": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2},
+        "rect": {"type": "array", "items": _CELL, "minItems": 2, "maxItems": 2},
+        "cells": {"type": "array", "items": _CELL, "minItems": 1},
+        "all": {"const": True},
+        "centre": {"const": True},
+    },
+    "minProperties": 1,
+    "maxProperties": 1,
+    "additionalProperties": False,
+}
+SCHEMA: dict[str, Any] = {
+    "type": "object",
+    "required": ["directives"],
+    "additionalProperties": False,
+    "properties": {
+        "directives": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "required": ["kind", "region"],
+                "additionalProperties": False,
+                "properties": {
+                    "kind": {"enum": [k.value for k in DirectiveKind]},
+                    "region": _REGION,
+                    "order": {"type": ["integer", "null"], "minimum": 0},
+                    "focus_factor": {"type": "integer", "minimum": 2, "maximum": MAX_FOCUS_FACTOR},
+                },
+            },
+        },
+        "start": {"oneOf": [_REGION, {"type": "null"}]},
+        "end": {"oneOf": [_REGION, {"type": "null"}]},
+        "only": {"type": "boolean"},
+        "return_home": {"type": "boolean"},
+        "unparsed": {"type": "array", "items": {"type": "string"}},
+    },
+}
+
+_PROMPT = """You turn a drone operator's instruction into JSON. Answer with one JSON object only.
+Field: {width} x {height} cells, (x, y) with x east (0..{xmax}) and y north from the south edge (0..{ymax}).
+Quadrants: 1 = top-right, 2 = top-left, 3 = bottom-left, 4 = bottom-right. "Top" is north.
+Kinds: cover (sweep), focus (search carefully, dense), rapid (pass quickly), avoid (no-fly, never enter),
+skip (need not be covered). "order" is the step (0 first) when the operator orders the tasks.
+Put words you cannot map into "unparsed"; never invent regions. JSON schema:
+{schema}
+Instruction: {text}
+JSON:"""
+
+
+def build_prompt(text: str, width: int, height: int) -> str:
+    return _PROMPT.format(width=width, height=height, xmax=width - 1, ymax=height - 1,
+                          schema=json.dumps(SCHEMA, separators=(",", ":")), text=json.dumps(text))
+
+
+def extract_json(reply: str) -> Any:
+    """The first balanced JSON object in the reply (models like to add prose or fences)."""
+    if not isinstance(reply, str):
+        raise InstructionError("LLM reply is not text")
+    if len(reply) > MAX_REPLY_CHARS:
+        raise InstructionError(f"LLM reply too long ({len(reply)} characters)")
+    start = reply.find("{")
+    while start != -1:
+        try:
+            obj, _ = json.JSONDecoder().raw_decode(reply[start:])
+            return obj
+        except (json.JSONDecodeError, RecursionError):
+            start = reply.find("{", start + 1)
+    raise InstructionError("LLM reply holds no JSON object")
+
+
+def _int(v: Any, what: str) -> int:
+    if not isinstance(v, int) or isinstance(v, bool):
+        raise InstructionError(f"LLM output: {what} must be an integer, got {v!r}")
+    return v
+
+
+def _cell(v: Any, what: str) -> tuple[int, int]:
+    if not isinstance(v, list) or len(v) != 2:
+        raise InstructionError(f"LLM output: {what} must be [x, y], got {v!r}")
+    return (_int(v[0], what), _int(v[1], what))
+
+
+def region_from_json(data: Any, width: int, height: int) -> Region:
+    """A named region of the schema -> cells, with the same errors as the rule parser."""
+    if not isinstance(data, dict) or len(data) != 1:
+        raise InstructionError(f"LLM output: a region must be an object with exactly one key, got {data!r}")
+    (key, v), = data.items()
+    try:
+        if key == "quadrant":
+            return R.quadrant(_int(v, "quadrant"), width, height)
+        if key == "half":
+            if v not in R.SIDES:
+                raise InstructionError(f"LLM output: bad half {v!r}")
+            return R.half(v, width, height)
+        if key in ("rows", "columns"):
+            lo, hi = _cell(v, key)
+            return (R.rows if key == "rows" else R.columns)(lo, hi, width, height)
+        if key == "rect":
+            if not isinstance(v, list) or len(v) != 2:
+                raise InstructionError("LLM output: rect must be [[x0, y0], [x1, y1]]")
+            return R.rectangle(_cell(v[0], "rect"), _cell(v[1], "rect"), width, height)
+        if key == "cells":
+            if not isinstance(v, list) or not v or len(v) > width * height:
+                raise InstructionError("LLM output: cells must be a non-empty list of [x, y]")
+            cells = [_cell(c, "cell") for c in v]
+            return R.union([R.cell(c, width, height) for c in dict.fromkeys(cells)])
+        if key == "all" and v is True:
+            return R.whole(width, height)
+        if key == "centre" and v is True:
+            return R.center(width, height)
+    except RegionError as exc:
+        raise InstructionError(f"LLM output: {exc}") from None
+    raise InstructionError(f"LLM output: unknown region {data!r}")
+
+
+def spec_from_json(data: Any, width: int, height: int, text: str = "",
+                   focus_factor: int = DEFAULT_FOCUS_FACTOR) -> MissionSpec:
+    """Check the model's JSON against :data:`SCHEMA` and build a validated spec."""
+    if not isinstance(data, dict):
+        raise InstructionError("LLM output must be a JSON object")
+    extra = set(data) - set(SCHEMA["properties"])
+    if extra:
+        raise InstructionError(f"LLM output has unknown fields {sorted(extra)}")
+    raw = data.get("directives")
+    if not isinstance(raw, list):
+        raise InstructionError("LLM output: 'directives' must be a list")
+    directives = []
+    for i, item in enumerate(raw):
+        if not isinstance(item, dict) or set(item) - {"kind", "region", "order", "focus_factor"}:
+            raise InstructionError(f"LLM output: directive {i} is malformed: {item!r}")
+        try:
+            kind = DirectiveKind(item.get("kind"))
+        except ValueError:
+            raise InstructionError(f"LLM output: directive {i} has unknown kind {item.get('kind')!r}") from None
+        region = region_from_json(item.get("region"), width, height)
+        order = item.get("order")
+        if order is not None and (_int(order, "order") < 0 or kind not in (DirectiveKind.COVER, DirectiveKind.FOCUS, DirectiveKind.RAPID)):
+            raise InstructionError(f"LLM output: directive {i}: order must be >= 0 and only on tasks")
+        factor = 1
+        if kind is DirectiveKind.FOCUS:
+            factor = _int(item.get("focus_factor", focus_factor), "focus_factor")
+        elif "focus_factor" in item:
+            raise InstructionError(f"LLM output: directive {i}: only focus takes a focus_factor")
+        directives.append(Directive(kind, region, order, factor, f"llm: {kind.value} {region.name}"))
+    ends = []
+    for key in ("start", "end"):
+        v = data.get(key)
+        ends.append(None if v is None else region_from_json(v, width, height))
+    flags = {}
+    for key in ("only", "return_home"):
+        v = data.get(key, False)
+        if not isinstance(v, bool):
+            raise InstructionError(f"LLM output: '{key}' must be true or false")
+        flags[key] = v
+    unparsed = data.get("unparsed", [])
+    if not isinstance(unparsed, list) or not all(isinstance(u, str) for u in unparsed):
+        raise InstructionError("LLM output: 'unparsed' must be a list of strings")
+    if not directives and ends == [None, None] and not flags["return_home"]:
+        raise InstructionError("the model found nothing to do in the instruction")
+    spec = MissionSpec(
+        width, height, tuple(directives),
+        DirectiveKind.SKIP if flags["only"] else DirectiveKind.COVER,
+        ends[0], ends[1], flags["return_home"], text, tuple(u[:200] for u in unparsed[:20]),
+        ("parsed by an LLM and validated",),
+    )
+    try:
+        return spec.validate()
+    except MissionSpecError as exc:
+        raise ContradictionError(str(exc)) from None
+
+
+def parse_with_llm(text: str | bytes, width: int, height: int, complete: Complete, *,
+                   focus_factor: int = DEFAULT_FOCUS_FACTOR, strict: bool = False) -> MissionSpec:
+    """Like :func:`skypilot.instruction.parse_instruction`, with ``complete`` doing the reading."""
+    try:
+        R.check_field(width, height)
+    except RegionError as exc:
+        raise InstructionError(str(exc)) from None
+    clean = sanitize(text)
+    check_unsafe(clean)  # the model never sees an injection attempt
+    try:
+        reply = complete(build_prompt(clean, width, height))
+    except Exception as exc:  # a backend failure is the operator's to see, not a crash
+        raise InstructionError(f"LLM backend failed: {type(exc).__name__}: {exc}") from None
+    spec = spec_from_json(extract_json(reply), width, height, clean, focus_factor)
+    if strict and spec.unparsed:
+        raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in spec.unparsed))
+    return spec
+
+
+__all__ = ["SCHEMA", "Complete", "build_prompt", "extract_json", "parse_with_llm", "region_from_json",
+           "spec_from_json"]
