@@ -165,6 +165,12 @@ TABLE: list[tuple[str, list[tuple], dict]] = [
     ("start with quadrant IV", [d(K.COVER, Q(4), 0)], {}),
     ("start in quadrant IV", [], {"start": Q(4)}),
     ("the drone should avoid the northern half", [d(K.AVOID, HALF("north"))], {}),
+    ("avoid 3,4 and 5,6", [d(K.AVOID, C((3, 4), (5, 6)))], {}),
+    ("search the 2nd quadrant carefully", [d(K.FOCUS, Q(2))], {}),
+    ("Do a careful search of quadrant II", [d(K.FOCUS, Q(2))], {}),
+    ("Search quadrant II but don't search (1,8)", [d(K.COVER, Q(2)), d(K.SKIP, C((1, 8)))], {}),
+    ("search quadrant II with a factor of 3", [d(K.FOCUS, Q(2), factor=3)], {}),
+    ("search quadrant II carefully. Then quadrant III.", [d(K.FOCUS, Q(2), 0), d(K.COVER, Q(3), 1)], {}),
     ("avoid the no-fly zone", [], {}),
 ]
 

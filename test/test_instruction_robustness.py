@@ -68,6 +68,7 @@ def test_contradictions_are_errors(text: str) -> None:
     ("search row", "which row"),
     ("avoid", "avoid what"),
     ("search quadrant II at factor 9", "focus factor"),
+    ("cover 3, 4, 5", "could not understand"),  # which two of three numbers? not ours to pick
 ])
 def test_out_of_field_and_incomplete_are_clear_errors(text: str, needle: str) -> None:
     with pytest.raises(InstructionError, match=re.escape(needle)):

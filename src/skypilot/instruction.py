@@ -157,6 +157,16 @@ _WORD_SPLITS = {
 
 def tokenize(text: str) -> list[Token]:
     raw = [Token(m.group(0).lower(), m.start(), m.end()) for m in _TOKEN_RE.finditer(text)]
+    merged: list[Token] = []
+    for t in raw:
+        prev = merged[-1] if merged else None
+        if prev is not None and prev.is_num and prev.end == t.start and t.text in ("st", "nd", "rd", "th"):
+            merged[-1] = Token(prev.text + t.text, prev.start, t.end)  # "2nd" is one word
+        elif t.text.endswith("'s") and t.text not in VOCABULARY:
+            merged.append(Token(t.text[:-2], t.start, t.end - 2))  # "quadrant II's corner"
+        else:
+            merged.append(t)
+    raw = merged
     out: list[Token] = []
     for i, t in enumerate(raw):
         # "top-left" -> "top left": a hyphen between two words only joins them
@@ -385,7 +395,8 @@ def _deletes(word: str, depth: int) -> set[str]:
 @lru_cache(maxsize=1)
 def _delete_index() -> dict[str, set[str]]:
     index: dict[str, set[str]] = {}
-    for w in VOCABULARY - _FILLER:  # a filler as target would turn "bring" into "being"
+    # a filler or number word as target would turn "bring" into "being", "give" into "five"
+    for w in VOCABULARY - _FILLER - set(_NUM_WORDS) - set(_ORDINALS):
         if len(w) >= 4 and w.isalpha():
             for d in _deletes(w, 2):
                 index.setdefault(d, set()).add(w)
@@ -596,6 +607,13 @@ class _RegionReader:
             return None
         if self.cell(j):
             return self._cell_or_rect(j)
+        if (  # a bare "3, 4" (rows / columns / quadrant lists were read before we get here)
+            self.t[j].is_num if j < len(self.t) else False
+        ) and t(j + 1) == "," and j + 2 < len(self.t) and self.t[j + 2].is_num and t(j + 3) not in ("-", "to") and not (
+            # "3, 4, 5": a third number makes the pair ambiguous; "3,4 and 5,6" is two cells
+            t(j + 3) in (",", "and") and j + 4 < len(self.t) and self.t[j + 4].is_num and t(j + 5) != ","
+        ):
+            return R.cell((_num(self.t[j]), _num(self.t[j + 2])), w, h), j + 3  # type: ignore[arg-type]
         if a == "x" and _num(self.t[j + 1] if j + 1 < len(self.t) else None) is not None:
             # x 1-4, y 2-6
             xs, k = self.numlist(j + 1)
@@ -737,6 +755,10 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
         except RegionError as exc:
             shown = text[toks[i].start:toks[min(i + 6, n) - 1].end] if text else _span(toks, i, min(i + 6, n))
             raise InstructionError(f"{exc} (in '{shown}')") from None
+        if found is not None and toks[i].is_num and len(items) >= 2 and items[-1].value == "," and (
+            items[-2].kind is It.UNKNOWN and str(items[-2].value).isdigit()
+        ):
+            found = None  # "3, 4, 5": the pair after a stray number is a guess, not a cell
         if found is not None:
             region, j = found
             items.append(Item(It.REGION, region, i, j))
