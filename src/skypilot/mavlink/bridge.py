@@ -137,6 +137,7 @@ class VehicleBridge:
         self._fly_stop = threading.Event()
         self._paused = False
         self._was_lost = False
+        self._flying_wanted = False  # start() was called and nothing has stopped it since
         self.on_progress: list[Callable[[VehicleStatus], None]] = []
         self.link.add_handler(self._on_message)
         self.link.on_connection_change.append(self._on_connection)
@@ -254,6 +255,7 @@ class VehicleBridge:
             with self._lock:
                 flying = self._fly_thread is not None and self._fly_thread.is_alive()
                 self._paused = self._paused or flying or self.offboard.streaming
+            self._flying_wanted = False
             self._fly_stop.set()
             self._pool.submit(self.offboard.stop)
             self._status = ("link lost: plan paused; PX4 holds on its offboard-loss failsafe"
@@ -300,6 +302,7 @@ class VehicleBridge:
             log.error("geofence breach: %s -> %s", self.breach.reason, action)
             self._status = f"geofence breach: {self.breach.reason}; {action}"
             self._paused = True
+            self._flying_wanted = False
             self._fly_stop.set()
             self._pool.submit(self._react, action)
 
@@ -361,9 +364,8 @@ class VehicleBridge:
             self._status = (f"mission of {what} uploaded ({len(items)} items, "
                             f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
             log.info(self._status)
-            if self.config.auto_start and self._armed and mode_name(self._custom_mode) in (
-                    "AUTO.MISSION", "AUTO.LOITER"):
-                return self.start()
+            if self._flying_wanted or (self.config.auto_start and self._armed):
+                return self.start()  # receding horizon: the new plan replaces the old in flight
             return Outcome(True, self._status)
         # offboard: keep the targets; fly them now if we were flying, else on start()
         self._stop_flying()
@@ -373,7 +375,7 @@ class VehicleBridge:
             self._cells_reached = 0
         self._status = f"plan of {what} accepted for offboard"
         log.info(self._status)
-        if was_flying or (self.config.auto_start and self._armed):
+        if was_flying or self._flying_wanted or (self.config.auto_start and self._armed):
             return self.start()
         return Outcome(True, self._status)
 
@@ -453,23 +455,27 @@ class VehicleBridge:
 
     def hold(self) -> Outcome:
         self._paused = True
+        self._flying_wanted = False
         self._stop_flying()
         self.offboard.stop()
         return self._cmd(self.commands.set_mode("hold"), "hold")
 
     def land(self) -> Outcome:
         self._paused = True
+        self._flying_wanted = False
         self._stop_flying()
         self.offboard.stop()
         return self._cmd(self.commands.set_mode("land"), "land")
 
     def rtl(self) -> Outcome:
         self._paused = True
+        self._flying_wanted = False
         self._stop_flying()
         self.offboard.stop()
         return self._cmd(self.commands.set_mode("rtl"), "RTL")
 
     def clear_mission(self) -> Outcome:
+        self._flying_wanted = False
         self._stop_flying()
         with self._lock:
             self._plan, self._uploaded, self._next_cell = [], [], 0
@@ -478,7 +484,13 @@ class VehicleBridge:
         return Outcome(result.ok, self._status)
 
     def start(self) -> Outcome:
-        """Fly the accepted plan (resume from the next unreached cell after a hold)."""
+        """Fly the accepted plan (resume from the next unreached cell after a hold); later
+        plans then fly as they arrive, until hold, land, RTL, clear, breach or link loss."""
+        out = self._start()
+        self._flying_wanted = out.ok
+        return out
+
+    def _start(self) -> Outcome:
         if (bad := self._need_link()) is not None:
             return bad
         if not self._plan:
