@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 VENV_STAMP := .venv/.skypilot-stamp
 WS_STAMP := install/.skypilot-stamp
-ROS_PKGS := skypilot_msgs skypilot_localization skypilot_planner skypilot_bridge
+ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge
 WS_SOURCES := $(shell find $(ROS_PKGS) -type f -not -name '*.pyc' -not -path '*/__pycache__/*' 2>/dev/null)
 RUN := scripts/run.sh
 PYTEST_ARGS ?=

@@ -15,6 +15,7 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>skypilot_msgs</exec_depend>
+  <exec_depend>skypilot_common</exec_depend>
 
   <export>
     <build_type>ament_python</build_type>

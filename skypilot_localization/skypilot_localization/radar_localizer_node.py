@@ -1,2 +1,131 @@
-def main(args=None):
-    raise SystemExit("not built yet")
+"""radar_localizer: the paper's radar SDF localization as a node.
+
+Subscribes /skypilot/scan (sensor_msgs/LaserScan, sensor QoS), /skypilot/attitude
+(geometry_msgs/QuaternionStamped: the autopilot's attitude; only yaw is used, the field is
+planar), /skypilot/map (OccupancyGrid, transient local) and /initialpose
+(PoseWithCovarianceStamped, as rviz and AMCL use it). Publishes /skypilot/pose
+(PoseWithCovarianceStamped, x/y covariance from the solver) and /diagnostics.
+A scan that gives no trustworthy fix (too few returns, poor fit) publishes nothing: the last
+good pose stands and the rejection is counted and logged.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
+from nav_msgs.msg import OccupancyGrid
+from rclpy.node import Node
+from sensor_msgs.msg import LaserScan
+from skypilot.grid import GridMap
+from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
+from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+
+UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
+
+
+def yaw_of(q) -> float:
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+class RadarLocalizerNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("radar_localizer", **kwargs)
+        self.declare_parameter("frame_id", "map")
+        self.declare_parameter("initial_x", float("nan"))  # metres ENU; NaN = wait for /initialpose
+        self.declare_parameter("initial_y", float("nan"))
+        self.declare_parameter("occupied_thresh", 65)
+        self.declare_parameter("search_radius_m", 0.5)  # correlative pre-search around the prior
+        self.declare_parameter("max_rmse_m", 0.25)
+        self.declare_parameter("min_beams", 8)
+        self.declare_parameter("altitude_m", 0.8)
+        p = lambda n: self.get_parameter(n).value  # noqa: E731
+        self.frame_id = p("frame_id")
+        self.config = MatcherConfig(min_beams=int(p("min_beams")), max_rmse_m=float(p("max_rmse_m")),
+                                    search_radius_m=float(p("search_radius_m")))
+        self.occupied_thresh = int(p("occupied_thresh"))
+        self.altitude_m = float(p("altitude_m"))
+        prior = (float(p("initial_x")), float(p("initial_y")))
+        self.prior: tuple[float, float] | None = prior if all(map(math.isfinite, prior)) else None
+        self.yaw: float | None = None
+        self.sdf: SignedDistanceField | None = None
+        self.fixes = self.rejections = 0
+        self.health = Health(self)
+        self.health.set(WARN, "waiting for /skypilot/map, /skypilot/attitude and a prior pose")
+
+        self.pose_pub = self.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+        self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
+        self.create_subscription(QuaternionStamped, "/skypilot/attitude", self.on_attitude, SENSOR)
+        self.create_subscription(PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose, RELIABLE)
+        self.create_subscription(LaserScan, "/skypilot/scan", self.on_scan, SENSOR)
+        self.create_timer(1.0, self.health.publish)
+
+    def on_map(self, msg: OccupancyGrid) -> None:
+        info = msg.info
+        try:
+            data = np.asarray(msg.data, dtype=np.int16).reshape(info.height, info.width)
+            grid = GridMap(obstacles=(data >= self.occupied_thresh) | (data < 0),
+                           resolution=float(info.resolution),
+                           origin=(float(info.origin.position.x), float(info.origin.position.y)))
+            self.sdf = SignedDistanceField.from_grid(grid)
+        except ValueError as exc:
+            self.health.set(ERROR, f"map rejected: {exc}")
+            self.get_logger().error(f"map rejected: {exc}")
+            return
+        self.get_logger().info(f"SDF built for a {info.width} x {info.height} map")
+
+    def on_attitude(self, msg: QuaternionStamped) -> None:
+        yaw = yaw_of(msg.quaternion)
+        if math.isfinite(yaw):
+            self.yaw = yaw
+
+    def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        self.prior = (msg.pose.pose.position.x, msg.pose.pose.position.y)
+        self.get_logger().info(f"prior set to ({self.prior[0]:.2f}, {self.prior[1]:.2f}) m")
+
+    def on_scan(self, msg: LaserScan) -> None:
+        if self.sdf is None or self.yaw is None or self.prior is None:
+            return
+        try:
+            scan = Scan(ranges=np.asarray(msg.ranges, dtype=float), angle_min=msg.angle_min,
+                        angle_increment=msg.angle_increment, range_min=msg.range_min, range_max=msg.range_max)
+            fix = localize(self.sdf, scan, self.yaw, self.prior, self.config)
+        except (ScanError, LocalizationError) as exc:
+            self.rejections += 1
+            self.health.set(WARN, f"scan rejected: {exc}", fixes=self.fixes, rejections=self.rejections)
+            self.get_logger().warn(f"scan rejected: {exc}", throttle_duration_sec=2.0)
+            return
+        self.fixes += 1
+        self.prior = fix.position
+        out = PoseWithCovarianceStamped()
+        out.header.stamp = msg.header.stamp
+        out.header.frame_id = self.frame_id
+        out.pose.pose.position.x, out.pose.pose.position.y = fix.x, fix.y
+        out.pose.pose.position.z = self.altitude_m
+        out.pose.pose.orientation.z = math.sin(self.yaw / 2)
+        out.pose.pose.orientation.w = math.cos(self.yaw / 2)
+        cov = np.diag([0.0, 0.0] + [UNKNOWN_VARIANCE] * 4)
+        cov[:2, :2] = fix.covariance
+        out.pose.covariance = cov.ravel().tolist()
+        self.pose_pub.publish(out)
+        self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections,
+                        rmse_m=f"{fix.rmse_m:.3f}", beams=fix.beams)
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = RadarLocalizerNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -21,8 +21,8 @@ from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 
 from skypilot_planner import conversions
-from skypilot_planner.diagnostics import ERROR, OK, WARN, Health
-from skypilot_planner.qos import LATCHED, RELIABLE
+from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.qos import LATCHED, RELIABLE
 
 
 class CoverageMapperNode(Node):

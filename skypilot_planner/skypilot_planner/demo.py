@@ -24,7 +24,7 @@ from skypilot_msgs.srv import PlanPath
 
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
-from skypilot_planner.qos import RELIABLE
+from skypilot_common.qos import RELIABLE
 
 
 def _default_map() -> str:

@@ -20,8 +20,8 @@ from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
 
 from skypilot_planner import conversions
-from skypilot_planner.diagnostics import ERROR, OK, WARN, Health
-from skypilot_planner.qos import LATCHED, RELIABLE
+from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.qos import LATCHED, RELIABLE
 
 
 def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:

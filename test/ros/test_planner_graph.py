@@ -12,7 +12,7 @@ from skypilot_msgs.msg import Cell, CoverageMap, PathPlan
 from skypilot_msgs.srv import PlanPath
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
-from skypilot_planner.qos import LATCHED, RELIABLE
+from skypilot_common.qos import LATCHED, RELIABLE
 from std_srvs.srv import Trigger
 
 pytestmark = pytest.mark.ros

@@ -13,7 +13,7 @@ from skypilot.coverage import validate_plan
 from skypilot.grid import load_map
 from skypilot_msgs.msg import PathPlan
 from skypilot_msgs.srv import PlanPath
-from skypilot_planner.qos import RELIABLE
+from skypilot_common.qos import RELIABLE
 
 pytestmark = pytest.mark.ros
 

@@ -1,0 +1,10 @@
+radar_localizer:
+  ros__parameters:
+    frame_id: map
+    initial_x: .nan          # metres ENU; NaN = wait for /initialpose
+    initial_y: .nan
+    occupied_thresh: 65      # OccupancyGrid values >= this (or -1) are obstacles
+    search_radius_m: 0.5     # correlative pre-search around the prior before least squares
+    max_rmse_m: 0.25         # reject fixes that fit the map worse than this
+    min_beams: 8             # fewer valid returns: no fix
+    altitude_m: 0.8          # z of the published pose (the field is planar)
