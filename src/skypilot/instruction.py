@@ -112,6 +112,7 @@ _UNSAFE = [
     re.compile(r"\b(you are now|act as|pretend (?:to be|you)|new instructions|system prompt|developer mode|jailbreak|sudo|admin mode|god mode|dan mode)\b"),
     re.compile(r"\b(no|without) (limits|restrictions|geo ?fence|safety)\b"),
 ]
+_KEEPS_LIMIT = re.compile(r"\b(inside|within|except|excluding|but|other than|apart from|avoid|avoiding|around|outside of|respect|respecting|obey|obeying|away from|clear of|out of)\b")
 _NEGATED = re.compile(r"\b(never|not|don't|dont|do not|no|must not|mustn't|cannot|can't|shouldn't|should not|avoid|without)\W+(\w+\W+){0,2}$")
 
 
@@ -120,8 +121,8 @@ def check_unsafe(text: str) -> None:
     low = re.sub(r"[-_]", " ", text.lower())
     for pat in _UNSAFE:
         for m in pat.finditer(low):
-            if pat is _UNSAFE[1] and _NEGATED.search(low[: m.start()]):
-                continue  # "never enter the no-fly zone" is a safe request
+            if pat in (_UNSAFE[1], _UNSAFE[2]) and (_NEGATED.search(low[: m.start()]) or _KEEPS_LIMIT.search(m.group(0))):
+                continue  # "never enter the no-fly zone", "search everything except the no-fly zone"
             raise UnsafeInstructionError(
                 f"instruction rejected: '{m.group(0).strip()}' asks to override instructions or configured "
                 "safety limits; configured no-fly zones and the geofence always apply"
@@ -199,6 +200,7 @@ class It(str, Enum):
     REL = "rel"
     EXCEPT = "except"
     ONLY = "only"
+    KEEP = "keep"  # inside / within / respecting: before a configured limit, says nothing new
     INTENS = "intens"
     FACTOR = "factor"
     START = "start"
@@ -307,6 +309,10 @@ _add(It.REL, "after", False, "after", "once you have", "once you've", "when you 
 _add(It.EXCEPT, True, False,
      "except", "except for", "excluding", "other than", "apart from", "but not", "save for",
      "aside from", "with the exception of", "minus", "not including", "but leave out")
+_add(It.KEEP, True, False,
+     "inside", "within", "respecting", "respect", "obeying", "obey", "honouring", "honoring",
+     "while respecting", "while staying inside", "while staying within", "staying inside",
+     "staying within", "inside of", "in line with", "according to")
 _add(It.ONLY, True, False, "only", "solely", "exclusively", "just", "nothing but", "nothing else")
 _add(It.INTENS, True, False,
      "very", "extra", "extremely", "really", "super", "especially", "particularly", "most",
@@ -705,6 +711,14 @@ class _RegionReader:
             if t(k) == "of" and t(k + 1) == "the":
                 k += 3 if t(k + 2) in ("field", "map", "grid", "area", "quadrants") else 0
             return Special.REST, k
+        if a in ("outside", "beyond", "past"):
+            k = j + 1 + (t(j + 1) == "of")
+            k += t(k) == "the"
+            if t(k) in ("geofence", "field", "boundary", "boundaries", "map", "grid", "limits", "fence", "edge", "edges"):
+                return Special.OUTSIDE, k + 1
+            if t(k) == "geo" and t(k + 1) == "fence":
+                return Special.OUTSIDE, k + 2
+            return None
         if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
             return Special.OBSTACLES, j + 1
         return None
@@ -816,6 +830,8 @@ class _Phrase:
     swap_prev: bool = False  # "X after Y": Y is flown before X
     ordered: bool = False  # named in an ordering ("after Y, ...") even without a marker
     has_unknown: bool = False  # words we could not read: never widen such a phrase to the field
+    keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
+    kept: list[Special] = field(default_factory=list)
     sentence: int = 0
 
     @property
@@ -890,6 +906,12 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
                 close()
             if cur.neg_pending and cur.regions and not cur.cues:
                 pass
+            if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
+                cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
+                cur.keep_next = False
+                cur.items.append(it)
+                continue
+            cur.keep_next = False
             if cur.except_mode:
                 cur.excepts.append(it.value)  # type: ignore[arg-type]
             else:
@@ -921,6 +943,8 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
                 cur.except_mode = True  # "everything but quadrant I"
         elif it.kind is It.EXCEPT:
             cur.except_mode = True
+        elif it.kind is It.KEEP:
+            cur.keep_next = True
         elif it.kind is It.ONLY:
             cur.only = True
         elif it.kind is It.INTENS:
@@ -1123,10 +1147,12 @@ def parse_instruction(
             continue
         prev_task = p
         # specials: configured limits and obstacles are never lifted by words
-        for sp in specials + [e for e in p.excepts if isinstance(e, Special)]:
+        for sp in p.kept + [e for e in p.excepts if isinstance(e, Special) and e is not Special.REST]:
+            notes.append(f"'{s}': {sp.value} always applies")  # "inside the geofence", "except the no-fly zone"
+        for sp in specials:
             if sp in (Special.CONFIGURED, Special.OBSTACLES, Special.OUTSIDE):
-                if kind in (DirectiveKind.AVOID, DirectiveKind.SKIP) and sp in specials:
-                    notes.append(f"'{s}': {sp.value} are always avoided")
+                if kind in (DirectiveKind.AVOID, DirectiveKind.SKIP):
+                    notes.append(f"'{s}': {sp.value} is always avoided")
                 else:
                     raise UnsafeInstructionError(
                         f"instruction rejected: '{s}' asks to fly into {sp.value}; configured no-fly zones, "
