@@ -904,8 +904,6 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
                 close()
             if cur.regions and cur.post_cue and not cur.except_mode:
                 close()
-            if cur.neg_pending and cur.regions and not cur.cues:
-                pass
             if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
                 cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
                 cur.keep_next = False
@@ -1097,14 +1095,15 @@ def parse_instruction(
         else:
             seq.append(p)
 
-    directives: list[tuple[Directive, _Phrase]] = []
+    # (directive, order key or None, is "the rest" placeholder)
+    directives: list[tuple[Directive, float | None, bool]] = []
     start: Region | None = None
     end: Region | None = None
     home = False
     exclusive = False
     prev_task: _Phrase | None = None
     any_marker = any(p.marker or p.ordered or p.swap_prev for p in seq)
-    step, steps = 0, {}
+    step = 0
     for p in seq:
         s = src(p)
         if p.role == "home":
@@ -1203,38 +1202,28 @@ def parse_instruction(
                 if p.marker == "then":
                     step += 1
                 order_key = step
-        d = Directive(kind, region if isinstance(region, Region) else Region("the rest of the field", frozenset()),
-                      None, factor, s)
-        directives.append((d, p))
-        steps[id(d)] = order_key
+        is_rest = not isinstance(region, Region)
+        placeholder = Region("the rest of the field", frozenset())
+        directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))
         if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
-            ex = R.union(ex_regs)
-            directives.append((Directive(DirectiveKind.SKIP, ex, None, 1, s), p))
+            directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
 
-    # "the rest": everything no other directive names
-    named = frozenset().union(*(d.cells for d, p in directives if Special.REST not in p.regions))
-    field_cells = R.whole(width, height).cells
+    # "the rest": every cell that no other directive names; then order keys -> steps 0, 1, ...
+    named = frozenset().union(*(d.cells for d, _, rest in directives if not rest))
+    rest_cells = R.whole(width, height).cells - named
+    ranks = sorted({k for _, k, _ in directives if k is not None})
     resolved: list[Directive] = []
-    for d, p in directives:
-        key = steps.get(id(d))
-        if Special.REST in p.regions and d.kind is not DirectiveKind.SKIP or (Special.REST in p.regions and not d.cells):
-            cells = (field_cells - named) | d.cells
-            if not cells:
+    for d, key, is_rest in directives:
+        region = d.region
+        if is_rest:
+            if not rest_cells:
                 raise InstructionError(f"'{d.source}': 'the rest' is empty, every cell is already named")
-            d = Directive(d.kind, Region("the rest of the field", cells), None, d.focus_factor, d.source)
-        resolved.append(d)
-        steps[id(d)] = key
-    ranks = sorted({k for k in steps.values() if k is not None})
-    resolved = [
-        Directive(d.kind, d.region, ranks.index(steps[id(d)]) if steps.get(id(d)) is not None else None,
-                  d.focus_factor, d.source)
-        for d in resolved
-    ]
+            region = Region("the rest of the field", rest_cells)
+        order = ranks.index(key) if key is not None else None
+        resolved.append(Directive(d.kind, region, order, d.focus_factor, d.source))
 
     if not resolved and start is None and end is None and not home:
-        if notes and any("always avoided" in n for n in notes):
-            pass  # "avoid the no-fly zone": already true, a valid (empty) spec
-        else:
+        if not any("always avoided" in n for n in notes):  # "avoid the no-fly zone" is a valid no-op
             shown = clean if len(clean) <= 80 else clean[:77] + "..."
             raise InstructionError(
                 f"could not understand '{shown}': no region and action recognised "
