@@ -1,0 +1,49 @@
+# mavlink_bridge parameters. Defaults match PX4 SITL on this machine and the paper's field:
+# 10 x 10 cells of 2 m, flown at 0.8 m. Timeouts follow the MAVLink mission protocol.
+mavlink_bridge:
+  ros__parameters:
+    # link: PX4 SITL sends its onboard stream to 14540; on a Jetson use serial:/dev/ttyTHS1:921600
+    url: "udpin:0.0.0.0:14540"
+    sysid: 1                  # a companion shares the vehicle's system id
+    compid: 191               # MAV_COMP_ID_ONBOARD_COMPUTER
+    target_system: 0          # 0 = the first autopilot heard
+    heartbeat_hz: 1.0
+    link_timeout_s: 3.0       # no message for this long = link lost (plan paused)
+    reconnect_interval_s: 1.0
+    signing_key_file: ""      # MAVLink 2 signing key (64 hex digits or a passphrase)
+    # how plans are flown: "mission" (upload, AUTO.MISSION) or "offboard" (setpoints per cell)
+    link_mode: "mission"
+    # the field (same grid as the coverage map) and where it is on Earth
+    field_width: 10
+    field_height: 10
+    resolution: 2.0
+    grid_origin_x: 0.0        # ENU metres of cell (0,0)'s south-west corner
+    grid_origin_y: 0.0
+    origin_lat: .nan          # geodetic ENU origin; NaN = PX4's HOME_POSITION
+    origin_lon: .nan
+    altitude_m: 0.8           # above home
+    acceptance_radius_m: 0.3  # at most half a cell (PX4's NAV_ACC_RAD default of 10 m is useless here)
+    hold_s: 0.0
+    # safety, enforced whatever the planner sends
+    plan_margin_m: 0.5        # planned points at least this far inside the field
+    breach_margin_m: 1.0      # flying this far outside = breach: hold at once
+    land_after_breach_s: 5.0  # ... and land if it lasts
+    min_altitude_m: 0.5
+    max_altitude_m: 3.0
+    max_speed_m_s: 1.0
+    max_plan_cells: 500
+    # protocol timing
+    mission_initial_timeout_s: 1.5
+    mission_item_timeout_s: 0.25
+    mission_retries: 5
+    command_timeout_s: 1.5
+    command_retries: 3
+    offboard_rate_hz: 20.0
+    offboard_warmup_s: 1.5    # stream this long before asking for OFFBOARD
+    verify_upload: true       # read the mission back and compare
+    param_check: "warn"       # COM_OF_LOSS_T, COM_OBL_RC_ACT, NAV_DLL_ACT, GF_ACTION: warn | refuse | off
+    auto_start: false         # fly a new plan at once if armed (else wait for ~/start)
+    # outputs
+    state_rate_hz: 10.0
+    pose_rate_hz: 20.0
+    frame_id: "map"

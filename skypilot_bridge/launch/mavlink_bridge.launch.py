@@ -1,0 +1,26 @@
+"""mavlink_bridge with its YAML parameters (needs launch_ros: a full ROS 2 install).
+
+    ros2 launch skypilot_bridge mavlink_bridge.launch.py url:=serial:/dev/ttyTHS1:921600 link_mode:=offboard
+"""
+
+import os
+
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+
+
+def generate_launch_description():
+    params = os.path.join(get_package_share_directory("skypilot_bridge"), "config", "mavlink_bridge.yaml")
+    return LaunchDescription([
+        DeclareLaunchArgument("url", default_value="udpin:0.0.0.0:14540",
+                              description="MAVLink URL of the autopilot"),
+        DeclareLaunchArgument("link_mode", default_value="mission",
+                              description="mission (AUTO.MISSION) or offboard (setpoints)"),
+        Node(package="skypilot_bridge", executable="mavlink_bridge", name="mavlink_bridge",
+             parameters=[params, {"url": LaunchConfiguration("url"),
+                                  "link_mode": LaunchConfiguration("link_mode")}],
+             output="screen"),
+    ])

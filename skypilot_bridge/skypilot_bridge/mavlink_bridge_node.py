@@ -1,0 +1,274 @@
+"""mavlink_bridge: PX4 over MAVLink for the Skypilot graph (a thin adapter over
+``skypilot.mavlink.VehicleBridge``; all protocol and safety logic lives in the core).
+
+Subscribes
+  /skypilot/path_plan   skypilot_msgs/PathPlan          whole plan, checked against the geofence
+  /skypilot/waypoint    geometry_msgs/PointStamped      one goal, ENU metres in the field frame
+Publishes
+  /skypilot/vehicle_state  skypilot_msgs/VehicleState   at state_rate_hz (10 Hz)
+  /skypilot/vehicle_pose   geometry_msgs/PoseStamped    ENU/FLU at pose_rate_hz (20 Hz), sensor QoS
+  /skypilot/attitude       geometry_msgs/QuaternionStamped  ENU/FLU body attitude, sensor QoS
+  /diagnostics             diagnostic_msgs/DiagnosticArray  link health and counters, 1 Hz
+Serves (std_srvs/Trigger unless noted), under the node's namespace (~/):
+  ~/arm, ~/start, ~/hold, ~/land, ~/rtl, ~/clear_mission, ~/takeoff (skypilot_msgs/Takeoff)
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import rclpy
+from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from skypilot.mavlink import (BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits,
+                              VehicleBridge, VehicleStatus)
+from skypilot.mavlink.commands import CommandTimeouts
+from skypilot_msgs.msg import PathPlan, VehicleState
+from skypilot_msgs.srv import Takeoff
+from std_srvs.srv import Trigger
+
+from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.qos import RELIABLE, SENSOR
+
+# name, default: every parameter the node reads (config/mavlink_bridge.yaml sets them)
+PARAMETERS: dict[str, object] = {
+    "url": "udpin:0.0.0.0:14540",
+    "sysid": 1,
+    "compid": 191,
+    "target_system": 0,
+    "heartbeat_hz": 1.0,
+    "link_timeout_s": 3.0,
+    "reconnect_interval_s": 1.0,
+    "signing_key_file": "",
+    "link_mode": "mission",
+    "field_width": 10,
+    "field_height": 10,
+    "resolution": 2.0,
+    "grid_origin_x": 0.0,
+    "grid_origin_y": 0.0,
+    "origin_lat": math.nan,
+    "origin_lon": math.nan,
+    "altitude_m": 0.8,
+    "acceptance_radius_m": 0.3,
+    "hold_s": 0.0,
+    "plan_margin_m": 0.5,
+    "breach_margin_m": 1.0,
+    "min_altitude_m": 0.5,
+    "max_altitude_m": 3.0,
+    "max_speed_m_s": 1.0,
+    "max_plan_cells": 500,
+    "land_after_breach_s": 5.0,
+    "mission_initial_timeout_s": 1.5,
+    "mission_item_timeout_s": 0.25,
+    "mission_retries": 5,
+    "command_timeout_s": 1.5,
+    "command_retries": 3,
+    "offboard_rate_hz": 20.0,
+    "offboard_warmup_s": 1.5,
+    "verify_upload": True,
+    "param_check": "warn",
+    "auto_start": False,
+    "state_rate_hz": 10.0,
+    "pose_rate_hz": 20.0,
+    "frame_id": "map",
+}
+
+
+class _RosLogHandler(logging.Handler):
+    """The core logs with ``logging``; show it in the node's ROS log."""
+
+    def __init__(self, node: Node) -> None:
+        super().__init__()
+        self._logger = node.get_logger()
+
+    def emit(self, record: logging.LogRecord) -> None:
+        text = f"[{record.name.rsplit('.', 1)[-1]}] {record.getMessage()}"
+        if record.levelno >= logging.ERROR:
+            self._logger.error(text)
+        elif record.levelno >= logging.WARNING:
+            self._logger.warning(text)
+        else:
+            self._logger.info(text)
+
+
+def config_from_params(p) -> BridgeConfig:
+    """``p(name)`` -> value; builds (and validates) the core configuration."""
+    link = LinkConfig(url=str(p("url")), sysid=int(p("sysid")), compid=int(p("compid")),
+                      target_system=int(p("target_system")), heartbeat_hz=float(p("heartbeat_hz")),
+                      link_timeout_s=float(p("link_timeout_s")),
+                      reconnect_interval_s=float(p("reconnect_interval_s")),
+                      signing_key_file=str(p("signing_key_file")))
+    limits = SafetyLimits(field_width=int(p("field_width")), field_height=int(p("field_height")),
+                          resolution=float(p("resolution")),
+                          origin=(float(p("grid_origin_x")), float(p("grid_origin_y"))),
+                          plan_margin_m=float(p("plan_margin_m")),
+                          breach_margin_m=float(p("breach_margin_m")),
+                          min_altitude_m=float(p("min_altitude_m")),
+                          max_altitude_m=float(p("max_altitude_m")),
+                          max_speed_m_s=float(p("max_speed_m_s")),
+                          max_plan_cells=int(p("max_plan_cells")),
+                          land_after_breach_s=float(p("land_after_breach_s")))
+    cfg = BridgeConfig(
+        link=link, link_mode=str(p("link_mode")), limits=limits,
+        origin_lat=float(p("origin_lat")), origin_lon=float(p("origin_lon")),
+        altitude_m=float(p("altitude_m")), acceptance_radius_m=float(p("acceptance_radius_m")),
+        hold_s=float(p("hold_s")),
+        mission=MissionTimeouts(float(p("mission_initial_timeout_s")),
+                                float(p("mission_item_timeout_s")), int(p("mission_retries"))),
+        commands=CommandTimeouts(float(p("command_timeout_s")), int(p("command_retries"))),
+        offboard_rate_hz=float(p("offboard_rate_hz")), offboard_warmup_s=float(p("offboard_warmup_s")),
+        verify_upload=bool(p("verify_upload")), param_check=str(p("param_check")),
+        auto_start=bool(p("auto_start")))
+    cfg.validate()
+    return cfg
+
+
+class MavlinkBridgeNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("mavlink_bridge", **kwargs)
+        for name, default in PARAMETERS.items():
+            self.declare_parameter(name, default)
+        p = lambda name: self.get_parameter(name).value  # noqa: E731
+        self.frame_id = str(p("frame_id"))
+        self._log_handler = _RosLogHandler(self)
+        core_log = logging.getLogger("skypilot")
+        core_log.addHandler(self._log_handler)
+        core_log.setLevel(logging.INFO)
+        self.bridge = VehicleBridge(config_from_params(p))
+        self.health = Health(self, hardware_id=str(p("url")))
+
+        services = ReentrantCallbackGroup()      # commands block on ACKs: never on the timers
+        inputs = MutuallyExclusiveCallbackGroup()  # plans are applied one at a time, in order
+        self.state_pub = self.create_publisher(VehicleState, "/skypilot/vehicle_state", RELIABLE)
+        self.pose_pub = self.create_publisher(PoseStamped, "/skypilot/vehicle_pose", SENSOR)
+        self.att_pub = self.create_publisher(QuaternionStamped, "/skypilot/attitude", SENSOR)
+        self.create_subscription(PathPlan, "/skypilot/path_plan", self.on_plan, RELIABLE,
+                                 callback_group=inputs)
+        self.create_subscription(PointStamped, "/skypilot/waypoint", self.on_waypoint, RELIABLE,
+                                 callback_group=inputs)
+        for name, fn in (("arm", self.bridge.arm), ("start", self.bridge.start),
+                         ("hold", self.bridge.hold), ("land", self.bridge.land),
+                         ("rtl", self.bridge.rtl), ("clear_mission", self.bridge.clear_mission)):
+            self.create_service(Trigger, f"~/{name}", self._trigger(name, fn), callback_group=services)
+        self.create_service(Takeoff, "~/takeoff", self.on_takeoff, callback_group=services)
+        self.create_timer(1.0 / float(p("state_rate_hz")), self.publish_state)
+        self.create_timer(1.0 / float(p("pose_rate_hz")), self.publish_pose)
+        self.create_timer(1.0, self.publish_health)
+        self.bridge.open()
+        self.get_logger().info(f"mavlink_bridge on {p('url')}, link_mode {p('link_mode')}, field "
+                               f"{p('field_width')}x{p('field_height')} cells of {p('resolution')} m")
+
+    # --- inputs ---
+    def on_plan(self, msg: PathPlan) -> None:
+        cells = [(c.x, c.y) for c in msg.cells]
+        out = self.bridge.submit_plan(cells)
+        self._report(out.ok, f"plan {msg.plan_id} ({len(cells)} cells): {out.message}")
+
+    def on_waypoint(self, msg: PointStamped) -> None:
+        if msg.header.frame_id and msg.header.frame_id != self.frame_id:
+            self.get_logger().warning(f"waypoint in frame '{msg.header.frame_id}' ignored: "
+                                      f"expected '{self.frame_id}' (ENU metres)")
+            return
+        out = self.bridge.submit_waypoint(msg.point.x, msg.point.y)
+        self._report(out.ok, f"waypoint ({msg.point.x:.2f}, {msg.point.y:.2f}): {out.message}")
+
+    def _trigger(self, name, fn):
+        def cb(_request, response):
+            out = fn()
+            response.success, response.message = out.ok, out.message
+            self._report(out.ok, f"{name}: {out.message}")
+            return response
+        return cb
+
+    def on_takeoff(self, request, response):
+        out = self.bridge.takeoff(float(request.altitude_m))
+        response.success, response.message = out.ok, out.message
+        self._report(out.ok, f"takeoff: {out.message}")
+        return response
+
+    def _report(self, ok: bool, text: str) -> None:
+        # rclpy fixes a severity per call site: one site per severity
+        if ok:
+            self.get_logger().info(text)
+        else:
+            self.get_logger().warning(text)
+
+    # --- outputs ---
+    def publish_state(self) -> None:
+        st = self.bridge.status()
+        self.state_pub.publish(state_message(st, self.get_clock().now().to_msg(), self.frame_id))
+
+    def publish_pose(self) -> None:
+        st = self.bridge.status()
+        if not st.home_known or math.isnan(st.position_enu[0]):
+            return
+        stamp = self.get_clock().now().to_msg()
+        pose = PoseStamped()
+        pose.header.stamp, pose.header.frame_id = stamp, self.frame_id
+        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = st.position_enu
+        w, x, y, z = st.attitude_enu
+        q = pose.pose.orientation
+        q.w, q.x, q.y, q.z = w, x, y, z
+        self.pose_pub.publish(pose)
+        att = QuaternionStamped()
+        att.header.stamp, att.header.frame_id = stamp, self.frame_id
+        att.quaternion.w, att.quaternion.x, att.quaternion.y, att.quaternion.z = w, x, y, z
+        self.att_pub.publish(att)
+
+    def publish_health(self) -> None:
+        st = self.bridge.status()
+        if not st.connected:
+            level, text = ERROR, "no link to the autopilot"
+        elif st.param_warnings or "breach" in st.status_text or "failed" in st.status_text:
+            level, text = WARN, st.status_text if not st.param_warnings else "; ".join(st.param_warnings)
+        else:
+            level, text = OK, st.status_text
+        self.health.set(level, text, flight_mode=st.flight_mode, armed=st.armed,
+                        link_mode=st.link_mode, cells_reached=st.cells_reached,
+                        last_statustext=st.last_statustext, **st.stats)
+        self.health.publish()
+
+    def destroy_node(self) -> None:
+        self.bridge.close()
+        logging.getLogger("skypilot").removeHandler(self._log_handler)
+        super().destroy_node()
+
+
+def state_message(st: VehicleStatus, stamp, frame_id: str) -> VehicleState:
+    m = VehicleState()
+    m.header.stamp, m.header.frame_id = stamp, frame_id
+    m.connected, m.armed = st.connected, st.armed
+    m.flight_mode, m.link_mode = st.flight_mode, st.link_mode
+    m.position_enu.x, m.position_enu.y, m.position_enu.z = (float(v) for v in st.position_enu)
+    m.heading_enu = float(st.heading_enu)
+    m.battery_remaining = float(st.battery_remaining)
+    m.battery_voltage = float(st.battery_voltage)
+    m.mission_current, m.mission_total = int(st.mission_current), int(st.mission_total)
+    m.cells_reached = int(st.cells_reached)
+    m.holding = bool(st.holding)
+    m.status_text = st.status_text
+    return m
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = MavlinkBridgeNode()
+        executor = MultiThreadedExecutor(num_threads=4)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+
+
+if __name__ == "__main__":
+    main()

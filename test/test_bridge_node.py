@@ -1,0 +1,152 @@
+"""The mavlink_bridge node over real rclpy, against the simulated PX4 on loopback UDP."""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
+pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make setup)")
+
+from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped  # noqa: E402
+from rclpy.executors import MultiThreadedExecutor  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from skypilot_msgs.msg import Cell, PathPlan, VehicleState  # noqa: E402
+from skypilot_msgs.srv import Takeoff  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
+
+from skypilot_bridge.mavlink_bridge_node import PARAMETERS, MavlinkBridgeNode  # noqa: E402
+from skypilot_common.qos import RELIABLE, SENSOR  # noqa: E402
+from test_mavlink_support import lawnmower, start_sim  # noqa: E402
+
+pytestmark = pytest.mark.ros
+REPO = Path(__file__).resolve().parents[1]
+YAML = REPO / "skypilot_bridge" / "config" / "mavlink_bridge.yaml"
+
+
+class Harness:
+    """Bridge node + a test node in one context, spun by a background executor."""
+
+    def __init__(self, overrides: dict) -> None:
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        params = [Parameter(k, value=v) for k, v in overrides.items()]
+        self.node = MavlinkBridgeNode(context=self.context, parameter_overrides=params)
+        self.probe = rclpy.create_node("bridge_probe", context=self.context)
+        self.executor = MultiThreadedExecutor(num_threads=4, context=self.context)
+        self.executor.add_node(self.node)
+        self.executor.add_node(self.probe)
+        self._thread = threading.Thread(target=self.executor.spin, daemon=True)
+        self._thread.start()
+        self.states: list[VehicleState] = []
+        self.poses: list[PoseStamped] = []
+        self.attitudes: list[QuaternionStamped] = []
+        self.probe.create_subscription(VehicleState, "/skypilot/vehicle_state", self.states.append, RELIABLE)
+        self.probe.create_subscription(PoseStamped, "/skypilot/vehicle_pose", self.poses.append, SENSOR)
+        self.probe.create_subscription(QuaternionStamped, "/skypilot/attitude", self.attitudes.append, SENSOR)
+        self.plan_pub = self.probe.create_publisher(PathPlan, "/skypilot/path_plan", RELIABLE)
+        self.wp_pub = self.probe.create_publisher(PointStamped, "/skypilot/waypoint", RELIABLE)
+
+    def call(self, srv_type, name: str, request, timeout_s: float = 10.0):
+        client = self.probe.create_client(srv_type, name)
+        assert client.wait_for_service(timeout_sec=timeout_s), f"{name} not available"
+        future = client.call_async(request)
+        deadline = time.monotonic() + timeout_s
+        while not future.done() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert future.done(), f"no response from {name}"
+        return future.result()
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=2.0)
+        self.node.destroy_node()
+        self.probe.destroy_node()
+        rclpy.shutdown(context=self.context)
+        self._thread.join(timeout=2.0)
+
+
+def wait_until(pred, timeout_s: float) -> bool:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if pred():
+            return True
+        time.sleep(0.02)
+    return pred()
+
+
+def test_yaml_declares_exactly_the_node_parameters():
+    params = yaml.safe_load(YAML.read_text())["mavlink_bridge"]["ros__parameters"]
+    assert set(params) == set(PARAMETERS)
+    for k, v in params.items():
+        d = PARAMETERS[k]
+        if isinstance(d, float) and math.isnan(d):
+            assert math.isnan(v)
+        else:
+            assert v == d and type(v) is type(d), k
+
+
+def test_node_connects_publishes_state_and_flies_a_plan():
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    h = Harness({"url": sim.url_for_client, "link_mode": "mission", "max_speed_m_s": 100.0,
+                 "param_check": "off"})
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
+        st = h.states[-1]
+        assert st.flight_mode == "AUTO.LOITER" and not st.armed and st.link_mode == "mission"
+        # attitude in ENU: the sim faces north (NED yaw 0) -> ENU yaw 90 deg
+        q = h.attitudes[-1].quaternion
+        assert math.isclose(2 * math.atan2(q.z, q.w), math.pi / 2, abs_tol=1e-3)
+        # a plan with a cell outside the field: rejected whole, nothing uploaded
+        bad = PathPlan(plan_id=1, cells=[Cell(x=x, y=y) for x, y in lawnmower(3, 1) + [(3, 1), (3, 10)]])
+        h.plan_pub.publish(bad)
+        assert wait_until(lambda: "rejected" in h.states[-1].status_text, 5.0), h.states[-1].status_text
+        assert sim.snapshot()["mission"] == []
+        # a good one: uploaded, then ~/start flies it and progress comes back
+        good = PathPlan(plan_id=2, cells=[Cell(x=x, y=y) for x, y in lawnmower(10, 2)])
+        h.plan_pub.publish(good)
+        assert wait_until(lambda: "uploaded" in h.states[-1].status_text, 5.0), h.states[-1].status_text
+        assert len(sim.snapshot()["mission"]) == 21
+        res = h.call(Trigger, "/mavlink_bridge/start", Trigger.Request())
+        assert res.success, res.message
+        assert wait_until(lambda: h.states[-1].cells_reached == 20, 20.0), h.states[-1]
+        assert h.states[-1].armed and h.states[-1].mission_total == 21
+        res = h.call(Trigger, "/mavlink_bridge/hold", Trigger.Request())
+        assert res.success and sim.snapshot()["mode"] == "AUTO.LOITER"
+        x, y = h.poses[-1].pose.position.x, h.poses[-1].pose.position.y
+        assert math.hypot(x - 1.0, y - 3.0) < 0.5  # the last cell (0, 1) centre
+        res = h.call(Trigger, "/mavlink_bridge/land", Trigger.Request())
+        assert res.success
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 2.0)
+    finally:
+        h.close()
+        sim.stop()
+
+
+def test_node_offboard_takeoff_and_waypoint():
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 20.0,
+                 "param_check": "off"})
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
+        res = h.call(Takeoff, "/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=4.0))
+        assert not res.success and "outside" in res.message  # above the 3 m band
+        res = h.call(Takeoff, "/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=1.0))
+        assert res.success, res.message
+        assert sim.snapshot()["mode"] == "OFFBOARD" and sim.snapshot()["armed"]
+        wp = PointStamped()
+        wp.header.frame_id = "map"
+        wp.point.x, wp.point.y = 7.0, 5.0
+        h.wp_pub.publish(wp)
+        assert wait_until(lambda: h.states[-1].status_text.startswith("plan of waypoint"), 5.0)
+        assert h.call(Trigger, "/mavlink_bridge/start", Trigger.Request()).success
+        assert wait_until(lambda: h.states[-1].cells_reached == 1, 10.0), h.states[-1]
+        p = h.poses[-1].pose.position
+        assert math.hypot(p.x - 7.0, p.y - 5.0) < 0.4 and abs(p.z - 0.8) < 0.35
+    finally:
+        h.close()
+        sim.stop()
