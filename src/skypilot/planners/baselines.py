@@ -66,7 +66,7 @@ class LawnmowerPlanner:
 
     def plan(self, grid: GridMap, coverage: CoverageState | None, start: Cell, spec: Any = None, horizon: int | None = None, no_fly: frozenset[Cell] = frozenset()) -> Plan:
         t0 = time.perf_counter()
-        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable)
+        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         cl = prob.closure
         targets = [int(i) for i in prob.targets]
         best: list[int] = []
@@ -95,7 +95,7 @@ class GreedyPlanner:
 
     def plan(self, grid: GridMap, coverage: CoverageState | None, start: Cell, spec: Any = None, horizon: int | None = None, no_fly: frozenset[Cell] = frozenset()) -> Plan:
         t0 = time.perf_counter()
-        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable)
+        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         cl = prob.closure
         left = np.zeros(cl.size, dtype=bool)
         left[prob.targets] = True

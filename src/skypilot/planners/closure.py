@@ -66,23 +66,29 @@ def closure_for(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> Closure
     if hit is not None:
         _CACHE.move_to_end(key)
         return hit
-    cells = [c for c in grid.free_cells() if c not in no_fly]
-    if not cells:
+    fly = ~grid.obstacles
+    for x, y in no_fly:
+        if grid.in_bounds((x, y)):
+            fly[y, x] = False
+    if not fly.any():
         raise GridError("map has no free cells to fly" + (" outside the no-fly zone" if no_fly else ""))
+    ys, xs = np.nonzero(fly)  # index order: row by row from the south edge
+    cells = [(int(x), int(y)) for x, y in zip(xs, ys)]
     index = {c: i for i, c in enumerate(cells)}
-    rows: list[int] = []
-    cols: list[int] = []
-    nbrs: list[list[int]] = []
-    for i, (x, y) in enumerate(cells):
-        mine = []
-        for dx, dy in MOVES:
-            j = index.get((x + dx, y + dy))
-            if j is not None:
-                mine.append(j)
-                rows.append(i)
-                cols.append(j)
-        nbrs.append(mine)
     n = len(cells)
+    ids = np.full(fly.shape, -1, dtype=np.int64)
+    ids[ys, xs] = np.arange(n)
+    # neighbour id per move N, E, S, W (-1: blocked or off the map), built with array shifts
+    nb = np.full((n, 4), -1, dtype=np.int64)
+    H, Wd = fly.shape
+    for col, (dx, dy) in enumerate(MOVES):
+        tx, ty = xs + dx, ys + dy
+        inside = (tx >= 0) & (tx < Wd) & (ty >= 0) & (ty < H)
+        nb[inside, col] = ids[ty[inside], tx[inside]]
+    nbrs = [[int(j) for j in row if j >= 0] for row in nb]
+    has = nb >= 0
+    rows = np.repeat(np.arange(n), 4)[has.ravel()]
+    cols = nb.ravel()[has.ravel()]
     adj = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n)).tocsr()
     dist_f, pred = shortest_path(adj, method="D", unweighted=True, directed=False, return_predecessors=True)
     dist = np.where(np.isfinite(dist_f), dist_f, -1).astype(np.int32)
@@ -91,3 +97,8 @@ def closure_for(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> Closure
     if len(_CACHE) > _CACHE_SIZE:
         _CACHE.popitem(last=False)
     return closure
+
+
+def clear_cache() -> None:
+    """Forget cached closures (benchmarks time cold plans)."""
+    _CACHE.clear()

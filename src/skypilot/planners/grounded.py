@@ -36,6 +36,7 @@ def search_order(
     deadline: float,
     k_cand: int = 8,
     warm: np.ndarray | None = None,
+    constructions: int = 1,
 ) -> np.ndarray:
     """Best open tour found (local ids, node 0 first, dummy last) on the dummy-extended D."""
     m = D.shape[0] - 1
@@ -48,7 +49,11 @@ def search_order(
     for r, init in enumerate(starts):
         if r > 0 and time.perf_counter() > deadline:
             break
-        P = init if init is not None else greedy_order(D, deg, rng if r > 0 else None, adj)
+        if init is None:
+            # cheap randomised greedy walks first; improve only the shortest
+            tries = [greedy_order(D, deg, rng if (r or t) else None, adj) for t in range(constructions)]
+            init = min(tries, key=lambda q: tour_length(q, D))
+        P = init
         P = local_search(P, D, cand, deadline=deadline)
         length = tour_length(P, D)
         for _ in range(kicks):
@@ -81,7 +86,9 @@ def long_simple_path(adj: list[np.ndarray], m: int, rng: np.random.Generator, tr
             end = path[-1]
             nxt = [int(u) for u in adj[end] if not on[u]]
             if nxt:
-                onward = [int((~on[adj[u]]).sum()) + rng.random() for u in nxt]
+                # Warnsdorff, but a cell with no way on ends the path: take it only if it is all
+                onward = [int((~on[adj[u]]).sum()) for u in nxt]
+                onward = [(o if o > 0 else 9) + rng.random() for o in onward]
                 u = nxt[int(np.argmin(onward))]
                 path.append(u)
                 on[u] = True
@@ -118,9 +125,11 @@ class GroundedPlanner:
     c1: float = 1.0
     c2: float = 0.0
     restarts: int = 3
-    kicks: int = 12
+    kicks: int = 10_000  # ILS kicks; in practice the time budget ends the search
     warm_kicks: int = 2
-    time_budget_s: float = 0.25  # hard cap on the search; results stay deterministic below it
+    constructions: int = 4
+    time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
+    replan_budget_s: float = 0.003  # warm-started replans (receding horizon) polish for this long
     seed: int = 0
     allow_unreachable: bool = False
     _memo: dict[str, Any] = field(default_factory=dict, repr=False)
@@ -135,7 +144,7 @@ class GroundedPlanner:
         no_fly: frozenset[Cell] = frozenset(),
     ) -> Plan:
         t0 = time.perf_counter()
-        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable)
+        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         if horizon is not None and horizon < 1:
             raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
         walks = self._candidate_walks(prob, t0)
@@ -170,6 +179,14 @@ class GroundedPlanner:
         )
 
     # --- search -------------------------------------------------------------------------------
+    def search_budget(self, nodes: int, warm: bool) -> float:
+        """Seconds of search: the anytime loop stops there (quality, not latency, gives way)."""
+        if warm:
+            return self.replan_budget_s
+        if self.time_budget_s is not None:
+            return self.time_budget_s
+        return min(0.008 * max(1.0, nodes / 100) ** 1.5, 0.25)
+
     def _warm_order(self, prob: Problem) -> np.ndarray | None:
         """The previous walk, shifted by one flown cell, as a local order (if it still fits)."""
         memo = self._memo
@@ -192,14 +209,16 @@ class GroundedPlanner:
         m = len(prob.targets) + 1
         if m == 1:
             return [("nothing left to cover", [])]
-        deadline = t0 + self.time_budget_s
+        warm = self._warm_order(prob)
+        budget = self.search_budget(m, warm is not None)
+        # with c2 > 0 a second candidate (revisit-free path first) shares the budget
+        deadline = t0 + (budget / 2 if self.c2 > 0 else budget)
         rng = np.random.default_rng(self.seed)
         D = prob.local_dist()
         adj, deg = prob.local_adjacency()
-        warm = self._warm_order(prob)
         kicks = self.warm_kicks if warm is not None else self.kicks
         restarts = 0 if warm is not None else self.restarts
-        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm)
+        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, constructions=self.constructions)
         walks = [("shortest covering walk found", prob.cells_of_order(order))]
         if self.c2 > 0:
             path = long_simple_path(adj, m, rng)
@@ -211,7 +230,7 @@ class GroundedPlanner:
                 sub_adj_map = {int(g): i for i, g in enumerate(sub)}
                 sadj = [np.array([sub_adj_map[int(j)] for j in adj[int(g)] if int(j) in sub_adj_map], dtype=np.int64) for g in sub]
                 sdeg = np.array([len(a) for a in sadj], dtype=np.int64)
-                sorder = search_order(Ds, sadj, sdeg, rng, 1, 2, deadline)
+                sorder = search_order(Ds, sadj, sdeg, rng, 1, self.kicks, t0 + budget)
                 tail = [int(sub[i]) for i in sorder if i < len(sub)][1:]
                 full = path + tail
             else:

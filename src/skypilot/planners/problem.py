@@ -57,10 +57,14 @@ def build_problem(
     start: Cell,
     no_fly: frozenset[Cell] | set[Cell] | Sequence[Cell] = frozenset(),
     allow_unreachable: bool = False,
+    spec: object = None,
 ) -> Problem:
-    """Check the inputs (clear GridError messages) and collect what is left to cover."""
+    """Check the inputs (clear GridError messages) and collect what is left to cover. A
+    MissionSpec's avoid cells join ``no_fly`` (hard: never entered)."""
     start = check_start(grid, start)
-    no_fly = frozenset((int(c[0]), int(c[1])) for c in no_fly)
+    avoid = getattr(spec, "avoid_cells", None)
+    extra = avoid() if callable(avoid) else ()
+    no_fly = frozenset((int(c[0]), int(c[1])) for c in (*no_fly, *extra) if grid.in_bounds((int(c[0]), int(c[1]))))
     if start in no_fly:
         raise GridError(f"start {start} is inside the no-fly zone")
     if coverage is None:

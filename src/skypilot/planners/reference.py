@@ -236,7 +236,7 @@ class ReferencePlanner:
         from skypilot.planners.problem import build_problem
 
         t0 = time.perf_counter()
-        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable)
+        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         if len(prob.targets) == 0:
             return finish_plan(self.name, prob, [], t0, horizon, "nothing left to cover", {"optimal": True, "lower_bound": 0, "gap": 0.0})
         upper = GroundedPlanner(allow_unreachable=self.allow_unreachable).plan(grid, coverage, start, no_fly=no_fly)

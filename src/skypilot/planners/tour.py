@@ -159,36 +159,52 @@ def local_search(P: np.ndarray, D: np.ndarray, cand: np.ndarray, max_moves: int 
         if delta >= 0:
             break
         P = _apply(P, move)
-        if deadline is not None and (it & 7) == 7 and time.perf_counter() > deadline:
+        if deadline is not None and time.perf_counter() > deadline:
             break
     return P
 
 
-def greedy_order(D: np.ndarray, free_deg: np.ndarray, rng: np.random.Generator | None, adj: np.ndarray | None = None) -> np.ndarray:
-    """Nearest-unvisited order from node 0 (dummy excluded). Ties go to the candidate with
-    fewest unvisited neighbours (Warnsdorff: hug walls, do not strand cells), then at random."""
+def greedy_order(D: np.ndarray, free_deg: np.ndarray, rng: np.random.Generator | None, adj: list[np.ndarray] | None = None) -> np.ndarray:
+    """Nearest-unvisited order from node 0 (dummy excluded). Among unvisited 4-neighbours the
+    one with fewest unvisited neighbours wins (Warnsdorff: hug walls, do not strand cells),
+    ties at random; with none left nearby, fly to the nearest unvisited cell (fewest
+    unvisited neighbours first). Pure Python on the common path: numpy only when stuck."""
     m = D.shape[0] - 1
     unvisited = np.ones(m, dtype=bool)
     unvisited[0] = False
-    deg = free_deg.astype(np.int64).copy()
+    deg = [int(v) for v in free_deg[:m]]
+    nbr = [a.tolist() for a in adj] if adj is not None else [[] for _ in range(m)]
+    left = [True] * m
+    left[0] = False
+    for j in nbr[0]:
+        deg[j] -= 1
     order = [0]
     cur = 0
-    noise = rng.random(m) if rng is not None else np.zeros(m)
+    jitter = rng.random if rng is not None else (lambda: 0.0)
     for _ in range(m - 1):
-        if adj is not None:
-            deg[adj[cur]] -= 1  # cur is now visited: its neighbours lost an unvisited neighbour
-        row = np.where(unvisited, D[cur, :m], BIG).astype(np.float64)
-        row += deg * (1.0 / 8.0) + noise * 0.01
-        nxt = int(row.argmin())
-        unvisited[nxt] = False
-        order.append(nxt)
-        cur = nxt
-        noise = rng.random(m) if rng is not None else noise
+        best, best_key = -1, 1e9
+        for j in nbr[cur]:
+            if left[j]:
+                key = deg[j] + 0.5 * jitter()
+                if key < best_key:
+                    best, best_key = j, key
+        if best < 0:  # stuck: nearest unvisited, then fewest unvisited neighbours
+            row = np.where(unvisited, D[cur, :m] * 8.0 + np.asarray(deg), np.inf)
+            if rng is not None:
+                row = row + rng.random(m) * 0.5
+            best = int(row.argmin())
+        left[best] = False
+        unvisited[best] = False
+        for j in nbr[best]:
+            deg[j] -= 1
+        order.append(best)
+        cur = best
     return np.array(order + [m], dtype=np.int64)
 
 
 def kick(P: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """Perturb: reverse a random inner segment, or move one (double-bridge style) elsewhere."""
+    """Perturb: reverse a random inner segment, or swap two neighbouring segments (double
+    bridge); the local search then repairs the walk, often into a shorter one."""
     N = len(P)
     if N < 5:
         return P

@@ -1,0 +1,117 @@
+"""table.md: the paper's Table I rows beside ours, plus what the paper does not report."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from skypilot.bench import paper
+
+LABELS = {
+    "grounded": "grounded (complete coverage)",
+    "grounded@op": "grounded @ operating point",
+    "lawnmower": "lawnmower (boustrophedon + BFS)",
+    "greedy": "greedy (nearest unvisited)",
+    "reference": "reference (proved minimum walk)",
+}
+
+
+def _pct(m: float, s: float | None = None) -> str:
+    return f"{100 * m:.2f}" + (f" ± {100 * s:.2f}" if s is not None else "")
+
+
+def _ms(s: float) -> str:
+    return f"{1e3 * s:.1f} ms" if s < 1 else f"{s:.2f} s"
+
+
+def render_table(doc: dict[str, Any]) -> str:
+    cfg = doc["config"]
+    dens = [d for d in paper.DENSITY_ORDER if d in cfg["densities"]]
+    out = [
+        "# Table I: single-drone coverage by obstacle density",
+        "",
+        f"{cfg['episodes']} episodes per density and family, seed {cfg['seed']}, {cfg['size'][0]} x {cfg['size'][1]} cells; "
+        "CR, DR, CSI in %, mean ± std over episodes. CR = visited free / free, DR = cells visited more than once / "
+        "visited, CSI = CR x SR (SR: share of missions without collision). Paper rows are copied from its Table I "
+        "(its maps, not ours); ours are measured on the `blocks` and `scattered` families "
+        "(10 / 20 / 30 % obstacle cells, every free cell reachable, so CR over free = over reachable). "
+        "Latency: one full plan, p50 (p95), on this machine.",
+        "",
+    ]
+    head = "| planner | " + " | ".join(f"{d} CR | {d} DR | {d} CSI" for d in dens) + " | latency |"
+    sep = "|---|" + "---|" * (3 * len(dens)) + "---|"
+    out += ["## Paper (Table I)", "", head, sep]
+    for model, rows in paper.TABLE1.items():
+        cells = []
+        for d in dens:
+            cr, crs, dr, drs, csi, csis = rows[d]
+            cells += [f"{cr:.2f} ± {crs:.2f}", f"{dr:.2f} ± {drs:.2f}", f"{csi:.2f} ± {csis:.2f}"]
+        lat = f"{paper.SKYPILOT_LATENCY_S} s" if model == paper.SKYPILOT else "-"
+        out.append(f"| {model} | " + " | ".join(cells) + f" | {lat} |")
+    m = paper.MCTS_DENSE
+    out.append(f"| Qwen3-4B + MCTS (ablation, dense only) | " + " | ".join(["-"] * 3 * (len(dens) - 1)) + (" | " if len(dens) > 1 else "") + f"{m['cr']:.2f} | {m['dr']:.2f} | {m['csi']:.2f} | {m['latency_s']} s |")
+    for fam, by_d in doc["summary"].items():
+        out += ["", f"## Ours: `{fam}` maps", "", head, sep]
+        planners = list(next(iter(by_d.values())).keys())
+        for p in planners:
+            cells = []
+            lats = []
+            for d in dens:
+                s = by_d[d].get(p)
+                if s is None:
+                    cells += ["-"] * 3
+                    continue
+                cells += [_pct(s["cr_mean"], s["cr_std"]), _pct(s["dr_mean"], s["dr_std"]), _pct(s["csi"])]
+                lats.append(s["latency_p50_s"])
+            lab = LABELS.get(p, p)
+            if p == "grounded@op":
+                ops = doc["config"]["operating_points"]
+                lab += " (" + ", ".join(f"{d}: c2={ops[d]['c2']:g}" for d in dens if d in ops) + ")"
+            lat_txt = " / ".join(_ms(x) for x in lats)
+            out.append(f"| {lab} | " + " | ".join(cells) + f" | {lat_txt} |")
+    # operating points against the paper
+    if doc.get("operating_points"):
+        out += ["", "## Operating points against the paper's Skypilot row", "",
+                "| family | density | c1 | c2 | CR | DR | paper CR | paper DR | CR above and DR below? |", "|---|---|---|---|---|---|---|---|---|"]
+        for fam, by_d in doc["operating_points"].items():
+            for d in dens:
+                o = by_d.get(d)
+                if o:
+                    out.append(f"| {fam} | {d} | {o['c1']:g} | {o['c2']:g} | {_pct(o['cr'])} | {_pct(o['dr'])} | {_pct(o['paper_cr'])} | {_pct(o['paper_dr'])} | {'yes' if o['beats_paper'] else 'no'} |")
+    # the trade-off curve: points that beat the paper on this run
+    if doc.get("tradeoff"):
+        out += ["", "## CR-DR trade-off of `grounded` over c2 (c1 = 1)", "", "CR / DR in % per c2; **bold** = CR above and DR below the paper's Skypilot row.", ""]
+        c2s = [pt["c2"] for pt in next(iter(next(iter(doc["tradeoff"].values())).values()))]
+        out += ["| family | density | " + " | ".join(f"c2={c:g}" for c in c2s) + " |", "|---|---|" + "---|" * len(c2s)]
+        for fam, by_d in doc["tradeoff"].items():
+            for d in dens:
+                p = paper.TABLE1[paper.SKYPILOT][d]
+                cells = []
+                for pt in by_d.get(d, []):
+                    txt = f"{100 * pt['cr']:.1f} / {100 * pt['dr']:.2f}"
+                    cells.append(f"**{txt}**" if pt["cr"] * 100 > p[0] and pt["dr"] * 100 < p[2] else txt)
+                out.append(f"| {fam} | {d} | " + " | ".join(cells) + " |")
+    # walk length against the proved minimum
+    if doc.get("walk_vs_reference"):
+        out += ["", "## Walk length of `grounded` against the proved minimum (`reference`)", "",
+                "| family | density | mean excess | max excess | equal to optimum | DR grounded - reference | proved optimal | reference time (mean) |",
+                "|---|---|---|---|---|---|---|---|"]
+        for fam, by_d in doc["walk_vs_reference"].items():
+            for d in dens:
+                w = by_d.get(d)
+                if w:
+                    out.append(f"| {fam} | {d} | {100 * w['grounded_excess_mean']:.2f} % | {100 * w['grounded_excess_max']:.2f} % | {w['grounded_equal_to_optimum']}/{w['episodes']} | {w['dr_grounded_minus_reference_pp']:+.2f} pp | {w['reference_proved']}/{w['episodes']} | {_ms(w['reference_latency_mean_s'])} |")
+    if doc.get("receding_horizon"):
+        out += ["", "## Receding horizon (plan, fly one cell, replan) with `grounded`", "",
+                "| family | density | episodes | replans | warm replan p50 | p95 | first plan p50 | CR | DR |", "|---|---|---|---|---|---|---|---|---|"]
+        for fam, by_d in doc["receding_horizon"].items():
+            for d in dens:
+                r = by_d.get(d)
+                if r:
+                    out.append(f"| {fam} | {d} | {r['episodes']} | {r['replans']} | {_ms(r['replan_p50_s'])} | {_ms(r['replan_p95_s'])} | {_ms(r['first_plan_p50_s'])} | {_pct(r['cr_mean'])} | {_pct(r['dr_mean'])} |")
+    if doc.get("latency_growth"):
+        out += ["", "## Latency growth of a full `grounded` plan with map size", "",
+                "| map | free cells | p50 | max | moves per free cell |", "|---|---|---|---|---|"]
+        for r in doc["latency_growth"]:
+            out.append(f"| {r['size']} x {r['size']} | {r['free_cells_mean']:.0f} | {_ms(r['latency_p50_s'])} | {_ms(r['latency_max_s'])} | {r['length_per_free_cell_mean']:.3f} |")
+    out.append("")
+    return "\n".join(out)

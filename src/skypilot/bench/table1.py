@@ -1,0 +1,361 @@
+"""Table I of the paper as a harness: CR, DR, CSI and latency over seeded episodes per map
+family and obstacle density, for our planners, with the paper's rows beside them.
+
+One episode = one generated map (every free cell reachable) and a random free start cell; each
+planner makes one full plan from there (the paper's IL is "time to a complete coverage
+trajectory"), and the metrics are computed on the trajectory exactly as the paper defines them.
+Also measured: walk length against the proved minimum (``reference``), the CR-DR trade-off of
+``grounded`` over c2, warm receding-horizon replans, and how latency grows with map size.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import statistics
+import time
+import zlib
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from skypilot.bench import paper
+from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.grid import Cell, GridMap, generate_map
+from skypilot.planners import make_planner, run_receding_horizon
+from skypilot.planners.closure import clear_cache
+
+DEFAULT_CONFIG = Path(__file__).resolve().parents[3] / "config" / "bench" / "table1.yaml"
+
+
+@dataclass
+class Table1Config:
+    episodes: int = 50
+    seed: int = 0
+    size: tuple[int, int] = (10, 10)
+    families: tuple[str, ...] = ("blocks", "scattered")
+    densities: tuple[str, ...] = ("sparse", "medium", "dense")
+    planners: dict[str, dict[str, Any]] = field(default_factory=lambda: {"grounded": {}, "lawnmower": {}, "greedy": {}, "reference": {"time_limit_s": 60}})
+    operating_points: dict[str, dict[str, float]] = field(default_factory=dict)
+    tradeoff_c2: tuple[float, ...] = (0.5, 1, 2, 4, 8, 16, 100)
+    rh_episodes: int = 10
+    rh_horizon: int = 1
+    growth_sizes: tuple[int, ...] = (10, 16, 24, 32, 48, 64)
+    growth_episodes: int = 3
+    growth_family: str = "blocks"
+    growth_density: str = "medium"
+    jobs: int = 1  # worker processes for the reference solver only (latency is timed serially)
+
+    @classmethod
+    def load(cls, path: str | Path | None = None, **overrides: Any) -> Table1Config:
+        doc: dict[str, Any] = {}
+        p = Path(path) if path else DEFAULT_CONFIG
+        if path or p.exists():
+            if not p.exists():
+                raise FileNotFoundError(f"bench config not found: {p}")
+            doc = yaml.safe_load(p.read_text()) or {}
+        rh = doc.pop("receding_horizon", {}) or {}
+        growth = doc.pop("latency_growth", {}) or {}
+        cfg = cls(
+            episodes=int(doc.get("episodes", 50)),
+            seed=int(doc.get("seed", 0)),
+            size=tuple(doc.get("size", (10, 10))),  # type: ignore[arg-type]
+            families=tuple(doc.get("families", ("blocks", "scattered"))),
+            densities=tuple(doc.get("densities", ("sparse", "medium", "dense"))),
+            planners=dict(doc.get("planners") or {"grounded": {}, "lawnmower": {}, "greedy": {}, "reference": {}}),
+            operating_points=dict(doc.get("operating_points") or {}),
+            tradeoff_c2=tuple(float(c) for c in doc.get("tradeoff_c2", (0.5, 1, 2, 4, 8, 16, 100))),
+            rh_episodes=int(rh.get("episodes", 10)),
+            rh_horizon=int(rh.get("horizon", 1)),
+            growth_sizes=tuple(int(s) for s in growth.get("sizes", (10, 16, 24, 32, 48, 64))),
+            growth_episodes=int(growth.get("episodes", 3)),
+            growth_family=str(growth.get("family", "blocks")),
+            growth_density=str(growth.get("density", "medium")),
+        )
+        for k, v in overrides.items():
+            if v is not None:
+                setattr(cfg, k, v)
+        if cfg.episodes < 1:
+            raise ValueError(f"--episodes must be at least 1, got {cfg.episodes}")
+        return cfg
+
+
+def episode_map(family: str, density: str, episode: int, seed: int, size: tuple[int, int]) -> tuple[GridMap, Cell]:
+    """The map and start cell of one episode (seeded, reproducible, independent per episode)."""
+    map_seed = seed * 100_003 + episode
+    grid = generate_map(family, density, size[0], size[1], seed=map_seed)
+    rng = np.random.default_rng([map_seed & 0xFFFFFFFF, zlib.crc32(f"start/{family}/{density}".encode())])
+    free = grid.free_cells()
+    return grid, free[int(rng.integers(len(free)))]
+
+
+def _run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold: bool = True) -> dict[str, Any]:
+    """Plan once, score the trajectory; ``cold`` drops cached closures first (honest latency)."""
+    if cold:
+        clear_cache()
+    planner = make_planner(name, **params)
+    t0 = time.perf_counter()
+    plan = planner.plan(grid, None, start)
+    wall = time.perf_counter() - t0
+    m = evaluate_trajectory(grid, [start, *plan.cells])
+    rec = {
+        "cr": m.coverage_rate,
+        "dr": m.duplicate_rate,
+        "success": m.success,
+        "path_length": m.path_length,
+        "length_per_free_cell": m.length_per_free_cell,
+        "revisit_rate": m.revisit_rate,
+        "latency_s": wall,
+        "valid": not validate_plan(grid, start, plan.cells),
+    }
+    for key in ("optimal", "lower_bound", "gap"):
+        if key in plan.extras:
+            rec[key] = plan.extras[key]
+    return rec
+
+
+def _reference_job(args: tuple[str, str, int, int, tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
+    family, density, ep, seed, size, params = args
+    grid, start = episode_map(family, density, ep, seed, size)
+    return _run_one("reference", params, grid, start)
+
+
+def _summary(recs: list[dict[str, Any]]) -> dict[str, Any]:
+    def col(k: str) -> list[float]:
+        return [float(r[k]) for r in recs]
+
+    def ms(v: list[float]) -> tuple[float, float]:
+        return (statistics.fmean(v), statistics.pstdev(v) if len(v) > 1 else 0.0)
+
+    cr, dr = col("cr"), col("dr")
+    sr = statistics.fmean(1.0 if r["success"] else 0.0 for r in recs)
+    lat = np.array(col("latency_s"))
+    out = {
+        "episodes": len(recs),
+        "cr_mean": ms(cr)[0], "cr_std": ms(cr)[1], "cr_min": min(cr),
+        "dr_mean": ms(dr)[0], "dr_std": ms(dr)[1],
+        "sr": sr,
+        "csi": ms(cr)[0] * sr,  # the paper: CSI = CR x SR
+        "csi_episode_mean": statistics.fmean(r["cr"] if r["success"] else 0.0 for r in recs),
+        "path_length_mean": ms(col("path_length"))[0], "path_length_std": ms(col("path_length"))[1],
+        "length_per_free_cell_mean": ms(col("length_per_free_cell"))[0],
+        "revisit_rate_mean": ms(col("revisit_rate"))[0],
+        "latency_p50_s": float(np.percentile(lat, 50)),
+        "latency_p95_s": float(np.percentile(lat, 95)),
+        "latency_mean_s": float(lat.mean()),
+        "invalid_plans": sum(0 if r["valid"] else 1 for r in recs),
+        "complete_every_episode": all(r["cr"] >= 1.0 - 1e-12 for r in recs),
+    }
+    if recs and "optimal" in recs[0]:
+        out["proved_optimal"] = sum(1 for r in recs if r.get("optimal"))
+        out["gap_mean"] = statistics.fmean(float(r.get("gap", 0.0)) for r in recs)
+    return out
+
+
+def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], None] = print) -> dict[str, Any]:
+    """Run the whole benchmark; returns the results document (see ``write_outputs``)."""
+    from tqdm import tqdm
+
+    cells = [(f, d) for f in cfg.families for d in cfg.densities]
+    eps = range(cfg.episodes)
+    fast = [n for n in cfg.planners if n != "reference"]
+    n_units = len(cells) * cfg.episodes * (len(fast) + len(cfg.tradeoff_c2) + (1 if cfg.operating_points else 0))
+    n_units += len(cells) * cfg.episodes if "reference" in cfg.planners else 0
+    bar = tqdm(total=n_units, desc="table1", unit="plan", disable=not progress, dynamic_ncols=True)
+    records: dict[str, dict[str, dict[str, list[dict[str, Any]]]]] = {f: {d: {} for d in cfg.densities} for f in cfg.families}
+
+    # 1. reference first (slow; may use worker processes, before anything is timed)
+    if "reference" in cfg.planners:
+        jobs = [(f, d, e, cfg.seed, cfg.size, cfg.planners["reference"]) for f, d in cells for e in eps]
+        results: list[dict[str, Any]] = []
+        if cfg.jobs > 1:
+            with ProcessPoolExecutor(max_workers=cfg.jobs) as pool:
+                for r in pool.map(_reference_job, jobs):
+                    results.append(r)
+                    bar.update(1)
+        else:
+            for j in jobs:
+                results.append(_reference_job(j))
+                bar.update(1)
+        it = iter(results)
+        for f, d in cells:
+            records[f][d]["reference"] = [next(it) for _ in eps]
+
+    # 2. the fast planners, the operating points and the trade-off sweep, timed one at a time
+    tradeoff: dict[str, dict[str, list[dict[str, float]]]] = {f: {d: [] for d in cfg.densities} for f in cfg.families}
+    for f, d in cells:
+        maps = [episode_map(f, d, e, cfg.seed, cfg.size) for e in eps]
+        for name in fast:
+            recs = []
+            for grid, start in maps:
+                recs.append(_run_one(name, cfg.planners[name], grid, start))
+                bar.update(1)
+            records[f][d][name] = recs
+        op = cfg.operating_points.get(d)
+        if op:
+            recs = []
+            for grid, start in maps:
+                recs.append(_run_one("grounded", {"c1": float(op.get("c1", 1.0)), "c2": float(op["c2"])}, grid, start))
+                bar.update(1)
+            records[f][d]["grounded@op"] = recs
+        for c2 in cfg.tradeoff_c2:
+            recs = []
+            for grid, start in maps:
+                recs.append(_run_one("grounded", {"c2": c2}, grid, start))
+                bar.update(1)
+            s = _summary(recs)
+            tradeoff[f][d].append({"c2": c2, "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"]})
+    bar.close()
+
+    summary = {f: {d: {p: _summary(r) for p, r in records[f][d].items()} for d in cfg.densities} for f in cfg.families}
+    doc: dict[str, Any] = {
+        "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
+        "machine": {"platform": platform.platform(), "python": platform.python_version(), "cpus": os.cpu_count()},
+        "summary": summary,
+        "walk_vs_reference": _walk_vs_reference(records, cfg),
+        "operating_points": _operating_points(summary, cfg),
+        "tradeoff": tradeoff,
+        "paper": {"table1": paper.TABLE1, "skypilot_latency_s": paper.SKYPILOT_LATENCY_S, "mcts_dense": paper.MCTS_DENSE},
+        "episodes": records,
+    }
+    log("receding horizon replans ...")
+    doc["receding_horizon"] = _receding_horizon(cfg)
+    log("latency growth ...")
+    doc["latency_growth"] = _latency_growth(cfg, log)
+    return doc
+
+
+def _walk_vs_reference(records: dict[str, Any], cfg: Table1Config) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for f in cfg.families:
+        out[f] = {}
+        for d in cfg.densities:
+            ref, gr = records[f][d].get("reference"), records[f][d].get("grounded")
+            if not ref or not gr:
+                continue
+            # excess over the proved minimum (over the lower bound where not proved: conservative)
+            excess = [g["path_length"] / max(r["lower_bound"] if not r.get("optimal") else r["path_length"], 1) - 1.0 for g, r in zip(gr, ref)]
+            out[f][d] = {
+                "grounded_excess_mean": statistics.fmean(excess),
+                "grounded_excess_max": max(excess),
+                "grounded_equal_to_optimum": sum(1 for e in excess if e <= 1e-12),
+                "dr_grounded_minus_reference_pp": 100 * (statistics.fmean(g["dr"] for g in gr) - statistics.fmean(r["dr"] for r in ref)),
+                "reference_proved": sum(1 for r in ref if r.get("optimal")),
+                "reference_latency_mean_s": statistics.fmean(r["latency_s"] for r in ref),
+                "episodes": len(ref),
+            }
+    return out
+
+
+def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for f in cfg.families:
+        out[f] = {}
+        for d in cfg.densities:
+            s = summary[f][d].get("grounded@op")
+            if not s:
+                continue
+            p = paper.TABLE1[paper.SKYPILOT][d]
+            out[f][d] = {
+                **cfg.operating_points[d],
+                "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"],
+                "paper_cr": p[0] / 100, "paper_dr": p[2] / 100,
+                "beats_paper": bool(s["cr_mean"] * 100 > p[0] and s["dr_mean"] * 100 < p[2]),
+            }
+    return out
+
+
+def _receding_horizon(cfg: Table1Config) -> dict[str, Any]:
+    """Fly grounded one cell at a time; the first plan is cold, the rest are warm replans."""
+    out: dict[str, Any] = {}
+    for f in cfg.families:
+        out[f] = {}
+        for d in cfg.densities:
+            cold: list[float] = []
+            warm: list[float] = []
+            crs: list[float] = []
+            drs: list[float] = []
+            for e in range(min(cfg.rh_episodes, cfg.episodes)):
+                grid, start = episode_map(f, d, e, cfg.seed, cfg.size)
+                clear_cache()
+                lat: list[float] = []
+                traj = run_receding_horizon(make_planner("grounded"), grid, start, horizon=cfg.rh_horizon, on_plan=lambda p: lat.append(p.latency_s))
+                cold.append(lat[0])
+                warm.extend(lat[1:])
+                m = evaluate_trajectory(grid, traj)
+                crs.append(m.coverage_rate)
+                drs.append(m.duplicate_rate)
+            if not warm:
+                continue
+            out[f][d] = {
+                "episodes": len(crs),
+                "replans": len(warm),
+                "replan_p50_s": float(np.percentile(warm, 50)),
+                "replan_p95_s": float(np.percentile(warm, 95)),
+                "first_plan_p50_s": float(np.percentile(cold, 50)),
+                "cr_mean": statistics.fmean(crs),
+                "dr_mean": statistics.fmean(drs),
+            }
+    return out
+
+
+def _latency_growth(cfg: Table1Config, log: Callable[[str], None]) -> list[dict[str, Any]]:
+    rows = []
+    for size in cfg.growth_sizes:
+        lat: list[float] = []
+        free: list[int] = []
+        lpf: list[float] = []
+        for e in range(cfg.growth_episodes):
+            grid, start = episode_map(cfg.growth_family, cfg.growth_density, e, cfg.seed, (size, size))
+            r = _run_one("grounded", {}, grid, start)
+            lat.append(r["latency_s"])
+            free.append(grid.free_count)
+            lpf.append(r["length_per_free_cell"])
+        row = {
+            "size": size,
+            "free_cells_mean": statistics.fmean(free),
+            "latency_p50_s": float(np.percentile(lat, 50)),
+            "latency_max_s": max(lat),
+            "length_per_free_cell_mean": statistics.fmean(lpf),
+        }
+        rows.append(row)
+        log(f"  {size:>3} x {size:<3} {row['free_cells_mean']:7.0f} free cells  p50 {1e3 * row['latency_p50_s']:8.1f} ms  moves/free cell {row['length_per_free_cell_mean']:.3f}")
+    return rows
+
+
+def write_outputs(doc: dict[str, Any], out: str | Path, plots: bool = True) -> list[Path]:
+    """results.json, table.md and the PNG plots into ``out``."""
+    from skypilot.bench.report import render_table
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    p = out / "results.json"
+    p.write_text(json.dumps(doc, indent=1, default=_json_default) + "\n")
+    written.append(p)
+    p = out / "table.md"
+    p.write_text(render_table(doc))
+    written.append(p)
+    if plots:
+        from skypilot.bench.plots import write_plots
+
+        written += write_plots(doc, out)
+    return written
+
+
+def _json_default(o: Any) -> Any:
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, (np.floating,)):
+        return float(o)
+    if isinstance(o, (np.bool_,)):
+        return bool(o)
+    if isinstance(o, Iterable):
+        return list(o)
+    raise TypeError(type(o))

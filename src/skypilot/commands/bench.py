@@ -1,0 +1,87 @@
+"""``skypilot bench table1 --episodes 50 --seed S --out DIR``: the paper's Table I, measured.
+
+Writes ``results.json`` (per family, density and planner: mean and std of CR, DR, CSI, path
+length, latency p50/p95, plus walk length against the proved minimum, operating points, the
+CR-DR trade-off, receding-horizon replans and latency growth), ``table.md`` (the paper's rows
+beside ours) and PNG plots.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("bench", help="benchmarks: the paper's Table I")
+    sub = p.add_subparsers(dest="bench_command", metavar="BENCH")
+    sub.required = True
+    t = sub.add_parser("table1", help="CR / DR / CSI / latency per obstacle density (paper Table I)")
+    t.add_argument("--episodes", type=int, default=None, help="episodes per family and density (default: config, 50)")
+    t.add_argument("--seed", type=int, default=None, help="benchmark seed (default: config, 0)")
+    t.add_argument("--out", required=True, help="output directory")
+    t.add_argument("--config", default=None, help="bench YAML (default config/bench/table1.yaml)")
+    t.add_argument("--families", default=None, help="comma list, e.g. blocks,scattered")
+    t.add_argument("--densities", default=None, help="comma list of sparse,medium,dense")
+    t.add_argument("--size", default=None, help="map size WxH (default 10x10)")
+    t.add_argument("--no-reference", action="store_true", help="skip the exact solver (fast run)")
+    t.add_argument("--reference-time-limit", type=float, default=None, help="seconds per reference solve (default 60)")
+    t.add_argument("--jobs", type=int, default=1, help="worker processes for the reference solver")
+    t.add_argument("--quick", action="store_true", help="smoke run: no latency growth beyond 16 x 16, 2 RH episodes, short c2 sweep")
+    t.add_argument("--no-plots", action="store_true")
+    t.add_argument("--no-progress", action="store_true", help="no progress bar")
+    t.set_defaults(func=_table1)
+
+
+def _table1(args: argparse.Namespace) -> int:
+    from skypilot.bench.table1 import Table1Config, run_table1, write_outputs
+    from skypilot.grid import DENSITIES, FAMILIES
+
+    over: dict = {"episodes": args.episodes, "seed": args.seed, "jobs": args.jobs}
+    if args.families:
+        fams = tuple(f.strip() for f in args.families.split(",") if f.strip())
+        bad = [f for f in fams if f not in FAMILIES]
+        if bad:
+            raise ValueError(f"unknown map family {bad[0]!r}; known: {', '.join(FAMILIES)}")
+        over["families"] = fams
+    if args.densities:
+        ds = tuple(d.strip() for d in args.densities.split(",") if d.strip())
+        bad = [d for d in ds if d not in DENSITIES]
+        if bad:
+            raise ValueError(f"unknown density {bad[0]!r}; known: {', '.join(DENSITIES)}")
+        over["densities"] = ds
+    if args.size:
+        try:
+            w, h = (int(v) for v in args.size.lower().split("x"))
+        except ValueError:
+            raise ValueError(f"--size: expected WxH like 10x10, got {args.size!r}") from None
+        over["size"] = (w, h)
+    cfg = Table1Config.load(args.config, **over)
+    if args.no_reference:
+        cfg.planners.pop("reference", None)
+    elif args.reference_time_limit is not None and "reference" in cfg.planners:
+        cfg.planners["reference"] = {**cfg.planners["reference"], "time_limit_s": args.reference_time_limit}
+    if args.quick:
+        cfg.growth_sizes = tuple(s for s in cfg.growth_sizes if s <= 16) or (10,)
+        cfg.growth_episodes = 1
+        cfg.rh_episodes = min(cfg.rh_episodes, 2)
+        cfg.tradeoff_c2 = tuple(cfg.tradeoff_c2[:: max(1, len(cfg.tradeoff_c2) // 3)])
+    t0 = time.perf_counter()
+    doc = run_table1(cfg, progress=not args.no_progress, log=lambda s: print(s, file=sys.stderr))
+    files = write_outputs(doc, Path(args.out), plots=not args.no_plots)
+    _print_summary(doc)
+    print(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
+def _print_summary(doc: dict) -> None:
+    for fam, by_d in doc["summary"].items():
+        for d, by_p in by_d.items():
+            for p, s in by_p.items():
+                print(f"{fam:9s} {d:6s} {p:12s} CR {100 * s['cr_mean']:6.2f}  DR {100 * s['dr_mean']:5.2f}  CSI {100 * s['csi']:6.2f}  "
+                      f"len {s['path_length_mean']:6.1f}  p50 {1e3 * s['latency_p50_s']:8.2f} ms  invalid {s['invalid_plans']}")
+    for fam, by_d in doc.get("walk_vs_reference", {}).items():
+        for d, w in by_d.items():
+            print(f"{fam:9s} {d:6s} grounded vs reference: +{100 * w['grounded_excess_mean']:.2f} % moves, DR {w['dr_grounded_minus_reference_pp']:+.2f} pp, proved {w['reference_proved']}/{w['episodes']}")

@@ -1,0 +1,93 @@
+"""``skypilot plan --map FILE --start X,Y [--instruction TEXT] [--planner NAME] [--json]``.
+
+Prints the plan (``cells`` as ``[[x, y], ...]``, start excluded) and its metrics. Exit 0 with a
+plan, 2 for user errors (bad map, start on an obstacle, unknown planner ...).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.grid import Cell, GridMap, load_map
+from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES, make_planner
+
+
+def _cell(text: str, what: str) -> Cell:
+    try:
+        x, y = (int(v) for v in text.strip().strip("()[]").split(","))
+    except ValueError:
+        raise ValueError(f"{what}: expected X,Y (cells, x east, y north from the south edge), got {text!r}") from None
+    return (x, y)
+
+
+def _cells(text: str, what: str) -> list[Cell]:
+    return [_cell(p, what) for p in text.replace(" ", "").split(";") if p]
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("plan", help="plan a coverage path on a map")
+    p.add_argument("--map", required=True, help="map_server YAML (+PGM) or JSON map")
+    p.add_argument("--start", required=True, help="start cell X,Y")
+    p.add_argument("--planner", default=DEFAULT_PLANNER, choices=PLANNER_NAMES)
+    p.add_argument("--instruction", default=None, help="operator instruction (no-fly parts are enforced)")
+    p.add_argument("--no-fly", default="", metavar="CELLS", help="hard no-fly cells 'x,y;x,y'")
+    p.add_argument("--visited", default="", metavar="CELLS", help="cells already covered 'x,y;x,y'")
+    p.add_argument("--horizon", type=int, default=None, help="return only the first N cells")
+    p.add_argument("--c1", type=float, default=None, help="grounded: weight of CR in Q = c1 CR - c2 DR")
+    p.add_argument("--c2", type=float, default=None, help="grounded: weight of DR (0 = cover everything)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=_plan)
+
+
+def _spec(text: str | None, grid: GridMap) -> Any:
+    if not text:
+        return None
+    try:
+        from skypilot.instruction import parse_instruction
+    except ImportError:  # parser not installed: keep the text, enforce nothing from it
+        return text
+    return parse_instruction(text, grid.width, grid.height)
+
+
+def _plan(args: argparse.Namespace) -> int:
+    grid = load_map(args.map)
+    start = _cell(args.start, "--start")
+    spec = _spec(args.instruction, grid)
+    no_fly = set(_cells(args.no_fly, "--no-fly"))
+    if spec is not None and hasattr(spec, "avoid_cells"):
+        no_fly |= set(spec.avoid_cells())
+    params: dict[str, Any] = {}
+    if args.planner == "grounded":
+        if args.c1 is not None:
+            params["c1"] = args.c1
+        if args.c2 is not None:
+            params["c2"] = args.c2
+    elif args.c1 is not None or args.c2 is not None:
+        raise ValueError("--c1/--c2 apply to the grounded planner only")
+    coverage = CoverageState.empty(grid)
+    for c in _cells(args.visited, "--visited"):
+        if not grid.is_free(c):
+            raise ValueError(f"--visited: cell {c} is not a free cell of the map")
+        coverage.visit(c)
+    plan = make_planner(args.planner, **params).plan(grid, coverage, start, spec=spec, horizon=args.horizon, no_fly=frozenset(no_fly))
+    problems = validate_plan(grid, start, plan.cells, no_fly)
+    metrics = evaluate_trajectory(grid, [start, *plan.cells], coverage if args.visited else None)
+    if args.json:
+        doc = plan.as_dict()
+        doc["metrics"] = metrics.as_dict()
+        doc["valid"] = not problems
+        doc["problems"] = problems
+        doc["map"] = {"width": grid.width, "height": grid.height, "resolution": grid.resolution, "free_cells": grid.free_count}
+        print(json.dumps(doc))
+    else:
+        print(f"{plan.planner}: {len(plan.cells)} cells from {start} in {1e3 * plan.latency_s:.1f} ms")
+        print(plan.explanation)
+        print(f"CR {metrics.coverage_rate:.1%}  DR {metrics.duplicate_rate:.1%}  moves/free cell {metrics.length_per_free_cell:.3f}  valid: {'yes' if not problems else '; '.join(problems)}")
+        marks = {c: "o" for c in plan.cells}
+        marks[start] = "S"
+        print(grid.to_text(marks))
+        print("cells: " + " ".join(f"{x},{y}" for x, y in plan.cells))
+    return 0 if not problems else 1
