@@ -23,6 +23,7 @@ setup(
     entry_points={
         'console_scripts': [
             'radar_localizer = skypilot_localization.radar_localizer_node:main',
+            'radar_sim = skypilot_localization.radar_sim_node:main',
         ],
     },
 )

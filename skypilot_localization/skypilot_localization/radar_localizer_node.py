@@ -19,16 +19,13 @@ from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from sensor_msgs.msg import LaserScan
-from skypilot.grid import GridMap
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.geometry import yaw_of
+from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
-
-
-def yaw_of(q) -> float:
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 class RadarLocalizerNode(Node):
@@ -66,10 +63,7 @@ class RadarLocalizerNode(Node):
     def on_map(self, msg: OccupancyGrid) -> None:
         info = msg.info
         try:
-            data = np.asarray(msg.data, dtype=np.int16).reshape(info.height, info.width)
-            grid = GridMap(obstacles=(data >= self.occupied_thresh) | (data < 0),
-                           resolution=float(info.resolution),
-                           origin=(float(info.origin.position.x), float(info.origin.position.y)))
+            grid = grid_from_occupancy(msg, self.occupied_thresh)
             self.sdf = SignedDistanceField.from_grid(grid)
         except ValueError as exc:
             self.health.set(ERROR, f"map rejected: {exc}")

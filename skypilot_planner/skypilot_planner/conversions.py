@@ -7,43 +7,14 @@ import math
 import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, Pose, PoseStamped
-from nav_msgs.msg import OccupancyGrid, Path
+from nav_msgs.msg import Path
 from skypilot.coverage import CoverageState, evaluate_trajectory
 from skypilot.grid import Cell, GridMap
 from skypilot_msgs.msg import Cell as CellMsg
 from skypilot_msgs.msg import CoverageMap
 from std_msgs.msg import Header
 
-OCCUPIED, FREE, UNKNOWN = 100, 0, -1
-
-
-def grid_from_occupancy(msg: OccupancyGrid, occupied_thresh: int = 65) -> GridMap:
-    """One OccupancyGrid cell per coverage cell; unknown (-1) counts as an obstacle (safe side)."""
-    info = msg.info
-    if info.width == 0 or info.height == 0:
-        raise ValueError("OccupancyGrid is empty (width or height is 0)")
-    if len(msg.data) != info.width * info.height:
-        raise ValueError(
-            f"OccupancyGrid has {len(msg.data)} cells, expected {info.width} x {info.height}"
-        )
-    data = np.asarray(msg.data, dtype=np.int16).reshape(info.height, info.width)
-    obstacles = (data >= occupied_thresh) | (data < 0)
-    origin = (float(info.origin.position.x), float(info.origin.position.y))
-    return GridMap(obstacles=obstacles, resolution=float(info.resolution), origin=origin)
-
-
-def occupancy_from_grid(grid: GridMap, header: Header, visits: np.ndarray | None = None) -> OccupancyGrid:
-    """Obstacles 100; with visits: visited free cells 0, unvisited free -1 (rviz shows coverage)."""
-    msg = OccupancyGrid()
-    msg.header = header
-    msg.info.resolution = float(grid.resolution)
-    msg.info.width, msg.info.height = grid.width, grid.height
-    msg.info.origin = _origin_pose(grid)
-    data = np.where(grid.obstacles, OCCUPIED, FREE).astype(np.int8)
-    if visits is not None:
-        data = np.where(~grid.obstacles & (visits == 0), UNKNOWN, data).astype(np.int8)
-    msg.data = data.ravel().tolist()
-    return msg
+from skypilot_common.maps import origin_pose
 
 
 def coverage_map_msg(grid: GridMap, coverage: CoverageState, trajectory: list[Cell], header: Header) -> CoverageMap:
@@ -51,7 +22,7 @@ def coverage_map_msg(grid: GridMap, coverage: CoverageState, trajectory: list[Ce
     msg.header = header
     msg.width, msg.height = grid.width, grid.height
     msg.resolution = float(grid.resolution)
-    msg.origin = _origin_pose(grid)
+    msg.origin = origin_pose(grid)
     msg.obstacles = grid.obstacles.ravel().tolist()
     msg.visit_counts = np.clip(coverage.visits, 0, 65535).astype(np.uint16).ravel().tolist()
     if trajectory:
@@ -105,10 +76,3 @@ def path_msg(grid: GridMap, cells: list[Cell], header: Header, altitude_m: float
 
 def stamp_to_seconds(stamp: Time) -> float:
     return stamp.sec + stamp.nanosec * 1e-9
-
-
-def _origin_pose(grid: GridMap) -> Pose:
-    pose = Pose()
-    pose.position.x, pose.position.y = float(grid.origin[0]), float(grid.origin[1])
-    pose.orientation.w = 1.0
-    return pose

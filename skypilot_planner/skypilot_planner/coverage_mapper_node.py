@@ -22,6 +22,7 @@ from std_srvs.srv import Trigger
 
 from skypilot_planner import conversions
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE
 
 
@@ -50,7 +51,7 @@ class CoverageMapperNode(Node):
                 f"{grid.free_count} free"
             )
             self.set_grid(grid)
-            self.map_pub.publish(conversions.occupancy_from_grid(grid, self.header()))
+            self.map_pub.publish(occupancy_from_grid(grid, self.header()))
         else:
             self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
             self.health.set(WARN, "waiting for /skypilot/map")
@@ -69,7 +70,7 @@ class CoverageMapperNode(Node):
 
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
-            self.set_grid(conversions.grid_from_occupancy(msg))
+            self.set_grid(grid_from_occupancy(msg))
         except ValueError as exc:
             self.health.set(ERROR, f"map rejected: {exc}")
             self.get_logger().error(f"map rejected: {exc}")
@@ -103,7 +104,7 @@ class CoverageMapperNode(Node):
         header = self.header()
         t = self.tracker
         self.coverage_pub.publish(conversions.coverage_map_msg(t.grid, t.coverage, t.trajectory, header))
-        self.grid_pub.publish(conversions.occupancy_from_grid(t.grid, header, t.coverage.visits))
+        self.grid_pub.publish(occupancy_from_grid(t.grid, header, t.coverage.visits))
         metrics = t.metrics()
         if metrics is not None:
             level = WARN if t.obstacle_entries else OK

@@ -48,6 +48,8 @@ def planner_graph(graph, sample_map):
     planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[
         Parameter("replan_on_cell_change", value=False)]))
     probe = graph.node("probe")
+    # The map reaches the planner through the latched /skypilot/coverage_map.
+    assert graph.wait_for(lambda: planner.session.grid is not None)
     return mapper, planner, probe, load_map(sample_map)
 
 
