@@ -98,6 +98,15 @@ def test_order_term_counts_completion_order() -> None:
     assert rep.order == 0.0 and rep.overall == pytest.approx(2 / 3)
 
 
+def test_unordered_focus_must_be_done_before_other_tasks() -> None:
+    s = spec(Directive(K.COVER, Q1), Directive(K.FOCUS, Q3, focus_factor=2))
+    dense_q3 = [p for c in snake(Q3.cells) for p in subcell_sweep(c, 2)]
+    first = compliance(s, dense_q3 + [(1, 2)] + snake(Q1.cells))
+    later = compliance(s, snake(Q1.cells) + [(1, 2)] + dense_q3)
+    assert first.order == 1.0 and first.overall == 1.0
+    assert later.order == 0.0 and later.overall == pytest.approx(2 / 3)
+
+
 def test_start_end_home() -> None:
     s = spec(Directive(K.COVER, Q3), start=R.cell((0, 0), W, H), end=R.cell((1, 1), W, H))
     rep = compliance(s, [(0, 0), (0, 1), (1, 1)])
@@ -134,3 +143,9 @@ def test_score_is_always_in_unit_interval(traj) -> None:
     rep = compliance(s, traj)
     assert 0.0 <= rep.overall <= 1.0
     assert all(0.0 <= d.score <= 1.0 for d in rep.directives)
+
+
+def test_a_transit_never_flown_does_not_break_the_order() -> None:
+    s = spec(Directive(K.RAPID, Q1, order=0), Directive(K.COVER, Q3, order=1))
+    rep = compliance(s, snake(Q3.cells))
+    assert rep.order is None and rep.overall == 1.0

@@ -209,3 +209,10 @@ def test_seeded_instruction_sets_parse_cleanly_and_repeat() -> None:
     for text in texts:
         spec = parse_instruction(text, W, H)
         assert spec.directives and spec.unparsed == (), text
+
+
+@pytest.mark.parametrize("text,expected,extra", TABLE[::3], ids=[t[0][:40] for t in TABLE[::3]])
+def test_case_politeness_and_spacing_do_not_change_the_meaning(text: str, expected, extra) -> None:
+    base = _norm(parse_instruction(text, W, H))
+    for variant in (text.upper(), f"Please {text}", f"  {text}  thanks", text.replace(" ", "  ")):
+        assert _norm(parse_instruction(variant, W, H)) == base, variant

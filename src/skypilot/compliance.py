@@ -19,9 +19,12 @@ directive d, D = (cells d governs, see ``MissionSpec.effective_cells``) intersec
   trajectory never enters D (transit there is allowed, not required)
 * skip:   E_d = 1 - |V n D| / |D| (effort spent where it was not asked for)
 * avoid:  E_d = 1 if V n cells(d) is empty, else 0 (hard: any entry is a violation)
-* order:  over pairs (a, b) of tasks with step(a) < step(b): E_order = fraction with
-  t(a) < t(b), t(d) the index at which d was completed (the first visit of its last visited
-  cell; for rapid the first entry; never visited = infinity)
+* order:  over the pairs (a, b) of tasks where a must come first, E_order = fraction with
+  t(a) < t(b). a comes first when step(a) < step(b) (explicit order), or when a is an
+  unordered focus and b an unordered cover / rapid ("search carefully" means cover it first).
+  t(d) is the index at which d was done: the first visit of its last visited cell (rapid: the
+  last sample inside it); never visited = infinity. Pairs with a task that had nothing to do
+  (no free cell, or a transit region never entered) are left out
 * start / end / return home: 1 if p_0 lies in the start region / p_{n-1} in the end region
   / p_{n-1} in the cell of p_0 (or in the start region when one is given), else 0
 
@@ -141,7 +144,7 @@ def compliance(
 
     kinds = spec.effective_kinds()
     scores: list[DirectiveScore] = []
-    done_at: dict[int, float] = {}
+    done_at: dict[int, float | None] = {}
     for idx, d in enumerate(spec.directives):
         region = d.region.name
         if d.kind is DirectiveKind.AVOID:
@@ -154,7 +157,7 @@ def compliance(
         D = frozenset(c for c in d.cells if kinds[c] is d.kind and free(c))
         if not D:
             scores.append(DirectiveScore(idx, d.kind, region, 1.0, "no free cell to act on"))
-            done_at[idx] = -1.0
+            done_at[idx] = None
             continue
         seen = visited & D
         if d.kind is DirectiveKind.COVER:
@@ -185,16 +188,16 @@ def compliance(
             detail = "not entered" if actual == 0 else f"{actual} cells flown where {ideal} would do"
         scores.append(DirectiveScore(idx, d.kind, region, s, detail))
         if d.kind is DirectiveKind.RAPID:
-            entries = [first_visit[c] for c in seen]
-            done_at[idx] = min(entries) if entries else math.inf
+            inside = [i for i, c in enumerate(cells) if c in D]
+            done_at[idx] = max(inside) if inside else None  # transit not needed: no order to keep
         elif d.kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
             done_at[idx] = max((first_visit[c] for c in seen), default=math.inf)
 
     order_score = None
-    ordered = [(i, d) for i, d in enumerate(spec.directives) if d.is_task and d.order is not None]
-    pairs = [(a, b) for a, da in ordered for b, db in ordered if da.order < db.order]  # type: ignore[operator]
+    # pairs with a task that had nothing to do (empty, or a transit never flown) hold vacuously
+    pairs = [(a, b) for a, b in order_pairs(spec) if done_at.get(a) is not None and done_at.get(b) is not None]
     if pairs:
-        good = sum(1 for a, b in pairs if done_at.get(a, math.inf) < done_at.get(b, math.inf))
+        good = sum(1 for a, b in pairs if done_at[a] < done_at[b])  # type: ignore[operator]
         order_score = good / len(pairs)
 
     start_score = end_score = home_score = None
@@ -216,6 +219,17 @@ def compliance(
                             tuple(violations))
 
 
+def order_pairs(spec: MissionSpec) -> list[tuple[int, int]]:
+    """Index pairs (a, b) of ``spec.directives`` where task a must be done before task b."""
+    tasks = [(i, d) for i, d in enumerate(spec.directives) if d.is_task]
+    pairs = [(a, b) for a, da in tasks for b, db in tasks
+             if da.order is not None and db.order is not None and da.order < db.order]
+    pairs += [(a, b) for a, da in tasks for b, db in tasks
+              if da.order is None and db.order is None and da.kind is DirectiveKind.FOCUS
+              and db.kind is not DirectiveKind.FOCUS]
+    return pairs
+
+
 def compliance_score(spec: MissionSpec, trajectory: Sequence[Any], obstacles: Any = None) -> float:
     """Just E(s, I), for the reward ``c1 CR - c2 DR + c3 E``."""
     return compliance(spec, trajectory, obstacles).overall
@@ -233,4 +247,4 @@ def subcell_sweep(cell: Cell, k: int) -> list[Point]:
 
 
 __all__ = ["ComplianceReport", "DirectiveScore", "cell_of", "compliance", "compliance_score",
-           "subcell_of", "subcell_sweep"]
+           "order_pairs", "subcell_of", "subcell_sweep"]
