@@ -169,3 +169,19 @@ def test_merge_keeps_instruction_avoids_and_trims_tasks() -> None:
     cover = out.of_kind(K.COVER)[0]
     assert cover.cells == Q[1].cells - {(5, 5), (9, 9)} and "limits" in cover.region.name
     assert merge_with_hard_limits(s) is s
+
+
+def test_tasks_in_order_gives_the_cells_to_fly() -> None:
+    s = spec(
+        Directive(K.COVER, ALL),
+        Directive(K.FOCUS, Q[3], focus_factor=2),
+        Directive(K.AVOID, R.cell((0, 0), W, H)),
+        Directive(K.RAPID, R.cell((9, 9), W, H)),
+    ).validate()
+    free = ALL.cells - {(1, 1)}
+    plan = s.tasks_in_order(free)
+    assert [d.kind for d, _ in plan] == [K.FOCUS, K.COVER, K.RAPID]
+    focus_cells = plan[0][1]
+    assert focus_cells == Q[3].cells - {(0, 0), (1, 1)}
+    assert plan[1][1] == ALL.cells - Q[3].cells - {(9, 9)}
+    assert all(not (cells & s.avoid_cells()) for _, cells in plan)

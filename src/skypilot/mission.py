@@ -150,6 +150,19 @@ class MissionSpec:
 
         return tuple(d for _, d in sorted(tasks, key=key))
 
+    def tasks_in_order(self, free: Iterable[Cell] | None = None) -> list[tuple[Directive, frozenset[Cell]]]:
+        """What a planner flies, in order: each task with the free cells it governs (avoid
+        holes and more specific directives removed). Tasks left with no cell are dropped."""
+        allowed = None if free is None else frozenset(free)
+        out = []
+        for d in self.directives_in_order():
+            cells = self.effective_cells(d)
+            if allowed is not None:
+                cells &= allowed
+            if cells:
+                out.append((d, cells))
+        return out
+
     def effective_kinds(self) -> dict[Cell, DirectiveKind]:
         """The kind that governs each cell of the field (see the module docstring)."""
         return dict(self._kinds)
