@@ -93,6 +93,13 @@ def test_unread_words_never_widen_to_the_whole_field() -> None:
     assert "or" in spec.unparsed  # a choice between regions is not ours to make
 
 
+def test_unread_words_stop_an_action_from_carrying_over() -> None:
+    # "zigzag" is not a word we know: quadrant 3 must not silently inherit "sweep"
+    spec = parse_instruction("sweep quadrant I but zigzag in quadrant 3", W, H)
+    assert [(x.kind, x.cells) for x in spec.directives] == [(K.COVER, R.quadrant(1, W, H).cells)]
+    assert "zigzag" in spec.unparsed and any("no action" in u for u in spec.unparsed)
+
+
 def test_region_without_action_is_reported() -> None:
     spec = parse_instruction("avoid (1,1). quadrant II.", W, H)
     assert [x.kind for x in spec.directives] == [K.AVOID]

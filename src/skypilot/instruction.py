@@ -266,12 +266,13 @@ _add(It.CUE, Cat.FOCUS, False,
      "detailed", "closely", "densely", "dense", "meticulously", "meticulous", "intensively",
      "intensive", "finely", "with care", "with great care", "slowly", "attentively", "with a fine comb",
      "with a fine tooth comb", "painstakingly", "rigorously", "exhaustively", "exhaustive",
-     "precisely", "fine grained", "at high density", "with extra care")
+     "precisely", "fine grained", "at high density", "with extra care", "slow down",
+     "take your time", "take time")
 _add(It.CUE, Cat.AVOID, True,
      "avoid", "avoids", "avoiding", "keep out of", "stay out of", "keep away from", "stay away from",
      "stay clear of", "keep clear of", "steer clear of", "no fly zone", "no fly zones", "no fly area",
      "no fly", "no flight zone", "no go zone", "no go", "no entry", "exclusion zone", "keep off",
-     "stay off", "go around", "fly around", "route around", "detour around", "stay outside")
+     "stay off", "go around", "fly around", "route around", "detour around", "stay outside", "out of")
 _add(It.CUE, Cat.AVOID, False,
      "off limits", "forbidden", "prohibited", "restricted", "out of bounds", "dangerous",
      "a hazard", "hazardous", "keep out", "stay out", "no fly zone", "a no fly zone", "no fly",
@@ -284,7 +285,10 @@ _add(It.CUE, Cat.SKIP, True,
      "skip", "skips", "skipping", "ignore", "ignoring", "omit", "leave out", "leave alone", "leave",
      "don't bother with", "do not bother with", "no need to search", "no need to cover",
      "no need to scan", "no need to check", "no need to sweep", "no need to visit",
-     "don't worry about", "do not worry about", "don't care about", "forget about", "exclude")
+     "don't worry about", "do not worry about", "don't care about", "forget about", "exclude",
+     "no need to", "there is no need to", "don't need to", "do not need to", "needn't",
+     "not necessary to", "it is not necessary to", "you don't have to", "you do not have to",
+     "no need for")
 _add(It.CUE, Cat.SKIP, False,
      "not needed", "not necessary", "unnecessary", "already searched", "already covered",
      "already scanned", "already done", "already checked", "already been searched",
@@ -575,8 +579,8 @@ class _RegionReader:
         # trailing nouns that add nothing: "the top-left quadrant of the field"
         while self.tok(k) in _QUAD_WORDS | {"corner", "area", "part", "section", "region", "zone", "square", "block", "sector"}:
             k += 1
-        if self.tok(k) == "of" and self.tok(k + 1) == "the" and self.tok(k + 2) in ("field", "map", "grid", "area"):
-            k += 3
+        if self.tok(k) == "of" and self.tok(k + 1) == "the" and self.tok(k + 2) in ("field", "map", "grid", "area", "search"):
+            k += 3 + (self.tok(k + 2) == "search" and self.tok(k + 3) == "area")
         return region, k
 
     def _read(self, j: int) -> tuple[Region | Special, int] | None:
@@ -694,7 +698,7 @@ class _RegionReader:
             make = R.rows if a.startswith("row") else R.columns
             return R.union([make(lo, hi, w, h) for lo, hi in ranges]), k2
         if a in ("centre", "center", "middle", "central"):
-            return R.center(w, h), j + 1 + (t(j + 1) in ("area", "part", "region", "section", "of"))
+            return R.center(w, h), j + 1 + (t(j + 1) in ("area", "part", "region", "section"))
         # whole field and the rest
         if a in ("everything", "everywhere") and t(j + 1) == "else":
             return Special.REST, j + 2
@@ -830,6 +834,7 @@ class _Phrase:
     swap_prev: bool = False  # "X after Y": Y is flown before X
     ordered: bool = False  # named in an ordering ("after Y, ...") even without a marker
     has_unknown: bool = False  # words we could not read: never widen such a phrase to the field
+    unknown_after_region: bool = False
     keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
     kept: list[Special] = field(default_factory=list)
     sentence: int = 0
@@ -890,6 +895,7 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
         if it.kind is It.UNKNOWN:
             unknown.append(it)
             cur.has_unknown = True
+            cur.unknown_after_region = bool(cur.regions)
         elif it.kind is It.CONN and it.value == "or":
             # "do not search I or II" lists; a positive "I or II" is a choice we do not make
             if not (cur.neg_pending or any(n for _, n, _ in cur.cues)):
@@ -902,8 +908,8 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
         elif it.kind is It.REGION:
             if cur.role != "task" and cur.regions:
                 close()
-            if cur.regions and cur.post_cue and not cur.except_mode:
-                close()
+            if cur.regions and (cur.post_cue or cur.unknown_after_region) and not cur.except_mode:
+                close()  # "sweep the field but slow down in quadrant 3": unread words split
             if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
                 cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
                 cur.keep_next = False
@@ -1128,10 +1134,12 @@ def parse_instruction(
             continue
         cues = p.cues
         if not cues:
-            inherited = _base_cues(prev_task) if prev_task is not None and prev_task.sentence == p.sentence else []
+            # no inheriting across unread words: "slow down in quadrant 3" is not "sweep quadrant 3"
+            same = prev_task is not None and prev_task.sentence == p.sentence and not p.has_unknown
+            inherited = _base_cues(prev_task) if same else []  # type: ignore[arg-type]
             if inherited:
                 cues = [(c, n ^ p.neg_pending, v) for c, n, v in inherited]
-            elif p.neg_pending and prev_task is not None and prev_task.sentence == p.sentence:
+            elif p.neg_pending and same:
                 cues = [(Cat.SEARCH, True, True)]
             elif p.marker is not None or p.swap_prev or p.ordered:
                 cues = [(Cat.SEARCH, p.neg_pending, True)]  # "start with quadrant IV": fly it
