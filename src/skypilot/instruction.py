@@ -909,7 +909,9 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
             if cur.role != "task" and cur.regions:
                 close()
             if cur.regions and (cur.post_cue or cur.unknown_after_region) and not cur.except_mode:
-                close()  # "sweep the field but slow down in quadrant 3": unread words split
+                carried = cur.unknown_after_region
+                close()  # "sweep the field but zigzag in quadrant 3": unread words split ...
+                cur.has_unknown = carried  # ... and belong to what follows them
             if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
                 cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
                 cur.keep_next = False
