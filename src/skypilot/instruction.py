@@ -1053,55 +1053,17 @@ def parse_instruction(
         raise InstructionError(f"focus factor must be 2..{MAX_FOCUS_FACTOR}")
     clean = sanitize(text)
     check_unsafe(clean)
-    toks = tokenize(clean)
-    notes: list[str] = []
-    fixed: list[Token] = []
-    for t in toks:
-        c = correct_word(t.text) if t.is_word and t.text not in VOCABULARY else None
-        if c is not None:
-            notes.append(f"read '{clean[t.start:t.end]}' as '{c}'")
-            fixed.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS.get(c, (c,)))
-        else:
-            fixed.append(t)
-    toks = fixed
+    toks, notes = _correct_typos(clean, tokenize(clean))
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
-    items = _lex(toks, width, height, clean)
-    phrases, unknown = _phrases(items)
+    phrases, unknown = _phrases(_lex(toks, width, height, clean))
     unparsed: list[str] = _unknown_spans(clean, toks, unknown)
+    seq = _apply_swaps(_merge_cue_pairs(phrases))
 
     def src(p: _Phrase) -> str:
         if not p.items:
             return ""
         a, b = p.items[0].start, p.items[-1].end
         return clean[toks[a].start:toks[b - 1].end]
-
-    # phrases: merge "quadrant II, carefully" style pairs (regions, then cues with no region)
-    merged: list[_Phrase] = []
-    for p in phrases:
-        last = merged[-1] if merged else None
-        if (
-            last is not None and last.role == "task" and p.role == "task" and last.regions
-            and not last.cues and not last.neg_pending and p.cues and not p.regions
-            and last.sentence == p.sentence and p.marker is None
-        ):
-            last.cues.extend(p.cues)
-            last.items.extend(p.items)
-            last.only |= p.only
-            last.intens += p.intens
-            last.factor = p.factor or last.factor
-            continue
-        merged.append(p)
-    phrases = merged
-
-    # order: "X after Y" puts Y first
-    seq: list[_Phrase] = []
-    for p in phrases:
-        if p.swap_prev and seq:
-            q = seq.pop()
-            p.marker, q.marker = q.marker, "then"
-            seq.extend([p, q])
-        else:
-            seq.append(p)
 
     # (directive, order key or None, is "the rest" placeholder)
     directives: list[tuple[Directive, float | None, bool]] = []
@@ -1291,6 +1253,53 @@ def instruction_set(seed: int, n: int, width: int = 10, height: int = 10) -> lis
             continue  # e.g. the no-fly cell swallowed a tiny quadrant
         out.append(text)
     return out
+
+
+def _correct_typos(clean: str, toks: list[Token]) -> tuple[list[Token], list[str]]:
+    """Tokens with near-miss words replaced, and a note per replacement."""
+    notes: list[str] = []
+    fixed: list[Token] = []
+    for t in toks:
+        c = correct_word(t.text) if t.is_word and t.text not in VOCABULARY else None
+        if c is None:
+            fixed.append(t)
+            continue
+        notes.append(f"read '{clean[t.start:t.end]}' as '{c}'")
+        fixed.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS.get(c, (c,)))
+    return fixed, notes
+
+
+def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
+    """"quadrant II, carefully": a region-only phrase takes the cue-only phrase after it."""
+    merged: list[_Phrase] = []
+    for p in phrases:
+        last = merged[-1] if merged else None
+        if (
+            last is not None and last.role == "task" and p.role == "task" and last.regions
+            and not last.cues and not last.neg_pending and p.cues and not p.regions
+            and last.sentence == p.sentence and p.marker is None
+        ):
+            last.cues.extend(p.cues)
+            last.items.extend(p.items)
+            last.only |= p.only
+            last.intens += p.intens
+            last.factor = p.factor or last.factor
+            continue
+        merged.append(p)
+    return merged
+
+
+def _apply_swaps(phrases: list[_Phrase]) -> list[_Phrase]:
+    """"X after Y" was read X, Y: fly Y first, X next."""
+    seq: list[_Phrase] = []
+    for p in phrases:
+        if p.swap_prev and seq:
+            q = seq.pop()
+            p.marker, q.marker = q.marker, "then"
+            seq.extend([p, q])
+        else:
+            seq.append(p)
+    return seq
 
 
 def _unknown_spans(text: str, toks: list[Token], unknown: Iterable[Item]) -> list[str]:
