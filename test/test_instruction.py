@@ -174,6 +174,8 @@ TABLE: list[tuple[str, list[tuple], dict]] = [
     ("Thoroughly search Q2; quickly pass Q1; avoid (7,7); finish in Q4.",
      [d(K.FOCUS, Q(2)), d(K.RAPID, Q(1)), d(K.AVOID, C((7, 7)))], {"end": Q(4)}),
     ("hurry through quadrant 4", [d(K.RAPID, Q(4))], {}),
+    ("Search II. Then avoid (3,4) and cover III.",
+     [d(K.COVER, Q(2), 0), d(K.AVOID, C((3, 4))), d(K.COVER, Q(3), 1)], {}),
     ("be careful in quadrant 1", [d(K.FOCUS, Q(1))], {}),
     ("search the 2nd quadrant carefully", [d(K.FOCUS, Q(2))], {}),
     ("Do a careful search of quadrant II", [d(K.FOCUS, Q(2))], {}),

@@ -27,6 +27,7 @@ turns them into an error), and a message in which nothing was understood is an e
 
 from __future__ import annotations
 
+import math
 import re
 import unicodedata
 from collections.abc import Iterable
@@ -1164,16 +1165,11 @@ def parse_instruction(
                 region = Region(f"everything outside {inside.name}", R.whole(width, height).cells - inside.cells)
                 if not region.cells:
                     continue  # staying inside the whole field restricts nothing
-        order_key = None
+        order_key: float | None = None
+        if p.marker == "then":
+            step += 1  # also on an avoid: "then avoid (3, 4) and cover III" puts III later
         if any_marker and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS, DirectiveKind.RAPID):
-            if p.marker == "first":
-                order_key = -1
-            elif p.marker == "finally":
-                order_key = 10**6
-            else:
-                if p.marker == "then":
-                    step += 1
-                order_key = step
+            order_key = {"first": -1, "finally": math.inf}.get(p.marker or "", step)
         is_rest = not isinstance(region, Region)
         placeholder = Region("the rest of the field", frozenset())
         directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))
