@@ -149,3 +149,14 @@ def test_a_transit_never_flown_does_not_break_the_order() -> None:
     s = spec(Directive(K.RAPID, Q1, order=0), Directive(K.COVER, Q3, order=1))
     rep = compliance(s, snake(Q3.cells))
     assert rep.order is None and rep.overall == 1.0
+
+
+def test_obstacles_from_a_gridmap_and_bad_masks() -> None:
+    from skypilot.grid import GridMap
+
+    obstacles = np.zeros((H, W), dtype=bool)
+    obstacles[3, 2] = obstacles[3, 3] = True
+    s = spec(Directive(K.COVER, Q1))
+    assert compliance(s, [(2, 2), (3, 2)], GridMap(obstacles)).overall == 1.0
+    with pytest.raises(ValueError, match="does not match"):
+        compliance(s, [(2, 2)], np.zeros((H + 1, W), dtype=bool))

@@ -43,7 +43,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from skypilot.mission import DirectiveKind, MissionSpec
+from skypilot.mission import DirectiveKind, MissionSpec, obstacle_mask
 from skypilot.regions import Cell
 
 Point = tuple[float, float]
@@ -125,7 +125,8 @@ def compliance(
     """E(s, I) for ``spec`` and ``trajectory``; see the module docstring for the formula.
 
     ``obstacles``: optional bool mask indexed ``[y][x]`` (True = obstacle), e.g.
-    ``GridMap.obstacles``; only free cells count towards cover / focus / skip / rapid."""
+    ``GridMap.obstacles`` or the GridMap; only free cells count towards cover / focus / skip /
+    rapid."""
     pts = _points(trajectory)
     w, h = spec.width, spec.height
     cells = [cell_of(p) for p in pts]
@@ -134,8 +135,10 @@ def compliance(
     for i, c in enumerate(cells):
         first_visit.setdefault(c, i)
 
+    mask = obstacle_mask(obstacles, w, h)
+
     def free(c: Cell) -> bool:
-        return obstacles is None or not bool(obstacles[c[1]][c[0]])
+        return mask is None or not bool(mask[c[1]][c[0]])
 
     violations: list[str] = []
     outside = [c for c in cells if not (0 <= c[0] < w and 0 <= c[1] < h)]

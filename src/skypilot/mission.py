@@ -218,7 +218,8 @@ class MissionSpec:
         """Raise :class:`MissionSpecError` listing every problem; return ``self`` when sound.
 
         ``obstacles`` is an optional bool mask indexed ``[y][x]`` (True = obstacle), e.g.
-        ``GridMap.obstacles``; with it, a task over obstacle cells only is an error too."""
+        ``GridMap.obstacles`` (or the GridMap itself); with it, a task over obstacle cells only
+        is an error too."""
         problems = spec_problems(self, obstacles)
         if problems:
             raise MissionSpecError("; ".join(problems))
@@ -303,6 +304,22 @@ class MissionSpec:
         return "\n".join(lines) or "complete coverage"
 
 
+def obstacle_mask(obstacles: Any, width: int, height: int) -> Any:
+    """``obstacles`` as a ``[y][x]`` mask: a GridMap (its ``.obstacles``), an array, nested
+    lists, or None. A mask of the wrong shape is a MissionSpecError, not an IndexError."""
+    if obstacles is None:
+        return None
+    mask = getattr(obstacles, "obstacles", obstacles)
+    try:
+        rows = len(mask)
+        cols = {len(mask[y]) for y in range(rows)}
+    except TypeError:
+        raise MissionSpecError("obstacles must be a [y][x] mask or a GridMap") from None
+    if rows != height or cols != {width}:
+        raise MissionSpecError(f"obstacle mask does not match the {width} x {height} field")
+    return mask
+
+
 # --- contradictions ------------------------------------------------------------------------------
 def _conflict(a: Directive, b: Directive) -> str | None:
     """Why ``a`` and ``b`` cannot both hold, or None. See the precedence rule in the docstring."""
@@ -334,8 +351,10 @@ def spec_problems(spec: MissionSpec, obstacles: Any = None) -> list[str]:
         return [str(exc)]
     w, h = spec.width, spec.height
 
+    mask = obstacle_mask(obstacles, w, h)
+
     def free(c: Cell) -> bool:
-        return obstacles is None or not bool(obstacles[c[1]][c[0]])
+        return mask is None or not bool(mask[c[1]][c[0]])
 
     regions = [(d.region, d.describe()) for d in spec.directives]
     regions += [(r, label) for r, label in ((spec.start, "start"), (spec.end, "end")) if r is not None]
@@ -354,7 +373,7 @@ def spec_problems(spec: MissionSpec, obstacles: Any = None) -> list[str]:
             problems.append(f"{d.describe()}: focus factor must be 2..{MAX_FOCUS_FACTOR}")
         if d.kind is not DirectiveKind.FOCUS and d.focus_factor != 1:
             problems.append(f"{d.describe()}: only focus directives take a focus factor")
-        if obstacles is not None and d.is_task and not any(free(c) for c in d.cells):
+        if mask is not None and d.is_task and not any(free(c) for c in d.cells):
             problems.append(f"{d.describe()}: every cell of {d.region.name} is an obstacle")
     ds = spec.directives
     for i in range(len(ds)):
@@ -451,6 +470,7 @@ __all__ = [
     "TASK_KINDS",
     "cells_region",
     "merge_with_hard_limits",
+    "obstacle_mask",
     "spec_from_directives",
     "spec_problems",
 ]
