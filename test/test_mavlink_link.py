@@ -188,3 +188,23 @@ def test_command_ack_confirmation_increments_on_resend(sim):
         assert seen == [0, 1, 2, 3]
     finally:
         link.close()
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_GOOD = FrameCodec(new_mavlink(1, 1))
+_FRAMES = [_GOOD.pack(_GOOD.mav.heartbeat_encode(2, 12, 0, 0, 4)),
+           _GOOD.pack(_GOOD.mav.local_position_ned_encode(1, 1.0, 2.0, -3.0, 0, 0, 0)),
+           _GOOD.pack(_GOOD.mav.mission_ack_encode(1, 191, 0, 0))]
+
+
+@settings(max_examples=300, deadline=None)
+@given(junk=st.lists(st.binary(max_size=300), max_size=6), cut=st.integers(0, 40))
+def test_decoder_survives_any_bytes_and_recovers_at_the_next_datagram(junk, cut):
+    codec = FrameCodec(new_mavlink(1, 191))
+    for blob in junk:
+        codec.unpack(blob)                       # never raises
+        codec.unpack(_FRAMES[1][:cut] + blob)    # truncated frame + junk
+    got = codec.unpack(b"".join(_FRAMES))        # the next good datagram decodes in full
+    assert [m.get_type() for m in got] == ["HEARTBEAT", "LOCAL_POSITION_NED", "MISSION_ACK"]

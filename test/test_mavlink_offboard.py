@@ -44,7 +44,7 @@ def test_offboard_and_arming_refused_without_stream_accepted_after():
         # stopping the stream: PX4 fails safe to hold after COM_OF_LOSS_T (1 s)
         t0 = time.monotonic()
         streamer.stop()
-        assert time.monotonic() - t0 < 0.2
+        assert time.monotonic() - t0 < 0.1  # stops within 100 ms
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 2.0)
         assert "offboard signal lost" in sim.snapshot()["failsafe"]
     finally:
