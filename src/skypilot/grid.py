@@ -189,6 +189,8 @@ def check_start(grid: GridMap, start: Cell) -> Cell:
         s = (int(start[0]), int(start[1]))
     except (TypeError, ValueError, IndexError):
         raise GridError(f"start must be a cell (x, y), got {start!r}") from None
+    if grid.free_count == 0:
+        raise GridError(f"empty map: the {grid.width} x {grid.height} map has no free cells")
     if not grid.in_bounds(s):
         raise GridError(f"start {s} is outside the {grid.width} x {grid.height} map")
     if grid.obstacles[s[1], s[0]]:
