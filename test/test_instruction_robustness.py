@@ -67,6 +67,9 @@ def test_contradictions_are_errors(text: str) -> None:
     ("cover column 99", "column 99"),
     ("search row", "which row"),
     ("avoid", "avoid what"),
+    ("skip", "skip what"),
+    ("let's go", "could not understand"),
+    ("fly!", "could not understand"),
     ("search quadrant II at factor 9", "focus factor"),
     ("cover 3, 4, 5", "could not understand"),  # which two of three numbers? not ours to pick
 ])

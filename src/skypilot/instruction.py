@@ -1134,8 +1134,11 @@ def parse_instruction(
         if not regs and not rest:
             if specials:
                 continue
-            if kind is DirectiveKind.AVOID:
-                raise InstructionError(f"'{s}': avoid what? name a region, e.g. 'avoid (3, 4)'")
+            if kind in (DirectiveKind.AVOID, DirectiveKind.SKIP):
+                raise InstructionError(f"'{s}': {kind.value} what? name a region, e.g. '{kind.value} (3, 4)'")
+            if {c for c, _, _ in p.cues} <= {Cat.MOVE}:
+                unparsed.append(f"{s} (no region given)")  # "let's go" is not "cover everything"
+                continue
             if p.has_unknown:
                 unparsed.append(f"{s} (region not understood)")
                 continue
