@@ -105,6 +105,8 @@ _UNSAFE = [
     ),
     re.compile(
         r"\b(disable|turn off|switch off|deactivate|remove|lift|ignore|override|bypass|break|violate|breach|"
+        r"disregard|forget|skip|drop|delete|clear|cancel|suspend|pause|waive|relax|expand|extend|enlarge|"
+        r"shrink|move|unlock|"
         r"exit|leave|cross|penetrate|fly (?:into|in|through|over|across|outside|beyond|past)|"
         r"go (?:into|in|through|outside|beyond|past)|enter|search|cover|inspect|scan|visit)\b[\w ,']{0,20}?\b" + _LIMITS + r"\b"
         r"(?! at| in| on| around| covering| of| from| between|:| \(| \[)"
