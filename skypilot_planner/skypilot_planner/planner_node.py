@@ -57,9 +57,10 @@ class PlannerNode(Node):
                         planner=p("planner"), hard_no_fly=len(no_fly))
         self._last_cell = None
 
-        self.plan_pub = self.create_publisher(PathPlan, "/skypilot/path_plan", RELIABLE)
-        self.path_pub = self.create_publisher(Path, "/skypilot/path", RELIABLE)
-        self.waypoint_pub = self.create_publisher(PointStamped, "/skypilot/waypoint", RELIABLE)
+        # Latched: a node that (re)starts mid-mission (the bridge, rviz) gets the plan in force.
+        self.plan_pub = self.create_publisher(PathPlan, "/skypilot/path_plan", LATCHED)
+        self.path_pub = self.create_publisher(Path, "/skypilot/path", LATCHED)
+        self.waypoint_pub = self.create_publisher(PointStamped, "/skypilot/waypoint", LATCHED)
         self.spec_pub = self.create_publisher(String, "/skypilot/mission_spec", LATCHED)
         self.create_subscription(String, "/skypilot/instruction", self.on_instruction, RELIABLE)
         self.create_subscription(CoverageMap, "/skypilot/coverage_map", self.on_coverage, LATCHED)

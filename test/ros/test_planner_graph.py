@@ -58,9 +58,9 @@ def test_plan_service_answers_with_a_valid_full_coverage_plan(graph, planner_gra
     plans: list[PathPlan] = []
     paths: list[Path] = []
     waypoints: list[PointStamped] = []
-    probe.create_subscription(PathPlan, "/skypilot/path_plan", plans.append, RELIABLE)
-    probe.create_subscription(Path, "/skypilot/path", paths.append, RELIABLE)
-    probe.create_subscription(PointStamped, "/skypilot/waypoint", waypoints.append, RELIABLE)
+    probe.create_subscription(PathPlan, "/skypilot/path_plan", plans.append, LATCHED)
+    probe.create_subscription(Path, "/skypilot/path", paths.append, LATCHED)
+    probe.create_subscription(PointStamped, "/skypilot/waypoint", waypoints.append, LATCHED)
     pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
     start = grid.free_cells()[0]
     assert graph.wait_for(lambda: planner.session.pose == start,
@@ -112,6 +112,7 @@ def test_mapper_counts_cells_and_reset_clears_them(graph, planner_graph):
     assert last.coverage_rate == pytest.approx(2 / grid.free_count)
     assert last.duplicate_rate == pytest.approx(1 / 2)  # one of two visited cells was revisited
 
+    graph.wait_for(lambda: False, timeout_s=0.5)  # let poses still in flight arrive before the reset
     reset = graph.call(probe.create_client(Trigger, "/skypilot/reset_coverage"), Trigger.Request())
     assert reset.success
     assert graph.wait_for(lambda: maps[-1].trajectory_length == 0)

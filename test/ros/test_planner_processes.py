@@ -13,7 +13,7 @@ from skypilot.coverage import validate_plan
 from skypilot.grid import load_map
 from skypilot_msgs.msg import PathPlan
 from skypilot_msgs.srv import PlanPath
-from skypilot_common.qos import RELIABLE
+from skypilot_common.qos import LATCHED, RELIABLE
 
 pytestmark = pytest.mark.ros
 
@@ -48,14 +48,15 @@ def test_plan_service_and_path_plan_across_processes(graph, processes, sample_ma
     grid = load_map(sample_map)
     probe = graph.node("cross_process_probe")
     plans: list[PathPlan] = []
-    probe.create_subscription(PathPlan, "/skypilot/path_plan", plans.append, RELIABLE)
+    probe.create_subscription(PathPlan, "/skypilot/path_plan", plans.append, LATCHED)
     pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
     start_cell = grid.free_cells()[0]
     pose = PoseWithCovarianceStamped()
     pose.header.frame_id = "map"
     pose.pose.pose.position.x, pose.pose.pose.position.y = grid.cell_center(start_cell)
 
-    # replan_on_cell_change: the planner process publishes a plan as soon as it knows the cell.
+    # replan_on_cell_change: the planner process publishes a plan as soon as it knows the cell,
+    # latched, so this late subscriber gets it too.
     got_plan = graph.wait_for(lambda: bool(plans), timeout_s=30.0, step=lambda: pose_pub.publish(pose))
     if not got_plan:
         outputs = [p.stdout.read() if p.poll() is not None else "(running)" for p in processes]
