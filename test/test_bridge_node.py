@@ -13,6 +13,7 @@ import yaml
 rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
 pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make setup)")
 
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
@@ -46,6 +47,8 @@ class Harness:
         self.states: list[VehicleState] = []
         self.poses: list[PoseStamped] = []
         self.attitudes: list[QuaternionStamped] = []
+        self.diagnostics: list[DiagnosticArray] = []
+        self.probe.create_subscription(DiagnosticArray, "/diagnostics", self.diagnostics.append, 10)
         self.probe.create_subscription(VehicleState, "/skypilot/vehicle_state", self.states.append, RELIABLE)
         self.probe.create_subscription(PoseStamped, "/skypilot/vehicle_pose", self.poses.append, SENSOR)
         self.probe.create_subscription(QuaternionStamped, "/skypilot/attitude", self.attitudes.append, SENSOR)
@@ -101,6 +104,12 @@ def test_node_connects_publishes_state_and_flies_a_plan():
         # attitude in ENU: the sim faces north (NED yaw 0) -> ENU yaw 90 deg
         q = h.attitudes[-1].quaternion
         assert math.isclose(2 * math.atan2(q.z, q.w), math.pi / 2, abs_tol=1e-3)
+        # health on /diagnostics, with the link counters
+        assert wait_until(lambda: any(s.name == "skypilot: mavlink_bridge" for d in h.diagnostics
+                                      for s in d.status), 3.0)
+        status = [s for d in h.diagnostics for s in d.status if s.name == "skypilot: mavlink_bridge"][-1]
+        keys = {kv.key for kv in status.values}
+        assert {"rx_foreign", "rx_garbage", "rx_truncated", "link_losses", "flight_mode"} <= keys
         # a plan with a cell outside the field: rejected whole, nothing uploaded
         bad = PathPlan(plan_id=1, cells=[Cell(x=x, y=y) for x, y in lawnmower(3, 1) + [(3, 1), (3, 10)]])
         h.plan_pub.publish(bad)

@@ -94,7 +94,7 @@ def test_fly_10x10_coverage_plan_cell_by_cell_with_progress():
 def test_link_cut_holds_vehicle_and_bridge_reconnects():
     sim = start_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "offboard", link=dict(link_timeout_s=1.0, reconnect_interval_s=0.3),
-                          limits=dict(max_speed_m_s=2.0), offboard_rate_hz=50.0)
+                          limits=dict(max_speed_m_s=8.0), offboard_rate_hz=50.0)
     try:
         assert bridge.submit_plan(lawnmower()).ok
         assert bridge.start().ok
@@ -181,7 +181,7 @@ def test_geofence_breach_holds_then_lands_if_it_persists():
 
 
 def test_services_hold_land_rtl_clear_and_takeoff():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = start_sim(**FAST_FLIGHT, time_scale=4.0)  # the landing at the end, 4x faster
     bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0))
     try:
         assert not bridge.takeoff(5.0).ok  # above the 3 m band: refused before sending

@@ -23,7 +23,7 @@ def _home_points(n):
 
 
 def test_arming_checks_and_disarm_in_air_denied():
-    sim = start_sim(**FAST)
+    sim = start_sim(**FAST, time_scale=4.0)  # landing and COM_DISARM_LAND run 4x faster
     link = start_link(sim)
     try:
         cmd = CommandClient(link)

@@ -66,7 +66,7 @@ class CommandClient:
         with self._lock, self.link.subscribe({"COMMAND_ACK", "STATUSTEXT"}) as sub:
             texts: list[str] = []
             attempts = 0
-            while attempts <= self.timeouts.retries:
+            while attempts <= self.timeouts.retries and self.link.running:
                 self.link.send(self.link.mav.command_long_encode(
                     self.link.target_system, self.link.target_component, command,
                     attempts, *p))  # confirmation = 0 first, +1 on every re-send

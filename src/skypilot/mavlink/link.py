@@ -134,6 +134,11 @@ class MavLink:
         return self.codec.stats
 
     @property
+    def running(self) -> bool:
+        """Started and not closed (waiters give up when this goes False)."""
+        return self._running.is_set()
+
+    @property
     def connected(self) -> bool:
         return self._connected.is_set()
 

@@ -670,15 +670,20 @@ class SimVehicle:
             silent = now - max(self.peer_heartbeat.values())
             if silent > self.param("COM_DL_LOSS_T") and not self._dl_lost:
                 self._dl_lost = True
-                self._failsafe("data link lost", dll, {2: "AUTO.RTL", 3: "AUTO.LAND"},
-                               hold_codes=(1,))
+                self._failsafe("data link lost", dll, {2: "AUTO.RTL", 3: "AUTO.LAND"})
             elif silent < 1.0:
                 self._dl_lost = False
 
-    def _failsafe(self, why: str, action: int, mapping: dict[int, str],
-                  hold_codes: tuple[int, ...] = ()) -> None:
-        target = mapping.get(action, "AUTO.LOITER")
+    def _failsafe(self, why: str, action: int, mapping: dict[int, str]) -> None:
+        """Run a failsafe action; actions not in ``mapping`` hold (no RC here, so PX4's
+        position/altitude/manual fallbacks end in hold too). Offboard-loss 6/7 disarm."""
         self.failsafe = why
+        if why.startswith("offboard") and action in (6, 7):
+            self._text(f"Failsafe: {why} -> disarm", 2)
+            self._disarm("failsafe")
+            self._set_mode("AUTO.LOITER", why)
+            return
+        target = mapping.get(action, "AUTO.LOITER")
         self._text(f"Failsafe: {why} -> {target}", 2)
         self._set_mode(target, "failsafe")
 
