@@ -67,8 +67,7 @@ class PlannerNode(Node):
         self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
         self.create_service(PlanPath, "/skypilot/plan", self.on_plan_request)
         self.create_timer(1.0, self.health.publish)
-        if p("instruction"):
-            self.adopt_instruction(p("instruction"))
+        self._initial_instruction = str(p("instruction"))  # adopted once the map is known
         self.get_logger().info(f"planner '{p('planner')}' ready, {len(no_fly)} hard no-fly cells")
 
     # -- inputs -----------------------------------------------------------------------------
@@ -93,6 +92,9 @@ class PlannerNode(Node):
             grid, visits = conversions.grid_from_coverage_map(msg)
             self.session.set_map(grid)
             self.session.set_visits(visits)
+            if self._initial_instruction:
+                text, self._initial_instruction = self._initial_instruction, ""
+                self.adopt_instruction(text)
         except (ValueError, SessionError) as exc:
             self.health.set(ERROR, f"coverage map rejected: {exc}")
             self.get_logger().error(f"coverage map rejected: {exc}")

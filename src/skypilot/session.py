@@ -8,18 +8,20 @@ without a DDS graph and keeps the node a thin adapter.
 from __future__ import annotations
 
 import dataclasses
-import json
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from skypilot.compliance import compliance_score
 from skypilot.coverage import CoverageState, validate_plan
 from skypilot.grid import Cell, GridMap
+from skypilot.instruction import parse_instruction
+from skypilot.mission import MissionSpec, merge_with_hard_limits
 from skypilot.planners import Plan, Planner, make_planner
 
 
-class SessionError(RuntimeError):
+class SessionError(ValueError):
     """The session cannot plan yet (no map, no pose) or the instruction was refused."""
 
 
@@ -47,7 +49,7 @@ class PlanningSession:
     coverage: CoverageState | None = None
     pose: Cell | None = None
     instruction: str = ""
-    spec: object | None = None
+    spec: MissionSpec | None = None
     spec_json: str = ""
     plans_made: int = 0
     planner: Planner | None = field(default=None, init=False)
@@ -77,18 +79,21 @@ class PlanningSession:
             raise SessionError(f"pose cell {cell} is outside the {self.grid.width} x {self.grid.height} map")
         self.pose = cell
 
-    def set_instruction(self, text: str) -> str:
-        """Parse and adopt an instruction; returns the spec as JSON. Refused text keeps the old one."""
-        spec, spec_json = _parse_instruction(text, self.grid)
-        self.instruction, self.spec, self.spec_json = text, spec, spec_json
+    def set_instruction(self, text: str | bytes) -> str:
+        """Parse and adopt an instruction; returns the spec as JSON. Refused text (ValueError:
+        empty, gibberish, contradiction, an attempt to lift a limit) keeps the old one."""
+        if self.grid is None:
+            raise SessionError("no map yet: an instruction names places on the map")
+        spec, spec_json = _parse_instruction(text, self.grid, self.hard_no_fly)
+        self.instruction = text if isinstance(text, str) else spec.text
+        self.spec, self.spec_json = spec, spec_json
         return spec_json
 
     # -- planning ---------------------------------------------------------------------------
     def no_fly(self) -> frozenset[Cell]:
         cells = set(self.hard_no_fly)
-        avoid = getattr(self.spec, "avoid_cells", None)
-        if callable(avoid):
-            cells |= set(avoid())
+        if self.spec is not None:
+            cells |= set(self.spec.avoid_cells())
         return frozenset(cells)
 
     def plan(self, horizon: int | None = None) -> PlanResult:
@@ -132,25 +137,16 @@ def _configured_planner(name: str, params: dict[str, object]) -> Planner:
     return dataclasses.replace(planner, **{k: v for k, v in params.items() if k in known})
 
 
-def _parse_instruction(text: str, grid: GridMap | None) -> tuple[object | None, str]:
-    """English -> MissionSpec through the core parser, when that module is present."""
-    if not text.strip():
-        return None, ""
-    try:
-        from skypilot import instruction as parser  # noqa: PLC0415 - optional area
-    except ModuleNotFoundError:
-        return None, json.dumps({"text": text, "directives": []})
-    width = grid.width if grid is not None else 10
-    height = grid.height if grid is not None else 10
-    spec = parser.parse_instruction(text, width=width, height=height)
+def _parse_instruction(text: str, grid: GridMap, hard_no_fly: frozenset[Cell]) -> tuple[MissionSpec, str]:
+    """English -> MissionSpec, then the configured limits on top (they only ever add
+    restrictions), then validation against the map. Any step may refuse with a ValueError."""
+    spec = parse_instruction(text, width=grid.width, height=grid.height)
+    spec = merge_with_hard_limits(spec, hard_no_fly)
+    spec.validate(grid.obstacles)
     return spec, spec.to_json()
 
 
-def _compliance(spec: object | None, grid: GridMap, start: Cell, cells: list[Cell]) -> float:
+def _compliance(spec: MissionSpec | None, grid: GridMap, start: Cell, cells: list[Cell]) -> float:
     if spec is None:
         return 1.0
-    try:
-        from skypilot.compliance import compliance_score  # noqa: PLC0415 - optional area
-    except ModuleNotFoundError:
-        return float("nan")
     return float(compliance_score(spec, [start, *cells], obstacles=grid.obstacles))

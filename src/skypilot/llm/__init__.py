@@ -1,0 +1,1 @@
+"""Language models for Skypilot: instruction parsing under a schema (and, later, the planner backends)."""
