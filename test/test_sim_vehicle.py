@@ -6,7 +6,7 @@ import time
 import pytest
 
 from skypilot.mavlink import px4
-from skypilot.mavlink.commands import CommandClient, CommandTimeouts
+from skypilot.mavlink.commands import CommandClient
 from skypilot.mavlink.mission import MissionClient, waypoint_mission
 from skypilot.mavlink.params import read_param
 from skypilot.mavlink.transport import UdpTransport, parse_url

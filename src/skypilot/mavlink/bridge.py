@@ -18,11 +18,11 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from .commands import CommandClient, CommandResult, CommandTimeouts
 from .frames import (FieldFrame, GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler,
-                     yaw_enu_to_ned, yaw_ned_to_enu)
+                     yaw_ned_to_enu)
 from .link import LinkConfig, MavLink
 from .mission import (MissionClient, MissionItem, MissionProgress, MissionTimeouts,
                       missions_equal, waypoint_mission)
@@ -555,7 +555,7 @@ class VehicleBridge:
 
     def _goto(self, frame: LocalFrameLink, enu: tuple[float, float, float], acc: float) -> bool:
         target_ned = frame.enu_to_local_ned(*enu)
-        self.offboard.set_target(target_ned, yaw_enu_to_ned(math.pi / 2))
+        self.offboard.set_target(target_ned)  # heading stays as it was when offboard began
         while not self._fly_stop.is_set():
             pos = self.position_enu()
             if pos is not None and math.hypot(pos[0] - enu[0], pos[1] - enu[1]) <= acc \
@@ -564,6 +564,3 @@ class VehicleBridge:
             self._fly_stop.wait(0.005)
         return False
 
-
-def config_with(config: BridgeConfig, **changes) -> BridgeConfig:
-    return replace(config, **changes)

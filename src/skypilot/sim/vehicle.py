@@ -8,7 +8,8 @@ from PX4 on its MAVLink instance. Modelled:
   state), HOME_POSITION, MISSION_CURRENT (1 Hz and on change), MISSION_ITEM_REACHED
   (repeated ``reached_repeats`` times, as PX4 does), STATUSTEXT explaining refusals.
 * Commands (COMMAND_LONG -> COMMAND_ACK to the sender): arm/disarm (400) with pre-arm checks,
-  DO_SET_MODE (176), NAV_TAKEOFF (22, param7 AMSL), NAV_LAND (21), NAV_RETURN_TO_LAUNCH (20),
+  DO_SET_MODE (176), NAV_TAKEOFF (22, param7 AMSL; accepted disarmed, lifts off once armed),
+  NAV_LAND (21), NAV_RETURN_TO_LAUNCH (20),
   DO_SET_MISSION_CURRENT (224), REQUEST_MESSAGE (512); anything else UNSUPPORTED.
 * OFFBOARD: refused (TEMPORARILY_REJECTED) until setpoints have streamed at > 2 Hz for 1 s;
   once in it, losing the stream for COM_OF_LOSS_T triggers the COM_OBL_RC_ACT failsafe.
@@ -39,7 +40,7 @@ from dataclasses import dataclass, field
 
 from skypilot.mavlink import px4
 from skypilot.mavlink.codec import FrameCodec, load_signing_key, new_mavlink
-from skypilot.mavlink.frames import GeoPoint, LocalProjection, quat_from_euler
+from skypilot.mavlink.frames import GeoPoint, LocalProjection
 from skypilot.mavlink.mission import MissionItem
 from skypilot.mavlink.transport import UdpTransport, parse_url
 
@@ -284,7 +285,7 @@ class SimVehicle:
             self.mode = mode
             self.mode_changes.append((time.monotonic(), name))
             self.events.append((time.monotonic(), f"mode {name}{': ' + why if why else ''}"))
-            if name in ("AUTO.LOITER",):
+            if name in ("AUTO.LOITER", "AUTO.TAKEOFF"):
                 self.hold_pos = list(self.pos)
             self._send_heartbeat()
 
@@ -355,9 +356,7 @@ class SimVehicle:
                 return R.MAV_RESULT_DENIED
             return self._request_mode(int(msg.param2), int(msg.param3))
         if cmd == R.MAV_CMD_NAV_TAKEOFF:
-            if not self.armed:
-                self._text("Takeoff denied: disarmed")
-                return R.MAV_RESULT_DENIED
+            # PX4 switches to Takeoff even when disarmed; arming then lifts off
             alt = msg.param7 - self.config.home.alt_m if math.isfinite(msg.param7) else \
                 self.param("MIS_TAKEOFF_ALT")
             self.takeoff_alt = max(0.3, alt)
@@ -444,9 +443,6 @@ class SimVehicle:
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         if name == "AUTO.MISSION" and not self.mission:
             self._text("Mission denied: no valid mission")
-            return R.MAV_RESULT_TEMPORARILY_REJECTED
-        if name == "AUTO.TAKEOFF" and not self.armed:
-            self._text("Takeoff denied: disarmed")
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         if name == "OFFBOARD" and self.setpoint is None:
             self.setpoint = tuple(self.pos)  # type: ignore[assignment]
