@@ -51,6 +51,7 @@ class Table1Config:
     growth_family: str = "blocks"
     growth_density: str = "medium"
     jobs: int = 1  # worker processes for the reference solver only (latency is timed serially)
+    reference_cache: str | None = None  # JSON file of reference results by episode (reruns skip solved maps)
 
     @classmethod
     def load(cls, path: str | Path | None = None, **overrides: Any) -> Table1Config:
@@ -172,20 +173,36 @@ def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], No
 
     # 1. reference first (slow; may use worker processes, before anything is timed)
     if "reference" in cfg.planners:
-        jobs = [(f, d, e, cfg.seed, cfg.size, cfg.planners["reference"]) for f, d in cells for e in eps]
-        results: list[dict[str, Any]] = []
-        if cfg.jobs > 1:
+        params = cfg.planners["reference"]
+        cache: dict[str, Any] = {}
+        cache_path = Path(cfg.reference_cache) if cfg.reference_cache else None
+        if cache_path is not None and cache_path.exists():
+            cache = json.loads(cache_path.read_text())
+
+        def key(f: str, d: str, e: int) -> str:
+            return f"{f}/{d}/{e}/seed{cfg.seed}/{cfg.size[0]}x{cfg.size[1]}/{json.dumps(params, sort_keys=True)}"
+
+        jobs = [(f, d, e, cfg.seed, cfg.size, params) for f, d in cells for e in eps if key(f, d, e) not in cache]
+        bar.update(len(cells) * cfg.episodes - len(jobs))
+        done: list[dict[str, Any]] = []
+        if cfg.jobs > 1 and len(jobs) > 1:
             with ProcessPoolExecutor(max_workers=cfg.jobs) as pool:
                 for r in pool.map(_reference_job, jobs):
-                    results.append(r)
+                    done.append(r)
                     bar.update(1)
         else:
             for j in jobs:
-                results.append(_reference_job(j))
+                done.append(_reference_job(j))
                 bar.update(1)
-        it = iter(results)
+                if cache_path is not None and len(done) % 10 == 0:  # resumable
+                    cache.update({key(jj[0], jj[1], jj[2]): rr for jj, rr in zip(jobs, done)})
+                    cache_path.write_text(json.dumps(cache))
+        cache.update({key(j[0], j[1], j[2]): r for j, r in zip(jobs, done)})
+        if cache_path is not None:
+            cache_path.parent.mkdir(parents=True, exist_ok=True)
+            cache_path.write_text(json.dumps(cache))
         for f, d in cells:
-            records[f][d]["reference"] = [next(it) for _ in eps]
+            records[f][d]["reference"] = [cache[key(f, d, e)] for e in eps]
 
     # 2. the fast planners, the operating points and the trade-off sweep, timed one at a time
     tradeoff: dict[str, dict[str, list[dict[str, float]]]] = {f: {d: [] for d in cfg.densities} for f in cfg.families}

@@ -29,6 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     t.add_argument("--no-reference", action="store_true", help="skip the exact solver (fast run)")
     t.add_argument("--reference-time-limit", type=float, default=None, help="seconds per reference solve (default 60)")
     t.add_argument("--jobs", type=int, default=1, help="worker processes for the reference solver")
+    t.add_argument("--reference-cache", default=None, metavar="JSON", help="reuse / store reference results per episode")
     t.add_argument("--quick", action="store_true", help="smoke run: no latency growth beyond 16 x 16, 2 RH episodes, short c2 sweep")
     t.add_argument("--no-plots", action="store_true")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -39,7 +40,7 @@ def _table1(args: argparse.Namespace) -> int:
     from skypilot.bench.table1 import Table1Config, run_table1, write_outputs
     from skypilot.grid import DENSITIES, FAMILIES
 
-    over: dict = {"episodes": args.episodes, "seed": args.seed, "jobs": args.jobs}
+    over: dict = {"episodes": args.episodes, "seed": args.seed, "jobs": args.jobs, "reference_cache": args.reference_cache}
     if args.families:
         fams = tuple(f.strip() for f in args.families.split(",") if f.strip())
         bad = [f for f in fams if f not in FAMILIES]

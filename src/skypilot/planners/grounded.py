@@ -14,6 +14,7 @@ walk where Q is highest, so a high c2 stops before costly back-tracking.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -23,7 +24,9 @@ from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.planners.base import Plan
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics
-from skypilot.planners.tour import candidate_lists, greedy_order, kick, local_search, tour_length, with_dummy
+from skypilot.planners.tour import candidate_lists, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
+
+RUIN_SHARE = 0.7  # share of ILS kicks that ruin-and-recreate an area (the rest: random 2-/3-opt)
 
 
 def search_order(
@@ -34,87 +37,137 @@ def search_order(
     restarts: int,
     kicks: int,
     deadline: float,
-    k_cand: int = 8,
+    k_cand: int = 5,
     warm: np.ndarray | None = None,
-    constructions: int = 1,
+    constructions: int = 10,
+    tie_break: Callable[[np.ndarray], float] | None = None,
 ) -> np.ndarray:
-    """Best open tour found (local ids, node 0 first, dummy last) on the dummy-extended D."""
+    """Best open tour found (local ids, node 0 first, dummy last) on the dummy-extended D.
+
+    Multi-start beats a long iterated search here: build ``constructions`` randomised greedy
+    walks (cheap), descend from the shortest few (``restarts``) while the budget lasts, then
+    spend what is left kicking the best (iterated local search). A warm start (the previous
+    walk when replanning) is descended first."""
     m = D.shape[0] - 1
     if m <= 2:
         return np.arange(m + 1, dtype=np.int64)
     cand = candidate_lists(D, k_cand)
+    near = np.argsort(D[:m, :m], axis=1, kind="stable")  # for area ruins
+    starts: list[np.ndarray] = [warm] if warm is not None else []
+    if restarts > 0:
+        tries = [greedy_order(D, deg, rng if t else None, adj) for t in range(max(constructions, restarts))]
+        tries.sort(key=lambda q: tour_length(q, D))
+        starts += tries[:restarts]
     best: np.ndarray | None = None
-    best_len = 1 << 30
-    starts = ([warm] if warm is not None else []) + [None] * restarts
-    for r, init in enumerate(starts):
+    best_key: tuple[int, float] = (1 << 30, 0.0)
+    for r, P in enumerate(starts):
         if r > 0 and time.perf_counter() > deadline:
             break
-        if init is None:
-            # cheap randomised greedy walks first; improve only the shortest
-            tries = [greedy_order(D, deg, rng if (r or t) else None, adj) for t in range(constructions)]
-            init = min(tries, key=lambda q: tour_length(q, D))
-        P = init
         P = local_search(P, D, cand, deadline=deadline)
         length = tour_length(P, D)
-        for _ in range(kicks):
-            if time.perf_counter() > deadline:
-                break
-            Q = local_search(kick(P, rng), D, cand, deadline=deadline)
-            q = tour_length(Q, D)
-            if q <= length:  # sideways moves walk the plateaus of grid distances
-                P, length = Q, q
-        if length < best_len:
-            best, best_len = P, length
-        if best_len == m - 1:  # a Hamiltonian path: nothing shorter exists
-            break
+        # equally short walks: keep the one whose back-tracks reuse fewer distinct cells (DR)
+        key = (length, tie_break(P) if tie_break is not None and length <= best_key[0] else 0.0)
+        if key < best_key:
+            best, best_key = P, key
+        if best_key[0] == m - 1:  # a Hamiltonian path: nothing shorter exists
+            return best
     assert best is not None
-    return best
-
-
-def long_simple_path(adj: list[np.ndarray], m: int, rng: np.random.Generator, tries: int = 4, max_rotations: int = 200) -> list[int]:
-    """A long revisit-free path from node 0 over the tour nodes (Warnsdorff extension plus Posa
-    rotations at the free end); the longest of ``tries`` randomised runs."""
-    best: list[int] = [0]
-    for _ in range(tries):
-        path = [0]
-        on = np.zeros(m, dtype=bool)
-        on[0] = True
-        pos = np.full(m, -1, dtype=np.int64)
-        pos[0] = 0
-        rotations = 0
-        while True:
-            end = path[-1]
-            nxt = [int(u) for u in adj[end] if not on[u]]
-            if nxt:
-                # Warnsdorff, but a cell with no way on ends the path: take it only if it is all
-                onward = [int((~on[adj[u]]).sum()) for u in nxt]
-                onward = [(o if o > 0 else 9) + rng.random() for o in onward]
-                u = nxt[int(np.argmin(onward))]
-                path.append(u)
-                on[u] = True
-                pos[u] = len(path) - 1
-                continue
-            if rotations >= max_rotations:
-                break
-            rotated = False
-            for w in rng.permutation(adj[end]):
-                i = int(pos[w])
-                if i < 0 or i >= len(path) - 2:
-                    continue
-                new_end = path[i + 1]
-                if (~on[adj[new_end]]).any():
-                    path[i + 1 :] = path[i + 1 :][::-1]
-                    pos[np.array(path[i + 1 :])] = np.arange(i + 1, len(path))
-                    rotations += 1
-                    rotated = True
-                    break
-            if not rotated:
-                break
-        if len(path) > len(best):
-            best = path
-        if len(best) == m:
+    P, length = best, best_key[0]
+    for _ in range(kicks):
+        if time.perf_counter() > deadline:
             break
-    return best
+        R = ruin_recreate(P, D, rng, near) if rng.random() < RUIN_SHARE else kick(P, rng)
+        Q = local_search(R, D, cand, deadline=deadline)
+        q = tour_length(Q, D)
+        if q <= length:  # sideways moves walk the plateaus of grid distances
+            P, length = Q, q
+    return P
+
+
+def _region_value(adj: list[list[int]], left: list[bool], u: int) -> tuple[int, int]:
+    """Cells a revisit-free path entering ``u`` could still reach (u's unvisited region), minus
+    the dead ends it must lose (a path can end in only one of them); and u's way-on count."""
+    seen = {u}
+    stack = [u]
+    dead = 0
+    while stack:
+        c = stack.pop()
+        ways = 0
+        for j in adj[c]:
+            if left[j] or j == u:
+                ways += 1
+                if j not in seen:
+                    seen.add(j)
+                    stack.append(j)
+        if c != u and ways <= 1:
+            dead += 1
+    onward = sum(1 for j in adj[u] if left[j])
+    return len(seen) - max(0, dead - 1), onward
+
+
+def long_simple_path(adj: list[list[int]], left: list[bool], start: int, rng: np.random.Generator, max_rotations: int | None = None) -> list[int]:
+    """A long revisit-free path from ``start`` over cells still ``left`` (marks them used).
+    Each step enters the neighbour whose remaining region is worth most (never strand the
+    bigger part of the field), ties to the one with fewest ways on (Warnsdorff: hug walls).
+    When stuck, a Posa rotation (reverse the tail after a neighbour of the end) makes a new
+    end that can go on; the start stays put."""
+    path = [start]
+    pos = {start: 0}
+    left[start] = False
+    rotations = 0
+    limit = 2 * len(adj) if max_rotations is None else max_rotations
+    while True:
+        cur = path[-1]
+        best, best_key = -1, None
+        for u in adj[cur]:
+            if not left[u]:
+                continue
+            value, onward = _region_value(adj, left, u)
+            key = (-value, onward, rng.random())
+            if best_key is None or key < best_key:
+                best, best_key = u, key
+        if best >= 0:
+            left[best] = False
+            pos[best] = len(path)
+            path.append(best)
+            continue
+        if rotations >= limit:
+            return path
+        # rotate: end - w edge closes a loop; cut after w, the old w+1 becomes the end
+        options = []
+        for w in adj[cur]:
+            i = pos.get(w)
+            if i is None or i >= len(path) - 2:
+                continue
+            new_end = path[i + 1]
+            ways = [u for u in adj[new_end] if left[u]]
+            if ways:
+                options.append((max(_region_value(adj, left, u)[0] for u in ways), rng.random(), i))
+        if not options:
+            return path
+        _, _, i = max(options)
+        path[i + 1 :] = path[i + 1 :][::-1]
+        for k in range(i + 1, len(path)):
+            pos[path[k]] = k
+        rotations += 1
+
+
+def segment_walk(adj: list[list[int]], D: np.ndarray, m: int, rng: np.random.Generator) -> list[int]:
+    """Cover everything as long revisit-free paths joined by the shortest transits: the first
+    path (from the drone) is as long as it gets, so the walk's early prefixes have almost no
+    duplicates. Returns a local-id order (start first)."""
+    left = [True] * m
+    order = long_simple_path(adj, left, 0, rng)
+    while True:
+        rest = [i for i in range(m) if left[i]]
+        if not rest:
+            return order
+        cur = order[-1]
+        dist = D[cur, rest]
+        near = [rest[i] for i in np.flatnonzero(dist == dist.min())]
+        # among the nearest, start where the most can be covered without revisits
+        nxt = max(near, key=lambda u: (_region_value(adj, left, u)[0], -len([j for j in adj[u] if left[j]])))
+        order += long_simple_path(adj, left, nxt, rng)
 
 
 @dataclass
@@ -124,10 +177,12 @@ class GroundedPlanner:
     name: str = "grounded"
     c1: float = 1.0
     c2: float = 0.0
-    restarts: int = 3
+    restarts: int = 3  # descents from the shortest greedy constructions
     kicks: int = 10_000  # ILS kicks; in practice the time budget ends the search
     warm_kicks: int = 2
-    constructions: int = 4
+    constructions: int = 8  # randomised greedy walks built per plan (cheap)
+    path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
+    path_budget_s: float = 0.05  # c2 > 0: extra time for them
     time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
     replan_budget_s: float = 0.003  # warm-started replans (receding horizon) polish for this long
     seed: int = 0
@@ -218,22 +273,24 @@ class GroundedPlanner:
         adj, deg = prob.local_adjacency()
         kicks = self.warm_kicks if warm is not None else self.kicks
         restarts = 0 if warm is not None else self.restarts
-        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, constructions=self.constructions)
+        def dup_rate(P: np.ndarray) -> float:
+            cr, dr, _ = prefix_metrics(prob, prob.cells_of_order(P))
+            return float(dr[-1])
+
+        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, constructions=self.constructions, tie_break=dup_rate)
         walks = [("shortest covering walk found", prob.cells_of_order(order))]
         if self.c2 > 0:
-            path = long_simple_path(adj, m, rng)
-            rest = [i for i in range(m) if i not in set(path)]
-            if rest:
-                # cover the rest from the end of the path: a sub-tour on [end] + rest
-                sub = np.array([path[-1]] + rest, dtype=np.int64)
-                Ds = with_dummy(D[np.ix_(sub, sub)])
-                sub_adj_map = {int(g): i for i, g in enumerate(sub)}
-                sadj = [np.array([sub_adj_map[int(j)] for j in adj[int(g)] if int(j) in sub_adj_map], dtype=np.int64) for g in sub]
-                sdeg = np.array([len(a) for a in sadj], dtype=np.int64)
-                sorder = search_order(Ds, sadj, sdeg, rng, 1, self.kicks, t0 + budget)
-                tail = [int(sub[i]) for i in sorder if i < len(sub)][1:]
-                full = path + tail
-            else:
-                full = path
-            walks.append(("revisit-free path first", prob.cells_of_order(full)))
+            ladj = [a.tolist() for a in adj]
+            best_walk: list[Cell] | None = None
+            best_val = -np.inf
+            for _ in range(self.path_tries):
+                walk = prob.cells_of_order(segment_walk(ladj, D, m, rng))
+                cr, dr, _ = prefix_metrics(prob, walk)
+                k, val = best_stop(cr, dr, self.c1, self.c2)
+                if val > best_val:
+                    best_walk, best_val = walk, val
+                if time.perf_counter() > t0 + budget + self.path_budget_s:
+                    break
+            assert best_walk is not None
+            walks.append(("revisit-free paths first", best_walk))
         return walks

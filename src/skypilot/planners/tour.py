@@ -46,8 +46,9 @@ def tour_length(order: np.ndarray, dist: np.ndarray) -> int:
     return int(dist[order[:-1], order[1:]].sum())
 
 
-def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) -> tuple[int, tuple]:
-    """Best improving 2-opt / Or-opt move for the path P (P[0] fixed, P[-1] the dummy).
+def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) -> list[tuple[int, tuple]]:
+    """Improving 2-opt / Or-opt moves for the path P (P[0] fixed, P[-1] the dummy), best few
+    of each family, as (delta, move) with positions of the current P.
 
     Pruning that loses nothing: every added edge costs >= 1, so a move that removes only unit
     edges cannot shorten the walk; an improving move removes at least one transit (an edge of
@@ -58,6 +59,7 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     Df = D.ravel()
     K = cand.shape[1]
     best: tuple[int, tuple] = (0, ())
+    found: list[tuple[int, tuple]] = []  # a few good moves per family, for batch application
 
     def d(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         return Df[a * W + b]
@@ -65,20 +67,19 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     edge_len = d(P[:-1], P[1:])  # edge k = (P[k], P[k+1]), k = 0..N-2
     T = np.flatnonzero(edge_len != 1)  # transits and the free end (cost 0 to the dummy)
     if T.size == 0:
-        return best
+        return found
     # 2-opt: remove edges k (a transit) and m (any, |k - m| >= 2); add (P[k], P[m]), (P[k+1], P[m+1])
     m = np.arange(N - 1)
     k = T[:, None]
     ok = np.abs(m[None, :] - k) >= 2
     delta = d(P[k], P[m][None, :]) + d(P[k + 1], P[m + 1][None, :]) - edge_len[k] - edge_len[m][None, :]
     delta = np.where(ok, delta, BIG)
-    i = int(delta.argmin())
-    if delta.flat[i] < best[0]:
+    for i in _top(delta):
         r, c = divmod(i, N - 1)
         kk, mm = int(T[r]), c
-        best = (int(delta.flat[i]), ("2opt", min(kk, mm) + 1, max(kk, mm)))
+        found.append((int(delta.flat[i]), ("2opt", min(kk, mm) + 1, max(kk, mm))))
     if N < 4:
-        return best
+        return found
     # Or-opt (a): a segment next to a transit (lengths 1..MAX_SEGMENT) moves next to a
     # candidate c of one of its ends; c precedes (k = pos c) or follows (k + 1 = pos c) it.
     Tin = T[T <= N - 3]  # transit edges with a movable node after them
@@ -108,15 +109,14 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
         last = np.where(_FIRST_IS_S, pe[None, None, :, None], ps[None, None, :, None])
         delta = d(pk, first) + d(last, pk1) - edge_len[kc] - gain[None, None, :, None]
         delta = np.where(ok, delta, BIG)
-        io = int(delta.argmin())
-        if delta.flat[io] < best[0]:
+        for io in _top(delta):
             pi, ei, gi, ci = np.unravel_index(io, delta.shape)
             rev = not bool(_FIRST_IS_S[pi, ei, 0, 0])
-            best = (int(delta.flat[io]), ("oropt", int(seg_s[gi]), int(seg_e[gi]), int(kc[pi, ei, gi, ci]), rev))
+            found.append((int(delta.flat[io]), ("oropt", int(seg_s[gi]), int(seg_e[gi]), int(kc[pi, ei, gi, ci]), rev)))
     # Or-opt (b): any short segment (1-3 cells) goes into a transit edge k, either way round
     base = np.arange(1, N - 1)
-    ss = np.concatenate((base, base[:-1], base[:-2]))
-    ee = np.concatenate((base, base[:-1] + 1, base[:-2] + 2))
+    ss = np.concatenate([base[: len(base) - L] for L in range(SHORT_SEGMENT)])
+    ee = np.concatenate([base[: len(base) - L] + L for L in range(SHORT_SEGMENT)])
     ps, pe = P[ss], P[ee]
     gain = edge_len[ss - 1] + edge_len[ee] - d(P[ss - 1], P[ee + 1])
     k = T[:, None]
@@ -125,16 +125,30 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     fwd = d(pk, ps[None, :]) + d(pe[None, :], pk1)
     rev_ = d(pk, pe[None, :]) + d(ps[None, :], pk1)
     delta = np.where(ok, np.minimum(fwd, rev_) - edge_len[k] - gain[None, :], BIG)
-    io = int(delta.argmin())
-    if delta.flat[io] < best[0]:
+    for io in _top(delta):
         r, c = divmod(io, len(ss))
         is_rev = bool(rev_[r, c] < fwd[r, c])
-        best = (int(delta.flat[io]), ("oropt", int(ss[c]), int(ee[c]), int(T[r]), is_rev))
-    return best
+        found.append((int(delta.flat[io]), ("oropt", int(ss[c]), int(ee[c]), int(T[r]), is_rev)))
+    return found
+
+
+TOP_MOVES = 6  # improving moves kept per family and evaluation
+
+
+def _top(delta: np.ndarray) -> list[int]:
+    """Flat indices of up to TOP_MOVES negative (improving) entries, smallest first."""
+    flat = delta.ravel()
+    if flat.size > TOP_MOVES:
+        idx = np.argpartition(flat, TOP_MOVES)[:TOP_MOVES]
+    else:
+        idx = np.arange(flat.size)
+    idx = idx[flat[idx] < 0]
+    return [int(i) for i in idx[np.argsort(flat[idx], kind="stable")]]
 
 
 _FIRST_IS_S = np.array([True, False])[:, None, None, None] == np.array([True, False])[None, :, None, None]
-MAX_SEGMENT = 16
+MAX_SEGMENT = 12  # longest pocket visit Or-opt moves as one piece
+SHORT_SEGMENT = 3  # segments of any position moved into transits
 
 
 def _apply(P: np.ndarray, move: tuple) -> np.ndarray:
@@ -150,17 +164,53 @@ def _apply(P: np.ndarray, move: tuple) -> np.ndarray:
     return np.concatenate((rest[: kk + 1], seg, rest[kk + 1 :]))
 
 
+def _as_nodes(P: np.ndarray, move: tuple) -> tuple:
+    """A position-based move in node terms, so it can be re-checked after other moves."""
+    if move[0] == "2opt":
+        _, i, j = move
+        return ("2opt", int(P[i - 1]), int(P[i]), int(P[j]), int(P[j + 1]))
+    _, s, e, k, rev = move
+    return ("oropt", int(P[s]), int(P[e]), e - s, int(P[k]), int(P[k + 1]), rev)
+
+
+def _recheck(P: np.ndarray, pos: np.ndarray, D: np.ndarray, nm: tuple) -> tuple[int, tuple] | None:
+    """(delta, position move) if the node move still exists in P, else None."""
+    if nm[0] == "2opt":
+        _, a, b, c, d = nm
+        i, j = int(pos[b]), int(pos[c])
+        if pos[a] != i - 1 or pos[d] != j + 1 or j - i < 1:
+            return None
+        return int(D[a, c] + D[b, d] - D[a, b] - D[c, d]), ("2opt", i, j)
+    _, x, y, span, u, v, rev = nm
+    s, e, k = int(pos[x]), int(pos[y]), int(pos[u])
+    if e - s != span or pos[v] != k + 1 or s < 1 or e > len(P) - 2 or not (k < s - 1 or k > e):
+        return None
+    pre, post = P[s - 1], P[e + 1]
+    first, last = (y, x) if rev else (x, y)
+    gain = D[pre, x] + D[y, post] - D[pre, post]
+    return int(D[u, first] + D[last, v] - D[u, v] - gain), ("oropt", s, e, k, rev)
+
+
 def local_search(P: np.ndarray, D: np.ndarray, cand: np.ndarray, max_moves: int = 100_000, deadline: float | None = None) -> np.ndarray:
-    """Apply best improving moves until none is left (or the move/time budget runs out)."""
+    """Descend until no improving move is left (or the budget runs out). Each evaluation
+    yields several improving moves; after the best, the others are re-checked against the
+    changed walk and applied while they still improve it (fewer costly evaluations)."""
     pos = np.empty(len(P), dtype=np.int64)
     for it in range(max_moves):
+        if it and deadline is not None and time.perf_counter() > deadline:
+            break
         pos[P] = np.arange(len(P))
-        delta, move = _best_move(P, pos, D, cand)
-        if delta >= 0:
+        found = _best_move(P, pos, D, cand)
+        if not found:
             break
-        P = _apply(P, move)
-        if deadline is not None and time.perf_counter() > deadline:
-            break
+        found.sort(key=lambda dm: dm[0])
+        nodes = [_as_nodes(P, mv) for _, mv in found]
+        P = _apply(P, found[0][1])
+        for nm in nodes[1:]:
+            pos[P] = np.arange(len(P))
+            chk = _recheck(P, pos, D, nm)
+            if chk is not None and chk[0] < 0:
+                P = _apply(P, chk[1])
     return P
 
 
@@ -215,3 +265,24 @@ def kick(P: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         return Q
     a, b, c = sorted(rng.choice(np.arange(1, N - 1), size=3, replace=False))
     return np.concatenate((P[:a], P[b:c], P[a:b], P[c:]))
+
+
+def ruin_recreate(P: np.ndarray, D: np.ndarray, rng: np.random.Generator, near: np.ndarray | None = None) -> np.ndarray:
+    """Large-neighbourhood kick: take out the cells around a random cell and put each back
+    where it lengthens the walk least (ties at random). Re-plans one area of the field while
+    keeping the rest of the walk."""
+    N = len(P)
+    m = N - 1
+    if m < 6:
+        return P
+    center = int(rng.integers(1, m))
+    k = int(rng.integers(3, min(16, m - 2)))
+    order = near[center] if near is not None else np.argsort(D[center, :m], kind="stable")
+    out = order[order != 0][:k]
+    keep = P[~np.isin(P, out)]
+    for c in rng.permutation(out):
+        a, b = keep[:-1], keep[1:]
+        cost = D[a, c] + D[c, b] - D[a, b] + rng.random(len(a)) * 0.5
+        i = int(cost.argmin())
+        keep = np.insert(keep, i + 1, c)
+    return keep

@@ -1,0 +1,446 @@
+"""The spec-aware planner: a covering walk that obeys a :class:`~skypilot.mission.MissionSpec`.
+
+``MissionPlanner`` (factory name ``mission``) implements the Planner protocol. With
+``spec=None`` it is exactly ``grounded`` (same walk; cell-centre waypoints added).
+
+How the spec shapes the walk:
+
+* ``avoid`` is hard: ``no_fly | spec.avoid_cells()`` are removed from the flyable space
+  (``build_problem``), so no move can enter them.
+* Stages: ``spec.tasks_in_order(free)`` (explicit steps first, then unordered focus before
+  cover), then the cells that fall to ``default_kind = cover`` ("the rest"). Each stage is an
+  open tour over its still-unvisited cells, searched with grounded's ILS (``search_order``)
+  on a *weighted* shortest-path metric, started where the previous stage ended; its free end
+  is biased towards the next stage (the dummy node's distance is the transit still to come).
+* Step costs (integer, >= 1, so the tour search's pruning still holds): a target of the
+  current stage 1; an unvisited rapid cell 1 (transit is welcome there); an already visited
+  cell 1 + ``revisit_cost`` (DR); an unvisited skip cell 1 + ``skip_cost`` (E_skip); an
+  unvisited cell of a later task 1 + ``future_cost`` (keeps stages apart). In a ``focus``
+  stage every cell outside the focus region costs ``focus_leave_cost`` more, so the walk
+  reaches the region on a path with the fewest outside cells and, where the region is
+  connected within itself, never leaves it until it is complete.
+* ``rapid`` cells are never targets: they are crossed only on the way to other work, on a
+  shortest path (inside a uniform-cost region a cheapest path is a shortest one, E_rapid = 1).
+  ``skip`` cells are never targets either, and cost extra to cross.
+* ``focus``: every focus cell is swept densely the first time the walk enters it (whatever
+  the stage), ``spec.focus_factor_at(c)`` x k sub-cells in a boustrophedon oriented from the
+  entry towards the exit. So "visited" implies "swept" for this planner's flights, and a
+  replan from coverage alone (counts, no sub-cells) stays consistent.
+* ``end`` region / ``return_home``: a final shortest leg.
+
+Output: ``Plan.cells`` is the 4-connected cell walk (start excluded; passes
+``validate_plan``), ``Plan.extras["waypoints"]`` the flown point sequence from the start in
+cell units as (x, y) floats (cell centres, and sub-cell centres in focus cells), cut at the
+horizon like the cells; ``extras["waypoint_index"][i]`` is the first waypoint of cell i of
+``[start, *cells]``. ``Plan.score`` is the paper's ``c1 CR - c2 DR + c3 E`` for the whole
+planned walk, E = ``compliance(spec, waypoints)``. With ``c2 > 0`` the walk may stop early at
+the stage boundary (or CR/DR stop) that scores best.
+
+Receding horizon: each call plans the remaining tasks from ``coverage``. When the drone flew
+the first cell of the previous plan and nothing else changed, the rest of that walk is
+reused (a replan costs well under a millisecond and the walk does not flip-flop).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from skypilot.compliance import compliance, subcell_sweep
+from skypilot.coverage import CoverageState
+from skypilot.grid import Cell, GridMap
+from skypilot.mission import DirectiveKind, MissionSpec
+from skypilot.planners.base import Plan
+from skypilot.planners.closure import Closure
+from skypilot.planners.grounded import GroundedPlanner, search_order
+from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics
+from skypilot.planners.tour import with_dummy
+
+Point = tuple[float, float]
+
+# per-node kind codes (numpy-friendly)
+_COVER, _FOCUS, _RAPID, _SKIP = 0, 1, 2, 3
+_CODE = {DirectiveKind.COVER: _COVER, DirectiveKind.FOCUS: _FOCUS, DirectiveKind.RAPID: _RAPID,
+         DirectiveKind.SKIP: _SKIP}
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One leg of the mission: sweep ``cells`` (those still unvisited when the stage begins)."""
+
+    label: str
+    kind: DirectiveKind
+    cells: frozenset[Cell]
+
+
+def mission_stages(spec: MissionSpec, flyable: frozenset[Cell]) -> list[Stage]:
+    """Sweep stages in flying order: the spec's tasks (rapid ones have nothing to sweep and
+    are dropped), then "the rest" when unnamed cells default to cover."""
+    stages: list[Stage] = []
+    named: set[Cell] = set()
+    for d, cells in spec.tasks_in_order(flyable):
+        named |= cells
+        if d.kind is not DirectiveKind.RAPID:
+            stages.append(Stage(d.describe(), d.kind, cells))
+    if spec.default_kind is DirectiveKind.COVER:
+        rest = frozenset(c for c in flyable if c not in named and spec.kind_at(c) is DirectiveKind.COVER)
+        if rest:
+            stages.append(Stage("cover the rest (default)", DirectiveKind.COVER, rest))
+    return stages
+
+
+def oriented_sweep(cell: Cell, k: int, before: Point | None, after: Point | None) -> list[Point]:
+    """The k x k sub-cell centres of ``cell`` in the boustrophedon (rows or columns, either
+    corner) that joins ``before`` and ``after`` with the shortest hops."""
+    x, y = cell
+    base = subcell_sweep((0, 0), k)  # around (0, 0), row-major from the south-west
+    variants = []
+    for swap in (False, True):
+        for fx in (1, -1):
+            for fy in (1, -1):
+                pts = [((q if swap else p) * fx + x, (p if swap else q) * fy + y) for p, q in base]
+                variants.append(pts)
+
+    def cost(pts: list[Point]) -> float:
+        c = 0.0
+        if before is not None:
+            c += math.dist(before, pts[0])
+        if after is not None:
+            c += math.dist(pts[-1], after)
+        return c
+
+    return min(variants, key=cost)
+
+
+def sweep_waypoints(
+    start: Cell, cells: list[Cell], spec: MissionSpec | None, done: set[Cell]
+) -> tuple[list[Point], list[int]]:
+    """The flown points of ``[start, *cells]``: cell centres, and a dense sub-cell sweep the
+    first time the walk enters a focus cell not in ``done`` (already covered). Returns the
+    points and, per cell of the sequence, the index of its first point."""
+    seq = [start, *cells]
+    pts: list[Point] = []
+    index: list[int] = []
+    swept = set(done)
+    for i, c in enumerate(seq):
+        index.append(len(pts))
+        k = spec.focus_factor_at(c) if spec is not None else 1
+        if k > 1 and c not in swept:
+            before = pts[-1] if pts else None
+            after = (float(seq[i + 1][0]), float(seq[i + 1][1])) if i + 1 < len(seq) else None
+            pts.extend(oriented_sweep(c, k, before, after))
+        else:
+            pts.append((float(c[0]), float(c[1])))
+        swept.add(c)
+    return pts, index
+
+
+@dataclass
+class MissionPlanner:
+    """Obeys the mission spec (avoid, order, focus sweeps, rapid transits, skip); the score is
+    ``c1 CR - c2 DR + c3 E``. ``spec=None``: exactly ``grounded``."""
+
+    name: str = "mission"
+    c1: float = 1.0
+    c2: float = 0.0
+    c3: float = 1.0
+    revisit_cost: int = 1
+    skip_cost: int = 2
+    future_cost: int = 1
+    focus_leave_cost: int = 100
+    restarts: int = 3
+    kicks: int = 10_000  # the time budget ends the search first
+    time_budget_s: float | None = None  # whole plan; None = auto (8 ms on 10 x 10, more on big maps)
+    min_stage_budget_s: float = 0.001
+    reuse_walk: bool = True  # receding horizon: keep the previous walk when the drone followed it
+    seed: int = 0
+    allow_unreachable: bool = False
+    _grounded: GroundedPlanner | None = field(default=None, repr=False)
+    _memo: dict[str, Any] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost"):
+            v = getattr(self, label)
+            if not isinstance(v, int) or v < 0:
+                raise ValueError(f"{label} must be a non-negative integer, got {v!r}")
+
+    # --- the protocol ---------------------------------------------------------------------------
+    def plan(
+        self,
+        grid: GridMap,
+        coverage: CoverageState | None,
+        start: Cell,
+        spec: Any = None,
+        horizon: int | None = None,
+        no_fly: frozenset[Cell] = frozenset(),
+    ) -> Plan:
+        if horizon is not None and horizon < 1:
+            raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
+        if spec is None:
+            return self._plain(grid, coverage, start, horizon, no_fly)
+        if not isinstance(spec, MissionSpec):
+            raise TypeError(f"spec must be a MissionSpec or None, got {type(spec).__name__}")
+        if (spec.width, spec.height) != (grid.width, grid.height):
+            raise ValueError(f"spec is for a {spec.width} x {spec.height} field but the map is {grid.width} x {grid.height}")
+        t0 = time.perf_counter()
+        prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
+        self._remember_home(prob)
+        walk, labels, reused = self._reused_walk(prob, spec)
+        if walk is None:
+            walk, labels = self._search(prob, spec, t0)
+        done = {c for c in grid.free_cells() if prob.coverage.visited(c)}
+        pts, index = sweep_waypoints(prob.start, walk, spec, done)
+        # stop early only when duplicates are priced (c2 > 0) and it scores better
+        k, e_full, score = self._best_stop(prob, spec, walk, pts, index, labels)
+        walk, labels = walk[:k], labels[:k]
+        pts = pts[: index[k + 1]] if k + 1 < len(index) else pts
+        index = index[: k + 1]
+        self._memo.update(walk=list(walk), labels=list(labels), grid=grid, spec=spec,
+                          no_fly=prob.no_fly, visits=self._visits_after_first(prob, walk))
+        m = plan_metrics(prob, walk)
+        cells = walk if horizon is None else walk[:horizon]
+        cut_pts = pts if horizon is None or horizon >= len(walk) else pts[: index[horizon + 1]]
+        report = compliance(spec, pts, grid)
+        stages = list(dict.fromkeys(labels))
+        why = (f"{len(walk)} moves over {len(stages)} stage(s) ({'; '.join(stages) or 'nothing to sweep'}), "
+               f"CR {m.coverage_rate:.1%}, DR {m.duplicate_rate:.1%}, E {report.overall:.2f}")
+        if reused:
+            why = "kept the previous walk: " + why
+        if prob.cut_off:
+            why += f"; {len(prob.cut_off)} free cell(s) cut off by the no-fly zone"
+        if report.violations:
+            why += "; " + "; ".join(report.violations)
+        return Plan(
+            cells=list(cells),
+            planner=self.name,
+            latency_s=time.perf_counter() - t0,
+            predicted_coverage_rate=m.coverage_rate,
+            predicted_duplicate_rate=m.duplicate_rate,
+            score=float(score),
+            explanation=why,
+            start=prob.start,
+            extras={
+                "walk_length": len(walk),
+                "waypoints": cut_pts,
+                "waypoint_index": index if horizon is None else index[: horizon + 1],
+                "stages": stages,
+                "stage_of_cell": labels if horizon is None else labels[:horizon],
+                "compliance": report.overall,
+                "compliance_by_kind": report.by_kind(),
+                "compliance_order": report.order,
+                "c1": self.c1, "c2": self.c2, "c3": self.c3,
+            },
+        )
+
+    # --- spec=None: grounded, unchanged ---------------------------------------------------------
+    def _plain(self, grid: GridMap, coverage: CoverageState | None, start: Cell, horizon: int | None, no_fly: frozenset[Cell]) -> Plan:
+        if self._grounded is None:
+            self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, restarts=self.restarts, kicks=self.kicks,
+                                             time_budget_s=self.time_budget_s, seed=self.seed,
+                                             allow_unreachable=self.allow_unreachable)
+        plan = self._grounded.plan(grid, coverage, start, spec=None, horizon=horizon, no_fly=no_fly)
+        pts = [(float(c[0]), float(c[1])) for c in [plan.start or start, *plan.cells]]
+        plan.extras = {**plan.extras, "waypoints": pts, "waypoint_index": list(range(len(pts)))}
+        return plan
+
+    # --- search ---------------------------------------------------------------------------------
+    def _search(self, prob: Problem, spec: MissionSpec, t0: float) -> tuple[list[Cell], list[str]]:
+        cl = prob.closure
+        n = cl.size
+        in_comp = np.zeros(n, dtype=bool)
+        in_comp[cl.component(prob.s)] = True
+        flyable = frozenset(cl.cells[i] for i in np.flatnonzero(in_comp))
+        stages = mission_stages(spec, flyable)
+        kind = np.array([_CODE.get(spec.kind_at(c), _COVER) for c in cl.cells], dtype=np.int64)
+        visited = np.array([prob.coverage.visited(c) for c in cl.cells], dtype=bool)
+        visited[prob.s] = True
+        stage_masks = []
+        for st in stages:
+            mask = np.zeros(n, dtype=bool)
+            mask[[cl.index[c] for c in st.cells]] = True
+            stage_masks.append(mask)
+        total = sum(int((mk & ~visited).sum()) for mk in stage_masks)
+        budget = self._budget(total)
+        rows, cols = self._edges(cl)
+        rng = np.random.default_rng(self.seed)
+        cur = prob.s
+        walk: list[int] = []
+        labels: list[str] = []
+        for si, (st, mask) in enumerate(zip(stages, stage_masks)):
+            targets = np.flatnonzero(mask & ~visited & in_comp)
+            if targets.size == 0:
+                continue
+            later = np.zeros(n, dtype=bool)
+            for mk in stage_masks[si + 1:]:
+                later |= mk
+            later &= ~visited & in_comp
+            w = self._weights(kind, visited, mask, dense=st.kind is DirectiveKind.FOCUS)
+            G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
+            goal = np.flatnonzero(later) if later.any() else self._final_goal(prob, spec, cl)
+            bias = self._bias(G, goal, n)
+            share = max(self.min_stage_budget_s, budget * targets.size / max(total, 1))
+            leg = self._stage_walk(G, cur, targets, bias, rng, time.perf_counter() + share)
+            walk += leg
+            labels += [st.label] * len(leg)
+            visited[leg] = True
+            cur = walk[-1] if walk else cur
+        # end region / return home: one last cheapest leg
+        goal = self._final_goal(prob, spec, cl)
+        if goal.size and cur not in set(goal.tolist()):
+            w = self._weights(kind, visited, np.zeros(n, dtype=bool), dense=False)
+            G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
+            dist, pred = dijkstra(G, directed=True, indices=[cur], return_predecessors=True)
+            reach = goal[np.isfinite(dist[0, goal])]
+            if reach.size:
+                tgt = int(reach[np.argmin(dist[0, reach])])
+                leg = _path(pred[0], cur, tgt)
+                walk += leg
+                labels += ["end leg"] * len(leg)
+        return [cl.cells[i] for i in walk], labels
+
+    def _stage_walk(self, G: csr_matrix, cur: int, targets: np.ndarray, bias: np.ndarray,
+                    rng: np.random.Generator, deadline: float) -> list[int]:
+        """Open tour from ``cur`` over ``targets`` on the weighted metric, expanded to nodes."""
+        nodes = np.concatenate(([cur], targets)).astype(np.int64)
+        dist, pred = dijkstra(G, directed=True, indices=nodes, return_predecessors=True)
+        sub = dist[:, nodes]
+        # targets all cost 1 to enter, so the matrix is symmetric among them; unreachable
+        # pairs cannot occur (one component)
+        D = with_dummy(np.rint(np.where(np.isfinite(sub), sub, 1 << 20)).astype(np.int32))
+        m = len(nodes)
+        end = np.rint(np.where(np.isfinite(bias[nodes]), bias[nodes], 0)).astype(np.int32)
+        D[:m, m] = end
+        D[m, :m] = end
+        loc = {int(g): i for i, g in enumerate(nodes)}
+        adj = []
+        indptr, indices = G.indptr, G.indices
+        for g in nodes:
+            adj.append(np.array([loc[int(j)] for j in indices[indptr[g]:indptr[g + 1]] if int(j) in loc], dtype=np.int64))
+        deg = np.array([len(a) for a in adj], dtype=np.int64)
+        order = search_order(D, adj, deg, rng, self.restarts, self.kicks, deadline)
+        out: list[int] = []
+        prev = 0
+        for i in order[1:]:
+            i = int(i)
+            if i >= m:
+                continue
+            out += _path(pred[prev], int(nodes[prev]), int(nodes[i]))
+            prev = i
+        return out
+
+    def _weights(self, kind: np.ndarray, visited: np.ndarray, stage: np.ndarray, dense: bool) -> np.ndarray:
+        """Integer cost of entering each node in this stage (see the module docstring)."""
+        w = np.ones(len(kind), dtype=np.int64)
+        fresh = ~visited
+        w[visited] += self.revisit_cost
+        w[fresh & (kind == _SKIP)] += self.skip_cost
+        w[fresh & ~stage & ((kind == _COVER) | (kind == _FOCUS))] += self.future_cost
+        w[fresh & stage] = 1
+        if dense:
+            w[~stage] += self.focus_leave_cost
+        return w
+
+    def _bias(self, G: csr_matrix, goal: np.ndarray, n: int) -> np.ndarray:
+        """Cost from every node to the nearest ``goal`` node (0 when there is none)."""
+        if goal.size == 0:
+            return np.zeros(n)
+        return dijkstra(G.T.tocsr(), directed=True, indices=goal, min_only=True)
+
+    def _final_goal(self, prob: Problem, spec: MissionSpec, cl: Closure) -> np.ndarray:
+        cells: set[Cell] = set()
+        if spec.end is not None:
+            cells = set(spec.end.cells)
+        elif spec.return_home:
+            home = self._memo.get("home")
+            cells = set(spec.start.cells) if spec.start is not None else {home if home is not None else prob.start}
+        return np.array(sorted(cl.index[c] for c in cells if c in cl.index), dtype=np.int64)
+
+    def _edges(self, cl: Closure) -> tuple[np.ndarray, np.ndarray]:
+        cached = self._memo.get("edges")
+        if cached is not None and cached[0] is cl:
+            return cached[1], cached[2]
+        rows = np.array([i for i, nb in enumerate(cl.neighbours) for _ in nb], dtype=np.int64)
+        cols = np.array([j for nb in cl.neighbours for j in nb], dtype=np.int64)
+        self._memo["edges"] = (cl, rows, cols)
+        return rows, cols
+
+    def _budget(self, targets: int) -> float:
+        if self.time_budget_s is not None:
+            return self.time_budget_s
+        return min(0.008 * max(1.0, targets / 100) ** 1.5, 0.25)
+
+    # --- scoring and stopping -------------------------------------------------------------------
+    def _best_stop(self, prob: Problem, spec: MissionSpec, walk: list[Cell], pts: list[Point],
+                   index: list[int], labels: list[str]) -> tuple[int, float, float]:
+        """(cells to fly, E, score) of the best stopping point; the whole walk when c2 = 0."""
+        cr, dr, _ = prefix_metrics(prob, walk)
+
+        def at(k: int) -> tuple[float, float]:
+            p = pts[: index[k + 1]] if k + 1 < len(index) else pts
+            e = compliance(spec, p, prob.grid).overall
+            return e, self.c1 * cr[k] - self.c2 * dr[k] + self.c3 * e
+
+        n = len(walk)
+        e, score = at(n)
+        if self.c2 <= 0 or n == 0:
+            return n, e, score
+        stops = {best_stop(cr, dr, self.c1, self.c2)[0], 0}
+        stops |= {i for i in range(1, n) if labels[i] != labels[i - 1]}  # stage boundaries
+        best = (score, n, e)
+        for k in sorted(stops):
+            ek, sk = at(k)
+            if sk > best[0] + 1e-12:
+                best = (sk, k, ek)
+        return best[1], best[2], best[0]
+
+    # --- receding horizon -----------------------------------------------------------------------
+    def _remember_home(self, prob: Problem) -> None:
+        # a mission starts where the drone stands when (almost) nothing is covered yet
+        if int((prob.coverage.visits > 0).sum()) <= 1 or "home" not in self._memo:
+            self._memo["home"] = prob.start
+
+    def _visits_after_first(self, prob: Problem, walk: list[Cell]) -> np.ndarray | None:
+        """The coverage the next replan will see if the drone flies ``walk[0]``."""
+        if not walk:
+            return None
+        v = prob.coverage.visits.copy()
+        sx, sy = prob.start
+        if v[sy, sx] == 0:
+            v[sy, sx] = 1
+        x, y = walk[0]
+        v[y, x] += 1
+        return v
+
+    def _reused_walk(self, prob: Problem, spec: MissionSpec) -> tuple[list[Cell] | None, list[str], bool]:
+        memo = self._memo
+        walk = memo.get("walk")
+        if (
+            not self.reuse_walk or not walk or walk[0] != prob.start or memo.get("grid") is not prob.grid
+            or memo.get("no_fly") != prob.no_fly or not (memo.get("spec") is spec or memo.get("spec") == spec)
+        ):
+            return None, [], False
+        v = memo.get("visits")
+        if v is None or v.shape != prob.coverage.visits.shape or not np.array_equal(v, prob.coverage.visits):
+            return None, [], False
+        return list(walk[1:]), list(memo["labels"][1:]), True
+
+
+def _path(pred_row: np.ndarray, a: int, b: int) -> list[int]:
+    """Nodes of the path a -> b from a Dijkstra predecessor row (a excluded, b included)."""
+    out: list[int] = []
+    while b != a:
+        out.append(b)
+        b = int(pred_row[b])
+        if b < 0:
+            raise RuntimeError("internal: no path between cells")
+    out.reverse()
+    return out
+
+
+__all__ = ["MissionPlanner", "Stage", "mission_stages", "oriented_sweep", "sweep_waypoints"]
