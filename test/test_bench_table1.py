@@ -60,12 +60,13 @@ def test_tiny_run_writes_results_table_and_plots(tmp_path):
         assert g["path_length_mean"] >= s[d]["reference"]["path_length_mean"]
         assert s[d]["greedy"]["path_length_mean"] >= s[d]["reference"]["path_length_mean"]
         assert {"cr_std", "dr_mean", "dr_std", "latency_p50_s", "latency_p95_s", "path_length_std"} <= set(g)
-        w = res["walk_vs_reference"]["blocks"][d]
-        assert w["grounded_excess_mean"] >= 0 and w["reference_proved"] == 2
+        w = res["walk_vs_reference"]["blocks"][d]["grounded"]
+        assert w["excess_mean"] >= 0 and w["reference_proved"] == 2
         pts = res["tradeoff"]["blocks"][d]
         assert [p["c2"] for p in pts] == [1.0, 100.0]
         assert pts[1]["dr"] <= pts[0]["dr"]  # a higher c2 never buys more duplicates
     assert res["operating_points"]["blocks"]["sparse"]["c2"] == 8.0
+    assert res["operating_points"]["blocks"]["sparse"]["dr"] <= s["sparse"]["grounded"]["dr_mean"]
     assert [r["size"] for r in res["latency_growth"]] == [10, 12]
     rh = res["receding_horizon"]["blocks"]["sparse"]
     assert rh["cr_mean"] == 1.0 and rh["replans"] > 50
@@ -104,4 +105,4 @@ def test_full_table1_meets_the_acceptance(tmp_path):
     for fam, by_d in doc["summary"].items():
         for d, s in by_d.items():
             assert s["grounded"]["complete_every_episode"] and s["grounded"]["csi"] == 1.0
-            assert doc["walk_vs_reference"][fam][d]["grounded_excess_mean"] < 0.03
+            assert doc["walk_vs_reference"][fam][d]["grounded"]["excess_mean"] < 0.03

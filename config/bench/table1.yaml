@@ -6,17 +6,21 @@ size: [10, 10]              # the paper's field: 10 x 10 cells of 2 m
 families: [blocks, scattered]
 densities: [sparse, medium, dense]   # 10 / 20 / 30 % obstacle cells (skypilot.grid.DENSITIES)
 planners:                   # one-shot full plans from a random free start cell
-  grounded: {}              # complete coverage (c1 = 1, c2 = 0)
+  grounded: {}              # complete coverage (c1 = 1, c2 = 0), default 8 ms search budget
+  grounded-40ms: {planner: grounded, time_budget_s: 0.04}   # same, longer search: the quality knob
   lawnmower: {}
   greedy: {}
   reference: {time_limit_s: 60}
 # grounded operating points (c1, c2) that trade CR for DR, one per density. Chosen on a tuning
 # run with another seed (bench seed 1000), not on the reported episodes.
+# Tuning run (seed 1000, 20 episodes): sparse c2=3 beats the paper on both families, medium
+# c2=3 on blocks (scattered: best 85.6 % CR at 1.35 % DR, c2=1.5), dense: no c2 does (best
+# blocks point 76.2 / 1.00 at c2=2.5); see the trade-off table for the whole curve.
 operating_points:
-  sparse: {c1: 1.0, c2: 8.0}
-  medium: {c1: 1.0, c2: 8.0}
-  dense: {c1: 1.0, c2: 8.0}
-tradeoff_c2: [0.5, 1, 2, 3, 4, 6, 8, 12, 16, 32, 100]   # sweep for the CR-DR curve
+  sparse: {c1: 1.0, c2: 3.0}
+  medium: {c1: 1.0, c2: 3.0}
+  dense: {c1: 1.0, c2: 2.5}
+tradeoff_c2: [0.5, 1, 1.5, 2, 2.5, 3, 4, 6, 100]   # sweep for the CR-DR curve
 receding_horizon:           # plan, fly one cell, replan: latency of warm replans
   episodes: 10
   horizon: 1

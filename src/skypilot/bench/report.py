@@ -8,6 +8,7 @@ from skypilot.bench import paper
 
 LABELS = {
     "grounded": "grounded (complete coverage)",
+    "grounded-40ms": "grounded, 40 ms search budget",
     "grounded@op": "grounded @ operating point",
     "lawnmower": "lawnmower (boustrophedon + BFS)",
     "greedy": "greedy (nearest unvisited)",
@@ -93,13 +94,13 @@ def render_table(doc: dict[str, Any]) -> str:
     # walk length against the proved minimum
     if doc.get("walk_vs_reference"):
         out += ["", "## Walk length of `grounded` against the proved minimum (`reference`)", "",
-                "| family | density | mean excess | max excess | equal to optimum | DR grounded - reference | proved optimal | reference time (mean) |",
-                "|---|---|---|---|---|---|---|---|"]
+                "Excess = moves / proved minimum - 1 (over the lower bound where the solver hit its time limit).", "",
+                "| family | density | planner | mean excess | max excess | equal to optimum | DR minus reference DR | reference proved | reference time (mean) |",
+                "|---|---|---|---|---|---|---|---|---|"]
         for fam, by_d in doc["walk_vs_reference"].items():
             for d in dens:
-                w = by_d.get(d)
-                if w:
-                    out.append(f"| {fam} | {d} | {100 * w['grounded_excess_mean']:.2f} % | {100 * w['grounded_excess_max']:.2f} % | {w['grounded_equal_to_optimum']}/{w['episodes']} | {w['dr_grounded_minus_reference_pp']:+.2f} pp | {w['reference_proved']}/{w['episodes']} | {_ms(w['reference_latency_mean_s'])} |")
+                for p, w in by_d.get(d, {}).items():
+                    out.append(f"| {fam} | {d} | {LABELS.get(p, p)} | {100 * w['excess_mean']:.2f} % | {100 * w['excess_max']:.2f} % | {w['equal_to_optimum']}/{w['episodes']} | {w['dr_minus_reference_pp']:+.2f} pp | {w['reference_proved']}/{w['episodes']} | {_ms(w['reference_latency_mean_s'])} |")
     if doc.get("receding_horizon"):
         out += ["", "## Receding horizon (plan, fly one cell, replan) with `grounded`", "",
                 "| family | density | episodes | replans | warm replan p50 | p95 | first plan p50 | CR | DR |", "|---|---|---|---|---|---|---|---|---|"]

@@ -100,7 +100,8 @@ def _run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold
     """Plan once, score the trajectory; ``cold`` drops cached closures first (honest latency)."""
     if cold:
         clear_cache()
-    planner = make_planner(name, **params)
+    params = dict(params)
+    planner = make_planner(str(params.pop("planner", name)), **params)  # rows may alias a planner
     t0 = time.perf_counter()
     plan = planner.plan(grid, None, start)
     wall = time.perf_counter() - t0
@@ -253,21 +254,29 @@ def _walk_vs_reference(records: dict[str, Any], cfg: Table1Config) -> dict[str, 
     for f in cfg.families:
         out[f] = {}
         for d in cfg.densities:
-            ref, gr = records[f][d].get("reference"), records[f][d].get("grounded")
-            if not ref or not gr:
+            ref = records[f][d].get("reference")
+            variants = [p for p in records[f][d] if p.startswith("grounded") and p != "grounded@op"]
+            if not ref or not variants:
                 continue
-            # excess over the proved minimum (over the lower bound where not proved: conservative)
-            excess = [g["path_length"] / max(r["lower_bound"] if not r.get("optimal") else r["path_length"], 1) - 1.0 for g, r in zip(gr, ref)]
-            out[f][d] = {
-                "grounded_excess_mean": statistics.fmean(excess),
-                "grounded_excess_max": max(excess),
-                "grounded_equal_to_optimum": sum(1 for e in excess if e <= 1e-12),
-                "dr_grounded_minus_reference_pp": 100 * (statistics.fmean(g["dr"] for g in gr) - statistics.fmean(r["dr"] for r in ref)),
-                "reference_proved": sum(1 for r in ref if r.get("optimal")),
-                "reference_latency_mean_s": statistics.fmean(r["latency_s"] for r in ref),
-                "episodes": len(ref),
-            }
+            out[f][d] = {}
+            for p in variants:
+                out[f][d][p] = _vs_reference(records[f][d][p], ref)
     return out
+
+
+def _vs_reference(gr: list[dict[str, Any]], ref: list[dict[str, Any]]) -> dict[str, Any]:
+    """Walk length and DR of one planner's episodes against the reference walks."""
+    # excess over the proved minimum (over the lower bound where not proved: conservative)
+    excess = [g["path_length"] / max(r["path_length"] if r.get("optimal") else r["lower_bound"], 1) - 1.0 for g, r in zip(gr, ref)]
+    return {
+        "excess_mean": statistics.fmean(excess),
+        "excess_max": max(excess),
+        "equal_to_optimum": sum(1 for e in excess if e <= 1e-12),
+        "dr_minus_reference_pp": 100 * (statistics.fmean(g["dr"] for g in gr) - statistics.fmean(r["dr"] for r in ref)),
+        "reference_proved": sum(1 for r in ref if r.get("optimal")),
+        "reference_latency_mean_s": statistics.fmean(r["latency_s"] for r in ref),
+        "episodes": len(ref),
+    }
 
 
 def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, Any]:

@@ -184,7 +184,7 @@ class GroundedPlanner:
     path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
     path_budget_s: float = 0.05  # c2 > 0: extra time for them
     time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
-    replan_budget_s: float = 0.003  # warm-started replans (receding horizon) polish for this long
+    replan_budget_s: float = 0.002  # warm-started replans (receding horizon) polish for this long
     seed: int = 0
     allow_unreachable: bool = False
     _memo: dict[str, Any] = field(default_factory=dict, repr=False)

@@ -197,7 +197,7 @@ class MissionPlanner:
         done = {c for c in grid.free_cells() if prob.coverage.visited(c)}
         pts, index = sweep_waypoints(prob.start, walk, spec, done)
         # stop early only when duplicates are priced (c2 > 0) and it scores better
-        k, e_full, score = self._best_stop(prob, spec, walk, pts, index, labels)
+        k = self._best_stop(prob, spec, walk, pts, index, labels) if self.c2 > 0 and walk else len(walk)
         walk, labels = walk[:k], labels[:k]
         pts = pts[: index[k + 1]] if k + 1 < len(index) else pts
         index = index[: k + 1]
@@ -207,6 +207,7 @@ class MissionPlanner:
         cells = walk if horizon is None else walk[:horizon]
         cut_pts = pts if horizon is None or horizon >= len(walk) else pts[: index[horizon + 1]]
         report = compliance(spec, pts, grid)
+        score = self.c1 * m.coverage_rate - self.c2 * m.duplicate_rate + self.c3 * report.overall
         stages = list(dict.fromkeys(labels))
         why = (f"{len(walk)} moves over {len(stages)} stage(s) ({'; '.join(stages) or 'nothing to sweep'}), "
                f"CR {m.coverage_rate:.1%}, DR {m.duplicate_rate:.1%}, E {report.overall:.2f}")
@@ -377,33 +378,31 @@ class MissionPlanner:
 
     # --- scoring and stopping -------------------------------------------------------------------
     def _best_stop(self, prob: Problem, spec: MissionSpec, walk: list[Cell], pts: list[Point],
-                   index: list[int], labels: list[str]) -> tuple[int, float, float]:
-        """(cells to fly, E, score) of the best stopping point; the whole walk when c2 = 0."""
+                   index: list[int], labels: list[str]) -> int:
+        """Cells to fly: the stopping point with the best c1 CR - c2 DR + c3 E among the whole
+        walk, the stage boundaries and the best CR/DR-only stop (E costs a pass per point)."""
         cr, dr, _ = prefix_metrics(prob, walk)
 
-        def at(k: int) -> tuple[float, float]:
+        def score(k: int) -> float:
             p = pts[: index[k + 1]] if k + 1 < len(index) else pts
-            e = compliance(spec, p, prob.grid).overall
-            return e, self.c1 * cr[k] - self.c2 * dr[k] + self.c3 * e
+            return self.c1 * cr[k] - self.c2 * dr[k] + self.c3 * compliance(spec, p, prob.grid).overall
 
         n = len(walk)
-        e, score = at(n)
-        if self.c2 <= 0 or n == 0:
-            return n, e, score
         stops = {best_stop(cr, dr, self.c1, self.c2)[0], 0}
         stops |= {i for i in range(1, n) if labels[i] != labels[i - 1]}  # stage boundaries
-        best = (score, n, e)
-        for k in sorted(stops):
-            ek, sk = at(k)
-            if sk > best[0] + 1e-12:
-                best = (sk, k, ek)
-        return best[1], best[2], best[0]
+        best_k, best = n, score(n)
+        for k in sorted(stops - {n}):
+            s = score(k)
+            if s > best + 1e-12:
+                best_k, best = k, s
+        return best_k
 
     # --- receding horizon -----------------------------------------------------------------------
     def _remember_home(self, prob: Problem) -> None:
         # a mission starts where the drone stands when (almost) nothing is covered yet
-        if int((prob.coverage.visits > 0).sum()) <= 1 or "home" not in self._memo:
+        if int((prob.coverage.visits > 0).sum()) <= 1 or self._memo.get("home_grid") is not prob.grid:
             self._memo["home"] = prob.start
+            self._memo["home_grid"] = prob.grid
 
     def _visits_after_first(self, prob: Problem, walk: list[Cell]) -> np.ndarray | None:
         """The coverage the next replan will see if the drone flies ``walk[0]``."""
