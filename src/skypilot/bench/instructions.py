@@ -257,7 +257,7 @@ def render_instruction_table(doc: dict[str, Any]) -> str:
     ]
     head = ("| maps | planner | E | " + " | ".join(f"E {k}" for k in KINDS)
             + " | E order | CR % | DR % | Q | flight | p50 ms | invalid |")
-    sep = "|---|---|" + "---|" * (len(KINDS) + 10)
+    sep = "|---|---|" + "---|" * (len(KINDS) + 8)
 
     def row(label: str, name: str, s: dict[str, Any]) -> str:
         ks = [f"{_f(s['e_by_kind'][k]['mean'])} ({s['e_by_kind'][k]['n']})" if s["e_by_kind"][k]["n"] else "-" for k in KINDS]

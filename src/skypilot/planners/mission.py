@@ -80,14 +80,13 @@ class Stage:
 
 
 def mission_stages(spec: MissionSpec, flyable: frozenset[Cell]) -> list[Stage]:
-    """Sweep stages in flying order: the spec's tasks (rapid ones have nothing to sweep and
-    are dropped), then "the rest" when unnamed cells default to cover."""
+    """Stages in flying order: the spec's tasks (a rapid one sweeps nothing; it is a pass),
+    then "the rest" when unnamed cells default to cover."""
     stages: list[Stage] = []
     named: set[Cell] = set()
     for d, cells in spec.tasks_in_order(flyable):
         named |= cells
-        if d.kind is not DirectiveKind.RAPID:
-            stages.append(Stage(d.describe(), d.kind, cells))
+        stages.append(Stage(d.describe(), d.kind, cells))
     if spec.default_kind is DirectiveKind.COVER:
         rest = frozenset(c for c in flyable if c not in named and spec.kind_at(c) is DirectiveKind.COVER)
         if rest:
@@ -195,6 +194,8 @@ class MissionPlanner:
         if walk is None:
             walk, labels = self._search(prob, spec, t0)
         done = {c for c in grid.free_cells() if prob.coverage.visited(c)}
+        if len(done) <= 1:
+            done.discard(prob.start)  # the mission begins here: its start cell is not swept yet
         pts, index = sweep_waypoints(prob.start, walk, spec, done)
         # stop early only when duplicates are priced (c2 > 0) and it scores better
         k = self._best_stop(prob, spec, walk, pts, index, labels) if self.c2 > 0 and walk else len(walk)
@@ -261,40 +262,53 @@ class MissionPlanner:
         kind = np.array([_CODE.get(spec.kind_at(c), _COVER) for c in cl.cells], dtype=np.int64)
         visited = np.array([prob.coverage.visited(c) for c in cl.cells], dtype=bool)
         visited[prob.s] = True
-        stage_masks = []
+        masks = []
         for st in stages:
             mask = np.zeros(n, dtype=bool)
             mask[[cl.index[c] for c in st.cells]] = True
-            stage_masks.append(mask)
-        total = sum(int((mk & ~visited).sum()) for mk in stage_masks)
+            masks.append(mask & in_comp)
+        sweep = [st.kind is not DirectiveKind.RAPID for st in stages]
+        total = sum(int((mk & ~visited).sum()) for mk, sw in zip(masks, sweep) if sw)
         budget = self._budget(total)
         rows, cols = self._edges(cl)
         rng = np.random.default_rng(self.seed)
+        touched = np.zeros(n, dtype=bool)  # what this plan has flown over, start included
+        touched[prob.s] = True
         cur = prob.s
         walk: list[int] = []
         labels: list[str] = []
-        for si, (st, mask) in enumerate(zip(stages, stage_masks)):
-            targets = np.flatnonzero(mask & ~visited & in_comp)
-            if targets.size == 0:
+        for si, (st, mask) in enumerate(zip(stages, masks)):
+            later_sweep = np.zeros(n, dtype=bool)
+            later_rapid = np.zeros(n, dtype=bool)
+            for mk, sw in zip(masks[si + 1:], sweep[si + 1:]):
+                if sw:
+                    later_sweep |= mk
+                else:
+                    later_rapid |= mk
+            later_sweep &= ~visited
+            goal = np.flatnonzero(later_sweep) if later_sweep.any() else self._final_goal(prob, spec, cl)
+            if not sweep[si]:
+                leg = self._rapid_pass(st, mask, cur, touched, kind, visited, later_rapid, goal, rows, cols)
+            else:
+                targets = np.flatnonzero(mask & ~visited)
+                if targets.size == 0:
+                    continue
+                w = self._weights(kind, visited, mask, later_rapid, dense=st.kind is DirectiveKind.FOCUS)
+                G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
+                bias = self._bias(G, goal, n)
+                share = max(self.min_stage_budget_s, budget * targets.size / max(total, 1))
+                leg = self._stage_walk(G, cur, targets, bias, rng, time.perf_counter() + share)
+            if not leg:
                 continue
-            later = np.zeros(n, dtype=bool)
-            for mk in stage_masks[si + 1:]:
-                later |= mk
-            later &= ~visited & in_comp
-            w = self._weights(kind, visited, mask, dense=st.kind is DirectiveKind.FOCUS)
-            G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
-            goal = np.flatnonzero(later) if later.any() else self._final_goal(prob, spec, cl)
-            bias = self._bias(G, goal, n)
-            share = max(self.min_stage_budget_s, budget * targets.size / max(total, 1))
-            leg = self._stage_walk(G, cur, targets, bias, rng, time.perf_counter() + share)
             walk += leg
             labels += [st.label] * len(leg)
             visited[leg] = True
-            cur = walk[-1] if walk else cur
+            touched[leg] = True
+            cur = walk[-1]
         # end region / return home: one last cheapest leg
         goal = self._final_goal(prob, spec, cl)
         if goal.size and cur not in set(goal.tolist()):
-            w = self._weights(kind, visited, np.zeros(n, dtype=bool), dense=False)
+            w = self._weights(kind, visited, np.zeros(n, dtype=bool), np.zeros(n, dtype=bool), dense=False)
             G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
             dist, pred = dijkstra(G, directed=True, indices=[cur], return_predecessors=True)
             reach = goal[np.isfinite(dist[0, goal])]
@@ -304,6 +318,27 @@ class MissionPlanner:
                 walk += leg
                 labels += ["end leg"] * len(leg)
         return [cl.cells[i] for i in walk], labels
+
+    def _rapid_pass(self, st: Stage, mask: np.ndarray, cur: int, touched: np.ndarray, kind: np.ndarray,
+                    visited: np.ndarray, later_rapid: np.ndarray, goal: np.ndarray,
+                    rows: np.ndarray, cols: np.ndarray) -> list[int]:
+        """A rapid task's turn. Nothing to do when the region was not flown over yet (later
+        transits may cross it) or the drone is in it. When it was crossed before its turn
+        (or the flight began there), E's order term dates the task by its LAST pass, so pass
+        through it again now: to the region cell r minimising cost(cur, r) + cost(r, next
+        work), i.e. a cheapest route to the next work that touches the region."""
+        if mask[cur] or not (touched & mask).any():
+            return []
+        n = len(kind)
+        w = self._weights(kind, visited, np.zeros(n, dtype=bool), later_rapid, dense=False)
+        G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
+        dist, pred = dijkstra(G, directed=True, indices=[cur], return_predecessors=True)
+        onward = self._bias(G, goal, n)
+        cand = np.flatnonzero(mask & np.isfinite(dist[0]))
+        if cand.size == 0:
+            return []
+        r = int(cand[np.argmin(dist[0, cand] + onward[cand])])
+        return _path(pred[0], cur, r)
 
     def _stage_walk(self, G: csr_matrix, cur: int, targets: np.ndarray, bias: np.ndarray,
                     rng: np.random.Generator, deadline: float) -> list[int]:
@@ -335,13 +370,15 @@ class MissionPlanner:
             prev = i
         return out
 
-    def _weights(self, kind: np.ndarray, visited: np.ndarray, stage: np.ndarray, dense: bool) -> np.ndarray:
+    def _weights(self, kind: np.ndarray, visited: np.ndarray, stage: np.ndarray, later_rapid: np.ndarray,
+                 dense: bool) -> np.ndarray:
         """Integer cost of entering each node in this stage (see the module docstring)."""
         w = np.ones(len(kind), dtype=np.int64)
         fresh = ~visited
         w[visited] += self.revisit_cost
         w[fresh & (kind == _SKIP)] += self.skip_cost
         w[fresh & ~stage & ((kind == _COVER) | (kind == _FOCUS))] += self.future_cost
+        w[later_rapid] += self.future_cost  # crossing a rapid task before its turn spoils the order
         w[fresh & stage] = 1
         if dense:
             w[~stage] += self.focus_leave_cost
