@@ -13,8 +13,8 @@ How the spec shapes the walk:
   on a *weighted* shortest-path metric, started where the previous stage ended; its free end
   is biased towards the next stage (the dummy node's distance is the transit still to come).
 * Step costs (integer, >= 1, so the tour search's pruning still holds): a target of the
-  current stage 1; an unvisited rapid cell 1 (transit is welcome there); an already visited
-  cell 1 + ``revisit_cost`` (DR); an unvisited skip cell 1 + ``skip_cost`` (E_skip); an
+  current stage 1; an unvisited rapid cell 1 (transit is welcome there); a cell visited once
+  1 + ``revisit_cost`` (it would join DR; one already revisited costs 1); an unvisited skip cell 1 + ``skip_cost`` (E_skip); an
   unvisited cell of a later task 1 + ``future_cost`` (keeps stages apart). In a ``focus``
   stage every cell outside the focus region costs ``focus_leave_cost`` more, so the walk
   reaches the region on a path with the fewest outside cells and, where the region is
@@ -260,8 +260,9 @@ class MissionPlanner:
         flyable = frozenset(cl.cells[i] for i in np.flatnonzero(in_comp))
         stages = mission_stages(spec, flyable)
         kind = np.array([_CODE.get(spec.kind_at(c), _COVER) for c in cl.cells], dtype=np.int64)
-        visited = np.array([prob.coverage.visited(c) for c in cl.cells], dtype=bool)
-        visited[prob.s] = True
+        visits = np.array([prob.coverage.visits[c[1], c[0]] for c in cl.cells], dtype=np.int64)
+        visits[prob.s] = max(visits[prob.s], 1)
+        visited = visits > 0  # a view kept in step with the counts below
         masks = []
         for st in stages:
             mask = np.zeros(n, dtype=bool)
@@ -288,12 +289,12 @@ class MissionPlanner:
             later_sweep &= ~visited
             goal = np.flatnonzero(later_sweep) if later_sweep.any() else self._final_goal(prob, spec, cl)
             if not sweep[si]:
-                leg = self._rapid_pass(st, mask, cur, touched, kind, visited, later_rapid, goal, rows, cols)
+                leg = self._rapid_pass(st, mask, cur, touched, kind, visits, later_rapid, goal, rows, cols)
             else:
                 targets = np.flatnonzero(mask & ~visited)
                 if targets.size == 0:
                     continue
-                w = self._weights(kind, visited, mask, later_rapid, dense=st.kind is DirectiveKind.FOCUS)
+                w = self._weights(kind, visits, mask, later_rapid, dense=st.kind is DirectiveKind.FOCUS)
                 G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
                 bias = self._bias(G, goal, n)
                 share = max(self.min_stage_budget_s, budget * targets.size / max(total, 1))
@@ -302,13 +303,14 @@ class MissionPlanner:
                 continue
             walk += leg
             labels += [st.label] * len(leg)
-            visited[leg] = True
+            np.add.at(visits, leg, 1)
+            visited = visits > 0
             touched[leg] = True
             cur = walk[-1]
         # end region / return home: one last cheapest leg
         goal = self._final_goal(prob, spec, cl)
         if goal.size and cur not in set(goal.tolist()):
-            w = self._weights(kind, visited, np.zeros(n, dtype=bool), np.zeros(n, dtype=bool), dense=False)
+            w = self._weights(kind, visits, np.zeros(n, dtype=bool), np.zeros(n, dtype=bool), dense=False)
             G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
             dist, pred = dijkstra(G, directed=True, indices=[cur], return_predecessors=True)
             reach = goal[np.isfinite(dist[0, goal])]
@@ -320,7 +322,7 @@ class MissionPlanner:
         return [cl.cells[i] for i in walk], labels
 
     def _rapid_pass(self, st: Stage, mask: np.ndarray, cur: int, touched: np.ndarray, kind: np.ndarray,
-                    visited: np.ndarray, later_rapid: np.ndarray, goal: np.ndarray,
+                    visits: np.ndarray, later_rapid: np.ndarray, goal: np.ndarray,
                     rows: np.ndarray, cols: np.ndarray) -> list[int]:
         """A rapid task's turn. Nothing to do when the region was not flown over yet (later
         transits may cross it) or the drone is in it. When it was crossed before its turn
@@ -330,7 +332,7 @@ class MissionPlanner:
         if mask[cur] or not (touched & mask).any():
             return []
         n = len(kind)
-        w = self._weights(kind, visited, np.zeros(n, dtype=bool), later_rapid, dense=False)
+        w = self._weights(kind, visits, np.zeros(n, dtype=bool), later_rapid, dense=False)
         G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
         dist, pred = dijkstra(G, directed=True, indices=[cur], return_predecessors=True)
         onward = self._bias(G, goal, n)
@@ -370,12 +372,12 @@ class MissionPlanner:
             prev = i
         return out
 
-    def _weights(self, kind: np.ndarray, visited: np.ndarray, stage: np.ndarray, later_rapid: np.ndarray,
+    def _weights(self, kind: np.ndarray, visits: np.ndarray, stage: np.ndarray, later_rapid: np.ndarray,
                  dense: bool) -> np.ndarray:
         """Integer cost of entering each node in this stage (see the module docstring)."""
         w = np.ones(len(kind), dtype=np.int64)
-        fresh = ~visited
-        w[visited] += self.revisit_cost
+        fresh = visits == 0
+        w[visits == 1] += self.revisit_cost  # a cell already revisited adds nothing more to DR
         w[fresh & (kind == _SKIP)] += self.skip_cost
         w[fresh & ~stage & ((kind == _COVER) | (kind == _FOCUS))] += self.future_cost
         w[later_rapid] += self.future_cost  # crossing a rapid task before its turn spoils the order
