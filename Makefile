@@ -3,12 +3,12 @@
 SHELL := /bin/bash
 VENV_STAMP := .venv/.skypilot-stamp
 WS_STAMP := install/.skypilot-stamp
-ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge
+ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup
 WS_SOURCES := $(shell find $(ROS_PKGS) -type f -not -name '*.pyc' -not -path '*/__pycache__/*' 2>/dev/null)
 RUN := scripts/run.sh
 PYTEST_ARGS ?=
 
-.PHONY: setup test test-slow test-all demo bench clean distclean
+.PHONY: setup test test-slow test-all demo demo-plan bench clean distclean
 
 setup: $(WS_STAMP)
 
@@ -30,9 +30,18 @@ test-slow: setup
 test-all: setup
 	$(RUN) python -m pytest -m '' $(PYTEST_ARGS)
 
-# The graph in one process over real DDS (`ros2 run skypilot_planner demo` on a full ROS install).
+DEMO_MAP ?= config/maps/sample_field.yaml
+DEMO_INSTRUCTION ?= cover the whole field, never enter the no-fly zone at (6, 1)
+
+# The main job: first one plan from the planner graph, then a whole simulated mission
+# (planner, mapper, radar localizer, MAVLink bridge, PX4-like vehicle) over real DDS.
 demo: setup
-	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map config/maps/sample_field.yaml --start 0,0
+	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0
+	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --start 0,0 \
+		--instruction "$(DEMO_INSTRUCTION)" --time-scale 4 --out out/demo
+
+demo-plan: setup
+	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0
 
 bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench

@@ -10,7 +10,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 CORE = REPO / "src" / "skypilot"
-NODE_PACKAGES = ("skypilot_common", "skypilot_planner", "skypilot_localization", "skypilot_bridge")
+NODE_PACKAGES = ("skypilot_common", "skypilot_planner", "skypilot_localization", "skypilot_bridge", "skypilot_bringup")
 
 
 def imported_modules(path: Path) -> set[str]:

@@ -1,0 +1,256 @@
+"""mission_demo: a whole simulated coverage mission through the real graph.
+
+Everything that would run on the Jetson runs here, in one process over real Fast DDS:
+coverage_mapper, planner, radar_localizer and mavlink_bridge, plus radar_sim (ray-cast scans
+from the vehicle's pose) standing in for the radar. The autopilot is ``skypilot.sim.vehicle``,
+which speaks PX4's side of MAVLink over UDP on loopback (PX4 SITL cannot be built here).
+
+The operator's part is scripted: publish the instruction, take off, start, watch the coverage
+map until the mission's cells are covered, land. It prints a summary (CR, DR, collisions,
+localization error, plans) and writes the flown path as a PNG. Exit 0 when the field was
+covered with no collision and no geofence breach.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import rclpy
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.grid import Cell, GridMap, load_map
+from skypilot.mavlink.frames import FieldFrame, GeoPoint
+from skypilot.render import plot_mission, render_plan
+from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
+from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
+from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+from skypilot_localization.radar_sim_node import RadarSimNode
+from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
+from skypilot_msgs.srv import Takeoff
+from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+from skypilot_planner.planner_node import PlannerNode
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+from tqdm import tqdm
+
+
+@dataclass
+class MissionReport:
+    covered: bool
+    coverage_rate: float
+    duplicate_rate: float
+    trajectory: list[Cell]
+    collisions: int
+    plans: int
+    elapsed_s: float
+    max_localization_error_m: float
+    vehicle_mode: str
+    no_fly_entries: int = 0
+    messages: list[str] = field(default_factory=list)
+
+
+class Operator(Node):
+    """Plays the ground station: instruction, takeoff, start; records what the graph says."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("demo_operator", **kwargs)
+        self.coverage: CoverageMap | None = None
+        self.state: VehicleState | None = None
+        self.plans = 0
+        self.spec_json = ""
+        self.create_subscription(CoverageMap, "/skypilot/coverage_map", self._on_coverage, LATCHED)
+        self.create_subscription(VehicleState, "/skypilot/vehicle_state", self._on_state, RELIABLE)
+        self.create_subscription(PathPlan, "/skypilot/path_plan", self._on_plan, LATCHED)
+        self.create_subscription(String, "/skypilot/mission_spec", self._on_spec, LATCHED)
+        self.instruction_pub = self.create_publisher(String, "/skypilot/instruction", RELIABLE)
+
+    def _on_coverage(self, msg: CoverageMap) -> None:
+        self.coverage = msg
+
+    def _on_state(self, msg: VehicleState) -> None:
+        self.state = msg
+
+    def _on_plan(self, _msg: PathPlan) -> None:
+        self.plans += 1
+
+    def _on_spec(self, msg: String) -> None:
+        self.spec_json = msg.data
+
+
+def _wait(condition, timeout_s: float, what: str) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+        time.sleep(0.02)
+
+
+def _call(node: Node, srv_type, name: str, request, timeout_s: float = 15.0):
+    client = node.create_client(srv_type, name)
+    if not client.wait_for_service(timeout_sec=timeout_s):
+        raise TimeoutError(f"service {name} not available")
+    future = client.call_async(request)
+    _wait(future.done, timeout_s, f"an answer from {name}")
+    return future.result()
+
+
+def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
+                timeout_s: float, out_dir: Path | None, no_fly: frozenset[Cell] = frozenset(),
+                quiet: bool = False) -> MissionReport:
+    grid = load_map(map_yaml)
+    if not grid.in_bounds(start) or not grid.is_free(start):
+        raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
+    # The field's geodetic origin is PX4 SITL's home; the vehicle stands in the start cell.
+    field_frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
+    sx, sy = grid.cell_center(start)
+    home_lat, home_lon = field_frame.enu_to_geo(sx, sy)
+    sim = SimVehicle(SimConfig(url="udpin:127.0.0.1:0", home=GeoPoint(home_lat, home_lon, PX4_SITL_HOME.alt_m),
+                               max_speed_m_s=speed, time_scale=time_scale)).start()
+    rclpy.init()
+    flat_no_fly = [v for c in sorted(no_fly) for v in c] or [-1, -1]
+    nodes = [
+        CoverageMapperNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml)]),
+        PlannerNode(parameter_overrides=[Parameter("replan_on_cell_change", value=True),
+                                         Parameter("no_fly_cells", value=flat_no_fly)]),
+        RadarSimNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0)]),
+        RadarLocalizerNode(parameter_overrides=[Parameter("initial_x", value=sx), Parameter("initial_y", value=sy)]),
+        MavlinkBridgeNode(parameter_overrides=[
+            Parameter("url", value=sim.url_for_client), Parameter("link_mode", value="offboard"),
+            Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
+            Parameter("resolution", value=grid.resolution),
+            Parameter("grid_origin_x", value=grid.origin[0]), Parameter("grid_origin_y", value=grid.origin[1]),
+            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg), Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg),
+            Parameter("max_speed_m_s", value=speed)]),
+    ]
+    operator = Operator()
+    executor = MultiThreadedExecutor(num_threads=6)
+    for node in [*nodes, operator]:
+        executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    localizer: RadarLocalizerNode = nodes[3]
+    messages: list[str] = []
+    worst_error = 0.0
+    planner: PlannerNode = nodes[1]
+    required = grid.free_count
+    mission_no_fly = frozenset(no_fly)
+    t0 = time.monotonic()
+    try:
+        _wait(lambda: operator.state is not None and operator.state.connected, 20.0, "the autopilot link")
+        if instruction:
+            _wait(lambda: operator.coverage is not None, 10.0, "the coverage map")
+            operator.instruction_pub.publish(String(data=instruction))
+            _wait(lambda: bool(operator.spec_json), 10.0, "the mission spec")
+        _wait(lambda: operator.plans > 0, 20.0, "a first plan")
+        for name, srv, req in (("/mavlink_bridge/takeoff", Takeoff, Takeoff.Request(altitude_m=0.8)),
+                               ("/mavlink_bridge/start", Trigger, Trigger.Request())):
+            res = _call(operator, srv, name, req)
+            messages.append(f"{name}: {res.message}")
+            if not res.success:
+                raise RuntimeError(f"{name} refused: {res.message}")
+        # What the mission needs covered: the free cells minus every no-fly cell, configured
+        # or from the instruction, as the planner understood it.
+        mission_no_fly = planner.session.no_fly()
+        required = len(set(grid.free_cells()) - mission_no_fly)
+        bar = tqdm(total=100, desc="coverage", unit="%", disable=quiet, leave=False)
+        deadline = t0 + timeout_s
+        while time.monotonic() < deadline:
+            cov = operator.coverage
+            if cov is not None:
+                done = sum(1 for i, v in enumerate(cov.visit_counts) if v and not cov.obstacles[i])
+                bar.n = int(100 * done / max(1, required))
+                bar.refresh()
+                truth = sim.snapshot()["pos_ned"]
+                if localizer.prior is not None and sim.snapshot()["armed"]:
+                    err = math.hypot(localizer.prior[0] - (sx + truth[1]), localizer.prior[1] - (sy + truth[0]))
+                    worst_error = max(worst_error, err)
+                if done >= required:
+                    break
+            time.sleep(0.05)
+        bar.close()
+        land = _call(operator, Trigger, "/mavlink_bridge/land", Trigger.Request())
+        messages.append(f"/mavlink_bridge/land: {land.message}")
+        cov = operator.coverage
+        mode = operator.state.flight_mode if operator.state else "?"
+    finally:
+        executor.shutdown(timeout_sec=5.0)
+        spinner.join(timeout=5.0)
+        for node in [*nodes, operator]:
+            node.destroy_node()
+        rclpy.try_shutdown()
+        sim.stop()
+    trajectory = list(nodes[0].tracker.trajectory) if nodes[0].tracker else []
+    metrics = evaluate_trajectory(grid, trajectory) if trajectory else None
+    collisions = nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0
+    report = MissionReport(
+        covered=bool(metrics and metrics.coverage_rate >= required / grid.free_count - 1e-9),
+        coverage_rate=metrics.coverage_rate if metrics else 0.0,
+        duplicate_rate=metrics.duplicate_rate if metrics else 0.0,
+        trajectory=trajectory, collisions=collisions, plans=operator.plans,
+        elapsed_s=time.monotonic() - t0, max_localization_error_m=worst_error,
+        vehicle_mode=mode, messages=messages,
+        no_fly_entries=sum(1 for c in trajectory if c in mission_no_fly))
+    if out_dir is not None:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        plot_mission(grid, trajectory, out_dir / "mission.png", no_fly=mission_no_fly,
+                     title=f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  "
+                           f"{len(trajectory) - 1} moves")
+        (out_dir / "mission.json").write_text(json.dumps({
+            "map": map_yaml, "start": list(start), "instruction": instruction,
+            "coverage_rate": report.coverage_rate, "duplicate_rate": report.duplicate_rate,
+            "no_fly": [list(c) for c in sorted(mission_no_fly)],
+            "entered_no_fly": sorted({c for c in trajectory if c in mission_no_fly}),
+            "collisions": collisions, "plans": report.plans, "elapsed_s": report.elapsed_s,
+            "max_localization_error_m": worst_error, "trajectory": [list(c) for c in trajectory],
+            "valid": validate_plan(grid, trajectory[0], trajectory[1:]) == [] if trajectory else False,
+        }, indent=2))
+    return report
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--map", required=True, help="map_server YAML of the field")
+    parser.add_argument("--start", default="0,0", help="start cell X,Y")
+    parser.add_argument("--instruction", default="", help="operator instruction")
+    parser.add_argument("--time-scale", type=float, default=2.0, help="sim physics speed-up")
+    parser.add_argument("--speed", type=float, default=2.0, help="vehicle speed limit, m/s")
+    parser.add_argument("--timeout", type=float, default=240.0, help="give up after N s")
+    parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
+    args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
+    try:
+        start = tuple(int(v) for v in args.start.split(","))
+        assert len(start) == 2
+    except (ValueError, AssertionError):
+        parser.error(f"--start must be X,Y integers, got {args.start!r}")
+    grid = load_map(args.map)
+    print(f"simulated mission on {args.map}: {grid.width} x {grid.height} cells of {grid.resolution} m, "
+          f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
+    report = run_mission(args.map, start, args.instruction, args.time_scale, args.speed,
+                         args.timeout, Path(args.out))
+    for line in report.messages:
+        print(" ", line)
+    if report.trajectory:
+        print(render_plan(grid, report.trajectory[0], report.trajectory[1:]))
+    print(f"flown {len(report.trajectory) - 1} moves in {report.elapsed_s:.1f} s wall: "
+          f"CR {report.coverage_rate:.2%}, DR {report.duplicate_rate:.2%}, collisions {report.collisions}, "
+          f"no-fly entries {report.no_fly_entries}, "
+          f"{report.plans} plans, worst localization error {report.max_localization_error_m:.2f} m, "
+          f"vehicle {report.vehicle_mode}")
+    print(f"wrote {args.out}/mission.png and {args.out}/mission.json")
+    ok = report.covered and report.collisions == 0 and report.no_fly_entries == 0
+    print("MISSION COMPLETE" if ok else "MISSION INCOMPLETE")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
