@@ -1,0 +1,52 @@
+"""The whole graph on the vehicle: coverage_mapper, planner, radar_localizer, mavlink_bridge.
+
+    ros2 launch skypilot_bringup skypilot.launch.py map_yaml:=/path/field.yaml \
+        url:=serial:/dev/ttyTHS1:921600 origin_lat:=47.3977 origin_lon:=8.5456
+
+``sim:=true`` adds radar_sim (ray-cast scans) and the PX4-like vehicle (`skypilot sim vehicle`),
+for a machine with neither radar nor autopilot. Needs launch_ros (a full ROS 2 install).
+"""
+
+import os
+
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument, ExecuteProcess
+from launch.conditions import IfCondition
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+
+
+def _share(package, *parts):
+    return os.path.join(get_package_share_directory(package), *parts)
+
+
+def generate_launch_description():
+    map_yaml = LaunchConfiguration("map_yaml")
+    sim = LaunchConfiguration("sim")
+    planner_params = _share("skypilot_planner", "config", "planner.yaml")
+    localizer_params = _share("skypilot_localization", "config", "radar_localizer.yaml")
+    bridge_params = _share("skypilot_bridge", "config", "mavlink_bridge.yaml")
+    return LaunchDescription([
+        DeclareLaunchArgument("map_yaml", description="map_server YAML of the field"),
+        DeclareLaunchArgument("url", default_value="udpin:0.0.0.0:14540",
+                              description="MAVLink URL of the autopilot (serial:DEV:BAUD or udpin:HOST:PORT)"),
+        DeclareLaunchArgument("origin_lat", default_value="nan", description="field origin latitude (deg)"),
+        DeclareLaunchArgument("origin_lon", default_value="nan", description="field origin longitude (deg)"),
+        DeclareLaunchArgument("sim", default_value="false", description="add radar_sim and the simulated vehicle"),
+        Node(package="skypilot_planner", executable="coverage_mapper", name="coverage_mapper",
+             parameters=[planner_params, {"map_yaml": map_yaml}], output="screen"),
+        Node(package="skypilot_planner", executable="planner", name="planner",
+             parameters=[planner_params], output="screen"),
+        Node(package="skypilot_localization", executable="radar_localizer", name="radar_localizer",
+             parameters=[localizer_params], output="screen"),
+        Node(package="skypilot_bridge", executable="mavlink_bridge", name="mavlink_bridge",
+             parameters=[bridge_params, {"url": LaunchConfiguration("url"),
+                                         "origin_lat": LaunchConfiguration("origin_lat"),
+                                         "origin_lon": LaunchConfiguration("origin_lon")}],
+             output="screen"),
+        Node(package="skypilot_localization", executable="radar_sim", name="radar_sim",
+             parameters=[{"map_yaml": map_yaml}], output="screen", condition=IfCondition(sim)),
+        ExecuteProcess(cmd=["skypilot", "sim", "vehicle", "--url", "udpout:127.0.0.1:14540"],
+                       output="screen", condition=IfCondition(sim)),
+    ])
