@@ -13,9 +13,11 @@ planners:                   # one-shot full plans from a random free start cell
   reference: {time_limit_s: 60}
 # grounded operating points (c1, c2) that trade CR for DR, one per density. Chosen on a tuning
 # run with another seed (bench seed 1000), not on the reported episodes.
-# Tuning run (seed 1000, 20 episodes): sparse c2=3 beats the paper on both families, medium
-# c2=3 on blocks (scattered: best 85.6 % CR at 1.35 % DR, c2=1.5), dense: no c2 does (best
-# blocks point 76.2 / 1.00 at c2=2.5); see the trade-off table for the whole curve.
+# Tuning run (bench seed 1000, 20 episodes; not the reported episodes), CR / DR in %:
+#   sparse c2=3: blocks 96.3 / 0.61, scattered 93.7 / 0.00   -> beats the paper (91.98 / 1.35)
+#   medium c2=3: blocks 94.5 / 1.45 -> beats 88.99 / 1.73; scattered tops out at 85.6 % CR
+#   dense: no c2 beats 84.76 / 1.50 (best blocks point 79.3 / 1.57 at c2=2.5); the trade-off
+#   table in table.md shows the whole curve.
 operating_points:
   sparse: {c1: 1.0, c2: 3.0}
   medium: {c1: 1.0, c2: 3.0}

@@ -170,6 +170,66 @@ def segment_walk(adj: list[list[int]], D: np.ndarray, m: int, rng: np.random.Gen
         order += long_simple_path(adj, left, nxt, rng)
 
 
+def hub_walk(adj: list[list[int]], m: int, rng: np.random.Generator) -> list[int] | None:
+    """Like ``segment_walk`` but DR-aware: DR counts distinct cells visited twice, so each
+    transit to the next revisit-free path takes the route that makes the fewest NEW revisited
+    cells (cells already revisited are free to cross again). Returns the explicit walk in local
+    ids (start first, consecutive cells adjacent), or None if a cell is not reachable through
+    the walk's own cells (then the closure's transits are used instead)."""
+    import heapq
+
+    left = [True] * m
+    count = [0] * m
+    walk = long_simple_path(adj, left, 0, rng)
+    for c in walk:
+        count[c] += 1
+    while True:
+        if not any(left):
+            return walk
+        cur = walk[-1]
+        # Dijkstra on (new revisited cells, steps) over visited cells
+        best: dict[int, tuple[int, int]] = {cur: (0, 0)}
+        parent: dict[int, int] = {}
+        heap = [(0, 0, cur)]
+        found: list[tuple[int, int, int, int]] = []  # (cost, steps, target, via)
+        limit: tuple[int, int] | None = None
+        while heap:
+            cost, steps, x = heapq.heappop(heap)
+            if best.get(x, (1 << 30, 0)) < (cost, steps):
+                continue
+            if limit is not None and (cost, steps + 1) > limit:
+                break
+            for u in adj[x]:
+                if left[u]:
+                    key = (cost, steps + 1)
+                    if limit is None or key < limit:
+                        limit, found = key, []
+                    if key == limit:
+                        found.append((cost, steps + 1, u, x))
+                elif u != cur:
+                    nk = (cost + (1 if count[u] == 1 else 0), steps + 1)
+                    if nk < best.get(u, (1 << 30, 0)):
+                        best[u] = nk
+                        parent[u] = x
+                        heapq.heappush(heap, (nk[0], nk[1], u))
+        if not found:
+            return None
+        _, _, target, via = max(found, key=lambda f: (_region_value(adj, left, f[2])[0], rng.random()))
+        legs = []
+        x = via
+        while x != cur:
+            legs.append(x)
+            x = parent[x]
+        legs.reverse()
+        for x in legs:
+            count[x] += 1
+        walk += legs
+        seg = long_simple_path(adj, left, target, rng)
+        for c in seg:
+            count[c] += 1
+        walk += seg
+
+
 @dataclass
 class GroundedPlanner:
     """Near-optimal covering walks; ``c1``/``c2`` weigh CR against DR (c2 = 0: cover all)."""
@@ -183,6 +243,7 @@ class GroundedPlanner:
     constructions: int = 8  # randomised greedy walks built per plan (cheap)
     path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
     path_budget_s: float = 0.05  # c2 > 0: extra time for them
+    hub_transits: bool = True  # c2 > 0: transits that reuse already revisited cells
     time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
     replan_budget_s: float = 0.002  # warm-started replans (receding horizon) polish for this long
     seed: int = 0
@@ -284,7 +345,12 @@ class GroundedPlanner:
             best_walk: list[Cell] | None = None
             best_val = -np.inf
             for _ in range(self.path_tries):
-                walk = prob.cells_of_order(segment_walk(ladj, D, m, rng))
+                explicit = hub_walk(ladj, m, rng) if self.hub_transits else None
+                if explicit is not None:
+                    nodes = prob.nodes
+                    walk = [prob.closure.cells[int(nodes[i])] for i in explicit[1:]]
+                else:
+                    walk = prob.cells_of_order(segment_walk(ladj, D, m, rng))
                 cr, dr, _ = prefix_metrics(prob, walk)
                 k, val = best_stop(cr, dr, self.c1, self.c2)
                 if val > best_val:

@@ -160,6 +160,7 @@ class MissionPlanner:
     reuse_walk: bool = True  # receding horizon: keep the previous walk when the drone followed it
     seed: int = 0
     allow_unreachable: bool = False
+    grounded_params: dict[str, Any] = field(default_factory=dict)  # spec=None: more GroundedPlanner fields
     _grounded: GroundedPlanner | None = field(default=None, repr=False)
     _memo: dict[str, Any] = field(default_factory=dict, repr=False)
 
@@ -243,12 +244,12 @@ class MissionPlanner:
     # --- spec=None: grounded, unchanged ---------------------------------------------------------
     def _plain(self, grid: GridMap, coverage: CoverageState | None, start: Cell, horizon: int | None, no_fly: frozenset[Cell]) -> Plan:
         if self._grounded is None:
-            self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, restarts=self.restarts, kicks=self.kicks,
-                                             time_budget_s=self.time_budget_s, seed=self.seed,
-                                             allow_unreachable=self.allow_unreachable)
+            self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, time_budget_s=self.time_budget_s, seed=self.seed,
+                                             allow_unreachable=self.allow_unreachable, **self.grounded_params)
         plan = self._grounded.plan(grid, coverage, start, spec=None, horizon=horizon, no_fly=no_fly)
         pts = [(float(c[0]), float(c[1])) for c in [plan.start or start, *plan.cells]]
         plan.extras = {**plan.extras, "waypoints": pts, "waypoint_index": list(range(len(pts)))}
+        plan.planner = self.name  # same walk and score as grounded; the name says who answered
         return plan
 
     # --- search ---------------------------------------------------------------------------------
