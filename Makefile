@@ -22,7 +22,7 @@ $(WS_STAMP): $(VENV_STAMP) $(WS_SOURCES) scripts/build_ws.sh
 	touch $@
 
 test: setup
-	$(RUN) python -m pytest $(PYTEST_ARGS)
+	SKYPILOT_MAKE_TEST=1 $(RUN) python -m pytest $(PYTEST_ARGS)
 
 test-slow: setup
 	$(RUN) python -m pytest -m slow $(PYTEST_ARGS)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -12,6 +13,8 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs GNU make")
+@pytest.mark.skipif(os.environ.get("SKYPILOT_MAKE_TEST") != "1",
+                    reason="meaningful under `make test`, which runs setup first")
 def test_setup_is_up_to_date_after_it_ran():
     # `make test` runs setup first, so here every stamp must be newer than its inputs:
     # `make -q` exits 0 when nothing would be rebuilt, 1 when something would.

@@ -1,0 +1,140 @@
+"""rosbag2 bags without ROS: read and write them with ``rosbags`` (sqlite3 or MCAP).
+
+``ros2 bag`` is not installable on every machine that runs our tests, and flight logs are
+regression data: the core reads and writes bags itself. Message types are the ROS 2 Jazzy
+standard set plus skypilot_msgs, registered from the ``.msg`` files in this repository (or a
+``share/skypilot_msgs/msg`` folder of an install), so no ROS installation is needed.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+from rosbags.rosbag2 import Reader, StoragePlugin, Writer
+from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+
+_REPO_MSGS = Path(__file__).resolve().parents[2] / "skypilot_msgs"
+
+
+class BagError(ValueError):
+    """A bag that cannot be read or written (missing, corrupt, unknown type)."""
+
+
+@dataclass(frozen=True)
+class BagMessage:
+    topic: str
+    msgtype: str          # e.g. sensor_msgs/msg/LaserScan
+    timestamp_ns: int
+    raw: bytes            # CDR, as a rclpy publisher takes it
+
+    def decode(self, typestore: Any | None = None) -> Any:
+        return (typestore or skypilot_typestore()).deserialize_cdr(self.raw, self.msgtype)
+
+
+_STORE: Any = None
+
+
+def skypilot_typestore(msgs_dir: Path | None = None) -> Any:
+    """Jazzy's types plus skypilot_msgs (from ``msgs_dir`` or this repository)."""
+    global _STORE
+    if _STORE is not None and msgs_dir is None:
+        return _STORE
+    store = get_typestore(Stores.ROS2_JAZZY)
+    root = msgs_dir or _REPO_MSGS
+    types: dict[str, Any] = {}
+    for path in sorted((root / "msg").glob("*.msg")) if (root / "msg").is_dir() else []:
+        types.update(get_types_from_msg(path.read_text(), f"skypilot_msgs/msg/{path.stem}"))
+    store.register(types)
+    if msgs_dir is None:
+        _STORE = store
+    return store
+
+
+def _storage_files(path: Path) -> list[Path]:
+    meta = path / "metadata.yaml"
+    if not meta.is_file():
+        raise BagError(f"{path} is not a rosbag2 bag (no metadata.yaml)")
+    try:
+        info = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]
+        files = [path / rel for rel in info["relative_file_paths"]]
+    except (yaml.YAMLError, KeyError, TypeError) as exc:
+        raise BagError(f"{meta} is not rosbag2 metadata: {exc}") from None
+    missing = [str(f) for f in files if not f.is_file()]
+    if missing:
+        raise BagError(f"{path}: storage files missing: {', '.join(missing)}")
+    return files
+
+
+def _read_storage(file: Path, wanted: set[str] | None) -> Iterator[BagMessage]:
+    with Reader(file) as reader:
+        conns = [c for c in reader.connections if wanted is None or c.topic in wanted]
+        if conns:
+            for conn, stamp, raw in reader.messages(connections=conns):
+                yield BagMessage(conn.topic, conn.msgtype, int(stamp), bytes(raw))
+
+
+def read_bag(path: str | Path, topics: Iterable[str] | None = None) -> Iterator[BagMessage]:
+    """Messages in time order, optionally only those ``topics``.
+
+    Each storage file is read on its own: rosbags' directory reader matches a file's topics to
+    metadata.yaml by their QoS text as well, and bags written by rosbag2 itself often differ
+    there (the talker bags in shared/data/real read as empty that way)."""
+    path = Path(path)
+    wanted = set(topics) if topics is not None else None
+    try:
+        streams = [_read_storage(f, wanted) for f in _storage_files(path)]
+        yield from heapq.merge(*streams, key=lambda m: m.timestamp_ns)
+    except BagError:
+        raise
+    except Exception as exc:  # rosbags raises its own error types (ReaderError, ...)
+        raise BagError(f"cannot read {path}: {exc}") from exc
+
+
+def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
+    """topic -> (type, message count), summed over the bag's storage files."""
+    topics: dict[str, tuple[str, int]] = {}
+    try:
+        for file in _storage_files(Path(path)):
+            with Reader(file) as reader:
+                for c in reader.connections:
+                    count = topics.get(c.topic, (c.msgtype, 0))[1]
+                    topics[c.topic] = (c.msgtype, count + sum(1 for _ in reader.messages(connections=[c])))
+    except BagError:
+        raise
+    except Exception as exc:
+        raise BagError(f"cannot read {path}: {exc}") from exc
+    return topics
+
+
+class BagWriter:
+    """Write messages (objects of the typestore, or raw CDR) to a new MCAP or sqlite3 bag."""
+
+    def __init__(self, path: str | Path, storage: str = "mcap") -> None:
+        plugins = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}
+        if storage not in plugins:
+            raise BagError(f"storage must be mcap or sqlite3, got {storage!r}")
+        self.path = Path(path)
+        if self.path.exists():
+            raise BagError(f"{self.path} exists; a bag is never overwritten")
+        self.store = skypilot_typestore()
+        self._writer = Writer(self.path, version=9, storage_plugin=plugins[storage])
+        self._conns: dict[str, Any] = {}
+
+    def __enter__(self) -> BagWriter:
+        self._writer.open()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._writer.close()
+
+    def write(self, topic: str, msgtype: str, timestamp_ns: int, msg: Any) -> None:
+        conn = self._conns.get(topic)
+        if conn is None:
+            conn = self._conns[topic] = self._writer.add_connection(topic, msgtype, typestore=self.store)
+        raw = msg if isinstance(msg, (bytes, bytearray, memoryview)) else self.store.serialize_cdr(msg, msgtype)
+        self._writer.write(conn, int(timestamp_ns), bytes(raw))
