@@ -39,30 +39,30 @@ def search_order(
     deadline: float,
     k_cand: int = 5,
     warm: np.ndarray | None = None,
-    constructions: int = 10,
     tie_break: Callable[[np.ndarray], float] | None = None,
 ) -> np.ndarray:
     """Best open tour found (local ids, node 0 first, dummy last) on the dummy-extended D.
 
-    Multi-start beats a long iterated search here: build ``constructions`` randomised greedy
-    walks (cheap), descend from the shortest few (``restarts``) while the budget lasts, then
-    spend what is left kicking the best (iterated local search). A warm start (the previous
-    walk when replanning) is descended first."""
+    Multi-start beats a long iterated search here: descend from up to ``restarts`` randomised
+    greedy walks while the budget lasts, then spend what is left kicking the best (iterated
+    local search). A warm start (the previous walk when replanning) is descended first."""
     m = D.shape[0] - 1
     if m <= 2:
         return np.arange(m + 1, dtype=np.int64)
     cand = candidate_lists(D, k_cand)
-    near = np.argsort(D[:m, :m], axis=1, kind="stable")  # for area ruins
-    starts: list[np.ndarray] = [warm] if warm is not None else []
-    if restarts > 0:
-        tries = [greedy_order(D, deg, rng if t else None, adj) for t in range(max(constructions, restarts))]
-        tries.sort(key=lambda q: tour_length(q, D))
-        starts += tries[:restarts]
+    near: np.ndarray | None = None  # sorted neighbourhoods for area ruins, built on first kick
+    # descend from the warm start (replans), then from one fresh greedy walk after another:
+    # descending from every construction beats picking the shortest construction to descend
+    starts: list[np.ndarray | None] = ([warm] if warm is not None else []) + [None] * restarts
     best: np.ndarray | None = None
     best_key: tuple[int, float] = (1 << 30, 0.0)
+    built = 0
     for r, P in enumerate(starts):
         if r > 0 and time.perf_counter() > deadline:
             break
+        if P is None:
+            P = greedy_order(D, deg, rng if built else None, adj)
+            built += 1
         P = local_search(P, D, cand, deadline=deadline)
         length = tour_length(P, D)
         # equally short walks: keep the one whose back-tracks reuse fewer distinct cells (DR)
@@ -76,7 +76,12 @@ def search_order(
     for _ in range(kicks):
         if time.perf_counter() > deadline:
             break
-        R = ruin_recreate(P, D, rng, near) if rng.random() < RUIN_SHARE else kick(P, rng)
+        if rng.random() < RUIN_SHARE:
+            if near is None:
+                near = np.argsort(D[:m, :m], axis=1, kind="stable")
+            R = ruin_recreate(P, D, rng, near)
+        else:
+            R = kick(P, rng)
         Q = local_search(R, D, cand, deadline=deadline)
         q = tour_length(Q, D)
         if q <= length:  # sideways moves walk the plateaus of grid distances
@@ -237,10 +242,9 @@ class GroundedPlanner:
     name: str = "grounded"
     c1: float = 1.0
     c2: float = 0.0
-    restarts: int = 3  # descents from the shortest greedy constructions
+    restarts: int = 8  # greedy constructions descended (as many as the budget allows)
     kicks: int = 10_000  # ILS kicks; in practice the time budget ends the search
     warm_kicks: int = 2
-    constructions: int = 8  # randomised greedy walks built per plan (cheap)
     path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
     path_budget_s: float = 0.05  # c2 > 0: extra time for them
     hub_transits: bool = True  # c2 > 0: transits that reuse already revisited cells
@@ -338,7 +342,7 @@ class GroundedPlanner:
             cr, dr, _ = prefix_metrics(prob, prob.cells_of_order(P))
             return float(dr[-1])
 
-        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, constructions=self.constructions, tie_break=dup_rate)
+        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, tie_break=dup_rate)
         walks = [("shortest covering walk found", prob.cells_of_order(order))]
         if self.c2 > 0:
             ladj = [a.tolist() for a in adj]

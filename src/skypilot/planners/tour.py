@@ -196,11 +196,14 @@ def local_search(P: np.ndarray, D: np.ndarray, cand: np.ndarray, max_moves: int 
     yields several improving moves; after the best, the others are re-checked against the
     changed walk and applied while they still improve it (fewer costly evaluations)."""
     pos = np.empty(len(P), dtype=np.int64)
+    step = 0.0  # duration of the last evaluation: do not start one that would end past the deadline
     for it in range(max_moves):
-        if it and deadline is not None and time.perf_counter() > deadline:
+        now = time.perf_counter()
+        if it and deadline is not None and now + step > deadline:
             break
         pos[P] = np.arange(len(P))
         found = _best_move(P, pos, D, cand)
+        step = time.perf_counter() - now
         if not found:
             break
         found.sort(key=lambda dm: dm[0])
@@ -220,31 +223,32 @@ def greedy_order(D: np.ndarray, free_deg: np.ndarray, rng: np.random.Generator |
     ties at random; with none left nearby, fly to the nearest unvisited cell (fewest
     unvisited neighbours first). Pure Python on the common path: numpy only when stuck."""
     m = D.shape[0] - 1
-    unvisited = np.ones(m, dtype=bool)
-    unvisited[0] = False
     deg = [int(v) for v in free_deg[:m]]
     nbr = [a.tolist() for a in adj] if adj is not None else [[] for _ in range(m)]
     left = [True] * m
+    nj = 5 * m
+    jitter = (rng.random(nj) * 0.5).tolist() if rng is not None else [0.0] * nj
+    jn = 0
     left[0] = False
     for j in nbr[0]:
         deg[j] -= 1
     order = [0]
     cur = 0
-    jitter = rng.random if rng is not None else (lambda: 0.0)
     for _ in range(m - 1):
         best, best_key = -1, 1e9
         for j in nbr[cur]:
             if left[j]:
-                key = deg[j] + 0.5 * jitter()
+                key = deg[j] + jitter[jn]
+                jn = jn + 1 if jn + 1 < nj else 0
                 if key < best_key:
                     best, best_key = j, key
         if best < 0:  # stuck: nearest unvisited, then fewest unvisited neighbours
-            row = np.where(unvisited, D[cur, :m] * 8.0 + np.asarray(deg), np.inf)
+            row = D[cur, :m] * 8.0 + np.array(deg, dtype=np.float64)
+            row[~np.array(left)] = np.inf
             if rng is not None:
-                row = row + rng.random(m) * 0.5
+                row += rng.random(m) * 0.5
             best = int(row.argmin())
         left[best] = False
-        unvisited[best] = False
         for j in nbr[best]:
             deg[j] -= 1
         order.append(best)
