@@ -272,8 +272,12 @@ class GroundedPlanner:
         best_score = -np.inf
         label = "nothing left to cover"
         for what, walk in walks:
-            cr, dr, _ = prefix_metrics(prob, walk)
-            k, score = best_stop(cr, dr, self.c1, self.c2)
+            if self.c2 == 0 and self.c1 > 0:  # cover everything: no stopping point to choose
+                fm = plan_metrics(prob, walk)
+                k, score = len(walk), self.c1 * fm.coverage_rate
+            else:
+                cr, dr, _ = prefix_metrics(prob, walk)
+                k, score = best_stop(cr, dr, self.c1, self.c2)
             if score > best_score + 1e-12 or (abs(score - best_score) <= 1e-12 and k < len(best_cells)):
                 best_cells, best_score, label = walk[:k], score, what
         self._memo = {"closure": prob.closure, "walk": list(best_cells), "start": prob.start}
@@ -342,7 +346,7 @@ class GroundedPlanner:
             cr, dr, _ = prefix_metrics(prob, prob.cells_of_order(P))
             return float(dr[-1])
 
-        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, tie_break=dup_rate)
+        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, tie_break=dup_rate if restarts else None)
         walks = [("shortest covering walk found", prob.cells_of_order(order))]
         if self.c2 > 0:
             ladj = [a.tolist() for a in adj]
