@@ -192,7 +192,8 @@ def test_services_hold_land_rtl_clear_and_takeoff():
         assert bridge.submit_plan(lawnmower(3, 1)).ok
         assert bridge.clear_mission().ok and sim.snapshot()["mission"] == []
         assert not bridge.start().ok  # nothing to fly
-        assert bridge.rtl().ok and sim.snapshot()["mode"] == "AUTO.RTL"
+        assert bridge.rtl().ok
+        assert "AUTO.RTL" in [m for _, m in sim.mode_changes]  # (then LAND: home is right below)
         assert bridge.land().ok
         assert wait_until(lambda: not sim.snapshot()["armed"], 10.0)  # landed, auto-disarmed
     finally:
