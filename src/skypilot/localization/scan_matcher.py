@@ -7,8 +7,9 @@ distance field, rho a robust loss (beams that hit something not on the map shoul
 fix). An optional correlative search over a window around the prior seeds the solver, since
 gradient methods only converge from about a cell away (hector, Cartographer, LaMa all say so).
 
-The covariance is s^2 (J^T J)^-1 with s^2 the residual variance over inliers: the Gauss-Newton
-estimate, large along directions the scan cannot see (a corridor) rather than silently small.
+The covariance is s^2 (J^T J)^-1 with s^2 the residual variance over inliers, floored at the
+radar's range noise: the Gauss-Newton estimate, large along directions the scan cannot see (a
+corridor) rather than silently small, and never tighter than the sensor.
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ class MatcherConfig:
     search_radius_m: float = 0.0   # correlative pre-search half-width around the prior (0 = off)
     search_step_m: float = 0.1
     max_iterations: int = 50
+    range_sigma_m: float = 0.02    # floor of the residual sigma: a perfect fit is not a perfect fix
 
 
 @dataclass(frozen=True)
@@ -101,7 +103,7 @@ def localize(sdf: SignedDistanceField, scan: Scan, yaw: float, prior_xy: tuple[f
     jac = sdf.gradient(pts[inlier] + sol.x)
     s2 = float(np.sum(residuals[inlier] ** 2) / max(1, n_in - 2))
     # The small ridge keeps an unobservable direction (corridor) at a huge variance, not zero.
-    covariance = max(s2, 1e-6) * np.linalg.inv(jac.T @ jac + 1e-6 * np.eye(2))
+    covariance = max(s2, cfg.range_sigma_m**2) * np.linalg.inv(jac.T @ jac + 1e-6 * np.eye(2))
     return LocalizationResult(
         x=float(sol.x[0]), y=float(sol.x[1]), covariance=covariance, rmse_m=rmse,
         beams=len(pts), inliers=n_in, iterations=int(sol.nfev),
