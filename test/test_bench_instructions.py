@@ -77,3 +77,10 @@ def test_helpers() -> None:
     assert flight_length([(0.0, 0.0), (0.0, 1.0), (0.5, 1.0)]) == pytest.approx(1.5)
     with pytest.raises(ValueError, match="episodes"):
         InstructionBenchConfig(episodes=0)
+
+
+def test_summary_lines_for_the_cli(doc: dict) -> None:
+    from skypilot.bench.instructions import summary_lines
+
+    lines = summary_lines(doc)
+    assert len(lines) == 15 and lines[0].startswith("all") and "E " in lines[0] and "focus" in lines[0]

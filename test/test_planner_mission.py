@@ -25,6 +25,7 @@ OUTDOOR = ("normal coverage bottom-right first, then search the bottom-left care
            "then pass the top-left quickly, finally cover the top-right")
 SETTINGS = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 EMPTY = GridMap(np.zeros((10, 10), dtype=bool))
+EXACT = {"time_budget_s": 5.0, "kicks": 0}  # the budget never runs out and no random kicks: deterministic
 
 
 def _maps():
@@ -78,8 +79,7 @@ def _check_waypoints(plan, start) -> None:
 def test_without_a_spec_it_is_grounded(seed: int) -> None:
     grid = generate_map("blocks", "medium", 10, 10, seed=seed)
     start = grid.free_cells()[seed]
-    # a budget that never runs out and no kicks: both searches are deterministic
-    mine = MissionPlanner(time_budget_s=5.0, grounded_params={"kicks": 0}).plan(grid, None, start)
+    mine = MissionPlanner(time_budget_s=5.0, grounded_params={"kicks": 0}).plan(grid, None, start)  # see EXACT
     theirs = GroundedPlanner(time_budget_s=5.0, kicks=0).plan(grid, None, start)
     assert mine.cells == theirs.cells and mine.score == theirs.score
     assert mine.extras["waypoints"] == [(float(x), float(y)) for x, y in [start, *mine.cells]]
@@ -301,12 +301,13 @@ def test_receding_horizon_flies_the_same_mission() -> None:
     grid = generate_map("blocks", "medium", 10, 10, seed=5)
     spec = parse_instruction(OUTDOOR, 10, 10)
     start = grid.free_cells()[0]
-    one = MissionPlanner().plan(grid, CoverageState.from_trajectory(grid, [start]), start, spec=spec)
-    planner = MissionPlanner()
-    lat = []
-    traj = run_receding_horizon(planner, grid, start, spec=spec, horizon=1, on_plan=lambda p: lat.append(p.latency_s))
-    assert traj == [start, *one.cells]  # the drone followed: the walk is kept, not re-searched
-    assert max(lat[1:]) < 0.05
+    plans = []
+    traj = run_receding_horizon(MissionPlanner(), grid, start, spec=spec, horizon=1, on_plan=plans.append)
+    # the drone followed the first plan: its walk is kept, not re-searched (the search is
+    # time-budgeted, so a second search could differ)
+    assert traj == [start, *plans[0].extras["walk"]]
+    assert all(p.explanation.startswith("kept the previous walk") for p in plans[1:-1])
+    assert all(len(p.cells) == 1 for p in plans[:-1]) and plans[-1].cells == []
     rep = compliance(spec, traj, grid)
     assert rep.order == 1.0 and rep.by_kind()["cover"] == 1.0
 
@@ -315,11 +316,11 @@ def test_a_replan_from_mid_mission_coverage_plans_what_is_left() -> None:
     grid = generate_map("scattered", "sparse", 10, 10, seed=2)
     spec = parse_instruction(OUTDOOR, 10, 10)
     start = grid.free_cells()[0]
-    full = MissionPlanner().plan(grid, None, start, spec=spec)
+    full = MissionPlanner(**EXACT).plan(grid, None, start, spec=spec)
     half = len(full.cells) // 2
     flown = [start, *full.cells[: half]]
     cov = CoverageState.from_trajectory(grid, flown)
-    rest = MissionPlanner(reuse_walk=False).plan(grid, cov, flown[-1], spec=spec)
+    rest = MissionPlanner(reuse_walk=False, **EXACT).plan(grid, cov, flown[-1], spec=spec)
     assert validate_plan(grid, flown[-1], rest.cells) == []
     traj = flown + rest.cells
     assert spec.required_cells(grid.free_cells()) <= set(traj)
@@ -338,10 +339,10 @@ def test_priced_duplicates_may_stop_early_but_never_score_worse() -> None:
     grid = generate_map("blocks", "dense", 10, 10, seed=1)
     spec = parse_instruction(OUTDOOR, 10, 10)
     start = grid.free_cells()[0]
-    full = MissionPlanner().plan(grid, None, start, spec=spec)
+    full = MissionPlanner(**EXACT).plan(grid, None, start, spec=spec)
     m = evaluate_trajectory(grid, [start, *full.cells])
     full_q = m.coverage_rate - 5 * m.duplicate_rate + full.extras["compliance"]
-    plan = MissionPlanner(c2=5.0).plan(grid, None, start, spec=spec)
+    plan = MissionPlanner(c2=5.0, **EXACT).plan(grid, None, start, spec=spec)
     assert validate_plan(grid, start, plan.cells) == []
     assert plan.score >= full_q - 1e-9 and len(plan.cells) <= len(full.cells) + 5
 

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from skypilot.bench.table1 import _json_default, episode_map
+from skypilot.bench.table1 import episode_map
 from skypilot.compliance import compliance
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.grid import Cell, GridMap
@@ -278,6 +278,26 @@ def render_instruction_table(doc: dict[str, Any]) -> str:
     return "\n".join(out)
 
 
+def summary_lines(doc: dict[str, Any]) -> list[str]:
+    """One line per map group and planner, for the CLI to print after a run."""
+    out = []
+    for key, by_p in doc["summary"].items():
+        for name, s in by_p.items():
+            kinds = " ".join(f"{k} {s['e_by_kind'][k]['mean']:.3f}" for k in KINDS if s["e_by_kind"][k]["n"])
+            out.append(f"{key:17s} {name:10s} E {s['e_mean']:.3f} ({kinds}; order {_f(s['e_order']['mean'])})  "
+                       f"CR {100 * s['cr_mean']:6.2f}  DR {100 * s['dr_mean']:5.2f}  p50 {1e3 * s['latency_p50_s']:6.1f} ms  "
+                       f"invalid {s['invalid_plans']}")
+    return out
+
+
+def _json_default(o: Any) -> Any:
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, (tuple, set, frozenset)):
+        return list(o)
+    raise TypeError(type(o))
+
+
 def write_outputs(doc: dict[str, Any], out: str | Path) -> list[Path]:
     """``results.json`` and ``table.md`` into ``out``."""
     out = Path(out)
@@ -291,4 +311,4 @@ def write_outputs(doc: dict[str, Any], out: str | Path) -> list[Path]:
 
 __all__ = ["InstructionBenchConfig", "flight_length", "instruction_form", "make_bench_planner",
            "render_instruction_table", "run_episode", "run_episode_rh", "run_instruction_bench",
-           "safe_start", "summarise", "write_outputs"]
+           "safe_start", "summarise", "summary_lines", "write_outputs"]

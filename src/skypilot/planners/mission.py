@@ -32,7 +32,8 @@ Output: ``Plan.cells`` is the 4-connected cell walk (start excluded; passes
 ``validate_plan``), ``Plan.extras["waypoints"]`` the flown point sequence from the start in
 cell units as (x, y) floats (cell centres, and sub-cell centres in focus cells), cut at the
 horizon like the cells; ``extras["waypoint_index"][i]`` is the first waypoint of cell i of
-``[start, *cells]``. ``Plan.score`` is the paper's ``c1 CR - c2 DR + c3 E`` for the whole
+``[start, *cells]``; ``extras["walk"]`` the whole planned walk (``cells`` before the horizon
+cut). ``Plan.score`` is the paper's ``c1 CR - c2 DR + c3 E`` for the whole
 planned walk, E = ``compliance(spec, waypoints)``. With ``c2 > 0`` the walk may stop early at
 the stage boundary (or CR/DR stop) that scores best.
 
@@ -161,8 +162,8 @@ class MissionPlanner:
     seed: int = 0
     allow_unreachable: bool = False
     grounded_params: dict[str, Any] = field(default_factory=dict)  # spec=None: more GroundedPlanner fields
-    _grounded: GroundedPlanner | None = field(default=None, repr=False)
-    _memo: dict[str, Any] = field(default_factory=dict, repr=False)
+    _grounded: GroundedPlanner | None = field(default=None, init=False, repr=False)
+    _memo: dict[str, Any] = field(default_factory=dict, init=False, repr=False)  # replans: last walk, home
 
     def __post_init__(self) -> None:
         for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost"):
@@ -230,6 +231,7 @@ class MissionPlanner:
             start=prob.start,
             extras={
                 "walk_length": len(walk),
+                "walk": list(walk),  # the whole planned walk, also when ``cells`` is cut to the horizon
                 "waypoints": cut_pts,
                 "waypoint_index": index if horizon is None else index[: horizon + 1],
                 "stages": stages,
@@ -460,7 +462,8 @@ class MissionPlanner:
         memo = self._memo
         walk = memo.get("walk")
         if (
-            not self.reuse_walk or not walk or walk[0] != prob.start or memo.get("grid") is not prob.grid
+            not self.reuse_walk or not walk or walk[0] != prob.start
+            or not (memo.get("grid") is prob.grid or memo.get("grid") == prob.grid)
             or memo.get("no_fly") != prob.no_fly or not (memo.get("spec") is spec or memo.get("spec") == spec)
         ):
             return None, [], False
