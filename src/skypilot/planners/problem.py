@@ -44,11 +44,36 @@ class Problem:
         return adj, np.array([len(a) for a in adj], dtype=np.int64)
 
     def cells_of_order(self, order_local: Sequence[int]) -> list[Cell]:
-        """Expand a local-id order (start first, dummy dropped) into the flown cells (start excluded)."""
+        """Expand a local-id order (start first, dummy dropped) into the flown cells (start
+        excluded). Cells already covered on the way are not flown to again (never longer, by
+        the triangle inequality), and among equally short transits the one that makes the
+        fewest cells newly revisited is taken (DR counts distinct revisited cells)."""
         nodes = self.nodes
         m = len(nodes)
-        glob = [int(nodes[i]) for i in order_local if i < m]
-        return [self.closure.cells[i] for i in self.closure.expand(glob)]
+        cl = self.closure
+        count = np.zeros(cl.size, dtype=np.int64)
+        vis = self.coverage.visits
+        for i, (x, y) in enumerate(cl.cells):
+            if vis[y, x]:
+                count[i] = 1
+        count[self.s] = max(int(count[self.s]), 1)
+        cur = self.s
+        walk: list[int] = []
+        for li in order_local:
+            if li >= m:
+                continue
+            t = int(nodes[li])
+            if count[t] > 0:
+                continue
+            if cl.dist[cur, t] == 1:
+                leg = [t]
+            else:
+                leg = _fewest_new_revisits(cl, cur, t, count)
+            for v in leg:
+                count[v] += 1
+            walk.extend(leg)
+            cur = t
+        return [cl.cells[i] for i in walk]
 
 
 def build_problem(
@@ -133,3 +158,33 @@ def plan_metrics(problem: Problem, cells: Sequence[Cell]) -> CoverageMetrics:
     for x, y in cells:
         visits[y, x] += 1
     return metrics_from_visits(problem.grid, visits, len(cells))
+
+
+def _fewest_new_revisits(cl: Closure, a: int, b: int, count: np.ndarray) -> list[int]:
+    """A shortest path a -> b (a excluded, b included) through the fewest cells visited exactly
+    once so far (they would become revisited; cells revisited already cost nothing more)."""
+    d = int(cl.dist[a, b])
+    on = np.flatnonzero(cl.dist[a] + cl.dist[b] == d)  # cells on some shortest path
+    layer_of = cl.dist[a, on]
+    layers: list[list[int]] = [[] for _ in range(d + 1)]
+    for v, k in zip(on.tolist(), layer_of.tolist()):
+        layers[k].append(v)
+    cost = {a: 0}
+    back: dict[int, int] = {}
+    for k in range(1, d + 1):
+        for v in layers[k]:
+            w = 1 if (count[v] == 1 and v != b) else 0
+            best = None
+            for u in cl.neighbours[v]:
+                cu = cost.get(u)
+                if cu is not None and cl.dist[a, u] == k - 1 and (best is None or cu < best[0]):
+                    best = (cu, u)
+            if best is not None:
+                cost[v] = best[0] + w
+                back[v] = best[1]
+    path = [b]
+    while path[-1] != a:
+        path.append(back[path[-1]])
+    path.pop()
+    path.reverse()
+    return path
