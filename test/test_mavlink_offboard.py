@@ -199,3 +199,24 @@ def test_services_hold_land_rtl_clear_and_takeoff():
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_mission_mode_link_loss_vehicle_flies_on_and_bridge_reports_return():
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = start_bridge(sim, "mission", link=dict(link_timeout_s=0.5, reconnect_interval_s=0.2),
+                          limits=dict(max_speed_m_s=5.0))
+    try:
+        assert bridge.submit_plan(lawnmower(10, 2)).ok and bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached >= 1, 10.0)
+        sim.faults.link_cut = True
+        assert wait_until(lambda: not bridge.status().connected, 2.0)
+        assert "PX4 continues" in bridge.status().status_text
+        current = sim.snapshot()["mission_current"]
+        assert wait_until(lambda: sim.snapshot()["mission_current"] > current, 5.0)  # flies on
+        sim.faults.link_cut = False
+        assert wait_until(lambda: "link restored" in bridge.status().status_text, 3.0)
+        assert "differs" not in bridge.status().status_text  # re-pulled: still our mission
+        assert sim.snapshot()["mode"] == "AUTO.MISSION"
+    finally:
+        bridge.close()
+        sim.stop()

@@ -252,15 +252,18 @@ class VehicleBridge:
     def _on_connection(self, up: bool) -> None:
         if not up:
             self._was_lost = True
-            with self._lock:
-                flying = self._fly_thread is not None and self._fly_thread.is_alive()
-                self._paused = self._paused or flying or self.offboard.streaming
-            self._flying_wanted = False
-            self._fly_stop.set()
-            self._pool.submit(self.offboard.stop)
-            self._status = ("link lost: plan paused; PX4 holds on its offboard-loss failsafe"
-                            if self.config.link_mode == "offboard" else
-                            "link lost: PX4 continues per NAV_DLL_ACT; plan paused")
+            if self.config.link_mode == "offboard":
+                # our setpoints cannot arrive: stop, and let PX4's offboard-loss failsafe hold
+                with self._lock:
+                    flying = self._fly_thread is not None and self._fly_thread.is_alive()
+                    self._paused = self._paused or flying or self.offboard.streaming
+                self._flying_wanted = False
+                self._fly_stop.set()
+                self._pool.submit(self.offboard.stop)
+                self._status = "link lost: plan paused; PX4 holds on its offboard-loss failsafe"
+            else:
+                # the uploaded mission passed the geofence check; PX4 flies on, or acts per NAV_DLL_ACT
+                self._status = "link lost: PX4 continues the checked mission (or acts per NAV_DLL_ACT)"
             log.warning(self._status)
             self._emit_progress()
         else:
