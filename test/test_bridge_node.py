@@ -120,6 +120,13 @@ def test_node_connects_publishes_state_and_flies_a_plan():
         h.plan_pub.publish(good)
         assert wait_until(lambda: "uploaded" in h.states[-1].status_text, 5.0), h.states[-1].status_text
         assert len(sim.snapshot()["mission"]) == 21
+        # plan_input = path_plan: the planner's g_t on /skypilot/waypoint must not replace the plan
+        wp = PointStamped()
+        wp.header.frame_id = "map"
+        wp.point.x, wp.point.y = 5.0, 5.0
+        h.wp_pub.publish(wp)
+        time.sleep(0.3)
+        assert len(sim.snapshot()["mission"]) == 21 and sim.received["MISSION_COUNT"] == 1
         res = h.call(Trigger, "/mavlink_bridge/start", Trigger.Request())
         assert res.success, res.message
         assert wait_until(lambda: h.states[-1].cells_reached == 20, 20.0), h.states[-1]
@@ -139,7 +146,7 @@ def test_node_connects_publishes_state_and_flies_a_plan():
 def test_node_offboard_takeoff_and_waypoint():
     sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 20.0,
-                 "param_check": "off"})
+                 "param_check": "off", "plan_input": "waypoint"})
     try:
         assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
         res = h.call(Takeoff, "/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=4.0))

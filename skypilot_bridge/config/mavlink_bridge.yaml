@@ -13,6 +13,7 @@ mavlink_bridge:
     signing_key_file: ""      # MAVLink 2 signing key (64 hex digits or a passphrase)
     # how plans are flown: "mission" (upload, AUTO.MISSION) or "offboard" (setpoints per cell)
     link_mode: "mission"
+    plan_input: "path_plan"   # "path_plan" (whole plans) or "waypoint" (one goal at a time); never both
     # the field (same grid as the coverage map) and where it is on Earth
     field_width: 10
     field_height: 10

@@ -1,7 +1,7 @@
 """mavlink_bridge: PX4 over MAVLink for the Skypilot graph (a thin adapter over
 ``skypilot.mavlink.VehicleBridge``; all protocol and safety logic lives in the core).
 
-Subscribes
+Subscribes (one of them, parameter ``plan_input``)
   /skypilot/path_plan   skypilot_msgs/PathPlan          whole plan, checked against the geofence
   /skypilot/waypoint    geometry_msgs/PointStamped      one goal, ENU metres in the field frame
 Publishes
@@ -44,6 +44,7 @@ PARAMETERS: dict[str, object] = {
     "reconnect_interval_s": 1.0,
     "signing_key_file": "",
     "link_mode": "mission",
+    "plan_input": "path_plan",
     "field_width": 10,
     "field_height": 10,
     "resolution": 2.0,
@@ -145,10 +146,17 @@ class MavlinkBridgeNode(Node):
         self.state_pub = self.create_publisher(VehicleState, "/skypilot/vehicle_state", RELIABLE)
         self.pose_pub = self.create_publisher(PoseStamped, "/skypilot/vehicle_pose", SENSOR)
         self.att_pub = self.create_publisher(QuaternionStamped, "/skypilot/attitude", SENSOR)
-        self.create_subscription(PathPlan, "/skypilot/path_plan", self.on_plan, RELIABLE,
-                                 callback_group=inputs)
-        self.create_subscription(PointStamped, "/skypilot/waypoint", self.on_waypoint, RELIABLE,
-                                 callback_group=inputs)
+        # one input, never both: the planner publishes the plan and its next waypoint g_t, and a
+        # waypoint would replace the whole plan. Volatile QoS: a stale latched goal never flies.
+        plan_input = str(p("plan_input"))
+        if plan_input == "path_plan":
+            self.create_subscription(PathPlan, "/skypilot/path_plan", self.on_plan, RELIABLE,
+                                     callback_group=inputs)
+        elif plan_input == "waypoint":
+            self.create_subscription(PointStamped, "/skypilot/waypoint", self.on_waypoint, RELIABLE,
+                                     callback_group=inputs)
+        else:
+            raise ValueError(f"plan_input must be 'path_plan' or 'waypoint', got {plan_input!r}")
         for name, fn in (("arm", self.bridge.arm), ("start", self.bridge.start),
                          ("hold", self.bridge.hold), ("land", self.bridge.land),
                          ("rtl", self.bridge.rtl), ("clear_mission", self.bridge.clear_mission)):
@@ -158,7 +166,8 @@ class MavlinkBridgeNode(Node):
         self.create_timer(1.0 / float(p("pose_rate_hz")), self.publish_pose)
         self.create_timer(1.0, self.publish_health)
         self.bridge.open()
-        self.get_logger().info(f"mavlink_bridge on {p('url')}, link_mode {p('link_mode')}, field "
+        self.get_logger().info(f"mavlink_bridge on {p('url')}, link_mode {p('link_mode')}, "
+                               f"input /skypilot/{plan_input}, field "
                                f"{p('field_width')}x{p('field_height')} cells of {p('resolution')} m")
 
     # --- inputs ---
