@@ -8,3 +8,5 @@ radar_localizer:
     max_rmse_m: 0.25         # reject fixes that fit the map worse than this
     min_beams: 8             # fewer valid returns: no fix
     altitude_m: 0.8          # z of the published pose (the field is planar)
+    max_attitude_skew_s: 0.15 # use the attitude stamped nearest the scan; none this close: reject
+    max_jump_m: 1.5          # reject fixes this far from the previous one

@@ -5,19 +5,22 @@ Subscribes /skypilot/scan (sensor_msgs/LaserScan, sensor QoS), /skypilot/attitud
 planar), /skypilot/map (OccupancyGrid, transient local) and /initialpose
 (PoseWithCovarianceStamped, as rviz and AMCL use it). Publishes /skypilot/pose
 (PoseWithCovarianceStamped, x/y covariance from the solver) and /diagnostics.
-A scan that gives no trustworthy fix (too few returns, poor fit) publishes nothing: the last
-good pose stands and the rejection is counted and logged.
+A scan that gives no trustworthy fix (too few returns, poor fit, no attitude near its stamp, a
+jump beyond ``max_jump_m``) publishes nothing: the last good pose stands and the rejection is
+counted and logged.
 """
 
 from __future__ import annotations
 
 import math
+from collections import deque
 
 import numpy as np
 import rclpy
 from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
+from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
@@ -39,12 +42,17 @@ class RadarLocalizerNode(Node):
         self.declare_parameter("max_rmse_m", 0.25)
         self.declare_parameter("min_beams", 8)
         self.declare_parameter("altitude_m", 0.8)
+        self.declare_parameter("max_attitude_skew_s", 0.15)  # scan and attitude stamps must agree
+        self.declare_parameter("max_jump_m", 1.5)  # a fix this far from the last one is not trusted
         p = lambda n: self.get_parameter(n).value  # noqa: E731
         self.frame_id = p("frame_id")
         self.config = MatcherConfig(min_beams=int(p("min_beams")), max_rmse_m=float(p("max_rmse_m")),
                                     search_radius_m=float(p("search_radius_m")))
         self.occupied_thresh = int(p("occupied_thresh"))
         self.altitude_m = float(p("altitude_m"))
+        self.max_skew_ns = int(float(p("max_attitude_skew_s")) * 1e9)
+        self.max_jump_m = float(p("max_jump_m"))
+        self.attitudes: deque[tuple[int, float]] = deque(maxlen=50)  # (stamp ns, yaw)
         prior = (float(p("initial_x")), float(p("initial_y")))
         self.prior: tuple[float, float] | None = prior if all(map(math.isfinite, prior)) else None
         self.yaw: float | None = None
@@ -75,6 +83,15 @@ class RadarLocalizerNode(Node):
         yaw = yaw_of(msg.quaternion)
         if math.isfinite(yaw):
             self.yaw = yaw
+            self.attitudes.append((Time.from_msg(msg.header.stamp).nanoseconds, yaw))
+
+    def yaw_at(self, stamp_ns: int) -> float | None:
+        """The attitude nearest the scan's stamp: a scan taken mid-turn with the heading of
+        another instant would fit the map in the wrong place. Unstamped data: the latest."""
+        if stamp_ns == 0 or not self.attitudes or self.attitudes[-1][0] == 0:
+            return self.yaw
+        t, yaw = min(self.attitudes, key=lambda a: abs(a[0] - stamp_ns))
+        return yaw if abs(t - stamp_ns) <= self.max_skew_ns else None
 
     def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:
         self.prior = (msg.pose.pose.position.x, msg.pose.pose.position.y)
@@ -83,14 +100,20 @@ class RadarLocalizerNode(Node):
     def on_scan(self, msg: LaserScan) -> None:
         if self.sdf is None or self.yaw is None or self.prior is None:
             return
+        yaw = self.yaw_at(Time.from_msg(msg.header.stamp).nanoseconds)
+        if yaw is None:
+            self._reject("no attitude within max_attitude_skew_s of the scan")
+            return
         try:
             scan = Scan(ranges=np.asarray(msg.ranges, dtype=float), angle_min=msg.angle_min,
                         angle_increment=msg.angle_increment, range_min=msg.range_min, range_max=msg.range_max)
-            fix = localize(self.sdf, scan, self.yaw, self.prior, self.config)
+            fix = localize(self.sdf, scan, yaw, self.prior, self.config)
         except (ScanError, LocalizationError) as exc:
-            self.rejections += 1
-            self.health.set(WARN, f"scan rejected: {exc}", fixes=self.fixes, rejections=self.rejections)
-            self.get_logger().warn(f"scan rejected: {exc}", throttle_duration_sec=2.0)
+            self._reject(str(exc))
+            return
+        jump = math.hypot(fix.x - self.prior[0], fix.y - self.prior[1])
+        if jump > self.max_jump_m:
+            self._reject(f"fix jumps {jump:.2f} m from the last one (max_jump_m {self.max_jump_m})")
             return
         self.fixes += 1
         self.prior = fix.position
@@ -99,14 +122,19 @@ class RadarLocalizerNode(Node):
         out.header.frame_id = self.frame_id
         out.pose.pose.position.x, out.pose.pose.position.y = fix.x, fix.y
         out.pose.pose.position.z = self.altitude_m
-        out.pose.pose.orientation.z = math.sin(self.yaw / 2)
-        out.pose.pose.orientation.w = math.cos(self.yaw / 2)
+        out.pose.pose.orientation.z = math.sin(yaw / 2)
+        out.pose.pose.orientation.w = math.cos(yaw / 2)
         cov = np.diag([0.0, 0.0] + [UNKNOWN_VARIANCE] * 4)
         cov[:2, :2] = fix.covariance
         out.pose.covariance = cov.ravel().tolist()
         self.pose_pub.publish(out)
         self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections,
                         rmse_m=f"{fix.rmse_m:.3f}", beams=fix.beams)
+
+    def _reject(self, why: str) -> None:
+        self.rejections += 1
+        self.health.set(WARN, f"scan rejected: {why}", fixes=self.fixes, rejections=self.rejections)
+        self.get_logger().warn(f"scan rejected: {why}", throttle_duration_sec=2.0)
 
 
 def main(args=None) -> None:

@@ -34,7 +34,7 @@ class MatcherConfig:
     inlier_m: float = 0.3          # residuals under this count as inliers for rmse / covariance
     max_rmse_m: float = 0.25       # inlier rmse above this: the fix is rejected
     min_inlier_ratio: float = 0.5
-    search_radius_m: float = 0.0   # correlative pre-search half-width around the prior (0 = off)
+    search_radius_m: float = 0.0   # correlative search half-width, tried when the plain fit fails (0 = off)
     search_step_m: float = 0.1
     max_iterations: int = 50
     range_sigma_m: float = 0.02    # floor of the residual sigma: a perfect fit is not a perfect fix
@@ -57,11 +57,14 @@ class LocalizationResult:
 
 def _correlative_seed(sdf: SignedDistanceField, pts: np.ndarray, prior: np.ndarray, cfg: MatcherConfig) -> np.ndarray:
     steps = np.arange(-cfg.search_radius_m, cfg.search_radius_m + 1e-9, cfg.search_step_m)
+    # A weak pull towards the prior: along a direction the scan cannot see every offset costs
+    # the same, and without it the search would pick the window's corner (0.5 m off).
+    pull = 0.02 * len(pts)
     best, best_cost = prior, np.inf
     for dx in steps:
         for dy in steps:
             r = sdf(pts + prior + (dx, dy))
-            cost = np.sum(np.minimum(np.abs(r), cfg.inlier_m))  # truncated: outliers cost a constant
+            cost = np.sum(np.minimum(np.abs(r), cfg.inlier_m)) + pull * (dx * dx + dy * dy)
             if cost < best_cost:
                 best, best_cost = prior + (dx, dy), cost
     return best
@@ -80,7 +83,16 @@ def localize(sdf: SignedDistanceField, scan: Scan, yaw: float, prior_xy: tuple[f
             f"only {len(pts)} of {scan.ranges.size} beams are valid returns (need {cfg.min_beams}); "
             "NaN, inf and out-of-range beams are discarded"
         )
-    x0 = _correlative_seed(sdf, pts, prior, cfg) if cfg.search_radius_m > 0 else prior
+    try:
+        return _solve(sdf, pts, prior, cfg)
+    except LocalizationError:
+        if cfg.search_radius_m <= 0:
+            raise
+    # The prior was too far off for the gradient: seed from a correlative search and retry.
+    return _solve(sdf, pts, _correlative_seed(sdf, pts, prior, cfg), cfg)
+
+
+def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig) -> LocalizationResult:
     sol = least_squares(
         lambda p: sdf(pts + p),
         x0,

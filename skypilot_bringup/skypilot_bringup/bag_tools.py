@@ -1,0 +1,171 @@
+"""bag_play / bag_record: rosbag2 replay and recording where ``ros2 bag`` is not installed.
+
+Bags are read and written by ``skypilot.bags`` (rosbags, sqlite3 or MCAP); messages cross DDS
+as the CDR bytes stored in the bag (rclpy publishes and receives serialized messages as they
+are), so replay is byte-exact and needs no per-type code. On a full ROS install ``ros2 bag``
+does the same; these exist for machines with rclpy from PyPI, and for tests.
+
+    bag_play BAG [--rate 2.0] [--topics /skypilot/scan /skypilot/attitude] [--remap /a:=/b]
+    bag_record OUT --topics /skypilot/path_plan /skypilot/coverage_map [--duration 30]
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+import time
+from collections.abc import Callable, Iterable
+
+import rclpy
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
+from skypilot.bags import BagMessage, BagWriter, read_bag
+from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+
+# Topics whose publishers in the graph use a non-default QoS; replay offers the same.
+TOPIC_QOS: dict[str, QoSProfile] = {
+    "/skypilot/scan": SENSOR,
+    "/skypilot/attitude": SENSOR,
+    "/skypilot/vehicle_pose": SENSOR,
+    "/skypilot/map": LATCHED,
+    "/skypilot/coverage_map": LATCHED,
+    "/skypilot/coverage_grid": LATCHED,
+    "/skypilot/path_plan": LATCHED,
+    "/skypilot/path": LATCHED,
+    "/skypilot/waypoint": LATCHED,
+    "/skypilot/mission_spec": LATCHED,
+}
+
+
+def message_class(msgtype: str) -> type:
+    """``sensor_msgs/msg/LaserScan`` -> the rclpy message class (the package must be built)."""
+    try:
+        package, kind, name = msgtype.split("/")
+        return getattr(importlib.import_module(f"{package}.{kind}"), name)
+    except (ValueError, ImportError, AttributeError) as exc:
+        raise ValueError(f"message type {msgtype!r} is not available to rclpy: {exc}") from None
+
+
+def _remap(remaps: Iterable[str]) -> dict[str, str]:
+    table = {}
+    for item in remaps:
+        if ":=" not in item:
+            raise ValueError(f"remap must be FROM:=TO, got {item!r}")
+        a, b = item.split(":=", 1)
+        table[a] = b
+    return table
+
+
+class BagPlayer:
+    """Publishes a bag's messages with their recorded spacing divided by ``rate``."""
+
+    def __init__(self, node: Node, messages: list[BagMessage], rate: float = 1.0,
+                 remap: dict[str, str] | None = None) -> None:
+        if rate <= 0:
+            raise ValueError("rate must be positive")
+        self.node, self.messages, self.rate = node, messages, rate
+        self.remap = remap or {}
+        self.publishers = {}
+        for m in messages:
+            topic = self.remap.get(m.topic, m.topic)
+            if topic not in self.publishers:
+                self.publishers[topic] = node.create_publisher(
+                    message_class(m.msgtype), topic, TOPIC_QOS.get(topic, RELIABLE))
+        self.sent = 0
+
+    def play(self, spin: Callable[[float], None] | None = None) -> int:
+        """Publish all; ``spin(seconds)`` is called while waiting (defaults to sleeping)."""
+        if not self.messages:
+            return 0
+        t_bag0, t_wall0 = self.messages[0].timestamp_ns, time.monotonic()
+        for m in self.messages:
+            due = t_wall0 + (m.timestamp_ns - t_bag0) * 1e-9 / self.rate
+            while (wait := due - time.monotonic()) > 0:
+                (spin or time.sleep)(min(wait, 0.01))
+            self.publishers[self.remap.get(m.topic, m.topic)].publish(m.raw)
+            self.sent += 1
+        return self.sent
+
+
+class BagRecorder:
+    """Subscribes to ``topics`` (their types given) and writes every message, as received."""
+
+    def __init__(self, node: Node, writer: BagWriter, topics: dict[str, str]) -> None:
+        self.node, self.writer, self.count = node, writer, 0
+        for topic, msgtype in topics.items():
+            node.create_subscription(message_class(msgtype), topic,
+                                     self._callback(topic, msgtype), TOPIC_QOS.get(topic, RELIABLE), raw=True)
+
+    def _callback(self, topic: str, msgtype: str):
+        def on_message(raw: bytes) -> None:
+            self.writer.write(topic, msgtype, self.node.get_clock().now().nanoseconds, raw)
+            self.count += 1
+        return on_message
+
+
+def play_main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="bag_play", description="replay a rosbag2 bag over DDS")
+    parser.add_argument("bag")
+    parser.add_argument("--rate", type=float, default=1.0)
+    parser.add_argument("--topics", nargs="*", default=None)
+    parser.add_argument("--remap", nargs="*", default=[], metavar="FROM:=TO")
+    parser.add_argument("--wait-subscribers", type=float, default=2.0,
+                        help="seconds to let subscribers match before the first message")
+    args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
+    messages = list(read_bag(args.bag, args.topics))
+    rclpy.init()
+    node = rclpy.create_node("bag_play")
+    try:
+        player = BagPlayer(node, messages, args.rate, _remap(args.remap))
+        end = time.monotonic() + args.wait_subscribers
+        while time.monotonic() < end:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        sent = player.play(lambda s: rclpy.spin_once(node, timeout_sec=s))
+        print(f"bag_play: {sent} messages on {len(player.publishers)} topics from {args.bag}")
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+def record_main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="bag_record", description="record topics to a rosbag2 bag")
+    parser.add_argument("out")
+    parser.add_argument("--topics", nargs="+", required=True, metavar="TOPIC[:TYPE]",
+                        help="topics; the type is looked up on the graph unless given as /t:pkg/msg/T")
+    parser.add_argument("--duration", type=float, default=0.0, help="seconds (0 = until Ctrl-C)")
+    parser.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
+    args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
+    rclpy.init()
+    node = rclpy.create_node("bag_record")
+    try:
+        topics: dict[str, str] = {}
+        deadline = time.monotonic() + 10.0
+        for item in args.topics:
+            topic, _, msgtype = item.partition(":")
+            while not msgtype and time.monotonic() < deadline:  # discover the type
+                found = dict(node.get_topic_names_and_types()).get(topic)
+                msgtype = found[0] if found else ""
+                if not msgtype:
+                    rclpy.spin_once(node, timeout_sec=0.1)
+            if not msgtype:
+                raise ValueError(f"no publisher of {topic} found within 10 s: give its type as {topic}:pkg/msg/Type")
+            topics[topic] = msgtype
+        with BagWriter(args.out, args.storage) as writer:
+            recorder = BagRecorder(node, writer, topics)
+            end = time.monotonic() + args.duration if args.duration > 0 else float("inf")
+            try:
+                while time.monotonic() < end:
+                    rclpy.spin_once(node, timeout_sec=0.1)
+            except KeyboardInterrupt:
+                pass
+        print(f"bag_record: {recorder.count} messages on {len(topics)} topics to {args.out}")
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(play_main())

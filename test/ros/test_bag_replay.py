@@ -1,0 +1,100 @@
+"""Bags over DDS: real rosbag2 bags replayed to a subscriber, a golden flight bag replayed
+through radar_localizer and coverage_mapper, and the planner's output recorded to a bag."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from rclpy.parameter import Parameter
+from skypilot.bags import BagWriter, read_bag
+from skypilot.grid import load_map
+from skypilot.planners import make_planner
+from skypilot.sim.flight_log import write_flight_bag
+from skypilot_bringup.bag_tools import BagPlayer, BagRecorder
+from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+from skypilot_msgs.msg import CoverageMap
+from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+from skypilot_planner.planner_node import PlannerNode
+from std_msgs.msg import String
+
+pytestmark = pytest.mark.ros
+
+START_NS = 1_700_000_000_000_000_000
+REAL = Path(__file__).resolve().parents[3] / "shared" / "data" / "real" / "rosbag2"
+
+
+def spin_for(graph, seconds: float) -> None:
+    graph.wait_for(lambda: False, timeout_s=seconds)
+
+
+@pytest.mark.parametrize("bag", ["sqlite3_talker", "mcap_talker"])
+def test_real_bag_replays_to_a_subscriber(graph, bag):
+    if not (REAL / bag).is_dir():
+        pytest.skip(f"{REAL / bag} not present")
+    node = graph.node("bag_play_test")
+    got: list[String] = []
+    graph.node("listener").create_subscription(String, "/topic", got.append, RELIABLE)
+    player = BagPlayer(node, list(read_bag(REAL / bag, ["/topic"])), rate=20.0)
+    assert graph.wait_for(lambda: node.count_subscribers("/topic") > 0)
+    spin_for(graph, 0.3)  # let the reliable match settle before the first message
+    assert player.play(lambda s: graph.executor.spin_once(timeout_sec=s)) == 10
+    assert graph.wait_for(lambda: len(got) == 10)
+    assert [m.data for m in got] == [f"Hello, world! {i}" for i in range(10)]
+
+
+def test_golden_flight_bag_drives_localizer_and_mapper(graph, sample_map, tmp_path):
+    grid = load_map(sample_map)
+    plan = make_planner("grounded").plan(grid, None, (0, 0))
+    cells = [(0, 0), *plan.cells[:8]]
+    samples = write_flight_bag(tmp_path / "flight", grid, cells, speed_m_s=2.0, rate_hz=10.0, start_ns=START_NS)
+    graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
+        Parameter("initial_x", value=samples[0].x), Parameter("initial_y", value=samples[0].y)]))
+    mapper = graph.add(CoverageMapperNode(context=graph.context,
+                                          parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]))
+    probe = graph.node("replay_probe")
+    poses: list[PoseWithCovarianceStamped] = []
+    maps: list[CoverageMap] = []
+    probe.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", poses.append, RELIABLE)
+    probe.create_subscription(CoverageMap, "/skypilot/coverage_map", maps.append, LATCHED)
+    player = BagPlayer(probe, list(read_bag(tmp_path / "flight", ["/skypilot/scan", "/skypilot/attitude"])), rate=1.5)
+    assert graph.wait_for(lambda: probe.count_subscribers("/skypilot/scan") > 0)
+    spin_for(graph, 0.5)
+    player.play(lambda s: graph.executor.spin_once(timeout_sec=s))
+    graph.wait_for(lambda: maps and maps[-1].trajectory_length >= len(cells), timeout_s=5.0)
+    # The mapper saw exactly the cells flown, in order, from radar fixes alone.
+    assert mapper.tracker.trajectory == cells, (mapper.tracker.trajectory, len(poses), len(samples))
+    # Each pose carries its scan's stamp: pair it with the truth of that instant.
+    truth = {int(round(s.t_s * 1e9)) + START_NS: s for s in samples}
+    errors = []
+    for p in poses:
+        s = truth[p.header.stamp.sec * 1_000_000_000 + p.header.stamp.nanosec]
+        errors.append(math.hypot(p.pose.pose.position.x - s.x, p.pose.pose.position.y - s.y))
+    assert len(poses) >= 0.8 * len(samples)  # best-effort sensor QoS may drop a few
+    assert sorted(errors)[len(errors) // 2] < 0.03 and max(errors) < 0.3
+
+
+def test_planner_output_records_to_a_bag(graph, sample_map, tmp_path):
+    graph.add(CoverageMapperNode(context=graph.context,
+                                 parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]))
+    planner = graph.add(PlannerNode(context=graph.context))
+    probe = graph.node("record_probe")
+    grid = load_map(sample_map)
+    pose = PoseWithCovarianceStamped()
+    pose.pose.pose.position.x, pose.pose.pose.position.y = grid.cell_center((0, 0))
+    pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+    with BagWriter(tmp_path / "recorded", "mcap") as writer:
+        recorder = BagRecorder(graph.node("bag_record_test"), writer, {
+            "/skypilot/path_plan": "skypilot_msgs/msg/PathPlan",
+            "/skypilot/mission_spec": "std_msgs/msg/String"})
+        graph.wait_for(lambda: planner.session.grid is not None)
+        probe.create_publisher(String, "/skypilot/instruction", RELIABLE)
+        assert graph.wait_for(lambda: recorder.count >= 1, timeout_s=15.0,
+                              step=lambda: pose_pub.publish(pose))
+    plans = [m.decode() for m in read_bag(tmp_path / "recorded", ["/skypilot/path_plan"])]
+    assert plans and plans[-1].backend == "grounded"
+    assert (plans[-1].start.x, plans[-1].start.y) == (0, 0)
+    assert len(plans[-1].cells) >= grid.free_count - 1
