@@ -108,3 +108,15 @@ def test_golden_bag_replays_through_the_localizer_to_centimetres(golden_bag):
     assert np.sqrt(np.mean(errors**2)) <= 0.03
     assert np.percentile(errors, 95) <= 0.06
     assert max(surprises) < 16.0
+
+
+def test_cli_bag_info_and_flight(tmp_path, capsys):
+    from skypilot.cli import main
+
+    sample = Path(__file__).resolve().parents[1] / "config" / "maps" / "sample_field.yaml"
+    assert main(["bag", "flight", "--map", str(sample), "--cells", "3", "--out", str(tmp_path / "b")]) == 0
+    assert main(["bag", "info", str(tmp_path / "b")]) == 0
+    out = capsys.readouterr().out
+    assert "/skypilot/scan" in out and "sensor_msgs/msg/LaserScan" in out
+    assert main(["bag", "info", str(tmp_path / "missing")]) == 2
+    assert "not a rosbag2 bag" in capsys.readouterr().err

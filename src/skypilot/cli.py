@@ -18,6 +18,7 @@ COMMAND_MODULES = (
     "skypilot.commands.instruction",
     "skypilot.commands.mavlink",
     "skypilot.commands.sim",
+    "skypilot.commands.bag",
 )
 
 
