@@ -98,7 +98,8 @@ def test_node_connects_publishes_state_and_flies_a_plan():
     h = Harness({"url": sim.url_for_client, "link_mode": "mission", "max_speed_m_s": 100.0,
                  "param_check": "off"})
     try:
-        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0), \
+            "no connected VehicleState / pose"
         st = h.states[-1]
         assert st.flight_mode == "AUTO.LOITER" and not st.armed and st.link_mode == "mission"
         # attitude in ENU: the sim faces north (NED yaw 0) -> ENU yaw 90 deg
@@ -106,7 +107,7 @@ def test_node_connects_publishes_state_and_flies_a_plan():
         assert math.isclose(2 * math.atan2(q.z, q.w), math.pi / 2, abs_tol=1e-3)
         # health on /diagnostics, with the link counters
         assert wait_until(lambda: any(s.name == "skypilot: mavlink_bridge" for d in h.diagnostics
-                                      for s in d.status), 3.0)
+                                      for s in d.status), 6.0), "no /diagnostics from the bridge (1 Hz)"
         status = [s for d in h.diagnostics for s in d.status if s.name == "skypilot: mavlink_bridge"][-1]
         keys = {kv.key for kv in status.values}
         assert {"rx_foreign", "rx_garbage", "rx_truncated", "link_losses", "flight_mode"} <= keys
