@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
+from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
 from skypilot.grid import Cell, GridError, GridMap, MOVES
@@ -25,7 +25,6 @@ class Closure:
     cells: list[Cell]  # node id -> cell, index order
     index: dict[Cell, int]  # cell -> node id
     dist: np.ndarray  # int32 (n, n); -1 where unreachable
-    pred: np.ndarray  # int32 (n, n) predecessor on a shortest path, -9999 on the diagonal/unreachable
     neighbours: list[list[int]]  # 4-neighbour node ids, order N, E, S, W
 
     @property
@@ -37,14 +36,17 @@ class Closure:
         return np.flatnonzero(self.dist[start] >= 0)
 
     def path(self, a: int, b: int) -> list[int]:
-        """Node ids of a shortest path a -> b, excluding a, including b."""
-        out: list[int] = []
-        row = self.pred[a]
+        """Node ids of a shortest path a -> b, excluding a, including b (walked back from b
+        along decreasing distance to a; the first such neighbour in N, E, S, W order)."""
+        row = self.dist[a]
+        if row[b] < 0:
+            raise GridError(f"no path between {self.cells[a]} and {self.cells[b]}")
+        out = [b]
         while b != a:
+            want = row[b] - 1
+            b = next(j for j in self.neighbours[b] if row[j] == want)
             out.append(b)
-            b = int(row[b])
-            if b < 0:
-                raise GridError("internal: no path between cells")
+        out.pop()
         out.reverse()
         return out
 
@@ -85,14 +87,14 @@ def closure_for(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> Closure
         tx, ty = xs + dx, ys + dy
         inside = (tx >= 0) & (tx < Wd) & (ty >= 0) & (ty < H)
         nb[inside, col] = ids[ty[inside], tx[inside]]
-    nbrs = [[int(j) for j in row if j >= 0] for row in nb]
+    nbrs = [[j for j in row if j >= 0] for row in nb.tolist()]
     has = nb >= 0
-    rows = np.repeat(np.arange(n), 4)[has.ravel()]
-    cols = nb.ravel()[has.ravel()]
-    adj = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n)).tocsr()
-    dist_f, pred = shortest_path(adj, method="D", unweighted=True, directed=False, return_predecessors=True)
+    cols = nb[has]  # row-major: neighbours of node 0, then node 1, ...
+    indptr = np.concatenate(([0], np.cumsum(has.sum(axis=1))))
+    adj = csr_matrix((np.ones(len(cols)), cols, indptr), shape=(n, n))
+    dist_f = shortest_path(adj, method="D", unweighted=True, directed=False)
     dist = np.where(np.isfinite(dist_f), dist_f, -1).astype(np.int32)
-    closure = Closure(cells, index, dist, pred.astype(np.int32), nbrs)
+    closure = Closure(cells, index, dist, nbrs)
     _CACHE[key] = closure
     if len(_CACHE) > _CACHE_SIZE:
         _CACHE.popitem(last=False)

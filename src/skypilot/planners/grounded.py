@@ -55,7 +55,8 @@ def search_order(
     # descending from every construction beats picking the shortest construction to descend
     starts: list[np.ndarray | None] = ([warm] if warm is not None else []) + [None] * restarts
     best: np.ndarray | None = None
-    best_key: tuple[int, float] = (1 << 30, 0.0)
+    best_len = 1 << 30
+    best_dr: float | None = None  # computed only when a tie needs it
     built = 0
     for r, P in enumerate(starts):
         if r > 0 and time.perf_counter() > deadline:
@@ -65,14 +66,19 @@ def search_order(
             built += 1
         P = local_search(P, D, cand, deadline=deadline)
         length = tour_length(P, D)
-        # equally short walks: keep the one whose back-tracks reuse fewer distinct cells (DR)
-        key = (length, tie_break(P) if tie_break is not None and length <= best_key[0] else 0.0)
-        if key < best_key:
-            best, best_key = P, key
-        if best_key[0] == m - 1:  # a Hamiltonian path: nothing shorter exists
+        if length < best_len:
+            best, best_len, best_dr = P, length, None
+        elif length == best_len and tie_break is not None and best is not None:
+            # equally short walks: keep the one whose back-tracks reuse fewer distinct cells (DR)
+            if best_dr is None:
+                best_dr = tie_break(best)
+            dr = tie_break(P)
+            if dr < best_dr:
+                best, best_dr = P, dr
+        if best_len == m - 1:  # a Hamiltonian path: nothing shorter exists
             return best
     assert best is not None
-    P, length = best, best_key[0]
+    P, length = best, best_len
     for _ in range(kicks):
         if time.perf_counter() > deadline:
             break

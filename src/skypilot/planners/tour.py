@@ -138,6 +138,8 @@ TOP_MOVES = 6  # improving moves kept per family and evaluation
 def _top(delta: np.ndarray) -> list[int]:
     """Flat indices of up to TOP_MOVES negative (improving) entries, smallest first."""
     flat = delta.ravel()
+    if flat.size == 0 or flat.min() >= 0:  # the common case near a local optimum: one call
+        return []
     if flat.size > TOP_MOVES:
         idx = np.argpartition(flat, TOP_MOVES)[:TOP_MOVES]
     else:
