@@ -19,7 +19,7 @@ from skypilot.instruction import parse_instruction
 from skypilot.mission import Directive, DirectiveKind, MissionSpec
 from skypilot.planners import make_planner, run_receding_horizon
 from skypilot.planners.grounded import GroundedPlanner
-from skypilot.planners.mission import MissionPlanner, mission_stages, oriented_sweep, sweep_waypoints
+from skypilot.planners.mission import MissionPlanner, mission_stages, oriented_sweep, sweep_waypoints, waypoint_metres
 
 OUTDOOR = ("normal coverage bottom-right first, then search the bottom-left carefully, "
            "then pass the top-left quickly, finally cover the top-right")
@@ -275,6 +275,21 @@ def test_rapid_is_crossed_only_when_needed_and_never_swept() -> None:
     assert len(q1 & set(plan.cells)) < 10  # a pass, not a sweep
 
 
+@pytest.mark.parametrize("start", [(0, 9), (2, 6), (9, 9)])
+def test_a_rapid_step_flown_over_early_is_passed_again_at_its_turn(start) -> None:
+    """E dates a rapid task by its last pass: starting in (or crossing) the top-left before
+    its step, the walk passes it again after the bottom-left search, before the top-right."""
+    spec = parse_instruction(OUTDOOR, 10, 10)
+    plan = MissionPlanner().plan(EMPTY, None, start, spec=spec)
+    rep = compliance(spec, plan.extras["waypoints"], EMPTY)
+    assert rep.overall == 1.0 and rep.order == 1.0
+    traj = [start, *plan.cells]
+    q2, q3 = R.quadrant(2, 10, 10).cells, R.quadrant(3, 10, 10).cells
+    q3_done = max(traj.index(c) for c in q3)
+    if any(c in q2 for c in traj[:q3_done]):
+        assert any(c in q2 for c in traj[q3_done:])
+
+
 def test_skip_and_only_leave_cells_alone() -> None:
     spec = parse_instruction("only search quadrant III", 10, 10)
     plan = MissionPlanner().plan(EMPTY, None, (0, 0), spec=spec)
@@ -325,6 +340,22 @@ def test_a_replan_from_mid_mission_coverage_plans_what_is_left() -> None:
     traj = flown + rest.cells
     assert spec.required_cells(grid.free_cells()) <= set(traj)
     assert compliance(spec, traj, grid).order == 1.0
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(spec_scenes())
+def test_receding_horizon_is_valid_for_any_spec(scene) -> None:
+    grid, spec, start, _, _ = scene
+    plans = []
+    traj = run_receding_horizon(MissionPlanner(), grid, start, spec=spec, horizon=1, on_plan=plans.append)
+    assert validate_plan(grid, start, traj[1:], spec.avoid_cells()) == []
+    assert spec.required_cells(grid.free_cells()) <= set(traj)
+    assert traj == [start, *plans[0].extras["walk"]]  # one cell per plan flies the first plan's walk
+
+
+def test_waypoints_in_metres() -> None:
+    grid = GridMap(np.zeros((2, 2), dtype=bool), resolution=2.0, origin=(10.0, -4.0))
+    assert waypoint_metres(grid, [(0.0, 0.0), (1.25, 0.75)]) == [grid.cell_center((0, 0)), (13.5, -1.5)]
 
 
 def test_horizon_cuts_cells_and_waypoints() -> None:

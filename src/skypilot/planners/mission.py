@@ -13,15 +13,20 @@ How the spec shapes the walk:
   on a *weighted* shortest-path metric, started where the previous stage ended; its free end
   is biased towards the next stage (the dummy node's distance is the transit still to come).
 * Step costs (integer, >= 1, so the tour search's pruning still holds): a target of the
-  current stage 1; an unvisited rapid cell 1 (transit is welcome there); a cell visited once
-  1 + ``revisit_cost`` (it would join DR; one already revisited costs 1); an unvisited skip cell 1 + ``skip_cost`` (E_skip); an
-  unvisited cell of a later task 1 + ``future_cost`` (keeps stages apart). In a ``focus``
+  current stage 1; a cell visited once 1 + ``revisit_cost`` (it would join DR; one already
+  revisited costs 1); an unvisited skip cell 1 + ``skip_cost`` (E_skip); an unvisited cell of
+  a later task 1 + ``future_cost`` (keeps stages apart); a rapid cell 1 + ``revisit_cost``
+  whether visited or not (one price over the region, so a cheapest pass is a shortest one,
+  E_rapid = 1), + ``future_cost`` when it is not that rapid task's turn. In a ``focus``
   stage every cell outside the focus region costs ``focus_leave_cost`` more, so the walk
   reaches the region on a path with the fewest outside cells and, where the region is
   connected within itself, never leaves it until it is complete.
-* ``rapid`` cells are never targets: they are crossed only on the way to other work, on a
-  shortest path (inside a uniform-cost region a cheapest path is a shortest one, E_rapid = 1).
-  ``skip`` cells are never targets either, and cost extra to cross.
+* ``rapid`` cells are never targets: they are crossed on the way to other work. E's order
+  term dates a rapid task by its last pass, so at the turn of a rapid task that comes after
+  others, the walk passes through it (cheapest route to the next work that touches it, flown
+  until it leaves the region) if that costs nothing extra or if the region was flown over
+  before its turn; otherwise a transit not needed is not flown.
+* ``skip`` cells are never targets either, and cost extra to cross.
 * ``focus``: every focus cell is swept densely the first time the walk enters it (whatever
   the stage), ``spec.focus_factor_at(c)`` x k sub-cells in a boustrophedon oriented from the
   entry towards the exit. So "visited" implies "swept" for this planner's flights, and a
@@ -53,7 +58,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from skypilot.compliance import compliance, subcell_sweep
+from skypilot.compliance import compliance, order_pairs, subcell_sweep
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.mission import DirectiveKind, MissionSpec
@@ -78,6 +83,7 @@ class Stage:
     label: str
     kind: DirectiveKind
     cells: frozenset[Cell]
+    after_others: bool = False  # rapid: some task must be done before it (E's order term)
 
 
 def mission_stages(spec: MissionSpec, flyable: frozenset[Cell]) -> list[Stage]:
@@ -85,9 +91,10 @@ def mission_stages(spec: MissionSpec, flyable: frozenset[Cell]) -> list[Stage]:
     then "the rest" when unnamed cells default to cover."""
     stages: list[Stage] = []
     named: set[Cell] = set()
+    later = {b for _, b in order_pairs(spec)}
     for d, cells in spec.tasks_in_order(flyable):
         named |= cells
-        stages.append(Stage(d.describe(), d.kind, cells))
+        stages.append(Stage(d.describe(), d.kind, cells, spec.directives.index(d) in later))
     if spec.default_kind is DirectiveKind.COVER:
         rest = frozenset(c for c in flyable if c not in named and spec.kind_at(c) is DirectiveKind.COVER)
         if rest:
@@ -283,21 +290,24 @@ class MissionPlanner:
         labels: list[str] = []
         for si, (st, mask) in enumerate(zip(stages, masks)):
             later_sweep = np.zeros(n, dtype=bool)
-            later_rapid = np.zeros(n, dtype=bool)
             for mk, sw in zip(masks[si + 1:], sweep[si + 1:]):
                 if sw:
                     later_sweep |= mk
-                else:
-                    later_rapid |= mk
+            # rapid regions not on turn now: E dates a rapid task by its LAST pass, so a pass
+            # before its turn or after the tasks that follow it spoils the order
+            other_rapid = np.zeros(n, dtype=bool)
+            for sj, (mk, sw) in enumerate(zip(masks, sweep)):
+                if not sw and sj != si:
+                    other_rapid |= mk
             later_sweep &= ~visited
             goal = np.flatnonzero(later_sweep) if later_sweep.any() else self._final_goal(prob, spec, cl)
             if not sweep[si]:
-                leg = self._rapid_pass(st, mask, cur, touched, kind, visits, later_rapid, goal, rows, cols)
+                leg = self._rapid_pass(mask, cur, touched, kind, visits, other_rapid, goal, rows, cols) if st.after_others else []
             else:
                 targets = np.flatnonzero(mask & ~visited)
                 if targets.size == 0:
                     continue
-                w = self._weights(kind, visits, mask, later_rapid, dense=st.kind is DirectiveKind.FOCUS)
+                w = self._weights(kind, visits, mask, other_rapid, dense=st.kind is DirectiveKind.FOCUS)
                 G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
                 bias = self._bias(G, goal, n)
                 share = max(self.min_stage_budget_s, budget * targets.size / max(total, 1))
@@ -313,7 +323,11 @@ class MissionPlanner:
         # end region / return home: one last cheapest leg
         goal = self._final_goal(prob, spec, cl)
         if goal.size and cur not in set(goal.tolist()):
-            w = self._weights(kind, visits, np.zeros(n, dtype=bool), np.zeros(n, dtype=bool), dense=False)
+            all_rapid = np.zeros(n, dtype=bool)
+            for mk, sw in zip(masks, sweep):
+                if not sw:
+                    all_rapid |= mk
+            w = self._weights(kind, visits, np.zeros(n, dtype=bool), all_rapid, dense=False)
             G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
             dist, pred = dijkstra(G, directed=True, indices=[cur], return_predecessors=True)
             reach = goal[np.isfinite(dist[0, goal])]
@@ -324,26 +338,43 @@ class MissionPlanner:
                 labels += ["end leg"] * len(leg)
         return [cl.cells[i] for i in walk], labels
 
-    def _rapid_pass(self, st: Stage, mask: np.ndarray, cur: int, touched: np.ndarray, kind: np.ndarray,
-                    visits: np.ndarray, later_rapid: np.ndarray, goal: np.ndarray,
+    def _rapid_pass(self, mask: np.ndarray, cur: int, touched: np.ndarray, kind: np.ndarray,
+                    visits: np.ndarray, other_rapid: np.ndarray, goal: np.ndarray,
                     rows: np.ndarray, cols: np.ndarray) -> list[int]:
-        """A rapid task's turn. Nothing to do when the region was not flown over yet (later
-        transits may cross it) or the drone is in it. When it was crossed before its turn
-        (or the flight began there), E's order term dates the task by its LAST pass, so pass
-        through it again now: to the region cell r minimising cost(cur, r) + cost(r, next
-        work), i.e. a cheapest route to the next work that touches the region."""
-        if mask[cur] or not (touched & mask).any():
+        """A rapid task's turn: one pass through the region on the way to the next work.
+
+        Take the region cell r minimising cost(cur, r) + cost(r, next work) (the cheapest
+        route to the next work that touches the region) and fly it until it leaves the region;
+        the run inside is then a shortest path inside the region (one price per cell there).
+        Only for a rapid task that comes after others (``Stage.after_others``); it is flown when
+        it costs nothing extra (the region lies on the way) or when the region was flown over
+        before its turn (or the flight began there): E's order term dates a rapid task by its
+        last pass. Otherwise nothing: a transit not needed is not flown."""
+        if mask[cur]:
             return []
         n = len(kind)
-        w = self._weights(kind, visits, np.zeros(n, dtype=bool), later_rapid, dense=False)
+        w = self._weights(kind, visits, np.zeros(n, dtype=bool), other_rapid, dense=False)
         G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
         dist, pred = dijkstra(G, directed=True, indices=[cur], return_predecessors=True)
-        onward = self._bias(G, goal, n)
+        if goal.size:
+            onward, toward, _ = dijkstra(G.T.tocsr(), directed=True, indices=goal, min_only=True,
+                                         return_predecessors=True)
+        else:
+            onward, toward = np.zeros(n), np.full(n, -9999)
         cand = np.flatnonzero(mask & np.isfinite(dist[0]))
         if cand.size == 0:
             return []
-        r = int(cand[np.argmin(dist[0, cand] + onward[cand])])
-        return _path(pred[0], cur, r)
+        via = dist[0, cand] + onward[cand]
+        r = int(cand[np.argmin(via)])
+        if not (touched & mask).any() and via.min() > onward[cur] + 1e-9:
+            return []
+        leg = _path(pred[0], cur, r)
+        # on towards the next work until the first cell outside the region
+        v = r
+        while mask[v] and toward[v] >= 0:
+            v = int(toward[v])
+            leg.append(v)
+        return leg
 
     def _stage_walk(self, G: csr_matrix, cur: int, targets: np.ndarray, bias: np.ndarray,
                     rng: np.random.Generator, deadline: float) -> list[int]:
@@ -375,7 +406,7 @@ class MissionPlanner:
             prev = i
         return out
 
-    def _weights(self, kind: np.ndarray, visits: np.ndarray, stage: np.ndarray, later_rapid: np.ndarray,
+    def _weights(self, kind: np.ndarray, visits: np.ndarray, stage: np.ndarray, other_rapid: np.ndarray,
                  dense: bool) -> np.ndarray:
         """Integer cost of entering each node in this stage (see the module docstring)."""
         w = np.ones(len(kind), dtype=np.int64)
@@ -383,7 +414,10 @@ class MissionPlanner:
         w[visits == 1] += self.revisit_cost  # a cell already revisited adds nothing more to DR
         w[fresh & (kind == _SKIP)] += self.skip_cost
         w[fresh & ~stage & ((kind == _COVER) | (kind == _FOCUS))] += self.future_cost
-        w[later_rapid] += self.future_cost  # crossing a rapid task before its turn spoils the order
+        # one price all over a rapid region, visited or not: a cheapest pass is then a shortest
+        # one inside it (E_rapid = 1), never a detour round cells crossed before
+        w[kind == _RAPID] = 1 + self.revisit_cost
+        w[other_rapid] += self.future_cost  # a rapid task crossed out of turn spoils the order
         w[fresh & stage] = 1
         if dense:
             w[~stage] += self.focus_leave_cost
@@ -473,6 +507,12 @@ class MissionPlanner:
         return list(walk[1:]), list(memo["labels"][1:]), True
 
 
+def waypoint_metres(grid: GridMap, points: list[Point]) -> list[tuple[float, float]]:
+    """ENU metres of waypoints in cell units (integer = cell centre, as ``GridMap.cell_center``)."""
+    r, (ox, oy) = grid.resolution, grid.origin
+    return [(ox + (x + 0.5) * r, oy + (y + 0.5) * r) for x, y in points]
+
+
 def _path(pred_row: np.ndarray, a: int, b: int) -> list[int]:
     """Nodes of the path a -> b from a Dijkstra predecessor row (a excluded, b included)."""
     out: list[int] = []
@@ -485,4 +525,4 @@ def _path(pred_row: np.ndarray, a: int, b: int) -> list[int]:
     return out
 
 
-__all__ = ["MissionPlanner", "Stage", "mission_stages", "oriented_sweep", "sweep_waypoints"]
+__all__ = ["MissionPlanner", "Stage", "mission_stages", "oriented_sweep", "sweep_waypoints", "waypoint_metres"]
