@@ -501,13 +501,18 @@ class VehicleBridge:
         self._paused = False
         self.breach.breach_since = None
         if self.config.link_mode == "mission":
-            mode = self._cmd(self.commands.set_mode("mission"), "AUTO.MISSION")
-            if not mode:
-                return mode
-            if not self._armed:
+            # arm first (in hold on the ground), then Mission: older PX4 releases only engage
+            # Mission when armed, newer ones accept either order
+            was_armed = self._armed
+            if not was_armed:
                 armed = self.arm()
                 if not armed:
                     return armed
+            mode = self._cmd(self.commands.set_mode("mission"), "AUTO.MISSION")
+            if not mode:
+                if not was_armed:
+                    self.commands.arm(False)  # do not leave it armed on the ground
+                return mode
             self._status = f"flying mission of {len(self._plan)} cells"
             return Outcome(True, self._status)
         if self._frame is None:
