@@ -253,6 +253,7 @@ class GroundedPlanner:
     warm_kicks: int = 2
     path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
     path_budget_s: float = 0.05  # c2 > 0: extra time for them
+    dr_tie_break: bool = False  # among equally short walks prefer lower DR (costs search time)
     hub_transits: bool = True  # c2 > 0: transits that reuse already revisited cells
     time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
     replan_budget_s: float = 0.002  # warm-started replans (receding horizon) polish for this long
@@ -352,7 +353,7 @@ class GroundedPlanner:
             cr, dr, _ = prefix_metrics(prob, prob.cells_of_order(P))
             return float(dr[-1])
 
-        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, tie_break=dup_rate if restarts else None)
+        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, tie_break=dup_rate if restarts and self.dr_tie_break else None)
         walks = [("shortest covering walk found", prob.cells_of_order(order))]
         if self.c2 > 0:
             ladj = [a.tolist() for a in adj]

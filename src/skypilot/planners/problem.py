@@ -43,6 +43,10 @@ class Problem:
         adj = [np.array([loc[j] for j in self.closure.neighbours[int(g)] if j in loc], dtype=np.int64) for g in nodes]
         return adj, np.array([len(a) for a in adj], dtype=np.int64)
 
+    def _cell_yx(self) -> tuple[np.ndarray, np.ndarray]:
+        arr = np.array(self.closure.cells, dtype=np.int64).reshape(-1, 2)
+        return arr[:, 1], arr[:, 0]
+
     def cells_of_order(self, order_local: Sequence[int]) -> list[Cell]:
         """Expand a local-id order (start first, dummy dropped) into the flown cells (start
         excluded). Cells already covered on the way are not flown to again (never longer, by
@@ -51,11 +55,8 @@ class Problem:
         nodes = self.nodes
         m = len(nodes)
         cl = self.closure
-        count = np.zeros(cl.size, dtype=np.int64)
-        vis = self.coverage.visits
-        for i, (x, y) in enumerate(cl.cells):
-            if vis[y, x]:
-                count[i] = 1
+        ys, xs = self._cell_yx()
+        count = (self.coverage.visits[ys, xs] > 0).astype(np.int64)
         count[self.s] = max(int(count[self.s]), 1)
         cur = self.s
         walk: list[int] = []
@@ -164,6 +165,11 @@ def _fewest_new_revisits(cl: Closure, a: int, b: int, count: np.ndarray) -> list
     """A shortest path a -> b (a excluded, b included) through the fewest cells visited exactly
     once so far (they would become revisited; cells revisited already cost nothing more)."""
     d = int(cl.dist[a, b])
+    if d == 2:  # the common transit: through one of (at most two) common neighbours
+        row_b = cl.dist[b]
+        mids = [v for v in cl.neighbours[a] if row_b[v] == 1]
+        mids.sort(key=lambda v: count[v] == 1)  # an already revisited cell first
+        return [mids[0], b]
     on = np.flatnonzero(cl.dist[a] + cl.dist[b] == d)  # cells on some shortest path
     layer_of = cl.dist[a, on]
     layers: list[list[int]] = [[] for _ in range(d + 1)]
