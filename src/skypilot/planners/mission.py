@@ -15,9 +15,9 @@ How the spec shapes the walk:
 * Step costs (integer, >= 1, so the tour search's pruning still holds): a target of the
   current stage 1; a cell visited once 1 + ``revisit_cost`` (it would join DR; one already
   revisited costs 1); an unvisited skip cell 1 + ``skip_cost`` (E_skip); an unvisited cell of
-  a later task 1 + ``future_cost`` (keeps stages apart); a rapid cell 1 + ``revisit_cost``
+  a later task 1 + ``future_cost`` (keeps stages apart); a rapid cell 1 + ``rapid_cost``
   whether visited or not (one price over the region, so a cheapest pass is a shortest one,
-  E_rapid = 1), + ``future_cost`` when it is not that rapid task's turn. In a ``focus``
+  E_rapid = 1), + ``out_of_turn_cost`` when it is not that rapid task's turn. In a ``focus``
   stage every cell outside the focus region costs ``focus_leave_cost`` more, so the walk
   reaches the region on a path with the fewest outside cells and, where the region is
   connected within itself, never leaves it until it is complete.
@@ -161,6 +161,8 @@ class MissionPlanner:
     skip_cost: int = 2
     future_cost: int = 1
     focus_leave_cost: int = 100
+    rapid_cost: int = 0  # extra per rapid cell, visited or not (transit is what the region is for)
+    out_of_turn_cost: int = 1  # extra per cell of a rapid region whose turn it is not
     restarts: int = 3
     kicks: int = 10_000  # the time budget ends the search first
     time_budget_s: float | None = None  # whole plan; None = auto (8 ms on 10 x 10, more on big maps)
@@ -173,7 +175,8 @@ class MissionPlanner:
     _memo: dict[str, Any] = field(default_factory=dict, init=False, repr=False)  # replans: last walk, home
 
     def __post_init__(self) -> None:
-        for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost"):
+        for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost", "rapid_cost",
+                      "out_of_turn_cost"):
             v = getattr(self, label)
             if not isinstance(v, int) or v < 0:
                 raise ValueError(f"{label} must be a non-negative integer, got {v!r}")
@@ -416,8 +419,8 @@ class MissionPlanner:
         w[fresh & ~stage & ((kind == _COVER) | (kind == _FOCUS))] += self.future_cost
         # one price all over a rapid region, visited or not: a cheapest pass is then a shortest
         # one inside it (E_rapid = 1), never a detour round cells crossed before
-        w[kind == _RAPID] = 1 + self.revisit_cost
-        w[other_rapid] += self.future_cost  # a rapid task crossed out of turn spoils the order
+        w[kind == _RAPID] = 1 + self.rapid_cost
+        w[other_rapid] += self.out_of_turn_cost  # a rapid task crossed out of turn spoils the order
         w[fresh & stage] = 1
         if dense:
             w[~stage] += self.focus_leave_cost
