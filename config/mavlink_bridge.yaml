@@ -44,6 +44,7 @@ mavlink_bridge:
     verify_upload: true       # read the mission back and compare
     param_check: "warn"       # COM_OF_LOSS_T, COM_OBL_RC_ACT, NAV_DLL_ACT, GF_ACTION: warn | refuse | off
     auto_start: false         # fly a new plan at once if armed (else wait for ~/start)
+    watchdog_s: 3.0           # our HEARTBEAT stops if the node's executor has not run this long
     # outputs
     state_rate_hz: 10.0
     pose_rate_hz: 20.0

@@ -208,3 +208,22 @@ def test_decoder_survives_any_bytes_and_recovers_at_the_next_datagram(junk, cut)
         codec.unpack(_FRAMES[1][:cut] + blob)    # truncated frame + junk
     got = codec.unpack(b"".join(_FRAMES))        # the next good datagram decodes in full
     assert [m.get_type() for m in got] == ["HEARTBEAT", "LOCAL_POSITION_NED", "MISSION_ACK"]
+
+
+def test_heartbeat_stops_when_the_owner_stops_feeding_the_watchdog(sim):
+    bridge = start_bridge(sim, link=dict(heartbeat_hz=10.0), watchdog_s=0.3)
+    try:
+        n0 = sim.received["HEARTBEAT"]
+        for _ in range(5):  # fed: heartbeats flow
+            bridge.feed_watchdog()
+            time.sleep(0.1)
+        n1 = sim.received["HEARTBEAT"]
+        assert n1 - n0 >= 3
+        time.sleep(0.5)  # not fed for longer than watchdog_s: silence
+        n2 = sim.received["HEARTBEAT"]
+        time.sleep(0.5)
+        assert sim.received["HEARTBEAT"] == n2
+        bridge.feed_watchdog()
+        assert wait_until(lambda: sim.received["HEARTBEAT"] > n2, 1.0)
+    finally:
+        bridge.close()

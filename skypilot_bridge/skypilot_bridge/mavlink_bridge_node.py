@@ -72,6 +72,7 @@ PARAMETERS: dict[str, object] = {
     "verify_upload": True,
     "param_check": "warn",
     "auto_start": False,
+    "watchdog_s": 3.0,
     "state_rate_hz": 10.0,
     "pose_rate_hz": 20.0,
     "frame_id": "map",
@@ -122,7 +123,7 @@ def config_from_params(p) -> BridgeConfig:
         commands=CommandTimeouts(float(p("command_timeout_s")), int(p("command_retries"))),
         offboard_rate_hz=float(p("offboard_rate_hz")), offboard_warmup_s=float(p("offboard_warmup_s")),
         verify_upload=bool(p("verify_upload")), param_check=str(p("param_check")),
-        auto_start=bool(p("auto_start")))
+        auto_start=bool(p("auto_start")), watchdog_s=float(p("watchdog_s")))
     cfg.validate()
     return cfg
 
@@ -207,6 +208,7 @@ class MavlinkBridgeNode(Node):
 
     # --- outputs ---
     def publish_state(self) -> None:
+        self.bridge.feed_watchdog()  # the executor is alive: keep heartbeating
         st = self.bridge.status()
         self.state_pub.publish(state_message(st, self.get_clock().now().to_msg(), self.frame_id))
 

@@ -62,6 +62,7 @@ class BridgeConfig:
     verify_upload: bool = True     # read the mission back and compare before flying it
     param_check: str = "warn"      # "warn", "refuse" (arming) or "off"
     auto_start: bool = False       # fly a new plan at once when already airborne
+    watchdog_s: float = 0.0        # > 0: heartbeats stop unless feed_watchdog() is called this often
 
     def validate(self) -> None:
         self.link.validate()
@@ -141,6 +142,11 @@ class VehicleBridge:
         self.on_progress: list[Callable[[VehicleStatus], None]] = []
         self.link.add_handler(self._on_message)
         self.link.on_connection_change.append(self._on_connection)
+        self._fed = time.monotonic()
+        if config.watchdog_s > 0:
+            # our HEARTBEAT says "the companion is alive": only while its owner (the node's
+            # executor) is, so a wedged ROS graph shows on the autopilot side as a lost companion
+            self.link.health_check = lambda: time.monotonic() - self._fed < config.watchdog_s
 
     # --- lifecycle ---
     def open(self) -> "VehicleBridge":
@@ -159,6 +165,9 @@ class VehicleBridge:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+    def feed_watchdog(self) -> None:
+        self._fed = time.monotonic()
 
     def wait_ready(self, timeout_s: float) -> bool:
         """Connected and HOME_POSITION known (needed to place anything)."""

@@ -102,6 +102,8 @@ class MavLink:
         self._last_rx = 0.0
         self._last_reopen = 0.0
         self.healthy = True  # the owner clears this on an internal fault: heartbeats stop
+        # optional: asked before each HEARTBEAT; False (e.g. a watchdog not fed) skips it
+        self.health_check: Callable[[], bool] | None = None
         self.on_connection_change: list[Callable[[bool], None]] = []
 
     # --- lifecycle ---
@@ -188,7 +190,7 @@ class MavLink:
             transport = self._transport
             now = time.monotonic()
             if now >= next_hb:
-                if self.healthy:
+                if self.healthy and (self.health_check is None or self.health_check()):
                     self._send_heartbeat()
                 next_hb = now + period
             if transport is None:
