@@ -34,7 +34,7 @@ import numpy as np
 from skypilot.bench.table1 import episode_map
 from skypilot.compliance import compliance
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
-from skypilot.grid import Cell, GridMap
+from skypilot.grid import DENSITIES, FAMILIES, Cell, GridMap
 from skypilot.instruction import instruction_set, parse_instruction
 from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners import Planner, make_planner, run_receding_horizon
@@ -68,6 +68,10 @@ class InstructionBenchConfig:
     def __post_init__(self) -> None:
         if self.episodes < 1:
             raise ValueError(f"--episodes must be at least 1, got {self.episodes}")
+        for label, got, known in (("map family", self.families, FAMILIES), ("density", self.densities, DENSITIES)):
+            bad = [g for g in got if g not in known]
+            if bad or not got:
+                raise ValueError(f"unknown {label} {bad[0] if bad else '(none given)'!r}; known: {', '.join(known)}")
 
 
 def make_bench_planner(name: str, params: dict[str, Any]) -> Planner:
@@ -309,6 +313,35 @@ def write_outputs(doc: dict[str, Any], out: str | Path) -> list[Path]:
     return [p1, p2]
 
 
+# --- CLI: ``skypilot bench instructions`` ------------------------------------------------------
+def register_cli(subparsers: Any) -> None:
+    """Add ``instructions`` to the ``skypilot bench`` sub-commands (``subparsers`` is the
+    object ``add_subparsers`` returned)."""
+    p = subparsers.add_parser("instructions", help="instruction following: mean E per directive kind, CR, DR (mission vs grounded)")
+    p.add_argument("--episodes", type=int, default=20, help="instructions per family and density (default 20)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the maps and the instruction set (default 0)")
+    p.add_argument("--out", required=True, help="output directory (results.json, table.md)")
+    p.add_argument("--families", default=None, help="comma list, e.g. blocks,scattered")
+    p.add_argument("--densities", default=None, help="comma list of sparse,medium,dense")
+    p.add_argument("--no-rh", action="store_true", help="leave out the receding-horizon row")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=run_cli)
+
+
+def run_cli(args: Any) -> int:
+    def split(v: str | None) -> tuple[str, ...] | None:
+        return None if v is None else tuple(x.strip() for x in v.split(",") if x.strip())
+
+    over = {k: v for k, v in (("families", split(args.families)), ("densities", split(args.densities))) if v is not None}
+    cfg = InstructionBenchConfig(episodes=args.episodes, seed=args.seed, receding_horizon=not args.no_rh, **over)
+    t0 = time.perf_counter()
+    doc = run_instruction_bench(cfg, progress=not args.no_progress)
+    files = write_outputs(doc, args.out)
+    print("\n".join(summary_lines(doc)))
+    print(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
 __all__ = ["InstructionBenchConfig", "flight_length", "instruction_form", "make_bench_planner",
            "render_instruction_table", "run_episode", "run_episode_rh", "run_instruction_bench",
-           "safe_start", "summarise", "summary_lines", "write_outputs"]
+           "register_cli", "run_cli", "safe_start", "summarise", "summary_lines", "write_outputs"]
