@@ -64,7 +64,7 @@ def write_plots(doc: dict[str, Any], out: Path) -> list[Path]:
                 ax.annotate("MCTS (paper)", (m["dr"], m["cr"]), textcoords="offset points", xytext=(5, 4), fontsize=8, color="darkred")
             ax.set_xlabel("DR (%)  (lower is better)")
             ax.set_ylabel("CR (%)  (higher is better)")
-            ax.set_title(f"{d}: CR-DR trade-off (grey x: other LLMs in the paper)")
+            ax.set_title(f"{d}: CR-DR trade-off (x: the paper's other LLMs)", fontsize=10)
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7, loc="lower right")
         fig.tight_layout()
