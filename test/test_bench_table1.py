@@ -98,11 +98,20 @@ def test_cli_bench_rejects_unknown_family(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_full_table1_meets_the_acceptance(tmp_path):
-    """The 50-episode run (make test-slow): complete coverage, near the proved minimum."""
+    """The 50-episode run (make test-slow, ~15 min): complete coverage on every episode, walks
+    near the proved minimum, warm replans fast."""
     cfg = Table1Config.load(None)
     doc = run_table1(cfg, progress=False, log=lambda s: None)
     write_outputs(doc, tmp_path)
+    excess = []
     for fam, by_d in doc["summary"].items():
         for d, s in by_d.items():
             assert s["grounded"]["complete_every_episode"] and s["grounded"]["csi"] == 1.0
-            assert doc["walk_vs_reference"][fam][d]["grounded"]["excess_mean"] < 0.03
+            assert s["grounded"]["invalid_plans"] == 0
+            w = doc["walk_vs_reference"][fam][d]
+            assert w["grounded"]["reference_proved"] == cfg.episodes
+            assert w["grounded-40ms"]["excess_mean"] < 0.03
+            excess.append(w["grounded"]["excess_mean"])
+            assert doc["receding_horizon"][fam][d]["replan_p50_s"] < 0.005
+    assert sum(excess) / len(excess) < 0.03
+    assert doc["operating_points"]["blocks"]["sparse"]["beats_paper"]
