@@ -14,22 +14,22 @@ from skypilot.localization.scan import Scan
 from skypilot.planners import make_planner
 from skypilot.sim.flight_log import write_flight_bag
 
-REAL = Path(__file__).resolve().parents[2] / "shared" / "data" / "real" / "rosbag2"
 
 
 @pytest.mark.parametrize("bag", ["sqlite3_talker", "mcap_talker"])
-def test_real_rosbag2_talker_bags_read_in_order(bag):
-    if not (REAL / bag).is_dir():
-        pytest.skip(f"{REAL / bag} not present")
-    assert bag_topics(REAL / bag)["/topic"] == ("std_msgs/msg/String", 10)
-    messages = list(read_bag(REAL / bag, ["/topic"]))
+def test_real_rosbag2_talker_bags_read_in_order(bag, real_data):
+    bags = real_data / "rosbag2"
+    if not (bags / bag).is_dir():
+        pytest.skip(f"{bags / bag} not present")
+    assert bag_topics(bags / bag)["/topic"] == ("std_msgs/msg/String", 10)
+    messages = list(read_bag(bags / bag, ["/topic"]))
     assert [m.decode().data for m in messages] == [f"Hello, world! {i}" for i in range(10)]
     stamps = [m.timestamp_ns for m in messages]
     assert stamps == sorted(stamps) and len(set(stamps)) == 10
 
 
-def test_unknown_types_read_raw_but_do_not_decode():
-    bag = REAL / "mcap_cdr_test"
+def test_unknown_types_read_raw_but_do_not_decode(real_data):
+    bag = real_data / "rosbag2" / "mcap_cdr_test"
     if not bag.is_dir():
         pytest.skip("cdr_test bag not present")
     messages = list(read_bag(bag))

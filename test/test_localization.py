@@ -1,4 +1,4 @@
-"""Radar SDF localization: synthetic scans on the coverage grid, and real lidar (CARMEN Intel lab)."""
+"""Radar SDF localization: synthetic scans on the coverage grid, and real lidar (carmen Intel lab)."""
 
 from __future__ import annotations
 
@@ -19,7 +19,6 @@ from skypilot.localization import (
 from skypilot.localization.carmen import read_flaser
 from skypilot.sim.radar import RadarModel, cast_ray, simulate_scan
 
-CARMEN = Path(__file__).resolve().parents[2] / "shared" / "data" / "real" / "carmen" / "intel-corrected.log.gz"
 
 
 @pytest.fixture(scope="module")
@@ -121,10 +120,11 @@ def test_covariance_is_large_along_a_corridor():
 
 
 @pytest.fixture(scope="module")
-def intel_lab():
-    if not CARMEN.is_file():
-        pytest.skip(f"real lidar log not found at {CARMEN}")
-    scans = list(read_flaser(CARMEN))
+def intel_lab(real_data):
+    carmen = real_data / "carmen" / "intel-corrected.log.gz"
+    if not carmen.is_file():
+        pytest.skip(f"real lidar log not found at {carmen}")
+    scans = list(read_flaser(carmen))
     res, origin = 0.05, (-30.0, -40.0)
     occupied = np.zeros((1200, 1200), dtype=bool)
     for s in scans[::2]:  # the map from even scans, the test on odd ones

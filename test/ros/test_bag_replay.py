@@ -24,7 +24,6 @@ from std_msgs.msg import String
 pytestmark = pytest.mark.ros
 
 START_NS = 1_700_000_000_000_000_000
-REAL = Path(__file__).resolve().parents[3] / "shared" / "data" / "real" / "rosbag2"
 
 
 def spin_for(graph, seconds: float) -> None:
@@ -32,13 +31,14 @@ def spin_for(graph, seconds: float) -> None:
 
 
 @pytest.mark.parametrize("bag", ["sqlite3_talker", "mcap_talker"])
-def test_real_bag_replays_to_a_subscriber(graph, bag):
-    if not (REAL / bag).is_dir():
-        pytest.skip(f"{REAL / bag} not present")
+def test_real_bag_replays_to_a_subscriber(graph, bag, real_data):
+    bags = real_data / "rosbag2"
+    if not (bags / bag).is_dir():
+        pytest.skip(f"{bags / bag} not present")
     node = graph.node("bag_play_test")
     got: list[String] = []
     graph.node("listener").create_subscription(String, "/topic", got.append, RELIABLE)
-    player = BagPlayer(node, list(read_bag(REAL / bag, ["/topic"])), rate=20.0)
+    player = BagPlayer(node, list(read_bag(bags / bag, ["/topic"])), rate=20.0)
     assert graph.wait_for(lambda: node.count_subscribers("/topic") > 0)
     spin_for(graph, 0.3)  # let the reliable match settle before the first message
     assert player.play(lambda s: graph.executor.spin_once(timeout_sec=s)) == 10
