@@ -33,6 +33,7 @@ mavlink_bridge:
     max_altitude_m: 3.0
     max_speed_m_s: 1.0
     max_plan_cells: 500
+    max_plan_points: 2000     # PathPlan.waypoints (sub-cell sweeps) may be denser than cells
     # protocol timing
     mission_initial_timeout_s: 1.5
     mission_item_timeout_s: 0.25

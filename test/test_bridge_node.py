@@ -167,3 +167,22 @@ def test_node_offboard_takeoff_and_waypoint():
     finally:
         h.close()
         sim.stop()
+
+
+def test_node_flies_path_plan_waypoints_when_filled():
+    if "waypoints" not in PathPlan.get_fields_and_field_types():
+        pytest.skip("this skypilot_msgs has no PathPlan.waypoints")
+    from geometry_msgs.msg import Point
+    sim = start_sim()
+    h = Harness({"url": sim.url_for_client, "param_check": "off"})
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
+        pts = [(3.0, 3.0), (3.667, 3.0), (4.333, 3.0), (5.0, 3.0)]
+        plan = PathPlan(plan_id=7, cells=[Cell(x=1, y=1), Cell(x=2, y=1)],
+                        waypoints=[Point(x=x, y=y, z=0.8) for x, y in pts])
+        h.plan_pub.publish(plan)
+        assert wait_until(lambda: "4 waypoints" in h.states[-1].status_text, 5.0), h.states[-1].status_text
+        assert len(sim.snapshot()["mission"]) == 5  # DO_CHANGE_SPEED + the 4 points, not the 2 cells
+    finally:
+        h.close()
+        sim.stop()

@@ -220,3 +220,31 @@ def test_mission_mode_link_loss_vehicle_flies_on_and_bridge_reports_return():
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_dense_waypoint_plan_flown_and_one_point_outside_rejects_it_whole():
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0))
+    try:
+        # a 3 x 3 sub-cell sweep of cell (1, 1) (2..4 m), then on to the centre of cell (2, 1)
+        sweep = [(2.333 + 0.667 * (i if j % 2 == 0 else 2 - i), 2.333 + 0.667 * j)
+                 for j in range(3) for i in range(3)]
+        pts = sweep + [(4.0, 3.667), (5.0, 3.0)]
+        before = sim.received["MISSION_COUNT"]
+        # the same sweep in an edge cell comes within 0.33 m of the edge: inside the 0.5 m margin
+        edge = [(x - 2.0, y - 2.0) for x, y in sweep]
+        bad = bridge.submit_points(edge)
+        assert not bad.ok and "outside the geofence" in bad.message and "point 0 " in bad.message
+        jump = bridge.submit_points([(1.0, 1.0), (5.0, 1.0)])
+        assert not jump.ok and "jump of 4.00 m" in jump.message
+        assert sim.received["MISSION_COUNT"] == before and sim.snapshot()["mission"] == []
+        out = bridge.submit_points(pts)
+        assert out.ok, out.message
+        assert len(sim.snapshot()["mission"]) == len(pts) + 1
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached == len(pts), 10.0), bridge.status()
+        x, y, _ = bridge.status().position_enu
+        assert math.hypot(x - 5.0, y - 3.0) < 0.35
+    finally:
+        bridge.close()
+        sim.stop()

@@ -2,7 +2,8 @@
 ``skypilot.mavlink.VehicleBridge``; all protocol and safety logic lives in the core).
 
 Subscribes (one of them, parameter ``plan_input``)
-  /skypilot/path_plan   skypilot_msgs/PathPlan          whole plan, checked against the geofence
+  /skypilot/path_plan   skypilot_msgs/PathPlan          whole plan (waypoints if filled, else cells),
+                                                        checked against the geofence
   /skypilot/waypoint    geometry_msgs/PointStamped      one goal, ENU metres in the field frame
 Publishes
   /skypilot/vehicle_state  skypilot_msgs/VehicleState   at state_rate_hz (10 Hz)
@@ -61,6 +62,7 @@ PARAMETERS: dict[str, object] = {
     "max_altitude_m": 3.0,
     "max_speed_m_s": 1.0,
     "max_plan_cells": 500,
+    "max_plan_points": 2000,
     "land_after_breach_s": 5.0,
     "mission_initial_timeout_s": 1.5,
     "mission_item_timeout_s": 0.25,
@@ -112,6 +114,7 @@ def config_from_params(p) -> BridgeConfig:
                           max_altitude_m=float(p("max_altitude_m")),
                           max_speed_m_s=float(p("max_speed_m_s")),
                           max_plan_cells=int(p("max_plan_cells")),
+                          max_plan_points=int(p("max_plan_points")),
                           land_after_breach_s=float(p("land_after_breach_s")))
     cfg = BridgeConfig(
         link=link, link_mode=str(p("link_mode")), limits=limits,
@@ -173,9 +176,16 @@ class MavlinkBridgeNode(Node):
 
     # --- inputs ---
     def on_plan(self, msg: PathPlan) -> None:
-        cells = [(c.x, c.y) for c in msg.cells]
-        out = self.bridge.submit_plan(cells)
-        self._report(out.ok, f"plan {msg.plan_id} ({len(cells)} cells): {out.message}")
+        # PathPlan.waypoints (ENU points: cell centres plus sub-cell sweeps) when the message
+        # has them and they are filled; else the cells
+        points = list(getattr(msg, "waypoints", []) or [])
+        if points:
+            out = self.bridge.submit_points([(p.x, p.y) for p in points])
+            what = f"{len(points)} waypoints"
+        else:
+            out = self.bridge.submit_plan([(c.x, c.y) for c in msg.cells])
+            what = f"{len(msg.cells)} cells"
+        self._report(out.ok, f"plan {msg.plan_id} ({what}): {out.message}")
 
     def on_waypoint(self, msg: PointStamped) -> None:
         if msg.header.frame_id and msg.header.frame_id != self.frame_id:
@@ -255,7 +265,7 @@ def state_message(st: VehicleStatus, stamp, frame_id: str) -> VehicleState:
     m.flight_mode, m.link_mode = st.flight_mode, st.link_mode
     m.position_enu.x, m.position_enu.y, m.position_enu.z = (float(v) for v in st.position_enu)
     m.heading_enu = float(st.heading_enu)
-    m.battery_remaining = float(st.battery_remaining)
+    m.battery_remaining = -1.0 if math.isnan(st.battery_remaining) else float(st.battery_remaining)
     m.battery_voltage = float(st.battery_voltage)
     m.mission_current, m.mission_total = int(st.mission_current), int(st.mission_total)
     m.cells_reached = int(st.cells_reached)

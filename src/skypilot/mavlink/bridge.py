@@ -342,6 +342,20 @@ class VehicleBridge:
         targets = [frame.cell_to_enu(c) for c in cells]
         return self._accept_targets(targets, f"{len(cells)} cells")
 
+    def submit_points(self, points: Sequence[tuple[float, float]]) -> Outcome:
+        """Validate a whole plan of ENU points (cell centres plus sub-cell sweeps); steps
+        longer than one cell are refused like cell jumps. Nothing is sent unless all pass."""
+        pts = [(float(x), float(y)) for x, y in points]
+        step = self.config.limits.resolution * (1.0 + 1e-6)
+        check = check_points(self.config.limits, pts, self.config.altitude_m, max_step_m=step)
+        if not check.ok:
+            log.warning(check.message)
+            self._status = check.message
+            return Outcome(False, check.message)
+        if self._frame is None:
+            return Outcome(False, "plan refused: no HOME_POSITION from the vehicle yet")
+        return self._accept_targets(pts, f"{len(pts)} waypoints")
+
     def submit_waypoint(self, x: float, y: float) -> Outcome:
         check = check_points(self.config.limits, [(x, y)], self.config.altitude_m)
         if not check.ok:

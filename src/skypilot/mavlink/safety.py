@@ -25,6 +25,7 @@ class SafetyLimits:
     max_altitude_m: float = 3.0
     max_speed_m_s: float = 1.0
     max_plan_cells: int = 500
+    max_plan_points: int = 2000       # dense waypoint plans (sub-cell sweeps) may have more
     land_after_breach_s: float = 5.0
 
     def validate(self) -> None:
@@ -59,12 +60,15 @@ def inside(limits: SafetyLimits, x: float, y: float, margin: float) -> bool:
 
 
 def check_points(limits: SafetyLimits, points: Sequence[tuple[float, float]],
-                 altitude_m: float, max_problems: int = 10) -> PlanCheck:
+                 altitude_m: float, max_problems: int = 10,
+                 max_step_m: float | None = None) -> PlanCheck:
+    """Whole-plan check of ENU points: count, altitude, every point inside the geofence and,
+    with ``max_step_m``, no step between consecutive points longer than that."""
     problems: list[str] = []
     if not points:
         problems.append("plan is empty")
-    if len(points) > limits.max_plan_cells:
-        problems.append(f"plan has {len(points)} points, more than {limits.max_plan_cells}")
+    if len(points) > limits.max_plan_points:
+        problems.append(f"plan has {len(points)} points, more than {limits.max_plan_points}")
     if not math.isfinite(altitude_m) or not limits.min_altitude_m <= altitude_m <= limits.max_altitude_m:
         problems.append(f"altitude {altitude_m} m outside [{limits.min_altitude_m}, "
                         f"{limits.max_altitude_m}] m")
@@ -76,6 +80,12 @@ def check_points(limits: SafetyLimits, points: Sequence[tuple[float, float]],
             problems.append(f"point {i} ({x:.2f}, {y:.2f}) m is outside the geofence "
                             f"(field {xmin:g}..{xmax:g} x {ymin:g}..{ymax:g} m, "
                             f"margin {limits.plan_margin_m:g} m)")
+        if max_step_m is not None and i > 0 and math.isfinite(x) and math.isfinite(y):
+            px, py = points[i - 1]
+            step = math.hypot(x - px, y - py)
+            if step > max_step_m:
+                problems.append(f"jump of {step:.2f} m from point {i - 1} to point {i} "
+                                f"(more than {max_step_m:.2f} m)")
         if len(problems) >= max_problems:
             break
     return PlanCheck(not problems, tuple(problems))
