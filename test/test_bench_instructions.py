@@ -87,16 +87,10 @@ def test_summary_lines_for_the_cli(doc: dict) -> None:
 
 
 def test_cli_sub_command(tmp_path, capsys) -> None:
-    import argparse
+    from skypilot.cli import main
 
-    from skypilot.bench.instructions import register_cli
-
-    parser = argparse.ArgumentParser(prog="skypilot bench")
-    register_cli(parser.add_subparsers(dest="bench_command"))
-    args = parser.parse_args(["instructions", "--episodes", "1", "--seed", "2", "--out", str(tmp_path),
-                              "--families", "blocks", "--densities", "sparse", "--no-rh", "--no-progress"])
-    assert args.func(args) == 0
+    assert main(["bench", "instructions", "--episodes", "1", "--seed", "2", "--out", str(tmp_path),
+                 "--families", "blocks", "--densities", "sparse", "--no-rh", "--no-progress"]) == 0
     assert (tmp_path / "table.md").exists() and "mission" in capsys.readouterr().out
-    bad = parser.parse_args(["instructions", "--out", str(tmp_path), "--densities", "thick"])
-    with pytest.raises(ValueError, match="unknown density 'thick'"):
-        bad.func(bad)
+    assert main(["bench", "instructions", "--out", str(tmp_path), "--densities", "thick"]) == 2
+    assert "unknown density 'thick'" in capsys.readouterr().err

@@ -158,3 +158,21 @@ def test_no_instruction_lifts_a_configured_no_fly_cell(grid):
 def test_instruction_before_the_map_is_refused():
     with pytest.raises(SessionError, match="no map yet"):
         PlanningSession().set_instruction("search quadrant II carefully")
+
+
+def test_outdoor_mission_of_the_paper_is_obeyed(grid):
+    # The paper's outdoor flight, quadrant by quadrant; E on the waypoints the plan will fly.
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose((9, 0))
+    session.set_instruction("cover the bottom-right quadrant first, then search the bottom-left carefully, "
+                            "then pass the top-left quickly, finally cover the top-right")
+    result = session.plan()
+    assert result.success, result.message
+    assert result.plan.planner == "mission"
+    assert result.compliance >= 0.95
+    assert validate_plan(grid, (9, 0), result.plan.cells) == []
+    from skypilot.session import plan_waypoints
+    points = plan_waypoints(grid, (9, 0), result.plan)
+    assert len(points) > len(result.plan.cells) + 1  # focus cells add sub-cell sweep points
+    assert points[0] == pytest.approx(grid.cell_center((9, 0)))

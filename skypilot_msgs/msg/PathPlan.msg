@@ -4,6 +4,8 @@ std_msgs/Header header
 uint32 plan_id                  # increases with every plan a planner node publishes
 Cell start                      # the cell the plan starts from (not part of cells)
 Cell[] cells
+geometry_msgs/Point[] waypoints # ENU metres, the points to fly from the start: the cell centres,
+                                # plus the k x k sub-cell sweeps of "search carefully" regions
 string instruction              # the operator instruction this plan answers
 string mission_spec_json        # how that instruction was understood (skypilot.mission.MissionSpec)
 string backend                  # planner that produced it: grounded, lawnmower, greedy, mcts, llm ...

@@ -1,7 +1,7 @@
 # Parameters of the planner and coverage_mapper nodes: ros2 run ... --ros-args --params-file planner.yaml
 planner:
   ros__parameters:
-    planner: grounded            # grounded (default) | lawnmower | greedy | reference
+    planner: mission             # mission (default: obeys the instruction; grounded's plan without one) | grounded | lawnmower | greedy | reference
     horizon: 0                   # cells per plan; 0 = the whole remaining coverage
     replan_on_cell_change: true  # the paper's receding horizon: replan each time a cell is reached
     altitude_m: 0.8              # z of /skypilot/path and /skypilot/waypoint (the paper flies 0.8 m)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, Pose, PoseStamped
 from nav_msgs.msg import Path
 from skypilot.coverage import CoverageState, evaluate_trajectory
@@ -61,18 +60,14 @@ def cell_of_pose(grid: GridMap, pose: Pose) -> Cell:
     return grid.cell_at(x, y)
 
 
-def path_msg(grid: GridMap, cells: list[Cell], header: Header, altitude_m: float) -> Path:
+def path_msg(points: list[Point], header: Header) -> Path:
+    """nav_msgs/Path through ENU points (the plan's waypoints), for rviz and path followers."""
     msg = Path()
     msg.header = header
-    for cell in cells:
+    for point in points:
         pose = PoseStamped()
         pose.header = header
-        x, y = grid.cell_center(cell)
-        pose.pose.position = Point(x=float(x), y=float(y), z=float(altitude_m))
+        pose.pose.position = point
         pose.pose.orientation.w = 1.0
         msg.poses.append(pose)
     return msg
-
-
-def stamp_to_seconds(stamp: Time) -> float:
-    return stamp.sec + stamp.nanosec * 1e-9

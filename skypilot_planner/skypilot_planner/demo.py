@@ -98,7 +98,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--map", default=_default_map(), help="map_server YAML (default: the sample field)")
     parser.add_argument("--start", default="0,0", help="start cell X,Y (default 0,0)")
     parser.add_argument("--instruction", default="", help="operator instruction")
-    parser.add_argument("--planner", default="grounded")
+    parser.add_argument("--planner", default="mission")
     parser.add_argument("--timeout", type=float, default=20.0)
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
     try:

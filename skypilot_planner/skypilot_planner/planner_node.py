@@ -11,10 +11,10 @@ Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at onc
 from __future__ import annotations
 
 import rclpy
-from geometry_msgs.msg import PointStamped, PoseWithCovarianceStamped
+from geometry_msgs.msg import Point, PointStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from rclpy.node import Node
-from skypilot.session import PlanningSession, PlanResult, SessionError
+from skypilot.session import PlanningSession, PlanResult, SessionError, plan_waypoints
 from skypilot_msgs.msg import CoverageMap, PathPlan
 from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
@@ -33,7 +33,7 @@ def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
 class PlannerNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("planner", **kwargs)
-        self.declare_parameter("planner", "grounded")
+        self.declare_parameter("planner", "mission")  # = grounded until an instruction arrives
         self.declare_parameter("horizon", 0)  # cells per plan; 0 = all remaining coverage
         self.declare_parameter("replan_on_cell_change", True)
         self.declare_parameter("altitude_m", 0.8)
@@ -135,6 +135,8 @@ class PlannerNode(Node):
         msg.plan_id = result.plan_id
         msg.start = conversions.cell_msg(self.session.pose)
         msg.cells = [conversions.cell_msg(c) for c in plan.cells]
+        msg.waypoints = [Point(x=x, y=y, z=self.altitude_m)
+                         for x, y in plan_waypoints(self.session.grid, self.session.pose, plan)]
         msg.instruction = result.instruction
         msg.mission_spec_json = result.spec_json
         msg.backend = plan.planner
@@ -149,7 +151,7 @@ class PlannerNode(Node):
         msg = self.to_msg(result)
         grid = self.session.grid
         self.plan_pub.publish(msg)
-        self.path_pub.publish(conversions.path_msg(grid, result.plan.cells, msg.header, self.altitude_m))
+        self.path_pub.publish(conversions.path_msg(msg.waypoints, msg.header))
         if result.plan.cells:
             x, y = grid.cell_center(result.plan.cells[0])
             waypoint = PointStamped(header=msg.header)

@@ -42,7 +42,7 @@ class PlanResult:
 class PlanningSession:
     """Map, coverage, pose and instruction as last received, and the planner to use."""
 
-    planner_name: str = "grounded"
+    planner_name: str = "mission"  # grounded's plan when there is no instruction
     planner_params: dict[str, object] = field(default_factory=dict)
     hard_no_fly: frozenset[Cell] = frozenset()  # from operator YAML: no instruction lifts it
     grid: GridMap | None = None
@@ -123,7 +123,7 @@ class PlanningSession:
             plan_id=self.plans_made,
             instruction=self.instruction,
             spec_json=self.spec_json,
-            compliance=_compliance(self.spec, self.grid, self.pose, plan.cells),
+            compliance=_compliance(self.spec, self.grid, self.pose, plan),
         )
 
 
@@ -146,7 +146,18 @@ def _parse_instruction(text: str, grid: GridMap, hard_no_fly: frozenset[Cell]) -
     return spec, spec.to_json()
 
 
-def _compliance(spec: MissionSpec | None, grid: GridMap, start: Cell, cells: list[Cell]) -> float:
+def _compliance(spec: MissionSpec | None, grid: GridMap, start: Cell, plan: Plan) -> float:
+    """E(s, I) of the plan as it will be flown: on its waypoints (sub-cell sweeps included)
+    when the planner gives them, else on the cell centres."""
     if spec is None:
         return 1.0
-    return float(compliance_score(spec, [start, *cells], obstacles=grid.obstacles))
+    points = plan.extras.get("waypoints") or [start, *plan.cells]
+    return float(compliance_score(spec, points, obstacles=grid.obstacles))
+
+
+def plan_waypoints(grid: GridMap, start: Cell, plan: Plan) -> list[tuple[float, float]]:
+    """ENU metres to fly, from the start: the planner's waypoints (cell units, integers are
+    centres) or, for planners without sub-cell sweeps, the cell centres."""
+    r, (ox, oy) = grid.resolution, grid.origin
+    points = plan.extras.get("waypoints") or [start, *plan.cells]
+    return [(ox + (float(x) + 0.5) * r, oy + (float(y) + 0.5) * r) for x, y in points]

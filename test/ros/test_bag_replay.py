@@ -95,6 +95,6 @@ def test_planner_output_records_to_a_bag(graph, sample_map, tmp_path):
         assert graph.wait_for(lambda: recorder.count >= 1, timeout_s=15.0,
                               step=lambda: pose_pub.publish(pose))
     plans = [m.decode() for m in read_bag(tmp_path / "recorded", ["/skypilot/path_plan"])]
-    assert plans and plans[-1].backend == "grounded"
+    assert plans and plans[-1].backend == "mission"
     assert (plans[-1].start.x, plans[-1].start.y) == (0, 0)
     assert len(plans[-1].cells) >= grid.free_count - 1

@@ -75,13 +75,15 @@ def test_plan_service_answers_with_a_valid_full_coverage_plan(graph, planner_gra
     assert (response.plan.start.x, response.plan.start.y) == start
     assert validate_plan(grid, start, cells) == []
     assert evaluate_trajectory(grid, [start, *cells]).coverage_rate == pytest.approx(1.0)
-    assert response.plan.backend == "grounded"
+    assert response.plan.backend == "mission"
     assert response.plan.planning_latency_s > 0
 
     # The same plan is published, as PathPlan, as nav_msgs/Path and as the first waypoint.
     assert graph.wait_for(lambda: plans and paths and waypoints)
     assert plans[-1].plan_id == response.plan.plan_id
-    assert len(paths[-1].poses) == len(cells)
+    # The path runs through the waypoints: the start, then every cell centre (no focus sweep here).
+    assert len(paths[-1].poses) == len(cells) + 1 == len(plans[-1].waypoints)
+    assert (paths[-1].poses[1].pose.position.x, paths[-1].poses[1].pose.position.y) == pytest.approx(grid.cell_center(cells[0]))
     assert (waypoints[-1].point.x, waypoints[-1].point.y) == pytest.approx(grid.cell_center(cells[0]))
 
 

@@ -313,21 +313,7 @@ def write_outputs(doc: dict[str, Any], out: str | Path) -> list[Path]:
     return [p1, p2]
 
 
-# --- CLI: ``skypilot bench instructions`` ------------------------------------------------------
-def register_cli(subparsers: Any) -> None:
-    """Add ``instructions`` to the ``skypilot bench`` sub-commands (``subparsers`` is the
-    object ``add_subparsers`` returned)."""
-    p = subparsers.add_parser("instructions", help="instruction following: mean E per directive kind, CR, DR (mission vs grounded)")
-    p.add_argument("--episodes", type=int, default=20, help="instructions per family and density (default 20)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the maps and the instruction set (default 0)")
-    p.add_argument("--out", required=True, help="output directory (results.json, table.md)")
-    p.add_argument("--families", default=None, help="comma list, e.g. blocks,scattered")
-    p.add_argument("--densities", default=None, help="comma list of sparse,medium,dense")
-    p.add_argument("--no-rh", action="store_true", help="leave out the receding-horizon row")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(func=run_cli)
-
-
+# --- CLI: ``skypilot bench instructions`` (parser in skypilot.commands.bench) --------------------
 def run_cli(args: Any) -> int:
     def split(v: str | None) -> tuple[str, ...] | None:
         return None if v is None else tuple(x.strip() for x in v.split(",") if x.strip())
@@ -344,4 +330,4 @@ def run_cli(args: Any) -> int:
 
 __all__ = ["InstructionBenchConfig", "flight_length", "instruction_form", "make_bench_planner",
            "render_instruction_table", "run_episode", "run_episode_rh", "run_instruction_bench",
-           "register_cli", "run_cli", "safe_start", "summarise", "summary_lines", "write_outputs"]
+           "run_cli", "safe_start", "summarise", "summary_lines", "write_outputs"]

@@ -15,7 +15,7 @@ from pathlib import Path
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser("bench", help="benchmarks: the paper's Table I")
+    p = subparsers.add_parser("bench", help="benchmarks: the paper's Table I, instruction following")
     sub = p.add_subparsers(dest="bench_command", metavar="BENCH")
     sub.required = True
     t = sub.add_parser("table1", help="CR / DR / CSI / latency per obstacle density (paper Table I)")
@@ -34,6 +34,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     t.add_argument("--no-plots", action="store_true")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
     t.set_defaults(func=_table1)
+    i = sub.add_parser("instructions", help="instruction following: mean E per directive kind, CR, DR (mission vs grounded)")
+    i.add_argument("--episodes", type=int, default=20, help="instructions per family and density (default 20)")
+    i.add_argument("--seed", type=int, default=0, help="seed of the maps and the instruction set (default 0)")
+    i.add_argument("--out", required=True, help="output directory (results.json, table.md)")
+    i.add_argument("--families", default=None, help="comma list, e.g. blocks,scattered")
+    i.add_argument("--densities", default=None, help="comma list of sparse,medium,dense")
+    i.add_argument("--no-rh", action="store_true", help="leave out the receding-horizon row")
+    i.add_argument("--no-progress", action="store_true", help="no progress bar")
+    i.set_defaults(func=_instructions)
+
+
+def _instructions(args: argparse.Namespace) -> int:
+    from skypilot.bench.instructions import run_cli  # lazy: keep `skypilot --help` light
+
+    return run_cli(args)
 
 
 def _table1(args: argparse.Namespace) -> int:

@@ -6,6 +6,8 @@
 * ``lawnmower``: boustrophedon rows with BFS transitions
 * ``greedy``: nearest unvisited cell, again and again
 * ``reference``: exact minimum covering walk by integer programming (slow; the lower bound)
+* ``mission``: obeys a MissionSpec (order, focus sweeps, rapid transits, skip, avoid) on top
+  of grounded's search; with no spec it returns exactly grounded's plan
 
 Every planner expands its cell order through BFS paths on free, non-no-fly cells, so every
 returned plan passes ``skypilot.coverage.validate_plan``.
@@ -21,9 +23,10 @@ from skypilot.grid import Cell, GridMap, check_start
 from skypilot.planners.base import Plan, Planner
 from skypilot.planners.baselines import GreedyPlanner, LawnmowerPlanner
 from skypilot.planners.grounded import GroundedPlanner
+from skypilot.planners.mission import MissionPlanner
 from skypilot.planners.reference import ReferencePlanner
 
-PLANNER_NAMES: tuple[str, ...] = ("grounded", "lawnmower", "greedy", "reference")
+PLANNER_NAMES: tuple[str, ...] = ("grounded", "lawnmower", "greedy", "reference", "mission")
 DEFAULT_PLANNER = "grounded"
 
 _FACTORIES: dict[str, Callable[..., Planner]] = {
@@ -31,6 +34,7 @@ _FACTORIES: dict[str, Callable[..., Planner]] = {
     "lawnmower": LawnmowerPlanner,
     "greedy": GreedyPlanner,
     "reference": ReferencePlanner,
+    "mission": MissionPlanner,
 }
 
 
@@ -83,6 +87,7 @@ __all__ = [
     "GreedyPlanner",
     "GroundedPlanner",
     "LawnmowerPlanner",
+    "MissionPlanner",
     "Plan",
     "Planner",
     "ReferencePlanner",
