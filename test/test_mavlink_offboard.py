@@ -243,8 +243,9 @@ def test_dense_waypoint_plan_flown_and_one_point_outside_rejects_it_whole():
         assert len(sim.snapshot()["mission"]) == len(pts) + 1
         assert bridge.start().ok
         assert wait_until(lambda: bridge.status().cells_reached == len(pts), 10.0), bridge.status()
-        x, y, _ = bridge.status().position_enu
-        assert math.hypot(x - 5.0, y - 3.0) < 0.35
+        # position telemetry (50 Hz) may trail the last MISSION_ITEM_REACHED by a tick
+        assert wait_until(lambda: math.hypot(bridge.status().position_enu[0] - 5.0,
+                                             bridge.status().position_enu[1] - 3.0) < 0.35, 1.0)
     finally:
         bridge.close()
         sim.stop()
