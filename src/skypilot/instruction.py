@@ -1225,7 +1225,7 @@ _QUAD_TEXT = {1: ("quadrant I", "the top-right", "the north-east quadrant"),
 def instruction_set(seed: int, n: int, width: int = 10, height: int = 10) -> list[str]:
     """``n`` operator instructions drawn with ``seed``: the paper's kinds (complete coverage,
     rapid traversal, careful search of a quadrant, no-fly cells, quadrant-by-quadrant
-    sub-tasks). Every one parses on a ``width x height`` field (>= 4 x 4)."""
+    sub-tasks, an area already searched). Every one parses on a ``width x height`` field (>= 4 x 4)."""
     import random
 
     rng = random.Random(seed)
@@ -1234,7 +1234,7 @@ def instruction_set(seed: int, n: int, width: int = 10, height: int = 10) -> lis
         q = rng.sample(range(1, 5), 4)
         name = {k: rng.choice(v) for k, v in _QUAD_TEXT.items()}
         cell = (rng.randrange(width), rng.randrange(height))
-        form = rng.randrange(6)
+        form = rng.randrange(7)
         if form == 0:
             text = rng.choice(["complete coverage", "cover everything", "search the whole field"])
         elif form == 1:
@@ -1246,8 +1246,10 @@ def instruction_set(seed: int, n: int, width: int = 10, height: int = 10) -> lis
         elif form == 4:
             text = (f"First cover {name[q[0]]}, then search {name[q[1]]} carefully, then pass "
                     f"{name[q[2]]} quickly, finally cover {name[q[3]]}")
-        else:
+        elif form == 5:
             text = f"avoid ({cell[0]}, {cell[1]}) and cover the rest"
+        else:
+            text = f"skip {name[q[0]]}, it was already searched; cover the rest"
         try:
             parse_instruction(text, width, height)
         except InstructionError:
