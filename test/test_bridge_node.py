@@ -134,8 +134,9 @@ def test_node_connects_publishes_state_and_flies_a_plan():
         assert h.states[-1].armed and h.states[-1].mission_total == 21
         res = h.call(Trigger, "/mavlink_bridge/hold", Trigger.Request())
         assert res.success and sim.snapshot()["mode"] == "AUTO.LOITER"
-        x, y = h.poses[-1].pose.position.x, h.poses[-1].pose.position.y
-        assert math.hypot(x - 1.0, y - 3.0) < 0.5  # the last cell (0, 1) centre
+        # the last cell (0, 1) centre, on the pose topic
+        assert wait_until(lambda: math.hypot(h.poses[-1].pose.position.x - 1.0,
+                                             h.poses[-1].pose.position.y - 3.0) < 0.5, 2.0)
         res = h.call(Trigger, "/mavlink_bridge/land", Trigger.Request())
         assert res.success
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 2.0)
