@@ -16,7 +16,6 @@ import math
 from collections import deque
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
@@ -28,6 +27,7 @@ from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
+from skypilot_common.runner import run_node
 UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
 
 
@@ -138,15 +138,7 @@ class RadarLocalizerNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = RadarLocalizerNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(RadarLocalizerNode, args)
 
 
 if __name__ == "__main__":

@@ -9,7 +9,6 @@ ENU, from mavlink_bridge) and /skypilot/map (or loads ``map_yaml``).
 from __future__ import annotations
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
@@ -20,6 +19,7 @@ from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.qos import LATCHED, SENSOR
 
+from skypilot_common.runner import run_node
 
 class RadarSimNode(Node):
     def __init__(self, **kwargs) -> None:
@@ -69,15 +69,7 @@ class RadarSimNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = RadarSimNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(RadarSimNode, args)
 
 
 if __name__ == "__main__":

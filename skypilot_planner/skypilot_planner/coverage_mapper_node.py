@@ -10,7 +10,6 @@ Serves /skypilot/reset_coverage (std_srvs/Trigger).
 
 from __future__ import annotations
 
-import rclpy
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
@@ -25,6 +24,7 @@ from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE
 
+from skypilot_common.runner import run_node
 
 class CoverageMapperNode(Node):
     def __init__(self, **kwargs) -> None:
@@ -117,15 +117,7 @@ class CoverageMapperNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = CoverageMapperNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(CoverageMapperNode, args)
 
 
 if __name__ == "__main__":

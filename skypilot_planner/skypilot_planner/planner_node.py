@@ -10,7 +10,6 @@ Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at onc
 
 from __future__ import annotations
 
-import rclpy
 from geometry_msgs.msg import Point, PointStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from rclpy.node import Node
@@ -23,6 +22,7 @@ from skypilot_planner import conversions
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import LATCHED, RELIABLE
 
+from skypilot_common.runner import run_node
 
 def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
     if len(flat) % 2:
@@ -176,15 +176,7 @@ class PlannerNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = PlannerNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(PlannerNode, args)
 
 
 if __name__ == "__main__":
