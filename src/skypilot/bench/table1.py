@@ -52,6 +52,7 @@ class Table1Config:
     growth_density: str = "medium"
     jobs: int = 1  # worker processes for the reference solver only (latency is timed serially)
     reference_cache: str | None = None  # JSON file of reference results by episode (reruns skip solved maps)
+    hub_bound: dict[str, Any] = field(default_factory=dict)  # ILP bound on CR at few revisited cells (see hub_bounds)
 
     @classmethod
     def load(cls, path: str | Path | None = None, **overrides: Any) -> Table1Config:
@@ -71,6 +72,7 @@ class Table1Config:
             densities=tuple(doc.get("densities", ("sparse", "medium", "dense"))),
             planners=dict(doc.get("planners") or {"grounded": {}, "lawnmower": {}, "greedy": {}, "reference": {}}),
             operating_points=dict(doc.get("operating_points") or {}),
+            hub_bound=dict(doc.get("hub_bound") or {}),
             tradeoff_c2=tuple(float(c) for c in doc.get("tradeoff_c2", (0.5, 1, 2, 4, 8, 16, 100))),
             rh_episodes=int(rh.get("episodes", 10)),
             rh_horizon=int(rh.get("horizon", 1)),
@@ -242,6 +244,9 @@ def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], No
         "paper": {"table1": paper.TABLE1, "skypilot_latency_s": paper.SKYPILOT_LATENCY_S, "mcts_dense": paper.MCTS_DENSE},
         "episodes": records,
     }
+    if cfg.hub_bound:
+        log("hub bounds (ILP) ...")
+        doc["hub_bound"] = hub_bounds(cfg, log=log)
     log("receding horizon replans ...")
     doc["receding_horizon"] = _receding_horizon(cfg)
     log("latency growth ...")
@@ -294,6 +299,78 @@ def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, A
                 "paper_cr": p[0] / 100, "paper_dr": p[2] / 100,
                 "beats_paper": bool(s["cr_mean"] * 100 > p[0] and s["dr_mean"] * 100 < p[2]),
             }
+    return out
+
+
+def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[str, Any]:
+    """Upper bound on the CR any walk reaches at the paper's DR, per family and density.
+
+    Per episode map (the same maps the planners fly), ``max_cover_with_hubs`` bounds the cells a
+    walk from the episode's start covers with at most k = 0, 1, .., K distinct revisited cells
+    (exact ILP, or its dual bound at the time limit). A walk with exactly k >= 1 revisited cells
+    has CR <= B_k / free and DR = k / visited >= k / B_k; with more than K, CR <= 1 and
+    DR >= (K + 1) / free. The best mean CR at mean DR <= the paper's DR is then at most the
+    optimum of the linear programme that mixes these per-map options (each map picks a convex
+    combination; mean DR <= paper DR): an upper bound for every planner on these maps."""
+    from scipy.optimize import linprog
+
+    from skypilot.planners.closure import closure_for
+    from skypilot.planners.hub_bound import max_cover_with_hubs
+
+    hb = cfg.hub_bound
+    kmax = int(hb.get("max_hubs", 2))
+    tl = float(hb.get("time_limit_s", 10.0))
+    cells = [tuple(c) for c in hb.get("cells", [[f, d] for f in cfg.families for d in cfg.densities])]
+    cache_path = Path(hb["cache"]) if hb.get("cache") else None
+    if cache_path is not None and not cache_path.is_absolute():
+        cache_path = DEFAULT_CONFIG.parents[2] / cache_path
+    cache: dict[str, Any] = json.loads(cache_path.read_text()) if cache_path is not None and cache_path.exists() else {}
+    out: dict[str, Any] = {}
+    for f, d in cells:
+        if f not in cfg.families or d not in cfg.densities:
+            continue
+        per_map = []
+        for e in range(cfg.episodes):
+            grid, start = episode_map(f, d, e, cfg.seed, cfg.size)
+            key = f"{f}/{d}/{e}/seed{cfg.seed}/{cfg.size[0]}x{cfg.size[1]}/k{kmax}"
+            if key not in cache:
+                cl = closure_for(grid)
+                rs = [max_cover_with_hubs(cl, cl.index[start], k, tl) for k in range(kmax + 1)]
+                cache[key] = {"free": grid.free_count, "time_limit_s": tl, "bounds": [r.bound for r in rs], "proved": [r.optimal for r in rs], "seconds": [r.seconds for r in rs]}
+                if cache_path is not None:
+                    cache_path.parent.mkdir(parents=True, exist_ok=True)
+                    cache_path.write_text(json.dumps(cache))
+            per_map.append(cache[key])
+        p = paper.TABLE1[paper.SKYPILOT][d]
+        limit = p[2] / 100
+        # LP over per-map option weights: maximise mean CR subject to mean DR <= the paper's DR
+        opts = []  # (map, cr, dr)
+        for i, r in enumerate(per_map):
+            n = r["free"]
+            for k, b in enumerate(r["bounds"]):
+                opts.append((i, b / n, k / b if k else 0.0))
+            opts.append((i, 1.0, (kmax + 1) / n))
+        N = len(per_map)
+        cvec = -np.array([o[1] for o in opts]) / N
+        A_ub = np.array([[o[2] / N for o in opts]])
+        A_eq = np.zeros((N, len(opts)))
+        for j, o in enumerate(opts):
+            A_eq[o[0], j] = 1.0
+        lp = linprog(cvec, A_ub=A_ub, b_ub=[limit], A_eq=A_eq, b_eq=np.ones(N), bounds=(0, None), method="highs")
+        best_cr = float(-lp.fun) if lp.status == 0 else float("nan")
+        out.setdefault(f, {})[d] = {
+            "episodes": N,
+            "max_hubs": kmax,
+            "time_limit_s": max(r.get("time_limit_s", tl) for r in per_map),
+            "mean_bound_cr": [statistics.fmean(r["bounds"][k] / r["free"] for r in per_map) for k in range(kmax + 1)],
+            "proved": [sum(1 for r in per_map if r["proved"][k]) for k in range(kmax + 1)],
+            "seconds_mean": statistics.fmean(sum(r["seconds"]) for r in per_map),
+            "paper_cr": p[0] / 100,
+            "paper_dr": limit,
+            "max_cr_at_paper_dr": best_cr,
+            "paper_cr_possible": bool(best_cr * 100 > p[0]),
+        }
+        log(f"  hub bound {f} {d}: max CR at DR <= {p[2]:.2f} %: {100 * best_cr:.2f} % (paper {p[0]:.2f} %)")
     return out
 
 

@@ -23,8 +23,8 @@ import numpy as np
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.planners.base import Plan
-from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics
-from skypilot.planners.tour import candidate_lists, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
+from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
+from skypilot.planners.tour import candidate_lists, fast_local_search, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
 
 RUIN_SHARE = 0.7  # share of ILS kicks that ruin-and-recreate an area (the rest: random 2-/3-opt)
 
@@ -40,6 +40,8 @@ def search_order(
     k_cand: int = 5,
     warm: np.ndarray | None = None,
     tie_break: Callable[[np.ndarray], float] | None = None,
+    fast: bool = False,
+    polish_s: float = 0.0,
 ) -> np.ndarray:
     """Best open tour found (local ids, node 0 first, dummy last) on the dummy-extended D.
 
@@ -50,6 +52,17 @@ def search_order(
     if m <= 2:
         return np.arange(m + 1, dtype=np.int64)
     cand = candidate_lists(D, k_cand)
+    if fast:  # pure-Python descents (cheap per kick); the array descent polishes the winner
+        Dl = D.tolist()
+        cl = [[c for c in row if c != i] for i, row in enumerate(cand.tolist())]
+        final = deadline
+        deadline = deadline - polish_s
+
+        def descend(P: np.ndarray, deadline: float | None = None) -> np.ndarray:
+            return fast_local_search(P, Dl, cl, deadline=deadline)
+    else:
+        def descend(P: np.ndarray, deadline: float | None = None) -> np.ndarray:
+            return local_search(P, D, cand, deadline=deadline)
     near: np.ndarray | None = None  # sorted neighbourhoods for area ruins, built on first kick
     # descend from the warm start (replans), then from one fresh greedy walk after another:
     # descending from every construction beats picking the shortest construction to descend
@@ -64,7 +77,7 @@ def search_order(
         if P is None:
             P = greedy_order(D, deg, rng if built else None, adj)
             built += 1
-        P = local_search(P, D, cand, deadline=deadline)
+        P = descend(P, deadline=deadline)
         length = tour_length(P, D)
         if length < best_len:
             best, best_len, best_dr = P, length, None
@@ -88,10 +101,12 @@ def search_order(
             R = ruin_recreate(P, D, rng, near)
         else:
             R = kick(P, rng)
-        Q = local_search(R, D, cand, deadline=deadline)
+        Q = descend(R, deadline=deadline)
         q = tour_length(Q, D)
         if q <= length:  # sideways moves walk the plateaus of grid distances
             P, length = Q, q
+    if fast:
+        P = local_search(P, D, cand, deadline=final)
     return P
 
 
@@ -116,7 +131,7 @@ def _region_value(adj: list[list[int]], left: list[bool], u: int) -> tuple[int, 
     return len(seen) - max(0, dead - 1), onward
 
 
-def long_simple_path(adj: list[list[int]], left: list[bool], start: int, rng: np.random.Generator, max_rotations: int | None = None) -> list[int]:
+def long_simple_path(adj: list[list[int]], left: list[bool], start: int, rng: np.random.Generator, max_rotations: int | None = None, detours: bool = True) -> list[int]:
     """A long revisit-free path from ``start`` over cells still ``left`` (marks them used).
     Each step enters the neighbour whose remaining region is worth most (never strand the
     bigger part of the field), ties to the one with fewest ways on (Warnsdorff: hug walls).
@@ -143,7 +158,7 @@ def long_simple_path(adj: list[list[int]], left: list[bool], start: int, rng: np
             path.append(best)
             continue
         if rotations >= limit:
-            return path
+            return insert_detours(adj, left, path, rng) if detours else path
         # rotate: end - w edge closes a loop; cut after w, the old w+1 becomes the end
         options = []
         for w in adj[cur]:
@@ -155,12 +170,51 @@ def long_simple_path(adj: list[list[int]], left: list[bool], start: int, rng: np
             if ways:
                 options.append((max(_region_value(adj, left, u)[0] for u in ways), rng.random(), i))
         if not options:
-            return path
+            return insert_detours(adj, left, path, rng) if detours else path
         _, _, i = max(options)
         path[i + 1 :] = path[i + 1 :][::-1]
         for k in range(i + 1, len(path)):
             pos[path[k]] = k
         rotations += 1
+
+
+def insert_detours(adj: list[list[int]], left: list[bool], path: list[int], rng: np.random.Generator | None = None) -> list[int]:
+    """Lengthen a revisit-free path in place of its edges: an edge (a, b) with two unvisited
+    cells u ~ a, w ~ b, u ~ w beside it (a 2 x 2 square) becomes a -> u -> w -> b; then the end
+    extends into unvisited neighbours (fewest ways on first). Repeats until nothing fits.
+    Marks the cells it adds as used."""
+    grown = True
+    while grown:
+        grown = False
+        out = [path[0]]
+        for b in path[1:]:
+            a = out[-1]
+            ins = None
+            for u in adj[a]:
+                if not left[u]:
+                    continue
+                for w in adj[u]:
+                    if left[w] and w != u and b in adj[w]:
+                        ins = (u, w)
+                        break
+                if ins:
+                    break
+            if ins is not None:
+                u, w = ins
+                left[u] = left[w] = False
+                out += [u, w]
+                grown = True
+            out.append(b)
+        path = out
+        while True:  # extend the end
+            ways = [u for u in adj[path[-1]] if left[u]]
+            if not ways:
+                break
+            u = min(ways, key=lambda x: (sum(1 for y in adj[x] if left[y]), rng.random() if rng is not None else 0.0))
+            left[u] = False
+            path.append(u)
+            grown = True
+    return path
 
 
 def segment_walk(adj: list[list[int]], D: np.ndarray, m: int, rng: np.random.Generator) -> list[int]:
@@ -253,8 +307,14 @@ class GroundedPlanner:
     warm_kicks: int = 2
     path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
     path_budget_s: float = 0.05  # c2 > 0: extra time for them
+    hub_budget_s: float = 0.15  # c2 > 0: time for one-hub paths (see _hub_paths); 0 = off
     dr_tie_break: bool = False  # among equally short walks prefer lower DR (costs search time)
     hub_transits: bool = True  # c2 > 0: transits that reuse already revisited cells
+    fast_search: bool = True  # cold plans: pure-Python descents (about 2x cheaper each), so more restarts fit
+    fast_restarts: int = 40  # fast_search: greedy starts descended (as many as the budget allows)
+    polish_s: float = 0.001  # fast_search: array descent on the winner at the end
+    k_cand: int = 5
+    reroute_weight: float | None = 0.5  # DR-aware transit polish (see reroute_transits); None = off
     time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
     replan_budget_s: float = 0.002  # warm-started replans (receding horizon) polish for this long
     seed: int = 0
@@ -310,6 +370,18 @@ class GroundedPlanner:
         )
 
     # --- search -------------------------------------------------------------------------------
+    def _polish(self, prob: Problem, walk: list[Cell]) -> list[Cell]:
+        """Re-route the walk's transits through cells that are revisited anyway (fewer distinct
+        revisited cells = lower DR; see ``reroute_transits``)."""
+        if self.reroute_weight is None or len(walk) < 3:
+            return walk
+        cl = prob.closure
+        ys, xs = prob._cell_yx()
+        base = np.minimum(prob.coverage.visits[ys, xs], 2).astype(np.int64)
+        base[prob.s] = max(int(base[prob.s]), 1)
+        ids = reroute_transits(cl, prob.s, [cl.index[c] for c in walk], base, self.reroute_weight)
+        return [cl.cells[i] for i in ids]
+
     def search_budget(self, nodes: int, warm: bool) -> float:
         """Seconds of search: the anytime loop stops there (quality, not latency, gives way)."""
         if warm:
@@ -336,6 +408,35 @@ class GroundedPlanner:
         order += [i for i in range(1, len(nodes)) if i not in seen]  # cells the old walk skipped
         return np.array(order + [len(nodes)], dtype=np.int64)
 
+    def _hub_paths(self, prob: Problem, ladj: list[list[int]], m: int, rng: np.random.Generator, deadline: float) -> list[Cell] | None:
+        """c2 > 0: the best walk that visits every cell once except ONE hub cell h, flown twice
+        (DR counts distinct revisited cells, so one hub costs one cell however it is used): a
+        long simple path from the start in the map with h duplicated (the copy has h's
+        neighbours), tried for hub candidates (branching cells first) while the budget lasts."""
+        if self.hub_budget_s <= 0 or m < 4:
+            return None
+        nodes = prob.nodes
+        cells = prob.closure.cells
+        cand = [h for h in range(m) if len(ladj[h]) >= 3]
+        rng.shuffle(cand)
+        cand += [h for h in range(m) if len(ladj[h]) == 2 and h not in cand][: max(0, 8 - len(cand))]
+        best: list[Cell] | None = None
+        best_val = -np.inf
+        for h in cand:
+            if time.perf_counter() > deadline:
+                break
+            adj2 = [list(a) for a in ladj] + [list(ladj[h])]
+            for j in ladj[h]:
+                adj2[j].append(m)
+            left = [True] * (m + 1)
+            path = long_simple_path(adj2, left, 0, rng)
+            walk = [cells[int(nodes[h if i == m else i])] for i in path[1:]]
+            cr, dr, _ = prefix_metrics(prob, walk)
+            k, val = best_stop(cr, dr, self.c1, self.c2)
+            if val > best_val:
+                best, best_val = walk[:k], val
+        return best
+
     def _candidate_walks(self, prob: Problem, t0: float) -> list[tuple[str, list[Cell]]]:
         m = len(prob.targets) + 1
         if m == 1:
@@ -348,13 +449,15 @@ class GroundedPlanner:
         D = prob.local_dist()
         adj, deg = prob.local_adjacency()
         kicks = self.warm_kicks if warm is not None else self.kicks
-        restarts = 0 if warm is not None else self.restarts
+        fast = self.fast_search and warm is None
+        restarts = 0 if warm is not None else (self.fast_restarts if fast else self.restarts)
         def dup_rate(P: np.ndarray) -> float:
             cr, dr, _ = prefix_metrics(prob, prob.cells_of_order(P))
             return float(dr[-1])
 
-        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, warm=warm, tie_break=dup_rate if restarts and self.dr_tie_break else None)
-        walks = [("shortest covering walk found", prob.cells_of_order(order))]
+        order = search_order(D, adj, deg, rng, restarts, kicks, deadline, k_cand=self.k_cand, warm=warm, tie_break=dup_rate if restarts and self.dr_tie_break else None,
+                             fast=fast, polish_s=self.polish_s)
+        walks = [("shortest covering walk found", self._polish(prob, prob.cells_of_order(order)))]
         if self.c2 > 0:
             ladj = [a.tolist() for a in adj]
             best_walk: list[Cell] | None = None
@@ -374,4 +477,7 @@ class GroundedPlanner:
                     break
             assert best_walk is not None
             walks.append(("revisit-free paths first", best_walk))
+            hub = self._hub_paths(prob, ladj, m, rng, time.perf_counter() + self.hub_budget_s)
+            if hub is not None:
+                walks.append(("revisit-free path through one hub cell", hub))
         return walks

@@ -194,3 +194,92 @@ def _fewest_new_revisits(cl: Closure, a: int, b: int, count: np.ndarray) -> list
     path.pop()
     path.reverse()
     return path
+
+
+def reroute_transits(cl: Closure, start: int, walk: list[int], base: np.ndarray, weight: float = 0.5, passes: int = 2) -> list[int]:
+    """DR-aware polish of an explicit walk (closure node ids, start excluded): the cells each
+    walk visits FIRST (its anchors) stay in order; every transit between two consecutive
+    anchors is re-routed by Dijkstra where a step costs 1 and stepping onto a cell that is
+    visited exactly once elsewhere (by the rest of the walk, before or after) costs
+    ``weight`` more (it would become revisited; DR counts DISTINCT revisited cells, so crossing
+    a cell that is revisited anyway is free). ``weight`` < 2: never longer than before (detours
+    on a grid cost 2 steps), only fewer distinct revisits among the shortest transits; above 2
+    a 2-step detour may buy one fewer revisited cell. ``base``: visit counts before the walk
+    (start included). Coverage is unchanged: every anchor stays."""
+    import heapq
+
+    if len(walk) < 3:
+        return walk
+    count = base.astype(np.int64).tolist()
+    seq = [start] + list(walk)
+    first = [False] * len(seq)
+    seen = set(i for i, c in enumerate(count) if c > 0)
+    for i, v in enumerate(seq):
+        if v not in seen:
+            first[i] = True
+            seen.add(v)
+        count[v] += 1
+    first[0] = True
+    anchors = [i for i in range(len(seq)) if first[i]]
+    # segments: (anchor cell a, intermediate cells, anchor cell b); trailing revisits dropped
+    segs: list[list[int]] = []
+    for p, q in zip(anchors, anchors[1:]):
+        segs.append(seq[p + 1 : q])
+    tail = seq[anchors[-1] + 1 :]
+    for v in tail:
+        count[v] -= 1
+    nodes = [seq[i] for i in anchors]
+    nb = cl.neighbours
+    dist = cl.dist
+    for _ in range(passes):
+        changed = False
+        for k, mid in enumerate(segs):
+            if not mid:
+                continue
+            a, b = nodes[k], nodes[k + 1]
+            for v in mid:
+                count[v] -= 1
+            d = int(dist[a, b])
+            if d == 2 and weight < 2:
+                row_b = dist[b]
+                mids = [v for v in nb[a] if row_b[v] == 1]
+                new = [min(mids, key=lambda v: count[v] == 1)]
+            else:
+                cost = {a: 0.0}
+                back: dict[int, int] = {}
+                heap = [(0.0, a)]
+                row_b = dist[b]
+                limit = d + (2 if weight >= 2 else 0)
+                steps = {a: 0}
+                while heap:
+                    c, x = heapq.heappop(heap)
+                    if x == b:
+                        break
+                    if c > cost[x]:
+                        continue
+                    sx = steps[x] + 1
+                    for v in nb[x]:
+                        if sx + row_b[v] > limit:
+                            continue
+                        nc = c + 1.0 + (weight if (count[v] == 1 and v != b) else 0.0)
+                        if nc < cost.get(v, 1e18) - 1e-9:
+                            cost[v] = nc
+                            back[v] = x
+                            steps[v] = sx
+                            heapq.heappush(heap, (nc, v))
+                path = [b]
+                while path[-1] != a:
+                    path.append(back[path[-1]])
+                new = path[-2:0:-1]
+            if new != mid:
+                changed = True
+            for v in new:
+                count[v] += 1
+            segs[k] = new
+        if not changed:
+            break
+    out: list[int] = []
+    for k, mid in enumerate(segs):
+        out.extend(mid)
+        out.append(nodes[k + 1])
+    return out

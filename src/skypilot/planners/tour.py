@@ -292,3 +292,167 @@ def ruin_recreate(P: np.ndarray, D: np.ndarray, rng: np.random.Generator, near: 
         i = int(cost.argmin())
         keep = np.insert(keep, i + 1, c)
     return keep
+
+
+def fast_local_search(P: np.ndarray | list[int], Dl: list[list[int]], cand: list[list[int]], deadline: float | None = None, max_seg: int = 12, short_seg: int = 3) -> np.ndarray:
+    """Pure-Python descent with neighbour lists (first improvement around each transit): on
+    10 x 10 fields far cheaper per move than the array evaluation of ``local_search``. Same
+    neighbourhood: 2-opt adding an edge to a near neighbour of a transit's end, Or-opt moving a
+    segment next to a transit beside a near neighbour of one of its ends, and short segments
+    (1..``short_seg`` cells) moved into a transit. ``Dl``: the dummy-extended distances as
+    nested lists; ``cand``: near neighbours per node (lists)."""
+    P = [int(v) for v in P]
+    N = len(P)
+    if N < 4:
+        return np.array(P, dtype=np.int64)
+    dummy = P[-1]
+    pos = [0] * N
+    perf = time.perf_counter
+    while True:
+        if deadline is not None and perf() > deadline:
+            break
+        for i, v in enumerate(P):
+            pos[v] = i
+        move = None
+        for k in range(N - 1):
+            a = P[k]
+            b = P[k + 1]
+            Da = Dl[a]
+            L = Da[b]
+            if L == 1:
+                continue
+            # 2-opt: new edge (a, c)
+            for c in cand[a]:
+                dac = Da[c]
+                if dac >= L:
+                    continue
+                j = pos[c]
+                if j > k + 1 and j <= N - 2:
+                    nx = P[j + 1]
+                    if dac + Dl[b][nx] - L - Dl[c][nx] < 0:
+                        move = ("rev", k + 1, j)
+                        break
+                elif j < k:
+                    nx = P[j + 1]
+                    if dac + Dl[nx][b] - Dl[c][nx] - L < 0:
+                        move = ("rev", j + 1, k)
+                        break
+            if move:
+                break
+            if b != dummy:
+                Db = Dl[b]
+                for c in cand[b]:
+                    dbc = Db[c]
+                    if dbc >= L:
+                        continue
+                    j = pos[c]
+                    if j > k + 2:
+                        pv = P[j - 1]
+                        if Da[pv] + dbc - L - Dl[pv][c] < 0:
+                            move = ("rev", k + 1, j - 1)
+                            break
+                    elif 1 <= j < k:
+                        pv = P[j - 1]
+                        if Dl[pv][a] + dbc - Dl[pv][c] - L < 0:
+                            move = ("rev", j, k)
+                            break
+                if move:
+                    break
+            # Or-opt: a segment right after / right before the transit moves next to a near cell
+            segs = []
+            for e in range(k + 1, min(k + max_seg, N - 2) + 1):
+                segs.append((k + 1, e))
+            for s in range(k, max(k - max_seg + 1, 1) - 1, -1):
+                if s >= 1:
+                    segs.append((s, k))
+            for s, e in segs:
+                ps, pe = P[s], P[e]
+                pre, post = P[s - 1], P[e + 1]
+                gain = Dl[pre][ps] + Dl[pe][post] - Dl[pre][post]
+                if gain <= 1:  # inserting costs at least 1 (two new edges minus one >= 1)
+                    continue
+                for end, other in ((ps, pe), (pe, ps)):
+                    De = Dl[end]
+                    for c in cand[end]:
+                        q = pos[c]
+                        if s - 1 <= q <= e:
+                            continue
+                        dce = De[c]
+                        # c precedes: insert between c and its successor, end first
+                        if q <= N - 2 and (q < s - 1 or q > e):
+                            nxt = P[q + 1]
+                            if dce + Dl[other][nxt] - Dl[c][nxt] - gain < 0:
+                                move = ("or", s, e, q, end != ps)
+                                break
+                        # c follows: insert between its predecessor and c, end last
+                        if q >= 1 and (q - 1 < s - 1 or q - 1 > e):
+                            prv = P[q - 1]
+                            if Dl[prv][other] + dce - Dl[prv][c] - gain < 0:
+                                move = ("or", s, e, q - 1, end != pe)
+                                break
+                    if move:
+                        break
+                if move:
+                    break
+            if move:
+                break
+            # short segments anywhere move into the transit (a, b), either way round
+            for c in cand[a]:
+                j = pos[c]
+                dac = Da[c]
+                if dac >= L:
+                    continue
+                for l in range(short_seg):
+                    for s, e, last in ((j, j + l, None), (j - l, j, None)):
+                        if s < 1 or e > N - 2 or (s - 1 <= k <= e):
+                            continue
+                        lst = P[e] if s == j else P[s]
+                        pre, post = P[s - 1], P[e + 1]
+                        gain = Dl[pre][P[s]] + Dl[P[e]][post] - Dl[pre][post]
+                        if dac + Dl[lst][b] - L - gain < 0:
+                            move = ("or", s, e, k, s != j)
+                            break
+                    if move:
+                        break
+                if move:
+                    break
+            if move:
+                break
+            if b != dummy:
+                Db = Dl[b]
+                for c in cand[b]:
+                    j = pos[c]
+                    dbc = Db[c]
+                    if dbc >= L:
+                        continue
+                    for l in range(short_seg):
+                        for s, e in ((j, j + l), (j - l, j)):
+                            if s < 1 or e > N - 2 or (s - 1 <= k <= e):
+                                continue
+                            fst = P[s] if e == j else P[e]  # c goes last, next to b
+                            pre, post = P[s - 1], P[e + 1]
+                            gain = Dl[pre][P[s]] + Dl[P[e]][post] - Dl[pre][post]
+                            if Da[fst] + dbc - L - gain < 0:
+                                move = ("or", s, e, k, e != j)
+                                break
+                        if move:
+                            break
+                    if move:
+                        break
+                if move:
+                    break
+        if move is None:
+            break
+        if move[0] == "rev":
+            _, i, j = move
+            P[i : j + 1] = P[i : j + 1][::-1]
+        else:
+            _, s, e, q, rev = move
+            seg = P[s : e + 1]
+            if rev:
+                seg.reverse()
+            pq = P[q]
+            rest = P[:s] + P[e + 1 :]
+            qi = rest.index(pq) if False else (q if q < s else q - (e - s + 1))
+            P = rest[: qi + 1] + seg + rest[qi + 1 :]
+    return np.array(P, dtype=np.int64)

@@ -1,0 +1,139 @@
+"""Upper bound on what a walk with few revisited cells can cover (exact, by integer programming).
+
+The paper's DR counts DISTINCT cells visited more than once. A walk from the start with at most
+``k`` such cells ("hubs") is a trail whose other cells are visited exactly once. Its flown
+multigraph (edge e flown x_e times) satisfies, for every cell v:
+
+    deg(v) = 2 y_v - t_v + 2 w_v,   w_v <= 3 z_v,   z_v <= y_v,   t_v <= y_v
+
+with y_v = visited, t_v = v is an end of the trail (at most 2; the start is one unless it is a
+hub the walk returns to), z_v = v is a hub (sum z <= k), w_v = extra passes through a hub; an
+edge is flown twice only next to a hub (x_e <= 1 + z_u + z_v, the spur hub -> v -> hub), and the
+support is connected to the start (lazy cuts x(delta(C)) >= y_v for components C without the
+start). Every walk with <= k revisited cells gives a feasible point with the same visited set
+(flights of an edge beyond two can be dropped in pairs without changing parity, connectivity or
+the visited set), so max sum y is an UPPER bound on the cells such a walk covers; on a time limit
+the HiGHS dual bound is returned (still an upper bound). Used by the benchmark to show which CR
+at DR below the paper's row is possible at all on our maps.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import LinearConstraint, milp
+from scipy.sparse import coo_matrix, csr_matrix, hstack, identity, vstack
+from scipy.sparse.csgraph import connected_components
+
+from skypilot.planners.closure import Closure
+
+
+@dataclass(frozen=True)
+class HubBound:
+    hubs: int  # k: distinct revisited cells allowed
+    bound: int  # upper bound on visited cells (start included)
+    best: int  # visited cells of the best integer solution seen that is connected (a real walk), 0 if none
+    optimal: bool  # bound == best (proved)
+    rounds: int
+    seconds: float
+
+
+def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: float = 30.0) -> HubBound:
+    """Most cells (start included) a walk from ``start`` visits with at most ``hubs`` distinct
+    cells visited more than once; an upper bound if the time limit hits (see module doc)."""
+    t0 = time.perf_counter()
+    comp = closure.component(start)
+    local = {int(g): i for i, g in enumerate(comp)}
+    n = len(comp)
+    s = local[start]
+    if n == 1:
+        return HubBound(hubs, 1, 1, True, 0, 0.0)
+    edges = [(i, local[j]) for i, g in enumerate(comp) for j in closure.neighbours[int(g)] if local.get(j, -1) > i]
+    E = len(edges)
+    ea = np.array(edges)
+    # variables: x (E, 0..2) | y (n, 0/1) | z (n, 0/1) | t (n, 0/1) | w (n, 0..3)
+    X, Y, Z, T, W = 0, E, E + n, E + 2 * n, E + 3 * n
+    nv = E + 4 * n
+    c = np.zeros(nv)
+    c[Y : Y + n] = -1.0
+    lb = np.zeros(nv)
+    ub = np.concatenate([np.full(E, 2.0 if hubs else 1.0), np.ones(n), np.ones(n) * (1 if hubs else 0), np.ones(n), np.full(n, 3.0 if hubs else 0.0)])
+    lb[Y + s] = 1.0
+    integrality = np.ones(nv)
+    inc = coo_matrix((np.ones(2 * E), (np.concatenate([ea[:, 0], ea[:, 1]]), np.tile(np.arange(E), 2))), shape=(n, E)).tocsr()
+    I = identity(n, format="csr")
+    zero = csr_matrix((n, n))
+    zE = csr_matrix((n, E))
+    rows = [
+        (hstack([inc, -2 * I, zero, I, -2 * I]), 0.0, 0.0),  # degree
+        (hstack([zE, zero, -3 * I, zero, I]), -np.inf, 0.0),  # w <= 3 z
+        (hstack([zE, -I, I, zero, zero]), -np.inf, 0.0),  # z <= y
+        (hstack([zE, -I, zero, I, zero]), -np.inf, 0.0),  # t <= y
+    ]
+    if hubs:
+        hub_inc = coo_matrix((np.ones(2 * E), (np.tile(np.arange(E), 2), np.concatenate([ea[:, 0], ea[:, 1]]))), shape=(E, n)).tocsr()
+        rows.append((hstack([identity(E, format="csr"), csr_matrix((E, n)), -hub_inc, csr_matrix((E, 2 * n))]), -np.inf, 1.0))  # x_e <= 1 + z_u + z_v
+    cons = [LinearConstraint(A.tocsr(), lo, hi) for A, lo, hi in rows]
+    single = np.zeros((3, nv))
+    single[0, T : T + n] = 1.0  # at most two trail ends
+    single[1, T + s] = 1.0
+    single[1, Z + s] = 1.0  # the start is an end unless it is a hub
+    single[2, Z : Z + n] = 1.0  # at most k hubs
+    cons.append(LinearConstraint(single, [0.0, 1.0, 0.0], [2.0, np.inf, float(hubs)]))
+    cuts: list[np.ndarray] = []
+
+    def cut_rows(group: np.ndarray) -> list[np.ndarray]:
+        inside = np.zeros(n, dtype=bool)
+        inside[group] = True
+        base = np.zeros(nv)
+        base[X : X + E][inside[ea[:, 0]] != inside[ea[:, 1]]] = 1.0
+        out = []
+        for v in group:
+            r = base.copy()
+            r[Y + v] = -1.0
+            out.append(r)
+        return out
+
+    # seed cuts: every 2 x 2 block of free cells (the usual 4-cycles) and every single edge pair
+    for g in comp:
+        x, y = closure.cells[int(g)]
+        quad = [closure.index.get(cc) for cc in ((x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1))]
+        if all(q is not None and q in local for q in quad):
+            grp = np.array([local[q] for q in quad])  # type: ignore[index]
+            if s not in grp:
+                cuts.extend(cut_rows(grp))
+
+    def groups(xe: np.ndarray) -> list[np.ndarray]:
+        keep = xe > 0.5
+        g = coo_matrix((np.ones(int(keep.sum())), (ea[keep, 0], ea[keep, 1])), shape=(n, n))
+        _, label = connected_components(g, directed=False)
+        return [np.flatnonzero(label == lab) for lab in np.unique(label) if lab != label[s] and (label == lab).sum() > 1]
+
+    rounds = 0
+    bound = n
+    best = 0
+    while True:
+        rounds += 1
+        left = time_limit_s - (time.perf_counter() - t0)
+        if left <= 0.05:
+            break
+        allc = cons + ([LinearConstraint(coo_matrix(np.array(cuts)).tocsr(), 0.0, np.inf)] if cuts else [])
+        res = milp(c, constraints=allc, integrality=integrality, bounds=(lb, ub), options={"time_limit": left, "disp": False})
+        db = getattr(res, "mip_dual_bound", None)
+        if res.status == 0 and res.x is not None:
+            bound = min(bound, int(np.floor(-res.fun + 1e-6)))
+        elif db is not None and np.isfinite(db):
+            bound = min(bound, int(np.floor(-db + 1e-6)))
+            break
+        else:
+            break
+        xe = np.rint(res.x[X : X + E])
+        bad = groups(xe)
+        if not bad:
+            best = int(round(-res.fun))
+            break
+        for g in bad:
+            cuts.extend(cut_rows(g))
+    return HubBound(hubs, bound, best, best == bound, rounds, time.perf_counter() - t0)
