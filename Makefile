@@ -38,7 +38,7 @@ DEMO_INSTRUCTION ?= cover the whole field, never enter the no-fly zone at (6, 1)
 demo: setup
 	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0
 	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --start 0,0 \
-		--instruction "$(DEMO_INSTRUCTION)" --time-scale 4 --out out/demo
+		--instruction "$(DEMO_INSTRUCTION)" --time-scale 2 --out out/demo
 
 demo-plan: setup
 	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0

@@ -148,3 +148,18 @@ def test_real_lidar_scans_relocalize_within_centimetres(intel_lab):
     # Measured 2026-12-12: median 1.7 cm, p95 4.2 cm against the SLAM-corrected poses.
     assert np.median(errors) < 0.03
     assert np.percentile(errors, 95) < 0.07
+
+
+def test_motion_prior_predicts_and_gates_by_elapsed_time():
+    from skypilot.localization.motion import MotionPrior
+
+    m = MotionPrior(max_speed_m_s=4.0, max_jump_m=1.0)
+    m.reset(0.0, 0.0, t=0.0)
+    m.update(0.1, 0.4, 0.0)                      # 4 m/s east
+    assert m.predict(0.2) == pytest.approx((0.8, 0.0))
+    assert m.accepts(0.2, 0.9, 0.0)
+    assert not m.accepts(0.2, 3.0, 0.0)          # 2.6 m in 0.1 s: implausible
+    assert m.accepts(2.1, 3.0, 0.0)              # but after 2 s of rejections it is not: no lock-out
+    assert m.predict(5.0) == pytest.approx((0.4, 0.0))  # stale velocity does not extrapolate
+    m.update(0.15, 10.0, 0.0)                    # a wild pair caps the speed, keeps the direction
+    assert m.predict(0.2)[0] == pytest.approx(10.0 + 4.0 * 0.05)

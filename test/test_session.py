@@ -176,3 +176,32 @@ def test_outdoor_mission_of_the_paper_is_obeyed(grid):
     points = plan_waypoints(grid, (9, 0), result.plan)
     assert len(points) > len(result.plan.cells) + 1  # focus cells add sub-cell sweep points
     assert points[0] == pytest.approx(grid.cell_center((9, 0)))
+
+
+def test_on_course_the_plan_stands_off_course_it_is_dropped(grid):
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose((0, 0))
+    plan = session.plan().plan
+    first, second = plan.cells[0], plan.cells[1]
+    assert session.follow(first)             # the next cell: on course
+    assert session.active[0] == second
+    assert not session.follow((9, 9))        # somewhere else: off course, replan
+    assert session.active == []
+    session.plan(horizon=1)
+    assert not session.follow(session.active[0])  # last cell of the plan: replan too
+
+
+def test_sweep_waypoints_stay_inside_the_bridge_margin(grid):
+    from skypilot.session import plan_waypoints
+
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose((0, 0))
+    session.set_instruction("search the bottom-left quadrant very carefully")  # 3 x 3 sub-cells
+    plan = session.plan().plan
+    raw = plan_waypoints(grid, (0, 0), plan)
+    assert min(x for x, _ in raw) < 0.5  # an edge sub-cell at a sixth of a cell from the fence
+    kept = plan_waypoints(grid, (0, 0), plan, edge_margin_m=0.5)
+    assert min(min(x, y) for x, y in kept) >= 0.5
+    assert max(max(x, y) for x, y in kept) <= grid.width * grid.resolution - 0.5

@@ -19,10 +19,9 @@ from __future__ import annotations
 import logging
 import math
 
-import rclpy
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from skypilot.mavlink import (BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits,
                               VehicleBridge, VehicleStatus)
@@ -34,6 +33,7 @@ from std_srvs.srv import Trigger
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import RELIABLE, SENSOR
 
+from skypilot_common.runner import run_node
 # name, default: every parameter the node reads (config/mavlink_bridge.yaml sets them)
 PARAMETERS: dict[str, object] = {
     "url": "udpin:0.0.0.0:14540",
@@ -275,20 +275,8 @@ def state_message(st: VehicleStatus, stamp, frame_id: str) -> VehicleState:
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = MavlinkBridgeNode()
-        executor = MultiThreadedExecutor(num_threads=4)
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+    # Service callbacks block on COMMAND_ACKs: a multi-threaded executor keeps timers running.
+    run_node(MavlinkBridgeNode, args, executor=lambda: MultiThreadedExecutor(num_threads=4))
 
 
 if __name__ == "__main__":

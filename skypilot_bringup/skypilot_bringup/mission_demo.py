@@ -123,14 +123,16 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         PlannerNode(parameter_overrides=[Parameter("replan_on_cell_change", value=True),
                                          Parameter("no_fly_cells", value=flat_no_fly)]),
         RadarSimNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0)]),
-        RadarLocalizerNode(parameter_overrides=[Parameter("initial_x", value=sx), Parameter("initial_y", value=sy)]),
+        RadarLocalizerNode(parameter_overrides=[Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
+                                                Parameter("max_speed_m_s", value=speed * time_scale)]),
         MavlinkBridgeNode(parameter_overrides=[
             Parameter("url", value=sim.url_for_client), Parameter("link_mode", value="offboard"),
             Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
             Parameter("resolution", value=grid.resolution),
             Parameter("grid_origin_x", value=grid.origin[0]), Parameter("grid_origin_y", value=grid.origin[1]),
             Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg), Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg),
-            Parameter("max_speed_m_s", value=speed)]),
+            # The bridge runs in wall time, the vehicle at time_scale: the same 'speed' in sim time.
+            Parameter("max_speed_m_s", value=speed * time_scale)]),
     ]
     operator = Operator()
     executor = MultiThreadedExecutor(num_threads=6)

@@ -9,4 +9,5 @@ radar_localizer:
     min_beams: 8             # fewer valid returns: no fix
     altitude_m: 0.8          # z of the published pose (the field is planar)
     max_attitude_skew_s: 0.15 # use the attitude stamped nearest the scan; none this close: reject
-    max_jump_m: 1.5          # reject fixes this far from the previous one
+    max_jump_m: 1.5          # reject fixes farther than this + max_speed_m_s x elapsed from the last
+    max_speed_m_s: 5.0       # top speed: the prior is predicted at constant velocity, bounded by it

@@ -22,6 +22,7 @@ from rclpy.node import Node
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
+from skypilot.localization.motion import MotionPrior
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
@@ -43,7 +44,8 @@ class RadarLocalizerNode(Node):
         self.declare_parameter("min_beams", 8)
         self.declare_parameter("altitude_m", 0.8)
         self.declare_parameter("max_attitude_skew_s", 0.15)  # scan and attitude stamps must agree
-        self.declare_parameter("max_jump_m", 1.5)  # a fix this far from the last one is not trusted
+        self.declare_parameter("max_jump_m", 1.5)  # plus max_speed x time since the last fix
+        self.declare_parameter("max_speed_m_s", 5.0)  # the vehicle's top speed: predicts and gates
         p = lambda n: self.get_parameter(n).value  # noqa: E731
         self.frame_id = p("frame_id")
         self.config = MatcherConfig(min_beams=int(p("min_beams")), max_rmse_m=float(p("max_rmse_m")),
@@ -51,7 +53,7 @@ class RadarLocalizerNode(Node):
         self.occupied_thresh = int(p("occupied_thresh"))
         self.altitude_m = float(p("altitude_m"))
         self.max_skew_ns = int(float(p("max_attitude_skew_s")) * 1e9)
-        self.max_jump_m = float(p("max_jump_m"))
+        self.motion = MotionPrior(max_speed_m_s=float(p("max_speed_m_s")), max_jump_m=float(p("max_jump_m")))
         self.attitudes: deque[tuple[int, float]] = deque(maxlen=50)  # (stamp ns, yaw)
         prior = (float(p("initial_x")), float(p("initial_y")))
         self.prior: tuple[float, float] | None = prior if all(map(math.isfinite, prior)) else None
@@ -95,27 +97,33 @@ class RadarLocalizerNode(Node):
 
     def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:
         self.prior = (msg.pose.pose.position.x, msg.pose.pose.position.y)
+        self.motion.reset(*self.prior)
         self.get_logger().info(f"prior set to ({self.prior[0]:.2f}, {self.prior[1]:.2f}) m")
 
     def on_scan(self, msg: LaserScan) -> None:
         if self.sdf is None or self.yaw is None or self.prior is None:
             return
-        yaw = self.yaw_at(Time.from_msg(msg.header.stamp).nanoseconds)
+        stamp_ns = Time.from_msg(msg.header.stamp).nanoseconds
+        t = stamp_ns * 1e-9 if stamp_ns else self.get_clock().now().nanoseconds * 1e-9
+        if not self.motion.known:
+            self.motion.reset(*self.prior)
+        yaw = self.yaw_at(stamp_ns)
         if yaw is None:
             self._reject("no attitude within max_attitude_skew_s of the scan")
             return
         try:
             scan = Scan(ranges=np.asarray(msg.ranges, dtype=float), angle_min=msg.angle_min,
                         angle_increment=msg.angle_increment, range_min=msg.range_min, range_max=msg.range_max)
-            fix = localize(self.sdf, scan, yaw, self.prior, self.config)
+            fix = localize(self.sdf, scan, yaw, self.motion.predict(t), self.config)
         except (ScanError, LocalizationError) as exc:
             self._reject(str(exc))
             return
-        jump = math.hypot(fix.x - self.prior[0], fix.y - self.prior[1])
-        if jump > self.max_jump_m:
-            self._reject(f"fix jumps {jump:.2f} m from the last one (max_jump_m {self.max_jump_m})")
+        if not self.motion.accepts(t, fix.x, fix.y):
+            self._reject(f"fix ({fix.x:.2f}, {fix.y:.2f}) is more than {self.motion.allowed_jump(t):.2f} m "
+                         "from the last one (max_jump_m + max_speed_m_s x elapsed)")
             return
         self.fixes += 1
+        self.motion.update(t, fix.x, fix.y)
         self.prior = fix.position
         out = PoseWithCovarianceStamped()
         out.header.stamp = msg.header.stamp

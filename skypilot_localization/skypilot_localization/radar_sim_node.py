@@ -58,7 +58,9 @@ class RadarSimNode(Node):
         pos = self.pose.pose.position
         scan = simulate_scan(self.grid, pos.x, pos.y, yaw_of(self.pose.pose.orientation), self.model, self.rng)
         msg = LaserScan()
-        msg.header.stamp = self.get_clock().now().to_msg()
+        # The scan is of the pose it was cast from: carry that pose's stamp, so the localizer
+        # pairs it with the attitude of the same instant.
+        msg.header.stamp = self.pose.header.stamp
         msg.header.frame_id = "radar"
         msg.angle_min = float(scan.angle_min)
         msg.angle_increment = float(scan.angle_increment)

@@ -36,7 +36,9 @@ class PlannerNode(Node):
         self.declare_parameter("planner", "mission")  # = grounded until an instruction arrives
         self.declare_parameter("horizon", 0)  # cells per plan; 0 = all remaining coverage
         self.declare_parameter("replan_on_cell_change", True)
+        self.declare_parameter("replan_when_on_course", False)  # true: re-send a plan at every cell
         self.declare_parameter("altitude_m", 0.8)
+        self.declare_parameter("edge_margin_m", 0.5)  # waypoints stay this far inside the field (bridge plan_margin_m)
         self.declare_parameter("frame_id", "map")
         self.declare_parameter("no_fly_cells", [-1, -1])  # flat x, y pairs; (-1, -1) = none
         self.declare_parameter("c1", 1.0)  # weight of CR in the score
@@ -50,7 +52,9 @@ class PlannerNode(Node):
         self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly))
         self.horizon = int(p("horizon")) or None
         self.replan_on_cell_change = bool(p("replan_on_cell_change"))
+        self.replan_when_on_course = bool(p("replan_when_on_course"))
         self.altitude_m = float(p("altitude_m"))
+        self.edge_margin_m = float(p("edge_margin_m"))
         self.frame_id = p("frame_id")
         self.health = Health(self)
         self.health.set(WARN, "waiting for /skypilot/coverage_map and /skypilot/pose",
@@ -112,10 +116,15 @@ class PlannerNode(Node):
 
     def update_cell(self, cell: tuple[int, int]) -> None:
         self.session.set_pose(cell)
-        if cell != self._last_cell:
-            self._last_cell = cell
-            if self.replan_on_cell_change:
-                self.replan(f"reached {cell}")
+        if cell == self._last_cell:
+            return
+        self._last_cell = cell
+        if not self.replan_on_cell_change:
+            return
+        if self.session.follow(cell) and not self.replan_when_on_course:
+            self.publish_waypoint(self.session.active[0], self.header())  # on course: the plan stands
+            return
+        self.replan(f"reached {cell}")
 
     # -- outputs ----------------------------------------------------------------------------
     def replan(self, reason: str) -> PlanResult:
@@ -131,12 +140,12 @@ class PlannerNode(Node):
     def to_msg(self, result: PlanResult) -> PathPlan:
         plan = result.plan
         msg = PathPlan()
-        msg.header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
+        msg.header = self.header()
         msg.plan_id = result.plan_id
         msg.start = conversions.cell_msg(self.session.pose)
         msg.cells = [conversions.cell_msg(c) for c in plan.cells]
         msg.waypoints = [Point(x=x, y=y, z=self.altitude_m)
-                         for x, y in plan_waypoints(self.session.grid, self.session.pose, plan)]
+                         for x, y in plan_waypoints(self.session.grid, self.session.pose, plan, self.edge_margin_m)]
         msg.instruction = result.instruction
         msg.mission_spec_json = result.spec_json
         msg.backend = plan.planner
@@ -149,18 +158,23 @@ class PlannerNode(Node):
 
     def publish_plan(self, result: PlanResult) -> PathPlan:
         msg = self.to_msg(result)
-        grid = self.session.grid
         self.plan_pub.publish(msg)
         self.path_pub.publish(conversions.path_msg(msg.waypoints, msg.header))
         if result.plan.cells:
-            x, y = grid.cell_center(result.plan.cells[0])
-            waypoint = PointStamped(header=msg.header)
-            waypoint.point.x, waypoint.point.y, waypoint.point.z = float(x), float(y), self.altitude_m
-            self.waypoint_pub.publish(waypoint)
+            self.publish_waypoint(result.plan.cells[0], msg.header)
         self.health.set(OK, "planning", plan_id=result.plan_id, cells=len(result.plan.cells),
                         latency_ms=f"{result.plan.latency_s * 1e3:.2f}",
                         predicted_cr=f"{result.plan.predicted_coverage_rate:.3f}")
         return msg
+
+    def publish_waypoint(self, cell: tuple[int, int], header: Header) -> None:
+        x, y = self.session.grid.cell_center(cell)
+        waypoint = PointStamped(header=header)
+        waypoint.point.x, waypoint.point.y, waypoint.point.z = float(x), float(y), self.altitude_m
+        self.waypoint_pub.publish(waypoint)
+
+    def header(self) -> Header:
+        return Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
 
     def on_plan_request(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
         refused = self.adopt_instruction(request.instruction) if request.instruction else None

@@ -52,6 +52,7 @@ class PlanningSession:
     spec: MissionSpec | None = None
     spec_json: str = ""
     plans_made: int = 0
+    active: list[Cell] = field(default_factory=list)  # cells of the plan in force not yet reached
     planner: Planner | None = field(default=None, init=False)
 
     def __post_init__(self) -> None:
@@ -89,6 +90,17 @@ class PlanningSession:
         self.spec, self.spec_json = spec, spec_json
         return spec_json
 
+    def follow(self, cell: Cell) -> bool:
+        """The vehicle entered ``cell``. True when that is the next cell of the plan in force
+        and cells remain: the vehicle is on course and the plan stands. A replan here would
+        start from a cell the vehicle is already leaving (the plan reaches it late), so the
+        planner node re-plans only off course, at the plan's end, or on a new instruction."""
+        if self.active and self.active[0] == cell:
+            self.active.pop(0)
+            return bool(self.active)
+        self.active = []
+        return False
+
     # -- planning ---------------------------------------------------------------------------
     def no_fly(self) -> frozenset[Cell]:
         cells = set(self.hard_no_fly)
@@ -116,6 +128,7 @@ class PlanningSession:
         if errors:
             return PlanResult(False, "; ".join(errors[:5]), plan=plan)
         self.plans_made += 1
+        self.active = list(plan.cells)
         return PlanResult(
             True,
             f"{len(plan.cells)} cells, predicted CR {plan.predicted_coverage_rate:.1%}",
@@ -155,9 +168,16 @@ def _compliance(spec: MissionSpec | None, grid: GridMap, start: Cell, plan: Plan
     return float(compliance_score(spec, points, obstacles=grid.obstacles))
 
 
-def plan_waypoints(grid: GridMap, start: Cell, plan: Plan) -> list[tuple[float, float]]:
+def plan_waypoints(grid: GridMap, start: Cell, plan: Plan, edge_margin_m: float = 0.0) -> list[tuple[float, float]]:
     """ENU metres to fly, from the start: the planner's waypoints (cell units, integers are
-    centres) or, for planners without sub-cell sweeps, the cell centres."""
+    centres) or, for planners without sub-cell sweeps, the cell centres. Points are kept
+    ``edge_margin_m`` inside the field: the bridge refuses a whole plan with a point closer
+    to the fence than its margin, and a 3 x 3 sweep of an edge cell would otherwise put one
+    at a sixth of a cell from it."""
     r, (ox, oy) = grid.resolution, grid.origin
+    m = min(max(edge_margin_m, 0.0), r / 2)
+    lo_x, hi_x = ox + m, ox + grid.width * r - m
+    lo_y, hi_y = oy + m, oy + grid.height * r - m
     points = plan.extras.get("waypoints") or [start, *plan.cells]
-    return [(ox + (float(x) + 0.5) * r, oy + (float(y) + 0.5) * r) for x, y in points]
+    return [(min(max(ox + (float(x) + 0.5) * r, lo_x), hi_x), min(max(oy + (float(y) + 0.5) * r, lo_y), hi_y))
+            for x, y in points]
