@@ -56,7 +56,7 @@ def test_skypilot_messages_round_trip(tmp_path, storage):
     Cell, PathPlan = store.types["skypilot_msgs/msg/Cell"], store.types["skypilot_msgs/msg/PathPlan"]
     Header, Time = store.types["std_msgs/msg/Header"], store.types["builtin_interfaces/msg/Time"]
     plan = PathPlan(header=Header(stamp=Time(sec=1, nanosec=2), frame_id="map"), plan_id=3,
-                    start=Cell(x=0, y=0), cells=[Cell(x=0, y=1), Cell(x=1, y=1)],
+                    start=Cell(x=0, y=0), cells=[Cell(x=0, y=1), Cell(x=1, y=1)], waypoints=[],
                     instruction="search quadrant II carefully", mission_spec_json="{}", backend="grounded",
                     predicted_coverage_rate=0.5, predicted_duplicate_rate=0.0, compliance=1.0,
                     planning_latency_s=0.004, explanation="test")
