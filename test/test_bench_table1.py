@@ -38,7 +38,10 @@ def test_config_file_has_the_papers_protocol():
     cfg = Table1Config.load()
     assert cfg.episodes == 50 and cfg.size == (10, 10)
     assert set(cfg.densities) == set(paper.DENSITY_ORDER) and set(cfg.families) == {"blocks", "scattered"}
-    assert set(cfg.operating_points) == set(paper.DENSITY_ORDER)
+    from skypilot.bench.table1 import operating_point
+
+    assert all(operating_point(cfg.operating_points, f, d) for f in cfg.families for d in paper.DENSITY_ORDER)
+    assert operating_point({"dense": {"c2": 2.0}}, "blocks", "dense") == {"c2": 2.0}  # one point for all families
     with pytest.raises(ValueError, match="episodes"):
         Table1Config.load(None, episodes=0)
 
@@ -99,7 +102,8 @@ def test_cli_bench_rejects_unknown_family(tmp_path, capsys):
 @pytest.mark.slow
 def test_full_table1_meets_the_acceptance(tmp_path):
     """The 50-episode run (make test-slow, ~15 min): complete coverage on every episode, walks
-    near the proved minimum, warm replans fast."""
+    near the proved minimum, warm replans fast; an operating point beats the paper's Skypilot
+    row wherever the ILP bound does not rule that out (scattered dense: it does)."""
     cfg = Table1Config.load(None)
     doc = run_table1(cfg, progress=False, log=lambda s: None)
     write_outputs(doc, tmp_path)
@@ -114,4 +118,7 @@ def test_full_table1_meets_the_acceptance(tmp_path):
             excess.append(w["grounded"]["excess_mean"])
             assert doc["receding_horizon"][fam][d]["replan_p50_s"] < 0.005
     assert sum(excess) / len(excess) < 0.03
-    assert doc["operating_points"]["blocks"]["sparse"]["beats_paper"]
+    for fam, d in (("blocks", "sparse"), ("blocks", "medium"), ("scattered", "sparse")):
+        assert doc["operating_points"][fam][d]["beats_paper"]
+    hb = doc["hub_bound"]["scattered"]["dense"]
+    assert not hb["paper_cr_possible"] and hb["max_cr_at_paper_dr"] < hb["paper_cr"]

@@ -216,3 +216,82 @@ def test_grounded_is_near_the_reference_on_generated_maps():
         assert len(gr.cells) >= ref.extras["lower_bound"]
         excess.append(len(gr.cells) / len(ref.cells) - 1)
     assert sum(excess) / len(excess) < 0.05
+
+
+def _brute_force_max_cover(g: GridMap, start, hubs: int) -> int:
+    """Most cells a walk from ``start`` visits with at most ``hubs`` distinct revisited cells
+    (DFS over walks; tiny maps only)."""
+    best = 0
+
+    def go(cur, visits, revisited):
+        nonlocal best
+        best = max(best, len(visits))
+        for c in g.neighbours(cur):
+            k = visits.get(c, 0)
+            r = revisited + (1 if k == 1 else 0)
+            if r > hubs or k >= 3:
+                continue
+            visits[c] = k + 1
+            go(c, visits, r)
+            if k == 0:
+                del visits[c]
+            else:
+                visits[c] = k
+
+    go(start, {start: 1}, 0)
+    return best
+
+
+def test_hub_bound_matches_brute_force_on_a_comb():
+    from skypilot.planners.hub_bound import max_cover_with_hubs
+
+    comb = GridMap.from_text(
+        """
+.#.#.
+.#.#.
+.....
+"""
+    )
+    cl = closure_for(comb)
+    for start in ((0, 2), (2, 0), (4, 1)):
+        for k in (0, 1, 2):
+            r = max_cover_with_hubs(cl, cl.index[start], k, time_limit_s=20)
+            assert r.optimal and r.bound == _brute_force_max_cover(comb, start, k), (start, k)
+
+
+def test_reroute_keeps_coverage_and_never_adds_revisited_cells():
+    import numpy as np
+
+    from skypilot.planners.problem import build_problem, reroute_transits
+
+    for seed in range(4):
+        g = generate_map("scattered", "dense", seed=seed)
+        start = g.free_cells()[0]
+        plan = make_planner("grounded", reroute_weight=None).plan(g, None, start)
+        prob = build_problem(g, None, start)
+        cl = prob.closure
+        base = np.zeros(cl.size, dtype=np.int64)
+        base[prob.s] = 1
+        ids = reroute_transits(cl, prob.s, [cl.index[c] for c in plan.cells], base, weight=0.5)
+        cells = [cl.cells[i] for i in ids]
+        assert not validate_plan(g, start, cells)
+        before = evaluate_trajectory(g, [start, *plan.cells])
+        after = evaluate_trajectory(g, [start, *cells])
+        assert after.coverage_rate == 1.0 and len(cells) <= len(plan.cells)
+        assert after.revisited_count <= before.revisited_count
+
+
+def test_one_hub_paths_beat_revisit_free_ones_where_a_hub_pays():
+    # a plus: from the end of one arm, a walk without revisits covers two arms; one hub (the
+    # centre, flown twice) opens the other two
+    plus = GridMap.from_text(
+        """
+#.#
+...
+#.#
+"""
+    )
+    plan = make_planner("grounded", c2=0.5).plan(plus, None, (1, 0))
+    m = evaluate_trajectory(plus, [(1, 0), *plan.cells])
+    assert not validate_plan(plus, (1, 0), plan.cells)
+    assert m.revisited_count <= 2 and m.coverage_rate > 3 / 5

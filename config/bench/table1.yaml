@@ -11,18 +11,34 @@ planners:                   # one-shot full plans from a random free start cell
   lawnmower: {}
   greedy: {}
   reference: {time_limit_s: 60}
-# grounded operating points (c1, c2) that trade CR for DR, one per density. Chosen on a tuning
-# run with another seed (bench seed 1000), not on the reported episodes.
-# Tuning run (bench seed 1000, 20 episodes; not the reported episodes), CR / DR in %:
-#   sparse c2=3: blocks 96.3 / 0.61, scattered 93.7 / 0.00   -> beats the paper (91.98 / 1.35)
-#   medium c2=3: blocks 94.5 / 1.45 -> beats 88.99 / 1.73; scattered tops out at 85.6 % CR
-#   dense: no c2 beats 84.76 / 1.50 (best blocks point 79.3 / 1.57 at c2=2.5); the trade-off
-#   table in table.md shows the whole curve.
+# grounded operating points (c1, c2) that trade CR for DR, per family and density. Chosen on a
+# tuning run with another seed (bench seed 1000, 20-30 episodes), not on the reported episodes.
+# Tuning run (seed 1000), CR / DR in %, paper's Skypilot row: sparse 91.98 / 1.35,
+# medium 88.99 / 1.73, dense 84.76 / 1.50:
+#   blocks sparse    c2=3: 99.1 / 0.1 (any c2 in 1..3 beats the paper)
+#   blocks medium    c2=3: 97.2 / 0.44
+#   blocks dense     c2=1.6: 84.1 / 1.94, c2=1.7: 84.1 / 1.60, c2=1.75: 84.1 / 1.79, c2=1.8: 82.4 / 1.00 (no c2 beats it
+#                    on the tuning run; the ILP bound in table.md says it is not ruled out)
+#   scattered sparse c2=3: 95.3 / 0.00
+#   scattered medium c2=1.15: 89.8 / 2.29, c2=1.2: 89.2 / 1.41, c2=1.3: 88.4 / 0.99 (30 episodes)
+#   scattered dense  no c2: the ILP bound (hub_bound below) proves the paper's CR at its DR
+#                    impossible on these maps; c2=2.5 is the revisit-free end of the curve
 operating_points:
-  sparse: {c1: 1.0, c2: 3.0}
-  medium: {c1: 1.0, c2: 3.0}
-  dense: {c1: 1.0, c2: 2.5}
-tradeoff_c2: [0.5, 1, 1.5, 2, 2.5, 3, 4, 6, 100]   # sweep for the CR-DR curve
+  blocks:
+    sparse: {c1: 1.0, c2: 3.0}
+    medium: {c1: 1.0, c2: 3.0}
+    dense: {c1: 1.0, c2: 1.7}
+  scattered:
+    sparse: {c1: 1.0, c2: 3.0}
+    medium: {c1: 1.0, c2: 1.2}
+    dense: {c1: 1.0, c2: 2.5}
+tradeoff_c2: [0.5, 1, 1.2, 1.5, 1.7, 2, 3, 100]   # sweep for the CR-DR curve
+hub_bound:                  # ILP upper bound on CR at the paper's DR (skypilot.planners.hub_bound)
+  cells: [[blocks, dense], [scattered, medium], [scattered, dense]]   # where no operating point beats the paper
+  max_hubs: 2               # bounds for k = 0, 1, 2 distinct revisited cells per map
+  time_limit_s: 5           # per ILP; on the limit the HiGHS dual bound (still an upper bound) is used
+  strict_start: false       # the cached run used the looser relaxation (walk ends anywhere; still an upper bound)
+  cache: bench/results/table1-seed0/hub_bound_cache.json   # per-map results (reruns reuse them)
 receding_horizon:           # plan, fly one cell, replan: latency of warm replans
   episodes: 10
   horizon: 1

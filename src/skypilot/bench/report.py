@@ -65,8 +65,11 @@ def render_table(doc: dict[str, Any]) -> str:
                 lats.append(s["latency_p50_s"])
             lab = LABELS.get(p, p)
             if p == "grounded@op":
+                from skypilot.bench.table1 import operating_point
+
                 ops = doc["config"]["operating_points"]
-                lab += " (" + ", ".join(f"{d}: c2={ops[d]['c2']:g}" for d in dens if d in ops) + ")"
+                pts = [(d, operating_point(ops, fam, d)) for d in dens]
+                lab += " (" + ", ".join(f"{d}: c2={o['c2']:g}" for d, o in pts if o) + ")"
             lat_txt = " / ".join(_ms(x) for x in lats)
             out.append(f"| {lab} | " + " | ".join(cells) + f" | {lat_txt} |")
     # operating points against the paper
@@ -78,6 +81,24 @@ def render_table(doc: dict[str, Any]) -> str:
                 o = by_d.get(d)
                 if o:
                     out.append(f"| {fam} | {d} | {o['c1']:g} | {o['c2']:g} | {_pct(o['cr'])} | {_pct(o['dr'])} | {_pct(o['paper_cr'])} | {_pct(o['paper_dr'])} | {'yes' if o['beats_paper'] else 'no'} |")
+    # what is possible at all: the ILP bound on CR at the paper's DR
+    if doc.get("hub_bound"):
+        out += ["", "## Upper bound: the most CR any walk reaches at the paper's DR (exact ILP on our maps)", "",
+                "DR counts distinct revisited cells, so at DR below ~1.5 % a walk over ~70 cells may revisit at most one cell. "
+                "Per episode map and start, an integer programme (`skypilot.planners.hub_bound`) bounds the cells a walk covers "
+                "with at most k = 0, 1, 2 distinct revisited cells (proved optimum, or the HiGHS dual bound at the time limit: "
+                "still an upper bound). A walk with k >= 1 revisited cells has DR >= k / B_k; with more than 2, CR <= 100 % and "
+                "DR >= 3 / free cells. A linear programme mixing these per-map options gives the highest MEAN CR any planner can "
+                "reach at mean DR <= the paper's DR on these 50 maps.", "",
+                "| family | density | maps | mean bound CR, k=0 / 1 / 2 | proved (of maps) | max mean CR at DR <= paper | paper CR / DR | paper's CR possible? |",
+                "|---|---|---|---|---|---|---|---|"]
+        for fam, by_d in doc["hub_bound"].items():
+            for d in dens:
+                h = by_d.get(d)
+                if h:
+                    bc = " / ".join(f"{100 * b:.1f}" for b in h["mean_bound_cr"])
+                    pr = " / ".join(str(x) for x in h["proved"])
+                    out.append(f"| {fam} | {d} | {h['episodes']} | {bc} | {pr} | {_pct(h['max_cr_at_paper_dr'])} | {_pct(h['paper_cr'])} / {_pct(h['paper_dr'])} | {'yes' if h['paper_cr_possible'] else '**no**'} |")
     # the trade-off curve: points that beat the paper on this run
     if doc.get("tradeoff"):
         out += ["", "## CR-DR trade-off of `grounded` over c2 (c1 = 1)", "", "CR / DR in % per c2; **bold** = CR above and DR below the paper's Skypilot row.", ""]

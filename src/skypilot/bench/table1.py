@@ -217,7 +217,7 @@ def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], No
                 recs.append(_run_one(name, cfg.planners[name], grid, start))
                 bar.update(1)
             records[f][d][name] = recs
-        op = cfg.operating_points.get(d)
+        op = operating_point(cfg.operating_points, f, d)
         if op:
             recs = []
             for grid, start in maps:
@@ -284,6 +284,16 @@ def _vs_reference(gr: list[dict[str, Any]], ref: list[dict[str, Any]]) -> dict[s
     }
 
 
+def operating_point(ops: dict[str, Any], family: str, density: str) -> dict[str, float] | None:
+    """The (c1, c2) of one family and density: ``ops`` is {density: point} (all families) or
+    {family: {density: point}} (per family)."""
+    fam = ops.get(family)
+    if isinstance(fam, dict) and density in fam:
+        return fam[density]
+    p = ops.get(density)
+    return p if isinstance(p, dict) and "c2" in p else None
+
+
 def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for f in cfg.families:
@@ -294,7 +304,7 @@ def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, A
                 continue
             p = paper.TABLE1[paper.SKYPILOT][d]
             out[f][d] = {
-                **cfg.operating_points[d],
+                **operating_point(cfg.operating_points, f, d),
                 "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"],
                 "paper_cr": p[0] / 100, "paper_dr": p[2] / 100,
                 "beats_paper": bool(s["cr_mean"] * 100 > p[0] and s["dr_mean"] * 100 < p[2]),
@@ -320,6 +330,7 @@ def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[st
     hb = cfg.hub_bound
     kmax = int(hb.get("max_hubs", 2))
     tl = float(hb.get("time_limit_s", 10.0))
+    strict = bool(hb.get("strict_start", True))  # False: the looser relaxation (see max_cover_with_hubs)
     cells = [tuple(c) for c in hb.get("cells", [[f, d] for f in cfg.families for d in cfg.densities])]
     cache_path = Path(hb["cache"]) if hb.get("cache") else None
     if cache_path is not None and not cache_path.is_absolute():
@@ -332,10 +343,10 @@ def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[st
         per_map = []
         for e in range(cfg.episodes):
             grid, start = episode_map(f, d, e, cfg.seed, cfg.size)
-            key = f"{f}/{d}/{e}/seed{cfg.seed}/{cfg.size[0]}x{cfg.size[1]}/k{kmax}"
+            key = f"{f}/{d}/{e}/seed{cfg.seed}/{cfg.size[0]}x{cfg.size[1]}/k{kmax}" + ("" if strict else "/loose")
             if key not in cache:
                 cl = closure_for(grid)
-                rs = [max_cover_with_hubs(cl, cl.index[start], k, tl) for k in range(kmax + 1)]
+                rs = [max_cover_with_hubs(cl, cl.index[start], k, tl, strict_start=strict) for k in range(kmax + 1)]
                 cache[key] = {"free": grid.free_count, "time_limit_s": tl, "bounds": [r.bound for r in rs], "proved": [r.optimal for r in rs], "seconds": [r.seconds for r in rs]}
                 if cache_path is not None:
                     cache_path.parent.mkdir(parents=True, exist_ok=True)
@@ -361,6 +372,7 @@ def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[st
         out.setdefault(f, {})[d] = {
             "episodes": N,
             "max_hubs": kmax,
+            "strict_start": strict,
             "time_limit_s": max(r.get("time_limit_s", tl) for r in per_map),
             "mean_bound_cr": [statistics.fmean(r["bounds"][k] / r["free"] for r in per_map) for k in range(kmax + 1)],
             "proved": [sum(1 for r in per_map if r["proved"][k]) for k in range(kmax + 1)],

@@ -417,12 +417,20 @@ class GroundedPlanner:
             return None
         nodes = prob.nodes
         cells = prob.closure.cells
-        cand = [h for h in range(m) if len(ladj[h]) >= 3]
-        rng.shuffle(cand)
-        cand += [h for h in range(m) if len(ladj[h]) == 2 and h not in cand][: max(0, 8 - len(cand))]
+        branching = [h for h in range(m) if len(ladj[h]) >= 3]
+        others = [h for h in range(m) if len(ladj[h]) == 2]
+        rng.shuffle(branching)
+        rng.shuffle(others)
+
+        def hubs():  # branching cells first, then every other cell, then again (new draws)
+            first = branching + others[: max(0, 8 - len(branching))]
+            yield from first
+            while True:
+                yield from (branching + others)
+
         best: list[Cell] | None = None
         best_val = -np.inf
-        for h in cand:
+        for h in hubs():
             if time.perf_counter() > deadline:
                 break
             adj2 = [list(a) for a in ladj] + [list(ladj[h])]

@@ -6,8 +6,8 @@ multigraph (edge e flown x_e times) satisfies, for every cell v:
 
     deg(v) = 2 y_v - t_v + 2 w_v,   w_v <= 3 z_v,   z_v <= y_v,   t_v <= y_v
 
-with y_v = visited, t_v = v is an end of the trail (at most 2; the start is one unless it is a
-hub the walk returns to), z_v = v is a hub (sum z <= k), w_v = extra passes through a hub; an
+with y_v = visited, t_v = v is an end of the trail (the start is one, and then exactly one
+other cell is, unless the walk is closed: then the start is a hub and no cell is an end), z_v = v is a hub (sum z <= k), w_v = extra passes through a hub; an
 edge is flown twice only next to a hub (x_e <= 1 + z_u + z_v, the spur hub -> v -> hub), and the
 support is connected to the start (lazy cuts x(delta(C)) >= y_v for components C without the
 start). Every walk with <= k revisited cells gives a feasible point with the same visited set
@@ -40,9 +40,12 @@ class HubBound:
     seconds: float
 
 
-def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: float = 30.0) -> HubBound:
+def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: float = 30.0, strict_start: bool = True) -> HubBound:
     """Most cells (start included) a walk from ``start`` visits with at most ``hubs`` distinct
-    cells visited more than once; an upper bound if the time limit hits (see module doc)."""
+    cells visited more than once; an upper bound if the time limit hits (see module doc).
+    ``strict_start``: the trail starts AT the start (if the start has even degree the walk is
+    closed, so no other cell is an end). False drops that (at most two ends anywhere; the start
+    an end or a hub): a looser relaxation, still an upper bound, kept for cached results."""
     t0 = time.perf_counter()
     comp = closure.component(start)
     local = {int(g): i for i, g in enumerate(comp)}
@@ -77,11 +80,15 @@ def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: f
         rows.append((hstack([identity(E, format="csr"), csr_matrix((E, n)), -hub_inc, csr_matrix((E, 2 * n))]), -np.inf, 1.0))  # x_e <= 1 + z_u + z_v
     cons = [LinearConstraint(A.tocsr(), lo, hi) for A, lo, hi in rows]
     single = np.zeros((3, nv))
-    single[0, T : T + n] = 1.0  # at most two trail ends
+    if strict_start:
+        single[0, T : T + n] = 1.0  # ends other than the start <= t_start (parity: one, or none if closed)
+        single[0, T + s] = -1.0
+    else:
+        single[0, T : T + n] = 1.0  # at most two trail ends
     single[1, T + s] = 1.0
     single[1, Z + s] = 1.0  # the start is an end unless it is a hub
     single[2, Z : Z + n] = 1.0  # at most k hubs
-    cons.append(LinearConstraint(single, [0.0, 1.0, 0.0], [2.0, np.inf, float(hubs)]))
+    cons.append(LinearConstraint(single, [-np.inf, 1.0, 0.0], [0.0 if strict_start else 2.0, np.inf, float(hubs)]))
     cuts: list[np.ndarray] = []
 
     def cut_rows(group: np.ndarray) -> list[np.ndarray]:
