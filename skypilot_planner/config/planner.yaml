@@ -19,3 +19,4 @@ coverage_mapper:
     map_yaml: ""                 # map_server YAML to load and publish on /skypilot/map; empty = subscribe to it
     frame_id: map
     publish_period_s: 1.0        # /diagnostics period
+    vehicle_pose_topic: ""       # "" = radar fixes on /skypilot/pose; /skypilot/vehicle_pose = the autopilot's (RTK) pose

@@ -1,7 +1,7 @@
 """coverage_mapper: turns the pose stream into the coverage map M_t.
 
-Subscribes /skypilot/pose (PoseWithCovarianceStamped) and /skypilot/map (OccupancyGrid,
-transient local). With the ``map_yaml`` parameter it loads a map_server map itself and
+Subscribes /skypilot/pose (PoseWithCovarianceStamped; or, with ``vehicle_pose_topic``, the
+autopilot's PoseStamped) and /skypilot/map (OccupancyGrid, transient local). With the ``map_yaml`` parameter it loads a map_server map itself and
 publishes it on /skypilot/map (nav2's map_server is the alternative on a full ROS install).
 Publishes /skypilot/coverage_map (skypilot_msgs/CoverageMap, transient local) and
 /skypilot/coverage_grid (OccupancyGrid: obstacles 100, covered 0, not yet covered -1).
@@ -10,7 +10,7 @@ Serves /skypilot/reset_coverage (std_srvs/Trigger).
 
 from __future__ import annotations
 
-from geometry_msgs.msg import PoseWithCovarianceStamped
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from skypilot.grid import GridMap, load_map
@@ -22,7 +22,7 @@ from std_srvs.srv import Trigger
 from skypilot_planner import conversions
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid
-from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 from skypilot_common.runner import run_node
 
@@ -32,6 +32,10 @@ class CoverageMapperNode(Node):
         self.declare_parameter("map_yaml", "")
         self.declare_parameter("frame_id", "map")
         self.declare_parameter("publish_period_s", 1.0)
+        # Where positions come from: the radar localizer (default), or the autopilot's own
+        # estimate (RTK GNSS outdoors, as in the paper's field flights; an open field gives the
+        # radar nothing to fix on): vehicle_pose_topic: /skypilot/vehicle_pose (PoseStamped).
+        self.declare_parameter("vehicle_pose_topic", "")
         self.frame_id = self.get_parameter("frame_id").value
         self.tracker: CoverageTracker | None = None
         self.health = Health(self)
@@ -39,7 +43,11 @@ class CoverageMapperNode(Node):
         self.map_pub = self.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED)
         self.coverage_pub = self.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED)
         self.grid_pub = self.create_publisher(OccupancyGrid, "/skypilot/coverage_grid", LATCHED)
-        self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
+        vehicle_pose_topic = self.get_parameter("vehicle_pose_topic").value
+        if vehicle_pose_topic:
+            self.create_subscription(PoseStamped, vehicle_pose_topic, self.on_pose, SENSOR)
+        else:
+            self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
         self.create_service(Trigger, "/skypilot/reset_coverage", self.on_reset)
         self.create_timer(float(self.get_parameter("publish_period_s").value), self.on_timer)
 
@@ -75,11 +83,12 @@ class CoverageMapperNode(Node):
             self.health.set(ERROR, f"map rejected: {exc}")
             self.get_logger().error(f"map rejected: {exc}")
 
-    def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+    def on_pose(self, msg: PoseWithCovarianceStamped | PoseStamped) -> None:
         if self.tracker is None:
             return
+        pose = msg.pose.pose if isinstance(msg, PoseWithCovarianceStamped) else msg.pose
         try:
-            cell = conversions.cell_of_pose(self.tracker.grid, msg.pose.pose)
+            cell = conversions.cell_of_pose(self.tracker.grid, pose)
         except ValueError as exc:
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
             return

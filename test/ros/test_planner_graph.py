@@ -175,3 +175,16 @@ def test_a_refused_instruction_changes_nothing(graph, planner_graph):
     assert refused.message.startswith("instruction refused:")
     assert planner.session.instruction == "cover the bottom half"
     assert "refused" in planner.health.message
+
+
+def test_mapper_can_track_the_autopilot_pose_instead(graph, sample_map):
+    from geometry_msgs.msg import PoseStamped
+    from skypilot_common.qos import SENSOR
+
+    mapper = graph.add(CoverageMapperNode(context=graph.context, parameter_overrides=[
+        Parameter("map_yaml", value=str(sample_map)), Parameter("vehicle_pose_topic", value="/skypilot/vehicle_pose")]))
+    grid = load_map(sample_map)
+    pub = graph.node("autopilot").create_publisher(PoseStamped, "/skypilot/vehicle_pose", SENSOR)
+    pose = PoseStamped()
+    pose.pose.position.x, pose.pose.position.y = grid.cell_center((0, 0))
+    assert graph.wait_for(lambda: mapper.tracker.trajectory == [(0, 0)], step=lambda: pub.publish(pose))
