@@ -115,6 +115,7 @@ def test_full_table1_meets_the_acceptance(tmp_path):
             w = doc["walk_vs_reference"][fam][d]
             assert w["grounded"]["reference_proved"] == cfg.episodes
             assert w["grounded-40ms"]["excess_mean"] < 0.03
+            assert w["grounded-40ms"]["dr_minus_reference_pp"] < 1.0  # DR within 1 pp of the reference walk's
             excess.append(w["grounded"]["excess_mean"])
             assert doc["receding_horizon"][fam][d]["replan_p50_s"] < 0.005
     assert sum(excess) / len(excess) < 0.03
