@@ -19,6 +19,7 @@ def _tiny(**kw) -> Table1Config:
     cfg.planners = {"grounded": {}, "greedy": {}, "reference": {"time_limit_s": 20}}
     cfg.tradeoff_c2 = (1.0, 100.0)
     cfg.operating_points = {"sparse": {"c1": 1.0, "c2": 8.0}, "dense": {"c1": 1.0, "c2": 8.0}}
+    cfg.hub_bound = {"cells": [["blocks", "dense"]], "max_hubs": 1, "time_limit_s": 5}  # no cache: nothing written to the repo
     cfg.rh_episodes = 1
     cfg.growth_sizes = (10, 12)
     cfg.growth_episodes = 1
@@ -71,6 +72,8 @@ def test_tiny_run_writes_results_table_and_plots(tmp_path):
     assert res["operating_points"]["blocks"]["sparse"]["c2"] == 8.0
     assert res["operating_points"]["blocks"]["sparse"]["dr"] <= s["sparse"]["grounded"]["dr_mean"]
     assert [r["size"] for r in res["latency_growth"]] == [10, 12]
+    hb = res["hub_bound"]["blocks"]["dense"]
+    assert hb["episodes"] == 2 and 0 < hb["mean_bound_cr"][0] <= hb["mean_bound_cr"][1] <= 1.0
     rh = res["receding_horizon"]["blocks"]["sparse"]
     assert rh["cr_mean"] == 1.0 and rh["replans"] > 50
     table = (tmp_path / "table.md").read_text()
