@@ -40,6 +40,7 @@ hub_bound:                  # ILP upper bound on CR at the paper's DR (skypilot.
   time_limit_s: 5           # per ILP; on the limit the HiGHS dual bound (still an upper bound) is used
   strict_start: false       # the cached run used the looser relaxation (walk ends anywhere; still an upper bound)
   cache: bench/results/table1-seed0/hub_bound_cache.json   # per-map results (reruns reuse them)
+  seed: 0                   # only for the reported bench seed (other seeds skip the section)
 receding_horizon:           # plan, fly one cell, replan: latency of warm replans
   episodes: 10
   horizon: 1

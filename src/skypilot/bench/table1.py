@@ -244,7 +244,8 @@ def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], No
         "paper": {"table1": paper.TABLE1, "skypilot_latency_s": paper.SKYPILOT_LATENCY_S, "mcts_dense": paper.MCTS_DENSE},
         "episodes": records,
     }
-    if cfg.hub_bound:
+    hb_seed = cfg.hub_bound.get("seed") if cfg.hub_bound else None
+    if cfg.hub_bound and (hb_seed is None or int(hb_seed) == cfg.seed):
         log("hub bounds (ILP) ...")
         doc["hub_bound"] = hub_bounds(cfg, log=log)
     log("receding horizon replans ...")
