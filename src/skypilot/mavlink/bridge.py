@@ -479,26 +479,22 @@ class VehicleBridge:
         return self._cmd(self.commands.takeoff(self._home.alt_m + altitude_m),
                          f"takeoff to {altitude_m:.2f} m")
 
-    def hold(self) -> Outcome:
+    def _stop_and_set_mode(self, mode: str, label: str) -> Outcome:
+        """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own."""
         self._paused = True
         self._flying_wanted = False
         self._stop_flying()
         self.offboard.stop()
-        return self._cmd(self.commands.set_mode("hold"), "hold")
+        return self._cmd(self.commands.set_mode(mode), label)
+
+    def hold(self) -> Outcome:
+        return self._stop_and_set_mode("hold", "hold")
 
     def land(self) -> Outcome:
-        self._paused = True
-        self._flying_wanted = False
-        self._stop_flying()
-        self.offboard.stop()
-        return self._cmd(self.commands.set_mode("land"), "land")
+        return self._stop_and_set_mode("land", "land")
 
     def rtl(self) -> Outcome:
-        self._paused = True
-        self._flying_wanted = False
-        self._stop_flying()
-        self.offboard.stop()
-        return self._cmd(self.commands.set_mode("rtl"), "RTL")
+        return self._stop_and_set_mode("rtl", "RTL")
 
     def clear_mission(self) -> Outcome:
         self._flying_wanted = False
