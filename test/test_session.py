@@ -205,3 +205,14 @@ def test_sweep_waypoints_stay_inside_the_bridge_margin(grid):
     kept = plan_waypoints(grid, (0, 0), plan, edge_margin_m=0.5)
     assert min(min(x, y) for x, y in kept) >= 0.5
     assert max(max(x, y) for x, y in kept) <= grid.width * grid.resolution - 0.5
+
+
+def test_border_jitter_is_not_a_revisit(grid):
+    tracker = CoverageTracker(grid)
+    y = grid.cell_center((0, 0))[1]
+    # Along the border x = 2 m between (0, 0) and (1, 0): a fix wobbling by +/- 5 cm.
+    for x in (1.0, 1.97, 2.03, 1.98, 2.04, 2.5, 3.0, 2.05, 1.96):
+        tracker.update_position(x, y, hysteresis_m=0.2)
+    assert tracker.trajectory == [(0, 0), (1, 0)]
+    tracker.update_position(1.5, y, hysteresis_m=0.2)  # really back, well inside: a revisit
+    assert tracker.trajectory == [(0, 0), (1, 0), (0, 0)]

@@ -7,6 +7,8 @@ radar_localizer:
     search_radius_m: 0.5     # correlative pre-search around the prior before least squares
     max_rmse_m: 0.25         # reject fixes that fit the map worse than this
     min_beams: 8             # fewer valid returns: no fix
+    min_inlier_ratio: 0.8    # share of the returns that must land on the map
+    prior_topic: ""          # "" = seed from the last fix; /skypilot/vehicle_pose = from the autopilot's estimate
     altitude_m: 0.8          # z of the published pose (the field is planar)
     max_attitude_skew_s: 0.15 # use the attitude stamped nearest the scan; none this close: reject
     max_jump_m: 1.5          # reject fixes farther than this + max_speed_m_s x elapsed from the last

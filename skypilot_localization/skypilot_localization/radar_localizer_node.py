@@ -16,7 +16,7 @@ import math
 from collections import deque
 
 import numpy as np
-from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from rclpy.time import Time
@@ -42,6 +42,10 @@ class RadarLocalizerNode(Node):
         self.declare_parameter("search_radius_m", 0.5)  # correlative pre-search around the prior
         self.declare_parameter("max_rmse_m", 0.25)
         self.declare_parameter("min_beams", 8)
+        self.declare_parameter("min_inlier_ratio", 0.8)  # share of returns that must land on the map
+        # Seed each fix from the autopilot's own estimate (PoseStamped, e.g. /skypilot/vehicle_pose
+        # from the bridge), as AMCL seeds from odometry; "" = from the last radar fix.
+        self.declare_parameter("prior_topic", "")
         self.declare_parameter("altitude_m", 0.8)
         self.declare_parameter("max_attitude_skew_s", 0.15)  # scan and attitude stamps must agree
         self.declare_parameter("max_jump_m", 1.5)  # plus max_speed x time since the last fix
@@ -49,7 +53,8 @@ class RadarLocalizerNode(Node):
         p = lambda n: self.get_parameter(n).value  # noqa: E731
         self.frame_id = p("frame_id")
         self.config = MatcherConfig(min_beams=int(p("min_beams")), max_rmse_m=float(p("max_rmse_m")),
-                                    search_radius_m=float(p("search_radius_m")))
+                                    search_radius_m=float(p("search_radius_m")),
+                                    min_inlier_ratio=float(p("min_inlier_ratio")))
         self.occupied_thresh = int(p("occupied_thresh"))
         self.altitude_m = float(p("altitude_m"))
         self.max_skew_ns = int(float(p("max_attitude_skew_s")) * 1e9)
@@ -68,6 +73,8 @@ class RadarLocalizerNode(Node):
         self.create_subscription(QuaternionStamped, "/skypilot/attitude", self.on_attitude, SENSOR)
         self.create_subscription(PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose, RELIABLE)
         self.create_subscription(LaserScan, "/skypilot/scan", self.on_scan, SENSOR)
+        if p("prior_topic"):
+            self.create_subscription(PoseStamped, p("prior_topic"), self.on_prior, SENSOR)
         self.create_timer(1.0, self.health.publish)
 
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -99,6 +106,11 @@ class RadarLocalizerNode(Node):
         self.prior = (msg.pose.pose.position.x, msg.pose.pose.position.y)
         self.motion.reset(*self.prior)
         self.get_logger().info(f"prior set to ({self.prior[0]:.2f}, {self.prior[1]:.2f}) m")
+
+    def on_prior(self, msg: PoseStamped) -> None:
+        t = Time.from_msg(msg.header.stamp).nanoseconds * 1e-9
+        self.prior = (msg.pose.position.x, msg.pose.position.y)
+        self.motion.reset(*self.prior, t=t or None)
 
     def on_scan(self, msg: LaserScan) -> None:
         if self.sdf is None or self.yaw is None or self.prior is None:

@@ -19,4 +19,5 @@ coverage_mapper:
     map_yaml: ""                 # map_server YAML to load and publish on /skypilot/map; empty = subscribe to it
     frame_id: map
     publish_period_s: 1.0        # /diagnostics period
+    hysteresis_m: 0.2            # a new cell counts once the pose is this far inside it (border jitter)
     vehicle_pose_topic: ""       # "" = radar fixes on /skypilot/pose; /skypilot/vehicle_pose = the autopilot's (RTK) pose

@@ -36,6 +36,7 @@ class CoverageMapperNode(Node):
         # estimate (RTK GNSS outdoors, as in the paper's field flights; an open field gives the
         # radar nothing to fix on): vehicle_pose_topic: /skypilot/vehicle_pose (PoseStamped).
         self.declare_parameter("vehicle_pose_topic", "")
+        self.declare_parameter("hysteresis_m", 0.2)  # a new cell counts once the pose is this far inside it
         self.frame_id = self.get_parameter("frame_id").value
         self.tracker: CoverageTracker | None = None
         self.health = Health(self)
@@ -92,7 +93,8 @@ class CoverageMapperNode(Node):
         except ValueError as exc:
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
             return
-        if self.tracker.update(cell):
+        hysteresis = float(self.get_parameter("hysteresis_m").value)
+        if self.tracker.update_position(pose.position.x, pose.position.y, hysteresis):
             if not self.tracker.grid.is_free(cell):
                 self.get_logger().error(f"vehicle reported inside obstacle cell {cell}")
             self.publish_coverage()

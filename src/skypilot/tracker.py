@@ -6,6 +6,7 @@ cell is one visit and leaving and coming back is a revisit (the paper's DR).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from skypilot.coverage import CoverageState, CoverageMetrics, evaluate_trajectory
@@ -35,6 +36,19 @@ class CoverageTracker:
         self.trajectory.append(cell)
         self.coverage.visit(cell)
         return True
+
+    def update_position(self, x: float, y: float, hysteresis_m: float = 0.0) -> bool:
+        """Feed an ENU position. A new cell counts only once the position is ``hysteresis_m``
+        inside it: a fix jittering on a cell border would otherwise log an entry, a revisit
+        and an off-course replan for every crossing it did not make."""
+        res, (ox, oy) = self.grid.resolution, self.grid.origin
+        cell = (math.floor((x - ox) / res), math.floor((y - oy) / res))
+        if self.trajectory and cell != self.trajectory[-1] and hysteresis_m > 0:
+            fx, fy = (x - ox) / res - cell[0], (y - oy) / res - cell[1]  # [0, 1) inside the cell
+            h = min(hysteresis_m / res, 0.49)
+            if not (h <= fx <= 1 - h and h <= fy <= 1 - h):
+                return False
+        return self.update(cell)
 
     def reset(self) -> None:
         """Forget the flight so far (new mission over the same field)."""
