@@ -1,4 +1,4 @@
-"""GridMap, regions, map files and the seeded map families."""
+"""GridMap, map files and the seeded map families (and that regions follow the grid axes)."""
 
 from __future__ import annotations
 
@@ -13,12 +13,8 @@ from skypilot.grid import (
     GridError,
     GridMap,
     check_start,
-    column_cells,
     generate_map,
     load_map,
-    rect_cells,
-    region_cells,
-    row_cells,
     save_map,
 )
 
@@ -93,20 +89,17 @@ def test_maps_are_immutable_and_compare_by_content():
     assert g != GridMap.from_text(L_MAP, resolution=1.0)
 
 
-def test_regions_quadrants_halves_rows_columns_rects():
-    g = GridMap(np.zeros((10, 10), dtype=bool))
-    q1 = region_cells(g, "quadrant I")
+def test_regions_follow_the_grid_conventions():
+    # Regions live in skypilot.regions; here: they agree with the grid's axes (y north from the
+    # south edge, quadrant I top-right).
+    from skypilot import regions
+
+    q1 = regions.quadrant(1, 10, 10).cells
     assert len(q1) == 25 and (9, 9) in q1 and (5, 5) in q1 and (4, 5) not in q1
-    assert (0, 9) in region_cells(g, "II") and (0, 0) in region_cells(g, "III") and (9, 0) in region_cells(g, "IV")
-    assert region_cells(g, "top") == region_cells(g, "I") | region_cells(g, "II")
-    assert len(region_cells(g, "left")) == 50
-    assert row_cells(g, 0) == frozenset((x, 0) for x in range(10))
-    assert column_cells(g, 3) == frozenset((3, y) for y in range(10))
-    assert rect_cells(g, 8, 8, 12, 9) == frozenset({(8, 8), (9, 8), (8, 9), (9, 9)})
-    with pytest.raises(GridError, match="unknown region"):
-        region_cells(g, "upstairs")
-    with pytest.raises(GridError, match="row 10"):
-        row_cells(g, 10)
+    assert (0, 9) in regions.quadrant(2, 10, 10).cells and (0, 0) in regions.quadrant(3, 10, 10).cells
+    assert (9, 0) in regions.quadrant(4, 10, 10).cells
+    assert regions.half("north", 10, 10).cells == q1 | regions.quadrant(2, 10, 10).cells
+    assert regions.rows(0, 0, 10, 10).cells == frozenset((x, 0) for x in range(10))
 
 
 def test_sample_field_loads_as_documented(sample_map):

@@ -1,4 +1,4 @@
-"""Grid world: the occupancy grid the drone plans on, its cells, named regions and map families.
+"""Grid world: the occupancy grid the drone plans on, its cells, map files and map families.
 
 Conventions (DESIGN.md): a cell is ``(x, y)`` with x east (column) and y north (row counted from
 the SOUTH edge), so ``obstacles[y, x]`` and ``index = y * width + x`` as in
@@ -198,56 +198,8 @@ def check_start(grid: GridMap, start: Cell) -> Cell:
     return s
 
 
-# --- named regions (the instruction parser maps words onto these) ----------------------------
-def _halves(n: int) -> int:
-    return (n + 1) // 2  # lower half gets the middle row/column of an odd side
-
-
-def region_cells(grid: GridMap, name: str) -> frozenset[Cell]:
-    """Cells (free or not) of a named region: quadrants 'I'..'IV' (I = top-right, II = top-left,
-    III = bottom-left, IV = bottom-right), halves 'top'/'bottom'/'left'/'right' (also 'north' ...),
-    'all'. On odd sides the middle row/column belongs to the bottom/left half."""
-    key = name.strip().lower().replace("quadrant", "").strip()
-    mx, my = _halves(grid.width), _halves(grid.height)
-    xs_left, xs_right = range(0, mx), range(mx, grid.width)
-    ys_bottom, ys_top = range(0, my), range(my, grid.height)
-    table = {
-        "i": (xs_right, ys_top), "1": (xs_right, ys_top),
-        "ii": (xs_left, ys_top), "2": (xs_left, ys_top),
-        "iii": (xs_left, ys_bottom), "3": (xs_left, ys_bottom),
-        "iv": (xs_right, ys_bottom), "4": (xs_right, ys_bottom),
-        "top": (range(grid.width), ys_top), "north": (range(grid.width), ys_top),
-        "bottom": (range(grid.width), ys_bottom), "south": (range(grid.width), ys_bottom),
-        "left": (xs_left, range(grid.height)), "west": (xs_left, range(grid.height)),
-        "right": (xs_right, range(grid.height)), "east": (xs_right, range(grid.height)),
-        "all": (range(grid.width), range(grid.height)),
-    }
-    if key not in table:
-        raise GridError(f"unknown region {name!r}; known: quadrants I-IV, top/bottom/left/right, all")
-    xs, ys = table[key]
-    return frozenset((x, y) for x in xs for y in ys)
-
-
-def rect_cells(grid: GridMap, x0: int, y0: int, x1: int, y1: int) -> frozenset[Cell]:
-    """Cells of the inclusive rectangle between corners (x0, y0) and (x1, y1), clipped to the map."""
-    xa, xb = sorted((x0, x1))
-    ya, yb = sorted((y0, y1))
-    return frozenset(
-        (x, y) for x in range(max(xa, 0), min(xb, grid.width - 1) + 1) for y in range(max(ya, 0), min(yb, grid.height - 1) + 1)
-    )
-
-
-def row_cells(grid: GridMap, y: int) -> frozenset[Cell]:
-    """Row ``y`` counted from the south edge."""
-    if not 0 <= y < grid.height:
-        raise GridError(f"row {y} is outside the map (0..{grid.height - 1})")
-    return frozenset((x, y) for x in range(grid.width))
-
-
-def column_cells(grid: GridMap, x: int) -> frozenset[Cell]:
-    if not 0 <= x < grid.width:
-        raise GridError(f"column {x} is outside the map (0..{grid.width - 1})")
-    return frozenset((x, y) for y in range(grid.height))
+# Named regions (quadrants, halves, rows, columns, rectangles) live in skypilot.regions: they
+# need only the field's size, and the instruction parser is their main user.
 
 
 # --- files -----------------------------------------------------------------------------------

@@ -6,7 +6,7 @@ field size alone, so the parser does not need a map; obstacles are applied later
 
 Quadrants follow DESIGN.md: I = top-right (north-east), II = top-left, III = bottom-left,
 IV = bottom-right. On an odd side the middle row / column belongs to the bottom / left half
-(the same split as ``skypilot.grid.region_cells``), so halves and quadrants never overlap.
+(the same split everywhere), so halves and quadrants never overlap.
 
 Every constructor raises :class:`RegionError` (a ``ValueError``) for a region that lies
 outside the field, instead of clipping it silently: an operator who says "(12, 3)" on a
