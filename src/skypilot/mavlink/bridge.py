@@ -331,13 +331,8 @@ class VehicleBridge:
     def submit_plan(self, cells: Sequence[tuple[int, int]]) -> Outcome:
         """Validate a whole cell plan; nothing is sent unless every cell passes."""
         cells = [(int(c[0]), int(c[1])) for c in cells]
-        check = self.check_plan(cells)
-        if not check.ok:
-            log.warning(check.message)
-            self._status = check.message
-            return Outcome(False, check.message)
-        if self._frame is None:
-            return Outcome(False, "plan refused: no HOME_POSITION from the vehicle yet")
+        if (refused := self._refusal(self.check_plan(cells), "plan")) is not None:
+            return refused
         frame = self._frame.field
         targets = [frame.cell_to_enu(c) for c in cells]
         return self._accept_targets(targets, f"{len(cells)} cells")
@@ -348,22 +343,25 @@ class VehicleBridge:
         pts = [(float(x), float(y)) for x, y in points]
         step = self.config.limits.resolution * (1.0 + 1e-6)
         check = check_points(self.config.limits, pts, self.config.altitude_m, max_step_m=step)
+        if (refused := self._refusal(check, "plan")) is not None:
+            return refused
+        return self._accept_targets(pts, f"{len(pts)} waypoints")
+
+    def submit_waypoint(self, x: float, y: float) -> Outcome:
+        check = check_points(self.config.limits, [(x, y)], self.config.altitude_m)
+        if (refused := self._refusal(check, "waypoint")) is not None:
+            return refused
+        return self._accept_targets([(x, y)], f"waypoint ({x:.2f}, {y:.2f})")
+
+    def _refusal(self, check: PlanCheck, what: str) -> Outcome | None:
+        """Why ``what`` cannot be flown (a failed safety check, no home yet), or None."""
         if not check.ok:
             log.warning(check.message)
             self._status = check.message
             return Outcome(False, check.message)
         if self._frame is None:
-            return Outcome(False, "plan refused: no HOME_POSITION from the vehicle yet")
-        return self._accept_targets(pts, f"{len(pts)} waypoints")
-
-    def submit_waypoint(self, x: float, y: float) -> Outcome:
-        check = check_points(self.config.limits, [(x, y)], self.config.altitude_m)
-        if not check.ok:
-            self._status = check.message
-            return Outcome(False, check.message)
-        if self._frame is None:
-            return Outcome(False, "waypoint refused: no HOME_POSITION from the vehicle yet")
-        return self._accept_targets([(x, y)], f"waypoint ({x:.2f}, {y:.2f})")
+            return Outcome(False, f"{what} refused: no HOME_POSITION from the vehicle yet")
+        return None
 
     def _accept_targets(self, targets: list[tuple[float, float]], what: str) -> Outcome:
         assert self._frame is not None
