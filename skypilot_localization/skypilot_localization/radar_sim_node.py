@@ -17,6 +17,7 @@ from skypilot.grid import GridMap, load_map
 from skypilot.sim.radar import RadarModel, simulate_scan
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
+from skypilot_common.scans import laser_scan_msg
 from skypilot_common.qos import LATCHED, SENSOR
 
 from skypilot_common.runner import run_node
@@ -57,16 +58,9 @@ class RadarSimNode(Node):
             return
         pos = self.pose.pose.position
         scan = simulate_scan(self.grid, pos.x, pos.y, yaw_of(self.pose.pose.orientation), self.model, self.rng)
-        msg = LaserScan()
         # The scan is of the pose it was cast from: carry that pose's stamp, so the localizer
         # pairs it with the attitude of the same instant.
-        msg.header.stamp = self.pose.header.stamp
-        msg.header.frame_id = "radar"
-        msg.angle_min = float(scan.angle_min)
-        msg.angle_increment = float(scan.angle_increment)
-        msg.angle_max = float(scan.angle_min + scan.angle_increment * (scan.ranges.size - 1))
-        msg.range_min, msg.range_max = float(scan.range_min), float(scan.range_max)
-        msg.ranges = scan.ranges.astype(np.float32).tolist()
+        msg = laser_scan_msg(scan, stamp=self.pose.header.stamp)
         self.scan_pub.publish(msg)
 
 

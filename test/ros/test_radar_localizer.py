@@ -13,20 +13,10 @@ from sensor_msgs.msg import LaserScan
 from skypilot.grid import load_map
 from skypilot.sim.radar import RadarModel, simulate_scan
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+from skypilot_common.scans import laser_scan_msg
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 
 pytestmark = pytest.mark.ros
-
-
-def scan_msg(scan) -> LaserScan:
-    msg = LaserScan()
-    msg.header.frame_id = "radar"
-    msg.angle_min = float(scan.angle_min)
-    msg.angle_increment = float(scan.angle_increment)
-    msg.angle_max = float(scan.angle_min + scan.angle_increment * (scan.ranges.size - 1))
-    msg.range_min, msg.range_max = float(scan.range_min), float(scan.range_max)
-    msg.ranges = [float(r) for r in scan.ranges]
-    return msg
 
 
 @pytest.fixture
@@ -55,7 +45,7 @@ def localizer_graph(graph, sample_map):
 
 def test_scan_gives_a_pose_within_centimetres(graph, localizer_graph):
     grid, (x, y, yaw), _node, scan_pub, poses = localizer_graph
-    msg = scan_msg(simulate_scan(grid, x, y, yaw, RadarModel(beams=90)))
+    msg = laser_scan_msg(simulate_scan(grid, x, y, yaw, RadarModel(beams=90)))
     assert graph.wait_for(lambda: bool(poses), step=lambda: scan_pub.publish(msg))
     pose = poses[-1].pose
     assert math.hypot(pose.pose.position.x - x, pose.pose.position.y - y) < 0.05
@@ -66,7 +56,7 @@ def test_scan_gives_a_pose_within_centimetres(graph, localizer_graph):
 
 def test_an_all_nan_scan_publishes_nothing_and_is_counted(graph, localizer_graph):
     grid, (x, y, yaw), node, scan_pub, poses = localizer_graph
-    msg = scan_msg(simulate_scan(grid, x, y, yaw, RadarModel(beams=90)))
+    msg = laser_scan_msg(simulate_scan(grid, x, y, yaw, RadarModel(beams=90)))
     msg.ranges = [float("nan")] * len(msg.ranges)
     assert graph.wait_for(lambda: node.rejections >= 3, step=lambda: scan_pub.publish(msg))
     assert poses == []
