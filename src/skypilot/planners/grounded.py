@@ -24,6 +24,7 @@ from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.planners.base import Plan
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
+from skypilot.planners.native_tour import native_search_order
 from skypilot.planners.tour import candidate_lists, fast_local_search, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
 
 RUIN_SHARE = 0.7  # share of ILS kicks that ruin-and-recreate an area (the rest: random 2-/3-opt)
@@ -51,6 +52,9 @@ def search_order(
     m = D.shape[0] - 1
     if m <= 2:
         return np.arange(m + 1, dtype=np.int64)
+    native = native_search_order(D, adj, deg, rng, restarts, deadline, warm=warm, kicks=kicks)
+    if native is not None:  # the same search in C: far more descents and kicks per millisecond
+        return native
     cand = candidate_lists(D, k_cand)
     if fast:  # pure-Python descents (cheap per kick); the array descent polishes the winner
         Dl = D.tolist()

@@ -1,0 +1,40 @@
+"""C search kernels, loaded with ctypes (no Python C API, so no build per Python version).
+
+``make`` builds ``libskypilot_native.so`` here from the ``*.c`` files beside this module
+(``scripts/build_native.sh``). Every caller has a pure-Python fallback: when the library is
+missing, or ``SKYPILOT_NATIVE=0`` is set, ``load()`` returns None and logs why once, and the
+planners run their Python search (same results in kind, fewer iterations per millisecond).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import logging
+import os
+from pathlib import Path
+
+LIB_PATH = Path(__file__).with_name("libskypilot_native.so")
+_log = logging.getLogger(__name__)
+_lib: ctypes.CDLL | None = None
+_tried = False
+
+
+def load() -> ctypes.CDLL | None:
+    """The native library, or None (missing, or disabled by SKYPILOT_NATIVE=0)."""
+    global _lib, _tried
+    if os.environ.get("SKYPILOT_NATIVE", "1") == "0":
+        return None
+    if not _tried:
+        _tried = True
+        if not LIB_PATH.exists():
+            _log.warning("native search kernels not built (%s missing; run `make setup`): using the slower Python search", LIB_PATH.name)
+        else:
+            try:
+                _lib = ctypes.CDLL(str(LIB_PATH))
+            except OSError as exc:
+                _log.warning("cannot load %s (%s): using the slower Python search", LIB_PATH, exc)
+    return _lib
+
+
+def available() -> bool:
+    return load() is not None
