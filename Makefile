@@ -5,12 +5,18 @@ VENV_STAMP := .venv/.skypilot-stamp
 WS_STAMP := install/.skypilot-stamp
 ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup
 WS_SOURCES := $(shell find $(ROS_PKGS) -type f -not -name '*.pyc' -not -path '*/__pycache__/*' 2>/dev/null)
+NATIVE_LIB := src/skypilot/native/libskypilot_native.so
+NATIVE_SRC := $(wildcard src/skypilot/native/*.c src/skypilot/native/*.h)
 RUN := scripts/run.sh
 PYTEST_ARGS ?=
 
 .PHONY: setup test test-slow test-all demo demo-plan bench clean distclean
 
-setup: $(WS_STAMP)
+setup: $(WS_STAMP) $(NATIVE_LIB)
+
+# C search kernels for the planners (ctypes; the planners fall back to Python without them)
+$(NATIVE_LIB): $(NATIVE_SRC) scripts/build_native.sh
+	scripts/build_native.sh
 
 $(VENV_STAMP): requirements/ros-wheels.txt requirements/core.txt requirements/ml.txt requirements/lock.txt pyproject.toml scripts/setup_venv.sh
 	scripts/setup_venv.sh
@@ -47,7 +53,7 @@ bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench
 
 clean:
-	rm -rf build install log out
+	rm -rf build install log out $(NATIVE_LIB)
 
 distclean: clean
 	rm -rf .venv

@@ -1,12 +1,65 @@
-"""The grounded planner's open-tour search in C (src/skypilot/native/tour.c), via ctypes."""
+"""The grounded planner's open-tour search in C (src/skypilot/native/tour.c), via ctypes.
+
+Same search as ``grounded.search_order`` (greedy restarts, 2-opt / Or-opt descents, iterated
+local search) at roughly a hundred times the moves per millisecond, so the 8 ms budget of a
+10 x 10 plan reaches walks the Python search needs about 40 ms or more for.
+"""
 
 from __future__ import annotations
 
+import ctypes
+import time
+
 import numpy as np
+
+from skypilot import native
+from skypilot.planners.tour import candidate_lists
+
+K_CAND = 8  # near neighbours per cell for Or-opt insertions
+
+_I32P = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
+_I64P = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
+_configured: set[int] = set()
+
+
+def _fn() -> ctypes._CFuncPtr | None:  # type: ignore[name-defined]
+    lib = native.load()
+    if lib is None:
+        return None
+    f = lib.sp_tour_search
+    if id(lib) not in _configured:
+        f.restype = ctypes.c_long
+        f.argtypes = [ctypes.c_int, _I32P, ctypes.c_int, _I32P, ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
+                      ctypes.c_double, ctypes.c_uint64, _I64P, _I64P]
+        _configured.add(id(lib))
+    return f
 
 
 def native_search_order(D: np.ndarray, adj: list[np.ndarray], deg: np.ndarray, rng: np.random.Generator, restarts: int, deadline: float,
-                        warm: np.ndarray | None = None, kicks: int = 10_000) -> np.ndarray | None:
-    """Best open tour (node 0 first, dummy last) found in C before ``deadline``, or None when
-    the native library is not available (the caller then runs the Python search)."""
-    return None
+                        warm: np.ndarray | None = None, kicks: int = 10_000, stats: dict[str, int] | None = None) -> np.ndarray | None:
+    """Best open tour (node 0 first, dummy last) found in C before ``deadline`` (a
+    ``time.perf_counter()`` instant), or None when the native library is not available (the
+    caller then runs the Python search). ``adj``/``deg`` are implied by D (unit distances)."""
+    f = _fn()
+    if f is None:
+        return None
+    n = D.shape[0]
+    Dc = np.ascontiguousarray(D, dtype=np.int32)
+    cand = candidate_lists(Dc, K_CAND).astype(np.int32)
+    cand[cand == np.arange(n)[:, None]] = -1  # the padding (the node itself): no candidate
+    cand = np.ascontiguousarray(cand)
+    out = np.empty(n, dtype=np.int64)
+    st = np.zeros(2, dtype=np.int64)
+    w = None
+    if warm is not None:
+        w = np.ascontiguousarray(warm, dtype=np.int64)
+        if w.shape != (n,) or w[0] != 0 or w[-1] != n - 1 or len(np.unique(w)) != n:
+            raise ValueError("warm start must be a permutation of all nodes, node 0 first, dummy last")
+    seed = int(rng.integers(0, 2**63 - 1))
+    budget = max(0.0, deadline - time.perf_counter())
+    length = f(n, Dc, cand.shape[1], cand, None if w is None else w.ctypes.data, max(0, int(restarts)), max(0, int(kicks)), budget, seed, out, st)
+    if length < 0:
+        raise RuntimeError("native tour search failed (bad input or out of memory)")
+    if stats is not None:
+        stats.update(descents=int(st[0]), kicks=int(st[1]), length=int(length))
+    return out
