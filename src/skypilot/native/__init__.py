@@ -1,6 +1,6 @@
 """C search kernels, loaded with ctypes (no Python C API, so no build per Python version).
 
-``make`` builds ``libskypilot_native.so`` here from the ``*.c`` files beside this module
+``make`` builds ``lib/libskypilot_native.so`` here from the ``*.c`` files beside this module
 (``scripts/build_native.sh``). Every caller has a pure-Python fallback: when the library is
 missing, or ``SKYPILOT_NATIVE=0`` is set, ``load()`` returns None and logs why once, and the
 planners run their Python search (same results in kind, fewer iterations per millisecond).
@@ -13,7 +13,7 @@ import logging
 import os
 from pathlib import Path
 
-LIB_PATH = Path(__file__).with_name("libskypilot_native.so")
+LIB_PATH = Path(__file__).parent / "lib" / "libskypilot_native.so"
 _log = logging.getLogger(__name__)
 _lib: ctypes.CDLL | None = None
 _tried = False
