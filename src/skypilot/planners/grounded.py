@@ -24,6 +24,7 @@ from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.planners.base import Plan
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
+from skypilot.planners import long_walk
 from skypilot.planners.native_tour import native_search_order
 from skypilot.planners.tour import candidate_lists, fast_local_search, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
 
@@ -311,7 +312,12 @@ class GroundedPlanner:
     warm_kicks: int = 2
     path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
     path_budget_s: float = 0.05  # c2 > 0: extra time for them
-    hub_budget_s: float = 0.15  # c2 > 0: time for one-hub paths (see _hub_paths); 0 = off
+    hub_budget_s: float = 0.15  # c2 > 0, Python search: time for one-hub paths (see _hub_paths); 0 = off
+    native_long_walks: bool = True  # c2 > 0: the C fewest-revisits search (long_walk) when built; else the Python one
+    long_walk_budget_s: float | None = None  # its budget; None = auto (0.12 s on 10 x 10, more on big maps)
+    long_walk_k_share: float = 0.4  # share of it for the k = 0, 1, 2 longest walks (the rest: the trade-off front)
+    warm_long_walk_share: float = 0.25  # replans (warm-started) search this share of it
+    native_path_tries: int = 4  # with the native search: Python revisit-free-first walks still tried
     dr_tie_break: bool = False  # among equally short walks prefer lower DR (costs search time)
     hub_transits: bool = True  # c2 > 0: transits that reuse already revisited cells
     fast_search: bool = True  # cold plans: pure-Python descents (about 2x cheaper each), so more restarts fit
@@ -472,9 +478,11 @@ class GroundedPlanner:
         walks = [("shortest covering walk found", self._polish(prob, prob.cells_of_order(order)))]
         if self.c2 > 0:
             ladj = [a.tolist() for a in adj]
+            native_walks = self._native_long_walks(prob, ladj, walks[0][1], rng, warm is not None) if self.native_long_walks else None
+            tries = self.path_tries if native_walks is None else min(self.path_tries, self.native_path_tries)
             best_walk: list[Cell] | None = None
             best_val = -np.inf
-            for _ in range(self.path_tries):
+            for _ in range(tries):
                 explicit = hub_walk(ladj, m, rng) if self.hub_transits else None
                 if explicit is not None:
                     nodes = prob.nodes
@@ -489,7 +497,46 @@ class GroundedPlanner:
                     break
             assert best_walk is not None
             walks.append(("revisit-free paths first", best_walk))
-            hub = self._hub_paths(prob, ladj, m, rng, time.perf_counter() + self.hub_budget_s)
-            if hub is not None:
-                walks.append(("revisit-free path through one hub cell", hub))
+            if native_walks is not None:
+                walks.extend(native_walks)
+            else:
+                hub = self._hub_paths(prob, ladj, m, rng, time.perf_counter() + self.hub_budget_s)
+                if hub is not None:
+                    walks.append(("revisit-free path through one hub cell", hub))
         return walks
+
+    def long_walk_budget(self, nodes: int) -> float:
+        """Seconds for the native fewest-revisits search (c2 > 0)."""
+        if self.long_walk_budget_s is not None:
+            return self.long_walk_budget_s
+        return min(0.12 * max(1.0, nodes / 100), 0.6)
+
+    def _native_long_walks(self, prob: Problem, ladj: list[list[int]], covering: list[Cell], rng: np.random.Generator, warm: bool) -> list[tuple[str, list[Cell]]] | None:
+        """c2 > 0, native kernel (skypilot.planners.long_walk): the longest walks with k = 0, 1, 2
+        revisited cells, then the covered-vs-revisited trade-off down from the covering walk's
+        revisited cells (drop the hub that costs least, one at a time). Every walk found is a
+        candidate (each stops where c1 CR - c2 DR is highest). None without the kernel."""
+        if not long_walk.available():
+            return None
+        m = len(ladj)
+        nodes = prob.nodes
+        cells = prob.closure.cells
+        local = [cells[int(g)] for g in nodes]
+        color = [(x + y) & 1 for x, y in local]
+        budget = self.long_walk_budget(m) * (self.warm_long_walk_share if warm else 1.0)
+        t = time.perf_counter()
+        seed = int(rng.integers(1 << 31))
+        ks = long_walk.long_walks(ladj, color, 0, 2, budget * self.long_walk_k_share, seed=seed, copies=2)
+        if ks is None:
+            return None
+        front = long_walk.Front({})
+        for r in ks:
+            front.add(r.walk)
+        loc = {c: i for i, c in enumerate(local)}
+        seed_walk = [0] + [loc.get(c, -1) for c in covering]
+        seeds = [seed_walk] if -1 not in seed_walk and len(seed_walk) > 1 else []
+        long_walk.hub_front(ladj, color, 0, seeds, t + budget, front=front, seed=seed)
+        out = []
+        for r, v, w in front.walks():
+            out.append((f"fewest-revisits walk ({r} revisited cell(s))", [local[i] for i in w[1:]]))
+        return out

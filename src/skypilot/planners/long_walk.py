@@ -1,0 +1,392 @@
+"""Longest walks with few revisited cells, for the grounded planner's c2 > 0 trade-off.
+
+The paper's DR counts DISTINCT cells visited more than once, so a walk that visits every cell
+once except k "hub" cells costs k revisited cells however often the hubs are crossed. Such a
+walk is a simple path from the start in the graph where each hub h gets a copy (with h's
+neighbours, enterable only after h): the C kernel (src/skypilot/native/paths.c, branch and
+bound over biconnected blocks and colour classes, restarts with doubling node limits) finds
+the longest such path; this module picks the hubs.
+
+``long_walks`` returns, per k = 0 .. kmax, the longest walk found with at most k revisited
+cells, within a time budget. Hubs for k = 1: every cell, the most promising first (a quick
+probe of each, then deeper searches that only look for paths longer than the best so far, so
+hopeless hubs are cut off by the bound at once); for k = 2: pairs from the best single hubs.
+Without the native library (or with SKYPILOT_NATIVE=0) ``long_walks`` returns None and the
+planner uses its Python search (rotation-extension paths, ``grounded.long_simple_path``).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from skypilot import native
+
+_c_int_p = ctypes.POINTER(ctypes.c_int)
+_c_ll_p = ctypes.POINTER(ctypes.c_longlong)
+_bound: ctypes.CDLL | None = None
+
+
+def _lib() -> ctypes.CDLL | None:
+    global _bound
+    lib = native.load()
+    if lib is None or not hasattr(lib, "sp_paths_longest"):
+        return None
+    if _bound is not lib:
+        f = lib.sp_paths_longest
+        f.restype = ctypes.c_int
+        f.argtypes = [ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_int_p, _c_int_p, ctypes.c_int, ctypes.c_int, ctypes.c_int,
+                      ctypes.c_longlong, ctypes.c_longlong, ctypes.c_double, ctypes.c_ulonglong, _c_int_p, ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_ll_p]
+        g = lib.sp_paths_root_bound
+        g.restype = ctypes.c_int
+        g.argtypes = [ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_int_p, ctypes.c_int, ctypes.c_int]
+        _bound = lib
+    return lib
+
+
+def available() -> bool:
+    return _lib() is not None
+
+
+def _ptr(a: np.ndarray) -> ctypes._Pointer:  # type: ignore[type-arg]
+    return a.ctypes.data_as(_c_int_p)
+
+
+@dataclass
+class Graph:
+    """A simple graph in CSR form with the kernel's per-node data (local ids)."""
+
+    off: np.ndarray
+    nbr: np.ndarray
+    color: np.ndarray
+    weight: np.ndarray
+    prereq: np.ndarray
+    origin: np.ndarray  # node -> the cell (base node) it stands for (a hub copy -> its hub)
+
+    @property
+    def n(self) -> int:
+        return len(self.color)
+
+
+def build_graph(adj: Sequence[Sequence[int]], color: Sequence[int], hubs: Sequence[int] = (), copies: int | Sequence[int] = 1) -> Graph:
+    """The graph of ``adj`` where each hub gets ``copies`` copies (one count for all, or one
+    per hub): copy i of h has h's neighbours (and the other hubs' copies beside h), weight 0
+    and may be entered only after copy i - 1 (h itself for the first), so h is visited up to
+    copies + 1 times."""
+    m = len(adj)
+    nb = [list(a) for a in adj]
+    col = list(color)
+    weight = [1] * m
+    prereq = [-1] * m
+    origin = list(range(m))
+    per = [copies] * len(hubs) if isinstance(copies, int) else list(copies)
+    for h, ncopy in zip(hubs, per):
+        prev = h
+        around = list(nb[h])  # h's neighbours, copies of earlier hubs included
+        for _ in range(ncopy):
+            c = len(nb)
+            nb.append(list(around))
+            for j in around:
+                nb[j].append(c)
+            col.append(col[h])
+            weight.append(0)
+            prereq.append(prev)
+            origin.append(h)
+            prev = c
+    off = np.zeros(len(nb) + 1, dtype=np.intc)
+    off[1:] = np.cumsum([len(a) for a in nb])
+    flat = np.fromiter((j for a in nb for j in a), dtype=np.intc, count=int(off[-1]))
+    return Graph(off, flat, np.asarray(col, dtype=np.intc), np.asarray(weight, dtype=np.intc), np.asarray(prereq, dtype=np.intc), np.asarray(origin, dtype=np.int64))
+
+
+@dataclass
+class PathResult:
+    weight: int  # distinct cells on the path (start included); ``lower`` when nothing better found
+    path: list[int]  # base node ids (hub copies mapped to their hub), start first; [] if none better
+    proved: bool  # no path of larger weight exists (than ``path``, or than ``lower``)
+    nodes: int  # search nodes spent
+
+
+def longest_path(g: Graph, start: int, lower: int = 0, first_limit: int = 256, max_nodes: int = 1 << 40, time_s: float = 0.05, seed: int = 0,
+                 bipartite: bool = True, hint: Sequence[int] | None = None) -> PathResult:
+    """Longest simple path (by weight) from ``start`` in ``g``, only if heavier than ``lower``.
+    ``hint``: a walk (base ids) whose steps the search tries first."""
+    lib = _lib()
+    if lib is None:
+        raise RuntimeError("native path kernel not available")
+    out = np.zeros(g.n, dtype=np.intc)
+    out_len = ctypes.c_int(0)
+    proved = ctypes.c_int(0)
+    nodes = ctypes.c_longlong(0)
+    h = np.asarray(hint if hint is not None else [], dtype=np.intc)
+    w = lib.sp_paths_longest(g.n, _ptr(g.off), _ptr(g.nbr), _ptr(g.color), _ptr(g.weight), _ptr(g.prereq), int(bipartite), int(start), int(lower),
+                             int(first_limit), int(max_nodes), float(max(time_s, 0.0)), int(seed) & ((1 << 64) - 1), _ptr(h) if len(h) else None, len(h), _ptr(out),
+                             ctypes.byref(out_len), ctypes.byref(proved), ctypes.byref(nodes))
+    if w < 0:
+        raise ValueError("bad graph for the native path kernel (degree over 32 or bad start)")
+    path = g.origin[out[: out_len.value]].tolist()
+    return PathResult(int(w), path, bool(proved.value), int(nodes.value))
+
+
+def root_bound(g: Graph, start: int, bipartite: bool = True) -> int:
+    """Upper bound on the weight of any simple path from ``start`` (start included)."""
+    lib = _lib()
+    if lib is None:
+        raise RuntimeError("native path kernel not available")
+    return int(lib.sp_paths_root_bound(g.n, _ptr(g.off), _ptr(g.nbr), _ptr(g.color), _ptr(g.weight), int(bipartite), int(start)))
+
+
+@dataclass
+class LongWalk:
+    hubs: int  # k: revisited cells allowed (the walk may use fewer)
+    walk: list[int]  # local ids, start first, consecutive ids adjacent
+    covered: int  # distinct cells (start included)
+    proved: bool  # no walk with <= k revisited cells covers more (for k >= 1: among the hubs tried)
+
+
+def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, kmax: int, budget_s: float, seed: int = 0,
+               copies: int = 1, pair_hubs: int = 6) -> list[LongWalk] | None:
+    """Per k = 0 .. kmax, the longest walk found from ``start`` that revisits at most k
+    distinct cells (each hub up to ``copies`` + 1 times), within ``budget_s`` seconds in all;
+    None without the native kernel. The budget is split: k = 0 first (a third), then k = 1
+    over all hubs, then k = 2 over pairs of the ``pair_hubs`` best single hubs."""
+    if _lib() is None:
+        return None
+    t0 = time.perf_counter()
+    end = t0 + budget_s
+    m = len(adj)
+    g0 = build_graph(adj, color)
+    total = m
+    share = budget_s / (1 + min(kmax, 2))
+    r0 = longest_path(g0, start, time_s=share, seed=seed)
+    out = [LongWalk(0, r0.path, r0.weight, r0.proved)]
+    if kmax < 1 or m < 3:
+        while len(out) <= kmax:
+            out.append(LongWalk(len(out), out[-1].walk, out[-1].covered, out[-1].proved))
+        return out
+    # k = 1: probe each hub briefly (its best path seeds the ranking), then search the most
+    # promising hubs for anything longer than the best so far
+    best = out[0]
+    best_w = best.covered
+    graphs: dict[int, Graph] = {}
+    probe: list[tuple[int, int, int]] = []  # (-weight found, -root bound, hub)
+    k1_end = t0 + budget_s * (2 if kmax >= 2 else 3) / (1 + min(kmax, 2)) if kmax >= 2 else end
+    rng = np.random.default_rng(seed)
+    order = rng.permutation(m).tolist()
+    for h in order:
+        if time.perf_counter() > k1_end or best_w >= total:
+            break
+        g = build_graph(adj, color, [h], copies)
+        graphs[h] = g
+        rb = root_bound(g, start)
+        if rb <= best_w:
+            continue
+        r = longest_path(g, start, lower=best_w, first_limit=64, max_nodes=256, time_s=max(0.0, k1_end - time.perf_counter()), seed=seed + h)
+        if r.path:
+            best_w = r.weight
+            best = LongWalk(1, r.path, r.weight, False)
+        probe.append((-r.weight if r.path else 0, -rb, h))
+    probe.sort()
+    proved_all = len(graphs) == m
+    limit = 1024
+    pending = [h for _, _, h in probe]
+    while pending and time.perf_counter() < k1_end and best_w < total:
+        nxt = []
+        for h in pending:
+            left = k1_end - time.perf_counter()
+            if left <= 0:
+                nxt.append(h)
+                break
+            r = longest_path(graphs[h], start, lower=best_w, first_limit=limit // 4, max_nodes=limit, time_s=left, seed=seed + 7 * h + limit)
+            if r.path:
+                best_w = r.weight
+                best = LongWalk(1, r.path, r.weight, False)
+            if not r.proved:
+                nxt.append(h)
+        pending = nxt
+        limit *= 4
+    k1 = LongWalk(1, best.walk, best.covered, proved_all and not pending)
+    out.append(k1)
+    # k = 2: pairs of the best single hubs
+    if kmax >= 2:
+        top = [h for _, _, h in probe[:pair_hubs]]
+        best2 = k1
+        best_w = k1.covered
+        pairs = [(a, b) for i, a in enumerate(top) for b in top[i + 1 :]]
+        limit = 2048
+        while pairs and time.perf_counter() < end and best_w < total:
+            nxt2 = []
+            for a, b in pairs:
+                left = end - time.perf_counter()
+                if left <= 0:
+                    break
+                g = build_graph(adj, color, [a, b], copies)
+                r = longest_path(g, start, lower=best_w, first_limit=limit // 4, max_nodes=limit, time_s=left, seed=seed + 31 * a + b + limit)
+                if r.path:
+                    best_w = r.weight
+                    best2 = LongWalk(2, r.path, r.weight, False)
+                if not r.proved:
+                    nxt2.append((a, b))
+            pairs = nxt2
+            limit *= 4
+        out.append(LongWalk(2, best2.walk, best2.covered, False))
+    while len(out) <= kmax:
+        out.append(LongWalk(len(out), out[-1].walk, out[-1].covered, False))
+    return out
+
+
+def revisited(walk: Sequence[int]) -> set[int]:
+    """Cells a walk (start first) visits more than once."""
+    seen: set[int] = set()
+    again: set[int] = set()
+    for v in walk:
+        (again if v in seen else seen).add(v)
+    return again
+
+
+@dataclass
+class Front:
+    """Best walk found per number of distinct revisited cells (the CR-DR trade-off per map)."""
+
+    best: dict[int, tuple[int, list[int]]]  # revisited cells -> (distinct cells covered, walk)
+
+    def add(self, walk: list[int]) -> tuple[int, int]:
+        r, v = len(revisited(walk)), len(set(walk))
+        cur = self.best.get(r)
+        if cur is None or v > cur[0]:
+            self.best[r] = (v, walk)
+        return r, v
+
+    def walks(self) -> list[tuple[int, int, list[int]]]:
+        """(revisited, covered, walk), dominated entries (more revisits, no more cells) dropped."""
+        out = []
+        top = 0
+        for r in sorted(self.best):
+            v, w = self.best[r]
+            if v > top:
+                out.append((r, v, w))
+                top = v
+        return out
+
+
+def _copies(adj: Sequence[Sequence[int]], h: int, cap: int) -> int:
+    return max(1, min(cap, len(adj[h]) - 1))
+
+
+def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, seeds: Sequence[Sequence[int]], deadline: float, front: Front | None = None,
+              seed: int = 0, probe_nodes: int = 300, keep_nodes: int = 3000, max_copies: int = 3) -> Front:
+    """The trade-off between covered and revisited cells, from covering walks down: for each
+    seed walk, its revisited cells are the hubs; repeatedly drop the hub whose loss costs the
+    fewest covered cells (each hub set scored by the longest walk that revisits only those
+    hubs: a path in the graph with hub copies), recording the best walk per revisit count,
+    until no hubs are left or ``deadline`` passes."""
+    front = front or Front({})
+    lib = _lib()
+    if lib is None:
+        return front
+    rng = np.random.default_rng(seed)
+
+    def score(H: Sequence[int], nodes: int, hint: list[int]) -> PathResult:
+        hs = sorted(H)
+        g = build_graph(adj, color, hs, [_copies(adj, h, max_copies) for h in hs])
+        return longest_path(g, start, first_limit=max(16, nodes // 4), max_nodes=nodes, time_s=max(0.0, deadline - time.perf_counter()),
+                            seed=int(rng.integers(1 << 31)), hint=hint)
+
+    for walk in seeds:
+        front.add(list(walk))
+        H = revisited(walk)
+        cur_walk = list(walk)
+        while H and time.perf_counter() < deadline:
+            best_h, best_r = None, None
+            for h in sorted(H, key=lambda _: rng.random()):
+                if time.perf_counter() > deadline:
+                    break
+                r = score(H - {h}, probe_nodes, cur_walk)
+                if r.path:
+                    front.add(r.path)
+                if best_r is None or r.weight > best_r.weight:
+                    best_h, best_r = h, r
+            if best_h is None or best_r is None:
+                break
+            H = H - {best_h}
+            r = score(H, keep_nodes, best_r.path or cur_walk)
+            cur_walk = r.path if r.weight >= best_r.weight else best_r.path
+            front.add(cur_walk)
+            H = revisited(cur_walk)
+    return front
+
+
+
+def _sub_longest(adj: Sequence[Sequence[int]], color: Sequence[int], left: list[bool], entry: int, time_s: float, seed: int, nodes: int) -> list[int]:
+    """Longest revisit-free path from ``entry`` over the cells still ``left`` (entry included)."""
+    ids = [entry] + [v for v in range(len(adj)) if left[v] and v != entry]
+    loc = {v: i for i, v in enumerate(ids)}
+    sub = [[loc[u] for u in adj[v] if u in loc] for v in ids]
+    g = build_graph(sub, [color[v] for v in ids])
+    r = longest_path(g, 0, first_limit=max(16, nodes // 4), max_nodes=nodes, time_s=time_s, seed=seed)
+    return [ids[i] for i in r.path] if r.path else [entry]
+
+
+def continue_walk(adj: Sequence[Sequence[int]], color: Sequence[int], walk: list[int], deadline: float, seed: int = 0, nodes: int = 2000) -> list[int]:
+    """Extend a walk (start first) until every cell is covered: from its end, the transit over
+    covered cells that makes the fewest NEW revisited cells (then the fewest steps) to an
+    uncovered cell, then the longest revisit-free path over uncovered cells from there; repeat.
+    Past ``deadline`` the segments are the plain greedy descents (node limit 64)."""
+    import heapq
+
+    m = len(adj)
+    count = [0] * m
+    for v in walk:
+        count[v] += 1
+    left = [c == 0 for c in count]
+    walk = list(walk)
+    rng = np.random.default_rng(seed)
+    while any(left):
+        cur = walk[-1]
+        best: dict[int, tuple[int, int]] = {cur: (0, 0)}
+        parent: dict[int, int] = {}
+        heap = [(0, 0, cur)]
+        found: list[tuple[int, int]] = []  # (target, via)
+        limit: tuple[int, int] | None = None
+        while heap:
+            cost, steps, x = heapq.heappop(heap)
+            if best.get(x, (1 << 30, 0)) < (cost, steps):
+                continue
+            if limit is not None and (cost, steps + 1) > limit:
+                break
+            for u in adj[x]:
+                if left[u]:
+                    key = (cost, steps + 1)
+                    if limit is None or key < limit:
+                        limit, found = key, []
+                    if key == limit:
+                        found.append((u, x))
+                elif u != cur:
+                    nk = (cost + (1 if count[u] == 1 else 0), steps + 1)
+                    if nk < best.get(u, (1 << 30, 0)):
+                        best[u] = nk
+                        parent[u] = x
+                        heapq.heappush(heap, (nk[0], nk[1], u))
+        if not found:  # the rest is not reachable from the walk (cannot happen on one component)
+            return walk
+        late = time.perf_counter() > deadline
+        options = []
+        for target, via in found[:4]:
+            seg = _sub_longest(adj, color, left, target, 0.0 if late else max(0.0, deadline - time.perf_counter()), int(rng.integers(1 << 31)), 64 if late else nodes)
+            options.append((len(seg), rng.random(), target, via, seg))
+        _, _, target, via, seg = max(options)
+        legs = []
+        x = via
+        while x != cur:
+            legs.append(x)
+            x = parent[x]
+        legs.reverse()
+        for x in legs + seg:
+            count[x] += 1
+            left[x] = False
+        walk += legs + seg
+    return walk
