@@ -278,12 +278,13 @@ def _copies(adj: Sequence[Sequence[int]], h: int, cap: int) -> int:
 
 
 def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, seeds: Sequence[Sequence[int]], deadline: float, front: Front | None = None,
-              seed: int = 0, probe_nodes: int = 300, keep_nodes: int = 3000, max_copies: int = 3) -> Front:
+              seed: int = 0, probe_nodes: int = 300, max_copies: int = 3) -> Front:
     """The trade-off between covered and revisited cells, from covering walks down: for each
     seed walk, its revisited cells are the hubs; repeatedly drop the hub whose loss costs the
     fewest covered cells (each hub set scored by the longest walk that revisits only those
     hubs: a path in the graph with hub copies), recording the best walk per revisit count,
-    until no hubs are left or ``deadline`` passes."""
+    until no hubs are left. Repeats with deeper searches (3 x the nodes per hub set) until
+    ``deadline``."""
     front = front or Front({})
     lib = _lib()
     if lib is None:
@@ -296,7 +297,7 @@ def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, se
         return longest_path(g, start, first_limit=max(16, nodes // 4), max_nodes=nodes, time_s=max(0.0, deadline - time.perf_counter()),
                             seed=int(rng.integers(1 << 31)), hint=hint)
 
-    for walk in seeds:
+    def eliminate(walk: Sequence[int], probe: int) -> None:
         front.add(list(walk))
         H = revisited(walk)
         cur_walk = list(walk)
@@ -305,7 +306,7 @@ def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, se
             for h in sorted(H, key=lambda _: rng.random()):
                 if time.perf_counter() > deadline:
                     break
-                r = score(H - {h}, probe_nodes, cur_walk)
+                r = score(H - {h}, probe, cur_walk)
                 if r.path:
                     front.add(r.path)
                 if best_r is None or r.weight > best_r.weight:
@@ -313,10 +314,17 @@ def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, se
             if best_h is None or best_r is None:
                 break
             H = H - {best_h}
-            r = score(H, keep_nodes, best_r.path or cur_walk)
+            r = score(H, 10 * probe, best_r.path or cur_walk)
             cur_walk = r.path if r.weight >= best_r.weight else best_r.path
             front.add(cur_walk)
             H = revisited(cur_walk)
+
+    # rounds while the budget lasts: each with deeper searches per hub set (new random ties)
+    probe = probe_nodes
+    while seeds and time.perf_counter() < deadline:
+        for walk in seeds:
+            eliminate(walk, probe)
+        probe *= 3
     return front
 
 
