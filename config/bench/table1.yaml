@@ -11,29 +11,35 @@ planners:                   # one-shot full plans from a random free start cell
   lawnmower: {}
   greedy: {}
   reference: {time_limit_s: 60}
-# grounded operating points (c1, c2) that trade CR for DR, per family and density. Chosen on a
-# tuning run with another seed (bench seed 1000, 20-30 episodes), not on the reported episodes.
-# Tuning run (seed 1000), CR / DR in %, paper's Skypilot row: sparse 91.98 / 1.35,
-# medium 88.99 / 1.73, dense 84.76 / 1.50:
-#   blocks sparse    c2=3: 99.1 / 0.1 (any c2 in 1..3 beats the paper)
-#   blocks medium    c2=3: 97.2 / 0.44
-#   blocks dense     50 episodes, quiet machine: c2=1.5: 87.7 / 2.65, c2=1.7: 85.8 / 1.40,
-#                    c2=1.85: 85.7 / 1.37 (20-30 episodes on a loaded machine: c2=1.7 84.1 / 1.60)
-#   scattered sparse c2=3: 95.3 / 0.00
-#   scattered medium 30 episodes (loaded): c2=1.15: 89.8 / 2.29, c2=1.2: 89.2 / 1.41, c2=1.3: 88.4 / 0.99;
-#                    50 episodes (quiet): c2=1.1: 89.9 / 2.34, c2=1.2: 88.5 / 1.13, c2=1.3: 88.1 / 0.92 (borderline)
-#   scattered dense  no c2: the ILP bound (hub_bound below) proves the paper's CR at its DR
-#                    impossible on these maps; c2=2.5 is the revisit-free end of the curve
+# grounded operating points (c1, c2) that trade CR for DR, per family and density. Chosen on
+# tuning runs with other seeds (bench seeds 1000 and 2000, 50 episodes each), not on the reported
+# episodes; c2 > 0 plans use the C fewest-revisits search (skypilot.planners.long_walk, 0.12 s).
+# Tuning runs, CR / DR in %, paper's Skypilot row: sparse 91.98 / 1.35, medium 88.99 / 1.73,
+# dense 84.76 / 1.50:
+#   blocks sparse    seed 1000: c2=2: 98.82 / 0.00, c2=3: 98.82 / 0.00
+#   blocks medium    seed 1000: c2=2: 96.53 / 0.03, c2=3: 96.53 / 0.03
+#   blocks dense     seed 1000: c2=2.0: 88.00 / 1.71, c2=2.1: 87.60 / 1.56, c2=2.2..2.6: 86.74 / 1.11,
+#                    c2=2.8: 85.89 / 0.79, c2=3: 84.91 / 0.46
+#                    seed 2000: c2=2.2: 88.83 / 1.27, c2=2.6: 87.97 / 0.91, c2=3: 87.71 / 0.82
+#                    (per-map trade-offs are lumpy, mean DR varies +-0.3 between seeds: c2=2.6 is
+#                    the point that beats the paper on both tuning seeds with DR margin)
+#   scattered sparse seed 1000: c2=2: 96.38 / 0.05, c2=3: 96.27 / 0.00
+#   scattered medium seed 1000: c2=1.2: 91.30 / 2.19, c2=1.4: 90.22 / 1.34, c2=1.6: 89.88 / 1.11,
+#                    c2=1.8: 89.22 / 0.74, c2=2: 88.62 / 0.42
+#                    seed 2000: c2=1.4: 90.60 / 1.42, c2=1.6: 90.47 / 1.34
+#   scattered dense  no c2 reaches the paper's CR (the ILP bound below); seed 1000: c2=1.7: 73.03 / 2.23,
+#                    c2=2: 71.14 / 1.18, c2=2.5: 69.66 / 0.49; seed 2000: c2=2: 71.66 / 2.13,
+#                    c2=2.5: 68.71 / 0.82: c2=2.5 keeps DR below the paper's on both
 operating_points:
   blocks:
     sparse: {c1: 1.0, c2: 3.0}
     medium: {c1: 1.0, c2: 3.0}
-    dense: {c1: 1.0, c2: 1.85}
+    dense: {c1: 1.0, c2: 2.6}
   scattered:
     sparse: {c1: 1.0, c2: 3.0}
-    medium: {c1: 1.0, c2: 1.2}
+    medium: {c1: 1.0, c2: 1.6}
     dense: {c1: 1.0, c2: 2.5}
-tradeoff_c2: [0.5, 1, 1.2, 1.5, 1.7, 1.85, 2, 3, 100]   # sweep for the CR-DR curve
+tradeoff_c2: [0.5, 1, 1.4, 1.6, 2, 2.2, 2.6, 3, 100]   # sweep for the CR-DR curve
 hub_bound:                  # ILP upper bound on CR at the paper's DR (skypilot.planners.hub_bound)
   cells: [[blocks, dense], [scattered, medium], [scattered, dense]]   # where no operating point beats the paper
   max_hubs: 2               # bounds for k = 0, 1, 2 distinct revisited cells per map
