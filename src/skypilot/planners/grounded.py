@@ -8,7 +8,10 @@ ever steps onto free, non-no-fly cells. Replans warm-start from the previous wal
 Trade-off: the paper's score Q = c1 CR - c2 DR (mission-wide). With c2 = 0 the plan covers
 everything by the shortest walk found. With c2 > 0 the planner also considers a long
 revisit-free path (Posa rotation-extension) followed by the rest, and stops each candidate
-walk where Q is highest, so a high c2 stops before costly back-tracking.
+walk where Q is highest, so a high c2 stops before costly back-tracking. With the native
+kernels built (skypilot.planners.long_walk, C branch and bound) c2 > 0 adds the longest walks
+with 0, 1 and 2 revisited cells and a covered-vs-revisited front (one walk per revisit count,
+hubs dropped one at a time from the covering walk's), each again stopped where Q is highest.
 """
 
 from __future__ import annotations
