@@ -13,12 +13,12 @@ import yaml
 rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
 pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make setup)")
 
-from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from skypilot_msgs.msg import Cell, PathPlan, VehicleState  # noqa: E402
-from skypilot_msgs.srv import Takeoff  # noqa: E402
+from skypilot_msgs.srv import PlanPath, Takeoff  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from skypilot_bridge.mavlink_bridge_node import PARAMETERS, MavlinkBridgeNode  # noqa: E402
@@ -26,6 +26,7 @@ from skypilot_common.qos import RELIABLE, SENSOR  # noqa: E402
 from test_mavlink_support import lawnmower, start_sim  # noqa: E402
 
 pytestmark = pytest.mark.ros
+WARN = DiagnosticStatus.WARN
 REPO = Path(__file__).resolve().parents[1]
 YAML = REPO / "skypilot_bridge" / "config" / "mavlink_bridge.yaml"
 
@@ -158,13 +159,21 @@ def test_node_offboard_takeoff_and_waypoint():
         assert sim.snapshot()["mode"] == "OFFBOARD" and sim.snapshot()["armed"]
         wp = PointStamped()
         wp.header.frame_id = "map"
+        # the vehicle is in cell (0, 0): a goal in cell (3, 2) would be a diagonal leg
         wp.point.x, wp.point.y = 7.0, 5.0
         h.wp_pub.publish(wp)
         assert wait_until(lambda: h.states[-1].status_text.startswith("plan of waypoint"), 5.0)
-        assert h.call(Trigger, "/mavlink_bridge/start", Trigger.Request()).success
+        res = h.call(Trigger, "/mavlink_bridge/start", Trigger.Request())
+        assert not res.success and "plan starts at (3, 2), not at or next to the vehicle's cell " \
+            "(0, 0)" in res.message, res.message
+        assert wait_until(lambda: h.states[-1].holding, 2.0)  # at the centre of (0, 0), in OFFBOARD
+        assert sim.snapshot()["mode"] == "OFFBOARD"
+        # g_t in the next cell east: it flies as it arrives (start stands), from the centre of (0, 0)
+        wp.point.x, wp.point.y = 3.0, 1.0
+        h.wp_pub.publish(wp)
         assert wait_until(lambda: h.states[-1].cells_reached == 1, 10.0), h.states[-1]
         p = h.poses[-1].pose.position
-        assert math.hypot(p.x - 7.0, p.y - 5.0) < 0.4 and abs(p.z - 0.8) < 0.35
+        assert math.hypot(p.x - 3.0, p.y - 1.0) < 0.4 and abs(p.z - 0.8) < 0.35
     finally:
         h.close()
         sim.stop()
@@ -184,6 +193,59 @@ def test_node_flies_path_plan_waypoints_when_filled():
         h.plan_pub.publish(plan)
         assert wait_until(lambda: "4 waypoints" in h.states[-1].status_text, 5.0), h.states[-1].status_text
         assert len(sim.snapshot()["mission"]) == 5  # DO_CHANGE_SPEED + the 4 points, not the 2 cells
+    finally:
+        h.close()
+        sim.stop()
+
+
+def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_for_one():
+    # a stand-in planner on /skypilot/plan whose pose lags: its first 3 answers still start from
+    # (0, 1), then it plans from the vehicle's real cell
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 4.0,
+                 "param_check": "off", "replan_retry_s": 0.5})
+    requests: list[tuple[float, tuple[int, int]]] = []
+    stale = [Cell(x=0, y=1), Cell(x=0, y=2)]
+
+    def planner(_request, response):
+        n, e, _ = sim.snapshot()["pos_ned"]
+        cell = (int(e // 2.0), int(n // 2.0))
+        requests.append((time.monotonic(), cell))
+        cells = stale if len(requests) <= 3 else [Cell(x=cell[0], y=cell[1]), Cell(x=cell[0], y=cell[1] + 1)]
+        response.plan = PathPlan(plan_id=100 + len(requests), cells=cells)
+        h.plan_pub.publish(response.plan)
+        response.success = True
+        return response
+
+    h.probe.create_service(PlanPath, "/skypilot/plan", planner)
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
+        assert h.call(Takeoff, "/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=0.8)).success
+        h.plan_pub.publish(PathPlan(plan_id=1, cells=[Cell(x=x, y=0) for x in range(10)]))
+        assert wait_until(lambda: h.states[-1].status_text.startswith("plan of 10 cells"), 5.0)
+        assert h.call(Trigger, "/mavlink_bridge/start", Trigger.Request()).success
+        assert wait_until(lambda: h.states[-1].cells_reached >= 3, 15.0), h.states[-1]
+        assert not requests  # nothing asked while plans are accepted
+        # mid-flight, a plan computed from a cell the vehicle left long ago: (0, 0) -> (0, 1)
+        h.plan_pub.publish(PathPlan(plan_id=2, cells=stale))
+        why = "plan starts at (0, 1), not at or next to the vehicle's cell"
+        assert wait_until(lambda: any(why in st.status_text and st.holding for st in h.states), 5.0)
+        assert wait_until(lambda: any(s.name == "skypilot: mavlink_bridge" and s.level == WARN
+                                      and s.message.startswith("replan needed: " + why)
+                                      for d in h.diagnostics for s in d.status), 5.0)
+        # the node asked again every replan_retry_s until an answer fitted, and that one flew
+        assert wait_until(lambda: "plan complete: 2 cells" in h.states[-1].status_text, 10.0), \
+            h.states[-1].status_text
+        assert len(requests) == 4
+        gaps = [b[0] - a[0] for a, b in zip(requests, requests[1:])]
+        assert all(g >= 0.45 for g in gaps), gaps
+        cell = requests[-1][1]
+        assert cell[1] == 0 and cell[0] >= 2  # held in its cell of row 0 all along
+        assert all(c == cell for _, c in requests)
+        p = h.poses[-1].pose.position
+        assert math.hypot(p.x - (2.0 * cell[0] + 1.0), p.y - 3.0) < 0.4
+        time.sleep(1.0)
+        assert len(requests) == 4  # none once a plan was accepted
     finally:
         h.close()
         sim.stop()

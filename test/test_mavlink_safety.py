@@ -6,8 +6,8 @@ import math
 import pytest
 
 from skypilot.mavlink.params import check_safety_params, decode_param_value
-from skypilot.mavlink.safety import (BreachMonitor, SafetyLimits, check_cells, check_points,
-                                     limit_step)
+from skypilot.mavlink.safety import (BreachMonitor, SafetyLimits, anchor_legs, check_cells,
+                                     check_points, limit_step, reanchor_check, vehicle_cell)
 
 LIM = SafetyLimits()  # 10 x 10 cells of 2 m, margin 0.5 m, 0.5..3 m
 
@@ -42,6 +42,52 @@ def test_jumps_altitude_count_and_emptiness():
     assert "empty" in check_cells(LIM, [], 0.8).message
     long_plan = [(0, 0), (1, 0)] * 251
     assert "more than 500" in check_cells(LIM, long_plan, 0.8).message
+
+
+def test_jump_names_the_step_as_the_planner_validator_does():
+    # step 1 is the vehicle's cell -> cells[0]; cells[5] -> cells[6] is step 7
+    cells = [(1, 0), (2, 0), (2, 1), (3, 1), (3, 2), (2, 2), (4, 2), (5, 2)]
+    check = check_cells(LIM, cells, 0.8)
+    assert not check.ok and check.problems == ("step 7 jumps from (2, 2) to (4, 2)",)
+    assert check_cells(LIM, [(0, 0), (0, 0), (1, 0)], 0.8).ok  # a repeat flies nowhere
+
+
+def test_reanchor_check_accepts_the_vehicle_cell_and_its_four_neighbours_only():
+    v = (2, 2)
+    for first in [(2, 2), (3, 2), (1, 2), (2, 3), (2, 1)]:
+        assert reanchor_check([first, (9, 9)], v) is None, first  # only the first cell matters
+    for first in [(3, 3), (1, 1), (4, 2), (2, 0), (3, 4)]:
+        why = reanchor_check([first], v)
+        assert why == (f"plan starts at ({first[0]}, {first[1]}), not at or next to the "
+                       "vehicle's cell (2, 2)"), why
+    assert reanchor_check([], v) == "plan is empty"
+
+
+def test_vehicle_cell_from_position_and_outside_the_field():
+    assert vehicle_cell(LIM, 5.9, 1.0) == (2, 0)
+    assert vehicle_cell(LIM, 6.0, 1.0) == (3, 0)  # on a border: the cell east of it
+    assert vehicle_cell(LIM, 0.0, 0.0) == (0, 0) and vehicle_cell(LIM, -0.005, 20.0) == (0, 9)
+    assert vehicle_cell(LIM, -0.5, 1.0) is None and vehicle_cell(LIM, 5.0, 20.5) is None
+    assert vehicle_cell(LIM, math.nan, 1.0) is None
+    shifted = SafetyLimits(origin=(-10.0, 4.0), resolution=1.0)
+    assert vehicle_cell(shifted, -9.5, 4.2) == (0, 0)
+
+
+def test_anchor_legs_are_axis_aligned_inside_the_cell():
+    # mid-leg east along the row centre: straight back (no corner)
+    assert anchor_legs((5.8, 1.0), (5.0, 1.0)) == [(5.0, 1.0)]
+    # off both axes: the smaller offset first, then the larger, ending on the centre
+    assert anchor_legs((5.8, 1.3), (5.0, 1.0)) == [(5.8, 1.0), (5.0, 1.0)]
+    assert anchor_legs((5.1, 0.2), (5.0, 1.0)) == [(5.0, 0.2), (5.0, 1.0)]
+    assert anchor_legs((5.0, 1.0), (5.0, 1.0)) == [(5.0, 1.0)]
+    for start in [(4.01, 0.01), (5.99, 1.99), (4.5, 1.7), (5.0004, 1.5)]:
+        legs = anchor_legs(start, (5.0, 1.0))
+        at = start
+        for p in legs:
+            assert min(abs(p[0] - at[0]), abs(p[1] - at[1])) < 1e-3  # axis-aligned
+            assert 4.0 <= p[0] <= 6.0 and 0.0 <= p[1] <= 2.0      # inside cell (2, 0)
+            at = p
+        assert legs[-1] == (5.0, 1.0)
 
 
 def test_points_check_rejects_nan_and_outside():

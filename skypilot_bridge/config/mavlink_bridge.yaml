@@ -46,6 +46,10 @@ mavlink_bridge:
     param_check: "warn"       # COM_OF_LOSS_T, COM_OBL_RC_ACT, NAV_DLL_ACT, GF_ACTION: warn | refuse | off
     auto_start: false         # fly a new plan at once if armed (else wait for ~/start)
     watchdog_s: 3.0           # our HEARTBEAT stops if the node's executor has not run this long
+    # an offboard plan that does not start at or next to the vehicle's cell is refused and the
+    # vehicle holds at that cell's centre: ask the planner (PlanPath) for a new plan; "" = don't
+    replan_service: "/skypilot/plan"
+    replan_retry_s: 1.0       # at most one request this often while the refusal stands
     # outputs
     state_rate_hz: 10.0
     pose_rate_hz: 20.0

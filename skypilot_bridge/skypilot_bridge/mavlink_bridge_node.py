@@ -12,12 +12,26 @@ Publishes
   /diagnostics             diagnostic_msgs/DiagnosticArray  link health and counters, 1 Hz
 Serves (std_srvs/Trigger unless noted), under the node's namespace (~/):
   ~/arm, ~/start, ~/hold, ~/land, ~/rtl, ~/clear_mission, ~/takeoff (skypilot_msgs/Takeoff)
+Calls
+  /skypilot/plan           skypilot_msgs/PlanPath       (parameter ``replan_service``) when an
+                                                        offboard plan is refused because it does
+                                                        not start at or next to the vehicle's cell
+
+A refused plan (geofence, a jump, or not starting at the vehicle's cell) is logged as a warning
+and shown in VehicleState.status_text; one refused at the vehicle's cell also turns /diagnostics
+WARN ("replan needed: ...", key ``replan_needed``) while the vehicle holds at that cell's centre,
+and the node asks the planner for a new plan (at most every ``replan_retry_s``) until one is
+accepted. The planner plans from its own pose, so the answer fits once the localizer has caught
+up with the vehicle. It usually replans by itself then (the vehicle's cell is off the refused
+plan); the request covers a refused plan that runs through the vehicle's cell later on, which
+the planner would take for "on course" and let stand.
 """
 
 from __future__ import annotations
 
 import logging
 import math
+import time
 
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
@@ -27,7 +41,7 @@ from skypilot.mavlink import (BridgeConfig, LinkConfig, MissionTimeouts, SafetyL
                               VehicleBridge, VehicleStatus)
 from skypilot.mavlink.commands import CommandTimeouts
 from skypilot_msgs.msg import PathPlan, VehicleState
-from skypilot_msgs.srv import Takeoff
+from skypilot_msgs.srv import PlanPath, Takeoff
 from std_srvs.srv import Trigger
 
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
@@ -75,6 +89,8 @@ PARAMETERS: dict[str, object] = {
     "param_check": "warn",
     "auto_start": False,
     "watchdog_s": 3.0,
+    "replan_service": "/skypilot/plan",
+    "replan_retry_s": 1.0,
     "state_rate_hz": 10.0,
     "pose_rate_hz": 20.0,
     "frame_id": "map",
@@ -166,6 +182,14 @@ class MavlinkBridgeNode(Node):
                          ("rtl", self.bridge.rtl), ("clear_mission", self.bridge.clear_mission)):
             self.create_service(Trigger, f"~/{name}", self._trigger(name, fn), callback_group=services)
         self.create_service(Takeoff, "~/takeoff", self.on_takeoff, callback_group=services)
+        # a plan refused at the vehicle's cell: ask the planner for one from where it is
+        replan_service = str(p("replan_service"))
+        self._replan_client = (self.create_client(PlanPath, replan_service, callback_group=services)
+                               if replan_service else None)
+        self._replan_retry_s = float(p("replan_retry_s"))
+        self._replan_asked = -math.inf
+        self._replan_future = None
+        self.replan_requests = 0
         self.create_timer(1.0 / float(p("state_rate_hz")), self.publish_state)
         self.create_timer(1.0 / float(p("pose_rate_hz")), self.publish_pose)
         self.create_timer(1.0, self.publish_health)
@@ -186,6 +210,7 @@ class MavlinkBridgeNode(Node):
             out = self.bridge.submit_plan([(c.x, c.y) for c in msg.cells])
             what = f"{len(msg.cells)} cells"
         self._report(out.ok, f"plan {msg.plan_id} ({what}): {out.message}")
+        self.request_replan()
 
     def on_waypoint(self, msg: PointStamped) -> None:
         if msg.header.frame_id and msg.header.frame_id != self.frame_id:
@@ -194,12 +219,35 @@ class MavlinkBridgeNode(Node):
             return
         out = self.bridge.submit_waypoint(msg.point.x, msg.point.y)
         self._report(out.ok, f"waypoint ({msg.point.x:.2f}, {msg.point.y:.2f}): {out.message}")
+        self.request_replan()
+
+    def request_replan(self) -> bool:
+        """While the bridge holds for a plan from the vehicle's cell, call the planner's
+        ``/skypilot/plan`` (its answer arrives on /skypilot/path_plan like any plan); at most
+        one call in flight and one per ``replan_retry_s``. True when a call was made."""
+        if self._replan_client is None or not self.bridge.status().replan_needed:
+            return False
+        now = time.monotonic()
+        if (self._replan_future is not None and not self._replan_future.done()) \
+                or now - self._replan_asked < self._replan_retry_s:
+            return False
+        if not self._replan_client.service_is_ready():
+            self.get_logger().warning(f"replan needed but {self._replan_client.srv_name} is not "
+                                      "available", throttle_duration_sec=10.0)
+            return False
+        self._replan_asked = now
+        self.replan_requests += 1
+        self._replan_future = self._replan_client.call_async(PlanPath.Request())
+        self.get_logger().info(f"asked {self._replan_client.srv_name} for a plan from the "
+                               f"vehicle's cell ({self.bridge.status().replan_needed})")
+        return True
 
     def _trigger(self, name, fn):
         def cb(_request, response):
             out = fn()
             response.success, response.message = out.ok, out.message
             self._report(out.ok, f"{name}: {out.message}")
+            self.request_replan()
             return response
         return cb
 
@@ -245,11 +293,15 @@ class MavlinkBridgeNode(Node):
             level, text = ERROR, "no link to the autopilot"
         elif st.param_warnings or "breach" in st.status_text or "failed" in st.status_text:
             level, text = WARN, st.status_text if not st.param_warnings else "; ".join(st.param_warnings)
+        elif st.replan_needed:
+            level, text = WARN, f"replan needed: {st.replan_needed}"
         else:
             level, text = OK, st.status_text
         self.health.set(level, text, flight_mode=st.flight_mode, armed=st.armed,
                         link_mode=st.link_mode, cells_reached=st.cells_reached,
+                        replan_needed=st.replan_needed, replan_requests=self.replan_requests,
                         last_statustext=st.last_statustext, **st.stats)
+        self.request_replan()  # retry while the refusal stands
         self.health.publish()
 
     def destroy_node(self) -> None:

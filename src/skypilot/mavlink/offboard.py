@@ -3,7 +3,10 @@
 or arms in it, and fails safe after COM_OF_LOSS_T without it).
 
 The streamed setpoint walks toward the commanded target by at most ``max_speed_m_s * dt`` per
-tick, so a far target never becomes a step input. ``stop()`` returns within one period.
+tick, so a far target never becomes a step input, and it moves on a straight line from where
+it is to the target: the legs the bridge commands are the legs streamed. ``freeze()`` ends a
+walk at once (a new plan is flown from where the vehicle is, not from where the old leg was
+going). ``stop()`` returns within one period.
 """
 
 from __future__ import annotations
@@ -82,6 +85,19 @@ class OffboardStreamer:
             self._target = target_ned
             if yaw_ned is not None:
                 self._yaw_ned = yaw_ned
+
+    def freeze(self, at: Ned | None = None) -> Ned | None:
+        """End the horizontal walk toward the current target: the setpoint stays where it is,
+        or moves to ``at`` at once (the vehicle's own position, when the setpoint has run ahead
+        of it into another cell). The target's altitude is kept: a climb in progress goes on,
+        straight up. Returns the setpoint now; None when nothing was streamed yet."""
+        with self._lock:
+            if self._setpoint is None or self._target is None:
+                return None
+            if at is not None:
+                self._setpoint = at
+            self._target = (self._setpoint[0], self._setpoint[1], self._target[2])
+            return self._setpoint
 
     def stop(self) -> None:
         self._stop.set()

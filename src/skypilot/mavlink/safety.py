@@ -3,6 +3,11 @@ whole-plan validation, and the breach reaction (hold at once, land if it persist
 
 A plan is checked completely before anything is sent, and rejected whole on any violation,
 with one message per problem (the planner's feedback text, "cell (12, 3) is outside ...").
+
+Offboard plans are flown from the centre of the vehicle's own cell (re-anchoring, see
+``anchor_legs``) and only when they start at or next to it (``reanchor_check``): with 4-connected
+steps after that, every commanded leg stays inside one free cell or two 4-adjacent free cells
+(a rectangle), whatever cell the planner thought the vehicle was in.
 """
 
 from __future__ import annotations
@@ -11,6 +16,8 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
+
+Cell = tuple[int, int]
 
 
 @dataclass(frozen=True)
@@ -94,7 +101,10 @@ def check_points(limits: SafetyLimits, points: Sequence[tuple[float, float]],
 def check_cells(limits: SafetyLimits, cells: Sequence[tuple[int, int]],
                 altitude_m: float, max_problems: int = 10) -> PlanCheck:
     """Whole-plan check of a cell path: count, altitude, every cell inside the geofence,
-    4-connected steps (no jump of more than one cell)."""
+    4-connected steps (no jump of more than one cell). Steps are numbered as the planner's
+    validator numbers them (``skypilot.coverage.validate_plan``): step 1 goes from the start,
+    here the vehicle's cell (``reanchor_check``), to ``cells[0]``, so ``cells[i - 1] ->
+    cells[i]`` is step ``i + 1``. A repeated cell is allowed (it flies nowhere)."""
     from .frames import cell_to_enu
     problems: list[str] = []
     bad_cells: list[str] = []
@@ -108,8 +118,8 @@ def check_cells(limits: SafetyLimits, cells: Sequence[tuple[int, int]],
         if i > 0:
             px, py = cells[i - 1]
             if abs(c[0] - px) + abs(c[1] - py) > 1:
-                problems.append(f"jump from ({px}, {py}) to ({c[0]}, {c[1]}) at step {i}: "
-                                "moves are to a 4-neighbour")
+                # a diagonal or longer leg could clip an obstacle's corner: moves are 4-neighbours
+                problems.append(f"step {i + 1} jumps from ({px}, {py}) to ({c[0]}, {c[1]})")
     if bad_cells:
         xmin, ymin, xmax, ymax = limits.bounds
         problems.insert(0, f"cell {', '.join(bad_cells[:max_problems])}"
@@ -124,6 +134,46 @@ def check_cells(limits: SafetyLimits, cells: Sequence[tuple[int, int]],
         problems.append(f"altitude {altitude_m} m outside [{limits.min_altitude_m}, "
                         f"{limits.max_altitude_m}] m")
     return PlanCheck(not problems, tuple(problems[:max_problems]))
+
+
+def vehicle_cell(limits: SafetyLimits, x: float, y: float, edge_tol_m: float = 0.01) -> Cell | None:
+    """The field cell the vehicle is in at ENU ``(x, y)``, or None when it is outside the field
+    (more than ``edge_tol_m`` beyond an edge: there is no cell to re-anchor to). A point on a
+    border belongs to the cell east / north of it; one on the field's own edge to the edge cell."""
+    if not (math.isfinite(x) and math.isfinite(y)) or not inside(limits, x, y, -edge_tol_m):
+        return None
+    cx = math.floor((x - limits.origin[0]) / limits.resolution)
+    cy = math.floor((y - limits.origin[1]) / limits.resolution)
+    return min(max(cx, 0), limits.field_width - 1), min(max(cy, 0), limits.field_height - 1)
+
+
+def reanchor_check(plan_cells: Sequence[Cell], vehicle: Cell) -> str | None:
+    """Why a plan cannot be flown from the centre of the vehicle's cell, or None.
+
+    The bridge first goes back to that centre (``anchor_legs``), so the plan's first leg is
+    axis-aligned exactly when its first cell is the vehicle's cell or a 4-neighbour of it. A
+    plan computed from a cell the vehicle has already left (localization lag) may start
+    diagonally or further away: flown as is, that leg could clip an obstacle's corner."""
+    if not plan_cells:
+        return "plan is empty"
+    first = plan_cells[0]
+    if abs(first[0] - vehicle[0]) + abs(first[1] - vehicle[1]) > 1:
+        return (f"plan starts at ({first[0]}, {first[1]}), not at or next to the vehicle's "
+                f"cell ({vehicle[0]}, {vehicle[1]})")
+    return None
+
+
+def anchor_legs(start: tuple[float, float], centre: tuple[float, float],
+                min_leg_m: float = 1e-3) -> list[tuple[float, float]]:
+    """Axis-aligned way points from ``start`` to the ``centre`` of the cell both lie in, ending
+    on the centre: the smaller offset first (the cross-track correction on a leg), then the
+    larger. Both legs stay inside the bounding box of the two points, so inside the cell. The
+    corner is left out when a leg to or from it would be shorter than ``min_leg_m``."""
+    (sx, sy), (cx, cy) = start, centre
+    corner = (cx, sy) if abs(cx - sx) <= abs(cy - sy) else (sx, cy)
+    if math.dist(start, corner) >= min_leg_m and math.dist(corner, centre) >= min_leg_m:
+        return [corner, centre]
+    return [centre]
 
 
 def limit_step(current: tuple[float, float, float], target: tuple[float, float, float],

@@ -1,0 +1,234 @@
+"""Plans that reach the bridge mid-leg (offboard), flown against the simulated PX4 on loopback UDP.
+
+The vehicle flies east along row 0 (y = 1 m); while it is in cell (2, 0), past its centre
+(5, 1) m and heading for (7, 1), a new plan arrives. The bridge must go back to (5, 1) first,
+on axis-aligned legs inside cell (2, 0), and fly the plan from there only if it starts at that
+cell or a 4-neighbour of it. The track is the simulator's ground truth, sampled at ~500 Hz.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+from test_mavlink_support import start_bridge, start_sim, wait_until
+
+ROW0 = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 0)]
+CENTRE = (5.0, 1.0)      # of cell (2, 0), where the new plans arrive
+TOL = 0.12               # m: acceptance radius 0.1 plus one 4 cm setpoint step
+
+
+class Track:
+    """The sim's true horizontal position in field ENU (home is the field origin)."""
+
+    def __init__(self, sim) -> None:
+        self.sim = sim
+        self.points: list[tuple[float, float]] = []
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        while not self._stop.is_set():
+            n, e, _ = self.sim.snapshot()["pos_ned"]
+            self.points.append((e, n))
+            time.sleep(0.002)
+
+    def mark(self) -> int:
+        return len(self.points)
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=1.0)
+
+
+def fly_row0_until_mid_leg(**kw):
+    """Sim (fast, tracks its setpoint within a physics tick) + offboard bridge flying row 0 at
+    4 m/s; returns when the vehicle is in cell (2, 0) between its centre and the next cell."""
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=4.0), offboard_rate_hz=100.0,
+                          offboard_warmup_s=1.2, acceptance_radius_m=0.1, param_check="off", **kw)
+    track = Track(sim)
+    assert bridge.submit_plan(ROW0).ok
+    assert bridge.start().ok
+    assert wait_until(lambda: bool(track.points) and 5.5 <= track.points[-1][0] <= 5.85
+                      and abs(track.points[-1][1] - 1.0) < 0.05, 15.0, period_s=0.001), \
+        track.points[-1:]
+    return sim, bridge, track
+
+
+def close(sim, bridge, track) -> None:
+    track.stop()
+    bridge.close()
+    sim.stop()
+
+
+def distance_to_polyline(p, poly) -> float:
+    best = math.inf
+    for a, b in zip(poly, poly[1:]):
+        ax, ay = a
+        dx, dy = b[0] - ax, b[1] - ay
+        L2 = dx * dx + dy * dy
+        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - ax) * dx + (p[1] - ay) * dy) / L2))
+        best = min(best, math.hypot(p[0] - (ax + t * dx), p[1] - (ay + t * dy)))
+    return best
+
+
+def assert_axis_aligned(poly) -> None:
+    for a, b in zip(poly, poly[1:]):
+        assert a[0] == b[0] or a[1] == b[1], (a, b)
+
+
+def assert_track_follows(points, poly, tol=TOL) -> None:
+    """Every sample within ``tol`` of the axis-aligned polyline: no diagonal shortcut."""
+    assert_axis_aligned(poly)
+    worst = max(points, key=lambda p: distance_to_polyline(p, poly))
+    assert distance_to_polyline(worst, poly) <= tol, (worst, distance_to_polyline(worst, poly))
+
+
+def assert_reaches_centre_before_leaving_cell(points, centre=CENTRE) -> None:
+    leave = next((i for i, (x, y) in enumerate(points) if not (4.0 <= x <= 6.0 and 0.0 <= y <= 2.0)),
+                 len(points))
+    assert leave > 0
+    closest = min(math.dist(p, centre) for p in points[:leave])
+    assert closest <= TOL, f"left cell (2, 0) at {points[leave - 1:leave + 1]} without reaching " \
+                           f"its centre (closest {closest:.2f} m)"
+
+
+def test_plan_from_a_neighbour_goes_back_to_the_cell_centre_then_axis_aligned():
+    # (localization lag) the plan's first cell (2, 1) is north of the vehicle's cell (2, 0): flown
+    # straight from (5.7, 1), its first leg to (5, 3) would be diagonal
+    sim, bridge, track = fly_row0_until_mid_leg()
+    try:
+        at = track.mark()
+        out = bridge.submit_plan([(2, 1), (2, 2), (3, 2)])
+        assert out.ok, out.message
+        assert wait_until(lambda: "plan complete: 3 cells" in bridge.status().status_text, 10.0), \
+            bridge.status().status_text
+        flown = track.points[at:]
+        assert_reaches_centre_before_leaving_cell(flown)
+        assert_track_follows(flown, [(6.0, 1.0), CENTRE, (5.0, 3.0), (5.0, 5.0), (7.0, 5.0)])
+        assert math.dist(flown[-1], (7.0, 5.0)) <= TOL
+    finally:
+        close(sim, bridge, track)
+
+
+def test_points_plan_starting_in_a_neighbour_is_flown_from_the_vehicle_cell_centre():
+    # PathPlan.waypoints with a 2 x 2 sweep of the cell north, (2, 1): flown straight from
+    # (5.7, 1), the first leg would cut across; from the centre (5, 1) it stays inside the two
+    # 4-adjacent cells (2, 0) and (2, 1) (what the planner's sweeps guarantee), never clipping a corner
+    sim, bridge, track = fly_row0_until_mid_leg()
+    try:
+        at = track.mark()
+        sweep = [(4.5, 2.5), (5.5, 2.5), (5.5, 3.5), (4.5, 3.5)]
+        out = bridge.submit_points(sweep)
+        assert out.ok, out.message
+        assert wait_until(lambda: "plan complete: 4 cells" in bridge.status().status_text, 10.0)
+        flown = track.points[at:]
+        assert_reaches_centre_before_leaving_cell(flown)
+        poly = [(6.0, 1.0), CENTRE, *sweep]
+        worst = max(distance_to_polyline(p, poly) for p in flown)
+        assert worst <= TOL, worst
+        assert all(4.0 - TOL <= x <= 6.0 + TOL and y <= 4.0 + TOL for x, y in flown)
+    finally:
+        close(sim, bridge, track)
+
+
+def test_plan_two_cells_away_is_refused_vehicle_holds_at_the_centre_then_a_replan_flies():
+    sim, bridge, track = fly_row0_until_mid_leg()
+    try:
+        at = track.mark()
+        sent = sim.setpoints_received
+        out = bridge.submit_plan([(2, 2), (2, 3)])
+        why = "plan starts at (2, 2), not at or next to the vehicle's cell (2, 0)"
+        assert not out.ok and why in out.message and "holding at the centre of cell (2, 0)" in out.message
+        st = bridge.status()
+        assert st.replan_needed == why and st.plan_cells == 0 and why in st.status_text
+        time.sleep(1.0)
+        flown = track.points[at:]
+        # held: back to the centre of its own cell and no further; nothing of the plan flown
+        assert_track_follows(flown, [(6.0, 1.0), CENTRE])
+        assert math.dist(flown[-1], CENTRE) <= TOL
+        assert all(y < 2.0 for _, y in flown)
+        snap = sim.snapshot()
+        assert snap["mode"] == "OFFBOARD" and snap["armed"]
+        assert sim.setpoints_received > sent  # holding is the stream, at the centre
+        st = bridge.status()
+        assert st.holding and not st.plan_active and bridge.status().cells_reached == 0
+        # the replan, from the vehicle's cell, flies as it arrives (no start() needed)
+        at = track.mark()
+        assert bridge.submit_plan([(2, 0), (2, 1)]).ok
+        assert wait_until(lambda: "plan complete: 2 cells" in bridge.status().status_text, 10.0)
+        assert bridge.status().replan_needed == ""
+        assert_track_follows(track.points[at:], [CENTRE, (5.0, 3.0)])
+    finally:
+        close(sim, bridge, track)
+
+
+def test_plan_with_a_jump_is_refused_with_the_step_and_the_old_plan_flies_on():
+    sim, bridge, track = fly_row0_until_mid_leg()
+    try:
+        at = track.mark()
+        jump = [(2, 0), (2, 1), (3, 1), (3, 2), (2, 2), (2, 3), (4, 3), (5, 3)]
+        out = bridge.submit_plan(jump)
+        assert not out.ok and "step 7 jumps from (2, 3) to (4, 3)" in out.message, out.message
+        # nothing of it reaches the vehicle: the checked plan in flight goes on along row 0
+        assert wait_until(lambda: "plan complete: 6 cells" in bridge.status().status_text, 10.0), \
+            bridge.status().status_text
+        flown = track.points[at:]
+        assert all(abs(y - 1.0) <= TOL for _, y in flown)
+        assert math.dist(flown[-1], (11.0, 1.0)) <= TOL
+    finally:
+        close(sim, bridge, track)
+
+
+def test_jump_refused_on_the_ground_sends_nothing():
+    sim = start_sim()
+    bridge = start_bridge(sim, "offboard")
+    try:
+        before = dict(sim.received)
+        out = bridge.submit_plan([(0, 0), (1, 0), (1, 1), (1, 2), (1, 3), (2, 3), (4, 3)])
+        assert not out.ok and "step 7 jumps from (2, 3) to (4, 3)" in out.message, out.message
+        time.sleep(0.2)
+        assert dict(sim.received).get("SET_POSITION_TARGET_LOCAL_NED", 0) == \
+            before.get("SET_POSITION_TARGET_LOCAL_NED", 0)
+        assert bridge.status().plan_cells == 0
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_plan_starting_at_the_vehicle_cell_flies_as_before():
+    sim, bridge, track = fly_row0_until_mid_leg()
+    progress: list[int] = []
+    try:
+        at = track.mark()
+        bridge.on_progress.append(lambda st: progress.append(st.cells_reached))
+        out = bridge.submit_plan([(2, 0), (2, 1), (2, 2)])
+        assert out.ok, out.message
+        assert wait_until(lambda: "plan complete: 3 cells" in bridge.status().status_text, 10.0)
+        flown = track.points[at:]
+        assert_track_follows(flown, [(6.0, 1.0), CENTRE, (5.0, 5.0)])
+        assert math.dist(flown[-1], (5.0, 5.0)) <= TOL
+        # the first cell is the one it is in: reached at its centre, then one per cell
+        steps = [c for i, c in enumerate(progress) if i == 0 or c != progress[i - 1]]
+        assert steps == [1, 2, 3] and bridge.status().cells_reached == 3, progress
+    finally:
+        close(sim, bridge, track)
+
+
+def test_start_on_the_ground_refuses_a_plan_away_from_the_vehicle_and_arms_nothing():
+    sim = start_sim()
+    bridge = start_bridge(sim, "offboard")
+    try:
+        assert bridge.submit_plan([(2, 0), (3, 0)]).ok  # accepted for later: checked on start
+        out = bridge.start()
+        assert not out.ok and "plan starts at (2, 0), not at or next to the vehicle's cell (0, 0)" \
+            in out.message and "nothing flown" in out.message
+        time.sleep(0.2)
+        assert not sim.snapshot()["armed"] and sim.received.get("SET_POSITION_TARGET_LOCAL_NED", 0) == 0
+        assert bridge.status().replan_needed and bridge.status().plan_cells == 0
+    finally:
+        bridge.close()
+        sim.stop()
