@@ -232,3 +232,36 @@ def test_start_on_the_ground_refuses_a_plan_away_from_the_vehicle_and_arms_nothi
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_mission_mode_replacement_starts_at_the_vehicle_cell_centre_or_is_refused():
+    # PX4 flies from wherever the vehicle is straight to a mission's first item: the bridge
+    # makes that item the centre of the vehicle's cell, and refuses a plan that starts further
+    # than a 4-neighbour from it (the mission in flight carries on)
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=2.0), acceptance_radius_m=0.2, param_check="off")
+    track = Track(sim)
+    try:
+        assert bridge.submit_plan(ROW0).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: bool(track.points) and 4.6 <= track.points[-1][0] <= 5.6, 20.0, period_s=0.002), track.points[-1:]
+        before = list(sim.snapshot()["mission"])
+        far = bridge.submit_plan([(0, 1), (0, 2)])
+        assert not far.ok and "plan starts at (0, 1), not at or next to the vehicle's cell (2, 0)" in far.message
+        assert bridge.status().replan_needed.startswith("plan starts at (0, 1)")
+        assert sim.snapshot()["mission"] == before  # nothing uploaded: row 0 flies on
+        out = bridge.submit_plan([(2, 1), (2, 2)])
+        assert out.ok, out.message
+        frame = bridge._frame.field
+        pts = [frame.geo_to_enu(it.x / 1e7, it.y / 1e7) for it in sim.snapshot()["mission"][1:]]
+        # the anchor (the centre of cell (2, 0)), then the plan's cells
+        assert [(round(x, 2), round(y, 2)) for x, y in pts] == [(5.0, 1.0), (5.0, 3.0), (5.0, 5.0)]
+        assert bridge.status().replan_needed == ""
+        assert wait_until(lambda: bridge.status().cells_reached == 2, 20.0), bridge.status()
+        mark = next(i for i, p in enumerate(track.points) if p[1] > 2.0)  # left row 0 northwards
+        x_at_exit = track.points[mark][0]
+        assert abs(x_at_exit - 5.0) < 0.3, f"left cell (2, 0) at x = {x_at_exit:.2f}, not from its centre"
+    finally:
+        track.stop()
+        bridge.close()
+        sim.stop()

@@ -238,9 +238,20 @@ def test_dense_waypoint_plan_flown_and_one_point_outside_rejects_it_whole():
         jump = bridge.submit_points([(1.0, 1.0), (5.0, 1.0)])
         assert not jump.ok and "jump of 4.00 m" in jump.message
         assert sim.received["MISSION_COUNT"] == before and sim.snapshot()["mission"] == []
+        # from cell (0, 0) PX4 would fly diagonally into cell (1, 1): refused, nothing uploaded
+        diag = bridge.submit_points(pts)
+        assert not diag.ok and "not at or next to the vehicle's cell (0, 0)" in diag.message
+        assert sim.received["MISSION_COUNT"] == before
+        sim.pos = [3.2, 2.6, 0.0]  # NED: the vehicle stands in cell (1, 1), off its centre
+        assert wait_until(lambda: (p := bridge.status().position_enu) is not None
+                          and math.hypot(p[0] - 2.6, p[1] - 3.2) < 0.05, 2.0)
         out = bridge.submit_points(pts)
         assert out.ok, out.message
-        assert len(sim.snapshot()["mission"]) == len(pts) + 1
+        mission = sim.snapshot()["mission"]
+        # DO_CHANGE_SPEED, the anchor (the centre of the vehicle's cell), then the points
+        assert len(mission) == len(pts) + 2
+        anchor = bridge._frame.field.geo_to_enu(mission[1].x / 1e7, mission[1].y / 1e7)
+        assert anchor[0] == pytest.approx(3.0, abs=0.01) and anchor[1] == pytest.approx(3.0, abs=0.01)
         assert bridge.start().ok
         assert wait_until(lambda: bridge.status().cells_reached == len(pts), 10.0), bridge.status()
         # position telemetry (50 Hz) may trail the last MISSION_ITEM_REACHED by a tick

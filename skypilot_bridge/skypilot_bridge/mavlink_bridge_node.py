@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import logging
 import math
+import threading
 import time
 
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
@@ -188,6 +189,7 @@ class MavlinkBridgeNode(Node):
                                if replan_service else None)
         self._replan_retry_s = float(p("replan_retry_s"))
         self._replan_asked = -math.inf
+        self._replan_lock = threading.Lock()
         self._replan_future = None
         self.replan_requests = 0
         self.create_timer(1.0 / float(p("state_rate_hz")), self.publish_state)
@@ -227,17 +229,18 @@ class MavlinkBridgeNode(Node):
         one call in flight and one per ``replan_retry_s``. True when a call was made."""
         if self._replan_client is None or not self.bridge.status().replan_needed:
             return False
-        now = time.monotonic()
-        if (self._replan_future is not None and not self._replan_future.done()) \
-                or now - self._replan_asked < self._replan_retry_s:
-            return False
-        if not self._replan_client.service_is_ready():
-            self.get_logger().warning(f"replan needed but {self._replan_client.srv_name} is not "
-                                      "available", throttle_duration_sec=10.0)
-            return False
-        self._replan_asked = now
-        self.replan_requests += 1
-        self._replan_future = self._replan_client.call_async(PlanPath.Request())
+        with self._replan_lock:  # callbacks of several groups ask: one check-and-call at a time
+            now = time.monotonic()
+            if (self._replan_future is not None and not self._replan_future.done()) \
+                    or now - self._replan_asked < self._replan_retry_s:
+                return False
+            if not self._replan_client.service_is_ready():
+                self.get_logger().warning(f"replan needed but {self._replan_client.srv_name} is not "
+                                          "available", throttle_duration_sec=10.0)
+                return False
+            self._replan_asked = now
+            self.replan_requests += 1
+            self._replan_future = self._replan_client.call_async(PlanPath.Request())
         self.get_logger().info(f"asked {self._replan_client.srv_name} for a plan from the "
                                f"vehicle's cell ({self.bridge.status().replan_needed})")
         return True

@@ -36,7 +36,7 @@ from .mission import (MissionClient, MissionItem, MissionProgress, MissionTimeou
                       missions_equal, waypoint_mission)
 from .offboard import OffboardConfig, OffboardStreamer
 from .params import SAFETY_PARAMS, check_safety_params, read_param
-from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, mode_name
+from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import (BreachMonitor, Cell, PlanCheck, SafetyLimits, anchor_legs, check_cells,
                      check_points, reanchor_check, vehicle_cell)
 
@@ -397,6 +397,10 @@ class VehicleBridge:
         self._replan_needed = ""  # a new plan answers the last refusal (or is refused anew)
         if self.config.link_mode == "mission":
             frame = self._frame.field
+            anchored = self._mission_anchor(targets, cells)
+            if isinstance(anchored, Outcome):
+                return anchored
+            targets, cells, n_anchor = anchored
             items = waypoint_mission([frame.enu_to_geo(x, y) for x, y in targets],
                                      self.config.altitude_m, self.config.acceptance_radius_m,
                                      self.config.hold_s, self.config.limits.max_speed_m_s)
@@ -413,7 +417,8 @@ class VehicleBridge:
                 self._uploaded = items
                 self._plan, self._plan_cells = targets, cells
                 self._cells_reached = 0
-                self.progress.reset(len(items), first_waypoint_seq=1)
+                # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
+                self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
             self._status = (f"mission of {what} uploaded ({len(items)} items, "
                             f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
             log.info(self._status)
@@ -432,6 +437,36 @@ class VehicleBridge:
         if was_flying or self._flying_wanted or (self.config.auto_start and self._armed):
             return self.start()
         return Outcome(True, self._status)
+
+    def _mission_anchor(self, targets: list[tuple[float, float]], cells: list[Cell]
+                        ) -> tuple[list[tuple[float, float]], list[Cell], int] | Outcome:
+        """Mission mode: PX4 flies from wherever the vehicle is straight to the first item, so
+        the mission starts with the centre of the vehicle's cell (a leg inside that cell) and
+        the plan must start at or next to that cell (``reanchor_check``). If the vehicle moves
+        on into the old plan's next cell during the upload, the leg back to the centre still
+        lies in the rectangle of two 4-adjacent free cells. A refused plan leaves the mission in
+        flight (validated and anchored when it was accepted) and says a replan is needed.
+        Returns (targets, cells, anchor items), or the refusal. No position yet: as given."""
+        pos = self.position_enu()
+        if pos is None:
+            return targets, cells, 0
+        frame = self._frame.field
+        cell = vehicle_cell(self.config.limits, pos[0], pos[1])
+        if cell is None:
+            reason = f"vehicle at ({pos[0]:.2f}, {pos[1]:.2f}) m is not in a cell of the field"
+        else:
+            reason = reanchor_check(cells, cell)
+        if reason is not None:
+            self._replan_needed = reason
+            self._status = f"plan refused: {reason}; the mission in flight carries on; replan needed"
+            log.warning(self._status)
+            self._emit_progress()
+            return Outcome(False, self._status)
+        assert cell is not None
+        centre = frame.cell_to_enu(cell)
+        if cells and cells[0] == cell and math.dist(targets[0], centre) < 1e-6:
+            return targets, cells, 0  # the plan starts with the anchor itself
+        return [centre, *targets], [cell, *cells], 1
 
     # --- commands ---
     def _cmd(self, res: CommandResult, what: str) -> Outcome:
@@ -460,6 +495,11 @@ class VehicleBridge:
         if wait > 0:
             time.sleep(wait)  # PX4 wants proof of life before it accepts OFFBOARD
         res = self.commands.set_mode("offboard")
+        if res.result == MAV_RESULT_TEMPORARILY_REJECTED and self.link.connected:
+            # PX4 has not seen enough of the stream yet (link latency, a busy companion): one
+            # more warm-up, then ask again; a second refusal stands
+            time.sleep(self.config.offboard_warmup_s / 2)
+            res = self.commands.set_mode("offboard")
         if not res.ok:
             self.offboard.stop()
         return self._cmd(res, "OFFBOARD")
