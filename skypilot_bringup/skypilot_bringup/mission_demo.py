@@ -183,11 +183,20 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         bar.close()
         land = _call(operator, Trigger, "/mavlink_bridge/land", Trigger.Request())
         messages.append(f"/mavlink_bridge/land: {land.message}")
+        # the summary reports the mode PX4 is in, so give the next VehicleState a moment
+        end = time.monotonic() + 2.0
+        while land.success and time.monotonic() < end and not (operator.state and operator.state.flight_mode == "AUTO.LAND"):
+            time.sleep(0.02)
         cov = operator.coverage
         mode = operator.state.flight_mode if operator.state else "?"
     finally:
         executor.shutdown(timeout_sec=5.0)
         spinner.join(timeout=5.0)
+        # rclpy Jazzy's Executor.shutdown returns without waiting for callbacks in flight (a
+        # scan being matched): let them finish before their nodes' handles are destroyed
+        deadline = time.monotonic() + 2.0
+        while any(not f.done() for f in getattr(executor, "_futures", [])) and time.monotonic() < deadline:
+            time.sleep(0.01)
         for node in [*nodes, operator]:
             node.destroy_node()
         rclpy.try_shutdown()
