@@ -13,7 +13,7 @@ from skypilot import native
 from skypilot.coverage import validate_plan
 from skypilot.grid import GridMap, generate_map
 from skypilot.planners import long_walk as lw
-from skypilot.planners.grounded import GroundedPlanner
+from skypilot.planners.grounded import GroundedPlanner, hub_walk
 
 needs_native = pytest.mark.skipif(not lw.available(), reason="native kernels not built (scripts/build_native.sh)")
 
@@ -105,10 +105,11 @@ def test_long_walks_k0_revisit_free_k1_one_hub() -> None:
 
 
 @needs_native
-def test_front_and_continuation_are_valid_walks() -> None:
+def test_front_of_a_covering_walk_is_valid_walks() -> None:
     grid = generate_map("scattered", "medium", 10, 10, seed=11)
     cells, adj, color = grid_graph(grid.obstacles)
-    full = lw.continue_walk(adj, color, [0], deadline=0.0)  # greedy segments + fewest-revisit transits
+    full = hub_walk(adj, len(cells), np.random.default_rng(0))  # revisit-free paths + fewest-revisit transits
+    assert full is not None
     assert set(full) == set(range(len(cells)))
     check_walk(adj, full, 0, len(cells))
     import time

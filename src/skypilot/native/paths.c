@@ -16,11 +16,10 @@
  * ends.
  */
 
-#define _POSIX_C_SOURCE 199309L /* clock_gettime */
+#include "sp_time.h"
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #define SP_PATHS_MAXDEG 32
 
@@ -43,11 +42,6 @@ typedef struct {
     uint64_t rng;
 } sp_ctx;
 
-static double sp_now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static uint64_t sp_next(sp_ctx *c) { /* xorshift64* */
     uint64_t x = c->rng;

@@ -12,11 +12,10 @@
  *
  * Exported: sp_tour_search (see its comment). Pure C11, no Python API: loaded with ctypes.
  */
-#define _POSIX_C_SOURCE 199309L /* clock_gettime */
+#include "sp_time.h"
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #define MAX_SEG 12   /* longest segment next to a transit moved as one piece */
 #define SHORT_SEG 3  /* segments of any position moved into a transit */
@@ -30,11 +29,6 @@ typedef struct {
     uint64_t rng;
 } Ctx;
 
-static double now_s(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static uint64_t next_u64(uint64_t *s) { /* splitmix64 */
     uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
@@ -160,7 +154,7 @@ static void descend(Ctx *c, double deadline) {
     for (;;) {
         index_pos(c);
         if (!improve_once(c)) return;
-        if ((++it & 7) == 0 && now_s() > deadline) return;
+        if ((++it & 7) == 0 && sp_now() > deadline) return;
     }
 }
 
@@ -281,7 +275,7 @@ static void perturb(Ctx *c, int32_t *out_buf, uint8_t *mark) {
 long sp_tour_search(int n, const int32_t *D, int K, const int32_t *cand, const int64_t *warm, int restarts, int kicks, double budget_s, uint64_t seed,
                     int64_t *out, int64_t *stats) {
     if (n < 2 || D == NULL || out == NULL) return -1;
-    double deadline = now_s() + budget_s;
+    double deadline = sp_now() + budget_s;
     Ctx c = {.n = n, .D = D, .K = K, .rng = seed};
     int32_t *cand_own = NULL;
     c.P = malloc(sizeof(int32_t) * (size_t)n);
@@ -310,7 +304,7 @@ long sp_tour_search(int n, const int32_t *D, int K, const int32_t *cand, const i
     long floor_len = m - 1; /* a Hamiltonian path: nothing shorter exists */
     int starts = restarts + (warm != NULL);
     for (int r = 0; r < starts; r++) {
-        if (r > 0 && now_s() > deadline) break;
+        if (r > 0 && sp_now() > deadline) break;
         if (warm != NULL && r == 0) {
             for (int i = 0; i < n; i++) c.P[i] = (int32_t)warm[i];
         } else {
@@ -328,7 +322,7 @@ long sp_tour_search(int n, const int32_t *D, int K, const int32_t *cand, const i
     memcpy(cur, best, sizeof(int32_t) * (size_t)n);
     long cur_len = best_len;
     for (int t = 0; t < kicks; t++) {
-        if (now_s() > deadline) break;
+        if (sp_now() > deadline) break;
         memcpy(c.P, cur, sizeof(int32_t) * (size_t)n);
         perturb(&c, buf, left);
         descend(&c, deadline);
