@@ -42,6 +42,16 @@ typedef struct {
     uint64_t rng;
 } sp_ctx;
 
+/* The Tarjan scratch arrays (9 x n ints) carved from ``p``; returns what follows them. */
+static int *sp_tarjan_scratch(sp_ctx *c, int *p, int n) {
+    int **slots[] = {&c->disc, &c->low, &c->parent, &c->iter, &c->vstack, &c->cstack, &c->cw, &c->ca, &c->cb};
+    for (size_t i = 0; i < sizeof slots / sizeof slots[0]; i++) {
+        *slots[i] = p;
+        p += n;
+    }
+    return p;
+}
+
 
 static uint64_t sp_next(sp_ctx *c) { /* xorshift64* */
     uint64_t x = c->rng;
@@ -213,15 +223,7 @@ int sp_paths_longest(int n, const int *off, const int *nbr, const int *color, co
     int *p = mem;
     c.path = p; p += n;
     c.best = p; p += n;
-    c.disc = p; p += n;
-    c.low = p; p += n;
-    c.parent = p; p += n;
-    c.iter = p; p += n;
-    c.vstack = p; p += n;
-    c.cstack = p; p += n;
-    c.cw = p; p += n;
-    c.ca = p; p += n;
-    c.cb = p; p += n;
+    p = sp_tarjan_scratch(&c, p, n);
     c.origin = p; p += n;
     c.pref = p; p += (size_t)n * SP_PATHS_MAXDEG;
     c.kids = p;
@@ -305,15 +307,7 @@ int sp_paths_root_bound(int n, const int *off, const int *nbr, const int *color,
     c.weight = weight;
     c.color = bipartite ? color : zeros;
     int *p = mem;
-    c.disc = p; p += n;
-    c.low = p; p += n;
-    c.parent = p; p += n;
-    c.iter = p; p += n;
-    c.vstack = p; p += n;
-    c.cstack = p; p += n;
-    c.cw = p; p += n;
-    c.ca = p; p += n;
-    c.cb = p;
+    sp_tarjan_scratch(&c, p, n);
     c.vis[start] = 1;
     int b = sp_bound(&c, start);
     if (!bipartite) b = c.cw[start];
