@@ -127,3 +127,24 @@ def test_grounded_plans_with_either_search_cover_everything():
     plan = make_planner("grounded").plan(grid, None, start)
     assert validate_plan(grid, start, plan.cells) == []
     assert set(plan.cells) | {start} == set(grid.free_cells())
+
+
+@needs_native
+def test_big_field_uses_the_neighbour_list_descent_and_improves_on_greedy():
+    # 24 x 24 (about 460 cells, above tour.c's FULL_SCAN_MAX): moves are drawn from the
+    # candidate lists, which C builds itself; the walk must still shorten the greedy one a lot
+    from skypilot.grid import generate_map
+
+    grid = generate_map("blocks", "medium", 24, 24, seed=1)
+    start = grid.free_cells()[0]
+    p, D, adj, deg = _problem(grid, start)
+    m = D.shape[0] - 1
+    assert m > 200
+    greedy = tour_length(greedy_order(D, deg, None, adj), D)
+    # one greedy walk and its descent, no kicks: what the descent alone gains
+    one = native_search_order(D, adj, deg, np.random.default_rng(0), 1, time.perf_counter() + 1.0, kicks=0)
+    assert _is_order(one, m + 1) and tour_length(one, D) < 0.95 * greedy
+    o = native_search_order(D, adj, deg, np.random.default_rng(0), 40, time.perf_counter() + 0.1)
+    assert _is_order(o, m + 1)
+    assert tour_length(o, D) <= min(tour_length(one, D), 1.05 * (m - 1))
+    assert validate_plan(grid, start, p.cells_of_order(o)) == []

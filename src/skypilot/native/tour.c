@@ -75,10 +75,118 @@ static void do_move(Ctx *c, int s, int e, int q, int rev) {
     memcpy(P, T, sizeof(int32_t) * (size_t)n);
 }
 
-/* One improving move around transit edges, applied (first improvement); 0 if none. */
-static int improve_once(Ctx *c) {
+/* 2-opt removing edges k and l (either order): the improvement, applied if any. */
+static int try_2opt(Ctx *c, int k, int l) {
+    int32_t *P = c->P;
+    int n = c->n, a = P[k], b = P[k + 1], L = DD(a, b);
+    if (l >= k + 2 && l <= n - 2) {
+        if (DD(a, P[l]) + DD(b, P[l + 1]) - L - DD(P[l], P[l + 1]) < 0) { do_reverse(P, k + 1, l); return 1; }
+    } else if (l >= 0 && l + 2 <= k) {
+        if (DD(P[l], a) + DD(P[l + 1], b) - DD(P[l], P[l + 1]) - L < 0) { do_reverse(P, l + 1, k); return 1; }
+    }
+    return 0;
+}
+
+/* Or-opt (b): P[s..e] (1..SHORT_SEG cells, anywhere) into transit k, either way round. */
+static int try_into_transit(Ctx *c, int k, int s, int e) {
+    int32_t *P = c->P;
+    int n = c->n;
+    if (s < 1 || e > n - 2 || e < s || e - s >= SHORT_SEG || (k >= s - 1 && k <= e)) return 0;
+    int a = P[k], b = P[k + 1], L = DD(a, b);
+    int ps = P[s], pe = P[e], pre = P[s - 1], post = P[e + 1];
+    int gain = DD(pre, ps) + DD(pe, post) - DD(pre, post);
+    if (DD(a, ps) + DD(pe, b) - L - gain < 0) { do_move(c, s, e, k, 0); return 1; }
+    if (DD(a, pe) + DD(ps, b) - L - gain < 0) { do_move(c, s, e, k, 1); return 1; }
+    return 0;
+}
+
+/* Or-opt (a): a segment right after / before transit k moves next to a near cell of one of
+ * its ends (either side of it, either way round); applied if it improves. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline int oropt_beside(Ctx *c, int k) {
     int n = c->n;
     int32_t *P = c->P, *pos = c->pos;
+    for (int side = 0; side < 2; side++) {
+        for (int len = 1; len <= MAX_SEG; len++) {
+            int s, e;
+            if (side == 0) { s = k + 1; e = s + len - 1; }
+            else { e = k; s = e - len + 1; }
+            if (s < 1 || e > n - 2) break;
+            int ps = P[s], pe = P[e], pre = P[s - 1], post = P[e + 1];
+            int gain = DD(pre, ps) + DD(pe, post) - DD(pre, post);
+            if (gain <= 1) continue; /* re-inserting costs at least 1 */
+            for (int endi = 0; endi < 2; endi++) {
+                int end = endi ? pe : ps, other = endi ? ps : pe;
+                const int32_t *cl = c->cand + (size_t)end * (size_t)c->K;
+                for (int ci = 0; ci < c->K && cl[ci] >= 0; ci++) {
+                    int cc = cl[ci], q = pos[cc];
+                    if (q >= s - 1 && q <= e) continue;
+                    int dce = DD(cc, end);
+                    /* cc precedes: cc, end .. other, P[q+1] */
+                    if (q <= n - 2) {
+                        int nx = P[q + 1];
+                        if (dce + DD(other, nx) - DD(cc, nx) - gain < 0) {
+                            do_move(c, s, e, q, end != ps);
+                            return 1;
+                        }
+                    }
+                    /* cc follows: P[q-1], other .. end, cc */
+                    if (q >= 1 && (q - 1 < s - 1 || q - 1 > e)) {
+                        int pv = P[q - 1];
+                        if (DD(pv, other) + dce - DD(pv, cc) - gain < 0) {
+                            do_move(c, s, e, q - 1, end != pe);
+                            return 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    return 0;
+}
+
+/* Big fields: one improving move that removes the transit edge k, applied (first
+ * improvement); 0 if none. Only moves that add an edge to a near neighbour of the transit's
+ * ends (the candidate lists), plus the tail reversal (the walk may end anywhere), so one scan
+ * stays cheap however long the walk is. */
+static int improve_near(Ctx *c, int k) {
+    int n = c->n;
+    int32_t *P = c->P, *pos = c->pos;
+    int a = P[k], b = P[k + 1];
+    int L = DD(a, b);
+    if (L == 1) return 0;
+    /* 2-opt: remove (k, k+1) and (l, l+1); reverse the part between */
+    if (try_2opt(c, k, n - 2)) return 1;
+    for (int ci = 0; ci < c->K; ci++) {
+        int ca = c->cand[(size_t)a * (size_t)c->K + (size_t)ci];
+        int cb = c->cand[(size_t)b * (size_t)c->K + (size_t)ci];
+        /* new edge (a, ca): ca = P[l], on either side of the transit */
+        if (ca >= 0 && DD(a, ca) < L && try_2opt(c, k, pos[ca])) return 1;
+        /* new edge (b, cb): cb = P[l + 1] */
+        if (cb >= 0 && b != n - 1 && DD(b, cb) < L && try_2opt(c, k, pos[cb] - 1)) return 1;
+    }
+    if (oropt_beside(c, k)) return 1;
+    /* Or-opt (b): a short segment with a near neighbour of a or b at one end goes into the
+     * transit, either way round */
+    for (int ci = 0; ci < c->K; ci++) {
+        for (int which = 0; which < 2; which++) {
+            int x = c->cand[(size_t)(which ? b : a) * (size_t)c->K + (size_t)ci];
+            if (x < 0 || (which && b == n - 1)) continue;
+            int j = pos[x];
+            for (int len = 1; len <= SHORT_SEG; len++)
+                if (try_into_transit(c, k, j, j + len - 1) || try_into_transit(c, k, j - len + 1, j)) return 1;
+        }
+    }
+    return 0;
+}
+
+/* Small fields: one improving move around any transit, checked against every position
+ * (first improvement); 0 if none. Written out in full: this loop is most of the search time. */
+static int improve_once(Ctx *c) {
+    int n = c->n;
+    int32_t *P = c->P;
     for (int k = 0; k + 1 < n; k++) {
         int a = P[k], b = P[k + 1];
         int L = DD(a, b);
@@ -94,44 +202,7 @@ static int improve_once(Ctx *c) {
                 if (d < 0) { do_reverse(P, l + 1, k); return 1; }
             }
         }
-        /* Or-opt (a): a segment right after / before the transit moves next to a near cell of
-         * one of its ends (either side of it, either way round) */
-        for (int side = 0; side < 2; side++) {
-            for (int len = 1; len <= MAX_SEG; len++) {
-                int s, e;
-                if (side == 0) { s = k + 1; e = s + len - 1; }
-                else { e = k; s = e - len + 1; }
-                if (s < 1 || e > n - 2) break;
-                int ps = P[s], pe = P[e], pre = P[s - 1], post = P[e + 1];
-                int gain = DD(pre, ps) + DD(pe, post) - DD(pre, post);
-                if (gain <= 1) continue; /* re-inserting costs at least 1 */
-                for (int endi = 0; endi < 2; endi++) {
-                    int end = endi ? pe : ps, other = endi ? ps : pe;
-                    const int32_t *cl = c->cand + (size_t)end * (size_t)c->K;
-                    for (int ci = 0; ci < c->K && cl[ci] >= 0; ci++) {
-                        int cc = cl[ci], q = pos[cc];
-                        if (q >= s - 1 && q <= e) continue;
-                        int dce = DD(cc, end);
-                        /* cc precedes: cc, end .. other, P[q+1] */
-                        if (q <= n - 2) {
-                            int nx = P[q + 1];
-                            if (dce + DD(other, nx) - DD(cc, nx) - gain < 0) {
-                                do_move(c, s, e, q, end != ps);
-                                return 1;
-                            }
-                        }
-                        /* cc follows: P[q-1], other .. end, cc */
-                        if (q >= 1 && (q - 1 < s - 1 || q - 1 > e)) {
-                            int pv = P[q - 1];
-                            if (DD(pv, other) + dce - DD(pv, cc) - gain < 0) {
-                                do_move(c, s, e, q - 1, end != pe);
-                                return 1;
-                            }
-                        }
-                    }
-                }
-            }
-        }
+        if (oropt_beside(c, k)) return 1;
         /* Or-opt (b): any short segment goes into the transit, either way round */
         for (int s = 1; s <= n - 2; s++) {
             for (int len = 1; len <= SHORT_SEG; len++) {
@@ -149,12 +220,27 @@ static int improve_once(Ctx *c) {
     return 0;
 }
 
+#define FULL_SCAN_MAX 200 /* nodes up to which moves are checked against every position */
+
 static void descend(Ctx *c, double deadline) {
-    int it = 0;
-    for (;;) {
-        index_pos(c);
-        if (!improve_once(c)) return;
-        if ((++it & 7) == 0 && sp_now() > deadline) return;
+    int n = c->n, it = 0;
+    if (n <= FULL_SCAN_MAX) { /* first improvement from the walk's start, again and again */
+        for (;;) {
+            index_pos(c);
+            if (!improve_once(c)) return;
+            if ((++it & 7) == 0 && sp_now() > deadline) return;
+        }
+    }
+    /* big fields: sweep the walk once round and on, until a whole lap finds nothing */
+    index_pos(c);
+    for (int k = 0, idle = 0; idle < n - 1; k = (k + 1) % (n - 1)) {
+        if (improve_near(c, k)) {
+            index_pos(c);
+            idle = 0;
+        } else {
+            idle++;
+        }
+        if ((++it & 255) == 0 && sp_now() > deadline) return;
     }
 }
 
@@ -263,9 +349,29 @@ static void perturb(Ctx *c, int32_t *out_buf, uint8_t *mark) {
     }
 }
 
+/* The K nearest other real nodes of every node (ties to the lower id; -1 pads short rows,
+ * the dummy's row is all -1): the candidate lists of the moves. */
+static void nearest_lists(const Ctx *c, int K, int32_t *out) {
+    int n = c->n, m = n - 1;
+    for (int i = 0; i < n; i++) {
+        int32_t *row = out + (size_t)i * (size_t)K;
+        int have = 0;
+        for (int t = 0; t < K; t++) row[t] = -1;
+        if (i == m) continue;
+        for (int j = 0; j < m; j++) {
+            if (j == i) continue;
+            int dj = DD(i, j);
+            if (have == K && dj >= DD(i, row[K - 1])) continue; /* the common case: not near */
+            int t = have < K ? have++ : K - 1;
+            while (t > 0 && DD(i, row[t - 1]) > dj) { row[t] = row[t - 1]; t--; }
+            row[t] = j;
+        }
+    }
+}
+
 /* Best open tour found before the budget ends.
  *   n        nodes incl. the dummy (node n-1); D: n x n distances (int32, row-major)
- *   K, cand  n x K near neighbours per node (-1 = none)
+ *   K, cand  n x K near neighbours per node (-1 = none); cand NULL: the K nearest by D
  *   warm     an order to descend first (length n, node 0 first, dummy last) or NULL
  *   restarts greedy constructions descended (the first one without jitter)
  *   kicks    iterated-local-search kicks after the restarts
@@ -286,13 +392,14 @@ long sp_tour_search(int n, const int32_t *D, int K, const int32_t *cand, const i
     int32_t *deg = malloc(sizeof(int32_t) * (size_t)n);
     int32_t *buf = malloc(sizeof(int32_t) * (size_t)n);
     uint8_t *left = malloc((size_t)n);
-    if (K > 0 && cand != NULL) {
+    if (K > 0) {
         cand_own = malloc(sizeof(int32_t) * (size_t)n * (size_t)K);
-        if (cand_own) memcpy(cand_own, cand, sizeof(int32_t) * (size_t)n * (size_t)K);
+        if (cand_own && cand != NULL) memcpy(cand_own, cand, sizeof(int32_t) * (size_t)n * (size_t)K);
+        else if (cand_own) nearest_lists(&c, K, cand_own);
     }
     long best_len = -1;
     int64_t descents = 0, kicked = 0;
-    if (!c.P || !c.pos || !c.tmp || !best || !cur || !deg || !buf || !left || (K > 0 && cand != NULL && !cand_own)) goto done;
+    if (!c.P || !c.pos || !c.tmp || !best || !cur || !deg || !buf || !left || (K > 0 && !cand_own)) goto done;
     c.cand = cand_own;
     if (cand_own == NULL) c.K = 0;
     int m = n - 1;

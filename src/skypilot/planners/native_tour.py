@@ -13,7 +13,6 @@ import time
 import numpy as np
 
 from skypilot import native
-from skypilot.planners.tour import candidate_lists
 
 K_CAND = 8  # near neighbours per cell for Or-opt insertions
 
@@ -29,7 +28,7 @@ def _fn() -> ctypes._CFuncPtr | None:  # type: ignore[name-defined]
     f = lib.sp_tour_search
     if id(lib) not in _configured:
         f.restype = ctypes.c_long
-        f.argtypes = [ctypes.c_int, _I32P, ctypes.c_int, _I32P, ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
+        f.argtypes = [ctypes.c_int, _I32P, ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
                       ctypes.c_double, ctypes.c_uint64, _I64P, _I64P]
         _configured.add(id(lib))
     return f
@@ -45,9 +44,6 @@ def native_search_order(D: np.ndarray, adj: list[np.ndarray], deg: np.ndarray, r
         return None
     n = D.shape[0]
     Dc = np.ascontiguousarray(D, dtype=np.int32)
-    cand = candidate_lists(Dc, K_CAND).astype(np.int32)
-    cand[cand == np.arange(n)[:, None]] = -1  # the padding (the node itself): no candidate
-    cand = np.ascontiguousarray(cand)
     out = np.empty(n, dtype=np.int64)
     st = np.zeros(2, dtype=np.int64)
     w = None
@@ -57,7 +53,9 @@ def native_search_order(D: np.ndarray, adj: list[np.ndarray], deg: np.ndarray, r
             raise ValueError("warm start must be a permutation of all nodes, node 0 first, dummy last")
     seed = int(rng.integers(0, 2**63 - 1))
     budget = max(0.0, deadline - time.perf_counter())
-    length = f(n, Dc, cand.shape[1], cand, None if w is None else w.ctypes.data, max(0, int(restarts)), max(0, int(kicks)), budget, seed, out, st)
+    # candidate lists (the K_CAND nearest cells of each) are built in C: on a 48 x 48 field
+    # numpy's version alone took longer than the search budget
+    length = f(n, Dc, K_CAND, None, None if w is None else w.ctypes.data, max(0, int(restarts)), max(0, int(kicks)), budget, seed, out, st)
     if length < 0:
         raise RuntimeError("native tour search failed (bad input or out of memory)")
     if stats is not None:
