@@ -159,3 +159,29 @@ def test_planner_native_no_worse_than_k0_path() -> None:
     cells, adj, color = grid_graph(grid.obstacles)
     r = lw.longest_path(lw.build_graph(adj, color), cells.index(start), time_s=1.0)
     assert len(plan.cells) + 1 >= r.weight - (0 if r.proved else 2)
+
+
+@pytest.mark.slow
+@needs_native
+def test_no_walk_found_beats_the_cached_ilp_bounds() -> None:
+    # The README's scattered-dense impossibility rests on the cached per-map ILP bounds (a
+    # relaxation, so an upper bound). Cross-check them against real walks: on every cached map
+    # and k, the C search's best walk must not cover more cells than the bound allows.
+    import json
+    from pathlib import Path
+
+    from skypilot.bench.table1 import episode_map
+
+    cache = json.loads((Path(__file__).resolve().parents[1] / "bench/results/table1-seed0/hub_bound_cache.json").read_text())
+    checked = 0
+    for key, rec in cache.items():
+        family, density, ep = key.split("/")[:3]
+        grid, start = episode_map(family, density, int(ep), 0, (10, 10))
+        cells, adj, color = grid_graph(grid.obstacles)
+        walks = lw.long_walks(adj, color, cells.index(start), len(rec["bounds"]) - 1, 0.3, seed=int(ep), copies=2)
+        assert walks is not None
+        for k, bound in enumerate(rec["bounds"]):
+            assert walks[k].covered <= bound, (key, k, walks[k].covered, bound)
+            check_walk(adj, walks[k].walk, cells.index(start), k)
+        checked += 1
+    assert checked == 150  # blocks dense, scattered medium, scattered dense: 50 maps each
