@@ -105,8 +105,9 @@ def test_cli_bench_rejects_unknown_family(tmp_path, capsys):
 @pytest.mark.slow
 def test_full_table1_meets_the_acceptance(tmp_path):
     """The 50-episode run (make test-slow, ~15 min): complete coverage on every episode, walks
-    near the proved minimum, warm replans fast; an operating point beats the paper's Skypilot
-    row wherever the ILP bound does not rule that out (scattered dense: it does)."""
+    near the proved minimum with DR within 1 pp of the reference walk's at the default 8 ms,
+    warm replans fast; an operating point beats the paper's Skypilot row wherever the ILP bound
+    does not rule that out (scattered dense: it does)."""
     cfg = Table1Config.load(None)
     doc = run_table1(cfg, progress=False, log=lambda s: None)
     write_outputs(doc, tmp_path)
@@ -118,11 +119,13 @@ def test_full_table1_meets_the_acceptance(tmp_path):
             w = doc["walk_vs_reference"][fam][d]
             assert w["grounded"]["reference_proved"] == cfg.episodes
             assert w["grounded-40ms"]["excess_mean"] < 0.03
-            assert w["grounded-40ms"]["dr_minus_reference_pp"] < 1.0  # DR within 1 pp of the reference walk's
+            assert w["grounded"]["dr_minus_reference_pp"] < 1.0  # DR within 1 pp of the reference walk's
+            assert w["grounded-40ms"]["dr_minus_reference_pp"] < 1.0
             excess.append(w["grounded"]["excess_mean"])
             assert doc["receding_horizon"][fam][d]["replan_p50_s"] < 0.005
     assert sum(excess) / len(excess) < 0.03
-    for fam, d in (("blocks", "sparse"), ("blocks", "medium"), ("scattered", "sparse")):
-        assert doc["operating_points"][fam][d]["beats_paper"]
+    for fam, by_d in doc["operating_points"].items():
+        for d, op in by_d.items():
+            assert op["beats_paper"] == ((fam, d) != ("scattered", "dense")), (fam, d, op)
     hb = doc["hub_bound"]["scattered"]["dense"]
     assert not hb["paper_cr_possible"] and hb["max_cr_at_paper_dr"] < hb["paper_cr"]
