@@ -17,6 +17,7 @@ LIB_PATH = Path(__file__).parent / "lib" / "libskypilot_native.so"
 _log = logging.getLogger(__name__)
 _lib: ctypes.CDLL | None = None
 _tried = False
+_bound: dict[str, object] = {}
 
 
 def load() -> ctypes.CDLL | None:
@@ -38,3 +39,18 @@ def load() -> ctypes.CDLL | None:
 
 def available() -> bool:
     return load() is not None
+
+
+def function(name: str, restype: object, argtypes: list[object]):  # -> ctypes function or None
+    """The library's function ``name`` with its C signature set (once per process), or None
+    when the library (or that symbol, in a stale build) is missing."""
+    lib = load()
+    if lib is None or not hasattr(lib, name):
+        return None
+    f = _bound.get(name)
+    if f is None:
+        f = getattr(lib, name)
+        f.restype = restype
+        f.argtypes = argtypes
+        _bound[name] = f
+    return f

@@ -28,28 +28,21 @@ from skypilot import native
 
 _c_int_p = ctypes.POINTER(ctypes.c_int)
 _c_ll_p = ctypes.POINTER(ctypes.c_longlong)
-_bound: ctypes.CDLL | None = None
+_LONGEST_ARGS = [ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_int_p, _c_int_p, ctypes.c_int, ctypes.c_int, ctypes.c_int,
+                 ctypes.c_longlong, ctypes.c_longlong, ctypes.c_double, ctypes.c_ulonglong, _c_int_p, ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_ll_p]
+_ROOT_BOUND_ARGS = [ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_int_p, ctypes.c_int, ctypes.c_int]
 
 
-def _lib() -> ctypes.CDLL | None:
-    global _bound
-    lib = native.load()
-    if lib is None or not hasattr(lib, "sp_paths_longest"):
-        return None
-    if _bound is not lib:
-        f = lib.sp_paths_longest
-        f.restype = ctypes.c_int
-        f.argtypes = [ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_int_p, _c_int_p, ctypes.c_int, ctypes.c_int, ctypes.c_int,
-                      ctypes.c_longlong, ctypes.c_longlong, ctypes.c_double, ctypes.c_ulonglong, _c_int_p, ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_ll_p]
-        g = lib.sp_paths_root_bound
-        g.restype = ctypes.c_int
-        g.argtypes = [ctypes.c_int, _c_int_p, _c_int_p, _c_int_p, _c_int_p, ctypes.c_int, ctypes.c_int]
-        _bound = lib
-    return lib
+def _longest():  # -> the C function, or None without the library
+    return native.function("sp_paths_longest", ctypes.c_int, _LONGEST_ARGS)
+
+
+def _root_bound():
+    return native.function("sp_paths_root_bound", ctypes.c_int, _ROOT_BOUND_ARGS)
 
 
 def available() -> bool:
-    return _lib() is not None
+    return _longest() is not None and _root_bound() is not None
 
 
 def _ptr(a: np.ndarray) -> ctypes._Pointer:  # type: ignore[type-arg]
@@ -115,15 +108,15 @@ def longest_path(g: Graph, start: int, lower: int = 0, first_limit: int = 256, m
                  bipartite: bool = True, hint: Sequence[int] | None = None) -> PathResult:
     """Longest simple path (by weight) from ``start`` in ``g``, only if heavier than ``lower``.
     ``hint``: a walk (base ids) whose steps the search tries first."""
-    lib = _lib()
-    if lib is None:
+    longest = _longest()
+    if longest is None:
         raise RuntimeError("native path kernel not available")
     out = np.zeros(g.n, dtype=np.intc)
     out_len = ctypes.c_int(0)
     proved = ctypes.c_int(0)
     nodes = ctypes.c_longlong(0)
     h = np.asarray(hint if hint is not None else [], dtype=np.intc)
-    w = lib.sp_paths_longest(g.n, _ptr(g.off), _ptr(g.nbr), _ptr(g.color), _ptr(g.weight), _ptr(g.prereq), int(bipartite), int(start), int(lower),
+    w = longest(g.n, _ptr(g.off), _ptr(g.nbr), _ptr(g.color), _ptr(g.weight), _ptr(g.prereq), int(bipartite), int(start), int(lower),
                              int(first_limit), int(max_nodes), float(max(time_s, 0.0)), int(seed) & ((1 << 64) - 1), _ptr(h) if len(h) else None, len(h), _ptr(out),
                              ctypes.byref(out_len), ctypes.byref(proved), ctypes.byref(nodes))
     if w < 0:
@@ -134,10 +127,10 @@ def longest_path(g: Graph, start: int, lower: int = 0, first_limit: int = 256, m
 
 def root_bound(g: Graph, start: int, bipartite: bool = True) -> int:
     """Upper bound on the weight of any simple path from ``start`` (start included)."""
-    lib = _lib()
-    if lib is None:
+    bound = _root_bound()
+    if bound is None:
         raise RuntimeError("native path kernel not available")
-    return int(lib.sp_paths_root_bound(g.n, _ptr(g.off), _ptr(g.nbr), _ptr(g.color), _ptr(g.weight), int(bipartite), int(start)))
+    return int(bound(g.n, _ptr(g.off), _ptr(g.nbr), _ptr(g.color), _ptr(g.weight), int(bipartite), int(start)))
 
 
 @dataclass
@@ -154,7 +147,7 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
     distinct cells (each hub up to ``copies`` + 1 times), within ``budget_s`` seconds in all;
     None without the native kernel. The budget is split: k = 0 first (a third), then k = 1
     over all hubs, then k = 2 over pairs of the ``pair_hubs`` best single hubs."""
-    if _lib() is None:
+    if not available():
         return None
     t0 = time.perf_counter()
     end = t0 + budget_s
@@ -286,8 +279,7 @@ def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, se
     until no hubs are left. Repeats with deeper searches (3 x the nodes per hub set) until
     ``deadline``."""
     front = front or Front({})
-    lib = _lib()
-    if lib is None:
+    if not available():
         return front
     rng = np.random.default_rng(seed)
 

@@ -18,20 +18,8 @@ K_CAND = 8  # near neighbours per cell for Or-opt insertions
 
 _I32P = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
 _I64P = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
-_configured: set[int] = set()
-
-
-def _fn() -> ctypes._CFuncPtr | None:  # type: ignore[name-defined]
-    lib = native.load()
-    if lib is None:
-        return None
-    f = lib.sp_tour_search
-    if id(lib) not in _configured:
-        f.restype = ctypes.c_long
-        f.argtypes = [ctypes.c_int, _I32P, ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
-                      ctypes.c_double, ctypes.c_uint64, _I64P, _I64P]
-        _configured.add(id(lib))
-    return f
+_ARGTYPES = [ctypes.c_int, _I32P, ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
+             ctypes.c_double, ctypes.c_uint64, _I64P, _I64P]
 
 
 def native_search_order(D: np.ndarray, adj: list[np.ndarray], deg: np.ndarray, rng: np.random.Generator, restarts: int, deadline: float,
@@ -39,7 +27,7 @@ def native_search_order(D: np.ndarray, adj: list[np.ndarray], deg: np.ndarray, r
     """Best open tour (node 0 first, dummy last) found in C before ``deadline`` (a
     ``time.perf_counter()`` instant), or None when the native library is not available (the
     caller then runs the Python search). ``adj``/``deg`` are implied by D (unit distances)."""
-    f = _fn()
+    f = native.function("sp_tour_search", ctypes.c_long, _ARGTYPES)
     if f is None:
         return None
     n = D.shape[0]
