@@ -397,48 +397,11 @@ def fast_local_search(P: np.ndarray | list[int], Dl: list[list[int]], cand: list
             if move:
                 break
             # short segments anywhere move into the transit (a, b), either way round
-            for c in cand[a]:
-                j = pos[c]
-                dac = Da[c]
-                if dac >= L:
-                    continue
-                for l in range(short_seg):
-                    for s, e, last in ((j, j + l, None), (j - l, j, None)):
-                        if s < 1 or e > N - 2 or (s - 1 <= k <= e):
-                            continue
-                        lst = P[e] if s == j else P[s]
-                        pre, post = P[s - 1], P[e + 1]
-                        gain = Dl[pre][P[s]] + Dl[P[e]][post] - Dl[pre][post]
-                        if dac + Dl[lst][b] - L - gain < 0:
-                            move = ("or", s, e, k, s != j)
-                            break
-                    if move:
-                        break
-                if move:
-                    break
+            move = _short_segment_into(P, pos, Dl, cand[a], k, a, b, L, short_seg, at_b=False)
             if move:
                 break
             if b != dummy:
-                Db = Dl[b]
-                for c in cand[b]:
-                    j = pos[c]
-                    dbc = Db[c]
-                    if dbc >= L:
-                        continue
-                    for l in range(short_seg):
-                        for s, e in ((j, j + l), (j - l, j)):
-                            if s < 1 or e > N - 2 or (s - 1 <= k <= e):
-                                continue
-                            fst = P[s] if e == j else P[e]  # c goes last, next to b
-                            pre, post = P[s - 1], P[e + 1]
-                            gain = Dl[pre][P[s]] + Dl[P[e]][post] - Dl[pre][post]
-                            if Da[fst] + dbc - L - gain < 0:
-                                move = ("or", s, e, k, e != j)
-                                break
-                        if move:
-                            break
-                    if move:
-                        break
+                move = _short_segment_into(P, pos, Dl, cand[b], k, b, a, L, short_seg, at_b=True)
                 if move:
                     break
         if move is None:
@@ -451,8 +414,32 @@ def fast_local_search(P: np.ndarray | list[int], Dl: list[list[int]], cand: list
             seg = P[s : e + 1]
             if rev:
                 seg.reverse()
-            pq = P[q]
             rest = P[:s] + P[e + 1 :]
-            qi = rest.index(pq) if False else (q if q < s else q - (e - s + 1))
+            qi = q if q < s else q - (e - s + 1)  # q's place once the segment is out
             P = rest[: qi + 1] + seg + rest[qi + 1 :]
     return np.array(P, dtype=np.int64)
+
+
+def _short_segment_into(P: list[int], pos: list[int], Dl: list[list[int]], near: list[int], k: int, end: int, other: int, L: int,
+                        short_seg: int, at_b: bool) -> tuple | None:
+    """Or-opt into the transit (P[k], P[k+1]) = (a, b): a segment of 1..``short_seg`` cells
+    with a near neighbour c of ``end`` (a, or b when ``at_b``) at one of its ends, moved in
+    with c next to ``end`` and its far end next to ``other``. The first improving move, or None."""
+    N = len(P)
+    De = Dl[end]
+    for c in near:
+        j = pos[c]
+        dce = De[c]
+        if dce >= L:
+            continue
+        for l in range(short_seg):
+            for s, e in ((j, j + l), (j - l, j)):
+                if s < 1 or e > N - 2 or (s - 1 <= k <= e):
+                    continue
+                far = P[e] if s == j else P[s]
+                pre, post = P[s - 1], P[e + 1]
+                gain = Dl[pre][P[s]] + Dl[P[e]][post] - Dl[pre][post]
+                added = dce + (Dl[other][far] if at_b else Dl[far][other])
+                if added - L - gain < 0:
+                    return ("or", s, e, k, e != j if at_b else s != j)
+    return None
