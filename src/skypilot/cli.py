@@ -19,6 +19,8 @@ COMMAND_MODULES = (
     "skypilot.commands.mavlink",
     "skypilot.commands.sim",
     "skypilot.commands.bag",
+    "skypilot.commands.collect",  # stage 1: MCTS episodes -> JSONL training set
+    "skypilot.commands.train",  # stage 2: full-parameter SFT
 )
 
 
