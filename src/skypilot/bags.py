@@ -56,22 +56,47 @@ def skypilot_typestore(msgs_dir: Path | None = None) -> Any:
 
 
 def _storage_files(path: Path) -> list[Path]:
+    """The bag's storage files as metadata.yaml lists them: each inside the bag folder (a
+    listed ``../x.db3`` or ``/etc/x`` is refused, not read) and each once (a file listed twice
+    would be counted and replayed twice)."""
     meta = path / "metadata.yaml"
     if not meta.is_file():
         raise BagError(f"{path} is not a rosbag2 bag (no metadata.yaml)")
     try:
         info = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]
-        files = [path / rel for rel in info["relative_file_paths"]]
-    except (yaml.YAMLError, KeyError, TypeError) as exc:
-        raise BagError(f"{meta} is not rosbag2 metadata: {exc}") from None
+        rels = info["relative_file_paths"]
+        if not isinstance(rels, list) or not all(isinstance(r, str) and r for r in rels):
+            raise TypeError(f"relative_file_paths must be a list of file names, got {rels!r:.80}")
+    except (yaml.YAMLError, KeyError, TypeError, UnicodeDecodeError, RecursionError) as exc:
+        raise BagError(f"{meta} is not rosbag2 metadata: {' '.join(str(exc).split())[:160]}") from None
+    root = path.resolve()
+    files: list[Path] = []
+    for rel in rels:
+        file = (path / rel).resolve()
+        if not file.is_relative_to(root) or file == root:
+            raise BagError(f"{meta}: storage path {rel!r} leads outside the bag folder; refused")
+        if file in files:
+            raise BagError(f"{meta}: storage file {rel!r} is listed twice")
+        files.append(file)
     missing = [str(f) for f in files if not f.is_file()]
     if missing:
         raise BagError(f"{path}: storage files missing: {', '.join(missing)}")
     return files
 
 
+def _check_topics(file: Path, reader: Any) -> None:
+    """Every message of the file belongs to a topic it defines. A message whose topic_id (a
+    channel id in MCAP) points nowhere would otherwise vanish from counts and replays."""
+    listed = sum(c.msgcount for c in reader.connections)
+    if reader.message_count != listed:
+        lost = reader.message_count - listed
+        raise BagError(f"{file.name}: {lost} of {reader.message_count} messages name a topic the file "
+                       "does not define (topic_id points nowhere); the bag is corrupt")
+
+
 def _read_storage(file: Path, wanted: set[str] | None) -> Iterator[BagMessage]:
     with Reader(file) as reader:
+        _check_topics(file, reader)
         conns = [c for c in reader.connections if wanted is None or c.topic in wanted]
         if conns:
             for conn, stamp, raw in reader.messages(connections=conns):
@@ -101,6 +126,7 @@ def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
     try:
         for file in _storage_files(Path(path)):
             with Reader(file) as reader:
+                _check_topics(file, reader)
                 for c in reader.connections:
                     count = topics.get(c.topic, (c.msgtype, 0))[1]
                     topics[c.topic] = (c.msgtype, count + sum(1 for _ in reader.messages(connections=[c])))

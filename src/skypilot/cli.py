@@ -10,6 +10,7 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 # module path -> registers one or more sub-commands
 COMMAND_MODULES = (
@@ -24,8 +25,15 @@ COMMAND_MODULES = (
 )
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with the CLI's error form: one line on stderr, exit 2 (sub-parsers inherit it)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="skypilot", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="skypilot", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for name in COMMAND_MODULES:
@@ -46,8 +54,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
         return 130
-    except (ValueError, FileNotFoundError) as exc:  # user errors: say what, no traceback
-        print(f"skypilot {args.command}: error: {exc}", file=sys.stderr)
+    except (ValueError, OSError) as exc:  # user errors (bad input, files, ports): say what, no traceback
+        text = " ".join(str(exc).split()) or type(exc).__name__
+        print(f"skypilot {args.command}: error: {text}", file=sys.stderr)
         return 2
 
 

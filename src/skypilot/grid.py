@@ -19,6 +19,16 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
+from skypilot.validation import (
+    DEFAULT_LIMITS,
+    SizeLimits,
+    ValidationError,
+    check_map_size,
+    check_number,
+    check_origin,
+    check_resolution,
+)
+
 Cell = tuple[int, int]
 
 # N, E, S, W: the only moves a plan may make
@@ -59,8 +69,12 @@ class GridMap:
         obs.setflags(write=False)  # frozen means frozen: nobody edits a shared map in place
         if not (math.isfinite(self.resolution) and self.resolution > 0):
             raise GridError(f"resolution must be a positive number of metres, got {self.resolution}")
+        try:
+            origin = check_origin("origin", tuple(self.origin))
+        except ValidationError as exc:
+            raise GridError(str(exc)) from None
         object.__setattr__(self, "obstacles", obs)
-        object.__setattr__(self, "origin", (float(self.origin[0]), float(self.origin[1])))
+        object.__setattr__(self, "origin", origin)
         object.__setattr__(self, "resolution", float(self.resolution))
         ys, xs = np.nonzero(~obs)
         object.__setattr__(self, "_free_list", [(int(x), int(y)) for y, x in zip(ys, xs)])
@@ -203,21 +217,40 @@ def check_start(grid: GridMap, start: Cell) -> Cell:
 
 
 # --- files -----------------------------------------------------------------------------------
-def _read_pgm(path: Path) -> np.ndarray:
-    """8-bit PGM (P5 binary or P2 ASCII) as uint8 array, first row = top of the image."""
-    data = path.read_bytes()
+MAX_MAP_FILE_BYTES = 64 * 2**20  # a map YAML / JSON / image bigger than this is not a field map
+
+
+def _read_bytes(path: Path, what: str) -> bytes:
+    if path.is_dir():
+        raise GridError(f"{what} {path} is a directory, not a file")
+    if not path.exists():
+        raise FileNotFoundError(f"{what} not found: {path}")
+    try:
+        size = path.stat().st_size
+        if size > MAX_MAP_FILE_BYTES:
+            raise GridError(f"{what} {path} is {size / 2**20:.0f} MB, over {MAX_MAP_FILE_BYTES // 2**20} MB")
+        return path.read_bytes()
+    except OSError as exc:
+        raise GridError(f"cannot read {what} {path}: {exc.strerror or exc}") from None
+
+
+def _read_pgm(path: Path, limits: SizeLimits = DEFAULT_LIMITS) -> np.ndarray:
+    """8-bit PGM (P5 binary or P2 ASCII), or any image PIL reads, as a uint8 array, first row =
+    top of the image. Sizes are checked against ``limits`` before any pixel is decoded."""
+    data = _read_bytes(path, "map image")
+    if not data:
+        raise GridError(f"map image {path} is empty")
     magic = data[:2]
     if magic not in (b"P5", b"P2"):
-        from PIL import Image  # other formats (PNG ...) map_server also accepts
-
-        with Image.open(path) as im:
-            return np.asarray(im.convert("L"), dtype=np.uint8)
+        return _read_other_image(path, limits)
     tokens: list[bytes] = []
     i = 2
     # header: width, height, maxval, with '#' comments anywhere
     while len(tokens) < 3:
         while i < len(data) and data[i : i + 1].isspace():
             i += 1
+        if i >= len(data):
+            raise GridError(f"{path}: PGM header is truncated (needs width, height and maxval)")
         if data[i : i + 1] == b"#":
             while i < len(data) and data[i : i + 1] not in (b"\n", b"\r"):
                 i += 1
@@ -227,59 +260,123 @@ def _read_pgm(path: Path) -> np.ndarray:
             j += 1
         tokens.append(data[i:j])
         i = j
+    if not all(t.isdigit() for t in tokens):
+        raise GridError(f"{path}: PGM header needs three positive integers, got {b' '.join(tokens)[:40]!r}")
     w, h, maxval = (int(t) for t in tokens)
-    if maxval > 255:
-        raise GridError(f"{path}: 16-bit PGM is not supported")
+    check_map_size(w, h, limits, what=f"{path.name}:")
+    if not 0 < maxval <= 255:
+        raise GridError(f"{path}: PGM maxval {maxval} is not supported (8-bit, 1..255)")
     if magic == b"P5":
         pixels = np.frombuffer(data[i + 1 : i + 1 + w * h], dtype=np.uint8)
     else:
-        pixels = np.array(data[i:].split()[: w * h], dtype=np.int64).astype(np.uint8)
+        words = data[i:].split()[: w * h]
+        if not all(t.isdigit() for t in words):
+            raise GridError(f"{path}: ASCII PGM pixels must be integers")
+        pixels = np.array([min(int(t), 255) for t in words], dtype=np.uint8)
     if pixels.size != w * h:
         raise GridError(f"{path}: PGM has {pixels.size} pixels, header says {w} x {h}")
     img = pixels.reshape(h, w)
     if maxval != 255:
-        img = (img.astype(np.float64) * 255.0 / maxval).round().astype(np.uint8)
+        img = (np.minimum(img, maxval).astype(np.float64) * 255.0 / maxval).round().astype(np.uint8)
     return img
 
 
-def load_map(path: str | Path) -> GridMap:
+def _read_other_image(path: Path, limits: SizeLimits) -> np.ndarray:
+    """PNG and the other formats map_server also accepts, through PIL."""
+    from PIL import Image, UnidentifiedImageError  # noqa: PLC0415
+
+    try:
+        with Image.open(path) as im:
+            check_map_size(im.width, im.height, limits, what=f"{path.name}:")
+            return np.asarray(im.convert("L"), dtype=np.uint8)
+    except UnidentifiedImageError:
+        raise GridError(f"map image {path} is not an image (PGM, PNG, ...)") from None
+    except (OSError, SyntaxError, ValueError, Image.DecompressionBombError) as exc:
+        if isinstance(exc, GridError):
+            raise
+        raise GridError(f"map image {path} cannot be decoded: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
+
+
+def _map_error(path: Path, exc: ValueError) -> GridError:
+    return exc if isinstance(exc, GridError) and str(path) in str(exc) else GridError(f"{path}: {exc}")
+
+
+def _load_json_map(path: Path, limits: SizeLimits) -> GridMap:
+    text = _read_bytes(path, "map file")
+    try:
+        doc = json.loads(text)
+    except RecursionError:
+        raise GridError(f"{path}: JSON nested too deeply to be a map") from None
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise GridError(f"{path}: not JSON ({exc})") from None
+    if not isinstance(doc, dict):
+        raise GridError(f"{path}: a JSON map is an object with 'rows', got {type(doc).__name__}")
+    if "rows" not in doc:
+        raise GridError(f"{path}: JSON map needs key 'rows'")
+    rows = doc["rows"]
+    if not isinstance(rows, list) or not all(isinstance(r, str) for r in rows):
+        raise GridError(f"{path}: 'rows' must be a list of strings of '#' and '.', top row first")
+    check_map_size(max((len(r.strip()) for r in rows), default=1) or 1, len(rows) or 1, limits, what=f"{path.name}:")
+    try:
+        resolution = check_resolution(doc.get("resolution", 2.0), limits)
+        origin = check_origin("origin", doc.get("origin", (0.0, 0.0)))
+        return GridMap.from_text("\n".join(rows), resolution=resolution, origin=origin)
+    except ValueError as exc:
+        raise _map_error(path, exc) from None
+
+
+def load_map(path: str | Path, limits: SizeLimits | None = None) -> GridMap:
     """Load a ROS map_server map (YAML + image, one pixel per cell) or a Skypilot JSON map.
 
     map_server rules: occupancy p = (255 - v) / 255 (or v / 255 with ``negate: 1``); p above
     ``occupied_thresh`` is an obstacle. Unknown pixels (between ``free_thresh`` and
     ``occupied_thresh``) are treated as obstacles too: a drone does not fly where nobody looked.
-    ``origin`` is [x, y, yaw] of the lower-left pixel; a non-zero yaw is refused.
+    ``origin`` is [x, y, yaw] of the lower-left pixel; a non-zero yaw is refused. Every field is
+    checked (thresholds in [0, 1], free below occupied, finite origin, resolution and size
+    within ``limits``): a bad file is a GridError naming the field, never a map with its
+    obstacles freed.
     """
     import yaml
 
+    limits = limits or DEFAULT_LIMITS
     path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"map file not found: {path}")
     if path.suffix.lower() == ".json":
-        doc = json.loads(path.read_text())
-        try:
-            return GridMap.from_text(
-                "\n".join(doc["rows"]),
-                resolution=float(doc.get("resolution", 2.0)),
-                origin=tuple(doc.get("origin", (0.0, 0.0))[:2]),  # type: ignore[arg-type]
-            )
-        except KeyError as exc:
-            raise GridError(f"{path}: JSON map needs key {exc}") from None
-    doc = yaml.safe_load(path.read_text())
+        return _load_json_map(path, limits)
+    raw = _read_bytes(path, "map file")
+    try:
+        doc = yaml.safe_load(raw)
+    except RecursionError:
+        raise GridError(f"{path}: YAML nested too deeply to be a map") from None
+    except yaml.YAMLError as exc:
+        where = getattr(exc, "problem_mark", None)
+        at = f" at line {where.line + 1}" if where is not None else ""
+        raise GridError(f"{path}: not a map_server YAML (broken YAML{at})") from None
     if not isinstance(doc, dict) or "image" not in doc:
         raise GridError(f"{path}: not a map_server YAML (no 'image' key)")
+    try:
+        if not isinstance(doc["image"], str) or not doc["image"].strip():
+            raise GridError(f"'image' must be a file name, got {doc['image']!r}")
+        negate = doc.get("negate", 0)
+        if negate not in (0, 1) or isinstance(negate, float):
+            raise GridError(f"'negate' must be 0 or 1, got {negate!r}")
+        occupied_thresh = check_number("occupied_thresh", doc.get("occupied_thresh", 0.65), 0.0, 1.0)
+        free_thresh = check_number("free_thresh", doc.get("free_thresh", 0.196), 0.0, 1.0)
+        if free_thresh > occupied_thresh:
+            raise GridError(f"free_thresh {free_thresh:g} is above occupied_thresh {occupied_thresh:g}")
+        resolution = check_resolution(doc.get("resolution", 2.0), limits)
+        origin_doc = doc.get("origin", [0.0, 0.0, 0.0])
+        origin = check_origin("origin", origin_doc)
+        if len(origin_doc) > 2 and abs(float(origin_doc[2])) > 1e-9:
+            raise GridError(f"rotated maps (origin yaw {origin_doc[2]}) are not supported")
+    except ValueError as exc:
+        raise _map_error(path, exc) from None
     image = (path.parent / doc["image"]).resolve()
     if not image.exists():
         raise FileNotFoundError(f"map image not found: {image} (named by {path})")
-    img = _read_pgm(image).astype(np.float64)
-    occ = img / 255.0 if int(doc.get("negate", 0)) else (255.0 - img) / 255.0
-    occupied_thresh = float(doc.get("occupied_thresh", 0.65))
-    free_thresh = float(doc.get("free_thresh", 0.196))
+    img = _read_pgm(image, limits).astype(np.float64)
+    occ = img / 255.0 if int(negate) else (255.0 - img) / 255.0
     obstacles = (occ > occupied_thresh) | (occ >= free_thresh)  # unknown counts as obstacle
-    origin = doc.get("origin", [0.0, 0.0, 0.0])
-    if len(origin) > 2 and abs(float(origin[2])) > 1e-9:
-        raise GridError(f"{path}: rotated maps (origin yaw {origin[2]}) are not supported")
-    return GridMap(np.flipud(obstacles), resolution=float(doc.get("resolution", 2.0)), origin=(float(origin[0]), float(origin[1])))
+    return GridMap(np.flipud(obstacles), resolution=resolution, origin=origin)
 
 
 def save_map(grid: GridMap, path: str | Path) -> Path:

@@ -19,6 +19,7 @@ from skypilot.grid import Cell, GridMap
 from skypilot.instruction import parse_instruction
 from skypilot.mission import MissionSpec, merge_with_hard_limits
 from skypilot.planners import Plan, Planner, make_planner
+from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_plannable, check_weights
 
 
 class SessionError(ValueError):
@@ -53,14 +54,23 @@ class PlanningSession:
     spec_json: str = ""
     plans_made: int = 0
     active: list[Cell] = field(default_factory=list)  # cells of the plan in force not yet reached
+    limits: SizeLimits = DEFAULT_LIMITS  # biggest map accepted (cells, planning memory)
     planner: Planner | None = field(default=None, init=False)
 
     def __post_init__(self) -> None:
+        self.planner_params = check_weights(self.planner_params)
+        self.hard_no_fly = frozenset(check_cell("no-fly cell", c) for c in self.hard_no_fly)
         self.planner = _configured_planner(self.planner_name, self.planner_params)
 
     # -- inputs -----------------------------------------------------------------------------
     def set_map(self, grid: GridMap) -> None:
-        """A new map resets coverage unless the shape is unchanged (a re-published map)."""
+        """A new map resets coverage unless the shape is unchanged (a re-published map). A map
+        too big to plan on within ``limits`` is refused (ValidationError) and the old one stays."""
+        check_map_size(grid.width, grid.height, self.limits)
+        check_plannable(grid.free_count, self.limits)
+        outside = sorted(c for c in self.hard_no_fly if not grid.in_bounds(c))
+        if outside:  # a fence drawn for another map: enforcing part of it would be a lie
+            raise SessionError(f"hard no-fly cell {outside[0]} is outside the {grid.width} x {grid.height} map")
         if self.grid is None or self.grid.obstacles.shape != grid.obstacles.shape:
             self.coverage = CoverageState.empty(grid)
         self.grid = grid
@@ -76,6 +86,7 @@ class PlanningSession:
         self.coverage = CoverageState(visits=visits.astype(np.int32, copy=True))
 
     def set_pose(self, cell: Cell) -> None:
+        cell = check_cell("pose cell", cell)
         if self.grid is not None and not self.grid.in_bounds(cell):
             raise SessionError(f"pose cell {cell} is outside the {self.grid.width} x {self.grid.height} map")
         self.pose = cell
@@ -150,12 +161,24 @@ def _configured_planner(name: str, params: dict[str, object]) -> Planner:
     return dataclasses.replace(planner, **{k: v for k, v in params.items() if k in known})
 
 
-def _parse_instruction(text: str, grid: GridMap, hard_no_fly: frozenset[Cell]) -> tuple[MissionSpec, str]:
+def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell] = frozenset()) -> MissionSpec:
     """English -> MissionSpec, then the configured limits on top (they only ever add
-    restrictions), then validation against the map. Any step may refuse with a ValueError."""
+    restrictions), then validation against the map: any step may refuse with a ValueError.
+    A start or end region with no free, flyable cell is refused too (a plan cannot end on an
+    obstacle; the planner would otherwise end wherever it liked and call it done)."""
     spec = parse_instruction(text, width=grid.width, height=grid.height)
     spec = merge_with_hard_limits(spec, hard_no_fly)
     spec.validate(grid.obstacles)
+    avoid = spec.avoid_cells()
+    for region, label in ((spec.start, "start"), (spec.end, "end")):
+        if region is not None and not any(grid.is_free(c) and c not in avoid for c in region.cells):
+            raise SessionError(f"the {label} region {region.name} has no free cell to fly to "
+                               "(every cell is an obstacle or no-fly)")
+    return spec
+
+
+def _parse_instruction(text: str, grid: GridMap, hard_no_fly: frozenset[Cell]) -> tuple[MissionSpec, str]:
+    spec = parse_mission(text, grid, hard_no_fly)
     return spec, spec.to_json()
 
 

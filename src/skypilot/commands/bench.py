@@ -13,6 +13,8 @@ import sys
 import time
 from pathlib import Path
 
+from skypilot.validation import SizeLimits, check_int, check_map_size, check_number, check_plannable
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("bench", help="benchmarks: the paper's Table I, instruction following")
@@ -45,36 +47,68 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     i.set_defaults(func=_instructions)
 
 
+MAX_EPISODES = 100_000
+MAX_JOBS = 256
+
+
+def _check_common(args: argparse.Namespace) -> None:
+    """Numbers and names every bench takes, refused before any work starts."""
+    from skypilot.grid import DENSITIES, FAMILIES  # noqa: PLC0415
+
+    if args.episodes is not None:
+        check_int("--episodes", args.episodes, 1, MAX_EPISODES)
+    if args.seed is not None:
+        check_int("--seed", args.seed, 0, 2**63 - 1)
+    for flag, value, known in (("--families", args.families, FAMILIES), ("--densities", args.densities, DENSITIES)):
+        if value is None:
+            continue
+        names = tuple(v.strip() for v in value.split(",") if v.strip())
+        if not names:
+            raise ValueError(f"{flag}: expected a comma list of {', '.join(known)}, got {value!r}")
+        bad = [n for n in names if n not in known]
+        if bad:
+            raise ValueError(f"{flag}: unknown {'map family' if flag == '--families' else 'density'} "
+                             f"{bad[0][:40]!r}; known: {', '.join(known)}")
+
+
 def _instructions(args: argparse.Namespace) -> int:
     from skypilot.bench.instructions import run_cli  # lazy: keep `skypilot --help` light
 
+    _check_common(args)
     return run_cli(args)
 
 
 def _table1(args: argparse.Namespace) -> int:
-    from skypilot.bench.table1 import Table1Config, run_table1, write_outputs
-    from skypilot.grid import DENSITIES, FAMILIES
+    import yaml  # noqa: PLC0415
 
+    from skypilot.bench.table1 import Table1Config, run_table1, write_outputs
+
+    _check_common(args)
+    check_int("--jobs", args.jobs, 1, MAX_JOBS)
+    if args.reference_time_limit is not None:
+        check_number("--reference-time-limit", args.reference_time_limit, 0.0, 86_400.0, lo_open=True)
     over: dict = {"episodes": args.episodes, "seed": args.seed, "jobs": args.jobs, "reference_cache": args.reference_cache}
     if args.families:
-        fams = tuple(f.strip() for f in args.families.split(",") if f.strip())
-        bad = [f for f in fams if f not in FAMILIES]
-        if bad:
-            raise ValueError(f"unknown map family {bad[0]!r}; known: {', '.join(FAMILIES)}")
-        over["families"] = fams
+        over["families"] = tuple(f.strip() for f in args.families.split(",") if f.strip())
     if args.densities:
-        ds = tuple(d.strip() for d in args.densities.split(",") if d.strip())
-        bad = [d for d in ds if d not in DENSITIES]
-        if bad:
-            raise ValueError(f"unknown density {bad[0]!r}; known: {', '.join(DENSITIES)}")
-        over["densities"] = ds
+        over["densities"] = tuple(d.strip() for d in args.densities.split(",") if d.strip())
     if args.size:
         try:
             w, h = (int(v) for v in args.size.lower().split("x"))
         except ValueError:
-            raise ValueError(f"--size: expected WxH like 10x10, got {args.size!r}") from None
+            raise ValueError(f"--size: expected WxH like 10x10, got {args.size[:40]!r}") from None
+        limits = SizeLimits.load()
+        check_map_size(w, h, limits, what="--size")
+        if w < 2 or h < 2:
+            raise ValueError(f"--size: maps are at least 2 x 2, got {w} x {h}")
+        check_plannable(w * h, limits)
         over["size"] = (w, h)
-    cfg = Table1Config.load(args.config, **over)
+    try:
+        cfg = Table1Config.load(args.config, **over)
+    except yaml.YAMLError as exc:
+        raise ValueError(f"--config {args.config}: not YAML ({' '.join(str(exc).split())[:120]})") from None
+    except (KeyError, TypeError, AttributeError) as exc:  # a YAML of the wrong shape
+        raise ValueError(f"--config {args.config}: not a bench config ({type(exc).__name__}: {exc})") from None
     if args.no_reference:
         cfg.planners.pop("reference", None)
     elif args.reference_time_limit is not None and "reference" in cfg.planners:

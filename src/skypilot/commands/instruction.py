@@ -10,17 +10,21 @@ import json
 import sys
 
 from skypilot.instruction import parse_instruction
-from skypilot.mission import DEFAULT_FOCUS_FACTOR, merge_with_hard_limits
+from skypilot.mission import DEFAULT_FOCUS_FACTOR, MAX_FOCUS_FACTOR, merge_with_hard_limits
+from skypilot.validation import SizeLimits, check_int, check_map_size
 
 
-def _cells(text: str) -> list[tuple[int, int]]:
-    """``"3,4;5,6"`` -> [(3, 4), (5, 6)] for --no-fly."""
+def _cells(text: str, width: int, height: int) -> list[tuple[int, int]]:
+    """``"3,4;5,6"`` -> [(3, 4), (5, 6)] for --no-fly; a cell off the field is an error (a
+    no-fly cell silently dropped is a fence not enforced)."""
     out = []
     for part in filter(None, (p.strip() for p in text.replace(" ", "").split(";"))):
         try:
             x, y = (int(v) for v in part.strip("()[]").split(","))
         except ValueError:
-            raise ValueError(f"--no-fly: bad cell {part!r}, expected 'x,y;x,y'") from None
+            raise ValueError(f"--no-fly: bad cell {part[:40]!r}, expected 'x,y;x,y'") from None
+        if not (0 <= x < width and 0 <= y < height):
+            raise ValueError(f"--no-fly: cell ({x}, {y}) is outside the {width} x {height} field")
         out.append((x, y))
     return out
 
@@ -43,12 +47,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _parse(args: argparse.Namespace) -> int:
+    check_map_size(args.width, args.height, SizeLimits.load(), what="--width x --height:")
+    check_int("--focus-factor", args.focus_factor, 2, MAX_FOCUS_FACTOR)
+    no_fly = _cells(args.no_fly, args.width, args.height)
     text: str | bytes = args.text
     if text == "-":
         text = sys.stdin.buffer.read(64 * 1024)
     spec = parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=args.strict)
     if args.no_fly:
-        spec = merge_with_hard_limits(spec, _cells(args.no_fly))
+        spec = merge_with_hard_limits(spec, no_fly)
     if args.json:
         print(json.dumps(spec.to_dict(), indent=2))
     else:

@@ -13,18 +13,22 @@ from typing import Any
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.grid import Cell, GridMap, load_map
 from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES, make_planner
+from skypilot.session import parse_mission
+from skypilot.validation import SizeLimits, check_int, check_plannable, check_weights
 
 
-def _cell(text: str, what: str) -> Cell:
+def _cell(text: str, what: str, grid: GridMap | None = None) -> Cell:
     try:
         x, y = (int(v) for v in text.strip().strip("()[]").split(","))
     except ValueError:
-        raise ValueError(f"{what}: expected X,Y (cells, x east, y north from the south edge), got {text!r}") from None
+        raise ValueError(f"{what}: expected X,Y (cells, x east, y north from the south edge), got {text[:40]!r}") from None
+    if grid is not None and not grid.in_bounds((x, y)):
+        raise ValueError(f"{what}: cell ({x}, {y}) is outside the {grid.width} x {grid.height} map")
     return (x, y)
 
 
-def _cells(text: str, what: str) -> list[Cell]:
-    return [_cell(p, what) for p in text.replace(" ", "").split(";") if p]
+def _cells(text: str, what: str, grid: GridMap | None = None) -> list[Cell]:
+    return [_cell(p, what, grid) for p in text.replace(" ", "").split(";") if p]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -42,31 +46,34 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_plan)
 
 
-def _spec(text: str | None, grid: GridMap) -> Any:
+def _spec(text: str | None, grid: GridMap, no_fly: frozenset[Cell]) -> Any:
+    """The instruction as the planner node would adopt it: parsed, the configured no-fly on
+    top, checked against the map (an end region on an obstacle is refused)."""
     if not text:
         return None
-    try:
-        from skypilot.instruction import parse_instruction
-    except ImportError:  # parser not installed: keep the text, enforce nothing from it
-        return text
-    return parse_instruction(text, grid.width, grid.height)
+    return parse_mission(text, grid, no_fly)
 
 
 def _plan(args: argparse.Namespace) -> int:
-    grid = load_map(args.map)
-    start = _cell(args.start, "--start")
-    spec = _spec(args.instruction, grid)
-    no_fly = set(_cells(args.no_fly, "--no-fly"))
-    if spec is not None and hasattr(spec, "avoid_cells"):
-        no_fly |= set(spec.avoid_cells())
+    limits = SizeLimits.load()
     params: dict[str, Any] = {}
     if args.planner == "grounded":
         if args.c1 is not None:
             params["c1"] = args.c1
         if args.c2 is not None:
             params["c2"] = args.c2
+        params = check_weights(params, prefix="--")
     elif args.c1 is not None or args.c2 is not None:
         raise ValueError("--c1/--c2 apply to the grounded planner only")
+    grid = load_map(args.map, limits)
+    check_plannable(grid.free_count, limits)
+    if args.horizon is not None:
+        check_int("--horizon", args.horizon, 0, None)
+    start = _cell(args.start, "--start")
+    no_fly = set(_cells(args.no_fly, "--no-fly", grid))
+    spec = _spec(args.instruction, grid, frozenset(no_fly))
+    if spec is not None:
+        no_fly |= set(spec.avoid_cells())
     coverage = CoverageState.empty(grid)
     for c in _cells(args.visited, "--visited"):
         if not grid.is_free(c):
