@@ -1,0 +1,240 @@
+"""Tokenizers for the models Skypilot runs: a small domain tokenizer for models trained here,
+the real Qwen vocabulary for checks, and the move-token lookup both share.
+
+The domain tokenizer is character level over a fixed character set (printable ASCII, newline,
+tab) plus one merged token per move after a space (`` N`` `` E`` `` S`` `` W``), so every move
+of a plan ``N E E S`` is one token whatever the tokenizer, as with Qwen's BPE. Its chat
+template renders exactly as Qwen3's does in non-thinking mode: ChatML, the last assistant turn
+(and the generation prompt with ``enable_thinking=False``) opens with the empty think block
+``<think>\\n\\n</think>\\n\\n``. Built from constants only: the same ids on every machine.
+
+:func:`qwen_tokenizer` builds Qwen's byte-level BPE offline from the ranks that the ``dashscope``
+package ships (``dashscope/resources/qwen.tiktoken``), with Qwen3's special-token ids.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from skypilot.llm.prompts import MOVE_LETTERS
+
+IM_START, IM_END, ENDOFTEXT, THINK, END_THINK = "<|im_start|>", "<|im_end|>", "<|endoftext|>", "<think>", "</think>"
+UNK = "<unk>"
+SPECIAL_TOKENS: tuple[str, ...] = (ENDOFTEXT, IM_START, IM_END, THINK, END_THINK, UNK)
+# Every character prompts.py can emit (the map, the legend, numbers, instructions) and then
+# some: printable ASCII. Anything else (an operator's "é") becomes <unk> after NFKC.
+CHARSET: tuple[str, ...] = ("\n", "\t", *(chr(c) for c in range(32, 127)))
+MOVE_TOKENS: tuple[str, ...] = tuple(" " + m for m in MOVE_LETTERS)
+EMPTY_THINK = "<think>\n\n</think>\n\n"
+
+# Qwen3's chat template (tokenizer_config.json of Qwen/Qwen3-*) for system / user / assistant
+# turns, tool calls left out. Kept verbatim in its branches so that the text our models train
+# on is the text a Qwen3 tokenizer renders: an assistant turn after the last user turn gets the
+# (possibly empty) think block, earlier ones do not; the generation prompt gets the empty block
+# only when ``enable_thinking`` is false.
+CHAT_TEMPLATE = (
+    "{%- if messages[0].role == 'system' %}"
+    "{{- '<|im_start|>system\\n' + messages[0].content + '<|im_end|>\\n' }}"
+    "{%- endif %}"
+    "{%- set ns2 = namespace(found=false, last_query_index=messages|length - 1) %}"
+    "{%- for message in messages[::-1] %}"
+    "{%- set index = (messages|length - 1) - loop.index0 %}"
+    "{%- if not ns2.found and message.role == 'user' %}"
+    "{%- set ns2.found = true %}{%- set ns2.last_query_index = index %}"
+    "{%- endif %}"
+    "{%- endfor %}"
+    "{%- for message in messages %}"
+    "{%- if message.content is string %}{%- set content = message.content %}{%- else %}{%- set content = '' %}{%- endif %}"
+    "{%- if (message.role == 'user') or (message.role == 'system' and not loop.first) %}"
+    "{{- '<|im_start|>' + message.role + '\\n' + content + '<|im_end|>' + '\\n' }}"
+    "{%- elif message.role == 'assistant' %}"
+    "{%- set reasoning_content = '' %}"
+    "{%- if message.reasoning_content is string %}{%- set reasoning_content = message.reasoning_content %}"
+    "{%- elif '</think>' in content %}"
+    "{%- set reasoning_content = content.split('</think>')[0].rstrip('\\n').split('<think>')[-1].lstrip('\\n') %}"
+    "{%- set content = content.split('</think>')[-1].lstrip('\\n') %}"
+    "{%- endif %}"
+    "{%- if loop.index0 > ns2.last_query_index %}"
+    "{%- if loop.last or (not loop.last and reasoning_content) %}"
+    "{{- '<|im_start|>' + message.role + '\\n<think>\\n' + reasoning_content.strip('\\n') + '\\n</think>\\n\\n' + content.lstrip('\\n') }}"
+    "{%- else %}{{- '<|im_start|>' + message.role + '\\n' + content }}{%- endif %}"
+    "{%- else %}{{- '<|im_start|>' + message.role + '\\n' + content }}{%- endif %}"
+    "{{- '<|im_end|>\\n' }}"
+    "{%- endif %}"
+    "{%- endfor %}"
+    "{%- if add_generation_prompt %}"
+    "{{- '<|im_start|>assistant\\n' }}"
+    "{%- if enable_thinking is defined and enable_thinking is false %}{{- '<think>\\n\\n</think>\\n\\n' }}{%- endif %}"
+    "{%- endif %}"
+)
+
+
+class TokenizerError(ValueError):
+    """A tokenizer that cannot serve Skypilot (a move is not one token, no chat template)."""
+
+
+def domain_vocab() -> dict[str, int]:
+    """Token -> id: special tokens first (0..5), then the characters, then the four moves."""
+    tokens = [*SPECIAL_TOKENS, *CHARSET, *MOVE_TOKENS]
+    assert len(set(tokens)) == len(tokens)
+    return {t: i for i, t in enumerate(tokens)}
+
+
+def build_domain_tokenizer(model_max_length: int = 4096) -> Any:
+    """The domain tokenizer as a ``transformers`` fast tokenizer (about 105 tokens)."""
+    from tokenizers import AddedToken, Tokenizer, decoders, normalizers
+    from tokenizers.models import BPE
+    from transformers import PreTrainedTokenizerFast
+
+    vocab = domain_vocab()
+    # BPE with one merge per move: " " + "N" -> " N". No pre-tokenizer, so the merge applies
+    # wherever a space precedes a move letter; every other character stays one token.
+    merges = [(" ", m) for m in MOVE_LETTERS]
+    core = Tokenizer(BPE(vocab=vocab, merges=merges, unk_token=UNK, fuse_unk=False))
+    core.normalizer = normalizers.Sequence([normalizers.NFKD(), normalizers.StripAccents()])  # "é" -> "e"
+    core.decoder = decoders.Fuse()
+    core.add_special_tokens([AddedToken(t, special=True, normalized=False) for t in SPECIAL_TOKENS])
+    tok = PreTrainedTokenizerFast(
+        tokenizer_object=core,
+        bos_token=None,
+        eos_token=IM_END,
+        pad_token=ENDOFTEXT,
+        unk_token=UNK,
+        additional_special_tokens=[IM_START, THINK, END_THINK],
+        model_max_length=model_max_length,
+        padding_side="left",  # batched generation appends on the right
+        clean_up_tokenization_spaces=False,
+    )
+    tok.chat_template = CHAT_TEMPLATE
+    return tok
+
+
+def save_domain_tokenizer(out_dir: str | Path) -> Any:
+    tok = build_domain_tokenizer()
+    tok.save_pretrained(str(out_dir))
+    return tok
+
+
+# --- the moves as token ids --------------------------------------------------------------------
+def _single_id(tokenizer: Any, text: str) -> int | None:
+    ids = tokenizer.encode(text, add_special_tokens=False)
+    if len(ids) != 1 or ids[0] == getattr(tokenizer, "unk_token_id", None):
+        return None
+    # The one token must say the letter (an <unk> or a byte fallback does not).
+    return int(ids[0]) if tokenizer.decode(ids).strip() == text.strip() else None
+
+
+def move_token_ids(tokenizer: Any, *, strict: bool = True) -> dict[str, tuple[int, ...]]:
+    """For each move letter, the token ids that mean exactly that move: first the id of
+    ``" N"`` (a move after a move), then of ``"N"`` (the first move of an answer), then any
+    other vocabulary entry that decodes to the letter with only whitespace around it (a BPE
+    vocabulary has ``"\\nN"``, ``"  N"``, ...). Works for the domain tokenizer and for Qwen's.
+    ``strict``: raise :class:`TokenizerError` when ``" N"`` or ``"N"`` is not a single token
+    (a constrained decoder cannot mask such a tokenizer move by move)."""
+    out: dict[str, tuple[int, ...]] = {}
+    problems = []
+    vocab = tokenizer.get_vocab()
+    special = set(getattr(tokenizer, "all_special_ids", []) or [])
+    for m in MOVE_LETTERS:
+        spaced, bare = _single_id(tokenizer, " " + m), _single_id(tokenizer, m)
+        if spaced is None:
+            problems.append(f"' {m}' is not one token meaning {m}")
+        if bare is None:
+            problems.append(f"'{m}' is not one token meaning {m}")
+        ids = [i for i in (spaced, bare) if i is not None]
+        # Other spellings: short raw tokens ending in the letter (byte-level "ĠN", "ĊN").
+        for raw, i in vocab.items():
+            if i in special or i in ids or len(raw) > 4 or not raw.endswith(m):
+                continue
+            text = tokenizer.decode([i])
+            if text.strip() == m and text != m:
+                ids.append(int(i))
+        out[m] = tuple(ids[:2]) + tuple(sorted(ids[2:]))
+    if strict and problems:
+        raise TokenizerError("tokenizer cannot encode the move alphabet one token per move: " + "; ".join(problems))
+    return out
+
+
+def check_chat_template(tokenizer: Any) -> str:
+    """The generation prompt of a two-message chat rendered with ``enable_thinking=False``;
+    raises :class:`TokenizerError` when the tokenizer has no chat template."""
+    if not getattr(tokenizer, "chat_template", None):
+        raise TokenizerError("tokenizer has no chat template (chat_template in tokenizer_config.json)")
+    return tokenizer.apply_chat_template(
+        [{"role": "system", "content": "s"}, {"role": "user", "content": "u"}],
+        tokenize=False, add_generation_prompt=True, enable_thinking=False,
+    )
+
+
+# --- Qwen's vocabulary, offline ------------------------------------------------------------------
+# Qwen2/Qwen3's pre-tokenizer: digits one by one, letter runs with one leading non-letter.
+QWEN_PATTERN = (r"(?i:'s|'t|'re|'ve|'m|'ll|'d)|[^\r\n\p{L}\p{N}]?\p{L}+|\p{N}| ?[^\s\p{L}\p{N}]+[\r\n]*"
+                r"|\s*[\r\n]+|\s+(?!\S)|\s+")
+# Qwen3's added tokens, in id order from 151643 (<|endoftext|>) to 151668 (</think>).
+QWEN_SPECIAL_TOKENS: tuple[str, ...] = (
+    "<|endoftext|>", "<|im_start|>", "<|im_end|>", "<|object_ref_start|>", "<|object_ref_end|>",
+    "<|box_start|>", "<|box_end|>", "<|quad_start|>", "<|quad_end|>", "<|vision_start|>",
+    "<|vision_end|>", "<|vision_pad|>", "<|image_pad|>", "<|video_pad|>", "<tool_call>",
+    "</tool_call>", "<|fim_prefix|>", "<|fim_middle|>", "<|fim_suffix|>", "<|fim_pad|>",
+    "<|repo_name|>", "<|file_sep|>", "<tool_response>", "</tool_response>", "<think>", "</think>",
+)
+QWEN_FIRST_SPECIAL_ID = 151643
+
+
+def qwen_tiktoken_path() -> Path:
+    """dashscope's copy of Qwen's BPE ranks; TokenizerError when the package is missing."""
+    try:
+        import dashscope
+    except ImportError:
+        raise TokenizerError("the Qwen vocabulary comes from the 'dashscope' package (pip install dashscope)") from None
+    path = Path(os.path.dirname(dashscope.__file__)) / "resources" / "qwen.tiktoken"
+    if not path.is_file():
+        raise TokenizerError(f"{path} is missing from the dashscope package")
+    return path
+
+
+@functools.lru_cache(maxsize=2)
+def _qwen_core(path: str) -> Any:
+    from tokenizers import AddedToken
+    from transformers.convert_slow_tokenizer import TikTokenConverter
+
+    core = TikTokenConverter(vocab_file=path, pattern=QWEN_PATTERN).converted()
+    n = core.get_vocab_size(with_added_tokens=False)
+    if n != QWEN_FIRST_SPECIAL_ID:
+        raise TokenizerError(f"{path} holds {n} BPE ranks, Qwen's vocabulary has {QWEN_FIRST_SPECIAL_ID}")
+    from tokenizers import normalizers
+    core.normalizer = normalizers.NFC()
+    core.add_special_tokens([AddedToken(t, special=True, normalized=False) for t in QWEN_SPECIAL_TOKENS])
+    return core.to_str()
+
+
+def qwen_tokenizer(path: str | Path | None = None) -> Any:
+    """Qwen3's tokenizer (151,669 tokens, <|im_end|> = 151645, </think> = 151668) with the chat
+    template above, built offline from the BPE ranks. A few seconds the first time per process."""
+    from tokenizers import Tokenizer
+    from transformers import PreTrainedTokenizerFast
+
+    core = Tokenizer.from_str(_qwen_core(str(path or qwen_tiktoken_path())))
+    tok = PreTrainedTokenizerFast(
+        tokenizer_object=core, eos_token=IM_END, pad_token=ENDOFTEXT, bos_token=None,
+        additional_special_tokens=[t for t in QWEN_SPECIAL_TOKENS if t not in (IM_END, ENDOFTEXT)],
+        model_max_length=131072, clean_up_tokenization_spaces=False,
+    )
+    tok.chat_template = CHAT_TEMPLATE
+    return tok
+
+
+def encode_chat(tokenizer: Any, messages: Iterable[dict[str, str]], *, add_generation_prompt: bool) -> str:
+    """``messages`` rendered by the tokenizer's template in non-thinking mode (a template that
+    does not know ``enable_thinking`` simply ignores it)."""
+    return tokenizer.apply_chat_template(list(messages), tokenize=False, add_generation_prompt=add_generation_prompt,
+                                         enable_thinking=False)
+
+
+__all__ = ["CHARSET", "CHAT_TEMPLATE", "EMPTY_THINK", "MOVE_TOKENS", "SPECIAL_TOKENS", "TokenizerError",
+           "build_domain_tokenizer", "check_chat_template", "domain_vocab", "encode_chat", "move_token_ids",
+           "qwen_tokenizer", "save_domain_tokenizer"]
