@@ -2,20 +2,31 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from geometry_msgs.msg import Pose
 from nav_msgs.msg import OccupancyGrid
 from skypilot.grid import GridMap
+from skypilot.validation import DEFAULT_LIMITS, SizeLimits, ValidationError, check_map_size, check_origin, check_resolution
 from std_msgs.msg import Header
+
+from skypilot_common.geometry import yaw_of
 
 OCCUPIED, FREE, UNKNOWN = 100, 0, -1
 
 
-def grid_from_occupancy(msg: OccupancyGrid, occupied_thresh: int = 65) -> GridMap:
-    """One OccupancyGrid cell per coverage cell; unknown (-1) counts as an obstacle (safe side)."""
+def grid_from_occupancy(msg: OccupancyGrid, occupied_thresh: int = 65, limits: SizeLimits = DEFAULT_LIMITS) -> GridMap:
+    """One OccupancyGrid cell per coverage cell; unknown (-1) counts as an obstacle (safe side).
+    Size, resolution and origin are checked (``limits``) before anything is allocated; a
+    rotated origin is refused (cells would be read in the wrong place)."""
     info = msg.info
     if info.width == 0 or info.height == 0:
         raise ValueError("OccupancyGrid is empty (width or height is 0)")
+    check_map_size(info.width, info.height, limits, what="OccupancyGrid")
+    check_resolution(info.resolution, limits, name="OccupancyGrid resolution")
+    check_origin("OccupancyGrid origin", (info.origin.position.x, info.origin.position.y))
+    check_unrotated("OccupancyGrid origin", info.origin.orientation)
     if len(msg.data) != info.width * info.height:
         raise ValueError(
             f"OccupancyGrid has {len(msg.data)} cells, expected {info.width} x {info.height}"
@@ -24,6 +35,15 @@ def grid_from_occupancy(msg: OccupancyGrid, occupied_thresh: int = 65) -> GridMa
     obstacles = (data >= occupied_thresh) | (data < 0)
     origin = (float(info.origin.position.x), float(info.origin.position.y))
     return GridMap(obstacles=obstacles, resolution=float(info.resolution), origin=origin)
+
+
+def check_unrotated(name: str, q) -> None:
+    """A map origin's orientation must be the identity (or unset: all zeros)."""
+    values = (q.x, q.y, q.z, q.w)
+    if not all(math.isfinite(v) for v in values):
+        raise ValidationError(f"{name} orientation is not finite: {values}")
+    if any(values) and abs(yaw_of(q)) > 1e-6:
+        raise ValidationError(f"{name} is rotated (yaw {yaw_of(q):.3f} rad): rotated maps are not supported")
 
 
 def occupancy_from_grid(grid: GridMap, header: Header, visits: np.ndarray | None = None) -> OccupancyGrid:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 
 import rclpy
@@ -15,7 +16,12 @@ def run_node(factory: Callable[[], Node], args: list[str] | None = None,
     rclpy.init(args=args)
     node = None
     try:
-        node = factory()
+        try:
+            node = factory()
+        except ValueError as exc:  # a setting refused at load (NaN, out of range, bad map file)
+            rclpy.logging.get_logger(getattr(factory, "__name__", "node")).fatal(f"refusing to start: {exc}")
+            print(f"{getattr(factory, '__name__', 'node')}: error: {exc}", file=sys.stderr)
+            raise SystemExit(2) from None
         if executor is None:
             rclpy.spin(node)
         else:

@@ -23,6 +23,8 @@ from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot.localization.motion import MotionPrior
+from skypilot.validation import check_origin
+from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
@@ -50,18 +52,25 @@ class RadarLocalizerNode(Node):
         self.declare_parameter("max_attitude_skew_s", 0.15)  # scan and attitude stamps must agree
         self.declare_parameter("max_jump_m", 1.5)  # plus max_speed x time since the last fix
         self.declare_parameter("max_speed_m_s", 5.0)  # the vehicle's top speed: predicts and gates
+        self.limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
         p = lambda n: self.get_parameter(n).value  # noqa: E731
+        num = lambda n, lo, hi, **kw: params.number(self, n, lo, hi, **kw)  # noqa: E731
         self.frame_id = p("frame_id")
-        self.config = MatcherConfig(min_beams=int(p("min_beams")), max_rmse_m=float(p("max_rmse_m")),
-                                    search_radius_m=float(p("search_radius_m")),
-                                    min_inlier_ratio=float(p("min_inlier_ratio")))
-        self.occupied_thresh = int(p("occupied_thresh"))
-        self.altitude_m = float(p("altitude_m"))
-        self.max_skew_ns = int(float(p("max_attitude_skew_s")) * 1e9)
-        self.motion = MotionPrior(max_speed_m_s=float(p("max_speed_m_s")), max_jump_m=float(p("max_jump_m")))
+        self.config = MatcherConfig(min_beams=params.integer(self, "min_beams", 1, 100_000),
+                                    max_rmse_m=num("max_rmse_m", 0.0, 100.0, lo_open=True),
+                                    search_radius_m=num("search_radius_m", 0.0, 10.0),
+                                    min_inlier_ratio=num("min_inlier_ratio", 0.0, 1.0))
+        self.occupied_thresh = params.integer(self, "occupied_thresh", 1, 100)
+        self.altitude_m = num("altitude_m", -1000.0, 1000.0)
+        self.max_skew_ns = int(num("max_attitude_skew_s", 0.0, 60.0) * 1e9)
+        self.motion = MotionPrior(max_speed_m_s=num("max_speed_m_s", 0.0, 100.0, lo_open=True),
+                                  max_jump_m=num("max_jump_m", 0.0, 1e4, lo_open=True))
         self.attitudes: deque[tuple[int, float]] = deque(maxlen=50)  # (stamp ns, yaw)
         prior = (float(p("initial_x")), float(p("initial_y")))
+        if not all(map(math.isnan, prior)):  # NaN (both) = wait for /initialpose; else a real position
+            prior = check_origin("initial_x, initial_y", prior)
         self.prior: tuple[float, float] | None = prior if all(map(math.isfinite, prior)) else None
+        self.rejected = params.RejectCounter()
         self.yaw: float | None = None
         self.sdf: SignedDistanceField | None = None
         self.fixes = self.rejections = 0
@@ -80,11 +89,12 @@ class RadarLocalizerNode(Node):
     def on_map(self, msg: OccupancyGrid) -> None:
         info = msg.info
         try:
-            grid = grid_from_occupancy(msg, self.occupied_thresh)
-            self.sdf = SignedDistanceField.from_grid(grid)
-        except ValueError as exc:
-            self.health.set(ERROR, f"map rejected: {exc}")
-            self.get_logger().error(f"map rejected: {exc}")
+            grid = grid_from_occupancy(msg, self.occupied_thresh, self.limits)
+            self.sdf = SignedDistanceField.from_grid(grid, limits=self.limits)
+        except Exception as exc:  # noqa: BLE001 - ValueError, MemoryError, ...: the map in force stays
+            self.rejected.add("maps")
+            self.health.set(ERROR, f"map rejected: {exc}", **self.rejected.values())
+            self.get_logger().error(f"map rejected: {exc}", throttle_duration_sec=2.0)
             return
         self.get_logger().info(f"SDF built for a {info.width} x {info.height} map")
 
@@ -103,13 +113,21 @@ class RadarLocalizerNode(Node):
         return yaw if abs(t - stamp_ns) <= self.max_skew_ns else None
 
     def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:
-        self.prior = (msg.pose.pose.position.x, msg.pose.pose.position.y)
+        xy = (msg.pose.pose.position.x, msg.pose.pose.position.y)
+        if not all(map(math.isfinite, xy)):
+            self._reject_input("initial_poses", f"initial pose is not finite: {xy}")
+            return
+        self.prior = xy
         self.motion.reset(*self.prior)
         self.get_logger().info(f"prior set to ({self.prior[0]:.2f}, {self.prior[1]:.2f}) m")
 
     def on_prior(self, msg: PoseStamped) -> None:
         t = Time.from_msg(msg.header.stamp).nanoseconds * 1e-9
-        self.prior = (msg.pose.position.x, msg.pose.position.y)
+        xy = (msg.pose.position.x, msg.pose.position.y)
+        if not all(map(math.isfinite, xy)):
+            self._reject_input("priors", f"prior pose is not finite: {xy}")
+            return
+        self.prior = xy
         self.motion.reset(*self.prior, t=t or None)
 
     def on_scan(self, msg: LaserScan) -> None:
@@ -129,6 +147,9 @@ class RadarLocalizerNode(Node):
             fix = localize(self.sdf, scan, yaw, self.motion.predict(t), self.config)
         except (ScanError, LocalizationError) as exc:
             self._reject(str(exc))
+            return
+        except Exception as exc:  # noqa: BLE001 - a malformed scan never stops the node
+            self._reject(f"{type(exc).__name__}: {exc}")
             return
         if not self.motion.accepts(t, fix.x, fix.y):
             self._reject(f"fix ({fix.x:.2f}, {fix.y:.2f}) is more than {self.motion.allowed_jump(t):.2f} m "
@@ -150,6 +171,11 @@ class RadarLocalizerNode(Node):
         self.pose_pub.publish(out)
         self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections,
                         rmse_m=f"{fix.rmse_m:.3f}", beams=fix.beams)
+
+    def _reject_input(self, what: str, why: str) -> None:
+        self.rejected.add(what)
+        self.health.set(WARN, why, **self.rejected.values())
+        self.get_logger().warn(why, throttle_duration_sec=2.0)
 
     def _reject(self, why: str) -> None:
         self.rejections += 1

@@ -9,11 +9,12 @@ from geometry_msgs.msg import Point, Pose, PoseStamped
 from nav_msgs.msg import Path
 from skypilot.coverage import CoverageState, evaluate_trajectory
 from skypilot.grid import Cell, GridMap
+from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_origin, check_resolution
 from skypilot_msgs.msg import Cell as CellMsg
 from skypilot_msgs.msg import CoverageMap
 from std_msgs.msg import Header
 
-from skypilot_common.maps import origin_pose
+from skypilot_common.maps import check_unrotated, origin_pose
 
 
 def coverage_map_msg(grid: GridMap, coverage: CoverageState, trajectory: list[Cell], header: Header) -> CoverageMap:
@@ -34,8 +35,17 @@ def coverage_map_msg(grid: GridMap, coverage: CoverageState, trajectory: list[Ce
     return msg
 
 
-def grid_from_coverage_map(msg: CoverageMap) -> tuple[GridMap, np.ndarray]:
+def grid_from_coverage_map(msg: CoverageMap, limits: SizeLimits = DEFAULT_LIMITS) -> tuple[GridMap, np.ndarray]:
+    """The map and visit counts of a CoverageMap, its size, resolution, origin and current
+    cell checked first (a 5000 x 5000 map is refused before anything is built from it)."""
     n = msg.width * msg.height
+    if n:
+        check_map_size(msg.width, msg.height, limits, what="CoverageMap")
+        check_resolution(msg.resolution, limits, name="CoverageMap resolution")
+        check_origin("CoverageMap origin", (msg.origin.position.x, msg.origin.position.y))
+        check_unrotated("CoverageMap origin", msg.origin.orientation)
+    if msg.has_current_cell:
+        check_cell("CoverageMap current_cell", (msg.current_cell.x, msg.current_cell.y), msg.width, msg.height)
     if n == 0 or len(msg.obstacles) != n or len(msg.visit_counts) != n:
         raise ValueError(
             f"CoverageMap {msg.width} x {msg.height} carries {len(msg.obstacles)} obstacle and "

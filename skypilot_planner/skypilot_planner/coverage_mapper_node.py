@@ -20,6 +20,7 @@ from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 
 from skypilot_planner import conversions
+from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
@@ -37,9 +38,13 @@ class CoverageMapperNode(Node):
         # radar nothing to fix on): vehicle_pose_topic: /skypilot/vehicle_pose (PoseStamped).
         self.declare_parameter("vehicle_pose_topic", "")
         self.declare_parameter("hysteresis_m", 0.2)  # a new cell counts once the pose is this far inside it
+        self.limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
         self.frame_id = self.get_parameter("frame_id").value
+        self.hysteresis_m = params.number(self, "hysteresis_m", 0.0, 100.0)
+        publish_period_s = params.number(self, "publish_period_s", 0.0, 3600.0, lo_open=True)
         self.tracker: CoverageTracker | None = None
         self.health = Health(self)
+        self.rejected = params.RejectCounter()
 
         self.map_pub = self.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED)
         self.coverage_pub = self.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED)
@@ -50,11 +55,11 @@ class CoverageMapperNode(Node):
         else:
             self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
         self.create_service(Trigger, "/skypilot/reset_coverage", self.on_reset)
-        self.create_timer(float(self.get_parameter("publish_period_s").value), self.on_timer)
+        self.create_timer(publish_period_s, self.on_timer)
 
         map_yaml = self.get_parameter("map_yaml").value
         if map_yaml:
-            grid = load_map(map_yaml)  # a bad file fails the start loudly: nothing to map without it
+            grid = load_map(map_yaml, self.limits)  # a bad file fails the start loudly: nothing to map without it
             self.get_logger().info(
                 f"loaded {map_yaml}: {grid.width} x {grid.height} cells of {grid.resolution} m, "
                 f"{grid.free_count} free"
@@ -77,12 +82,20 @@ class CoverageMapperNode(Node):
         self.health.set(OK, "mapping", free_cells=grid.free_count)
         self.publish_coverage()
 
+    def _rejected(self, what: str, why: str, level=ERROR) -> None:
+        """Count a refused message, report it on /diagnostics, log it at most every 2 s."""
+        self.rejected.add(what)
+        self.health.set(level, why, **self.rejected.values())
+        log = self.get_logger().error if level == ERROR else self.get_logger().warn
+        log(f"{why} ({self.rejected.counts[what]} {what} refused so far)", throttle_duration_sec=2.0)
+
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
-            self.set_grid(grid_from_occupancy(msg))
-        except ValueError as exc:
-            self.health.set(ERROR, f"map rejected: {exc}")
-            self.get_logger().error(f"map rejected: {exc}")
+            self.set_grid(grid_from_occupancy(msg, limits=self.limits))
+        except ValueError as exc:  # the map in force (if any) stays
+            self._rejected("maps", f"map rejected: {exc}")
+        except Exception as exc:  # noqa: BLE001 - MemoryError and the unforeseen: counted, not fatal
+            self._rejected("maps", f"map failed: {type(exc).__name__}: {exc}")
 
     def on_pose(self, msg: PoseWithCovarianceStamped | PoseStamped) -> None:
         if self.tracker is None:
@@ -91,10 +104,10 @@ class CoverageMapperNode(Node):
         try:
             cell = conversions.cell_of_pose(self.tracker.grid, pose)
         except ValueError as exc:
+            self.rejected.add("poses")
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
             return
-        hysteresis = float(self.get_parameter("hysteresis_m").value)
-        if self.tracker.update_position(pose.position.x, pose.position.y, hysteresis):
+        if self.tracker.update_position(pose.position.x, pose.position.y, self.hysteresis_m):
             if not self.tracker.grid.is_free(cell):
                 self.get_logger().error(f"vehicle reported inside obstacle cell {cell}")
             self.publish_coverage()
@@ -119,7 +132,7 @@ class CoverageMapperNode(Node):
         metrics = t.metrics()
         if metrics is not None:
             level = WARN if t.obstacle_entries else OK
-            self.health.set(level, "mapping", cr=f"{metrics.coverage_rate:.3f}",
+            self.health.set(level, "mapping", **self.rejected.values(), cr=f"{metrics.coverage_rate:.3f}",
                             dr=f"{metrics.duplicate_rate:.3f}", cells=len(t.trajectory),
                             obstacle_entries=t.obstacle_entries)
 

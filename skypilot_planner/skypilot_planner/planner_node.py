@@ -10,15 +10,19 @@ Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at onc
 
 from __future__ import annotations
 
+import time
+
 from geometry_msgs.msg import Point, PointStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from rclpy.node import Node
-from skypilot.session import PlanningSession, PlanResult, SessionError, plan_waypoints
+from skypilot.session import PlanningSession, PlanResult, plan_waypoints
+from skypilot.validation import check_cell
 from skypilot_msgs.msg import CoverageMap, PathPlan
 from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
 
 from skypilot_planner import conversions
+from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import LATCHED, RELIABLE
 
@@ -27,7 +31,7 @@ from skypilot_common.runner import run_node
 def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
     if len(flat) % 2:
         raise ValueError(f"no_fly_cells needs x, y pairs; got {len(flat)} numbers")
-    return frozenset((int(flat[i]), int(flat[i + 1])) for i in range(0, len(flat), 2))
+    return frozenset(check_cell("no_fly_cells", (flat[i], flat[i + 1])) for i in range(0, len(flat), 2))
 
 
 class PlannerNode(Node):
@@ -45,18 +49,27 @@ class PlannerNode(Node):
         self.declare_parameter("c2", 0.0)  # weight of DR; 0 = complete coverage whatever it costs
         self.declare_parameter("c3", 1.0)  # weight of compliance E
         self.declare_parameter("instruction", "")
+        # A flood of instructions is coalesced: at most one is parsed and planned per interval,
+        # the latest wins (plans keep being served at their quiet latency).
+        self.declare_parameter("instruction_min_interval_s", 0.1)
+        limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
 
         p = lambda name: self.get_parameter(name).value  # noqa: E731
         no_fly = {c for c in _cells_param(list(p("no_fly_cells"))) if c != (-1, -1)}
-        weights = {"c1": float(p("c1")), "c2": float(p("c2")), "c3": float(p("c3"))}
-        self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly))
-        self.horizon = int(p("horizon")) or None
+        weights = {"c1": p("c1"), "c2": p("c2"), "c3": p("c3")}  # checked by the session (finite, in range)
+        self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly), limits=limits)
+        self.horizon = params.integer(self, "horizon", 0, 1_000_000) or None
         self.replan_on_cell_change = bool(p("replan_on_cell_change"))
         self.replan_when_on_course = bool(p("replan_when_on_course"))
-        self.altitude_m = float(p("altitude_m"))
-        self.edge_margin_m = float(p("edge_margin_m"))
+        self.altitude_m = params.number(self, "altitude_m", 0.0, 1000.0)
+        self.edge_margin_m = params.number(self, "edge_margin_m", 0.0, 1000.0)
+        self.instruction_interval_s = params.number(self, "instruction_min_interval_s", 0.0, 60.0)
         self.frame_id = p("frame_id")
         self.health = Health(self)
+        self.rejected = params.RejectCounter()
+        self._pending_instruction: str | None = None
+        self._last_instruction_s = -1e9
+        self._instruction_timer = None
         self.health.set(WARN, "waiting for /skypilot/coverage_map and /skypilot/pose",
                         planner=p("planner"), hard_no_fly=len(no_fly))
         self._last_cell = None
@@ -76,43 +89,78 @@ class PlannerNode(Node):
 
     # -- inputs -----------------------------------------------------------------------------
     def on_instruction(self, msg: String) -> None:
-        if self.adopt_instruction(msg.data) is None:
-            self.replan("new instruction")
+        self._pending_instruction = msg.data
+        wait = self._last_instruction_s + self.instruction_interval_s - time.monotonic()
+        if wait <= 0:
+            self._take_instruction()
+        elif self._instruction_timer is None:  # the latest text of the burst is taken then
+            self._instruction_timer = self.create_timer(wait, self._take_instruction)
+
+    def _take_instruction(self) -> None:
+        if self._instruction_timer is not None:
+            self.destroy_timer(self._instruction_timer)
+            self._instruction_timer = None
+        text, self._pending_instruction = self._pending_instruction, None
+        if text is None:
+            return
+        self._last_instruction_s = time.monotonic()
+        try:
+            if self.adopt_instruction(text) is None:
+                self.replan("new instruction")
+        except Exception as exc:  # noqa: BLE001 - a node survives anything; counted and reported
+            self._rejected("instructions", f"instruction failed: {type(exc).__name__}: {exc}")
+
+    def _rejected(self, what: str, why: str, level=WARN) -> None:
+        """Count a refused message, report it on /diagnostics, log it at most every 2 s."""
+        self.rejected.add(what)
+        self.health.set(level, why, **self.rejected.values())
+        log = self.get_logger().error if level == ERROR else self.get_logger().warn
+        log(f"{why} ({self.rejected.counts[what]} {what} refused so far)", throttle_duration_sec=2.0)
 
     def adopt_instruction(self, text: str) -> str | None:
         """Adopt the instruction; returns why it was refused, or None."""
         try:
             spec_json = self.session.set_instruction(text)
         except ValueError as exc:  # refused: the old instruction stays in force
-            self.get_logger().error(f"instruction refused: {exc}")
-            self.health.set(WARN, f"instruction refused: {exc}")
+            self._rejected("instructions", f"instruction refused: {exc}")
             return str(exc)
         self.spec_pub.publish(String(data=spec_json))
         self.get_logger().info(f"instruction adopted: {text[:120]!r}")
         return None
 
     def on_coverage(self, msg: CoverageMap) -> None:
+        # Every step inside: a latched poisoned map arrives again at every restart, so nothing
+        # it carries may raise out of the callback (the node would crash-loop on it).
         try:
-            grid, visits = conversions.grid_from_coverage_map(msg)
+            grid, visits = conversions.grid_from_coverage_map(msg, self.session.limits)
+            previous = (self.session.grid, self.session.coverage)
             self.session.set_map(grid)
-            self.session.set_visits(visits)
+            try:
+                self.session.set_visits(visits)
+            except ValueError:
+                self.session.grid, self.session.coverage = previous  # all of the message or none of it
+                raise
             if self._initial_instruction:
                 text, self._initial_instruction = self._initial_instruction, ""
                 self.adopt_instruction(text)
-        except (ValueError, SessionError) as exc:
-            self.health.set(ERROR, f"coverage map rejected: {exc}")
-            self.get_logger().error(f"coverage map rejected: {exc}")
-            return
-        if msg.has_current_cell:
-            self.update_cell((msg.current_cell.x, msg.current_cell.y))
+            if msg.has_current_cell:
+                self.update_cell((msg.current_cell.x, msg.current_cell.y))
+        except ValueError as exc:
+            self._rejected("coverage_maps", f"coverage map rejected: {exc}", ERROR)
+        except Exception as exc:  # noqa: BLE001 - MemoryError and the unforeseen: counted, not fatal
+            self._rejected("coverage_maps", f"coverage map failed: {type(exc).__name__}: {exc}", ERROR)
 
     def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
         if self.session.grid is None:
             return
         try:
             self.update_cell(conversions.cell_of_pose(self.session.grid, msg.pose.pose))
-        except (ValueError, SessionError) as exc:
+        except ValueError as exc:
+            self.rejected.add("poses")
+            self.health.values.update({k: str(v) for k, v in self.rejected.values().items()})
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
+        except Exception as exc:  # noqa: BLE001
+            self._rejected("poses", f"pose failed: {type(exc).__name__}: {exc}", ERROR)
 
     def update_cell(self, cell: tuple[int, int]) -> None:
         self.session.set_pose(cell)
@@ -162,7 +210,7 @@ class PlannerNode(Node):
         self.path_pub.publish(conversions.path_msg(msg.waypoints, msg.header))
         if result.plan.cells:
             self.publish_waypoint(result.plan.cells[0], msg.header)
-        self.health.set(OK, "planning", plan_id=result.plan_id, cells=len(result.plan.cells),
+        self.health.set(OK, "planning", **self.rejected.values(), plan_id=result.plan_id, cells=len(result.plan.cells),
                         latency_ms=f"{result.plan.latency_s * 1e3:.2f}",
                         predicted_cr=f"{result.plan.predicted_coverage_rate:.3f}")
         return msg
@@ -177,6 +225,14 @@ class PlannerNode(Node):
         return Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
 
     def on_plan_request(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
+        try:
+            return self._answer(request, response)
+        except Exception as exc:  # noqa: BLE001 - the service answers whatever happens
+            self._rejected("plan_requests", f"plan request failed: {type(exc).__name__}: {exc}", ERROR)
+            response.success, response.message = False, f"planner error: {type(exc).__name__}: {exc}"
+            return response
+
+    def _answer(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
         refused = self.adopt_instruction(request.instruction) if request.instruction else None
         if refused is not None:
             response.success, response.message = False, f"instruction refused: {refused}"

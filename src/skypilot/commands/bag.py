@@ -46,14 +46,23 @@ def _flight(args: argparse.Namespace) -> int:
     from skypilot.planners import make_planner  # noqa: PLC0415
     from skypilot.sim.flight_log import write_flight_bag  # noqa: PLC0415
 
-    grid = load_map(args.map)
+    from skypilot.grid import check_start  # noqa: PLC0415
+    from skypilot.validation import SizeLimits, check_int, check_number, check_plannable  # noqa: PLC0415
+
+    speed = check_number("--speed", args.speed, 0.0, 20.0, lo_open=True)
+    rate = check_number("--rate", args.rate, 0.0, 1000.0, lo_open=True)
+    check_int("--cells", args.cells, 0, None)
+    limits = SizeLimits.load()
+    grid = load_map(args.map, limits)
+    check_plannable(grid.free_count, limits)
     try:
-        start = tuple(int(v) for v in args.start.split(","))
+        x, y = (int(v) for v in args.start.split(","))
     except ValueError:
-        raise ValueError(f"--start must be X,Y integers, got {args.start!r}") from None
+        raise ValueError(f"--start must be X,Y integers, got {args.start[:40]!r}") from None
+    start = check_start(grid, (x, y))
     cells = make_planner("grounded").plan(grid, None, start).cells
     if args.cells > 0:
         cells = cells[: args.cells]
-    samples = write_flight_bag(Path(args.out), grid, [start, *cells], args.speed, args.rate, storage=args.storage)
+    samples = write_flight_bag(Path(args.out), grid, [start, *cells], speed, rate, storage=args.storage)
     print(f"wrote {args.out}: {len(samples)} scans over {len(cells)} cells ({samples[-1].t_s:.1f} s)")
     return 0

@@ -14,6 +14,9 @@ import numpy as np
 from scipy import ndimage
 
 from skypilot.grid import GridMap
+from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_int, check_memory, check_number, check_resolution
+
+SDF_BYTES_PER_PIXEL = 48
 
 
 @dataclass(frozen=True)
@@ -30,7 +33,8 @@ class SignedDistanceField:
 
     @classmethod
     def from_grid(cls, grid: GridMap, upsample: int | None = None, margin_m: float = 4.0,
-                  truncate_m: float | None = None, surface: str = "faces") -> SignedDistanceField:
+                  truncate_m: float | None = None, surface: str = "faces",
+                  limits: SizeLimits = DEFAULT_LIMITS) -> SignedDistanceField:
         """``upsample`` defaults to a raster of about 0.1 m (at least 1 pixel per cell).
 
         ``surface="faces"``: zero on obstacle faces (block maps: the coverage grid).
@@ -40,9 +44,16 @@ class SignedDistanceField:
             raise ValueError(f"surface must be 'faces' or 'centres', got {surface!r}")
         if not grid.obstacles.any():
             raise ValueError("the map has no obstacles: a range scan cannot fix a position on it")
+        check_resolution(grid.resolution, limits, name="map resolution")
+        check_number("margin_m", margin_m, 0.0, 1e4)
         up = upsample if upsample is not None else max(1, int(round(grid.resolution / 0.1)))
+        check_int("upsample", up, 1, 10_000)
         pixel = grid.resolution / up
         pad = int(np.ceil(margin_m / pixel))
+        # The raster, its two distance transforms, the field and its gradient: ~48 bytes a pixel.
+        rows, cols = grid.height * up + 2 * pad, grid.width * up + 2 * pad
+        check_memory(f"the distance field of a {grid.width} x {grid.height} map at {grid.resolution:g} m "
+                     f"({cols} x {rows} pixels of {pixel:g} m)", SDF_BYTES_PER_PIXEL * float(rows) * cols, limits)
         mask = np.kron(grid.obstacles.astype(np.uint8), np.ones((up, up), dtype=np.uint8)).astype(bool)
         mask = np.pad(mask, pad, constant_values=False)
         outside = ndimage.distance_transform_edt(~mask) * pixel
