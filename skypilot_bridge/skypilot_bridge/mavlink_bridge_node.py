@@ -41,6 +41,7 @@ from rclpy.node import Node
 from skypilot.mavlink import (BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits,
                               VehicleBridge, VehicleStatus)
 from skypilot.mavlink.commands import CommandTimeouts
+from skypilot.validation import ValidationError, check_int, check_number
 from skypilot_msgs.msg import PathPlan, VehicleState
 from skypilot_msgs.srv import PlanPath, Takeoff
 from std_srvs.srv import Trigger
@@ -116,35 +117,60 @@ class _RosLogHandler(logging.Handler):
 
 
 def config_from_params(p) -> BridgeConfig:
-    """``p(name)`` -> value; builds (and validates) the core configuration."""
-    link = LinkConfig(url=str(p("url")), sysid=int(p("sysid")), compid=int(p("compid")),
-                      target_system=int(p("target_system")), heartbeat_hz=float(p("heartbeat_hz")),
-                      link_timeout_s=float(p("link_timeout_s")),
-                      reconnect_interval_s=float(p("reconnect_interval_s")),
+    """``p(name)`` -> value; builds (and validates) the core configuration. Every number is
+    checked as itself first (``int()`` would truncate 1.7 and choke on NaN without saying
+    which parameter), then the core checks its range: a ValidationError names the parameter."""
+    def f(name: str) -> float:
+        value = p(name)
+        if name in ("origin_lat", "origin_lon") and isinstance(value, float) and math.isnan(value):
+            return value  # NaN here means "use HOME_POSITION"
+        return check_number(name, value)
+
+    def i(name: str) -> int:
+        return check_int(name, p(name))
+
+    def b(name: str) -> bool:
+        value = p(name)
+        if not isinstance(value, bool):
+            raise ValidationError(f"{name} must be true or false, got {value!r}")
+        return value
+
+    link = LinkConfig(url=str(p("url")), sysid=i("sysid"), compid=i("compid"),
+                      target_system=i("target_system"), heartbeat_hz=f("heartbeat_hz"),
+                      link_timeout_s=f("link_timeout_s"),
+                      reconnect_interval_s=f("reconnect_interval_s"),
                       signing_key_file=str(p("signing_key_file")))
-    limits = SafetyLimits(field_width=int(p("field_width")), field_height=int(p("field_height")),
-                          resolution=float(p("resolution")),
-                          origin=(float(p("grid_origin_x")), float(p("grid_origin_y"))),
-                          plan_margin_m=float(p("plan_margin_m")),
-                          breach_margin_m=float(p("breach_margin_m")),
-                          min_altitude_m=float(p("min_altitude_m")),
-                          max_altitude_m=float(p("max_altitude_m")),
-                          max_speed_m_s=float(p("max_speed_m_s")),
-                          max_plan_cells=int(p("max_plan_cells")),
-                          max_plan_points=int(p("max_plan_points")),
-                          land_after_breach_s=float(p("land_after_breach_s")))
+    limits = SafetyLimits(field_width=i("field_width"), field_height=i("field_height"),
+                          resolution=f("resolution"),
+                          origin=(f("grid_origin_x"), f("grid_origin_y")),
+                          plan_margin_m=f("plan_margin_m"),
+                          breach_margin_m=f("breach_margin_m"),
+                          min_altitude_m=f("min_altitude_m"),
+                          max_altitude_m=f("max_altitude_m"),
+                          max_speed_m_s=f("max_speed_m_s"),
+                          max_plan_cells=i("max_plan_cells"),
+                          max_plan_points=i("max_plan_points"),
+                          land_after_breach_s=f("land_after_breach_s"))
     cfg = BridgeConfig(
         link=link, link_mode=str(p("link_mode")), limits=limits,
-        origin_lat=float(p("origin_lat")), origin_lon=float(p("origin_lon")),
-        altitude_m=float(p("altitude_m")), acceptance_radius_m=float(p("acceptance_radius_m")),
-        hold_s=float(p("hold_s")),
-        mission=MissionTimeouts(float(p("mission_initial_timeout_s")),
-                                float(p("mission_item_timeout_s")), int(p("mission_retries"))),
-        commands=CommandTimeouts(float(p("command_timeout_s")), int(p("command_retries"))),
-        offboard_rate_hz=float(p("offboard_rate_hz")), offboard_warmup_s=float(p("offboard_warmup_s")),
-        verify_upload=bool(p("verify_upload")), param_check=str(p("param_check")),
-        auto_start=bool(p("auto_start")), watchdog_s=float(p("watchdog_s")))
+        origin_lat=f("origin_lat"), origin_lon=f("origin_lon"),
+        altitude_m=f("altitude_m"), acceptance_radius_m=f("acceptance_radius_m"),
+        hold_s=f("hold_s"),
+        mission=MissionTimeouts(f("mission_initial_timeout_s"),
+                                f("mission_item_timeout_s"), i("mission_retries")),
+        commands=CommandTimeouts(f("command_timeout_s"), i("command_retries")),
+        offboard_rate_hz=f("offboard_rate_hz"), offboard_warmup_s=f("offboard_warmup_s"),
+        verify_upload=b("verify_upload"), param_check=str(p("param_check")),
+        auto_start=b("auto_start"), watchdog_s=f("watchdog_s"))
     cfg.validate()
+    # the node's own settings
+    check_number("state_rate_hz", p("state_rate_hz"), 0.1, 100.0)
+    check_number("pose_rate_hz", p("pose_rate_hz"), 0.1, 200.0)
+    check_number("replan_retry_s", p("replan_retry_s"), 0.05, 600.0)
+    if str(p("plan_input")) not in ("path_plan", "waypoint"):
+        raise ValidationError(f"plan_input must be 'path_plan' or 'waypoint', got {p('plan_input')!r}")
+    if not str(p("frame_id")):
+        raise ValidationError("frame_id must not be empty")
     return cfg
 
 
@@ -294,13 +320,21 @@ class MavlinkBridgeNode(Node):
         st = self.bridge.status()
         if not st.connected:
             level, text = ERROR, "no link to the autopilot"
+            heard = self.bridge.link.heard()
+            if heard:  # a spoofer's lone HEARTBEAT shows here, never as "connected"
+                text += f"; heard, not taken: {'; '.join(heard[:3])}"
         elif st.param_warnings or "breach" in st.status_text or "failed" in st.status_text:
             level, text = WARN, st.status_text if not st.param_warnings else "; ".join(st.param_warnings)
         elif st.replan_needed:
             level, text = WARN, f"replan needed: {st.replan_needed}"
         else:
             level, text = OK, st.status_text
-        self.health.set(level, text, flight_mode=st.flight_mode, armed=st.armed,
+        link = self.bridge.link
+        where = link.autopilot_address
+        autopilot = (f"{link.target_system}/{link.target_component}"
+                     + (f" at {where[0]}:{where[1]}" if where else "")) if link.locked else "none"
+        self.health.set(level, text, autopilot=autopilot, lock_reason=link.lock_reason,
+                        flight_mode=st.flight_mode, armed=st.armed,
                         link_mode=st.link_mode, cells_reached=st.cells_reached,
                         replan_needed=st.replan_needed, replan_requests=self.replan_requests,
                         last_statustext=st.last_statustext, **st.stats)

@@ -20,7 +20,8 @@ from skypilot.mavlink.bridge import BridgeConfig, VehicleBridge
 from skypilot.mavlink.frames import parse_latlon
 from skypilot.mavlink.link import LinkConfig
 from skypilot.mavlink.mission import MissionTimeouts
-from skypilot.mavlink.safety import SafetyLimits, check_cells
+from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S, SafetyLimits, check_cells
+from skypilot.validation import check_int, check_number, check_resolution
 
 
 def load_plan_cells(path: str | Path) -> list[tuple[int, int]]:
@@ -28,8 +29,14 @@ def load_plan_cells(path: str | Path) -> list[tuple[int, int]]:
     ``{"cells": [{"x": .., "y": ..}, ...]}`` (a PathPlan as JSON)."""
     try:
         data = json.loads(Path(path).read_text())
-    except json.JSONDecodeError as exc:
+    except FileNotFoundError:
+        raise
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise ValueError(f"{path}: not JSON ({exc})") from None
+    except RecursionError:
+        raise ValueError(f"{path}: JSON nested too deeply") from None
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot read ({exc.strerror or exc})") from None
     cells = data.get("cells") if isinstance(data, dict) else data
     if not isinstance(cells, list):
         raise ValueError(f"{path}: expected a list of cells or an object with 'cells'")
@@ -37,10 +44,13 @@ def load_plan_cells(path: str | Path) -> list[tuple[int, int]]:
     for i, c in enumerate(cells):
         try:
             x, y = (c["x"], c["y"]) if isinstance(c, dict) else c
+            # true/false are not coordinates; Infinity and NaN are not cells
+            if any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in (x, y)):
+                raise TypeError
             if int(x) != x or int(y) != y:
                 raise TypeError
             out.append((int(x), int(y)))
-        except (TypeError, ValueError, KeyError):
+        except (TypeError, ValueError, KeyError, OverflowError):
             raise ValueError(f"{path}: cell {i} is not an integer pair: {c!r}") from None
     return out
 
@@ -50,7 +60,7 @@ def _xy(text: str) -> tuple[float, float]:
         x, y = (float(v) for v in text.split(","))
     except ValueError:
         raise ValueError(f"expected X,Y metres, got {text!r}") from None
-    return x, y
+    return check_number("--grid-origin x", x, -1e6, 1e6), check_number("--grid-origin y", y, -1e6, 1e6)
 
 
 def _add_link_args(p: argparse.ArgumentParser) -> None:
@@ -95,15 +105,42 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _bridge(args: argparse.Namespace, **kw) -> VehicleBridge:
+    """Validated settings, then the link (an unknown host or a port in use: ValueError)."""
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(name)s: %(message)s")
+    check_number("--connect-timeout", args.connect_timeout, 0.0, 3600.0, lo_open=True)
     link = LinkConfig(url=args.url, sysid=args.sysid, compid=args.compid,
                       signing_key_file=args.signing_key)
     return VehicleBridge(BridgeConfig(link=link, param_check="off", **kw)).open()
 
 
+def _nobody(bridge: VehicleBridge, args: argparse.Namespace, what: str = "") -> str:
+    """'no autopilot heard', or who was heard and why none of them was taken."""
+    heard = bridge.link.heard()
+    if bridge.link.connected:
+        return f"autopilot on {args.url} sent no HOME_POSITION within {args.connect_timeout:g} s"
+    if not heard:
+        return f"no autopilot heard on {args.url} within {args.connect_timeout:g} s{what}"
+    return (f"no autopilot locked on {args.url} within {args.connect_timeout:g} s: heard "
+            f"{'; '.join(heard[:3])}{' ...' if len(heard) > 3 else ''}, none with a HEARTBEAT "
+            "and streamed telemetry")
+
+
+def _check_upload_flags(args: argparse.Namespace) -> None:
+    """The flags by their own names (the core checks them again as settings)."""
+    check_number("--speed", args.speed, 0.0, MAX_SPEED_LIMIT_M_S, lo_open=True)
+    check_number("--item-timeout", args.item_timeout, 0.0, 60.0, lo_open=True)
+    check_int("--retries", args.retries, 0, 100)
+    check_number("--connect-timeout", args.connect_timeout, 0.0, 3600.0, lo_open=True)
+    check_number("--altitude", args.altitude, 0.0, 120.0, lo_open=True)
+    check_resolution(args.resolution, name="--resolution")
+    check_number("--acceptance-radius", args.acceptance_radius, 0.0, args.resolution / 2,
+                 lo_open=True)
+
+
 def _upload(args: argparse.Namespace) -> int:
-    origin = parse_latlon(args.origin)
+    _check_upload_flags(args)
+    origin = parse_latlon(args.origin, "--origin")
     cells = load_plan_cells(args.plan)
     limits = SafetyLimits(field_width=args.width, field_height=args.height,
                           resolution=args.resolution, origin=_xy(args.grid_origin),
@@ -112,7 +149,9 @@ def _upload(args: argparse.Namespace) -> int:
                origin_lon=origin.lon_deg, altitude_m=args.altitude,
                acceptance_radius_m=args.acceptance_radius, verify_upload=not args.no_verify,
                mission=MissionTimeouts(item_s=args.item_timeout, retries=args.retries))
-    BridgeConfig(link=LinkConfig(url=args.url), **cfg).validate()  # user errors before any I/O
+    # user errors before any I/O
+    BridgeConfig(link=LinkConfig(url=args.url, sysid=args.sysid, compid=args.compid), **cfg).validate()
+    check_number("--connect-timeout", args.connect_timeout, 0.0, 3600.0, lo_open=True)
     # check first: a rejected plan must not even open the link
     verdict = check_cells(limits, cells, args.altitude)
     if not verdict.ok:
@@ -121,8 +160,7 @@ def _upload(args: argparse.Namespace) -> int:
     bridge = _bridge(args, **cfg)
     try:
         if not bridge.wait_ready(args.connect_timeout):
-            print(f"no autopilot heard on {args.url} within {args.connect_timeout:g} s "
-                  "(or no HOME_POSITION)")
+            print(_nobody(bridge, args))
             return 1
         out = bridge.submit_plan(cells)
         print(out.message)
@@ -135,7 +173,7 @@ def _status(args: argparse.Namespace) -> int:
     bridge = _bridge(args)
     try:
         if not bridge.link.wait_connected(args.connect_timeout):
-            print(f"no autopilot heard on {args.url} within {args.connect_timeout:g} s")
+            print(_nobody(bridge, args))
             return 1
         bridge.wait_ready(2.0)
         st = bridge.status()

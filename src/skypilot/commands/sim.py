@@ -4,18 +4,20 @@ It speaks PX4's side of MAVLink (see ``skypilot.sim.vehicle``), so ``skypilot ma
 the ``mavlink_bridge`` node can be tried without a flight controller. The default URL sends
 to 14540 like PX4 SITL's onboard link; ``udpin:127.0.0.1:14550`` makes it wait for clients.
 
-Exit codes: 0 stopped (Ctrl-C or --duration), 2 user error.
+Exit codes: 0 stopped (Ctrl-C or --duration), 1 the vehicle's thread died, 2 user error.
 """
 
 from __future__ import annotations
 
 import argparse
 import logging
+import sys
 import time
 
 from skypilot.mavlink.frames import parse_latlon
 from skypilot.sim.faults import FaultConfig
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
+from skypilot.validation import check_int, check_number
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -44,11 +46,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _vehicle(args: argparse.Namespace) -> int:
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(asctime)s %(name)s: %(message)s")
-    home = parse_latlon(args.home)
+    home = parse_latlon(args.home, "--home")
     if len(args.home.split(",")) == 2:
         home = type(home)(home.lat_deg, home.lon_deg, PX4_SITL_HOME.alt_m)
-    if args.speed <= 0:
-        raise ValueError("--speed must be positive")
+    # the flags by their own names (SimConfig and FaultConfig check them again as settings)
+    check_int("--sysid", args.sysid, 1, 255)
+    check_number("--speed", args.speed, 0.0, 100.0, lo_open=True)
+    check_number("--time-scale", args.time_scale, 0.0, 100.0, lo_open=True)
+    check_number("--drop-in", args.drop_in, 0.0, 1.0)
+    check_number("--drop-out", args.drop_out, 0.0, 1.0)
+    check_number("--delay", args.delay, 0.0, 10.0)
+    check_number("--duration", args.duration, 0.0, 1e7)
     cfg = SimConfig(url=args.url, sysid=args.sysid, home=home, max_speed_m_s=args.speed,
                     time_scale=args.time_scale, signing_key_file=args.signing_key)
     faults = FaultConfig(drop_in=args.drop_in, drop_out=args.drop_out, delay_s=args.delay)
@@ -60,6 +68,10 @@ def _vehicle(args: argparse.Namespace) -> int:
     next_report = t0
     try:
         while not args.duration or time.monotonic() - t0 < args.duration:
+            if not sim.alive:  # never report a dead vehicle as running
+                print("skypilot sim: error: the vehicle's thread stopped (see the log)",
+                      file=sys.stderr)
+                return 1
             if time.monotonic() >= next_report:
                 s = sim.snapshot()
                 n, e, d = s["pos_ned"]

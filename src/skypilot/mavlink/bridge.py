@@ -28,6 +28,7 @@ from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
+from ..validation import ValidationError, check_number
 from .commands import CommandClient, CommandResult, CommandTimeouts
 from .frames import (FieldFrame, GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler,
                      yaw_ned_to_enu)
@@ -74,17 +75,32 @@ class BridgeConfig:
     watchdog_s: float = 0.0        # > 0: heartbeats stop unless feed_watchdog() is called this often
 
     def validate(self) -> None:
+        """Every setting checked at load (ValidationError, a ValueError, naming it)."""
         self.link.validate()
         self.limits.validate()
+        self.mission.validate()
+        self.commands.validate()
+        OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
+                       self.limits.max_speed_m_s).validate()
         if self.link_mode not in LINK_MODES:
             raise ValueError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):
             raise ValueError("param_check must be warn, refuse or off")
-        if not 0 < self.acceptance_radius_m <= self.limits.resolution / 2:
-            raise ValueError(f"acceptance_radius_m must be in (0, {self.limits.resolution / 2}] "
-                             "(at most half a cell)")
-        if not self.limits.min_altitude_m <= self.altitude_m <= self.limits.max_altitude_m:
-            raise ValueError("altitude_m outside the altitude band")
+        check_number("acceptance_radius_m", self.acceptance_radius_m, 0.0,
+                     self.limits.resolution / 2, lo_open=True)  # at most half a cell
+        check_number("altitude_m", self.altitude_m, self.limits.min_altitude_m,
+                     self.limits.max_altitude_m)
+        check_number("hold_s", self.hold_s, 0.0, 3600.0)
+        check_number("watchdog_s", self.watchdog_s, 0.0, 600.0)
+        # NaN (both) means "the field origin is PX4's HOME_POSITION"; anything else is a place
+        lat, lon = self.origin_lat, self.origin_lon
+        if isinstance(lat, float) and isinstance(lon, float) and math.isnan(lat) and math.isnan(lon):
+            return
+        if isinstance(lat, float) and math.isnan(lat) or isinstance(lon, float) and math.isnan(lon):
+            raise ValidationError("origin_lat and origin_lon must both be set, or both NaN "
+                                  "(use HOME_POSITION)")
+        check_number("origin_lat", lat, -90.0, 90.0)
+        check_number("origin_lon", lon, -180.0, 180.0)
 
 
 @dataclass(frozen=True)

@@ -30,6 +30,8 @@ class LinkStats:
     rx_truncated: int = 0         # datagram ended inside a frame
     rx_bad_signature: int = 0     # signing on and the signature did not verify
     rx_foreign: int = 0           # from a sysid/compid other than our autopilot
+    rx_other_address: int = 0     # datagrams from an address other than our autopilot's (dropped undecoded)
+    rx_before_lock: int = 0       # frames heard while no autopilot was locked on (not delivered)
     rx_not_for_us: int = 0        # addressed to another system/component
     tx_messages: int = 0
     link_losses: int = 0
@@ -42,7 +44,12 @@ class LinkStats:
 def load_signing_key(path: str | Path) -> bytes:
     """A 32-byte MAVLink 2 signing key from a file: 64 hex digits, 32 raw bytes, or else a
     passphrase, hashed with SHA-256 as QGroundControl does."""
-    raw = Path(path).read_bytes()
+    try:
+        raw = Path(path).read_bytes()
+    except FileNotFoundError:
+        raise
+    except OSError as exc:
+        raise ValueError(f"signing key file {path}: cannot read ({exc.strerror or exc})") from None
     text = raw.strip()
     try:
         if len(text) == 64:

@@ -15,6 +15,7 @@ import threading
 import time
 from dataclasses import dataclass, field
 
+from ..validation import check_int, check_number
 from .link import MavLink
 from .px4 import (MAV_CMD_COMPONENT_ARM_DISARM, MAV_CMD_DO_SET_MODE,
                   MAV_RESULT_ACCEPTED, MAV_RESULT_IN_PROGRESS, px4_mode, result_name)
@@ -51,12 +52,21 @@ class CommandTimeouts:
     retries: int = 3
     in_progress_timeout_s: float = 5.0
 
+    def validate(self) -> None:
+        check_number("command timeout (s)", self.timeout_s, 0.0, 60.0, lo_open=True)
+        check_int("command retries", self.retries, 0, 100)
+        check_number("command in-progress timeout (s)", self.in_progress_timeout_s, 0.0, 600.0,
+                     lo_open=True)
+
 
 @dataclass
 class CommandClient:
     link: MavLink
     timeouts: CommandTimeouts = field(default_factory=CommandTimeouts)
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+
+    def __post_init__(self) -> None:
+        self.timeouts.validate()
 
     def command_long(self, command: int, params: tuple[float, ...] = ()) -> CommandResult:
         p = list(params) + [0.0] * (7 - len(params))

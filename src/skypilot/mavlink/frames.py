@@ -36,15 +36,17 @@ class GeoPoint:
         return GeoPoint(lat_e7 / 1e7, lon_e7 / 1e7, alt_m)
 
 
-def parse_latlon(text: str) -> GeoPoint:
-    """``"47.397742,8.545594"`` (optionally ``,ALT``) -> GeoPoint; ValueError otherwise."""
+def parse_latlon(text: str, name: str = "origin") -> GeoPoint:
+    """``"47.397742,8.545594"`` (optionally ``,ALT``) -> GeoPoint; ValueError (naming
+    ``name``) otherwise, NaN and infinities included."""
     parts = [p.strip() for p in text.split(",")]
     try:
         values = [float(p) for p in parts]
     except ValueError:
-        raise ValueError(f"origin must be LAT,LON[,ALT] in degrees, got {text!r}") from None
-    if len(values) not in (2, 3) or not -90 <= values[0] <= 90 or not -180 <= values[1] <= 180:
-        raise ValueError(f"origin must be LAT,LON[,ALT] in degrees, got {text!r}")
+        raise ValueError(f"{name} must be LAT,LON[,ALT] in degrees, got {text!r}") from None
+    if len(values) not in (2, 3) or not -90 <= values[0] <= 90 or not -180 <= values[1] <= 180 \
+            or not all(math.isfinite(v) for v in values) or (len(values) == 3 and abs(values[2]) > 1e5):
+        raise ValueError(f"{name} must be LAT,LON[,ALT] in degrees (ALT in metres), got {text!r}")
     return GeoPoint(*values)
 
 

@@ -1,12 +1,24 @@
 """The MAVLink link to one autopilot: heartbeat, who the autopilot is, filtering, link loss.
 
-One thread owns the socket. It decodes frames, learns the autopilot's sysid/compid from the
-first HEARTBEAT whose autopilot is not MAV_AUTOPILOT_INVALID, drops traffic from anyone else
-(counted), delivers the rest to handlers and subscriber queues, sends our HEARTBEAT at 1 Hz as
+One thread owns the socket. It decodes frames, locks on to one autopilot (below), drops
+traffic from anyone else (counted), delivers the rest to handlers and subscriber queues,
+sends our HEARTBEAT at 1 Hz as
 an onboard controller (not as a GCS: a companion posing as a GCS hides GCS-loss failsafes), and
 declares the link lost after ``link_timeout_s`` of silence, then reopens the transport every
 ``reconnect_interval_s`` until the autopilot is heard again (a USB re-plug or a restarted
 radio needs the reopen; UDP just keeps listening).
+
+Lock-on: a HEARTBEAT alone proves nothing (anyone can send one, and the first one heard used to
+win). A sender becomes the autopilot when, from one source address and sysid/compid, it has
+sent a HEARTBEAT of an autopilot (not MAV_AUTOPILOT_INVALID, and from ``target_system`` /
+``target_component`` when those are configured) and at least ``lock_telemetry_messages`` of
+the telemetry an autopilot streams (ATTITUDE, LOCAL_POSITION_NED, SYS_STATUS, HOME_POSITION,
+...) within ``lock_window_s``; PX4 streams those at 1-100 Hz on every link. The choice, and
+who else was heard, is logged. From then on only datagrams from that address are decoded
+(the others are counted in ``rx_other_address``), only frames from that sysid/compid are
+delivered (``rx_foreign``), and our frames go only to that address. After a link loss the
+same sysid/compid must lock on again by the same rule (the address may change: a restarted
+SITL, a new radio); until then we keep sending to the old address.
 """
 
 from __future__ import annotations
@@ -15,17 +27,27 @@ import logging
 import queue
 import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
 from .px4 import (MAV_AUTOPILOT_INVALID, MAV_COMP_ID_ONBOARD_COMPUTER,
                   MAV_TYPE_ONBOARD_CONTROLLER)
 from .transport import Transport, open_transport, parse_url
+from ..validation import check_int, check_number
 
 log = logging.getLogger("skypilot.mavlink.link")
 
 Handler = Callable[[MAVLinkMessage], None]
+
+
+# what an autopilot streams on its own (PX4: every MAVLink instance, 1-100 Hz); one of these
+# together with a HEARTBEAT is what a lone spoofed HEARTBEAT lacks
+AUTOPILOT_TELEMETRY = frozenset({
+    "ATTITUDE", "ATTITUDE_QUATERNION", "LOCAL_POSITION_NED", "GLOBAL_POSITION_INT",
+    "SYS_STATUS", "HOME_POSITION", "EXTENDED_SYS_STATE", "ALTITUDE", "VFR_HUD", "GPS_RAW_INT",
+    "BATTERY_STATUS", "ESTIMATOR_STATUS", "HIGHRES_IMU", "SCALED_IMU", "ODOMETRY"})
 
 
 @dataclass
@@ -33,20 +55,47 @@ class LinkConfig:
     url: str = "udpin:0.0.0.0:14540"  # PX4 SITL sends its onboard API stream to 14540
     sysid: int = 1                    # a companion shares the vehicle's system id
     compid: int = MAV_COMP_ID_ONBOARD_COMPUTER
-    target_system: int = 0            # 0: learn from the first autopilot HEARTBEAT
-    target_component: int = 0
+    target_system: int = 0            # 0: any sysid that passes the lock-on rule
+    target_component: int = 0         # 0: any compid
     heartbeat_hz: float = 1.0
     link_timeout_s: float = 3.0
     reconnect_interval_s: float = 1.0
     signing_key_file: str = ""        # MAVLink 2 signing when set
     allow_unsigned: bool = False
+    lock_telemetry_messages: int = 3  # telemetry frames needed, with a HEARTBEAT, to lock on
+    lock_window_s: float = 2.0        # ... all within this window
 
     def validate(self) -> None:
         parse_url(self.url)
-        if not 1 <= self.sysid <= 255 or not 1 <= self.compid <= 255:
-            raise ValueError("sysid and compid must be 1..255")
-        if self.heartbeat_hz <= 0 or self.link_timeout_s <= 0 or self.reconnect_interval_s <= 0:
-            raise ValueError("heartbeat_hz, link_timeout_s and reconnect_interval_s must be > 0")
+        check_int("sysid", self.sysid, 1, 255)
+        check_int("compid", self.compid, 1, 255)
+        check_int("target_system", self.target_system, 0, 255)
+        check_int("target_component", self.target_component, 0, 255)
+        check_number("heartbeat_hz", self.heartbeat_hz, 0.1, 50.0)
+        check_number("link_timeout_s", self.link_timeout_s, 0.1, 600.0)
+        check_number("reconnect_interval_s", self.reconnect_interval_s, 0.05, 600.0)
+        check_int("lock_telemetry_messages", self.lock_telemetry_messages, 0, 1000)
+        check_number("lock_window_s", self.lock_window_s, 0.1, 60.0)
+
+
+@dataclass
+class _Candidate:
+    """A sender heard before lock-on: one source address and sysid/compid."""
+
+    source: tuple[str, int] | None
+    sysid: int
+    compid: int
+    heartbeat_at: float | None = None
+    autopilot: int = -1
+    heartbeat: object = None
+    telemetry: deque = field(default_factory=lambda: deque(maxlen=256))
+
+    def describe(self) -> str:
+        where = f" at {self.source[0]}:{self.source[1]}" if self.source else ""
+        hb = "HEARTBEAT" if self.heartbeat_at is not None else "no HEARTBEAT"
+        if self.heartbeat_at is not None and self.autopilot == MAV_AUTOPILOT_INVALID:
+            hb = "HEARTBEAT of a non-autopilot"
+        return f"sysid {self.sysid} compid {self.compid}{where} ({hb}, {len(self.telemetry)} telemetry)"
 
 
 class Subscription:
@@ -89,8 +138,13 @@ class MavLink:
         self.codec = FrameCodec(new_mavlink(config.sysid, config.compid, key,
                                             allow_unsigned=config.allow_unsigned))
         self.codec.datagram_boundaries = parse_url(config.url).scheme != "serial"
-        self.target_system = config.target_system
-        self.target_component = config.target_component
+        self.target_system = 0      # the locked autopilot (0 until lock-on)
+        self.target_component = 0
+        self.autopilot_address: tuple[str, int] | None = None
+        self.lock_reason = ""       # why this autopilot was chosen (logged, on /diagnostics)
+        self._want = (config.target_system, config.target_component)  # 0: any
+        self._candidates: dict[tuple, _Candidate] = {}
+        self._lock_heartbeat: MAVLinkMessage | None = None
         self._transport: Transport | None = None
         self._handlers: list[Handler] = []
         self._subs: list[Subscription] = []
@@ -156,6 +210,17 @@ class MavLink:
     def wait_connected(self, timeout_s: float) -> bool:
         return self._connected.wait(timeout_s)
 
+    @property
+    def locked(self) -> bool:
+        return self.target_system != 0
+
+    def heard(self) -> list[str]:
+        """Who was heard and not (yet) taken as the autopilot: for "no autopilot" messages."""
+        try:
+            return [c.describe() for c in list(self._candidates.values())]
+        except RuntimeError:  # changed under us by the link thread: ask again
+            return [c.describe() for c in list(self._candidates.values())]
+
     # --- I/O ---
     def send(self, msg: MAVLinkMessage) -> None:
         transport = self._transport
@@ -198,8 +263,14 @@ class MavLink:
                 continue
             data = transport.recv(min(0.02, max(0.0, next_hb - now)))
             if data:
-                for msg in self.codec.unpack(data):
-                    self._accept(msg)
+                source = transport.last_source
+                if (self.autopilot_address is not None and source is not None
+                        and source != self.autopilot_address and self._connected.is_set()):
+                    # not our autopilot's address: never decoded, never answered
+                    self.stats.rx_other_address += 1
+                else:
+                    for msg in self.codec.unpack(data):
+                        self._accept(msg, source)
             self._check_link(time.monotonic())
 
     def _send_heartbeat(self) -> None:
@@ -207,16 +278,20 @@ class MavLink:
         self.send(self.mav.heartbeat_encode(MAV_TYPE_ONBOARD_CONTROLLER, MAV_AUTOPILOT_INVALID,
                                             0, 0, 4))
 
-    def _accept(self, msg: MAVLinkMessage) -> None:
+    def _accept(self, msg: MAVLinkMessage, source: tuple[str, int] | None = None) -> None:
         src_sys, src_comp = msg.get_srcSystem(), msg.get_srcComponent()
-        if self.target_system == 0 or self.target_component == 0:
-            if (msg.get_type() == "HEARTBEAT" and msg.autopilot != MAV_AUTOPILOT_INVALID
-                    and self.target_system in (0, src_sys)):
-                self.target_system, self.target_component = src_sys, src_comp
-                log.info("autopilot found: sysid %d compid %d", src_sys, src_comp)
-            else:
-                return  # nobody to compare with yet: not counted as foreign
-        if (src_sys, src_comp) != (self.target_system, self.target_component):
+        if not self._connected.is_set():
+            # before lock-on, and after a link loss until the autopilot is heard again
+            if not self._consider(msg, source, src_sys, src_comp):
+                self.stats.rx_before_lock += 1
+                return
+            hb, self._lock_heartbeat = self._lock_heartbeat, None
+            if hb is not None and hb is not msg:
+                self._deliver(hb)  # the HEARTBEAT that locked: mode and armed state at once
+        self._deliver(msg)
+
+    def _deliver(self, msg: MAVLinkMessage) -> None:
+        if (msg.get_srcSystem(), msg.get_srcComponent()) != (self.target_system, self.target_component):
             self.stats.rx_foreign += 1
             return
         tgt_sys = getattr(msg, "target_system", 0)
@@ -244,6 +319,56 @@ class MavLink:
             subs = [s for s in self._subs if mtype in s.types]
         for sub in subs:
             sub.put(msg)
+
+    def _consider(self, msg: MAVLinkMessage, source: tuple[str, int] | None,
+                  src_sys: int, src_comp: int) -> bool:
+        """Lock-on bookkeeping for one frame heard while not connected; True when its sender
+        is (now) the locked autopilot and the frame is to be delivered."""
+        if self.locked and source == self.autopilot_address and (
+                (src_sys, src_comp) == (self.target_system, self.target_component)):
+            return True  # the autopilot we had, heard again where it was
+        want_sys, want_comp = (self.target_system, self.target_component) if self.locked \
+            else self._want
+        if (want_sys and src_sys != want_sys) or (want_comp and src_comp != want_comp):
+            return False
+        key = (source, src_sys, src_comp)
+        cand = self._candidates.get(key)
+        if cand is None:
+            if len(self._candidates) >= 64:  # a flood of made-up senders: forget the oldest
+                self._candidates.pop(next(iter(self._candidates)))
+            cand = self._candidates[key] = _Candidate(source, src_sys, src_comp)
+        now = time.monotonic()
+        mtype = msg.get_type()
+        if mtype == "HEARTBEAT":
+            cand.heartbeat_at, cand.autopilot, cand.heartbeat = now, msg.autopilot, msg
+        elif mtype in AUTOPILOT_TELEMETRY:
+            cand.telemetry.append(now)
+        window = self.config.lock_window_s
+        while cand.telemetry and now - cand.telemetry[0] > window:
+            cand.telemetry.popleft()
+        if (cand.heartbeat_at is None or now - cand.heartbeat_at > window
+                or cand.autopilot == MAV_AUTOPILOT_INVALID
+                or len(cand.telemetry) < self.config.lock_telemetry_messages):
+            return False
+        self._lock_on(cand)
+        return True
+
+    def _lock_on(self, cand: _Candidate) -> None:
+        others = [c.describe() for c in self._candidates.values() if c is not cand]
+        relock = self.locked
+        self.target_system, self.target_component = cand.sysid, cand.compid
+        self.autopilot_address = cand.source
+        self._lock_heartbeat = cand.heartbeat
+        self.lock_reason = (f"HEARTBEAT (autopilot type {cand.autopilot}) and "
+                            f"{len(cand.telemetry)} telemetry frames within "
+                            f"{self.config.lock_window_s:g} s")
+        if self._transport is not None and cand.source is not None:
+            self._transport.set_peer(cand.source)
+        self._candidates.clear()
+        where = f" at {cand.source[0]}:{cand.source[1]}" if cand.source else ""
+        log.info("autopilot %s: sysid %d compid %d%s (%s)%s", "heard again" if relock else "locked",
+                 cand.sysid, cand.compid, where, self.lock_reason,
+                 f"; also heard, not taken: {'; '.join(others)}" if others else "")
 
     def _check_link(self, now: float) -> None:
         if self._connected.is_set() and now - self._last_rx > self.config.link_timeout_s:

@@ -19,6 +19,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from ..validation import check_int, check_number
 from .commands import CommandClient, CommandResult
 from .link import MavLink
 from .px4 import (MAV_CMD_DO_CHANGE_SPEED, MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_NAV_WAYPOINT,
@@ -123,6 +124,11 @@ class MissionTimeouts:
     item_s: float = 0.25     # waiting for the next request
     retries: int = 5
 
+    def validate(self) -> None:
+        check_number("mission initial timeout (s)", self.initial_s, 0.0, 60.0, lo_open=True)
+        check_number("mission item timeout (s)", self.item_s, 0.0, 60.0, lo_open=True)
+        check_int("mission retries", self.retries, 0, 100)
+
 
 class MissionClient:
     """Upload / download / clear the mission on the link's autopilot."""
@@ -131,6 +137,7 @@ class MissionClient:
                  commands: CommandClient | None = None) -> None:
         self.link = link
         self.timeouts = timeouts or MissionTimeouts()
+        self.timeouts.validate()
         self.commands = commands or CommandClient(link)
         self._busy = threading.Lock()
 

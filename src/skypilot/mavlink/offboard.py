@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 from .link import MavLink
 from .px4 import MAV_FRAME_LOCAL_NED, TYPE_MASK_POSITION_YAW
-from .safety import limit_step
+from ..validation import check_number
+from .safety import MAX_SPEED_LIMIT_M_S, limit_step
 
 log = logging.getLogger("skypilot.mavlink.offboard")
 
@@ -32,10 +33,10 @@ class OffboardConfig:
     max_speed_m_s: float = 1.0
 
     def validate(self) -> None:
-        if self.rate_hz < 5.0:
-            raise ValueError("offboard rate_hz must be at least 5 Hz (PX4 needs > 2 Hz)")
-        if self.warmup_s < 1.0:
-            raise ValueError("offboard warmup_s must be at least 1 s")
+        # PX4 needs > 2 Hz of setpoints for > 1 s before it accepts OFFBOARD
+        check_number("offboard_rate_hz", self.rate_hz, 5.0, 200.0)
+        check_number("offboard_warmup_s", self.warmup_s, 1.0, 30.0)
+        check_number("max_speed_m_s", self.max_speed_m_s, 0.0, MAX_SPEED_LIMIT_M_S, lo_open=True)
 
 
 class OffboardStreamer:

@@ -17,7 +17,12 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from ..validation import DEFAULT_LIMITS, ValidationError, check_int, check_number, check_resolution
+
 Cell = tuple[int, int]
+
+# The sim flies accelerated tests at up to 100 m/s; no multirotor PX4 flies does.
+MAX_SPEED_LIMIT_M_S = 100.0
 
 
 @dataclass(frozen=True)
@@ -36,12 +41,27 @@ class SafetyLimits:
     land_after_breach_s: float = 5.0
 
     def validate(self) -> None:
-        if self.field_width <= 0 or self.field_height <= 0 or self.resolution <= 0:
-            raise ValueError("field width, height and resolution must be positive")
-        if not 0 < self.min_altitude_m < self.max_altitude_m:
-            raise ValueError("need 0 < min_altitude_m < max_altitude_m")
-        if self.max_speed_m_s <= 0:
-            raise ValueError("max_speed_m_s must be positive")
+        """Every limit finite and in range (ValidationError naming it): a NaN speed limit
+        would stream NaN setpoints, an infinite one would remove the limit."""
+        side = DEFAULT_LIMITS.max_cells_per_side
+        check_int("field_width", self.field_width, 1, side)
+        check_int("field_height", self.field_height, 1, side)
+        check_resolution(self.resolution)
+        if not (isinstance(self.origin, (tuple, list)) and len(self.origin) == 2):
+            raise ValidationError(f"origin must be (x, y) metres, got {self.origin!r}")
+        check_number("grid origin x", self.origin[0], -1e6, 1e6)
+        check_number("grid origin y", self.origin[1], -1e6, 1e6)
+        check_number("plan_margin_m", self.plan_margin_m, 0.0, 100.0)
+        check_number("breach_margin_m", self.breach_margin_m, 0.0, 1000.0)
+        check_number("min_altitude_m", self.min_altitude_m, 0.0, 120.0, lo_open=True)
+        check_number("max_altitude_m", self.max_altitude_m, 0.0, 120.0, lo_open=True)
+        if not self.min_altitude_m < self.max_altitude_m:
+            raise ValidationError(f"min_altitude_m ({self.min_altitude_m:g}) must be below "
+                                  f"max_altitude_m ({self.max_altitude_m:g})")
+        check_number("max_speed_m_s", self.max_speed_m_s, 0.0, MAX_SPEED_LIMIT_M_S, lo_open=True)
+        check_int("max_plan_cells", self.max_plan_cells, 1, DEFAULT_LIMITS.max_cells)
+        check_int("max_plan_points", self.max_plan_points, 1, 100_000)
+        check_number("land_after_breach_s", self.land_after_breach_s, 0.0, 600.0)
 
     @property
     def bounds(self) -> tuple[float, float, float, float]:

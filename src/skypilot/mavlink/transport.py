@@ -3,21 +3,33 @@
 A transport moves whole datagrams (UDP) or chunks (serial); it knows nothing about MAVLink.
 URLs follow the mavutil/MAVSDK spelling a PX4 user already knows:
 
-* ``udpin:HOST:PORT``  bind and answer whoever talks to us (PX4 SITL sends to 14540);
+* ``udpin:HOST:PORT``  bind and answer the peer the link locked on to (PX4 SITL sends to 14540);
 * ``udpout:HOST:PORT`` send to a fixed address from an ephemeral port;
 * ``udp:HOST:PORT``    same as ``udpin`` (mavutil's meaning);
 * ``serial:/dev/ttyACM0:921600`` or ``/dev/ttyACM0:921600`` (needs pyserial).
 
 Port 0 with ``udpin`` binds a free port; ``local_address`` tells which (tests use it).
+
+pymavlink's ``udpin`` replies to whoever sent last, so any stray datagram redirects the link.
+Here a listening transport sends to nobody until its owner names the peer (``set_peer``, the
+address the autopilot's frames came from); after that only that address gets our frames, and
+``last_source`` tells the owner where each datagram came from, so it can drop the rest.
+A failure to open (unknown host, port in use, no such serial device) is a ``LinkOpenError``,
+a ``ValueError`` whose message says what and where: bad input, not a crash.
 """
 
 from __future__ import annotations
 
+import errno
 import select
 import socket
 import time
 from dataclasses import dataclass
 from typing import Protocol
+
+
+class LinkOpenError(ValueError):
+    """The link's URL names something that cannot be opened (host, port, device)."""
 
 
 @dataclass(frozen=True)
@@ -43,9 +55,12 @@ def parse_url(url: str) -> LinkUrl:
         if not device:
             raise ValueError(f"serial URL without a device: {url!r}")
         try:
-            return LinkUrl("serial", device=device, baud=int(baud) if baud else 57600)
+            rate = int(baud) if baud else 57600
         except ValueError:
             raise ValueError(f"bad baud rate in {url!r}") from None
+        if not 50 <= rate <= 20_000_000:
+            raise ValueError(f"bad baud rate in {url!r}")
+        return LinkUrl("serial", device=device, baud=rate)
     scheme, sep, rest = text.partition(":")
     if not sep or scheme not in ("udpin", "udpout", "udp"):
         raise ValueError(
@@ -63,33 +78,50 @@ def parse_url(url: str) -> LinkUrl:
 
 
 class Transport(Protocol):
+    last_source: tuple[str, int] | None  # where the last datagram came from (None: serial)
+
     def recv(self, timeout_s: float) -> bytes | None: ...
     def send(self, data: bytes) -> None: ...
+    def set_peer(self, addr: tuple[str, int] | None) -> None: ...
     def close(self) -> None: ...
     @property
     def local_address(self) -> tuple[str, int]: ...
 
 
 class UdpTransport:
-    """One UDP socket. ``udpin`` replies to the last sender (or to every recent sender when
-    ``multi_peer``, which the simulated vehicle uses so that a GCS and a companion can both talk
-    to it, as they do with PX4); ``udpout`` always sends to its fixed remote (and, with
-    ``multi_peer``, also to anyone who wrote to it)."""
+    """One UDP socket.
+
+    ``udpin`` (link use): sends only to the peer set with ``set_peer`` (nobody before), so a
+    stray sender never receives, or redirects, our frames. ``udpout``: always sends to its fixed
+    remote. ``multi_peer`` (the simulated vehicle): also sends to every recent sender, so that a
+    GCS and a companion can both talk to it, as they do with PX4 (at most ``MAX_PEERS``)."""
 
     PEER_EXPIRY_S = 10.0
+    MAX_PEERS = 16
 
     def __init__(self, url: LinkUrl, multi_peer: bool = False) -> None:
         self.url = url
         self.multi_peer = multi_peer
-        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         self._remote: tuple[str, int] | None = None
+        self._peer: tuple[str, int] | None = None
         self._peers: dict[tuple[str, int], float] = {}
-        if url.scheme == "udpin":
-            self._sock.bind((url.host, url.port))
-        else:
-            self._sock.bind(("0.0.0.0", 0))
-            self._remote = (socket.gethostbyname(url.host), url.port)
+        self.last_source: tuple[str, int] | None = None
+        # no SO_REUSEADDR: on Linux it would let a second socket bind our port and take over
+        # the traffic; a port in use must be an error instead
+        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            if url.scheme == "udpin":
+                self._sock.bind((_resolve(url), url.port))
+            else:
+                self._remote = (_resolve(url), url.port)
+                self._sock.bind(("0.0.0.0", 0))
+        except OSError as exc:
+            self._sock.close()
+            why = "address already in use" if exc.errno == errno.EADDRINUSE else (exc.strerror or str(exc))
+            raise LinkOpenError(f"cannot open {url}: {why}") from None
+        except LinkOpenError:
+            self._sock.close()
+            raise
         self._sock.setblocking(False)
 
     @property
@@ -100,6 +132,14 @@ class UdpTransport:
     def peers(self) -> list[tuple[str, int]]:
         return list(self._peers)
 
+    @property
+    def peer(self) -> tuple[str, int] | None:
+        return self._remote or self._peer
+
+    def set_peer(self, addr: tuple[str, int] | None) -> None:
+        """Where a listening transport sends from now on (udpout keeps its remote)."""
+        self._peer = addr
+
     def recv(self, timeout_s: float) -> bytes | None:
         ready, _, _ = select.select([self._sock], [], [], max(0.0, timeout_s))
         if not ready:
@@ -108,19 +148,25 @@ class UdpTransport:
             data, addr = self._sock.recvfrom(65535)
         except (BlockingIOError, ConnectionRefusedError, OSError):
             return None
-        self._peers[addr] = time.monotonic()
+        self.last_source = addr
+        if self.multi_peer:
+            now = time.monotonic()
+            self._peers[addr] = now
+            if len(self._peers) > self.MAX_PEERS:  # a flood from many ports: keep the recent
+                for a, _ in sorted(self._peers.items(), key=lambda kv: kv[1])[:-self.MAX_PEERS]:
+                    del self._peers[a]
         return data
 
     def send(self, data: bytes) -> None:
         targets: list[tuple[str, int]] = []
         if self._remote is not None:
             targets.append(self._remote)
-        now = time.monotonic()
-        if self.multi_peer or self._remote is None:
-            recent = [(t, a) for a, t in self._peers.items() if now - t < self.PEER_EXPIRY_S]
-            recent.sort(reverse=True)
-            peers = [a for _, a in recent] if self.multi_peer else [a for _, a in recent[:1]]
-            targets.extend(a for a in peers if a not in targets)
+        elif self._peer is not None:
+            targets.append(self._peer)
+        if self.multi_peer:
+            now = time.monotonic()
+            targets.extend(a for a, t in self._peers.items()
+                           if now - t < self.PEER_EXPIRY_S and a not in targets)
         for addr in targets:
             try:
                 self._sock.sendto(data, addr)
@@ -129,6 +175,13 @@ class UdpTransport:
 
     def close(self) -> None:
         self._sock.close()
+
+
+def _resolve(url: LinkUrl) -> str:
+    try:
+        return socket.gethostbyname(url.host)
+    except (socket.gaierror, UnicodeError):
+        raise LinkOpenError(f"cannot open {url}: unknown host {url.host!r}") from None
 
 
 class SerialTransport:
@@ -140,7 +193,19 @@ class SerialTransport:
         except ImportError:
             raise ValueError("serial links need pyserial: pip install pyserial") from None
         self.url = url
-        self._port = serial.Serial(url.device, url.baud, timeout=0)
+        self.last_source = None  # one peer on a wire: nothing to tell apart
+        try:
+            self._port = serial.Serial(url.device, url.baud, timeout=0)
+        except (OSError, ValueError) as exc:  # SerialException is an OSError
+            cause = exc.__context__ if isinstance(exc.__context__, OSError) else exc
+            errno_ = getattr(cause, "errno", None)
+            why = ("no such device" if errno_ == errno.ENOENT else
+                   "permission denied (add the user to group dialout)" if errno_ == errno.EACCES
+                   else getattr(cause, "strerror", None) or str(exc))
+            raise LinkOpenError(f"cannot open {url}: {why}") from None
+
+    def set_peer(self, addr: object) -> None:
+        pass
 
     @property
     def local_address(self) -> tuple[str, int]:

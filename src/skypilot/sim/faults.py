@@ -14,6 +14,7 @@ import time
 from dataclasses import dataclass, field
 
 from skypilot.mavlink.transport import Transport
+from skypilot.validation import check_number
 
 
 @dataclass
@@ -32,10 +33,8 @@ class FaultConfig:
 
     def validate(self) -> None:
         for name in ("drop_in", "drop_out", "duplicate", "reorder"):
-            if not 0.0 <= getattr(self, name) <= 1.0:
-                raise ValueError(f"{name} must be a probability in [0, 1]")
-        if self.delay_s < 0:
-            raise ValueError("delay_s must be >= 0")
+            check_number(name, getattr(self, name), 0.0, 1.0)  # a probability
+        check_number("delay_s", self.delay_s, 0.0, 60.0)
 
 
 @dataclass
@@ -64,6 +63,13 @@ class FaultyTransport:
     @property
     def local_address(self) -> tuple[str, int]:
         return self.inner.local_address
+
+    @property
+    def last_source(self):
+        return getattr(self.inner, "last_source", None)
+
+    def set_peer(self, addr) -> None:
+        self.inner.set_peer(addr)
 
     def recv(self, timeout_s: float) -> bytes | None:
         data = self.inner.recv(timeout_s)

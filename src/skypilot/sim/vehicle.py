@@ -10,7 +10,17 @@ from PX4 on its MAVLink instance. Modelled:
 * Commands (COMMAND_LONG -> COMMAND_ACK to the sender): arm/disarm (400) with pre-arm checks,
   DO_SET_MODE (176), NAV_TAKEOFF (22, param7 AMSL; accepted disarmed, lifts off once armed),
   NAV_LAND (21), NAV_RETURN_TO_LAUNCH (20),
-  DO_SET_MISSION_CURRENT (224), REQUEST_MESSAGE (512); anything else UNSUPPORTED.
+  DO_SET_MISSION_CURRENT (224), REQUEST_MESSAGE (512, AUTOPILOT_VERSION included),
+  GET/SET_MESSAGE_INTERVAL (510/511: every streamed message has its own rate),
+  REQUEST_AUTOPILOT_CAPABILITIES (520 -> AUTOPILOT_VERSION); anything else UNSUPPORTED.
+  As PX4 does, every command is answered: NaN in a param the command does not use is ignored
+  (PX4 rounds with lroundf and reads only what it needs), NaN where a value is needed is
+  DENIED with a STATUSTEXT, and any failure while handling one is ACKed FAILED.
+* SYS_STATUS with PX4's sensor bits (present / enabled / healthy: gyro, accel, mag, baro,
+  GPS, AHRS, battery, motor outputs; RC absent) and MAV_SYS_STATUS_PREARM_CHECK while the
+  vehicle could arm in its current mode (PX4's ``can_arm_mode_flags``).
+* Hostile input: non-finite setpoints, mission values and parameter values are ignored or
+  refused, never taken into the state; the loop survives any exception (logged, counted).
 * OFFBOARD: refused (TEMPORARILY_REJECTED) until setpoints have streamed at > 2 Hz for 1 s;
   once in it, losing the stream for COM_OF_LOSS_T triggers the COM_OBL_RC_ACT failsafe.
 * The mission protocol as PX4 implements it: one upload at a time (a second partner gets
@@ -43,6 +53,7 @@ from skypilot.mavlink.codec import FrameCodec, load_signing_key, new_mavlink
 from skypilot.mavlink.frames import GeoPoint, LocalProjection
 from skypilot.mavlink.mission import MissionItem
 from skypilot.mavlink.transport import UdpTransport, parse_url
+from skypilot.validation import ValidationError, check_int, check_number
 
 from .faults import FaultConfig, FaultyTransport
 
@@ -69,6 +80,22 @@ DEFAULT_PARAMS: dict[str, tuple[float, int]] = {
     "COM_DISARM_LAND": (2.0, PARAM_REAL32),
     "COM_DISARM_PRFLT": (10.0, PARAM_REAL32),
 }
+
+MAV_CMD_GET_MESSAGE_INTERVAL, MAV_CMD_SET_MESSAGE_INTERVAL = 510, 511
+MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES = 520
+MSG_AUTOPILOT_VERSION = 148
+_M = px4.mavlink2
+SENSOR_BITS = {"gyro": _M.MAV_SYS_STATUS_SENSOR_3D_GYRO, "accel": _M.MAV_SYS_STATUS_SENSOR_3D_ACCEL,
+               "mag": _M.MAV_SYS_STATUS_SENSOR_3D_MAG,
+               "baro": _M.MAV_SYS_STATUS_SENSOR_ABSOLUTE_PRESSURE,
+               "gps": _M.MAV_SYS_STATUS_SENSOR_GPS, "ahrs": _M.MAV_SYS_STATUS_AHRS,
+               "battery": _M.MAV_SYS_STATUS_SENSOR_BATTERY,
+               "motors": _M.MAV_SYS_STATUS_SENSOR_MOTOR_OUTPUTS,
+               "rc": _M.MAV_SYS_STATUS_SENSOR_RC_RECEIVER}
+MAV_SYS_STATUS_PREARM_CHECK = _M.MAV_SYS_STATUS_PREARM_CHECK
+CAP = {name: getattr(_M, "MAV_PROTOCOL_CAPABILITY_" + name) for name in (
+    "MISSION_FLOAT", "MISSION_INT", "PARAM_ENCODE_BYTEWISE", "SET_POSITION_TARGET_LOCAL_NED",
+    "MAVLINK2")}
 
 NAV_COMMANDS = {16, 17, 19, 20, 21, 22}
 DO_COMMANDS = {178, 177, 183, 189, 206, 2000, 3000}
@@ -98,12 +125,30 @@ class SimConfig:
     params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
 
     def validate(self) -> None:
+        """Every setting finite and in range (ValidationError naming it): a NaN time scale
+        or a sysid of 300 used to kill the sim's thread while its owner carried on."""
         parse_url(self.url)
-        if self.time_scale <= 0 or self.physics_hz <= 0 or self.telemetry_hz <= 0:
-            raise ValueError("time_scale, physics_hz and telemetry_hz must be positive")
+        check_int("sysid", self.sysid, 1, 255)
+        check_int("compid", self.compid, 1, 255)
+        check_number("home latitude", self.home.lat_deg, -90.0, 90.0)
+        check_number("home longitude", self.home.lon_deg, -180.0, 180.0)
+        check_number("home altitude", self.home.alt_m, -1000.0, 10000.0)
+        check_number("physics_hz", self.physics_hz, 1.0, 1000.0)
+        check_number("telemetry_hz", self.telemetry_hz, 0.1, 500.0)
+        check_number("heartbeat_hz", self.heartbeat_hz, 0.1, 50.0)
+        check_number("max_speed_m_s", self.max_speed_m_s, 0.0, 100.0, lo_open=True)
+        check_number("max_climb_m_s", self.max_climb_m_s, 0.0, 100.0, lo_open=True)
+        check_number("time_scale", self.time_scale, 0.0, 100.0, lo_open=True)
+        check_number("mission_rerequest_s", self.mission_rerequest_s, 0.0, 10.0, lo_open=True)
+        check_number("mission_timeout_s", self.mission_timeout_s, 0.0, 600.0, lo_open=True)
+        check_int("max_mission_items", self.max_mission_items, 1, 65535)
+        check_int("reached_repeats", self.reached_repeats, 0, 100)
+        check_number("battery_drain_pct_s", self.battery_drain_pct_s, 0.0, 100.0)
         unknown = set(self.params) - set(DEFAULT_PARAMS)
         if unknown:
-            raise ValueError(f"unknown sim parameters: {sorted(unknown)}")
+            raise ValidationError(f"unknown sim parameters: {sorted(unknown)}")
+        for name, value in self.params.items():
+            check_number(f"parameter {name}", value)
 
 
 @dataclass
@@ -173,6 +218,20 @@ class SimVehicle:
         self._dl_lost = False
         self.rx_count = 0
         self.received: Counter[str] = Counter()  # message types heard (tests: "nothing sent")
+        self.rejected: Counter[str] = Counter()  # hostile input refused, by kind (tests)
+        self.loop_errors = 0
+        # streamed messages: id -> sender, and id -> interval in seconds (None: off), which
+        # SET_MESSAGE_INTERVAL changes as on PX4
+        self._streams = {
+            32: self._send_local_position, 30: self._send_attitude,
+            33: self._send_global_position, 1: self._send_sys_status,
+            245: self._send_extended_sys_state, 242: self._send_home,
+            42: self._send_mission_current}
+        tel = 1.0 / self.config.telemetry_hz
+        self._default_interval: dict[int, float] = {32: tel, 30: tel, 33: tel, 1: 1.0, 245: 1.0,
+                                                     242: 1.0, 42: 1.0}
+        self.intervals: dict[int, float | None] = dict(self._default_interval)
+        self._next_due: dict[int, float] = {}
 
     # --- lifecycle ---
     def start(self) -> "SimVehicle":
@@ -225,41 +284,58 @@ class SimVehicle:
         self.transport.inner.send(data)
 
     # --- main loop ---
+    @property
+    def alive(self) -> bool:
+        """The vehicle's thread is running (a CLI watching it exits when it is not)."""
+        return self._thread is not None and self._thread.is_alive()
+
     def _run(self) -> None:
         cfg = self.config
         now = time.monotonic()
-        next_phys = next_tel = next_hb = next_slow = now
+        next_phys = next_hb = now
         last_phys = now
         while self._running.is_set():
             assert self.transport is not None
-            now = time.monotonic()
-            wait = max(0.0, min(next_phys, next_tel, next_hb) - now)
-            data = self.transport.recv(min(wait, 0.005))
-            if data:
-                for msg in self.codec.unpack(data):
-                    with self._lock:
-                        try:
-                            self._handle(msg)
-                        except Exception:
-                            log.exception("sim failed handling %s", msg.get_type())
-            self.transport.poll()
-            now = time.monotonic()
-            with self._lock:
-                if now >= next_phys:
-                    dt = (now - last_phys) * cfg.time_scale
-                    last_phys = now
-                    self._physics(min(dt, 0.2 * cfg.time_scale), now)
-                    next_phys = now + 1.0 / cfg.physics_hz
-                self._service_timers(now)
-                if now >= next_tel:
-                    self._send_telemetry()
-                    next_tel = now + 1.0 / cfg.telemetry_hz
-                if now >= next_hb:
-                    self._send_heartbeat()
-                    next_hb = now + 1.0 / cfg.heartbeat_hz
-                if now >= next_slow:
-                    self._send_slow()
-                    next_slow = now + 1.0
+            try:
+                now = time.monotonic()
+                wait = max(0.0, min(next_phys, next_hb, *self._next_due.values(), now) - now)
+                data = self.transport.recv(min(wait, 0.005))
+                if data:
+                    for msg in self.codec.unpack(data):
+                        with self._lock:
+                            try:
+                                self._handle(msg)
+                            except Exception:
+                                self.loop_errors += 1
+                                log.exception("sim failed handling %s", msg.get_type())
+                self.transport.poll()
+                now = time.monotonic()
+                with self._lock:
+                    if now >= next_phys:
+                        dt = (now - last_phys) * cfg.time_scale
+                        last_phys = now
+                        self._physics(min(dt, 0.2 * cfg.time_scale), now)
+                        next_phys = now + 1.0 / cfg.physics_hz
+                    self._service_timers(now)
+                    self._send_streams(now)
+                    if now >= next_hb:
+                        self._send_heartbeat()
+                        next_hb = now + 1.0 / cfg.heartbeat_hz
+            except Exception:  # a vehicle does not stop flying on a bug: log, go on
+                self.loop_errors += 1
+                if self.loop_errors <= 10 or self.loop_errors % 1000 == 0:
+                    log.exception("sim loop error %d", self.loop_errors)
+                time.sleep(0.001)
+
+    def _send_streams(self, now: float) -> None:
+        for mid, interval in self.intervals.items():
+            if interval is None:
+                continue
+            due = self._next_due.get(mid, now)
+            if now >= due:
+                self._streams[mid]()
+                # keep the phase (a 50 Hz stream stays 50 Hz), but never fall behind by more
+                self._next_due[mid] = max(due + interval, now)
 
     # --- output helpers ---
     def _send(self, msg) -> None:
@@ -318,14 +394,17 @@ class SimVehicle:
             self.stream_since = now
         self.last_setpoint = now
         self.setpoints_received += 1
-        if msg.type_mask & 0b111 == 0:  # position used
+        if msg.type_mask & 0b111 == 0 and not all(math.isfinite(v) for v in (msg.x, msg.y, msg.z)):
+            # PX4 does not fly to NaN; the stream still proves the sender alive
+            self.rejected["non-finite setpoint"] += 1
+        elif msg.type_mask & 0b111 == 0:  # position used
             if msg.coordinate_frame == px4.MAV_FRAME_BODY_NED:
                 c, s = math.cos(self.yaw), math.sin(self.yaw)
                 self.setpoint = (self.pos[0] + c * msg.x - s * msg.y,
                                  self.pos[1] + s * msg.x + c * msg.y, self.pos[2] + msg.z)
             else:
                 self.setpoint = (msg.x, msg.y, msg.z)
-        self.setpoint_yaw = None if msg.type_mask & 1024 else msg.yaw
+        self.setpoint_yaw = None if msg.type_mask & 1024 or not math.isfinite(msg.yaw) else msg.yaw
 
     def offboard_signal_ok(self, now: float | None = None) -> bool:
         now = time.monotonic() if now is None else now
@@ -343,18 +422,52 @@ class SimVehicle:
             self.pending_acks.append((time.monotonic() + delay, cmd, src))
             self._deferred[(cmd, src)] = msg
             return
-        self._ack(cmd, self._execute(msg), src)
+        self._ack(cmd, self._execute_safely(msg), src)
+
+    def _execute_safely(self, msg) -> int:
+        """Every command gets an ACK: a failure while handling it is FAILED, not silence."""
+        try:
+            return self._execute(msg)
+        except Exception as exc:
+            self.loop_errors += 1
+            log.exception("sim failed executing command %s", getattr(msg, "command", "?"))
+            self._text(f"Command {getattr(msg, 'command', '?')} failed: {type(exc).__name__}")
+            return px4.MAV_RESULT_FAILED
+
+    def _needed(self, msg, index: int, what: str) -> int | None:
+        """Param ``index`` rounded as PX4's lroundf does; None (and a STATUSTEXT) when the
+        command needs it and it is NaN or infinite."""
+        value = getattr(msg, f"param{index}")
+        if math.isfinite(value) and abs(value) < 2**31:
+            return int(math.floor(value + 0.5))
+        self._text(f"Command {msg.command} denied: param{index} ({what}) is {value}")
+        self.rejected["command param"] += 1
+        return None
+
+    @staticmethod
+    def _optional(value: float, default: int = 0) -> int:
+        """An optional param: NaN or infinite reads as ``default`` (unused)."""
+        return int(math.floor(value + 0.5)) if math.isfinite(value) and abs(value) < 2**31 else default
 
     def _execute(self, msg) -> int:
         cmd = msg.command
         R = px4
         if cmd == R.MAV_CMD_COMPONENT_ARM_DISARM:
-            return self._arm_disarm(msg.param1 > 0.5, int(msg.param2) == 21196)
+            action = self._needed(msg, 1, "arm")
+            if action not in (0, 1):
+                if action is not None:
+                    self._text(f"Arming denied: param1 {msg.param1} is neither 0 nor 1")
+                return R.MAV_RESULT_DENIED
+            return self._arm_disarm(action == 1, self._optional(msg.param2) == 21196)
         if cmd == R.MAV_CMD_DO_SET_MODE:
-            if not int(msg.param1) & R.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED:
+            base = self._needed(msg, 1, "base mode")
+            main = self._needed(msg, 2, "custom main mode") if base is not None else None
+            if base is None or main is None:
+                return R.MAV_RESULT_DENIED
+            if not base & R.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED:
                 self._text("Mode change denied: custom mode flag not set")
                 return R.MAV_RESULT_DENIED
-            return self._request_mode(int(msg.param2), int(msg.param3))
+            return self._request_mode(main & 0xFF, self._optional(msg.param3) & 0xFF)
         if cmd == R.MAV_CMD_NAV_TAKEOFF:
             # PX4 switches to Takeoff even when disarmed; arming then lifts off
             alt = msg.param7 - self.config.home.alt_m if math.isfinite(msg.param7) else \
@@ -369,7 +482,9 @@ class SimVehicle:
             self._set_mode("AUTO.RTL")
             return R.MAV_RESULT_ACCEPTED
         if cmd == R.MAV_CMD_DO_SET_MISSION_CURRENT:
-            seq = int(msg.param1)
+            seq = self._needed(msg, 1, "mission item")
+            if seq is None:
+                return R.MAV_RESULT_DENIED
             if not 0 <= seq < len(self.mission):
                 self._text(f"Mission current {seq} invalid ({len(self.mission)} items)")
                 return R.MAV_RESULT_DENIED
@@ -378,17 +493,54 @@ class SimVehicle:
             self._send_mission_current()
             return R.MAV_RESULT_ACCEPTED
         if cmd == R.MAV_CMD_REQUEST_MESSAGE:
-            mid = int(msg.param1)
-            if mid == 242:
-                self._send_home()
+            mid = self._needed(msg, 1, "message id")
+            if mid is None:
+                return R.MAV_RESULT_DENIED
+            if mid in self._streams:
+                self._streams[mid]()
             elif mid == 0:
                 self._send_heartbeat()
-            elif mid == 245:
-                self._send_slow()
+            elif mid == MSG_AUTOPILOT_VERSION:
+                self._send_autopilot_version()
             else:
                 return R.MAV_RESULT_UNSUPPORTED
             return R.MAV_RESULT_ACCEPTED
+        if cmd == MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES:
+            self._send_autopilot_version()  # param1 (1: request) is not needed to answer
+            return R.MAV_RESULT_ACCEPTED
+        if cmd == MAV_CMD_SET_MESSAGE_INTERVAL:
+            return self._set_message_interval(msg)
+        if cmd == MAV_CMD_GET_MESSAGE_INTERVAL:
+            mid = self._needed(msg, 1, "message id")
+            if mid is None:
+                return R.MAV_RESULT_DENIED
+            interval = self.intervals.get(mid, 0.0) if mid in self._streams else 0.0
+            us = -1 if interval is None else int(round(interval * 1e6))  # 0: not available
+            self._send(self.mav.message_interval_encode(mid & 0xFFFF, us))
+            return R.MAV_RESULT_ACCEPTED
         return R.MAV_RESULT_UNSUPPORTED
+
+    def _set_message_interval(self, msg) -> int:
+        """param1 message id, param2 interval in us: -1 stop, 0 default, > 0 that interval."""
+        R = px4
+        mid = self._needed(msg, 1, "message id")
+        us = self._needed(msg, 2, "interval") if mid is not None else None
+        if mid is None or us is None:
+            return R.MAV_RESULT_DENIED
+        if mid not in self._streams:
+            self._text(f"Message interval: message {mid} not streamed")
+            return R.MAV_RESULT_FAILED
+        if us == -1:
+            self.intervals[mid] = None
+        elif us == 0:
+            self.intervals[mid] = self._default_interval[mid]
+        elif us > 0:
+            self.intervals[mid] = max(us * 1e-6, 0.001)  # at most 1 kHz
+        else:
+            self._text(f"Message interval: {us} us is not an interval")
+            return R.MAV_RESULT_DENIED
+        self._next_due.pop(mid, None)
+        return R.MAV_RESULT_ACCEPTED
 
     def _arm_disarm(self, arm: bool, forced: bool) -> int:
         R = px4
@@ -402,17 +554,7 @@ class SimVehicle:
             return R.MAV_RESULT_ACCEPTED
         if self.armed:
             return R.MAV_RESULT_ACCEPTED
-        reason = ""
-        if self.faults.preflight_fail:
-            reason = self.faults.preflight_fail
-        elif self.battery_pct < 15:
-            reason = "low battery"
-        elif self.mode.name == "OFFBOARD" and not self.offboard_signal_ok():
-            reason = "no offboard signal"
-        elif self.mode.name == "AUTO.MISSION" and not self.mission:
-            reason = "no valid mission"
-        elif self.mode.name in ("AUTO.LAND", "AUTO.RTL"):
-            reason = f"not armable in {self.mode.name}"
+        reason = self.prearm_failure()
         if reason and not forced:
             self._text(f"Arming denied: {reason}")
             return R.MAV_RESULT_DENIED
@@ -422,6 +564,20 @@ class SimVehicle:
         self._text("Armed", 6)
         self._send_heartbeat()
         return R.MAV_RESULT_ACCEPTED
+
+    def prearm_failure(self) -> str:
+        """Why arming in the current mode would be denied; "" when armable."""
+        if self.faults.preflight_fail:
+            return self.faults.preflight_fail
+        if self.battery_pct < 15:
+            return "low battery"
+        if self.mode.name == "OFFBOARD" and not self.offboard_signal_ok():
+            return "no offboard signal"
+        if self.mode.name == "AUTO.MISSION" and not self.mission:
+            return "no valid mission"
+        if self.mode.name in ("AUTO.LAND", "AUTO.RTL"):
+            return f"not armable in {self.mode.name}"
+        return ""
 
     def _disarm(self, why: str) -> None:
         self.armed = False
@@ -488,7 +644,11 @@ class SimVehicle:
             value = struct.unpack("<i", struct.pack("<f", msg.param_value))[0]
         else:
             value = msg.param_value
-        self.params[name][0] = value
+        if math.isfinite(value):
+            self.params[name][0] = value
+        else:  # refused: the answer carries the value kept
+            self.rejected["non-finite parameter"] += 1
+            self._text(f"Parameter {name}: {value} refused")
         self._param_value(name)
 
     # --- mission protocol (vehicle side) ---
@@ -578,6 +738,8 @@ class SimVehicle:
 
     @staticmethod
     def _check_item(item: MissionItem) -> int | None:
+        if not math.isfinite(item.z):
+            return 12  # MAV_MISSION_INVALID_PARAM7
         if item.command in NAV_COMMANDS:
             if item.frame not in GLOBAL_FRAMES:
                 return px4.MAV_MISSION_UNSUPPORTED_FRAME
@@ -649,8 +811,9 @@ class SimVehicle:
         for due, cmd, src in list(self.pending_acks):
             if now >= due:
                 self.pending_acks.remove((due, cmd, src))
-                msg = self._deferred.pop((cmd, src))
-                self._ack(cmd, self._execute(msg), src)
+                msg = self._deferred.pop((cmd, src), None)
+                if msg is not None:
+                    self._ack(cmd, self._execute_safely(msg), src)
         if self._reached_queue:
             for entry in list(self._reached_queue):
                 self._send(self.mav.mission_item_reached_encode(entry[0]))
@@ -773,7 +936,7 @@ class SimVehicle:
         while self.mission_current < len(self.mission):
             it = self.mission[self.mission_current]
             if it.command == px4.MAV_CMD_DO_CHANGE_SPEED:
-                if it.param2 > 0:
+                if math.isfinite(it.param2) and it.param2 > 0:
                     self.speed_override = it.param2
                 self._advance(reached=False)
                 continue
@@ -792,11 +955,12 @@ class SimVehicle:
             tgt = [self.pos[0], self.pos[1], tgt[2]]
         if self.pos[2] > 0.5 * tgt[2]:
             return [self.pos[0], self.pos[1], tgt[2]]  # implicit takeoff: climb first
-        acc = it.param2 if it.param2 > 0 else self.param("NAV_ACC_RAD")
+        acc = it.param2 if math.isfinite(it.param2) and it.param2 > 0 else self.param("NAV_ACC_RAD")
         horiz = math.hypot(tgt[0] - self.pos[0], tgt[1] - self.pos[1])
         if horiz <= acc and abs(tgt[2] - self.pos[2]) <= self.param("NAV_MC_ALT_RAD"):
             if self._wp_hold_until is None:
-                self._wp_hold_until = self.sim_time + max(0.0, it.param1)
+                hold = it.param1 if math.isfinite(it.param1) else 0.0
+                self._wp_hold_until = self.sim_time + min(max(0.0, hold), 3600.0)
             if self.sim_time >= self._wp_hold_until:
                 self._wp_hold_until = None
                 self._advance(reached=True)
@@ -829,18 +993,52 @@ class SimVehicle:
     def _boot_ms(self) -> int:
         return int(self.sim_time * 1000) & 0xFFFFFFFF
 
-    def _send_telemetry(self) -> None:
-        t = self._boot_ms()
+    def _send_local_position(self) -> None:
         x, y, z = self.pos
         vx, vy, vz = self.vel
-        self._send(self.mav.local_position_ned_encode(t, x, y, z, vx, vy, vz))
-        self._send(self.mav.attitude_encode(t, 0.0, 0.0, self.yaw, 0.0, 0.0, 0.0))
+        self._send(self.mav.local_position_ned_encode(self._boot_ms(), x, y, z, vx, vy, vz))
+
+    def _send_attitude(self) -> None:
+        self._send(self.mav.attitude_encode(self._boot_ms(), 0.0, 0.0, self.yaw, 0.0, 0.0, 0.0))
+
+    def _send_global_position(self) -> None:
+        x, y, z = self.pos
+        vx, vy, vz = self.vel
         lat, lon = self.proj.reproject(x, y)
         hdg = int(math.degrees(self.yaw) % 360 * 100)
         self._send(self.mav.global_position_int_encode(
-            t, int(round(lat * 1e7)), int(round(lon * 1e7)),
+            self._boot_ms(), int(round(lat * 1e7)), int(round(lon * 1e7)),
             int((self.config.home.alt_m - z) * 1000), int(-z * 1000),
             int(vx * 100), int(vy * 100), int(vz * 100), hdg))
+
+    def _send_sys_status(self) -> None:
+        """PX4's SYS_STATUS: a sensor is present when fitted, healthy unless it has an error or
+        warning, enabled when present or unhealthy; PREARM_CHECK while armable in this mode."""
+        S = SENSOR_BITS
+        present = S["gyro"] | S["accel"] | S["mag"] | S["baro"] | S["gps"] | S["ahrs"] \
+            | S["battery"] | S["motors"]
+        health = present | S["rc"]  # no RC fitted and none required: no warning, so "healthy"
+        if self.battery_pct < 15:
+            health &= ~S["battery"]
+        if not self.prearm_failure():
+            health |= MAV_SYS_STATUS_PREARM_CHECK
+        enabled = present | (~health & (present | S["rc"]))
+        volts = 12.0 + 4.8 * self.battery_pct / 100.0  # a 4S pack
+        self._send(self.mav.sys_status_encode(present, enabled, health, 100, int(volts * 1000),
+                                              -1, int(self.battery_pct), 0, 0, 0, 0, 0, 0))
+
+    def _send_extended_sys_state(self) -> None:
+        landed_state = 1 if self.landed else (4 if self.mode.name == "AUTO.LAND" else 2)
+        self._send(self.mav.extended_sys_state_encode(0, landed_state))
+
+    def _send_autopilot_version(self) -> None:
+        # what this sim implements, in PX4's encoding of the version (major.minor.patch.type)
+        caps = (CAP["MISSION_FLOAT"] | CAP["MISSION_INT"] | CAP["PARAM_ENCODE_BYTEWISE"]
+                | CAP["SET_POSITION_TARGET_LOCAL_NED"] | CAP["MAVLINK2"])
+        version = (1 << 24) | (15 << 16) | (0 << 8) | 255  # 1.15.0 official
+        self._send(self.mav.autopilot_version_encode(
+            caps, version, version, 0, 0, [0] * 8, [0] * 8, [0] * 8, 0, 0,
+            0x5350000000000000 | self.config.sysid))
 
     def _send_home(self) -> None:
         h = self.config.home
@@ -854,10 +1052,5 @@ class SimVehicle:
         self._send(self.mav.mission_current_encode(self.mission_current, len(self.mission), state, 0))
 
     def _send_slow(self) -> None:
-        volts = 12.0 + 4.8 * self.battery_pct / 100.0  # a 4S pack
-        self._send(self.mav.sys_status_encode(0, 0, 0, 100, int(volts * 1000), -1,
-                                              int(self.battery_pct), 0, 0, 0, 0, 0, 0))
-        landed_state = 1 if self.landed else (4 if self.mode.name == "AUTO.LAND" else 2)
-        self._send(self.mav.extended_sys_state_encode(0, landed_state))
-        self._send_home()
-        self._send_mission_current()
+        for mid in (1, 245, 242, 42):
+            self._streams[mid]()
