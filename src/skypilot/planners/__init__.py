@@ -6,8 +6,11 @@
 * ``lawnmower``: boustrophedon rows with BFS transitions
 * ``greedy``: nearest unvisited cell, again and again
 * ``reference``: exact minimum covering walk by integer programming (slow; the lower bound)
+* ``mcts``: stage 1's Monte Carlo tree search over LLM actions (proposer backend by default)
 * ``mission``: obeys a MissionSpec (order, focus sweeps, rapid transits, skip, avoid) on top
   of grounded's search; with no spec it returns exactly grounded's plan
+* ``llm``: a causal LM from a model directory (``model=DIR``), map-constrained decoding,
+  validator, repair; never an invalid plan (skypilot.planners.llm)
 
 Every planner expands its cell order through BFS paths on free, non-no-fly cells, so every
 returned plan passes ``skypilot.coverage.validate_plan``.
@@ -26,7 +29,7 @@ from skypilot.planners.grounded import GroundedPlanner
 from skypilot.planners.mission import MissionPlanner
 from skypilot.planners.reference import ReferencePlanner
 
-PLANNER_NAMES: tuple[str, ...] = ("grounded", "lawnmower", "greedy", "reference", "mission")
+PLANNER_NAMES: tuple[str, ...] = ("grounded", "lawnmower", "greedy", "reference", "mission", "mcts", "llm")
 DEFAULT_PLANNER = "grounded"
 
 _FACTORIES: dict[str, Callable[..., Planner]] = {
@@ -35,7 +38,21 @@ _FACTORIES: dict[str, Callable[..., Planner]] = {
     "greedy": GreedyPlanner,
     "reference": ReferencePlanner,
     "mission": MissionPlanner,
+    "mcts": lambda **kw: _mcts_planner(**kw),  # stage 1's search; imported on use (pulls the LLM prompts)
+    "llm": lambda **kw: _llm_planner(**kw),  # stage 2's model; imported on use (torch only when planning)
 }
+
+
+def _mcts_planner(**params: Any) -> Planner:
+    from skypilot.planners.mcts import MCTSPlanner
+
+    return MCTSPlanner(**params)
+
+
+def _llm_planner(**params: Any) -> Planner:
+    from skypilot.planners.llm import LLMPlanner
+
+    return LLMPlanner(**params)
 
 
 def make_planner(name: str = DEFAULT_PLANNER, **params: Any) -> Planner:
