@@ -1,0 +1,253 @@
+"""A real HTTP server on 127.0.0.1 that speaks the OpenAI chat-completions protocol.
+
+The stand-in for GPT-4o / vLLM / llama-server in tests and measurements: the ``openai`` backend
+talks to it over real sockets exactly as it would to a remote server. Written from the API
+reference: ``POST /v1/chat/completions`` (``chat.completion`` objects with ``choices`` and
+``usage``), ``GET /v1/models``, errors as ``{"error": {"message", "type", "param", "code"}}``.
+
+What it answers, in this order:
+
+* a *script*: a list of :class:`Reply` (a text, or a fault: HTTP 500, 429 with Retry-After, a
+  delay past the client's timeout, a malformed body), one per request, consumed in order;
+* then a *responder*: a callable ``messages -> text``, or any LLMBackend (the tiny transformers
+  model, the proposer) that gets the request's parameters.
+
+It counts requests and tokens (``stats``), so "calls and tokens per episode" are measured at
+the server, not claimed by the client::
+
+    with LoopbackServer(lambda msgs: "N E E") as srv:
+        backend = OpenAIBackend(srv.base_url, model="loopback")
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+import uuid
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from typing import Any
+
+from skypilot.llm.backend import ChatMessage, GenerationParams
+from skypilot.llm.openai_backend import estimate_tokens
+
+Responder = Callable[[list[dict[str, str]]], str]
+
+
+@dataclass(frozen=True)
+class Reply:
+    """One scripted answer. ``text`` with status 200 is a normal completion; a ``status`` >= 400
+    answers an error body; ``delay_s`` sleeps first (past a client timeout: the client gives up);
+    ``raw`` replaces the body verbatim (malformed JSON, an object with no choices, ...)."""
+
+    text: str = ""
+    status: int = 200
+    retry_after: float | None = None
+    delay_s: float = 0.0
+    raw: bytes | None = None
+    finish_reason: str = "stop"
+    usage: bool = True
+
+    @classmethod
+    def error(cls, status: int = 500) -> Reply:
+        return cls(status=status)
+
+    @classmethod
+    def rate_limited(cls, retry_after: float = 0.0) -> Reply:
+        return cls(status=429, retry_after=retry_after)
+
+    @classmethod
+    def slow(cls, delay_s: float, text: str = "") -> Reply:
+        return cls(text=text, delay_s=delay_s)
+
+    @classmethod
+    def malformed(cls, raw: bytes = b'{"id": "chatcmpl-1", "choices": [{"message": ') -> Reply:
+        return cls(raw=raw)
+
+
+@dataclass
+class ServerStats:
+    requests: int = 0  # every HTTP request to the completions endpoint
+    completions: int = 0  # of which answered 200 with a completion
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    faults: int = 0
+    bodies: list[dict[str, Any]] = field(default_factory=list)  # the decoded request bodies, in order
+
+    def as_dict(self) -> dict[str, int]:
+        return {"requests": self.requests, "completions": self.completions, "prompt_tokens": self.prompt_tokens,
+                "completion_tokens": self.completion_tokens, "faults": self.faults}
+
+
+_ERROR_TYPES = {400: "invalid_request_error", 401: "authentication_error", 404: "not_found_error",
+                429: "rate_limit_exceeded", 500: "server_error", 503: "server_error"}
+
+
+class LoopbackServer:
+    def __init__(self, responder: Responder | Any | None = None, script: Iterable[Reply | str] = (), *,
+                 model: str = "loopback", api_key: str | None = None,
+                 token_counter: Callable[[str], int] | None = None, host: str = "127.0.0.1", port: int = 0):
+        self.responder = responder
+        self.script: list[Reply] = [Reply(s) if isinstance(s, str) else s for s in script]
+        self.model = model
+        self.api_key = api_key
+        self.count = token_counter or estimate_tokens
+        self.stats = ServerStats()
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._httpd = ThreadingHTTPServer((host, port), self._handler_class())
+        self._httpd.daemon_threads = True
+        self._thread: threading.Thread | None = None
+
+    # -- life cycle -------------------------------------------------------------------------
+    @property
+    def port(self) -> int:
+        return int(self._httpd.server_address[1])
+
+    @property
+    def base_url(self) -> str:
+        return f"http://127.0.0.1:{self.port}/v1"
+
+    def start(self) -> LoopbackServer:
+        if self._thread is None:
+            # A short poll interval: stop() (shutdown) returns within 50 ms, tests tear down fast.
+            self._thread = threading.Thread(target=self._httpd.serve_forever, kwargs={"poll_interval": 0.05},
+                                            name="loopback-llm", daemon=True)
+            self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()  # wakes handlers sleeping in a delay fault
+        if self._thread is not None:
+            self._httpd.shutdown()
+            self._thread.join(timeout=5)
+            self._thread = None
+        self._httpd.server_close()
+
+    def __enter__(self) -> LoopbackServer:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    def push(self, *replies: Reply | str) -> None:
+        """Append to the script (a test queues faults between calls)."""
+        with self._lock:
+            self.script.extend(Reply(r) if isinstance(r, str) else r for r in replies)
+
+    # -- answers ----------------------------------------------------------------------------
+    def _next_reply(self, messages: list[dict[str, str]], body: dict[str, Any]) -> Reply:
+        with self._lock:
+            if self.script:
+                return self.script.pop(0)
+        if self.responder is None:
+            return Reply(status=500, text="loopback server: script exhausted and no responder")
+        if hasattr(self.responder, "chat"):  # an LLMBackend
+            params = GenerationParams(
+                max_new_tokens=int(body.get("max_tokens") or body.get("max_completion_tokens") or 512),
+                temperature=float(body.get("temperature", 0.7)), top_p=float(body.get("top_p", 1.0)),
+                top_k=int(body.get("top_k", 0)), seed=int(body.get("seed", 0)))
+            out = self.responder.chat([ChatMessage(m["role"], m["content"]) for m in messages], params)
+            return Reply(out.text, finish_reason=out.finish_reason)
+        return Reply(str(self.responder(messages)))
+
+    def _handler_class(self) -> type[BaseHTTPRequestHandler]:
+        server = self
+
+        class Handler(BaseHTTPRequestHandler):
+            protocol_version = "HTTP/1.1"  # keep-alive, as real servers; every answer has a Content-Length
+
+            def log_message(self, fmt: str, *args: Any) -> None:  # quiet: tests read stats, not logs
+                pass
+
+            def _send(self, status: int, payload: Any, headers: dict[str, str] | None = None,
+                      raw: bytes | None = None) -> None:
+                data = raw if raw is not None else json.dumps(payload).encode("utf-8")
+                try:
+                    self.send_response(status)
+                    self.send_header("Content-Type", "application/json")
+                    self.send_header("Content-Length", str(len(data)))
+                    for k, v in (headers or {}).items():
+                        self.send_header(k, v)
+                    self.end_headers()
+                    self.wfile.write(data)
+                except (BrokenPipeError, ConnectionResetError):  # the client gave up (timeout)
+                    pass
+
+            def _error(self, status: int, message: str, param: str | None = None,
+                       headers: dict[str, str] | None = None) -> None:
+                self._send(status, {"error": {"message": message, "type": _ERROR_TYPES.get(status, "error"),
+                                              "param": param, "code": None}}, headers)
+
+            def _authorised(self) -> bool:
+                if server.api_key is None:
+                    return True
+                if self.headers.get("Authorization", "") == f"Bearer {server.api_key}":
+                    return True
+                self._error(401, "Incorrect API key provided.")
+                return False
+
+            def do_GET(self) -> None:  # noqa: N802 (http.server's naming)
+                if self.path.rstrip("/") != "/v1/models":
+                    return self._error(404, f"no route GET {self.path}")
+                if self._authorised():
+                    self._send(200, {"object": "list", "data": [
+                        {"id": server.model, "object": "model", "created": 0, "owned_by": "skypilot"}]})
+
+            def do_POST(self) -> None:  # noqa: N802
+                length = int(self.headers.get("Content-Length") or 0)
+                raw_body = self.rfile.read(length) if length else b""
+                if self.path.rstrip("/") != "/v1/chat/completions":
+                    return self._error(404, f"no route POST {self.path}")
+                if not self._authorised():
+                    return
+                try:
+                    body = json.loads(raw_body)
+                except ValueError:
+                    return self._error(400, "request body is not JSON")
+                msgs = body.get("messages") if isinstance(body, dict) else None
+                if not isinstance(msgs, list) or not msgs or not all(
+                        isinstance(m, dict) and isinstance(m.get("role"), str) and isinstance(m.get("content"), str)
+                        for m in msgs):
+                    return self._error(400, "'messages' must be a non-empty list of {role, content}", "messages")
+                with server._lock:
+                    server.stats.requests += 1
+                    server.stats.bodies.append(body)
+                try:
+                    reply = server._next_reply(msgs, body)
+                except Exception as exc:  # a broken responder is a 500, as on a real server
+                    reply = Reply(status=500, text=f"{type(exc).__name__}: {exc}")
+                if reply.delay_s and server._stop.wait(reply.delay_s):
+                    return
+                if reply.status != 200:
+                    with server._lock:
+                        server.stats.faults += 1
+                    hdr = {"Retry-After": f"{reply.retry_after:g}"} if reply.retry_after is not None else None
+                    return self._error(reply.status, reply.text or f"scripted HTTP {reply.status}", headers=hdr)
+                if reply.raw is not None:
+                    with server._lock:
+                        server.stats.faults += 1
+                    return self._send(200, None, raw=reply.raw)
+                pt = sum(server.count(m["content"]) + 4 for m in msgs)
+                ct = server.count(reply.text)
+                with server._lock:
+                    server.stats.completions += 1
+                    server.stats.prompt_tokens += pt
+                    server.stats.completion_tokens += ct
+                payload: dict[str, Any] = {
+                    "id": f"chatcmpl-{uuid.uuid4().hex[:24]}", "object": "chat.completion",
+                    "created": int(time.time()), "model": str(body.get("model") or server.model),
+                    "system_fingerprint": None,
+                    "choices": [{"index": 0, "message": {"role": "assistant", "content": reply.text},
+                                 "logprobs": None, "finish_reason": reply.finish_reason}],
+                }
+                if reply.usage:
+                    payload["usage"] = {"prompt_tokens": pt, "completion_tokens": ct, "total_tokens": pt + ct}
+                self._send(200, payload)
+
+        return Handler
+
+
+__all__ = ["LoopbackServer", "Reply", "ServerStats"]
