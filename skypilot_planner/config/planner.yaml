@@ -13,6 +13,10 @@ planner:
     c2: 0.0                      # > 0: stop before back-tracking that costs more DR than it gains CR
     c3: 1.0
     instruction: ""              # instruction in force at start (operators publish /skypilot/instruction)
+    instruction_min_interval_s: 0.1 # a flood of instructions is coalesced: at most one parsed per interval, the latest wins
+    max_cells_per_side: 1024     # biggest map accepted (cells per side) ...
+    max_cells: 262144            # ... (cells in all) ...
+    max_memory_mb: 1024.0        # ... and memory of the planners' all-pairs closure (21 B x free cells^2): bigger maps are refused, counted on /diagnostics
 
 coverage_mapper:
   ros__parameters:
@@ -21,3 +25,6 @@ coverage_mapper:
     publish_period_s: 1.0        # /diagnostics period
     hysteresis_m: 0.2            # a new cell counts once the pose is this far inside it (border jitter)
     vehicle_pose_topic: ""       # "" = radar fixes on /skypilot/pose; /skypilot/vehicle_pose = the autopilot's (RTK) pose
+    max_cells_per_side: 1024     # biggest map accepted (cells per side) ...
+    max_cells: 262144            # ... (cells in all) ...
+    max_memory_mb: 1024.0        # ... and memory; bigger maps are refused, counted on /diagnostics
