@@ -1,0 +1,280 @@
+"""The ``llm`` planner: a fine-tuned language model plans the path, the map keeps it valid.
+
+Pipeline per request (the paper's stage 2, Sec. III-C, made safe):
+
+1. the A1 prompt that stage 1 writes into the training set (:func:`skypilot.llm.prompts.
+   build_messages` on the :class:`~skypilot.llm.backend.PlanningContext`), rendered by the
+   model's own chat template in non-thinking mode;
+2. constrained generation (:mod:`skypilot.llm.constrained`, :mod:`skypilot.llm.decode`): only
+   moves into flyable cells, end only when every required cell is covered or at the limit;
+3. the validator (:func:`skypilot.coverage.validate_plan`), whatever the decoder;
+4. repair when the validator objects (only possible with ``constrained=False``): one A2
+   retry with the validator's feedback, else the grounded planner's plan. When the model
+   stops short of covering everything (its move limit), grounded completes the walk from
+   where the model stopped.
+
+So the planner never returns an invalid plan. ``Plan.planner`` names the path that produced
+it (``llm``, ``llm+repair``, ``llm+grounded``, ``llm+repair+grounded``, ``grounded (llm
+fallback)``) and ``extras`` carries the token counts and rates. The model is loaded once per
+directory and process (:func:`load_model`), not per request.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from skypilot.coverage import CoverageState, metrics_from_visits, validate_plan
+from skypilot.grid import Cell, GridMap, check_start
+from skypilot.llm.backend import Action, PlanningContext
+from skypilot.llm.prompts import build_messages, parse_plan
+from skypilot.planners.base import Plan
+
+DECODERS = ("lean", "generate")
+
+
+@dataclass
+class LoadedModel:
+    """A model directory in memory: model, tokenizer, its move tokens and a generation lock."""
+
+    path: str
+    model: Any
+    tokenizer: Any
+    tokens: Any  # MoveTokens
+    device: str
+    parameters: int
+    load_s: float
+    lock: threading.Lock = field(default_factory=threading.Lock)
+
+
+_MODELS: dict[tuple[str, float], LoadedModel] = {}
+_MODELS_LOCK = threading.Lock()
+
+
+def load_model(model_dir: str | Path, device: str = "auto") -> LoadedModel:
+    """Load (once per process: cached by resolved path and config time) a causal LM and its
+    tokenizer from a local directory, offline. ValueError with the reason when the directory
+    is missing, is not a model, or its tokenizer cannot spell a move as one token."""
+    p = Path(model_dir).expanduser()
+    if not str(model_dir).strip():
+        raise ValueError("planner llm needs a model directory (--model DIR / model=DIR / the node's model_dir)")
+    if not p.is_dir():
+        raise ValueError(f"model directory {p} does not exist")
+    cfg = p / "config.json"
+    if not cfg.is_file():
+        raise ValueError(f"{p} is not a model directory (no config.json)")
+    key = (str(p.resolve()), cfg.stat().st_mtime)
+    with _MODELS_LOCK:
+        hit = _MODELS.get(key)
+        if hit is not None:
+            return hit
+        t0 = time.perf_counter()
+        import torch
+        from transformers import AutoModelForCausalLM, AutoTokenizer
+
+        from skypilot.llm.constrained import ConstraintError, MoveTokens
+
+        dev = ("cuda" if torch.cuda.is_available() else "cpu") if device == "auto" else device
+        dtype = torch.bfloat16 if dev.startswith("cuda") and torch.cuda.is_bf16_supported() else torch.float32
+        try:
+            tok = AutoTokenizer.from_pretrained(str(p), local_files_only=True)
+            model = AutoModelForCausalLM.from_pretrained(str(p), local_files_only=True, dtype=dtype)
+        except (OSError, ValueError, KeyError) as exc:
+            raise ValueError(f"cannot load the model in {p}: {exc}") from None
+        model.to(dev).eval()
+        try:
+            gen_eos = getattr(model.generation_config, "eos_token_id", None)
+            extra = [gen_eos] if isinstance(gen_eos, int) else list(gen_eos or [])
+            tokens = MoveTokens.from_tokenizer(tok, extra_end=extra)
+        except ConstraintError as exc:
+            raise ValueError(f"{p}: {exc}") from None
+        lm = LoadedModel(str(p), model, tok, tokens, dev, sum(q.numel() for q in model.parameters()),
+                         time.perf_counter() - t0)
+        _MODELS[key] = lm
+        return lm
+
+
+@dataclass
+class Attempt:
+    """One generation: what it gave and what the validator said."""
+
+    cells: list[Cell]
+    problems: list[str]
+    complete: bool | None
+    prompt_tokens: int
+    new_tokens: int
+    seconds: float
+    tokens_per_s: float
+    text: str
+
+
+@dataclass
+class LLMPlanner:
+    """Plans with a causal LM from ``model`` (a local directory). ``constrained`` masks the
+    decoder with the map (the default; False is the ablation's unconstrained row: the
+    validator and repair still keep the output valid). ``decoder``: ``lean`` (our KV-cache
+    loop) or ``generate`` (``model.generate`` with the logits processor)."""
+
+    model: str = ""
+    name: str = "llm"
+    constrained: bool = True
+    decoder: str = "lean"
+    temperature: float = 0.0  # 0 = greedy: the same plan for the same map and seed
+    top_k: int = 20
+    top_p: float = 0.8
+    seed: int = 0
+    max_moves: int | None = None  # limit per plan; None = moves_per_cell x the cells to cover
+    moves_per_cell: float = 3.0
+    max_new_tokens: int = 2048  # unconstrained generations stop here at the latest
+    repair: bool = True  # one A2 retry with the validator's feedback before falling back
+    complete_with_grounded: bool = True  # a walk the model left short is completed by grounded
+    c1: float = 1.0
+    c2: float = 0.0
+    c3: float = 1.0
+    device: str = "auto"
+
+    def __post_init__(self) -> None:
+        if self.decoder not in DECODERS:
+            raise ValueError(f"decoder must be one of {', '.join(DECODERS)}, got {self.decoder!r}")
+        if self.model:
+            self.lm = load_model(self.model, self.device)  # at construction: the node loads it at start
+
+    # -- one generation ------------------------------------------------------------------------
+    def _generate(self, lm: LoadedModel, ctx: PlanningContext, constraint: Any) -> Attempt:
+        from skypilot.llm.constrained import WalkTracker
+        from skypilot.llm.decode import decode, generate_hf, prompt_ids
+
+        ids = prompt_ids(lm.tokenizer, build_messages(ctx))
+        tracker = WalkTracker(constraint, lm.tokens) if self.constrained else None
+        run = decode if self.decoder == "lean" else generate_hf
+        with lm.lock:
+            res = run(lm.model, ids, lm.tokens, tracker, max_new_tokens=self.max_new_tokens,
+                      temperature=self.temperature, top_k=self.top_k, top_p=self.top_p, seed=self.seed,
+                      tokenizer=lm.tokenizer)
+        if tracker is not None:
+            cells, extra = res.cells, []
+        else:
+            parsed = parse_plan(res.text, ctx.start, max_moves=constraint.max_moves)
+            cells, extra = parsed.cells, parsed.feedback()
+        problems = extra + validate_plan(ctx.grid, ctx.start, cells, no_fly=ctx.no_fly)
+        complete = res.complete if tracker is not None else None
+        return Attempt(cells, problems, complete, res.prompt_tokens, res.new_tokens, res.total_s,
+                       res.tokens_per_s, res.text)
+
+    # -- the planner protocol -------------------------------------------------------------------
+    def plan(
+        self,
+        grid: GridMap,
+        coverage: CoverageState | None,
+        start: Cell,
+        spec: Any = None,
+        horizon: int | None = None,
+        no_fly: frozenset[Cell] = frozenset(),
+    ) -> Plan:
+        from skypilot.llm.constrained import ConstraintError, MapConstraint
+
+        t0 = time.perf_counter()
+        start = check_start(grid, start)
+        coverage = CoverageState.empty(grid) if coverage is None else coverage
+        avoid = frozenset(no_fly) | (frozenset(spec.avoid_cells()) if spec is not None and hasattr(spec, "avoid_cells") else frozenset())
+        lm = self.lm if self.model else load_model(self.model)  # raises the clear "needs a model" error
+        try:
+            constraint = MapConstraint.build(grid, coverage, start, spec, avoid, self.max_moves, horizon,
+                                             self.moves_per_cell)
+        except ConstraintError as exc:
+            raise ValueError(str(exc)) from None
+        extras: dict[str, Any] = {"model_dir": lm.path, "constrained": self.constrained, "decoder": self.decoder,
+                                  "required_cells": constraint.required_count, "max_moves": constraint.max_moves}
+        if constraint.required_count == 0:
+            return self._finish(grid, coverage, start, [], "llm", t0, "nothing left to cover", extras)
+        ctx = PlanningContext(grid, coverage, start, Action.GENERATE, spec, avoid, horizon=horizon)
+        attempts = [self._generate(lm, ctx, constraint)]
+        path = "llm"
+        if attempts[-1].problems and self.repair:
+            retry = PlanningContext(grid, coverage, start, Action.REGENERATE, spec, avoid, plan=attempts[-1].cells,
+                                    feedback=tuple(attempts[-1].problems), horizon=horizon)
+            attempts.append(self._generate(lm, retry, constraint))
+            path = "llm+repair"
+        last = attempts[-1]
+        extras.update(
+            attempts=len(attempts),
+            prompt_tokens=sum(a.prompt_tokens for a in attempts),
+            new_tokens=sum(a.new_tokens for a in attempts),
+            tokens_per_s=round(sum(a.new_tokens for a in attempts) / max(sum(a.seconds for a in attempts), 1e-9), 1),
+            generation_s=round(sum(a.seconds for a in attempts), 4),
+            model_valid=not attempts[0].problems,
+            model_problems=attempts[0].problems[:5],
+        )
+        if last.problems:  # the model could not make a valid plan: grounded's, and say why
+            g = self._grounded().plan(grid, coverage, start, spec=spec, horizon=horizon, no_fly=avoid)
+            why = "; ".join(last.problems[:3])
+            extras.update(model_moves=0, grounded_moves=len(g.cells))
+            return self._finish(grid, coverage, start, list(g.cells), "grounded (llm fallback)", t0,
+                                f"model plan rejected by the validator ({why}); flying grounded's plan", extras)
+        cells = list(last.cells)
+        if horizon is not None:
+            cells = cells[:horizon]
+        extras["model_moves"] = len(cells)
+        note = f"{len(cells)} moves from the model"
+        short = horizon is None or len(cells) < horizon
+        if self.complete_with_grounded and short and self._left(grid, coverage, start, cells, constraint):
+            end = cells[-1] if cells else start
+            after = coverage.copy()
+            after.visit(start)
+            for c in cells:
+                after.visit(c)
+            g = self._grounded().plan(grid, after, end, spec=spec,
+                                      horizon=None if horizon is None else horizon - len(cells), no_fly=avoid)
+            extras["grounded_moves"] = len(g.cells)
+            note += f", stopped short of complete coverage: grounded completed it with {len(g.cells)} more"
+            cells += list(g.cells)
+            path += "+grounded"
+        if path == "llm+repair" or path == "llm+repair+grounded":
+            note = f"first answer invalid ({'; '.join(attempts[0].problems[:2])}), A2 retry valid; " + note
+        return self._finish(grid, coverage, start, cells, path, t0, note, extras)
+
+    # -- helpers ------------------------------------------------------------------------------
+    def _grounded(self) -> Any:
+        from skypilot.planners.grounded import GroundedPlanner
+
+        return GroundedPlanner(c1=self.c1, c2=self.c2)
+
+    @staticmethod
+    def _left(grid: GridMap, coverage: CoverageState, start: Cell, cells: list[Cell], constraint: Any) -> bool:
+        """Whether required cells remain after flying ``cells``."""
+        todo = constraint.required.copy()
+        for x, y in cells:
+            todo[y * grid.width + x] = False
+        return bool(todo.any())
+
+    def _finish(self, grid: GridMap, coverage: CoverageState, start: Cell, cells: list[Cell], path: str,
+                t0: float, note: str, extras: dict[str, Any]) -> Plan:
+        visits = coverage.visits.astype(np.int64)
+        if visits[start[1], start[0]] == 0:
+            visits[start[1], start[0]] = 1
+        for x, y in cells:
+            visits[y, x] += 1
+        m = metrics_from_visits(grid, visits, len(cells))
+        extras["path"] = path
+        tps = extras.get("tokens_per_s")
+        rate = f", {extras.get('new_tokens', 0)} tokens at {tps:.0f} tokens/s" if tps else ""
+        return Plan(
+            cells=cells,
+            planner=path,
+            latency_s=time.perf_counter() - t0,
+            predicted_coverage_rate=m.coverage_rate,
+            predicted_duplicate_rate=m.duplicate_rate,
+            score=self.c1 * m.coverage_rate - self.c2 * m.duplicate_rate,
+            explanation=f"{path}: {note}{rate} ({'constrained' if self.constrained else 'unconstrained'} "
+                        f"{self.decoder} decoding of {Path(self.model).name or 'model'})",
+            start=start,
+            extras=extras,
+        )
+
+
+__all__ = ["DECODERS", "LLMPlanner", "LoadedModel", "load_model"]
