@@ -11,8 +11,6 @@
   of grounded's search; with no spec it returns exactly grounded's plan
 * ``llm``: a causal LM from a model directory (``model=DIR``), map-constrained decoding,
   validator, repair; never an invalid plan (skypilot.planners.llm)
-* ``llm``: a causal LM from a model directory (``model=DIR``), map-constrained decoding,
-  validator, repair; never an invalid plan (skypilot.planners.llm)
 
 Every planner expands its cell order through BFS paths on free, non-no-fly cells, so every
 returned plan passes ``skypilot.coverage.validate_plan``.
