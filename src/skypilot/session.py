@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -55,6 +56,8 @@ class PlanningSession:
     plans_made: int = 0
     active: list[Cell] = field(default_factory=list)  # cells of the plan in force not yet reached
     limits: SizeLimits = DEFAULT_LIMITS  # biggest map accepted (cells, planning memory)
+    # (text, width=, height=) -> MissionSpec; None = the rule parser (an llm InstructionReader plugs in here)
+    instruction_reader: Callable[..., MissionSpec] | None = None
     planner: Planner | None = field(default=None, init=False)
 
     def __post_init__(self) -> None:
@@ -96,7 +99,7 @@ class PlanningSession:
         empty, gibberish, contradiction, an attempt to lift a limit) keeps the old one."""
         if self.grid is None:
             raise SessionError("no map yet: an instruction names places on the map")
-        spec, spec_json = _parse_instruction(text, self.grid, self.hard_no_fly)
+        spec, spec_json = _parse_instruction(text, self.grid, self.hard_no_fly, self.instruction_reader)
         self.instruction = text if isinstance(text, str) else spec.text
         self.spec, self.spec_json = spec, spec_json
         return spec_json
@@ -161,12 +164,13 @@ def _configured_planner(name: str, params: dict[str, object]) -> Planner:
     return dataclasses.replace(planner, **{k: v for k, v in params.items() if k in known})
 
 
-def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell] = frozenset()) -> MissionSpec:
+def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell] = frozenset(),
+                  reader: Callable[..., MissionSpec] | None = None) -> MissionSpec:
     """English -> MissionSpec, then the configured limits on top (they only ever add
     restrictions), then validation against the map: any step may refuse with a ValueError.
     A start or end region with no free, flyable cell is refused too (a plan cannot end on an
     obstacle; the planner would otherwise end wherever it liked and call it done)."""
-    spec = parse_instruction(text, width=grid.width, height=grid.height)
+    spec = (reader or parse_instruction)(text, width=grid.width, height=grid.height)
     spec = merge_with_hard_limits(spec, hard_no_fly)
     spec.validate(grid.obstacles)
     avoid = spec.avoid_cells()
@@ -177,8 +181,9 @@ def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell]
     return spec
 
 
-def _parse_instruction(text: str, grid: GridMap, hard_no_fly: frozenset[Cell]) -> tuple[MissionSpec, str]:
-    spec = parse_mission(text, grid, hard_no_fly)
+def _parse_instruction(text: str, grid: GridMap, hard_no_fly: frozenset[Cell],
+                       reader: Callable[..., MissionSpec] | None = None) -> tuple[MissionSpec, str]:
+    spec = parse_mission(text, grid, hard_no_fly, reader)
     return spec, spec.to_json()
 
 
