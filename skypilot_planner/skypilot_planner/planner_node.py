@@ -49,6 +49,7 @@ class PlannerNode(Node):
         self.declare_parameter("c2", 0.0)  # weight of DR; 0 = complete coverage whatever it costs
         self.declare_parameter("c3", 1.0)  # weight of compliance E
         self.declare_parameter("instruction", "")
+        self.declare_parameter("model_dir", "")  # planner llm: the model directory, loaded once here at start
         # A flood of instructions is coalesced: at most one is parsed and planned per interval,
         # the latest wins (plans keep being served at their quiet latency).
         self.declare_parameter("instruction_min_interval_s", 0.1)
@@ -57,6 +58,8 @@ class PlannerNode(Node):
         p = lambda name: self.get_parameter(name).value  # noqa: E731
         no_fly = {c for c in _cells_param(list(p("no_fly_cells"))) if c != (-1, -1)}
         weights = {"c1": p("c1"), "c2": p("c2"), "c3": p("c3")}  # checked by the session (finite, in range)
+        if p("model_dir"):
+            weights["model"] = str(p("model_dir"))  # planner llm: loaded once, here at start
         self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly), limits=limits)
         self.horizon = params.integer(self, "horizon", 0, 1_000_000) or None
         self.replan_on_cell_change = bool(p("replan_on_cell_change"))
