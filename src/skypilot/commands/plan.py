@@ -42,6 +42,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--horizon", type=int, default=None, help="return only the first N cells")
     p.add_argument("--c1", type=float, default=None, help="grounded: weight of CR in Q = c1 CR - c2 DR")
     p.add_argument("--c2", type=float, default=None, help="grounded: weight of DR (0 = cover everything)")
+    p.add_argument("--model", default=None, metavar="DIR", help="llm: the model directory (e.g. models/skypilot-tiny)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_plan)
 
@@ -65,6 +66,12 @@ def _plan(args: argparse.Namespace) -> int:
         params = check_weights(params, prefix="--")
     elif args.c1 is not None or args.c2 is not None:
         raise ValueError("--c1/--c2 apply to the grounded planner only")
+    if args.planner == "llm":
+        if not args.model:
+            raise ValueError("--planner llm needs --model DIR (a model directory, e.g. from `make model`)")
+        params["model"] = args.model
+    elif args.model is not None:
+        raise ValueError("--model applies to the llm planner only")
     grid = load_map(args.map, limits)
     check_plannable(grid.free_count, limits)
     if args.horizon is not None:
