@@ -182,6 +182,7 @@ class SearchResult:
     seconds: float
     start: Cell
     config: dict[str, Any]
+    trace: list[dict[str, list[int]]] = field(default_factory=list)  # per rollout: nodes walked, nodes made
 
     @property
     def best_cells(self) -> list[Cell]:
@@ -198,7 +199,8 @@ class SearchResult:
     def to_json(self) -> dict[str, Any]:
         return {"start": list(self.start), "best": self.best, "best_a1": self.best_a1, "rollouts": self.rollouts,
                 "best_reward": self.best_reward, "best_a1_reward": self.best_a1_reward, "seconds": self.seconds,
-                "stats": asdict(self.stats), "config": self.config, "nodes": [n.as_dict() for n in self.nodes]}
+                "stats": asdict(self.stats), "config": self.config, "trace": self.trace,
+                "nodes": [n.as_dict() for n in self.nodes]}
 
     def render_text(self) -> str:
         """The tree, one node a line, children indented: action, Q, N, own reward, metrics, feedback."""
@@ -254,18 +256,19 @@ def finetune_goals(spec: MissionSpec | None) -> list[str]:
 
 
 def default_backend(name: str = "proposer", config: MCTSConfig | None = None, **kwargs: Any) -> LLMBackend:
-    """``proposer`` built here (with the config's operator settings); any other name through
-    ``skypilot.llm.make_backend`` when that exists."""
+    """``proposer`` built with the config's operator settings and reward weights; any other
+    name through ``skypilot.llm.make_backend`` (its parameters in ``kwargs``)."""
     if name == "proposer":
         from skypilot.llm.proposer import ProposerBackend, ProposerConfig
 
         cfg = config or MCTSConfig.load()
         return ProposerBackend(ProposerConfig.from_dict(cfg.proposer, cfg.weights))
+    from skypilot.llm import make_backend
+
     try:
-        from skypilot.llm import make_backend  # type: ignore[attr-defined]
-    except ImportError:
-        raise ValueError(f"backend {name!r} is not available here (skypilot.llm.make_backend is missing); use proposer") from None
-    return make_backend(name, **kwargs)
+        return make_backend(name, **kwargs)
+    except LLMError as exc:
+        raise ValueError(str(exc)) from None
 
 
 class MCTS:
@@ -387,6 +390,7 @@ class MCTS:
             return all(c in exhausted for c in n.children)
 
         rollouts = 0
+        trace: list[dict[str, list[int]]] = []
         for _ in range(cfg.rollouts):
             if cfg.time_budget_s is not None and time.perf_counter() - t0 > cfg.time_budget_s:
                 break
@@ -395,17 +399,19 @@ class MCTS:
             rollouts += 1
             s = root
             trail = [root]
+            made: list[int] = []
             while True:
                 s.n += 1
                 if s.terminal:
                     break
                 if can_grow(s):
-                    expand(s)
+                    made.append(expand(s).id)
                 kids = [nodes[c] for c in s.children if c not in exhausted]
                 if not kids:
                     break
                 s = max(kids, key=lambda c: (uct(trail[-1], c), -c.id))
                 trail.append(s)
+            trace.append({"path": [n.id for n in trail], "expanded": made})
             for n in reversed(trail):  # mark finished subtrees so rollouts are not spent there
                 if is_exhausted(n):
                     exhausted.add(n.id)
@@ -414,7 +420,7 @@ class MCTS:
         a1 = [n for n in valid if n.action == "A1"]
         best_a1 = max(a1, key=lambda n: (n.reward, -n.id)).id if a1 else None
         conf = asdict(cfg)
-        return SearchResult(nodes, best, best_a1, rollouts, stats, time.perf_counter() - t0, start, conf)
+        return SearchResult(nodes, best, best_a1, rollouts, stats, time.perf_counter() - t0, start, conf, trace)
 
     def _score(self, node: Node, grid: GridMap, coverage: CoverageState, start: Cell, spec: MissionSpec | None,
                no_fly: frozenset[Cell], stats: CallStats, a4_seed: int) -> None:
