@@ -44,6 +44,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--c2", type=float, default=None, help="grounded: weight of DR (0 = cover everything)")
     p.add_argument("--model", default=None, metavar="DIR", help="llm: the model directory (e.g. models/skypilot-tiny)")
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--tree-dump", default=None, metavar="DIR", help="mcts: write the search tree (tree.json, tree.txt) here")
     p.set_defaults(func=_plan)
 
 
@@ -64,8 +65,14 @@ def _plan(args: argparse.Namespace) -> int:
         if args.c2 is not None:
             params["c2"] = args.c2
         params = check_weights(params, prefix="--")
+    elif args.planner == "mcts" and (args.c1 is not None or args.c2 is not None):
+        params.update({k: v for k, v in (("c1", args.c1), ("c2", args.c2)) if v is not None})
     elif args.c1 is not None or args.c2 is not None:
-        raise ValueError("--c1/--c2 apply to the grounded planner only")
+        raise ValueError("--c1/--c2 apply to the grounded and mcts planners only")
+    if args.tree_dump:
+        if args.planner != "mcts":
+            raise ValueError("--tree-dump applies to the mcts planner only")
+        params["tree_dump"] = args.tree_dump
     if args.planner == "llm":
         if not args.model:
             raise ValueError("--planner llm needs --model DIR (a model directory, e.g. from `make model`)")
