@@ -15,6 +15,7 @@ import time
 from geometry_msgs.msg import Point, PointStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from rclpy.node import Node
+from skypilot.llm.instruction_parser import READER_PARAMETERS, reader_from_parameters
 from skypilot.session import PlanningSession, PlanResult, plan_waypoints
 from skypilot.validation import check_cell
 from skypilot_msgs.msg import CoverageMap, PathPlan
@@ -54,13 +55,17 @@ class PlannerNode(Node):
         # the latest wins (plans keep being served at their quiet latency).
         self.declare_parameter("instruction_min_interval_s", 0.1)
         limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
+        for name, default in READER_PARAMETERS.items():  # instruction_parser: rules | llm | rules_then_llm, llm_*
+            self.declare_parameter(name, default)
 
         p = lambda name: self.get_parameter(name).value  # noqa: E731
+        reader = self._instruction_reader({k: p(k) for k in READER_PARAMETERS})
         no_fly = {c for c in _cells_param(list(p("no_fly_cells"))) if c != (-1, -1)}
         weights = {"c1": p("c1"), "c2": p("c2"), "c3": p("c3")}  # checked by the session (finite, in range)
         if p("model_dir"):
             weights["model"] = str(p("model_dir"))  # planner llm: loaded once, here at start
-        self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly), limits=limits)
+        self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly), limits=limits,
+                                       instruction_reader=reader)
         self.horizon = params.integer(self, "horizon", 0, 1_000_000) or None
         self.replan_on_cell_change = bool(p("replan_on_cell_change"))
         self.replan_when_on_course = bool(p("replan_when_on_course"))
@@ -89,6 +94,18 @@ class PlannerNode(Node):
         self.create_timer(1.0, self.health.publish)
         self._initial_instruction = str(p("instruction"))  # adopted once the map is known
         self.get_logger().info(f"planner '{p('planner')}' ready, {len(no_fly)} hard no-fly cells")
+
+    def _instruction_reader(self, values: dict):
+        """The LLM instruction reader, or None (the rule parser). A bad mode or parameter stops
+        the node at start (ValueError); a backend that cannot be built (a missing model
+        directory) leaves the node on the rule parser, said loudly."""
+        try:
+            reader = reader_from_parameters(values)
+        except RuntimeError as exc:  # LLMError
+            self.get_logger().error(f"instruction_parser {values['instruction_parser']} unavailable ({exc}); "
+                                    "reading instructions with the rule parser")
+            return None
+        return None if reader.mode == "rules" else reader
 
     # -- inputs -----------------------------------------------------------------------------
     def on_instruction(self, msg: String) -> None:

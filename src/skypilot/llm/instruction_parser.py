@@ -17,10 +17,19 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from skypilot import regions as R
-from skypilot.instruction import ContradictionError, InstructionError, check_unsafe, sanitize
+from skypilot.instruction import (
+    ContradictionError,
+    InstructionError,
+    UnsafeInstructionError,
+    check_unsafe,
+    parse_instruction,
+    sanitize,
+)
+from skypilot.llm.backend import ChatMessage, GenerationParams, LLMBackend
 from skypilot.mission import (
     DEFAULT_FOCUS_FACTOR,
     MAX_FOCUS_FACTOR,
@@ -231,5 +240,153 @@ def parse_with_llm(text: str | bytes, width: int, height: int, complete: Complet
     return spec
 
 
-__all__ = ["SCHEMA", "Complete", "build_prompt", "extract_json", "parse_with_llm", "region_from_json",
-           "spec_from_json"]
+# --- wired to the backends and to the planner ---------------------------------------------------
+PARSER_MODES = ("rules", "llm", "rules_then_llm")
+# Reading an instruction is not creative: greedy, with room for a dozen directives.
+READ_PARAMS = GenerationParams(max_new_tokens=512, temperature=0.0, top_p=1.0, top_k=0, seed=0)
+
+
+def complete_from_backend(backend: LLMBackend, params: GenerationParams = READ_PARAMS) -> Complete:
+    """``complete(prompt) -> text`` over any :class:`~skypilot.llm.backend.LLMBackend` (one user
+    turn; an LLMError propagates and :func:`parse_with_llm` turns it into an InstructionError)."""
+
+    def complete(prompt: str) -> str:
+        out = backend.chat([ChatMessage("user", prompt)], params)
+        if out.finish_reason == "length":
+            raise InstructionError(f"LLM answer cut off after {out.completion_tokens} tokens")
+        return out.text
+
+    complete.backend = backend  # type: ignore[attr-defined]
+    return complete
+
+
+@dataclass
+class InstructionReader:
+    """Reads an operator's instruction in one of :data:`PARSER_MODES`:
+
+    * ``rules``: :func:`skypilot.instruction.parse_instruction` only;
+    * ``llm``: the model only (:func:`parse_with_llm`, the same checks);
+    * ``rules_then_llm``: the rule parser, and the model only when the rule parser reports
+      unparsed words or fails. The model's reading replaces the rules' only when it leaves
+      fewer words unread; a model failure then keeps the rules' spec (with a note). An
+      instruction the injection screen refuses is never shown to the model.
+
+    Called as ``reader(text, width=, height=)`` like ``parse_instruction``; the caller still
+    merges the configured hard limits on top, so whatever the model answers, no-fly cells and
+    the geofence stay. ``last_source`` says who read the last instruction (``rules`` / ``llm``)."""
+
+    mode: str = "rules"
+    complete: Complete | None = None
+    focus_factor: int = DEFAULT_FOCUS_FACTOR
+    last_source: str = field(default="", init=False)
+    llm_calls: int = field(default=0, init=False)
+
+    def __post_init__(self) -> None:
+        if self.mode not in PARSER_MODES:
+            raise InstructionError(f"instruction_parser must be one of {', '.join(PARSER_MODES)}, got {self.mode!r}")
+        if self.mode != "rules" and self.complete is None:
+            raise InstructionError(f"instruction_parser {self.mode} needs an LLM backend")
+
+    def _llm(self, text: str | bytes, width: int, height: int) -> MissionSpec:
+        self.llm_calls += 1
+        spec = parse_with_llm(text, width, height, self.complete, focus_factor=self.focus_factor)  # type: ignore[arg-type]
+        self.last_source = "llm"
+        return spec
+
+    def __call__(self, text: str | bytes, width: int, height: int) -> MissionSpec:
+        if self.mode == "llm":
+            return self._llm(text, width, height)
+        try:
+            spec = parse_instruction(text, width, height, focus_factor=self.focus_factor)
+        except UnsafeInstructionError:
+            raise  # an injection attempt is refused, not handed to a model to reconsider
+        except InstructionError as rule_exc:
+            if self.mode == "rules":
+                raise
+            try:
+                return self._llm(text, width, height)
+            except InstructionError as llm_exc:
+                raise InstructionError(f"{rule_exc} (the LLM could not read it either: {llm_exc})") from None
+        self.last_source = "rules"
+        if self.mode == "rules" or not spec.unparsed:
+            return spec
+        try:
+            llm_spec = self._llm(text, width, height)
+        except InstructionError as exc:
+            self.last_source = "rules"
+            return replace(spec, notes=(*spec.notes, f"LLM fallback refused: {str(exc)[:200]}"))
+        if len(llm_spec.unparsed) < len(spec.unparsed):
+            return replace(llm_spec, notes=(*llm_spec.notes, f"the rule parser left {len(spec.unparsed)} "
+                                            "span(s) unread; the LLM's reading was used"))
+        self.last_source = "rules"
+        return replace(spec, notes=(*spec.notes, "the LLM read no more than the rule parser; rules kept"))
+
+
+def make_instruction_reader(mode: str = "rules", backend: str = "openai", *, cache_dir: str | None = None,
+                            max_tokens: int = 512, **backend_params: Any) -> InstructionReader:
+    """An :class:`InstructionReader` from flat parameters (the planner node's): ``mode``, the
+    backend's name and its parameters (``make_backend``'s). ``rules`` builds no backend."""
+    if mode not in PARSER_MODES:
+        raise InstructionError(f"instruction_parser must be one of {', '.join(PARSER_MODES)}, got {mode!r}")
+    if mode == "rules":
+        return InstructionReader("rules")
+    from skypilot.llm import make_backend
+
+    llm = make_backend(backend, cache_dir=cache_dir or None, **backend_params)
+    return InstructionReader(mode, complete_from_backend(llm, replace(READ_PARAMS, max_new_tokens=int(max_tokens))))
+
+
+# The planner node's parameters for the reader, with their defaults (planner.yaml documents them).
+READER_PARAMETERS: dict[str, Any] = {
+    "instruction_parser": "rules",  # rules | llm | rules_then_llm
+    "llm_backend": "openai",  # openai (GPT-4o, vLLM, llama-server, Ollama) | transformers (a local directory)
+    "llm_model": "",  # served model name (openai) or model directory (transformers)
+    "llm_base_url": "http://127.0.0.1:8000/v1",
+    "llm_api_key_env": "OPENAI_API_KEY",  # the variable holding the key; local servers need none
+    "llm_timeout_s": 20.0,
+    "llm_retries": 1,
+    "llm_max_tokens": 512,
+    "llm_extra_body": "",  # JSON object merged into each request, e.g. vLLM's chat_template_kwargs
+    "llm_device": "",  # transformers: "" = from the machine (cuda if present), else cpu / cuda:0
+    "llm_cache_dir": "",  # "" = no answer cache
+}
+
+
+def reader_from_parameters(values: dict[str, Any]) -> InstructionReader:
+    """An :class:`InstructionReader` from :data:`READER_PARAMETERS`-named values. Bad values are
+    an InstructionError (ValueError) naming the parameter; a backend that cannot be built (a
+    missing model directory) is an LLMError."""
+    v = {**READER_PARAMETERS, **values}
+    unknown = set(values) - set(READER_PARAMETERS)
+    if unknown:
+        raise InstructionError(f"unknown instruction reader parameters {sorted(unknown)}")
+    mode, backend = str(v["instruction_parser"]), str(v["llm_backend"])
+    if mode == "rules":
+        return make_instruction_reader("rules")
+    extra: dict[str, Any] = {}
+    if v["llm_extra_body"]:
+        try:
+            extra = json.loads(v["llm_extra_body"])
+        except ValueError as exc:
+            raise InstructionError(f"llm_extra_body is not JSON: {exc}") from None
+        if not isinstance(extra, dict):
+            raise InstructionError("llm_extra_body must be a JSON object")
+    if backend == "openai":
+        params: dict[str, Any] = {
+            "base_url": str(v["llm_base_url"]), "model": str(v["llm_model"] or "default"),
+            "api_key_env": str(v["llm_api_key_env"]), "timeout_s": float(v["llm_timeout_s"]),
+            "retries": int(v["llm_retries"]), "extra_body": extra}
+    elif backend == "transformers":
+        if not v["llm_model"]:
+            raise InstructionError("llm_model must name the model directory for llm_backend transformers")
+        params = {"model_dir": str(v["llm_model"]), "device": str(v["llm_device"]) or None}
+    else:
+        raise InstructionError(f"llm_backend for reading instructions must be openai or transformers, got {backend!r}")
+    if not 16 <= int(v["llm_max_tokens"]) <= 8192:
+        raise InstructionError(f"llm_max_tokens must be 16..8192, got {v['llm_max_tokens']}")
+    return make_instruction_reader(mode, backend, cache_dir=str(v["llm_cache_dir"]) or None,
+                                   max_tokens=int(v["llm_max_tokens"]), **params)
+
+
+__all__ = ["PARSER_MODES", "READER_PARAMETERS", "reader_from_parameters", "SCHEMA", "Complete", "InstructionReader", "build_prompt", "complete_from_backend",
+           "extract_json", "make_instruction_reader", "parse_with_llm", "region_from_json", "spec_from_json"]
