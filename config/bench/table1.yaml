@@ -11,6 +11,7 @@ planners:                   # one-shot full plans from a random free start cell
   lawnmower: {}
   greedy: {}
   reference: {time_limit_s: 60}
+  mcts: {rollouts: 8}       # stage 1's search (config/mcts.yaml) with the proposer backend, no time cap
 # grounded operating points (c1, c2) that trade CR for DR, per family and density. Chosen on
 # tuning runs with other seeds (bench seeds 1000 and 2000, 50 episodes each), not on the reported
 # episodes; c2 > 0 plans use the C fewest-revisits search (skypilot.planners.long_walk, 0.12 s).

@@ -121,6 +121,9 @@ def _run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold
     for key in ("optimal", "lower_bound", "gap"):
         if key in plan.extras:
             rec[key] = plan.extras[key]
+    if "best_a1_reward" in plan.extras:  # mcts: its answer against its best A1 proposal (same reward)
+        rec.update(mcts_reward=plan.score, best_a1_reward=plan.extras["best_a1_reward"], mcts_calls=plan.extras["calls"],
+                   mcts_tokens=plan.extras["prompt_tokens"] + plan.extras["completion_tokens"])
     return rec
 
 
@@ -156,6 +159,13 @@ def _summary(recs: list[dict[str, Any]]) -> dict[str, Any]:
         "invalid_plans": sum(0 if r["valid"] else 1 for r in recs),
         "complete_every_episode": all(r["cr"] >= 1.0 - 1e-12 for r in recs),
     }
+    if recs and "mcts_reward" in recs[0]:
+        gain = [r["mcts_reward"] - r["best_a1_reward"] for r in recs]
+        out["mcts_vs_a1"] = {"improved": sum(1 for g in gain if g > 1e-12), "below": sum(1 for g in gain if g < -1e-12),
+                             "episodes": len(recs), "mean_gain": statistics.fmean(gain),
+                             "mean_reward": statistics.fmean(r["mcts_reward"] for r in recs),
+                             "calls_mean": statistics.fmean(r["mcts_calls"] for r in recs),
+                             "tokens_mean": statistics.fmean(r["mcts_tokens"] for r in recs)}
     if recs and "optimal" in recs[0]:
         out["proved_optimal"] = sum(1 for r in recs if r.get("optimal"))
         out["gap_mean"] = statistics.fmean(float(r.get("gap", 0.0)) for r in recs)
@@ -456,13 +466,30 @@ def write_outputs(doc: dict[str, Any], out: str | Path, plots: bool = True) -> l
     p.write_text(json.dumps(doc, indent=1, default=_json_default) + "\n")
     written.append(p)
     p = out / "table.md"
-    p.write_text(render_table(doc))
+    p.write_text(render_table(doc) + _mcts_section(doc))
     written.append(p)
     if plots:
         from skypilot.bench.plots import write_plots
 
         written += write_plots(doc, out)
     return written
+
+
+def _mcts_section(doc: dict[str, Any]) -> str:
+    """The stage-1 search against its own best A1 proposal (same reward Q = c1 CR - c2 DR + c3 E)."""
+    rows = [(f, d, p, s["mcts_vs_a1"]) for f, by_d in doc["summary"].items() for d, by_p in by_d.items()
+            for p, s in by_p.items() if "mcts_vs_a1" in s]
+    if not rows:
+        return ""
+    out = ["", "## MCTS (stage 1) against its best A1 proposal", "",
+           "Per episode: the search's answer (best node of the tree) against the best A1 answer in the same tree, by the "
+           "search's reward. The paper's Qwen3-4B + MCTS row (dense) is in the paper table above.", "",
+           "| family | density | planner | answer > best A1 | answer < best A1 | mean gain in Q | mean Q | calls / episode | tokens / episode |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for f, d, p, m in rows:
+        out.append(f"| {f} | {d} | {p} | {m['improved']} / {m['episodes']} | {m['below']} | {m['mean_gain']:+.4f} | "
+                   f"{m['mean_reward']:.4f} | {m['calls_mean']:.1f} | {m['tokens_mean']:.0f} |")
+    return "\n".join(out) + "\n"
 
 
 def _json_default(o: Any) -> Any:
