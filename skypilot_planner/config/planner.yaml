@@ -15,6 +15,17 @@ planner:
     c3: 1.0
     instruction: ""              # instruction in force at start (operators publish /skypilot/instruction)
     instruction_min_interval_s: 0.1 # a flood of instructions is coalesced: at most one parsed per interval, the latest wins
+    instruction_parser: rules    # rules | llm | rules_then_llm (the model only when the rules leave words unread or fail); the model's JSON passes the same checks and hard limits
+    llm_backend: openai          # reader's backend: openai (GPT-4o, vLLM, llama-server, Ollama) | transformers (local directory)
+    llm_model: ""                # served model name (openai; "" = "default") or model directory (transformers)
+    llm_base_url: http://127.0.0.1:8000/v1  # vLLM's default; llama-server :8080/v1, Ollama :11434/v1, OpenAI https://api.openai.com/v1
+    llm_api_key_env: OPENAI_API_KEY  # environment variable holding the key (local servers need none)
+    llm_timeout_s: 20.0          # per request; the instruction callback waits at most timeout x (retries + 1)
+    llm_retries: 1               # on 429 / 5xx / timeouts / junk bodies, with exponential back-off
+    llm_max_tokens: 512
+    llm_extra_body: ""           # JSON merged into each request, e.g. '{"chat_template_kwargs": {"enable_thinking": false}}' for Qwen3 on vLLM
+    llm_device: ""               # transformers: "" = cuda when present, else cpu
+    llm_cache_dir: ""            # "" = no cache; a directory = identical instructions are answered from disk
     max_cells_per_side: 1024     # biggest map accepted (cells per side) ...
     max_cells: 262144            # ... (cells in all) ...
     max_memory_mb: 1024.0        # ... and memory of the planners' all-pairs closure (21 B x free cells^2): bigger maps are refused, counted on /diagnostics
