@@ -10,7 +10,7 @@ NATIVE_SRC := $(wildcard src/skypilot/native/*.c src/skypilot/native/*.h)
 RUN := scripts/run.sh
 PYTEST_ARGS ?=
 
-.PHONY: setup test test-slow test-all demo demo-plan bench clean distclean
+.PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean
 
 setup: $(WS_STAMP) $(NATIVE_LIB)
 
@@ -51,6 +51,18 @@ demo-plan: setup
 
 bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench
+
+# Stage 2 on this CPU: a stage-1 set from the planners, then a small Qwen3-architecture model
+# trained from scratch on it (config/train/tiny.yaml; about 50 minutes on 2 cores). Both steps
+# resume after a kill; a finished run is only re-exported.
+MODEL_DIR ?= models/skypilot-tiny
+MODEL_SAMPLES ?= 10000
+MODEL_DATA ?= out/stage1/teacher-$(MODEL_SAMPLES).jsonl
+MODEL_ARGS ?=
+
+model: setup
+	$(RUN) python -m skypilot.train.teacher_data --samples $(MODEL_SAMPLES) --out $(MODEL_DATA)
+	$(RUN) skypilot train --data $(MODEL_DATA) --config tiny --out $(MODEL_DIR) --resume $(MODEL_ARGS)
 
 clean:
 	rm -rf build install log out $(NATIVE_LIB)

@@ -1,0 +1,134 @@
+"""Training settings as one dataclass.
+
+Defaults are the paper's stage 2 (Sec. III-C): full-parameter SFT with AdamW at lr 1e-5, a
+cosine schedule with 10 % warm-up, bf16 mixed precision where the device has it, and an
+effective batch of 2 by gradient accumulation (micro 1 x accumulation 2 per device; with data
+parallelism the global batch is micro x accumulation x world, so 8 on the paper's 4 GPUs: the
+paper's "effective batch 2" can only be the per-device figure). Epochs are not stated in the
+paper; 3 is LLaMA-Factory's default. ``--config tiny`` (config/train/tiny.yaml) holds the
+from-scratch settings for the small model trained on this CPU.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+CONFIG_DIR = Path(__file__).resolve().parents[3] / "config" / "train"
+PRESETS = ("paper", "tiny")
+
+
+@dataclass
+class LoraSettings:
+    r: int = 16
+    alpha: int = 32
+    dropout: float = 0.05
+    target_modules: tuple[str, ...] = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
+
+
+@dataclass
+class TrainConfig:
+    # optimiser and schedule (paper)
+    lr: float = 1e-5
+    weight_decay: float = 0.0
+    betas: tuple[float, float] = (0.9, 0.999)
+    adam_eps: float = 1e-8
+    scheduler: str = "cosine"  # cosine | linear | constant (after warm-up)
+    warmup_ratio: float = 0.1
+    min_lr_ratio: float = 0.0  # cosine ends at lr * min_lr_ratio
+    max_grad_norm: float = 1.0
+    # batch: global = micro_batch x grad_accum x world
+    micro_batch: int = 1
+    grad_accum: int = 2
+    epochs: float = 3.0
+    max_steps: int | None = None  # optimiser steps; overrides epochs
+    # numerics and memory
+    precision: str = "auto"  # auto (bf16 where the device has it, else fp32) | bf16 | fp32
+    gradient_checkpointing: bool = True
+    shard: str = "auto"  # auto (FSDP full sharding when world > 1) | fsdp | none
+    memory_headroom: float = 0.92  # refuse when the estimate exceeds this share of a device
+    device_memory_gb: float | None = None  # override the detected memory per device
+    # data
+    max_seq_len: int | None = None  # default: the model's context (max_position_embeddings)
+    group_by_length: bool = False  # batch samples of similar length (less padding)
+    seed: int = 0
+    # bookkeeping
+    log_every: int = 10
+    save_every: int = 200
+    lora: bool = False
+    lora_settings: LoraSettings = field(default_factory=LoraSettings)
+    # model built from scratch (``--config tiny``): Qwen3Config fields; None = load --model
+    model_shape: dict[str, Any] | None = None
+    preset: str = "paper"
+
+    @property
+    def per_device_batch(self) -> int:
+        return self.micro_batch * self.grad_accum
+
+    def global_batch(self, world: int) -> int:
+        return self.micro_batch * self.grad_accum * world
+
+    def as_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["betas"] = list(self.betas)
+        d["lora_settings"]["target_modules"] = list(self.lora_settings.target_modules)
+        return d
+
+    def check(self) -> None:
+        """Refuse settings that cannot train (ValueError with the field and value)."""
+        if not (self.lr > 0):
+            raise ValueError(f"lr must be > 0, got {self.lr}")
+        if not (0.0 <= self.warmup_ratio < 1.0):
+            raise ValueError(f"warmup_ratio must be in [0, 1), got {self.warmup_ratio}")
+        if self.scheduler not in ("cosine", "linear", "constant"):
+            raise ValueError(f"scheduler must be cosine, linear or constant, got {self.scheduler!r}")
+        if self.micro_batch < 1 or self.grad_accum < 1:
+            raise ValueError(f"micro_batch and grad_accum must be >= 1, got {self.micro_batch}, {self.grad_accum}")
+        if self.max_steps is not None and self.max_steps < 1:
+            raise ValueError(f"max_steps must be >= 1, got {self.max_steps}")
+        if self.max_steps is None and not (self.epochs > 0):
+            raise ValueError(f"epochs must be > 0, got {self.epochs}")
+        if self.precision not in ("auto", "bf16", "fp32"):
+            raise ValueError(f"precision must be auto, bf16 or fp32, got {self.precision!r}")
+        if self.shard not in ("auto", "fsdp", "none"):
+            raise ValueError(f"shard must be auto, fsdp or none, got {self.shard!r}")
+        if self.save_every < 1 or self.log_every < 1:
+            raise ValueError("save_every and log_every must be >= 1")
+
+
+def _apply(cfg: TrainConfig, doc: dict[str, Any], source: str) -> TrainConfig:
+    names = {f.name for f in fields(TrainConfig)}
+    for key, value in doc.items():
+        if key not in names:
+            raise ValueError(f"{source}: unknown training setting {key!r}")
+        if key == "lora_settings":
+            lora = LoraSettings(**{**asdict(cfg.lora_settings), **(value or {})})
+            lora.target_modules = tuple(lora.target_modules)
+            cfg.lora_settings = lora
+        elif key == "betas":
+            cfg.betas = (float(value[0]), float(value[1]))
+        else:
+            setattr(cfg, key, value)
+    return cfg
+
+
+def load_config(name_or_path: str | None = None, **overrides: Any) -> TrainConfig:
+    """The paper's defaults, then a preset (``paper``, ``tiny``) or YAML file, then overrides
+    (None values are ignored, so argparse defaults can be passed straight through)."""
+    cfg = TrainConfig()
+    if name_or_path:
+        path = Path(name_or_path)
+        if name_or_path in PRESETS:
+            path = CONFIG_DIR / f"{name_or_path}.yaml"
+        if not path.exists():
+            raise FileNotFoundError(f"training config not found: {name_or_path} (presets: {', '.join(PRESETS)})")
+        doc = yaml.safe_load(path.read_text()) or {}
+        if not isinstance(doc, dict):
+            raise ValueError(f"{path}: expected a mapping of training settings")
+        cfg = _apply(cfg, doc, str(path))
+    cfg = _apply(cfg, {k: v for k, v in overrides.items() if v is not None}, "overrides")
+    cfg.check()
+    return cfg

@@ -1,0 +1,155 @@
+"""Training data: stage-1 JSONL samples -> token ids and a loss mask on the answer only.
+
+A sample is one JSON line with ``messages`` = [system, user, assistant] (what ``skypilot
+collect`` writes; extra keys are kept but not read). The prompt is rendered with the
+tokenizer's chat template exactly as the ``llm`` planner renders it at run time
+(``add_generation_prompt=True``, ``enable_thinking=False``: for Qwen3 that ends with the empty
+think block), and the answer's tokens plus the end-of-turn token follow it. Labels are -100 on
+every prompt token, so the loss is on the answer (and its end token) only.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+IGNORE_INDEX = -100  # torch's cross_entropy ignore_index
+
+
+class DataError(ValueError):
+    """Training data that cannot be used (missing, empty, malformed, too long)."""
+
+
+@dataclass(frozen=True)
+class EncodedSample:
+    input_ids: list[int]
+    labels: list[int]  # IGNORE_INDEX on the prompt
+
+    @property
+    def answer_tokens(self) -> int:
+        return sum(1 for t in self.labels if t != IGNORE_INDEX)
+
+    def __len__(self) -> int:
+        return len(self.input_ids)
+
+
+def data_files(path: str | Path) -> list[Path]:
+    """The JSONL files of ``path`` (a file, or a directory searched recursively), sorted."""
+    p = Path(path)
+    if not p.exists():
+        raise DataError(f"training data not found: {p}")
+    files = [p] if p.is_file() else sorted(q for q in p.rglob("*.jsonl") if q.is_file())
+    if not files:
+        raise DataError(f"no .jsonl files in {p}")
+    return files
+
+
+def load_samples(path: str | Path) -> list[list[dict[str, str]]]:
+    """Every sample's ``messages``, in file order. Raises DataError naming the file and line
+    of the first malformed sample, or when there is no sample at all."""
+    out: list[list[dict[str, str]]] = []
+    for f in data_files(path):
+        with f.open(encoding="utf-8") as fh:
+            for n, line in enumerate(fh, start=1):
+                if not line.strip():
+                    continue
+                try:
+                    doc = json.loads(line)
+                except json.JSONDecodeError as exc:
+                    raise DataError(f"{f}:{n}: not JSON ({exc.msg})") from None
+                out.append(check_messages(doc.get("messages") if isinstance(doc, dict) else None, f"{f}:{n}"))
+    if not out:
+        raise DataError(f"training data is empty: {path}")
+    return out
+
+
+def check_messages(messages: Any, where: str) -> list[dict[str, str]]:
+    if not isinstance(messages, list) or len(messages) < 2:
+        raise DataError(f"{where}: expected 'messages' with a prompt and an assistant answer")
+    for m in messages:
+        if not isinstance(m, dict) or not isinstance(m.get("role"), str) or not isinstance(m.get("content"), str):
+            raise DataError(f"{where}: every message needs a 'role' and a text 'content'")
+    if messages[-1]["role"] != "assistant":
+        raise DataError(f"{where}: the last message must be the assistant's answer, got {messages[-1]['role']!r}")
+    if not messages[-1]["content"].strip():
+        raise DataError(f"{where}: the assistant answer is empty")
+    return [{"role": m["role"], "content": m["content"]} for m in messages]
+
+
+def prompt_text(tokenizer: Any, messages: Sequence[dict[str, str]]) -> str:
+    """The run-time prompt: chat template with the generation prompt, thinking off."""
+    return tokenizer.apply_chat_template(
+        list(messages), tokenize=False, add_generation_prompt=True, enable_thinking=False
+    )
+
+
+def end_of_turn_id(tokenizer: Any) -> int:
+    """The token that ends the assistant's turn (``<|im_end|>`` for ChatML / Qwen3)."""
+    tid = tokenizer.convert_tokens_to_ids("<|im_end|>") if "<|im_end|>" in tokenizer.get_vocab() else None
+    if tid is None:
+        tid = tokenizer.eos_token_id
+    if tid is None:
+        raise DataError("the tokenizer has neither <|im_end|> nor an eos token to end the answer")
+    return int(tid)
+
+
+def encode_samples(tokenizer: Any, samples: Iterable[Sequence[dict[str, str]]]) -> list[EncodedSample]:
+    """Token ids and labels for each sample (prompt masked). Batched through the fast
+    tokenizer, so 20,000 samples take seconds."""
+    samples = list(samples)
+    prompts = [prompt_text(tokenizer, s[:-1]) for s in samples]
+    answers = [s[-1]["content"].strip() for s in samples]
+    p_ids = tokenizer(prompts, add_special_tokens=False)["input_ids"]
+    a_ids = tokenizer(answers, add_special_tokens=False)["input_ids"]
+    eot = end_of_turn_id(tokenizer)
+    out = []
+    for p, a in zip(p_ids, a_ids):
+        ids = list(p) + list(a) + [eot]
+        out.append(EncodedSample(ids, [IGNORE_INDEX] * len(p) + list(a) + [eot]))
+    return out
+
+
+def check_lengths(encoded: Sequence[EncodedSample], max_len: int) -> None:
+    """Refuse a data set with a sample longer than the model's context (truncating would
+    teach the model a cut-off plan or drop its end token)."""
+    worst = max(range(len(encoded)), key=lambda i: len(encoded[i]))
+    if len(encoded[worst]) > max_len:
+        n_over = sum(1 for e in encoded if len(e) > max_len)
+        raise DataError(
+            f"sample {worst} is {len(encoded[worst])} tokens, longer than the model's context of {max_len} "
+            f"({n_over} of {len(encoded)} samples are); use a model with a longer context or shorter samples"
+        )
+
+
+def check_move_alphabet(tokenizer: Any, moves: Sequence[str] = ("N", "E", "S", "W")) -> dict[str, tuple[int, ...]]:
+    """Each move must be one token of its own inside an answer (the constrained decoder masks
+    per token). Uses ``skypilot.llm.tokenizer.move_token_ids`` when that module has it."""
+    try:
+        from skypilot.llm import tokenizer as domain  # noqa: PLC0415
+
+        finder = getattr(domain, "move_token_ids", None)
+    except ImportError:
+        finder = None
+    if finder is not None:
+        try:
+            ids = finder(tokenizer)
+        except Exception as exc:  # its own words say what is missing
+            raise DataError(f"the tokenizer cannot encode the move alphabet: {exc}") from None
+        return {str(k): tuple(int(i) for i in v) for k, v in dict(ids).items()}
+    ids: dict[str, tuple[int, ...]] = {}
+    for m in moves:
+        enc = tokenizer(m, add_special_tokens=False)["input_ids"]
+        if len(enc) != 1 or tokenizer.unk_token_id is not None and enc[0] == tokenizer.unk_token_id:
+            raise DataError(f"the tokenizer cannot encode the move {m!r} as one token (got {enc})")
+        ids[m] = (int(enc[0]),)
+    # inside an answer every token must carry at most one move letter (no 'NE' merges)
+    probe = " ".join(moves * 2)
+    pieces = [tokenizer.decode([t]) for t in tokenizer(probe, add_special_tokens=False)["input_ids"]]
+    if any(sum(ch in moves for ch in piece) > 1 for piece in pieces) or sum(
+        sum(ch in moves for ch in piece) for piece in pieces
+    ) != 2 * len(moves):
+        raise DataError(f"the tokenizer merges or drops moves in an answer: {probe!r} -> {pieces}")
+    return ids

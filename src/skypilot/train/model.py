@@ -1,0 +1,111 @@
+"""The model and tokenizer a run trains: a local model directory (``--model DIR``, e.g. the
+downloaded Qwen3-4B weights) or a small Qwen3-architecture model built from scratch
+(``--config tiny``) with the domain tokenizer, optionally wrapped with LoRA adapters.
+
+The from-scratch tokenizer is :func:`skypilot.llm.tokenizer.build_domain_tokenizer` (character
+level, one token per move) plus one added token for each fixed phrase of the prompt (the system
+prompt, the legend, the answer rule, ...). Those phrases are the same in every sample, and
+spelled out character by character they were about two thirds of a 10 x 10 sample (860 tokens
+-> about 280), i.e. two thirds of the training time on a CPU. The map, the numbers and the
+instruction stay character level, so the model still reads the map cell by cell.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from skypilot.llm import prompts
+
+# Fixed pieces of every A1 prompt (prompts.py). A test checks that each one occurs in a prompt.
+PROMPT_PHRASES: tuple[str, ...] = (
+    prompts.SYSTEM_PROMPT,
+    prompts.LEGEND,
+    prompts.ANSWER_RULE,
+    "Plan the path.",
+    "Map: ",
+    " cells, top row (y = ",
+    ") first, x = 0 at the left; each row starts with its y.",
+    "Drone at (",
+    " free cells visited.",
+    "Instruction: ",
+    "cover the whole field",
+    "system\n",
+    "user\n",
+    "assistant\n",
+    "<think>\n\n</think>\n\n",
+)
+
+
+def tiny_tokenizer(model_max_length: int = 2048) -> Any:
+    """The domain tokenizer with the prompt's fixed phrases as single tokens."""
+    from tokenizers import AddedToken  # noqa: PLC0415
+
+    from skypilot.llm.tokenizer import build_domain_tokenizer  # noqa: PLC0415
+
+    tok = build_domain_tokenizer(model_max_length=model_max_length)
+    # Longest first: an added token wins over any shorter one starting at the same place.
+    phrases = sorted((p for p in PROMPT_PHRASES if p not in tok.get_vocab()), key=len, reverse=True)
+    tok.add_tokens([AddedToken(p, normalized=False, special=False) for p in phrases])
+    return tok
+
+
+def load_tokenizer(model_dir: str | Path) -> Any:
+    from transformers import AutoTokenizer  # noqa: PLC0415
+
+    p = Path(model_dir)
+    if not p.is_dir():
+        raise FileNotFoundError(f"model directory not found: {p}")
+    return AutoTokenizer.from_pretrained(str(p), local_files_only=True)
+
+
+def load_model(model_dir: str | Path) -> Any:
+    """A causal LM from a local directory, fp32 master weights (mixed precision is autocast's
+    or FSDP's job); nothing is downloaded."""
+    import torch  # noqa: PLC0415
+    from transformers import AutoModelForCausalLM  # noqa: PLC0415
+
+    p = Path(model_dir)
+    if not (p / "config.json").is_file():
+        raise FileNotFoundError(f"no model in {p} (config.json missing): pass a downloaded weights directory")
+    return AutoModelForCausalLM.from_pretrained(str(p), local_files_only=True, dtype=torch.float32)
+
+
+def build_model(shape: dict[str, Any], tokenizer: Any, seed: int = 0) -> Any:
+    """A randomly initialised Qwen3ForCausalLM of ``shape`` (Qwen3Config fields) for
+    ``tokenizer`` (vocabulary, eos and pad ids from it), seeded."""
+    import torch  # noqa: PLC0415
+    from transformers import GenerationConfig, Qwen3ForCausalLM  # noqa: PLC0415
+
+    from skypilot.llm.tiny import TinyModelConfig, qwen3_config  # noqa: PLC0415
+
+    try:
+        cfg = qwen3_config(tokenizer, TinyModelConfig(**shape))
+    except TypeError as exc:
+        raise ValueError(f"model_shape: {exc}") from None
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(seed)
+        model = Qwen3ForCausalLM(cfg)
+    model.generation_config = GenerationConfig(
+        eos_token_id=[tokenizer.eos_token_id], pad_token_id=tokenizer.pad_token_id, bos_token_id=None,
+        do_sample=False, max_new_tokens=512,
+    )
+    return model
+
+
+def context_length(model: Any, tokenizer: Any) -> int:
+    n = getattr(model.config, "max_position_embeddings", None) or getattr(tokenizer, "model_max_length", 0)
+    return int(n)
+
+
+def apply_lora(model: Any, settings: Any) -> Any:
+    """LoRA adapters (peft) on the attention and MLP projections; only they train."""
+    from peft import LoraConfig, get_peft_model  # noqa: PLC0415
+
+    cfg = LoraConfig(r=settings.r, lora_alpha=settings.alpha, lora_dropout=settings.dropout,
+                     target_modules=list(settings.target_modules), task_type="CAUSAL_LM")
+    return get_peft_model(model, cfg)
+
+
+def trainable_parameters(model: Any) -> int:
+    return sum(p.numel() for p in model.parameters() if p.requires_grad)
