@@ -353,7 +353,8 @@ def summarize(out: str | Path, elapsed: float | None = None, **extra: Any) -> di
     return s
 
 
-def print_summary(s: dict[str, Any], file=sys.stdout) -> None:
+def print_summary(s: dict[str, Any], file=None) -> None:
+    file = file or sys.stdout
     print(f"samples {s['samples']}  rejected {s['rejected']}  mid-mission {s['mid_mission']}  all valid: {s['all_valid']}", file=file)
     print("per family:  " + ", ".join(f"{k} {v}" for k, v in s["per_family"].items()), file=file)
     print("per density: " + ", ".join(f"{k} {v}" for k, v in s["per_density"].items()), file=file)
