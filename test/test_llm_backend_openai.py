@@ -177,3 +177,5 @@ def test_the_server_can_serve_the_tiny_transformers_model(tmp_path):
         remote = client(s).chat(MSGS, GenerationParams(max_new_tokens=12, temperature=1.0, top_p=1.0, top_k=0, seed=4))
     direct = local.chat(MSGS, GenerationParams(max_new_tokens=12, temperature=1.0, top_p=1.0, top_k=0, seed=4))
     assert remote.text == direct.text  # same seed, same answer, over HTTP or not
+    assert (remote.prompt_tokens, remote.completion_tokens) == (direct.prompt_tokens, direct.completion_tokens)
+    assert s.stats.completion_tokens == direct.completion_tokens  # the server counts with the model's tokenizer

@@ -49,6 +49,8 @@ class Reply:
     raw: bytes | None = None
     finish_reason: str = "stop"
     usage: bool = True
+    prompt_tokens: int | None = None  # None: counted by the server's token_counter
+    completion_tokens: int | None = None
 
     @classmethod
     def error(cls, status: int = 500) -> Reply:
@@ -150,7 +152,9 @@ class LoopbackServer:
                 temperature=float(body.get("temperature", 0.7)), top_p=float(body.get("top_p", 1.0)),
                 top_k=int(body.get("top_k", 0)), seed=int(body.get("seed", 0)))
             out = self.responder.chat([ChatMessage(m["role"], m["content"]) for m in messages], params)
-            return Reply(out.text, finish_reason=out.finish_reason)
+            # The backend's own counts (its tokenizer), not the server's estimate.
+            return Reply(out.text, finish_reason=out.finish_reason, prompt_tokens=out.prompt_tokens,
+                         completion_tokens=out.completion_tokens)
         return Reply(str(self.responder(messages)))
 
     def _handler_class(self) -> type[BaseHTTPRequestHandler]:
@@ -230,8 +234,9 @@ class LoopbackServer:
                     with server._lock:
                         server.stats.faults += 1
                     return self._send(200, None, raw=reply.raw)
-                pt = sum(server.count(m["content"]) + 4 for m in msgs)
-                ct = server.count(reply.text)
+                pt = reply.prompt_tokens if reply.prompt_tokens is not None else sum(
+                    server.count(m["content"]) + 4 for m in msgs)
+                ct = reply.completion_tokens if reply.completion_tokens is not None else server.count(reply.text)
                 with server._lock:
                     server.stats.completions += 1
                     server.stats.prompt_tokens += pt
