@@ -8,6 +8,7 @@ search:
   children_per_node: 2      # progressive widening: a node gets a new child while it has fewer
   max_nodes: 64             # hard cap on tree size (backend calls for A1-A3)
   time_budget_s: null       # wall-clock cap per search; null = none (collect / tests: fixed effort)
+  dedupe: true              # an answer repeating a trajectory in the tree: its score, no A4 call, terminal
 uct:
   w: 1.0                    # omega: exploration weight in Q(s) + w sqrt((ln N(parent) + 1) / (N(s) + eps))
   eps: 1.0e-3               # keeps an unvisited child's bonus finite (and largest)

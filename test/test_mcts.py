@@ -24,7 +24,7 @@ SMALL = GridMap.from_text("#...\n.#..\n....")
 
 def small_config(**kw) -> MCTSConfig:
     # every constant spelled out, so the hand computation below does not depend on config/mcts.yaml
-    base = dict(rollouts=5, max_depth=3, root_children=2, children_per_node=2, max_nodes=64, time_budget_s=None,
+    base = dict(rollouts=5, max_depth=3, root_children=2, children_per_node=2, max_nodes=64, time_budget_s=None, dedupe=False,
                 w=1.0, eps=1e-3, alpha=0.5, backprop_base="reward", weights=RewardWeights(1.0, 2.0, 1.0),
                 p_a2=0.15, p_a3=0.85, compliance_from="model", evaluate_invalid=False)
     base.update(kw)
@@ -107,6 +107,17 @@ def test_search_matches_the_hand_computation():
     assert r.best_reward > r.best_a1_reward
     # calls: 11 answers (A1-A3) plus one A4 evaluation per valid node (all 11 are valid)
     assert r.stats.calls == 22 and r.stats.by_action == {"A1": 2, "A2": 2, "A3": 7, "A4": 11}
+
+
+def test_dedupe_scores_a_repeated_answer_without_a_call_and_stops_there():
+    r = small_search(seed=0, dedupe=True)
+    twins = [n for n in r.nodes[1:] if any(f.startswith("same trajectory as node #") for f in n.feedback)]
+    assert twins and all(n.terminal and not n.children for n in twins)
+    for n in twins:
+        first = r.nodes[int(n.feedback[-1].rsplit("#", 1)[1])]
+        assert first.cells == n.cells and first.reward == n.reward and first.id < n.id
+    distinct_valid = {tuple(n.cells) for n in r.nodes[1:] if n.valid}
+    assert r.stats.by_action["A4"] == len(distinct_valid)
 
 
 def test_backprop_base_estimate_and_alpha_one():

@@ -10,7 +10,8 @@ candidate trajectory an LLM answer produced. Actions (``skypilot.llm.backend.Act
 * A3 fine-tune toward one qualitative goal of the instruction (focus first, rapid transit,
   skip, order) or toward fewer revisits / a better stopping point;
 * A4 evaluate: the simulation step; every new valid node is judged (E and whether to keep
-  exploring; STOP makes it terminal).
+  exploring; STOP makes it terminal). An answer that repeats a trajectory already in the tree
+  (``dedupe``) takes that node's score without an A4 call and is terminal (nothing new below it).
 
 One rollout (Algorithm 1's inner loop, with progressive widening): from the root, at each node
 s: N(s) += 1; if s may still grow (not terminal, depth < ``max_depth``, fewer than its width of
@@ -67,6 +68,7 @@ class MCTSConfig:
     children_per_node: int = 2
     max_nodes: int = 64
     time_budget_s: float | None = None
+    dedupe: bool = True
     w: float = 1.0
     eps: float = 1e-3
     alpha: float = 0.5
@@ -93,7 +95,7 @@ class MCTSConfig:
         cfg = cls(
             rollouts=int(s.get("rollouts", 8)), max_depth=int(s.get("max_depth", 3)),
             root_children=int(s.get("root_children", 3)), children_per_node=int(s.get("children_per_node", 2)),
-            max_nodes=int(s.get("max_nodes", 64)),
+            max_nodes=int(s.get("max_nodes", 64)), dedupe=bool(s.get("dedupe", True)),
             time_budget_s=None if s.get("time_budget_s") is None else float(s["time_budget_s"]),
             w=float(u.get("w", 1.0)), eps=float(u.get("eps", 1e-3)),
             alpha=float(b.get("alpha", 0.5)), backprop_base=str(b.get("base", "reward")),
@@ -308,6 +310,7 @@ class MCTS:
         nodes = [root]
         goals = finetune_goals(spec)
         exhausted: set[int] = set()
+        seen: dict[tuple[Cell, ...], int] = {}  # trajectory -> first node with it (dedupe)
         self._last_error = ""
 
         def ctx_for(action: Action, node: Node | None, feedback: Sequence[str] = (), goal: str = "") -> PlanningContext:
@@ -346,8 +349,15 @@ class MCTS:
                     child.feedback = parsed.feedback()
                 else:
                     child.cells = list(parsed.cells)
-            if child.cells is not None:
+            twin = seen.get(tuple(child.cells)) if child.cells is not None and cfg.dedupe else None
+            if twin is not None:  # an answer the tree already holds: same score, no A4 call, nothing new below it
+                t = nodes[twin]
+                child.valid, child.cr, child.dr, child.e, child.reward = t.valid, t.cr, t.dr, t.e, t.reward
+                child.feedback = list(t.feedback) + [f"same trajectory as node #{twin}"]
+                child.evaluation, child.terminal = t.evaluation, True
+            elif child.cells is not None:
                 self._score(child, grid, coverage, start, spec, no_fly, stats, call_seed(nid, "A4"))
+                seen[tuple(child.cells)] = nid
             if child.depth >= cfg.max_depth:
                 child.terminal = True
             child.q = child.reward
