@@ -130,3 +130,20 @@ def test_cli_errors_are_one_line_and_exit_2(tmp_path, capsys):
     assert cli.main(["collect", "--episodes", "1", "--out", str(tmp_path / "c"), "--backend", "nope", "--no-progress"]) == 2
     assert "unknown LLM backend 'nope'" in capsys.readouterr().err
     assert Path(tmp_path / "b" / "summary.json").exists()
+
+
+def test_calls_measured_at_the_loopback_server_match_the_search():
+    """The same search over real HTTP (openai backend -> loopback server): the server counts as
+    many requests as the in-process search makes calls."""
+    from skypilot.data.cost import measure
+    from skypilot.planners.mcts import MCTS, MCTSConfig
+
+    r = measure(episodes=2, rollouts=2, tokenizer="estimate")
+    cfg = fast_config()
+    eng = MCTS(MCTSConfig.load(cfg.mcts_config, **cfg.mcts))
+    calls = []
+    for i in range(2):
+        ep = make_episode(cfg.episodes, i)
+        calls.append(eng.search(ep.grid, ep.coverage, ep.start, ep.spec, frozenset(), seed=ep.seed).stats.calls)
+    assert r["calls_per_episode"] == pytest.approx(sum(calls) / 2)
+    assert r["prompt_tokens_per_call"] > 100 and r["completion_tokens_per_call"] > 1 and r["usd_per_episode"] > 0
