@@ -147,3 +147,43 @@ def test_calls_measured_at_the_loopback_server_match_the_search():
         calls.append(eng.search(ep.grid, ep.coverage, ep.start, ep.spec, frozenset(), seed=ep.seed).stats.calls)
     assert r["calls_per_episode"] == pytest.approx(sum(calls) / 2)
     assert r["prompt_tokens_per_call"] > 100 and r["completion_tokens_per_call"] > 1 and r["usd_per_episode"] > 0
+
+
+def _first_free_move(messages):
+    """A stand-in model over HTTP: reads the map text, answers one move onto a free cell (A1-A3)
+    or a score (A4). Enough to drive the whole openai path of the collector."""
+    user = messages[-1]["content"]
+    if "SCORE <number>" in user:
+        return "SCORE 0.5 STOP"
+    rows = [line.split(" ", 1) for line in user.splitlines() if line[:1].isdigit() and " " in line and set(line.split(" ", 1)[1]) <= set("@.#XoFRK")]
+    grid = {int(y): r for y, r in rows}
+    for y, r in grid.items():
+        if "@" in r:
+            x = r.index("@")
+            for m, (dx, dy) in (("N", (0, 1)), ("E", (1, 0)), ("S", (0, -1)), ("W", (-1, 0))):
+                nr = grid.get(y + dy)
+                if nr is not None and 0 <= x + dx < len(nr) and nr[x + dx] in ".oFRK":
+                    return f"Moves: {m}"
+    return "I cannot find a move"
+
+
+def test_collect_over_the_openai_backend_and_the_loopback_server(tmp_path, capsys):
+    from skypilot.llm.loopback_server import LoopbackServer
+
+    with LoopbackServer(_first_free_move) as srv:
+        rc = cli.main(["collect", "--episodes", "3", "--out", str(tmp_path), "--backend", "openai", "--base-url", srv.base_url,
+                       "--model", "loopback", "--rollouts", "2", "--no-progress"])
+        assert rc == 0, capsys.readouterr().err
+        first = srv.stats.requests
+        assert first > 0
+        # a rerun of the same collection makes no new model calls: done episodes are skipped
+        assert cli.main(["collect", "--episodes", "3", "--out", str(tmp_path), "--backend", "openai", "--base-url", srv.base_url,
+                         "--model", "loopback", "--rollouts", "2", "--no-progress"]) == 0
+        assert srv.stats.requests == first
+    recs = [json.loads(l) for l in (tmp_path / SAMPLES).read_text().splitlines()]
+    assert len(recs) == 3 and all(r["meta"]["backend"] == "openai" and r["meta"]["model"] == "loopback" for r in recs)
+    for r in recs:
+        ep = make_episode(EpisodeConfig(), int(r["id"].rsplit("e", 1)[1]))
+        cells = parse_plan(r["messages"][2]["content"], ep.start).cells
+        assert len(cells) == 1 and validate_plan(ep.grid, ep.start, cells, ep.spec.avoid_cells() if ep.spec else ()) == []
+    assert any((tmp_path / "cache").rglob("*.json"))  # answers cached on disk

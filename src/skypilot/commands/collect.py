@@ -20,7 +20,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=None, help="collection seed (default: config, 0)")
     p.add_argument("--start", type=int, default=0, help="first episode index (split a collection over machines)")
     p.add_argument("--backend", default=None, help="proposer | openai | transformers (default: config, proposer)")
-    p.add_argument("--model", default=None, help="model backends: model name or directory")
+    p.add_argument("--model", default=None, help="openai: the served model name (gpt-4o); transformers: the model directory")
     p.add_argument("--base-url", default=None, help="openai backend: server URL, e.g. http://localhost:8000/v1")
     p.add_argument("--rollouts", type=int, default=None, help="MCTS rollouts per episode (default: config)")
     p.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
@@ -40,7 +40,7 @@ def _collect(args: argparse.Namespace) -> int:
     cfg = CollectConfig.load(args.config, **over)
     opts = dict(cfg.backend_options)
     if args.model:
-        opts["model"] = args.model
+        opts["model_dir" if cfg.backend == "transformers" else "model"] = args.model
     if args.base_url:
         opts["base_url"] = args.base_url
     cfg.backend_options = opts
