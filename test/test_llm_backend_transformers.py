@@ -19,6 +19,16 @@ MSGS = [ChatMessage("system", "You are Skypilot."), ChatMessage("user", "Map 3 x
 SAMPLED = GenerationParams(max_new_tokens=24, temperature=1.0, top_p=1.0, top_k=0, seed=7)
 
 
+@pytest.fixture(scope="module", autouse=True)
+def one_thread():
+    # One intra-op thread: on a busy 2-core machine two spinning OpenMP threads make the tiny
+    # model's calls 10x slower (bench/llm_backends.py). Restored for the tests after these.
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)
+
+
 @pytest.fixture(scope="module")
 def model_dir(tmp_path_factory):
     return build_tiny_model(tmp_path_factory.mktemp("tiny") / "m", seed=0)
