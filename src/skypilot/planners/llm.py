@@ -76,9 +76,11 @@ def load_model(model_dir: str | Path, device: str = "auto") -> LoadedModel:
         t0 = time.perf_counter()
         import torch
         from transformers import AutoModelForCausalLM, AutoTokenizer
+        from transformers.utils import logging as hf_logging
 
         from skypilot.llm.constrained import ConstraintError, MoveTokens
 
+        hf_logging.disable_progress_bar()  # one model load is not a long job: no bar on the CLI
         dev = ("cuda" if torch.cuda.is_available() else "cpu") if device == "auto" else device
         dtype = torch.bfloat16 if dev.startswith("cuda") and torch.cuda.is_bf16_supported() else torch.float32
         try:
