@@ -47,62 +47,64 @@ def test_search_matches_the_hand_computation():
         2: "E E E N W N W E E W S S W W N",
         3: "E E E N W N W",
         4: "N S E E N N W E E S S",
-        9: "E E E W W W N S E E N E N W W",
-        10: "E E E",
-        11: "N S E E N N E W W E E S S",
+        5: "E E N N E S S",
+        6: "E E E N N W S",
+        7: "N S E E N N W E E S S",  # A2 on a valid node answered #4's walk again (dedupe is off here)
+        8: "E E N N E S S",
+        9: "E E E N W N E",
+        10: "E E E N W",
+        11: "E E N E S",
     }
-    for i, a in answers.items():
-        assert nodes[i].answer == a, i
-    for i in (5, 6, 7, 8):
-        assert nodes[i].answer == answers[4]
+    assert {i: nodes[i].answer for i in answers} == answers
     assert [n.action for n in nodes] == ["root", "A1", "A2", "A3", "A1", "A3", "A3", "A2", "A3", "A3", "A3", "A3"]
-    assert [n.parent for n in nodes] == [None, 0, 1, 2, 0, 4, 5, 4, 7, 1, 9, 5]
+    assert [n.parent for n in nodes] == [None, 0, 1, 2, 0, 4, 5, 4, 7, 5, 1, 10]
 
     # Rewards by hand, Q = 1 CR - 2 DR + 1 E, E = 1 (no instruction), 10 free cells, start (0, 0):
     #  #1 visits (1,0) (2,0) (3,0) (3,1) (2,1) (2,0) (1,0) (0,0) (0,1) (0,0) (1,0) (2,0) (2,1) (2,2) (1,2) (2,2) (3,2):
     #     all 10 cells, revisited (0,0) (1,0) (2,0) (2,1) (2,2): DR 5/10 -> Q = 1 - 1 + 1 = 1.0
     #  #2 all 10, revisited (2,2) (2,1) (2,0) (1,0) (0,0): DR 0.5 -> 1.0
     #  #3 (0,0) (1,0) (2,0) (3,0) (3,1) (2,1) (2,2) (1,2): CR 8/10, no revisit -> 0.8 + 1 = 1.8
-    #  #4 (#5-#8 the same walk): all 10, revisited (0,0) (2,2): DR 0.2 -> 1.6
-    #  #9 all 10, revisited (0,0) (1,0) (2,0): DR 0.3 -> 1.4
-    #  #10 (0,0) (1,0) (2,0) (3,0): CR 0.4, DR 0 -> 1.4
-    #  #11 all 10, revisited (0,0) (2,2) (3,2): DR 0.3 -> 1.4
-    hand_reward = {1: 1.0, 2: 1.0, 3: 1.8, 4: 1.6, 5: 1.6, 6: 1.6, 7: 1.6, 8: 1.6, 9: 1.4, 10: 1.4, 11: 1.4}
+    #  #4 = #7: all 10, revisited (0,0) (2,2): DR 0.2 -> 1 - 0.4 + 1 = 1.6
+    #  #5 = #8: (0,0) (1,0) (2,0) (2,1) (2,2) (3,2) (3,1) (3,0): 8 cells once -> 1.8
+    #  #6: (0,0) (1,0) (2,0) (3,0) (3,1) (3,2) (2,2) (2,1) -> 1.8;  #9: ... (3,1) (2,1) (2,2) (3,2) -> 1.8
+    #  #10: (0,0) (1,0) (2,0) (3,0) (3,1) (2,1): CR 0.6 -> 1.6;  #11: (0,0) (1,0) (2,0) (2,1) (3,1) (3,0) -> 1.6
+    hand_reward = {1: 1.0, 2: 1.0, 3: 1.8, 4: 1.6, 5: 1.8, 6: 1.8, 7: 1.6, 8: 1.8, 9: 1.8, 10: 1.6, 11: 1.6}
     for i, q in hand_reward.items():
         assert nodes[i].valid
         assert nodes[i].reward == pytest.approx(q, abs=1e-12), i
-        # the same from the walk itself (decode the answer, count cells)
-        cells = decode_moves((0, 0), answers.get(i, answers[4]).split())
-        assert not validate_plan(SMALL, (0, 0), cells)
+        assert not validate_plan(SMALL, (0, 0), decode_moves((0, 0), answers[i].split()))
 
-    # Rollouts by hand (w = 1, eps = 1e-3, UCT = Q^ + sqrt((ln N(parent) + 1) / (N + eps))):
-    #  R1: root grows #1 (Q^ 1.0); #1 grows #2 (A2, 1.0); #2 grows #3 (A3, 1.8, depth 3: terminal).
+    # Rollouts by hand (w = 1, eps = 1e-3, UCT = Q^ + sqrt((ln N(parent) + 1) / (N + eps)), a = 0.5):
+    #  R1: root grows #1 (1.0); #1 grows #2 (A2, 1.0); #2 grows #3 (A3, 1.8, depth 3: terminal).
     #      back-prop from #3: #2 = 0.5 * 1.0 + 0.5 * 1.8 = 1.4; #1 = 0.5 * 1.0 + 0.5 * 1.4 = 1.2; root = 1.2
-    #  R2: root (N 2) grows #4 (1.6); UCT #1 = 1.2 + sqrt((ln 2 + 1) / 1.001) = 2.5006,
-    #      #4 = 1.6 + sqrt(1.6931 / 0.001) = 42.75 -> #4; #4 grows #5 (1.6) -> #5 grows #6 (1.6, terminal)
-    #  R3: root (N 3) is full: #1 = 1.2 + sqrt((ln 3 + 1) / 1.001) = 2.6479, #4 = 1.6 + 1.4479 = 3.0479 -> #4;
-    #      #4 grows #7 (A2, 1.6); UCT picks the unvisited #7; #7 grows #8 (1.6, terminal)
-    #  R4: root (N 4): #1 = 1.2 + sqrt((ln 4 + 1) / 1.001) = 2.7440, #4 (N 2) = 1.6 + sqrt(2.3863 / 2.001) = 2.6920
-    #      -> #1 (exploration wins); #1 grows #9 (1.4), #1 = 0.5 * 1.0 + 0.5 * max(1.4, 1.4) = 1.2; #9 grows #10 (1.4)
-    #  R5: root (N 5): #1 (N 2) = 1.2 + sqrt((ln 5 + 1) / 2.001) = 2.3420, #4 (N 2) = 1.6 + 1.1420 = 2.7420 -> #4 (full);
-    #      #5 and #7: both Q^ 1.6, N 1 -> tie, the older #5; #5 grows #11 (1.4, terminal)
-    assert [t["path"] for t in r.trace] == [[0, 1, 2, 3], [0, 4, 5, 6], [0, 4, 7, 8], [0, 1, 9, 10], [0, 4, 5, 11]]
-    assert [t["expanded"] for t in r.trace] == [[1, 2, 3], [4, 5, 6], [7, 8], [9, 10], [11]]
+    #  R2: root (N 2) grows #4 (1.6); UCT #1 = 1.2 + sqrt((ln 2 + 1) / 1.001) = 2.5006, #4 (unvisited)
+    #      = 1.6 + sqrt(1.6931 / 0.001) = 42.75 -> #4; #4 grows #5 (1.8): #4 = 0.5 * 1.6 + 0.5 * 1.8 = 1.7;
+    #      #5 grows #6 (1.8, terminal): #5 = 1.8, #4 = 1.7, root = 1.7
+    #  R3: root (N 3) is full: #1 = 1.2 + sqrt((ln 3 + 1) / 1.001) = 2.6479, #4 = 1.7 + 1.4479 = 3.1479 -> #4;
+    #      #4 grows #7 (A2, 1.6), #4 = 0.5 * 1.6 + 0.5 * max(1.8, 1.6) = 1.7; the unvisited #7 wins;
+    #      #7 grows #8 (1.8, terminal): #7 = 0.5 * 1.6 + 0.5 * 1.8 = 1.7
+    #  R4: root (N 4): #1 = 1.2 + sqrt((ln 4 + 1) / 1.001) = 2.7440, #4 (N 2) = 1.7 + sqrt(2.3863 / 2.001) = 2.7920
+    #      -> #4 (full); parent N 3: #5 = 1.8 + 1.4479 = 3.2479, #7 = 1.7 + 1.4479 = 3.1479 -> #5;
+    #      #5 grows #9 (1.8, terminal), #5 = 1.8
+    #  R5: root (N 5): #1 (N 1) = 1.2 + sqrt((ln 5 + 1) / 1.001) = 2.8146, #4 (N 3) = 1.7 + sqrt(2.6094 / 3.001)
+    #      = 2.6325 -> #1 (exploration wins); #1 grows #10 (1.6): #1 = 0.5 * 1.0 + 0.5 * max(1.4, 1.6) = 1.3;
+    #      the unvisited #10 wins; #10 grows #11 (1.6, terminal): #10 = 1.6
+    assert [t["path"] for t in r.trace] == [[0, 1, 2, 3], [0, 4, 5, 6], [0, 4, 7, 8], [0, 4, 5, 9], [0, 1, 10, 11]]
+    assert [t["expanded"] for t in r.trace] == [[1, 2, 3], [4, 5, 6], [7, 8], [9], [10, 11]]
 
     def uct(q, n, parent_n):
         return q + 1.0 * math.sqrt((math.log(parent_n) + 1) / (n + 1e-3))
 
     assert uct(1.2, 1, 2) == pytest.approx(2.5006, abs=1e-4)
-    assert uct(1.2, 1, 4) > uct(1.6, 2, 4)  # R4's choice of #1
-    assert uct(1.6, 2, 5) > uct(1.2, 2, 5)  # R5's choice of #4
+    assert uct(1.7, 2, 4) > uct(1.2, 1, 4)  # R4 goes to #4
+    assert uct(1.8, 1, 3) > uct(1.7, 1, 3)  # ... then to #5
+    assert uct(1.2, 1, 5) > uct(1.7, 3, 5)  # R5 goes to #1
 
-    hand_n = [5, 2, 1, 1, 3, 2, 1, 1, 1, 1, 1, 1]
-    assert [n.n for n in nodes] == hand_n
-    hand_q = {0: 1.6, 1: 1.2, 2: 1.4, 3: 1.8, 4: 1.6, 5: 1.6, 6: 1.6, 7: 1.6, 8: 1.6, 9: 1.4, 10: 1.4, 11: 1.4}
-    for i, q in hand_q.items():
-        assert nodes[i].q == pytest.approx(q, abs=1e-12), i
-    assert [n.terminal for n in nodes] == [False, False, False, True, False, False, True, False, True, False, True, True]
-    # the answer: the best own reward (#3's 1.8) beats the best A1 proposal (#4's 1.6)
+    assert [n.n for n in nodes] == [5, 2, 1, 1, 3, 2, 1, 1, 1, 1, 1, 1]
+    hand_q = [1.7, 1.3, 1.4, 1.8, 1.7, 1.8, 1.8, 1.7, 1.8, 1.8, 1.6, 1.6]
+    assert [n.q for n in nodes] == pytest.approx(hand_q, abs=1e-12)
+    assert [n.terminal for n in nodes] == [False, False, False, True, False, False, True, False, True, True, False, True]
+    # the answer: the best own reward (1.8; #3 is the oldest of those) beats the best A1 proposal (#4's 1.6)
     assert r.best == 3 and r.best_a1 == 4
     assert r.best_reward > r.best_a1_reward
     # calls: 11 answers (A1-A3) plus one A4 evaluation per valid node (all 11 are valid)

@@ -275,7 +275,9 @@ class ProposerBackend:
         spec = ctx.spec
         kind_of = (lambda i: spec.kind_at(prob.closure.cells[int(prob.nodes[i])])) if spec is not None else (lambda i: DirectiveKind.COVER)
         if "stop" in goal:
-            return self._trim(ctx, prob, plan)
+            cut = self._trim(ctx, prob, plan)
+            if cut != plan:
+                return cut
         if "carefully" in goal:
             order = [i for i in order if kind_of(i) is DirectiveKind.FOCUS] + [i for i in order if kind_of(i) is not DirectiveKind.FOCUS]
         elif "quickly" in goal:
@@ -297,30 +299,43 @@ class ProposerBackend:
             fallback = (q, cells)
             if q > cur_q:
                 cur, cur_q = cells, q
-        # DR-aware transits (cells revisited anyway are crossed again), then segment edits on
-        # the order of first visits (2-opt, or-opt); first improvement wins
-        cands = [self._reroute(prob, cur, float(rng.choice([0.5, 1.0, 3.0])))]
-        for _ in range(max(0, int(self.config.a3_tries))):
-            if cands:
-                cells = cands.pop()
-                new_order = None
+        # DR-aware transits (cells revisited anyway are crossed again) first, then per try a dead
+        # end left out (goals on revisits / stopping) or a segment edit on the order of first
+        # visits (2-opt, or-opt); an edit that scores better becomes the plan edited next
+        prune = "revisit" in goal or "stop" in goal
+        first = self._reroute(prob, cur, float(rng.choice([0.5, 1.0, 3.0])))
+        for t in range(max(0, int(self.config.a3_tries))):
+            if t == 0:
+                cells = first
             else:
-                new_order = self._edit(order, rng)
-                if new_order is None:
-                    break
-                cells = prob.cells_of_order(new_order)
+                dead = self._dead_ends(prob, cur, order) if prune and rng.random() < 0.5 else []
+                if dead:
+                    d = dead[int(rng.integers(len(dead)))]
+                    cand_order = [i for i in order if i != d]
+                else:
+                    cand_order = self._edit(order, rng)
+                    if cand_order is None:
+                        break
+                cells = prob.cells_of_order(cand_order)
             if cells == cur:
                 continue
             q = self._score(ctx, cells)
             if q > cur_q:
                 cur, cur_q = cells, q
-                if new_order is not None:
-                    order = new_order
+                order = self._order_of(prob, cur)
             elif fallback is None or q > fallback[0]:
                 fallback = (q, cells)
         if cur is plan and fallback is not None:
             cur = fallback[1]  # a model answers an edit even when it is not better; MCTS judges
         return [(int(c[0]), int(c[1])) for c in cur]
+
+    def _dead_ends(self, prob, cells: list[Cell], order: list[int]) -> list[int]:
+        """Targets (local ids) entered and left the way they came: each makes the cell before it
+        revisited; leaving one out trades a covered cell for a revisited one fewer."""
+        seq = [prob.start, *cells]
+        loc = {prob.closure.cells[int(g)]: i for i, g in enumerate(prob.nodes)}
+        dead = {loc[seq[i]] for i in range(1, len(seq) - 1) if seq[i - 1] == seq[i + 1] and seq[i] in loc}
+        return [i for i in order if i in dead]
 
     def _reroute(self, prob, cells: list[Cell], weight: float) -> list[Cell]:
         from skypilot.planners.problem import reroute_transits
