@@ -28,6 +28,7 @@ import uuid
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
 from typing import Any
 
 from skypilot.llm.backend import ChatMessage, GenerationParams
@@ -255,4 +256,50 @@ class LoopbackServer:
         return Handler
 
 
+def main(argv: list[str] | None = None) -> int:
+    """Serve a local model directory over the chat-completions protocol (a stand-in for
+    ``vllm serve`` on a machine without vLLM): ``python -m skypilot.llm.loopback_server
+    --model-dir DIR [--port 8000]``; Ctrl-C stops it and prints the request and token counts."""
+    import argparse
+    import sys
+
+    from skypilot.llm.backend import LLMError
+
+    ap = argparse.ArgumentParser(prog="python -m skypilot.llm.loopback_server", description=main.__doc__.splitlines()[0])
+    ap.add_argument("--model-dir", required=True)
+    ap.add_argument("--port", type=int, default=8000)
+    ap.add_argument("--name", default=None, help="served model name (default: the directory's name)")
+    ap.add_argument("--api-key", default=None, help="require this bearer key")
+    a = ap.parse_args(argv)
+    try:
+        from skypilot.llm.hf_backend import TransformersBackend
+
+        backend = TransformersBackend(a.model_dir)
+        srv = LoopbackServer(backend, model=a.name or Path(a.model_dir).name, api_key=a.api_key, port=a.port)
+    except (LLMError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    import signal
+
+    def _stop(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, _stop)  # a service manager stops it like Ctrl-C: counts printed
+    print(f"serving {a.model_dir} at {srv.base_url} (Ctrl-C stops)", flush=True)
+    srv.start()
+    try:
+        while True:
+            time.sleep(3600)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        srv.stop()
+        print(json.dumps(srv.stats.as_dict()))
+    return 0
+
+
 __all__ = ["LoopbackServer", "Reply", "ServerStats"]
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
