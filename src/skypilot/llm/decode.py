@@ -17,9 +17,10 @@ prompt), :func:`decode` (this loop), :func:`generate_hf` (``model.generate`` + t
 
 from __future__ import annotations
 
+import contextlib
 import inspect
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -71,6 +72,23 @@ def prompt_ids(tokenizer: Any, messages: Sequence[Any]) -> list[int]:
     dicts = [m.as_dict() if hasattr(m, "as_dict") else dict(m) for m in messages]
     text = encode_chat(tokenizer, dicts, add_generation_prompt=True)
     return list(tokenizer.encode(text, add_special_tokens=False))
+
+
+@contextlib.contextmanager
+def torch_threads(n: int) -> Iterator[None]:
+    """Run with ``n`` torch intra-op threads (0 = leave torch's setting), then restore it. A
+    small model gains nothing from more than one; on a shared CPU more threads spin-wait
+    against each other (measured here: 20x slower per token under load)."""
+    import torch
+
+    before = torch.get_num_threads()
+    if n > 0 and n != before:
+        torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        if torch.get_num_threads() != before:
+            torch.set_num_threads(before)
 
 
 class _Stepper:
@@ -253,4 +271,4 @@ def generate_hf(
     return res
 
 
-__all__ = ["DecodeResult", "decode", "generate_hf", "prompt_ids"]
+__all__ = ["DecodeResult", "decode", "generate_hf", "prompt_ids", "torch_threads"]

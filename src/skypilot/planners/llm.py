@@ -139,6 +139,7 @@ class LLMPlanner:
     c2: float = 0.0
     c3: float = 1.0
     device: str = "auto"
+    threads: int = 1  # torch threads while generating (0 = torch's default); see decode.torch_threads
 
     def __post_init__(self) -> None:
         if self.decoder not in DECODERS:
@@ -149,12 +150,12 @@ class LLMPlanner:
     # -- one generation ------------------------------------------------------------------------
     def _generate(self, lm: LoadedModel, ctx: PlanningContext, constraint: Any) -> Attempt:
         from skypilot.llm.constrained import WalkTracker
-        from skypilot.llm.decode import decode, generate_hf, prompt_ids
+        from skypilot.llm.decode import decode, generate_hf, prompt_ids, torch_threads
 
         ids = prompt_ids(lm.tokenizer, build_messages(ctx))
         tracker = WalkTracker(constraint, lm.tokens) if self.constrained else None
         run = decode if self.decoder == "lean" else generate_hf
-        with lm.lock:
+        with lm.lock, torch_threads(self.threads):
             res = run(lm.model, ids, lm.tokens, tracker, max_new_tokens=self.max_new_tokens,
                       temperature=self.temperature, top_k=self.top_k, top_p=self.top_p, seed=self.seed,
                       tokenizer=lm.tokenizer)
