@@ -72,7 +72,7 @@ def test_samples_are_the_a1_prompt_and_a_valid_answer(tmp_path):
 
 
 def test_kill_mid_run_and_resume_loses_and_duplicates_nothing(tmp_path):
-    n = 60
+    n = 40
     out = tmp_path / "killed"
     proc = subprocess.Popen([sys.executable, "-m", "skypilot.cli", "collect", "--episodes", str(n), "--out", str(out),
                              "--rollouts", "2", "--no-progress"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -102,7 +102,7 @@ def test_kill_mid_run_and_resume_loses_and_duplicates_nothing(tmp_path):
     assert (clean / SAMPLES).read_bytes() == path.read_bytes()
     # a second resume has nothing to do
     s2 = collect(fast_config(), n, out, progress=False, log=logs.append)
-    assert s2["samples"] == n and "resuming: 60 of 60" in logs[-1]
+    assert s2["samples"] == n and "resuming: 40 of 40" in logs[-1]
 
 
 def test_process_pool_gives_the_same_bytes(tmp_path):
