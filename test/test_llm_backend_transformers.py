@@ -166,3 +166,21 @@ def test_make_backend_and_cache(model_dir, tmp_path):
         make_backend("gpt5")
     with pytest.raises(LLMError, match="parameters: model_dir"):
         make_backend("transformers", model_path="x")
+
+
+def test_a_template_without_the_thinking_switch_still_renders(model_dir, tmp_path):
+    # A plain ChatML template (no enable_thinking branch), as Qwen3-Instruct-2507 or llama ship.
+    plain = tmp_path / "plain"
+    shutil.copytree(model_dir, plain)
+    (plain / "chat_template.jinja").write_text(
+        "{% for m in messages %}{{ '<|im_start|>' + m.role + '\\n' + m.content + '<|im_end|>\\n' }}{% endfor %}"
+        "{% if add_generation_prompt %}{{ '<|im_start|>assistant\\n' }}{% endif %}")
+    b = TransformersBackend(plain)
+    assert b.render(MSGS).endswith("Plan the path.<|im_end|>\n<|im_start|>assistant\n")
+    out = b.chat(MSGS, GenerationParams(max_new_tokens=4, temperature=0.0))
+    assert out.prompt_tokens == len(b.tokenizer.encode(b.render(MSGS), add_special_tokens=False))
+
+
+def test_make_backend_builds_the_proposer_lazily():
+    b = make_backend("proposer")
+    assert b.name == "proposer" and isinstance(b.model, str)
