@@ -287,9 +287,14 @@ def collect(cfg: CollectConfig, episodes: int, out: str | Path, workers: int = 1
 
 
 def _check_run(out: Path, cfg: CollectConfig, start_index: int) -> None:
-    """A resume must continue the same collection (same config), not mix two."""
+    """A resume must continue the same collection (same settings and the same MCTS config file
+    content), not mix two."""
+    import hashlib
+
     p = out / "collect_config.json"
-    doc = {"config": cfg.to_dict(), "format": FORMAT_VERSION}
+    mc = Path(cfg.mcts_config) if cfg.mcts_config else None
+    mcts_sha = hashlib.sha256(mc.read_bytes()).hexdigest() if mc is not None and mc.is_file() else None
+    doc = {"config": cfg.to_dict(), "mcts_config_sha256": mcts_sha, "format": FORMAT_VERSION}
     text = json.dumps(doc, sort_keys=True, default=str)
     if p.exists():
         if p.read_text().strip() != text:

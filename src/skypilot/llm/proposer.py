@@ -150,7 +150,7 @@ class ProposerBackend:
     # --- A1 -----------------------------------------------------------------------------------
     def generate(self, ctx: PlanningContext, rng: np.random.Generator, coverage: CoverageState | None = None,
                  start: Cell | None = None, allow_error: bool = True) -> list[Cell]:
-        from skypilot.planners import GreedyPlanner, GroundedPlanner, MissionPlanner  # noqa: F401
+        from skypilot.planners import GroundedPlanner, MissionPlanner
 
         cfg = self.config
         ops = {k: v for k, v in cfg.a1_operators.items() if v > 0 and (k != "mission" or ctx.spec is not None)}
