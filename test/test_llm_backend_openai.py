@@ -179,3 +179,13 @@ def test_the_server_can_serve_the_tiny_transformers_model(tmp_path):
     assert remote.text == direct.text  # same seed, same answer, over HTTP or not
     assert (remote.prompt_tokens, remote.completion_tokens) == (direct.prompt_tokens, direct.completion_tokens)
     assert s.stats.completion_tokens == direct.completion_tokens  # the server counts with the model's tokenizer
+
+
+def test_the_backend_pickles_for_a_process_pool(srv):
+    import pickle
+
+    b = client(srv)
+    b.chat(MSGS, GREEDY)  # opens the HTTP client (sockets do not pickle)
+    again = pickle.loads(pickle.dumps(b))
+    assert again._client is None and again.chat(MSGS, GREEDY).text == "N E E S"
+    assert srv.stats.requests == 2
