@@ -199,14 +199,10 @@ def _fly_while_flooded(plan, timeout_s: float):
         sim.stop()
 
 
-def test_offboard_plan_completes_while_the_bridge_port_is_flooded_at_500hz_fast():
-    _fly_while_flooded(lawnmower(10, 2), 20.0)
-
-
-@pytest.mark.slow
 def test_offboard_coverage_mission_completes_while_the_bridge_port_is_flooded_at_500hz():
-    """ACCEPTANCE (issue 9): the whole 10 x 10 coverage plan, flown in OFFBOARD under the flood."""
-    _fly_while_flooded(lawnmower(10, 10), 60.0)
+    """ACCEPTANCE (issue 9): the whole 10 x 10 coverage plan, flown in OFFBOARD (accelerated:
+    100 m/s setpoints, about 5 s) while another socket floods the bridge's port at 500 Hz."""
+    _fly_while_flooded(lawnmower(10, 10), 30.0)
 
 
 # --- item 3: lock-on that a spoofed early HEARTBEAT cannot win --------------------------------
@@ -468,7 +464,7 @@ NAN, INF = math.nan, math.inf
     (lambda: BridgeConfig(limits=SafetyLimits(max_speed_m_s=NAN)), "max_speed_m_s"),
     (lambda: BridgeConfig(limits=SafetyLimits(max_speed_m_s=INF)), "max_speed_m_s"),
     (lambda: BridgeConfig(limits=SafetyLimits(resolution=NAN)), "resolution"),
-    (lambda: BridgeConfig(limits=SafetyLimits(origin=(NAN, 0.0))), "grid origin x"),
+    (lambda: BridgeConfig(limits=SafetyLimits(origin=(NAN, 0.0))), "grid_origin_x"),
     (lambda: BridgeConfig(limits=SafetyLimits(max_altitude_m=INF)), "max_altitude_m"),
     (lambda: BridgeConfig(limits=SafetyLimits(land_after_breach_s=NAN)), "land_after_breach_s"),
     (lambda: BridgeConfig(altitude_m=NAN), "altitude_m"),
@@ -476,10 +472,10 @@ NAN, INF = math.nan, math.inf
     (lambda: BridgeConfig(offboard_rate_hz=INF), "offboard_rate_hz"),
     (lambda: BridgeConfig(origin_lat=47.0), "origin_lat and origin_lon"),
     (lambda: BridgeConfig(origin_lat=47.0, origin_lon=INF), "origin_lon"),
-    (lambda: BridgeConfig(mission=MissionTimeouts(item_s=NAN)), "mission item timeout"),
-    (lambda: BridgeConfig(mission=MissionTimeouts(item_s=-1.0)), "mission item timeout"),
-    (lambda: BridgeConfig(mission=MissionTimeouts(retries=-1)), "mission retries"),
-    (lambda: BridgeConfig(commands=CommandTimeouts(timeout_s=NAN)), "command timeout"),
+    (lambda: BridgeConfig(mission=MissionTimeouts(item_s=NAN)), "mission_item_timeout_s"),
+    (lambda: BridgeConfig(mission=MissionTimeouts(item_s=-1.0)), "mission_item_timeout_s"),
+    (lambda: BridgeConfig(mission=MissionTimeouts(retries=-1)), "mission_retries"),
+    (lambda: BridgeConfig(commands=CommandTimeouts(timeout_s=NAN)), "command_timeout_s"),
     (lambda: BridgeConfig(link=LinkConfig(heartbeat_hz=NAN)), "heartbeat_hz"),
     (lambda: BridgeConfig(link=LinkConfig(sysid=300)), "sysid"),
     (lambda: BridgeConfig(hold_s=INF), "hold_s"),

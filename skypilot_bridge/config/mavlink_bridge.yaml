@@ -6,7 +6,13 @@ mavlink_bridge:
     url: "udpin:0.0.0.0:14540"
     sysid: 1                  # a companion shares the vehicle's system id
     compid: 191               # MAV_COMP_ID_ONBOARD_COMPUTER
-    target_system: 0          # 0 = the first autopilot heard
+    # lock-on: the autopilot is the first sender (one address + sysid/compid) whose HEARTBEAT
+    # comes with streamed telemetry (ATTITUDE, LOCAL_POSITION_NED, SYS_STATUS, ...): a lone
+    # spoofed HEARTBEAT never wins. Then only its datagrams are read (the rest are counted on
+    # /diagnostics as rx_other_address / rx_foreign) and only it gets ours.
+    target_system: 0          # 0 = any sysid passing the rule; set it (e.g. 1) to allow only that one
+    lock_telemetry_messages: 3  # telemetry frames needed with the HEARTBEAT ...
+    lock_window_s: 2.0          # ... within this window
     heartbeat_hz: 1.0
     link_timeout_s: 3.0       # no message for this long = link lost (plan paused)
     reconnect_interval_s: 1.0

@@ -56,6 +56,8 @@ PARAMETERS: dict[str, object] = {
     "sysid": 1,
     "compid": 191,
     "target_system": 0,
+    "lock_telemetry_messages": 3,
+    "lock_window_s": 2.0,
     "heartbeat_hz": 1.0,
     "link_timeout_s": 3.0,
     "reconnect_interval_s": 1.0,
@@ -137,6 +139,8 @@ def config_from_params(p) -> BridgeConfig:
 
     link = LinkConfig(url=str(p("url")), sysid=i("sysid"), compid=i("compid"),
                       target_system=i("target_system"), heartbeat_hz=f("heartbeat_hz"),
+                      lock_telemetry_messages=i("lock_telemetry_messages"),
+                      lock_window_s=f("lock_window_s"),
                       link_timeout_s=f("link_timeout_s"),
                       reconnect_interval_s=f("reconnect_interval_s"),
                       signing_key_file=str(p("signing_key_file")))

@@ -53,9 +53,9 @@ class CommandTimeouts:
     in_progress_timeout_s: float = 5.0
 
     def validate(self) -> None:
-        check_number("command timeout (s)", self.timeout_s, 0.0, 60.0, lo_open=True)
-        check_int("command retries", self.retries, 0, 100)
-        check_number("command in-progress timeout (s)", self.in_progress_timeout_s, 0.0, 600.0,
+        check_number("command_timeout_s", self.timeout_s, 0.0, 60.0, lo_open=True)
+        check_int("command_retries", self.retries, 0, 100)
+        check_number("command_in_progress_timeout_s", self.in_progress_timeout_s, 0.0, 600.0,
                      lo_open=True)
 
 

@@ -125,9 +125,9 @@ class MissionTimeouts:
     retries: int = 5
 
     def validate(self) -> None:
-        check_number("mission initial timeout (s)", self.initial_s, 0.0, 60.0, lo_open=True)
-        check_number("mission item timeout (s)", self.item_s, 0.0, 60.0, lo_open=True)
-        check_int("mission retries", self.retries, 0, 100)
+        check_number("mission_initial_timeout_s", self.initial_s, 0.0, 60.0, lo_open=True)
+        check_number("mission_item_timeout_s", self.item_s, 0.0, 60.0, lo_open=True)
+        check_int("mission_retries", self.retries, 0, 100)
 
 
 class MissionClient:

@@ -49,8 +49,8 @@ class SafetyLimits:
         check_resolution(self.resolution)
         if not (isinstance(self.origin, (tuple, list)) and len(self.origin) == 2):
             raise ValidationError(f"origin must be (x, y) metres, got {self.origin!r}")
-        check_number("grid origin x", self.origin[0], -1e6, 1e6)
-        check_number("grid origin y", self.origin[1], -1e6, 1e6)
+        check_number("grid_origin_x", self.origin[0], -1e6, 1e6)
+        check_number("grid_origin_y", self.origin[1], -1e6, 1e6)
         check_number("plan_margin_m", self.plan_margin_m, 0.0, 100.0)
         check_number("breach_margin_m", self.breach_margin_m, 0.0, 1000.0)
         check_number("min_altitude_m", self.min_altitude_m, 0.0, 120.0, lo_open=True)

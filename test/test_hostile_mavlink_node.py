@@ -1,0 +1,69 @@
+"""The mavlink_bridge node under hostile input, over real rclpy: a flooded udpin port shows as
+counted rejections on /diagnostics (the link stays OK, locked on to the real autopilot), and
+bridge YAML parameters of NaN, inf or out of range refuse to load, naming the parameter."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
+pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make setup)")
+
+from diagnostic_msgs.msg import DiagnosticStatus  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+
+from skypilot.validation import ValidationError  # noqa: E402
+from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode  # noqa: E402
+from test_bridge_node import Harness, wait_until  # noqa: E402
+from test_hostile_mavlink import Flooder, hostile_datagrams, sending_sim  # noqa: E402
+
+pytestmark = pytest.mark.ros
+NAME = "skypilot: mavlink_bridge"
+
+
+def _values(status: DiagnosticStatus) -> dict[str, str]:
+    return {kv.key: kv.value for kv in status.values}
+
+
+def test_flooded_port_is_counted_on_diagnostics_and_the_link_stays_locked():
+    h = Harness({"url": "udpin:127.0.0.1:0", "param_check": "off"})
+    port = h.node.bridge.link.local_address[1]
+    sim = sending_sim(port)
+    flood = Flooder(port, hostile_datagrams(3), rate_hz=500.0)
+    try:
+        def latest():
+            found = [s for d in h.diagnostics for s in d.status if s.name == NAME]
+            return found[-1] if found else None
+
+        def counted():
+            st = latest()
+            return st is not None and st.level == DiagnosticStatus.OK \
+                and int(_values(st).get("rx_other_address", "0")) > 200
+        assert wait_until(counted, 10.0), latest()
+        v = _values(latest())
+        assert v["autopilot"] == f"1/1 at 127.0.0.1:{sim.local_address[1]}", v
+        assert "telemetry" in v["lock_reason"]
+        assert h.states[-1].connected and h.states[-1].flight_mode == "AUTO.LOITER"
+        assert not h.states[-1].armed  # the flood's "armed, OFFBOARD" HEARTBEATs never landed
+        assert flood.received == 0
+    finally:
+        flood.stop()
+        h.close()
+        sim.stop()
+
+
+@pytest.mark.parametrize("name, value", [
+    ("max_speed_m_s", math.nan), ("max_speed_m_s", math.inf), ("altitude_m", math.nan),
+    ("mission_item_timeout_s", -1.0), ("mission_retries", -1), ("offboard_rate_hz", math.inf),
+    ("heartbeat_hz", math.nan), ("state_rate_hz", 0.0), ("sysid", 300), ("lock_window_s", math.nan),
+])
+def test_bridge_yaml_parameters_refuse_nan_inf_and_out_of_range_at_load(name, value):
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        with pytest.raises(ValidationError, match=name):
+            MavlinkBridgeNode(context=context, parameter_overrides=[Parameter(name, value=value)])
+    finally:
+        rclpy.shutdown(context=context)
