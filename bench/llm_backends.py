@@ -52,7 +52,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=str(ROOT / "bench/results/llm_backends.json"))
     a = ap.parse_args(argv)
 
-    from skypilot.llm.backend import ChatMessage, GenerationParams
+    from skypilot.llm.backend import GenerationParams
     from skypilot.llm.hf_backend import TransformersBackend
     from skypilot.llm.loopback_server import LoopbackServer
     from skypilot.llm.openai_backend import OpenAIBackend
