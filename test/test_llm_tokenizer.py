@@ -3,6 +3,8 @@ renders as Qwen3's non-thinking mode, real prompts round-trip."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -21,6 +23,7 @@ from skypilot.llm.tokenizer import (
     encode_chat,
     move_token_ids,
     qwen_tokenizer,
+    save_tokenizer,
 )
 
 
@@ -111,7 +114,8 @@ def test_earlier_assistant_turns_render_without_think_block_as_qwen3(tok):
 def test_save_and_reload_keeps_ids_and_template(tok, tmp_path):
     from transformers import AutoTokenizer
 
-    tok.save_pretrained(tmp_path)
+    save_tokenizer(tok, tmp_path)
+    assert json.loads((tmp_path / "tokenizer_config.json").read_text())["tokenizer_class"] == "PreTrainedTokenizerFast"
     again = AutoTokenizer.from_pretrained(tmp_path, local_files_only=True)
     assert again.get_vocab() == tok.get_vocab()
     assert move_token_ids(again) == move_token_ids(tok)

@@ -72,7 +72,7 @@ def build_tiny_model(out_dir: str | Path, seed: int = 0, shape: TinyModelConfig 
     import torch
     from transformers import GenerationConfig, Qwen3ForCausalLM
 
-    from skypilot.llm.tokenizer import build_domain_tokenizer
+    from skypilot.llm.tokenizer import build_domain_tokenizer, save_tokenizer
 
     shape = shape or TinyModelConfig.from_yaml()
     out = Path(out_dir)
@@ -88,7 +88,7 @@ def build_tiny_model(out_dir: str | Path, seed: int = 0, shape: TinyModelConfig 
         do_sample=False, max_new_tokens=256,
     )
     model.save_pretrained(str(out))
-    tok.save_pretrained(str(out))
+    save_tokenizer(tok, out)
     return out
 
 

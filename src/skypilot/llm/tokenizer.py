@@ -113,9 +113,27 @@ def build_domain_tokenizer(model_max_length: int = 4096) -> Any:
     return tok
 
 
+def save_tokenizer(tok: Any, out_dir: str | Path) -> Path:
+    """``save_pretrained`` plus portability: the class is recorded as ``PreTrainedTokenizerFast``
+    (transformers 5 writes its internal ``TokenizersBackend``, which 4.x and vLLM builds on it
+    cannot resolve) and the chat template is also stored inside tokenizer_config.json (older
+    readers do not look for chat_template.jinja)."""
+    import json
+
+    out = Path(out_dir)
+    tok.save_pretrained(str(out))
+    cfg_path = out / "tokenizer_config.json"
+    cfg = json.loads(cfg_path.read_text(encoding="utf-8"))
+    cfg["tokenizer_class"] = "PreTrainedTokenizerFast"
+    if tok.chat_template:
+        cfg["chat_template"] = tok.chat_template
+    cfg_path.write_text(json.dumps(cfg, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    return out
+
+
 def save_domain_tokenizer(out_dir: str | Path) -> Any:
     tok = build_domain_tokenizer()
-    tok.save_pretrained(str(out_dir))
+    save_tokenizer(tok, out_dir)
     return tok
 
 
@@ -237,4 +255,4 @@ def encode_chat(tokenizer: Any, messages: Iterable[dict[str, str]], *, add_gener
 
 __all__ = ["CHARSET", "CHAT_TEMPLATE", "EMPTY_THINK", "MOVE_TOKENS", "SPECIAL_TOKENS", "TokenizerError",
            "build_domain_tokenizer", "check_chat_template", "domain_vocab", "encode_chat", "move_token_ids",
-           "qwen_tokenizer", "save_domain_tokenizer"]
+           "qwen_tokenizer", "save_domain_tokenizer", "save_tokenizer"]
