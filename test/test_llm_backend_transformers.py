@@ -184,3 +184,13 @@ def test_a_template_without_the_thinking_switch_still_renders(model_dir, tmp_pat
 def test_make_backend_builds_the_proposer_lazily():
     b = make_backend("proposer")
     assert b.name == "proposer" and isinstance(b.model, str)
+
+
+def test_concurrent_sampled_calls_stay_reproducible(backend):
+    from concurrent.futures import ThreadPoolExecutor
+
+    seeds = [11, 12, 13, 14] * 2
+    alone = {s: backend.chat(MSGS, GenerationParams(16, 1.0, 1.0, 0, seed=s)).text for s in set(seeds)}
+    with ThreadPoolExecutor(4) as pool:
+        texts = list(pool.map(lambda s: backend.chat(MSGS, GenerationParams(16, 1.0, 1.0, 0, seed=s)).text, seeds))
+    assert texts == [alone[s] for s in seeds]

@@ -12,6 +12,7 @@ in the answer is stripped (kept in ``extras["thinking"]``).
 from __future__ import annotations
 
 import copy
+import threading
 import time
 from pathlib import Path
 from typing import Any
@@ -98,6 +99,9 @@ class TransformersBackend:
         end_think = self.tokenizer.convert_tokens_to_ids("</think>")
         self.end_think_id = end_think if isinstance(end_think, int) and end_think != self.tokenizer.unk_token_id else None
         self.pad_id = self.tokenizer.pad_token_id if self.tokenizer.pad_token_id is not None else self.stop_ids[0]
+        # One generation at a time: seeding is process-global in torch, so two threads sampling
+        # at once (the loopback server's handlers) would draw from each other's streams.
+        self._lock = threading.Lock()
 
     # -- prompt ------------------------------------------------------------------------------
     def render(self, messages: list[ChatMessage]) -> str:
@@ -140,7 +144,7 @@ class TransformersBackend:
                            f"model's context of {self.context_length}")
         procs = LogitsProcessorList(list(logits_processor or []))
         devices = [torch.device(self.device)] if str(self.device).startswith("cuda") else []
-        with torch.random.fork_rng(devices=devices), torch.inference_mode():
+        with self._lock, torch.random.fork_rng(devices=devices), torch.inference_mode():
             torch.manual_seed(int(params.seed))
             out = self.hf_model.generate(input_ids=prompt_ids, attention_mask=torch.ones_like(prompt_ids),
                                          generation_config=self.generation_config(params),
