@@ -346,6 +346,8 @@ def summarize(out: str | Path, elapsed: float | None = None, **extra: Any) -> di
         "all_valid": all(r["metrics"]["valid"] for r in recs),
         "mean_length_vs_grounded": mean("length_vs_grounded"),
         "calls_per_episode": mean("calls"), "nodes_per_episode": mean("nodes"),
+        "calls_by_action_per_episode": {a: sum(r["metrics"]["calls_by_action"].get(a, 0) for r in recs) / max(len(recs), 1)
+                                        for a in ("A1", "A2", "A3", "A4")},
         "prompt_tokens_per_episode": mean("prompt_tokens"), "completion_tokens_per_episode": mean("completion_tokens"),
     }
     if elapsed is not None:
@@ -366,7 +368,9 @@ def print_summary(s: dict[str, Any], file=None) -> None:
     print("per kind:    " + ", ".join(f"{k} {v}" for k, v in s["per_kind"].items()), file=file)
     print(f"mean CR {100 * s['mean_cr']:.2f} %  DR {100 * s['mean_dr']:.2f} %  E {s['mean_e']:.3f}  Q {s['mean_reward']:.4f} "
           f"(best A1 {s['mean_best_a1_reward']:.4f}); search beat its best A1 in {s['improved_over_a1']} of {s['samples']}", file=file)
-    print(f"per episode: {s['nodes_per_episode']:.1f} nodes, {s['calls_per_episode']:.1f} backend calls, "
+    by = s.get("calls_by_action_per_episode", {})
+    print(f"per episode: {s['nodes_per_episode']:.1f} nodes, {s['calls_per_episode']:.1f} backend calls "
+          f"({', '.join(f'{a} {v:.1f}' for a, v in by.items())}), "
           f"{s['prompt_tokens_per_episode']:.0f} prompt + {s['completion_tokens_per_episode']:.0f} completion tokens", file=file)
     if s.get("episodes_per_s"):
         print(f"rate {s['episodes_per_s']:.2f} samples/s in {s['elapsed_s']:.1f} s; 23,000 samples would take "
