@@ -187,3 +187,20 @@ def test_collect_over_the_openai_backend_and_the_loopback_server(tmp_path, capsy
         cells = parse_plan(r["messages"][2]["content"], ep.start).cells
         assert len(cells) == 1 and validate_plan(ep.grid, ep.start, cells, ep.spec.avoid_cells() if ep.spec else ()) == []
     assert any((tmp_path / "cache").rglob("*.json"))  # answers cached on disk
+
+
+def test_episodes_without_a_valid_node_are_rejected_not_sampled(tmp_path):
+    from skypilot.llm.loopback_server import LoopbackServer
+
+    cfg = fast_config(backend="openai", cache=False)
+    with LoopbackServer(lambda msgs: "no idea, sorry") as srv:
+        cfg.backend_options = {"base_url": srv.base_url, "model": "loopback", "api_key_env": "", "retries": 0}
+        s = collect(cfg, 2, tmp_path, progress=False, log=lambda m: None)
+        n = srv.stats.requests
+        s2 = collect(cfg, 2, tmp_path, progress=False, log=lambda m: None)  # resume: rejected ids are done too
+        assert srv.stats.requests == n
+    assert s["samples"] == 0 and s["rejected"] == 2 and s2["rejected"] == 2
+    assert (tmp_path / SAMPLES).read_text() == ""
+    rej = [json.loads(l) for l in (tmp_path / "rejected.jsonl").read_text().splitlines()]
+    assert [r["id"] for r in rej] == [episode_id(0, 0), episode_id(0, 1)]
+    assert all("no valid trajectory" in r["why"] and any("could not read" in f for f in r["feedback"]) for r in rej)
