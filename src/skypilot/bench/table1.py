@@ -484,7 +484,7 @@ def _mcts_section(doc: dict[str, Any]) -> str:
     out = ["", "## MCTS (stage 1) against its best A1 proposal", "",
            "Per episode: the search's answer (best node of the tree) against the best A1 answer in the same tree, by the "
            "search's reward. The paper's Qwen3-4B + MCTS row (dense) is in the paper table above.", "",
-           "| family | density | planner | answer > best A1 | answer < best A1 | mean gain in Q | mean Q | calls / episode | tokens / episode |",
+           "| family | density | planner | answer > best A1 | answer < best A1 | mean gain in Q | mean Q | calls / episode | tokens / episode (backend count; proposer: words) |",
            "|---|---|---|---|---|---|---|---|---|"]
     for f, d, p, m in rows:
         out.append(f"| {f} | {d} | {p} | {m['improved']} / {m['episodes']} | {m['below']} | {m['mean_gain']:+.4f} | "
