@@ -265,7 +265,7 @@ def test_configured_target_sysid_ignores_another_sysid_streaming_everything():
             sim.stop()
 
 
-def test_upload_cli_succeeds_with_a_spoofer_on_the_port_and_says_who_was_heard(tmp_path, capsys):
+def test_upload_cli_succeeds_with_a_spoofer_and_a_flood_on_the_port_and_says_who_was_heard(tmp_path, capsys):
     plan = tmp_path / "plan.json"
     plan.write_text("[[0, 0], [1, 0], [2, 0]]")
     port = free_udp_port()
@@ -277,7 +277,9 @@ def test_upload_cli_succeeds_with_a_spoofer_on_the_port_and_says_who_was_heard(t
                    "--connect-timeout", "1"])
         out = capsys.readouterr().out
         assert rc == 1 and "no autopilot locked" in out and "sysid 42" in out, out
+        # the vehicle, and on top of the spoofer a 500 Hz flood of junk and spoofed frames
         sim = sending_sim(port)
+        flood = Flooder(port, hostile_datagrams(4), rate_hz=500.0)
         try:
             rc = main(["mavlink", "upload", "--url", url, "--origin", ORIGIN, "--plan", str(plan),
                        "--connect-timeout", "5"])
@@ -285,8 +287,9 @@ def test_upload_cli_succeeds_with_a_spoofer_on_the_port_and_says_who_was_heard(t
             assert rc == 0 and "uploaded" in out and "verified" in out, out
             assert len(sim.snapshot()["mission"]) == 4  # DO_CHANGE_SPEED + 3 cells
         finally:
+            flood.stop()
             sim.stop()
-        assert spoofer.received == 0
+        assert spoofer.received == 0 and flood.received == 0
     finally:
         spoofer.stop()
 

@@ -117,8 +117,12 @@ def _bridge(args: argparse.Namespace, **kw) -> VehicleBridge:
 def _nobody(bridge: VehicleBridge, args: argparse.Namespace, what: str = "") -> str:
     """'no autopilot heard', or who was heard and why none of them was taken."""
     heard = bridge.link.heard()
-    if bridge.link.connected:
-        return f"autopilot on {args.url} sent no HOME_POSITION within {args.connect_timeout:g} s"
+    link = bridge.link
+    if link.connected:
+        where = f" at {link.autopilot_address[0]}:{link.autopilot_address[1]}" \
+            if link.autopilot_address else ""
+        return (f"autopilot {link.target_system}/{link.target_component}{where} on {args.url} "
+                f"sent no HOME_POSITION within {args.connect_timeout:g} s")
     if not heard:
         return f"no autopilot heard on {args.url} within {args.connect_timeout:g} s{what}"
     return (f"no autopilot locked on {args.url} within {args.connect_timeout:g} s: heard "

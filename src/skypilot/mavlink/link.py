@@ -13,7 +13,9 @@ win). A sender becomes the autopilot when, from one source address and sysid/com
 sent a HEARTBEAT of an autopilot (not MAV_AUTOPILOT_INVALID, and from ``target_system`` /
 ``target_component`` when those are configured) and at least ``lock_telemetry_messages`` of
 the telemetry an autopilot streams (ATTITUDE, LOCAL_POSITION_NED, SYS_STATUS, HOME_POSITION,
-...) within ``lock_window_s``; PX4 streams those at 1-100 Hz on every link. The choice, and
+...), of at least two kinds, within ``lock_window_s``; PX4 streams those at 1-100 Hz on every
+link. Only frames whose MAVLink sequence number advances (by 1, or a few more after losses)
+count: replayed or pre-recorded frames, the usual flood, repeat or jump back. The choice, and
 who else was heard, is logged. From then on only datagrams from that address are decoded
 (the others are counted in ``rx_other_address``), only frames from that sysid/compid are
 delivered (``rx_foreign``), and our frames go only to that address. After a link loss the
@@ -88,7 +90,23 @@ class _Candidate:
     heartbeat_at: float | None = None
     autopilot: int = -1
     heartbeat: object = None
-    telemetry: deque = field(default_factory=lambda: deque(maxlen=256))
+    telemetry: deque = field(default_factory=lambda: deque(maxlen=256))  # (time, type)
+    last_seq: int | None = None
+
+    def in_sequence(self, seq: int) -> bool | None:
+        """True: ``seq`` follows the last one (up to 31 frames lost); None: a duplicate or a
+        slightly late (reordered) frame, neither here nor there; False: a jump, the run restarts."""
+        if self.last_seq is None:
+            self.last_seq = seq
+            return True
+        delta = (seq - self.last_seq) % 256
+        if 1 <= delta <= 32:
+            self.last_seq = seq
+            return True
+        if delta == 0 or delta >= 224:
+            return None
+        self.last_seq = seq
+        return False
 
     def describe(self) -> str:
         where = f" at {self.source[0]}:{self.source[1]}" if self.source else ""
@@ -339,16 +357,21 @@ class MavLink:
             cand = self._candidates[key] = _Candidate(source, src_sys, src_comp)
         now = time.monotonic()
         mtype = msg.get_type()
+        order = cand.in_sequence(msg.get_seq())
+        if order is False:  # not a stream: start counting again
+            cand.telemetry.clear()
         if mtype == "HEARTBEAT":
-            cand.heartbeat_at, cand.autopilot, cand.heartbeat = now, msg.autopilot, msg
-        elif mtype in AUTOPILOT_TELEMETRY:
-            cand.telemetry.append(now)
+            if order is not None:
+                cand.heartbeat_at, cand.autopilot, cand.heartbeat = now, msg.autopilot, msg
+        elif mtype in AUTOPILOT_TELEMETRY and order:
+            cand.telemetry.append((now, mtype))
         window = self.config.lock_window_s
-        while cand.telemetry and now - cand.telemetry[0] > window:
+        while cand.telemetry and now - cand.telemetry[0][0] > window:
             cand.telemetry.popleft()
+        need = self.config.lock_telemetry_messages
         if (cand.heartbeat_at is None or now - cand.heartbeat_at > window
-                or cand.autopilot == MAV_AUTOPILOT_INVALID
-                or len(cand.telemetry) < self.config.lock_telemetry_messages):
+                or cand.autopilot == MAV_AUTOPILOT_INVALID or len(cand.telemetry) < need
+                or (need > 1 and len({t for _, t in cand.telemetry}) < 2)):
             return False
         self._lock_on(cand)
         return True
@@ -360,7 +383,8 @@ class MavLink:
         self.autopilot_address = cand.source
         self._lock_heartbeat = cand.heartbeat
         self.lock_reason = (f"HEARTBEAT (autopilot type {cand.autopilot}) and "
-                            f"{len(cand.telemetry)} telemetry frames within "
+                            f"{len(cand.telemetry)} telemetry frames in sequence "
+                            f"({', '.join(sorted({t for _, t in cand.telemetry}))}) within "
                             f"{self.config.lock_window_s:g} s")
         if self._transport is not None and cand.source is not None:
             self._transport.set_peer(cand.source)
