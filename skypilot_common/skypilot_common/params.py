@@ -3,6 +3,7 @@ node at start with a message naming it, instead of flying with it."""
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 from rclpy.node import Node
@@ -28,14 +29,26 @@ def declare_limits(node: Node) -> SizeLimits:
 
 
 class RejectCounter:
-    """Messages refused per input, reported on /diagnostics as ``rejected_<input>``."""
+    """Messages refused per input, reported on /diagnostics as ``rejected_<input>``, and a log
+    throttle per input (rclpy's throttles per call site: one flood would hide another input)."""
 
-    def __init__(self) -> None:
+    def __init__(self, log_period_s: float = 2.0) -> None:
         self.counts: dict[str, int] = {}
+        self.log_period_s = log_period_s
+        self._logged: dict[str, tuple[float, int]] = {}  # input -> (when, count then)
 
     def add(self, what: str) -> int:
         self.counts[what] = self.counts.get(what, 0) + 1
         return self.counts[what]
+
+    def log_due(self, what: str) -> int | None:
+        """None while the input's last log line is recent, else how many were refused since."""
+        now = time.monotonic()
+        last, count = self._logged.get(what, (-1e18, 0))
+        if now - last < self.log_period_s:
+            return None
+        self._logged[what] = (now, self.counts.get(what, 0))
+        return self.counts.get(what, 0) - count
 
     def values(self) -> dict[str, int]:
         return {f"rejected_{k}": v for k, v in self.counts.items()}

@@ -86,8 +86,14 @@ class CoverageMapperNode(Node):
         """Count a refused message, report it on /diagnostics, log it at most every 2 s."""
         self.rejected.add(what)
         self.health.set(level, why, **self.rejected.values())
-        log = self.get_logger().error if level == ERROR else self.get_logger().warn
-        log(f"{why} ({self.rejected.counts[what]} {what} refused so far)", throttle_duration_sec=2.0)
+        since = self.rejected.log_due(what)
+        if since is None:
+            return
+        text = f"{why} ({since} {what} refused since the last report, {self.rejected.counts[what]} in all)"
+        if level == ERROR:  # one call site per severity: rclpy refuses a site that changes it
+            self.get_logger().error(text)
+        else:
+            self.get_logger().warn(text)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
