@@ -109,9 +109,9 @@ def test_item5_limits_come_from_config_and_a_file_of_ours(tmp_path, field, capsy
     assert_refused(cli(capsys, "plan", "--map", field, "--start", "0,0"), "max_cells")
 
 
-@pytest.mark.parametrize("header", [b"P5\n100000 100000\n255\n", b"P5\n2000 1\n255\n"])
-def test_item5_pgm_header_sizes_are_checked_before_pixels_are_read(tmp_path, header):
-    (tmp_path / "f.pgm").write_bytes(header + b"\0" * 16)
+@pytest.mark.parametrize("header,pixels", [(b"P5\n100000 100000\n255\n", 16), (b"P5\n2000 1\n255\n", 2000)])
+def test_item5_pgm_header_sizes_are_checked_before_pixels_are_read(tmp_path, header, pixels):
+    (tmp_path / "f.pgm").write_bytes(header + b"\xfe" * pixels)
     (tmp_path / "f.yaml").write_text(BASE_YAML.replace("field.pgm", "f.pgm"))
     with pytest.raises(ValidationError, match="exceeds|width"):
         load_map(tmp_path / "f.yaml")
