@@ -210,7 +210,8 @@ def test_mission_mode_link_loss_vehicle_flies_on_and_bridge_reports_return():
         assert wait_until(lambda: bridge.status().cells_reached >= 1, 10.0)
         sim.faults.link_cut = True
         assert wait_until(lambda: not bridge.status().connected, 2.0)
-        assert "PX4 continues" in bridge.status().status_text
+        # the link-loss callback runs just after `connected` drops: wait for its status text
+        assert wait_until(lambda: "PX4 continues" in bridge.status().status_text, 1.0)
         current = sim.snapshot()["mission_current"]
         assert wait_until(lambda: sim.snapshot()["mission_current"] > current, 5.0)  # flies on
         sim.faults.link_cut = False
