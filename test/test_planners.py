@@ -44,8 +44,8 @@ def test_protocol_and_factory():
     for name in PLANNER_NAMES:
         assert isinstance(make_planner(name), Planner)
     assert make_planner("grounded", c2=3.0).c2 == 3.0
-    with pytest.raises(ValueError, match="unknown planner 'mcts'"):
-        make_planner("mcts")
+    with pytest.raises(ValueError, match="unknown planner 'nope'"):
+        make_planner("nope")
     with pytest.raises(ValueError, match="bad parameter"):
         make_planner("greedy", c2=1.0)
 

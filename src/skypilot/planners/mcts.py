@@ -478,6 +478,7 @@ class MCTSPlanner:
     c2: float | None = None
     c3: float | None = None
     tree_dump: str | None = None  # write tree.json / tree.txt of every search here
+    allow_unreachable: bool = False  # as the other planners: walled-in free cells are an input error
     last_result: SearchResult | None = field(default=None, init=False, repr=False)
     _engine: MCTS | None = field(default=None, init=False, repr=False)
 
@@ -495,6 +496,10 @@ class MCTSPlanner:
         if spec is not None and not isinstance(spec, MissionSpec):
             raise TypeError(f"spec must be a MissionSpec or None, got {type(spec).__name__}")
         t0 = time.perf_counter()
+        from skypilot.planners.problem import build_problem
+
+        # the same input checks (and one-line GridErrors) as every planner: start, empty map, walled-in cells
+        build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         res = self.engine().search(grid, coverage, start, spec, frozenset(no_fly), self.seed)
         self.last_result = res
         if self.tree_dump:
