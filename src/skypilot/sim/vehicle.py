@@ -394,8 +394,9 @@ class SimVehicle:
             self.stream_since = now
         self.last_setpoint = now
         self.setpoints_received += 1
-        if msg.type_mask & 0b111 == 0 and not all(math.isfinite(v) for v in (msg.x, msg.y, msg.z)):
-            # PX4 does not fly to NaN; the stream still proves the sender alive
+        if msg.type_mask & 0b111 == 0 and not all(math.isfinite(v) and abs(v) < 1e6
+                                                  for v in (msg.x, msg.y, msg.z)):
+            # PX4 does not fly to NaN (or 1000 km away); the stream still proves the sender alive
             self.rejected["non-finite setpoint"] += 1
         elif msg.type_mask & 0b111 == 0:  # position used
             if msg.coordinate_frame == px4.MAV_FRAME_BODY_NED:
