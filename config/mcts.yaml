@@ -25,6 +25,8 @@ actions:                    # action probabilities at a valid non-root node (A1 
 evaluate:
   compliance_from: model    # E from the A4 answer's SCORE (the paper) or computed (skypilot.compliance)
   evaluate_invalid: false   # invalid nodes score 0 anyway: no A4 call for them
+  a4: backend               # who answers A4: backend (a model call, the paper) or local (computed E and
+                            # stopping rule, no call: about 45 % fewer calls per episode with a model)
 generation:                 # decoding settings sent with every call (the seed is per node)
   max_new_tokens: 512
   temperature: 0.7

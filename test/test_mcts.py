@@ -26,7 +26,7 @@ def small_config(**kw) -> MCTSConfig:
     # every constant spelled out, so the hand computation below does not depend on config/mcts.yaml
     base = dict(rollouts=5, max_depth=3, root_children=2, children_per_node=2, max_nodes=64, time_budget_s=None, dedupe=False,
                 w=1.0, eps=1e-3, alpha=0.5, backprop_base="reward", weights=RewardWeights(1.0, 2.0, 1.0),
-                p_a2=0.15, p_a3=0.85, compliance_from="model", evaluate_invalid=False)
+                p_a2=0.15, p_a3=0.85, compliance_from="model", evaluate_invalid=False, a4="backend")
     base.update(kw)
     return MCTSConfig(**base).check()
 
@@ -120,6 +120,15 @@ def test_dedupe_scores_a_repeated_answer_without_a_call_and_stops_there():
         assert first.cells == n.cells and first.reward == n.reward and first.id < n.id
     distinct_valid = {tuple(n.cells) for n in r.nodes[1:] if n.valid}
     assert r.stats.by_action["A4"] == len(distinct_valid)
+
+
+def test_local_a4_gives_the_same_tree_without_the_calls():
+    """With the proposer, A4 answered locally (no call) is the same judgement: the same tree."""
+    a, b = small_search(seed=0), small_search(seed=0, a4="local")
+    assert [(n.answer, n.reward, n.q, n.n, n.terminal) for n in a.nodes] == [(n.answer, n.reward, n.q, n.n, n.terminal) for n in b.nodes]
+    assert "A4" not in b.stats.by_action and b.stats.calls == a.stats.calls - a.stats.by_action["A4"]
+    with pytest.raises(ValueError, match="a4"):
+        small_config(a4="nobody")
 
 
 def test_backprop_base_estimate_and_alpha_one():

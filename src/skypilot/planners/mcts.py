@@ -78,6 +78,7 @@ class MCTSConfig:
     p_a3: float = 0.85
     compliance_from: str = "model"
     evaluate_invalid: bool = False
+    a4: str = "backend"  # who answers A4: the backend (a model call) or local (the proposer's rule, no call)
     generation: dict[str, Any] = field(default_factory=lambda: {"max_new_tokens": 512, "temperature": 0.7, "top_p": 0.8, "top_k": 20})
     proposer: dict[str, Any] = field(default_factory=dict)
 
@@ -102,6 +103,7 @@ class MCTSConfig:
             weights=RewardWeights(float(r.get("c1", 1.0)), float(r.get("c2", 2.0)), float(r.get("c3", 1.0))),
             p_a2=float(a.get("A2", 0.15)), p_a3=float(a.get("A3", 0.85)),
             compliance_from=str(e.get("compliance_from", "model")), evaluate_invalid=bool(e.get("evaluate_invalid", False)),
+            a4=str(e.get("a4", "backend")),
             generation=dict(doc.get("generation") or cls().generation), proposer=dict(doc.get("proposer") or {}),
         )
         for k, v in overrides.items():
@@ -124,6 +126,8 @@ class MCTSConfig:
             raise ValueError("mcts: uct eps must be > 0 and w >= 0")
         if self.backprop_base not in ("reward", "estimate"):
             raise ValueError(f"mcts: backprop base must be reward or estimate, got {self.backprop_base!r}")
+        if self.a4 not in ("backend", "local"):
+            raise ValueError(f"mcts: evaluate a4 must be backend or local, got {self.a4!r}")
         if self.compliance_from not in ("model", "computed"):
             raise ValueError(f"mcts: compliance_from must be model or computed, got {self.compliance_from!r}")
         if self.p_a2 < 0 or self.p_a3 < 0 or self.p_a2 + self.p_a3 <= 0:
@@ -443,7 +447,12 @@ class MCTS:
             return
         ctx = PlanningContext(grid, coverage, start, Action.EVALUATE, spec, frozenset(no_fly), plan=list(node.cells or []),
                               feedback=tuple(s.problems))
-        text = self._call(ctx, a4_seed, stats)
+        if cfg.a4 == "local":  # the computed E and stopping rule, no model call (cheaper collections)
+            from skypilot.llm.proposer import ProposerBackend, ProposerConfig
+
+            text: str | None = ProposerBackend(ProposerConfig(weights=cfg.weights)).evaluate(ctx)
+        else:
+            text = self._call(ctx, a4_seed, stats)
         if text is not None:
             node.evaluation = text.strip()
             ev = parse_evaluation(text)
