@@ -281,3 +281,28 @@ def test_plan_service_latency_under_a_200_hz_instruction_flood_stays_within_3x(s
             break
     assert min(r["ratio_median"] for r in results) <= 3.0, [
         (round(r["quiet_median_s"] * 1e3, 2), round(r["flood_median_s"] * 1e3, 2)) for r in results]
+
+
+def test_an_instruction_burst_is_coalesced_and_the_latest_wins(graph, sample_map):
+    """Not a timing test: count how many of a 200-message burst the planner parses. Before,
+    each one was parsed and planned (the flood starved the plan service)."""
+    grid = load_map(sample_map)
+    probe = graph.node("burst_probe")
+    probe.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED).publish(coverage_map(grid, (0, 0)))
+    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("replan_on_cell_change", value=False)]))
+    assert graph.wait_for(lambda: planner.session.pose == (0, 0))
+    parsed: list[str] = []
+    set_instruction = planner.session.set_instruction
+    planner.session.set_instruction = lambda text: (parsed.append(text), set_instruction(text))[1]
+    pub = probe.create_publisher(String, "/skypilot/instruction", RELIABLE)
+    texts = ["cover the whole field", "cover the top half"] * 100
+    t0 = time.monotonic()
+    for text in texts:
+        pub.publish(String(data=text))
+        graph.executor.spin_once(timeout_sec=0.002)
+    burst_s = time.monotonic() - t0
+    # the last text arrives and is taken once the interval since the previous one has passed
+    assert graph.wait_for(lambda: parsed and parsed[-1] == texts[-1] and planner.session.instruction == texts[-1])
+    graph.wait_for(lambda: False, timeout_s=0.3)
+    interval = getattr(planner, "instruction_interval_s", 0.1)  # the default (also for the old node)
+    assert len(parsed) <= burst_s / interval + 3, (len(parsed), burst_s)
