@@ -45,6 +45,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     i.add_argument("--no-rh", action="store_true", help="leave out the receding-horizon row")
     i.add_argument("--no-progress", action="store_true", help="no progress bar")
     i.set_defaults(func=_instructions)
+    m = sub.add_parser("llm", help="the ablation: untrained / trained model with / without the map-aware decoder, + MCTS, grounded")
+    from skypilot.bench.llm import add_arguments as llm_arguments  # noqa: PLC0415 (no torch import at parse time)
+
+    llm_arguments(m)
+    m.set_defaults(func=_llm)
 
 
 MAX_EPISODES = 100_000
@@ -69,6 +74,13 @@ def _check_common(args: argparse.Namespace) -> None:
         if bad:
             raise ValueError(f"{flag}: unknown {'map family' if flag == '--families' else 'density'} "
                              f"{bad[0][:40]!r}; known: {', '.join(known)}")
+
+
+def _llm(args: argparse.Namespace) -> int:
+    from skypilot.bench.llm import run_cli  # noqa: PLC0415
+
+    _check_common(args)
+    return run_cli(args)
 
 
 def _instructions(args: argparse.Namespace) -> int:

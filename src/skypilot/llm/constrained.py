@@ -216,6 +216,9 @@ class WalkTracker:
         self._mask_first[:, self._first_col] = legal
         self._mask_after = np.zeros_like(self._mask_first)
         self._mask_after[:, self._after_col] = legal
+        self._has_move = legal.any(axis=1)
+        self._end_only = np.zeros((1, len(cand)), dtype=bool)
+        self._end_only[0, self._end_col] = True
         # token id -> move index (0..3), 4 = end, -1 = anything else (one array look-up per row)
         kind = np.full(int(cand.max()) + 1, -1, dtype=np.int64)
         kind[list(tokens.first)] = np.arange(4)
@@ -234,6 +237,15 @@ class WalkTracker:
     # -- what may come next ------------------------------------------------------------------
     def allowed(self) -> np.ndarray:
         c = self.constraint
+        if self.batch == 1:  # the decode loop's case: one table row and at most one OR
+            n = int(self.steps[0])
+            if self.done[0] or n >= c.max_moves:
+                return self._end_only.copy()
+            p = int(self.pos[0])
+            row = (self._mask_first if n == 0 else self._mask_after)[p]
+            if self.left[0] == 0 or not self._has_move[p]:
+                return (row | self._end_only[0])[None, :]
+            return row[None, :].copy()
         first = (self.steps == 0)[:, None]
         out = np.where(first, self._mask_first[self.pos], self._mask_after[self.pos])  # [B, K], a copy
         stop = self.done | (self.steps >= c.max_moves)

@@ -1,0 +1,615 @@
+"""``skypilot bench llm``: the paper's ablation (Fig. 6) in our terms, and what decoding costs.
+
+Rows, over the Table I maps (``skypilot.bench.table1.episode_map``: same seeds, same starts):
+
+* ``untrained`` / ``untrained, no mask``: the trained model's architecture with random weights,
+  with and without the map-aware decoder (:mod:`skypilot.llm.constrained`);
+* ``trained`` / ``trained, no mask``: the model from ``make model``, with and without it;
+  these four rows are the model's own answer (one A1 generation, no repair, no completion:
+  an invalid answer counts as a failed mission, CSI 0);
+* ``llm planner``: what the planner node flies (``planner: llm``): trained + constrained, the
+  validator, repair, grounded completion of a walk left short;
+* ``trained + MCTS``: stage 1's search at test time (``skypilot.planners.mcts``) with the
+  trained model, constrained, as the policy of A1-A3 (sampled; A4 computed, the model was not
+  trained to judge); fewer episodes (``mcts_episodes``: about ten generations per plan);
+* ``lora`` (when a LoRA directory is configured), ``grounded``, ``greedy``.
+
+Per row: CR, DR, SR, CSI (the paper's, per episode CR x success), moves against the proved
+minimum (``reference`` walks cached by ``bench table1``, complete-coverage episodes whose
+minimum is proved), the share of episodes with fewer moves than ``greedy``, latency per plan
+(p50, p95), new tokens and tokens/s.
+
+``costs``: the decoder's per-token price on a fresh model of the issue's size (about 4 M
+parameters, hidden 256, 4 layers) for whole 10 x 10 plans of 90 moves: the model's forward per
+token, the constraint's share (tracker + mask) in the lean loop and as a ``LogitsProcessor``
+inside ``model.generate``, ``generate`` without the processor, and the processor on a
+151,936-entry (Qwen) score vector.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+# light imports only: `skypilot` registers this module's arguments at every start
+from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.grid import Cell, GridMap
+from skypilot.llm.backend import Action, Completion, GenerationParams, PlanningContext
+
+REPO = Path(__file__).resolve().parents[3]
+DEFAULT_CONFIG = REPO / "config" / "bench" / "llm.yaml"
+PAPER_DENSE = {  # the paper's ablation (Sec. V-D, dense maps): CR, DR, CSI (%), latency (s)
+    "Qwen3-4B+CoT (paper)": {"cr": 64.32},
+    "Qwen3-4B-LoRA (paper)": {"cr": 71.30},
+    "Qwen3-4B+MCTS (paper)": {"cr": 93.82, "dr": 0.31, "csi": 92.00, "latency_s": 20.26},
+    "Skypilot (paper)": {"cr": 84.76, "dr": 1.50, "csi": 59.33, "latency_s": 4.37},
+}
+ROWS = ("untrained, no mask", "untrained", "trained, no mask", "trained", "llm planner", "trained + MCTS",
+        "lora", "grounded", "greedy")
+
+
+@dataclass
+class LLMBenchConfig:
+    episodes: int = 50
+    seed: int = 0
+    size: tuple[int, int] = (10, 10)
+    families: tuple[str, ...] = ("blocks", "scattered")
+    densities: tuple[str, ...] = ("sparse", "medium", "dense")
+    model: str | None = "models/skypilot-tiny"
+    lora_model: str | None = None
+    untrained_seed: int = 0
+    moves_per_cell: float = 3.0
+    threads: int = 1
+    mcts_episodes: int = 5
+    mcts_rollouts: int = 8
+    mcts_temperature: float = 0.7
+    reference_cache: str | None = "bench/results/table1-seed0/reference_cache.json"
+    costs: dict[str, Any] = field(default_factory=dict)
+    rows: tuple[str, ...] = ROWS
+
+    @classmethod
+    def load(cls, path: str | Path | None = None, **overrides: Any) -> LLMBenchConfig:
+        p = Path(path) if path else DEFAULT_CONFIG
+        if path and not p.exists():
+            raise FileNotFoundError(f"bench config not found: {p}")
+        doc = (yaml.safe_load(p.read_text()) or {}) if p.exists() else {}
+        if not isinstance(doc, dict):
+            raise ValueError(f"{p}: not a bench config (a mapping)")
+        known = set(cls.__dataclass_fields__)
+        bad = set(doc) - known
+        if bad:
+            raise ValueError(f"{p}: unknown keys {sorted(bad)}")
+        for k in ("size", "families", "densities", "rows"):
+            if k in doc:
+                doc[k] = tuple(doc[k])
+        cfg = cls(**doc)
+        for k, v in overrides.items():
+            if v is not None:
+                setattr(cfg, k, v)
+        if cfg.episodes < 1:
+            raise ValueError(f"--episodes must be at least 1, got {cfg.episodes}")
+        return cfg
+
+
+def _resolve(path: str | None) -> str | None:
+    if not path:
+        return None
+    p = Path(path)
+    return str(p if p.is_absolute() or p.exists() else REPO / p)
+
+
+# --- one episode -----------------------------------------------------------------------------
+def _record(grid: GridMap, start: Cell, cells: list[Cell], valid: bool, latency_s: float,
+            new_tokens: int = 0, tokens_per_s: float = 0.0, **extra: Any) -> dict[str, Any]:
+    m = evaluate_trajectory(grid, [start, *cells])
+    ok = valid and m.success
+    return {"cr": m.coverage_rate, "dr": m.duplicate_rate, "success": ok, "csi": m.coverage_rate if ok else 0.0,
+            "path_length": m.path_length, "latency_s": latency_s, "new_tokens": new_tokens,
+            "tokens_per_s": tokens_per_s, **extra}
+
+
+def _raw(planner: Any, grid: GridMap, start: Cell) -> dict[str, Any]:
+    """The model's own answer: one A1 generation, nothing repaired or completed."""
+    from skypilot.llm.constrained import MapConstraint
+
+    t0 = time.perf_counter()
+    c = MapConstraint.build(grid, None, start, moves_per_cell=planner.moves_per_cell)
+    ctx = PlanningContext(grid, CoverageState.empty(grid), start)
+    a = planner._generate(planner.lm, ctx, c)
+    wall = time.perf_counter() - t0
+    return _record(grid, start, a.cells, not a.problems, wall, a.new_tokens, a.tokens_per_s,
+                   problems=a.problems[:2], model_moves=len(a.cells))
+
+
+def _planned(planner: Any, grid: GridMap, start: Cell) -> dict[str, Any]:
+    t0 = time.perf_counter()
+    plan = planner.plan(grid, None, start)
+    wall = time.perf_counter() - t0
+    ex = plan.extras or {}
+    return _record(grid, start, list(plan.cells), not validate_plan(grid, start, plan.cells), wall,
+                   int(ex.get("new_tokens", 0)), float(ex.get("tokens_per_s", 0.0)), path=ex.get("path", plan.planner))
+
+
+class ConstrainedLLMBackend:
+    """An :class:`~skypilot.llm.backend.LLMBackend` over a local model with the map-aware
+    decoder, for MCTS at test time: A1-A3 are constrained (sampled under the call's seed) on
+    the context's map; A4 is not asked of the model (it was trained on A1 answers only): the
+    answer says CONTINUE and the search computes E itself (``compliance_from: computed``)."""
+
+    name = "constrained"
+
+    def __init__(self, model_dir: str, moves_per_cell: float = 3.0, threads: int = 1):
+        from skypilot.planners.llm import LLMPlanner
+
+        self.model = model_dir
+        self.planner = LLMPlanner(model=model_dir, moves_per_cell=moves_per_cell, threads=threads)
+
+    def chat(self, messages: Any, params: GenerationParams = GenerationParams(),
+             context: PlanningContext | None = None) -> Completion:
+        from skypilot.llm.constrained import MapConstraint, WalkTracker
+        from skypilot.llm.decode import decode, prompt_ids, torch_threads
+
+        t0 = time.perf_counter()
+        if context is None or context.action is Action.EVALUATE:
+            return Completion("CONTINUE", 0, 1, time.perf_counter() - t0, self.name, self.model)
+        lm = self.planner.lm
+        c = MapConstraint.build(context.grid, context.coverage, context.start, context.spec, context.no_fly,
+                                horizon=context.horizon, moves_per_cell=self.planner.moves_per_cell)
+        ids = prompt_ids(lm.tokenizer, messages)
+        with lm.lock, torch_threads(self.planner.threads):
+            r = decode(lm.model, ids, lm.tokens, WalkTracker(c, lm.tokens), temperature=params.temperature,
+                       top_k=params.top_k, top_p=params.top_p, seed=params.seed, tokenizer=lm.tokenizer)
+        return Completion(r.text, r.prompt_tokens, r.new_tokens, time.perf_counter() - t0, self.name, self.model)
+
+
+def _mcts(backend: ConstrainedLLMBackend, cfg: LLMBenchConfig) -> Any:
+    from skypilot.planners.mcts import MCTS, MCTSConfig
+
+    mc = MCTSConfig.load(None, rollouts=cfg.mcts_rollouts)
+    mc.compliance_from = "computed"
+    mc.generation = {**mc.generation, "temperature": cfg.mcts_temperature}
+    return MCTS(mc, backend)
+
+
+def _mcts_one(engine: Any, grid: GridMap, start: Cell, seed: int) -> dict[str, Any]:
+    t0 = time.perf_counter()
+    res = engine.search(grid, CoverageState.empty(grid), start, None, frozenset(), seed)
+    wall = time.perf_counter() - t0
+    cells = list(res.best_cells)
+    return _record(grid, start, cells, res.best is not None and not validate_plan(grid, start, cells), wall,
+                   int(res.stats.completion_tokens) if hasattr(res.stats, "completion_tokens") else 0, 0.0,
+                   nodes=len(res.nodes) - 1, calls=int(res.stats.calls))
+
+
+# --- the run ---------------------------------------------------------------------------------
+def _untrained_dir(trained: str, seed: int, out: Path) -> str:
+    """The trained model's architecture and tokenizer with random weights (seeded)."""
+    import torch
+    from transformers import AutoConfig, AutoModelForCausalLM, AutoTokenizer
+
+    d = out / f"untrained-seed{seed}"
+    if (d / "config.json").is_file():
+        return str(d)
+    cfg = AutoConfig.from_pretrained(trained, local_files_only=True)
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(seed)
+        model = AutoModelForCausalLM.from_config(cfg)
+    d.mkdir(parents=True, exist_ok=True)
+    model.save_pretrained(str(d))
+    AutoTokenizer.from_pretrained(trained, local_files_only=True).save_pretrained(str(d))
+    return str(d)
+
+
+def _reference(cfg: LLMBenchConfig) -> dict[str, Any]:
+    path = _resolve(cfg.reference_cache)
+    if not path or not Path(path).is_file():
+        return {}
+    return json.loads(Path(path).read_text())
+
+
+def _ref_key(f: str, d: str, e: int, cfg: LLMBenchConfig) -> str:
+    return f'{f}/{d}/{e}/seed{cfg.seed}/{cfg.size[0]}x{cfg.size[1]}/{{"time_limit_s": 60}}'
+
+
+def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: Any = print) -> dict[str, Any]:
+    from tqdm import tqdm
+
+    from skypilot.bench.table1 import episode_map
+    from skypilot.planners import make_planner
+    from skypilot.planners.llm import LLMPlanner
+
+    out.mkdir(parents=True, exist_ok=True)
+    rows = [r for r in cfg.rows if r in ROWS]
+    needs_model = any(r not in ("grounded", "greedy") for r in rows)
+    trained = _resolve(cfg.model) if needs_model else None
+    if trained and not (Path(trained) / "config.json").is_file():
+        raise ValueError(f"trained model {trained} not found (make model, or --model DIR)")
+    if not trained:
+        rows = [r for r in rows if r in ("grounded", "greedy")]
+    lora = _resolve(cfg.lora_model)
+    if not lora:
+        rows = [r for r in rows if r != "lora"]
+    makers: dict[str, Any] = {}
+    if trained:
+        untrained = _untrained_dir(trained, cfg.untrained_seed, out)
+        kw = {"moves_per_cell": cfg.moves_per_cell, "threads": cfg.threads}
+        makers = {
+            "untrained": (LLMPlanner(model=untrained, **kw), _raw),
+            "untrained, no mask": (LLMPlanner(model=untrained, constrained=False, **kw), _raw),
+            "trained": (LLMPlanner(model=trained, **kw), _raw),
+            "trained, no mask": (LLMPlanner(model=trained, constrained=False, **kw), _raw),
+            "llm planner": (LLMPlanner(model=trained, **kw), _planned),
+        }
+        if lora:
+            makers["lora"] = (LLMPlanner(model=lora, **kw), _raw)
+        if "trained + MCTS" in rows:
+            try:
+                makers["trained + MCTS"] = (_mcts(ConstrainedLLMBackend(trained, cfg.moves_per_cell, cfg.threads), cfg), None)
+            except ImportError:
+                rows.remove("trained + MCTS")
+    makers["grounded"] = (make_planner("grounded"), _planned)
+    makers["greedy"] = (make_planner("greedy"), _planned)
+    for unc in ("untrained, no mask", "trained, no mask", "lora"):
+        if unc in makers:  # an unconstrained answer may babble: stop a little past the move limit
+            makers[unc][0].max_new_tokens = int(cfg.moves_per_cell * cfg.size[0] * cfg.size[1]) + 8
+    cells = [(f, d) for f in cfg.families for d in cfg.densities]
+    n_mcts = min(cfg.mcts_episodes, cfg.episodes)
+    total = sum(cfg.episodes if r != "trained + MCTS" else n_mcts for r in rows) * len(cells)
+    bar = tqdm(total=total, desc="bench llm", unit="plan", disable=not progress, dynamic_ncols=True)
+    ref = _reference(cfg)
+    records: dict[str, dict[str, dict[str, list[dict[str, Any]]]]] = {f: {d: {} for d in cfg.densities} for f in cfg.families}
+    for f, d in cells:
+        maps = [episode_map(f, d, e, cfg.seed, cfg.size) for e in range(cfg.episodes)]
+        for r in rows:
+            obj, run = makers[r]
+            recs = []
+            for e, (grid, start) in enumerate(maps):
+                if r == "trained + MCTS":
+                    if e >= n_mcts:
+                        break
+                    rec = _mcts_one(obj, grid, start, cfg.seed * 1000 + e)
+                else:
+                    rec = run(obj, grid, start)
+                rr = ref.get(_ref_key(f, d, e, cfg))
+                if rr and rr.get("optimal"):
+                    rec["reference_moves"] = int(rr["path_length"])
+                rec["episode"] = e
+                recs.append(rec)
+                bar.update(1)
+            records[f][d][r] = recs
+            bar.set_postfix_str(f"{f}/{d} {r}")
+    bar.close()
+    summary = {f: {d: {r: summarise(records[f][d][r], records[f][d].get("greedy")) for r in records[f][d]}
+                   for d in cfg.densities} for f in cfg.families}
+    doc = {
+        "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
+        "models": {"trained": trained, "untrained": makers["untrained"][0].model if "untrained" in makers else None,
+                   "parameters": makers["trained"][0].lm.parameters if "trained" in makers else None},
+        "summary": summary,
+        "paper_dense": PAPER_DENSE,
+        "episodes": records,
+    }
+    return doc
+
+
+def summarise(recs: list[dict[str, Any]], greedy: list[dict[str, Any]] | None) -> dict[str, Any]:
+    if not recs:
+        return {}
+    lat = sorted(r["latency_s"] for r in recs)
+    complete = [r for r in recs if r["success"] and r["cr"] >= 1.0 - 1e-9]
+    ratios = [r["path_length"] / r["reference_moves"] for r in complete if r.get("reference_moves")]
+    by_ep = {g["episode"]: g for g in (greedy or [])}
+    fewer = [r["path_length"] < by_ep[r["episode"]]["path_length"] for r in complete if r["episode"] in by_ep]
+    tps = [r["tokens_per_s"] for r in recs if r.get("tokens_per_s")]
+    return {
+        "episodes": len(recs),
+        "cr_mean": statistics.fmean(r["cr"] for r in recs),
+        "dr_mean": statistics.fmean(r["dr"] for r in recs),
+        "sr": statistics.fmean(1.0 if r["success"] else 0.0 for r in recs),
+        "csi": statistics.fmean(r["csi"] for r in recs),
+        "complete_share": len(complete) / len(recs),
+        "moves_vs_min_mean": statistics.fmean(ratios) if ratios else None,
+        "moves_vs_min_n": len(ratios),
+        "fewer_than_greedy_share": (sum(fewer) / len(recs)) if greedy and fewer is not None else None,
+        "latency_p50_s": lat[len(lat) // 2],
+        "latency_p95_s": lat[min(len(lat) - 1, int(0.95 * len(lat)))],
+        "new_tokens_mean": statistics.fmean(r.get("new_tokens", 0) for r in recs),
+        "tokens_per_s_mean": statistics.fmean(tps) if tps else None,
+    }
+
+
+# --- decode costs ----------------------------------------------------------------------------
+def decode_costs(cfg: LLMBenchConfig, model_dir: str | None = None, log: Any = print) -> dict[str, Any]:
+    """Per-token model and constraint time on a fresh model of ``costs.shape`` (and on
+    ``model_dir`` when given) for ``costs.maps`` whole 10 x 10 plans of ``costs.moves`` moves."""
+    import torch
+    from transformers import Qwen3ForCausalLM
+
+    from skypilot.bench.table1 import episode_map as emap
+    from skypilot.llm.constrained import MapConstraint, MapLogitsProcessor, MoveTokens, WalkTracker, logits_processor_list
+    from skypilot.llm.decode import decode, prompt_ids, torch_threads
+    from skypilot.llm.prompts import build_messages
+    from skypilot.llm.tiny import TinyModelConfig, qwen3_config
+    from skypilot.llm.tokenizer import build_domain_tokenizer
+
+    c = {"maps": 20, "moves": 90, "shape": {}, **(cfg.costs or {})}
+    tok = build_domain_tokenizer()
+    shape = TinyModelConfig(**{**TinyModelConfig().__dict__, **c["shape"]})
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(0)
+        fresh = Qwen3ForCausalLM(qwen3_config(tok, shape)).eval()
+    models = [("fresh", fresh, tok)]
+    if model_dir:
+        from skypilot.planners.llm import load_model
+
+        lm = load_model(model_dir)
+        models.append(("trained", lm.model, lm.tokenizer))
+    out: dict[str, Any] = {"threads": cfg.threads, "moves": c["moves"], "maps": c["maps"]}
+    with torch_threads(cfg.threads):
+        for label, model, tk in models:
+            mt = MoveTokens.from_tokenizer(tk)
+            lean, hf, hf_free, proc_us = [], [], [], []
+            for e in range(int(c["maps"])):
+                grid, start = emap("blocks", "medium", e, 7, (10, 10))
+                ids = prompt_ids(tk, build_messages(PlanningContext(grid, CoverageState.empty(grid), start)))
+                con = MapConstraint.build(grid, None, start, max_moves=int(c["moves"]))
+                r = decode(model, ids, mt, WalkTracker(con, mt))
+                lean.append(r)
+                if label == "fresh" and e < max(3, int(c["maps"]) // 4):
+                    # generate + processor, timing the processor's calls from inside
+                    procs = logits_processor_list(con, mt)
+                    inner = procs[0]
+                    spent = [0.0]
+
+                    def timed(i: Any, s: Any, _p: Any = inner, _t: list[float] = spent) -> Any:
+                        t0 = time.perf_counter()
+                        o = _p.__class__.__call__(_p, i, s)
+                        _t[0] += time.perf_counter() - t0
+                        return o
+
+                    procs[0] = timed
+                    pid = torch.as_tensor([ids])
+                    t0 = time.perf_counter()
+                    with torch.inference_mode():
+                        seq = model.generate(pid, attention_mask=torch.ones_like(pid), logits_processor=procs,
+                                             do_sample=False, max_new_tokens=int(c["moves"]) + 1,
+                                             eos_token_id=list(mt.end), pad_token_id=tok.pad_token_id)
+                    n = seq.shape[1] - len(ids)
+                    hf.append(((time.perf_counter() - t0), n, spent[0]))
+                    t0 = time.perf_counter()
+                    with torch.inference_mode():
+                        seq = model.generate(pid, attention_mask=torch.ones_like(pid), do_sample=False,
+                                             min_new_tokens=n, max_new_tokens=n, pad_token_id=tok.pad_token_id)
+                    hf_free.append((time.perf_counter() - t0, seq.shape[1] - len(ids)))
+            per_tok = [(r.decode_s - r.constraint_s) / r.new_tokens for r in lean]
+            cons = [r.constraint_s / r.new_tokens for r in lean]
+            tot = sorted(r.total_s for r in lean)
+            row = {
+                "parameters": sum(p.numel() for p in model.parameters()),
+                "prompt_tokens_mean": statistics.fmean(r.prompt_tokens for r in lean),
+                "new_tokens_mean": statistics.fmean(r.new_tokens for r in lean),
+                "prefill_ms_p50": 1e3 * statistics.median(r.prefill_s for r in lean),
+                "model_ms_per_token_p50": 1e3 * statistics.median(per_tok),
+                "constraint_us_per_token_p50": 1e6 * statistics.median(cons),
+                "constraint_share_of_token": statistics.median(cons) / statistics.median(per_tok),
+                "plan_s_p50": tot[len(tot) // 2],
+                "plan_s_p95": tot[min(len(tot) - 1, int(0.95 * len(tot)))],
+                "tokens_per_s_p50": statistics.median(r.tokens_per_s for r in lean),
+            }
+            if hf:
+                row["generate_ms_per_token_p50"] = 1e3 * statistics.median(t / n for t, n, _ in hf)
+                row["generate_processor_us_per_token_p50"] = 1e6 * statistics.median(s / n for _, n, s in hf)
+                row["generate_plan_s_p50"] = statistics.median(t for t, _, _ in hf)
+                row["generate_no_processor_ms_per_token_p50"] = 1e3 * statistics.median(t / n for t, n in hf_free)
+            out[label] = row
+            log(f"costs {label}: {json.dumps({k: round(v, 4) if isinstance(v, float) else v for k, v in row.items()})}")
+        # the processor on Qwen's vocabulary: the same masks over a 151,936-entry score vector
+        from skypilot.llm.tokenizer import TokenizerError
+
+        try:
+            from skypilot.llm.tokenizer import qwen_tokenizer
+
+            qmt = MoveTokens.from_tokenizer(qwen_tokenizer())
+            grid, start = emap("blocks", "medium", 0, 7, (10, 10))
+            proc = MapLogitsProcessor(MapConstraint.build(grid, None, start, max_moves=int(c["moves"])), qmt)
+            ids = torch.zeros(1, 300, dtype=torch.long)
+            scores = torch.randn(1, 151_936)
+            proc(ids, scores)
+            t0 = time.perf_counter()
+            n = 0
+            for _ in range(int(c["moves"])):
+                s = proc(ids, scores)
+                nxt = s.argmax(-1, keepdim=True)
+                if int(nxt) in qmt.end:
+                    break
+                ids = torch.cat([ids, nxt], dim=1)
+                n += 1
+            out["qwen_processor_us_per_token"] = 1e6 * (time.perf_counter() - t0) / max(n, 1)
+        except (ImportError, TokenizerError) as exc:
+            out["qwen_processor_us_per_token"] = None
+            out["qwen_note"] = str(exc)
+    return out
+
+
+# --- outputs ---------------------------------------------------------------------------------
+def _pct(v: float | None, nd: int = 2) -> str:
+    return "–" if v is None else f"{100 * v:.{nd}f}"
+
+
+def render_table(doc: dict[str, Any]) -> str:
+    lines = ["# skypilot bench llm: the ablation on the Table I maps", ""]
+    cfg = doc["config"]
+    lines.append(f"Episodes per family and density: {cfg['episodes']} (trained + MCTS: {min(cfg['mcts_episodes'], cfg['episodes'])}); "
+                 f"seed {cfg['seed']}; model `{doc['models'].get('trained')}` ({doc['models'].get('parameters') or '?'} parameters); "
+                 f"move limit {cfg['moves_per_cell']} x cells to cover; {cfg['threads']} torch thread(s).")
+    lines.append("Rows without \"planner\" are the model's own single answer (no repair, no completion; an invalid answer "
+                 "is a failed mission). Moves / min: complete-coverage episodes against the proved minimum walk.")
+    lines.append("")
+    for f, by_d in doc["summary"].items():
+        for d, by_r in by_d.items():
+            lines += [f"## {f} / {d}", "",
+                      "| row | CR % | DR % | SR % | CSI % | complete % | moves / min | fewer moves than greedy % | p50 latency s | p95 s | tokens | tokens/s |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            for r, s in by_r.items():
+                if not s:
+                    continue
+                mv = "–" if s["moves_vs_min_mean"] is None else f"{s['moves_vs_min_mean']:.3f} ({s['moves_vs_min_n']})"
+                tps = "–" if not s["tokens_per_s_mean"] else f"{s['tokens_per_s_mean']:.0f}"
+                lines.append(f"| {r} | {_pct(s['cr_mean'])} | {_pct(s['dr_mean'])} | {_pct(s['sr'], 1)} | {_pct(s['csi'])} | "
+                             f"{_pct(s['complete_share'], 1)} | {mv} | {_pct(s['fewer_than_greedy_share'], 1)} | "
+                             f"{s['latency_p50_s']:.3f} | {s['latency_p95_s']:.3f} | {s['new_tokens_mean']:.0f} | {tps} |")
+            if d == "dense":
+                for name, p in doc["paper_dense"].items():
+                    lines.append(f"| {name} | {p.get('cr', '–')} | {p.get('dr', '–')} | – | {p.get('csi', '–')} | – | – | – | "
+                                 f"{p.get('latency_s', '–')} | – | – | – |")
+            lines.append("")
+    costs = doc.get("costs")
+    if costs:
+        lines += ["## Decoding costs (whole 10 x 10 plans)", "",
+                  "| model | parameters | prompt tokens | new tokens | prefill ms | model ms/token | constraint µs/token | share | plan s p50 | plan s p95 | tokens/s |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for label in ("fresh", "trained"):
+            r = costs.get(label)
+            if not r:
+                continue
+            lines.append(f"| {label} | {r['parameters']:,} | {r['prompt_tokens_mean']:.0f} | {r['new_tokens_mean']:.0f} | "
+                         f"{r['prefill_ms_p50']:.1f} | {r['model_ms_per_token_p50']:.2f} | {r['constraint_us_per_token_p50']:.1f} | "
+                         f"{100 * r['constraint_share_of_token']:.1f} % | {r['plan_s_p50']:.3f} | {r['plan_s_p95']:.3f} | {r['tokens_per_s_p50']:.0f} |")
+        fr = costs.get("fresh", {})
+        if "generate_ms_per_token_p50" in fr:
+            lines += ["", f"`model.generate` on the fresh model: {fr['generate_ms_per_token_p50']:.2f} ms/token with the "
+                      f"processor ({fr['generate_processor_us_per_token_p50']:.1f} µs/token of it in the processor), "
+                      f"{fr['generate_no_processor_ms_per_token_p50']:.2f} ms/token without; a whole plan "
+                      f"{fr['generate_plan_s_p50']:.3f} s p50 (lean loop: {fr['plan_s_p50']:.3f} s)."]
+        if costs.get("qwen_processor_us_per_token"):
+            lines.append(f"The processor on a Qwen-sized (151,936) score vector: {costs['qwen_processor_us_per_token']:.1f} µs per token.")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def write_plot(doc: dict[str, Any], out: Path) -> Path | None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fams = list(doc["summary"])
+    if not fams:
+        return None
+    dens = list(doc["summary"][fams[0]])
+    rows = [r for r in ROWS if any(r in doc["summary"][f][d] for f in fams for d in dens)]
+    fig, axes = plt.subplots(len(fams), 2, figsize=(14, 4.2 * len(fams)), squeeze=False)
+    width = 0.8 / max(len(rows), 1)
+    for i, f in enumerate(fams):
+        for j, (metric, key, scale) in enumerate((("CSI (%)", "csi", 100), ("moves / proved minimum", "moves_vs_min_mean", 1))):
+            ax = axes[i][j]
+            for k, r in enumerate(rows):
+                vals = [(doc["summary"][f][d].get(r) or {}).get(key) for d in dens]
+                xs = [x + (k - (len(rows) - 1) / 2) * width for x in range(len(dens))]
+                ax.bar(xs, [0 if v is None else scale * v for v in vals], width, label=r)
+            ax.set_xticks(range(len(dens)), dens)
+            ax.set_title(f"{f}: {metric}")
+            ax.grid(axis="y", alpha=0.3)
+            if key == "moves_vs_min_mean":
+                ax.set_ylim(0.9, None)
+    axes[0][0].legend(fontsize=7, loc="lower left")
+    fig.suptitle("skypilot bench llm: untrained / trained, with / without the map-aware decoder")
+    fig.tight_layout()
+    p = out / "ablation.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    return p
+
+
+def write_outputs(doc: dict[str, Any], out: Path, plots: bool = True) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    files = [out / "results.json", out / "table.md"]
+    files[0].write_text(json.dumps(doc, indent=1, default=lambda o: o.item() if hasattr(o, "item") else str(o)))
+    files[1].write_text(render_table(doc))
+    if plots:
+        p = write_plot(doc, out)
+        if p is not None:
+            files.append(p)
+    return files
+
+
+def summary_lines(doc: dict[str, Any]) -> list[str]:
+    lines = []
+    for f, by_d in doc["summary"].items():
+        for d, by_r in by_d.items():
+            for r, s in by_r.items():
+                if not s:
+                    continue
+                mv = "-" if s["moves_vs_min_mean"] is None else f"{s['moves_vs_min_mean']:.3f}"
+                lines.append(f"{f:9s} {d:6s} {r:20s} CR {100 * s['cr_mean']:6.2f} DR {100 * s['dr_mean']:5.2f} "
+                             f"CSI {100 * s['csi']:6.2f} moves/min {mv} p50 {s['latency_p50_s']:.3f} s")
+    c = doc.get("costs", {})
+    for label in ("fresh", "trained"):
+        if label in c:
+            r = c[label]
+            lines.append(f"costs {label}: model {r['model_ms_per_token_p50']:.2f} ms/token, constraint "
+                         f"{r['constraint_us_per_token_p50']:.1f} us/token, plan p50 {r['plan_s_p50']:.3f} s")
+    return lines
+
+
+def add_arguments(p: Any) -> None:
+    p.add_argument("--model", default=None, metavar="DIR", help="trained model directory (default: config, models/skypilot-tiny)")
+    p.add_argument("--lora-model", default=None, metavar="DIR", help="a LoRA-tuned model directory (merged) for the LoRA row")
+    p.add_argument("--episodes", type=int, default=None, help="episodes per family and density (default: config, 50)")
+    p.add_argument("--mcts-episodes", type=int, default=None, help="episodes per cell for the trained + MCTS row (default 5)")
+    p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--families", default=None, help="comma list, e.g. blocks,scattered")
+    p.add_argument("--densities", default=None, help="comma list of sparse,medium,dense")
+    p.add_argument("--rows", default=None, help=f"comma list of rows (default all): {', '.join(ROWS)}")
+    p.add_argument("--config", default=None, help="bench YAML (default config/bench/llm.yaml)")
+    p.add_argument("--out", required=True, help="output directory (results.json, table.md, ablation.png)")
+    p.add_argument("--costs-only", action="store_true", help="only the decoding-cost measurement")
+    p.add_argument("--no-costs", action="store_true", help="skip the decoding-cost measurement")
+    p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--no-progress", action="store_true")
+
+
+def run_cli(args: Any) -> int:
+    import sys
+
+    def split(v: str | None) -> tuple[str, ...] | None:
+        return None if v is None else tuple(x.strip() for x in v.split(",") if x.strip())
+
+    rows = split(args.rows)
+    if rows:
+        bad = [r for r in rows if r not in ROWS]
+        if bad:
+            raise ValueError(f"--rows: unknown row {bad[0][:40]!r}; known: {', '.join(ROWS)}")
+    if args.mcts_episodes is not None and args.mcts_episodes < 0:
+        raise ValueError(f"--mcts-episodes must be at least 0, got {args.mcts_episodes}")
+    cfg = LLMBenchConfig.load(args.config, episodes=args.episodes, seed=args.seed, model=args.model,
+                              lora_model=args.lora_model, mcts_episodes=args.mcts_episodes,
+                              families=split(args.families), densities=split(args.densities), rows=rows)
+    out = Path(args.out)
+    t0 = time.perf_counter()
+
+    def log(s: str) -> None:
+        print(s, file=sys.stderr)
+
+    if args.costs_only:
+        doc: dict[str, Any] = {"config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
+                               "models": {}, "summary": {}, "paper_dense": PAPER_DENSE}
+    else:
+        doc = run_llm_bench(cfg, out, progress=not args.no_progress, log=log)
+    if not args.no_costs:
+        trained = _resolve(cfg.model)
+        doc["costs"] = decode_costs(cfg, trained if trained and Path(trained, "config.json").is_file() else None, log=log)
+    files = write_outputs(doc, out, plots=not args.no_plots and not args.costs_only)
+    print("\n".join(summary_lines(doc)))
+    print(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
+__all__ = ["ConstrainedLLMBackend", "LLMBenchConfig", "ROWS", "add_arguments", "decode_costs", "render_table",
+           "run_cli", "run_llm_bench", "summarise", "write_outputs"]
