@@ -56,7 +56,7 @@ bench: setup
 # trained from scratch on it (config/train/tiny.yaml; about 50 minutes on 2 cores). Both steps
 # resume after a kill; a finished run is only re-exported.
 MODEL_DIR ?= models/skypilot-tiny
-MODEL_SAMPLES ?= 10000
+MODEL_SAMPLES ?= 6400
 MODEL_DATA ?= out/stage1/teacher-$(MODEL_SAMPLES).jsonl
 MODEL_ARGS ?=
 

@@ -169,6 +169,8 @@ def _export(out: Path, model: Any, optimizer: Any, tokenizer: Any, cfg: TrainCon
         target = model.merge_and_unload()
         model_sd = None
     if model_sd is not None:
+        if getattr(target.config, "tie_word_embeddings", False):
+            model_sd.pop("lm_head.weight", None)  # the embedding's alias, as save_pretrained writes it
         target.save_pretrained(str(out), state_dict=model_sd)
     else:
         target.save_pretrained(str(out))

@@ -5,9 +5,11 @@ planner (plain coverage) or the mission planner (with an operator instruction) g
 States are what the ``llm`` planner meets: fresh missions from a random start on
 ``generate_map`` maps of every family and density, and mid-mission states (the drone has flown
 part of the grounded walk, those cells are visited, the plan is the replan from there), because
-the planner node replans at every cell. Lines have ``skypilot collect``'s form
-(``id``, ``seed``, ``messages``, ``metrics``, ``meta``). Map seeds start at 10,000,000, far from
-the benchmark's (``seed * 100003 + episode``), so no benchmark map is trained on.
+the planner node replans at every cell. The states are seeded; the plans come from time-budgeted
+searches, so under another CPU load a plan may differ by a few moves. Lines have the form of
+``skypilot collect``'s (``id``, ``seed``, ``messages``, ``metrics``, ``meta``). Map seeds start
+at 10,000,000, far from the benchmark's (``seed * 100003 + episode``), so no benchmark map is
+trained on.
 
     python -m skypilot.train.teacher_data --samples 12000 --out data/stage1/teacher.jsonl
 """
@@ -53,8 +55,6 @@ def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
     density = mix.densities[int(rng.integers(len(mix.densities)))]
     map_seed = MAP_SEED_BASE + seed * 1_000_003 + index
     grid = generate_map(family, density, mix.size[0], mix.size[1], seed=map_seed)
-    free = grid.free_cells()
-    start = free[int(rng.integers(len(free)))]
     u = float(rng.random())
     kind = "mid_mission" if u < mix.mid_mission else "instruction" if u < mix.mid_mission + mix.instruction else "fresh"
     spec, text = None, None
@@ -64,6 +64,8 @@ def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
         text = instruction_set(map_seed, 1, grid.width, grid.height)[0]
         spec = parse_instruction(text, grid.width, grid.height)
     no_fly = frozenset(spec.avoid_cells()) if spec is not None else frozenset()
+    free = [c for c in grid.free_cells() if c not in no_fly]  # the drone never starts in a no-fly cell
+    start = free[int(rng.integers(len(free)))]
     coverage = CoverageState.empty(grid)
     if kind != "fresh" or rng.random() >= mix.start_unvisited:
         coverage.visit(start)
@@ -77,7 +79,9 @@ def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
     planner = make_planner("mission" if spec is not None else "grounded")
     plan = planner.plan(grid, coverage, start, spec=spec, no_fly=no_fly)
     problems = validate_plan(grid, start, plan.cells, no_fly)
-    m = evaluate_trajectory(grid, [start, *plan.cells], coverage)
+    flown = coverage.copy()
+    flown.visit(start)  # the drone stands there: the metrics count it covered
+    m = evaluate_trajectory(grid, [start, *plan.cells], flown)
     ctx = PlanningContext(grid, coverage, start, spec=spec, no_fly=no_fly)
     return {
         "id": f"teacher-{seed}-{index}",
@@ -91,8 +95,9 @@ def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
 
 
 def write_set(out: str | Path, samples: int, seed: int = 0, mix: Mix = Mix(), progress: bool = True) -> Path:
-    """Write ``samples`` lines to ``out`` (JSONL). Resumable: lines already there (a killed
-    run) are kept and the set continues after them; the file is complete when it returns."""
+    """Write samples ``0 .. samples - 1`` to ``out`` (JSONL; a state the planners refuse is left
+    out). Resumable: complete lines already there (a killed run) are kept and the set continues
+    after the last one's index, so no sample is lost or duplicated."""
     from tqdm import tqdm  # noqa: PLC0415
 
     path = Path(out)
@@ -106,14 +111,19 @@ def write_set(out: str | Path, samples: int, seed: int = 0, mix: Mix = Mix(), pr
             except json.JSONDecodeError:
                 break  # a torn last line from a kill
             good.append(line)
-        done = len(good)
-        path.write_text("".join(g + "\n" for g in good[:samples]), encoding="utf-8")
+        # continue after the last complete line's index (left-out states have no line)
+        done = int(json.loads(good[-1])["id"].rsplit("-", 1)[1]) + 1 if good else 0
+        path.write_text("".join(g + "\n" for g in good), encoding="utf-8")
     skipped = 0
     with path.open("a", encoding="utf-8") as fh, tqdm(total=samples, initial=min(done, samples), disable=not progress,
                                                        desc="teacher samples", unit="sample") as bar:
         for i in range(done, samples):
-            s = make_sample(i, seed, mix)
-            if not s["metrics"]["valid"] or not s["messages"][-1]["content"]:
+            try:
+                s = make_sample(i, seed, mix)
+            except ValueError as exc:  # a state the planners refuse (e.g. no-fly cuts the field)
+                print(f"teacher_data: sample {i} left out: {exc}", file=sys.stderr)
+                s = None
+            if s is not None and (not s["metrics"]["valid"] or not s["messages"][-1]["content"]):
                 skipped += 1  # a planner that returns nothing to do teaches nothing
                 s = None
             if s is not None:
