@@ -64,11 +64,11 @@ def _plan(args: argparse.Namespace) -> int:
             params["c1"] = args.c1
         if args.c2 is not None:
             params["c2"] = args.c2
-        params = check_weights(params, prefix="--")
     elif args.planner == "mcts" and (args.c1 is not None or args.c2 is not None):
         params.update({k: v for k, v in (("c1", args.c1), ("c2", args.c2)) if v is not None})
     elif args.c1 is not None or args.c2 is not None:
         raise ValueError("--c1/--c2 apply to the grounded and mcts planners only")
+    params = check_weights(params, prefix="--")  # finite, in range: NaN made an empty plan "valid"
     if args.tree_dump:
         if args.planner != "mcts":
             raise ValueError("--tree-dump applies to the mcts planner only")
