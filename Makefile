@@ -52,16 +52,24 @@ demo-plan: setup
 bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench
 
-# Stage 2 on this CPU: a stage-1 set from the planners, then a small Qwen3-architecture model
-# trained from scratch on it (config/train/tiny.yaml; about 50 minutes on 2 cores). Both steps
-# resume after a kill; a finished run is only re-exported.
+# Stage 2 on this CPU: a stage-1 set, then a small Qwen3-architecture model trained from scratch
+# on it (config/train/tiny.yaml; about 45 minutes on 2 cores). MODEL_SOURCE=teacher: the planners'
+# plans (1.5 min); MODEL_SOURCE=collect: `skypilot collect` (MCTS, proposer; about 14 x slower).
+# Both steps resume after a kill; a finished run is only re-exported.
 MODEL_DIR ?= models/skypilot-tiny
 MODEL_SAMPLES ?= 6400
-MODEL_DATA ?= out/stage1/teacher-$(MODEL_SAMPLES).jsonl
+MODEL_SOURCE ?= teacher
 MODEL_ARGS ?=
+ifeq ($(MODEL_SOURCE),collect)
+MODEL_DATA ?= out/stage1/collect-$(MODEL_SAMPLES)
+MODEL_DATA_CMD = skypilot collect --episodes $(MODEL_SAMPLES) --out $(MODEL_DATA) --workers 2 --no-progress
+else
+MODEL_DATA ?= out/stage1/teacher-$(MODEL_SAMPLES).jsonl
+MODEL_DATA_CMD = python -m skypilot.train.teacher_data --samples $(MODEL_SAMPLES) --out $(MODEL_DATA)
+endif
 
 model: setup
-	$(RUN) python -m skypilot.train.teacher_data --samples $(MODEL_SAMPLES) --out $(MODEL_DATA)
+	$(RUN) $(MODEL_DATA_CMD)
 	$(RUN) skypilot train --data $(MODEL_DATA) --config tiny --out $(MODEL_DIR) --resume $(MODEL_ARGS)
 
 clean:

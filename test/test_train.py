@@ -92,6 +92,21 @@ def test_tiny_tokenizer_keeps_the_map_per_character_and_the_phrases_whole(data_f
     assert len(tok(row, add_special_tokens=False)["input_ids"]) == len(row)  # one token per cell
 
 
+def test_a_collect_directory_yields_its_samples_only(tmp_path, data_file):
+    col = tmp_path / "collect"
+    col.mkdir()
+    lines = data_file.read_text().splitlines()
+    (col / "samples.jsonl").write_text("\n".join(lines[:3]) + "\n")
+    (col / "rejected.jsonl").write_text(lines[3] + "\n")  # collect's rejects: not training data
+    (col / "timing.jsonl").write_text('{"episode": 0, "seconds": 0.1}\n')
+    assert len(load_samples(col)) == 3
+    plain = tmp_path / "plain"
+    plain.mkdir()
+    (plain / "a.jsonl").write_text("\n".join(lines[:2]) + "\n")
+    (plain / "b.jsonl").write_text(lines[2] + "\n")
+    assert len(load_samples(plain)) == 3
+
+
 def test_move_alphabet_check_refuses_a_tokenizer_that_merges_moves():
     from tokenizers import Tokenizer, models, pre_tokenizers
     from transformers import PreTrainedTokenizerFast
@@ -291,3 +306,30 @@ def test_lora_trains_adapters_only_and_exports_a_merged_model(tmp_path, data_fil
     assert "LoRA" in err and (out / "adapter" / "adapter_config.json").is_file()
     merged = AutoModelForCausalLM.from_pretrained(str(out), local_files_only=True)
     assert not any("lora" in n for n, _ in merged.named_parameters())
+
+
+def test_the_trainer_path_trains_on_the_same_data_and_refuses_deepspeed_when_missing(tmp_path, data_file):
+    """skypilot.train.hf_trainer: the paper's engine path (transformers Trainer; DeepSpeed when
+    installed). Here: two CPU steps without DeepSpeed, the warm-up share and the batch as set."""
+    pytest.importorskip("accelerate")
+    from skypilot.train import hf_trainer
+    from skypilot.train.model import build_model
+
+    model_dir = tmp_path / "base"
+    tok = tiny_tokenizer()
+    build_model(MICRO_SHAPE, tok).save_pretrained(str(model_dir))
+    tok.save_pretrained(str(model_dir))
+    cfg = load_config("paper", max_steps=2, gradient_checkpointing=False, lr=1e-3)
+    args = hf_trainer.training_arguments(cfg, tmp_path / "o", None, bf16=False)
+    assert (args.learning_rate, args.lr_scheduler_type.value, args.gradient_accumulation_steps,
+            args.per_device_train_batch_size) == (1e-3, "cosine", 2, 1)
+    out = hf_trainer.run(str(data_file), str(model_dir), str(tmp_path / "o"), None, cfg)
+    assert (out / "model.safetensors").is_file() and (out / "tokenizer.json").is_file()
+    try:
+        import deepspeed  # noqa: F401
+    except ImportError:
+        rc = hf_trainer.main(["--data", str(data_file), "--model", str(model_dir), "--out", str(tmp_path / "d"),
+                              "--deepspeed", str(hf_trainer.ZERO3)])
+        assert rc == 2
+    zero3 = json.loads(hf_trainer.ZERO3.read_text())
+    assert zero3["zero_optimization"]["stage"] == 3 and zero3["bf16"]["enabled"] == "auto"

@@ -37,11 +37,17 @@ class EncodedSample:
 
 
 def data_files(path: str | Path) -> list[Path]:
-    """The JSONL files of ``path`` (a file, or a directory searched recursively), sorted."""
+    """The JSONL files of ``path``, sorted: the file itself, or in a directory (recursively)
+    the ``samples.jsonl`` files of ``skypilot collect`` output directories when there are any
+    (their ``rejected.jsonl`` / ``timing.jsonl`` are not training data), else every ``*.jsonl``."""
     p = Path(path)
     if not p.exists():
         raise DataError(f"training data not found: {p}")
-    files = [p] if p.is_file() else sorted(q for q in p.rglob("*.jsonl") if q.is_file())
+    if p.is_file():
+        files = [p]
+    else:
+        files = sorted(q for q in p.rglob("samples.jsonl") if q.is_file()) or sorted(
+            q for q in p.rglob("*.jsonl") if q.is_file())
     if not files:
         raise DataError(f"no .jsonl files in {p}")
     return files
