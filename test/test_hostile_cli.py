@@ -458,3 +458,22 @@ def test_real_subprocesses_print_one_line_and_exit_2(tmp_path, argv):
     proc = subprocess.run([sys.executable, "-m", "skypilot.cli", *argv], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
     assert "Traceback" not in proc.stderr and proc.stdout == ""
+
+
+def test_scans_over_the_beam_limit_are_refused():
+    import numpy as np
+    from skypilot.localization.scan import MAX_BEAMS, Scan, ScanError
+
+    with pytest.raises(ScanError, match="over the limit"):
+        Scan(ranges=np.ones(MAX_BEAMS + 1), angle_min=0.0, angle_increment=1e-5)
+
+
+def test_distance_field_refuses_rasters_over_the_memory_limit():
+    import numpy as np
+    from skypilot.grid import GridMap
+    from skypilot.localization import SignedDistanceField
+
+    grid = GridMap(np.eye(10, dtype=bool), resolution=100.0)  # 10 x 10 cells of 100 m at 0.1 m pixels: 10^8 pixels
+    with pytest.raises(ValidationError, match="max_memory_mb"):
+        SignedDistanceField.from_grid(grid)
+    assert SignedDistanceField.from_grid(GridMap(np.eye(10, dtype=bool), resolution=2.0)).values.size > 0

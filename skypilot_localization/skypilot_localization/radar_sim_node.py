@@ -8,6 +8,8 @@ ENU, from mavlink_bridge) and /skypilot/map (or loads ``map_yaml``).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
@@ -15,6 +17,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import LaserScan
 from skypilot.grid import GridMap, load_map
 from skypilot.sim.radar import RadarModel, simulate_scan
+from skypilot_common import params
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.scans import laser_scan_msg
@@ -32,32 +35,44 @@ class RadarSimNode(Node):
         self.declare_parameter("noise_std_m", 0.02)
         self.declare_parameter("dropout", 0.02)  # share of beams returned as NaN
         self.declare_parameter("seed", 0)
+        self.limits = params.declare_limits(self)
         p = lambda n: self.get_parameter(n).value  # noqa: E731
-        self.model = RadarModel(beams=int(p("beams")), range_max=float(p("range_max")),
-                                noise_std_m=float(p("noise_std_m")), dropout=float(p("dropout")))
-        self.rng = np.random.default_rng(int(p("seed")))
-        self.grid: GridMap | None = load_map(p("map_yaml")) if p("map_yaml") else None
+        self.model = RadarModel(beams=params.integer(self, "beams", 1, 100_000),
+                                range_max=params.number(self, "range_max", 0.0, 1000.0, lo_open=True),
+                                noise_std_m=params.number(self, "noise_std_m", 0.0, 10.0),
+                                dropout=params.number(self, "dropout", 0.0, 1.0))
+        self.rng = np.random.default_rng(params.integer(self, "seed", 0, 2**63 - 1))
+        rate_hz = params.number(self, "rate_hz", 0.0, 1000.0, lo_open=True)
+        self.grid: GridMap | None = load_map(p("map_yaml"), self.limits) if p("map_yaml") else None
         self.pose: PoseStamped | None = None
         self.scan_pub = self.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
         self.create_subscription(PoseStamped, "/skypilot/vehicle_pose", self.on_pose, SENSOR)
         if self.grid is None:
             self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
-        self.create_timer(1.0 / float(p("rate_hz")), self.on_timer)
+        self.create_timer(1.0 / rate_hz, self.on_timer)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
-            self.grid = grid_from_occupancy(msg)
-        except ValueError as exc:
-            self.get_logger().error(f"map rejected: {exc}")
+            self.grid = grid_from_occupancy(msg, limits=self.limits)
+        except Exception as exc:  # noqa: BLE001 - the map in force stays
+            self.get_logger().error(f"map rejected: {exc}", throttle_duration_sec=2.0)
 
     def on_pose(self, msg: PoseStamped) -> None:
+        pos, q = msg.pose.position, msg.pose.orientation
+        if not all(math.isfinite(v) for v in (pos.x, pos.y, q.x, q.y, q.z, q.w)):
+            self.get_logger().warn(f"vehicle pose ignored: not finite ({pos.x}, {pos.y})", throttle_duration_sec=2.0)
+            return
         self.pose = msg
 
     def on_timer(self) -> None:
         if self.grid is None or self.pose is None:
             return
         pos = self.pose.pose.position
-        scan = simulate_scan(self.grid, pos.x, pos.y, yaw_of(self.pose.pose.orientation), self.model, self.rng)
+        try:
+            scan = simulate_scan(self.grid, pos.x, pos.y, yaw_of(self.pose.pose.orientation), self.model, self.rng)
+        except Exception as exc:  # noqa: BLE001 - a simulated sensor never stops the graph
+            self.get_logger().error(f"no scan: {exc}", throttle_duration_sec=2.0)
+            return
         # The scan is of the pose it was cast from: carry that pose's stamp, so the localizer
         # pairs it with the attitude of the same instant.
         msg = laser_scan_msg(scan, stamp=self.pose.header.stamp)

@@ -31,6 +31,7 @@ from std_msgs.msg import Header, String
 from skypilot_common.maps import occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+from skypilot_localization.radar_sim_node import RadarSimNode
 
 pytestmark = pytest.mark.ros
 
@@ -236,6 +237,17 @@ def test_item5_planner_refuses_maps_beyond_its_limits_and_keeps_serving(graph, s
     assert planner.health.values["rejected_coverage_maps"] == "2"
 
 
+def test_item9_hard_no_fly_cells_off_the_map_refuse_the_map_not_silently_drop(graph, sample_map):
+    grid = load_map(sample_map)
+    probe = graph.node("nofly_probe")
+    probe.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED).publish(coverage_map(grid, (0, 0)))
+    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("no_fly_cells", value=[3, 4, 12, 3])]))
+    assert graph.wait_for(lambda: planner.rejected.counts.get("coverage_maps", 0) >= 1)
+    assert "(12, 3) is outside the 10 x 10 map" in planner.health.message
+    response = graph.call(probe.create_client(PlanPath, "/skypilot/plan"), PlanPath.Request())
+    assert not response.success  # no plan under a fence that does not fit the field
+
+
 # --- item 6: numeric parameters ------------------------------------------------------------------------
 @pytest.mark.parametrize("node_cls,name,value", [
     (PlannerNode, "c1", float("nan")), (PlannerNode, "c2", float("inf")), (PlannerNode, "c3", -1.0),
@@ -246,6 +258,7 @@ def test_item5_planner_refuses_maps_beyond_its_limits_and_keeps_serving(graph, s
     (RadarLocalizerNode, "max_speed_m_s", float("inf")), (RadarLocalizerNode, "max_jump_m", float("nan")),
     (RadarLocalizerNode, "min_beams", 0), (RadarLocalizerNode, "min_inlier_ratio", 1.5),
     (RadarLocalizerNode, "initial_x", float("inf")), (RadarLocalizerNode, "max_attitude_skew_s", float("nan")),
+    (RadarSimNode, "rate_hz", 0.0), (RadarSimNode, "dropout", float("nan")), (RadarSimNode, "beams", 0),
 ])
 def test_item6_nan_inf_and_out_of_range_parameters_stop_the_node_naming_them(graph, node_cls, name, value):
     with pytest.raises(ValueError, match=name if name != "initial_x" else "initial_x"):

@@ -7,6 +7,9 @@ from dataclasses import dataclass
 import numpy as np
 
 
+MAX_BEAMS = 100_000
+
+
 class ScanError(ValueError):
     """A scan that cannot be used at all (wrong shape, non-finite geometry)."""
 
@@ -27,6 +30,8 @@ class Scan:
         ranges = np.asarray(self.ranges, dtype=float)
         if ranges.ndim != 1 or ranges.size == 0:
             raise ScanError(f"a scan needs a 1-D array of ranges, got shape {ranges.shape}")
+        if ranges.size > MAX_BEAMS:  # a radar has tens to thousands; the solver's work grows with them
+            raise ScanError(f"a scan of {ranges.size} beams is over the limit of {MAX_BEAMS}")
         for name in ("angle_min", "angle_increment", "range_min", "range_max"):
             if not np.isfinite(getattr(self, name)):
                 raise ScanError(f"scan {name} is not finite: {getattr(self, name)}")
