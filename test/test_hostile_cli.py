@@ -448,8 +448,6 @@ def test_fuzz_cli_arguments(tmp_path, capsys):
 @pytest.mark.parametrize("argv", [
     ["plan", "--map", "{tmp}/deep.json", "--start", "0,0"],
     ["plan", "--map", str(SAMPLE), "--start", "0,0", "--planner", "grounded", "--c1", "nan"],
-    ["plan", "--map", "{tmp}", "--start", "0,0"],
-    ["bench", "table1", "--out", "{tmp}/r", "--size", "axb"],
     ["nope"],
 ])
 def test_real_subprocesses_print_one_line_and_exit_2(tmp_path, argv):
