@@ -58,7 +58,7 @@ def test_plan_text_output_draws_the_map(capsys, sample_map):
         (["--start", "12,0"], "outside"),
         (["--start", "a,b"], "--start: expected X,Y"),
         (["--start", "0,0", "--no-fly", "1;2"], "--no-fly: expected X,Y"),
-        (["--start", "0,0", "--planner", "greedy", "--c2", "3"], "apply to the grounded planner only"),
+        (["--start", "0,0", "--planner", "greedy", "--c2", "3"], "apply to the grounded and mcts planners only"),
     ],
 )
 def test_plan_user_errors_exit_2_with_a_message(capsys, sample_map, args, message):
