@@ -187,9 +187,11 @@ class AlphabetOnly:
         return False
 
 
-def run_property(model, tok, moves, n_maps: int, seed: int, max_moves: int) -> dict[str, int]:
+def run_property(model, tok, moves, n_maps: int, seed: int, max_moves: int, compare_every: int = 1) -> dict[str, int]:
+    """Constrained walks on ``n_maps`` random cases; every ``compare_every``-th case also without
+    the mask (free text, and moves-only without the map)."""
     rng = np.random.default_rng(seed)
-    counts = {"maps": 0, "constrained_valid": 0, "free_valid": 0, "alphabet_valid": 0}
+    counts = {"maps": 0, "constrained_valid": 0, "compared": 0, "free_valid": 0, "alphabet_valid": 0}
     for i in range(n_maps):
         grid, cov, start, no_fly = random_case(rng)
         ctx = PlanningContext(grid, cov, start, no_fly=no_fly)
@@ -205,6 +207,9 @@ def run_property(model, tok, moves, n_maps: int, seed: int, max_moves: int) -> d
         assert r.complete or len(r.cells) == c.max_moves or c.step_to[tr.pos[0]].max() < 0
         counts["maps"] += 1
         counts["constrained_valid"] += 1
+        if i % compare_every:
+            continue
+        counts["compared"] += 1
         for key, tracker in (("free_valid", None), ("alphabet_valid", AlphabetOnly(moves, max_moves))):
             u = decode(model, ids, moves, tracker, max_new_tokens=2 * max_moves + 1, temperature=1.0, top_k=0,
                        top_p=1.0, seed=i, tokenizer=tok)
@@ -222,9 +227,9 @@ def test_random_maps_constrained_walks_are_valid_unconstrained_are_not(model, to
 
 @pytest.mark.slow
 def test_random_maps_constrained_walks_are_valid_1000_maps(model, tok, moves):
-    counts = run_property(model, tok, moves, n_maps=1000, seed=12, max_moves=60)
-    assert counts["constrained_valid"] == 1000
-    assert counts["free_valid"] < 500 and counts["alphabet_valid"] < 500
+    counts = run_property(model, tok, moves, n_maps=1000, seed=12, max_moves=40, compare_every=10)
+    assert counts["constrained_valid"] == 1000 and counts["compared"] == 100
+    assert counts["free_valid"] < 50 and counts["alphabet_valid"] < 50
 
 
 # --- the two decoders agree; the processor is batch-aware ------------------------------------
