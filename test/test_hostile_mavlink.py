@@ -37,7 +37,7 @@ from skypilot.sim.vehicle import (MAV_SYS_STATUS_PREARM_CHECK, SENSOR_BITS, SimC
                                   SimVehicle)
 from skypilot.validation import ValidationError
 
-from test_mavlink_support import FAST, lawnmower, start_link, start_sim, wait_until
+from test_mavlink_support import FAST, lawnmower, start_bridge, start_link, start_sim, wait_until
 
 ORIGIN = "47.397742,8.545594"
 FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0)
@@ -577,3 +577,31 @@ def test_sim_cli_exits_1_when_the_vehicle_thread_dies(monkeypatch, capsys):
     monkeypatch.setattr(SimVehicle, "_run", lambda self: None)  # the thread ends at once
     rc = main(["sim", "vehicle", "--url", "udpin:127.0.0.1:0", "--duration", "2"])
     assert rc == 1 and "thread stopped" in capsys.readouterr().err
+
+
+# --- a vehicle that leaves OFFBOARD on its own is reported, never "flying" -------------------
+
+def test_px4_leaving_offboard_mid_plan_is_reported_and_the_plan_paused():
+    """The symptom of item 2: setpoints no longer arriving, PX4's offboard-loss failsafe holds,
+    and the bridge said "flying ... in OFFBOARD". Here the setpoints are lost on the way in
+    (the vehicle still talks to us, so the link stays up): the bridge must notice the mode."""
+    sim = start_sim(**FAST_FLIGHT)
+    bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=8.0), offboard_rate_hz=50.0,
+                          param_check="off")
+    try:
+        assert bridge.submit_plan(lawnmower()).ok and bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached >= 2, 15.0)
+        sim.faults.drop_in = 1.0  # nothing reaches the vehicle; its telemetry still reaches us
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)
+        assert wait_until(lambda: "left OFFBOARD for AUTO.LOITER" in bridge.status().status_text, 2.0), \
+            bridge.status().status_text
+        st = bridge.status()
+        assert st.connected and st.holding and not st.plan_active
+        assert wait_until(lambda: not bridge.offboard.streaming, 1.0)
+        sim.faults.drop_in = 0.0
+        reached = bridge.status().cells_reached
+        assert bridge.start().ok  # resumes from the next cell
+        assert wait_until(lambda: bridge.status().cells_reached > reached, 10.0)
+    finally:
+        bridge.close()
+        sim.stop()

@@ -327,7 +327,8 @@ class MavlinkBridgeNode(Node):
             heard = self.bridge.link.heard()
             if heard:  # a spoofer's lone HEARTBEAT shows here, never as "connected"
                 text += f"; heard, not taken: {'; '.join(heard[:3])}"
-        elif st.param_warnings or "breach" in st.status_text or "failed" in st.status_text:
+        elif (st.param_warnings or "breach" in st.status_text or "failed" in st.status_text
+              or "left OFFBOARD" in st.status_text):
             level, text = WARN, st.status_text if not st.param_warnings else "; ".join(st.param_warnings)
         elif st.replan_needed:
             level, text = WARN, f"replan needed: {st.replan_needed}"

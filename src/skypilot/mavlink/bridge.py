@@ -148,6 +148,7 @@ class VehicleBridge:
         self._home: GeoPoint | None = None
         self._armed = False
         self._custom_mode = 0
+        self._mode_current = False  # _custom_mode came from a HEARTBEAT since the link was last up
         self._pos_ned: tuple[float, float, float] | None = None
         self._vel_ned = (0.0, 0.0, 0.0)
         self._yaw_ned = math.nan
@@ -212,7 +213,12 @@ class VehicleBridge:
         t = msg.get_type()
         if t == "HEARTBEAT":
             self._armed = bool(msg.base_mode & MAV_MODE_FLAG_SAFETY_ARMED)
-            self._custom_mode = msg.custom_mode
+            was, self._custom_mode = self._custom_mode, msg.custom_mode
+            # a mode from before a link loss is history, not a transition seen now
+            if (self._mode_current and mode_name(was) == "OFFBOARD"
+                    and mode_name(msg.custom_mode) != "OFFBOARD"):
+                self._left_offboard(mode_name(msg.custom_mode))
+            self._mode_current = True
         elif t == "LOCAL_POSITION_NED":
             self._pos_ned = (msg.x, msg.y, msg.z)
             self._vel_ned = (msg.vx, msg.vy, msg.vz)
@@ -248,6 +254,25 @@ class VehicleBridge:
             text = msg.text if isinstance(msg.text, str) else msg.text.decode("utf-8", "replace")
             self._statustext = text.rstrip("\x00")
             log.info("PX4: %s", self._statustext)
+
+    def _left_offboard(self, mode: str) -> None:
+        """PX4 left OFFBOARD on its own (offboard-loss failsafe, a pilot, a GCS) while we were
+        flying a plan: say so (the node turns /diagnostics WARN), stop streaming, and hold
+        the plan until ``start()``; "flying ... in OFFBOARD" would be a lie from here on."""
+        flying = (self._fly_thread is not None and self._fly_thread.is_alive()
+                  and not self._fly_stop.is_set())
+        # every mode change of ours (hold, land, RTL, breach, plan complete) first stops the
+        # plan and the stream; one that finds either still running came from elsewhere
+        if self.config.link_mode != "offboard" or not (flying or self.offboard.streaming):
+            return
+        self._status = (f"PX4 left OFFBOARD for {mode} while the bridge was flying (failsafe, "
+                        "pilot or GCS): plan paused; call start to resume")
+        self._paused = True
+        self._flying_wanted = False
+        self._fly_stop.set()
+        self._pool.submit(self.offboard.stop)
+        log.warning(self._status)
+        self._pool.submit(self._emit_progress)
 
     def _emit_progress(self) -> None:
         if self.on_progress:
@@ -291,6 +316,7 @@ class VehicleBridge:
     def _on_connection(self, up: bool) -> None:
         if not up:
             self._was_lost = True
+            self._mode_current = False
             if self.config.link_mode == "offboard":
                 # our setpoints cannot arrive: stop, and let PX4's offboard-loss failsafe hold
                 with self._lock:
@@ -750,6 +776,7 @@ class VehicleBridge:
         self._status = f"plan complete: {self._cells_reached} cells reached; holding"
         log.info(self._status)
         self._paused = True
+        self._fly_stop.set()  # the mode change below is ours, not PX4 leaving OFFBOARD
         self.offboard.stop()
         self.commands.set_mode("hold")
         self._emit_progress()
