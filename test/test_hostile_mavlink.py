@@ -323,7 +323,7 @@ def test_after_link_loss_only_the_same_autopilot_locks_on_again():
 def test_sim_port_survives_junk_foreign_frames_and_nan_everywhere():
     sim = start_sim()
     host, port = sim.local_address
-    spoof = frames_from(1, 191)
+    spoof = frames_from(255, 190)  # a GCS: the ACKs it provokes are addressed to it, not to us
     nan = math.nan
     bad = hostile_datagrams(2) + [
         spoof.pack(spoof.mav.command_long_encode(1, 1, cmd, 0, nan, nan, nan, nan, nan, nan, nan))
