@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import logging
 import math
-import os
 import random
 import socket
 import threading
@@ -28,7 +27,7 @@ from skypilot.mavlink import px4
 from skypilot.mavlink.bridge import BridgeConfig, VehicleBridge
 from skypilot.mavlink.codec import FrameCodec, new_mavlink
 from skypilot.mavlink.commands import CommandClient, CommandTimeouts
-from skypilot.mavlink.link import LinkConfig, MavLink
+from skypilot.mavlink.link import LinkConfig
 from skypilot.mavlink.mission import MissionItem, MissionTimeouts
 from skypilot.mavlink.offboard import OffboardConfig
 from skypilot.mavlink.safety import SafetyLimits
@@ -60,7 +59,7 @@ def hostile_datagrams(seed: int = 0) -> list[bytes]:
     bad_crc[-1] ^= 0xFF
     return [
         bytes(rng.randrange(256) for _ in range(rng.randrange(1, 120))),
-        os.urandom(0) + b"\xfd\x09\x00\x00",                     # a frame start, then nothing
+        b"\xfd\x09\x00\x00",                                   # a frame start, then nothing
         other.pack(other.mav.heartbeat_encode(2, 12, 0, 0, 4)),
         other.pack(other.mav.local_position_ned_encode(0, 500.0, 500.0, -50.0, 0, 0, 0)),
         hb,

@@ -182,8 +182,12 @@ def _status(args: argparse.Namespace) -> int:
         bridge.wait_ready(2.0)
         st = bridge.status()
         x, y, z = (v + 0.0 for v in st.position_enu)
-        print(f"autopilot {bridge.link.target_system}/{bridge.link.target_component}: "
+        link = bridge.link
+        where = f" at {link.autopilot_address[0]}:{link.autopilot_address[1]}" \
+            if link.autopilot_address else ""
+        print(f"autopilot {link.target_system}/{link.target_component}{where}: "
               f"{st.flight_mode}, {'armed' if st.armed else 'disarmed'}")
+        print(f"locked on: {link.lock_reason}")
         if not math.isnan(x):
             print(f"position ENU (from home) {x:.2f} {y:.2f} {z:.2f} m, heading {st.heading_enu:.2f} rad")
         if not math.isnan(st.battery_remaining):
