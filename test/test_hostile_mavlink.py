@@ -285,6 +285,10 @@ def test_upload_cli_succeeds_with_a_spoofer_and_a_flood_on_the_port_and_says_who
             out = capsys.readouterr().out
             assert rc == 0 and "uploaded" in out and "verified" in out, out
             assert len(sim.snapshot()["mission"]) == 4  # DO_CHANGE_SPEED + 3 cells
+            assert main(["mavlink", "status", "--url", url, "--connect-timeout", "5"]) == 0
+            out = capsys.readouterr().out
+            assert f"autopilot 1/1 at 127.0.0.1:{sim.local_address[1]}" in out, out
+            assert "locked on: HEARTBEAT" in out
         finally:
             flood.stop()
             sim.stop()
@@ -310,6 +314,13 @@ def test_after_link_loss_only_the_same_autopilot_locks_on_again():
         assert wait_until(lambda: bridge.link.connected, 3.0)
         assert bridge.link.target_system == 1 and bridge.link.stats.reconnects == 1
         assert bridge.link.autopilot_address == ("127.0.0.1", sim.local_address[1])
+        # the vehicle restarts on another port (a restarted SITL): the same sysid locks on there
+        sim.stop()
+        assert wait_until(lambda: not bridge.link.connected, 3.0)
+        sim = sending_sim(port)
+        assert wait_until(lambda: bridge.link.connected, 3.0)
+        assert bridge.link.autopilot_address == ("127.0.0.1", sim.local_address[1])
+        assert bridge.commands.request_message(242).ok  # and our frames go there now
     finally:
         bridge.close()
         sim.stop()
