@@ -133,6 +133,15 @@ def test_allowed_tokens_follow_the_walk(moves):
     assert tr.allowed_ids() == sorted(moves.end)  # a finished row stays finished
 
 
+def test_revisit_bias_penalises_moves_into_covered_cells_only(moves):
+    grid = GridMap(np.zeros((2, 3), dtype=bool))  # 3 x 2, start (0, 0)
+    tr = WalkTracker(MapConstraint.build(grid, None, (0, 0)), moves)
+    tr.advance([moves.first[E]])  # at (1, 0): W is covered (the start), N and E are fresh
+    bias = dict(zip(tr.candidates.tolist(), tr.revisit_bias(2.5)[0].tolist()))
+    assert bias[moves.after[W]] == -2.5 and bias[moves.after[N]] == 0.0 and bias[moves.after[E]] == 0.0
+    assert all(v == 0.0 for t, v in bias.items() if t not in moves.after)
+
+
 def test_a_walled_in_start_allows_only_the_end(moves):
     obs = np.array([[False, True, False], [True, False, False]])
     tr = WalkTracker(MapConstraint.build(GridMap(obs), None, (0, 0)), moves)

@@ -9,6 +9,7 @@ model: models/skypilot-tiny # the trained model (`make model`); the untrained ro
 lora_model: null            # optional: a LoRA-tuned directory (merged weights) for the paper's LoRA row
 untrained_seed: 0           # torch seed of the untrained model's weights
 moves_per_cell: 3.0         # move limit per plan = this x the cells to cover (the llm planner's default)
+revisit_penalty: 2.0        # the "trained, revisit penalty" row: logit penalty on moves into covered cells
 threads: 1                  # torch threads while generating (see skypilot.llm.decode.torch_threads)
 mcts_episodes: 5            # per family and density for the trained + MCTS row (8 rollouts ~ 10 generations a plan)
 mcts_rollouts: 8

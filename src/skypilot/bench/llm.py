@@ -7,6 +7,8 @@ Rows, over the Table I maps (``skypilot.bench.table1.episode_map``: same seeds, 
 * ``trained`` / ``trained, no mask``: the model from ``make model``, with and without it;
   these four rows are the model's own answer (one A1 generation, no repair, no completion:
   an invalid answer counts as a failed mission, CSI 0);
+* ``trained, revisit penalty``: constrained, plus a soft logit penalty on moves into covered
+  cells (``revisit_penalty``; a grounded preference, not a rule);
 * ``llm planner``: what the planner node flies (``planner: llm``): trained + constrained, the
   validator, repair, grounded completion of a walk left short;
 * ``trained + MCTS``: stage 1's search at test time (``skypilot.planners.mcts``) with the
@@ -50,8 +52,8 @@ PAPER_DENSE = {  # the paper's ablation (Sec. V-D, dense maps): CR, DR, CSI (%),
     "Qwen3-4B+MCTS (paper)": {"cr": 93.82, "dr": 0.31, "csi": 92.00, "latency_s": 20.26},
     "Skypilot (paper)": {"cr": 84.76, "dr": 1.50, "csi": 59.33, "latency_s": 4.37},
 }
-ROWS = ("untrained, no mask", "untrained", "trained, no mask", "trained", "llm planner", "trained + MCTS",
-        "lora", "grounded", "greedy")
+ROWS = ("untrained, no mask", "untrained", "trained, no mask", "trained", "trained, revisit penalty", "llm planner",
+        "trained + MCTS", "lora", "grounded", "greedy")
 
 
 @dataclass
@@ -65,6 +67,7 @@ class LLMBenchConfig:
     lora_model: str | None = None
     untrained_seed: int = 0
     moves_per_cell: float = 3.0
+    revisit_penalty: float = 2.0  # the "trained, revisit penalty" row's soft bias (logits)
     threads: int = 1
     mcts_episodes: int = 5
     mcts_rollouts: int = 8
@@ -244,6 +247,7 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
             "untrained, no mask": (LLMPlanner(model=untrained, constrained=False, **kw), _raw),
             "trained": (LLMPlanner(model=trained, **kw), _raw),
             "trained, no mask": (LLMPlanner(model=trained, constrained=False, **kw), _raw),
+            "trained, revisit penalty": (LLMPlanner(model=trained, revisit_penalty=cfg.revisit_penalty, **kw), _raw),
             "llm planner": (LLMPlanner(model=trained, **kw), _planned),
         }
         if lora:

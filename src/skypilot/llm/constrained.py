@@ -254,6 +254,22 @@ class WalkTracker:
         out[:, self._end_col] = end_ok[:, None]
         return out
 
+    def revisit_bias(self, penalty: float) -> np.ndarray:
+        """[batch, K] additive logit bias: ``-penalty`` on each move into a cell that is not
+        still to cover (visited, or not asked for), 0 elsewhere. Optional and off by default:
+        a soft, map-grounded preference (as in Grounded Decoding), not a rule; the mask alone
+        decides what is allowed."""
+        steps = self.steps
+        dest = self.constraint.step_to[self.pos]  # [B, 4]
+        rows = np.arange(self.batch)[:, None]
+        fresh = (dest >= 0) & self.todo[rows, np.maximum(dest, 0)]
+        move_bias = np.where(fresh, 0.0, -float(penalty)).astype(np.float32)
+        out = np.zeros((self.batch, len(self.candidates)), dtype=np.float32)
+        first = steps == 0
+        out[np.ix_(first, self._first_col)] = move_bias[first]
+        out[np.ix_(~first, self._after_col)] = move_bias[~first]
+        return out
+
     def allowed_ids(self, row: int = 0) -> list[int]:
         return self.candidates[self.allowed()[row]].tolist()
 
@@ -342,8 +358,9 @@ class MapLogitsProcessor:
     call, so one instance serves one ``generate`` call (greedy or sampled; beam search reorders
     rows and is not supported)."""
 
-    def __init__(self, constraint: MapConstraint, tokens: MoveTokens, batch: int = 1):
+    def __init__(self, constraint: MapConstraint, tokens: MoveTokens, batch: int = 1, revisit_penalty: float = 0.0):
         self.tracker = WalkTracker(constraint, tokens, batch)
+        self.revisit_penalty = float(revisit_penalty)
         self._seen: int | None = None
         self._cand_t: Any = None
 
@@ -360,6 +377,8 @@ class MapLogitsProcessor:
             self._cand_t = torch.as_tensor(self.tracker.candidates, device=scores.device)
         allowed = torch.as_tensor(self.tracker.allowed(), device=scores.device)
         keep = scores.index_select(1, self._cand_t)
+        if self.revisit_penalty:
+            keep = keep + torch.as_tensor(self.tracker.revisit_bias(self.revisit_penalty), device=scores.device, dtype=keep.dtype)
         out = torch.full_like(scores, float("-inf"))
         out[:, self._cand_t] = torch.where(allowed, keep, torch.full_like(keep, float("-inf")))
         return out
@@ -375,13 +394,14 @@ class MapLogitsProcessor:
             self._seen = length
 
 
-def logits_processor_list(constraint: MapConstraint, tokens: MoveTokens, batch: int = 1) -> Any:
+def logits_processor_list(constraint: MapConstraint, tokens: MoveTokens, batch: int = 1,
+                          revisit_penalty: float = 0.0) -> Any:
     """A ``LogitsProcessorList`` holding one fresh :class:`MapLogitsProcessor` (for generate;
     transformers calls its processors by duck typing, so this module needs no transformers
     import until here)."""
     from transformers import LogitsProcessorList
 
-    return LogitsProcessorList([MapLogitsProcessor(constraint, tokens, batch)])
+    return LogitsProcessorList([MapLogitsProcessor(constraint, tokens, batch, revisit_penalty)])
 
 
 __all__ = ["ConstraintError", "MapConstraint", "MapLogitsProcessor", "MoveTokens", "WalkTracker",

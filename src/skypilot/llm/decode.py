@@ -168,6 +168,7 @@ def decode(
     seed: int = 0,
     tokenizer: Any = None,
     k_row_head: bool = True,
+    revisit_penalty: float = 0.0,
 ) -> DecodeResult:
     """Decode one answer to ``prompt`` (batch 1). With ``tracker`` every step is masked to the
     constraint (and stops when the tracker's row ends, at the latest after its move limit + 1);
@@ -195,9 +196,12 @@ def decode(
             if tracker is not None:
                 c0 = time.perf_counter()
                 allowed = torch.from_numpy(tracker.allowed())
+                bias = torch.from_numpy(tracker.revisit_bias(revisit_penalty)) if revisit_penalty else None
                 constraint_s += time.perf_counter() - c0
                 if step.head is None:  # full-vocabulary logits: keep the candidates' columns
                     logits = logits.index_select(1, cand_t)
+                if bias is not None:
+                    logits = logits.float().cpu() + bias
                 j = _pick(logits.float().cpu(), allowed, temperature, top_k, top_p, gen)
                 tok = int(cand[int(j[0])])
                 c0 = time.perf_counter()
@@ -230,6 +234,7 @@ def generate_hf(
     top_p: float = 0.8,
     seed: int = 0,
     tokenizer: Any = None,
+    revisit_penalty: float = 0.0,
 ) -> DecodeResult:
     """The same generation through ``model.generate`` (with :class:`MapLogitsProcessor` when
     ``tracker`` is given; its tracker is replaced by the processor's own, same constraint)."""
@@ -247,7 +252,7 @@ def generate_hf(
         kwargs.update(do_sample=False, temperature=None, top_k=None, top_p=None)
     procs = None
     if tracker is not None:
-        procs = logits_processor_list(tracker.constraint, tokens, batch=1)
+        procs = logits_processor_list(tracker.constraint, tokens, batch=1, revisit_penalty=revisit_penalty)
         kwargs["logits_processor"] = procs
     ids = torch.as_tensor([list(prompt)], dtype=torch.long, device=device)
     torch.manual_seed(int(seed))

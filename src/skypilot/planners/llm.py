@@ -133,6 +133,7 @@ class LLMPlanner:
     max_moves: int | None = None  # limit per plan; None = moves_per_cell x the cells to cover
     moves_per_cell: float = 3.0
     max_new_tokens: int = 2048  # unconstrained generations stop here at the latest
+    revisit_penalty: float = 0.0  # > 0: soft logit penalty on moves into covered cells (off: the model's own choice)
     repair: bool = True  # one A2 retry with the validator's feedback before falling back
     complete_with_grounded: bool = True  # a walk the model left short is completed by grounded
     c1: float = 1.0
@@ -158,7 +159,7 @@ class LLMPlanner:
         with lm.lock, torch_threads(self.threads):
             res = run(lm.model, ids, lm.tokens, tracker, max_new_tokens=self.max_new_tokens,
                       temperature=self.temperature, top_k=self.top_k, top_p=self.top_p, seed=self.seed,
-                      tokenizer=lm.tokenizer)
+                      tokenizer=lm.tokenizer, revisit_penalty=self.revisit_penalty if tracker is not None else 0.0)
         if tracker is not None:
             cells, extra = res.cells, []
         else:
