@@ -298,7 +298,7 @@ class SimVehicle:
             assert self.transport is not None
             try:
                 now = time.monotonic()
-                wait = max(0.0, min(next_phys, next_hb, *self._next_due.values(), now) - now)
+                wait = max(0.0, min(next_phys, next_hb, *self._next_due.values()) - now)
                 data = self.transport.recv(min(wait, 0.005))
                 if data:
                     for msg in self.codec.unpack(data):
