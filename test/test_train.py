@@ -234,6 +234,10 @@ def test_cli_refuses_a_model_whose_tokenizer_cannot_encode_the_moves(capsys, tmp
     assert rc == 2 and "cannot encode the move" in err
 
 
+class PowerCut(RuntimeError):
+    pass
+
+
 def _losses(out: Path) -> list[float]:
     import csv
 
@@ -241,18 +245,62 @@ def _losses(out: Path) -> list[float]:
         return [float(r["loss"]) for r in csv.DictReader(fh)]
 
 
-def test_training_checkpoints_and_resumes_after_a_kill(tmp_path, data_file):
-    cfg_path = micro_config(tmp_path, epochs=2.0)  # 12 steps of 8 samples
-    ref = tmp_path / "ref"
+@pytest.fixture(scope="module")
+def reference_run(tmp_path_factory, data_file):
+    """12 uninterrupted steps of 8 samples: what every resumed run must reproduce."""
+    tmp = tmp_path_factory.mktemp("ref")
+    cfg_path = micro_config(tmp, epochs=2.0)
+    ref = tmp / "ref"
     res = train(load_config(str(cfg_path)), data_file, ref, progress=False)
+    return cfg_path, ref, res
+
+
+def test_a_run_writes_model_tokenizer_checkpoint_and_logs(reference_run):
+    _, ref, res = reference_run
     assert res.steps == 12 and res.global_batch == 8
-    ref_losses = _losses(ref)
-    assert len(ref_losses) == 12 and ref_losses[-1] < ref_losses[0] - 0.3  # it learns
+    losses = _losses(ref)
+    assert len(losses) == 12 and losses[-1] < losses[0] - 0.3  # it learns
     for name in ("config.json", "model.safetensors", "tokenizer.json", "loss.png", "train_log.json",
-                 "checkpoint/optimizer.pt", "checkpoint/scheduler.pt", "checkpoint/tokenizer/tokenizer.json"):
+                 "checkpoint/model_state.pt", "checkpoint/optimizer.pt", "checkpoint/scheduler.pt",
+                 "checkpoint/tokenizer/tokenizer.json"):
         assert (ref / name).is_file(), name
     summary = json.loads((ref / "train_log.json").read_text())
     assert summary["global_batch"] == 8 and summary["tokens_per_s"] > 0 and len(summary["rows"]) == 12
+    assert json.loads((ref / "checkpoint" / "state.json").read_text())["step"] == 12
+
+
+def test_resume_after_a_crash_repeats_nothing_and_loses_nothing(tmp_path, data_file, reference_run, monkeypatch):
+    from skypilot.train import loop
+
+    cfg_path, ref, _ = reference_run
+    real_save = loop._save_checkpoint
+
+    def save_then_crash(out, model, optimizer, scheduler, tokenizer, state, env):
+        real_save(out, model, optimizer, scheduler, tokenizer, state, env)
+        if state["step"] == 6:
+            raise PowerCut  # right after the step-6 checkpoint
+
+    monkeypatch.setattr(loop, "_save_checkpoint", save_then_crash)
+    run = tmp_path / "run"
+    with pytest.raises(PowerCut):
+        train(load_config(str(cfg_path)), data_file, run, progress=False)
+    monkeypatch.setattr(loop, "_save_checkpoint", real_save)
+    assert len(_losses(run)) == 6
+    res = train(load_config(str(cfg_path)), data_file, run, resume=True, progress=False)
+    assert res.steps == 12
+    assert _losses(run) == pytest.approx(_losses(ref), rel=1e-6, abs=1e-7)
+    from safetensors.torch import load_file
+
+    a, b = load_file(str(ref / "model.safetensors")), load_file(str(run / "model.safetensors"))
+    assert a.keys() == b.keys() and all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
+    with pytest.raises(ValueError, match="already holds a checkpoint"):
+        train(load_config(str(cfg_path)), data_file, run, progress=False)
+
+
+@pytest.mark.slow
+def test_training_resumes_after_sigkill(tmp_path, data_file, reference_run):
+    cfg_path, ref, _ = reference_run
+    ref_losses = _losses(ref)
 
     run = tmp_path / "run"
     env = {**os.environ, "HF_HUB_OFFLINE": "1", "PYTHONPATH": str(REPO / "src")}

@@ -8,7 +8,9 @@ sharded-equals-single test), and a resumed run continues exactly where the kille
 
 Each epoch is a fresh permutation; with ``group_by_length`` samples are sorted by length
 inside windows of 50 micro-batches and the micro-batches shuffled again, so padding stays
-small (HF Trainer's ``group_by_length``). The last incomplete step of an epoch is dropped.
+small (HF Trainer's ``group_by_length``). With ``curriculum`` > 0 the first epoch runs from
+short samples (small maps, short replans) to long ones, lengths jittered by that share. The last
+incomplete step of an epoch is dropped.
 """
 
 from __future__ import annotations
@@ -36,14 +38,20 @@ def total_steps(n_samples: int, global_micro: int, grad_accum: int, epochs: floa
 
 
 def epoch_steps(lengths: Sequence[int], global_micro: int, grad_accum: int, seed: int, epoch: int,
-                group_by_length: bool = False) -> list[Step]:
+                group_by_length: bool = False, curriculum: float = 0.0) -> list[Step]:
     n = len(lengths)
     rng = np.random.default_rng([seed & 0xFFFFFFFF, epoch])
     order = rng.permutation(n)
     per = steps_per_epoch(n, global_micro, grad_accum)
     order = order[: per * global_micro * grad_accum]
     micros = [order[i : i + global_micro] for i in range(0, len(order), global_micro)]
-    if group_by_length:
+    if curriculum > 0 and epoch == 0:
+        # short samples first, with multiplicative noise so neighbouring lengths mix
+        lens = np.asarray(lengths, dtype=float)[order]
+        keys = lens * rng.uniform(1.0 - curriculum, 1.0 + curriculum, size=len(order))
+        order = order[np.argsort(keys, kind="stable")]
+        micros = [order[i : i + global_micro] for i in range(0, len(order), global_micro)]
+    elif group_by_length:
         window = 50 * global_micro
         lens = np.asarray(lengths)
         grouped: list[np.ndarray] = []
@@ -56,14 +64,14 @@ def epoch_steps(lengths: Sequence[int], global_micro: int, grad_accum: int, seed
 
 
 def step_at(step: int, lengths: Sequence[int], global_micro: int, grad_accum: int, seed: int,
-            group_by_length: bool, _cache: dict | None = None) -> Step:
+            group_by_length: bool, _cache: dict | None = None, curriculum: float = 0.0) -> Step:
     """The samples of optimiser step ``step`` (0-based, counting over epochs)."""
     per = steps_per_epoch(len(lengths), global_micro, grad_accum)
     epoch, k = divmod(step, per)
     cache = _cache if _cache is not None else {}
     if cache.get("epoch") != epoch:
         cache["epoch"] = epoch
-        cache["steps"] = epoch_steps(lengths, global_micro, grad_accum, seed, epoch, group_by_length)
+        cache["steps"] = epoch_steps(lengths, global_micro, grad_accum, seed, epoch, group_by_length, curriculum)
     return cache["steps"][k]
 
 

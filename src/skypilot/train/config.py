@@ -54,6 +54,7 @@ class TrainConfig:
     # data
     max_seq_len: int | None = None  # default: the model's context (max_position_embeddings)
     group_by_length: bool = False  # batch samples of similar length (less padding)
+    curriculum: float = 0.0  # > 0: first epoch from short to long samples, lengths jittered by this share
     seed: int = 0
     # bookkeeping
     log_every: int = 10
@@ -95,6 +96,8 @@ class TrainConfig:
             raise ValueError(f"precision must be auto, bf16 or fp32, got {self.precision!r}")
         if self.shard not in ("auto", "fsdp", "none"):
             raise ValueError(f"shard must be auto, fsdp or none, got {self.shard!r}")
+        if not (0.0 <= self.curriculum < 1.0):
+            raise ValueError(f"curriculum must be in [0, 1), got {self.curriculum}")
         if self.save_every < 1 or self.log_every < 1:
             raise ValueError("save_every and log_every must be >= 1")
 

@@ -267,7 +267,8 @@ def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torc
                   "config": cfg.as_dict()}
     try:
         while step < total:
-            plan = B.step_at(step, lengths, global_micro, cfg.grad_accum, cfg.seed, cfg.group_by_length, cache)
+            plan = B.step_at(step, lengths, global_micro, cfg.grad_accum, cfg.seed, cfg.group_by_length, cache,
+                             cfg.curriculum)
             n_answer = sum(encoded[i].answer_tokens for micro in plan for i in micro)
             n_tokens = sum(lengths[i] for micro in plan for i in micro)
             local_sum = 0.0

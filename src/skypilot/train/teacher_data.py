@@ -40,6 +40,10 @@ class Mix:
     families: tuple[str, ...] = ("blocks", "scattered")
     densities: tuple[str, ...] = ("sparse", "medium", "dense")
     size: tuple[int, int] = (10, 10)
+    # share of smaller maps (each side drawn from small_sides): short prompts and short walks
+    # from which a small model learns to track its cell before it meets 10 x 10 walks
+    small_maps: float = 0.0
+    small_sides: tuple[int, int] = (4, 9)
 
 
 def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
@@ -54,7 +58,10 @@ def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
     family = mix.families[int(rng.integers(len(mix.families)))]
     density = mix.densities[int(rng.integers(len(mix.densities)))]
     map_seed = MAP_SEED_BASE + seed * 1_000_003 + index
-    grid = generate_map(family, density, mix.size[0], mix.size[1], seed=map_seed)
+    width, height = mix.size
+    if mix.small_maps > 0 and rng.random() < mix.small_maps:
+        width, height = (int(rng.integers(mix.small_sides[0], mix.small_sides[1] + 1)) for _ in range(2))
+    grid = generate_map(family, density, width, height, seed=map_seed)
     u = float(rng.random())
     kind = "mid_mission" if u < mix.mid_mission else "instruction" if u < mix.mid_mission + mix.instruction else "fresh"
     spec, text = None, None
@@ -89,7 +96,7 @@ def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
         "messages": training_sample(ctx, plan.cells),
         "metrics": {"cr": m.coverage_rate, "dr": m.duplicate_rate, "valid": not problems,
                     "moves": len(plan.cells)},
-        "meta": {"family": family, "density": density, "kind": kind, "instruction": text,
+        "meta": {"family": family, "density": density, "size": [width, height], "kind": kind, "instruction": text,
                  "planner": plan.planner, "source": "teacher"},
     }
 
@@ -143,12 +150,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--mid-mission", type=float, default=Mix.mid_mission)
     ap.add_argument("--instruction", type=float, default=Mix.instruction)
+    ap.add_argument("--small-maps", type=float, default=Mix.small_maps, help="share of 4..9-cell-side maps")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
-    if a.samples < 1 or not (0 <= a.mid_mission <= 1) or not (0 <= a.instruction <= 1 - a.mid_mission):
+    if a.samples < 1 or not (0 <= a.mid_mission <= 1) or not (0 <= a.instruction <= 1 - a.mid_mission) or not (
+            0 <= a.small_maps <= 1):
         print("teacher_data: error: --samples >= 1 and shares in [0, 1] summing to <= 1", file=sys.stderr)
         return 2
-    mix = Mix(mid_mission=a.mid_mission, instruction=a.instruction)
+    mix = Mix(mid_mission=a.mid_mission, instruction=a.instruction, small_maps=a.small_maps)
     path = write_set(a.out, a.samples, a.seed, mix, progress=not a.no_progress)
     print(f"wrote {a.samples} samples to {path}")
     return 0
