@@ -295,9 +295,11 @@ def test_resume_after_a_crash_repeats_nothing_and_loses_nothing(tmp_path, data_f
     assert a.keys() == b.keys() and all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
     with pytest.raises(ValueError, match="already holds a checkpoint"):
         train(load_config(str(cfg_path)), data_file, run, progress=False)
+    again = train(load_config(str(cfg_path)), data_file, run, resume=True, progress=False)  # finished: re-export
+    assert again.steps == 12 and again.final_loss == pytest.approx(_losses(ref)[-1])
+    assert json.loads((run / "train_log.json").read_text())["final_loss"] == pytest.approx(_losses(ref)[-1])
 
 
-@pytest.mark.slow
 def test_training_resumes_after_sigkill(tmp_path, data_file, reference_run):
     cfg_path, ref, _ = reference_run
     ref_losses = _losses(ref)
@@ -381,3 +383,22 @@ def test_the_trainer_path_trains_on_the_same_data_and_refuses_deepspeed_when_mis
         assert rc == 2
     zero3 = json.loads(hf_trainer.ZERO3.read_text())
     assert zero3["zero_optimization"]["stage"] == 3 and zero3["bf16"]["enabled"] == "auto"
+
+
+def test_the_papers_settings_run_on_a_weights_directory(capsys, tmp_path, data_file):
+    """--model DIR with the paper's config: micro 1 x accumulation 2, gradient checkpointing,
+    fp32 on a CPU (bf16 only where the device has it), global batch logged."""
+    from skypilot.train.model import build_model
+
+    model_dir = tmp_path / "base"
+    tok = tiny_tokenizer()
+    build_model(MICRO_SHAPE, tok).save_pretrained(str(model_dir))
+    tok.save_pretrained(str(model_dir))
+    out = tmp_path / "o"
+    rc, err = cli(capsys, "train", "--data", str(data_file), "--model", str(model_dir), "--config", "paper",
+                  "--out", str(out), "--max-steps", "2", "--no-progress", "--device", "cpu")
+    assert rc == 0, err
+    assert "global batch 2 = micro 1 x accumulation 2 x world 1" in err and "fp32" in err
+    summary = json.loads((out / "train_log.json").read_text())
+    assert summary["config"]["lr"] == 1e-5 and summary["config"]["gradient_checkpointing"] is True
+    assert summary["base_model"] == str(model_dir) and summary["steps"] == 2

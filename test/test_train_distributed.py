@@ -29,7 +29,6 @@ def _log(out: Path) -> list[dict[str, float]]:
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(fh)]
 
 
-@pytest.mark.slow  # two interpreters importing torch + transformers: about 20-35 s here
 @pytest.mark.skipif(shutil.which("torchrun", path=str(Path(sys.executable).parent)) is None
                     and not (Path(sys.executable).parent / "torchrun").exists(), reason="torchrun not installed")
 def test_fsdp_two_processes_match_one_process(tmp_path):

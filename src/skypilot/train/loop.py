@@ -236,6 +236,7 @@ def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torc
               f"{'; LoRA' if cfg.lora else ''}; device {env.device}")
     log = TrainLog(out)
     step, elapsed_before, tokens_seen, samples_seen = 0, 0.0, 0, 0
+    resumed_loss = float("nan")
     if env.is_main:
         out.mkdir(parents=True, exist_ok=True)
     barrier(env)
@@ -250,6 +251,7 @@ def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torc
         load_full_state(model, optimizer, model_sd, optim_sd)
         scheduler.load_state_dict(torch.load(ckpt / "scheduler.pt", weights_only=False))
         step, elapsed_before = int(st["step"]), float(st["elapsed_s"])
+        resumed_loss = float(st.get("loss", float("nan")))
         tokens_seen, samples_seen = int(st["tokens"]), int(st["samples"])
         if env.is_main:
             log.truncate_after(step)
@@ -260,7 +262,7 @@ def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torc
     autocast = precision == "bf16" and not sharded
     cache: dict = {}
     t0 = time.perf_counter()
-    window_t, window_tok, last_loss = t0, 0, float("nan")
+    window_t, window_tok, last_loss = t0, 0, resumed_loss  # a finished run resumed only re-exports
     bar = tqdm(total=total, initial=step, disable=not (progress and env.is_main), desc="train", unit="step",
                dynamic_ncols=True)
     base_state = {"total_steps": total, "global_batch": gb, "n_samples": len(encoded), "world": env.world,
