@@ -53,8 +53,9 @@ bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench
 
 # Stage 2 on this CPU: a stage-1 set, then a small Qwen3-architecture model trained from scratch
-# on it (config/train/tiny.yaml; about 45 minutes on 2 cores). MODEL_SOURCE=teacher: the planners'
-# plans (1.5 min); MODEL_SOURCE=collect: `skypilot collect` (MCTS, proposer; about 14 x slower).
+# on it (config/train/tiny.yaml; about 20 minutes on 2 idle cores, up to an hour when shared).
+# MODEL_SOURCE=teacher: the planners' plans (1.5 min); MODEL_SOURCE=collect: `skypilot collect`
+# (MCTS with the proposer; about 14 x slower).
 # Both steps resume after a kill; a finished run is only re-exported.
 MODEL_DIR ?= models/skypilot-tiny
 MODEL_SAMPLES ?= 6400
