@@ -41,10 +41,22 @@ def test_plans_are_valid_and_complete_and_say_who_made_them(model_dir, family):
     # 40 random moves never cover a 10 x 10 field: grounded finished the walk, and says so
     assert plan.planner == "llm+grounded" and "grounded completed it" in plan.explanation
     ex = plan.extras
-    assert ex["path"] == "llm+grounded" and ex["model_moves"] == 40 and ex["model_valid"]
+    assert ex["path"] == "llm+grounded" and ex["model_moves"] + ex.get("trimmed_moves", 0) == 40 and ex["model_valid"]
     assert ex["model_moves"] + ex["grounded_moves"] == len(plan.cells)
     assert ex["new_tokens"] == 41 and ex["prompt_tokens"] > 300 and ex["tokens_per_s"] > 0
     assert plan.predicted_coverage_rate == 1.0
+
+
+def test_moves_after_the_last_new_cell_are_dropped_before_grounded_completes(model_dir):
+    grid, start = _map(6)
+    kept = make_planner("llm", model=model_dir, max_moves=60).plan(grid, None, start)
+    raw = make_planner("llm", model=model_dir, max_moves=60, trim_wander=False).plan(grid, None, start)
+    trimmed = kept.extras.get("trimmed_moves", 0)
+    assert trimmed > 0 and "covered nothing new" in kept.explanation  # a random walk wanders
+    assert kept.cells[: kept.extras["model_moves"]] == raw.cells[: kept.extras["model_moves"]]
+    assert raw.extras["model_moves"] == 60 and kept.extras["model_moves"] == 60 - trimmed
+    assert validate_plan(grid, start, kept.cells) == [] and len(kept.cells) < len(raw.cells)
+    assert evaluate_trajectory(grid, [start, *kept.cells]).coverage_rate == 1.0
 
 
 def test_a_horizon_is_the_models_alone(model_dir):
@@ -108,7 +120,7 @@ def test_the_generate_decoder_plans_the_same_as_the_lean_loop(model_dir):
     grid, start = _map(5)
     a = make_planner("llm", model=model_dir, max_moves=25).plan(grid, None, start)
     b = make_planner("llm", model=model_dir, max_moves=25, decoder="generate").plan(grid, None, start)
-    assert a.cells == b.cells and a.extras["model_moves"] == 25
+    assert a.cells == b.cells and a.extras["model_moves"] + a.extras.get("trimmed_moves", 0) == 25
 
 
 def test_the_model_is_loaded_once_per_directory(model_dir):

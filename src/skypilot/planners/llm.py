@@ -11,7 +11,7 @@ Pipeline per request (the paper's stage 2, Sec. III-C, made safe):
 4. repair when the validator objects (only possible with ``constrained=False``): one A2
    retry with the validator's feedback, else the grounded planner's plan. When the model
    stops short of covering everything (its move limit), grounded completes the walk from
-   where the model stopped.
+   the model's last newly covered cell (the moves after it covered nothing and are dropped).
 
 So the planner never returns an invalid plan. ``Plan.planner`` names the path that produced
 it (``llm``, ``llm+repair``, ``llm+grounded``, ``llm+repair+grounded``, ``grounded (llm
@@ -136,6 +136,7 @@ class LLMPlanner:
     revisit_penalty: float = 0.0  # > 0: soft logit penalty on moves into covered cells (off: the model's own choice)
     repair: bool = True  # one A2 retry with the validator's feedback before falling back
     complete_with_grounded: bool = True  # a walk the model left short is completed by grounded
+    trim_wander: bool = True  # ... from the model's last newly covered cell (the moves after it gained nothing)
     c1: float = 1.0
     c2: float = 0.0
     c3: float = 1.0
@@ -227,6 +228,13 @@ class LLMPlanner:
         note = f"{len(cells)} moves from the model"
         short = horizon is None or len(cells) < horizon
         if self.complete_with_grounded and short and self._left(grid, coverage, start, cells, constraint):
+            if self.trim_wander:  # moves after the last newly covered cell gained nothing: grounded goes on from there
+                keep = self._last_fresh(grid, cells, constraint)
+                if keep < len(cells):
+                    note += f", the last {len(cells) - keep} covered nothing new and were dropped"
+                    extras["trimmed_moves"] = len(cells) - keep
+                    cells = cells[:keep]
+                    extras["model_moves"] = keep
             end = cells[-1] if cells else start
             after = coverage.copy()
             after.visit(start)
@@ -247,6 +255,17 @@ class LLMPlanner:
         from skypilot.planners.grounded import GroundedPlanner
 
         return GroundedPlanner(c1=self.c1, c2=self.c2)
+
+    @staticmethod
+    def _last_fresh(grid: GridMap, cells: list[Cell], constraint: Any) -> int:
+        """Length of the prefix of ``cells`` that ends with its last newly covered cell."""
+        todo = constraint.required.copy()
+        keep = 0
+        for i, (x, y) in enumerate(cells, start=1):
+            if todo[y * grid.width + x]:
+                todo[y * grid.width + x] = False
+                keep = i
+        return keep
 
     @staticmethod
     def _left(grid: GridMap, coverage: CoverageState, start: Cell, cells: list[Cell], constraint: Any) -> bool:
