@@ -522,9 +522,10 @@ def write_plot(doc: dict[str, Any], out: Path) -> Path | None:
             ax.grid(axis="y", alpha=0.3)
             if key == "moves_vs_min_mean":
                 ax.set_ylim(0.9, None)
-    axes[0][0].legend(fontsize=7, loc="lower left")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(rows), 5), fontsize=8)
     fig.suptitle("skypilot bench llm: untrained / trained, with / without the map-aware decoder")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     p = out / "ablation.png"
     fig.savefig(p, dpi=110)
     plt.close(fig)
