@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
@@ -11,6 +13,12 @@ from skypilot.planners.closure import closure_for
 from skypilot.planners.reference import min_covering_walk
 
 FAST = ("grounded", "lawnmower", "greedy")
+TINY_MODEL = Path(__file__).resolve().parents[1] / "models" / "skypilot-tiny"  # committed by `make model`
+
+
+def build(name: str):
+    """Every planner by name; ``llm`` needs a model directory (the committed small model)."""
+    return make_planner(name, model=str(TINY_MODEL)) if name == "llm" else make_planner(name)
 # a corridor with a dead end: every covering walk from S must back-track
 CORRIDOR = GridMap.from_text(
     """
@@ -42,7 +50,7 @@ def test_every_fast_planner_covers_the_sample_field_validly(field, name):
 
 def test_protocol_and_factory():
     for name in PLANNER_NAMES:
-        assert isinstance(make_planner(name), Planner)
+        assert isinstance(build(name), Planner)
     assert make_planner("grounded", c2=3.0).c2 == 3.0
     with pytest.raises(ValueError, match="unknown planner 'nope'"):
         make_planner("nope")
@@ -119,7 +127,7 @@ def test_spec_avoid_cells_are_hard(field):
 
 @pytest.mark.parametrize("name", PLANNER_NAMES)
 def test_invalid_inputs_raise_clear_errors(name):
-    p = make_planner(name)
+    p = build(name)
     walled = GridMap.from_text("..#.\n..#.")
     with pytest.raises(GridError, match=r"2 free cell\(s\) unreachable from start \(0, 0\): \(3, 0\), \(3, 1\)"):
         p.plan(walled, None, (0, 0))
@@ -167,7 +175,7 @@ def test_nothing_left_gives_an_empty_plan():
     g = GridMap.from_text("..")
     cov = CoverageState.from_trajectory(g, [(0, 0), (1, 0)])
     for name in PLANNER_NAMES:
-        plan = make_planner(name).plan(g, cov, (1, 0))
+        plan = build(name).plan(g, cov, (1, 0))
         assert plan.cells == []
 
 

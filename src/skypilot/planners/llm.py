@@ -31,6 +31,7 @@ import numpy as np
 
 from skypilot.coverage import CoverageState, metrics_from_visits, validate_plan
 from skypilot.grid import Cell, GridMap, check_start
+from skypilot.planners.problem import build_problem
 from skypilot.llm.backend import Action, PlanningContext
 from skypilot.llm.prompts import build_messages, parse_plan
 from skypilot.planners.base import Plan
@@ -185,6 +186,9 @@ class LLMPlanner:
 
         t0 = time.perf_counter()
         start = check_start(grid, start)
+        # the same input checks (and GridError messages) as every other planner: walled-in free
+        # cells, a start in the no-fly zone, a coverage array of another size
+        build_problem(grid, coverage, start, no_fly, spec=spec)
         coverage = CoverageState.empty(grid) if coverage is None else coverage
         avoid = frozenset(no_fly) | (frozenset(spec.avoid_cells()) if spec is not None and hasattr(spec, "avoid_cells") else frozenset())
         lm = self.lm if self.model else load_model(self.model)  # raises the clear "needs a model" error
