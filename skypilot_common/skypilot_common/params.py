@@ -9,6 +9,8 @@ from typing import Any
 from rclpy.node import Node
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_int, check_number
 
+from skypilot_common.diagnostics import ERROR
+
 LIMIT_PARAMETERS = ("max_cells_per_side", "max_cells", "max_memory_mb")
 
 
@@ -52,3 +54,17 @@ class RejectCounter:
 
     def values(self) -> dict[str, int]:
         return {f"rejected_{k}": v for k, v in self.counts.items()}
+
+    def report(self, node: Node, health: Any, what: str, why: str, level: bytes) -> None:
+        """Count a refused ``what`` message, set /diagnostics to ``level`` with ``why`` and the
+        counts, and log it at most every ``log_period_s`` with how many were refused since."""
+        self.add(what)
+        health.set(level, why, **self.values())
+        since = self.log_due(what)
+        if since is None:
+            return
+        text = f"{why} ({since} {what} refused since the last report, {self.counts[what]} in all)"
+        if level == ERROR:  # one call site per severity: rclpy refuses a site that changes it
+            node.get_logger().error(text)
+        else:
+            node.get_logger().warn(text)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from geometry_msgs.msg import Point, Pose, PoseStamped
+from geometry_msgs.msg import Point, Pose, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from skypilot.coverage import CoverageState, evaluate_trajectory
 from skypilot.grid import Cell, GridMap
@@ -80,4 +80,14 @@ def path_msg(points: list[Point], header: Header) -> Path:
         pose.pose.position = point
         pose.pose.orientation.w = 1.0
         msg.poses.append(pose)
+    return msg
+
+
+def cell_pose_msg(grid: GridMap, cell: Cell, frame_id: str = "map") -> PoseWithCovarianceStamped:
+    """A pose at the centre of ``cell``, heading east (what an operator or a test publishes as
+    the drone's position)."""
+    msg = PoseWithCovarianceStamped()
+    msg.header.frame_id = frame_id
+    msg.pose.pose.position.x, msg.pose.pose.position.y = grid.cell_center(cell)
+    msg.pose.pose.orientation.w = 1.0
     return msg

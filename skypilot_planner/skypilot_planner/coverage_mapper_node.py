@@ -84,16 +84,7 @@ class CoverageMapperNode(Node):
 
     def _rejected(self, what: str, why: str, level=ERROR) -> None:
         """Count a refused message, report it on /diagnostics, log it at most every 2 s."""
-        self.rejected.add(what)
-        self.health.set(level, why, **self.rejected.values())
-        since = self.rejected.log_due(what)
-        if since is None:
-            return
-        text = f"{why} ({since} {what} refused since the last report, {self.rejected.counts[what]} in all)"
-        if level == ERROR:  # one call site per severity: rclpy refuses a site that changes it
-            self.get_logger().error(text)
-        else:
-            self.get_logger().warn(text)
+        self.rejected.report(self, self.health, what, why, level)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         try:

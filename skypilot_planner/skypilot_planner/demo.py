@@ -22,6 +22,7 @@ from skypilot.grid import load_map
 from skypilot.render import render_plan
 from skypilot_msgs.srv import PlanPath
 
+from skypilot_planner import conversions
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_common.qos import RELIABLE
@@ -52,10 +53,7 @@ def run(map_yaml: str, start: tuple[int, int], instruction: str, planner: str, t
         deadline = time.monotonic() + timeout_s
         while not client.service_is_ready() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
-        pose = PoseWithCovarianceStamped()
-        pose.header.frame_id = "map"
-        pose.pose.pose.position.x, pose.pose.pose.position.y = grid.cell_center(start)
-        pose.pose.pose.orientation.w = 1.0
+        pose = conversions.cell_pose_msg(grid, start)
         # Until the mapper has the pose, the planner has no start: publish until it does.
         while planner_node.session.pose != start and time.monotonic() < deadline:
             pose_pub.publish(pose)

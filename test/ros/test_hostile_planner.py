@@ -15,7 +15,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.parameter import Parameter
 from skypilot.coverage import CoverageState, validate_plan
@@ -32,6 +31,7 @@ from skypilot_common.maps import occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_localization.radar_sim_node import RadarSimNode
+from skypilot_planner.conversions import cell_pose_msg  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -47,12 +47,7 @@ def coverage_map(grid, current=None) -> CoverageMap:
     return msg
 
 
-def pose_at(grid, cell) -> PoseWithCovarianceStamped:
-    msg = PoseWithCovarianceStamped()
-    msg.header.frame_id = "map"
-    msg.pose.pose.position.x, msg.pose.pose.position.y = grid.cell_center(cell)
-    msg.pose.pose.orientation.w = 1.0
-    return msg
+pose_at = cell_pose_msg  # a pose at a cell centre
 
 
 def diagnostics_of(statuses: list, node: str) -> dict[str, str]:

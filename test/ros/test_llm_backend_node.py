@@ -14,18 +14,14 @@ from skypilot_msgs.srv import PlanPath
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_common.qos import RELIABLE
+from skypilot_planner.conversions import cell_pose_msg  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
 NO_FLY = (3, 4)
 
 
-def pose_at(grid, cell) -> PoseWithCovarianceStamped:
-    msg = PoseWithCovarianceStamped()
-    msg.header.frame_id = "map"
-    msg.pose.pose.position.x, msg.pose.pose.position.y = grid.cell_center(cell)
-    msg.pose.pose.orientation.w = 1.0
-    return msg
+pose_at = cell_pose_msg  # a pose at a cell centre
 
 
 @pytest.fixture

@@ -14,6 +14,7 @@ from skypilot_msgs.srv import PlanPath
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_planner.conversions import cell_pose_msg  # noqa: E402
 
 pytestmark = pytest.mark.ros
 pytest.importorskip("torch")
@@ -26,12 +27,7 @@ def model_dir(tmp_path_factory):
     return str(build_tiny_model(tmp_path_factory.mktemp("tiny_node"), seed=0))
 
 
-def pose_at(grid, cell) -> PoseWithCovarianceStamped:
-    msg = PoseWithCovarianceStamped()
-    msg.header.frame_id = "map"
-    msg.pose.pose.position.x, msg.pose.pose.position.y = grid.cell_center(cell)
-    msg.pose.pose.orientation.w = 1.0
-    return msg
+pose_at = cell_pose_msg  # a pose at a cell centre
 
 
 def test_planner_node_serves_llm_plans(graph, sample_map, model_dir):

@@ -17,16 +17,12 @@ from skypilot_planner.planner_node import PlannerNode
 from skypilot_common.qos import LATCHED, RELIABLE
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
+from skypilot_planner.conversions import cell_pose_msg  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
 
-def pose_at(grid, cell) -> PoseWithCovarianceStamped:
-    msg = PoseWithCovarianceStamped()
-    msg.header.frame_id = "map"
-    msg.pose.pose.position.x, msg.pose.pose.position.y = grid.cell_center(cell)
-    msg.pose.pose.orientation.w = 1.0
-    return msg
+pose_at = cell_pose_msg  # a pose at a cell centre
 
 
 def test_path_plan_travels_between_nodes(graph):
