@@ -106,7 +106,7 @@ def _call(node: Node, srv_type, name: str, request, timeout_s: float = 15.0):
 
 def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
                 timeout_s: float, out_dir: Path | None, no_fly: frozenset[Cell] = frozenset(),
-                quiet: bool = False) -> MissionReport:
+                quiet: bool = False, planner: str = "mission", model_dir: str = "") -> MissionReport:
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
         raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
@@ -121,7 +121,9 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     nodes = [
         CoverageMapperNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml)]),
         PlannerNode(parameter_overrides=[Parameter("replan_on_cell_change", value=True),
-                                         Parameter("no_fly_cells", value=flat_no_fly)]),
+                                         Parameter("no_fly_cells", value=flat_no_fly),
+                                         Parameter("planner", value=planner),
+                                         Parameter("model_dir", value=model_dir)]),
         RadarSimNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0)]),
         RadarLocalizerNode(parameter_overrides=[Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
                                                 Parameter("max_speed_m_s", value=speed * time_scale),
@@ -238,6 +240,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--speed", type=float, default=2.0, help="vehicle speed limit, m/s")
     parser.add_argument("--timeout", type=float, default=240.0, help="give up after N s")
     parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
+    parser.add_argument("--planner", default="mission", help="planner backend (e.g. mission, llm)")
+    parser.add_argument("--model-dir", default="", help="planner llm: the model directory")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
     try:
         start = tuple(int(v) for v in args.start.split(","))
@@ -245,10 +249,10 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, AssertionError):
         parser.error(f"--start must be X,Y integers, got {args.start!r}")
     grid = load_map(args.map)
-    print(f"simulated mission on {args.map}: {grid.width} x {grid.height} cells of {grid.resolution} m, "
+    print(f"simulated mission on {args.map} (planner {args.planner}): {grid.width} x {grid.height} cells of {grid.resolution} m, "
           f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
     report = run_mission(args.map, start, args.instruction, args.time_scale, args.speed,
-                         args.timeout, Path(args.out))
+                         args.timeout, Path(args.out), planner=args.planner, model_dir=args.model_dir)
     for line in report.messages:
         print(" ", line)
     if report.trajectory:
