@@ -94,3 +94,20 @@ def test_cli_sub_command(tmp_path, capsys) -> None:
     assert (tmp_path / "table.md").exists() and "mission" in capsys.readouterr().out
     assert main(["bench", "instructions", "--out", str(tmp_path), "--densities", "thick"]) == 2
     assert "unknown density 'thick'" in capsys.readouterr().err
+
+
+def test_cli_runs_the_llm_planner_and_it_never_enters_an_avoid_cell(tmp_path, capsys) -> None:
+    from pathlib import Path
+
+    from skypilot.cli import main
+
+    model = Path(__file__).resolve().parents[1] / "models" / "skypilot-tiny"
+    assert main(["bench", "instructions", "--out", str(tmp_path), "--planner", "mission,llm"]) == 2
+    assert "--planner llm needs --model DIR" in capsys.readouterr().err
+    assert main(["bench", "instructions", "--episodes", "2", "--seed", "0", "--out", str(tmp_path),
+                 "--families", "blocks", "--densities", "sparse", "--no-rh", "--no-progress",
+                 "--planner", "llm", "--model", str(model)]) == 0
+    doc = json.loads((tmp_path / "results.json").read_text())
+    recs = doc["records"]["llm"]
+    assert len(recs) == 2 and all(r["valid"] for r in recs)
+    assert doc["summary"]["all"]["llm"]["avoid_violations"] == 0 and doc["summary"]["all"]["llm"]["invalid_plans"] == 0

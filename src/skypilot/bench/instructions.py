@@ -319,7 +319,13 @@ def run_cli(args: Any) -> int:
         return None if v is None else tuple(x.strip() for x in v.split(",") if x.strip())
 
     over = {k: v for k, v in (("families", split(args.families)), ("densities", split(args.densities))) if v is not None}
-    cfg = InstructionBenchConfig(episodes=args.episodes, seed=args.seed, receding_horizon=not args.no_rh, **over)
+    names = split(getattr(args, "planner", None)) or ("mission", "grounded")
+    model = getattr(args, "model", "") or ""
+    if "llm" in names and not model:
+        raise ValueError("--planner llm needs --model DIR")
+    planners = {n: ({"model": model} if n == "llm" else {}) for n in names}
+    cfg = InstructionBenchConfig(episodes=args.episodes, seed=args.seed, receding_horizon=not args.no_rh,
+                                 planners=planners, **over)
     t0 = time.perf_counter()
     doc = run_instruction_bench(cfg, progress=not args.no_progress)
     files = write_outputs(doc, args.out)

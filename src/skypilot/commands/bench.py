@@ -43,6 +43,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     i.add_argument("--families", default=None, help="comma list, e.g. blocks,scattered")
     i.add_argument("--densities", default=None, help="comma list of sparse,medium,dense")
     i.add_argument("--no-rh", action="store_true", help="leave out the receding-horizon row")
+    i.add_argument("--planner", default="mission,grounded",
+                   help="comma list of planners (default mission,grounded; e.g. mission,llm)")
+    i.add_argument("--model", default="", help="planner llm: the model directory")
     i.add_argument("--no-progress", action="store_true", help="no progress bar")
     i.set_defaults(func=_instructions)
     m = sub.add_parser("llm", help="the ablation: untrained / trained model with / without the map-aware decoder, + MCTS, grounded")
