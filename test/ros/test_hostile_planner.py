@@ -275,6 +275,7 @@ def _bench():
     return module
 
 
+@pytest.mark.slow  # a timing figure: the fast tier asserts the coalescing itself (next test)
 def test_plan_service_latency_under_a_200_hz_instruction_flood_stays_within_3x(sample_map):
     """Median of 30 service calls under the flood vs 30 quiet (bench/plan_flood_latency.py).
     Load-robust: medians, not maxima, and one re-measure if a load spike hit one phase. Before
