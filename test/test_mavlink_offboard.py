@@ -105,7 +105,8 @@ def test_link_cut_holds_vehicle_and_bridge_reconnects():
         held_at = sim.snapshot()["pos_ned"]
         # the bridge: link lost after link_timeout_s, plan paused
         assert wait_until(lambda: not bridge.status().connected, 3.0)
-        assert "link lost" in bridge.status().status_text and bridge.status().holding
+        # the link's flag drops first, then its callback pauses the plan and says so
+        assert wait_until(lambda: "link lost" in bridge.status().status_text and bridge.status().holding, 2.0)
         reached_at_cut = bridge.status().cells_reached
         time.sleep(0.5)
         sim.faults.link_cut = False
