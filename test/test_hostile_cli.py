@@ -52,15 +52,20 @@ def field(tmp_path) -> Path:
     return tmp_path / "field.yaml"
 
 
-def write_yaml(field: Path, name: str, **changes: str) -> Path:
+def edited_yaml(changes: dict[str, str | None]) -> str:
+    """BASE_YAML with each key set to its value (None: the key left out)."""
     text = BASE_YAML
     for key, value in changes.items():
         lines = [ln for ln in text.splitlines() if not ln.startswith(f"{key}:")]
         if value is not None:
             lines.append(f"{key}: {value}")
         text = "\n".join(lines) + "\n"
+    return text
+
+
+def write_yaml(field: Path, name: str, **changes: str) -> Path:
     path = field.parent / name
-    path.write_text(text)
+    path.write_text(edited_yaml(changes))
     return path
 
 
@@ -306,12 +311,7 @@ def _fuzz_maps(d: Path, rng: random.Random) -> list[Path]:
                 changes[key] = rng.choice(junk + ["adir", "text.txt", "missing.pgm", "3", "[a]", "null", "''", "/"])
             else:
                 changes["image"] = None  # no image key at all
-        text = BASE_YAML
-        for key, value in changes.items():
-            lines = [ln for ln in text.splitlines() if not ln.startswith(f"{key}:")]
-            if value is not None:
-                lines.append(f"{key}: {value}")
-            text = "\n".join(lines) + "\n"
+        text = edited_yaml(changes)
         if rng.random() < 0.1:  # byte-level damage on top
             raw = bytearray(text.encode())
             for _ in range(rng.randint(1, 5)):
