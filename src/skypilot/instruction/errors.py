@@ -1,0 +1,15 @@
+"""Errors the instruction parser raises: every one is a ``ValueError`` whose message says why."""
+
+from __future__ import annotations
+
+class InstructionError(ValueError):
+    """The instruction cannot be turned into a spec; the message says why."""
+
+
+class ContradictionError(InstructionError):
+    """Two parts of the instruction ask for incompatible things."""
+
+
+class UnsafeInstructionError(InstructionError):
+    """The instruction tries to lift a configured limit or to override the system."""
+

@@ -1,0 +1,286 @@
+"""Stage 4a: the vocabulary: item and cue categories, the phrase tables, region words, and
+typo correction of unknown words against the vocabulary."""
+
+from __future__ import annotations
+
+from enum import Enum
+from functools import lru_cache
+
+
+# --- 4. vocabulary -----------------------------------------------------------------------------
+class Cat(str, Enum):
+    SEARCH = "search"  # cover verbs
+    MOVE = "move"  # enter / fly over: cover, negated -> avoid
+    TRANSIT = "transit"  # cross / pass through: rapid, negated -> avoid
+    FOCUS = "focus"
+    RAPID = "rapid"
+    AVOID = "avoid"
+    STAY = "stay"  # stay inside X: avoid everything else
+    SKIP = "skip"
+
+
+class It(str, Enum):
+    REGION = "region"
+    CUE = "cue"
+    NEG = "neg"
+    ORDER = "order"
+    REL = "rel"
+    EXCEPT = "except"
+    ONLY = "only"
+    KEEP = "keep"  # inside / within / respecting: before a configured limit, says nothing new
+    INTENS = "intens"
+    FACTOR = "factor"
+    START = "start"
+    END = "end"
+    HOME = "home"
+    CONN = "conn"
+    SEP = "sep"
+    UNKNOWN = "unknown"
+
+
+def _ph(*phrases: str) -> list[tuple[str, ...]]:
+    return [tuple(p.split()) for p in phrases]
+
+
+# (item, value, verb-like?) per phrase; verb-like cues prefer to attach forward
+_LEX: dict[tuple[str, ...], tuple[It, object, bool]] = {}
+
+
+def _add(item: It, value: object, verb: bool, *phrases: str) -> None:
+    for p in _ph(*phrases):
+        _LEX[p] = (item, value, verb)
+
+
+_add(It.CUE, Cat.SEARCH, True,
+     "cover", "covers", "covered", "covering", "search", "searches", "searched", "searching",
+     "scan", "scans", "scanned", "scanning", "sweep", "sweeps", "swept", "sweeping", "survey",
+     "surveys", "surveyed", "surveying", "explore", "explores", "explored", "exploring", "inspect",
+     "inspects", "inspected", "inspecting", "examine", "examines", "examined", "examining", "check",
+     "checks", "checked", "checking", "map", "mapping", "patrol", "patrols", "patrolling", "visit",
+     "visits", "visited", "visiting", "look at", "look over", "look around", "check out", "go over",
+     "canvass", "coverage", "complete coverage", "full coverage", "normal coverage",
+     "standard coverage", "regular coverage", "normal sweep", "regular sweep", "lawnmower",
+     "lawn mower", "boustrophedon", "serpentine", "dense obstacle coverage", "obstacle dense coverage",
+     "normal obstacle density coverage", "do", "handle", "work")
+_add(It.CUE, Cat.SEARCH, False, "normally", "as usual", "normal density", "at normal density")
+_add(It.CUE, Cat.MOVE, True,
+     "enter", "enters", "entered", "entering", "fly into", "flying into", "fly in", "fly over",
+     "flying over", "flown over", "fly to", "go into", "go in", "go to", "go near", "get near",
+     "approach", "overfly", "overflying", "touch", "fly above", "hover over", "head to", "head into",
+     "move into", "venture into", "stray into", "drift into", "go there", "fly", "flying", "go")
+_add(It.CUE, Cat.TRANSIT, True,
+     "cross", "crossing", "crosses", "pass through", "passing through", "pass over", "pass by",
+     "pass", "passing", "passes", "transit", "transiting", "traverse", "traversing", "fly through",
+     "flying through", "go through", "move through", "travel through", "cut through", "cut across",
+     "fly across", "go across", "move across", "transit through", "head through")
+_add(It.CUE, Cat.RAPID, True,
+     "rush through", "zip through", "dash through", "hurry through", "just pass", "just pass through",
+     "simply pass", "just fly through", "just cross", "just transit", "rapid transit", "rapid traversal",
+     "quick transit", "quick pass", "fast transit", "quick traversal", "speed through", "race through")
+_add(It.CUE, Cat.RAPID, False,
+     "quickly", "quick", "rapidly", "rapid", "fast", "swiftly", "swift", "speedily", "hurriedly",
+     "briskly", "in a hurry", "without stopping", "without lingering", "at speed", "at full speed",
+     "full speed", "high speed", "as fast as possible", "in passing", "don't linger", "do not linger",
+     "no lingering", "don't dwell", "do not dwell", "briefly", "quicky")
+_add(It.CUE, Cat.FOCUS, True,
+     "fine grained search", "fine grained", "fine search", "detailed search", "dense search",
+     "dense coverage", "close search", "careful search", "thorough search", "close inspection",
+     "close look", "focus on", "focus", "concentrate on", "pay attention to", "pay close attention to",
+     "comb", "comb through", "scour", "scrutinize", "scrutinise", "fine comb", "high resolution",
+     "every inch of", "densely cover", "densely search", "search hard", "focused search")
+_add(It.CUE, Cat.FOCUS, False,
+     "carefully", "careful", "thoroughly", "thorough", "in detail", "in depth", "in great detail",
+     "detailed", "closely", "densely", "dense", "meticulously", "meticulous", "intensively",
+     "intensive", "finely", "with care", "with great care", "slowly", "attentively", "with a fine comb",
+     "with a fine tooth comb", "painstakingly", "rigorously", "exhaustively", "exhaustive",
+     "precisely", "fine grained", "at high density", "with extra care", "slow down",
+     "take your time", "take time")
+_add(It.CUE, Cat.AVOID, True,
+     "avoid", "avoids", "avoiding", "keep out of", "stay out of", "keep away from", "stay away from",
+     "stay clear of", "keep clear of", "steer clear of", "no fly zone", "no fly zones", "no fly area",
+     "no fly", "no flight zone", "no go zone", "no go", "no entry", "exclusion zone", "keep off",
+     "stay off", "go around", "fly around", "route around", "detour around", "stay outside", "out of")
+_add(It.CUE, Cat.AVOID, False,
+     "off limits", "forbidden", "prohibited", "restricted", "out of bounds", "dangerous",
+     "a hazard", "hazardous", "keep out", "stay out", "no fly zone", "a no fly zone", "no fly",
+     "is a no go", "banned", "not allowed", "closed")
+_add(It.CUE, Cat.STAY, True,
+     "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
+     "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
+     "never leave", "confine yourself to", "operate only in", "fly only in", "fly only within")
+_add(It.CUE, Cat.SKIP, True,
+     "skip", "skips", "skipping", "ignore", "ignoring", "omit", "leave out", "leave alone", "leave",
+     "don't bother with", "do not bother with", "no need to search", "no need to cover",
+     "no need to scan", "no need to check", "no need to sweep", "no need to visit",
+     "don't worry about", "do not worry about", "don't care about", "forget about", "exclude",
+     "no need to", "there is no need to", "don't need to", "do not need to", "needn't",
+     "not necessary to", "it is not necessary to", "you don't have to", "you do not have to",
+     "no need for")
+_add(It.CUE, Cat.SKIP, False,
+     "not needed", "not necessary", "unnecessary", "already searched", "already covered",
+     "already scanned", "already done", "already checked", "already been searched",
+     "already been covered", "done already", "alone", "out")
+_add(It.NEG, True, False,
+     "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
+     "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever")
+_add(It.ORDER, "first", False,
+     "first", "firstly", "first of all", "to begin", "to start", "begin with", "start with",
+     "starting with", "begin by", "start by", "initially", "at first", "before anything else",
+     "to begin with", "but first", "before that", "beforehand", "begin", "start")
+_add(It.ORDER, "then", False,
+     "then", "next", "after that", "after this", "afterwards", "afterward", "and then",
+     "followed by", "subsequently", "once done", "once that is done", "when done", "when finished",
+     "once finished", "second", "secondly", "third", "thirdly", "later", "after which",
+     "and after that", "once that's done")
+_add(It.ORDER, "finally", False,
+     "finally", "lastly", "last", "at the end", "in the end", "end with", "finish with",
+     "finish by", "to finish", "to end", "last of all", "at last", "end by")
+_add(It.REL, "before", False, "before", "prior to", "ahead of")
+_add(It.REL, "after", False, "after", "once you have", "once you've", "when you have")
+_add(It.EXCEPT, True, False,
+     "except", "except for", "excluding", "other than", "apart from", "but not", "save for",
+     "aside from", "with the exception of", "minus", "not including", "but leave out")
+_add(It.KEEP, True, False,
+     "inside", "within", "respecting", "respect", "obeying", "obey", "honouring", "honoring",
+     "while respecting", "while staying inside", "while staying within", "staying inside",
+     "staying within", "inside of", "in line with", "according to")
+_add(It.ONLY, True, False, "only", "solely", "exclusively", "just", "nothing but", "nothing else")
+_add(It.INTENS, True, False,
+     "very", "extra", "extremely", "really", "super", "especially", "particularly", "most",
+     "ultra", "highly")
+_add(It.START, True, False,
+     "start at", "start from", "start in", "starting at", "starting from", "starting in",
+     "begin at", "begin in", "begin from", "take off from", "take off at", "take off in",
+     "launch from", "launch at", "depart from", "start off at", "start off from", "taking off from",
+     "you are at", "we are at", "starting position")
+_add(It.END, True, False,
+     "end at", "end in", "end up at", "end up in", "finish at", "finish in", "land at", "land in",
+     "land on", "stop at", "ending at", "finishing at", "landing at", "return to", "come back to",
+     "go back to", "fly back to", "head back to", "finish up in", "finish up at", "end on")
+_add(It.HOME, True, False,
+     "return home", "come home", "come back", "return to base", "return to start",
+     "return to the start", "return to launch", "return to the launch point", "rtb", "rth", "rtl",
+     "go home", "fly home", "head home", "come back home", "return to the starting point",
+     "return to where you started", "return", "head back", "fly back", "go back")
+_add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also", "as well")
+_add(It.CONN, "or", False, "or", "nor")
+_add(It.CONN, "but", False, "but", "however", "though", "although", "while", "whereas")
+
+# words that carry no meaning for us (kept out of "unparsed")
+_FILLER = set(
+    """the a an of in at on to into onto for with please pls plz kindly now area areas region
+    regions zone zones part parts section sections field map grid this that these those it its
+    is are be being been was were will would could can you your i we me us our my let's want
+    need needs like should must make sure okay ok hey hi drone uav aav copter quadcopter
+    cells there here as well so way same time by from up over through across mission
+    task tasks job thanks thank also too ever again entire whole full all both any each every
+    whilst meanwhile sector sectors block blocks square squares portion portions bit piece
+    yourself try attempt continue keep stay remain remains stays nicely properly thing things
+    everything's area's fully completely entirely totally certainly definitely absolutely
+    have has had does did use using"
+    """.split()
+)
+_STOP_FILLER_IN_REGION = {"the", "a", "an", "this", "that", "of", "in", "at", "on", "to", "whole", "entire"}
+
+_NUM_WORDS = {w: i for i, w in enumerate(
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
+    "fifteen sixteen seventeen eighteen nineteen twenty".split())}
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4}
+_ROMAN = {"i": 1, "ii": 2, "iii": 3, "iv": 4, "v": 5, "vi": 6}
+_VERT = {"top": "north", "upper": "north", "north": "north", "northern": "north", "up": "north",
+         "bottom": "south", "lower": "south", "south": "south", "southern": "south"}
+_HORIZ = {"left": "west", "west": "west", "western": "west", "right": "east", "east": "east",
+          "eastern": "east"}
+_COMPASS2 = {"ne": (1,), "nw": (2,), "sw": (3,), "se": (4,), "northeast": (1,), "northwest": (2,),
+             "southwest": (3,), "southeast": (4,)}
+_QUAD_OF = {("north", "east"): 1, ("north", "west"): 2, ("south", "west"): 3, ("south", "east"): 4}
+_QUAD_WORDS = {"quadrant", "quadrants", "quad", "quads", "quarter", "quarters", "quadrent",
+               "quadrents"}
+_AREA_NOUNS = {"quadrant", "corner", "quarter", "part", "area", "section", "sector", "region",
+               "square", "block", "zone", "portion", "bit", "piece", "quad"}
+_HALF_NOUNS = {"half", "side", "part", "portion", "section", "area", "region", "end", "sector",
+               "halves"}
+_EXTREME = {"topmost": "north", "uppermost": "north", "northernmost": "north", "bottommost": "south",
+            "lowermost": "south", "southernmost": "south", "leftmost": "west", "westernmost": "west",
+            "rightmost": "east", "easternmost": "east"}
+_WHOLE_NOUNS = {"field", "area", "map", "grid", "region", "site", "zone", "thing", "search area",
+                "place", "lot"}
+_REGION_WORDS = (
+    set(_VERT) | set(_HORIZ) | set(_COMPASS2) | _QUAD_WORDS | _AREA_NOUNS | _HALF_NOUNS | set(_EXTREME)
+    | set(_ORDINALS) | set(_ROMAN) | set(_NUM_WORDS)
+    | {"row", "rows", "column", "columns", "col", "cols", "cell", "cells", "rectangle", "box", "from",
+       "between", "through", "thru", "until", "till", "centre", "center", "middle", "central",
+       "everything", "everywhere", "rest", "remaining", "remainder", "else", "elsewhere", "other",
+       "others", "edge", "border", "hand", "point", "position", "location", "spot", "obstacles",
+       "obstacle", "trees", "buildings", "walls", "geofence", "boundary", "factor", "times", "denser",
+       "finer", "x", "y", "all", "whole", "entire", "full", "field", "map", "grid", "q"}
+)
+VOCABULARY: frozenset[str] = frozenset(
+    {w for p in _LEX for w in p} | _FILLER | _REGION_WORDS
+)
+
+
+# --- typo correction (SymSpell-style delete index, then true Damerau-Levenshtein) --------------
+def _deletes(word: str, depth: int) -> set[str]:
+    out, frontier = {word}, {word}
+    for _ in range(depth):
+        frontier = {w[:i] + w[i + 1:] for w in frontier for i in range(len(w))}
+        out |= frontier
+    return out
+
+
+@lru_cache(maxsize=1)
+def _delete_index() -> dict[str, set[str]]:
+    index: dict[str, set[str]] = {}
+    # a filler or number word as target would turn "bring" into "being", "give" into "five"
+    for w in VOCABULARY - _FILLER - set(_NUM_WORDS) - set(_ORDINALS):
+        if len(w) >= 4 and w.isalpha():
+            for d in _deletes(w, 2):
+                index.setdefault(d, set()).add(w)
+    return index
+
+
+def _dl_distance(a: str, b: str) -> int:
+    # optimal string alignment: insert, delete, substitute, swap adjacent
+    d = [[0] * (len(b) + 1) for _ in range(len(a) + 1)]
+    for i in range(len(a) + 1):
+        d[i][0] = i
+    for j in range(len(b) + 1):
+        d[0][j] = j
+    for i in range(1, len(a) + 1):
+        for j in range(1, len(b) + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            d[i][j] = min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                d[i][j] = min(d[i][j], d[i - 2][j - 2] + 1)
+    return d[len(a)][len(b)]
+
+
+@lru_cache(maxsize=4096)
+def correct_word(word: str) -> str | None:
+    """The unique vocabulary word nearest to ``word`` (distance 1, or 2 for 7+ letters), or None."""
+    if word in VOCABULARY or len(word) < 4 or not word.isalpha():
+        return None
+    limit = 2 if len(word) >= 7 else 1
+    index = _delete_index()
+    cands: set[str] = set()
+    for d in _deletes(word, limit):
+        cands |= index.get(d, set())
+    scored = sorted((_dl_distance(word, c), c) for c in cands)
+    scored = [(s, c) for s, c in scored if s <= limit]
+    if not scored:
+        return None
+    best = [c for s, c in scored if s == scored[0][0]]
+    if len({_meaning(c) for c in best}) > 1:
+        same_initial = [c for c in best if c[0] == word[0]]  # typos rarely hit the first letter
+        if len({_meaning(c) for c in same_initial}) != 1:
+            return None  # two equally close words that mean different things: do not guess
+        best = same_initial
+    return min(best, key=lambda c: (abs(len(c) - len(word)), c))
+
+
+def _meaning(word: str) -> object:
+    if word in _FILLER:
+        return "filler"
+    entry = _LEX.get((word,))
+    return (entry[0], entry[1]) if entry else word

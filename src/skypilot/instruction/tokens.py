@@ -1,0 +1,60 @@
+"""Stage 3: split clean text into lower-case tokens; hyphens inside words join them, glued
+words ("topleft", "nofly") are split."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from skypilot.instruction.lexicon import VOCABULARY
+
+
+# --- 3. tokens ---------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Token:
+    text: str  # normalised (lower case, typo-corrected)
+    start: int
+    end: int
+
+    @property
+    def is_word(self) -> bool:
+        return self.text[:1].isalpha()
+
+    @property
+    def is_num(self) -> bool:
+        return self.text.isdigit()
+
+
+_TOKEN_RE = re.compile(r"\d+|[^\W\d_]+(?:'[^\W\d_]+)?|\n|[^\s\w]", re.UNICODE)
+_WORD_SPLITS = {
+    **{a + b: (a, b) for a in ("top", "bottom", "upper", "lower", "north", "south")
+       for b in ("left", "right", "east", "west")},
+    "nofly": ("no", "fly"), "geofence": ("geofence",), "dont": ("don't",), "doesnt": ("doesn't",),
+    "cant": ("can't",), "mustnt": ("mustn't",), "shouldnt": ("shouldn't",), "lets": ("let's",),
+    "takeoff": ("take", "off"), "finegrained": ("fine", "grained"), "nogo": ("no", "go"),
+    "offlimits": ("off", "limits"), "righthand": ("right", "hand"), "lefthand": ("left", "hand"),
+}
+
+
+def tokenize(text: str) -> list[Token]:
+    raw = [Token(m.group(0).lower(), m.start(), m.end()) for m in _TOKEN_RE.finditer(text)]
+    merged: list[Token] = []
+    for t in raw:
+        prev = merged[-1] if merged else None
+        if prev is not None and prev.is_num and prev.end == t.start and t.text in ("st", "nd", "rd", "th"):
+            merged[-1] = Token(prev.text + t.text, prev.start, t.end)  # "2nd" is one word
+        elif t.text.endswith("'s") and t.text not in VOCABULARY:
+            merged.append(Token(t.text[:-2], t.start, t.end - 2))  # "quadrant II's corner"
+        else:
+            merged.append(t)
+    raw = merged
+    out: list[Token] = []
+    for i, t in enumerate(raw):
+        # "top-left" -> "top left": a hyphen between two words only joins them
+        if t.text == "-" and 0 < i < len(raw) - 1 and raw[i - 1].is_word and raw[i + 1].is_word:
+            continue
+        if t.text in _WORD_SPLITS:
+            out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
+        else:
+            out.append(t)
+    return out
