@@ -1,0 +1,113 @@
+"""The simulated vehicle's settings and PX4 constants: ``SimConfig``, the PX4 parameters
+it models (``DEFAULT_PARAMS``), SYS_STATUS sensor bits and mission item rules."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from skypilot.mavlink import px4
+from skypilot.mavlink.frames import GeoPoint
+from skypilot.mavlink.mission import MissionItem
+from skypilot.mavlink.transport import parse_url
+from skypilot.validation import ValidationError, check_int, check_number
+
+# PX4 SITL's default home (the Zurich field it spawns on)
+PX4_SITL_HOME = GeoPoint(47.397742, 8.545594, 488.0)
+
+PARAM_REAL32, PARAM_INT32 = 9, 6  # MAV_PARAM_TYPE
+
+# PX4 parameters the sim uses, with PX4's defaults (commander/navigator/geofence params)
+DEFAULT_PARAMS: dict[str, tuple[float, int]] = {
+    "COM_OF_LOSS_T": (1.0, PARAM_REAL32),
+    "COM_OBL_RC_ACT": (0, PARAM_INT32),     # 0 position (no RC: hold), 3 RTL, 4 land, 5 hold
+    "COM_DL_LOSS_T": (10, PARAM_INT32),
+    "NAV_DLL_ACT": (0, PARAM_INT32),        # 0 disabled, 1 hold, 2 RTL, 3 land
+    "GF_ACTION": (2, PARAM_INT32),          # 1 warn, 2 hold, 3 RTL, 4 terminate, 5 land
+    "GF_MAX_HOR_DIST": (0.0, PARAM_REAL32),  # 0 = off
+    "NAV_ACC_RAD": (10.0, PARAM_REAL32),
+    "NAV_MC_ALT_RAD": (0.8, PARAM_REAL32),
+    "MIS_TAKEOFF_ALT": (2.5, PARAM_REAL32),
+    "MPC_XY_CRUISE": (5.0, PARAM_REAL32),
+    "MPC_LAND_SPEED": (0.7, PARAM_REAL32),
+    "COM_DISARM_LAND": (2.0, PARAM_REAL32),
+    "COM_DISARM_PRFLT": (10.0, PARAM_REAL32),
+}
+
+MAV_CMD_GET_MESSAGE_INTERVAL, MAV_CMD_SET_MESSAGE_INTERVAL = 510, 511
+MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES = 520
+MSG_AUTOPILOT_VERSION = 148
+_M = px4.mavlink2
+SENSOR_BITS = {"gyro": _M.MAV_SYS_STATUS_SENSOR_3D_GYRO, "accel": _M.MAV_SYS_STATUS_SENSOR_3D_ACCEL,
+               "mag": _M.MAV_SYS_STATUS_SENSOR_3D_MAG,
+               "baro": _M.MAV_SYS_STATUS_SENSOR_ABSOLUTE_PRESSURE,
+               "gps": _M.MAV_SYS_STATUS_SENSOR_GPS, "ahrs": _M.MAV_SYS_STATUS_AHRS,
+               "battery": _M.MAV_SYS_STATUS_SENSOR_BATTERY,
+               "motors": _M.MAV_SYS_STATUS_SENSOR_MOTOR_OUTPUTS,
+               "rc": _M.MAV_SYS_STATUS_SENSOR_RC_RECEIVER}
+MAV_SYS_STATUS_PREARM_CHECK = _M.MAV_SYS_STATUS_PREARM_CHECK
+CAP = {name: getattr(_M, "MAV_PROTOCOL_CAPABILITY_" + name) for name in (
+    "MISSION_FLOAT", "MISSION_INT", "PARAM_ENCODE_BYTEWISE", "SET_POSITION_TARGET_LOCAL_NED",
+    "MAVLINK2")}
+
+NAV_COMMANDS = {16, 17, 19, 20, 21, 22}
+DO_COMMANDS = {178, 177, 183, 189, 206, 2000, 3000}
+GLOBAL_FRAMES = {px4.MAV_FRAME_GLOBAL, px4.MAV_FRAME_GLOBAL_RELATIVE_ALT, px4.MAV_FRAME_GLOBAL_INT,
+                 px4.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT}
+
+
+@dataclass
+class SimConfig:
+    url: str = "udpout:127.0.0.1:14540"  # like PX4 SITL's onboard link
+    sysid: int = 1
+    compid: int = 1
+    home: GeoPoint = PX4_SITL_HOME
+    physics_hz: float = 50.0
+    telemetry_hz: float = 10.0
+    heartbeat_hz: float = 1.0
+    max_speed_m_s: float = 5.0
+    max_climb_m_s: float = 3.0
+    time_scale: float = 1.0
+    mission_rerequest_s: float = 0.25
+    mission_timeout_s: float = 5.0
+    max_mission_items: int = 2000
+    reached_repeats: int = 3
+    legacy_mission_request: bool = False  # send deprecated MISSION_REQUEST instead of _INT
+    battery_drain_pct_s: float = 0.02
+    signing_key_file: str = ""
+    params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
+
+    def validate(self) -> None:
+        """Every setting finite and in range (ValidationError naming it): a NaN time scale
+        or a sysid of 300 used to kill the sim's thread while its owner carried on."""
+        parse_url(self.url)
+        check_int("sysid", self.sysid, 1, 255)
+        check_int("compid", self.compid, 1, 255)
+        check_number("home latitude", self.home.lat_deg, -90.0, 90.0)
+        check_number("home longitude", self.home.lon_deg, -180.0, 180.0)
+        check_number("home altitude", self.home.alt_m, -1000.0, 10000.0)
+        check_number("physics_hz", self.physics_hz, 1.0, 1000.0)
+        check_number("telemetry_hz", self.telemetry_hz, 0.1, 500.0)
+        check_number("heartbeat_hz", self.heartbeat_hz, 0.1, 50.0)
+        check_number("max_speed_m_s", self.max_speed_m_s, 0.0, 100.0, lo_open=True)
+        check_number("max_climb_m_s", self.max_climb_m_s, 0.0, 100.0, lo_open=True)
+        check_number("time_scale", self.time_scale, 0.0, 100.0, lo_open=True)
+        check_number("mission_rerequest_s", self.mission_rerequest_s, 0.0, 10.0, lo_open=True)
+        check_number("mission_timeout_s", self.mission_timeout_s, 0.0, 600.0, lo_open=True)
+        check_int("max_mission_items", self.max_mission_items, 1, 65535)
+        check_int("reached_repeats", self.reached_repeats, 0, 100)
+        check_number("battery_drain_pct_s", self.battery_drain_pct_s, 0.0, 100.0)
+        unknown = set(self.params) - set(DEFAULT_PARAMS)
+        if unknown:
+            raise ValidationError(f"unknown sim parameters: {sorted(unknown)}")
+        for name, value in self.params.items():
+            check_number(f"parameter {name}", value)
+
+
+@dataclass
+class _Upload:
+    partner: tuple[int, int]
+    count: int
+    items: list[MissionItem] = field(default_factory=list)
+    last_request: float = 0.0
+    last_activity: float = 0.0
+

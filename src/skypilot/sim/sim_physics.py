@@ -1,0 +1,192 @@
+"""``SimVehicle``'s timers, failsafes and point-mass kinematics (including mission flight)."""
+
+from __future__ import annotations
+
+import math
+
+from skypilot.mavlink import px4
+from skypilot.mavlink.mission import MissionItem
+
+
+class PhysicsMixin:
+    """Timers, failsafes, kinematics and mission progress (mixed into ``SimVehicle``)."""
+
+    # --- timers ---
+    def _service_timers(self, now: float) -> None:
+        up = self._upload
+        if up is not None:
+            if now - up.last_activity > self.config.mission_timeout_s:
+                self._text("Mission upload timeout: operation aborted")
+                self._mission_ack(up.partner, 15)  # MAV_MISSION_OPERATION_CANCELLED
+                self._upload = None
+            elif now - up.last_request > self.config.mission_rerequest_s:
+                self._request_item(up, now)
+        for due, cmd, src in list(self.pending_acks):
+            if now >= due:
+                self.pending_acks.remove((due, cmd, src))
+                msg = self._deferred.pop((cmd, src), None)
+                if msg is not None:
+                    self._ack(cmd, self._execute_safely(msg), src)
+        if self._reached_queue:
+            for entry in list(self._reached_queue):
+                self._send(self.mav.mission_item_reached_encode(entry[0]))
+                entry[1] -= 1
+                if entry[1] <= 0:
+                    self._reached_queue.remove(entry)
+        # failsafes (wall clock: these are link timeouts, not flight dynamics)
+        if self.mode.name == "OFFBOARD" and now - self.last_setpoint > self.param("COM_OF_LOSS_T"):
+            self._failsafe("offboard signal lost", int(self.param("COM_OBL_RC_ACT")),
+                           {3: "AUTO.RTL", 4: "AUTO.LAND"})
+        dll = int(self.param("NAV_DLL_ACT"))
+        if dll and self.armed and self.peer_heartbeat:
+            silent = now - max(self.peer_heartbeat.values())
+            if silent > self.param("COM_DL_LOSS_T") and not self._dl_lost:
+                self._dl_lost = True
+                self._failsafe("data link lost", dll, {2: "AUTO.RTL", 3: "AUTO.LAND"})
+            elif silent < 1.0:
+                self._dl_lost = False
+
+    def _failsafe(self, why: str, action: int, mapping: dict[int, str]) -> None:
+        """Run a failsafe action; actions not in ``mapping`` hold (no RC here, so PX4's
+        position/altitude/manual fallbacks end in hold too). Offboard-loss 6/7 disarm."""
+        self.failsafe = why
+        if why.startswith("offboard") and action in (6, 7):
+            self._text(f"Failsafe: {why} -> disarm", 2)
+            self._disarm("failsafe")
+            self._set_mode("AUTO.LOITER", why)
+            return
+        target = mapping.get(action, "AUTO.LOITER")
+        self._text(f"Failsafe: {why} -> {target}", 2)
+        self._set_mode(target, "failsafe")
+
+    # --- physics ---
+    def _physics(self, dt: float, now: float) -> None:
+        self.sim_time += dt
+        if self.armed:
+            self.battery_pct = max(0.0, self.battery_pct - self.config.battery_drain_pct_s * dt)
+        if not self.armed:
+            self.vel = [0.0, 0.0, 0.0]
+            return
+        target, speed = self._target()
+        if target is None:
+            target = self.pos
+        new = self._step(target, speed, dt)
+        self.vel = [(n - p) / dt if dt > 0 else 0.0 for n, p in zip(new, self.pos)]
+        self.pos = new
+        if self.pos[2] > 0.0:
+            self.pos[2] = 0.0
+        horiz = math.hypot(self.vel[0], self.vel[1])
+        if self.setpoint_yaw is not None and self.mode.name == "OFFBOARD":
+            self.yaw = self.setpoint_yaw
+        elif horiz > 0.2:
+            self.yaw = math.atan2(self.vel[1], self.vel[0])
+        was_landed = self.landed
+        self.landed = self.pos[2] > -0.05 and self.vel[2] >= -0.01
+        if self.landed and not was_landed:
+            self.landed_since = self.sim_time
+            self.events.append((now, "landed"))
+        if self.landed:
+            if self.mode.name == "AUTO.LAND":
+                if self.sim_time - self.landed_since > self.param("COM_DISARM_LAND"):
+                    self._disarm("landed")
+            elif (self.mode.name != "OFFBOARD" and self.sim_time - max(self.landed_since, self.armed_at)
+                  > self.param("COM_DISARM_PRFLT")):
+                self._disarm("auto disarm: no takeoff")
+        self._check_geofence()
+
+    def _check_geofence(self) -> None:
+        limit = self.param("GF_MAX_HOR_DIST")
+        if limit > 0 and math.hypot(self.pos[0], self.pos[1]) > limit and not self.failsafe:
+            action = int(self.param("GF_ACTION"))
+            if action == 1:
+                return
+            self._failsafe("geofence breached", action, {3: "AUTO.RTL", 5: "AUTO.LAND"})
+
+    def _step(self, target, speed: float, dt: float) -> list[float]:
+        dx, dy = target[0] - self.pos[0], target[1] - self.pos[1]
+        dz = target[2] - self.pos[2]
+        d = math.hypot(dx, dy)
+        step = speed * dt
+        if d > step:
+            dx, dy = dx * step / d, dy * step / d
+        zstep = (self.param("MPC_LAND_SPEED") if self.mode.name == "AUTO.LAND"
+                 else self.config.max_climb_m_s) * dt
+        dz = max(-zstep, min(zstep, dz))
+        return [self.pos[0] + dx, self.pos[1] + dy, self.pos[2] + dz]
+
+    def _target(self) -> tuple[list[float] | tuple[float, ...] | None, float]:
+        cruise = min(self.config.max_speed_m_s,
+                     self.speed_override if self.speed_override else self.config.max_speed_m_s)
+        name = self.mode.name
+        if name == "OFFBOARD":
+            return self.setpoint, self.config.max_speed_m_s
+        if name == "AUTO.TAKEOFF":
+            if self.pos[2] <= -self.takeoff_alt + 0.05:
+                self._set_mode("AUTO.LOITER", "takeoff complete")
+            return [self.hold_pos[0], self.hold_pos[1], -self.takeoff_alt], cruise
+        if name == "AUTO.LAND":
+            return [self.pos[0], self.pos[1], 0.0], cruise
+        if name == "AUTO.RTL":
+            if math.hypot(self.pos[0], self.pos[1]) < 0.3:
+                self._set_mode("AUTO.LAND", "home reached")
+            return [0.0, 0.0, self.pos[2]], cruise
+        if name == "AUTO.MISSION":
+            return self._mission_target(), cruise
+        if self.landed and name == "AUTO.LOITER":
+            return None, cruise
+        return self.hold_pos, cruise
+
+    def _item_ned(self, it: MissionItem) -> list[float]:
+        n, e = self.proj.project(it.x / 1e7, it.y / 1e7)
+        alt = it.z if it.frame in (px4.MAV_FRAME_GLOBAL_RELATIVE_ALT,
+                                   px4.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT) else it.z - self.config.home.alt_m
+        return [n, e, -alt]
+
+    def _mission_target(self) -> list[float] | None:
+        if self.mission_done or not self.mission:
+            return self.hold_pos
+        # non-positional items execute at once
+        while self.mission_current < len(self.mission):
+            it = self.mission[self.mission_current]
+            if it.command == px4.MAV_CMD_DO_CHANGE_SPEED:
+                if math.isfinite(it.param2) and it.param2 > 0:
+                    self.speed_override = it.param2
+                self._advance(reached=False)
+                continue
+            break
+        if self.mission_done:
+            return self.hold_pos
+        it = self.mission[self.mission_current]
+        if it.command == px4.MAV_CMD_NAV_LAND:
+            self._set_mode("AUTO.LAND", "mission land item")
+            return None
+        if it.command == px4.MAV_CMD_NAV_RETURN_TO_LAUNCH:
+            self._set_mode("AUTO.RTL", "mission RTL item")
+            return None
+        tgt = self._item_ned(it)
+        if it.command == px4.MAV_CMD_NAV_TAKEOFF:
+            tgt = [self.pos[0], self.pos[1], tgt[2]]
+        if self.pos[2] > 0.5 * tgt[2]:
+            return [self.pos[0], self.pos[1], tgt[2]]  # implicit takeoff: climb first
+        acc = it.param2 if math.isfinite(it.param2) and it.param2 > 0 else self.param("NAV_ACC_RAD")
+        horiz = math.hypot(tgt[0] - self.pos[0], tgt[1] - self.pos[1])
+        if horiz <= acc and abs(tgt[2] - self.pos[2]) <= self.param("NAV_MC_ALT_RAD"):
+            if self._wp_hold_until is None:
+                hold = it.param1 if math.isfinite(it.param1) else 0.0
+                self._wp_hold_until = self.sim_time + min(max(0.0, hold), 3600.0)
+            if self.sim_time >= self._wp_hold_until:
+                self._wp_hold_until = None
+                self._advance(reached=True)
+        return tgt
+
+    def _advance(self, reached: bool) -> None:
+        seq = self.mission_current
+        if reached:
+            self._reached_queue.append([seq, max(1, self.config.reached_repeats)])
+        if seq + 1 >= len(self.mission):
+            self.mission_done = True
+            self.hold_pos = list(self.pos)
+            self._text("Mission finished, loitering", 6)
+        else:
+            self.mission_current = seq + 1
+        self._send_mission_current()
