@@ -1,0 +1,341 @@
+"""Plans in the vehicle bridge: acceptance (the safety checks and their refusals, anchoring
+at the vehicle's cell, mission upload) and flying them in OFFBOARD cell by cell from the
+centre of the vehicle's cell. ``VehicleBridge`` (``skypilot.mavlink.bridge``) mixes this in;
+it works on the bridge's own state (link, clients, telemetry, plan).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+from collections.abc import Sequence
+
+from .bridge_types import Outcome
+from .frames import LocalFrameLink
+from .mission import missions_equal, waypoint_mission
+from .px4 import mode_name
+from .safety import (Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check,
+                     vehicle_cell)
+
+log = logging.getLogger("skypilot.mavlink.bridge")
+
+
+class BridgePlans:
+    """Plan acceptance and offboard flying, for ``VehicleBridge``."""
+
+
+    def check_plan(self, cells: Sequence[tuple[int, int]],
+                   altitude_m: float | None = None) -> PlanCheck:
+        return check_cells(self.config.limits, list(cells),
+                           self.config.altitude_m if altitude_m is None else altitude_m)
+
+    # --- plans ---
+    def submit_plan(self, cells: Sequence[tuple[int, int]]) -> Outcome:
+        """Validate a whole cell plan; nothing is sent unless every cell passes."""
+        cells = [(int(c[0]), int(c[1])) for c in cells]
+        if (refused := self._refusal(self.check_plan(cells), "plan")) is not None:
+            return refused
+        frame = self._frame.field
+        targets = [frame.cell_to_enu(c) for c in cells]
+        return self._accept_targets(targets, cells, f"{len(cells)} cells")
+
+    def submit_points(self, points: Sequence[tuple[float, float]]) -> Outcome:
+        """Validate a whole plan of ENU points (``PathPlan.waypoints``: from the start cell,
+        cell centres plus sub-cell sweeps); steps longer than one cell are refused like cell
+        jumps. Nothing is sent unless all pass. In offboard the first point must lie in the
+        vehicle's cell or a 4-neighbour of it, as a cell plan's first cell must.
+
+        What keeps the legs between points clear of obstacles is the planner, not this check
+        (the bridge has no map): ``skypilot.session.plan_waypoints`` puts consecutive points in
+        the same cell or in two 4-adjacent cells of a walk that passed the validator (centres of
+        that walk, and ``planners.mission.oriented_sweep``'s k x k sweeps inside one focus cell),
+        so each leg lies in the rectangle of at most two free cells."""
+        pts = [(float(x), float(y)) for x, y in points]
+        step = self.config.limits.resolution * (1.0 + 1e-6)
+        check = check_points(self.config.limits, pts, self.config.altitude_m, max_step_m=step)
+        if (refused := self._refusal(check, "plan")) is not None:
+            return refused
+        return self._accept_targets(pts, self._cells_of(pts), f"{len(pts)} waypoints")
+
+    def submit_waypoint(self, x: float, y: float) -> Outcome:
+        check = check_points(self.config.limits, [(x, y)], self.config.altitude_m)
+        if (refused := self._refusal(check, "waypoint")) is not None:
+            return refused
+        return self._accept_targets([(x, y)], self._cells_of([(x, y)]),
+                                    f"waypoint ({x:.2f}, {y:.2f})")
+
+    def _cells_of(self, points: Sequence[tuple[float, float]]) -> list[Cell]:
+        frame = self._frame.field
+        return [frame.enu_to_cell(x, y) for x, y in points]
+
+    def _refusal(self, check: PlanCheck, what: str) -> Outcome | None:
+        """Why ``what`` cannot be flown (a failed safety check, no home yet), or None."""
+        if not check.ok:
+            log.warning(check.message)
+            self._status = check.message
+            return Outcome(False, check.message)
+        if self._frame is None:
+            return Outcome(False, f"{what} refused: no HOME_POSITION from the vehicle yet")
+        return None
+
+    def _accept_targets(self, targets: list[tuple[float, float]], cells: list[Cell],
+                        what: str) -> Outcome:
+        assert self._frame is not None
+        was_flying = self._fly_thread is not None and self._fly_thread.is_alive()
+        self._replan_needed = ""  # a new plan answers the last refusal (or is refused anew)
+        if self.config.link_mode == "mission":
+            frame = self._frame.field
+            anchored = self._mission_anchor(targets, cells)
+            if isinstance(anchored, Outcome):
+                return anchored
+            targets, cells, n_anchor = anchored
+            items = waypoint_mission([frame.enu_to_geo(x, y) for x, y in targets],
+                                     self.config.altitude_m, self.config.acceptance_radius_m,
+                                     self.config.hold_s, self.config.limits.max_speed_m_s)
+            result = self.missions.upload(items)
+            if not result.ok:
+                self._status = f"mission upload failed: {result.message}"
+                return Outcome(False, self._status)
+            if self.config.verify_upload:
+                got_result, got = self.missions.download()
+                if not got_result.ok or not missions_equal(got, items):
+                    self._status = f"mission read-back mismatch ({got_result.message})"
+                    return Outcome(False, self._status)
+            with self._lock:
+                self._uploaded = items
+                self._plan, self._plan_cells = targets, cells
+                self._cells_reached = 0
+                # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
+                self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
+            self._status = (f"mission of {what} uploaded ({len(items)} items, "
+                            f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
+            log.info(self._status)
+            if self._flying_wanted or (self.config.auto_start and self._armed):
+                return self.start()  # receding horizon: the new plan replaces the old in flight
+            return Outcome(True, self._status)
+        # offboard: keep the targets; fly them now if we were flying, else on start() (which
+        # re-anchors at the vehicle's cell and may still refuse them)
+        self._stop_flying()
+        with self._lock:
+            self._plan, self._plan_cells = targets, cells
+            self._next_cell = 0
+            self._cells_reached = 0
+        self._status = f"plan of {what} accepted for offboard"
+        log.info(self._status)
+        if was_flying or self._flying_wanted or (self.config.auto_start and self._armed):
+            return self.start()
+        return Outcome(True, self._status)
+
+    def _mission_anchor(self, targets: list[tuple[float, float]], cells: list[Cell]
+                        ) -> tuple[list[tuple[float, float]], list[Cell], int] | Outcome:
+        """Mission mode: PX4 flies from wherever the vehicle is straight to the first item, so
+        the mission starts with the centre of the vehicle's cell (a leg inside that cell) and
+        the plan must start at or next to that cell (``reanchor_check``). If the vehicle moves
+        on into the old plan's next cell during the upload, the leg back to the centre still
+        lies in the rectangle of two 4-adjacent free cells. A refused plan leaves the mission in
+        flight (validated and anchored when it was accepted) and says a replan is needed.
+        Returns (targets, cells, anchor items), or the refusal. No position yet: as given."""
+        pos = self.position_enu()
+        if pos is None:
+            return targets, cells, 0
+        frame = self._frame.field
+        cell = vehicle_cell(self.config.limits, pos[0], pos[1])
+        if cell is None:
+            reason = f"vehicle at ({pos[0]:.2f}, {pos[1]:.2f}) m is not in a cell of the field"
+        else:
+            reason = reanchor_check(cells, cell)
+        if reason is not None:
+            self._replan_needed = reason
+            self._status = f"plan refused: {reason}; the mission in flight carries on; replan needed"
+            log.warning(self._status)
+            self._emit_progress()
+            return Outcome(False, self._status)
+        assert cell is not None
+        centre = frame.cell_to_enu(cell)
+        if cells and cells[0] == cell and math.dist(targets[0], centre) < 1e-6:
+            return targets, cells, 0  # the plan starts with the anchor itself
+        return [centre, *targets], [cell, *cells], 1
+
+    def start(self) -> Outcome:
+        """Fly the accepted plan (resume from the next unreached cell after a hold); later
+        plans then fly as they arrive, until hold, land, RTL, clear, breach or link loss.
+        In offboard the plan is flown from the centre of the vehicle's cell; one that does not
+        start there or next to it is refused (``replan_needed``) and, while flying plans, the
+        vehicle holds at that centre for the next one."""
+        self._replan_needed = ""
+        self._holding_for_plan = False
+        out = self._start()
+        if self._holding_for_plan:
+            self._flying_wanted = True  # holding in OFFBOARD: the replan flies as it arrives
+        elif out.ok or not self._replan_needed:
+            # any other refusal at the vehicle's cell keeps flying_wanted as it was: between
+            # plans in flight the replan flies as it arrives; on the ground nothing starts
+            self._flying_wanted = out.ok
+        return out
+
+    def _start(self) -> Outcome:
+        if (bad := self._need_link()) is not None:
+            return bad
+        if not self._plan:
+            return Outcome(False, "start refused: no accepted plan")
+        self._paused = False
+        self.breach.breach_since = None
+        if self.config.link_mode == "mission":
+            # arm first (in hold on the ground), then Mission: older PX4 releases only engage
+            # Mission when armed, newer ones accept either order
+            was_armed = self._armed
+            if not was_armed:
+                armed = self.arm()
+                if not armed:
+                    return armed
+            mode = self._cmd(self.commands.set_mode("mission"), "AUTO.MISSION")
+            if not mode:
+                if not was_armed:
+                    self.commands.arm(False)  # do not leave it armed on the ground
+                return mode
+            self._status = f"flying mission of {len(self._plan)} cells"
+            return Outcome(True, self._status)
+        if self._frame is None:
+            return Outcome(False, "start refused: no HOME_POSITION yet")
+        self._stop_flying()
+        anchor = self._freeze_at_vehicle_cell()
+        if anchor is None:
+            pos = self.position_enu()
+            where = "no position yet" if pos is None else f"at ({pos[0]:.2f}, {pos[1]:.2f}) m"
+            return Outcome(False, f"start refused: vehicle {where}, not in a cell of the field")
+        in_offboard = (self._armed and mode_name(self._custom_mode) == "OFFBOARD"
+                       and self.offboard.streaming)
+        reason = (reanchor_check(self._plan_cells[self._next_cell:], anchor)
+                  if self._next_cell < len(self._plan) else None)
+        if reason is not None:
+            return self._refuse_at_cell(anchor, reason, hold=in_offboard)
+        if not in_offboard:
+            engaged = self.arm() if not self._armed else self._engage_offboard()
+            if not engaged:
+                return engaged
+        self._fly_stop.clear()
+        self._fly_thread = threading.Thread(target=self._fly_offboard, args=(anchor,),
+                                            name="offboard-plan", daemon=True)
+        self._fly_thread.start()
+        self._status = (f"flying {len(self._plan) - self._next_cell} cells in OFFBOARD "
+                        f"from cell ({anchor[0]}, {anchor[1]})")
+        return Outcome(True, self._status)
+
+    def _freeze_at_vehicle_cell(self) -> Cell | None:
+        """End the setpoint's walk toward the old target and return the vehicle's cell (None:
+        no position, or outside the field). The setpoint leads the vehicle: when it has already
+        crossed into another cell, it is put back on the vehicle, so that the way to the centre
+        (``anchor_legs``) is commanded from inside the vehicle's cell."""
+        pos, ned = self.position_enu(), self._pos_ned
+        if pos is None or ned is None:
+            return None
+        limits = self.config.limits
+        cell = vehicle_cell(limits, pos[0], pos[1])
+        sp = self.offboard.setpoint if self.offboard.streaming else None
+        if sp is not None:
+            sp_enu = self._frame.local_ned_to_enu(*sp)
+            self.offboard.freeze(None if vehicle_cell(limits, sp_enu[0], sp_enu[1]) == cell
+                                 else ned)
+        return cell
+
+    def _refuse_at_cell(self, anchor: Cell, reason: str, hold: bool) -> Outcome:
+        """The plan does not start at or next to the vehicle's cell: drop it, hold at that
+        cell's centre (in OFFBOARD) or where PX4 holds, and say a replan is needed."""
+        with self._lock:
+            self._plan, self._plan_cells, self._next_cell = [], [], 0
+        self._replan_needed = reason
+        self._paused = True
+        cell = f"({anchor[0]}, {anchor[1]})"
+        self._holding_for_plan = hold
+        if hold:
+            self._fly_stop.clear()
+            self._fly_thread = threading.Thread(target=self._fly_offboard, args=(anchor, False),
+                                                name="offboard-hold", daemon=True)
+            self._fly_thread.start()
+            then = f"holding at the centre of cell {cell}; replan needed"
+        else:
+            then = "nothing flown; replan needed"
+        self._status = f"plan refused: {reason}; {then}"
+        log.warning(self._status)
+        self._emit_progress()
+        return Outcome(False, self._status)
+
+    def _stop_flying(self) -> None:
+        self._fly_stop.set()
+        t = self._fly_thread
+        if t is not None and t is not threading.current_thread():
+            t.join(timeout=2.0)
+        self._fly_thread = None
+
+    def _fly_offboard(self, anchor: Cell, fly_plan: bool = True) -> None:
+        """Climb where we are, go back to the centre of ``anchor`` (the vehicle's cell) on
+        axis-aligned legs inside it, then fly the plan cell by cell; ``fly_plan=False`` stops at
+        the centre and holds there (the stream keeps the last setpoint)."""
+        frame = self._frame
+        assert frame is not None
+        alt = self.config.altitude_m
+        acc = self.config.acceptance_radius_m
+        here = self._setpoint_enu() or self.position_enu()
+        if here is None:
+            return
+        # climb where we are before the first cell
+        pos = self.position_enu()
+        if pos is not None and pos[2] < alt - 0.2:
+            if not fly_plan:
+                return  # a refused plan takes nothing off: hold where the freeze left it
+            if not self._goto(frame, (here[0], here[1], alt), acc):
+                return
+        # re-anchor: the plan's first leg is axis-aligned only from the centre of this cell.
+        # exact: the setpoint reaches each corner, so the streamed legs are the legs planned.
+        centre = frame.field.cell_to_enu(anchor)
+        for x, y in anchor_legs((here[0], here[1]), centre):
+            if not self._goto(frame, (x, y, alt), acc, exact=True):
+                return
+        if not fly_plan:
+            log.info("holding at the centre of cell (%d, %d)", *anchor)
+            return
+        with self._lock:
+            # a plan that starts with this cell: its centre is where we are
+            i = self._next_cell
+            skip = (i < len(self._plan) and self._plan_cells[i] == anchor
+                    and math.dist(self._plan[i], centre) < 1e-6)
+            if skip:
+                self._next_cell += 1
+                self._cells_reached += 1
+        if skip:
+            self._emit_progress()
+        while self._next_cell < len(self._plan):
+            x, y = self._plan[self._next_cell]
+            if not self._goto(frame, (x, y, alt), acc):
+                return
+            with self._lock:
+                self._next_cell += 1
+                self._cells_reached += 1
+            self._emit_progress()
+        self._status = f"plan complete: {self._cells_reached} cells reached; holding"
+        log.info(self._status)
+        self._paused = True
+        self._fly_stop.set()  # the mode change below is ours, not PX4 leaving OFFBOARD
+        self.offboard.stop()
+        self.commands.set_mode("hold")
+        self._emit_progress()
+
+    def _setpoint_enu(self) -> tuple[float, float, float] | None:
+        sp = self.offboard.setpoint if self.offboard.streaming else None
+        return None if sp is None or self._frame is None else self._frame.local_ned_to_enu(*sp)
+
+    def _goto(self, frame: LocalFrameLink, enu: tuple[float, float, float], acc: float,
+              exact: bool = False) -> bool:
+        """Stream toward ``enu`` until the vehicle is within ``acc`` of it (and, ``exact``, the
+        setpoint is on it: the next leg then starts exactly there)."""
+        target_ned = frame.enu_to_local_ned(*enu)
+        self.offboard.set_target(target_ned)  # heading stays as it was when offboard began
+        while not self._fly_stop.is_set():
+            pos = self.position_enu()
+            if pos is not None and math.hypot(pos[0] - enu[0], pos[1] - enu[1]) <= acc \
+                    and abs(pos[2] - enu[2]) <= 0.3 \
+                    and (not exact or self.offboard.setpoint == target_ned):
+                return True
+            self._fly_stop.wait(0.005)
+        return False

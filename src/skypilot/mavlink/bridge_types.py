@@ -1,0 +1,103 @@
+"""The bridge's plain data: ``Outcome`` (ok + a sentence), ``BridgeConfig`` (every setting,
+checked at load) and ``VehicleStatus`` (the snapshot the node publishes). Re-exported by
+``skypilot.mavlink.bridge``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from ..validation import ValidationError, check_number
+from .commands import CommandTimeouts
+from .link import LinkConfig
+from .mission import MissionTimeouts
+from .offboard import OffboardConfig
+from .safety import SafetyLimits
+
+LINK_MODES = ("mission", "offboard")
+
+
+@dataclass(frozen=True)
+class Outcome:
+    ok: bool
+    message: str
+
+    def __bool__(self) -> bool:
+        return self.ok
+
+
+@dataclass
+class BridgeConfig:
+    link: LinkConfig = field(default_factory=LinkConfig)
+    link_mode: str = "mission"
+    limits: SafetyLimits = field(default_factory=SafetyLimits)
+    origin_lat: float = math.nan   # geodetic ENU origin of the field; NaN: use HOME_POSITION
+    origin_lon: float = math.nan
+    altitude_m: float = 0.8
+    acceptance_radius_m: float = 0.3
+    hold_s: float = 0.0
+    mission: MissionTimeouts = field(default_factory=MissionTimeouts)
+    commands: CommandTimeouts = field(default_factory=CommandTimeouts)
+    offboard_rate_hz: float = 20.0
+    offboard_warmup_s: float = 1.5
+    verify_upload: bool = True     # read the mission back and compare before flying it
+    param_check: str = "warn"      # "warn", "refuse" (arming) or "off"
+    auto_start: bool = False       # fly a new plan at once when already airborne
+    watchdog_s: float = 0.0        # > 0: heartbeats stop unless feed_watchdog() is called this often
+
+    def validate(self) -> None:
+        """Every setting checked at load (ValidationError, a ValueError, naming it)."""
+        self.link.validate()
+        self.limits.validate()
+        self.mission.validate()
+        self.commands.validate()
+        OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
+                       self.limits.max_speed_m_s).validate()
+        if self.link_mode not in LINK_MODES:
+            raise ValueError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
+        if self.param_check not in ("warn", "refuse", "off"):
+            raise ValueError("param_check must be warn, refuse or off")
+        check_number("acceptance_radius_m", self.acceptance_radius_m, 0.0,
+                     self.limits.resolution / 2, lo_open=True)  # at most half a cell
+        check_number("altitude_m", self.altitude_m, self.limits.min_altitude_m,
+                     self.limits.max_altitude_m)
+        check_number("hold_s", self.hold_s, 0.0, 3600.0)
+        check_number("watchdog_s", self.watchdog_s, 0.0, 600.0)
+        # NaN (both) means "the field origin is PX4's HOME_POSITION"; anything else is a place
+        lat, lon = self.origin_lat, self.origin_lon
+        if isinstance(lat, float) and isinstance(lon, float) and math.isnan(lat) and math.isnan(lon):
+            return
+        if isinstance(lat, float) and math.isnan(lat) or isinstance(lon, float) and math.isnan(lon):
+            raise ValidationError("origin_lat and origin_lon must both be set, or both NaN "
+                                  "(use HOME_POSITION)")
+        check_number("origin_lat", lat, -90.0, 90.0)
+        check_number("origin_lon", lon, -180.0, 180.0)
+
+
+@dataclass(frozen=True)
+class VehicleStatus:
+    """A snapshot for the node to publish; positions in field ENU metres."""
+
+    connected: bool = False
+    armed: bool = False
+    flight_mode: str = ""
+    link_mode: str = ""
+    position_enu: tuple[float, float, float] = (math.nan, math.nan, math.nan)
+    velocity_enu: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    heading_enu: float = math.nan
+    attitude_enu: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)  # w, x, y, z (FLU)
+    battery_remaining: float = math.nan  # fraction 0..1
+    battery_voltage: float = math.nan
+    mission_current: int = 0
+    mission_total: int = 0
+    cells_reached: int = 0
+    plan_cells: int = 0
+    plan_active: bool = False
+    holding: bool = False
+    home_known: bool = False
+    status_text: str = ""
+    replan_needed: str = ""   # why the last offboard plan was refused at the vehicle's cell
+    last_statustext: str = ""
+    param_warnings: tuple[str, ...] = ()
+    stats: dict = field(default_factory=dict)
