@@ -20,6 +20,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from skypilot.llm import prompts
 from skypilot.llm.prompts import MOVE_LETTERS
 
 IM_START, IM_END, ENDOFTEXT, THINK, END_THINK = "<|im_start|>", "<|im_end|>", "<|endoftext|>", "<think>", "</think>"
@@ -253,6 +254,38 @@ def encode_chat(tokenizer: Any, messages: Iterable[dict[str, str]], *, add_gener
                                          enable_thinking=False)
 
 
-__all__ = ["CHARSET", "CHAT_TEMPLATE", "EMPTY_THINK", "MOVE_TOKENS", "SPECIAL_TOKENS", "TokenizerError",
+# Fixed pieces of every A1 prompt (prompts.py), one added token each in the
+# from-scratch tokenizer of `skypilot train --config tiny`. A test checks that each one occurs in a prompt.
+PROMPT_PHRASES: tuple[str, ...] = (
+    prompts.SYSTEM_PROMPT,
+    prompts.LEGEND,
+    prompts.ANSWER_RULE,
+    "Plan the path.",
+    "Map: ",
+    " cells, top row (y = ",
+    ") first, x = 0 at the left; each row starts with its y.",
+    "Drone at (",
+    " free cells visited.",
+    "Instruction: ",
+    "cover the whole field",
+    "system\n",
+    "user\n",
+    "assistant\n",
+    "<think>\n\n</think>\n\n",
+)
+
+
+def tiny_tokenizer(model_max_length: int = 2048) -> Any:
+    """The domain tokenizer with the prompt's fixed phrases as single tokens."""
+    from tokenizers import AddedToken  # noqa: PLC0415
+
+    tok = build_domain_tokenizer(model_max_length=model_max_length)
+    # Longest first: an added token wins over any shorter one starting at the same place.
+    phrases = sorted((p for p in PROMPT_PHRASES if p not in tok.get_vocab()), key=len, reverse=True)
+    tok.add_tokens([AddedToken(p, normalized=False, special=False) for p in phrases])
+    return tok
+
+
+__all__ = ["PROMPT_PHRASES", "tiny_tokenizer", "CHARSET", "CHAT_TEMPLATE", "EMPTY_THINK", "MOVE_TOKENS", "SPECIAL_TOKENS", "TokenizerError",
            "build_domain_tokenizer", "check_chat_template", "domain_vocab", "encode_chat", "move_token_ids",
            "qwen_tokenizer", "save_domain_tokenizer", "save_tokenizer"]

@@ -15,39 +15,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from skypilot.llm import prompts
-
-# Fixed pieces of every A1 prompt (prompts.py). A test checks that each one occurs in a prompt.
-PROMPT_PHRASES: tuple[str, ...] = (
-    prompts.SYSTEM_PROMPT,
-    prompts.LEGEND,
-    prompts.ANSWER_RULE,
-    "Plan the path.",
-    "Map: ",
-    " cells, top row (y = ",
-    ") first, x = 0 at the left; each row starts with its y.",
-    "Drone at (",
-    " free cells visited.",
-    "Instruction: ",
-    "cover the whole field",
-    "system\n",
-    "user\n",
-    "assistant\n",
-    "<think>\n\n</think>\n\n",
-)
-
-
-def tiny_tokenizer(model_max_length: int = 2048) -> Any:
-    """The domain tokenizer with the prompt's fixed phrases as single tokens."""
-    from tokenizers import AddedToken  # noqa: PLC0415
-
-    from skypilot.llm.tokenizer import build_domain_tokenizer  # noqa: PLC0415
-
-    tok = build_domain_tokenizer(model_max_length=model_max_length)
-    # Longest first: an added token wins over any shorter one starting at the same place.
-    phrases = sorted((p for p in PROMPT_PHRASES if p not in tok.get_vocab()), key=len, reverse=True)
-    tok.add_tokens([AddedToken(p, normalized=False, special=False) for p in phrases])
-    return tok
+# the from-scratch tokenizer lives with the other tokenizers (re-exported for the trainer)
+from skypilot.llm.tokenizer import PROMPT_PHRASES, tiny_tokenizer  # noqa: E402,F401
 
 
 def load_tokenizer(model_dir: str | Path) -> Any:
