@@ -4,7 +4,8 @@ Modules: ``transport`` (UDP/serial URLs), ``codec`` (framing, counters, signing)
 (heartbeat, autopilot discovery, filtering, link loss/reconnect), ``commands`` (COMMAND_ACK
 matching and retries), ``px4`` (modes and MAVLink numbers), ``mission`` (upload/download/
 progress), ``offboard`` (setpoint stream), ``frames`` (cells/ENU/NED/lat-lon), ``safety``
-(geofence and plan checks), ``params`` (PX4 parameter check), ``bridge`` (all of it together).
+(geofence and plan checks), ``params`` (PX4 parameter check), ``bridge`` (all of it together:
+``bridge_types`` its config and status, ``bridge_plans`` plan acceptance and offboard flying).
 """
 
 from .bridge import BridgeConfig, Outcome, VehicleBridge, VehicleStatus
