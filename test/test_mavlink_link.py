@@ -107,7 +107,9 @@ def test_link_loss_detected_and_reconnects_without_restart(sim):
         assert link.stats.link_losses == 1
         sim.faults.link_cut = False
         assert wait_until(lambda: link.connected, 3.0)
-        assert link.stats.reconnects == 1 and events == [False, True]
+        # the flag is set before the connection callbacks run: wait for them
+        assert wait_until(lambda: events == [False, True], 2.0), events
+        assert link.stats.reconnects == 1
         # and it works again: a command round trip
         assert CommandClient(link).request_message(242).ok
     finally:
