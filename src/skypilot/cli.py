@@ -22,6 +22,7 @@ COMMAND_MODULES = (
     "skypilot.commands.bag",
     "skypilot.commands.collect",  # stage 1: MCTS episodes -> JSONL training set
     "skypilot.commands.train",  # stage 2: full-parameter SFT
+    "skypilot.commands.regress",  # rosbag regression: replay a bag through the nodes, compare
 )
 
 
