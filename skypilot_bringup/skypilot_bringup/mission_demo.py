@@ -32,6 +32,7 @@ from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.render import plot_mission, render_plan
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
+from skypilot_bringup.mission_recorder import MissionRecorder
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_localization.radar_sim_node import RadarSimNode
@@ -106,7 +107,8 @@ def _call(node: Node, srv_type, name: str, request, timeout_s: float = 15.0):
 
 def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
                 timeout_s: float, out_dir: Path | None, no_fly: frozenset[Cell] = frozenset(),
-                quiet: bool = False, planner: str = "mission", model_dir: str = "") -> MissionReport:
+                quiet: bool = False, planner: str = "mission", model_dir: str = "",
+                record: str = "mcap") -> MissionReport:
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
         raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
@@ -138,8 +140,13 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             Parameter("max_speed_m_s", value=speed * time_scale)]),
     ]
     operator = Operator()
+    # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
+    recorder = MissionRecorder(out_dir / "bag", nodes, record) if record and out_dir is not None else None
+    recorded_mission = {"start": list(start), "instruction": instruction, "time_scale": time_scale,
+                        "speed_m_s": speed, "planner": planner, "model_dir": model_dir,
+                        "no_fly": [list(c) for c in sorted(no_fly)]}
     executor = MultiThreadedExecutor(num_threads=6)
-    for node in [*nodes, operator]:
+    for node in [*nodes, operator, *([recorder.node] if recorder else [])]:
         executor.add_node(node)
     spinner = threading.Thread(target=executor.spin, daemon=True)
     spinner.start()
@@ -199,10 +206,12 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         deadline = time.monotonic() + 2.0
         while any(not f.done() for f in getattr(executor, "_futures", [])) and time.monotonic() < deadline:
             time.sleep(0.01)
-        for node in [*nodes, operator]:
+        for node in [*nodes, operator, *([recorder.node] if recorder else [])]:
             node.destroy_node()
         rclpy.try_shutdown()
         sim.stop()
+        if recorder is not None:
+            recorder.close(grid, map_yaml, recorded_mission)
     trajectory = list(nodes[0].tracker.trajectory) if nodes[0].tracker else []
     metrics = evaluate_trajectory(grid, trajectory) if trajectory else None
     collisions = nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0
@@ -242,6 +251,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
     parser.add_argument("--planner", default="mission", help="planner backend (e.g. mission, llm)")
     parser.add_argument("--model-dir", default="", help="planner llm: the model directory")
+    parser.add_argument("--record", choices=("mcap", "sqlite3", "none"), default="mcap",
+                        help="record the mission to OUT/bag (rosbag2; replay with `skypilot regress`)")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
     try:
         start = tuple(int(v) for v in args.start.split(","))
@@ -252,7 +263,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"simulated mission on {args.map} (planner {args.planner}): {grid.width} x {grid.height} cells of {grid.resolution} m, "
           f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
     report = run_mission(args.map, start, args.instruction, args.time_scale, args.speed,
-                         args.timeout, Path(args.out), planner=args.planner, model_dir=args.model_dir)
+                         args.timeout, Path(args.out), planner=args.planner, model_dir=args.model_dir,
+                         record="" if args.record == "none" else args.record)
     for line in report.messages:
         print(" ", line)
     if report.trajectory:
@@ -262,7 +274,9 @@ def main(argv: list[str] | None = None) -> int:
           f"no-fly entries {report.no_fly_entries}, "
           f"{report.plans} plans, worst localization error {report.max_localization_error_m:.2f} m, "
           f"vehicle {report.vehicle_mode}")
-    print(f"wrote {args.out}/mission.png and {args.out}/mission.json")
+    print(f"wrote {args.out}/mission.png and {args.out}/mission.json"
+          + (f"; the mission's bag: {args.out}/bag (skypilot regress {args.out}/bag --out out/regress)"
+             if args.record != "none" else ""))
     ok = report.covered and report.collisions == 0 and report.no_fly_entries == 0
     print("MISSION COMPLETE" if ok else "MISSION INCOMPLETE")
     return 0 if ok else 1

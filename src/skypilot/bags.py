@@ -9,6 +9,7 @@ standard set plus skypilot_msgs, registered from the ``.msg`` files in this repo
 from __future__ import annotations
 
 import heapq
+import json
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -137,10 +138,34 @@ def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
     return topics
 
 
-class BagWriter:
-    """Write messages (objects of the typestore, or raw CDR) to a new MCAP or sqlite3 bag."""
+CONFIG_KEY = "skypilot.config"  # metadata.yaml custom_data key of the configuration (JSON)
 
-    def __init__(self, path: str | Path, storage: str = "mcap") -> None:
+
+def read_bag_config(path: str | Path) -> dict[str, Any] | None:
+    """The configuration a Skypilot recording stored in its metadata (map, node parameters,
+    mission), or None for a bag recorded elsewhere (``ros2 bag record``, golden flight bags)."""
+    meta = Path(path) / "metadata.yaml"
+    _storage_files(Path(path))  # the same checks (and errors) as reading the bag
+    info = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]
+    custom = info.get("custom_data") or {}
+    text = custom.get(CONFIG_KEY) if isinstance(custom, dict) else None
+    if text is None:
+        return None
+    try:
+        config = json.loads(text)
+    except (TypeError, ValueError) as exc:
+        raise BagError(f"{meta}: custom_data {CONFIG_KEY} is not JSON: {exc}") from None
+    if not isinstance(config, dict):
+        raise BagError(f"{meta}: custom_data {CONFIG_KEY} must be a JSON object")
+    return config
+
+
+class BagWriter:
+    """Write messages (objects of the typestore, or raw CDR) to a new MCAP or sqlite3 bag.
+    ``config`` (JSON-serialisable) is stored in metadata.yaml's custom_data, so the bag says
+    what produced it (``read_bag_config``)."""
+
+    def __init__(self, path: str | Path, storage: str = "mcap", config: dict[str, Any] | None = None) -> None:
         plugins = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}
         if storage not in plugins:
             raise BagError(f"storage must be mcap or sqlite3, got {storage!r}")
@@ -150,6 +175,12 @@ class BagWriter:
         self.store = skypilot_typestore()
         self._writer = Writer(self.path, version=9, storage_plugin=plugins[storage])
         self._conns: dict[str, Any] = {}
+        if config is not None:
+            self.set_config(config)
+
+    def set_config(self, config: dict[str, Any]) -> None:
+        """Store (or replace) the configuration; written when the bag is closed."""
+        self._writer.set_custom_data(CONFIG_KEY, json.dumps(config, sort_keys=True))
 
     def __enter__(self) -> BagWriter:
         self._writer.open()

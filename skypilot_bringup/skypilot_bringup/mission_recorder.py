@@ -1,0 +1,102 @@
+"""MissionRecorder: a mission records itself to a rosbag2 bag (inputs, outputs, configuration).
+
+The topics are read from the nodes themselves (every topic one of them publishes or subscribes
+to), so a node that gains an input is recorded without editing a list here. The map and every
+node's parameters go into the bag's metadata (``skypilot.bags.read_bag_config``): the bag says
+what produced it, and ``skypilot regress`` rebuilds the same nodes from it.
+"""
+
+from __future__ import annotations
+
+import shutil
+import threading
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from rclpy.node import Node
+from skypilot.bags import BagWriter, read_bag_config
+from skypilot.grid import GridMap
+
+from skypilot_bringup.bag_tools import BagRecorder
+
+# Graph plumbing, not mission data.
+NOT_RECORDED = frozenset({"/rosout", "/parameter_events", "/clock"})
+
+
+def type_name(msg_type: type) -> str:
+    """rclpy message class -> ``pkg/msg/Name`` (``sensor_msgs.msg._laser_scan`` -> sensor_msgs)."""
+    package = msg_type.__module__.split(".")[0]
+    return f"{package}/msg/{msg_type.__name__}"
+
+
+def graph_topics(nodes: Iterable[Node]) -> dict[str, str]:
+    """topic -> type of everything the nodes publish or subscribe to (services excluded)."""
+    topics: dict[str, str] = {}
+    for node in nodes:
+        for ep in [*node.publishers, *node.subscriptions]:
+            name = ep.topic_name
+            if name not in NOT_RECORDED:
+                topics.setdefault(name, type_name(ep.msg_type))
+    return dict(sorted(topics.items()))
+
+
+def node_parameters(node: Node) -> dict[str, Any]:
+    """The node's declared parameters as JSON values (what it ran with)."""
+    params = node.get_parameters_by_prefix("")
+    return {name: (list(p.value) if isinstance(p.value, (list, tuple)) or hasattr(p.value, "tolist") else p.value)
+            for name, p in sorted(params.items()) if name != "use_sim_time"}
+
+
+def map_config(grid: GridMap, map_yaml: str) -> dict[str, Any]:
+    """The field itself, rows north first ('#' obstacle), so the bag needs no map file."""
+    rows = ["".join("#" if grid.obstacles[y, x] else "." for x in range(grid.width))
+            for y in reversed(range(grid.height))]
+    return {"yaml": map_yaml, "width": grid.width, "height": grid.height, "resolution": grid.resolution,
+            "origin": [float(grid.origin[0]), float(grid.origin[1])], "rows": rows}
+
+
+def _remove_previous(path: Path) -> None:
+    """The previous mission's bag is a demo output like mission.png: replaced. Anything else
+    at that path (someone's own bag, a file) is refused, never deleted."""
+    if not path.exists():
+        return
+    storage_only = path.is_dir() and all(f.suffix in (".mcap", ".db3") for f in path.iterdir())
+    if storage_only or (path / "metadata.yaml").is_file() and read_bag_config(path) is not None:
+        shutil.rmtree(path)  # ours, or what an interrupted recording left (no metadata yet)
+        return
+    raise ValueError(f"{path} exists and is not a mission recording; not overwritten")
+
+
+class MissionRecorder:
+    """Records ``graph_topics(nodes)`` to ``path`` from its own node; ``close`` stores the
+    configuration (map, each node's parameters, ``mission``) in the bag's metadata."""
+
+    def __init__(self, path: Path, nodes: list[Node], storage: str = "mcap", **node_kwargs: Any) -> None:
+        self.path = Path(path)
+        _remove_previous(self.path)
+        self.topics = graph_topics(nodes)
+        self.parameters = {n.get_name(): node_parameters(n) for n in nodes}  # now: nodes die before close()
+        self.node = Node("mission_recorder", **node_kwargs)
+        self._writer = BagWriter(self.path, storage)
+        self._writer.__enter__()
+        self._lock = threading.Lock()  # the executor may run the recorder beside close()
+        self._closed = False
+        self.recorder = BagRecorder(self.node, self, self.topics)  # type: ignore[arg-type] - write() is all it uses
+
+    def write(self, topic: str, msgtype: str, timestamp_ns: int, raw: bytes) -> None:
+        with self._lock:
+            if not self._closed:  # a callback in flight after close() is dropped
+                self._writer.write(topic, msgtype, timestamp_ns, raw)
+
+    def close(self, grid: GridMap, map_yaml: str, mission: dict[str, Any]) -> int:
+        """Store the configuration and close the bag; returns the messages written."""
+        config = {"format": 1, "map": map_config(grid, map_yaml), "mission": mission,
+                  "topics": self.topics,
+                  "nodes": self.parameters}
+        with self._lock:
+            if not self._closed:
+                self._writer.set_config(config)
+                self._writer.__exit__(None, None, None)
+                self._closed = True
+        return self.recorder.count

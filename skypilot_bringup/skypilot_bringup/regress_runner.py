@@ -1,0 +1,252 @@
+"""regress_runner: replay a bag's inputs through the chosen nodes in sim time, record what they say.
+
+The nodes run in one process with ``use_sim_time``; ``/clock`` is published from the bag's
+stamps. Replay is lock-step: after each message (and each clock tick) every callback it causes
+runs to completion before the next one is published, so the outputs do not depend on the
+machine's speed nor on ``rate`` (which only paces the wall clock: 4 = four times faster, if the
+nodes keep up). ``skypilot regress`` compares the recorded outputs (skypilot.regress).
+
+Which topics are inputs is read from the nodes: what they subscribe to and do not publish
+themselves. The bag's map is configuration: always replayed first (latched), never compared.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import rclpy
+from rclpy.executors import ExternalShutdownException, ShutdownException, SingleThreadedExecutor, TimeoutException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
+from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+from skypilot_planner.planner_node import PlannerNode
+
+from skypilot_bringup.bag_tools import TOPIC_QOS, message_class
+from skypilot_bringup.mission_recorder import NOT_RECORDED, graph_topics, type_name
+
+# --nodes name -> the node class (its ROS name is the key of its parameters in the bag config)
+NODE_CLASSES: dict[str, type[Node]] = {
+    "localizer": RadarLocalizerNode,
+    "mapper": CoverageMapperNode,
+    "planner": PlannerNode,
+}
+MAP_TOPIC = "/skypilot/map"
+# Inputs a node runs without (an operator's occasional message): not required of a bag.
+OPTIONAL_INPUTS = frozenset({"/initialpose", "/skypilot/instruction"})
+# Parameters a replay sets itself: the map comes from the bag, the clock from /clock.
+REPLAY_OWNED = frozenset({"use_sim_time", "map_yaml", "start_type_description_service"})
+
+
+@dataclass
+class ReplayResult:
+    out_bag: Path
+    nodes: list[str]
+    inputs: dict[str, int]             # topic -> messages published
+    outputs: dict[str, str]            # topic -> type, as recorded from the nodes
+    wall_s: float
+    missing_optional: list[str] = field(default_factory=list)
+
+
+def _parameters(name: str, recorded: dict[str, Any], overrides: dict[str, Any]) -> list[Parameter]:
+    """The node's recorded parameters (minus those the replay owns), then the overrides."""
+    values = {k: v for k, v in recorded.items() if k not in REPLAY_OWNED}
+    values.update(overrides)
+    params = [Parameter("use_sim_time", value=True)]
+    for key, value in sorted(values.items()):
+        if isinstance(value, list) and not value:
+            continue  # an empty array has no type a parameter can take; the default stands
+        if isinstance(value, float) and math.isnan(value):
+            value = float("nan")
+        params.append(Parameter(key, value=value))
+    return params
+
+
+def parse_overrides(items: list[str], nodes: list[str]) -> dict[str, dict[str, Any]]:
+    """``["planner.planner=greedy", "localizer.max_rmse_m=0.3"]`` -> {"planner": {...}}; the
+    value is read as YAML (numbers, booleans, lists)."""
+    import yaml  # noqa: PLC0415
+
+    out: dict[str, dict[str, Any]] = {}
+    for item in items:
+        key, sep, raw = item.partition("=")
+        node, dot, param = key.partition(".")
+        if not sep or not dot or not param:
+            raise ValueError(f"--set must be NODE.PARAM=VALUE, got {item!r}")
+        if node not in nodes:
+            raise ValueError(f"--set {item!r}: node {node!r} is not replayed (nodes: {', '.join(nodes)})")
+        out.setdefault(node, {})[param] = yaml.safe_load(raw) if raw.strip() else ""
+    return out
+
+
+def _drain(executor: SingleThreadedExecutor, quiet_s: float) -> None:
+    """Run ready callbacks until none is ready for ``quiet_s``: a message's whole cascade
+    (scan -> pose -> coverage map -> plan) completes before the next one is published."""
+    while True:
+        try:
+            handler, _entity, _node = executor.wait_for_ready_callbacks(timeout_sec=quiet_s)
+        except (TimeoutException, ShutdownException, ExternalShutdownException):
+            return
+        handler()
+        if handler.exception() is not None:
+            raise handler.exception()
+
+
+class _Player(Node):
+    """Publishes /clock and the inputs; records the nodes' outputs with the sim time at which
+    they appear plus the wall time the nodes took (so latencies stay measurable)."""
+
+    def __init__(self, context: Any, inputs: dict[str, str], outputs: dict[str, str], writer: BagWriter) -> None:
+        super().__init__("regress_player", context=context)
+        self.clock_pub = self.create_publisher(Clock, "/clock", 10)
+        self.pubs = {t: self.create_publisher(message_class(ty), t, TOPIC_QOS.get(t, RELIABLE))
+                     for t, ty in inputs.items()}
+        self.writer = writer
+        self.sim_ns = 0
+        self.published_wall = time.monotonic()
+        self.received: dict[str, int] = {}
+        for topic, msgtype in outputs.items():
+            self.create_subscription(message_class(msgtype), topic, self._recorder(topic, msgtype),
+                                     TOPIC_QOS.get(topic, RELIABLE), raw=True)
+
+    def _recorder(self, topic: str, msgtype: str) -> Callable[[bytes], None]:
+        def on_message(raw: bytes) -> None:
+            delay_ns = int((time.monotonic() - self.published_wall) * 1e9)
+            self.writer.write(topic, msgtype, self.sim_ns + delay_ns, raw)
+            self.received[topic] = self.received.get(topic, 0) + 1
+        return on_message
+
+    def tick(self, stamp_ns: int) -> None:
+        if stamp_ns > self.sim_ns:
+            self.sim_ns = stamp_ns
+            msg = Clock()
+            msg.clock.sec, msg.clock.nanosec = divmod(stamp_ns, 1_000_000_000)
+            self.clock_pub.publish(msg)
+
+    def publish(self, m: BagMessage) -> None:
+        self.published_wall = time.monotonic()
+        self.pubs[m.topic].publish(m.raw)
+
+
+def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
+                 overrides: dict[str, dict[str, Any]],
+                 factories: dict[str, Callable[..., Node]] | None) -> list[Node]:
+    recorded = config.get("nodes", {}) if config else {}
+    nodes: list[Node] = []
+    for name in names:
+        factory = (factories or {}).get(name) or NODE_CLASSES[name]
+        ros_name = {"localizer": "radar_localizer", "mapper": "coverage_mapper", "planner": "planner"}[name]
+        nodes.append(factory(context=context,
+                             parameter_overrides=_parameters(ros_name, recorded.get(ros_name, {}), overrides.get(name, {}))))
+    return nodes
+
+
+def split_topics(nodes: list[Node]) -> tuple[dict[str, str], dict[str, str], dict[str, list[str]]]:
+    """(inputs, outputs, who needs each input): inputs are what the nodes subscribe to and do
+    not publish themselves (the map always an input); outputs everything they publish."""
+    published = {ep.topic_name: type_name(ep.msg_type) for n in nodes for ep in n.publishers
+                 if ep.topic_name not in NOT_RECORDED}
+    needs: dict[str, list[str]] = {}
+    inputs: dict[str, str] = {}
+    for n in nodes:
+        for ep in n.subscriptions:
+            t = ep.topic_name
+            if t in NOT_RECORDED or (t in published and t != MAP_TOPIC):
+                continue
+            inputs[t] = type_name(ep.msg_type)
+            needs.setdefault(t, []).append(n.get_name())
+    outputs = {t: ty for t, ty in published.items() if t not in inputs}
+    return dict(sorted(inputs.items())), dict(sorted(outputs.items())), needs
+
+
+def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float = 1.0,
+           overrides: dict[str, dict[str, Any]] | None = None, quiet_s: float = 0.002,
+           factories: dict[str, Callable[..., Node]] | None = None) -> ReplayResult:
+    """Replay ``bag``'s inputs through the nodes ``names`` (keys of NODE_CLASSES) and write
+    their outputs to ``out_bag``. A bag that lacks an input the nodes need is a ValueError
+    naming the missing topics (and which node needs each)."""
+    unknown = [n for n in names if n not in NODE_CLASSES]
+    if unknown or not names:
+        raise ValueError(f"--nodes: unknown {', '.join(unknown) or '(none given)'}; choose from {', '.join(NODE_CLASSES)}")
+    if not (rate > 0 and math.isfinite(rate)):
+        raise ValueError(f"--rate must be a positive number, got {rate}")
+    in_bag = bag_topics(bag)  # a missing, truncated or foreign bag fails here, before any node starts
+    config = read_bag_config(bag) or {}
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    nodes: list[Node] = []
+    player: _Player | None = None
+    executor = SingleThreadedExecutor(context=context)
+    t0 = time.monotonic()
+    try:
+        nodes = _build_nodes(context, names, config, overrides or {}, factories)
+        inputs, outputs, needs = split_topics(nodes)
+        missing = sorted(t for t in inputs if t not in in_bag and t not in OPTIONAL_INPUTS)
+        if missing:
+            raise ValueError(f"{bag} lacks inputs the nodes need: missing topics "
+                             + ", ".join(f"{t} ({', '.join(needs[t])})" for t in missing)
+                             + f"; the bag has {', '.join(sorted(in_bag)) or 'no topics'}")
+        wrong = [f"{t} is {in_bag[t][0]}, the nodes take {ty}" for t, ty in inputs.items()
+                 if t in in_bag and in_bag[t][0] != ty]
+        if wrong:
+            raise ValueError(f"{bag}: input types differ: {'; '.join(wrong)}")
+        replayed = {t: ty for t, ty in inputs.items() if t in in_bag}
+        with BagWriter(out_bag, "mcap") as writer:
+            player = _Player(context, replayed, outputs, writer)
+            for n in [*nodes, player]:
+                executor.add_node(n)
+            _wait_matched(executor, player, nodes, replayed, needs)
+            sent = _play(executor, player, list(read_bag(bag, list(replayed))), rate, quiet_s)
+            _drain(executor, 0.05)
+        return ReplayResult(Path(out_bag), names, sent, outputs, time.monotonic() - t0,
+                            sorted(t for t in inputs if t not in in_bag))
+    finally:
+        for n in [*nodes, *([player] if player else [])]:
+            executor.remove_node(n)
+            n.destroy_node()
+        executor.shutdown()
+        rclpy.try_shutdown(context=context)
+
+
+def _wait_matched(executor: SingleThreadedExecutor, player: _Player, nodes: list[Node],
+                  inputs: dict[str, str], needs: dict[str, list[str]], timeout_s: float = 10.0) -> None:
+    """Discovery is asynchronous even in one process: wait until every input reaches all the
+    nodes that take it, and every clock subscriber (each node) hears /clock."""
+    deadline = time.monotonic() + timeout_s
+    def ready() -> bool:
+        return (all(player.count_subscribers(t) >= len(needs.get(t, [])) for t in inputs)
+                and player.count_subscribers("/clock") >= len(nodes))
+    while not ready():
+        if time.monotonic() > deadline:
+            raise RuntimeError("the replayed nodes did not match the player's topics within 10 s")
+        executor.spin_once(timeout_sec=0.02)
+    _drain(executor, 0.1)
+
+
+def _play(executor: SingleThreadedExecutor, player: _Player, messages: list[BagMessage], rate: float,
+          quiet_s: float) -> dict[str, int]:
+    """Configuration first (the map, latched), then everything in stamp order, paced by
+    ``rate`` on the wall clock; lock-step either way."""
+    messages.sort(key=lambda m: (m.topic != MAP_TOPIC, m.timestamp_ns))
+    sent: dict[str, int] = {}
+    if not messages:
+        return sent
+    t_bag0, t_wall0 = messages[0].timestamp_ns, time.monotonic()
+    for m in messages:
+        due = t_wall0 + max(0, m.timestamp_ns - t_bag0) * 1e-9 / rate
+        if (wait := due - time.monotonic()) > 0:
+            time.sleep(wait)
+        player.tick(m.timestamp_ns)
+        _drain(executor, quiet_s)
+        player.publish(m)
+        _drain(executor, quiet_s)
+        sent[m.topic] = sent.get(m.topic, 0) + 1
+    return sent

@@ -1,0 +1,272 @@
+"""Compare two bags' outputs by topic: poses, coverage maps, plans, counts, timings.
+
+Each figure is a ``Finding`` (topic, figure, recorded, replayed, tolerance, ok); a regression
+is a finding that is not ok. Timing findings are marked: they are wall-clock measurements and
+the only part of a report that differs between two runs of the same bag and code.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from skypilot.mission import MissionSpec
+from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.regress.streams import (COVERAGE_TOPIC, DIAGNOSTICS_TOPIC, PLAN_TOPIC, POSE_TOPIC, SPEC_TOPIC,
+                                      CoverageSample, PlanSample, PoseSample, Streams)
+from skypilot.regress.tolerances import Tolerances
+
+# Paired poses in "time" mode (two flights): the nearest pose within this many ns of the same
+# time since the first pose.
+TIME_PAIRING_NS = 25_000_000
+
+
+@dataclass(frozen=True)
+class Finding:
+    topic: str
+    figure: str
+    recorded: float | str
+    replayed: float | str
+    tolerance: str          # how the figure is judged, e.g. "<= 0.05 m"
+    ok: bool
+    timing: bool = False    # wall-clock figure: not reproducible run to run
+
+    def line(self) -> str:
+        return (f"{self.topic} {self.figure}: recorded {_fmt(self.recorded)}, replayed {_fmt(self.replayed)} "
+                f"(tolerance {self.tolerance})")
+
+
+@dataclass
+class Comparison:
+    findings: list[Finding] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)  # what could not be compared, and why
+
+    @property
+    def regressions(self) -> list[Finding]:
+        return [f for f in self.findings if not f.ok]
+
+    @property
+    def passed(self) -> bool:
+        return not self.regressions
+
+    def as_dict(self, timings: bool = True) -> dict:
+        kept = [f for f in self.findings if timings or not f.timing]
+        return {"verdict": "pass" if self.passed else "fail",
+                "regressions": [f.line() for f in self.regressions if timings or not f.timing],
+                "findings": [asdict(f) for f in kept], "notes": list(self.notes)}
+
+
+def _fmt(v: float | str) -> str:
+    return v if isinstance(v, str) else f"{v:.4g}"
+
+
+def _r(v: float) -> float:
+    """Rounded for the report: float noise below this never changes a verdict or a digest."""
+    return float(round(float(v), 6))
+
+
+def compare_streams(recorded: Streams, replayed: Streams, tol: Tolerances | None = None,
+                    topics: Iterable[str] | None = None, pose_pairing: str = "stamp") -> Comparison:
+    """Compare ``topics`` (default: every topic the recording has) of the two streams.
+    ``pose_pairing``: "stamp" (a replay: the same scan gives the same stamp) or "time" (two
+    flights: the same time since the first pose)."""
+    tol = tol or Tolerances()
+    wanted = sorted(set(topics) if topics is not None else set(recorded.counts))
+    out = Comparison()
+    for topic in wanted:
+        if topic not in recorded.counts:
+            out.notes.append(f"{topic}: not in the recording; nothing to compare")
+            continue
+        if topic != DIAGNOSTICS_TOPIC:  # diagnostics also come from nodes that were not replayed
+            out.findings.append(_count(topic, recorded.counts[topic], replayed.counts.get(topic, 0), tol))
+    if POSE_TOPIC in wanted and recorded.poses:
+        out.findings += _poses(recorded.poses, replayed.poses, tol, pose_pairing)
+    if COVERAGE_TOPIC in wanted and recorded.coverage:
+        out.findings += _coverage(recorded.coverage[-1], replayed.coverage[-1] if replayed.coverage else None, tol)
+    if PLAN_TOPIC in wanted and recorded.plans:
+        findings, notes = _plans(recorded, replayed, tol)
+        out.findings += findings
+        out.notes += notes
+    if SPEC_TOPIC in wanted and recorded.specs:
+        same = bool(replayed.specs) and _canonical(replayed.specs[-1]) == _canonical(recorded.specs[-1])
+        out.findings.append(Finding(SPEC_TOPIC, "mission spec", "recorded", "same" if same else "differs",
+                                    "identical JSON", same))
+    if DIAGNOSTICS_TOPIC in wanted and replayed.diagnostic_names:
+        names = sorted(replayed.diagnostic_names)  # only the nodes that ran in both
+        rec = sum(recorded.diagnostic_errors[n] for n in names)
+        rep = sum(replayed.diagnostic_errors[n] for n in names)
+        out.findings.append(Finding(DIAGNOSTICS_TOPIC, "ERROR statuses", rec, rep,
+                                    f"<= recorded + {tol.diagnostics_errors}", rep <= rec + tol.diagnostics_errors))
+    out.findings += _timings(recorded, replayed, tol, wanted)
+    return out
+
+
+def _canonical(text: str) -> str:
+    try:
+        return json.dumps(json.loads(text), sort_keys=True)
+    except ValueError:
+        return text
+
+
+def _count(topic: str, rec: int, rep: int, tol: Tolerances) -> Finding:
+    allowed = max(tol.count_abs, int(tol.count_rel * rec))
+    return Finding(topic, "messages", rec, rep, f"|difference| <= {allowed}", abs(rep - rec) <= allowed)
+
+
+def _pair_poses(rec: list[PoseSample], rep: list[PoseSample], mode: str) -> list[tuple[PoseSample, PoseSample]]:
+    if mode == "stamp":
+        by_stamp = {p.stamp_ns: p for p in rep}
+        return [(p, by_stamp[p.stamp_ns]) for p in rec if p.stamp_ns in by_stamp]
+    if mode != "time":
+        raise ValueError(f"pose_pairing must be stamp or time, got {mode!r}")
+    if not rep:
+        return []
+    t_rep = np.array([p.stamp_ns - rep[0].stamp_ns for p in rep])
+    pairs = []
+    for p in rec:
+        t = p.stamp_ns - rec[0].stamp_ns
+        i = int(np.argmin(np.abs(t_rep - t)))
+        if abs(int(t_rep[i]) - t) <= TIME_PAIRING_NS:
+            pairs.append((p, rep[i]))
+    return pairs
+
+
+def _poses(rec: list[PoseSample], rep: list[PoseSample], tol: Tolerances, mode: str) -> list[Finding]:
+    pairs = _pair_poses(rec, rep, mode)
+    matched = len(pairs) / len(rec)
+    found = [Finding(POSE_TOPIC, "paired poses", 1.0, _r(matched), f">= {tol.pose_matched_min}",
+                     matched >= tol.pose_matched_min)]
+    if not pairs:
+        return found
+    d = np.array([np.hypot(a.x - b.x, a.y - b.y) for a, b in pairs])
+    rel = np.array([abs(b.sigma_m / a.sigma_m - 1.0) if a.sigma_m > 0 else (0.0 if b.sigma_m == 0 else np.inf)
+                    for a, b in pairs])
+    p95 = float(np.percentile(d, 95))
+    s95 = float(np.percentile(rel, 95))
+    found.append(Finding(POSE_TOPIC, "position difference p95 (m)", 0.0, _r(p95),
+                         f"<= {tol.pose_position_p95_m} m", p95 <= tol.pose_position_p95_m))
+    found.append(Finding(POSE_TOPIC, "covariance sigma difference p95 (relative)", 0.0, _r(s95),
+                         f"<= {tol.pose_sigma_p95_rel}", s95 <= tol.pose_sigma_p95_rel))
+    return found
+
+
+def _coverage(rec: CoverageSample, rep: CoverageSample | None, tol: Tolerances) -> list[Finding]:
+    if rep is None:
+        return [Finding(COVERAGE_TOPIC, "final coverage map", "present", "missing", "a map", False)]
+    if rep.obstacles.shape != rec.obstacles.shape or not np.array_equal(rep.obstacles, rec.obstacles):
+        return [Finding(COVERAGE_TOPIC, "map", f"{rec.width} x {rec.height}", f"{rep.width} x {rep.height}",
+                        "the same field", False)]
+    differ = int(np.sum((rec.visits > 0) != (rep.visits > 0)))
+    grid = rec.grid()
+    cr = lambda s: float(np.sum((s.visits > 0) & ~s.obstacles)) / max(grid.free_count, 1)  # noqa: E731
+    return [
+        Finding(COVERAGE_TOPIC, "cells covered in one map only", 0, differ, f"<= {tol.coverage_cells}",
+                differ <= tol.coverage_cells),
+        Finding(COVERAGE_TOPIC, "cells flown", rec.trajectory_length, rep.trajectory_length,
+                f"|difference| <= {tol.trajectory_cells}",
+                abs(rec.trajectory_length - rep.trajectory_length) <= tol.trajectory_cells),
+        Finding(COVERAGE_TOPIC, "CR of the final map", _r(cr(rec)), _r(cr(rep)), "= (with the cells above)",
+                differ <= tol.coverage_cells),
+    ]
+
+
+@dataclass(frozen=True)
+class _Scored:
+    key: tuple[tuple[int, int], int]  # (start cell, cells flown when it was planned)
+    cr: float
+    dr: float
+    e: float
+    length: int
+    problems: tuple[str, ...]
+
+
+def _no_fly(spec_json: str) -> frozenset[tuple[int, int]]:
+    """The cells the plan's mission spec avoids (a spec that does not parse adds none: the
+    validator then checks obstacles and bounds only)."""
+    if not spec_json:
+        return frozenset()
+    try:
+        return MissionSpec.from_json(spec_json).avoid_cells()
+    except ValueError:
+        return frozenset()
+
+
+def _score(streams: Streams, plan: PlanSample) -> _Scored | None:
+    """CR, DR after flying the plan from the coverage in force when it was made; E as the
+    planner reported it; validator problems."""
+    cov = streams.coverage_at(plan.bag_ns)
+    if cov is None:
+        return None
+    grid = cov.grid()
+    state = CoverageState(cov.visits.astype(np.int32).copy())
+    m = evaluate_trajectory(grid, [plan.start, *plan.cells], state)
+    problems = tuple(validate_plan(grid, plan.start, plan.cells, _no_fly(plan.spec_json)))
+    return _Scored((plan.start, cov.trajectory_length), m.coverage_rate, m.duplicate_rate, plan.compliance,
+                   len(plan.cells), problems)
+
+
+def _plans(recorded: Streams, replayed: Streams, tol: Tolerances) -> tuple[list[Finding], list[str]]:
+    rec = [s for p in recorded.plans if (s := _score(recorded, p)) is not None]
+    rep = [s for p in replayed.plans if (s := _score(replayed, p)) is not None]
+    notes = []
+    if len(rec) < len(recorded.plans):
+        notes.append(f"{PLAN_TOPIC}: {len(recorded.plans) - len(rec)} recorded plans came before any coverage map")
+    invalid = [s for s in rep if s.problems]
+    found = [Finding(PLAN_TOPIC, "invalid plans", sum(1 for s in rec if s.problems), len(invalid),
+                     f"<= {tol.plan_invalid}", len(invalid) <= tol.plan_invalid)]
+    notes += [f"{PLAN_TOPIC}: replayed plan from {s.key[0]} invalid: {s.problems[0]}" for s in invalid[:3]]
+    first_rep: dict = {}
+    for s in rep:
+        first_rep.setdefault(s.key, s)
+    pairs = [(a, first_rep[a.key]) for a in rec if a.key in first_rep]
+    if not rec:
+        return found, notes
+    share = len(pairs) / len(rec)
+    found.append(Finding(PLAN_TOPIC, "plans answered in the same situation", 1.0, _r(share),
+                         f">= {tol.plan_paired_min}", share >= tol.plan_paired_min))
+    if not pairs:
+        return found, notes
+    mean = lambda f: float(np.mean([f(a, b) for a, b in pairs]))  # noqa: E731
+    cr_drop = mean(lambda a, b: a.cr - b.cr)
+    dr_rise = mean(lambda a, b: b.dr - a.dr)
+    e_drop = mean(lambda a, b: a.e - b.e)
+    len_rise = mean(lambda a, b: b.length / a.length - 1.0 if a.length else float(b.length > 0))
+    avg = lambda f, side: _r(np.mean([f(p[side]) for p in pairs]))  # noqa: E731
+    found += [
+        Finding(PLAN_TOPIC, "CR (mean over paired plans)", avg(lambda s: s.cr, 0), avg(lambda s: s.cr, 1),
+                f"drop <= {tol.plan_cr_drop}", cr_drop <= tol.plan_cr_drop),
+        Finding(PLAN_TOPIC, "DR (mean over paired plans)", avg(lambda s: s.dr, 0), avg(lambda s: s.dr, 1),
+                f"rise <= {tol.plan_dr_rise}", dr_rise <= tol.plan_dr_rise),
+        Finding(PLAN_TOPIC, "E (mean over paired plans)", avg(lambda s: s.e, 0), avg(lambda s: s.e, 1),
+                f"drop <= {tol.plan_e_drop}", e_drop <= tol.plan_e_drop),
+        Finding(PLAN_TOPIC, "length in cells (mean over paired plans)", avg(lambda s: s.length, 0),
+                avg(lambda s: s.length, 1), f"rise <= {tol.plan_length_rise_rel:.0%}",
+                len_rise <= tol.plan_length_rise_rel),
+    ]
+    return found, notes
+
+
+def _p95(values: list[float]) -> float | None:
+    return float(np.percentile(values, 95)) if values else None
+
+
+def _timings(recorded: Streams, replayed: Streams, tol: Tolerances, wanted: list[str]) -> list[Finding]:
+    found = []
+    figures = []
+    if POSE_TOPIC in wanted:
+        figures.append((POSE_TOPIC, "latency p95 (s), stamp to output",
+                        [(p.bag_ns - p.stamp_ns) * 1e-9 for p in recorded.poses],
+                        [(p.bag_ns - p.stamp_ns) * 1e-9 for p in replayed.poses]))
+    if PLAN_TOPIC in wanted:
+        figures.append((PLAN_TOPIC, "planning latency p95 (s)", [p.latency_s for p in recorded.plans],
+                        [p.latency_s for p in replayed.plans]))
+    for topic, figure, rec, rep in figures:
+        a, b = _p95(rec), _p95(rep)
+        if a is None or b is None:
+            continue
+        limit = a * tol.latency_factor + tol.latency_slack_s
+        found.append(Finding(topic, figure, _r(a), _r(b), f"<= {limit:.3g} s", b <= limit, timing=True))
+    return found

@@ -1,0 +1,150 @@
+"""What a bag's output topics say, as plain data: poses, coverage maps, plans, diagnostics.
+
+Decoded with rosbags (no rclpy), so a recorded bag and a replayed one read the same way, and
+``skypilot bag compare`` needs no ROS at all.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from skypilot.bags import BagError, read_bag, skypilot_typestore
+from skypilot.grid import Cell, GridMap
+
+POSE_TOPIC = "/skypilot/pose"
+COVERAGE_TOPIC = "/skypilot/coverage_map"
+PLAN_TOPIC = "/skypilot/path_plan"
+SPEC_TOPIC = "/skypilot/mission_spec"
+DIAGNOSTICS_TOPIC = "/diagnostics"
+DIAGNOSTIC_ERROR = 2  # diagnostic_msgs/DiagnosticStatus.ERROR
+
+
+@dataclass(frozen=True)
+class PoseSample:
+    stamp_ns: int          # header stamp: the scan's stamp, so a replay pairs exactly
+    bag_ns: int            # when it was received (recorded) / produced (replayed)
+    x: float
+    y: float
+    cov_xx: float
+    cov_xy: float
+    cov_yy: float
+
+    @property
+    def sigma_m(self) -> float:
+        """sqrt of the position variance's trace: one number for the fix's uncertainty."""
+        return math.sqrt(max(self.cov_xx + self.cov_yy, 0.0))
+
+
+@dataclass(frozen=True)
+class CoverageSample:
+    bag_ns: int
+    width: int
+    height: int
+    resolution: float
+    origin: tuple[float, float]
+    obstacles: np.ndarray  # (height, width) bool
+    visits: np.ndarray     # (height, width) int
+    trajectory_length: int
+    current: Cell | None
+
+    def grid(self) -> GridMap:
+        return GridMap(self.obstacles.copy(), self.resolution, self.origin)
+
+
+@dataclass(frozen=True)
+class PlanSample:
+    bag_ns: int
+    plan_id: int
+    start: Cell
+    cells: tuple[Cell, ...]
+    backend: str
+    compliance: float
+    latency_s: float
+    spec_json: str
+
+
+@dataclass
+class Streams:
+    """Everything a comparison reads from one bag (topics not listed here count messages only)."""
+
+    counts: dict[str, int] = field(default_factory=dict)
+    types: dict[str, str] = field(default_factory=dict)
+    poses: list[PoseSample] = field(default_factory=list)
+    coverage: list[CoverageSample] = field(default_factory=list)
+    plans: list[PlanSample] = field(default_factory=list)
+    specs: list[str] = field(default_factory=list)
+    diagnostic_errors: Counter = field(default_factory=Counter)  # status name -> ERROR statuses
+    diagnostic_names: set[str] = field(default_factory=set)
+
+    def coverage_at(self, bag_ns: int) -> CoverageSample | None:
+        """The coverage map in force at ``bag_ns`` (the latest one received by then)."""
+        best = None
+        for c in self.coverage:
+            if c.bag_ns > bag_ns:
+                break
+            best = c
+        return best
+
+
+def _pose(m, msg) -> PoseSample:
+    cov = msg.pose.covariance
+    stamp = int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
+    p = msg.pose.pose.position
+    return PoseSample(stamp, m.timestamp_ns, float(p.x), float(p.y), float(cov[0]), float(cov[1]), float(cov[7]))
+
+
+def _coverage(m, msg) -> CoverageSample:
+    w, h = int(msg.width), int(msg.height)
+    obstacles = np.asarray(msg.obstacles, dtype=bool)
+    visits = np.asarray(msg.visit_counts, dtype=np.int64)
+    if obstacles.size != w * h or visits.size != w * h:
+        raise BagError(f"{m.topic}: a coverage map of {w} x {h} carries {obstacles.size} obstacle and "
+                       f"{visits.size} visit cells")
+    o = msg.origin.position
+    return CoverageSample(m.timestamp_ns, w, h, float(msg.resolution), (float(o.x), float(o.y)),
+                          obstacles.reshape(h, w), visits.reshape(h, w), int(msg.trajectory_length),
+                          (int(msg.current_cell.x), int(msg.current_cell.y)) if msg.has_current_cell else None)
+
+
+def _plan(m, msg) -> PlanSample:
+    return PlanSample(m.timestamp_ns, int(msg.plan_id), (int(msg.start.x), int(msg.start.y)),
+                      tuple((int(c.x), int(c.y)) for c in msg.cells), str(msg.backend),
+                      float(msg.compliance), float(msg.planning_latency_s), str(msg.mission_spec_json))
+
+
+def load_streams(bag: str | Path, topics: Iterable[str] | None = None) -> Streams:
+    """Read ``topics`` (all when None) of ``bag``; the known output topics are decoded."""
+    store = skypilot_typestore()
+    streams = Streams()
+    decoders = {POSE_TOPIC: _pose, COVERAGE_TOPIC: _coverage, PLAN_TOPIC: _plan}
+    for m in read_bag(bag, topics):
+        streams.counts[m.topic] = streams.counts.get(m.topic, 0) + 1
+        streams.types.setdefault(m.topic, m.msgtype)
+        if m.topic not in decoders and m.topic not in (SPEC_TOPIC, DIAGNOSTICS_TOPIC):
+            continue
+        try:
+            msg = m.decode(store)
+        except KeyError:  # a type we do not know: counted, not decoded
+            continue
+        except Exception as exc:  # noqa: BLE001 - rosbags' deserializer errors: a corrupt message
+            raise BagError(f"{bag}: a {m.msgtype} message on {m.topic} does not decode: {exc}") from None
+        if m.topic == POSE_TOPIC:
+            streams.poses.append(_pose(m, msg))
+        elif m.topic == COVERAGE_TOPIC:
+            streams.coverage.append(_coverage(m, msg))
+        elif m.topic == PLAN_TOPIC:
+            streams.plans.append(_plan(m, msg))
+        elif m.topic == SPEC_TOPIC:
+            streams.specs.append(str(msg.data))
+        else:
+            for status in msg.status:
+                streams.diagnostic_names.add(str(status.name))
+                if int(status.level) >= DIAGNOSTIC_ERROR:
+                    streams.diagnostic_errors[str(status.name)] += 1
+    return streams
