@@ -1,4 +1,5 @@
-"""``skypilot bag info BAG`` and ``skypilot bag flight``: rosbag2 bags without ``ros2 bag``.
+"""``skypilot bag info BAG``, ``skypilot bag compare A B`` and ``skypilot bag flight``: rosbag2
+bags without ``ros2 bag``.
 
 Replaying over DDS needs rclpy: ``install/skypilot_bringup/lib/skypilot_bringup/bag_play``
 (``ros2 run skypilot_bringup bag_play`` on a full install).
@@ -7,9 +8,10 @@ Replaying over DDS needs rclpy: ``install/skypilot_bringup/lib/skypilot_bringup/
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
-from skypilot.bags import bag_topics, read_bag
+from skypilot.bags import bag_topics, read_bag, read_bag_config
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -19,6 +21,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     info = sub.add_parser("info", help="topics, types, counts and duration of a bag")
     info.add_argument("bag")
     info.set_defaults(func=_info)
+    compare = sub.add_parser("compare", help="compare two recorded bags' outputs (no nodes run); exit 1 if B regressed")
+    compare.add_argument("a", help="the reference bag")
+    compare.add_argument("b", help="the bag judged against it")
+    compare.add_argument("--topics", nargs="*", default=None, help="only these topics (default: all of A's)")
+    compare.add_argument("--pairing", choices=("time", "stamp"), default="time",
+                         help="pair poses by time since the first pose (two flights) or by stamp (a replay)")
+    compare.add_argument("--tolerance", action="append", default=[], metavar="NAME=VALUE")
+    compare.add_argument("--out", default="", help="also write report.md, summary.json and PNGs here")
+    compare.set_defaults(func=_compare)
     flight = sub.add_parser("flight", help="write a golden flight bag: scans, attitude, truth")
     flight.add_argument("--map", required=True, help="map_server YAML of the field")
     flight.add_argument("--start", default="0,0", help="start cell X,Y")
@@ -38,7 +49,43 @@ def _info(args: argparse.Namespace) -> int:
     width = max((len(t) for t in topics), default=5)
     for topic, (msgtype, count) in sorted(topics.items()):
         print(f"  {topic:<{width}}  {count:>7}  {msgtype}")
+    config = read_bag_config(args.bag)
+    if config is None:
+        print("no stored configuration (not recorded by a Skypilot mission)")
+        return 0
+    mission, field = config.get("mission", {}), config.get("map", {})
+    print(f"configuration: map {field.get('yaml', '?')} ({field.get('width')} x {field.get('height')} cells of "
+          f"{field.get('resolution')} m)")
+    for row in field.get("rows", []):
+        print(f"  {row}")
+    for key, value in sorted(mission.items()):
+        print(f"  mission.{key} = {json.dumps(value)}")
+    for node, params in sorted(config.get("nodes", {}).items()):
+        print(f"  node {node}: " + ", ".join(f"{k}={json.dumps(v)}" for k, v in sorted(params.items())))
     return 0
+
+
+def _compare(args: argparse.Namespace) -> int:
+    from skypilot.regress import Tolerances, compare_streams, load_streams  # noqa: PLC0415
+    from skypilot.regress.report import ReportContext, write_report  # noqa: PLC0415
+
+    tol = Tolerances.from_overrides(args.tolerance)
+    topics_a, topics_b = bag_topics(args.a), bag_topics(args.b)
+    topics = sorted(args.topics if args.topics is not None else topics_a)
+    a, b = load_streams(args.a, topics), load_streams(args.b, topics)
+    comparison = compare_streams(a, b, tol, topics, pose_pairing=args.pairing)
+    comparison.notes += [f"{t}: in {args.b} only, not compared" for t in sorted(set(topics_b) - set(topics))]
+    if args.out:
+        ctx = ReportContext(title=f"skypilot bag compare {args.a} {args.b}", recorded=args.a, replayed=args.b,
+                            settings={"pairing": args.pairing, "tolerances": tol.as_dict()})
+        write_report(Path(args.out), comparison, ctx, a, b)
+    for f in comparison.findings:
+        print(f"  {'ok       ' if f.ok else 'REGRESSED'} {f.line()}")
+    for note in comparison.notes:
+        print(f"  note: {note}")
+    verdict = "PASS" if comparison.passed else f"FAIL, {len(comparison.regressions)} regressed"
+    print(f"compare {args.a} -> {args.b}: {verdict}")
+    return 0 if comparison.passed else 1
 
 
 def _flight(args: argparse.Namespace) -> int:

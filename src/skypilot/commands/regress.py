@@ -50,8 +50,8 @@ def run_regression(bag: str, out: Path, nodes: list[str], rate: float, overrides
                    tol: Tolerances, factories: dict | None = None) -> tuple[bool, list[str]]:
     """Replay, compare, report. Returns (passed, regression lines). ``factories`` replace a
     node class (tests plant regressions with it)."""
-    runner = _runner()
     bag_topics(bag)  # a missing, truncated or foreign bag: the clear error, before anything starts
+    runner = _runner()
     out.mkdir(parents=True, exist_ok=True)
     replayed_bag = out / "replayed"
     if replayed_bag.exists():

@@ -78,7 +78,7 @@ def compare_streams(recorded: Streams, replayed: Streams, tol: Tolerances | None
     out = Comparison()
     for topic in wanted:
         if topic not in recorded.counts:
-            out.notes.append(f"{topic}: not in the recording; nothing to compare")
+            out.notes.append(f"{topic}: no messages in the recording; nothing to compare")
             continue
         if topic != DIAGNOSTICS_TOPIC:  # diagnostics also come from nodes that were not replayed
             out.findings.append(_count(topic, recorded.counts[topic], replayed.counts.get(topic, 0), tol))

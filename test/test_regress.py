@@ -1,0 +1,160 @@
+"""skypilot.regress without ROS: comparing two bags' outputs, the report, the CLI's errors."""
+
+from __future__ import annotations
+
+import functools
+import json
+from pathlib import Path
+
+import pytest
+from skypilot.bags import BagWriter, read_bag_config, skypilot_typestore
+from skypilot.cli import main
+from skypilot.grid import load_map
+from skypilot.planners import make_planner
+from skypilot.regress import Tolerances, compare_streams, load_streams
+
+SAMPLE = Path(__file__).resolve().parents[1] / "config" / "maps" / "sample_field.yaml"
+T0 = 1_700_000_000_000_000_000
+
+
+@functools.lru_cache(maxsize=None)
+def _plans(planner: str) -> tuple[tuple, dict]:
+    """The flown cells and each cell's plan, computed once: every bag of a test module shares
+    them (a native kernel rebuilt mid-run must not make two 'equal' bags differ)."""
+    grid = load_map(SAMPLE)
+    cells = ((0, 0), *make_planner("grounded").plan(grid, None, (0, 0)).cells[:8])
+    return cells, {c: tuple(make_planner(planner).plan(grid, None, c).cells) for c in cells}
+
+
+def _outputs(path: Path, offset_m: float = 0.0, planner: str = "grounded", poses: int = 40,
+             config: dict | None = None) -> Path:
+    """A small recording: poses along a plan, a coverage map per cell, a plan per cell."""
+    st = skypilot_typestore()
+    T = st.types
+    grid = load_map(SAMPLE)
+    cells, plans = _plans(planner)
+    stamp = lambda ns: T["builtin_interfaces/msg/Time"](sec=ns // 10**9, nanosec=ns % 10**9)  # noqa: E731
+    header = lambda ns: T["std_msgs/msg/Header"](stamp=stamp(ns), frame_id="map")  # noqa: E731
+    cell_msg = lambda c: T["skypilot_msgs/msg/Cell"](x=c[0], y=c[1])  # noqa: E731
+    visits = [0] * (grid.width * grid.height)
+    with BagWriter(path, config=config) as bag:
+        for i in range(poses):
+            ns = T0 + i * 50_000_000
+            cell = cells[min(i // 5, len(cells) - 1)]
+            x, y = grid.cell_center(cell)
+            cov = [0.0] * 36
+            cov[0] = cov[7] = 0.0004
+            pose = T["geometry_msgs/msg/PoseWithCovarianceStamped"](
+                header=header(ns), pose=T["geometry_msgs/msg/PoseWithCovariance"](
+                    pose=T["geometry_msgs/msg/Pose"](position=T["geometry_msgs/msg/Point"](x=x + offset_m, y=y, z=0.8),
+                                                     orientation=T["geometry_msgs/msg/Quaternion"](x=0, y=0, z=0, w=1)),
+                    covariance=__import__("numpy").array(cov)))
+            bag.write("/skypilot/pose", "geometry_msgs/msg/PoseWithCovarianceStamped", ns + 3_000_000, pose)
+            if i % 5:
+                continue
+            visits[cell[1] * grid.width + cell[0]] += 1
+            np = __import__("numpy")
+            cov_map = T["skypilot_msgs/msg/CoverageMap"](
+                header=header(ns), width=grid.width, height=grid.height, resolution=grid.resolution,
+                origin=T["geometry_msgs/msg/Pose"](position=T["geometry_msgs/msg/Point"](x=0, y=0, z=0),
+                                                   orientation=T["geometry_msgs/msg/Quaternion"](x=0, y=0, z=0, w=1)),
+                obstacles=np.array(grid.obstacles.ravel(), dtype=bool), visit_counts=np.array(visits, dtype=np.uint16),
+                current_cell=cell_msg(cell), has_current_cell=True, coverage_rate=0.0, duplicate_rate=0.0,
+                trajectory_length=i // 5 + 1)
+            bag.write("/skypilot/coverage_map", "skypilot_msgs/msg/CoverageMap", ns + 4_000_000, cov_map)
+            plan_cells = plans[cell]
+            msg = T["skypilot_msgs/msg/PathPlan"](
+                header=header(ns), plan_id=i, start=cell_msg(cell), cells=[cell_msg(c) for c in plan_cells],
+                waypoints=[], instruction="", mission_spec_json="", backend=planner, predicted_coverage_rate=0.0,
+                predicted_duplicate_rate=0.0, compliance=1.0, planning_latency_s=0.004, explanation="")
+            bag.write("/skypilot/path_plan", "skypilot_msgs/msg/PathPlan", ns + 5_000_000, msg)
+    return path
+
+
+@pytest.fixture(scope="module")
+def bags(tmp_path_factory):
+    d = tmp_path_factory.mktemp("regress")
+    return {"ref": _outputs(d / "ref", config={"map": {"width": 10}, "nodes": {"planner": {"c2": 0.0}}}),
+            "same": _outputs(d / "same"), "offset": _outputs(d / "offset", offset_m=0.10),
+            "greedy": _outputs(d / "greedy", planner="greedy")}
+
+
+def test_a_bag_compared_with_an_equal_one_passes(bags):
+    c = compare_streams(load_streams(bags["ref"]), load_streams(bags["same"]))
+    assert c.passed, [f.line() for f in c.regressions]
+    figures = {(f.topic, f.figure) for f in c.findings}
+    assert ("/skypilot/pose", "position difference p95 (m)") in figures
+    assert ("/skypilot/coverage_map", "cells covered in one map only") in figures
+    assert ("/skypilot/path_plan", "DR (mean over paired plans)") in figures
+
+
+def test_a_10_cm_pose_offset_regresses_naming_topic_figure_tolerance(bags):
+    c = compare_streams(load_streams(bags["ref"]), load_streams(bags["offset"]))
+    (bad,) = c.regressions
+    assert (bad.topic, bad.figure, bad.tolerance) == ("/skypilot/pose", "position difference p95 (m)", "<= 0.05 m")
+    assert bad.replayed == pytest.approx(0.10, abs=1e-6)
+    # a looser tolerance lets it pass: the figure, not the topic, decides
+    assert compare_streams(load_streams(bags["ref"]), load_streams(bags["offset"]),
+                           Tolerances.from_overrides(["pose_position_p95_m=0.11"])).passed
+
+
+def test_a_planner_that_revisits_more_regresses_on_dr(bags):
+    c = compare_streams(load_streams(bags["ref"]), load_streams(bags["greedy"]))
+    lines = [f.line() for f in c.regressions]
+    dr = [f for f in c.regressions if f.figure.startswith("DR")]
+    assert dr and dr[0].topic == "/skypilot/path_plan" and dr[0].tolerance == "rise <= 0.01", lines
+    assert dr[0].replayed > dr[0].recorded
+
+
+def test_tolerance_overrides_are_checked():
+    assert Tolerances.from_overrides(["plan_dr_rise=0.2"]).plan_dr_rise == 0.2
+    with pytest.raises(ValueError, match="unknown tolerance 'nope'"):
+        Tolerances.from_overrides(["nope=1"])
+    with pytest.raises(ValueError, match="must be finite and >= 0"):
+        Tolerances.from_overrides(["plan_dr_rise=-1"])
+    with pytest.raises(ValueError, match="NAME=VALUE"):
+        Tolerances.from_overrides(["plan_dr_rise"])
+
+
+def test_cli_bag_compare_exit_codes_report_and_determinism(bags, tmp_path, capsys):
+    assert main(["bag", "compare", str(bags["ref"]), str(bags["same"]), "--pairing", "stamp"]) == 0
+    assert main(["bag", "compare", str(bags["ref"]), str(bags["offset"]), "--pairing", "stamp",
+                 "--out", str(tmp_path / "a")]) == 1
+    out = capsys.readouterr().out
+    assert "REGRESSED /skypilot/pose position difference p95 (m)" in out and "(tolerance <= 0.05 m)" in out
+    main(["bag", "compare", str(bags["ref"]), str(bags["offset"]), "--pairing", "stamp", "--out", str(tmp_path / "b")])
+    for name in ("report.md", "summary.json", "trajectory.png", "coverage_diff.png"):
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
+    summary = json.loads((tmp_path / "a" / "summary.json").read_text())
+    assert summary["verdict"] == "fail" and len(summary["regressions"]) == 1
+    assert "**FAIL: 1 regressed**" in (tmp_path / "a" / "report.md").read_text()
+
+
+def test_truncated_and_foreign_bags_are_one_line_errors(bags, tmp_path, capsys):
+    import shutil
+
+    cut = tmp_path / "cut"
+    shutil.copytree(bags["ref"], cut)
+    (storage,) = cut.glob("*.mcap")
+    data = storage.read_bytes()
+    storage.write_bytes(data[: len(data) // 2])
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "flight.bag").write_bytes(b"#ROSBAG V2.0\n" + b"\0" * 64)  # a ROS 1 bag
+    for argv in (["bag", "compare", str(cut), str(bags["ref"])], ["bag", "info", str(cut)],
+                 ["regress", str(cut), "--out", str(tmp_path / "r")],
+                 ["regress", str(foreign), "--out", str(tmp_path / "r")]):
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+        assert ("cannot read" in err or "not a rosbag2 bag" in err), err
+
+
+def test_bag_info_prints_the_stored_configuration(bags, capsys):
+    assert read_bag_config(bags["ref"]) == {"map": {"width": 10}, "nodes": {"planner": {"c2": 0.0}}}
+    assert read_bag_config(bags["same"]) is None
+    assert main(["bag", "info", str(bags["ref"])]) == 0
+    out = capsys.readouterr().out
+    assert "configuration: map" in out and "node planner: c2=0.0" in out
+    assert main(["bag", "info", str(bags["same"])]) == 0
+    assert "no stored configuration" in capsys.readouterr().out
