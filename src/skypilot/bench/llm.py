@@ -203,6 +203,9 @@ def _untrained_dir(trained: str, seed: int, out: Path) -> str:
     d.mkdir(parents=True, exist_ok=True)
     model.save_pretrained(str(d))
     AutoTokenizer.from_pretrained(trained, local_files_only=True).save_pretrained(str(d))
+    from skypilot.llm.ego import read_format, write_format
+
+    write_format(d, read_format(trained))  # the untrained row speaks the trained model's format
     return str(d)
 
 

@@ -28,6 +28,9 @@ import numpy as np
 
 from skypilot.grid import Cell
 from skypilot.llm.constrained import MoveTokens, WalkTracker, logits_processor_list
+from skypilot.llm.prompts import MOVE_LETTERS
+
+MOVE_INDEX = {m: i for i, m in enumerate(MOVE_LETTERS)}
 
 # model types whose logits are exactly lm_head(final hidden state): no soft-capping or scale,
 # so the K-row head gives the same numbers as the full one
@@ -222,6 +225,82 @@ def decode(
     return res
 
 
+def decode_ego(
+    model: Any,
+    prefix: Sequence[int],
+    tokens: MoveTokens,
+    tracker: WalkTracker,
+    codec: Any,
+    *,
+    constrained: bool = True,
+    max_new_tokens: int = 512,
+    temperature: float = 0.0,
+    top_k: int = 20,
+    top_p: float = 0.8,
+    seed: int = 0,
+    tokenizer: Any = None,
+) -> DecodeResult:
+    """The lean loop for the egocentric format (:mod:`skypilot.llm.ego`): after every move the
+    observation tokens of ``codec`` (what the drone sees from its new cell) are fed with the
+    move in one forward; the model only chooses moves and the end. ``tracker`` follows the walk
+    either way; with ``constrained`` it masks the choice, without it the model picks from the
+    whole vocabulary and the walk stops at the first token that is not a legal move (the text
+    then ends with it, so the validator names the fault). ``text`` is the move string."""
+    import torch
+
+    if tracker.batch != 1:
+        raise ValueError("decode_ego() runs one walk")
+    cand = tracker.candidates
+    step = _Stepper(model, cand if constrained else None)
+    device = next(model.parameters()).device
+    gen = torch.Generator(device="cpu").manual_seed(int(seed))
+    end = set(tokens.end)
+    c = tracker.constraint
+    limit = min(max_new_tokens, c.max_moves + 1)
+    out_ids: list[int] = []
+    words: list[str] = []
+    constraint_s = 0.0
+    finish = "length"
+    with torch.inference_mode():
+        t0 = time.perf_counter()
+        first = codec.observe(tracker.todo[0], int(tracker.pos[0]))
+        logits = step(torch.as_tensor([[*prefix, *first]], dtype=torch.long, device=device))
+        t1 = time.perf_counter()
+        for _ in range(limit):
+            c0 = time.perf_counter()
+            if constrained:
+                allowed = torch.from_numpy(tracker.allowed())
+                constraint_s += time.perf_counter() - c0
+                tok = int(cand[int(_pick(logits.float().cpu(), allowed, temperature, top_k, top_p, gen)[0])])
+            else:
+                tok = int(_pick(logits.float().cpu(), None, temperature, top_k, top_p, gen)[0])
+                letter = tokens.letter(tok)
+                legal = tok in end or (letter is not None and int(tracker.steps[0]) < c.max_moves
+                                       and c.step_to[int(tracker.pos[0]), MOVE_INDEX[letter]] >= 0)
+                if not legal:  # off the map, into an obstacle, or not a move at all: the walk ends here
+                    out_ids.append(tok)
+                    words.append(letter if letter is not None else (tokenizer.decode([tok]) if tokenizer else f"<{tok}>"))
+                    finish = "invalid"
+                    break
+            c0 = time.perf_counter()
+            tracker.advance([tok])
+            out_ids.append(tok)
+            if tok in end:
+                constraint_s += time.perf_counter() - c0
+                finish = "stop"
+                break
+            words.append(tokens.letter(tok) or "?")
+            obs = codec.observe(tracker.todo[0], int(tracker.pos[0]))
+            out_ids.extend(obs)
+            constraint_s += time.perf_counter() - c0
+            logits = step(torch.tensor([[tok, *obs]], dtype=torch.long, device=device))
+        t2 = time.perf_counter()
+    res = DecodeResult(out_ids, " ".join(words), len(prefix) + len(first), t1 - t0, t2 - t1, constraint_s,
+                       finish_reason=finish)
+    res.moves, res.cells, res.complete = tracker.letters(0), tracker.cells(0), tracker.complete(0)
+    return res
+
+
 def generate_hf(
     model: Any,
     prompt: Sequence[int],
@@ -276,4 +355,4 @@ def generate_hf(
     return res
 
 
-__all__ = ["DecodeResult", "decode", "generate_hf", "prompt_ids", "torch_threads"]
+__all__ = ["DecodeResult", "decode", "decode_ego", "generate_hf", "prompt_ids", "torch_threads"]

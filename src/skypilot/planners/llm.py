@@ -51,6 +51,8 @@ class LoadedModel:
     parameters: int
     load_s: float
     lock: threading.Lock = field(default_factory=threading.Lock)
+    answer_format: str = "moves"  # what the directory's skypilot_format.json says (skypilot.llm.ego)
+    observation_ids: tuple[dict[str, int], dict[str, int]] | None = None  # the ego formats' tokens
 
 
 _MODELS: dict[tuple[str, float], LoadedModel] = {}
@@ -90,14 +92,20 @@ def load_model(model_dir: str | Path, device: str = "auto") -> LoadedModel:
         except (OSError, ValueError, KeyError) as exc:
             raise ValueError(f"cannot load the model in {p}: {exc}") from None
         model.to(dev).eval()
+        from skypilot.llm.ego import EgoFormatError, observation_ids, read_format
+
         try:
             gen_eos = getattr(model.generation_config, "eos_token_id", None)
             extra = [gen_eos] if isinstance(gen_eos, int) else list(gen_eos or [])
             tokens = MoveTokens.from_tokenizer(tok, extra_end=extra)
-        except ConstraintError as exc:
+            fmt = read_format(p)
+            obs = observation_ids(tok, fmt) if fmt != "moves" else None
+        except (ConstraintError, EgoFormatError) as exc:
             raise ValueError(f"{p}: {exc}") from None
+        if fmt != "moves":  # every move follows an observation token: always the " N" spelling
+            tokens = MoveTokens(first=tokens.after, after=tokens.after, end=tokens.end)
         lm = LoadedModel(str(p), model, tok, tokens, dev, sum(q.numel() for q in model.parameters()),
-                         time.perf_counter() - t0)
+                         time.perf_counter() - t0, answer_format=fmt, observation_ids=obs)
         _MODELS[key] = lm
         return lm
 
@@ -155,13 +163,16 @@ class LLMPlanner:
         from skypilot.llm.constrained import WalkTracker
         from skypilot.llm.decode import decode, generate_hf, prompt_ids, torch_threads
 
-        ids = prompt_ids(lm.tokenizer, build_messages(ctx))
         tracker = WalkTracker(constraint, lm.tokens) if self.constrained else None
-        run = decode if self.decoder == "lean" else generate_hf
-        with lm.lock, torch_threads(self.threads):
-            res = run(lm.model, ids, lm.tokens, tracker, max_new_tokens=self.max_new_tokens,
-                      temperature=self.temperature, top_k=self.top_k, top_p=self.top_p, seed=self.seed,
-                      tokenizer=lm.tokenizer, revisit_penalty=self.revisit_penalty if tracker is not None else 0.0)
+        if lm.answer_format != "moves":
+            res = self._generate_ego(lm, ctx, constraint)
+        else:
+            ids = prompt_ids(lm.tokenizer, build_messages(ctx))
+            run = decode if self.decoder == "lean" else generate_hf
+            with lm.lock, torch_threads(self.threads):
+                res = run(lm.model, ids, lm.tokens, tracker, max_new_tokens=self.max_new_tokens,
+                          temperature=self.temperature, top_k=self.top_k, top_p=self.top_p, seed=self.seed,
+                          tokenizer=lm.tokenizer, revisit_penalty=self.revisit_penalty if tracker is not None else 0.0)
         if tracker is not None:
             cells, extra = res.cells, []
         else:
@@ -171,6 +182,25 @@ class LLMPlanner:
         complete = res.complete if tracker is not None else None
         return Attempt(cells, problems, complete, res.prompt_tokens, res.new_tokens, res.total_s,
                        res.tokens_per_s, res.text)
+
+    def _generate_ego(self, lm: LoadedModel, ctx: PlanningContext, constraint: Any) -> Any:
+        """One generation in the egocentric format: the decoder injects the observations (the
+        A1 text is not this model's input; the map reaches it through them)."""
+        from skypilot.llm.constrained import WalkTracker
+        from skypilot.llm.decode import decode_ego, torch_threads
+        from skypilot.llm.ego import EgoCodec, diag_table, prefix_ids
+
+        flyable = ~np.asarray(ctx.grid.obstacles, dtype=bool)
+        for x, y in ctx.no_fly:
+            if 0 <= x < ctx.grid.width and 0 <= y < ctx.grid.height:
+                flyable[y, x] = False
+        near, diag = lm.observation_ids
+        codec = EgoCodec(lm.answer_format, constraint.step_to, diag_table(flyable), near, diag)
+        with lm.lock, torch_threads(self.threads):
+            return decode_ego(lm.model, prefix_ids(lm.tokenizer), lm.tokens, WalkTracker(constraint, lm.tokens), codec,
+                              constrained=self.constrained, max_new_tokens=self.max_new_tokens,
+                              temperature=self.temperature, top_k=self.top_k, top_p=self.top_p, seed=self.seed,
+                              tokenizer=lm.tokenizer)
 
     # -- the planner protocol -------------------------------------------------------------------
     def plan(

@@ -18,7 +18,7 @@ from typing import Any
 import yaml
 
 CONFIG_DIR = Path(__file__).resolve().parents[3] / "config" / "train"
-PRESETS = ("paper", "tiny")
+PRESETS = ("paper", "tiny", "tiny-ego")
 
 
 @dataclass
@@ -56,6 +56,9 @@ class TrainConfig:
     group_by_length: bool = False  # batch samples of similar length (less padding)
     curriculum: float = 0.0  # > 0: first epoch from short to long samples, lengths jittered by this share
     seed: int = 0
+    # what the model reads and writes: "moves" (the paper's prompt and bare move answer) or an
+    # explicit-state format for models trained here (skypilot.llm.ego: "ego", "ego-diag")
+    answer_format: str = "moves"
     # bookkeeping
     log_every: int = 10
     save_every: int = 200
@@ -98,6 +101,8 @@ class TrainConfig:
             raise ValueError(f"shard must be auto, fsdp or none, got {self.shard!r}")
         if not (0.0 <= self.curriculum < 1.0):
             raise ValueError(f"curriculum must be in [0, 1), got {self.curriculum}")
+        if self.answer_format not in ("moves", "ego", "ego-diag"):
+            raise ValueError(f"answer_format must be moves, ego or ego-diag, got {self.answer_format!r}")
         if self.save_every < 1 or self.log_every < 1:
             raise ValueError("save_every and log_every must be >= 1")
 

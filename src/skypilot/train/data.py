@@ -102,10 +102,14 @@ def end_of_turn_id(tokenizer: Any) -> int:
     return int(tid)
 
 
-def encode_samples(tokenizer: Any, samples: Iterable[Sequence[dict[str, str]]]) -> list[EncodedSample]:
+def encode_samples(tokenizer: Any, samples: Iterable[Sequence[dict[str, str]]],
+                   answer_format: str = "moves") -> list[EncodedSample]:
     """Token ids and labels for each sample (prompt masked). Batched through the fast
-    tokenizer, so 20,000 samples take seconds."""
+    tokenizer, so 20,000 samples take seconds. ``answer_format`` other than the paper's
+    ``moves`` derives that format's sequence from the sample (:mod:`skypilot.llm.ego`)."""
     samples = list(samples)
+    if answer_format != "moves":
+        return _encode_ego(tokenizer, samples, answer_format)
     prompts = [prompt_text(tokenizer, s[:-1]) for s in samples]
     answers = [s[-1]["content"].strip() for s in samples]
     p_ids = tokenizer(prompts, add_special_tokens=False)["input_ids"]
@@ -115,6 +119,20 @@ def encode_samples(tokenizer: Any, samples: Iterable[Sequence[dict[str, str]]]) 
     for p, a in zip(p_ids, a_ids):
         ids = list(p) + list(a) + [eot]
         out.append(EncodedSample(ids, [IGNORE_INDEX] * len(p) + list(a) + [eot]))
+    return out
+
+
+def _encode_ego(tokenizer: Any, samples: list[Sequence[dict[str, str]]], fmt: str) -> list[EncodedSample]:
+    from skypilot.llm.ego import EgoFormatError, sample_ids  # noqa: PLC0415
+
+    out = []
+    for n, s in enumerate(samples):
+        user = next((m["content"] for m in s if m["role"] == "user"), "")
+        try:
+            ids, labels = sample_ids(tokenizer, fmt, user, s[-1]["content"].strip())
+        except EgoFormatError as exc:
+            raise DataError(f"sample {n}: {exc}") from None
+        out.append(EncodedSample(ids, labels))
     return out
 
 

@@ -93,7 +93,15 @@ def prepare(cfg: TrainConfig, data: str | Path, model_dir: str | Path | None, en
     if model_dir is None and cfg.model_shape is None:
         raise ValueError("pass --model DIR (a local weights directory) or --config tiny (build one from scratch)")
     shape = dict(cfg.model_shape or {})
-    tokenizer = load_tokenizer(model_dir) if model_dir else tiny_tokenizer(int(shape.get("max_position_embeddings", 2048)))
+    ctx_len = int(shape.get("max_position_embeddings", 2048))
+    if model_dir:
+        tokenizer = load_tokenizer(model_dir)
+    elif cfg.answer_format != "moves":
+        from skypilot.llm.ego import ego_tokenizer  # noqa: PLC0415
+
+        tokenizer = ego_tokenizer(cfg.answer_format, ctx_len)
+    else:
+        tokenizer = tiny_tokenizer(ctx_len)
     try:
         check_move_alphabet(tokenizer)
     except DataError:
@@ -101,7 +109,7 @@ def prepare(cfg: TrainConfig, data: str | Path, model_dir: str | Path | None, en
     except Exception as exc:  # e.g. TokenizerError from skypilot.llm.tokenizer
         raise DataError(f"the tokenizer cannot encode the move alphabet: {exc}") from None
     samples = load_samples(data)
-    encoded = encode_samples(tokenizer, samples)
+    encoded = encode_samples(tokenizer, samples, cfg.answer_format)
     model = load_model(model_dir) if model_dir else build_model(shape, tokenizer, seed=cfg.seed)
     max_len = min(cfg.max_seq_len or 10**9, context_length(model, tokenizer))
     check_lengths(encoded, max_len)
@@ -175,6 +183,9 @@ def _export(out: Path, model: Any, optimizer: Any, tokenizer: Any, cfg: TrainCon
     else:
         target.save_pretrained(str(out))
     tokenizer.save_pretrained(str(out))
+    from skypilot.llm.ego import write_format  # noqa: PLC0415
+
+    write_format(out, cfg.answer_format)  # which format the model speaks, for skypilot.planners.llm
 
 
 def train(cfg: TrainConfig, data: str | Path, out: str | Path, model_dir: str | Path | None = None,

@@ -1,0 +1,277 @@
+"""The egocentric answer format (``ego``) for models trained here: the decoder tells the model
+what it sees after every move, so the model never has to integrate its own position.
+
+Why: with the paper's answer (a bare move string) a model must count its own moves over ~90
+tokens to know its cell and then find that cell's neighbours in a character grid by a
+row/column offset. The small model trained on this CPU did not learn that (its loss stayed at
+a trigram's level). In this format the map-aware decoder, which tracks the walk anyway
+(:class:`~skypilot.llm.constrained.WalkTracker`), injects after each move one or two
+**observation tokens** computed from the map and the coverage so far:
+
+* ``<oNESWh>``: the state of the four neighbours N, E, S, W, each ``0`` blocked (obstacle,
+  no-fly, off the map), ``1`` flyable but nothing to cover (visited, or not asked for), ``2``
+  still to cover; and a hint ``h``: ``L`` when a neighbour is still to cover, else the first
+  move (``N E S W``) of a shortest path to the nearest cell still to cover (BFS, ties N, E, S,
+  W), or ``D`` when nothing is left (then end of plan is allowed);
+* ``<dABCD>`` (``ego`` with diagonals): the same 0/1/2 states of the diagonal cells NE, SE,
+  SW, NW (whether a sweep leaves a gap behind).
+
+The model chooses the moves (and the end); the observation tokens are forced (zero entropy, no
+loss on them). Every decision is then local: a policy over observations plus its own history.
+The prompt of this format is the generation prompt plus the first observation; the map
+itself is in the observations, the paper's A1 text is not read by such a model. Training
+derives the form from stage-1 samples (the A1 prompt the collector writes plus its answer,
+:func:`sample_from_messages`), so stage 1 keeps writing the paper's prompt.
+
+Which format a model directory speaks is stored in it (:data:`FORMAT_FILE`); without that file
+it is the paper's format (Qwen3-4B, the committed domain-tokenizer models).
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import re
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from skypilot.llm.prompts import MOVE_DELTAS, MOVE_LETTERS
+
+FORMAT_FILE = "skypilot_format.json"
+FORMATS = ("moves", "ego", "ego-diag")  # moves: the paper's bare move string
+BLOCKED, DONE, TODO = 0, 1, 2
+HINTS = ("N", "E", "S", "W", "L", "D")
+DIAG_DELTAS: tuple[tuple[int, int], ...] = ((1, 1), (1, -1), (-1, -1), (-1, 1))  # NE, SE, SW, NW
+FLYABLE_MARKS = frozenset(".oFRK@")
+TODO_MARKS = frozenset(".F")  # to cover and search carefully; rapid (R) and skip (K) are not required
+
+
+class EgoFormatError(ValueError):
+    """A sample or a tokenizer the egocentric format cannot use."""
+
+
+def near_token(states: Sequence[int], hint: str) -> str:
+    return "<o" + "".join(str(int(s)) for s in states) + hint + ">"
+
+
+def diag_token(states: Sequence[int]) -> str:
+    return "<d" + "".join(str(int(s)) for s in states) + ">"
+
+
+def observation_vocabulary(fmt: str) -> list[str]:
+    """Every observation token of ``fmt`` (486 near tokens, plus 81 diagonal ones)."""
+    out = [near_token(s, h) for s in itertools.product(range(3), repeat=4) for h in HINTS]
+    if fmt == "ego-diag":
+        out += [diag_token(s) for s in itertools.product(range(3), repeat=4)]
+    return out
+
+
+def ego_tokenizer(fmt: str = "ego", model_max_length: int = 2048) -> Any:
+    """The from-scratch tokenizer (:func:`skypilot.llm.tokenizer.tiny_tokenizer`) plus one token
+    per observation of ``fmt``."""
+    from tokenizers import AddedToken  # noqa: PLC0415
+
+    from skypilot.llm.tokenizer import tiny_tokenizer  # noqa: PLC0415
+
+    check_format(fmt)
+    tok = tiny_tokenizer(model_max_length=model_max_length)
+    tok.add_tokens([AddedToken(t, normalized=False, special=False) for t in observation_vocabulary(fmt)])
+    return tok
+
+
+def check_format(fmt: str) -> str:
+    if fmt not in FORMATS:
+        raise EgoFormatError(f"answer_format must be one of {', '.join(FORMATS)}, got {fmt!r}")
+    return fmt
+
+
+def read_format(model_dir: str | Path) -> str:
+    """The answer format a model directory speaks (``moves`` without a format file)."""
+    p = Path(model_dir) / FORMAT_FILE
+    if not p.is_file():
+        return "moves"
+    try:
+        fmt = json.loads(p.read_text(encoding="utf-8")).get("answer_format", "moves")
+    except (json.JSONDecodeError, AttributeError) as exc:
+        raise EgoFormatError(f"{p}: not a format file ({exc})") from None
+    return check_format(str(fmt))
+
+
+def write_format(model_dir: str | Path, fmt: str) -> Path | None:
+    """Record ``fmt`` in the directory (nothing for the paper's format: no file = ``moves``)."""
+    check_format(fmt)
+    p = Path(model_dir) / FORMAT_FILE
+    if fmt == "moves":
+        return None
+    doc = {"answer_format": fmt, "doc": "skypilot.llm.ego: observation tokens after every move, forced by the decoder"}
+    p.write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
+    return p
+
+
+# --- the map as tables --------------------------------------------------------------------------
+def diag_table(flyable: np.ndarray) -> np.ndarray:
+    """[cells, 4] flat ids of the NE, SE, SW, NW cells, -1 where blocked or off the map."""
+    h, w = flyable.shape
+    ys, xs = np.mgrid[0:h, 0:w]
+    out = np.full((h * w, 4), -1, dtype=np.int32)
+    for k, (dx, dy) in enumerate(DIAG_DELTAS):
+        nx, ny = xs + dx, ys + dy
+        inside = (nx >= 0) & (nx < w) & (ny >= 0) & (ny < h)
+        ok = inside.copy()
+        ok[inside] = flyable[ny[inside], nx[inside]]
+        out[:, k] = np.where(ok.reshape(-1), (ny * w + nx).reshape(-1), -1)
+    return out
+
+
+def _hint(step_to: np.ndarray, todo: np.ndarray, pos: int, near: Sequence[int]) -> str:
+    if TODO in near:
+        return "L"
+    if not todo.any():
+        return "D"
+    # BFS from pos; the first move of the path to the nearest cell still to cover
+    first = {}
+    queue: deque[int] = deque()
+    seen = {pos}
+    for k in range(4):
+        d = int(step_to[pos, k])
+        if d >= 0 and d not in seen:
+            seen.add(d)
+            first[d] = k
+            queue.append(d)
+    while queue:
+        c = queue.popleft()
+        if todo[c]:
+            return MOVE_LETTERS[first[c]]
+        for d in step_to[c]:
+            d = int(d)
+            if d >= 0 and d not in seen:
+                seen.add(d)
+                first[d] = first[c]
+                queue.append(d)
+    return "D"  # what is left cannot be reached
+
+
+@dataclass
+class EgoCodec:
+    """Observation tokens of one map: ``observe(todo, pos)`` -> token ids to inject."""
+
+    fmt: str
+    step_to: np.ndarray  # [cells, 4] as MapConstraint.step_to
+    diag_to: np.ndarray  # [cells, 4]
+    near_ids: dict[str, int]
+    diag_ids: dict[str, int]
+
+    @classmethod
+    def build(cls, fmt: str, step_to: np.ndarray, flyable: np.ndarray, tokenizer: Any) -> EgoCodec:
+        near_ids, diag_ids = observation_ids(tokenizer, fmt)
+        return cls(fmt, step_to, diag_table(flyable), near_ids, diag_ids)
+
+    def observe_tokens(self, todo: np.ndarray, pos: int) -> list[str]:
+        near = [BLOCKED if d < 0 else (TODO if todo[d] else DONE) for d in self.step_to[pos].tolist()]
+        out = [near_token(near, _hint(self.step_to, todo, pos, near))]
+        if self.fmt == "ego-diag":
+            out.append(diag_token([BLOCKED if d < 0 else (TODO if todo[d] else DONE) for d in self.diag_to[pos].tolist()]))
+        return out
+
+    def observe(self, todo: np.ndarray, pos: int) -> list[int]:
+        toks = self.observe_tokens(todo, pos)
+        return [self.near_ids[toks[0]], *([self.diag_ids[toks[1]]] if len(toks) > 1 else [])]
+
+
+def observation_ids(tokenizer: Any, fmt: str) -> tuple[dict[str, int], dict[str, int]]:
+    """Token ids of the observation vocabulary; EgoFormatError when the tokenizer lacks one."""
+    vocab = tokenizer.get_vocab()
+    near, diag = {}, {}
+    for t in observation_vocabulary(fmt):
+        if t not in vocab:
+            raise EgoFormatError(f"the tokenizer has no observation token {t} (format {fmt}): "
+                                 "train with answer_format set, or use the paper's format")
+        (diag if t.startswith("<d") else near)[t] = int(vocab[t])
+    return near, diag
+
+
+def prefix_ids(tokenizer: Any) -> list[int]:
+    """The generation prompt of the format: ``<|im_start|>assistant\\n`` (the observation follows)."""
+    return list(tokenizer.encode("<|im_start|>assistant\n", add_special_tokens=False))
+
+
+# --- training samples from the paper's A1 prompt -----------------------------------------------
+_MAP_HEAD = re.compile(r"Map: (\d+) x (\d+) cells")
+_DRONE = re.compile(r"Drone at \((\d+), (\d+)\)")
+
+
+@dataclass(frozen=True)
+class ParsedState:
+    width: int
+    height: int
+    flyable: np.ndarray  # [h, w] bool
+    todo: np.ndarray  # [h * w] bool: required, reachable, not the start
+    start: int  # flat id
+
+
+def parse_a1(user_text: str) -> ParsedState:
+    """The map, coverage and start of an A1 prompt (:func:`skypilot.llm.prompts.user_prompt`)."""
+    from skypilot.llm.constrained import _reachable, _step_table  # noqa: PLC0415
+
+    head, drone = _MAP_HEAD.search(user_text), _DRONE.search(user_text)
+    if head is None or drone is None:
+        raise EgoFormatError("not an A1 prompt: no 'Map: W x H cells' or 'Drone at (x, y)' line")
+    w, h = int(head.group(1)), int(head.group(2))
+    lines = user_text.splitlines()
+    rows: dict[int, str] = {}
+    for line in lines:
+        m = re.fullmatch(r"\s*(\d+) (\S+)", line)
+        if m and len(m.group(2)) == w and set(m.group(2)) <= set(".oFRK@#X"):
+            rows[int(m.group(1))] = m.group(2)
+    if sorted(rows) != list(range(h)):
+        raise EgoFormatError(f"A1 prompt map has rows {sorted(rows)[:5]}..., expected y = 0..{h - 1}")
+    marks = np.array([list(rows[y]) for y in range(h)])  # [y, x]
+    flyable = np.isin(marks, list(FLYABLE_MARKS))
+    sx, sy = int(drone.group(1)), int(drone.group(2))
+    if not (0 <= sx < w and 0 <= sy < h) or marks[sy, sx] != "@":
+        raise EgoFormatError(f"drone ({sx}, {sy}) is not the '@' of the map")
+    step_to = _step_table(flyable)
+    start = sy * w + sx
+    todo = np.isin(marks, list(TODO_MARKS)).reshape(-1) & _reachable(step_to, start)
+    todo[start] = False
+    return ParsedState(w, h, flyable, todo, start)
+
+
+def sample_ids(tokenizer: Any, fmt: str, user_text: str, answer: str) -> tuple[list[int], list[int]]:
+    """Input ids and labels (-100 on the prompt and every observation) of one stage-1 sample
+    in ``fmt``: prefix, first observation, then per move the move token and its observation,
+    then end of turn."""
+    from skypilot.llm.constrained import _step_table  # noqa: PLC0415
+    from skypilot.train.data import IGNORE_INDEX, end_of_turn_id  # noqa: PLC0415
+
+    st = parse_a1(user_text)
+    step_to = _step_table(st.flyable)
+    codec = EgoCodec.build(fmt, step_to, st.flyable, tokenizer)
+    move_ids = {m: tokenizer.convert_tokens_to_ids(" " + m) for m in MOVE_LETTERS}
+    todo = st.todo.copy()
+    pos = st.start
+    ids = prefix_ids(tokenizer) + codec.observe(todo, pos)
+    labels = [IGNORE_INDEX] * len(ids)
+    for i, m in enumerate(answer.split()):
+        if m not in MOVE_DELTAS:
+            raise EgoFormatError(f"answer word {i + 1} {m[:10]!r} is not a move N E S W")
+        dest = int(step_to[pos, MOVE_LETTERS.index(m)])
+        if dest < 0:
+            raise EgoFormatError(f"answer move {i + 1} ({m}) leaves the flyable map")
+        pos = dest
+        todo[pos] = False
+        obs = codec.observe(todo, pos)
+        ids += [move_ids[m], *obs]
+        labels += [move_ids[m]] + [IGNORE_INDEX] * len(obs)
+    eot = end_of_turn_id(tokenizer)
+    return ids + [eot], labels + [eot]
+
+
+__all__ = ["BLOCKED", "DONE", "EgoCodec", "EgoFormatError", "FORMATS", "FORMAT_FILE", "HINTS", "TODO",
+           "check_format", "diag_table", "ego_tokenizer", "observation_ids", "observation_vocabulary", "parse_a1",
+           "prefix_ids", "read_format", "sample_ids", "write_format"]

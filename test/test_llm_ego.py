@@ -1,0 +1,165 @@
+"""The egocentric answer format (skypilot.llm.ego): observations derived at training time
+from the paper's A1 prompt equal the ones the decoder injects at run time, the loss is on the
+moves only, the format travels with the model directory, and the llm planner decodes it under
+the map constraint (valid walks) or free (the validator names the first bad move)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from skypilot.coverage import CoverageState, validate_plan  # noqa: E402
+from skypilot.grid import GridMap, generate_map  # noqa: E402
+from skypilot.llm.backend import PlanningContext  # noqa: E402
+from skypilot.llm.constrained import MapConstraint, MoveTokens, WalkTracker  # noqa: E402
+from skypilot.llm.ego import (FORMAT_FILE, EgoCodec, EgoFormatError, diag_table, ego_tokenizer,  # noqa: E402
+                              observation_vocabulary, parse_a1, prefix_ids, read_format, sample_ids, write_format)
+from skypilot.llm.prompts import decode_moves, training_sample  # noqa: E402
+from skypilot.planners import make_planner  # noqa: E402
+from skypilot.train.data import IGNORE_INDEX, DataError, encode_samples  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def tok():
+    return ego_tokenizer("ego-diag")
+
+
+def _flyable(grid, avoid=frozenset()):
+    f = ~np.asarray(grid.obstacles, dtype=bool)
+    for x, y in avoid:
+        f[y, x] = False
+    return f
+
+
+def _states():
+    """Fresh, mid-mission and instruction states like the teacher set's."""
+    from skypilot.instruction import parse_instruction
+
+    out = []
+    for seed, family in enumerate(("blocks", "scattered", "blocks")):
+        grid = generate_map(family, "dense", 10, 10, seed=seed + 40)
+        start = grid.free_cells()[3]
+        cov = CoverageState.empty(grid)
+        out.append((grid, cov, start, None))
+        cov2 = CoverageState.empty(grid)
+        walk = make_planner("grounded").plan(grid, cov2, start).cells
+        for c in walk[:30]:
+            cov2.visit(c)
+        out.append((grid, cov2, walk[29], None))
+    grid = generate_map("scattered", "medium", 10, 10, seed=7)
+    spec = parse_instruction("avoid the top left quarter and search the bottom right corner carefully", 10, 10)
+    start = next(c for c in grid.free_cells() if c not in spec.avoid_cells())
+    out.append((grid, CoverageState.empty(grid), start, spec))
+    return out
+
+
+def test_training_observations_equal_the_decoders_on_teacher_walks(tok):
+    for grid, cov, start, spec in _states():
+        avoid = frozenset(spec.avoid_cells()) if spec is not None else frozenset()
+        planner = make_planner("mission" if spec is not None else "grounded")
+        cells = planner.plan(grid, cov, start, spec=spec, no_fly=avoid).cells
+        ctx = PlanningContext(grid, cov, start, spec=spec, no_fly=avoid)
+        messages = training_sample(ctx, cells)
+        ids, labels = sample_ids(tok, "ego-diag", messages[1]["content"], messages[2]["content"])
+        # the run-time side: the constraint the planner builds, the tracker, the codec
+        c = MapConstraint.build(grid, cov, start, spec, avoid)
+        st = parse_a1(messages[1]["content"])
+        assert np.array_equal(st.todo, c.required), "A1 text and MapConstraint disagree on what to cover"
+        tokens = MoveTokens.from_tokenizer(tok)
+        tokens = MoveTokens(tokens.after, tokens.after, tokens.end)
+        tr = WalkTracker(c, tokens)
+        near, diag = EgoCodec.build("ego-diag", c.step_to, _flyable(grid, avoid), tok).near_ids, None
+        codec = EgoCodec.build("ego-diag", c.step_to, _flyable(grid, avoid), tok)
+        expect = prefix_ids(tok) + codec.observe(tr.todo[0], int(tr.pos[0]))
+        for m in messages[2]["content"].split():
+            t = tokens.after["NESW".index(m)]
+            assert bool(tr.allowed()[0][list(tr.candidates).index(t)])
+            tr.advance([t])
+            expect += [t, *codec.observe(tr.todo[0], int(tr.pos[0]))]
+        expect.append(tokens.end[0])
+        assert ids == expect
+        assert near and diag is None
+        # the loss is on the moves and the end token only, never on an observation
+        learned = [t for t, lab in zip(ids, labels) if lab != IGNORE_INDEX]
+        assert learned == [t for t in expect if t in tokens.after] + [tokens.end[0]]
+        assert labels[-1] == tokens.end[0] and all(lab == IGNORE_INDEX for lab in labels[:len(prefix_ids(tok)) + 2])
+
+
+def test_observation_says_neighbours_and_the_way_to_the_nearest_uncovered_cell(tok):
+    # 4 x 3, y = 0 at the bottom: a wall at (1, 0) and (1, 1); start at (0, 0), cover everything
+    obstacles = np.zeros((3, 4), dtype=bool)
+    obstacles[0, 1] = obstacles[1, 1] = True
+    grid = GridMap(obstacles)
+    cov = CoverageState.empty(grid)
+    for c in [(0, 0), (0, 1), (0, 2)]:
+        cov.visit(c)
+    c = MapConstraint.build(grid, cov, (0, 1))
+    codec = EgoCodec.build("ego-diag", c.step_to, _flyable(grid), tok)
+    todo = c.required.copy()
+    # N (0, 2) visited, E (1, 1) wall, S (0, 0) visited, W off the map; nearest to cover: (1, 2) via N
+    assert codec.observe_tokens(todo, c.start) == ["<o1010N>", "<d2000>"]
+    todo[:] = False
+    assert codec.observe_tokens(todo, c.start)[0] == "<o1010D>"  # nothing left: end allowed
+    todo[2 * 4 + 1] = True
+    assert codec.observe_tokens(todo, 2 * 4 + 0)[0] == "<o0210L>"  # at (0, 2): N off, E to cover, S flown, W off
+
+
+def test_vocabulary_and_format_file(tmp_path, tok):
+    assert len(observation_vocabulary("ego")) == 486 and len(observation_vocabulary("ego-diag")) == 567
+    assert all(len(tok.encode(t, add_special_tokens=False)) == 1 for t in observation_vocabulary("ego-diag"))
+    assert read_format(tmp_path) == "moves"  # no file: the paper's format (Qwen3-4B, older models)
+    write_format(tmp_path, "ego-diag")
+    assert read_format(tmp_path) == "ego-diag"
+    (tmp_path / FORMAT_FILE).write_text(json.dumps({"answer_format": "pictures"}))
+    with pytest.raises(EgoFormatError, match="answer_format must be one of"):
+        read_format(tmp_path)
+
+
+def test_a_sample_the_format_cannot_read_is_refused_with_its_index(tok):
+    grid = generate_map("blocks", "dense", 10, 10, seed=3)
+    start = grid.free_cells()[0]
+    msgs = training_sample(PlanningContext(grid, CoverageState.empty(grid), start), [])
+    msgs[2]["content"] = "S S S S S S S S S S S"  # leaves the map
+    with pytest.raises(DataError, match="sample 0: answer move .* leaves the flyable map"):
+        encode_samples(tok, [msgs], "ego-diag")
+    with pytest.raises(DataError, match="sample 0: not an A1 prompt"):
+        encode_samples(tok, [[{"role": "user", "content": "hello"}, {"role": "assistant", "content": "N"}]], "ego-diag")
+
+
+@pytest.fixture(scope="module")
+def ego_model(tmp_path_factory, tok):
+    """An untrained ego-diag model directory (random weights)."""
+    from skypilot.train.model import build_model
+    from skypilot.llm.tokenizer import save_tokenizer
+
+    d = tmp_path_factory.mktemp("ego")
+    shape = {"hidden_size": 32, "intermediate_size": 64, "num_hidden_layers": 2, "num_attention_heads": 2,
+             "num_key_value_heads": 1, "head_dim": 16, "max_position_embeddings": 1024}
+    model = build_model(shape, tok, seed=1)
+    model.save_pretrained(str(d))
+    save_tokenizer(tok, d)
+    write_format(d, "ego-diag")
+    return str(d)
+
+
+def test_planner_decodes_the_format_constrained_and_free(ego_model):
+    grid = generate_map("scattered", "dense", 10, 10, seed=5)
+    start = grid.free_cells()[2]
+    p = make_planner("llm", model=ego_model, max_moves=60)
+    assert p.lm.answer_format == "ego-diag"
+    ctx = PlanningContext(grid, CoverageState.empty(grid), start)
+    c = MapConstraint.build(grid, None, start, max_moves=60)
+    a = p._generate(p.lm, ctx, c)
+    assert a.problems == [] and len(a.cells) == 60 and a.text.split() and len(a.text.split()) == 60
+    assert decode_moves(start, a.text.split()) == a.cells
+    assert a.new_tokens == 60 * 3 + 1  # move + 2 observations per move, then the forced end at the limit
+    plan = p.plan(grid, None, start)
+    assert validate_plan(grid, start, plan.cells) == [] and plan.planner.startswith("llm")
+    free = make_planner("llm", model=ego_model, constrained=False, max_moves=60, repair=False)
+    b = free._generate(free.lm, ctx, c)
+    # a random model soon emits an observation token or walks into a wall: the validator says so
+    assert b.problems and len(b.cells) <= 60
