@@ -49,6 +49,7 @@ class PlannerNode(Node):
         self.declare_parameter("c1", 1.0)  # weight of CR in the score
         self.declare_parameter("c2", 0.0)  # weight of DR; 0 = complete coverage whatever it costs
         self.declare_parameter("c3", 1.0)  # weight of compliance E
+        self.declare_parameter("dr_budget", -1.0)  # grounded / mission: cap on the mission's DR (fraction, 0.015 = 1.5 %); negative = off
         self.declare_parameter("instruction", "")
         self.declare_parameter("model_dir", "")  # planner llm: the model directory, loaded once here at start
         # A flood of instructions is coalesced: at most one is parsed and planned per interval,
@@ -62,6 +63,8 @@ class PlannerNode(Node):
         reader = self._instruction_reader({k: p(k) for k in READER_PARAMETERS})
         no_fly = {c for c in _cells_param(list(p("no_fly_cells"))) if c != (-1, -1)}
         weights = {"c1": p("c1"), "c2": p("c2"), "c3": p("c3")}  # checked by the session (finite, in range)
+        if p("dr_budget") >= 0:  # off by default; the planner refuses a budget over 1 or one given with c2 > 0
+            weights["dr_budget"] = float(p("dr_budget"))
         if p("model_dir"):
             weights["model"] = str(p("model_dir"))  # planner llm: loaded once, here at start
         self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly), limits=limits,

@@ -42,6 +42,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--horizon", type=int, default=None, help="return only the first N cells")
     p.add_argument("--c1", type=float, default=None, help="grounded: weight of CR in Q = c1 CR - c2 DR")
     p.add_argument("--c2", type=float, default=None, help="grounded: weight of DR (0 = cover everything)")
+    p.add_argument("--dr-budget", default=None, metavar="FRACTION",
+                   help="grounded, mission: cap the mission's DR (0.015, or 1.5%%); the plan covers the most it can within it")
     p.add_argument("--model", default=None, metavar="DIR", help="llm: the model directory (e.g. models/skypilot-tiny)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--tree-dump", default=None, metavar="DIR", help="mcts: write the search tree (tree.json, tree.txt) here")
@@ -56,9 +58,29 @@ def _spec(text: str | None, grid: GridMap, no_fly: frozenset[Cell]) -> Any:
     return parse_mission(text, grid, no_fly)
 
 
+def dr_budget_arg(text: str, flag: str = "--dr-budget") -> float:
+    """A DR budget from the command line: a fraction (0.015) or a percentage (1.5%)."""
+    raw = text.strip()
+    pct = raw.endswith("%")
+    try:
+        value = float(raw[:-1] if pct else raw)
+    except ValueError:
+        raise ValueError(f"{flag}: expected a fraction like 0.015 or a percentage like 1.5%, got {text[:40]!r}") from None
+    value = value / 100 if pct else value
+    if not 0.0 <= value <= 1.0:  # NaN fails this too
+        raise ValueError(f"{flag}: a DR budget is between 0 and 1 (0 % and 100 %), got {text[:40]!r}")
+    return value
+
+
 def _plan(args: argparse.Namespace) -> int:
     limits = SizeLimits.load()
     params: dict[str, Any] = {}
+    if args.dr_budget is not None:
+        if args.planner not in ("grounded", "mission"):
+            raise ValueError("--dr-budget applies to the grounded and mission planners only")
+        if args.c2:
+            raise ValueError("--dr-budget and --c2 are two objectives (a DR limit, a DR weight): give one")
+        params["dr_budget"] = dr_budget_arg(args.dr_budget)
     if args.planner == "grounded":
         if args.c1 is not None:
             params["c1"] = args.c1

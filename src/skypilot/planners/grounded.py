@@ -12,10 +12,20 @@ walk where Q is highest, so a high c2 stops before costly back-tracking. With th
 kernels built (skypilot.planners.long_walk, C branch and bound) c2 > 0 adds the longest walks
 with 0, 1 and 2 revisited cells and a covered-vs-revisited front (one walk per revisit count,
 hubs dropped one at a time from the covering walk's), each again stopped where Q is highest.
+
+DR budget (``dr_budget``, a fraction): instead of a weight, a limit. The plan is the one with
+the highest mission CR whose mission DR (the flight so far plus this plan) stays within the
+budget: the same candidate walks, each cut at its best prefix within the budget, the
+long-walk search run for the largest number of revisited cells the budget admits at the
+field's size. When replanning, the rest of the previous plan is a candidate too, so the
+budget holds over a whole receding-horizon mission. ``search_nodes`` fixes the search effort
+(kernel nodes, tour restarts and kicks) so plans are reproducible; the time budgets then only
+cap it.
 """
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -32,6 +42,37 @@ from skypilot.planners.native_tour import native_search_order
 from skypilot.planners.tour import candidate_lists, fast_local_search, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
 
 RUIN_SHARE = 0.7  # share of ILS kicks that ruin-and-recreate an area (the rest: random 2-/3-opt)
+DR_TIE = 1e-7  # budget mode: among equal CR prefer lower DR (below one cell of CR up to 10^6 cells)
+
+
+def budget_stop(cr: np.ndarray, dr: np.ndarray, budget: float) -> tuple[int, float]:
+    """Where to stop a walk under a DR budget: the prefix with the highest CR whose DR is within
+    ``budget`` (ties: lower DR, then shorter), scored CR. If no prefix fits (the mission is over
+    budget already) the prefix with the lowest DR, scored below every fitting one."""
+    fits = dr <= budget + 1e-12
+    if fits.any():
+        val = np.where(fits, cr - DR_TIE * dr, -np.inf)
+        k = int(np.argmax(val))  # argmax: the first (shortest) of equal values
+        return k, float(val[k])
+    k = int(np.argmin(dr - DR_TIE * cr))
+    return k, float(-1.0 - dr[k])
+
+
+def check_dr_budget(budget: Any, c2: float) -> float | None:
+    """``dr_budget`` as a float fraction (None: off); ValueError for anything else."""
+    if budget is None:
+        return None
+    if isinstance(budget, bool) or not isinstance(budget, (int, float)) or not math.isfinite(budget) or not 0.0 <= budget <= 1.0:
+        raise ValueError(f"dr_budget must be a fraction in [0, 1] (0.015 = 1.5 %), got {budget!r}")
+    if c2 > 0:
+        raise ValueError(f"dr_budget and c2 > 0 are two objectives (a DR limit, a DR weight): set one (c2={c2:g})")
+    return float(budget)
+
+
+def admissible_revisits(visited: int, revisited: int, reachable: int, budget: float) -> int:
+    """Most NEW revisited cells a plan may add and still end within the DR budget, at best
+    (every reachable cell visited): DR = (revisited + k) / reachable <= budget."""
+    return max(0, int(math.floor(budget * max(reachable, visited) + 1e-9)) - revisited)
 
 
 def search_order(
@@ -305,11 +346,16 @@ def hub_walk(adj: list[list[int]], m: int, rng: np.random.Generator) -> list[int
 
 @dataclass
 class GroundedPlanner:
-    """Near-optimal covering walks; ``c1``/``c2`` weigh CR against DR (c2 = 0: cover all)."""
+    """Near-optimal covering walks; ``c1``/``c2`` weigh CR against DR (c2 = 0: cover all), or
+    ``dr_budget`` caps the mission's DR (highest CR within it)."""
 
     name: str = "grounded"
     c1: float = 1.0
     c2: float = 0.0
+    dr_budget: float | None = None  # mission DR limit as a fraction (0.015 = 1.5 %); None = off (c1/c2 decide)
+    search_nodes: int | None = None  # fixed search effort (kernel nodes; tours: fast_restarts + effort_kicks); None = time budgets
+    effort_kicks: int = 300  # search_nodes set: ILS kicks of the covering-tour search (about 8 ms on 10 x 10)
+    effort_cap_s: float = 1.0  # search_nodes set: wall-clock safety cap of one plan's search
     restarts: int = 8  # greedy constructions descended (as many as the budget allows)
     kicks: int = 10_000  # ILS kicks; in practice the time budget ends the search
     warm_kicks: int = 2
@@ -333,6 +379,24 @@ class GroundedPlanner:
     seed: int = 0
     allow_unreachable: bool = False
     _memo: dict[str, Any] = field(default_factory=dict, repr=False)
+    _effort_extras: dict[str, Any] = field(default_factory=dict, repr=False)  # the last plan's search effort
+
+    def __post_init__(self) -> None:
+        self.dr_budget = check_dr_budget(self.dr_budget, self.c2)
+        if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int) or self.search_nodes < 1):
+            raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
+
+    @property
+    def trades(self) -> bool:
+        """Whether the plan may stop short of complete coverage (c2 > 0 or a DR budget)."""
+        return self.c2 > 0 or self.dr_budget is not None
+
+    def _stop(self, prob: Problem, walk: list[Cell]) -> tuple[int, float]:
+        """Where to stop ``walk`` and its value: c1 CR - c2 DR, or CR within the DR budget."""
+        cr, dr, _ = prefix_metrics(prob, walk)
+        if self.dr_budget is not None:
+            return budget_stop(cr, dr, self.dr_budget)
+        return best_stop(cr, dr, self.c1, self.c2)
 
     def plan(
         self,
@@ -352,15 +416,14 @@ class GroundedPlanner:
         best_score = -np.inf
         label = "nothing left to cover"
         for what, walk in walks:
-            if self.c2 == 0 and self.c1 > 0:  # cover everything: no stopping point to choose
+            if not self.trades and self.c1 > 0:  # cover everything: no stopping point to choose
                 fm = plan_metrics(prob, walk)
                 k, score = len(walk), self.c1 * fm.coverage_rate
             else:
-                cr, dr, _ = prefix_metrics(prob, walk)
-                k, score = best_stop(cr, dr, self.c1, self.c2)
+                k, score = self._stop(prob, walk)
             if score > best_score + 1e-12 or (abs(score - best_score) <= 1e-12 and k < len(best_cells)):
                 best_cells, best_score, label = walk[:k], score, what
-        self._memo = {"closure": prob.closure, "walk": list(best_cells), "start": prob.start}
+        self._memo = {"closure": prob.closure, "walk": list(best_cells), "start": prob.start, "dr_budget": self.dr_budget}
         full_len = len(best_cells)
         cells = best_cells if horizon is None else best_cells[:horizon]
         m = plan_metrics(prob, best_cells)  # the whole planned walk, not just the horizon
@@ -368,6 +431,11 @@ class GroundedPlanner:
         why = f"{label}: {full_len} moves, CR {m.coverage_rate:.1%}, DR {m.duplicate_rate:.1%}"
         if self.c2 > 0 and left > 0:
             why += f"; stops with {left} cell(s) unvisited because revisiting them costs more than it gains (c2={self.c2:g})"
+        if self.dr_budget is not None:
+            if m.duplicate_rate > self.dr_budget + 1e-12:
+                why += f"; the mission's DR is over the budget already ({m.duplicate_rate:.2%} > {self.dr_budget:.2%}): fewest revisits"
+            elif left > 0:
+                why += f"; stops with {left} cell(s) unvisited: reaching them would take the mission's DR over the budget ({self.dr_budget:.2%})"
         if prob.cut_off:
             why += f"; {len(prob.cut_off)} free cell(s) cut off by the no-fly zone"
         return Plan(
@@ -379,7 +447,7 @@ class GroundedPlanner:
             score=float(best_score),
             explanation=why,
             start=prob.start,
-            extras={"walk_length": full_len, "c1": self.c1, "c2": self.c2},
+            extras={"walk_length": full_len, "c1": self.c1, "c2": self.c2, "dr_budget": self.dr_budget, **self._effort_extras},
         )
 
     # --- search -------------------------------------------------------------------------------
@@ -459,20 +527,25 @@ class GroundedPlanner:
         return best
 
     def _candidate_walks(self, prob: Problem, t0: float) -> list[tuple[str, list[Cell]]]:
+        self._effort_extras = {}
         m = len(prob.targets) + 1
         if m == 1:
             return [("nothing left to cover", [])]
         warm = self._warm_order(prob)
+        previous = self._previous_rest(prob) if self.dr_budget is not None else None
         budget = self.search_budget(m, warm is not None)
+        fixed = self.search_nodes is not None  # reproducible: counts end the search, the clock only caps it
         # with c2 > 0 a second candidate (revisit-free path first) shares the budget
-        search_s = budget / 2 if self.c2 > 0 else budget
+        search_s = budget / 2 if self.trades else budget
         # on a big field building the closure can take most of the budget: the search still
         # gets a quarter of it (on 10 x 10 the first term rules: latency stays ~8.6 ms)
         deadline = max(t0 + search_s, time.perf_counter() + 0.25 * search_s)
+        if fixed:
+            deadline = t0 + self.effort_cap_s
         rng = np.random.default_rng(self.seed)
         D = prob.local_dist()
         adj, deg = prob.local_adjacency()
-        kicks = self.warm_kicks if warm is not None else self.kicks
+        kicks = self.warm_kicks if warm is not None else (self.effort_kicks if fixed else self.kicks)
         fast = self.fast_search and warm is None
         restarts = 0 if warm is not None else (self.fast_restarts if fast else self.restarts)
         def dup_rate(P: np.ndarray) -> float:
@@ -482,7 +555,9 @@ class GroundedPlanner:
         order = search_order(D, adj, deg, rng, restarts, kicks, deadline, k_cand=self.k_cand, warm=warm, tie_break=dup_rate if restarts and self.dr_tie_break else None,
                              fast=fast, polish_s=self.polish_s)
         walks = [("shortest covering walk found", self._polish(prob, prob.cells_of_order(order)))]
-        if self.c2 > 0:
+        if previous is not None:  # the budget held for it: keeps holding over the mission
+            walks.append(("the rest of the previous plan", previous))
+        if self.trades:
             ladj = [a.tolist() for a in adj]
             native_walks = self._native_long_walks(prob, ladj, walks[0][1], rng, warm is not None) if self.native_long_walks else None
             tries = self.path_tries if native_walks is None else min(self.path_tries, self.native_path_tries)
@@ -495,11 +570,10 @@ class GroundedPlanner:
                     walk = [prob.closure.cells[int(nodes[i])] for i in explicit[1:]]
                 else:
                     walk = prob.cells_of_order(segment_walk(ladj, D, m, rng))
-                cr, dr, _ = prefix_metrics(prob, walk)
-                k, val = best_stop(cr, dr, self.c1, self.c2)
+                k, val = self._stop(prob, walk)
                 if val > best_val:
                     best_walk, best_val = walk, val
-                if time.perf_counter() > t0 + budget + self.path_budget_s:
+                if not fixed and time.perf_counter() > t0 + budget + self.path_budget_s:
                     break
             assert best_walk is not None
             walks.append(("revisit-free paths first", best_walk))
@@ -511,6 +585,15 @@ class GroundedPlanner:
                     walks.append(("revisit-free path through one hub cell", hub))
         return walks
 
+    def _previous_rest(self, prob: Problem) -> list[Cell] | None:
+        """The previous plan's walk after its first cell, if the drone flew exactly that cell
+        and the field is unchanged (then the mission ends as that plan promised)."""
+        memo = self._memo
+        walk = memo.get("walk")
+        if not walk or memo.get("closure") is not prob.closure or walk[0] != prob.start or memo.get("dr_budget") != self.dr_budget:
+            return None
+        return list(walk[1:])
+
     def long_walk_budget(self, nodes: int) -> float:
         """Seconds for the native fewest-revisits search (c2 > 0)."""
         if self.long_walk_budget_s is not None:
@@ -518,10 +601,11 @@ class GroundedPlanner:
         return min(0.12 * max(1.0, nodes / 100), 0.6)
 
     def _native_long_walks(self, prob: Problem, ladj: list[list[int]], covering: list[Cell], rng: np.random.Generator, warm: bool) -> list[tuple[str, list[Cell]]] | None:
-        """c2 > 0, native kernel (skypilot.planners.long_walk): the longest walks with k = 0, 1, 2
-        revisited cells, then the covered-vs-revisited trade-off down from the covering walk's
-        revisited cells (drop the hub that costs least, one at a time). Every walk found is a
-        candidate (each stops where c1 CR - c2 DR is highest). None without the kernel."""
+        """c2 > 0 or a DR budget, native kernel (skypilot.planners.long_walk): the longest walks
+        with k = 0, 1, 2 revisited cells (a budget: k up to the most it admits), then the
+        covered-vs-revisited trade-off down from the covering walk's revisited cells (drop the
+        hub that costs least, one at a time). Every walk found is a candidate (each stops where
+        its objective is best). None without the kernel."""
         if not long_walk.available():
             return None
         m = len(ladj)
@@ -529,20 +613,39 @@ class GroundedPlanner:
         cells = prob.closure.cells
         local = [cells[int(g)] for g in nodes]
         color = [(x + y) & 1 for x, y in local]
-        budget = self.long_walk_budget(m) * (self.warm_long_walk_share if warm else 1.0)
-        t = time.perf_counter()
+        share = self.warm_long_walk_share if warm else 1.0
+        budget = self.long_walk_budget(m) * share
+        kmax, k_share = 2, self.long_walk_k_share
+        if self.dr_budget is not None:
+            kmax = min(2, self._admissible(prob))
+            if kmax < 2:  # the front's walks above kmax revisits cannot fit: the k search gets it all
+                k_share = 1.0
+        nodes_budget = None if self.search_nodes is None else max(1, int(self.search_nodes * share))
+        eff = long_walk.Effort.start(self.effort_cap_s if nodes_budget is not None else budget, nodes_budget)
         seed = int(rng.integers(1 << 31))
-        ks = long_walk.long_walks(ladj, color, 0, 2, budget * self.long_walk_k_share, seed=seed, copies=2)
+        k_eff = eff.part(k_share)
+        ks = long_walk.long_walks(ladj, color, 0, kmax, 0.0, seed=seed, copies=2, effort=k_eff)
         if ks is None:
             return None
+        eff.absorb(k_eff)
         front = long_walk.Front({})
         for r in ks:
             front.add(r.walk)
         loc = {c: i for i, c in enumerate(local)}
         seed_walk = [0] + [loc.get(c, -1) for c in covering]
         seeds = [seed_walk] if -1 not in seed_walk and len(seed_walk) > 1 else []
-        long_walk.hub_front(ladj, color, 0, seeds, t + budget, front=front, seed=seed)
+        long_walk.hub_front(ladj, color, 0, seeds, eff.end, front=front, seed=seed, effort=eff)
+        self._effort_extras = {"search_nodes_used": eff.used, "search_capped": eff.capped, "revisits_admitted": kmax}
         out = []
         for r, v, w in front.walks():
             out.append((f"fewest-revisits walk ({r} revisited cell(s))", [local[i] for i in w[1:]]))
         return out
+
+    def _admissible(self, prob: Problem) -> int:
+        """Revisited cells the DR budget admits for this plan (see ``admissible_revisits``)."""
+        v = prob.coverage.visits[~prob.grid.obstacles]
+        sx, sy = prob.start
+        visited = int((v > 0).sum()) + (0 if prob.coverage.visits[sy, sx] > 0 else 1)
+        revisited = int((v > 1).sum())
+        assert self.dr_budget is not None
+        return admissible_revisits(visited, revisited, visited + len(prob.targets), self.dr_budget)

@@ -104,6 +104,56 @@ class PathResult:
     nodes: int  # search nodes spent
 
 
+@dataclass
+class Effort:
+    """What a search may still spend: wall-clock seconds (``nodes`` None: the planner's time
+    budget decides) or a fixed number of kernel search nodes (reproducible results: the clock
+    is then only a safety cap, and ``capped`` says whether it ever cut the search)."""
+
+    end: float  # perf_counter deadline (node mode: the safety cap)
+    nodes: int | None = None  # node budget (None: time decides)
+    used: int = 0
+    capped: bool = False
+
+    @classmethod
+    def start(cls, seconds: float, nodes: int | None = None) -> Effort:
+        if nodes is not None and nodes < 1:
+            raise ValueError(f"search effort must be at least 1 node, got {nodes}")
+        return cls(time.perf_counter() + max(seconds, 0.0), nodes)
+
+    def left_s(self) -> float:
+        return max(0.0, self.end - time.perf_counter())
+
+    def over(self) -> bool:
+        if self.nodes is not None and self.used >= self.nodes:
+            return True
+        if time.perf_counter() > self.end:
+            self.capped = self.capped or self.nodes is not None
+            return True
+        return False
+
+    def limit(self, n: int) -> int:
+        """A call's node limit: ``n``, or less where the node budget has less left."""
+        return n if self.nodes is None else max(1, min(n, self.nodes - self.used))
+
+    def charge(self, r: PathResult) -> PathResult:
+        self.used += r.nodes
+        if self.nodes is not None and time.perf_counter() > self.end:
+            self.capped = True  # the clock, not the node budget, may have ended that call
+        return r
+
+    def part(self, share: float) -> Effort:
+        """A phase's share of what is left (time mode: of the seconds left; node mode: of
+        the nodes left, under the same cap). Give its spending back with ``absorb``."""
+        if self.nodes is None:
+            return Effort(time.perf_counter() + share * self.left_s())
+        return Effort(self.end, max(1, int(share * max(0, self.nodes - self.used))))
+
+    def absorb(self, child: Effort) -> None:
+        self.used += child.used
+        self.capped = self.capped or child.capped
+
+
 def longest_path(g: Graph, start: int, lower: int = 0, first_limit: int = 256, max_nodes: int = 1 << 40, time_s: float = 0.05, seed: int = 0,
                  bipartite: bool = True, hint: Sequence[int] | None = None) -> PathResult:
     """Longest simple path (by weight) from ``start`` in ``g``, only if heavier than ``lower``.
@@ -142,20 +192,22 @@ class LongWalk:
 
 
 def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, kmax: int, budget_s: float, seed: int = 0,
-               copies: int = 1, pair_hubs: int = 6) -> list[LongWalk] | None:
+               copies: int = 1, pair_hubs: int = 6, effort: Effort | None = None) -> list[LongWalk] | None:
     """Per k = 0 .. kmax, the longest walk found from ``start`` that revisits at most k
-    distinct cells (each hub up to ``copies`` + 1 times), within ``budget_s`` seconds in all;
-    None without the native kernel. The budget is split: k = 0 first (a third), then k = 1
-    over all hubs, then k = 2 over pairs of the ``pair_hubs`` best single hubs."""
+    distinct cells (each hub up to ``copies`` + 1 times), within ``budget_s`` seconds in all
+    (or within ``effort``: a node budget makes the result reproducible); None without the
+    native kernel. The budget is split: k = 0 first (a third), then k = 1 over all hubs, then
+    k = 2 over pairs of the ``pair_hubs`` best single hubs."""
     if not available():
         return None
-    t0 = time.perf_counter()
-    end = t0 + budget_s
+    eff = effort if effort is not None else Effort.start(budget_s)
     m = len(adj)
     g0 = build_graph(adj, color)
     total = m
-    share = budget_s / (1 + min(kmax, 2))
-    r0 = longest_path(g0, start, time_s=share, seed=seed)
+    phases = 1 + min(kmax, 2)
+    e0 = eff.part(1 / phases)
+    r0 = e0.charge(longest_path(g0, start, max_nodes=e0.limit(1 << 40), time_s=e0.left_s(), seed=seed))
+    eff.absorb(e0)
     out = [LongWalk(0, r0.path, r0.weight, r0.proved)]
     if kmax < 1 or m < 3:
         while len(out) <= kmax:
@@ -163,22 +215,22 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
         return out
     # k = 1: probe each hub briefly (its best path seeds the ranking), then search the most
     # promising hubs for anything longer than the best so far
+    e1 = eff.part(1 / 2 if kmax >= 2 else 1.0)
     best = out[0]
     best_w = best.covered
     graphs: dict[int, Graph] = {}
     probe: list[tuple[int, int, int]] = []  # (-weight found, -root bound, hub)
-    k1_end = t0 + budget_s * (2 if kmax >= 2 else 3) / (1 + min(kmax, 2)) if kmax >= 2 else end
     rng = np.random.default_rng(seed)
     order = rng.permutation(m).tolist()
     for h in order:
-        if time.perf_counter() > k1_end or best_w >= total:
+        if e1.over() or best_w >= total:
             break
         g = build_graph(adj, color, [h], copies)
         graphs[h] = g
         rb = root_bound(g, start)
         if rb <= best_w:
             continue
-        r = longest_path(g, start, lower=best_w, first_limit=64, max_nodes=256, time_s=max(0.0, k1_end - time.perf_counter()), seed=seed + h)
+        r = e1.charge(longest_path(g, start, lower=best_w, first_limit=64, max_nodes=e1.limit(256), time_s=e1.left_s(), seed=seed + h))
         if r.path:
             best_w = r.weight
             best = LongWalk(1, r.path, r.weight, False)
@@ -187,14 +239,14 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
     proved_all = len(graphs) == m
     limit = 1024
     pending = [h for _, _, h in probe]
-    while pending and time.perf_counter() < k1_end and best_w < total:
+    while pending and not e1.over() and best_w < total:
         nxt = []
-        for h in pending:
-            left = k1_end - time.perf_counter()
-            if left <= 0:
-                nxt.append(h)
+        for i, h in enumerate(pending):
+            if e1.over():
+                nxt.extend(pending[i:])
                 break
-            r = longest_path(graphs[h], start, lower=best_w, first_limit=limit // 4, max_nodes=limit, time_s=left, seed=seed + 7 * h + limit)
+            r = e1.charge(longest_path(graphs[h], start, lower=best_w, first_limit=limit // 4, max_nodes=e1.limit(limit), time_s=e1.left_s(),
+                                       seed=seed + 7 * h + limit))
             if r.path:
                 best_w = r.weight
                 best = LongWalk(1, r.path, r.weight, False)
@@ -202,23 +254,25 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
                 nxt.append(h)
         pending = nxt
         limit *= 4
+    eff.absorb(e1)
     k1 = LongWalk(1, best.walk, best.covered, proved_all and not pending)
     out.append(k1)
     # k = 2: pairs of the best single hubs
     if kmax >= 2:
+        e2 = eff.part(1.0)
         top = [h for _, _, h in probe[:pair_hubs]]
         best2 = k1
         best_w = k1.covered
         pairs = [(a, b) for i, a in enumerate(top) for b in top[i + 1 :]]
         limit = 2048
-        while pairs and time.perf_counter() < end and best_w < total:
+        while pairs and not e2.over() and best_w < total:
             nxt2 = []
             for a, b in pairs:
-                left = end - time.perf_counter()
-                if left <= 0:
+                if e2.over():
                     break
                 g = build_graph(adj, color, [a, b], copies)
-                r = longest_path(g, start, lower=best_w, first_limit=limit // 4, max_nodes=limit, time_s=left, seed=seed + 31 * a + b + limit)
+                r = e2.charge(longest_path(g, start, lower=best_w, first_limit=limit // 4, max_nodes=e2.limit(limit), time_s=e2.left_s(),
+                                           seed=seed + 31 * a + b + limit))
                 if r.path:
                     best_w = r.weight
                     best2 = LongWalk(2, r.path, r.weight, False)
@@ -226,6 +280,7 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
                     nxt2.append((a, b))
             pairs = nxt2
             limit *= 4
+        eff.absorb(e2)
         out.append(LongWalk(2, best2.walk, best2.covered, False))
     while len(out) <= kmax:
         out.append(LongWalk(len(out), out[-1].walk, out[-1].covered, False))
@@ -271,32 +326,33 @@ def _copies(adj: Sequence[Sequence[int]], h: int, cap: int) -> int:
 
 
 def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, seeds: Sequence[Sequence[int]], deadline: float, front: Front | None = None,
-              seed: int = 0, probe_nodes: int = 300, max_copies: int = 3) -> Front:
+              seed: int = 0, probe_nodes: int = 300, max_copies: int = 3, effort: Effort | None = None) -> Front:
     """The trade-off between covered and revisited cells, from covering walks down: for each
     seed walk, its revisited cells are the hubs; repeatedly drop the hub whose loss costs the
     fewest covered cells (each hub set scored by the longest walk that revisits only those
     hubs: a path in the graph with hub copies), recording the best walk per revisit count,
     until no hubs are left. Repeats with deeper searches (3 x the nodes per hub set) until
-    ``deadline``."""
+    ``deadline`` (or until ``effort``, when given, is spent: a node budget is reproducible)."""
     front = front or Front({})
     if not available():
         return front
+    eff = effort if effort is not None else Effort(deadline)
     rng = np.random.default_rng(seed)
 
     def score(H: Sequence[int], nodes: int, hint: list[int]) -> PathResult:
         hs = sorted(H)
         g = build_graph(adj, color, hs, [_copies(adj, h, max_copies) for h in hs])
-        return longest_path(g, start, first_limit=max(16, nodes // 4), max_nodes=nodes, time_s=max(0.0, deadline - time.perf_counter()),
-                            seed=int(rng.integers(1 << 31)), hint=hint)
+        return eff.charge(longest_path(g, start, first_limit=max(16, nodes // 4), max_nodes=eff.limit(nodes), time_s=eff.left_s(),
+                                       seed=int(rng.integers(1 << 31)), hint=hint))
 
     def eliminate(walk: Sequence[int], probe: int) -> None:
         front.add(list(walk))
         H = revisited(walk)
         cur_walk = list(walk)
-        while H and time.perf_counter() < deadline:
+        while H and not eff.over():
             best_h, best_r = None, None
             for h in sorted(H, key=lambda _: rng.random()):
-                if time.perf_counter() > deadline:
+                if eff.over():
                     break
                 r = score(H - {h}, probe, cur_walk)
                 if r.path:
@@ -313,8 +369,11 @@ def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, se
 
     # rounds while the budget lasts: each with deeper searches per hub set (new random ties)
     probe = probe_nodes
-    while seeds and time.perf_counter() < deadline:
+    while seeds and not eff.over():
+        before = eff.used
         for walk in seeds:
             eliminate(walk, probe)
+        if eff.used == before:  # nothing left to search (seed walks without revisits)
+            break
         probe *= 3
     return front

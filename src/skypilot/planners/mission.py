@@ -64,7 +64,7 @@ from skypilot.grid import Cell, GridMap
 from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners.base import Plan
 from skypilot.planners.closure import Closure
-from skypilot.planners.grounded import GroundedPlanner, search_order
+from skypilot.planners.grounded import GroundedPlanner, budget_stop, check_dr_budget, search_order
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics
 from skypilot.planners.tour import with_dummy
 
@@ -157,6 +157,7 @@ class MissionPlanner:
     c1: float = 1.0
     c2: float = 0.0
     c3: float = 1.0
+    dr_budget: float | None = None  # mission DR limit (fraction): the best stop within it instead of c2's; None = off
     revisit_cost: int = 1
     skip_cost: int = 2
     future_cost: int = 1
@@ -175,6 +176,7 @@ class MissionPlanner:
     _memo: dict[str, Any] = field(default_factory=dict, init=False, repr=False)  # replans: last walk, home
 
     def __post_init__(self) -> None:
+        self.dr_budget = check_dr_budget(self.dr_budget, self.c2)
         for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost", "rapid_cost",
                       "out_of_turn_cost"):
             v = getattr(self, label)
@@ -209,8 +211,8 @@ class MissionPlanner:
         if len(done) <= 1:
             done.discard(prob.start)  # the mission begins here: its start cell is not swept yet
         pts, index = sweep_waypoints(prob.start, walk, spec, done)
-        # stop early only when duplicates are priced (c2 > 0) and it scores better
-        k = self._best_stop(prob, spec, walk, pts, index, labels) if self.c2 > 0 and walk else len(walk)
+        # stop early only when duplicates are priced (c2 > 0) or capped (dr_budget) and it scores better
+        k = self._best_stop(prob, spec, walk, pts, index, labels) if (self.c2 > 0 or self.dr_budget is not None) and walk else len(walk)
         walk, labels = walk[:k], labels[:k]
         pts = pts[: index[k + 1]] if k + 1 < len(index) else pts
         index = index[: k + 1]
@@ -249,14 +251,14 @@ class MissionPlanner:
                 "compliance": report.overall,
                 "compliance_by_kind": report.by_kind(),
                 "compliance_order": report.order,
-                "c1": self.c1, "c2": self.c2, "c3": self.c3,
+                "c1": self.c1, "c2": self.c2, "c3": self.c3, "dr_budget": self.dr_budget,
             },
         )
 
     # --- spec=None: grounded, unchanged ---------------------------------------------------------
     def _plain(self, grid: GridMap, coverage: CoverageState | None, start: Cell, horizon: int | None, no_fly: frozenset[Cell]) -> Plan:
         if self._grounded is None:
-            self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, time_budget_s=self.time_budget_s, seed=self.seed,
+            self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, dr_budget=self.dr_budget, time_budget_s=self.time_budget_s, seed=self.seed,
                                              allow_unreachable=self.allow_unreachable, **self.grounded_params)
         plan = self._grounded.plan(grid, coverage, start, spec=None, horizon=horizon, no_fly=no_fly)
         pts = [(float(c[0]), float(c[1])) for c in [plan.start or start, *plan.cells]]
@@ -459,18 +461,28 @@ class MissionPlanner:
     def _best_stop(self, prob: Problem, spec: MissionSpec, walk: list[Cell], pts: list[Point],
                    index: list[int], labels: list[str]) -> int:
         """Cells to fly: the stopping point with the best c1 CR - c2 DR + c3 E among the whole
-        walk, the stage boundaries and the best CR/DR-only stop (E costs a pass per point)."""
+        walk, the stage boundaries and the best CR/DR-only stop (E costs a pass per point).
+        With a DR budget: the best c1 CR + c3 E among those stops whose mission DR fits it (the
+        budget's own best stop among them); if none fits, the budget's lowest-DR stop."""
         cr, dr, _ = prefix_metrics(prob, walk)
+        budget = self.dr_budget
+        c2 = 0.0 if budget is not None else self.c2
 
         def score(k: int) -> float:
             p = pts[: index[k + 1]] if k + 1 < len(index) else pts
-            return self.c1 * cr[k] - self.c2 * dr[k] + self.c3 * compliance(spec, p, prob.grid).overall
+            return self.c1 * cr[k] - c2 * dr[k] + self.c3 * compliance(spec, p, prob.grid).overall
 
         n = len(walk)
-        stops = {best_stop(cr, dr, self.c1, self.c2)[0], 0}
+        first = budget_stop(cr, dr, budget)[0] if budget is not None else best_stop(cr, dr, self.c1, self.c2)[0]
+        stops = {first, 0, n}
         stops |= {i for i in range(1, n) if labels[i] != labels[i - 1]}  # stage boundaries
-        best_k, best = n, score(n)
-        for k in sorted(stops - {n}):
+        if budget is not None:
+            fits = {k for k in stops if dr[k] <= budget + 1e-12}
+            if not fits:
+                return first
+            stops = fits
+        best_k, best = -1, -np.inf
+        for k in ([n] if n in stops else []) + sorted(stops - {n}):  # ties: the whole walk, else the shorter
             s = score(k)
             if s > best + 1e-12:
                 best_k, best = k, s
