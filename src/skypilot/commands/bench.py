@@ -53,6 +53,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     llm_arguments(m)
     m.set_defaults(func=_llm)
+    _register_scale(sub)
 
 
 MAX_EPISODES = 100_000
@@ -157,3 +158,62 @@ def _print_summary(doc: dict) -> None:
     for fam, by_d in doc.get("receding_horizon", {}).items():
         for d, r in by_d.items():
             print(f"{fam:9s} {d:6s} receding horizon: replan p50 {1e3 * r['replan_p50_s']:.2f} ms p95 {1e3 * r['replan_p95_s']:.2f} ms, CR {100 * r['cr_mean']:.2f} DR {100 * r['dr_mean']:.2f}")
+
+
+# --- scale: large fields (skypilot.bench.scale) -------------------------------------------------
+def _register_scale(sub: argparse._SubParsersAction) -> None:
+    c = sub.add_parser("scale", help="large fields 10 x 10 .. 200 x 200: moves vs lower bound and LKH-3, time, peak memory, warm replans")
+    c.add_argument("--out", required=True, help="output directory (results.json, table.md, scale.png)")
+    c.add_argument("--sizes", default="10,32,64,100,200", help="comma list of field sides (default 10,32,64,100,200)")
+    c.add_argument("--families", default="blocks,scattered", help="comma list of blocks,scattered")
+    c.add_argument("--fractions", default="0.15,0.30", help="comma list of obstacle fractions (default 0.15,0.30)")
+    c.add_argument("--episodes", type=int, default=3, help="fields per size, family and fraction (default 3)")
+    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--no-lkh", action="store_true", help="leave LKH-3 out (it runs only where elkai is installed)")
+    c.add_argument("--lkh-time-limit", type=float, default=1.0, help="LKH-3 TIME_LIMIT in seconds (default 1)")
+    c.add_argument("--lkh-cache", default=None, metavar="JSON", help="reuse / store LKH-3 results per field (its set-up takes minutes at 100 x 100)")
+    c.add_argument("--warm-steps", type=int, default=20, help="receding-horizon replans measured per field from 32 x 32 on (default 20)")
+    c.add_argument("--no-plots", action="store_true")
+    c.set_defaults(func=_scale)
+
+
+def _scale(args: argparse.Namespace) -> int:
+    from skypilot.bench.scale import ScaleConfig, run_scale, table_md, write_outputs  # noqa: PLC0415
+    from skypilot.grid import FAMILIES  # noqa: PLC0415
+
+    def ints(flag: str, value: str, lo: int, hi: int) -> tuple[int, ...]:
+        try:
+            vals = tuple(int(v) for v in value.split(",") if v.strip())
+        except ValueError:
+            raise ValueError(f"{flag}: expected a comma list of integers, got {value[:40]!r}") from None
+        if not vals:
+            raise ValueError(f"{flag}: expected a comma list of integers, got {value[:40]!r}")
+        return tuple(check_int(flag, v, lo, hi) for v in vals)
+
+    sizes = ints("--sizes", args.sizes, 4, 512)
+    fams = tuple(f.strip() for f in args.families.split(",") if f.strip())
+    bad = [f for f in fams if f not in FAMILIES]
+    if not fams or bad:
+        raise ValueError(f"--families: unknown map family {(bad or [args.families])[0][:40]!r}; known: {', '.join(FAMILIES)}")
+    try:
+        fracs = tuple(float(v) for v in args.fractions.split(",") if v.strip())
+    except ValueError:
+        raise ValueError(f"--fractions: expected a comma list of numbers, got {args.fractions[:40]!r}") from None
+    if not fracs:
+        raise ValueError(f"--fractions: expected a comma list of numbers, got {args.fractions[:40]!r}")
+    for f in fracs:
+        check_number("--fractions", f, 0.0, 0.5)
+    check_int("--episodes", args.episodes, 1, MAX_EPISODES)
+    check_int("--seed", args.seed, 0, 2**31 - 1)
+    check_number("--lkh-time-limit", args.lkh_time_limit, 0.0, 3600.0, lo_open=True)
+    check_int("--warm-steps", args.warm_steps, 0, 10_000)
+    cfg = ScaleConfig(sizes=sizes, families=fams, fractions=fracs, episodes=args.episodes, seed=args.seed, lkh=not args.no_lkh,
+                      lkh_time_limit_s=args.lkh_time_limit, lkh_cache=args.lkh_cache, warm_steps=args.warm_steps)
+    t0 = time.perf_counter()
+    doc = run_scale(cfg, log=lambda s: print(s, file=sys.stderr, flush=True))
+    files = write_outputs(doc, Path(args.out), plots=not args.no_plots)
+    print(table_md(doc), end="")
+    if cfg.lkh and not doc["lkh_installed"]:
+        print("LKH-3 column empty: elkai is not installed (pip install -r requirements/bench.txt)")
+    print(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - t0:.0f} s")
+    return 0

@@ -1,0 +1,917 @@
+/* Covering walks on large grids without the all-pairs closure (C11, no Python API).
+ *
+ * The walk is an open tour over the cells still to cover (node 0 = the drone's cell, fixed
+ * first; a dummy node at distance 0 from all, fixed last, so the walk may end anywhere); its
+ * length is the sum of shortest-path distances between consecutive cells. On a grid almost
+ * every edge of a good walk is a 4-step, so nothing needs the n^2 closure:
+ *
+ *  - distances between near cells come from a per-cell window table (BFS inside the
+ *    (2R+1)^2 window around the cell, built once per map: exact whenever <= R, since such a
+ *    path cannot leave the window); moves only ADD edges of that kind;
+ *  - the few long edges of the walk (transits) are measured by a global BFS once and cached;
+ *  - candidate lists (the K nearest cells to cover of each) come from the same windows.
+ *
+ * Search: a randomised Warnsdorff construction (BFS to the nearest cell left when stuck),
+ * descended with 2-opt and Or-opt moves that remove a transit (an edge longer than 1: nothing
+ * else can improve, every added edge costs >= 1), driven by a work queue; then iterated local
+ * search with LOCAL kicks (segment swap and reversal among near cells, ruin-and-recreate of a
+ * small area), each followed by a queue descent of what it touched, kept when not longer
+ * (grid distances have wide plateaus) and otherwise undone over the changed range only; so a
+ * kick costs microseconds whatever the field's size.
+ *
+ * Exported: sp_grid_new / sp_grid_free (per map: the window table), sp_grid_plan (see its
+ * comment). Loaded with ctypes by skypilot/planners/grid_tour.py.
+ */
+#include "sp_time.h"
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define R 7                 /* window radius: exact near distances up to R */
+#define S (2 * R + 1)       /* window side */
+#define SS (S * S)
+#define K 12                /* candidates per node: every cell within distance 2, and more */
+#define MAX_SEG 12          /* longest segment beside a transit moved as one piece */
+#define SHORT_SEG 3         /* segments of any position moved into a transit */
+#define INF (1 << 20)       /* "not a near pair": never added by a move */
+#define NEAR_NONE 255
+#define KC 24               /* near cells kept per cell in the map handle (candidates are drawn from them) */
+
+typedef struct {
+    int W, H, N;
+    uint8_t *pass; /* N: flyable */
+    uint8_t *win;  /* N x SS: window BFS distances (NEAR_NONE: not within the window) */
+    int32_t *ccand; /* N x KC: nearest flyable cells by window distance (-1 padded) */
+    int32_t *stamp, *queue, *parent; /* global BFS scratch */
+    int32_t tick;
+} Grid;
+
+typedef struct { /* one far-distance cache entry (open addressing) */
+    uint64_t key;
+    int32_t val;
+} Slot;
+
+typedef struct {
+    Grid *g;
+    int n, m, dummy;          /* n = m + 1 nodes incl. the dummy */
+    int32_t *cell;            /* node -> cell (dummy: -1) */
+    int32_t *nx, *ny;         /* node -> x, y (no division in the hot distance calls) */
+    int32_t *node_of;         /* cell -> node or -1 */
+    int32_t *cand;            /* n x K, -1 padded */
+    int32_t *P, *pos, *tmp;   /* the walk, positions, scratch */
+    int32_t *bP;              /* backup of P at the last kept state (for undo) */
+    int32_t *queue;           /* work queue of nodes */
+    uint8_t *inq, *mark;
+    int qh, qt;
+    int lo, hi;               /* positions changed since the last keep/undo */
+    int touched[8], ntouched; /* nodes around the last applied move */
+    Slot *slots;
+    uint32_t slot_mask;
+    int slot_used;
+    long far_bfs;
+    int deep;                 /* descents also try sequential 3-opt (the first ones only) */
+    uint64_t rng;
+} Tour;
+
+static uint64_t next_u64(uint64_t *s) { /* splitmix64 */
+    uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+static int rand_int(uint64_t *s, int lo, int hi) { return lo + (int)(next_u64(s) % (uint64_t)(hi - lo)); }
+static double rand01(uint64_t *s) { return (double)(next_u64(s) >> 11) * (1.0 / 9007199254740992.0); }
+
+/* ---- distances ---------------------------------------------------------------------------- */
+
+/* Exact BFS distance between two cells over flyable cells (-1: unreachable). With par != 0 the
+ * parent array holds the BFS tree (for path expansion). */
+static int bfs_dist(Grid *g, int a, int b) {
+    if (a == b) return 0;
+    int32_t t = ++g->tick;
+    if (t == INT32_MAX) { memset(g->stamp, 0, sizeof(int32_t) * (size_t)g->N); g->tick = t = 1; }
+    int head = 0, tail = 0, W = g->W, H = g->H;
+    g->queue[tail++] = a;
+    g->stamp[a] = t;
+    g->parent[a] = 0; /* distance in parent[] during the search */
+    while (head < tail) {
+        int c = g->queue[head++], x = c % W, y = c / W, d = g->parent[c] + 1;
+        int nb[4] = {y + 1 < H ? c + W : -1, x + 1 < W ? c + 1 : -1, y > 0 ? c - W : -1, x > 0 ? c - 1 : -1};
+        for (int i = 0; i < 4; i++) {
+            int v = nb[i];
+            if (v < 0 || !g->pass[v] || g->stamp[v] == t) continue;
+            if (v == b) return d;
+            g->stamp[v] = t;
+            g->parent[v] = d;
+            g->queue[tail++] = v;
+        }
+    }
+    return -1;
+}
+
+static inline int DN(const Tour *t, int a, int b) { /* added edges: exact near distance, else INF */
+    if (a == t->dummy || b == t->dummy) return 0;
+    int dx = t->nx[b] - t->nx[a] + R, dy = t->ny[b] - t->ny[a] + R;
+    if ((unsigned)dx >= S || (unsigned)dy >= S) return INF;
+    int v = t->g->win[(size_t)t->cell[a] * SS + (size_t)(dy * S + dx)];
+    return v <= R ? v : INF;
+}
+
+static int DX_far(Tour *t, int a, int b);
+static inline int DX(Tour *t, int a, int b) { /* any edge: exact (far ones by BFS, cached) */
+    int v = DN(t, a, b);
+    return v < INF ? v : DX_far(t, a, b);
+}
+
+static int DX_far(Tour *t, int a, int b) {
+    if (a == t->dummy || b == t->dummy) return 0;
+    int ca = t->cell[a], cb = t->cell[b];
+    if (ca > cb) { int x = ca; ca = cb; cb = x; }
+    uint64_t key = ((uint64_t)(uint32_t)ca << 32) | (uint32_t)cb;
+    uint32_t h = (uint32_t)((key * 0x9E3779B97F4A7C15ull) >> 40) & t->slot_mask;
+    while (t->slots[h].key != UINT64_MAX) {
+        if (t->slots[h].key == key) return t->slots[h].val;
+        h = (h + 1) & t->slot_mask;
+    }
+    int d = bfs_dist(t->g, ca, cb);
+    if (d < 0) d = INF; /* the caller only passes connected cells; keep the sum finite */
+    t->far_bfs++;
+    if ((uint32_t)t->slot_used * 2 > t->slot_mask) { /* half full: start over (rare) */
+        for (uint32_t i = 0; i <= t->slot_mask; i++) t->slots[i].key = UINT64_MAX;
+        t->slot_used = 0;
+        h = (uint32_t)((key * 0x9E3779B97F4A7C15ull) >> 40) & t->slot_mask;
+    }
+    t->slots[h].key = key;
+    t->slots[h].val = d;
+    t->slot_used++;
+    return d;
+}
+
+/* ---- the map: window tables ----------------------------------------------------------------- */
+
+void sp_grid_free(void *p) {
+    Grid *g = p;
+    if (!g) return;
+    free(g->pass);
+    free(g->win);
+    free(g->ccand);
+    free(g->stamp);
+    free(g->queue);
+    free(g->parent);
+    free(g);
+}
+
+/* A map handle (NULL: bad input or out of memory): pass = W x H flyable flags, row-major from
+ * the south edge (index y * W + x). Builds the window table: one small BFS per flyable cell. */
+void *sp_grid_new(int W, int H, const uint8_t *pass) {
+    if (W < 1 || H < 1 || pass == NULL || (long)W * (long)H > (1L << 26)) return NULL;
+    Grid *g = calloc(1, sizeof(Grid));
+    if (!g) return NULL;
+    g->W = W, g->H = H, g->N = W * H;
+    size_t N = (size_t)g->N;
+    g->pass = malloc(N);
+    g->win = malloc(N * SS);
+    g->ccand = malloc(N * KC * sizeof(int32_t));
+    g->stamp = calloc(N, sizeof(int32_t));
+    g->queue = malloc(N * sizeof(int32_t));
+    g->parent = malloc(N * sizeof(int32_t));
+    if (!g->pass || !g->win || !g->ccand || !g->stamp || !g->queue || !g->parent) { sp_grid_free(g); return NULL; }
+    for (size_t i = 0; i < N; i++) g->pass[i] = pass[i] ? 1 : 0;
+    int q[SS];
+    for (int c = 0; c < g->N; c++) {
+        uint8_t *w = g->win + (size_t)c * SS;
+        memset(w, NEAR_NONE, SS);
+        if (!g->pass[c]) continue;
+        int cx = c % W, cy = c / W, head = 0, tail = 0;
+        w[R * S + R] = 0;
+        q[tail++] = R * S + R;
+        while (head < tail) {
+            int l = q[head++], lx = l % S, ly = l / S, d = w[l];
+            static const int mx[4] = {0, 1, 0, -1}, my[4] = {1, 0, -1, 0};
+            for (int i = 0; i < 4; i++) {
+                int nx = lx + mx[i], ny = ly + my[i];
+                if (nx < 0 || nx >= S || ny < 0 || ny >= S) continue;
+                int gx = cx + nx - R, gy = cy + ny - R;
+                if (gx < 0 || gx >= W || gy < 0 || gy >= H || !g->pass[gy * W + gx]) continue;
+                int nl = ny * S + nx;
+                if (w[nl] != NEAR_NONE) continue;
+                w[nl] = (uint8_t)(d + 1);
+                q[tail++] = nl;
+            }
+        }
+        /* BFS order is distance order: the first KC cells reached are the nearest */
+        int32_t *cc = g->ccand + (size_t)c * KC;
+        for (int i = 0; i < KC; i++) {
+            if (i + 1 < tail) {
+                int l = q[i + 1];
+                cc[i] = (cy + l / S - R) * W + (cx + l % S - R);
+            } else {
+                cc[i] = -1;
+            }
+        }
+    }
+    for (int c = 0; c < g->N; c++)
+        if (!g->pass[c])
+            for (int i = 0; i < KC; i++) g->ccand[(size_t)c * KC + i] = -1;
+    return g;
+}
+
+/* ---- walk edits (array representation; every edit records its changed range) ------------- */
+
+static void touch_range(Tour *t, int a, int b) {
+    if (a < t->lo) t->lo = a;
+    if (b > t->hi) t->hi = b;
+}
+
+static void reindex(Tour *t, int a, int b) {
+    for (int i = a; i <= b; i++) t->pos[t->P[i]] = i;
+}
+
+static void do_reverse(Tour *t, int i, int j) {
+    int a = i, b = j;
+    int32_t *P = t->P;
+    while (a < b) {
+        int32_t x = P[a];
+        P[a++] = P[b];
+        P[b--] = x;
+    }
+    reindex(t, i, j);
+    touch_range(t, i, j);
+}
+
+/* Move P[s..e] to sit between P[q] and P[q+1] (q < s-1 or q > e), reversed if rev. */
+static void do_move(Tour *t, int s, int e, int q, int rev) {
+    int32_t *P = t->P, *T = t->tmp;
+    int len = e - s + 1;
+    for (int k = 0; k < len; k++) T[k] = rev ? P[e - k] : P[s + k];
+    if (q > e) {
+        memmove(P + s, P + e + 1, sizeof(int32_t) * (size_t)(q - e));
+        memcpy(P + q - len + 1, T, sizeof(int32_t) * (size_t)len);
+        reindex(t, s, q);
+        touch_range(t, s, q);
+    } else {
+        memmove(P + q + 1 + len, P + q + 1, sizeof(int32_t) * (size_t)(s - q - 1));
+        memcpy(P + q + 1, T, sizeof(int32_t) * (size_t)len);
+        reindex(t, q + 1, e);
+        touch_range(t, q + 1, e);
+    }
+}
+
+static void set_touched(Tour *t, int a, int b, int c, int d, int e, int f) {
+    int v[6] = {a, b, c, d, e, f};
+    t->ntouched = 0;
+    for (int i = 0; i < 6; i++)
+        if (v[i] >= 0) t->touched[t->ntouched++] = v[i];
+}
+
+/* ---- moves: each returns the (negative) change it applied, or 0 --------------------------- */
+
+/* 2-opt removing edges k and l (either order). */
+static int try_2opt(Tour *t, int k, int l) {
+    int32_t *P = t->P;
+    int n = t->n, a = P[k], b = P[k + 1];
+    if (l >= k + 2 && l <= n - 2) {
+        int c = P[l], d = P[l + 1];
+        int delta = DN(t, a, c) + DN(t, b, d) - DX(t, a, b) - DX(t, c, d);
+        if (delta < 0) { do_reverse(t, k + 1, l); set_touched(t, a, b, c, d, -1, -1); return delta; }
+    } else if (l >= 0 && l + 2 <= k) {
+        int c = P[l], d = P[l + 1];
+        int delta = DN(t, c, a) + DN(t, d, b) - DX(t, c, d) - DX(t, a, b);
+        if (delta < 0) { do_reverse(t, l + 1, k); set_touched(t, a, b, c, d, -1, -1); return delta; }
+    }
+    return 0;
+}
+
+/* Or-opt (b): P[s..e] (1..SHORT_SEG cells, anywhere) into transit k, either way round. */
+static int try_into_transit(Tour *t, int k, int s, int e) {
+    int32_t *P = t->P;
+    int n = t->n;
+    if (s < 1 || e > n - 2 || e < s || e - s >= SHORT_SEG || (k >= s - 1 && k <= e)) return 0;
+    int a = P[k], b = P[k + 1], L = DX(t, a, b);
+    int ps = P[s], pe = P[e], pre = P[s - 1], post = P[e + 1];
+    int gain = DX(t, pre, ps) + DX(t, pe, post) - DN(t, pre, post);
+    if (gain <= 0) return 0;
+    int f = DN(t, a, ps) + DN(t, pe, b) - L - gain;
+    if (f < 0) { do_move(t, s, e, k, 0); set_touched(t, a, b, ps, pe, pre, post); return f; }
+    int r = DN(t, a, pe) + DN(t, ps, b) - L - gain;
+    if (r < 0) { do_move(t, s, e, k, 1); set_touched(t, a, b, ps, pe, pre, post); return r; }
+    return 0;
+}
+
+/* Or-opt (a): a segment right after / before transit k moves next to a near cell of one of its
+ * ends (either side of it, either way round). */
+static int oropt_beside(Tour *t, int k) {
+    int n = t->n;
+    int32_t *P = t->P, *pos = t->pos;
+    for (int side = 0; side < 2; side++) {
+        for (int len = 1; len <= MAX_SEG; len++) {
+            int s, e;
+            if (side == 0) { s = k + 1; e = s + len - 1; }
+            else { e = k; s = e - len + 1; }
+            if (s < 1 || e > n - 2) break;
+            int ps = P[s], pe = P[e], pre = P[s - 1], post = P[e + 1];
+            int gain = DX(t, pre, ps) + DX(t, pe, post) - DN(t, pre, post);
+            if (gain <= 1) continue; /* re-inserting costs at least 1 */
+            for (int endi = 0; endi < 2; endi++) {
+                int end = endi ? pe : ps, other = endi ? ps : pe;
+                const int32_t *cl = t->cand + (size_t)end * K;
+                for (int ci = 0; ci < K && cl[ci] >= 0; ci++) {
+                    int cc = cl[ci], q = pos[cc];
+                    if (q >= s - 1 && q <= e) continue;
+                    int dce = DN(t, cc, end);
+                    if (dce >= gain) break; /* sorted lists: nothing nearer follows */
+                    if (q <= n - 2) { /* cc precedes: cc, end .. other, P[q+1] */
+                        int nx = P[q + 1];
+                        int delta = dce + DN(t, other, nx) - DX(t, cc, nx) - gain;
+                        if (delta < 0) { do_move(t, s, e, q, end != ps); set_touched(t, cc, nx, ps, pe, pre, post); return delta; }
+                    }
+                    if (q >= 1 && (q - 1 < s - 1 || q - 1 > e)) { /* cc follows: P[q-1], other .. end, cc */
+                        int pv = P[q - 1];
+                        int delta = DN(t, pv, other) + dce - DX(t, pv, cc) - gain;
+                        if (delta < 0) { do_move(t, s, e, q - 1, end != pe); set_touched(t, pv, cc, ps, pe, pre, post); return delta; }
+                    }
+                }
+            }
+        }
+    }
+    return 0;
+}
+
+/* 3-opt on the open walk: remove edges e1 < e2 < e3, put the two middle segments back in
+ * either order, either way round (7 reconnections); the best change if improving, applied. */
+static int try_3opt_at(Tour *t, int e1, int e2, int e3) {
+    int32_t *P = t->P;
+    int A = P[e1], s1 = P[e1 + 1], l1 = P[e2], s2 = P[e2 + 1], l2 = P[e3], Z = P[e3 + 1];
+    int removed = DX(t, A, s1) + DX(t, l1, s2) + DX(t, l2, Z);
+    int best = 0, bt = -1;
+    for (int type = 1; type < 8; type++) { /* bit 0: swap order, bit 1: rev first, bit 2: rev second */
+        int swap = type & 1, rx = (type >> 1) & 1, ry = (type >> 2) & 1;
+        int xf = swap ? s2 : s1, xl = swap ? l2 : l1, yf = swap ? s1 : s2, yl = swap ? l1 : l2;
+        if (rx) { int q = xf; xf = xl; xl = q; }
+        if (ry) { int q = yf; yf = yl; yl = q; }
+        int d = DN(t, A, xf) + DN(t, xl, yf) + DN(t, yl, Z) - removed;
+        if (d < best) { best = d; bt = type; }
+    }
+    if (bt < 0) return 0;
+    int swap = bt & 1, rx = (bt >> 1) & 1, ry = (bt >> 2) & 1, w = 0;
+    int xs = swap ? e2 + 1 : e1 + 1, xe = swap ? e3 : e2, ys = swap ? e1 + 1 : e2 + 1, ye = swap ? e2 : e3;
+    for (int q = 0; q <= xe - xs; q++) t->tmp[w++] = rx ? P[xe - q] : P[xs + q];
+    for (int q = 0; q <= ye - ys; q++) t->tmp[w++] = ry ? P[ye - q] : P[ys + q];
+    memcpy(P + e1 + 1, t->tmp, sizeof(int32_t) * (size_t)w);
+    reindex(t, e1 + 1, e3);
+    touch_range(t, e1 + 1, e3);
+    set_touched(t, A, s1, l1, s2, l2, Z);
+    return best;
+}
+
+/* Sequential 3-opt from transit k (Lin-Kernighan's gain rule prunes): the first added edge
+ * joins an end of k to a near cell x and is shorter than k; the second joins the free end f of
+ * an edge at x to a near cell y and keeps the running gain positive; the edges at y close it. */
+static int try_3opt(Tour *t, int k) {
+    int32_t *P = t->P, *pos = t->pos;
+    int n = t->n, a = P[k], b = P[k + 1], L = DX(t, a, b), d;
+    for (int which = 0; which < 2; which++) {
+        int end = which ? b : a;
+        if (end == t->dummy) continue;
+        const int32_t *cl = t->cand + (size_t)end * K;
+        for (int ci = 0; ci < K && cl[ci] >= 0; ci++) {
+            int x = cl[ci], dx = DN(t, end, x);
+            if (dx >= L) break; /* lists are sorted by distance */
+            for (int e2 = pos[x] - 1; e2 <= pos[x]; e2++) {
+                if (e2 < 0 || e2 > n - 2 || e2 == k) continue;
+                int u2 = P[e2], v2 = P[e2 + 1], f = u2 == x ? v2 : u2;
+                if (f == t->dummy) continue;
+                int g = L - dx + DX(t, u2, v2);
+                const int32_t *cf = t->cand + (size_t)f * K;
+                for (int cj = 0; cj < K && cf[cj] >= 0; cj++) {
+                    int y = cf[cj];
+                    if (DN(t, f, y) >= g) break;
+                    for (int e3 = pos[y] - 1; e3 <= pos[y]; e3++) {
+                        if (e3 < 0 || e3 > n - 2 || e3 == k || e3 == e2) continue;
+                        int p1 = k, p2 = e2, p3 = e3, q;
+                        if (p1 > p2) { q = p1; p1 = p2; p2 = q; }
+                        if (p2 > p3) { q = p2; p2 = p3; p3 = q; }
+                        if (p1 > p2) { q = p1; p1 = p2; p2 = q; }
+                        if ((d = try_3opt_at(t, p1, p2, p3)) < 0) return d;
+                    }
+                }
+            }
+        }
+    }
+    return 0;
+}
+
+/* One improving move that removes edge k (a transit, or the free end), applied (first
+ * improvement); 0 if none. Only moves adding edges to near neighbours (candidate lists), plus
+ * the tail reversal (the walk may end anywhere), so a check costs the same on any field. */
+static int improve_near(Tour *t, int k) {
+    int n = t->n;
+    int32_t *P = t->P, *pos = t->pos;
+    int a = P[k], b = P[k + 1];
+    int L = DX(t, a, b), d;
+    if (L == 1) return 0;
+    if ((d = try_2opt(t, k, n - 2)) < 0) return d;
+    for (int ci = 0; ci < K; ci++) { /* new edge (a, ca): ca = P[l] (sorted lists: the near ones) */
+        int ca = t->cand[(size_t)a * K + ci];
+        if (ca < 0 || DN(t, a, ca) >= L) break;
+        if ((d = try_2opt(t, k, pos[ca])) < 0) return d;
+    }
+    for (int ci = 0; ci < K && b != t->dummy; ci++) { /* new edge (b, cb): cb = P[l + 1] */
+        int cb = t->cand[(size_t)b * K + ci];
+        if (cb < 0 || DN(t, b, cb) >= L) break;
+        if ((d = try_2opt(t, k, pos[cb] - 1)) < 0) return d;
+    }
+    if ((d = oropt_beside(t, k)) < 0) return d;
+    for (int ci = 0; ci < K; ci++) {
+        for (int which = 0; which < 2; which++) {
+            int owner = which ? b : a;
+            if (owner == t->dummy) continue;
+            int x = t->cand[(size_t)owner * K + ci];
+            if (x < 0 || DN(t, owner, x) >= L) continue; /* sorted: only cells nearer than the transit */
+            int j = pos[x];
+            for (int len = 1; len <= SHORT_SEG; len++) {
+                if ((d = try_into_transit(t, k, j, j + len - 1)) < 0) return d;
+                if ((d = try_into_transit(t, k, j - len + 1, j)) < 0) return d;
+            }
+        }
+    }
+    if (t->deep && (d = try_3opt(t, k)) < 0) return d;
+    return 0;
+}
+
+/* ---- queue descent ------------------------------------------------------------------------ */
+
+static void push(Tour *t, int v) {
+    if (v < 0 || v >= t->n || t->inq[v]) return;
+    t->inq[v] = 1;
+    t->queue[t->qt] = v;
+    t->qt = (t->qt + 1) % (t->n + 1);
+}
+
+static int pop(Tour *t) {
+    if (t->qh == t->qt) return -1;
+    int v = t->queue[t->qh];
+    t->qh = (t->qh + 1) % (t->n + 1);
+    t->inq[v] = 0;
+    return v;
+}
+
+/* Improve around the queued nodes until the queue is empty (or the deadline); the change. */
+static long descend(Tour *t, double deadline) {
+    long total = 0;
+    int it = 0, v;
+    while ((v = pop(t)) >= 0) {
+        if ((++it & 1023) == 0 && sp_now() > deadline) {
+            while (pop(t) >= 0) {}
+            break;
+        }
+        for (int side = 0; side < 2; side++) {
+            int k = t->pos[v] - side; /* edge after v, then edge before v */
+            if (k < 0 || k > t->n - 2) continue;
+            int d = improve_near(t, k);
+            if (d < 0) {
+                total += d;
+                for (int i = 0; i < t->ntouched; i++) push(t, t->touched[i]);
+                push(t, v);
+                break;
+            }
+        }
+    }
+    return total;
+}
+
+static long walk_len(Tour *t) {
+    long L = 0;
+    for (int i = 0; i + 1 < t->n; i++) L += DX(t, t->P[i], t->P[i + 1]);
+    return L;
+}
+
+static void queue_transits(Tour *t) {
+    for (int i = 0; i + 1 < t->n; i++)
+        if (DX(t, t->P[i], t->P[i + 1]) != 1) { push(t, t->P[i]); push(t, t->P[i + 1]); }
+}
+
+/* ---- construction ------------------------------------------------------------------------- */
+
+static int unvisited_nbrs(const Tour *t, int cellc, const uint8_t *left) {
+    const Grid *g = t->g;
+    int x = cellc % g->W, y = cellc / g->W, k = 0;
+    int nb[4] = {y + 1 < g->H ? cellc + g->W : -1, x + 1 < g->W ? cellc + 1 : -1, y > 0 ? cellc - g->W : -1, x > 0 ? cellc - 1 : -1};
+    for (int i = 0; i < 4; i++) {
+        int v = nb[i];
+        if (v >= 0 && t->node_of[v] >= 0 && left[t->node_of[v]]) k++;
+    }
+    return k;
+}
+
+/* Randomised Warnsdorff walk over the nodes: the unvisited 4-neighbour with fewest unvisited
+ * neighbours (ties: straight on, then at random); when stuck, BFS to the nearest unvisited
+ * node (fewest unvisited neighbours among the nearest). */
+static void greedy(Tour *t, int jitter) {
+    Grid *g = t->g;
+    int m = t->m, W = g->W, H = g->H;
+    uint8_t *left = t->mark;
+    memset(left, 1, (size_t)m);
+    left[0] = 0;
+    int cur = 0, dir = -1;
+    t->P[0] = 0;
+    for (int step = 1; step < m; step++) {
+        int c = t->cell[cur], x = c % W, y = c / W, best = -1, bdir = -1;
+        double bk = 1e18;
+        int nb[4] = {y + 1 < H ? c + W : -1, x + 1 < W ? c + 1 : -1, y > 0 ? c - W : -1, x > 0 ? c - 1 : -1};
+        for (int i = 0; i < 4; i++) {
+            int v = nb[i];
+            if (v < 0 || t->node_of[v] < 0 || !left[t->node_of[v]]) continue;
+            double key = unvisited_nbrs(t, v, left) - (i == dir ? 0.25 : 0.0) + (jitter ? 0.6 * rand01(&t->rng) : 0.0);
+            if (key < bk) { bk = key; best = t->node_of[v]; bdir = i; }
+        }
+        if (best < 0) { /* stuck: the nearest unvisited node by BFS over flyable cells */
+            int32_t tk = ++g->tick;
+            int head = 0, tail = 0, found_d = -1;
+            g->queue[tail++] = c;
+            g->stamp[c] = tk;
+            g->parent[c] = 0;
+            while (head < tail) {
+                int u = g->queue[head++], ux = u % W, uy = u / W, d = g->parent[u];
+                if (found_d >= 0 && d >= found_d) break;
+                int nb2[4] = {uy + 1 < H ? u + W : -1, ux + 1 < W ? u + 1 : -1, uy > 0 ? u - W : -1, ux > 0 ? u - 1 : -1};
+                for (int i = 0; i < 4; i++) {
+                    int v = nb2[i];
+                    if (v < 0 || !g->pass[v] || g->stamp[v] == tk) continue;
+                    g->stamp[v] = tk;
+                    g->parent[v] = d + 1;
+                    g->queue[tail++] = v;
+                    int nv = t->node_of[v];
+                    if (nv >= 0 && left[nv]) {
+                        double key = unvisited_nbrs(t, v, left) + (jitter ? 0.6 * rand01(&t->rng) : 0.0);
+                        if (found_d < 0 || key < bk) { bk = key; best = nv; }
+                        found_d = d + 1;
+                    }
+                }
+            }
+            bdir = -1;
+            if (best < 0) { /* unreachable (the caller checks): append the rest in order */
+                for (int j = 0; j < m; j++)
+                    if (left[j]) { left[j] = 0; t->P[step++] = j; }
+                break;
+            }
+        }
+        left[best] = 0;
+        t->P[step] = best;
+        cur = best;
+        dir = bdir;
+    }
+    t->P[m] = t->dummy;
+}
+
+/* ---- kicks -------------------------------------------------------------------------------- */
+
+/* A kick's centre: a cell at (or near) the first transit after a random place in the walk.
+ * Only transits can be improved away, and a kick far from any is undone by the descent. */
+static int rand_node(Tour *t) {
+    int p = rand_int(&t->rng, 1, t->m), q = p;
+    while (q < t->n - 2 && DX(t, t->P[q], t->P[q + 1]) == 1) q++;
+    if (q >= t->n - 2) q = p;
+    int v = t->P[q + (int)(next_u64(&t->rng) & 1)];
+    if (v == t->dummy || v == 0) v = t->P[p];
+    if (next_u64(&t->rng) & 1) {
+        const int32_t *cl = t->cand + (size_t)v * K;
+        int c = cl[rand_int(&t->rng, 0, 4)];
+        if (c > 0) v = c;
+    }
+    return v;
+}
+
+static int near_of(Tour *t, int v) {
+    const int32_t *cl = t->cand + (size_t)v * K;
+    int cnt = 0;
+    while (cnt < K && cl[cnt] >= 0) cnt++;
+    return cnt ? cl[rand_int(&t->rng, 0, cnt)] : -1;
+}
+
+/* Segment swap among three near cells: P[..i] P[j+1..k] P[i+1..j] P[k+1..]. */
+static long kick_swap(Tour *t) {
+    int x = rand_node(t), y = near_of(t, x), z = y >= 0 ? near_of(t, (next_u64(&t->rng) & 1) ? x : y) : -1;
+    if (y < 0 || z < 0) return 0;
+    int p[3] = {t->pos[x], t->pos[y], t->pos[z]};
+    for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2 - a; b++)
+            if (p[b] > p[b + 1]) { int s = p[b]; p[b] = p[b + 1]; p[b + 1] = s; }
+    int i = p[0], j = p[1], k = p[2];
+    if (j <= i || k <= j || k > t->n - 2) return 0;
+    int32_t *P = t->P;
+    long delta = (long)DX(t, P[i], P[j + 1]) + DX(t, P[k], P[i + 1]) + DX(t, P[j], P[k + 1]) - DX(t, P[i], P[i + 1]) - DX(t, P[j], P[j + 1]) - DX(t, P[k], P[k + 1]);
+    int w = 0;
+    for (int q = j + 1; q <= k; q++) t->tmp[w++] = P[q];
+    for (int q = i + 1; q <= j; q++) t->tmp[w++] = P[q];
+    memcpy(P + i + 1, t->tmp, sizeof(int32_t) * (size_t)w);
+    reindex(t, i + 1, k);
+    touch_range(t, i + 1, k);
+    int v[6] = {P[i], P[i + 1], P[i + k - j], P[i + k - j + 1], P[k], P[k + 1]};
+    for (int q = 0; q < 6; q++) push(t, v[q]);
+    return delta;
+}
+
+/* Reverse the stretch between two near cells (a 2-opt that may lengthen). */
+static long kick_reverse(Tour *t) {
+    int x = rand_node(t), y = near_of(t, x);
+    if (y < 0) return 0;
+    int i = t->pos[x], j = t->pos[y];
+    if (i > j) { int s = i; i = j; j = s; }
+    if (j - i < 2 || j > t->n - 2) return 0;
+    int32_t *P = t->P;
+    int a = P[i], b = P[i + 1], c = P[j], d = P[j + 1];
+    long delta = (long)DX(t, a, c) + DX(t, b, d) - DX(t, a, b) - DX(t, c, d);
+    do_reverse(t, i + 1, j);
+    push(t, a); push(t, b); push(t, c); push(t, d);
+    return delta;
+}
+
+/* Ruin an area, one cell at a time: a random cell and some of its near cells each leave the
+ * walk and go back where they lengthen it least among the edges at their near cells (ties at
+ * random, never where it was). One cell moves by a shift between its old and new place only,
+ * so the kick stays local on any field (a remove-all-then-insert ruin shifts the whole tail). */
+static long kick_ruin(Tour *t) {
+    int want = rand_int(&t->rng, 3, 11), got = 0, out[16];
+    out[got++] = rand_node(t);
+    t->mark[out[0]] = 1;
+    for (int tries = 0; got < want && tries < 4 * want; tries++) {
+        int v = near_of(t, out[rand_int(&t->rng, 0, got)]);
+        if (v <= 0 || t->mark[v]) continue;
+        t->mark[v] = 1;
+        out[got++] = v;
+    }
+    for (int q = 0; q < got; q++) t->mark[out[q]] = 0;
+    int32_t *P = t->P;
+    long delta = 0;
+    for (int q = 0; q < got; q++) {
+        int x = out[q], p = t->pos[x];
+        int pre = P[p - 1], post = P[p + 1]; /* p >= 1 (not the start), p <= n - 2 (not the dummy) */
+        int gain = DX(t, pre, x) + DX(t, x, post) - DX(t, pre, post);
+        int bq = -1, bc = INF;
+        double bk = 1e18;
+        const int32_t *cl = t->cand + (size_t)x * K;
+        for (int ci = 0; ci < K && cl[ci] >= 0; ci++) {
+            int y = cl[ci], py = t->pos[y];
+            for (int e = py - 1; e <= py; e++) { /* edge (e, e+1) at y, not touching x */
+                if (e < 0 || e + 1 > t->n - 1 || e == p - 1 || e == p) continue;
+                int u = P[e], v = P[e + 1];
+                int c = DN(t, u, x) + DN(t, x, v) - DX(t, u, v);
+                double key = c + 0.9 * rand01(&t->rng);
+                if (c < INF / 2 && key < bk) { bk = key; bc = c; bq = e; }
+            }
+        }
+        if (bq < 0) continue;
+        delta += bc - gain;
+        do_move(t, p, p, bq, 0);
+        push(t, pre); push(t, post); push(t, x); push(t, P[t->pos[x] - 1]); push(t, P[t->pos[x] + 1]);
+    }
+    return delta;
+}
+
+/* ---- keep / undo -------------------------------------------------------------------------- */
+
+static void keep(Tour *t) {
+    if (t->hi >= t->lo) memcpy(t->bP + t->lo, t->P + t->lo, sizeof(int32_t) * (size_t)(t->hi - t->lo + 1));
+    t->lo = t->n;
+    t->hi = -1;
+}
+
+static void undo(Tour *t) {
+    if (t->hi >= t->lo) {
+        memcpy(t->P + t->lo, t->bP + t->lo, sizeof(int32_t) * (size_t)(t->hi - t->lo + 1));
+        reindex(t, t->lo, t->hi);
+    }
+    t->lo = t->n;
+    t->hi = -1;
+}
+
+static void keep_all(Tour *t) {
+    memcpy(t->bP, t->P, sizeof(int32_t) * (size_t)t->n);
+    t->lo = t->n;
+    t->hi = -1;
+}
+
+/* ---- expansion: the order into flown cells ----------------------------------------------- */
+
+/* Cells flown (start excluded) visiting the order in turn through shortest paths; a cell
+ * already flown over on the way is not flown to again (never longer: triangle inequality).
+ * Returns the length, or -3 if out_cap is too small. */
+static long expand(Tour *t, int32_t *out, long out_cap) {
+    Grid *g = t->g;
+    int W = g->W, H = g->H;
+    uint8_t *done = t->mark;
+    memset(done, 0, (size_t)t->n);
+    done[0] = 1;
+    long L = 0;
+    int cur = t->cell[0];
+    for (int i = 1; i < t->n; i++) {
+        int v = t->P[i];
+        if (v == t->dummy || done[v]) continue;
+        int target = t->cell[v];
+        /* BFS from target back towards cur, so the parent chain runs cur -> target */
+        int32_t tk = ++g->tick;
+        int head = 0, tail = 0, hit = 0;
+        g->queue[tail++] = target;
+        g->stamp[target] = tk;
+        g->parent[target] = -1;
+        while (head < tail && !hit) {
+            int u = g->queue[head++], ux = u % W, uy = u / W;
+            int nb[4] = {uy + 1 < H ? u + W : -1, ux + 1 < W ? u + 1 : -1, uy > 0 ? u - W : -1, ux > 0 ? u - 1 : -1};
+            for (int k = 0; k < 4; k++) {
+                int w = nb[k];
+                if (w < 0 || !g->pass[w] || g->stamp[w] == tk) continue;
+                g->stamp[w] = tk;
+                g->parent[w] = u;
+                if (w == cur) { hit = 1; break; }
+                g->queue[tail++] = w;
+            }
+        }
+        if (!hit) return -1;
+        for (int u = g->parent[cur]; u >= 0; u = g->parent[u]) {
+            if (L >= out_cap) return -3;
+            out[L++] = u;
+            int nu = t->node_of[u];
+            if (nu >= 0) done[nu] = 1;
+        }
+        cur = target;
+    }
+    return L;
+}
+
+/* ---- the search --------------------------------------------------------------------------- */
+
+/* Candidate lists: the K nearest other nodes of each node, -1 padded; drawn from the map's
+ * nearest cells (cells already covered are not nodes), the whole window when too few are. */
+static void build_cands(Tour *t) {
+    Grid *g = t->g;
+    int W = g->W, H = g->H;
+    for (int v = 0; v < t->n; v++) {
+        int32_t *row = t->cand + (size_t)v * K;
+        for (int i = 0; i < K; i++) row[i] = -1;
+        if (v == t->dummy) continue;
+        int c = t->cell[v], have = 0;
+        const int32_t *cc = g->ccand + (size_t)c * KC;
+        for (int i = 0; i < KC && cc[i] >= 0 && have < K; i++) {
+            int u = t->node_of[cc[i]];
+            if (u >= 0) row[have++] = u;
+        }
+        if (have >= K / 2 || (KC > 0 && cc[KC - 1] < 0)) continue;
+        /* sparse nodes around (most cells covered already): scan the window */
+        int cx = c % W, cy = c / W, dist[K];
+        have = 0;
+        const uint8_t *w = g->win + (size_t)c * SS;
+        for (int l = 0; l < SS; l++) { /* insertion-sorted by distance */
+            int d = w[l];
+            if (d == 0 || d > R || (have == K && d >= dist[K - 1])) continue;
+            int gx = cx + l % S - R, gy = cy + l / S - R;
+            if (gx < 0 || gx >= W || gy < 0 || gy >= H) continue;
+            int u = t->node_of[gy * W + gx];
+            if (u < 0) continue;
+            int q = have < K ? have++ : K - 1;
+            while (q > 0 && dist[q - 1] > d) { row[q] = row[q - 1]; dist[q] = dist[q - 1]; q--; }
+            row[q] = u;
+            dist[q] = d;
+        }
+    }
+}
+
+static void tour_free(Tour *t) {
+    free(t->cell); free(t->nx); free(t->ny); free(t->node_of); free(t->cand); free(t->P); free(t->pos); free(t->tmp);
+    free(t->bP); free(t->queue); free(t->inq); free(t->mark); free(t->slots);
+}
+
+/* A covering walk from start over every cell with need[c] != 0 (each reachable from start over
+ * flyable cells: the caller checks), best found before the budget ends.
+ *   g          sp_grid_new's handle; need: W x H flags; start: a flyable cell index
+ *   warm       cells in walk order (a previous walk's first visits) to start from, or NULL:
+ *              cells that are not to cover (or repeated) are skipped, missing ones appended
+ *   restarts   Warnsdorff constructions descended (the first without random ties)
+ *   kicks      iterated-local-search kicks after them (the budget usually ends them first)
+ *   out        the flown cells (start excluded), out_cap at most
+ *   stats      (if not NULL) 8 slots: constructed length, descended length, final length,
+ *              kicks tried, kicks kept, far BFS runs, nodes, microseconds of set-up
+ * Returns the walk's length in moves, -1 on bad input, -2 out of memory, -3 out_cap too small. */
+long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *warm, int warm_len, int restarts, long kicks,
+                  double budget_s, uint64_t seed, int32_t *out, long out_cap, int64_t *stats) {
+    Grid *g = handle;
+    double t0 = sp_now(), deadline = t0 + budget_s;
+    if (!g || !need || !out || start < 0 || start >= g->N || !g->pass[start]) return -1;
+    Tour T = {0};
+    Tour *t = &T;
+    t->g = g;
+    t->deep = 1;
+    t->rng = seed;
+    int m = 1;
+    for (int c = 0; c < g->N; c++)
+        if (need[c] && g->pass[c] && c != start) m++;
+    t->m = m, t->n = m + 1, t->dummy = m;
+    size_t n = (size_t)t->n;
+    t->cell = malloc(n * sizeof(int32_t));
+    t->nx = malloc(n * sizeof(int32_t));
+    t->ny = malloc(n * sizeof(int32_t));
+    t->node_of = malloc((size_t)g->N * sizeof(int32_t));
+    t->cand = malloc(n * K * sizeof(int32_t));
+    t->P = malloc(n * sizeof(int32_t));
+    t->pos = malloc(n * sizeof(int32_t));
+    t->tmp = malloc(n * sizeof(int32_t));
+    t->bP = malloc(n * sizeof(int32_t));
+    t->queue = malloc((n + 1) * sizeof(int32_t));
+    t->inq = calloc(n, 1);
+    t->mark = calloc(n, 1);
+    t->slot_mask = (1u << 16) - 1;
+    t->slots = malloc(((size_t)t->slot_mask + 1) * sizeof(Slot));
+    long result = -2;
+    int32_t *best = malloc(n * sizeof(int32_t));
+    if (!t->cell || !t->nx || !t->ny || !t->node_of || !t->cand || !t->P || !t->pos || !t->tmp || !t->bP || !t->queue || !t->inq || !t->mark || !t->slots || !best) goto done;
+    for (uint32_t i = 0; i <= t->slot_mask; i++) t->slots[i].key = UINT64_MAX;
+    for (int c = 0; c < g->N; c++) t->node_of[c] = -1;
+    t->cell[0] = start;
+    t->node_of[start] = 0;
+    for (int c = 0, k = 1; c < g->N; c++)
+        if (need[c] && g->pass[c] && c != start) { t->cell[k] = c; t->node_of[c] = k++; }
+    t->cell[m] = -1;
+    for (int v = 0; v < m; v++) { t->nx[v] = t->cell[v] % g->W; t->ny[v] = t->cell[v] / g->W; }
+    t->nx[m] = t->ny[m] = 0;
+    build_cands(t);
+    int64_t st[8] = {0};
+    st[6] = m;
+    st[4] = 0;
+    long best_len = -1;
+    if (m == 1) {
+        result = 0;
+        goto done;
+    }
+    int starts = restarts + (warm != NULL);
+    if (starts < 1) starts = 1;
+    double setup_end = sp_now();
+    st[7] = (int64_t)((setup_end - t0) * 1e6);
+    for (int r = 0; r < starts; r++) {
+        if (r > 0 && sp_now() > deadline) break;
+        if (warm != NULL && r == 0) { /* the previous walk: its cells in order, then any left */
+            memset(t->mark, 0, n);
+            int w = 0;
+            t->P[w++] = 0;
+            t->mark[0] = 1;
+            for (int i = 0; i < warm_len; i++) {
+                int c = warm[i];
+                if (c < 0 || c >= g->N) continue;
+                int v = t->node_of[c];
+                if (v < 0 || t->mark[v]) continue;
+                t->mark[v] = 1;
+                t->P[w++] = v;
+            }
+            for (int v = 1; v < m; v++)
+                if (!t->mark[v]) t->P[w++] = v;
+            t->P[w] = t->dummy;
+        } else {
+            greedy(t, (warm != NULL ? r - 1 : r) > 0);
+        }
+        reindex(t, 0, t->m);
+        long L0 = walk_len(t);
+        if (r == 0) st[0] = L0;
+        if (warm != NULL && r == 0) { /* a descended walk minus its head: only the head is new */
+            t->deep = 0;
+            for (int i = 0; i < 4 && i < t->n; i++) push(t, t->P[i]);
+        } else {
+            t->deep = 1;
+            queue_transits(t);
+        }
+        long L = L0 + descend(t, deadline);
+        if (best_len < 0 || L < best_len) {
+            best_len = L;
+            memcpy(best, t->P, n * sizeof(int32_t));
+        }
+        if (best_len == m - 1) break;
+    }
+    st[1] = best_len;
+    t->deep = 0; /* kicks: the cheaper moves only (more kicks per second beat deeper descents) */
+    memcpy(t->P, best, n * sizeof(int32_t));
+    reindex(t, 0, t->m);
+    keep_all(t);
+    memset(t->mark, 0, n);
+    long cur = best_len;
+    for (long kk = 0; kk < kicks && cur > m - 1; kk++) {
+        if ((kk & 31) == 0 && sp_now() > deadline) break;
+        double r = rand01(&t->rng);
+        long d = r < 0.4 ? kick_ruin(t) : r < 0.75 ? kick_swap(t) : kick_reverse(t);
+        d += descend(t, deadline);
+        st[3]++;
+        if (d <= 0) {
+            cur += d;
+            keep(t);
+            if (d < 0) st[4]++;
+        } else {
+            undo(t);
+        }
+    }
+    st[2] = cur;
+    result = expand(t, out, out_cap);
+    st[5] = t->far_bfs;
+    if (stats)
+        for (int i = 0; i < 8; i++) stats[i] = st[i];
+done:
+    tour_free(t);
+    free(best);
+    return result;
+}

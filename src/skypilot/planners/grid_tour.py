@@ -1,0 +1,122 @@
+"""Covering walks on large grids in C without the all-pairs closure (src/skypilot/native/grid_tour.c).
+
+``grid_handle(grid, no_fly)`` builds (and caches) the kernel's per-map window table: exact
+distances between cells up to 7 steps apart, one small BFS per cell (O(cells), about 2 MB at
+100 x 100). ``covering_walk`` then searches a walk from the start over the cells asked for:
+Warnsdorff construction, transit-removing 2-opt / Or-opt descents, iterated local search with
+local kicks, optionally warm-started from a previous walk. Returns None when the native library
+is not built (the caller decides what to do: see ``large_grid``).
+"""
+
+from __future__ import annotations
+
+import ctypes
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from skypilot import native
+from skypilot.grid import Cell, GridMap
+
+_U8P = np.ctypeslib.ndpointer(dtype=np.uint8, flags="C_CONTIGUOUS")
+_I32P = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
+_I64P = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
+_PLAN_ARGS = [ctypes.c_void_p, _U8P, ctypes.c_int, ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_long, ctypes.c_double,
+              ctypes.c_uint64, _I32P, ctypes.c_long, _I64P]
+_STATS = ("constructed", "descended", "searched", "kicks", "kicks_improved", "far_bfs", "nodes", "setup_us")
+_HANDLES: OrderedDict[tuple[GridMap, frozenset[Cell]], GridHandle] = OrderedDict()
+_HANDLES_KEPT = 4  # the mission map and a few no-fly variants
+
+
+def available() -> bool:
+    return native.function("sp_grid_plan", ctypes.c_long, _PLAN_ARGS) is not None
+
+
+class GridHandle:
+    """The kernel's window table for one flyable mask (freed with the object)."""
+
+    def __init__(self, fly: np.ndarray):
+        new = native.function("sp_grid_new", ctypes.c_void_p, [ctypes.c_int, ctypes.c_int, _U8P])
+        self._free = native.function("sp_grid_free", None, [ctypes.c_void_p])
+        if new is None or self._free is None:
+            raise RuntimeError("native grid kernels not built")
+        self.shape = fly.shape
+        self.fly = np.ascontiguousarray(fly, dtype=np.uint8)
+        self.ptr = new(int(fly.shape[1]), int(fly.shape[0]), self.fly)
+        if not self.ptr:
+            raise MemoryError(f"native grid kernel: no memory for a {fly.shape[1]} x {fly.shape[0]} map")
+
+    def __del__(self) -> None:
+        ptr, free = getattr(self, "ptr", None), getattr(self, "_free", None)
+        if ptr and free is not None:
+            free(ptr)
+            self.ptr = None
+
+
+def grid_handle(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> GridHandle | None:
+    """The cached handle for ``grid`` minus ``no_fly`` (None without the native library)."""
+    if not available():
+        return None
+    key = (grid, frozenset(no_fly))
+    hit = _HANDLES.get(key)
+    if hit is not None:
+        _HANDLES.move_to_end(key)
+        return hit
+    fly = ~grid.obstacles
+    for x, y in no_fly:
+        if grid.in_bounds((x, y)):
+            fly[y, x] = False
+    h = GridHandle(fly)
+    _HANDLES[key] = h
+    if len(_HANDLES) > _HANDLES_KEPT:
+        _HANDLES.popitem(last=False)
+    return h
+
+
+def clear_handles() -> None:
+    """Forget cached window tables (benchmarks time cold plans)."""
+    _HANDLES.clear()
+
+
+@dataclass(frozen=True)
+class GridWalk:
+    flat: np.ndarray  # flown cells as y * W + x (int32), start excluded, 4-connected
+    width: int
+    stats: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def moves(self) -> int:
+        return int(len(self.flat))
+
+    def cells(self) -> list[Cell]:
+        return list(zip((self.flat % self.width).tolist(), (self.flat // self.width).tolist()))
+
+
+def covering_walk(handle: GridHandle, need: np.ndarray, start: Cell, budget_s: float, seed: int = 0, warm: np.ndarray | None = None,
+                  restarts: int = 1, kicks: int = 1 << 40) -> GridWalk:
+    """A short walk from ``start`` over every cell where ``need`` (H x W bool) is set; every
+    such cell must be flyable and reachable from the start (the caller checks). ``warm``: a
+    previous walk's cells in order as y * W + x (start first or not), descended first."""
+    f = native.function("sp_grid_plan", ctypes.c_long, _PLAN_ARGS)
+    if f is None:
+        raise RuntimeError("native grid kernels not built")
+    H, W = handle.shape
+    if need.shape != (H, W):
+        raise ValueError(f"need mask is {need.shape[1]} x {need.shape[0]} but the map is {W} x {H}")
+    needs = np.ascontiguousarray(need, dtype=np.uint8)
+    s = int(start[1]) * W + int(start[0])
+    cap = 8 * int(needs.sum()) + 64
+    w = None if warm is None or len(warm) == 0 else np.ascontiguousarray(warm, dtype=np.int32)
+    for _ in range(3):  # the walk fits 8 moves per cell in practice; grow the buffer if not
+        out = np.empty(cap, dtype=np.int32)
+        st = np.zeros(8, dtype=np.int64)
+        L = f(handle.ptr, needs, s, None if w is None else w.ctypes.data, 0 if w is None else len(w), max(0, int(restarts)),
+              max(0, int(kicks)), max(0.0, float(budget_s)), int(seed) & (2**64 - 1), out, cap, st)
+        if L != -3:
+            break
+        cap *= 4
+    if L < 0:
+        raise RuntimeError({-1: "native grid walk: bad input (start not flyable?)", -2: "native grid walk: out of memory"}.get(int(L), f"native grid walk failed ({L})"))
+    return GridWalk(flat=out[:L].copy(), width=W, stats=dict(zip(_STATS, (int(v) for v in st))))

@@ -1,0 +1,166 @@
+"""Grounded plans on large fields: the grid kernel instead of the all-pairs closure.
+
+From ``LARGE_MIN_CELLS`` free cells on, a full-coverage grounded plan (c2 = 0) comes from
+``grid_tour`` (C, O(cells) memory): the closure the small-field search orders cells on is
+n^2 (72 M entries at 100 x 100) and took most of the time there. Same contract as the closure
+path: checked inputs (walled-in cells, start in no-fly, coverage shape), a 4-connected walk
+over free, non-no-fly cells that covers every reachable unvisited cell.
+
+Warm replanning: the planner keeps its last walk (``WarmWalk``, in the planner's memo). When
+the drone has flown the walk's first cells and everything left to cover is still ahead on it,
+the next plan starts from that remainder (the same walk minus its head) and only polishes it
+for ``WARM_BUDGET_S``: never longer than the remainder (the search keeps only walks that are
+not longer, and expanding an order through shortest paths never lengthens it).
+
+Without the native library: fields the closure still fits (``FALLBACK_MAX_CELLS``) go back to
+the closure search (slower, same kind of result); bigger ones get a clear error.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy import ndimage
+
+from skypilot.coverage import CoverageState, metrics_from_visits
+from skypilot.grid import Cell, GridError, GridMap, check_start
+from skypilot.planners.base import Plan
+from skypilot.planners import grid_tour
+
+LARGE_MIN_CELLS = 1500  # free cells from which grounded uses the grid kernel (10 x 10 .. 32 x 32: the closure search)
+FALLBACK_MAX_CELLS = 7000  # without the kernel: the closure search up to here (its n^2 memory), an error beyond
+WARM_BUDGET_S = 0.004  # polish of a warm-started replan
+WARM_MAX_SKIP = 8  # the drone may be this many cells along the old walk for it to be reused
+_FOUR = ndimage.generate_binary_structure(2, 1)
+_log = logging.getLogger(__name__)
+_warned = False
+
+
+def cold_budget_s(cells: int) -> float:
+    """Search seconds for a cold plan over ``cells`` cells to cover: 0.2 s at 64 x 64, 0.75 s
+    at 100 x 100 (15 % obstacles), at most 3 s (200 x 200)."""
+    return float(min(3.0, max(0.02, 0.75 * (cells / 8500) ** 1.4)))
+
+
+@dataclass
+class WarmWalk:
+    """The last large-field plan: what a replan may continue."""
+
+    grid: GridMap
+    no_fly: frozenset[Cell]
+    flat: np.ndarray  # start first, then the flown cells, as y * W + x
+
+
+def applies(planner: Any, grid: GridMap, spec: Any) -> bool:
+    """A large field and a plain full-coverage request (c2 = 0, no DR budget, no spec)."""
+    return (grid.free_count >= LARGE_MIN_CELLS and getattr(planner, "c2", 0) == 0 and getattr(planner, "c1", 1) > 0
+            and getattr(planner, "dr_budget", None) is None and spec is None)
+
+
+def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, start: Cell, spec: Any, horizon: int | None,
+               no_fly: frozenset[Cell], t0: float | None = None) -> Plan | None:
+    """The large-field plan for a GroundedPlanner, or None when the closure path should answer
+    (not a large field, or the kernel is missing on a field the closure fits)."""
+    global _warned
+    if not applies(planner, grid, spec):
+        return None
+    t0 = time.perf_counter() if t0 is None else t0
+    if not grid_tour.available():
+        if grid.free_count <= FALLBACK_MAX_CELLS:
+            if not _warned:
+                _warned = True
+                _log.warning("large field without the native grid kernel: the closure search plans it (slower; run scripts/build_native.sh)")
+            return None
+        raise GridError(f"a {grid.width} x {grid.height} field with {grid.free_count} free cells needs the native grid kernel "
+                        "(src/skypilot/native/lib missing: run scripts/build_native.sh)")
+    if horizon is not None and horizon < 1:
+        raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
+    start = check_start(grid, start)
+    no_fly = frozenset((int(x), int(y)) for x, y in no_fly if grid.in_bounds((int(x), int(y))))
+    if start in no_fly:
+        raise GridError(f"start {start} is inside the no-fly zone")
+    if coverage is None:
+        coverage = CoverageState.empty(grid)
+    elif coverage.visits.shape != grid.obstacles.shape:
+        raise GridError(f"coverage is {coverage.visits.shape[1]} x {coverage.visits.shape[0]} but the map is {grid.width} x {grid.height}")
+    if not planner.allow_unreachable:
+        _check_walled(grid, start)
+    fly = ~grid.obstacles
+    for x, y in no_fly:
+        fly[y, x] = False
+    labels, _ = ndimage.label(fly, structure=_FOUR)
+    comp = labels == labels[start[1], start[0]]
+    visited = coverage.visits > 0
+    need = comp & ~visited
+    need[start[1], start[0]] = False
+    cut_off = int((fly & ~comp & ~visited).sum())  # free cells the no-fly zone separates from the start
+    memo = planner._memo
+    warm = _warm_remainder(memo.get("large_grid"), grid, no_fly, start, need)
+    cells_left = int(need.sum())
+    if warm is not None:
+        budget = WARM_BUDGET_S
+    elif planner.time_budget_s is not None:
+        budget = planner.time_budget_s
+    else:
+        budget = cold_budget_s(cells_left)
+    handle = grid_tour.grid_handle(grid, no_fly)
+    assert handle is not None  # available() was checked
+    result = grid_tour.covering_walk(handle, need, start, budget, seed=planner.seed, warm=warm, restarts=0 if warm is not None else 1)
+    walk = result.cells()
+    memo.clear()  # the closure path's memo does not describe this walk
+    s_idx = start[1] * grid.width + start[0]
+    memo["large_grid"] = WarmWalk(grid, no_fly, np.concatenate(([s_idx], result.flat)).astype(np.int32))
+    visits = coverage.visits.astype(np.int64)
+    if visits[start[1], start[0]] == 0:
+        visits[start[1], start[0]] = 1
+    visits += np.bincount(result.flat, minlength=visits.size).reshape(visits.shape)
+    m = metrics_from_visits(grid, visits, len(walk))
+    label = "kept the previous walk, polished" if warm is not None else "shortest covering walk found (large-field search)"
+    if not walk:
+        label = "nothing left to cover"
+    why = f"{label}: {len(walk)} moves, CR {m.coverage_rate:.1%}, DR {m.duplicate_rate:.1%}"
+    if cut_off > 0:
+        why += f"; {cut_off} free cell(s) cut off by the no-fly zone"
+    return Plan(
+        cells=list(walk) if horizon is None else list(walk[:horizon]),
+        planner=planner.name,
+        latency_s=time.perf_counter() - t0,
+        predicted_coverage_rate=m.coverage_rate,
+        predicted_duplicate_rate=m.duplicate_rate,
+        score=float(planner.c1 * m.coverage_rate),
+        explanation=why,
+        start=start,
+        extras={"walk_length": len(walk), "c1": planner.c1, "c2": planner.c2, "search": "grid_tour", "warm": warm is not None,
+                "previous_remainder": None if warm is None else len(warm) - 1, **{f"grid_{k}": v for k, v in result.stats.items()}},
+    )
+
+
+def _check_walled(grid: GridMap, start: Cell) -> None:
+    """Free cells the obstacles wall off from the start are a map problem (as in build_problem)."""
+    labels, parts = ndimage.label(~grid.obstacles, structure=_FOUR)
+    if parts <= 1:
+        return
+    ys, xs = np.nonzero(~grid.obstacles & (labels != labels[start[1], start[0]]))
+    shown = ", ".join(str((int(x), int(y))) for x, y in list(zip(xs, ys))[:6])
+    more = f" and {len(xs) - 6} more" if len(xs) > 6 else ""
+    raise GridError(f"{len(xs)} free cell(s) unreachable from start {start}: {shown}{more} (walled in by obstacles)")
+
+
+def _warm_remainder(prev: WarmWalk | None, grid: GridMap, no_fly: frozenset[Cell], start: Cell, need: np.ndarray) -> np.ndarray | None:
+    """The previous walk from the drone's cell on (y * W + x), if the drone is on it (within
+    WARM_MAX_SKIP cells of its head) and every cell still to cover lies ahead on it."""
+    if prev is None or prev.no_fly != no_fly or not (prev.grid is grid or prev.grid == grid):
+        return None
+    at = np.flatnonzero(prev.flat[: WARM_MAX_SKIP + 1] == start[1] * grid.width + start[0])
+    if at.size == 0:
+        return None
+    rest = prev.flat[int(at[0]):]
+    ahead = np.zeros(need.size, dtype=bool)
+    ahead[rest] = True
+    if (need.ravel() & ~ahead).any():
+        return None
+    return rest
