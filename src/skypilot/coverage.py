@@ -150,6 +150,17 @@ def evaluate_trajectory(grid: GridMap, trajectory: Sequence[Cell], coverage: Cov
     return metrics_from_visits(grid, visits, max(len(trajectory) - 1, 0), collisions, jumps)
 
 
+def reachable_coverage_rate(grid: GridMap, trajectory: Sequence[Cell], start: Cell,
+                            no_fly: Collection[Cell] = ()) -> float:
+    """CR over the free cells a mission can reach: those 4-connected to ``start`` without
+    entering ``no_fly`` (an obstacle found in flight may wall some in; no plan can cover them)."""
+    reach = grid.reachable_from((int(start[0]), int(start[1])), blocked=no_fly)
+    if not reach:
+        return 0.0
+    flown = {(int(c[0]), int(c[1])) for c in trajectory}
+    return len(reach & flown) / len(reach)
+
+
 def validate_plan(grid: GridMap, start: Cell, cells: Sequence[Cell], no_fly: Collection[Cell] = ()) -> list[str]:
     """Hard constraints of a plan that starts at ``start`` and flies ``cells`` (start NOT
     included). Returns [] when valid, else messages usable as the paper's feedback ``f``, e.g.

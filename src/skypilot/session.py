@@ -129,16 +129,17 @@ class PlanningSession:
             return PlanResult(False, "no pose received yet (/skypilot/pose)")
         coverage = self.coverage if self.coverage is not None else CoverageState.empty(self.grid)
         no_fly = self.no_fly()
+        grid = reachable_grid(self.grid, self.pose)
         started = time.perf_counter()
         try:
             plan = self.planner.plan(
-                self.grid, coverage, self.pose, spec=self.spec, horizon=horizon, no_fly=no_fly
+                grid, coverage, self.pose, spec=self.spec, horizon=horizon, no_fly=no_fly
             )
         except ValueError as exc:
             return PlanResult(False, f"planner {self.planner_name} failed: {exc}")
         plan.latency_s = time.perf_counter() - started
         # Nothing leaves this session without the validator's say-so.
-        errors = validate_plan(self.grid, self.pose, plan.cells, no_fly=no_fly)
+        errors = validate_plan(grid, self.pose, plan.cells, no_fly=no_fly)
         if errors:
             return PlanResult(False, "; ".join(errors[:5]), plan=plan)
         self.plans_made += 1
@@ -152,6 +153,21 @@ class PlanningSession:
             spec_json=self.spec_json,
             compliance=_compliance(self.spec, self.grid, self.pose, plan),
         )
+
+
+def reachable_grid(grid: GridMap, start: Cell) -> GridMap:
+    """The map the planners see: free cells that cannot be reached from ``start`` (walled in by
+    an obstacle the radar found) are obstacles too, so that CR counts only reachable free cells
+    and the planners, which refuse walled-in cells as a map error, still plan the rest."""
+    if not grid.is_free(start):
+        return grid
+    reach = grid.reachable_from(start)
+    if len(reach) == grid.free_count:
+        return grid
+    walled = ~grid.obstacles.copy()
+    for x, y in reach:
+        walled[y, x] = False
+    return GridMap(obstacles=grid.obstacles | walled, resolution=grid.resolution, origin=grid.origin)
 
 
 def _configured_planner(name: str, params: dict[str, object]) -> Planner:

@@ -7,6 +7,12 @@ distance field, rho a robust loss (beams that hit something not on the map shoul
 fix). An optional correlative search over a window around the prior seeds the solver, since
 gradient methods only converge from about a cell away (hector, Cartographer, LaMa all say so).
 
+Beams that hit something the prior map does not know (an unmapped obstacle) end well inside
+the map's free space: their residual is a large positive distance. They are counted as
+``unmapped`` returns, left out of the fit (a second, trimmed solve) and out of the inlier ratio,
+so a pole next to the vehicle costs the fix a few beams instead of rejecting it; a scan where
+more than ``max_unmapped_ratio`` of the returns are such is still refused.
+
 The covariance is s^2 (J^T J)^-1 with s^2 the residual variance over inliers, floored at the
 radar's range noise: the Gauss-Newton estimate, large along directions the scan cannot see (a
 corridor) rather than silently small, and never tighter than the sensor.
@@ -38,6 +44,8 @@ class MatcherConfig:
     search_step_m: float = 0.1
     max_iterations: int = 50
     range_sigma_m: float = 0.02    # floor of the residual sigma: a perfect fit is not a perfect fix
+    unmapped_m: float = 0.5        # residual above this (endpoint deep in the map's free space): an unmapped return
+    max_unmapped_ratio: float = 0.6  # more unmapped returns than this share: the scan is refused
 
 
 @dataclass(frozen=True)
@@ -49,6 +57,7 @@ class LocalizationResult:
     beams: int                     # valid returns used
     inliers: int
     iterations: int
+    unmapped: int = 0              # returns from things the prior map does not know (left out)
 
     @property
     def position(self) -> tuple[float, float]:
@@ -92,8 +101,8 @@ def localize(sdf: SignedDistanceField, scan: Scan, yaw: float, prior_xy: tuple[f
     return _solve(sdf, pts, _correlative_seed(sdf, pts, prior, cfg), cfg)
 
 
-def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig) -> LocalizationResult:
-    sol = least_squares(
+def _fit(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig):
+    return least_squares(
         lambda p: sdf(pts + p),
         x0,
         jac=lambda p: sdf.gradient(pts + p),
@@ -102,12 +111,30 @@ def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Match
         max_nfev=cfg.max_iterations,
         method="trf",
     )
+
+
+def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig) -> LocalizationResult:
+    sol = _fit(sdf, pts, x0, cfg)
+    nfev = int(sol.nfev)
     residuals = sdf(pts + sol.x)
+    unmapped = residuals > cfg.unmapped_m
+    if unmapped.any() and (~unmapped).sum() >= cfg.min_beams:
+        # Trimmed refit without the unmapped returns: soft-L1 bounds their pull, but a cluster
+        # of them on one side still biases the fix by centimetres.
+        sol = _fit(sdf, pts[~unmapped], sol.x, cfg)
+        nfev += int(sol.nfev)
+        residuals = sdf(pts + sol.x)
+        unmapped = residuals > cfg.unmapped_m
+    n_unmapped = int(unmapped.sum())
+    if n_unmapped > cfg.max_unmapped_ratio * len(pts):
+        raise LocalizationError(f"scan does not fit the map: {n_unmapped} of {len(pts)} returns are "
+                                f"more than {cfg.unmapped_m} m from any obstacle face (unmapped)")
     inlier = np.abs(residuals) < cfg.inlier_m
     n_in = int(inlier.sum())
-    if n_in < max(cfg.min_beams, cfg.min_inlier_ratio * len(pts)):
+    if n_in < max(cfg.min_beams, cfg.min_inlier_ratio * (len(pts) - n_unmapped)):
         raise LocalizationError(
             f"scan does not fit the map: {n_in} of {len(pts)} beams within {cfg.inlier_m} m of an obstacle face"
+            + (f" ({n_unmapped} unmapped returns left out)" if n_unmapped else "")
         )
     rmse = float(np.sqrt(np.mean(residuals[inlier] ** 2)))
     if rmse > cfg.max_rmse_m:
@@ -118,5 +145,5 @@ def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Match
     covariance = max(s2, cfg.range_sigma_m**2) * np.linalg.inv(jac.T @ jac + 1e-6 * np.eye(2))
     return LocalizationResult(
         x=float(sol.x[0]), y=float(sol.x[1]), covariance=covariance, rmse_m=rmse,
-        beams=len(pts), inliers=n_in, iterations=int(sol.nfev),
+        beams=len(pts), inliers=n_in, iterations=nfev, unmapped=n_unmapped,
     )

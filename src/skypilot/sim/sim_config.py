@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from skypilot.grid import GridMap
 from skypilot.mavlink import px4
 from skypilot.mavlink.frames import GeoPoint
 from skypilot.mavlink.mission import MissionItem
@@ -75,6 +76,10 @@ class SimConfig:
     battery_drain_pct_s: float = 0.02
     signing_key_file: str = ""
     params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
+    # The world as it is (the truth map, unmapped obstacles included): flying into one of its
+    # obstacle cells counts a collision (``collisions``). None: no world, nothing to hit.
+    truth_map: GridMap | None = None
+    truth_home_enu: tuple[float, float] = (0.0, 0.0)  # ENU metres of home (NED 0, 0) on truth_map
 
     def validate(self) -> None:
         """Every setting finite and in range (ValidationError naming it): a NaN time scale
@@ -96,6 +101,10 @@ class SimConfig:
         check_int("max_mission_items", self.max_mission_items, 1, 65535)
         check_int("reached_repeats", self.reached_repeats, 0, 100)
         check_number("battery_drain_pct_s", self.battery_drain_pct_s, 0.0, 100.0)
+        if self.truth_map is not None and not isinstance(self.truth_map, GridMap):
+            raise ValidationError(f"truth_map must be a GridMap, got {type(self.truth_map).__name__}")
+        for i, v in enumerate(self.truth_home_enu):
+            check_number(f"truth_home_enu[{i}]", v, -1e7, 1e7)
         unknown = set(self.params) - set(DEFAULT_PARAMS)
         if unknown:
             raise ValidationError(f"unknown sim parameters: {sorted(unknown)}")

@@ -11,6 +11,28 @@ from skypilot.mavlink.mission import MissionItem
 class PhysicsMixin:
     """Timers, failsafes, kinematics and mission progress (mixed into ``SimVehicle``)."""
 
+    # Collisions with the truth map (SimConfig.truth_map): entries into an obstacle cell while
+    # airborne, and the cells entered. Class defaults, so the vehicle's constructor needs no change.
+    collisions: int = 0
+    collision_cells: tuple = ()
+    _in_obstacle: bool = False
+
+    def _check_collision(self, now: float) -> None:
+        truth = self.config.truth_map
+        if truth is None:
+            return
+        east = self.config.truth_home_enu[0] + self.pos[1]  # NED -> ENU on the map
+        north = self.config.truth_home_enu[1] + self.pos[0]
+        cell = (math.floor((east - truth.origin[0]) / truth.resolution),
+                math.floor((north - truth.origin[1]) / truth.resolution))
+        inside = truth.in_bounds(cell) and not truth.is_free(cell) and not self.landed
+        if inside and not self._in_obstacle:
+            self.collisions += 1
+            self.collision_cells = (*self.collision_cells, cell)
+            self.events.append((now, f"collision in {cell}"))
+            self._text(f"Collision: vehicle entered obstacle cell {cell}", 2)
+        self._in_obstacle = inside
+
     # --- timers ---
     def _service_timers(self, now: float) -> None:
         up = self._upload
@@ -93,6 +115,7 @@ class PhysicsMixin:
                   > self.param("COM_DISARM_PRFLT")):
                 self._disarm("auto disarm: no takeoff")
         self._check_geofence()
+        self._check_collision(now)
 
     def _check_geofence(self) -> None:
         limit = self.param("GF_MAX_HOR_DIST")
