@@ -9,6 +9,11 @@ The operator's part is scripted: publish the instruction, take off, start, watch
 map until the mission's cells are covered, land. It prints a summary (CR, DR, collisions,
 localization error, plans) and writes the flown path as a PNG. Exit 0 when the field was
 covered with no collision and no geofence breach.
+
+``--unmapped X,Y;X,Y``: the world has obstacles the prior map does not know. radar_sim scans
+them and the vehicle collides with them (collisions are counted against this truth map); the
+coverage mapper must detect them from the scans and the planner fly round them. CR then counts
+the free cells reachable in the truth map, and the picture shows the detected cells.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import math
 import sys
 import threading
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,9 +32,12 @@ import rclpy
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
 from skypilot.grid import Cell, GridMap, load_map
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
+from skypilot.perception.evaluation import unmapped_outcomes
+from skypilot.perception.picture import plot_detections
+from skypilot.perception.world import parse_cells, reachable_free, with_obstacles
 from skypilot.render import plot_mission, render_plan
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
@@ -58,6 +67,12 @@ class MissionReport:
     vehicle_mode: str
     no_fly_entries: int = 0
     messages: list[str] = field(default_factory=list)
+    # radar perception (--unmapped): the truth map's extra cells and how each was met
+    unmapped: list[Cell] = field(default_factory=list)
+    detections: list[dict] = field(default_factory=list)
+    obstacle_replans: int = 0
+    reachable_coverage_rate: float = 0.0
+    map_obstacle_entries: int = 0  # the mapper's count, against its own (updated) map
 
 
 class Operator(Node):
@@ -108,16 +123,20 @@ def _call(node: Node, srv_type, name: str, request, timeout_s: float = 15.0):
 def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
                 timeout_s: float, out_dir: Path | None, no_fly: frozenset[Cell] = frozenset(),
                 quiet: bool = False, planner: str = "mission", model_dir: str = "",
-                record: str = "mcap") -> MissionReport:
+                record: str = "mcap", unmapped: Sequence[Cell] = ()) -> MissionReport:
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
         raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
+    world = with_obstacles(grid, unmapped)  # the truth map; the graph plans on ``grid``
+    if not world.is_free(start):
+        raise ValueError(f"start cell {start} is one of the unmapped obstacles")
     # The field's geodetic origin is PX4 SITL's home; the vehicle stands in the start cell.
     field_frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
     sx, sy = grid.cell_center(start)
     home_lat, home_lon = field_frame.enu_to_geo(sx, sy)
     sim = SimVehicle(SimConfig(url="udpin:127.0.0.1:0", home=GeoPoint(home_lat, home_lon, PX4_SITL_HOME.alt_m),
-                               max_speed_m_s=speed, time_scale=time_scale)).start()
+                               max_speed_m_s=speed, time_scale=time_scale, truth_map=world,
+                               truth_home_enu=(sx, sy))).start()
     rclpy.init()
     flat_no_fly = [v for c in sorted(no_fly) for v in c] or [-1, -1]
     nodes = [
@@ -126,7 +145,8 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                                          Parameter("no_fly_cells", value=flat_no_fly),
                                          Parameter("planner", value=planner),
                                          Parameter("model_dir", value=model_dir)]),
-        RadarSimNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0)]),
+        RadarSimNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0),
+                                          Parameter("unmapped_cells", value=[v for c in unmapped for v in c] or [-1, -1])]),
         RadarLocalizerNode(parameter_overrides=[Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
                                                 Parameter("max_speed_m_s", value=speed * time_scale),
                                                 Parameter("prior_topic", value="/skypilot/vehicle_pose")]),
@@ -173,7 +193,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         # What the mission needs covered: the free cells minus every no-fly cell, configured
         # or from the instruction, as the planner understood it.
         mission_no_fly = planner.session.no_fly()
-        required = len(set(grid.free_cells()) - mission_no_fly)
+        required = len(reachable_free(world, start, mission_no_fly))  # what the world lets it reach
         bar = tqdm(total=100, desc="coverage", unit="%", disable=quiet, leave=False)
         deadline = t0 + timeout_s
         while time.monotonic() < deadline:
@@ -214,20 +234,27 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             recorder.close(grid, map_yaml, recorded_mission)
     trajectory = list(nodes[0].tracker.trajectory) if nodes[0].tracker else []
     metrics = evaluate_trajectory(grid, trajectory) if trajectory else None
-    collisions = nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0
+    collisions = sim.collisions  # the vehicle's true position in an obstacle cell of the truth map
+    reach_cr = reachable_coverage_rate(world, trajectory, start, mission_no_fly) if trajectory else 0.0
     report = MissionReport(
-        covered=bool(metrics and metrics.coverage_rate >= required / grid.free_count - 1e-9),
+        covered=reach_cr >= 1.0 - 1e-9,
         coverage_rate=metrics.coverage_rate if metrics else 0.0,
         duplicate_rate=metrics.duplicate_rate if metrics else 0.0,
         trajectory=trajectory, collisions=collisions, plans=operator.plans,
         elapsed_s=time.monotonic() - t0, max_localization_error_m=worst_error,
         vehicle_mode=mode, messages=messages,
-        no_fly_entries=sum(1 for c in trajectory if c in mission_no_fly))
+        no_fly_entries=sum(1 for c in trajectory if c in mission_no_fly),
+        unmapped=sorted(set(unmapped)), obstacle_replans=planner.obstacle_replans, reachable_coverage_rate=reach_cr,
+        detections=[o.as_dict() for o in unmapped_outcomes(unmapped, nodes[0].detection_log, trajectory)],
+        map_obstacle_entries=nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0)
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)
-        plot_mission(grid, trajectory, out_dir / "mission.png", no_fly=mission_no_fly,
-                     title=f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  "
-                           f"{len(trajectory) - 1} moves")
+        title = f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  {len(trajectory) - 1} moves"
+        if unmapped or nodes[0].detection_log:
+            plot_detections(grid, trajectory, out_dir / "mission.png", unmapped=unmapped, no_fly=mission_no_fly,
+                            detected={tuple(e["cell"]) for e in nodes[0].detection_log}, title=title)
+        else:
+            plot_mission(grid, trajectory, out_dir / "mission.png", no_fly=mission_no_fly, title=title)
         (out_dir / "mission.json").write_text(json.dumps({
             "map": map_yaml, "start": list(start), "instruction": instruction,
             "coverage_rate": report.coverage_rate, "duplicate_rate": report.duplicate_rate,
@@ -235,7 +262,10 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             "entered_no_fly": sorted({c for c in trajectory if c in mission_no_fly}),
             "collisions": collisions, "plans": report.plans, "elapsed_s": report.elapsed_s,
             "max_localization_error_m": worst_error, "trajectory": [list(c) for c in trajectory],
-            "valid": validate_plan(grid, trajectory[0], trajectory[1:]) == [] if trajectory else False,
+            "valid": validate_plan(world, trajectory[0], trajectory[1:]) == [] if trajectory else False,
+            "unmapped": [list(c) for c in report.unmapped], "detections": report.detections,
+            "detection_log": nodes[0].detection_log, "obstacle_replans": report.obstacle_replans,
+            "reachable_coverage_rate": reach_cr, "map_obstacle_entries": report.map_obstacle_entries,
         }, indent=2))
     return report
 
@@ -251,6 +281,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
     parser.add_argument("--planner", default="mission", help="planner backend (e.g. mission, llm)")
     parser.add_argument("--model-dir", default="", help="planner llm: the model directory")
+    parser.add_argument("--unmapped", default="", help="obstacle cells the prior map lacks, 'X,Y;X,Y'")
     parser.add_argument("--record", choices=("mcap", "sqlite3", "none"), default="mcap",
                         help="record the mission to OUT/bag (rosbag2; replay with `skypilot regress`)")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
@@ -259,12 +290,16 @@ def main(argv: list[str] | None = None) -> int:
         assert len(start) == 2
     except (ValueError, AssertionError):
         parser.error(f"--start must be X,Y integers, got {args.start!r}")
+    try:
+        unmapped = parse_cells(args.unmapped)
+    except ValueError as exc:
+        parser.error(f"--unmapped: {exc}")
     grid = load_map(args.map)
     print(f"simulated mission on {args.map} (planner {args.planner}): {grid.width} x {grid.height} cells of {grid.resolution} m, "
           f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
     report = run_mission(args.map, start, args.instruction, args.time_scale, args.speed,
                          args.timeout, Path(args.out), planner=args.planner, model_dir=args.model_dir,
-                         record="" if args.record == "none" else args.record)
+                         record="" if args.record == "none" else args.record, unmapped=unmapped)
     for line in report.messages:
         print(" ", line)
     if report.trajectory:
@@ -274,6 +309,13 @@ def main(argv: list[str] | None = None) -> int:
           f"no-fly entries {report.no_fly_entries}, "
           f"{report.plans} plans, worst localization error {report.max_localization_error_m:.2f} m, "
           f"vehicle {report.vehicle_mode}")
+    for d in report.detections:
+        when = (f"detected {d['distance_m']:.1f} m away, " + ("before" if d["detected_before_adjacent"] else "AFTER")
+                + " the vehicle was next to it") if d["detected"] else "NOT DETECTED"
+        print(f"  unmapped obstacle {tuple(d['cell'])}: {when}")
+    if unmapped:
+        print(f"  {report.obstacle_replans} replans for obstacles on the plan; CR of reachable free cells "
+              f"{report.reachable_coverage_rate:.2%}")
     print(f"wrote {args.out}/mission.png and {args.out}/mission.json"
           + (f"; the mission's bag: {args.out}/bag (skypilot regress {args.out}/bag --out out/regress)"
              if args.record != "none" else ""))

@@ -8,6 +8,12 @@ planar), /skypilot/map (OccupancyGrid, transient local) and /initialpose
 A scan that gives no trustworthy fix (too few returns, poor fit, no attitude near its stamp, a
 jump beyond ``max_jump_m``) publishes nothing: the last good pose stands and the rejection is
 counted and logged.
+
+Beams that hit obstacles the prior map does not know are outliers against its SDF: they are
+left out of the fit and counted (``unmapped_returns`` on /diagnostics). With
+``map_update_topic`` (default /skypilot/coverage_map) the localizer also adopts the obstacles
+radar perception has added to the coverage map (same size, resolution and origin as the map in
+force) and rebuilds its SDF, so those beams fit again.
 """
 
 from __future__ import annotations
@@ -23,7 +29,9 @@ from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot.localization.motion import MotionPrior
+from skypilot.grid import GridMap
 from skypilot.validation import check_origin
+from skypilot_msgs.msg import CoverageMap
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.geometry import yaw_of
@@ -52,6 +60,9 @@ class RadarLocalizerNode(Node):
         self.declare_parameter("max_attitude_skew_s", 0.15)  # scan and attitude stamps must agree
         self.declare_parameter("max_jump_m", 1.5)  # plus max_speed x time since the last fix
         self.declare_parameter("max_speed_m_s", 5.0)  # the vehicle's top speed: predicts and gates
+        self.declare_parameter("unmapped_m", 0.5)  # residual above this: a return from something not on the map
+        self.declare_parameter("max_unmapped_ratio", 0.6)  # more such returns: no fix
+        self.declare_parameter("map_update_topic", "/skypilot/coverage_map")  # "" = the prior map only
         self.limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
         p = lambda n: self.get_parameter(n).value  # noqa: E731
         num = lambda n, lo, hi, **kw: params.number(self, n, lo, hi, **kw)  # noqa: E731
@@ -59,7 +70,9 @@ class RadarLocalizerNode(Node):
         self.config = MatcherConfig(min_beams=params.integer(self, "min_beams", 1, 100_000),
                                     max_rmse_m=num("max_rmse_m", 0.0, 100.0, lo_open=True),
                                     search_radius_m=num("search_radius_m", 0.0, 10.0),
-                                    min_inlier_ratio=num("min_inlier_ratio", 0.0, 1.0))
+                                    min_inlier_ratio=num("min_inlier_ratio", 0.0, 1.0),
+                                    unmapped_m=num("unmapped_m", 0.0, 100.0, lo_open=True),
+                                    max_unmapped_ratio=num("max_unmapped_ratio", 0.0, 1.0))
         self.occupied_thresh = params.integer(self, "occupied_thresh", 1, 100)
         self.altitude_m = num("altitude_m", -1000.0, 1000.0)
         self.max_skew_ns = int(num("max_attitude_skew_s", 0.0, 60.0) * 1e9)
@@ -73,7 +86,10 @@ class RadarLocalizerNode(Node):
         self.rejected = params.RejectCounter()
         self.yaw: float | None = None
         self.sdf: SignedDistanceField | None = None
+        self.map_grid: GridMap | None = None  # the grid the SDF was built from
+        self.prior_grid: GridMap | None = None  # the map as received on /skypilot/map
         self.fixes = self.rejections = 0
+        self.unmapped_returns = 0
         self.health = Health(self)
         self.health.set(WARN, "waiting for /skypilot/map, /skypilot/attitude and a prior pose")
 
@@ -84,6 +100,8 @@ class RadarLocalizerNode(Node):
         self.create_subscription(LaserScan, "/skypilot/scan", self.on_scan, SENSOR)
         if p("prior_topic"):
             self.create_subscription(PoseStamped, p("prior_topic"), self.on_prior, SENSOR)
+        if p("map_update_topic"):
+            self.create_subscription(CoverageMap, p("map_update_topic"), self.on_map_update, LATCHED)
         self.create_timer(1.0, self.health.publish)
 
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -91,12 +109,34 @@ class RadarLocalizerNode(Node):
         try:
             grid = grid_from_occupancy(msg, self.occupied_thresh, self.limits)
             self.sdf = SignedDistanceField.from_grid(grid, limits=self.limits)
+            self.map_grid = self.prior_grid = grid
         except Exception as exc:  # noqa: BLE001 - ValueError, MemoryError, ...: the map in force stays
             self.rejected.add("maps")
             self.health.set(ERROR, f"map rejected: {exc}", **self.rejected.values())
             self.get_logger().error(f"map rejected: {exc}", throttle_duration_sec=2.0)
             return
         self.get_logger().info(f"SDF built for a {info.width} x {info.height} map")
+
+    def on_map_update(self, msg: CoverageMap) -> None:
+        """Obstacles radar perception added (or lifted): rebuild the SDF when they change."""
+        base = self.prior_grid
+        if base is None or self.map_grid is None:
+            return
+        try:
+            if (msg.width, msg.height) != (base.width, base.height) or abs(msg.resolution - base.resolution) > 1e-9 \
+                    or (msg.origin.position.x, msg.origin.position.y) != base.origin or len(msg.obstacles) != msg.width * msg.height:
+                return  # another map's coverage: not ours to merge
+            obstacles = np.asarray(msg.obstacles, dtype=bool).reshape(msg.height, msg.width)
+            if np.array_equal(obstacles, self.map_grid.obstacles):
+                return
+            grid = GridMap(obstacles=obstacles, resolution=base.resolution, origin=base.origin)
+            self.sdf = SignedDistanceField.from_grid(grid, limits=self.limits)
+            self.map_grid = grid
+        except Exception as exc:  # noqa: BLE001 - the SDF in force stays
+            self._reject_input("map_updates", f"map update rejected: {type(exc).__name__}: {exc}")
+            return
+        self.get_logger().info(f"SDF rebuilt with {int(obstacles.sum() - base.obstacles.sum())} "
+                               "obstacle cell(s) from radar perception")
 
     def on_attitude(self, msg: QuaternionStamped) -> None:
         yaw = yaw_of(msg.quaternion)
@@ -156,6 +196,7 @@ class RadarLocalizerNode(Node):
                          "from the last one (max_jump_m + max_speed_m_s x elapsed)")
             return
         self.fixes += 1
+        self.unmapped_returns += fix.unmapped
         self.motion.update(t, fix.x, fix.y)
         self.prior = fix.position
         out = PoseWithCovarianceStamped()
@@ -170,7 +211,7 @@ class RadarLocalizerNode(Node):
         out.pose.covariance = cov.ravel().tolist()
         self.pose_pub.publish(out)
         self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections,
-                        rmse_m=f"{fix.rmse_m:.3f}", beams=fix.beams)
+                        rmse_m=f"{fix.rmse_m:.3f}", beams=fix.beams, unmapped_returns=self.unmapped_returns)
 
     def _reject_input(self, what: str, why: str) -> None:
         self.rejected.add(what)

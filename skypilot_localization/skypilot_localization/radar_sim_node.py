@@ -4,6 +4,10 @@ Ray-casts the N-beam scan of the paper from the vehicle's reported pose on the f
 publishes it as sensor_msgs/LaserScan on /skypilot/scan, so that radar_localizer runs on the
 same input it gets in flight. Subscribes /skypilot/vehicle_pose (geometry_msgs/PoseStamped,
 ENU, from mavlink_bridge) and /skypilot/map (or loads ``map_yaml``).
+
+The world it scans may differ from the prior map the graph plans on: ``truth_map_yaml`` (a
+map file of the world as it is) replaces the map, and ``unmapped_cells`` (flat x, y pairs) adds
+obstacles the prior map does not know.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from sensor_msgs.msg import LaserScan
 from skypilot.grid import GridMap, load_map
+from skypilot.perception.world import flat_cells, with_obstacles
 from skypilot.sim.radar import RadarModel, simulate_scan
 from skypilot_common import params
 from skypilot_common.geometry import yaw_of
@@ -35,6 +40,8 @@ class RadarSimNode(Node):
         self.declare_parameter("noise_std_m", 0.02)
         self.declare_parameter("dropout", 0.02)  # share of beams returned as NaN
         self.declare_parameter("seed", 0)
+        self.declare_parameter("truth_map_yaml", "")  # the world as it is; "" = the prior map
+        self.declare_parameter("unmapped_cells", [-1, -1])  # flat x, y pairs added to it; (-1, -1) = none
         self.limits = params.declare_limits(self)
         p = lambda n: self.get_parameter(n).value  # noqa: E731
         self.model = RadarModel(beams=params.integer(self, "beams", 1, 100_000),
@@ -43,7 +50,9 @@ class RadarSimNode(Node):
                                 dropout=params.number(self, "dropout", 0.0, 1.0))
         self.rng = np.random.default_rng(params.integer(self, "seed", 0, 2**63 - 1))
         rate_hz = params.number(self, "rate_hz", 0.0, 1000.0, lo_open=True)
-        self.grid: GridMap | None = load_map(p("map_yaml"), self.limits) if p("map_yaml") else None
+        self.unmapped = flat_cells(p("unmapped_cells"))
+        world = p("truth_map_yaml") or p("map_yaml")
+        self.grid: GridMap | None = self._world(load_map(world, self.limits)) if world else None
         self.pose: PoseStamped | None = None
         self.scan_pub = self.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
         self.create_subscription(PoseStamped, "/skypilot/vehicle_pose", self.on_pose, SENSOR)
@@ -53,9 +62,12 @@ class RadarSimNode(Node):
 
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
-            self.grid = grid_from_occupancy(msg, limits=self.limits)
+            self.grid = self._world(grid_from_occupancy(msg, limits=self.limits))
         except Exception as exc:  # noqa: BLE001 - the map in force stays
             self.get_logger().error(f"map rejected: {exc}", throttle_duration_sec=2.0)
+
+    def _world(self, grid: GridMap) -> GridMap:
+        return with_obstacles(grid, self.unmapped) if self.unmapped else grid
 
     def on_pose(self, msg: PoseStamped) -> None:
         pos, q = msg.pose.position, msg.pose.orientation

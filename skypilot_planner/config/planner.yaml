@@ -37,6 +37,22 @@ coverage_mapper:
     publish_period_s: 1.0        # /diagnostics period
     hysteresis_m: 0.2            # a new cell counts once the pose is this far inside it (border jitter)
     vehicle_pose_topic: ""       # "" = radar fixes on /skypilot/pose; /skypilot/vehicle_pose = the autopilot's (RTK) pose
+    # radar perception (docs/perception.md): scans + poses -> log-odds occupancy -> new coverage obstacles
+    scan_topic: /skypilot/scan   # LaserScan to map from; "" = no perception (obstacles only from the map)
+    occupancy_resolution_m: 0.25 # pixel of the fine grid; must divide the coverage cell (2 m: 8 x 8 pixels)
+    p_hit: 0.7                   # inverse sensor model: P(occupied) where a beam ended ...
+    p_miss: 0.4                  # ... and where it crossed
+    p_min: 0.12                  # clamping of the log-odds, so a changed world can overturn old evidence
+    p_max: 0.97
+    occupied_thresh: 0.65        # P above: confidently occupied
+    free_thresh: 0.35            # P below: confidently free
+    no_return_clears: true       # +inf / max-range beams clear free space out to range_max (REP-117 "no return")
+    min_occupied_pixels: 3       # confidently occupied pixels that make a coverage cell an obstacle
+    allow_clearing_prior: false  # true: a prior-map obstacle seen free (clear_free_fraction, nothing occupied) is lifted
+    clear_free_fraction: 0.8
+    max_pose_outside_m: 10.0     # a scan pose farther than this outside the map is absurd: the scan is refused
+    max_scan_pose_skew_s: 0.005  # a scan is mapped with a pose stamped this close to it, else interpolated between the two either side
+    occupancy_publish_period_s: 1.0 # /skypilot/occupancy (the fine grid) period
     max_cells_per_side: 1024     # biggest map accepted (cells per side) ...
     max_cells: 262144            # ... (cells in all) ...
     max_memory_mb: 1024.0        # ... and memory; bigger maps are refused, counted on /diagnostics

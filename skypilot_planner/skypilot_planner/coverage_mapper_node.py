@@ -6,14 +6,30 @@ publishes it on /skypilot/map (nav2's map_server is the alternative on a full RO
 Publishes /skypilot/coverage_map (skypilot_msgs/CoverageMap, transient local) and
 /skypilot/coverage_grid (OccupancyGrid: obstacles 100, covered 0, not yet covered -1).
 Serves /skypilot/reset_coverage (std_srvs/Trigger).
+
+Radar perception (``scan_topic``, default /skypilot/scan): each LaserScan is paired with the
+pose of the same instant (the localizer stamps its fix with the scan's stamp) and folded into a
+log-odds occupancy grid finer than the coverage cells (``skypilot.perception``); a coverage
+cell enough of which is confidently occupied becomes an obstacle of the published CoverageMap
+and coverage grid at once, and the detection is logged and reported on /diagnostics. The fine
+grid is published on /skypilot/occupancy (OccupancyGrid, 0-100, -1 unknown) every
+``occupancy_publish_period_s``. Bad scans change nothing and are counted (``rejected_scans_*``).
 """
 
 from __future__ import annotations
 
+import math
+import time
+from collections import deque
+
+import numpy as np
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
+from rclpy.time import Time
+from sensor_msgs.msg import LaserScan
 from skypilot.grid import GridMap, load_map
+from skypilot.perception import ObstacleMapper, OccupancyConfig, PromotionConfig, ScanRejected, scan_from_fields
 from skypilot.tracker import CoverageTracker
 from skypilot_msgs.msg import CoverageMap
 from std_msgs.msg import Header
@@ -22,7 +38,8 @@ from std_srvs.srv import Trigger
 from skypilot_planner import conversions
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
-from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid
+from skypilot_common.geometry import yaw_of
+from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid, origin_pose
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 from skypilot_common.runner import run_node
@@ -39,6 +56,7 @@ class CoverageMapperNode(Node):
         self.declare_parameter("vehicle_pose_topic", "")
         self.declare_parameter("hysteresis_m", 0.2)  # a new cell counts once the pose is this far inside it
         self.limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
+        self._declare_perception()
         self.frame_id = self.get_parameter("frame_id").value
         self.hysteresis_m = params.number(self, "hysteresis_m", 0.0, 100.0)
         publish_period_s = params.number(self, "publish_period_s", 0.0, 3600.0, lo_open=True)
@@ -56,6 +74,10 @@ class CoverageMapperNode(Node):
             self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
         self.create_service(Trigger, "/skypilot/reset_coverage", self.on_reset)
         self.create_timer(publish_period_s, self.on_timer)
+        self.occupancy_pub = self.create_publisher(OccupancyGrid, "/skypilot/occupancy", LATCHED)
+        if self.scan_topic:
+            self.create_subscription(LaserScan, self.scan_topic, self.on_scan, SENSOR)
+            self.create_timer(self.occupancy_period_s, self.publish_occupancy)
 
         map_yaml = self.get_parameter("map_yaml").value
         if map_yaml:
@@ -70,13 +92,49 @@ class CoverageMapperNode(Node):
             self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
             self.health.set(WARN, "waiting for /skypilot/map")
 
+    def _declare_perception(self) -> None:
+        """Radar perception's parameters (config/planner.yaml lists them with their meaning)."""
+        d = OccupancyConfig()
+        pr = PromotionConfig()
+        for name, default in (("scan_topic", "/skypilot/scan"), ("occupancy_resolution_m", d.resolution_m),
+                              ("p_hit", d.p_hit), ("p_miss", d.p_miss), ("p_min", d.p_min), ("p_max", d.p_max),
+                              ("occupied_thresh", d.occupied_thresh), ("free_thresh", d.free_thresh),
+                              ("no_return_clears", d.no_return_clears),
+                              ("min_occupied_pixels", pr.min_occupied_pixels),
+                              ("allow_clearing_prior", pr.allow_clearing_prior),
+                              ("clear_free_fraction", pr.clear_free_fraction),
+                              ("max_pose_outside_m", pr.max_pose_outside_m),
+                              ("max_scan_pose_skew_s", 0.005), ("occupancy_publish_period_s", 1.0)):
+            self.declare_parameter(name, default)
+        p = lambda n: self.get_parameter(n).value  # noqa: E731
+        self.occupancy_config = OccupancyConfig(
+            resolution_m=params.number(self, "occupancy_resolution_m", 1e-3, 100.0),
+            p_hit=float(p("p_hit")), p_miss=float(p("p_miss")), p_min=float(p("p_min")), p_max=float(p("p_max")),
+            occupied_thresh=float(p("occupied_thresh")), free_thresh=float(p("free_thresh")),
+            no_return_clears=bool(p("no_return_clears"))).validate()
+        self.promotion = PromotionConfig(
+            min_occupied_pixels=params.integer(self, "min_occupied_pixels", 1, 1_000_000),
+            allow_clearing_prior=bool(p("allow_clearing_prior")),
+            clear_free_fraction=float(p("clear_free_fraction")),
+            max_pose_outside_m=float(p("max_pose_outside_m"))).validate()
+        self.scan_topic = str(p("scan_topic"))
+        self.max_skew_ns = int(params.number(self, "max_scan_pose_skew_s", 0.0, 60.0) * 1e9)
+        self.occupancy_period_s = params.number(self, "occupancy_publish_period_s", 0.0, 3600.0, lo_open=True)
+        self.perception: ObstacleMapper | None = None
+        self._poses: deque[tuple[int, float, float, float]] = deque(maxlen=100)  # (stamp ns, x, y, yaw)
+        self._scans: deque = deque(maxlen=20)  # (stamp ns, Scan) waiting for their pose
+        self.scan_seconds: deque[float] = deque(maxlen=2000)  # wall time of each scan callback
+        self.detection_log: list[dict] = []  # every cell the radar added, with where the flight stood
+
     def header(self) -> Header:
         return Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
 
     def set_grid(self, grid: GridMap) -> None:
         same = self.tracker is not None and self.tracker.grid.obstacles.shape == grid.obstacles.shape
         trajectory = list(self.tracker.trajectory) if same else []
-        self.tracker = CoverageTracker(grid)
+        if self.perception is None or self.perception.prior != grid:  # a new prior: evidence starts afresh
+            self.perception = ObstacleMapper(grid, self.occupancy_config, self.promotion, self.limits)
+        self.tracker = CoverageTracker(self.perception.grid)
         for cell in trajectory:  # a re-published map keeps the flight so far
             self.tracker.update(cell)
         self.health.set(OK, "mapping", free_cells=grid.free_count)
@@ -104,10 +162,123 @@ class CoverageMapperNode(Node):
             self.rejected.add("poses")
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
             return
+        self._pose_arrived(Time.from_msg(msg.header.stamp).nanoseconds, pose)
         if self.tracker.update_position(pose.position.x, pose.position.y, self.hysteresis_m):
             if not self.tracker.grid.is_free(cell):
                 self.get_logger().error(f"vehicle reported inside obstacle cell {cell}")
             self.publish_coverage()
+
+    # -- radar perception ------------------------------------------------------------------------
+    def on_scan(self, msg: LaserScan) -> None:
+        started = time.perf_counter()
+        try:
+            self._scan(msg)
+        except Exception as exc:  # noqa: BLE001 - a scan never stops the mapper
+            self._rejected("scans", f"scan failed: {type(exc).__name__}: {exc}")
+        self.scan_seconds.append(time.perf_counter() - started)
+
+    def _scan(self, msg: LaserScan) -> None:
+        if self.perception is None:
+            return
+        try:
+            scan = scan_from_fields(msg.ranges, msg.angle_min, msg.angle_max, msg.angle_increment,
+                                    msg.range_min, msg.range_max)
+        except ScanRejected as exc:
+            self.perception.reject(exc.reason)
+            self._rejected(f"scans_{exc.reason}", str(exc), WARN)
+            return
+        stamp = Time.from_msg(msg.header.stamp).nanoseconds
+        pose = self._pose_for(stamp)
+        if pose is None:
+            self._scans.append((stamp, scan))  # its fix is on the way (the localizer matches it first)
+            return
+        self._integrate(scan, stamp, pose)
+
+    def _pose_for(self, stamp: int) -> tuple[float, float, float] | None:
+        """The pose of the scan's instant: one stamped within max_scan_pose_skew_s of it, else
+        interpolated between the poses either side (a scan the localizer gave no fix for sits
+        between two that it did); None while neither exists. An unstamped scan takes the latest.
+        A pose one radar period away would smear the map by a period's flight (0.2 m at 4 m/s)."""
+        if not self._poses:
+            return None
+        if stamp == 0:
+            return self._poses[-1][1:]
+        best = min(self._poses, key=lambda p: abs(p[0] - stamp))
+        if abs(best[0] - stamp) <= self.max_skew_ns:
+            return best[1:]
+        before = max((p for p in self._poses if p[0] < stamp), key=lambda p: p[0], default=None)
+        after = min((p for p in self._poses if p[0] > stamp), key=lambda p: p[0], default=None)
+        if before is None or after is None or after[0] - before[0] > 5e8:  # more than 0.5 s apart: no bracket
+            return None
+        w = (stamp - before[0]) / (after[0] - before[0])
+        yaw = before[3] + w * math.remainder(after[3] - before[3], 2 * math.pi)
+        return (before[1] + w * (after[1] - before[1]), before[2] + w * (after[2] - before[2]), yaw)
+
+    def _pose_arrived(self, stamp: int, pose) -> None:
+        if self.perception is None:
+            return
+        yaw = yaw_of(pose.orientation)
+        self._poses.append((stamp, float(pose.position.x), float(pose.position.y), yaw))
+        waiting, self._scans = self._scans, deque(maxlen=self._scans.maxlen)
+        for scan_stamp, scan in waiting:
+            match = self._pose_for(scan_stamp)
+            if match is not None:
+                self._integrate(scan, scan_stamp, match)
+            elif stamp - scan_stamp > 5e8:  # no pose for it and none will bracket it any more
+                self.perception.reject("unposed")
+                self.rejected.add("scans_unposed")
+            else:
+                self._scans.append((scan_stamp, scan))
+
+    def _integrate(self, scan, stamp: int, pose: tuple[float, float, float]) -> None:
+        x, y, yaw = pose
+        try:
+            update = self.perception.integrate(scan, x, y, yaw, stamp * 1e-9)
+        except ScanRejected as exc:
+            self._rejected(f"scans_{exc.reason}", str(exc), WARN)
+            return
+        if not update.changed:
+            return
+        events = {e.cell: e for e in self.perception.detections[-(len(update.new) + len(update.released)):]}
+        for cell in update.new:
+            event = events[cell]
+            # where the flight stood when the map changed: "detected before the vehicle was next to it"
+            self.detection_log.append({"cell": list(cell), "distance_m": round(event.distance_m, 3),
+                                       "pose": [round(v, 3) for v in event.pose], "stamp": event.stamp,
+                                       "trajectory_len": len(self.tracker.trajectory) if self.tracker else 0})
+            self.get_logger().warn(f"obstacle detected at cell {cell}, not on the prior map "
+                                   f"({event.distance_m:.1f} m from the vehicle)")
+        for cell in update.released:
+            self.get_logger().info(f"cell {cell} no longer an obstacle (free evidence)")
+        if self.tracker is not None:
+            self.tracker.grid = self.perception.grid  # the flight so far stands; obstacles change
+        self.publish_coverage()
+        self.health.publish()  # detections are news: report them now, not at the next period
+
+    def perception_values(self) -> dict[str, object]:
+        if self.perception is None:
+            return {}
+        m = self.perception
+        detected = sorted(m.detected)
+        values: dict[str, object] = {"scans_integrated": m.scans, "bad_scans": sum(m.rejected.values()),
+                                     "detections": len(detected),
+                                     "detected_cells": " ".join(f"({x},{y})" for x, y in detected) or "none"}
+        if self.scan_seconds:
+            ms = np.asarray(self.scan_seconds) * 1e3
+            values["scan_ms_p50"], values["scan_ms_max"] = f"{np.median(ms):.2f}", f"{ms.max():.2f}"
+        return values
+
+    def publish_occupancy(self) -> None:
+        if self.perception is None:
+            return
+        occ = self.perception.occupancy
+        msg = OccupancyGrid()
+        msg.header = self.header()
+        msg.info.resolution = float(occ.resolution)
+        msg.info.width, msg.info.height = occ.width, occ.height
+        msg.info.origin = origin_pose(self.perception.prior)
+        msg.data = occ.to_percent().ravel().tolist()
+        self.occupancy_pub.publish(msg)
 
     def on_reset(self, _request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         if self.tracker is None:
@@ -131,9 +302,12 @@ class CoverageMapperNode(Node):
             level = WARN if t.obstacle_entries else OK
             self.health.set(level, "mapping", **self.rejected.values(), cr=f"{metrics.coverage_rate:.3f}",
                             dr=f"{metrics.duplicate_rate:.3f}", cells=len(t.trajectory),
-                            obstacle_entries=t.obstacle_entries)
+                            obstacle_entries=t.obstacle_entries, **self.perception_values())
+        else:
+            self.health.values.update({k: str(v) for k, v in self.perception_values().items()})
 
     def on_timer(self) -> None:
+        self.health.values.update({k: str(v) for k, v in self.perception_values().items()})
         self.health.publish()
 
 

@@ -36,6 +36,8 @@ def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
 
 
 class PlannerNode(Node):
+    obstacle_replans = 0  # replans because a cell of the plan in force became an obstacle
+
     def __init__(self, **kwargs) -> None:
         super().__init__("planner", **kwargs)
         self.declare_parameter("planner", "mission")  # = grounded until an instruction arrives
@@ -165,6 +167,13 @@ class PlannerNode(Node):
                 self.adopt_instruction(text)
             if msg.has_current_cell:
                 self.update_cell((msg.current_cell.x, msg.current_cell.y))
+            blocked = [c for c in self.session.active if not grid.is_free(c)]
+            if blocked and self.session.pose is not None:
+                # A cell of the plan in force became an obstacle (radar perception): replan at
+                # once, not at the next cell (the vehicle may be flying towards it now).
+                self.obstacle_replans += 1
+                self.get_logger().warn(f"plan blocked: {blocked[0]} is now an obstacle; replanning")
+                self.replan(f"obstacle at {blocked[0]} on the plan")
         except ValueError as exc:
             self._rejected("coverage_maps", f"coverage map rejected: {exc}", ERROR)
         except Exception as exc:  # noqa: BLE001 - MemoryError and the unforeseen: counted, not fatal
