@@ -28,7 +28,7 @@ def test_budget_stop_takes_the_most_cr_that_fits() -> None:
     assert budget_stop(cr, dr, 1.0)[0] == 5
     # over budget already: the lowest DR, scored below anything that fits
     k, score = budget_stop(np.array([0.5, 0.6]), np.array([0.2, 0.1]), 0.05)
-    assert k == 1 and score < -1.0
+    assert k == 1 and score < -1.0e8
 
 
 def test_admissible_revisits_counts_the_mission_so_far() -> None:
@@ -46,9 +46,12 @@ def test_bad_budgets_are_refused(bad: object) -> None:
         make_planner("mission", dr_budget=bad)
 
 
-def test_budget_and_c2_are_one_objective_or_the_other() -> None:
-    with pytest.raises(ValueError, match="two objectives"):
-        GroundedPlanner(c2=2.0, dr_budget=0.01)
+def test_budget_with_c2_prices_dr_within_the_limit() -> None:
+    cr = np.array([0.5, 0.6, 0.62])
+    dr = np.array([0.0, 0.01, 0.02])
+    assert budget_stop(cr, dr, 0.05)[0] == 2  # c2 = 0: the most CR that fits
+    assert budget_stop(cr, dr, 0.05, c2=3.0)[0] == 1  # +2 pp CR is not worth +1 pp DR at c2 = 3
+    assert budget_stop(cr, dr, 0.015, c2=0.5)[0] == 1  # the limit still holds
     with pytest.raises(ValueError, match="search_nodes must be a positive integer"):
         GroundedPlanner(dr_budget=0.01, search_nodes=0)
 
@@ -150,5 +153,5 @@ def test_cli_plan_dr_budget(capsys: pytest.CaptureFixture[str]) -> None:
     assert doc["valid"] and doc["metrics"]["duplicate_rate"] <= 0.015 and doc["extras"]["dr_budget"] == 0.015
     assert cli.main(["plan", "--map", "config/maps/sample_field.yaml", "--start", "0,0", "--dr-budget", "2"]) == 2
     assert "between 0 and 1" in capsys.readouterr().err
-    assert cli.main(["plan", "--map", "config/maps/sample_field.yaml", "--start", "0,0", "--dr-budget", "0.01", "--c2", "2"]) == 2
-    assert "two objectives" in capsys.readouterr().err
+    assert cli.main(["plan", "--map", "config/maps/sample_field.yaml", "--start", "0,0", "--dr-budget", "0.01", "--planner", "lawnmower"]) == 2
+    assert "grounded and mission planners only" in capsys.readouterr().err

@@ -44,6 +44,15 @@ operating_points:
     sparse: {c1: 1.0, c2: 3.0}
     medium: {c1: 1.0, c2: 1.6}
     dense: {c1: 1.0, c2: 2.5}
+# operating points by a DR budget (skypilot.bench.table1_budget): grounded with dr_budget = the
+# paper's DR per density, nothing tuned. Rows: every mission within the budget, and the run's
+# missions sharing one budget (unused budget carries on; mean DR within it by construction).
+dr_budget:
+  search_nodes: 40000       # fixed search effort per plan (kernel nodes): reproducible rows, ~0.1-0.15 s a plan
+  shared_cap: 4.0           # shared budget: one mission may use at most 4 x the budget
+  price_start: 2.0          # shared budget: DR priced (c2) from 2, paced after each mission:
+  price_step: 0.3           #   c2 *= exp(0.3 (DR_i - B) / B)
+  bound_caches: [bench/results/table1-dr-budget/hub_bound_cache.json]   # ILP bounds of other seeds (--seeds)
 tradeoff_c2: [0.5, 1, 1.4, 1.6, 2, 2.2, 2.6, 3, 100]   # sweep for the CR-DR curve
 hub_bound:                  # ILP upper bound on CR at the paper's DR (skypilot.planners.hub_bound)
   cells: [[blocks, dense], [scattered, medium], [scattered, dense]]   # where no operating point beats the paper

@@ -5,11 +5,14 @@ from __future__ import annotations
 from typing import Any
 
 from skypilot.bench import paper
+from skypilot.bench.operating import operating_point
 
 LABELS = {
     "grounded": "grounded (complete coverage)",
     "grounded-40ms": "grounded, 40 ms search budget",
     "grounded@op": "grounded @ operating point",
+    "grounded@dr": "grounded @ DR <= paper's DR (every mission)",
+    "grounded@dr-shared": "grounded @ mean DR <= paper's DR (budget shared by the run's missions)",
     "lawnmower": "lawnmower (boustrophedon + BFS)",
     "greedy": "greedy (nearest unvisited)",
     "reference": "reference (proved minimum walk)",
@@ -65,8 +68,6 @@ def render_table(doc: dict[str, Any]) -> str:
                 lats.append(s["latency_p50_s"])
             lab = LABELS.get(p, p)
             if p == "grounded@op":
-                from skypilot.bench.table1 import operating_point
-
                 ops = doc["config"]["operating_points"]
                 pts = [(d, operating_point(ops, fam, d)) for d in dens]
                 lab += " (" + ", ".join(f"{d}: c2={o['c2']:g}" for d, o in pts if o) + ")"
@@ -81,6 +82,33 @@ def render_table(doc: dict[str, Any]) -> str:
                 o = by_d.get(d)
                 if o:
                     out.append(f"| {fam} | {d} | {o['c1']:g} | {o['c2']:g} | {_pct(o['cr'])} | {_pct(o['dr'])} | {_pct(o['paper_cr'])} | {_pct(o['paper_dr'])} | {'yes' if o['beats_paper'] else 'no'} |")
+    # operating points by a DR budget (table1_budget): the paper's DR as the limit
+    if doc.get("dr_budget_points"):
+        hb = doc.get("hub_bound") or {}
+        out += ["", "## Operating points by a DR budget (the paper's DR) against the paper's Skypilot row", "",
+                "`grounded` with `dr_budget` = the paper's DR and a fixed search effort: every mission within the budget, or the "
+                "run's missions sharing one budget (unused budget carries to the next mission; mean DR within it by construction). "
+                "Bold: CR above and DR at most the paper's.", "",
+                "| family | density | every mission | shared budget | c2 row | paper CR / DR | ILP bound on mean CR at the paper's DR | p50 plan time |",
+                "|---|---|---|---|---|---|---|---|"]
+        for fam, by_d in doc["dr_budget_points"].items():
+            for d in dens:
+                o = by_d.get(d)
+                if not o:
+                    continue
+                own, sh = o.get("grounded@dr"), o.get("grounded@dr-shared")
+                op = doc.get("operating_points", {}).get(fam, {}).get(d)
+                h = hb.get(fam, {}).get(d)
+
+                def cell(c: dict[str, Any] | None) -> str:
+                    if not c:
+                        return "-"
+                    txt = f"{_pct(c['cr'])} / {_pct(c['dr'])}"
+                    return f"**{txt}**" if c["beats_paper"] else txt
+
+                lat = " / ".join(_ms(c["latency_p50_s"]) for c in (own, sh) if c)
+                out.append(f"| {fam} | {d} | {cell(own)} | {cell(sh)} | {cell(op)} | {_pct(o[next(iter(o))]['paper_cr'])} / {_pct(o[next(iter(o))]['paper_dr'])} | "
+                           f"{_pct(h['max_cr_at_paper_dr']) if h else '-'} | {lat} |")
     # what is possible at all: the ILP bound on CR at the paper's DR
     if doc.get("hub_bound"):
         out += ["", "## Upper bound: the most CR any walk reaches at the paper's DR (exact ILP on our maps)", "",

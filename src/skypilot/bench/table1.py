@@ -26,6 +26,8 @@ import numpy as np
 import yaml
 
 from skypilot.bench import paper
+from skypilot.bench.operating import operating_point
+from skypilot.bench.report import render_table
 from skypilot.coverage import evaluate_trajectory, validate_plan
 from skypilot.grid import Cell, GridMap, generate_map
 from skypilot.planners import make_planner, run_receding_horizon
@@ -53,6 +55,7 @@ class Table1Config:
     jobs: int = 1  # worker processes for the reference solver only (latency is timed serially)
     reference_cache: str | None = None  # JSON file of reference results by episode (reruns skip solved maps)
     hub_bound: dict[str, Any] = field(default_factory=dict)  # ILP bound on CR at few revisited cells (see hub_bounds)
+    dr_budget: dict[str, Any] = field(default_factory=dict)  # DR-budget operating points (table1_budget); {} = off
 
     @classmethod
     def load(cls, path: str | Path | None = None, **overrides: Any) -> Table1Config:
@@ -73,6 +76,7 @@ class Table1Config:
             planners=dict(doc.get("planners") or {"grounded": {}, "lawnmower": {}, "greedy": {}, "reference": {}}),
             operating_points=dict(doc.get("operating_points") or {}),
             hub_bound=dict(doc.get("hub_bound") or {}),
+            dr_budget=dict(doc.get("dr_budget") or {}),
             tradeoff_c2=tuple(float(c) for c in doc.get("tradeoff_c2", (0.5, 1, 2, 4, 8, 16, 100))),
             rh_episodes=int(rh.get("episodes", 10)),
             rh_horizon=int(rh.get("horizon", 1)),
@@ -98,7 +102,7 @@ def episode_map(family: str, density: str, episode: int, seed: int, size: tuple[
     return grid, free[int(rng.integers(len(free)))]
 
 
-def _run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold: bool = True) -> dict[str, Any]:
+def run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold: bool = True) -> dict[str, Any]:
     """Plan once, score the trajectory; ``cold`` drops cached closures first (honest latency)."""
     if cold:
         clear_cache()
@@ -118,6 +122,8 @@ def _run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold
         "latency_s": wall,
         "valid": not validate_plan(grid, start, plan.cells),
     }
+    if plan.extras.get("search_capped"):  # a fixed-effort plan the wall-clock cap cut (not reproducible)
+        rec["capped"] = True
     for key in ("optimal", "lower_bound", "gap"):
         if key in plan.extras:
             rec[key] = plan.extras[key]
@@ -130,10 +136,10 @@ def _run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold
 def _reference_job(args: tuple[str, str, int, int, tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
     family, density, ep, seed, size, params = args
     grid, start = episode_map(family, density, ep, seed, size)
-    return _run_one("reference", params, grid, start)
+    return run_one("reference", params, grid, start)
 
 
-def _summary(recs: list[dict[str, Any]]) -> dict[str, Any]:
+def summarise(recs: list[dict[str, Any]]) -> dict[str, Any]:
     def col(k: str) -> list[float]:
         return [float(r[k]) for r in recs]
 
@@ -179,7 +185,7 @@ def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], No
     cells = [(f, d) for f in cfg.families for d in cfg.densities]
     eps = range(cfg.episodes)
     fast = [n for n in cfg.planners if n != "reference"]
-    n_units = len(cells) * cfg.episodes * (len(fast) + len(cfg.tradeoff_c2) + (1 if cfg.operating_points else 0))
+    n_units = len(cells) * cfg.episodes * (len(fast) + len(cfg.tradeoff_c2) + (1 if cfg.operating_points else 0) + (2 if cfg.dr_budget else 0))
     n_units += len(cells) * cfg.episodes if "reference" in cfg.planners else 0
     bar = tqdm(total=n_units, desc="table1", unit="plan", disable=not progress, dynamic_ncols=True)
     records: dict[str, dict[str, dict[str, list[dict[str, Any]]]]] = {f: {d: {} for d in cfg.densities} for f in cfg.families}
@@ -224,32 +230,38 @@ def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], No
         for name in fast:
             recs = []
             for grid, start in maps:
-                recs.append(_run_one(name, cfg.planners[name], grid, start))
+                recs.append(run_one(name, cfg.planners[name], grid, start))
                 bar.update(1)
             records[f][d][name] = recs
         op = operating_point(cfg.operating_points, f, d)
         if op:
             recs = []
             for grid, start in maps:
-                recs.append(_run_one("grounded", {"c1": float(op.get("c1", 1.0)), "c2": float(op["c2"])}, grid, start))
+                recs.append(run_one("grounded", {"c1": float(op.get("c1", 1.0)), "c2": float(op["c2"])}, grid, start))
                 bar.update(1)
             records[f][d]["grounded@op"] = recs
+        if cfg.dr_budget:  # DR-budget operating points: per mission, and shared by the run's missions
+            from skypilot.bench.table1_budget import BudgetSettings, budget_records
+
+            records[f][d].update(budget_records(maps, paper.TABLE1[paper.SKYPILOT][d][2] / 100, BudgetSettings.of(cfg)))
+            bar.update(2 * len(maps))
         for c2 in cfg.tradeoff_c2:
             recs = []
             for grid, start in maps:
-                recs.append(_run_one("grounded", {"c2": c2}, grid, start))
+                recs.append(run_one("grounded", {"c2": c2}, grid, start))
                 bar.update(1)
-            s = _summary(recs)
+            s = summarise(recs)
             tradeoff[f][d].append({"c2": c2, "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"]})
     bar.close()
 
-    summary = {f: {d: {p: _summary(r) for p, r in records[f][d].items()} for d in cfg.densities} for f in cfg.families}
+    summary = {f: {d: {p: summarise(r) for p, r in records[f][d].items()} for d in cfg.densities} for f in cfg.families}
     doc: dict[str, Any] = {
         "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
         "machine": {"platform": platform.platform(), "python": platform.python_version(), "cpus": os.cpu_count()},
         "summary": summary,
         "walk_vs_reference": _walk_vs_reference(records, cfg),
         "operating_points": _operating_points(summary, cfg),
+        "dr_budget_points": _dr_budget_points(summary, records, cfg),
         "tradeoff": tradeoff,
         "paper": {"table1": paper.TABLE1, "skypilot_latency_s": paper.SKYPILOT_LATENCY_S, "mcts_dense": paper.MCTS_DENSE},
         "episodes": records,
@@ -271,7 +283,7 @@ def _walk_vs_reference(records: dict[str, Any], cfg: Table1Config) -> dict[str, 
         out[f] = {}
         for d in cfg.densities:
             ref = records[f][d].get("reference")
-            variants = [p for p in records[f][d] if p.startswith("grounded") and p != "grounded@op"]
+            variants = [p for p in records[f][d] if p.startswith("grounded") and "@" not in p]  # complete-coverage variants only
             if not ref or not variants:
                 continue
             out[f][d] = {}
@@ -295,16 +307,6 @@ def _vs_reference(gr: list[dict[str, Any]], ref: list[dict[str, Any]]) -> dict[s
     }
 
 
-def operating_point(ops: dict[str, Any], family: str, density: str) -> dict[str, float] | None:
-    """The (c1, c2) of one family and density: ``ops`` is {density: point} (all families) or
-    {family: {density: point}} (per family)."""
-    fam = ops.get(family)
-    if isinstance(fam, dict) and density in fam:
-        return fam[density]
-    p = ops.get(density)
-    return p if isinstance(p, dict) and "c2" in p else None
-
-
 def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for f in cfg.families:
@@ -323,6 +325,18 @@ def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, A
     return out
 
 
+def _dr_budget_points(summary: dict[str, Any], records: dict[str, Any], cfg: Table1Config) -> dict[str, Any]:
+    from skypilot.bench.table1_budget import point
+
+    out: dict[str, Any] = {}
+    for f in cfg.families:
+        for d in cfg.densities:
+            for name in ("grounded@dr", "grounded@dr-shared"):
+                if name in summary[f][d]:
+                    out.setdefault(f, {}).setdefault(d, {})[name] = point(summary[f][d][name], records[f][d][name], d)
+    return out
+
+
 def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[str, Any]:
     """Upper bound on the CR any walk reaches at the paper's DR, per family and density.
 
@@ -333,8 +347,6 @@ def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[st
     DR >= (K + 1) / free. The best mean CR at mean DR <= the paper's DR is then at most the
     optimum of the linear programme that mixes these per-map options (each map picks a convex
     combination; mean DR <= paper DR): an upper bound for every planner on these maps."""
-    from scipy.optimize import linprog
-
     from skypilot.planners.closure import closure_for
     from skypilot.planners.hub_bound import max_cover_with_hubs
 
@@ -363,38 +375,46 @@ def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[st
                     cache_path.parent.mkdir(parents=True, exist_ok=True)
                     cache_path.write_text(json.dumps(cache))
             per_map.append(cache[key])
+        out.setdefault(f, {})[d] = h = {**bound_lp(per_map, d, kmax), "strict_start": strict}
         p = paper.TABLE1[paper.SKYPILOT][d]
-        limit = p[2] / 100
-        # LP over per-map option weights: maximise mean CR subject to mean DR <= the paper's DR
-        opts = []  # (map, cr, dr)
-        for i, r in enumerate(per_map):
-            n = r["free"]
-            for k, b in enumerate(r["bounds"]):
-                opts.append((i, b / n, k / b if k else 0.0))
-            opts.append((i, 1.0, (kmax + 1) / n))
-        N = len(per_map)
-        cvec = -np.array([o[1] for o in opts]) / N
-        A_ub = np.array([[o[2] / N for o in opts]])
-        A_eq = np.zeros((N, len(opts)))
-        for j, o in enumerate(opts):
-            A_eq[o[0], j] = 1.0
-        lp = linprog(cvec, A_ub=A_ub, b_ub=[limit], A_eq=A_eq, b_eq=np.ones(N), bounds=(0, None), method="highs")
-        best_cr = float(-lp.fun) if lp.status == 0 else float("nan")
-        out.setdefault(f, {})[d] = {
-            "episodes": N,
-            "max_hubs": kmax,
-            "strict_start": strict,
-            "time_limit_s": max(r.get("time_limit_s", tl) for r in per_map),
-            "mean_bound_cr": [statistics.fmean(r["bounds"][k] / r["free"] for r in per_map) for k in range(kmax + 1)],
-            "proved": [sum(1 for r in per_map if r["proved"][k]) for k in range(kmax + 1)],
-            "seconds_mean": statistics.fmean(sum(r["seconds"]) for r in per_map),
-            "paper_cr": p[0] / 100,
-            "paper_dr": limit,
-            "max_cr_at_paper_dr": best_cr,
-            "paper_cr_possible": bool(best_cr * 100 > p[0]),
-        }
+        best_cr = h["max_cr_at_paper_dr"]
         log(f"  hub bound {f} {d}: max CR at DR <= {p[2]:.2f} %: {100 * best_cr:.2f} % (paper {p[0]:.2f} %)")
     return out
+
+
+def bound_lp(per_map: list[dict[str, Any]], density: str, kmax: int) -> dict[str, Any]:
+    """The mean-CR bound at the paper's DR from per-map hub bounds (see ``hub_bounds``)."""
+    from scipy.optimize import linprog
+
+    p = paper.TABLE1[paper.SKYPILOT][density]
+    limit = p[2] / 100
+    # LP over per-map option weights: maximise mean CR subject to mean DR <= the paper's DR
+    opts = []  # (map, cr, dr)
+    for i, r in enumerate(per_map):
+        n = r["free"]
+        for k, b in enumerate(r["bounds"]):
+            opts.append((i, b / n, k / b if k else 0.0))
+        opts.append((i, 1.0, (kmax + 1) / n))
+    N = len(per_map)
+    cvec = -np.array([o[1] for o in opts]) / N
+    A_ub = np.array([[o[2] / N for o in opts]])
+    A_eq = np.zeros((N, len(opts)))
+    for j, o in enumerate(opts):
+        A_eq[o[0], j] = 1.0
+    lp = linprog(cvec, A_ub=A_ub, b_ub=[limit], A_eq=A_eq, b_eq=np.ones(N), bounds=(0, None), method="highs")
+    best_cr = float(-lp.fun) if lp.status == 0 else float("nan")
+    return {
+        "episodes": N,
+        "max_hubs": kmax,
+        "time_limit_s": max(float(r.get("time_limit_s", 0.0)) for r in per_map),
+        "mean_bound_cr": [statistics.fmean(r["bounds"][k] / r["free"] for r in per_map) for k in range(kmax + 1)],
+        "proved": [sum(1 for r in per_map if r["proved"][k]) for k in range(kmax + 1)],
+        "seconds_mean": statistics.fmean(sum(r["seconds"]) for r in per_map),
+        "paper_cr": p[0] / 100,
+        "paper_dr": limit,
+        "max_cr_at_paper_dr": best_cr,
+        "paper_cr_possible": bool(best_cr * 100 > p[0]),
+    }
 
 
 def _receding_horizon(cfg: Table1Config) -> dict[str, Any]:
@@ -439,7 +459,7 @@ def _latency_growth(cfg: Table1Config, log: Callable[[str], None]) -> list[dict[
         lpf: list[float] = []
         for e in range(cfg.growth_episodes):
             grid, start = episode_map(cfg.growth_family, cfg.growth_density, e, cfg.seed, (size, size))
-            r = _run_one("grounded", {}, grid, start)
+            r = run_one("grounded", {}, grid, start)
             lat.append(r["latency_s"])
             free.append(grid.free_count)
             lpf.append(r["length_per_free_cell"])
@@ -457,8 +477,6 @@ def _latency_growth(cfg: Table1Config, log: Callable[[str], None]) -> list[dict[
 
 def write_outputs(doc: dict[str, Any], out: str | Path, plots: bool = True) -> list[Path]:
     """results.json, table.md and the PNG plots into ``out``."""
-    from skypilot.bench.report import render_table
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     written = []

@@ -34,6 +34,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     t.add_argument("--reference-cache", default=None, metavar="JSON", help="reuse / store reference results per episode")
     t.add_argument("--quick", action="store_true", help="smoke run: no latency growth beyond 16 x 16, 2 RH episodes, short c2 sweep")
     t.add_argument("--no-plots", action="store_true")
+    t.add_argument("--dr-budget", action="store_true",
+                   help="only the operating points: grounded @ DR <= the paper's DR (every mission, and shared by the run's missions) beside the c2 rows")
+    t.add_argument("--seeds", default=None, metavar="LIST",
+                   help="operating points (as --dr-budget) on each of these seeds, e.g. 0,11,12,13,14; reports each seed and the worst")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
     t.set_defaults(func=_table1)
     i = sub.add_parser("instructions", help="instruction following: mean E per directive kind, CR, DR (mission vs grounded)")
@@ -94,6 +98,36 @@ def _instructions(args: argparse.Namespace) -> int:
     return run_cli(args)
 
 
+def _seeds_arg(text: str) -> list[int]:
+    try:
+        seeds = [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise ValueError(f"--seeds: expected a comma list of seeds like 0,11,12, got {text[:40]!r}") from None
+    if not seeds:
+        raise ValueError(f"--seeds: expected a comma list of seeds like 0,11,12, got {text[:40]!r}")
+    for s in seeds:
+        check_int("--seeds", s, 0, 2**63 - 1)
+    if len(set(seeds)) != len(seeds):
+        raise ValueError(f"--seeds: seed {next(s for s in seeds if seeds.count(s) > 1)} is given twice")
+    return seeds
+
+
+def _budget_points(cfg, seeds: list[int], out: Path, progress: bool) -> int:
+    """--dr-budget / --seeds: the operating-point rows only, per seed, and the worst seed."""
+    from skypilot.bench.table1_budget import run_seeds, write_seeds  # noqa: PLC0415
+
+    t0 = time.perf_counter()
+    doc = run_seeds(cfg, seeds, log=lambda s: print(s, file=sys.stderr) if progress else None)
+    files = write_seeds(doc, out)
+    for fam, by_d in doc["worst"].items():
+        for d, rows in by_d.items():
+            for name, w in rows.items():
+                print(f"{fam:9s} {d:6s} {name:18s} worst seed {w['seed']}: CR {100 * w['cr']:6.2f}  DR {100 * w['dr']:5.2f}  "
+                      f"beats the paper on every seed: {'yes' if w['beats_on_every_seed'] else 'no'}")
+    print(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
 def _table1(args: argparse.Namespace) -> int:
     import yaml  # noqa: PLC0415
 
@@ -101,6 +135,9 @@ def _table1(args: argparse.Namespace) -> int:
 
     _check_common(args)
     check_int("--jobs", args.jobs, 1, MAX_JOBS)
+    seeds = _seeds_arg(args.seeds) if args.seeds is not None else None
+    if seeds is not None and args.seed is not None:
+        raise ValueError("--seed and --seeds: give one")
     if args.reference_time_limit is not None:
         check_number("--reference-time-limit", args.reference_time_limit, 0.0, 86_400.0, lo_open=True)
     over: dict = {"episodes": args.episodes, "seed": args.seed, "jobs": args.jobs, "reference_cache": args.reference_cache}
@@ -134,6 +171,8 @@ def _table1(args: argparse.Namespace) -> int:
         cfg.growth_episodes = 1
         cfg.rh_episodes = min(cfg.rh_episodes, 2)
         cfg.tradeoff_c2 = tuple(cfg.tradeoff_c2[:: max(1, len(cfg.tradeoff_c2) // 3)])
+    if seeds is not None or args.dr_budget:
+        return _budget_points(cfg, seeds or [cfg.seed], Path(args.out), progress=not args.no_progress)
     t0 = time.perf_counter()
     doc = run_table1(cfg, progress=not args.no_progress, log=lambda s: print(s, file=sys.stderr))
     files = write_outputs(doc, Path(args.out), plots=not args.no_plots)
@@ -155,6 +194,10 @@ def _print_summary(doc: dict) -> None:
     for fam, by_d in doc.get("operating_points", {}).items():
         for d, o in by_d.items():
             print(f"{fam:9s} {d:6s} operating point c2={o['c2']:g}: CR {100 * o['cr']:.2f} DR {100 * o['dr']:.2f} vs paper {100 * o['paper_cr']:.2f} / {100 * o['paper_dr']:.2f}: {'beats' if o['beats_paper'] else 'does not beat'}")
+    for fam, by_d in doc.get("dr_budget_points", {}).items():
+        for d, rows in by_d.items():
+            for name, o in rows.items():
+                print(f"{fam:9s} {d:6s} {name}: CR {100 * o['cr']:.2f} DR {100 * o['dr']:.2f} vs paper {100 * o['paper_cr']:.2f} / {100 * o['paper_dr']:.2f}: {'beats' if o['beats_paper'] else 'does not beat'}")
     for fam, by_d in doc.get("receding_horizon", {}).items():
         for d, r in by_d.items():
             print(f"{fam:9s} {d:6s} receding horizon: replan p50 {1e3 * r['replan_p50_s']:.2f} ms p95 {1e3 * r['replan_p95_s']:.2f} ms, CR {100 * r['cr_mean']:.2f} DR {100 * r['dr_mean']:.2f}")
@@ -172,6 +215,7 @@ def _register_scale(sub: argparse._SubParsersAction) -> None:
     c.add_argument("--no-lkh", action="store_true", help="leave LKH-3 out (it runs only where elkai is installed)")
     c.add_argument("--lkh-time-limit", type=float, default=1.0, help="LKH-3 TIME_LIMIT in seconds (default 1)")
     c.add_argument("--lkh-cache", default=None, metavar="JSON", help="reuse / store LKH-3 results per field (its set-up takes minutes at 100 x 100)")
+    c.add_argument("--lkh-cache-only", action="store_true", help="LKH-3 only where --lkh-cache has the field (no new LKH runs)")
     c.add_argument("--warm-steps", type=int, default=20, help="receding-horizon replans measured per field from 32 x 32 on (default 20)")
     c.add_argument("--no-plots", action="store_true")
     c.set_defaults(func=_scale)
@@ -208,7 +252,7 @@ def _scale(args: argparse.Namespace) -> int:
     check_number("--lkh-time-limit", args.lkh_time_limit, 0.0, 3600.0, lo_open=True)
     check_int("--warm-steps", args.warm_steps, 0, 10_000)
     cfg = ScaleConfig(sizes=sizes, families=fams, fractions=fracs, episodes=args.episodes, seed=args.seed, lkh=not args.no_lkh,
-                      lkh_time_limit_s=args.lkh_time_limit, lkh_cache=args.lkh_cache, warm_steps=args.warm_steps)
+                      lkh_time_limit_s=args.lkh_time_limit, lkh_cache=args.lkh_cache, lkh_cache_only=args.lkh_cache_only, warm_steps=args.warm_steps)
     t0 = time.perf_counter()
     doc = run_scale(cfg, log=lambda s: print(s, file=sys.stderr, flush=True))
     files = write_outputs(doc, Path(args.out), plots=not args.no_plots)

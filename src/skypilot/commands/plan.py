@@ -78,8 +78,6 @@ def _plan(args: argparse.Namespace) -> int:
     if args.dr_budget is not None:
         if args.planner not in ("grounded", "mission"):
             raise ValueError("--dr-budget applies to the grounded and mission planners only")
-        if args.c2:
-            raise ValueError("--dr-budget and --c2 are two objectives (a DR limit, a DR weight): give one")
         params["dr_budget"] = dr_budget_arg(args.dr_budget)
     if args.planner == "grounded":
         if args.c1 is not None:

@@ -15,7 +15,8 @@ hubs dropped one at a time from the covering walk's), each again stopped where Q
 
 DR budget (``dr_budget``, a fraction): instead of a weight, a limit. The plan is the one with
 the highest mission CR whose mission DR (the flight so far plus this plan) stays within the
-budget: the same candidate walks, each cut at its best prefix within the budget, the
+budget (with c2 > 0: the highest c1 CR - c2 DR within it, a price on top of the limit): the
+same candidate walks, each cut at its best prefix within the budget, the
 long-walk search run for the largest number of revisited cells the budget admits at the
 field's size. When replanning, the rest of the previous plan is a candidate too, so the
 budget holds over a whole receding-horizon mission. ``search_nodes`` fixes the search effort
@@ -38,7 +39,6 @@ from skypilot.grid import Cell, GridMap
 from skypilot.planners.base import Plan
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
 from skypilot.planners import long_walk
-from skypilot.planners.large_grid import plan_large
 from skypilot.planners.native_tour import native_search_order
 from skypilot.planners.tour import candidate_lists, fast_local_search, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
 
@@ -46,27 +46,26 @@ RUIN_SHARE = 0.7  # share of ILS kicks that ruin-and-recreate an area (the rest:
 DR_TIE = 1e-7  # budget mode: among equal CR prefer lower DR (below one cell of CR up to 10^6 cells)
 
 
-def budget_stop(cr: np.ndarray, dr: np.ndarray, budget: float) -> tuple[int, float]:
-    """Where to stop a walk under a DR budget: the prefix with the highest CR whose DR is within
-    ``budget`` (ties: lower DR, then shorter), scored CR. If no prefix fits (the mission is over
-    budget already) the prefix with the lowest DR, scored below every fitting one."""
+def budget_stop(cr: np.ndarray, dr: np.ndarray, budget: float, c1: float = 1.0, c2: float = 0.0) -> tuple[int, float]:
+    """Where to stop a walk under a DR budget: the prefix with the highest CR (``c2`` > 0: the
+    highest c1 CR - c2 DR) whose DR is within ``budget`` (ties: lower DR, then shorter). If no
+    prefix fits (the mission is over budget already) the prefix with the lowest DR, scored
+    below every fitting one."""
     fits = dr <= budget + 1e-12
     if fits.any():
-        val = np.where(fits, cr - DR_TIE * dr, -np.inf)
+        val = np.where(fits, c1 * cr - c2 * dr - DR_TIE * dr, -np.inf)
         k = int(np.argmax(val))  # argmax: the first (shortest) of equal values
         return k, float(val[k])
     k = int(np.argmin(dr - DR_TIE * cr))
-    return k, float(-1.0 - dr[k])
+    return k, float(-1e9 - dr[k])
 
 
-def check_dr_budget(budget: Any, c2: float) -> float | None:
+def check_dr_budget(budget: Any) -> float | None:
     """``dr_budget`` as a float fraction (None: off); ValueError for anything else."""
     if budget is None:
         return None
     if isinstance(budget, bool) or not isinstance(budget, (int, float)) or not math.isfinite(budget) or not 0.0 <= budget <= 1.0:
         raise ValueError(f"dr_budget must be a fraction in [0, 1] (0.015 = 1.5 %), got {budget!r}")
-    if c2 > 0:
-        raise ValueError(f"dr_budget and c2 > 0 are two objectives (a DR limit, a DR weight): set one (c2={c2:g})")
     return float(budget)
 
 
@@ -347,8 +346,8 @@ def hub_walk(adj: list[list[int]], m: int, rng: np.random.Generator) -> list[int
 
 @dataclass
 class GroundedPlanner:
-    """Near-optimal covering walks; ``c1``/``c2`` weigh CR against DR (c2 = 0: cover all), or
-    ``dr_budget`` caps the mission's DR (highest CR within it)."""
+    """Near-optimal covering walks; ``c1``/``c2`` weigh CR against DR (c2 = 0: cover all), and
+    ``dr_budget`` caps the mission's DR (the highest CR, or c1 CR - c2 DR, within it)."""
 
     name: str = "grounded"
     c1: float = 1.0
@@ -383,7 +382,7 @@ class GroundedPlanner:
     _effort_extras: dict[str, Any] = field(default_factory=dict, repr=False)  # the last plan's search effort
 
     def __post_init__(self) -> None:
-        self.dr_budget = check_dr_budget(self.dr_budget, self.c2)
+        self.dr_budget = check_dr_budget(self.dr_budget)
         if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int) or self.search_nodes < 1):
             raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
 
@@ -396,7 +395,7 @@ class GroundedPlanner:
         """Where to stop ``walk`` and its value: c1 CR - c2 DR, or CR within the DR budget."""
         cr, dr, _ = prefix_metrics(prob, walk)
         if self.dr_budget is not None:
-            return budget_stop(cr, dr, self.dr_budget)
+            return budget_stop(cr, dr, self.dr_budget, self.c1, self.c2)
         return best_stop(cr, dr, self.c1, self.c2)
 
     def plan(
@@ -409,9 +408,6 @@ class GroundedPlanner:
         no_fly: frozenset[Cell] = frozenset(),
     ) -> Plan:
         t0 = time.perf_counter()
-        large = plan_large(self, grid, coverage, start, spec, horizon, no_fly, t0)  # big fields: no closure (large_grid)
-        if large is not None:
-            return large
         prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         if horizon is not None and horizon < 1:
             raise ValueError(f"horizon must be at least 1 cell, got {horizon}")

@@ -157,7 +157,7 @@ class MissionPlanner:
     c1: float = 1.0
     c2: float = 0.0
     c3: float = 1.0
-    dr_budget: float | None = None  # mission DR limit (fraction): the best stop within it instead of c2's; None = off
+    dr_budget: float | None = None  # mission DR limit (fraction): the best stop within it; None = off
     revisit_cost: int = 1
     skip_cost: int = 2
     future_cost: int = 1
@@ -176,7 +176,7 @@ class MissionPlanner:
     _memo: dict[str, Any] = field(default_factory=dict, init=False, repr=False)  # replans: last walk, home
 
     def __post_init__(self) -> None:
-        self.dr_budget = check_dr_budget(self.dr_budget, self.c2)
+        self.dr_budget = check_dr_budget(self.dr_budget)
         for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost", "rapid_cost",
                       "out_of_turn_cost"):
             v = getattr(self, label)
@@ -462,18 +462,18 @@ class MissionPlanner:
                    index: list[int], labels: list[str]) -> int:
         """Cells to fly: the stopping point with the best c1 CR - c2 DR + c3 E among the whole
         walk, the stage boundaries and the best CR/DR-only stop (E costs a pass per point).
-        With a DR budget: the best c1 CR + c3 E among those stops whose mission DR fits it (the
+        With a DR budget: the best c1 CR - c2 DR + c3 E among those stops whose mission DR fits it (the
         budget's own best stop among them); if none fits, the budget's lowest-DR stop."""
         cr, dr, _ = prefix_metrics(prob, walk)
         budget = self.dr_budget
-        c2 = 0.0 if budget is not None else self.c2
+        c2 = self.c2
 
         def score(k: int) -> float:
             p = pts[: index[k + 1]] if k + 1 < len(index) else pts
             return self.c1 * cr[k] - c2 * dr[k] + self.c3 * compliance(spec, p, prob.grid).overall
 
         n = len(walk)
-        first = budget_stop(cr, dr, budget)[0] if budget is not None else best_stop(cr, dr, self.c1, self.c2)[0]
+        first = budget_stop(cr, dr, budget, self.c1, self.c2)[0] if budget is not None else best_stop(cr, dr, self.c1, self.c2)[0]
         stops = {first, 0, n}
         stops |= {i for i in range(1, n) if labels[i] != labels[i - 1]}  # stage boundaries
         if budget is not None:
