@@ -13,7 +13,9 @@ themselves. The bag's map is configuration: always replayed first (latched), nev
 from __future__ import annotations
 
 import math
+import os
 import time
+from contextlib import contextmanager
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,6 +56,22 @@ class ReplayResult:
     outputs: dict[str, str]            # topic -> type, as recorded from the nodes
     wall_s: float
     missing_optional: list[str] = field(default_factory=list)
+
+
+@contextmanager
+def _isolated_dds():
+    """The replay's nodes must hear only the player: a mission or a test running beside it on
+    the same domain would inject its own poses and clock (seen: 4x the poses, a polluted demo).
+    Discovery OFF keeps every endpoint inside this process; a domain of its own on top."""
+    saved = os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE")
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "OFF"
+    try:
+        yield 150 + os.getpid() % 80  # 150..229: off the ranges the tests' domains use (1..100)
+    finally:
+        if saved is None:
+            os.environ.pop("ROS_AUTOMATIC_DISCOVERY_RANGE", None)
+        else:
+            os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = saved
 
 
 def _parameters(name: str, recorded: dict[str, Any], overrides: dict[str, Any]) -> list[Parameter]:
@@ -181,7 +199,8 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
     in_bag = bag_topics(bag)  # a missing, truncated or foreign bag fails here, before any node starts
     config = read_bag_config(bag) or {}
     context = rclpy.Context()
-    rclpy.init(context=context)
+    with _isolated_dds() as domain_id:
+        rclpy.init(context=context, domain_id=domain_id)
     nodes: list[Node] = []
     player: _Player | None = None
     executor = SingleThreadedExecutor(context=context)

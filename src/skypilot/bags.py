@@ -195,3 +195,19 @@ class BagWriter:
             conn = self._conns[topic] = self._writer.add_connection(topic, msgtype, typestore=self.store)
         raw = msg if isinstance(msg, (bytes, bytearray, memoryview)) else self.store.serialize_cdr(msg, msgtype)
         self._writer.write(conn, int(timestamp_ns), bytes(raw))
+
+
+def slice_bag(src: str | Path, dst: str | Path, end_s: float | None = None, drop: Iterable[str] = (),
+              storage: str = "mcap") -> int:
+    """Copy ``src`` to a new bag ``dst``: messages up to ``end_s`` seconds after its first one,
+    without the ``drop`` topics, the stored configuration kept. Returns the messages copied.
+    (A short piece of a long recording makes a quick regression test.)"""
+    dropped = set(drop)
+    messages = [m for m in read_bag(src) if m.topic not in dropped]
+    t0 = messages[0].timestamp_ns if messages else 0
+    limit = None if end_s is None else t0 + int(end_s * 1e9)
+    kept = [m for m in messages if limit is None or m.timestamp_ns <= limit]
+    with BagWriter(dst, storage, config=read_bag_config(src)) as bag:
+        for m in kept:
+            bag.write(m.topic, m.msgtype, m.timestamp_ns, m.raw)
+    return len(kept)

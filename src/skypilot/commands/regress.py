@@ -20,6 +20,7 @@ from pathlib import Path
 
 from skypilot.bags import bag_topics
 from skypilot.regress import Tolerances, compare_streams, load_streams
+from skypilot.regress.streams import COVERAGE_TOPIC
 from skypilot.regress.report import ReportContext, write_report
 
 DEFAULT_NODES = "localizer,mapper,planner"
@@ -59,7 +60,9 @@ def run_regression(bag: str, out: Path, nodes: list[str], rate: float, overrides
     result = runner.replay(bag, replayed_bag, nodes, rate, runner.parse_overrides(overrides, nodes),
                            factories=factories)
     topics = sorted(set(result.outputs))
-    recorded, replayed = load_streams(bag, topics), load_streams(replayed_bag, topics)
+    # plans are scored against the coverage in force, an input when the mapper is not replayed
+    scoring = sorted({*topics, COVERAGE_TOPIC})
+    recorded, replayed = load_streams(bag, scoring), load_streams(replayed_bag, topics)
     comparison = compare_streams(recorded, replayed, tol, topics, pose_pairing="stamp")
     comparison.notes += [f"{t}: not in the bag (optional input), not replayed" for t in result.missing_optional]
     ctx = ReportContext(title=f"skypilot regress {bag}", recorded=str(bag), replayed=str(replayed_bag),

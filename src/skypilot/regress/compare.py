@@ -113,7 +113,7 @@ def _canonical(text: str) -> str:
 
 def _count(topic: str, rec: int, rep: int, tol: Tolerances) -> Finding:
     allowed = max(tol.count_abs, int(tol.count_rel * rec))
-    return Finding(topic, "messages", rec, rep, f"|difference| <= {allowed}", abs(rep - rec) <= allowed)
+    return Finding(topic, "messages", rec, rep, f"abs(difference) <= {allowed}", abs(rep - rec) <= allowed)
 
 
 def _pair_poses(rec: list[PoseSample], rep: list[PoseSample], mode: str) -> list[tuple[PoseSample, PoseSample]]:
@@ -166,7 +166,7 @@ def _coverage(rec: CoverageSample, rep: CoverageSample | None, tol: Tolerances) 
         Finding(COVERAGE_TOPIC, "cells covered in one map only", 0, differ, f"<= {tol.coverage_cells}",
                 differ <= tol.coverage_cells),
         Finding(COVERAGE_TOPIC, "cells flown", rec.trajectory_length, rep.trajectory_length,
-                f"|difference| <= {tol.trajectory_cells}",
+                f"abs(difference) <= {tol.trajectory_cells}",
                 abs(rec.trajectory_length - rep.trajectory_length) <= tol.trajectory_cells),
         Finding(COVERAGE_TOPIC, "CR of the final map", _r(cr(rec)), _r(cr(rep)), "= (with the cells above)",
                 differ <= tol.coverage_cells),
@@ -195,8 +195,8 @@ def _no_fly(spec_json: str) -> frozenset[tuple[int, int]]:
 
 
 def _score(streams: Streams, plan: PlanSample) -> _Scored | None:
-    """CR, DR after flying the plan from the coverage in force when it was made; E as the
-    planner reported it; validator problems."""
+    """CR, DR after flying the plan from the coverage in force when it was made (``streams``'
+    coverage maps); E as the planner reported it; validator problems."""
     cov = streams.coverage_at(plan.bag_ns)
     if cov is None:
         return None
@@ -210,7 +210,9 @@ def _score(streams: Streams, plan: PlanSample) -> _Scored | None:
 
 def _plans(recorded: Streams, replayed: Streams, tol: Tolerances) -> tuple[list[Finding], list[str]]:
     rec = [s for p in recorded.plans if (s := _score(recorded, p)) is not None]
-    rep = [s for p in replayed.plans if (s := _score(replayed, p)) is not None]
+    # A planner replayed alone took the recorded coverage maps as input: score against those.
+    source = replayed if replayed.coverage else recorded
+    rep = [s for p in replayed.plans if (s := _score(source, p)) is not None]
     notes = []
     if len(rec) < len(recorded.plans):
         notes.append(f"{PLAN_TOPIC}: {len(recorded.plans) - len(rec)} recorded plans came before any coverage map")

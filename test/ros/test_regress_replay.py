@@ -1,0 +1,92 @@
+"""skypilot regress over real rclpy: the shipped demo bag replays clean, planted regressions
+fail naming topic, figure and tolerance, --rate does not change the verdict, bags that cannot
+be replayed say why."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from skypilot.bags import slice_bag
+from skypilot.cli import main
+from skypilot_bringup import regress_runner
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+
+pytestmark = pytest.mark.ros
+
+DEMO_BAG = Path(__file__).resolve().parents[1] / "bags" / "demo_mission"
+
+
+class OffsetLocalizer(RadarLocalizerNode):
+    """A localizer with a planted 10 cm bias east."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        publish = self.pose_pub.publish
+
+        def shifted(msg) -> None:
+            msg.pose.pose.position.x += 0.10
+            publish(msg)
+
+        self.pose_pub.publish = shifted
+
+
+@pytest.fixture(scope="module")
+def short_bag() -> Path:
+    """The shipped demo bag: the first 12 s of a `make demo` mission (takeoff, the first cells)."""
+    if not DEMO_BAG.is_dir():
+        pytest.skip(f"{DEMO_BAG} not present")
+    return DEMO_BAG
+
+
+def _regress(argv: list[str], capsys) -> tuple[int, str, str]:
+    rc = main(["regress", *argv])
+    captured = capsys.readouterr()
+    return rc, captured.out, captured.err
+
+
+def _figures(out: Path) -> list[dict]:
+    return [f for f in json.loads((out / "summary.json").read_text())["findings"] if not f["timing"]]
+
+
+def test_a_localizer_offset_of_10_cm_exits_1_naming_topic_figure_tolerance(short_bag, tmp_path, capsys, monkeypatch):
+    monkeypatch.setitem(regress_runner.NODE_CLASSES, "localizer", OffsetLocalizer)
+    rc, out, _ = _regress([str(short_bag), "--nodes", "localizer", "--rate", "50", "--out", str(tmp_path)], capsys)
+    assert rc == 1, out
+    line = next(ln for ln in out.splitlines() if "position difference p95" in ln)
+    assert "REGRESSED /skypilot/pose position difference p95 (m)" in line and "(tolerance <= 0.05 m)" in line
+    p95 = next(f for f in _figures(tmp_path) if f["figure"] == "position difference p95 (m)")["replayed"]
+    assert p95 == pytest.approx(0.10, abs=0.005)
+    assert "**FAIL" in (tmp_path / "report.md").read_text()
+    assert (tmp_path / "trajectory.png").stat().st_size > 0 and (tmp_path / "coverage_diff.png").stat().st_size > 0
+
+
+def test_a_planner_that_revisits_more_exits_1_on_dr(short_bag, tmp_path, capsys):
+    rc, out, _ = _regress([str(short_bag), "--nodes", "planner", "--rate", "50", "--set", "planner.planner=greedy",
+                           "--out", str(tmp_path)], capsys)
+    assert rc == 1, out
+    assert "REGRESSED /skypilot/path_plan DR (mean over paired plans)" in out and "(tolerance rise <= 0.01)" in out
+
+
+def test_rate_4_gives_the_verdict_and_figures_of_rate_1(short_bag, tmp_path, capsys):
+    first_6_s = tmp_path / "bag"  # rate 1 takes the bag's own duration: keep it short
+    slice_bag(short_bag, first_6_s, end_s=6.0)
+    results = {}
+    for rate in ("1", "4"):
+        rc, out, _ = _regress([str(first_6_s), "--rate", rate, "--out", str(tmp_path / rate)], capsys)
+        results[rate] = (rc, _figures(tmp_path / rate))
+    assert results["1"][0] == 0, (tmp_path / "1" / "report.md").read_text()
+    assert results["1"] == results["4"]  # sim time: the same figures, not just the same verdict
+
+
+def test_a_bag_without_the_inputs_names_the_missing_topics(short_bag, tmp_path, capsys, real_data):
+    no_attitude = tmp_path / "no_attitude"
+    slice_bag(short_bag, no_attitude, drop=["/skypilot/attitude"])
+    rc, _, err = _regress([str(no_attitude), "--nodes", "localizer", "--out", str(tmp_path / "r")], capsys)
+    assert rc == 2 and "missing topics /skypilot/attitude (radar_localizer)" in err, err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+    talker = real_data / "rosbag2" / "mcap_talker"
+    if talker.is_dir():  # a real rosbag2 bag: /topic only, refused with the list of what it lacks
+        rc, _, err = _regress([str(talker), "--out", str(tmp_path / "t")], capsys)
+        assert rc == 2 and "missing topics" in err and "/skypilot/scan (radar_localizer" in err, err
