@@ -4,7 +4,10 @@
         url:=serial:/dev/ttyTHS1:921600 origin_lat:=47.3977 origin_lon:=8.5456
 
 ``sim:=true`` adds radar_sim (ray-cast scans) and the PX4-like vehicle (`skypilot sim vehicle`),
-for a machine with neither radar nor autopilot. Needs launch_ros (a full ROS 2 install).
+for a machine with neither radar nor autopilot. ``record:=true`` records the mission to
+``record_path`` (rosbag2, ``record_storage`` mcap or sqlite3): every topic on the graph, with
+the map and the nodes' parameter files in the bag's metadata, ready for `skypilot regress`.
+Needs launch_ros (a full ROS 2 install).
 """
 
 import os
@@ -34,6 +37,9 @@ def generate_launch_description():
         DeclareLaunchArgument("origin_lat", default_value="nan", description="field origin latitude (deg)"),
         DeclareLaunchArgument("origin_lon", default_value="nan", description="field origin longitude (deg)"),
         DeclareLaunchArgument("sim", default_value="false", description="add radar_sim and the simulated vehicle"),
+        DeclareLaunchArgument("record", default_value="false", description="record the mission to a rosbag2 bag"),
+        DeclareLaunchArgument("record_path", default_value="mission_bag", description="bag folder to create"),
+        DeclareLaunchArgument("record_storage", default_value="mcap", description="mcap or sqlite3"),
         Node(package="skypilot_planner", executable="coverage_mapper", name="coverage_mapper",
              parameters=[planner_params, {"map_yaml": map_yaml}], output="screen"),
         Node(package="skypilot_planner", executable="planner", name="planner",
@@ -49,4 +55,8 @@ def generate_launch_description():
              parameters=[{"map_yaml": map_yaml}], output="screen", condition=IfCondition(sim)),
         ExecuteProcess(cmd=["skypilot", "sim", "vehicle", "--url", "udpout:127.0.0.1:14540"],
                        output="screen", condition=IfCondition(sim)),
+        Node(package="skypilot_bringup", executable="bag_record", name="bag_record", output="screen",
+             arguments=[LaunchConfiguration("record_path"), "--all", "--storage", LaunchConfiguration("record_storage"),
+                        "--map-yaml", map_yaml, "--params", planner_params, localizer_params, bridge_params],
+             condition=IfCondition(LaunchConfiguration("record"))),
     ])

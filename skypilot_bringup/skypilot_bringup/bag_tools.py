@@ -7,6 +7,7 @@ does the same; these exist for machines with rclpy from PyPI, and for tests.
 
     bag_play BAG [--rate 2.0] [--topics /skypilot/scan /skypilot/attitude] [--remap /a:=/b]
     bag_record OUT --topics /skypilot/path_plan /skypilot/coverage_map [--duration 30]
+    bag_record OUT --all [--map-yaml MAP] [--params node.yaml ...]   # what the launch file runs
 """
 
 from __future__ import annotations
@@ -20,8 +21,12 @@ from collections.abc import Callable, Iterable
 import rclpy
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
+from rclpy.qos import ReliabilityPolicy
 from skypilot.bags import BagMessage, BagWriter, read_bag
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+
+# Graph plumbing, never recorded by --all.
+PLUMBING = frozenset({"/rosout", "/parameter_events", "/clock"})
 
 # Topics whose publishers in the graph use a non-default QoS; replay offers the same.
 TOPIC_QOS: dict[str, QoSProfile] = {
@@ -93,9 +98,31 @@ class BagRecorder:
 
     def __init__(self, node: Node, writer: BagWriter, topics: dict[str, str]) -> None:
         self.node, self.writer, self.count = node, writer, 0
+        self.topics: dict[str, str] = {}
         for topic, msgtype in topics.items():
-            node.create_subscription(message_class(msgtype), topic,
-                                     self._callback(topic, msgtype), TOPIC_QOS.get(topic, RELIABLE), raw=True)
+            self.add(topic, msgtype)
+
+    def add(self, topic: str, msgtype: str) -> None:
+        """Record one more topic; its QoS: the graph's table, else what its publishers offer."""
+        if topic in self.topics:
+            return
+        qos = TOPIC_QOS.get(topic)
+        if qos is None:
+            offered = self.node.get_publishers_info_by_topic(topic)
+            best_effort = any(i.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT for i in offered)
+            qos = SENSOR if best_effort else RELIABLE
+        self.node.create_subscription(message_class(msgtype), topic, self._callback(topic, msgtype), qos, raw=True)
+        self.topics[topic] = msgtype
+
+    def discover(self) -> None:
+        """Add every topic now on the graph (``--all``): nodes that gain inputs are recorded too."""
+        for topic, types in self.node.get_topic_names_and_types():
+            if topic not in PLUMBING and types and topic not in self.topics:
+                try:
+                    self.add(topic, types[0])
+                except ValueError:  # a type this install cannot load: not recorded, said once
+                    self.node.get_logger().warn(f"not recording {topic}: {types[0]} is not available")
+                    self.topics[topic] = types[0]
 
     def _callback(self, topic: str, msgtype: str):
         def on_message(raw: bytes) -> None:
@@ -132,11 +159,18 @@ def play_main(argv: list[str] | None = None) -> int:
 def record_main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="bag_record", description="record topics to a rosbag2 bag")
     parser.add_argument("out")
-    parser.add_argument("--topics", nargs="+", required=True, metavar="TOPIC[:TYPE]",
+    parser.add_argument("--topics", nargs="+", default=[], metavar="TOPIC[:TYPE]",
                         help="topics; the type is looked up on the graph unless given as /t:pkg/msg/T")
+    parser.add_argument("--all", action="store_true", help="every topic on the graph, as it appears")
+    parser.add_argument("--map-yaml", default="", help="store this map in the bag's configuration")
+    parser.add_argument("--params", nargs="*", default=[], metavar="YAML",
+                        help="node parameter files (ros__parameters) to store in the bag's configuration")
     parser.add_argument("--duration", type=float, default=0.0, help="seconds (0 = until Ctrl-C)")
     parser.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
+    if not args.topics and not args.all:
+        parser.error("give --topics or --all")
+    config = _recorded_config(args.map_yaml, args.params)
     rclpy.init()
     node = rclpy.create_node("bag_record")
     try:
@@ -152,11 +186,15 @@ def record_main(argv: list[str] | None = None) -> int:
             if not msgtype:
                 raise ValueError(f"no publisher of {topic} found within 10 s: give its type as {topic}:pkg/msg/Type")
             topics[topic] = msgtype
-        with BagWriter(args.out, args.storage) as writer:
+        with BagWriter(args.out, args.storage, config=config) as writer:
             recorder = BagRecorder(node, writer, topics)
             end = time.monotonic() + args.duration if args.duration > 0 else float("inf")
+            next_discovery = 0.0
             try:
                 while time.monotonic() < end:
+                    if args.all and time.monotonic() >= next_discovery:
+                        recorder.discover()
+                        next_discovery = time.monotonic() + 0.5
                     rclpy.spin_once(node, timeout_sec=0.1)
             except KeyboardInterrupt:
                 pass
@@ -165,6 +203,29 @@ def record_main(argv: list[str] | None = None) -> int:
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
+
+
+def _recorded_config(map_yaml: str, param_files: list[str]) -> dict | None:
+    """The configuration stored in the bag (``skypilot.bags.read_bag_config``): the map and
+    the nodes' parameter files, as ``skypilot regress`` reads them back."""
+    if not map_yaml and not param_files:
+        return None
+    import yaml  # noqa: PLC0415
+
+    from skypilot.grid import load_map  # noqa: PLC0415
+
+    config: dict = {"format": 1, "mission": {}, "nodes": {}}
+    if map_yaml:
+        grid = load_map(map_yaml)
+        config["map"] = {"yaml": map_yaml, "width": grid.width, "height": grid.height, "resolution": grid.resolution,
+                         "origin": [float(v) for v in grid.origin],
+                         "rows": ["".join("#" if grid.obstacles[y, x] else "." for x in range(grid.width))
+                                  for y in reversed(range(grid.height))]}
+    for path in param_files:
+        for name, section in (yaml.safe_load(open(path)) or {}).items():
+            params = (section or {}).get("ros__parameters", {}) if isinstance(section, dict) else {}
+            config["nodes"].setdefault(name.lstrip("/"), {}).update(params)
+    return config
 
 
 if __name__ == "__main__":

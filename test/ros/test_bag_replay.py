@@ -98,3 +98,25 @@ def test_planner_output_records_to_a_bag(graph, sample_map, tmp_path):
     assert plans and plans[-1].backend == "mission"
     assert (plans[-1].start.x, plans[-1].start.y) == (0, 0)
     assert len(plans[-1].cells) >= grid.free_count - 1
+
+
+def test_record_all_discovers_topics_and_stores_the_configuration(graph, sample_map, tmp_path, repo):
+    from rclpy.qos import qos_profile_sensor_data
+    from skypilot.bags import read_bag_config
+    from skypilot_bringup.bag_tools import _recorded_config
+
+    talker = graph.node("talker")
+    best_effort = talker.create_publisher(String, "/new_sensor", qos_profile_sensor_data)
+    reliable = talker.create_publisher(String, "/skypilot/instruction", RELIABLE)
+    config = _recorded_config(str(sample_map), [str(repo / "skypilot_planner" / "config" / "planner.yaml")])
+    with BagWriter(tmp_path / "all", "mcap", config=config) as writer:
+        recorder = BagRecorder(graph.node("bag_record_all"), writer, {})
+        assert graph.wait_for(lambda: (recorder.discover(), {"/new_sensor", "/skypilot/instruction"} <= set(recorder.topics))[1])
+        spin_for(graph, 0.5)  # let both subscriptions match (the sensor one best effort, as offered)
+        assert graph.wait_for(lambda: recorder.count >= 2, timeout_s=5.0,
+                              step=lambda: (best_effort.publish(String(data="b")), reliable.publish(String(data="r"))))
+    got = {m.topic for m in read_bag(tmp_path / "all")}
+    assert {"/new_sensor", "/skypilot/instruction"} <= got and "/rosout" not in got
+    stored = read_bag_config(tmp_path / "all")
+    assert stored["nodes"]["planner"]["planner"] == "mission" and stored["map"]["width"] == 10
+    assert stored["map"]["rows"][-1] == ".........."  # the south row, as the map file has it

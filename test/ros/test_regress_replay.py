@@ -86,7 +86,12 @@ def test_a_bag_without_the_inputs_names_the_missing_topics(short_bag, tmp_path, 
     rc, _, err = _regress([str(no_attitude), "--nodes", "localizer", "--out", str(tmp_path / "r")], capsys)
     assert rc == 2 and "missing topics /skypilot/attitude (radar_localizer)" in err, err
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
-    talker = real_data / "rosbag2" / "mcap_talker"
-    if talker.is_dir():  # a real rosbag2 bag: /topic only, refused with the list of what it lacks
-        rc, _, err = _regress([str(talker), "--out", str(tmp_path / "t")], capsys)
+    # The real rosbag2 bags (a talker's /topic, test_msgs types): none carries the graph's inputs,
+    # each is refused with the list of what it lacks and what it has.
+    for name in ("mcap_talker", "sqlite3_talker", "mcap_cdr_test"):
+        real = real_data / "rosbag2" / name
+        if not real.is_dir():
+            continue
+        rc, _, err = _regress([str(real), "--out", str(tmp_path / name)], capsys)
         assert rc == 2 and "missing topics" in err and "/skypilot/scan (radar_localizer" in err, err
+        assert "the bag has" in err and len(err.strip().splitlines()) == 1
