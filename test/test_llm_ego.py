@@ -163,3 +163,18 @@ def test_planner_decodes_the_format_constrained_and_free(ego_model):
     b = free._generate(free.lm, ctx, c)
     # a random model soon emits an observation token or walks into a wall: the validator says so
     assert b.problems and len(b.cells) <= 60
+
+
+def test_llm_plans_carry_the_mission_planners_focus_sweeps(ego_model):
+    from skypilot.compliance import compliance
+    from skypilot.instruction import parse_instruction
+
+    grid = generate_map("blocks", "sparse", 10, 10, seed=2)
+    spec = parse_instruction("search the bottom left corner carefully", 10, 10)
+    start = grid.free_cells()[-1]
+    plan = make_planner("llm", model=ego_model).plan(grid, None, start, spec=spec)
+    pts = plan.extras["waypoints"]
+    assert validate_plan(grid, start, plan.cells) == [] and len(plan.extras["waypoint_index"]) == len(plan.cells) + 1
+    assert any(x != int(x) or y != int(y) for x, y in pts)  # sub-cell points inside the focus cells
+    centres = [(float(x), float(y)) for x, y in [start, *plan.cells]]
+    assert compliance(spec, pts, grid).by_kind()["focus"] > compliance(spec, centres, grid).by_kind()["focus"]

@@ -161,6 +161,13 @@ class ConstrainedLLMBackend:
         lm = self.planner.lm
         c = MapConstraint.build(context.grid, context.coverage, context.start, context.spec, context.no_fly,
                                 horizon=context.horizon, moves_per_cell=self.planner.moves_per_cell)
+        if lm.answer_format != "moves":  # the egocentric format reads observations, not the A1-A3 text
+            from dataclasses import replace
+
+            sampler = replace(self.planner, temperature=params.temperature, top_k=params.top_k, top_p=params.top_p,
+                              seed=params.seed, model="")
+            r = sampler._generate_ego(lm, context, c)
+            return Completion(r.text, r.prompt_tokens, r.new_tokens, time.perf_counter() - t0, self.name, self.model)
         ids = prompt_ids(lm.tokenizer, messages)
         with lm.lock, torch_threads(self.planner.threads):
             r = decode(lm.model, ids, lm.tokens, WalkTracker(c, lm.tokens), temperature=params.temperature,
@@ -235,6 +242,12 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
         raise ValueError(f"trained model {trained} not found (make model, or --model DIR)")
     if not trained:
         rows = [r for r in rows if r in ("grounded", "greedy")]
+    if trained:
+        from skypilot.llm.ego import read_format
+
+        if read_format(trained) != "moves" and "trained, revisit penalty" in rows:
+            rows.remove("trained, revisit penalty")  # the penalty biases the paper format's decoder only
+            log("bench llm: the model speaks the egocentric format: no revisit-penalty row")
     lora = _resolve(cfg.lora_model)
     if not lora:
         rows = [r for r in rows if r != "lora"]

@@ -230,7 +230,7 @@ class LLMPlanner:
         extras: dict[str, Any] = {"model_dir": lm.path, "constrained": self.constrained, "decoder": self.decoder,
                                   "required_cells": constraint.required_count, "max_moves": constraint.max_moves}
         if constraint.required_count == 0:
-            return self._finish(grid, coverage, start, [], "llm", t0, "nothing left to cover", extras)
+            return self._finish(grid, coverage, start, spec, [], "llm", t0, "nothing left to cover", extras)
         ctx = PlanningContext(grid, coverage, start, Action.GENERATE, spec, avoid, horizon=horizon)
         attempts = [self._generate(lm, ctx, constraint)]
         path = "llm"
@@ -253,7 +253,7 @@ class LLMPlanner:
             g = self._grounded().plan(grid, coverage, start, spec=spec, horizon=horizon, no_fly=avoid)
             why = "; ".join(last.problems[:3])
             extras.update(model_moves=0, grounded_moves=len(g.cells))
-            return self._finish(grid, coverage, start, list(g.cells), "grounded (llm fallback)", t0,
+            return self._finish(grid, coverage, start, spec, list(g.cells), "grounded (llm fallback)", t0,
                                 f"model plan rejected by the validator ({why}); flying grounded's plan", extras)
         cells = list(last.cells)
         if horizon is not None:
@@ -282,7 +282,7 @@ class LLMPlanner:
             path += "+grounded"
         if path == "llm+repair" or path == "llm+repair+grounded":
             note = f"first answer invalid ({'; '.join(attempts[0].problems[:2])}), A2 retry valid; " + note
-        return self._finish(grid, coverage, start, cells, path, t0, note, extras)
+        return self._finish(grid, coverage, start, spec, cells, path, t0, note, extras)
 
     # -- helpers ------------------------------------------------------------------------------
     def _grounded(self) -> Any:
@@ -309,8 +309,18 @@ class LLMPlanner:
             todo[y * grid.width + x] = False
         return bool(todo.any())
 
-    def _finish(self, grid: GridMap, coverage: CoverageState, start: Cell, cells: list[Cell], path: str,
+    def _finish(self, grid: GridMap, coverage: CoverageState, start: Cell, spec: Any, cells: list[Cell], path: str,
                 t0: float, note: str, extras: dict[str, Any]) -> Plan:
+        if spec is not None and hasattr(spec, "focus_factor_at"):
+            # the flown points as the mission planner makes them: a dense sub-cell sweep the first
+            # time the walk enters a focus cell ("search carefully"), cell centres elsewhere
+            from skypilot.planners.mission import sweep_waypoints
+
+            done = {c for c in grid.free_cells() if coverage.visited(c)}
+            if len(done) <= 1:
+                done.discard(start)  # the mission begins here: its start cell is not swept yet
+            pts, index = sweep_waypoints(start, cells, spec, done)
+            extras.update(waypoints=pts, waypoint_index=index)
         visits = coverage.visits.astype(np.int64)
         if visits[start[1], start[0]] == 0:
             visits[start[1], start[0]] = 1
