@@ -252,7 +252,9 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         title = f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  {len(trajectory) - 1} moves"
         if unmapped or nodes[0].detection_log:
             plot_detections(grid, trajectory, out_dir / "mission.png", unmapped=unmapped, no_fly=mission_no_fly,
-                            detected={tuple(e["cell"]) for e in nodes[0].detection_log}, title=title)
+                            detected={tuple(e["cell"]) for e in nodes[0].detection_log},
+                            title=f"CR of reachable cells {reach_cr:.1%}  DR {report.duplicate_rate:.1%}  "
+                                  f"{len(trajectory) - 1} moves  {sim.collisions} collisions")
         else:
             plot_mission(grid, trajectory, out_dir / "mission.png", no_fly=mission_no_fly, title=title)
         (out_dir / "mission.json").write_text(json.dumps({
