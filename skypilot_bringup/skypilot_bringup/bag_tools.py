@@ -99,6 +99,7 @@ class BagRecorder:
     def __init__(self, node: Node, writer: BagWriter, topics: dict[str, str]) -> None:
         self.node, self.writer, self.count = node, writer, 0
         self.topics: dict[str, str] = {}
+        self.counts: dict[str, int] = {}  # topic -> messages written
         for topic, msgtype in topics.items():
             self.add(topic, msgtype)
 
@@ -128,6 +129,7 @@ class BagRecorder:
         def on_message(raw: bytes) -> None:
             self.writer.write(topic, msgtype, self.node.get_clock().now().nanoseconds, raw)
             self.count += 1
+            self.counts[topic] = self.counts.get(topic, 0) + 1
         return on_message
 
 

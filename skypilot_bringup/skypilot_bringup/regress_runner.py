@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 import rclpy
+import rclpy.exceptions
 from rclpy.executors import ExternalShutdownException, ShutdownException, SingleThreadedExecutor, TimeoutException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -35,12 +36,13 @@ from skypilot_planner.planner_node import PlannerNode
 from skypilot_bringup.bag_tools import TOPIC_QOS, message_class
 from skypilot_bringup.mission_recorder import NOT_RECORDED, graph_topics, type_name
 
-# --nodes name -> the node class (its ROS name is the key of its parameters in the bag config)
+# --nodes name -> the node class, and its ROS name (the key of its parameters in the bag config)
 NODE_CLASSES: dict[str, type[Node]] = {
     "localizer": RadarLocalizerNode,
     "mapper": CoverageMapperNode,
     "planner": PlannerNode,
 }
+ROS_NAMES = {"localizer": "radar_localizer", "mapper": "coverage_mapper", "planner": "planner"}
 MAP_TOPIC = "/skypilot/map"
 # Inputs a node runs without (an operator's occasional message): not required of a bag.
 OPTIONAL_INPUTS = frozenset({"/initialpose", "/skypilot/instruction"})
@@ -74,16 +76,16 @@ def _isolated_dds():
             os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = saved
 
 
-def _parameters(name: str, recorded: dict[str, Any], overrides: dict[str, Any]) -> list[Parameter]:
+def _parameters(recorded: dict[str, Any], overrides: dict[str, Any]) -> list[Parameter]:
     """The node's recorded parameters (minus those the replay owns), then the overrides."""
     values = {k: v for k, v in recorded.items() if k not in REPLAY_OWNED}
-    values.update(overrides)
+    for key, value in overrides.items():  # "--set planner.c2=1" means 1.0 for a float parameter
+        was = values.get(key)
+        values[key] = float(value) if isinstance(was, float) and isinstance(value, int) else value
     params = [Parameter("use_sim_time", value=True)]
     for key, value in sorted(values.items()):
         if isinstance(value, list) and not value:
             continue  # an empty array has no type a parameter can take; the default stands
-        if isinstance(value, float) and math.isnan(value):
-            value = float("nan")
         params.append(Parameter(key, value=value))
     return params
 
@@ -161,9 +163,20 @@ def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
     nodes: list[Node] = []
     for name in names:
         factory = (factories or {}).get(name) or NODE_CLASSES[name]
-        ros_name = {"localizer": "radar_localizer", "mapper": "coverage_mapper", "planner": "planner"}[name]
-        nodes.append(factory(context=context,
-                             parameter_overrides=_parameters(ros_name, recorded.get(ros_name, {}), overrides.get(name, {}))))
+        params = _parameters(recorded.get(ROS_NAMES[name], {}), overrides.get(name, {}))
+        try:
+            nodes.append(factory(context=context, parameter_overrides=params))
+        except (ValueError, TypeError, rclpy.exceptions.InvalidParameterTypeException,
+                rclpy.exceptions.InvalidParameterValueException) as exc:
+            for n in nodes:
+                n.destroy_node()
+            raise ValueError(f"{ROS_NAMES[name]} does not start with the recorded parameters and --set "
+                             f"overrides: {' '.join(str(exc).split())}") from None
+        unknown = sorted(k for k in overrides.get(name, {}) if not nodes[-1].has_parameter(k))
+        if unknown:
+            for n in nodes:
+                n.destroy_node()
+            raise ValueError(f"--set: {ROS_NAMES[name]} has no parameter {', '.join(unknown)}")
     return nodes
 
 

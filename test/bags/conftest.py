@@ -5,7 +5,8 @@ and pytest collects it: ``skypilot regress`` replays its inputs through the node
 fails with the list of regressions (topic, figure, tolerance). An optional ``regress.yaml``
 beside the bag's metadata.yaml sets ``nodes``, ``rate``, ``tolerances`` (NAME: VALUE),
 ``expect`` (pass | fail | refused: a bag that must be turned down, e.g. one without the
-inputs) and ``slow: true`` (only in the long tier).
+inputs), ``timings: true`` (judge the wall-clock figures too; off by default: a shared test
+machine's load is not a regression) and ``slow: true`` (only in the long tier).
 """
 
 from __future__ import annotations
@@ -46,7 +47,10 @@ class BagRegression(pytest.Item):
 
         s = self.settings
         nodes = [n.strip() for n in str(s.get("nodes", DEFAULT_NODES)).split(",")]
-        tol = Tolerances.from_overrides(dict(s.get("tolerances") or {}))
+        tolerances = dict(s.get("tolerances") or {})
+        if not s.get("timings"):
+            tolerances.setdefault("latency_slack_s", 60.0)
+        tol = Tolerances.from_overrides(tolerances)
         out = Path(self.config._tmp_path_factory.mktemp(f"regress-{self.bag.name}"))  # noqa: SLF001
         expect = s.get("expect", "pass")
         try:

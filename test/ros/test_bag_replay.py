@@ -120,3 +120,32 @@ def test_record_all_discovers_topics_and_stores_the_configuration(graph, sample_
     stored = read_bag_config(tmp_path / "all")
     assert stored["nodes"]["planner"]["planner"] == "mission" and stored["map"]["width"] == 10
     assert stored["map"]["rows"][-1] == ".........."  # the south row, as the map file has it
+
+
+def test_mission_recorder_records_the_nodes_topics_and_their_configuration(graph, sample_map, tmp_path):
+    from skypilot.bags import bag_topics, read_bag_config
+    from skypilot_bringup.mission_recorder import MissionRecorder
+
+    mapper = graph.add(CoverageMapperNode(context=graph.context,
+                                          parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]))
+    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("c2", value=0.5)]))
+    path = tmp_path / "bag"
+    for attempt in range(2):  # the second mission replaces the first one's bag
+        recorder = MissionRecorder(path, [mapper, planner], "sqlite3", context=graph.context)
+        graph.add(recorder.node)
+        # what the nodes publish and take, read from them: the mapper's outputs, the planner's inputs
+        assert {"/skypilot/coverage_map", "/skypilot/pose", "/skypilot/instruction", "/skypilot/path_plan"} <= set(recorder.topics)
+        assert graph.wait_for(lambda: recorder.recorder.counts.get("/skypilot/coverage_map", 0) >= 1,
+                              step=mapper.publish_coverage)
+        recorder.close(load_map(sample_map), str(sample_map), {"attempt": attempt})
+    config = read_bag_config(path)
+    assert config["mission"] == {"attempt": 1} and config["nodes"]["planner"]["c2"] == 0.5
+    assert config["nodes"]["coverage_mapper"]["map_yaml"] == str(sample_map)
+    assert config["map"]["rows"][0] == ".........."  # the north row first
+    assert bag_topics(path)["/skypilot/coverage_map"][1] >= 1 and list(path.glob("*.db3"))
+    foreign = tmp_path / "someone_elses"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("keep me")
+    with pytest.raises(ValueError, match="not a mission recording; not overwritten"):
+        MissionRecorder(foreign, [mapper], context=graph.context)
+    assert (foreign / "notes.txt").read_text() == "keep me"

@@ -122,11 +122,11 @@ def load_streams(bag: str | Path, topics: Iterable[str] | None = None) -> Stream
     """Read ``topics`` (all when None) of ``bag``; the known output topics are decoded."""
     store = skypilot_typestore()
     streams = Streams()
-    decoders = {POSE_TOPIC: _pose, COVERAGE_TOPIC: _coverage, PLAN_TOPIC: _plan}
+    decoded = (POSE_TOPIC, COVERAGE_TOPIC, PLAN_TOPIC, SPEC_TOPIC, DIAGNOSTICS_TOPIC)
     for m in read_bag(bag, topics):
         streams.counts[m.topic] = streams.counts.get(m.topic, 0) + 1
         streams.types.setdefault(m.topic, m.msgtype)
-        if m.topic not in decoders and m.topic not in (SPEC_TOPIC, DIAGNOSTICS_TOPIC):
+        if m.topic not in decoded:
             continue
         try:
             msg = m.decode(store)
