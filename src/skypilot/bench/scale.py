@@ -50,6 +50,7 @@ class ScaleConfig:
     lkh_time_limit_s: float = 1.0
     lkh_max_cells: int = 9_000  # free cells beyond which LKH is not run (its closure is n^2)
     lkh_cache: str | None = None  # JSON of LKH results by map key
+    lkh_cache_only: bool = False  # use cached LKH results only (no new LKH runs)
     warm_steps: int = 20  # receding-horizon replans measured per field (sizes >= warm_min_size)
     warm_min_size: int = 32
     planner: dict[str, Any] = field(default_factory=dict)  # GroundedPlanner fields
@@ -158,7 +159,7 @@ def _lkh(cfg: ScaleConfig, grid: GridMap, start: Cell, key: str, cache: scale_lk
     hit = cache.get(key)
     if hit is not None and hit.time_limit_s == cfg.lkh_time_limit_s:
         return {**asdict(hit), "cached": True}
-    if not scale_lkh.available():
+    if cfg.lkh_cache_only or not scale_lkh.available():
         return None
     res = scale_lkh.lkh_walk_moves(grid, start, cfg.lkh_time_limit_s)
     cache.put(key, res)

@@ -505,7 +505,7 @@ static int unvisited_nbrs(const Tour *t, int cellc, const uint8_t *left) {
 }
 
 /* Randomised Warnsdorff walk over the nodes: the unvisited 4-neighbour with fewest unvisited
- * neighbours (ties: straight on, then at random); when stuck, BFS to the nearest unvisited
+ * neighbours (ties: a turn, then at random); when stuck, BFS to the nearest unvisited
  * node (fewest unvisited neighbours among the nearest). */
 static void greedy(Tour *t, int jitter) {
     Grid *g = t->g;
@@ -522,7 +522,9 @@ static void greedy(Tour *t, int jitter) {
         for (int i = 0; i < 4; i++) {
             int v = nb[i];
             if (v < 0 || t->node_of[v] < 0 || !left[t->node_of[v]]) continue;
-            double key = unvisited_nbrs(t, v, left) - (i == dir ? 0.25 : 0.0) + (jitter ? 0.6 * rand01(&t->rng) : 0.0);
+            /* ties: turn rather than go straight (measured: shorter walks after the search on
+             * all four bench families at a fixed number of kicks) */
+            double key = unvisited_nbrs(t, v, left) + (i == dir ? 0.25 : 0.0) + (jitter ? 0.6 * rand01(&t->rng) : 0.0);
             if (key < bk) { bk = key; best = t->node_of[v]; bdir = i; }
         }
         if (best < 0) { /* stuck: the nearest unvisited node by BFS over flyable cells */
@@ -789,8 +791,9 @@ static void tour_free(Tour *t) {
  *   restarts   Warnsdorff constructions descended (the first without random ties)
  *   kicks      iterated-local-search kicks after them (the budget usually ends them first)
  *   out        the flown cells (start excluded), out_cap at most
- *   stats      (if not NULL) 8 slots: constructed length, descended length, final length,
- *              kicks tried, kicks kept, far BFS runs, nodes, microseconds of set-up
+ *   stats      (if not NULL) 9 slots: constructed length, descended length, final length,
+ *              kicks tried, kicks that shortened the walk, far BFS runs, nodes,
+ *              microseconds of set-up, microseconds until the kicks began
  * Returns the walk's length in moves, -1 on bad input, -2 out of memory, -3 out_cap too small. */
 long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *warm, int warm_len, int restarts, long kicks,
                   double budget_s, uint64_t seed, int32_t *out, long out_cap, int64_t *stats) {
@@ -834,7 +837,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     for (int v = 0; v < m; v++) { t->nx[v] = t->cell[v] % g->W; t->ny[v] = t->cell[v] / g->W; }
     t->nx[m] = t->ny[m] = 0;
     build_cands(t);
-    int64_t st[8] = {0};
+    int64_t st[9] = {0};
     st[6] = m;
     st[4] = 0;
     long best_len = -1;
@@ -885,6 +888,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
         if (best_len == m - 1) break;
     }
     st[1] = best_len;
+    st[8] = (int64_t)((sp_now() - t0) * 1e6);
     t->deep = 0; /* kicks: the cheaper moves only (more kicks per second beat deeper descents) */
     memcpy(t->P, best, n * sizeof(int32_t));
     reindex(t, 0, t->m);
@@ -909,7 +913,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     result = expand(t, out, out_cap);
     st[5] = t->far_bfs;
     if (stats)
-        for (int i = 0; i < 8; i++) stats[i] = st[i];
+        for (int i = 0; i < 9; i++) stats[i] = st[i];
 done:
     tour_free(t);
     free(best);

@@ -25,7 +25,7 @@ _I32P = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
 _I64P = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
 _PLAN_ARGS = [ctypes.c_void_p, _U8P, ctypes.c_int, ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_long, ctypes.c_double,
               ctypes.c_uint64, _I32P, ctypes.c_long, _I64P]
-_STATS = ("constructed", "descended", "searched", "kicks", "kicks_improved", "far_bfs", "nodes", "setup_us")
+_STATS = ("constructed", "descended", "searched", "kicks", "kicks_improved", "far_bfs", "nodes", "setup_us", "descent_us")
 _HANDLES: OrderedDict[tuple[GridMap, frozenset[Cell]], GridHandle] = OrderedDict()
 _HANDLES_KEPT = 4  # the mission map and a few no-fly variants
 
@@ -111,7 +111,7 @@ def covering_walk(handle: GridHandle, need: np.ndarray, start: Cell, budget_s: f
     w = None if warm is None or len(warm) == 0 else np.ascontiguousarray(warm, dtype=np.int32)
     for _ in range(3):  # the walk fits 8 moves per cell in practice; grow the buffer if not
         out = np.empty(cap, dtype=np.int32)
-        st = np.zeros(8, dtype=np.int64)
+        st = np.zeros(9, dtype=np.int64)
         L = f(handle.ptr, needs, s, None if w is None else w.ctypes.data, 0 if w is None else len(w), max(0, int(restarts)),
               max(0, int(kicks)), max(0.0, float(budget_s)), int(seed) & (2**64 - 1), out, cap, st)
         if L != -3:
