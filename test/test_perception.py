@@ -259,3 +259,33 @@ def test_the_simulated_vehicle_collides_with_the_truth_map_not_the_prior(prior):
     assert sim.collisions == 2
     with pytest.raises(ValueError, match="truth_map must be a GridMap"):
         SimVehicle(SimConfig(truth_map="field.yaml"))
+
+
+def test_the_localizer_leaves_returns_from_unmapped_obstacles_out(prior):
+    # The vehicle in (4, 5), an unmapped obstacle east and north of it, the SDF of the prior map
+    # only (before perception merges them): a large share of its returns fit nothing.
+    from skypilot.localization import LocalizationError, MatcherConfig, SignedDistanceField, localize
+
+    truth = with_obstacles(prior, [(5, 5), (4, 6)])
+    sdf = SignedDistanceField.from_grid(prior)
+    rng = np.random.default_rng(0)
+    tolerant = MatcherConfig(min_inlier_ratio=0.8, search_radius_m=0.5)
+    strict = MatcherConfig(min_inlier_ratio=0.8, search_radius_m=0.5, unmapped_m=1e9, max_unmapped_ratio=1.0)
+    results: dict[str, list[float]] = {"tolerant": [], "strict": []}
+    unmapped_seen = []
+    for _ in range(20):
+        x, y = 9.0 + rng.uniform(-0.7, 0.7), 11.0 + rng.uniform(-0.7, 0.7)
+        yaw = rng.uniform(-math.pi, math.pi)
+        scan = simulate_scan(truth, x, y, yaw, RadarModel(noise_std_m=0.02), rng)
+        for name, cfg in (("tolerant", tolerant), ("strict", strict)):
+            try:
+                fix = localize(sdf, scan, yaw, (x + 0.2, y - 0.2), cfg)
+            except LocalizationError:
+                continue
+            results[name].append(math.hypot(fix.x - x, fix.y - y))
+            if name == "tolerant":
+                unmapped_seen.append(fix.unmapped)
+    # Measured (seeded): tolerant 14 of 20 fixed, median 6.6 cm, the rest refused; strict 0 of 20
+    assert len(results["tolerant"]) >= 12 and np.median(results["tolerant"]) < 0.1
+    assert len(results["strict"]) <= 3
+    assert min(unmapped_seen) > 0

@@ -73,6 +73,10 @@ class MissionReport:
     obstacle_replans: int = 0
     reachable_coverage_rate: float = 0.0
     map_obstacle_entries: int = 0  # the mapper's count, against its own (updated) map
+    # each radar fix against the pose its scan was cast from: the localizer's own error (the
+    # max_localization_error_m above is the estimate in force against the vehicle at sampling
+    # time, so it also holds the autopilot pose stream's lag)
+    fix_error_m: dict[str, float] = field(default_factory=dict)
 
 
 class Operator(Node):
@@ -118,6 +122,16 @@ def _call(node: Node, srv_type, name: str, request, timeout_s: float = 15.0):
     future = client.call_async(request)
     _wait(future.done, timeout_s, f"an answer from {name}")
     return future.result()
+
+
+def _fix_errors(fixes, cast) -> dict[str, float]:
+    """Median, p95 and max distance of each radar fix from the pose its scan was cast from."""
+    where = {stamp: (x, y) for stamp, x, y in cast}
+    errors = sorted(math.hypot(x - where[s][0], y - where[s][1]) for s, x, y in fixes if s in where)
+    if not errors:
+        return {}
+    return {"fixes": len(errors), "median": errors[len(errors) // 2],
+            "p95": errors[min(len(errors) - 1, int(0.95 * len(errors)))], "max": errors[-1]}
 
 
 def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
@@ -246,7 +260,8 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         no_fly_entries=sum(1 for c in trajectory if c in mission_no_fly),
         unmapped=sorted(set(unmapped)), obstacle_replans=planner.obstacle_replans, reachable_coverage_rate=reach_cr,
         detections=[o.as_dict() for o in unmapped_outcomes(unmapped, nodes[0].detection_log, trajectory)],
-        map_obstacle_entries=nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0)
+        map_obstacle_entries=nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0,
+        fix_error_m=_fix_errors(localizer.fix_log, nodes[2].cast_poses))
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)
         title = f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  {len(trajectory) - 1} moves"
@@ -263,7 +278,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             "no_fly": [list(c) for c in sorted(mission_no_fly)],
             "entered_no_fly": sorted({c for c in trajectory if c in mission_no_fly}),
             "collisions": collisions, "plans": report.plans, "elapsed_s": report.elapsed_s,
-            "max_localization_error_m": worst_error, "trajectory": [list(c) for c in trajectory],
+            "max_localization_error_m": worst_error, "fix_error_m": report.fix_error_m, "trajectory": [list(c) for c in trajectory],
             "valid": validate_plan(world, trajectory[0], trajectory[1:]) == [] if trajectory else False,
             "unmapped": [list(c) for c in report.unmapped], "detections": report.detections,
             "detection_log": nodes[0].detection_log, "obstacle_replans": report.obstacle_replans,
@@ -309,7 +324,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"flown {len(report.trajectory) - 1} moves in {report.elapsed_s:.1f} s wall: "
           f"CR {report.coverage_rate:.2%}, DR {report.duplicate_rate:.2%}, collisions {report.collisions}, "
           f"no-fly entries {report.no_fly_entries}, "
-          f"{report.plans} plans, worst localization error {report.max_localization_error_m:.2f} m, "
+          f"{report.plans} plans, worst localization error {report.max_localization_error_m:.2f} m"
+          + (f" (radar fixes vs their scans' poses: median {report.fix_error_m['median']:.3f} m, "
+             f"max {report.fix_error_m['max']:.2f} m)" if report.fix_error_m else "") + ", "
           f"vehicle {report.vehicle_mode}")
     for d in report.detections:
         when = (f"detected {d['distance_m']:.1f} m away, " + ("before" if d["detected_before_adjacent"] else "AFTER")

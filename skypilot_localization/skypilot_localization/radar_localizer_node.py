@@ -90,6 +90,7 @@ class RadarLocalizerNode(Node):
         self.prior_grid: GridMap | None = None  # the map as received on /skypilot/map
         self.fixes = self.rejections = 0
         self.unmapped_returns = 0
+        self.fix_log: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (scan stamp ns, x, y) of each fix
         self.health = Health(self)
         self.health.set(WARN, "waiting for /skypilot/map, /skypilot/attitude and a prior pose")
 
@@ -197,6 +198,7 @@ class RadarLocalizerNode(Node):
             return
         self.fixes += 1
         self.unmapped_returns += fix.unmapped
+        self.fix_log.append((stamp_ns, fix.x, fix.y))
         self.motion.update(t, fix.x, fix.y)
         self.prior = fix.position
         out = PoseWithCovarianceStamped()

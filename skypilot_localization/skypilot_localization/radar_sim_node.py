@@ -13,11 +13,13 @@ obstacles the prior map does not know.
 from __future__ import annotations
 
 import math
+from collections import deque
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
+from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot.grid import GridMap, load_map
 from skypilot.perception.world import flat_cells, with_obstacles
@@ -54,6 +56,7 @@ class RadarSimNode(Node):
         world = p("truth_map_yaml") or p("map_yaml")
         self.grid: GridMap | None = self._world(load_map(world, self.limits)) if world else None
         self.pose: PoseStamped | None = None
+        self.cast_poses: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (stamp ns, x, y) of each scan
         self.scan_pub = self.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
         self.create_subscription(PoseStamped, "/skypilot/vehicle_pose", self.on_pose, SENSOR)
         if self.grid is None:
@@ -88,6 +91,7 @@ class RadarSimNode(Node):
         # The scan is of the pose it was cast from: carry that pose's stamp, so the localizer
         # pairs it with the attitude of the same instant.
         msg = laser_scan_msg(scan, stamp=self.pose.header.stamp)
+        self.cast_poses.append((Time.from_msg(msg.header.stamp).nanoseconds, float(pos.x), float(pos.y)))
         self.scan_pub.publish(msg)
 
 

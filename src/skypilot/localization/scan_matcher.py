@@ -114,17 +114,20 @@ def _fit(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Matcher
 
 
 def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig) -> LocalizationResult:
-    sol = _fit(sdf, pts, x0, cfg)
-    nfev = int(sol.nfev)
-    residuals = sdf(pts + sol.x)
-    unmapped = residuals > cfg.unmapped_m
-    if unmapped.any() and (~unmapped).sum() >= cfg.min_beams:
-        # Trimmed refit without the unmapped returns: soft-L1 bounds their pull, but a cluster
-        # of them on one side still biases the fix by centimetres.
-        sol = _fit(sdf, pts[~unmapped], sol.x, cfg)
+    # Unmapped returns are told at the seed (a prior within capture range of the gradient, about
+    # half a metre): fitted first, a cluster of them on one side drags the fix towards wherever
+    # they fall on a face, and judged at that fix they no longer look unmapped.
+    unmapped = sdf(pts + x0) > cfg.unmapped_m
+    nfev = 0
+    for _ in range(3):  # fit without them, judge again at the fix; settles in one or two rounds
+        keep = ~unmapped if (~unmapped).sum() >= cfg.min_beams else np.ones(len(pts), dtype=bool)
+        sol = _fit(sdf, pts[keep], x0, cfg)
         nfev += int(sol.nfev)
         residuals = sdf(pts + sol.x)
-        unmapped = residuals > cfg.unmapped_m
+        again = residuals > cfg.unmapped_m
+        if np.array_equal(again, unmapped):
+            break
+        unmapped, x0 = again, sol.x
     n_unmapped = int(unmapped.sum())
     if n_unmapped > cfg.max_unmapped_ratio * len(pts):
         raise LocalizationError(f"scan does not fit the map: {n_unmapped} of {len(pts)} returns are "
