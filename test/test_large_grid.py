@@ -204,3 +204,29 @@ def test_64_by_64_quality_at_fixed_effort():
         w = grid_tour.covering_walk(grid_tour.grid_handle(grid), ~grid.obstacles, start, budget_s=60.0, kicks=150_000, seed=ep)
         gaps.append(w.moves / lower_bound(grid, start)["best"] - 1)
     assert float(np.mean(gaps)) < 0.025, gaps
+
+
+@needs_native
+def test_planning_session_replans_warm_on_a_large_field():
+    # the planner node's path: PlanningSession("mission") -> MissionPlanner -> grounded -> large_grid
+    from skypilot.session import PlanningSession
+    from skypilot.validation import SizeLimits
+
+    grid, start, _ = scale_episode("blocks", 0.15, 48, 2)
+    session = PlanningSession("mission", planner_params={"time_budget_s": 0.05}, limits=SizeLimits(max_memory_mb=4096))
+    session.set_map(grid)
+    session.set_pose(start)
+    first = session.plan()
+    assert first.success and first.plan.extras["search"] == "grid_tour" and not first.plan.extras["warm"]
+    visits = np.zeros(grid.obstacles.shape, dtype=np.int32)
+    visits[start[1], start[0]] = 1
+    pos, prev = start, first.plan
+    for _ in range(3):
+        pos = prev.cells[0]
+        visits[pos[1], pos[0]] += 1
+        session.set_visits(visits)
+        session.set_pose(pos)
+        res = session.plan()
+        assert res.success and res.plan.planner == "mission" and res.plan.extras["warm"]
+        assert len(res.plan.cells) <= len(prev.cells) - 1
+        prev = res.plan

@@ -41,9 +41,10 @@ _warned = False
 
 
 def cold_budget_s(cells: int) -> float:
-    """Search seconds for a cold plan over ``cells`` cells to cover: 0.2 s at 64 x 64, 0.75 s
-    at 100 x 100 (15 % obstacles), at most 3 s (200 x 200)."""
-    return float(min(3.0, max(0.02, 0.75 * (cells / 8500) ** 1.4)))
+    """Search seconds for a cold plan over ``cells`` cells to cover: 0.23 s at 64 x 64, 0.8 s
+    at 100 x 100 (15 % obstacles), at most 3 s (200 x 200). Chosen so the whole plan (plus
+    ~0.03-0.12 s of set-up and expansion) stays under 0.3 s, 1 s and 5 s there."""
+    return float(min(3.0, max(0.02, 0.8 * (cells / 8500) ** 1.4)))
 
 
 @dataclass
