@@ -41,10 +41,11 @@ _warned = False
 
 
 def cold_budget_s(cells: int) -> float:
-    """Search seconds for a cold plan over ``cells`` cells to cover: 0.23 s at 64 x 64, 0.8 s
-    at 100 x 100 (15 % obstacles), at most 3 s (200 x 200). Chosen so the whole plan (plus
-    ~0.03-0.12 s of set-up and expansion) stays under 0.3 s, 1 s and 5 s there."""
-    return float(min(3.0, max(0.02, 0.8 * (cells / 8500) ** 1.4)))
+    """Seconds for a cold plan's set-up and search over ``cells`` cells to cover: 0.24 s at
+    64 x 64, 0.87 s at 100 x 100 (15 % obstacles), at most 3.5 s (200 x 200). Expanding the
+    walk and scoring it follow (about 0.01-0.03 s), so whole plans stay under 0.3 s, 1 s and
+    5 s there."""
+    return float(min(3.5, max(0.02, 0.87 * (cells / 8500) ** 1.45)))
 
 
 @dataclass
@@ -102,14 +103,15 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     memo = planner._memo
     warm = _warm_remainder(memo.get("large_grid"), grid, no_fly, start, need)
     cells_left = int(need.sum())
+    handle = grid_tour.grid_handle(grid, no_fly)
+    assert handle is not None  # available() was checked
     if warm is not None:
         budget = WARM_BUDGET_S
     elif planner.time_budget_s is not None:
         budget = planner.time_budget_s
-    else:
-        budget = cold_budget_s(cells_left)
-    handle = grid_tour.grid_handle(grid, no_fly)
-    assert handle is not None  # available() was checked
+    else:  # the window table (first plan on a map) and the checks above came out of it
+        target = cold_budget_s(cells_left)
+        budget = max(0.25 * target, target - (time.perf_counter() - t0))
     result = grid_tour.covering_walk(handle, need, start, budget, seed=planner.seed, warm=warm, restarts=0 if warm is not None else 1)
     walk = result.cells()
     memo.clear()  # the closure path's memo does not describe this walk
