@@ -99,3 +99,18 @@ def test_a_bag_without_the_inputs_names_the_missing_topics(short_bag, tmp_path, 
         rc, _, err = _regress([str(real), "--out", str(tmp_path / name)], capsys)
         assert rc == 2 and "missing topics" in err and "/skypilot/scan (radar_localizer" in err, err
         assert "the bag has" in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_a_demo_mission_records_itself_and_replays_clean(tmp_path, sample_map, capsys):
+    # make demo's mission, as `make demo` flies it: its bag, replayed through today's nodes, passes
+    from skypilot_bringup.mission_demo import run_mission
+
+    report = run_mission(str(sample_map), (0, 0), "cover the whole field, never enter the no-fly zone at (6, 1)",
+                         time_scale=2.0, speed=2.0, timeout_s=120.0, out_dir=tmp_path / "demo", quiet=True)
+    assert report.covered
+    rc, out, _ = _regress([str(tmp_path / "demo" / "bag"), "--rate", "4", "--out", str(tmp_path / "r")], capsys)
+    assert rc == 0, out
+    figures = {f["figure"]: f for f in _figures(tmp_path / "r")}
+    assert figures["position difference p95 (m)"]["replayed"] <= 0.05
+    assert figures["cells covered in one map only"]["replayed"] == 0

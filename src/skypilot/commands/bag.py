@@ -68,13 +68,16 @@ def _info(args: argparse.Namespace) -> int:
 def _compare(args: argparse.Namespace) -> int:
     from skypilot.regress import Tolerances, compare_streams, load_streams  # noqa: PLC0415
     from skypilot.regress.report import ReportContext, write_report  # noqa: PLC0415
+    from skypilot.regress.streams import COVERAGE_TOPIC  # noqa: PLC0415
 
     tol = Tolerances.from_overrides(args.tolerance)
     topics_a, topics_b = bag_topics(args.a), bag_topics(args.b)
     topics = sorted(args.topics if args.topics is not None else topics_a)
-    a, b = load_streams(args.a, topics), load_streams(args.b, topics)
+    scoring = sorted({*topics, COVERAGE_TOPIC})  # plans are scored against the coverage in force
+    a, b = load_streams(args.a, scoring), load_streams(args.b, scoring)
     comparison = compare_streams(a, b, tol, topics, pose_pairing=args.pairing)
-    comparison.notes += [f"{t}: in {args.b} only, not compared" for t in sorted(set(topics_b) - set(topics))]
+    if args.topics is None:
+        comparison.notes += [f"{t}: in {args.b} only, not compared" for t in sorted(set(topics_b) - set(topics))]
     if args.out:
         ctx = ReportContext(title=f"skypilot bag compare {args.a} {args.b}", recorded=args.a, replayed=args.b,
                             settings={"pairing": args.pairing, "tolerances": tol.as_dict()})

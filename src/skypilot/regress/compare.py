@@ -87,7 +87,7 @@ def compare_streams(recorded: Streams, replayed: Streams, tol: Tolerances | None
     if COVERAGE_TOPIC in wanted and recorded.coverage:
         out.findings += _coverage(recorded.coverage[-1], replayed.coverage[-1] if replayed.coverage else None, tol)
     if PLAN_TOPIC in wanted and recorded.plans:
-        findings, notes = _plans(recorded, replayed, tol)
+        findings, notes = _plans(recorded, replayed, tol, pose_pairing)
         out.findings += findings
         out.notes += notes
     if SPEC_TOPIC in wanted and recorded.specs:
@@ -175,7 +175,8 @@ def _coverage(rec: CoverageSample, rep: CoverageSample | None, tol: Tolerances) 
 
 @dataclass(frozen=True)
 class _Scored:
-    key: tuple[tuple[int, int], int]  # (start cell, cells flown when it was planned)
+    start: tuple[int, int]
+    bag_ns: int
     cr: float
     dr: float
     e: float
@@ -204,11 +205,32 @@ def _score(streams: Streams, plan: PlanSample) -> _Scored | None:
     state = CoverageState(cov.visits.astype(np.int32).copy())
     m = evaluate_trajectory(grid, [plan.start, *plan.cells], state)
     problems = tuple(validate_plan(grid, plan.start, plan.cells, _no_fly(plan.spec_json)))
-    return _Scored((plan.start, cov.trajectory_length), m.coverage_rate, m.duplicate_rate, plan.compliance,
+    return _Scored(plan.start, plan.bag_ns, m.coverage_rate, m.duplicate_rate, plan.compliance,
                    len(plan.cells), problems)
 
 
-def _plans(recorded: Streams, replayed: Streams, tol: Tolerances) -> tuple[list[Finding], list[str]]:
+# A replayed plan answers a recorded one when it starts from the same cell within this long of
+# it (the same arrival in a cell, seen by two executors that schedule callbacks differently).
+PLAN_PAIRING_NS = 2_000_000_000
+
+
+def _pair_plans(rec: list[_Scored], rep: list[_Scored], mode: str) -> list[tuple[_Scored, _Scored]]:
+    """Each recorded plan with the nearest-in-time unused replayed plan from the same start.
+    Times: the bag's own in a replay ("stamp"); since the first plan for two flights ("time")."""
+    free = list(rep)
+    shift = rep[0].bag_ns - rec[0].bag_ns if mode == "time" and rec and rep else 0
+    pairs = []
+    for a in rec:
+        t = a.bag_ns + shift
+        same = [b for b in free if b.start == a.start and abs(b.bag_ns - t) <= PLAN_PAIRING_NS]
+        if same:
+            b = min(same, key=lambda b: abs(b.bag_ns - t))
+            free.remove(b)
+            pairs.append((a, b))
+    return pairs
+
+
+def _plans(recorded: Streams, replayed: Streams, tol: Tolerances, mode: str) -> tuple[list[Finding], list[str]]:
     rec = [s for p in recorded.plans if (s := _score(recorded, p)) is not None]
     # A planner replayed alone took the recorded coverage maps as input: score against those.
     source = replayed if replayed.coverage else recorded
@@ -219,15 +241,12 @@ def _plans(recorded: Streams, replayed: Streams, tol: Tolerances) -> tuple[list[
     invalid = [s for s in rep if s.problems]
     found = [Finding(PLAN_TOPIC, "invalid plans", sum(1 for s in rec if s.problems), len(invalid),
                      f"<= {tol.plan_invalid}", len(invalid) <= tol.plan_invalid)]
-    notes += [f"{PLAN_TOPIC}: replayed plan from {s.key[0]} invalid: {s.problems[0]}" for s in invalid[:3]]
-    first_rep: dict = {}
-    for s in rep:
-        first_rep.setdefault(s.key, s)
-    pairs = [(a, first_rep[a.key]) for a in rec if a.key in first_rep]
+    notes += [f"{PLAN_TOPIC}: replayed plan from {s.start} invalid: {s.problems[0]}" for s in invalid[:3]]
+    pairs = _pair_plans(rec, rep, mode)
     if not rec:
         return found, notes
     share = len(pairs) / len(rec)
-    found.append(Finding(PLAN_TOPIC, "plans answered in the same situation", 1.0, _r(share),
+    found.append(Finding(PLAN_TOPIC, "plans answered from the same cell (within 2 s)", 1.0, _r(share),
                          f">= {tol.plan_paired_min}", share >= tol.plan_paired_min))
     if not pairs:
         return found, notes

@@ -21,7 +21,7 @@ class Tolerances:
     plan_dr_rise: float = 0.01             # paired plans, mean: DR (replayed - recorded)
     plan_e_drop: float = 0.01              # paired plans, mean: compliance E (recorded - replayed)
     plan_length_rise_rel: float = 0.02     # paired plans, mean: (length replayed / recorded) - 1
-    plan_paired_min: float = 0.8           # share of recorded plans the replay answers in the same situation
+    plan_paired_min: float = 0.8           # share of recorded plans the replay answers from the same cell, within 2 s
     plan_invalid: int = 0                  # replayed plans that fail the validator
     count_rel: float = 0.1                 # messages per topic: |replayed - recorded| / recorded ...
     count_abs: int = 2                     # ... or at most this many, whichever is larger
