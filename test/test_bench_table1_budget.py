@@ -33,9 +33,10 @@ def test_shared_budget_holds_the_mean_and_each_mission_its_own() -> None:
     # shared: each mission within its allowance, the running mean within the budget at every step
     spent = 0.0
     for i, r in enumerate(shared):
-        assert r["valid"] and r["dr"] <= r["budget"] + 1e-12 <= 4 * budget + 1e-12
+        assert r["valid"] and r["dr"] <= r["budget"] + 1e-12 <= 8 * budget + 1e-12
         spent += r["dr"]
-        assert spent <= budget * (i + 1) + 1e-12
+        assert spent <= budget * min(i + 1 + 8, len(maps)) + 1e-12  # borrowing never beyond the run
+    assert spent <= budget * len(maps) + 1e-12
     assert shared[0]["price"] == 2.0 and shared[1]["price"] != 2.0  # the price is paced
     assert sum(r["cr"] for r in shared) >= sum(r["cr"] for r in own) - 1e-9  # more budget, priced: no worse here
 

@@ -45,12 +45,18 @@ operating_points:
     medium: {c1: 1.0, c2: 1.6}
     dense: {c1: 1.0, c2: 2.5}
 # operating points by a DR budget (skypilot.bench.table1_budget): grounded with dr_budget = the
-# paper's DR per density, nothing tuned. Rows: every mission within the budget, and the run's
-# missions sharing one budget (unused budget carries on; mean DR within it by construction).
+# paper's DR per density, nothing tuned on the reported seeds. Rows: every mission within the
+# budget, and the run's missions sharing one budget (mean DR within it by construction).
+# Shared-budget settings were chosen once on seed 1000 (blocks / scattered, medium / dense; 50
+# episodes), then frozen: cap 4 x B, borrow 0: blocks dense 85.97 / 1.40, scattered dense 71.37 / 1.48;
+# cap 8 x B, borrow 8, price paced from 2: 86.77 / 1.41, 71.03 / 1.46, scattered medium 90.15 / 1.70,
+# blocks medium 98.33 / 1.65; the same with a fixed price 2.6: 86.14 / 0.89, 69.66 / 0.49, 88.45 / 0.39
+# (leaves the budget unused). Chosen: cap 8, borrow 8, paced from 2.
 dr_budget:
-  search_nodes: 40000       # fixed search effort per plan (kernel nodes): reproducible rows, ~0.1-0.15 s a plan
-  shared_cap: 4.0           # shared budget: one mission may use at most 4 x the budget
-  price_start: 2.0          # shared budget: DR priced (c2) from 2, paced after each mission:
+  search_nodes: 40000       # fixed search effort per plan (kernel nodes): reproducible rows, ~0.1-0.2 s a plan
+  shared_cap: 8.0           # shared budget: one mission may use at most 8 x the budget ...
+  borrow: 8                 # ... drawing on up to 8 later missions' budgets (they can fly DR 0)
+  price_start: 2.0          # DR priced (c2) from 2, paced after each mission:
   price_step: 0.3           #   c2 *= exp(0.3 (DR_i - B) / B)
   bound_caches: [bench/results/table1-dr-budget/hub_bound_cache.json]   # ILP bounds of other seeds (--seeds)
 tradeoff_c2: [0.5, 1, 1.4, 1.6, 2, 2.2, 2.6, 3, 100]   # sweep for the CR-DR curve

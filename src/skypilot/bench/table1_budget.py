@@ -6,9 +6,10 @@ Two ways to hold the paper's DR (a mean over 50 episodes):
 * ``grounded@dr``: every mission on its own within the budget (DR_i <= B for every episode i):
   the stricter guarantee, and the one a single drone's operator sets.
 * ``grounded@dr-shared``: the 50 missions, flown one after another, share one budget: mission
-  i may use what the earlier ones left, ``B (i + 1) - sum_{j < i} DR_j`` (at most
-  ``shared_cap`` x B), so the mean DR over the run is within B by construction (causal: a
-  mission never sees the maps still to come). This is the figure the paper's mean DR and the
+  i may use what the earlier ones left and what up to ``borrow`` later ones would get,
+  ``B (i + 1 + borrow) - sum_{j < i} DR_j`` (at most ``shared_cap`` x B, never beyond the run's
+  B n), so the mean DR over the run is within B by construction: a later mission can always fly
+  a revisit-free walk (DR 0). Causal: a mission never sees the maps still to come. This is the figure the paper's mean DR and the
   ILP bound's mean-DR linear programme speak of. Spending a carried budget on a poor trade
   (one more cell for one more revisited cell) would starve the next map, so each mission also
   prices DR (``c2``) and the price paces the spending (budget pacing, online dual ascent):
@@ -42,20 +43,23 @@ DEFAULT_NODES = 40_000  # kernel nodes per plan: about 0.1-0.15 s on 10 x 10 her
 @dataclass(frozen=True)
 class BudgetSettings:
     search_nodes: int = DEFAULT_NODES  # fixed search effort per plan (kernel nodes)
-    shared_cap: float = 4.0  # shared budget: one mission may use at most this x B
+    shared_cap: float = 8.0  # shared budget: one mission may use at most this x B
     price_start: float = 2.0  # shared budget: the first mission's c2
     price_step: float = 0.3  # shared budget: pacing gain (0 = a fixed price)
+    borrow: int = 8  # shared budget: missions' budgets a mission may draw on ahead (later ones can fly DR 0)
 
     @classmethod
     def of(cls, cfg: Table1Config) -> BudgetSettings:
         """From the config's ``dr_budget`` section, checked."""
         sec = cfg.dr_budget or {}
-        out = cls(int(sec.get("search_nodes", DEFAULT_NODES)), float(sec.get("shared_cap", 4.0)),
-                  float(sec.get("price_start", 2.0)), float(sec.get("price_step", 0.3)))
+        out = cls(int(sec.get("search_nodes", DEFAULT_NODES)), float(sec.get("shared_cap", 8.0)),
+                  float(sec.get("price_start", 2.0)), float(sec.get("price_step", 0.3)), int(sec.get("borrow", 8)))
         if out.search_nodes < 1:
             raise ValueError(f"dr_budget.search_nodes must be at least 1, got {out.search_nodes}")
         if not out.shared_cap >= 1.0:
             raise ValueError(f"dr_budget.shared_cap must be at least 1 (x the budget), got {out.shared_cap}")
+        if out.borrow < 0:
+            raise ValueError(f"dr_budget.borrow must be at least 0 missions, got {out.borrow}")
         if not (0.0 <= out.price_start < 1e6 and 0.0 <= out.price_step <= 10.0):
             raise ValueError(f"dr_budget.price_start / price_step out of range: {out.price_start}, {out.price_step}")
         return out
@@ -71,7 +75,8 @@ def budget_records(maps: Sequence[tuple[Any, Any]], budget: float, st: BudgetSet
         r = run_one("grounded", {"dr_budget": budget, "search_nodes": st.search_nodes}, grid, start)
         r["budget"] = budget
         own.append(r)
-        allowance = min(st.shared_cap * budget, max(0.0, budget * (i + 1) - spent))
+        ahead = min(st.borrow, len(maps) - i - 1)  # never beyond the run: its mean stays within the budget
+        allowance = min(st.shared_cap * budget, max(0.0, budget * (i + 1 + ahead) - spent))
         r = run_one("grounded", {"dr_budget": allowance, "c2": price, "search_nodes": st.search_nodes}, grid, start)
         r["budget"], r["price"] = allowance, price
         spent += r["dr"]

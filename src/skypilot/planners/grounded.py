@@ -617,8 +617,9 @@ class GroundedPlanner:
         budget = self.long_walk_budget(m) * share
         kmax, k_share = 2, self.long_walk_k_share
         if self.dr_budget is not None:
-            kmax = min(2, self._admissible(prob))
-            if kmax < 2:  # the front's walks above kmax revisits cannot fit: the k search gets it all
+            admitted = self._admissible(prob)
+            kmax = min(2, admitted)
+            if admitted <= 2:  # the front's walks above 2 revisits cannot fit: the k search gets it all
                 k_share = 1.0
         nodes_budget = None if self.search_nodes is None else max(1, int(self.search_nodes * share))
         eff = long_walk.Effort.start(self.effort_cap_s if nodes_budget is not None else budget, nodes_budget)
@@ -635,7 +636,7 @@ class GroundedPlanner:
         seed_walk = [0] + [loc.get(c, -1) for c in covering]
         seeds = [seed_walk] if -1 not in seed_walk and len(seed_walk) > 1 else []
         long_walk.hub_front(ladj, color, 0, seeds, eff.end, front=front, seed=seed, effort=eff)
-        self._effort_extras = {"search_nodes_used": eff.used, "search_capped": eff.capped, "revisits_admitted": kmax}
+        self._effort_extras = {"search_nodes_used": eff.used, "search_capped": eff.capped, "revisits_searched": kmax}
         out = []
         for r, v, w in front.walks():
             out.append((f"fewest-revisits walk ({r} revisited cell(s))", [local[i] for i in w[1:]]))
