@@ -39,6 +39,7 @@ from skypilot.grid import Cell, GridMap
 from skypilot.planners.base import Plan
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
 from skypilot.planners import long_walk
+from skypilot.planners.large_grid import plan_large
 from skypilot.planners.native_tour import native_search_order
 from skypilot.planners.tour import candidate_lists, fast_local_search, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
 
@@ -408,6 +409,9 @@ class GroundedPlanner:
         no_fly: frozenset[Cell] = frozenset(),
     ) -> Plan:
         t0 = time.perf_counter()
+        large = plan_large(self, grid, coverage, start, spec, horizon, no_fly, t0)  # big fields: no closure (large_grid)
+        if large is not None:
+            return large
         prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         if horizon is not None and horizon < 1:
             raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
