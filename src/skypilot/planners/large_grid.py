@@ -31,7 +31,8 @@ from skypilot.grid import Cell, GridError, GridMap, check_start
 from skypilot.planners.base import Plan
 from skypilot.planners import grid_tour
 
-LARGE_MIN_CELLS = 1500  # free cells from which grounded uses the grid kernel (10 x 10 .. 32 x 32: the closure search)
+LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10 x 10 .. 24 x 24: the closure search;
+# at 32 x 32 the kernel's walks were already shorter, measured: 0.7-2.6 % over LKH-3 against 2.7-3.6 %)
 FALLBACK_MAX_CELLS = 7000  # without the kernel: the closure search up to here (its n^2 memory), an error beyond
 WARM_BUDGET_S = 0.004  # polish of a warm-started replan
 WARM_MAX_SKIP = 8  # the drone may be this many cells along the old walk for it to be reused
@@ -41,11 +42,11 @@ _warned = False
 
 
 def cold_budget_s(cells: int) -> float:
-    """Seconds for a cold plan's set-up and search over ``cells`` cells to cover: 0.24 s at
-    64 x 64, 0.87 s at 100 x 100 (15 % obstacles), at most 3.5 s (200 x 200). Expanding the
+    """Seconds for a cold plan's set-up and search over ``cells`` cells to cover: 0.15 s at
+    32 x 32, 0.24 s at 64 x 64, 0.87 s at 100 x 100 (15 % obstacles), at most 3.5 s (200 x 200). Expanding the
     walk and scoring it follow (about 0.01-0.03 s), so whole plans stay under 0.3 s, 1 s and
     5 s there."""
-    return float(min(3.5, max(0.02, 0.87 * (cells / 8500) ** 1.45)))
+    return float(min(3.5, max(0.87 * (cells / 8500) ** 1.45, min(0.15, 0.15 * cells / 870))))
 
 
 @dataclass
