@@ -178,3 +178,30 @@ def test_llm_plans_carry_the_mission_planners_focus_sweeps(ego_model):
     assert any(x != int(x) or y != int(y) for x, y in pts)  # sub-cell points inside the focus cells
     centres = [(float(x), float(y)) for x, y in [start, *plan.cells]]
     assert compliance(spec, pts, grid).by_kind()["focus"] > compliance(spec, centres, grid).by_kind()["focus"]
+
+
+def test_an_instructions_tasks_are_decoded_stage_by_stage_in_its_order(ego_model, monkeypatch):
+    from skypilot.instruction import parse_instruction
+    from skypilot.planners.llm import Attempt, LLMPlanner
+
+    grid = GridMap(np.zeros((6, 6), dtype=bool))
+    spec = parse_instruction("first search the top right corner carefully, then cover the bottom left corner", 6, 6)
+    seen = []
+
+    def scripted(self, lm, ctx, constraint):  # the stage's cells in grounded's order, as a model would
+        req = {constraint.cell(i) for i in np.flatnonzero(constraint.required)}
+        seen.append((ctx.start, req))
+        cov = CoverageState.empty(grid)
+        for c in grid.free_cells():
+            if c not in req:
+                cov.visit(c)
+        walk = make_planner("grounded").plan(grid, cov, ctx.start).cells if req else []
+        return Attempt(list(walk), [], True, 1, len(walk) + 1, 0.01, 100.0, "")
+
+    monkeypatch.setattr(LLMPlanner, "_generate", scripted)
+    plan = make_planner("llm", model=ego_model).plan(grid, None, (0, 3), spec=spec)
+    focus = set(spec.required_cells()) & {c for c, k in spec.effective_kinds().items() if k.value == "focus"}
+    assert seen[0][1] == focus - {(0, 3)}  # the focus task first, its cells only
+    assert seen[1][0] in focus  # the next stage starts where the focus sweep ended
+    assert all(not (s[1] & focus) for s in seen[1:])  # later stages never ask for the focus cells again
+    assert validate_plan(grid, (0, 3), plan.cells) == [] and plan.extras["model_valid"]

@@ -202,6 +202,48 @@ class LLMPlanner:
                               temperature=self.temperature, top_k=self.top_k, top_p=self.top_p, seed=self.seed,
                               tokenizer=lm.tokenizer)
 
+    def _generate_staged(self, lm: LoadedModel, ctx: PlanningContext, constraint: Any) -> Attempt:
+        """An instruction's tasks one after the other (the mission planner's stages: its order,
+        focus before cover): per stage the observations call only that stage's cells "to
+        cover", so the egocentric model sweeps them before it moves on. Rapid stages are
+        passes, not sweeps: none of their cells is required."""
+        from dataclasses import replace
+
+        from skypilot.planners.mission import mission_stages
+
+        flyable = frozenset(c for c in ctx.grid.free_cells() if c not in ctx.no_fly)
+        w = ctx.grid.width
+        todo = constraint.required.copy()
+        cur, cells, parts = constraint.start, [], []
+        for stage in mission_stages(ctx.spec, flyable):
+            mask = np.zeros_like(todo)
+            for x, y in stage.cells:
+                mask[y * w + x] = True
+            mask &= todo
+            if not mask.any():
+                continue
+            limit = max(4, int(np.ceil(self.moves_per_cell * int(mask.sum()))))
+            if self.max_moves is not None:
+                limit = min(limit, max(1, self.max_moves - len(cells)))
+            sub = replace(constraint, start=cur, required=mask, max_moves=limit)
+            part = self._generate(lm, replace(ctx, start=constraint.cell(cur)), sub)
+            parts.append(part)
+            if part.problems:  # unconstrained and invalid: the whole answer is judged as such
+                cells += part.cells
+                break
+            for x, y in part.cells:
+                todo[y * w + x] = False
+            cells += part.cells
+            if cells:
+                cur = cells[-1][1] * w + cells[-1][0]
+            if self.max_moves is not None and len(cells) >= self.max_moves:
+                break
+        problems = [p for a in parts for p in a.problems] or validate_plan(ctx.grid, ctx.start, cells, no_fly=ctx.no_fly)
+        secs = sum(a.seconds for a in parts)
+        new = sum(a.new_tokens for a in parts)
+        return Attempt(cells, problems, not todo.any(), sum(a.prompt_tokens for a in parts), new, secs,
+                       new / secs if secs > 0 else 0.0, " ".join(a.text for a in parts))
+
     # -- the planner protocol -------------------------------------------------------------------
     def plan(
         self,
@@ -232,7 +274,8 @@ class LLMPlanner:
         if constraint.required_count == 0:
             return self._finish(grid, coverage, start, spec, [], "llm", t0, "nothing left to cover", extras)
         ctx = PlanningContext(grid, coverage, start, Action.GENERATE, spec, avoid, horizon=horizon)
-        attempts = [self._generate(lm, ctx, constraint)]
+        staged = lm.answer_format != "moves" and spec is not None and hasattr(spec, "tasks_in_order")
+        attempts = [self._generate_staged(lm, ctx, constraint) if staged else self._generate(lm, ctx, constraint)]
         path = "llm"
         if attempts[-1].problems and self.repair:
             retry = PlanningContext(grid, coverage, start, Action.REGENERATE, spec, avoid, plan=attempts[-1].cells,
