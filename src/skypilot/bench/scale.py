@@ -188,6 +188,7 @@ def summarise(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
             "lkh_fields": len(with_lkh),
             "lkh_moves_mean": statistics.fmean(r["lkh"]["moves"] for r in with_lkh) if with_lkh else None,
             "ours_on_lkh_maps_mean": statistics.fmean(r["moves"] for r in with_lkh) if with_lkh else None,
+            "lb_on_lkh_maps_mean": statistics.fmean(r["lower_bound"]["best"] for r in with_lkh) if with_lkh else None,
             "gap_lkh_of_means": (statistics.fmean(r["moves"] for r in with_lkh) / statistics.fmean(r["lkh"]["moves"] for r in with_lkh) - 1) if with_lkh else None,
             "lkh_total_s_mean": statistics.fmean(r["lkh"]["total_s"] for r in with_lkh) if with_lkh else None,
             "time_p50_s": _q([r["time_s"] for r in rs], 0.5), "time_max_s": max(r["time_s"] for r in rs),
@@ -271,7 +272,7 @@ def _plot(doc: dict[str, Any], path: Path) -> Path:
         line = ax1.plot([r["size"] for r in rs], [100 * r["gap_lb_mean"] for r in rs], marker="o", label=f"ours vs bound, {label}")[0]
         lk = [r for r in rs if r["lkh_moves_mean"] is not None]
         if lk:
-            ax1.plot([r["size"] for r in lk], [100 * (r["lkh_moves_mean"] / r["lb_mean"] - 1) for r in lk], ls="--", marker="x",
+            ax1.plot([r["size"] for r in lk], [100 * (r["lkh_moves_mean"] / r["lb_on_lkh_maps_mean"] - 1) for r in lk], ls="--", marker="x",
                      color=line.get_color(), label=f"LKH-3 vs bound, {label}")
         ax2.plot([r["size"] for r in rs], [r["time_p50_s"] for r in rs], marker="o", color=line.get_color(), label=label)
     ax1.set_xlabel("field side (cells)")
