@@ -204,6 +204,7 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
     """Replay ``bag``'s inputs through the nodes ``names`` (keys of NODE_CLASSES) and write
     their outputs to ``out_bag``. A bag that lacks an input the nodes need is a ValueError
     naming the missing topics (and which node needs each)."""
+    names = list(dict.fromkeys(names))  # "planner,planner" is one planner
     unknown = [n for n in names if n not in NODE_CLASSES]
     if unknown or not names:
         raise ValueError(f"--nodes: unknown {', '.join(unknown) or '(none given)'}; choose from {', '.join(NODE_CLASSES)}")
