@@ -230,3 +230,16 @@ def test_planning_session_replans_warm_on_a_large_field():
         assert res.success and res.plan.planner == "mission" and res.plan.extras["warm"]
         assert len(res.plan.cells) <= len(prev.cells) - 1
         prev = res.plan
+
+
+@needs_native
+def test_nothing_left_and_cut_off_cells():
+    grid = GridMap(np.zeros((30, 30), dtype=bool))
+    done = CoverageState(np.ones((30, 30), dtype=np.int32))
+    plan = make_planner("grounded").plan(grid, done, (4, 4))
+    assert plan.cells == [] and plan.explanation.startswith("nothing left to cover") and plan.predicted_coverage_rate == 1.0
+    wall = frozenset((x, 20) for x in range(30))  # a no-fly line cuts rows 21..29 (270 cells) off
+    plan = make_planner("grounded", time_budget_s=0.02).plan(grid, None, (0, 0), no_fly=wall)
+    assert "270 free cell(s) cut off by the no-fly zone" in plan.explanation
+    assert validate_plan(grid, (0, 0), plan.cells, wall) == [] and max(y for _, y in plan.cells) == 19
+    assert len(set(plan.cells) | {(0, 0)}) == 600
