@@ -216,15 +216,16 @@ class LLMPlanner:
         todo = constraint.required.copy()
         cur, cells, parts = constraint.start, [], []
         for stage in mission_stages(ctx.spec, flyable):
+            if len(cells) >= constraint.max_moves:
+                break
             mask = np.zeros_like(todo)
             for x, y in stage.cells:
                 mask[y * w + x] = True
             mask &= todo
             if not mask.any():
                 continue
-            limit = max(4, int(np.ceil(self.moves_per_cell * int(mask.sum()))))
-            if self.max_moves is not None:
-                limit = min(limit, max(1, self.max_moves - len(cells)))
+            # this stage's own budget, inside what the request allows (horizon / max_moves)
+            limit = min(max(4, int(np.ceil(self.moves_per_cell * int(mask.sum())))), constraint.max_moves - len(cells))
             sub = replace(constraint, start=cur, required=mask, max_moves=limit)
             part = self._generate(lm, replace(ctx, start=constraint.cell(cur)), sub)
             parts.append(part)
@@ -236,7 +237,7 @@ class LLMPlanner:
             cells += part.cells
             if cells:
                 cur = cells[-1][1] * w + cells[-1][0]
-            if self.max_moves is not None and len(cells) >= self.max_moves:
+            if len(cells) >= constraint.max_moves:
                 break
         problems = [p for a in parts for p in a.problems] or validate_plan(ctx.grid, ctx.start, cells, no_fly=ctx.no_fly)
         secs = sum(a.seconds for a in parts)
