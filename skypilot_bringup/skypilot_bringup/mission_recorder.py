@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from rclpy.node import Node
-from skypilot.bags import BagWriter, read_bag_config
+from skypilot.bags import BagError, BagWriter, read_bag_config, slice_bag
 from skypilot.grid import GridMap
 
 from skypilot_bringup.bag_tools import BagRecorder
@@ -78,7 +78,15 @@ class MissionRecorder:
         self.topics = graph_topics(nodes)
         self.parameters = {n.get_name(): node_parameters(n) for n in nodes}  # now: nodes die before close()
         self.node = Node("mission_recorder", **node_kwargs)
-        self._writer = BagWriter(self.path, storage)
+        if storage not in ("mcap", "sqlite3"):
+            raise BagError(f"storage must be mcap or sqlite3, got {storage!r}")
+        # Callbacks write from the executor's threads, and a sqlite3 connection serves only the
+        # thread that opened it (it failed the whole mission): record MCAP, convert at close.
+        self.storage = storage
+        self._live = self.path if storage == "mcap" else self.path.with_name(f".{self.path.name}.recording")
+        if self._live != self.path and self._live.exists():
+            shutil.rmtree(self._live)  # what an interrupted recording left
+        self._writer = BagWriter(self._live, "mcap")
         self._writer.__enter__()
         self._lock = threading.Lock()  # the executor may run the recorder beside close()
         self._closed = False
@@ -99,4 +107,7 @@ class MissionRecorder:
                 self._writer.set_config(config)
                 self._writer.__exit__(None, None, None)
                 self._closed = True
+        if self._live != self.path:
+            slice_bag(self._live, self.path, storage=self.storage)
+            shutil.rmtree(self._live)
         return self.recorder.count
