@@ -123,6 +123,8 @@ def test_record_all_discovers_topics_and_stores_the_configuration(graph, sample_
 
 
 def test_mission_recorder_records_the_nodes_topics_and_their_configuration(graph, sample_map, tmp_path):
+    from concurrent.futures import ThreadPoolExecutor
+
     from skypilot.bags import bag_topics, read_bag_config
     from skypilot_bringup.mission_recorder import MissionRecorder
 
@@ -131,7 +133,10 @@ def test_mission_recorder_records_the_nodes_topics_and_their_configuration(graph
     planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("c2", value=0.5)]))
     path = tmp_path / "bag"
     for attempt in range(2):  # the second mission replaces the first one's bag
-        recorder = MissionRecorder(path, [mapper, planner], "sqlite3", context=graph.context)
+        # opened in another thread than the one that spins it, as in mission_demo's executor
+        # (a sqlite3 connection used from a second thread raised in every callback)
+        with ThreadPoolExecutor(1) as pool:
+            recorder = pool.submit(MissionRecorder, path, [mapper, planner], "sqlite3", context=graph.context).result()
         graph.add(recorder.node)
         # what the nodes publish and take, read from them: the mapper's outputs, the planner's inputs
         assert {"/skypilot/coverage_map", "/skypilot/pose", "/skypilot/instruction", "/skypilot/path_plan"} <= set(recorder.topics)
