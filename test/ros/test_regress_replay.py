@@ -44,6 +44,14 @@ def short_bag() -> Path:
 NO_TIMINGS = ["--tolerance", "latency_slack_s=60"]
 
 
+@pytest.fixture(scope="module")
+def first_6_s(short_bag, tmp_path_factory) -> Path:
+    """The bag's first 6 s (takeoff, the first cells): rate 1 takes the bag's own duration."""
+    path = tmp_path_factory.mktemp("slice") / "bag"
+    slice_bag(short_bag, path, end_s=6.0)
+    return path
+
+
 def _regress(argv: list[str], capsys) -> tuple[int, str, str]:
     rc = main(["regress", *argv, *NO_TIMINGS])
     captured = capsys.readouterr()
@@ -54,9 +62,9 @@ def _figures(out: Path) -> list[dict]:
     return [f for f in json.loads((out / "summary.json").read_text())["findings"] if not f["timing"]]
 
 
-def test_a_localizer_offset_of_10_cm_exits_1_naming_topic_figure_tolerance(short_bag, tmp_path, capsys, monkeypatch):
+def test_a_localizer_offset_of_10_cm_exits_1_naming_topic_figure_tolerance(first_6_s, tmp_path, capsys, monkeypatch):
     monkeypatch.setitem(regress_runner.NODE_CLASSES, "localizer", OffsetLocalizer)
-    rc, out, _ = _regress([str(short_bag), "--nodes", "localizer", "--rate", "50", "--out", str(tmp_path)], capsys)
+    rc, out, _ = _regress([str(first_6_s), "--nodes", "localizer", "--rate", "50", "--out", str(tmp_path)], capsys)
     assert rc == 1, out
     line = next(ln for ln in out.splitlines() if "position difference p95" in ln)
     assert "REGRESSED /skypilot/pose position difference p95 (m)" in line and "(tolerance <= 0.05 m)" in line
@@ -73,9 +81,7 @@ def test_a_planner_that_revisits_more_exits_1_on_dr(short_bag, tmp_path, capsys)
     assert "REGRESSED /skypilot/path_plan DR (mean over paired plans)" in out and "(tolerance rise <= 0.01)" in out
 
 
-def test_rate_4_gives_the_verdict_and_figures_of_rate_1(short_bag, tmp_path, capsys):
-    first_6_s = tmp_path / "bag"  # rate 1 takes the bag's own duration: keep it short
-    slice_bag(short_bag, first_6_s, end_s=6.0)
+def test_rate_4_gives_the_verdict_and_figures_of_rate_1(first_6_s, tmp_path, capsys):
     results = {}
     for rate in ("1", "4"):
         rc, out, _ = _regress([str(first_6_s), "--rate", rate, "--out", str(tmp_path / rate)], capsys)
