@@ -46,6 +46,9 @@ ROS_NAMES = {"localizer": "radar_localizer", "mapper": "coverage_mapper", "plann
 MAP_TOPIC = "/skypilot/map"
 # Inputs a node runs without (an operator's occasional message): not required of a bag.
 OPTIONAL_INPUTS = frozenset({"/initialpose", "/skypilot/instruction"})
+# /clock advances in steps of at least this: each tick wakes every node's clock subscription,
+# and the scan, attitude and autopilot pose of one instant arrive within a few ms of each other.
+CLOCK_STEP_NS = 10_000_000
 # Parameters a replay sets itself: the map comes from the bag, the clock from /clock.
 REPLAY_OWNED = frozenset({"use_sim_time", "map_yaml", "start_type_description_service"})
 
@@ -144,12 +147,15 @@ class _Player(Node):
             self.received[topic] = self.received.get(topic, 0) + 1
         return on_message
 
-    def tick(self, stamp_ns: int) -> None:
-        if stamp_ns > self.sim_ns:
+    def tick(self, stamp_ns: int) -> bool:
+        """Advance /clock to ``stamp_ns`` if it is a step ahead; True when it did."""
+        if stamp_ns >= self.sim_ns + CLOCK_STEP_NS:
             self.sim_ns = stamp_ns
             msg = Clock()
             msg.clock.sec, msg.clock.nanosec = divmod(stamp_ns, 1_000_000_000)
             self.clock_pub.publish(msg)
+            return True
+        return False
 
     def publish(self, m: BagMessage) -> None:
         self.published_wall = time.monotonic()
@@ -277,8 +283,8 @@ def _play(executor: SingleThreadedExecutor, player: _Player, messages: list[BagM
         due = t_wall0 + max(0, m.timestamp_ns - t_bag0) * 1e-9 / rate
         if (wait := due - time.monotonic()) > 0:
             time.sleep(wait)
-        player.tick(m.timestamp_ns)
-        _drain(executor, quiet_s)
+        if player.tick(m.timestamp_ns):
+            _drain(executor, quiet_s)
         player.publish(m)
         _drain(executor, quiet_s)
         sent[m.topic] = sent.get(m.topic, 0) + 1
