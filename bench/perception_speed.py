@@ -44,13 +44,15 @@ def integrate_cost(scans: int = 500) -> dict:
         x, y = np.add(prior.cell_center(cells[rng.integers(len(cells))]), rng.uniform(-0.9, 0.9, 2))
         yaw = rng.uniform(-math.pi, math.pi)
         posed.append((simulate_scan(prior, x, y, yaw, model, rng), x, y, yaw))
-    times = []
+    times, cpu = [], []
     for scan, x, y, yaw in posed:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         mapper.integrate(scan, x, y, yaw)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)  # CPU time: what the call costs, less the waits of a shared machine
+    c = _stats(cpu)
     return {"beams": 360, "pixel_m": 0.25, "pixels": mapper.occupancy.width * mapper.occupancy.height,
-            **_stats(times)}
+            **_stats(times), "cpu_p50_ms": c["p50_ms"], "cpu_p95_ms": c["p95_ms"], "cpu_max_ms": c["max_ms"]}
 
 
 def intel_lab(real: Path) -> dict | None:
@@ -149,7 +151,8 @@ def main(argv: list[str] | None = None) -> int:
     out = {"integrate_360_beams": integrate_cost()}
     i = out["integrate_360_beams"]
     print(f"integrate one 360-beam scan (0.25 m pixels, {i['pixels']} of them, promotion included): "
-          f"p50 {i['p50_ms']:.3f} ms, p95 {i['p95_ms']:.3f} ms, max {i['max_ms']:.3f} ms over {i['n']} scans")
+          f"wall p50 {i['p50_ms']:.3f} ms, p95 {i['p95_ms']:.3f} ms, max {i['max_ms']:.3f} ms; CPU p50 "
+          f"{i['cpu_p50_ms']:.3f} ms, p95 {i['cpu_p95_ms']:.3f} ms over {i['n']} scans")
     real = intel_lab(Path(args.real_data))
     if real is not None:
         out["intel_lab"] = real
