@@ -158,3 +158,14 @@ def test_bag_info_prints_the_stored_configuration(bags, capsys):
     assert "configuration: map" in out and "node planner: c2=0.0" in out
     assert main(["bag", "info", str(bags["same"])]) == 0
     assert "no stored configuration" in capsys.readouterr().out
+
+
+def test_cli_bag_slice_keeps_the_configuration(bags, tmp_path, capsys):
+    assert main(["bag", "slice", str(bags["ref"]), str(tmp_path / "s"), "--end", "0.5", "--drop", "/skypilot/path_plan"]) == 0
+    assert "wrote" in capsys.readouterr().out
+    short = load_streams(tmp_path / "s")
+    # poses every 50 ms from 3 ms, maps every 250 ms from 4 ms: 0.5 s after the first message
+    assert short.counts == {"/skypilot/pose": 11, "/skypilot/coverage_map": 2}
+    assert read_bag_config(tmp_path / "s") == read_bag_config(bags["ref"])
+    assert main(["bag", "slice", str(bags["ref"]), str(tmp_path / "s2"), "--end", "-1"]) == 2
+    assert "--end must be a positive" in capsys.readouterr().err

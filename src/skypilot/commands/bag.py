@@ -11,7 +11,7 @@ import argparse
 import json
 from pathlib import Path
 
-from skypilot.bags import bag_topics, read_bag, read_bag_config
+from skypilot.bags import bag_topics, read_bag, read_bag_config, slice_bag
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -30,6 +30,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     compare.add_argument("--tolerance", action="append", default=[], metavar="NAME=VALUE")
     compare.add_argument("--out", default="", help="also write report.md, summary.json and PNGs here")
     compare.set_defaults(func=_compare)
+    cut = sub.add_parser("slice", help="copy the first seconds of a bag (configuration kept): a quick regression test")
+    cut.add_argument("src")
+    cut.add_argument("dst", help="bag folder to create")
+    cut.add_argument("--end", type=float, default=None, help="seconds after the first message (default: all)")
+    cut.add_argument("--drop", nargs="*", default=[], metavar="TOPIC", help="leave these topics out")
+    cut.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap")
+    cut.set_defaults(func=_slice)
     flight = sub.add_parser("flight", help="write a golden flight bag: scans, attitude, truth")
     flight.add_argument("--map", required=True, help="map_server YAML of the field")
     flight.add_argument("--start", default="0,0", help="start cell X,Y")
@@ -62,6 +69,14 @@ def _info(args: argparse.Namespace) -> int:
         print(f"  mission.{key} = {json.dumps(value)}")
     for node, params in sorted(config.get("nodes", {}).items()):
         print(f"  node {node}: " + ", ".join(f"{k}={json.dumps(v)}" for k, v in sorted(params.items())))
+    return 0
+
+
+def _slice(args: argparse.Namespace) -> int:
+    if args.end is not None and not args.end > 0:
+        raise ValueError(f"--end must be a positive number of seconds, got {args.end}")
+    n = slice_bag(args.src, args.dst, args.end, args.drop, args.storage)
+    print(f"wrote {args.dst}: {n} messages of {args.src}")
     return 0
 
 
