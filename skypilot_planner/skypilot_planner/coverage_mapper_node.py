@@ -190,6 +190,9 @@ class CoverageMapperNode(Node):
         stamp = Time.from_msg(msg.header.stamp).nanoseconds
         pose = self._pose_for(stamp)
         if pose is None:
+            if len(self._scans) == self._scans.maxlen:  # the oldest waited in vain: no fix came for it
+                self.perception.reject("unposed")
+                self.rejected.add("scans_unposed")
             self._scans.append((stamp, scan))  # its fix is on the way (the localizer matches it first)
             return
         self._integrate(scan, stamp, pose)

@@ -171,3 +171,13 @@ def test_the_planner_replans_at_once_when_its_plan_is_blocked(graph, sample_map)
     replanned = [(c.x, c.y) for c in plans[-1].cells]
     assert blocked not in replanned and planner.obstacle_replans == 1
     assert set(prior.free_cells()) - {blocked, (0, 0)} <= set(replanned)  # still the whole field
+
+
+def test_scans_without_a_pose_wait_then_are_counted(graph, mapper_graph):
+    mapper, prior, _pose_pub, scan_pub, _maps, _diag, _occ = mapper_graph
+    for k in range(40):  # no fix ever comes for these (a localizer that refuses them all)
+        scan, _pose = _posed(prior, 3.0, 11.0, 500.0 + 0.05 * k)
+        scan_pub.publish(scan)
+        graph.wait_for(lambda: False, timeout_s=0.02)
+    assert graph.wait_for(lambda: mapper.perception.rejected.get("unposed", 0) >= 10)  # 20 wait, the rest counted
+    assert mapper.perception.scans == 0 and len(mapper._scans) == 20
