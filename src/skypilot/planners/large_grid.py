@@ -43,10 +43,10 @@ _warned = False
 
 def cold_budget_s(cells: int) -> float:
     """Seconds for a cold plan's set-up and search over ``cells`` cells to cover: 0.15 s at
-    32 x 32, 0.24 s at 64 x 64, 0.87 s at 100 x 100 (15 % obstacles), at most 3.5 s (200 x 200). Expanding the
-    walk and scoring it follow (about 0.01-0.03 s), so whole plans stay under 0.3 s, 1 s and
-    5 s there."""
-    return float(min(3.5, max(0.87 * (cells / 8500) ** 1.45, min(0.15, 0.15 * cells / 870))))
+    32 x 32, 0.25 s at 64 x 64, 0.93 s at 100 x 100 (15 % obstacles), at most 4.2 s (200 x 200).
+    Expanding the walk and scoring it follow (0.005-0.03 s at 100 x 100, 0.1-0.2 s at
+    200 x 200), so whole plans stay under 0.3 s, 1 s and 5 s there."""
+    return float(min(4.2, max(0.93 * (cells / 8500) ** 1.45, min(0.15, 0.15 * cells / 870))))
 
 
 @dataclass
