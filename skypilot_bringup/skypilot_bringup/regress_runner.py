@@ -44,6 +44,7 @@ NODE_CLASSES: dict[str, type[Node]] = {
 }
 ROS_NAMES = {"localizer": "radar_localizer", "mapper": "coverage_mapper", "planner": "planner"}
 MAP_TOPIC = "/skypilot/map"
+POSE_TOPIC = "/skypilot/pose"
 # Inputs a node runs without (an operator's occasional message): not required of a bag.
 OPTIONAL_INPUTS = frozenset({"/initialpose", "/skypilot/instruction"})
 # /clock advances in steps of at least this: each tick wakes every node's clock subscription,
@@ -162,6 +163,19 @@ class _Player(Node):
         self.pubs[m.topic].publish(m.raw)
 
 
+def _seed_from_first_pose(bag: str | Path, config: dict[str, Any]) -> dict[str, Any]:
+    """A bag recorded elsewhere (``ros2 bag record``) has no stored parameters: the localizer
+    then starts where the recording's first pose says, as an operator's /initialpose would."""
+    if config.get("nodes", {}).get(ROS_NAMES["localizer"]):
+        return config
+    for m in read_bag(bag, [POSE_TOPIC]):
+        p = m.decode().pose.pose.position
+        nodes = dict(config.get("nodes", {}))
+        nodes[ROS_NAMES["localizer"]] = {"initial_x": float(p.x), "initial_y": float(p.y)}
+        return {**config, "nodes": nodes}
+    return config
+
+
 def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
                  overrides: dict[str, dict[str, Any]],
                  factories: dict[str, Callable[..., Node]] | None) -> list[Node]:
@@ -217,7 +231,7 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
     if not (rate > 0 and math.isfinite(rate)):
         raise ValueError(f"--rate must be a positive number, got {rate}")
     in_bag = bag_topics(bag)  # a missing, truncated or foreign bag fails here, before any node starts
-    config = read_bag_config(bag) or {}
+    config = _seed_from_first_pose(bag, read_bag_config(bag) or {}) if "localizer" in names else (read_bag_config(bag) or {})
     context = rclpy.Context()
     with _isolated_dds() as domain_id:
         rclpy.init(context=context, domain_id=domain_id)

@@ -120,3 +120,19 @@ def test_a_demo_mission_records_itself_and_replays_clean(tmp_path, sample_map, c
     figures = {f["figure"]: f for f in _figures(tmp_path / "r")}
     assert figures["position difference p95 (m)"]["replayed"] <= 0.05
     assert figures["cells covered in one map only"]["replayed"] == 0
+
+
+def test_a_bag_recorded_elsewhere_replays_with_defaults_seeded_from_its_first_pose(first_6_s, tmp_path, capsys):
+    # `ros2 bag record` stores no configuration: the nodes' defaults, the localizer started at
+    # the recording's first pose (it would otherwise wait for /initialpose and publish nothing)
+    from skypilot.bags import BagWriter, read_bag, read_bag_config
+
+    plain = tmp_path / "plain"
+    with BagWriter(plain) as bag:
+        for m in read_bag(first_6_s):
+            bag.write(m.topic, m.msgtype, m.timestamp_ns, m.raw)
+    assert read_bag_config(plain) is None
+    rc, out, _ = _regress([str(plain), "--nodes", "localizer", "--rate", "50", "--out", str(tmp_path / "r")], capsys)
+    assert rc == 0, out
+    paired = next(f for f in _figures(tmp_path / "r") if f["figure"] == "paired poses")
+    assert paired["replayed"] >= 0.95
