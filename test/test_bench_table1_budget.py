@@ -81,6 +81,22 @@ def test_cli_bad_seeds(tmp_path, capsys, seeds: str, msg: str) -> None:
     assert msg in capsys.readouterr().err
 
 
+def test_full_run_has_the_budget_rows_beside_the_paper_and_the_bound() -> None:
+    from skypilot.bench.report import render_table
+    from skypilot.bench.table1 import run_table1
+
+    cfg = _cfg(episodes=2, seed=7, planners={"grounded": {}}, tradeoff_c2=(2.0,), rh_episodes=1, growth_sizes=(10,), growth_episodes=1,
+               hub_bound={"cells": [["blocks", "dense"]], "max_hubs": 1, "time_limit_s": 2})
+    doc = run_table1(cfg, progress=False, log=lambda s: None)
+    pts = doc["dr_budget_points"]["blocks"]["dense"]
+    assert set(pts) == {"grounded@dr", "grounded@dr-shared"} and pts["grounded@dr"]["every_plan_within_its_budget"]
+    assert "grounded@dr" not in doc["walk_vs_reference"].get("blocks", {}).get("dense", {})  # not a complete-coverage variant
+    md = render_table(doc)
+    row = next(line for line in md.splitlines() if line.startswith("| blocks | dense | ") and "84.76 / 1.50" in line)
+    assert f"{100 * doc['hub_bound']['blocks']['dense']['max_cr_at_paper_dr']:.2f}" in row
+    assert "| grounded @ DR <= paper's DR (every mission) |" in md
+
+
 @pytest.mark.slow
 def test_seed0_operating_points_meet_the_acceptance() -> None:
     """50 episodes per family and density on seed 0 (~5 min): the shared-budget row beats the

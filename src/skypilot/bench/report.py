@@ -87,7 +87,8 @@ def render_table(doc: dict[str, Any]) -> str:
         hb = doc.get("hub_bound") or {}
         out += ["", "## Operating points by a DR budget (the paper's DR) against the paper's Skypilot row", "",
                 "`grounded` with `dr_budget` = the paper's DR and a fixed search effort: every mission within the budget, or the "
-                "run's missions sharing one budget (unused budget carries to the next mission; mean DR within it by construction). "
+                "run's missions sharing one budget (a mission may use what earlier ones left and what a few later ones would get, "
+                "priced and paced; the run's mean DR within it by construction). "
                 "Bold: CR above and DR at most the paper's.", "",
                 "| family | density | every mission | shared budget | c2 row | paper CR / DR | ILP bound on mean CR at the paper's DR | p50 plan time |",
                 "|---|---|---|---|---|---|---|---|"]

@@ -197,7 +197,8 @@ def render_seeds(doc: dict[str, Any]) -> str:
            f"{cfg['episodes']} episodes per family and density and seed, {cfg['size'][0]} x {cfg['size'][1]} cells; CR / DR in %, "
            "mean over episodes. **Bold**: CR above and DR at most the paper's Skypilot row. DR budget = the paper's DR "
            f"({', '.join(f'{d} {sky[d][2]:.2f}' for d in dens)} %). Fixed search effort: {cfg['search_nodes']:,} kernel nodes per plan "
-           f"(reproducible); shared budget: unused budget carries to the next mission, at most {cfg['shared_cap']:g} x B per mission, "
+           f"(reproducible); shared budget: a mission may use what earlier ones left and up to {cfg['borrow']} later missions' budgets, "
+           f"at most {cfg['shared_cap']:g} x B per mission (the run's mean DR within B by construction), "
            f"DR priced by pacing (c2 from {cfg['price_start']:g}, gain {cfg['price_step']:g}).", "",
            "| row | seed | " + " | ".join(dens) + " |", "|---|---|" + "---|" * len(dens),
            "| paper, Skypilot (fine-tuned Qwen3-4B) | - | " + " | ".join(f"{sky[d][0]:.2f} / {sky[d][2]:.2f}" for d in dens) + " |"]
