@@ -56,6 +56,8 @@ def integrate_cost(scans: int = 500) -> dict:
 
 
 def intel_lab(real: Path) -> dict | None:
+    """Odd scans vs even scans, cell by cell at 10 cm: the lidar's settings (bilinear hit
+    splatting, p_miss 0.45) and, for contrast, the whole hit binned into one pixel (p_miss 0.4)."""
     from skypilot.localization.carmen import read_flaser
     from skypilot.perception import LogOddsGrid, OccupancyConfig
 
@@ -63,20 +65,23 @@ def intel_lab(real: Path) -> dict | None:
     if not log.is_file():
         return None
     scans = list(read_flaser(log))
-    cfg = OccupancyConfig(resolution_m=0.1)
-    maps, times = [], []
-    for part in (scans[1::2], scans[0::2]):
-        grid = LogOddsGrid.covering(-30.0, -40.0, 30.0, 20.0, cfg)
-        for s in part:
-            t0 = time.perf_counter()
-            grid.integrate(s.scan, s.x, s.y, s.theta)
-            times.append(time.perf_counter() - t0)
-        maps.append(grid.occupied())
-    pred, ref = maps
-    tp = int((pred & ref).sum())
-    return {"scans": len(scans), "pixel_m": 0.1, "occupied_odd": int(pred.sum()), "occupied_even": int(ref.sum()),
-            "precision": tp / int(pred.sum()), "recall": tp / int(ref.sum()),
-            "integrate_180_beams": _stats(times)}
+    out = {"scans": len(scans), "pixel_m": 0.1}
+    for name, cfg in (("splat", OccupancyConfig(resolution_m=0.1, p_miss=0.45, hit_splat=True)),
+                      ("binned", OccupancyConfig(resolution_m=0.1))):
+        maps, times = [], []
+        for part in (scans[1::2], scans[0::2]):
+            grid = LogOddsGrid.covering(-30.0, -40.0, 30.0, 20.0, cfg)
+            for s in part:
+                t0 = time.perf_counter()
+                grid.integrate(s.scan, s.x, s.y, s.theta)
+                times.append(time.perf_counter() - t0)
+            maps.append(grid.occupied())
+        pred, ref = maps
+        tp = int((pred & ref).sum())
+        out[name] = {"p_miss": cfg.p_miss, "hit_splat": cfg.hit_splat, "occupied_odd": int(pred.sum()),
+                     "occupied_even": int(ref.sum()), "precision": tp / int(pred.sum()),
+                     "recall": tp / int(ref.sum()), "integrate_180_beams": _stats(times)}
+    return out
 
 
 def burst(rate_hz: float = 200.0, seconds: float = 2.0) -> dict:
@@ -156,9 +161,11 @@ def main(argv: list[str] | None = None) -> int:
     real = intel_lab(Path(args.real_data))
     if real is not None:
         out["intel_lab"] = real
-        print(f"Intel lab, odd scans vs even scans at 10 cm: precision {real['precision']:.3f}, recall "
-              f"{real['recall']:.3f} ({real['occupied_odd']} / {real['occupied_even']} occupied pixels); "
-              f"180-beam scan into a 600 x 600 grid p50 {real['integrate_180_beams']['p50_ms']:.3f} ms")
+        for name in ("splat", "binned"):
+            r = real[name]
+            print(f"Intel lab, odd scans vs even scans at 10 cm, {name} (p_miss {r['p_miss']}): precision "
+                  f"{r['precision']:.3f}, recall {r['recall']:.3f} ({r['occupied_odd']} / {r['occupied_even']} occupied "
+                  f"pixels); 180-beam scan into a 600 x 600 grid p50 {r['integrate_180_beams']['p50_ms']:.3f} ms")
     b = burst()
     out["burst_200hz"] = b
     print(f"coverage_mapper under a {b['rate_hz']:.0f} Hz burst: {b['integrated']} of {b['sent']} scans mapped, "

@@ -178,6 +178,9 @@ def test_the_vehicles_own_cell_is_never_promoted(prior):
     assert {(4, 2), (2, 2), (3, 3), (3, 1)} <= mapper.detected and (3, 2) not in mapper.detected
 
 
+INTEL_CONFIG = OccupancyConfig(resolution_m=0.1, p_miss=0.45, hit_splat=True)  # the lidar's settings (docs/perception.md)
+
+
 def test_intel_lab_odd_scans_against_even_scans_at_10cm(real_data):
     """Occupancy from the odd scans of the real Intel-lab log, cell by cell against the same
     mapping of the even scans (the reference), at 10 cm pixels with the SLAM-corrected poses."""
@@ -185,20 +188,39 @@ def test_intel_lab_odd_scans_against_even_scans_at_10cm(real_data):
     if not carmen.is_file():
         pytest.skip(f"real lidar log not found at {carmen}")
     scans = list(read_flaser(carmen))
-    cfg = OccupancyConfig(resolution_m=0.1)
-    maps = []
-    for part in (scans[1::2], scans[0::2]):
-        grid = LogOddsGrid.covering(-30.0, -40.0, 30.0, 20.0, cfg)
-        for s in part:
-            grid.integrate(s.scan, s.x, s.y, s.theta)
-        maps.append(grid.occupied())
-    pred, ref = maps
-    tp = int((pred & ref).sum())
-    precision, recall = tp / pred.sum(), tp / ref.sum()
-    # Measured 2026-12-16: precision 0.835, recall 0.832 (5,221 vs 5,242 occupied pixels); most
-    # disagreements are one pixel apart (a wall on a pixel border binned either side).
-    assert precision > 0.80 and recall > 0.80, (precision, recall)
-    assert 4000 < pred.sum() < 7000
+    figures = {}
+    for name, cfg in (("splat", INTEL_CONFIG), ("binned", OccupancyConfig(resolution_m=0.1))):
+        maps = []
+        for part in (scans[1::2], scans[0::2]):
+            grid = LogOddsGrid.covering(-30.0, -40.0, 30.0, 20.0, cfg)
+            for s in part:
+                grid.integrate(s.scan, s.x, s.y, s.theta)
+            maps.append(grid.occupied())
+        pred, ref = maps
+        tp = int((pred & ref).sum())
+        figures[name] = (tp / pred.sum(), tp / ref.sum(), int(pred.sum()))
+    # Measured 2026-12-16: splat precision 0.911, recall 0.912 (8,087 / 8,083 occupied pixels);
+    # binned (the whole hit in one pixel, p_miss 0.4) 0.835 / 0.832: a wall on a pixel border
+    # goes to either side at the noise's whim, differently in the two halves.
+    precision, recall, n = figures["splat"]
+    assert precision >= 0.9 and recall >= 0.8, figures
+    assert 6000 < n < 10000
+    assert figures["binned"][0] < precision
+
+
+def test_a_splatted_hit_is_shared_and_capped():
+    cfg = OccupancyConfig(resolution_m=1.0, hit_splat=True, hit_depth_m=0.0)
+    grid = LogOddsGrid.covering(0.0, 0.0, 10.0, 4.0, cfg)
+    # a return at (5.0, 2.0): the corner of four pixels, a quarter of a hit each
+    grid.integrate(Scan(ranges=np.array([4.5]), angle_min=0.0, angle_increment=0.1, range_min=0.1, range_max=9.0),
+                   0.5, 2.0, 0.0)
+    l_hit = math.log(0.7 / 0.3)
+    assert grid.values[1:3, 4:6] == pytest.approx(np.full((2, 2), 0.25 * l_hit), rel=1e-4)
+    # eight returns on one pixel centre in one scan: one full hit, not eight
+    grid = LogOddsGrid.covering(0.0, 0.0, 10.0, 4.0, cfg)
+    grid.integrate(Scan(ranges=np.full(8, 5.0), angle_min=0.0, angle_increment=0.0, range_min=0.1, range_max=9.0),
+                   0.5, 2.5, 0.0)
+    assert grid.values[2, 5] == pytest.approx(l_hit, rel=1e-4)
 
 
 def test_world_helpers(prior):

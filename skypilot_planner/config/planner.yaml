@@ -47,6 +47,7 @@ coverage_mapper:
     occupied_thresh: 0.65        # P above: confidently occupied
     free_thresh: 0.35            # P below: confidently free
     no_return_clears: true       # +inf / max-range beams clear free space out to range_max (REP-117 "no return")
+    hit_splat: false             # true: a hit is shared bilinearly among the 4 pixels round it (fine lidar grids: docs/perception.md)
     min_occupied_pixels: 3       # confidently occupied pixels that make a coverage cell an obstacle
     allow_clearing_prior: false  # true: a prior-map obstacle seen free (clear_free_fraction, nothing occupied) is lifted
     clear_free_fraction: 0.8

@@ -99,7 +99,7 @@ class CoverageMapperNode(Node):
         for name, default in (("scan_topic", "/skypilot/scan"), ("occupancy_resolution_m", d.resolution_m),
                               ("p_hit", d.p_hit), ("p_miss", d.p_miss), ("p_min", d.p_min), ("p_max", d.p_max),
                               ("occupied_thresh", d.occupied_thresh), ("free_thresh", d.free_thresh),
-                              ("no_return_clears", d.no_return_clears),
+                              ("no_return_clears", d.no_return_clears), ("hit_splat", d.hit_splat),
                               ("min_occupied_pixels", pr.min_occupied_pixels),
                               ("allow_clearing_prior", pr.allow_clearing_prior),
                               ("clear_free_fraction", pr.clear_free_fraction),
@@ -111,7 +111,7 @@ class CoverageMapperNode(Node):
             resolution_m=params.number(self, "occupancy_resolution_m", 1e-3, 100.0),
             p_hit=float(p("p_hit")), p_miss=float(p("p_miss")), p_min=float(p("p_min")), p_max=float(p("p_max")),
             occupied_thresh=float(p("occupied_thresh")), free_thresh=float(p("free_thresh")),
-            no_return_clears=bool(p("no_return_clears"))).validate()
+            no_return_clears=bool(p("no_return_clears")), hit_splat=bool(p("hit_splat"))).validate()
         self.promotion = PromotionConfig(
             min_occupied_pixels=params.integer(self, "min_occupied_pixels", 1, 1_000_000),
             allow_clearing_prior=bool(p("allow_clearing_prior")),

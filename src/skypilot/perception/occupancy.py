@@ -44,6 +44,10 @@ class OccupancyConfig:
     free_margin_m: float | None = None  # free space stops this short of the endpoint (None: half a pixel)
     no_return_clears: bool = True  # +inf / max-range beams clear out to range_max (REP-117 "no return")
     max_usable_range_m: float | None = None  # longer readings only clear up to here (gmapping's maxUrange): far hits are loose
+    # Bilinear hit splatting: a hit's weight is shared among the 4 pixels round its sub-pixel
+    # position (at most one full hit per pixel per scan), so that a wall on a pixel border is not
+    # binned to either side at the noise's whim. Off: the whole hit goes to the pixel it is in.
+    hit_splat: bool = False
 
     def validate(self) -> OccupancyConfig:
         check_number("resolution_m", self.resolution_m, 1e-3, 100.0)
@@ -158,7 +162,10 @@ class LogOddsGrid:
         a = angles + yaw
         dx, dy = np.cos(a), np.sin(a)
         flat = self.values.reshape(-1)
-        hit_idx = self._hit_pixels(x, y, dx[hit], dy[hit], length[hit])
+        if self.config.hit_splat:
+            hit_idx, mass = self._splat(x, y, dx[hit], dy[hit], length[hit])
+        else:
+            hit_idx, mass = self._hit_pixels(x, y, dx[hit], dy[hit], length[hit]), np.float32(1.0)
         before = flat[hit_idx]  # a hit wins over any crossing of the same scan
         free_len = np.where(hit, length - self.config.free_margin, length)
         free_len = np.minimum(free_len, self._exit_distance(x, y, dx, dy))
@@ -166,7 +173,7 @@ class LogOddsGrid:
         if free_idx.size:
             flat[free_idx] = np.maximum(flat[free_idx] + self._l_miss, self._l_min)
         if hit_idx.size:
-            flat[hit_idx] = np.minimum(before + self._l_hit, self._l_max)
+            flat[hit_idx] = np.minimum(before + self._l_hit * mass, self._l_max)
         return info
 
     # -- ray casting ---------------------------------------------------------------------------
@@ -179,6 +186,22 @@ class LogOddsGrid:
     def _hit_pixels(self, x: float, y: float, dx: np.ndarray, dy: np.ndarray, r: np.ndarray) -> np.ndarray:
         d = r + self.config.hit_depth
         return self._pixel_index(x + d * dx, y + d * dy)
+
+    def _splat(self, x: float, y: float, dx: np.ndarray, dy: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pixels round each hit and their share of it (bilinear in the hit's sub-pixel position,
+        summed over the scan's hits and capped at one hit a pixel)."""
+        d = r + self.config.hit_depth
+        px = (x + d * dx - self.origin[0]) / self.resolution - 0.5  # in pixel-centre units
+        py = (y + d * dy - self.origin[1]) / self.resolution - 0.5
+        c0, r0 = np.floor(px).astype(np.int64), np.floor(py).astype(np.int64)
+        fx, fy = px - c0, py - r0
+        cols = np.concatenate((c0, c0 + 1, c0, c0 + 1))
+        rows = np.concatenate((r0, r0, r0 + 1, r0 + 1))
+        weight = np.concatenate(((1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy))
+        inside = (cols >= 0) & (cols < self.width) & (rows >= 0) & (rows < self.height) & (weight > 0)
+        idx, inverse = np.unique((rows * self.width + cols)[inside], return_inverse=True)
+        mass = np.minimum(np.bincount(inverse, weights=weight[inside]), 1.0).astype(np.float32)
+        return idx, mass
 
     def _exit_distance(self, x: float, y: float, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
         """How far each ray runs before it leaves the raster (slab method; 0 if it never enters)."""
