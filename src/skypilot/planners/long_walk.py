@@ -264,13 +264,23 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
         best2 = k1
         best_w = k1.covered
         pairs = [(a, b) for i, a in enumerate(top) for b in top[i + 1 :]]
-        limit = 2048
+        # first: the best k = 1 walk's hub with every other cell (the exact k = 2 optimum pairs
+        # it far more often than two of the best single hubs: scattered dense seed 0, short of
+        # the optimum on 12 maps of 50 instead of 20)
+        h1 = sorted(revisited(k1.walk))
+        if h1:
+            ranked = list(dict.fromkeys([h for _, _, h in probe] + order))  # probed hubs first, then every cell
+            ext = [(min(h1[0], x), max(h1[0], x)) for x in ranked if x != h1[0]]
+            pairs = ext + [p for p in pairs if p not in set(ext)]
+        limit = 512
         while pairs and not e2.over() and best_w < total:
             nxt2 = []
             for a, b in pairs:
                 if e2.over():
                     break
                 g = build_graph(adj, color, [a, b], copies)
+                if root_bound(g, start) <= best_w:
+                    continue  # no walk through these two hubs can cover more
                 r = e2.charge(longest_path(g, start, lower=best_w, first_limit=limit // 4, max_nodes=e2.limit(limit), time_s=e2.left_s(),
                                            seed=seed + 31 * a + b + limit))
                 if r.path:
