@@ -15,6 +15,7 @@ planner:
     c3: 1.0
     instruction: ""              # instruction in force at start (operators publish /skypilot/instruction)
     instruction_min_interval_s: 0.1 # a flood of instructions is coalesced: at most one parsed per interval, the latest wins
+    background_planning: auto    # auto: slow planners (llm, mcts) plan on a worker thread, so inputs and /diagnostics keep flowing; on | off
     instruction_parser: rules    # rules | llm | rules_then_llm (the model only when the rules leave words unread or fail); the model's JSON passes the same checks and hard limits
     llm_backend: openai          # reader's backend: openai (GPT-4o, vLLM, llama-server, Ollama) | transformers (local directory)
     llm_model: ""                # served model name (openai; "" = "default") or model directory (transformers)

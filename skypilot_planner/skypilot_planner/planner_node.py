@@ -6,14 +6,21 @@ Subscribes /skypilot/instruction (std_msgs/String), /skypilot/coverage_map and
 /skypilot/mission_spec (std_msgs/String, JSON: how the instruction was understood).
 Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at once; with
 ``replan_on_cell_change`` every new cell in the coverage map replans too.
+
+Slow planners (``llm``, ``mcts``; parameter ``background_planning``) plan on a worker thread
+(``plan_worker``), so maps, poses, instructions and /diagnostics keep flowing while a model
+generates; the session is guarded by one lock and a plan is computed on a snapshot of it.
 """
 
 from __future__ import annotations
 
+import threading
 import time
 
 from geometry_msgs.msg import Point, PointStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from skypilot.llm.instruction_parser import READER_PARAMETERS, reader_from_parameters
 from skypilot.session import PlanningSession, PlanResult, plan_waypoints
@@ -23,11 +30,15 @@ from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
 
 from skypilot_planner import conversions
+from skypilot_planner.plan_worker import PlanWorker
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import LATCHED, RELIABLE
 
 from skypilot_common.runner import run_node
+
+SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
+
 
 def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
     if len(flat) % 2:
@@ -57,6 +68,8 @@ class PlannerNode(Node):
         # A flood of instructions is coalesced: at most one is parsed and planned per interval,
         # the latest wins (plans keep being served at their quiet latency).
         self.declare_parameter("instruction_min_interval_s", 0.1)
+        # auto: slow planners (llm, mcts) plan on a worker thread; on / off: always / never
+        self.declare_parameter("background_planning", "auto")
         limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
         for name, default in READER_PARAMETERS.items():  # instruction_parser: rules | llm | rules_then_llm, llm_*
             self.declare_parameter(name, default)
@@ -79,6 +92,9 @@ class PlannerNode(Node):
         self.instruction_interval_s = params.number(self, "instruction_min_interval_s", 0.0, 60.0)
         self.frame_id = p("frame_id")
         self.health = Health(self)
+        self._lock = threading.RLock()  # the session: callbacks, the service and the worker share it
+        self._planning = threading.Lock()  # one planner computation at a time (planners keep caches)
+        self.worker = self._make_worker(str(p("background_planning")), str(p("planner")))
         self.rejected = params.RejectCounter()
         self._pending_instruction: str | None = None
         self._last_instruction_s = -1e9
@@ -95,10 +111,25 @@ class PlannerNode(Node):
         self.create_subscription(String, "/skypilot/instruction", self.on_instruction, RELIABLE)
         self.create_subscription(CoverageMap, "/skypilot/coverage_map", self.on_coverage, LATCHED)
         self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
-        self.create_service(PlanPath, "/skypilot/plan", self.on_plan_request)
+        # Its own group: under a multi-threaded executor a slow plan request does not hold up inputs.
+        self.create_service(PlanPath, "/skypilot/plan", self.on_plan_request,
+                            callback_group=MutuallyExclusiveCallbackGroup())
         self.create_timer(1.0, self.health.publish)
         self._initial_instruction = str(p("instruction"))  # adopted once the map is known
         self.get_logger().info(f"planner '{p('planner')}' ready, {len(no_fly)} hard no-fly cells")
+
+    def _make_worker(self, mode: str, planner: str) -> PlanWorker | None:
+        if mode not in ("auto", "on", "off"):
+            raise ValueError(f"background_planning must be auto, on or off, not {mode!r}")
+        if mode == "off" or (mode == "auto" and planner not in SLOW_PLANNERS):
+            return None
+        return PlanWorker(self._plan_in_background,
+                          lambda exc: self._rejected("plans", f"plan failed: {type(exc).__name__}: {exc}", ERROR))
+
+    def destroy_node(self) -> None:
+        if self.worker is not None:
+            self.worker.stop()
+        super().destroy_node()
 
     def _instruction_reader(self, values: dict):
         """The LLM instruction reader, or None (the rule parser). A bad mode or parameter stops
@@ -114,6 +145,10 @@ class PlannerNode(Node):
 
     # -- inputs -----------------------------------------------------------------------------
     def on_instruction(self, msg: String) -> None:
+        with self._lock:
+            self._on_instruction(msg)
+
+    def _on_instruction(self, msg: String) -> None:
         self._pending_instruction = msg.data
         wait = self._last_instruction_s + self.instruction_interval_s - time.monotonic()
         if wait <= 0:
@@ -122,6 +157,10 @@ class PlannerNode(Node):
             self._instruction_timer = self.create_timer(wait, self._take_instruction)
 
     def _take_instruction(self) -> None:
+        with self._lock:
+            self._take_pending_instruction()
+
+    def _take_pending_instruction(self) -> None:
         if self._instruction_timer is not None:
             self.destroy_timer(self._instruction_timer)
             self._instruction_timer = None
@@ -151,6 +190,10 @@ class PlannerNode(Node):
         return None
 
     def on_coverage(self, msg: CoverageMap) -> None:
+        with self._lock:
+            self._on_coverage(msg)
+
+    def _on_coverage(self, msg: CoverageMap) -> None:
         # Every step inside: a latched poisoned map arrives again at every restart, so nothing
         # it carries may raise out of the callback (the node would crash-loop on it).
         try:
@@ -180,6 +223,10 @@ class PlannerNode(Node):
             self._rejected("coverage_maps", f"coverage map failed: {type(exc).__name__}: {exc}", ERROR)
 
     def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        with self._lock:
+            self._on_pose(msg)
+
+    def _on_pose(self, msg: PoseWithCovarianceStamped) -> None:
         if self.session.grid is None:
             return
         try:
@@ -204,8 +251,28 @@ class PlannerNode(Node):
         self.replan(f"reached {cell}")
 
     # -- outputs ----------------------------------------------------------------------------
-    def replan(self, reason: str) -> PlanResult:
-        result = self.session.plan(self.horizon)
+    def replan(self, reason: str) -> PlanResult | None:
+        """Plan now and publish; with a worker, queue the replan and return None."""
+        if self.worker is not None:
+            self.worker.request(reason)
+            return None
+        with self._lock:
+            return self._publish_result(reason, self.session.plan(self.horizon))
+
+    def _plan_in_background(self, reason: str) -> None:
+        """The worker's job: snapshot under the lock, compute without it, adopt under it."""
+        with self._lock:
+            inputs = self.session.plan_inputs(self.horizon)
+        if isinstance(inputs, PlanResult):
+            with self._lock:
+                self._publish_result(reason, inputs)
+            return
+        with self._planning:
+            result = self.session.compute(inputs)
+        with self._lock:
+            self._publish_result(reason, self.session.adopt(inputs, result))
+
+    def _publish_result(self, reason: str, result: PlanResult) -> PlanResult:
         if not result.success:
             self.health.set(WARN, result.message)
             self.get_logger().warn(f"no plan ({reason}): {result.message}", throttle_duration_sec=2.0)
@@ -262,20 +329,36 @@ class PlannerNode(Node):
             return response
 
     def _answer(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
-        refused = self.adopt_instruction(request.instruction) if request.instruction else None
-        if refused is not None:
-            response.success, response.message = False, f"instruction refused: {refused}"
+        if self.worker is None:  # a fast planner: input callbacks plan under the lock, so do the same
+            with self._lock:
+                return self._answer_unlocked(request, response)
+        return self._answer_unlocked(request, response)
+
+    def _answer_unlocked(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
+        # With a worker, the lock is not held while the planner computes (inputs keep arriving);
+        # lock order: never take _planning while holding _lock, or the worker could deadlock.
+        with self._lock:
+            refused = self.adopt_instruction(request.instruction) if request.instruction else None
+            if refused is not None:
+                response.success, response.message = False, f"instruction refused: {refused}"
+                return response
+            inputs = self.session.plan_inputs(int(request.horizon) or self.horizon)
+        if isinstance(inputs, PlanResult):
+            response.success, response.message = False, inputs.message
             return response
-        horizon = int(request.horizon) or self.horizon
-        result = self.session.plan(horizon)
-        response.success, response.message = result.success, result.message
-        if result.success:
-            response.plan = self.publish_plan(result)
+        with self._planning:
+            result = self.session.compute(inputs)
+        with self._lock:
+            result = self.session.adopt(inputs, result)
+            response.success, response.message = result.success, result.message
+            if result.success:
+                response.plan = self.publish_plan(result)
         return response
 
 
 def main(args=None) -> None:
-    run_node(PlannerNode, args)
+    # Multi-threaded: a plan request (its own callback group) runs beside the input callbacks.
+    run_node(PlannerNode, args, executor=MultiThreadedExecutor)
 
 
 if __name__ == "__main__":

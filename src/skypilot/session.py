@@ -123,36 +123,74 @@ class PlanningSession:
         return frozenset(cells)
 
     def plan(self, horizon: int | None = None) -> PlanResult:
+        """Snapshot the inputs, plan on them, adopt the plan: the three steps below in one call."""
+        inputs = self.plan_inputs(horizon)
+        if isinstance(inputs, PlanResult):
+            return inputs
+        return self.adopt(inputs, self.compute(inputs))
+
+    # The planner node runs a slow planner (an LLM) on a worker thread: only ``plan_inputs``
+    # and ``adopt`` touch the session's state (under the node's lock), ``compute`` reads only
+    # its snapshot, so maps, poses and instructions keep arriving while a plan is generated.
+    def plan_inputs(self, horizon: int | None = None) -> PlanInputs | PlanResult:
+        """What one plan is computed from, copied, or a failed PlanResult saying what is missing."""
         if self.grid is None:
             return PlanResult(False, "no map received yet (/skypilot/map or map_yaml parameter)")
         if self.pose is None:
             return PlanResult(False, "no pose received yet (/skypilot/pose)")
         coverage = self.coverage if self.coverage is not None else CoverageState.empty(self.grid)
-        no_fly = self.no_fly()
-        grid = reachable_grid(self.grid, self.pose)
+        return PlanInputs(grid=self.grid, coverage=CoverageState(visits=coverage.visits.copy()), pose=self.pose,
+                          spec=self.spec, no_fly=self.no_fly(), horizon=horizon, instruction=self.instruction,
+                          spec_json=self.spec_json)
+
+    def compute(self, inputs: PlanInputs) -> PlanResult:
+        """Plan and validate on ``inputs`` alone (no session state is read or written)."""
+        grid = reachable_grid(inputs.grid, inputs.pose)
         started = time.perf_counter()
         try:
             plan = self.planner.plan(
-                grid, coverage, self.pose, spec=self.spec, horizon=horizon, no_fly=no_fly
+                grid, inputs.coverage, inputs.pose, spec=inputs.spec, horizon=inputs.horizon, no_fly=inputs.no_fly
             )
         except ValueError as exc:
             return PlanResult(False, f"planner {self.planner_name} failed: {exc}")
         plan.latency_s = time.perf_counter() - started
         # Nothing leaves this session without the validator's say-so.
-        errors = validate_plan(grid, self.pose, plan.cells, no_fly=no_fly)
+        errors = validate_plan(grid, inputs.pose, plan.cells, no_fly=inputs.no_fly)
         if errors:
             return PlanResult(False, "; ".join(errors[:5]), plan=plan)
-        self.plans_made += 1
-        self.active = list(plan.cells)
         return PlanResult(
             True,
             f"{len(plan.cells)} cells, predicted CR {plan.predicted_coverage_rate:.1%}",
             plan=plan,
-            plan_id=self.plans_made,
-            instruction=self.instruction,
-            spec_json=self.spec_json,
-            compliance=_compliance(self.spec, self.grid, self.pose, plan),
+            instruction=inputs.instruction,
+            spec_json=inputs.spec_json,
+            compliance=_compliance(inputs.spec, inputs.grid, inputs.pose, plan),
         )
+
+    def adopt(self, inputs: PlanInputs, result: PlanResult) -> PlanResult:
+        """Make a computed plan the plan in force and number it. A plan computed for an
+        instruction that has since been replaced is not adopted (the new one replans)."""
+        if not result.success:
+            return result
+        if inputs.spec is not self.spec:
+            return PlanResult(False, "plan dropped: the instruction changed while it was computed", plan=result.plan)
+        self.plans_made += 1
+        self.active = list(result.plan.cells)
+        return dataclasses.replace(result, plan_id=self.plans_made)
+
+
+@dataclass(frozen=True)
+class PlanInputs:
+    """A snapshot of everything one plan depends on (the coverage is a copy)."""
+
+    grid: GridMap
+    coverage: CoverageState
+    pose: Cell
+    spec: MissionSpec | None
+    no_fly: frozenset[Cell]
+    horizon: int | None
+    instruction: str
+    spec_json: str
 
 
 def reachable_grid(grid: GridMap, start: Cell) -> GridMap:
