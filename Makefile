@@ -58,12 +58,14 @@ bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench
 
 # Stage 2 on this CPU: a stage-1 set, then a small Qwen3-architecture model trained from scratch
-# on it (config/train/tiny.yaml; about 20 minutes on 2 idle cores, up to an hour when shared).
+# on it in the egocentric answer format (config/train/tiny-ego.yaml, skypilot.llm.ego; about 20
+# minutes on 2 idle cores, up to an hour when shared). MODEL_CONFIG=tiny: the paper's format.
 # MODEL_SOURCE=teacher: the planners' plans (1.5 min); MODEL_SOURCE=collect: `skypilot collect`
 # (MCTS with the proposer; about 14 x slower).
 # Both steps resume after a kill; a finished run is only re-exported.
 MODEL_DIR ?= models/skypilot-tiny
-MODEL_SAMPLES ?= 6400
+MODEL_SAMPLES ?= 7200
+MODEL_CONFIG ?= tiny-ego
 MODEL_SOURCE ?= teacher
 MODEL_ARGS ?=
 ifeq ($(MODEL_SOURCE),collect)
@@ -76,7 +78,7 @@ endif
 
 model: setup
 	$(RUN) $(MODEL_DATA_CMD)
-	$(RUN) skypilot train --data $(MODEL_DATA) --config tiny --out $(MODEL_DIR) --resume $(MODEL_ARGS)
+	$(RUN) skypilot train --data $(MODEL_DATA) --config $(MODEL_CONFIG) --out $(MODEL_DIR) --resume $(MODEL_ARGS)
 
 clean:
 	rm -rf build install log out $(NATIVE_LIB)
