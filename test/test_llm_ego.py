@@ -205,3 +205,28 @@ def test_an_instructions_tasks_are_decoded_stage_by_stage_in_its_order(ego_model
     assert seen[1][0] in focus  # the next stage starts where the focus sweep ended
     assert all(not (s[1] & focus) for s in seen[1:])  # later stages never ask for the focus cells again
     assert validate_plan(grid, (0, 3), plan.cells) == [] and plan.extras["model_valid"]
+
+
+def test_train_writes_an_ego_model_the_planner_decodes_that_way(tmp_path):
+    import yaml
+
+    from skypilot.train.config import load_config
+    from skypilot.train.loop import train
+    from skypilot.train.teacher_data import write_set
+
+    data = write_set(tmp_path / "teacher.jsonl", 16, seed=3, progress=False)
+    shape = {"hidden_size": 32, "intermediate_size": 64, "num_hidden_layers": 1, "num_attention_heads": 2,
+             "num_key_value_heads": 1, "head_dim": 16, "max_position_embeddings": 1024}
+    cfg_path = tmp_path / "micro.yaml"
+    cfg_path.write_text(yaml.safe_dump({"lr": 3e-3, "micro_batch": 4, "grad_accum": 1, "max_steps": 2, "precision": "fp32",
+                                        "gradient_checkpointing": False, "answer_format": "ego-diag",
+                                        "model_shape": shape}))
+    res = train(load_config(str(cfg_path)), data, tmp_path / "out", progress=False)
+    assert res.steps == 2 and read_format(tmp_path / "out") == "ego-diag"
+    p = make_planner("llm", model=str(tmp_path / "out"), max_moves=30)
+    assert p.lm.answer_format == "ego-diag" and len(p.lm.tokenizer) == len(ego_tokenizer("ego-diag"))
+    grid = generate_map("blocks", "medium", 10, 10, seed=9)
+    plan = p.plan(grid, None, grid.free_cells()[0])
+    assert validate_plan(grid, grid.free_cells()[0], plan.cells) == []
+    with pytest.raises(ValueError, match="answer_format must be moves, ego or ego-diag"):
+        load_config(str(cfg_path), answer_format="pixels")
