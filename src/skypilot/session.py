@@ -70,7 +70,7 @@ class PlanningSession:
         """A new map resets coverage unless the shape is unchanged (a re-published map). A map
         too big to plan on within ``limits`` is refused (ValidationError) and the old one stays."""
         check_map_size(grid.width, grid.height, self.limits)
-        check_plannable(grid.free_count, self.limits)
+        check_plannable(grid.free_count, self.limits, grid_kernel=self._grid_kernel_plans(grid, None))
         outside = sorted(c for c in self.hard_no_fly if not grid.in_bounds(c))
         if outside:  # a fence drawn for another map: enforcing part of it would be a lie
             raise SessionError(f"hard no-fly cell {outside[0]} is outside the {grid.width} x {grid.height} map")
@@ -143,8 +143,22 @@ class PlanningSession:
                           spec=self.spec, no_fly=self.no_fly(), horizon=horizon, instruction=self.instruction,
                           spec_json=self.spec_json)
 
+    def _grid_kernel_plans(self, grid: GridMap, spec: MissionSpec | None) -> bool:
+        """The large-field grid kernel (linear memory) will plan on ``grid``: a plain
+        full-coverage grounded / mission plan on a large field with the native library built.
+        Anything else orders cells on the n^2 closure."""
+        from skypilot.planners import large_grid  # noqa: PLC0415 - loads the native library
+
+        return (self.planner_name in ("grounded", "mission") and large_grid.applies(self.planner, grid, spec)
+                and large_grid.grid_tour.available())
+
     def compute(self, inputs: PlanInputs) -> PlanResult:
         """Plan and validate on ``inputs`` alone (no session state is read or written)."""
+        if inputs.spec is not None and not self._grid_kernel_plans(inputs.grid, inputs.spec):
+            try:  # an instruction-shaped plan on a large field needs the closure: refuse, do not swap
+                check_plannable(inputs.grid.free_count, self.limits)
+            except ValueError as exc:
+                return PlanResult(False, f"planner {self.planner_name} cannot follow an instruction on this map: {exc}")
         grid = reachable_grid(inputs.grid, inputs.pose)
         started = time.perf_counter()
         try:

@@ -181,8 +181,17 @@ def check_memory(what: str, nbytes: float, limits: SizeLimits = DEFAULT_LIMITS) 
 PLANNING_BYTES_PER_PAIR = 21
 
 
-def check_plannable(free_cells: int, limits: SizeLimits = DEFAULT_LIMITS) -> None:
-    """A map the planners can plan on within the memory limit (their closure is n^2)."""
+# The large-field grid kernel (native/grid_tour.c): a 15 x 15 window of int16 distances per
+# cell plus the walk and its bookkeeping; measured 9 MB of tables at 200 x 200.
+GRID_KERNEL_BYTES_PER_CELL = 600
+
+
+def check_plannable(free_cells: int, limits: SizeLimits = DEFAULT_LIMITS, grid_kernel: bool = False) -> None:
+    """A map the planners can plan on within the memory limit: their closure is n^2, the
+    large-field grid kernel (``grid_kernel``: it will plan this map) linear in the cells."""
+    if grid_kernel:
+        check_memory(f"planning on {free_cells} free cells", GRID_KERNEL_BYTES_PER_CELL * float(free_cells), limits)
+        return
     check_memory(f"planning on {free_cells} free cells", PLANNING_BYTES_PER_PAIR * float(free_cells) ** 2, limits)
 
 

@@ -1,0 +1,44 @@
+"""The planner node's session on a large field at the default limits: the grid kernel's
+linear memory is what is checked (a 100 x 100 map is accepted and planned), while a plan that
+needs the n^2 closure there (an instruction-shaped plan) is refused with the reason."""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot.bench.scale_maps import scale_episode
+from skypilot.planners import grid_tour
+from skypilot.session import PlanningSession
+from skypilot.validation import DEFAULT_LIMITS, ValidationError, check_plannable
+
+needs_native = pytest.mark.skipif(not grid_tour.available(), reason="native grid kernel not built")
+
+
+def test_closure_memory_refuses_what_the_grid_kernel_accepts():
+    with pytest.raises(ValidationError, match="over the limit"):
+        check_plannable(8_500, DEFAULT_LIMITS)
+    check_plannable(8_500, DEFAULT_LIMITS, grid_kernel=True)
+    with pytest.raises(ValidationError, match="max_memory_mb"):
+        check_plannable(10**7, DEFAULT_LIMITS, grid_kernel=True)
+
+
+@needs_native
+def test_a_100_by_100_field_is_planned_at_the_default_limits_and_an_instruction_is_refused():
+    grid, start, _ = scale_episode("blocks", 0.15, 100, 0)
+    session = PlanningSession("mission", planner_params={"time_budget_s": 0.05})
+    assert session.limits == DEFAULT_LIMITS
+    session.set_map(grid)  # the closure estimate (1.4 GB) would refuse it
+    session.set_pose(start)
+    result = session.plan()
+    assert result.success, result.message
+    assert result.plan.extras["search"] == "grid_tour"
+    session.set_instruction("search quadrant II carefully")
+    refused = session.plan()
+    assert not refused.success
+    assert "cannot follow an instruction on this map" in refused.message and "max_memory_mb" in refused.message
+
+
+def test_a_small_field_still_uses_the_closure_check():
+    grid, start, _ = scale_episode("blocks", 0.15, 10, 0)
+    session = PlanningSession("grounded")
+    assert not session._grid_kernel_plans(grid, None)  # 10 x 10: the closure search plans it
