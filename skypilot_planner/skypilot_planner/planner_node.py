@@ -78,7 +78,7 @@ class PlannerNode(Node):
         reader = self._instruction_reader({k: p(k) for k in READER_PARAMETERS})
         no_fly = {c for c in _cells_param(list(p("no_fly_cells"))) if c != (-1, -1)}
         weights = {"c1": p("c1"), "c2": p("c2"), "c3": p("c3")}  # checked by the session (finite, in range)
-        if p("dr_budget") >= 0:  # off by default; the planner refuses a budget over 1 or one given with c2 > 0
+        if p("dr_budget") >= 0:  # off by default; the planner refuses a budget outside [0, 1] (with c2 > 0: c1 CR - c2 DR within it)
             weights["dr_budget"] = float(p("dr_budget"))
         if p("model_dir"):
             weights["model"] = str(p("model_dir"))  # planner llm: loaded once, here at start
