@@ -230,3 +230,27 @@ def test_train_writes_an_ego_model_the_planner_decodes_that_way(tmp_path):
     assert validate_plan(grid, grid.free_cells()[0], plan.cells) == []
     with pytest.raises(ValueError, match="answer_format must be moves, ego or ego-diag"):
         load_config(str(cfg_path), answer_format="pixels")
+
+
+def test_best_of_n_decodes_valid_walks(ego_model):
+    grid = generate_map("blocks", "dense", 10, 10, seed=4)
+    start = grid.free_cells()[1]
+    ctx = PlanningContext(grid, CoverageState.empty(grid), start)
+    c = MapConstraint.build(grid, None, start, max_moves=400)
+    p = make_planner("llm", model=ego_model, samples=4)
+    a = p._generate(p.lm, ctx, c)
+    assert a.problems == [] and decode_moves(start, a.text.split()) == a.cells
+    assert len(a.cells) <= 400 and a.new_tokens >= 3 * len(a.cells)  # every row's tokens are counted
+
+
+def test_best_of_8_is_never_longer_than_the_committed_models_greedy_answer():
+    from pathlib import Path
+
+    from skypilot.bench.llm import _raw
+    from skypilot.bench.table1 import episode_map
+
+    model = Path(__file__).resolve().parents[1] / "models" / "skypilot-tiny"
+    one, best = make_planner("llm", model=str(model)), make_planner("llm", model=str(model), samples=8)
+    grid, start = episode_map("blocks", "dense", 1, 0, (10, 10))
+    a, b = _raw(one, grid, start), _raw(best, grid, start)
+    assert a["cr"] == b["cr"] == 1.0 and b["path_length"] <= a["path_length"]  # measured: 92 against 109

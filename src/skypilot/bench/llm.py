@@ -248,6 +248,8 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
         if read_format(trained) != "moves" and "trained, revisit penalty" in rows:
             rows.remove("trained, revisit penalty")  # the penalty biases the paper format's decoder only
             log("bench llm: the model speaks the egocentric format: no revisit-penalty row")
+        if read_format(trained) == "moves" and "trained, best of 8" in rows:
+            rows.remove("trained, best of 8")  # batched best-of-N is the egocentric decoder's
     lora = _resolve(cfg.lora_model)
     if not lora:
         rows = [r for r in rows if r != "lora"]
@@ -260,6 +262,7 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
             "untrained, no mask": (LLMPlanner(model=untrained, constrained=False, **kw), _raw),
             "trained": (LLMPlanner(model=trained, **kw), _raw),
             "trained, no mask": (LLMPlanner(model=trained, constrained=False, **kw), _raw),
+            "trained, best of 8": (LLMPlanner(model=trained, samples=8, **kw), _raw),
             "trained, revisit penalty": (LLMPlanner(model=trained, revisit_penalty=cfg.revisit_penalty, **kw), _raw),
             "llm planner": (LLMPlanner(model=trained, **kw), _planned),
         }

@@ -301,6 +301,69 @@ def decode_ego(
     return res
 
 
+def decode_ego_best(
+    model: Any,
+    prefix: Sequence[int],
+    tokens: MoveTokens,
+    tracker: WalkTracker,
+    codec: Any,
+    *,
+    temperature: float = 0.7,
+    top_k: int = 20,
+    top_p: float = 0.95,
+    seed: int = 0,
+) -> DecodeResult:
+    """Best of ``tracker.batch`` constrained walks in the egocentric format, decoded together
+    (one batched forward per step: on a CPU a batch of 8 rows costs little more than one).
+    Row 0 is the greedy walk, the others are sampled at ``temperature``; the result is the
+    complete walk with the fewest moves (ties: the lowest row, so greedy wins a tie), else the
+    walk that covered most. ``token_ids`` / ``new_tokens`` count every row's tokens."""
+    import torch
+
+    n = tracker.batch
+    cand = tracker.candidates
+    step = _Stepper(model, cand)
+    device = next(model.parameters()).device
+    gen = torch.Generator(device="cpu").manual_seed(int(seed))
+    limit = tracker.constraint.max_moves + 1
+    end0 = int(tokens.end[0])
+    first = codec.observe(tracker.todo[0], int(tracker.pos[0]))
+    width = 1 + len(first)  # a move and its observations
+    total = 0
+    constraint_s = 0.0
+    with torch.inference_mode():
+        t0 = time.perf_counter()
+        logits = step(torch.as_tensor([[*prefix, *first]] * n, dtype=torch.long, device=device))
+        t1 = time.perf_counter()
+        for _ in range(limit):
+            c0 = time.perf_counter()
+            allowed = torch.from_numpy(tracker.allowed())
+            constraint_s += time.perf_counter() - c0
+            lg = logits.float().cpu()
+            j = _pick(lg, allowed, temperature, top_k, top_p, gen)
+            j[0] = lg[0].masked_fill(~allowed[0], float("-inf")).argmax()
+            toks = cand[j.numpy()]
+            c0 = time.perf_counter()
+            active = ~tracker.done
+            tracker.advance(toks)
+            total += int(active.sum())
+            if tracker.done.all():
+                constraint_s += time.perf_counter() - c0
+                break
+            feed = [[int(toks[b]), *codec.observe(tracker.todo[b], int(tracker.pos[b]))] if not tracker.done[b]
+                    else [end0] * width for b in range(n)]  # an ended row's input is never read
+            constraint_s += time.perf_counter() - c0
+            logits = step(torch.tensor(feed, dtype=torch.long, device=device))
+        t2 = time.perf_counter()
+    complete = [bool(tracker.complete(b)) for b in range(n)]
+    best = min(range(n), key=lambda b: (not complete[b], int(tracker.left[b]), int(tracker.steps[b]), b))
+    moves = tracker.letters(best)
+    res = DecodeResult([], " ".join(moves), len(prefix) + len(first), t1 - t0, t2 - t1, constraint_s)
+    res.token_ids = [0] * (total * width)  # every row's tokens (the count is what callers read)
+    res.moves, res.cells, res.complete = moves, tracker.cells(best), complete[best]
+    return res
+
+
 def generate_hf(
     model: Any,
     prompt: Sequence[int],
@@ -355,4 +418,4 @@ def generate_hf(
     return res
 
 
-__all__ = ["DecodeResult", "decode", "decode_ego", "generate_hf", "prompt_ids", "torch_threads"]
+__all__ = ["DecodeResult", "decode", "decode_ego", "decode_ego_best", "generate_hf", "prompt_ids", "torch_threads"]

@@ -143,6 +143,8 @@ class LLMPlanner:
     moves_per_cell: float = 3.0
     max_new_tokens: int = 2048  # unconstrained generations stop here at the latest
     revisit_penalty: float = 0.0  # > 0: soft logit penalty on moves into covered cells (off: the model's own choice)
+    samples: int = 1  # egocentric models, constrained: > 1 = best of this many walks (greedy + sampled), batched
+    sample_temperature: float = 0.7
     repair: bool = True  # one A2 retry with the validator's feedback before falling back
     complete_with_grounded: bool = True  # a walk the model left short is completed by grounded
     trim_wander: bool = True  # ... from the model's last newly covered cell (the moves after it gained nothing)
@@ -196,6 +198,13 @@ class LLMPlanner:
                 flyable[y, x] = False
         near, diag = lm.observation_ids
         codec = EgoCodec(lm.answer_format, constraint.step_to, diag_table(flyable), near, diag)
+        if self.samples > 1 and self.constrained:
+            from skypilot.llm.decode import decode_ego_best
+
+            with lm.lock, torch_threads(self.threads):
+                return decode_ego_best(lm.model, prefix_ids(lm.tokenizer), lm.tokens,
+                                       WalkTracker(constraint, lm.tokens, batch=self.samples), codec,
+                                       temperature=self.sample_temperature, top_k=self.top_k, top_p=0.95, seed=self.seed)
         with lm.lock, torch_threads(self.threads):
             return decode_ego(lm.model, prefix_ids(lm.tokenizer), lm.tokens, WalkTracker(constraint, lm.tokens), codec,
                               constrained=self.constrained, max_new_tokens=self.max_new_tokens,
