@@ -101,8 +101,11 @@ def test_item4_gridmap_itself_refuses_a_nan_origin():
 def test_item5_a_200_x_200_map_is_refused_by_the_memory_limit(tmp_path, capsys):
     (tmp_path / "big.pgm").write_bytes(b"P5\n200 200\n255\n" + bytes([254]) * 40_000)
     (tmp_path / "big.yaml").write_text(BASE_YAML.replace("field.pgm", "big.pgm"))
-    # before: 180 s and 12.6 GB; now refused before planning, naming the limit
-    assert_refused(cli(capsys, "plan", "--map", tmp_path / "big.yaml", "--start", "0,0"), "max_memory_mb")
+    # before: 180 s and 12.6 GB; now refused before planning, naming the limit, whenever the
+    # plan needs the n^2 closure (an instruction; the plain covering walk takes the grid kernel,
+    # linear in memory: test/test_session_large.py)
+    assert_refused(cli(capsys, "plan", "--map", tmp_path / "big.yaml", "--start", "0,0",
+                       "--instruction", "search quadrant II carefully"), "max_memory_mb")
 
 
 def test_item5_limits_come_from_config_and_a_file_of_ours(tmp_path, field, capsys, monkeypatch):

@@ -42,3 +42,21 @@ def test_a_small_field_still_uses_the_closure_check():
     grid, start, _ = scale_episode("blocks", 0.15, 10, 0)
     session = PlanningSession("grounded")
     assert not session._grid_kernel_plans(grid, None)  # 10 x 10: the closure search plans it
+
+
+@needs_native
+def test_skypilot_plan_plans_a_100_by_100_map_at_the_default_limits(tmp_path, capsys):
+    import json
+
+    from skypilot.cli import main
+    from skypilot.grid import save_map
+
+    grid, start, _ = scale_episode("blocks", 0.15, 100, 1)
+    path = save_map(grid, tmp_path / "big.yaml")
+    assert main(["plan", "--map", str(path), "--start", f"{start[0]},{start[1]}", "--planner", "grounded", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["valid"] and doc["metrics"]["coverage_rate"] == pytest.approx(1.0)
+    # an instruction there needs the closure: one line, exit 2, the limit named
+    assert main(["plan", "--map", str(path), "--start", f"{start[0]},{start[1]}", "--instruction",
+                 "search quadrant II carefully"]) == 2
+    assert "max_memory_mb" in capsys.readouterr().err

@@ -12,7 +12,7 @@ from typing import Any
 
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.grid import Cell, GridMap, load_map
-from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES, make_planner
+from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES, large_grid, make_planner
 from skypilot.session import parse_mission
 from skypilot.validation import SizeLimits, check_int, check_plannable, check_weights
 
@@ -100,12 +100,15 @@ def _plan(args: argparse.Namespace) -> int:
     elif args.model is not None:
         raise ValueError("--model applies to the llm planner only")
     grid = load_map(args.map, limits)
-    check_plannable(grid.free_count, limits)
     if args.horizon is not None:
         check_int("--horizon", args.horizon, 0, None)
     start = _cell(args.start, "--start")
     no_fly = set(_cells(args.no_fly, "--no-fly", grid))
     spec = _spec(args.instruction, grid, frozenset(no_fly))
+    planner = make_planner(args.planner, **params)
+    # Large fields: the grid kernel's memory is linear; everything else orders cells on the n^2 closure.
+    check_plannable(grid.free_count, limits, grid_kernel=args.planner in ("grounded", "mission")
+                    and large_grid.applies(planner, grid, spec) and large_grid.grid_tour.available())
     if spec is not None:
         no_fly |= set(spec.avoid_cells())
     coverage = CoverageState.empty(grid)
@@ -113,7 +116,7 @@ def _plan(args: argparse.Namespace) -> int:
         if not grid.is_free(c):
             raise ValueError(f"--visited: cell {c} is not a free cell of the map")
         coverage.visit(c)
-    plan = make_planner(args.planner, **params).plan(grid, coverage, start, spec=spec, horizon=args.horizon, no_fly=frozenset(no_fly))
+    plan = planner.plan(grid, coverage, start, spec=spec, horizon=args.horizon, no_fly=frozenset(no_fly))
     problems = validate_plan(grid, start, plan.cells, no_fly)
     metrics = evaluate_trajectory(grid, [start, *plan.cells], coverage if args.visited else None)
     if args.json:
