@@ -40,6 +40,7 @@ DEMO_MAP ?= config/maps/sample_field.yaml
 DEMO_INSTRUCTION ?= cover the whole field, never enter the no-fly zone at (6, 1)
 DEMO_PLANNER ?= mission
 DEMO_MODEL ?= models/skypilot-tiny
+DEMO_RECORD ?= mcap
 DEMO_UNMAPPED ?=
 
 # The main job: first one plan from the planner graph, then a whole simulated mission
@@ -49,7 +50,7 @@ demo: setup
 	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --start 0,0 \
 		--instruction "$(DEMO_INSTRUCTION)" --time-scale 2 --out out/demo \
 		--planner $(DEMO_PLANNER) $(if $(filter llm,$(DEMO_PLANNER)),--model-dir $(DEMO_MODEL)) \
-		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)")
+		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD)
 
 demo-plan: setup
 	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0

@@ -3,6 +3,7 @@ planner:
   ros__parameters:
     planner: mission             # mission (default: obeys the instruction; grounded's plan without one) | grounded | lawnmower | greedy | reference | mcts | llm
     model_dir: ""                # planner llm: a local model directory (loaded once at start), e.g. models/skypilot-tiny
+    llm_samples: 8               # planner llm (egocentric models): best of N walks in one batch; 1 = the single greedy answer
     horizon: 0                   # cells per plan; 0 = the whole remaining coverage
     replan_on_cell_change: true  # the paper's receding horizon: replan each time a cell is reached ...
     replan_when_on_course: false # ... unless it is the plan's next cell (the plan stands); true: always

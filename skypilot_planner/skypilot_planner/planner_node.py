@@ -65,6 +65,9 @@ class PlannerNode(Node):
         self.declare_parameter("dr_budget", -1.0)  # grounded / mission: cap on the mission's DR (fraction, 0.015 = 1.5 %); negative = off
         self.declare_parameter("instruction", "")
         self.declare_parameter("model_dir", "")  # planner llm: the model directory, loaded once here at start
+        # planner llm, egocentric models: best of this many walks (greedy + sampled, one batch): 1.07 x
+        # the proved minimum instead of 1.13 x for a single answer, 0.74 s instead of 0.26 s a plan
+        self.declare_parameter("llm_samples", 8)
         # A flood of instructions is coalesced: at most one is parsed and planned per interval,
         # the latest wins (plans keep being served at their quiet latency).
         self.declare_parameter("instruction_min_interval_s", 0.1)
@@ -82,6 +85,7 @@ class PlannerNode(Node):
             weights["dr_budget"] = float(p("dr_budget"))
         if p("model_dir"):
             weights["model"] = str(p("model_dir"))  # planner llm: loaded once, here at start
+            weights["samples"] = params.integer(self, "llm_samples", 1, 64)
         self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly), limits=limits,
                                        instruction_reader=reader)
         self.horizon = params.integer(self, "horizon", 0, 1_000_000) or None

@@ -38,6 +38,8 @@ def test_planner_node_serves_llm_plans(graph, sample_map, model_dir):
         Parameter("replan_on_cell_change", value=False)]))
     # loaded at node start, not on the first request
     assert planner.session.planner.lm.path == model_dir
+    assert planner.session.planner.samples == 8  # llm_samples: best of 8 by default
+    assert planner.worker is not None  # background_planning auto: llm plans on the worker thread
     probe = graph.node("llm_probe")
     plans: list[PathPlan] = []
     probe.create_subscription(PathPlan, "/skypilot/path_plan", plans.append, LATCHED)
@@ -65,6 +67,12 @@ def test_planner_node_serves_llm_plans(graph, sample_map, model_dir):
     assert len(got) == 4 and short.plan.backend == "llm"
     assert all(y != grid.height - 1 for _x, y in got)
     assert mapper is not None
+
+
+def test_llm_samples_out_of_range_stops_the_node_at_start(graph, model_dir):
+    with pytest.raises(ValueError, match="llm_samples must be an integer in"):
+        PlannerNode(context=graph.context, parameter_overrides=[
+            Parameter("planner", value="llm"), Parameter("model_dir", value=model_dir), Parameter("llm_samples", value=0)])
 
 
 def test_a_missing_model_dir_stops_the_node_at_start_with_the_reason(graph, tmp_path):

@@ -45,6 +45,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--dr-budget", default=None, metavar="FRACTION",
                    help="grounded, mission: cap the mission's DR (0.015, or 1.5%%); the plan covers the most it can within it")
     p.add_argument("--model", default=None, metavar="DIR", help="llm: the model directory (e.g. models/skypilot-tiny)")
+    p.add_argument("--samples", type=int, default=None, metavar="N",
+                   help="llm (egocentric models): best of N walks in one batch (the node's llm_samples; default 1)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--tree-dump", default=None, metavar="DIR", help="mcts: write the search tree (tree.json, tree.txt) here")
     p.set_defaults(func=_plan)
@@ -97,8 +99,10 @@ def _plan(args: argparse.Namespace) -> int:
         if not args.model:
             raise ValueError("--planner llm needs --model DIR (a model directory, e.g. from `make model`)")
         params["model"] = args.model
-    elif args.model is not None:
-        raise ValueError("--model applies to the llm planner only")
+        if args.samples is not None:
+            params["samples"] = check_int("--samples", args.samples, 1, 64)
+    elif args.model is not None or args.samples is not None:
+        raise ValueError("--model and --samples apply to the llm planner only")
     grid = load_map(args.map, limits)
     if args.horizon is not None:
         check_int("--horizon", args.horizon, 0, None)
