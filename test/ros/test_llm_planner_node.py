@@ -88,3 +88,31 @@ def test_no_model_dir_answers_each_request_with_the_reason(graph, sample_map):
     planner.session.set_pose((0, 0))
     result = planner.session.plan()
     assert not result.success and "needs a model directory" in result.message
+
+
+def test_the_node_flies_the_committed_trained_model_own_plans(graph, sample_map):
+    """The trained model (models/skypilot-tiny, make model) served by the node: its own walk
+    covers the field (backend "llm": nothing completed by grounded), best of 8 by default."""
+    from pathlib import Path
+
+    model = Path(__file__).resolve().parents[2] / "models" / "skypilot-tiny"
+    if not (model / "config.json").is_file():
+        pytest.skip("models/skypilot-tiny is not there (make model)")
+    graph.add(CoverageMapperNode(context=graph.context, parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]))
+    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[
+        Parameter("planner", value="llm"), Parameter("model_dir", value=str(model)),
+        Parameter("replan_on_cell_change", value=False)]))
+    probe = graph.node("trained_probe")
+    pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+    grid = load_map(sample_map)
+    assert graph.wait_for(lambda: planner.session.grid is not None)
+    assert graph.wait_for(lambda: planner.session.pose == (0, 0), step=lambda: pose_pub.publish(pose_at(grid, (0, 0))))
+    client = probe.create_client(PlanPath, "/skypilot/plan")
+    response = graph.call(client, PlanPath.Request(horizon=0), timeout_s=60.0)
+    assert response.success, response.message
+    cells = [(c.x, c.y) for c in response.plan.cells]
+    assert validate_plan(grid, (0, 0), cells) == []
+    assert evaluate_trajectory(grid, [(0, 0), *cells]).coverage_rate == pytest.approx(1.0)
+    assert response.plan.backend == "llm"  # the model's own walk, not completed by grounded
+    free = grid.free_count
+    assert len(cells) <= 1.25 * (free - 1)  # near the lower bound (free cells - 1), not a wander
