@@ -17,7 +17,7 @@ from typing import Any
 
 import yaml
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
-from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 _REPO_MSGS = Path(__file__).resolve().parents[2] / "skypilot_msgs"
 

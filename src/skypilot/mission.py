@@ -28,8 +28,8 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
-from functools import cached_property
 from enum import Enum
+from functools import cached_property
 from typing import Any
 
 from skypilot.regions import Cell, Region, RegionError, cells_region, check_field, in_field

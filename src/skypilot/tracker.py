@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from skypilot.coverage import CoverageState, CoverageMetrics, evaluate_trajectory
+from skypilot.coverage import CoverageMetrics, CoverageState, evaluate_trajectory
 from skypilot.grid import Cell, GridMap
 
 

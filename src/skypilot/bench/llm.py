@@ -39,15 +39,15 @@ from typing import Any
 
 import yaml
 
-# light imports only: `skypilot` registers this module's arguments at every start
-from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
-from skypilot.grid import Cell, GridMap
-from skypilot.llm.backend import Action, Completion, GenerationParams, PlanningContext
-
 # the ablation's pieces, re-exported: rows and the paper's figures, decode costs, the report
 from skypilot.bench.llm_costs import decode_costs
 from skypilot.bench.llm_report import render_table, summary_lines, write_outputs
 from skypilot.bench.llm_rows import PAPER_DENSE, ROWS
+
+# light imports only: `skypilot` registers this module's arguments at every start
+from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.grid import Cell, GridMap
+from skypilot.llm.backend import Action, Completion, GenerationParams, PlanningContext
 
 REPO = Path(__file__).resolve().parents[3]
 DEFAULT_CONFIG = REPO / "config" / "bench" / "llm.yaml"

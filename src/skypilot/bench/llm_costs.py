@@ -23,7 +23,13 @@ def decode_costs(cfg: LLMBenchConfig, model_dir: str | None = None, log: Any = p
     from transformers import Qwen3ForCausalLM
 
     from skypilot.bench.table1 import episode_map as emap
-    from skypilot.llm.constrained import MapConstraint, MapLogitsProcessor, MoveTokens, WalkTracker, logits_processor_list
+    from skypilot.llm.constrained import (
+        MapConstraint,
+        MapLogitsProcessor,
+        MoveTokens,
+        WalkTracker,
+        logits_processor_list,
+    )
     from skypilot.llm.decode import decode, prompt_ids, torch_threads
     from skypilot.llm.prompts import build_messages
     from skypilot.llm.tiny import TinyModelConfig, qwen3_config
@@ -45,7 +51,7 @@ def decode_costs(cfg: LLMBenchConfig, model_dir: str | None = None, log: Any = p
     with torch_threads(cfg.threads):
         for label, model, tk in models:
             mt = MoveTokens.from_tokenizer(tk)
-            lean, hf, hf_free, proc_us = [], [], [], []
+            lean, hf, hf_free = [], [], []
             for e in range(int(c["maps"])):
                 grid, start = emap("blocks", "medium", e, 7, (10, 10))
                 ids = prompt_ids(tk, build_messages(PlanningContext(grid, CoverageState.empty(grid), start)))

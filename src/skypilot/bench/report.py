@@ -52,7 +52,8 @@ def render_table(doc: dict[str, Any]) -> str:
         lat = f"{paper.SKYPILOT_LATENCY_S} s" if model == paper.SKYPILOT else "-"
         out.append(f"| {model} | " + " | ".join(cells) + f" | {lat} |")
     m = paper.MCTS_DENSE
-    out.append(f"| Qwen3-4B + MCTS (ablation, dense only) | " + " | ".join(["-"] * 3 * (len(dens) - 1)) + (" | " if len(dens) > 1 else "") + f"{m['cr']:.2f} | {m['dr']:.2f} | {m['csi']:.2f} | {m['latency_s']} s |")
+    out.append("| Qwen3-4B + MCTS (ablation, dense only) | " + " | ".join(["-"] * 3 * (len(dens) - 1))
+               + (" | " if len(dens) > 1 else "") + f"{m['cr']:.2f} | {m['dr']:.2f} | {m['csi']:.2f} | {m['latency_s']} s |")
     for fam, by_d in doc["summary"].items():
         out += ["", f"## Ours: `{fam}` maps", "", head, sep]
         planners = list(next(iter(by_d.values())).keys())
@@ -81,7 +82,8 @@ def render_table(doc: dict[str, Any]) -> str:
             for d in dens:
                 o = by_d.get(d)
                 if o:
-                    out.append(f"| {fam} | {d} | {o['c1']:g} | {o['c2']:g} | {_pct(o['cr'])} | {_pct(o['dr'])} | {_pct(o['paper_cr'])} | {_pct(o['paper_dr'])} | {'yes' if o['beats_paper'] else 'no'} |")
+                    out.append(f"| {fam} | {d} | {o['c1']:g} | {o['c2']:g} | {_pct(o['cr'])} | {_pct(o['dr'])} | "
+                               f"{_pct(o['paper_cr'])} | {_pct(o['paper_dr'])} | {'yes' if o['beats_paper'] else 'no'} |")
     # operating points by a DR budget (table1_budget): the paper's DR as the limit
     if doc.get("dr_budget_points"):
         hb = doc.get("hub_bound") or {}
@@ -127,7 +129,8 @@ def render_table(doc: dict[str, Any]) -> str:
                 if h:
                     bc = " / ".join(f"{100 * b:.1f}" for b in h["mean_bound_cr"])
                     pr = " / ".join(str(x) for x in h["proved"])
-                    out.append(f"| {fam} | {d} | {h['episodes']} | {bc} | {pr} | {_pct(h['max_cr_at_paper_dr'])} | {_pct(h['paper_cr'])} / {_pct(h['paper_dr'])} | {'yes' if h['paper_cr_possible'] else '**no**'} |")
+                    out.append(f"| {fam} | {d} | {h['episodes']} | {bc} | {pr} | {_pct(h['max_cr_at_paper_dr'])} | "
+                               f"{_pct(h['paper_cr'])} / {_pct(h['paper_dr'])} | {'yes' if h['paper_cr_possible'] else '**no**'} |")
     # the trade-off curve: points that beat the paper on this run
     if doc.get("tradeoff"):
         out += ["", "## CR-DR trade-off of `grounded` over c2 (c1 = 1)", "", "CR / DR in % per c2; **bold** = CR above and DR below the paper's Skypilot row.", ""]
@@ -150,7 +153,8 @@ def render_table(doc: dict[str, Any]) -> str:
         for fam, by_d in doc["walk_vs_reference"].items():
             for d in dens:
                 for p, w in by_d.get(d, {}).items():
-                    out.append(f"| {fam} | {d} | {LABELS.get(p, p)} | {100 * w['excess_mean']:.2f} % | {100 * w['excess_max']:.2f} % | {w['equal_to_optimum']}/{w['episodes']} | {w['dr_minus_reference_pp']:+.2f} pp | {w['reference_proved']}/{w['episodes']} | {_ms(w['reference_latency_mean_s'])} |")
+                    out.append(f"| {fam} | {d} | {LABELS.get(p, p)} | {100 * w['excess_mean']:.2f} % | {100 * w['excess_max']:.2f} % | {w['equal_to_optimum']}/{w['episodes']} | "
+                               f"{w['dr_minus_reference_pp']:+.2f} pp | {w['reference_proved']}/{w['episodes']} | {_ms(w['reference_latency_mean_s'])} |")
     if doc.get("receding_horizon"):
         out += ["", "## Receding horizon (plan, fly one cell, replan) with `grounded`", "",
                 "| family | density | episodes | replans | warm replan p50 | p95 | first plan p50 | CR | DR |", "|---|---|---|---|---|---|---|---|---|"]
@@ -158,7 +162,8 @@ def render_table(doc: dict[str, Any]) -> str:
             for d in dens:
                 r = by_d.get(d)
                 if r:
-                    out.append(f"| {fam} | {d} | {r['episodes']} | {r['replans']} | {_ms(r['replan_p50_s'])} | {_ms(r['replan_p95_s'])} | {_ms(r['first_plan_p50_s'])} | {_pct(r['cr_mean'])} | {_pct(r['dr_mean'])} |")
+                    out.append(f"| {fam} | {d} | {r['episodes']} | {r['replans']} | {_ms(r['replan_p50_s'])} | {_ms(r['replan_p95_s'])} | "
+                               f"{_ms(r['first_plan_p50_s'])} | {_pct(r['cr_mean'])} | {_pct(r['dr_mean'])} |")
     if doc.get("latency_growth"):
         out += ["", "## Latency growth of a full `grounded` plan with map size", "",
                 "| map | free cells | p50 | max | moves per free cell |", "|---|---|---|---|---|"]

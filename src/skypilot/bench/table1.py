@@ -431,7 +431,9 @@ def _receding_horizon(cfg: Table1Config) -> dict[str, Any]:
                 grid, start = episode_map(f, d, e, cfg.seed, cfg.size)
                 clear_cache()
                 lat: list[float] = []
-                traj = run_receding_horizon(make_planner("grounded"), grid, start, horizon=cfg.rh_horizon, on_plan=lambda p: lat.append(p.latency_s))
+                # the callback runs inside this iteration's call, so the late binding of `lat` is harmless
+                traj = run_receding_horizon(make_planner("grounded"), grid, start, horizon=cfg.rh_horizon,
+                                            on_plan=lambda p: lat.append(p.latency_s))  # noqa: B023
                 cold.append(lat[0])
                 warm.extend(lat[1:])
                 m = evaluate_trajectory(grid, traj)

@@ -107,11 +107,12 @@ def _compare(args: argparse.Namespace) -> int:
 
 
 def _flight(args: argparse.Namespace) -> int:
-    from skypilot.grid import load_map  # noqa: PLC0415 - only this action needs the planners
+    from skypilot.grid import (
+        check_start,  # noqa: PLC0415
+        load_map,  # noqa: PLC0415 - only this action needs the planners
+    )
     from skypilot.planners import make_planner  # noqa: PLC0415
     from skypilot.sim.flight_log import write_flight_bag  # noqa: PLC0415
-
-    from skypilot.grid import check_start  # noqa: PLC0415
     from skypilot.validation import SizeLimits, check_int, check_number, check_plannable  # noqa: PLC0415
 
     speed = check_number("--speed", args.speed, 0.0, 20.0, lo_open=True)

@@ -193,11 +193,13 @@ def _print_summary(doc: dict) -> None:
                 print(f"{fam:9s} {d:6s} {p} vs reference: +{100 * w['excess_mean']:.2f} % moves, DR {w['dr_minus_reference_pp']:+.2f} pp, proved {w['reference_proved']}/{w['episodes']}")
     for fam, by_d in doc.get("operating_points", {}).items():
         for d, o in by_d.items():
-            print(f"{fam:9s} {d:6s} operating point c2={o['c2']:g}: CR {100 * o['cr']:.2f} DR {100 * o['dr']:.2f} vs paper {100 * o['paper_cr']:.2f} / {100 * o['paper_dr']:.2f}: {'beats' if o['beats_paper'] else 'does not beat'}")
+            print(f"{fam:9s} {d:6s} operating point c2={o['c2']:g}: CR {100 * o['cr']:.2f} DR {100 * o['dr']:.2f} "
+                  f"vs paper {100 * o['paper_cr']:.2f} / {100 * o['paper_dr']:.2f}: {'beats' if o['beats_paper'] else 'does not beat'}")
     for fam, by_d in doc.get("dr_budget_points", {}).items():
         for d, rows in by_d.items():
             for name, o in rows.items():
-                print(f"{fam:9s} {d:6s} {name}: CR {100 * o['cr']:.2f} DR {100 * o['dr']:.2f} vs paper {100 * o['paper_cr']:.2f} / {100 * o['paper_dr']:.2f}: {'beats' if o['beats_paper'] else 'does not beat'}")
+                print(f"{fam:9s} {d:6s} {name}: CR {100 * o['cr']:.2f} DR {100 * o['dr']:.2f} "
+                      f"vs paper {100 * o['paper_cr']:.2f} / {100 * o['paper_dr']:.2f}: {'beats' if o['beats_paper'] else 'does not beat'}")
     for fam, by_d in doc.get("receding_horizon", {}).items():
         for d, r in by_d.items():
             print(f"{fam:9s} {d:6s} receding horizon: replan p50 {1e3 * r['replan_p50_s']:.2f} ms p95 {1e3 * r['replan_p95_s']:.2f} ms, CR {100 * r['cr_mean']:.2f} DR {100 * r['dr_mean']:.2f}")

@@ -149,10 +149,10 @@ def _upload(args: argparse.Namespace) -> int:
     limits = SafetyLimits(field_width=args.width, field_height=args.height,
                           resolution=args.resolution, origin=_xy(args.grid_origin),
                           max_speed_m_s=args.speed)
-    cfg = dict(link_mode="mission", limits=limits, origin_lat=origin.lat_deg,
-               origin_lon=origin.lon_deg, altitude_m=args.altitude,
-               acceptance_radius_m=args.acceptance_radius, verify_upload=not args.no_verify,
-               mission=MissionTimeouts(item_s=args.item_timeout, retries=args.retries))
+    cfg = {"link_mode": "mission", "limits": limits, "origin_lat": origin.lat_deg,
+               "origin_lon": origin.lon_deg, "altitude_m": args.altitude,
+               "acceptance_radius_m": args.acceptance_radius, "verify_upload": not args.no_verify,
+               "mission": MissionTimeouts(item_s=args.item_timeout, retries=args.retries)}
     # user errors before any I/O
     BridgeConfig(link=LinkConfig(url=args.url, sysid=args.sysid, compid=args.compid), **cfg).validate()
     check_number("--connect-timeout", args.connect_timeout, 0.0, 3600.0, lo_open=True)

@@ -134,7 +134,7 @@ def _plan(args: argparse.Namespace) -> int:
         print(f"{plan.planner}: {len(plan.cells)} cells from {start} in {1e3 * plan.latency_s:.1f} ms")
         print(plan.explanation)
         print(f"CR {metrics.coverage_rate:.1%}  DR {metrics.duplicate_rate:.1%}  moves/free cell {metrics.length_per_free_cell:.3f}  valid: {'yes' if not problems else '; '.join(problems)}")
-        marks = {c: "o" for c in plan.cells}
+        marks = dict.fromkeys(plan.cells, "o")
         marks[start] = "S"
         print(grid.to_text(marks))
         print("cells: " + " ".join(f"{x},{y}" for x, y in plan.cells))

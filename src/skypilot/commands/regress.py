@@ -20,8 +20,8 @@ from pathlib import Path
 
 from skypilot.bags import bag_topics
 from skypilot.regress import Tolerances, compare_streams, load_streams
-from skypilot.regress.streams import COVERAGE_TOPIC
 from skypilot.regress.report import ReportContext, write_report
+from skypilot.regress.streams import COVERAGE_TOPIC
 
 DEFAULT_NODES = "localizer,mapper,planner"
 

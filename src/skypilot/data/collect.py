@@ -321,7 +321,7 @@ def summarize(out: str | Path, elapsed: float | None = None, **extra: Any) -> di
     out = Path(out)
     recs = [json.loads(v) for v in _read_done(out / SAMPLES).values()]
     n_rej = len(_read_done(out / REJECTED))
-    fam, den, kinds, act = Counter(), Counter(), Counter({k: 0 for k in ALL_KINDS}), Counter()
+    fam, den, kinds, act = Counter(), Counter(), Counter(dict.fromkeys(ALL_KINDS, 0)), Counter()
     for r in recs:
         fam[r["meta"]["family"]] += 1
         den[r["meta"]["density"]] += 1

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+
 class InstructionError(ValueError):
     """The instruction cannot be turned into a spec; the message says why."""
 

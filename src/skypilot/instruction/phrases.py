@@ -7,7 +7,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from skypilot.instruction.errors import ContradictionError, InstructionError
-from skypilot.instruction.lexicon import VOCABULARY, _FILLER, _LEX, Cat, It, correct_word
+from skypilot.instruction.lexicon import _FILLER, _LEX, VOCABULARY, Cat, It, correct_word
 from skypilot.instruction.regions import Item, Special, _num, _RegionReader
 from skypilot.instruction.tokens import _WORD_SPLITS, Token
 from skypilot.mission import DirectiveKind

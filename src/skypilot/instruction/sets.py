@@ -5,7 +5,6 @@ from __future__ import annotations
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.parser import parse_instruction
 
-
 # --- seeded instruction sets (for the bench's instruction-following table) ----------------------
 _QUAD_TEXT = {1: ("quadrant I", "the top-right", "the north-east quadrant"),
               2: ("quadrant II", "the top-left", "the upper left quadrant"),

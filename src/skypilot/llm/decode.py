@@ -383,11 +383,11 @@ def generate_hf(
     import torch
 
     device = next(model.parameters()).device
-    kwargs: dict[str, Any] = dict(
-        max_new_tokens=max_new_tokens if tracker is None else min(max_new_tokens, tracker.constraint.max_moves + 1),
-        eos_token_id=list(tokens.end),
-        pad_token_id=getattr(model.generation_config, "pad_token_id", None) or tokens.end[0],
-    )
+    kwargs: dict[str, Any] = {
+        "max_new_tokens": max_new_tokens if tracker is None else min(max_new_tokens, tracker.constraint.max_moves + 1),
+        "eos_token_id": list(tokens.end),
+        "pad_token_id": getattr(model.generation_config, "pad_token_id", None) or tokens.end[0],
+    }
     if temperature > 0:
         kwargs.update(do_sample=True, temperature=temperature, top_k=top_k, top_p=top_p)
     else:

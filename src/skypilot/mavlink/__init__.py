@@ -12,8 +12,15 @@ from .bridge import BridgeConfig, Outcome, VehicleBridge, VehicleStatus
 from .commands import CommandClient, CommandResult, CommandTimeouts
 from .frames import FieldFrame, GeoPoint, LocalFrameLink, LocalProjection
 from .link import LinkConfig, MavLink
-from .mission import (MissionClient, MissionItem, MissionProgress, MissionResult,
-                      MissionTimeouts, missions_equal, waypoint_mission)
+from .mission import (
+                      MissionClient,
+                      MissionItem,
+                      MissionProgress,
+                      MissionResult,
+                      MissionTimeouts,
+                      missions_equal,
+                      waypoint_mission,
+)
 from .offboard import OffboardConfig, OffboardStreamer
 from .px4 import Px4Mode, mode_name, px4_mode
 from .safety import BreachMonitor, PlanCheck, SafetyLimits, check_cells, check_points

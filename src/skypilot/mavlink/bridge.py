@@ -34,8 +34,7 @@ from concurrent.futures import ThreadPoolExecutor
 from .bridge_plans import BridgePlans
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
 from .commands import CommandClient, CommandResult
-from .frames import (FieldFrame, GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler,
-                     yaw_ned_to_enu)
+from .frames import FieldFrame, GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
 from .link import MavLink
 from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
 from .offboard import OffboardConfig, OffboardStreamer
@@ -96,7 +95,7 @@ class VehicleBridge(BridgePlans):
             self.link.health_check = lambda: time.monotonic() - self._fed < config.watchdog_s
 
     # --- lifecycle ---
-    def open(self) -> "VehicleBridge":
+    def open(self) -> VehicleBridge:
         """Open the link (the thread starts; discovery and checks follow on connect)."""
         self.link.start()
         return self
@@ -107,7 +106,7 @@ class VehicleBridge(BridgePlans):
         self._pool.shutdown(wait=False, cancel_futures=True)
         self.link.close()
 
-    def __enter__(self) -> "VehicleBridge":
+    def __enter__(self) -> VehicleBridge:
         return self.open()
 
     def __exit__(self, *exc: object) -> None:

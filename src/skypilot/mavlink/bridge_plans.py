@@ -15,8 +15,7 @@ from .bridge_types import Outcome
 from .frames import LocalFrameLink
 from .mission import missions_equal, waypoint_mission
 from .px4 import mode_name
-from .safety import (Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check,
-                     vehicle_cell)
+from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 

@@ -17,8 +17,14 @@ from dataclasses import dataclass, field
 
 from ..validation import check_int, check_number
 from .link import MavLink
-from .px4 import (MAV_CMD_COMPONENT_ARM_DISARM, MAV_CMD_DO_SET_MODE,
-                  MAV_RESULT_ACCEPTED, MAV_RESULT_IN_PROGRESS, px4_mode, result_name)
+from .px4 import (
+    MAV_CMD_COMPONENT_ARM_DISARM,
+    MAV_CMD_DO_SET_MODE,
+    MAV_RESULT_ACCEPTED,
+    MAV_RESULT_IN_PROGRESS,
+    px4_mode,
+    result_name,
+)
 
 log = logging.getLogger("skypilot.mavlink.commands")
 

@@ -32,7 +32,7 @@ class GeoPoint:
         return int(round(self.lon_deg * 1e7))
 
     @staticmethod
-    def from_e7(lat_e7: int, lon_e7: int, alt_m: float = 0.0) -> "GeoPoint":
+    def from_e7(lat_e7: int, lon_e7: int, alt_m: float = 0.0) -> GeoPoint:
         return GeoPoint(lat_e7 / 1e7, lon_e7 / 1e7, alt_m)
 
 

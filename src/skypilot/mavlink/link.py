@@ -33,11 +33,10 @@ from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
-from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
-from .px4 import (MAV_AUTOPILOT_INVALID, MAV_COMP_ID_ONBOARD_COMPUTER,
-                  MAV_TYPE_ONBOARD_CONTROLLER)
-from .transport import Transport, open_transport, parse_url
 from ..validation import check_int, check_number
+from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
+from .px4 import MAV_AUTOPILOT_INVALID, MAV_COMP_ID_ONBOARD_COMPUTER, MAV_TYPE_ONBOARD_CONTROLLER
+from .transport import Transport, open_transport, parse_url
 
 log = logging.getLogger("skypilot.mavlink.link")
 
@@ -119,7 +118,7 @@ class _Candidate:
 class Subscription:
     """A bounded queue of the messages of some types; use as a context manager."""
 
-    def __init__(self, link: "MavLink", types: Iterable[str], maxsize: int = 1000) -> None:
+    def __init__(self, link: MavLink, types: Iterable[str], maxsize: int = 1000) -> None:
         self.types = frozenset(types)
         self.queue: queue.Queue[MAVLinkMessage] = queue.Queue(maxsize)
         self._link = link
@@ -139,7 +138,7 @@ class Subscription:
     def close(self) -> None:
         self._link.unsubscribe(self)
 
-    def __enter__(self) -> "Subscription":
+    def __enter__(self) -> Subscription:
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -179,7 +178,7 @@ class MavLink:
         self.on_connection_change: list[Callable[[bool], None]] = []
 
     # --- lifecycle ---
-    def start(self) -> "MavLink":
+    def start(self) -> MavLink:
         self._transport = open_transport(self.config.url)
         self._running.set()
         self._thread = threading.Thread(target=self._run, name="mavlink-link", daemon=True)
@@ -196,7 +195,7 @@ class MavLink:
             self._transport.close()
             self._transport = None
 
-    def __enter__(self) -> "MavLink":
+    def __enter__(self) -> MavLink:
         return self.start()
 
     def __exit__(self, *exc: object) -> None:

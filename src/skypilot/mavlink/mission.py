@@ -22,9 +22,15 @@ from dataclasses import dataclass, field
 from ..validation import check_int, check_number
 from .commands import CommandClient, CommandResult
 from .link import MavLink
-from .px4 import (MAV_CMD_DO_CHANGE_SPEED, MAV_CMD_DO_SET_MISSION_CURRENT, MAV_CMD_NAV_WAYPOINT,
-                  MAV_FRAME_GLOBAL_RELATIVE_ALT_INT, MAV_FRAME_MISSION, MAV_MISSION_ACCEPTED,
-                  mission_result_name)
+from .px4 import (
+    MAV_CMD_DO_CHANGE_SPEED,
+    MAV_CMD_DO_SET_MISSION_CURRENT,
+    MAV_CMD_NAV_WAYPOINT,
+    MAV_FRAME_GLOBAL_RELATIVE_ALT_INT,
+    MAV_FRAME_MISSION,
+    MAV_MISSION_ACCEPTED,
+    mission_result_name,
+)
 
 log = logging.getLogger("skypilot.mavlink.mission")
 
@@ -56,14 +62,14 @@ class MissionItem:
             self.x, self.y, self.z, self.mission_type)
 
     @staticmethod
-    def from_msg(msg) -> "MissionItem":
+    def from_msg(msg) -> MissionItem:
         return MissionItem(seq=msg.seq, command=msg.command, frame=msg.frame,
                            param1=msg.param1, param2=msg.param2, param3=msg.param3,
                            param4=msg.param4, x=msg.x, y=msg.y, z=msg.z,
                            autocontinue=msg.autocontinue, current=msg.current,
                            mission_type=getattr(msg, "mission_type", 0))
 
-    def same_as(self, other: "MissionItem", ignore_current: bool = True) -> bool:
+    def same_as(self, other: MissionItem, ignore_current: bool = True) -> bool:
         """Field-wise equality after the float32 round trip on the wire (NaN == NaN)."""
         def f32eq(a: float, b: float) -> bool:
             if math.isnan(a) or math.isnan(b):

@@ -16,9 +16,9 @@ import threading
 import time
 from dataclasses import dataclass
 
+from ..validation import check_number
 from .link import MavLink
 from .px4 import MAV_FRAME_LOCAL_NED, TYPE_MASK_POSITION_YAW
-from ..validation import check_number
 from .safety import MAX_SPEED_LIMIT_M_S, limit_step
 
 log = logging.getLogger("skypilot.mavlink.offboard")

@@ -2,7 +2,14 @@
 map's obstacles derived from it (obstacles.py): what the prior map does not know is detected,
 mapped and handed to the planner."""
 
-from skypilot.perception.obstacles import Detection, ObstacleMapper, PromotionConfig, ScanRejected, ScanUpdate, scan_from_fields
+from skypilot.perception.obstacles import (
+    Detection,
+    ObstacleMapper,
+    PromotionConfig,
+    ScanRejected,
+    ScanUpdate,
+    scan_from_fields,
+)
 from skypilot.perception.occupancy import BeamSplit, LogOddsGrid, OccupancyConfig
 
 __all__ = [

@@ -73,10 +73,11 @@ class LawnmowerPlanner:
         best_d = None
         for bottom_up in (True, False):
             for left_first in (True, False):
+                # key is used by the sorted() right below, in the same iteration (B023 is harmless)
                 def key(i: int) -> tuple[int, int]:
                     x, y = cl.cells[i]
-                    row = y if bottom_up else grid.height - 1 - y
-                    forward = (row % 2 == 0) == left_first
+                    row = y if bottom_up else grid.height - 1 - y  # noqa: B023
+                    forward = (row % 2 == 0) == left_first  # noqa: B023
                     return (row, x if forward else -x)
 
                 order = sorted(targets, key=key)

@@ -12,7 +12,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
-from skypilot.grid import Cell, GridError, GridMap, MOVES
+from skypilot.grid import MOVES, Cell, GridError, GridMap
 
 _CACHE: OrderedDict[tuple[GridMap, frozenset[Cell]], Closure] = OrderedDict()
 _CACHE_SIZE = 8  # one mission map and a few no-fly variants stay warm for replanning

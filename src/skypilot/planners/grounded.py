@@ -36,12 +36,20 @@ import numpy as np
 
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
-from skypilot.planners.base import Plan
-from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
 from skypilot.planners import long_walk
+from skypilot.planners.base import Plan
 from skypilot.planners.large_grid import plan_large
 from skypilot.planners.native_tour import native_search_order
-from skypilot.planners.tour import candidate_lists, fast_local_search, greedy_order, kick, local_search, ruin_recreate, tour_length, with_dummy
+from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
+from skypilot.planners.tour import (
+    candidate_lists,
+    fast_local_search,
+    greedy_order,
+    kick,
+    local_search,
+    ruin_recreate,
+    tour_length,
+)
 
 RUIN_SHARE = 0.7  # share of ILS kicks that ruin-and-recreate an area (the rest: random 2-/3-opt)
 DR_TIE = 1e-7  # budget mode: among equal CR prefer lower DR (below one cell of CR up to 10^6 cells)
@@ -642,7 +650,7 @@ class GroundedPlanner:
         long_walk.hub_front(ladj, color, 0, seeds, eff.end, front=front, seed=seed, effort=eff)
         self._effort_extras = {"search_nodes_used": eff.used, "search_capped": eff.capped, "revisits_searched": kmax}
         out = []
-        for r, v, w in front.walks():
+        for r, _v, w in front.walks():
             out.append((f"fewest-revisits walk ({r} revisited cell(s))", [local[i] for i in w[1:]]))
         return out
 

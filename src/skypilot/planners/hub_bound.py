@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import LinearConstraint, milp
-from scipy.sparse import coo_matrix, csr_matrix, hstack, identity, vstack
+from scipy.sparse import coo_matrix, csr_matrix, hstack, identity
 from scipy.sparse.csgraph import connected_components
 
 from skypilot.planners.closure import Closure
@@ -57,7 +57,7 @@ def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: f
     E = len(edges)
     ea = np.array(edges)
     # variables: x (E, 0..2) | y (n, 0/1) | z (n, 0/1) | t (n, 0/1) | w (n, 0..3)
-    X, Y, Z, T, W = 0, E, E + n, E + 2 * n, E + 3 * n
+    X, Y, Z, T, _W = 0, E, E + n, E + 2 * n, E + 3 * n
     nv = E + 4 * n
     c = np.zeros(nv)
     c[Y : Y + n] = -1.0
@@ -66,7 +66,7 @@ def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: f
     lb[Y + s] = 1.0
     integrality = np.ones(nv)
     inc = coo_matrix((np.ones(2 * E), (np.concatenate([ea[:, 0], ea[:, 1]]), np.tile(np.arange(E), 2))), shape=(n, E)).tocsr()
-    I = identity(n, format="csr")
+    I = identity(n, format="csr")  # noqa: E741 (the identity matrix, as in the LP's notation)
     zero = csr_matrix((n, n))
     zE = csr_matrix((n, E))
     rows = [

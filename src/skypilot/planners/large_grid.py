@@ -28,8 +28,8 @@ from scipy import ndimage
 
 from skypilot.coverage import CoverageState, metrics_from_visits
 from skypilot.grid import Cell, GridError, GridMap, check_start
-from skypilot.planners.base import Plan
 from skypilot.planners import grid_tour
+from skypilot.planners.base import Plan
 
 LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10 x 10 .. 24 x 24: the closure search;
 # at 32 x 32 the kernel's walks were already shorter, measured: 0.7-2.6 % over LKH-3 against 2.7-3.6 %)

@@ -31,10 +31,10 @@ import numpy as np
 
 from skypilot.coverage import CoverageState, metrics_from_visits, validate_plan
 from skypilot.grid import Cell, GridMap, check_start
-from skypilot.planners.problem import build_problem
 from skypilot.llm.backend import Action, PlanningContext
 from skypilot.llm.prompts import build_messages, parse_plan
 from skypilot.planners.base import Plan
+from skypilot.planners.problem import build_problem
 
 DECODERS = ("lean", "generate")
 

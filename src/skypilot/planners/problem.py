@@ -111,7 +111,7 @@ def build_problem(
     visited = coverage.visits > 0
     cells = closure.cells
     targets = np.array([i for i in comp if i != s and not visited[cells[i][1], cells[i][0]]], dtype=np.int64)
-    in_comp = set(int(i) for i in comp)
+    in_comp = {int(i) for i in comp}
     cut_off = [c for i, c in enumerate(cells) if i not in in_comp and not visited[c[1], c[0]]]
     return Problem(grid, coverage, start, no_fly, closure, s, targets, cut_off)
 
@@ -213,7 +213,7 @@ def reroute_transits(cl: Closure, start: int, walk: list[int], base: np.ndarray,
     count = base.astype(np.int64).tolist()
     seq = [start] + list(walk)
     first = [False] * len(seq)
-    seen = set(i for i, c in enumerate(count) if c > 0)
+    seen = {i for i, c in enumerate(count) if c > 0}
     for i, v in enumerate(seq):
         if v not in seen:
             first[i] = True

@@ -57,8 +57,6 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     N = len(P)
     W = D.shape[0]
     Df = D.ravel()
-    K = cand.shape[1]
-    best: tuple[int, tuple] = (0, ())
     found: list[tuple[int, tuple]] = []  # a few good moves per family, for batch application
 
     def d(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -432,7 +430,7 @@ def _short_segment_into(P: list[int], pos: list[int], Dl: list[list[int]], near:
         dce = De[c]
         if dce >= L:
             continue
-        for l in range(short_seg):
+        for l in range(short_seg):  # noqa: E741 (segment length, as in the Or-opt notation)
             for s, e in ((j, j + l), (j - l, j)):
                 if s < 1 or e > N - 2 or (s - 1 <= k <= e):
                     continue

@@ -13,10 +13,19 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from skypilot.mission import MissionSpec
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
-from skypilot.regress.streams import (COVERAGE_TOPIC, DIAGNOSTICS_TOPIC, PLAN_TOPIC, POSE_TOPIC, SPEC_TOPIC,
-                                      CoverageSample, PlanSample, PoseSample, Streams)
+from skypilot.mission import MissionSpec
+from skypilot.regress.streams import (
+    COVERAGE_TOPIC,
+    DIAGNOSTICS_TOPIC,
+    PLAN_TOPIC,
+    POSE_TOPIC,
+    SPEC_TOPIC,
+    CoverageSample,
+    PlanSample,
+    PoseSample,
+    Streams,
+)
 from skypilot.regress.tolerances import Tolerances
 
 # Paired poses in "time" mode (two flights): the nearest pose within this many ns of the same

@@ -10,8 +10,13 @@ import time
 
 from skypilot.mavlink import px4
 
-from .sim_config import (MAV_CMD_GET_MESSAGE_INTERVAL, MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES,
-                         MAV_CMD_SET_MESSAGE_INTERVAL, MSG_AUTOPILOT_VERSION, PARAM_INT32)
+from .sim_config import (
+    MAV_CMD_GET_MESSAGE_INTERVAL,
+    MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES,
+    MAV_CMD_SET_MESSAGE_INTERVAL,
+    MSG_AUTOPILOT_VERSION,
+    PARAM_INT32,
+)
 
 log = logging.getLogger("skypilot.sim.vehicle")
 

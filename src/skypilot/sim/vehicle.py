@@ -41,9 +41,9 @@ between several links, MAV_CMD_MISSION_START, partial mission upload, COMMAND_IN
 from __future__ import annotations
 
 import logging
-from collections import Counter
 import threading
 import time
+from collections import Counter
 
 from skypilot.mavlink import px4
 from skypilot.mavlink.codec import FrameCodec, load_signing_key, new_mavlink
@@ -53,11 +53,24 @@ from skypilot.mavlink.transport import UdpTransport, parse_url
 
 from .faults import FaultConfig, FaultyTransport
 from .sim_commands import CommandsMixin
-from .sim_config import (CAP, DEFAULT_PARAMS, DO_COMMANDS, GLOBAL_FRAMES,  # noqa: F401 (re-exported)
-                         MAV_CMD_GET_MESSAGE_INTERVAL, MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES,
-                         MAV_CMD_SET_MESSAGE_INTERVAL, MAV_SYS_STATUS_PREARM_CHECK,
-                         MSG_AUTOPILOT_VERSION, NAV_COMMANDS, PARAM_INT32, PARAM_REAL32,
-                         PX4_SITL_HOME, SENSOR_BITS, SimConfig, _Upload)
+from .sim_config import (  # noqa: F401 (re-exported)
+    CAP,
+    DEFAULT_PARAMS,
+    DO_COMMANDS,
+    GLOBAL_FRAMES,
+    MAV_CMD_GET_MESSAGE_INTERVAL,
+    MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES,
+    MAV_CMD_SET_MESSAGE_INTERVAL,
+    MAV_SYS_STATUS_PREARM_CHECK,
+    MSG_AUTOPILOT_VERSION,
+    NAV_COMMANDS,
+    PARAM_INT32,
+    PARAM_REAL32,
+    PX4_SITL_HOME,
+    SENSOR_BITS,
+    SimConfig,
+    _Upload,
+)
 from .sim_mission import MissionProtocolMixin
 from .sim_physics import PhysicsMixin
 from .sim_telemetry import TelemetryMixin
@@ -139,7 +152,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self._next_due: dict[int, float] = {}
 
     # --- lifecycle ---
-    def start(self) -> "SimVehicle":
+    def start(self) -> SimVehicle:
         inner = UdpTransport(parse_url(self.config.url), multi_peer=True)
         self.transport = FaultyTransport(inner, self.faults)
         self._running.set()
@@ -156,7 +169,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         if self.transport is not None:
             self.transport.close()
 
-    def __enter__(self) -> "SimVehicle":
+    def __enter__(self) -> SimVehicle:
         return self.start()
 
     def __exit__(self, *exc: object) -> None:

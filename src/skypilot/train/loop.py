@@ -22,14 +22,35 @@ from typing import Any
 
 from skypilot.train import batches as B
 from skypilot.train.config import TrainConfig
-from skypilot.train.data import (IGNORE_INDEX, DataError, check_lengths, check_move_alphabet, encode_samples,
-                                 load_samples)
-from skypilot.train.distributed import (DistEnv, all_reduce_sum, barrier, full_state, init_distributed,
-                                        load_full_state, shard_model, shutdown)
+from skypilot.train.data import (
+    IGNORE_INDEX,
+    DataError,
+    check_lengths,
+    check_move_alphabet,
+    encode_samples,
+    load_samples,
+)
+from skypilot.train.distributed import (
+    DistEnv,
+    all_reduce_sum,
+    barrier,
+    full_state,
+    init_distributed,
+    load_full_state,
+    shard_model,
+    shutdown,
+)
 from skypilot.train.log import TrainLog
 from skypilot.train.memory import GB, ModelDims, check_fit, device_memory_bytes, estimate_memory
-from skypilot.train.model import (apply_lora, build_model, context_length, load_model, load_tokenizer,
-                                  tiny_tokenizer, trainable_parameters)
+from skypilot.train.model import (
+    apply_lora,
+    build_model,
+    context_length,
+    load_model,
+    load_tokenizer,
+    tiny_tokenizer,
+    trainable_parameters,
+)
 
 CHECKPOINT = "checkpoint"
 

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 # the from-scratch tokenizer lives with the other tokenizers (re-exported for the trainer)
-from skypilot.llm.tokenizer import PROMPT_PHRASES, tiny_tokenizer  # noqa: E402,F401
+from skypilot.llm.tokenizer import PROMPT_PHRASES, tiny_tokenizer  # noqa: F401
 
 
 def load_tokenizer(model_dir: str | Path) -> Any:
