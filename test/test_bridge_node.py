@@ -129,16 +129,16 @@ def test_node_connects_publishes_state_and_flies_a_plan():
         h.wp_pub.publish(wp)
         time.sleep(0.3)
         assert len(sim.snapshot()["mission"]) == 21 and sim.received["MISSION_COUNT"] == 1
-        res = h.call(Trigger, "/mavlink_bridge/start", Trigger.Request())
+        res = h.call(Trigger, "/skypilot/mavlink_bridge/start", Trigger.Request())
         assert res.success, res.message
         assert wait_until(lambda: h.states[-1].cells_reached == 20, 20.0), h.states[-1]
         assert h.states[-1].armed and h.states[-1].mission_total == 21
-        res = h.call(Trigger, "/mavlink_bridge/hold", Trigger.Request())
+        res = h.call(Trigger, "/skypilot/mavlink_bridge/hold", Trigger.Request())
         assert res.success and sim.snapshot()["mode"] == "AUTO.LOITER"
         # the last cell (0, 1) centre, on the pose topic
         assert wait_until(lambda: math.hypot(h.poses[-1].pose.position.x - 1.0,
                                              h.poses[-1].pose.position.y - 3.0) < 0.5, 2.0)
-        res = h.call(Trigger, "/mavlink_bridge/land", Trigger.Request())
+        res = h.call(Trigger, "/skypilot/mavlink_bridge/land", Trigger.Request())
         assert res.success
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 2.0)
     finally:
@@ -152,9 +152,9 @@ def test_node_offboard_takeoff_and_waypoint():
                  "param_check": "off", "plan_input": "waypoint"})
     try:
         assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
-        res = h.call(Takeoff, "/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=4.0))
+        res = h.call(Takeoff, "/skypilot/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=4.0))
         assert not res.success and "outside" in res.message  # above the 3 m band
-        res = h.call(Takeoff, "/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=1.0))
+        res = h.call(Takeoff, "/skypilot/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=1.0))
         assert res.success, res.message
         assert sim.snapshot()["mode"] == "OFFBOARD" and sim.snapshot()["armed"]
         wp = PointStamped()
@@ -163,7 +163,7 @@ def test_node_offboard_takeoff_and_waypoint():
         wp.point.x, wp.point.y = 7.0, 5.0
         h.wp_pub.publish(wp)
         assert wait_until(lambda: h.states[-1].status_text.startswith("plan of waypoint"), 5.0)
-        res = h.call(Trigger, "/mavlink_bridge/start", Trigger.Request())
+        res = h.call(Trigger, "/skypilot/mavlink_bridge/start", Trigger.Request())
         assert not res.success and "plan starts at (3, 2), not at or next to the vehicle's cell " \
             "(0, 0)" in res.message, res.message
         assert wait_until(lambda: h.states[-1].holding, 2.0)  # at the centre of (0, 0), in OFFBOARD
@@ -225,10 +225,10 @@ def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_fo
     h.probe.create_service(PlanPath, "/skypilot/plan", planner)
     try:
         assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
-        assert h.call(Takeoff, "/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=0.8)).success
+        assert h.call(Takeoff, "/skypilot/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=0.8)).success
         h.plan_pub.publish(PathPlan(plan_id=1, cells=[Cell(x=x, y=0) for x in range(10)]))
         assert wait_until(lambda: h.states[-1].status_text.startswith("plan of 10 cells"), 5.0)
-        assert h.call(Trigger, "/mavlink_bridge/start", Trigger.Request()).success
+        assert h.call(Trigger, "/skypilot/mavlink_bridge/start", Trigger.Request()).success
         assert wait_until(lambda: h.states[-1].cells_reached >= 3, 15.0), h.states[-1]
         assert not requests  # nothing asked while plans are accepted
         # mid-flight, a plan computed from a cell the vehicle left long ago: (0, 0) -> (0, 1)

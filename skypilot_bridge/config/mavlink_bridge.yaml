@@ -54,7 +54,7 @@ mavlink_bridge:
     watchdog_s: 3.0           # our HEARTBEAT stops if the node's executor has not run this long
     # an offboard plan that does not start at or next to the vehicle's cell is refused and the
     # vehicle holds at that cell's centre: ask the planner (PlanPath) for a new plan; "" = don't
-    replan_service: "/skypilot/plan"
+    replan_service: "plan"
     replan_retry_s: 1.0       # at most one request this often while the refusal stands
     # outputs
     state_rate_hz: 10.0

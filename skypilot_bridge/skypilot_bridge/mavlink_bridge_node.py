@@ -10,12 +10,15 @@ Publishes
   /skypilot/vehicle_pose   geometry_msgs/PoseStamped    ENU/FLU at pose_rate_hz (20 Hz), sensor QoS
   /skypilot/attitude       geometry_msgs/QuaternionStamped  ENU/FLU body attitude, sensor QoS
   /diagnostics             diagnostic_msgs/DiagnosticArray  link health and counters, 1 Hz
-Serves (std_srvs/Trigger unless noted), under the node's namespace (~/):
+Serves (std_srvs/Trigger unless noted), private to the node (/skypilot/mavlink_bridge/...):
   ~/arm, ~/start, ~/hold, ~/land, ~/rtl, ~/clear_mission, ~/takeoff (skypilot_msgs/Takeoff)
 Calls
   /skypilot/plan           skypilot_msgs/PlanPath       (parameter ``replan_service``) when an
                                                         offboard plan is refused because it does
                                                         not start at or next to the vehicle's cell
+
+Names are relative (skypilot_common.names): the topics above are under the node's namespace,
+/skypilot by default, /uav2/... with ``namespace="uav2"`` or ``--ros-args -r __ns:=/uav2``.
 
 A refused plan (geofence, a jump, or not starting at the vehicle's cell) is logged as a warning
 and shown in VehicleState.status_text; one refused at the vehicle's cell also turns /diagnostics
@@ -50,6 +53,7 @@ from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import RELIABLE, SENSOR
 
 from skypilot_common.runner import run_node
+from skypilot_common.names import node_kwargs
 # name, default: every parameter the node reads (config/mavlink_bridge.yaml sets them)
 PARAMETERS: dict[str, object] = {
     "url": "udpin:0.0.0.0:14540",
@@ -93,7 +97,7 @@ PARAMETERS: dict[str, object] = {
     "param_check": "warn",
     "auto_start": False,
     "watchdog_s": 3.0,
-    "replan_service": "/skypilot/plan",
+    "replan_service": "plan",
     "replan_retry_s": 1.0,
     "state_rate_hz": 10.0,
     "pose_rate_hz": 20.0,
@@ -180,7 +184,7 @@ def config_from_params(p) -> BridgeConfig:
 
 class MavlinkBridgeNode(Node):
     def __init__(self, **kwargs) -> None:
-        super().__init__("mavlink_bridge", **kwargs)
+        super().__init__("mavlink_bridge", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         for name, default in PARAMETERS.items():
             self.declare_parameter(name, default)
         p = lambda name: self.get_parameter(name).value  # noqa: E731
@@ -194,17 +198,17 @@ class MavlinkBridgeNode(Node):
 
         services = ReentrantCallbackGroup()      # commands block on ACKs: never on the timers
         inputs = MutuallyExclusiveCallbackGroup()  # plans are applied one at a time, in order
-        self.state_pub = self.create_publisher(VehicleState, "/skypilot/vehicle_state", RELIABLE)
-        self.pose_pub = self.create_publisher(PoseStamped, "/skypilot/vehicle_pose", SENSOR)
-        self.att_pub = self.create_publisher(QuaternionStamped, "/skypilot/attitude", SENSOR)
+        self.state_pub = self.create_publisher(VehicleState, "vehicle_state", RELIABLE)
+        self.pose_pub = self.create_publisher(PoseStamped, "vehicle_pose", SENSOR)
+        self.att_pub = self.create_publisher(QuaternionStamped, "attitude", SENSOR)
         # one input, never both: the planner publishes the plan and its next waypoint g_t, and a
         # waypoint would replace the whole plan. Volatile QoS: a stale latched goal never flies.
         plan_input = str(p("plan_input"))
         if plan_input == "path_plan":
-            self.create_subscription(PathPlan, "/skypilot/path_plan", self.on_plan, RELIABLE,
+            self.create_subscription(PathPlan, "path_plan", self.on_plan, RELIABLE,
                                      callback_group=inputs)
         elif plan_input == "waypoint":
-            self.create_subscription(PointStamped, "/skypilot/waypoint", self.on_waypoint, RELIABLE,
+            self.create_subscription(PointStamped, "waypoint", self.on_waypoint, RELIABLE,
                                      callback_group=inputs)
         else:
             raise ValueError(f"plan_input must be 'path_plan' or 'waypoint', got {plan_input!r}")
@@ -227,7 +231,7 @@ class MavlinkBridgeNode(Node):
         self.create_timer(1.0, self.publish_health)
         self.bridge.open()
         self.get_logger().info(f"mavlink_bridge on {p('url')}, link_mode {p('link_mode')}, "
-                               f"input /skypilot/{plan_input}, field "
+                               f"input {self.resolve_topic_name(plan_input)}, field "
                                f"{p('field_width')}x{p('field_height')} cells of {p('resolution')} m")
 
     # --- inputs ---

@@ -43,6 +43,7 @@ from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
 from skypilot_bringup.mission_recorder import MissionRecorder
 from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_common.names import DEFAULT_NAMESPACE, node_kwargs
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_localization.radar_sim_node import RadarSimNode
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
@@ -83,16 +84,16 @@ class Operator(Node):
     """Plays the ground station: instruction, takeoff, start; records what the graph says."""
 
     def __init__(self, **kwargs) -> None:
-        super().__init__("demo_operator", **kwargs)
+        super().__init__("demo_operator", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         self.coverage: CoverageMap | None = None
         self.state: VehicleState | None = None
         self.plans = 0
         self.spec_json = ""
-        self.create_subscription(CoverageMap, "/skypilot/coverage_map", self._on_coverage, LATCHED)
-        self.create_subscription(VehicleState, "/skypilot/vehicle_state", self._on_state, RELIABLE)
-        self.create_subscription(PathPlan, "/skypilot/path_plan", self._on_plan, LATCHED)
-        self.create_subscription(String, "/skypilot/mission_spec", self._on_spec, LATCHED)
-        self.instruction_pub = self.create_publisher(String, "/skypilot/instruction", RELIABLE)
+        self.create_subscription(CoverageMap, "coverage_map", self._on_coverage, LATCHED)
+        self.create_subscription(VehicleState, "vehicle_state", self._on_state, RELIABLE)
+        self.create_subscription(PathPlan, "path_plan", self._on_plan, LATCHED)
+        self.create_subscription(String, "mission_spec", self._on_spec, LATCHED)
+        self.instruction_pub = self.create_publisher(String, "instruction", RELIABLE)
 
     def _on_coverage(self, msg: CoverageMap) -> None:
         self.coverage = msg
@@ -137,7 +138,8 @@ def _fix_errors(fixes, cast) -> dict[str, float]:
 def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
                 timeout_s: float, out_dir: Path | None, no_fly: frozenset[Cell] = frozenset(),
                 quiet: bool = False, planner: str = "mission", model_dir: str = "",
-                record: str = "mcap", unmapped: Sequence[Cell] = ()) -> MissionReport:
+                record: str = "mcap", unmapped: Sequence[Cell] = (),
+                namespace: str = DEFAULT_NAMESPACE) -> MissionReport:
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
         raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
@@ -154,17 +156,17 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     rclpy.init()
     flat_no_fly = [v for c in sorted(no_fly) for v in c] or [-1, -1]
     nodes = [
-        CoverageMapperNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml)]),
-        PlannerNode(parameter_overrides=[Parameter("replan_on_cell_change", value=True),
+        CoverageMapperNode(namespace=namespace, parameter_overrides=[Parameter("map_yaml", value=map_yaml)]),
+        PlannerNode(namespace=namespace, parameter_overrides=[Parameter("replan_on_cell_change", value=True),
                                          Parameter("no_fly_cells", value=flat_no_fly),
                                          Parameter("planner", value=planner),
                                          Parameter("model_dir", value=model_dir)]),
-        RadarSimNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0),
+        RadarSimNode(namespace=namespace, parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0),
                                           Parameter("unmapped_cells", value=[v for c in unmapped for v in c] or [-1, -1])]),
-        RadarLocalizerNode(parameter_overrides=[Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
+        RadarLocalizerNode(namespace=namespace, parameter_overrides=[Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
                                                 Parameter("max_speed_m_s", value=speed * time_scale),
-                                                Parameter("prior_topic", value="/skypilot/vehicle_pose")]),
-        MavlinkBridgeNode(parameter_overrides=[
+                                                Parameter("prior_topic", value="vehicle_pose")]),
+        MavlinkBridgeNode(namespace=namespace, parameter_overrides=[
             Parameter("url", value=sim.url_for_client), Parameter("link_mode", value="offboard"),
             Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
             Parameter("resolution", value=grid.resolution),
@@ -173,7 +175,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             # The bridge runs in wall time, the vehicle at time_scale: the same 'speed' in sim time.
             Parameter("max_speed_m_s", value=speed * time_scale)]),
     ]
-    operator = Operator()
+    operator = Operator(namespace=namespace)
     # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
     recorder = MissionRecorder(out_dir / "bag", nodes, record) if record and out_dir is not None else None
     recorded_mission = {"start": list(start), "instruction": instruction, "time_scale": time_scale,
@@ -198,8 +200,8 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             operator.instruction_pub.publish(String(data=instruction))
             _wait(lambda: bool(operator.spec_json), 10.0, "the mission spec")
         _wait(lambda: operator.plans > 0, 20.0, "a first plan")
-        for name, srv, req in (("/mavlink_bridge/takeoff", Takeoff, Takeoff.Request(altitude_m=0.8)),
-                               ("/mavlink_bridge/start", Trigger, Trigger.Request())):
+        for name, srv, req in (("mavlink_bridge/takeoff", Takeoff, Takeoff.Request(altitude_m=0.8)),
+                               ("mavlink_bridge/start", Trigger, Trigger.Request())):
             res = _call(operator, srv, name, req)
             messages.append(f"{name}: {res.message}")
             if not res.success:
@@ -224,8 +226,8 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                     break
             time.sleep(0.05)
         bar.close()
-        land = _call(operator, Trigger, "/mavlink_bridge/land", Trigger.Request())
-        messages.append(f"/mavlink_bridge/land: {land.message}")
+        land = _call(operator, Trigger, "mavlink_bridge/land", Trigger.Request())
+        messages.append(f"mavlink_bridge/land: {land.message}")
         # the summary reports the mode PX4 is in, so give the next VehicleState a moment
         end = time.monotonic() + 2.0
         while land.success and time.monotonic() < end and not (operator.state and operator.state.flight_mode == "AUTO.LAND"):
@@ -301,6 +303,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--unmapped", default="", help="obstacle cells the prior map lacks, 'X,Y;X,Y'")
     parser.add_argument("--record", choices=("mcap", "sqlite3", "none"), default="mcap",
                         help="record the mission to OUT/bag (rosbag2; replay with `skypilot regress`)")
+    parser.add_argument("--namespace", default=DEFAULT_NAMESPACE,
+                        help="the graph's ROS namespace (topics /NAMESPACE/...; default skypilot)")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
     try:
         start = tuple(int(v) for v in args.start.split(","))
@@ -316,7 +320,8 @@ def main(argv: list[str] | None = None) -> int:
           f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
     report = run_mission(args.map, start, args.instruction, args.time_scale, args.speed,
                          args.timeout, Path(args.out), planner=args.planner, model_dir=args.model_dir,
-                         record="" if args.record == "none" else args.record, unmapped=unmapped)
+                         record="" if args.record == "none" else args.record, unmapped=unmapped,
+                         namespace=args.namespace)
     for line in report.messages:
         print(" ", line)
     if report.trajectory:

@@ -1,9 +1,15 @@
-"""One DiagnosticStatus per node on /diagnostics, as ROS 2 tooling (rqt_robot_monitor) expects."""
+"""One DiagnosticStatus per node on /diagnostics, as ROS 2 tooling (rqt_robot_monitor) expects.
+
+The status is named ``<namespace>: <node>`` (``skypilot: planner``; ``uav2: planner`` for a
+second drone), so one global /diagnostics tells the drones apart.
+"""
 
 from __future__ import annotations
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
+
+from skypilot_common.names import status_prefix
 
 OK, WARN, ERROR = DiagnosticStatus.OK, DiagnosticStatus.WARN, DiagnosticStatus.ERROR
 
@@ -24,7 +30,7 @@ class Health:
     def publish(self) -> None:
         status = DiagnosticStatus(
             level=self.level,
-            name=f"skypilot: {self._node.get_name()}",
+            name=f"{status_prefix(self._node.get_namespace())}: {self._node.get_name()}",
             message=self.message,
             hardware_id=self._hardware_id,
             values=[KeyValue(key=k, value=v) for k, v in self.values.items()],

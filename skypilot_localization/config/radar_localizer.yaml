@@ -8,14 +8,14 @@ radar_localizer:
     max_rmse_m: 0.25         # reject fixes that fit the map worse than this
     min_beams: 8             # fewer valid returns: no fix
     min_inlier_ratio: 0.8    # share of the returns that must land on the map
-    prior_topic: ""          # "" = seed from the last fix; /skypilot/vehicle_pose = from the autopilot's estimate
+    prior_topic: ""          # "" = seed from the last fix; vehicle_pose = from the autopilot's estimate
     altitude_m: 0.8          # z of the published pose (the field is planar)
     max_attitude_skew_s: 0.15 # use the attitude stamped nearest the scan; none this close: reject
     max_jump_m: 1.5          # reject fixes farther than this + max_speed_m_s x elapsed from the last
     max_speed_m_s: 5.0       # top speed: the prior is predicted at constant velocity, bounded by it
     unmapped_m: 0.5          # a return this far inside the map's free space hit something unmapped: left out of the fit
     max_unmapped_ratio: 0.6  # more unmapped returns than this share of the scan: no fix
-    map_update_topic: /skypilot/coverage_map # obstacles radar perception adds are merged into the SDF; "" = prior map only
+    map_update_topic: coverage_map          # obstacles radar perception adds are merged into the SDF; "" = prior map only
     max_cells_per_side: 1024 # biggest map accepted (cells per side) ...
     max_cells: 262144        # ... (cells in all) ...
     max_memory_mb: 1024.0    # ... and memory of its distance field (~48 B a pixel of about 0.1 m, 4 m margin)

@@ -14,6 +14,9 @@ left out of the fit and counted (``unmapped_returns`` on /diagnostics). With
 ``map_update_topic`` (default /skypilot/coverage_map) the localizer also adopts the obstacles
 radar perception has added to the coverage map (same size, resolution and origin as the map in
 force) and rebuilds its SDF, so those beams fit again.
+
+Topic and service names are relative: /skypilot/... is the default namespace; another drone
+runs the same node under its own (skypilot_common.names).
 """
 
 from __future__ import annotations
@@ -39,12 +42,13 @@ from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 from skypilot_common.runner import run_node
+from skypilot_common.names import node_kwargs
 UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
 
 
 class RadarLocalizerNode(Node):
     def __init__(self, **kwargs) -> None:
-        super().__init__("radar_localizer", **kwargs)
+        super().__init__("radar_localizer", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         self.declare_parameter("frame_id", "map")
         self.declare_parameter("initial_x", float("nan"))  # metres ENU; NaN = wait for /initialpose
         self.declare_parameter("initial_y", float("nan"))
@@ -62,7 +66,7 @@ class RadarLocalizerNode(Node):
         self.declare_parameter("max_speed_m_s", 5.0)  # the vehicle's top speed: predicts and gates
         self.declare_parameter("unmapped_m", 0.5)  # residual above this: a return from something not on the map
         self.declare_parameter("max_unmapped_ratio", 0.6)  # more such returns: no fix
-        self.declare_parameter("map_update_topic", "/skypilot/coverage_map")  # "" = the prior map only
+        self.declare_parameter("map_update_topic", "coverage_map")  # "" = the prior map only
         self.limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
         p = lambda n: self.get_parameter(n).value  # noqa: E731
         num = lambda n, lo, hi, **kw: params.number(self, n, lo, hi, **kw)  # noqa: E731
@@ -94,11 +98,11 @@ class RadarLocalizerNode(Node):
         self.health = Health(self)
         self.health.set(WARN, "waiting for /skypilot/map, /skypilot/attitude and a prior pose")
 
-        self.pose_pub = self.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
-        self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
-        self.create_subscription(QuaternionStamped, "/skypilot/attitude", self.on_attitude, SENSOR)
+        self.pose_pub = self.create_publisher(PoseWithCovarianceStamped, "pose", RELIABLE)
+        self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
+        self.create_subscription(QuaternionStamped, "attitude", self.on_attitude, SENSOR)
         self.create_subscription(PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose, RELIABLE)
-        self.create_subscription(LaserScan, "/skypilot/scan", self.on_scan, SENSOR)
+        self.create_subscription(LaserScan, "scan", self.on_scan, SENSOR)
         if p("prior_topic"):
             self.create_subscription(PoseStamped, p("prior_topic"), self.on_prior, SENSOR)
         if p("map_update_topic"):

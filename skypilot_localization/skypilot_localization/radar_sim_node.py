@@ -8,6 +8,9 @@ ENU, from mavlink_bridge) and /skypilot/map (or loads ``map_yaml``).
 The world it scans may differ from the prior map the graph plans on: ``truth_map_yaml`` (a
 map file of the world as it is) replaces the map, and ``unmapped_cells`` (flat x, y pairs) adds
 obstacles the prior map does not know.
+
+Topic and service names are relative: /skypilot/... is the default namespace; another drone
+runs the same node under its own (skypilot_common.names).
 """
 
 from __future__ import annotations
@@ -31,10 +34,11 @@ from skypilot_common.scans import laser_scan_msg
 from skypilot_common.qos import LATCHED, SENSOR
 
 from skypilot_common.runner import run_node
+from skypilot_common.names import node_kwargs
 
 class RadarSimNode(Node):
     def __init__(self, **kwargs) -> None:
-        super().__init__("radar_sim", **kwargs)
+        super().__init__("radar_sim", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         self.declare_parameter("map_yaml", "")
         self.declare_parameter("rate_hz", 10.0)
         self.declare_parameter("beams", 72)
@@ -57,10 +61,10 @@ class RadarSimNode(Node):
         self.grid: GridMap | None = self._world(load_map(world, self.limits)) if world else None
         self.pose: PoseStamped | None = None
         self.cast_poses: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (stamp ns, x, y) of each scan
-        self.scan_pub = self.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
-        self.create_subscription(PoseStamped, "/skypilot/vehicle_pose", self.on_pose, SENSOR)
+        self.scan_pub = self.create_publisher(LaserScan, "scan", SENSOR)
+        self.create_subscription(PoseStamped, "vehicle_pose", self.on_pose, SENSOR)
         if self.grid is None:
-            self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
+            self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
         self.create_timer(1.0 / rate_hz, self.on_timer)
 
     def on_map(self, msg: OccupancyGrid) -> None:

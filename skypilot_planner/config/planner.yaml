@@ -39,9 +39,9 @@ coverage_mapper:
     frame_id: map
     publish_period_s: 1.0        # /diagnostics period
     hysteresis_m: 0.2            # a new cell counts once the pose is this far inside it (border jitter)
-    vehicle_pose_topic: ""       # "" = radar fixes on /skypilot/pose; /skypilot/vehicle_pose = the autopilot's (RTK) pose
+    vehicle_pose_topic: ""       # "" = radar fixes on /skypilot/pose; vehicle_pose = the autopilot's (RTK) pose
     # radar perception (docs/perception.md): scans + poses -> log-odds occupancy -> new coverage obstacles
-    scan_topic: /skypilot/scan   # LaserScan to map from; "" = no perception (obstacles only from the map)
+    scan_topic: scan             # LaserScan to map from; "" = no perception (obstacles only from the map)
     occupancy_resolution_m: 0.25 # pixel of the fine grid; must divide the coverage cell (2 m: 8 x 8 pixels)
     p_hit: 0.7                   # inverse sensor model: P(occupied) where a beam ended ...
     p_miss: 0.4                  # ... and where it crossed

@@ -14,6 +14,9 @@ cell enough of which is confidently occupied becomes an obstacle of the publishe
 and coverage grid at once, and the detection is logged and reported on /diagnostics. The fine
 grid is published on /skypilot/occupancy (OccupancyGrid, 0-100, -1 unknown) every
 ``occupancy_publish_period_s``. Bad scans change nothing and are counted (``rejected_scans_*``).
+
+Topic and service names are relative: /skypilot/... is the default namespace; another drone
+runs the same node under its own (skypilot_common.names).
 """
 
 from __future__ import annotations
@@ -43,10 +46,11 @@ from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid, origi
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 from skypilot_common.runner import run_node
+from skypilot_common.names import node_kwargs
 
 class CoverageMapperNode(Node):
     def __init__(self, **kwargs) -> None:
-        super().__init__("coverage_mapper", **kwargs)
+        super().__init__("coverage_mapper", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         self.declare_parameter("map_yaml", "")
         self.declare_parameter("frame_id", "map")
         self.declare_parameter("publish_period_s", 1.0)
@@ -64,17 +68,17 @@ class CoverageMapperNode(Node):
         self.health = Health(self)
         self.rejected = params.RejectCounter()
 
-        self.map_pub = self.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED)
-        self.coverage_pub = self.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED)
-        self.grid_pub = self.create_publisher(OccupancyGrid, "/skypilot/coverage_grid", LATCHED)
+        self.map_pub = self.create_publisher(OccupancyGrid, "map", LATCHED)
+        self.coverage_pub = self.create_publisher(CoverageMap, "coverage_map", LATCHED)
+        self.grid_pub = self.create_publisher(OccupancyGrid, "coverage_grid", LATCHED)
         vehicle_pose_topic = self.get_parameter("vehicle_pose_topic").value
         if vehicle_pose_topic:
             self.create_subscription(PoseStamped, vehicle_pose_topic, self.on_pose, SENSOR)
         else:
-            self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
-        self.create_service(Trigger, "/skypilot/reset_coverage", self.on_reset)
+            self.create_subscription(PoseWithCovarianceStamped, "pose", self.on_pose, RELIABLE)
+        self.create_service(Trigger, "reset_coverage", self.on_reset)
         self.create_timer(publish_period_s, self.on_timer)
-        self.occupancy_pub = self.create_publisher(OccupancyGrid, "/skypilot/occupancy", LATCHED)
+        self.occupancy_pub = self.create_publisher(OccupancyGrid, "occupancy", LATCHED)
         if self.scan_topic:
             self.create_subscription(LaserScan, self.scan_topic, self.on_scan, SENSOR)
             self.create_timer(self.occupancy_period_s, self.publish_occupancy)
@@ -89,14 +93,14 @@ class CoverageMapperNode(Node):
             self.set_grid(grid)
             self.map_pub.publish(occupancy_from_grid(grid, self.header()))
         else:
-            self.create_subscription(OccupancyGrid, "/skypilot/map", self.on_map, LATCHED)
+            self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
             self.health.set(WARN, "waiting for /skypilot/map")
 
     def _declare_perception(self) -> None:
         """Radar perception's parameters (config/planner.yaml lists them with their meaning)."""
         d = OccupancyConfig()
         pr = PromotionConfig()
-        for name, default in (("scan_topic", "/skypilot/scan"), ("occupancy_resolution_m", d.resolution_m),
+        for name, default in (("scan_topic", "scan"), ("occupancy_resolution_m", d.resolution_m),
                               ("p_hit", d.p_hit), ("p_miss", d.p_miss), ("p_min", d.p_min), ("p_max", d.p_max),
                               ("occupied_thresh", d.occupied_thresh), ("free_thresh", d.free_thresh),
                               ("no_return_clears", d.no_return_clears), ("hit_splat", d.hit_splat),

@@ -25,6 +25,7 @@ from skypilot_msgs.srv import PlanPath
 from skypilot_planner import conversions
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
+from skypilot_common.names import DEFAULT_NAMESPACE
 from skypilot_common.qos import RELIABLE
 
 
@@ -43,13 +44,13 @@ def run(map_yaml: str, start: tuple[int, int], instruction: str, planner: str, t
     mapper = CoverageMapperNode(parameter_overrides=[Parameter("map_yaml", value=map_yaml)])
     planner_node = PlannerNode(parameter_overrides=[
         Parameter("planner", value=planner), Parameter("replan_on_cell_change", value=False)])
-    operator = Node("demo_operator")
+    operator = Node("demo_operator", namespace=DEFAULT_NAMESPACE)  # where the nodes are
     executor = SingleThreadedExecutor()
     for node in (mapper, planner_node, operator):
         executor.add_node(node)
     try:
-        pose_pub = operator.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
-        client = operator.create_client(PlanPath, "/skypilot/plan")
+        pose_pub = operator.create_publisher(PoseWithCovarianceStamped, "pose", RELIABLE)
+        client = operator.create_client(PlanPath, "plan")
         deadline = time.monotonic() + timeout_s
         while not client.service_is_ready() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)

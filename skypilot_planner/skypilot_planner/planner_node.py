@@ -10,6 +10,9 @@ Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at onc
 Slow planners (``llm``, ``mcts``; parameter ``background_planning``) plan on a worker thread
 (``plan_worker``), so maps, poses, instructions and /diagnostics keep flowing while a model
 generates; the session is guarded by one lock and a plan is computed on a snapshot of it.
+
+Topic and service names are relative: /skypilot/... is the default namespace; another drone
+runs the same node under its own (skypilot_common.names).
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import LATCHED, RELIABLE
 
 from skypilot_common.runner import run_node
+from skypilot_common.names import node_kwargs
 
 SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
 
@@ -50,7 +54,7 @@ class PlannerNode(Node):
     obstacle_replans = 0  # replans because a cell of the plan in force became an obstacle
 
     def __init__(self, **kwargs) -> None:
-        super().__init__("planner", **kwargs)
+        super().__init__("planner", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         self.declare_parameter("planner", "mission")  # = grounded until an instruction arrives
         self.declare_parameter("horizon", 0)  # cells per plan; 0 = all remaining coverage
         self.declare_parameter("replan_on_cell_change", True)
@@ -108,15 +112,15 @@ class PlannerNode(Node):
         self._last_cell = None
 
         # Latched: a node that (re)starts mid-mission (the bridge, rviz) gets the plan in force.
-        self.plan_pub = self.create_publisher(PathPlan, "/skypilot/path_plan", LATCHED)
-        self.path_pub = self.create_publisher(Path, "/skypilot/path", LATCHED)
-        self.waypoint_pub = self.create_publisher(PointStamped, "/skypilot/waypoint", LATCHED)
-        self.spec_pub = self.create_publisher(String, "/skypilot/mission_spec", LATCHED)
-        self.create_subscription(String, "/skypilot/instruction", self.on_instruction, RELIABLE)
-        self.create_subscription(CoverageMap, "/skypilot/coverage_map", self.on_coverage, LATCHED)
-        self.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.on_pose, RELIABLE)
+        self.plan_pub = self.create_publisher(PathPlan, "path_plan", LATCHED)
+        self.path_pub = self.create_publisher(Path, "path", LATCHED)
+        self.waypoint_pub = self.create_publisher(PointStamped, "waypoint", LATCHED)
+        self.spec_pub = self.create_publisher(String, "mission_spec", LATCHED)
+        self.create_subscription(String, "instruction", self.on_instruction, RELIABLE)
+        self.create_subscription(CoverageMap, "coverage_map", self.on_coverage, LATCHED)
+        self.create_subscription(PoseWithCovarianceStamped, "pose", self.on_pose, RELIABLE)
         # Its own group: under a multi-threaded executor a slow plan request does not hold up inputs.
-        self.create_service(PlanPath, "/skypilot/plan", self.on_plan_request,
+        self.create_service(PlanPath, "plan", self.on_plan_request,
                             callback_group=MutuallyExclusiveCallbackGroup())
         self.create_timer(1.0, self.health.publish)
         self._initial_instruction = str(p("instruction"))  # adopted once the map is known
