@@ -226,15 +226,15 @@ def test_tree_dump_and_planner_registry(tmp_path):
 
 
 def test_bench_rows_report_the_answer_against_the_best_a1():
-    from skypilot.bench.table1 import Table1Config, _summary, episode_map, _run_one
+    from skypilot.bench.table1 import Table1Config, episode_map, run_one, summarise
 
     cfg = Table1Config.load(None)
     recs = []
     for fam in cfg.families:
         for dens in cfg.densities:
             grid, start = episode_map(fam, dens, 0, 0, (10, 10))
-            recs.append(_run_one("mcts", {"rollouts": 3}, grid, start))
+            recs.append(run_one("mcts", {"rollouts": 3}, grid, start))
     assert all(r["valid"] and r["mcts_reward"] >= r["best_a1_reward"] for r in recs)
-    s = _summary(recs)["mcts_vs_a1"]
+    s = summarise(recs)["mcts_vs_a1"]
     assert s["episodes"] == 6 and s["below"] == 0 and s["improved"] == sum(r["mcts_reward"] > r["best_a1_reward"] for r in recs)
     assert "mcts" in cfg.planners  # the Table I config has the MCTS row

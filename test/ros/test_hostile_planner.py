@@ -216,11 +216,14 @@ def test_item5_planner_refuses_maps_beyond_its_limits_and_keeps_serving(graph, s
     grid = load_map(sample_map)
     probe = graph.node("huge_probe")
     pub = probe.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED)
-    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("replan_on_cell_change", value=False)]))
+    # max_memory_mb 4: the sample field's closure needs 0.2 MB; a 100 x 100 free field is
+    # planned by the large-field grid kernel, linear in memory (600 B a cell: 6 MB), refused here
+    # (at the default 1024 MB it is accepted: test/test_session_large.py)
+    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[
+        Parameter("replan_on_cell_change", value=False), Parameter("max_memory_mb", value=4.0)]))
     client = probe.create_client(PlanPath, "/skypilot/plan")
     pub.publish(coverage_map(grid, (0, 0)))
     assert graph.wait_for(lambda: planner.session.pose == (0, 0))
-    # 100 x 100 free: the all-pairs closure would need ~2 GB (default max_memory_mb 1024);
     # 1100 x 1: more cells per side than max_cells_per_side
     for k, big in enumerate([GridMap(np.zeros((100, 100), dtype=bool)), GridMap(np.zeros((1, 1100), dtype=bool))], start=1):
         pub.publish(coverage_map(big))

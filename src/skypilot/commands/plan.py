@@ -101,8 +101,10 @@ def _plan(args: argparse.Namespace) -> int:
         params["model"] = args.model
         if args.samples is not None:
             params["samples"] = check_int("--samples", args.samples, 1, 64)
-    elif args.model is not None or args.samples is not None:
-        raise ValueError("--model and --samples apply to the llm planner only")
+    elif args.model is not None:
+        raise ValueError("--model applies to the llm planner only")
+    elif args.samples is not None:
+        raise ValueError("--samples applies to the llm planner only")
     grid = load_map(args.map, limits)
     if args.horizon is not None:
         check_int("--horizon", args.horizon, 0, None)
