@@ -169,16 +169,16 @@ def compliance(
         elif d.kind is DirectiveKind.FOCUS:
             k = d.focus_factor
             subs = {subcell_of(p, k) for p in pts}
-            hit = sum(1 for (sx, sy) in subs if (sx // k, sy // k) in D)
-            s = hit / (k * k * len(D))
-            detail = f"swept {hit}/{k * k * len(D)} sub-cells at factor {k}"
+            n_hit = sum(1 for (sx, sy) in subs if (sx // k, sy // k) in D)
+            s = n_hit / (k * k * len(D))
+            detail = f"swept {n_hit}/{k * k * len(D)} sub-cells at factor {k}"
         elif d.kind is DirectiveKind.SKIP:
             s = 1.0 - len(seen) / len(D)
             detail = f"visited {len(seen)}/{len(D)} cells it need not cover"
         else:  # rapid
             ideal = actual = 0
             run: list[Cell] = []
-            for c in cells + [None]:  # type: ignore[list-item]
+            for c in cells + [None]:  # type: ignore[assignment]  # None: the sentinel that ends the last run
                 if c is not None and c in D:
                     if not run or run[-1] != c:
                         run.append(c)
@@ -200,7 +200,8 @@ def compliance(
     # pairs with a task that had nothing to do (empty, or a transit never flown) hold vacuously
     pairs = [(a, b) for a, b in order_pairs(spec) if done_at.get(a) is not None and done_at.get(b) is not None]
     if pairs:
-        good = sum(1 for a, b in pairs if done_at[a] < done_at[b])  # type: ignore[operator]
+        # pairs holds only indices whose done_at is not None (filtered just above)
+        good = sum(1 for a, b in pairs if done_at[a] < done_at[b])  # type: ignore[operator, misc]
         order_score = good / len(pairs)
 
     start_score = end_score = home_score = None

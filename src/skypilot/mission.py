@@ -30,7 +30,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from enum import Enum
 from functools import cached_property
-from typing import Any
+from typing import Any, cast
 
 from skypilot.regions import Cell, Region, RegionError, cells_region, check_field, in_field
 
@@ -252,9 +252,10 @@ class MissionSpec:
         """Parse and (by default) validate a spec; anything malformed is a MissionSpecError."""
         if not isinstance(data, dict):
             raise MissionSpecError("a mission spec must be a JSON object")
-        width, height = data.get("width"), data.get("height")
+        # typed as the ints check_field() below insists on (a cast only: no conversion)
+        width, height = cast("int", data.get("width")), cast("int", data.get("height"))
         try:
-            check_field(width, height)  # type: ignore[arg-type]
+            check_field(width, height)
             raw = data.get("directives", [])
             if not isinstance(raw, list):
                 raise MissionSpecError("'directives' must be a list")
@@ -277,7 +278,7 @@ class MissionSpec:
         if not isinstance(data.get("return_home", False), bool):
             raise MissionSpecError("'return_home' must be true or false")
         spec = cls(
-            width, height, directives, default, start, end, data.get("return_home", False),  # type: ignore[arg-type]
+            width, height, directives, default, start, end, data.get("return_home", False),
             strs["text"], tuple(strs["unparsed"]), tuple(strs["notes"]),
         )
         return spec.validate() if validate else spec
@@ -382,9 +383,9 @@ def spec_problems(spec: MissionSpec, obstacles: Any = None) -> list[str]:
             if msg:
                 problems.append(msg)
     avoid = spec.avoid_cells()
-    for region, label in ((spec.start, "start"), (spec.end, "end")):
-        if region is not None and region.cells <= avoid:
-            problems.append(f"the {label} region {region.name} lies entirely inside an avoid (no-fly) region")
+    for end_region, label in ((spec.start, "start"), (spec.end, "end")):
+        if end_region is not None and end_region.cells <= avoid:
+            problems.append(f"the {label} region {end_region.name} lies entirely inside an avoid (no-fly) region")
     if len(avoid) >= w * h:
         problems.append("every cell of the field is avoided: nothing can be flown")
     return problems

@@ -162,7 +162,7 @@ class PlanningSession:
         grid = reachable_grid(inputs.grid, inputs.pose)
         started = time.perf_counter()
         try:
-            plan = self.planner.plan(
+            plan = self.planner.plan(  # type: ignore[union-attr]  # set in __post_init__
                 grid, inputs.coverage, inputs.pose, spec=inputs.spec, horizon=inputs.horizon, no_fly=inputs.no_fly
             )
         except ValueError as exc:
@@ -189,7 +189,7 @@ class PlanningSession:
         if inputs.spec is not self.spec:
             return PlanResult(False, "plan dropped: the instruction changed while it was computed", plan=result.plan)
         self.plans_made += 1
-        self.active = list(result.plan.cells)
+        self.active = list(result.plan.cells)  # type: ignore[union-attr]  # a successful result has a plan
         return dataclasses.replace(result, plan_id=self.plans_made)
 
 
@@ -249,7 +249,7 @@ def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell]
     return spec
 
 
-def _parse_instruction(text: str, grid: GridMap, hard_no_fly: frozenset[Cell],
+def _parse_instruction(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell],
                        reader: Callable[..., MissionSpec] | None = None) -> tuple[MissionSpec, str]:
     spec = parse_mission(text, grid, hard_no_fly, reader)
     return spec, spec.to_json()

@@ -227,9 +227,9 @@ def run_instruction_bench(cfg: InstructionBenchConfig, progress: bool = False,
 
     summary: dict[str, Any] = {"all": group(lambda r: True)}
     for f, d in groups:
-        summary[f"{f}/{d}"] = group(lambda r, f=f, d=d: r["family"] == f and r["density"] == d)
+        summary[f"{f}/{d}"] = group(lambda r, f=f, d=d: r["family"] == f and r["density"] == d)  # type: ignore[misc]  # a default-bound lambda
     forms = sorted({r["form"] for r in records[names[0]]})
-    by_form = {form: group(lambda r, form=form: r["form"] == form) for form in forms}
+    by_form = {form: group(lambda r, form=form: r["form"] == form) for form in forms}  # type: ignore[misc]  # a default-bound lambda
     return {
         "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
         "instructions": texts,
@@ -318,7 +318,7 @@ def run_cli(args: Any) -> int:
     def split(v: str | None) -> tuple[str, ...] | None:
         return None if v is None else tuple(x.strip() for x in v.split(",") if x.strip())
 
-    over = {k: v for k, v in (("families", split(args.families)), ("densities", split(args.densities))) if v is not None}
+    over: dict[str, Any] = {k: v for k, v in (("families", split(args.families)), ("densities", split(args.densities))) if v is not None}
     names = split(getattr(args, "planner", None)) or ("mission", "grounded")
     model = getattr(args, "model", "") or ""
     if "llm" in names and not model:

@@ -256,7 +256,7 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
     makers: dict[str, Any] = {}
     if trained:
         untrained = _untrained_dir(trained, cfg.untrained_seed, out)
-        kw = {"moves_per_cell": cfg.moves_per_cell, "threads": cfg.threads}
+        kw: dict[str, Any] = {"moves_per_cell": cfg.moves_per_cell, "threads": cfg.threads}
         makers = {
             "untrained": (LLMPlanner(model=untrained, **kw), _raw),
             "untrained, no mask": (LLMPlanner(model=untrained, constrained=False, **kw), _raw),

@@ -115,17 +115,17 @@ def decode_costs(cfg: LLMBenchConfig, model_dir: str | None = None, log: Any = p
             qmt = MoveTokens.from_tokenizer(qwen_tokenizer())
             grid, start = emap("blocks", "medium", 0, 7, (10, 10))
             proc = MapLogitsProcessor(MapConstraint.build(grid, None, start, max_moves=int(c["moves"])), qmt)
-            ids = torch.zeros(1, 300, dtype=torch.long)
+            seq = torch.zeros(1, 300, dtype=torch.long)
             scores = torch.randn(1, 151_936)
-            proc(ids, scores)
+            proc(seq, scores)
             t0 = time.perf_counter()
             n = 0
             for _ in range(int(c["moves"])):
-                s = proc(ids, scores)
+                s = proc(seq, scores)
                 nxt = s.argmax(-1, keepdim=True)
                 if int(nxt) in qmt.end:
                     break
-                ids = torch.cat([ids, nxt], dim=1)
+                seq = torch.cat([seq, nxt], dim=1)
                 n += 1
             out["qwen_processor_us_per_token"] = 1e6 * (time.perf_counter() - t0) / max(n, 1)
         except (ImportError, TokenizerError) as exc:

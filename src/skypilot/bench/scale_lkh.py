@@ -75,7 +75,7 @@ def lkh_walk_moves(grid: GridMap, start: Cell, time_limit_s: float = 1.0, seed: 
     n = len(cells)
     if n + 1 > MAX_LKH_NODES:
         raise ValueError(f"LKH yardstick: {n} free cells is over {MAX_LKH_NODES}")
-    s = cells.index(tuple(start))
+    s = cells.index((start[0], start[1]))
     big = int(4 * D.max() + 4)  # > any detour a misplaced dummy could save
     full = np.full((n + 1, n + 1), big, dtype=np.int32)
     full[:n, :n] = D

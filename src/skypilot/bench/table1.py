@@ -70,7 +70,7 @@ class Table1Config:
         cfg = cls(
             episodes=int(doc.get("episodes", 50)),
             seed=int(doc.get("seed", 0)),
-            size=tuple(doc.get("size", (10, 10))),  # type: ignore[arg-type]
+            size=tuple(doc.get("size", (10, 10))),
             families=tuple(doc.get("families", ("blocks", "scattered"))),
             densities=tuple(doc.get("densities", ("sparse", "medium", "dense"))),
             planners=dict(doc.get("planners") or {"grounded": {}, "lawnmower": {}, "greedy": {}, "reference": {}}),
@@ -167,7 +167,7 @@ def summarise(recs: list[dict[str, Any]]) -> dict[str, Any]:
     }
     if recs and "mcts_reward" in recs[0]:
         gain = [r["mcts_reward"] - r["best_a1_reward"] for r in recs]
-        out["mcts_vs_a1"] = {"improved": sum(1 for g in gain if g > 1e-12), "below": sum(1 for g in gain if g < -1e-12),
+        out["mcts_vs_a1"] = {"improved": sum(1 for g in gain if g > 1e-12), "below": sum(1 for g in gain if g < -1e-12),  # type: ignore[assignment]  # a nested summary in a flat dict
                              "episodes": len(recs), "mean_gain": statistics.fmean(gain),
                              "mean_reward": statistics.fmean(r["mcts_reward"] for r in recs),
                              "calls_mean": statistics.fmean(r["mcts_calls"] for r in recs),
@@ -317,7 +317,7 @@ def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, A
                 continue
             p = paper.TABLE1[paper.SKYPILOT][d]
             out[f][d] = {
-                **operating_point(cfg.operating_points, f, d),
+                **operating_point(cfg.operating_points, f, d),  # type: ignore[dict-item]  # every configured cell has a point
                 "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"],
                 "paper_cr": p[0] / 100, "paper_dr": p[2] / 100,
                 "beats_paper": bool(s["cr_mean"] * 100 > p[0] and s["dr_mean"] * 100 < p[2]),

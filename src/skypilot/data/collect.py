@@ -321,7 +321,10 @@ def summarize(out: str | Path, elapsed: float | None = None, **extra: Any) -> di
     out = Path(out)
     recs = [json.loads(v) for v in _read_done(out / SAMPLES).values()]
     n_rej = len(_read_done(out / REJECTED))
-    fam, den, kinds, act = Counter(), Counter(), Counter(dict.fromkeys(ALL_KINDS, 0)), Counter()
+    fam: Counter[str] = Counter()
+    den: Counter[str] = Counter()
+    act: Counter[str] = Counter()
+    kinds = Counter(dict.fromkeys(ALL_KINDS, 0))
     for r in recs:
         fam[r["meta"]["family"]] += 1
         den[r["meta"]["density"]] += 1

@@ -88,15 +88,15 @@ def parse_instruction(
         if p.role in ("start", "end"):
             if specials or not regs:
                 raise InstructionError(f"'{s}': give the {p.role} as a region, e.g. 'start at (0, 0)'")
-            region = R.union(regs)
+            end_region = R.union(regs)
             if p.role == "start":
                 if start is not None:
-                    raise ContradictionError(f"two start regions: {start.name} and {region.name}")
-                start = region
+                    raise ContradictionError(f"two start regions: {start.name} and {end_region.name}")
+                start = end_region
             else:
                 if end is not None:
-                    raise ContradictionError(f"two end regions: {end.name} and {region.name}")
-                end = region
+                    raise ContradictionError(f"two end regions: {end.name} and {end_region.name}")
+                end = end_region
             continue
         if not p.cues and not p.regions:
             continue
@@ -178,7 +178,8 @@ def parse_instruction(
             order_key = {"first": -1, "finally": math.inf}.get(p.marker or "", step)
         is_rest = not isinstance(region, Region)
         placeholder = Region("the rest of the field", frozenset())
-        directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))
+        # region is a Special only when is_rest (mypy cannot narrow through the flag)
+        directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))  # type: ignore[arg-type]
         if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
             directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
 

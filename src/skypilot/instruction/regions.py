@@ -248,7 +248,7 @@ class _RegionReader:
                 want_rows = noun.startswith("row")
                 if want_rows != (side in ("north", "south")):
                     raise RegionError(f"'{a} {noun}' mixes a {'row' if want_rows else 'column'} with the wrong side")
-                return R.edge_rows(side, count, w, h), k + 1  # type: ignore[arg-type]
+                return R.edge_rows(side, count, w, h), k + 1
             if a in _EXTREME:
                 return R.edge_rows(side, 1, w, h), k
             if noun in _HALF_NOUNS:

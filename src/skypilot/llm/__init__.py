@@ -33,6 +33,7 @@ def make_backend(name: str, *, cache_dir: str | Path | None = None, **params: An
     ``base_url=, model=, api_key_env=, timeout_s=, retries=, ...`` for openai), wrapped in an
     on-disk :class:`CachedBackend` when ``cache_dir`` is given. Unknown names and unknown
     parameters are an :class:`LLMError` that lists the known ones."""
+    cls: type[LLMBackend]
     if name == "transformers":
         from skypilot.llm.hf_backend import TransformersBackend as cls
     elif name == "openai":

@@ -243,7 +243,7 @@ class WalkTracker:
                 return self._end_only.copy()
             p = int(self.pos[0])
             row = (self._mask_first if n == 0 else self._mask_after)[p]
-            if self.left[0] == 0 or not self._has_move[p]:
+            if self.left[0] == 0 or not self._has_move[p]:  # type: ignore[index]  # an array of flags
                 return (row | self._end_only[0])[None, :]
             return row[None, :].copy()
         first = (self.steps == 0)[:, None]

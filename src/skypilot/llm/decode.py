@@ -105,7 +105,7 @@ class _Stepper:
         self.cache_kw = "cache" if "cache" in sig else "past_key_values"
         self.cache: Any = None
         self.head = None
-        self.base = None
+        self.base: Any = None
         mtype = getattr(getattr(model, "config", None), "model_type", "")
         out_emb = model.get_output_embeddings() if hasattr(model, "get_output_embeddings") else None
         base = getattr(model, getattr(model, "base_model_prefix", "model"), None)
@@ -206,7 +206,7 @@ def decode(
                 if bias is not None:
                     logits = logits.float().cpu() + bias
                 j = _pick(logits.float().cpu(), allowed, temperature, top_k, top_p, gen)
-                tok = int(cand[int(j[0])])
+                tok = int(cand[int(j[0])])  # type: ignore[index]  # _pick returns indices
                 c0 = time.perf_counter()
                 tracker.advance([tok])
                 constraint_s += time.perf_counter() - c0

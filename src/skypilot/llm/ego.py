@@ -186,7 +186,8 @@ class EgoCodec:
 def observation_ids(tokenizer: Any, fmt: str) -> tuple[dict[str, int], dict[str, int]]:
     """Token ids of the observation vocabulary; EgoFormatError when the tokenizer lacks one."""
     vocab = tokenizer.get_vocab()
-    near, diag = {}, {}
+    near: dict[str, int] = {}
+    diag: dict[str, int] = {}
     for t in observation_vocabulary(fmt):
         if t not in vocab:
             raise EgoFormatError(f"the tokenizer has no observation token {t} (format {fmt}): "

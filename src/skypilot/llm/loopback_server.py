@@ -265,7 +265,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from skypilot.llm.backend import LLMError
 
-    ap = argparse.ArgumentParser(prog="python -m skypilot.llm.loopback_server", description=main.__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m skypilot.llm.loopback_server", description=main.__doc__.splitlines()[0])  # type: ignore[union-attr]  # main has a docstring
     ap.add_argument("--model-dir", required=True)
     ap.add_argument("--port", type=int, default=8000)
     ap.add_argument("--name", default=None, help="served model name (default: the directory's name)")

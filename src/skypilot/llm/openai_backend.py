@@ -197,14 +197,15 @@ class OpenAIBackend:
             raise LLMError(f"openai: {self.url} answered no text content (finish_reason "
                            f"{choice.get('finish_reason')!r}, message {str(msg)[:120]})")
         extras: dict[str, Any] = {"attempts": attempts, "served_model": str(data.get("model") or "")}
-        reasoning = msg.get("reasoning_content") or msg.get("reasoning")  # vLLM's / Ollama's reasoning parsers
+        # vLLM's / Ollama's reasoning parsers (msg is a dict here: content came from it)
+        reasoning = msg.get("reasoning_content") or msg.get("reasoning")  # type: ignore[union-attr]
         if isinstance(reasoning, str) and reasoning:
             extras["thinking"] = reasoning
         if "</think>" in content:
             extras.setdefault("thinking", content.split("</think>")[0].split("<think>")[-1].strip())
         text = strip_thinking(content).strip()
         usage = data.get("usage") if isinstance(data.get("usage"), dict) else {}
-        pt, ct = usage.get("prompt_tokens"), usage.get("completion_tokens")
+        pt, ct = usage.get("prompt_tokens"), usage.get("completion_tokens")  # type: ignore[union-attr]  # a dict (checked above)
         if not isinstance(pt, int) or not isinstance(ct, int):
             extras["usage_estimated"] = True
             pt = sum(self.token_counter(m["content"]) + 4 for m in body["messages"])  # + role and delimiters

@@ -149,7 +149,7 @@ def cell_marks(grid: GridMap, coverage: CoverageState | None, start: Cell, spec:
                 ch = MAP_CHARS["visited"]
             else:
                 k = kinds.get(c)
-                ch = {DirectiveKind.FOCUS: "F", DirectiveKind.RAPID: "R", DirectiveKind.SKIP: "K"}.get(k, ".")
+                ch = {DirectiveKind.FOCUS: "F", DirectiveKind.RAPID: "R", DirectiveKind.SKIP: "K"}.get(k, ".")  # type: ignore[arg-type]  # None maps to "." by the default
             marks[c] = ch
     return marks
 

@@ -173,7 +173,7 @@ class ProposerBackend:
                                       allow_unreachable=True)
             cells = planner.plan(ctx.grid, cov, pos, no_fly=prob.no_fly).cells
         elif op == "mission":
-            planner = MissionPlanner(kicks=kicks, restarts=restarts, time_budget_s=5.0, seed=seed, allow_unreachable=True)
+            planner = MissionPlanner(kicks=kicks, restarts=restarts, time_budget_s=5.0, seed=seed, allow_unreachable=True)  # type: ignore[assignment]  # both are Planners
             cells = planner.plan(ctx.grid, cov, pos, spec=ctx.spec, no_fly=frozenset(ctx.no_fly)).cells
         elif op == "lawnmower":
             cells = prob.cells_of_order(self._serpentine(prob, rng))
@@ -287,8 +287,8 @@ class ProposerBackend:
         elif "order" in goal and spec is not None:
             free = ctx.grid.free_cells()
             rank: dict[Cell, int] = {}
-            for r, (_, cells) in enumerate(spec.tasks_in_order(free)):
-                for c in cells:
+            for r, (_, task_cells) in enumerate(spec.tasks_in_order(free)):
+                for c in task_cells:
                     rank.setdefault(c, r)
             order = sorted(order, key=lambda i: rank.get(prob.closure.cells[int(prob.nodes[i])], 1 << 20))
         cur, cur_q = plan, self._score(ctx, plan)
@@ -313,7 +313,7 @@ class ProposerBackend:
                     d = dead[int(rng.integers(len(dead)))]
                     cand_order = [i for i in order if i != d]
                 else:
-                    cand_order = self._edit(order, rng)
+                    cand_order = self._edit(order, rng)  # type: ignore[assignment]  # None ends the loop
                     if cand_order is None:
                         break
                 cells = prob.cells_of_order(cand_order)

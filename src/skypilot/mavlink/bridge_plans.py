@@ -23,6 +23,8 @@ log = logging.getLogger("skypilot.mavlink.bridge")
 class BridgePlans:
     """Plan acceptance and offboard flying, for ``VehicleBridge``."""
 
+    # declared for the type checker (VehicleBridge.__init__ sets it); no class default
+    _fly_thread: threading.Thread | None
 
     def check_plan(self, cells: Sequence[tuple[int, int]],
                    altitude_m: float | None = None) -> PlanCheck:
@@ -140,6 +142,7 @@ class BridgePlans:
             return targets, cells, 0
         frame = self._frame.field
         cell = vehicle_cell(self.config.limits, pos[0], pos[1])
+        reason: str | None
         if cell is None:
             reason = f"vehicle at ({pos[0]:.2f}, {pos[1]:.2f}) m is not in a cell of the field"
         else:

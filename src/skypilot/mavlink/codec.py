@@ -15,8 +15,9 @@ from pathlib import Path
 
 from pymavlink.dialects.v20 import common as mavlink2
 
-MAVLink = mavlink2.MAVLink
-MAVLinkMessage = mavlink2.MAVLink_message
+# imported by name (not assigned) so that the type checker takes them as types (pymavlink is untyped)
+from pymavlink.dialects.v20.common import MAVLink
+from pymavlink.dialects.v20.common import MAVLink_message as MAVLinkMessage
 
 
 @dataclass

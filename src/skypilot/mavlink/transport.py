@@ -189,11 +189,11 @@ class SerialTransport:
 
     def __init__(self, url: LinkUrl) -> None:
         try:
-            import serial  # type: ignore[import-not-found]
+            import serial
         except ImportError:
             raise ValueError("serial links need pyserial: pip install pyserial") from None
         self.url = url
-        self.last_source = None  # one peer on a wire: nothing to tell apart
+        self.last_source: tuple[str, int] | None = None  # one peer on a wire: nothing to tell apart
         try:
             self._port = serial.Serial(url.device, url.baud, timeout=0)
         except (OSError, ValueError) as exc:  # SerialException is an OSError

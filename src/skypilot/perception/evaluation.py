@@ -42,12 +42,12 @@ def unmapped_outcomes(unmapped: Iterable[Cell], detection_log: Sequence[dict], t
     """One outcome per unmapped cell, from the mapper's log (dicts with ``cell``, ``distance_m``,
     ``trajectory_len``; the first entry per cell counts) and the flown trajectory."""
     first: dict[Cell, dict] = {}
-    for entry in detection_log:
-        first.setdefault((int(entry["cell"][0]), int(entry["cell"][1])), entry)
+    for logged in detection_log:
+        first.setdefault((int(logged["cell"][0]), int(logged["cell"][1])), logged)
     out = []
     for cell in sorted({(int(c[0]), int(c[1])) for c in unmapped}):
         entry = first.get(cell)
-        step = next((i for i, c in enumerate(trajectory) if adjacent(tuple(c), cell)), None)
+        step = next((i for i, c in enumerate(trajectory) if adjacent((c[0], c[1]), cell)), None)
         out.append(UnmappedOutcome(
             cell=cell, detected=entry is not None,
             distance_m=None if entry is None else float(entry["distance_m"]),

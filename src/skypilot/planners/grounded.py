@@ -147,7 +147,7 @@ def search_order(
             if dr < best_dr:
                 best, best_dr = P, dr
         if best_len == m - 1:  # a Hamiltonian path: nothing shorter exists
-            return best
+            return best  # type: ignore[return-value]  # set by the first candidate
     assert best is not None
     P, length = best, best_len
     for _ in range(kicks):
@@ -650,8 +650,8 @@ class GroundedPlanner:
         long_walk.hub_front(ladj, color, 0, seeds, eff.end, front=front, seed=seed, effort=eff)
         self._effort_extras = {"search_nodes_used": eff.used, "search_capped": eff.capped, "revisits_searched": kmax}
         out = []
-        for r, _v, w in front.walks():
-            out.append((f"fewest-revisits walk ({r} revisited cell(s))", [local[i] for i in w[1:]]))
+        for revisited, _v, w in front.walks():
+            out.append((f"fewest-revisits walk ({revisited} revisited cell(s))", [local[i] for i in w[1:]]))
         return out
 
     def _admissible(self, prob: Problem) -> int:

@@ -196,7 +196,7 @@ class LLMPlanner:
         for x, y in ctx.no_fly:
             if 0 <= x < ctx.grid.width and 0 <= y < ctx.grid.height:
                 flyable[y, x] = False
-        near, diag = lm.observation_ids
+        near, diag = lm.observation_ids  # type: ignore[misc]  # set for egocentric models
         codec = EgoCodec(lm.answer_format, constraint.step_to, diag_table(flyable), near, diag)
         if self.samples > 1 and self.constrained:
             from skypilot.llm.decode import decode_ego_best
@@ -223,8 +223,9 @@ class LLMPlanner:
         flyable = frozenset(c for c in ctx.grid.free_cells() if c not in ctx.no_fly)
         w = ctx.grid.width
         todo = constraint.required.copy()
-        cur, cells, parts = constraint.start, [], []
-        for stage in mission_stages(ctx.spec, flyable):
+        cells: list[tuple[int, int]] = []
+        cur, parts = constraint.start, []
+        for stage in mission_stages(ctx.spec, flyable):  # type: ignore[arg-type]  # only called with a spec
             if len(cells) >= constraint.max_moves:
                 break
             mask = np.zeros_like(todo)

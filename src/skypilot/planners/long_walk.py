@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import ctypes
 import time
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,7 +45,7 @@ def available() -> bool:
     return _longest() is not None and _root_bound() is not None
 
 
-def _ptr(a: np.ndarray) -> ctypes._Pointer:  # type: ignore[type-arg]
+def _ptr(a: np.ndarray) -> ctypes._Pointer:
     return a.ctypes.data_as(_c_int_p)
 
 
@@ -349,7 +349,7 @@ def hub_front(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, se
     eff = effort if effort is not None else Effort(deadline)
     rng = np.random.default_rng(seed)
 
-    def score(H: Sequence[int], nodes: int, hint: list[int]) -> PathResult:
+    def score(H: Collection[int], nodes: int, hint: list[int]) -> PathResult:
         hs = sorted(H)
         g = build_graph(adj, color, hs, [_copies(adj, h, max_copies) for h in hs])
         return eff.charge(longest_path(g, start, first_limit=max(16, nodes // 4), max_nodes=eff.limit(nodes), time_s=eff.left_s(),

@@ -334,6 +334,7 @@ class MCTS:
             nid = len(nodes)
             rng = np.random.default_rng([seed & 0xFFFFFFFF, nid])
             goal = ""
+            feedback: Sequence[str]
             if s.action == "root":
                 action, feedback = Action.GENERATE, ()
             elif not s.valid:

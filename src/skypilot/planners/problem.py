@@ -47,7 +47,7 @@ class Problem:
         arr = np.array(self.closure.cells, dtype=np.int64).reshape(-1, 2)
         return arr[:, 1], arr[:, 0]
 
-    def cells_of_order(self, order_local: Sequence[int]) -> list[Cell]:
+    def cells_of_order(self, order_local: Sequence[int] | np.ndarray) -> list[Cell]:
         """Expand a local-id order (start first, dummy dropped) into the flown cells (start
         excluded). Cells already covered on the way are not flown to again (never longer, by
         the triangle inequality), and among equally short transits the one that makes the

@@ -128,16 +128,16 @@ def min_covering_walk(
     # seed cuts that kill the usual small subtours: a doubled edge (2 cells) and a 2 x 2 loop
     index_of = {int(g): i for i, g in enumerate(comp)}
     seeds: list[list[int]] = [[a, b] for a, b in edges]
-    for g in comp:
-        x, y = closure.cells[int(g)]
+    for gc in comp:
+        x, y = closure.cells[int(gc)]
         quad = [closure.index.get(c) for c in ((x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1))]
         if all(q is not None and q in index_of for q in quad):
             seeds.append([index_of[q] for q in quad])  # type: ignore[index]
-    for g in seeds:
-        if s in g or not req[g].any():
+    for sg in seeds:
+        if s in sg or not req[sg].any():
             continue
         inside = np.zeros(n, dtype=bool)
-        inside[g] = True
+        inside[sg] = True
         row = np.zeros(nv)
         row[:E][inside[ea[:, 0]] != inside[ea[:, 1]]] = 1.0
         row[E + n :][inside] = 1.0
@@ -180,13 +180,13 @@ def min_covering_walk(
         added = 0
         seen: set[bytes] = set()
         for thresh in (1e-6, 0.3, 0.7, 0.99):
-            for g in open_groups(xe, thresh):
-                key = g.tobytes()
+            for grp in open_groups(xe, thresh):
+                key = grp.tobytes()
                 if key in seen:
                     continue
                 seen.add(key)
-                row = cut_row(g)
-                if row[:E] @ xe + zz[g].sum() < 2.0 - 1e-6:
+                row = cut_row(grp)
+                if row[:E] @ xe + zz[grp].sum() < 2.0 - 1e-6:
                     cuts.append(row)
                     added += 1
         rounds += 1
@@ -230,7 +230,7 @@ class ReferencePlanner:
     time_limit_s: float = 60.0
     allow_unreachable: bool = False
 
-    def plan(self, grid, coverage=None, start=(0, 0), spec=None, horizon=None, no_fly=frozenset()):  # type: ignore[no-untyped-def]
+    def plan(self, grid, coverage=None, start=(0, 0), spec=None, horizon=None, no_fly=frozenset()):
         from skypilot.planners.baselines import finish_plan
         from skypilot.planners.grounded import GroundedPlanner
         from skypilot.planners.problem import build_problem

@@ -74,8 +74,8 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     delta = np.where(ok, delta, BIG)
     for i in _top(delta):
         r, c = divmod(i, N - 1)
-        kk, mm = int(T[r]), c
-        found.append((int(delta.flat[i]), ("2opt", min(kk, mm) + 1, max(kk, mm))))
+        ka, mm = int(T[r]), c
+        found.append((int(delta.flat[i]), ("2opt", min(ka, mm) + 1, max(ka, mm))))
     if N < 4:
         return found
     # Or-opt (a): a segment next to a transit (lengths 1..MAX_SEGMENT) moves next to a
@@ -311,7 +311,7 @@ def fast_local_search(P: np.ndarray | list[int], Dl: list[list[int]], cand: list
             break
         for i, v in enumerate(P):
             pos[v] = i
-        move = None
+        move: tuple | None = None
         for k in range(N - 1):
             a = P[k]
             b = P[k + 1]

@@ -24,6 +24,11 @@ log = logging.getLogger("skypilot.sim.vehicle")
 class CommandsMixin:
     """Commands, arming, modes and parameters (mixed into ``SimVehicle``)."""
 
+    # declared for the type checker (SimVehicle.__init__ sets them); no class defaults
+    setpoint: tuple[float, float, float] | None
+    setpoint_yaw: float | None
+    _wp_hold_until: float | None
+
     def _on_set_position_target_local_ned(self, msg, src) -> None:
         if msg.coordinate_frame not in (px4.MAV_FRAME_LOCAL_NED, px4.MAV_FRAME_BODY_NED):
             return  # PX4 ignores other frames for this message
@@ -240,7 +245,7 @@ class CommandsMixin:
             self._text("Mission denied: no valid mission")
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         if name == "OFFBOARD" and self.setpoint is None:
-            self.setpoint = tuple(self.pos)  # type: ignore[assignment]
+            self.setpoint = tuple(self.pos)
         self.failsafe = ""
         if name == "AUTO.MISSION" and self.mission_done:
             self.mission_current, self.mission_done = 0, False

@@ -14,6 +14,12 @@ from .sim_config import DO_COMMANDS, GLOBAL_FRAMES, NAV_COMMANDS, _Upload
 class MissionProtocolMixin:
     """The mission protocol as PX4 implements it (mixed into ``SimVehicle``)."""
 
+    # declared for the type checker (SimVehicle.__init__ sets them); no class defaults
+    _upload: _Upload | None
+    _last_upload: tuple[tuple[int, int], int, float] | None
+    _wp_hold_until: float | None
+    speed_override: float | None
+
     # --- mission protocol (vehicle side) ---
     def _request_item(self, up: _Upload, now: float) -> None:
         seq = len(up.items)

@@ -3,9 +3,13 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from skypilot.mavlink import px4
 from skypilot.mavlink.mission import MissionItem
+
+if TYPE_CHECKING:
+    from .sim_config import _Upload
 
 
 class PhysicsMixin:
@@ -16,6 +20,8 @@ class PhysicsMixin:
     collisions: int = 0
     collision_cells: tuple = ()
     _in_obstacle: bool = False
+    # declared for the type checker (SimVehicle.__init__ sets it); no class default
+    _upload: _Upload | None
 
     def _check_collision(self, now: float) -> None:
         truth = self.config.truth_map

@@ -159,10 +159,10 @@ def check_move_alphabet(tokenizer: Any, moves: Sequence[str] = ("N", "E", "S", "
         finder = None
     if finder is not None:
         try:
-            ids = finder(tokenizer)
+            found = finder(tokenizer)
         except Exception as exc:  # its own words say what is missing
             raise DataError(f"the tokenizer cannot encode the move alphabet: {exc}") from None
-        return {str(k): tuple(int(i) for i in v) for k, v in dict(ids).items()}
+        return {str(k): tuple(int(i) for i in v) for k, v in dict(found).items()}
     ids: dict[str, tuple[int, ...]] = {}
     for m in moves:
         enc = tokenizer(m, add_special_tokens=False)["input_ids"]
@@ -170,7 +170,7 @@ def check_move_alphabet(tokenizer: Any, moves: Sequence[str] = ("N", "E", "S", "
             raise DataError(f"the tokenizer cannot encode the move {m!r} as one token (got {enc})")
         ids[m] = (int(enc[0]),)
     # inside an answer every token must carry at most one move letter (no 'NE' merges)
-    probe = " ".join(moves * 2)
+    probe = " ".join(list(moves) * 2)
     pieces = [tokenizer.decode([t]) for t in tokenizer(probe, add_special_tokens=False)["input_ids"]]
     if any(sum(ch in moves for ch in piece) > 1 for piece in pieces) or sum(
         sum(ch in moves for ch in piece) for piece in pieces

@@ -196,7 +196,7 @@ def _export(out: Path, model: Any, optimizer: Any, tokenizer: Any, cfg: TrainCon
     if cfg.lora:
         model.save_pretrained(str(out / "adapter"))
         target = model.merge_and_unload()
-        model_sd = None
+        model_sd = None  # type: ignore[assignment]  # dropped to free the memory
     if model_sd is not None:
         if getattr(target.config, "tie_word_embeddings", False):
             model_sd.pop("lm_head.weight", None)  # the embedding's alias, as save_pretrained writes it

@@ -63,7 +63,7 @@ def build_model(shape: dict[str, Any], tokenizer: Any, seed: int = 0) -> Any:
 
 
 def context_length(model: Any, tokenizer: Any) -> int:
-    n = getattr(model.config, "max_position_embeddings", None) or getattr(tokenizer, "model_max_length", 0)
+    n: Any = getattr(model.config, "max_position_embeddings", None) or getattr(tokenizer, "model_max_length", 0)
     return int(n)
 
 
