@@ -317,7 +317,7 @@ def _operating_points(summary: dict[str, Any], cfg: Table1Config) -> dict[str, A
                 continue
             p = paper.TABLE1[paper.SKYPILOT][d]
             out[f][d] = {
-                **operating_point(cfg.operating_points, f, d),  # type: ignore[dict-item]  # every configured cell has a point
+                **operating_point(cfg.operating_points, f, d),  # type: ignore[dict-item]  # a cell with grounded@op results has a point
                 "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"],
                 "paper_cr": p[0] / 100, "paper_dr": p[2] / 100,
                 "beats_paper": bool(s["cr_mean"] * 100 > p[0] and s["dr_mean"] * 100 < p[2]),

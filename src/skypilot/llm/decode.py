@@ -206,7 +206,7 @@ def decode(
                 if bias is not None:
                     logits = logits.float().cpu() + bias
                 j = _pick(logits.float().cpu(), allowed, temperature, top_k, top_p, gen)
-                tok = int(cand[int(j[0])])  # type: ignore[index]  # _pick returns indices
+                tok = int(cand[int(j[0])])  # type: ignore[index]  # cand is set whenever tracker is
                 c0 = time.perf_counter()
                 tracker.advance([tok])
                 constraint_s += time.perf_counter() - c0

@@ -147,7 +147,7 @@ def search_order(
             if dr < best_dr:
                 best, best_dr = P, dr
         if best_len == m - 1:  # a Hamiltonian path: nothing shorter exists
-            return best  # type: ignore[return-value]  # set by the first candidate
+            return best  # type: ignore[return-value]  # set with best_len
     assert best is not None
     P, length = best, best_len
     for _ in range(kicks):
