@@ -28,6 +28,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
+from skypilot_common.names import DEFAULT_NAMESPACE
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
@@ -43,7 +44,7 @@ NODE_CLASSES: dict[str, type[Node]] = {
     "planner": PlannerNode,
 }
 ROS_NAMES = {"localizer": "radar_localizer", "mapper": "coverage_mapper", "planner": "planner"}
-MAP_TOPIC = "/skypilot/map"
+MAP_TOPIC = "/skypilot/map"  # the default drone's names (namespace skypilot); _names() for others
 POSE_TOPIC = "/skypilot/pose"
 # Inputs a node runs without (an operator's occasional message): not required of a bag.
 OPTIONAL_INPUTS = frozenset({"/initialpose", "/skypilot/instruction"})
@@ -163,12 +164,20 @@ class _Player(Node):
         self.pubs[m.topic].publish(m.raw)
 
 
-def _seed_from_first_pose(bag: str | Path, config: dict[str, Any]) -> dict[str, Any]:
+def _names(namespace: str) -> tuple[str, str, frozenset[str]]:
+    """(map topic, pose topic, optional inputs) of the graph under ``namespace``."""
+    ns = "/" + namespace.strip("/")
+    if ns == "/":
+        raise ValueError("namespace must name a drone (e.g. skypilot, uav2), not the root")
+    return f"{ns}/map", f"{ns}/pose", frozenset({"/initialpose", f"{ns}/initialpose", f"{ns}/instruction"})
+
+
+def _seed_from_first_pose(bag: str | Path, config: dict[str, Any], pose_topic: str = POSE_TOPIC) -> dict[str, Any]:
     """A bag recorded elsewhere (``ros2 bag record``) has no stored parameters: the localizer
     then starts where the recording's first pose says, as an operator's /initialpose would."""
     if config.get("nodes", {}).get(ROS_NAMES["localizer"]):
         return config
-    for m in read_bag(bag, [POSE_TOPIC]):
+    for m in read_bag(bag, [pose_topic]):
         p = m.decode().pose.pose.position
         nodes = dict(config.get("nodes", {}))
         nodes[ROS_NAMES["localizer"]] = {"initial_x": float(p.x), "initial_y": float(p.y)}
@@ -178,14 +187,15 @@ def _seed_from_first_pose(bag: str | Path, config: dict[str, Any]) -> dict[str, 
 
 def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
                  overrides: dict[str, dict[str, Any]],
-                 factories: dict[str, Callable[..., Node]] | None) -> list[Node]:
+                 factories: dict[str, Callable[..., Node]] | None,
+                 namespace: str = DEFAULT_NAMESPACE) -> list[Node]:
     recorded = config.get("nodes", {}) if config else {}
     nodes: list[Node] = []
     for name in names:
         factory = (factories or {}).get(name) or NODE_CLASSES[name]
         params = _parameters(recorded.get(ROS_NAMES[name], {}), overrides.get(name, {}))
         try:
-            nodes.append(factory(context=context, parameter_overrides=params))
+            nodes.append(factory(context=context, parameter_overrides=params, namespace=namespace))
         except (ValueError, TypeError, rclpy.exceptions.InvalidParameterTypeException,
                 rclpy.exceptions.InvalidParameterValueException) as exc:
             for n in nodes:
@@ -200,7 +210,7 @@ def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
     return nodes
 
 
-def split_topics(nodes: list[Node]) -> tuple[dict[str, str], dict[str, str], dict[str, list[str]]]:
+def split_topics(nodes: list[Node], map_topic: str = MAP_TOPIC) -> tuple[dict[str, str], dict[str, str], dict[str, list[str]]]:
     """(inputs, outputs, who needs each input): inputs are what the nodes subscribe to and do
     not publish themselves (the map always an input); outputs everything they publish."""
     published = {ep.topic_name: type_name(ep.msg_type) for n in nodes for ep in n.publishers
@@ -210,7 +220,7 @@ def split_topics(nodes: list[Node]) -> tuple[dict[str, str], dict[str, str], dic
     for n in nodes:
         for ep in n.subscriptions:
             t = ep.topic_name
-            if t in NOT_RECORDED or (t in published and t != MAP_TOPIC):
+            if t in NOT_RECORDED or (t in published and t != map_topic):
                 continue
             inputs[t] = type_name(ep.msg_type)
             needs.setdefault(t, []).append(n.get_name())
@@ -220,10 +230,13 @@ def split_topics(nodes: list[Node]) -> tuple[dict[str, str], dict[str, str], dic
 
 def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float = 1.0,
            overrides: dict[str, dict[str, Any]] | None = None, quiet_s: float = 0.002,
-           factories: dict[str, Callable[..., Node]] | None = None) -> ReplayResult:
+           factories: dict[str, Callable[..., Node]] | None = None,
+           namespace: str = DEFAULT_NAMESPACE) -> ReplayResult:
     """Replay ``bag``'s inputs through the nodes ``names`` (keys of NODE_CLASSES) and write
     their outputs to ``out_bag``. A bag that lacks an input the nodes need is a ValueError
-    naming the missing topics (and which node needs each)."""
+    naming the missing topics (and which node needs each). ``namespace``: the drone the bag
+    recorded (its topics /NAMESPACE/...); the nodes run under it."""
+    map_topic, pose_topic, optional = _names(namespace)
     names = list(dict.fromkeys(names))  # "planner,planner" is one planner
     unknown = [n for n in names if n not in NODE_CLASSES]
     if unknown or not names:
@@ -231,7 +244,8 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
     if not (rate > 0 and math.isfinite(rate)):
         raise ValueError(f"--rate must be a positive number, got {rate}")
     in_bag = bag_topics(bag)  # a missing, truncated or foreign bag fails here, before any node starts
-    config = _seed_from_first_pose(bag, read_bag_config(bag) or {}) if "localizer" in names else (read_bag_config(bag) or {})
+    config = (_seed_from_first_pose(bag, read_bag_config(bag) or {}, pose_topic) if "localizer" in names
+              else (read_bag_config(bag) or {}))
     context = rclpy.Context()
     with _isolated_dds() as domain_id:
         rclpy.init(context=context, domain_id=domain_id)
@@ -240,9 +254,9 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
     executor = SingleThreadedExecutor(context=context)
     t0 = time.monotonic()
     try:
-        nodes = _build_nodes(context, names, config, overrides or {}, factories)
-        inputs, outputs, needs = split_topics(nodes)
-        missing = sorted(t for t in inputs if t not in in_bag and t not in OPTIONAL_INPUTS)
+        nodes = _build_nodes(context, names, config, overrides or {}, factories, namespace)
+        inputs, outputs, needs = split_topics(nodes, map_topic)
+        missing = sorted(t for t in inputs if t not in in_bag and t not in optional)
         if missing:
             raise ValueError(f"{bag} lacks inputs the nodes need: missing topics "
                              + ", ".join(f"{t} ({', '.join(needs[t])})" for t in missing)
@@ -257,7 +271,7 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
             for n in [*nodes, player]:
                 executor.add_node(n)
             _wait_matched(executor, player, nodes, replayed, needs)
-            sent = _play(executor, player, list(read_bag(bag, list(replayed))), rate, quiet_s)
+            sent = _play(executor, player, list(read_bag(bag, list(replayed))), rate, quiet_s, map_topic)
             _drain(executor, 0.05)
         return ReplayResult(Path(out_bag), names, sent, outputs, time.monotonic() - t0,
                             sorted(t for t in inputs if t not in in_bag))
@@ -285,10 +299,10 @@ def _wait_matched(executor: SingleThreadedExecutor, player: _Player, nodes: list
 
 
 def _play(executor: SingleThreadedExecutor, player: _Player, messages: list[BagMessage], rate: float,
-          quiet_s: float) -> dict[str, int]:
+          quiet_s: float, map_topic: str = MAP_TOPIC) -> dict[str, int]:
     """Configuration first (the map, latched), then everything in stamp order, paced by
     ``rate`` on the wall clock; lock-step either way."""
-    messages.sort(key=lambda m: (m.topic != MAP_TOPIC, m.timestamp_ns))
+    messages.sort(key=lambda m: (m.topic != map_topic, m.timestamp_ns))
     sent: dict[str, int] = {}
     if not messages:
         return sent

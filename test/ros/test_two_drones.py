@@ -8,8 +8,10 @@ input the localizer would provide.
 
 from __future__ import annotations
 
+import json
 import threading
 import time
+from pathlib import Path
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
@@ -195,3 +197,28 @@ def test_ros_args_namespace_remap_moves_the_node():
             default.destroy_node()
     finally:
         rclpy.shutdown(context=context)
+
+
+def test_a_bag_of_another_drone_replays_under_its_namespace(tmp_path):
+    # the committed demo bag's first 4 s, re-homed as if /uav2 had flown it (topics and the
+    # recorded topic parameters moved from /skypilot/ to /uav2/)
+    from skypilot.bags import BagWriter, read_bag, read_bag_config, slice_bag
+    from skypilot_bringup.regress_runner import replay
+
+    demo = Path(__file__).resolve().parents[1] / "bags" / "demo_mission"
+    if not demo.is_dir():
+        pytest.skip(f"{demo} not present")
+    short = tmp_path / "short"
+    slice_bag(demo, short, end_s=4.0)
+    config = json.loads(json.dumps(read_bag_config(short)).replace('"/skypilot/', '"/uav2/'))
+    uav2_bag = tmp_path / "uav2"
+    with BagWriter(uav2_bag, "mcap", config) as writer:
+        for m in read_bag(short):
+            writer.write(m.topic.replace("/skypilot/", "/uav2/", 1), m.msgtype, m.timestamp_ns, m.raw)
+    result = replay(uav2_bag, tmp_path / "replayed", ["mapper", "planner"], rate=4.0, namespace="uav2")
+    # every output under /uav2 but the one global /diagnostics
+    assert result.outputs and all(t.startswith("/uav2/") for t in result.outputs if t != "/diagnostics"), result.outputs
+    assert "/uav2/coverage_map" in result.outputs and result.inputs.get("/uav2/pose", 0) > 0, result.inputs
+    # the default drone's nodes find none of their inputs in it, and say which
+    with pytest.raises(ValueError, match="missing topics /skypilot/map"):
+        replay(uav2_bag, tmp_path / "replayed_default", ["mapper", "planner"], rate=4.0)
