@@ -96,7 +96,8 @@ class RadarLocalizerNode(Node):
         self.unmapped_returns = 0
         self.fix_log: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (scan stamp ns, x, y) of each fix
         self.health = Health(self)
-        self.health.set(WARN, "waiting for /skypilot/map, /skypilot/attitude and a prior pose")
+        waiting = ", ".join(self.resolve_topic_name(t) for t in ("map", "attitude"))
+        self.health.set(WARN, f"waiting for {waiting} and a prior pose")
 
         self.pose_pub = self.create_publisher(PoseWithCovarianceStamped, "pose", RELIABLE)
         self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)

@@ -94,7 +94,7 @@ class CoverageMapperNode(Node):
             self.map_pub.publish(occupancy_from_grid(grid, self.header()))
         else:
             self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
-            self.health.set(WARN, "waiting for /skypilot/map")
+            self.health.set(WARN, f"waiting for {self.resolve_topic_name('map')}")
 
     def _declare_perception(self) -> None:
         """Radar perception's parameters (config/planner.yaml lists them with their meaning)."""

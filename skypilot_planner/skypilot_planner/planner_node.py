@@ -107,7 +107,8 @@ class PlannerNode(Node):
         self._pending_instruction: str | None = None
         self._last_instruction_s = -1e9
         self._instruction_timer = None
-        self.health.set(WARN, "waiting for /skypilot/coverage_map and /skypilot/pose",
+        inputs = " and ".join(self.resolve_topic_name(t) for t in ("coverage_map", "pose"))
+        self.health.set(WARN, f"waiting for {inputs}",
                         planner=p("planner"), hard_no_fly=len(no_fly))
         self._last_cell = None
 
