@@ -28,19 +28,28 @@ from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 # Graph plumbing, never recorded by --all.
 PLUMBING = frozenset({"/rosout", "/parameter_events", "/clock"})
 
-# Topics whose publishers in the graph use a non-default QoS; replay offers the same.
-TOPIC_QOS: dict[str, QoSProfile] = {
-    "/skypilot/scan": SENSOR,
-    "/skypilot/attitude": SENSOR,
-    "/skypilot/vehicle_pose": SENSOR,
-    "/skypilot/map": LATCHED,
-    "/skypilot/coverage_map": LATCHED,
-    "/skypilot/coverage_grid": LATCHED,
-    "/skypilot/path_plan": LATCHED,
-    "/skypilot/path": LATCHED,
-    "/skypilot/waypoint": LATCHED,
-    "/skypilot/mission_spec": LATCHED,
+# Topics whose publishers in the graph use a non-default QoS; replay offers the same. Keyed by
+# the name inside the drone's namespace: /skypilot/map and /uav2/map are both latched.
+QOS_BY_NAME: dict[str, QoSProfile] = {
+    "scan": SENSOR,
+    "attitude": SENSOR,
+    "vehicle_pose": SENSOR,
+    "map": LATCHED,
+    "coverage_map": LATCHED,
+    "coverage_grid": LATCHED,
+    "path_plan": LATCHED,
+    "path": LATCHED,
+    "waypoint": LATCHED,
+    "mission_spec": LATCHED,
 }
+# the default drone's full names (as the committed bags hold them)
+TOPIC_QOS: dict[str, QoSProfile] = {f"/skypilot/{name}": qos for name, qos in QOS_BY_NAME.items()}
+
+
+def topic_qos(topic: str, default: QoSProfile | None = RELIABLE) -> QoSProfile | None:
+    """The graph's QoS for ``topic`` in any drone's namespace (``/NS/name``); else ``default``."""
+    ns, _, name = topic.rpartition("/")
+    return QOS_BY_NAME.get(name, default) if ns else default
 
 
 def message_class(msgtype: str) -> type:
@@ -76,7 +85,7 @@ class BagPlayer:
             topic = self.remap.get(m.topic, m.topic)
             if topic not in self.publishers:
                 self.publishers[topic] = node.create_publisher(
-                    message_class(m.msgtype), topic, TOPIC_QOS.get(topic, RELIABLE))
+                    message_class(m.msgtype), topic, topic_qos(topic))
         self.sent = 0
 
     def play(self, spin: Callable[[float], None] | None = None) -> int:
@@ -107,7 +116,7 @@ class BagRecorder:
         """Record one more topic; its QoS: the graph's table, else what its publishers offer."""
         if topic in self.topics:
             return
-        qos = TOPIC_QOS.get(topic)
+        qos = topic_qos(topic, None)
         if qos is None:
             offered = self.node.get_publishers_info_by_topic(topic)
             best_effort = any(i.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT for i in offered)

@@ -29,12 +29,11 @@ from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
 from skypilot_common.names import DEFAULT_NAMESPACE
-from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 
-from skypilot_bringup.bag_tools import TOPIC_QOS, message_class
+from skypilot_bringup.bag_tools import message_class, topic_qos
 from skypilot_bringup.mission_recorder import NOT_RECORDED, graph_topics, type_name
 
 # --nodes name -> the node class, and its ROS name (the key of its parameters in the bag config)
@@ -132,7 +131,7 @@ class _Player(Node):
     def __init__(self, context: Any, inputs: dict[str, str], outputs: dict[str, str], writer: BagWriter) -> None:
         super().__init__("regress_player", context=context)
         self.clock_pub = self.create_publisher(Clock, "/clock", 10)
-        self.pubs = {t: self.create_publisher(message_class(ty), t, TOPIC_QOS.get(t, RELIABLE))
+        self.pubs = {t: self.create_publisher(message_class(ty), t, topic_qos(t))
                      for t, ty in inputs.items()}
         self.writer = writer
         self.sim_ns = 0
@@ -140,7 +139,7 @@ class _Player(Node):
         self.received: dict[str, int] = {}
         for topic, msgtype in outputs.items():
             self.create_subscription(message_class(msgtype), topic, self._recorder(topic, msgtype),
-                                     TOPIC_QOS.get(topic, RELIABLE), raw=True)
+                                     topic_qos(topic), raw=True)
 
     def _recorder(self, topic: str, msgtype: str) -> Callable[[bytes], None]:
         def on_message(raw: bytes) -> None:

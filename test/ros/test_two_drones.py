@@ -222,3 +222,14 @@ def test_a_bag_of_another_drone_replays_under_its_namespace(tmp_path):
     # the default drone's nodes find none of their inputs in it, and say which
     with pytest.raises(ValueError, match="missing topics /skypilot/map"):
         replay(uav2_bag, tmp_path / "replayed_default", ["mapper", "planner"], rate=4.0)
+
+
+def test_bag_tools_give_every_drone_the_graph_qos():
+    # a recorder must subscribe latched to /uav2/map, or it misses the map published before it
+    from skypilot_bringup.bag_tools import TOPIC_QOS, topic_qos
+    from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+
+    assert topic_qos("/uav2/map") is LATCHED and topic_qos("/skypilot/map") is LATCHED
+    assert topic_qos("/uav2/scan") is SENSOR and topic_qos("/fleet/uav3/path_plan") is LATCHED
+    assert topic_qos("/diagnostics") is RELIABLE and topic_qos("/uav2/unknown", None) is None
+    assert TOPIC_QOS["/skypilot/vehicle_pose"] is SENSOR  # the default drone's table, as before
