@@ -163,3 +163,19 @@ def test_motion_prior_predicts_and_gates_by_elapsed_time():
     assert m.predict(5.0) == pytest.approx((0.4, 0.0))  # stale velocity does not extrapolate
     m.update(0.15, 10.0, 0.0)                    # a wild pair caps the speed, keeps the direction
     assert m.predict(0.2)[0] == pytest.approx(10.0 + 4.0 * 0.05)
+
+
+def test_a_fix_inside_a_mapped_obstacle_is_refused():
+    # A drone cannot be inside a wall: a fit that lands there matched the beams to the wrong faces.
+    import numpy as np
+
+    from skypilot.grid import GridMap
+    from skypilot.localization import SignedDistanceField
+    from skypilot.localization.scan_matcher import MatcherConfig, inside_obstacle_m
+
+    obstacles = np.zeros((5, 6), dtype=bool)
+    obstacles[2, 1:4] = True  # the e2e field's bar: cells (1..3, 2), 2 m cells
+    sdf = SignedDistanceField.from_grid(GridMap(obstacles=obstacles, resolution=2.0))
+    assert inside_obstacle_m(sdf, (5.0, 5.0)) > 0.5  # centre of cell (2, 2)
+    assert inside_obstacle_m(sdf, (1.0, 1.0)) == 0.0  # a free cell
+    assert MatcherConfig().max_inside_obstacle_m == 0.25

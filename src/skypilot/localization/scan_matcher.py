@@ -46,6 +46,7 @@ class MatcherConfig:
     range_sigma_m: float = 0.02    # floor of the residual sigma: a perfect fit is not a perfect fix
     unmapped_m: float = 0.5        # residual above this (endpoint deep in the map's free space): an unmapped return
     max_unmapped_ratio: float = 0.6  # more unmapped returns than this share: the scan is refused
+    max_inside_obstacle_m: float = 0.25  # a fix deeper than this inside a mapped obstacle is refused
 
 
 @dataclass(frozen=True)
@@ -101,6 +102,12 @@ def localize(sdf: SignedDistanceField, scan: Scan, yaw: float, prior_xy: tuple[f
     return _solve(sdf, pts, _correlative_seed(sdf, pts, prior, cfg), cfg)
 
 
+def inside_obstacle_m(sdf: SignedDistanceField, xy: tuple[float, float]) -> float:
+    """How deep ``xy`` lies inside a mapped obstacle (metres; 0 outside). Fields that are never
+    negative (``surface="centres"``, lidar maps) always give 0."""
+    return max(0.0, -float(sdf(np.array([xy], dtype=float))[0]))
+
+
 def _fit(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig):
     return least_squares(
         lambda p: sdf(pts + p),
@@ -142,6 +149,11 @@ def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Match
     rmse = float(np.sqrt(np.mean(residuals[inlier] ** 2)))
     if rmse > cfg.max_rmse_m:
         raise LocalizationError(f"scan fits the map poorly: rmse {rmse:.3f} m > {cfg.max_rmse_m} m")
+    depth = inside_obstacle_m(sdf, (float(sol.x[0]), float(sol.x[1])))
+    if depth > cfg.max_inside_obstacle_m:
+        # A drone cannot be inside a wall: such a fit matched a subset of the beams to the wrong
+        # faces (seen in a mission: a fix in the bar of a 6 x 5 field, then false obstacles).
+        raise LocalizationError(f"fix ({sol.x[0]:.2f}, {sol.x[1]:.2f}) is {depth:.2f} m inside an obstacle")
     jac = sdf.gradient(pts[inlier] + sol.x)
     s2 = float(np.sum(residuals[inlier] ** 2) / max(1, n_in - 2))
     # The small ridge keeps an unobservable direction (corridor) at a huge variance, not zero.
