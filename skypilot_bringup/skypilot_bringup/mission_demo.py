@@ -199,7 +199,9 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             _wait(lambda: operator.coverage is not None, 10.0, "the coverage map")
             operator.instruction_pub.publish(String(data=instruction))
             _wait(lambda: bool(operator.spec_json), 10.0, "the mission spec")
-        _wait(lambda: operator.plans > 0, 20.0, "a first plan")
+        # a model's first plan (llm: loaded, then generated on the planner's worker thread) can
+        # take far longer than grounded's 8 ms on a loaded machine
+        _wait(lambda: operator.plans > 0, 20.0 if planner.worker is None else 60.0, "a first plan")
         for name, srv, req in (("mavlink_bridge/takeoff", Takeoff, Takeoff.Request(altitude_m=0.8)),
                                ("mavlink_bridge/start", Trigger, Trigger.Request())):
             res = _call(operator, srv, name, req)
