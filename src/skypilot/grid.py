@@ -407,7 +407,7 @@ def save_map(grid: GridMap, path: str | Path) -> Path:
 
 
 # --- map families ----------------------------------------------------------------------------
-def _shapes(rng: np.random.Generator) -> np.ndarray:
+def obstacle_shape(rng: np.random.Generator) -> np.ndarray:
     """One random obstacle: a 1-3 x 1-3 rectangle or an L (two bars sharing a corner)."""
     if rng.random() < 0.5:
         return np.ones((int(rng.integers(1, 4)), int(rng.integers(1, 4))), dtype=bool)
@@ -442,7 +442,7 @@ def generate_map(
         if family == "scattered":
             shape = np.ones((1, 1), dtype=bool)
         else:
-            shape = _shapes(rng)
+            shape = obstacle_shape(rng)
             extra = count + int(shape.sum()) - target
             if extra > 0:  # trim so the density is hit exactly
                 ys, xs = np.nonzero(shape)

@@ -14,7 +14,7 @@ import zlib
 import numpy as np
 from scipy import ndimage
 
-from skypilot.grid import FAMILIES, Cell, GridError, GridMap
+from skypilot.grid import FAMILIES, Cell, GridError, GridMap, obstacle_shape
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
 
@@ -22,13 +22,7 @@ _FOUR = ndimage.generate_binary_structure(2, 1)
 def _shape(rng: np.random.Generator, family: str) -> np.ndarray:
     if family == "scattered":
         return np.ones((1, 1), dtype=bool)
-    if rng.random() < 0.5:
-        return np.ones((int(rng.integers(1, 4)), int(rng.integers(1, 4))), dtype=bool)
-    h, w = int(rng.integers(2, 5)), int(rng.integers(2, 5))
-    shape = np.zeros((h, w), dtype=bool)
-    shape[:, 0] = True
-    shape[0, :] = True
-    return shape[:: rng.choice([1, -1]), :: rng.choice([1, -1])]
+    return obstacle_shape(rng)  # the Table I families' shapes (same draws)
 
 
 def scale_field(family: str, fraction: float, width: int, height: int, seed: int) -> GridMap:
