@@ -143,7 +143,7 @@ def test_two_namespaced_graphs_never_mix_plans_maps_or_vehicles(two_drones, samp
     for d in (uav1, uav2):
         assert _wait(lambda d=d: d.states and d.states[-1].connected and d.visited() == {d.cell}, 15.0), \
             (d.name, d.visited(), d.states[-1:] and d.states[-1].status_text)
-        assert d.planner.session.pose == d.cell, d.name
+        assert _wait(lambda d=d: d.planner.session.pose == d.cell, 10.0), d.name  # the planner takes the pose after the map
     # the two links are two vehicles on two ports
     assert uav1.sim.url_for_client != uav2.sim.url_for_client
     # only uav1 is told about a no-fly zone; uav2 is told to cover everything
