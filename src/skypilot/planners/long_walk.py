@@ -12,7 +12,7 @@ cells, within a time budget. Hubs for k = 1: every cell, the most promising firs
 probe of each, then deeper searches that only look for paths longer than the best so far, so
 hopeless hubs are cut off by the bound at once); for k = 2: pairs from the best single hubs.
 Without the native library (or with SKYPILOT_NATIVE=0) ``long_walks`` returns None and the
-planner uses its Python search (rotation-extension paths, ``grounded.long_simple_path``).
+planner uses its Python search (rotation-extension paths, ``walks.long_simple_path``).
 """
 
 from __future__ import annotations
