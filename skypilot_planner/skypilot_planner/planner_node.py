@@ -100,6 +100,7 @@ class PlannerNode(Node):
         self.instruction_interval_s = params.number(self, "instruction_min_interval_s", 0.0, 60.0)
         self.frame_id = p("frame_id")
         self.health = Health(self)
+        self.last_plan_msg: PathPlan | None = None  # the last plan published (the service answers with it)
         self._lock = threading.RLock()  # the session: callbacks, the service and the worker share it
         self._planning = threading.Lock()  # one planner computation at a time (planners keep caches)
         self.worker = self._make_worker(str(p("background_planning")), str(p("planner")))
@@ -268,18 +269,24 @@ class PlannerNode(Node):
         with self._lock:
             return self._publish_result(reason, self.session.plan(self.horizon))
 
-    def _plan_in_background(self, reason: str) -> None:
-        """The worker's job: snapshot under the lock, compute without it, adopt under it."""
+    def _plan_outside_lock(self, horizon: int | None, reason: str) -> tuple[PlanResult, PathPlan | None]:
+        """Snapshot under the lock, compute without it (inputs keep arriving), adopt and publish
+        under it (one lock hold, so plans go out in the order they are numbered).
+        Lock order: never take _planning while holding _lock, or the worker could deadlock."""
         with self._lock:
-            inputs = self.session.plan_inputs(self.horizon)
+            inputs = self.session.plan_inputs(horizon)
         if isinstance(inputs, PlanResult):
             with self._lock:
-                self._publish_result(reason, inputs)
-            return
+                return self._publish_result(reason, inputs), None
         with self._planning:
             result = self.session.compute(inputs)
         with self._lock:
-            self._publish_result(reason, self.session.adopt(inputs, result))
+            result = self._publish_result(reason, self.session.adopt(inputs, result))
+            return result, (self.last_plan_msg if result.success else None)
+
+    def _plan_in_background(self, reason: str) -> None:
+        """The worker's job."""
+        self._plan_outside_lock(self.horizon, reason)
 
     def _publish_result(self, reason: str, result: PlanResult) -> PlanResult:
         if not result.success:
@@ -311,6 +318,7 @@ class PlannerNode(Node):
 
     def publish_plan(self, result: PlanResult) -> PathPlan:
         msg = self.to_msg(result)
+        self.last_plan_msg = msg
         self.plan_pub.publish(msg)
         self.path_pub.publish(conversions.path_msg(msg.waypoints, msg.header))
         if result.plan.cells:
@@ -344,24 +352,15 @@ class PlannerNode(Node):
         return self._answer_unlocked(request, response)
 
     def _answer_unlocked(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
-        # With a worker, the lock is not held while the planner computes (inputs keep arriving);
-        # lock order: never take _planning while holding _lock, or the worker could deadlock.
         with self._lock:
             refused = self.adopt_instruction(request.instruction) if request.instruction else None
-            if refused is not None:
-                response.success, response.message = False, f"instruction refused: {refused}"
-                return response
-            inputs = self.session.plan_inputs(int(request.horizon) or self.horizon)
-        if isinstance(inputs, PlanResult):
-            response.success, response.message = False, inputs.message
+        if refused is not None:
+            response.success, response.message = False, f"instruction refused: {refused}"
             return response
-        with self._planning:
-            result = self.session.compute(inputs)
-        with self._lock:
-            result = self.session.adopt(inputs, result)
-            response.success, response.message = result.success, result.message
-            if result.success:
-                response.plan = self.publish_plan(result)
+        result, msg = self._plan_outside_lock(int(request.horizon) or self.horizon, "plan request")
+        response.success, response.message = result.success, result.message
+        if msg is not None:
+            response.plan = msg
         return response
 
 
