@@ -179,3 +179,46 @@ def test_a_fix_inside_a_mapped_obstacle_is_refused():
     assert inside_obstacle_m(sdf, (5.0, 5.0)) > 0.5  # centre of cell (2, 2)
     assert inside_obstacle_m(sdf, (1.0, 1.0)) == 0.0  # a free cell
     assert MatcherConfig().max_inside_obstacle_m == 0.25
+
+
+def test_prior_track_gives_the_estimate_of_the_scans_own_instant():
+    from skypilot.localization.motion import PriorTrack
+
+    track = PriorTrack(horizon_s=1.0, max_extrapolate_s=0.3)
+    assert track.at(0.0) is None and track.newest is None
+    for t in (0.0, 0.1, 0.3, 0.2):  # out of order, as best-effort DDS may deliver
+        track.add(t, 10.0 * t, 1.0)
+    assert track.at(0.1) == (1.0, 1.0)                       # exact stamp
+    assert track.at(0.25) == pytest.approx((2.5, 1.0))       # between two: interpolated
+    assert track.at(0.5) == (3.0, 1.0)                       # a little past the newest: held
+    assert track.at(0.7) is None                             # long past it: stale, no seed
+    assert track.at(-0.1) == (0.0, 1.0)                      # a little before it: the oldest
+    assert track.at(-0.4) is None                            # long before it: no seed
+    track.add(0.3, 5.0, 5.0)                                 # a repeated stamp replaces
+    assert track.at(0.3) == (5.0, 5.0) and track.newest == 0.3
+    track.add(1.25, 0.0, 0.0)                                # the horizon drops what is older than 1 s
+    assert track.at(-0.2) is None and track.at(0.2) == (5.0, 5.0) and track.at(0.3) == (5.0, 5.0)
+
+
+def test_a_scan_that_waited_is_seeded_where_it_was_cast():
+    # The flaky-mission defect: the localizer seeded a scan that waited 0.3 s in its queue with
+    # the autopilot's newest estimate, 1.2 m ahead at 4 m/s, and on the e2e test's 6 x 5 field
+    # of 2 m cells the fit snapped one cell along (28 of 100 cell/heading cases here).
+    # Seeded with the estimate of the scan's own stamp it fixes to centimetres.
+    from skypilot.localization.motion import PriorTrack
+
+    obstacles = np.zeros((5, 6), dtype=bool)
+    obstacles[2, 1:4] = True
+    obstacles[0, 4] = obstacles[4, 0] = True
+    grid = GridMap(obstacles=obstacles, resolution=2.0)
+    sdf = SignedDistanceField.from_grid(grid)
+    x, y, yaw = 5.0, 1.0, 0.0  # centre of cell (2, 0), flying east
+    scan = simulate_scan(grid, x, y, yaw, RadarModel(beams=72), np.random.default_rng(0))
+    track = PriorTrack()
+    for k in range(7):  # 4 m/s east, 20 Hz, from the scan's instant on
+        track.add(k * 0.05, x + 0.2 * k, y)
+    cfg = MatcherConfig(search_radius_m=0.5, min_inlier_ratio=0.8)  # the node's defaults
+    fix = localize(sdf, scan, yaw, track.at(0.0), cfg)
+    assert math.hypot(fix.x - x, fix.y - y) < 0.05
+    stale = localize(sdf, scan, yaw, track.at(track.newest), cfg)  # what the node used to do
+    assert math.hypot(stale.x - x, stale.y - y) > 1.0

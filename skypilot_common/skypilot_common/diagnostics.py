@@ -6,6 +6,8 @@ second drone), so one global /diagnostics tells the drones apart.
 
 from __future__ import annotations
 
+import threading
+
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
@@ -22,18 +24,29 @@ class Health:
         self._pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self._hardware_id = hardware_id
         self.level, self.message, self.values = OK, "starting", {}
+        # set() and publish() may run on two executor threads (a node whose timer has its own
+        # callback group): one status is never half of two
+        self._lock = threading.Lock()
 
     def set(self, level: bytes, message: str, **values: object) -> None:
-        self.level, self.message = level, message
-        self.values.update({k: str(v) for k, v in values.items()})
+        with self._lock:
+            self.level, self.message = level, message
+            self.values.update({k: str(v) for k, v in values.items()})
+
+    def update(self, **values: object) -> None:
+        """More key figures; the level and message stand."""
+        with self._lock:
+            self.values.update({k: str(v) for k, v in values.items()})
 
     def publish(self) -> None:
+        with self._lock:
+            level, message, values = self.level, self.message, list(self.values.items())
         status = DiagnosticStatus(
-            level=self.level,
+            level=level,
             name=f"{status_prefix(self._node.get_namespace())}: {self._node.get_name()}",
-            message=self.message,
+            message=message,
             hardware_id=self._hardware_id,
-            values=[KeyValue(key=k, value=v) for k, v in self.values.items()],
+            values=[KeyValue(key=k, value=v) for k, v in values],
         )
         array = DiagnosticArray(status=[status])
         array.header.stamp = self._node.get_clock().now().to_msg()

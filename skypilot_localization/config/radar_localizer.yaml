@@ -8,10 +8,11 @@ radar_localizer:
     max_rmse_m: 0.25         # reject fixes that fit the map worse than this
     min_beams: 8             # fewer valid returns: no fix
     min_inlier_ratio: 0.8    # share of the returns that must land on the map
-    prior_topic: ""          # "" = seed from the last fix; vehicle_pose = from the autopilot's estimate
+    prior_topic: ""          # "" = seed from the last fix; vehicle_pose = from the autopilot's estimate at the scan's stamp
+    prior_history_s: 2.0     # autopilot estimates kept for scans that waited in the queue
     altitude_m: 0.8          # z of the published pose (the field is planar)
     max_attitude_skew_s: 0.15 # use the attitude stamped nearest the scan; none this close: reject
-    max_jump_m: 1.5          # reject fixes farther than this + max_speed_m_s x elapsed from the last
+    max_jump_m: 1.5          # reject fixes farther than this from the autopilot's estimate (radar only: + max_speed_m_s x elapsed from the last fix)
     max_speed_m_s: 5.0       # top speed: the prior is predicted at constant velocity, bounded by it
     unmapped_m: 0.5          # a return this far inside the map's free space hit something unmapped: left out of the fit
     max_unmapped_ratio: 0.6  # more unmapped returns than this share of the scan: no fix

@@ -7,7 +7,9 @@ planar), /skypilot/map (OccupancyGrid, transient local) and /initialpose
 (PoseWithCovarianceStamped, x/y covariance from the solver) and /diagnostics.
 A scan that gives no trustworthy fix (too few returns, poor fit, no attitude near its stamp, a
 jump beyond ``max_jump_m``) publishes nothing: the last good pose stands and the rejection is
-counted and logged.
+counted and logged. With ``prior_topic`` each scan is seeded with the autopilot's estimate at
+the scan's own stamp (kept for ``prior_history_s``): a scan that waited in the queue was cast
+where the vehicle was, not where it is now.
 
 Beams that hit obstacles the prior map does not know are outliers against its SDF: they are
 left out of the fit and counted (``unmapped_returns`` on /diagnostics). With
@@ -22,16 +24,18 @@ runs the same node under its own (skypilot_common.names).
 from __future__ import annotations
 
 import math
+import threading
 from collections import deque
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
-from skypilot.localization.motion import MotionPrior
+from skypilot.localization.motion import MotionPrior, PriorTrack
 from skypilot.grid import GridMap
 from skypilot.validation import check_origin
 from skypilot_msgs.msg import CoverageMap
@@ -58,11 +62,12 @@ class RadarLocalizerNode(Node):
         self.declare_parameter("min_beams", 8)
         self.declare_parameter("min_inlier_ratio", 0.8)  # share of returns that must land on the map
         # Seed each fix from the autopilot's own estimate (PoseStamped, e.g. /skypilot/vehicle_pose
-        # from the bridge), as AMCL seeds from odometry; "" = from the last radar fix.
+        # from the bridge) at the scan's stamp, as AMCL seeds from odometry; "" = from the last radar fix.
         self.declare_parameter("prior_topic", "")
+        self.declare_parameter("prior_history_s", 2.0)  # estimates kept for scans that waited this long
         self.declare_parameter("altitude_m", 0.8)
         self.declare_parameter("max_attitude_skew_s", 0.15)  # scan and attitude stamps must agree
-        self.declare_parameter("max_jump_m", 1.5)  # plus max_speed x time since the last fix
+        self.declare_parameter("max_jump_m", 1.5)  # from the autopilot's estimate; radar only: plus max_speed x time since the last fix
         self.declare_parameter("max_speed_m_s", 5.0)  # the vehicle's top speed: predicts and gates
         self.declare_parameter("unmapped_m", 0.5)  # residual above this: a return from something not on the map
         self.declare_parameter("max_unmapped_ratio", 0.6)  # more such returns: no fix
@@ -82,6 +87,7 @@ class RadarLocalizerNode(Node):
         self.max_skew_ns = int(num("max_attitude_skew_s", 0.0, 60.0) * 1e9)
         self.motion = MotionPrior(max_speed_m_s=num("max_speed_m_s", 0.0, 100.0, lo_open=True),
                                   max_jump_m=num("max_jump_m", 0.0, 1e4, lo_open=True))
+        self.track = PriorTrack(horizon_s=num("prior_history_s", 0.0, 60.0, lo_open=True)) if p("prior_topic") else None
         self.attitudes: deque[tuple[int, float]] = deque(maxlen=50)  # (stamp ns, yaw)
         prior = (float(p("initial_x")), float(p("initial_y")))
         if not all(map(math.isnan, prior)):  # NaN (both) = wait for /initialpose; else a real position
@@ -100,15 +106,26 @@ class RadarLocalizerNode(Node):
         self.health.set(WARN, f"waiting for {waiting} and a prior pose")
 
         self.pose_pub = self.create_publisher(PoseWithCovarianceStamped, "pose", RELIABLE)
-        self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
-        self.create_subscription(QuaternionStamped, "attitude", self.on_attitude, SENSOR)
+        # Maps too: a radar-perception update that waits behind the scans leaves the SDF without
+        # the obstacle the scans see (the unmapped-obstacle mission stalled in its corner so).
+        self.map_inputs = MutuallyExclusiveCallbackGroup()
+        self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED, callback_group=self.map_inputs)
+        # Attitude and the autopilot's pose have a group of their own: under a multi-threaded
+        # executor a localizer behind on its scans would otherwise never get to them (seen: the
+        # newest prior 90 s old), and each scan needs the ones stamped with its own instant.
+        self.stamped_inputs = MutuallyExclusiveCallbackGroup()
+        self._stamped_lock = threading.Lock()
+        self.create_subscription(QuaternionStamped, "attitude", self.on_attitude, SENSOR,
+                                 callback_group=self.stamped_inputs)
         self.create_subscription(PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose, RELIABLE)
         self.create_subscription(LaserScan, "scan", self.on_scan, SENSOR)
         if p("prior_topic"):
-            self.create_subscription(PoseStamped, p("prior_topic"), self.on_prior, SENSOR)
+            self.create_subscription(PoseStamped, p("prior_topic"), self.on_prior, SENSOR,
+                                     callback_group=self.stamped_inputs)
         if p("map_update_topic"):
-            self.create_subscription(CoverageMap, p("map_update_topic"), self.on_map_update, LATCHED)
-        self.create_timer(1.0, self.health.publish)
+            self.create_subscription(CoverageMap, p("map_update_topic"), self.on_map_update, LATCHED,
+                                     callback_group=self.map_inputs)
+        self.create_timer(1.0, self.health.publish, callback_group=self.map_inputs)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         info = msg.info
@@ -147,15 +164,17 @@ class RadarLocalizerNode(Node):
     def on_attitude(self, msg: QuaternionStamped) -> None:
         yaw = yaw_of(msg.quaternion)
         if math.isfinite(yaw):
-            self.yaw = yaw
-            self.attitudes.append((Time.from_msg(msg.header.stamp).nanoseconds, yaw))
+            with self._stamped_lock:
+                self.yaw = yaw
+                self.attitudes.append((Time.from_msg(msg.header.stamp).nanoseconds, yaw))
 
     def yaw_at(self, stamp_ns: int) -> float | None:
         """The attitude nearest the scan's stamp: a scan taken mid-turn with the heading of
         another instant would fit the map in the wrong place. Unstamped data: the latest."""
-        if stamp_ns == 0 or not self.attitudes or self.attitudes[-1][0] == 0:
-            return self.yaw
-        t, yaw = min(self.attitudes, key=lambda a: abs(a[0] - stamp_ns))
+        with self._stamped_lock:
+            if stamp_ns == 0 or not self.attitudes or self.attitudes[-1][0] == 0:
+                return self.yaw
+            t, yaw = min(self.attitudes, key=lambda a: abs(a[0] - stamp_ns))
         return yaw if abs(t - stamp_ns) <= self.max_skew_ns else None
 
     def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:
@@ -168,21 +187,32 @@ class RadarLocalizerNode(Node):
         self.get_logger().info(f"prior set to ({self.prior[0]:.2f}, {self.prior[1]:.2f}) m")
 
     def on_prior(self, msg: PoseStamped) -> None:
-        t = Time.from_msg(msg.header.stamp).nanoseconds * 1e-9
+        t = Time.from_msg(msg.header.stamp).nanoseconds * 1e-9 or self.get_clock().now().nanoseconds * 1e-9
         xy = (msg.pose.position.x, msg.pose.position.y)
         if not all(map(math.isfinite, xy)):
             self._reject_input("priors", f"prior pose is not finite: {xy}")
             return
         self.prior = xy
-        self.motion.reset(*self.prior, t=t or None)
+        if self.track is not None:
+            with self._stamped_lock:
+                self.track.add(t, *xy)
+
+    def _seed(self, t: float) -> tuple[tuple[float, float], bool]:
+        """Where the scan of instant ``t`` should find the vehicle, and whether that is the
+        autopilot's estimate of the same instant (else: predicted from the last radar fix)."""
+        with self._stamped_lock:
+            at = self.track.at(t) if self.track is not None else None
+        if at is not None:
+            return at, True
+        if not self.motion.known:
+            self.motion.reset(*self.prior)
+        return self.motion.predict(t), False
 
     def on_scan(self, msg: LaserScan) -> None:
         if self.sdf is None or self.yaw is None or self.prior is None:
             return
         stamp_ns = Time.from_msg(msg.header.stamp).nanoseconds
         t = stamp_ns * 1e-9 if stamp_ns else self.get_clock().now().nanoseconds * 1e-9
-        if not self.motion.known:
-            self.motion.reset(*self.prior)
         yaw = self.yaw_at(stamp_ns)
         if yaw is None:
             self._reject("no attitude within max_attitude_skew_s of the scan")
@@ -190,14 +220,21 @@ class RadarLocalizerNode(Node):
         try:
             scan = Scan(ranges=np.asarray(msg.ranges, dtype=float), angle_min=msg.angle_min,
                         angle_increment=msg.angle_increment, range_min=msg.range_min, range_max=msg.range_max)
-            fix = localize(self.sdf, scan, yaw, self.motion.predict(t), self.config)
+            seed, from_autopilot = self._seed(t)
+            fix = localize(self.sdf, scan, yaw, seed, self.config)
         except (ScanError, LocalizationError) as exc:
             self._reject(str(exc))
             return
         except Exception as exc:  # noqa: BLE001 - a malformed scan never stops the node
             self._reject(f"{type(exc).__name__}: {exc}")
             return
-        if not self.motion.accepts(t, fix.x, fix.y):
+        if from_autopilot:
+            off = math.hypot(fix.x - seed[0], fix.y - seed[1])
+            if off > self.motion.max_jump_m:
+                self._reject(f"fix ({fix.x:.2f}, {fix.y:.2f}) is {off:.2f} m from the autopilot's estimate at the "
+                             f"scan's stamp (max_jump_m {self.motion.max_jump_m:.2f})")
+                return
+        elif not self.motion.accepts(t, fix.x, fix.y):
             self._reject(f"fix ({fix.x:.2f}, {fix.y:.2f}) is more than {self.motion.allowed_jump(t):.2f} m "
                          "from the last one (max_jump_m + max_speed_m_s x elapsed)")
             return

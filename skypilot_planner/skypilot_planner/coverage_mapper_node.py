@@ -48,6 +48,9 @@ from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.runner import run_node
 from skypilot_common.names import node_kwargs
 
+MAX_INTERPOLATED_TURN_RAD = 0.1  # a scan between two fixes this far apart in heading is not interpolated
+
+
 class CoverageMapperNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("coverage_mapper", **node_kwargs(kwargs))  # namespace "skypilot" unless given
@@ -217,9 +220,14 @@ class CoverageMapperNode(Node):
         after = min((p for p in self._poses if p[0] > stamp), key=lambda p: p[0], default=None)
         if before is None or after is None or after[0] - before[0] > 5e8:  # more than 0.5 s apart: no bracket
             return None
+        turn = math.remainder(after[3] - before[3], 2 * math.pi)
+        if abs(turn) > MAX_INTERPOLATED_TURN_RAD:
+            # The heading between two fixes across a turn is not their mean (a multirotor turns
+            # on the spot at a corner): beams cast at a guessed heading land in free space and
+            # map obstacles that are not there (seen with a localizer behind on its scans).
+            return None
         w = (stamp - before[0]) / (after[0] - before[0])
-        yaw = before[3] + w * math.remainder(after[3] - before[3], 2 * math.pi)
-        return (before[1] + w * (after[1] - before[1]), before[2] + w * (after[2] - before[2]), yaw)
+        return (before[1] + w * (after[1] - before[1]), before[2] + w * (after[2] - before[2]), before[3] + w * turn)
 
     def _pose_arrived(self, stamp: int, pose) -> None:
         if self.perception is None:
@@ -311,10 +319,10 @@ class CoverageMapperNode(Node):
                             dr=f"{metrics.duplicate_rate:.3f}", cells=len(t.trajectory),
                             obstacle_entries=t.obstacle_entries, **self.perception_values())
         else:
-            self.health.values.update({k: str(v) for k, v in self.perception_values().items()})
+            self.health.update(**self.perception_values())
 
     def on_timer(self) -> None:
-        self.health.values.update({k: str(v) for k, v in self.perception_values().items()})
+        self.health.update(**self.perception_values())
         self.health.publish()
 
 

@@ -243,7 +243,7 @@ class PlannerNode(Node):
             self.update_cell(conversions.cell_of_pose(self.session.grid, msg.pose.pose))
         except ValueError as exc:
             self.rejected.add("poses")
-            self.health.values.update({k: str(v) for k, v in self.rejected.values().items()})
+            self.health.update(**self.rejected.values())
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
         except Exception as exc:  # noqa: BLE001
             self._rejected("poses", f"pose failed: {type(exc).__name__}: {exc}", ERROR)

@@ -181,3 +181,21 @@ def test_scans_without_a_pose_wait_then_are_counted(graph, mapper_graph):
         graph.wait_for(lambda: False, timeout_s=0.02)
     assert graph.wait_for(lambda: mapper.perception.rejected.get("unposed", 0) >= 10)  # 20 wait, the rest counted
     assert mapper.perception.scans == 0 and len(mapper._scans) == 20
+
+
+def test_a_scan_between_two_fixes_is_interpolated_on_a_leg_not_across_a_turn(graph, mapper_graph):
+    # A multirotor turns on the spot at a corner: the heading between a fix before the turn and
+    # one after it is not their mean. A scan mapped at the mean heading put its beams in free
+    # space and mapped false obstacles (the flaky 6 x 5 missions, with a localizer behind).
+    mapper, prior, pose_pub, _scan_pub, _maps, _diag, _occ = mapper_graph
+    _scan, before = _posed(prior, 3.0, 11.0, 400.0, yaw=0.0)
+    _scan, after = _posed(prior, 3.2, 11.0, 400.1, yaw=0.05)
+    for pose in (before, after):
+        pose_pub.publish(pose)
+    assert graph.wait_for(lambda: len(mapper._poses) >= 2)
+    x, y, yaw = mapper._pose_for(int(400.05e9))
+    assert (x, y, yaw) == pytest.approx((3.1, 11.0, 0.025), abs=1e-6)
+    _scan, turned = _posed(prior, 3.2, 11.0, 400.2, yaw=math.pi / 2)
+    pose_pub.publish(turned)
+    assert graph.wait_for(lambda: len(mapper._poses) >= 3)
+    assert mapper._pose_for(int(400.15e9)) is None  # across the turn: waits, then counted unposed
