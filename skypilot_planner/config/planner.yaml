@@ -15,6 +15,7 @@ planner:
     c2: 0.0                      # > 0: stop before back-tracking that costs more DR than it gains CR
     c3: 1.0
     dr_budget: -1.0              # grounded / mission: highest CR whose mission DR stays within this fraction (0.015 = 1.5 %); negative = off
+    search_nodes: 0              # grounded / mission: fixed search effort per plan (kernel nodes), same inputs give the same plans; 0 = time budgets
     instruction: ""              # instruction in force at start (operators publish /skypilot/instruction)
     instruction_min_interval_s: 0.1 # a flood of instructions is coalesced: at most one parsed per interval, the latest wins
     background_planning: auto    # auto: slow planners (llm, mcts) plan on a worker thread, so inputs and /diagnostics keep flowing; on | off

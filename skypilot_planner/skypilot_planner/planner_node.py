@@ -67,6 +67,9 @@ class PlannerNode(Node):
         self.declare_parameter("c2", 0.0)  # weight of DR; 0 = complete coverage whatever it costs
         self.declare_parameter("c3", 1.0)  # weight of compliance E
         self.declare_parameter("dr_budget", -1.0)  # grounded / mission: cap on the mission's DR (fraction, 0.015 = 1.5 %); negative = off
+        # grounded / mission: a fixed search effort (kernel nodes per plan) instead of time budgets,
+        # so the same inputs give the same plans (rosbag regression); 0 = time budgets
+        self.declare_parameter("search_nodes", 0)
         self.declare_parameter("instruction", "")
         self.declare_parameter("model_dir", "")  # planner llm: the model directory, loaded once here at start
         # planner llm, egocentric models: best of this many walks (greedy + sampled, one batch): 1.07 x
@@ -87,6 +90,8 @@ class PlannerNode(Node):
         weights = {"c1": p("c1"), "c2": p("c2"), "c3": p("c3")}  # checked by the session (finite, in range)
         if p("dr_budget") >= 0:  # off by default; the planner refuses a budget outside [0, 1] (with c2 > 0: c1 CR - c2 DR within it)
             weights["dr_budget"] = float(p("dr_budget"))
+        if params.integer(self, "search_nodes", 0, 10**9):
+            weights["search_nodes"] = int(p("search_nodes"))
         if p("model_dir"):
             weights["model"] = str(p("model_dir"))  # planner llm: loaded once, here at start
             weights["samples"] = params.integer(self, "llm_samples", 1, 64)
