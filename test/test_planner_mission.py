@@ -378,6 +378,66 @@ def test_priced_duplicates_may_stop_early_but_never_score_worse() -> None:
     assert plan.score >= full_q - 1e-9 and len(plan.cells) <= len(full.cells) + 5
 
 
+# --- fixed search effort (search_nodes): the same inputs give the same plan -------------------------
+DEMO = "cover the whole field, never enter the no-fly zone at (6, 1)"
+
+
+def _mid_mission(grid: GridMap) -> tuple[CoverageState, tuple[int, int]]:
+    """Coverage after the first 20 cells of the demo's walk, the drone one cell off it (a replan)."""
+    spec = parse_instruction(DEMO, grid.width, grid.height)
+    walk = [(0, 0), *MissionPlanner(search_nodes=1000).plan(grid, None, (0, 0), spec=spec).cells]
+    cov = CoverageState.from_trajectory(grid, walk[:20])
+    off = next(n for n in grid.neighbours(walk[19]) if n not in walk[:21] and n not in spec.avoid_cells())
+    cov.visit(off)
+    return cov, off
+
+
+@pytest.mark.parametrize("instruction", [DEMO, OUTDOOR, None])
+def test_search_nodes_gives_the_same_plan_twice_whatever_the_clock(instruction, sample_map) -> None:
+    grid = load_map(sample_map)
+    spec = parse_instruction(instruction, grid.width, grid.height) if instruction else None
+    cov, start = _mid_mission(grid)
+    # a budget of 1 ns would end a time-budgeted search after one descent, 5 s would let it run
+    # all its kicks: with search_nodes the counts decide, so all three plans are one plan
+    plans = [make_planner("mission", search_nodes=1000, time_budget_s=t).plan(grid, cov, start, spec=spec)
+             for t in (1e-9, 5.0, None)]
+    assert plans[0].cells == plans[1].cells == plans[2].cells and plans[0].cells
+    assert plans[0].score == plans[1].score == plans[2].score
+    assert validate_plan(grid, start, plans[0].cells) == []
+    if spec is None:  # grounded answered, with the fixed effort passed on
+        assert plans[0].cells == GroundedPlanner(search_nodes=1000, time_budget_s=1e-9).plan(grid, cov, start).cells
+    # and as good as the time-budgeted search on the same replan (the demo's field)
+    timed = make_planner("mission").plan(grid, cov, start, spec=spec)
+    assert len(plans[0].cells) <= len(timed.cells) + 1
+
+
+def test_the_effort_reaches_every_stage_search() -> None:
+    # no kicks at all (effort_kicks=0 -> one per stage) vs 300: the kicks are what the stages
+    # search with, so the counts, not a clock, shape the walk
+    spec = parse_instruction(OUTDOOR, 10, 10)
+    grid = generate_map("blocks", "medium", 10, 10, seed=5)
+    start = grid.free_cells()[0]
+    a = MissionPlanner(search_nodes=1, effort_kicks=0, restarts=1).plan(grid, None, start, spec=spec)
+    b = MissionPlanner(search_nodes=1, effort_kicks=0, restarts=1).plan(grid, None, start, spec=spec)
+    c = MissionPlanner(search_nodes=1, effort_kicks=3000).plan(grid, None, start, spec=spec)
+    assert a.cells == b.cells
+    assert len(c.cells) <= len(a.cells)
+
+
+def test_search_nodes_is_checked_and_reaches_the_session() -> None:
+    from skypilot.session import PlanningSession
+
+    assert make_planner("mission", search_nodes=1000).search_nodes == 1000
+    for bad in (0, -3, 2.5, True):
+        with pytest.raises(ValueError, match="search_nodes must be a positive integer"):
+            make_planner("mission", search_nodes=bad)
+    with pytest.raises(ValueError, match="effort_cap_s"):
+        MissionPlanner(search_nodes=10, effort_cap_s=0.0)
+    # the planner node passes search_nodes through the session: it must not be dropped for mission
+    session = PlanningSession("mission", planner_params={"search_nodes": 500})
+    assert session.planner.search_nodes == 500  # type: ignore[union-attr]
+
+
 def test_a_full_plan_is_fast_enough() -> None:
     grid = generate_map("scattered", "dense", 10, 10, seed=0)
     spec = parse_instruction(OUTDOOR, 10, 10)

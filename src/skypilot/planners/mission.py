@@ -45,6 +45,11 @@ the stage boundary (or CR/DR stop) that scores best.
 Receding horizon: each call plans the remaining tasks from ``coverage``. When the drone flew
 the first cell of the previous plan and nothing else changed, the rest of that walk is
 reused (a replan costs well under a millisecond and the walk does not flip-flop).
+
+Search effort: by default each stage's tour search runs for its share of a time budget
+(anytime: a loaded machine finds a different walk). ``search_nodes`` fixes it instead (each
+stage: ``restarts`` descents and its share of ``effort_kicks`` kicks; spec=None: grounded's
+``search_nodes``), so the same inputs give the same plan, as a rosbag replay needs.
 """
 
 from __future__ import annotations
@@ -167,6 +172,13 @@ class MissionPlanner:
     restarts: int = 3
     kicks: int = 10_000  # the time budget ends the search first
     time_budget_s: float | None = None  # whole plan; None = auto (8 ms on 10 x 10, more on big maps)
+    # Fixed search effort instead of time budgets (rosbag replays: the same inputs give the same
+    # plan). Set: every stage's tour search runs ``restarts`` descents and its share of
+    # ``effort_kicks`` kicks, the clock only caps the whole plan at ``effort_cap_s``; spec=None
+    # passes it to grounded (its kernel-node budget). None = time budgets.
+    search_nodes: int | None = None
+    effort_kicks: int = 300  # search_nodes set: ILS kicks of one plan, shared by its stages by their cells
+    effort_cap_s: float = 1.0  # search_nodes set: wall-clock safety cap of one plan's search
     min_stage_budget_s: float = 0.001
     reuse_walk: bool = True  # receding horizon: keep the previous walk when the drone followed it
     seed: int = 0
@@ -177,6 +189,13 @@ class MissionPlanner:
 
     def __post_init__(self) -> None:
         self.dr_budget = check_dr_budget(self.dr_budget)
+        if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int)
+                                              or self.search_nodes < 1):
+            raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
+        if isinstance(self.effort_kicks, bool) or not isinstance(self.effort_kicks, int) or self.effort_kicks < 0:
+            raise ValueError(f"effort_kicks must be a non-negative integer, got {self.effort_kicks!r}")
+        if not (isinstance(self.effort_cap_s, (int, float)) and math.isfinite(self.effort_cap_s) and self.effort_cap_s > 0):
+            raise ValueError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
         for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost", "rapid_cost",
                       "out_of_turn_cost"):
             v = getattr(self, label)
@@ -258,8 +277,9 @@ class MissionPlanner:
     # --- spec=None: grounded, unchanged ---------------------------------------------------------
     def _plain(self, grid: GridMap, coverage: CoverageState | None, start: Cell, horizon: int | None, no_fly: frozenset[Cell]) -> Plan:
         if self._grounded is None:
+            effort = {} if self.search_nodes is None else {"search_nodes": self.search_nodes, "effort_cap_s": self.effort_cap_s}
             self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, dr_budget=self.dr_budget, time_budget_s=self.time_budget_s, seed=self.seed,
-                                             allow_unreachable=self.allow_unreachable, **self.grounded_params)
+                                             allow_unreachable=self.allow_unreachable, **{**effort, **self.grounded_params})
         plan = self._grounded.plan(grid, coverage, start, spec=None, horizon=horizon, no_fly=no_fly)
         pts = [(float(c[0]), float(c[1])) for c in [plan.start or start, *plan.cells]]
         plan.extras = {**plan.extras, "waypoints": pts, "waypoint_index": list(range(len(pts)))}
@@ -315,8 +335,8 @@ class MissionPlanner:
                 w = self._weights(kind, visits, mask, other_rapid, dense=st.kind is DirectiveKind.FOCUS)
                 G = csr_matrix((w[cols].astype(np.float64), (rows, cols)), shape=(n, n))
                 bias = self._bias(G, goal, n)
-                share = max(self.min_stage_budget_s, budget * targets.size / max(total, 1))
-                leg = self._stage_walk(G, cur, targets, bias, rng, time.perf_counter() + share)
+                kicks, deadline = self._stage_effort(budget, targets.size, total, t0)
+                leg = self._stage_walk(G, cur, targets, bias, rng, deadline, kicks)
             if not leg:
                 continue
             walk += leg
@@ -381,8 +401,17 @@ class MissionPlanner:
             leg.append(v)
         return leg
 
+    def _stage_effort(self, budget: float, targets: int, total: int, t0: float) -> tuple[int, float]:
+        """(kicks, deadline) of one stage's tour search: its share of the plan's time budget,
+        or, with ``search_nodes``, its share of ``effort_kicks`` (counts end the search, so the
+        same inputs give the same walk) under the whole plan's safety cap."""
+        share = targets / max(total, 1)
+        if self.search_nodes is None:
+            return self.kicks, time.perf_counter() + max(self.min_stage_budget_s, budget * share)
+        return max(1, round(self.effort_kicks * share)), t0 + self.effort_cap_s
+
     def _stage_walk(self, G: csr_matrix, cur: int, targets: np.ndarray, bias: np.ndarray,
-                    rng: np.random.Generator, deadline: float) -> list[int]:
+                    rng: np.random.Generator, deadline: float, kicks: int) -> list[int]:
         """Open tour from ``cur`` over ``targets`` on the weighted metric, expanded to nodes."""
         nodes = np.concatenate(([cur], targets)).astype(np.int64)
         dist, pred = dijkstra(G, directed=True, indices=nodes, return_predecessors=True)
@@ -400,7 +429,7 @@ class MissionPlanner:
         for g in nodes:
             adj.append(np.array([loc[int(j)] for j in indices[indptr[g]:indptr[g + 1]] if int(j) in loc], dtype=np.int64))
         deg = np.array([len(a) for a in adj], dtype=np.int64)
-        order = search_order(D, adj, deg, rng, self.restarts, self.kicks, deadline)
+        order = search_order(D, adj, deg, rng, self.restarts, kicks, deadline)
         out: list[int] = []
         prev = 0
         for i in order[1:]:
