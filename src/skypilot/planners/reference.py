@@ -71,6 +71,181 @@ def _euler_trail(n: int, edges: list[tuple[int, int]], mult: np.ndarray, start: 
     return trail
 
 
+@dataclass
+class _Model:
+    """The MILP of one covering-walk problem: variables x_e (E, 0..2), y_v (n, int >= 0) and
+    z_v (n, binary: the walk ends at v), the fixed constraints and the cuts added so far."""
+
+    n: int
+    s: int  # local id of the start
+    req: np.ndarray  # (n,) bool: must be visited
+    edges: list[tuple[int, int]]
+    ea: np.ndarray  # (E, 2) edge ends
+    cons: list[LinearConstraint]
+    cuts: list[np.ndarray]  # rows: sum of x over the cut + [end inside] >= 2
+    c: np.ndarray
+    lb: np.ndarray
+    ub: np.ndarray
+    integrality: np.ndarray
+
+    @property
+    def E(self) -> int:
+        return len(self.edges)
+
+    @property
+    def nv(self) -> int:
+        return self.E + 2 * self.n
+
+    def cut_row(self, group: np.ndarray) -> np.ndarray:
+        E, n = self.E, self.n
+        inside = np.zeros(n, dtype=bool)
+        inside[group] = True
+        row = np.zeros(self.nv)
+        row[:E][inside[self.ea[:, 0]] != inside[self.ea[:, 1]]] = 1.0
+        row[E + n :][inside] = 1.0
+        return row
+
+    def open_groups(self, xe: np.ndarray, thresh: float) -> list[np.ndarray]:
+        """Components of {e: x_e > thresh} that hold required cells but not the start."""
+        n, ea = self.n, self.ea
+        keep = xe > thresh
+        g = coo_matrix((np.ones(int(keep.sum())), (ea[keep, 0], ea[keep, 1])), shape=(n, n))
+        _, label = connected_components(g, directed=False)
+        return [np.flatnonzero(label == lab) for lab in np.unique(label) if lab != label[self.s] and self.req[label == lab].any()]
+
+    def constraints(self) -> list[LinearConstraint]:
+        return self.cons + ([LinearConstraint(vstack([coo_matrix(np.array(self.cuts))]), 2.0, np.inf)] if self.cuts else [])
+
+
+def _build_model(n: int, s: int, req: np.ndarray, edges: list[tuple[int, int]]) -> _Model:
+    """Objective, bounds, parity, one-end and singleton-cut constraints (no connectivity cuts yet)."""
+    E = len(edges)
+    nv = E + 2 * n
+    c = np.zeros(nv)
+    c[:E] = 1.0
+    lb = np.zeros(nv)
+    ub = np.concatenate([np.full(E, 2.0), np.full(n, np.inf), np.ones(n)])
+    integrality = np.ones(nv)
+    ea = np.array(edges)
+    # incidence: deg(v) = sum of x over incident edges
+    inc = coo_matrix((np.ones(2 * E), (np.concatenate([ea[:, 0], ea[:, 1]]), np.tile(np.arange(E), 2))), shape=(n, E)).tocsr()
+    # parity: deg - 2y - z = 0 (v != s); deg(s) - 2y + z = 1
+    zsign = np.where(np.arange(n) == s, 1.0, -1.0)
+    parity = coo_matrix(np.hstack([inc.toarray(), -2 * np.eye(n), np.diag(zsign)]))
+    rhs = np.where(np.arange(n) == s, 1.0, 0.0)
+    cons = [LinearConstraint(parity, rhs, rhs)]
+    one_end = np.zeros(nv)
+    one_end[E + n :] = 1.0
+    cons.append(LinearConstraint(one_end[None, :], 1.0, 1.0))
+    # singleton cuts deg(v) + z_v >= 2 for required v != s (LP strength; implied for integers)
+    rows = [v for v in range(n) if req[v] and v != s]
+    single = coo_matrix(np.hstack([inc.toarray()[rows], np.zeros((len(rows), n)), np.eye(n)[rows]]))
+    cons.append(LinearConstraint(single, 2.0, np.inf))
+    return _Model(n, s, req, edges, ea, cons, [], c, lb, ub, integrality)
+
+
+def _seed_cuts(closure: Closure, comp: np.ndarray, m: _Model) -> None:
+    """Cuts that kill the usual small subtours up front: a doubled edge (2 cells) and a 2 x 2 loop."""
+    index_of = {int(g): i for i, g in enumerate(comp)}
+    seeds: list[list[int]] = [[a, b] for a, b in m.edges]
+    for gc in comp:
+        x, y = closure.cells[int(gc)]
+        quad = [closure.index.get(c) for c in ((x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1))]
+        if all(q is not None and q in index_of for q in quad):
+            seeds.append([index_of[q] for q in quad])  # type: ignore[index]
+    for sg in seeds:
+        if m.s in sg or not m.req[sg].any():
+            continue
+        m.cuts.append(m.cut_row(np.array(sg)))
+
+
+@dataclass
+class _Bound:
+    """The search's progress: the best proved lower bound and the MILP rounds solved."""
+
+    lower: int = 0
+    rounds: int = 0
+
+
+def _lp_rounds(m: _Model, bound: _Bound, t0: float, time_limit_s: float, upper_bound: int | None) -> bool:
+    """Phase 1: LP relaxation + component cuts at a few thresholds (cheap, strengthens phase 2).
+    True when the bound already proves ``upper_bound`` optimal."""
+    E, n, nv = m.E, m.n, m.nv
+    for _ in range(60):
+        if time.perf_counter() - t0 > time_limit_s * 0.3:
+            break
+        res = milp(m.c, constraints=m.constraints(), integrality=np.zeros(nv), bounds=(m.lb, m.ub), options={"disp": False})
+        if res.status != 0 or res.x is None:
+            break
+        bound.lower = max(bound.lower, int(np.ceil(res.fun - 1e-6)))
+        if upper_bound is not None and bound.lower >= upper_bound:
+            return True
+        xe, zz = res.x[:E], res.x[E + n :]
+        added = 0
+        seen: set[bytes] = set()
+        for thresh in (1e-6, 0.3, 0.7, 0.99):
+            for grp in m.open_groups(xe, thresh):
+                key = grp.tobytes()
+                if key in seen:
+                    continue
+                seen.add(key)
+                row = m.cut_row(grp)
+                if row[:E] @ xe + zz[grp].sum() < 2.0 - 1e-6:
+                    m.cuts.append(row)
+                    added += 1
+        bound.rounds += 1
+        if not added:
+            break
+    return False
+
+
+def _integer_rounds(m: _Model, bound: _Bound, t0: float, time_limit_s: float, upper_bound: int | None) -> np.ndarray | bool:
+    """Phase 2: integer rounds with lazy component cuts. The edge multiplicities of a connected
+    optimum, True when the bound proves ``upper_bound`` optimal, False when time or the
+    solver ran out first."""
+    E = m.E
+    while True:
+        bound.rounds += 1
+        left = time_limit_s - (time.perf_counter() - t0)
+        if left <= 0.05:
+            return False
+        res = milp(m.c, constraints=m.constraints(), integrality=m.integrality, bounds=(m.lb, m.ub),
+                   options={"time_limit": left, "disp": False})
+        dual = getattr(res, "mip_dual_bound", None)
+        if res.status == 0 and res.x is not None:
+            bound.lower = max(bound.lower, int(np.ceil(res.fun - 1e-6)))
+        elif dual is not None and np.isfinite(dual):
+            bound.lower = max(bound.lower, int(np.ceil(dual - 1e-6)))
+        if upper_bound is not None and bound.lower >= upper_bound:
+            return True
+        if res.status != 0 or res.x is None:
+            if upper_bound is not None and res.status == 2:  # infeasible under the cap: the cap is optimal
+                bound.lower = upper_bound
+                return True
+            return False
+        x = np.rint(res.x[:E]).astype(int)
+        bad = m.open_groups(x.astype(float), 0.5)
+        if not bad:
+            return x
+        m.cuts.extend(m.cut_row(g) for g in bad)
+
+
+def _local_problem(closure: Closure, start: int, required: Sequence[int] | None) -> tuple[np.ndarray, np.ndarray, int]:
+    """(start's component as closure ids, required mask over it, the start's local id)."""
+    comp = closure.component(start)
+    local = {int(g): i for i, g in enumerate(comp)}
+    req = np.zeros(len(comp), dtype=bool)
+    if required is None:
+        req[:] = True
+    else:
+        for g in required:
+            if int(g) in local:
+                req[local[int(g)]] = True
+    s = local[start]
+    req[s] = True
+    return comp, req, s
+
+
 def min_covering_walk(
     closure: Closure,
     start: int,
@@ -84,141 +259,31 @@ def min_covering_walk(
     grounded plan's, node ids ``upper_walk`` start first) prunes the search, is returned when the
     bound proves it optimal, and gives the gap if the time limit hits."""
     t0 = time.perf_counter()
-    comp = closure.component(start)
-    local = {int(g): i for i, g in enumerate(comp)}
+    comp, req, s = _local_problem(closure, start, required)
     n = len(comp)
-    req = np.zeros(n, dtype=bool)
-    if required is None:
-        req[:] = True
-    else:
-        for g in required:
-            if int(g) in local:
-                req[local[int(g)]] = True
-    s = local[start]
-    req[s] = True
     if n == 1 or req.sum() == 1:
         return ReferenceResult([start], 0, 0, True, 0, time.perf_counter() - t0)
+    local = {int(g): i for i, g in enumerate(comp)}
     edges = [(i, local[j]) for i, g in enumerate(comp) for j in closure.neighbours[int(g)] if local.get(j, -1) > i]
-    E = len(edges)
-    # variables: x_e (E, 0..2), y_v (n, int >= 0), z_v (n, binary)
-    nv = E + 2 * n
-    c = np.zeros(nv)
-    c[:E] = 1.0
-    lb = np.zeros(nv)
-    ub = np.concatenate([np.full(E, 2.0), np.full(n, np.inf), np.ones(n)])
-    integrality = np.ones(nv)
-    ea = np.array(edges)
-    # incidence: deg(v) = sum of x over incident edges
-    inc = coo_matrix((np.ones(2 * E), (np.concatenate([ea[:, 0], ea[:, 1]]), np.tile(np.arange(E), 2))), shape=(n, E)).tocsr()
-    ident = coo_matrix((np.ones(n), (np.arange(n), np.arange(n))), shape=(n, n))
-    # parity: deg - 2y - z = 0 (v != s); deg(s) - 2y + z = 1
-    zsign = np.where(np.arange(n) == s, 1.0, -1.0)
-    parity = coo_matrix(np.hstack([inc.toarray(), -2 * np.eye(n), np.diag(zsign)]))
-    rhs = np.where(np.arange(n) == s, 1.0, 0.0)
-    cons = [LinearConstraint(parity, rhs, rhs)]
-    one_end = np.zeros(nv)
-    one_end[E + n :] = 1.0
-    cons.append(LinearConstraint(one_end[None, :], 1.0, 1.0))
-    # singleton cuts deg(v) + z_v >= 2 for required v != s (LP strength; implied for integers)
-    rows = [v for v in range(n) if req[v] and v != s]
-    single = coo_matrix(np.hstack([inc.toarray()[rows], np.zeros((len(rows), n)), np.eye(n)[rows]]))
-    cons.append(LinearConstraint(single, 2.0, np.inf))
-    del ident
-    cuts: list[np.ndarray] = []
-    # seed cuts that kill the usual small subtours: a doubled edge (2 cells) and a 2 x 2 loop
-    index_of = {int(g): i for i, g in enumerate(comp)}
-    seeds: list[list[int]] = [[a, b] for a, b in edges]
-    for gc in comp:
-        x, y = closure.cells[int(gc)]
-        quad = [closure.index.get(c) for c in ((x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1))]
-        if all(q is not None and q in index_of for q in quad):
-            seeds.append([index_of[q] for q in quad])  # type: ignore[index]
-    for sg in seeds:
-        if s in sg or not req[sg].any():
-            continue
-        inside = np.zeros(n, dtype=bool)
-        inside[sg] = True
-        row = np.zeros(nv)
-        row[:E][inside[ea[:, 0]] != inside[ea[:, 1]]] = 1.0
-        row[E + n :][inside] = 1.0
-        cuts.append(row)
-    def cut_row(group: np.ndarray) -> np.ndarray:
-        inside = np.zeros(n, dtype=bool)
-        inside[group] = True
-        row = np.zeros(nv)
-        row[:E][inside[ea[:, 0]] != inside[ea[:, 1]]] = 1.0
-        row[E + n :][inside] = 1.0
-        return row
-
-    def open_groups(xe: np.ndarray, thresh: float) -> list[np.ndarray]:
-        """Components of {e: x_e > thresh} that hold required cells but not the start."""
-        keep = xe > thresh
-        g = coo_matrix((np.ones(int(keep.sum())), (ea[keep, 0], ea[keep, 1])), shape=(n, n))
-        _, label = connected_components(g, directed=False)
-        return [np.flatnonzero(label == lab) for lab in np.unique(label) if lab != label[s] and req[label == lab].any()]
-
-    def constraints() -> list[LinearConstraint]:
-        return cons + ([LinearConstraint(vstack([coo_matrix(np.array(cuts))]), 2.0, np.inf)] if cuts else [])
-
-    best_lb = 0
-    rounds = 0
+    m = _build_model(n, s, req, edges)
+    _seed_cuts(closure, comp, m)
+    bound = _Bound()
     if upper_bound is not None:
-        cap = np.zeros(nv)
-        cap[:E] = 1.0
-        cons.append(LinearConstraint(cap[None, :], 0.0, float(upper_bound)))  # prune: no worse than known
-    # phase 1: LP relaxation + component cuts at a few thresholds (cheap, strengthens phase 2)
-    for _ in range(60):
-        if time.perf_counter() - t0 > time_limit_s * 0.3:
-            break
-        res = milp(c, constraints=constraints(), integrality=np.zeros(nv), bounds=(lb, ub), options={"disp": False})
-        if res.status != 0 or res.x is None:
-            break
-        best_lb = max(best_lb, int(np.ceil(res.fun - 1e-6)))
-        if upper_bound is not None and best_lb >= upper_bound:
-            return ReferenceResult(list(upper_walk or []), upper_bound, best_lb, True, rounds, time.perf_counter() - t0)
-        xe, zz = res.x[:E], res.x[E + n :]
-        added = 0
-        seen: set[bytes] = set()
-        for thresh in (1e-6, 0.3, 0.7, 0.99):
-            for grp in open_groups(xe, thresh):
-                key = grp.tobytes()
-                if key in seen:
-                    continue
-                seen.add(key)
-                row = cut_row(grp)
-                if row[:E] @ xe + zz[grp].sum() < 2.0 - 1e-6:
-                    cuts.append(row)
-                    added += 1
-        rounds += 1
-        if not added:
-            break
-    # phase 2: integer rounds with lazy component cuts
-    while True:
-        rounds += 1
-        left = time_limit_s - (time.perf_counter() - t0)
-        if left <= 0.05:
-            break
-        res = milp(c, constraints=constraints(), integrality=integrality, bounds=(lb, ub), options={"time_limit": left, "disp": False})
-        bound = getattr(res, "mip_dual_bound", None)
-        if res.status == 0 and res.x is not None:
-            best_lb = max(best_lb, int(np.ceil(res.fun - 1e-6)))
-        elif bound is not None and np.isfinite(bound):
-            best_lb = max(best_lb, int(np.ceil(bound - 1e-6)))
-        if upper_bound is not None and best_lb >= upper_bound:
-            return ReferenceResult(list(upper_walk or []), upper_bound, best_lb, True, rounds, time.perf_counter() - t0)
-        if res.status != 0 or res.x is None:
-            if upper_bound is not None and res.status == 2:  # infeasible under the cap: the cap is optimal
-                return ReferenceResult(list(upper_walk or []), upper_bound, upper_bound, True, rounds, time.perf_counter() - t0)
-            break
-        x = np.rint(res.x[:E]).astype(int)
-        bad = open_groups(x.astype(float), 0.5)
-        if not bad:
-            walk = _euler_trail(n, edges, x, s)
-            return ReferenceResult([int(comp[v]) for v in walk], int(x.sum()), int(x.sum()), True, rounds, time.perf_counter() - t0)
-        cuts.extend(cut_row(g) for g in bad)
+        cap = np.zeros(m.nv)
+        cap[: m.E] = 1.0
+        m.cons.append(LinearConstraint(cap[None, :], 0.0, float(upper_bound)))  # prune: no worse than known
+    proved = _lp_rounds(m, bound, t0, time_limit_s, upper_bound)
+    found = proved or _integer_rounds(m, bound, t0, time_limit_s, upper_bound)
+    if found is True:  # the known walk is optimal
+        assert upper_bound is not None
+        return ReferenceResult(list(upper_walk or []), upper_bound, bound.lower, True, bound.rounds, time.perf_counter() - t0)
+    if isinstance(found, np.ndarray):
+        walk = _euler_trail(n, edges, found, s)
+        return ReferenceResult([int(comp[v]) for v in walk], int(found.sum()), int(found.sum()), True, bound.rounds,
+                               time.perf_counter() - t0)
     length = upper_bound
-    ok = length is not None and length <= best_lb
-    return ReferenceResult(list(upper_walk or []) if ok else [], length, best_lb, ok, rounds, time.perf_counter() - t0)
+    ok = length is not None and length <= bound.lower
+    return ReferenceResult(list(upper_walk or []) if ok else [], length, bound.lower, ok, bound.rounds, time.perf_counter() - t0)
 
 
 @dataclass
