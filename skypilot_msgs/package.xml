@@ -3,7 +3,7 @@
 <package format="3">
   <name>skypilot_msgs</name>
   <version>0.1.0</version>
-  <description>Messages and services of the Skypilot coverage-search graph.</description>
+  <description>Messages, services and actions of the Skypilot coverage-search graph.</description>
   <maintainer email="dev@skypilot-robotics.org">Skypilot developers</maintainer>
   <license>Apache-2.0</license>
 
@@ -11,6 +11,8 @@
   <buildtool_depend>rosidl_default_generators</buildtool_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>builtin_interfaces</depend>
+  <depend>action_msgs</depend>
   <exec_depend>rosidl_default_runtime</exec_depend>
   <member_of_group>rosidl_interface_packages</member_of_group>
 
