@@ -7,11 +7,12 @@ import time
 from typing import Any
 
 from rclpy.node import Node
-from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_int, check_number
+from skypilot.validation import SizeLimits, check_int, check_number
 
 from skypilot_common.diagnostics import ERROR
+from skypilot_common.parameters import LIMIT_SPECS, declare, limits_from
 
-LIMIT_PARAMETERS = ("max_cells_per_side", "max_cells", "max_memory_mb")
+LIMIT_PARAMETERS = tuple(s.name for s in LIMIT_SPECS)
 
 
 def number(node: Node, name: str, lo: float | None = None, hi: float | None = None, **kw: Any) -> float:
@@ -23,11 +24,9 @@ def integer(node: Node, name: str, lo: int | None = None, hi: int | None = None)
 
 
 def declare_limits(node: Node) -> SizeLimits:
-    """``max_cells_per_side``, ``max_cells``, ``max_memory_mb``: the biggest map this node takes."""
-    node.declare_parameter("max_cells_per_side", DEFAULT_LIMITS.max_cells_per_side)
-    node.declare_parameter("max_cells", DEFAULT_LIMITS.max_cells)
-    node.declare_parameter("max_memory_mb", float(DEFAULT_LIMITS.max_memory_mb))
-    return SizeLimits.from_mapping({k: node.get_parameter(k).value for k in LIMIT_PARAMETERS}, "node parameters")
+    """``max_cells_per_side``, ``max_cells``, ``max_memory_mb``: the biggest map this node takes
+    (declared from ``parameters.LIMIT_SPECS``, read-only, with their ranges)."""
+    return limits_from(declare(node, LIMIT_SPECS))
 
 
 class RejectCounter:
