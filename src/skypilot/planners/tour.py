@@ -11,6 +11,7 @@ reversal) and re-improve while the budget lasts (iterated local search).
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import numpy as np
 
@@ -46,7 +47,11 @@ def tour_length(order: np.ndarray, dist: np.ndarray) -> int:
     return int(dist[order[:-1], order[1:]].sum())
 
 
-def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) -> list[tuple[int, tuple]]:
+Move = tuple[int, tuple]  # (delta, move in positions of the current P)
+Dist = Callable[[np.ndarray, np.ndarray], np.ndarray]  # vectorised distance lookup
+
+
+def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) -> list[Move]:
     """Improving 2-opt / Or-opt moves for the path P (P[0] fixed, P[-1] the dummy), best few
     of each family, as (delta, move) with positions of the current P.
 
@@ -57,7 +62,6 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     N = len(P)
     W = D.shape[0]
     Df = D.ravel()
-    found: list[tuple[int, tuple]] = []  # a few good moves per family, for batch application
 
     def d(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         return Df[a * W + b]
@@ -65,21 +69,35 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     edge_len = d(P[:-1], P[1:])  # edge k = (P[k], P[k+1]), k = 0..N-2
     T = np.flatnonzero(edge_len != 1)  # transits and the free end (cost 0 to the dummy)
     if T.size == 0:
+        return []
+    found = _two_opt_moves(P, edge_len, T, d)  # a few good moves per family, for batch application
+    if N < 4:
         return found
-    # 2-opt: remove edges k (a transit) and m (any, |k - m| >= 2); add (P[k], P[m]), (P[k+1], P[m+1])
+    found += _pocket_moves(P, pos, edge_len, T, cand, d)
+    found += _short_segment_moves(P, edge_len, T, d)
+    return found
+
+
+def _two_opt_moves(P: np.ndarray, edge_len: np.ndarray, T: np.ndarray, d: Dist) -> list[Move]:
+    """2-opt: remove edges k (a transit) and m (any, |k - m| >= 2); add (P[k], P[m]), (P[k+1], P[m+1])."""
+    N = len(P)
     m = np.arange(N - 1)
     k = T[:, None]
     ok = np.abs(m[None, :] - k) >= 2
     delta = d(P[k], P[m][None, :]) + d(P[k + 1], P[m + 1][None, :]) - edge_len[k] - edge_len[m][None, :]
     delta = np.where(ok, delta, BIG)
+    found: list[Move] = []
     for i in _top(delta):
         r, c = divmod(i, N - 1)
         ka, mm = int(T[r]), c
         found.append((int(delta.flat[i]), ("2opt", min(ka, mm) + 1, max(ka, mm))))
-    if N < 4:
-        return found
-    # Or-opt (a): a segment next to a transit (lengths 1..MAX_SEGMENT) moves next to a
-    # candidate c of one of its ends; c precedes (k = pos c) or follows (k + 1 = pos c) it.
+    return found
+
+
+def _pocket_moves(P: np.ndarray, pos: np.ndarray, edge_len: np.ndarray, T: np.ndarray, cand: np.ndarray, d: Dist) -> list[Move]:
+    """Or-opt (a): a segment next to a transit (lengths 1..MAX_SEGMENT) moves next to a
+    candidate c of one of its ends; c precedes (k = pos c) or follows (k + 1 = pos c) it."""
+    N = len(P)
     Tin = T[T <= N - 3]  # transit edges with a movable node after them
     L = np.arange(MAX_SEGMENT)
     s0 = (Tin + 1)[:, None] + 0 * L  # segments starting right after a transit
@@ -91,27 +109,34 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     seg_e = np.concatenate((e0.ravel(), e1.ravel()))
     keep = (seg_s >= 1) & (seg_e <= N - 2)
     seg_s, seg_e = seg_s[keep], seg_e[keep]
-    if seg_s.size:
-        ps, pe = P[seg_s], P[seg_e]
-        before, after = P[seg_s - 1], P[seg_e + 1]
-        gain = edge_len[seg_s - 1] + edge_len[seg_e] - d(before, after)  # (G,)
-        ends = np.stack((ps, pe))  # (2, G): end 0 = segment start, 1 = segment end
-        Cx = cand[ends]  # (2, G, K)
-        pcx = pos[Cx]
-        kk = np.stack((pcx, pcx - 1))  # (2 precedes/follows, 2, G, K)
-        s4, e4 = seg_s[None, None, :, None], seg_e[None, None, :, None]
-        ok = (Cx != ends[..., None])[None] & (kk >= 0) & (kk <= N - 2) & ((kk < s4 - 1) | (kk > e4))
-        kc = np.clip(kk, 0, N - 2)
-        pk, pk1 = P[kc], P[kc + 1]
-        first = np.where(_FIRST_IS_S, ps[None, None, :, None], pe[None, None, :, None])
-        last = np.where(_FIRST_IS_S, pe[None, None, :, None], ps[None, None, :, None])
-        delta = d(pk, first) + d(last, pk1) - edge_len[kc] - gain[None, None, :, None]
-        delta = np.where(ok, delta, BIG)
-        for io in _top(delta):
-            pi, ei, gi, ci = np.unravel_index(io, delta.shape)
-            rev = not bool(_FIRST_IS_S[pi, ei, 0, 0])
-            found.append((int(delta.flat[io]), ("oropt", int(seg_s[gi]), int(seg_e[gi]), int(kc[pi, ei, gi, ci]), rev)))
-    # Or-opt (b): any short segment (1-3 cells) goes into a transit edge k, either way round
+    found: list[Move] = []
+    if not seg_s.size:
+        return found
+    ps, pe = P[seg_s], P[seg_e]
+    before, after = P[seg_s - 1], P[seg_e + 1]
+    gain = edge_len[seg_s - 1] + edge_len[seg_e] - d(before, after)  # (G,)
+    ends = np.stack((ps, pe))  # (2, G): end 0 = segment start, 1 = segment end
+    Cx = cand[ends]  # (2, G, K)
+    pcx = pos[Cx]
+    kk = np.stack((pcx, pcx - 1))  # (2 precedes/follows, 2, G, K)
+    s4, e4 = seg_s[None, None, :, None], seg_e[None, None, :, None]
+    ok = (Cx != ends[..., None])[None] & (kk >= 0) & (kk <= N - 2) & ((kk < s4 - 1) | (kk > e4))
+    kc = np.clip(kk, 0, N - 2)
+    pk, pk1 = P[kc], P[kc + 1]
+    first = np.where(_FIRST_IS_S, ps[None, None, :, None], pe[None, None, :, None])
+    last = np.where(_FIRST_IS_S, pe[None, None, :, None], ps[None, None, :, None])
+    delta = d(pk, first) + d(last, pk1) - edge_len[kc] - gain[None, None, :, None]
+    delta = np.where(ok, delta, BIG)
+    for io in _top(delta):
+        pi, ei, gi, ci = np.unravel_index(io, delta.shape)
+        rev = not bool(_FIRST_IS_S[pi, ei, 0, 0])
+        found.append((int(delta.flat[io]), ("oropt", int(seg_s[gi]), int(seg_e[gi]), int(kc[pi, ei, gi, ci]), rev)))
+    return found
+
+
+def _short_segment_moves(P: np.ndarray, edge_len: np.ndarray, T: np.ndarray, d: Dist) -> list[Move]:
+    """Or-opt (b): any short segment (1-3 cells) goes into a transit edge k, either way round."""
+    N = len(P)
     base = np.arange(1, N - 1)
     ss = np.concatenate([base[: len(base) - L] for L in range(SHORT_SEGMENT)])
     ee = np.concatenate([base[: len(base) - L] + L for L in range(SHORT_SEGMENT)])
@@ -123,6 +148,7 @@ def _best_move(P: np.ndarray, pos: np.ndarray, D: np.ndarray, cand: np.ndarray) 
     fwd = d(pk, ps[None, :]) + d(pe[None, :], pk1)
     rev_ = d(pk, pe[None, :]) + d(ps[None, :], pk1)
     delta = np.where(ok, np.minimum(fwd, rev_) - edge_len[k] - gain[None, :], BIG)
+    found: list[Move] = []
     for io in _top(delta):
         r, c = divmod(io, len(ss))
         is_rev = bool(rev_[r, c] < fwd[r, c])
@@ -313,109 +339,128 @@ def fast_local_search(P: np.ndarray | list[int], Dl: list[list[int]], cand: list
             pos[v] = i
         move: tuple | None = None
         for k in range(N - 1):
-            a = P[k]
-            b = P[k + 1]
-            Da = Dl[a]
-            L = Da[b]
-            if L == 1:
+            if Dl[P[k]][P[k + 1]] == 1:  # unit edges cannot be improved on (see _best_move)
                 continue
-            # 2-opt: new edge (a, c)
-            for c in cand[a]:
-                dac = Da[c]
-                if dac >= L:
-                    continue
-                j = pos[c]
-                if j > k + 1 and j <= N - 2:
-                    nx = P[j + 1]
-                    if dac + Dl[b][nx] - L - Dl[c][nx] < 0:
-                        move = ("rev", k + 1, j)
-                        break
-                elif j < k:
-                    nx = P[j + 1]
-                    if dac + Dl[nx][b] - Dl[c][nx] - L < 0:
-                        move = ("rev", j + 1, k)
-                        break
+            move = _first_move_at(P, pos, Dl, cand, k, dummy, max_seg, short_seg)
             if move:
                 break
-            if b != dummy:
-                Db = Dl[b]
-                for c in cand[b]:
-                    dbc = Db[c]
-                    if dbc >= L:
-                        continue
-                    j = pos[c]
-                    if j > k + 2:
-                        pv = P[j - 1]
-                        if Da[pv] + dbc - L - Dl[pv][c] < 0:
-                            move = ("rev", k + 1, j - 1)
-                            break
-                    elif 1 <= j < k:
-                        pv = P[j - 1]
-                        if Dl[pv][a] + dbc - Dl[pv][c] - L < 0:
-                            move = ("rev", j, k)
-                            break
-                if move:
-                    break
-            # Or-opt: a segment right after / right before the transit moves next to a near cell
-            segs = []
-            for e in range(k + 1, min(k + max_seg, N - 2) + 1):
-                segs.append((k + 1, e))
-            for s in range(k, max(k - max_seg + 1, 1) - 1, -1):
-                if s >= 1:
-                    segs.append((s, k))
-            for s, e in segs:
-                ps, pe = P[s], P[e]
-                pre, post = P[s - 1], P[e + 1]
-                gain = Dl[pre][ps] + Dl[pe][post] - Dl[pre][post]
-                if gain <= 1:  # inserting costs at least 1 (two new edges minus one >= 1)
-                    continue
-                for end, other in ((ps, pe), (pe, ps)):
-                    De = Dl[end]
-                    for c in cand[end]:
-                        q = pos[c]
-                        if s - 1 <= q <= e:
-                            continue
-                        dce = De[c]
-                        # c precedes: insert between c and its successor, end first
-                        if q <= N - 2 and (q < s - 1 or q > e):
-                            nxt = P[q + 1]
-                            if dce + Dl[other][nxt] - Dl[c][nxt] - gain < 0:
-                                move = ("or", s, e, q, end != ps)
-                                break
-                        # c follows: insert between its predecessor and c, end last
-                        if q >= 1 and (q - 1 < s - 1 or q - 1 > e):
-                            prv = P[q - 1]
-                            if Dl[prv][other] + dce - Dl[prv][c] - gain < 0:
-                                move = ("or", s, e, q - 1, end != pe)
-                                break
-                    if move:
-                        break
-                if move:
-                    break
-            if move:
-                break
-            # short segments anywhere move into the transit (a, b), either way round
-            move = _short_segment_into(P, pos, Dl, cand[a], k, a, b, L, short_seg, at_b=False)
-            if move:
-                break
-            if b != dummy:
-                move = _short_segment_into(P, pos, Dl, cand[b], k, b, a, L, short_seg, at_b=True)
-                if move:
-                    break
         if move is None:
             break
-        if move[0] == "rev":
-            _, i, j = move
-            P[i : j + 1] = P[i : j + 1][::-1]
-        else:
-            _, s, e, q, rev = move
-            seg = P[s : e + 1]
-            if rev:
-                seg.reverse()
-            rest = P[:s] + P[e + 1 :]
-            qi = q if q < s else q - (e - s + 1)  # q's place once the segment is out
-            P = rest[: qi + 1] + seg + rest[qi + 1 :]
+        P = _apply_list_move(P, move)
     return np.array(P, dtype=np.int64)
+
+
+def _first_move_at(P: list[int], pos: list[int], Dl: list[list[int]], cand: list[list[int]], k: int, dummy: int,
+                   max_seg: int, short_seg: int) -> tuple | None:
+    """The first improving move that removes the transit (P[k], P[k+1]): 2-opt, then Or-opt of
+    a segment beside it, then a short segment moved into it; None if there is none."""
+    a = P[k]
+    b = P[k + 1]
+    L = Dl[a][b]
+    move = _two_opt_at(P, pos, Dl, cand, k, dummy)
+    if move:
+        return move
+    move = _or_opt_beside(P, pos, Dl, cand, k, max_seg)
+    if move:
+        return move
+    # short segments anywhere move into the transit (a, b), either way round
+    move = _short_segment_into(P, pos, Dl, cand[a], k, a, b, L, short_seg, at_b=False)
+    if move:
+        return move
+    if b != dummy:
+        return _short_segment_into(P, pos, Dl, cand[b], k, b, a, L, short_seg, at_b=True)
+    return None
+
+
+def _two_opt_at(P: list[int], pos: list[int], Dl: list[list[int]], cand: list[list[int]], k: int, dummy: int) -> tuple | None:
+    """2-opt removing the transit (a, b) = (P[k], P[k+1]): a new edge (a, c) or (b, c) to a
+    near neighbour c; the first improving reversal, or None."""
+    N = len(P)
+    a = P[k]
+    b = P[k + 1]
+    Da = Dl[a]
+    L = Da[b]
+    for c in cand[a]:  # new edge (a, c)
+        dac = Da[c]
+        if dac >= L:
+            continue
+        j = pos[c]
+        if j > k + 1 and j <= N - 2:
+            nx = P[j + 1]
+            if dac + Dl[b][nx] - L - Dl[c][nx] < 0:
+                return ("rev", k + 1, j)
+        elif j < k:
+            nx = P[j + 1]
+            if dac + Dl[nx][b] - Dl[c][nx] - L < 0:
+                return ("rev", j + 1, k)
+    if b == dummy:
+        return None
+    Db = Dl[b]
+    for c in cand[b]:  # new edge (b, c)
+        dbc = Db[c]
+        if dbc >= L:
+            continue
+        j = pos[c]
+        if j > k + 2:
+            pv = P[j - 1]
+            if Da[pv] + dbc - L - Dl[pv][c] < 0:
+                return ("rev", k + 1, j - 1)
+        elif 1 <= j < k:
+            pv = P[j - 1]
+            if Dl[pv][a] + dbc - Dl[pv][c] - L < 0:
+                return ("rev", j, k)
+    return None
+
+
+def _or_opt_beside(P: list[int], pos: list[int], Dl: list[list[int]], cand: list[list[int]], k: int, max_seg: int) -> tuple | None:
+    """Or-opt: a segment right after / right before the transit (P[k], P[k+1]) moves next to a
+    near cell of one of its ends; the first improving move, or None."""
+    N = len(P)
+    segs = []
+    for e in range(k + 1, min(k + max_seg, N - 2) + 1):
+        segs.append((k + 1, e))
+    for s in range(k, max(k - max_seg + 1, 1) - 1, -1):
+        if s >= 1:
+            segs.append((s, k))
+    for s, e in segs:
+        ps, pe = P[s], P[e]
+        pre, post = P[s - 1], P[e + 1]
+        gain = Dl[pre][ps] + Dl[pe][post] - Dl[pre][post]
+        if gain <= 1:  # inserting costs at least 1 (two new edges minus one >= 1)
+            continue
+        for end, other in ((ps, pe), (pe, ps)):
+            De = Dl[end]
+            for c in cand[end]:
+                q = pos[c]
+                if s - 1 <= q <= e:
+                    continue
+                dce = De[c]
+                # c precedes: insert between c and its successor, end first
+                if q <= N - 2 and (q < s - 1 or q > e):
+                    nxt = P[q + 1]
+                    if dce + Dl[other][nxt] - Dl[c][nxt] - gain < 0:
+                        return ("or", s, e, q, end != ps)
+                # c follows: insert between its predecessor and c, end last
+                if q >= 1 and (q - 1 < s - 1 or q - 1 > e):
+                    prv = P[q - 1]
+                    if Dl[prv][other] + dce - Dl[prv][c] - gain < 0:
+                        return ("or", s, e, q - 1, end != pe)
+    return None
+
+
+def _apply_list_move(P: list[int], move: tuple) -> list[int]:
+    """``move`` ("rev", i, j) or ("or", s, e, q, rev) applied to the list walk P (in place for a reversal)."""
+    if move[0] == "rev":
+        _, i, j = move
+        P[i : j + 1] = P[i : j + 1][::-1]
+        return P
+    _, s, e, q, rev = move
+    seg = P[s : e + 1]
+    if rev:
+        seg.reverse()
+    rest = P[:s] + P[e + 1 :]
+    qi = q if q < s else q - (e - s + 1)  # q's place once the segment is out
+    return rest[: qi + 1] + seg + rest[qi + 1 :]
 
 
 def _short_segment_into(P: list[int], pos: list[int], Dl: list[list[int]], near: list[int], k: int, end: int, other: int, L: int,
