@@ -206,10 +206,34 @@ def reroute_transits(cl: Closure, start: int, walk: list[int], base: np.ndarray,
     on a grid cost 2 steps), only fewer distinct revisits among the shortest transits; above 2
     a 2-step detour may buy one fewer revisited cell. ``base``: visit counts before the walk
     (start included). Coverage is unchanged: every anchor stays."""
-    import heapq
-
     if len(walk) < 3:
         return walk
+    nodes, segs, count = _anchored_segments(start, walk, base)
+    for _ in range(passes):
+        changed = False
+        for k, mid in enumerate(segs):
+            if not mid:
+                continue
+            for v in mid:
+                count[v] -= 1
+            new = _reroute(cl, nodes[k], nodes[k + 1], count, weight)
+            if new != mid:
+                changed = True
+            for v in new:
+                count[v] += 1
+            segs[k] = new
+        if not changed:
+            break
+    out: list[int] = []
+    for k, mid in enumerate(segs):
+        out.extend(mid)
+        out.append(nodes[k + 1])
+    return out
+
+
+def _anchored_segments(start: int, walk: list[int], base: np.ndarray) -> tuple[list[int], list[list[int]], list[int]]:
+    """(anchors: the cells the walk visits first, in order, start first; the transit cells
+    between consecutive anchors; visit counts of every cell, trailing revisits dropped)."""
     count = base.astype(np.int64).tolist()
     seq = [start] + list(walk)
     first = [False] * len(seq)
@@ -228,58 +252,44 @@ def reroute_transits(cl: Closure, start: int, walk: list[int], base: np.ndarray,
     tail = seq[anchors[-1] + 1 :]
     for v in tail:
         count[v] -= 1
-    nodes = [seq[i] for i in anchors]
+    return [seq[i] for i in anchors], segs, count
+
+
+def _reroute(cl: Closure, a: int, b: int, count: list[int], weight: float) -> list[int]:
+    """The cells strictly between a and b of the cheapest transit (see ``reroute_transits``);
+    ``count``: visit counts without the transit's current cells."""
+    import heapq
+
     nb = cl.neighbours
     dist = cl.dist
-    for _ in range(passes):
-        changed = False
-        for k, mid in enumerate(segs):
-            if not mid:
-                continue
-            a, b = nodes[k], nodes[k + 1]
-            for v in mid:
-                count[v] -= 1
-            d = int(dist[a, b])
-            if d == 2 and weight < 2:
-                row_b = dist[b]
-                mids = [v for v in nb[a] if row_b[v] == 1]
-                new = [min(mids, key=lambda v: count[v] == 1)]
-            else:
-                cost = {a: 0.0}
-                back: dict[int, int] = {}
-                heap = [(0.0, a)]
-                row_b = dist[b]
-                limit = d + (2 if weight >= 2 else 0)
-                steps = {a: 0}
-                while heap:
-                    c, x = heapq.heappop(heap)
-                    if x == b:
-                        break
-                    if c > cost[x]:
-                        continue
-                    sx = steps[x] + 1
-                    for v in nb[x]:
-                        if sx + row_b[v] > limit:
-                            continue
-                        nc = c + 1.0 + (weight if (count[v] == 1 and v != b) else 0.0)
-                        if nc < cost.get(v, 1e18) - 1e-9:
-                            cost[v] = nc
-                            back[v] = x
-                            steps[v] = sx
-                            heapq.heappush(heap, (nc, v))
-                path = [b]
-                while path[-1] != a:
-                    path.append(back[path[-1]])
-                new = path[-2:0:-1]
-            if new != mid:
-                changed = True
-            for v in new:
-                count[v] += 1
-            segs[k] = new
-        if not changed:
+    d = int(dist[a, b])
+    if d == 2 and weight < 2:
+        row_b = dist[b]
+        mids = [v for v in nb[a] if row_b[v] == 1]
+        return [min(mids, key=lambda v: count[v] == 1)]
+    cost = {a: 0.0}
+    back: dict[int, int] = {}
+    heap = [(0.0, a)]
+    row_b = dist[b]
+    limit = d + (2 if weight >= 2 else 0)
+    steps = {a: 0}
+    while heap:
+        c, x = heapq.heappop(heap)
+        if x == b:
             break
-    out: list[int] = []
-    for k, mid in enumerate(segs):
-        out.extend(mid)
-        out.append(nodes[k + 1])
-    return out
+        if c > cost[x]:
+            continue
+        sx = steps[x] + 1
+        for v in nb[x]:
+            if sx + row_b[v] > limit:
+                continue
+            nc = c + 1.0 + (weight if (count[v] == 1 and v != b) else 0.0)
+            if nc < cost.get(v, 1e18) - 1e-9:
+                cost[v] = nc
+                back[v] = x
+                steps[v] = sx
+                heapq.heappush(heap, (nc, v))
+    path = [b]
+    while path[-1] != a:
+        path.append(back[path[-1]])
+    return path[-2:0:-1]
