@@ -309,133 +309,24 @@ class MCTS:
         if not coverage.visited(start):
             coverage = coverage.copy()
             coverage.visit(start)
-        stats = CallStats()
-        root = Node(0, None, "root", 0)
-        nodes = [root]
-        goals = finetune_goals(spec)
-        exhausted: set[int] = set()
-        seen: dict[tuple[Cell, ...], int] = {}  # trajectory -> first node with it (dedupe)
         self._last_error = ""
-
-        def ctx_for(action: Action, node: Node | None, feedback: Sequence[str] = (), goal: str = "") -> PlanningContext:
-            return PlanningContext(grid, coverage, start, action, spec, frozenset(no_fly),
-                                   plan=None if node is None else list(node.cells or []), feedback=tuple(feedback), goal=goal)
-
-        def call_seed(node_id: int, what: str) -> int:
-            return zlib.crc32(f"{seed}/{node_id}/{what}".encode()) & 0x7FFFFFFF
-
-        def width(n: Node) -> int:
-            return cfg.root_children if n.action == "root" else cfg.children_per_node
-
-        def can_grow(n: Node) -> bool:
-            return not n.terminal and n.depth < cfg.max_depth and len(n.children) < width(n) and len(nodes) - 1 < cfg.max_nodes
-
-        def expand(s: Node) -> Node:
-            nid = len(nodes)
-            rng = np.random.default_rng([seed & 0xFFFFFFFF, nid])
-            goal = ""
-            feedback: Sequence[str]
-            if s.action == "root":
-                action, feedback = Action.GENERATE, ()
-            elif not s.valid:
-                action, feedback = Action.REGENERATE, s.feedback
-            elif rng.random() < cfg.p_a2 / (cfg.p_a2 + cfg.p_a3):
-                action, feedback = Action.REGENERATE, soft_feedback(s)
-            else:
-                action, feedback = Action.FINETUNE, ()
-                goal = goals[int(rng.integers(len(goals)))]
-            text = self._call(ctx_for(action, None if s.action == "root" else s, feedback, goal), call_seed(nid, action.value), stats)
-            child = Node(nid, s.id, action.value, s.depth + 1, goal=goal, answer=text or "")
-            if text is None:
-                child.feedback = [f"backend error: {self._last_error}"]
-            else:
-                parsed = parse_plan(text, start)
-                if parsed.unparsed or not parsed.moves and _remaining(coverage, grid, start):
-                    child.feedback = parsed.feedback()
-                else:
-                    child.cells = list(parsed.cells)
-            twin = seen.get(tuple(child.cells)) if child.cells is not None and cfg.dedupe else None
-            if twin is not None:  # an answer the tree already holds: same score, no A4 call, nothing new below it
-                t = nodes[twin]
-                child.valid, child.cr, child.dr, child.e, child.reward = t.valid, t.cr, t.dr, t.e, t.reward
-                child.feedback = list(t.feedback) + [f"same trajectory as node #{twin}"]
-                child.evaluation, child.terminal = t.evaluation, True
-            elif child.cells is not None:
-                self._score(child, grid, coverage, start, spec, no_fly, stats, call_seed(nid, "A4"))
-                seen[tuple(child.cells)] = nid
-            if child.depth >= cfg.max_depth:
-                child.terminal = True
-            child.q = child.reward
-            nodes.append(child)
-            s.children.append(nid)
-            backprop(child)
-            return child
-
-        def soft_feedback(n: Node) -> list[str]:
-            out = []
-            left = _remaining(coverage, grid, start) - len({c for c in (n.cells or []) if not coverage.visited(c)})
-            if left > 0:
-                out.append(f"{left} free cell(s) are still not covered")
-            if n.dr > 0:
-                out.append(f"the plan revisits cells (duplicate rate {n.dr:.1%})")
-            if n.e < 1.0:
-                out.append(f"the instruction is followed only in part (compliance {n.e:.2f})")
-            return out or ["make the plan shorter"]
-
-        def backprop(child: Node) -> None:
-            p = child.parent
-            while p is not None:
-                a = nodes[p]
-                best = max(nodes[c].q for c in a.children)
-                if a.action == "root":
-                    a.q = best
-                else:
-                    base = a.reward if cfg.backprop_base == "reward" else a.q
-                    a.q = (1.0 - cfg.alpha) * base + cfg.alpha * best
-                p = a.parent
-
-        def uct(parent: Node, child: Node) -> float:
-            return child.q + cfg.w * math.sqrt((math.log(max(parent.n, 1)) + 1.0) / (child.n + cfg.eps))
-
-        def is_exhausted(n: Node) -> bool:
-            if n.terminal:
-                return True
-            if can_grow(n):
-                return False
-            return all(c in exhausted for c in n.children)
-
+        tree = _Tree(self, grid, coverage, start, spec, frozenset(no_fly), seed, finetune_goals(spec))
         rollouts = 0
         trace: list[dict[str, list[int]]] = []
         for _ in range(cfg.rollouts):
             if cfg.time_budget_s is not None and time.perf_counter() - t0 > cfg.time_budget_s:
                 break
-            if 0 in exhausted:
+            if 0 in tree.exhausted:
                 break
             rollouts += 1
-            s = root
-            trail = [root]
-            made: list[int] = []
-            while True:
-                s.n += 1
-                if s.terminal:
-                    break
-                if can_grow(s):
-                    made.append(expand(s).id)
-                kids = [nodes[c] for c in s.children if c not in exhausted]
-                if not kids:
-                    break
-                s = max(kids, key=lambda c: (uct(trail[-1], c), -c.id))
-                trail.append(s)
-            trace.append({"path": [n.id for n in trail], "expanded": made})
-            for n in reversed(trail):  # mark finished subtrees so rollouts are not spent there
-                if is_exhausted(n):
-                    exhausted.add(n.id)
+            trace.append(tree.rollout())
+        nodes = tree.nodes
         valid = [n for n in nodes[1:] if n.valid]
         best = max(valid, key=lambda n: (n.reward, -n.id)).id if valid else None
         a1 = [n for n in valid if n.action == "A1"]
         best_a1 = max(a1, key=lambda n: (n.reward, -n.id)).id if a1 else None
         conf = asdict(cfg)
-        return SearchResult(nodes, best, best_a1, rollouts, stats, time.perf_counter() - t0, start, conf, trace)
+        return SearchResult(nodes, best, best_a1, rollouts, tree.stats, time.perf_counter() - t0, start, conf, trace)
 
     def _score(self, node: Node, grid: GridMap, coverage: CoverageState, start: Cell, spec: MissionSpec | None,
                no_fly: frozenset[Cell], stats: CallStats, a4_seed: int) -> None:
@@ -466,6 +357,149 @@ class MCTS:
                 else:
                     node.feedback = node.feedback + [f"A4 answer unreadable ({'; '.join(ev.problems)}); E computed instead"]
         node.reward = cfg.weights.combine(node.cr, node.dr, node.e) if s.valid else 0.0
+
+
+@dataclass
+class _Tree:
+    """One search's tree and what its rollouts share: the inputs, the nodes made so far, the
+    finished subtrees and the trajectories already in the tree (for ``dedupe``)."""
+
+    engine: MCTS
+    grid: GridMap
+    coverage: CoverageState  # the start already visited
+    start: Cell
+    spec: MissionSpec | None
+    no_fly: frozenset[Cell]
+    seed: int
+    goals: list[str]  # A3's goals for this instruction
+    stats: CallStats = field(default_factory=CallStats)
+    nodes: list[Node] = field(default_factory=lambda: [Node(0, None, "root", 0)])
+    exhausted: set[int] = field(default_factory=set)
+    seen: dict[tuple[Cell, ...], int] = field(default_factory=dict)  # trajectory -> first node with it (dedupe)
+
+    @property
+    def cfg(self) -> MCTSConfig:
+        return self.engine.config
+
+    def rollout(self) -> dict[str, list[int]]:
+        """One pass from the root (see the module docstring); the nodes walked and the nodes made."""
+        s = self.nodes[0]
+        trail = [s]
+        made: list[int] = []
+        while True:
+            s.n += 1
+            if s.terminal:
+                break
+            if self.can_grow(s):
+                made.append(self.expand(s).id)
+            kids = [self.nodes[c] for c in s.children if c not in self.exhausted]
+            if not kids:
+                break
+            s = max(kids, key=lambda c: (self.uct(trail[-1], c), -c.id))
+            trail.append(s)
+        for n in reversed(trail):  # mark finished subtrees so rollouts are not spent there
+            if self.is_exhausted(n):
+                self.exhausted.add(n.id)
+        return {"path": [n.id for n in trail], "expanded": made}
+
+    def ctx_for(self, action: Action, node: Node | None, feedback: Sequence[str] = (), goal: str = "") -> PlanningContext:
+        return PlanningContext(self.grid, self.coverage, self.start, action, self.spec, frozenset(self.no_fly),
+                               plan=None if node is None else list(node.cells or []), feedback=tuple(feedback), goal=goal)
+
+    def call_seed(self, node_id: int, what: str) -> int:
+        return zlib.crc32(f"{self.seed}/{node_id}/{what}".encode()) & 0x7FFFFFFF
+
+    def width(self, n: Node) -> int:
+        return self.cfg.root_children if n.action == "root" else self.cfg.children_per_node
+
+    def can_grow(self, n: Node) -> bool:
+        cfg = self.cfg
+        return not n.terminal and n.depth < cfg.max_depth and len(n.children) < self.width(n) and len(self.nodes) - 1 < cfg.max_nodes
+
+    def choose_action(self, s: Node, nid: int) -> tuple[Action, Sequence[str], str]:
+        """(action, feedback, A3 goal) for the child ``nid`` of ``s``: A1 at the root, A2 with the
+        validator's feedback below an invalid node, else A2 or A3 at random (the node's own rng)."""
+        rng = np.random.default_rng([self.seed & 0xFFFFFFFF, nid])
+        if s.action == "root":
+            return Action.GENERATE, (), ""
+        if not s.valid:
+            return Action.REGENERATE, s.feedback, ""
+        if rng.random() < self.cfg.p_a2 / (self.cfg.p_a2 + self.cfg.p_a3):
+            return Action.REGENERATE, self.soft_feedback(s), ""
+        return Action.FINETUNE, (), self.goals[int(rng.integers(len(self.goals)))]
+
+    def expand(self, s: Node) -> Node:
+        """Make, score and back-propagate one child of ``s``."""
+        nid = len(self.nodes)
+        action, feedback, goal = self.choose_action(s, nid)
+        ctx = self.ctx_for(action, None if s.action == "root" else s, feedback, goal)
+        text = self.engine._call(ctx, self.call_seed(nid, action.value), self.stats)
+        child = Node(nid, s.id, action.value, s.depth + 1, goal=goal, answer=text or "")
+        if text is None:
+            child.feedback = [f"backend error: {self.engine._last_error}"]
+        else:
+            parsed = parse_plan(text, self.start)
+            if parsed.unparsed or not parsed.moves and _remaining(self.coverage, self.grid, self.start):
+                child.feedback = parsed.feedback()
+            else:
+                child.cells = list(parsed.cells)
+        self.judge(child)
+        if child.depth >= self.cfg.max_depth:
+            child.terminal = True
+        child.q = child.reward
+        self.nodes.append(child)
+        s.children.append(nid)
+        self.backprop(child)
+        return child
+
+    def judge(self, child: Node) -> None:
+        """A4 for a new node with a trajectory; a trajectory already in the tree takes its
+        twin's score without an A4 call and is terminal (nothing new below it)."""
+        twin = self.seen.get(tuple(child.cells)) if child.cells is not None and self.cfg.dedupe else None
+        if twin is not None:
+            t = self.nodes[twin]
+            child.valid, child.cr, child.dr, child.e, child.reward = t.valid, t.cr, t.dr, t.e, t.reward
+            child.feedback = list(t.feedback) + [f"same trajectory as node #{twin}"]
+            child.evaluation, child.terminal = t.evaluation, True
+        elif child.cells is not None:
+            self.engine._score(child, self.grid, self.coverage, self.start, self.spec, self.no_fly, self.stats,
+                               self.call_seed(child.id, "A4"))
+            self.seen[tuple(child.cells)] = child.id
+
+    def soft_feedback(self, n: Node) -> list[str]:
+        out = []
+        left = _remaining(self.coverage, self.grid, self.start) - len({c for c in (n.cells or []) if not self.coverage.visited(c)})
+        if left > 0:
+            out.append(f"{left} free cell(s) are still not covered")
+        if n.dr > 0:
+            out.append(f"the plan revisits cells (duplicate rate {n.dr:.1%})")
+        if n.e < 1.0:
+            out.append(f"the instruction is followed only in part (compliance {n.e:.2f})")
+        return out or ["make the plan shorter"]
+
+    def backprop(self, child: Node) -> None:
+        cfg = self.cfg
+        p = child.parent
+        while p is not None:
+            a = self.nodes[p]
+            best = max(self.nodes[c].q for c in a.children)
+            if a.action == "root":
+                a.q = best
+            else:
+                base = a.reward if cfg.backprop_base == "reward" else a.q
+                a.q = (1.0 - cfg.alpha) * base + cfg.alpha * best
+            p = a.parent
+
+    def uct(self, parent: Node, child: Node) -> float:
+        cfg = self.cfg
+        return child.q + cfg.w * math.sqrt((math.log(max(parent.n, 1)) + 1.0) / (child.n + cfg.eps))
+
+    def is_exhausted(self, n: Node) -> bool:
+        if n.terminal:
+            return True
+        if self.can_grow(n):
+            return False
+        return all(c in self.exhausted for c in n.children)
 
 
 def _remaining(coverage: CoverageState, grid: GridMap, start: Cell) -> int:
