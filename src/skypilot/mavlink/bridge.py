@@ -19,7 +19,9 @@ turns into service responses and the CLI into exit codes.
 
 The code is split by responsibility: ``bridge_types`` (``Outcome``, ``BridgeConfig``,
 ``VehicleStatus``, re-exported here), ``bridge_plans`` (plan acceptance and offboard flying,
-mixed into ``VehicleBridge``) and this module (link events, telemetry, status, commands).
+mixed into ``VehicleBridge``), ``bridge_state`` (the state machine: one ``BridgeState``, a table
+of allowed transitions, every change logged "state A -> B (reason)") and this module (link
+events, telemetry, status, commands).
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 
 from .bridge_plans import BridgePlans
+from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
 from .commands import CommandClient, CommandResult
 from .frames import FieldFrame, GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
@@ -44,7 +47,8 @@ from .safety import BreachMonitor, Cell
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
-__all__ = ["LINK_MODES", "BridgeConfig", "Outcome", "VehicleBridge", "VehicleStatus"]
+__all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridge", "VehicleStatus"]
+S = BridgeState
 
 
 class VehicleBridge(BridgePlans):
@@ -70,21 +74,19 @@ class VehicleBridge(BridgePlans):
         self._yaw_ned = math.nan
         self._att = (1.0, 0.0, 0.0, 0.0)
         self._battery = (math.nan, math.nan)
-        self._status = "starting"
+        self.state = BridgeStateMachine()  # holding / flying / link lost: bridge_state.py
+        self._status_text = "starting"
+        self._fault = False  # the status says a command, upload or hold failed
         self._statustext = ""
         self._param_warnings: tuple[str, ...] = ()
         self._plan: list[tuple[float, float]] = []   # ENU targets of the accepted plan
         self._plan_cells: list[Cell] = []             # the cell of each target
         self._replan_needed = ""
-        self._holding_for_plan = False
         self._next_cell = 0
         self._cells_reached = 0
         self._uploaded: list[MissionItem] = []
         self._fly_thread: threading.Thread | None = None
         self._fly_stop = threading.Event()
-        self._paused = False
-        self._was_lost = False
-        self._flying_wanted = False  # start() was called and nothing has stopped it since
         self.on_progress: list[Callable[[VehicleStatus], None]] = []
         self.link.add_handler(self._on_message)
         self.link.on_connection_change.append(self._on_connection)
@@ -93,6 +95,29 @@ class VehicleBridge(BridgePlans):
             # our HEARTBEAT says "the companion is alive": only while its owner (the node's
             # executor) is, so a wedged ROS graph shows on the autopilot side as a lost companion
             self.link.health_check = lambda: time.monotonic() - self._fed < config.watchdog_s
+
+    # --- state and status text ---
+    @property
+    def _status(self) -> str:
+        return self._status_text
+
+    @_status.setter
+    def _status(self, text: str) -> None:
+        self._status_text, self._fault = text, False
+
+    def _fail(self, text: str) -> Outcome:
+        """A failure the status should show as one (/diagnostics WARN while it stands)."""
+        self._status_text, self._fault = text, True
+        return Outcome(False, text)
+
+    def _go(self, new: BridgeState, reason: str) -> bool:
+        """Change state (``BridgeStateMachine.to``: logged, refused if not in the table)."""
+        return self.state.to(new, reason)
+
+    def _stop_wanting(self, reason: str) -> None:
+        """Nothing flies on its own from here (clear, a refused start): held stays held."""
+        if self.state.flies_next_plan:
+            self._go(settle(self.state.holding, False), reason)
 
     # --- lifecycle ---
     def open(self) -> VehicleBridge:
@@ -181,12 +206,12 @@ class VehicleBridge(BridgePlans):
         # plan and the stream; one that finds either still running came from elsewhere
         if self.config.link_mode != "offboard" or not (flying or self.offboard.streaming):
             return
-        self._status = (f"PX4 left OFFBOARD for {mode} while the bridge was flying (failsafe, "
-                        "pilot or GCS): plan paused; call start to resume")
-        self._paused = True
-        self._flying_wanted = False
         self._fly_stop.set()
         self._pool.submit(self.offboard.stop)
+        if not self._go(S.FAILSAFE, f"PX4 left OFFBOARD for {mode}"):
+            return  # a breach's own hold: the breach stands
+        self._status = (f"PX4 left OFFBOARD for {mode} while the bridge was flying (failsafe, "
+                        "pilot or GCS): plan paused; call start to resume")
         log.warning(self._status)
         self._pool.submit(self._emit_progress)
 
@@ -222,29 +247,37 @@ class VehicleBridge(BridgePlans):
                 mission_total=self.progress.total if self.config.link_mode == "mission" else len(self._plan),
                 cells_reached=self._cells_reached, plan_cells=len(self._plan),
                 plan_active=self._fly_thread is not None and self._fly_thread.is_alive(),
-                holding=self._paused or mode_name(self._custom_mode) == "AUTO.LOITER",
+                holding=self.state.holding or mode_name(self._custom_mode) == "AUTO.LOITER",
                 home_known=self._frame is not None, status_text=self._status,
                 replan_needed=self._replan_needed,
                 last_statustext=self._statustext, param_warnings=self._param_warnings,
-                stats=self.link.stats.as_dict())
+                stats=self.link.stats.as_dict(), state=self.state.state.value,
+                link_lost=self.state.state is S.LINK_LOST,
+                geofence_breach=self.state.effective is S.BREACH,
+                failsafe=self.state.effective is S.FAILSAFE, fault=self._fault)
 
     # --- link events ---
     def _on_connection(self, up: bool) -> None:
         if not up:
-            self._was_lost = True
             self._mode_current = False
             if self.config.link_mode == "offboard":
-                # our setpoints cannot arrive: stop, and let PX4's offboard-loss failsafe hold
+                # our setpoints cannot arrive: stop, and let PX4's offboard-loss failsafe hold;
+                # back on the link nothing flies until start()
                 with self._lock:
                     flying = self._fly_thread is not None and self._fly_thread.is_alive()
-                    self._paused = self._paused or flying or self.offboard.streaming
-                self._flying_wanted = False
+                held = self.state.holding or flying or self.offboard.streaming
+                was = self.state.effective
+                resume = was if was in (S.BREACH, S.FAILSAFE, S.LANDING, S.RETURNING) \
+                    else settle(held, False)
                 self._fly_stop.set()
                 self._pool.submit(self.offboard.stop)
                 self._status = "link lost: plan paused; PX4 holds on its offboard-loss failsafe"
             else:
-                # the uploaded mission passed the geofence check; PX4 flies on, or acts per NAV_DLL_ACT
+                # the uploaded mission passed the geofence check; PX4 flies on, or acts per
+                # NAV_DLL_ACT: back on the link the bridge carries on as it was
+                resume = self.state.effective
                 self._status = "link lost: PX4 continues the checked mission (or acts per NAV_DLL_ACT)"
+            self.state.to(S.LINK_LOST, "no message from the autopilot", resume=resume)
             log.warning(self._status)
             self._emit_progress()
         else:
@@ -257,11 +290,19 @@ class VehicleBridge(BridgePlans):
             self._param_warnings = tuple(check_safety_params(values))
             for w in self._param_warnings:
                 log.warning("PX4 parameter check: %s", w)
-        if self._was_lost:
-            if self._paused and self._armed:
+        if self.state.state is S.STARTING:
+            self._go(S.IDLE, "link up")
+            self._status = "connected"
+            return
+        if self.state.state is S.LINK_LOST:
+            resume = self.state.resume or S.IDLE
+            self.state.to(resume, "link restored", link_up=True)
+            if resume in HOLDS and self._armed:
                 res = self.commands.set_mode("hold")
-                self._status = ("link restored: holding; call start to resume"
-                                if res.ok else f"link restored; hold failed: {res.describe()}")
+                if res.ok:
+                    self._status = "link restored: holding; call start to resume"
+                else:
+                    self._fail(f"link restored; hold failed: {res.describe()}")
             else:
                 self._status = "link restored"
             if self._uploaded:  # the mission may have changed while we were away
@@ -271,7 +312,7 @@ class VehicleBridge(BridgePlans):
                     log.warning("mission on vehicle differs from the one uploaded")
             log.warning(self._status)
             self._emit_progress()
-        else:
+        else:  # a second connect without a loss between them: nothing to restore
             self._status = "connected"
 
     # --- safety ---
@@ -285,8 +326,7 @@ class VehicleBridge(BridgePlans):
         if action is not None:
             log.error("geofence breach: %s -> %s", self.breach.reason, action)
             self._status = f"geofence breach: {self.breach.reason}; {action}"
-            self._paused = True
-            self._flying_wanted = False
+            self._go(S.BREACH, f"{self.breach.reason}; {action}")
             self._fly_stop.set()
             self._pool.submit(self._react, action)
 
@@ -299,8 +339,10 @@ class VehicleBridge(BridgePlans):
         text = f"{what}: {res.result_name}"
         if res.status_text:
             text += f" ({' | '.join(res.status_text)})"
+        if not res.ok:
+            return self._fail(text)
         self._status = text
-        return Outcome(res.ok, text)
+        return Outcome(True, text)
 
     def _need_link(self) -> Outcome | None:
         if not self.link.connected:
@@ -363,7 +405,7 @@ class VehicleBridge(BridgePlans):
                 return armed
             n, e, _ = self._pos_ned
             self.offboard.set_target((n, e, self._frame.home_ned[2] - altitude_m))
-            self._paused = False
+            self._go(settle(False, self.state.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
             self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
             return Outcome(True, self._status)
         if not self._armed:
@@ -373,26 +415,25 @@ class VehicleBridge(BridgePlans):
         return self._cmd(self.commands.takeoff(self._home.alt_m + altitude_m),
                          f"takeoff to {altitude_m:.2f} m")
 
-    def _stop_and_set_mode(self, mode: str, label: str) -> Outcome:
+    def _stop_and_set_mode(self, mode: str, label: str, state: BridgeState) -> Outcome:
         """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own."""
-        self._paused = True
-        self._flying_wanted = False
+        self._go(state, label)
         self._replan_needed = ""
         self._stop_flying()
         self.offboard.stop()
         return self._cmd(self.commands.set_mode(mode), label)
 
     def hold(self) -> Outcome:
-        return self._stop_and_set_mode("hold", "hold")
+        return self._stop_and_set_mode("hold", "hold", S.HOLDING)
 
     def land(self) -> Outcome:
-        return self._stop_and_set_mode("land", "land")
+        return self._stop_and_set_mode("land", "land", S.LANDING)
 
     def rtl(self) -> Outcome:
-        return self._stop_and_set_mode("rtl", "RTL")
+        return self._stop_and_set_mode("rtl", "RTL", S.RETURNING)
 
     def clear_mission(self) -> Outcome:
-        self._flying_wanted = False
+        self._stop_wanting("clear mission")
         self._replan_needed = ""
         self._stop_flying()
         with self._lock:

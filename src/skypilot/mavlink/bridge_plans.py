@@ -11,6 +11,7 @@ import math
 import threading
 from collections.abc import Sequence
 
+from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .frames import LocalFrameLink
 from .mission import missions_equal, waypoint_mission
@@ -18,6 +19,7 @@ from .px4 import mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
 
 log = logging.getLogger("skypilot.mavlink.bridge")
+S = BridgeState
 
 
 class BridgePlans:
@@ -96,13 +98,11 @@ class BridgePlans:
                                      self.config.hold_s, self.config.limits.max_speed_m_s)
             result = self.missions.upload(items)
             if not result.ok:
-                self._status = f"mission upload failed: {result.message}"
-                return Outcome(False, self._status)
+                return self._fail(f"mission upload failed: {result.message}")
             if self.config.verify_upload:
                 got_result, got = self.missions.download()
                 if not got_result.ok or not missions_equal(got, items):
-                    self._status = f"mission read-back mismatch ({got_result.message})"
-                    return Outcome(False, self._status)
+                    return self._fail(f"mission read-back mismatch ({got_result.message})")
             with self._lock:
                 self._uploaded = items
                 self._plan, self._plan_cells = targets, cells
@@ -112,7 +112,7 @@ class BridgePlans:
             self._status = (f"mission of {what} uploaded ({len(items)} items, "
                             f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
             log.info(self._status)
-            if self._flying_wanted or (self.config.auto_start and self._armed):
+            if self.state.flies_next_plan or (self.config.auto_start and self._armed):
                 return self.start()  # receding horizon: the new plan replaces the old in flight
             return Outcome(True, self._status)
         # offboard: keep the targets; fly them now if we were flying, else on start() (which
@@ -124,7 +124,7 @@ class BridgePlans:
             self._cells_reached = 0
         self._status = f"plan of {what} accepted for offboard"
         log.info(self._status)
-        if was_flying or self._flying_wanted or (self.config.auto_start and self._armed):
+        if was_flying or self.state.flies_next_plan or (self.config.auto_start and self._armed):
             return self.start()
         return Outcome(True, self._status)
 
@@ -166,22 +166,22 @@ class BridgePlans:
         start there or next to it is refused (``replan_needed``) and, while flying plans, the
         vehicle holds at that centre for the next one."""
         self._replan_needed = ""
-        self._holding_for_plan = False
         out = self._start()
-        if self._holding_for_plan:
-            self._flying_wanted = True  # holding in OFFBOARD: the replan flies as it arrives
-        elif out.ok or not self._replan_needed:
-            # any other refusal at the vehicle's cell keeps flying_wanted as it was: between
-            # plans in flight the replan flies as it arrives; on the ground nothing starts
-            self._flying_wanted = out.ok
+        if not out.ok and self.state.effective is not S.REPLAN_HOLD:
+            # refused: nothing flies on its own (a refusal at the vehicle's cell went to
+            # REPLAN_HOLD or HOLDING itself)
+            self._stop_wanting(f"start refused: {out.message}")
         return out
 
     def _start(self) -> Outcome:
+        """Success is FLYING, a plan refused at the vehicle's cell REPLAN_HOLD or HOLDING; any
+        other refusal after the link and plan checks leaves nothing held by us (IDLE)."""
         if (bad := self._need_link()) is not None:
             return bad
         if not self._plan:
             return Outcome(False, "start refused: no accepted plan")
-        self._paused = False
+        if self.state.holding:  # no longer held; between plans in flight it still flies on
+            self._go(settle(False, self.state.flies_next_plan), "start")
         self.breach.breach_since = None
         if self.config.link_mode == "mission":
             # arm first (in hold on the ground), then Mission: older PX4 releases only engage
@@ -196,6 +196,7 @@ class BridgePlans:
                 if not was_armed:
                     self.commands.arm(False)  # do not leave it armed on the ground
                 return mode
+            self._go(S.FLYING, "start: mission")
             self._status = f"flying mission of {len(self._plan)} cells"
             return Outcome(True, self._status)
         if self._frame is None:
@@ -216,6 +217,7 @@ class BridgePlans:
             engaged = self.arm() if not self._armed else self._engage_offboard()
             if not engaged:
                 return engaged
+        self._go(S.FLYING, "start: offboard")  # before the thread: its plan may end at once
         self._fly_stop.clear()
         self._fly_thread = threading.Thread(target=self._fly_offboard, args=(anchor,),
                                             name="offboard-plan", daemon=True)
@@ -247,9 +249,11 @@ class BridgePlans:
         with self._lock:
             self._plan, self._plan_cells, self._next_cell = [], [], 0
         self._replan_needed = reason
-        self._paused = True
         cell = f"({anchor[0]}, {anchor[1]})"
-        self._holding_for_plan = hold
+        # holding in OFFBOARD, or between plans in flight: the replan flies as it arrives; on
+        # the ground nothing starts
+        wanted = hold or self.state.flies_next_plan
+        self._go(S.REPLAN_HOLD if wanted else S.HOLDING, f"plan refused at cell {cell}")
         if hold:
             self._fly_stop.clear()
             self._fly_thread = threading.Thread(target=self._fly_offboard, args=(anchor, False),
@@ -317,7 +321,7 @@ class BridgePlans:
             self._emit_progress()
         self._status = f"plan complete: {self._cells_reached} cells reached; holding"
         log.info(self._status)
-        self._paused = True
+        self._go(settle(True, self.state.flies_next_plan), "plan complete")
         self._fly_stop.set()  # the mode change below is ours, not PX4 leaving OFFBOARD
         self.offboard.stop()
         self.commands.set_mode("hold")

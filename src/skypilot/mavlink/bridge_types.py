@@ -16,6 +16,8 @@ from .offboard import OffboardConfig
 from .safety import SafetyLimits
 
 LINK_MODES = ("mission", "offboard")
+# VehicleStatus.health levels (diagnostic_msgs/DiagnosticStatus and VehicleState.health)
+HEALTH_OK, HEALTH_WARN, HEALTH_ERROR = 0, 1, 2
 
 
 @dataclass(frozen=True)
@@ -101,3 +103,23 @@ class VehicleStatus:
     last_statustext: str = ""
     param_warnings: tuple[str, ...] = ()
     stats: dict = field(default_factory=dict)
+    state: str = "starting"   # BridgeState value (bridge_state.py)
+    link_lost: bool = False   # the link was up and is down now
+    geofence_breach: bool = False
+    failsafe: bool = False    # PX4 left OFFBOARD on its own while the bridge flew
+    fault: bool = False       # the status text reports a failed command, upload or hold
+
+    @property
+    def health(self) -> tuple[int, str]:
+        """(level, message) for /diagnostics, from the fields above, never from the text:
+        HEALTH_ERROR without a link, HEALTH_WARN for a breach, a PX4 failsafe, a failure, a
+        PX4 parameter warning or a replan needed, else HEALTH_OK with the status."""
+        if not self.connected:
+            return HEALTH_ERROR, "no link to the autopilot"
+        if self.param_warnings:
+            return HEALTH_WARN, "; ".join(self.param_warnings)
+        if self.geofence_breach or self.failsafe or self.fault:
+            return HEALTH_WARN, self.status_text
+        if self.replan_needed:
+            return HEALTH_WARN, f"replan needed: {self.replan_needed}"
+        return HEALTH_OK, self.status_text
