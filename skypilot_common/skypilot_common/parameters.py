@@ -74,7 +74,8 @@ class ParamSpec:
     description: str
     lo: float | None = None  # closed range ends (FloatingPointRange / IntegerRange) ...
     hi: float | None = None
-    lo_open: bool = False  # ... except this one: > lo (checked here, said in the constraints)
+    lo_open: bool = False  # ... except these: > lo, < hi (checked here, said in the constraints)
+    hi_open: bool = False
     choices: tuple[str, ...] = ()  # a string parameter's allowed values
     dynamic: bool = False
     constraints: str = ""  # what a range cannot say ("negative = off", "x, y pairs")
@@ -87,7 +88,10 @@ class ParamSpec:
         if (self.lo is not None or self.hi is not None) and self.type not in (
                 ParameterType.PARAMETER_INTEGER, ParameterType.PARAMETER_DOUBLE):
             raise ValueError(f"{self.name}: a range needs an integer or double parameter")
-        self.check(self.default)  # a spec whose own default it refuses is a bug
+        try:
+            self.check(self.default)
+        except ValueError as exc:  # a spec whose own default it refuses is a bug
+            raise ValueError(f"{self.name}: default {self.default!r} refused: {exc}") from None
 
     @property
     def type(self) -> int:
@@ -115,9 +119,10 @@ class ParamSpec:
             return "one of: " + ", ".join(self.choices)
         if self.lo is None and self.hi is None:
             return ""
-        lo = "-inf" if self.lo is None else f"{self.lo:g}"
-        hi = "inf" if self.hi is None else f"{self.hi:g}"
-        return f"{'(' if self.lo_open else '['}{lo}, {hi}]"
+        num = (lambda v: str(int(v))) if self.type == ParameterType.PARAMETER_INTEGER else (lambda v: f"{v:g}")
+        lo = "(-inf" if self.lo is None else ("(" if self.lo_open else "[") + num(self.lo)
+        hi = "inf)" if self.hi is None else num(self.hi) + (")" if self.hi_open else "]")
+        return f"{lo}, {hi}"
 
     def descriptor(self) -> ParameterDescriptor:
         """The ROS descriptor: description, type, range, read-only unless dynamic, constraints."""
@@ -137,20 +142,27 @@ class ParamSpec:
         return d
 
     def _open_note(self) -> str:
-        return f"greater than {self.lo:g}" if self.lo_open and self.lo is not None else ""
+        notes = [f"greater than {self.lo:g}" if self.lo_open and self.lo is not None else "",
+                 f"less than {self.hi:g}" if self.hi_open and self.hi is not None else ""]
+        return ", ".join(n for n in notes if n)
 
     def check(self, value: Any) -> Any:
         """``value`` if this parameter takes it, else ValueError naming the parameter (the core's
         messages: the same words at start, in a YAML and in a runtime set)."""
         t = self.type
         if t == ParameterType.PARAMETER_DOUBLE and (self.lo is not None or self.hi is not None):
-            return check_number(self.name, value, self.lo, self.hi, lo_open=self.lo_open)
+            return check_number(self.name, value, self.lo, self.hi, lo_open=self.lo_open, hi_open=self.hi_open)
         if t == ParameterType.PARAMETER_INTEGER and (self.lo is not None or self.hi is not None):
             lo = None if self.lo is None else int(self.lo) + (1 if self.lo_open else 0)
-            return check_int(self.name, value, lo, None if self.hi is None else int(self.hi))
+            hi = None if self.hi is None else int(self.hi) - (1 if self.hi_open else 0)
+            return check_int(self.name, value, lo, hi)
         if self.choices and value not in self.choices:
-            raise ValueError(f"{self.name} must be {self.requirement()}; got {value!r}")
+            raise ValueError(f"{self.name} must be {_either(self.choices)}, not {value!r}")
         return value
+
+
+def _either(choices: Sequence[str]) -> str:
+    return ", ".join(choices[:-1]) + " or " + choices[-1] if len(choices) > 1 else choices[0]
 
 
 # The biggest map a node takes (skypilot.validation.SizeLimits), declared by every map-taking node.
@@ -205,6 +217,8 @@ def on_set(node: Any, specs: Iterable[ParamSpec], apply: Callable[[dict[str, Any
             apply(changes)
         except ValueError as exc:
             return SetParametersResult(successful=False, reason=str(exc))
+        except Exception as exc:  # noqa: BLE001 - a set that breaks is refused, the node keeps running
+            return SetParametersResult(successful=False, reason=f"{type(exc).__name__}: {exc}")
         return SetParametersResult(successful=True)
 
     node.add_on_set_parameters_callback(callback)

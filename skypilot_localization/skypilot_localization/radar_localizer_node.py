@@ -39,6 +39,7 @@ from skypilot.localization.motion import MotionPrior, PriorTrack
 from skypilot.grid import GridMap
 from skypilot.validation import check_origin
 from skypilot_msgs.msg import CoverageMap
+from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.geometry import yaw_of
@@ -48,48 +49,63 @@ from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.runner import run_node
 from skypilot_common.names import node_kwargs
 UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
+_MATCH = MatcherConfig()
+_MOTION = MotionPrior()
+
+PARAMETERS: tuple[P.ParamSpec, ...] = (
+    P.ParamSpec("frame_id", "map", "frame of the published pose"),
+    P.ParamSpec("initial_x", float("nan"), "metres ENU of the first prior; NaN = wait for /initialpose",
+                constraints="finite, or NaN with initial_y NaN"),
+    P.ParamSpec("initial_y", float("nan"), "metres ENU of the first prior; NaN = wait for /initialpose",
+                constraints="finite, or NaN with initial_x NaN"),
+    P.ParamSpec("occupied_thresh", 65, "OccupancyGrid values at least this (or -1) are obstacles", lo=1, hi=100),
+    # 0.5, not the matcher's 0 (off): in flight a plain fit that fails gets a correlative search
+    P.ParamSpec("search_radius_m", 0.5, "correlative search around the prior when the plain fit fails",
+                lo=0.0, hi=10.0),
+    P.ParamSpec("max_rmse_m", _MATCH.max_rmse_m, "a fix that fits the map worse than this is rejected",
+                lo=0.0, hi=100.0, lo_open=True),
+    P.ParamSpec("min_beams", _MATCH.min_beams, "fewer valid returns: no fix", lo=1, hi=100_000),
+    # 0.8, not the matcher's 0.5: the paper's radar returns mostly land on the map; fewer is a bad fix
+    P.ParamSpec("min_inlier_ratio", 0.8, "share of the returns that must land on the map", lo=0.0, hi=1.0),
+    # Seed each fix from the autopilot's own estimate (PoseStamped, e.g. vehicle_pose from the
+    # bridge) at the scan's stamp, as AMCL seeds from odometry; "" = from the last radar fix.
+    P.ParamSpec("prior_topic", "", "empty = seed from the last fix; vehicle_pose = the autopilot's estimate at the "
+                "scan's stamp, interpolated"),
+    P.ParamSpec("prior_history_s", PriorTrack().horizon_s, "autopilot estimates kept, so a scan that waited in the "
+                "queue is seeded where it was cast", lo=0.0, hi=60.0, lo_open=True),
+    P.ParamSpec("altitude_m", 0.8, "z of the published pose (the field is planar)", lo=-1000.0, hi=1000.0),
+    P.ParamSpec("max_attitude_skew_s", 0.15, "the attitude stamped nearest the scan is used; none this close "
+                "rejects the scan", lo=0.0, hi=60.0),
+    P.ParamSpec("max_jump_m", _MOTION.max_jump_m, "a fix farther than this from the autopilot's estimate is rejected "
+                "(radar only: plus max_speed_m_s x the time since the last fix)", lo=0.0, hi=1e4, lo_open=True),
+    P.ParamSpec("max_speed_m_s", _MOTION.max_speed_m_s, "the vehicle's top speed: predicts the prior and gates "
+                "fixes", lo=0.0, hi=100.0, lo_open=True),
+    P.ParamSpec("unmapped_m", _MATCH.unmapped_m, "a return this far inside the map's free space hit something "
+                "unmapped and is left out of the fit", lo=0.0, hi=100.0, lo_open=True),
+    P.ParamSpec("max_unmapped_ratio", _MATCH.max_unmapped_ratio, "more unmapped returns than this share of the "
+                "scan: no fix", lo=0.0, hi=1.0),
+    P.ParamSpec("map_update_topic", "coverage_map", "obstacles radar perception adds to this CoverageMap join the "
+                "distance field; empty = the prior map only"),
+    *P.LIMIT_SPECS,
+)
 
 
 class RadarLocalizerNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("radar_localizer", **node_kwargs(kwargs))  # namespace "skypilot" unless given
-        self.declare_parameter("frame_id", "map")
-        self.declare_parameter("initial_x", float("nan"))  # metres ENU; NaN = wait for /initialpose
-        self.declare_parameter("initial_y", float("nan"))
-        self.declare_parameter("occupied_thresh", 65)
-        self.declare_parameter("search_radius_m", 0.5)  # correlative pre-search around the prior
-        self.declare_parameter("max_rmse_m", 0.25)
-        self.declare_parameter("min_beams", 8)
-        self.declare_parameter("min_inlier_ratio", 0.8)  # share of returns that must land on the map
-        # Seed each fix from the autopilot's own estimate (PoseStamped, e.g. /skypilot/vehicle_pose
-        # from the bridge) at the scan's stamp, as AMCL seeds from odometry; "" = from the last radar fix.
-        self.declare_parameter("prior_topic", "")
-        self.declare_parameter("prior_history_s", 2.0)  # estimates kept for scans that waited this long
-        self.declare_parameter("altitude_m", 0.8)
-        self.declare_parameter("max_attitude_skew_s", 0.15)  # scan and attitude stamps must agree
-        self.declare_parameter("max_jump_m", 1.5)  # from the autopilot's estimate; radar only: plus max_speed x time since the last fix
-        self.declare_parameter("max_speed_m_s", 5.0)  # the vehicle's top speed: predicts and gates
-        self.declare_parameter("unmapped_m", 0.5)  # residual above this: a return from something not on the map
-        self.declare_parameter("max_unmapped_ratio", 0.6)  # more such returns: no fix
-        self.declare_parameter("map_update_topic", "coverage_map")  # "" = the prior map only
-        self.limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
-        p = lambda n: self.get_parameter(n).value  # noqa: E731
-        num = lambda n, lo, hi, **kw: params.number(self, n, lo, hi, **kw)  # noqa: E731
-        self.frame_id = p("frame_id")
-        self.config = MatcherConfig(min_beams=params.integer(self, "min_beams", 1, 100_000),
-                                    max_rmse_m=num("max_rmse_m", 0.0, 100.0, lo_open=True),
-                                    search_radius_m=num("search_radius_m", 0.0, 10.0),
-                                    min_inlier_ratio=num("min_inlier_ratio", 0.0, 1.0),
-                                    unmapped_m=num("unmapped_m", 0.0, 100.0, lo_open=True),
-                                    max_unmapped_ratio=num("max_unmapped_ratio", 0.0, 1.0))
-        self.occupied_thresh = params.integer(self, "occupied_thresh", 1, 100)
-        self.altitude_m = num("altitude_m", -1000.0, 1000.0)
-        self.max_skew_ns = int(num("max_attitude_skew_s", 0.0, 60.0) * 1e9)
-        self.motion = MotionPrior(max_speed_m_s=num("max_speed_m_s", 0.0, 100.0, lo_open=True),
-                                  max_jump_m=num("max_jump_m", 0.0, 1e4, lo_open=True))
-        self.track = PriorTrack(horizon_s=num("prior_history_s", 0.0, 60.0, lo_open=True)) if p("prior_topic") else None
+        v = P.declare(self, PARAMETERS)  # ValueError naming a bad setting stops the node
+        self.limits = P.limits_from(v)
+        self.frame_id = v["frame_id"]
+        self.config = MatcherConfig(min_beams=v["min_beams"], max_rmse_m=v["max_rmse_m"],
+                                    search_radius_m=v["search_radius_m"], min_inlier_ratio=v["min_inlier_ratio"],
+                                    unmapped_m=v["unmapped_m"], max_unmapped_ratio=v["max_unmapped_ratio"])
+        self.occupied_thresh = v["occupied_thresh"]
+        self.altitude_m = v["altitude_m"]
+        self.max_skew_ns = int(v["max_attitude_skew_s"] * 1e9)
+        self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
+        self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
         self.attitudes: deque[tuple[int, float]] = deque(maxlen=50)  # (stamp ns, yaw)
-        prior = (float(p("initial_x")), float(p("initial_y")))
+        prior = (float(v["initial_x"]), float(v["initial_y"]))
         if not all(map(math.isnan, prior)):  # NaN (both) = wait for /initialpose; else a real position
             prior = check_origin("initial_x, initial_y", prior)
         self.prior: tuple[float, float] | None = prior if all(map(math.isfinite, prior)) else None
@@ -119,11 +135,11 @@ class RadarLocalizerNode(Node):
                                  callback_group=self.stamped_inputs)
         self.create_subscription(PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose, RELIABLE)
         self.create_subscription(LaserScan, "scan", self.on_scan, SENSOR)
-        if p("prior_topic"):
-            self.create_subscription(PoseStamped, p("prior_topic"), self.on_prior, SENSOR,
+        if v["prior_topic"]:
+            self.create_subscription(PoseStamped, v["prior_topic"], self.on_prior, SENSOR,
                                      callback_group=self.stamped_inputs)
-        if p("map_update_topic"):
-            self.create_subscription(CoverageMap, p("map_update_topic"), self.on_map_update, LATCHED,
+        if v["map_update_topic"]:
+            self.create_subscription(CoverageMap, v["map_update_topic"], self.on_map_update, LATCHED,
                                      callback_group=self.map_inputs)
         self.create_timer(1.0, self.health.publish, callback_group=self.map_inputs)
 

@@ -27,7 +27,7 @@ from sensor_msgs.msg import LaserScan
 from skypilot.grid import GridMap, load_map
 from skypilot.perception.world import flat_cells, with_obstacles
 from skypilot.sim.radar import RadarModel, simulate_scan
-from skypilot_common import params
+from skypilot_common import parameters as P
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.scans import laser_scan_msg
@@ -36,28 +36,35 @@ from skypilot_common.qos import LATCHED, SENSOR
 from skypilot_common.runner import run_node
 from skypilot_common.names import node_kwargs
 
+_RADAR = RadarModel()
+
+PARAMETERS: tuple[P.ParamSpec, ...] = (
+    P.ParamSpec("map_yaml", "", "map_server YAML of the field; empty = subscribe to map"),
+    P.ParamSpec("rate_hz", 10.0, "scans per second", lo=0.0, hi=1000.0, lo_open=True),
+    P.ParamSpec("beams", _RADAR.beams, "beams of one scan (the paper's N)", lo=1, hi=100_000),
+    P.ParamSpec("range_max", _RADAR.range_max, "longest return, metres", lo=0.0, hi=1000.0, lo_open=True),
+    # 0.02 m and 2 %, not the model's 0 and 0: the simulated radar is noisy like the real one
+    P.ParamSpec("noise_std_m", 0.02, "range noise (standard deviation)", lo=0.0, hi=10.0),
+    P.ParamSpec("dropout", 0.02, "share of beams returned as NaN", lo=0.0, hi=1.0),
+    P.ParamSpec("seed", 0, "noise seed: the same flight gives the same scans", lo=0, hi=2**63 - 1),
+    P.ParamSpec("truth_map_yaml", "", "the world as it is; empty = the prior map"),
+    P.ParamSpec("unmapped_cells", [-1, -1], "obstacles the prior map does not know, added to the world",
+                constraints="flat x, y pairs; [-1, -1] = none"),
+    *P.LIMIT_SPECS,
+)
+
+
 class RadarSimNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("radar_sim", **node_kwargs(kwargs))  # namespace "skypilot" unless given
-        self.declare_parameter("map_yaml", "")
-        self.declare_parameter("rate_hz", 10.0)
-        self.declare_parameter("beams", 72)
-        self.declare_parameter("range_max", 20.0)
-        self.declare_parameter("noise_std_m", 0.02)
-        self.declare_parameter("dropout", 0.02)  # share of beams returned as NaN
-        self.declare_parameter("seed", 0)
-        self.declare_parameter("truth_map_yaml", "")  # the world as it is; "" = the prior map
-        self.declare_parameter("unmapped_cells", [-1, -1])  # flat x, y pairs added to it; (-1, -1) = none
-        self.limits = params.declare_limits(self)
-        p = lambda n: self.get_parameter(n).value  # noqa: E731
-        self.model = RadarModel(beams=params.integer(self, "beams", 1, 100_000),
-                                range_max=params.number(self, "range_max", 0.0, 1000.0, lo_open=True),
-                                noise_std_m=params.number(self, "noise_std_m", 0.0, 10.0),
-                                dropout=params.number(self, "dropout", 0.0, 1.0))
-        self.rng = np.random.default_rng(params.integer(self, "seed", 0, 2**63 - 1))
-        rate_hz = params.number(self, "rate_hz", 0.0, 1000.0, lo_open=True)
-        self.unmapped = flat_cells(p("unmapped_cells"))
-        world = p("truth_map_yaml") or p("map_yaml")
+        v = P.declare(self, PARAMETERS)  # ValueError naming a bad setting stops the node
+        self.limits = P.limits_from(v)
+        self.model = RadarModel(beams=v["beams"], range_max=v["range_max"], noise_std_m=v["noise_std_m"],
+                                dropout=v["dropout"])
+        self.rng = np.random.default_rng(v["seed"])
+        rate_hz = v["rate_hz"]
+        self.unmapped = flat_cells(v["unmapped_cells"])
+        world = v["truth_map_yaml"] or v["map_yaml"]
         self.grid: GridMap | None = self._world(load_map(world, self.limits)) if world else None
         self.pose: PoseStamped | None = None
         self.cast_poses: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (stamp ns, x, y) of each scan

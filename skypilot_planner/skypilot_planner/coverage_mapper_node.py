@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 import time
 from collections import deque
+from typing import Any
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
@@ -39,6 +40,7 @@ from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 
 from skypilot_planner import conversions
+from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.geometry import yaw_of
@@ -51,22 +53,63 @@ from skypilot_common.names import node_kwargs
 MAX_INTERPOLATED_TURN_RAD = 0.1  # a scan between two fixes this far apart in heading is not interpolated
 
 
+_OCC = OccupancyConfig()
+_PROMO = PromotionConfig()
+_PROBABILITY = {"lo": 0.0, "hi": 1.0, "lo_open": True, "hi_open": True}
+_ORDER = "p_min < free_thresh < 0.5 < occupied_thresh < p_max and p_miss < 0.5 < p_hit"
+
+PARAMETERS: tuple[P.ParamSpec, ...] = (
+    P.ParamSpec("map_yaml", "", "map_server YAML to load and publish on map; empty = subscribe to map"),
+    P.ParamSpec("frame_id", "map", "frame of everything published"),
+    P.ParamSpec("publish_period_s", 1.0, "period of /diagnostics", lo=0.0, hi=3600.0, lo_open=True),
+    # Where positions come from: the radar localizer (default), or the autopilot's own estimate
+    # (RTK GNSS outdoors, as in the paper's field flights: an open field gives the radar nothing).
+    P.ParamSpec("vehicle_pose_topic", "", "empty: radar fixes on pose; vehicle_pose: the autopilot's own (RTK "
+                "GNSS) pose, for open fields where the radar sees too little"),
+    P.ParamSpec("hysteresis_m", 0.2, "a new cell counts once the pose is this far inside it (no revisits from "
+                "border jitter)", lo=0.0, hi=100.0),
+    *P.LIMIT_SPECS,
+    # radar perception (docs/perception.md): scans + poses -> log-odds occupancy -> new coverage obstacles
+    P.ParamSpec("scan_topic", "scan", "LaserScan to map obstacles from; empty = obstacles only from the map"),
+    P.ParamSpec("occupancy_resolution_m", _OCC.resolution_m, "pixel of the log-odds grid; must divide the "
+                "coverage cell (2 m: 8 x 8 pixels)", lo=1e-3, hi=100.0),
+    P.ParamSpec("p_hit", _OCC.p_hit, "inverse sensor model: P(occupied) where a beam ended", **_PROBABILITY,
+                constraints=_ORDER),
+    P.ParamSpec("p_miss", _OCC.p_miss, "P(occupied) where a beam crossed", **_PROBABILITY, constraints=_ORDER),
+    P.ParamSpec("p_min", _OCC.p_min, "clamping of the log-odds, so a changed world can overturn old evidence",
+                **_PROBABILITY, constraints=_ORDER),
+    P.ParamSpec("p_max", _OCC.p_max, "upper clamp of the log-odds", **_PROBABILITY, constraints=_ORDER),
+    P.ParamSpec("occupied_thresh", _OCC.occupied_thresh, "P above: confidently occupied", **_PROBABILITY,
+                constraints=_ORDER),
+    P.ParamSpec("free_thresh", _OCC.free_thresh, "P below: confidently free", **_PROBABILITY, constraints=_ORDER),
+    P.ParamSpec("no_return_clears", _OCC.no_return_clears, "+inf / max-range beams clear free space out to "
+                "range_max (REP-117 no return)"),
+    P.ParamSpec("hit_splat", _OCC.hit_splat, "share a hit bilinearly among the 4 pixels round it (fine lidar grids)"),
+    P.ParamSpec("min_occupied_pixels", _PROMO.min_occupied_pixels, "confidently occupied pixels that make a "
+                "coverage cell an obstacle", lo=1, hi=1_000_000),
+    P.ParamSpec("allow_clearing_prior", _PROMO.allow_clearing_prior, "lift a prior-map obstacle seen free "
+                "(clear_free_fraction of it confidently free, nothing occupied)"),
+    P.ParamSpec("clear_free_fraction", _PROMO.clear_free_fraction, "share of a prior obstacle's pixels seen free "
+                "that lifts it (allow_clearing_prior)", lo=0.0, hi=1.0, lo_open=True),
+    P.ParamSpec("max_pose_outside_m", _PROMO.max_pose_outside_m, "a scan pose farther than this outside the map "
+                "is refused", lo=0.0, hi=1e6),
+    P.ParamSpec("max_scan_pose_skew_s", 0.005, "pair a scan with a fix stamped this close, else interpolate "
+                f"between the two either side (not across a turn of more than {MAX_INTERPOLATED_TURN_RAD} rad)",
+                lo=0.0, hi=60.0),
+    P.ParamSpec("occupancy_publish_period_s", 1.0, "period of occupancy (the fine grid)", lo=0.0, hi=3600.0,
+                lo_open=True),
+)
+
+
 class CoverageMapperNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("coverage_mapper", **node_kwargs(kwargs))  # namespace "skypilot" unless given
-        self.declare_parameter("map_yaml", "")
-        self.declare_parameter("frame_id", "map")
-        self.declare_parameter("publish_period_s", 1.0)
-        # Where positions come from: the radar localizer (default), or the autopilot's own
-        # estimate (RTK GNSS outdoors, as in the paper's field flights; an open field gives the
-        # radar nothing to fix on): vehicle_pose_topic: /skypilot/vehicle_pose (PoseStamped).
-        self.declare_parameter("vehicle_pose_topic", "")
-        self.declare_parameter("hysteresis_m", 0.2)  # a new cell counts once the pose is this far inside it
-        self.limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
-        self._declare_perception()
-        self.frame_id = self.get_parameter("frame_id").value
-        self.hysteresis_m = params.number(self, "hysteresis_m", 0.0, 100.0)
-        publish_period_s = params.number(self, "publish_period_s", 0.0, 3600.0, lo_open=True)
+        v = P.declare(self, PARAMETERS)  # ValueError naming a bad setting stops the node
+        self.limits = P.limits_from(v)
+        self._set_up_perception(v)
+        self.frame_id = v["frame_id"]
+        self.hysteresis_m = v["hysteresis_m"]
+        publish_period_s = v["publish_period_s"]
         self.tracker: CoverageTracker | None = None
         self.health = Health(self)
         self.rejected = params.RejectCounter()
@@ -74,7 +117,7 @@ class CoverageMapperNode(Node):
         self.map_pub = self.create_publisher(OccupancyGrid, "map", LATCHED)
         self.coverage_pub = self.create_publisher(CoverageMap, "coverage_map", LATCHED)
         self.grid_pub = self.create_publisher(OccupancyGrid, "coverage_grid", LATCHED)
-        vehicle_pose_topic = self.get_parameter("vehicle_pose_topic").value
+        vehicle_pose_topic = v["vehicle_pose_topic"]
         if vehicle_pose_topic:
             self.create_subscription(PoseStamped, vehicle_pose_topic, self.on_pose, SENSOR)
         else:
@@ -86,7 +129,7 @@ class CoverageMapperNode(Node):
             self.create_subscription(LaserScan, self.scan_topic, self.on_scan, SENSOR)
             self.create_timer(self.occupancy_period_s, self.publish_occupancy)
 
-        map_yaml = self.get_parameter("map_yaml").value
+        map_yaml = v["map_yaml"]
         if map_yaml:
             grid = load_map(map_yaml, self.limits)  # a bad file fails the start loudly: nothing to map without it
             self.get_logger().info(
@@ -99,34 +142,18 @@ class CoverageMapperNode(Node):
             self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
             self.health.set(WARN, f"waiting for {self.resolve_topic_name('map')}")
 
-    def _declare_perception(self) -> None:
-        """Radar perception's parameters (config/planner.yaml lists them with their meaning)."""
-        d = OccupancyConfig()
-        pr = PromotionConfig()
-        for name, default in (("scan_topic", "scan"), ("occupancy_resolution_m", d.resolution_m),
-                              ("p_hit", d.p_hit), ("p_miss", d.p_miss), ("p_min", d.p_min), ("p_max", d.p_max),
-                              ("occupied_thresh", d.occupied_thresh), ("free_thresh", d.free_thresh),
-                              ("no_return_clears", d.no_return_clears), ("hit_splat", d.hit_splat),
-                              ("min_occupied_pixels", pr.min_occupied_pixels),
-                              ("allow_clearing_prior", pr.allow_clearing_prior),
-                              ("clear_free_fraction", pr.clear_free_fraction),
-                              ("max_pose_outside_m", pr.max_pose_outside_m),
-                              ("max_scan_pose_skew_s", 0.005), ("occupancy_publish_period_s", 1.0)):
-            self.declare_parameter(name, default)
-        p = lambda n: self.get_parameter(n).value  # noqa: E731
+    def _set_up_perception(self, v: dict[str, Any]) -> None:
+        """Radar perception from its parameters (the core configs check them together)."""
         self.occupancy_config = OccupancyConfig(
-            resolution_m=params.number(self, "occupancy_resolution_m", 1e-3, 100.0),
-            p_hit=float(p("p_hit")), p_miss=float(p("p_miss")), p_min=float(p("p_min")), p_max=float(p("p_max")),
-            occupied_thresh=float(p("occupied_thresh")), free_thresh=float(p("free_thresh")),
-            no_return_clears=bool(p("no_return_clears")), hit_splat=bool(p("hit_splat"))).validate()
+            resolution_m=v["occupancy_resolution_m"], p_hit=v["p_hit"], p_miss=v["p_miss"], p_min=v["p_min"],
+            p_max=v["p_max"], occupied_thresh=v["occupied_thresh"], free_thresh=v["free_thresh"],
+            no_return_clears=v["no_return_clears"], hit_splat=v["hit_splat"]).validate()
         self.promotion = PromotionConfig(
-            min_occupied_pixels=params.integer(self, "min_occupied_pixels", 1, 1_000_000),
-            allow_clearing_prior=bool(p("allow_clearing_prior")),
-            clear_free_fraction=float(p("clear_free_fraction")),
-            max_pose_outside_m=float(p("max_pose_outside_m"))).validate()
-        self.scan_topic = str(p("scan_topic"))
-        self.max_skew_ns = int(params.number(self, "max_scan_pose_skew_s", 0.0, 60.0) * 1e9)
-        self.occupancy_period_s = params.number(self, "occupancy_publish_period_s", 0.0, 3600.0, lo_open=True)
+            min_occupied_pixels=v["min_occupied_pixels"], allow_clearing_prior=v["allow_clearing_prior"],
+            clear_free_fraction=v["clear_free_fraction"], max_pose_outside_m=v["max_pose_outside_m"]).validate()
+        self.scan_topic = str(v["scan_topic"])
+        self.max_skew_ns = int(v["max_scan_pose_skew_s"] * 1e9)
+        self.occupancy_period_s = v["occupancy_publish_period_s"]
         self.perception: ObstacleMapper | None = None
         self._poses: deque[tuple[int, float, float, float]] = deque(maxlen=100)  # (stamp ns, x, y, yaw)
         self._scans: deque = deque(maxlen=20)  # (stamp ns, Scan) waiting for their pose

@@ -17,23 +17,28 @@ runs the same node under its own (skypilot_common.names).
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import time
+from typing import Any
 
 from geometry_msgs.msg import Point, PointStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
-from skypilot.llm.instruction_parser import READER_PARAMETERS, reader_from_parameters
+from skypilot.llm.instruction_parser import PARSER_MODES, READER_PARAMETERS, reader_from_parameters
+from skypilot.planners import PLANNER_NAMES
+from skypilot.planners.mission import MissionPlanner
 from skypilot.session import PlanningSession, PlanResult, plan_waypoints
-from skypilot.validation import check_cell
+from skypilot.validation import WEIGHT_RANGES, check_cell
 from skypilot_msgs.msg import CoverageMap, PathPlan
 from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
 
 from skypilot_planner import conversions
 from skypilot_planner.plan_worker import PlanWorker
+from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import LATCHED, RELIABLE
@@ -42,6 +47,61 @@ from skypilot_common.runner import run_node
 from skypilot_common.names import node_kwargs
 
 SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
+_MISSION = {f.name: f.default for f in dataclasses.fields(MissionPlanner)}  # the weights' defaults
+_READER_HELP = {  # the instruction reader's parameters (defaults and checks: skypilot.llm.instruction_parser)
+    "instruction_parser": "rules, llm, or rules_then_llm (the model only when the rules leave words unread or "
+                          "fail); the model's reading passes the same checks and hard limits",
+    "llm_backend": "the reader's backend: openai (GPT-4o, vLLM, llama-server, Ollama) or transformers (a local directory)",
+    "llm_model": "served model name (openai; empty = default) or model directory (transformers)",
+    "llm_base_url": "the OpenAI-compatible server (vLLM's default; llama-server :8080/v1, Ollama :11434/v1)",
+    "llm_api_key_env": "environment variable holding the key (local servers need none)",
+    "llm_timeout_s": "per request; the instruction callback waits at most timeout x (retries + 1)",
+    "llm_retries": "on 429 / 5xx / timeouts / junk bodies, with exponential back-off",
+    "llm_max_tokens": "the reader's answer length (16 to 8192)",
+    "llm_extra_body": "JSON object merged into each request, e.g. vLLM's chat_template_kwargs",
+    "llm_device": "transformers: empty = cuda when present, else cpu",
+    "llm_cache_dir": "empty = no cache; a directory = identical instructions are answered from disk",
+}
+_READER_CHOICES = {"instruction_parser": PARSER_MODES, "llm_backend": ("openai", "transformers")}
+# What a runtime set may change (the on-set callback checks them together, the next plan uses them).
+_PLAN_SHAPING = ("planner", "c1", "c2", "c3", "dr_budget", "search_nodes", "horizon", "llm_samples")
+
+PARAMETERS: tuple[P.ParamSpec, ...] = (
+    P.ParamSpec("planner", "mission", "planning backend: mission obeys the instruction (grounded's plan without "
+                "one); llm needs model_dir", choices=PLANNER_NAMES, dynamic=True),
+    P.ParamSpec("horizon", 0, "cells per plan; 0 = all remaining coverage", lo=0, hi=1_000_000, dynamic=True),
+    P.ParamSpec("replan_on_cell_change", True, "the paper's receding horizon: replan whenever the vehicle enters "
+                "a new cell (unless it is the plan's next cell)", dynamic=True),
+    P.ParamSpec("replan_when_on_course", False, "true: re-send a plan at every cell, as the paper does", dynamic=True),
+    P.ParamSpec("altitude_m", 0.8, "z of path and waypoint (the paper flies 0.8 m)", lo=0.0, hi=1000.0),
+    P.ParamSpec("edge_margin_m", 0.5, "waypoints (focus sweeps) stay this far inside the field: the bridge's "
+                "plan_margin_m", lo=0.0, hi=1000.0),
+    P.ParamSpec("frame_id", "map", "frame of everything published"),
+    P.ParamSpec("no_fly_cells", [-1, -1], "hard no-fly cells; no instruction lifts them",
+                constraints="flat x, y pairs, e.g. [3, 4, 3, 5]; [-1, -1] = none"),
+    P.ParamSpec("c1", float(_MISSION["c1"]), "weight of CR in the score c1 CR - c2 DR + c3 E",
+                lo=WEIGHT_RANGES["c1"][0], hi=WEIGHT_RANGES["c1"][1], lo_open=WEIGHT_RANGES["c1"][2], dynamic=True),
+    P.ParamSpec("c2", float(_MISSION["c2"]), "weight of DR; > 0 stops before back-tracking that costs more DR than "
+                "it gains CR", lo=WEIGHT_RANGES["c2"][0], hi=WEIGHT_RANGES["c2"][1], dynamic=True),
+    P.ParamSpec("c3", float(_MISSION["c3"]), "weight of compliance E", lo=WEIGHT_RANGES["c3"][0],
+                hi=WEIGHT_RANGES["c3"][1], dynamic=True),
+    P.ParamSpec("dr_budget", -1.0, "grounded / mission: the highest CR whose mission DR stays within this fraction "
+                "(0.015 = 1.5 %)", hi=1.0, dynamic=True, constraints="negative = off"),
+    P.ParamSpec("search_nodes", 0, "grounded / mission: a fixed search effort per plan (kernel nodes), so the same "
+                "inputs give the same plans (rosbag regression); 0 = time budgets", lo=0, hi=10**9, dynamic=True),
+    P.ParamSpec("instruction", "", "instruction in force at start (operators publish on instruction)"),
+    P.ParamSpec("model_dir", "", "planner llm: the model directory, loaded once at node start"),
+    # 8, not LLMPlanner's 1: best of 8 walks is 1.07 x the proved minimum instead of 1.13 x, 0.74 s instead of 0.26 s
+    P.ParamSpec("llm_samples", 8, "planner llm, egocentric models: best of N walks decoded in one batch (greedy + "
+                "sampled, the shortest complete one kept); 1 = the single greedy answer", lo=1, hi=64, dynamic=True),
+    P.ParamSpec("instruction_min_interval_s", 0.1, "a flood of instructions is coalesced: at most one parsed and "
+                "planned per interval, the latest wins", lo=0.0, hi=60.0),
+    P.ParamSpec("background_planning", "auto", "auto: slow planners (llm, mcts) plan on a worker thread, so inputs "
+                "and /diagnostics keep flowing; on / off: always / never", choices=("auto", "on", "off")),
+    *(P.ParamSpec(name, default, _READER_HELP[name], choices=_READER_CHOICES.get(name, ()))
+      for name, default in READER_PARAMETERS.items()),
+    *P.LIMIT_SPECS,
+)
 
 
 def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
@@ -50,72 +110,49 @@ def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
     return frozenset(check_cell("no_fly_cells", (flat[i], flat[i + 1])) for i in range(0, len(flat), 2))
 
 
+def _planner_params(values: dict[str, Any]) -> dict[str, Any]:
+    """The session's planner parameters from the node's (weights checked by the session)."""
+    weights: dict[str, Any] = {"c1": values["c1"], "c2": values["c2"], "c3": values["c3"]}
+    if values["dr_budget"] >= 0:  # off by default; the planner refuses a budget outside [0, 1]
+        weights["dr_budget"] = float(values["dr_budget"])
+    if values["search_nodes"]:
+        weights["search_nodes"] = int(values["search_nodes"])
+    if values["model_dir"]:
+        weights["model"] = str(values["model_dir"])  # planner llm: loaded once, here at start
+        weights["samples"] = int(values["llm_samples"])
+    return weights
+
+
 class PlannerNode(Node):
     obstacle_replans = 0  # replans because a cell of the plan in force became an obstacle
 
     def __init__(self, **kwargs) -> None:
         super().__init__("planner", **node_kwargs(kwargs))  # namespace "skypilot" unless given
-        self.declare_parameter("planner", "mission")  # = grounded until an instruction arrives
-        self.declare_parameter("horizon", 0)  # cells per plan; 0 = all remaining coverage
-        self.declare_parameter("replan_on_cell_change", True)
-        self.declare_parameter("replan_when_on_course", False)  # true: re-send a plan at every cell
-        self.declare_parameter("altitude_m", 0.8)
-        self.declare_parameter("edge_margin_m", 0.5)  # waypoints stay this far inside the field (bridge plan_margin_m)
-        self.declare_parameter("frame_id", "map")
-        self.declare_parameter("no_fly_cells", [-1, -1])  # flat x, y pairs; (-1, -1) = none
-        self.declare_parameter("c1", 1.0)  # weight of CR in the score
-        self.declare_parameter("c2", 0.0)  # weight of DR; 0 = complete coverage whatever it costs
-        self.declare_parameter("c3", 1.0)  # weight of compliance E
-        self.declare_parameter("dr_budget", -1.0)  # grounded / mission: cap on the mission's DR (fraction, 0.015 = 1.5 %); negative = off
-        # grounded / mission: a fixed search effort (kernel nodes per plan) instead of time budgets,
-        # so the same inputs give the same plans (rosbag regression); 0 = time budgets
-        self.declare_parameter("search_nodes", 0)
-        self.declare_parameter("instruction", "")
-        self.declare_parameter("model_dir", "")  # planner llm: the model directory, loaded once here at start
-        # planner llm, egocentric models: best of this many walks (greedy + sampled, one batch): 1.07 x
-        # the proved minimum instead of 1.13 x for a single answer, 0.74 s instead of 0.26 s a plan
-        self.declare_parameter("llm_samples", 8)
-        # A flood of instructions is coalesced: at most one is parsed and planned per interval,
-        # the latest wins (plans keep being served at their quiet latency).
-        self.declare_parameter("instruction_min_interval_s", 0.1)
-        # auto: slow planners (llm, mcts) plan on a worker thread; on / off: always / never
-        self.declare_parameter("background_planning", "auto")
-        limits = params.declare_limits(self)  # max_cells_per_side, max_cells, max_memory_mb
-        for name, default in READER_PARAMETERS.items():  # instruction_parser: rules | llm | rules_then_llm, llm_*
-            self.declare_parameter(name, default)
-
-        p = lambda name: self.get_parameter(name).value  # noqa: E731
-        reader = self._instruction_reader({k: p(k) for k in READER_PARAMETERS})
-        no_fly = {c for c in _cells_param(list(p("no_fly_cells"))) if c != (-1, -1)}
-        weights = {"c1": p("c1"), "c2": p("c2"), "c3": p("c3")}  # checked by the session (finite, in range)
-        if p("dr_budget") >= 0:  # off by default; the planner refuses a budget outside [0, 1] (with c2 > 0: c1 CR - c2 DR within it)
-            weights["dr_budget"] = float(p("dr_budget"))
-        if params.integer(self, "search_nodes", 0, 10**9):
-            weights["search_nodes"] = int(p("search_nodes"))
-        if p("model_dir"):
-            weights["model"] = str(p("model_dir"))  # planner llm: loaded once, here at start
-            weights["samples"] = params.integer(self, "llm_samples", 1, 64)
-        self.session = PlanningSession(p("planner"), planner_params=weights, hard_no_fly=frozenset(no_fly), limits=limits,
-                                       instruction_reader=reader)
-        self.horizon = params.integer(self, "horizon", 0, 1_000_000) or None
-        self.replan_on_cell_change = bool(p("replan_on_cell_change"))
-        self.replan_when_on_course = bool(p("replan_when_on_course"))
-        self.altitude_m = params.number(self, "altitude_m", 0.0, 1000.0)
-        self.edge_margin_m = params.number(self, "edge_margin_m", 0.0, 1000.0)
-        self.instruction_interval_s = params.number(self, "instruction_min_interval_s", 0.0, 60.0)
-        self.frame_id = p("frame_id")
+        v = self._values = P.declare(self, PARAMETERS)  # ValueError naming a bad setting stops the node
+        limits = P.limits_from(v)
+        reader = self._instruction_reader({k: v[k] for k in READER_PARAMETERS})
+        no_fly = {c for c in _cells_param(list(v["no_fly_cells"])) if c != (-1, -1)}
+        self.session = PlanningSession(v["planner"], planner_params=_planner_params(v), hard_no_fly=frozenset(no_fly),
+                                       limits=limits, instruction_reader=reader)
+        self.horizon = v["horizon"] or None
+        self.replan_on_cell_change = v["replan_on_cell_change"]
+        self.replan_when_on_course = v["replan_when_on_course"]
+        self.altitude_m = v["altitude_m"]
+        self.edge_margin_m = v["edge_margin_m"]
+        self.instruction_interval_s = v["instruction_min_interval_s"]
+        self.frame_id = v["frame_id"]
         self.health = Health(self)
         self.last_plan_msg: PathPlan | None = None  # the last plan published (the service answers with it)
         self._lock = threading.RLock()  # the session: callbacks, the service and the worker share it
         self._planning = threading.Lock()  # one planner computation at a time (planners keep caches)
-        self.worker = self._make_worker(str(p("background_planning")), str(p("planner")))
+        self.worker = self._make_worker(v["background_planning"], v["planner"])
         self.rejected = params.RejectCounter()
         self._pending_instruction: str | None = None
         self._last_instruction_s = -1e9
         self._instruction_timer = None
         inputs = " and ".join(self.resolve_topic_name(t) for t in ("coverage_map", "pose"))
         self.health.set(WARN, f"waiting for {inputs}",
-                        planner=p("planner"), hard_no_fly=len(no_fly))
+                        planner=v["planner"], hard_no_fly=len(no_fly))
         self._last_cell = None
 
         # Latched: a node that (re)starts mid-mission (the bridge, rviz) gets the plan in force.
@@ -130,8 +167,37 @@ class PlannerNode(Node):
         self.create_service(PlanPath, "plan", self.on_plan_request,
                             callback_group=MutuallyExclusiveCallbackGroup())
         self.create_timer(1.0, self.health.publish)
-        self._initial_instruction = str(p("instruction"))  # adopted once the map is known
-        self.get_logger().info(f"planner '{p('planner')}' ready, {len(no_fly)} hard no-fly cells")
+        self._initial_instruction = str(v["instruction"])  # adopted once the map is known
+        P.on_set(self, PARAMETERS, self._set_in_flight)  # after every declaration
+        self.get_logger().info(f"planner '{v['planner']}' ready, {len(no_fly)} hard no-fly cells")
+
+    def _set_in_flight(self, changes: dict[str, Any]) -> None:
+        """A runtime ``ros2 param set`` of the dynamic parameters (each already checked by its
+        spec): the new planner is built first, so a set it refuses (ValueError, the reason
+        rclpy returns) changes nothing; then it is adopted and, if it shapes plans, the vehicle
+        gets a new plan at once (the next plan would use it anyway)."""
+        if not changes:
+            return
+        with self._lock:
+            values = {**self._values, **changes}
+            if values["planner"] == "llm" and not values["model_dir"]:
+                raise ValueError("planner llm needs model_dir, which is read-only (the model is loaded at start)")
+            session = self.session
+            if any(k in changes for k in _PLAN_SHAPING if k != "horizon"):  # a new planner, same state
+                session = dataclasses.replace(session, planner_name=values["planner"],
+                                              planner_params=_planner_params(values))
+            if self.worker is None:  # a slow planner now: plan on the worker (auto), as at start
+                self.worker = self._make_worker(values["background_planning"], values["planner"])
+            self.session, self._values = session, values
+            self.horizon = values["horizon"] or None
+            self.replan_on_cell_change = values["replan_on_cell_change"]
+            self.replan_when_on_course = values["replan_when_on_course"]
+            self.health.update(planner=values["planner"])
+            self.get_logger().info("parameters set in flight: "
+                                   + ", ".join(f"{k}={v!r}" for k, v in sorted(changes.items())))
+            replan = any(k in changes for k in _PLAN_SHAPING) and session.grid is not None and session.pose is not None
+        if replan:
+            self.replan("parameters " + ", ".join(sorted(changes)) + " changed")
 
     def _make_worker(self, mode: str, planner: str) -> PlanWorker | None:
         if mode not in ("auto", "on", "off"):
