@@ -8,6 +8,7 @@ inputs at the CLI in-process (``skypilot.cli.main``); a handful run as real subp
 from __future__ import annotations
 
 import json
+import gc
 import random
 import sqlite3
 import subprocess
@@ -430,6 +431,11 @@ def _junk_bags(d: Path, rng: random.Random) -> None:
 def test_fuzz_cli_arguments(tmp_path, capsys):
     """A few hundred generated bad command lines: plan, instruction, bench and bag (info and
     flight) with bad flags, plus top-level junk. None may run a bench or write a bag."""
+    # rclpy Tasks that earlier ROS tests in this process left with an exception print "The
+    # following exception was never retrieved" when collected: the 10,000-deep YAML below
+    # triggers a collection mid-capture. Collect them now, outside the CLI's stderr.
+    gc.collect()
+    capsys.readouterr()
     rng = random.Random(2026)
     _junk_bags(tmp_path, rng)
     (tmp_path / "broken.yaml").write_text("episodes: [")
