@@ -23,6 +23,7 @@ setup(
     entry_points={
         'console_scripts': [
             'mission_demo = skypilot_bringup.mission_demo:main',
+            'coverage_executive = skypilot_bringup.coverage_executive:main',
             'bag_play = skypilot_bringup.bag_tools:play_main',
             'bag_record = skypilot_bringup.bag_tools:record_main',
         ],

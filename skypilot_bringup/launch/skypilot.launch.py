@@ -7,6 +7,9 @@
 for a machine with neither radar nor autopilot. ``record:=true`` records the mission to
 ``record_path`` (rosbag2, ``record_storage`` mcap or sqlite3): every topic on the graph, with
 the map and the nodes' parameter files in the bag's metadata, ready for `skypilot regress`.
+``executive:=true`` (default) adds coverage_executive, the CoverageSearch action server
+(``ros2 action send_goal /skypilot/coverage_search skypilot_msgs/action/CoverageSearch ...``);
+it commands nothing until a goal arrives, and ``executive:=false`` leaves the graph as before.
 ``namespace:=uav2`` puts the whole graph under /uav2 (default ``skypilot``: /skypilot/...);
 a second drone is a second launch with its own namespace, url and (sim) port, e.g.
 
@@ -65,6 +68,8 @@ def generate_launch_description():
         DeclareLaunchArgument("origin_lon", default_value="nan", description="field origin longitude (deg)"),
         DeclareLaunchArgument("sim", default_value="false", description="add radar_sim and the simulated vehicle"),
         DeclareLaunchArgument("record", default_value="false", description="record the mission to a rosbag2 bag"),
+        DeclareLaunchArgument("executive", default_value="true",
+                              description="add coverage_executive (the coverage_search action server)"),
         DeclareLaunchArgument("record_path", default_value="mission_bag", description="bag folder to create"),
         DeclareLaunchArgument("record_storage", default_value="mcap", description="mcap or sqlite3"),
         Node(package="skypilot_planner", executable="coverage_mapper", name="coverage_mapper", namespace=ns,
@@ -80,6 +85,8 @@ def generate_launch_description():
                                          "origin_lat": LaunchConfiguration("origin_lat"),
                                          "origin_lon": LaunchConfiguration("origin_lon")}],
              output="screen"),
+        Node(package="skypilot_bringup", executable="coverage_executive", name="coverage_executive", namespace=ns,
+             output="screen", condition=IfCondition(LaunchConfiguration("executive"))),
         Node(package="skypilot_localization", executable="radar_sim", name="radar_sim", namespace=ns,
              parameters=[{"map_yaml": map_yaml}], output="screen", condition=IfCondition(sim)),
         ExecuteProcess(cmd=["skypilot", "sim", "vehicle", "--url",

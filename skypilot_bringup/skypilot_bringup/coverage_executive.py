@@ -1,0 +1,298 @@
+"""coverage_executive: the CoverageSearch action server, one coverage mission per goal.
+
+A thin adapter: the mission's logic and its state machine are ``skypilot.executive``; this node
+gives it the graph. It serves ``coverage_search`` (skypilot_msgs/action/CoverageSearch;
+/skypilot/coverage_search for the default drone) and, for each goal:
+
+* sets the goal's planner options (``planner``, ``horizon``, ``dr_budget``) on the planner node
+  through its standard ``<planner_node>/set_parameters`` service (a refusal names its reason);
+* sends the instruction with the planner's ``plan`` service (skypilot_msgs/PlanPath): the
+  planner adopts it, publishes the mission spec and a first plan as for an instruction on
+  ``instruction``, and answers with its refusal reason or the spec the mission is judged by;
+* calls the bridge's ``<bridge>/takeoff`` and ``<bridge>/start``, then publishes feedback (CR
+  of the required cells, DR, cells covered / remaining, the latest ``path_plan`` id, the
+  vehicle's mode) from ``coverage_map`` and ``vehicle_state`` until every reachable required
+  cell is covered, or ``timeout_s``; lands (``<bridge>/land``) and waits for the disarm;
+* on a cancel: ``<bridge>/hold``, then ``land``, ``rtl`` or keep holding, as the goal says.
+
+One goal at a time: a goal while one is active is REJECTED (not preempted): a new mission
+mid-air would re-plan and re-take-off under the first one's feet; the operator cancels first
+and the cancel says what the vehicle does meanwhile. A cancel while landing is rejected too.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+from typing import Any
+
+from builtin_interfaces.msg import Duration
+from rcl_interfaces.srv import SetParameters
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.action.server import ServerGoalHandle
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from skypilot.executive import (
+    CallResult,
+    CoverageSnapshot,
+    ErrorCode,
+    ExecState,
+    ExecutiveConfig,
+    MissionGoal,
+    MissionOutcome,
+    MissionRun,
+    PlanAnswer,
+    Progress,
+    VehicleSnapshot,
+)
+from skypilot_common import parameters as P
+from skypilot_common.names import node_kwargs
+from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_common.runner import run_node
+from skypilot_msgs.action import CoverageSearch
+from skypilot_msgs.msg import Cell as CellMsg
+from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
+from skypilot_msgs.srv import PlanPath, Takeoff
+from skypilot_planner.conversions import grid_from_coverage_map
+from std_srvs.srv import Trigger
+
+_DEFAULTS = ExecutiveConfig()
+PARAMETERS: tuple[P.ParamSpec, ...] = (
+    P.ParamSpec("bridge", "mavlink_bridge", "the bridge node whose takeoff / start / hold / land / rtl "
+                "services the executive calls (relative: <namespace>/mavlink_bridge/...)"),
+    P.ParamSpec("planner_node", "planner", "the planner node whose parameters a goal's planner options set"),
+    P.ParamSpec("plan_service", "plan", "the planner's PlanPath service the instruction goes to"),
+    P.ParamSpec("default_instruction", "cover the whole field", "the instruction of a goal that gives none"),
+    P.ParamSpec("default_timeout_s", 300.0, "a goal's timeout_s when it gives 0: land and fail with TIMEOUT",
+                lo=0.0, lo_open=True),
+    P.ParamSpec("map_wait_s", _DEFAULTS.map_wait_s, "wait this long for a coverage_map with the "
+                "vehicle's cell, else NO_MAP", lo=0.0, lo_open=True),
+    P.ParamSpec("link_wait_s", _DEFAULTS.link_wait_s, "wait this long for a connected vehicle_state, "
+                "else NO_LINK", lo=0.0, lo_open=True),
+    P.ParamSpec("land_wait_s", _DEFAULTS.land_wait_s, "after land / RTL, wait this long for the disarm, "
+                "else LAND_FAILED", lo=0.0, lo_open=True),
+    P.ParamSpec("hold_wait_s", _DEFAULTS.hold_wait_s, "after hold, wait this long for VehicleState.holding",
+                lo=0.0, lo_open=True),
+    P.ParamSpec("feedback_period_s", _DEFAULTS.feedback_period_s, "feedback at most this often",
+                lo=0.0, lo_open=True),
+    P.ParamSpec("service_timeout_s", 15.0, "a bridge / planner service call waits this long for its answer",
+                lo=0.0, lo_open=True),
+    P.ParamSpec("plan_timeout_s", 60.0, "the first plan may take this long (an llm planner loads and "
+                "generates)", lo=0.0, lo_open=True),
+)
+
+
+class CoverageExecutiveNode(Node):
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("coverage_executive", **node_kwargs(kwargs))  # namespace "skypilot" unless given
+        self.values = P.declare(self, PARAMETERS)
+        v = self.values
+        self.config = ExecutiveConfig(map_wait_s=v["map_wait_s"], link_wait_s=v["link_wait_s"],
+                                      land_wait_s=v["land_wait_s"], hold_wait_s=v["hold_wait_s"],
+                                      feedback_period_s=v["feedback_period_s"]).validate()
+        self._lock = threading.Lock()
+        self._coverage_msg: CoverageMap | None = None
+        self._coverage: tuple[CoverageMap, CoverageSnapshot | None] | None = None  # converted once per map
+        self._vehicle_msg: VehicleState | None = None
+        self._plan_id = 0
+        self._busy = False  # a goal is accepted and not finished (one at a time)
+        self._run: MissionRun | None = None  # its mission, once its execute callback started
+        inputs = MutuallyExclusiveCallbackGroup()
+        self.create_subscription(CoverageMap, "coverage_map", self._on_coverage, LATCHED, callback_group=inputs)
+        self.create_subscription(VehicleState, "vehicle_state", self._on_vehicle, RELIABLE, callback_group=inputs)
+        self.create_subscription(PathPlan, "path_plan", self._on_plan, LATCHED, callback_group=inputs)
+        # service answers arrive while the goal's thread waits on them: their own group
+        calls = ReentrantCallbackGroup()
+        bridge = v["bridge"]
+        self._bridge_clients: dict[str, Any] = {
+            name: self.create_client(Trigger, f"{bridge}/{name}", callback_group=calls)
+            for name in ("start", "hold", "land", "rtl")}
+        self._bridge_clients["takeoff"] = self.create_client(Takeoff, f"{bridge}/takeoff", callback_group=calls)
+        self._plan_client = self.create_client(PlanPath, v["plan_service"], callback_group=calls)
+        self._param_client = self.create_client(SetParameters, f"{v['planner_node']}/set_parameters",
+                                                callback_group=calls)
+        self._server = ActionServer(self, CoverageSearch, "coverage_search", execute_callback=self._execute,
+                                    goal_callback=self._on_goal, cancel_callback=self._on_cancel,
+                                    callback_group=ReentrantCallbackGroup())
+        self.get_logger().info(f"serving {self.resolve_topic_name('coverage_search')} (bridge "
+                               f"{self.resolve_topic_name(bridge)}, planner {self.resolve_topic_name(v['planner_node'])})")
+
+    # --- inputs ------------------------------------------------------------------------------
+    def _on_coverage(self, msg: CoverageMap) -> None:
+        self._coverage_msg = msg
+
+    def _on_vehicle(self, msg: VehicleState) -> None:
+        self._vehicle_msg = msg
+
+    def _on_plan(self, msg: PathPlan) -> None:
+        self._plan_id = int(msg.plan_id)
+
+    # --- the action --------------------------------------------------------------------------
+    def _on_goal(self, goal: CoverageSearch.Goal) -> GoalResponse:
+        with self._lock:
+            if self._busy:
+                state = self._run.machine.state.value if self._run is not None else "starting"
+                self.get_logger().warning(f"goal {goal.instruction!r} rejected: a mission is active "
+                                          f"({state}); cancel it first")
+                return GoalResponse.REJECT
+            self._busy = True  # taken now: a second goal arriving before execute starts is refused too
+        return GoalResponse.ACCEPT
+
+    def _on_cancel(self, _handle: ServerGoalHandle) -> CancelResponse:
+        run = self._run
+        state = run.machine.state if run is not None else ExecState.IDLE
+        if state in (ExecState.LANDING, ExecState.CANCELING, ExecState.DONE, ExecState.FAILED):
+            self.get_logger().info(f"cancel rejected: the mission is {state.value}")
+            return CancelResponse.REJECT
+        return CancelResponse.ACCEPT
+
+    def _execute(self, handle: ServerGoalHandle) -> CoverageSearch.Result:
+        g = handle.request
+        try:
+            goal = MissionGoal.checked(g.instruction, g.planner, int(g.horizon), float(g.dr_budget),
+                                       float(g.altitude_m), g.on_cancel, float(g.timeout_s),
+                                       default_instruction=self.values["default_instruction"],
+                                       default_timeout_s=self.values["default_timeout_s"])
+        except ValueError as exc:
+            with self._lock:
+                self._busy = False
+            handle.abort()
+            return CoverageSearch.Result(error_code=int(ErrorCode.INVALID_GOAL), error_msg=str(exc))
+        run = MissionRun(goal, _GoalLink(self, handle), self.config)
+        with self._lock:
+            self._run = run
+        try:
+            outcome = run.run()
+        finally:
+            with self._lock:
+                self._run, self._busy = None, False
+        self.get_logger().info(f"goal {goal.instruction!r}: {ErrorCode(outcome.error_code).name} "
+                               f"{outcome.error_msg}".rstrip() + (f" ({outcome.path_gaps} cell entries "
+                               "missed by the flown path)" if outcome.path_gaps else ""))
+        if outcome.error_code is ErrorCode.NONE:
+            handle.succeed()
+        elif outcome.error_code is ErrorCode.CANCELED and handle.is_cancel_requested:
+            handle.canceled()
+        else:
+            handle.abort()
+        return result_message(outcome)
+
+    # --- what MissionLink needs (called on the goal's thread) -------------------------------
+    def coverage(self) -> CoverageSnapshot | None:
+        msg = self._coverage_msg
+        if msg is None:
+            return None
+        cached = self._coverage
+        if cached is not None and cached[0] is msg:
+            return cached[1]
+        try:
+            grid, visits = grid_from_coverage_map(msg)
+            snap: CoverageSnapshot | None = CoverageSnapshot(
+                grid=grid, visits=visits,
+                current_cell=(int(msg.current_cell.x), int(msg.current_cell.y)) if msg.has_current_cell else None,
+                duplicate_rate=float(msg.duplicate_rate), trajectory_length=int(msg.trajectory_length))
+        except ValueError as exc:
+            self.get_logger().warning(f"coverage_map ignored: {exc}", throttle_duration_sec=5.0)
+            snap = None
+        self._coverage = (msg, snap)
+        return snap
+
+    def vehicle(self) -> VehicleSnapshot | None:
+        msg = self._vehicle_msg
+        if msg is None:
+            return None
+        # getattr: VehicleState gains fields in parallel work; only these four are needed
+        return VehicleSnapshot(connected=bool(getattr(msg, "connected", False)), armed=bool(getattr(msg, "armed", False)),
+                               mode=str(getattr(msg, "flight_mode", "")), holding=bool(getattr(msg, "holding", False)))
+
+    def latest_plan_id(self) -> int:
+        return self._plan_id
+
+    def call(self, client: Any, request: Any, timeout_s: float) -> tuple[Any | None, str]:
+        """(response, "") or (None, why): the service is missing or did not answer in time."""
+        if not client.wait_for_service(timeout_sec=min(timeout_s, 5.0)):
+            return None, f"service {client.srv_name} not available"
+        done = threading.Event()
+        future = client.call_async(request)
+        future.add_done_callback(lambda _f: done.set())
+        if not done.wait(timeout_s):
+            client.remove_pending_request(future)
+            return None, f"no answer from {client.srv_name} within {timeout_s:g} s"
+        return future.result(), ""
+
+    def set_planner(self, values: dict[str, str | int | float]) -> CallResult:
+        request = SetParameters.Request(parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        response, why = self.call(self._param_client, request, self.values["service_timeout_s"])
+        if response is None:
+            return CallResult(False, why)
+        refused = [f"{k}: {r.reason or 'refused'}" for k, r in zip(values, response.results, strict=False)
+                   if not r.successful]
+        return CallResult(not refused, "; ".join(refused))
+
+    def request_plan(self, instruction: str) -> PlanAnswer:
+        response, why = self.call(self._plan_client, PlanPath.Request(instruction=instruction, horizon=0),
+                                  self.values["plan_timeout_s"])
+        if response is None:
+            return PlanAnswer(False, why)
+        return PlanAnswer(bool(response.success), str(response.message), str(response.plan.mission_spec_json),
+                          int(response.plan.plan_id))
+
+    def vehicle_command(self, name: str, altitude_m: float = 0.0) -> CallResult:
+        request = Takeoff.Request(altitude_m=float(altitude_m)) if name == "takeoff" else Trigger.Request()
+        response, why = self.call(self._bridge_clients[name], request, self.values["service_timeout_s"])
+        if response is None:
+            return CallResult(False, why)
+        return CallResult(bool(response.success), str(response.message))
+
+
+class _GoalLink:
+    """MissionLink for one goal: the node's inputs and calls, this goal's feedback and cancel."""
+
+    def __init__(self, node: CoverageExecutiveNode, handle: ServerGoalHandle) -> None:
+        self.node, self.handle = node, handle
+        self.coverage, self.vehicle = node.coverage, node.vehicle
+        self.latest_plan_id, self.set_planner = node.latest_plan_id, node.set_planner
+        self.request_plan, self.vehicle_command = node.request_plan, node.vehicle_command
+
+    def publish_feedback(self, state: ExecState, progress: Progress | None, plan_id: int,
+                         vehicle: VehicleSnapshot | None, elapsed_s: float) -> None:
+        fb = CoverageSearch.Feedback(state=state.value, plan_id=int(plan_id), elapsed=duration(elapsed_s))
+        if progress is not None:
+            fb.coverage_rate, fb.duplicate_rate = float(progress.coverage_rate), float(progress.duplicate_rate)
+            fb.cells_covered, fb.cells_remaining = progress.cells_covered, max(0, progress.cells_remaining)
+        if vehicle is not None:
+            fb.vehicle_mode, fb.holding = vehicle.mode, vehicle.holding
+        self.handle.publish_feedback(fb)
+
+    def cancel_requested(self) -> bool:
+        return bool(self.handle.is_cancel_requested)
+
+
+def duration(seconds: float) -> Duration:
+    seconds = max(0.0, seconds) if math.isfinite(seconds) else 0.0
+    whole = int(seconds)
+    return Duration(sec=whole, nanosec=int((seconds - whole) * 1e9))
+
+
+def result_message(outcome: MissionOutcome) -> CoverageSearch.Result:
+    result = CoverageSearch.Result(error_code=int(outcome.error_code), error_msg=outcome.error_msg,
+                                   flown_path=[CellMsg(x=int(x), y=int(y)) for x, y in outcome.flown_path],
+                                   collision_free=outcome.collision_free, collisions_known=outcome.collisions_known,
+                                   vehicle_mode=outcome.vehicle_mode, elapsed=duration(outcome.elapsed_s))
+    if outcome.progress is not None:
+        p = outcome.progress
+        result.coverage_rate, result.duplicate_rate = float(p.coverage_rate), float(p.duplicate_rate)
+        result.cells_covered, result.cells_required = p.cells_covered, p.cells_required
+    return result
+
+
+def main(args: list[str] | None = None) -> None:
+    # Multi-threaded: a goal's execute callback waits on service answers and map updates,
+    # which other threads deliver.
+    run_node(CoverageExecutiveNode, args, executor=MultiThreadedExecutor)
+
+
+if __name__ == "__main__":
+    main()

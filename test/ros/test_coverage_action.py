@@ -1,0 +1,236 @@
+"""CoverageSearch over real DDS: coverage_executive drives the simulated mission of
+test_mission_e2e (6 x 5 field, PX4-like vehicle on a UDP MAVLink link) through the action."""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+
+import numpy as np
+import pytest
+from skypilot.coverage import validate_plan
+from skypilot.executive import ErrorCode
+from skypilot.grid import GridMap, save_map
+
+rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
+from action_msgs.msg import GoalStatus  # noqa: E402
+from rclpy.action import ActionClient  # noqa: E402
+from rclpy.executors import MultiThreadedExecutor  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from skypilot.mavlink.frames import FieldFrame, GeoPoint  # noqa: E402
+from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle  # noqa: E402
+from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode  # noqa: E402
+from skypilot_bringup.coverage_executive import CoverageExecutiveNode  # noqa: E402
+from skypilot_common.qos import LATCHED, RELIABLE  # noqa: E402
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode  # noqa: E402
+from skypilot_localization.radar_sim_node import RadarSimNode  # noqa: E402
+from skypilot_msgs.action import CoverageSearch  # noqa: E402
+from skypilot_msgs.msg import CoverageMap, VehicleState  # noqa: E402
+from skypilot_planner.coverage_mapper_node import CoverageMapperNode  # noqa: E402
+from skypilot_planner.planner_node import PlannerNode  # noqa: E402
+
+pytestmark = pytest.mark.ros
+SPEED, TIME_SCALE = 2.0, 2.0
+
+
+def wait(condition: Callable[[], bool], timeout_s: float) -> bool:
+    deadline = time.monotonic() + timeout_s
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    return condition()
+
+
+@dataclass
+class Client:
+    """The operator: an action client plus what it sees of the vehicle."""
+
+    node: object
+    action: ActionClient
+    states: list = field(default_factory=list)
+
+    def send(self, feedback: list | None = None, **goal):
+        assert self.action.wait_for_server(timeout_sec=10.0), "no coverage_search action server"
+        future = self.action.send_goal_async(
+            CoverageSearch.Goal(**goal),
+            feedback_callback=(lambda m: feedback.append(m.feedback)) if feedback is not None else None)
+        assert wait(future.done, 10.0), "the goal was neither accepted nor rejected"
+        return future.result()
+
+    @staticmethod
+    def result(handle, timeout_s: float):
+        future = handle.get_result_async()
+        assert wait(future.done, timeout_s), f"no result within {timeout_s} s"
+        return future.result()
+
+
+class Graph:
+    """Nodes (own context) spun by a MultiThreadedExecutor on a background thread."""
+
+    def __init__(self) -> None:
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.executor = MultiThreadedExecutor(num_threads=6, context=self.context)
+        self.nodes: list = []
+        self.thread = threading.Thread(target=self.executor.spin, daemon=True)
+
+    def add(self, node):
+        self.nodes.append(node)
+        self.executor.add_node(node)
+        return node
+
+    def client(self) -> Client:
+        node = self.add(rclpy.create_node("operator", namespace="skypilot", context=self.context))
+        client = Client(node, ActionClient(node, CoverageSearch, "coverage_search"))
+        node.create_subscription(VehicleState, "vehicle_state", client.states.append, RELIABLE)
+        return client
+
+    def start(self) -> Graph:
+        self.thread.start()
+        return self
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=5.0)
+        if self.thread.is_alive():
+            self.thread.join(timeout=5.0)
+        for node in self.nodes:
+            node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+
+
+def field_map(path) -> GridMap:
+    obstacles = np.zeros((5, 6), dtype=bool)
+    obstacles[2, 1:4] = True  # the bar of test_mission_e2e: structure for the radar to fix on
+    obstacles[0, 4] = obstacles[4, 0] = True
+    grid = GridMap(obstacles=obstacles, resolution=2.0)
+    save_map(grid, path)
+    return grid
+
+
+@pytest.fixture
+def mission_graph(tmp_path) -> Iterator[tuple[Graph, Client, SimVehicle, GridMap]]:
+    """The graph mission_demo builds (mapper, planner, radar_sim, localizer, bridge, the sim
+    vehicle), plus coverage_executive and an operator."""
+    map_yaml = str(tmp_path / "field.yaml")
+    grid = field_map(map_yaml)
+    frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
+    sx, sy = grid.cell_center((0, 0))
+    lat, lon = frame.enu_to_geo(sx, sy)
+    sim = SimVehicle(SimConfig(url="udpin:127.0.0.1:0", home=GeoPoint(lat, lon, PX4_SITL_HOME.alt_m),
+                               max_speed_m_s=SPEED, time_scale=TIME_SCALE, truth_map=grid,
+                               truth_home_enu=(sx, sy))).start()
+    g = Graph()
+    ctx = {"context": g.context}
+    try:
+        g.add(CoverageMapperNode(**ctx, parameter_overrides=[Parameter("map_yaml", value=map_yaml)]))
+        g.add(PlannerNode(**ctx, parameter_overrides=[Parameter("replan_on_cell_change", value=True)]))
+        g.add(RadarSimNode(**ctx, parameter_overrides=[Parameter("map_yaml", value=map_yaml),
+                                                        Parameter("rate_hz", value=20.0)]))
+        g.add(RadarLocalizerNode(**ctx, parameter_overrides=[
+            Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
+            Parameter("max_speed_m_s", value=SPEED * TIME_SCALE), Parameter("prior_topic", value="vehicle_pose")]))
+        g.add(MavlinkBridgeNode(**ctx, parameter_overrides=[
+            Parameter("url", value=sim.url_for_client), Parameter("link_mode", value="offboard"),
+            Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
+            Parameter("resolution", value=grid.resolution),
+            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg), Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg),
+            Parameter("max_speed_m_s", value=SPEED * TIME_SCALE)]))
+        g.add(CoverageExecutiveNode(**ctx, parameter_overrides=[Parameter("land_wait_s", value=20.0),
+                                                                 Parameter("map_wait_s", value=40.0),
+                                                                 Parameter("link_wait_s", value=30.0)]))
+        client = g.client()
+        g.start()
+        yield g, client, sim, grid
+    finally:
+        g.close()
+        sim.stop()
+
+
+def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
+    g, client, sim, grid = mission_graph
+    feedback: list = []
+    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", altitude_m=0.8,
+                         timeout_s=90.0)
+    assert handle.accepted
+    answer = client.result(handle, 120.0)
+    r = answer.result
+    assert answer.status == GoalStatus.STATUS_SUCCEEDED, (r.error_code, r.error_msg)
+    assert r.error_code == CoverageSearch.Result.NONE and r.error_msg == ""
+    assert r.coverage_rate == pytest.approx(1.0) and r.cells_required == r.cells_covered == 24  # 25 free - no-fly
+    path = [(c.x, c.y) for c in r.flown_path]
+    assert (5, 4) not in path and len(set(path)) == 24
+    assert validate_plan(grid, path[0], path[1:], no_fly=[(5, 4)]) == []
+    assert r.collisions_known and r.collision_free and sim.collisions == 0
+    # feedback: covering, CR never goes down, the planner's plan ids, the vehicle's mode
+    covering = [f for f in feedback if f.state == "COVERING"]
+    assert len(covering) >= 10, [f.state for f in feedback]
+    crs = [f.coverage_rate for f in covering]
+    assert crs == sorted(crs) and crs[0] < 0.5
+    assert all(f.cells_covered + f.cells_remaining == 24 for f in covering)
+    assert covering[-1].plan_id >= 1 and covering[-1].vehicle_mode == "OFFBOARD"
+    assert [f.state for f in feedback][-1] == "DONE"
+    # landed: the executive waits for the disarm before it answers
+    assert r.vehicle_mode == "AUTO.LAND" and not sim.snapshot()["armed"] and sim.snapshot()["landed"]
+
+
+def test_cancel_mid_flight_holds_the_vehicle(mission_graph):
+    g, client, sim, grid = mission_graph
+    feedback: list = []
+    handle = client.send(feedback, instruction="cover everything", altitude_m=0.8, on_cancel="hold",
+                         timeout_s=90.0)
+    assert handle.accepted
+    assert wait(lambda: any(f.state == "COVERING" and f.cells_covered >= 5 for f in feedback), 60.0), \
+        "the vehicle never covered 5 cells"
+    second = client.send(instruction="cover everything")  # one mission at a time: rejected, not preempting
+    assert not second.accepted
+    cancel = handle.cancel_goal_async()
+    assert wait(cancel.done, 10.0) and len(cancel.result().goals_canceling) == 1
+    answer = client.result(handle, 30.0)
+    r = answer.result
+    assert answer.status == GoalStatus.STATUS_CANCELED, (r.error_code, r.error_msg)
+    assert r.error_code == CoverageSearch.Result.CANCELED and r.error_msg == "canceled: held"
+    assert 0.0 < r.coverage_rate < 1.0 and r.cells_covered >= 5
+    # the vehicle holds: the bridge says so, PX4 loiters, armed in the air, and it stays put
+    assert client.states[-1].holding and client.states[-1].flight_mode == "AUTO.LOITER"
+    before = sim.snapshot()
+    time.sleep(1.0)
+    after = sim.snapshot()
+    assert before["armed"] and after["armed"] and not after["landed"]
+    assert math.dist(before["pos_ned"][:2], after["pos_ned"][:2]) < 0.3
+    assert "CANCELING" in [f.state for f in feedback]
+
+
+def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes():
+    g = Graph()
+    try:
+        g.add(CoverageExecutiveNode(context=g.context, parameter_overrides=[
+            Parameter("map_wait_s", value=1.0), Parameter("link_wait_s", value=1.0)]))
+        client = g.client()
+        g.start()
+        # no coverage map at all
+        answer = client.result(client.send(instruction="cover everything"), 10.0)
+        assert answer.status == GoalStatus.STATUS_ABORTED
+        assert answer.result.error_code == CoverageSearch.Result.NO_MAP
+        assert "no coverage_map with the vehicle's cell within 1 s" in answer.result.error_msg
+        # a map with the vehicle's cell, but no bridge
+        pub = client.node.create_publisher(CoverageMap, "coverage_map", LATCHED)
+        pub.publish(CoverageMap(width=2, height=1, resolution=2.0, obstacles=[False, False], visit_counts=[1, 0],
+                                has_current_cell=True))
+        answer = client.result(client.send(instruction="cover everything"), 10.0)
+        assert answer.result.error_code == CoverageSearch.Result.NO_LINK
+        assert answer.result.error_msg == "no vehicle_state from mavlink_bridge within 1 s"
+        # a goal field out of range: refused before anything is asked of the graph
+        answer = client.result(client.send(instruction="x", on_cancel="explode"), 10.0)
+        assert answer.status == GoalStatus.STATUS_ABORTED
+        assert answer.result.error_code == CoverageSearch.Result.INVALID_GOAL
+        assert "on_cancel must be 'land', 'rtl' or 'hold'" in answer.result.error_msg
+    finally:
+        g.close()
+
+
+def test_the_core_error_codes_are_the_actions_constants():
+    constants = {n: getattr(CoverageSearch.Result, n) for n in dir(CoverageSearch.Result)
+                 if n.isupper() and isinstance(getattr(CoverageSearch.Result, n), int)}
+    assert constants == {c.name: c.value for c in ErrorCode}
