@@ -15,6 +15,7 @@ pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make set
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped  # noqa: E402
+from nav_msgs.msg import OccupancyGrid  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from skypilot_msgs.msg import Cell, PathPlan, VehicleState  # noqa: E402
@@ -22,7 +23,7 @@ from skypilot_msgs.srv import PlanPath, Takeoff  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from skypilot_bridge.mavlink_bridge_node import PARAMETERS, MavlinkBridgeNode  # noqa: E402
-from skypilot_common.qos import RELIABLE, SENSOR  # noqa: E402
+from skypilot_common.qos import LATCHED, RELIABLE, SENSOR  # noqa: E402
 from test_mavlink_support import lawnmower, start_sim  # noqa: E402
 
 pytestmark = pytest.mark.ros
@@ -31,10 +32,23 @@ REPO = Path(__file__).resolve().parents[1]
 YAML = REPO / "skypilot_bridge" / "config" / "mavlink_bridge.yaml"
 
 
-class Harness:
-    """Bridge node + a test node in one context, spun by a background executor."""
+def field_map(width: int = 10, height: int = 10, resolution: float = 2.0,
+              origin: tuple[float, float] = (0.0, 0.0)) -> OccupancyGrid:
+    """A free map as the coverage_mapper latches it on map: the bridge's field."""
+    m = OccupancyGrid()
+    m.header.frame_id = "map"
+    m.info.width, m.info.height, m.info.resolution = width, height, resolution
+    m.info.origin.position.x, m.info.origin.position.y = origin
+    m.info.origin.orientation.w = 1.0
+    m.data = [0] * (width * height)
+    return m
 
-    def __init__(self, overrides: dict) -> None:
+
+class Harness:
+    """Bridge node + a test node in one context, spun by a background executor; the probe
+    latches the 10 x 10 field of 2 m cells on /skypilot/map (``field=None``: no map)."""
+
+    def __init__(self, overrides: dict, field: OccupancyGrid | None = field_map()) -> None:
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         params = [Parameter(k, value=v) for k, v in overrides.items()]
@@ -55,6 +69,9 @@ class Harness:
         self.probe.create_subscription(QuaternionStamped, "/skypilot/attitude", self.attitudes.append, SENSOR)
         self.plan_pub = self.probe.create_publisher(PathPlan, "/skypilot/path_plan", RELIABLE)
         self.wp_pub = self.probe.create_publisher(PointStamped, "/skypilot/waypoint", RELIABLE)
+        self.map_pub = self.probe.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED)
+        if field is not None:
+            self.map_pub.publish(field)
 
     def call(self, srv_type, name: str, request, timeout_s: float = 10.0):
         client = self.probe.create_client(srv_type, name)
@@ -84,14 +101,11 @@ def wait_until(pred, timeout_s: float) -> bool:
 
 
 def test_yaml_declares_exactly_the_node_parameters():
+    from skypilot_common.parameters import yaml_disagreements
     params = yaml.safe_load(YAML.read_text())["mavlink_bridge"]["ros__parameters"]
-    assert set(params) == set(PARAMETERS)
-    for k, v in params.items():
-        d = PARAMETERS[k]
-        if isinstance(d, float) and math.isnan(d):
-            assert math.isnan(v)
-        else:
-            assert v == d and type(v) is type(d), k
+    assert yaml_disagreements(params, PARAMETERS, str(YAML)) == []
+    # and the check can fail: a stale key, a changed default
+    assert len(yaml_disagreements({**params, "old_key": 1, "sysid": 2}, PARAMETERS, "y")) == 2
 
 
 def test_node_connects_publishes_state_and_flies_a_plan():

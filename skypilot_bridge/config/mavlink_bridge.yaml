@@ -1,7 +1,12 @@
-# mavlink_bridge parameters. Defaults match PX4 SITL on this machine and the paper's field:
-# 10 x 10 cells of 2 m, flown at 0.8 m. Timeouts follow the MAVLink mission protocol.
+# mavlink_bridge parameters (each declared once in skypilot_bridge/bridge_params.py, whose
+# defaults come from the core dataclasses; test_bridge_node checks this file against them).
+# Defaults match PX4 SITL on this machine; the field comes from the map topic. Timeouts follow
+# the MAVLink mission protocol. Only max_speed_m_s may change in flight (ros2 param set).
 mavlink_bridge:
   ros__parameters:
+    # lifecycle: configure (open + check the link) and activate at start, as Nav2's autostart
+    autostart: true
+    configure_timeout_s: 10.0   # HEARTBEAT locked, HOME_POSITION, PX4 parameter check
     # link: PX4 SITL sends its onboard stream to 14540; on a Jetson use serial:/dev/ttyTHS1:921600
     url: "udpin:0.0.0.0:14540"
     sysid: 1                  # a companion shares the vehicle's system id
@@ -20,11 +25,13 @@ mavlink_bridge:
     # how plans are flown: "mission" (upload, AUTO.MISSION) or "offboard" (setpoints per cell)
     link_mode: "mission"
     plan_input: "path_plan"   # "path_plan" (whole plans) or "waypoint" (one goal at a time); never both
-    # the field (same grid as the coverage map) and where it is on Earth
-    field_width: 10
-    field_height: 10
-    resolution: 2.0
-    grid_origin_x: 0.0        # ENU metres of cell (0,0)'s south-west corner
+    # the field: the map topic's (OccupancyGrid on map, latched). A positive field_width /
+    # field_height (with resolution and grid_origin_*) overrides it and is checked against the
+    # map: a mismatch is an ERROR on /diagnostics and refuses plans.
+    field_width: 0            # 0 = the map's
+    field_height: 0
+    resolution: 2.0           # metres per cell (override only)
+    grid_origin_x: 0.0        # ENU metres of cell (0,0)'s south-west corner (override only)
     grid_origin_y: 0.0
     origin_lat: .nan          # geodetic ENU origin; NaN = PX4's HOME_POSITION
     origin_lon: .nan
@@ -37,7 +44,7 @@ mavlink_bridge:
     land_after_breach_s: 5.0  # ... and land if it lasts
     min_altitude_m: 0.5
     max_altitude_m: 3.0
-    max_speed_m_s: 1.0
+    max_speed_m_s: 1.0        # runtime-changeable (on-set callback; (0, 100] m/s)
     max_plan_cells: 500
     max_plan_points: 2000     # PathPlan.waypoints (sub-cell sweeps) may be denser than cells
     # protocol timing

@@ -1,33 +1,41 @@
-"""mavlink_bridge: PX4 over MAVLink for the Skypilot graph (a thin adapter over
-``skypilot.mavlink.VehicleBridge``; all protocol and safety logic lives in the core).
+"""mavlink_bridge: PX4 over MAVLink for the Skypilot graph, a managed (lifecycle) node (a thin
+adapter over ``skypilot.mavlink.VehicleBridge``; all protocol and safety logic lives in the core).
+
+Lifecycle (``rclpy.lifecycle``; ``lifecycle_msgs/srv/ChangeState`` on ~/change_state)
+  configure   open the link and check it: HEARTBEAT locked on, HOME_POSITION known, the PX4
+              parameter check done, within ``configure_timeout_s`` (else it fails, link closed)
+  activate    publish VehicleState / pose / attitude, accept plans and every command
+  deactivate  hold the vehicle; plans and commands other than hold / land / rtl are refused
+  cleanup     close the link;  shutdown (from any state): hold if active, close the link
+``autostart`` (default true, as Nav2's lifecycle_manager) configures and activates at start, on
+a thread of its own (retrying configure until the autopilot answers), so a plain launch works
+as before. /diagnostics is published in every state and says which one.
 
 Subscribes (one of them, parameter ``plan_input``)
-  /skypilot/path_plan   skypilot_msgs/PathPlan          whole plan (waypoints if filled, else cells),
-                                                        checked against the geofence
-  /skypilot/waypoint    geometry_msgs/PointStamped      one goal, ENU metres in the field frame
-Publishes
-  /skypilot/vehicle_state  skypilot_msgs/VehicleState   at state_rate_hz (10 Hz)
-  /skypilot/vehicle_pose   geometry_msgs/PoseStamped    ENU/FLU at pose_rate_hz (20 Hz), sensor QoS
-  /skypilot/attitude       geometry_msgs/QuaternionStamped  ENU/FLU body attitude, sensor QoS
-  /diagnostics             diagnostic_msgs/DiagnosticArray  link health and counters, 1 Hz
+  path_plan      skypilot_msgs/PathPlan           whole plan (waypoints if filled, else cells),
+                                                  checked against the geofence
+  waypoint       geometry_msgs/PointStamped       one goal, ENU metres in the field frame
+  map            nav_msgs/OccupancyGrid (latched)  the field's geometry (see bridge_params)
+Publishes (while active)
+  vehicle_state  skypilot_msgs/VehicleState       at state_rate_hz, with structured health
+  vehicle_pose   geometry_msgs/PoseStamped        ENU/FLU at pose_rate_hz, sensor QoS
+  attitude       geometry_msgs/QuaternionStamped  ENU/FLU body attitude, sensor QoS
+  /diagnostics   diagnostic_msgs/DiagnosticArray  link health and counters, 1 Hz (every state)
 Serves (std_srvs/Trigger unless noted), private to the node (/skypilot/mavlink_bridge/...):
   ~/arm, ~/start, ~/hold, ~/land, ~/rtl, ~/clear_mission, ~/takeoff (skypilot_msgs/Takeoff)
 Calls
-  /skypilot/plan           skypilot_msgs/PlanPath       (parameter ``replan_service``) when an
-                                                        offboard plan is refused because it does
-                                                        not start at or next to the vehicle's cell
+  plan           skypilot_msgs/PlanPath           (parameter ``replan_service``) when an
+                                                  offboard plan is refused because it does
+                                                  not start at or next to the vehicle's cell
 
 Names are relative (skypilot_common.names): the topics above are under the node's namespace,
 /skypilot by default, /uav2/... with ``namespace="uav2"`` or ``--ros-args -r __ns:=/uav2``.
 
-A refused plan (geofence, a jump, or not starting at the vehicle's cell) is logged as a warning
-and shown in VehicleState.status_text; one refused at the vehicle's cell also turns /diagnostics
-WARN ("replan needed: ...", key ``replan_needed``) while the vehicle holds at that cell's centre,
-and the node asks the planner for a new plan (at most every ``replan_retry_s``) until one is
-accepted. The planner plans from its own pose, so the answer fits once the localizer has caught
-up with the vehicle. It usually replans by itself then (the vehicle's cell is off the refused
-plan); the request covers a refused plan that runs through the vehicle's cell later on, which
-the planner would take for "on course" and let stand.
+Health comes from the bridge's state machine (``VehicleStatus.health``), never from status
+text: a refused plan at the vehicle's cell turns /diagnostics WARN ("replan needed: ...", key
+``replan_needed``) while the vehicle holds at that cell's centre, and the node asks the planner
+for a new plan (at most every ``replan_retry_s``) until one is accepted. Field parameters that
+disagree with the map are an ERROR and refuse plans.
 """
 
 from __future__ import annotations
@@ -36,73 +44,32 @@ import logging
 import math
 import threading
 import time
+from dataclasses import replace
 
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
+from nav_msgs.msg import OccupancyGrid
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
+from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 from rclpy.node import Node
-from skypilot.mavlink import (BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits,
-                              VehicleBridge, VehicleStatus)
-from skypilot.mavlink.commands import CommandTimeouts
-from skypilot.validation import ValidationError, check_int, check_number
+from skypilot_common import parameters as P
+from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.names import node_kwargs
+from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+from skypilot_common.runner import run_node
 from skypilot_msgs.msg import PathPlan, VehicleState
 from skypilot_msgs.srv import PlanPath, Takeoff
 from std_srvs.srv import Trigger
 
-from skypilot_common.diagnostics import ERROR, OK, WARN, Health
-from skypilot_common.qos import RELIABLE, SENSOR
+from skypilot.mavlink import Outcome, VehicleBridge, VehicleStatus
+from skypilot.mavlink.bridge_types import HEALTH_ERROR, HEALTH_OK
+from skypilot_bridge.bridge_params import PARAMETERS, config_from_params, field_override
 
-from skypilot_common.runner import run_node
-from skypilot_common.names import node_kwargs
-# name, default: every parameter the node reads (config/mavlink_bridge.yaml sets them)
-PARAMETERS: dict[str, object] = {
-    "url": "udpin:0.0.0.0:14540",
-    "sysid": 1,
-    "compid": 191,
-    "target_system": 0,
-    "lock_telemetry_messages": 3,
-    "lock_window_s": 2.0,
-    "heartbeat_hz": 1.0,
-    "link_timeout_s": 3.0,
-    "reconnect_interval_s": 1.0,
-    "signing_key_file": "",
-    "link_mode": "mission",
-    "plan_input": "path_plan",
-    "field_width": 10,
-    "field_height": 10,
-    "resolution": 2.0,
-    "grid_origin_x": 0.0,
-    "grid_origin_y": 0.0,
-    "origin_lat": math.nan,
-    "origin_lon": math.nan,
-    "altitude_m": 0.8,
-    "acceptance_radius_m": 0.3,
-    "hold_s": 0.0,
-    "plan_margin_m": 0.5,
-    "breach_margin_m": 1.0,
-    "min_altitude_m": 0.5,
-    "max_altitude_m": 3.0,
-    "max_speed_m_s": 1.0,
-    "max_plan_cells": 500,
-    "max_plan_points": 2000,
-    "land_after_breach_s": 5.0,
-    "mission_initial_timeout_s": 1.5,
-    "mission_item_timeout_s": 0.25,
-    "mission_retries": 5,
-    "command_timeout_s": 1.5,
-    "command_retries": 3,
-    "offboard_rate_hz": 20.0,
-    "offboard_warmup_s": 1.5,
-    "verify_upload": True,
-    "param_check": "warn",
-    "auto_start": False,
-    "watchdog_s": 3.0,
-    "replan_service": "plan",
-    "replan_retry_s": 1.0,
-    "state_rate_hz": 10.0,
-    "pose_rate_hz": 20.0,
-    "frame_id": "map",
-}
+__all__ = ["PARAMETERS", "MavlinkBridgeNode", "config_from_params", "state_message"]
+Geometry = tuple[int, int, float, tuple[float, float]]  # width, height, resolution, origin
+SUCCESS, FAILURE = TransitionCallbackReturn.SUCCESS, TransitionCallbackReturn.FAILURE
+SAFETY_COMMANDS = ("hold", "land", "rtl")  # served whenever the link is open, active or not
+LEVELS = {0: OK, 1: WARN, 2: ERROR}
 
 
 class _RosLogHandler(logging.Handler):
@@ -122,129 +89,242 @@ class _RosLogHandler(logging.Handler):
             self._logger.info(text)
 
 
-def config_from_params(p) -> BridgeConfig:
-    """``p(name)`` -> value; builds (and validates) the core configuration. Every number is
-    checked as itself first (``int()`` would truncate 1.7 and choke on NaN without saying
-    which parameter), then the core checks its range: a ValidationError names the parameter."""
-    def f(name: str) -> float:
-        value = p(name)
-        if name in ("origin_lat", "origin_lon") and isinstance(value, float) and math.isnan(value):
-            return value  # NaN here means "use HOME_POSITION"
-        return check_number(name, value)
-
-    def i(name: str) -> int:
-        return check_int(name, p(name))
-
-    def b(name: str) -> bool:
-        value = p(name)
-        if not isinstance(value, bool):
-            raise ValidationError(f"{name} must be true or false, got {value!r}")
-        return value
-
-    link = LinkConfig(url=str(p("url")), sysid=i("sysid"), compid=i("compid"),
-                      target_system=i("target_system"), heartbeat_hz=f("heartbeat_hz"),
-                      lock_telemetry_messages=i("lock_telemetry_messages"),
-                      lock_window_s=f("lock_window_s"),
-                      link_timeout_s=f("link_timeout_s"),
-                      reconnect_interval_s=f("reconnect_interval_s"),
-                      signing_key_file=str(p("signing_key_file")))
-    limits = SafetyLimits(field_width=i("field_width"), field_height=i("field_height"),
-                          resolution=f("resolution"),
-                          origin=(f("grid_origin_x"), f("grid_origin_y")),
-                          plan_margin_m=f("plan_margin_m"),
-                          breach_margin_m=f("breach_margin_m"),
-                          min_altitude_m=f("min_altitude_m"),
-                          max_altitude_m=f("max_altitude_m"),
-                          max_speed_m_s=f("max_speed_m_s"),
-                          max_plan_cells=i("max_plan_cells"),
-                          max_plan_points=i("max_plan_points"),
-                          land_after_breach_s=f("land_after_breach_s"))
-    cfg = BridgeConfig(
-        link=link, link_mode=str(p("link_mode")), limits=limits,
-        origin_lat=f("origin_lat"), origin_lon=f("origin_lon"),
-        altitude_m=f("altitude_m"), acceptance_radius_m=f("acceptance_radius_m"),
-        hold_s=f("hold_s"),
-        mission=MissionTimeouts(f("mission_initial_timeout_s"),
-                                f("mission_item_timeout_s"), i("mission_retries")),
-        commands=CommandTimeouts(f("command_timeout_s"), i("command_retries")),
-        offboard_rate_hz=f("offboard_rate_hz"), offboard_warmup_s=f("offboard_warmup_s"),
-        verify_upload=b("verify_upload"), param_check=str(p("param_check")),
-        auto_start=b("auto_start"), watchdog_s=f("watchdog_s"))
-    cfg.validate()
-    # the node's own settings
-    check_number("state_rate_hz", p("state_rate_hz"), 0.1, 100.0)
-    check_number("pose_rate_hz", p("pose_rate_hz"), 0.1, 200.0)
-    check_number("replan_retry_s", p("replan_retry_s"), 0.05, 600.0)
-    if str(p("plan_input")) not in ("path_plan", "waypoint"):
-        raise ValidationError(f"plan_input must be 'path_plan' or 'waypoint', got {p('plan_input')!r}")
-    if not str(p("frame_id")):
-        raise ValidationError("frame_id must not be empty")
-    return cfg
-
-
-class MavlinkBridgeNode(Node):
+class MavlinkBridgeNode(LifecycleNode):
     def __init__(self, **kwargs) -> None:
         super().__init__("mavlink_bridge", **node_kwargs(kwargs))  # namespace "skypilot" unless given
-        for name, default in PARAMETERS.items():
-            self.declare_parameter(name, default)
-        p = lambda name: self.get_parameter(name).value  # noqa: E731
-        self.frame_id = str(p("frame_id"))
+        values = P.declare(self, PARAMETERS)  # ValueError naming a bad start value
+        self.config = config_from_params(values.__getitem__)  # ... or a bad combination
+        self.frame_id = str(values["frame_id"])
+        self.field = field_override(values.__getitem__)  # None: the map's
+        self._map_geometry: Geometry | None = None   # the first map's
+        self._last_map: Geometry | None = None       # the latest map's
+        self._closed_message = "unconfigured: link closed"
+        self._configure_timeout_s = float(values["configure_timeout_s"])
+        self.bridge: VehicleBridge | None = None
+        self.lifecycle = "unconfigured"
+        self._active = False
+        self._closing = threading.Event()
         self._log_handler = _RosLogHandler(self)
         core_log = logging.getLogger("skypilot")
         core_log.addHandler(self._log_handler)
         core_log.setLevel(logging.INFO)
-        self.bridge = VehicleBridge(config_from_params(p))
-        self.health = Health(self, hardware_id=str(p("url")))
+        self.health = Health(self, hardware_id=str(values["url"]))
 
         services = ReentrantCallbackGroup()      # commands block on ACKs: never on the timers
         inputs = MutuallyExclusiveCallbackGroup()  # plans are applied one at a time, in order
-        self.state_pub = self.create_publisher(VehicleState, "vehicle_state", RELIABLE)
-        self.pose_pub = self.create_publisher(PoseStamped, "vehicle_pose", SENSOR)
-        self.att_pub = self.create_publisher(QuaternionStamped, "attitude", SENSOR)
+        self.state_pub = self.create_lifecycle_publisher(VehicleState, "vehicle_state", RELIABLE)
+        self.pose_pub = self.create_lifecycle_publisher(PoseStamped, "vehicle_pose", SENSOR)
+        self.att_pub = self.create_lifecycle_publisher(QuaternionStamped, "attitude", SENSOR)
         # one input, never both: the planner publishes the plan and its next waypoint g_t, and a
         # waypoint would replace the whole plan. Volatile QoS: a stale latched goal never flies.
-        plan_input = str(p("plan_input"))
-        if plan_input == "path_plan":
-            self.create_subscription(PathPlan, "path_plan", self.on_plan, RELIABLE,
-                                     callback_group=inputs)
-        elif plan_input == "waypoint":
+        self.plan_input = str(values["plan_input"])
+        if self.plan_input == "path_plan":
+            self.create_subscription(PathPlan, "path_plan", self.on_plan, RELIABLE, callback_group=inputs)
+        else:
             self.create_subscription(PointStamped, "waypoint", self.on_waypoint, RELIABLE,
                                      callback_group=inputs)
-        else:
-            raise ValueError(f"plan_input must be 'path_plan' or 'waypoint', got {plan_input!r}")
-        for name, fn in (("arm", self.bridge.arm), ("start", self.bridge.start),
-                         ("hold", self.bridge.hold), ("land", self.bridge.land),
-                         ("rtl", self.bridge.rtl), ("clear_mission", self.bridge.clear_mission)):
-            self.create_service(Trigger, f"~/{name}", self._trigger(name, fn), callback_group=services)
+        self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED, callback_group=inputs)
+        for name in ("arm", "start", "hold", "land", "rtl", "clear_mission"):
+            self.create_service(Trigger, f"~/{name}", self._trigger(name), callback_group=services)
         self.create_service(Takeoff, "~/takeoff", self.on_takeoff, callback_group=services)
         # a plan refused at the vehicle's cell: ask the planner for one from where it is
-        replan_service = str(p("replan_service"))
+        replan_service = str(values["replan_service"])
         self._replan_client = (self.create_client(PlanPath, replan_service, callback_group=services)
                                if replan_service else None)
-        self._replan_retry_s = float(p("replan_retry_s"))
+        self._replan_retry_s = float(values["replan_retry_s"])
         self._replan_asked = -math.inf
         self._replan_lock = threading.Lock()
         self._replan_future = None
         self.replan_requests = 0
-        self.create_timer(1.0 / float(p("state_rate_hz")), self.publish_state)
-        self.create_timer(1.0 / float(p("pose_rate_hz")), self.publish_pose)
+        self.create_timer(1.0 / float(values["state_rate_hz"]), self.publish_state)
+        self.create_timer(1.0 / float(values["pose_rate_hz"]), self.publish_pose)
         self.create_timer(1.0, self.publish_health)
-        self.bridge.open()
-        self.get_logger().info(f"mavlink_bridge on {p('url')}, link_mode {p('link_mode')}, "
-                               f"input {self.resolve_topic_name(plan_input)}, field "
-                               f"{p('field_width')}x{p('field_height')} cells of {p('resolution')} m")
+        P.on_set(self, PARAMETERS, self._apply_parameters)
+        self._autostart: threading.Thread | None = None
+        if values["autostart"]:
+            self._start_autostart()
+
+    # --- lifecycle ---
+    def _start_autostart(self) -> None:
+        """Configure (retrying until the autopilot answers) and activate, off the constructor's
+        thread; returns once the link is open (its local address is known)."""
+        opened = threading.Event()
+
+        def run() -> None:
+            while not self._closing.is_set():
+                if self.trigger_configure() == SUCCESS:
+                    break
+                opened.set()  # a failed configure closed the link: do not keep start waiting
+                self._closing.wait(1.0)
+            opened.set()
+            if not self._closing.is_set() and self.lifecycle == "inactive":
+                self.trigger_activate()
+
+        self._link_opened = opened
+        self._autostart = threading.Thread(target=run, name="bridge-autostart", daemon=True)
+        self._autostart.start()
+        opened.wait(timeout=5.0)
+
+    def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
+        """Open the link; succeed once the autopilot is locked on with HOME_POSITION known and
+        the PX4 parameter check done, else close it again and fail."""
+        try:
+            bridge = VehicleBridge(self.config)
+            self._check_field(bridge)
+            self.bridge = bridge.open()
+            opened = getattr(self, "_link_opened", None)
+            if opened is not None:
+                opened.set()
+            if not self._wait_configured(bridge):
+                why = self._not_ready(bridge)
+                self._closed_message = f"configure failed: {why} within {self._configure_timeout_s:g} s"
+                self.get_logger().error(self._closed_message)
+                self._close_bridge()
+                return FAILURE
+        except Exception as exc:  # noqa: BLE001 - rclpy would swallow it and say only "error"
+            self._closed_message = f"configure failed: {type(exc).__name__}: {exc}"
+            self.get_logger().error(self._closed_message)
+            self._close_bridge()
+            return FAILURE
+        self.lifecycle = "inactive"
+        self.get_logger().info(f"configured: link {self.config.link.url} locked on "
+                               f"({self.bridge.link.lock_reason}), link_mode {self.config.link_mode}, "
+                               f"input {self.resolve_topic_name(self.plan_input)}, {self._field_words()}")
+        return SUCCESS
+
+    def _wait_configured(self, bridge: VehicleBridge) -> bool:
+        deadline = time.monotonic() + self._configure_timeout_s
+        while time.monotonic() < deadline and not self._closing.is_set():
+            bridge.feed_watchdog()  # a ChangeState call blocks this node's timers meanwhile
+            if self._not_ready(bridge) == "":
+                return True
+            time.sleep(0.02)
+        return self._not_ready(bridge) == ""
+
+    def _not_ready(self, bridge: VehicleBridge) -> str:
+        st = bridge.status()
+        if not bridge.link.locked or not st.connected:
+            return "no autopilot HEARTBEAT with telemetry"
+        if not st.home_known or math.isnan(st.position_enu[0]):
+            return "no HOME_POSITION / local position from the autopilot"
+        if not bridge.params_checked:
+            return "PX4 parameter check not done"
+        return ""
+
+    def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        ret = super().on_activate(state)  # the lifecycle publishers, before anything uses them
+        self._active = True
+        self.lifecycle = "active"
+        self.get_logger().info("active: publishing, plans accepted")
+        return ret
+
+    def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        """Hold the vehicle (stop the plan; PX4 in hold); plans are refused from here on."""
+        self._active = False
+        self.lifecycle = "inactive"
+        if self.bridge is not None:
+            out = self.bridge.hold()
+            self._report(out.ok, f"deactivated: {out.message}")
+        return super().on_deactivate(state)
+
+    def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self._close_bridge()
+        self.lifecycle = "unconfigured"
+        self._closed_message = "unconfigured: link closed"
+        self.get_logger().info("cleaned up: link closed")
+        return SUCCESS
+
+    def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
+        if self._active and self.bridge is not None:
+            self.bridge.hold()
+        self._active = False
+        self._close_bridge()
+        self.lifecycle = "finalized"
+        return SUCCESS
+
+    def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self._active = False
+        self._close_bridge()
+        self.lifecycle = "unconfigured"
+        return SUCCESS
+
+    def _close_bridge(self) -> None:
+        bridge, self.bridge = self.bridge, None
+        if bridge is not None:
+            bridge.close()
+
+    # --- parameters and the field ---
+    def _apply_parameters(self, changes: dict) -> None:
+        """The runtime-changeable ones (max_speed_m_s): checked by the core, then applied."""
+        if "max_speed_m_s" in changes:
+            speed = float(changes["max_speed_m_s"])
+            if self.bridge is not None:
+                self.bridge.set_max_speed(speed)  # ValidationError (a ValueError): refused
+            self.config.limits = replace(self.config.limits, max_speed_m_s=speed)  # next configure
+
+    def on_map(self, msg: OccupancyGrid) -> None:
+        info = msg.info
+        # float32 on the wire: 0.1 m arrives as 0.10000000149
+        geometry = (int(info.width), int(info.height), round(float(info.resolution), 6),
+                    (float(info.origin.position.x), float(info.origin.position.y)))
+        self._last_map = geometry
+        if self._map_geometry is None:
+            self._map_geometry = geometry
+        if self.bridge is not None:
+            self._check_field(self.bridge)
+
+    def _check_field(self, bridge: VehicleBridge) -> None:
+        """The field the bridge flies in: the override (checked against the latest map) or
+        the first map (a later map of another geometry is a mismatch). A mismatch, or no
+        field at all, refuses plans (``field_problem``: ERROR on /diagnostics)."""
+        want = self.field or self._map_geometry
+        latest, topic = self._last_map, self.resolve_topic_name("map")
+        problem = ""
+        bridge.field_pending = "" if want is not None else f"no field geometry yet: waiting for {topic}"
+        if want is None:
+            pass
+        elif latest is not None and not _same_geometry(latest, want):
+            problem = (f"{'the field parameters say' if self.field else 'the first map was'} "
+                       f"{self._words(want)}, but {topic} is {self._words(latest)}")
+        elif not _same_geometry(bridge.field_geometry(), want):
+            try:
+                bridge.set_field(*want)
+            except ValueError as exc:
+                problem = f"field {self._words(want)} refused: {exc}"
+        if problem and problem != bridge.field_problem:
+            self.get_logger().error(f"plans refused: {problem}")
+        bridge.field_problem = problem
+
+    @staticmethod
+    def _words(g) -> str:
+        return f"{g[0]}x{g[1]} cells of {g[2]:g} m at ({g[3][0]:g}, {g[3][1]:g})"
+
+    def _field_words(self) -> str:
+        if self.field is not None:
+            return f"field {self._words(self.field)} (parameters, checked against the map)"
+        if self._map_geometry is not None:
+            return f"field {self._words(self._map_geometry)} (the map's)"
+        return "field from the map (none yet)"
 
     # --- inputs ---
+    def _refusal(self, what: str, command: str = "") -> Outcome | None:
+        """Why ``what`` is refused in this lifecycle state, or None."""
+        if self.bridge is None:
+            return Outcome(False, f"{what} refused: mavlink_bridge is {self.lifecycle} (no link)")
+        if not self._active and command not in SAFETY_COMMANDS:
+            return Outcome(False, f"{what} refused: mavlink_bridge is {self.lifecycle}, not active")
+        return None
+
     def on_plan(self, msg: PathPlan) -> None:
         # PathPlan.waypoints (ENU points: cell centres plus sub-cell sweeps) when the message
         # has them and they are filled; else the cells
         points = list(getattr(msg, "waypoints", []) or [])
-        if points:
-            out = self.bridge.submit_points([(p.x, p.y) for p in points])
-            what = f"{len(points)} waypoints"
-        else:
-            out = self.bridge.submit_plan([(c.x, c.y) for c in msg.cells])
-            what = f"{len(msg.cells)} cells"
+        what = f"{len(points)} waypoints" if points else f"{len(msg.cells)} cells"
+        out = self._refusal(f"plan {msg.plan_id}")
+        if out is None:
+            assert self.bridge is not None
+            out = (self.bridge.submit_points([(p.x, p.y) for p in points]) if points
+                   else self.bridge.submit_plan([(c.x, c.y) for c in msg.cells]))
         self._report(out.ok, f"plan {msg.plan_id} ({what}): {out.message}")
         self.request_replan()
 
@@ -253,15 +333,20 @@ class MavlinkBridgeNode(Node):
             self.get_logger().warning(f"waypoint in frame '{msg.header.frame_id}' ignored: "
                                       f"expected '{self.frame_id}' (ENU metres)")
             return
-        out = self.bridge.submit_waypoint(msg.point.x, msg.point.y)
+        out = self._refusal("waypoint")
+        if out is None:
+            assert self.bridge is not None
+            out = self.bridge.submit_waypoint(msg.point.x, msg.point.y)
         self._report(out.ok, f"waypoint ({msg.point.x:.2f}, {msg.point.y:.2f}): {out.message}")
         self.request_replan()
 
     def request_replan(self) -> bool:
         """While the bridge holds for a plan from the vehicle's cell, call the planner's
-        ``/skypilot/plan`` (its answer arrives on /skypilot/path_plan like any plan); at most
-        one call in flight and one per ``replan_retry_s``. True when a call was made."""
-        if self._replan_client is None or not self.bridge.status().replan_needed:
+        ``plan`` service (its answer arrives on path_plan like any plan); at most one call in
+        flight and one per ``replan_retry_s``. True when a call was made."""
+        bridge = self.bridge
+        if self._replan_client is None or bridge is None or not self._active \
+                or not bridge.status().replan_needed:
             return False
         with self._replan_lock:  # callbacks of several groups ask: one check-and-call at a time
             now = time.monotonic()
@@ -276,12 +361,15 @@ class MavlinkBridgeNode(Node):
             self.replan_requests += 1
             self._replan_future = self._replan_client.call_async(PlanPath.Request())
         self.get_logger().info(f"asked {self._replan_client.srv_name} for a plan from the "
-                               f"vehicle's cell ({self.bridge.status().replan_needed})")
+                               f"vehicle's cell ({bridge.status().replan_needed})")
         return True
 
-    def _trigger(self, name, fn):
+    def _trigger(self, name: str):
         def cb(_request, response):
-            out = fn()
+            out = self._refusal(name, name)
+            if out is None:
+                assert self.bridge is not None
+                out = getattr(self.bridge, name)()
             response.success, response.message = out.ok, out.message
             self._report(out.ok, f"{name}: {out.message}")
             self.request_replan()
@@ -289,7 +377,10 @@ class MavlinkBridgeNode(Node):
         return cb
 
     def on_takeoff(self, request, response):
-        out = self.bridge.takeoff(float(request.altitude_m))
+        out = self._refusal("takeoff")
+        if out is None:
+            assert self.bridge is not None
+            out = self.bridge.takeoff(float(request.altitude_m))
         response.success, response.message = out.ok, out.message
         self._report(out.ok, f"takeoff: {out.message}")
         return response
@@ -303,12 +394,19 @@ class MavlinkBridgeNode(Node):
 
     # --- outputs ---
     def publish_state(self) -> None:
-        self.bridge.feed_watchdog()  # the executor is alive: keep heartbeating
-        st = self.bridge.status()
-        self.state_pub.publish(state_message(st, self.get_clock().now().to_msg(), self.frame_id))
+        bridge = self.bridge
+        if bridge is None:
+            return
+        bridge.feed_watchdog()  # the executor is alive: keep heartbeating (in every state)
+        if self._active:
+            self.state_pub.publish(state_message(bridge.status(), self.get_clock().now().to_msg(),
+                                                 self.frame_id, self.lifecycle))
 
     def publish_pose(self) -> None:
-        st = self.bridge.status()
+        bridge = self.bridge
+        if bridge is None or not self._active:
+            return
+        st = bridge.status()
         if not st.home_known or math.isnan(st.position_enu[0]):
             return
         stamp = self.get_clock().now().to_msg()
@@ -325,38 +423,48 @@ class MavlinkBridgeNode(Node):
         self.att_pub.publish(att)
 
     def publish_health(self) -> None:
-        st = self.bridge.status()
-        if not st.connected:
-            level, text = ERROR, "no link to the autopilot"
-            heard = self.bridge.link.heard()
+        bridge = self.bridge
+        if bridge is None:
+            self.health.set(ERROR, self._closed_message, lifecycle_state=self.lifecycle)
+            self.health.publish()
+            return
+        st = bridge.status()
+        level, text = st.health
+        if level == HEALTH_ERROR and not st.connected:
+            heard = bridge.link.heard()
             if heard:  # a spoofer's lone HEARTBEAT shows here, never as "connected"
                 text += f"; heard, not taken: {'; '.join(heard[:3])}"
-        elif (st.param_warnings or "breach" in st.status_text or "failed" in st.status_text
-              or "left OFFBOARD" in st.status_text):
-            level, text = WARN, st.status_text if not st.param_warnings else "; ".join(st.param_warnings)
-        elif st.replan_needed:
-            level, text = WARN, f"replan needed: {st.replan_needed}"
-        else:
-            level, text = OK, st.status_text
-        link = self.bridge.link
+        if not self._active and level == HEALTH_OK:
+            level, text = 1, f"{self.lifecycle}: plans refused; {text}"
+        link = bridge.link
         where = link.autopilot_address
         autopilot = (f"{link.target_system}/{link.target_component}"
                      + (f" at {where[0]}:{where[1]}" if where else "")) if link.locked else "none"
-        self.health.set(level, text, autopilot=autopilot, lock_reason=link.lock_reason,
+        self.health.set(LEVELS[level], text, autopilot=autopilot, lock_reason=link.lock_reason,
                         flight_mode=st.flight_mode, armed=st.armed,
                         link_mode=st.link_mode, cells_reached=st.cells_reached,
                         replan_needed=st.replan_needed, replan_requests=self.replan_requests,
-                        last_statustext=st.last_statustext, **st.stats)
+                        last_statustext=st.last_statustext, bridge_state=st.state,
+                        lifecycle_state=self.lifecycle, field=self._field_words(), **st.stats)
         self.request_replan()  # retry while the refusal stands
         self.health.publish()
 
     def destroy_node(self) -> None:
-        self.bridge.close()
+        self._closing.set()
+        if self._autostart is not None:
+            self._autostart.join(timeout=self._configure_timeout_s + 2.0)
+        self._active = False
+        self._close_bridge()
         logging.getLogger("skypilot").removeHandler(self._log_handler)
         super().destroy_node()
 
 
-def state_message(st: VehicleStatus, stamp, frame_id: str) -> VehicleState:
+def _same_geometry(a: Geometry, b: Geometry) -> bool:
+    return a[:2] == b[:2] and all(math.isclose(u, v, rel_tol=1e-6, abs_tol=1e-6)
+                                  for u, v in ((a[2], b[2]), (a[3][0], b[3][0]), (a[3][1], b[3][1])))
+
+
+def state_message(st: VehicleStatus, stamp, frame_id: str, lifecycle: str = "active") -> VehicleState:
     m = VehicleState()
     m.header.stamp, m.header.frame_id = stamp, frame_id
     m.connected, m.armed = st.connected, st.armed
@@ -369,6 +477,12 @@ def state_message(st: VehicleStatus, stamp, frame_id: str) -> VehicleState:
     m.cells_reached = int(st.cells_reached)
     m.holding = bool(st.holding)
     m.status_text = st.status_text
+    if hasattr(m, "bridge_state"):  # a workspace built before the structured fields lacks them
+        level, text = st.health
+        m.health, m.health_message = level, "" if level == HEALTH_OK else text
+        m.bridge_state, m.lifecycle_state = st.state, lifecycle
+        m.link_lost, m.geofence_breach, m.failsafe = st.link_lost, st.geofence_breach, st.failsafe
+        m.replan_needed, m.field_ok = st.replan_needed, not (st.field_problem or st.field_pending)
     return m
 
 

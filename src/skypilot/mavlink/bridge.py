@@ -34,10 +34,11 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 
 from .bridge_plans import BridgePlans
+from .bridge_settings import BridgeSettings
 from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
 from .commands import CommandClient, CommandResult
-from .frames import FieldFrame, GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
+from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
 from .link import MavLink
 from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
 from .offboard import OffboardConfig, OffboardStreamer
@@ -51,7 +52,7 @@ __all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridg
 S = BridgeState
 
 
-class VehicleBridge(BridgePlans):
+class VehicleBridge(BridgePlans, BridgeSettings):
     def __init__(self, config: BridgeConfig) -> None:
         config.validate()
         self.config = config
@@ -66,6 +67,11 @@ class VehicleBridge(BridgePlans):
         self._pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="bridge-react")
         self._frame: LocalFrameLink | None = None
         self._home: GeoPoint | None = None
+        self._home_ned = (0.0, 0.0, 0.0)
+        # why plans are refused (set by the node): the field disagrees with the map (an error),
+        # or is not known yet (waiting for the map)
+        self.field_problem = ""
+        self.field_pending = ""
         self._armed = False
         self._custom_mode = 0
         self._mode_current = False  # _custom_mode came from a HEARTBEAT since the link was last up
@@ -79,6 +85,7 @@ class VehicleBridge(BridgePlans):
         self._fault = False  # the status says a command, upload or hold failed
         self._statustext = ""
         self._param_warnings: tuple[str, ...] = ()
+        self.params_checked = config.param_check == "off"  # PX4's failsafe parameters read
         self._plan: list[tuple[float, float]] = []   # ENU targets of the accepted plan
         self._plan_cells: list[Cell] = []             # the cell of each target
         self._replan_needed = ""
@@ -170,12 +177,10 @@ class VehicleBridge(BridgePlans):
         elif t == "HOME_POSITION":
             home = GeoPoint.from_e7(msg.latitude, msg.longitude, msg.altitude / 1000.0)
             if home != self._home:
-                self._home = home
-                origin = home if math.isnan(self.config.origin_lat) else GeoPoint(
-                    self.config.origin_lat, self.config.origin_lon, home.alt_m)
-                field_frame = FieldFrame(origin, self.config.limits.resolution,
-                                         self.config.limits.origin)
-                self._frame = LocalFrameLink(field_frame, home, (msg.x, msg.y, msg.z))
+                with self._lock:
+                    self._home, self._home_ned = home, (msg.x, msg.y, msg.z)
+                    self._frame = self._link_frame(home, self._home_ned)
+                origin = self._frame.field.geo_origin
                 log.info("home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
                          home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
         elif t == "SYS_STATUS":
@@ -254,7 +259,8 @@ class VehicleBridge(BridgePlans):
                 stats=self.link.stats.as_dict(), state=self.state.state.value,
                 link_lost=self.state.state is S.LINK_LOST,
                 geofence_breach=self.state.effective is S.BREACH,
-                failsafe=self.state.effective is S.FAILSAFE, fault=self._fault)
+                failsafe=self.state.effective is S.FAILSAFE, fault=self._fault,
+                field_problem=self.field_problem, field_pending=self.field_pending)
 
     # --- link events ---
     def _on_connection(self, up: bool) -> None:
@@ -290,6 +296,7 @@ class VehicleBridge(BridgePlans):
             self._param_warnings = tuple(check_safety_params(values))
             for w in self._param_warnings:
                 log.warning("PX4 parameter check: %s", w)
+            self.params_checked = True
         if self.state.state is S.STARTING:
             self._go(S.IDLE, "link up")
             self._status = "connected"
@@ -397,6 +404,8 @@ class VehicleBridge(BridgePlans):
                                   f"[{lim.min_altitude_m}, {lim.max_altitude_m}] m")
         if (bad := self._need_link()) is not None:
             return bad
+        if (why := self.field_problem or self.field_pending):
+            return Outcome(False, f"takeoff refused: {why}")
         if self._frame is None or self._home is None or self._pos_ned is None:
             return Outcome(False, "takeoff refused: no HOME_POSITION yet")
         if self.config.link_mode == "offboard":

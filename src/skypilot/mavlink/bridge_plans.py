@@ -25,8 +25,10 @@ S = BridgeState
 class BridgePlans:
     """Plan acceptance and offboard flying, for ``VehicleBridge``."""
 
-    # declared for the type checker (VehicleBridge.__init__ sets it); no class default
+    # declared for the type checker (VehicleBridge.__init__ sets them); no class defaults
     _fly_thread: threading.Thread | None
+    field_problem: str
+    field_pending: str
 
     def check_plan(self, cells: Sequence[tuple[int, int]],
                    altitude_m: float | None = None) -> PlanCheck:
@@ -73,7 +75,9 @@ class BridgePlans:
         return [frame.enu_to_cell(x, y) for x, y in points]
 
     def _refusal(self, check: PlanCheck, what: str) -> Outcome | None:
-        """Why ``what`` cannot be flown (a failed safety check, no home yet), or None."""
+        """Why ``what`` cannot be flown (no field, a failed safety check, no home yet), or None."""
+        if (why := self.field_problem or self.field_pending):
+            return self._fail(f"{what} refused: {why}")
         if not check.ok:
             log.warning(check.message)
             self._status = check.message
@@ -180,6 +184,8 @@ class BridgePlans:
             return bad
         if not self._plan:
             return Outcome(False, "start refused: no accepted plan")
+        if (why := self.field_problem or self.field_pending):
+            return Outcome(False, f"start refused: {why}")
         if self.state.holding:  # no longer held; between plans in flight it still flies on
             self._go(settle(False, self.state.flies_next_plan), "start")
         self.breach.breach_since = None

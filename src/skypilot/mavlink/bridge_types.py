@@ -108,14 +108,18 @@ class VehicleStatus:
     geofence_breach: bool = False
     failsafe: bool = False    # PX4 left OFFBOARD on its own while the bridge flew
     fault: bool = False       # the status text reports a failed command, upload or hold
+    field_problem: str = ""   # plans refused: the field disagrees with the map (an error)
+    field_pending: str = ""   # plans refused: the field is not known yet (waiting for the map)
 
     @property
     def health(self) -> tuple[int, str]:
         """(level, message) for /diagnostics, from the fields above, never from the text:
-        HEALTH_ERROR without a link, HEALTH_WARN for a breach, a PX4 failsafe, a failure, a
-        PX4 parameter warning or a replan needed, else HEALTH_OK with the status."""
+        HEALTH_ERROR without a link or a field, HEALTH_WARN for a breach, a PX4 failsafe, a
+        failure, a PX4 parameter warning or a replan needed, else HEALTH_OK with the status."""
         if not self.connected:
             return HEALTH_ERROR, "no link to the autopilot"
+        if self.field_problem:
+            return HEALTH_ERROR, f"plans refused: {self.field_problem}"
         if self.param_warnings:
             return HEALTH_WARN, "; ".join(self.param_warnings)
         if self.geofence_breach or self.failsafe or self.fault:

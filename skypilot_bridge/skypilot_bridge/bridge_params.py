@@ -1,0 +1,200 @@
+"""The mavlink_bridge node's parameters: one declaration each (``PARAMETERS``, specs of
+``skypilot_common.parameters``), defaults from the core dataclasses where they exist, and
+``config_from_params``, which builds (and validates) the core ``BridgeConfig`` from them.
+
+Only ``max_speed_m_s`` may change in flight (the node's on-set callback); every other one is
+read-only. The field geometry comes from the map topic: ``field_width`` / ``field_height`` 0
+(the default) means "the map's", a positive pair (with ``resolution`` and ``grid_origin_*``)
+is an explicit override that the node checks against the map.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+from skypilot_common.parameters import ParamSpec
+
+from skypilot.mavlink import BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits
+from skypilot.mavlink.bridge_types import LINK_MODES
+from skypilot.mavlink.commands import CommandTimeouts
+from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S
+from skypilot.validation import DEFAULT_LIMITS, ValidationError, check_int, check_number
+
+_L, _S, _B = LinkConfig(), SafetyLimits(), BridgeConfig()
+_M, _C = MissionTimeouts(), CommandTimeouts()
+PLAN_INPUTS = ("path_plan", "waypoint")
+
+PARAMETERS: tuple[ParamSpec, ...] = (
+    # the lifecycle
+    ParamSpec("autostart", True, "configure and activate at start (as Nav2's lifecycle_manager "
+              "autostart); false: wait for lifecycle_msgs/ChangeState"),
+    ParamSpec("configure_timeout_s", 10.0, "configure waits this long for the autopilot "
+              "(HEARTBEAT locked, HOME_POSITION, PX4 parameter check), else fails (autostart retries)",
+              lo=0.0, hi=600.0, lo_open=True),
+    # the link
+    ParamSpec("url", _L.url, "MAVLink URL of the autopilot: udpin:HOST:PORT, udpout:HOST:PORT, "
+              "serial:DEVICE:BAUD (a Jetson: serial:/dev/ttyTHS1:921600)"),
+    ParamSpec("sysid", _L.sysid, "our MAVLink system id (a companion shares the vehicle's)", lo=1, hi=255),
+    ParamSpec("compid", _L.compid, "our component id (191: MAV_COMP_ID_ONBOARD_COMPUTER)", lo=1, hi=255),
+    ParamSpec("target_system", _L.target_system, "the autopilot's sysid; 0: the first that passes "
+              "the lock-on rule", lo=0, hi=255),
+    ParamSpec("lock_telemetry_messages", _L.lock_telemetry_messages, "telemetry frames needed with "
+              "a HEARTBEAT to lock on to an autopilot (a lone spoofed HEARTBEAT never wins)", lo=0, hi=1000),
+    ParamSpec("lock_window_s", _L.lock_window_s, "... all within this window", lo=0.1, hi=60.0),
+    ParamSpec("heartbeat_hz", _L.heartbeat_hz, "our HEARTBEAT rate", lo=0.1, hi=50.0),
+    ParamSpec("link_timeout_s", _L.link_timeout_s, "no message for this long = link lost "
+              "(plan paused)", lo=0.1, hi=600.0),
+    ParamSpec("reconnect_interval_s", _L.reconnect_interval_s, "reopen the link this often while "
+              "lost", lo=0.05, hi=600.0),
+    ParamSpec("signing_key_file", _L.signing_key_file, "MAVLink 2 signing key file (64 hex digits "
+              "or a passphrase); empty: unsigned"),
+    # how plans are flown
+    ParamSpec("link_mode", _B.link_mode, "mission: upload, AUTO.MISSION; offboard: setpoints cell "
+              "by cell", choices=LINK_MODES),
+    ParamSpec("plan_input", "path_plan", "path_plan (whole plans) or waypoint (one goal at a "
+              "time); never both", choices=PLAN_INPUTS),
+    # the field: the map's unless overridden
+    ParamSpec("field_width", 0, "cells east; 0: from the map topic. A positive field_width / "
+              "field_height (with resolution, grid_origin_*) overrides it and is checked against "
+              "the map: a mismatch refuses plans", lo=0, hi=DEFAULT_LIMITS.max_cells_per_side),
+    ParamSpec("field_height", 0, "cells north; 0: from the map topic", lo=0,
+              hi=DEFAULT_LIMITS.max_cells_per_side),
+    ParamSpec("resolution", _S.resolution, "metres per cell (with a field_width override)",
+              lo=0.0, hi=1000.0, lo_open=True),
+    ParamSpec("grid_origin_x", _S.origin[0], "ENU metres of cell (0, 0)'s south-west corner "
+              "(with a field_width override)", lo=-1e6, hi=1e6),
+    ParamSpec("grid_origin_y", _S.origin[1], "... north", lo=-1e6, hi=1e6),
+    ParamSpec("origin_lat", _B.origin_lat, "geodetic ENU origin of the field, degrees; NaN: "
+              "PX4's HOME_POSITION", constraints="NaN (both) or [-90, 90]"),
+    ParamSpec("origin_lon", _B.origin_lon, "... longitude; NaN: HOME_POSITION",
+              constraints="NaN (both) or [-180, 180]"),
+    ParamSpec("altitude_m", _B.altitude_m, "flight altitude above home",
+              constraints="within [min_altitude_m, max_altitude_m]"),
+    ParamSpec("acceptance_radius_m", _B.acceptance_radius_m, "a cell is reached within this "
+              "(PX4's NAV_ACC_RAD default of 10 m is useless here)",
+              constraints="(0, resolution / 2]"),
+    ParamSpec("hold_s", _B.hold_s, "hold at each mission item", lo=0.0, hi=3600.0),
+    # safety, enforced whatever the planner sends
+    ParamSpec("plan_margin_m", _S.plan_margin_m, "planned points lie at least this far inside "
+              "the field", lo=0.0, hi=100.0),
+    ParamSpec("breach_margin_m", _S.breach_margin_m, "flying this far outside the field is a "
+              "breach: hold at once", lo=0.0, hi=1000.0),
+    ParamSpec("land_after_breach_s", _S.land_after_breach_s, "... and land if it lasts this "
+              "long", lo=0.0, hi=600.0),
+    ParamSpec("min_altitude_m", _S.min_altitude_m, "lowest altitude flown", lo=0.0, hi=120.0,
+              lo_open=True),
+    ParamSpec("max_altitude_m", _S.max_altitude_m, "highest altitude flown (above: a breach)",
+              lo=0.0, hi=120.0, lo_open=True),
+    ParamSpec("max_speed_m_s", _S.max_speed_m_s, "speed limit: the offboard setpoint's walk at "
+              "once, a mission's DO_CHANGE_SPEED from its next upload", lo=0.0,
+              hi=MAX_SPEED_LIMIT_M_S, lo_open=True, dynamic=True),
+    ParamSpec("max_plan_cells", _S.max_plan_cells, "longest cell plan accepted", lo=1,
+              hi=DEFAULT_LIMITS.max_cells),
+    ParamSpec("max_plan_points", _S.max_plan_points, "longest PathPlan.waypoints accepted "
+              "(sub-cell sweeps are denser than cells)", lo=1, hi=100_000),
+    # protocol timing
+    ParamSpec("mission_initial_timeout_s", _M.initial_s, "mission protocol: first request and "
+              "final ACK", lo=0.0, hi=60.0, lo_open=True),
+    ParamSpec("mission_item_timeout_s", _M.item_s, "mission protocol: each next request",
+              lo=0.0, hi=60.0, lo_open=True),
+    ParamSpec("mission_retries", _M.retries, "mission protocol retries", lo=0, hi=100),
+    ParamSpec("command_timeout_s", _C.timeout_s, "COMMAND_ACK wait", lo=0.0, hi=60.0, lo_open=True),
+    ParamSpec("command_retries", _C.retries, "command retries (confirmation + 1)", lo=0, hi=100),
+    ParamSpec("offboard_rate_hz", _B.offboard_rate_hz, "setpoint stream rate", lo=5.0, hi=200.0),
+    ParamSpec("offboard_warmup_s", _B.offboard_warmup_s, "stream this long before asking for "
+              "OFFBOARD", lo=1.0, hi=30.0),
+    ParamSpec("verify_upload", _B.verify_upload, "read the mission back and compare before "
+              "flying it"),
+    ParamSpec("param_check", _B.param_check, "PX4 failsafe parameters (COM_OF_LOSS_T, "
+              "COM_OBL_RC_ACT, NAV_DLL_ACT, GF_ACTION): warn, refuse (arming) or off",
+              choices=("warn", "refuse", "off")),
+    ParamSpec("auto_start", _B.auto_start, "fly a new plan at once when armed (else wait for "
+              "~/start)"),
+    # node's own default: the core's 0 (off) suits the CLI, a node should stop heartbeating
+    # when its executor wedges
+    ParamSpec("watchdog_s", 3.0, "our HEARTBEAT stops if the node's executor has not run this "
+              "long; 0: off", lo=0.0, hi=600.0),
+    ParamSpec("replan_service", "plan", "PlanPath service asked for a plan from the vehicle's "
+              "cell after a refusal there; empty: never ask"),
+    ParamSpec("replan_retry_s", 1.0, "at most one replan request this often while the refusal "
+              "stands", lo=0.05, hi=600.0),
+    # outputs
+    ParamSpec("state_rate_hz", 10.0, "VehicleState rate", lo=0.1, hi=100.0),
+    ParamSpec("pose_rate_hz", 20.0, "vehicle_pose and attitude rate", lo=0.1, hi=200.0),
+    ParamSpec("frame_id", "map", "frame of everything published (ENU metres, the field's)"),
+)
+SPECS = {s.name: s for s in PARAMETERS}
+
+
+def field_override(p: Callable[[str], Any]) -> tuple[int, int, float, tuple[float, float]] | None:
+    """The explicit field parameters, or None (take the map's). Half an override is an error."""
+    w, h = int(p("field_width")), int(p("field_height"))
+    if w == 0 and h == 0:
+        return None
+    if w <= 0 or h <= 0:
+        raise ValidationError(f"field_width and field_height must both be set (> 0) or both 0 "
+                              f"(the map's), got {w} x {h}")
+    return w, h, float(p("resolution")), (float(p("grid_origin_x")), float(p("grid_origin_y")))
+
+
+def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
+    """``p(name)`` -> value; builds (and validates) the core configuration. Every number is
+    checked as itself first (``int()`` would truncate 1.7 and choke on NaN without saying
+    which parameter), then the core checks its range: a ValidationError names the parameter.
+    Without a field override the limits hold the core's default field until the map comes."""
+    def f(name: str) -> float:
+        value = p(name)
+        if name in ("origin_lat", "origin_lon") and isinstance(value, float) and math.isnan(value):
+            return value  # NaN here means "use HOME_POSITION"
+        return check_number(name, value)
+
+    def i(name: str) -> int:
+        return check_int(name, p(name))
+
+    def b(name: str) -> bool:
+        value = p(name)
+        if not isinstance(value, bool):
+            raise ValidationError(f"{name} must be true or false, got {value!r}")
+        return value
+
+    link = LinkConfig(url=str(p("url")), sysid=i("sysid"), compid=i("compid"),
+                      target_system=i("target_system"), heartbeat_hz=f("heartbeat_hz"),
+                      lock_telemetry_messages=i("lock_telemetry_messages"),
+                      lock_window_s=f("lock_window_s"),
+                      link_timeout_s=f("link_timeout_s"),
+                      reconnect_interval_s=f("reconnect_interval_s"),
+                      signing_key_file=str(p("signing_key_file")))
+    w, h, res, origin = field_override(p) or (_S.field_width, _S.field_height, _S.resolution, _S.origin)
+    limits = SafetyLimits(field_width=w, field_height=h, resolution=check_number("resolution", res),
+                          origin=(check_number("grid_origin_x", origin[0]),
+                                  check_number("grid_origin_y", origin[1])),
+                          plan_margin_m=f("plan_margin_m"),
+                          breach_margin_m=f("breach_margin_m"),
+                          min_altitude_m=f("min_altitude_m"),
+                          max_altitude_m=f("max_altitude_m"),
+                          max_speed_m_s=f("max_speed_m_s"),
+                          max_plan_cells=i("max_plan_cells"),
+                          max_plan_points=i("max_plan_points"),
+                          land_after_breach_s=f("land_after_breach_s"))
+    cfg = BridgeConfig(
+        link=link, link_mode=str(p("link_mode")), limits=limits,
+        origin_lat=f("origin_lat"), origin_lon=f("origin_lon"),
+        altitude_m=f("altitude_m"), acceptance_radius_m=f("acceptance_radius_m"),
+        hold_s=f("hold_s"),
+        mission=MissionTimeouts(f("mission_initial_timeout_s"),
+                                f("mission_item_timeout_s"), i("mission_retries")),
+        commands=CommandTimeouts(f("command_timeout_s"), i("command_retries")),
+        offboard_rate_hz=f("offboard_rate_hz"), offboard_warmup_s=f("offboard_warmup_s"),
+        verify_upload=b("verify_upload"), param_check=str(p("param_check")),
+        auto_start=b("auto_start"), watchdog_s=f("watchdog_s"))
+    cfg.validate()
+    # the node's own settings
+    for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):
+        SPECS[name].check(p(name))
+    if str(p("plan_input")) not in PLAN_INPUTS:
+        raise ValidationError(f"plan_input must be 'path_plan' or 'waypoint', got {p('plan_input')!r}")
+    if not str(p("frame_id")):
+        raise ValidationError("frame_id must not be empty")
+    return cfg
