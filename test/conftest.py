@@ -13,15 +13,11 @@ SAMPLE_MAP = REPO / "config" / "maps" / "sample_field.yaml"
 
 
 def real_data_dir() -> Path:
-    """Outside data (real rosbag2 bags, a real lidar log): $SKYPILOT_REAL_DATA, else the
-    workspace's shared/data/real beside the repository, else /work/shared/data/real (a clone
-    elsewhere on this machine)."""
-    candidates = [os.environ.get("SKYPILOT_REAL_DATA", ""), REPO.parent / "shared" / "data" / "real",
-                  "/work/shared/data/real"]
-    for c in candidates:
-        if c and Path(c).is_dir():
-            return Path(c)
-    return REPO.parent / "shared" / "data" / "real"
+    """Outside data (real rosbag2 bags, a real lidar log): $SKYPILOT_REAL_DATA when set, else
+    shared/data/real beside the repository (the workspace layout). Nothing else is guessed: a
+    clone elsewhere sets the variable, or the tests that need the data skip and say why."""
+    env = os.environ.get("SKYPILOT_REAL_DATA", "")
+    return Path(env) if env else REPO.parent / "shared" / "data" / "real"
 
 
 REAL_DATA = real_data_dir()
@@ -43,4 +39,7 @@ def sample_map() -> Path:
 
 @pytest.fixture(scope="session")
 def real_data() -> Path:
+    """The real-data directory; the test skips, naming where it looked, when it is not there."""
+    if not REAL_DATA.is_dir():
+        pytest.skip(f"real data not found at {REAL_DATA} (set SKYPILOT_REAL_DATA to the directory)")
     return REAL_DATA
