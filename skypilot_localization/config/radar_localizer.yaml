@@ -1,3 +1,6 @@
+# Parameters of radar_localizer: ros2 run skypilot_localization radar_localizer --ros-args --params-file radar_localizer.yaml
+# Every key is the node's default (test/ros/test_parameters_docs.py checks it), all read-only once the
+# node runs; meanings and ranges: docs/parameters.md.
 radar_localizer:
   ros__parameters:
     frame_id: map

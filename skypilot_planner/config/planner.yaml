@@ -1,4 +1,8 @@
 # Parameters of the planner and coverage_mapper nodes: ros2 run ... --ros-args --params-file planner.yaml
+# Every key is the node's default (test/ros/test_parameters_docs.py checks it); meanings, ranges and what
+# may change in flight: docs/parameters.md. In flight (ros2 param set /skypilot/planner ...): planner,
+# c1, c2, c3, dr_budget, search_nodes, horizon, replan_on_cell_change, replan_when_on_course,
+# llm_samples; everything else is read-only once the node runs.
 planner:
   ros__parameters:
     planner: mission             # mission (default: obeys the instruction; grounded's plan without one) | grounded | lawnmower | greedy | reference | mcts | llm

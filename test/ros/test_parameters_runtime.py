@@ -129,6 +129,19 @@ def test_describe_shows_description_range_and_read_only(live):
     assert planner.additional_constraints.startswith("one of: grounded, lawnmower")
 
 
+def test_a_set_reaches_plans_made_on_the_worker_thread(graph, sample_map):
+    """background_planning on: plans are computed on the worker; a weight set in flight is
+    taken by the worker's next plan too (the set queues a replan, it does not plan itself)."""
+    live = LivePlanner(graph, sample_map, overrides=[Parameter("background_planning", value="on")])
+    assert live.planner.worker is not None
+    before = live.plan()
+    assert before.predicted_duplicate_rate > 0
+    assert live.set("c2", 2.0).successful
+    published = live.next_published(before.plan_id)
+    assert published.predicted_duplicate_rate == 0.0 and published.predicted_coverage_rate < 0.99
+    assert live.planner.worker.wait_idle(10.0) and live.planner.worker.runs >= 1
+
+
 def test_other_nodes_parameters_are_read_only(graph, sample_map):
     mapper = graph.add(CoverageMapperNode(context=graph.context,
                                           parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]))
