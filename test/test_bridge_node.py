@@ -269,3 +269,85 @@ def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_fo
     finally:
         h.close()
         sim.stop()
+
+
+def _bridge_status(h: Harness):
+    found = [s for d in h.diagnostics for s in d.status if s.name == "skypilot: mavlink_bridge"]
+    return found[-1] if found else None
+
+
+def test_field_comes_from_the_map_and_an_override_that_disagrees_refuses_plans():
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    # no field parameters: the 12 x 6 map of 1 m cells is the field
+    h = Harness({"url": sim.url_for_client, "param_check": "off"}, field=field_map(12, 6, 1.0))
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.states[-1].field_ok, 10.0)
+        assert h.node.bridge.field_geometry() == (12, 6, 1.0, (0.0, 0.0))
+        assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
+        h.plan_pub.publish(PathPlan(plan_id=1, cells=[Cell(x=x, y=0) for x in range(12)]))
+        assert wait_until(lambda: "uploaded" in h.states[-1].status_text, 5.0), h.states[-1].status_text
+        # a map of another geometry later: the first stands, plans are refused, ERROR
+        h.map_pub.publish(field_map(10, 10, 2.0))
+        assert wait_until(lambda: not h.states[-1].field_ok, 5.0)
+        assert wait_until(lambda: _bridge_status(h) is not None and _bridge_status(h).level
+                          == DiagnosticStatus.ERROR, 3.0)
+        assert _bridge_status(h).message == ("plans refused: the first map was 12x6 cells of 1 m at "
+                                             "(0, 0), but /skypilot/map is 10x10 cells of 2 m at (0, 0)")
+        assert h.states[-1].health == VehicleState.HEALTH_ERROR
+        uploads = sim.received["MISSION_COUNT"]
+        h.plan_pub.publish(PathPlan(plan_id=2, cells=[Cell(x=x, y=0) for x in range(3)]))
+        assert wait_until(lambda: "plan refused: the first map was" in h.states[-1].status_text, 5.0)
+        assert sim.received["MISSION_COUNT"] == uploads
+    finally:
+        h.close()
+        sim.stop()
+
+
+def test_field_parameters_are_an_override_checked_against_the_map():
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    h = Harness({"url": sim.url_for_client, "param_check": "off", "field_width": 10,
+                 "field_height": 10, "resolution": 2.0}, field=field_map(10, 8, 2.0))
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected, 10.0)
+        assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
+        assert wait_until(lambda: _bridge_status(h) is not None and _bridge_status(h).level
+                          == DiagnosticStatus.ERROR, 3.0)
+        assert _bridge_status(h).message == ("plans refused: the field parameters say 10x10 cells of "
+                                             "2 m at (0, 0), but /skypilot/map is 10x8 cells of 2 m at (0, 0)")
+        h.plan_pub.publish(PathPlan(plan_id=1, cells=[Cell(x=x, y=0) for x in range(3)]))
+        assert wait_until(lambda: "plan refused: the field parameters say" in h.states[-1].status_text, 5.0)
+        assert sim.snapshot()["mission"] == []
+        # the right map: the override agrees, plans fly
+        h.map_pub.publish(field_map(10, 10, 2.0))
+        assert wait_until(lambda: h.states[-1].field_ok, 5.0)
+        h.plan_pub.publish(PathPlan(plan_id=2, cells=[Cell(x=x, y=0) for x in range(3)]))
+        assert wait_until(lambda: "uploaded" in h.states[-1].status_text, 5.0), h.states[-1].status_text
+    finally:
+        h.close()
+        sim.stop()
+
+
+def test_max_speed_changes_in_flight_and_bad_values_or_read_only_ones_are_refused():
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    h = Harness({"url": sim.url_for_client, "param_check": "off"})
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected, 10.0)
+        node, bridge = h.node, h.node.bridge
+        assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
+        ok = node.set_parameters([Parameter("max_speed_m_s", value=2.5)])[0]
+        assert ok.successful, ok.reason
+        assert bridge.config.limits.max_speed_m_s == 2.5 and bridge.offboard.config.max_speed_m_s == 2.5
+        # the next mission's DO_CHANGE_SPEED (item 0, param2) carries it
+        h.plan_pub.publish(PathPlan(plan_id=1, cells=[Cell(x=x, y=0) for x in range(3)]))
+        assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 5.0)
+        assert sim.snapshot()["mission"][0].param2 == pytest.approx(2.5)
+        bad = node.set_parameters([Parameter("max_speed_m_s", value=-1.0)])[0]
+        assert not bad.successful and "max_speed_m_s" in bad.reason
+        assert bridge.config.limits.max_speed_m_s == 2.5 and node.get_parameter("max_speed_m_s").value == 2.5
+        ro = node.set_parameters([Parameter("altitude_m", value=1.5)])[0]
+        assert not ro.successful and "read-only" in ro.reason
+        d = node.describe_parameters(["max_speed_m_s", "url"])
+        assert not d[0].read_only and d[0].floating_point_range[0].to_value == 100.0 and d[1].read_only
+    finally:
+        h.close()
+        sim.stop()

@@ -1,0 +1,150 @@
+"""mavlink_bridge as a managed node, over real DDS against the simulated PX4: driven through
+configure / activate / deactivate / cleanup with lifecycle_msgs/ChangeState, and what each does
+(link open or not, plans accepted or refused, VehicleState published or not, vehicle holding)."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
+pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make setup)")
+
+from diagnostic_msgs.msg import DiagnosticStatus  # noqa: E402
+from lifecycle_msgs.msg import Transition  # noqa: E402
+from lifecycle_msgs.srv import ChangeState, GetState  # noqa: E402
+from skypilot_msgs.msg import Cell, PathPlan, VehicleState  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
+from test_bridge_node import Harness, wait_until  # noqa: E402
+from test_mavlink_support import lawnmower, start_sim  # noqa: E402
+
+pytestmark = pytest.mark.ros
+NODE = "/skypilot/mavlink_bridge"
+NAME = "skypilot: mavlink_bridge"
+
+
+def change(h: Harness, transition: int) -> bool:
+    return h.call(ChangeState, f"{NODE}/change_state",
+                  ChangeState.Request(transition=Transition(id=transition)), timeout_s=20.0).success
+
+
+def lifecycle_state(h: Harness) -> str:
+    return h.call(GetState, f"{NODE}/get_state", GetState.Request()).current_state.label
+
+
+def latest_health(h: Harness) -> DiagnosticStatus | None:
+    found = [s for d in h.diagnostics for s in d.status if s.name == NAME]
+    return found[-1] if found else None
+
+
+def health_next(h: Harness) -> DiagnosticStatus | None:
+    """The next bridge status on /diagnostics (1 Hz), within 3 s."""
+    n = len(h.diagnostics)
+    assert wait_until(lambda: any(s.name == NAME for d in h.diagnostics[n:] for s in d.status), 3.0)
+    return latest_health(h)
+
+
+def plan(plan_id: int, width: int = 3) -> PathPlan:
+    return PathPlan(plan_id=plan_id, cells=[Cell(x=x, y=y) for x, y in lawnmower(width, 1)])
+
+
+def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    h = Harness({"url": sim.url_for_client, "autostart": False, "param_check": "off",
+                 "max_speed_m_s": 100.0})
+    try:
+        # unconfigured: no link, nothing heard by the vehicle, plans refused
+        assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
+        assert lifecycle_state(h) == "unconfigured" and h.node.bridge is None
+        time.sleep(1.2)
+        assert sim.received["HEARTBEAT"] == 0
+        st = health_next(h)
+        assert st.level == DiagnosticStatus.ERROR and st.message == "unconfigured: link closed"
+        h.plan_pub.publish(plan(1))
+        res = h.call(Trigger, f"{NODE}/hold", Trigger.Request())
+        assert not res.success and "unconfigured (no link)" in res.message
+
+        # configure: the link opens, locks on, knows home; nothing published, plans refused
+        assert change(h, Transition.TRANSITION_CONFIGURE)
+        assert lifecycle_state(h) == "inactive"
+        bridge = h.node.bridge
+        assert bridge is not None and bridge.link.connected and bridge.link.locked
+        assert bridge.status().home_known
+        assert wait_until(lambda: sim.received["HEARTBEAT"] > 0, 3.0)  # the vehicle hears us
+        h.plan_pub.publish(plan(2))
+        res = h.call(Trigger, f"{NODE}/start", Trigger.Request())
+        assert not res.success and "inactive, not active" in res.message
+        time.sleep(0.5)
+        assert sim.snapshot()["mission"] == [] and not h.states  # nothing uploaded or published
+        st = health_next(h)
+        assert st.level == DiagnosticStatus.WARN and st.message.startswith("inactive: plans refused")
+
+        # activate: VehicleState flows (with its structured health), plans fly
+        assert change(h, Transition.TRANSITION_ACTIVATE)
+        assert lifecycle_state(h) == "active"
+        assert wait_until(lambda: bool(h.states), 3.0)
+        vs: VehicleState = h.states[-1]
+        assert vs.connected and vs.lifecycle_state == "active" and vs.bridge_state == "idle"
+        assert vs.health == VehicleState.HEALTH_OK and vs.field_ok and not vs.link_lost
+        h.plan_pub.publish(plan(3))
+        assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 5.0)
+        assert h.call(Trigger, f"{NODE}/start", Trigger.Request()).success
+        assert wait_until(lambda: h.states[-1].cells_reached >= 1 and h.states[-1].bridge_state == "flying", 10.0)
+        assert sim.snapshot()["armed"]
+
+        # deactivate: the vehicle holds; publishing stops; plans refused, hold still served
+        assert change(h, Transition.TRANSITION_DEACTIVATE)
+        assert lifecycle_state(h) == "inactive"
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)
+        assert bridge.status().state == "holding" and bridge.status().holding
+        n = len(h.states)
+        time.sleep(0.5)
+        assert len(h.states) == n  # no VehicleState while inactive
+        uploads = sim.received["MISSION_COUNT"]
+        h.plan_pub.publish(plan(4, width=4))
+        time.sleep(0.5)
+        assert sim.received["MISSION_COUNT"] == uploads
+        assert h.call(Trigger, f"{NODE}/hold", Trigger.Request()).success  # a safety command
+
+        # cleanup: the link closes; the vehicle stops hearing us
+        assert change(h, Transition.TRANSITION_CLEANUP)
+        assert lifecycle_state(h) == "unconfigured" and h.node.bridge is None
+        time.sleep(0.3)
+        heard = sim.received["HEARTBEAT"]
+        time.sleep(1.5)  # heartbeat_hz 1
+        assert sim.received["HEARTBEAT"] == heard
+
+        # and configure again works (a new link), then shutdown from inactive closes it
+        assert change(h, Transition.TRANSITION_CONFIGURE)
+        assert h.node.bridge is not None and h.node.bridge.link.connected
+        assert change(h, Transition.TRANSITION_INACTIVE_SHUTDOWN)
+        assert lifecycle_state(h) == "finalized" and h.node.bridge is None
+    finally:
+        h.close()
+        sim.stop()
+
+
+def test_configure_fails_without_an_autopilot_and_says_why():
+    h = Harness({"url": "udpin:127.0.0.1:0", "autostart": False, "configure_timeout_s": 0.5})
+    try:
+        assert not change(h, Transition.TRANSITION_CONFIGURE)
+        assert lifecycle_state(h) == "unconfigured" and h.node.bridge is None
+        st = health_next(h)
+        assert st.level == DiagnosticStatus.ERROR
+        assert st.message == "configure failed: no autopilot HEARTBEAT with telemetry within 0.5 s"
+    finally:
+        h.close()
+
+
+def test_shutdown_from_active_closes_the_link():
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    h = Harness({"url": sim.url_for_client, "param_check": "off"})  # autostart: configured, active
+    try:
+        assert wait_until(lambda: h.node.lifecycle == "active", 10.0)
+        assert h.states or wait_until(lambda: bool(h.states), 3.0)
+        assert change(h, Transition.TRANSITION_ACTIVE_SHUTDOWN)
+        assert lifecycle_state(h) == "finalized" and h.node.bridge is None
+    finally:
+        h.close()
+        sim.stop()
