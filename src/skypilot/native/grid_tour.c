@@ -12,12 +12,14 @@
  *  - candidate lists (the K nearest cells to cover of each) come from the same windows.
  *
  * Search: a randomised Warnsdorff construction (BFS to the nearest cell left when stuck),
- * descended with 2-opt and Or-opt moves that remove a transit (an edge longer than 1: nothing
- * else can improve, every added edge costs >= 1), driven by a work queue; then iterated local
- * search with LOCAL kicks (segment swap and reversal among near cells, ruin-and-recreate of a
- * small area), each followed by a queue descent of what it touched, kept when not longer
- * (grid distances have wide plateaus) and otherwise undone over the changed range only; so a
- * kick costs microseconds whatever the field's size.
+ * descended with 2-opt, Or-opt, sequential 3-opt and Lin-Kernighan chains of 2-opt moves that
+ * remove a transit (an edge longer than 1: nothing else can improve, every added edge costs
+ * >= 1), driven by a work queue; then iterated local search with LOCAL kicks (segment swap and
+ * reversal among near cells, ruin-and-recreate of a small area), each followed by a queue
+ * descent of what it touched, kept when not longer (grid distances have wide plateaus) and
+ * otherwise undone over the changed range only; so a kick costs microseconds whatever the
+ * field's size. The kicks run in rounds; between rounds the walk is flown and re-seeded with
+ * its first visits (a transit flies over cells the order visits later: free to drop there).
  *
  * Exported: sp_grid_new / sp_grid_free (per map: the window table), sp_grid_plan (see its
  * comment). Loaded with ctypes by skypilot/planners/grid_tour.py.
@@ -33,6 +35,22 @@
 #define K 12                /* candidates per node: every cell within distance 2, and more */
 #define MAX_SEG 12          /* longest segment beside a transit moved as one piece */
 #define SHORT_SEG 3         /* segments of any position moved into a transit */
+/* Tuned at a fixed number of kicks on the bench's 64 x 64 and 100 x 100 fields (-D overrides
+ * them for such experiments): LK chains in the constructions' descents only (in every kick's
+ * descent they cost more time than they gain), and ROUNDS re-seeds (below). */
+#ifndef LK_DESC
+#define LK_DESC 1
+#endif
+#ifndef LK_KICKS
+#define LK_KICKS 0
+#endif
+#ifndef ROUNDS
+#define ROUNDS 20
+#endif
+#ifndef P_RUIN
+#define P_RUIN 0.4
+#define P_SWAP 0.75
+#endif
 #define INF (1 << 20)       /* "not a near pair": never added by a move */
 #define NEAR_NONE 255
 #define KC 24               /* near cells kept per cell in the map handle (candidates are drawn from them) */
@@ -64,7 +82,8 @@ typedef struct {
     uint8_t *inq, *mark;
     int qh, qt;
     int lo, hi;               /* positions changed since the last keep/undo */
-    int touched[8], ntouched; /* nodes around the last applied move */
+    int touched[8 + 2 * 16], ntouched; /* nodes around the last applied move */
+    int lk;                   /* descents also try Lin-Kernighan chains of 2-opt moves */
     Slot *slots;
     uint32_t slot_mask;
     int slot_used;
@@ -401,6 +420,89 @@ static int try_3opt(Tour *t, int k) {
     return 0;
 }
 
+
+/* ---- Lin-Kernighan chains of 2-opt moves ------------------------------------------------- */
+
+#ifndef LK_MAXREV
+#define LK_MAXREV 100 /* longest reversal a chain step makes: keeps chains local and cheap */
+#endif
+#ifndef LK_DEPTH
+#define LK_DEPTH 6
+#endif
+#ifndef LK_B0
+#define LK_B0 5
+#define LK_B1 3
+#define LK_B2 2
+#endif
+static const int lk_breadth[16] = {LK_B0, LK_B1, LK_B2, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+
+/* The walk is a cycle closed by the fixed edge (dummy, start). State: edge (t1, t2) is the
+ * chain's closing edge, t2 on side o of t1 (+1: next, -1: previous), G = removed - added so far
+ * without it. A step adds (t2, t3) for a near t3 with G - d(t2, t3) > 0, removes (t3, t4) (t4
+ * the neighbour of t3 that keeps the walk one piece) by one reversal, and closes with
+ * (t1, t4); the chain stops at the first closing that shortens the walk (kept) and undoes its
+ * reversals otherwise. Reversals never cross the fixed edge (the complement is reversed). */
+static int lk_rec(Tour *t, int t1, int t2, int o, int G, int depth) {
+    int32_t *P = t->P;
+    int n = t->n, tried = 0;
+    if (t2 == t->dummy) return 0;
+    const int32_t *cl = t->cand + (size_t)t2 * K;
+    for (int ci = 0; ci < K + 1 && tried < lk_breadth[depth]; ci++) {
+        int t3 = ci < K ? cl[ci] : t->dummy; /* the dummy last: the walk's end is free */
+        if (t3 < 0) { ci = K - 1; continue; }
+        int d23 = DN(t, t2, t3);
+        if (d23 >= G) { if (ci < K) { ci = K - 1; continue; } break; } /* sorted: none nearer follows */
+        if (t3 == t1) continue;
+        int a = t->pos[t1], c = t->pos[t3], t4, i, j, no;
+        if (o > 0) {
+            if (c > a + 2) { t4 = P[c - 1]; i = a + 1; j = c - 1; no = 1; }
+            else if (c < a && c >= 1) { t4 = P[c - 1]; i = c; j = a; no = -1; }
+            else continue;
+        } else {
+            if (c < a - 2) { t4 = P[c + 1]; i = c + 1; j = a - 1; no = -1; }
+            else if (c > a && c <= n - 2) { t4 = P[c + 1]; i = a; j = c; no = 1; }
+            else continue;
+        }
+        if (j - i > LK_MAXREV) continue;
+        tried++;
+        int G2 = G - d23 + DX(t, t3, t4);
+        do_reverse(t, i, j);
+        int dc = DN(t, t1, t4);
+        if (dc < G2) {
+            t->touched[t->ntouched++] = t3;
+            t->touched[t->ntouched++] = t4;
+            return dc - G2;
+        }
+        if (depth + 1 < LK_DEPTH) {
+            int r = lk_rec(t, t1, t4, no, G2, depth + 1);
+            if (r < 0) {
+                t->touched[t->ntouched++] = t3;
+                t->touched[t->ntouched++] = t4;
+                return r;
+            }
+        }
+        do_reverse(t, i, j);
+    }
+    return 0;
+}
+
+/* An LK chain breaking edge k (both ends tried as t1). */
+static int try_lk(Tour *t, int k) {
+    int32_t *P = t->P;
+    int a = P[k], b = P[k + 1], L = DX(t, a, b), d;
+    if (L <= 1) return 0;
+    for (int which = 0; which < 2; which++) {
+        int t1 = which ? b : a, t2 = which ? a : b;
+        if (t1 == t->dummy) continue;
+        t->ntouched = 0;
+        t->touched[t->ntouched++] = t1;
+        t->touched[t->ntouched++] = t2;
+        if ((d = lk_rec(t, t1, t2, which ? -1 : 1, L, 0)) < 0) return d;
+    }
+    t->ntouched = 0;
+    return 0;
+}
+
 /* One improving move that removes edge k (a transit, or the free end), applied (first
  * improvement); 0 if none. Only moves adding edges to near neighbours (candidate lists), plus
  * the tail reversal (the walk may end anywhere), so a check costs the same on any field. */
@@ -436,6 +538,7 @@ static int improve_near(Tour *t, int k) {
         }
     }
     if (t->deep && (d = try_3opt(t, k)) < 0) return d;
+    if (t->lk && (d = try_lk(t, k)) < 0) return d;
     return 0;
 }
 
@@ -741,6 +844,27 @@ static long expand(Tour *t, int32_t *out, long out_cap) {
     return L;
 }
 
+/* The order of first visits along a flown walk: never longer than the walk (each leg is at most
+ * the flown stretch between two first visits), so it is shorter than the order expanded
+ * whenever a transit flew over cells visited later. */
+static void reorder_flown(Tour *t, const int32_t *out, long L) {
+    uint8_t *seen = t->mark;
+    memset(seen, 0, (size_t)t->n);
+    int w = 0;
+    t->P[w++] = 0;
+    seen[0] = 1;
+    for (long i = 0; i < L; i++) {
+        int v = t->node_of[out[i]];
+        if (v < 0 || seen[v]) continue;
+        seen[v] = 1;
+        t->P[w++] = v;
+    }
+    for (int v = 1; v < t->m; v++)
+        if (!seen[v]) t->P[w++] = v;
+    t->P[w] = t->dummy;
+    reindex(t, 0, t->m);
+}
+
 /* ---- the search --------------------------------------------------------------------------- */
 
 /* Candidate lists: the K nearest other nodes of each node, -1 padded; drawn from the map's
@@ -804,6 +928,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     Tour *t = &T;
     t->g = g;
     t->deep = 1;
+    t->lk = LK_DESC;
     t->rng = seed;
     int m = 1;
     for (int c = 0; c < g->N; c++)
@@ -889,24 +1014,50 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     }
     st[1] = best_len;
     st[8] = (int64_t)((sp_now() - t0) * 1e6);
+    t->lk = LK_KICKS;
     t->deep = 0; /* kicks: the cheaper moves only (more kicks per second beat deeper descents) */
     memcpy(t->P, best, n * sizeof(int32_t));
     reindex(t, 0, t->m);
     keep_all(t);
     memset(t->mark, 0, n);
-    long cur = best_len;
-    for (long kk = 0; kk < kicks && cur > m - 1; kk++) {
-        if ((kk & 31) == 0 && sp_now() > deadline) break;
-        double r = rand01(&t->rng);
-        long d = r < 0.4 ? kick_ruin(t) : r < 0.75 ? kick_swap(t) : kick_reverse(t);
-        d += descend(t, deadline);
-        st[3]++;
-        if (d <= 0) {
-            cur += d;
-            keep(t);
-            if (d < 0) st[4]++;
-        } else {
-            undo(t);
+    /* The kicks run in rounds (equal shares of the budget, or of a fixed number of kicks);
+     * between rounds the walk is flown (expanded) and re-seeded with the order of its first
+     * visits: a transit's shortest path often flies over cells the order visits later, which
+     * the search's distances do not see. Measured at a fixed 30 k kicks on 64 x 64 scattered
+     * 30 %: +5.0 % over LKH-3 in one round, +2.1 % in 20. A warm replan's few milliseconds
+     * are one round. */
+    int rounds = warm != NULL ? 1 : ROUNDS;
+    long cur = best_len, kk = 0;
+    for (int rd = 0; rd < rounds; rd++) {
+        double dl = rd + 1 < rounds ? t0 + budget_s * (rd + 1) / rounds : deadline;
+        long kend = rd + 1 < rounds ? kicks / rounds * (rd + 1) : kicks;
+        for (; kk < kend && cur > m - 1; kk++) {
+            if ((kk & 31) == 0 && sp_now() > dl) break;
+            double r = rand01(&t->rng);
+            long d = r < P_RUIN ? kick_ruin(t) : r < P_SWAP ? kick_swap(t) : kick_reverse(t);
+            d += descend(t, dl);
+            st[3]++;
+            if (d <= 0) {
+                cur += d;
+                keep(t);
+                if (d < 0) st[4]++;
+                if (cur < best_len) { best_len = cur; memcpy(best, t->P, n * sizeof(int32_t)); }
+            } else {
+                undo(t);
+            }
+        }
+        kk = kend > kk ? kend : kk;
+        if (cur > best_len) { memcpy(t->P, best, n * sizeof(int32_t)); reindex(t, 0, t->m); cur = best_len; keep_all(t); }
+        if (rd + 1 < rounds && cur > m - 1) {
+            long L = expand(t, out, out_cap);
+            if (L >= 0) {
+                reorder_flown(t, out, L);
+                long c2 = walk_len(t);
+                if (c2 <= cur) { cur = best_len = c2; memcpy(best, t->P, n * sizeof(int32_t)); }
+                else { memcpy(t->P, best, n * sizeof(int32_t)); reindex(t, 0, t->m); }
+                keep_all(t);
+                memset(t->mark, 0, n);
+            }
         }
     }
     st[2] = cur;
