@@ -108,6 +108,13 @@ def test_yaml_declares_exactly_the_node_parameters():
     assert len(yaml_disagreements({**params, "old_key": 1, "sysid": 2}, PARAMETERS, "y")) == 2
 
 
+def test_the_bridge_docs_parameter_table_is_generated_from_the_specs():
+    from skypilot_common.parameters import render_docs
+    text = (REPO / "docs" / "bridge.md").read_text()
+    assert "| `max_speed_m_s` | double | `1.0` | (0, 100] | yes |" in text
+    assert render_docs(text) == text, "run: python -m skypilot_common.parameters docs/bridge.md"
+
+
 def test_node_connects_publishes_state_and_flies_a_plan():
     sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "link_mode": "mission", "max_speed_m_s": 100.0,
