@@ -98,7 +98,9 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 "planned per interval, the latest wins", lo=0.0, hi=60.0),
     P.ParamSpec("background_planning", "auto", "auto: slow planners (llm, mcts) plan on a worker thread, so inputs "
                 "and /diagnostics keep flowing; on / off: always / never", choices=("auto", "on", "off")),
-    *(P.ParamSpec(name, default, _READER_HELP[name], choices=_READER_CHOICES.get(name, ()))
+    # .get: a reader parameter new in the core still declares (test_parameters_docs asks for its help text)
+    *(P.ParamSpec(name, default, _READER_HELP.get(name, "instruction reader (skypilot.llm.instruction_parser)"),
+                  choices=_READER_CHOICES.get(name, ()))
       for name, default in READER_PARAMETERS.items()),
     *P.LIMIT_SPECS,
 )

@@ -108,6 +108,9 @@ def test_only_the_planners_in_flight_parameters_are_dynamic():
         names = [s.name for s in module.PARAMETERS]
         assert len(names) == len(set(names)), f"{module.__name__} declares a name twice"
         assert all(s.description for s in module.PARAMETERS)
+    from skypilot.llm.instruction_parser import READER_PARAMETERS
+
+    assert set(planner_node._READER_HELP) == set(READER_PARAMETERS)  # each reader parameter has its own help
 
 
 def test_spec_descriptor_range_and_checks():
