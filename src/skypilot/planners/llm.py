@@ -316,29 +316,38 @@ class LLMPlanner:
         note = f"{len(cells)} moves from the model"
         short = horizon is None or len(cells) < horizon
         if self.complete_with_grounded and short and self._left(grid, coverage, start, cells, constraint):
-            if self.trim_wander:  # moves after the last newly covered cell gained nothing: grounded goes on from there
-                keep = self._last_fresh(grid, cells, constraint)
-                if keep < len(cells):
-                    note += f", the last {len(cells) - keep} covered nothing new and were dropped"
-                    extras["trimmed_moves"] = len(cells) - keep
-                    cells = cells[:keep]
-                    extras["model_moves"] = keep
-            end = cells[-1] if cells else start
-            after = coverage.copy()
-            after.visit(start)
-            for c in cells:
-                after.visit(c)
-            g = self._grounded().plan(grid, after, end, spec=spec,
-                                      horizon=None if horizon is None else horizon - len(cells), no_fly=avoid)
-            extras["grounded_moves"] = len(g.cells)
-            note += f", stopped short of complete coverage: grounded completed it with {len(g.cells)} more"
-            cells += list(g.cells)
+            cells, more = self._complete(ctx, constraint, cells, extras)
+            note += more
             path += "+grounded"
         if path == "llm+repair" or path == "llm+repair+grounded":
             note = f"first answer invalid ({'; '.join(attempts[0].problems[:2])}), A2 retry valid; " + note
         return self._finish(grid, coverage, start, spec, cells, path, t0, note, extras)
 
     # -- helpers ------------------------------------------------------------------------------
+    def _complete(self, ctx: PlanningContext, constraint: Any, cells: list[Cell], extras: dict[str, Any]) -> tuple[list[Cell], str]:
+        """The model's moves (trimmed of a wander that covered nothing new) followed by grounded's
+        plan for what is left (within what is left of the horizon): (cells, the note's addition).
+        ``ctx``: the request (grid, coverage, start, spec, cells to avoid, horizon)."""
+        grid, coverage, start, horizon = ctx.grid, ctx.coverage, ctx.start, ctx.horizon
+        note = ""
+        if self.trim_wander:  # moves after the last newly covered cell gained nothing: grounded goes on from there
+            keep = self._last_fresh(grid, cells, constraint)
+            if keep < len(cells):
+                note += f", the last {len(cells) - keep} covered nothing new and were dropped"
+                extras["trimmed_moves"] = len(cells) - keep
+                cells = cells[:keep]
+                extras["model_moves"] = keep
+        end = cells[-1] if cells else start
+        after = coverage.copy()
+        after.visit(start)
+        for c in cells:
+            after.visit(c)
+        g = self._grounded().plan(grid, after, end, spec=ctx.spec,
+                                  horizon=None if horizon is None else horizon - len(cells), no_fly=ctx.no_fly)
+        extras["grounded_moves"] = len(g.cells)
+        note += f", stopped short of complete coverage: grounded completed it with {len(g.cells)} more"
+        return cells + list(g.cells), note
+
     def _grounded(self) -> Any:
         from skypilot.planners.grounded import GroundedPlanner
 
