@@ -60,6 +60,8 @@ class FakeWorld:
         self.planner_values: dict = {}
         self.plans = 0
         self.land_at: float | None = None
+        self.entries: list = []  # (trajectory_length, cell) of each map since the last cell_entries()
+        self.dropped_steps: set[int] = set()  # walk steps whose maps never reach the executive
 
     # the fake clock: the vehicle moves one cell per second while flying
     def now(self) -> float:
@@ -72,6 +74,8 @@ class FakeWorld:
             self.step += 1
             x, y = self.walk[self.step]
             self.visits[y, x] += 1
+            if self.step not in self.dropped_steps:
+                self.entries.append((self.step + 1, (x, y)))
         if self.land_at is not None and self.t >= self.land_at:
             self.armed, self.land_at = False, None
 
@@ -81,6 +85,10 @@ class FakeWorld:
             return None
         return CoverageSnapshot(grid=self.grid, visits=self.visits.copy(), current_cell=self.walk[self.step],
                                 duplicate_rate=0.0, trajectory_length=self.step + 1)
+
+    def cell_entries(self):
+        out, self.entries = self.entries, []
+        return out
 
     def vehicle(self):
         lost = self.lose_link_at_cell is not None and self.step >= self.lose_link_at_cell
@@ -174,6 +182,9 @@ def test_transition_table_allows_the_mission_and_refuses_shortcuts():
     for s in (S.TAKING_OFF, S.COVERING, S.LANDING, S.DONE):
         m.to(s, "test")
     assert m.finished and [h[1] for h in m.history] == [S.TAKING_OFF, S.COVERING, S.LANDING, S.DONE]
+    heard: list[str] = []
+    MissionMachine(listener=heard.append).to(S.TAKING_OFF, "plan 1")
+    assert heard == ["state IDLE -> TAKING_OFF (plan 1)"]
     with pytest.raises(TransitionError, match="state IDLE -> COVERING is not allowed"):
         MissionMachine().to(S.COVERING, "skip the takeoff")
     with pytest.raises(TransitionError, match="state DONE -> TAKING_OFF"):
@@ -191,7 +202,7 @@ def test_a_goal_runs_to_completion_with_monotone_feedback():
     assert states(out) == [S.IDLE, S.TAKING_OFF, S.COVERING, S.LANDING, S.DONE]
     assert world.commands == ["takeoff", "start", "land"]
     assert out.progress.coverage_rate == 1.0 and out.progress.cells_required == grid.free_count == 25
-    assert set(out.flown_path) == set(grid.free_cells()) and out.path_gaps == 0
+    assert out.flown_path == world.walk and set(out.flown_path) == set(grid.free_cells()) and out.path_gaps == 0
     assert out.collision_free and out.collisions_known and not world.armed
     crs = [cr for state, cr, _ in world.feedback if state is S.COVERING]
     assert len(crs) > 10 and crs == sorted(crs) and crs[0] < 0.2
@@ -287,6 +298,15 @@ def test_cancel_before_takeoff_commands_nothing():
     out = run(world)
     assert out.error_code is ErrorCode.CANCELED and out.error_msg == "canceled before takeoff"
     assert world.commands == []
+
+
+def test_missed_maps_are_counted_as_path_gaps():
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.dropped_steps = {3, 4}  # these cell entries' maps never reach the executive
+    out = run(world)
+    assert out.error_code is ErrorCode.NONE and out.path_gaps == 2
+    assert out.flown_path == [c for i, c in enumerate(world.walk) if i not in (3, 4)]
 
 
 def test_link_lost_in_flight_fails_with_link_lost():

@@ -5,7 +5,8 @@ gives it the graph. It serves ``coverage_search`` (skypilot_msgs/action/Coverage
 /skypilot/coverage_search for the default drone) and, for each goal:
 
 * sets the goal's planner options (``planner``, ``horizon``, ``dr_budget``) on the planner node
-  through its standard ``<planner_node>/set_parameters`` service (a refusal names its reason);
+  through its standard ``<planner_node>/set_parameters_atomically`` service, all at once (a
+  refusal names its reason, and nothing is changed);
 * sends the instruction with the planner's ``plan`` service (skypilot_msgs/PlanPath): the
   planner adopts it, publishes the mission spec and a first plan as for an instruction on
   ``instruction``, and answers with its refusal reason or the spec the mission is judged by;
@@ -24,10 +25,11 @@ from __future__ import annotations
 
 import math
 import threading
+from collections import deque
 from typing import Any
 
 from builtin_interfaces.msg import Duration
-from rcl_interfaces.srv import SetParameters
+from rcl_interfaces.srv import SetParametersAtomically
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.action.server import ServerGoalHandle
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
@@ -49,6 +51,7 @@ from skypilot.executive import (
 )
 from skypilot_common import parameters as P
 from skypilot_common.names import node_kwargs
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_common.runner import run_node
 from skypilot_msgs.action import CoverageSearch
@@ -58,6 +61,8 @@ from skypilot_msgs.srv import PlanPath, Takeoff
 from skypilot_planner.conversions import grid_from_coverage_map
 from std_srvs.srv import Trigger
 
+# the coverage map as published (latched), with a reader queue: each cell entry's map counts
+COVERAGE_QOS = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 _DEFAULTS = ExecutiveConfig()
 PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("bridge", "mavlink_bridge", "the bridge node whose takeoff / start / hold / land / rtl "
@@ -95,12 +100,13 @@ class CoverageExecutiveNode(Node):
         self._lock = threading.Lock()
         self._coverage_msg: CoverageMap | None = None
         self._coverage: tuple[CoverageMap, CoverageSnapshot | None] | None = None  # converted once per map
+        self._entries: deque[tuple[int, tuple[int, int]]] = deque(maxlen=100_000)
         self._vehicle_msg: VehicleState | None = None
         self._plan_id = 0
         self._busy = False  # a goal is accepted and not finished (one at a time)
         self._run: MissionRun | None = None  # its mission, once its execute callback started
         inputs = MutuallyExclusiveCallbackGroup()
-        self.create_subscription(CoverageMap, "coverage_map", self._on_coverage, LATCHED, callback_group=inputs)
+        self.create_subscription(CoverageMap, "coverage_map", self._on_coverage, COVERAGE_QOS, callback_group=inputs)
         self.create_subscription(VehicleState, "vehicle_state", self._on_vehicle, RELIABLE, callback_group=inputs)
         self.create_subscription(PathPlan, "path_plan", self._on_plan, LATCHED, callback_group=inputs)
         # service answers arrive while the goal's thread waits on them: their own group
@@ -111,8 +117,9 @@ class CoverageExecutiveNode(Node):
             for name in ("start", "hold", "land", "rtl")}
         self._bridge_clients["takeoff"] = self.create_client(Takeoff, f"{bridge}/takeoff", callback_group=calls)
         self._plan_client = self.create_client(PlanPath, v["plan_service"], callback_group=calls)
-        self._param_client = self.create_client(SetParameters, f"{v['planner_node']}/set_parameters",
-                                                callback_group=calls)
+        # atomically: the planner's on-set callback sees the goal's options together (one replan)
+        self._param_client = self.create_client(SetParametersAtomically,
+                                                f"{v['planner_node']}/set_parameters_atomically", callback_group=calls)
         self._server = ActionServer(self, CoverageSearch, "coverage_search", execute_callback=self._execute,
                                     goal_callback=self._on_goal, cancel_callback=self._on_cancel,
                                     callback_group=ReentrantCallbackGroup())
@@ -122,6 +129,9 @@ class CoverageExecutiveNode(Node):
     # --- inputs ------------------------------------------------------------------------------
     def _on_coverage(self, msg: CoverageMap) -> None:
         self._coverage_msg = msg
+        if msg.has_current_cell:
+            with self._lock:
+                self._entries.append((int(msg.trajectory_length), (int(msg.current_cell.x), int(msg.current_cell.y))))
 
     def _on_vehicle(self, msg: VehicleState) -> None:
         self._vehicle_msg = msg
@@ -160,7 +170,7 @@ class CoverageExecutiveNode(Node):
                 self._busy = False
             handle.abort()
             return CoverageSearch.Result(error_code=int(ErrorCode.INVALID_GOAL), error_msg=str(exc))
-        run = MissionRun(goal, _GoalLink(self, handle), self.config)
+        run = MissionRun(goal, _GoalLink(self, handle), self.config, on_transition=self.get_logger().info)
         with self._lock:
             self._run = run
         try:
@@ -199,6 +209,12 @@ class CoverageExecutiveNode(Node):
         self._coverage = (msg, snap)
         return snap
 
+    def cell_entries(self) -> list[tuple[int, tuple[int, int]]]:
+        with self._lock:
+            out = list(self._entries)
+            self._entries.clear()
+        return out
+
     def vehicle(self) -> VehicleSnapshot | None:
         msg = self._vehicle_msg
         if msg is None:
@@ -223,13 +239,12 @@ class CoverageExecutiveNode(Node):
         return future.result(), ""
 
     def set_planner(self, values: dict[str, str | int | float]) -> CallResult:
-        request = SetParameters.Request(parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        request = SetParametersAtomically.Request(
+            parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
         response, why = self.call(self._param_client, request, self.values["service_timeout_s"])
         if response is None:
             return CallResult(False, why)
-        refused = [f"{k}: {r.reason or 'refused'}" for k, r in zip(values, response.results, strict=False)
-                   if not r.successful]
-        return CallResult(not refused, "; ".join(refused))
+        return CallResult(bool(response.result.successful), str(response.result.reason or "refused"))
 
     def request_plan(self, instruction: str) -> PlanAnswer:
         response, why = self.call(self._plan_client, PlanPath.Request(instruction=instruction, horizon=0),
@@ -252,7 +267,7 @@ class _GoalLink:
 
     def __init__(self, node: CoverageExecutiveNode, handle: ServerGoalHandle) -> None:
         self.node, self.handle = node, handle
-        self.coverage, self.vehicle = node.coverage, node.vehicle
+        self.coverage, self.vehicle, self.cell_entries = node.coverage, node.vehicle, node.cell_entries
         self.latest_plan_id, self.set_planner = node.latest_plan_id, node.set_planner
         self.request_plan, self.vehicle_command = node.request_plan, node.vehicle_command
 

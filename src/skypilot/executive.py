@@ -210,11 +210,17 @@ class MissionMachine:
     error_code: ErrorCode = ErrorCode.NONE
     error_msg: str = ""
     history: list[tuple[ExecState, ExecState, str]] = field(default_factory=list)
+    # told of every change (the node logs it as its own: a process may run several executives)
+    listener: Callable[[str], None] | None = None
 
     def to(self, new: ExecState, reason: str) -> None:
         if new not in TRANSITIONS[self.state]:
             raise TransitionError(f"state {self.state.value} -> {new.value} is not allowed ({reason})")
-        log.info("state %s -> %s (%s)", self.state.value, new.value, reason)
+        line = f"state {self.state.value} -> {new.value} ({reason})"
+        if self.listener is not None:
+            self.listener(line)
+        else:
+            log.info(line)
         self.history.append((self.state, new, reason))
         self.state = new
 
@@ -247,6 +253,10 @@ class MissionLink(Protocol):
     """What the executive needs from the graph (the node: topics and service clients)."""
 
     def coverage(self) -> CoverageSnapshot | None: ...
+    def cell_entries(self) -> list[tuple[int, Cell]]:
+        """(trajectory_length, current_cell) of every coverage map since the last call, oldest
+        first: the flown path, even when several maps arrive between two polls."""
+        ...
     def vehicle(self) -> VehicleSnapshot | None: ...
     def latest_plan_id(self) -> int: ...
     def set_planner(self, values: dict[str, str | int | float]) -> CallResult: ...
@@ -305,14 +315,15 @@ class MissionRun:
     and COVERING) or fails the mission on a lost link (once airborne)."""
 
     def __init__(self, goal: MissionGoal, link: MissionLink, config: ExecutiveConfig | None = None,
-                 now: Callable[[], float] | None = None, sleep: Callable[[float], None] | None = None) -> None:
+                 now: Callable[[], float] | None = None, sleep: Callable[[float], None] | None = None,
+                 on_transition: Callable[[str], None] | None = None) -> None:
         import time  # the defaults only: tests pass a fake clock
 
         self.goal, self.link = goal, link
         self.config = (config or ExecutiveConfig()).validate()
         self.now = now or time.monotonic
         self.sleep = sleep or time.sleep
-        self.machine = MissionMachine()
+        self.machine = MissionMachine(listener=on_transition)
         self.t0 = self.now()
         self.path: list[Cell] = []
         self.path_gaps = 0  # cell entries whose maps never arrived (trajectory_length jumped)
@@ -367,6 +378,7 @@ class MissionRun:
         assert snap is not None and snap.current_cell is not None  # waited for above; maps never lose it
         self.spec, self._start = parse_spec(answer.spec_json), snap.current_cell
         self.path, self._trajectory_length = [snap.current_cell], snap.trajectory_length
+        self.link.cell_entries()  # what was flown before this goal is not its path
         self._observe()
         self._check_cancel()
         if self.progress is not None and self.progress.complete:
@@ -516,12 +528,13 @@ class MissionRun:
         snap = self.link.coverage()
         if snap is None or self._start is None:
             return
-        if snap.trajectory_length < self._trajectory_length:  # the mapper was reset: a new count
-            self._trajectory_length = snap.trajectory_length
-        elif snap.trajectory_length > self._trajectory_length and snap.current_cell is not None:
-            self.path_gaps += snap.trajectory_length - self._trajectory_length - 1
-            self._trajectory_length = snap.trajectory_length
-            self.path.append(snap.current_cell)
+        for length, cell in self.link.cell_entries():
+            if length < self._trajectory_length:  # the mapper was reset: a new count
+                self._trajectory_length = length
+            elif length > self._trajectory_length:
+                self.path_gaps += length - self._trajectory_length - 1
+                self._trajectory_length = length
+                self.path.append(cell)
         key = snap.grid.obstacles.tobytes()
         if key != self._obstacles_key:  # only a changed map changes what is reachable
             self._obstacles_key = key

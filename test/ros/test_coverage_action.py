@@ -28,7 +28,7 @@ from skypilot_common.qos import LATCHED, RELIABLE  # noqa: E402
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode  # noqa: E402
 from skypilot_localization.radar_sim_node import RadarSimNode  # noqa: E402
 from skypilot_msgs.action import CoverageSearch  # noqa: E402
-from skypilot_msgs.msg import CoverageMap, VehicleState  # noqa: E402
+from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState  # noqa: E402
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode  # noqa: E402
 from skypilot_planner.planner_node import PlannerNode  # noqa: E402
 
@@ -50,6 +50,7 @@ class Client:
     node: object
     action: ActionClient
     states: list = field(default_factory=list)
+    plans: list = field(default_factory=list)
 
     def send(self, feedback: list | None = None, **goal):
         assert self.action.wait_for_server(timeout_sec=10.0), "no coverage_search action server"
@@ -85,6 +86,7 @@ class Graph:
         node = self.add(rclpy.create_node("operator", namespace="skypilot", context=self.context))
         client = Client(node, ActionClient(node, CoverageSearch, "coverage_search"))
         node.create_subscription(VehicleState, "vehicle_state", client.states.append, RELIABLE)
+        node.create_subscription(PathPlan, "path_plan", client.plans.append, LATCHED)
         return client
 
     def start(self) -> Graph:
@@ -175,11 +177,11 @@ def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
     assert r.vehicle_mode == "AUTO.LAND" and not sim.snapshot()["armed"] and sim.snapshot()["landed"]
 
 
-def test_cancel_mid_flight_holds_the_vehicle(mission_graph):
+def test_cancel_mid_flight_holds_the_vehicle_and_planner_options_reach_the_planner(mission_graph):
     g, client, sim, grid = mission_graph
     feedback: list = []
     handle = client.send(feedback, instruction="cover everything", altitude_m=0.8, on_cancel="hold",
-                         timeout_s=90.0)
+                         timeout_s=90.0, planner="lawnmower", horizon=6)
     assert handle.accepted
     assert wait(lambda: any(f.state == "COVERING" and f.cells_covered >= 5 for f in feedback), 60.0), \
         "the vehicle never covered 5 cells"
@@ -200,6 +202,16 @@ def test_cancel_mid_flight_holds_the_vehicle(mission_graph):
     assert before["armed"] and after["armed"] and not after["landed"]
     assert math.dist(before["pos_ned"][:2], after["pos_ned"][:2]) < 0.3
     assert "CANCELING" in [f.state for f in feedback]
+    # the goal's planner options were set on the planner node: its plans came from them
+    backends = [p.backend for p in client.plans]
+    assert "lawnmower" in backends, backends
+    since = client.plans[backends.index("lawnmower"):]  # every plan once the options were set
+    assert len(since) >= 2 and all(p.backend == "lawnmower" and 1 <= len(p.cells) <= 6 for p in since), \
+        [(p.plan_id, p.backend, len(p.cells)) for p in client.plans]
+    # the executive is free again; an option the planner refuses is an INVALID_GOAL with its reason
+    answer = client.result(client.send(instruction="cover everything", planner="nonsense"), 20.0)
+    assert answer.result.error_code == CoverageSearch.Result.INVALID_GOAL
+    assert "the planner refused {'planner': 'nonsense'}: planner must be" in answer.result.error_msg
 
 
 def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes():
