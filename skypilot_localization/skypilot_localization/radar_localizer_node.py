@@ -59,13 +59,13 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("initial_y", float("nan"), "metres ENU of the first prior; NaN = wait for /initialpose",
                 constraints="finite, or NaN with initial_x NaN"),
     P.ParamSpec("occupied_thresh", 65, "OccupancyGrid values at least this (or -1) are obstacles", lo=1, hi=100),
-    # 0.5, not the matcher's 0 (off): in flight a plain fit that fails gets a correlative search
+    # 0.5, not the matcher's 0 (off): in flight a plain fit that fails gets a correlative search (as before)
     P.ParamSpec("search_radius_m", 0.5, "correlative search around the prior when the plain fit fails",
                 lo=0.0, hi=10.0),
     P.ParamSpec("max_rmse_m", _MATCH.max_rmse_m, "a fix that fits the map worse than this is rejected",
                 lo=0.0, hi=100.0, lo_open=True),
     P.ParamSpec("min_beams", _MATCH.min_beams, "fewer valid returns: no fix", lo=1, hi=100_000),
-    # 0.8, not the matcher's 0.5: the paper's radar returns mostly land on the map; fewer is a bad fix
+    # 0.8, not the matcher's 0.5: the node has always flown with this stricter gate (kept, not re-tuned)
     P.ParamSpec("min_inlier_ratio", 0.8, "share of the returns that must land on the map", lo=0.0, hi=1.0),
     # Seed each fix from the autopilot's own estimate (PoseStamped, e.g. vehicle_pose from the
     # bridge) at the scan's stamp, as AMCL seeds from odometry; "" = from the last radar fix.

@@ -43,7 +43,7 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("rate_hz", 10.0, "scans per second", lo=0.0, hi=1000.0, lo_open=True),
     P.ParamSpec("beams", _RADAR.beams, "beams of one scan (the paper's N)", lo=1, hi=100_000),
     P.ParamSpec("range_max", _RADAR.range_max, "longest return, metres", lo=0.0, hi=1000.0, lo_open=True),
-    # 0.02 m and 2 %, not the model's 0 and 0: the simulated radar is noisy like the real one
+    # 0.02 m and 2 %, not the model's 0 and 0: simulated flights exercise the localizer on imperfect scans
     P.ParamSpec("noise_std_m", 0.02, "range noise (standard deviation)", lo=0.0, hi=10.0),
     P.ParamSpec("dropout", 0.02, "share of beams returned as NaN", lo=0.0, hi=1.0),
     P.ParamSpec("seed", 0, "noise seed: the same flight gives the same scans", lo=0, hi=2**63 - 1),
