@@ -4,6 +4,7 @@ directives of a validated :class:`~skypilot.mission.MissionSpec`."""
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 from skypilot import regions as R
 from skypilot.instruction.errors import ContradictionError, InstructionError, UnsafeInstructionError
@@ -21,7 +22,7 @@ from skypilot.instruction.phrases import (
 )
 from skypilot.instruction.regions import Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
-from skypilot.instruction.tokens import tokenize
+from skypilot.instruction.tokens import Token, tokenize
 from skypilot.mission import (
     DEFAULT_FOCUS_FACTOR,
     MAX_FOCUS_FACTOR,
@@ -32,8 +33,39 @@ from skypilot.mission import (
 )
 from skypilot.regions import Region, RegionError
 
-
 # --- 7. entry point ------------------------------------------------------------------------------
+Cue = tuple[Cat, bool, bool]  # (cat, negated, verb-like), as in _Phrase.cues
+
+
+@dataclass
+class _Reading:
+    """What the phrases of one instruction have said so far, read in order."""
+
+    width: int
+    height: int
+    clean: str  # the sanitised text
+    toks: list[Token]
+    focus_factor: int
+    unparsed: list[str]
+    notes: list[str]
+    any_marker: bool  # some phrase carries an order ("first", "then", "after Y")
+    # (directive, order key or None, is "the rest" placeholder)
+    directives: list[tuple[Directive, float | None, bool]] = field(default_factory=list)
+    start: Region | None = None
+    end: Region | None = None
+    home: bool = False
+    exclusive: bool = False  # "only ...": everything not named is skipped
+    prev_task: _Phrase | None = None
+    step: int = 0  # "then" steps so far
+
+    def src(self, p: _Phrase) -> str:
+        """The phrase's words as the operator wrote them."""
+        if not p.items:
+            return ""
+        a, b = p.items[0].start, p.items[-1].end
+        return self.clean[self.toks[a].start:self.toks[b - 1].end]
+
+
 def parse_instruction(
     text: str | bytes,
     width: int,
@@ -60,135 +92,175 @@ def parse_instruction(
     toks, notes = _correct_typos(clean, tokenize(clean))
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
     phrases, unknown = _phrases(_lex(toks, width, height, clean))
-    unparsed: list[str] = _unknown_spans(clean, toks, unknown)
     seq = _apply_swaps(_merge_cue_pairs(phrases))
-
-    def src(p: _Phrase) -> str:
-        if not p.items:
-            return ""
-        a, b = p.items[0].start, p.items[-1].end
-        return clean[toks[a].start:toks[b - 1].end]
-
-    # (directive, order key or None, is "the rest" placeholder)
-    directives: list[tuple[Directive, float | None, bool]] = []
-    start: Region | None = None
-    end: Region | None = None
-    home = False
-    exclusive = False
-    prev_task: _Phrase | None = None
-    any_marker = any(p.marker or p.ordered or p.swap_prev for p in seq)
-    step = 0
+    r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
+                 any(p.marker or p.ordered or p.swap_prev for p in seq))
     for p in seq:
-        s = src(p)
         if p.role == "home":
-            home = True
-            continue
-        regs = [r for r in p.regions if isinstance(r, Region)]
-        specials = [r for r in p.regions if isinstance(r, Special)]
-        if p.role in ("start", "end"):
-            if specials or not regs:
-                raise InstructionError(f"'{s}': give the {p.role} as a region, e.g. 'start at (0, 0)'")
-            end_region = R.union(regs)
-            if p.role == "start":
-                if start is not None:
-                    raise ContradictionError(f"two start regions: {start.name} and {end_region.name}")
-                start = end_region
-            else:
-                if end is not None:
-                    raise ContradictionError(f"two end regions: {end.name} and {end_region.name}")
-                end = end_region
-            continue
-        if not p.cues and not p.regions:
-            continue
-        cues = p.cues
-        if not cues:
-            # no inheriting across unread words: "slow down in quadrant 3" is not "sweep quadrant 3"
-            same = prev_task is not None and prev_task.sentence == p.sentence and not p.has_unknown
-            inherited = _base_cues(prev_task) if same else []  # type: ignore[arg-type]
-            if inherited:
-                cues = [(c, n ^ p.neg_pending, v) for c, n, v in inherited]
-            elif p.neg_pending and same:
-                cues = [(Cat.SEARCH, True, True)]
-            elif p.marker is not None or p.swap_prev or p.ordered:
-                cues = [(Cat.SEARCH, p.neg_pending, True)]  # "start with quadrant IV": fly it
-            else:
-                names = ", ".join(r.name if isinstance(r, Region) else r.value for r in p.regions)
-                unparsed.append(f"{s} (no action given for {names})")
-                continue
-        p.cues = cues
-        kind = _phrase_kind(p, s)
-        if kind is None:
-            unparsed.append(s)
-            continue
-        prev_task = p
-        # specials: configured limits and obstacles are never lifted by words
-        for sp in p.kept + [e for e in p.excepts if isinstance(e, Special) and e is not Special.REST]:
-            notes.append(f"'{s}': {sp.value} always applies")  # "inside the geofence", "except the no-fly zone"
-        for sp in specials:
-            if sp in (Special.CONFIGURED, Special.OBSTACLES, Special.OUTSIDE):
-                if kind in (DirectiveKind.AVOID, DirectiveKind.SKIP):
-                    notes.append(f"'{s}': {sp.value} is always avoided")
-                else:
-                    raise UnsafeInstructionError(
-                        f"instruction rejected: '{s}' asks to fly into {sp.value}; configured no-fly zones, "
-                        "the geofence and obstacles always apply"
-                    )
-        rest = Special.REST in specials
-        if not regs and not rest:
-            if specials:
-                continue
-            if kind in (DirectiveKind.AVOID, DirectiveKind.SKIP):
-                raise InstructionError(f"'{s}': {kind.value} what? name a region, e.g. '{kind.value} (3, 4)'")
-            if {c for c, _, _ in p.cues} <= {Cat.MOVE}:
-                unparsed.append(f"{s} (no region given)")  # "let's go" is not "cover everything"
-                continue
-            if p.has_unknown:
-                unparsed.append(f"{s} (region not understood)")
-                continue
-            regs = [R.whole(width, height)]
-        ex_regs = [e for e in p.excepts if isinstance(e, Region)]
-        if Special.REST in p.excepts:
-            raise InstructionError(f"'{s}': 'except the rest' does not name a region")
-        factor = 1
-        if kind is DirectiveKind.FOCUS:
-            factor = p.factor if p.factor is not None else min(focus_factor + p.intens, MAX_FOCUS_FACTOR)
-            if not 2 <= factor <= MAX_FOCUS_FACTOR:
-                raise InstructionError(f"'{s}': focus factor {factor} is outside 2..{MAX_FOCUS_FACTOR}")
-        if p.only and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
-            exclusive = True
-        if rest:
-            region: Region | Special = Special.REST
-        else:
-            region = R.union(regs)
-            if ex_regs:
-                ex = R.union(ex_regs)
-                if region.cells & ex.cells:
-                    region = Region(f"{region.name} except {ex.name}", region.cells - ex.cells)
-                if not region.cells:
-                    raise InstructionError(f"'{s}': nothing is left after the exception")
-            if any(c is Cat.STAY and not n for c, n, _ in p.cues):
-                inside = region
-                region = Region(f"everything outside {inside.name}", R.whole(width, height).cells - inside.cells)
-                if not region.cells:
-                    continue  # staying inside the whole field restricts nothing
-        order_key: float | None = None
-        if p.marker == "then":
-            step += 1  # also on an avoid: "then avoid (3, 4) and cover III" puts III later
-        if any_marker and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS, DirectiveKind.RAPID):
-            order_key = {"first": -1, "finally": math.inf}.get(p.marker or "", step)
-        is_rest = not isinstance(region, Region)
-        placeholder = Region("the rest of the field", frozenset())
-        # region is a Special only when is_rest (mypy cannot narrow through the flag)
-        directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))  # type: ignore[arg-type]
-        if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
-            directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
+            r.home = True
+        elif p.role in ("start", "end"):
+            _read_endpoint(r, p)
+        elif p.cues or p.regions:
+            _read_task(r, p)
+    resolved = _resolve(r)
+    _check_understood(r, resolved, strict)
+    spec = MissionSpec(
+        width, height, tuple(resolved),
+        DirectiveKind.SKIP if r.exclusive else DirectiveKind.COVER,
+        r.start, r.end, r.home, clean, tuple(r.unparsed), tuple(r.notes),
+    )
+    try:
+        return spec.validate()
+    except MissionSpecError as exc:
+        raise ContradictionError(str(exc)) from None
 
-    # "the rest": every cell that no other directive names; then order keys -> steps 0, 1, ...
-    named = frozenset().union(*(d.cells for d, _, rest in directives if not rest))
-    rest_cells = R.whole(width, height).cells - named
-    ranks = sorted({k for _, k, _ in directives if k is not None})
+
+def _read_endpoint(r: _Reading, p: _Phrase) -> None:
+    """'start at ...' / 'end at ...': one region each."""
+    s = r.src(p)
+    regs = [x for x in p.regions if isinstance(x, Region)]
+    if not regs or any(isinstance(x, Special) for x in p.regions):
+        raise InstructionError(f"'{s}': give the {p.role} as a region, e.g. 'start at (0, 0)'")
+    region = R.union(regs)
+    if p.role == "start":
+        if r.start is not None:
+            raise ContradictionError(f"two start regions: {r.start.name} and {region.name}")
+        r.start = region
+    else:
+        if r.end is not None:
+            raise ContradictionError(f"two end regions: {r.end.name} and {region.name}")
+        r.end = region
+
+
+def _read_task(r: _Reading, p: _Phrase) -> None:
+    """One task phrase (cues and / or regions) into directives, or into ``unparsed`` / notes."""
+    s = r.src(p)
+    regs = [x for x in p.regions if isinstance(x, Region)]
+    specials = [x for x in p.regions if isinstance(x, Special)]
+    if not p.cues:
+        cues = _implied_cues(r, p, s)
+        if cues is None:
+            return
+        p.cues = cues
+    kind = _phrase_kind(p, s)
+    if kind is None:
+        r.unparsed.append(s)
+        return
+    r.prev_task = p
+    _check_specials(r, p, s, kind, specials)
+    rest = Special.REST in specials
+    if not regs and not rest:
+        whole = _whole_field_or_none(r, p, s, kind, specials)
+        if whole is None:
+            return
+        regs = [whole]
+    ex_regs = [e for e in p.excepts if isinstance(e, Region)]
+    if Special.REST in p.excepts:
+        raise InstructionError(f"'{s}': 'except the rest' does not name a region")
+    factor = 1
+    if kind is DirectiveKind.FOCUS:
+        factor = p.factor if p.factor is not None else min(r.focus_factor + p.intens, MAX_FOCUS_FACTOR)
+        if not 2 <= factor <= MAX_FOCUS_FACTOR:
+            raise InstructionError(f"'{s}': focus factor {factor} is outside 2..{MAX_FOCUS_FACTOR}")
+    if p.only and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
+        r.exclusive = True
+    region: Region | Special | None = Special.REST if rest else _task_region(r, p, s, regs, ex_regs)
+    if region is None:
+        return
+    _add_directive(r, p, s, kind, region, factor, ex_regs)
+
+
+def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
+    """Cues for a phrase that names regions but no action: the previous task's in the same
+    sentence, or 'search' where an order marker implies flying it; None (and ``unparsed``) else."""
+    # no inheriting across unread words: "slow down in quadrant 3" is not "sweep quadrant 3"
+    prev = r.prev_task
+    same = prev is not None and prev.sentence == p.sentence and not p.has_unknown
+    inherited = _base_cues(prev) if same and prev is not None else []
+    if inherited:
+        return [(c, n ^ p.neg_pending, v) for c, n, v in inherited]
+    if p.neg_pending and same:
+        return [(Cat.SEARCH, True, True)]
+    if p.marker is not None or p.swap_prev or p.ordered:
+        return [(Cat.SEARCH, p.neg_pending, True)]  # "start with quadrant IV": fly it
+    names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
+    r.unparsed.append(f"{s} (no action given for {names})")
+    return None
+
+
+def _check_specials(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, specials: list[Special]) -> None:
+    """Configured limits and obstacles are never lifted by words: a note where they are kept
+    or avoided anyway, an UnsafeInstructionError where the phrase would fly into them."""
+    for sp in p.kept + [e for e in p.excepts if isinstance(e, Special) and e is not Special.REST]:
+        r.notes.append(f"'{s}': {sp.value} always applies")  # "inside the geofence", "except the no-fly zone"
+    for sp in specials:
+        if sp in (Special.CONFIGURED, Special.OBSTACLES, Special.OUTSIDE):
+            if kind in (DirectiveKind.AVOID, DirectiveKind.SKIP):
+                r.notes.append(f"'{s}': {sp.value} is always avoided")
+            else:
+                raise UnsafeInstructionError(
+                    f"instruction rejected: '{s}' asks to fly into {sp.value}; configured no-fly zones, "
+                    "the geofence and obstacles always apply"
+                )
+
+
+def _whole_field_or_none(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, specials: list[Special]) -> Region | None:
+    """The region of a task that names none: the whole field ("search carefully"), or None
+    (nothing to add; why goes to ``unparsed`` where words were not read)."""
+    if specials:
+        return None
+    if kind in (DirectiveKind.AVOID, DirectiveKind.SKIP):
+        raise InstructionError(f"'{s}': {kind.value} what? name a region, e.g. '{kind.value} (3, 4)'")
+    if {c for c, _, _ in p.cues} <= {Cat.MOVE}:
+        r.unparsed.append(f"{s} (no region given)")  # "let's go" is not "cover everything"
+        return None
+    if p.has_unknown:
+        r.unparsed.append(f"{s} (region not understood)")
+        return None
+    return R.whole(r.width, r.height)
+
+
+def _task_region(r: _Reading, p: _Phrase, s: str, regs: list[Region], ex_regs: list[Region]) -> Region | None:
+    """The phrase's regions less its exceptions ("stay inside X": everything outside X);
+    None where that restricts nothing."""
+    region = R.union(regs)
+    if ex_regs:
+        ex = R.union(ex_regs)
+        if region.cells & ex.cells:
+            region = Region(f"{region.name} except {ex.name}", region.cells - ex.cells)
+        if not region.cells:
+            raise InstructionError(f"'{s}': nothing is left after the exception")
+    if any(c is Cat.STAY and not n for c, n, _ in p.cues):
+        inside = region
+        region = Region(f"everything outside {inside.name}", R.whole(r.width, r.height).cells - inside.cells)
+        if not region.cells:
+            return None  # staying inside the whole field restricts nothing
+    return region
+
+
+def _add_directive(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, region: Region | Special, factor: int,
+                   ex_regs: list[Region]) -> None:
+    """The task's directive with its order key (and a skip of its exceptions)."""
+    order_key: float | None = None
+    if p.marker == "then":
+        r.step += 1  # also on an avoid: "then avoid (3, 4) and cover III" puts III later
+    if r.any_marker and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS, DirectiveKind.RAPID):
+        order_key = {"first": -1, "finally": math.inf}.get(p.marker or "", r.step)
+    is_rest = not isinstance(region, Region)
+    placeholder = Region("the rest of the field", frozenset())
+    # region is a Special only when is_rest (mypy cannot narrow through the flag)
+    r.directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))  # type: ignore[arg-type]
+    if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
+        r.directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
+
+
+def _resolve(r: _Reading) -> list[Directive]:
+    """'the rest': every cell that no other directive names; then order keys -> steps 0, 1, ..."""
+    named = frozenset().union(*(d.cells for d, _, rest in r.directives if not rest))
+    rest_cells = R.whole(r.width, r.height).cells - named
+    ranks = sorted({k for _, k, _ in r.directives if k is not None})
     resolved: list[Directive] = []
-    for d, key, is_rest in directives:
+    for d, key, is_rest in r.directives:
         region = d.region
         if is_rest:
             if not rest_cells:
@@ -196,22 +268,18 @@ def parse_instruction(
             region = Region("the rest of the field", rest_cells)
         order = ranks.index(key) if key is not None else None
         resolved.append(Directive(d.kind, region, order, d.focus_factor, d.source))
+    return resolved
 
-    if not resolved and start is None and end is None and not home:
-        if not any("always avoided" in n for n in notes):  # "avoid the no-fly zone" is a valid no-op
+
+def _check_understood(r: _Reading, resolved: list[Directive], strict: bool) -> None:
+    """Gibberish (nothing read at all) is an error; so is any unread part when ``strict``."""
+    if not resolved and r.start is None and r.end is None and not r.home:
+        if not any("always avoided" in n for n in r.notes):  # "avoid the no-fly zone" is a valid no-op
+            clean = r.clean
             shown = clean if len(clean) <= 80 else clean[:77] + "..."
             raise InstructionError(
                 f"could not understand '{shown}': no region and action recognised "
                 "(try e.g. 'search quadrant II carefully, pass the top-left quickly, avoid (3, 4)')"
             )
-    if strict and unparsed:
-        raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in unparsed))
-    spec = MissionSpec(
-        width, height, tuple(resolved),
-        DirectiveKind.SKIP if exclusive else DirectiveKind.COVER,
-        start, end, home, clean, tuple(unparsed), tuple(notes),
-    )
-    try:
-        return spec.validate()
-    except MissionSpecError as exc:
-        raise ContradictionError(str(exc)) from None
+    if strict and r.unparsed:
+        raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in r.unparsed))
