@@ -53,6 +53,13 @@ def _num(tok: Token | None) -> int | None:
     return _NUM_WORDS.get(tok.text)
 
 
+_Result = tuple[Region | Special, int] | None  # a region (or special) and the token after it
+
+
+class _Pass(Enum):
+    NEXT = "not this reader's words"  # a sub-reader's "try the next one" (None is "no region here")
+
+
 class _RegionReader:
     """Recursive-descent reader for region phrases over the token list."""
 
@@ -151,7 +158,17 @@ class _RegionReader:
             k += 3 + (self.tok(k + 2) == "search" and self.tok(k + 3) == "area")
         return region, k
 
-    def _read(self, j: int) -> tuple[Region | Special, int] | None:
+    def _read(self, j: int) -> _Result:
+        """The region at token ``j``: each kind of phrase is tried in turn, the first that
+        claims the words decides (a claimed phrase may still read as None)."""
+        for reader in (self._read_explicit, self._read_quadrant, self._read_side, self._read_numbered):
+            r = reader(j)
+            if r is not _Pass.NEXT:
+                return r
+        return self._read_named(j)
+
+    def _read_explicit(self, j: int) -> _Result | _Pass:
+        """Cells and rectangles by their coordinates."""
         w, h, t = self.w, self.h, self.tok
         a = t(j)
         # explicit cells and rectangles
@@ -202,6 +219,12 @@ class _RegionReader:
                     (x0, x1), (y0, y1) = xs[0], ys[0]
                     return R.rectangle((x0, y0), (x1, y1), w, h), k2
             return None
+        return _Pass.NEXT
+
+    def _read_quadrant(self, j: int) -> _Result | _Pass:
+        """Quadrants by number, name or compass corner."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
         # quadrants
         if a in _QUAD_WORDS or a == "q":
             nums, k = self.quadnums(j + 1)
@@ -231,6 +254,12 @@ class _RegionReader:
                 y = 0 if v == "south" else h - 1
                 return R.cell((x, y), w, h), k + 2
             return R.quadrant(_QUAD_OF[(v, hz)], w, h), k  # type: ignore[index]
+        return _Pass.NEXT
+
+    def _read_side(self, j: int) -> _Result | _Pass:
+        """Edge rows / columns and halves named by their side."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
         # edge rows / columns: the top row, the left two columns, rightmost column, top edge
         side = _VERT.get(a) or _HORIZ.get(a) or _EXTREME.get(a)
         if side:
@@ -256,6 +285,12 @@ class _RegionReader:
             if self.tok(j - 1) == "the" and noun not in _VERT and noun not in _HORIZ:
                 return R.half(side, w, h), k  # "the north", "the left"
             return None
+        return _Pass.NEXT
+
+    def _read_numbered(self, j: int) -> _Result | _Pass:
+        """Rows / columns by number, the centre."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
         # rows / columns by number (0-based, row 0 = south edge)
         if a in ("row", "rows", "column", "columns", "col", "cols"):
             k = j + 1 + (t(j + 1) in ("number", "y", "x", "#"))
@@ -267,6 +302,12 @@ class _RegionReader:
             return R.union([make(lo, hi, w, h) for lo, hi in ranges]), k2
         if a in ("centre", "center", "middle", "central"):
             return R.center(w, h), j + 1 + (t(j + 1) in ("area", "part", "region", "section"))
+        return _Pass.NEXT
+
+    def _read_named(self, j: int) -> _Result:
+        """The whole field, the rest, outside the field, obstacles."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
         # whole field and the rest
         if a in ("everything", "everywhere") and t(j + 1) == "else":
             return Special.REST, j + 2
