@@ -136,14 +136,38 @@ def test_without_the_kernel_closure_or_a_clear_error(monkeypatch):
 def test_lower_bounds():
     open3 = GridMap(np.zeros((3, 3), dtype=bool))
     # from an edge middle (the minority colour, 4 of 9 cells): 2 * 5 - 1 = 9 moves at least
-    assert lower_bound(open3, (1, 0)) == {"free_minus_1": 8, "parity": 9, "leaf": 8, "best": 9}
+    assert lower_bound(open3, (1, 0)) == {"free_minus_1": 8, "parity": 9, "leaf": 8, "pendant": 8, "best": 9}
     assert lower_bound(open3, (0, 0))["best"] == 8  # a corner: a Hamiltonian path exists
-    comb = np.ones((3, 7), dtype=bool)  # a spine (row 0) with three teeth (x = 0, 2, 4, 6 at row 1..2)
+    comb = np.ones((3, 7), dtype=bool)  # a spine (row 0) with four teeth (x = 0, 2, 4, 6 at row 1..2)
     comb[0, :] = False
     for x in (0, 2, 4, 6):
         comb[1:, x] = False
     lb = lower_bound(GridMap(comb), (3, 0))
-    assert lb["leaf"] == 15 - 1 + 3 and lb["best"] >= 17  # 4 dead ends, one may be the walk's end
+    assert lb["leaf"] == 15 - 1 + 3  # 4 dead ends, one may be the walk's end
+    # the comb is a tree: every edge twice except those on the way to the farthest cell (5 away)
+    assert lb["pendant"] == lb["best"] == 2 * 14 - 5
+
+
+def test_pendant_bound_counts_dead_end_corridors_and_never_passes_the_optimum():
+    obs = np.ones((3, 9), dtype=bool)  # a 3 x 3 block with a 3-cell corridor on either side
+    obs[:, 3:6] = False
+    obs[1, :] = False
+    lb = lower_bound(GridMap(obs), (3, 0))
+    # one corridor flown in and out (6 moves for 3 cells), the walk ends in the other
+    assert lb["leaf"] == 15 - 1 + 1 and lb["pendant"] == 15 - 1 + 3 == lb["best"]
+    ref = make_planner("reference")
+    assert len(ref.plan(GridMap(obs), None, (3, 0)).cells) >= lb["best"]
+    tight = 0
+    for seed in (0, 2, 3, 4, 5, 6, 7):  # exact optima (MILP) on small scattered fields
+        grid = scale_field("scattered", 0.3, 7, 7, seed)
+        free = grid.free_cells()
+        start = free[seed % len(free)]
+        plan = ref.plan(grid, None, start)
+        assert plan.extras["optimal"]
+        lb = lower_bound(grid, start)
+        assert len(plan.cells) >= lb["best"], (seed, len(plan.cells), lb)
+        tight += lb["pendant"] > lb["leaf"]
+    assert tight >= 4  # the pendant bound is the tighter one on most of these fields
 
 
 @needs_native

@@ -13,7 +13,8 @@ parity (grid cells alternate colours along a walk, so L + 1 positions hold at le
 each colour as there are cells of it: L >= 2 B_s - 2 and L >= 2 B_o - 1, B_s cells of the
 start's colour, B_o of the other) and leaves (a dead-end cell that is neither the start nor the
 end is entered and left through its one neighbour, which is then visited once more per such
-leaf: L >= free - 1 + leaves - 1, the start not counted). The bound is the largest of the three.
+leaf: L >= free - 1 + leaves - 1, the start not counted) and, tighter than leaves, pendant
+trees (``pendant_bound``). The bound is the largest of them.
 """
 
 from __future__ import annotations
@@ -70,7 +71,63 @@ def lower_bound(grid: GridMap, start: Cell) -> dict[str, int]:
     deg = pad[2:, 1:-1].astype(int) + pad[:-2, 1:-1] + pad[1:-1, 2:] + pad[1:-1, :-2]
     leaves = int((free & (deg == 1)).sum()) - int(deg[start[1], start[0]] == 1)
     leaf = n - 1 + max(0, leaves - 1)
-    return {"free_minus_1": n - 1, "parity": parity, "leaf": leaf, "best": max(n - 1, parity, leaf)}
+    pendant = pendant_bound(free, start)
+    return {"free_minus_1": n - 1, "parity": parity, "leaf": leaf, "pendant": pendant, "best": max(n - 1, parity, leaf, pendant)}
+
+
+def pendant_bound(free: np.ndarray, start: Cell) -> int:
+    """Dead-end corridors and other trees hanging off the field: L >= C - 1 + 2 p - d(s) - D.
+
+    Peel cells of degree 1 until none is left: the p peeled cells form trees hanging off the
+    C-cell core by one edge each. The walk reaches each core cell but the first over a core
+    edge (>= C - 1 moves), and flies every edge of a hanging tree twice (in and out) except
+    the edges between the core and the walk's two ends, at most d(s) (the start's depth in its
+    tree, 0 in the core) + D (the deepest peeled cell). A field that is one tree (the peeling
+    leaves one cell) is exact: 2 (free - 1) - the start's eccentricity."""
+    H, W = free.shape
+    n = int(free.sum())
+    if n <= 1:
+        return 0
+    flat = free.ravel()
+    deg = np.zeros(H * W, dtype=np.int64)
+    pad = np.pad(free, 1)
+    deg[:] = (pad[2:, 1:-1].astype(int) + pad[:-2, 1:-1] + pad[1:-1, 2:] + pad[1:-1, :-2]).ravel() * flat
+
+    def nbrs(c: int) -> list[int]:
+        x, y = c % W, c // W
+        return [v for v, ok in ((c - 1, x > 0), (c + 1, x + 1 < W), (c - W, y > 0), (c + W, y + 1 < H)) if ok and flat[v]]
+
+    gone = np.zeros(H * W, dtype=bool)
+    parent = np.full(H * W, -1, dtype=np.int64)
+    order: list[int] = []
+    stack = [int(c) for c in np.flatnonzero(deg == 1)]
+    while stack and len(order) < n - 1:
+        v = stack.pop()
+        if gone[v] or deg[v] != 1:
+            continue
+        gone[v] = True
+        order.append(v)
+        for u in nbrs(v):
+            if not gone[u]:
+                parent[v] = u
+                deg[u] -= 1
+                if deg[u] == 1:
+                    stack.append(u)
+    s = start[1] * W + start[0]
+    if len(order) == n - 1:  # a tree: the walk ends at the cell farthest from the start
+        dist = {s: 0}
+        queue = [s]
+        for c in queue:
+            for u in nbrs(c):
+                if u not in dist:
+                    dist[u] = dist[c] + 1
+                    queue.append(u)
+        return 2 * (n - 1) - max(dist.values())
+    depth = np.zeros(H * W, dtype=np.int64)
+    for v in reversed(order):  # a parent is peeled after its children (or is in the core)
+        depth[v] = depth[parent[v]] + 1
+    p = len(order)
+    return (n - p) - 1 + 2 * p - int(depth[s]) - int(depth.max())
 
 
 def _rss_mb(field_name: str) -> float:
