@@ -94,7 +94,7 @@ def test_health_comes_from_the_fields_not_the_text():
 
 
 def _states(bridge) -> list[BridgeState]:
-    return [t.new for t in bridge.state.history if t.new is not t.old]
+    return [t.new for t in bridge.machine.history if t.new is not t.old]
 
 
 def test_link_lost_mid_flight_holds_and_the_return_of_the_link_resumes_holding():
@@ -110,7 +110,7 @@ def test_link_lost_mid_flight_holds_and_the_return_of_the_link_resumes_holding()
         assert wait_until(lambda: bridge.status().state == "link_lost", 3.0)
         st = bridge.status()
         assert st.link_lost and st.holding and not st.connected
-        assert bridge.state.resume is S.HOLDING  # offboard: nothing flies on its own after
+        assert bridge.machine.resume is S.HOLDING  # offboard: nothing flies on its own after
         assert st.health == (HEALTH_ERROR, "no link to the autopilot")
         sim.faults.link_cut = False
         assert wait_until(lambda: bridge.status().state == "holding", 3.0), bridge.status().state

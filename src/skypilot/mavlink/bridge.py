@@ -80,7 +80,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self._yaw_ned = math.nan
         self._att = (1.0, 0.0, 0.0, 0.0)
         self._battery = (math.nan, math.nan)
-        self.state = BridgeStateMachine()  # holding / flying / link lost: bridge_state.py
+        self.machine = BridgeStateMachine()  # holding / flying / link lost: bridge_state.py
         self._status_text = "starting"
         self._fault = False  # the status says a command, upload or hold failed
         self._statustext = ""
@@ -119,12 +119,12 @@ class VehicleBridge(BridgePlans, BridgeSettings):
 
     def _go(self, new: BridgeState, reason: str) -> bool:
         """Change state (``BridgeStateMachine.to``: logged, refused if not in the table)."""
-        return self.state.to(new, reason)
+        return self.machine.to(new, reason)
 
     def _stop_wanting(self, reason: str) -> None:
         """Nothing flies on its own from here (clear, a refused start): held stays held."""
-        if self.state.flies_next_plan:
-            self._go(settle(self.state.holding, False), reason)
+        if self.machine.flies_next_plan:
+            self._go(settle(self.machine.holding, False), reason)
 
     # --- lifecycle ---
     def open(self) -> VehicleBridge:
@@ -252,14 +252,14 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 mission_total=self.progress.total if self.config.link_mode == "mission" else len(self._plan),
                 cells_reached=self._cells_reached, plan_cells=len(self._plan),
                 plan_active=self._fly_thread is not None and self._fly_thread.is_alive(),
-                holding=self.state.holding or mode_name(self._custom_mode) == "AUTO.LOITER",
+                holding=self.machine.holding or mode_name(self._custom_mode) == "AUTO.LOITER",
                 home_known=self._frame is not None, status_text=self._status,
                 replan_needed=self._replan_needed,
                 last_statustext=self._statustext, param_warnings=self._param_warnings,
-                stats=self.link.stats.as_dict(), state=self.state.state.value,
-                link_lost=self.state.state is S.LINK_LOST,
-                geofence_breach=self.state.effective is S.BREACH,
-                failsafe=self.state.effective is S.FAILSAFE, fault=self._fault,
+                stats=self.link.stats.as_dict(), state=self.machine.state.value,
+                link_lost=self.machine.state is S.LINK_LOST,
+                geofence_breach=self.machine.effective is S.BREACH,
+                failsafe=self.machine.effective is S.FAILSAFE, fault=self._fault,
                 field_problem=self.field_problem, field_pending=self.field_pending)
 
     # --- link events ---
@@ -271,8 +271,8 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 # back on the link nothing flies until start()
                 with self._lock:
                     flying = self._fly_thread is not None and self._fly_thread.is_alive()
-                held = self.state.holding or flying or self.offboard.streaming
-                was = self.state.effective
+                held = self.machine.holding or flying or self.offboard.streaming
+                was = self.machine.effective
                 resume = was if was in (S.BREACH, S.FAILSAFE, S.LANDING, S.RETURNING) \
                     else settle(held, False)
                 self._fly_stop.set()
@@ -281,9 +281,9 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             else:
                 # the uploaded mission passed the geofence check; PX4 flies on, or acts per
                 # NAV_DLL_ACT: back on the link the bridge carries on as it was
-                resume = self.state.effective
+                resume = self.machine.effective
                 self._status = "link lost: PX4 continues the checked mission (or acts per NAV_DLL_ACT)"
-            self.state.to(S.LINK_LOST, "no message from the autopilot", resume=resume)
+            self.machine.to(S.LINK_LOST, "no message from the autopilot", resume=resume)
             log.warning(self._status)
             self._emit_progress()
         else:
@@ -297,13 +297,13 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             for w in self._param_warnings:
                 log.warning("PX4 parameter check: %s", w)
             self.params_checked = True
-        if self.state.state is S.STARTING:
+        if self.machine.state is S.STARTING:
             self._go(S.IDLE, "link up")
             self._status = "connected"
             return
-        if self.state.state is S.LINK_LOST:
-            resume = self.state.resume or S.IDLE
-            self.state.to(resume, "link restored", link_up=True)
+        if self.machine.state is S.LINK_LOST:
+            resume = self.machine.resume or S.IDLE
+            self.machine.to(resume, "link restored", link_up=True)
             if resume in HOLDS and self._armed:
                 res = self.commands.set_mode("hold")
                 if res.ok:
@@ -414,7 +414,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 return armed
             n, e, _ = self._pos_ned
             self.offboard.set_target((n, e, self._frame.home_ned[2] - altitude_m))
-            self._go(settle(False, self.state.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
+            self._go(settle(False, self.machine.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
             self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
             return Outcome(True, self._status)
         if not self._armed:

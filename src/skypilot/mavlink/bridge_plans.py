@@ -116,7 +116,7 @@ class BridgePlans:
             self._status = (f"mission of {what} uploaded ({len(items)} items, "
                             f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
             log.info(self._status)
-            if self.state.flies_next_plan or (self.config.auto_start and self._armed):
+            if self.machine.flies_next_plan or (self.config.auto_start and self._armed):
                 return self.start()  # receding horizon: the new plan replaces the old in flight
             return Outcome(True, self._status)
         # offboard: keep the targets; fly them now if we were flying, else on start() (which
@@ -128,7 +128,7 @@ class BridgePlans:
             self._cells_reached = 0
         self._status = f"plan of {what} accepted for offboard"
         log.info(self._status)
-        if was_flying or self.state.flies_next_plan or (self.config.auto_start and self._armed):
+        if was_flying or self.machine.flies_next_plan or (self.config.auto_start and self._armed):
             return self.start()
         return Outcome(True, self._status)
 
@@ -171,7 +171,7 @@ class BridgePlans:
         vehicle holds at that centre for the next one."""
         self._replan_needed = ""
         out = self._start()
-        if not out.ok and self.state.effective is not S.REPLAN_HOLD:
+        if not out.ok and self.machine.effective is not S.REPLAN_HOLD:
             # refused: nothing flies on its own (a refusal at the vehicle's cell went to
             # REPLAN_HOLD or HOLDING itself)
             self._stop_wanting(f"start refused: {out.message}")
@@ -186,8 +186,8 @@ class BridgePlans:
             return Outcome(False, "start refused: no accepted plan")
         if (why := self.field_problem or self.field_pending):
             return Outcome(False, f"start refused: {why}")
-        if self.state.holding:  # no longer held; between plans in flight it still flies on
-            self._go(settle(False, self.state.flies_next_plan), "start")
+        if self.machine.holding:  # no longer held; between plans in flight it still flies on
+            self._go(settle(False, self.machine.flies_next_plan), "start")
         self.breach.breach_since = None
         if self.config.link_mode == "mission":
             # arm first (in hold on the ground), then Mission: older PX4 releases only engage
@@ -258,7 +258,7 @@ class BridgePlans:
         cell = f"({anchor[0]}, {anchor[1]})"
         # holding in OFFBOARD, or between plans in flight: the replan flies as it arrives; on
         # the ground nothing starts
-        wanted = hold or self.state.flies_next_plan
+        wanted = hold or self.machine.flies_next_plan
         self._go(S.REPLAN_HOLD if wanted else S.HOLDING, f"plan refused at cell {cell}")
         if hold:
             self._fly_stop.clear()
@@ -327,7 +327,7 @@ class BridgePlans:
             self._emit_progress()
         self._status = f"plan complete: {self._cells_reached} cells reached; holding"
         log.info(self._status)
-        self._go(settle(True, self.state.flies_next_plan), "plan complete")
+        self._go(settle(True, self.machine.flies_next_plan), "plan complete")
         self._fly_stop.set()  # the mode change below is ours, not PX4 leaving OFFBOARD
         self.offboard.stop()
         self.commands.set_mode("hold")
