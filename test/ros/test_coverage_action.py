@@ -246,3 +246,11 @@ def test_the_core_error_codes_are_the_actions_constants():
     constants = {n: getattr(CoverageSearch.Result, n) for n in dir(CoverageSearch.Result)
                  if n.isupper() and isinstance(getattr(CoverageSearch.Result, n), int)}
     assert constants == {c.name: c.value for c in ErrorCode}
+
+
+def test_the_docs_parameter_table_is_the_nodes(repo):
+    from skypilot_common.parameters import render_docs
+
+    text = (repo / "docs" / "mission_executive.md").read_text()
+    assert "<!-- parameters: skypilot_bringup.coverage_executive:PARAMETERS -->" in text
+    assert render_docs(text) == text, "stale: python -m skypilot_common.parameters docs/mission_executive.md"
