@@ -136,96 +136,126 @@ def _mark_prefix(items: list[Item]) -> None:
                 break
 
 
-def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
-    _mark_prefix(items)
-    phrases: list[_Phrase] = []
-    unknown: list[Item] = []
-    sentence = 0
-    cur = _Phrase()
+@dataclass
+class _Grouper:
+    """Groups items into phrases, left to right: the phrase being built (``cur``) and the order
+    words waiting for the next phrase."""
+
+    phrases: list[_Phrase] = field(default_factory=list)
+    unknown: list[Item] = field(default_factory=list)
+    sentence: int = 0
+    cur: _Phrase = field(default_factory=_Phrase)
     pending_marker: str | None = None
     rel_lead: str | None = None  # a sentence-initial "after" / "before"
-    swap_next = False
-    then_next = False
+    swap_next: bool = False
+    then_next: bool = False
+    prev: Item | None = None  # the last item that was read (a kept limit does not count)
 
-    def close() -> None:
-        nonlocal cur, pending_marker, swap_next, then_next, rel_lead
+    def close(self) -> None:
+        """Finish the current phrase (if it says anything) and start a new one."""
+        cur = self.cur
         if not cur.empty:
-            if pending_marker and cur.marker is None:
-                cur.marker = pending_marker
-            pending_marker = None
-            if swap_next:
-                cur.swap_prev, swap_next = True, False
-            elif then_next and cur.marker is None:
-                cur.marker, then_next = "then", False
-            if rel_lead is not None:
+            if self.pending_marker and cur.marker is None:
+                cur.marker = self.pending_marker
+            self.pending_marker = None
+            if self.swap_next:
+                cur.swap_prev, self.swap_next = True, False
+            elif self.then_next and cur.marker is None:
+                cur.marker, self.then_next = "then", False
+            if self.rel_lead is not None:
                 cur.ordered = True  # a verbless Y here means "fly it"
-            if rel_lead == "after":  # "after Y, X": the phrase after Y comes later
-                then_next, rel_lead = True, None
-            elif rel_lead == "before":  # "before Y, X": X is flown before Y
-                swap_next, rel_lead = True, None
-            cur.sentence = sentence
-            phrases.append(cur)
-        cur = _Phrase()
+            if self.rel_lead == "after":  # "after Y, X": the phrase after Y comes later
+                self.then_next, self.rel_lead = True, None
+            elif self.rel_lead == "before":  # "before Y, X": X is flown before Y
+                self.swap_next, self.rel_lead = True, None
+            cur.sentence = self.sentence
+            self.phrases.append(cur)
+        self.cur = _Phrase()
 
-    prev: Item | None = None
-    for idx, it in enumerate(items):
-        nxt = items[idx + 1] if idx + 1 < len(items) else None
-        if it.kind is It.UNKNOWN:
-            unknown.append(it)
-            cur.has_unknown = True
-            cur.unknown_after_region = bool(cur.regions)
-        elif it.kind is It.CONN and it.value == "or":
+    def feed(self, it: Item, nxt: Item | None) -> bool:
+        """Read one item (``nxt``: the one after it); False when it does not count as ``prev``."""
+        kind = it.kind
+        if kind is It.UNKNOWN:
+            self.unknown.append(it)
+            self.cur.has_unknown = True
+            self.cur.unknown_after_region = bool(self.cur.regions)
+        elif kind is It.CONN and it.value == "or":
             # "do not search I or II" lists; a positive "I or II" is a choice we do not make
-            if not (cur.neg_pending or any(n for _, n, _ in cur.cues)):
-                unknown.append(it)
-                cur.has_unknown = True
-        elif it.kind is It.SEP:
-            close()
-            sentence += 1
-            pending_marker, swap_next, then_next, rel_lead = None, False, False, None
-        elif it.kind is It.REGION:
-            if cur.role != "task" and cur.regions:
-                close()
-            if cur.regions and (cur.post_cue or cur.unknown_after_region) and not cur.except_mode:
-                carried = cur.unknown_after_region
-                close()  # "sweep the field but zigzag in quadrant 3": unread words split ...
-                cur.has_unknown = carried  # ... and belong to what follows them
-            if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
-                cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
-                cur.keep_next = False
-                cur.items.append(it)
-                continue
-            cur.keep_next = False
-            if cur.except_mode:
-                cur.excepts.append(it.value)  # type: ignore[arg-type]
-            else:
-                cur.regions.append(it.value)  # type: ignore[arg-type]
-                cur.post_cue = False
-            cur.items.append(it)
-        elif it.kind is It.CUE:
-            starts_new = (
-                cur.regions
-                and it.prefix
-                and (it.verb or (prev is not None and prev.kind in (It.CONN, It.NEG)))
-            ) or cur.role != "task"
-            if starts_new and not (prev is not None and prev.kind is It.NEG and cur.neg_pending):
-                close()
-            neg = cur.neg_pending
-            cur.neg_pending = False
-            cur.cues.append((it.value, neg, it.verb))  # type: ignore[arg-type]
-            cur.except_mode = False
-            if cur.regions:
-                cur.post_cue = True
-            cur.items.append(it)
-        elif it.kind is It.NEG:
-            if cur.regions and it.prefix:
-                close()
-            cur.neg_pending = True
-            cur.items.append(it)
-        elif it.kind is It.CONN:
+            if not (self.cur.neg_pending or any(n for _, n, _ in self.cur.cues)):
+                self.unknown.append(it)
+                self.cur.has_unknown = True
+        elif kind is It.SEP:
+            self.close()
+            self.sentence += 1
+            self.pending_marker, self.swap_next, self.then_next, self.rel_lead = None, False, False, None
+        elif kind is It.REGION:
+            return self._region(it)
+        elif kind is It.CUE:
+            self._cue(it)
+        elif kind is It.NEG:
+            if self.cur.regions and it.prefix:
+                self.close()
+            self.cur.neg_pending = True
+            self.cur.items.append(it)
+        elif kind is It.CONN:
+            cur = self.cur
             if it.value == "but" and cur.regions and not cur.post_cue and nxt is not None and nxt.kind is It.REGION:
                 cur.except_mode = True  # "everything but quadrant I"
-        elif it.kind is It.EXCEPT:
+        elif kind in (It.START, It.END, It.HOME):
+            self._role(it)
+        elif kind is It.ORDER:
+            self._order(it, nxt)
+        elif kind is It.REL:
+            self._relation(it)
+        else:
+            self._modifier(it)
+        return True
+
+    def _region(self, it: Item) -> bool:
+        if self.cur.role != "task" and self.cur.regions:
+            self.close()
+        cur = self.cur
+        if cur.regions and (cur.post_cue or cur.unknown_after_region) and not cur.except_mode:
+            carried = cur.unknown_after_region
+            self.close()  # "sweep the field but zigzag in quadrant 3": unread words split ...
+            self.cur.has_unknown = carried  # ... and belong to what follows them
+        cur = self.cur
+        if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
+            cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
+            cur.keep_next = False
+            cur.items.append(it)
+            return False
+        cur.keep_next = False
+        if cur.except_mode:
+            cur.excepts.append(it.value)  # type: ignore[arg-type]
+        else:
+            cur.regions.append(it.value)  # type: ignore[arg-type]
+            cur.post_cue = False
+        cur.items.append(it)
+        return True
+
+    def _cue(self, it: Item) -> None:
+        prev = self.prev
+        starts_new = (
+            self.cur.regions
+            and it.prefix
+            and (it.verb or (prev is not None and prev.kind in (It.CONN, It.NEG)))
+        ) or self.cur.role != "task"
+        if starts_new and not (prev is not None and prev.kind is It.NEG and self.cur.neg_pending):
+            self.close()
+        cur = self.cur
+        neg = cur.neg_pending
+        cur.neg_pending = False
+        cur.cues.append((it.value, neg, it.verb))  # type: ignore[arg-type]
+        cur.except_mode = False
+        if cur.regions:
+            cur.post_cue = True
+        cur.items.append(it)
+
+    def _modifier(self, it: Item) -> None:
+        """Words that change the current phrase: except, keep, only, intensity, a factor."""
+        cur = self.cur
+        if it.kind is It.EXCEPT:
             cur.except_mode = True
         elif it.kind is It.KEEP:
             cur.keep_next = True
@@ -236,34 +266,45 @@ def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
         elif it.kind is It.FACTOR:
             cur.factor = it.value  # type: ignore[assignment]
             cur.cues.append((Cat.FOCUS, False, False))  # a sub-cell factor only means focus
-        elif it.kind in (It.START, It.END):
-            close()
-            cur.role = "start" if it.kind is It.START else "end"
-            cur.items.append(it)
-        elif it.kind is It.HOME:
-            close()
-            cur.role = "home"
-            cur.items.append(it)
-            close()
-        elif it.kind is It.ORDER:
-            at_end = nxt is None or nxt.kind in (It.SEP, It.CONN)
-            if it.value in ("first", "finally") and cur.regions and at_end:
-                cur.marker = it.value  # "cover quadrant IV first"
+
+    def _role(self, it: Item) -> None:
+        """'start at' / 'end at' open a phrase of that role; 'return home' is one on its own."""
+        self.close()
+        self.cur.role = "start" if it.kind is It.START else "end" if it.kind is It.END else "home"
+        self.cur.items.append(it)
+        if it.kind is It.HOME:
+            self.close()
+
+    def _order(self, it: Item, nxt: Item | None) -> None:
+        at_end = nxt is None or nxt.kind in (It.SEP, It.CONN)
+        if it.value in ("first", "finally") and self.cur.regions and at_end:
+            self.cur.marker = it.value  # "cover quadrant IV first"
+        else:
+            self.close()
+            self.pending_marker = it.value  # type: ignore[assignment]
+
+    def _relation(self, it: Item) -> None:
+        cur, phrases = self.cur, self.phrases
+        if cur.empty and not phrases or (cur.empty and phrases and phrases[-1].sentence != self.sentence):
+            self.rel_lead = it.value  # type: ignore[assignment]
+        else:
+            self.close()
+            if it.value == "before":
+                self.then_next = True
             else:
-                close()
-                pending_marker = it.value  # type: ignore[assignment]
-        elif it.kind is It.REL:
-            if cur.empty and not phrases or (cur.empty and phrases and phrases[-1].sentence != sentence):
-                rel_lead = it.value  # type: ignore[assignment]
-            else:
-                close()
-                if it.value == "before":
-                    then_next = True
-                else:
-                    swap_next = True
-        prev = it
-    close()
-    return phrases, unknown
+                self.swap_next = True
+
+
+def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
+    """The items grouped into phrases (one task, start, end or home each), and the unread items."""
+    _mark_prefix(items)
+    g = _Grouper()
+    for idx, it in enumerate(items):
+        nxt = items[idx + 1] if idx + 1 < len(items) else None
+        if g.feed(it, nxt):
+            g.prev = it
+    g.close()
+    return g.phrases, g.unknown
 
 
 # --- kinds ---------------------------------------------------------------------------------------
