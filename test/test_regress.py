@@ -169,3 +169,52 @@ def test_cli_bag_slice_keeps_the_configuration(bags, tmp_path, capsys):
     assert read_bag_config(tmp_path / "s") == read_bag_config(bags["ref"])
     assert main(["bag", "slice", str(bags["ref"]), str(tmp_path / "s2"), "--end", "-1"]) == 2
     assert "--end must be a positive" in capsys.readouterr().err
+
+
+def _rehome(src: Path, dst: Path, namespace: str, config: dict | None = None) -> Path:
+    """``src`` as if the drone /NAMESPACE had recorded it (topics moved from /skypilot/)."""
+    from skypilot.bags import read_bag
+
+    with BagWriter(dst, config=config) as bag:
+        for m in read_bag(src):
+            bag.write(m.topic.replace("/skypilot/", f"/{namespace}/", 1), m.msgtype, m.timestamp_ns, m.raw)
+    return dst
+
+
+def test_another_drones_bags_compare_on_its_own_topics(bags, tmp_path):
+    ref, offset = _rehome(bags["ref"], tmp_path / "ref", "uav2"), _rehome(bags["offset"], tmp_path / "off", "uav2")
+    rec = load_streams(ref, namespace="uav2")
+    assert len(rec.poses) == 40 and rec.coverage and rec.plans and rec.names.pose == "/uav2/pose"
+    assert not load_streams(ref).poses  # the default drone's names find nothing of /uav2's
+    c = compare_streams(rec, load_streams(offset, namespace="/uav2/"))
+    (bad,) = c.regressions
+    assert (bad.topic, bad.figure) == ("/uav2/pose", "position difference p95 (m)")
+    assert {"/uav2/coverage_map", "/uav2/path_plan"} <= {f.topic for f in c.findings}
+    assert not any(f.topic.startswith("/skypilot/") for f in c.findings)
+
+
+@pytest.mark.parametrize("bad", ["", "/", "uav 2", "2uav", "/x//y"])
+def test_a_namespace_that_names_no_drone_is_refused(bad, bags, tmp_path, capsys):
+    from skypilot.regress.streams import GraphTopics
+
+    with pytest.raises(ValueError, match="namespace must name a drone"):
+        GraphTopics(bad)
+    assert main(["regress", str(bags["ref"]), "--namespace", bad, "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "namespace must name a drone" in err, err
+
+
+def test_a_replays_pose_latency_is_read_from_its_stored_output_times(tmp_path):
+    # a replayed bag is stamped deterministically; the wall-clock output times sit beside it
+    from skypilot.regress.streams import OUTPUT_TIMES_KEY
+
+    plain = load_streams(_outputs(tmp_path / "plain", poses=20))
+    assert plain.pose_latencies_s == pytest.approx([0.003] * 20)  # receive time - stamp, as written
+    times = [p.stamp_ns + 7_000_000 * (i + 1) for i, p in enumerate(plain.poses)]
+    replay = load_streams(_outputs(tmp_path / "replay", poses=20, config={OUTPUT_TIMES_KEY: {"/skypilot/pose": times}}))
+    assert replay.pose_latencies_s == pytest.approx([0.007 * (i + 1) for i in range(20)])
+    timing = next(f for f in compare_streams(plain, replay).findings if f.figure.startswith("latency p95"))
+    assert timing.timing and timing.replayed == pytest.approx(0.1337, abs=1e-3)
+    # a list that does not match the poses one for one is not trusted
+    odd = load_streams(_outputs(tmp_path / "odd", poses=20, config={OUTPUT_TIMES_KEY: {"/skypilot/pose": times[:5]}}))
+    assert odd.pose_latencies_s == pytest.approx([0.003] * 20)

@@ -32,18 +32,9 @@ import rclpy
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
-from skypilot.grid import Cell, GridMap, load_map
-from skypilot.mavlink.frames import FieldFrame, GeoPoint
-from skypilot.perception.evaluation import unmapped_outcomes
-from skypilot.perception.picture import plot_detections
-from skypilot.perception.world import parse_cells, reachable_free, with_obstacles
-from skypilot.render import plot_mission, render_plan
-from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
-from skypilot_bringup.mission_recorder import MissionRecorder
-from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_common.names import DEFAULT_NAMESPACE, node_kwargs
+from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_localization.radar_sim_node import RadarSimNode
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
@@ -53,6 +44,23 @@ from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from tqdm import tqdm
+
+from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
+from skypilot.grid import Cell, load_map
+from skypilot.mavlink.frames import FieldFrame, GeoPoint
+from skypilot.perception.evaluation import unmapped_outcomes
+from skypilot.perception.picture import plot_detections
+from skypilot.perception.world import parse_cells, reachable_free, with_obstacles
+from skypilot.render import plot_mission, render_plan
+from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
+from skypilot_bringup.mission_recorder import MissionRecorder
+
+# The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the
+# same plans (``skypilot regress``; the bag's stored planner parameters carry it). A c2 = 0
+# mission plan runs its fixed tour search (about 8 ms on 10 x 10, as good as the 8 ms time
+# budget: same CR and DR); the value is the kernel-node budget of a c2 > 0 or DR-budget plan
+# (skypilot bench table1's, about 0.1-0.15 s). Planners without the parameter (llm) ignore it.
+DEMO_SEARCH_NODES = 40_000
 
 
 @dataclass
@@ -139,7 +147,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                 timeout_s: float, out_dir: Path | None, no_fly: frozenset[Cell] = frozenset(),
                 quiet: bool = False, planner: str = "mission", model_dir: str = "",
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
-                namespace: str = DEFAULT_NAMESPACE) -> MissionReport:
+                namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES) -> MissionReport:
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
         raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
@@ -160,6 +168,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         PlannerNode(namespace=namespace, parameter_overrides=[Parameter("replan_on_cell_change", value=True),
                                          Parameter("no_fly_cells", value=flat_no_fly),
                                          Parameter("planner", value=planner),
+                                         Parameter("search_nodes", value=search_nodes),
                                          Parameter("model_dir", value=model_dir)]),
         RadarSimNode(namespace=namespace, parameter_overrides=[Parameter("map_yaml", value=map_yaml), Parameter("rate_hz", value=20.0),
                                           Parameter("unmapped_cells", value=[v for c in unmapped for v in c] or [-1, -1])]),
@@ -179,7 +188,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
     recorder = MissionRecorder(out_dir / "bag", nodes, record) if record and out_dir is not None else None
     recorded_mission = {"start": list(start), "instruction": instruction, "time_scale": time_scale,
-                        "speed_m_s": speed, "planner": planner, "model_dir": model_dir,
+                        "speed_m_s": speed, "planner": planner, "model_dir": model_dir, "search_nodes": search_nodes,
                         "no_fly": [list(c) for c in sorted(no_fly)]}
     executor = MultiThreadedExecutor(num_threads=6)
     for node in [*nodes, operator, *([recorder.node] if recorder else [])]:
@@ -305,6 +314,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--unmapped", default="", help="obstacle cells the prior map lacks, 'X,Y;X,Y'")
     parser.add_argument("--record", choices=("mcap", "sqlite3", "none"), default="mcap",
                         help="record the mission to OUT/bag (rosbag2; replay with `skypilot regress`)")
+    parser.add_argument("--search-nodes", type=int, default=DEMO_SEARCH_NODES,
+                        help=f"planner search effort per plan, fixed so the bag replays to the same plans "
+                             f"(default {DEMO_SEARCH_NODES:,}; 0 = time budgets)")
     parser.add_argument("--namespace", default=DEFAULT_NAMESPACE,
                         help="the graph's ROS namespace (topics /NAMESPACE/...; default skypilot)")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
@@ -317,13 +329,15 @@ def main(argv: list[str] | None = None) -> int:
         unmapped = parse_cells(args.unmapped)
     except ValueError as exc:
         parser.error(f"--unmapped: {exc}")
+    if args.search_nodes < 0:
+        parser.error(f"--search-nodes must be 0 (time budgets) or a positive number of nodes, got {args.search_nodes}")
     grid = load_map(args.map)
     print(f"simulated mission on {args.map} (planner {args.planner}): {grid.width} x {grid.height} cells of {grid.resolution} m, "
           f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
     report = run_mission(args.map, start, args.instruction, args.time_scale, args.speed,
                          args.timeout, Path(args.out), planner=args.planner, model_dir=args.model_dir,
                          record="" if args.record == "none" else args.record, unmapped=unmapped,
-                         namespace=args.namespace)
+                         namespace=args.namespace, search_nodes=args.search_nodes)
     for line in report.messages:
         print(" ", line)
     if report.trajectory:

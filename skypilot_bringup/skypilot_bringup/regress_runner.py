@@ -6,17 +6,27 @@ runs to completion before the next one is published, so the outputs do not depen
 machine's speed nor on ``rate`` (which only paces the wall clock: 4 = four times faster, if the
 nodes keep up). ``skypilot regress`` compares the recorded outputs (skypilot.regress).
 
+Lock-step is counted, not timed (``_LockStep``): every publish in the process announces one
+delivery to each subscription that matches it, and the deliveries run in publish order (ties:
+the order the nodes were built in) once all that were announced have arrived. DDS hands a
+message over on its own threads: a quiet period alone (2 ms, before this) ended a cascade early
+on a loaded machine, and the next scan overtook a pose (two replays of one bag published their
+poses in different orders).
+
 Which topics are inputs is read from the nodes: what they subscribe to and do not publish
 themselves. The bag's map is configuration: always replayed first (latched), never compared.
 """
 
 from __future__ import annotations
 
+import heapq
+import itertools
 import math
 import os
 import time
-from contextlib import contextmanager
+from collections import deque
 from collections.abc import Callable
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -26,15 +36,18 @@ import rclpy.exceptions
 from rclpy.executors import ExternalShutdownException, ShutdownException, SingleThreadedExecutor, TimeoutException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.qos import QoSCompatibility, qos_check_compatible
+from rclpy.subscription import Subscription
 from rosgraph_msgs.msg import Clock
-from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
 from skypilot_common.names import DEFAULT_NAMESPACE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 
+from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
+from skypilot.regress.streams import OUTPUT_TIMES_KEY
 from skypilot_bringup.bag_tools import message_class, topic_qos
-from skypilot_bringup.mission_recorder import NOT_RECORDED, graph_topics, type_name
+from skypilot_bringup.mission_recorder import NOT_RECORDED, type_name
 
 # --nodes name -> the node class, and its ROS name (the key of its parameters in the bag config)
 NODE_CLASSES: dict[str, type[Node]] = {
@@ -62,6 +75,7 @@ class ReplayResult:
     outputs: dict[str, str]            # topic -> type, as recorded from the nodes
     wall_s: float
     missing_optional: list[str] = field(default_factory=list)
+    lost_deliveries: int = 0           # announced deliveries that never arrived (lock-step gave up waiting)
 
 
 @contextmanager
@@ -111,17 +125,97 @@ def parse_overrides(items: list[str], nodes: list[str]) -> dict[str, dict[str, A
     return out
 
 
+def _run_one(executor: SingleThreadedExecutor, timeout_s: float) -> bool:
+    """Run one ready callback (waiting up to ``timeout_s``); False when none became ready."""
+    try:
+        handler, _entity, _node = executor.wait_for_ready_callbacks(timeout_sec=timeout_s)
+    except (TimeoutException, ShutdownException, ExternalShutdownException):
+        return False
+    handler()
+    if handler.exception() is not None:
+        raise handler.exception()
+    return True
+
+
 def _drain(executor: SingleThreadedExecutor, quiet_s: float) -> None:
-    """Run ready callbacks until none is ready for ``quiet_s``: a message's whole cascade
-    (scan -> pose -> coverage map -> plan) completes before the next one is published."""
-    while True:
-        try:
-            handler, _entity, _node = executor.wait_for_ready_callbacks(timeout_sec=quiet_s)
-        except (TimeoutException, ShutdownException, ExternalShutdownException):
-            return
-        handler()
-        if handler.exception() is not None:
-            raise handler.exception()
+    """Run ready callbacks until none is ready for ``quiet_s`` (start-up, before lock-step)."""
+    while _run_one(executor, quiet_s):
+        pass
+
+
+class _LockStep:
+    """Counted lock-step over the nodes' (and the player's) subscriptions and publishers.
+
+    Each subscription callback is deferred: the executor only queues the message. Each publish
+    announces one delivery to every subscription in the process that matches it (topic and
+    QoS), numbered by a global publish counter. ``drain`` waits until every announced delivery
+    has arrived, then runs the queued callback with the lowest (publish number, subscription
+    rank), and repeats: the cascade of one input runs in the same order on every replay,
+    whatever DDS's threads and the machine's load do."""
+
+    def __init__(self, nodes: list[Node], arrival_timeout_s: float = 10.0) -> None:
+        self.arrival_timeout_s = arrival_timeout_s
+        self._seq = itertools.count()
+        self._subs = [sub for n in nodes for sub in n.subscriptions]
+        self._expected: list[deque[int]] = [deque() for _ in self._subs]
+        self._queue: list[tuple[int, int, int, Callable[..., Any], tuple]] = []
+        self._tie = itertools.count()
+        self.lost = 0  # announced deliveries that never arrived
+        for rank, sub in enumerate(self._subs):
+            sub.callback = self._deferred(rank, sub)
+        for n in nodes:
+            for pub in n.publishers:
+                targets = [r for r, sub in enumerate(self._subs) if sub.topic_name == pub.topic_name
+                           and qos_check_compatible(pub.qos_profile, sub.qos_profile)[0] != QoSCompatibility.ERROR]
+                if targets:
+                    pub.publish = self._announcing(targets, pub.publish)  # type: ignore[method-assign]
+
+    def _deferred(self, rank: int, sub: Subscription) -> Callable[..., None]:
+        callback = sub.callback
+
+        def queue(args: tuple) -> None:
+            expected = self._expected[rank]
+            # a message published before the lock-step began (a latched one at start-up) takes
+            # the next number: it was announced by nobody
+            seq = expected.popleft() if expected else next(self._seq)
+            heapq.heappush(self._queue, (seq, rank, next(self._tie), callback, args))
+
+        if sub._callback_type is Subscription.CallbackType.WithMessageInfo:  # rclpy reads the arity
+            return lambda msg, info: queue((msg, info))
+        return lambda msg: queue((msg,))
+
+    def _announcing(self, targets: list[int], publish: Callable[[Any], None]) -> Callable[[Any], None]:
+        def announced(msg: Any) -> None:
+            seq = next(self._seq)
+            for r in targets:
+                self._expected[r].append(seq)
+            publish(msg)
+        return announced
+
+    def _pending(self) -> int:
+        return sum(len(e) for e in self._expected)
+
+    def _await_arrivals(self, executor: SingleThreadedExecutor) -> None:
+        deadline = time.monotonic() + self.arrival_timeout_s
+        while self._pending():
+            if time.monotonic() > deadline:
+                self.lost += self._pending()  # said in the report; the replay goes on
+                for e in self._expected:
+                    e.clear()
+                return
+            _run_one(executor, 0.05)
+
+    def drain(self, executor: SingleThreadedExecutor, quiet_s: float) -> None:
+        """Every callback the last publish causes, in the canonical order, then whatever else
+        is ready (timers a clock tick woke) until nothing is for ``quiet_s``."""
+        while True:
+            self._await_arrivals(executor)
+            if self._queue:
+                _seq, _rank, _tie, callback, args = heapq.heappop(self._queue)
+                callback(*args)
+                continue
+            if not _run_one(executor, quiet_s):
+                return
 
 
 class _Player(Node):
@@ -135,23 +229,35 @@ class _Player(Node):
                      for t, ty in inputs.items()}
         self.writer = writer
         self.sim_ns = 0
+        self.input_ns = 0   # bag time of the last input published (or clock tick)
+        self._last_out = 0  # stamp of the last output recorded
         self.published_wall = time.monotonic()
         self.received: dict[str, int] = {}
+        self.output_times: dict[str, list[int]] = {}  # topic -> input's bag time + wall delay, per message
         for topic, msgtype in outputs.items():
             self.create_subscription(message_class(msgtype), topic, self._recorder(topic, msgtype),
                                      topic_qos(topic), raw=True)
 
     def _recorder(self, topic: str, msgtype: str) -> Callable[[bytes], None]:
         def on_message(raw: bytes) -> None:
+            # the stamp: deterministic, in the order lock-step runs the outputs; the wall
+            # delay (how long the nodes took) goes beside it, for the latency figures
+            self._last_out = max(self.input_ns, self._last_out + 1)  # in the order they ran, never before their input
+            self.writer.write(topic, msgtype, self._last_out, raw)
             delay_ns = int((time.monotonic() - self.published_wall) * 1e9)
-            self.writer.write(topic, msgtype, self.sim_ns + delay_ns, raw)
+            self.output_times.setdefault(topic, []).append(self.input_ns + delay_ns)
             self.received[topic] = self.received.get(topic, 0) + 1
         return on_message
+
+    def _began(self, stamp_ns: int) -> None:
+        self.input_ns = max(self.input_ns, stamp_ns)
 
     def tick(self, stamp_ns: int) -> bool:
         """Advance /clock to ``stamp_ns`` if it is a step ahead; True when it did."""
         if stamp_ns >= self.sim_ns + CLOCK_STEP_NS:
             self.sim_ns = stamp_ns
+            self._began(stamp_ns)
+            self.published_wall = time.monotonic()
             msg = Clock()
             msg.clock.sec, msg.clock.nanosec = divmod(stamp_ns, 1_000_000_000)
             self.clock_pub.publish(msg)
@@ -159,6 +265,7 @@ class _Player(Node):
         return False
 
     def publish(self, m: BagMessage) -> None:
+        self._began(m.timestamp_ns)
         self.published_wall = time.monotonic()
         self.pubs[m.topic].publish(m.raw)
 
@@ -270,10 +377,12 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
             for n in [*nodes, player]:
                 executor.add_node(n)
             _wait_matched(executor, player, nodes, replayed, needs)
-            sent = _play(executor, player, list(read_bag(bag, list(replayed))), rate, quiet_s, map_topic)
-            _drain(executor, 0.05)
+            step = _LockStep([*nodes, player])
+            sent = _play(executor, player, step, list(read_bag(bag, list(replayed))), rate, quiet_s, map_topic)
+            step.drain(executor, 0.05)
+            writer.set_config({"format": 1, OUTPUT_TIMES_KEY: player.output_times})
         return ReplayResult(Path(out_bag), names, sent, outputs, time.monotonic() - t0,
-                            sorted(t for t in inputs if t not in in_bag))
+                            sorted(t for t in inputs if t not in in_bag), step.lost)
     finally:
         for n in [*nodes, *([player] if player else [])]:
             executor.remove_node(n)
@@ -297,8 +406,8 @@ def _wait_matched(executor: SingleThreadedExecutor, player: _Player, nodes: list
     _drain(executor, 0.1)
 
 
-def _play(executor: SingleThreadedExecutor, player: _Player, messages: list[BagMessage], rate: float,
-          quiet_s: float, map_topic: str = MAP_TOPIC) -> dict[str, int]:
+def _play(executor: SingleThreadedExecutor, player: _Player, step: _LockStep, messages: list[BagMessage],
+          rate: float, quiet_s: float, map_topic: str = MAP_TOPIC) -> dict[str, int]:
     """Configuration first (the map, latched), then everything in stamp order, paced by
     ``rate`` on the wall clock; lock-step either way."""
     messages.sort(key=lambda m: (m.topic != map_topic, m.timestamp_ns))
@@ -311,8 +420,8 @@ def _play(executor: SingleThreadedExecutor, player: _Player, messages: list[BagM
         if (wait := due - time.monotonic()) > 0:
             time.sleep(wait)
         if player.tick(m.timestamp_ns):
-            _drain(executor, quiet_s)
+            step.drain(executor, quiet_s)
         player.publish(m)
-        _drain(executor, quiet_s)
+        step.drain(executor, quiet_s)
         sent[m.topic] = sent.get(m.topic, 0) + 1
     return sent

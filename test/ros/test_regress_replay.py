@@ -107,6 +107,68 @@ def test_a_bag_without_the_inputs_names_the_missing_topics(short_bag, tmp_path, 
         assert "the bag has" in err and len(err.strip().splitlines()) == 1
 
 
+def _replayed(bag: Path) -> list[tuple]:
+    """A replayed bag's messages as (topic, stamp, content): everything but the planner's own
+    wall-clock figure (planning_latency_s) and /diagnostics (which carries it too)."""
+    from skypilot.bags import read_bag, skypilot_typestore
+
+    store = skypilot_typestore()
+    out = []
+    for m in read_bag(bag):
+        if m.topic == "/diagnostics":
+            continue
+        raw = m.raw
+        if m.msgtype == "skypilot_msgs/msg/PathPlan":
+            msg = m.decode(store)
+            msg.planning_latency_s = 0.0
+            raw = store.serialize_cdr(msg, m.msgtype)
+        out.append((m.topic, m.timestamp_ns, bytes(raw)))
+    return out
+
+
+def test_replay_is_counted_lock_step_the_same_bag_twice_even_with_no_quiet_period(first_6_s, tmp_path):
+    # lock-step counts deliveries instead of waiting for a quiet moment: with no quiet period
+    # at all (a timed drain would publish the next scan before DDS delivered the pose) the
+    # replay writes the same messages, stamps and order as with one
+    from skypilot.bags import read_bag_config
+    from skypilot.regress.streams import OUTPUT_TIMES_KEY
+
+    runs = []
+    for i, quiet in enumerate((0.0, 0.002)):
+        result = regress_runner.replay(first_6_s, tmp_path / f"r{i}", ["localizer", "mapper", "planner"],
+                                       rate=50.0, quiet_s=quiet)
+        assert result.lost_deliveries == 0
+        runs.append(_replayed(tmp_path / f"r{i}"))
+    assert runs[0] == runs[1]
+    poses = [r for r in runs[0] if r[0] == "/skypilot/pose"]
+    assert len(poses) >= 100 and {r[0] for r in runs[0]} >= {"/skypilot/coverage_map", "/skypilot/path_plan"}
+    # the wall-clock output times (latencies) are kept beside the deterministic stamps
+    times = read_bag_config(tmp_path / "r0")[OUTPUT_TIMES_KEY]
+    assert len(times["/skypilot/pose"]) == len(poses)
+
+
+def test_regress_namespace_replays_and_compares_another_drones_bag(first_6_s, tmp_path, capsys):
+    # the demo bag's first 6 s as /uav2 recorded it: `--namespace uav2` runs the nodes there and
+    # judges /uav2's topics; without it the default drone's nodes find none of their inputs
+    from skypilot.bags import BagWriter, read_bag, read_bag_config
+
+    config = json.loads(json.dumps(read_bag_config(first_6_s)).replace('"/skypilot/', '"/uav2/'))
+    uav2 = tmp_path / "uav2"
+    with BagWriter(uav2, "mcap", config) as writer:
+        for m in read_bag(first_6_s):
+            writer.write(m.topic.replace("/skypilot/", "/uav2/", 1), m.msgtype, m.timestamp_ns, m.raw)
+    rc, out, _ = _regress([str(uav2), "--namespace", "uav2", "--rate", "50", "--out", str(tmp_path / "r")], capsys)
+    assert rc == 0, out
+    figures = {(f["topic"], f["figure"]): f for f in _figures(tmp_path / "r")}
+    assert figures[("/uav2/pose", "position difference p95 (m)")]["replayed"] <= 0.05
+    assert figures[("/uav2/coverage_map", "cells covered in one map only")]["replayed"] == 0
+    assert ("/uav2/path_plan", "plans answered from the same cell (within 2 s)") in figures
+    assert not any(topic.startswith("/skypilot/") for topic, _ in figures)
+    assert "- namespace: uav2" in (tmp_path / "r" / "report.md").read_text()
+    rc, _, err = _regress([str(uav2), "--out", str(tmp_path / "d")], capsys)
+    assert rc == 2 and "missing topics /skypilot/attitude" in err, err
+
+
 @pytest.mark.slow
 def test_a_demo_mission_records_itself_and_replays_clean(tmp_path, sample_map, capsys):
     # make demo's mission, as `make demo` flies it: its bag, replayed through today's nodes, passes

@@ -3,6 +3,7 @@
     skypilot regress out/demo/bag --out out/regress                 # localizer, mapper, planner
     skypilot regress BAG --nodes localizer --rate 4 --out DIR
     skypilot regress BAG --set planner.planner=greedy --out DIR    # what if? (exit 1 if worse)
+    skypilot regress BAG --namespace uav2 --out DIR                # a bag another drone recorded (/uav2/...)
 
 Exit 0 when nothing regressed beyond the tolerances, 1 with the list of what did (topic,
 figure, tolerance), 2 for a bag that cannot be replayed (missing, truncated, foreign, or
@@ -21,7 +22,7 @@ from pathlib import Path
 from skypilot.bags import bag_topics
 from skypilot.regress import Tolerances, compare_streams, load_streams
 from skypilot.regress.report import ReportContext, write_report
-from skypilot.regress.streams import COVERAGE_TOPIC
+from skypilot.regress.streams import GraphTopics
 
 DEFAULT_NODES = "localizer,mapper,planner"
 
@@ -36,6 +37,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="override a node parameter (repeatable), e.g. planner.planner=greedy")
     p.add_argument("--tolerance", action="append", default=[], metavar="NAME=VALUE",
                    help="override a tolerance (repeatable; names in skypilot.regress.Tolerances)")
+    p.add_argument("--namespace", default="skypilot", metavar="NS",
+                   help="the drone that recorded the bag (its topics /NS/...); the nodes run under it (default skypilot)")
     p.set_defaults(func=_regress)
 
 
@@ -48,9 +51,11 @@ def _runner():
 
 
 def run_regression(bag: str, out: Path, nodes: list[str], rate: float, overrides: list[str],
-                   tol: Tolerances, factories: dict | None = None) -> tuple[bool, list[str]]:
+                   tol: Tolerances, factories: dict | None = None,
+                   namespace: str = "skypilot") -> tuple[bool, list[str]]:
     """Replay, compare, report. Returns (passed, regression lines). ``factories`` replace a
-    node class (tests plant regressions with it)."""
+    node class (tests plant regressions with it); ``namespace``: the drone that recorded it."""
+    names = GraphTopics(namespace)  # a bad name: the one-line error, before anything starts
     bag_topics(bag)  # a missing, truncated or foreign bag: the clear error, before anything starts
     runner = _runner()
     out.mkdir(parents=True, exist_ok=True)
@@ -58,17 +63,22 @@ def run_regression(bag: str, out: Path, nodes: list[str], rate: float, overrides
     if replayed_bag.exists():
         shutil.rmtree(replayed_bag)
     result = runner.replay(bag, replayed_bag, nodes, rate, runner.parse_overrides(overrides, nodes),
-                           factories=factories)
+                           factories=factories, namespace=names.namespace)
     topics = sorted(set(result.outputs))
     # plans are scored against the coverage in force, an input when the mapper is not replayed
-    scoring = sorted({*topics, COVERAGE_TOPIC})
-    recorded, replayed = load_streams(bag, scoring), load_streams(replayed_bag, topics)
+    scoring = sorted({*topics, names.coverage})
+    recorded = load_streams(bag, scoring, names.namespace)
+    replayed = load_streams(replayed_bag, topics, names.namespace)
     comparison = compare_streams(recorded, replayed, tol, topics, pose_pairing="stamp")
     comparison.notes += [f"{t}: not in the bag (optional input), not replayed" for t in result.missing_optional]
+    if result.lost_deliveries:  # lock-step gave up waiting for them: this replay may not repeat exactly
+        comparison.notes.append(f"{result.lost_deliveries} message deliveries inside the replay never arrived "
+                                "(waited 10 s each); lock-step went on without them")
+    settings = {"nodes": ",".join(nodes), "rate": rate, "overrides": list(overrides), "tolerances": tol.as_dict()}
+    if names.namespace != "skypilot":
+        settings["namespace"] = names.namespace
     ctx = ReportContext(title=f"skypilot regress {bag}", recorded=str(bag), replayed=str(replayed_bag),
-                        settings={"nodes": ",".join(nodes), "rate": rate, "overrides": list(overrides),
-                                  "tolerances": tol.as_dict()},
-                        inputs=result.inputs)
+                        settings=settings, inputs=result.inputs)
     write_report(out, comparison, ctx, recorded, replayed)
     return comparison.passed, [f.line() for f in comparison.regressions]
 
@@ -77,7 +87,7 @@ def _regress(args: argparse.Namespace) -> int:
     nodes = [n.strip() for n in args.nodes.split(",") if n.strip()]
     tol = Tolerances.from_overrides(args.tolerance)
     out = Path(args.out)
-    passed, regressions = run_regression(args.bag, out, nodes, args.rate, args.set, tol)
+    passed, regressions = run_regression(args.bag, out, nodes, args.rate, args.set, tol, namespace=args.namespace)
     if passed:
         print(f"regress {args.bag}: PASS, nothing regressed beyond tolerance (nodes {','.join(nodes)}); "
               f"report {out / 'report.md'}")

@@ -16,12 +16,8 @@ import numpy as np
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.mission import MissionSpec
 from skypilot.regress.streams import (
-    COVERAGE_TOPIC,
-    DIAGNOSTICS_TOPIC,
-    PLAN_TOPIC,
-    POSE_TOPIC,
-    SPEC_TOPIC,
     CoverageSample,
+    GraphTopics,
     PlanSample,
     PoseSample,
     Streams,
@@ -83,31 +79,32 @@ def compare_streams(recorded: Streams, replayed: Streams, tol: Tolerances | None
     ``pose_pairing``: "stamp" (a replay: the same scan gives the same stamp) or "time" (two
     flights: the same time since the first pose)."""
     tol = tol or Tolerances()
+    t = recorded.names  # the drone's topics (both streams were read under the same namespace)
     wanted = sorted(set(topics) if topics is not None else set(recorded.counts))
     out = Comparison()
     for topic in wanted:
         if topic not in recorded.counts:
             out.notes.append(f"{topic}: no messages in the recording; nothing to compare")
             continue
-        if topic != DIAGNOSTICS_TOPIC:  # diagnostics also come from nodes that were not replayed
+        if topic != t.diagnostics:  # diagnostics also come from nodes that were not replayed
             out.findings.append(_count(topic, recorded.counts[topic], replayed.counts.get(topic, 0), tol))
-    if POSE_TOPIC in wanted and recorded.poses:
-        out.findings += _poses(recorded.poses, replayed.poses, tol, pose_pairing)
-    if COVERAGE_TOPIC in wanted and recorded.coverage:
-        out.findings += _coverage(recorded.coverage[-1], replayed.coverage[-1] if replayed.coverage else None, tol)
-    if PLAN_TOPIC in wanted and recorded.plans:
+    if t.pose in wanted and recorded.poses:
+        out.findings += _poses(recorded.poses, replayed.poses, tol, pose_pairing, t)
+    if t.coverage in wanted and recorded.coverage:
+        out.findings += _coverage(recorded.coverage[-1], replayed.coverage[-1] if replayed.coverage else None, tol, t)
+    if t.plan in wanted and recorded.plans:
         findings, notes = _plans(recorded, replayed, tol, pose_pairing)
         out.findings += findings
         out.notes += notes
-    if SPEC_TOPIC in wanted and recorded.specs:
+    if t.spec in wanted and recorded.specs:
         same = bool(replayed.specs) and _canonical(replayed.specs[-1]) == _canonical(recorded.specs[-1])
-        out.findings.append(Finding(SPEC_TOPIC, "mission spec", "recorded", "same" if same else "differs",
+        out.findings.append(Finding(t.spec, "mission spec", "recorded", "same" if same else "differs",
                                     "identical JSON", same))
-    if DIAGNOSTICS_TOPIC in wanted and replayed.diagnostic_names:
+    if t.diagnostics in wanted and replayed.diagnostic_names:
         names = sorted(replayed.diagnostic_names)  # only the nodes that ran in both
         rec = sum(recorded.diagnostic_errors[n] for n in names)
         rep = sum(replayed.diagnostic_errors[n] for n in names)
-        out.findings.append(Finding(DIAGNOSTICS_TOPIC, "ERROR statuses", rec, rep,
+        out.findings.append(Finding(t.diagnostics, "ERROR statuses", rec, rep,
                                     f"<= recorded + {tol.diagnostics_errors}", rep <= rec + tol.diagnostics_errors))
     out.findings += _timings(recorded, replayed, tol, wanted)
     return out
@@ -143,10 +140,11 @@ def _pair_poses(rec: list[PoseSample], rep: list[PoseSample], mode: str) -> list
     return pairs
 
 
-def _poses(rec: list[PoseSample], rep: list[PoseSample], tol: Tolerances, mode: str) -> list[Finding]:
+def _poses(rec: list[PoseSample], rep: list[PoseSample], tol: Tolerances, mode: str,
+           t: GraphTopics) -> list[Finding]:
     pairs = _pair_poses(rec, rep, mode)
     matched = len(pairs) / len(rec)
-    found = [Finding(POSE_TOPIC, "paired poses", 1.0, _r(matched), f">= {tol.pose_matched_min}",
+    found = [Finding(t.pose, "paired poses", 1.0, _r(matched), f">= {tol.pose_matched_min}",
                      matched >= tol.pose_matched_min)]
     if not pairs:
         return found
@@ -155,29 +153,30 @@ def _poses(rec: list[PoseSample], rep: list[PoseSample], tol: Tolerances, mode: 
                     for a, b in pairs])
     p95 = float(np.percentile(d, 95))
     s95 = float(np.percentile(rel, 95))
-    found.append(Finding(POSE_TOPIC, "position difference p95 (m)", 0.0, _r(p95),
+    found.append(Finding(t.pose, "position difference p95 (m)", 0.0, _r(p95),
                          f"<= {tol.pose_position_p95_m} m", p95 <= tol.pose_position_p95_m))
-    found.append(Finding(POSE_TOPIC, "covariance sigma difference p95 (relative)", 0.0, _r(s95),
+    found.append(Finding(t.pose, "covariance sigma difference p95 (relative)", 0.0, _r(s95),
                          f"<= {tol.pose_sigma_p95_rel}", s95 <= tol.pose_sigma_p95_rel))
     return found
 
 
-def _coverage(rec: CoverageSample, rep: CoverageSample | None, tol: Tolerances) -> list[Finding]:
+def _coverage(rec: CoverageSample, rep: CoverageSample | None, tol: Tolerances, t: GraphTopics) -> list[Finding]:
+    topic = t.coverage
     if rep is None:
-        return [Finding(COVERAGE_TOPIC, "final coverage map", "present", "missing", "a map", False)]
+        return [Finding(topic, "final coverage map", "present", "missing", "a map", False)]
     if rep.obstacles.shape != rec.obstacles.shape or not np.array_equal(rep.obstacles, rec.obstacles):
-        return [Finding(COVERAGE_TOPIC, "map", f"{rec.width} x {rec.height}", f"{rep.width} x {rep.height}",
+        return [Finding(topic, "map", f"{rec.width} x {rec.height}", f"{rep.width} x {rep.height}",
                         "the same field", False)]
     differ = int(np.sum((rec.visits > 0) != (rep.visits > 0)))
     grid = rec.grid()
     cr = lambda s: float(np.sum((s.visits > 0) & ~s.obstacles)) / max(grid.free_count, 1)  # noqa: E731
     return [
-        Finding(COVERAGE_TOPIC, "cells covered in one map only", 0, differ, f"<= {tol.coverage_cells}",
+        Finding(topic, "cells covered in one map only", 0, differ, f"<= {tol.coverage_cells}",
                 differ <= tol.coverage_cells),
-        Finding(COVERAGE_TOPIC, "cells flown", rec.trajectory_length, rep.trajectory_length,
+        Finding(topic, "cells flown", rec.trajectory_length, rep.trajectory_length,
                 f"abs(difference) <= {tol.trajectory_cells}",
                 abs(rec.trajectory_length - rep.trajectory_length) <= tol.trajectory_cells),
-        Finding(COVERAGE_TOPIC, "CR of the final map", _r(cr(rec)), _r(cr(rep)), "= (with the cells above)",
+        Finding(topic, "CR of the final map", _r(cr(rec)), _r(cr(rep)), "= (with the cells above)",
                 differ <= tol.coverage_cells),
     ]
 
@@ -240,22 +239,23 @@ def _pair_plans(rec: list[_Scored], rep: list[_Scored], mode: str) -> list[tuple
 
 
 def _plans(recorded: Streams, replayed: Streams, tol: Tolerances, mode: str) -> tuple[list[Finding], list[str]]:
+    topic = recorded.names.plan
     rec = [s for p in recorded.plans if (s := _score(recorded, p)) is not None]
     # A planner replayed alone took the recorded coverage maps as input: score against those.
     source = replayed if replayed.coverage else recorded
     rep = [s for p in replayed.plans if (s := _score(source, p)) is not None]
     notes = []
     if len(rec) < len(recorded.plans):
-        notes.append(f"{PLAN_TOPIC}: {len(recorded.plans) - len(rec)} recorded plans came before any coverage map")
+        notes.append(f"{topic}: {len(recorded.plans) - len(rec)} recorded plans came before any coverage map")
     invalid = [s for s in rep if s.problems]
-    found = [Finding(PLAN_TOPIC, "invalid plans", sum(1 for s in rec if s.problems), len(invalid),
+    found = [Finding(topic, "invalid plans", sum(1 for s in rec if s.problems), len(invalid),
                      f"<= {tol.plan_invalid}", len(invalid) <= tol.plan_invalid)]
-    notes += [f"{PLAN_TOPIC}: replayed plan from {s.start} invalid: {s.problems[0]}" for s in invalid[:3]]
+    notes += [f"{topic}: replayed plan from {s.start} invalid: {s.problems[0]}" for s in invalid[:3]]
     pairs = _pair_plans(rec, rep, mode)
     if not rec:
         return found, notes
     share = len(pairs) / len(rec)
-    found.append(Finding(PLAN_TOPIC, "plans answered from the same cell (within 2 s)", 1.0, _r(share),
+    found.append(Finding(topic, "plans answered from the same cell (within 2 s)", 1.0, _r(share),
                          f">= {tol.plan_paired_min}", share >= tol.plan_paired_min))
     if not pairs:
         return found, notes
@@ -266,13 +266,13 @@ def _plans(recorded: Streams, replayed: Streams, tol: Tolerances, mode: str) -> 
     len_rise = mean(lambda a, b: b.length / a.length - 1.0 if a.length else float(b.length > 0))
     avg = lambda f, side: _r(np.mean([f(p[side]) for p in pairs]))  # noqa: E731
     found += [
-        Finding(PLAN_TOPIC, "CR (mean over paired plans)", avg(lambda s: s.cr, 0), avg(lambda s: s.cr, 1),
+        Finding(topic, "CR (mean over paired plans)", avg(lambda s: s.cr, 0), avg(lambda s: s.cr, 1),
                 f"drop <= {tol.plan_cr_drop}", cr_drop <= tol.plan_cr_drop),
-        Finding(PLAN_TOPIC, "DR (mean over paired plans)", avg(lambda s: s.dr, 0), avg(lambda s: s.dr, 1),
+        Finding(topic, "DR (mean over paired plans)", avg(lambda s: s.dr, 0), avg(lambda s: s.dr, 1),
                 f"rise <= {tol.plan_dr_rise}", dr_rise <= tol.plan_dr_rise),
-        Finding(PLAN_TOPIC, "E (mean over paired plans)", avg(lambda s: s.e, 0), avg(lambda s: s.e, 1),
+        Finding(topic, "E (mean over paired plans)", avg(lambda s: s.e, 0), avg(lambda s: s.e, 1),
                 f"drop <= {tol.plan_e_drop}", e_drop <= tol.plan_e_drop),
-        Finding(PLAN_TOPIC, "length in cells (mean over paired plans)", avg(lambda s: s.length, 0),
+        Finding(topic, "length in cells (mean over paired plans)", avg(lambda s: s.length, 0),
                 avg(lambda s: s.length, 1), f"rise <= {tol.plan_length_rise_rel:.0%}",
                 len_rise <= tol.plan_length_rise_rel),
     ]
@@ -286,12 +286,12 @@ def _p95(values: list[float]) -> float | None:
 def _timings(recorded: Streams, replayed: Streams, tol: Tolerances, wanted: list[str]) -> list[Finding]:
     found = []
     figures = []
-    if POSE_TOPIC in wanted:
-        figures.append((POSE_TOPIC, "latency p95 (s), stamp to output",
-                        [(p.bag_ns - p.stamp_ns) * 1e-9 for p in recorded.poses],
-                        [(p.bag_ns - p.stamp_ns) * 1e-9 for p in replayed.poses]))
-    if PLAN_TOPIC in wanted:
-        figures.append((PLAN_TOPIC, "planning latency p95 (s)", [p.latency_s for p in recorded.plans],
+    t = recorded.names
+    if t.pose in wanted:
+        figures.append((t.pose, "latency p95 (s), stamp to output", recorded.pose_latencies_s,
+                        replayed.pose_latencies_s))
+    if t.plan in wanted:
+        figures.append((t.plan, "planning latency p95 (s)", [p.latency_s for p in recorded.plans],
                         [p.latency_s for p in replayed.plans]))
     for topic, figure, rec, rep in figures:
         a, b = _p95(rec), _p95(rep)

@@ -14,15 +14,57 @@ from pathlib import Path
 
 import numpy as np
 
-from skypilot.bags import BagError, read_bag, skypilot_typestore
+from skypilot.bags import BagError, read_bag, read_bag_config, skypilot_typestore
 from skypilot.grid import Cell, GridMap
 
-POSE_TOPIC = "/skypilot/pose"
+POSE_TOPIC = "/skypilot/pose"  # the default drone's names (namespace skypilot); GraphTopics for others
 COVERAGE_TOPIC = "/skypilot/coverage_map"
 PLAN_TOPIC = "/skypilot/path_plan"
 SPEC_TOPIC = "/skypilot/mission_spec"
 DIAGNOSTICS_TOPIC = "/diagnostics"
 DIAGNOSTIC_ERROR = 2  # diagnostic_msgs/DiagnosticStatus.ERROR
+# A replayed bag's stored configuration keeps here, per output topic, each message's wall-clock
+# output time (its input's bag time + how long the nodes took): the latency figures. The
+# messages themselves are stamped deterministically (skypilot_bringup.regress_runner), so two
+# replays of one bag write the same bag but for this.
+OUTPUT_TIMES_KEY = "replay_output_times_ns"
+
+
+@dataclass(frozen=True)
+class GraphTopics:
+    """The output topics a comparison decodes, for the drone under ``namespace``."""
+
+    namespace: str = "skypilot"
+
+    def __post_init__(self) -> None:
+        ns = self.namespace.strip("/")
+        if not ns or any(not part or not (part[0].isalpha() or part[0] == "_")
+                         or not all(ch.isalnum() or ch == "_" for ch in part) for part in ns.split("/")):
+            raise ValueError(f"namespace must name a drone (e.g. skypilot, uav2: letters, digits, _), got {self.namespace!r}")
+        object.__setattr__(self, "namespace", ns)
+
+    def _t(self, name: str) -> str:
+        return f"/{self.namespace}/{name}"
+
+    @property
+    def pose(self) -> str:
+        return self._t("pose")
+
+    @property
+    def coverage(self) -> str:
+        return self._t("coverage_map")
+
+    @property
+    def plan(self) -> str:
+        return self._t("path_plan")
+
+    @property
+    def spec(self) -> str:
+        return self._t("mission_spec")
+
+    @property
+    def diagnostics(self) -> str:
+        return DIAGNOSTICS_TOPIC  # global: every drone's nodes report there
 
 
 @dataclass(frozen=True)
@@ -81,6 +123,9 @@ class Streams:
     specs: list[str] = field(default_factory=list)
     diagnostic_errors: Counter = field(default_factory=Counter)  # status name -> ERROR statuses
     diagnostic_names: set[str] = field(default_factory=set)
+    names: GraphTopics = field(default_factory=GraphTopics)  # which drone's topics these are
+    # per pose, seconds from its scan's stamp to its output (a replay: wall-clock output time)
+    pose_latencies_s: list[float] = field(default_factory=list)
 
     def coverage_at(self, bag_ns: int) -> CoverageSample | None:
         """The coverage map in force at ``bag_ns`` (the latest one received by then)."""
@@ -118,11 +163,13 @@ def _plan(m, msg) -> PlanSample:
                       float(msg.compliance), float(msg.planning_latency_s), str(msg.mission_spec_json))
 
 
-def load_streams(bag: str | Path, topics: Iterable[str] | None = None) -> Streams:
-    """Read ``topics`` (all when None) of ``bag``; the known output topics are decoded."""
+def load_streams(bag: str | Path, topics: Iterable[str] | None = None, namespace: str = "skypilot") -> Streams:
+    """Read ``topics`` (all when None) of ``bag``; the known output topics of the drone under
+    ``namespace`` are decoded."""
     store = skypilot_typestore()
-    streams = Streams()
-    decoded = (POSE_TOPIC, COVERAGE_TOPIC, PLAN_TOPIC, SPEC_TOPIC, DIAGNOSTICS_TOPIC)
+    names = GraphTopics(namespace)
+    streams = Streams(names=names)
+    decoded = (names.pose, names.coverage, names.plan, names.spec, names.diagnostics)
     for m in read_bag(bag, topics):
         streams.counts[m.topic] = streams.counts.get(m.topic, 0) + 1
         streams.types.setdefault(m.topic, m.msgtype)
@@ -134,17 +181,27 @@ def load_streams(bag: str | Path, topics: Iterable[str] | None = None) -> Stream
             continue
         except Exception as exc:  # noqa: BLE001 - rosbags' deserializer errors: a corrupt message
             raise BagError(f"{bag}: a {m.msgtype} message on {m.topic} does not decode: {exc}") from None
-        if m.topic == POSE_TOPIC:
+        if m.topic == names.pose:
             streams.poses.append(_pose(m, msg))
-        elif m.topic == COVERAGE_TOPIC:
+        elif m.topic == names.coverage:
             streams.coverage.append(_coverage(m, msg))
-        elif m.topic == PLAN_TOPIC:
+        elif m.topic == names.plan:
             streams.plans.append(_plan(m, msg))
-        elif m.topic == SPEC_TOPIC:
+        elif m.topic == names.spec:
             streams.specs.append(str(msg.data))
         else:
             for status in msg.status:
                 streams.diagnostic_names.add(str(status.name))
                 if int(status.level) >= DIAGNOSTIC_ERROR:
                     streams.diagnostic_errors[str(status.name)] += 1
+    streams.pose_latencies_s = _pose_latencies(bag, streams)
     return streams
+
+
+def _pose_latencies(bag: str | Path, streams: Streams) -> list[float]:
+    """Scan stamp to output, per pose: the bag's receive time in a recording; in a replay the
+    wall-clock output time it stored beside its deterministic stamps."""
+    stored = ((read_bag_config(bag) or {}).get(OUTPUT_TIMES_KEY) or {}).get(streams.names.pose)
+    if isinstance(stored, list) and len(stored) == len(streams.poses):
+        return [(int(t) - p.stamp_ns) * 1e-9 for t, p in zip(stored, streams.poses)]
+    return [(p.bag_ns - p.stamp_ns) * 1e-9 for p in streams.poses]
