@@ -43,7 +43,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from skypilot.mission import DirectiveKind, MissionSpec, obstacle_mask
+from skypilot.mission import Directive, DirectiveKind, MissionSpec, obstacle_mask
 from skypilot.regions import Cell
 
 Point = tuple[float, float]
@@ -117,6 +117,25 @@ def _shortest_inside(region: frozenset[Cell], a: Cell, b: Cell) -> int:
     return abs(a[0] - b[0]) + abs(a[1] - b[1]) + 1
 
 
+@dataclass(frozen=True)
+class _Flight:
+    """The trajectory as compliance reads it: its points, their cells, and when each cell was first visited."""
+
+    pts: list[Point]
+    cells: list[Cell]
+    visited: frozenset[Cell]
+    first_visit: dict[Cell, int]
+
+    @classmethod
+    def of(cls, trajectory: Iterable[Any]) -> _Flight:
+        pts = _points(trajectory)
+        cells = [cell_of(p) for p in pts]
+        first_visit: dict[Cell, int] = {}
+        for i, c in enumerate(cells):
+            first_visit.setdefault(c, i)
+        return cls(pts, cells, frozenset(cells), first_visit)
+
+
 def compliance(
     spec: MissionSpec,
     trajectory: Sequence[Any],
@@ -127,14 +146,9 @@ def compliance(
     ``obstacles``: optional bool mask indexed ``[y][x]`` (True = obstacle), e.g.
     ``GridMap.obstacles`` or the GridMap; only free cells count towards cover / focus / skip /
     rapid."""
-    pts = _points(trajectory)
+    fl = _Flight.of(trajectory)
+    cells = fl.cells
     w, h = spec.width, spec.height
-    cells = [cell_of(p) for p in pts]
-    visited = set(cells)
-    first_visit: dict[Cell, int] = {}
-    for i, c in enumerate(cells):
-        first_visit.setdefault(c, i)
-
     mask = obstacle_mask(obstacles, w, h)
 
     def free(c: Cell) -> bool:
@@ -162,57 +176,16 @@ def compliance(
             scores.append(DirectiveScore(idx, d.kind, region, 1.0, "no free cell to act on"))
             done_at[idx] = None
             continue
-        seen = visited & D
-        if d.kind is DirectiveKind.COVER:
-            s = len(seen) / len(D)
-            detail = f"covered {len(seen)}/{len(D)} cells"
-        elif d.kind is DirectiveKind.FOCUS:
-            k = d.focus_factor
-            subs = {subcell_of(p, k) for p in pts}
-            n_hit = sum(1 for (sx, sy) in subs if (sx // k, sy // k) in D)
-            s = n_hit / (k * k * len(D))
-            detail = f"swept {n_hit}/{k * k * len(D)} sub-cells at factor {k}"
-        elif d.kind is DirectiveKind.SKIP:
-            s = 1.0 - len(seen) / len(D)
-            detail = f"visited {len(seen)}/{len(D)} cells it need not cover"
-        else:  # rapid
-            ideal = actual = 0
-            run: list[Cell] = []
-            for c in cells + [None]:  # type: ignore[assignment]  # None: the sentinel that ends the last run
-                if c is not None and c in D:
-                    if not run or run[-1] != c:
-                        run.append(c)
-                    continue
-                if run:
-                    ideal += _shortest_inside(D, run[0], run[-1])
-                    actual += len(run)
-                    run = []
-            s = 1.0 if actual == 0 else min(1.0, ideal / actual)
-            detail = "not entered" if actual == 0 else f"{actual} cells flown where {ideal} would do"
+        s, detail = _task_score(d, D, fl)
         scores.append(DirectiveScore(idx, d.kind, region, s, detail))
         if d.kind is DirectiveKind.RAPID:
             inside = [i for i, c in enumerate(cells) if c in D]
             done_at[idx] = max(inside) if inside else None  # transit not needed: no order to keep
         elif d.kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
-            done_at[idx] = max((first_visit[c] for c in seen), default=math.inf)
+            done_at[idx] = max((fl.first_visit[c] for c in fl.visited & D), default=math.inf)
 
-    order_score = None
-    # pairs with a task that had nothing to do (empty, or a transit never flown) hold vacuously
-    pairs = [(a, b) for a, b in order_pairs(spec) if done_at.get(a) is not None and done_at.get(b) is not None]
-    if pairs:
-        # pairs holds only indices whose done_at is not None (filtered just above)
-        good = sum(1 for a, b in pairs if done_at[a] < done_at[b])  # type: ignore[operator, misc]
-        order_score = good / len(pairs)
-
-    start_score = end_score = home_score = None
-    if spec.start is not None:
-        start_score = 1.0 if cells and cells[0] in spec.start.cells else 0.0
-    if spec.end is not None:
-        end_score = 1.0 if cells and cells[-1] in spec.end.cells else 0.0
-    if spec.return_home:
-        home = spec.start.cells if spec.start is not None else ({cells[0]} if cells else set())
-        home_score = 1.0 if cells and cells[-1] in home else 0.0
-
+    order_score = _order_score(spec, done_at)
+    start_score, end_score, home_score = _endpoint_scores(spec, cells)
     terms = [s.score for s in scores if s.kind is not DirectiveKind.AVOID]
     terms += [t for t in (order_score, start_score, end_score, home_score) if t is not None]
     if violations:
@@ -221,6 +194,62 @@ def compliance(
         overall = sum(terms) / len(terms) if terms else 1.0
     return ComplianceReport(overall, tuple(scores), order_score, start_score, end_score, home_score,
                             tuple(violations))
+
+
+def _task_score(d: Directive, D: frozenset[Cell], fl: _Flight) -> tuple[float, str]:
+    """E_d and its detail for a cover / focus / skip / rapid directive over its free cells D (not empty)."""
+    seen = fl.visited & D
+    if d.kind is DirectiveKind.COVER:
+        return len(seen) / len(D), f"covered {len(seen)}/{len(D)} cells"
+    if d.kind is DirectiveKind.FOCUS:
+        k = d.focus_factor
+        subs = {subcell_of(p, k) for p in fl.pts}
+        n_hit = sum(1 for (sx, sy) in subs if (sx // k, sy // k) in D)
+        return n_hit / (k * k * len(D)), f"swept {n_hit}/{k * k * len(D)} sub-cells at factor {k}"
+    if d.kind is DirectiveKind.SKIP:
+        return 1.0 - len(seen) / len(D), f"visited {len(seen)}/{len(D)} cells it need not cover"
+    return _rapid_score(fl.cells, D)
+
+
+def _rapid_score(cells: list[Cell], D: frozenset[Cell]) -> tuple[float, str]:
+    """Rapid: the shortest passes through D over the passes flown (1 when never entered)."""
+    ideal = actual = 0
+    run: list[Cell] = []
+    for c in cells + [None]:  # None: the sentinel that ends the last run
+        if c is not None and c in D:
+            if not run or run[-1] != c:
+                run.append(c)
+            continue
+        if run:
+            ideal += _shortest_inside(D, run[0], run[-1])
+            actual += len(run)
+            run = []
+    s = 1.0 if actual == 0 else min(1.0, ideal / actual)
+    return s, "not entered" if actual == 0 else f"{actual} cells flown where {ideal} would do"
+
+
+def _order_score(spec: MissionSpec, done_at: dict[int, float | None]) -> float | None:
+    """E_order: the share of the order pairs done in order (None when no pair applies)."""
+    # pairs with a task that had nothing to do (empty, or a transit never flown) hold vacuously
+    pairs = [(a, b) for a, b in order_pairs(spec) if done_at.get(a) is not None and done_at.get(b) is not None]
+    if not pairs:
+        return None
+    # pairs holds only indices whose done_at is not None (filtered just above)
+    good = sum(1 for a, b in pairs if done_at[a] < done_at[b])  # type: ignore[operator, misc]
+    return good / len(pairs)
+
+
+def _endpoint_scores(spec: MissionSpec, cells: list[Cell]) -> tuple[float | None, float | None, float | None]:
+    """(E_start, E_end, E_home), None for those the instruction does not ask for."""
+    start_score = end_score = home_score = None
+    if spec.start is not None:
+        start_score = 1.0 if cells and cells[0] in spec.start.cells else 0.0
+    if spec.end is not None:
+        end_score = 1.0 if cells and cells[-1] in spec.end.cells else 0.0
+    if spec.return_home:
+        home = spec.start.cells if spec.start is not None else ({cells[0]} if cells else set())
+        home_score = 1.0 if cells and cells[-1] in home else 0.0
+    return start_score, end_score, home_score
 
 
 def order_pairs(spec: MissionSpec) -> list[tuple[int, int]]:
