@@ -111,6 +111,8 @@ class FakeWorld:
 
     def vehicle_command(self, name, altitude_m=0.0):
         self.commands.append(name)
+        if name == getattr(self, "explode_on", None):
+            raise RuntimeError("service client broke")
         if name in self.refuse:
             return CallResult(False, self.refuse[name])
         if name == "takeoff":
@@ -315,3 +317,13 @@ def test_link_lost_in_flight_fails_with_link_lost():
     out = run(world)
     assert out.error_code is ErrorCode.LINK_LOST and "link dropped in flight" in out.error_msg
     assert world.commands == ["takeoff", "start"]  # the autopilot's failsafe owns the vehicle now
+
+
+def test_an_unexpected_error_in_the_air_lands_and_fails_unknown():
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.explode_on = "start"
+    out = run(world)
+    assert out.error_code is ErrorCode.UNKNOWN and out.error_msg == "RuntimeError: service client broke"
+    assert world.commands == ["takeoff", "start", "land"] and not world.armed
+    assert states(out)[-2:] == [S.LANDING, S.FAILED]

@@ -182,12 +182,22 @@ def required_cells(grid: GridMap, start: Cell, spec: MissionSpec | None) -> froz
     return spec.required_cells(reach) if spec is not None else frozenset(reach)
 
 
-def progress(snapshot: CoverageSnapshot, required: frozenset[Cell]) -> Progress:
-    visits = snapshot.visits
-    covered = sum(1 for (x, y) in required if visits[y, x] > 0)
-    return Progress(coverage_rate=covered / len(required) if required else 1.0,
+def required_mask(shape: tuple[int, int], required: frozenset[Cell]) -> np.ndarray:
+    """``required`` as a (height, width) boolean mask (progress is counted at every poll)."""
+    mask = np.zeros(shape, dtype=bool)
+    if required:
+        xs, ys = zip(*required, strict=True)
+        mask[list(ys), list(xs)] = True
+    return mask
+
+
+def progress(snapshot: CoverageSnapshot, required: np.ndarray) -> Progress:
+    """Coverage of the ``required`` mask's cells in ``snapshot`` (its DR is the mapper's)."""
+    total = int(np.count_nonzero(required))
+    covered = int(np.count_nonzero(snapshot.visits[required] > 0)) if total else 0
+    return Progress(coverage_rate=covered / total if total else 1.0,
                     duplicate_rate=float(snapshot.duplicate_rate),
-                    cells_covered=covered, cells_required=len(required))
+                    cells_covered=covered, cells_required=total)
 
 
 def parse_spec(spec_json: str) -> MissionSpec | None:
@@ -331,7 +341,7 @@ class MissionRun:
         self.spec: MissionSpec | None = None
         self._start: Cell | None = None
         self._trajectory_length = 0
-        self._required: frozenset[Cell] = frozenset()
+        self._required = np.zeros((0, 0), dtype=bool)  # mask of the cells to cover, from the latest map
         self._obstacles_key = b""
         self._last_feedback = -math.inf
         self._seen_armed = False
@@ -343,8 +353,6 @@ class MissionRun:
                 self._land(S.DONE, "mission complete")
         except _Canceled:
             self._cancel()
-        except TransitionError:
-            raise
         except Exception as exc:  # noqa: BLE001 - a goal always gets a result, the vehicle a safe end
             log.exception("mission failed unexpectedly")
             self._fail_safely(ErrorCode.UNKNOWN, f"{type(exc).__name__}: {exc}")
@@ -375,7 +383,9 @@ class MissionRun:
             self.machine.fail(ErrorCode.INVALID_GOAL if refused else ErrorCode.NO_PLAN, answer.message)
             return False
         snap = self._snapshot_with_cell()
-        assert snap is not None and snap.current_cell is not None  # waited for above; maps never lose it
+        if snap is None or snap.current_cell is None:  # the newest map is unreadable or lost the vehicle
+            self.machine.fail(ErrorCode.NO_MAP, "the coverage map lost the vehicle's cell before takeoff")
+            return False
         self.spec, self._start = parse_spec(answer.spec_json), snap.current_cell
         self.path, self._trajectory_length = [snap.current_cell], snap.trajectory_length
         self.link.cell_entries()  # what was flown before this goal is not its path
@@ -538,7 +548,8 @@ class MissionRun:
         key = snap.grid.obstacles.tobytes()
         if key != self._obstacles_key:  # only a changed map changes what is reachable
             self._obstacles_key = key
-            self._required = required_cells(snap.grid, self._start, self.spec)
+            self._required = required_mask(snap.grid.obstacles.shape,
+                                           required_cells(snap.grid, self._start, self.spec))
         self.progress = progress(snap, self._required)
 
     def _feedback(self, force: bool = False) -> None:
