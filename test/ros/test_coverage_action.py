@@ -195,7 +195,9 @@ def test_cancel_mid_flight_holds_the_vehicle_and_planner_options_reach_the_plann
     assert r.error_code == CoverageSearch.Result.CANCELED and r.error_msg == "canceled: held"
     assert 0.0 < r.coverage_rate < 1.0 and r.cells_covered >= 5
     # the vehicle holds: the bridge says so, PX4 loiters, armed in the air, and it stays put
-    assert client.states[-1].holding and client.states[-1].flight_mode == "AUTO.LOITER"
+    assert wait(lambda: client.states[-1].holding and client.states[-1].flight_mode == "AUTO.LOITER", 3.0), \
+        (client.states[-1].holding, client.states[-1].flight_mode)
+    time.sleep(0.5)  # braking
     before = sim.snapshot()
     time.sleep(1.0)
     after = sim.snapshot()
