@@ -228,18 +228,32 @@ def _ref_key(f: str, d: str, e: int, cfg: LLMBenchConfig) -> str:
 
 
 def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: Any = print) -> dict[str, Any]:
-    from tqdm import tqdm
-
-    from skypilot.bench.table1 import episode_map
-    from skypilot.planners import make_planner
-    from skypilot.planners.llm import LLMPlanner
-
     out.mkdir(parents=True, exist_ok=True)
     rows = [r for r in cfg.rows if r in ROWS]
     needs_model = any(r not in ("grounded", "greedy") for r in rows)
     trained = _resolve(cfg.model) if needs_model else None
     if trained and not (Path(trained) / "config.json").is_file():
         raise ValueError(f"trained model {trained} not found (make model, or --model DIR)")
+    lora = _resolve(cfg.lora_model)
+    rows = _rows_for(rows, trained, lora, log)
+    makers = _makers(cfg, rows, trained, lora, out)
+    records = _run_rows(cfg, rows, makers, progress)
+    summary = {f: {d: {r: summarise(records[f][d][r], records[f][d].get("greedy")) for r in records[f][d]}
+                   for d in cfg.densities} for f in cfg.families}
+    doc = {
+        "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
+        "models": {"trained": trained, "untrained": makers["untrained"][0].model if "untrained" in makers else None,
+                   "parameters": makers["trained"][0].lm.parameters if "trained" in makers else None},
+        "summary": summary,
+        "paper_dense": PAPER_DENSE,
+        "episodes": records,
+    }
+    return doc
+
+
+def _rows_for(rows: list[str], trained: str | None, lora: str | None, log: Any) -> list[str]:
+    """The rows this run can make: the baselines only without a trained model; no revisit
+    penalty for an egocentric model, no best-of-8 for a moves-format one; no lora row without one."""
     if not trained:
         rows = [r for r in rows if r in ("grounded", "greedy")]
     if trained:
@@ -250,9 +264,17 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
             log("bench llm: the model speaks the egocentric format: no revisit-penalty row")
         if read_format(trained) == "moves" and "trained, best of 8" in rows:
             rows.remove("trained, best of 8")  # batched best-of-N is the egocentric decoder's
-    lora = _resolve(cfg.lora_model)
     if not lora:
         rows = [r for r in rows if r != "lora"]
+    return rows
+
+
+def _makers(cfg: LLMBenchConfig, rows: list[str], trained: str | None, lora: str | None, out: Path) -> dict[str, Any]:
+    """Row name -> (planner or MCTS engine, how one plan is run); drops "trained + MCTS" from
+    ``rows`` when its backend cannot be built here."""
+    from skypilot.planners import make_planner
+    from skypilot.planners.llm import LLMPlanner
+
     makers: dict[str, Any] = {}
     if trained:
         untrained = _untrained_dir(trained, cfg.untrained_seed, out)
@@ -278,6 +300,15 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
     for unc in ("untrained, no mask", "trained, no mask", "lora"):
         if unc in makers:  # an unconstrained answer may babble: stop a little past the move limit
             makers[unc][0].max_new_tokens = int(cfg.moves_per_cell * cfg.size[0] * cfg.size[1]) + 8
+    return makers
+
+
+def _run_rows(cfg: LLMBenchConfig, rows: list[str], makers: dict[str, Any], progress: bool) -> dict[str, dict[str, dict[str, list[dict[str, Any]]]]]:
+    """Every row's plans on every family x density's episode maps: family -> density -> row -> records."""
+    from tqdm import tqdm
+
+    from skypilot.bench.table1 import episode_map
+
     cells = [(f, d) for f in cfg.families for d in cfg.densities]
     n_mcts = min(cfg.mcts_episodes, cfg.episodes)
     total = sum(cfg.episodes if r != "trained + MCTS" else n_mcts for r in rows) * len(cells)
@@ -305,17 +336,7 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
             records[f][d][r] = recs
             bar.set_postfix_str(f"{f}/{d} {r}")
     bar.close()
-    summary = {f: {d: {r: summarise(records[f][d][r], records[f][d].get("greedy")) for r in records[f][d]}
-                   for d in cfg.densities} for f in cfg.families}
-    doc = {
-        "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
-        "models": {"trained": trained, "untrained": makers["untrained"][0].model if "untrained" in makers else None,
-                   "parameters": makers["trained"][0].lm.parameters if "trained" in makers else None},
-        "summary": summary,
-        "paper_dense": PAPER_DENSE,
-        "episodes": records,
-    }
-    return doc
+    return records
 
 
 def summarise(recs: list[dict[str, Any]], greedy: list[dict[str, Any]] | None) -> dict[str, Any]:
