@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-PACKAGES = ["skypilot_common", "skypilot_localization", "skypilot_planner", "skypilot_bringup"]
+PACKAGES = ["skypilot_common", "skypilot_localization", "skypilot_planner", "skypilot_bridge", "skypilot_bringup"]
 
 # Python distribution / module -> rosdep key (each checked in ros/rosdistro rosdep/python.yaml).
 ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml", "pyyaml": "python3-yaml",
