@@ -61,6 +61,7 @@ class FakeWorld:
         self.plans = 0
         self.land_at: float | None = None
         self.entries: list = []  # (trajectory_length, cell) of each map since the last cell_entries()
+        self.stale_at_cell: int | None = None  # from this cell on, no VehicleState arrives
         self.dropped_steps: set[int] = set()  # walk steps whose maps never reach the executive
 
     # the fake clock: the vehicle moves one cell per second while flying
@@ -92,8 +93,9 @@ class FakeWorld:
 
     def vehicle(self):
         lost = self.lose_link_at_cell is not None and self.step >= self.lose_link_at_cell
+        stale = self.stale_at_cell is not None and self.step >= self.stale_at_cell
         return VehicleSnapshot(connected=self.connected and not lost, armed=self.armed, mode=self.mode,
-                               holding=self.holding)
+                               holding=self.holding, fresh=not stale)
 
     def latest_plan_id(self) -> int:
         return self.plans
@@ -317,6 +319,19 @@ def test_link_lost_in_flight_fails_with_link_lost():
     out = run(world)
     assert out.error_code is ErrorCode.LINK_LOST and "link dropped in flight" in out.error_msg
     assert world.commands == ["takeoff", "start"]  # the autopilot's failsafe owns the vehicle now
+
+
+def test_vehicle_state_that_stops_is_no_link_before_takeoff_and_link_lost_in_flight():
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.stale_at_cell = 0
+    out = run(world)
+    assert out.error_code is ErrorCode.NO_LINK
+    assert out.error_msg == "vehicle_state stopped (mavlink_bridge not active?) within 5 s"
+    world = FakeWorld(grid, covering_walk(grid))
+    world.stale_at_cell = 3
+    out = run(world)
+    assert out.error_code is ErrorCode.LINK_LOST and out.error_msg.startswith("vehicle_state stopped in flight")
 
 
 def test_an_unexpected_error_in_the_air_lands_and_fails_unknown():

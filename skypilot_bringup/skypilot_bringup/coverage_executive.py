@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 import threading
+import time
 from collections import deque
 from typing import Any
 
@@ -80,6 +81,8 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 "else LAND_FAILED", lo=0.0, lo_open=True),
     P.ParamSpec("hold_wait_s", _DEFAULTS.hold_wait_s, "after hold, wait this long for VehicleState.holding",
                 lo=0.0, lo_open=True),
+    P.ParamSpec("state_timeout_s", 2.0, "a vehicle_state older than this is stale (the bridge publishes "
+                "only while active): NO_LINK before takeoff, LINK_LOST in flight", lo=0.0, lo_open=True),
     P.ParamSpec("feedback_period_s", _DEFAULTS.feedback_period_s, "feedback at most this often",
                 lo=0.0, lo_open=True),
     P.ParamSpec("service_timeout_s", 15.0, "a bridge / planner service call waits this long for its answer",
@@ -102,6 +105,7 @@ class CoverageExecutiveNode(Node):
         self._coverage: tuple[CoverageMap, CoverageSnapshot | None] | None = None  # converted once per map
         self._entries: deque[tuple[int, tuple[int, int]]] = deque(maxlen=100_000)
         self._vehicle_msg: VehicleState | None = None
+        self._vehicle_at = -math.inf  # monotonic time it arrived
         self._plan_id = 0
         self._busy = False  # a goal is accepted and not finished (one at a time)
         self._run: MissionRun | None = None  # its mission, once its execute callback started
@@ -134,7 +138,7 @@ class CoverageExecutiveNode(Node):
                 self._entries.append((int(msg.trajectory_length), (int(msg.current_cell.x), int(msg.current_cell.y))))
 
     def _on_vehicle(self, msg: VehicleState) -> None:
-        self._vehicle_msg = msg
+        self._vehicle_msg, self._vehicle_at = msg, time.monotonic()
 
     def _on_plan(self, msg: PathPlan) -> None:
         self._plan_id = int(msg.plan_id)
@@ -219,9 +223,12 @@ class CoverageExecutiveNode(Node):
         msg = self._vehicle_msg
         if msg is None:
             return None
-        # getattr: VehicleState gains fields in parallel work; only these four are needed
-        return VehicleSnapshot(connected=bool(getattr(msg, "connected", False)), armed=bool(getattr(msg, "armed", False)),
-                               mode=str(getattr(msg, "flight_mode", "")), holding=bool(getattr(msg, "holding", False)))
+        # getattr: VehicleState gains fields in parallel work; only these are needed
+        lifecycle = str(getattr(msg, "lifecycle_state", "") or "active")  # older bridges: always active
+        return VehicleSnapshot(connected=bool(getattr(msg, "connected", False)) and lifecycle == "active",
+                               armed=bool(getattr(msg, "armed", False)), mode=str(getattr(msg, "flight_mode", "")),
+                               holding=bool(getattr(msg, "holding", False)),
+                               fresh=time.monotonic() - self._vehicle_at <= self.values["state_timeout_s"])
 
     def latest_plan_id(self) -> int:
         return self._plan_id

@@ -155,6 +155,7 @@ class VehicleSnapshot:
     armed: bool
     mode: str
     holding: bool
+    fresh: bool = True  # false: no VehicleState lately (the bridge is inactive, gone or blocked)
 
 
 @dataclass(frozen=True)
@@ -365,8 +366,11 @@ class MissionRun:
             self.machine.fail(ErrorCode.NO_MAP, f"no coverage_map with the vehicle's cell within "
                                                 f"{self.config.map_wait_s:g} s (coverage_mapper: map and pose?)")
             return False
-        if not self._wait(lambda: (v := self.link.vehicle()) is not None and v.connected, self.config.link_wait_s):
-            why = ("no vehicle_state from mavlink_bridge" if self.link.vehicle() is None
+        if not self._wait(lambda: (v := self.link.vehicle()) is not None and v.connected and v.fresh,
+                          self.config.link_wait_s):
+            v = self.link.vehicle()
+            why = ("no vehicle_state from mavlink_bridge" if v is None
+                   else "vehicle_state stopped (mavlink_bridge not active?)" if not v.fresh
                    else "mavlink_bridge reports no autopilot link")
             self.machine.fail(ErrorCode.NO_LINK, f"{why} within {self.config.link_wait_s:g} s")
             return False
@@ -519,6 +523,10 @@ class MissionRun:
         v = self.link.vehicle()
         if v is None:
             return False
+        if not v.fresh:
+            self.machine.fail(ErrorCode.LINK_LOST, "vehicle_state stopped in flight (the bridge deactivated "
+                                                   "or exited; PX4's own failsafes own the vehicle)")
+            return True
         if not v.connected:
             self.machine.fail(ErrorCode.LINK_LOST, f"the autopilot link dropped in flight (mode {v.mode})")
             return True

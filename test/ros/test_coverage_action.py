@@ -75,7 +75,14 @@ class Graph:
         rclpy.init(context=self.context)
         self.executor = MultiThreadedExecutor(num_threads=6, context=self.context)
         self.nodes: list = []
-        self.thread = threading.Thread(target=self.executor.spin, daemon=True)
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self._spin, daemon=True)
+
+    def _spin(self) -> None:
+        # our own loop, so close() can stop it before anything is destroyed (an executor shut
+        # down under a spinning thread races its wait set against the destroyed handles)
+        while not self.stop.is_set():
+            self.executor.spin_once(timeout_sec=0.05)
 
     def add(self, node):
         self.nodes.append(node)
@@ -94,9 +101,10 @@ class Graph:
         return self
 
     def close(self) -> None:
-        self.executor.shutdown(timeout_sec=5.0)
+        self.stop.set()
         if self.thread.is_alive():
             self.thread.join(timeout=5.0)
+        self.executor.shutdown(timeout_sec=5.0)
         for node in self.nodes:
             node.destroy_node()
         rclpy.try_shutdown(context=self.context)
