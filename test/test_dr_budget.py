@@ -13,7 +13,7 @@ from skypilot.grid import generate_map
 from skypilot.instruction import parse_instruction
 from skypilot.planners import long_walk as lw
 from skypilot.planners import make_planner, run_receding_horizon
-from skypilot.planners.grounded import GroundedPlanner, admissible_revisits, budget_stop
+from skypilot.planners.grounded import GroundedPlanner, admissible_revisits, budget_stop, walk_need
 
 needs_native = pytest.mark.skipif(not lw.available(), reason="native kernels not built (scripts/build_native.sh)")
 EFFORT = 20_000  # kernel nodes: a fixed search effort (reproducible, ~0.1 s a plan)
@@ -36,6 +36,17 @@ def test_admissible_revisits_counts_the_mission_so_far() -> None:
     assert admissible_revisits(1, 0, 70, 0.014) == 0
     assert admissible_revisits(40, 1, 80, 0.0173) == 0  # one revisit spent already
     assert admissible_revisits(1, 0, 90, 0.03) == 2
+
+
+def test_walk_need_is_the_fewest_cells_that_fit() -> None:
+    assert walk_need(1, 0, 1, 0.015) == 67  # 1 / 67 = 1.49 %, 1 / 66 = 1.52 %
+    assert walk_need(1, 0, 1, 0.0173) == 58
+    assert walk_need(1, 0, 2, 0.015) == 134  # more than a 10 x 10 map: k = 2 never fits there
+    assert walk_need(1, 0, 0, 0.015) == 0 and walk_need(1, 0, 1, 0.0) > 10**6
+    assert walk_need(30, 1, 1, 0.02) == 71  # (1 + 1) / (30 + 71 - 1) = 2 %
+    for visited, revisited, k, budget in [(1, 0, 1, 0.015), (30, 1, 1, 0.02), (12, 0, 2, 0.03), (50, 2, 1, 0.05)]:
+        n = walk_need(visited, revisited, k, budget)
+        assert (revisited + k) / (visited + n - 1) <= budget + 1e-12 < (revisited + k) / (visited + n - 2)
 
 
 @pytest.mark.parametrize("bad", [-0.1, 1.5, float("nan"), "0.1", True])

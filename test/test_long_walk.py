@@ -105,6 +105,64 @@ def test_long_walks_k0_revisit_free_k1_one_hub() -> None:
 
 
 @needs_native
+def test_budget_walks_are_exact_at_k0_and_k1_with_the_effort_to_prove() -> None:
+    rng = np.random.default_rng(5)
+    for _ in range(25):
+        obs = rng.random((int(rng.integers(3, 5)), int(rng.integers(3, 5)))) < 0.25
+        cells, adj, color = grid_graph(obs)
+        if len(cells) < 3:
+            continue
+        start = int(rng.integers(len(cells)))
+        res = lw.budget_walks(adj, color, start, 2, [0, 0, 0], lw.Effort.start(5.0, 200_000), seed=3, copies=3)
+        assert [r.hubs for r in res] == [0, 1, 2]
+        for k, r in enumerate(res):
+            check_walk(adj, r.walk, start, k)
+            assert len(set(r.walk)) == r.covered
+        assert res[0].covered == brute_force(adj, start, 0) and res[0].proved
+        assert res[1].covered == brute_force(adj, start, 1), (obs.astype(int).tolist(), start)
+        assert res[1].covered <= res[2].covered <= brute_force(adj, start, 2)
+
+
+@needs_native
+def test_budget_walks_skip_revisits_that_cannot_fit_and_give_k0_the_rest() -> None:
+    grid = generate_map("blocks", "dense", 10, 10, seed=7)
+    cells, adj, color = grid_graph(grid.obstacles)
+    start = 0
+    r1 = lw.long_walks(adj, color, start, 1, 5.0, seed=1, copies=2)
+    assert r1 is not None
+    need = r1[1].covered + 1  # no walk with one revisit covers this many (k = 1 proved below)
+    assert r1[1].proved
+    eff = lw.Effort.start(5.0, 20_000)
+    res = lw.budget_walks(adj, color, start, 1, [0, need], eff, seed=1, copies=2)
+    assert res[1].walk == res[0].walk and res[1].covered == res[0].covered  # nothing with a revisit fits
+    assert res[0].covered == r1[0].covered and len(lw.revisited(res[0].walk)) == 0
+    # through long_walks: the same search, and k above 2 carries k = 2's walk
+    via = lw.long_walks(adj, color, start, 3, 0.0, seed=1, copies=2, effort=lw.Effort.start(5.0, 20_000), need=[0, need, 2 * need, 3 * need])
+    assert via is not None and [w.hubs for w in via] == [0, 1, 2, 3] and via[3].covered == via[2].covered
+
+
+@needs_native
+def test_budget_search_covers_more_than_the_plain_one_at_the_same_effort() -> None:
+    # The DR-budget search (hubs by neighbours off the revisit-free walk, hinted) against the
+    # plain long_walks at the benchmark's 40,000 nodes on the first 6 scattered medium maps of
+    # seed 0 (deterministic: a fixed effort). Measured over 50 maps: 89.2 % against 89.0-89.1 %.
+    from skypilot.bench.table1 import episode_map
+
+    plain = budget = 0
+    for e in range(6):
+        grid, start = episode_map("scattered", "medium", e, 0, (10, 10))
+        cells, adj, color = grid_graph(grid.obstacles)
+        s = cells.index(start)
+        a = lw.long_walks(adj, color, s, 1, 0.0, seed=1, copies=2, effort=lw.Effort.start(5.0, 40_000))
+        b = lw.long_walks(adj, color, s, 1, 0.0, seed=1, copies=2, effort=lw.Effort.start(5.0, 40_000), need=[0, 58])
+        assert a is not None and b is not None
+        check_walk(adj, b[1].walk, s, 1)
+        plain += a[1].covered
+        budget += b[1].covered
+    assert budget >= plain
+
+
+@needs_native
 def test_front_of_a_covering_walk_is_valid_walks() -> None:
     grid = generate_map("scattered", "medium", 10, 10, seed=11)
     cells, adj, color = grid_graph(grid.obstacles)

@@ -79,6 +79,17 @@ def check_dr_budget(budget: Any) -> float | None:
     return float(budget)
 
 
+def walk_need(visited: int, revisited: int, k: int, budget: float) -> int:
+    """Fewest cells (its first, the drone's, included) a walk adding ``k`` revisited cells must
+    cover so that the mission's DR, (revisited + k) / (visited + cells - 1), is within the
+    budget; a huge number where no walk can (budget 0 and k > 0)."""
+    if k == 0 and revisited == 0:
+        return 0
+    if budget <= 0:
+        return 1 << 30
+    return max(0, int(math.ceil((revisited + k) / budget - visited + 1 - 1e-9)))
+
+
 def admissible_revisits(visited: int, revisited: int, reachable: int, budget: float) -> int:
     """Most NEW revisited cells a plan may add and still end within the DR budget, at best
     (every reachable cell visited): DR = (revisited + k) / reachable <= budget."""
@@ -444,16 +455,18 @@ class GroundedPlanner:
         share = self.warm_long_walk_share if warm else 1.0
         budget = self.long_walk_budget(m) * share
         kmax, k_share = 2, self.long_walk_k_share
+        need: list[int] | None = None
         if self.dr_budget is not None:
             admitted = self._admissible(prob)
             kmax = min(2, admitted)
             if admitted <= 2:  # the front's walks above 2 revisits cannot fit: the k search gets it all
                 k_share = 1.0
+            need = self._need(prob, kmax)
         nodes_budget = None if self.search_nodes is None else max(1, int(self.search_nodes * share))
         eff = long_walk.Effort.start(self.effort_cap_s if nodes_budget is not None else budget, nodes_budget)
         seed = int(rng.integers(1 << 31))
         k_eff = eff.part(k_share)
-        ks = long_walk.long_walks(ladj, color, 0, kmax, 0.0, seed=seed, copies=2, effort=k_eff)
+        ks = long_walk.long_walks(ladj, color, 0, kmax, 0.0, seed=seed, copies=2, effort=k_eff, need=need)
         if ks is None:
             return None
         eff.absorb(k_eff)
@@ -470,11 +483,21 @@ class GroundedPlanner:
             out.append((f"fewest-revisits walk ({revisited} revisited cell(s))", [local[i] for i in w[1:]]))
         return out
 
-    def _admissible(self, prob: Problem) -> int:
-        """Revisited cells the DR budget admits for this plan (see ``admissible_revisits``)."""
+    def _mission_counts(self, prob: Problem) -> tuple[int, int]:
+        """(visited, revisited) cells of the mission so far, the drone's cell counted visited."""
         v = prob.coverage.visits[~prob.grid.obstacles]
         sx, sy = prob.start
-        visited = int((v > 0).sum()) + (0 if prob.coverage.visits[sy, sx] > 0 else 1)
-        revisited = int((v > 1).sum())
+        return int((v > 0).sum()) + (0 if prob.coverage.visits[sy, sx] > 0 else 1), int((v > 1).sum())
+
+    def _admissible(self, prob: Problem) -> int:
+        """Revisited cells the DR budget admits for this plan (see ``admissible_revisits``)."""
+        visited, revisited = self._mission_counts(prob)
         assert self.dr_budget is not None
         return admissible_revisits(visited, revisited, visited + len(prob.targets), self.dr_budget)
+
+    def _need(self, prob: Problem, kmax: int) -> list[int]:
+        """Per k = 0 .. kmax: the fewest cells (start included) a walk with k new revisited
+        cells must cover for the mission to end within the DR budget (see ``walk_need``)."""
+        visited, revisited = self._mission_counts(prob)
+        assert self.dr_budget is not None
+        return [walk_need(visited, revisited, k, self.dr_budget) for k in range(kmax + 1)]

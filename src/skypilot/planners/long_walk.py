@@ -192,15 +192,20 @@ class LongWalk:
 
 
 def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, kmax: int, budget_s: float, seed: int = 0,
-               copies: int = 1, pair_hubs: int = 6, effort: Effort | None = None) -> list[LongWalk] | None:
+               copies: int = 1, pair_hubs: int = 6, effort: Effort | None = None, need: Sequence[int] | None = None) -> list[LongWalk] | None:
     """Per k = 0 .. kmax, the longest walk found from ``start`` that revisits at most k
     distinct cells (each hub up to ``copies`` + 1 times), within ``budget_s`` seconds in all
     (or within ``effort``: a node budget makes the result reproducible); None without the
     native kernel. The budget is split: k = 0 first (a third), then k = 1 over all hubs, then
-    k = 2 over pairs of the ``pair_hubs`` best single hubs."""
+    k = 2 over pairs of the ``pair_hubs`` best single hubs.
+
+    ``need`` (a DR budget; per k, the fewest cells a walk with k revisited cells must cover
+    to fit it): the search of ``budget_walks`` instead, which looks only for walks that fit."""
     if not available():
         return None
     eff = effort if effort is not None else Effort.start(budget_s)
+    if need is not None and kmax >= 1:
+        return _carry(budget_walks(adj, color, start, min(kmax, 2), need, eff, seed, copies, pair_hubs), kmax)
     m = len(adj)
     g0 = build_graph(adj, color)
     total = m
@@ -260,40 +265,140 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
     # k = 2: pairs of the best single hubs
     if kmax >= 2:
         e2 = eff.part(1.0)
-        top = [h for _, _, h in probe[:pair_hubs]]
-        best2 = k1
-        best_w = k1.covered
-        pairs = [(a, b) for i, a in enumerate(top) for b in top[i + 1 :]]
-        # first: the best k = 1 walk's hub with every other cell (the exact k = 2 optimum pairs
-        # it far more often than two of the best single hubs: scattered dense seed 0, short of
-        # the optimum on 12 maps of 50 instead of 20)
-        h1 = sorted(revisited(k1.walk))
-        if h1:
-            ranked = list(dict.fromkeys([h for _, _, h in probe] + order))  # probed hubs first, then every cell
-            ext = [(min(h1[0], x), max(h1[0], x)) for x in ranked if x != h1[0]]
-            pairs = ext + [p for p in pairs if p not in set(ext)]
-        limit = 512
-        while pairs and not e2.over() and best_w < total:
-            nxt2 = []
-            for a, b in pairs:
-                if e2.over():
-                    break
-                g = build_graph(adj, color, [a, b], copies)
-                if root_bound(g, start) <= best_w:
-                    continue  # no walk through these two hubs can cover more
-                r = e2.charge(longest_path(g, start, lower=best_w, first_limit=limit // 4, max_nodes=e2.limit(limit), time_s=e2.left_s(),
-                                           seed=seed + 31 * a + b + limit))
-                if r.path:
-                    best_w = r.weight
-                    best2 = LongWalk(2, r.path, r.weight, False)
-                if not r.proved:
-                    nxt2.append((a, b))
-            pairs = nxt2
-            limit *= 4
+        ranked = list(dict.fromkeys([h for _, _, h in probe] + order))  # probed hubs first, then every cell
+        out.append(_pair_search(adj, color, start, copies, k1, ranked, [h for _, _, h in probe[:pair_hubs]], k1.covered, e2, seed))
         eff.absorb(e2)
-        out.append(LongWalk(2, best2.walk, best2.covered, False))
+    return _carry(out, kmax)
+
+
+def _carry(out: list[LongWalk], kmax: int) -> list[LongWalk]:
+    """``out`` padded to k = 0 .. kmax: a larger k may reuse the walk of the one below."""
     while len(out) <= kmax:
         out.append(LongWalk(len(out), out[-1].walk, out[-1].covered, False))
+    return out
+
+
+def _pair_search(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, copies: int, k1: LongWalk, ranked: Sequence[int],
+                 top: Sequence[int], lower: int, eff: Effort, seed: int) -> LongWalk:
+    """The longest walk found with two hubs, covering more than ``lower`` (else ``k1``): the
+    best k = 1 walk's hub with every cell (in ``ranked`` order), then pairs of the ``top``
+    hubs, by deepening node limits."""
+    best2 = k1
+    best_w = max(lower, k1.covered)
+    pairs = [(a, b) for i, a in enumerate(top) for b in top[i + 1 :]]
+    # first: the best k = 1 walk's hub with every other cell (the exact k = 2 optimum pairs
+    # it far more often than two of the best single hubs: scattered dense seed 0, short of
+    # the optimum on 12 maps of 50 instead of 20)
+    h1 = sorted(revisited(k1.walk))
+    if h1:
+        ext = [(min(h1[0], x), max(h1[0], x)) for x in ranked if x != h1[0]]
+        pairs = ext + [p for p in pairs if p not in set(ext)]
+    limit = 512
+    while pairs and not eff.over() and best_w < len(adj):
+        nxt2 = []
+        for a, b in pairs:
+            if eff.over():
+                break
+            g = build_graph(adj, color, [a, b], copies)
+            if root_bound(g, start) <= best_w:
+                continue  # no walk through these two hubs can cover more
+            r = eff.charge(longest_path(g, start, lower=best_w, first_limit=limit // 4, max_nodes=eff.limit(limit), time_s=eff.left_s(),
+                                        seed=seed + 31 * a + b + limit))
+            if r.path:
+                best_w = r.weight
+                best2 = LongWalk(2, r.path, r.weight, False)
+            if not r.proved:
+                nxt2.append((a, b))
+        pairs = nxt2
+        limit *= 4
+    return LongWalk(2, best2.walk, best2.covered, False)
+
+
+def _hub_search(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, copies: int, base: LongWalk, lower: int, eff: Effort,
+                seed: int) -> tuple[LongWalk | None, list[int], bool]:
+    """The longest walk with one hub found covering more than ``lower`` and ``base`` (None if
+    none), the hubs in search order, and whether the search closed (no such walk missed).
+
+    The hub of the best k = 1 walk lies on the best revisit-free walk next to cells that walk
+    misses (scattered medium seed 0: on 12 of 12 maps where the search fell short), so hubs
+    are searched by their neighbours off ``base``, then by root bound, each search hinted by
+    the best walk so far; the hubs left open get 4 x the nodes next round. No probe round:
+    probing 80 hubs at 256 nodes spent the whole k = 1 share of a 40,000-node plan."""
+    m = len(adj)
+    best_w = max(lower, base.covered)
+    on = set(base.walk)
+    order = np.random.default_rng(seed).permutation(m).tolist()  # reproducible random ties
+    graphs: dict[int, Graph] = {}
+    keyed = []
+    for rank, h in enumerate(order):
+        g = build_graph(adj, color, [h], copies)
+        rb = root_bound(g, start)
+        if rb <= best_w:
+            continue  # no walk through this hub covers more
+        graphs[h] = g
+        keyed.append((-sum(1 for j in adj[h] if j not in on), -rb, rank, h))
+    keyed.sort()
+    ranked = [h for *_, h in keyed]
+    found: LongWalk | None = None
+    pending = list(ranked)
+    limit = 1024
+    while pending and not eff.over() and best_w < m:
+        nxt = []
+        for i, h in enumerate(pending):
+            if eff.over():
+                nxt.extend(pending[i:])
+                break
+            hint = (found or base).walk
+            r = eff.charge(longest_path(graphs[h], start, lower=best_w, first_limit=limit // 4, max_nodes=eff.limit(limit), time_s=eff.left_s(),
+                                        seed=seed + 7 * h + limit, hint=hint))
+            if r.path:
+                best_w = r.weight
+                found = LongWalk(1, r.path, r.weight, False)
+            if not r.proved:
+                nxt.append(h)
+        pending = nxt
+        limit *= 4
+    return found, ranked + [h for h in order if h not in graphs], not pending and best_w >= lower
+
+
+def budget_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, kmax: int, need: Sequence[int], eff: Effort, seed: int = 0,
+                 copies: int = 1, pair_hubs: int = 6) -> list[LongWalk]:
+    """Per k = 0 .. kmax (1 or 2), the longest walk found with at most k revisited cells, where
+    a walk with k >= 1 is searched for only if it covers at least ``need[k]`` cells (fits the
+    DR budget; shorter ones are useless to the planner, so the bound cuts them at once).
+
+    Effort: k = 0 half (a third for kmax 2), then k = 1 (``_hub_search``), then k = 2
+    (``_pair_search``) the rest; if no walk with a revisit fits (blocks dense at 1.5 %: a
+    one-revisit walk must cover 67 of 70 cells), what is left deepens the k = 0 search, hinted
+    by its walk. Measured on scattered medium seed 0 (40,000 nodes): 89.25 % mean k = 1 CR
+    against 88.97-89.10 % for ``long_walks`` (seeds 1-3), the proved optimum 89.78 %."""
+    m = len(adj)
+    g0 = build_graph(adj, color)
+    e0 = eff.part(1 / 2 if kmax == 1 else 1 / 3)
+    r0 = e0.charge(longest_path(g0, start, max_nodes=e0.limit(1 << 40), time_s=e0.left_s(), seed=seed))
+    eff.absorb(e0)
+    k0 = LongWalk(0, r0.path, r0.weight, r0.proved)
+    if m < 3:
+        return _carry([k0], kmax)
+    e1 = eff.part(1.0 if kmax == 1 else 1 / 2)
+    found, ranked, closed = _hub_search(adj, color, start, copies, k0, max(0, need[1] - 1), e1, seed)
+    eff.absorb(e1)
+    k1 = LongWalk(1, found.walk, found.covered, closed) if found is not None else LongWalk(1, k0.walk, k0.covered, False)
+    out = [k0, k1]
+    if kmax >= 2:
+        e2 = eff.part(1.0)
+        out.append(_pair_search(adj, color, start, copies, k1, ranked, ranked[:pair_hubs], max(k1.covered, need[2] - 1), e2, seed))
+        eff.absorb(e2)
+    fits = any(w.covered >= need[w.hubs] and w.covered > k0.covered for w in out[1:])
+    if not fits and not k0.proved and not eff.over():  # nothing with a revisit fits: the rest is k = 0's
+        e = eff.part(1.0)
+        r = e.charge(longest_path(g0, start, lower=k0.covered, max_nodes=e.limit(1 << 40), time_s=e.left_s(), seed=seed + 1, hint=k0.walk))
+        eff.absorb(e)
+        if r.path:
+            k0 = LongWalk(0, r.path, r.weight, r.proved)
+            out = [k0] + [w if w.covered > k0.covered else LongWalk(w.hubs, k0.walk, k0.covered, False) for w in out[1:]]
+        else:
+            k0.proved = r.proved
     return out
 
 
