@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -65,6 +66,15 @@ class BudgetSettings:
         return out
 
 
+def timed_run(name: str, params: dict[str, Any], grid: Any, start: Any) -> dict[str, Any]:
+    """``run_one`` plus its CPU seconds (``cpu_s``: plan and scoring, this process): on the
+    shared 2-core machine the wall-clock latency grows with the load, the CPU time much less."""
+    t = time.process_time()
+    r = run_one(name, params, grid, start)
+    r["cpu_s"] = time.process_time() - t
+    return r
+
+
 def budget_records(maps: Sequence[tuple[Any, Any]], budget: float, st: BudgetSettings) -> dict[str, list[dict[str, Any]]]:
     """Per-mission and shared-budget records for one family and density (maps in episode order)."""
     own = []
@@ -72,12 +82,12 @@ def budget_records(maps: Sequence[tuple[Any, Any]], budget: float, st: BudgetSet
     spent = 0.0
     price = st.price_start
     for i, (grid, start) in enumerate(maps):
-        r = run_one("grounded", {"dr_budget": budget, "search_nodes": st.search_nodes}, grid, start)
+        r = timed_run("grounded", {"dr_budget": budget, "search_nodes": st.search_nodes}, grid, start)
         r["budget"] = budget
         own.append(r)
         ahead = min(st.borrow, len(maps) - i - 1)  # never beyond the run: its mean stays within the budget
         allowance = min(st.shared_cap * budget, max(0.0, budget * (i + 1 + ahead) - spent))
-        r = run_one("grounded", {"dr_budget": allowance, "c2": price, "search_nodes": st.search_nodes}, grid, start)
+        r = timed_run("grounded", {"dr_budget": allowance, "c2": price, "search_nodes": st.search_nodes}, grid, start)
         r["budget"], r["price"] = allowance, price
         spent += r["dr"]
         if budget > 0:
@@ -92,6 +102,7 @@ def point(s: dict[str, Any], recs: list[dict[str, Any]], density: str) -> dict[s
     within = all(r["dr"] <= r.get("budget", 1.0) + 1e-12 for r in recs)
     return {
         "cr": s["cr_mean"], "dr": s["dr_mean"], "latency_p50_s": s["latency_p50_s"], "latency_p95_s": s["latency_p95_s"],
+        "cpu_p50_s": float(np.percentile([r["cpu_s"] for r in recs], 50)) if all("cpu_s" in r for r in recs) else None,
         "invalid_plans": s["invalid_plans"], "capped": sum(1 for r in recs if r.get("capped")),
         "every_plan_within_its_budget": within,
         "paper_cr": p[0] / 100, "paper_dr": p[2] / 100,
@@ -110,7 +121,7 @@ def run_seed(cfg: Table1Config, seed: int, log: Callable[[str], None] = print, b
             recs = budget_records(maps, budget, st)
             op = operating_point(cfg.operating_points, f, d)
             if op:
-                recs["grounded@op"] = [run_one("grounded", {"c1": float(op.get("c1", 1.0)), "c2": float(op["c2"])}, g, s) for g, s in maps]
+                recs["grounded@op"] = [timed_run("grounded", {"c1": float(op.get("c1", 1.0)), "c2": float(op["c2"])}, g, s) for g, s in maps]
             cell: dict[str, Any] = {}
             for name in ROWS:
                 if name in recs:
@@ -169,6 +180,7 @@ def run_seeds(cfg: Table1Config, seeds: Sequence[int], log: Callable[[str], None
                                                                    "beats_on_every_seed": all(p["beats_paper"] for _, p in pts),
                                                                    "max_dr": max(p["dr"] for _, p in pts), "min_cr": min(p["cr"] for _, p in pts),
                                                                    "latency_p50_max_s": max(p["latency_p50_s"] for _, p in pts),
+                                                                   "cpu_p50_max_s": max((p.get("cpu_p50_s") or 0.0) for _, p in pts),
                                                                    "invalid_plans": sum(p["invalid_plans"] for _, p in pts)}
     return {"config": {"episodes": cfg.episodes, "size": list(cfg.size), "families": list(cfg.families), "densities": list(cfg.densities),
                        "seeds": list(seeds), **asdict(BudgetSettings.of(cfg)), "operating_points": cfg.operating_points},
@@ -203,7 +215,7 @@ def render_seeds(doc: dict[str, Any]) -> str:
            "| row | seed | " + " | ".join(dens) + " |", "|---|---|" + "---|" * len(dens),
            "| paper, Skypilot (fine-tuned Qwen3-4B) | - | " + " | ".join(f"{sky[d][0]:.2f} / {sky[d][2]:.2f}" for d in dens) + " |"]
     for fam in cfg["families"]:
-        out += ["", f"## `{fam}` maps", "", "| row | seed | " + " | ".join(dens) + " | p50 plan time |", "|---|---|" + "---|" * (len(dens) + 1)]
+        out += ["", f"## `{fam}` maps", "", "| row | seed | " + " | ".join(dens) + " | p50 plan time, wall (CPU) |", "|---|---|" + "---|" * (len(dens) + 1)]
         for name in ROWS:
             for s in seeds:
                 by_d = doc["seeds"][s][fam]
@@ -211,6 +223,9 @@ def render_seeds(doc: dict[str, Any]) -> str:
                     continue
                 cells = [_cell(by_d[d][name]) if name in by_d[d] else "-" for d in dens]
                 lat = " / ".join(f"{1e3 * by_d[d][name]['latency_p50_s']:.0f}" for d in dens if name in by_d[d])
+                cpu = [by_d[d][name].get("cpu_p50_s") for d in dens if name in by_d[d]]
+                if all(c is not None for c in cpu):
+                    lat += " (CPU " + " / ".join(f"{1e3 * c:.0f}" for c in cpu) + ")"
                 out.append(f"| {LABELS[name]} | {s} | " + " | ".join(cells) + f" | {lat} ms |")
             w = doc["worst"].get(fam, {})
             if any(name in w.get(d, {}) for d in dens):
@@ -230,13 +245,13 @@ def render_seeds(doc: dict[str, Any]) -> str:
                     gap = f"{100 * (sh['cr'] - op['cr']) / (h['max_cr_at_paper_dr'] - op['cr']):.0f} %"
                 out.append(f"| {s} | {d} | " + " / ".join(f"{100 * b:.1f}" for b in h["mean_bound_cr"]) + f" | {100 * h['max_cr_at_paper_dr']:.2f} | "
                            + (f"{100 * sh['cr']:.2f} / {100 * sh['dr']:.2f}" if sh else "-") + f" | {gap} |")
-    out += ["", "## Checks", "", "| family | density | row | beats the paper on every seed | max DR | min CR | p50 plan time (worst seed) | invalid plans |",
-            "|---|---|---|---|---|---|---|---|"]
+    out += ["", "## Checks", "", "| family | density | row | beats the paper on every seed | max DR | min CR | p50 plan time (worst seed) | p50 CPU time (worst seed) | invalid plans |",
+            "|---|---|---|---|---|---|---|---|---|"]
     for fam, by_d in doc["worst"].items():
         for d in dens:
             for name, w in by_d.get(d, {}).items():
                 out.append(f"| {fam} | {d} | {name} | {'yes' if w['beats_on_every_seed'] else 'no'} | {100 * w['max_dr']:.2f} | {100 * w['min_cr']:.2f} | "
-                           f"{1e3 * w['latency_p50_max_s']:.0f} ms | {w['invalid_plans']} |")
+                           f"{1e3 * w['latency_p50_max_s']:.0f} ms | {1e3 * w.get('cpu_p50_max_s', 0.0):.0f} ms | {w['invalid_plans']} |")
     out.append("")
     return "\n".join(out)
 
