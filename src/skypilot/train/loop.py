@@ -222,6 +222,40 @@ def train(cfg: TrainConfig, data: str | Path, out: str | Path, model_dir: str | 
         shutdown(env)
 
 
+@dataclass
+class _Run:
+    """One training run's fixed parts, set up before its first step."""
+
+    cfg: TrainConfig
+    env: DistEnv
+    torch: Any
+    out: Path
+    tokenizer: Any
+    model: Any
+    optimizer: Any
+    scheduler: Any
+    encoded: list
+    lengths: list[int]
+    global_micro: int  # samples per micro-step over all processes
+    total: int  # optimiser steps of the run
+    per_epoch: int
+    gb: int  # global batch
+    precision: str
+    sharded: bool
+    memory: dict[str, Any]
+
+
+@dataclass
+class _Progress:
+    """Where the run stands (restored from a checkpoint on resume)."""
+
+    step: int = 0
+    elapsed_before: float = 0.0  # seconds spent before this process's start (resume)
+    tokens: int = 0
+    samples: int = 0
+    loss: float = float("nan")  # a finished run resumed only re-exports: the checkpoint's loss
+
+
 def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torch, tqdm) -> RunResult:  # noqa: ANN001
     ckpt = find_checkpoint(out)
     if ckpt is not None and not resume:
@@ -232,23 +266,30 @@ def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torc
     if cfg.lora and env.world > 1:
         raise ValueError("--lora runs on one process here (LoRA of a 4B model fits one 24 GB GPU); drop torchrun")
     torch.manual_seed(cfg.seed)
+    run = _setup(cfg, data, out, model_dir, env, torch)
+    log = TrainLog(out)
+    if env.is_main:
+        out.mkdir(parents=True, exist_ok=True)
+    barrier(env)
+    prog = _Progress()
+    if ckpt is not None and resume:
+        prog = _restore(run, ckpt, log)
+    elif env.is_main:
+        log.truncate_after(-1)
+    t0 = time.perf_counter()
+    _run_steps(run, prog, log, t0, progress, tqdm)
+    _export(out, run.model, run.optimizer, run.tokenizer, cfg, env)
+    return _finish(run, prog, log, t0, data, model_dir)
+
+
+def _setup(cfg: TrainConfig, data: str | Path, out: Path, model_dir: str | Path | None, env: DistEnv, torch: Any) -> _Run:
+    """Data, model (LoRA, checkpointing, placement, sharding), optimiser and schedule; refusals first."""
     tokenizer, model, encoded = prepare(cfg, data, model_dir, env)
     precision = resolve_precision(cfg, env.device)
     if cfg.lora:
         model = apply_lora(model, cfg.lora_settings)
     memory = memory_check(cfg, model, encoded, env, precision)
-    model.config.use_cache = False
-    if cfg.gradient_checkpointing and hasattr(model, "gradient_checkpointing_enable"):
-        model.gradient_checkpointing_enable(gradient_checkpointing_kwargs={"use_reentrant": False})
-        if cfg.lora and hasattr(model, "enable_input_require_grads"):
-            model.enable_input_require_grads()
-    model.to(env.device)
-    sharded = env.world > 1 and cfg.shard != "none"
-    if env.world > 1 and not sharded:
-        raise ValueError("several processes need shard: fsdp (or auto); plain replication is not implemented")
-    if sharded:
-        model = shard_model(model, bf16=precision == "bf16")
-    model.train()
+    model, sharded = _place_model(cfg, model, env, precision)
     decay = [p for p in model.parameters() if p.requires_grad and p.ndim >= 2]
     no_decay = [p for p in model.parameters() if p.requires_grad and p.ndim < 2]
     optimizer = torch.optim.AdamW([{"params": decay, "weight_decay": cfg.weight_decay},
@@ -266,100 +307,132 @@ def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torc
               f"{cfg.grad_accum} x world {env.world}; {total} steps ({per_epoch} per epoch), {warmup} warm-up; "
               f"lr {cfg.lr:g} {cfg.scheduler}; {precision}; {'FSDP full sharding' if sharded else 'one process'}"
               f"{'; LoRA' if cfg.lora else ''}; device {env.device}")
-    log = TrainLog(out)
-    step, elapsed_before, tokens_seen, samples_seen = 0, 0.0, 0, 0
-    resumed_loss = float("nan")
-    if env.is_main:
-        out.mkdir(parents=True, exist_ok=True)
-    barrier(env)
-    if ckpt is not None and resume:
-        st = json.loads((ckpt / "state.json").read_text())
-        if st.get("total_steps") != total or st.get("global_batch") != gb or st.get("n_samples") != len(encoded):
-            raise ValueError(f"checkpoint in {out} was for {st.get('n_samples')} samples, global batch "
-                             f"{st.get('global_batch')}, {st.get('total_steps')} steps; this run has {len(encoded)}, "
-                             f"{gb}, {total}: resume with the same data and settings")
-        model_sd = torch.load(ckpt / "model_state.pt", map_location="cpu", weights_only=True)
-        optim_sd = torch.load(ckpt / "optimizer.pt", map_location="cpu", weights_only=False)
-        load_full_state(model, optimizer, model_sd, optim_sd)
-        scheduler.load_state_dict(torch.load(ckpt / "scheduler.pt", weights_only=False))
-        step, elapsed_before = int(st["step"]), float(st["elapsed_s"])
-        resumed_loss = float(st.get("loss", float("nan")))
-        tokens_seen, samples_seen = int(st["tokens"]), int(st["samples"])
-        if env.is_main:
-            log.truncate_after(step)
-        _say(env, f"train: resumed from {ckpt} at step {step}")
-    elif env.is_main:
-        log.truncate_after(-1)
+    return _Run(cfg, env, torch, out, tokenizer, model, optimizer, scheduler, encoded, lengths, global_micro, total,
+                per_epoch, gb, precision, sharded, memory)
+
+
+def _place_model(cfg: TrainConfig, model: Any, env: DistEnv, precision: str) -> tuple[Any, bool]:
+    """The model ready to train on its device (checkpointed, FSDP-sharded over several processes); (model, sharded)."""
+    model.config.use_cache = False
+    if cfg.gradient_checkpointing and hasattr(model, "gradient_checkpointing_enable"):
+        model.gradient_checkpointing_enable(gradient_checkpointing_kwargs={"use_reentrant": False})
+        if cfg.lora and hasattr(model, "enable_input_require_grads"):
+            model.enable_input_require_grads()
+    model.to(env.device)
+    sharded = env.world > 1 and cfg.shard != "none"
+    if env.world > 1 and not sharded:
+        raise ValueError("several processes need shard: fsdp (or auto); plain replication is not implemented")
+    if sharded:
+        model = shard_model(model, bf16=precision == "bf16")
+    model.train()
+    return model, sharded
+
+
+def _restore(run: _Run, ckpt: Path, log: TrainLog) -> _Progress:
+    """Model, optimiser, schedule and progress from ``ckpt``, refused when it was another run's."""
+    torch, out = run.torch, run.out
+    st = json.loads((ckpt / "state.json").read_text())
+    if st.get("total_steps") != run.total or st.get("global_batch") != run.gb or st.get("n_samples") != len(run.encoded):
+        raise ValueError(f"checkpoint in {out} was for {st.get('n_samples')} samples, global batch "
+                         f"{st.get('global_batch')}, {st.get('total_steps')} steps; this run has {len(run.encoded)}, "
+                         f"{run.gb}, {run.total}: resume with the same data and settings")
+    model_sd = torch.load(ckpt / "model_state.pt", map_location="cpu", weights_only=True)
+    optim_sd = torch.load(ckpt / "optimizer.pt", map_location="cpu", weights_only=False)
+    load_full_state(run.model, run.optimizer, model_sd, optim_sd)
+    run.scheduler.load_state_dict(torch.load(ckpt / "scheduler.pt", weights_only=False))
+    prog = _Progress(int(st["step"]), float(st["elapsed_s"]), int(st["tokens"]), int(st["samples"]),
+                     float(st.get("loss", float("nan"))))
+    if run.env.is_main:
+        log.truncate_after(prog.step)
+    _say(run.env, f"train: resumed from {ckpt} at step {prog.step}")
+    return prog
+
+
+def _run_steps(run: _Run, prog: _Progress, log: TrainLog, t0: float, progress: bool, tqdm: Any) -> None:
+    """Optimiser steps until the run's total, logging and checkpointing as configured."""
+    cfg, env = run.cfg, run.env
+    tokenizer = run.tokenizer
     pad_id = tokenizer.pad_token_id if tokenizer.pad_token_id is not None else tokenizer.eos_token_id
-    autocast = precision == "bf16" and not sharded
+    autocast = run.precision == "bf16" and not run.sharded
     cache: dict = {}
-    t0 = time.perf_counter()
-    window_t, window_tok, last_loss = t0, 0, resumed_loss  # a finished run resumed only re-exports
-    bar = tqdm(total=total, initial=step, disable=not (progress and env.is_main), desc="train", unit="step",
+    window_t, window_tok = t0, 0
+    bar = tqdm(total=run.total, initial=prog.step, disable=not (progress and env.is_main), desc="train", unit="step",
                dynamic_ncols=True)
-    base_state = {"total_steps": total, "global_batch": gb, "n_samples": len(encoded), "world": env.world,
+    base_state = {"total_steps": run.total, "global_batch": run.gb, "n_samples": len(run.encoded), "world": env.world,
                   "config": cfg.as_dict()}
     try:
-        while step < total:
-            plan = B.step_at(step, lengths, global_micro, cfg.grad_accum, cfg.seed, cfg.group_by_length, cache,
+        while prog.step < run.total:
+            plan = B.step_at(prog.step, run.lengths, run.global_micro, cfg.grad_accum, cfg.seed, cfg.group_by_length, cache,
                              cfg.curriculum)
-            n_answer = sum(encoded[i].answer_tokens for micro in plan for i in micro)
-            n_tokens = sum(lengths[i] for micro in plan for i in micro)
-            local_sum = 0.0
-            for k, micro in enumerate(plan):
-                idx = B.rank_slice(micro, env.rank, cfg.micro_batch)
-                ids, labels, mask = _collate(encoded, idx, pad_id, env.device)
-                if sharded:
-                    model.set_requires_gradient_sync(k == len(plan) - 1)
-                with torch.autocast("cuda", dtype=torch.bfloat16, enabled=autocast):
-                    logits = model(input_ids=ids, attention_mask=mask).logits
-                loss_sum = torch.nn.functional.cross_entropy(
-                    logits[:, :-1].float().reshape(-1, logits.shape[-1]), labels[:, 1:].reshape(-1),
-                    ignore_index=IGNORE_INDEX, reduction="sum")
-                (loss_sum * (env.world / n_answer)).backward()
-                local_sum += float(loss_sum.detach())
-            grad_norm = torch.nn.utils.clip_grad_norm_([p for p in model.parameters() if p.requires_grad],
-                                                       cfg.max_grad_norm)
-            grad_norm = float(grad_norm.full_tensor() if hasattr(grad_norm, "full_tensor") else grad_norm)
-            optimizer.step()
-            scheduler.step()
-            optimizer.zero_grad(set_to_none=True)
-            (total_sum,) = all_reduce_sum([local_sum], env)
-            last_loss = total_sum / n_answer
-            if not math.isfinite(last_loss):
-                raise FloatingPointError(f"loss became {last_loss} at step {step + 1}; lower the lr")
-            step += 1
-            tokens_seen += n_tokens
-            samples_seen += sum(len(m) for m in plan)
+            n_answer = sum(run.encoded[i].answer_tokens for micro in plan for i in micro)
+            n_tokens = sum(run.lengths[i] for micro in plan for i in micro)
+            prog.loss, grad_norm = _optimiser_step(run, plan, n_answer, pad_id, autocast)
+            if not math.isfinite(prog.loss):
+                raise FloatingPointError(f"loss became {prog.loss} at step {prog.step + 1}; lower the lr")
+            prog.step += 1
+            prog.tokens += n_tokens
+            prog.samples += sum(len(m) for m in plan)
             window_tok += n_tokens
             now = time.perf_counter()
-            elapsed = elapsed_before + now - t0
-            tok_s = tokens_seen / max(elapsed, 1e-9)
-            bar.set_postfix(loss=f"{last_loss:.4f}", tok_s=f"{window_tok / max(now - window_t, 1e-9):,.0f}")
+            elapsed = prog.elapsed_before + now - t0
+            tok_s = prog.tokens / max(elapsed, 1e-9)
+            bar.set_postfix(loss=f"{prog.loss:.4f}", tok_s=f"{window_tok / max(now - window_t, 1e-9):,.0f}")
             bar.update(1)
-            if env.is_main and (step % cfg.log_every == 0 or step == total or step == 1):
-                log.append({"step": step, "epoch": step / per_epoch, "loss": last_loss,
-                            "lr": scheduler.get_last_lr()[0], "grad_norm": grad_norm, "tokens": tokens_seen,
-                            "answer_tokens": n_answer, "samples": samples_seen, "elapsed_s": round(elapsed, 3),
-                            "tokens_per_s": round(tok_s, 1), "samples_per_s": round(samples_seen / max(elapsed, 1e-9), 3)})
+            step = prog.step
+            if env.is_main and (step % cfg.log_every == 0 or step == run.total or step == 1):
+                log.append({"step": step, "epoch": step / run.per_epoch, "loss": prog.loss,
+                            "lr": run.scheduler.get_last_lr()[0], "grad_norm": grad_norm, "tokens": prog.tokens,
+                            "answer_tokens": n_answer, "samples": prog.samples, "elapsed_s": round(elapsed, 3),
+                            "tokens_per_s": round(tok_s, 1), "samples_per_s": round(prog.samples / max(elapsed, 1e-9), 3)})
                 window_t, window_tok = now, 0
-            if step % cfg.save_every == 0 or step == total:
-                _save_checkpoint(out, model, optimizer, scheduler, tokenizer,
-                                 {**base_state, "step": step, "elapsed_s": elapsed, "tokens": tokens_seen,
-                                  "samples": samples_seen, "loss": last_loss}, env)
+            if step % cfg.save_every == 0 or step == run.total:
+                _save_checkpoint(run.out, run.model, run.optimizer, run.scheduler, tokenizer,
+                                 {**base_state, "step": step, "elapsed_s": elapsed, "tokens": prog.tokens,
+                                  "samples": prog.samples, "loss": prog.loss}, env)
     finally:
         bar.close()
-    _export(out, model, optimizer, tokenizer, cfg, env)
-    elapsed = elapsed_before + time.perf_counter() - t0
-    result = RunResult(out, step, last_loss, tokens_seen / max(elapsed, 1e-9), samples_seen / max(elapsed, 1e-9), gb, memory)
+
+
+def _optimiser_step(run: _Run, plan: list[list[int]], n_answer: int, pad_id: int, autocast: bool) -> tuple[float, float]:
+    """One optimiser step over the step's micro-batches: (the global mean answer-token loss, the gradient norm)."""
+    torch, model, env, cfg = run.torch, run.model, run.env, run.cfg
+    local_sum = 0.0
+    for k, micro in enumerate(plan):
+        idx = B.rank_slice(micro, env.rank, cfg.micro_batch)
+        ids, labels, mask = _collate(run.encoded, idx, pad_id, env.device)
+        if run.sharded:
+            model.set_requires_gradient_sync(k == len(plan) - 1)
+        with torch.autocast("cuda", dtype=torch.bfloat16, enabled=autocast):
+            logits = model(input_ids=ids, attention_mask=mask).logits
+        loss_sum = torch.nn.functional.cross_entropy(
+            logits[:, :-1].float().reshape(-1, logits.shape[-1]), labels[:, 1:].reshape(-1),
+            ignore_index=IGNORE_INDEX, reduction="sum")
+        (loss_sum * (env.world / n_answer)).backward()
+        local_sum += float(loss_sum.detach())
+    grad_norm = torch.nn.utils.clip_grad_norm_([p for p in model.parameters() if p.requires_grad],
+                                               cfg.max_grad_norm)
+    grad_norm = float(grad_norm.full_tensor() if hasattr(grad_norm, "full_tensor") else grad_norm)
+    run.optimizer.step()
+    run.scheduler.step()
+    run.optimizer.zero_grad(set_to_none=True)
+    (total_sum,) = all_reduce_sum([local_sum], env)
+    return total_sum / n_answer, grad_norm
+
+
+def _finish(run: _Run, prog: _Progress, log: TrainLog, t0: float, data: str | Path, model_dir: str | Path | None) -> RunResult:
+    """The run's result, and (main process) its summary, loss plot and last line."""
+    cfg, env, out = run.cfg, run.env, run.out
+    elapsed = prog.elapsed_before + time.perf_counter() - t0
+    result = RunResult(out, prog.step, prog.loss, prog.tokens / max(elapsed, 1e-9), prog.samples / max(elapsed, 1e-9), run.gb,
+                       run.memory)
     if env.is_main:
-        log.write_summary({"steps": step, "final_loss": last_loss, "elapsed_s": elapsed,
+        log.write_summary({"steps": prog.step, "final_loss": prog.loss, "elapsed_s": elapsed,
                            "tokens_per_s": result.tokens_per_s, "samples_per_s": result.samples_per_s,
-                           "global_batch": gb, "micro_batch": cfg.micro_batch, "grad_accum": cfg.grad_accum,
-                           "world": env.world, "precision": precision, "sharded": sharded, "device": env.device,
-                           "n_samples": len(encoded), "memory": memory, "config": cfg.as_dict(),
+                           "global_batch": run.gb, "micro_batch": cfg.micro_batch, "grad_accum": cfg.grad_accum,
+                           "world": env.world, "precision": run.precision, "sharded": run.sharded, "device": env.device,
+                           "n_samples": len(run.encoded), "memory": run.memory, "config": cfg.as_dict(),
                            "data": str(data), "base_model": str(model_dir) if model_dir else "from scratch"})
         log.plot(f"skypilot train: {out.name}")
-        _say(env, f"train: done, {step} steps, loss {last_loss:.4f}, {result.tokens_per_s:,.0f} tokens/s, "
+        _say(env, f"train: done, {prog.step} steps, loss {prog.loss:.4f}, {result.tokens_per_s:,.0f} tokens/s, "
                   f"{result.samples_per_s:.2f} samples/s; model in {out}")
     return result
