@@ -33,6 +33,7 @@ from typing import Any
 
 import rclpy
 import rclpy.exceptions
+from rclpy.exceptions import InvalidHandle
 from rclpy.executors import ExternalShutdownException, ShutdownException, SingleThreadedExecutor, TimeoutException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -151,11 +152,16 @@ class _LockStep:
     QoS), numbered by a global publish counter. ``drain`` waits until every announced delivery
     has arrived, then runs the queued callback with the lowest (publish number, subscription
     rank), and repeats: the cascade of one input runs in the same order on every replay,
-    whatever DDS's threads and the machine's load do."""
+    whatever DDS's threads and the machine's load do. Timers (sim time: a /clock delivery is
+    what makes them due) are taken here too, right after each callback of their node, and
+    queued behind that callback's deliveries; left to the executor, which of three nodes' 1 s
+    health timers ran first depended on when it happened to look."""
 
     def __init__(self, nodes: list[Node], arrival_timeout_s: float = 10.0) -> None:
         self.arrival_timeout_s = arrival_timeout_s
         self._seq = itertools.count()
+        self._nodes = list(nodes)
+        self._node_of: list[int] = [i for i, n in enumerate(nodes) for _ in n.subscriptions]
         self._subs = [sub for n in nodes for sub in n.subscriptions]
         self._expected: list[deque[int]] = [deque() for _ in self._subs]
         self._queue: list[tuple[int, int, int, Callable[..., Any], tuple]] = []
@@ -192,6 +198,25 @@ class _LockStep:
             publish(msg)
         return announced
 
+    def _take_due_timers(self, node_index: int, seq: int) -> None:
+        """Queue the node's timers that are due now (as the executor would take them), in the
+        order the node created them, behind everything numbered ``seq``."""
+        base = len(self._subs) + node_index * 10_000  # timer ranks come after every subscription's
+        for t_index, tmr in enumerate(list(self._nodes[node_index].timers)):
+            try:
+                with tmr.handle:
+                    if not tmr.handle.is_timer_ready():
+                        continue
+                    tmr.handle.call_timer()
+            except InvalidHandle:  # destroyed meanwhile (the planner's one-shot instruction timer)
+                continue
+            heapq.heappush(self._queue, (seq, base + t_index, next(self._tie), tmr.callback, ()))
+
+    def _node_index(self, rank: int) -> int:
+        if rank < len(self._subs):
+            return self._node_of[rank]
+        return (rank - len(self._subs)) // 10_000
+
     def _pending(self) -> int:
         return sum(len(e) for e in self._expected)
 
@@ -211,8 +236,9 @@ class _LockStep:
         while True:
             self._await_arrivals(executor)
             if self._queue:
-                _seq, _rank, _tie, callback, args = heapq.heappop(self._queue)
+                seq, rank, _tie, callback, args = heapq.heappop(self._queue)
                 callback(*args)
+                self._take_due_timers(self._node_index(rank), seq)
                 continue
             if not _run_one(executor, quiet_s):
                 return

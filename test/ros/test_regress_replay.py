@@ -109,16 +109,16 @@ def test_a_bag_without_the_inputs_names_the_missing_topics(short_bag, tmp_path, 
 
 def _replayed(bag: Path) -> list[tuple]:
     """A replayed bag's messages as (topic, stamp, content): everything but the planner's own
-    wall-clock figure (planning_latency_s) and /diagnostics (which carries it too)."""
+    wall-clock figure (planning_latency_s), and of /diagnostics (which carries it too) who spoke."""
     from skypilot.bags import read_bag, skypilot_typestore
 
     store = skypilot_typestore()
     out = []
     for m in read_bag(bag):
-        if m.topic == "/diagnostics":
-            continue
         raw = m.raw
-        if m.msgtype == "skypilot_msgs/msg/PathPlan":
+        if m.topic == "/diagnostics":
+            raw = ",".join(s.name for s in m.decode(store).status).encode()
+        elif m.msgtype == "skypilot_msgs/msg/PathPlan":
             msg = m.decode(store)
             msg.planning_latency_s = 0.0
             raw = store.serialize_cdr(msg, m.msgtype)
@@ -129,7 +129,8 @@ def _replayed(bag: Path) -> list[tuple]:
 def test_replay_is_counted_lock_step_the_same_bag_twice_even_with_no_quiet_period(first_6_s, tmp_path):
     # lock-step counts deliveries instead of waiting for a quiet moment: with no quiet period
     # at all (a timed drain would publish the next scan before DDS delivered the pose) the
-    # replay writes the same messages, stamps and order as with one
+    # replay writes the same messages, stamps and order as with one; the nodes' 1 s timers
+    # (diagnostics, occupancy) run in the same order too
     from skypilot.bags import read_bag_config
     from skypilot.regress.streams import OUTPUT_TIMES_KEY
 
@@ -141,7 +142,8 @@ def test_replay_is_counted_lock_step_the_same_bag_twice_even_with_no_quiet_perio
         runs.append(_replayed(tmp_path / f"r{i}"))
     assert runs[0] == runs[1]
     poses = [r for r in runs[0] if r[0] == "/skypilot/pose"]
-    assert len(poses) >= 100 and {r[0] for r in runs[0]} >= {"/skypilot/coverage_map", "/skypilot/path_plan"}
+    assert len(poses) >= 100 and {r[0] for r in runs[0]} >= {"/skypilot/coverage_map", "/skypilot/path_plan",
+                                                             "/skypilot/occupancy", "/diagnostics"}
     # the wall-clock output times (latencies) are kept beside the deterministic stamps
     times = read_bag_config(tmp_path / "r0")[OUTPUT_TIMES_KEY]
     assert len(times["/skypilot/pose"]) == len(poses)
