@@ -159,101 +159,121 @@ class LoopbackServer:
         return Reply(str(self.responder(messages)))
 
     def _handler_class(self) -> type[BaseHTTPRequestHandler]:
-        server = self
+        return type("Handler", (_Handler,), {"loopback": self})
 
-        class Handler(BaseHTTPRequestHandler):
-            protocol_version = "HTTP/1.1"  # keep-alive, as real servers; every answer has a Content-Length
 
-            def log_message(self, fmt: str, *args: Any) -> None:  # quiet: tests read stats, not logs
-                pass
+class _Handler(BaseHTTPRequestHandler):
+    """The chat-completions routes; ``_handler_class`` binds a subclass to its LoopbackServer."""
 
-            def _send(self, status: int, payload: Any, headers: dict[str, str] | None = None,
-                      raw: bytes | None = None) -> None:
-                data = raw if raw is not None else json.dumps(payload).encode("utf-8")
-                try:
-                    self.send_response(status)
-                    self.send_header("Content-Type", "application/json")
-                    self.send_header("Content-Length", str(len(data)))
-                    for k, v in (headers or {}).items():
-                        self.send_header(k, v)
-                    self.end_headers()
-                    self.wfile.write(data)
-                except (BrokenPipeError, ConnectionResetError):  # the client gave up (timeout)
-                    pass
+    loopback: LoopbackServer  # set on the per-server subclass
+    protocol_version = "HTTP/1.1"  # keep-alive, as real servers; every answer has a Content-Length
 
-            def _error(self, status: int, message: str, param: str | None = None,
-                       headers: dict[str, str] | None = None) -> None:
-                self._send(status, {"error": {"message": message, "type": _ERROR_TYPES.get(status, "error"),
-                                              "param": param, "code": None}}, headers)
+    def log_message(self, fmt: str, *args: Any) -> None:  # quiet: tests read stats, not logs
+        pass
 
-            def _authorised(self) -> bool:
-                if server.api_key is None:
-                    return True
-                if self.headers.get("Authorization", "") == f"Bearer {server.api_key}":
-                    return True
-                self._error(401, "Incorrect API key provided.")
-                return False
+    def _send(self, status: int, payload: Any, headers: dict[str, str] | None = None,
+              raw: bytes | None = None) -> None:
+        data = raw if raw is not None else json.dumps(payload).encode("utf-8")
+        try:
+            self.send_response(status)
+            self.send_header("Content-Type", "application/json")
+            self.send_header("Content-Length", str(len(data)))
+            for k, v in (headers or {}).items():
+                self.send_header(k, v)
+            self.end_headers()
+            self.wfile.write(data)
+        except (BrokenPipeError, ConnectionResetError):  # the client gave up (timeout)
+            pass
 
-            def do_GET(self) -> None:  # noqa: N802 (http.server's naming)
-                if self.path.rstrip("/") != "/v1/models":
-                    return self._error(404, f"no route GET {self.path}")
-                if self._authorised():
-                    self._send(200, {"object": "list", "data": [
-                        {"id": server.model, "object": "model", "created": 0, "owned_by": "skypilot"}]})
+    def _error(self, status: int, message: str, param: str | None = None,
+               headers: dict[str, str] | None = None) -> None:
+        self._send(status, {"error": {"message": message, "type": _ERROR_TYPES.get(status, "error"),
+                                      "param": param, "code": None}}, headers)
 
-            def do_POST(self) -> None:  # noqa: N802
-                length = int(self.headers.get("Content-Length") or 0)
-                raw_body = self.rfile.read(length) if length else b""
-                if self.path.rstrip("/") != "/v1/chat/completions":
-                    return self._error(404, f"no route POST {self.path}")
-                if not self._authorised():
-                    return
-                try:
-                    body = json.loads(raw_body)
-                except ValueError:
-                    return self._error(400, "request body is not JSON")
-                msgs = body.get("messages") if isinstance(body, dict) else None
-                if not isinstance(msgs, list) or not msgs or not all(
-                        isinstance(m, dict) and isinstance(m.get("role"), str) and isinstance(m.get("content"), str)
-                        for m in msgs):
-                    return self._error(400, "'messages' must be a non-empty list of {role, content}", "messages")
-                with server._lock:
-                    server.stats.requests += 1
-                    server.stats.bodies.append(body)
-                try:
-                    reply = server._next_reply(msgs, body)
-                except Exception as exc:  # a broken responder is a 500, as on a real server
-                    reply = Reply(status=500, text=f"{type(exc).__name__}: {exc}")
-                if reply.delay_s and server._stop.wait(reply.delay_s):
-                    return
-                if reply.status != 200:
-                    with server._lock:
-                        server.stats.faults += 1
-                    hdr = {"Retry-After": f"{reply.retry_after:g}"} if reply.retry_after is not None else None
-                    return self._error(reply.status, reply.text or f"scripted HTTP {reply.status}", headers=hdr)
-                if reply.raw is not None:
-                    with server._lock:
-                        server.stats.faults += 1
-                    return self._send(200, None, raw=reply.raw)
-                pt = reply.prompt_tokens if reply.prompt_tokens is not None else sum(
-                    server.count(m["content"]) + 4 for m in msgs)
-                ct = reply.completion_tokens if reply.completion_tokens is not None else server.count(reply.text)
-                with server._lock:
-                    server.stats.completions += 1
-                    server.stats.prompt_tokens += pt
-                    server.stats.completion_tokens += ct
-                payload: dict[str, Any] = {
-                    "id": f"chatcmpl-{uuid.uuid4().hex[:24]}", "object": "chat.completion",
-                    "created": int(time.time()), "model": str(body.get("model") or server.model),
-                    "system_fingerprint": None,
-                    "choices": [{"index": 0, "message": {"role": "assistant", "content": reply.text},
-                                 "logprobs": None, "finish_reason": reply.finish_reason}],
-                }
-                if reply.usage:
-                    payload["usage"] = {"prompt_tokens": pt, "completion_tokens": ct, "total_tokens": pt + ct}
-                self._send(200, payload)
+    def _authorised(self) -> bool:
+        if self.loopback.api_key is None:
+            return True
+        if self.headers.get("Authorization", "") == f"Bearer {self.loopback.api_key}":
+            return True
+        self._error(401, "Incorrect API key provided.")
+        return False
 
-        return Handler
+    def do_GET(self) -> None:  # noqa: N802 (http.server's naming)
+        if self.path.rstrip("/") != "/v1/models":
+            return self._error(404, f"no route GET {self.path}")
+        if self._authorised():
+            self._send(200, {"object": "list", "data": [
+                {"id": self.loopback.model, "object": "model", "created": 0, "owned_by": "skypilot"}]})
+
+    def do_POST(self) -> None:  # noqa: N802
+        request = self._read_chat_request()
+        if request is None:
+            return
+        msgs, body = request
+        lb = self.loopback
+        with lb._lock:
+            lb.stats.requests += 1
+            lb.stats.bodies.append(body)
+        try:
+            reply = lb._next_reply(msgs, body)
+        except Exception as exc:  # a broken responder is a 500, as on a real server
+            reply = Reply(status=500, text=f"{type(exc).__name__}: {exc}")
+        if reply.delay_s and lb._stop.wait(reply.delay_s):
+            return
+        if reply.status != 200:
+            with lb._lock:
+                lb.stats.faults += 1
+            hdr = {"Retry-After": f"{reply.retry_after:g}"} if reply.retry_after is not None else None
+            return self._error(reply.status, reply.text or f"scripted HTTP {reply.status}", headers=hdr)
+        if reply.raw is not None:
+            with lb._lock:
+                lb.stats.faults += 1
+            return self._send(200, None, raw=reply.raw)
+        self._send(200, self._completion(reply, msgs, body))
+
+    def _read_chat_request(self) -> tuple[list[dict[str, str]], dict[str, Any]] | None:
+        """(messages, body) of a well-formed, authorised chat-completions request; None once an
+        error answer (404, 401, 400) has been sent."""
+        length = int(self.headers.get("Content-Length") or 0)
+        raw_body = self.rfile.read(length) if length else b""
+        if self.path.rstrip("/") != "/v1/chat/completions":
+            self._error(404, f"no route POST {self.path}")
+            return None
+        if not self._authorised():
+            return None
+        try:
+            body = json.loads(raw_body)
+        except ValueError:
+            self._error(400, "request body is not JSON")
+            return None
+        msgs = body.get("messages") if isinstance(body, dict) else None
+        if not isinstance(msgs, list) or not msgs or not all(
+                isinstance(m, dict) and isinstance(m.get("role"), str) and isinstance(m.get("content"), str)
+                for m in msgs):
+            self._error(400, "'messages' must be a non-empty list of {role, content}", "messages")
+            return None
+        return msgs, body
+
+    def _completion(self, reply: Reply, msgs: list[dict[str, str]], body: dict[str, Any]) -> dict[str, Any]:
+        """The ``chat.completion`` object of a text reply, its tokens counted into the stats."""
+        lb = self.loopback
+        pt = reply.prompt_tokens if reply.prompt_tokens is not None else sum(
+            lb.count(m["content"]) + 4 for m in msgs)
+        ct = reply.completion_tokens if reply.completion_tokens is not None else lb.count(reply.text)
+        with lb._lock:
+            lb.stats.completions += 1
+            lb.stats.prompt_tokens += pt
+            lb.stats.completion_tokens += ct
+        payload: dict[str, Any] = {
+            "id": f"chatcmpl-{uuid.uuid4().hex[:24]}", "object": "chat.completion",
+            "created": int(time.time()), "model": str(body.get("model") or lb.model),
+            "system_fingerprint": None,
+            "choices": [{"index": 0, "message": {"role": "assistant", "content": reply.text},
+                         "logprobs": None, "finish_reason": reply.finish_reason}],
+        }
+        if reply.usage:
+            payload["usage"] = {"prompt_tokens": pt, "completion_tokens": ct, "total_tokens": pt + ct}
+        return payload
 
 
 def main(argv: list[str] | None = None) -> int:
