@@ -7,76 +7,76 @@ rosbag2_bagfile_information:
       ".....###..", "..........", ".#........", ".##....##.", ".........."], "width":
       10, "yaml": "config/maps/sample_field.yaml"}, "mission": {"instruction": "cover
       the whole field, never enter the no-fly zone at (6, 1)", "model_dir": "", "no_fly":
-      [], "planner": "mission", "speed_m_s": 2.0, "start": [0, 0], "time_scale": 2.0},
-      "nodes": {"coverage_mapper": {"allow_clearing_prior": false, "clear_free_fraction":
-      0.8, "frame_id": "map", "free_thresh": 0.35, "hysteresis_m": 0.2, "map_yaml":
-      "config/maps/sample_field.yaml", "max_cells": 262144, "max_cells_per_side":
-      1024, "max_memory_mb": 1024.0, "max_pose_outside_m": 10.0, "max_scan_pose_skew_s":
-      0.005, "min_occupied_pixels": 3, "no_return_clears": true, "occupancy_publish_period_s":
-      1.0, "occupancy_resolution_m": 0.25, "occupied_thresh": 0.65, "p_hit": 0.7,
-      "p_max": 0.97, "p_min": 0.12, "p_miss": 0.4, "publish_period_s": 1.0, "scan_topic":
-      "/skypilot/scan", "start_type_description_service": true, "vehicle_pose_topic":
+      [], "planner": "mission", "search_nodes": 40000, "speed_m_s": 2.0, "start":
+      [0, 0], "time_scale": 2.0}, "nodes": {"coverage_mapper": {"allow_clearing_prior":
+      false, "clear_free_fraction": 0.8, "frame_id": "map", "free_thresh": 0.35, "hit_splat":
+      false, "hysteresis_m": 0.2, "map_yaml": "config/maps/sample_field.yaml", "max_cells":
+      262144, "max_cells_per_side": 1024, "max_memory_mb": 1024.0, "max_pose_outside_m":
+      10.0, "max_scan_pose_skew_s": 0.005, "min_occupied_pixels": 3, "no_return_clears":
+      true, "occupancy_publish_period_s": 1.0, "occupancy_resolution_m": 0.25, "occupied_thresh":
+      0.65, "p_hit": 0.7, "p_max": 0.97, "p_min": 0.12, "p_miss": 0.4, "publish_period_s":
+      1.0, "scan_topic": "scan", "start_type_description_service": true, "vehicle_pose_topic":
       ""}, "mavlink_bridge": {"acceptance_radius_m": 0.3, "altitude_m": 0.8, "auto_start":
-      false, "breach_margin_m": 1.0, "command_retries": 3, "command_timeout_s": 1.5,
-      "compid": 191, "field_height": 10, "field_width": 10, "frame_id": "map", "grid_origin_x":
-      0.0, "grid_origin_y": 0.0, "heartbeat_hz": 1.0, "hold_s": 0.0, "land_after_breach_s":
-      5.0, "link_mode": "offboard", "link_timeout_s": 3.0, "lock_telemetry_messages":
-      3, "lock_window_s": 2.0, "max_altitude_m": 3.0, "max_plan_cells": 500, "max_plan_points":
-      2000, "max_speed_m_s": 4.0, "min_altitude_m": 0.5, "mission_initial_timeout_s":
-      1.5, "mission_item_timeout_s": 0.25, "mission_retries": 5, "offboard_rate_hz":
-      20.0, "offboard_warmup_s": 1.5, "origin_lat": 47.397742, "origin_lon": 8.545594,
-      "param_check": "warn", "plan_input": "path_plan", "plan_margin_m": 0.5, "pose_rate_hz":
-      20.0, "reconnect_interval_s": 1.0, "replan_retry_s": 1.0, "replan_service":
-      "/skypilot/plan", "resolution": 2.0, "signing_key_file": "", "start_type_description_service":
-      true, "state_rate_hz": 10.0, "sysid": 1, "target_system": 0, "url": "udpout:127.0.0.1:60315",
-      "verify_upload": true, "watchdog_s": 3.0}, "planner": {"altitude_m": 0.8, "c1":
-      1.0, "c2": 0.0, "c3": 1.0, "dr_budget": -1.0, "edge_margin_m": 0.5, "frame_id":
-      "map", "horizon": 0, "instruction": "", "instruction_min_interval_s": 0.1, "instruction_parser":
-      "rules", "llm_api_key_env": "OPENAI_API_KEY", "llm_backend": "openai", "llm_base_url":
-      "http://127.0.0.1:8000/v1", "llm_cache_dir": "", "llm_device": "", "llm_extra_body":
-      "", "llm_max_tokens": 512, "llm_model": "", "llm_retries": 1, "llm_timeout_s":
-      20.0, "max_cells": 262144, "max_cells_per_side": 1024, "max_memory_mb": 1024.0,
-      "model_dir": "", "no_fly_cells": [-1, -1], "planner": "mission", "replan_on_cell_change":
-      true, "replan_when_on_course": false, "start_type_description_service": true},
-      "radar_localizer": {"altitude_m": 0.8, "frame_id": "map", "initial_x": 1.0,
-      "initial_y": 1.0, "map_update_topic": "/skypilot/coverage_map", "max_attitude_skew_s":
-      0.15, "max_cells": 262144, "max_cells_per_side": 1024, "max_jump_m": 1.5, "max_memory_mb":
-      1024.0, "max_rmse_m": 0.25, "max_speed_m_s": 4.0, "max_unmapped_ratio": 0.6,
-      "min_beams": 8, "min_inlier_ratio": 0.8, "occupied_thresh": 65, "prior_topic":
-      "/skypilot/vehicle_pose", "search_radius_m": 0.5, "start_type_description_service":
-      true, "unmapped_m": 0.5}, "radar_sim": {"beams": 72, "dropout": 0.02, "map_yaml":
-      "config/maps/sample_field.yaml", "max_cells": 262144, "max_cells_per_side":
-      1024, "max_memory_mb": 1024.0, "noise_std_m": 0.02, "range_max": 20.0, "rate_hz":
-      20.0, "seed": 0, "start_type_description_service": true, "truth_map_yaml": "",
-      "unmapped_cells": [-1, -1]}}, "topics": {"/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
-      "/initialpose": "geometry_msgs/msg/PoseWithCovarianceStamped", "/skypilot/attitude":
-      "geometry_msgs/msg/QuaternionStamped", "/skypilot/coverage_grid": "nav_msgs/msg/OccupancyGrid",
-      "/skypilot/coverage_map": "skypilot_msgs/msg/CoverageMap", "/skypilot/instruction":
-      "std_msgs/msg/String", "/skypilot/map": "nav_msgs/msg/OccupancyGrid", "/skypilot/mission_spec":
-      "std_msgs/msg/String", "/skypilot/occupancy": "nav_msgs/msg/OccupancyGrid",
+      false, "autostart": true, "breach_margin_m": 1.0, "command_retries": 3, "command_timeout_s":
+      1.5, "compid": 191, "configure_timeout_s": 10.0, "field_height": 10, "field_width":
+      10, "frame_id": "map", "grid_origin_x": 0.0, "grid_origin_y": 0.0, "heartbeat_hz":
+      1.0, "hold_s": 0.0, "land_after_breach_s": 5.0, "link_mode": "offboard", "link_timeout_s":
+      3.0, "lock_telemetry_messages": 3, "lock_window_s": 2.0, "max_altitude_m": 3.0,
+      "max_plan_cells": 500, "max_plan_points": 2000, "max_speed_m_s": 4.0, "min_altitude_m":
+      0.5, "mission_initial_timeout_s": 1.5, "mission_item_timeout_s": 0.25, "mission_retries":
+      5, "offboard_rate_hz": 20.0, "offboard_warmup_s": 1.5, "origin_lat": 47.397742,
+      "origin_lon": 8.545594, "param_check": "warn", "plan_input": "path_plan", "plan_margin_m":
+      0.5, "pose_rate_hz": 20.0, "reconnect_interval_s": 1.0, "replan_retry_s": 1.0,
+      "replan_service": "plan", "resolution": 2.0, "signing_key_file": "", "start_type_description_service":
+      true, "state_rate_hz": 10.0, "sysid": 1, "target_system": 0, "url": "udpout:127.0.0.1:34903",
+      "verify_upload": true, "watchdog_s": 3.0}, "planner": {"altitude_m": 0.8, "background_planning":
+      "auto", "c1": 1.0, "c2": 0.0, "c3": 1.0, "dr_budget": -1.0, "edge_margin_m":
+      0.5, "frame_id": "map", "horizon": 0, "instruction": "", "instruction_min_interval_s":
+      0.1, "instruction_parser": "rules", "llm_api_key_env": "OPENAI_API_KEY", "llm_backend":
+      "openai", "llm_base_url": "http://127.0.0.1:8000/v1", "llm_cache_dir": "", "llm_device":
+      "", "llm_extra_body": "", "llm_max_tokens": 512, "llm_model": "", "llm_retries":
+      1, "llm_samples": 8, "llm_timeout_s": 20.0, "max_cells": 262144, "max_cells_per_side":
+      1024, "max_memory_mb": 1024.0, "model_dir": "", "no_fly_cells": [-1, -1], "planner":
+      "mission", "replan_on_cell_change": true, "replan_when_on_course": false, "search_nodes":
+      40000, "start_type_description_service": true}, "radar_localizer": {"altitude_m":
+      0.8, "frame_id": "map", "initial_x": 1.0, "initial_y": 1.0, "map_update_topic":
+      "coverage_map", "max_attitude_skew_s": 0.15, "max_cells": 262144, "max_cells_per_side":
+      1024, "max_jump_m": 1.5, "max_memory_mb": 1024.0, "max_rmse_m": 0.25, "max_speed_m_s":
+      4.0, "max_unmapped_ratio": 0.6, "min_beams": 8, "min_inlier_ratio": 0.8, "occupied_thresh":
+      65, "prior_history_s": 2.0, "prior_topic": "vehicle_pose", "search_radius_m":
+      0.5, "start_type_description_service": true, "unmapped_m": 0.5}, "radar_sim":
+      {"beams": 72, "dropout": 0.02, "map_yaml": "config/maps/sample_field.yaml",
+      "max_cells": 262144, "max_cells_per_side": 1024, "max_memory_mb": 1024.0, "noise_std_m":
+      0.02, "range_max": 20.0, "rate_hz": 20.0, "seed": 0, "start_type_description_service":
+      true, "truth_map_yaml": "", "unmapped_cells": [-1, -1]}}, "topics": {"/diagnostics":
+      "diagnostic_msgs/msg/DiagnosticArray", "/initialpose": "geometry_msgs/msg/PoseWithCovarianceStamped",
+      "/skypilot/attitude": "geometry_msgs/msg/QuaternionStamped", "/skypilot/coverage_grid":
+      "nav_msgs/msg/OccupancyGrid", "/skypilot/coverage_map": "skypilot_msgs/msg/CoverageMap",
+      "/skypilot/instruction": "std_msgs/msg/String", "/skypilot/map": "nav_msgs/msg/OccupancyGrid",
+      "/skypilot/mission_spec": "std_msgs/msg/String", "/skypilot/occupancy": "nav_msgs/msg/OccupancyGrid",
       "/skypilot/path": "nav_msgs/msg/Path", "/skypilot/path_plan": "skypilot_msgs/msg/PathPlan",
       "/skypilot/pose": "geometry_msgs/msg/PoseWithCovarianceStamped", "/skypilot/scan":
       "sensor_msgs/msg/LaserScan", "/skypilot/vehicle_pose": "geometry_msgs/msg/PoseStamped",
       "/skypilot/vehicle_state": "skypilot_msgs/msg/VehicleState", "/skypilot/waypoint":
       "geometry_msgs/msg/PointStamped"}}'
   duration:
-    nanoseconds: 11991521909
+    nanoseconds: 11983003797
   files:
   - duration:
-      nanoseconds: 11991521909
-    message_count: 1196
+      nanoseconds: 11983003797
+    message_count: 1208
     path: demo_mission.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797442291545913082
-  message_count: 1196
+      nanoseconds_since_epoch: 1797455110323805135
+  message_count: 1208
   relative_file_paths:
   - demo_mission.mcap
   ros_distro: rosbags
   starting_time:
-    nanoseconds_since_epoch: 1797442291545913082
+    nanoseconds_since_epoch: 1797455110323805135
   storage_identifier: mcap
   topics_with_message_count:
-  - message_count: 21
+  - message_count: 22
     topic_metadata:
       name: /skypilot/coverage_grid
       offered_qos_profiles: []
@@ -84,7 +84,15 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/OccupancyGrid
       type_description_hash: 
         RIHS01_8d348150c12913a31ee0ec170fbf25089e4745d17035792a1ba94d6f0bc0cfc7
-  - message_count: 21
+  - message_count: 239
+    topic_metadata:
+      name: /skypilot/attitude
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: geometry_msgs/msg/QuaternionStamped
+      type_description_hash: 
+        RIHS01_381add86c6c3160644d228ca342182c7fd6c7fab11c7a85ad817a9cc22dbac6e
+  - message_count: 22
     topic_metadata:
       name: /skypilot/coverage_map
       offered_qos_profiles: []
@@ -92,22 +100,22 @@ rosbag2_bagfile_information:
       type: skypilot_msgs/msg/CoverageMap
       type_description_hash: 
         RIHS01_79a367551d844805bfa7b914dc78e2c2de5e6fc35747f4839fbc4fcf84039df3
-  - message_count: 1
+  - message_count: 239
     topic_metadata:
-      name: /skypilot/map
+      name: /skypilot/vehicle_pose
       offered_qos_profiles: []
       serialization_format: cdr
-      type: nav_msgs/msg/OccupancyGrid
+      type: geometry_msgs/msg/PoseStamped
       type_description_hash: 
-        RIHS01_8d348150c12913a31ee0ec170fbf25089e4745d17035792a1ba94d6f0bc0cfc7
-  - message_count: 121
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+  - message_count: 120
     topic_metadata:
       name: /skypilot/vehicle_state
       offered_qos_profiles: []
       serialization_format: cdr
       type: skypilot_msgs/msg/VehicleState
       type_description_hash: 
-        RIHS01_77a883e17c7e069fb489b3ae6df4ec2ae1b693351feb1b29a53b503a05e0efcc
+        RIHS01_a05cd6d2d1569a182eeb84caf6a470d837b8c19a4531616b9d5c247966bdc234
   - message_count: 1
     topic_metadata:
       name: /skypilot/instruction
@@ -124,23 +132,7 @@ rosbag2_bagfile_information:
       type: std_msgs/msg/String
       type_description_hash: 
         RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18
-  - message_count: 238
-    topic_metadata:
-      name: /skypilot/attitude
-      offered_qos_profiles: []
-      serialization_format: cdr
-      type: geometry_msgs/msg/QuaternionStamped
-      type_description_hash: 
-        RIHS01_381add86c6c3160644d228ca342182c7fd6c7fab11c7a85ad817a9cc22dbac6e
-  - message_count: 238
-    topic_metadata:
-      name: /skypilot/vehicle_pose
-      offered_qos_profiles: []
-      serialization_format: cdr
-      type: geometry_msgs/msg/PoseStamped
-      type_description_hash: 
-        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
-  - message_count: 236
+  - message_count: 240
     topic_metadata:
       name: /skypilot/scan
       offered_qos_profiles: []
@@ -148,7 +140,7 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/LaserScan
       type_description_hash: 
         RIHS01_64c191398013af96509d518dac71d5164f9382553fce5c1f8cca5be7924bd828
-  - message_count: 236
+  - message_count: 240
     topic_metadata:
       name: /skypilot/pose
       offered_qos_profiles: []
@@ -156,6 +148,14 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/PoseWithCovarianceStamped
       type_description_hash: 
         RIHS01_26432f9803e43727d3c8f668d1fdb3c630f548af631e2f4e31382371bfea3b6e
+  - message_count: 1
+    topic_metadata:
+      name: /skypilot/map
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: nav_msgs/msg/OccupancyGrid
+      type_description_hash: 
+        RIHS01_8d348150c12913a31ee0ec170fbf25089e4745d17035792a1ba94d6f0bc0cfc7
   - message_count: 1
     topic_metadata:
       name: /skypilot/path
@@ -172,7 +172,7 @@ rosbag2_bagfile_information:
       type: skypilot_msgs/msg/PathPlan
       type_description_hash: 
         RIHS01_49b2acf054d30e79dfc1773ad8f8a4c7894c0507500b85b0959ae8c117716969
-  - message_count: 20
+  - message_count: 21
     topic_metadata:
       name: /skypilot/waypoint
       offered_qos_profiles: []
