@@ -231,6 +231,21 @@ def test_64_by_64_quality_at_fixed_effort():
 
 
 @needs_native
+@pytest.mark.slow
+def test_64_by_64_scattered_30_at_fixed_effort():
+    # the hardest family: single-cell obstacles at 30 %. At 30 k kicks the walks are 9.5 %
+    # above the pendant bound on average (LKH-3 at 1 s: 7.0 %); the kernel before the rounds
+    # re-seeded from the flown walk's first visits (and LK chains) was 12.0 % above it
+    gaps = []
+    for ep in range(3):
+        grid, start, _ = scale_episode("scattered", 0.3, 64, ep)
+        w = grid_tour.covering_walk(grid_tour.grid_handle(grid), ~grid.obstacles, start, budget_s=60.0, kicks=30_000, seed=ep)
+        assert not validate_plan(grid, start, w.cells())
+        gaps.append(w.moves / lower_bound(grid, start)["best"] - 1)
+    assert float(np.mean(gaps)) < 0.11, gaps
+
+
+@needs_native
 def test_planning_session_replans_warm_on_a_large_field():
     # the planner node's path: PlanningSession("mission") -> MissionPlanner -> grounded -> large_grid
     from skypilot.session import PlanningSession
