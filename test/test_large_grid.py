@@ -136,7 +136,7 @@ def test_without_the_kernel_closure_or_a_clear_error(monkeypatch):
 def test_lower_bounds():
     open3 = GridMap(np.zeros((3, 3), dtype=bool))
     # from an edge middle (the minority colour, 4 of 9 cells): 2 * 5 - 1 = 9 moves at least
-    assert lower_bound(open3, (1, 0)) == {"free_minus_1": 8, "parity": 9, "leaf": 8, "pendant": 8, "best": 9}
+    assert lower_bound(open3, (1, 0)) == {"free_minus_1": 8, "parity": 9, "leaf": 8, "pendant": 8, "bridges": 8, "best": 9}
     assert lower_bound(open3, (0, 0))["best"] == 8  # a corner: a Hamiltonian path exists
     comb = np.ones((3, 7), dtype=bool)  # a spine (row 0) with four teeth (x = 0, 2, 4, 6 at row 1..2)
     comb[0, :] = False
@@ -145,7 +145,7 @@ def test_lower_bounds():
     lb = lower_bound(GridMap(comb), (3, 0))
     assert lb["leaf"] == 15 - 1 + 3  # 4 dead ends, one may be the walk's end
     # the comb is a tree: every edge twice except those on the way to the farthest cell (5 away)
-    assert lb["pendant"] == lb["best"] == 2 * 14 - 5
+    assert lb["pendant"] == lb["bridges"] == lb["best"] == 2 * 14 - 5
 
 
 def test_pendant_bound_counts_dead_end_corridors_and_never_passes_the_optimum():
@@ -165,9 +165,22 @@ def test_pendant_bound_counts_dead_end_corridors_and_never_passes_the_optimum():
         plan = ref.plan(grid, None, start)
         assert plan.extras["optimal"]
         lb = lower_bound(grid, start)
-        assert len(plan.cells) >= lb["best"], (seed, len(plan.cells), lb)
+        assert len(plan.cells) >= lb["best"] >= lb["bridges"], (seed, len(plan.cells), lb)
         tight += lb["pendant"] > lb["leaf"]
     assert tight >= 4  # the pendant bound is the tighter one on most of these fields
+
+
+def test_bridge_bound_counts_the_way_back_over_a_corridor():
+    obs = np.ones((2, 11), dtype=bool)  # 2 x 3 blocks A | C | B joined by one-cell corridors, the start in C
+    obs[:, 0:3] = obs[:, 4:7] = obs[:, 8:11] = False
+    obs[0, 3] = obs[0, 7] = False
+    grid = GridMap(obs)
+    lb = lower_bound(grid, (5, 0))
+    # no dead end (pendant = free - 1) and parity 20, but A or B is flown to and back over its
+    # corridor: 5 parts, the farthest 2 bridges away: 20 - 2 + 5 - 2
+    assert lb["pendant"] == 19 and lb["parity"] == 20 and lb["bridges"] == lb["best"] == 21
+    plan = make_planner("reference").plan(grid, None, (5, 0))
+    assert plan.extras["optimal"] and len(plan.cells) == 22
 
 
 @needs_native
@@ -282,3 +295,18 @@ def test_nothing_left_and_cut_off_cells():
     assert "270 free cell(s) cut off by the no-fly zone" in plan.explanation
     assert validate_plan(grid, (0, 0), plan.cells, wall) == [] and max(y for _, y in plan.cells) == 19
     assert len(set(plan.cells) | {(0, 0)}) == 600
+
+
+@needs_native
+def test_scale_effort_prints_moves_at_a_fixed_effort(capsys):
+    from skypilot.bench import scale_effort
+
+    assert scale_effort.main(["--sizes", "32", "--families", "scattered-0.3", "--episodes", "1", "--kicks", "300"]) == 0
+    row = capsys.readouterr().out.strip().splitlines()[-1]
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[:3] == ["32 x 32", "scattered 30 %", "300"]
+    grid, start, _ = scale_episode("scattered", 0.3, 32, 0)
+    assert float(cells[3]) >= lower_bound(grid, start)["best"] and cells[5].endswith("%")  # the LKH-3 cache has this field
+    with pytest.raises(SystemExit) as exc:
+        scale_effort.main(["--sizes", "x"])
+    assert exc.value.code == 2 and "--sizes takes integers" in capsys.readouterr().err

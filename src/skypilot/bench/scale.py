@@ -14,7 +14,7 @@ each colour as there are cells of it: L >= 2 B_s - 2 and L >= 2 B_o - 1, B_s cel
 start's colour, B_o of the other) and leaves (a dead-end cell that is neither the start nor the
 end is entered and left through its one neighbour, which is then visited once more per such
 leaf: L >= free - 1 + leaves - 1, the start not counted) and, tighter than leaves, pendant
-trees (``pendant_bound``). The bound is the largest of them.
+trees (``pendant_bound``) and bridges (``bridge_bound``). The bound is the largest of them.
 """
 
 from __future__ import annotations
@@ -72,7 +72,9 @@ def lower_bound(grid: GridMap, start: Cell) -> dict[str, int]:
     leaves = int((free & (deg == 1)).sum()) - int(deg[start[1], start[0]] == 1)
     leaf = n - 1 + max(0, leaves - 1)
     pendant = pendant_bound(free, start)
-    return {"free_minus_1": n - 1, "parity": parity, "leaf": leaf, "pendant": pendant, "best": max(n - 1, parity, leaf, pendant)}
+    bridges = bridge_bound(free, start)
+    return {"free_minus_1": n - 1, "parity": parity, "leaf": leaf, "pendant": pendant, "bridges": bridges,
+            "best": max(n - 1, parity, leaf, pendant, bridges)}
 
 
 def pendant_bound(free: np.ndarray, start: Cell) -> int:
@@ -128,6 +130,81 @@ def pendant_bound(free: np.ndarray, start: Cell) -> int:
         depth[v] = depth[parent[v]] + 1
     p = len(order)
     return (n - p) - 1 + 2 * p - int(depth[s]) - int(depth.max())
+
+
+def _grid_nbrs(free: np.ndarray) -> list[list[int]]:
+    """4-neighbour lists of the free cells (index y * W + x; empty for obstacles)."""
+    H, W = free.shape
+    flat = free.ravel()
+    out: list[list[int]] = [[] for _ in range(H * W)]
+    for c in np.flatnonzero(flat).tolist():
+        x, y = c % W, c // W
+        out[c] = [v for v, ok in ((c - 1, x > 0), (c + 1, x + 1 < W), (c - W, y > 0), (c + W, y + 1 < H)) if ok and flat[v]]
+    return out
+
+
+def bridge_bound(free: np.ndarray, start: Cell) -> int:
+    """Bridges: L >= free - 2 + k - e (k two-edge-connected parts, e the start's part's
+    eccentricity in the tree the bridges make of them).
+
+    Each part is entered once over a bridge (or holds the start) and needs >= size - 1 moves
+    inside it to reach its other cells; every bridge is flown twice (the far side must be
+    left again) except those between the start's part and the end's, at most e of them. So
+    L >= sum (size - 1) + 2 (k - 1) - e. The pendant bound is the case where every part but
+    one is a single cell; on a tree (every edge a bridge) both are exact."""
+    H, W = free.shape
+    nb = _grid_nbrs(free)
+    s = start[1] * W + start[0]
+    disc = np.full(H * W, -1, dtype=np.int64)
+    low = np.zeros(H * W, dtype=np.int64)
+    bridge: set[tuple[int, int]] = set()
+    t = 0
+    disc[s] = low[s] = t
+    stack = [(s, -1, 0)]  # iterative Tarjan (a 200 x 200 field is far deeper than Python's recursion)
+    while stack:
+        v, par, i = stack.pop()
+        if i < len(nb[v]):
+            stack.append((v, par, i + 1))
+            u = nb[v][i]
+            if u == par:
+                continue
+            if disc[u] < 0:
+                t += 1
+                disc[u] = low[u] = t
+                stack.append((u, v, 0))
+            else:
+                low[v] = min(low[v], disc[u])
+        elif par >= 0:
+            low[par] = min(low[par], low[v])
+            if low[v] > disc[par]:
+                bridge.add((min(v, par), max(v, par)))
+    part = np.full(H * W, -1, dtype=np.int64)
+    k = 0
+    for c in np.flatnonzero(disc >= 0).tolist():  # parts: flood fill without crossing a bridge
+        if part[c] >= 0:
+            continue
+        part[c] = k
+        todo = [c]
+        while todo:
+            v = todo.pop()
+            for u in nb[v]:
+                if part[u] < 0 and (min(u, v), max(u, v)) not in bridge:
+                    part[u] = k
+                    todo.append(u)
+        k += 1
+    tree: list[list[int]] = [[] for _ in range(k)]
+    for a, b in bridge:
+        tree[part[a]].append(int(part[b]))
+        tree[part[b]].append(int(part[a]))
+    depth = {int(part[s]): 0}
+    queue = [int(part[s])]
+    for q in queue:
+        for r in tree[q]:
+            if r not in depth:
+                depth[r] = depth[q] + 1
+                queue.append(r)
+    n = int((disc >= 0).sum())
+    return max(0, n - 2 + k - max(depth.values())) if n > 1 else 0
 
 
 def _rss_mb(field_name: str) -> float:

@@ -3,8 +3,9 @@
 ``grid_handle(grid, no_fly)`` builds (and caches) the kernel's per-map window table: exact
 distances between cells up to 7 steps apart, one small BFS per cell (O(cells), about 2 MB at
 100 x 100). ``covering_walk`` then searches a walk from the start over the cells asked for:
-Warnsdorff construction, transit-removing 2-opt / Or-opt descents, iterated local search with
-local kicks, optionally warm-started from a previous walk. Returns None when the native library
+Warnsdorff construction, transit-removing 2-opt / Or-opt / 3-opt / Lin-Kernighan descents,
+iterated local search with local kicks in rounds re-seeded from the flown walk's first visits,
+optionally warm-started from a previous walk. Returns None when the native library
 is not built (the caller decides what to do: see ``large_grid``).
 """
 
