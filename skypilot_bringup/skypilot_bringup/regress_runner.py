@@ -245,8 +245,10 @@ class _LockStep:
 
 
 class _Player(Node):
-    """Publishes /clock and the inputs; records the nodes' outputs with the sim time at which
-    they appear plus the wall time the nodes took (so latencies stay measurable)."""
+    """Publishes /clock and the inputs; records the nodes' outputs stamped with the bag time
+    of the input that caused them (+1 ns each, in the order lock-step ran them: the same on
+    every replay), and keeps each one's wall-clock output time (``output_times``: that bag
+    time plus the wall time the nodes took) so latencies stay measurable."""
 
     def __init__(self, context: Any, inputs: dict[str, str], outputs: dict[str, str], writer: BagWriter) -> None:
         super().__init__("regress_player", context=context)
