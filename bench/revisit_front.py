@@ -21,7 +21,7 @@ k = 2 over every pair of hubs (``--kmax 2``). Then:
   map by map.
 
     scripts/run.sh python bench/revisit_front.py --family scattered --density dense --seeds 0 \\
-        [--kmax 2] [--episodes 50] [--json out.json]
+        [--kmax 2] [--episodes 50] [--json out.json] [--reuse earlier.json] [--front NODES]
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ from skypilot.bench import paper
 from skypilot.bench.table1 import episode_map, run_one
 from skypilot.bench.table1_budget import DEFAULT_NODES
 from skypilot.planners import long_walk as lw
-from skypilot.planners.grounded import walk_need
+from skypilot.planners.grounded import GroundedPlanner, walk_need
 
 
 def exact_front(grid: Any, start: tuple[int, int], kmax: int = 2, need: list[int] | None = None, pair_nodes: int = 20_000,
@@ -81,16 +81,38 @@ def exact_front(grid: Any, start: tuple[int, int], kmax: int = 2, need: list[int
             "search": [w.covered for w in fixed[: kmax + 1]]}
 
 
+def front_options(grid: Any, start: tuple[int, int], rec: dict[str, Any], nodes: int, seed: int) -> list[int]:
+    """Per r = 0, 1, ...: the most cells of a walk found with at most r revisited cells, the
+    exact k <= kmax figures merged with the trade-off front down from a covering walk
+    (``long_walk.hub_front``, ``nodes`` kernel nodes): walks with more revisits, found, not proved."""
+    cells = grid.free_cells()
+    idx = {c: i for i, c in enumerate(cells)}
+    adj = [[idx[(x + dx, y + dy)] for dx, dy in ((0, 1), (1, 0), (0, -1), (-1, 0)) if (x + dx, y + dy) in idx] for x, y in cells]
+    color = [(x + y) & 1 for x, y in cells]
+    s = idx[start]
+    plan = GroundedPlanner(seed=0).plan(grid, None, start)  # the covering walk
+    walk = [s] + [idx[c] for c in plan.cells]
+    front = lw.hub_front(adj, color, s, [walk], 0.0, seed=seed, effort=lw.Effort.start(60.0, nodes))
+    best = dict(enumerate(rec["exact"]))
+    for r, v, _w in front.walks():
+        best[r] = max(best.get(r, 0), v)
+    out: list[int] = []
+    for r in range(max(best) + 1):
+        out.append(max(best.get(r, 0), out[-1] if out else 0))
+    return out
+
+
 def per_mission_best(rec: dict[str, Any], limit: float, key: str = "exact") -> int:
     """Most cells a walk covers with its own DR (k / v) within ``limit``, among the options."""
     return max(v for k, v in enumerate(rec[key]) if k == 0 or k / v <= limit + 1e-12)
 
 
 def per_mission_proved(rec: dict[str, Any], limit: float) -> bool:
-    """Whether ``per_mission_best`` is the optimum over ALL walks: every option proved, and no
-    walk could afford one more revisited cell (it would need more cells than the map has)."""
-    kmax = len(rec["exact"]) - 1
-    return all(rec["proved"]) and (kmax + 1) / rec["cells"] > limit + 1e-12
+    """Whether ``per_mission_best`` is the optimum over ALL walks: no walk can afford more
+    revisited cells than were searched (k / v <= limit needs v >= k / limit, more cells than
+    the map has), and every option that could fit is proved."""
+    kfit = int(limit * rec["cells"] + 1e-9)  # the most revisited cells any walk here can afford
+    return kfit < len(rec["exact"]) and all(rec["proved"][: kfit + 1])
 
 
 def mean_cr_lp(per_map: list[dict[str, Any]], limit: float, key: str = "exact") -> float:
@@ -106,9 +128,10 @@ def mean_cr_lp(per_map: list[dict[str, Any]], limit: float, key: str = "exact") 
 
 
 def run(family: str, density: str, seed: int, episodes: int, kmax: int, planner: bool, log: Any = print,
-        known: list[dict[str, Any]] | None = None) -> dict[str, Any]:
+        known: list[dict[str, Any]] | None = None, front_nodes: int = 0) -> dict[str, Any]:
     """The per-map fronts of one family, density and seed, and the summary figures (``known``:
-    the per-map records of an earlier run of the same maps, whose exact figures are reused)."""
+    the per-map records of an earlier run of the same maps, whose exact figures are reused;
+    ``front_nodes``: also the walks with more revisits, see ``front_options``)."""
     limit = paper.TABLE1[paper.SKYPILOT][density][2] / 100
     t0 = time.perf_counter()
     per_map = []
@@ -121,6 +144,8 @@ def run(family: str, density: str, seed: int, episodes: int, kmax: int, planner:
         rec["need"] = need
         rec["per_mission_best"] = per_mission_best(rec, limit)
         rec["per_mission_proved"] = per_mission_proved(rec, limit)
+        if front_nodes:
+            rec["front"] = front_options(grid, start, rec, front_nodes, e)
         if planner:  # the benchmark's per-mission row, this map
             r = run_one("grounded", {"dr_budget": limit, "search_nodes": DEFAULT_NODES}, grid, start)
             rec["planner_cr"], rec["planner_dr"] = r["cr"], r["dr"]
@@ -150,6 +175,11 @@ def run(family: str, density: str, seed: int, episodes: int, kmax: int, planner:
             f"{out['planner_short_maps'] or 'none'}")
     log(f"  highest mean CR at mean DR <= {100 * limit:.2f} % with <= {kmax} revisited cells per map: {100 * out['lp_exact']:.2f} % "
         f"(the planner's walks: {100 * out['lp_search']:.2f} %)")
+    if front_nodes:
+        out["lp_front"] = mean_cr_lp(per_map, limit, "front")
+        out["front_mean_cr"] = [statistics.fmean(r["front"][min(k, len(r["front"]) - 1)] / r["free"] for r in per_map) for k in range(8)]
+        log(f"  with the walks of any revisit count found ({front_nodes:,} front nodes a map): {100 * out['lp_front']:.2f} %; "
+            "mean CR with at most r = 0 .. 7 revisited cells: " + " / ".join(f"{100 * c:.2f}" for c in out["front_mean_cr"]))
     return out
 
 
@@ -162,6 +192,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--kmax", type=int, default=2, choices=(1, 2), help="largest revisit count proved (2: every pair of hubs, slow)")
     ap.add_argument("--no-planner", action="store_true", help="skip the planner's per-mission plans")
     ap.add_argument("--json", help="write the per-map results here ({seed} is replaced by the seed)")
+    ap.add_argument("--front", type=int, default=0, metavar="NODES", help="also the walks with more revisits (the trade-off front from a "
+                    "covering walk, NODES kernel nodes a map) and the mean-DR optimum with them")
     ap.add_argument("--reuse", help="an earlier run's --json ({seed} is replaced): reuse its exact figures, rerun the searches")
     args = ap.parse_args(argv)
     try:
@@ -181,7 +213,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"revisit_front: {args.reuse} holds other maps ({prev['family']} {prev['density']} seed {prev['seed']})", file=sys.stderr)
                 return 2
             known = prev["maps"]
-        out = run(args.family, args.density, seed, args.episodes, args.kmax, not args.no_planner, known=known)
+        out = run(args.family, args.density, seed, args.episodes, args.kmax, not args.no_planner, known=known, front_nodes=max(0, args.front))
         if args.json:
             path = args.json.replace("{seed}", str(seed))
             with open(path, "w") as fh:

@@ -166,3 +166,38 @@ def test_cli_plan_dr_budget(capsys: pytest.CaptureFixture[str]) -> None:
     assert "between 0 and 1" in capsys.readouterr().err
     assert cli.main(["plan", "--map", "config/maps/sample_field.yaml", "--start", "0,0", "--dr-budget", "0.01", "--planner", "lawnmower"]) == 2
     assert "grounded and mission planners only" in capsys.readouterr().err
+
+
+def _revisit_front():  # bench/revisit_front.py is a script, not a package module
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location("revisit_front", Path(__file__).resolve().parents[1] / "bench" / "revisit_front.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_revisit_front_per_mission_optimum_and_when_it_is_proved() -> None:
+    rf = _revisit_front()
+    rec = {"free": 70, "cells": 70, "exact": [60, 66, 68], "proved": [True, True, False]}
+    assert rf.per_mission_best(rec, 0.015) == 60  # one revisit over 66 cells is DR 1.52 %: does not fit
+    assert rf.per_mission_best({**rec, "exact": [60, 67, 68]}, 0.015) == 67
+    assert rf.per_mission_proved(rec, 0.015)  # k = 2 cannot fit on 70 cells (2 / 70 > 1.5 %): its proof is not needed
+    assert not rf.per_mission_proved({**rec, "proved": [True, False, True]}, 0.015)
+    assert not rf.per_mission_proved({**rec, "exact": [60], "proved": [True]}, 0.015)  # k = 1 fits and was not searched
+    assert not rf.per_mission_proved(rec, 0.03)  # k = 2 could fit at 3 % and is not proved
+    assert rf.mean_cr_lp([rec], 0.0) == pytest.approx(60 / 70) and rf.mean_cr_lp([rec], 1.0) == pytest.approx(68 / 70)
+
+
+@needs_native
+def test_revisit_front_exact_bounds_the_search() -> None:
+    rf = _revisit_front()
+    grid = generate_map("scattered", "dense", 6, 6, seed=3)
+    start = grid.free_cells()[0]
+    rec = rf.exact_front(grid, start, 2, need=[0, 0, 0], pair_nodes=50_000, effort=5_000)
+    assert rec["proved"] == [True, True, True]
+    assert rec["exact"] == sorted(rec["exact"]) and all(s <= e for s, e in zip(rec["search"], rec["exact"]))
+    again = rf.exact_front(grid, start, 1, need=[0, 0], effort=5_000, known=rec)  # reuses the exact figures
+    assert again["exact"] == rec["exact"][:2] and again["proved"] == [True, True] and len(again["search"]) == 2
