@@ -12,6 +12,7 @@ planner:
     replan_on_cell_change: true  # the paper's receding horizon: replan each time a cell is reached ...
     replan_when_on_course: false # ... unless it is the plan's next cell (the plan stands); true: always
     altitude_m: 0.8              # z of /skypilot/path and /skypilot/waypoint (the paper flies 0.8 m)
+    hysteresis_m: 0.2            # a pose counts in a new cell once it is this far inside it, as the coverage_mapper counts it
     edge_margin_m: 0.5           # waypoints (focus sweeps) stay this far inside the field: the bridge's plan_margin_m
     frame_id: map
     no_fly_cells: [-1, -1]       # hard no-fly cells as flat x, y pairs, e.g. [3, 4, 3, 5]; no instruction lifts them

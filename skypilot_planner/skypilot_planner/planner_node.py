@@ -31,6 +31,7 @@ from skypilot.llm.instruction_parser import PARSER_MODES, READER_PARAMETERS, rea
 from skypilot.planners import PLANNER_NAMES
 from skypilot.planners.mission import MissionPlanner
 from skypilot.session import PlanningSession, PlanResult, plan_waypoints
+from skypilot.tracker import settled_cell
 from skypilot.validation import WEIGHT_RANGES, check_cell
 from skypilot_msgs.msg import CoverageMap, PathPlan
 from skypilot_msgs.srv import PlanPath
@@ -74,6 +75,8 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 "a new cell (unless it is the plan's next cell)", dynamic=True),
     P.ParamSpec("replan_when_on_course", False, "true: re-send a plan at every cell, as the paper does", dynamic=True),
     P.ParamSpec("altitude_m", 0.8, "z of path and waypoint (the paper flies 0.8 m)", lo=0.0, hi=1000.0),
+    P.ParamSpec("hysteresis_m", 0.2, "a pose counts in a new cell once it is this far inside it, as the "
+                "coverage_mapper counts it: border jitter replans nothing", lo=0.0, hi=100.0),
     P.ParamSpec("edge_margin_m", 0.5, "waypoints (focus sweeps) stay this far inside the field: the bridge's "
                 "plan_margin_m", lo=0.0, hi=1000.0),
     P.ParamSpec("frame_id", "map", "frame of everything published"),
@@ -141,6 +144,7 @@ class PlannerNode(Node):
         self.replan_when_on_course = v["replan_when_on_course"]
         self.altitude_m = v["altitude_m"]
         self.edge_margin_m = v["edge_margin_m"]
+        self.hysteresis_m = v["hysteresis_m"]
         self.instruction_interval_s = v["instruction_min_interval_s"]
         self.frame_id = v["frame_id"]
         self.health = Health(self)
@@ -313,7 +317,10 @@ class PlannerNode(Node):
         if self.session.grid is None:
             return
         try:
-            self.update_cell(conversions.cell_of_pose(self.session.grid, msg.pose.pose))
+            conversions.cell_of_pose(self.session.grid, msg.pose.pose)  # checks the pose: finite, on the field
+            position = msg.pose.pose.position
+            self.update_cell(settled_cell(self.session.grid, position.x, position.y, self._last_cell,
+                                          self.hysteresis_m))
         except ValueError as exc:
             self.rejected.add("poses")
             self.health.update(**self.rejected.values())

@@ -13,6 +13,21 @@ from skypilot.coverage import CoverageMetrics, CoverageState, evaluate_trajector
 from skypilot.grid import Cell, GridMap
 
 
+def settled_cell(grid: GridMap, x: float, y: float, current: Cell | None, hysteresis_m: float = 0.0) -> Cell:
+    """The cell an ENU position counts as in: a new cell only once the position is
+    ``hysteresis_m`` inside it, else still ``current``. A fix jittering on a cell border would
+    otherwise log an entry, a revisit and an off-course replan for every crossing it did not
+    make. The mapper and the planner use the same rule, so they agree on where the vehicle is."""
+    res, (ox, oy) = grid.resolution, grid.origin
+    cell = (math.floor((x - ox) / res), math.floor((y - oy) / res))
+    if current is not None and cell != current and hysteresis_m > 0:
+        fx, fy = (x - ox) / res - cell[0], (y - oy) / res - cell[1]  # [0, 1) inside the cell
+        h = min(hysteresis_m / res, 0.49)
+        if not (h <= fx <= 1 - h and h <= fy <= 1 - h):
+            return current
+    return cell
+
+
 @dataclass
 class CoverageTracker:
     grid: GridMap
@@ -41,13 +56,10 @@ class CoverageTracker:
         """Feed an ENU position. A new cell counts only once the position is ``hysteresis_m``
         inside it: a fix jittering on a cell border would otherwise log an entry, a revisit
         and an off-course replan for every crossing it did not make."""
-        res, (ox, oy) = self.grid.resolution, self.grid.origin
-        cell = (math.floor((x - ox) / res), math.floor((y - oy) / res))
-        if self.trajectory and cell != self.trajectory[-1] and hysteresis_m > 0:
-            fx, fy = (x - ox) / res - cell[0], (y - oy) / res - cell[1]  # [0, 1) inside the cell
-            h = min(hysteresis_m / res, 0.49)
-            if not (h <= fx <= 1 - h and h <= fy <= 1 - h):
-                return False
+        current = self.trajectory[-1] if self.trajectory else None
+        cell = settled_cell(self.grid, x, y, current, hysteresis_m)
+        if cell == current:
+            return False
         return self.update(cell)
 
     def reset(self) -> None:

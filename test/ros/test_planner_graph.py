@@ -184,3 +184,37 @@ def test_mapper_can_track_the_autopilot_pose_instead(graph, sample_map):
     pose = PoseStamped()
     pose.pose.position.x, pose.pose.position.y = grid.cell_center((0, 0))
     assert graph.wait_for(lambda: mapper.tracker.trajectory == [(0, 0)], step=lambda: pub.publish(pose))
+
+
+def test_a_pose_jittering_on_a_cell_border_replans_nothing(graph, sample_map):
+    # The planner counts a new cell as the mapper does (hysteresis_m inside it): a fix wobbling
+    # across y = 2.0 m replanned from the cell being left and flew the vehicle back to its
+    # centre (demo missions at DR 5.9-10.6 % instead of 3.5 %).
+    planner = graph.add(PlannerNode(context=graph.context))
+    probe = graph.node("jitter_probe")
+    grid = load_map(sample_map)
+    from skypilot.coverage import CoverageState
+    from skypilot_planner.conversions import coverage_map_msg
+    from std_msgs.msg import Header
+
+    cov_pub = probe.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED)
+    pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+    plans: list[PathPlan] = []
+    probe.create_subscription(PathPlan, "/skypilot/path_plan", plans.append, LATCHED)
+    cov_pub.publish(coverage_map_msg(grid, CoverageState.empty(grid), [], Header(frame_id="map")))
+    assert graph.wait_for(lambda: planner.session.grid is not None)
+
+    def pose(x: float, y: float) -> PoseWithCovarianceStamped:
+        msg = pose_at(grid, (0, 1))
+        msg.pose.pose.position.x, msg.pose.pose.position.y = x, y
+        return msg
+
+    assert graph.wait_for(lambda: bool(plans), step=lambda: pose_pub.publish(pose(1.0, 2.5)))  # in (0, 1)
+    assert planner.session.pose == (0, 1)
+    count = len(plans)
+    for y in (2.06, 1.99, 2.04, 1.95, 2.1, 1.9):  # on the border of (0, 1) and (0, 0), within 0.2 m
+        pose_pub.publish(pose(1.0, y))
+        graph.wait_for(lambda: False, timeout_s=0.05)
+    assert planner.session.pose == (0, 1) and len(plans) == count
+    assert graph.wait_for(lambda: planner.session.pose == (0, 0), step=lambda: pose_pub.publish(pose(1.0, 1.0)))
+    assert graph.wait_for(lambda: len(plans) > count)  # a real cell change replans
