@@ -24,6 +24,7 @@ setup(
         'console_scripts': [
             'mission_demo = skypilot_bringup.mission_demo:main',
             'coverage_executive = skypilot_bringup.coverage_executive:main',
+            'coverage_search = skypilot_bringup.coverage_client:main',
             'bag_play = skypilot_bringup.bag_tools:play_main',
             'bag_record = skypilot_bringup.bag_tools:record_main',
         ],

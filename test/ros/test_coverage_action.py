@@ -23,6 +23,7 @@ from rclpy.parameter import Parameter  # noqa: E402
 from skypilot.mavlink.frames import FieldFrame, GeoPoint  # noqa: E402
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle  # noqa: E402
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode  # noqa: E402
+from skypilot_bringup import coverage_client  # noqa: E402
 from skypilot_bringup.coverage_executive import CoverageExecutiveNode  # noqa: E402
 from skypilot_common.qos import LATCHED, RELIABLE  # noqa: E402
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode  # noqa: E402
@@ -51,9 +52,13 @@ class Client:
     action: ActionClient
     states: list = field(default_factory=list)
     plans: list = field(default_factory=list)
+    settled: bool = False
 
     def send(self, feedback: list | None = None, **goal):
-        assert self.action.wait_for_server(timeout_sec=10.0), "no coverage_search action server"
+        if not self.settled:  # a goal sent the moment the server is discovered can go unanswered
+            assert self.action.wait_for_server(timeout_sec=10.0), "no coverage_search action server"
+            time.sleep(1.0)
+            self.settled = True
         future = self.action.send_goal_async(
             CoverageSearch.Goal(**goal),
             feedback_callback=(lambda m: feedback.append(m.feedback)) if feedback is not None else None)
@@ -224,7 +229,7 @@ def test_cancel_mid_flight_holds_the_vehicle_and_planner_options_reach_the_plann
     assert "the planner refused {'planner': 'nonsense'}: planner must be" in answer.result.error_msg
 
 
-def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes():
+def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes(capsys):
     g = Graph()
     try:
         g.add(CoverageExecutiveNode(context=g.context, parameter_overrides=[
@@ -236,6 +241,12 @@ def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes():
         assert answer.status == GoalStatus.STATUS_ABORTED
         assert answer.result.error_code == CoverageSearch.Result.NO_MAP
         assert "no coverage_map with the vehicle's cell within 1 s" in answer.result.error_msg
+        # the same through the command-line client: one line, exit 1; a bad argument exits 2
+        assert coverage_client.main(["coverage_search", "cover everything"]) == 1
+        assert "NO_MAP: no coverage_map with the vehicle's cell" in capsys.readouterr().out
+        assert coverage_client.main(["coverage_search", "x", "--horizon", "-5"]) == 2
+        assert capsys.readouterr().err == ("coverage_search: error: horizon must be -1 (keep), 0 (whole coverage) "
+                                           "or a cell count, got -5\n")
         # a map with the vehicle's cell, but no bridge
         pub = client.node.create_publisher(CoverageMap, "coverage_map", LATCHED)
         pub.publish(CoverageMap(width=2, height=1, resolution=2.0, obstacles=[False, False], visit_counts=[1, 0],
