@@ -275,3 +275,21 @@ def test_the_docs_parameter_table_is_the_nodes(repo):
     text = (repo / "docs" / "mission_executive.md").read_text()
     assert "<!-- parameters: skypilot_bringup.coverage_executive:PARAMETERS -->" in text
     assert render_docs(text) == text, "stale: python -m skypilot_common.parameters docs/mission_executive.md"
+
+
+def test_under_another_namespace_every_name_follows():
+    g = Graph()
+    try:
+        node = g.add(CoverageExecutiveNode(context=g.context, namespace="uav2"))
+        want_served = {"/uav2/coverage_search/_action/send_goal", "/uav2/coverage_search/_action/cancel_goal"}
+        want_called = {"/uav2/mavlink_bridge/takeoff", "/uav2/mavlink_bridge/hold", "/uav2/plan",
+                       "/uav2/planner/set_parameters_atomically"}
+
+        def names(get):
+            return {n for n, _ in get("coverage_executive", "/uav2")}
+
+        assert wait(lambda: want_served <= names(node.get_service_names_and_types_by_node)
+                    and want_called <= names(node.get_client_names_and_types_by_node), 5.0), \
+            (names(node.get_service_names_and_types_by_node), names(node.get_client_names_and_types_by_node))
+    finally:
+        g.close()
