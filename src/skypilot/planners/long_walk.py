@@ -11,6 +11,8 @@ the longest such path; this module picks the hubs.
 cells, within a time budget. Hubs for k = 1: every cell, the most promising first (a quick
 probe of each, then deeper searches that only look for paths longer than the best so far, so
 hopeless hubs are cut off by the bound at once); for k = 2: pairs from the best single hubs.
+Under a DR budget (``need``) ``budget_walks`` searches instead: only walks long enough to fit,
+hubs by their neighbours off the best revisit-free walk, hinted, no probe round.
 Without the native library (or with SKYPILOT_NATIVE=0) ``long_walks`` returns None and the
 planner uses its Python search (rotation-extension paths, ``walks.long_simple_path``).
 """
