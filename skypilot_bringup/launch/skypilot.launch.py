@@ -55,6 +55,7 @@ def generate_launch_description():
     ns = LaunchConfiguration("namespace")
     planner_params = _share("skypilot_planner", "config", "planner.yaml")
     localizer_params = _share("skypilot_localization", "config", "radar_localizer.yaml")
+    radar_sim_params = _share("skypilot_localization", "config", "radar_sim.yaml")
     bridge_params = _share("skypilot_bridge", "config", "mavlink_bridge.yaml")
     return LaunchDescription([
         DeclareLaunchArgument("map_yaml", description="map_server YAML of the field"),
@@ -88,7 +89,8 @@ def generate_launch_description():
         Node(package="skypilot_bringup", executable="coverage_executive", name="coverage_executive", namespace=ns,
              output="screen", condition=IfCondition(LaunchConfiguration("executive"))),
         Node(package="skypilot_localization", executable="radar_sim", name="radar_sim", namespace=ns,
-             parameters=[{"map_yaml": map_yaml}], output="screen", condition=IfCondition(sim)),
+             parameters=[_section(radar_sim_params, "radar_sim"), {"map_yaml": map_yaml}], output="screen",
+             condition=IfCondition(sim)),
         ExecuteProcess(cmd=["skypilot", "sim", "vehicle", "--url",
                             ["udpout:127.0.0.1:", LaunchConfiguration("sim_port")]],
                        output="screen", condition=IfCondition(sim)),
