@@ -184,7 +184,10 @@ def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
     crs = [f.coverage_rate for f in covering]
     assert crs == sorted(crs) and crs[0] < 0.5
     assert all(f.cells_covered + f.cells_remaining == 24 for f in covering)
-    assert covering[-1].plan_id >= 1 and covering[-1].vehicle_mode == "OFFBOARD"
+    # flown in OFFBOARD; the last feedback may already show the hold the bridge enters when its
+    # plan is complete, before the mapper's map with the last cell arrives (a clean clone saw it)
+    assert covering[-1].plan_id >= 1 and any(f.vehicle_mode == "OFFBOARD" for f in covering)
+    assert covering[-1].vehicle_mode in ("OFFBOARD", "AUTO.LOITER")
     assert [f.state for f in feedback][-1] == "DONE"
     # landed: the executive waits for the disarm before it answers
     assert r.vehicle_mode == "AUTO.LAND" and not sim.snapshot()["armed"] and sim.snapshot()["landed"]
