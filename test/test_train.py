@@ -300,6 +300,7 @@ def test_resume_after_a_crash_repeats_nothing_and_loses_nothing(tmp_path, data_f
     assert json.loads((run / "train_log.json").read_text())["final_loss"] == pytest.approx(_losses(ref)[-1])
 
 
+@pytest.mark.slow  # 25-45 s: a whole training process killed and resumed; the fast tier resumes after an in-process crash
 def test_training_resumes_after_sigkill(tmp_path, data_file, reference_run):
     cfg_path, ref, _ = reference_run
     ref_losses = _losses(ref)
