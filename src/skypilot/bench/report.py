@@ -100,17 +100,27 @@ def _ours_section(doc: dict[str, Any], dens: list[str], head: str, sep: str) -> 
     return out
 
 
+def _table_heading(title: str, columns: list[str], *notes: str) -> list[str]:
+    """A section's heading, its notes and a markdown table header."""
+    return ["", title, "", *[line for note in notes for line in (note, "")],
+            "| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+
+
+def _per_cell(by_family: dict[str, dict[str, Any]], dens: list[str]):
+    """(family, density, entry) for every family and density that has an entry, in table order."""
+    for fam, by_d in by_family.items():
+        for d in dens:
+            if by_d.get(d):
+                yield fam, d, by_d[d]
+
+
 def _operating_points_section(doc: dict[str, Any], dens: list[str]) -> list[str]:
     """Operating points (c2 rows) against the paper's Skypilot row."""
-    out: list[str] = []
-    out += ["", "## Operating points against the paper's Skypilot row", "",
-            "| family | density | c1 | c2 | CR | DR | paper CR | paper DR | CR above and DR below? |", "|---|---|---|---|---|---|---|---|---|"]
-    for fam, by_d in doc["operating_points"].items():
-        for d in dens:
-            o = by_d.get(d)
-            if o:
-                out.append(f"| {fam} | {d} | {o['c1']:g} | {o['c2']:g} | {_pct(o['cr'])} | {_pct(o['dr'])} | "
-                           f"{_pct(o['paper_cr'])} | {_pct(o['paper_dr'])} | {'yes' if o['beats_paper'] else 'no'} |")
+    out = _table_heading("## Operating points against the paper's Skypilot row",
+                         ["family", "density", "c1", "c2", "CR", "DR", "paper CR", "paper DR", "CR above and DR below?"])
+    for fam, d, o in _per_cell(doc["operating_points"], dens):
+        out.append(f"| {fam} | {d} | {o['c1']:g} | {o['c2']:g} | {_pct(o['cr'])} | {_pct(o['dr'])} | "
+                   f"{_pct(o['paper_cr'])} | {_pct(o['paper_dr'])} | {'yes' if o['beats_paper'] else 'no'} |")
     return out
 
 
@@ -188,30 +198,25 @@ def _tradeoff_section(doc: dict[str, Any], dens: list[str]) -> list[str]:
 
 def _walk_section(doc: dict[str, Any], dens: list[str]) -> list[str]:
     """Walk length against the proved minimum."""
-    out: list[str] = []
-    out += ["", "## Walk length of `grounded` against the proved minimum (`reference`)", "",
-            "Excess = moves / proved minimum - 1 (over the lower bound where the solver hit its time limit).", "",
-            "| family | density | planner | mean excess | max excess | equal to optimum | DR minus reference DR | reference proved | reference time (mean) |",
-            "|---|---|---|---|---|---|---|---|---|"]
-    for fam, by_d in doc["walk_vs_reference"].items():
-        for d in dens:
-            for p, w in by_d.get(d, {}).items():
-                out.append(f"| {fam} | {d} | {LABELS.get(p, p)} | {100 * w['excess_mean']:.2f} % | {100 * w['excess_max']:.2f} % | {w['equal_to_optimum']}/{w['episodes']} | "
-                           f"{w['dr_minus_reference_pp']:+.2f} pp | {w['reference_proved']}/{w['episodes']} | {_ms(w['reference_latency_mean_s'])} |")
+    out = _table_heading("## Walk length of `grounded` against the proved minimum (`reference`)",
+                         ["family", "density", "planner", "mean excess", "max excess", "equal to optimum",
+                          "DR minus reference DR", "reference proved", "reference time (mean)"],
+                         "Excess = moves / proved minimum - 1 (over the lower bound where the solver hit its time limit).")
+    for fam, d, by_planner in _per_cell(doc["walk_vs_reference"], dens):
+        for p, w in by_planner.items():
+            out.append(f"| {fam} | {d} | {LABELS.get(p, p)} | {100 * w['excess_mean']:.2f} % | {100 * w['excess_max']:.2f} % | "
+                       f"{w['equal_to_optimum']}/{w['episodes']} | {w['dr_minus_reference_pp']:+.2f} pp | "
+                       f"{w['reference_proved']}/{w['episodes']} | {_ms(w['reference_latency_mean_s'])} |")
     return out
 
 
 def _receding_horizon_section(doc: dict[str, Any], dens: list[str]) -> list[str]:
     """Receding horizon replans."""
-    out: list[str] = []
-    out += ["", "## Receding horizon (plan, fly one cell, replan) with `grounded`", "",
-            "| family | density | episodes | replans | warm replan p50 | p95 | first plan p50 | CR | DR |", "|---|---|---|---|---|---|---|---|---|"]
-    for fam, by_d in doc["receding_horizon"].items():
-        for d in dens:
-            r = by_d.get(d)
-            if r:
-                out.append(f"| {fam} | {d} | {r['episodes']} | {r['replans']} | {_ms(r['replan_p50_s'])} | {_ms(r['replan_p95_s'])} | "
-                           f"{_ms(r['first_plan_p50_s'])} | {_pct(r['cr_mean'])} | {_pct(r['dr_mean'])} |")
+    out = _table_heading("## Receding horizon (plan, fly one cell, replan) with `grounded`",
+                         ["family", "density", "episodes", "replans", "warm replan p50", "p95", "first plan p50", "CR", "DR"])
+    for fam, d, r in _per_cell(doc["receding_horizon"], dens):
+        out.append(f"| {fam} | {d} | {r['episodes']} | {r['replans']} | {_ms(r['replan_p50_s'])} | {_ms(r['replan_p95_s'])} | "
+                   f"{_ms(r['first_plan_p50_s'])} | {_pct(r['cr_mean'])} | {_pct(r['dr_mean'])} |")
     return out
 
 
