@@ -122,21 +122,59 @@ def search_order(
     if native is not None:  # the same search in C: far more descents and kicks per millisecond
         return native
     cand = candidate_lists(D, k_cand)
-    if fast:  # pure-Python descents (cheap per kick); the array descent polishes the winner
-        Dl = D.tolist()
-        cl = [[c for c in row if c != i] for i, row in enumerate(cand.tolist())]
-        final = deadline
+    final = deadline
+    if fast:  # the fast descents stop early; the array descent polishes the winner until `final`
         deadline = deadline - polish_s
-
-        def descend(P: np.ndarray, deadline: float | None = None) -> np.ndarray:
-            return fast_local_search(P, Dl, cl, deadline=deadline)
-    else:
-        def descend(P: np.ndarray, deadline: float | None = None) -> np.ndarray:
-            return local_search(P, D, cand, deadline=deadline)
-    near: np.ndarray | None = None  # sorted neighbourhoods for area ruins, built on first kick
+    descend = _Descent.of(D, cand, fast)
     # descend from the warm start (replans), then from one fresh greedy walk after another:
     # descending from every construction beats picking the shortest construction to descend
     starts: list[np.ndarray | None] = ([warm] if warm is not None else []) + [None] * restarts
+    P, length = _best_descent(D, adj, deg, rng, starts, deadline, descend, tie_break)
+    if length == m - 1:  # a Hamiltonian path: nothing shorter exists
+        return P
+    P = _kick_search(P, length, D, rng, kicks, deadline, descend)
+    if fast:
+        P = local_search(P, D, cand, deadline=final)
+    return P
+
+
+@dataclass(frozen=True)
+class _Descent:
+    """One local-search descent of a tour: pure-Python lists (``fast``, cheap per kick) or the
+    numpy array descent."""
+
+    D: np.ndarray
+    cand: np.ndarray
+    fast: bool
+    Dl: list[list[int]] | None = None  # fast: D as lists
+    cl: list[list[int]] | None = None  # fast: candidate lists without the node itself
+
+    @staticmethod
+    def of(D: np.ndarray, cand: np.ndarray, fast: bool) -> _Descent:
+        if not fast:
+            return _Descent(D, cand, False)
+        return _Descent(D, cand, True, D.tolist(), [[c for c in row if c != i] for i, row in enumerate(cand.tolist())])
+
+    def __call__(self, P: np.ndarray, deadline: float | None = None) -> np.ndarray:
+        if self.fast:
+            assert self.Dl is not None and self.cl is not None
+            return fast_local_search(P, self.Dl, self.cl, deadline=deadline)
+        return local_search(P, self.D, self.cand, deadline=deadline)
+
+
+def _best_descent(
+    D: np.ndarray,
+    adj: list[np.ndarray],
+    deg: np.ndarray,
+    rng: np.random.Generator,
+    starts: list[np.ndarray | None],
+    deadline: float,
+    descend: _Descent,
+    tie_break: Callable[[np.ndarray], float] | None,
+) -> tuple[np.ndarray, int]:
+    """The shortest tour (and its length) descended from ``starts`` (None: a fresh greedy walk,
+    the first one deterministic) before ``deadline``; stops at a Hamiltonian path."""
+    m = D.shape[0] - 1
     best: np.ndarray | None = None
     best_len = 1 << 30
     best_dr: float | None = None  # computed only when a tie needs it
@@ -159,9 +197,17 @@ def search_order(
             if dr < best_dr:
                 best, best_dr = P, dr
         if best_len == m - 1:  # a Hamiltonian path: nothing shorter exists
-            return best  # type: ignore[return-value]  # set with best_len
+            break
     assert best is not None
-    P, length = best, best_len
+    return best, best_len
+
+
+def _kick_search(P: np.ndarray, length: int, D: np.ndarray, rng: np.random.Generator, kicks: int, deadline: float,
+                 descend: _Descent) -> np.ndarray:
+    """Iterated local search from ``P``: up to ``kicks`` perturbations (area ruin-and-recreate or
+    a random 2-/3-opt kick), each descended and kept when no longer, before ``deadline``."""
+    m = D.shape[0] - 1
+    near: np.ndarray | None = None  # sorted neighbourhoods for area ruins, built on first kick
     for _ in range(kicks):
         if time.perf_counter() > deadline:
             break
@@ -175,8 +221,6 @@ def search_order(
         q = tour_length(Q, D)
         if q <= length:  # sideways moves walk the plateaus of grid distances
             P, length = Q, q
-    if fast:
-        P = local_search(P, D, cand, deadline=final)
     return P
 
 
