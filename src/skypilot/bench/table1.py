@@ -178,82 +178,111 @@ def summarise(recs: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
+Records = dict[str, dict[str, dict[str, list[dict[str, Any]]]]]  # family -> density -> planner -> episodes
+Tradeoff = dict[str, dict[str, list[dict[str, float]]]]  # family -> density -> one point per c2
+
+
 def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], None] = print) -> dict[str, Any]:
     """Run the whole benchmark; returns the results document (see ``write_outputs``)."""
     from tqdm import tqdm
 
     cells = [(f, d) for f in cfg.families for d in cfg.densities]
-    eps = range(cfg.episodes)
     fast = [n for n in cfg.planners if n != "reference"]
-    n_units = len(cells) * cfg.episodes * (len(fast) + len(cfg.tradeoff_c2) + (1 if cfg.operating_points else 0) + (2 if cfg.dr_budget else 0))
-    n_units += len(cells) * cfg.episodes if "reference" in cfg.planners else 0
-    bar = tqdm(total=n_units, desc="table1", unit="plan", disable=not progress, dynamic_ncols=True)
-    records: dict[str, dict[str, dict[str, list[dict[str, Any]]]]] = {f: {d: {} for d in cfg.densities} for f in cfg.families}
-
+    bar = tqdm(total=_plan_count(cfg, len(cells), len(fast)), desc="table1", unit="plan", disable=not progress, dynamic_ncols=True)
+    records: Records = {f: {d: {} for d in cfg.densities} for f in cfg.families}
     # 1. reference first (slow; may use worker processes, before anything is timed)
     if "reference" in cfg.planners:
-        params = cfg.planners["reference"]
-        cache: dict[str, Any] = {}
-        cache_path = Path(cfg.reference_cache) if cfg.reference_cache else None
-        if cache_path is not None and cache_path.exists():
-            cache = json.loads(cache_path.read_text())
-
-        def key(f: str, d: str, e: int) -> str:
-            return f"{f}/{d}/{e}/seed{cfg.seed}/{cfg.size[0]}x{cfg.size[1]}/{json.dumps(params, sort_keys=True)}"
-
-        jobs = [(f, d, e, cfg.seed, cfg.size, params) for f, d in cells for e in eps if key(f, d, e) not in cache]
-        bar.update(len(cells) * cfg.episodes - len(jobs))
-        done: list[dict[str, Any]] = []
-        if cfg.jobs > 1 and len(jobs) > 1:
-            with ProcessPoolExecutor(max_workers=cfg.jobs) as pool:
-                for r in pool.map(_reference_job, jobs):
-                    done.append(r)
-                    bar.update(1)
-        else:
-            for j in jobs:
-                done.append(_reference_job(j))
-                bar.update(1)
-                if cache_path is not None and len(done) % 10 == 0:  # resumable
-                    cache.update({key(jj[0], jj[1], jj[2]): rr for jj, rr in zip(jobs, done)})
-                    cache_path.write_text(json.dumps(cache))
-        cache.update({key(j[0], j[1], j[2]): r for j, r in zip(jobs, done)})
-        if cache_path is not None:
-            cache_path.parent.mkdir(parents=True, exist_ok=True)
-            cache_path.write_text(json.dumps(cache))
-        for f, d in cells:
-            records[f][d]["reference"] = [cache[key(f, d, e)] for e in eps]
-
+        _reference_records(cfg, cells, records, bar)
     # 2. the fast planners, the operating points and the trade-off sweep, timed one at a time
-    tradeoff: dict[str, dict[str, list[dict[str, float]]]] = {f: {d: [] for d in cfg.densities} for f in cfg.families}
-    for f, d in cells:
-        maps = [episode_map(f, d, e, cfg.seed, cfg.size) for e in eps]
-        for name in fast:
-            recs = []
-            for grid, start in maps:
-                recs.append(run_one(name, cfg.planners[name], grid, start))
+    tradeoff = _timed_records(cfg, cells, fast, records, bar)
+    bar.close()
+    return _results_doc(cfg, records, tradeoff, log)
+
+
+def _plan_count(cfg: Table1Config, n_cells: int, n_fast: int) -> int:
+    """Plans the run makes (the progress bar's total): per cell and episode, each fast planner,
+    each trade-off c2, the operating point, the two DR-budget points and the reference."""
+    per_episode = n_fast + len(cfg.tradeoff_c2) + (1 if cfg.operating_points else 0) + (2 if cfg.dr_budget else 0)
+    n_units = n_cells * cfg.episodes * per_episode
+    n_units += n_cells * cfg.episodes if "reference" in cfg.planners else 0
+    return n_units
+
+
+def _reference_key(cfg: Table1Config, params: dict[str, Any], f: str, d: str, e: int) -> str:
+    """The reference cache's key of one episode (its map and the solver's parameters)."""
+    return f"{f}/{d}/{e}/seed{cfg.seed}/{cfg.size[0]}x{cfg.size[1]}/{json.dumps(params, sort_keys=True)}"
+
+
+def _reference_records(cfg: Table1Config, cells: list[tuple[str, str]], records: Records, bar: Any) -> None:
+    """The reference solver's records into ``records``: cached episodes are read, the rest
+    solved (in ``cfg.jobs`` worker processes, or serially with the cache saved every 10)."""
+    params = cfg.planners["reference"]
+    eps = range(cfg.episodes)
+    cache: dict[str, Any] = {}
+    cache_path = Path(cfg.reference_cache) if cfg.reference_cache else None
+    if cache_path is not None and cache_path.exists():
+        cache = json.loads(cache_path.read_text())
+
+    def key(f: str, d: str, e: int) -> str:
+        return _reference_key(cfg, params, f, d, e)
+
+    jobs = [(f, d, e, cfg.seed, cfg.size, params) for f, d in cells for e in eps if key(f, d, e) not in cache]
+    bar.update(len(cells) * cfg.episodes - len(jobs))
+    done: list[dict[str, Any]] = []
+    if cfg.jobs > 1 and len(jobs) > 1:
+        with ProcessPoolExecutor(max_workers=cfg.jobs) as pool:
+            for r in pool.map(_reference_job, jobs):
+                done.append(r)
                 bar.update(1)
-            records[f][d][name] = recs
+    else:
+        for j in jobs:
+            done.append(_reference_job(j))
+            bar.update(1)
+            if cache_path is not None and len(done) % 10 == 0:  # resumable
+                cache.update({key(jj[0], jj[1], jj[2]): rr for jj, rr in zip(jobs, done)})
+                cache_path.write_text(json.dumps(cache))
+    cache.update({key(j[0], j[1], j[2]): r for j, r in zip(jobs, done)})
+    if cache_path is not None:
+        cache_path.parent.mkdir(parents=True, exist_ok=True)
+        cache_path.write_text(json.dumps(cache))
+    for f, d in cells:
+        records[f][d]["reference"] = [cache[key(f, d, e)] for e in eps]
+
+
+def _timed_records(cfg: Table1Config, cells: list[tuple[str, str]], fast: list[str], records: Records, bar: Any) -> Tradeoff:
+    """The fast planners', operating points' and DR-budget points' records into ``records``,
+    one plan at a time (timed); returns the trade-off sweep of ``grounded`` over c2."""
+    tradeoff: Tradeoff = {f: {d: [] for d in cfg.densities} for f in cfg.families}
+    for f, d in cells:
+        maps = [episode_map(f, d, e, cfg.seed, cfg.size) for e in range(cfg.episodes)]
+        for name in fast:
+            records[f][d][name] = _run_maps(name, cfg.planners[name], maps, bar)
         op = operating_point(cfg.operating_points, f, d)
         if op:
-            recs = []
-            for grid, start in maps:
-                recs.append(run_one("grounded", {"c1": float(op.get("c1", 1.0)), "c2": float(op["c2"])}, grid, start))
-                bar.update(1)
-            records[f][d]["grounded@op"] = recs
+            records[f][d]["grounded@op"] = _run_maps("grounded", {"c1": float(op.get("c1", 1.0)), "c2": float(op["c2"])}, maps, bar)
         if cfg.dr_budget:  # DR-budget operating points: per mission, and shared by the run's missions
             from skypilot.bench.table1_budget import BudgetSettings, budget_records
 
             records[f][d].update(budget_records(maps, paper.TABLE1[paper.SKYPILOT][d][2] / 100, BudgetSettings.of(cfg)))
             bar.update(2 * len(maps))
         for c2 in cfg.tradeoff_c2:
-            recs = []
-            for grid, start in maps:
-                recs.append(run_one("grounded", {"c2": c2}, grid, start))
-                bar.update(1)
-            s = summarise(recs)
+            s = summarise(_run_maps("grounded", {"c2": c2}, maps, bar))
             tradeoff[f][d].append({"c2": c2, "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"]})
-    bar.close()
+    return tradeoff
 
+
+def _run_maps(name: str, params: dict[str, Any], maps: list[tuple[GridMap, Cell]], bar: Any) -> list[dict[str, Any]]:
+    """One ``run_one`` record per episode map, in order."""
+    recs = []
+    for grid, start in maps:
+        recs.append(run_one(name, params, grid, start))
+        bar.update(1)
+    return recs
+
+
+def _results_doc(cfg: Table1Config, records: Records, tradeoff: Tradeoff, log: Callable[[str], None]) -> dict[str, Any]:
+    """The results document: summaries and derived sections of the records, then the hub
+    bounds (when configured for this seed), the receding-horizon replans and latency growth."""
     summary = {f: {d: {p: summarise(r) for p, r in records[f][d].items()} for d in cfg.densities} for f in cfg.families}
     doc: dict[str, Any] = {
         "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()},
