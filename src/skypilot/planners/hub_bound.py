@@ -49,22 +49,50 @@ def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: f
     t0 = time.perf_counter()
     comp = closure.component(start)
     local = {int(g): i for i, g in enumerate(comp)}
-    n = len(comp)
-    s = local[start]
-    if n == 1:
+    if len(comp) == 1:
         return HubBound(hubs, 1, 1, True, 0, 0.0)
+    model = _build_model(closure, comp, local, local[start], hubs, strict_start)
+    cuts = _seed_cuts(model, closure, comp, local)
+    bound, best, rounds = _solve_with_cuts(model, cuts, time_limit_s, t0)
+    return HubBound(hubs, bound, best, best == bound, rounds, time.perf_counter() - t0)
+
+
+@dataclass(frozen=True)
+class _Model:
+    """The integer program over one component (module doc): its variables are laid out as
+    x (E, 0..2) | y (n, 0/1) | z (n, 0/1) | t (n, 0/1) | w (n, 0..3)."""
+
+    n: int  # cells of the component
+    s: int  # the start (local id)
+    ea: np.ndarray  # edges (E x 2 local ids, lower first)
+    c: np.ndarray  # objective: minus the visited cells
+    lb: np.ndarray
+    ub: np.ndarray
+    integrality: np.ndarray
+    cons: list[LinearConstraint]  # every constraint but the connectivity cuts
+
+    @property
+    def E(self) -> int:  # noqa: N802 (the edge count, as in the LP's notation)
+        return len(self.ea)
+
+    @property
+    def nv(self) -> int:
+        return self.E + 4 * self.n
+
+
+def _build_model(closure: Closure, comp: np.ndarray, local: dict[int, int], s: int, hubs: int, strict_start: bool) -> _Model:
+    """Objective, bounds and the degree / hub / end constraints of the component's program."""
+    n = len(comp)
     edges = [(i, local[j]) for i, g in enumerate(comp) for j in closure.neighbours[int(g)] if local.get(j, -1) > i]
     E = len(edges)
     ea = np.array(edges)
-    # variables: x (E, 0..2) | y (n, 0/1) | z (n, 0/1) | t (n, 0/1) | w (n, 0..3)
-    X, Y, Z, T, _W = 0, E, E + n, E + 2 * n, E + 3 * n
+    _X, Y, Z, T, _W = 0, E, E + n, E + 2 * n, E + 3 * n
     nv = E + 4 * n
     c = np.zeros(nv)
     c[Y : Y + n] = -1.0
     lb = np.zeros(nv)
     ub = np.concatenate([np.full(E, 2.0 if hubs else 1.0), np.ones(n), np.ones(n) * (1 if hubs else 0), np.ones(n), np.full(n, 3.0 if hubs else 0.0)])
     lb[Y + s] = 1.0
-    integrality = np.ones(nv)
     inc = coo_matrix((np.ones(2 * E), (np.concatenate([ea[:, 0], ea[:, 1]]), np.tile(np.arange(E), 2))), shape=(n, E)).tocsr()
     I = identity(n, format="csr")  # noqa: E741 (the identity matrix, as in the LP's notation)
     zero = csr_matrix((n, n))
@@ -89,45 +117,59 @@ def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: f
     single[1, Z + s] = 1.0  # the start is an end unless it is a hub
     single[2, Z : Z + n] = 1.0  # at most k hubs
     cons.append(LinearConstraint(single, [-np.inf, 1.0, 0.0], [0.0 if strict_start else 2.0, np.inf, float(hubs)]))
+    return _Model(n, s, ea, c, lb, ub, np.ones(nv), cons)
+
+
+def _cut_rows(model: _Model, group: np.ndarray) -> list[np.ndarray]:
+    """Connectivity cuts of a group of cells without the start: x(delta(group)) >= y_v, each v."""
+    inside = np.zeros(model.n, dtype=bool)
+    inside[group] = True
+    base = np.zeros(model.nv)
+    base[0 : model.E][inside[model.ea[:, 0]] != inside[model.ea[:, 1]]] = 1.0
+    out = []
+    for v in group:
+        r = base.copy()
+        r[model.E + v] = -1.0  # -y_v
+        out.append(r)
+    return out
+
+
+def _seed_cuts(model: _Model, closure: Closure, comp: np.ndarray, local: dict[int, int]) -> list[np.ndarray]:
+    """Cuts known up front: every 2 x 2 block of free cells without the start (the usual 4-cycles)."""
     cuts: list[np.ndarray] = []
-
-    def cut_rows(group: np.ndarray) -> list[np.ndarray]:
-        inside = np.zeros(n, dtype=bool)
-        inside[group] = True
-        base = np.zeros(nv)
-        base[X : X + E][inside[ea[:, 0]] != inside[ea[:, 1]]] = 1.0
-        out = []
-        for v in group:
-            r = base.copy()
-            r[Y + v] = -1.0
-            out.append(r)
-        return out
-
-    # seed cuts: every 2 x 2 block of free cells (the usual 4-cycles) and every single edge pair
     for g in comp:
         x, y = closure.cells[int(g)]
         quad = [closure.index.get(cc) for cc in ((x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1))]
         if all(q is not None and q in local for q in quad):
             grp = np.array([local[q] for q in quad])  # type: ignore[index]
-            if s not in grp:
-                cuts.extend(cut_rows(grp))
+            if model.s not in grp:
+                cuts.extend(_cut_rows(model, grp))
+    return cuts
 
-    def groups(xe: np.ndarray) -> list[np.ndarray]:
-        keep = xe > 0.5
-        g = coo_matrix((np.ones(int(keep.sum())), (ea[keep, 0], ea[keep, 1])), shape=(n, n))
-        _, label = connected_components(g, directed=False)
-        return [np.flatnonzero(label == lab) for lab in np.unique(label) if lab != label[s] and (label == lab).sum() > 1]
 
+def _stray_groups(model: _Model, xe: np.ndarray) -> list[np.ndarray]:
+    """Components (of two or more cells) of the flown edges ``xe`` that miss the start."""
+    n, ea, s = model.n, model.ea, model.s
+    keep = xe > 0.5
+    g = coo_matrix((np.ones(int(keep.sum())), (ea[keep, 0], ea[keep, 1])), shape=(n, n))
+    _, label = connected_components(g, directed=False)
+    return [np.flatnonzero(label == lab) for lab in np.unique(label) if lab != label[s] and (label == lab).sum() > 1]
+
+
+def _solve_with_cuts(model: _Model, cuts: list[np.ndarray], time_limit_s: float, t0: float) -> tuple[int, int, int]:
+    """(bound, best, rounds): solve, cut off stray components, solve again until the solution is
+    connected (best = bound) or the time since ``t0`` runs out (bound: the dual bound so far)."""
+    E = model.E
     rounds = 0
-    bound = n
+    bound = model.n
     best = 0
     while True:
         rounds += 1
         left = time_limit_s - (time.perf_counter() - t0)
         if left <= 0.05:
             break
-        allc = cons + ([LinearConstraint(coo_matrix(np.array(cuts)).tocsr(), 0.0, np.inf)] if cuts else [])
-        res = milp(c, constraints=allc, integrality=integrality, bounds=(lb, ub), options={"time_limit": left, "disp": False})
+        allc = model.cons + ([LinearConstraint(coo_matrix(np.array(cuts)).tocsr(), 0.0, np.inf)] if cuts else [])
+        res = milp(model.c, constraints=allc, integrality=model.integrality, bounds=(model.lb, model.ub), options={"time_limit": left, "disp": False})
         db = getattr(res, "mip_dual_bound", None)
         if res.status == 0 and res.x is not None:
             bound = min(bound, int(np.floor(-res.fun + 1e-6)))
@@ -136,11 +178,10 @@ def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: f
             break
         else:
             break
-        xe = np.rint(res.x[X : X + E])
-        bad = groups(xe)
+        bad = _stray_groups(model, np.rint(res.x[0:E]))
         if not bad:
             best = int(round(-res.fun))
             break
         for g in bad:
-            cuts.extend(cut_rows(g))
-    return HubBound(hubs, bound, best, best == bound, rounds, time.perf_counter() - t0)
+            cuts.extend(_cut_rows(model, g))
+    return bound, best, rounds
