@@ -20,14 +20,9 @@ CORE = REPO / "src" / "skypilot"
 MAX_LINES = 80
 REASON_PREFIX = "# long:"
 
-# Functions other engineers are splitting under issue 13 item 4 (their files are being changed
-# in parallel): allowed here until they land; the lead removes each entry when its split lands.
-# Entries are (path relative to src/skypilot, function name).
-ALLOWED: frozenset[tuple[str, str]] = frozenset({
-    ("planners/hub_bound.py", "max_cover_with_hubs"),   # issue 13 item 4
-    ("planners/grounded.py", "search_order"),           # issue 13 item 4
-    ("bench/table1.py", "run_table1"),                  # issue 13 item 4
-})
+# Functions allowed while someone splits them (path relative to src/skypilot, function name).
+# Empty since issue 13 item 4 landed: every core function is within the limit or says why.
+ALLOWED: frozenset[tuple[str, str]] = frozenset()
 
 
 @dataclass(frozen=True)
