@@ -20,11 +20,6 @@ CORE = REPO / "src" / "skypilot"
 MAX_LINES = 80
 REASON_PREFIX = "# long:"
 
-# Functions allowed while someone splits them (path relative to src/skypilot, function name).
-# Empty since issue 13 item 4 landed: every core function is within the limit or says why.
-ALLOWED: frozenset[tuple[str, str]] = frozenset()
-
-
 @dataclass(frozen=True)
 class LongFunction:
     path: str       # relative to the root that was walked
@@ -63,19 +58,9 @@ def long_functions(root: Path, max_lines: int = MAX_LINES) -> list[LongFunction]
 
 
 def test_no_core_function_over_80_lines_without_a_reason():
-    bad = [f for f in long_functions(CORE) if (f.path, f.name) not in ALLOWED]
+    bad = long_functions(CORE)
     assert not bad, (f"functions over {MAX_LINES} lines without a `{REASON_PREFIX} <reason>` comment "
                      "on the line above: split them or say why\n" + "\n".join(map(str, bad)))
-
-
-def test_allow_list_entries_still_needed():
-    # A stale entry would silently allow a future long function of that name. It is reported as
-    # a skip, not a failure: the entries' owners finish their splits in parallel, and the lead
-    # removes each entry (the skip reason, shown by -ra, says which).
-    found = {(f.path, f.name) for f in long_functions(CORE)}
-    stale = sorted(ALLOWED - found)
-    if stale:
-        pytest.skip(f"allow-list entries no longer needed (remove them from ALLOWED): {stale}")
 
 
 def _body(n: int, indent: int = 4) -> str:
