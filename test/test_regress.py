@@ -193,6 +193,18 @@ def test_another_drones_bags_compare_on_its_own_topics(bags, tmp_path):
     assert not any(f.topic.startswith("/skypilot/") for f in c.findings)
 
 
+def test_cli_bag_compare_takes_another_drones_namespace(bags, tmp_path, capsys):
+    ref, offset = _rehome(bags["ref"], tmp_path / "ref", "uav2"), _rehome(bags["offset"], tmp_path / "off", "uav2")
+    same = _rehome(bags["same"], tmp_path / "same", "uav2")
+    assert main(["bag", "compare", str(ref), str(same), "--pairing", "stamp", "--namespace", "uav2"]) == 0
+    assert main(["bag", "compare", str(ref), str(offset), "--pairing", "stamp", "--namespace", "uav2"]) == 1
+    out = capsys.readouterr().out
+    assert "REGRESSED /uav2/pose position difference p95 (m)" in out
+    assert main(["bag", "compare", str(ref), str(same), "--namespace", "uav 2"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "namespace must name a drone" in err, err
+
+
 @pytest.mark.parametrize("bad", ["", "/", "uav 2", "2uav", "/x//y"])
 def test_a_namespace_that_names_no_drone_is_refused(bad, bags, tmp_path, capsys):
     from skypilot.regress.streams import GraphTopics

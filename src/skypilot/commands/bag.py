@@ -29,6 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                          help="pair poses by time since the first pose (two flights) or by stamp (a replay)")
     compare.add_argument("--tolerance", action="append", default=[], metavar="NAME=VALUE")
     compare.add_argument("--out", default="", help="also write report.md, summary.json and PNGs here")
+    compare.add_argument("--namespace", default="skypilot", metavar="NS",
+                         help="the drone that recorded both bags (its topics /NS/...; default skypilot)")
     compare.set_defaults(func=_compare)
     cut = sub.add_parser("slice", help="copy the first seconds of a bag (configuration kept): a quick regression test")
     cut.add_argument("src")
@@ -83,19 +85,21 @@ def _slice(args: argparse.Namespace) -> int:
 def _compare(args: argparse.Namespace) -> int:
     from skypilot.regress import Tolerances, compare_streams, load_streams  # noqa: PLC0415
     from skypilot.regress.report import ReportContext, write_report  # noqa: PLC0415
-    from skypilot.regress.streams import COVERAGE_TOPIC  # noqa: PLC0415
+    from skypilot.regress.streams import GraphTopics  # noqa: PLC0415
 
+    names = GraphTopics(args.namespace)  # a bad name: the one-line error, before any bag is read
     tol = Tolerances.from_overrides(args.tolerance)
     topics_a, topics_b = bag_topics(args.a), bag_topics(args.b)
     topics = sorted(args.topics if args.topics is not None else topics_a)
-    scoring = sorted({*topics, COVERAGE_TOPIC})  # plans are scored against the coverage in force
-    a, b = load_streams(args.a, scoring), load_streams(args.b, scoring)
+    scoring = sorted({*topics, names.coverage})  # plans are scored against the coverage in force
+    a, b = load_streams(args.a, scoring, names.namespace), load_streams(args.b, scoring, names.namespace)
     comparison = compare_streams(a, b, tol, topics, pose_pairing=args.pairing)
     if args.topics is None:
         comparison.notes += [f"{t}: in {args.b} only, not compared" for t in sorted(set(topics_b) - set(topics))]
     if args.out:
         ctx = ReportContext(title=f"skypilot bag compare {args.a} {args.b}", recorded=args.a, replayed=args.b,
-                            settings={"pairing": args.pairing, "tolerances": tol.as_dict()})
+                            settings={"pairing": args.pairing, "tolerances": tol.as_dict(),
+                                      **({"namespace": names.namespace} if names.namespace != "skypilot" else {})})
         write_report(Path(args.out), comparison, ctx, a, b)
     for f in comparison.findings:
         print(f"  {'ok       ' if f.ok else 'REGRESSED'} {f.line()}")
