@@ -244,23 +244,8 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
         probe.append((-r.weight if r.path else 0, -rb, h))
     probe.sort()
     proved_all = len(graphs) == m
-    limit = 1024
-    pending = [h for _, _, h in probe]
-    while pending and not e1.over() and best_w < total:
-        nxt = []
-        for i, h in enumerate(pending):
-            if e1.over():
-                nxt.extend(pending[i:])
-                break
-            r = e1.charge(longest_path(graphs[h], start, lower=best_w, first_limit=limit // 4, max_nodes=e1.limit(limit), time_s=e1.left_s(),
-                                       seed=seed + 7 * h + limit))
-            if r.path:
-                best_w = r.weight
-                best = LongWalk(1, r.path, r.weight, False)
-            if not r.proved:
-                nxt.append(h)
-        pending = nxt
-        limit *= 4
+    best_w, found, pending = _deepen_hubs(graphs, [h for _, _, h in probe], start, best_w, best, total, e1, seed)
+    best = found or best
     eff.absorb(e1)
     k1 = LongWalk(1, best.walk, best.covered, proved_all and not pending)
     out.append(k1)
@@ -271,6 +256,31 @@ def long_walks(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, k
         out.append(_pair_search(adj, color, start, copies, k1, ranked, [h for _, _, h in probe[:pair_hubs]], k1.covered, e2, seed))
         eff.absorb(e2)
     return _carry(out, kmax)
+
+
+def _deepen_hubs(graphs: dict[int, Graph], pending: list[int], start: int, best_w: int, best: LongWalk | None,
+                 cap: int, eff: Effort, seed: int, hint_base: LongWalk | None = None) -> tuple[int, LongWalk | None, list[int]]:
+    """Rounds over the hubs still open, 1,024 nodes each and 4 x more every round, until the
+    effort is spent or a walk covers ``cap``: the best weight and one-hub walk found, and the
+    hubs left unproved. ``hint_base``: hint each search with the best walk so far (else none)."""
+    limit = 1024
+    while pending and not eff.over() and best_w < cap:
+        nxt = []
+        for i, h in enumerate(pending):
+            if eff.over():
+                nxt.extend(pending[i:])
+                break
+            hint = None if hint_base is None else (best or hint_base).walk
+            r = eff.charge(longest_path(graphs[h], start, lower=best_w, first_limit=limit // 4, max_nodes=eff.limit(limit),
+                                        time_s=eff.left_s(), seed=seed + 7 * h + limit, hint=hint))
+            if r.path:
+                best_w = r.weight
+                best = LongWalk(1, r.path, r.weight, False)
+            if not r.proved:
+                nxt.append(h)
+        pending = nxt
+        limit *= 4
+    return best_w, best, pending
 
 
 def _carry(out: list[LongWalk], kmax: int) -> list[LongWalk]:
@@ -341,25 +351,7 @@ def _hub_search(adj: Sequence[Sequence[int]], color: Sequence[int], start: int, 
         keyed.append((-sum(1 for j in adj[h] if j not in on), -rb, rank, h))
     keyed.sort()
     ranked = [h for *_, h in keyed]
-    found: LongWalk | None = None
-    pending = list(ranked)
-    limit = 1024
-    while pending and not eff.over() and best_w < m:
-        nxt = []
-        for i, h in enumerate(pending):
-            if eff.over():
-                nxt.extend(pending[i:])
-                break
-            hint = (found or base).walk
-            r = eff.charge(longest_path(graphs[h], start, lower=best_w, first_limit=limit // 4, max_nodes=eff.limit(limit), time_s=eff.left_s(),
-                                        seed=seed + 7 * h + limit, hint=hint))
-            if r.path:
-                best_w = r.weight
-                found = LongWalk(1, r.path, r.weight, False)
-            if not r.proved:
-                nxt.append(h)
-        pending = nxt
-        limit *= 4
+    best_w, found, pending = _deepen_hubs(graphs, list(ranked), start, best_w, None, m, eff, seed, hint_base=base)
     return found, ranked + [h for h in order if h not in graphs], not pending and best_w >= lower
 
 
