@@ -208,6 +208,12 @@ class RadarLocalizerNode(Node):
         if not all(map(math.isfinite, xy)):
             self._reject_input("priors", f"prior pose is not finite: {xy}")
             return
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if self.track is not None and now > 0 and t > now + self.track.horizon_s:  # now 0: sim time before /clock
+            # One estimate stamped in the future would push every true one out of the kept
+            # history (the horizon counts back from the newest): refuse it, count it.
+            self._reject_input("priors", f"prior pose stamped {t - now:.1f} s in the future")
+            return
         self.prior = xy
         if self.track is not None:
             with self._stamped_lock:

@@ -160,3 +160,14 @@ def test_a_localizer_behind_on_its_scans_still_takes_priors_and_map_updates(grap
     assert newest is not None and newest >= t0 + 0.05 * 39 - 0.3, newest  # priors kept up
     assert merged  # the perception update reached the SDF while the scans queued
     assert node.fixes > 0
+
+
+def test_a_prior_stamped_in_the_future_is_refused_and_the_track_goes_on(graph, localizer):
+    grid, node, pubs, poses = localizer
+    now = node.get_clock().now().nanoseconds * 1e-9
+    assert graph.wait_for(lambda: node.rejected.counts.get("priors", 0) >= 1,
+                          step=lambda: pubs["prior"].publish(_prior(5.0, 1.0, now + 1e6)))
+    assert "in the future" in node.health.message
+    assert node.track.newest is None or node.track.newest < now + 10  # the kept history was not pushed out
+    t = now + 0.1
+    assert graph.wait_for(lambda: node.track.at(t) is not None, step=lambda: pubs["prior"].publish(_prior(5.0, 1.0, t)))
