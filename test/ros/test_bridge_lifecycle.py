@@ -89,7 +89,9 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         assert vs.health == VehicleState.HEALTH_OK and vs.field_ok and not vs.link_lost
         h.plan_pub.publish(plan(3))
         assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 5.0)
-        assert h.call(Trigger, f"{NODE}/start", Trigger.Request()).success
+        # the vehicle holds the items a moment before the bridge has the upload's final ACK (a clean
+        # clone saw "start refused: no accepted plan"): start as soon as the bridge has accepted it
+        assert wait_until(lambda: h.call(Trigger, f"{NODE}/start", Trigger.Request()).success, 5.0)
         assert wait_until(lambda: h.states[-1].cells_reached >= 1 and h.states[-1].bridge_state == "flying", 10.0)
         assert sim.snapshot()["armed"]
 
