@@ -15,6 +15,14 @@ start). Every walk with <= k revisited cells gives a feasible point with the sam
 the visited set), so max sum y is an UPPER bound on the cells such a walk covers; on a time limit
 the HiGHS dual bound is returned (still an upper bound). Used by the benchmark to show which CR
 at DR below the paper's row is possible at all on our maps.
+
+``strong_cuts`` (off by default; ``bench/dr_bound.py`` uses it) tightens the relaxation, so its
+dual bound is far closer at a time limit (e.g. 43 cells against 56 at 10 s on a seed-0
+scattered dense map, k = 3): the cuts become x(delta(C)) >= 2 y_v - t(C), and every region cut
+off from the start by one edge is cut up front. Valid: in the flown multigraph (flights beyond
+two dropped in pairs) deg(u) = t_u mod 2, so x(delta(C)) = t(C) mod 2; a visited v in C makes
+x(delta(C)) >= 1 (the support is connected to the start), so it is >= 2 when no trail end lies
+in C, and 2 y_v - t(C) <= 1 otherwise.
 """
 
 from __future__ import annotations
@@ -40,18 +48,20 @@ class HubBound:
     seconds: float
 
 
-def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: float = 30.0, strict_start: bool = True) -> HubBound:
+def max_cover_with_hubs(closure: Closure, start: int, hubs: int, time_limit_s: float = 30.0, strict_start: bool = True,
+                        strong_cuts: bool = False) -> HubBound:
     """Most cells (start included) a walk from ``start`` visits with at most ``hubs`` distinct
     cells visited more than once; an upper bound if the time limit hits (see module doc).
     ``strict_start``: the trail starts AT the start (if the start has even degree the walk is
     closed, so no other cell is an end). False drops that (at most two ends anywhere; the start
-    an end or a hub): a looser relaxation, still an upper bound, kept for cached results."""
+    an end or a hub): a looser relaxation, still an upper bound, kept for cached results.
+    ``strong_cuts``: the parity-strengthened cuts and the one-edge regions up front (module doc)."""
     t0 = time.perf_counter()
     comp = closure.component(start)
     local = {int(g): i for i, g in enumerate(comp)}
     if len(comp) == 1:
         return HubBound(hubs, 1, 1, True, 0, 0.0)
-    model = _build_model(closure, comp, local, local[start], hubs, strict_start)
+    model = _build_model(closure, comp, local, local[start], hubs, strict_start, strong_cuts)
     cuts = _seed_cuts(model, closure, comp, local)
     bound, best, rounds = _solve_with_cuts(model, cuts, time_limit_s, t0)
     return HubBound(hubs, bound, best, best == bound, rounds, time.perf_counter() - t0)
@@ -70,6 +80,7 @@ class _Model:
     ub: np.ndarray
     integrality: np.ndarray
     cons: list[LinearConstraint]  # every constraint but the connectivity cuts
+    strong: bool = False  # parity-strengthened cuts, one-edge regions seeded (module doc)
 
     @property
     def E(self) -> int:  # noqa: N802 (the edge count, as in the LP's notation)
@@ -80,7 +91,7 @@ class _Model:
         return self.E + 4 * self.n
 
 
-def _build_model(closure: Closure, comp: np.ndarray, local: dict[int, int], s: int, hubs: int, strict_start: bool) -> _Model:
+def _build_model(closure: Closure, comp: np.ndarray, local: dict[int, int], s: int, hubs: int, strict_start: bool, strong: bool = False) -> _Model:
     """Objective, bounds and the degree / hub / end constraints of the component's program."""
     n = len(comp)
     edges = [(i, local[j]) for i, g in enumerate(comp) for j in closure.neighbours[int(g)] if local.get(j, -1) > i]
@@ -117,19 +128,22 @@ def _build_model(closure: Closure, comp: np.ndarray, local: dict[int, int], s: i
     single[1, Z + s] = 1.0  # the start is an end unless it is a hub
     single[2, Z : Z + n] = 1.0  # at most k hubs
     cons.append(LinearConstraint(single, [-np.inf, 1.0, 0.0], [0.0 if strict_start else 2.0, np.inf, float(hubs)]))
-    return _Model(n, s, ea, c, lb, ub, np.ones(nv), cons)
+    return _Model(n, s, ea, c, lb, ub, np.ones(nv), cons, strong)
 
 
 def _cut_rows(model: _Model, group: np.ndarray) -> list[np.ndarray]:
-    """Connectivity cuts of a group of cells without the start: x(delta(group)) >= y_v, each v."""
+    """Connectivity cuts of a group of cells without the start: x(delta(group)) >= y_v, each v
+    (strong: x(delta(group)) >= 2 y_v - t(group))."""
     inside = np.zeros(model.n, dtype=bool)
     inside[group] = True
     base = np.zeros(model.nv)
     base[0 : model.E][inside[model.ea[:, 0]] != inside[model.ea[:, 1]]] = 1.0
+    if model.strong:
+        base[model.E + 2 * model.n + np.flatnonzero(inside)] = 1.0  # + t(group)
     out = []
     for v in group:
         r = base.copy()
-        r[model.E + v] = -1.0  # -y_v
+        r[model.E + v] = -2.0 if model.strong else -1.0  # -y_v
         out.append(r)
     return out
 
@@ -144,7 +158,27 @@ def _seed_cuts(model: _Model, closure: Closure, comp: np.ndarray, local: dict[in
             grp = np.array([local[q] for q in quad])  # type: ignore[index]
             if model.s not in grp:
                 cuts.extend(_cut_rows(model, grp))
+    if model.strong:
+        cuts.extend(row for grp in _one_edge_regions(model) for row in _cut_rows(model, grp))
     return cuts
+
+
+def _one_edge_regions(model: _Model) -> list[np.ndarray]:
+    """The distinct groups of cells that dropping one edge cuts off from the start."""
+    n, ea, s = model.n, model.ea, model.s
+    seen: set[tuple[int, ...]] = set()
+    out = []
+    for a in range(model.E):
+        keep = np.ones(model.E, dtype=bool)
+        keep[a] = False
+        g = coo_matrix((np.ones(model.E - 1), (ea[keep, 0], ea[keep, 1])), shape=(n, n))
+        _, label = connected_components(g, directed=False)
+        for lab in np.unique(label):
+            grp = np.flatnonzero(label == lab)
+            if lab != label[s] and tuple(grp) not in seen:
+                seen.add(tuple(grp))
+                out.append(grp)
+    return out
 
 
 def _stray_groups(model: _Model, xe: np.ndarray) -> list[np.ndarray]:
