@@ -9,6 +9,10 @@ NATIVE_LIB := src/skypilot/native/lib/libskypilot_native.so
 NATIVE_SRC := $(wildcard src/skypilot/native/*.c src/skypilot/native/*.h)
 RUN := scripts/run.sh
 PYTEST_ARGS ?=
+# The fast tier runs on two pytest-xdist workers (a DDS domain each, test/conftest.py); a file's
+# tests stay on one worker (module fixtures such as a whole flown mission run once).
+# TEST_WORKERS=0 runs in one process.
+TEST_WORKERS ?= 2
 
 .PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean
 
@@ -28,7 +32,7 @@ $(WS_STAMP): $(VENV_STAMP) $(WS_SOURCES) scripts/build_ws.sh
 	touch $@
 
 test: setup
-	SKYPILOT_MAKE_TEST=1 $(RUN) python -m pytest $(PYTEST_ARGS)
+	SKYPILOT_MAKE_TEST=1 $(RUN) python -m pytest -n $(TEST_WORKERS) --dist loadfile $(PYTEST_ARGS)
 
 test-slow: setup
 	$(RUN) python -m pytest -m slow $(PYTEST_ARGS)

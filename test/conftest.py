@@ -22,8 +22,26 @@ def real_data_dir() -> Path:
 
 REAL_DATA = real_data_dir()
 
-# Set before any rclpy.init(): one domain per pytest process, discovery kept on this host.
-os.environ.setdefault("ROS_DOMAIN_ID", str(random.Random(os.getpid()).randint(1, 100)))
+
+def ros_domain_id() -> int:
+    """One DDS domain per pytest process. The first pytest process of a run (a plain run, or
+    pytest-xdist's controller: ``make test`` runs workers gw0, gw1, ...) draws a base, or takes
+    ROS_DOMAIN_ID when the caller set one, and leaves it in the environment its workers inherit;
+    each worker adds its index, so two workers never share a domain (one worker's nodes would
+    hear the other's)."""
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "")
+    index = int(worker[2:]) if worker.startswith("gw") and worker[2:].isdigit() else 0
+    if "SKYPILOT_TEST_DOMAIN_BASE" not in os.environ:
+        given = os.environ.get("ROS_DOMAIN_ID", "")
+        run = os.getppid() if worker else os.getpid()  # a worker's parent is the run's controller
+        base = int(given) if given.isdigit() else random.Random(run).randint(0, 9) * 10 + 1
+        os.environ["SKYPILOT_TEST_DOMAIN_BASE"] = str(base)
+    base = int(os.environ["SKYPILOT_TEST_DOMAIN_BASE"])
+    return (base + index) % 102  # 0-101: the domains whose DDS ports fit beside Linux's ephemeral range
+
+
+# Set before any rclpy.init(); discovery kept on this host.
+os.environ["ROS_DOMAIN_ID"] = str(ros_domain_id())
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
 
