@@ -87,7 +87,17 @@ def test_an_unmapped_obstacle_is_detected_published_and_reported(graph, mapper_g
         return False
 
     assert graph.wait_for(reported)
-    assert graph.wait_for(lambda: bool(occupancy))
+
+    def shown() -> bool:  # the fine grid goes out on its own timer, and free space firms up scan by scan
+        if not occupancy:
+            return False
+        fine = occupancy[-1]
+        if (fine.info.width, fine.info.height) != (80, 80):
+            return True  # wrong size: asserted below
+        data = np.asarray(fine.data).reshape(80, 80)
+        return bool(data[44:46, 40].max() > 65 and ((data[:, :8] >= 0) & (data[:, :8] < 35)).any())
+
+    assert graph.wait_for(shown, step=step)  # still hovering and scanning
     fine = occupancy[-1]
     assert (fine.info.width, fine.info.height, fine.info.resolution) == (80, 80, pytest.approx(0.25))
     data = np.asarray(fine.data).reshape(80, 80)
