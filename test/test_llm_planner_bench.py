@@ -68,3 +68,30 @@ def test_cli_grounded_rows_only_write_the_files(capsys, tmp_path):
     doc = json.loads((tmp_path / "results.json").read_text())
     assert doc["summary"]["scattered"]["sparse"]["grounded"]["episodes"] == 2
     assert (tmp_path / "table.md").is_file() and (tmp_path / "ablation.png").is_file()
+
+
+def test_cli_merge_into_adds_rows_to_an_earlier_run_and_keeps_its_own(capsys, tmp_path):
+    base, extra = tmp_path / "base", tmp_path / "extra"
+    common = ["--episodes", "2", "--families", "scattered", "--densities", "sparse", "--no-costs", "--no-progress", "--no-plots"]
+    assert cli.main(["bench", "llm", "--out", str(base), "--rows", "greedy", *common]) == 0
+    before = json.loads((base / "results.json").read_text())
+    assert cli.main(["bench", "llm", "--out", str(extra), "--rows", "grounded,greedy", "--merge-into", str(base), *common]) == 0
+    merged = json.loads((base / "results.json").read_text())
+    rows = merged["summary"]["scattered"]["sparse"]
+    assert list(rows) == ["grounded", "greedy"]  # ROWS order
+    assert rows["greedy"] == before["summary"]["scattered"]["sparse"]["greedy"]  # the earlier run's own row kept
+    assert rows["grounded"]["episodes"] == 2 and rows["grounded"]["fewer_than_greedy_share"] is not None
+    assert merged["merged"][0]["rows"] == ["grounded"]
+    assert "| grounded |" in (base / "table.md").read_text()
+
+
+def test_cli_merge_into_refuses_a_run_on_other_maps(capsys, tmp_path):
+    base = tmp_path / "base"
+    common = ["--families", "scattered", "--densities", "sparse", "--no-costs", "--no-progress", "--no-plots", "--rows", "greedy"]
+    assert cli.main(["bench", "llm", "--out", str(base), "--episodes", "2", *common]) == 0
+    capsys.readouterr()
+    rc = cli.main(["bench", "llm", "--out", str(tmp_path / "x"), "--episodes", "1", "--merge-into", str(base), *common])
+    err = capsys.readouterr().err
+    assert rc == 2 and "not the same maps" in err and "episodes 2 vs 1" in err
+    rc = cli.main(["bench", "llm", "--out", str(tmp_path / "y"), "--episodes", "1", "--merge-into", str(tmp_path / "none"), *common])
+    assert rc == 2 and "results.json not found" in capsys.readouterr().err

@@ -382,6 +382,8 @@ def add_arguments(p: Any) -> None:
     p.add_argument("--costs-only", action="store_true", help="only the decoding-cost measurement")
     p.add_argument("--no-costs", action="store_true", help="skip the decoding-cost measurement")
     p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--merge-into", default=None, metavar="DIR",
+                   help="put this run's rows (but greedy, their reference) into DIR's results.json, table.md and plot")
     p.add_argument("--no-progress", action="store_true")
 
 
@@ -416,9 +418,21 @@ def run_cli(args: Any) -> int:
         trained = _resolve(cfg.model)
         doc["costs"] = decode_costs(cfg, trained if trained and Path(trained, "config.json").is_file() else None, log=log)
     files = write_outputs(doc, out, plots=not args.no_plots and not args.costs_only)
+    if args.merge_into and not args.costs_only:
+        files += _merge_into(Path(args.merge_into), doc, plots=not args.no_plots)
     print("\n".join(summary_lines(doc)))
     print(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - t0:.0f} s")
     return 0
+
+
+def _merge_into(target: Path, doc: dict[str, Any], plots: bool) -> list[Path]:
+    from skypilot.bench.llm_report import merge_rows
+
+    base_file = target / "results.json"
+    if not base_file.is_file():
+        raise ValueError(f"--merge-into: {base_file} not found")
+    rows = [r for r in doc["config"]["rows"] if r != "greedy"]
+    return write_outputs(merge_rows(json.loads(base_file.read_text()), doc, rows), target, plots=plots)
 
 
 __all__ = ["ConstrainedLLMBackend", "LLMBenchConfig", "ROWS", "add_arguments", "decode_costs", "render_table",

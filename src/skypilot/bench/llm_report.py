@@ -112,6 +112,31 @@ def write_outputs(doc: dict[str, Any], out: Path, plots: bool = True) -> list[Pa
     return files
 
 
+def merge_rows(base: dict[str, Any], extra: dict[str, Any], rows: list[str]) -> dict[str, Any]:
+    """``base`` (an earlier run's results.json) with ``rows`` of ``extra`` (a run of those rows on
+    the same maps) put in: their summaries and episodes replace or join base's, in ``ROWS``
+    order. The runs must agree on what makes the maps (episodes, seed, size); a row of ``extra``
+    judged against greedy keeps its own run's greedy, so include greedy in ``extra``."""
+    keys = ("episodes", "seed", "size")
+    mismatch = [k for k in keys if base["config"].get(k) != extra["config"].get(k)]
+    if mismatch:
+        said = ", ".join(f"{k} {base['config'].get(k)} vs {extra['config'].get(k)}" for k in mismatch)
+        raise ValueError(f"--merge-into: the earlier run differs in {said}: not the same maps")
+    merged = json.loads(json.dumps(base))
+    for section in ("summary", "episodes"):
+        for f, by_d in extra[section].items():
+            for d, by_r in by_d.items():
+                old = merged[section].setdefault(f, {}).setdefault(d, {})
+                new = {r: by_r[r] for r in rows if r in by_r}
+                names = [r for r in ROWS if r in old or r in new]
+                merged[section][f][d] = {r: new.get(r, old.get(r)) for r in names}
+    for k in ("lora_model", "mcts_episodes", "mcts_rollouts", "mcts_temperature"):
+        if any(r in rows for r in ("lora", "trained + MCTS")):
+            merged["config"][k] = extra["config"].get(k)
+    merged.setdefault("merged", []).append({"rows": rows, "config": extra["config"], "models": extra["models"]})
+    return merged
+
+
 def summary_lines(doc: dict[str, Any]) -> list[str]:
     lines = []
     for f, by_d in doc["summary"].items():
