@@ -36,13 +36,14 @@
 #define MAX_SEG 12          /* longest segment beside a transit moved as one piece */
 #define SHORT_SEG 3         /* segments of any position moved into a transit */
 /* Tuned at a fixed number of kicks on the bench's 64 x 64 and 100 x 100 fields (-D overrides
- * them for such experiments): LK chains in the constructions' descents only (in every kick's
- * descent they cost more time than they gain), and ROUNDS re-seeds (below). */
+ * them for such experiments): LK chains (greedy step rule, below) in every descent, the
+ * constructions' and every kick's (4 x fewer kicks in the same time, walks 0.4-1.1 % shorter
+ * on 64 x 64 at equal CPU), and ROUNDS re-seeds (below). */
 #ifndef LK_DESC
 #define LK_DESC 1
 #endif
 #ifndef LK_KICKS
-#define LK_KICKS 0
+#define LK_KICKS 1
 #endif
 #ifndef ROUNDS
 #define ROUNDS 20
@@ -421,69 +422,89 @@ static int try_3opt(Tour *t, int k) {
 }
 
 
-/* ---- Lin-Kernighan chains of 2-opt moves ------------------------------------------------- */
+/* ---- Lin-Kernighan chains of 2-opt moves, greedy step rule ------------------------------ */
 
-#ifndef LK_MAXREV
-#define LK_MAXREV 100 /* longest reversal a chain step makes: keeps chains local and cheap */
-#endif
 #ifndef LK_DEPTH
-#define LK_DEPTH 6
+#define LK_DEPTH 40     /* steps of one chain */
 #endif
-#ifndef LK_B0
-#define LK_B0 5
-#define LK_B1 3
-#define LK_B2 2
+#ifndef LK_MAXREV
+#define LK_MAXREV 1000  /* longest reversal a step makes (100 lost most of the gain: measured) */
 #endif
-static const int lk_breadth[16] = {LK_B0, LK_B1, LK_B2, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
 
-/* The walk is a cycle closed by the fixed edge (dummy, start). State: edge (t1, t2) is the
- * chain's closing edge, t2 on side o of t1 (+1: next, -1: previous), G = removed - added so far
- * without it. A step adds (t2, t3) for a near t3 with G - d(t2, t3) > 0, removes (t3, t4) (t4
- * the neighbour of t3 that keeps the walk one piece) by one reversal, and closes with
- * (t1, t4); the chain stops at the first closing that shortens the walk (kept) and undoes its
- * reversals otherwise. Reversals never cross the fixed edge (the complement is reversed). */
-static int lk_rec(Tour *t, int t1, int t2, int o, int G, int depth) {
+/* The walk is a cycle closed by the fixed edge (dummy, start). A chain from t1 (edge (t1, t2)
+ * removed, t2 on side o of t1: +1 next, -1 previous; G = removed - added so far): each step
+ * adds (t2, t3) for a near t3 with d(t2, t3) < G, removes (t3, t4) (t4 the neighbour of t3 that
+ * keeps the walk one piece) by one reversal, and t4 is the next t2. Of all such t3 it takes the
+ * one with the largest d(t3, t4) - d(t2, t3) (Lin and Kernighan's rule: the chain goes for the
+ * transits it can remove; random ties), never removing an edge it added nor adding one it
+ * removed. It goes on while G exceeds the best gain of a closing (t1, t4) seen, then rolls back
+ * to that closing (or all the way). Measured against breadth-first chains of nearest t3s
+ * (breadth 5 / 3 / 2 / 1, depth 6, reversals up to 100): on 64 x 64 at equal CPU the walks
+ * after the kicks are 0.4-1.1 % shorter; they remove long transits through many steps that
+ * each add an edge of length 2 or 3. Returns the (negative) change, or 0 (walk unchanged). */
+static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
     int32_t *P = t->P;
-    int n = t->n, tried = 0;
-    if (t2 == t->dummy) return 0;
-    const int32_t *cl = t->cand + (size_t)t2 * K;
-    for (int ci = 0; ci < K + 1 && tried < lk_breadth[depth]; ci++) {
-        int t3 = ci < K ? cl[ci] : t->dummy; /* the dummy last: the walk's end is free */
-        if (t3 < 0) { ci = K - 1; continue; }
-        int d23 = DN(t, t2, t3);
-        if (d23 >= G) { if (ci < K) { ci = K - 1; continue; } break; } /* sorted: none nearer follows */
-        if (t3 == t1) continue;
-        int a = t->pos[t1], c = t->pos[t3], t4, i, j, no;
-        if (o > 0) {
-            if (c > a + 2) { t4 = P[c - 1]; i = a + 1; j = c - 1; no = 1; }
-            else if (c < a && c >= 1) { t4 = P[c - 1]; i = c; j = a; no = -1; }
-            else continue;
-        } else {
-            if (c < a - 2) { t4 = P[c + 1]; i = c + 1; j = a - 1; no = -1; }
-            else if (c > a && c <= n - 2) { t4 = P[c + 1]; i = a; j = c; no = 1; }
-            else continue;
-        }
-        if (j - i > LK_MAXREV) continue;
-        tried++;
-        int G2 = G - d23 + DX(t, t3, t4);
-        do_reverse(t, i, j);
-        int dc = DN(t, t1, t4);
-        if (dc < G2) {
-            t->touched[t->ntouched++] = t3;
-            t->touched[t->ntouched++] = t4;
-            return dc - G2;
-        }
-        if (depth + 1 < LK_DEPTH) {
-            int r = lk_rec(t, t1, t4, no, G2, depth + 1);
-            if (r < 0) {
-                t->touched[t->ntouched++] = t3;
-                t->touched[t->ntouched++] = t4;
-                return r;
+    int n = t->n, ri[LK_DEPTH], rj[LK_DEPTH], add_a[LK_DEPTH], add_b[LK_DEPTH], rem_a[LK_DEPTH + 1], rem_b[LK_DEPTH + 1];
+    int steps = 0, best = 0, bgain = 0;
+    rem_a[0] = t1;
+    rem_b[0] = t2;
+    for (; steps < LK_DEPTH && t2 != t->dummy;) {
+        const int32_t *cl = t->cand + (size_t)t2 * K;
+        int bs = INT32_MIN, bt3 = -1, bt4 = -1, bi = 0, bj = 0, bno = 0, bd23 = 0, bd34 = 0;
+        for (int ci = 0; ci < K + 1; ci++) {
+            int t3 = ci < K ? cl[ci] : t->dummy; /* the dummy last: the walk's end is free */
+            if (t3 < 0) { ci = K - 1; continue; }
+            int d23 = DN(t, t2, t3);
+            if (d23 >= G) { if (ci < K) { ci = K - 1; continue; } break; } /* sorted: none nearer follows */
+            if (t3 == t1) continue;
+            int a = t->pos[t1], c = t->pos[t3], t4, i, j, no;
+            if (o > 0) {
+                if (c > a + 2) { t4 = P[c - 1]; i = a + 1; j = c - 1; no = 1; }
+                else if (c < a && c >= 1) { t4 = P[c - 1]; i = c; j = a; no = -1; }
+                else continue;
+            } else {
+                if (c < a - 2) { t4 = P[c + 1]; i = c + 1; j = a - 1; no = -1; }
+                else if (c > a && c <= n - 2) { t4 = P[c + 1]; i = a; j = c; no = 1; }
+                else continue;
             }
+            if (j - i > LK_MAXREV) continue;
+            int tabu = 0;
+            for (int q = 0; q < steps && !tabu; q++) /* (t3, t4) is not an edge the chain added */
+                tabu = (add_a[q] == t3 && add_b[q] == t4) || (add_a[q] == t4 && add_b[q] == t3);
+            for (int q = 0; q <= steps && !tabu; q++) /* (t2, t3) is not an edge it removed */
+                tabu = (rem_a[q] == t2 && rem_b[q] == t3) || (rem_a[q] == t3 && rem_b[q] == t2);
+            if (tabu) continue;
+            int d34 = DX(t, t3, t4), sc = 4 * (d34 - d23) - (j - i > 50) + (int)(next_u64(&t->rng) & 3);
+            if (sc > bs) { bs = sc; bt3 = t3; bt4 = t4; bi = i; bj = j; bno = no; bd23 = d23; bd34 = d34; }
         }
-        do_reverse(t, i, j);
+        if (bt3 < 0) break;
+        do_reverse(t, bi, bj);
+        ri[steps] = bi;
+        rj[steps] = bj;
+        add_a[steps] = t2;
+        add_b[steps] = bt3;
+        steps++;
+        rem_a[steps] = bt3;
+        rem_b[steps] = bt4;
+        G += bd34 - bd23;
+        int gain = G - DN(t, t1, bt4);
+        if (gain > bgain) { bgain = gain; best = steps; }
+        if (G <= bgain) break;
+        t2 = bt4;
+        o = bno;
     }
-    return 0;
+    while (steps > best) { steps--; do_reverse(t, ri[steps], rj[steps]); }
+    if (best == 0) return 0;
+    int cap = (int)(sizeof t->touched / sizeof t->touched[0]);
+    t->ntouched = 0;
+    t->touched[t->ntouched++] = t1;
+    for (int q = 0; q < best && t->ntouched + 4 <= cap; q++) {
+        t->touched[t->ntouched++] = add_a[q];
+        t->touched[t->ntouched++] = add_b[q];
+        t->touched[t->ntouched++] = rem_a[q + 1];
+        t->touched[t->ntouched++] = rem_b[q + 1];
+    }
+    return -bgain;
 }
 
 /* An LK chain breaking edge k (both ends tried as t1). */
@@ -494,12 +515,8 @@ static int try_lk(Tour *t, int k) {
     for (int which = 0; which < 2; which++) {
         int t1 = which ? b : a, t2 = which ? a : b;
         if (t1 == t->dummy) continue;
-        t->ntouched = 0;
-        t->touched[t->ntouched++] = t1;
-        t->touched[t->ntouched++] = t2;
-        if ((d = lk_rec(t, t1, t2, which ? -1 : 1, L, 0)) < 0) return d;
+        if ((d = lk_chain(t, t1, t2, which ? -1 : 1, L)) < 0) return d;
     }
-    t->ntouched = 0;
     return 0;
 }
 
