@@ -41,12 +41,18 @@ _log = logging.getLogger(__name__)
 _warned = False
 
 
-def cold_budget_s(cells: int) -> float:
+def cold_budget_s(cells: int, field_cells: int | None = None, free: int | None = None) -> float:
     """Seconds for a cold plan's set-up and search over ``cells`` cells to cover: 0.15 s at
-    32 x 32, 0.25 s at 64 x 64, 0.93 s at 100 x 100 (15 % obstacles), at most 4.2 s (200 x 200).
+    32 x 32, 0.27 s at 64 x 64, 0.93 s at 100 x 100 (15 % obstacles), at most 4.2 s (200 x 200).
     Expanding the walk and scoring it follow (0.005-0.03 s at 100 x 100, 0.1-0.2 s at
-    200 x 200), so whole plans stay under 0.3 s, 1 s and 5 s there."""
-    return float(min(4.2, max(0.93 * (cells / 8500) ** 1.45, min(0.15, 0.15 * cells / 870))))
+    200 x 200), so whole plans stay under 0.3 s, 1 s and 5 s there. With the field's size
+    (``field_cells`` = width x height) and its ``free`` cells, a field with more obstacles gets
+    the time of a 15 % field of its size (scaled by the share still to cover): fewer cells but
+    more transits, and the same plan-time target (measured: 30 % fields gain the most from time)."""
+    eff = float(cells)
+    if field_cells and free:
+        eff *= max(1.0, 0.85 * field_cells / free)
+    return float(min(4.2, max(0.93 * (eff / 8500) ** 1.39, min(0.15, 0.15 * eff / 870))))
 
 
 @dataclass
@@ -111,7 +117,7 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     elif planner.time_budget_s is not None:
         budget = planner.time_budget_s
     else:  # the window table (first plan on a map) and the checks above came out of it
-        target = cold_budget_s(cells_left)
+        target = cold_budget_s(cells_left, grid.width * grid.height, grid.free_count)
         budget = max(0.25 * target, target - (time.perf_counter() - t0))
     result = grid_tour.covering_walk(handle, need, start, budget, seed=planner.seed, warm=warm, restarts=0 if warm is not None else 1)
     walk = result.cells()
