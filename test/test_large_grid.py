@@ -233,29 +233,30 @@ def test_200_by_200_walk_is_valid_and_complete():
 @needs_native
 @pytest.mark.slow
 def test_64_by_64_quality_at_fixed_effort():
-    # fixed effort (kicks, not seconds): blocks at 15 % within 2.5 % of the lower bound
-    # (LKH-3 at a 1 s limit is 1.2 % above it on these fields)
+    # fixed effort (kicks, not seconds): blocks at 15 % within 1.5 % of the lower bound at 7.5 k
+    # kicks (measured 0.9 %; LKH-3 at a 1 s limit is 0.5 % above it on these fields)
     gaps = []
     for ep in range(3):
         grid, start, _ = scale_episode("blocks", 0.15, 64, ep)
-        w = grid_tour.covering_walk(grid_tour.grid_handle(grid), ~grid.obstacles, start, budget_s=60.0, kicks=150_000, seed=ep)
+        w = grid_tour.covering_walk(grid_tour.grid_handle(grid), ~grid.obstacles, start, budget_s=60.0, kicks=7_500, seed=ep)
         gaps.append(w.moves / lower_bound(grid, start)["best"] - 1)
-    assert float(np.mean(gaps)) < 0.025, gaps
+    assert float(np.mean(gaps)) < 0.015, gaps
 
 
 @needs_native
 @pytest.mark.slow
 def test_64_by_64_scattered_30_at_fixed_effort():
-    # the hardest family: single-cell obstacles at 30 %. At 30 k kicks the walks are 9.5 %
-    # above the pendant bound on average (LKH-3 at 1 s: 7.0 %); the kernel before the rounds
-    # re-seeded from the flown walk's first visits (and LK chains) was 12.0 % above it
+    # the hardest family: single-cell obstacles at 30 %. At 7.5 k kicks the walks are 6.8 %
+    # above the bridge bound on average (LKH-3 at 1 s: 5.7 %); before the greedy LK chains in
+    # every kick's descent they were 8.1 % above it at 30 k kicks, before the rounds re-seeded
+    # from the flown walk's first visits 12 %
     gaps = []
     for ep in range(3):
         grid, start, _ = scale_episode("scattered", 0.3, 64, ep)
-        w = grid_tour.covering_walk(grid_tour.grid_handle(grid), ~grid.obstacles, start, budget_s=60.0, kicks=30_000, seed=ep)
+        w = grid_tour.covering_walk(grid_tour.grid_handle(grid), ~grid.obstacles, start, budget_s=60.0, kicks=7_500, seed=ep)
         assert not validate_plan(grid, start, w.cells())
         gaps.append(w.moves / lower_bound(grid, start)["best"] - 1)
-    assert float(np.mean(gaps)) < 0.11, gaps
+    assert float(np.mean(gaps)) < 0.08, gaps
 
 
 @needs_native

@@ -77,6 +77,7 @@ typedef struct {
     int32_t *nx, *ny;         /* node -> x, y (no division in the hot distance calls) */
     int32_t *node_of;         /* cell -> node or -1 */
     int32_t *cand;            /* n x K, -1 padded */
+    int32_t *cd;              /* n x K: DN(node, its candidate) (the hot loops read it, not the windows) */
     int32_t *P, *pos, *tmp;   /* the walk, positions, scratch */
     int32_t *bP;              /* backup of P at the last kept state (for undo) */
     int32_t *queue;           /* work queue of nodes */
@@ -338,7 +339,7 @@ static int oropt_beside(Tour *t, int k) {
                 for (int ci = 0; ci < K && cl[ci] >= 0; ci++) {
                     int cc = cl[ci], q = pos[cc];
                     if (q >= s - 1 && q <= e) continue;
-                    int dce = DN(t, cc, end);
+                    int dce = t->cd[(size_t)end * K + ci];
                     if (dce >= gain) break; /* sorted lists: nothing nearer follows */
                     if (q <= n - 2) { /* cc precedes: cc, end .. other, P[q+1] */
                         int nx = P[q + 1];
@@ -395,7 +396,7 @@ static int try_3opt(Tour *t, int k) {
         if (end == t->dummy) continue;
         const int32_t *cl = t->cand + (size_t)end * K;
         for (int ci = 0; ci < K && cl[ci] >= 0; ci++) {
-            int x = cl[ci], dx = DN(t, end, x);
+            int x = cl[ci], dx = t->cd[(size_t)end * K + ci];
             if (dx >= L) break; /* lists are sorted by distance */
             for (int e2 = pos[x] - 1; e2 <= pos[x]; e2++) {
                 if (e2 < 0 || e2 > n - 2 || e2 == k) continue;
@@ -405,7 +406,7 @@ static int try_3opt(Tour *t, int k) {
                 const int32_t *cf = t->cand + (size_t)f * K;
                 for (int cj = 0; cj < K && cf[cj] >= 0; cj++) {
                     int y = cf[cj];
-                    if (DN(t, f, y) >= g) break;
+                    if (t->cd[(size_t)f * K + cj] >= g) break;
                     for (int e3 = pos[y] - 1; e3 <= pos[y]; e3++) {
                         if (e3 < 0 || e3 > n - 2 || e3 == k || e3 == e2) continue;
                         int p1 = k, p2 = e2, p3 = e3, q;
@@ -454,7 +455,7 @@ static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
         for (int ci = 0; ci < K + 1; ci++) {
             int t3 = ci < K ? cl[ci] : t->dummy; /* the dummy last: the walk's end is free */
             if (t3 < 0) { ci = K - 1; continue; }
-            int d23 = DN(t, t2, t3);
+            int d23 = ci < K ? t->cd[(size_t)t2 * K + ci] : 0;
             if (d23 >= G) { if (ci < K) { ci = K - 1; continue; } break; } /* sorted: none nearer follows */
             if (t3 == t1) continue;
             int a = t->pos[t1], c = t->pos[t3], t4, i, j, no;
@@ -532,12 +533,12 @@ static int improve_near(Tour *t, int k) {
     if ((d = try_2opt(t, k, n - 2)) < 0) return d;
     for (int ci = 0; ci < K; ci++) { /* new edge (a, ca): ca = P[l] (sorted lists: the near ones) */
         int ca = t->cand[(size_t)a * K + ci];
-        if (ca < 0 || DN(t, a, ca) >= L) break;
+        if (ca < 0 || t->cd[(size_t)a * K + ci] >= L) break;
         if ((d = try_2opt(t, k, pos[ca])) < 0) return d;
     }
     for (int ci = 0; ci < K && b != t->dummy; ci++) { /* new edge (b, cb): cb = P[l + 1] */
         int cb = t->cand[(size_t)b * K + ci];
-        if (cb < 0 || DN(t, b, cb) >= L) break;
+        if (cb < 0 || t->cd[(size_t)b * K + ci] >= L) break;
         if ((d = try_2opt(t, k, pos[cb] - 1)) < 0) return d;
     }
     if ((d = oropt_beside(t, k)) < 0) return d;
@@ -546,7 +547,7 @@ static int improve_near(Tour *t, int k) {
             int owner = which ? b : a;
             if (owner == t->dummy) continue;
             int x = t->cand[(size_t)owner * K + ci];
-            if (x < 0 || DN(t, owner, x) >= L) continue; /* sorted: only cells nearer than the transit */
+            if (x < 0 || t->cd[(size_t)owner * K + ci] >= L) continue; /* sorted: only cells nearer than the transit */
             int j = pos[x];
             for (int len = 1; len <= SHORT_SEG; len++) {
                 if ((d = try_into_transit(t, k, j, j + len - 1)) < 0) return d;
@@ -920,7 +921,7 @@ static void build_cands(Tour *t) {
 }
 
 static void tour_free(Tour *t) {
-    free(t->cell); free(t->nx); free(t->ny); free(t->node_of); free(t->cand); free(t->P); free(t->pos); free(t->tmp);
+    free(t->cell); free(t->nx); free(t->ny); free(t->node_of); free(t->cand); free(t->cd); free(t->P); free(t->pos); free(t->tmp);
     free(t->bP); free(t->queue); free(t->inq); free(t->mark); free(t->slots);
 }
 
@@ -957,6 +958,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     t->ny = malloc(n * sizeof(int32_t));
     t->node_of = malloc((size_t)g->N * sizeof(int32_t));
     t->cand = malloc(n * K * sizeof(int32_t));
+    t->cd = malloc(n * K * sizeof(int32_t));
     t->P = malloc(n * sizeof(int32_t));
     t->pos = malloc(n * sizeof(int32_t));
     t->tmp = malloc(n * sizeof(int32_t));
@@ -968,7 +970,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     t->slots = malloc(((size_t)t->slot_mask + 1) * sizeof(Slot));
     long result = -2;
     int32_t *best = malloc(n * sizeof(int32_t));
-    if (!t->cell || !t->nx || !t->ny || !t->node_of || !t->cand || !t->P || !t->pos || !t->tmp || !t->bP || !t->queue || !t->inq || !t->mark || !t->slots || !best) goto done;
+    if (!t->cell || !t->nx || !t->ny || !t->node_of || !t->cand || !t->cd || !t->P || !t->pos || !t->tmp || !t->bP || !t->queue || !t->inq || !t->mark || !t->slots || !best) goto done;
     for (uint32_t i = 0; i <= t->slot_mask; i++) t->slots[i].key = UINT64_MAX;
     for (int c = 0; c < g->N; c++) t->node_of[c] = -1;
     t->cell[0] = start;
@@ -979,6 +981,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     for (int v = 0; v < m; v++) { t->nx[v] = t->cell[v] % g->W; t->ny[v] = t->cell[v] / g->W; }
     t->nx[m] = t->ny[m] = 0;
     build_cands(t);
+    for (size_t i = 0; i < n * K; i++) t->cd[i] = t->cand[i] >= 0 ? DN(t, (int)(i / K), t->cand[i]) : INF;
     int64_t st[9] = {0};
     st[6] = m;
     st[4] = 0;
