@@ -117,10 +117,18 @@ def test_an_invalid_first_answer_gets_an_a2_retry_with_the_feedback(model_dir, m
 
 
 def test_the_generate_decoder_plans_the_same_as_the_lean_loop(model_dir):
+    # grounded completes the walk at a fixed effort: with its time budget, a loaded machine
+    # completed the same model walk differently (the comparison is of the decoders)
     grid, start = _map(5)
-    a = make_planner("llm", model=model_dir, max_moves=25).plan(grid, None, start)
-    b = make_planner("llm", model=model_dir, max_moves=25, decoder="generate").plan(grid, None, start)
+    a = make_planner("llm", model=model_dir, max_moves=25, search_nodes=4000).plan(grid, None, start)
+    b = make_planner("llm", model=model_dir, max_moves=25, decoder="generate", search_nodes=4000).plan(grid, None, start)
     assert a.cells == b.cells and a.extras["model_moves"] + a.extras.get("trimmed_moves", 0) == 25
+    assert a.extras["grounded_moves"] > 0  # the completion ran
+
+
+def test_search_nodes_is_checked_when_the_planner_is_made(model_dir):
+    with pytest.raises(ValueError, match="search_nodes must be a positive integer"):
+        make_planner("llm", model=model_dir, search_nodes=0)
 
 
 def test_the_model_is_loaded_once_per_directory(model_dir):

@@ -153,10 +153,12 @@ class LLMPlanner:
     c3: float = 1.0
     device: str = "auto"
     threads: int = 1  # torch threads while generating (0 = torch's default); see decode.torch_threads
+    search_nodes: int | None = None  # grounded's completion / fallback at a fixed effort (reproducible); None = its time budgets
 
     def __post_init__(self) -> None:
         if self.decoder not in DECODERS:
             raise ValueError(f"decoder must be one of {', '.join(DECODERS)}, got {self.decoder!r}")
+        self._grounded()  # its settings (search_nodes) are checked here, not at the first completion
         if self.model:
             self.lm = load_model(self.model, self.device)  # at construction: the node loads it at start
 
@@ -351,7 +353,7 @@ class LLMPlanner:
     def _grounded(self) -> Any:
         from skypilot.planners.grounded import GroundedPlanner
 
-        return GroundedPlanner(c1=self.c1, c2=self.c2)
+        return GroundedPlanner(c1=self.c1, c2=self.c2, search_nodes=self.search_nodes)
 
     @staticmethod
     def _last_fresh(grid: GridMap, cells: list[Cell], constraint: Any) -> int:
