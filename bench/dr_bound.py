@@ -100,8 +100,26 @@ def lagrangian_bound(maps: list[tuple[int, list[int]]], limit: float, lam: float
 
 def real_mix(maps: list[tuple[int, list[int]]], limit: float) -> float:
     """The same programme over walks found (per r, the most cells of a walk with <= r revisited
-    cells: its DR is at most r / v, so the figure is reachable)."""
+    cells: its DR is at most r / v); the programme may split one map between two walks."""
     return mix_bound([(free, [max(found[: r + 1]) for r in range(len(found))]) for free, found in maps], limit).value
+
+
+def real_choice(maps: list[tuple[int, list[int]]], limit: float) -> float:
+    """The best mean CR of ONE walk found per map at mean DR <= limit (the knapsack, by milp): what
+    a planner flying those walks reaches."""
+    from scipy.optimize import LinearConstraint, milp
+
+    opts = [(i, cr, dr) for i, (free, found) in enumerate(maps) for _k, cr, dr in options(free, [max(found[: r + 1]) for r in range(len(found))])]
+    n = len(maps)
+    a = np.zeros((n + 1, len(opts)))
+    for j, (i, _cr, dr) in enumerate(opts):
+        a[i, j] = 1.0
+        a[n, j] = dr / n
+    res = milp(-np.array([o[1] for o in opts]) / n, constraints=LinearConstraint(a, np.r_[np.ones(n), -np.inf], np.r_[np.ones(n), limit]),
+               integrality=np.ones(len(opts)), bounds=(0, 1))
+    if res.status != 0:
+        raise RuntimeError(f"dr_bound: the knapsack failed ({res.message})")
+    return float(-res.fun)
 
 
 # ---- per-map bounds, the cache and the lazy refinement ----
@@ -223,7 +241,8 @@ def run_seed(family: str, density: str, seed: int, limit: float, time_limits: li
                 break
         if stopped:
             break
-    return summarise(family, density, seed, limit, states(), time_limits, stopped, time.perf_counter() - t0, solved)
+    out = summarise(family, density, seed, limit, states(), time_limits, stopped, time.perf_counter() - t0, solved)
+    return {**out, "ilp_solves_cached": len(cache), "ilp_seconds_cached": sum(v["seconds"] for v in cache.values())}
 
 
 def summarise(family: str, density: str, seed: int, limit: float, st: list[MapState], time_limits: list[float], stopped: bool,
@@ -233,13 +252,35 @@ def summarise(family: str, density: str, seed: int, limit: float, st: list[MapSt
     at_rounding = mix_bound(maps, limit + 5e-5).value  # DR 1.50 as printed: below 1.505 %
     lagr = lagrangian_bound(maps, limit, mix.lam)
     real = real_mix([(s.free, s.found) for s in st], limit)
+    one_walk = real_choice([(s.free, s.found) for s in st], limit)
     used = sorted({k for _i, k, _w in mix.chosen})
     return {"family": family, "density": density, "seed": seed, "limit": limit, "bound": mix.value, "bound_at_1.505": at_rounding,
-            "lagrangian": lagr, "lam": mix.lam, "real_mix": real, "target": 0.758, "decided": "impossible" if at_rounding < 0.758 else "open",
+            "lagrangian": lagr, "lam": mix.lam, "real_mix": real, "real_one_walk_per_map": one_walk, "target": 0.758, "decided": "impossible" if at_rounding < 0.758 else "open",
             "chosen": [[i, k, w] for i, k, w in mix.chosen], "ks_used": used, "time_limits": time_limits, "stopped_early": stopped,
             "seconds": seconds, "solves_this_run": solved,
             "unproved_chosen": sum(1 for i, k, _w in mix.chosen if st[i].solved_tl[k] != float("inf") and not st[i].final(k, float("inf"))),
             "maps": [{"free": s.free, "reach": s.reach, "ub": suffix_min(s.ub)[: 16], "found": s.found[:16]} for s in st]}
+
+
+def write_table(family: str, density: str, path: Path) -> str:
+    """The per-seed table of every ``dr_bound_{family}_{density}_seed*.json`` beside the cache, as markdown."""
+    rows = []
+    for f in sorted(RESULTS.glob(f"dr_bound_{family}_{density}_seed*.json"), key=lambda p: int(p.stem.rsplit("seed", 1)[1])):
+        r = json.loads(f.read_text())
+        open_opts = r.get("unproved_chosen", 0)
+        rows.append(f"| {r['seed']} | {100 * r['bound']:.2f} | {100 * r['bound_at_1.505']:.2f} | {100 * r['real_mix']:.2f} | "
+                    f"{100 * r['real_one_walk_per_map']:.2f} | {100 * (r['bound'] - r['real_mix']):.2f} | {r['decided']} | "
+                    f"{', '.join(map(str, r['ks_used']))} | {open_opts} | {r['time_limits'][-1]:g}{' (stopped)' if r['stopped_early'] else ''} | "
+                    f"{r['ilp_solves_cached']} / {r['ilp_seconds_cached']:.0f} |")
+    text = (f"# Upper bound on mean CR at mean DR <= the paper's DR: {family} {density} (bench/dr_bound.py)\n\n"
+            "Valid for any planner (argument: the module doc of bench/dr_bound.py). Target (issue 16): 75.8 %.\n\n"
+            "Bound: the programme over per-map upper bounds (at DR 1.505 %: what rounds to 1.50). Real: the same programme over\n"
+            "walks found (it may split one map between two walks), and one walk found per map (the knapsack).\n\n"
+            "| seed | bound CR % | at DR 1.505 % | real mix % | real, one walk a map % | gap | 75.8 | k used | options on a dual bound "
+            "| ILP limit s | ILP solves / s |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
+    path.write_text(text)
+    return text
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -272,6 +313,7 @@ def main(argv: list[str] | None = None) -> int:
               + (" (stopped early)" if out["stopped_early"] else ""))
         path = Path(args.json.replace("{family}", args.family).replace("{density}", args.density).replace("{seed}", str(seed)))
         save_json(path, out)
+    print(write_table(args.family, args.density, RESULTS / f"dr_bound_{args.family}_{args.density}.md"))
     return 0
 
 

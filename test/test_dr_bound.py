@@ -38,6 +38,7 @@ def test_the_programme_on_a_hand_made_case() -> None:
     assert db.lagrangian_bound(maps, 1 / 16, 1.0) >= mix.value and db.lagrangian_bound(maps, 1 / 16, 9.0) >= mix.value
     assert db.mix_bound(maps, 0.0).value == pytest.approx(0.55) and db.mix_bound(maps, 1.0).value == pytest.approx(0.8)
     # found walks: per r the most cells with AT MOST r revisits (a shorter list is padded by its last)
+    assert db.real_choice(maps, 1 / 16) == pytest.approx(0.7)  # one walk per map: k = 1 on A
     assert db.real_mix([(10, [5, 4, 10])], 0.0) == pytest.approx(0.5) and db.real_mix([(10, [5, 4, 10])], 0.05) == pytest.approx(0.625)
 
 
