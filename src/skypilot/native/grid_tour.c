@@ -12,13 +12,14 @@
  *  - candidate lists (the K nearest cells to cover of each) come from the same windows.
  *
  * Search: a randomised Warnsdorff construction (BFS to the nearest cell left when stuck),
- * descended with 2-opt, Or-opt, sequential 3-opt and Lin-Kernighan chains of 2-opt moves that
+ * descended with 2-opt, Or-opt, sequential 3-opt and Lin-Kernighan chains of 2-opt moves
+ * (Lin and Kernighan's greedy step rule: each step removes the longest edge it can) that
  * remove a transit (an edge longer than 1: nothing else can improve, every added edge costs
  * >= 1), driven by a work queue; then iterated local search with LOCAL kicks (segment swap and
  * reversal among near cells, ruin-and-recreate of a small area), each followed by a queue
- * descent of what it touched, kept when not longer (grid distances have wide plateaus) and
- * otherwise undone over the changed range only; so a kick costs microseconds whatever the
- * field's size. The kicks run in rounds; between rounds the walk is flown and re-seeded with
+ * descent (LK chains included) of what it touched, kept when not longer (grid distances have
+ * wide plateaus) and otherwise undone over the changed range only; so a kick costs tens of
+ * microseconds whatever the field's size. The kicks run in rounds; between rounds the walk is flown and re-seeded with
  * its first visits (a transit flies over cells the order visits later: free to drop there).
  *
  * Exported: sp_grid_new / sp_grid_free (per map: the window table), sp_grid_plan (see its
@@ -61,6 +62,7 @@ typedef struct {
     uint8_t *pass; /* N: flyable */
     uint8_t *win;  /* N x SS: window BFS distances (NEAR_NONE: not within the window) */
     int32_t *ccand; /* N x KC: nearest flyable cells by window distance (-1 padded) */
+    uint8_t *ccd;   /* N x KC: their window distances */
     int32_t *stamp, *queue, *parent; /* global BFS scratch */
     int32_t tick;
 } Grid;
@@ -176,6 +178,7 @@ void sp_grid_free(void *p) {
     free(g->pass);
     free(g->win);
     free(g->ccand);
+    free(g->ccd);
     free(g->stamp);
     free(g->queue);
     free(g->parent);
@@ -193,10 +196,11 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
     g->pass = malloc(N);
     g->win = malloc(N * SS);
     g->ccand = malloc(N * KC * sizeof(int32_t));
+    g->ccd = malloc(N * KC);
     g->stamp = calloc(N, sizeof(int32_t));
     g->queue = malloc(N * sizeof(int32_t));
     g->parent = malloc(N * sizeof(int32_t));
-    if (!g->pass || !g->win || !g->ccand || !g->stamp || !g->queue || !g->parent) { sp_grid_free(g); return NULL; }
+    if (!g->pass || !g->win || !g->ccand || !g->ccd || !g->stamp || !g->queue || !g->parent) { sp_grid_free(g); return NULL; }
     for (size_t i = 0; i < N; i++) g->pass[i] = pass[i] ? 1 : 0;
     int q[SS];
     for (int c = 0; c < g->N; c++) {
@@ -222,12 +226,15 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
         }
         /* BFS order is distance order: the first KC cells reached are the nearest */
         int32_t *cc = g->ccand + (size_t)c * KC;
+        uint8_t *ccd = g->ccd + (size_t)c * KC;
         for (int i = 0; i < KC; i++) {
             if (i + 1 < tail) {
                 int l = q[i + 1];
                 cc[i] = (cy + l / S - R) * W + (cx + l % S - R);
+                ccd[i] = w[l];
             } else {
                 cc[i] = -1;
+                ccd[i] = NEAR_NONE;
             }
         }
     }
@@ -582,7 +589,7 @@ static long descend(Tour *t, double deadline) {
     long total = 0;
     int it = 0, v;
     while ((v = pop(t)) >= 0) {
-        if ((++it & 1023) == 0 && sp_now() > deadline) {
+        if ((++it & 7) == 0 && sp_now() > deadline) { /* an LK step costs microseconds: check often */
             while (pop(t) >= 0) {}
             break;
         }
@@ -891,14 +898,15 @@ static void build_cands(Tour *t) {
     Grid *g = t->g;
     int W = g->W, H = g->H;
     for (int v = 0; v < t->n; v++) {
-        int32_t *row = t->cand + (size_t)v * K;
-        for (int i = 0; i < K; i++) row[i] = -1;
+        int32_t *row = t->cand + (size_t)v * K, *rd = t->cd + (size_t)v * K;
+        for (int i = 0; i < K; i++) { row[i] = -1; rd[i] = INF; }
         if (v == t->dummy) continue;
         int c = t->cell[v], have = 0;
         const int32_t *cc = g->ccand + (size_t)c * KC;
+        const uint8_t *ccd = g->ccd + (size_t)c * KC;
         for (int i = 0; i < KC && cc[i] >= 0 && have < K; i++) {
             int u = t->node_of[cc[i]];
-            if (u >= 0) row[have++] = u;
+            if (u >= 0) { rd[have] = ccd[i] <= R ? ccd[i] : INF; row[have++] = u; }
         }
         if (have >= K / 2 || (KC > 0 && cc[KC - 1] < 0)) continue;
         /* sparse nodes around (most cells covered already): scan the window */
@@ -917,6 +925,7 @@ static void build_cands(Tour *t) {
             row[q] = u;
             dist[q] = d;
         }
+        for (int i = 0; i < K; i++) rd[i] = i < have ? dist[i] : INF; /* any left from the first pass: beyond R */
     }
 }
 
@@ -981,7 +990,6 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     for (int v = 0; v < m; v++) { t->nx[v] = t->cell[v] % g->W; t->ny[v] = t->cell[v] / g->W; }
     t->nx[m] = t->ny[m] = 0;
     build_cands(t);
-    for (size_t i = 0; i < n * K; i++) t->cd[i] = t->cand[i] >= 0 ? DN(t, (int)(i / K), t->cand[i]) : INF;
     int64_t st[9] = {0};
     st[6] = m;
     st[4] = 0;
