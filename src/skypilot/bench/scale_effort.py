@@ -3,10 +3,11 @@
 Wall-clock budgets on a shared machine measure the load as much as the search; a fixed number
 of kicks does not. Per size and family: mean moves over fields x seeds, against the cached
 LKH-3 moves (``scale_lkh``) and the lower bound, and the CPU seconds per plan. ``--lib`` loads
-another build of the kernels (e.g. an older grid_tour.c) to compare at the same effort::
+another build of the kernels (e.g. an older grid_tour.c) to compare at the same effort, or at
+the same CPU (a kick of the kernel since 768d1e2 costs about 4 x one before it)::
 
-    scripts/run.sh python -m skypilot.bench.scale_effort --sizes 64 --kicks 30000 --seeds 4
-    git show 40350e5~1:src/skypilot/native/grid_tour.c > /tmp/old.c
+    scripts/run.sh python -m skypilot.bench.scale_effort --sizes 64 --kicks 7500 --seeds 4
+    git show 768d1e2~1:src/skypilot/native/grid_tour.c > /tmp/old.c
     cc -O2 -std=c11 -fPIC -shared -Isrc/skypilot/native -o /tmp/old.so /tmp/old.c -lm
     scripts/run.sh python -m skypilot.bench.scale_effort --sizes 64 --kicks 30000 --seeds 4 --lib /tmp/old.so
 """
