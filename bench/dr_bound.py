@@ -155,13 +155,14 @@ class MapState:
         return tight or self.solved_tl[k] >= tl
 
 
-def map_state(rec: dict[str, Any], reach: int, solves: dict[int, dict[str, Any]]) -> MapState:
-    """One map's state from its revisit_front record and its cached ILP solves (k -> record)."""
+def map_state(rec: dict[str, Any], reach: int, solves: dict[int, dict[str, Any]], use_exact: bool = True) -> MapState:
+    """One map's state from its revisit_front record and its cached ILP solves (k -> record);
+    ``use_exact`` False: the ILP alone bounds every k (revisit_front's proofs unused)."""
     n = reach + 1  # k = 0 .. reach: a walk has at most reach revisited cells
     ub, tl = [reach] * n, [0.0] * n
     tl[reach] = float("inf")
     for k, (v, ok) in enumerate(zip(rec["exact"], rec["proved"])):
-        if ok:
+        if ok and use_exact:
             ub[k], tl[k] = v, float("inf")
     for k, s in solves.items():
         if s["bound"] < ub[k]:
@@ -196,7 +197,8 @@ def reach_of(family: str, density: str, seed: int, episode: int) -> int:
     return int(len(cl.component(cl.index[start])))
 
 
-def run_seed(family: str, density: str, seed: int, limit: float, time_limits: list[float], deadline: float, log: Any = print) -> dict[str, Any]:
+def run_seed(family: str, density: str, seed: int, limit: float, time_limits: list[float], deadline: float, log: Any = print,
+             use_exact: bool = True) -> dict[str, Any]:
     """Refine lazily (module doc) until every option the programme uses is final at the last time
     limit, or ``deadline`` (time.monotonic) passes; the bound is valid either way."""
     front = json.loads((RESULTS / f"revisit_front_{family}_{density}_seed{seed}.json").read_text())
@@ -209,7 +211,7 @@ def run_seed(family: str, density: str, seed: int, limit: float, time_limits: li
         out = []
         for e, rec in enumerate(recs):
             solves = {k: cache[cache_key(family, density, seed, e, k)] for k in range(reach[e] + 1) if cache_key(family, density, seed, e, k) in cache}
-            out.append(map_state(rec, reach[e], solves))
+            out.append(map_state(rec, reach[e], solves, use_exact))
         return out
 
     t0, solved, stopped = time.perf_counter(), 0, False
@@ -265,10 +267,14 @@ def summarise(family: str, density: str, seed: int, limit: float, st: list[MapSt
 def write_table(family: str, density: str, path: Path) -> str:
     """The per-seed table of every ``dr_bound_{family}_{density}_seed*.json`` beside the cache, as markdown."""
     rows = []
-    for f in sorted(RESULTS.glob(f"dr_bound_{family}_{density}_seed*.json"), key=lambda p: int(p.stem.rsplit("seed", 1)[1])):
+    def order(p: Path) -> tuple[int, str]:
+        tail = p.stem.rsplit("seed", 1)[1]
+        return int(tail.split("_")[0]), tail
+
+    for f in sorted(RESULTS.glob(f"dr_bound_{family}_{density}_seed*.json"), key=order):
         r = json.loads(f.read_text())
         open_opts = r.get("unproved_chosen", 0)
-        rows.append(f"| {r['seed']} | {100 * r['bound']:.2f} | {100 * r['bound_at_1.505']:.2f} | {100 * r['real_mix']:.2f} | "
+        rows.append(f"| {r['seed']}{' (ILP alone)' if r.get('ilp_only') else ''} | {100 * r['bound']:.2f} | {100 * r['bound_at_1.505']:.2f} | {100 * r['real_mix']:.2f} | "
                     f"{100 * r['real_one_walk_per_map']:.2f} | {100 * (r['bound'] - r['real_mix']):.2f} | {r['decided']} | "
                     f"{', '.join(map(str, r['ks_used']))} | {open_opts} | {r['time_limits'][-1]:g}{' (stopped)' if r['stopped_early'] else ''} | "
                     f"{r['ilp_solves_cached']} / {r['ilp_seconds_cached']:.0f} |")
@@ -292,7 +298,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", default="0", help="comma-separated; each needs bench/results/table1-dr-budget/revisit_front_*_seed{S}.json")
     ap.add_argument("--time-limits", default="10", help="ILP time limit per solve, one refinement pass per value, e.g. 10,40")
     ap.add_argument("--budget-s", type=float, default=3000.0, help="stop solving after this many seconds (the bound stays valid)")
-    ap.add_argument("--json", default=str(RESULTS / "dr_bound_{family}_{density}_seed{seed}.json"))
+    ap.add_argument("--json", help="default: bench/results/table1-dr-budget/dr_bound_{family}_{density}_seed{seed}[_ilp_only].json")
+    ap.add_argument("--ilp-only", action="store_true", help="bound k <= 2 by the ILP too (a check independent of revisit_front's proofs)")
     args = ap.parse_args(argv)
     try:
         seeds = [int(s) for s in args.seeds.split(",") if s.strip()]
@@ -306,12 +313,13 @@ def main(argv: list[str] | None = None) -> int:
     limit = paper.TABLE1[paper.SKYPILOT][args.density][2] / 100
     deadline = time.monotonic() + args.budget_s
     for seed in seeds:
-        out = run_seed(args.family, args.density, seed, limit, tls, deadline)
+        out = {**run_seed(args.family, args.density, seed, limit, tls, deadline, use_exact=not args.ilp_only), "ilp_only": args.ilp_only}
         print(f"{args.family} {args.density} seed {seed}: bound {100 * out['bound']:.2f} % at mean DR <= {100 * limit:.2f} % "
               f"({100 * out['bound_at_1.505']:.2f} % at 1.505 %; Lagrangian {100 * out['lagrangian']:.2f} %), best real mix "
               f"{100 * out['real_mix']:.2f} %, target 75.8: {out['decided']}; k used {out['ks_used']}, {out['seconds']:.0f} s"
               + (" (stopped early)" if out["stopped_early"] else ""))
-        path = Path(args.json.replace("{family}", args.family).replace("{density}", args.density).replace("{seed}", str(seed)))
+        default = str(RESULTS / ("dr_bound_{family}_{density}_seed{seed}" + ("_ilp_only" if args.ilp_only else "") + ".json"))
+        path = Path((args.json or default).replace("{family}", args.family).replace("{density}", args.density).replace("{seed}", str(seed)))
         save_json(path, out)
     print(write_table(args.family, args.density, RESULTS / f"dr_bound_{args.family}_{args.density}.md"))
     return 0
