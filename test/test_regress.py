@@ -17,13 +17,22 @@ SAMPLE = Path(__file__).resolve().parents[1] / "config" / "maps" / "sample_field
 T0 = 1_700_000_000_000_000_000
 
 
+EFFORT = {"grounded": {"search_nodes": 20_000}, "greedy": {}}  # fixed effort: the same walk on a loaded machine
+
+
+@functools.lru_cache(maxsize=None)
+def _flown() -> tuple:
+    """The flown cells, computed once for every bag: with a time budget a loaded machine gave
+    the greedy bag another walk, so its poses and plans did not pair with the reference's."""
+    return ((0, 0), *make_planner("grounded", **EFFORT["grounded"]).plan(load_map(SAMPLE), None, (0, 0)).cells[:8])
+
+
 @functools.lru_cache(maxsize=None)
 def _plans(planner: str) -> tuple[tuple, dict]:
     """The flown cells and each cell's plan, computed once: every bag of a test module shares
     them (a native kernel rebuilt mid-run must not make two 'equal' bags differ)."""
-    grid = load_map(SAMPLE)
-    cells = ((0, 0), *make_planner("grounded").plan(grid, None, (0, 0)).cells[:8])
-    return cells, {c: tuple(make_planner(planner).plan(grid, None, c).cells) for c in cells}
+    grid, cells = load_map(SAMPLE), _flown()
+    return cells, {c: tuple(make_planner(planner, **EFFORT[planner]).plan(grid, None, c).cells) for c in cells}
 
 
 def _outputs(path: Path, offset_m: float = 0.0, planner: str = "grounded", poses: int = 40,
