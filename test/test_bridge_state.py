@@ -113,9 +113,11 @@ def test_link_lost_mid_flight_holds_and_the_return_of_the_link_resumes_holding()
         assert bridge.machine.resume is S.HOLDING  # offboard: nothing flies on its own after
         assert st.health == (HEALTH_ERROR, "no link to the autopilot")
         sim.faults.link_cut = False
+        # the state turns first, the status text once PX4 has acknowledged the hold
         assert wait_until(lambda: bridge.status().state == "holding", 3.0), bridge.status().state
+        assert wait_until(lambda: "link restored: holding" in bridge.status().status_text, 5.0), bridge.status().status_text
         st = bridge.status()
-        assert not st.link_lost and st.holding and "link restored: holding" in st.status_text
+        assert not st.link_lost and st.holding and st.state == "holding"
         assert sim.snapshot()["mode"] == "AUTO.LOITER"
         assert _states(bridge) == [S.IDLE, S.FLYING, S.LINK_LOST, S.HOLDING]
         reached = st.cells_reached

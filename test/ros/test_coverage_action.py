@@ -245,7 +245,8 @@ def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes(capsys):
         assert answer.result.error_code == CoverageSearch.Result.NO_MAP
         assert "no coverage_map with the vehicle's cell within 1 s" in answer.result.error_msg
         # the same through the command-line client: one line, exit 1; a bad argument exits 2
-        assert coverage_client.main(["coverage_search", "cover everything"]) == 1
+        # a fresh client node discovers the server: allow a loaded machine more than the default 10 s
+        assert coverage_client.main(["coverage_search", "cover everything", "--server-wait", "30"]) == 1
         assert "NO_MAP: no coverage_map with the vehicle's cell" in capsys.readouterr().out
         assert coverage_client.main(["coverage_search", "x", "--horizon", "-5"]) == 2
         assert capsys.readouterr().err == ("coverage_search: error: horizon must be -1 (keep), 0 (whole coverage) "
