@@ -51,7 +51,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy.optimize import linprog
+
+from skypilot.bench.mix_lp import mix_lp
 
 RESULTS = Path(__file__).resolve().parent / "results" / "table1-dr-budget"
 
@@ -79,17 +80,9 @@ def options(free: int, ub: list[int]) -> list[tuple[int, float, float]]:
 def mix_bound(maps: list[tuple[int, list[int]]], limit: float) -> Mix:
     """Highest mean CR at mean DR <= ``limit``, each map (free cells, UB per k) mixing its options."""
     opts = [(i, k, cr, dr) for i, (free, ub) in enumerate(maps) for k, cr, dr in options(free, suffix_min(ub))]
-    n = len(maps)
-    a_eq = np.zeros((n, len(opts)))
-    for j, o in enumerate(opts):
-        a_eq[o[0], j] = 1.0
-    lp = linprog(-np.array([o[2] for o in opts]) / n, A_ub=np.array([[o[3] / n for o in opts]]), b_ub=[limit], A_eq=a_eq, b_eq=np.ones(n),
-                 bounds=(0, None), method="highs")
-    if lp.status != 0:
-        raise RuntimeError(f"dr_bound: the programme failed ({lp.message})")
-    lam = float(-lp.ineqlin.marginals[0])  # d(mean CR) / d(limit)
-    chosen = [(o[0], o[1], float(w)) for o, w in zip(opts, lp.x) if w > 1e-9]
-    return Mix(float(-lp.fun), lam, chosen)
+    value, lam, weights = mix_lp([(i, cr, dr) for i, _k, cr, dr in opts], len(maps), limit)
+    chosen = [(o[0], o[1], w) for o, w in zip(opts, weights) if w > 1e-9]
+    return Mix(value, lam, chosen)
 
 
 def lagrangian_bound(maps: list[tuple[int, list[int]]], limit: float, lam: float) -> float:

@@ -33,10 +33,8 @@ import sys
 import time
 from typing import Any
 
-import numpy as np
-from scipy.optimize import linprog
-
 from skypilot.bench import paper
+from skypilot.bench.mix_lp import mix_lp
 from skypilot.bench.table1 import episode_map, run_one
 from skypilot.bench.table1_budget import DEFAULT_NODES
 from skypilot.planners import long_walk as lw
@@ -118,13 +116,7 @@ def per_mission_proved(rec: dict[str, Any], limit: float) -> bool:
 def mean_cr_lp(per_map: list[dict[str, Any]], limit: float, key: str = "exact") -> float:
     """Highest mean CR at mean DR <= limit, each map mixing its k = 0 .. kmax options."""
     opts = [(i, v / r["free"], (k / v if k else 0.0)) for i, r in enumerate(per_map) for k, v in enumerate(r[key])]
-    n = len(per_map)
-    a_eq = np.zeros((n, len(opts)))
-    for j, o in enumerate(opts):
-        a_eq[o[0], j] = 1.0
-    lp = linprog(-np.array([o[1] for o in opts]) / n, A_ub=np.array([[o[2] / n for o in opts]]), b_ub=[limit], A_eq=a_eq, b_eq=np.ones(n),
-                 bounds=(0, None), method="highs")
-    return float(-lp.fun)
+    return mix_lp(opts, len(per_map), limit)[0]
 
 
 def run(family: str, density: str, seed: int, episodes: int, kmax: int, planner: bool, log: Any = print,
