@@ -95,3 +95,28 @@ def test_cli_merge_into_refuses_a_run_on_other_maps(capsys, tmp_path):
     assert rc == 2 and "not the same maps" in err and "episodes 2 vs 1" in err
     rc = cli.main(["bench", "llm", "--out", str(tmp_path / "y"), "--episodes", "1", "--merge-into", str(tmp_path / "none"), *common])
     assert rc == 2 and "results.json not found" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("content", ["{not json", "[]", '{"config": {}}', "\xff\xfe"])
+def test_cli_merge_into_refuses_a_file_that_is_no_results_json(capsys, tmp_path, content):
+    base = tmp_path / "base"
+    base.mkdir()
+    (base / "results.json").write_bytes(content.encode("latin-1"))
+    argv = ["--episodes", "1", "--families", "scattered", "--densities", "sparse", "--no-costs", "--no-progress",
+            "--no-plots", "--rows", "greedy", "--merge-into", str(base)]
+    rc = cli.main(["bench", "llm", "--out", str(tmp_path / "x"), *argv])
+    err = capsys.readouterr().err
+    assert rc == 2 and "is not a bench llm results.json" in err and len(err.strip().splitlines()) == 1
+    assert (base / "results.json").read_bytes() == content.encode("latin-1")  # nothing lost
+
+
+def test_merge_rows_takes_only_the_merged_rows_settings():
+    from skypilot.bench.llm_report import merge_rows
+
+    cfg = {"episodes": 1, "seed": 0, "size": [10, 10]}
+    base = {"config": {**cfg, "mcts_episodes": 5, "lora_model": None}, "summary": {}, "episodes": {}}
+    extra = {"config": {**cfg, "mcts_episodes": 0, "lora_model": "out/lora"}, "models": {},
+             "summary": {"blocks": {"dense": {"lora": {"cr_mean": 1.0}}}}, "episodes": {"blocks": {"dense": {"lora": []}}}}
+    merged = merge_rows(base, extra, ["lora"])
+    assert merged["config"]["lora_model"] == "out/lora" and merged["config"]["mcts_episodes"] == 5
+    assert merged["summary"]["blocks"]["dense"] == {"lora": {"cr_mean": 1.0}} and base["summary"] == {}

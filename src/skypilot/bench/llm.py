@@ -431,8 +431,15 @@ def _merge_into(target: Path, doc: dict[str, Any], plots: bool) -> list[Path]:
     base_file = target / "results.json"
     if not base_file.is_file():
         raise ValueError(f"--merge-into: {base_file} not found")
+    try:
+        base = json.loads(base_file.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ValueError(f"--merge-into: {base_file} is not a bench llm results.json ({type(exc).__name__}: {exc})") from None
+    missing = [k for k in ("config", "summary", "episodes") if not isinstance(base, dict) or not isinstance(base.get(k), dict)]
+    if missing:
+        raise ValueError(f"--merge-into: {base_file} is not a bench llm results.json (no {', '.join(missing)})")
     rows = [r for r in doc["config"]["rows"] if r != "greedy"]
-    return write_outputs(merge_rows(json.loads(base_file.read_text()), doc, rows), target, plots=plots)
+    return write_outputs(merge_rows(base, doc, rows), target, plots=plots)
 
 
 __all__ = ["ConstrainedLLMBackend", "LLMBenchConfig", "ROWS", "add_arguments", "decode_costs", "render_table",

@@ -117,8 +117,7 @@ def merge_rows(base: dict[str, Any], extra: dict[str, Any], rows: list[str]) -> 
     the same maps) put in: their summaries and episodes replace or join base's, in ``ROWS``
     order. The runs must agree on what makes the maps (episodes, seed, size); a row of ``extra``
     judged against greedy keeps its own run's greedy, so include greedy in ``extra``."""
-    keys = ("episodes", "seed", "size")
-    mismatch = [k for k in keys if base["config"].get(k) != extra["config"].get(k)]
+    mismatch = [k for k in ("episodes", "seed", "size") if base["config"].get(k) != extra["config"].get(k)]
     if mismatch:
         said = ", ".join(f"{k} {base['config'].get(k)} vs {extra['config'].get(k)}" for k in mismatch)
         raise ValueError(f"--merge-into: the earlier run differs in {said}: not the same maps")
@@ -130,9 +129,10 @@ def merge_rows(base: dict[str, Any], extra: dict[str, Any], rows: list[str]) -> 
                 new = {r: by_r[r] for r in rows if r in by_r}
                 names = [r for r in ROWS if r in old or r in new]
                 merged[section][f][d] = {r: new.get(r, old.get(r)) for r in names}
-    for k in ("lora_model", "mcts_episodes", "mcts_rollouts", "mcts_temperature"):
-        if any(r in rows for r in ("lora", "trained + MCTS")):
-            merged["config"][k] = extra["config"].get(k)
+    # the settings of a merged row come with it (a LoRA-only run must not rewrite the MCTS episodes)
+    for row, keys in (("lora", ("lora_model",)), ("trained + MCTS", ("mcts_episodes", "mcts_rollouts", "mcts_temperature"))):
+        if row in rows:
+            merged["config"].update({k: extra["config"].get(k) for k in keys})
     merged.setdefault("merged", []).append({"rows": rows, "config": extra["config"], "models": extra["models"]})
     return merged
 
