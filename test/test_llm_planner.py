@@ -126,9 +126,10 @@ def test_the_generate_decoder_plans_the_same_as_the_lean_loop(model_dir):
     assert a.extras["grounded_moves"] > 0  # the completion ran
 
 
-def test_search_nodes_is_checked_when_the_planner_is_made(model_dir):
+@pytest.mark.parametrize("bad", [0, -1, float("nan"), float("inf"), True, 1.5, "100"])
+def test_search_nodes_is_checked_when_the_planner_is_made(model_dir, bad):
     with pytest.raises(ValueError, match="search_nodes must be a positive integer"):
-        make_planner("llm", model=model_dir, search_nodes=0)
+        make_planner("llm", model=model_dir, search_nodes=bad)
 
 
 def test_the_model_is_loaded_once_per_directory(model_dir):
