@@ -94,6 +94,12 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self._uploaded: list[MissionItem] = []
         self._fly_thread: threading.Thread | None = None
         self._fly_stop = threading.Event()
+        # One command sequence at a time (start, takeoff, arm, the stops). A stop (hold, land,
+        # RTL, clear, breach, failsafe, link loss) also bumps ``_stops`` at once, so a start or
+        # a plan in progress gives up at its next step instead of flying on after it.
+        self._command_lock = threading.RLock()
+        self._stops = 0
+        self._stopped_by = ""  # the last stop, for the refusal of what it overtook
         self.on_progress: list[Callable[[VehicleStatus], None]] = []
         self.link.add_handler(self._on_message)
         self.link.on_connection_change.append(self._on_connection)
@@ -120,6 +126,25 @@ class VehicleBridge(BridgePlans, BridgeSettings):
     def _go(self, new: BridgeState, reason: str) -> bool:
         """Change state (``BridgeStateMachine.to``: logged, refused if not in the table)."""
         return self.machine.to(new, reason)
+
+    def _preempt(self, label: str) -> None:
+        """A stop: whatever began before it (a start, a plan arriving, a plan's last hold)
+        gives up at its next step; the flying plan ends."""
+        with self._lock:
+            self._stops += 1
+            self._stopped_by = label
+            self._fly_stop.set()
+
+    def _overtaken(self, since: int) -> Outcome | None:
+        """A stop came after ``since`` (a value of ``_stops``): the refusal that says so."""
+        if self._stops == since:
+            return None
+        return Outcome(False, f"start overtaken by {self._stopped_by}; nothing flown")
+
+    def _go_unless_stopped(self, since: int, new: BridgeState, reason: str) -> bool:
+        """``_go`` only if no stop came after ``since`` (atomic with ``_preempt``)."""
+        with self._lock:
+            return self._stops == since and self._go(new, reason)
 
     def _stop_wanting(self, reason: str) -> None:
         """Nothing flies on its own from here (clear, a refused start): held stays held."""
@@ -211,7 +236,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         # plan and the stream; one that finds either still running came from elsewhere
         if self.config.link_mode != "offboard" or not (flying or self.offboard.streaming):
             return
-        self._fly_stop.set()
+        self._preempt(f"PX4 leaving OFFBOARD for {mode}")
         self._pool.submit(self.offboard.stop)
         if not self._go(S.FAILSAFE, f"PX4 left OFFBOARD for {mode}"):
             return  # a breach's own hold: the breach stands
@@ -275,7 +300,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 was = self.machine.effective
                 resume = was if was in (S.BREACH, S.FAILSAFE, S.LANDING, S.RETURNING) \
                     else settle(held, False)
-                self._fly_stop.set()
+                self._preempt("the loss of the link")
                 self._pool.submit(self.offboard.stop)
                 self._status = "link lost: plan paused; PX4 holds on its offboard-loss failsafe"
             else:
@@ -333,13 +358,14 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         if action is not None:
             log.error("geofence breach: %s -> %s", self.breach.reason, action)
             self._status = f"geofence breach: {self.breach.reason}; {action}"
+            self._preempt("a geofence breach")
             self._go(S.BREACH, f"{self.breach.reason}; {action}")
-            self._fly_stop.set()
             self._pool.submit(self._react, action)
 
     def _react(self, action: str) -> None:
-        self.offboard.stop()
-        self.commands.set_mode(action)
+        with self._command_lock:  # after a start in progress has given up (it was preempted)
+            self.offboard.stop()
+            self.commands.set_mode(action)
 
     # --- commands ---
     def _cmd(self, res: CommandResult, what: str) -> Outcome:
@@ -380,6 +406,10 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         return self._cmd(res, "OFFBOARD")
 
     def arm(self) -> Outcome:
+        with self._command_lock:
+            return self._arm()
+
+    def _arm(self) -> Outcome:
         if (bad := self._need_link()) is not None:
             return bad
         if self.config.param_check == "refuse" and self._param_warnings:
@@ -392,12 +422,17 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         return self._cmd(res, "arm")
 
     def disarm(self) -> Outcome:
-        res = self.commands.arm(False)
-        if res.ok:
-            self.offboard.stop()
-        return self._cmd(res, "disarm")
+        with self._command_lock:
+            res = self.commands.arm(False)
+            if res.ok:
+                self.offboard.stop()
+            return self._cmd(res, "disarm")
 
     def takeoff(self, altitude_m: float) -> Outcome:
+        with self._command_lock:
+            return self._takeoff(altitude_m)
+
+    def _takeoff(self, altitude_m: float) -> Outcome:
         lim = self.config.limits
         if not (math.isfinite(altitude_m) and lim.min_altitude_m <= altitude_m <= lim.max_altitude_m):
             return Outcome(False, f"takeoff refused: {altitude_m} m outside "
@@ -425,12 +460,18 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                          f"takeoff to {altitude_m:.2f} m")
 
     def _stop_and_set_mode(self, mode: str, label: str, state: BridgeState) -> Outcome:
-        """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own."""
-        self._go(state, label)
-        self._replan_needed = ""
+        """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own.
+        The stop wins every race: a start or a new plan in progress gives up at its next step
+        (``_preempt``), the plan's own last command (its hold at plan complete) goes out before
+        ours (the join), and the command lock makes this mode the vehicle's last command."""
+        self._preempt(label)
         self._stop_flying()
-        self.offboard.stop()
-        return self._cmd(self.commands.set_mode(mode), label)
+        with self._command_lock:
+            self._go(state, label)
+            self._replan_needed = ""
+            self._stop_flying()  # a start that was past its last check before the preempt
+            self.offboard.stop()
+            return self._cmd(self.commands.set_mode(mode), label)
 
     def hold(self) -> Outcome:
         return self._stop_and_set_mode("hold", "hold", S.HOLDING)
@@ -442,11 +483,13 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         return self._stop_and_set_mode("rtl", "RTL", S.RETURNING)
 
     def clear_mission(self) -> Outcome:
-        self._stop_wanting("clear mission")
-        self._replan_needed = ""
-        self._stop_flying()
-        with self._lock:
-            self._plan, self._plan_cells, self._uploaded, self._next_cell = [], [], [], 0
-        result = self.missions.clear()
-        self._status = f"clear mission: {result.message}"
-        return Outcome(result.ok, self._status)
+        self._preempt("clear mission")
+        with self._command_lock:
+            self._stop_wanting("clear mission")
+            self._replan_needed = ""
+            self._stop_flying()
+            with self._lock:
+                self._plan, self._plan_cells, self._uploaded, self._next_cell = [], [], [], 0
+            result = self.missions.clear()
+            self._status = f"clear mission: {result.message}"
+            return Outcome(result.ok, self._status)

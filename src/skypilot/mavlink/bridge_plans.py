@@ -89,6 +89,7 @@ class BridgePlans:
     def _accept_targets(self, targets: list[tuple[float, float]], cells: list[Cell],
                         what: str) -> Outcome:
         assert self._frame is not None
+        since = self._stops  # a stop during the upload or the checks: the plan is kept, not flown
         was_flying = self._fly_thread is not None and self._fly_thread.is_alive()
         self._replan_needed = ""  # a new plan answers the last refusal (or is refused anew)
         if self.config.link_mode == "mission":
@@ -117,7 +118,7 @@ class BridgePlans:
                             f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
             log.info(self._status)
             if self.machine.flies_next_plan or (self.config.auto_start and self._armed):
-                return self.start()  # receding horizon: the new plan replaces the old in flight
+                return self._fly_arrived_plan(since)  # receding horizon: it replaces the old in flight
             return Outcome(True, self._status)
         # offboard: keep the targets; fly them now if we were flying, else on start() (which
         # re-anchors at the vehicle's cell and may still refuse them)
@@ -129,8 +130,24 @@ class BridgePlans:
         self._status = f"plan of {what} accepted for offboard"
         log.info(self._status)
         if was_flying or self.machine.flies_next_plan or (self.config.auto_start and self._armed):
-            return self.start()
+            return self._fly_arrived_plan(since)
         return Outcome(True, self._status)
+
+    def _fly_arrived_plan(self, since: int) -> Outcome:
+        """A plan that arrived while plans fly as they come (or ``auto_start`` with the vehicle
+        armed) flies now, unless a stop came since it arrived: a land at mission complete and
+        the planner's next plan cross often (seen: a landed vehicle re-armed for a one-cell
+        plan). Such a plan is kept and not flown; it never arms the vehicle either."""
+        accepted = self._status
+        with self._command_lock:
+            wanted = self.machine.flies_next_plan or (self.config.auto_start and self._armed)
+            if self._overtaken(since) is not None or not wanted:
+                why = (f"{self._stopped_by} came first" if self._overtaken(since) is not None
+                       else f"the bridge is {self.machine.effective.value}")
+                self._status = f"{accepted}; not flown: {why}"
+                log.info(self._status)
+                return Outcome(True, self._status)
+            return self._start_checked(since, arriving=True)
 
     def _mission_anchor(self, targets: list[tuple[float, float]], cells: list[Cell]
                         ) -> tuple[list[tuple[float, float]], list[Cell], int] | Outcome:
@@ -169,40 +186,55 @@ class BridgePlans:
         In offboard the plan is flown from the centre of the vehicle's cell; one that does not
         start there or next to it is refused (``replan_needed``) and, while flying plans, the
         vehicle holds at that centre for the next one."""
+        with self._command_lock:
+            return self._start_checked(self._stops, arriving=False)
+
+    def _start_checked(self, since: int, arriving: bool) -> Outcome:
         self._replan_needed = ""
-        out = self._start()
-        if not out.ok and self.machine.effective is not S.REPLAN_HOLD:
+        out = self._start(since, arriving)
+        if (not out.ok and self.machine.effective is not S.REPLAN_HOLD
+                and self._overtaken(since) is None):
             # refused: nothing flies on its own (a refusal at the vehicle's cell went to
-            # REPLAN_HOLD or HOLDING itself)
+            # REPLAN_HOLD or HOLDING itself; a stop that overtook the start has its own state)
             self._stop_wanting(f"start refused: {out.message}")
         return out
 
-    def _start(self) -> Outcome:
+    def _start(self, since: int, arriving: bool) -> Outcome:
         """Success is FLYING, a plan refused at the vehicle's cell REPLAN_HOLD or HOLDING; any
-        other refusal after the link and plan checks leaves nothing held by us (IDLE)."""
+        other refusal after the link and plan checks leaves nothing held by us (IDLE). Every
+        step first checks that no stop came after ``since``; a plan that ``arriving`` (not the
+        operator's start) never arms the vehicle."""
         if (bad := self._need_link()) is not None:
             return bad
         if not self._plan:
             return Outcome(False, "start refused: no accepted plan")
         if (why := self.field_problem or self.field_pending):
             return Outcome(False, f"start refused: {why}")
+        if arriving and not self._armed:
+            return Outcome(False, "plan not flown: the vehicle is disarmed (call start to arm and fly it)")
         if self.machine.holding:  # no longer held; between plans in flight it still flies on
-            self._go(settle(False, self.machine.flies_next_plan), "start")
+            if not self._go_unless_stopped(since, settle(False, self.machine.flies_next_plan), "start"):
+                return self._not_started(since)
         self.breach.breach_since = None
         if self.config.link_mode == "mission":
             # arm first (in hold on the ground), then Mission: older PX4 releases only engage
             # Mission when armed, newer ones accept either order
             was_armed = self._armed
             if not was_armed:
+                if (late := self._overtaken(since)) is not None:
+                    return late
                 armed = self.arm()
                 if not armed:
                     return armed
+            if (late := self._overtaken(since)) is not None:
+                return late
             mode = self._cmd(self.commands.set_mode("mission"), "AUTO.MISSION")
             if not mode:
                 if not was_armed:
                     self.commands.arm(False)  # do not leave it armed on the ground
                 return mode
-            self._go(S.FLYING, "start: mission")
+            if not self._go_unless_stopped(since, S.FLYING, "start: mission"):
+                return self._not_started(since)
             self._status = f"flying mission of {len(self._plan)} cells"
             return Outcome(True, self._status)
         if self._frame is None:
@@ -217,20 +249,33 @@ class BridgePlans:
                        and self.offboard.streaming)
         reason = (reanchor_check(self._plan_cells[self._next_cell:], anchor)
                   if self._next_cell < len(self._plan) else None)
+        if (late := self._overtaken(since)) is not None:
+            return late
         if reason is not None:
             return self._refuse_at_cell(anchor, reason, hold=in_offboard)
         if not in_offboard:
             engaged = self.arm() if not self._armed else self._engage_offboard()
             if not engaged:
                 return engaged
-        self._go(S.FLYING, "start: offboard")  # before the thread: its plan may end at once
-        self._fly_stop.clear()
-        self._fly_thread = threading.Thread(target=self._fly_offboard, args=(anchor,),
-                                            name="offboard-plan", daemon=True)
-        self._fly_thread.start()
+        with self._lock:  # atomic with _preempt: a stop after this point ends the thread it finds
+            # before the thread: its plan may end at once
+            if not self._go_unless_stopped(since, S.FLYING, "start: offboard"):
+                return self._not_started(since)
+            self._fly_stop.clear()
+            self._fly_thread = threading.Thread(target=self._fly_offboard, args=(anchor,),
+                                                name="offboard-plan", daemon=True)
+            self._fly_thread.start()
         self._status = (f"flying {len(self._plan) - self._next_cell} cells in OFFBOARD "
                         f"from cell ({anchor[0]}, {anchor[1]})")
         return Outcome(True, self._status)
+
+    def _not_started(self, since: int) -> Outcome:
+        """Why a start's state change did not happen (``Outcome`` is falsy when not ok, so
+        never chain these with ``or``)."""
+        late = self._overtaken(since)
+        if late is not None:
+            return late
+        return Outcome(False, f"start refused: no start from {self.machine.effective.value}")
 
     def _freeze_at_vehicle_cell(self) -> Cell | None:
         """End the setpoint's walk toward the old target and return the vehicle's cell (None:
@@ -277,7 +322,10 @@ class BridgePlans:
         self._fly_stop.set()
         t = self._fly_thread
         if t is not None and t is not threading.current_thread():
-            t.join(timeout=2.0)
+            # long enough for the plan's own last command (its hold at plan complete, with
+            # every retry) to be answered before the caller sends the next one
+            c = self.commands.timeouts
+            t.join(timeout=2.0 + c.timeout_s * (c.retries + 1) + c.in_progress_timeout_s)
         self._fly_thread = None
 
     def _fly_offboard(self, anchor: Cell, fly_plan: bool = True) -> None:
@@ -325,10 +373,13 @@ class BridgePlans:
                 self._next_cell += 1
                 self._cells_reached += 1
             self._emit_progress()
+        with self._lock:  # atomic with _preempt: a stop that came first owns the next mode
+            if self._fly_stop.is_set():
+                return
+            self._go(settle(True, self.machine.flies_next_plan), "plan complete")
+            self._fly_stop.set()  # the mode change below is ours, not PX4 leaving OFFBOARD
         self._status = f"plan complete: {self._cells_reached} cells reached; holding"
         log.info(self._status)
-        self._go(settle(True, self.machine.flies_next_plan), "plan complete")
-        self._fly_stop.set()  # the mode change below is ours, not PX4 leaving OFFBOARD
         self.offboard.stop()
         self.commands.set_mode("hold")
         self._emit_progress()

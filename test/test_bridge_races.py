@@ -1,0 +1,143 @@
+"""A stop (land, hold) and a plan that arrives at the same moment: the stop always wins.
+
+Seen in the coverage-action test at mission complete: the executive's land and the planner's
+next one-cell plan crossed in the bridge; the plan's start turned LANDING into IDLE, waited out
+the landing, then re-armed the landed vehicle and flew the cell in OFFBOARD. Here each crossing
+is forced in a fixed order (an event holds the arriving plan's start mid-way) against the
+simulated PX4 on loopback UDP, and the sim's own mode log says what the vehicle was told.
+"""
+
+from __future__ import annotations
+
+import threading
+
+from test_mavlink_support import start_bridge, start_sim, wait_until
+
+from skypilot.mavlink.bridge import BridgeState
+
+
+def fly_short_plan_to_completion():
+    """Offboard, airborne at 0.8 m, a two-cell plan flown: the bridge awaits the next plan."""
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=8.0), offboard_rate_hz=100.0,
+                          offboard_warmup_s=1.0, acceptance_radius_m=0.1, param_check="off")
+    assert bridge.takeoff(0.8).ok
+    assert bridge.submit_plan([(0, 0), (1, 0)]).ok
+    assert bridge.start().ok
+    assert wait_until(lambda: bridge.machine.state is BridgeState.AWAITING_PLAN, 15.0), bridge.machine.history
+    assert sim.snapshot()["armed"]
+    return sim, bridge
+
+
+def modes_after(sim, name: str) -> list[str]:
+    """The modes the sim entered after the last time it entered ``name``."""
+    changes = [m for _, m in sim.mode_changes]
+    last = max(i for i, m in enumerate(changes) if m == name)
+    return changes[last + 1:]
+
+
+def states_after(bridge, state: BridgeState) -> list[BridgeState]:
+    hist = [t.new for t in bridge.machine.history]
+    last = max(i for i, s in enumerate(hist) if s is state)
+    return hist[last + 1:]
+
+
+def test_a_land_during_an_arriving_plans_start_wins_and_nothing_flies_after_it():
+    sim, bridge = fly_short_plan_to_completion()
+    try:
+        entered, release = threading.Event(), threading.Event()
+        freeze = bridge._freeze_at_vehicle_cell
+
+        def held_freeze():  # the arriving plan's start stops here until the land has begun
+            entered.set()
+            release.wait(10.0)
+            return freeze()
+
+        bridge._freeze_at_vehicle_cell = held_freeze
+        answers: dict[str, object] = {}
+        plan = threading.Thread(target=lambda: answers.update(plan=bridge.submit_plan([(1, 0), (2, 0)])))
+        plan.start()
+        assert entered.wait(10.0)
+        land = threading.Thread(target=lambda: answers.update(land=bridge.land()))
+        land.start()
+        assert wait_until(lambda: bridge._stops > 0, 5.0)  # the land has preempted; now let the start go on
+        release.set()
+        plan.join(20.0)
+        land.join(20.0)
+        assert answers["land"].ok, answers["land"]
+        out = answers["plan"]
+        assert not out.ok and out.message == "start overtaken by land; nothing flown", out
+        assert bridge.machine.state is BridgeState.LANDING
+        assert wait_until(lambda: not sim.snapshot()["armed"], 15.0)  # landed and disarmed
+        assert sim.snapshot()["mode"] == "AUTO.LAND" and modes_after(sim, "AUTO.LAND") == []
+        assert not bridge.status().plan_active
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_plan_arriving_after_the_land_is_kept_not_flown_and_never_rearms():
+    sim, bridge = fly_short_plan_to_completion()
+    try:
+        assert bridge.land().ok
+        out = bridge.submit_plan([(1, 0), (2, 0)])
+        assert out.ok and out.message == "plan of 2 cells accepted for offboard", out  # kept for a start
+        assert not wait_until(lambda: bridge.status().plan_active, 0.5)
+        assert wait_until(lambda: not sim.snapshot()["armed"], 15.0)
+        out = bridge.submit_plan([(1, 0)])  # landed and disarmed: still nothing
+        assert out.ok and out.message == "plan of 1 cells accepted for offboard", out
+        assert not wait_until(lambda: sim.snapshot()["armed"], 1.0)
+        assert modes_after(sim, "AUTO.LAND") == [] and states_after(bridge, BridgeState.LANDING) == []
+        # the operator's own start is still the way to fly it again
+        assert bridge.start().ok
+        assert wait_until(lambda: sim.snapshot()["armed"] and sim.snapshot()["mode"] == "OFFBOARD", 10.0)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_hold_during_an_arriving_plans_start_wins_too():
+    sim, bridge = fly_short_plan_to_completion()
+    try:
+        entered, release = threading.Event(), threading.Event()
+        freeze = bridge._freeze_at_vehicle_cell
+
+        def held_freeze():
+            entered.set()
+            release.wait(10.0)
+            return freeze()
+
+        bridge._freeze_at_vehicle_cell = held_freeze
+        answers: dict[str, object] = {}
+        plan = threading.Thread(target=lambda: answers.update(plan=bridge.submit_plan([(1, 0), (2, 0)])))
+        plan.start()
+        assert entered.wait(10.0)
+        hold = threading.Thread(target=lambda: answers.update(hold=bridge.hold()))
+        hold.start()
+        assert wait_until(lambda: bridge._stops > 0, 5.0)
+        release.set()
+        plan.join(20.0)
+        hold.join(20.0)
+        assert answers["hold"].ok and answers["plan"].message == "start overtaken by hold; nothing flown", answers
+        assert bridge.machine.state is BridgeState.HOLDING
+        assert not wait_until(lambda: bridge.status().plan_active, 1.0)  # no cell of the plan flown
+        assert sim.snapshot()["mode"] == "AUTO.LOITER" and modes_after(sim, "AUTO.LOITER") == []
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_plan_arriving_while_plans_fly_on_never_arms_a_vehicle_that_disarmed():
+    sim, bridge = fly_short_plan_to_completion()
+    try:
+        # PX4 disarms on its own (a kill switch, a pilot) while the bridge awaits the next plan
+        with sim._lock:
+            sim._disarm("kill switch")
+        assert wait_until(lambda: not bridge.status().armed, 5.0)
+        out = bridge.submit_plan([(1, 0), (2, 0)])
+        assert not out.ok and "the vehicle is disarmed (call start to arm and fly it)" in out.message, out
+        assert not wait_until(lambda: sim.snapshot()["armed"], 1.0)
+        assert not bridge.machine.flies_next_plan  # nothing flies on its own from here
+    finally:
+        bridge.close()
+        sim.stop()
