@@ -4,6 +4,8 @@ test_mission_e2e (6 x 5 field, PX4-like vehicle on a UDP MAVLink link) through t
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -244,10 +246,15 @@ def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes(capsys):
         assert answer.status == GoalStatus.STATUS_ABORTED
         assert answer.result.error_code == CoverageSearch.Result.NO_MAP
         assert "no coverage_map with the vehicle's cell within 1 s" in answer.result.error_msg
-        # the same through the command-line client: one line, exit 1; a bad argument exits 2
-        # a fresh client node discovers the server: allow a loaded machine more than the default 10 s
-        assert coverage_client.main(["coverage_search", "cover everything", "--server-wait", "30"]) == 1
-        assert "NO_MAP: no coverage_map with the vehicle's cell" in capsys.readouterr().out
+        # the same through the command-line client, in a process of its own as an operator runs
+        # it: one line, exit 1 (a second participant in this process sometimes never got its
+        # goal to the server: a DDS quirk of two contexts in one process, not the product's).
+        # A fresh process discovers the server: allow a loaded machine more than the default 10 s
+        cli = subprocess.run([sys.executable, "-m", "skypilot_bringup.coverage_client", "cover everything",
+                              "--server-wait", "30"], capture_output=True, text=True, timeout=90)
+        assert cli.returncode == 1, (cli.stdout, cli.stderr)
+        assert "NO_MAP: no coverage_map with the vehicle's cell" in cli.stdout, (cli.stdout, cli.stderr)
+        # a bad argument exits 2 before anything reaches the graph
         assert coverage_client.main(["coverage_search", "x", "--horizon", "-5"]) == 2
         assert capsys.readouterr().err == ("coverage_search: error: horizon must be -1 (keep), 0 (whole coverage) "
                                            "or a cell count, got -5\n")
