@@ -93,6 +93,7 @@ typedef struct {
     int slot_used;
     long far_bfs;
     int deep;                 /* descents also try sequential 3-opt (the first ones only) */
+    uint32_t *lkm, lk_id;     /* per node: (chain id << 2) | 1 an added edge's end | 2 a removed edge's end */
     uint64_t rng;
 } Tour;
 
@@ -136,6 +137,7 @@ static inline int DN(const Tour *t, int a, int b) { /* added edges: exact near d
     if (a == t->dummy || b == t->dummy) return 0;
     int dx = t->nx[b] - t->nx[a] + R, dy = t->ny[b] - t->ny[a] + R;
     if ((unsigned)dx >= S || (unsigned)dy >= S) return INF;
+    if (abs(dx - R) + abs(dy - R) <= 1) return abs(dx - R) + abs(dy - R); /* 4-neighbours (most walk edges): no table read */
     int v = t->g->win[(size_t)t->cell[a] * SS + (size_t)(dy * S + dx)];
     return v <= R ? v : INF;
 }
@@ -257,13 +259,15 @@ static void reindex(Tour *t, int a, int b) {
 
 static void do_reverse(Tour *t, int i, int j) {
     int a = i, b = j;
-    int32_t *P = t->P;
-    while (a < b) {
-        int32_t x = P[a];
-        P[a++] = P[b];
-        P[b--] = x;
+    int32_t *P = t->P, *pos = t->pos;
+    for (; a < b; a++, b--) { /* swap and reindex in one pass */
+        int32_t x = P[a], y = P[b];
+        P[a] = y;
+        pos[y] = a;
+        P[b] = x;
+        pos[x] = b;
     }
-    reindex(t, i, j);
+    if (a == b) pos[P[a]] = a;
     touch_range(t, i, j);
 }
 
@@ -450,12 +454,27 @@ static int try_3opt(Tour *t, int k) {
  * (breadth 5 / 3 / 2 / 1, depth 6, reversals up to 100): on 64 x 64 at equal CPU the walks
  * after the kicks are 0.4-1.1 % shorter; they remove long transits through many steps that
  * each add an edge of length 2 or 3. Returns the (negative) change, or 0 (walk unchanged). */
+#define LK_ADD 1u
+#define LK_REM 2u
+static inline void lk_flag(Tour *t, int v, uint32_t id, uint32_t bit) {
+    uint32_t mk = t->lkm[v];
+    t->lkm[v] = ((mk >> 2) == id ? mk : id << 2) | bit;
+}
+static inline int lk_has(const Tour *t, int v, uint32_t id, uint32_t bit) {
+    uint32_t mk = t->lkm[v];
+    return (mk >> 2) == id && (mk & bit);
+}
+
 static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
     int32_t *P = t->P;
     int n = t->n, ri[LK_DEPTH], rj[LK_DEPTH], add_a[LK_DEPTH], add_b[LK_DEPTH], rem_a[LK_DEPTH + 1], rem_b[LK_DEPTH + 1];
     int steps = 0, best = 0, bgain = 0;
     rem_a[0] = t1;
     rem_b[0] = t2;
+    uint32_t id = ++t->lk_id; /* the tabu scans below run only when both ends are flagged */
+    if (id >= (1u << 30)) { memset(t->lkm, 0, sizeof(uint32_t) * (size_t)t->n); t->lk_id = id = 1; }
+    lk_flag(t, t1, id, LK_REM);
+    lk_flag(t, t2, id, LK_REM);
     for (; steps < LK_DEPTH && t2 != t->dummy;) {
         const int32_t *cl = t->cand + (size_t)t2 * K;
         int bs = INT32_MIN, bt3 = -1, bt4 = -1, bi = 0, bj = 0, bno = 0, bd23 = 0, bd34 = 0;
@@ -477,10 +496,12 @@ static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
             }
             if (j - i > LK_MAXREV) continue;
             int tabu = 0;
-            for (int q = 0; q < steps && !tabu; q++) /* (t3, t4) is not an edge the chain added */
-                tabu = (add_a[q] == t3 && add_b[q] == t4) || (add_a[q] == t4 && add_b[q] == t3);
-            for (int q = 0; q <= steps && !tabu; q++) /* (t2, t3) is not an edge it removed */
-                tabu = (rem_a[q] == t2 && rem_b[q] == t3) || (rem_a[q] == t3 && rem_b[q] == t2);
+            if (lk_has(t, t3, id, LK_ADD) && lk_has(t, t4, id, LK_ADD))
+                for (int q = 0; q < steps && !tabu; q++) /* (t3, t4) is not an edge the chain added */
+                    tabu = (add_a[q] == t3 && add_b[q] == t4) || (add_a[q] == t4 && add_b[q] == t3);
+            if (lk_has(t, t3, id, LK_REM)) /* t2 always is: the end of the last removed edge */
+                for (int q = 0; q <= steps && !tabu; q++) /* (t2, t3) is not an edge it removed */
+                    tabu = (rem_a[q] == t2 && rem_b[q] == t3) || (rem_a[q] == t3 && rem_b[q] == t2);
             if (tabu) continue;
             int d34 = DX(t, t3, t4), sc = 4 * (d34 - d23) - (j - i > 50) + (int)(next_u64(&t->rng) & 3);
             if (sc > bs) { bs = sc; bt3 = t3; bt4 = t4; bi = i; bj = j; bno = no; bd23 = d23; bd34 = d34; }
@@ -494,6 +515,9 @@ static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
         steps++;
         rem_a[steps] = bt3;
         rem_b[steps] = bt4;
+        lk_flag(t, t2, id, LK_ADD);
+        lk_flag(t, bt3, id, LK_ADD | LK_REM);
+        lk_flag(t, bt4, id, LK_REM);
         G += bd34 - bd23;
         int gain = G - DN(t, t1, bt4);
         if (gain > bgain) { bgain = gain; best = steps; }
@@ -931,7 +955,7 @@ static void build_cands(Tour *t) {
 
 static void tour_free(Tour *t) {
     free(t->cell); free(t->nx); free(t->ny); free(t->node_of); free(t->cand); free(t->cd); free(t->P); free(t->pos); free(t->tmp);
-    free(t->bP); free(t->queue); free(t->inq); free(t->mark); free(t->slots);
+    free(t->bP); free(t->queue); free(t->inq); free(t->mark); free(t->slots); free(t->lkm);
 }
 
 /* A covering walk from start over every cell with need[c] != 0 (each reachable from start over
@@ -975,11 +999,12 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     t->queue = malloc((n + 1) * sizeof(int32_t));
     t->inq = calloc(n, 1);
     t->mark = calloc(n, 1);
+    t->lkm = calloc(n, sizeof(uint32_t));
     t->slot_mask = (1u << 16) - 1;
     t->slots = malloc(((size_t)t->slot_mask + 1) * sizeof(Slot));
     long result = -2;
     int32_t *best = malloc(n * sizeof(int32_t));
-    if (!t->cell || !t->nx || !t->ny || !t->node_of || !t->cand || !t->cd || !t->P || !t->pos || !t->tmp || !t->bP || !t->queue || !t->inq || !t->mark || !t->slots || !best) goto done;
+    if (!t->cell || !t->nx || !t->ny || !t->node_of || !t->cand || !t->cd || !t->P || !t->pos || !t->tmp || !t->bP || !t->queue || !t->inq || !t->mark || !t->slots || !t->lkm || !best) goto done;
     for (uint32_t i = 0; i <= t->slot_mask; i++) t->slots[i].key = UINT64_MAX;
     for (int c = 0; c < g->N; c++) t->node_of[c] = -1;
     t->cell[0] = start;
