@@ -187,6 +187,31 @@ void sp_grid_free(void *p) {
     free(g);
 }
 
+/* The whole window's BFS from cell c into w (distances beyond R too), its cells in BFS order in
+ * q; returns how many. For the few cells with fewer than KC cells within R (pockets, corridors):
+ * their nearest-cell lists go on into the window (kicks draw from them). */
+static int win_bfs_full(const Grid *g, int c, uint8_t *w, int *q) {
+    int W = g->W, H = g->H, cx = c % W, cy = c / W, head = 0, tail = 0;
+    memset(w, NEAR_NONE, SS);
+    w[R * S + R] = 0;
+    q[tail++] = R * S + R;
+    while (head < tail) {
+        int l = q[head++], lx = l % S, ly = l / S, d = w[l];
+        static const int mx[4] = {0, 1, 0, -1}, my[4] = {1, 0, -1, 0};
+        for (int i = 0; i < 4; i++) {
+            int nx = lx + mx[i], ny = ly + my[i];
+            if (nx < 0 || nx >= S || ny < 0 || ny >= S) continue;
+            int gx = cx + nx - R, gy = cy + ny - R;
+            if (gx < 0 || gx >= W || gy < 0 || gy >= H || !g->pass[gy * W + gx]) continue;
+            int nl = ny * S + nx;
+            if (w[nl] != NEAR_NONE) continue;
+            w[nl] = (uint8_t)(d + 1);
+            q[tail++] = nl;
+        }
+    }
+    return tail;
+}
+
 /* A map handle (NULL: bad input or out of memory): pass = W x H flyable flags, row-major from
  * the south edge (index y * W + x). Builds the window table: one small BFS per flyable cell. */
 void *sp_grid_new(int W, int H, const uint8_t *pass) {
@@ -204,28 +229,35 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
     g->parent = malloc(N * sizeof(int32_t));
     if (!g->pass || !g->win || !g->ccand || !g->ccd || !g->stamp || !g->queue || !g->parent) { sp_grid_free(g); return NULL; }
     for (size_t i = 0; i < N; i++) g->pass[i] = pass[i] ? 1 : 0;
-    int q[SS];
+    /* the flyable flags with a border of 0 (no bounds checks below); a BFS to depth R never
+     * leaves the window (|dx| + |dy| <= R), and entries beyond R are never read as distances */
+    int PW = W + 2;
+    uint8_t *pad = calloc((size_t)PW * (size_t)(H + 2), 1);
+    if (!pad) { sp_grid_free(g); return NULL; }
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) pad[(y + 1) * PW + x + 1] = g->pass[y * W + x];
+    int q[SS], qp[SS];
+    const int loff[4] = {S, 1, -S, -1}, poff[4] = {PW, 1, -PW, -1};
     for (int c = 0; c < g->N; c++) {
         uint8_t *w = g->win + (size_t)c * SS;
         memset(w, NEAR_NONE, SS);
         if (!g->pass[c]) continue;
         int cx = c % W, cy = c / W, head = 0, tail = 0;
         w[R * S + R] = 0;
-        q[tail++] = R * S + R;
+        q[tail] = R * S + R;
+        qp[tail++] = (cy + 1) * PW + cx + 1;
         while (head < tail) {
-            int l = q[head++], lx = l % S, ly = l / S, d = w[l];
-            static const int mx[4] = {0, 1, 0, -1}, my[4] = {1, 0, -1, 0};
+            int l = q[head], lp = qp[head++], d = w[l];
+            if (d == R) break; /* BFS order: the rest are at R too */
             for (int i = 0; i < 4; i++) {
-                int nx = lx + mx[i], ny = ly + my[i];
-                if (nx < 0 || nx >= S || ny < 0 || ny >= S) continue;
-                int gx = cx + nx - R, gy = cy + ny - R;
-                if (gx < 0 || gx >= W || gy < 0 || gy >= H || !g->pass[gy * W + gx]) continue;
-                int nl = ny * S + nx;
-                if (w[nl] != NEAR_NONE) continue;
+                int nl = l + loff[i], np = lp + poff[i];
+                if (!pad[np] || w[nl] != NEAR_NONE) continue;
                 w[nl] = (uint8_t)(d + 1);
-                q[tail++] = nl;
+                q[tail] = nl;
+                qp[tail++] = np;
             }
         }
+        if (tail < KC + 1) tail = win_bfs_full(g, c, w, q);
         /* BFS order is distance order: the first KC cells reached are the nearest */
         int32_t *cc = g->ccand + (size_t)c * KC;
         uint8_t *ccd = g->ccd + (size_t)c * KC;
@@ -240,6 +272,7 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
             }
         }
     }
+    free(pad);
     for (int c = 0; c < g->N; c++)
         if (!g->pass[c])
             for (int i = 0; i < KC; i++) g->ccand[(size_t)c * KC + i] = -1;
