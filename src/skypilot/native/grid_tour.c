@@ -33,6 +33,7 @@
 #define R 7                 /* window radius: exact near distances up to R */
 #define S (2 * R + 1)       /* window side */
 #define SS (S * S)
+#define DIA (2 * R * (R + 1) + 1) /* cells of the window within Manhattan distance R: the only ones a distance <= R can reach */
 #define K 12                /* candidates per node: every cell within distance 2, and more */
 #define MAX_SEG 12          /* longest segment beside a transit moved as one piece */
 #define SHORT_SEG 3         /* segments of any position moved into a transit */
@@ -53,6 +54,12 @@
 #define P_RUIN 0.4
 #define P_SWAP 0.75
 #endif
+#ifndef RUIN_MIN
+#define RUIN_MIN 3          /* cells a ruin takes out: RUIN_MIN .. RUIN_MAX - 1 */
+#endif
+#ifndef RUIN_MAX
+#define RUIN_MAX 11
+#endif
 #define INF (1 << 20)       /* "not a near pair": never added by a move */
 #define NEAR_NONE 255
 #define KC 24               /* near cells kept per cell in the map handle (candidates are drawn from them) */
@@ -60,7 +67,8 @@
 typedef struct {
     int W, H, N;
     uint8_t *pass; /* N: flyable */
-    uint8_t *win;  /* N x SS: window BFS distances (NEAR_NONE: not within the window) */
+    uint8_t *win;  /* N x DIA: BFS distances to the cells within Manhattan distance R (NEAR_NONE: not within R) */
+    int dbase[S];  /* row dy + R of a diamond starts at dbase[dy + R] - (R - |dy|): entry dbase[dy + R] + dx */
     int32_t *ccand; /* N x KC: nearest flyable cells by window distance (-1 padded) */
     uint8_t *ccd;   /* N x KC: their window distances */
     int32_t *stamp, *queue, *parent; /* global BFS scratch */
@@ -135,10 +143,10 @@ static int bfs_dist(Grid *g, int a, int b) {
 
 static inline int DN(const Tour *t, int a, int b) { /* added edges: exact near distance, else INF */
     if (a == t->dummy || b == t->dummy) return 0;
-    int dx = t->nx[b] - t->nx[a] + R, dy = t->ny[b] - t->ny[a] + R;
-    if ((unsigned)dx >= S || (unsigned)dy >= S) return INF;
-    if (abs(dx - R) + abs(dy - R) <= 1) return abs(dx - R) + abs(dy - R); /* 4-neighbours (most walk edges): no table read */
-    int v = t->g->win[(size_t)t->cell[a] * SS + (size_t)(dy * S + dx)];
+    int dx = t->nx[b] - t->nx[a], dy = t->ny[b] - t->ny[a], md = abs(dx) + abs(dy);
+    if (md > R) return INF;  /* a distance is at least the Manhattan one */
+    if (md <= 1) return md;  /* 4-neighbours (most walk edges): no table read */
+    int v = t->g->win[(size_t)t->cell[a] * DIA + (size_t)(t->g->dbase[dy + R] + dx)];
     return v <= R ? v : INF;
 }
 
@@ -221,7 +229,12 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
     g->W = W, g->H = H, g->N = W * H;
     size_t N = (size_t)g->N;
     g->pass = malloc(N);
-    g->win = malloc(N * SS);
+    g->win = malloc(N * DIA);
+    for (int k = 0, at = 0; k < S; k++) { /* diamond rows: width 2 (R - |dy|) + 1 */
+        int h = R - abs(k - R);
+        g->dbase[k] = at + h;
+        at += 2 * h + 1;
+    }
     g->ccand = malloc(N * KC * sizeof(int32_t));
     g->ccd = malloc(N * KC);
     g->stamp = calloc(N, sizeof(int32_t));
@@ -237,11 +250,13 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) pad[(y + 1) * PW + x + 1] = g->pass[y * W + x];
     int q[SS], qp[SS];
+    uint8_t w[SS]; /* one cell's window, then copied into its diamond */
     const int loff[4] = {S, 1, -S, -1}, poff[4] = {PW, 1, -PW, -1};
     for (int c = 0; c < g->N; c++) {
-        uint8_t *w = g->win + (size_t)c * SS;
-        memset(w, NEAR_NONE, SS);
+        uint8_t *dia = g->win + (size_t)c * DIA;
+        memset(dia, NEAR_NONE, DIA);
         if (!g->pass[c]) continue;
+        memset(w, NEAR_NONE, SS);
         int cx = c % W, cy = c / W, head = 0, tail = 0;
         w[R * S + R] = 0;
         q[tail] = R * S + R;
@@ -271,6 +286,11 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
                 ccd[i] = NEAR_NONE;
             }
         }
+        for (int dy = -R; dy <= R; dy++)
+            for (int dx = -(R - abs(dy)); dx <= R - abs(dy); dx++) {
+                uint8_t v = w[(dy + R) * S + dx + R];
+                dia[g->dbase[dy + R] + dx] = v <= R ? v : NEAR_NONE;
+            }
     }
     free(pad);
     for (int c = 0; c < g->N; c++)
@@ -819,7 +839,7 @@ static long kick_reverse(Tour *t) {
  * random, never where it was). One cell moves by a shift between its old and new place only,
  * so the kick stays local on any field (a remove-all-then-insert ruin shifts the whole tail). */
 static long kick_ruin(Tour *t) {
-    int want = rand_int(&t->rng, 3, 11), got = 0, out[16];
+    int want = rand_int(&t->rng, RUIN_MIN, RUIN_MAX), got = 0, out[32];
     out[got++] = rand_node(t);
     t->mark[out[0]] = 1;
     for (int tries = 0; got < want && tries < 4 * want; tries++) {
@@ -969,11 +989,13 @@ static void build_cands(Tour *t) {
         /* sparse nodes around (most cells covered already): scan the window */
         int cx = c % W, cy = c / W, dist[K];
         have = 0;
-        const uint8_t *w = g->win + (size_t)c * SS;
-        for (int l = 0; l < SS; l++) { /* insertion-sorted by distance */
-            int d = w[l];
+        const uint8_t *w = g->win + (size_t)c * DIA;
+        for (int l = 0; l < SS; l++) { /* insertion-sorted by distance (row by row: the window's order) */
+            int ldx = l % S - R, ldy = l / S - R;
+            if (abs(ldx) + abs(ldy) > R) continue;
+            int d = w[g->dbase[ldy + R] + ldx];
             if (d == 0 || d > R || (have == K && d >= dist[K - 1])) continue;
-            int gx = cx + l % S - R, gy = cy + l / S - R;
+            int gx = cx + ldx, gy = cy + ldy;
             if (gx < 0 || gx >= W || gy < 0 || gy >= H) continue;
             int u = t->node_of[gy * W + gx];
             if (u < 0) continue;
