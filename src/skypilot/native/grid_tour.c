@@ -75,6 +75,14 @@ typedef struct {
     int32_t tick;
 } Grid;
 
+/* A node's edges that the current LK chain (id) added and removed: at most 2 of each (an added
+ * edge stays in the walk, a removed one was in it before the chain: the closing edge (t1, t2) is
+ * never removed), -1 for none. */
+struct LkMark {
+    uint32_t id;
+    int32_t add[2], rem[2];
+};
+
 typedef struct { /* one far-distance cache entry (open addressing) */
     uint64_t key;
     int32_t val;
@@ -101,7 +109,8 @@ typedef struct {
     int slot_used;
     long far_bfs;
     int deep;                 /* descents also try sequential 3-opt (the first ones only) */
-    uint32_t *lkm, lk_id;     /* per node: (chain id << 2) | 1 an added edge's end | 2 a removed edge's end */
+    struct LkMark *lkm;       /* per node: the current LK chain's added and removed edges at it */
+    uint32_t lk_id;
     uint64_t rng;
 } Tour;
 
@@ -507,15 +516,17 @@ static int try_3opt(Tour *t, int k) {
  * (breadth 5 / 3 / 2 / 1, depth 6, reversals up to 100): on 64 x 64 at equal CPU the walks
  * after the kicks are 0.4-1.1 % shorter; they remove long transits through many steps that
  * each add an edge of length 2 or 3. Returns the (negative) change, or 0 (walk unchanged). */
-#define LK_ADD 1u
-#define LK_REM 2u
-static inline void lk_flag(Tour *t, int v, uint32_t id, uint32_t bit) {
-    uint32_t mk = t->lkm[v];
-    t->lkm[v] = ((mk >> 2) == id ? mk : id << 2) | bit;
+static inline void lk_note(Tour *t, int v, uint32_t id, int other, int removed) {
+    struct LkMark *mk = &t->lkm[v];
+    if (mk->id != id) { mk->id = id; mk->add[0] = mk->add[1] = mk->rem[0] = mk->rem[1] = -1; }
+    int32_t *e = removed ? mk->rem : mk->add;
+    e[e[0] >= 0] = other;
 }
-static inline int lk_has(const Tour *t, int v, uint32_t id, uint32_t bit) {
-    uint32_t mk = t->lkm[v];
-    return (mk >> 2) == id && (mk & bit);
+static inline int lk_is(const Tour *t, int v, uint32_t id, int other, int removed) {
+    const struct LkMark *mk = &t->lkm[v];
+    if (mk->id != id) return 0;
+    const int32_t *e = removed ? mk->rem : mk->add;
+    return e[0] == other || e[1] == other;
 }
 
 static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
@@ -524,10 +535,10 @@ static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
     int steps = 0, best = 0, bgain = 0;
     rem_a[0] = t1;
     rem_b[0] = t2;
-    uint32_t id = ++t->lk_id; /* the tabu scans below run only when both ends are flagged */
-    if (id >= (1u << 30)) { memset(t->lkm, 0, sizeof(uint32_t) * (size_t)t->n); t->lk_id = id = 1; }
-    lk_flag(t, t1, id, LK_REM);
-    lk_flag(t, t2, id, LK_REM);
+    uint32_t id = ++t->lk_id; /* tabu: the chain's edges at each node, by this id */
+    if (id == UINT32_MAX) { memset(t->lkm, 0, sizeof(struct LkMark) * (size_t)t->n); t->lk_id = id = 1; }
+    lk_note(t, t1, id, t2, 1);
+    lk_note(t, t2, id, t1, 1);
     for (; steps < LK_DEPTH && t2 != t->dummy;) {
         const int32_t *cl = t->cand + (size_t)t2 * K;
         int bs = INT32_MIN, bt3 = -1, bt4 = -1, bi = 0, bj = 0, bno = 0, bd23 = 0, bd34 = 0;
@@ -548,14 +559,8 @@ static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
                 else continue;
             }
             if (j - i > LK_MAXREV) continue;
-            int tabu = 0;
-            if (lk_has(t, t3, id, LK_ADD) && lk_has(t, t4, id, LK_ADD))
-                for (int q = 0; q < steps && !tabu; q++) /* (t3, t4) is not an edge the chain added */
-                    tabu = (add_a[q] == t3 && add_b[q] == t4) || (add_a[q] == t4 && add_b[q] == t3);
-            if (lk_has(t, t3, id, LK_REM)) /* t2 always is: the end of the last removed edge */
-                for (int q = 0; q <= steps && !tabu; q++) /* (t2, t3) is not an edge it removed */
-                    tabu = (rem_a[q] == t2 && rem_b[q] == t3) || (rem_a[q] == t3 && rem_b[q] == t2);
-            if (tabu) continue;
+            /* (t3, t4) is not an edge the chain added, (t2, t3) not one it removed */
+            if (lk_is(t, t3, id, t4, 0) || lk_is(t, t3, id, t2, 1)) continue;
             int d34 = DX(t, t3, t4), sc = 4 * (d34 - d23) - (j - i > 50) + (int)(next_u64(&t->rng) & 3);
             if (sc > bs) { bs = sc; bt3 = t3; bt4 = t4; bi = i; bj = j; bno = no; bd23 = d23; bd34 = d34; }
         }
@@ -568,9 +573,10 @@ static int lk_chain(Tour *t, int t1, int t2, int o, int G) {
         steps++;
         rem_a[steps] = bt3;
         rem_b[steps] = bt4;
-        lk_flag(t, t2, id, LK_ADD);
-        lk_flag(t, bt3, id, LK_ADD | LK_REM);
-        lk_flag(t, bt4, id, LK_REM);
+        lk_note(t, t2, id, bt3, 0);
+        lk_note(t, bt3, id, t2, 0);
+        lk_note(t, bt3, id, bt4, 1);
+        lk_note(t, bt4, id, bt3, 1);
         G += bd34 - bd23;
         int gain = G - DN(t, t1, bt4);
         if (gain > bgain) { bgain = gain; best = steps; }
@@ -1054,7 +1060,7 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     t->queue = malloc((n + 1) * sizeof(int32_t));
     t->inq = calloc(n, 1);
     t->mark = calloc(n, 1);
-    t->lkm = calloc(n, sizeof(uint32_t));
+    t->lkm = calloc(n, sizeof(struct LkMark));
     t->slot_mask = (1u << 16) - 1;
     t->slots = malloc(((size_t)t->slot_mask + 1) * sizeof(Slot));
     long result = -2;
