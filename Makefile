@@ -9,10 +9,13 @@ NATIVE_LIB := src/skypilot/native/lib/libskypilot_native.so
 NATIVE_SRC := $(wildcard src/skypilot/native/*.c src/skypilot/native/*.h)
 RUN := scripts/run.sh
 PYTEST_ARGS ?=
-# The fast tier runs on two pytest-xdist workers (a DDS domain each, test/conftest.py); a file's
-# tests stay on one worker (module fixtures such as a whole flown mission run once).
+# The fast tier runs on three pytest-xdist workers (a DDS domain each, test/conftest.py): most
+# tests wait on simulated flights and DDS, so three keep two cores busy (2026-12-21, a clean
+# clone: 5 min 24 s on two, 4 min 57 s on three). A file's tests stay on one worker (module
+# fixtures such as a whole flown mission run once); files go out heaviest first, in the order
+# test/conftest.py gives (--no-loadscope-reorder: not xdist's most-tests-first).
 # TEST_WORKERS=0 runs in one process.
-TEST_WORKERS ?= 2
+TEST_WORKERS ?= 3
 
 .PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean
 
@@ -32,7 +35,7 @@ $(WS_STAMP): $(VENV_STAMP) $(WS_SOURCES) scripts/build_ws.sh
 	touch $@
 
 test: setup
-	SKYPILOT_MAKE_TEST=1 $(RUN) python -m pytest -n $(TEST_WORKERS) --dist loadfile $(PYTEST_ARGS)
+	SKYPILOT_MAKE_TEST=1 $(RUN) python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder $(PYTEST_ARGS)
 
 test-slow: setup
 	$(RUN) python -m pytest -m slow $(PYTEST_ARGS)

@@ -44,6 +44,33 @@ def ros_domain_id() -> int:
 os.environ["ROS_DOMAIN_ID"] = str(ros_domain_id())
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
+# Seconds per file in the fast tier (`make test PYTEST_ARGS=--durations=0`, 2026-12-21, three
+# workers on this 2-core machine). pytest-xdist's loadfile hands out files in collection order,
+# and alphabetically the heaviest (test_train*.py) came last, so one worker ran them alone at the
+# end; heaviest first evens the workers out (a simulation of the measured run: 276 -> 238 s).
+# Only the order matters; a file not listed keeps its place after these.
+FILE_SECONDS = {
+    "test/test_train.py": 70, "test/ros/test_regress_replay.py": 39, "test/ros/test_coverage_action.py": 33,
+    "test/test_lint.py": 30, "test/test_bridge_reanchor.py": 27, "test/test_hostile_mavlink.py": 26,
+    "test/test_llm_constrained.py": 26, "test/test_hostile_cli.py": 25, "test/bags/demo_mission/metadata.yaml": 23,
+    "test/test_mavlink_offboard.py": 23, "test/test_train_distributed.py": 23, "test/test_bench_table1.py": 20,
+    "test/test_llm_planner_bench.py": 20, "test/test_bridge_races.py": 19, "test/ros/test_hostile_planner.py": 18,
+    "test/test_dr_budget.py": 17, "test/test_bridge_node.py": 15, "test/test_collect.py": 15,
+    "test/ros/test_mission_e2e.py": 15, "test/test_llm_constrained_qwen.py": 14, "test/ros/test_mission_unmapped.py": 14,
+    "test/test_planners.py": 13, "test/test_regress.py": 13, "test/test_mavlink_mission.py": 11,
+    "test/test_llm_tokenizer.py": 11,
+}
+
+
+def pytest_collection_modifyitems(session, config, items) -> None:
+    """Heaviest files first (a stable sort: the order inside a file, which module fixtures
+    rely on, stays); the same on every worker, as xdist requires."""
+    def weight(item) -> int:
+        path = Path(str(item.path)).resolve()
+        return -FILE_SECONDS.get(path.relative_to(REPO).as_posix(), 0) if path.is_relative_to(REPO) else 0
+
+    items.sort(key=weight)
+
 
 @pytest.fixture
 def repo() -> Path:
