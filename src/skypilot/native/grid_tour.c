@@ -376,12 +376,12 @@ static int try_2opt(Tour *t, int k, int l) {
     return 0;
 }
 
-/* Or-opt (b): P[s..e] (1..SHORT_SEG cells, anywhere) into transit k, either way round. */
-static int try_into_transit(Tour *t, int k, int s, int e) {
+/* Or-opt (b): P[s..e] (1..SHORT_SEG cells, anywhere) into transit k (of length L), either way round. */
+static int try_into_transit(Tour *t, int k, int L, int s, int e) {
     int32_t *P = t->P;
     int n = t->n;
     if (s < 1 || e > n - 2 || e < s || e - s >= SHORT_SEG || (k >= s - 1 && k <= e)) return 0;
-    int a = P[k], b = P[k + 1], L = DX(t, a, b);
+    int a = P[k], b = P[k + 1];
     int ps = P[s], pe = P[e], pre = P[s - 1], post = P[e + 1];
     int gain = DX(t, pre, ps) + DX(t, pe, post) - DN(t, pre, post);
     if (gain <= 0) return 0;
@@ -639,9 +639,9 @@ static int improve_near(Tour *t, int k) {
             int x = t->cand[(size_t)owner * K + ci];
             if (x < 0 || t->cd[(size_t)owner * K + ci] >= L) continue; /* sorted: only cells nearer than the transit */
             int j = pos[x];
-            for (int len = 1; len <= SHORT_SEG; len++) {
-                if ((d = try_into_transit(t, k, j, j + len - 1)) < 0) return d;
-                if ((d = try_into_transit(t, k, j - len + 1, j)) < 0) return d;
+            for (int len = 1; len <= SHORT_SEG; len++) { /* x first, then x last (the same segment at len 1) */
+                if ((d = try_into_transit(t, k, L, j, j + len - 1)) < 0) return d;
+                if (len > 1 && (d = try_into_transit(t, k, L, j - len + 1, j)) < 0) return d;
             }
         }
     }
