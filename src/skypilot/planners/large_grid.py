@@ -43,7 +43,7 @@ _warned = False
 
 def cold_budget_s(cells: int, field_cells: int | None = None, free: int | None = None) -> float:
     """Seconds for a cold plan's set-up and search over ``cells`` cells to cover: 0.15 s at
-    32 x 32, 0.27 s at 64 x 64, 0.93 s at 100 x 100 (15 % obstacles), at most 4.2 s (200 x 200).
+    32 x 32, 0.28 s at 64 x 64, 0.93 s at 100 x 100 (15 % obstacles), at most 4.2 s (200 x 200).
     Expanding the walk and scoring it follow (0.005-0.03 s at 100 x 100, 0.1-0.2 s at
     200 x 200), so whole plans stay under 0.3 s, 1 s and 5 s there. With the field's size
     (``field_cells`` = width x height) and its ``free`` cells, a field with more obstacles gets
@@ -52,7 +52,7 @@ def cold_budget_s(cells: int, field_cells: int | None = None, free: int | None =
     eff = float(cells)
     if field_cells and free:
         eff *= max(1.0, 0.85 * field_cells / free)
-    return float(min(4.2, max(0.93 * (eff / 8500) ** 1.39, min(0.15, 0.15 * eff / 870))))
+    return float(min(4.2, max(0.93 * (eff / 8500) ** 1.344, min(0.15, 0.15 * eff / 870))))
 
 
 @dataclass
