@@ -34,7 +34,10 @@
 #define S (2 * R + 1)       /* window side */
 #define SS (S * S)
 #define DIA (2 * R * (R + 1) + 1) /* cells of the window within Manhattan distance R: the only ones a distance <= R can reach */
-#define K 12                /* candidates per node: every cell within distance 2, and more */
+#ifndef GT_K
+#define GT_K 12
+#endif
+#define K GT_K              /* candidates per node: every cell within distance 2, and more */
 #define MAX_SEG 12          /* longest segment beside a transit moved as one piece */
 #define SHORT_SEG 3         /* segments of any position moved into a transit */
 /* Tuned at a fixed number of kicks on the bench's 64 x 64 and 100 x 100 fields (-D overrides
