@@ -244,13 +244,14 @@ def run_episode(cfg: ScaleConfig, family: str, fraction: float, size: int, episo
     planner = make_planner("grounded", **cfg.planner)
     rss0 = _rss_mb("VmRSS")
     peak_ok = _reset_peak()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     plan = planner.plan(grid, None, start)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     peak = _rss_mb("VmHWM") if peak_ok else float("nan")
     rec: dict[str, Any] = {
         "key": key, "family": family, "fraction": fraction, "size": size, "episode": episode, "start": list(start),
         "free": grid.free_count, "lower_bound": lb, "moves": len(plan.cells), "time_s": wall,
+        "cpu_s": cpu,  # below time_s: the plan waited for the CPU (a loaded machine), and its search got less
         "peak_rss_mb": peak, "rss_before_mb": rss0, "peak_above_mb": peak - rss0,
         "valid": not validate_plan(grid, start, plan.cells), "complete": _covered_all(grid, start, plan.cells),
         "search": plan.extras.get("search", "closure"),
