@@ -88,6 +88,7 @@ class Harness:
         self.node.destroy_node()
         self.probe.destroy_node()
         rclpy.shutdown(context=self.context)
+        self.context.destroy()  # its DDS participant now, not at garbage collection
         self._thread.join(timeout=2.0)
 
 

@@ -67,3 +67,4 @@ def test_bridge_yaml_parameters_refuse_nan_inf_and_out_of_range_at_load(name, va
             MavlinkBridgeNode(context=context, parameter_overrides=[Parameter(name, value=value)])
     finally:
         rclpy.shutdown(context=context)
+        context.destroy()

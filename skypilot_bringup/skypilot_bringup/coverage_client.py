@@ -70,6 +70,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{f.state:<10} CR {f.coverage_rate:6.1%}  DR {f.duplicate_rate:5.1%}  "
                   f"{f.cells_covered} covered, {f.cells_remaining} left  plan {f.plan_id}  {f.vehicle_mode}", flush=True)
 
+    client: ActionClient | None = None
     try:
         client = ActionClient(node, CoverageSearch, "coverage_search")
         if not client.wait_for_server(timeout_sec=args.server_wait):
@@ -99,6 +100,8 @@ def main(argv: list[str] | None = None) -> int:
               f"cells, DR {r.duplicate_rate:.2%}, {max(0, len(r.flown_path) - 1)} moves, vehicle {r.vehicle_mode}")
         return 0 if r.error_code == CoverageSearch.Result.NONE else 1
     finally:
+        if client is not None:
+            client.destroy()
         node.destroy_node()
         rclpy.try_shutdown()
 

@@ -130,6 +130,13 @@ class CoverageExecutiveNode(Node):
         self.get_logger().info(f"serving {self.resolve_topic_name('coverage_search')} (bridge "
                                f"{self.resolve_topic_name(bridge)}, planner {self.resolve_topic_name(v['planner_node'])})")
 
+    def destroy_node(self) -> None:
+        # rclpy's destroy_node leaves action servers alive (they hold the node handle), so the
+        # node and its coverage_search server stayed in the ROS graph, never answering: a
+        # client then saw a dead server first and its goal could miss the live one
+        self._server.destroy()
+        super().destroy_node()
+
     # --- inputs ------------------------------------------------------------------------------
     def _on_coverage(self, msg: CoverageMap) -> None:
         self._coverage_msg = msg

@@ -417,6 +417,7 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
             n.destroy_node()
         executor.shutdown()
         rclpy.try_shutdown(context=context)
+        context.destroy()  # the DDS participant goes now, not when the context is collected
 
 
 def _wait_matched(executor: SingleThreadedExecutor, player: _Player, nodes: list[Node],

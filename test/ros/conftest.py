@@ -51,6 +51,9 @@ class Graph:
             node.destroy_node()
         self.executor.shutdown()
         rclpy.shutdown(context=self.context)
+        # the DDS participant goes now: a shut-down context left alive keeps its nodes in the
+        # graph of later tests (seen: three coverage_executive nodes, a goal sent to a dead one)
+        self.context.destroy()
 
 
 @pytest.fixture

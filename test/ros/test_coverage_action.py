@@ -82,6 +82,7 @@ class Graph:
         rclpy.init(context=self.context)
         self.executor = MultiThreadedExecutor(num_threads=6, context=self.context)
         self.nodes: list = []
+        self.actions: list = []
         self.stop = threading.Event()
         self.thread = threading.Thread(target=self._spin, daemon=True)
 
@@ -99,6 +100,7 @@ class Graph:
     def client(self) -> Client:
         node = self.add(rclpy.create_node("operator", namespace="skypilot", context=self.context))
         client = Client(node, ActionClient(node, CoverageSearch, "coverage_search"))
+        self.actions.append(client.action)
         node.create_subscription(VehicleState, "vehicle_state", client.states.append, RELIABLE)
         node.create_subscription(PathPlan, "path_plan", client.plans.append, LATCHED)
         return client
@@ -112,9 +114,14 @@ class Graph:
         if self.thread.is_alive():
             self.thread.join(timeout=5.0)
         self.executor.shutdown(timeout_sec=5.0)
+        for action in self.actions:  # rclpy's destroy_node leaves action clients alive
+            action.destroy()
         for node in self.nodes:
             node.destroy_node()
         rclpy.try_shutdown(context=self.context)
+        # the DDS participant now: a context left to the garbage collector kept the nodes of
+        # earlier tests in the graph, and the CLI's goal could go to their dead server
+        self.context.destroy()
 
 
 def field_map(path) -> GridMap:
@@ -246,6 +253,10 @@ def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes(capsys):
         assert answer.status == GoalStatus.STATUS_ABORTED
         assert answer.result.error_code == CoverageSearch.Result.NO_MAP
         assert "no coverage_map with the vehicle's cell within 1 s" in answer.result.error_msg
+        # the graphs of this file's earlier tests are gone, not merely shut down (a dead server
+        # of theirs once took the CLI's goal)
+        names = client.node.get_node_names_and_namespaces()
+        assert names.count(("coverage_executive", "/skypilot")) == 1, names
         # the same through the command-line client, in a process of its own as an operator runs
         # it: one line, exit 1 (a second participant in this process sometimes never got its
         # goal to the server: a DDS quirk of two contexts in one process, not the product's).

@@ -131,6 +131,7 @@ def two_drones(sample_map):
         for node in [probe, *(n for d in drones.values() for n in d.nodes)]:
             node.destroy_node()
         rclpy.shutdown(context=context)
+        context.destroy()
         for d in drones.values():
             d.sim.stop()
 
@@ -197,6 +198,7 @@ def test_ros_args_namespace_remap_moves_the_node():
             default.destroy_node()
     finally:
         rclpy.shutdown(context=context)
+        context.destroy()
 
 
 def test_a_bag_of_another_drone_replays_under_its_namespace(tmp_path):
