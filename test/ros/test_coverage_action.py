@@ -258,9 +258,8 @@ def test_no_map_no_link_and_a_bad_goal_fail_with_their_codes(capsys):
         names = client.node.get_node_names_and_namespaces()
         assert names.count(("coverage_executive", "/skypilot")) == 1, names
         # the same through the command-line client, in a process of its own as an operator runs
-        # it: one line, exit 1 (a second participant in this process sometimes never got its
-        # goal to the server: a DDS quirk of two contexts in one process, not the product's).
-        # A fresh process discovers the server: allow a loaded machine more than the default 10 s
+        # it: one line, exit 1. A fresh process discovers the server: allow a loaded machine
+        # more than the default 10 s
         cli = subprocess.run([sys.executable, "-m", "skypilot_bringup.coverage_client", "cover everything",
                               "--server-wait", "30"], capture_output=True, text=True, timeout=90)
         assert cli.returncode == 1, (cli.stdout, cli.stderr)
