@@ -23,7 +23,8 @@ def model_dir(tmp_path_factory):
 def test_rows_on_one_episode(model_dir, tmp_path):
     cfg = LLMBenchConfig(episodes=1, families=("blocks",), densities=("dense",), model=model_dir,
                          rows=("untrained, no mask", "untrained", "llm planner", "trained + MCTS", "grounded", "greedy"),
-                         mcts_episodes=1, mcts_rollouts=2, moves_per_cell=1.0)
+                         mcts_episodes=1, mcts_rollouts=2, moves_per_cell=1.0,
+                         grounded_search_nodes=40_000)  # a fixed effort: the minimum on any machine (a budget missed it at load)
     doc = run_llm_bench(cfg, tmp_path, progress=False)
     s = doc["summary"]["blocks"]["dense"]
     assert set(s) == {"untrained, no mask", "untrained", "llm planner", "trained + MCTS", "grounded", "greedy"}
@@ -120,3 +121,9 @@ def test_merge_rows_takes_only_the_merged_rows_settings():
     merged = merge_rows(base, extra, ["lora"])
     assert merged["config"]["lora_model"] == "out/lora" and merged["config"]["mcts_episodes"] == 5
     assert merged["summary"]["blocks"]["dense"] == {"lora": {"cr_mean": 1.0}} and base["summary"] == {}
+
+
+@pytest.mark.parametrize("bad", [0, -3, True, 1.5, "many"])
+def test_grounded_search_nodes_must_be_a_positive_integer(bad):
+    with pytest.raises(ValueError, match="grounded_search_nodes must be a positive integer or null"):
+        LLMBenchConfig.load(None, grounded_search_nodes=bad)

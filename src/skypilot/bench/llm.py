@@ -70,6 +70,9 @@ class LLMBenchConfig:
     mcts_rollouts: int = 8
     mcts_temperature: float = 0.7
     reference_cache: str | None = "bench/results/table1-seed0/reference_cache.json"
+    # the grounded row's search: a fixed effort (kernel nodes per plan: same walks on any
+    # machine), or None for the planner's own time budget (8 ms on 10 x 10), as in the committed runs
+    grounded_search_nodes: int | None = None
     costs: dict[str, Any] = field(default_factory=dict)
     rows: tuple[str, ...] = ROWS
 
@@ -94,6 +97,9 @@ class LLMBenchConfig:
                 setattr(cfg, k, v)
         if cfg.episodes < 1:
             raise ValueError(f"--episodes must be at least 1, got {cfg.episodes}")
+        n = cfg.grounded_search_nodes
+        if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < 1):
+            raise ValueError(f"grounded_search_nodes must be a positive integer or null, got {n!r}")
         return cfg
 
 
@@ -295,7 +301,8 @@ def _makers(cfg: LLMBenchConfig, rows: list[str], trained: str | None, lora: str
                 makers["trained + MCTS"] = (_mcts(ConstrainedLLMBackend(trained, cfg.moves_per_cell, cfg.threads), cfg), None)
             except ImportError:
                 rows.remove("trained + MCTS")
-    makers["grounded"] = (make_planner("grounded"), _planned)
+    grounded = {} if cfg.grounded_search_nodes is None else {"search_nodes": cfg.grounded_search_nodes}
+    makers["grounded"] = (make_planner("grounded", **grounded), _planned)
     makers["greedy"] = (make_planner("greedy"), _planned)
     for unc in ("untrained, no mask", "trained, no mask", "lora"):
         if unc in makers:  # an unconstrained answer may babble: stop a little past the move limit
