@@ -88,8 +88,8 @@ class Harness:
         self.node.destroy_node()
         self.probe.destroy_node()
         rclpy.shutdown(context=self.context)
+        self._thread.join(timeout=2.0)  # the spin loop reads the context until it sees the shutdown
         self.context.destroy()  # its DDS participant now, not at garbage collection
-        self._thread.join(timeout=2.0)
 
 
 def wait_until(pred, timeout_s: float) -> bool:
