@@ -457,6 +457,10 @@ class MavlinkBridgeNode(LifecycleNode):
         self._close_bridge()
         logging.getLogger("skypilot").removeHandler(self._log_handler)
         super().destroy_node()
+        # rclpy's LifecycleNode never destroys its state machine, which holds the node and its
+        # lifecycle services: the node stayed in the graph with a half-dead change_state that
+        # made the next bridge's change_state unavailable (wait_for_service false for 20 s)
+        self._state_machine.destroy_when_not_in_use()
 
 
 def _same_geometry(a: Geometry, b: Geometry) -> bool:

@@ -57,6 +57,10 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         # unconfigured: no link, nothing heard by the vehicle, plans refused
         assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
         assert lifecycle_state(h) == "unconfigured" and h.node.bridge is None
+        # the bridges of earlier tests in this process are gone from the graph (rclpy left a
+        # lifecycle node's state machine alive: a second mavlink_bridge, a dead change_state)
+        names = h.probe.get_node_names_and_namespaces()
+        assert names.count(("mavlink_bridge", "/skypilot")) == 1, names
         time.sleep(1.2)
         assert sim.received["HEARTBEAT"] == 0
         st = health_next(h)
