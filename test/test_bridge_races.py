@@ -42,30 +42,36 @@ def states_after(bridge, state: BridgeState) -> list[BridgeState]:
     return hist[last + 1:]
 
 
+def cross_arriving_plan_with(bridge, stop):
+    """A plan arrives while plans fly as they come; its start is held just before it flies
+    until ``stop`` (bridge.land, bridge.hold) has preempted it; returns (plan's, stop's) answers."""
+    entered, release = threading.Event(), threading.Event()
+    freeze = bridge._freeze_at_vehicle_cell
+
+    def held_freeze():
+        entered.set()
+        release.wait(10.0)
+        return freeze()
+
+    bridge._freeze_at_vehicle_cell = held_freeze
+    answers: dict[str, object] = {}
+    plan = threading.Thread(target=lambda: answers.update(plan=bridge.submit_plan([(1, 0), (2, 0)])))
+    plan.start()
+    assert entered.wait(10.0)
+    stopper = threading.Thread(target=lambda: answers.update(stop=stop()))
+    stopper.start()
+    assert wait_until(lambda: bridge._stops > 0, 5.0)  # the stop has preempted; now let the start go on
+    release.set()
+    plan.join(20.0)
+    stopper.join(20.0)
+    return answers["plan"], answers["stop"]
+
+
 def test_a_land_during_an_arriving_plans_start_wins_and_nothing_flies_after_it():
     sim, bridge = fly_short_plan_to_completion()
     try:
-        entered, release = threading.Event(), threading.Event()
-        freeze = bridge._freeze_at_vehicle_cell
-
-        def held_freeze():  # the arriving plan's start stops here until the land has begun
-            entered.set()
-            release.wait(10.0)
-            return freeze()
-
-        bridge._freeze_at_vehicle_cell = held_freeze
-        answers: dict[str, object] = {}
-        plan = threading.Thread(target=lambda: answers.update(plan=bridge.submit_plan([(1, 0), (2, 0)])))
-        plan.start()
-        assert entered.wait(10.0)
-        land = threading.Thread(target=lambda: answers.update(land=bridge.land()))
-        land.start()
-        assert wait_until(lambda: bridge._stops > 0, 5.0)  # the land has preempted; now let the start go on
-        release.set()
-        plan.join(20.0)
-        land.join(20.0)
-        assert answers["land"].ok, answers["land"]
-        out = answers["plan"]
+        out, landed = cross_arriving_plan_with(bridge, bridge.land)
+        assert landed.ok, landed
         assert not out.ok and out.message == "start overtaken by land; nothing flown", out
         assert bridge.machine.state is BridgeState.LANDING
         assert wait_until(lambda: not sim.snapshot()["armed"], 15.0)  # landed and disarmed
@@ -99,26 +105,8 @@ def test_a_plan_arriving_after_the_land_is_kept_not_flown_and_never_rearms():
 def test_a_hold_during_an_arriving_plans_start_wins_too():
     sim, bridge = fly_short_plan_to_completion()
     try:
-        entered, release = threading.Event(), threading.Event()
-        freeze = bridge._freeze_at_vehicle_cell
-
-        def held_freeze():
-            entered.set()
-            release.wait(10.0)
-            return freeze()
-
-        bridge._freeze_at_vehicle_cell = held_freeze
-        answers: dict[str, object] = {}
-        plan = threading.Thread(target=lambda: answers.update(plan=bridge.submit_plan([(1, 0), (2, 0)])))
-        plan.start()
-        assert entered.wait(10.0)
-        hold = threading.Thread(target=lambda: answers.update(hold=bridge.hold()))
-        hold.start()
-        assert wait_until(lambda: bridge._stops > 0, 5.0)
-        release.set()
-        plan.join(20.0)
-        hold.join(20.0)
-        assert answers["hold"].ok and answers["plan"].message == "start overtaken by hold; nothing flown", answers
+        out, held = cross_arriving_plan_with(bridge, bridge.hold)
+        assert held.ok and out.message == "start overtaken by hold; nothing flown", (out, held)
         assert bridge.machine.state is BridgeState.HOLDING
         assert not wait_until(lambda: bridge.status().plan_active, 1.0)  # no cell of the plan flown
         assert sim.snapshot()["mode"] == "AUTO.LOITER" and modes_after(sim, "AUTO.LOITER") == []
