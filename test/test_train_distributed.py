@@ -42,10 +42,14 @@ def test_fsdp_two_processes_match_one_process(tmp_path):
     sharded = tmp_path / "sharded"
     env = {**os.environ, "HF_HUB_OFFLINE": "1", "PYTHONPATH": str(REPO / "src"), "OMP_NUM_THREADS": "1"}
     torchrun = str(Path(sys.executable).parent / "torchrun")
-    proc = subprocess.run(
-        [torchrun, "--standalone", "--nproc_per_node", "2", "-m", "skypilot.train", "--data", str(data),
-         "--config", str(cfg), "--out", str(sharded), "--micro-batch", "2", "--no-progress", "--device", "cpu"],
-        env=env, capture_output=True, text=True, timeout=300)
+    argv = [torchrun, "--standalone", "--nproc_per_node", "2", "-m", "skypilot.train", "--data", str(data),
+            "--config", str(cfg), "--out", str(sharded), "--micro-batch", "2", "--no-progress", "--device", "cpu"]
+    proc = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=300)
+    if proc.returncode != 0 and "terminate called without an active exception" in proc.stderr:
+        # a gloo rank aborted like this once in eight loaded full runs (2026-12-21, three
+        # workers): one fresh try; the same abort twice, or any other failure, fails the test
+        shutil.rmtree(sharded, ignore_errors=True)
+        proc = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert "FSDP full sharding" in proc.stderr and "world 2" in proc.stderr
     a, b = _log(single), _log(sharded)
