@@ -123,7 +123,7 @@ def test_merge_rows_takes_only_the_merged_rows_settings():
     assert merged["summary"]["blocks"]["dense"] == {"lora": {"cr_mean": 1.0}} and base["summary"] == {}
 
 
-@pytest.mark.parametrize("bad", [0, -3, True, 1.5, "many"])
+@pytest.mark.parametrize("bad", [0, -3, True, 1.5, float("nan"), float("inf"), 10**30 * 1.0, "many"])
 def test_grounded_search_nodes_must_be_a_positive_integer(bad):
     with pytest.raises(ValueError, match="grounded_search_nodes must be a positive integer or null"):
         LLMBenchConfig.load(None, grounded_search_nodes=bad)

@@ -141,9 +141,9 @@ class BridgePlans:
         accepted = self._status
         with self._command_lock:
             wanted = self.machine.flies_next_plan or (self.config.auto_start and self._armed)
-            if self._overtaken(since) is not None or not wanted:
-                why = (f"{self._stopped_by} came first" if self._overtaken(since) is not None
-                       else f"the bridge is {self.machine.effective.value}")
+            stopped = self._stops != since
+            if stopped or not wanted:
+                why = f"{self._stopped_by} came first" if stopped else f"the bridge is {self.machine.effective.value}"
                 self._status = f"{accepted}; not flown: {why}"
                 log.info(self._status)
                 return Outcome(True, self._status)
@@ -258,8 +258,8 @@ class BridgePlans:
             if not engaged:
                 return engaged
         with self._lock:  # atomic with _preempt: a stop after this point ends the thread it finds
-            # before the thread: its plan may end at once
-            if not self._go_unless_stopped(since, S.FLYING, "start: offboard"):
+            # the state before the thread: its plan may end at once
+            if self._stops != since or not self._go(S.FLYING, "start: offboard"):
                 return self._not_started(since)
             self._fly_stop.clear()
             self._fly_thread = threading.Thread(target=self._fly_offboard, args=(anchor,),
