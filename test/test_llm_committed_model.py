@@ -31,7 +31,7 @@ def test_the_committed_model_speaks_the_egocentric_format(planner):
 
 @pytest.mark.parametrize("family", ["blocks", "scattered"])
 def test_its_own_answer_covers_dense_maps_near_groundeds_length(planner, family):
-    grounded = make_planner("grounded")
+    grounded = make_planner("grounded", search_nodes=20_000)  # fixed effort: the same yardstick at any load
     ratios = []
     for e in range(3):
         grid, start = episode_map(family, "dense", e, 0, (10, 10))

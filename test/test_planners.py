@@ -12,6 +12,8 @@ from skypilot.planners import PLANNER_NAMES, Plan, Planner, make_planner, run_re
 from skypilot.planners.closure import closure_for
 from skypilot.planners.reference import min_covering_walk
 
+EFFORT = 20_000  # kernel nodes: a fixed search effort, so quality and equality hold on a loaded machine
+
 FAST = ("grounded", "lawnmower", "greedy")
 TINY_MODEL = Path(__file__).resolve().parents[1] / "models" / "skypilot-tiny"  # committed by `make model`
 
@@ -59,7 +61,8 @@ def test_protocol_and_factory():
 
 
 def test_grounded_beats_the_baselines_on_the_sample_field(field):
-    lengths = {n: len(make_planner(n).plan(field, None, (0, 0)).cells) for n in FAST}
+    lengths = {n: len((make_planner(n, search_nodes=EFFORT) if n == "grounded" else make_planner(n)).plan(field, None, (0, 0)).cells)
+               for n in FAST}
     assert lengths["grounded"] <= lengths["greedy"] < lengths["lawnmower"]
     assert lengths["grounded"] <= 89  # the proved minimum here is 87 (86 free cells)
 
@@ -153,8 +156,9 @@ def test_unreachable_cells_can_be_allowed_explicitly():
 
 
 def test_horizon_cuts_the_plan_but_predictions_cover_the_whole_walk(field):
-    full = make_planner("grounded").plan(field, None, (0, 0))
-    short = make_planner("grounded").plan(field, None, (0, 0), horizon=5)
+    # a fixed effort: two time-budgeted searches may find different (equally short) walks at load (CI did)
+    full = make_planner("grounded", search_nodes=EFFORT).plan(field, None, (0, 0))
+    short = make_planner("grounded", search_nodes=EFFORT).plan(field, None, (0, 0), horizon=5)
     assert len(short.cells) == 5 and short.cells == full.cells[:5]
     assert short.predicted_coverage_rate == pytest.approx(1.0)
     with pytest.raises(ValueError, match="horizon"):
@@ -165,7 +169,7 @@ def test_partial_coverage_plans_only_what_is_left(field):
     cov = CoverageState.empty(field)
     for x in range(10):
         cov.visit((x, 0))
-    plan = make_planner("grounded").plan(field, cov, (9, 0))
+    plan = make_planner("grounded", search_nodes=EFFORT).plan(field, cov, (9, 0))
     m = evaluate_trajectory(field, [(9, 0), *plan.cells], coverage=cov)
     assert m.coverage_rate == 1.0
     assert sum(1 for c in plan.cells if c[1] == 0) <= 2  # the flown row is not re-flown
@@ -181,7 +185,7 @@ def test_nothing_left_gives_an_empty_plan():
 
 def test_receding_horizon_covers_everything_with_warm_replans(field):
     latencies = []
-    traj = run_receding_horizon(make_planner("grounded"), field, (0, 0), horizon=1, on_plan=lambda p: latencies.append(p.latency_s))
+    traj = run_receding_horizon(make_planner("grounded", search_nodes=EFFORT), field, (0, 0), horizon=1, on_plan=lambda p: latencies.append(p.latency_s))
     m = evaluate_trajectory(field, traj)
     assert traj[0] == (0, 0) and m.coverage_rate == 1.0 and m.success
     assert m.path_length <= 92  # replanning keeps the walk near-minimal (optimum 87)
