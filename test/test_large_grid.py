@@ -14,8 +14,7 @@ from skypilot.bench.scale_maps import scale_episode, scale_field
 from skypilot.cli import main
 from skypilot.coverage import CoverageState, validate_plan
 from skypilot.grid import GridError, GridMap
-from skypilot.planners import make_planner
-from skypilot.planners import grid_tour, large_grid
+from skypilot.planners import grid_tour, large_grid, make_planner
 
 needs_native = pytest.mark.skipif(not grid_tour.available(), reason="native kernels not built (make setup builds them)")
 
@@ -203,6 +202,9 @@ def test_bench_scale_cli(tmp_path, capsys):
     assert all(r["valid"] and r["complete"] for r in doc["records"])
     assert doc["records"][1]["moves"] >= doc["records"][1]["lower_bound"]["best"]
     assert "| 40 x 40 | blocks 15 % | 1 |" in (out / "table.md").read_text()
+    # the cold 40 x 40 plan runs grounded's default searches at once, the 10 x 10 one the closure search
+    assert [r["threads"] for r in doc["records"]] == [1, grid_tour.default_threads()]
+    assert f"s ({grid_tour.default_threads()}) |" in (out / "table.md").read_text().splitlines()[3]
     assert "| 40 x 40 | blocks 15 % |" in capsys.readouterr().out
 
 

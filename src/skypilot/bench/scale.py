@@ -251,7 +251,8 @@ def run_episode(cfg: ScaleConfig, family: str, fraction: float, size: int, episo
     rec: dict[str, Any] = {
         "key": key, "family": family, "fraction": fraction, "size": size, "episode": episode, "start": list(start),
         "free": grid.free_count, "lower_bound": lb, "moves": len(plan.cells), "time_s": wall,
-        "cpu_s": cpu,  # below time_s: the plan waited for the CPU (a loaded machine), and its search got less
+        "cpu_s": cpu,  # the process CPU: about threads x time_s; less, and the plan waited for the CPU (a loaded machine) and searched less
+        "threads": int(plan.extras.get("grid_threads", 1)),  # searches run at once (a cold large-field plan: 2 on 2 cores)
         "peak_rss_mb": peak, "rss_before_mb": rss0, "peak_above_mb": peak - rss0,
         "valid": not validate_plan(grid, start, plan.cells), "complete": _covered_all(grid, start, plan.cells),
         "search": plan.extras.get("search", "closure"),
@@ -327,6 +328,7 @@ def summarise(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
             "gap_lkh_of_means": (statistics.fmean(r["moves"] for r in with_lkh) / statistics.fmean(r["lkh"]["moves"] for r in with_lkh) - 1) if with_lkh else None,
             "lkh_total_s_mean": statistics.fmean(r["lkh"]["total_s"] for r in with_lkh) if with_lkh else None,
             "time_p50_s": _q([r["time_s"] for r in rs], 0.5), "time_max_s": max(r["time_s"] for r in rs),
+            "cpu_p50_s": _q([r["cpu_s"] for r in rs], 0.5), "threads": sorted({int(r.get("threads", 1)) for r in rs}),
             "peak_rss_mb_max": max(r["peak_rss_mb"] for r in rs), "peak_above_mb_max": max(r["peak_above_mb"] for r in rs),
             "warm_p50_s": _q([w["p50_s"] for w in warm if w["p50_s"] is not None], 0.5) if warm else None,
             "warm_longer": sum(w["longer_than_remainder"] for w in warm) if warm else None,
@@ -364,20 +366,23 @@ def _pct(x: float | None) -> str:
 
 def table_md(doc: dict[str, Any]) -> str:
     lines = ["| field | obstacles | fields | free | lower bound | ours moves | ours vs bound | LKH-3 moves (fields) | ours vs LKH-3 | "
-             "plan p50 / max | peak RSS (above start) | warm replan p50 | warm longer | invalid / incomplete |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "plan p50 / max | CPU p50 (threads) | peak RSS (above start) | warm replan p50 | warm longer | invalid / incomplete |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in doc["summary"]:
         lk = f"{r['lkh_moves_mean']:.1f} ({r['lkh_fields']})" if r["lkh_moves_mean"] is not None else "not run"
         warm = f"{1e3 * r['warm_p50_s']:.1f} ms" if r["warm_p50_s"] is not None else ""
+        cpu = f"{r['cpu_p50_s']:.3f} s ({'/'.join(str(n) for n in r['threads'])})"
         lines.append(f"| {r['size']} x {r['size']} | {r['family']} {100 * r['fraction']:.0f} % | {r['fields']} | {r['free_mean']:.0f} | {r['lb_mean']:.1f} | "
                      f"{r['moves_mean']:.1f} | {_pct(r['gap_lb_mean'])} | {lk} | {_pct(r['gap_lkh_of_means'])} | "
-                     f"{r['time_p50_s']:.3f} / {r['time_max_s']:.3f} s | {r['peak_rss_mb_max']:.0f} MB ({r['peak_above_mb_max']:.0f}) | {warm} | "
+                     f"{r['time_p50_s']:.3f} / {r['time_max_s']:.3f} s | {cpu} | {r['peak_rss_mb_max']:.0f} MB ({r['peak_above_mb_max']:.0f}) | {warm} | "
                      f"{'' if r['warm_longer'] is None else r['warm_longer']} | {r['invalid']} / {r['incomplete']} |")
     m = doc["machine"]
     lines += ["", f"Machine: {m['cpus']} CPUs, {m['platform']}; load average at the end {m['load_avg']}. "
               "LKH-3: elkai, all-pairs closure with a dummy node for the open path, "
               f"TIME_LIMIT {doc['config']['lkh_time_limit_s']:g} s (its set-up excluded: see lkh_total_s_mean in results.json). "
-              "'ours vs LKH-3': ratio of mean moves on the fields LKH-3 ran on."]
+              "'ours vs LKH-3': ratio of mean moves on the fields LKH-3 ran on. "
+              "CPU: the plan's process CPU time; a cold large-field plan runs that many searches at once (threads), "
+              "so its CPU is up to threads x its wall time."]
     return "\n".join(lines) + "\n"
 
 

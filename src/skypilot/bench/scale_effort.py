@@ -2,11 +2,15 @@
 
 Wall-clock budgets on a shared machine measure the load as much as the search; a fixed number
 of kicks does not. Per size and family: mean moves over fields x seeds, against the cached
-LKH-3 moves (``scale_lkh``) and the lower bound, and the CPU seconds per plan. ``--lib`` loads
+LKH-3 moves (``scale_lkh``) and the lower bound, and the CPU and wall seconds per plan.
+``--threads N`` runs each plan as N searches at once (``covering_walk(threads=N)``: seeds
+``N s`` .. ``N s + N - 1`` for the s-th seed, so plans never share a seed, and the shortest walk
+kept); its CPU is up to N x its wall time. ``--lib`` loads
 another build of the kernels (e.g. an older grid_tour.c) to compare at the same effort, or at
 the same CPU (a kick of the kernel since 768d1e2 costs about 4 x one before it)::
 
     scripts/run.sh python -m skypilot.bench.scale_effort --sizes 64 --kicks 7500 --seeds 4
+    scripts/run.sh python -m skypilot.bench.scale_effort --sizes 64 --kicks 7500 --seeds 4 --threads 2
     git show 768d1e2~1:src/skypilot/native/grid_tour.c > /tmp/old.c
     cc -O2 -std=c11 -fPIC -shared -Isrc/skypilot/native -o /tmp/old.so /tmp/old.c -lm
     scripts/run.sh python -m skypilot.bench.scale_effort --sizes 64 --kicks 30000 --seeds 4 --lib /tmp/old.so
@@ -29,21 +33,23 @@ from skypilot.planners import grid_tour  # loads the library at its first call: 
 LKH_CACHE = Path(__file__).resolve().parents[3] / "bench" / "results" / "scale" / "lkh_cache.json"  # the committed one
 
 
-def run(sizes: list[int], families: list[tuple[str, float]], episodes: int, seeds: int, kicks: int, cache: str) -> list[dict]:
+def run(sizes: list[int], families: list[tuple[str, float]], episodes: int, seeds: int, kicks: int, cache: str,
+        threads: int = 1) -> list[dict]:
     lkh = scale_lkh.LkhCache(cache)
     rows = []
     for size in sizes:
         for fam, frac in families:
-            ours, ref, bound, cpu = [], [], [], []
+            ours, ref, bound, cpu, wall = [], [], [], [], []
             for ep in range(episodes):
                 grid, start, key = scale_episode(fam, frac, size, ep)
                 handle = grid_tour.grid_handle(grid)
                 if handle is None:
                     raise SystemExit("native grid kernel not built (scripts/build_native.sh)")
                 for seed in range(seeds):
-                    c0 = time.process_time()
-                    w = grid_tour.covering_walk(handle, ~grid.obstacles, start, budget_s=1e6, kicks=kicks, seed=seed)
+                    c0, t0 = time.process_time(), time.perf_counter()
+                    w = grid_tour.covering_walk(handle, ~grid.obstacles, start, budget_s=1e6, kicks=kicks, seed=seed * threads, threads=threads)
                     cpu.append(time.process_time() - c0)
+                    wall.append(time.perf_counter() - t0)
                     if validate_plan(grid, start, w.cells()):
                         raise SystemExit(f"{key}: invalid walk")
                     ours.append(w.moves)
@@ -52,7 +58,8 @@ def run(sizes: list[int], families: list[tuple[str, float]], episodes: int, seed
                 bound += [lower_bound(grid, start)["best"]] * seeds
             m = statistics.fmean(ours)
             rows.append({"size": size, "family": fam, "fraction": frac, "moves": m, "bound": statistics.fmean(bound),
-                         "lkh": statistics.fmean(ref) if len(ref) == len(ours) else None, "cpu_s": statistics.fmean(cpu)})
+                         "lkh": statistics.fmean(ref) if len(ref) == len(ours) else None, "cpu_s": statistics.fmean(cpu),
+                         "wall_s": statistics.fmean(wall), "threads": threads})
     return rows
 
 
@@ -63,6 +70,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--episodes", type=int, default=3)
     ap.add_argument("--seeds", type=int, default=1)
     ap.add_argument("--kicks", type=int, default=30_000)
+    ap.add_argument("--threads", type=int, default=1, help="searches per plan run at once, the shortest kept (default 1)")
     ap.add_argument("--lkh-cache", default=str(LKH_CACHE))
     ap.add_argument("--lib", default=None, help="another build of libskypilot_native.so")
     a = ap.parse_args(argv)
@@ -71,13 +79,18 @@ def main(argv: list[str] | None = None) -> int:
         fams = [(f, float(fr)) for f, fr in (x.rsplit("-", 1) for x in a.families.split(","))]
     except ValueError:
         ap.error("--sizes takes integers, --families family-fraction pairs (scattered-0.3)")
+    try:
+        grid_tour.check_threads(a.threads, "--threads")
+    except ValueError as exc:
+        ap.error(str(exc))
     if a.lib:
         native.LIB_PATH = Path(a.lib)
-    print("| field | obstacles | kicks | moves | vs bound | vs LKH-3 | CPU s / plan |\n|---|---|---|---|---|---|---|")
-    for r in run(sizes, fams, a.episodes, a.seeds, a.kicks, a.lkh_cache):
+    print("| field | obstacles | kicks | moves | vs bound | vs LKH-3 | CPU s / plan | wall s / plan | threads |\n"
+          "|---|---|---|---|---|---|---|---|---|")
+    for r in run(sizes, fams, a.episodes, a.seeds, a.kicks, a.lkh_cache, a.threads):
         lk = f"{100 * (r['moves'] / r['lkh'] - 1):+.2f} %" if r["lkh"] else "no cache"
         print(f"| {r['size']} x {r['size']} | {r['family']} {100 * r['fraction']:.0f} % | {a.kicks} | {r['moves']:.1f} | "
-              f"{100 * (r['moves'] / r['bound'] - 1):+.2f} % | {lk} | {r['cpu_s']:.3f} |")
+              f"{100 * (r['moves'] / r['bound'] - 1):+.2f} % | {lk} | {r['cpu_s']:.3f} | {r['wall_s']:.3f} | {r['threads']} |")
     return 0
 
 

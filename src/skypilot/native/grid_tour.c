@@ -22,7 +22,8 @@
  * microseconds whatever the field's size. The kicks run in rounds; between rounds the walk is flown and re-seeded with
  * its first visits (a transit flies over cells the order visits later: free to drop there).
  *
- * Exported: sp_grid_new / sp_grid_free (per map: the window table), sp_grid_plan (see its
+ * Exported: sp_grid_new / sp_grid_free (per map: the window table, read-only after it is built:
+ * concurrent sp_grid_plan calls on one handle are safe, each has its own scratch), sp_grid_plan (see its
  * comment). Loaded with ctypes by skypilot/planners/grid_tour.py.
  */
 #include "sp_time.h"
@@ -74,7 +75,10 @@ typedef struct {
     int dbase[S];  /* row dy + R of a diamond starts at dbase[dy + R] - (R - |dy|): entry dbase[dy + R] + dx */
     int32_t *ccand; /* N x KC: nearest flyable cells by window distance (-1 padded) */
     uint8_t *ccd;   /* N x KC: their window distances */
-    int32_t *stamp, *queue, *parent; /* global BFS scratch */
+    /* global BFS scratch: each sp_grid_plan call has its own (a private copy of the handle's
+     * struct, the tables above shared read-only), so plans on one handle may run concurrently;
+     * NULL in the handle itself */
+    int32_t *stamp, *queue, *parent;
     int32_t tick;
 } Grid;
 
@@ -249,10 +253,7 @@ void *sp_grid_new(int W, int H, const uint8_t *pass) {
     }
     g->ccand = malloc(N * KC * sizeof(int32_t));
     g->ccd = malloc(N * KC);
-    g->stamp = calloc(N, sizeof(int32_t));
-    g->queue = malloc(N * sizeof(int32_t));
-    g->parent = malloc(N * sizeof(int32_t));
-    if (!g->pass || !g->win || !g->ccand || !g->ccd || !g->stamp || !g->queue || !g->parent) { sp_grid_free(g); return NULL; }
+    if (!g->pass || !g->win || !g->ccand || !g->ccd) { sp_grid_free(g); return NULL; }
     for (size_t i = 0; i < N; i++) g->pass[i] = pass[i] ? 1 : 0;
     /* the flyable flags with a border of 0 (no bounds checks below); a BFS to depth R never
      * leaves the window (|dx| + |dy| <= R), and entries beyond R are never read as distances */
@@ -1036,9 +1037,15 @@ static void tour_free(Tour *t) {
  * Returns the walk's length in moves, -1 on bad input, -2 out of memory, -3 out_cap too small. */
 long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *warm, int warm_len, int restarts, long kicks,
                   double budget_s, uint64_t seed, int32_t *out, long out_cap, int64_t *stats) {
-    Grid *g = handle;
+    const Grid *shared = handle;
     double t0 = sp_now(), deadline = t0 + budget_s;
-    if (!g || !need || !out || start < 0 || start >= g->N || !g->pass[start]) return -1;
+    if (!shared || !need || !out || start < 0 || start >= shared->N || !shared->pass[start]) return -1;
+    /* this call's own BFS scratch; the handle is only read (thread-safe on one handle) */
+    Grid G = *shared, *g = &G;
+    G.stamp = calloc((size_t)G.N, sizeof(int32_t));
+    G.queue = malloc((size_t)G.N * sizeof(int32_t));
+    G.parent = malloc((size_t)G.N * sizeof(int32_t));
+    G.tick = 0;
     Tour T = {0};
     Tour *t = &T;
     t->g = g;
@@ -1068,7 +1075,8 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
     t->slots = malloc(((size_t)t->slot_mask + 1) * sizeof(Slot));
     long result = -2;
     int32_t *best = malloc(n * sizeof(int32_t));
-    if (!t->cell || !t->nx || !t->ny || !t->node_of || !t->cand || !t->cd || !t->P || !t->pos || !t->tmp || !t->bP || !t->queue || !t->inq || !t->mark || !t->slots || !t->lkm || !best) goto done;
+    if (!G.stamp || !G.queue || !G.parent || !t->cell || !t->nx || !t->ny || !t->node_of || !t->cand || !t->cd || !t->P || !t->pos || !t->tmp
+        || !t->bP || !t->queue || !t->inq || !t->mark || !t->slots || !t->lkm || !best) goto done;
     for (uint32_t i = 0; i <= t->slot_mask; i++) t->slots[i].key = UINT64_MAX;
     for (int c = 0; c < g->N; c++) t->node_of[c] = -1;
     t->cell[0] = start;
@@ -1185,5 +1193,8 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
 done:
     tour_free(t);
     free(best);
+    free(G.stamp);
+    free(G.queue);
+    free(G.parent);
     return result;
 }

@@ -7,12 +7,22 @@ Warnsdorff construction, transit-removing 2-opt / Or-opt / 3-opt / Lin-Kernighan
 iterated local search with local kicks in rounds re-seeded from the flown walk's first visits,
 optionally warm-started from a previous walk. Returns None when the native library
 is not built (the caller decides what to do: see ``large_grid``).
+
+``threads`` > 1 runs that many independent searches (seeds ``seed``, ``seed + 1``, ...) at once
+on one handle (the kernel reads the handle only, each call has its own scratch, and ctypes
+releases the GIL during the call) and keeps the shortest walk (ties: the lowest seed), so at a
+fixed effort the result does not depend on the threads' scheduling.
 """
 
 from __future__ import annotations
 
 import ctypes
+import math
+import numbers
+import os
+import threading
 from collections import OrderedDict
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,6 +38,27 @@ _PLAN_ARGS = [ctypes.c_void_p, _U8P, ctypes.c_int, ctypes.c_void_p, ctypes.c_int
 _STATS = ("constructed", "descended", "searched", "kicks", "kicks_improved", "far_bfs", "nodes", "setup_us", "descent_us")
 _HANDLES: OrderedDict[tuple[GridMap, frozenset[Cell]], GridHandle] = OrderedDict()
 _HANDLES_KEPT = 4  # the mission map and a few no-fly variants
+_HANDLES_LOCK = threading.Lock()  # planners on several threads share the cache
+MAX_THREADS = 64
+
+
+def default_threads() -> int:
+    """Threads of a cold large-field plan by default: 2 where the process may use 2 cores."""
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cpus = os.cpu_count() or 1
+    return max(1, min(2, cpus))
+
+
+def check_threads(value: object, name: str = "threads") -> int:
+    """``value`` as a thread count (1 .. MAX_THREADS), or a ValueError naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        shown = "nan" if isinstance(value, float) and math.isnan(value) else repr(value)
+        raise ValueError(f"{name} must be an integer from 1 to {MAX_THREADS}, got {shown}")
+    if not 1 <= int(value) <= MAX_THREADS:
+        raise ValueError(f"{name} must be an integer from 1 to {MAX_THREADS}, got {int(value)}")
+    return int(value)
 
 
 def available() -> bool:
@@ -60,24 +91,26 @@ def grid_handle(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> GridHan
     if not available():
         return None
     key = (grid, frozenset(no_fly))
-    hit = _HANDLES.get(key)
-    if hit is not None:
-        _HANDLES.move_to_end(key)
-        return hit
-    fly = ~grid.obstacles
-    for x, y in no_fly:
-        if grid.in_bounds((x, y)):
-            fly[y, x] = False
-    h = GridHandle(fly)
-    _HANDLES[key] = h
-    if len(_HANDLES) > _HANDLES_KEPT:
-        _HANDLES.popitem(last=False)
-    return h
+    with _HANDLES_LOCK:  # a handle dropped from the cache lives on while a caller holds it
+        hit = _HANDLES.get(key)
+        if hit is not None:
+            _HANDLES.move_to_end(key)
+            return hit
+        fly = ~grid.obstacles
+        for x, y in no_fly:
+            if grid.in_bounds((x, y)):
+                fly[y, x] = False
+        h = GridHandle(fly)
+        _HANDLES[key] = h
+        if len(_HANDLES) > _HANDLES_KEPT:
+            _HANDLES.popitem(last=False)
+        return h
 
 
 def clear_handles() -> None:
     """Forget cached window tables (benchmarks time cold plans)."""
-    _HANDLES.clear()
+    with _HANDLES_LOCK:
+        _HANDLES.clear()
 
 
 @dataclass(frozen=True)
@@ -95,11 +128,15 @@ class GridWalk:
 
 
 def covering_walk(handle: GridHandle, need: np.ndarray, start: Cell, budget_s: float, seed: int = 0, warm: np.ndarray | None = None,
-                  restarts: int = 1, kicks: int = 1 << 40) -> GridWalk:
+                  restarts: int = 1, kicks: int = 1 << 40, threads: int = 1) -> GridWalk:
     """A short walk from ``start`` over every cell where ``need`` (H x W bool) is set; every
     such cell must be flyable and reachable from the start (the caller checks). ``warm``: a
-    previous walk's cells in order as y * W + x (start first or not), descended first."""
-    f = native.function("sp_grid_plan", ctypes.c_long, _PLAN_ARGS)
+    previous walk's cells in order as y * W + x (start first or not), descended first.
+    ``threads``: independent searches with seeds seed, seed + 1, ... run at once, each with the
+    whole budget and ``kicks``; the shortest walk is kept (ties: the lowest seed). Its stats say
+    the seed that won (``seed``), ``threads`` and every search's length (``moves_worst``)."""
+    threads = check_threads(threads)
+    f = native.function("sp_grid_plan", ctypes.c_long, _PLAN_ARGS)  # bound here, not in the workers
     if f is None:
         raise RuntimeError("native grid kernels not built")
     H, W = handle.shape
@@ -107,16 +144,33 @@ def covering_walk(handle: GridHandle, need: np.ndarray, start: Cell, budget_s: f
         raise ValueError(f"need mask is {need.shape[1]} x {need.shape[0]} but the map is {W} x {H}")
     needs = np.ascontiguousarray(need, dtype=np.uint8)
     s = int(start[1]) * W + int(start[0])
-    cap = 8 * int(needs.sum()) + 64
     w = None if warm is None or len(warm) == 0 else np.ascontiguousarray(warm, dtype=np.int32)
+    args = (needs, s, w, max(0, int(restarts)), max(0, int(kicks)), max(0.0, float(budget_s)))
+    if threads == 1:
+        return _search(f, handle, *args, int(seed))
+    with ThreadPoolExecutor(max_workers=threads - 1, thread_name_prefix="grid_tour") as pool:
+        others = [pool.submit(_search, f, handle, *args, int(seed) + i) for i in range(1, threads)]
+        walks = [_search(f, handle, *args, int(seed))] + [o.result() for o in others]
+    won = min(range(threads), key=lambda i: (walks[i].moves, i))
+    stats = dict(walks[won].stats, seed=int(seed) + won, threads=threads, moves_worst=max(x.moves for x in walks))
+    return GridWalk(flat=walks[won].flat, width=W, stats=stats)
+
+
+def _search(f, handle: GridHandle, needs: np.ndarray, s: int, w: np.ndarray | None, restarts: int, kicks: int, budget_s: float,
+            seed: int) -> GridWalk:
+    """One kernel search (the GIL is released during the call)."""
+    W = handle.shape[1]
+    cap = 8 * int(needs.sum()) + 64
     for _ in range(3):  # the walk fits 8 moves per cell in practice; grow the buffer if not
         out = np.empty(cap, dtype=np.int32)
         st = np.zeros(9, dtype=np.int64)
-        L = f(handle.ptr, needs, s, None if w is None else w.ctypes.data, 0 if w is None else len(w), max(0, int(restarts)),
-              max(0, int(kicks)), max(0.0, float(budget_s)), int(seed) & (2**64 - 1), out, cap, st)
+        L = f(handle.ptr, needs, s, None if w is None else w.ctypes.data, 0 if w is None else len(w), restarts, kicks, budget_s,
+              seed & (2**64 - 1), out, cap, st)
         if L != -3:
             break
         cap *= 4
     if L < 0:
         raise RuntimeError({-1: "native grid walk: bad input (start not flyable?)", -2: "native grid walk: out of memory"}.get(int(L), f"native grid walk failed ({L})"))
-    return GridWalk(flat=out[:L].copy(), width=W, stats=dict(zip(_STATS, (int(v) for v in st))))
+    stats = dict(zip(_STATS, (int(v) for v in st)))
+    stats.update(seed=seed, threads=1, moves_worst=int(L))
+    return GridWalk(flat=out[:L].copy(), width=W, stats=stats)

@@ -36,7 +36,7 @@ import numpy as np
 
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
-from skypilot.planners import long_walk
+from skypilot.planners import grid_tour, long_walk
 from skypilot.planners.base import Plan
 from skypilot.planners.large_grid import plan_large
 from skypilot.planners.native_tour import native_search_order
@@ -257,6 +257,7 @@ class GroundedPlanner:
     time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
     replan_budget_s: float = 0.002  # warm-started replans (receding horizon) polish for this long
     seed: int = 0
+    search_threads: int | None = None  # large fields' cold plans: searches at once (seeds seed, seed + 1, ...), the shortest kept; None = 2 on 2+ cores
     allow_unreachable: bool = False
     _memo: dict[str, Any] = field(default_factory=dict, repr=False)
     _effort_extras: dict[str, Any] = field(default_factory=dict, repr=False)  # the last plan's search effort
@@ -265,6 +266,8 @@ class GroundedPlanner:
         self.dr_budget = check_dr_budget(self.dr_budget)
         if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int) or self.search_nodes < 1):
             raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
+        if self.search_threads is not None:
+            self.search_threads = grid_tour.check_threads(self.search_threads, "search_threads")
 
     @property
     def trades(self) -> bool:

@@ -12,6 +12,12 @@ the next plan starts from that remainder (the same walk minus its head) and only
 for ``WARM_BUDGET_S``: never longer than the remainder (the search keeps only walks that are
 not longer, and expanding an order through shortest paths never lengthens it).
 
+Cold plans (a mission's first plan, a new map or no-fly set, the drone off the walk) run
+``search_threads`` independent searches at once (the planner's setting; None: 2 where the
+process may use 2 cores, else 1), seeds ``seed``, ``seed + 1``, ..., and keep the shortest walk:
+the searches' basins differ by more than longer searches gain. A cold plan then uses that many
+times its wall time in CPU. Warm replans stay on one thread (a few milliseconds).
+
 Without the native library: fields the closure still fits (``FALLBACK_MAX_CELLS``) go back to
 the closure search (slower, same kind of result); bigger ones get a clear error.
 """
@@ -53,6 +59,13 @@ def cold_budget_s(cells: int, field_cells: int | None = None, free: int | None =
     if field_cells and free:
         eff *= max(1.0, 0.85 * field_cells / free)
     return float(min(4.2, max(0.93 * (eff / 8500) ** 1.344, min(0.15, 0.15 * eff / 870))))
+
+
+def cold_threads(planner: Any) -> int:
+    """Searches a cold plan runs at once: the planner's ``search_threads``, or by default 2
+    where the process may use 2 cores (``grid_tour.default_threads``)."""
+    n = getattr(planner, "search_threads", None)
+    return grid_tour.default_threads() if n is None else grid_tour.check_threads(n, "search_threads")
 
 
 @dataclass
@@ -112,14 +125,9 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     cells_left = int(need.sum())
     handle = grid_tour.grid_handle(grid, no_fly)
     assert handle is not None  # available() was checked
-    if warm is not None:
-        budget = WARM_BUDGET_S
-    elif planner.time_budget_s is not None:
-        budget = planner.time_budget_s
-    else:  # the window table (first plan on a map) and the checks above came out of it
-        target = cold_budget_s(cells_left, grid.width * grid.height, grid.free_count)
-        budget = max(0.25 * target, target - (time.perf_counter() - t0))
-    result = grid_tour.covering_walk(handle, need, start, budget, seed=planner.seed, warm=warm, restarts=0 if warm is not None else 1)
+    budget, threads = _search_budget(planner, warm is not None, cells_left, grid, t0)
+    result = grid_tour.covering_walk(handle, need, start, budget, seed=planner.seed, warm=warm, restarts=0 if warm is not None else 1,
+                                     threads=threads)
     walk = result.cells()
     memo.clear()  # the closure path's memo does not describe this walk
     s_idx = start[1] * grid.width + start[0]
@@ -147,6 +155,18 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
         extras={"walk_length": len(walk), "c1": planner.c1, "c2": planner.c2, "search": "grid_tour", "warm": warm is not None,
                 "previous_remainder": None if warm is None else len(warm) - 1, **{f"grid_{k}": v for k, v in result.stats.items()}},
     )
+
+
+def _search_budget(planner: Any, warm: bool, cells_left: int, grid: GridMap, t0: float) -> tuple[float, int]:
+    """Seconds and threads of the search: a warm replan polishes on one thread; a cold plan gets
+    the planner's budget or ``cold_budget_s`` (less the time already spent: the window table of a
+    first plan on a map, the checks) on ``cold_threads``."""
+    if warm:
+        return WARM_BUDGET_S, 1
+    if planner.time_budget_s is not None:
+        return planner.time_budget_s, cold_threads(planner)
+    target = cold_budget_s(cells_left, grid.width * grid.height, grid.free_count)
+    return max(0.25 * target, target - (time.perf_counter() - t0)), cold_threads(planner)
 
 
 def _check_walled(grid: GridMap, start: Cell) -> None:
