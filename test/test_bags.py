@@ -73,7 +73,9 @@ def test_skypilot_messages_round_trip(tmp_path, storage):
 @pytest.fixture(scope="module")
 def golden_bag(tmp_path_factory):
     grid = load_map(Path(__file__).resolve().parents[1] / "config" / "maps" / "sample_field.yaml")
-    plan = make_planner("grounded").plan(grid, None, (0, 0))
+    # a fixed effort: a time-budgeted search at load may pick another 87-move walk, and the fix is looser
+    # along the open west column (CI-like load: RMS 0.07 m on one such walk against 0.005 m on this one)
+    plan = make_planner("grounded", search_nodes=20_000).plan(grid, None, (0, 0))
     path = tmp_path_factory.mktemp("golden") / "flight"
     cells = [(0, 0), *plan.cells[:30]]
     samples = write_flight_bag(path, grid, cells, speed_m_s=2.0, rate_hz=10.0)

@@ -48,7 +48,7 @@ def test_real_bag_replays_to_a_subscriber(graph, bag, real_data):
 
 def test_golden_flight_bag_drives_localizer_and_mapper(graph, sample_map, tmp_path):
     grid = load_map(sample_map)
-    plan = make_planner("grounded").plan(grid, None, (0, 0))
+    plan = make_planner("grounded", search_nodes=20_000).plan(grid, None, (0, 0))  # fixed effort: the same flight at any load
     cells = [(0, 0), *plan.cells[:8]]
     samples = write_flight_bag(tmp_path / "flight", grid, cells, speed_m_s=2.0, rate_hz=10.0, start_ns=START_NS)
     graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
