@@ -11,6 +11,7 @@ from __future__ import annotations
 import ctypes
 import logging
 import os
+import threading
 from pathlib import Path
 
 LIB_PATH = Path(__file__).parent / "lib" / "libskypilot_native.so"
@@ -18,6 +19,7 @@ _log = logging.getLogger(__name__)
 _lib: ctypes.CDLL | None = None
 _tried = False
 _bound: dict[str, object] = {}
+_lock = threading.Lock()  # two planner threads loading at once must both see the library
 
 
 def load() -> ctypes.CDLL | None:
@@ -25,15 +27,18 @@ def load() -> ctypes.CDLL | None:
     global _lib, _tried
     if os.environ.get("SKYPILOT_NATIVE", "1") == "0":
         return None
-    if not _tried:
-        _tried = True
-        if not LIB_PATH.exists():
-            _log.warning("native search kernels not built (%s missing; run `make setup`): using the slower Python search", LIB_PATH.name)
-        else:
-            try:
-                _lib = ctypes.CDLL(str(LIB_PATH))
-            except OSError as exc:
-                _log.warning("cannot load %s (%s): using the slower Python search", LIB_PATH, exc)
+    if _tried:
+        return _lib
+    with _lock:
+        if not _tried:
+            if not LIB_PATH.exists():
+                _log.warning("native search kernels not built (%s missing; run `make setup`): using the slower Python search", LIB_PATH.name)
+            else:
+                try:
+                    _lib = ctypes.CDLL(str(LIB_PATH))
+                except OSError as exc:
+                    _log.warning("cannot load %s (%s): using the slower Python search", LIB_PATH, exc)
+            _tried = True  # after _lib: a thread that sees _tried also sees the library
     return _lib
 
 
@@ -49,8 +54,11 @@ def function(name: str, restype: object, argtypes: list[object]):  # -> ctypes f
         return None
     f = _bound.get(name)
     if f is None:
-        f = getattr(lib, name)
-        f.restype = restype
-        f.argtypes = argtypes
-        _bound[name] = f
+        with _lock:
+            f = _bound.get(name)
+            if f is None:
+                f = getattr(lib, name)
+                f.restype = restype
+                f.argtypes = argtypes
+                _bound[name] = f  # published with its signature set
     return f
