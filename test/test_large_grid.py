@@ -313,3 +313,25 @@ def test_scale_effort_prints_moves_at_a_fixed_effort(capsys):
     with pytest.raises(SystemExit) as exc:
         scale_effort.main(["--sizes", "x"])
     assert exc.value.code == 2 and "--sizes takes integers" in capsys.readouterr().err
+
+
+@needs_native
+def test_search_nodes_fixes_the_large_field_effort_whatever_the_clock():
+    # the planner's fixed effort reaches the grid kernel too (it was ignored there: large-field
+    # plans stayed time-budgeted, so a replayed bag or a quality test depended on the load)
+    grid, start, _ = scale_episode("scattered", 0.3, 32, 0)
+    cells = grid.free_count - 1
+    a = make_planner("grounded", search_nodes=1).plan(grid, None, start)
+    b = make_planner("grounded", search_nodes=1, time_budget_s=1e-9).plan(grid, None, start)
+    assert a.extras["search"] == "grid_tour" and a.cells == b.cells
+    assert a.extras["grid_kicks"] == b.extras["grid_kicks"] == round(300 * cells / 100)
+    fewer = make_planner("grounded", search_nodes=1, effort_kicks=30).plan(grid, None, start)
+    assert fewer.extras["grid_kicks"] == round(30 * cells / 100)
+    assert validate_plan(grid, start, a.cells) == [] and _covers(grid, start, a.cells, ~grid.obstacles)
+    # a warm replan at a fixed effort: half of effort_kicks, one thread, never longer
+    planner = make_planner("grounded", search_nodes=1)
+    first = planner.plan(grid, None, start)
+    cov = CoverageState.from_trajectory(grid, [start, first.cells[0]])
+    nxt = planner.plan(grid, cov, first.cells[0])
+    assert nxt.extras["warm"] and nxt.extras["grid_kicks"] == 150 and nxt.extras["grid_threads"] == 1
+    assert len(nxt.cells) <= len(first.cells) - 1

@@ -42,13 +42,17 @@ _HANDLES_LOCK = threading.Lock()  # planners on several threads share the cache
 MAX_THREADS = 64
 
 
+def usable_cpus() -> int:
+    """Cores this process may run on (its affinity mask, else the machine's count)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
 def default_threads() -> int:
     """Threads of a cold large-field plan by default: 2 where the process may use 2 cores."""
-    try:
-        cpus = len(os.sched_getaffinity(0))
-    except (AttributeError, OSError):
-        cpus = os.cpu_count() or 1
-    return max(1, min(2, cpus))
+    return min(2, usable_cpus())
 
 
 def check_threads(value: object, name: str = "threads") -> int:

@@ -233,7 +233,7 @@ class GroundedPlanner:
     c1: float = 1.0
     c2: float = 0.0
     dr_budget: float | None = None  # mission DR limit as a fraction (0.015 = 1.5 %); None = off (c1/c2 decide)
-    search_nodes: int | None = None  # fixed search effort (kernel nodes; tours: fast_restarts + effort_kicks); None = time budgets
+    search_nodes: int | None = None  # fixed search effort (kernel nodes; tours: fast_restarts + effort_kicks; large fields: effort_kicks per 100 cells); None = time budgets
     effort_kicks: int = 300  # search_nodes set: ILS kicks of the covering-tour search (about 8 ms on 10 x 10)
     effort_cap_s: float = 1.0  # search_nodes set: wall-clock safety cap of one plan's search
     restarts: int = 8  # greedy constructions descended (as many as the budget allows)

@@ -42,6 +42,10 @@ LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10
 FALLBACK_MAX_CELLS = 7000  # without the kernel: the closure search up to here (its n^2 memory), an error beyond
 WARM_BUDGET_S = 0.004  # polish of a warm-started replan
 WARM_MAX_SKIP = 8  # the drone may be this many cells along the old walk for it to be reused
+# a fixed effort (the planner's search_nodes): kicks per 100 cells to cover are its effort_kicks (300 by
+# default: 3 a cell, what a 0.28 s plan does at 64 x 64 and a 0.93 s one at 100 x 100); a warm replan
+# polishes with WARM_EFFORT_SHARE of effort_kicks (about what its 4 ms hold)
+WARM_EFFORT_SHARE = 0.5
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _log = logging.getLogger(__name__)
 _warned = False
@@ -63,7 +67,11 @@ def cold_budget_s(cells: int, field_cells: int | None = None, free: int | None =
 
 def cold_threads(planner: Any) -> int:
     """Searches a cold plan runs at once: the planner's ``search_threads``, or by default 2
-    where the process may use 2 cores (``grid_tour.default_threads``)."""
+    where the process may use 2 cores (``grid_tour.default_threads``). Not by the load: the
+    searches' own threads are in it. Where the cores are busy (a 2-core machine with other work),
+    ``search_threads=1`` is better: two searches sharing one core get half the kicks each, and
+    the shorter of two half searches is longer than one whole one (64 x 64 scattered 30 %:
+    +1.29 % against +1.11 % over LKH-3)."""
     n = getattr(planner, "search_threads", None)
     return grid_tour.default_threads() if n is None else grid_tour.check_threads(n, "search_threads")
 
@@ -125,9 +133,9 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     cells_left = int(need.sum())
     handle = grid_tour.grid_handle(grid, no_fly)
     assert handle is not None  # available() was checked
-    budget, threads = _search_budget(planner, warm is not None, cells_left, grid, t0)
-    result = grid_tour.covering_walk(handle, need, start, budget, seed=planner.seed, warm=warm, restarts=0 if warm is not None else 1,
-                                     threads=threads)
+    effort = _search_effort(planner, warm is not None, cells_left, grid, t0)
+    result = grid_tour.covering_walk(handle, need, start, effort.budget_s, seed=planner.seed, warm=warm,
+                                     restarts=0 if warm is not None else 1, threads=effort.threads, kicks=effort.kicks)
     walk = result.cells()
     memo.clear()  # the closure path's memo does not describe this walk
     s_idx = start[1] * grid.width + start[0]
@@ -157,16 +165,34 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     )
 
 
-def _search_budget(planner: Any, warm: bool, cells_left: int, grid: GridMap, t0: float) -> tuple[float, int]:
-    """Seconds and threads of the search: a warm replan polishes on one thread; a cold plan gets
-    the planner's budget or ``cold_budget_s`` (less the time already spent: the window table of a
-    first plan on a map, the checks) on ``cold_threads``."""
-    if warm:
-        return WARM_BUDGET_S, 1
-    if planner.time_budget_s is not None:
-        return planner.time_budget_s, cold_threads(planner)
+@dataclass(frozen=True)
+class SearchEffort:
+    """What one large-field search may spend: seconds (a cap at a fixed effort), threads, kicks."""
+
+    budget_s: float
+    threads: int
+    kicks: int = 1 << 40  # time budgets: the clock ends the search
+
+
+def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, t0: float) -> SearchEffort:
+    """A warm replan polishes on one thread; a cold plan gets the planner's budget or
+    ``cold_budget_s`` (less the time already spent: the window table of a first plan on a map,
+    the checks) on ``cold_threads``. With the planner's ``search_nodes`` set the effort is fixed
+    (reproducible, as the closure path's): ``effort_kicks`` per 100 cells to cover, the shortest of
+    the threads' walks (each does all the kicks, so the result does not depend on the load), the
+    clock only a cap (``effort_cap_s``, at least twice the cold budget)."""
     target = cold_budget_s(cells_left, grid.width * grid.height, grid.free_count)
-    return max(0.25 * target, target - (time.perf_counter() - t0)), cold_threads(planner)
+    if getattr(planner, "search_nodes", None) is not None:
+        kicks = max(1, round(planner.effort_kicks * cells_left / 100))
+        cap = max(planner.effort_cap_s, 2.0 * target)
+        if warm:
+            return SearchEffort(cap, 1, max(1, round(WARM_EFFORT_SHARE * planner.effort_kicks)))
+        return SearchEffort(cap, cold_threads(planner), kicks)
+    if warm:
+        return SearchEffort(WARM_BUDGET_S, 1)
+    if planner.time_budget_s is not None:
+        return SearchEffort(planner.time_budget_s, cold_threads(planner))
+    return SearchEffort(max(0.25 * target, target - (time.perf_counter() - t0)), cold_threads(planner))
 
 
 def _check_walled(grid: GridMap, start: Cell) -> None:
