@@ -60,3 +60,22 @@ def test_skypilot_plan_plans_a_100_by_100_map_at_the_default_limits(tmp_path, ca
     assert main(["plan", "--map", str(path), "--start", f"{start[0]},{start[1]}", "--instruction",
                  "search quadrant II carefully"]) == 2
     assert "max_memory_mb" in capsys.readouterr().err
+
+
+@needs_native
+@pytest.mark.parametrize("name", ["mission", "grounded"])
+def test_search_threads_reaches_the_large_field_search(name):
+    # the planner node's search_threads parameter: through the session to grounded's cold plans
+    # (mission passes it on when it answers with grounded's plan)
+    grid, start, _ = scale_episode("blocks", 0.15, 32, 0)
+    for threads in (1, 3):
+        session = PlanningSession(name, planner_params={"search_threads": threads, "search_nodes": 1, "effort_kicks": 30})
+        session.set_map(grid)
+        session.set_pose(start)
+        result = session.plan()
+        assert result.success and result.plan.extras["grid_threads"] == threads
+    from skypilot.planners import make_planner
+
+    for bad in (0, -1, True, float("nan"), 65, "2"):
+        with pytest.raises(ValueError, match="search_threads"):
+            make_planner(name, search_threads=bad)

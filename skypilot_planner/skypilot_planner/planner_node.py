@@ -92,6 +92,9 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 "(0.015 = 1.5 %)", hi=1.0, dynamic=True, constraints="negative = off"),
     P.ParamSpec("search_nodes", 0, "grounded / mission: a fixed search effort per plan (kernel nodes), so the same "
                 "inputs give the same plans (rosbag regression); 0 = time budgets", lo=0, hi=10**9, dynamic=True),
+    P.ParamSpec("search_threads", 0, "grounded / mission on large fields (600+ free cells): a cold plan runs this many "
+                "searches at once, one a thread, and keeps the shortest walk; 0 = 2 where the node may use 2 cores; "
+                "1 where the cores are busy", lo=0, hi=64),
     P.ParamSpec("instruction", "", "instruction in force at start (operators publish on instruction)"),
     P.ParamSpec("model_dir", "", "planner llm: the model directory, loaded once at node start"),
     # 8, not LLMPlanner's 1: best of 8 walks is 1.07 x the proved minimum instead of 1.13 x, 0.74 s instead of 0.26 s
@@ -122,6 +125,8 @@ def _planner_params(values: dict[str, Any]) -> dict[str, Any]:
         weights["dr_budget"] = float(values["dr_budget"])
     if values["search_nodes"]:
         weights["search_nodes"] = int(values["search_nodes"])
+    if values["search_threads"]:
+        weights["search_threads"] = int(values["search_threads"])
     if values["model_dir"]:
         weights["model"] = str(values["model_dir"])  # planner llm: loaded once, here at start
         weights["samples"] = int(values["llm_samples"])

@@ -67,6 +67,7 @@ from skypilot.compliance import compliance, order_pairs, subcell_sweep
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.mission import DirectiveKind, MissionSpec
+from skypilot.planners import grid_tour
 from skypilot.planners.base import Plan
 from skypilot.planners.closure import Closure
 from skypilot.planners.grounded import GroundedPlanner, budget_stop, check_dr_budget, search_order
@@ -179,6 +180,7 @@ class MissionPlanner:
     search_nodes: int | None = None
     effort_kicks: int = 300  # search_nodes set: ILS kicks of one plan, shared by its stages by their cells
     effort_cap_s: float = 1.0  # search_nodes set: wall-clock safety cap of one plan's search
+    search_threads: int | None = None  # spec=None on a large field: grounded's cold searches at once; None = its default
     min_stage_budget_s: float = 0.001
     reuse_walk: bool = True  # receding horizon: keep the previous walk when the drone followed it
     seed: int = 0
@@ -196,6 +198,8 @@ class MissionPlanner:
             raise ValueError(f"effort_kicks must be a non-negative integer, got {self.effort_kicks!r}")
         if not (isinstance(self.effort_cap_s, (int, float)) and math.isfinite(self.effort_cap_s) and self.effort_cap_s > 0):
             raise ValueError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
+        if self.search_threads is not None:
+            self.search_threads = grid_tour.check_threads(self.search_threads, "search_threads")
         for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost", "rapid_cost",
                       "out_of_turn_cost"):
             v = getattr(self, label)
@@ -277,7 +281,9 @@ class MissionPlanner:
     # --- spec=None: grounded, unchanged ---------------------------------------------------------
     def _plain(self, grid: GridMap, coverage: CoverageState | None, start: Cell, horizon: int | None, no_fly: frozenset[Cell]) -> Plan:
         if self._grounded is None:
-            effort = {} if self.search_nodes is None else {"search_nodes": self.search_nodes, "effort_cap_s": self.effort_cap_s}
+            effort: dict[str, Any] = {} if self.search_nodes is None else {"search_nodes": self.search_nodes, "effort_cap_s": self.effort_cap_s}
+            if self.search_threads is not None:
+                effort["search_threads"] = self.search_threads
             self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, dr_budget=self.dr_budget, time_budget_s=self.time_budget_s, seed=self.seed,
                                              allow_unreachable=self.allow_unreachable, **{**effort, **self.grounded_params})
         plan = self._grounded.plan(grid, coverage, start, spec=None, horizon=horizon, no_fly=no_fly)
