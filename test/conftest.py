@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import fcntl
 import os
 import random
+import tempfile
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, settings
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLE_MAP = REPO / "config" / "maps" / "sample_field.yaml"
@@ -23,21 +26,49 @@ def real_data_dir() -> Path:
 REAL_DATA = real_data_dir()
 
 
+DOMAIN_SLOT = 4  # domains a run may use: one per xdist worker (make test runs 3)
+_HELD_LOCKS: list[object] = []  # the run's claimed domain slot, held while its controller lives
+
+
+def _claim_domain_base(seed: int) -> int:
+    """A slot of DOMAIN_SLOT domains no other test run on this host holds (a lock file each):
+    runs at the same time (two clones' `make test`) never share a domain. All held: a random
+    one, as before (cross-talk possible, very unlikely with 25 slots)."""
+    bases = list(range(1, 101 - DOMAIN_SLOT + 1, DOMAIN_SLOT))
+    random.Random(seed).shuffle(bases)
+    for base in bases:
+        handle = open(Path(tempfile.gettempdir()) / f"skypilot-test-domain-{base}.lock", "w")  # kept open: the lock is the claim
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            handle.close()
+            continue
+        _HELD_LOCKS.append(handle)
+        return base
+    return bases[0]
+
+
 def ros_domain_id() -> int:
     """One DDS domain per pytest process. The first pytest process of a run (a plain run, or
-    pytest-xdist's controller: ``make test`` runs workers gw0, gw1, ...) draws a base, or takes
-    ROS_DOMAIN_ID when the caller set one, and leaves it in the environment its workers inherit;
-    each worker adds its index, so two workers never share a domain (one worker's nodes would
-    hear the other's)."""
+    pytest-xdist's controller: ``make test`` runs workers gw0, gw1, ...) claims a slot of
+    domains, or takes ROS_DOMAIN_ID when the caller set one, and leaves its base in the
+    environment its workers inherit; each worker adds its index, so two workers never share a
+    domain (one worker's nodes would hear the other's)."""
     worker = os.environ.get("PYTEST_XDIST_WORKER", "")
     index = int(worker[2:]) if worker.startswith("gw") and worker[2:].isdigit() else 0
     if "SKYPILOT_TEST_DOMAIN_BASE" not in os.environ:
         given = os.environ.get("ROS_DOMAIN_ID", "")
         run = os.getppid() if worker else os.getpid()  # a worker's parent is the run's controller
-        base = int(given) if given.isdigit() else random.Random(run).randint(0, 9) * 10 + 1
+        base = int(given) if given.isdigit() else _claim_domain_base(run)
         os.environ["SKYPILOT_TEST_DOMAIN_BASE"] = str(base)
     base = int(os.environ["SKYPILOT_TEST_DOMAIN_BASE"])
     return (base + index) % 102  # 0-101: the domains whose DDS ports fit beside Linux's ephemeral range
+
+
+# Property tests: no per-example deadline and no too-slow health check (a loaded CI box is slower;
+# the examples' counts, not their speed, are what the tests fix)
+settings.register_profile("skypilot", deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("skypilot")
 
 
 # Set before any rclpy.init(); discovery kept on this host.

@@ -291,7 +291,7 @@ def test_max_length_input_is_fast() -> None:
         parse_instruction(text, W, H)
     except InstructionError:
         pass
-    assert time.perf_counter() - t0 < 2.0
+    assert time.perf_counter() - t0 < 10.0  # catches a blow-up only (about 0.1 s here; a loaded CI box is slower)
 
 
 # --- CLI ---------------------------------------------------------------------------------------

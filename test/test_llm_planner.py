@@ -49,8 +49,9 @@ def test_plans_are_valid_and_complete_and_say_who_made_them(model_dir, family):
 
 def test_moves_after_the_last_new_cell_are_dropped_before_grounded_completes(model_dir):
     grid, start = _map(6)
-    kept = make_planner("llm", model=model_dir, max_moves=60).plan(grid, None, start)
-    raw = make_planner("llm", model=model_dir, max_moves=60, trim_wander=False).plan(grid, None, start)
+    # grounded completes both at a fixed effort: the comparison of lengths holds at any load
+    kept = make_planner("llm", model=model_dir, max_moves=60, search_nodes=20_000).plan(grid, None, start)
+    raw = make_planner("llm", model=model_dir, max_moves=60, trim_wander=False, search_nodes=20_000).plan(grid, None, start)
     trimmed = kept.extras.get("trimmed_moves", 0)
     assert trimmed > 0 and "covered nothing new" in kept.explanation  # a random walk wanders
     assert kept.cells[: kept.extras["model_moves"]] == raw.cells[: kept.extras["model_moves"]]

@@ -211,7 +211,7 @@ def test_planner_native_no_worse_than_k0_path() -> None:
     """With a high c2 the plan is at least the longest revisit-free path (DR 0)."""
     grid = generate_map("blocks", "dense", 10, 10, seed=9)
     start = grid.free_cells()[10]
-    plan = GroundedPlanner(c2=100.0, seed=0).plan(grid, None, start)
+    plan = GroundedPlanner(c2=100.0, seed=0, search_nodes=20_000).plan(grid, None, start)  # fixed effort: any load
     assert validate_plan(grid, start, plan.cells) == []
     assert plan.predicted_duplicate_rate == 0
     cells, adj, color = grid_graph(grid.obstacles)

@@ -144,7 +144,8 @@ def test_big_field_uses_the_neighbour_list_descent_and_improves_on_greedy():
     # one greedy walk and its descent, no kicks: what the descent alone gains
     one = native_search_order(D, adj, deg, np.random.default_rng(0), 1, time.perf_counter() + 1.0, kicks=0)
     assert _is_order(one, m + 1) and tour_length(one, D) < 0.95 * greedy
-    o = native_search_order(D, adj, deg, np.random.default_rng(0), 40, time.perf_counter() + 0.1)
+    # a fixed effort (the kick count ends it; the deadline is only a cap): the same order at any load
+    o = native_search_order(D, adj, deg, np.random.default_rng(0), 40, time.perf_counter() + 30.0, kicks=3000)
     assert _is_order(o, m + 1)
     assert tour_length(o, D) <= min(tour_length(one, D), 1.05 * (m - 1))
     assert validate_plan(grid, start, p.cells_of_order(o)) == []

@@ -442,7 +442,7 @@ def test_a_full_plan_is_fast_enough() -> None:
     grid = generate_map("scattered", "dense", 10, 10, seed=0)
     spec = parse_instruction(OUTDOOR, 10, 10)
     plan = MissionPlanner().plan(grid, None, grid.free_cells()[0], spec=spec)
-    assert plan.latency_s < 0.5  # the bench measures it (tens of ms); this only catches blow-ups
+    assert plan.latency_s < 5.0  # the bench measures it (tens of ms); this only catches blow-ups, at any load
 
 
 def test_bad_inputs_are_refused_clearly() -> None:

@@ -224,7 +224,7 @@ def test_grounded_is_near_the_reference_on_generated_maps():
         g = generate_map("blocks", "sparse", seed=seed)
         start = g.free_cells()[seed * 7]
         ref = make_planner("reference", time_limit_s=30).plan(g, None, start)
-        gr = make_planner("grounded", time_budget_s=0.05).plan(g, None, start)
+        gr = make_planner("grounded", search_nodes=EFFORT).plan(g, None, start)  # fixed effort: the same at any load
         assert len(gr.cells) >= ref.extras["lower_bound"]
         excess.append(len(gr.cells) / len(ref.cells) - 1)
     assert sum(excess) / len(excess) < 0.05

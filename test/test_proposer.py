@@ -73,7 +73,7 @@ def test_a3_goals_move_the_plan_toward_them():
     w = RewardWeights(1.0, 2.0, 1.0)
     b = ProposerBackend(ProposerConfig(weights=w))
     spec = parse_instruction("pass quadrant II quickly", 10, 10)
-    walk = make_planner("grounded").plan(GRID, None, START).cells  # sweeps quadrant II too
+    walk = make_planner("grounded", search_nodes=20_000).plan(GRID, None, START).cells  # sweeps quadrant II too (fixed effort)
     base = CoverageState.empty(GRID)
     ctx = PlanningContext(GRID, base, START, Action.FINETUNE, spec, plan=walk, goal="pass quadrant II quickly: cross it on the shortest line")
     _, p = ask(b, ctx)
