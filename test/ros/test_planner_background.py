@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import json
 import threading
-import time
 
 import pytest
 from rclpy.parameter import Parameter
@@ -22,10 +21,12 @@ pytestmark = pytest.mark.ros
 
 
 class SlowPlanner:
-    """Delegates to the real planner after a fixed delay; records how many plans overlap."""
+    """Delegates to the real planner once ``release`` is set (a plan that is provably still
+    running until the test lets it end, at any machine load); records how many plans overlap."""
 
-    def __init__(self, inner, delay_s: float) -> None:
-        self.inner, self.delay_s = inner, delay_s
+    def __init__(self, inner, max_wait_s: float = 30.0) -> None:
+        self.inner, self.max_wait_s = inner, max_wait_s
+        self.release = threading.Event()
         self.active = 0
         self.max_active = 0
         self.calls = 0
@@ -37,7 +38,7 @@ class SlowPlanner:
             self.calls += 1
             self.max_active = max(self.max_active, self.active)
         try:
-            time.sleep(self.delay_s)
+            self.release.wait(self.max_wait_s)  # bounded: a node that plans in its callback fails, not hangs
             return self.inner.plan(*args, **kwargs)
         finally:
             with self._lock:
@@ -58,7 +59,7 @@ def _planner(graph, mode: str) -> PlannerNode:
 def test_inputs_flow_while_a_slow_plan_is_computed_and_the_latest_instruction_wins(graph, sample_map):
     planner = _planner(graph, "on")
     assert planner.worker is not None
-    slow = SlowPlanner(planner.session.planner, delay_s=1.5)
+    slow = SlowPlanner(planner.session.planner)
     planner.session.planner = slow
     grid = load_map(sample_map)
     planner.session.set_map(grid)
@@ -72,19 +73,20 @@ def test_inputs_flow_while_a_slow_plan_is_computed_and_the_latest_instruction_wi
     assert graph.wait_for(lambda: planner.session.pose == (0, 0), step=lambda: pose.publish(cell_pose_msg(grid, (0, 0))))
 
     instruction.publish(String(data="cover the whole field"))
-    assert graph.wait_for(lambda: slow.active == 1, timeout_s=5.0)
-    started = time.monotonic()
-    # While the first plan is being computed: a second instruction is adopted at once (its spec
-    # is published well before the slow plan ends) and the pose keeps being taken.
+    assert graph.wait_for(lambda: slow.active == 1, timeout_s=10.0)
+    # While the first plan is being computed (it cannot end before ``release`` is set below): a
+    # second instruction is adopted and its spec published, and the pose keeps being taken. A
+    # node whose inputs waited for the plan would time out here. No wall-clock bound: the held
+    # plan proves the inputs did not wait for it, whatever the machine's load.
     instruction.publish(String(data="cover the whole field, never enter the no-fly zone at (3, 4)"))
-    assert graph.wait_for(lambda: len(specs) >= 2 and _avoids(specs[-1], (3, 4)), timeout_s=1.0), specs
-    assert graph.wait_for(lambda: planner.session.pose == (1, 0), timeout_s=1.0,
+    assert graph.wait_for(lambda: len(specs) >= 2 and _avoids(specs[-1], (3, 4)), timeout_s=10.0), specs
+    assert graph.wait_for(lambda: planner.session.pose == (1, 0), timeout_s=10.0,
                           step=lambda: pose.publish(cell_pose_msg(grid, (1, 0))))
-    assert time.monotonic() - started < 1.2, "inputs waited for the slow plan"
-    assert slow.active == 1  # still computing the first plan
+    assert slow.active == 1 and slow.calls == 1  # still computing the first plan
+    slow.release.set()
 
     # The first plan answers a replaced instruction: dropped; the pending replan answers the latest.
-    assert graph.wait_for(lambda: planner.worker is not None and not planner.worker.busy and plans, timeout_s=10.0)
+    assert graph.wait_for(lambda: planner.worker is not None and not planner.worker.busy and plans, timeout_s=20.0)
     assert slow.max_active == 1  # never two computations at once
     assert slow.calls == 2
     final = plans[-1]
