@@ -147,12 +147,27 @@ def test_a_burst_of_scans_at_200_hz_is_mapped_scan_by_scan(graph, mapper_graph):
             pose_pub.publish(pose)
             time.sleep(0.005)
 
+    arrived_before = len(mapper.scan_seconds)  # one entry per scan callback
     sender = threading.Thread(target=burst)
     sender.start()
-    graph.wait_for(lambda: not sender.is_alive() and mapper.perception.scans >= 200, timeout_s=15.0)
+    # wait for the mapper to go quiet (the sender done, no scan arriving or mapped for 0.5 s)
+    # rather than a fixed time: on a loaded machine the fixes and scans are taken late
+    last: list = [None, time.monotonic()]
+
+    def quiet() -> bool:
+        now_state = (len(mapper.scan_seconds), mapper.perception.scans, len(mapper._scans))
+        if now_state != last[0]:
+            last[:] = [now_state, time.monotonic()]
+        return not sender.is_alive() and time.monotonic() - last[1] >= 0.5
+
+    assert graph.wait_for(quiet, timeout_s=30.0), last
     sender.join()
-    # best-effort sensor QoS may drop a few; each one mapped is mapped with its own pose
-    assert mapper.perception.scans >= 180, mapper.perception.scans
+    arrived = len(mapper.scan_seconds) - arrived_before
+    # best-effort sensor QoS drops scans on a busy machine (how many is load, not behaviour):
+    # a low floor on arrivals; every scan that arrived is mapped, each with its own pose
+    assert arrived >= 50, arrived
+    assert mapper.perception.scans == arrived, (mapper.perception.scans, arrived, dict(mapper.perception.rejected))
+    assert len(mapper._scans) == 0  # none left waiting for its fix
     assert mapper.perception.rejected.get("unposed", 0) == 0
     assert mapper.perception.detected == set()
 
