@@ -98,7 +98,11 @@ def test_a_scan_that_waited_is_fixed_where_it_was_cast(graph, localizer):
         pubs["attitude"].publish(_attitude(t))
         pubs["prior"].publish(_prior(x + 0.2 * k, y, t))
         graph.wait_for(lambda: False, timeout_s=0.03)  # keep them all (a sensor queue holds 5)
-    graph.wait_for(lambda: False, timeout_s=0.3)  # all delivered before the scan
+    # all delivered before the scan: the newest (1.2 m ahead) is in the track (re-sent if the
+    # best-effort one was lost: a repeated stamp replaces its estimate)
+    last = _prior(x + 0.2 * 6, y, 100.3)
+    assert graph.wait_for(lambda: node.track.newest is not None and node.track.newest >= 100.3 - 1e-6,
+                          timeout_s=10.0, step=lambda: pubs["prior"].publish(last)), node.track.newest
     scan = simulate_scan(grid, x, y, 0.0, RadarModel(beams=72), np.random.default_rng(0))
     msg = laser_scan_msg(scan, stamp=_stamp(100.0))
     assert graph.wait_for(lambda: bool(poses), step=lambda: pubs["scan"].publish(msg))
@@ -109,9 +113,15 @@ def test_a_scan_that_waited_is_fixed_where_it_was_cast(graph, localizer):
 
 def test_a_fix_far_from_the_estimate_of_its_instant_is_refused(graph, localizer):
     grid, node, pubs, poses = localizer
-    pubs["attitude"].publish(_attitude(200.0))
-    pubs["prior"].publish(_prior(5.0, 1.0, 200.0))  # the autopilot says cell (2, 0) ...
-    graph.wait_for(lambda: False, timeout_s=0.3)
+    attitude, prior = _attitude(200.0), _prior(5.0, 1.0, 200.0)  # the autopilot says cell (2, 0) ...
+
+    def send() -> None:
+        pubs["attitude"].publish(attitude)
+        pubs["prior"].publish(prior)
+
+    # both taken before the scan (else it were refused for want of an attitude, not for the fix)
+    assert graph.wait_for(lambda: node.track.newest == 200.0 and node.attitudes and node.attitudes[-1][0] == 200 * 10**9,
+                          timeout_s=10.0, step=send), (node.track.newest, list(node.attitudes)[-1:])
     scan = simulate_scan(grid, 11.0, 5.0, 0.0, RadarModel(beams=72), np.random.default_rng(1))  # ... the scan is of (5, 2)
     msg = laser_scan_msg(scan, stamp=_stamp(200.0))
     assert graph.wait_for(lambda: node.rejections >= 2, step=lambda: pubs["scan"].publish(msg))
@@ -150,7 +160,20 @@ def test_a_localizer_behind_on_its_scans_still_takes_priors_and_map_updates(grap
                 scan.header.stamp = _stamp(t + 0.025 * j)
                 pubs["scan"].publish(scan)
             graph.wait_for(lambda: False, timeout_s=0.05)  # spins the probe only
-        time.sleep(0.3)
+
+        # The scans go on at 50 Hz (the localizer stays behind on them) while we wait for the
+        # priors and the map update to be taken: no fixed time, yet a node that took them only
+        # once its scan backlog drained never gets there.
+        def behind() -> None:
+            scan.header.stamp = _stamp(t0 + 0.05 * 39 + 0.025)
+            pubs["scan"].publish(scan)
+
+        def taken() -> bool:
+            newest = node.track.newest
+            return bool(newest is not None and newest >= t0 + 0.05 * 39 - 0.3
+                        and node.map_grid is not None and node.map_grid.obstacles[0, 5])
+
+        graph.wait_for(taken, timeout_s=10.0, step=behind)
         newest = node.track.newest
         merged = bool(node.map_grid is not None and node.map_grid.obstacles[0, 5])
     finally:
