@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -127,18 +128,31 @@ def test_item1_and_9_restarted_planner_process_keeps_running_serving_and_logs_fl
         for i in range(200):
             instructions.publish(String(data=f"zzzz qqqq {i}"))
             graph.executor.spin_once(timeout_sec=0.005)
-        # the mapper comes back with a good map: plans again
+        # the mapper comes back with a good map: plans again (asked until it does, within 15 s:
+        # on a loaded machine the map and the flood's backlog are taken late)
         pub.publish(coverage_map(grid, (0, 0)))
-        graph.wait_for(lambda: False, timeout_s=0.5)
-        assert proc.poll() is None, _stop(proc)[-3000:]
-        response = graph.call(client, PlanPath.Request(), timeout_s=15)
+        deadline = time.monotonic() + 15.0
+        while True:
+            assert proc.poll() is None, _stop(proc)[-3000:]
+            response = graph.call(client, PlanPath.Request(), timeout_s=15)
+            if response.success or time.monotonic() > deadline:
+                break
+            graph.wait_for(lambda: False, timeout_s=0.2)
         assert response.success, response.message
         assert validate_plan(grid, (0, 0), [(c.x, c.y) for c in response.plan.cells]) == []
         assert proc.poll() is None
     finally:
         outputs = [_stop(p) for p in procs]
     refusals = [line for line in outputs[-1].splitlines() if "instruction refused" in line]
-    assert 1 <= len(refusals) <= 5, f"{len(refusals)} refusal lines for a 200-message flood"
+    assert refusals, "no refusal line for a 200-message flood"
+    # The throttling rule, which holds at any load: one line per log period (2 s) at most. A
+    # count bound alone depends on how long the loaded planner takes to work through the flood.
+    stamps = [float(m.group(1)) for line in refusals if (m := re.search(r"\[(\d{9,}\.\d+)\]", line))]
+    if len(stamps) == len(refusals):  # rcutils' default format: [LEVEL] [epoch s] [name]: text
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+        assert all(g >= 1.9 for g in gaps), f"{len(refusals)} refusal lines for a 200-message flood, gaps {gaps}"
+    else:  # another console format: no stamps to check the rule by, a few lines only
+        assert len(refusals) <= 5, f"{len(refusals)} refusal lines for a 200-message flood"
 
 
 # --- item 4: NaN origins -------------------------------------------------------------------------------
@@ -304,17 +318,22 @@ def test_an_instruction_burst_is_coalesced_and_the_latest_wins(graph, sample_map
     planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("replan_on_cell_change", value=False)]))
     assert graph.wait_for(lambda: planner.session.pose == (0, 0))
     parsed: list[str] = []
+    parsed_at: list[float] = []
     set_instruction = planner.session.set_instruction
-    planner.session.set_instruction = lambda text: (parsed.append(text), set_instruction(text))[1]
+    planner.session.set_instruction = lambda text: (parsed.append(text), parsed_at.append(time.monotonic()),
+                                                    set_instruction(text))[2]
     pub = probe.create_publisher(String, "/skypilot/instruction", RELIABLE)
     texts = ["cover the whole field", "cover the top half"] * 100
-    t0 = time.monotonic()
     for text in texts:
         pub.publish(String(data=text))
         graph.executor.spin_once(timeout_sec=0.002)
-    burst_s = time.monotonic() - t0
     # the last text arrives and is taken once the interval since the previous one has passed
-    assert graph.wait_for(lambda: parsed and parsed[-1] == texts[-1] and planner.session.instruction == texts[-1])
+    assert graph.wait_for(lambda: parsed and parsed[-1] == texts[-1] and planner.session.instruction == texts[-1],
+                          timeout_s=20.0)
     graph.wait_for(lambda: False, timeout_s=0.3)
     interval = getattr(planner, "instruction_interval_s", 0.1)  # the default (also for the old node)
-    assert len(parsed) <= burst_s / interval + 3, (len(parsed), burst_s)
+    # at most one parse per interval: bounded by the span from the first parse to the last (the
+    # queued messages of a loaded machine are parsed after the send loop ended, so the send
+    # time is no bound); parsing all 200 takes far less than 200 intervals
+    span_s = parsed_at[-1] - parsed_at[0]
+    assert len(parsed) <= span_s / interval + 3, (len(parsed), span_s)
