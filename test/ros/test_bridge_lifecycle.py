@@ -104,8 +104,18 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         assert lifecycle_state(h) == "inactive"
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)
         assert bridge.status().state == "holding" and bridge.status().holding
+        # a VehicleState sent just before the deactivation may still be in transit: wait until
+        # none came for 0.5 s (five periods at 10 Hz; a bridge still publishing never gets there)
+        seen = [len(h.states), time.monotonic()]
+
+        def quiet() -> bool:
+            if len(h.states) != seen[0]:
+                seen[:] = [len(h.states), time.monotonic()]
+            return time.monotonic() - seen[1] >= 0.5
+
+        assert wait_until(quiet, 10.0), "VehicleState still published while inactive"
         n = len(h.states)
-        time.sleep(0.5)
+        time.sleep(1.0)
         assert len(h.states) == n  # no VehicleState while inactive
         uploads = sim.received["MISSION_COUNT"]
         h.plan_pub.publish(plan(4, width=4))

@@ -163,7 +163,8 @@ def test_two_namespaced_graphs_never_mix_plans_maps_or_vehicles(two_drones, samp
         assert d.bridge.received and all(_next_to(r[2], d.cell) for r in d.bridge.received), (d.name, d.bridge.received)
     assert {r[1] for r in uav1.bridge.received} == {NO_FLY}, uav1.bridge.received
     assert {r[1] for r in uav2.bridge.received} == {PLAIN}, uav2.bridge.received
-    assert len(uav2.bridge.received) == len(uav2.plans)  # each of its plans delivered once, no more
+    # each of its plans delivered once, no more (the bridge's copy may still be in transit)
+    assert _wait(lambda: len(uav2.bridge.received) == len(uav2.plans), 10.0), (uav2.bridge.received, len(uav2.plans))
     # the no-fly plan never enters (5, 1); uav2's full-field plans do cover it
     no_fly_plan = next(p for p in uav1.plans if p.instruction == NO_FLY)
     assert (5, 1) not in {(c.x, c.y) for c in no_fly_plan.cells}
