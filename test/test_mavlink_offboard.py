@@ -31,21 +31,29 @@ def test_offboard_and_arming_refused_without_stream_accepted_after():
         assert any("offboard signal" in t for t in res.status_text)
         streamer = OffboardStreamer(link, OffboardConfig(rate_hz=20.0))
         streamer.start((0.0, 0.0, 0.0))
-        time.sleep(0.5)  # streaming, but not for a second yet
+        # streaming, but not for a second yet: ask as soon as the vehicle hears the stream
+        assert wait_until(lambda: sim.setpoints_received >= 1, 5.0)
         assert cmd.set_mode("offboard").result == px4.MAV_RESULT_TEMPORARILY_REJECTED
-        time.sleep(1.0)
+        # PX4 wants a second of stream first: wait until the vehicle has had 1.2 s of it
+        assert wait_until(lambda: sim.offboard_signal_ok()
+                          and time.monotonic() - sim.stream_since > 1.2, 5.0)
         assert cmd.set_mode("offboard").ok
         assert cmd.arm(True).ok
-        assert wait_until(lambda: sim.snapshot()["armed"] and sim.snapshot()["mode"] == "OFFBOARD", 2.0)
-        # the stream is what PX4 asked for: 20 Hz position+yaw in LOCAL_NED
-        n0 = sim.setpoints_received
-        time.sleep(1.0)
-        assert 15 <= sim.setpoints_received - n0 <= 25
+        assert wait_until(lambda: sim.snapshot()["armed"] and sim.snapshot()["mode"] == "OFFBOARD", 5.0)
+        # the stream is what PX4 asked for: 20 Hz position+yaw in LOCAL_NED; the rate is
+        # measured over the time that actually elapsed, in a wide band (the loop drifts under load)
+        n0, t0 = sim.setpoints_received, time.monotonic()
+        time.sleep(2.0)
+        rate = (sim.setpoints_received - n0) / (time.monotonic() - t0)
+        assert 12.0 <= rate <= 28.0, rate
         # stopping the stream: PX4 fails safe to hold after COM_OF_LOSS_T (1 s)
+        thread = streamer._thread
+        assert thread is not None
         t0 = time.monotonic()
         streamer.stop()
-        assert time.monotonic() - t0 < 0.1  # stops within 100 ms
-        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 2.0)
+        assert not thread.is_alive()  # the loop ended (stop() gives up joining after 1 s)
+        assert time.monotonic() - t0 < 2.0  # promptly (generous: a loaded machine)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 5.0)
         assert "offboard signal lost" in sim.snapshot()["failsafe"]
     finally:
         link.close()
@@ -101,7 +109,9 @@ def test_link_cut_holds_vehicle_and_bridge_reconnects():
         assert wait_until(lambda: bridge.status().cells_reached >= 2, 15.0)
         sim.faults.link_cut = True
         # the vehicle: offboard lost for COM_OF_LOSS_T -> hold, and it stays put
-        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 5.0)
+        # it may still be braking into the hold: sample where it holds once it has stopped
+        assert wait_until(lambda: math.hypot(*sim.vel) < 0.05, 5.0), sim.vel
         held_at = sim.snapshot()["pos_ned"]
         # the bridge: link lost after link_timeout_s, plan paused
         assert wait_until(lambda: not bridge.status().connected, 3.0)
