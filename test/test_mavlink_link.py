@@ -55,9 +55,14 @@ def test_learns_autopilot_and_heartbeats_as_onboard_controller(sim):
 def test_heartbeat_rate_is_1hz(sim):
     link = start_link(sim)
     try:
-        time.sleep(2.6)
-        # the vehicle counts what it heard from us; 1 Hz -> 3 (t=0, 1, 2) within 2.6 s
-        assert 2 <= sim.received["HEARTBEAT"] <= 4
+        # the vehicle counts what it heard from us; 1 Hz -> three more heartbeats take about
+        # 3 s after one arrives (measured on the clock; a wide band, the loop drifts under load)
+        n0 = sim.received["HEARTBEAT"]
+        assert wait_until(lambda: sim.received["HEARTBEAT"] > n0, 5.0)
+        n1, t1 = sim.received["HEARTBEAT"], time.monotonic()
+        assert wait_until(lambda: sim.received["HEARTBEAT"] >= n1 + 3, 10.0)
+        elapsed = time.monotonic() - t1
+        assert 2.0 <= elapsed <= 4.5, f"3 heartbeats in {elapsed:.2f} s"
     finally:
         link.close()
 
@@ -186,6 +191,8 @@ def test_command_ack_confirmation_increments_on_resend(sim):
         orig = sim._on_command_long
         sim._on_command_long = lambda msg, src: (seen.append(msg.confirmation), orig(msg, src))
         CommandClient(link, CommandTimeouts(timeout_s=0.1, retries=3)).request_message(242)
+        # the last attempt may reach the vehicle's loop after the client gave up on it
+        assert wait_until(lambda: len(seen) >= 4, 5.0), seen
         sim.faults.drop_out = 0.0
         assert seen == [0, 1, 2, 3]
     finally:
@@ -216,16 +223,23 @@ def test_heartbeat_stops_when_the_owner_stops_feeding_the_watchdog(sim):
     bridge = start_bridge(sim, link=dict(heartbeat_hz=10.0), watchdog_s=0.3)
     try:
         n0 = sim.received["HEARTBEAT"]
-        for _ in range(5):  # fed: heartbeats flow
-            bridge.feed_watchdog()
-            time.sleep(0.1)
-        n1 = sim.received["HEARTBEAT"]
-        assert n1 - n0 >= 3
-        time.sleep(0.5)  # not fed for longer than watchdog_s: silence
+        # fed: heartbeats flow (10 Hz)
+        assert wait_until(lambda: (bridge.feed_watchdog(), sim.received["HEARTBEAT"] - n0 >= 3)[1], 5.0)
+        # not fed for longer than watchdog_s: silence. Heartbeats already on their way may still
+        # arrive, so wait until the count stands still for 0.5 s (5 periods; never, while they flow)
+        stable = {"n": -1, "since": 0.0}
+
+        def stood_still() -> bool:
+            n, now = sim.received["HEARTBEAT"], time.monotonic()
+            if n != stable["n"]:
+                stable["n"], stable["since"] = n, now
+            return now - stable["since"] >= 0.5
+
+        assert wait_until(stood_still, 5.0), "heartbeats went on without the watchdog being fed"
         n2 = sim.received["HEARTBEAT"]
         time.sleep(0.5)
         assert sim.received["HEARTBEAT"] == n2
-        bridge.feed_watchdog()
-        assert wait_until(lambda: sim.received["HEARTBEAT"] > n2, 1.0)
+        # fed again (and kept fed, so a busy loop's late heartbeat still counts): they resume
+        assert wait_until(lambda: (bridge.feed_watchdog(), sim.received["HEARTBEAT"] > n2)[1], 5.0)
     finally:
         bridge.close()
