@@ -69,12 +69,14 @@ def test_persistent_500_becomes_an_llm_error_never_a_plan(srv):
 
 
 def test_a_timeout_is_retried_then_reported(srv):
+    # a 5 s reply against a 2 s timeout: it always times out, and the good reply has 2 s to
+    # arrive on a loaded machine (0.3 s was not always enough)
     srv.push(Reply.slow(5.0, "N N N N"), Reply("E"))
-    b = client(srv, timeout_s=0.3, retries=1, backoff_s=0.0)
+    b = client(srv, timeout_s=2.0, retries=1, backoff_s=0.0)
     out = b.chat(MSGS, GREEDY)
     assert out.text == "E" and out.extras["attempts"] == 2  # the slow answer never became a plan
     srv.push(Reply.slow(5.0, "N"), Reply.slow(5.0, "N"))
-    with pytest.raises(LLMError, match="no answer within 0.3 s"):
+    with pytest.raises(LLMError, match="no answer within 2 s"):
         b.chat(MSGS, GREEDY)
 
 
