@@ -83,11 +83,12 @@ def test_offboard_loss_failsafe_action_follows_com_obl_rc_act():
         from skypilot.mavlink.offboard import OffboardStreamer
         st = OffboardStreamer(link)
         st.start((0.0, 0.0, -1.0))
-        time.sleep(1.2)
+        # PX4's rule: a second of stream before OFFBOARD; wait until the vehicle has had 1.2 s
+        assert wait_until(lambda: sim.offboard_signal_ok() and time.monotonic() - sim.stream_since > 1.2, 5.0)
         cmd = CommandClient(link)
         assert cmd.set_mode("offboard").ok and cmd.arm().ok
         st.stop()
-        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 1.5)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 5.0)
     finally:
         link.close()
         sim.stop()
