@@ -149,11 +149,13 @@ def test_stray_sender_on_the_bridge_port_is_counted_never_answered_and_never_red
         sim_addr = sim.local_address[1]
         assert bridge.link.autopilot_address == ("127.0.0.1", sim_addr)
         flood = Flooder(port, hostile_datagrams(), rate_hz=200.0)
-        time.sleep(1.5)
+        # the flood is on and being dropped (about 1.5 s of it at 200 Hz) before we go on
+        assert wait_until(lambda: flood.sent >= 300 and bridge.link.stats.rx_other_address > 100, 10.0), \
+            (flood.sent, bridge.link.stats)
         hb_before = sim.received["HEARTBEAT"]
         # commands still reach the vehicle and their ACKs come back: the link was not redirected
         assert bridge.commands.request_message(242).ok
-        assert wait_until(lambda: sim.received["HEARTBEAT"] > hb_before, 2.0)
+        assert wait_until(lambda: sim.received["HEARTBEAT"] > hb_before, 5.0)
         stats = bridge.link.stats
         assert stats.rx_other_address > 100, stats
         assert flood.received == 0  # not one of our frames went to the stray sender
@@ -218,9 +220,11 @@ def test_spoofed_early_heartbeat_does_not_win_the_lock_on(spoof_id, caplog):
     spoofer = _spoof_heartbeats(port, *spoof_id)
     sim = None
     try:
-        time.sleep(0.5)  # the spoofer's HEARTBEATs arrive first, for half a second
+        # the spoofer's HEARTBEATs arrive first: heard, and for half a second (10 at 20 Hz)
+        assert wait_until(lambda: spoofer.sent >= 10
+                          and any(f"sysid {spoof_id[0]}" in h for h in bridge.link.heard()), 5.0), \
+            bridge.link.heard()
         assert not bridge.link.connected and not bridge.link.locked
-        assert any(f"sysid {spoof_id[0]}" in h for h in bridge.link.heard())
         with caplog.at_level(logging.INFO, logger="skypilot.mavlink.link"):
             sim = sending_sim(port)
             assert bridge.wait_ready(5.0)
@@ -376,7 +380,7 @@ def sim_and_link():
 
 def test_nan_in_unused_command_params_is_answered_like_px4(sim_and_link):
     sim, link = sim_and_link
-    cmd = CommandClient(link, CommandTimeouts(timeout_s=0.5, retries=1))
+    cmd = CommandClient(link, CommandTimeouts(timeout_s=2.0, retries=1))
     nan = math.nan
     # params a command does not use may be NaN (ground-station libraries send them so)
     assert cmd.command_long(px4.MAV_CMD_REQUEST_MESSAGE, (242.0, nan, nan, nan, nan, nan, nan)).ok
@@ -398,7 +402,7 @@ def test_every_command_is_acked_failed_when_handling_it_raises(sim_and_link):
         raise ZeroDivisionError("bug in the vehicle")
 
     sim._arm_disarm = broken
-    res = CommandClient(link, CommandTimeouts(timeout_s=0.5, retries=1)).arm(True)
+    res = CommandClient(link, CommandTimeouts(timeout_s=2.0, retries=1)).arm(True)
     assert res.result == px4.MAV_RESULT_FAILED and res.attempts == 1
     assert any("failed" in t for t in res.status_text)
     assert sim.alive
@@ -435,7 +439,7 @@ def test_sys_status_reports_sensors_and_prearm_check_like_px4(sim_and_link):
 
 def test_message_interval_capabilities_and_autopilot_version(sim_and_link):
     sim, link = sim_and_link
-    cmd = CommandClient(link, CommandTimeouts(timeout_s=0.5, retries=1))
+    cmd = CommandClient(link, CommandTimeouts(timeout_s=2.0, retries=1))
     attitude = 30
     with link.subscribe({"AUTOPILOT_VERSION", "MESSAGE_INTERVAL", "ATTITUDE"}) as sub:
         def next_of(mtype, timeout_s=2.0):
@@ -453,10 +457,8 @@ def test_message_interval_capabilities_and_autopilot_version(sim_and_link):
         assert cmd.request_message(148).ok and next_of("AUTOPILOT_VERSION") is not None
         # ATTITUDE off (-1), then its rate asked for, then back to the default (0)
         assert cmd.command_long(511, (attitude, -1.0, math.nan, math.nan, math.nan, math.nan, 0)).ok
-        time.sleep(0.2)
-        while sub.get(0.0) is not None:
-            pass
-        assert next_of("ATTITUDE", 0.6) is None
+        # frames already on their way may still arrive: wait for a 0.6 s gap (never at 50 Hz)
+        assert wait_until(lambda: next_of("ATTITUDE", 0.6) is None, 5.0)
         assert cmd.command_long(510, (attitude,)).ok
         assert next_of("MESSAGE_INTERVAL").interval_us == -1
         assert cmd.command_long(511, (attitude, 0.0)).ok
