@@ -263,7 +263,11 @@ def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_fo
         # the node asked again every replan_retry_s until an answer fitted, and that one flew
         assert wait_until(lambda: "plan complete: 2 cells" in h.states[-1].status_text, 10.0), \
             h.states[-1].status_text
-        assert len(requests) == 4
+        # 3 stale answers, then the one that fitted; one more request is legitimate (a 5th):
+        # the retry may fire after the 4th answer left the planner and before its plan reached
+        # the bridge (late on a loaded machine), and it too is answered from the vehicle's cell
+        assert 4 <= len(requests) <= 5, [c for _, c in requests]
+        asked = len(requests)
         # spaced by replan_retry_s (0.5 s) at the bridge; seen here, at the service, each call
         # may wait for the executor, so check the span of the three gaps, not each one
         assert requests[-1][0] - requests[0][0] >= 1.0, [t for t, _ in requests]
@@ -273,7 +277,7 @@ def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_fo
         p = h.poses[-1].pose.position
         assert math.hypot(p.x - (2.0 * cell[0] + 1.0), p.y - 3.0) < 0.4
         time.sleep(1.0)
-        assert len(requests) == 4  # none once a plan was accepted
+        assert len(requests) == asked  # none once a plan was accepted
     finally:
         h.close()
         sim.stop()
