@@ -56,7 +56,8 @@ class OffboardStreamer:
 
     @property
     def streaming(self) -> bool:
-        return self._thread is not None and self._thread.is_alive()
+        """Streaming and not told to stop (a stopped thread may take one more step to end)."""
+        return self._thread is not None and self._thread.is_alive() and not self._stop.is_set()
 
     @property
     def streaming_for_s(self) -> float:
@@ -75,9 +76,11 @@ class OffboardStreamer:
             self._yaw_ned = yaw_ned
         if self.streaming:
             return
-        self._stop.clear()
+        # a stop event of this thread's own: a previous thread still ending (a stop that
+        # timed out) sees its own event set and ends; it is never revived into a second stream
+        self._stop = threading.Event()
         self.started_at = time.monotonic()
-        self._thread = threading.Thread(target=self._run, name="offboard-stream", daemon=True)
+        self._thread = threading.Thread(target=self._run, args=(self._stop,), name="offboard-stream", daemon=True)
         self._thread.start()
         log.info("offboard stream started at %.1f Hz", self.config.rate_hz)
 
@@ -103,16 +106,20 @@ class OffboardStreamer:
     def stop(self) -> None:
         self._stop.set()
         self._kick.set()
-        if self._thread is not None:
-            self._thread.join(timeout=1.0)
-            self._thread = None
+        thread = self._thread
+        if thread is not None:
+            thread.join(timeout=1.0)
+            if thread.is_alive():  # a send blocked past 1 s: it ends at its next step (its event is set)
+                log.warning("offboard stream thread still ending after 1 s; it sends nothing more once it wakes")
+            else:
+                self._thread = None
             log.info("offboard stream stopped after %d setpoints", self.sent)
         self.started_at = None
 
-    def _run(self) -> None:
+    def _run(self, stop: threading.Event) -> None:
         period = 1.0 / self.config.rate_hz
         last = time.monotonic()
-        while not self._stop.is_set():
+        while not stop.is_set():
             now = time.monotonic()
             dt = min(now - last, 2 * period)
             last = now
