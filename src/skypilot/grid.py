@@ -125,6 +125,14 @@ class GridMap:
         """All free cells, row by row from the south edge (index order)."""
         return list(self._free_list)
 
+    def flyable(self, no_fly: frozenset[Cell] | set[Cell] = frozenset()) -> np.ndarray:
+        """H x W bool: free cells outside ``no_fly`` (no-fly cells off the map are ignored)."""
+        fly = ~self.obstacles
+        for x, y in no_fly:
+            if self.in_bounds((x, y)):
+                fly[y, x] = False
+        return fly
+
     def index(self, c: Cell) -> int:
         return c[1] * self.width + c[0]
 

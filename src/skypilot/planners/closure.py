@@ -68,10 +68,7 @@ def closure_for(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> Closure
     if hit is not None:
         _CACHE.move_to_end(key)
         return hit
-    fly = ~grid.obstacles
-    for x, y in no_fly:
-        if grid.in_bounds((x, y)):
-            fly[y, x] = False
+    fly = grid.flyable(no_fly)
     if not fly.any():
         raise GridError("map has no free cells to fly" + (" outside the no-fly zone" if no_fly else ""))
     ys, xs = np.nonzero(fly)  # index order: row by row from the south edge

@@ -100,11 +100,7 @@ def grid_handle(grid: GridMap, no_fly: frozenset[Cell] = frozenset()) -> GridHan
         if hit is not None:
             _HANDLES.move_to_end(key)
             return hit
-        fly = ~grid.obstacles
-        for x, y in no_fly:
-            if grid.in_bounds((x, y)):
-                fly[y, x] = False
-        h = GridHandle(fly)
+        h = GridHandle(grid.flyable(no_fly))
         _HANDLES[key] = h
         if len(_HANDLES) > _HANDLES_KEPT:
             _HANDLES.popitem(last=False)

@@ -119,9 +119,7 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
         raise GridError(f"coverage is {coverage.visits.shape[1]} x {coverage.visits.shape[0]} but the map is {grid.width} x {grid.height}")
     if not planner.allow_unreachable:
         _check_walled(grid, start)
-    fly = ~grid.obstacles
-    for x, y in no_fly:
-        fly[y, x] = False
+    fly = grid.flyable(no_fly)
     labels, _ = ndimage.label(fly, structure=_FOUR)
     comp = labels == labels[start[1], start[0]]
     visited = coverage.visits > 0
