@@ -94,7 +94,7 @@ def test_cold_plans_use_the_setting_and_warm_replans_one_thread(threads):
     plan = planner.plan(grid, cov, start)
     want = grid_tour.default_threads() if threads is None else threads
     assert not plan.extras["warm"] and plan.extras["grid_threads"] == want
-    assert plan.extras["grid_seed"] in range(want) and plan.extras["grid_moves_worst"] >= plan.extras["walk_length"]
+    assert plan.extras["grid_seed"] in range(want) and plan.extras["grid_moves_worst"] >= plan.extras["grid_core_moves"]  # the searches' walks of the core
     assert validate_plan(grid, start, plan.cells) == []
     pos = plan.cells[0]
     cov.visit(pos)

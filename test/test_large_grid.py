@@ -15,6 +15,7 @@ from skypilot.cli import main
 from skypilot.coverage import CoverageState, validate_plan
 from skypilot.grid import GridError, GridMap
 from skypilot.planners import grid_tour, large_grid, make_planner
+from skypilot.planners.pendant import pendant_trees
 
 needs_native = pytest.mark.skipif(not grid_tour.available(), reason="native kernels not built (make setup builds them)")
 
@@ -320,7 +321,10 @@ def test_search_nodes_fixes_the_large_field_effort_whatever_the_clock():
     # the planner's fixed effort reaches the grid kernel too (it was ignored there: large-field
     # plans stayed time-budgeted, so a replayed bag or a quality test depended on the load)
     grid, start, _ = scale_episode("scattered", 0.3, 32, 0)
-    cells = grid.free_count - 1
+    need = ~grid.obstacles
+    need[start[1], start[0]] = False
+    cells = int(pendant_trees(~grid.obstacles, need, start).core_need.sum())  # the kicks go by the core searched
+    assert 0 < cells < grid.free_count - 1
     a = make_planner("grounded", search_nodes=1).plan(grid, None, start)
     b = make_planner("grounded", search_nodes=1, time_budget_s=1e-9).plan(grid, None, start)
     assert a.extras["search"] == "grid_tour" and a.cells == b.cells

@@ -36,6 +36,7 @@ from skypilot.coverage import CoverageState, metrics_from_visits
 from skypilot.grid import Cell, GridError, GridMap, check_start
 from skypilot.planners import grid_tour
 from skypilot.planners.base import Plan
+from skypilot.planners.pendant import pendant_trees
 
 LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10 x 10 .. 24 x 24: the closure search;
 # at 32 x 32 the kernel's walks were already shorter, measured: 0.7-2.6 % over LKH-3 against 2.7-3.6 %)
@@ -128,20 +129,17 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     cut_off = int((fly & ~comp & ~visited).sum())  # free cells the no-fly zone separates from the start
     memo = planner._memo
     warm = _warm_remainder(memo.get("large_grid"), grid, no_fly, start, need)
-    cells_left = int(need.sum())
     handle = grid_tour.grid_handle(grid, no_fly)
     assert handle is not None  # available() was checked
-    effort = _search_effort(planner, warm is not None, cells_left, grid, t0)
-    result = grid_tour.covering_walk(handle, need, start, effort.budget_s, seed=planner.seed, warm=warm,
-                                     restarts=0 if warm is not None else 1, threads=effort.threads, kicks=effort.kicks)
-    walk = result.cells()
+    flat, stats = _search(planner, handle, comp, need, visited, start, warm, grid, t0)
+    walk = list(zip((flat % grid.width).tolist(), (flat // grid.width).tolist()))
     memo.clear()  # the closure path's memo does not describe this walk
     s_idx = start[1] * grid.width + start[0]
-    memo["large_grid"] = WarmWalk(grid, no_fly, np.concatenate(([s_idx], result.flat)).astype(np.int32))
+    memo["large_grid"] = WarmWalk(grid, no_fly, np.concatenate(([s_idx], flat)).astype(np.int32))
     visits = coverage.visits.astype(np.int64)
     if visits[start[1], start[0]] == 0:
         visits[start[1], start[0]] = 1
-    visits += np.bincount(result.flat, minlength=visits.size).reshape(visits.shape)
+    visits += np.bincount(flat, minlength=visits.size).reshape(visits.shape)
     m = metrics_from_visits(grid, visits, len(walk))
     label = "kept the previous walk, polished" if warm is not None else "shortest covering walk found (large-field search)"
     if not walk:
@@ -159,8 +157,33 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
         explanation=why,
         start=start,
         extras={"walk_length": len(walk), "c1": planner.c1, "c2": planner.c2, "search": "grid_tour", "warm": warm is not None,
-                "previous_remainder": None if warm is None else len(warm) - 1, **{f"grid_{k}": v for k, v in result.stats.items()}},
+                "previous_remainder": None if warm is None else len(warm) - 1, **{f"grid_{k}": v for k, v in stats.items()}},
     )
+
+
+def _search(planner: Any, handle: grid_tour.GridHandle, comp: np.ndarray, need: np.ndarray, visited: np.ndarray, start: Cell,
+            warm: np.ndarray | None, grid: GridMap, t0: float) -> tuple[np.ndarray, dict[str, int]]:
+    """The walk (flat cells, the start excluded) and the kernel's stats. A warm replan polishes
+    the previous remainder; a cold plan searches the core only (``pendant``: the trees hanging off
+    it are flown as excursions spliced in afterwards, 2 moves a cell)."""
+    cells_left = int(need.sum())
+    if warm is not None:
+        effort = _search_effort(planner, True, cells_left, grid, t0)
+        result = grid_tour.covering_walk(handle, need, start, effort.budget_s, seed=planner.seed, warm=warm, restarts=0,
+                                         threads=1, kicks=effort.kicks)
+        return result.flat, result.stats
+    trees = pendant_trees(comp, need, start)
+    core = int(trees.core_need.sum())
+    effort = _search_effort(planner, False, cells_left, grid, t0, search_cells=core)
+    stats: dict[str, int] = {}
+    core_walk = np.zeros(0, dtype=np.int32)
+    if core:
+        result = grid_tour.covering_walk(handle, trees.core_need, start, effort.budget_s, seed=planner.seed, restarts=1,
+                                         threads=effort.threads, kicks=effort.kicks)
+        core_walk, stats = result.flat, dict(result.stats)
+    flat = trees.splice(start, core_walk, grid.width, visited)
+    stats.update(pendant_cells=trees.cells, core_moves=int(len(core_walk)))
+    return flat, stats
 
 
 @dataclass(frozen=True)
@@ -172,16 +195,18 @@ class SearchEffort:
     kicks: int = 1 << 40  # time budgets: the clock ends the search
 
 
-def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, t0: float) -> SearchEffort:
+def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, t0: float, search_cells: int | None = None) -> SearchEffort:
     """A warm replan polishes on one thread; a cold plan gets the planner's budget or
     ``cold_budget_s`` (less the time already spent: the window table of a first plan on a map,
     the checks) on ``cold_threads``. With the planner's ``search_nodes`` set the effort is fixed
     (reproducible, as the closure path's): ``effort_kicks`` per 100 cells to cover, the shortest of
     the threads' walks (each does all the kicks, so the result does not depend on the load), the
-    clock only a cap (``effort_cap_s``, at least twice the cold budget)."""
+    clock only a cap (``effort_cap_s``, at least twice the cold budget). ``search_cells``: the
+    cells the kernel searches over (the core of a cold plan), for the kicks; the time target
+    stays the field's."""
     target = cold_budget_s(cells_left, grid.width * grid.height, grid.free_count)
     if getattr(planner, "search_nodes", None) is not None:
-        kicks = max(1, round(planner.effort_kicks * cells_left / 100))
+        kicks = max(1, round(planner.effort_kicks * (cells_left if search_cells is None else search_cells) / 100))
         cap = max(planner.effort_cap_s, 2.0 * target)
         if warm:
             return SearchEffort(cap, 1, max(1, round(WARM_EFFORT_SHARE * planner.effort_kicks)))

@@ -1,0 +1,135 @@
+"""Pendant trees: the cells of a field that hang off the rest by one edge.
+
+Peel cells with one flyable neighbour until none is left: what is peeled is a forest of dead-end
+corridors and their branches, each tree attached to one cell of the core (the rest). A covering
+walk must enter such a tree through its attachment cell and leave it the same way, so it flies
+every needed edge of it twice: one excursion from the attachment cell (a depth-first tour) is the
+cheapest way, 2 moves a cell, whatever the rest of the walk does. The cold large-field search
+therefore covers only the core and the excursions are spliced in afterwards, at the first visit of
+their attachment cell; a walk that ends in its last excursion drops the way back.
+
+Why: on scattered 30 % fields 11-13 % of the cells hang in such trees and more than half of a
+walk's transits lead out of dead ends; the search spent its kicks there for nothing. Measured at a
+fixed effort (64 x 64 scattered 30 %, the bench's 3 fields x 4 seeds, 7,500 kicks for the whole
+field against the same kicks per cell for the core): +1.06 % -> +0.77 % over LKH-3.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from skypilot.grid import Cell
+
+_STEPS = ((1, 0), (-1, 0), (0, 1), (0, -1))
+
+
+@dataclass(frozen=True)
+class PendantTrees:
+    """The core a search covers, and the excursions that cover the trees."""
+
+    core_need: np.ndarray  # H x W bool: cells the core walk must visit (the start excluded)
+    excursions: dict[int, list[int]] = field(default_factory=dict)  # attachment (flat y * W + x) -> its tour, back at it
+    cells: int = 0  # tree cells the excursions fly to (needed, or on the way to a needed one)
+
+    def splice(self, start: Cell, walk: np.ndarray, width: int, covered: np.ndarray) -> np.ndarray:
+        """The core ``walk`` (flat cells, the start excluded) with every excursion flown at the
+        first visit of its attachment cell; moves at the end that cover nothing new (``covered``:
+        H x W, what was covered before the walk) are dropped."""
+        pending = dict(self.excursions)
+        out: list[int] = []
+        s = start[1] * width + start[0]
+        out += pending.pop(s, [])
+        for c in walk.tolist():
+            out.append(c)
+            out += pending.pop(c, [])
+        if pending:  # the search covers every attachment it was asked to; never fly less than asked
+            raise RuntimeError(f"core walk missed {len(pending)} attachment cell(s)")
+        return _drop_tail(np.asarray(out, dtype=np.int32), s, covered.ravel())
+
+
+def pendant_trees(fly: np.ndarray, need: np.ndarray, start: Cell) -> PendantTrees:
+    """Peel ``fly`` (H x W bool, the start's connected flyable cells) down to its core; the start
+    is never peeled. ``need``: cells still to cover. Trees without a needed cell get no excursion."""
+    H, W = fly.shape
+    flat = fly.ravel()
+    pad = np.pad(fly, 1)
+    deg = ((pad[2:, 1:-1].astype(np.int32) + pad[:-2, 1:-1] + pad[1:-1, 2:] + pad[1:-1, :-2]).ravel() * flat).astype(np.int32)
+    s = start[1] * W + start[0]
+    alive = flat.copy()
+    parent: dict[int, int] = {}
+    order: list[int] = []  # peeled cells, each after every cell of its subtree
+    stack = [int(c) for c in np.flatnonzero((deg == 1) & flat) if c != s]
+    while stack:
+        v = stack.pop()
+        if not alive[v] or deg[v] != 1 or v == s:
+            continue
+        u = next(n for n in _neighbours(v, W, H) if alive[n])
+        alive[v] = False
+        parent[v] = u
+        order.append(v)
+        deg[u] -= 1
+        if deg[u] == 1 and u != s:
+            stack.append(u)
+    needf = need.ravel()
+    has: dict[int, bool] = {}
+    depth: dict[int, int] = {}  # the deepest needed cell below a tree cell, in moves
+    kids: dict[int, list[int]] = {}
+    for v in order:  # leaves first
+        if has.get(v, False) or needf[v]:
+            has[v] = True
+            u = parent[v]
+            has[u] = True
+            depth[u] = max(depth.get(u, 0), depth.get(v, 0) + 1)
+            kids.setdefault(u, []).append(v)
+    core_need = (alive & needf).copy()
+    excursions: dict[int, list[int]] = {}
+    for u in kids:
+        if alive[u]:  # a core cell with needed trees: the core walk must come by
+            excursions[u] = _tour(u, kids, depth)
+            core_need[u] = True
+    core_need[s] = False
+    return PendantTrees(core_need.reshape(H, W), excursions, sum(len(t) for t in excursions.values()) // 2)
+
+
+def _neighbours(c: int, W: int, H: int) -> list[int]:
+    x, y = c % W, c // W
+    return [(y + dy) * W + x + dx for dx, dy in _STEPS if 0 <= x + dx < W and 0 <= y + dy < H]
+
+
+def _tour(root: int, kids: dict[int, list[int]], depth: dict[int, int]) -> list[int]:
+    """Depth-first tour of ``root``'s needed subtrees, back at ``root``; the deepest branch last
+    (a walk that ends here drops its longest way back)."""
+    def branches(v: int) -> list[int]:
+        return sorted(kids.get(v, []), key=lambda k: depth.get(k, 0))
+
+    out: list[int] = []
+    stack = [(root, iter(branches(root)))]
+    while stack:
+        node, it = stack[-1]
+        nxt = next(it, None)
+        if nxt is None:
+            stack.pop()
+            if stack:
+                out.append(stack[-1][0])  # back up to the parent
+        else:
+            out.append(nxt)
+            stack.append((nxt, iter(branches(nxt))))
+    return out
+
+
+def _drop_tail(walk: np.ndarray, start: int, covered: np.ndarray) -> np.ndarray:
+    """``walk`` without its trailing moves onto cells covered before (by ``covered``, the start or
+    the walk itself)."""
+    if len(walk) == 0:
+        return walk
+    seen = covered.copy()
+    seen[start] = True
+    first_new = np.zeros(len(walk), dtype=bool)
+    for i, c in enumerate(walk.tolist()):
+        if not seen[c]:
+            seen[c] = True
+            first_new[i] = True
+    last = int(np.flatnonzero(first_new)[-1]) + 1 if first_new.any() else 0
+    return walk[:last]
