@@ -29,7 +29,7 @@ def test_a_dead_end_corridor_is_peeled_and_toured_there_and_back():
     fly = ~obs
     need = fly.copy()
     need[0, 0] = False  # the start
-    trees = pendant_trees(fly, need, (0, 0))
+    trees = pendant_trees(fly, need, (0, 0), keep_deepest=0)
     assert trees.cells == 3 and not trees.core_need[1, 3:].any() and trees.core_need[1, 2]
     attach = 1 * 6 + 2
     assert trees.excursions == {attach: [1 * 6 + 3, 1 * 6 + 4, 1 * 6 + 5, 1 * 6 + 4, 1 * 6 + 3, attach]}
@@ -42,14 +42,17 @@ def test_a_dead_end_corridor_is_peeled_and_toured_there_and_back():
     assert len(cells) == len(core_walk) + 2 * 3
 
 
-def test_covered_trees_get_no_excursion():
+def test_covered_trees_get_no_excursion_and_the_deepest_way_stays_in_the_core():
     grid = comb()
     fly = ~grid.obstacles
     need = fly.copy()
     need[0, 0] = False
     need[1:, 0] = False  # the first tooth was flown already
-    trees = pendant_trees(fly, need, (0, 0))
+    trees = pendant_trees(fly, need, (0, 0), keep_deepest=1)
     assert all(c % 40 != 0 or c < 40 for t in trees.excursions.values() for c in t)
+    # the way to the far end (tooth 38's tip) is core: the walk may end there
+    assert trees.core_need[0, 1:39].all() and trees.core_need[1:, 38].all() and not trees.core_need[1:, 2].any()
+    assert trees.cells == 819 - 39 - 77
 
 
 @needs_native
@@ -59,7 +62,8 @@ def test_a_field_that_is_one_tree_is_flown_at_its_optimum():
     grid = comb()
     assert grid.free_count == 820
     plan = make_planner("grounded", search_nodes=1).plan(grid, None, (0, 0))
-    assert plan.extras["search"] == "grid_tour" and plan.extras["grid_core_moves"] == 0
+    # the core: the ways into the deepest trees (tooth 0, the spine to tooth 38's tip), 39 x 2 + 77
+    assert plan.extras["search"] == "grid_tour" and plan.extras["grid_core_moves"] == 155
     assert validate_plan(grid, (0, 0), plan.cells) == []
     assert set(plan.cells) | {(0, 0)} == set(grid.free_cells())
     assert len(plan.cells) == 2 * 819 - 77

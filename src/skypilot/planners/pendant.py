@@ -49,9 +49,15 @@ class PendantTrees:
         return _drop_tail(np.asarray(out, dtype=np.int32), s, covered.ravel())
 
 
-def pendant_trees(fly: np.ndarray, need: np.ndarray, start: Cell) -> PendantTrees:
+KEEP_DEEPEST = 3  # the way into the deepest trees stays in the core: a walk may end at the far end
+# of one (the kernel's walk ends anywhere) and save its way back; spliced excursions always come
+# back, and on 100 x 100 blocks 30 % a field with a long dead-end corridor cost 90 moves more without it
+
+
+def pendant_trees(fly: np.ndarray, need: np.ndarray, start: Cell, keep_deepest: int = KEEP_DEEPEST) -> PendantTrees:
     """Peel ``fly`` (H x W bool, the start's connected flyable cells) down to its core; the start
-    is never peeled. ``need``: cells still to cover. Trees without a needed cell get no excursion."""
+    is never peeled. ``need``: cells still to cover. Trees without a needed cell get no excursion;
+    the ``keep_deepest`` deepest trees stay in the core (the walk may end in one)."""
     H, W = fly.shape
     flat = fly.ravel()
     pad = np.pad(fly, 1)
@@ -83,6 +89,7 @@ def pendant_trees(fly: np.ndarray, need: np.ndarray, start: Cell) -> PendantTree
             has[u] = True
             depth[u] = max(depth.get(u, 0), depth.get(v, 0) + 1)
             kids.setdefault(u, []).append(v)
+    _keep_deepest(kids, depth, alive, keep_deepest)
     core_need = (alive & needf).copy()
     excursions: dict[int, list[int]] = {}
     for u in kids:
@@ -91,6 +98,29 @@ def pendant_trees(fly: np.ndarray, need: np.ndarray, start: Cell) -> PendantTree
             core_need[u] = True
     core_need[s] = False
     return PendantTrees(core_need.reshape(H, W), excursions, sum(len(t) for t in excursions.values()) // 2)
+
+
+def _keep_deepest(kids: dict[int, list[int]], depth: dict[int, int], alive: np.ndarray, k: int) -> None:
+    """Put the way to the far end of the ``k`` deepest needed trees back into the core (the walk
+    may end there); their side branches stay excursions, from the cells of that way."""
+    roots = sorted(((depth.get(v, 0) + 1, v, u) for u, vs in kids.items() if alive[u] for v in vs), reverse=True)[:k]
+    for _, v, u in roots:
+        if alive[v] or v not in kids.get(u, []):
+            continue  # on the way of a deeper one already
+        kids[u].remove(v)
+        if not kids[u]:
+            del kids[u]
+        c = v
+        while True:
+            alive[c] = True
+            below = kids.get(c, [])
+            if not below:
+                break
+            nxt = max(below, key=lambda x: depth.get(x, 0))
+            below.remove(nxt)
+            if not below:
+                del kids[c]
+            c = nxt
 
 
 def _neighbours(c: int, W: int, H: int) -> list[int]:
