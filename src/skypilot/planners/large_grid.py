@@ -12,6 +12,9 @@ the next plan starts from that remainder (the same walk minus its head) and only
 for ``WARM_BUDGET_S``: never longer than the remainder (the search keeps only walks that are
 not longer, and expanding an order through shortest paths never lengthens it).
 
+Cold plans search the core of the field only: pendant trees (dead ends, ``pendant``) are flown
+as excursions spliced in afterwards, 2 moves a cell, which a walk cannot beat.
+
 Cold plans (a mission's first plan, a new map or no-fly set, the drone off the walk) run
 ``search_threads`` independent searches at once (the planner's setting; None: 2 where the
 process may use 2 cores, else 1), seeds ``seed``, ``seed + 1``, ..., and keep the shortest walk:
