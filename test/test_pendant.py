@@ -72,3 +72,36 @@ def test_a_field_that_is_one_tree_is_flown_at_its_optimum():
     rest = make_planner("grounded", search_nodes=1).plan(grid, cov, (1, 0))
     assert validate_plan(grid, (1, 0), rest.cells) == [] and (0, 5) not in rest.cells
     assert set(rest.cells) | {(1, 0)} | {c for c in grid.free_cells() if cov.visited(c)} == set(grid.free_cells())
+
+
+@needs_native
+@pytest.mark.parametrize("seed", range(16))
+def test_random_fields_with_flown_cells_and_no_fly_stay_valid_and_complete(seed):
+    # dead ends everywhere (30 % obstacles), a part flown already, no-fly cells that make new dead
+    # ends: the spliced walk is 4-connected, avoids the no-fly cells, covers every reachable cell
+    from scipy import ndimage
+
+    from skypilot.bench.scale_maps import scale_field
+
+    rng = np.random.default_rng(100 + seed)
+    size = int(rng.integers(30, 37))
+    grid = scale_field(("scattered", "blocks")[seed % 2], 0.3, size, size, seed)
+    free = grid.free_cells()
+    start = free[int(rng.integers(len(free)))]
+    cov = CoverageState.empty(grid)
+    for i in rng.choice(len(free), size=int(rng.integers(0, len(free) // 3)), replace=False):
+        cov.visit(free[int(i)])
+    no_fly = frozenset(free[int(i)] for i in rng.choice(len(free), size=6, replace=False)) - {start}
+    plan = make_planner("grounded", search_nodes=1, effort_kicks=20, seed=seed).plan(grid, cov, start, no_fly=no_fly)
+    assert plan.extras["search"] == "grid_tour" and plan.extras["grid_pendant_cells"] > 0
+    assert validate_plan(grid, start, plan.cells, no_fly) == []
+    fly = grid.flyable(no_fly)
+    labels, _ = ndimage.label(fly)
+    reach = labels == labels[start[1], start[0]]
+    seen = cov.visits > 0
+    seen[start[1], start[0]] = True
+    for x, y in plan.cells:
+        seen[y, x] = True
+    assert (reach <= seen).all()
+    if plan.cells:  # no useless tail: the walk ends on a cell it covers for the first time
+        assert not cov.visited(plan.cells[-1]) and plan.cells.count(plan.cells[-1]) == 1 and plan.cells[-1] != start
