@@ -38,6 +38,7 @@ from skypilot.grid import Cell, GridMap
 from skypilot.planners import make_planner
 from skypilot.planners.closure import clear_cache
 from skypilot.planners.grid_tour import clear_handles
+from skypilot.planners.pendant import peel
 
 
 @dataclass
@@ -91,30 +92,13 @@ def pendant_bound(free: np.ndarray, start: Cell) -> int:
     if n <= 1:
         return 0
     flat = free.ravel()
-    deg = np.zeros(H * W, dtype=np.int64)
-    pad = np.pad(free, 1)
-    deg[:] = (pad[2:, 1:-1].astype(int) + pad[:-2, 1:-1] + pad[1:-1, 2:] + pad[1:-1, :-2]).ravel() * flat
+    peeled = peel(free)
+    order, parent = peeled.order, peeled.parent
 
     def nbrs(c: int) -> list[int]:
         x, y = c % W, c // W
         return [v for v, ok in ((c - 1, x > 0), (c + 1, x + 1 < W), (c - W, y > 0), (c + W, y + 1 < H)) if ok and flat[v]]
 
-    gone = np.zeros(H * W, dtype=bool)
-    parent = np.full(H * W, -1, dtype=np.int64)
-    order: list[int] = []
-    stack = [int(c) for c in np.flatnonzero(deg == 1)]
-    while stack and len(order) < n - 1:
-        v = stack.pop()
-        if gone[v] or deg[v] != 1:
-            continue
-        gone[v] = True
-        order.append(v)
-        for u in nbrs(v):
-            if not gone[u]:
-                parent[v] = u
-                deg[u] -= 1
-                if deg[u] == 1:
-                    stack.append(u)
     s = start[1] * W + start[0]
     if len(order) == n - 1:  # a tree: the walk ends at the cell farthest from the start
         dist = {s: 0}

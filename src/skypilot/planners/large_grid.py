@@ -12,10 +12,9 @@ the next plan starts from that remainder (the same walk minus its head) and only
 for ``WARM_BUDGET_S``: never longer than the remainder (the search keeps only walks that are
 not longer, and expanding an order through shortest paths never lengthens it).
 
-Cold plans search the core of the field only: pendant trees (dead ends, ``pendant``) are flown
-as excursions spliced in afterwards, 2 moves a cell, which a walk cannot beat.
-
-Cold plans (a mission's first plan, a new map or no-fly set, the drone off the walk) run
+Cold plans (a mission's first plan, a new map or no-fly set, the drone off the walk) search the
+core of the field only: pendant trees (dead ends, ``pendant``) are flown as excursions spliced in
+afterwards, 2 moves a cell, which a walk cannot beat. They run
 ``search_threads`` independent searches at once (the planner's setting; None: 2 where the
 process may use 2 cores, else 1), seeds ``seed``, ``seed + 1``, ..., and keep the shortest walk:
 the searches' basins differ by more than longer searches gain. A cold plan then uses that many
@@ -135,7 +134,7 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     handle = grid_tour.grid_handle(grid, no_fly)
     assert handle is not None  # available() was checked
     flat, stats = _search(planner, handle, comp, need, visited, start, warm, grid, t0)
-    walk = list(zip((flat % grid.width).tolist(), (flat // grid.width).tolist()))
+    walk = grid_tour.GridWalk(flat, grid.width).cells()
     memo.clear()  # the closure path's memo does not describe this walk
     s_idx = start[1] * grid.width + start[0]
     memo["large_grid"] = WarmWalk(grid, no_fly, np.concatenate(([s_idx], flat)).astype(np.int32))

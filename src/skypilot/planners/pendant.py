@@ -20,9 +20,43 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from skypilot.grid import Cell
+from skypilot.grid import MOVES, Cell
 
-_STEPS = ((1, 0), (-1, 0), (0, 1), (0, -1))
+
+@dataclass(frozen=True)
+class Peeling:
+    """A field peeled down to its core (flat indices y * W + x)."""
+
+    alive: np.ndarray  # bool: the core (cells never peeled)
+    parent: np.ndarray  # int64: the cell a peeled cell hung from when it was peeled (-1: not peeled)
+    order: list[int]  # peeled cells, each after every cell of its subtree
+
+
+def peel(fly: np.ndarray, keep: int | None = None) -> Peeling:
+    """Peel cells with one flyable neighbour left until none is (``keep``, a flat index, never;
+    a field that is one tree keeps one cell). Also the bench's pendant lower bound."""
+    H, W = fly.shape
+    flat = fly.ravel()
+    n = int(flat.sum())
+    pad = np.pad(fly, 1)
+    deg = (pad[2:, 1:-1].astype(np.int64) + pad[:-2, 1:-1] + pad[1:-1, 2:] + pad[1:-1, :-2]).ravel() * flat
+    alive = flat.copy()
+    parent = np.full(H * W, -1, dtype=np.int64)
+    order: list[int] = []
+    stack = [int(c) for c in np.flatnonzero(deg == 1) if c != keep]
+    while stack and len(order) < n - 1:
+        v = stack.pop()
+        if not alive[v] or deg[v] != 1 or v == keep:
+            continue
+        alive[v] = False
+        order.append(v)
+        for u in _neighbours(v, W, H):
+            if alive[u]:  # its one neighbour left
+                parent[v] = u
+                deg[u] -= 1
+                if deg[u] == 1 and u != keep:
+                    stack.append(u)
+    return Peeling(alive, parent, order)
 
 
 @dataclass(frozen=True)
@@ -59,34 +93,15 @@ def pendant_trees(fly: np.ndarray, need: np.ndarray, start: Cell, keep_deepest: 
     is never peeled. ``need``: cells still to cover. Trees without a needed cell get no excursion;
     the ``keep_deepest`` deepest trees stay in the core (the walk may end in one)."""
     H, W = fly.shape
-    flat = fly.ravel()
-    pad = np.pad(fly, 1)
-    deg = ((pad[2:, 1:-1].astype(np.int32) + pad[:-2, 1:-1] + pad[1:-1, 2:] + pad[1:-1, :-2]).ravel() * flat).astype(np.int32)
     s = start[1] * W + start[0]
-    alive = flat.copy()
-    parent: dict[int, int] = {}
-    order: list[int] = []  # peeled cells, each after every cell of its subtree
-    stack = [int(c) for c in np.flatnonzero((deg == 1) & flat) if c != s]
-    while stack:
-        v = stack.pop()
-        if not alive[v] or deg[v] != 1 or v == s:
-            continue
-        u = next(n for n in _neighbours(v, W, H) if alive[n])
-        alive[v] = False
-        parent[v] = u
-        order.append(v)
-        deg[u] -= 1
-        if deg[u] == 1 and u != s:
-            stack.append(u)
+    peeled = peel(fly, keep=s)
+    alive = peeled.alive
     needf = need.ravel()
-    has: dict[int, bool] = {}
     depth: dict[int, int] = {}  # the deepest needed cell below a tree cell, in moves
-    kids: dict[int, list[int]] = {}
-    for v in order:  # leaves first
-        if has.get(v, False) or needf[v]:
-            has[v] = True
-            u = parent[v]
-            has[u] = True
+    kids: dict[int, list[int]] = {}  # a cell's branches with a needed cell
+    for v in peeled.order:  # leaves first
+        if needf[v] or v in kids:
+            u = int(peeled.parent[v])
             depth[u] = max(depth.get(u, 0), depth.get(v, 0) + 1)
             kids.setdefault(u, []).append(v)
     _keep_deepest(kids, depth, alive, keep_deepest)
@@ -104,9 +119,7 @@ def _keep_deepest(kids: dict[int, list[int]], depth: dict[int, int], alive: np.n
     """Put the way to the far end of the ``k`` deepest needed trees back into the core (the walk
     may end there); their side branches stay excursions, from the cells of that way."""
     roots = sorted(((depth.get(v, 0) + 1, v, u) for u, vs in kids.items() if alive[u] for v in vs), reverse=True)[:k]
-    for _, v, u in roots:
-        if alive[v] or v not in kids.get(u, []):
-            continue  # on the way of a deeper one already
+    for _, v, u in roots:  # disjoint subtrees of core cells
         kids[u].remove(v)
         if not kids[u]:
             del kids[u]
@@ -125,7 +138,7 @@ def _keep_deepest(kids: dict[int, list[int]], depth: dict[int, int], alive: np.n
 
 def _neighbours(c: int, W: int, H: int) -> list[int]:
     x, y = c % W, c // W
-    return [(y + dy) * W + x + dx for dx, dy in _STEPS if 0 <= x + dx < W and 0 <= y + dy < H]
+    return [(y + dy) * W + x + dx for dx, dy in MOVES if 0 <= x + dx < W and 0 <= y + dy < H]
 
 
 def _tour(root: int, kids: dict[int, list[int]], depth: dict[int, int]) -> list[int]:
