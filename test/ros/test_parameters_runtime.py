@@ -105,6 +105,7 @@ def test_horizon_and_backend_set_in_flight_shape_the_next_plan(live):
     ("c2", "lots", "Wrong parameter type"),
     ("altitude_m", 2.0, "Trying to set a read-only parameter: altitude_m."),
     ("no_fly_cells", [1, 1], "Trying to set a read-only parameter: no_fly_cells."),
+    ("search_threads", 1, "Trying to set a read-only parameter: search_threads."),
 ])
 def test_bad_and_read_only_sets_are_refused_with_the_reason_and_change_nothing(live, name, value, reason):
     before = live.get(name)
@@ -148,3 +149,16 @@ def test_other_nodes_parameters_are_read_only(graph, sample_map):
     result = mapper.set_parameters([Parameter("hysteresis_m", value=0.5)])[0]
     assert not result.successful and "read-only" in result.reason
     assert mapper.get_parameter("hysteresis_m").value == 0.2
+
+
+@pytest.mark.parametrize("value", [-1, 65, 10**9])
+def test_search_threads_out_of_range_is_refused_at_start(graph, value):
+    # threads of a cold large-field plan: 0 (the default of 2 on 2+ cores) to 64, read-only
+    with pytest.raises(Exception, match="search_threads"):
+        PlannerNode(context=graph.context, parameter_overrides=[Parameter("search_threads", value=value)])
+
+
+def test_search_threads_reaches_the_session_planner(graph):
+    node = graph.add(PlannerNode(context=graph.context, parameter_overrides=[
+        Parameter("planner", value="grounded"), Parameter("search_threads", value=1)]))
+    assert node.session.planner.search_threads == 1  # (0, the default, leaves the planner's: 2 on 2+ cores)
