@@ -27,6 +27,7 @@ class LoraSettings:
     alpha: int = 32
     dropout: float = 0.05
     target_modules: tuple[str, ...] = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
+    layers_to_transform: tuple[int, ...] | None = None  # None = every layer; the top few train faster on a CPU
 
 
 @dataclass
@@ -115,6 +116,8 @@ def _apply(cfg: TrainConfig, doc: dict[str, Any], source: str) -> TrainConfig:
         if key == "lora_settings":
             lora = LoraSettings(**{**asdict(cfg.lora_settings), **(value or {})})
             lora.target_modules = tuple(lora.target_modules)
+            if lora.layers_to_transform is not None:
+                lora.layers_to_transform = tuple(int(i) for i in lora.layers_to_transform)
             cfg.lora_settings = lora
         elif key == "betas":
             cfg.betas = (float(value[0]), float(value[1]))

@@ -72,7 +72,9 @@ def apply_lora(model: Any, settings: Any) -> Any:
     from peft import LoraConfig, get_peft_model  # noqa: PLC0415
 
     cfg = LoraConfig(r=settings.r, lora_alpha=settings.alpha, lora_dropout=settings.dropout,
-                     target_modules=list(settings.target_modules), task_type="CAUSAL_LM")
+                     target_modules=list(settings.target_modules), task_type="CAUSAL_LM",
+                     layers_to_transform=(None if getattr(settings, "layers_to_transform", None) is None
+                                          else list(settings.layers_to_transform)))
     return get_peft_model(model, cfg)
 
 
