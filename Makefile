@@ -17,7 +17,7 @@ PYTEST_ARGS ?=
 # TEST_WORKERS=0 runs in one process.
 TEST_WORKERS ?= 3
 
-.PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean
+.PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean px4-sitl test-px4
 
 setup: $(WS_STAMP) $(NATIVE_LIB)
 
@@ -64,6 +64,19 @@ demo-plan: setup
 
 bench: setup
 	$(RUN) skypilot bench table1 --episodes 50 --seed 0 --out out/bench
+
+# Real PX4 SITL (SIH quadrotor, headless; docs/px4.md): `make px4-sitl PX4_DIR=/path/to/PX4-Autopilot`
+# builds it from that source tree and starts instance 0 (connect udpin:0.0.0.0:14540), with the
+# range finder as height reference. `make test-px4` runs the PX4 tier (test/px4) against the build
+# in PX4_SITL_DIR (default $(PX4_DIR)/build/px4_sitl_sih); without one its tests skip.
+PX4_DIR ?=
+PX4_SITL_ARGS ?= --range-height
+px4-sitl:
+	PX4_DIR="$(PX4_DIR)" scripts/px4_sitl.sh build
+	PX4_DIR="$(PX4_DIR)" scripts/px4_sitl.sh run $(PX4_SITL_ARGS)
+
+test-px4: setup
+	PX4_SITL_DIR="$${PX4_SITL_DIR:-$(if $(PX4_DIR),$(PX4_DIR)/build/px4_sitl_sih)}" $(RUN) python -m pytest -m px4 test/px4 $(PYTEST_ARGS)
 
 # Stage 2 on this CPU: a stage-1 set, then a small Qwen3-architecture model trained from scratch
 # on it in the egocentric answer format (config/train/tiny-ego.yaml, skypilot.llm.ego; about 20
