@@ -10,3 +10,6 @@ if [ -f "$_sp_root/install/local_setup.sh" ]; then
   COLCON_CURRENT_PREFIX="$_sp_root/install" . "$_sp_root/install/local_setup.sh"
 fi
 unset _sp_root
+# DDS discovery stays on this host unless the user widens it (docs/deployment.md); each demo,
+# replay and test run also claims a domain of its own (skypilot.domain) unless ROS_DOMAIN_ID is set
+export ROS_AUTOMATIC_DISCOVERY_RANGE=${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}

@@ -2,10 +2,7 @@
 
 from __future__ import annotations
 
-import fcntl
 import os
-import random
-import tempfile
 from pathlib import Path
 
 import pytest
@@ -27,25 +24,15 @@ REAL_DATA = real_data_dir()
 
 
 DOMAIN_SLOT = 4  # domains a run may use: one per xdist worker (make test runs 3)
-_HELD_LOCKS: list[object] = []  # the run's claimed domain slot, held while its controller lives
 
 
 def _claim_domain_base(seed: int) -> int:
-    """A slot of DOMAIN_SLOT domains no other test run on this host holds (a lock file each):
-    runs at the same time (two clones' `make test`) never share a domain. All held: a random
-    one, as before (cross-talk possible, very unlikely with 25 slots)."""
-    bases = list(range(1, 101 - DOMAIN_SLOT + 1, DOMAIN_SLOT))
-    random.Random(seed).shuffle(bases)
-    for base in bases:
-        handle = open(Path(tempfile.gettempdir()) / f"skypilot-test-domain-{base}.lock", "w")  # kept open: the lock is the claim
-        try:
-            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            handle.close()
-            continue
-        _HELD_LOCKS.append(handle)
-        return base
-    return bases[0]
+    """A block of DOMAIN_SLOT domains no other Skypilot run on this host holds (demos,
+    replays and test runs share one pool of lock files: skypilot.domain), locked while the
+    controller lives. All held: one of them anyway (cross-talk possible, very unlikely)."""
+    from skypilot.domain import claim_free  # noqa: PLC0415
+
+    return claim_free(DOMAIN_SLOT, seed)[0]
 
 
 def ros_domain_id() -> int:

@@ -45,6 +45,7 @@ from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 
+from skypilot.domain import own_domain
 from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
 from skypilot.regress.streams import OUTPUT_TIMES_KEY
 from skypilot_bringup.bag_tools import message_class, topic_qos
@@ -83,11 +84,12 @@ class ReplayResult:
 def _isolated_dds():
     """The replay's nodes must hear only the player: a mission or a test running beside it on
     the same domain would inject its own poses and clock (seen: 4x the poses, a polluted demo).
-    Discovery OFF keeps every endpoint inside this process; a domain of its own on top."""
+    Discovery OFF keeps every endpoint inside this process; a domain of its own on top (claimed
+    by lock file, skypilot.domain; ROS_DOMAIN_ID is not used: nobody can join a lock-step replay)."""
     saved = os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE")
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "OFF"
     try:
-        yield 150 + os.getpid() % 80  # 150..229: off the ranges the tests' domains use (1..100)
+        yield own_domain()
     finally:
         if saved is None:
             os.environ.pop("ROS_AUTOMATIC_DISCOVERY_RANGE", None)

@@ -18,6 +18,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.domain import isolate
 from skypilot.grid import load_map
 from skypilot.render import render_plan
 from skypilot_msgs.srv import PlanPath
@@ -104,6 +105,10 @@ def main(argv: list[str] | None = None) -> int:
         sx, sy = (int(v) for v in args.start.split(","))
     except ValueError:
         parser.error(f"--start must be X,Y integers, got {args.start!r}")
+    try:  # a domain of its own: two demos on one host never meet (skypilot.domain)
+        print(isolate().describe("demo"), flush=True)
+    except ValueError as exc:
+        parser.error(str(exc))
     return run(args.map, (sx, sy), args.instruction, args.planner, args.timeout)
 
 
