@@ -45,6 +45,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from tqdm import tqdm
 
+from skypilot import run_dir
 from skypilot.domain import isolate
 from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
 from skypilot.grid import Cell, load_map
@@ -334,8 +335,12 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--search-nodes must be 0 (time budgets) or a positive number of nodes, got {args.search_nodes}")
     try:  # a domain of its own: two demos on one host never meet (skypilot.domain)
         print(isolate().describe("mission_demo"), flush=True)
+        out = run_dir.claim(Path(args.out))  # a second demo running now writes beside this one
     except ValueError as exc:
         parser.error(str(exc))
+    if out != Path(args.out):
+        print(f"{args.out} is in use by another running demo: writing to {out}", flush=True)
+        args.out = str(out)
     grid = load_map(args.map)
     print(f"simulated mission on {args.map} (planner {args.planner}): {grid.width} x {grid.height} cells of {grid.resolution} m, "
           f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
