@@ -68,15 +68,15 @@ def test_persistent_500_becomes_an_llm_error_never_a_plan(srv):
     assert srv.stats.requests == 3 and srv.stats.completions == 0
 
 
-def test_a_timeout_is_retried_then_reported(srv):
-    # a 5 s reply against a 2 s timeout: it always times out, and the good reply has 2 s to
-    # arrive on a loaded machine (0.3 s was not always enough)
+def test_a_timed_out_attempt_is_retried_within_the_deadline_then_reported(srv):
+    # a 5 s reply against a 2 s attempt cap: it always times out, and the good reply has the
+    # rest of the 6 s deadline to arrive on a loaded machine
     srv.push(Reply.slow(5.0, "N N N N"), Reply("E"))
-    b = client(srv, timeout_s=2.0, retries=1, backoff_s=0.0)
+    b = client(srv, timeout_s=6.0, attempt_timeout_s=2.0, retries=1, backoff_s=0.0)
     out = b.chat(MSGS, GREEDY)
     assert out.text == "E" and out.extras["attempts"] == 2  # the slow answer never became a plan
     srv.push(Reply.slow(5.0, "N"), Reply.slow(5.0, "N"))
-    with pytest.raises(LLMError, match="no answer within 2 s"):
+    with pytest.raises(LLMError, match=r"failed after 2 attempt\(s\): no answer within 2 s"):
         b.chat(MSGS, GREEDY)
 
 

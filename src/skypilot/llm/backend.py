@@ -11,6 +11,13 @@ A request may carry a :class:`PlanningContext`: the structured task the messages
 coverage, start, spec, the current plan and feedback). Model backends ignore it (they read the
 messages); the proposer needs it. Every backend can be wrapped in :class:`CachedBackend`, which
 stores each answer on disk under a key of (backend, model, messages, parameters, seed).
+
+A caller that must not wait past a moment, or must be able to walk away, passes a
+:class:`CallBudget` (an absolute deadline and a cancel event) through :func:`chat_within`: a
+backend that declares ``takes_budget = True`` (openai, the cache over it) enforces it in every
+phase of the call; any other backend runs in a helper thread that the caller stops waiting for.
+Either way the call ends by the deadline with :class:`LLMTimeout`, or soon after the event is
+set with :class:`LLMCancelled` (docs/llm_backends.md, "Deadline and cancel").
 """
 
 from __future__ import annotations
@@ -19,6 +26,7 @@ import hashlib
 import json
 import os
 import tempfile
+import threading
 import time
 from dataclasses import asdict, dataclass, field
 from enum import Enum
@@ -34,6 +42,55 @@ if TYPE_CHECKING:  # the core types only; nothing here imports torch
 class LLMError(RuntimeError):
     """A backend could not produce an answer (server down, junk reply, model missing). The
     message says which backend and why; callers turn it into a Q = 0 node or a fallback."""
+
+
+class LLMTimeout(LLMError):
+    """The call's deadline passed before a complete answer arrived (retries included)."""
+
+
+class LLMCancelled(LLMError):
+    """The caller set the call's cancel event; the answer, if one comes later, is dropped."""
+
+
+POLL_S = 0.05  # how often a waiting caller looks at its cancel event
+
+
+@dataclass(frozen=True)
+class CallBudget:
+    """What one call may spend: ``deadline``, a ``time.monotonic()`` instant by which the call
+    ends whatever the server does (None: the backend's own timeout only), and ``cancel``, an
+    event another thread sets to abandon the call (None: not cancellable)."""
+
+    deadline: float | None = None
+    cancel: threading.Event | None = None
+
+    @classmethod
+    def within(cls, seconds: float | None, cancel: threading.Event | None = None) -> CallBudget:
+        """A budget ending ``seconds`` from now (None: no deadline)."""
+        return cls(None if seconds is None else time.monotonic() + float(seconds), cancel)
+
+    def remaining(self) -> float:
+        """Seconds left (``inf`` without a deadline, <= 0 once it passed)."""
+        return float("inf") if self.deadline is None else self.deadline - time.monotonic()
+
+    @property
+    def cancelled(self) -> bool:
+        return self.cancel is not None and self.cancel.is_set()
+
+    def tightened(self, seconds: float | None) -> CallBudget:
+        """The same budget, ending no later than ``seconds`` from now."""
+        if seconds is None:
+            return self
+        end = time.monotonic() + float(seconds)
+        return CallBudget(end if self.deadline is None else min(end, self.deadline), self.cancel)
+
+    def wait(self, seconds: float) -> bool:
+        """Sleep ``seconds`` (cut at the deadline); True when cancelled meanwhile."""
+        t = max(0.0, min(seconds, self.remaining()))
+        if self.cancel is None:
+            time.sleep(t)
+            return False
+        return self.cancel.wait(t)
 
 
 class Action(str, Enum):
@@ -121,6 +178,38 @@ class LLMBackend(Protocol):
     ) -> Completion: ...
 
 
+def chat_within(backend: LLMBackend, messages: list[ChatMessage], params: GenerationParams = GenerationParams(),
+                context: PlanningContext | None = None, budget: CallBudget | None = None) -> Completion:
+    """``backend.chat`` that ends by ``budget.deadline`` (:class:`LLMTimeout`) or within
+    :data:`POLL_S` of ``budget.cancel`` being set (:class:`LLMCancelled`). A backend with
+    ``takes_budget = True`` gets the budget and enforces it itself; another one runs in a daemon
+    thread whose late answer is dropped (an in-process model keeps computing until it ends)."""
+    if budget is None or (budget.deadline is None and budget.cancel is None):
+        return backend.chat(messages, params, context)
+    if getattr(backend, "takes_budget", False):
+        return backend.chat(messages, params, context, budget=budget)  # type: ignore[call-arg]  # declared by takes_budget
+    done = threading.Event()
+    box: dict[str, Any] = {}
+
+    def run() -> None:
+        try:
+            box["out"] = backend.chat(messages, params, context)
+        except BaseException as exc:  # handed to the caller's thread
+            box["error"] = exc
+        finally:
+            done.set()
+
+    threading.Thread(target=run, name=f"llm-{backend.name}", daemon=True).start()
+    while not done.wait(max(0.0, min(POLL_S, budget.remaining()))):
+        if budget.cancelled:
+            raise LLMCancelled(f"{backend.name}: call cancelled")
+        if budget.remaining() <= 0:
+            raise LLMTimeout(f"{backend.name}: no answer by the call's deadline")
+    if "error" in box:
+        raise box["error"]
+    return box["out"]
+
+
 def cache_key(backend: str, model: str, messages: list[ChatMessage], params: GenerationParams) -> str:
     """Stable key of one call: the same backend, model, messages, parameters and seed give the
     same answer (greedy or seeded sampling), so a rerun may reuse it."""
@@ -135,7 +224,10 @@ def cache_key(backend: str, model: str, messages: list[ChatMessage], params: Gen
 class CachedBackend:
     """Wraps a backend with an on-disk answer cache (one JSON file per call, written atomically,
     sharded by the key's first two hex digits). A hit makes no model call and returns the stored
-    completion with ``cached=True``. Errors are not cached."""
+    completion with ``cached=True``. Errors are not cached. A budget passed to ``chat`` reaches
+    the inner backend through :func:`chat_within`."""
+
+    takes_budget = True
 
     def __init__(self, inner: LLMBackend, cache_dir: str | Path):
         self.inner = inner
@@ -153,6 +245,7 @@ class CachedBackend:
         messages: list[ChatMessage],
         params: GenerationParams = GenerationParams(),
         context: PlanningContext | None = None,
+        budget: CallBudget | None = None,
     ) -> Completion:
         key = cache_key(self.name, self.model, messages, params)
         path = self._path(key)
@@ -166,7 +259,7 @@ class CachedBackend:
             except (OSError, ValueError, TypeError):
                 pass  # a torn or foreign file: recompute and overwrite it
         t0 = time.perf_counter()
-        out = self.inner.chat(messages, params, context)
+        out = chat_within(self.inner, messages, params, context, budget)
         if not out.latency_s:
             out.latency_s = time.perf_counter() - t0
         self.misses += 1

@@ -8,7 +8,8 @@ reference: ``POST /v1/chat/completions`` (``chat.completion`` objects with ``cho
 What it answers, in this order:
 
 * a *script*: a list of :class:`Reply` (a text, or a fault: HTTP 500, 429 with Retry-After, a
-  delay past the client's timeout, a malformed body), one per request, consumed in order;
+  delay past the client's timeout, a malformed body, a reply that streams a chunk every few
+  seconds and never ends, a huge reply), one per request, consumed in order;
 * then a *responder*: a callable ``messages -> text``, or any LLMBackend (the tiny transformers
   model, the proposer) that gets the request's parameters.
 
@@ -41,7 +42,10 @@ Responder = Callable[[list[dict[str, str]]], str]
 class Reply:
     """One scripted answer. ``text`` with status 200 is a normal completion; a ``status`` >= 400
     answers an error body; ``delay_s`` sleeps first (past a client timeout: the client gives up);
-    ``raw`` replaces the body verbatim (malformed JSON, an object with no choices, ...)."""
+    ``raw`` replaces the body verbatim (malformed JSON, an object with no choices, ...);
+    ``drip_s`` sends the headers and then one byte of a JSON body every ``drip_s`` seconds,
+    forever (until the client goes or the server stops); ``huge_bytes`` streams a completion
+    whose text is that many bytes, in chunks, without a Content-Length."""
 
     text: str = ""
     status: int = 200
@@ -52,6 +56,16 @@ class Reply:
     usage: bool = True
     prompt_tokens: int | None = None  # None: counted by the server's token_counter
     completion_tokens: int | None = None
+    drip_s: float | None = None
+    huge_bytes: int = 0
+
+    @classmethod
+    def endless(cls, every_s: float = 2.0) -> Reply:
+        return cls(drip_s=every_s)
+
+    @classmethod
+    def huge(cls, n_bytes: int) -> Reply:
+        return cls(huge_bytes=n_bytes)
 
     @classmethod
     def error(cls, status: int = 500) -> Reply:
@@ -225,11 +239,45 @@ class _Handler(BaseHTTPRequestHandler):
                 lb.stats.faults += 1
             hdr = {"Retry-After": f"{reply.retry_after:g}"} if reply.retry_after is not None else None
             return self._error(reply.status, reply.text or f"scripted HTTP {reply.status}", headers=hdr)
-        if reply.raw is not None:
+        if reply.raw is not None or reply.drip_s is not None or reply.huge_bytes:
             with lb._lock:
                 lb.stats.faults += 1
+        if reply.raw is not None:
             return self._send(200, None, raw=reply.raw)
+        if reply.drip_s is not None:
+            return self._stream(self._drip(reply.drip_s))
+        if reply.huge_bytes:
+            return self._stream(self._huge(reply.huge_bytes))
         self._send(200, self._completion(reply, msgs, body))
+
+    def _stream(self, pieces: Iterable[bytes]) -> None:
+        """A 200 answer in chunked transfer encoding, one chunk per piece."""
+        try:
+            self.send_response(200)
+            self.send_header("Content-Type", "application/json")
+            self.send_header("Transfer-Encoding", "chunked")
+            self.end_headers()
+            for piece in pieces:
+                self.wfile.write(b"%x\r\n%s\r\n" % (len(piece), piece))
+                self.wfile.flush()
+            self.wfile.write(b"0\r\n\r\n")
+        except (BrokenPipeError, ConnectionResetError):  # the client gave up
+            pass
+        self.close_connection = True
+
+    def _drip(self, every_s: float) -> Iterable[bytes]:
+        yield b'{"choices": [{"message": {"role": "assistant", "content": "'
+        while not self.loopback._stop.wait(every_s):
+            yield b"N"
+
+    def _huge(self, n_bytes: int) -> Iterable[bytes]:
+        yield b'{"choices": [{"message": {"role": "assistant", "content": "'
+        piece = b"N " * 32768
+        for _ in range(n_bytes // len(piece) + 1):
+            if self.loopback._stop.is_set():
+                return
+            yield piece
+        yield b'"}, "finish_reason": "stop"}]}'
 
     def _read_chat_request(self) -> tuple[list[dict[str, str]], dict[str, Any]] | None:
         """(messages, body) of a well-formed, authorised chat-completions request; None once an
