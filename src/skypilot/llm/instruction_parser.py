@@ -56,6 +56,15 @@ _REGION = {
         "cells": {"type": "array", "items": _CELL, "minItems": 1},
         "all": {"const": True},
         "centre": {"const": True},
+        # the n outermost rows / columns on a side; the n x n block in a corner
+        "edge": {"type": "array", "prefixItems": [{"enum": ["north", "south", "east", "west"]},
+                                                  {"type": "integer", "minimum": 1}]},
+        "corner": {"type": "array", "prefixItems": [{"enum": ["ne", "nw", "se", "sw"]},
+                                                    {"type": "integer", "minimum": 1}]},
+        # ["y>", 6]: every cell with y > 6 ("north of y = 6"); also <, >=, <= and x
+        "beyond": {"type": "array", "prefixItems": [{"enum": [a + o for a in "xy" for o in (">", "<", ">=", "<=")]},
+                                                    {"type": "integer"}]},
+        "except": {"description": "the whole field without this (one-key) region"},
     },
     "minProperties": 1,
     "maxProperties": 1,
@@ -156,6 +165,14 @@ def region_from_json(data: Any, width: int, height: int) -> Region:
                 raise InstructionError("LLM output: cells must be a non-empty list of [x, y]")
             cells = [_cell(c, "cell") for c in v]
             return R.union([R.cell(c, width, height) for c in dict.fromkeys(cells)])
+        if key in ("edge", "corner", "beyond"):
+            return _relative_region(key, v, width, height)
+        if key == "except":
+            inner = region_from_json(v, width, height)
+            rest = R.whole(width, height).cells - inner.cells
+            if not rest:
+                raise InstructionError(f"LLM output: everything except {inner.name} is empty")
+            return Region(f"everything except {inner.name}", rest)
         if key == "all" and v is True:
             return R.whole(width, height)
         if key == "centre" and v is True:
@@ -163,6 +180,36 @@ def region_from_json(data: Any, width: int, height: int) -> Region:
     except RegionError as exc:
         raise InstructionError(f"LLM output: {exc}") from None
     raise InstructionError(f"LLM output: unknown region {data!r}")
+
+
+_CORNER_SIDES = {"ne": ("north", "east"), "nw": ("north", "west"), "se": ("south", "east"), "sw": ("south", "west")}
+
+
+def _relative_region(key: str, v: Any, width: int, height: int) -> Region:
+    """``edge`` [side, n], ``corner`` [ne|nw|se|sw, n] (an n x n block) and ``beyond`` ["y>", 6]."""
+    if not isinstance(v, list) or len(v) != 2 or not isinstance(v[0], str):
+        raise InstructionError(f"LLM output: {key} must be [name, number], got {v!r}")
+    name, n = v[0], _int(v[1], key)
+    if key == "edge":
+        if name not in R.SIDES:
+            raise InstructionError(f"LLM output: bad edge side {name!r}")
+        return R.edge_rows(name, n, width, height)
+    if key == "corner":
+        if name not in _CORNER_SIDES or not 1 <= n <= min(width, height):
+            raise InstructionError(f"LLM output: bad corner {v!r} on a {width} x {height} field")
+        ns, ew = _CORNER_SIDES[name]
+        xs = (width - n, width - 1) if ew == "east" else (0, n - 1)
+        ys = (height - n, height - 1) if ns == "north" else (0, n - 1)
+        block = R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), width, height)
+        return Region(f"the {n} x {n} block in the {ns}-{ew} corner", block.cells)
+    axis, op = name[:1], name[1:]
+    if axis not in ("x", "y") or op not in (">", "<", ">=", "<="):
+        raise InstructionError(f"LLM output: bad beyond {v!r}")
+    test = {">": n.__lt__, "<": n.__gt__, ">=": n.__le__, "<=": n.__ge__}[op]
+    cells = frozenset((x, y) for x in range(width) for y in range(height) if test(x if axis == "x" else y))
+    if not cells:
+        raise InstructionError(f"LLM output: no cell has {axis} {op} {n} on a {width} x {height} field")
+    return Region(f"{axis} {op} {n}", cells)
 
 
 def spec_from_json(data: Any, width: int, height: int, text: str = "",
