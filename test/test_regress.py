@@ -140,6 +140,8 @@ def test_cli_bag_compare_exit_codes_report_and_determinism(bags, tmp_path, capsy
 
 
 def test_truncated_and_foreign_bags_are_one_line_errors(bags, tmp_path, capsys):
+    # an MCAP cut short is read up to its last whole record, with a warning naming the loss; one
+    # cut inside its first records has nothing to read, and a foreign bag is refused: one line each
     import shutil
 
     cut = tmp_path / "cut"
@@ -147,11 +149,18 @@ def test_truncated_and_foreign_bags_are_one_line_errors(bags, tmp_path, capsys):
     (storage,) = cut.glob("*.mcap")
     data = storage.read_bytes()
     storage.write_bytes(data[: len(data) // 2])
+    assert main(["bag", "info", str(cut)]) == 0
+    out = capsys.readouterr().out
+    assert "warning: damaged: ref.mcap: truncated MCAP (no footer)" in out and "bytes (after byte" in out, out
+    stub = tmp_path / "stub"
+    shutil.copytree(bags["ref"], stub)
+    (storage,) = stub.glob("*.mcap")
+    storage.write_bytes(data[:200])
     foreign = tmp_path / "foreign"
     foreign.mkdir()
     (foreign / "flight.bag").write_bytes(b"#ROSBAG V2.0\n" + b"\0" * 64)  # a ROS 1 bag
-    for argv in (["bag", "compare", str(cut), str(bags["ref"])], ["bag", "info", str(cut)],
-                 ["regress", str(cut), "--out", str(tmp_path / "r")],
+    for argv in (["bag", "compare", str(stub), str(bags["ref"])], ["bag", "info", str(stub)],
+                 ["regress", str(stub), "--out", str(tmp_path / "r")],
                  ["regress", str(foreign), "--out", str(tmp_path / "r")]):
         assert main(argv) == 2, argv
         err = capsys.readouterr().err.strip()

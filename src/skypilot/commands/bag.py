@@ -1,5 +1,9 @@
-"""``skypilot bag info BAG``, ``skypilot bag compare A B`` and ``skypilot bag flight``: rosbag2
-bags without ``ros2 bag``.
+"""``skypilot bag info BAG``, ``bag compare A B``, ``bag slice``, ``bag recover BAG`` and
+``bag flight``: rosbag2 bags without ``ros2 bag``.
+
+``bag info`` also says what is wrong with a bag: a damaged storage file (read as far as it
+goes, and how much was lost), and the bag findings of ``skypilot.bags.health`` (out-of-order
+log times, gaps, clock jumps, foreign publishers).
 
 Replaying over DDS needs rclpy: ``install/skypilot_bringup/lib/skypilot_bringup/bag_play``
 (``ros2 run skypilot_bringup bag_play`` on a full install).
@@ -11,7 +15,8 @@ import argparse
 import json
 from pathlib import Path
 
-from skypilot.bags import bag_topics, read_bag, read_bag_config, slice_bag
+from skypilot.bags import bag_topics, read_bag, read_bag_config, recover_bag, slice_bag
+from skypilot.bags.health import check_bag
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -20,7 +25,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     sub.required = True
     info = sub.add_parser("info", help="topics, types, counts and duration of a bag")
     info.add_argument("bag")
+    info.add_argument("--namespace", default="skypilot", metavar="NS",
+                      help="the drone that recorded it (its single-source topics /NS/...; default skypilot)")
     info.set_defaults(func=_info)
+    rec = sub.add_parser("recover", help="rebuild a bag whose recorder was killed: a new valid bag beside it")
+    rec.add_argument("bag")
+    rec.add_argument("--out", default="", help="the new bag (default BAG.recovered beside it)")
+    rec.add_argument("--in-place", action="store_true",
+                     help="only write BAG's missing (or in-progress) metadata.yaml from its storage, as ros2 bag reindex")
+    rec.set_defaults(func=_recover)
     compare = sub.add_parser("compare", help="compare two recorded bags' outputs (no nodes run); exit 1 if B regressed")
     compare.add_argument("a", help="the reference bag")
     compare.add_argument("b", help="the bag judged against it")
@@ -51,6 +64,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _info(args: argparse.Namespace) -> int:
+    from skypilot.regress.streams import GraphTopics  # noqa: PLC0415
+
+    names = GraphTopics(args.namespace)
     topics = bag_topics(args.bag)
     stamps = [m.timestamp_ns for m in read_bag(args.bag)]
     duration = (max(stamps) - min(stamps)) * 1e-9 if stamps else 0.0
@@ -58,6 +74,8 @@ def _info(args: argparse.Namespace) -> int:
     width = max((len(t) for t in topics), default=5)
     for topic, (msgtype, count) in sorted(topics.items()):
         print(f"  {topic:<{width}}  {count:>7}  {msgtype}")
+    for finding in check_bag(args.bag, names.namespace):
+        print(f"{'warning' if finding.kind == 'damaged' else 'bag finding'}: {finding.line()}")
     config = read_bag_config(args.bag)
     if config is None:
         print("no stored configuration (not recorded by a Skypilot mission)")
@@ -71,6 +89,17 @@ def _info(args: argparse.Namespace) -> int:
         print(f"  mission.{key} = {json.dumps(value)}")
     for node, params in sorted(config.get("nodes", {}).items()):
         print(f"  node {node}: " + ", ".join(f"{k}={json.dumps(v)}" for k, v in sorted(params.items())))
+    return 0
+
+
+def _recover(args: argparse.Namespace) -> int:
+    done = recover_bag(args.bag, args.out or None, in_place=args.in_place)
+    for line in done.lost:
+        print(f"lost: {line}")
+    if not done.lost:
+        print("lost: nothing (every storage file was whole)")
+    where = f"metadata.yaml of {done.out} rebuilt" if args.in_place else f"wrote {done.out}"
+    print(f"recover {args.bag}: {where}: {done.summary()}")
     return 0
 
 

@@ -48,6 +48,7 @@ class Finding:
 class Comparison:
     findings: list[Finding] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)  # what could not be compared, and why
+    bag_findings: list[str] = field(default_factory=list)  # what the bag itself says (skypilot.bags.health)
 
     @property
     def regressions(self) -> list[Finding]:
@@ -61,7 +62,8 @@ class Comparison:
         kept = [f for f in self.findings if timings or not f.timing]
         return {"verdict": "pass" if self.passed else "fail",
                 "regressions": [f.line() for f in self.regressions if timings or not f.timing],
-                "findings": [asdict(f) for f in kept], "notes": list(self.notes)}
+                "findings": [asdict(f) for f in kept], "notes": list(self.notes),
+                "bag_findings": list(self.bag_findings)}
 
 
 def _fmt(v: float | str) -> str:
@@ -86,7 +88,9 @@ def compare_streams(recorded: Streams, replayed: Streams, tol: Tolerances | None
         if topic not in recorded.counts:
             out.notes.append(f"{topic}: no messages in the recording; nothing to compare")
             continue
-        if topic != t.diagnostics:  # diagnostics also come from nodes that were not replayed
+        if topic == t.pose and pose_pairing == "stamp":
+            out.findings += _pose_count(recorded, replayed, tol)
+        elif topic != t.diagnostics:  # diagnostics also come from nodes that were not replayed
             out.findings.append(_count(topic, recorded.counts[topic], replayed.counts.get(topic, 0), tol))
     if t.pose in wanted and recorded.poses:
         out.findings += _poses(recorded.poses, replayed.poses, tol, pose_pairing, t)
@@ -120,6 +124,23 @@ def _canonical(text: str) -> str:
 def _count(topic: str, rec: int, rep: int, tol: Tolerances) -> Finding:
     allowed = max(tol.count_abs, int(tol.count_rel * rec))
     return Finding(topic, "messages", rec, rep, f"abs(difference) <= {allowed}", abs(rep - rec) <= allowed)
+
+
+def _pose_count(recorded: Streams, replayed: Streams, tol: Tolerances) -> list[Finding]:
+    """Poses are paired with the recorded scans by stamp. A scan the live run did not fix (no
+    recorded pose of its stamp) that the replay fixed is not a regression: it is counted apart
+    (a separate finding, never failing), and the pose count is judged without those."""
+    topic = recorded.names.pose
+    fixed_live = {p.stamp_ns for p in recorded.poses}
+    extra = {p.stamp_ns for p in replayed.poses
+             if p.stamp_ns in recorded.scan_stamps and p.stamp_ns not in fixed_live}
+    rec = recorded.counts.get(topic, 0)
+    rep = replayed.counts.get(topic, 0) - sum(1 for p in replayed.poses if p.stamp_ns in extra)
+    found = [_count(topic, rec, rep, tol)]
+    if recorded.scan_stamps:
+        found.append(Finding(topic, "scans fixed in the replay only (not by the live run)", 0, len(extra),
+                             "reported, not judged", True))
+    return found
 
 
 def _pair_poses(rec: list[PoseSample], rep: list[PoseSample], mode: str) -> list[tuple[PoseSample, PoseSample]]:

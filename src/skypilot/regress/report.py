@@ -43,11 +43,24 @@ def _row(f: Finding) -> str:
             f"{'ok' if f.ok else '**REGRESSED**'} |")
 
 
+def write_refusal(out: Path, ctx: ReportContext, findings: list[str], reason: str) -> None:
+    """report.md and summary.json for a bag turned down before its replay (nothing replayed)."""
+    out.mkdir(parents=True, exist_ok=True)
+    summary = {"title": ctx.title, "recorded": ctx.recorded, "settings": ctx.settings, "verdict": "refused",
+               "reason": reason, "bag_findings": findings, "regressions": [], "findings": [], "notes": []}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True, default=str) + "\n")
+    lines = [f"# {ctx.title}", "", f"**REFUSED: {reason}**", "", f"- recorded: `{ctx.recorded}`", "",
+             "## Bag findings (before the replay; not node regressions)", ""] + [f"- {b}" for b in findings]
+    (out / "report.md").write_text("\n".join([*lines, ""]))
+
+
 def _markdown(c: Comparison, ctx: ReportContext) -> str:
     verdict = "PASS: nothing regressed beyond tolerance" if c.passed else f"FAIL: {len(c.regressions)} regressed"
     lines = [f"# {ctx.title}", "", f"**{verdict}**", "", f"- recorded: `{ctx.recorded}`",
              f"- replayed: `{ctx.replayed}`"]
     lines += [f"- {k}: {v}" for k, v in ctx.settings.items() if k != "tolerances"]
+    if c.bag_findings:
+        lines += ["", "## Bag findings (before the replay; not node regressions)", ""] + [f"- {b}" for b in c.bag_findings]
     if c.regressions:
         lines += ["", "## Regressions", ""] + [f"- {f.line()}" for f in c.regressions]
     header = ["| topic | figure | recorded | replayed | tolerance | verdict |", "|---|---|---|---|---|---|"]

@@ -7,6 +7,7 @@ Decoded with rosbags (no rclpy), so a recorded bag and a replayed one read the s
 from __future__ import annotations
 
 import math
+import struct
 from collections import Counter
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -49,6 +50,10 @@ class GraphTopics:
     @property
     def pose(self) -> str:
         return self._t("pose")
+
+    @property
+    def scan(self) -> str:
+        return self._t("scan")
 
     @property
     def coverage(self) -> str:
@@ -126,6 +131,7 @@ class Streams:
     names: GraphTopics = field(default_factory=GraphTopics)  # which drone's topics these are
     # per pose, seconds from its scan's stamp to its output (a replay: wall-clock output time)
     pose_latencies_s: list[float] = field(default_factory=list)
+    scan_stamps: set[int] = field(default_factory=set)  # header stamps of the scans (a pose carries its scan's)
 
     def coverage_at(self, bag_ns: int) -> CoverageSample | None:
         """The coverage map in force at ``bag_ns`` (the latest one received by then)."""
@@ -163,6 +169,14 @@ def _plan(m, msg) -> PlanSample:
                       float(msg.compliance), float(msg.planning_latency_s), str(msg.mission_spec_json))
 
 
+def _header_stamp(m) -> int | None:
+    """A stamped message's header stamp, read from its CDR (the Header comes first)."""
+    if len(m.raw) < 12:
+        return None
+    sec, nsec = struct.unpack_from("<iI" if m.raw[1] == 1 else ">iI", m.raw, 4)
+    return int(sec) * 1_000_000_000 + int(nsec)
+
+
 def load_streams(bag: str | Path, topics: Iterable[str] | None = None, namespace: str = "skypilot") -> Streams:
     """Read ``topics`` (all when None) of ``bag``; the known output topics of the drone under
     ``namespace`` are decoded."""
@@ -173,14 +187,17 @@ def load_streams(bag: str | Path, topics: Iterable[str] | None = None, namespace
     for m in read_bag(bag, topics):
         streams.counts[m.topic] = streams.counts.get(m.topic, 0) + 1
         streams.types.setdefault(m.topic, m.msgtype)
+        if m.topic == names.scan and (stamp := _header_stamp(m)) is not None:
+            streams.scan_stamps.add(stamp)
         if m.topic not in decoded:
             continue
         try:
             msg = m.decode(store)
         except KeyError:  # a type we do not know: counted, not decoded
             continue
-        except Exception as exc:  # noqa: BLE001 - rosbags' deserializer errors: a corrupt message
-            raise BagError(f"{bag}: a {m.msgtype} message on {m.topic} does not decode: {exc}") from None
+        except Exception:  # noqa: BLE001 - rosbags' deserializer errors: a corrupt message
+            raise BagError(f"{bag}: a {m.msgtype} message on {m.topic} (log time {m.timestamp_ns} ns) does not "
+                           "decode: its bytes are corrupt") from None
         if m.topic == names.pose:
             streams.poses.append(_pose(m, msg))
         elif m.topic == names.coverage:
