@@ -105,7 +105,7 @@ def test_cli_bench_rejects_unknown_family(tmp_path, capsys):
 @pytest.mark.slow
 def test_full_table1_meets_the_acceptance(tmp_path):
     """The 50-episode run (make test-slow, ~15 min): complete coverage on every episode, walks
-    near the proved minimum with DR within 1 pp of the reference walk's at the default 8 ms,
+    near the proved minimum with DR within 1 pp of the reference walk's at the default effort,
     warm replans fast; an operating point beats the paper's Skypilot row wherever the ILP bound
     does not rule that out (scattered dense: it does)."""
     cfg = Table1Config.load(None)
@@ -118,9 +118,9 @@ def test_full_table1_meets_the_acceptance(tmp_path):
             assert s["grounded"]["invalid_plans"] == 0
             w = doc["walk_vs_reference"][fam][d]
             assert w["grounded"]["reference_proved"] == cfg.episodes
-            assert w["grounded-40ms"]["excess_mean"] < 0.03
+            assert w["grounded-x5"]["excess_mean"] < 0.03
             assert w["grounded"]["dr_minus_reference_pp"] < 1.0  # DR within 1 pp of the reference walk's
-            assert w["grounded-40ms"]["dr_minus_reference_pp"] < 1.0
+            assert w["grounded-x5"]["dr_minus_reference_pp"] < 1.0
             excess.append(w["grounded"]["excess_mean"])
             assert doc["receding_horizon"][fam][d]["replan_p50_s"] < 0.005
     assert sum(excess) / len(excess) < 0.03

@@ -6,8 +6,8 @@ size: [10, 10]              # the paper's field: 10 x 10 cells of 2 m
 families: [blocks, scattered]
 densities: [sparse, medium, dense]   # 10 / 20 / 30 % obstacle cells (skypilot.grid.DENSITIES)
 planners:                   # one-shot full plans from a random free start cell
-  grounded: {}              # complete coverage (c1 = 1, c2 = 0), default 8 ms search budget
-  grounded-40ms: {planner: grounded, time_budget_s: 0.04}   # same, longer search: the quality knob
+  grounded: {}              # complete coverage (c1 = 1, c2 = 0), the default effort (800 kicks: 5-8 ms here)
+  grounded-x5: {planner: grounded, default_kicks: 4000}   # same, 5 x the kicks (what a 40 ms search made): the quality knob
   lawnmower: {}
   greedy: {}
   reference: {time_limit_s: 60}

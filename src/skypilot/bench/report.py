@@ -10,7 +10,7 @@ from skypilot.bench.operating import operating_point
 
 LABELS = {
     "grounded": "grounded (complete coverage)",
-    "grounded-40ms": "grounded, 40 ms search budget",
+    "grounded-x5": "grounded, 5 x the default effort (4,000 kicks)",
     "grounded@op": "grounded @ operating point",
     "grounded@dr": "grounded @ DR <= paper's DR (every mission)",
     "grounded@dr-shared": "grounded @ mean DR <= paper's DR (budget shared by the run's missions)",

@@ -10,6 +10,7 @@ Also measured: walk length against the proved minimum (``reference``), the CR-DR
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import platform
@@ -112,7 +113,7 @@ def run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold:
     plan = planner.plan(grid, None, start)
     wall = time.perf_counter() - t0
     m = evaluate_trajectory(grid, [start, *plan.cells])
-    rec = {
+    rec: dict[str, Any] = {
         "cr": m.coverage_rate,
         "dr": m.duplicate_rate,
         "success": m.success,
@@ -122,6 +123,7 @@ def run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold:
         "latency_s": wall,
         "valid": not validate_plan(grid, start, plan.cells),
     }
+    rec["plan_sha"] = plan_digest(start, plan.cells)
     if plan.extras.get("search_capped"):  # a fixed-effort plan the wall-clock cap cut (not reproducible)
         rec["capped"] = True
     for key in ("optimal", "lower_bound", "gap"):
@@ -131,6 +133,21 @@ def run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold:
         rec.update(mcts_reward=plan.score, best_a1_reward=plan.extras["best_a1_reward"], mcts_calls=plan.extras["calls"],
                    mcts_tokens=plan.extras["prompt_tokens"] + plan.extras["completion_tokens"])
     return rec
+
+
+def plan_digest(start: Cell, cells: Iterable[Cell]) -> str:
+    """A short digest of one plan (its start and cells): two runs planned the same iff equal."""
+    text = json.dumps([[int(v) for v in start], [[int(x), int(y)] for x, y in cells]], separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def digest_of(parts: Iterable[str]) -> str:
+    """One digest of many (order matters): a row's plans, a section's rows, a whole run."""
+    h = hashlib.sha256()
+    for p in parts:
+        h.update(p.encode())
+        h.update(b"\n")
+    return h.hexdigest()[:16]
 
 
 def _reference_job(args: tuple[str, str, int, int, tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
@@ -163,6 +180,8 @@ def summarise(recs: list[dict[str, Any]]) -> dict[str, Any]:
         "latency_p95_s": float(np.percentile(lat, 95)),
         "latency_mean_s": float(lat.mean()),
         "invalid_plans": sum(0 if r["valid"] else 1 for r in recs),
+        "capped_plans": sum(1 for r in recs if r.get("capped")),
+        "plans_sha": digest_of(str(r.get("plan_sha", "")) for r in recs),  # cached reference records have none
         "complete_every_episode": all(r["cr"] >= 1.0 - 1e-12 for r in recs),
     }
     if recs and "mcts_reward" in recs[0]:
@@ -184,11 +203,11 @@ Tradeoff = dict[str, dict[str, list[dict[str, float]]]]  # family -> density -> 
 
 def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], None] = print) -> dict[str, Any]:
     """Run the whole benchmark; returns the results document (see ``write_outputs``)."""
-    from tqdm import tqdm
+    from skypilot.progress import progress as progress_bar
 
     cells = [(f, d) for f in cfg.families for d in cfg.densities]
     fast = [n for n in cfg.planners if n != "reference"]
-    bar = tqdm(total=_plan_count(cfg, len(cells), len(fast)), desc="table1", unit="plan", disable=not progress, dynamic_ncols=True)
+    bar = progress_bar(total=_plan_count(cfg, len(cells), len(fast)), desc="table1", unit="plan", disable=not progress)
     records: Records = {f: {d: {} for d in cfg.densities} for f in cfg.families}
     # 1. reference first (slow; may use worker processes, before anything is timed)
     if "reference" in cfg.planners:
@@ -267,7 +286,8 @@ def _timed_records(cfg: Table1Config, cells: list[tuple[str, str]], fast: list[s
             bar.update(2 * len(maps))
         for c2 in cfg.tradeoff_c2:
             s = summarise(_run_maps("grounded", {"c2": c2}, maps, bar))
-            tradeoff[f][d].append({"c2": c2, "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"]})
+            tradeoff[f][d].append({"c2": c2, "cr": s["cr_mean"], "dr": s["dr_mean"], "csi": s["csi"], "plans_sha": s["plans_sha"],
+                                   "capped_plans": s["capped_plans"]})
     return tradeoff
 
 
@@ -303,7 +323,21 @@ def _results_doc(cfg: Table1Config, records: Records, tradeoff: Tradeoff, log: C
     doc["receding_horizon"] = _receding_horizon(cfg)
     log("latency growth ...")
     doc["latency_growth"] = _latency_growth(cfg, log)
+    doc["plans_sha"] = plans_digests(doc)
     return doc
+
+
+def plans_digests(doc: dict[str, Any]) -> dict[str, str]:
+    """Digests of every plan the run made, per section and in all: two runs of the same
+    config and seed planned the same iff their ``all`` digests are equal."""
+    summary = doc["summary"]
+    rows = [f"{f}/{d}/{p}:{s['plans_sha']}" for f, by_d in summary.items() for d, by_p in by_d.items() for p, s in by_p.items()]
+    trade = [f"{f}/{d}/{t['c2']}:{t['plans_sha']}" for f, by_d in doc.get("tradeoff", {}).items() for d, ts in by_d.items() for t in ts]
+    rh = [f"{f}/{d}:{r['plans_sha']}" for f, by_d in doc.get("receding_horizon", {}).items() for d, r in by_d.items()]
+    growth = [f"{g['size']}:{g['plans_sha']}" for g in doc.get("latency_growth", [])]
+    out = {"table": digest_of(rows), "tradeoff": digest_of(trade), "receding_horizon": digest_of(rh), "latency_growth": digest_of(growth)}
+    out["all"] = digest_of(out.values())
+    return out
 
 
 def _walk_vs_reference(records: dict[str, Any], cfg: Table1Config) -> dict[str, Any]:
@@ -456,6 +490,7 @@ def _receding_horizon(cfg: Table1Config) -> dict[str, Any]:
             warm: list[float] = []
             crs: list[float] = []
             drs: list[float] = []
+            flown: list[str] = []
             for e in range(min(cfg.rh_episodes, cfg.episodes)):
                 grid, start = episode_map(f, d, e, cfg.seed, cfg.size)
                 clear_cache()
@@ -466,6 +501,7 @@ def _receding_horizon(cfg: Table1Config) -> dict[str, Any]:
                 cold.append(lat[0])
                 warm.extend(lat[1:])
                 m = evaluate_trajectory(grid, traj)
+                flown.append(plan_digest(traj[0], traj[1:]))
                 crs.append(m.coverage_rate)
                 drs.append(m.duplicate_rate)
             if not warm:
@@ -478,6 +514,7 @@ def _receding_horizon(cfg: Table1Config) -> dict[str, Any]:
                 "first_plan_p50_s": float(np.percentile(cold, 50)),
                 "cr_mean": statistics.fmean(crs),
                 "dr_mean": statistics.fmean(drs),
+                "plans_sha": digest_of(flown),  # the flown trajectories
             }
     return out
 
@@ -488,18 +525,21 @@ def _latency_growth(cfg: Table1Config, log: Callable[[str], None]) -> list[dict[
         lat: list[float] = []
         free: list[int] = []
         lpf: list[float] = []
+        shas: list[str] = []
         for e in range(cfg.growth_episodes):
             grid, start = episode_map(cfg.growth_family, cfg.growth_density, e, cfg.seed, (size, size))
             r = run_one("grounded", {}, grid, start)
             lat.append(r["latency_s"])
             free.append(grid.free_count)
             lpf.append(r["length_per_free_cell"])
-        row = {
+            shas.append(r["plan_sha"])
+        row: dict[str, Any] = {
             "size": size,
             "free_cells_mean": statistics.fmean(free),
             "latency_p50_s": float(np.percentile(lat, 50)),
             "latency_max_s": max(lat),
             "length_per_free_cell_mean": statistics.fmean(lpf),
+            "plans_sha": digest_of(shas),
         }
         rows.append(row)
         log(f"  {size:>3} x {size:<3} {row['free_cells_mean']:7.0f} free cells  p50 {1e3 * row['latency_p50_s']:8.1f} ms  moves/free cell {row['length_per_free_cell_mean']:.3f}")

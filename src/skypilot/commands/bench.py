@@ -203,6 +203,11 @@ def _print_summary(doc: dict) -> None:
     for fam, by_d in doc.get("receding_horizon", {}).items():
         for d, r in by_d.items():
             print(f"{fam:9s} {d:6s} receding horizon: replan p50 {1e3 * r['replan_p50_s']:.2f} ms p95 {1e3 * r['replan_p95_s']:.2f} ms, CR {100 * r['cr_mean']:.2f} DR {100 * r['dr_mean']:.2f}")
+    if "plans_sha" in doc:  # equal digests: two runs made the same plans (compare an idle run with a loaded one)
+        sha = doc["plans_sha"]
+        capped = sum(s.get("capped_plans", 0) for by_d in doc["summary"].values() for by_p in by_d.values() for s in by_p.values())
+        print(f"plans sha {sha['all']} (table {sha['table']}, trade-off {sha['tradeoff']}, receding horizon {sha['receding_horizon']}, "
+              f"latency growth {sha['latency_growth']}); plans cut by the wall-clock cap: {capped}")
 
 
 # --- scale: large fields (skypilot.bench.scale) -------------------------------------------------

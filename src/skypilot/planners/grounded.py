@@ -19,9 +19,16 @@ budget (with c2 > 0: the highest c1 CR - c2 DR within it, a price on top of the 
 same candidate walks, each cut at its best prefix within the budget, the
 long-walk search run for the largest number of revisited cells the budget admits at the
 field's size. When replanning, the rest of the previous plan is a candidate too, so the
-budget holds over a whole receding-horizon mission. ``search_nodes`` fixes the search effort
-(kernel nodes, tour restarts and kicks) so plans are reproducible; the time budgets then only
-cap it.
+budget holds over a whole receding-horizon mission.
+
+Search effort is a count, so the same request and seed give the same plan at any load and on
+any machine: ``default_kicks`` kicks of the covering-tour search after its ``fast_restarts``
+descents, and ``DEFAULT_SEARCH_NODES`` kernel nodes for the long walks (c2 > 0, DR budget);
+``search_nodes`` sets the nodes (and the tour's ``effort_kicks``: the effort the committed
+bags were recorded with). A wall-clock cap (``effort_cap_s``) keeps a starved process
+responsive; where it cuts a search the plan says so (``extras["search_capped"]``, the
+explanation, a log warning). Only an explicit ``time_budget_s`` (without ``search_nodes``)
+asks for an anytime search, whose plans depend on the machine and its load.
 """
 
 from __future__ import annotations
@@ -38,6 +45,7 @@ from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.planners import grid_tour, long_walk
 from skypilot.planners.base import Plan
+from skypilot.planners.effort import DEFAULT_KICKS, DEFAULT_SEARCH_NODES, anytime, report_cap
 from skypilot.planners.large_grid import plan_large
 from skypilot.planners.native_tour import native_search_order
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
@@ -233,11 +241,12 @@ class GroundedPlanner:
     c1: float = 1.0
     c2: float = 0.0
     dr_budget: float | None = None  # mission DR limit as a fraction (0.015 = 1.5 %); None = off (c1/c2 decide)
-    search_nodes: int | None = None  # fixed search effort (kernel nodes; tours: fast_restarts + effort_kicks; large fields: effort_kicks per 100 cells); None = time budgets
-    effort_kicks: int = 300  # search_nodes set: ILS kicks of the covering-tour search (about 8 ms on 10 x 10)
-    effort_cap_s: float = 1.0  # search_nodes set: wall-clock safety cap of one plan's search
+    search_nodes: int | None = None  # kernel nodes of the fixed effort, the tour then runs effort_kicks kicks (the bags' effort); None = the default effort (DEFAULT_SEARCH_NODES, default_kicks)
+    default_kicks: int = DEFAULT_KICKS  # default effort: ILS kicks of a cold covering-tour search on the closure
+    effort_kicks: int = 300  # search_nodes set: ILS kicks of the covering-tour search; large fields (any fixed effort): kicks per 100 cells
+    effort_cap_s: float = 2.0  # fixed effort: wall-clock safety cap of one plan's search (reported when it cuts one)
     restarts: int = 8  # greedy constructions descended (as many as the budget allows)
-    kicks: int = 10_000  # ILS kicks; in practice the time budget ends the search
+    kicks: int = 10_000  # anytime search (time_budget_s): ILS kicks; in practice the time budget ends the search
     warm_kicks: int = 2
     path_tries: int = 24  # c2 > 0: randomised revisit-free-first walks tried (within the budget)
     path_budget_s: float = 0.05  # c2 > 0: extra time for them
@@ -254,8 +263,8 @@ class GroundedPlanner:
     polish_s: float = 0.001  # fast_search: array descent on the winner at the end
     k_cand: int = 5
     reroute_weight: float | None = 0.5  # DR-aware transit polish (see reroute_transits); None = off
-    time_budget_s: float | None = None  # search budget; None = auto (8 ms on 10 x 10, more on big maps)
-    replan_budget_s: float = 0.002  # warm-started replans (receding horizon) polish for this long
+    time_budget_s: float | None = None  # set (search_nodes None): an anytime search of this many seconds instead of counts (plans depend on the load)
+    replan_budget_s: float = 0.002  # anytime search: warm-started replans (receding horizon) polish for this long
     seed: int = 0
     search_threads: int | None = None  # large fields' cold plans: searches at once (seeds seed, seed + 1, ...), the shortest kept; None = 2 on 2+ cores
     allow_unreachable: bool = False
@@ -266,8 +275,24 @@ class GroundedPlanner:
         self.dr_budget = check_dr_budget(self.dr_budget)
         if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int) or self.search_nodes < 1):
             raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
+        for name in ("default_kicks", "effort_kicks"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+                raise ValueError(f"{name} must be a non-negative integer, got {v!r}")
+        if isinstance(self.effort_cap_s, bool) or not isinstance(self.effort_cap_s, (int, float)) or not math.isfinite(self.effort_cap_s) or self.effort_cap_s <= 0:
+            raise ValueError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
         if self.search_threads is not None:
             self.search_threads = grid_tour.check_threads(self.search_threads, "search_threads")
+
+    @property
+    def anytime(self) -> bool:
+        """An anytime search (the clock ends it): only with ``time_budget_s`` and no ``search_nodes``."""
+        return anytime(self)
+
+    @property
+    def effort_nodes(self) -> int:
+        """Kernel nodes of a fixed-effort plan's long-walk search."""
+        return DEFAULT_SEARCH_NODES if self.search_nodes is None else self.search_nodes
 
     @property
     def trades(self) -> bool:
@@ -324,7 +349,7 @@ class GroundedPlanner:
                 why += f"; stops with {left} cell(s) unvisited: reaching them would take the mission's DR over the budget ({self.dr_budget:.2%})"
         if prob.cut_off:
             why += f"; {len(prob.cut_off)} free cell(s) cut off by the no-fly zone"
-        return Plan(
+        plan = Plan(
             cells=list(cells),
             planner=self.name,
             latency_s=time.perf_counter() - t0,
@@ -335,6 +360,7 @@ class GroundedPlanner:
             start=prob.start,
             extras={"walk_length": full_len, "c1": self.c1, "c2": self.c2, "dr_budget": self.dr_budget, **self._effort_extras},
         )
+        return report_cap(plan, self.effort_cap_s) if plan.extras.get("search_capped") else plan
 
     # --- search -------------------------------------------------------------------------------
     def _polish(self, prob: Problem, walk: list[Cell]) -> list[Cell]:
@@ -350,7 +376,7 @@ class GroundedPlanner:
         return [cl.cells[i] for i in ids]
 
     def search_budget(self, nodes: int, warm: bool) -> float:
-        """Seconds of search: the anytime loop stops there (quality, not latency, gives way)."""
+        """Seconds of an anytime search: the loop stops there (quality, not latency, gives way)."""
         if warm:
             return self.replan_budget_s
         if self.time_budget_s is not None:
@@ -375,11 +401,13 @@ class GroundedPlanner:
         order += [i for i in range(1, len(nodes)) if i not in seen]  # cells the old walk skipped
         return np.array(order + [len(nodes)], dtype=np.int64)
 
-    def _hub_paths(self, prob: Problem, ladj: list[list[int]], m: int, rng: np.random.Generator, deadline: float) -> list[Cell] | None:
+    def _hub_paths(self, prob: Problem, ladj: list[list[int]], m: int, rng: np.random.Generator, deadline: float,
+                   tries: int | None = None) -> list[Cell] | None:
         """c2 > 0: the best walk that visits every cell once except ONE hub cell h, flown twice
         (DR counts distinct revisited cells, so one hub costs one cell however it is used): a
         long simple path from the start in the map with h duplicated (the copy has h's
-        neighbours), tried for hub candidates (branching cells first) while the budget lasts."""
+        neighbours), tried for hub candidates (branching cells first) while the budget lasts
+        (``tries``: that many hubs, the deadline then only a cap)."""
         if self.hub_budget_s <= 0 or m < 4:
             return None
         nodes = prob.nodes
@@ -397,8 +425,8 @@ class GroundedPlanner:
 
         best: list[Cell] | None = None
         best_val = -np.inf
-        for h in hubs():
-            if time.perf_counter() > deadline:
+        for n, h in enumerate(hubs()):
+            if time.perf_counter() > deadline or (tries is not None and n >= tries):
                 break
             adj2 = [list(a) for a in ladj] + [list(ladj[h])]
             for j in ladj[h]:
@@ -420,18 +448,11 @@ class GroundedPlanner:
         warm = self._warm_order(prob)
         previous = self._previous_rest(prob) if self.dr_budget is not None else None
         budget = self.search_budget(m, warm is not None)
-        fixed = self.search_nodes is not None  # reproducible: counts end the search, the clock only caps it
-        # with c2 > 0 a second candidate (revisit-free path first) shares the budget
-        search_s = budget / 2 if self.trades else budget
-        # on a big field building the closure can take most of the budget: the search still
-        # gets a quarter of it (on 10 x 10 the first term rules: latency stays ~8.6 ms)
-        deadline = max(t0 + search_s, time.perf_counter() + 0.25 * search_s)
-        if fixed:
-            deadline = t0 + self.effort_cap_s
+        fixed = not self.anytime  # reproducible: counts end the search, the clock only caps it
         rng = np.random.default_rng(self.seed)
         D = prob.local_dist()
         adj, deg = prob.local_adjacency()
-        kicks = self.warm_kicks if warm is not None else (self.effort_kicks if fixed else self.kicks)
+        kicks, deadline = self._tour_effort(budget, warm is not None, t0)
         fast = self.fast_search and warm is None
         restarts = 0 if warm is not None else (self.fast_restarts if fast else self.restarts)
         def dup_rate(P: np.ndarray) -> float:
@@ -440,6 +461,7 @@ class GroundedPlanner:
 
         order = search_order(D, adj, deg, rng, restarts, kicks, deadline, k_cand=self.k_cand, warm=warm, tie_break=dup_rate if restarts and self.dr_tie_break else None,
                              fast=fast, polish_s=self.polish_s)
+        tour_capped = fixed and time.perf_counter() > deadline  # the cap, not the counts, may have ended it
         walks = [("shortest covering walk found", self._polish(prob, prob.cells_of_order(order)))]
         if previous is not None:  # the budget held for it: keeps holding over the mission
             walks.append(("the rest of the previous plan", previous))
@@ -466,10 +488,31 @@ class GroundedPlanner:
             if native_walks is not None:
                 walks.extend(native_walks)
             else:
-                hub = self._hub_paths(prob, ladj, m, rng, time.perf_counter() + self.hub_budget_s)
+                hub_end = t0 + 2 * self.effort_cap_s if fixed else time.perf_counter() + self.hub_budget_s
+                hub = self._hub_paths(prob, ladj, m, rng, hub_end, tries=2 * m if fixed else None)
                 if hub is not None:
                     walks.append(("revisit-free path through one hub cell", hub))
+        self._effort_extras = self._effort_report(fixed, warm is not None, kicks, tour_capped)
         return walks
+
+    def _tour_effort(self, budget: float, warm: bool, t0: float) -> tuple[int, float]:
+        """(kicks, deadline) of the covering-tour search: a count under the safety cap, or (an
+        anytime search) the kicks the clock allows."""
+        if not self.anytime:
+            kicks = self.warm_kicks if warm else (self.effort_kicks if self.search_nodes is not None else self.default_kicks)
+            return kicks, t0 + self.effort_cap_s
+        # with c2 > 0 a second candidate (revisit-free path first) shares the budget; on a big
+        # field building the closure can take most of the budget: the search still gets a quarter
+        search_s = budget / 2 if self.trades else budget
+        return (self.warm_kicks if warm else self.kicks), max(t0 + search_s, time.perf_counter() + 0.25 * search_s)
+
+    def _effort_report(self, fixed: bool, warm: bool, kicks: int, tour_capped: bool) -> dict[str, Any]:
+        """The plan's ``extras`` on its search effort (the long walks' entries, if any, kept)."""
+        out: dict[str, Any] = {"effort": "fixed" if fixed else "anytime", "tour_kicks": kicks, **self._effort_extras}
+        if fixed:
+            out["effort_cap_s"] = self.effort_cap_s
+            out["search_capped"] = bool(tour_capped or out.get("search_capped", False))
+        return out
 
     def _previous_rest(self, prob: Problem) -> list[Cell] | None:
         """The previous plan's walk after its first cell, if the drone flew exactly that cell
@@ -509,7 +552,7 @@ class GroundedPlanner:
             if admitted <= 2:  # the front's walks above 2 revisits cannot fit: the k search gets it all
                 k_share = 1.0
             need = self._need(prob, kmax)
-        nodes_budget = None if self.search_nodes is None else max(1, int(self.search_nodes * share))
+        nodes_budget = None if self.anytime else max(1, int(self.effort_nodes * share))
         eff = long_walk.Effort.start(self.effort_cap_s if nodes_budget is not None else budget, nodes_budget)
         seed = int(rng.integers(1 << 31))
         k_eff = eff.part(k_share)

@@ -38,6 +38,7 @@ from skypilot.coverage import CoverageState, metrics_from_visits
 from skypilot.grid import Cell, GridError, GridMap, check_start
 from skypilot.planners import grid_tour
 from skypilot.planners.base import Plan
+from skypilot.planners.effort import anytime, report_cap
 from skypilot.planners.pendant import pendant_trees
 
 LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10 x 10 .. 24 x 24: the closure search;
@@ -45,10 +46,11 @@ LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10
 FALLBACK_MAX_CELLS = 7000  # without the kernel: the closure search up to here (its n^2 memory), an error beyond
 WARM_BUDGET_S = 0.004  # polish of a warm-started replan
 WARM_MAX_SKIP = 8  # the drone may be this many cells along the old walk for it to be reused
-# a fixed effort (the planner's search_nodes): kicks per 100 cells to cover are its effort_kicks (300 by
-# default: 3 a cell, what a 0.28 s plan does at 64 x 64 and a 0.93 s one at 100 x 100); a warm replan
-# polishes with WARM_EFFORT_SHARE of effort_kicks (about what its 4 ms hold)
+# a fixed effort (the default; anytime only with an explicit time_budget_s): kicks per 100 cells to cover
+# are its effort_kicks (300 by default: 3 a cell, what a 0.28 s plan does at 64 x 64 and a 0.93 s one at
+# 100 x 100); a warm replan polishes with WARM_EFFORT_SHARE of effort_kicks (about what its 4 ms hold)
 WARM_EFFORT_SHARE = 0.5
+CAP_FACTOR = 8.0  # a fixed effort's wall-clock cap: at least this many times cold_budget_s (a starved process)
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _log = logging.getLogger(__name__)
 _warned = False
@@ -133,7 +135,7 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     warm = _warm_remainder(memo.get("large_grid"), grid, no_fly, start, need)
     handle = grid_tour.grid_handle(grid, no_fly)
     assert handle is not None  # available() was checked
-    flat, stats = _search(planner, handle, comp, need, visited, start, warm, grid, t0)
+    flat, stats, capped = _search(planner, handle, comp, need, visited, start, warm, grid)
     walk = grid_tour.GridWalk(flat, grid.width).cells()
     memo.clear()  # the closure path's memo does not describe this walk
     s_idx = start[1] * grid.width + start[0]
@@ -149,7 +151,7 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     why = f"{label}: {len(walk)} moves, CR {m.coverage_rate:.1%}, DR {m.duplicate_rate:.1%}"
     if cut_off > 0:
         why += f"; {cut_off} free cell(s) cut off by the no-fly zone"
-    return Plan(
+    plan = Plan(
         cells=list(walk) if horizon is None else list(walk[:horizon]),
         planner=planner.name,
         latency_s=time.perf_counter() - t0,
@@ -159,33 +161,49 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
         explanation=why,
         start=start,
         extras={"walk_length": len(walk), "c1": planner.c1, "c2": planner.c2, "search": "grid_tour", "warm": warm is not None,
-                "previous_remainder": None if warm is None else len(warm) - 1, **{f"grid_{k}": v for k, v in stats.items()}},
+                "previous_remainder": None if warm is None else len(warm) - 1, **{f"grid_{k}": v for k, v in stats.items()},
+                "effort": "anytime" if anytime(planner) else "fixed", **({} if capped is None else {"search_capped": False})},
     )
+    return report_cap(plan, float(stats.get("cap_s", 0.0))) if capped else plan
 
 
 def _search(planner: Any, handle: grid_tour.GridHandle, comp: np.ndarray, need: np.ndarray, visited: np.ndarray, start: Cell,
-            warm: np.ndarray | None, grid: GridMap, t0: float) -> tuple[np.ndarray, dict[str, int]]:
-    """The walk (flat cells, the start excluded) and the kernel's stats. A warm replan polishes
-    the previous remainder; a cold plan searches the core only (``pendant``: the trees hanging off
-    it are flown as excursions spliced in afterwards, 2 moves a cell)."""
+            warm: np.ndarray | None, grid: GridMap) -> tuple[np.ndarray, dict[str, Any], bool | None]:
+    """The walk (flat cells, the start excluded), the kernel's stats and whether the safety cap
+    cut a fixed-effort search (None: an anytime search). A warm replan polishes the previous
+    remainder; a cold plan searches the core only (``pendant``: the trees hanging off it are
+    flown as excursions spliced in afterwards, 2 moves a cell)."""
     cells_left = int(need.sum())
+    fixed = not anytime(planner)
     if warm is not None:
-        effort = _search_effort(planner, True, cells_left, grid, t0)
+        effort = _search_effort(planner, True, cells_left, grid)
+        began = time.perf_counter()
         result = grid_tour.covering_walk(handle, need, start, effort.budget_s, seed=planner.seed, warm=warm, restarts=0,
                                          threads=1, kicks=effort.kicks)
-        return result.flat, result.stats
+        capped = _capped(result.stats, effort, time.perf_counter() - began) if fixed else None
+        return result.flat, {**result.stats, "cap_s": effort.budget_s}, capped
     trees = pendant_trees(comp, need, start)
     core = int(trees.core_need.sum())
-    effort = _search_effort(planner, False, cells_left, grid, t0, search_cells=core)
-    stats: dict[str, int] = {}
+    effort = _search_effort(planner, False, cells_left, grid, search_cells=core)
+    stats: dict[str, Any] = {}
     core_walk = np.zeros(0, dtype=np.int32)
+    capped = False if fixed else None
     if core:
+        began = time.perf_counter()
         result = grid_tour.covering_walk(handle, trees.core_need, start, effort.budget_s, seed=planner.seed, restarts=1,
                                          threads=effort.threads, kicks=effort.kicks)
         core_walk, stats = result.flat, dict(result.stats)
+        capped = _capped(stats, effort, time.perf_counter() - began) if fixed else None
     flat = trees.splice(start, core_walk, grid.width, visited)
-    stats.update(pendant_cells=trees.cells, core_moves=int(len(core_walk)))
-    return flat, stats
+    stats.update(pendant_cells=trees.cells, core_moves=int(len(core_walk)), cap_s=effort.budget_s)
+    return flat, stats, capped
+
+
+def _capped(stats: dict[str, Any], effort: SearchEffort, seconds: float) -> bool:
+    """Whether the clock, not the counts, ended a fixed-effort kernel search: fewer kicks than
+    asked on a walk above the lower bound, or a search as long as its cap."""
+    short = stats.get("kicks", 0) < effort.kicks and stats.get("searched", 0) > stats.get("nodes", 0) - 1
+    return bool(short or seconds >= effort.budget_s)
 
 
 @dataclass(frozen=True)
@@ -197,27 +215,24 @@ class SearchEffort:
     kicks: int = 1 << 40  # time budgets: the clock ends the search
 
 
-def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, t0: float, search_cells: int | None = None) -> SearchEffort:
-    """A warm replan polishes on one thread; a cold plan gets the planner's budget or
-    ``cold_budget_s`` (less the time already spent: the window table of a first plan on a map,
-    the checks) on ``cold_threads``. With the planner's ``search_nodes`` set the effort is fixed
-    (reproducible, as the closure path's): ``effort_kicks`` per 100 cells to cover, the shortest of
-    the threads' walks (each does all the kicks, so the result does not depend on the load), the
-    clock only a cap (``effort_cap_s``, at least twice the cold budget). ``search_cells``: the
-    cells the kernel searches over (the core of a cold plan), for the kicks; the time target
-    stays the field's."""
+def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, search_cells: int | None = None) -> SearchEffort:
+    """A fixed effort (the default, reproducible as the closure path's): ``effort_kicks`` per 100
+    cells the kernel searches (``search_cells``: the core of a cold plan; else ``cells_left``),
+    the shortest of ``cold_threads`` walks (each does all the kicks, so the result does not
+    depend on the load), the clock only a cap (``effort_cap_s``, at least ``CAP_FACTOR`` x
+    ``cold_budget_s``); a warm replan polishes on one thread with ``WARM_EFFORT_SHARE`` of the
+    kicks. An anytime search (an explicit ``time_budget_s``): that many seconds cold,
+    ``WARM_BUDGET_S`` warm."""
     target = cold_budget_s(cells_left, grid.width * grid.height, grid.free_count)
-    if getattr(planner, "search_nodes", None) is not None:
+    if not anytime(planner):
         kicks = max(1, round(planner.effort_kicks * (cells_left if search_cells is None else search_cells) / 100))
-        cap = max(planner.effort_cap_s, 2.0 * target)
+        cap = max(planner.effort_cap_s, CAP_FACTOR * target)
         if warm:
             return SearchEffort(cap, 1, max(1, round(WARM_EFFORT_SHARE * planner.effort_kicks)))
         return SearchEffort(cap, cold_threads(planner), kicks)
     if warm:
         return SearchEffort(WARM_BUDGET_S, 1)
-    if planner.time_budget_s is not None:
-        return SearchEffort(planner.time_budget_s, cold_threads(planner))
-    return SearchEffort(max(0.25 * target, target - (time.perf_counter() - t0)), cold_threads(planner))
+    return SearchEffort(float(planner.time_budget_s), cold_threads(planner))
 
 
 def _check_walled(grid: GridMap, start: Cell) -> None:

@@ -153,7 +153,7 @@ class LLMPlanner:
     c3: float = 1.0
     device: str = "auto"
     threads: int = 1  # torch threads while generating (0 = torch's default); see decode.torch_threads
-    search_nodes: int | None = None  # grounded's completion / fallback at a fixed effort (reproducible); None = its time budgets
+    search_nodes: int | None = None  # grounded's completion / fallback: its kernel nodes (a fixed effort either way); None = its default effort
 
     def __post_init__(self) -> None:
         if self.decoder not in DECODERS:

@@ -29,7 +29,8 @@ own reward (ties: the older node).
 
 Deterministic under a seed: each backend call's seed is derived from (search seed, node id) and
 the proposer is seeded by it; a wall-clock cap (``time_budget_s``) is the only thing that can
-make two runs differ, so quality tests and ``skypilot collect`` leave it off.
+make two runs differ, so quality tests and ``skypilot collect`` leave it off (a plan it cut
+says so: ``extras["search_capped"]``).
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ from skypilot.llm.backend import Action, GenerationParams, LLMBackend, LLMError,
 from skypilot.llm.prompts import build_messages, parse_evaluation, parse_plan
 from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners.base import Plan
+from skypilot.planners.effort import report_cap
 from skypilot.planners.mcts_reward import PlanScore, RewardWeights, score_plan
 
 DEFAULT_CONFIG = Path(__file__).resolve().parents[3] / "config" / "mcts.yaml"
@@ -189,6 +191,7 @@ class SearchResult:
     start: Cell
     config: dict[str, Any]
     trace: list[dict[str, list[int]]] = field(default_factory=list)  # per rollout: nodes walked, nodes made
+    capped: bool = False  # the wall-clock cap (time_budget_s), not the rollout count, ended the search
 
     @property
     def best_cells(self) -> list[Cell]:
@@ -313,8 +316,10 @@ class MCTS:
         tree = _Tree(self, grid, coverage, start, spec, frozenset(no_fly), seed, finetune_goals(spec))
         rollouts = 0
         trace: list[dict[str, list[int]]] = []
+        capped = False
         for _ in range(cfg.rollouts):
             if cfg.time_budget_s is not None and time.perf_counter() - t0 > cfg.time_budget_s:
+                capped = True
                 break
             if 0 in tree.exhausted:
                 break
@@ -326,7 +331,7 @@ class MCTS:
         a1 = [n for n in valid if n.action == "A1"]
         best_a1 = max(a1, key=lambda n: (n.reward, -n.id)).id if a1 else None
         conf = asdict(cfg)
-        return SearchResult(nodes, best, best_a1, rollouts, tree.stats, time.perf_counter() - t0, start, conf, trace)
+        return SearchResult(nodes, best, best_a1, rollouts, tree.stats, time.perf_counter() - t0, start, conf, trace, capped)
 
     def _score(self, node: Node, grid: GridMap, coverage: CoverageState, start: Cell, spec: MissionSpec | None,
                no_fly: frozenset[Cell], stats: CallStats, a4_seed: int) -> None:
@@ -552,7 +557,7 @@ class MCTSPlanner:
         best = res.nodes[res.best] if res.best is not None else None
         why = (f"MCTS: {len(res.nodes) - 1} nodes in {res.rollouts} rollouts, {res.stats.calls} {self.engine().backend.name} calls; "
                + (f"best node #{best.id} ({best.action}) Q {best.reward:.3f} vs best A1 {res.best_a1_reward:.3f}" if best else "no valid node"))
-        return Plan(
+        plan = Plan(
             cells=cells if horizon is None else cells[:horizon],
             planner=self.name,
             latency_s=time.perf_counter() - t0,
@@ -563,8 +568,9 @@ class MCTSPlanner:
             start=res.start,
             extras={"walk_length": len(cells), "walk": cells, "compliance": best.e if best else 0.0, "nodes": len(res.nodes) - 1,
                     "rollouts": res.rollouts, "best_a1_reward": res.best_a1_reward, "calls": res.stats.calls,
-                    "prompt_tokens": res.stats.prompt_tokens, "completion_tokens": res.stats.completion_tokens},
+                    "prompt_tokens": res.stats.prompt_tokens, "completion_tokens": res.stats.completion_tokens, "search_capped": res.capped},
         )
+        return report_cap(plan, float(self.engine().config.time_budget_s or 0.0)) if res.capped else plan
 
 
 __all__ = ["GOAL_REVISITS", "GOAL_STOP", "MCTS", "MCTSConfig", "MCTSPlanner", "Node", "SearchResult", "default_backend", "finetune_goals"]

@@ -46,10 +46,13 @@ Receding horizon: each call plans the remaining tasks from ``coverage``. When th
 the first cell of the previous plan and nothing else changed, the rest of that walk is
 reused (a replan costs well under a millisecond and the walk does not flip-flop).
 
-Search effort: by default each stage's tour search runs for its share of a time budget
-(anytime: a loaded machine finds a different walk). ``search_nodes`` fixes it instead (each
-stage: ``restarts`` descents and its share of ``effort_kicks`` kicks; spec=None: grounded's
-``search_nodes``), so the same inputs give the same plan, as a rosbag replay needs.
+Search effort is a count (``skypilot.planners.effort``): each stage's tour search runs
+``restarts`` descents and its share (by cells) of ``default_kicks`` kicks (``effort_kicks``
+with ``search_nodes``, the effort the committed bags were recorded with; spec=None: grounded's
+effort), so the same inputs give the same plan at any load, as a rosbag replay needs. The
+clock only caps a plan (``effort_cap_s``, reported when it cuts one). An explicit
+``time_budget_s`` (without ``search_nodes``) runs the anytime search instead: each stage for
+its share of that budget, so a loaded machine finds a different walk.
 """
 
 from __future__ import annotations
@@ -70,6 +73,7 @@ from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners import grid_tour
 from skypilot.planners.base import Plan
 from skypilot.planners.closure import Closure
+from skypilot.planners.effort import DEFAULT_KICKS, anytime, report_cap
 from skypilot.planners.grounded import GroundedPlanner, budget_stop, check_dr_budget, search_order
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics
 from skypilot.planners.tour import with_dummy
@@ -171,15 +175,16 @@ class MissionPlanner:
     rapid_cost: int = 0  # extra per rapid cell, visited or not (transit is what the region is for)
     out_of_turn_cost: int = 1  # extra per cell of a rapid region whose turn it is not
     restarts: int = 3
-    kicks: int = 10_000  # the time budget ends the search first
-    time_budget_s: float | None = None  # whole plan; None = auto (8 ms on 10 x 10, more on big maps)
-    # Fixed search effort instead of time budgets (rosbag replays: the same inputs give the same
-    # plan). Set: every stage's tour search runs ``restarts`` descents and its share of
-    # ``effort_kicks`` kicks, the clock only caps the whole plan at ``effort_cap_s``; spec=None
-    # passes it to grounded (its kernel-node budget). None = time budgets.
+    kicks: int = 10_000  # anytime search: the time budget ends the search first
+    time_budget_s: float | None = None  # set (search_nodes None): an anytime search of this many seconds a plan (plans depend on the load)
+    # The fixed effort (the default): every stage's tour search runs ``restarts`` descents and
+    # its share of ``default_kicks`` (``search_nodes`` set: ``effort_kicks``) kicks, the clock
+    # only caps the whole plan at ``effort_cap_s``; spec=None passes it to grounded (its
+    # kernel-node budget, None = grounded's default).
     search_nodes: int | None = None
-    effort_kicks: int = 300  # search_nodes set: ILS kicks of one plan, shared by its stages by their cells
-    effort_cap_s: float = 1.0  # search_nodes set: wall-clock safety cap of one plan's search
+    default_kicks: int = DEFAULT_KICKS  # ILS kicks of one plan, shared by its stages by their cells
+    effort_kicks: int = 300  # search_nodes set: the same (the effort the committed bags were recorded with)
+    effort_cap_s: float = 2.0  # fixed effort: wall-clock safety cap of one plan's search (reported when it cuts one)
     search_threads: int | None = None  # spec=None on a large field: grounded's cold searches at once; None = its default
     min_stage_budget_s: float = 0.001
     reuse_walk: bool = True  # receding horizon: keep the previous walk when the drone followed it
@@ -194,8 +199,10 @@ class MissionPlanner:
         if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int)
                                               or self.search_nodes < 1):
             raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
-        if isinstance(self.effort_kicks, bool) or not isinstance(self.effort_kicks, int) or self.effort_kicks < 0:
-            raise ValueError(f"effort_kicks must be a non-negative integer, got {self.effort_kicks!r}")
+        for label in ("default_kicks", "effort_kicks"):
+            v = getattr(self, label)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+                raise ValueError(f"{label} must be a non-negative integer, got {v!r}")
         if not (isinstance(self.effort_cap_s, (int, float)) and math.isfinite(self.effort_cap_s) and self.effort_cap_s > 0):
             raise ValueError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
         if self.search_threads is not None:
@@ -228,8 +235,10 @@ class MissionPlanner:
         prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         self._remember_home(prob)
         walk, labels, reused = self._reused_walk(prob, spec)
+        capped = False
         if walk is None:
             walk, labels = self._search(prob, spec, t0)
+            capped = not anytime(self) and time.perf_counter() > t0 + self.effort_cap_s  # the cap, not the counts, may have ended it
         done = {c for c in grid.free_cells() if prob.coverage.visited(c)}
         if len(done) <= 1:
             done.discard(prob.start)  # the mission begins here: its start cell is not swept yet
@@ -255,7 +264,7 @@ class MissionPlanner:
             why += f"; {len(prob.cut_off)} free cell(s) cut off by the no-fly zone"
         if report.violations:
             why += "; " + "; ".join(report.violations)
-        return Plan(
+        plan = Plan(
             cells=list(cells),
             planner=self.name,
             latency_s=time.perf_counter() - t0,
@@ -275,13 +284,17 @@ class MissionPlanner:
                 "compliance_by_kind": report.by_kind(),
                 "compliance_order": report.order,
                 "c1": self.c1, "c2": self.c2, "c3": self.c3, "dr_budget": self.dr_budget,
+                "effort": "anytime" if anytime(self) else "fixed", **({} if anytime(self) else {"search_capped": False}),
             },
         )
+        return report_cap(plan, self.effort_cap_s) if capped else plan
 
     # --- spec=None: grounded, unchanged ---------------------------------------------------------
     def _plain(self, grid: GridMap, coverage: CoverageState | None, start: Cell, horizon: int | None, no_fly: frozenset[Cell]) -> Plan:
         if self._grounded is None:
-            effort: dict[str, Any] = {} if self.search_nodes is None else {"search_nodes": self.search_nodes, "effort_cap_s": self.effort_cap_s}
+            effort: dict[str, Any] = {"effort_cap_s": self.effort_cap_s}
+            if self.search_nodes is not None:
+                effort["search_nodes"] = self.search_nodes
             if self.search_threads is not None:
                 effort["search_threads"] = self.search_threads
             self._grounded = GroundedPlanner(c1=self.c1, c2=self.c2, dr_budget=self.dr_budget, time_budget_s=self.time_budget_s, seed=self.seed,
@@ -408,13 +421,14 @@ class MissionPlanner:
         return leg
 
     def _stage_effort(self, budget: float, targets: int, total: int, t0: float) -> tuple[int, float]:
-        """(kicks, deadline) of one stage's tour search: its share of the plan's time budget,
-        or, with ``search_nodes``, its share of ``effort_kicks`` (counts end the search, so the
-        same inputs give the same walk) under the whole plan's safety cap."""
+        """(kicks, deadline) of one stage's tour search: its share of the plan's kicks (counts end
+        the search, so the same inputs give the same walk) under the whole plan's safety cap, or
+        (anytime) its share of the plan's time budget."""
         share = targets / max(total, 1)
-        if self.search_nodes is None:
+        if anytime(self):
             return self.kicks, time.perf_counter() + max(self.min_stage_budget_s, budget * share)
-        return max(1, round(self.effort_kicks * share)), t0 + self.effort_cap_s
+        kicks = self.effort_kicks if self.search_nodes is not None else self.default_kicks
+        return max(1, round(kicks * share)), t0 + self.effort_cap_s
 
     def _stage_walk(self, G: csr_matrix, cur: int, targets: np.ndarray, bias: np.ndarray,
                     rng: np.random.Generator, deadline: float, kicks: int) -> list[int]:
