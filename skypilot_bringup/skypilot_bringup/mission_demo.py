@@ -43,7 +43,6 @@ from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
-from tqdm import tqdm
 
 from skypilot import run_dir
 from skypilot.domain import isolate
@@ -53,6 +52,7 @@ from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.perception.evaluation import unmapped_outcomes
 from skypilot.perception.picture import plot_detections
 from skypilot.perception.world import parse_cells, reachable_free, with_obstacles
+from skypilot.progress import progress as tqdm  # tqdm on a terminal, a line every few seconds in logs
 from skypilot.render import plot_mission, render_plan
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bringup.mission_recorder import MissionRecorder

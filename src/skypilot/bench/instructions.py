@@ -199,13 +199,12 @@ def summarise(recs: list[dict[str, Any]]) -> dict[str, Any]:
 def run_instruction_bench(cfg: InstructionBenchConfig, progress: bool = False,
                           log: Callable[[str], None] = print) -> dict[str, Any]:
     """Run every planner on every episode; returns the results document (``write_outputs``)."""
-    from tqdm import tqdm
+    from skypilot.progress import progress as progress_bar
 
     texts = instruction_set(cfg.seed, cfg.episodes, cfg.size[0], cfg.size[1])
     names = list(cfg.planners) + ([RH] if cfg.receding_horizon else [])
     groups = [(f, d) for f in cfg.families for d in cfg.densities]
-    bar = tqdm(total=len(groups) * cfg.episodes * len(names), desc="instructions", unit="plan",
-               disable=not progress, dynamic_ncols=True)
+    bar = progress_bar(total=len(groups) * cfg.episodes * len(names), desc="instructions", unit="plan", disable=not progress)
     records: dict[str, list[dict[str, Any]]] = {n: [] for n in names}
     for f, d in groups:
         for e, text in enumerate(texts):

@@ -312,14 +312,13 @@ def _makers(cfg: LLMBenchConfig, rows: list[str], trained: str | None, lora: str
 
 def _run_rows(cfg: LLMBenchConfig, rows: list[str], makers: dict[str, Any], progress: bool) -> dict[str, dict[str, dict[str, list[dict[str, Any]]]]]:
     """Every row's plans on every family x density's episode maps: family -> density -> row -> records."""
-    from tqdm import tqdm
-
     from skypilot.bench.table1 import episode_map
+    from skypilot.progress import progress as progress_bar
 
     cells = [(f, d) for f in cfg.families for d in cfg.densities]
     n_mcts = min(cfg.mcts_episodes, cfg.episodes)
     total = sum(cfg.episodes if r != "trained + MCTS" else n_mcts for r in rows) * len(cells)
-    bar = tqdm(total=total, desc="bench llm", unit="plan", disable=not progress, dynamic_ncols=True)
+    bar = progress_bar(total=total, desc="bench llm", unit="plan", disable=not progress)
     ref = _reference(cfg)
     records: dict[str, dict[str, dict[str, list[dict[str, Any]]]]] = {f: {d: {} for d in cfg.densities} for f in cfg.families}
     for f, d in cells:

@@ -241,7 +241,7 @@ def collect(cfg: CollectConfig, episodes: int, out: str | Path, workers: int = 1
             progress: bool = True, log: Callable[[str], None] = print, start_index: int = 0) -> dict[str, Any]:
     """Collect episodes ``start_index .. start_index + episodes - 1`` into ``out`` (resumes
     what is there); returns the summary."""
-    from tqdm import tqdm
+    from skypilot.progress import progress as progress_bar
 
     if episodes < 1:
         raise ValueError(f"--episodes must be at least 1, got {episodes}")
@@ -260,7 +260,7 @@ def collect(cfg: CollectConfig, episodes: int, out: str | Path, workers: int = 1
         log(f"resuming: {len(wanted) - len(todo)} of {len(wanted)} episodes already done")
     t0 = time.perf_counter()
     sw, rw, tw = _Writer(out / SAMPLES), _Writer(out / REJECTED), _Writer(out / TIMING)
-    bar = tqdm(total=len(wanted), initial=len(wanted) - len(todo), desc="collect", unit="ep", disable=not progress, dynamic_ncols=True)
+    bar = progress_bar(total=len(wanted), initial=len(wanted) - len(todo), desc="collect", unit="ep", disable=not progress)
     try:
         results = _ray_results(cfg, todo, ray_address, cache_dir) if ray_address else _pool_results(cfg, todo, workers, cache_dir)
         for r in results:

@@ -212,7 +212,8 @@ def _export(out: Path, model: Any, optimizer: Any, tokenizer: Any, cfg: TrainCon
 def train(cfg: TrainConfig, data: str | Path, out: str | Path, model_dir: str | Path | None = None,
           resume: bool = False, progress: bool = True, device: str | None = None) -> RunResult:
     import torch  # noqa: PLC0415
-    from tqdm import tqdm  # noqa: PLC0415
+
+    from skypilot.progress import progress as tqdm  # noqa: PLC0415 - tqdm on a terminal, a line every few seconds in logs
 
     cfg.check()
     env = init_distributed(device)
@@ -356,8 +357,7 @@ def _run_steps(run: _Run, prog: _Progress, log: TrainLog, t0: float, progress: b
     autocast = run.precision == "bf16" and not run.sharded
     cache: dict = {}
     window_t, window_tok = t0, 0
-    bar = tqdm(total=run.total, initial=prog.step, disable=not (progress and env.is_main), desc="train", unit="step",
-               dynamic_ncols=True)
+    bar = tqdm(total=run.total, initial=prog.step, disable=not (progress and env.is_main), desc="train", unit="step")
     base_state = {"total_steps": run.total, "global_batch": run.gb, "n_samples": len(run.encoded), "world": env.world,
                   "config": cfg.as_dict()}
     try:

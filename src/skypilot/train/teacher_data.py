@@ -105,7 +105,7 @@ def write_set(out: str | Path, samples: int, seed: int = 0, mix: Mix = Mix(), pr
     """Write samples ``0 .. samples - 1`` to ``out`` (JSONL; a state the planners refuse is left
     out). Resumable: complete lines already there (a killed run) are kept and the set continues
     after the last one's index, so no sample is lost or duplicated."""
-    from tqdm import tqdm  # noqa: PLC0415
+    from skypilot.progress import progress as tqdm  # noqa: PLC0415 - tqdm on a terminal, a line every few seconds in logs
 
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
