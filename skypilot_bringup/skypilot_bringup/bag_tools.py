@@ -8,21 +8,31 @@ does the same; these exist for machines with rclpy from PyPI, and for tests.
     bag_play BAG [--rate 2.0] [--topics /skypilot/scan /skypilot/attitude] [--remap /a:=/b]
     bag_record OUT --topics /skypilot/path_plan /skypilot/coverage_map [--duration 30]
     bag_record OUT --all [--map-yaml MAP] [--params node.yaml ...]   # what the launch file runs
+
+A recording survives its recorder being killed (``skypilot.bags.writer``: a chunk or commit
+every second, metadata.yaml kept current); each message keeps its publisher's sequence number
+(MCAP), and the publishers seen on each topic go into the metadata
+(``custom_data["skypilot.publishers"]``), so ``skypilot bag info`` can tell a second source
+of a topic from the bag alone. Ctrl-C (SIGINT) or SIGTERM ends a recording cleanly: exit 0
+and one line saying what was written.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import json
 import sys
 import time
 from collections.abc import Callable, Iterable
+from typing import Any
 
 import rclpy
+from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 from rclpy.qos import ReliabilityPolicy
-from skypilot.bags import BagMessage, BagWriter, read_bag
+from skypilot.bags import PUBLISHERS_KEY, BagMessage, BagWriter, read_bag
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 # Graph plumbing, never recorded by --all.
@@ -103,14 +113,32 @@ class BagPlayer:
 
 
 class BagRecorder:
-    """Subscribes to ``topics`` (their types given) and writes every message, as received."""
+    """Subscribes to ``topics`` (their types given) and writes every message, as received,
+    with its publisher's sequence number; ``note_publishers`` stores who publishes each."""
 
     def __init__(self, node: Node, writer: BagWriter, topics: dict[str, str]) -> None:
         self.node, self.writer, self.count = node, writer, 0
         self.topics: dict[str, str] = {}
         self.counts: dict[str, int] = {}  # topic -> messages written
+        self.publishers: dict[str, dict[str, str]] = {}  # topic -> endpoint gid -> node name, every one seen
         for topic, msgtype in topics.items():
             self.add(topic, msgtype)
+
+    def note_publishers(self) -> bool:
+        """Add the publishers now on the graph to each recorded topic's; when one is new, store
+        them all in the bag's metadata. True when one was new."""
+        new = False
+        for topic in self.topics:
+            seen = self.publishers.setdefault(topic, {})
+            for info in self.node.get_publishers_info_by_topic(topic):
+                gid = bytes(info.endpoint_gid).hex()
+                if gid not in seen and "_UNKNOWN_" not in info.node_name:  # named once discovery knows it
+                    seen[gid] = f"{info.node_namespace.rstrip('/')}/{info.node_name}"
+                    new = True
+        if new:
+            stored = {t: sorted(names.values()) for t, names in sorted(self.publishers.items()) if names}
+            self.writer.set_custom(PUBLISHERS_KEY, json.dumps(stored, sort_keys=True))
+        return new
 
     def add(self, topic: str, msgtype: str) -> None:
         """Record one more topic; its QoS: the graph's table, else what its publishers offer."""
@@ -135,8 +163,9 @@ class BagRecorder:
                     self.topics[topic] = types[0]
 
     def _callback(self, topic: str, msgtype: str):
-        def on_message(raw: bytes) -> None:
-            self.writer.write(topic, msgtype, self.node.get_clock().now().nanoseconds, raw)
+        def on_message(raw: bytes, info: Any) -> None:
+            sequence = int(info.get("publication_sequence_number", 0) or 0) if isinstance(info, dict) else 0
+            self.writer.write(topic, msgtype, self.node.get_clock().now().nanoseconds, raw, sequence)
             self.count += 1
             self.counts[topic] = self.counts.get(topic, 0) + 1
         return on_message
@@ -195,25 +224,44 @@ def record_main(argv: list[str] | None = None) -> int:
                 if not msgtype:
                     rclpy.spin_once(node, timeout_sec=0.1)
             if not msgtype:
-                raise ValueError(f"no publisher of {topic} found within 10 s: give its type as {topic}:pkg/msg/Type")
+                print(f"bag_record: error: no publisher of {topic} found within 10 s: give its type as "
+                      f"{topic}:pkg/msg/Type", file=sys.stderr)
+                return 2
             topics[topic] = msgtype
         with BagWriter(args.out, args.storage, config=config) as writer:
             recorder = BagRecorder(node, writer, topics)
-            end = time.monotonic() + args.duration if args.duration > 0 else float("inf")
-            next_discovery = 0.0
-            try:
-                while time.monotonic() < end:
-                    if args.all and time.monotonic() >= next_discovery:
-                        recorder.discover()
-                        next_discovery = time.monotonic() + 0.5
-                    rclpy.spin_once(node, timeout_sec=0.1)
-            except KeyboardInterrupt:
-                pass
-        print(f"bag_record: {recorder.count} messages on {len(topics)} topics to {args.out}")
+            how = _record(node, recorder, writer, args.duration, args.all)
+        print(f"bag_record: {how}: {recorder.count} messages on {len(recorder.topics)} topics written to "
+              f"{args.out} (closed, complete)")
+    except (KeyboardInterrupt, ExternalShutdownException):
+        print("bag_record: interrupted before recording began; nothing written", file=sys.stderr)
+        return 130
+    except ValueError as exc:  # a bag that exists, a bad storage name: one line
+        print(f"bag_record: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
+
+
+def _record(node: Node, recorder: BagRecorder, writer: BagWriter, duration_s: float, discover: bool) -> str:
+    """Spin until ``duration_s`` (0: until Ctrl-C / SIGTERM); returns how it ended. rclpy turns
+    SIGINT into a shut-down context (ExternalShutdownException), not a KeyboardInterrupt."""
+    end = time.monotonic() + duration_s if duration_s > 0 else float("inf")
+    next_look = 0.0
+    try:
+        while time.monotonic() < end:
+            if time.monotonic() >= next_look:
+                if discover:
+                    recorder.discover()
+                recorder.note_publishers()
+                next_look = time.monotonic() + 0.5
+            rclpy.spin_once(node, timeout_sec=0.1)
+            writer.flush_if_due()  # a quiet topic still reaches the disk within a second
+    except (KeyboardInterrupt, ExternalShutdownException):
+        return "interrupted"
+    return f"{duration_s:g} s recorded"
 
 
 def _recorded_config(map_yaml: str, param_files: list[str]) -> dict | None:

@@ -4,6 +4,10 @@ The topics are read from the nodes themselves (every topic one of them publishes
 to), so a node that gains an input is recorded without editing a list here. The map and every
 node's parameters go into the bag's metadata (``skypilot.bags.read_bag_config``): the bag says
 what produced it, and ``skypilot regress`` rebuilds the same nodes from it.
+
+The bag survives the mission being killed (``skypilot.bags.writer``): a timer flushes it at
+least every second and notes the publishers of each topic, so a second graph on the domain
+shows in the bag (``skypilot bag info``).
 """
 
 from __future__ import annotations
@@ -15,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from rclpy.node import Node
-from skypilot.bags import BagError, BagWriter, read_bag_config, slice_bag
+from skypilot.bags import BagError, BagWriter, read_bag_config, read_layout
 from skypilot.grid import GridMap
 
 from skypilot_bringup.bag_tools import BagRecorder
@@ -57,14 +61,24 @@ def map_config(grid: GridMap, map_yaml: str) -> dict[str, Any]:
 
 
 def _remove_previous(path: Path) -> None:
-    """The previous mission's bag is a demo output like mission.png: replaced. Anything else
-    at that path (someone's own bag, a file) is refused, never deleted."""
+    """The previous mission's bag is a demo output like mission.png: replaced. A recording
+    that was interrupted (its metadata still in progress: the mission was killed) is kept for
+    ``skypilot bag recover``, and anything else at that path (someone's own bag, a file) is
+    refused; neither is deleted."""
     if not path.exists():
         return
-    storage_only = path.is_dir() and all(f.suffix in (".mcap", ".db3") for f in path.iterdir())
-    if storage_only or (path / "metadata.yaml").is_file() and read_bag_config(path) is not None:
-        shutil.rmtree(path)  # ours, or what an interrupted recording left (no metadata yet)
-        return
+    if (path / "metadata.yaml").is_file():
+        try:
+            interrupted = read_layout(path).in_progress
+            ours = read_bag_config(path) is not None
+        except BagError:
+            interrupted, ours = False, False
+        if interrupted:
+            raise ValueError(f"{path} is an interrupted recording (its mission was killed): recover it with "
+                             f"`skypilot bag recover {path}` or move it; not overwritten")
+        if ours:
+            shutil.rmtree(path)
+            return
     raise ValueError(f"{path} exists and is not a mission recording; not overwritten")
 
 
@@ -77,25 +91,35 @@ class MissionRecorder:
         _remove_previous(self.path)
         self.topics = graph_topics(nodes)
         self.parameters = {n.get_name(): node_parameters(n) for n in nodes}  # now: nodes die before close()
-        self.node = Node("mission_recorder", **node_kwargs)
         if storage not in ("mcap", "sqlite3"):
             raise BagError(f"storage must be mcap or sqlite3, got {storage!r}")
-        # Callbacks write from the executor's threads, and a sqlite3 connection serves only the
-        # thread that opened it (it failed the whole mission): record MCAP, convert at close.
+        self.node = Node("mission_recorder", **node_kwargs)
+        # Callbacks write from the executor's threads, one at a time (the lock); the sqlite3
+        # writer's connection serves any thread for that.
         self.storage = storage
-        self._live = self.path if storage == "mcap" else self.path.with_name(f".{self.path.name}.recording")
-        if self._live != self.path and self._live.exists():
-            shutil.rmtree(self._live)  # what an interrupted recording left
-        self._writer = BagWriter(self._live, "mcap")
+        self._writer = BagWriter(self.path, storage)
         self._writer.__enter__()
         self._lock = threading.Lock()  # the executor may run the recorder beside close()
         self._closed = False
         self.recorder = BagRecorder(self.node, self, self.topics)  # type: ignore[arg-type] - write() is all it uses
+        self._timer = self.node.create_timer(0.5, self._tick)
 
-    def write(self, topic: str, msgtype: str, timestamp_ns: int, raw: bytes) -> None:
+    def _tick(self) -> None:
+        """Flush a quiet recording and note the publishers of each topic."""
+        self.recorder.note_publishers()
+        with self._lock:
+            if not self._closed:
+                self._writer.flush_if_due()
+
+    def write(self, topic: str, msgtype: str, timestamp_ns: int, raw: bytes, sequence: int = 0) -> None:
         with self._lock:
             if not self._closed:  # a callback in flight after close() is dropped
-                self._writer.write(topic, msgtype, timestamp_ns, raw)
+                self._writer.write(topic, msgtype, timestamp_ns, raw, sequence)
+
+    def set_custom(self, key: str, value: str) -> None:
+        with self._lock:
+            if not self._closed:
+                self._writer.set_custom(key, value)
 
     def close(self, grid: GridMap, map_yaml: str, mission: dict[str, Any]) -> int:
         """Store the configuration and close the bag; returns the messages written."""
@@ -105,9 +129,6 @@ class MissionRecorder:
         with self._lock:
             if not self._closed:
                 self._writer.set_config(config)
-                self._writer.__exit__(None, None, None)
+                self._writer.close()
                 self._closed = True
-        if self._live != self.path:
-            slice_bag(self._live, self.path, storage=self.storage)
-            shutil.rmtree(self._live)
         return self.recorder.count
