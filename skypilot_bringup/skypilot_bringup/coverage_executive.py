@@ -52,7 +52,7 @@ from skypilot.executive import (
 )
 from skypilot_common import parameters as P
 from skypilot_common.names import node_kwargs
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_common.runner import run_node
 from skypilot_msgs.action import CoverageSearch
@@ -64,6 +64,10 @@ from std_srvs.srv import Trigger
 
 # the coverage map as published (latched), with a reader queue: each cell entry's map counts
 COVERAGE_QOS = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+# Goal and cancel requests: every one kept (the services' default keeps the last 10, so of 50
+# goals sent at once 39 were dropped unanswered and their clients waited forever)
+GOAL_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
 _DEFAULTS = ExecutiveConfig()
 PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("bridge", "mavlink_bridge", "the bridge node whose takeoff / start / hold / land / rtl "
@@ -126,7 +130,8 @@ class CoverageExecutiveNode(Node):
                                                 f"{v['planner_node']}/set_parameters_atomically", callback_group=calls)
         self._server = ActionServer(self, CoverageSearch, "coverage_search", execute_callback=self._execute,
                                     goal_callback=self._on_goal, cancel_callback=self._on_cancel,
-                                    callback_group=ReentrantCallbackGroup())
+                                    callback_group=ReentrantCallbackGroup(), goal_service_qos_profile=GOAL_QOS,
+                                    cancel_service_qos_profile=GOAL_QOS, result_service_qos_profile=GOAL_QOS)
         self.get_logger().info(f"serving {self.resolve_topic_name('coverage_search')} (bridge "
                                f"{self.resolve_topic_name(bridge)}, planner {self.resolve_topic_name(v['planner_node'])})")
 
