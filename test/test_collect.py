@@ -121,7 +121,7 @@ def test_ray_gives_the_same_bytes_as_the_pool(tmp_path):
 
 def test_cli_errors_are_one_line_and_exit_2(tmp_path, capsys):
     assert cli.main(["collect", "--episodes", "0", "--out", str(tmp_path / "a"), "--no-progress"]) == 2
-    assert "--episodes must be at least 1" in capsys.readouterr().err
+    assert "--episodes must be an integer in [1, 10000000], got 0" in capsys.readouterr().err
     assert cli.main(["collect", "--episodes", "1", "--out", str(tmp_path / "b"), "--rollouts", "1", "--no-progress"]) == 0
     assert "samples 1" in capsys.readouterr().out
     # resuming into a directory made with other settings would mix two collections

@@ -32,7 +32,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _collect(args: argparse.Namespace) -> int:
-    from skypilot.data.collect import CollectConfig, collect, print_summary
+    from skypilot.data.collect import (
+        MAX_EPISODES,
+        MAX_INDEX,
+        MAX_SEED,
+        MAX_WORKERS,
+        CollectConfig,
+        collect,
+        print_summary,
+    )
+    from skypilot.validation import check_int
+
+    # every number first, each against its range (20-digit counts used to overflow deep inside)
+    check_int("--episodes", args.episodes, 1, MAX_EPISODES)
+    check_int("--start", args.start, 0, MAX_INDEX)
+    check_int("--workers", args.workers, 1, MAX_WORKERS)
+    if args.seed is not None:
+        check_int("--seed", args.seed, 0, MAX_SEED)
+    if args.rollouts is not None:
+        check_int("--rollouts", args.rollouts, 1, 100_000)
 
     over: dict = {"seed": args.seed}
     if args.backend:
@@ -45,13 +63,9 @@ def _collect(args: argparse.Namespace) -> int:
         opts["base_url"] = args.base_url
     cfg.backend_options = opts
     if args.rollouts is not None:
-        if args.rollouts < 1:
-            raise ValueError(f"--rollouts must be at least 1, got {args.rollouts}")
         cfg.mcts = {**cfg.mcts, "rollouts": args.rollouts}
     if args.no_cache:
         cfg.cache = False
-    if args.start < 0:
-        raise ValueError(f"--start must be >= 0, got {args.start}")
     s = collect(cfg, args.episodes, args.out, workers=args.workers, ray_address=args.ray, progress=not args.no_progress,
                 log=lambda m: print(m, file=sys.stderr), start_index=args.start)
     if args.json:

@@ -13,8 +13,14 @@ Output directory:
   where the search beat its best A1 proposal, calls and tokens per episode, rate.
 
 Resumable: one writer (this process) appends a line per finished episode and flushes it; a
-restart truncates a torn last line, skips every episode id already written and runs the rest,
-so a kill loses at most the episodes in flight and duplicates none. Workers: a process pool
+restart checks every line (:mod:`skypilot.data.records`), skips every episode id already
+written and runs the rest, so a kill loses at most the episodes in flight and duplicates none.
+A last line cut short by the kill is dropped (the file is replaced by a copy without it, never
+edited in place) and that episode redone; any other bad line (not UTF-8, not JSON, a foreign
+record, a NaN metric, a second line for an id) stops the run before anything is written, with
+the bad lines by number and a repaired copy beside the file. Model backends are checked before
+the first episode (a server that is not there fails at once) and every failed call is reported
+as it happens; ``max_failed_calls_in_a_row`` failures in a row stop the run. Workers: a process pool
 (``workers``), or Ray (``ray_address``; ``"local"`` starts Ray here) running the same function,
 so both give the same samples for the same seed.
 """
@@ -27,14 +33,15 @@ import statistics
 import sys
 import time
 from collections import Counter
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from skypilot.data.episodes import ALL_KINDS, Episode, EpisodeConfig, make_episode
+from skypilot.data.records import Scan, check_rejected, check_sample, scan
+from skypilot.llm.backend import ChatMessage, Completion, GenerationParams, LLMError, PlanningContext
+from skypilot.validation import ValidationError, check_int, check_number
 
 REPO = Path(__file__).resolve().parents[3]
 DEFAULT_CONFIG = REPO / "config" / "collect.yaml"
@@ -43,6 +50,23 @@ REJECTED = "rejected.jsonl"
 TIMING = "timing.jsonl"
 SUMMARY = "summary.json"
 FORMAT_VERSION = 1
+MAX_EPISODES = 10_000_000  # the paper's set is 23,000
+MAX_INDEX = 10**9
+MAX_WORKERS = 256
+MAX_SEED = 2**31 - 1
+REPORT_EVERY_S = 5.0  # failed-call lines after the first, per process
+_KEYS = ("seed", "size", "families", "densities", "plain_share", "mid_mission_share", "mid_mission_flown",
+         "mcts_config", "mcts", "backend", "backend_options", "cache", "max_failed_calls_in_a_row")
+
+
+class CollectError(ValueError):
+    """Input the collector refuses (a setting, a damaged output file, an unreachable server);
+    the message is one line that names the file or setting."""
+
+
+class CollectAborted(RuntimeError):
+    """Too many model calls in a row failed. Not an LLMError, so the search does not take it
+    for one failed call: it ends the episode and the run."""
 
 
 @dataclass
@@ -53,31 +77,34 @@ class CollectConfig:
     backend: str = "proposer"
     backend_options: dict[str, Any] = field(default_factory=dict)
     cache: bool = True
+    max_failed_calls_in_a_row: int = 8  # 0: never stop; not part of the collection's identity
 
     @classmethod
     def load(cls, path: str | Path | None = None, **overrides: Any) -> CollectConfig:
+        """The YAML at ``path`` (default config/collect.yaml), every field checked
+        (CollectError naming the file and the field), then ``overrides`` (None ignored)."""
         p = Path(path) if path else DEFAULT_CONFIG
-        doc: dict[str, Any] = {}
-        if path or p.exists():
-            if not p.exists():
-                raise FileNotFoundError(f"collect config not found: {p}")
-            doc = yaml.safe_load(p.read_text()) or {}
-        ep = EpisodeConfig(
-            seed=int(doc.get("seed", 0)),
-            size=tuple(int(v) for v in doc.get("size", (10, 10))),  # type: ignore[arg-type]
-            families=tuple(doc.get("families", ("blocks", "scattered"))),
-            densities=tuple(doc.get("densities", ("sparse", "medium", "dense"))),
-            plain_share=float(doc.get("plain_share", 0.2)),
-            mid_mission_share=float(doc.get("mid_mission_share", 0.5)),
-            mid_mission_flown=tuple(float(v) for v in doc.get("mid_mission_flown", (0.1, 0.7))),  # type: ignore[arg-type]
-        )
-        mc = doc.get("mcts_config")
-        if mc and not Path(mc).is_absolute():
-            mc = str(REPO / mc)
+        doc = _read_yaml(p) if path or p.exists() else {}
+        where = str(p)
+        try:
+            ep = _episode_config(doc)
+            mc = doc.get("mcts_config")
+            if mc is not None and not isinstance(mc, str):
+                raise ValidationError(f"mcts_config must be a file name, got {mc!r}")
+            if mc and not Path(mc).is_absolute():
+                mc = str(REPO / mc)
+            for key in ("mcts", "backend_options"):
+                if not isinstance(doc.get(key) or {}, dict):
+                    raise ValidationError(f"{key} must be a mapping, got {doc[key]!r}")
+            if not isinstance(doc.get("backend", "proposer"), str) or not isinstance(doc.get("cache", True), bool):
+                raise ValidationError("backend must be a name and cache true or false")
+            limit = check_int("max_failed_calls_in_a_row", doc.get("max_failed_calls_in_a_row", 8), 0, 10**6)
+        except ValidationError as exc:
+            raise CollectError(f"{where}: {exc}") from None
         cfg = cls(ep, mc, dict(doc.get("mcts") or {}), str(doc.get("backend", "proposer")),
-                  dict(doc.get("backend_options") or {}), bool(doc.get("cache", True)))
+                  dict(doc.get("backend_options") or {}), bool(doc.get("cache", True)), limit)
         if overrides.get("seed") is not None:
-            cfg.episodes = replace(cfg.episodes, seed=int(overrides.pop("seed")))
+            cfg.episodes = replace(cfg.episodes, seed=check_int("--seed", overrides["seed"], 0, MAX_SEED))
         overrides.pop("seed", None)
         for k, v in overrides.items():
             if v is not None:
@@ -86,6 +113,60 @@ class CollectConfig:
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
+
+
+def _read_yaml(p: Path) -> dict[str, Any]:
+    import yaml
+
+    if not p.is_file():
+        raise CollectError(f"collect config not found: {p}" if not p.exists() else f"collect config {p} is not a file")
+    try:
+        doc = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or type(exc).__name__
+        raise CollectError(f"{p}: not valid YAML{at} ({problem})") from None
+    except UnicodeDecodeError:
+        raise CollectError(f"{p}: not a UTF-8 text file") from None
+    doc = doc or {}
+    if not isinstance(doc, dict):
+        raise CollectError(f"{p}: expected a mapping of collect settings, got a {type(doc).__name__}")
+    unknown = sorted(str(k) for k in doc if k not in _KEYS)
+    if unknown:
+        raise CollectError(f"{p}: unknown collect setting {unknown[0]!r} (known: {', '.join(_KEYS)})")
+    return doc
+
+
+def _names(doc: dict[str, Any], key: str, default: tuple[str, ...], known: tuple[str, ...]) -> tuple[str, ...]:
+    value = doc.get(key, default)
+    if not isinstance(value, (list, tuple)) or not value or not all(isinstance(v, str) and v in known for v in value):
+        raise ValidationError(f"{key} must be a non-empty list of {', '.join(known)}; got {value!r}")
+    return tuple(value)
+
+
+def _episode_config(doc: dict[str, Any]) -> EpisodeConfig:
+    from skypilot.grid import DENSITIES, FAMILIES
+    from skypilot.validation import check_map_size
+
+    size = doc.get("size", (10, 10))
+    if not isinstance(size, (list, tuple)) or len(size) != 2:
+        raise ValidationError(f"size must be [width, height], got {size!r}")
+    w, h = check_map_size(size[0], size[1], what="size")
+    if w * h < 4:
+        raise ValidationError(f"size must have at least 4 cells, got {w} x {h}")
+    flown = doc.get("mid_mission_flown", (0.1, 0.7))
+    if not isinstance(flown, (list, tuple)) or len(flown) != 2:
+        raise ValidationError(f"mid_mission_flown must be [low, high], got {flown!r}")
+    lo = check_number("mid_mission_flown low", flown[0], 0.0, 1.0)
+    hi = check_number("mid_mission_flown high", flown[1], lo, 1.0)
+    return EpisodeConfig(
+        seed=check_int("seed", doc.get("seed", 0), 0, MAX_SEED), size=(w, h),
+        families=_names(doc, "families", ("blocks", "scattered"), FAMILIES),
+        densities=_names(doc, "densities", ("sparse", "medium", "dense"), tuple(DENSITIES)),
+        plain_share=check_number("plain_share", doc.get("plain_share", 0.2), 0.0, 1.0),
+        mid_mission_share=check_number("mid_mission_share", doc.get("mid_mission_share", 0.5), 0.0, 1.0),
+        mid_mission_flown=(lo, hi))
 
 
 # --- one episode (runs in a worker) ------------------------------------------------------------
@@ -100,12 +181,49 @@ def _engine(cfg: CollectConfig, cache_dir: str | None):
     if eng is None:
         mcfg = MCTSConfig.load(cfg.mcts_config, **cfg.mcts)
         backend = default_backend(cfg.backend, mcfg, **cfg.backend_options)
-        if cache_dir and cfg.backend != "proposer":
-            from skypilot.llm.backend import CachedBackend
+        if cfg.backend != "proposer":
+            if cache_dir:
+                from skypilot.llm.backend import CachedBackend
 
-            backend = CachedBackend(backend, cache_dir)
+                backend = CachedBackend(backend, cache_dir)
+            backend = CallWatch(backend, cfg.max_failed_calls_in_a_row)
         eng = _ENGINES[key] = MCTS(mcfg, backend)
     return eng
+
+
+class CallWatch:
+    """A backend seen from the collector: counts its calls and failures in this process, says
+    so on stderr as they happen (the first failure, then a count at most every REPORT_EVERY_S),
+    and raises CollectAborted after ``limit`` failures in a row (0: never)."""
+
+    def __init__(self, inner: Any, limit: int, report: Callable[[str], None] | None = None):
+        self.inner, self.limit = inner, int(limit)
+        self.name, self.model = inner.name, inner.model
+        self.report = report or (lambda m: print(m, file=sys.stderr, flush=True))
+        self.calls = self.failed = self.in_row = 0
+        self.first = ""
+        self._reported = -float("inf")
+
+    def chat(self, messages: list[ChatMessage], params: GenerationParams = GenerationParams(),
+             context: PlanningContext | None = None) -> Completion:
+        self.calls += 1
+        try:
+            out = self.inner.chat(messages, params, context)
+        except LLMError as exc:
+            self.failed += 1
+            self.in_row += 1
+            self.first = self.first or str(exc)
+            now = time.monotonic()
+            if self.failed == 1 or now - self._reported >= REPORT_EVERY_S:
+                self._reported = now
+                self.report(f"collect: model call failed ({self.failed} of {self.calls} failed so far, "
+                            f"process {os.getpid()}): {exc}")
+            if self.limit and self.in_row >= self.limit:
+                raise CollectAborted(f"{self.in_row} model calls in a row failed (first: {self.first}; "
+                                     f"last: {exc})") from None
+            raise
+        self.in_row = 0
+        return out
 
 
 def run_episode(cfg: CollectConfig, index: int, cache_dir: str | None = None) -> dict[str, Any]:
@@ -142,6 +260,8 @@ def run_episode(cfg: CollectConfig, index: int, cache_dir: str | None = None) ->
         out["line"] = json.dumps(sample, ensure_ascii=False, sort_keys=False)
     out["seconds"] = time.perf_counter() - t0
     out["pid"] = os.getpid()
+    out["failed_calls"] = res.stats.errors
+    out["first_error"] = getattr(eng.backend, "first", "")
     return out
 
 
@@ -150,24 +270,39 @@ def _avoid(ep: Episode) -> frozenset:
 
 
 # --- resume -------------------------------------------------------------------------------------
-def _read_done(path: Path) -> dict[str, str]:
-    """Episode id -> line of a JSONL file; a torn last line (killed mid-write) is cut off."""
-    done: dict[str, str] = {}
-    if not path.exists():
-        return done
-    raw = path.read_bytes()
-    good = raw.rfind(b"\n") + 1
-    if good < len(raw):
-        with path.open("r+b") as f:
-            f.truncate(good)
-    for line in raw[:good].decode("utf-8").splitlines():
-        if not line.strip():
-            continue
-        try:
-            done.setdefault(json.loads(line)["id"], line)
-        except (ValueError, KeyError, TypeError):
-            continue  # a foreign or broken line: that episode is redone
-    return done
+def _write_lines(path: Path, lines: Iterable[str]) -> None:
+    """``path`` replaced by ``lines`` (a new file renamed over it: never edited in place)."""
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("w", encoding="utf-8") as f:
+        for line in lines:
+            f.write(line + "\n")
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def _checks(seed: int) -> dict[str, Callable[[Any], str | None]]:
+    return {SAMPLES: lambda d: check_sample(d, seed), REJECTED: lambda d: check_rejected(d, seed)}
+
+
+def _read_done(path: Path, check: Callable[[Any], str | None], log: Callable[[str], None]) -> dict[str, str]:
+    """Episode id -> line of one of the collection's files, every line checked. Bad lines:
+    CollectError naming them, the file left as it is and a repaired copy written beside it. A
+    last line cut short (a kill mid-write): the file is replaced by its good lines, said in
+    ``log``."""
+    found: Scan = scan(path, check)
+    if found.bad:
+        repaired = path.with_name(path.stem + ".repaired.jsonl")
+        _write_lines(repaired, found.lines.values())
+        raise CollectError(
+            f"{path}: {len(found.bad)} line(s) are not records of this collection: {found.describe_bad()}; "
+            f"the file is left as it is; {repaired.name} beside it holds its {len(found.lines)} good line(s): "
+            f"check it and move it over {path.name} to resume")
+    if found.torn is not None:
+        _write_lines(path, found.lines.values())
+        log(f"{path}: line {found.torn.number} was {found.torn.why} (an interrupted write): dropped, "
+            f"that episode is redone")
+    return found.lines
 
 
 class _Writer:
@@ -199,13 +334,17 @@ def _pool_results(cfg: CollectConfig, todo: list[int], workers: int, cache_dir: 
             pending.add(pool.submit(run_episode, cfg, i, cache_dir))
             if len(pending) >= 4 * workers:
                 break
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in done:
-                yield fut.result()
-                nxt = next(it, None)
-                if nxt is not None:
-                    pending.add(pool.submit(run_episode, cfg, nxt, cache_dir))
+        try:
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    yield fut.result()
+                    nxt = next(it, None)
+                    if nxt is not None:
+                        pending.add(pool.submit(run_episode, cfg, nxt, cache_dir))
+        except BaseException:  # a stopped run (CollectAborted, Ctrl-C): queued episodes are not started
+            pool.shutdown(wait=True, cancel_futures=True)
+            raise
 
 
 def _ray_results(cfg: CollectConfig, todo: list[int], address: str, cache_dir: str | None) -> Iterator[dict[str, Any]]:
@@ -243,47 +382,94 @@ def collect(cfg: CollectConfig, episodes: int, out: str | Path, workers: int = 1
     what is there); returns the summary."""
     from skypilot.progress import progress as progress_bar
 
-    if episodes < 1:
-        raise ValueError(f"--episodes must be at least 1, got {episodes}")
-    if workers < 1:
-        raise ValueError(f"--workers must be at least 1, got {workers}")
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    check_int("--episodes", episodes, 1, MAX_EPISODES)
+    check_int("--start", start_index, 0, MAX_INDEX)
+    check_int("--workers", workers, 1, MAX_WORKERS)
+    out = _out_dir(out)
     cache_dir = str(out / "cache") if cfg.cache and cfg.backend != "proposer" else None
+    checks = _checks(cfg.episodes.seed)
     _check_run(out, cfg, start_index)
-    samples, rejected = _read_done(out / SAMPLES), _read_done(out / REJECTED)
+    samples, rejected = (_read_done(out / name, checks[name], log) for name in (SAMPLES, REJECTED))
+    _preflight(cfg)
     from skypilot.data.episodes import episode_id
 
-    wanted = list(range(start_index, start_index + episodes))
+    wanted = range(start_index, start_index + episodes)
     todo = [i for i in wanted if episode_id(cfg.episodes.seed, i) not in samples and episode_id(cfg.episodes.seed, i) not in rejected]
     if len(todo) < len(wanted):
         log(f"resuming: {len(wanted) - len(todo)} of {len(wanted)} episodes already done")
     t0 = time.perf_counter()
+    failed, first_error = 0, ""
     sw, rw, tw = _Writer(out / SAMPLES), _Writer(out / REJECTED), _Writer(out / TIMING)
     bar = progress_bar(total=len(wanted), initial=len(wanted) - len(todo), desc="collect", unit="ep", disable=not progress)
     try:
         results = _ray_results(cfg, todo, ray_address, cache_dir) if ray_address else _pool_results(cfg, todo, workers, cache_dir)
         for r in results:
-            if r["line"] is not None:
-                sw.write(r["line"])
-                samples[r["id"]] = r["line"]
-            else:
-                line = json.dumps(r["rejected"])
-                rw.write(line)
-                rejected[r["id"]] = line
+            _write_result(r, cfg.episodes.seed, sw, rw, samples, rejected)
             tw.write(json.dumps({"id": r["id"], "index": r["index"], "seconds": round(r["seconds"], 6), "pid": r["pid"], "t": round(time.perf_counter() - t0, 3)}))
+            failed += r["failed_calls"]
+            first_error = first_error or r["first_error"]
             bar.update(1)
+    except CollectAborted as exc:
+        raise CollectError(f"collect stopped: {exc}; the {len(samples)} sample(s) so far are kept in {out}: "
+                           f"rerun the same command to resume") from None
     finally:
         bar.close()
         sw.close()
         rw.close()
         tw.close()
     elapsed = time.perf_counter() - t0
-    _sort_file(out / SAMPLES)
-    _sort_file(out / REJECTED)
-    summary = summarize(out, elapsed=elapsed, new_episodes=len(todo), workers=workers, ray=ray_address)
+    if failed:
+        log(f"collect: {failed} model call(s) failed in this run (first: {first_error})")
+    _sort_file(out / SAMPLES, checks[SAMPLES])
+    _sort_file(out / REJECTED, checks[REJECTED])
+    summary = summarize(out, elapsed=elapsed, seed=cfg.episodes.seed, new_episodes=len(todo), workers=workers,
+                        ray=ray_address, failed_calls=failed)
     (out / SUMMARY).write_text(json.dumps(summary, indent=1) + "\n")
     return summary
+
+
+def _out_dir(out: str | Path) -> Path:
+    path = Path(out)
+    if path.exists() and not path.is_dir():
+        raise CollectError(f"--out {path} is a file, not a directory: name a directory (it is made if missing)")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise CollectError(f"--out {path}: cannot make the directory ({exc.strerror or exc})") from None
+    return path
+
+
+def _preflight(cfg: CollectConfig) -> None:
+    """A model server that is not there fails the run before its first episode, in one line."""
+    if cfg.backend != "openai":
+        return
+    from skypilot.llm import make_backend
+    from skypilot.llm.openai_backend import PREFLIGHT_S
+
+    try:
+        backend: Any = make_backend("openai", **cfg.backend_options)
+        backend.preflight(min(PREFLIGHT_S, float(backend.timeout_s)))
+    except LLMError as exc:
+        raise CollectError(f"the model server is not usable: {exc}") from None
+    finally:
+        if "backend" in locals():
+            backend.close()
+
+
+def _write_result(r: dict[str, Any], seed: int, sw: _Writer, rw: _Writer, samples: dict[str, str],
+                  rejected: dict[str, str]) -> None:
+    """One finished episode into samples or rejected; a sample that would not pass the resume
+    check (a NaN metric) goes to rejected with the reason, so the file stays readable."""
+    line = r["line"]
+    why = check_sample(json.loads(line), seed) if line is not None else None
+    if line is not None and why is None:
+        sw.write(line)
+        samples[r["id"]] = line
+        return
+    rec = r["rejected"] or {"id": r["id"], "seed": json.loads(line)["seed"], "why": f"invalid sample: {why}"}
+    text = json.dumps(rec)
+    rw.write(text)
+    rejected[r["id"]] = text
 
 
 def _check_run(out: Path, cfg: CollectConfig, start_index: int) -> None:
@@ -294,33 +480,37 @@ def _check_run(out: Path, cfg: CollectConfig, start_index: int) -> None:
     p = out / "collect_config.json"
     mc = Path(cfg.mcts_config) if cfg.mcts_config else None
     mcts_sha = hashlib.sha256(mc.read_bytes()).hexdigest() if mc is not None and mc.is_file() else None
-    doc = {"config": cfg.to_dict(), "mcts_config_sha256": mcts_sha, "format": FORMAT_VERSION}
+    identity = cfg.to_dict()
+    identity.pop("max_failed_calls_in_a_row")  # how long to try, not what is collected
+    doc = {"config": identity, "mcts_config_sha256": mcts_sha, "format": FORMAT_VERSION}
     text = json.dumps(doc, sort_keys=True, default=str)
     if p.exists():
         if p.read_text().strip() != text:
-            raise ValueError(f"{out} holds a collection with another config ({p}); use a new --out or the same settings")
+            raise CollectError(f"{out} holds a collection with another config ({p}); use a new --out or the same settings")
     else:
         p.write_text(text + "\n")
 
 
-def _sort_file(path: Path) -> None:
-    """Rewrite a JSONL file in episode order without duplicates (atomic replace)."""
+def _sort_file(path: Path, check: Callable[[Any], str | None]) -> None:
+    """Rewrite one of the collection's files in episode order (a new file renamed over it);
+    left as it is if a line is bad (nothing written by this run is)."""
     if not path.exists():
         return
-    lines = _read_done(path)
-    tmp = path.with_suffix(".tmp")
-    with tmp.open("w", encoding="utf-8") as f:
-        for _, line in sorted(lines.items()):
-            f.write(line + "\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    found = scan(path, check)
+    if not found.bad and found.torn is None:
+        _write_lines(path, (line for _, line in sorted(found.lines.items())))
 
 
-def summarize(out: str | Path, elapsed: float | None = None, **extra: Any) -> dict[str, Any]:
+def summarize(out: str | Path, elapsed: float | None = None, seed: int | None = None, **extra: Any) -> dict[str, Any]:
+    """Counts and means over the good lines of ``out``'s files (of collection ``seed``; None:
+    the seed in ``collect_config.json``); lines that are not records are counted, not read."""
     out = Path(out)
-    recs = [json.loads(v) for v in _read_done(out / SAMPLES).values()]
-    n_rej = len(_read_done(out / REJECTED))
+    if seed is None:
+        seed = _seed_of(out)
+    checks = _checks(seed)
+    found, found_rej = scan(out / SAMPLES, checks[SAMPLES]), scan(out / REJECTED, checks[REJECTED])
+    recs = [json.loads(v) for v in found.lines.values()]
+    n_rej = len(found_rej.lines)
     fam: Counter[str] = Counter()
     den: Counter[str] = Counter()
     act: Counter[str] = Counter()
@@ -359,8 +549,18 @@ def summarize(out: str | Path, elapsed: float | None = None, **extra: Any) -> di
         s["episodes_per_s"] = new / elapsed if elapsed > 0 and new else None
         if s["episodes_per_s"]:
             s["projected_23000_s"] = 23000 / s["episodes_per_s"]
+    bad = len(found.bad) + len(found_rej.bad)
+    if bad:
+        s["unreadable_lines"] = bad
     s.update({k: v for k, v in extra.items() if k != "new_episodes"})
     return s
+
+
+def _seed_of(out: Path) -> int:
+    try:
+        return int(json.loads((out / "collect_config.json").read_text())["config"]["episodes"]["seed"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return 0
 
 
 def print_summary(s: dict[str, Any], file=None) -> None:
