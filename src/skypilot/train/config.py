@@ -83,29 +83,55 @@ class TrainConfig:
         return d
 
     def check(self) -> None:
-        """Refuse settings that cannot train (ValueError with the field and value)."""
-        if not (self.lr > 0):
-            raise ValueError(f"lr must be > 0, got {self.lr}")
-        if not (0.0 <= self.warmup_ratio < 1.0):
-            raise ValueError(f"warmup_ratio must be in [0, 1), got {self.warmup_ratio}")
+        """Refuse settings that cannot train (ValueError naming the field, the range and the
+        value): every number finite and in range, before any model or data is touched. Values
+        are stored as checked (a YAML ``1e-5`` string becomes a float)."""
+        from skypilot.validation import check_int, check_number  # noqa: PLC0415
+
+        self.lr = check_number("lr", self.lr, 0.0, 1.0, lo_open=True)
+        self.weight_decay = check_number("weight_decay", self.weight_decay, 0.0, 10.0)
+        if not isinstance(self.betas, (list, tuple)) or len(self.betas) != 2:
+            raise ValueError(f"betas must be two numbers, got {self.betas!r}")
+        self.betas = (check_number("betas[0]", self.betas[0], 0.0, 1.0, hi_open=True),
+                      check_number("betas[1]", self.betas[1], 0.0, 1.0, hi_open=True))
+        self.adam_eps = check_number("adam_eps", self.adam_eps, 0.0, 1.0, lo_open=True)
+        self.warmup_ratio = check_number("warmup_ratio", self.warmup_ratio, 0.0, 1.0, hi_open=True)
+        self.min_lr_ratio = check_number("min_lr_ratio", self.min_lr_ratio, 0.0, 1.0)
+        self.max_grad_norm = check_number("max_grad_norm", self.max_grad_norm, 0.0, 1e6, lo_open=True)
+        self.micro_batch = check_int("micro_batch", self.micro_batch, 1, 4096)
+        self.grad_accum = check_int("grad_accum", self.grad_accum, 1, 65536)
+        if self.max_steps is not None:
+            self.max_steps = check_int("max_steps", self.max_steps, 1, 10**9)
+        self.epochs = check_number("epochs", self.epochs, 0.0, 10_000.0, lo_open=True)
+        self.memory_headroom = check_number("memory_headroom", self.memory_headroom, 0.0, 1.0, lo_open=True)
+        if self.device_memory_gb is not None:
+            self.device_memory_gb = check_number("device_memory_gb", self.device_memory_gb, 0.0, 1e5, lo_open=True)
+        if self.max_seq_len is not None:
+            self.max_seq_len = check_int("max_seq_len", self.max_seq_len, 1, 10**7)
+        self.curriculum = check_number("curriculum", self.curriculum, 0.0, 1.0, hi_open=True)
+        self.seed = check_int("seed", self.seed, 0, 2**32 - 1)
+        self.save_every = check_int("save_every", self.save_every, 1, 10**9)
+        self.log_every = check_int("log_every", self.log_every, 1, 10**9)
+        lora = self.lora_settings
+        lora.r = check_int("lora_settings.r", lora.r, 1, 4096)
+        lora.alpha = check_int("lora_settings.alpha", lora.alpha, 1, 10**6)
+        lora.dropout = check_number("lora_settings.dropout", lora.dropout, 0.0, 1.0, hi_open=True)
+        for name in ("gradient_checkpointing", "group_by_length", "lora"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"{name} must be true or false, got {getattr(self, name)!r}")
+        self._check_choices()
+
+    def _check_choices(self) -> None:
         if self.scheduler not in ("cosine", "linear", "constant"):
             raise ValueError(f"scheduler must be cosine, linear or constant, got {self.scheduler!r}")
-        if self.micro_batch < 1 or self.grad_accum < 1:
-            raise ValueError(f"micro_batch and grad_accum must be >= 1, got {self.micro_batch}, {self.grad_accum}")
-        if self.max_steps is not None and self.max_steps < 1:
-            raise ValueError(f"max_steps must be >= 1, got {self.max_steps}")
-        if self.max_steps is None and not (self.epochs > 0):
-            raise ValueError(f"epochs must be > 0, got {self.epochs}")
         if self.precision not in ("auto", "bf16", "fp32"):
             raise ValueError(f"precision must be auto, bf16 or fp32, got {self.precision!r}")
         if self.shard not in ("auto", "fsdp", "none"):
             raise ValueError(f"shard must be auto, fsdp or none, got {self.shard!r}")
-        if not (0.0 <= self.curriculum < 1.0):
-            raise ValueError(f"curriculum must be in [0, 1), got {self.curriculum}")
         if self.answer_format not in ("moves", "ego", "ego-diag"):
             raise ValueError(f"answer_format must be moves, ego or ego-diag, got {self.answer_format!r}")
-        if self.save_every < 1 or self.log_every < 1:
-            raise ValueError("save_every and log_every must be >= 1")
+        if self.model_shape is not None and not isinstance(self.model_shape, dict):
+            raise ValueError(f"model_shape must be a mapping of Qwen3Config fields, got {self.model_shape!r}")
 
 
 def _apply(cfg: TrainConfig, doc: dict[str, Any], source: str) -> TrainConfig:
@@ -114,13 +140,15 @@ def _apply(cfg: TrainConfig, doc: dict[str, Any], source: str) -> TrainConfig:
         if key not in names:
             raise ValueError(f"{source}: unknown training setting {key!r}")
         if key == "lora_settings":
+            if not isinstance(value or {}, dict) or set(value or {}) - {f.name for f in fields(LoraSettings)}:
+                raise ValueError(f"{source}: lora_settings must be a mapping of r, alpha, dropout, target_modules")
             lora = LoraSettings(**{**asdict(cfg.lora_settings), **(value or {})})
             lora.target_modules = tuple(lora.target_modules)
             if lora.layers_to_transform is not None:
                 lora.layers_to_transform = tuple(int(i) for i in lora.layers_to_transform)
             cfg.lora_settings = lora
         elif key == "betas":
-            cfg.betas = (float(value[0]), float(value[1]))
+            cfg.betas = tuple(value) if isinstance(value, (list, tuple)) else value  # checked in check()
         else:
             setattr(cfg, key, value)
     return cfg
@@ -136,7 +164,12 @@ def load_config(name_or_path: str | None = None, **overrides: Any) -> TrainConfi
             path = CONFIG_DIR / f"{name_or_path}.yaml"
         if not path.exists():
             raise FileNotFoundError(f"training config not found: {name_or_path} (presets: {', '.join(PRESETS)})")
-        doc = yaml.safe_load(path.read_text()) or {}
+        try:
+            doc = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+        except (yaml.YAMLError, UnicodeDecodeError) as exc:
+            mark = getattr(exc, "problem_mark", None)
+            at = f" at line {mark.line + 1}" if mark is not None else ""
+            raise ValueError(f"{path}: not valid YAML{at} ({getattr(exc, 'problem', None) or type(exc).__name__})") from None
         if not isinstance(doc, dict):
             raise ValueError(f"{path}: expected a mapping of training settings")
         cfg = _apply(cfg, doc, str(path))

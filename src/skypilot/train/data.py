@@ -1,7 +1,11 @@
 """Training data: stage-1 JSONL samples -> token ids and a loss mask on the answer only.
 
 A sample is one JSON line with ``messages`` = [system, user, assistant] (what ``skypilot
-collect`` writes; extra keys are kept but not read). The prompt is rendered with the
+collect`` writes; of the other keys only ``id`` is read). A line that is not JSON or has no
+such messages refuses the data set (DataError naming file and line). A sample whose answer is
+not moves (``N E E S``: the letters N, E, S, W separated by single spaces) is skipped, and a
+second sample with an ``id`` already seen is trained once; both are reported by file and line
+(:class:`DataReport`). The data files are only read. The prompt is rendered with the
 tokenizer's chat template exactly as the ``llm`` planner renders it at run time
 (``add_generation_prompt=True``, ``enable_thinking=False``: for Qwen3 that ends with the empty
 think block), and the answer's tokens plus the end-of-turn token follow it. Labels are -100 on
@@ -11,12 +15,15 @@ every prompt token, so the loss is on the answer (and its end token) only.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+import re
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 IGNORE_INDEX = -100  # torch's cross_entropy ignore_index
+MOVES = re.compile(r"[NESW](?: [NESW])*")  # an answer: one move letter, then " " + letter each
+SHOWN = 10  # lines named per report line; the rest are counted
 
 
 class DataError(ValueError):
@@ -53,23 +60,80 @@ def data_files(path: str | Path) -> list[Path]:
     return files
 
 
-def load_samples(path: str | Path) -> list[list[dict[str, str]]]:
-    """Every sample's ``messages``, in file order. Raises DataError naming the file and line
-    of the first malformed sample, or when there is no sample at all."""
-    out: list[list[dict[str, str]]] = []
+@dataclass(frozen=True)
+class Skipped:
+    where: str  # file:line
+    why: str
+
+
+@dataclass
+class DataReport:
+    """The samples to train on, in file order, and what was left out of them."""
+
+    samples: list[list[dict[str, str]]] = field(default_factory=list)
+    not_moves: list[Skipped] = field(default_factory=list)  # answer not in the move format
+    duplicates: list[Skipped] = field(default_factory=list)  # an id seen before
+
+    def lines(self) -> list[str]:
+        """One report line per kind of skip (nothing when nothing was skipped)."""
+        out = []
+        for items, what in ((self.not_moves, "answer(s) that are not moves (N E S W separated by spaces)"),
+                            (self.duplicates, "duplicate id(s), trained once")):
+            if items:
+                shown = "; ".join(f"{s.where} ({s.why})" for s in items[:SHOWN])
+                more = f"; and {len(items) - SHOWN} more" if len(items) > SHOWN else ""
+                out.append(f"train: skipped {len(items)} sample(s) with {what}: {shown}{more}")
+        return out
+
+    def say(self, emit: Callable[[str], None]) -> None:
+        for line in self.lines():
+            emit(line)
+
+
+def read_samples(path: str | Path) -> DataReport:
+    """Every usable sample of ``path`` with the report of the skipped ones. Raises DataError
+    naming the file and line of the first malformed line, or when no usable sample is left."""
+    report = DataReport()
+    seen: dict[str, str] = {}
     for f in data_files(path):
-        with f.open(encoding="utf-8") as fh:
-            for n, line in enumerate(fh, start=1):
-                if not line.strip():
+        with f.open("rb") as fh:
+            for n, raw in enumerate(fh, start=1):
+                if not raw.strip():
                     continue
                 try:
-                    doc = json.loads(line)
-                except json.JSONDecodeError as exc:
-                    raise DataError(f"{f}:{n}: not JSON ({exc.msg})") from None
-                out.append(check_messages(doc.get("messages") if isinstance(doc, dict) else None, f"{f}:{n}"))
-    if not out:
-        raise DataError(f"training data is empty: {path}")
-    return out
+                    line = raw.decode("utf-8")
+                except UnicodeDecodeError:
+                    raise DataError(f"{f}:{n}: not UTF-8 text") from None
+                _take(report, seen, line, f"{f}:{n}")
+    if not report.samples:
+        skipped = len(report.not_moves) + len(report.duplicates)
+        tail = f" ({skipped} sample(s) skipped: {' '.join(report.lines())})" if skipped else ""
+        raise DataError(f"training data is empty: {path}{tail}")
+    return report
+
+
+def _take(report: DataReport, seen: dict[str, str], line: str, where: str) -> None:
+    try:
+        doc = json.loads(line)
+    except json.JSONDecodeError as exc:
+        raise DataError(f"{where}: not JSON ({exc.msg})") from None
+    messages = check_messages(doc.get("messages") if isinstance(doc, dict) else None, where)
+    answer = messages[-1]["content"].strip()
+    if not MOVES.fullmatch(answer):
+        report.not_moves.append(Skipped(where, f"answer {answer[:40]!r}"))
+        return
+    sid = doc.get("id")
+    if isinstance(sid, str):
+        if sid in seen:
+            report.duplicates.append(Skipped(where, f"{sid[:40]!r}, first at {seen[sid]}"))
+            return
+        seen[sid] = where
+    report.samples.append(messages)
+
+
+def load_samples(path: str | Path) -> list[list[dict[str, str]]]:
+    """The usable samples' ``messages`` (:func:`read_samples` without its report)."""
+    return read_samples(path).samples
 
 
 def check_messages(messages: Any, where: str) -> list[dict[str, str]]:

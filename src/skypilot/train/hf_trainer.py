@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from skypilot.train.config import TrainConfig, load_config
-from skypilot.train.data import IGNORE_INDEX, check_lengths, check_move_alphabet, encode_samples, load_samples
+from skypilot.train.data import IGNORE_INDEX, check_lengths, check_move_alphabet, encode_samples, read_samples
 
 ZERO3 = Path(__file__).resolve().parents[3] / "config" / "train" / "zero3.json"
 
@@ -107,7 +107,9 @@ def run(data: str, model_dir: str, out: str, deepspeed: str | None, cfg: TrainCo
             raise FileNotFoundError(f"DeepSpeed config not found: {deepspeed}")
     tok = AutoTokenizer.from_pretrained(model_dir, local_files_only=True)
     check_move_alphabet(tok)
-    encoded = encode_samples(tok, load_samples(data))
+    report = read_samples(data)
+    report.say(lambda line: print(line, file=sys.stderr, flush=True))
+    encoded = encode_samples(tok, report.samples)
     bf16 = cfg.precision == "bf16" or (cfg.precision == "auto" and _has_cuda())
     # Under ZeRO-3 the Trainer must exist before the weights load (they are partitioned as
     # they load); TrainingArguments with deepspeed set does that via HfDeepSpeedConfig.

@@ -28,7 +28,7 @@ from skypilot.train.data import (
     check_lengths,
     check_move_alphabet,
     encode_samples,
-    load_samples,
+    read_samples,
 )
 from skypilot.train.distributed import (
     DistEnv,
@@ -129,8 +129,9 @@ def prepare(cfg: TrainConfig, data: str | Path, model_dir: str | Path | None, en
         raise
     except Exception as exc:  # e.g. TokenizerError from skypilot.llm.tokenizer
         raise DataError(f"the tokenizer cannot encode the move alphabet: {exc}") from None
-    samples = load_samples(data)
-    encoded = encode_samples(tokenizer, samples, cfg.answer_format)
+    report = read_samples(data)
+    report.say(lambda line: _say(env, line))
+    encoded = encode_samples(tokenizer, report.samples, cfg.answer_format)
     model = load_model(model_dir) if model_dir else build_model(shape, tokenizer, seed=cfg.seed)
     max_len = min(cfg.max_seq_len or 10**9, context_length(model, tokenizer))
     check_lengths(encoded, max_len)
