@@ -21,6 +21,16 @@ import threading
 import time
 
 import pytest
+from test_mavlink_support import (
+    BOOTED,
+    FAST,
+    RANGE_HEIGHT,
+    lawnmower,
+    start_bridge,
+    start_link,
+    start_sim,
+    wait_until,
+)
 
 from skypilot.cli import main
 from skypilot.mavlink import px4
@@ -32,14 +42,13 @@ from skypilot.mavlink.mission import MissionItem, MissionTimeouts
 from skypilot.mavlink.offboard import OffboardConfig
 from skypilot.mavlink.safety import SafetyLimits
 from skypilot.sim.faults import FaultConfig
-from skypilot.sim.vehicle import (MAV_SYS_STATUS_PREARM_CHECK, SENSOR_BITS, SimConfig,
-                                  SimVehicle)
+from skypilot.sim.vehicle import MAV_SYS_STATUS_PREARM_CHECK, SENSOR_BITS, SimConfig, SimVehicle
 from skypilot.validation import ValidationError
 
-from test_mavlink_support import FAST, lawnmower, start_bridge, start_link, start_sim, wait_until
-
 ORIGIN = "47.397742,8.545594"
-FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0)
+# flights here test hostile input, not PX4's start-up: booted, and the range finder as height
+# reference (what the bridge asks for at its 0.8 m default)
+FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0, params=RANGE_HEIGHT, **BOOTED)
 
 
 # --- helpers ---------------------------------------------------------------------------------
@@ -371,7 +380,7 @@ def test_sim_port_survives_junk_foreign_frames_and_nan_everywhere():
 
 @pytest.fixture
 def sim_and_link():
-    sim = start_sim()
+    sim = start_sim(**BOOTED)
     link = start_link(sim)
     yield sim, link
     link.close()

@@ -5,18 +5,17 @@ import socket
 import time
 
 import pytest
+from test_mavlink_support import BOOTED, EXACT_HEIGHT, start_bridge, start_link, start_sim, wait_until
 
 from skypilot.mavlink import px4
 from skypilot.mavlink.codec import FrameCodec, load_signing_key, new_mavlink
 from skypilot.mavlink.commands import CommandClient, CommandTimeouts
 from skypilot.mavlink.link import LinkConfig, MavLink
 
-from test_mavlink_support import start_bridge, start_link, start_sim, wait_until
-
 
 @pytest.fixture
 def sim():
-    s = start_sim()
+    s = start_sim(**BOOTED, **EXACT_HEIGHT)  # link tests: PX4's start-up is tested elsewhere
     yield s
     s.stop()
 
@@ -40,7 +39,7 @@ def test_learns_autopilot_and_heartbeats_as_onboard_controller(sim):
             while time.monotonic() < deadline and len(seen) < 3:
                 try:
                     seen += decoder.unpack(raw.recv(2048))
-                except socket.timeout:
+                except TimeoutError:
                     pass
         finally:
             probe.close()
@@ -53,7 +52,7 @@ def test_learns_autopilot_and_heartbeats_as_onboard_controller(sim):
 
 
 def test_heartbeat_rate_is_1hz(sim):
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=False)  # the onboard heartbeat alone
     try:
         # the vehicle counts what it heard from us; 1 Hz -> three more heartbeats take about
         # 3 s after one arrives (measured on the clock; a wide band, the loop drifts under load)
@@ -168,7 +167,7 @@ def test_command_denied_carries_statustext_and_in_progress_waits(sim):
         client = CommandClient(link, CommandTimeouts(timeout_s=0.3, retries=1, in_progress_timeout_s=2.0))
         sim.faults.preflight_fail = "sensors not calibrated"
         res = client.arm(True)
-        assert res.result == px4.MAV_RESULT_DENIED
+        assert res.result == px4.MAV_RESULT_TEMPORARILY_REJECTED  # as PX4's commander answers
         assert any("sensors not calibrated" in t for t in res.status_text), res
         sim.faults.preflight_fail = ""
         # IN_PROGRESS for 0.8 s: longer than timeout_s, yet one attempt and a final ACCEPTED

@@ -11,6 +11,12 @@ from skypilot.sim.faults import FaultConfig
 from skypilot.sim.vehicle import SimConfig, SimVehicle
 
 FAST = dict(telemetry_hz=50.0, physics_hz=100.0)
+# PX4's start-up (arming refused ~30 s) and height-estimate error, off: for tests of something
+# else. Tests of the product's start-up handling keep PX4's defaults or a short start-up.
+BOOTED = dict(estimator_startup_s=0.0)
+EXACT_HEIGHT = dict(baro_bias_m=0.0, baro_swing_m=0.0, range_error_m=0.0)
+# the height settings the bridge asks for below its safe altitude: the range finder as reference
+RANGE_HEIGHT = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
 
 
 def start_sim(faults: FaultConfig | None = None, **kw) -> SimVehicle:

@@ -4,6 +4,7 @@ import math
 import time
 
 import pytest
+from test_mavlink_support import BOOTED, EXACT_HEIGHT, start_link, start_sim, wait_until
 
 from skypilot.mavlink import px4
 from skypilot.mavlink.commands import CommandClient
@@ -13,9 +14,8 @@ from skypilot.mavlink.transport import UdpTransport, parse_url
 from skypilot.sim.faults import FaultConfig, FaultyTransport
 from skypilot.sim.vehicle import SimConfig, SimVehicle
 
-from test_mavlink_support import start_link, start_sim, wait_until
-
-FAST = dict(max_speed_m_s=50.0, max_climb_m_s=20.0)
+# these test the sim's flight and protocol, not PX4's start-up: booted, exact height
+FAST = dict(max_speed_m_s=50.0, max_climb_m_s=20.0, **BOOTED, **EXACT_HEIGHT)
 
 
 def _home_points(n):
@@ -77,7 +77,7 @@ def test_mission_flies_with_implicit_takeoff_and_reports_each_item():
 
 
 def test_offboard_loss_failsafe_action_follows_com_obl_rc_act():
-    sim = start_sim(params={"COM_OBL_RC_ACT": 4, "COM_OF_LOSS_T": 0.5})  # 4 = land
+    sim = start_sim(**BOOTED, params={"COM_OBL_RC_ACT": 4, "COM_OF_LOSS_T": 0.5})  # 4 = land
     link = start_link(sim)
     try:
         from skypilot.mavlink.offboard import OffboardStreamer
@@ -95,7 +95,7 @@ def test_offboard_loss_failsafe_action_follows_com_obl_rc_act():
 
 
 def test_data_link_loss_action_when_enabled():
-    sim = start_sim(params={"NAV_DLL_ACT": 1, "COM_DL_LOSS_T": 1})  # hold after 1 s
+    sim = start_sim(**BOOTED, params={"NAV_DLL_ACT": 1, "COM_DL_LOSS_T": 1})  # hold after 1 s
     link = start_link(sim)
     try:
         cmd = CommandClient(link)

@@ -19,6 +19,10 @@ from pymavlink.dialects.v20 import common as mavlink2
 from pymavlink.dialects.v20.common import MAVLink
 from pymavlink.dialects.v20.common import MAVLink_message as MAVLinkMessage
 
+from . import events_wire
+
+events_wire.register()  # EVENT and its protocol, which PX4 sends and this pymavlink lacks
+
 
 @dataclass
 class LinkStats:

@@ -3,8 +3,10 @@
 An ACK matches when its ``command`` equals ours (and it is addressed to us or to everyone).
 No ACK within ``timeout_s``: re-send with ``confirmation`` + 1, up to ``retries`` times.
 ``IN_PROGRESS`` means "still working": stop re-sending and wait ``in_progress_timeout_s`` more
-for the final result. Every outcome carries the STATUSTEXTs the autopilot sent meanwhile,
-because PX4 explains a DENIED only there ("Arming denied: ...").
+for the final result. Every outcome carries what the autopilot said meanwhile, because PX4
+explains a refusal only there: its STATUSTEXTs joined from their chunks and its EVENTs decoded
+(``autopilot_reports``). PX4 may send them just after the ACK, so a refusal waits up to
+``explain_wait_s`` more for them.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import time
 from dataclasses import dataclass, field
 
 from ..validation import check_int, check_number
+from .autopilot_reports import AutopilotReports, Report, explain
 from .link import MavLink
 from .px4 import (
     MAV_CMD_COMPONENT_ARM_DISARM,
@@ -57,12 +60,14 @@ class CommandTimeouts:
     timeout_s: float = 1.5
     retries: int = 3
     in_progress_timeout_s: float = 5.0
+    explain_wait_s: float = 0.3   # after a refusal, how long to wait for PX4's reasons
 
     def validate(self) -> None:
         check_number("command_timeout_s", self.timeout_s, 0.0, 60.0, lo_open=True)
         check_int("command_retries", self.retries, 0, 100)
         check_number("command_in_progress_timeout_s", self.in_progress_timeout_s, 0.0, 600.0,
                      lo_open=True)
+        check_number("command_explain_wait_s", self.explain_wait_s, 0.0, 10.0)
 
 
 @dataclass
@@ -79,8 +84,9 @@ class CommandClient:
         if len(p) != 7:
             raise ValueError("COMMAND_LONG has 7 params")
         # one command in flight at a time: ACKs carry only the command id, not a sequence
-        with self._lock, self.link.subscribe({"COMMAND_ACK", "STATUSTEXT"}) as sub:
-            texts: list[str] = []
+        with self._lock, self.link.subscribe({"COMMAND_ACK", *AutopilotReports.TYPES}) as sub:
+            reports = AutopilotReports()
+            said: list[Report] = []
             attempts = 0
             while attempts <= self.timeouts.retries and self.link.running:
                 self.link.send(self.link.mav.command_long_encode(
@@ -92,8 +98,8 @@ class CommandClient:
                     msg = sub.get(remaining)
                     if msg is None:
                         continue
-                    if msg.get_type() == "STATUSTEXT":
-                        texts.append(_text(msg))
+                    if msg.get_type() != "COMMAND_ACK":
+                        said += reports.feed(msg)
                         continue
                     if msg.command != command:
                         continue
@@ -102,13 +108,24 @@ class CommandClient:
                         deadline = time.monotonic() + self.timeouts.in_progress_timeout_s
                         log.info("command %d in progress (%d%%)", command, msg.progress)
                         continue
-                    res = CommandResult(command, msg.result, attempts, tuple(texts),
-                                        msg.progress)
+                    if msg.result != MAV_RESULT_ACCEPTED:
+                        said += self._reasons(sub, reports)
+                    res = CommandResult(command, msg.result, attempts, explain(said), msg.progress)
                     (log.info if res.ok else log.warning)("%s", res.describe())
                     return res
-            res = CommandResult(command, -1, attempts, tuple(texts))
+            res = CommandResult(command, -1, attempts, explain(said + reports.flush(math.inf)))
             log.warning("%s", res.describe())
             return res
+
+    def _reasons(self, sub, reports: AutopilotReports) -> list[Report]:
+        """PX4's texts and events that follow a refusal (its streams run after the ACK)."""
+        said: list[Report] = []
+        deadline = time.monotonic() + self.timeouts.explain_wait_s
+        while (remaining := deadline - time.monotonic()) > 0:
+            msg = sub.get(remaining)
+            if msg is not None and msg.get_type() != "COMMAND_ACK":
+                said += reports.feed(msg)
+        return said + reports.flush(math.inf)
 
     # --- the commands a PX4 user expects ---
     def set_mode(self, name: str) -> CommandResult:
@@ -127,10 +144,3 @@ class CommandClient:
     def request_message(self, message_id: int) -> CommandResult:
         from .px4 import MAV_CMD_REQUEST_MESSAGE
         return self.command_long(MAV_CMD_REQUEST_MESSAGE, (float(message_id),))
-
-
-def _text(msg) -> str:
-    text = msg.text
-    if isinstance(text, bytes):
-        text = text.decode("utf-8", "replace")
-    return text.rstrip("\x00").strip()

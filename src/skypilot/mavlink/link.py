@@ -3,7 +3,10 @@
 One thread owns the socket. It decodes frames, locks on to one autopilot (below), drops
 traffic from anyone else (counted), delivers the rest to handlers and subscriber queues,
 sends our HEARTBEAT at 1 Hz as
-an onboard controller (not as a GCS: a companion posing as a GCS hides GCS-loss failsafes), and
+an onboard controller, and (``gcs_heartbeat``, on by default) a second HEARTBEAT of type GCS
+from component ``gcs_compid``: PX4 streams STATUSTEXT only to a link where a GCS heartbeat is
+heard, so without it not one of PX4's texts reaches a companion (docs/bridge_px4_texts.md says
+why, and what it costs: PX4 then counts the companion as its ground station link), and
 declares the link lost after ``link_timeout_s`` of silence, then reopens the transport every
 ``reconnect_interval_s`` until the autopilot is heard again (a USB re-plug or a restarted
 radio needs the reopen; UDP just keeps listening).
@@ -35,12 +38,18 @@ from dataclasses import dataclass, field
 
 from ..validation import check_int, check_number
 from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
-from .px4 import MAV_AUTOPILOT_INVALID, MAV_COMP_ID_ONBOARD_COMPUTER, MAV_TYPE_ONBOARD_CONTROLLER
+from .px4 import (
+    MAV_AUTOPILOT_INVALID,
+    MAV_COMP_ID_ONBOARD_COMPUTER,
+    MAV_TYPE_GCS,
+    MAV_TYPE_ONBOARD_CONTROLLER,
+)
 from .transport import Transport, open_transport, parse_url
 
 log = logging.getLogger("skypilot.mavlink.link")
 
 Handler = Callable[[MAVLinkMessage], None]
+MAV_COMP_ID_MISSIONPLANNER = 190  # the component id ground stations (QGC, MAVSDK) use
 
 
 # what an autopilot streams on its own (PX4: every MAVLink instance, 1-100 Hz); one of these
@@ -65,6 +74,8 @@ class LinkConfig:
     allow_unsigned: bool = False
     lock_telemetry_messages: int = 3  # telemetry frames needed, with a HEARTBEAT, to lock on
     lock_window_s: float = 2.0        # ... all within this window
+    gcs_heartbeat: bool = True        # also heartbeat as a GCS, so that PX4 sends its texts
+    gcs_compid: int = MAV_COMP_ID_MISSIONPLANNER  # ... from this component id
 
     def validate(self) -> None:
         parse_url(self.url)
@@ -77,6 +88,7 @@ class LinkConfig:
         check_number("reconnect_interval_s", self.reconnect_interval_s, 0.05, 600.0)
         check_int("lock_telemetry_messages", self.lock_telemetry_messages, 0, 1000)
         check_number("lock_window_s", self.lock_window_s, 0.1, 60.0)
+        check_int("gcs_compid", self.gcs_compid, 1, 255)
 
 
 @dataclass
@@ -155,6 +167,10 @@ class MavLink:
         self.codec = FrameCodec(new_mavlink(config.sysid, config.compid, key,
                                             allow_unsigned=config.allow_unsigned))
         self.codec.datagram_boundaries = parse_url(config.url).scheme != "serial"
+        # the GCS identity's frames: their own sequence numbers (a second component)
+        self._gcs_codec = FrameCodec(new_mavlink(config.sysid, config.gcs_compid, key,
+                                                 allow_unsigned=config.allow_unsigned),
+                                     stats=self.codec.stats)
         self.target_system = 0      # the locked autopilot (0 until lock-on)
         self.target_component = 0
         self.autopilot_address: tuple[str, int] | None = None
@@ -294,6 +310,13 @@ class MavLink:
         # base_mode 0 / custom_mode 0: we are not a flight controller; state ACTIVE (4)
         self.send(self.mav.heartbeat_encode(MAV_TYPE_ONBOARD_CONTROLLER, MAV_AUTOPILOT_INVALID,
                                             0, 0, 4))
+        transport = self._transport
+        # a client that is itself compid gcs_compid (a GCS tool) sends one heartbeat, not two
+        if self.config.gcs_heartbeat and transport is not None and \
+                self.config.gcs_compid != self.config.compid:
+            gcs = self._gcs_codec
+            transport.send(gcs.pack(gcs.mav.heartbeat_encode(MAV_TYPE_GCS, MAV_AUTOPILOT_INVALID,
+                                                             0, 0, 4)))
 
     def _accept(self, msg: MAVLinkMessage, source: tuple[str, int] | None = None) -> None:
         src_sys, src_comp = msg.get_srcSystem(), msg.get_srcComponent()

@@ -168,10 +168,14 @@ class UdpTransport:
             targets.extend(a for a, t in self._peers.items()
                            if now - t < self.PEER_EXPIRY_S and a not in targets)
         for addr in targets:
-            try:
-                self._sock.sendto(data, addr)
-            except OSError:
-                pass  # nobody listening (ICMP refused) is link loss, detected by silence
+            self.send_to(data, addr)
+
+    def send_to(self, data: bytes, addr: tuple[str, int]) -> None:
+        """One datagram to one address (the simulated vehicle's per-peer texts)."""
+        try:
+            self._sock.sendto(data, addr)
+        except OSError:
+            pass  # nobody listening (ICMP refused) is link loss, detected by silence
 
     def close(self) -> None:
         self._sock.close()

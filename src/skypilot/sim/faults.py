@@ -55,8 +55,8 @@ class FaultyTransport:
         self.faults = faults
         self.counters = FaultCounters()
         self._rng = random.Random(faults.seed)
-        self._held: bytes | None = None
-        self._delayed: list[tuple[float, int, bytes]] = []
+        self._held: tuple[bytes, object] | None = None
+        self._delayed: list[tuple[float, int, bytes, object]] = []
         self._n = 0
         self._lock = threading.Lock()
 
@@ -83,7 +83,8 @@ class FaultyTransport:
             return None
         return data
 
-    def send(self, data: bytes) -> None:
+    def send(self, data: bytes, to: object = None) -> None:
+        """Send to the link's peers, or (``to``, a UDP address) to that peer only."""
         with self._lock:
             f = self.faults
             if f.link_cut:
@@ -92,9 +93,9 @@ class FaultyTransport:
             if f.drop_out and self._rng.random() < f.drop_out:
                 self.counters.dropped_out += 1
                 return
-            out = [data]
+            out: list[tuple[bytes, object]] = [(data, to)]
             if f.duplicate and self._rng.random() < f.duplicate:
-                out.append(data)
+                out.append((data, to))
                 self.counters.duplicated += 1
             if self._held is not None:  # a held datagram goes after this one: reordered
                 out.append(self._held)
@@ -102,19 +103,26 @@ class FaultyTransport:
             elif f.reorder and self._rng.random() < f.reorder:
                 self._held = out.pop(0)
                 self.counters.reordered += 1
-            for d in out:
+            for d, dest in out:
                 if f.delay_s > 0:
                     self._n += 1
-                    heapq.heappush(self._delayed, (time.monotonic() + f.delay_s, self._n, d))
+                    heapq.heappush(self._delayed, (time.monotonic() + f.delay_s, self._n, d, dest))
                 else:
-                    self.inner.send(d)
+                    self._out(d, dest)
+
+    def _out(self, data: bytes, to: object) -> None:
+        send_to = getattr(self.inner, "send_to", None)
+        if to is not None and send_to is not None:
+            send_to(data, to)
+        else:
+            self.inner.send(data)
 
     def poll(self) -> None:
         now = time.monotonic()
         with self._lock:
             while self._delayed and self._delayed[0][0] <= now:
-                _, _, d = heapq.heappop(self._delayed)
-                self.inner.send(d)
+                _, _, d, to = heapq.heappop(self._delayed)
+                self._out(d, to)
 
     def close(self) -> None:
         self.inner.close()

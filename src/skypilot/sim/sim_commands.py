@@ -114,8 +114,9 @@ class CommandsMixin:
             return self._request_mode(main & 0xFF, self._optional(msg.param3) & 0xFF)
         if cmd == R.MAV_CMD_NAV_TAKEOFF:
             # PX4 switches to Takeoff even when disarmed; arming then lifts off
+            # param7 AMSL; NaN: MIS_TAKEOFF_ALT above home (local z measured from the origin)
             alt = msg.param7 - self.config.home.alt_m if math.isfinite(msg.param7) else \
-                self.param("MIS_TAKEOFF_ALT")
+                self.param("MIS_TAKEOFF_ALT") - self.home_ned[2]
             self.takeoff_alt = max(0.3, alt)
             self._set_mode("AUTO.TAKEOFF")
             return R.MAV_RESULT_ACCEPTED
@@ -198,30 +199,53 @@ class CommandsMixin:
             return R.MAV_RESULT_ACCEPTED
         if self.armed:
             return R.MAV_RESULT_ACCEPTED
-        reason = self.prearm_failure()
-        if reason and not forced:
-            self._text(f"Arming denied: {reason}")
+        if self.mode.name in ("AUTO.LAND", "AUTO.RTL") and not forced:
+            self._text(f"Arming denied: not armable in {self.mode.name}")
             return R.MAV_RESULT_DENIED
+        failures = self.prearm_checks()
+        if failures and not forced:
+            # commander: every refused arm is TEMPORARILY_REJECTED, explained by the checks
+            self._report_arming_checks(failures, self._mode_group())
+            return R.MAV_RESULT_TEMPORARILY_REJECTED
         self.armed = True
         self.armed_at = self.sim_time
         self.landed_since = self.sim_time
+        self._reset_home()
         self._text("Armed", 6)
         self._send_heartbeat()
         return R.MAV_RESULT_ACCEPTED
 
-    def prearm_failure(self) -> str:
-        """Why arming in the current mode would be denied; "" when armable."""
+    def _mode_group(self) -> int:
+        """PX4's navigation mode group bit of the current mode (its nav_state)."""
+        nav_state = {"AUTO.MISSION": 3, "AUTO.LOITER": 4, "AUTO.RTL": 5, "OFFBOARD": 14,
+                     "AUTO.TAKEOFF": 17, "AUTO.LAND": 18, "POSCTL": 2, "ALTCTL": 1}
+        return 1 << nav_state.get(self.mode.name, 0)
+
+    def prearm_checks(self) -> list[tuple[str, str, int]]:
+        """PX4's failing arming checks in the current mode: (event name or "", text, health
+        component index); empty when armable."""
+        out: list[tuple[str, str, int]] = []
         if self.faults.preflight_fail:
-            return self.faults.preflight_fail
+            out.append(("", self.faults.preflight_fail, 20))
+        if not self.estimator_ready():  # EKF2 still converging after boot
+            out.append(("check_estimator_vert_vel_not_stable", "vertical velocity unstable", 17))
+        if int(self.param("NAV_DLL_ACT")) > 0 and not self.gcs_heard_within(
+                self.param("COM_DL_LOSS_T")):
+            out.append(("check_rc_dl_no_dllink", "No connection to the ground control station", 12))
         if self.battery_pct < 15:
-            return "low battery"
+            out.append(("", "low battery", 11))
         if self.mode.name == "OFFBOARD" and not self.offboard_signal_ok():
-            return "no offboard signal"
+            out.append(("check_modes_offboard_signal", "No offboard signal", 0))
         if self.mode.name == "AUTO.MISSION" and not self.mission:
-            return "no valid mission"
+            out.append(("check_modes_mission", "No valid mission available", 18))
         if self.mode.name in ("AUTO.LAND", "AUTO.RTL"):
-            return f"not armable in {self.mode.name}"
-        return ""
+            out.append(("", f"not armable in {self.mode.name}", 0))
+        return out
+
+    def prearm_failure(self) -> str:
+        """Why arming in the current mode would be refused; "" when armable."""
+        failures = self.prearm_checks()
+        return failures[0][1] if failures else ""
 
     def _disarm(self, why: str) -> None:
         self.armed = False
@@ -245,7 +269,7 @@ class CommandsMixin:
             self._text("Mission denied: no valid mission")
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         if name == "OFFBOARD" and self.setpoint is None:
-            self.setpoint = tuple(self.pos)
+            self.setpoint = (self.pos[0], self.pos[1], self.pos[2])
         self.failsafe = ""
         if name == "AUTO.MISSION" and self.mission_done:
             self.mission_current, self.mission_done = 0, False

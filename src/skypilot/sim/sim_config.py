@@ -32,6 +32,8 @@ DEFAULT_PARAMS: dict[str, tuple[float, int]] = {
     "MPC_LAND_SPEED": (0.7, PARAM_REAL32),
     "COM_DISARM_LAND": (2.0, PARAM_REAL32),
     "COM_DISARM_PRFLT": (10.0, PARAM_REAL32),
+    "EKF2_HGT_REF": (1, PARAM_INT32),       # 0 baro, 1 GNSS, 2 range finder, 3 vision
+    "EKF2_RNG_CTRL": (1, PARAM_INT32),      # 0 off, 1 conditional, 2 enabled
 }
 
 MAV_CMD_GET_MESSAGE_INTERVAL, MAV_CMD_SET_MESSAGE_INTERVAL = 510, 511
@@ -44,6 +46,8 @@ SENSOR_BITS = {"gyro": _M.MAV_SYS_STATUS_SENSOR_3D_GYRO, "accel": _M.MAV_SYS_STA
                "gps": _M.MAV_SYS_STATUS_SENSOR_GPS, "ahrs": _M.MAV_SYS_STATUS_AHRS,
                "battery": _M.MAV_SYS_STATUS_SENSOR_BATTERY,
                "motors": _M.MAV_SYS_STATUS_SENSOR_MOTOR_OUTPUTS,
+               "attitude": _M.MAV_SYS_STATUS_SENSOR_ATTITUDE_STABILIZATION,
+               "position": _M.MAV_SYS_STATUS_SENSOR_XY_POSITION_CONTROL,
                "rc": _M.MAV_SYS_STATUS_SENSOR_RC_RECEIVER}
 MAV_SYS_STATUS_PREARM_CHECK = _M.MAV_SYS_STATUS_PREARM_CHECK
 CAP = {name: getattr(_M, "MAV_PROTOCOL_CAPABILITY_" + name) for name in (
@@ -75,6 +79,14 @@ class SimConfig:
     legacy_mission_request: bool = False  # send deprecated MISSION_REQUEST instead of _INT
     battery_drain_pct_s: float = 0.02
     signing_key_file: str = ""
+    # PX4's start-up and height estimate (sim_estimator.py); the defaults are PX4 SIH as
+    # measured. Tests of something else may set estimator_startup_s 0 and the errors 0.
+    estimator_startup_s: float = 30.0   # arming refused this long after boot (sim seconds)
+    baro_bias_m: float = 0.5            # height error without the range finder as reference
+    baro_swing_m: float = 1.6
+    baro_period_s: float = 60.0
+    range_error_m: float = 0.1          # height error with it
+    range_finder: bool = True           # SIH has one: DISTANCE_SENSOR at 10 Hz
     params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
     # The world as it is (the truth map, unmapped obstacles included): flying into one of its
     # obstacle cells counts a collision (``collisions``). None: no world, nothing to hit.
@@ -101,6 +113,11 @@ class SimConfig:
         check_int("max_mission_items", self.max_mission_items, 1, 65535)
         check_int("reached_repeats", self.reached_repeats, 0, 100)
         check_number("battery_drain_pct_s", self.battery_drain_pct_s, 0.0, 100.0)
+        check_number("estimator_startup_s", self.estimator_startup_s, 0.0, 3600.0)
+        check_number("baro_bias_m", self.baro_bias_m, -100.0, 100.0)
+        check_number("baro_swing_m", self.baro_swing_m, -100.0, 100.0)
+        check_number("baro_period_s", self.baro_period_s, 0.1, 1e6)
+        check_number("range_error_m", self.range_error_m, -10.0, 10.0)
         if self.truth_map is not None and not isinstance(self.truth_map, GridMap):
             raise ValidationError(f"truth_map must be a GridMap, got {type(self.truth_map).__name__}")
         for i, v in enumerate(self.truth_home_enu):

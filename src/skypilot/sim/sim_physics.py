@@ -66,8 +66,8 @@ class PhysicsMixin:
             self._failsafe("offboard signal lost", int(self.param("COM_OBL_RC_ACT")),
                            {3: "AUTO.RTL", 4: "AUTO.LAND"})
         dll = int(self.param("NAV_DLL_ACT"))
-        if dll and self.armed and self.peer_heartbeat:
-            silent = now - max(self.peer_heartbeat.values())
+        if dll and self.armed and self.gcs_heartbeats:  # only a GCS heartbeat is the data link
+            silent = now - max(self.gcs_heartbeats.values())
             if silent > self.param("COM_DL_LOSS_T") and not self._dl_lost:
                 self._dl_lost = True
                 self._failsafe("data link lost", dll, {2: "AUTO.RTL", 3: "AUTO.LAND"})
@@ -92,24 +92,26 @@ class PhysicsMixin:
         self.sim_time += dt
         if self.armed:
             self.battery_pct = max(0.0, self.battery_pct - self.config.battery_drain_pct_s * dt)
+        ground = self._ground_z()
         if not self.armed:
             self.vel = [0.0, 0.0, 0.0]
+            if self.landed:  # on the ground the estimate wanders with the error
+                self.pos[2] = ground
             return
         target, speed = self._target()
         if target is None:
             target = self.pos
         new = self._step(target, speed, dt)
+        new[2] = min(new[2], ground)  # the ground is truth height 0
         self.vel = [(n - p) / dt if dt > 0 else 0.0 for n, p in zip(new, self.pos)]
         self.pos = new
-        if self.pos[2] > 0.0:
-            self.pos[2] = 0.0
         horiz = math.hypot(self.vel[0], self.vel[1])
         if self.setpoint_yaw is not None and self.mode.name == "OFFBOARD":
             self.yaw = self.setpoint_yaw
         elif horiz > 0.2:
             self.yaw = math.atan2(self.vel[1], self.vel[0])
         was_landed = self.landed
-        self.landed = self.pos[2] > -0.05 and self.vel[2] >= -0.01
+        self.landed = self.pos[2] > ground - 0.05 and self.vel[2] >= -0.01
         if self.landed and not was_landed:
             self.landed_since = self.sim_time
             self.events.append((now, "landed"))
@@ -153,12 +155,13 @@ class PhysicsMixin:
             if self.pos[2] <= -self.takeoff_alt + 0.05:
                 self._set_mode("AUTO.LOITER", "takeoff complete")
             return [self.hold_pos[0], self.hold_pos[1], -self.takeoff_alt], cruise
-        if name == "AUTO.LAND":
-            return [self.pos[0], self.pos[1], 0.0], cruise
+        if name == "AUTO.LAND":  # descend at MPC_LAND_SPEED until the ground stops it
+            return [self.pos[0], self.pos[1], self.pos[2] + 10.0], cruise
         if name == "AUTO.RTL":
-            if math.hypot(self.pos[0], self.pos[1]) < 0.3:
+            hx, hy = self.home_ned[0], self.home_ned[1]
+            if math.hypot(self.pos[0] - hx, self.pos[1] - hy) < 0.3:
                 self._set_mode("AUTO.LAND", "home reached")
-            return [0.0, 0.0, self.pos[2]], cruise
+            return [hx, hy, self.pos[2]], cruise
         if name == "AUTO.MISSION":
             return self._mission_target(), cruise
         if self.landed and name == "AUTO.LOITER":
@@ -167,9 +170,9 @@ class PhysicsMixin:
 
     def _item_ned(self, it: MissionItem) -> list[float]:
         n, e = self.proj.project(it.x / 1e7, it.y / 1e7)
-        alt = it.z if it.frame in (px4.MAV_FRAME_GLOBAL_RELATIVE_ALT,
-                                   px4.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT) else it.z - self.config.home.alt_m
-        return [n, e, -alt]
+        if it.frame in (px4.MAV_FRAME_GLOBAL_RELATIVE_ALT, px4.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT):
+            return [n, e, self.home_ned[2] - it.z]  # relative to home, as PX4 reads it
+        return [n, e, self.config.home.alt_m - it.z]
 
     def _mission_target(self) -> list[float] | None:
         if self.mission_done or not self.mission:

@@ -42,7 +42,7 @@ class TelemetryMixin:
         hdg = int(math.degrees(self.yaw) % 360 * 100)
         self._send(self.mav.global_position_int_encode(
             self._boot_ms(), int(round(lat * 1e7)), int(round(lon * 1e7)),
-            int((self.config.home.alt_m - z) * 1000), int(-z * 1000),
+            int((self.config.home.alt_m - z) * 1000), int((self.home_ned[2] - z) * 1000),
             int(vx * 100), int(vy * 100), int(vz * 100), hdg))
 
     def _send_sys_status(self) -> None:
@@ -50,10 +50,12 @@ class TelemetryMixin:
         warning, enabled when present or unhealthy; PREARM_CHECK while armable in this mode."""
         S = SENSOR_BITS
         present = S["gyro"] | S["accel"] | S["mag"] | S["baro"] | S["gps"] | S["ahrs"] \
-            | S["battery"] | S["motors"]
+            | S["battery"] | S["motors"] | S["attitude"] | S["position"]
         health = present | S["rc"]  # no RC fitted and none required: no warning, so "healthy"
         if self.battery_pct < 15:
             health &= ~S["battery"]
+        if not self.estimator_ready():  # PX4: local_position_estimate -> XY_POSITION_CONTROL
+            health &= ~S["position"]
         if not self.prearm_failure():
             health |= MAV_SYS_STATUS_PREARM_CHECK
         enabled = present | (~health & (present | S["rc"]))
@@ -75,9 +77,10 @@ class TelemetryMixin:
             0x5350000000000000 | self.config.sysid))
 
     def _send_home(self) -> None:
-        h = self.config.home
-        self._send(self.mav.home_position_encode(h.lat_e7, h.lon_e7, int(h.alt_m * 1000),
-                                                 0.0, 0.0, 0.0, [1.0, 0.0, 0.0, 0.0],
+        h = self.home
+        x, y, z = self.home_ned
+        self._send(self.mav.home_position_encode(h.lat_e7, h.lon_e7, int(round(h.alt_m * 1000)),
+                                                 x, y, z, [1.0, 0.0, 0.0, 0.0],
                                                  0.0, 0.0, 0.0, self._boot_ms() * 1000))
 
     def _send_mission_current(self) -> None:

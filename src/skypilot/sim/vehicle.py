@@ -6,8 +6,16 @@ from PX4 on its MAVLink instance. Modelled:
 * HEARTBEAT (1 Hz) with PX4 custom modes and the armed flag; LOCAL_POSITION_NED, ATTITUDE,
   GLOBAL_POSITION_INT at ``telemetry_hz``; SYS_STATUS (battery), EXTENDED_SYS_STATE (landed
   state), HOME_POSITION, MISSION_CURRENT (1 Hz and on change), MISSION_ITEM_REACHED
-  (repeated ``reached_repeats`` times, as PX4 does), STATUSTEXT explaining refusals.
-* Commands (COMMAND_LONG -> COMMAND_ACK to the sender): arm/disarm (400) with pre-arm checks,
+  (repeated ``reached_repeats`` times, as PX4 does), DISTANCE_SENSOR (10 Hz).
+* PX4's reports (``sim_reports``): STATUSTEXT only to a peer whose MAV_TYPE_GCS heartbeat is
+  heard, in 50-character chunks (``id`` / ``chunk_seq``); EVENT messages to every peer for
+  refusals and failsafes (PX4's event ids and arguments), CURRENT_EVENT_SEQUENCE, REQUEST_EVENT.
+* PX4's estimator (``sim_estimator``): arming refused for ``estimator_startup_s`` after boot
+  ("Preflight Fail: vertical velocity unstable", SYS_STATUS position estimate unhealthy), a
+  height estimate error unless EKF2_HGT_REF 2 / EKF2_RNG_CTRL > 0 select the range finder,
+  home re-set at arming (HOME_POSITION moves).
+* Commands (COMMAND_LONG -> COMMAND_ACK to the sender): arm/disarm (400) with pre-arm checks
+  (a refused arm is TEMPORARILY_REJECTED with PX4's texts and events, as commander does),
   DO_SET_MODE (176), NAV_TAKEOFF (22, param7 AMSL; accepted disarmed, lifts off once armed),
   NAV_LAND (21), NAV_RETURN_TO_LAUNCH (20),
   DO_SET_MISSION_CURRENT (224), REQUEST_MESSAGE (512, AUTOPILOT_VERSION included),
@@ -30,10 +38,10 @@ from PX4 on its MAVLink instance. Modelled:
   activated only after the last item (the old one survives a failed upload); download; clear.
 * Kinematics: first-order point mass limited to ``max_speed_m_s`` / ``max_climb_m_s``, with
   ``time_scale`` to run faster than real time. Data-link loss (NAV_DLL_ACT after
-  COM_DL_LOSS_T without a peer HEARTBEAT) and a horizontal geofence (GF_MAX_HOR_DIST,
+  COM_DL_LOSS_T without a GCS HEARTBEAT; NAV_DLL_ACT > 0 also refuses arming without a GCS) and a horizontal geofence (GF_MAX_HOR_DIST,
   GF_ACTION). Parameters over PARAM_REQUEST_READ / PARAM_SET / PARAM_REQUEST_LIST.
 
-Not modelled: attitude dynamics, wind, EKF, RC, sensors and their failures, mission types
+Not modelled: attitude dynamics, wind, horizontal estimate errors, RC, sensors and their failures, mission types
 other than 0 (fence/rally uploads are answered MAV_MISSION_UNSUPPORTED), MAVLink routing
 between several links, MAV_CMD_MISSION_START, partial mission upload, COMMAND_INT.
 """
@@ -71,14 +79,17 @@ from .sim_config import (  # noqa: F401 (re-exported)
     SimConfig,
     _Upload,
 )
+from .sim_estimator import EstimatorMixin
 from .sim_mission import MissionProtocolMixin
 from .sim_physics import PhysicsMixin
+from .sim_reports import ReportsMixin
 from .sim_telemetry import TelemetryMixin
 
 log = logging.getLogger("skypilot.sim.vehicle")
 
 
-class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMixin):
+class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMixin, ReportsMixin,
+                 EstimatorMixin):
     """``SimVehicle(SimConfig(url=...)).start()``; ``stop()``. Thread-safe read accessors."""
 
     def __init__(self, config: SimConfig | None = None, faults: FaultConfig | None = None) -> None:
@@ -92,7 +103,9 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self.params: dict[str, list] = {k: [v, t] for k, (v, t) in DEFAULT_PARAMS.items()}
         for k, v in self.config.params.items():
             self.params[k][0] = v
-        self.proj = LocalProjection(self.config.home)
+        self.proj = LocalProjection(self.config.home)  # the estimator's origin
+        self.home = self.config.home                  # re-set at arming, as PX4 does
+        self.home_ned = [0.0, 0.0, 0.0]
         self._lock = threading.RLock()
         self._running = threading.Event()
         self._thread: threading.Thread | None = None
@@ -138,18 +151,21 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self.received: Counter[str] = Counter()  # message types heard (tests: "nothing sent")
         self.rejected: Counter[str] = Counter()  # hostile input refused, by kind (tests)
         self.loop_errors = 0
+        self._rx_address: object = None  # where the datagram being handled came from
+        self._init_reports()
         # streamed messages: id -> sender, and id -> interval in seconds (None: off), which
         # SET_MESSAGE_INTERVAL changes as on PX4
         self._streams = {
             32: self._send_local_position, 30: self._send_attitude,
             33: self._send_global_position, 1: self._send_sys_status,
             245: self._send_extended_sys_state, 242: self._send_home,
-            42: self._send_mission_current}
+            42: self._send_mission_current, 132: self._send_distance_sensor}
         tel = 1.0 / self.config.telemetry_hz
         self._default_interval: dict[int, float] = {32: tel, 30: tel, 33: tel, 1: 1.0, 245: 1.0,
-                                                     242: 1.0, 42: 1.0}
+                                                     242: 1.0, 42: 1.0, 132: 0.1}
         self.intervals: dict[int, float | None] = dict(self._default_interval)
         self._next_due: dict[int, float] = {}
+        self.pos[2] = self._ground_z()  # standing on the ground, as the estimate has it
 
     # --- lifecycle ---
     def start(self) -> SimVehicle:
@@ -192,7 +208,8 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
     def snapshot(self) -> dict:
         with self._lock:
             return {"mode": self.mode.name, "armed": self.armed, "landed": self.landed,
-                    "pos_ned": tuple(self.pos), "mission": list(self.mission),
+                    "pos_ned": tuple(self.pos), "truth_ned": tuple(self.truth_ned()),
+                    "mission": list(self.mission),
                     "mission_current": self.mission_current, "failsafe": self.failsafe,
                     "mission_done": self.mission_done}
 
@@ -219,6 +236,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                 wait = max(0.0, min(next_phys, next_hb, *self._next_due.values()) - now)
                 data = self.transport.recv(min(wait, 0.005))
                 if data:
+                    self._rx_address = self.transport.last_source
                     for msg in self.codec.unpack(data):
                         with self._lock:
                             try:
@@ -235,6 +253,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                         self._physics(min(dt, 0.2 * cfg.time_scale), now)
                         next_phys = now + 1.0 / cfg.physics_hz
                     self._service_timers(now)
+                    self._service_events(now)
                     self._send_streams(now)
                     if now >= next_hb:
                         self._send_heartbeat()
@@ -259,13 +278,6 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
     def _send(self, msg) -> None:
         if self.transport is not None:
             self.transport.send(self.codec.pack(msg))
-
-    def _text(self, text: str, severity: int = 4) -> None:
-        """STATUSTEXT (4 = WARNING, 6 = INFO) and the event log; the wire holds 50 chars."""
-        self.statustexts.append(text)
-        self.events.append((time.monotonic(), text))
-        log.info("sim: %s", text)
-        self._send(self.mav.statustext_encode(severity, text.encode()[:50]))
 
     def _ack(self, command: int, result: int, to: tuple[int, int], progress: int = 0) -> None:
         self._send(self.mav.command_ack_encode(command, result, progress, 0, to[0], to[1]))
@@ -296,6 +308,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         if tgt_comp not in (None, 0, self.config.compid):
             return
         if mtype == "HEARTBEAT":
+            self._note_heartbeat(msg, self._rx_address)
             if src not in self.peer_heartbeat:
                 self._send_heartbeat()  # answer a new peer now rather than within a second
             self.peer_heartbeat[src] = time.monotonic()

@@ -1,0 +1,176 @@
+"""PX4's events (MAVLink EVENT, id 410): ids, the common ones by name, and decoding.
+
+PX4 explains refusals and failsafes through the events protocol (mavlink/libevents). An event id
+is 32 bits: the top 8 the component (PX4's autopilot namespace is 1), the low 24 the FNV-1a
+32-bit hash of the event's name masked to 24 bits (PX4 ``events::ID(name)``,
+platforms/common/include/px4_platform_common/events.h). So a name read in PX4's source gives its
+id without PX4's generated JSON metadata; ``EVENT_NAMES`` below is such a table (names and
+messages from PX4's commander; the ids were checked against a table measured on PX4 by others).
+
+``log_levels`` packs the internal level in the high nibble and the external (what a user sees)
+in the low one (events::Log: 0 emergency ... 4 warning, 6 info, 8 protocol). Arguments are
+little-endian, packed, in the order the event's ``send`` gives them; health and arming check
+events start with the navigation mode groups (uint32) and the health component index (uint8).
+PX4 sends events on every link (no GCS needed), numbers them (``sequence``, uint16), announces
+the latest with CURRENT_EVENT_SEQUENCE, and re-sends on REQUEST_EVENT.
+"""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass
+
+PX4_COMPONENT = 1
+LOG_NAMES = ("emergency", "alert", "critical", "error", "warning", "notice", "info", "debug",
+             "protocol", "disabled")
+LOG_ERROR, LOG_WARNING, LOG_INFO, LOG_PROTOCOL = 3, 4, 6, 8
+
+
+def event_id(name: str, component: int = PX4_COMPONENT) -> int:
+    """PX4's ``events::ID(name)``: component << 24 | (FNV-1a-32(name) & 0xFFFFFF)."""
+    value = 0x811C9DC5
+    for byte in name.encode():
+        value = ((value ^ byte) * 0x01000193) & 0xFFFFFFFF
+    return (component << 24) | (value & 0xFFFFFF)
+
+
+@dataclass(frozen=True)
+class EventInfo:
+    name: str
+    message: str       # PX4's message; {1}, {2} ... are the arguments
+    args: str = ""     # struct format of the arguments after the check prefix ("" none)
+    check: bool = False  # a health/arming check event: uint32 modes + uint8 component first
+    roles: tuple[str, ...] = ()  # per argument: "action" / "cause" (PX4 enums) or ""
+
+
+# Names and messages as PX4's commander sends them (HealthAndArmingChecks, Commander.cpp,
+# failsafe/framework.cpp). Enumerations in arguments are shown as numbers.
+_EVENTS = (
+    EventInfo("commander_arm_denied_resolve_failures",
+              "Arming denied: Resolve system health failures first"),
+    EventInfo("commander_arming_check_summary", "Arming check summary event", "<BIII"),
+    EventInfo("commander_health_summary", "Health report summary event", "<BIII"),
+    EventInfo("check_rc_dl_no_dllink", "No connection to the ground control station", check=True),
+    EventInfo("check_modes_mission", "No valid mission available", check=True),
+    EventInfo("check_modes_home_position", "Home position not set", check=True),
+    EventInfo("check_modes_manual_control", "No manual control input", check=True),
+    EventInfo("check_modes_global_pos", "No valid global position estimate", check=True),
+    EventInfo("check_modes_local_pos", "No valid local position estimate", check=True),
+    EventInfo("check_modes_offboard_signal", "No offboard signal", check=True),
+    EventInfo("check_estimator_vert_vel_not_stable", "Vertical velocity unstable", check=True),
+    EventInfo("check_estimator_heading_not_stable", "Heading estimate not stable", check=True),
+    EventInfo("check_estimator_high_accel_bias", "High Accelerometer Bias", check=True),
+    EventInfo("check_imu_gyro_inconsistent", "Gyro inconsistent between IMUs", check=True),
+    EventInfo("check_imu_accel_inconsistent", "Accel inconsistent between IMUs", check=True),
+    EventInfo("check_system_usb_connected", "USB connected", check=True),
+    EventInfo("commander_arm_denied_calibrating", "Arming denied: calibrating"),
+    EventInfo("commander_arm_denied_throttle_center", "Arming denied: throttle above center"),
+    EventInfo("commander_failsafe_enter", "{3}: switching to {2}", "<IBB",
+              roles=("", "action", "cause")),
+    EventInfo("commander_failsafe_enter_generic", "Failsafe activated: switching to {2}", "<IB",
+              roles=("", "action")),
+    EventInfo("commander_failsafe_enter_generic_hold",
+              "Failsafe activated: switching to {2} in {3} seconds", "<IBH",
+              roles=("", "action")),
+    EventInfo("commander_failsafe_enter_hold", "{4}: switching to {2} in {3} seconds", "<IBHB",
+              roles=("", "action", "", "cause")),
+    EventInfo("commander_failsafe_enter_generic_warn", "Failsafe warning:", "<I"),
+    EventInfo("commander_failsafe_enter_warn", "Failsafe warning: {2}", "<IB",
+              roles=("", "cause")),
+    EventInfo("commander_failsafe_enter_autopilot_disengaged",
+              "Failsafe activated: Autopilot disengaged, switching to {2}", "<IB",
+              roles=("", "action")),
+    EventInfo("commander_failsafe_enter_low_bat", "Low battery level, return advised"),
+    EventInfo("commander_failsafe_enter_crit_bat_warn", "Critical battery level, land now"),
+)
+EVENT_NAMES: dict[int, EventInfo] = {event_id(e.name): e for e in _EVENTS}
+EVENT_BY_NAME: dict[str, EventInfo] = {e.name: e for e in _EVENTS}
+_CHECK_PREFIX = "<IB"
+
+# PX4's failsafe_action_t and failsafe_cause_t (src/lib/events/enums.json), for the messages
+FAILSAFE_ACTIONS = {0: "none", 1: "warning", 2: "fallback: position", 3: "fallback: altitude",
+                    4: "fallback: stabilized", 5: "hold", 6: "RTL", 7: "land", 8: "descend",
+                    9: "disarm", 10: "terminate"}
+FAILSAFE_CAUSES = {0: "generic", 1: "manual control loss", 2: "GCS connection loss",
+                   3: "low battery level", 4: "critical battery level",
+                   5: "emergency battery level", 6: "low remaining flight time"}
+
+
+@dataclass(frozen=True)
+class Px4Event:
+    """One decoded EVENT: its id, name (when known), levels, arguments and a sentence."""
+
+    id: int
+    sequence: int
+    external_level: int
+    internal_level: int
+    arguments: bytes
+    name: str = ""
+    values: tuple = ()
+
+    @property
+    def component(self) -> int:
+        return self.id >> 24
+
+    @property
+    def level_name(self) -> str:
+        lv = self.external_level
+        return LOG_NAMES[lv] if 0 <= lv < len(LOG_NAMES) else f"level {lv}"
+
+    @property
+    def is_protocol(self) -> bool:
+        """Summary events (for a GCS's health display), not a sentence for a person."""
+        return self.external_level >= LOG_PROTOCOL
+
+    def text(self) -> str:
+        info = EVENT_NAMES.get(self.id)
+        if info is None:
+            raw = self.arguments.rstrip(b"\x00").hex()
+            return (f"event {self.component}:{self.id & 0xFFFFFF:#08x} ({self.level_name})"
+                    f"{' args ' + raw if raw else ''}")
+        message = info.message
+        for i, value in enumerate(self.values, start=1):
+            message = message.replace("{" + str(i) + "}", _show(info, i, value))
+        return message
+
+
+def _show(info: EventInfo, index: int, value: object) -> str:
+    role = info.roles[index - 1] if index <= len(info.roles) else ""
+    if role == "action" and isinstance(value, int):
+        return FAILSAFE_ACTIONS.get(value, str(value))
+    if role == "cause" and isinstance(value, int):
+        cause = FAILSAFE_CAUSES.get(value, str(value))
+        return cause[:1].upper() + cause[1:]
+    return str(value)
+
+
+def decode_event(event_id_: int, sequence: int, log_levels: int, arguments: bytes | list) -> Px4Event:
+    """An EVENT's fields as a ``Px4Event``; arguments unpacked when the event is known."""
+    raw = bytes(arguments)
+    info = EVENT_NAMES.get(event_id_)
+    values: tuple = ()
+    if info is not None:
+        fmt = (_CHECK_PREFIX + info.args.lstrip("<")) if info.check else info.args
+        if fmt:
+            try:
+                values = struct.unpack_from(fmt, raw)
+            except struct.error:
+                values = ()
+    return Px4Event(event_id_, sequence, log_levels & 0x0F, log_levels >> 4, raw,
+                    info.name if info else "", values)
+
+
+def decode_event_message(msg) -> Px4Event:
+    """A pymavlink EVENT message decoded (``decode_event`` on its fields)."""
+    return decode_event(msg.id, msg.sequence, msg.log_levels, msg.arguments)
+
+
+def encode_arguments(name: str, *values: object) -> bytes:
+    """The 40-byte argument block PX4 sends for event ``name`` (the simulator uses this)."""
+    info = EVENT_BY_NAME[name]
+    fmt = (_CHECK_PREFIX + info.args.lstrip("<")) if info.check else (info.args or "<")
+    return struct.pack(fmt, *values).ljust(40, b"\x00")
+
+
+def log_levels(external: int, internal: int | None = None) -> int:
+    return ((external if internal is None else internal) << 4) | external

@@ -1,0 +1,63 @@
+"""``SimVehicle``'s estimator as PX4 SIH showed it: a start-up during which arming is refused,
+a height estimate that wanders without a range finder as height reference, a range finder
+(DISTANCE_SENSOR), and the home position re-set at arming.
+
+The vehicle state ``pos`` is PX4's estimate, which the controllers fly to the setpoint; the
+truth is the estimate minus the height error, so with a wandering estimate the vehicle holds
+the estimated height while the real one swings (measured on SIH: -1.6 to +2.1 m with the
+default height source, +-0.13 m with ``EKF2_HGT_REF 2`` / ``EKF2_RNG_CTRL 2``). The error here
+is ``baro_bias_m + baro_swing_m * sin(2 pi t / baro_period_s)`` (t in sim seconds), and
+``range_error_m`` times a faster sine when the range finder is the height reference.
+The ground is truth height 0. Arming re-sets home to the estimated position, so
+HOME_POSITION's altitude moves by the error at that moment (0.4-0.7 m in the runs measured).
+"""
+
+from __future__ import annotations
+
+import math
+
+from skypilot.mavlink.frames import GeoPoint
+
+RANGE_MIN_M, RANGE_MAX_M = 0.1, 40.0  # what the sim's range finder reports (DISTANCE_SENSOR)
+
+
+class EstimatorMixin:
+    """Height estimate, start-up and home (mixed into ``SimVehicle``)."""
+
+    def estimator_ready(self) -> bool:
+        return self.sim_time >= self.config.estimator_startup_s
+
+    def range_is_height_reference(self) -> bool:
+        return (self.config.range_finder and int(self.param("EKF2_HGT_REF")) == 2
+                and int(self.param("EKF2_RNG_CTRL")) > 0)
+
+    def height_error_m(self) -> float:
+        """Estimated NED z minus true NED z (positive: the estimate reads low)."""
+        c, t = self.config, self.sim_time
+        if self.range_is_height_reference():
+            return c.range_error_m * math.sin(2 * math.pi * t / 7.0)
+        return c.baro_bias_m + c.baro_swing_m * math.sin(2 * math.pi * t / c.baro_period_s)
+
+    def truth_ned(self) -> list[float]:
+        x, y, z = self.pos
+        return [x, y, z - self.height_error_m()]
+
+    def _ground_z(self) -> float:
+        """The estimated z at which the vehicle stands on the ground (truth height 0)."""
+        return self.height_error_m()
+
+    def _reset_home(self) -> None:
+        """PX4 sets home to where the estimate says the vehicle is when it arms."""
+        self.home_ned = list(self.pos)
+        lat, lon = self.proj.reproject(self.pos[0], self.pos[1])
+        self.home = GeoPoint(lat, lon, self.config.home.alt_m - self.pos[2])
+        self._send_home()
+
+    def _send_distance_sensor(self) -> None:
+        if not self.config.range_finder:
+            return
+        height = -self.truth_ned()[2]
+        cm = int(round(min(max(height, RANGE_MIN_M), RANGE_MAX_M) * 100))
+        # laser (0), facing down (MAV_SENSOR_ROTATION_PITCH_270 = 25), covariance unknown
+        self._send(self.mav.distance_sensor_encode(self._boot_ms(), int(RANGE_MIN_M * 100),
+                                                   int(RANGE_MAX_M * 100), cm, 0, 0, 25, 255))
