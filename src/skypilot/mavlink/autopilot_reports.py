@@ -92,3 +92,11 @@ def explain(reports: list[Report]) -> tuple[str, ...]:
         if text and not any(text == o or text in o for o in out):
             out.append(text)
     return tuple(out)
+
+
+def log_report(report: Report, logger) -> str:
+    """Log one of the autopilot's sentences ("PX4: ..."; warnings and worse at WARNING) and
+    return it (the bridge keeps the last one as ``last_statustext``)."""
+    level = 30 if report.severity <= 4 else 20  # logging.WARNING / logging.INFO
+    logger.log(level, "PX4%s: %s", " event" if report.kind == "event" else "", report.text)
+    return report.text

@@ -33,6 +33,7 @@ import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 
+from .autopilot_reports import AutopilotReports, log_report
 from .bridge_plans import BridgePlans
 from .bridge_settings import BridgeSettings
 from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
@@ -84,6 +85,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self._status_text = "starting"
         self._fault = False  # the status says a command, upload or hold failed
         self._statustext = ""
+        self.autopilot_reports = AutopilotReports()  # what PX4 said (autopilot_reports.py)
         self._param_warnings: tuple[str, ...] = ()
         self.params_checked = config.param_check == "off"  # PX4's failsafe parameters read
         self._plan: list[tuple[float, float]] = []   # ENU targets of the accepted plan
@@ -221,10 +223,9 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                     if self.progress.done and self._plan:
                         self._status = f"plan complete: {self._cells_reached} cells reached"
                 self._emit_progress()
-        elif t == "STATUSTEXT":
-            text = msg.text if isinstance(msg.text, str) else msg.text.decode("utf-8", "replace")
-            self._statustext = text.rstrip("\x00")
-            log.info("PX4: %s", self._statustext)
+        elif t in AutopilotReports.TYPES:  # PX4's texts joined from chunks, its events decoded
+            for report in self.autopilot_reports.feed(msg):
+                self._statustext = log_report(report, log)
 
     def _left_offboard(self, mode: str) -> None:
         """PX4 left OFFBOARD on its own (offboard-loss failsafe, a pilot, a GCS) while we were
