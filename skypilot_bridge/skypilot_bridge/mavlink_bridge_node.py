@@ -57,6 +57,7 @@ from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.names import node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.runner import run_node
+from skypilot_common.sources import ConflictWatch, SourceWatch, source_specs
 from skypilot_msgs.msg import PathPlan, VehicleState
 from skypilot_msgs.srv import PlanPath, Takeoff
 from std_srvs.srv import Trigger
@@ -70,6 +71,9 @@ Geometry = tuple[int, int, float, tuple[float, float]]  # width, height, resolut
 SUCCESS, FAILURE = TransitionCallbackReturn.SUCCESS, TransitionCallbackReturn.FAILURE
 SAFETY_COMMANDS = ("hold", "land", "rtl")  # served whenever the link is open, active or not
 LEVELS = {0: OK, 1: WARN, 2: ERROR}
+# who may publish the plan input (skypilot_common.sources): a second planner is a conflict
+SOURCE_PARAMETERS = source_specs({"path_plan": ["planner"], "waypoint": ["planner"]})
+START_COMMANDS = ("takeoff", "start")  # refused while a source conflict stands
 
 
 class _RosLogHandler(logging.Handler):
@@ -118,11 +122,13 @@ class MavlinkBridgeNode(LifecycleNode):
         # one input, never both: the planner publishes the plan and its next waypoint g_t, and a
         # waypoint would replace the whole plan. Volatile QoS: a stale latched goal never flies.
         self.plan_input = str(values["plan_input"])
+        self.sources = SourceWatch(self, self.health, P.declare(self, SOURCE_PARAMETERS))
+        self.peer_conflicts = ConflictWatch(self)  # what the drone's other nodes report
         if self.plan_input == "path_plan":
-            self.create_subscription(PathPlan, "path_plan", self.on_plan, RELIABLE, callback_group=inputs)
+            self.sources.subscribe("path_plan", PathPlan, "path_plan", self.on_plan, RELIABLE, callback_group=inputs)
         else:
-            self.create_subscription(PointStamped, "waypoint", self.on_waypoint, RELIABLE,
-                                     callback_group=inputs)
+            self.sources.subscribe("waypoint", PointStamped, "waypoint", self.on_waypoint, RELIABLE,
+                                   callback_group=inputs)
         self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED, callback_group=inputs)
         for name in ("arm", "start", "hold", "land", "rtl", "clear_mission"):
             self.create_service(Trigger, f"~/{name}", self._trigger(name), callback_group=services)
@@ -313,6 +319,10 @@ class MavlinkBridgeNode(LifecycleNode):
             return Outcome(False, f"{what} refused: mavlink_bridge is {self.lifecycle} (no link)")
         if not self._active and command not in SAFETY_COMMANDS:
             return Outcome(False, f"{what} refused: mavlink_bridge is {self.lifecycle}, not active")
+        if what in START_COMMANDS:
+            conflicts = [*self.sources.conflicts().values(), *self.peer_conflicts.conflicts()]
+            if conflicts:
+                return Outcome(False, f"{what} refused: source conflict: {'; '.join(conflicts)}")
         return None
 
     def on_plan(self, msg: PathPlan) -> None:

@@ -7,6 +7,7 @@ second drone), so one global /diagnostics tells the drones apart.
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
@@ -27,6 +28,12 @@ class Health:
         # set() and publish() may run on two executor threads (a node whose timer has its own
         # callback group): one status is never half of two
         self._lock = threading.Lock()
+        # checks folded into every publish: (level or None, message, values); a level above the
+        # node's own wins with its message (a source conflict outranks "localizing")
+        self._checks: list[Callable[[], tuple[bytes | None, str, dict[str, object]]]] = []
+
+    def add_check(self, check: Callable[[], tuple[bytes | None, str, dict[str, object]]]) -> None:
+        self._checks.append(check)
 
     def set(self, level: bytes, message: str, **values: object) -> None:
         with self._lock:
@@ -39,8 +46,14 @@ class Health:
             self.values.update({k: str(v) for k, v in values.items()})
 
     def publish(self) -> None:
+        overlays = [check() for check in self._checks]  # outside the lock: a check may publish
         with self._lock:
-            level, message, values = self.level, self.message, list(self.values.items())
+            level, message, values = self.level, self.message, dict(self.values)
+        for o_level, o_message, o_values in overlays:
+            values.update({k: str(v) for k, v in o_values.items()})
+            if o_level is not None and o_level > level:
+                level, message = o_level, o_message
+        values = list(values.items())
         status = DiagnosticStatus(
             level=level,
             name=f"{status_prefix(self._node.get_namespace())}: {self._node.get_name()}",

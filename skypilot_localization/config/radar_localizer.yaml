@@ -20,6 +20,14 @@ radar_localizer:
     unmapped_m: 0.5          # a return this far inside the map's free space hit something unmapped: left out of the fit
     max_unmapped_ratio: 0.6  # more unmapped returns than this share of the scan: no fix
     map_update_topic: coverage_map          # obstacles radar perception adds are merged into the SDF; "" = prior map only
+    initial_pose_margin_m: 1.0 # an /initialpose farther than this off the map is refused (counted on /diagnostics)
     max_cells_per_side: 1024 # biggest map accepted (cells per side) ...
     max_cells: 262144        # ... (cells in all) ...
     max_memory_mb: 1024.0    # ... and memory of its distance field (~48 B a pixel of about 0.1 m, 4 m margin)
+    # who may publish each input (docs/deployment.md): a second publisher is an ERROR on /diagnostics
+    source_policy: ignore    # ignore: drop what does not continue the source's stream; merge: take all
+    scan_sources: ["*radar*"]  # fnmatch patterns of node names, relative = this namespace; "*" = any
+    attitude_sources: [mavlink_bridge]
+    vehicle_pose_sources: [mavlink_bridge]
+    coverage_map_sources: [coverage_mapper]
+    operator_nodes: [demo_operator, /rviz2, /rviz, /regress_player, /bag_play]  # /initialpose only from these

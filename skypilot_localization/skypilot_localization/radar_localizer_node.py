@@ -47,6 +47,7 @@ from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 from skypilot_common.runner import run_node
+from skypilot_common.sources import SourceWatch, source_specs
 from skypilot_common.names import node_kwargs
 UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
 _MATCH = MatcherConfig()
@@ -86,7 +87,12 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 "scan: no fix", lo=0.0, hi=1.0),
     P.ParamSpec("map_update_topic", "coverage_map", "obstacles radar perception adds to this CoverageMap join the "
                 "distance field; empty = the prior map only"),
+    P.ParamSpec("initial_pose_margin_m", 1.0, "an /initialpose farther than this outside the map is refused "
+                "(counted on /diagnostics; localization goes on from the pose in force)", lo=0.0, hi=1e4),
     *P.LIMIT_SPECS,
+    # who may publish each input (docs/deployment.md): a second publisher is an ERROR, its messages ignored
+    *source_specs({"scan": ["*radar*"], "attitude": ["mavlink_bridge"], "vehicle_pose": ["mavlink_bridge"],
+                   "coverage_map": ["coverage_mapper"]}, operators=True),
 )
 
 
@@ -120,6 +126,8 @@ class RadarLocalizerNode(Node):
         self.health = Health(self)
         waiting = ", ".join(self.resolve_topic_name(t) for t in ("map", "attitude"))
         self.health.set(WARN, f"waiting for {waiting} and a prior pose")
+        self.initial_pose_margin_m = v["initial_pose_margin_m"]
+        self.sources = SourceWatch(self, self.health, v)
 
         self.pose_pub = self.create_publisher(PoseWithCovarianceStamped, "pose", RELIABLE)
         # Maps too: a radar-perception update that waits behind the scans leaves the SDF without
@@ -131,16 +139,17 @@ class RadarLocalizerNode(Node):
         # newest prior 90 s old), and each scan needs the ones stamped with its own instant.
         self.stamped_inputs = MutuallyExclusiveCallbackGroup()
         self._stamped_lock = threading.Lock()
-        self.create_subscription(QuaternionStamped, "attitude", self.on_attitude, SENSOR,
-                                 callback_group=self.stamped_inputs)
-        self.create_subscription(PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose, RELIABLE)
-        self.create_subscription(LaserScan, "scan", self.on_scan, SENSOR)
+        self.sources.subscribe("attitude", QuaternionStamped, "attitude", self.on_attitude, SENSOR,
+                               callback_group=self.stamped_inputs)
+        self.sources.subscribe("initialpose", PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose,
+                               RELIABLE, operators=True)
+        self.sources.subscribe("scan", LaserScan, "scan", self.on_scan, SENSOR)
         if v["prior_topic"]:
-            self.create_subscription(PoseStamped, v["prior_topic"], self.on_prior, SENSOR,
-                                     callback_group=self.stamped_inputs)
+            self.sources.subscribe("vehicle_pose", PoseStamped, v["prior_topic"], self.on_prior, SENSOR,
+                                   callback_group=self.stamped_inputs)
         if v["map_update_topic"]:
-            self.create_subscription(CoverageMap, v["map_update_topic"], self.on_map_update, LATCHED,
-                                     callback_group=self.map_inputs)
+            self.sources.subscribe("coverage_map", CoverageMap, v["map_update_topic"], self.on_map_update, LATCHED,
+                                   callback_group=self.map_inputs)
         self.create_timer(1.0, self.health.publish, callback_group=self.map_inputs)
 
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -198,9 +207,27 @@ class RadarLocalizerNode(Node):
         if not all(map(math.isfinite, xy)):
             self._reject_input("initial_poses", f"initial pose is not finite: {xy}")
             return
+        off = self._off_map(xy)
+        if off:
+            self._reject_input("initial_poses", f"initial pose refused: {off}; the pose in force stands")
+            return
         self.prior = xy
         self.motion.reset(*self.prior)
         self.get_logger().info(f"prior set to ({self.prior[0]:.2f}, {self.prior[1]:.2f}) m")
+
+    def _off_map(self, xy: tuple[float, float]) -> str:
+        """Why ``xy`` cannot be where the vehicle is ("" if it can): off the map by more than
+        ``initial_pose_margin_m``, or no map yet to tell (a pose far off the field would leave
+        the localizer seeding every scan there: no fix until another initial pose came)."""
+        grid = self.prior_grid
+        if grid is None:
+            return f"({xy[0]:g}, {xy[1]:g}) m cannot be checked: no map yet"
+        (x0, y0), m = grid.origin, self.initial_pose_margin_m
+        x1, y1 = x0 + grid.width * grid.resolution, y0 + grid.height * grid.resolution
+        if x0 - m <= xy[0] <= x1 + m and y0 - m <= xy[1] <= y1 + m:
+            return ""
+        return (f"({xy[0]:g}, {xy[1]:g}) m is off the map [{x0:g}, {x1:g}] x [{y0:g}, {y1:g}] m "
+                f"by more than initial_pose_margin_m {m:g}")
 
     def on_prior(self, msg: PoseStamped) -> None:
         t = Time.from_msg(msg.header.stamp).nanoseconds * 1e-9 or self.get_clock().now().nanoseconds * 1e-9

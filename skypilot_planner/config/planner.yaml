@@ -39,6 +39,11 @@ planner:
     max_cells_per_side: 1024     # biggest map accepted (cells per side) ...
     max_cells: 262144            # ... (cells in all) ...
     max_memory_mb: 1024.0        # ... and memory of the planners' all-pairs closure (21 B x free cells^2): bigger maps are refused, counted on /diagnostics
+    # who may publish each input, instructions only operators (docs/deployment.md)
+    source_policy: ignore        # ignore: drop what does not continue the source's stream; merge: take all
+    coverage_map_sources: [coverage_mapper]  # fnmatch patterns of node names, relative = this namespace
+    pose_sources: [radar_localizer]
+    operator_nodes: [demo_operator, /rviz2, /rviz, /regress_player, /bag_play]  # "*" = any node
 
 coverage_mapper:
   ros__parameters:
@@ -67,3 +72,8 @@ coverage_mapper:
     max_cells_per_side: 1024     # biggest map accepted (cells per side) ...
     max_cells: 262144            # ... (cells in all) ...
     max_memory_mb: 1024.0        # ... and memory; bigger maps are refused, counted on /diagnostics
+    # who may publish each input (docs/deployment.md): a second publisher is an ERROR on /diagnostics
+    source_policy: ignore        # ignore: drop what does not continue the source's stream; merge: take all
+    pose_sources: [radar_localizer]  # fnmatch patterns of node names, relative = this namespace; "*" = any
+    vehicle_pose_sources: [mavlink_bridge]
+    scan_sources: ["*radar*"]

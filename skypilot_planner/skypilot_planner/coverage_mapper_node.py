@@ -48,6 +48,7 @@ from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid, origi
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 from skypilot_common.runner import run_node
+from skypilot_common.sources import SourceWatch, source_specs
 from skypilot_common.names import node_kwargs
 
 MAX_INTERPOLATED_TURN_RAD = 0.1  # a scan between two fixes this far apart in heading is not interpolated
@@ -98,6 +99,8 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 lo=0.0, hi=60.0),
     P.ParamSpec("occupancy_publish_period_s", 1.0, "period of occupancy (the fine grid)", lo=0.0, hi=3600.0,
                 lo_open=True),
+    # who may publish each input (docs/deployment.md): a second publisher is an ERROR, its messages ignored
+    *source_specs({"pose": ["radar_localizer"], "vehicle_pose": ["mavlink_bridge"], "scan": ["*radar*"]}),
 )
 
 
@@ -113,20 +116,21 @@ class CoverageMapperNode(Node):
         self.tracker: CoverageTracker | None = None
         self.health = Health(self)
         self.rejected = params.RejectCounter()
+        self.sources = SourceWatch(self, self.health, v)
 
         self.map_pub = self.create_publisher(OccupancyGrid, "map", LATCHED)
         self.coverage_pub = self.create_publisher(CoverageMap, "coverage_map", LATCHED)
         self.grid_pub = self.create_publisher(OccupancyGrid, "coverage_grid", LATCHED)
         vehicle_pose_topic = v["vehicle_pose_topic"]
         if vehicle_pose_topic:
-            self.create_subscription(PoseStamped, vehicle_pose_topic, self.on_pose, SENSOR)
+            self.sources.subscribe("vehicle_pose", PoseStamped, vehicle_pose_topic, self.on_pose, SENSOR)
         else:
-            self.create_subscription(PoseWithCovarianceStamped, "pose", self.on_pose, RELIABLE)
+            self.sources.subscribe("pose", PoseWithCovarianceStamped, "pose", self.on_pose, RELIABLE)
         self.create_service(Trigger, "reset_coverage", self.on_reset)
         self.create_timer(publish_period_s, self.on_timer)
         self.occupancy_pub = self.create_publisher(OccupancyGrid, "occupancy", LATCHED)
         if self.scan_topic:
-            self.create_subscription(LaserScan, self.scan_topic, self.on_scan, SENSOR)
+            self.sources.subscribe("scan", LaserScan, self.scan_topic, self.on_scan, SENSOR)
             self.create_timer(self.occupancy_period_s, self.publish_occupancy)
 
         map_yaml = v["map_yaml"]

@@ -45,6 +45,7 @@ from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.qos import LATCHED, RELIABLE
 
 from skypilot_common.runner import run_node
+from skypilot_common.sources import SourceWatch, source_specs
 from skypilot_common.names import node_kwargs
 
 SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
@@ -109,6 +110,8 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                   choices=_READER_CHOICES.get(name, ()))
       for name, default in READER_PARAMETERS.items()),
     *P.LIMIT_SPECS,
+    # who may publish each input, instructions only operators (skypilot_common.sources, docs/deployment.md)
+    *source_specs({"coverage_map": ["coverage_mapper"], "pose": ["radar_localizer"]}, operators=True),
 )
 
 
@@ -171,9 +174,10 @@ class PlannerNode(Node):
         self.path_pub = self.create_publisher(Path, "path", LATCHED)
         self.waypoint_pub = self.create_publisher(PointStamped, "waypoint", LATCHED)
         self.spec_pub = self.create_publisher(String, "mission_spec", LATCHED)
-        self.create_subscription(String, "instruction", self.on_instruction, RELIABLE)
-        self.create_subscription(CoverageMap, "coverage_map", self.on_coverage, LATCHED)
-        self.create_subscription(PoseWithCovarianceStamped, "pose", self.on_pose, RELIABLE)
+        self.sources = SourceWatch(self, self.health, v)
+        self.sources.subscribe("instruction", String, "instruction", self.on_instruction, RELIABLE, operators=True)
+        self.sources.subscribe("coverage_map", CoverageMap, "coverage_map", self.on_coverage, LATCHED)
+        self.sources.subscribe("pose", PoseWithCovarianceStamped, "pose", self.on_pose, RELIABLE)
         # Its own group: under a multi-threaded executor a slow plan request does not hold up inputs.
         self.create_service(PlanPath, "plan", self.on_plan_request,
                             callback_group=MutuallyExclusiveCallbackGroup())

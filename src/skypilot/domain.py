@@ -48,7 +48,7 @@ def lock_path(domain_id: int) -> Path:
 def _lock_block(base: int, count: int) -> list[IO[str]] | None:
     handles: list[IO[str]] = []
     for domain_id in range(base, base + count):
-        handle = open(lock_path(domain_id), "w")  # noqa: SIM115 - kept open: the lock is the claim
+        handle = open(lock_path(domain_id), "w")  # kept open: the lock is the claim
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:

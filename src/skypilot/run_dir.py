@@ -21,7 +21,7 @@ def claim(out: Path, tries: int = 100) -> Path:
     for n in range(1, tries + 1):
         path = out if n == 1 else out.with_name(f"{out.name}-{n}")
         path.mkdir(parents=True, exist_ok=True)
-        handle = open(path / LOCK_NAME, "w")  # noqa: SIM115 - kept open: the lock is the claim
+        handle = open(path / LOCK_NAME, "w")  # kept open: the lock is the claim
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:

@@ -82,7 +82,8 @@ def test_item1_poisoned_latched_coverage_map_is_refused_per_message(graph, sampl
 def _start_planner() -> subprocess.Popen:
     path = LIB / "planner"
     assert path.is_file(), f"{path} missing: is the workspace built (make setup)?"
-    return subprocess.Popen([sys.executable, str(path), "--ros-args", "-p", "replan_on_cell_change:=false"],
+    return subprocess.Popen([sys.executable, str(path), "--ros-args", "-p", "replan_on_cell_change:=false",
+                             "-p", "operator_nodes:=[/restart_probe]"],  # the probe plays the operator
                             env=dict(os.environ), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
@@ -315,7 +316,8 @@ def test_an_instruction_burst_is_coalesced_and_the_latest_wins(graph, sample_map
     grid = load_map(sample_map)
     probe = graph.node("burst_probe")
     probe.create_publisher(CoverageMap, "/skypilot/coverage_map", LATCHED).publish(coverage_map(grid, (0, 0)))
-    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("replan_on_cell_change", value=False)]))
+    planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[Parameter("replan_on_cell_change", value=False),
+                                                                                Parameter("operator_nodes", value=["/burst_probe"])]))
     assert graph.wait_for(lambda: planner.session.pose == (0, 0))
     parsed: list[str] = []
     parsed_at: list[float] = []

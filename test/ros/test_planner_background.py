@@ -53,7 +53,8 @@ def _avoids(spec_json: str, cell: tuple[int, int]) -> bool:
 def _planner(graph, mode: str) -> PlannerNode:
     return graph.add(PlannerNode(context=graph.context, parameter_overrides=[
         Parameter("planner", value="mission"), Parameter("background_planning", value=mode),
-        Parameter("replan_on_cell_change", value=False), Parameter("instruction_min_interval_s", value=0.0)]))
+        Parameter("replan_on_cell_change", value=False), Parameter("instruction_min_interval_s", value=0.0),
+        Parameter("operator_nodes", value=["/background_probe"])]))  # the probe plays the operator
 
 
 def test_inputs_flow_while_a_slow_plan_is_computed_and_the_latest_instruction_wins(graph, sample_map):

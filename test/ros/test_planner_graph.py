@@ -45,7 +45,8 @@ def planner_graph(graph, sample_map):
     mapper = graph.add(CoverageMapperNode(
         context=graph.context, parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]))
     planner = graph.add(PlannerNode(context=graph.context, parameter_overrides=[
-        Parameter("replan_on_cell_change", value=False)]))
+        Parameter("replan_on_cell_change", value=False),
+        Parameter("operator_nodes", value=["/probe"])]))  # the probe plays the operator (instructions)
     probe = graph.node("probe")
     # The map reaches the planner through the latched /skypilot/coverage_map.
     assert graph.wait_for(lambda: planner.session.grid is not None)

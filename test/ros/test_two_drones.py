@@ -67,7 +67,8 @@ class Drone:
         self.mapper = CoverageMapperNode(**ns, parameter_overrides=[
             Parameter("map_yaml", value=map_yaml), Parameter("vehicle_pose_topic", value="vehicle_pose"),
             Parameter("scan_topic", value="")])
-        self.planner = PlannerNode(**ns, parameter_overrides=[Parameter("replan_on_cell_change", value=False)])
+        self.planner = PlannerNode(**ns, parameter_overrides=[Parameter("replan_on_cell_change", value=False),
+                                                              Parameter("operator_nodes", value=["/fleet_probe"])])
         self.nodes = [self.bridge, self.mapper, self.planner]
         self.plans: list[PathPlan] = []
         self.maps: list[CoverageMap] = []
