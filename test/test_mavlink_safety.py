@@ -132,5 +132,5 @@ def test_param_check_and_int_decoding():
     assert check_safety_params(good) == []
     bad = check_safety_params({"COM_OF_LOSS_T": 0.0, "COM_OBL_RC_ACT": 6, "NAV_DLL_ACT": 0,
                                "GF_ACTION": 1})
-    assert len(bad) == 4
+    assert len(bad) == 3  # NAV_DLL_ACT 0 is right for a companion-only set-up (test_px4_params)
     assert len(check_safety_params({})) == 4  # unread = not verified

@@ -140,3 +140,28 @@ def test_the_bridge_logs_px4s_reasons_joined_and_keeps_the_last(caplog):
     finally:
         bridge.close()
         sim.stop()
+
+
+# --- the parameter advice for a companion-only set-up ----------------------------------------
+
+def test_param_advice_never_pushes_nav_dll_act_that_blocks_arming_without_a_gcs():
+    from skypilot.mavlink.params import check_safety_params
+    base = {"COM_OF_LOSS_T": 1.0, "COM_OBL_RC_ACT": 0, "GF_ACTION": 2}
+    # PX4's default (0) is right for a companion alone: no advice to raise it
+    assert check_safety_params({**base, "NAV_DLL_ACT": 0}, gcs_heartbeat=False) == []
+    assert check_safety_params({**base, "NAV_DLL_ACT": 0}) == []
+    # > 0 without a GCS heartbeat on the link: PX4 will refuse to arm, and the advice says so
+    (problem,) = check_safety_params({**base, "NAV_DLL_ACT": 2}, gcs_heartbeat=False)
+    assert "refuse to arm" in problem and "NAV_DLL_ACT 0" in problem
+    assert check_safety_params({**base, "NAV_DLL_ACT": 2}, gcs_heartbeat=True) == []
+
+
+def test_with_the_advised_settings_the_sim_arms_without_a_gcs():
+    """The advice is tried on the simulated PX4: NAV_DLL_ACT 0 and no GCS identity arms."""
+    sim = start_sim(params={"NAV_DLL_ACT": 0}, **BOOTED)
+    link = start_link(sim, gcs_heartbeat=False)
+    try:
+        assert CommandClient(link).arm().ok
+    finally:
+        link.close()
+        sim.stop()

@@ -37,13 +37,20 @@ def read_param(link: MavLink, name: str, timeout_s: float = 1.0, retries: int = 
     return None
 
 
-# What the bridge expects of PX4 (see docs/notes R13): offboard loss acted on within a second,
-# and a real reaction to data-link loss and geofence breach.
+# What the bridge expects of PX4 (docs/notes R13): offboard loss acted on within a second, no
+# terminate/disarm on it, and a real reaction to a geofence breach. NAV_DLL_ACT is PX4's
+# reaction to losing its *ground station*: only MAV_TYPE_GCS heartbeats count as that link, and
+# with NAV_DLL_ACT > 0 PX4 refuses to arm while none is heard ("No connection to the ground
+# control station"). A companion-only set-up is right with NAV_DLL_ACT 0 (a lost companion is
+# PX4's offboard-loss failsafe, COM_OF_LOSS_T / COM_OBL_RC_ACT, and the bridge's link loss), or
+# with NAV_DLL_ACT > 0 only when the link sends its GCS heartbeat (``LinkConfig.gcs_heartbeat``),
+# which makes the companion PX4's data link (docs/bridge_px4_texts.md).
 SAFETY_PARAMS = ("COM_OF_LOSS_T", "COM_OBL_RC_ACT", "NAV_DLL_ACT", "GF_ACTION")
 
 
-def check_safety_params(values: dict[str, float | None]) -> list[str]:
-    """Human-readable problems; empty when the autopilot is configured as the bridge expects."""
+def check_safety_params(values: dict[str, float | None], gcs_heartbeat: bool = True) -> list[str]:
+    """Human-readable problems; empty when the autopilot is configured as the bridge expects.
+    ``gcs_heartbeat``: whether the link heartbeats as a GCS (then NAV_DLL_ACT > 0 can arm)."""
     problems: list[str] = []
     v = values.get("COM_OF_LOSS_T")
     if v is None or not 0.5 <= v <= 1.0:
@@ -52,8 +59,13 @@ def check_safety_params(values: dict[str, float | None]) -> list[str]:
     if v is None or int(v) not in (0, 1, 3, 4, 5):
         problems.append(f"COM_OBL_RC_ACT={v} (want hold/position, RTL or land, not terminate/disarm)")
     v = values.get("NAV_DLL_ACT")
-    if v is None or int(v) == 0:
-        problems.append(f"NAV_DLL_ACT={v} (0 disables the data-link-loss failsafe)")
+    if v is None:
+        problems.append("NAV_DLL_ACT=None (not read: whether PX4 arms without a ground station "
+                        "is unknown)")
+    elif int(v) > 0 and not gcs_heartbeat:
+        problems.append(f"NAV_DLL_ACT={v:g} makes PX4 refuse to arm without a ground station "
+                        "heartbeat (\"No connection to the ground control station\"): for a "
+                        "companion-only set-up set NAV_DLL_ACT 0, or turn the link's gcs_heartbeat on")
     v = values.get("GF_ACTION")
     if v is None or int(v) < 2:
         problems.append(f"GF_ACTION={v} (want >= 2: hold, RTL, terminate or land on breach)")
