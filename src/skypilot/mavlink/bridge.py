@@ -40,12 +40,15 @@ from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
 from .commands import CommandClient, CommandResult
 from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
+from .height import AltitudeDecision, HeightSource, decide_altitude, range_height, read_height_params
 from .link import MavLink
 from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
-from .offboard import OffboardConfig, OffboardStreamer
+from .offboard import OffboardStreamer
 from .params import SAFETY_PARAMS, check_safety_params, read_param
 from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, MAV_RESULT_TEMPORARILY_REJECTED, mode_name
+from .readiness import ArmReadiness
 from .safety import BreachMonitor, Cell
+from .watchdog import ProgressWatchdog
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
@@ -60,14 +63,14 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self.link = MavLink(config.link)
         self.commands = CommandClient(self.link, config.commands)
         self.missions = MissionClient(self.link, config.mission, self.commands)
-        self.offboard = OffboardStreamer(self.link, OffboardConfig(
-            config.offboard_rate_hz, config.offboard_warmup_s, config.limits.max_speed_m_s))
+        self.offboard = OffboardStreamer(self.link, config.offboard_config())
         self.breach = BreachMonitor(config.limits)
         self.progress = MissionProgress()
         self._lock = threading.RLock()
         self._pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="bridge-react")
         self._frame: LocalFrameLink | None = None
         self._home: GeoPoint | None = None
+        self._first_home: GeoPoint | None = None  # the field's origin when none is configured
         self._home_ned = (0.0, 0.0, 0.0)
         # why plans are refused (set by the node): the field disagrees with the map (an error),
         # or is not known yet (waiting for the map)
@@ -81,6 +84,19 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self._yaw_ned = math.nan
         self._att = (1.0, 0.0, 0.0, 0.0)
         self._battery = (math.nan, math.nan)
+        self._landed_state = 0               # EXTENDED_SYS_STATE (0: not reported)
+        self._range = (math.nan, 0.0)        # DISTANCE_SENSOR height (m), when heard
+        self._home_count = 0                 # HOME_POSITION messages heard (PX4 re-sets it at arming)
+        self.readiness = ArmReadiness()      # SYS_STATUS: can the autopilot arm now?
+        self._height_source = HeightSource()
+        self.height_checked = threading.Event()  # the height parameters read (or not wanted)
+        self._height_asked = False
+        self._height_warned = ""
+        self.watchdog = ProgressWatchdog(config.progress, config.acceptance_radius_m + 0.05,
+                                         config.limits.min_altitude_m / 2)
+        self._stalled = ""                   # the watchdog's reason, until the next start
+        self._watch_stop = threading.Event()
+        self._watch_thread: threading.Thread | None = None
         self.machine = BridgeStateMachine()  # holding / flying / link lost: bridge_state.py
         self._status_text = "starting"
         self._fault = False  # the status says a command, upload or hold failed
@@ -157,9 +173,12 @@ class VehicleBridge(BridgePlans, BridgeSettings):
     def open(self) -> VehicleBridge:
         """Open the link (the thread starts; discovery and checks follow on connect)."""
         self.link.start()
+        self._watch_thread = threading.Thread(target=self._watch, name="bridge-watchdog", daemon=True)
+        self._watch_thread.start()
         return self
 
     def close(self) -> None:
+        self._watch_stop.set()
         self._stop_flying()
         self.offboard.stop()
         self._pool.shutdown(wait=False, cancel_futures=True)
@@ -202,6 +221,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             self._yaw_ned = msg.yaw
             self._att = attitude_enu_from_px4_euler(msg.roll, msg.pitch, msg.yaw)
         elif t == "HOME_POSITION":
+            self._home_count += 1
             home = GeoPoint.from_e7(msg.latitude, msg.longitude, msg.altitude / 1000.0)
             if home != self._home:
                 with self._lock:
@@ -210,7 +230,12 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 origin = self._frame.field.geo_origin
                 log.info("home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
                          home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
+        elif t == "EXTENDED_SYS_STATE":
+            self._landed_state = msg.landed_state
+        elif t == "DISTANCE_SENSOR":
+            self._range = (range_height(msg), time.monotonic())
         elif t == "SYS_STATUS":
+            self.readiness.on_sys_status(msg)
             remaining = msg.battery_remaining / 100.0 if msg.battery_remaining >= 0 else math.nan
             self._battery = (remaining, msg.voltage_battery / 1000.0
                              if msg.voltage_battery != 65535 else math.nan)
@@ -287,7 +312,9 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 link_lost=self.machine.state is S.LINK_LOST,
                 geofence_breach=self.machine.effective is S.BREACH,
                 failsafe=self.machine.effective is S.FAILSAFE, fault=self._fault,
-                field_problem=self.field_problem, field_pending=self.field_pending)
+                field_problem=self.field_problem, field_pending=self.field_pending,
+                stalled=self._stalled, height_source=self._height_source.describe()
+                if self.height_checked.is_set() else "", flight_altitude_m=self.flight_altitude())
 
     # --- link events ---
     def _on_connection(self, up: bool) -> None:
@@ -300,7 +327,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                     flying = self._fly_thread is not None and self._fly_thread.is_alive()
                 held = self.machine.holding or flying or self.offboard.streaming
                 was = self.machine.effective
-                resume = was if was in (S.BREACH, S.FAILSAFE, S.LANDING, S.RETURNING) \
+                resume = was if was in (S.BREACH, S.FAILSAFE, S.STALLED, S.LANDING, S.RETURNING) \
                     else settle(held, False)
                 self._preempt("the loss of the link")
                 self._pool.submit(self.offboard.stop)
@@ -317,6 +344,12 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             self._pool.submit(self._after_connect)
 
     def _after_connect(self) -> None:
+        if not self.height_checked.is_set() and not self._height_asked:
+            # its own thread: an autopilot without these parameters costs a timeout, and
+            # nothing but a take-off needs the answer (it waits for it)
+            self._height_asked = True
+            threading.Thread(target=self._check_height_source, name="bridge-height",
+                             daemon=True).start()
         self.commands.request_message(242)  # HOME_POSITION (PX4 also streams it)
         if self.config.param_check != "off" and not self._param_warnings:
             values = {name: read_param(self.link, name) for name in SAFETY_PARAMS}
@@ -349,6 +382,36 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         else:  # a second connect without a loss between them: nothing to restore
             self._status = "connected"
 
+    # --- height ---
+    def _check_height_source(self) -> None:
+        """Read the autopilot's height reference (``height``) once per bridge; log the verdict."""
+        if self.config.height_policy != "off":
+            self._height_source = read_height_params(self.link)
+        self.height_checked.set()
+        decision = self._altitude_decision(self.config.altitude_m)
+        log.info("%s; flight altitude %s", self._height_source.describe(),
+                 f"{decision.altitude_m:.2f} m" if decision.altitude_m is not None else "refused")
+        if decision.message:
+            log.warning("altitude %.2f m %s", self.config.altitude_m, decision.message)
+
+    def _altitude_decision(self, requested_m: float) -> AltitudeDecision:
+        return decide_altitude(requested_m, self._height_source, self.config.safe_altitude_m,
+                               self.config.height_policy)
+
+    def flight_altitude(self) -> float:
+        """The altitude plans fly at: ``altitude_m``, or raised to the safe minimum on an
+        imprecise height source (a refused one stays as configured: take-off refuses it)."""
+        decided = self._altitude_decision(self.config.altitude_m).altitude_m
+        return self.config.altitude_m if decided is None else decided
+
+    def heights(self) -> dict[str, float]:
+        """Every height the vehicle reports, metres: the estimate (above home) and the range
+        finder (above the ground, NaN when silent for 1 s)."""
+        pos = self.position_enu()
+        rng, at = self._range
+        return {"estimate": pos[2] if pos is not None else math.nan,
+                "range finder": rng if time.monotonic() - at < 1.0 else math.nan}
+
     # --- safety ---
     def _check_breach(self) -> None:
         if not self._armed:
@@ -356,7 +419,9 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         pos = self.position_enu()
         if pos is None:
             return
-        action = self.breach.update(*pos)
+        # the ceiling holds for every height the vehicle reports, not the estimate alone
+        known = [h for h in self.heights().values() if math.isfinite(h)]
+        action = self.breach.update(pos[0], pos[1], max(known) if known else pos[2])
         if action is not None:
             log.error("geofence breach: %s -> %s", self.breach.reason, action)
             self._status = f"geofence breach: {self.breach.reason}; {action}"
@@ -412,16 +477,39 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             return self._arm()
 
     def _arm(self) -> Outcome:
+        """Wait (up to ``arm_timeout_s``) until the autopilot reports it can arm, then arm,
+        retrying a TEMPORARILY_REJECTED arm until the same deadline; a stop ends the wait."""
         if (bad := self._need_link()) is not None:
             return bad
         if self.config.param_check == "refuse" and self._param_warnings:
             return Outcome(False, "arming refused by param_check: " + "; ".join(self._param_warnings))
+        since = self._stops
+        deadline = time.monotonic() + self.config.arm_timeout_s
+
+        def go_on() -> bool:
+            return self._stops == since and self.link.connected
+
+        not_ready = self.readiness.wait(deadline, go_on, lambda: self._statustext)
+        if not go_on():
+            return Outcome(False, f"arm refused: {not_ready or 'stopped'}")
+        # not ready by the deadline: one arm all the same, for PX4's own reasons in its refusal
         if self.config.link_mode == "offboard":
             engaged = self._engage_offboard()
             if not engaged:
                 return engaged
+        tries = 1
         res = self.commands.arm(True)
-        return self._cmd(res, "arm")
+        while (res.result == MAV_RESULT_TEMPORARILY_REJECTED and go_on()
+               and time.monotonic() + 1.0 < deadline):
+            log.info("arm temporarily rejected (%s); retrying (try %d)",
+                     " | ".join(res.status_text) or "no reason given", tries + 1)
+            time.sleep(1.0)
+            tries += 1
+            res = self.commands.arm(True)
+        if not res.ok and self.config.link_mode == "offboard":
+            self.offboard.stop()
+        what = "arm" if tries == 1 else f"arm (after {tries} tries)"
+        return self._cmd(res, f"{not_ready}; {what}" if not_ready and not res.ok else what)
 
     def disarm(self) -> Outcome:
         with self._command_lock:
@@ -435,31 +523,129 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             return self._takeoff(altitude_m)
 
     def _takeoff(self, altitude_m: float) -> Outcome:
+        """Arm if needed and climb to ``altitude_m`` above the home PX4 set at arming; 0 means
+        the configured altitude (``flight_altitude``: raised on an imprecise height source)."""
         lim = self.config.limits
+        if altitude_m == 0.0:
+            altitude_m = self.config.altitude_m
         if not (math.isfinite(altitude_m) and lim.min_altitude_m <= altitude_m <= lim.max_altitude_m):
             return Outcome(False, f"takeoff refused: {altitude_m} m outside "
                                   f"[{lim.min_altitude_m}, {lim.max_altitude_m}] m")
+        self.height_checked.wait(timeout=5.0)  # the verdict comes with the link's first checks
+        decision = self._altitude_decision(altitude_m)
+        if decision.altitude_m is None:
+            return self._fail(f"takeoff to {altitude_m:.2f} m {decision.message}")
+        if decision.message:
+            log.warning("takeoff to %.2f m %s", altitude_m, decision.message)
+        altitude_m = decision.altitude_m
         if (bad := self._need_link()) is not None:
             return bad
         if (why := self.field_problem or self.field_pending):
             return Outcome(False, f"takeoff refused: {why}")
         if self._frame is None or self._home is None or self._pos_ned is None:
             return Outcome(False, "takeoff refused: no HOME_POSITION yet")
+        self._stalled = ""
         if self.config.link_mode == "offboard":
+            homes = self._home_count
             armed = self.arm() if not self._armed else Outcome(True, "armed")
             if not armed:
                 return armed
+            self._home_after(homes)
             n, e, _ = self._pos_ned
             self.offboard.set_target((n, e, self._frame.home_ned[2] - altitude_m))
             self._go(settle(False, self.machine.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
             self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
             return Outcome(True, self._status)
         if not self._armed:
+            homes = self._home_count
             armed = self.arm()
             if not armed:
                 return armed
+            self._home_after(homes)
         return self._cmd(self.commands.takeoff(self._home.alt_m + altitude_m),
                          f"takeoff to {altitude_m:.2f} m")
+
+    def _home_after(self, count: int, timeout_s: float = 3.0) -> bool:
+        """PX4 re-sets home at arming: wait (bounded) for a HOME_POSITION newer than the
+        ``count``-th, asking for it, so a take-off altitude is above the home now in force."""
+        deadline = time.monotonic() + timeout_s
+        asked = 0.0
+        while self._home_count <= count and time.monotonic() < deadline:
+            if time.monotonic() - asked > 1.0:
+                asked = time.monotonic()
+                self.commands.request_message(242)
+            time.sleep(0.02)
+        if self._home_count <= count:
+            log.warning("no HOME_POSITION after arming within %.0f s: take-off altitude above "
+                        "the home from before arming", timeout_s)
+            return False
+        return True
+
+    # --- the progress watchdog ---
+    def _watch(self) -> None:
+        """10 Hz while the bridge flies (its own flight: flying, or holding between plans)."""
+        while not self._watch_stop.wait(0.1):
+            try:
+                self._watch_once(time.monotonic())
+            except Exception:  # the watchdog must outlive a bug in one of its checks
+                log.exception("progress watchdog failed")
+
+    def _watch_once(self, now: float) -> None:
+        if not (self.machine.state in (S.FLYING, S.AWAITING_PLAN, S.REPLAN_HOLD)
+                and self._armed and self.link.connected):
+            self.watchdog.reset()
+            return
+        reason = self.watchdog.update(now, self._active_target(), self.position_enu(),
+                                      self._landed_state, self.heights(), self.flight_altitude())
+        if reason is not None:
+            self.watchdog.reset()
+            self._on_stall(reason)
+
+    def _active_target(self) -> tuple[float, float, float] | None:
+        """Where the vehicle should be going now (ENU): the setpoint's target in offboard,
+        the mission item PX4 flies to in mission mode; None when there is none."""
+        frame = self._frame
+        if frame is None:
+            return None
+        if self.config.link_mode == "offboard":
+            target = self.offboard.target if self.offboard.streaming else None
+            return frame.local_ned_to_enu(*target) if target is not None else None
+        seq = self.progress.current
+        if mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(self._plan):
+            return None
+        x, y = self._plan[seq - 1]  # item 0 is DO_CHANGE_SPEED; the targets follow
+        return x, y, self.flight_altitude()
+
+    def _on_stall(self, reason: str) -> None:
+        """The watchdog fired: an ERROR (``stalled``) until the next start; hold, then the
+        configured policy. A vehicle on the ground is landed whatever the policy: neither a
+        hold nor a replan lifts it safely, and landing lets PX4 disarm it."""
+        action = self.config.progress.action
+        if "on the ground" in reason or "height below" in reason:
+            action = "land"
+        log.error("flight stalled: %s; holding, then %s", reason, action)
+        self._stalled = reason
+        self._preempt("a stalled flight")
+        self._go(S.STALLED, reason)
+        self._pool.submit(self._react_stall, reason, action)
+
+    def _react_stall(self, reason: str, action: str) -> None:
+        held = self._stop_and_set_mode("hold", "hold: flight stalled", S.STALLED)
+        if action == "land":
+            done = self.land()
+        elif action == "rtl":
+            done = self.rtl()
+        elif action == "replan":
+            with self._lock:
+                self._replan_needed = f"flight stalled: {reason}"
+                self._go(S.REPLAN_HOLD, "stalled: replan from where the vehicle is")
+            done = held
+        else:
+            done = held
+        self._status = f"flight stalled: {reason}; {action}: {done.message}"
+        self._fault = True
+        log.error(self._status)
+        self._emit_progress()
 
     def _stop_and_set_mode(self, mode: str, label: str, state: BridgeState) -> Outcome:
         """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own.

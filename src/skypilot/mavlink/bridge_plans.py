@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .frames import LocalFrameLink
+from .legs import passed, run_end
 from .mission import missions_equal, waypoint_mission
 from .px4 import mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
@@ -33,7 +34,7 @@ class BridgePlans:
     def check_plan(self, cells: Sequence[tuple[int, int]],
                    altitude_m: float | None = None) -> PlanCheck:
         return check_cells(self.config.limits, list(cells),
-                           self.config.altitude_m if altitude_m is None else altitude_m)
+                           self.flight_altitude() if altitude_m is None else altitude_m)
 
     # --- plans ---
     def submit_plan(self, cells: Sequence[tuple[int, int]]) -> Outcome:
@@ -58,13 +59,13 @@ class BridgePlans:
         so each leg lies in the rectangle of at most two free cells."""
         pts = [(float(x), float(y)) for x, y in points]
         step = self.config.limits.resolution * (1.0 + 1e-6)
-        check = check_points(self.config.limits, pts, self.config.altitude_m, max_step_m=step)
+        check = check_points(self.config.limits, pts, self.flight_altitude(), max_step_m=step)
         if (refused := self._refusal(check, "plan")) is not None:
             return refused
         return self._accept_targets(pts, self._cells_of(pts), f"{len(pts)} waypoints")
 
     def submit_waypoint(self, x: float, y: float) -> Outcome:
-        check = check_points(self.config.limits, [(x, y)], self.config.altitude_m)
+        check = check_points(self.config.limits, [(x, y)], self.flight_altitude())
         if (refused := self._refusal(check, "waypoint")) is not None:
             return refused
         return self._accept_targets([(x, y)], self._cells_of([(x, y)]),
@@ -98,9 +99,12 @@ class BridgePlans:
             if isinstance(anchored, Outcome):
                 return anchored
             targets, cells, n_anchor = anchored
+            # one heading for the whole mission (param4): PX4's default yaw toward the next
+            # waypoint swung the vehicle off 2 m legs as it turned
             items = waypoint_mission([frame.enu_to_geo(x, y) for x, y in targets],
-                                     self.config.altitude_m, self.config.acceptance_radius_m,
-                                     self.config.hold_s, self.config.limits.max_speed_m_s)
+                                     self.flight_altitude(), self.config.acceptance_radius_m,
+                                     self.config.hold_s, self.config.limits.max_speed_m_s,
+                                     yaw_deg=self._mission_yaw_deg())
             result = self.missions.upload(items)
             if not result.ok:
                 return self._fail(f"mission upload failed: {result.message}")
@@ -192,6 +196,8 @@ class BridgePlans:
     def _start_checked(self, since: int, arriving: bool) -> Outcome:
         self._replan_needed = ""
         out = self._start(since, arriving)
+        if out.ok:
+            self._stalled = ""  # a new flight: the watchdog's error is history
         if (not out.ok and self.machine.effective is not S.REPLAN_HOLD
                 and self._overtaken(since) is None):
             # refused: nothing flies on its own (a refusal at the vehicle's cell went to
@@ -212,6 +218,10 @@ class BridgePlans:
             return Outcome(False, f"start refused: {why}")
         if arriving and not self._armed:
             return Outcome(False, "plan not flown: the vehicle is disarmed (call start to arm and fly it)")
+        self.height_checked.wait(timeout=5.0)  # the verdict comes with the link's first checks
+        height = self._altitude_decision(self.config.altitude_m)
+        if height.altitude_m is None:
+            return self._fail(f"start refused: altitude {self.config.altitude_m:.2f} m {height.message}")
         if self.machine.holding:  # no longer held; between plans in flight it still flies on
             if not self._go_unless_stopped(since, settle(False, self.machine.flies_next_plan), "start"):
                 return self._not_started(since)
@@ -334,7 +344,7 @@ class BridgePlans:
         the centre and holds there (the stream keeps the last setpoint)."""
         frame = self._frame
         assert frame is not None
-        alt = self.config.altitude_m
+        alt = self.flight_altitude()
         acc = self.config.acceptance_radius_m
         here = self._setpoint_enu() or self.position_enu()
         if here is None:
@@ -366,13 +376,10 @@ class BridgePlans:
         if skip:
             self._emit_progress()
         while self._next_cell < len(self._plan):
-            x, y = self._plan[self._next_cell]
-            if not self._goto(frame, (x, y, alt), acc):
+            i = self._next_cell
+            prev = self._plan[i - 1] if i > 0 else centre
+            if not self._fly_run(frame, prev, run_end(prev, self._plan, i), alt, acc):
                 return
-            with self._lock:
-                self._next_cell += 1
-                self._cells_reached += 1
-            self._emit_progress()
         with self._lock:  # atomic with _preempt: a stop that came first owns the next mode
             if self._fly_stop.is_set():
                 return
@@ -383,6 +390,38 @@ class BridgePlans:
         self.offboard.stop()
         self.commands.set_mode("hold")
         self._emit_progress()
+
+    def _fly_run(self, frame: LocalFrameLink, prev: tuple[float, float], j: int, alt: float,
+                 acc: float) -> bool:
+        """Fly the straight run from ``prev`` to plan point ``j`` as one leg (``legs``): the
+        points on the way count as reached as the vehicle passes them, ``j`` on arrival."""
+        end = self._plan[j]
+        cross_tol = self.config.limits.resolution / 2
+        target_ned = frame.enu_to_local_ned(end[0], end[1], alt)
+        self.offboard.set_target(target_ned)
+        while not self._fly_stop.is_set():
+            pos = self.position_enu()
+            if pos is not None:
+                while (self._next_cell < j and passed(prev, end, self._plan[self._next_cell],
+                                                      (pos[0], pos[1]), acc, cross_tol)):
+                    self._reach_next()
+                if math.hypot(pos[0] - end[0], pos[1] - end[1]) <= acc and abs(pos[2] - alt) <= 0.3:
+                    while self._next_cell <= j:
+                        self._reach_next()
+                    return True
+            self._fly_stop.wait(0.005)
+        return False
+
+    def _reach_next(self) -> None:
+        with self._lock:
+            self._next_cell += 1
+            self._cells_reached += 1
+        self._emit_progress()
+
+    def _mission_yaw_deg(self) -> float | None:
+        """The vehicle's heading now (NED degrees) for every mission item; None before ATTITUDE."""
+        yaw = self._yaw_ned
+        return math.degrees(yaw) % 360.0 if math.isfinite(yaw) else None
 
     def _setpoint_enu(self) -> tuple[float, float, float] | None:
         sp = self.offboard.setpoint if self.offboard.streaming else None

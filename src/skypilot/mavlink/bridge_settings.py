@@ -35,6 +35,7 @@ class BridgeSettings:
     _home: GeoPoint | None
     _home_ned: tuple[float, float, float]
     _frame: LocalFrameLink | None
+    _first_home: GeoPoint | None
     field_problem: str
     field_pending: str
 
@@ -81,8 +82,13 @@ class BridgeSettings:
 
     def _link_frame(self, home: GeoPoint, home_ned: tuple[float, float, float]) -> LocalFrameLink:
         """The field's cells <-> PX4's local NED, through HOME_POSITION (and the configured
-        geodetic origin, if any)."""
-        origin = home if math.isnan(self.config.origin_lat) else GeoPoint(
-            self.config.origin_lat, self.config.origin_lon, home.alt_m)
+        geodetic origin, if any). Without one the field's origin is the first home heard, for
+        good: PX4 re-sets home at arming, and the field must not move with it."""
+        if not math.isnan(self.config.origin_lat):
+            origin = GeoPoint(self.config.origin_lat, self.config.origin_lon, home.alt_m)
+        else:
+            if self._first_home is None:
+                self._first_home = home
+            origin = self._first_home
         field_frame = FieldFrame(origin, self.config.limits.resolution, self.config.limits.origin)
         return LocalFrameLink(field_frame, home, home_ned)

@@ -31,26 +31,27 @@ class BridgeState(Enum):
     RETURNING = "returning"          # told to return to launch
     BREACH = "breach"                # geofence breach: held (then landed if it lasts)
     FAILSAFE = "failsafe"            # PX4 left OFFBOARD on its own while we flew: held
+    STALLED = "stalled"              # the progress watchdog fired: held (then its policy)
     LINK_LOST = "link_lost"          # no link; ``resume`` is where the bridge goes back to
 
 
 S = BridgeState
 HOLDS = frozenset({S.AWAITING_PLAN, S.REPLAN_HOLD, S.HOLDING, S.LANDING, S.RETURNING, S.BREACH,
-                   S.FAILSAFE})
+                   S.FAILSAFE, S.STALLED})
 FLIES_NEXT_PLAN = frozenset({S.FLYING, S.AWAITING_PLAN, S.REPLAN_HOLD})
 # the operator's stop commands, a breach and a lost link end anything that flies or holds
 _STOPS = frozenset({S.HOLDING, S.LANDING, S.RETURNING, S.BREACH, S.LINK_LOST})
 _AIRBORNE = frozenset({S.IDLE, S.FLYING, S.AWAITING_PLAN, S.REPLAN_HOLD, S.HOLDING, S.LANDING,
-                       S.RETURNING, S.BREACH, S.FAILSAFE})
+                       S.RETURNING, S.BREACH, S.FAILSAFE, S.STALLED})
 
 # state -> the states it may go to (a transition to the state itself is always allowed: a
 # second hold, a breach that turns from hold into land)
 TRANSITIONS: dict[BridgeState, frozenset[BridgeState]] = {
     S.STARTING: frozenset({S.IDLE, S.HOLDING, S.LANDING, S.RETURNING, S.LINK_LOST}),
     S.IDLE: _STOPS | {S.FLYING, S.REPLAN_HOLD, S.FAILSAFE},
-    S.FLYING: _STOPS | {S.IDLE, S.AWAITING_PLAN, S.REPLAN_HOLD, S.FAILSAFE},
-    S.AWAITING_PLAN: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD, S.FAILSAFE},
-    S.REPLAN_HOLD: _STOPS | {S.IDLE, S.FLYING, S.AWAITING_PLAN, S.FAILSAFE},
+    S.FLYING: _STOPS | {S.IDLE, S.AWAITING_PLAN, S.REPLAN_HOLD, S.FAILSAFE, S.STALLED},
+    S.AWAITING_PLAN: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD, S.FAILSAFE, S.STALLED},
+    S.REPLAN_HOLD: _STOPS | {S.IDLE, S.FLYING, S.AWAITING_PLAN, S.FAILSAFE, S.STALLED},
     S.HOLDING: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD, S.FAILSAFE},
     S.LANDING: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD, S.FAILSAFE},
     S.RETURNING: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD, S.FAILSAFE},
@@ -58,6 +59,8 @@ TRANSITIONS: dict[BridgeState, frozenset[BridgeState]] = {
     # OFFBOARD then is the breach's own mode change
     S.BREACH: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD},
     S.FAILSAFE: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD},
+    # a stall is left by its policy (land, RTL, a replan from where it is) or a command
+    S.STALLED: _STOPS | {S.IDLE, S.FLYING, S.REPLAN_HOLD},
     # back to where it was (or to what a command while it was down asked for)
     S.LINK_LOST: _AIRBORNE,
 }

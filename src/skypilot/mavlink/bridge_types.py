@@ -10,10 +10,12 @@ from dataclasses import dataclass, field
 
 from ..validation import ValidationError, check_number
 from .commands import CommandTimeouts
+from .height import HEIGHT_POLICIES
 from .link import LinkConfig
 from .mission import MissionTimeouts
 from .offboard import OffboardConfig
 from .safety import SafetyLimits
+from .watchdog import WatchdogConfig
 
 LINK_MODES = ("mission", "offboard")
 # VehicleStatus.health levels (diagnostic_msgs/DiagnosticStatus and VehicleState.health)
@@ -47,6 +49,17 @@ class BridgeConfig:
     param_check: str = "warn"      # "warn", "refuse" (arming) or "off"
     auto_start: bool = False       # fly a new plan at once when already airborne
     watchdog_s: float = 0.0        # > 0: heartbeats stop unless feed_watchdog() is called this often
+    offboard_ramp_s: float = 0.5   # the setpoint's walk: standstill to full speed (and back)
+    offboard_feedforward: bool = True  # velocity feed-forward with the position setpoint
+    progress: WatchdogConfig = field(default_factory=WatchdogConfig)  # no progress: stalled
+    height_policy: str = "refuse"  # a flight below safe_altitude_m without a range-finder height
+    safe_altitude_m: float = 2.5   # reference: refused, raised to it (WARN) or "off"
+    arm_timeout_s: float = 60.0    # arming waits this long for the autopilot to allow it
+
+    def offboard_config(self) -> OffboardConfig:
+        return OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
+                              self.limits.max_speed_m_s, self.offboard_ramp_s,
+                              self.offboard_feedforward)
 
     def validate(self) -> None:
         """Every setting checked at load (ValidationError, a ValueError, naming it)."""
@@ -54,8 +67,14 @@ class BridgeConfig:
         self.limits.validate()
         self.mission.validate()
         self.commands.validate()
-        OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
-                       self.limits.max_speed_m_s).validate()
+        self.offboard_config().validate()
+        self.progress.validate()
+        if self.height_policy not in HEIGHT_POLICIES:
+            raise ValidationError(f"height_policy must be one of {', '.join(HEIGHT_POLICIES)}, "
+                                  f"got {self.height_policy!r}")
+        check_number("safe_altitude_m", self.safe_altitude_m, self.limits.min_altitude_m,
+                     self.limits.max_altitude_m)
+        check_number("arm_timeout_s", self.arm_timeout_s, 0.0, 3600.0)
         if self.link_mode not in LINK_MODES:
             raise ValueError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):
@@ -110,14 +129,20 @@ class VehicleStatus:
     fault: bool = False       # the status text reports a failed command, upload or hold
     field_problem: str = ""   # plans refused: the field disagrees with the map (an error)
     field_pending: str = ""   # plans refused: the field is not known yet (waiting for the map)
+    stalled: str = ""         # the progress watchdog's reason (an error until the next start)
+    height_source: str = ""   # the autopilot's height reference, as the bridge judged it
+    flight_altitude_m: float = math.nan  # what plans fly at (altitude_m, or raised)
 
     @property
     def health(self) -> tuple[int, str]:
         """(level, message) for /diagnostics, from the fields above, never from the text:
-        HEALTH_ERROR without a link or a field, HEALTH_WARN for a breach, a PX4 failsafe, a
-        failure, a PX4 parameter warning or a replan needed, else HEALTH_OK with the status."""
+        HEALTH_ERROR without a link or a field or for a stalled flight, HEALTH_WARN for a
+        breach, a PX4 failsafe, a failure, a PX4 parameter warning or a replan needed, else
+        HEALTH_OK with the status."""
         if not self.connected:
             return HEALTH_ERROR, "no link to the autopilot"
+        if self.stalled:
+            return HEALTH_ERROR, f"flight stalled: {self.stalled}"
         if self.field_problem:
             return HEALTH_ERROR, f"plans refused: {self.field_problem}"
         if self.param_warnings:

@@ -93,9 +93,12 @@ def missions_equal(a: Sequence[MissionItem], b: Sequence[MissionItem]) -> bool:
 
 def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: float,
                      acceptance_radius_m: float, hold_s: float = 0.0,
-                     speed_m_s: float | None = None) -> list[MissionItem]:
+                     speed_m_s: float | None = None,
+                     yaw_deg: float | None = None) -> list[MissionItem]:
     """NAV_WAYPOINT items in GLOBAL_RELATIVE_ALT_INT (PX4 rejects LOCAL_NED mission items),
-    optionally preceded by DO_CHANGE_SPEED so the speed limit travels with the mission."""
+    optionally preceded by DO_CHANGE_SPEED so the speed limit travels with the mission.
+    ``yaw_deg`` (NED, degrees) holds one heading on every item (param4); None leaves PX4's
+    yaw mode (NaN)."""
     items: list[MissionItem] = []
     if speed_m_s is not None:
         # param1 1 = ground speed, param2 speed, param3 -1 = throttle unchanged
@@ -104,7 +107,7 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
     for lat, lon in points_latlon:
         items.append(MissionItem(seq=len(items), command=MAV_CMD_NAV_WAYPOINT,
                                  param1=float(hold_s), param2=float(acceptance_radius_m),
-                                 param3=0.0, param4=math.nan,
+                                 param3=0.0, param4=math.nan if yaw_deg is None else float(yaw_deg),
                                  x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
                                  z=float(altitude_m)))
     return items

@@ -1,10 +1,13 @@
 """Offboard setpoint stream: SET_POSITION_TARGET_LOCAL_NED, frame LOCAL_NED, position + yaw
-(type_mask 2552), at ``rate_hz`` (20 Hz; PX4 wants > 2 Hz for > 1 s before it accepts OFFBOARD
+(type_mask 2552) or position + velocity + yaw (2496), at ``rate_hz`` (20 Hz; PX4 wants > 2 Hz for > 1 s before it accepts OFFBOARD
 or arms in it, and fails safe after COM_OF_LOSS_T without it).
 
-The streamed setpoint walks toward the commanded target by at most ``max_speed_m_s * dt`` per
-tick, so a far target never becomes a step input, and it moves on a straight line from where
-it is to the target: the legs the bridge commands are the legs streamed. ``freeze()`` ends a
+The streamed setpoint walks toward the commanded target on a straight line from where it is (the
+legs the bridge commands are the legs streamed), at up to ``max_speed_m_s``: it speeds up and
+slows down over ``ramp_s`` (so it stops on the target, and a far target never becomes a step
+input), and with ``feedforward`` the walk's velocity goes with the position (type_mask 2496,
+position + velocity + yaw), so PX4 flies the walk instead of chasing a point that runs ahead of
+it; the vehicle stops only where a target ends (a turn, the plan's end). ``freeze()`` ends a
 walk at once (a new plan is flown from where the vehicle is, not from where the old leg was
 going). ``stop()`` returns within one period.
 """
@@ -12,14 +15,15 @@ going). ``stop()`` returns within one period.
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from dataclasses import dataclass
 
 from ..validation import check_number
 from .link import MavLink
-from .px4 import MAV_FRAME_LOCAL_NED, TYPE_MASK_POSITION_YAW
-from .safety import MAX_SPEED_LIMIT_M_S, limit_step
+from .px4 import MAV_FRAME_LOCAL_NED, TYPE_MASK_POSITION_VELOCITY_YAW, TYPE_MASK_POSITION_YAW
+from .safety import MAX_SPEED_LIMIT_M_S
 
 log = logging.getLogger("skypilot.mavlink.offboard")
 
@@ -31,12 +35,37 @@ class OffboardConfig:
     rate_hz: float = 20.0
     warmup_s: float = 1.5        # stream this long before asking for OFFBOARD
     max_speed_m_s: float = 1.0
+    ramp_s: float = 0.5          # from standstill to max_speed_m_s (and back to a stop)
+    feedforward: bool = True     # send the walk's velocity with the position
 
     def validate(self) -> None:
         # PX4 needs > 2 Hz of setpoints for > 1 s before it accepts OFFBOARD
         check_number("offboard_rate_hz", self.rate_hz, 5.0, 200.0)
         check_number("offboard_warmup_s", self.warmup_s, 1.0, 30.0)
         check_number("max_speed_m_s", self.max_speed_m_s, 0.0, MAX_SPEED_LIMIT_M_S, lo_open=True)
+        check_number("offboard_ramp_s", self.ramp_s, 0.0, 10.0)
+
+
+def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
+         dt: float) -> tuple[Ned, Ned]:
+    """One tick of the setpoint's walk toward ``target``: (new setpoint, its velocity). From
+    ``speed`` (the walk's speed last tick) it accelerates by at most max_speed / ramp_s per
+    second and never goes faster than it can still stop on the target at that rate; the
+    setpoint never passes the target (it lands on it with velocity 0)."""
+    d = [t - c for c, t in zip(setpoint, target)]
+    dist = math.sqrt(sum(v * v for v in d))
+    vmax = config.max_speed_m_s
+    if config.ramp_s > 0:
+        accel = vmax / config.ramp_s
+        v = min(vmax, speed + accel * dt, math.sqrt(2.0 * accel * dist))
+    else:
+        v = vmax
+    step = v * dt
+    if dist <= step or dist == 0.0:
+        return target, (0.0, 0.0, 0.0)
+    k = step / dist
+    new = (setpoint[0] + d[0] * k, setpoint[1] + d[1] * k, setpoint[2] + d[2] * k)
+    return new, (d[0] / dist * v, d[1] / dist * v, d[2] / dist * v)
 
 
 class OffboardStreamer:
@@ -47,6 +76,7 @@ class OffboardStreamer:
         self._lock = threading.Lock()
         self._setpoint: Ned | None = None
         self._target: Ned | None = None
+        self._velocity: Ned = (0.0, 0.0, 0.0)
         self._yaw_ned = 0.0
         self._thread: threading.Thread | None = None
         self._stop = threading.Event()
@@ -68,11 +98,18 @@ class OffboardStreamer:
         with self._lock:
             return self._setpoint
 
+    @property
+    def target(self) -> Ned | None:
+        """Where the walk is going (the bridge's active target)."""
+        with self._lock:
+            return self._target
+
     def start(self, initial_ned: Ned, yaw_ned: float = 0.0) -> None:
         """Start streaming at ``initial_ned`` (the vehicle's own position: no jump)."""
         with self._lock:
             self._setpoint = initial_ned
             self._target = initial_ned
+            self._velocity = (0.0, 0.0, 0.0)
             self._yaw_ned = yaw_ned
         if self.streaming:
             return
@@ -101,6 +138,7 @@ class OffboardStreamer:
             if at is not None:
                 self._setpoint = at
             self._target = (self._setpoint[0], self._setpoint[1], self._target[2])
+            self._velocity = (0.0, 0.0, self._velocity[2])
             return self._setpoint
 
     def stop(self) -> None:
@@ -123,15 +161,20 @@ class OffboardStreamer:
             now = time.monotonic()
             dt = min(now - last, 2 * period)
             last = now
+            config = self.config  # one read: a speed change is never half applied
             with self._lock:
                 assert self._setpoint is not None and self._target is not None
-                self._setpoint = limit_step(self._setpoint, self._target,
-                                            self.config.max_speed_m_s * max(dt, 1e-3))
-                sp, yaw = self._setpoint, self._yaw_ned
+                speed = math.sqrt(sum(v * v for v in self._velocity))
+                self._setpoint, self._velocity = walk(self._setpoint, self._target, speed,
+                                                      config, max(dt, 1e-3))
+                sp, vel, yaw = self._setpoint, self._velocity, self._yaw_ned
+            mask = TYPE_MASK_POSITION_VELOCITY_YAW if config.feedforward else TYPE_MASK_POSITION_YAW
+            if not config.feedforward:
+                vel = (0.0, 0.0, 0.0)
             self.link.send(self.link.mav.set_position_target_local_ned_encode(
                 int(now * 1000) & 0xFFFFFFFF, self.link.target_system,
-                self.link.target_component, MAV_FRAME_LOCAL_NED, TYPE_MASK_POSITION_YAW,
-                sp[0], sp[1], sp[2], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, yaw, 0.0))
+                self.link.target_component, MAV_FRAME_LOCAL_NED, mask,
+                sp[0], sp[1], sp[2], vel[0], vel[1], vel[2], 0.0, 0.0, 0.0, yaw, 0.0))
             self.sent += 1
             self._kick.wait(period)
             self._kick.clear()

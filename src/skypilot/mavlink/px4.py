@@ -63,6 +63,8 @@ MAV_MISSION_DENIED = 14
 # SET_POSITION_TARGET_LOCAL_NED.type_mask: ignore velocity, acceleration and yaw rate,
 # use position + yaw (0x09F8, MAVSDK's send_position_ned).
 TYPE_MASK_POSITION_YAW = 2552
+# position + velocity (feed-forward) + yaw: ignore acceleration and yaw rate (0x09C0)
+TYPE_MASK_POSITION_VELOCITY_YAW = 2496
 TYPE_MASK_POSITION = 3576
 
 

@@ -1,0 +1,51 @@
+"""Straight runs of a plan, flown as one leg each in OFFBOARD.
+
+Cell by cell, the vehicle stopped on every cell centre (a 0.3 m arrival test per cell: about
+2.3 cells per 10 s on PX4 at 2 m/s). Consecutive plan points that lie in order on one ray are
+one straight run; the setpoint walks to the run's end without stopping, and each point on the
+way counts as reached when the vehicle passes it. The legs flown are the legs planned: a run is
+the union of its steps, so it lies in the same cells.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+Point = tuple[float, float]
+
+
+def run_end(start: Point, points: Sequence[Point], i: int, tol: float = 1e-6) -> int:
+    """Index of the last point of the straight run from ``start`` through ``points[i]``: the
+    points ``i..j`` go on in one direction (a repeated point stays in the run)."""
+    direction: Point | None = None
+    last, j = start, i
+    for k in range(i, len(points)):
+        p = points[k]
+        dx, dy = p[0] - last[0], p[1] - last[1]
+        length = math.hypot(dx, dy)
+        if length > 1e-9:
+            d = (dx / length, dy / length)
+            if direction is None:
+                direction = d
+            elif abs(d[0] - direction[0]) > tol or abs(d[1] - direction[1]) > tol:
+                break
+            last = p
+        j = k
+    return j
+
+
+def passed(start: Point, end: Point, point: Point, pos: Point, acc: float, cross_tol: float) -> bool:
+    """The vehicle at ``pos``, flying the run ``start -> end``, has reached ``point`` on it:
+    within ``acc`` of it, or past it along the run and within ``cross_tol`` of the line."""
+    if math.dist(pos, point) <= acc:
+        return True
+    dx, dy = end[0] - start[0], end[1] - start[1]
+    length = math.hypot(dx, dy)
+    if length < 1e-9:
+        return False
+    ux, uy = dx / length, dy / length
+    along_pos = (pos[0] - start[0]) * ux + (pos[1] - start[1]) * uy
+    along_pt = (point[0] - start[0]) * ux + (point[1] - start[1]) * uy
+    cross = abs(-(pos[0] - start[0]) * uy + (pos[1] - start[1]) * ux)
+    return along_pos >= along_pt - acc and cross <= cross_tol

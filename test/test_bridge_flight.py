@@ -1,0 +1,255 @@
+"""The bridge's flight behaviour against the simulated PX4 (issue 21 items 2, 3, 5, 6; issue 23
+item 15): take-off altitude 0 = the configured one, the height source and its policy, the
+ceiling on every height the vehicle reports, the take-off above the home PX4 sets at arming,
+waiting for the autopilot to allow arming, the progress watchdog (vehicle stopped mid-leg, or
+on the ground while flying), and straight runs flown as one leg.
+
+The simulator is set up as the product asks of PX4 (``PRODUCT``: range finder as height
+reference, estimator settled) unless a test is about exactly that."""
+
+from __future__ import annotations
+
+import time
+
+from test_mavlink_support import start_bridge, start_sim, wait_until
+
+from skypilot.mavlink.bridge_types import HEALTH_ERROR
+from skypilot.mavlink.watchdog import WatchdogConfig
+
+RANGE_REFERENCE = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
+PRODUCT = {"estimator_startup_s": 0.0, "params": RANGE_REFERENCE}
+ROW = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0)]
+
+
+def height_above_home(sim) -> float:
+    """The vehicle's true height above the home PX4 set (NED z is down)."""
+    return sim.home_ned[2] - sim.snapshot()["pos_ned"][2]
+
+
+def test_takeoff_altitude_zero_means_the_configured_altitude():
+    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "offboard", altitude_m=1.3, param_check="off",
+                          offboard_warmup_s=1.0)
+    try:
+        out = bridge.takeoff(0.0)
+        assert out.ok, out.message
+        assert "1.30 m" in out.message
+        assert wait_until(lambda: abs(height_above_home(sim) - 1.3) < 0.1, 10.0), height_above_home(sim)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_low_flight_without_a_range_finder_reference_is_refused_with_what_to_set():
+    sim = start_sim(estimator_startup_s=0.0)  # PX4's default height source (GNSS)
+    bridge = start_bridge(sim, "offboard", param_check="off")
+    try:
+        out = bridge.takeoff(0.8)
+        assert not out.ok
+        assert "below the safe 2.50 m without a range-finder height reference" in out.message
+        assert "EKF2_HGT_REF 1" in out.message and "set EKF2_HGT_REF 2" in out.message
+        assert not sim.snapshot()["armed"]
+        assert bridge.submit_plan(ROW).ok
+        out = bridge.start()
+        assert not out.ok and "EKF2_HGT_REF" in out.message
+        assert not sim.snapshot()["armed"]
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_raise_policy_flies_at_the_safe_minimum_and_says_so():
+    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=0.0,
+                    baro_bias_m=0.0, baro_swing_m=0.0)
+    bridge = start_bridge(sim, "offboard", param_check="off", height_policy="raise",
+                          safe_altitude_m=2.0, offboard_warmup_s=1.0)
+    try:
+        assert wait_until(bridge.height_checked.is_set, 5.0)
+        st = bridge.status()
+        assert st.flight_altitude_m == 2.0 and "GNSS" in st.height_source
+        out = bridge.takeoff(0.0)
+        assert out.ok, out.message
+        assert "2.00 m" in out.message
+        assert wait_until(lambda: abs(height_above_home(sim) - 2.0) < 0.1, 10.0)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_the_ceiling_holds_for_the_range_finder_when_the_estimate_reads_low():
+    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=0.0,
+                    baro_bias_m=0.0, baro_swing_m=0.0)
+    bridge = start_bridge(sim, "offboard", param_check="off", height_policy="off",
+                          altitude_m=2.5, offboard_warmup_s=1.0)
+    try:
+        assert bridge.takeoff(2.5).ok
+        assert wait_until(lambda: abs(bridge.status().position_enu[2] - 2.5) < 0.05, 10.0)
+        assert not bridge.status().geofence_breach
+        with sim._lock:  # the estimate drifts 1 m low: it holds 2.5 m, the truth is 3.5 m
+            sim.config.baro_bias_m = 1.0
+        assert wait_until(lambda: bridge.status().geofence_breach, 10.0), bridge.status().status_text
+        assert "above 3 m" in bridge.status().status_text
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 5.0)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming():
+    # on the ground the estimate reads 0.6 m low: PX4 re-sets home there at arming
+    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=0.0,
+                    baro_bias_m=0.6, baro_swing_m=0.0)
+    bridge = start_bridge(sim, "mission", param_check="off", height_policy="off")
+    try:
+        out = bridge.takeoff(1.0)
+        assert out.ok, out.message
+        assert sim.home_ned[2] > 0.5  # home moved at arming
+        assert abs(sim.takeoff_alt - (1.0 - sim.home_ned[2])) < 0.05, (sim.takeoff_alt, sim.home_ned)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 10.0)
+        assert abs(height_above_home(sim) - 1.0) < 0.1
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_takeoff_waits_for_the_autopilot_to_allow_arming_then_arms():
+    # PX4 refuses to arm until its estimator settles (here 2.5 s after boot)
+    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=2.5,
+                    params=RANGE_REFERENCE)
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          arm_timeout_s=30.0)
+    try:
+        assert not bridge.readiness.ready
+        out = bridge.takeoff(0.0)
+        assert out.ok, out.message
+        assert sim.snapshot()["armed"] and sim.sim_time >= 2.5
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_arming_gives_up_at_its_deadline_with_the_autopilots_reason():
+    sim = start_sim(estimator_startup_s=600.0, params=RANGE_REFERENCE)
+    bridge = start_bridge(sim, "offboard", param_check="off", arm_timeout_s=1.5)
+    try:
+        out = bridge.takeoff(0.0)
+        assert not out.ok
+        assert "still refuses to arm" in out.message
+        assert "vertical velocity unstable" in out.message.lower()  # PX4's own reason
+        assert not sim.snapshot()["armed"]
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def _fly_row_until(sim, bridge, x_min: float) -> None:
+    assert bridge.submit_plan(ROW).ok
+    out = bridge.start()
+    assert out.ok, out.message
+    assert wait_until(lambda: sim.snapshot()["pos_ned"][1] > x_min, 15.0), sim.snapshot()
+
+
+def test_a_vehicle_stopped_mid_leg_is_an_error_then_held_and_landed():
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0},
+                          progress=WatchdogConfig(timeout_s=1.0, action="land"))
+    try:
+        _fly_row_until(sim, bridge, 3.5)
+        with sim._lock:
+            sim.config.max_speed_m_s = 0.0  # the vehicle no longer moves horizontally
+        assert wait_until(lambda: bool(bridge.status().stalled), 10.0)
+        st = bridge.status()
+        assert "no progress toward" in st.stalled
+        assert st.health[0] == HEALTH_ERROR and st.health[1].startswith("flight stalled")
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 5.0), sim.snapshot()["mode"]
+        assert [m for _, m in sim.mode_changes][-2:] == ["AUTO.LOITER", "AUTO.LAND"]
+        assert bridge.status().state == "landing"
+        assert not bridge.status().plan_active
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_vehicle_on_the_ground_while_flying_is_an_error_and_is_landed():
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0},
+                          progress=WatchdogConfig(timeout_s=30.0, landed_s=0.5, action="hold"))
+    try:
+        _fly_row_until(sim, bridge, 3.5)
+        with sim._lock:  # touched down: it cannot move or climb any more
+            sim.config.max_speed_m_s = 0.0
+            sim.config.max_climb_m_s = 0.0
+            sim.pos[2] = sim._ground_z()
+        assert wait_until(lambda: bool(bridge.status().stalled), 10.0)
+        st = bridge.status()
+        assert "on the ground" in st.stalled or "height below" in st.stalled, st.stalled
+        assert st.health[0] == HEALTH_ERROR
+        # a hold does not lift a vehicle off the ground: it is landed, and PX4 disarms it
+        assert wait_until(lambda: not sim.snapshot()["armed"], 15.0), sim.snapshot()
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_replan_policy_holds_and_asks_for_a_plan_from_where_the_vehicle_is():
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0},
+                          progress=WatchdogConfig(timeout_s=1.0, action="replan"))
+    try:
+        _fly_row_until(sim, bridge, 3.5)
+        with sim._lock:
+            sim.config.max_speed_m_s = 0.0
+        assert wait_until(lambda: bridge.status().state == "replan_hold", 10.0), bridge.status().state
+        assert bridge.status().replan_needed.startswith("flight stalled")
+        assert sim.snapshot()["mode"] == "AUTO.LOITER"
+        with sim._lock:
+            sim.config.max_speed_m_s = 4.0
+        # a plan from the vehicle's cell flies at once and the error is history
+        assert bridge.submit_plan([(1, 0), (1, 1)]).ok
+        assert wait_until(lambda: bridge.status().state == "awaiting_plan", 15.0), bridge.status()
+        assert not bridge.status().stalled
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_straight_row_is_flown_as_one_leg_with_velocity_feed_forward():
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0})
+    targets = []
+    set_target = bridge.offboard.set_target
+
+    def record(target, yaw=None):
+        targets.append(target)
+        set_target(target, yaw)
+
+    bridge.offboard.set_target = record
+    speeds = []
+    try:
+        assert bridge.submit_plan(ROW + [(4, 1)]).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: sim.snapshot()["pos_ned"][1] > 2.5, 10.0, period_s=0.002)
+        samples = []  # (time, east) from the centre of cell (1, 0) to that of (4, 0)
+        while (east := sim.snapshot()["pos_ned"][1]) < 8.5:
+            samples.append((time.monotonic(), east))
+            time.sleep(0.01)
+        # the speed over every 0.3 s window (the sim's own velocity steps tick by tick)
+        for i, (t0, e0) in enumerate(samples):
+            later = [(t, e) for t, e in samples[i:] if t - t0 >= 0.3]
+            if later:
+                speeds.append((later[0][1] - e0) / (later[0][0] - t0))
+        assert wait_until(lambda: bridge.status().cells_reached == 6, 15.0), bridge.status()
+        # the row (1, 0) .. (4, 0) is one target, the turn north another: 2, not 5
+        centres = {(2 * x + 1.0, 2 * y + 1.0) for x, y in ROW[1:] + [(4, 1)]}
+        enu = [bridge._frame.local_ned_to_enu(*t) for t in targets]
+        commanded = [(round(x, 2), round(y, 2)) for x, y, _ in enu if (round(x, 2), round(y, 2)) in centres]
+        assert commanded == [(9.0, 1.0), (9.0, 3.0)], commanded
+        # between the first and the last cell of the row the vehicle never stopped
+        assert speeds and min(speeds) > 1.0, min(speeds)
+    finally:
+        bridge.close()
+        sim.stop()
