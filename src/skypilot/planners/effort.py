@@ -18,6 +18,7 @@ from skypilot.planners.base import Plan
 
 DEFAULT_SEARCH_NODES = 120_000  # long-walk kernel nodes of a default plan (c2 > 0, DR budget): what 0.12 s searched at idle
 DEFAULT_KICKS = 800  # covering-tour kicks of a default cold plan on the closure (10 x 10: today's idle 8 ms quality)
+DEFAULT_LARGE_KICKS = 600  # large fields (grid kernel): kicks per 100 cells searched, on each thread (64 x 64: the idle 0.28 s quality)
 _log = logging.getLogger("skypilot.planners.effort")
 
 

@@ -45,7 +45,7 @@ from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap
 from skypilot.planners import grid_tour, long_walk
 from skypilot.planners.base import Plan
-from skypilot.planners.effort import DEFAULT_KICKS, DEFAULT_SEARCH_NODES, anytime, report_cap
+from skypilot.planners.effort import DEFAULT_KICKS, DEFAULT_LARGE_KICKS, DEFAULT_SEARCH_NODES, anytime, report_cap
 from skypilot.planners.large_grid import plan_large
 from skypilot.planners.native_tour import native_search_order
 from skypilot.planners.problem import Problem, best_stop, build_problem, plan_metrics, prefix_metrics, reroute_transits
@@ -243,7 +243,8 @@ class GroundedPlanner:
     dr_budget: float | None = None  # mission DR limit as a fraction (0.015 = 1.5 %); None = off (c1/c2 decide)
     search_nodes: int | None = None  # kernel nodes of the fixed effort, the tour then runs effort_kicks kicks (the bags' effort); None = the default effort (DEFAULT_SEARCH_NODES, default_kicks)
     default_kicks: int = DEFAULT_KICKS  # default effort: ILS kicks of a cold covering-tour search on the closure
-    effort_kicks: int = 300  # search_nodes set: ILS kicks of the covering-tour search; large fields (any fixed effort): kicks per 100 cells
+    effort_kicks: int = 300  # search_nodes set: ILS kicks of the covering-tour search, on large fields per 100 cells
+    large_kicks: int = DEFAULT_LARGE_KICKS  # default effort on large fields: kicks per 100 cells the kernel searches, on each thread
     effort_cap_s: float = 2.0  # fixed effort: wall-clock safety cap of one plan's search (reported when it cuts one)
     restarts: int = 8  # greedy constructions descended (as many as the budget allows)
     kicks: int = 10_000  # anytime search (time_budget_s): ILS kicks; in practice the time budget ends the search
@@ -275,7 +276,7 @@ class GroundedPlanner:
         self.dr_budget = check_dr_budget(self.dr_budget)
         if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int) or self.search_nodes < 1):
             raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
-        for name in ("default_kicks", "effort_kicks"):
+        for name in ("default_kicks", "effort_kicks", "large_kicks"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 0:
                 raise ValueError(f"{name} must be a non-negative integer, got {v!r}")

@@ -46,11 +46,11 @@ LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10
 FALLBACK_MAX_CELLS = 7000  # without the kernel: the closure search up to here (its n^2 memory), an error beyond
 WARM_BUDGET_S = 0.004  # polish of a warm-started replan
 WARM_MAX_SKIP = 8  # the drone may be this many cells along the old walk for it to be reused
-# a fixed effort (the default; anytime only with an explicit time_budget_s): kicks per 100 cells to cover
-# are its effort_kicks (300 by default: 3 a cell, what a 0.28 s plan does at 64 x 64 and a 0.93 s one at
-# 100 x 100); a warm replan polishes with WARM_EFFORT_SHARE of effort_kicks (about what its 4 ms hold)
+# a fixed effort (the default; anytime only with an explicit time_budget_s): kicks per 100 cells the
+# kernel searches are the planner's large_kicks (search_nodes set: its effort_kicks, 300); a warm replan
+# polishes with WARM_EFFORT_SHARE of effort_kicks (about what its 4 ms hold)
 WARM_EFFORT_SHARE = 0.5
-CAP_FACTOR = 8.0  # a fixed effort's wall-clock cap: at least this many times cold_budget_s (a starved process)
+CAP_FACTOR = 16.0  # a fixed effort's wall-clock cap: at least this many times cold_budget_s (a starved process; 10 x 10: 2 s, ~18 x a c2 plan)
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _log = logging.getLogger(__name__)
 _warned = False
@@ -216,8 +216,8 @@ class SearchEffort:
 
 
 def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, search_cells: int | None = None) -> SearchEffort:
-    """A fixed effort (the default, reproducible as the closure path's): ``effort_kicks`` per 100
-    cells the kernel searches (``search_cells``: the core of a cold plan; else ``cells_left``),
+    """A fixed effort (the default, reproducible as the closure path's): ``large_kicks`` (with
+    ``search_nodes``: ``effort_kicks``) per 100 cells the kernel searches (``search_cells``: the core of a cold plan; else ``cells_left``),
     the shortest of ``cold_threads`` walks (each does all the kicks, so the result does not
     depend on the load), the clock only a cap (``effort_cap_s``, at least ``CAP_FACTOR`` x
     ``cold_budget_s``); a warm replan polishes on one thread with ``WARM_EFFORT_SHARE`` of the
@@ -225,7 +225,8 @@ def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, sea
     ``WARM_BUDGET_S`` warm."""
     target = cold_budget_s(cells_left, grid.width * grid.height, grid.free_count)
     if not anytime(planner):
-        kicks = max(1, round(planner.effort_kicks * (cells_left if search_cells is None else search_cells) / 100))
+        per_100 = planner.effort_kicks if planner.search_nodes is not None else planner.large_kicks
+        kicks = max(1, round(per_100 * (cells_left if search_cells is None else search_cells) / 100))
         cap = max(planner.effort_cap_s, CAP_FACTOR * target)
         if warm:
             return SearchEffort(cap, 1, max(1, round(WARM_EFFORT_SHARE * planner.effort_kicks)))
