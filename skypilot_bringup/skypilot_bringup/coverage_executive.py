@@ -51,10 +51,12 @@ from skypilot.executive import (
     VehicleSnapshot,
 )
 from skypilot_common import parameters as P
+from skypilot_common.diagnostics import OK, Health
 from skypilot_common.names import node_kwargs
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_common.runner import run_node
+from skypilot_common.sources import SourceWatch, source_specs
 from skypilot_msgs.action import CoverageSearch
 from skypilot_msgs.msg import Cell as CellMsg
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
@@ -93,6 +95,8 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 lo=0.0, lo_open=True),
     P.ParamSpec("plan_timeout_s", 60.0, "the first plan may take this long (an llm planner loads and "
                 "generates)", lo=0.0, lo_open=True),
+    # who may publish each input (docs/deployment.md): a second publisher is an ERROR, its messages ignored
+    *source_specs({"coverage_map": ["coverage_mapper"], "vehicle_state": ["mavlink_bridge"], "path_plan": ["planner"]}),
 )
 
 
@@ -114,9 +118,15 @@ class CoverageExecutiveNode(Node):
         self._busy = False  # a goal is accepted and not finished (one at a time)
         self._run: MissionRun | None = None  # its mission, once its execute callback started
         inputs = MutuallyExclusiveCallbackGroup()
-        self.create_subscription(CoverageMap, "coverage_map", self._on_coverage, COVERAGE_QOS, callback_group=inputs)
-        self.create_subscription(VehicleState, "vehicle_state", self._on_vehicle, RELIABLE, callback_group=inputs)
-        self.create_subscription(PathPlan, "path_plan", self._on_plan, LATCHED, callback_group=inputs)
+        self.health = Health(self)
+        self.health.set(OK, "idle")
+        self.sources = SourceWatch(self, self.health, v)
+        self.sources.subscribe("coverage_map", CoverageMap, "coverage_map", self._on_coverage, COVERAGE_QOS,
+                               callback_group=inputs)
+        self.sources.subscribe("vehicle_state", VehicleState, "vehicle_state", self._on_vehicle, RELIABLE,
+                               callback_group=inputs)
+        self.sources.subscribe("path_plan", PathPlan, "path_plan", self._on_plan, LATCHED, callback_group=inputs)
+        self.create_timer(1.0, self.health.publish, callback_group=inputs)
         # service answers arrive while the goal's thread waits on them: their own group
         calls = ReentrantCallbackGroup()
         bridge = v["bridge"]
@@ -186,6 +196,7 @@ class CoverageExecutiveNode(Node):
                 self._busy = False
             handle.abort()
             return CoverageSearch.Result(error_code=int(ErrorCode.INVALID_GOAL), error_msg=str(exc))
+        self.health.set(OK, f"mission active: {goal.instruction[:80]!r}")
         run = MissionRun(goal, _GoalLink(self, handle), self.config, on_transition=self.get_logger().info)
         with self._lock:
             self._run = run
@@ -197,6 +208,7 @@ class CoverageExecutiveNode(Node):
         self.get_logger().info(f"goal {goal.instruction!r}: {ErrorCode(outcome.error_code).name} "
                                f"{outcome.error_msg}".rstrip() + (f" ({outcome.path_gaps} cell entries "
                                "missed by the flown path)" if outcome.path_gaps else ""))
+        self.health.set(OK, f"idle; last mission {ErrorCode(outcome.error_code).name}")
         if outcome.error_code is ErrorCode.NONE:
             handle.succeed()
         elif outcome.error_code is ErrorCode.CANCELED and handle.is_cancel_requested:
