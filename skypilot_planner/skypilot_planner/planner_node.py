@@ -414,7 +414,8 @@ class PlannerNode(Node):
             self.publish_waypoint(result.plan.cells[0], msg.header)
         self.health.set(OK, "planning", **self.rejected.values(), plan_id=result.plan_id, cells=len(result.plan.cells),
                         latency_ms=f"{result.plan.latency_s * 1e3:.2f}",
-                        predicted_cr=f"{result.plan.predicted_coverage_rate:.3f}")
+                        predicted_cr=f"{result.plan.predicted_coverage_rate:.3f}",
+                        search_capped=bool(result.plan.extras.get("search_capped", False)))  # the safety cap cut its search
         return msg
 
     def publish_waypoint(self, cell: tuple[int, int], header: Header) -> None:
