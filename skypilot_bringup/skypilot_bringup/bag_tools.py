@@ -22,7 +22,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import signal
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterable
 from typing import Any
@@ -30,6 +32,7 @@ from typing import Any
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 from rclpy.qos import QoSProfile
 from rclpy.qos import ReliabilityPolicy
 from skypilot.bags import PUBLISHERS_KEY, BagMessage, BagWriter, read_bag
@@ -211,18 +214,26 @@ def record_main(argv: list[str] | None = None) -> int:
     if not args.topics and not args.all:
         parser.error("give --topics or --all")
     config = _recorded_config(args.map_yaml, args.params)
-    rclpy.init()
+    # rclpy's own handlers shut the context down under the spinning loop (SIGTERM: always an
+    # ExternalShutdownException traceback, exit 1; SIGINT: when it won the race with the
+    # KeyboardInterrupt); ours only ask the loop to stop, and the bag is closed in order
+    stop = threading.Event()
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    previous = {sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGINT, signal.SIGTERM)}
     node = rclpy.create_node("bag_record")
     try:
         topics: dict[str, str] = {}
         deadline = time.monotonic() + 10.0
         for item in args.topics:
             topic, _, msgtype = item.partition(":")
-            while not msgtype and time.monotonic() < deadline:  # discover the type
+            while not msgtype and time.monotonic() < deadline and not stop.is_set():  # discover the type
                 found = dict(node.get_topic_names_and_types()).get(topic)
                 msgtype = found[0] if found else ""
                 if not msgtype:
                     rclpy.spin_once(node, timeout_sec=0.1)
+            if stop.is_set():
+                print("bag_record: interrupted before recording began; nothing written", file=sys.stderr)
+                return 130
             if not msgtype:
                 print(f"bag_record: error: no publisher of {topic} found within 10 s: give its type as "
                       f"{topic}:pkg/msg/Type", file=sys.stderr)
@@ -230,7 +241,7 @@ def record_main(argv: list[str] | None = None) -> int:
             topics[topic] = msgtype
         with BagWriter(args.out, args.storage, config=config) as writer:
             recorder = BagRecorder(node, writer, topics)
-            how = _record(node, recorder, writer, args.duration, args.all)
+            how = _record(node, recorder, writer, args.duration, args.all, stop)
         print(f"bag_record: {how}: {recorder.count} messages on {len(recorder.topics)} topics written to "
               f"{args.out} (closed, complete)")
     except (KeyboardInterrupt, ExternalShutdownException):
@@ -242,16 +253,18 @@ def record_main(argv: list[str] | None = None) -> int:
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
     return 0
 
 
-def _record(node: Node, recorder: BagRecorder, writer: BagWriter, duration_s: float, discover: bool) -> str:
-    """Spin until ``duration_s`` (0: until Ctrl-C / SIGTERM); returns how it ended. rclpy turns
-    SIGINT into a shut-down context (ExternalShutdownException), not a KeyboardInterrupt."""
+def _record(node: Node, recorder: BagRecorder, writer: BagWriter, duration_s: float, discover: bool,
+            stop: threading.Event) -> str:
+    """Spin until ``duration_s`` (0: until ``stop``, set by Ctrl-C / SIGTERM); returns how it ended."""
     end = time.monotonic() + duration_s if duration_s > 0 else float("inf")
     next_look = 0.0
     try:
-        while time.monotonic() < end:
+        while time.monotonic() < end and not stop.is_set():
             if time.monotonic() >= next_look:
                 if discover:
                     recorder.discover()
@@ -259,9 +272,9 @@ def _record(node: Node, recorder: BagRecorder, writer: BagWriter, duration_s: fl
                 next_look = time.monotonic() + 0.5
             rclpy.spin_once(node, timeout_sec=0.1)
             writer.flush_if_due()  # a quiet topic still reaches the disk within a second
-    except (KeyboardInterrupt, ExternalShutdownException):
+    except (KeyboardInterrupt, ExternalShutdownException):  # a context shut down by someone else
         return "interrupted"
-    return f"{duration_s:g} s recorded"
+    return "interrupted" if stop.is_set() else f"{duration_s:g} s recorded"
 
 
 def _recorded_config(map_yaml: str, param_files: list[str]) -> dict | None:

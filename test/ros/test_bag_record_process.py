@@ -46,14 +46,17 @@ def _publish_until(graph, pub, condition, period_s: float = 0.02, timeout_s: flo
     return sent
 
 
-def test_ctrl_c_ends_a_recording_with_exit_0_and_a_complete_bag(graph, tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_ctrl_c_or_sigterm_ends_a_recording_with_exit_0_and_a_complete_bag(graph, tmp_path, sig):
+    # before: SIGTERM always, SIGINT when rclpy's shutdown won the race with the KeyboardInterrupt:
+    # an ExternalShutdownException traceback and exit 1, though the bag was complete
     pub = graph.node("talker").create_publisher(String, "/chatter", RELIABLE)
     proc = _record(tmp_path / "bag", "--topics", "/chatter:std_msgs/msg/String")
     try:
         assert graph.wait_for(lambda: pub.get_subscription_count() > 0, timeout_s=20.0)
         _publish_until(graph, pub, lambda sent: len(sent) >= 20)
     finally:
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(sig)
         out, err = proc.communicate(timeout=20)
     assert proc.returncode == 0, err
     assert "Traceback" not in err and "ExternalShutdownException" not in err, err

@@ -50,6 +50,8 @@ class McapScan:
     cut_chunk: tuple[int, int] | None = None  # (start, end) log time of a chunk cut short, when its header survived
     salvaged_from_cut: int = 0   # messages read from inside that cut chunk (an uncompressed chunk's whole records)
 
+    ends_whole: bool = False     # the file ends with the MCAP magic (its footer is there)
+
     @property
     def lost_bytes(self) -> int:
         return 0 if self.complete else self.size - self.read_to
@@ -173,7 +175,7 @@ def scan_mcap(path: Path) -> McapScan:
     """Every complete record of the data section. A BagError when the file is no MCAP or a
     record inside it does not parse; a truncation is not an error (``lost_bytes``, ``loss_note``)."""
     buf = path.read_bytes()
-    scan = McapScan(path, len(buf))
+    scan = McapScan(path, len(buf), ends_whole=len(buf) > 16 and buf.endswith(MAGIC))
     if not buf.startswith(MAGIC):
         raise BagError(f"{path}: not an MCAP file (no MCAP magic at its start)")
     pos = len(MAGIC)

@@ -96,7 +96,11 @@ def _check_topics(file: Path, reader: Any) -> None:
 def _scan_fallback(file: Path, why: str, notes: list[str]) -> McapScan:
     found = scan(file)
     if found.complete:
-        notes.append(f"{file.name}: its index is unreadable ({why}); read from its data section")
+        notes.append(f"{file.name}: truncated MCAP (no footer): its data section is whole: all "
+                     f"{len(found.messages)} messages read; only its index after byte {found.read_to} "
+                     f"({found.size - found.read_to} bytes left of it) is lost" if not found.ends_whole else
+                     f"{file.name}: its index is unreadable ({why}); all {len(found.messages)} messages read "
+                     "from its data section")
     elif not found.messages:
         raise BagError(f"cannot read {file}: truncated MCAP with no complete chunk ({found.size} bytes; {why})")
     else:
