@@ -33,7 +33,8 @@ def test_a_long_run_writes_one_line_per_interval_and_a_last_one():
     bar.close()
     lines = out.getvalue().splitlines()
     assert 20 <= len(lines) <= 100 / 5 + 2 and bar.lines == len(lines)
-    assert lines[0].startswith("bench: 1/10000 plan (0 %)") and "left" in lines[0]
+    assert lines[0] == "bench: 1/10000 plan (0 %), 0:00 elapsed"  # no rate yet
+    assert re.fullmatch(r"bench: 50\d/10000 plan \(5 %\), 0:05 elapsed, ~1:35 left", lines[1])
     assert lines[-1] == "bench: 10000/10000 plan (100 %), 1:40 elapsed, loss=0.5"
     bar.update(5)  # nothing after close
     assert out.getvalue().splitlines() == lines

@@ -88,7 +88,7 @@ class LineProgress:
         head = f"{self.desc}: " if self.desc else ""
         if self.total:
             line = f"{head}{self.n}/{self.total} {self.unit} ({100 * self.n / self.total:.0f} %), {_clock_text(elapsed)} elapsed"
-            if 0 < self.n < self.total:
+            if 0 < self.n < self.total and elapsed >= 1.0:  # a rate needs some time behind it
                 line += f", ~{_clock_text(elapsed * (self.total - self.n) / self.n)} left"
         else:
             line = f"{head}{self.n} {self.unit}, {_clock_text(elapsed)} elapsed"
