@@ -58,6 +58,18 @@ mavlink_bridge:
     verify_upload: true       # read the mission back and compare
     param_check: "warn"       # COM_OF_LOSS_T, COM_OBL_RC_ACT, NAV_DLL_ACT, GF_ACTION: warn | refuse | off
     auto_start: false         # fly a new plan at once if armed (else wait for ~/start)
+    offboard_ramp_s: 0.5      # the setpoint's walk: stop to full speed (and back) over this long
+    offboard_feedforward: true  # velocity feed-forward with the position setpoint
+    # the progress watchdog: no progress for progress_timeout_s, or on the ground while flying
+    progress_timeout_s: 8.0
+    progress_min_m: 0.25
+    progress_landed_s: 1.0
+    stall_action: "land"      # after the hold: hold | replan | rtl | land
+    # below safe_altitude_m without a range finder as PX4's height reference (EKF2_HGT_REF 2)
+    height_policy: "refuse"   # refuse | raise | off
+    safe_altitude_m: 2.5
+    arm_timeout_s: 60.0       # wait this long for PX4 to allow arming (estimator start-up)
+    on_deactivate: "land"     # deactivate / shutdown in the air: land | hold
     watchdog_s: 3.0           # our HEARTBEAT stops if the node's executor has not run this long
     # an offboard plan that does not start at or next to the vehicle's cell is refused and the
     # vehicle holds at that cell's centre: ask the planner (PlanPath) for a new plan; "" = don't

@@ -19,12 +19,15 @@ from skypilot_common.parameters import ParamSpec
 from skypilot.mavlink import BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits
 from skypilot.mavlink.bridge_types import LINK_MODES
 from skypilot.mavlink.commands import CommandTimeouts
+from skypilot.mavlink.height import HEIGHT_POLICIES
 from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S
+from skypilot.mavlink.watchdog import STALL_ACTIONS, WatchdogConfig
 from skypilot.validation import DEFAULT_LIMITS, ValidationError, check_int, check_number
 
 _L, _S, _B = LinkConfig(), SafetyLimits(), BridgeConfig()
-_M, _C = MissionTimeouts(), CommandTimeouts()
+_M, _C, _W = MissionTimeouts(), CommandTimeouts(), WatchdogConfig()
 PLAN_INPUTS = ("path_plan", "waypoint")
+DEACTIVATE_ACTIONS = ("land", "hold")
 
 PARAMETERS: tuple[ParamSpec, ...] = (
     # the lifecycle
@@ -112,6 +115,32 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               choices=("warn", "refuse", "off")),
     ParamSpec("auto_start", _B.auto_start, "fly a new plan at once when armed (else wait for "
               "~/start)"),
+    ParamSpec("offboard_ramp_s", _B.offboard_ramp_s, "the setpoint's walk speeds up from a stop "
+              "to max_speed_m_s (and slows to a stop at a turn or the end) over this long",
+              lo=0.0, hi=10.0),
+    ParamSpec("offboard_feedforward", _B.offboard_feedforward, "send the walk's velocity with "
+              "the position setpoint (type_mask 2496): PX4 flies the walk instead of chasing it"),
+    # the vehicle's progress and height
+    ParamSpec("progress_timeout_s", _W.timeout_s, "no progress toward the active setpoint or "
+              "mission item for this long while flying: ERROR, hold, then stall_action; 0: off",
+              lo=0.0, hi=3600.0),
+    ParamSpec("progress_min_m", _W.min_progress_m, "progress means getting this much closer",
+              lo=0.0, hi=100.0, lo_open=True),
+    ParamSpec("progress_landed_s", _W.landed_s, "the vehicle on the ground (landed state) or "
+              "below half min_altitude_m this long while flying: ERROR, then land", lo=0.0, hi=600.0),
+    ParamSpec("stall_action", _W.action, "after the hold of a stalled flight: hold, replan "
+              "(from where it is), rtl or land", choices=STALL_ACTIONS),
+    ParamSpec("height_policy", _B.height_policy, "a flight below safe_altitude_m without a "
+              "range-finder height reference (EKF2_HGT_REF 2): refuse, raise (to it, WARN) or off",
+              choices=HEIGHT_POLICIES),
+    ParamSpec("safe_altitude_m", _B.safe_altitude_m, "the lowest altitude flown without a "
+              "range-finder height reference", constraints="within [min_altitude_m, max_altitude_m]"),
+    ParamSpec("arm_timeout_s", _B.arm_timeout_s, "arming waits this long for the autopilot to "
+              "allow it (SYS_STATUS pre-arm check; a TEMPORARILY_REJECTED arm retried)",
+              lo=0.0, hi=3600.0),
+    ParamSpec("on_deactivate", "land", "deactivate / shutdown with the vehicle in the air and the "
+              "link up: land it, or hold (the operator must then land it)",
+              choices=DEACTIVATE_ACTIONS),
     # node's own default: the core's 0 (off) suits the CLI, a node should stop heartbeating
     # when its executor wedges
     ParamSpec("watchdog_s", 3.0, "our HEARTBEAT stops if the node's executor has not run this "
@@ -188,11 +217,18 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         commands=CommandTimeouts(f("command_timeout_s"), i("command_retries")),
         offboard_rate_hz=f("offboard_rate_hz"), offboard_warmup_s=f("offboard_warmup_s"),
         verify_upload=b("verify_upload"), param_check=str(p("param_check")),
-        auto_start=b("auto_start"), watchdog_s=f("watchdog_s"))
+        auto_start=b("auto_start"), watchdog_s=f("watchdog_s"),
+        offboard_ramp_s=f("offboard_ramp_s"), offboard_feedforward=b("offboard_feedforward"),
+        progress=WatchdogConfig(f("progress_timeout_s"), f("progress_min_m"),
+                                f("progress_landed_s"), str(p("stall_action"))),
+        height_policy=str(p("height_policy")), safe_altitude_m=f("safe_altitude_m"),
+        arm_timeout_s=f("arm_timeout_s"))
     cfg.validate()
     # the node's own settings
     for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):
         SPECS[name].check(p(name))
+    if str(p("on_deactivate")) not in DEACTIVATE_ACTIONS:
+        raise ValidationError(f"on_deactivate must be 'land' or 'hold', got {p('on_deactivate')!r}")
     if str(p("plan_input")) not in PLAN_INPUTS:
         raise ValidationError(f"plan_input must be 'path_plan' or 'waypoint', got {p('plan_input')!r}")
     if not str(p("frame_id")):

@@ -5,8 +5,10 @@ Lifecycle (``rclpy.lifecycle``; ``lifecycle_msgs/srv/ChangeState`` on ~/change_s
   configure   open the link and check it: HEARTBEAT locked on, HOME_POSITION known, the PX4
               parameter check done, within ``configure_timeout_s`` (else it fails, link closed)
   activate    publish VehicleState / pose / attitude, accept plans and every command
-  deactivate  hold the vehicle; plans and commands other than hold / land / rtl are refused
-  cleanup     close the link;  shutdown (from any state): hold if active, close the link
+  deactivate  land the vehicle if it is in the air (``on_deactivate`` hold: hold it); plans and
+              commands other than hold / land / rtl are refused
+  cleanup     close the link;  shutdown (from any state, and Ctrl-C): the same as deactivate
+              if active, then close the link
 ``autostart`` (default true, as Nav2's lifecycle_manager) configures and activates at start, on
 a thread of its own (retrying configure until the autopilot answers), so a plain launch works
 as before. /diagnostics is published in every state and says which one.
@@ -104,6 +106,7 @@ class MavlinkBridgeNode(LifecycleNode):
         self._last_map: Geometry | None = None       # the latest map's
         self._closed_message = "unconfigured: link closed"
         self._configure_timeout_s = float(values["configure_timeout_s"])
+        self._on_deactivate = str(values["on_deactivate"])
         self.bridge: VehicleBridge | None = None
         self.lifecycle = "unconfigured"
         self._active = False
@@ -225,13 +228,19 @@ class MavlinkBridgeNode(LifecycleNode):
         return ret
 
     def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
-        """Hold the vehicle (stop the plan; PX4 in hold); plans are refused from here on."""
+        """Stop the plan and land the vehicle (or hold it: ``on_deactivate``); plans are
+        refused from here on."""
         self._active = False
         self.lifecycle = "inactive"
-        if self.bridge is not None:
-            out = self.bridge.hold()
-            self._report(out.ok, f"deactivated: {out.message}")
+        self._leave("deactivated")
         return super().on_deactivate(state)
+
+    def _leave(self, why: str) -> None:
+        """The bridge stops flying for good (deactivate, shutdown, Ctrl-C): land or hold the
+        vehicle while the link is up, and say what the operator must do."""
+        if self.bridge is not None:
+            out = self.bridge.leave(self._on_deactivate)
+            self._report(out.ok, f"{why}: {out.message}")
 
     def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._close_bridge()
@@ -241,8 +250,8 @@ class MavlinkBridgeNode(LifecycleNode):
         return SUCCESS
 
     def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
-        if self._active and self.bridge is not None:
-            self.bridge.hold()
+        if self._active:
+            self._leave("shut down")
         self._active = False
         self._close_bridge()
         self.lifecycle = "finalized"
@@ -463,6 +472,8 @@ class MavlinkBridgeNode(LifecycleNode):
         self._closing.set()
         if self._autostart is not None:
             self._autostart.join(timeout=self._configure_timeout_s + 2.0)
+        if self._active:  # Ctrl-C or a destroyed node, mid-mission: as a shutdown
+            self._leave("shutting down")
         self._active = False
         self._close_bridge()
         logging.getLogger("skypilot").removeHandler(self._log_handler)

@@ -52,7 +52,7 @@ def plan(plan_id: int, width: int = 3) -> PathPlan:
 def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
     sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "autostart": False, "param_check": "off",
-                 "max_speed_m_s": 100.0})
+                 "max_speed_m_s": 100.0, "on_deactivate": "hold"})
     try:
         # unconfigured: no link, nothing heard by the vehicle, plans refused
         assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
@@ -99,7 +99,8 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         assert wait_until(lambda: h.states[-1].cells_reached >= 1 and h.states[-1].bridge_state == "flying", 10.0)
         assert sim.snapshot()["armed"]
 
-        # deactivate: the vehicle holds; publishing stops; plans refused, hold still served
+        # deactivate (on_deactivate hold): the vehicle holds; publishing stops; plans refused,
+        # hold still served
         assert change(h, Transition.TRANSITION_DEACTIVATE)
         assert lifecycle_state(h) == "inactive"
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)
@@ -163,4 +164,49 @@ def test_shutdown_from_active_closes_the_link():
         assert lifecycle_state(h) == "finalized" and h.node.bridge is None
     finally:
         h.close()
+        sim.stop()
+
+
+def _flying_mission(sim, overrides: dict) -> Harness:
+    h = Harness({"url": sim.url_for_client, "param_check": "off", "max_speed_m_s": 2.0,
+                 **overrides})
+    assert wait_until(lambda: h.node.lifecycle == "active" and h.node.bridge is not None
+                      and not h.node.bridge.field_pending, 10.0)
+    h.plan_pub.publish(plan(1, width=6))
+    assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 5.0)
+    answers = []
+    assert wait_until(lambda: answers.append(h.call(Trigger, f"{NODE}/start", Trigger.Request()))
+                      or answers[-1].success, 5.0), answers[-1].message
+    assert wait_until(lambda: sim.snapshot()["armed"] and not sim.snapshot()["landed"]
+                      and h.node.bridge.status().state == "flying", 10.0)
+    return h
+
+
+PRODUCT_SIM = dict(max_speed_m_s=2.0, max_climb_m_s=10.0, estimator_startup_s=0.0,
+                   params={"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2})
+
+
+def test_deactivate_mid_mission_lands_the_vehicle_and_says_so():
+    sim = start_sim(**PRODUCT_SIM)
+    h = _flying_mission(sim, {})
+    try:
+        bridge = h.node.bridge
+        assert change(h, Transition.TRANSITION_DEACTIVATE)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 3.0), sim.snapshot()["mode"]
+        assert bridge.status().state == "landing"
+        assert "disarms the vehicle on touch-down" in bridge.status().status_text
+        assert wait_until(lambda: not sim.snapshot()["armed"], 20.0)  # PX4 disarms on touch-down
+    finally:
+        h.close()
+        sim.stop()
+
+
+def test_shutting_the_node_down_mid_mission_lands_the_vehicle():
+    sim = start_sim(**PRODUCT_SIM)
+    h = _flying_mission(sim, {})
+    h.close()  # destroy_node: as Ctrl-C does
+    try:
+        assert sim.snapshot()["mode"] == "AUTO.LAND"
+        assert wait_until(lambda: not sim.snapshot()["armed"], 20.0)
+    finally:
         sim.stop()

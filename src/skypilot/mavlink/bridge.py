@@ -661,6 +661,33 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             self.offboard.stop()
             return self._cmd(self.commands.set_mode(mode), label)
 
+    def leave(self, action: str = "land") -> Outcome:
+        """The bridge is going away (deactivated, shut down) with the vehicle perhaps in the
+        air: with the link up it lands it (``action`` "land") or holds it ("hold"), and logs
+        what it did and what the operator must do; with the link down it can do nothing and
+        says so. A disarmed vehicle is left as it is."""
+        if not self.link.connected:
+            text = ("bridge going down without a link: the vehicle is left to PX4's failsafes "
+                    "(offboard loss, data-link loss); the operator must land it (GCS or RC)")
+            log.warning(text)
+            return Outcome(False, text)
+        if not self._armed:
+            return Outcome(True, "bridge going down; the vehicle is disarmed")
+        if action == "land":
+            out = self.land()
+            text = (f"bridge going down: {out.message}; PX4 disarms the vehicle on touch-down "
+                    "(COM_DISARM_LAND): check that it has" if out.ok else
+                    f"bridge going down: {out.message}; the operator must land the vehicle now "
+                    "(GCS or RC)")
+        else:
+            out = self.hold()
+            text = (f"bridge going down: {out.message}; the vehicle holds, ARMED, in the air: the "
+                    "operator must land it (~/land while the node lives, a GCS or RC); PX4 acts "
+                    "only on its own failsafes")
+        log.warning(text)
+        self._status_text = text  # a failed land or hold stays a fault
+        return Outcome(out.ok, text)
+
     def hold(self) -> Outcome:
         return self._stop_and_set_mode("hold", "hold", S.HOLDING)
 
