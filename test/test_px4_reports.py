@@ -118,7 +118,8 @@ def test_refused_arm_carries_px4s_reason_from_events_alone_without_a_gcs_identit
     try:
         res = CommandClient(link).arm()
         assert res.result == px4.MAV_RESULT_TEMPORARILY_REJECTED
-        assert "No connection to the ground control station" in res.status_text
+        # the check report came at boot, before we listened: asked for again (REQUEST_EVENT)
+        assert "No connection to the ground control station (AUTO.LOITER)" in res.status_text
         assert "Arming denied: Resolve system health failures first" in res.status_text
     finally:
         link.close()
@@ -132,10 +133,13 @@ def test_the_bridge_logs_px4s_reasons_joined_and_keeps_the_last(caplog):
         with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
             res = bridge.commands.arm()
             assert not res.ok
-            assert "Preflight Fail: vertical velocity unstable" in res.status_text
+            # PX4's refusal says only "Resolve system health failures first"; the reasons
+            # come from its arming check report, as on real PX4
+            assert "No valid local position estimate (AUTO.LOITER)" in res.status_text
         lines = [r.getMessage() for r in caplog.records if r.name == "skypilot.mavlink.bridge"]
         assert "PX4: Arming denied: Resolve system health failures first" in lines
-        assert "PX4 event: Vertical velocity unstable" in lines
+        assert any(line.startswith("PX4 checks: arming checks failing: No valid attitude estimate")
+                   for line in lines), lines
         assert not any(line.endswith("firs") for line in lines)  # never a bare chunk
     finally:
         bridge.close()

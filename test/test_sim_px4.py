@@ -44,7 +44,6 @@ def test_statustext_only_reaches_a_link_that_heartbeats_as_a_gcs():
             assert wait_until(lambda: sim.gcs_addresses(), 3.0)
             res = CommandClient(gcs).arm()
             assert "Arming denied: Resolve system health failures first" in res.status_text
-            assert "Preflight Fail: vertical velocity unstable" in res.status_text
         finally:
             gcs.close()
     finally:
@@ -82,12 +81,17 @@ def test_refused_arm_sends_px4_events_and_request_event_resends_them():
             while (m := sub.get(0.5)) is not None:
                 events.append(m)
         ids = [m.id for m in events]
-        assert ev.event_id("check_estimator_vert_vel_not_stable") in ids
         assert ev.event_id("commander_arm_denied_resolve_failures") in ids
-        check = next(m for m in events if m.id == ev.event_id("check_estimator_vert_vel_not_stable"))
+        assert not any(m.get_type() == "STATUSTEXT" for m in events)
+        # the reasons: PX4's periodic arming check report, as measured on PX4 SITL
+        report = _collect(link, {"EVENT"}, 2.5)  # every 2 s while the estimator starts
+        names = [ev.decode_event_message(m).name for m in report]
+        assert names[0] == "commander_arming_check_summary" or "commander_arming_check_summary" in names
+        assert "check_modes_local_pos" in names and "commander_health_summary" in names
+        check = next(m for m in report if m.id == ev.event_id("check_modes_local_pos"))
         decoded = ev.decode_event_message(check)
-        assert decoded.text() == "Vertical velocity unstable" and decoded.level_name == "error"
-        assert decoded.values[1] == 17  # health component: local position estimate
+        assert decoded.text() == "No valid local position estimate" and decoded.level_name == "error"
+        assert decoded.values == (0xFFFFFFFF, 17)  # all modes, health component 17 (PX4's args)
         seq = check.sequence
         with link.subscribe({"EVENT", "RESPONSE_EVENT_ERROR"}) as sub:
             link.send(events_wire.RequestEvent(1, 1, seq, seq))
@@ -103,7 +107,7 @@ def test_refused_arm_sends_px4_events_and_request_event_resends_them():
 
 
 def test_estimator_start_up_refuses_arming_and_shows_in_sys_status():
-    sim = start_sim(estimator_startup_s=1.5)
+    sim = start_sim(estimator_startup_s=4.0)
     link = start_link(sim)
     try:
         with link.subscribe({"SYS_STATUS"}) as sub:
@@ -112,10 +116,11 @@ def test_estimator_start_up_refuses_arming_and_shows_in_sys_status():
         assert st.onboard_control_sensors_present & SENSOR_BITS["position"]
         assert not st.onboard_control_sensors_health & SENSOR_BITS["position"]
         cmd = CommandClient(link)
+        assert wait_until(lambda: link.reports.checks, 3.0)  # PX4's check report came
         early = cmd.arm()
         assert early.result == px4.MAV_RESULT_TEMPORARILY_REJECTED
-        assert "Preflight Fail: vertical velocity unstable" in early.status_text
-        assert wait_until(lambda: sim.estimator_ready(), 5.0)
+        assert "No valid local position estimate (AUTO.LOITER)" in early.status_text
+        assert wait_until(lambda: sim.estimator_ready(), 8.0)
         with link.subscribe({"SYS_STATUS"}) as sub:
             st = sub.get(3.0)
         assert st is not None and st.onboard_control_sensors_health & MAV_SYS_STATUS_PREARM_CHECK
@@ -129,7 +134,7 @@ def test_start_up_default_is_px4s_thirty_seconds():
     sim = start_sim()
     try:
         assert sim.config.estimator_startup_s >= 30.0 and not sim.estimator_ready()
-        assert sim.prearm_failure() == "vertical velocity unstable"
+        assert sim.prearm_failure() == "No valid attitude estimate"
     finally:
         sim.stop()
 
@@ -195,8 +200,8 @@ def test_nav_dll_act_refuses_arming_without_a_gcs_heartbeat():
             ids = set()
             while (m := sub.get(0.3)) is not None:
                 ids.add(m.id)
-        assert ev.event_id("check_rc_dl_no_dllink") in ids
-        assert "No connection to the ground control station" in res.status_text  # the event
+        assert ev.event_id("commander_arm_denied_resolve_failures") in ids
+        assert "No connection to the ground control station (AUTO.LOITER)" in res.status_text
     finally:
         onboard.close()
     link = start_link(sim, gcs_heartbeat=True)

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from ..validation import check_int, check_number
 from .autopilot_reports import AutopilotReports, Report, explain
+from .events_wire import RequestEvent
 from .link import MavLink
 from .px4 import (
     MAV_CMD_COMPONENT_ARM_DISARM,
@@ -30,6 +31,8 @@ from .px4 import (
 )
 
 log = logging.getLogger("skypilot.mavlink.commands")
+
+EVENT_HISTORY = 20  # events asked for again after a refused arm (PX4 keeps a short buffer)
 
 
 @dataclass(frozen=True)
@@ -109,7 +112,7 @@ class CommandClient:
                         log.info("command %d in progress (%d%%)", command, msg.progress)
                         continue
                     if msg.result != MAV_RESULT_ACCEPTED:
-                        said += self._reasons(sub, reports)
+                        said += self._reasons(sub, reports, command)
                     res = CommandResult(command, msg.result, attempts, explain(said), msg.progress)
                     (log.info if res.ok else log.warning)("%s", res.describe())
                     return res
@@ -117,15 +120,35 @@ class CommandClient:
             log.warning("%s", res.describe())
             return res
 
-    def _reasons(self, sub, reports: AutopilotReports) -> list[Report]:
-        """PX4's texts and events that follow a refusal (its streams run after the ACK)."""
+    def _reasons(self, sub, reports: AutopilotReports, command: int) -> list[Report]:
+        """PX4's texts and events that follow a refusal (its streams run after the ACK); for a
+        refused arm also the failing checks of PX4's last arming check report."""
         said: list[Report] = []
         deadline = time.monotonic() + self.timeouts.explain_wait_s
         while (remaining := deadline - time.monotonic()) > 0:
             msg = sub.get(remaining)
             if msg is not None and msg.get_type() != "COMMAND_ACK":
                 said += reports.feed(msg)
-        return said + reports.flush(math.inf)
+        said += reports.flush(math.inf)
+        if command == MAV_CMD_COMPONENT_ARM_DISARM:
+            said += self._failing_checks()
+        return said
+
+    def _failing_checks(self) -> list[Report]:
+        """The checks of PX4's last arming check report that block arming in the current mode.
+        PX4 sends that report at boot and when the checks change, so a client that came later
+        asks PX4 for the events it missed (REQUEST_EVENT, the last ``EVENT_HISTORY``)."""
+        link, mode = self.link, self.link.autopilot_mode
+        blocking = link.reports.blocking(mode)
+        last = link.reports.last_sequence
+        if not blocking and last is not None:
+            first = (last - EVENT_HISTORY) % 65536
+            link.send(RequestEvent(link.target_system, link.target_component, first, last))
+            deadline = time.monotonic() + self.timeouts.explain_wait_s + 0.5
+            while not blocking and time.monotonic() < deadline:
+                time.sleep(0.02)
+                blocking = link.reports.blocking(mode)
+        return [Report("event", 3, f"{text} ({mode})" if mode else text) for text in blocking]
 
     # --- the commands a PX4 user expects ---
     def set_mode(self, name: str) -> CommandResult:

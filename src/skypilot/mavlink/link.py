@@ -37,12 +37,14 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from ..validation import check_int, check_number
+from .autopilot_reports import AutopilotReports
 from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
 from .px4 import (
     MAV_AUTOPILOT_INVALID,
     MAV_COMP_ID_ONBOARD_COMPUTER,
     MAV_TYPE_GCS,
     MAV_TYPE_ONBOARD_CONTROLLER,
+    mode_name,
 )
 from .transport import Transport, open_transport, parse_url
 
@@ -192,6 +194,10 @@ class MavLink:
         # optional: asked before each HEARTBEAT; False (e.g. a watchdog not fed) skips it
         self.health_check: Callable[[], bool] | None = None
         self.on_connection_change: list[Callable[[bool], None]] = []
+        # what the autopilot said, and its mode: PX4's arming check report explains a later
+        # refused arm (commands.py)
+        self.reports = AutopilotReports()
+        self.autopilot_mode = ""
 
     # --- lifecycle ---
     def start(self) -> MavLink:
@@ -349,12 +355,16 @@ class MavLink:
                             self.target_system, self.target_component)
             self._ever_connected = True
             self._notify(True)
+        mtype = msg.get_type()
+        if mtype in AutopilotReports.TYPES:
+            self.reports.feed(msg)
+        elif mtype == "HEARTBEAT":
+            self.autopilot_mode = mode_name(msg.custom_mode)
         for handler in self._handlers:
             try:
                 handler(msg)
             except Exception:  # a handler bug must not kill the link
                 log.exception("handler failed on %s", msg.get_type())
-        mtype = msg.get_type()
         with self._subs_lock:
             subs = [s for s in self._subs if mtype in s.types]
         for sub in subs:

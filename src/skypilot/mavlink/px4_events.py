@@ -43,7 +43,8 @@ class EventInfo:
     roles: tuple[str, ...] = ()  # per argument: "action" / "cause" (PX4 enums) or ""
 
 
-# Names and messages as PX4's commander sends them (HealthAndArmingChecks, Commander.cpp,
+# Names and messages as PX4's commander sends them (the ids of arming denied, the summaries and
+# the mode / data-link checks also seen on PX4 SITL 9ececfd here, /work/px4/FINDINGS.md) (HealthAndArmingChecks, Commander.cpp,
 # failsafe/framework.cpp). Enumerations in arguments are shown as numbers.
 _EVENTS = (
     EventInfo("commander_arm_denied_resolve_failures",
@@ -56,6 +57,7 @@ _EVENTS = (
     EventInfo("check_modes_manual_control", "No manual control input", check=True),
     EventInfo("check_modes_global_pos", "No valid global position estimate", check=True),
     EventInfo("check_modes_local_pos", "No valid local position estimate", check=True),
+    EventInfo("check_modes_attitude", "No valid attitude estimate", check=True),
     EventInfo("check_modes_offboard_signal", "No offboard signal", check=True),
     EventInfo("check_estimator_vert_vel_not_stable", "Vertical velocity unstable", check=True),
     EventInfo("check_estimator_heading_not_stable", "Heading estimate not stable", check=True),
@@ -96,6 +98,19 @@ FAILSAFE_CAUSES = {0: "generic", 1: "manual control loss", 2: "GCS connection lo
                    5: "emergency battery level", 6: "low remaining flight time"}
 
 
+# PX4's nav_state of each mode (vehicle_status): an arming check event's first argument is a
+# bit mask of these (navigation_mode_group_t, group == mode); ALL_MODES: "shown for all", which
+# PX4 uses for checks that block nothing (reportedModes) and for checks that block everything.
+NAV_STATE = {"MANUAL": 0, "ALTCTL": 1, "POSCTL": 2, "AUTO.MISSION": 3, "AUTO.LOITER": 4,
+             "AUTO.RTL": 5, "ACRO": 10, "OFFBOARD": 14, "STABILIZED": 15, "AUTO.TAKEOFF": 17,
+             "AUTO.LAND": 18}
+ALL_MODES = 0xFFFFFFFF
+
+
+def mode_group(mode_name: str) -> int:
+    return 1 << NAV_STATE.get(mode_name, 0)
+
+
 @dataclass(frozen=True)
 class Px4Event:
     """One decoded EVENT: its id, name (when known), levels, arguments and a sentence."""
@@ -121,6 +136,22 @@ class Px4Event:
     def is_protocol(self) -> bool:
         """Summary events (for a GCS's health display), not a sentence for a person."""
         return self.external_level >= LOG_PROTOCOL
+
+    @property
+    def check_modes(self) -> int | None:
+        """An arming check event's mode groups (its first argument); None for other events."""
+        info = EVENT_NAMES.get(self.id)
+        if info is not None and not info.check:
+            return None
+        return int.from_bytes(self.arguments[:4].ljust(4, b"\x00"), "little")
+
+    def blocks(self, group: int) -> bool:
+        """Whether this check keeps the vehicle from arming in mode group ``group``: errors
+        for the groups they name, and any level when it names only some groups."""
+        modes = self.check_modes
+        if modes is None or not modes & group:
+            return False
+        return self.external_level <= LOG_ERROR or modes != ALL_MODES
 
     def text(self) -> str:
         info = EVENT_NAMES.get(self.id)

@@ -9,6 +9,7 @@ import struct
 import time
 
 from skypilot.mavlink import px4
+from skypilot.mavlink import px4_events as ev
 
 from .sim_config import (
     MAV_CMD_GET_MESSAGE_INTERVAL,
@@ -204,40 +205,58 @@ class CommandsMixin:
             return R.MAV_RESULT_DENIED
         failures = self.prearm_checks()
         if failures and not forced:
-            # commander: every refused arm is TEMPORARILY_REJECTED, explained by the checks
-            self._report_arming_checks(failures, self._mode_group())
+            # commander: every refused arm is TEMPORARILY_REJECTED, "Resolve system health
+            # failures first"; the failing checks themselves are in its periodic report
+            for name, text, _ in failures:
+                if not name:  # a failure PX4 has no check event for here: a text of its own
+                    self._text(f"Preflight Fail: {text}", 2)
+            self._report_arm_denied()
             return R.MAV_RESULT_TEMPORARILY_REJECTED
         self.armed = True
         self.armed_at = self.sim_time
         self.landed_since = self.sim_time
         self._reset_home()
-        self._text("Armed", 6)
+        self._text("Armed by external command", 6, tab=True)
         self._send_heartbeat()
         return R.MAV_RESULT_ACCEPTED
 
     def _mode_group(self) -> int:
         """PX4's navigation mode group bit of the current mode (its nav_state)."""
-        nav_state = {"AUTO.MISSION": 3, "AUTO.LOITER": 4, "AUTO.RTL": 5, "OFFBOARD": 14,
-                     "AUTO.TAKEOFF": 17, "AUTO.LAND": 18, "POSCTL": 2, "ALTCTL": 1}
-        return 1 << nav_state.get(self.mode.name, 0)
+        return ev.mode_group(self.mode.name)
+
+    def check_events(self) -> list[tuple[str, int, int, int, int]]:
+        """PX4's arming check report, as measured on PX4 SITL: (event name, log level, mode
+        groups in its arguments, health component index, mode groups it blocks). PX4 shows a
+        check that blocks nothing with all mode groups (reportedModes), at info or warning."""
+        ALL, OFFBOARD, MISSION = 0xFFFFFFFF, 1 << 14, 1 << 3
+        out: list[tuple[str, int, int, int, int]] = []
+        if not self.estimator_ready():  # EKF2 converging: no attitude, no position yet
+            out += [("check_modes_attitude", 2, ALL, 16, ALL),
+                    ("check_modes_local_pos", 3, ALL, 17, ALL),
+                    ("check_modes_global_pos", 3, ALL, 24, ALL)]
+        if not self.mission:
+            out.append(("check_modes_mission", 6, MISSION, 20, MISSION))
+        if not self.offboard_signal_ok():
+            out.append(("check_modes_offboard_signal", 3, OFFBOARD, 20, OFFBOARD))
+        out.append(("check_modes_manual_control", 4, ALL, 7, 0))  # no RC, none required
+        if not self.gcs_heard_within(self.param("COM_DL_LOSS_T")):
+            required = int(self.param("NAV_DLL_ACT")) > 0
+            out.append(("check_rc_dl_no_dllink", 3 if required else 6, ALL, 12,
+                        ALL if required else 0))
+        return out
 
     def prearm_checks(self) -> list[tuple[str, str, int]]:
-        """PX4's failing arming checks in the current mode: (event name or "", text, health
-        component index); empty when armable."""
+        """The failing checks that refuse arming in the current mode: (event name or "",
+        text, health component index); empty when armable."""
         out: list[tuple[str, str, int]] = []
         if self.faults.preflight_fail:
             out.append(("", self.faults.preflight_fail, 20))
-        if not self.estimator_ready():  # EKF2 still converging after boot
-            out.append(("check_estimator_vert_vel_not_stable", "vertical velocity unstable", 17))
-        if int(self.param("NAV_DLL_ACT")) > 0 and not self.gcs_heard_within(
-                self.param("COM_DL_LOSS_T")):
-            out.append(("check_rc_dl_no_dllink", "No connection to the ground control station", 12))
+        group = self._mode_group()
+        for name, _, _, component, blocks in self.check_events():
+            if blocks & group:
+                out.append((name, ev.EVENT_BY_NAME[name].message, component))
         if self.battery_pct < 15:
             out.append(("", "low battery", 11))
-        if self.mode.name == "OFFBOARD" and not self.offboard_signal_ok():
-            out.append(("check_modes_offboard_signal", "No offboard signal", 0))
-        if self.mode.name == "AUTO.MISSION" and not self.mission:
-            out.append(("check_modes_mission", "No valid mission available", 18))
         if self.mode.name in ("AUTO.LAND", "AUTO.RTL"):
             out.append(("", f"not armable in {self.mode.name}", 0))
         return out
@@ -250,7 +269,8 @@ class CommandsMixin:
     def _disarm(self, why: str) -> None:
         self.armed = False
         self.vel = [0.0, 0.0, 0.0]
-        self._text(f"Disarmed: {why}", 6)
+        self._text("Disarmed by external command" if why == "commanded" else f"Disarmed: {why}",
+                   6, tab=why == "commanded")
         self._send_heartbeat()
 
     def _request_mode(self, main: int, sub: int) -> int:

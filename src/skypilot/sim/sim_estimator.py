@@ -9,7 +9,9 @@ default height source, +-0.13 m with ``EKF2_HGT_REF 2`` / ``EKF2_RNG_CTRL 2``). 
 is ``baro_bias_m + baro_swing_m * sin(2 pi t / baro_period_s)`` (t in sim seconds), and
 ``range_error_m`` times a faster sine when the range finder is the height reference.
 The ground is truth height 0. Arming re-sets home to the estimated position, so
-HOME_POSITION's altitude moves by the error at that moment (0.4-0.7 m in the runs measured).
+HOME_POSITION's altitude moves by the error at that moment (0.4-0.7 m in the runs measured);
+while disarmed in the first 1.5 x start-up, home is re-set every 2 s as PX4 SITL did.
+ATTITUDE and GLOBAL_POSITION_INT are sent only once the estimator is ready (PX4: ~34 s).
 """
 
 from __future__ import annotations
@@ -23,6 +25,8 @@ RANGE_MIN_M, RANGE_MAX_M = 0.1, 40.0  # what the sim's range finder reports (DIS
 
 class EstimatorMixin:
     """Height estimate, start-up and home (mixed into ``SimVehicle``)."""
+
+    _next_home_s: float = 0.0
 
     def estimator_ready(self) -> bool:
         return self.sim_time >= self.config.estimator_startup_s
@@ -52,6 +56,14 @@ class EstimatorMixin:
         lat, lon = self.proj.reproject(self.pos[0], self.pos[1])
         self.home = GeoPoint(lat, lon, self.config.home.alt_m - self.pos[2])
         self._send_home()
+
+    def _service_home(self) -> None:
+        """Disarmed during start-up PX4 sets a new home every ~2 s (18 homes in 36 s measured,
+        altitude over 1.8 m): until 1.5 x the start-up, home follows the estimate."""
+        if (not self.armed and self.sim_time < 1.5 * self.config.estimator_startup_s
+                and self.sim_time >= self._next_home_s):
+            self._next_home_s = self.sim_time + 2.0
+            self._reset_home()
 
     def _send_distance_sensor(self) -> None:
         if not self.config.range_finder:

@@ -27,6 +27,7 @@ TEXT_MAX = 126               # PX4's mavlink_log text buffer (127 with the NUL)
 TEXT_BACKLOG_S = 5.0         # PX4 does not send texts older than this
 EVENT_SEQUENCE_START = 65535 - 10  # PX4's events::initial_event_sequence
 EVENT_SEQUENCE_INTERVAL_S = 3.0
+ARMING_REPORT_INTERVAL_S = 2.0
 
 
 class ReportsMixin:
@@ -41,6 +42,8 @@ class ReportsMixin:
         self._event_seq = EVENT_SEQUENCE_START
         self._event_buffer: deque = deque(maxlen=20)
         self._next_event_seq_report = 0.0
+        self._last_report: list | None = None
+        self._next_report = 0.0
 
     # --- who is a GCS ---
     def _note_heartbeat(self, msg, address: object) -> None:
@@ -107,6 +110,7 @@ class ReportsMixin:
     def _service_events(self, now: float) -> None:
         if now >= self._next_event_seq_report:
             self._send_current_event_sequence(now)
+        self._service_arming_report(now)
 
     def _on_request_event(self, msg, src) -> None:
         have = dict(self._event_buffer)
@@ -123,14 +127,21 @@ class ReportsMixin:
             seq = (seq + 1) & 0xFFFF
 
     # --- PX4's arming report ---
-    def _report_arming_checks(self, failures: list[tuple[str, str, int]], modes: int) -> None:
-        """As commander does on a refused arm: the checks' events and "Preflight Fail" texts,
-        the summary, then "Arming denied: Resolve system health failures first"."""
+    def _service_arming_report(self, now: float) -> None:
+        """As commander's health and arming checks do (measured on PX4 SITL): a report at boot,
+        every 2 s during the estimator's start-up (its health keeps changing), then whenever
+        the failing checks change, at most every 2 s: the summary event, one event per failing
+        check (info-level ones included), the health summary."""
+        checks = [c[:4] for c in self.check_events()]
+        if (checks == self._last_report and self.estimator_ready()) or now < self._next_report:
+            return
+        self._last_report, self._next_report = checks, now + ARMING_REPORT_INTERVAL_S
         self._event("commander_arming_check_summary", ev.LOG_PROTOCOL, 0, 0, 0, 0)
-        for name, text, component in failures:
-            if name:
-                self._event(name, ev.LOG_ERROR, modes, component)
-            self._text(f"Preflight Fail: {text}", 2, tab=bool(name))
+        for name, level, modes, component in checks:
+            self._event(name, level, modes, component)
         self._event("commander_health_summary", ev.LOG_PROTOCOL, 0, 0, 0, 0)
+
+    def _report_arm_denied(self) -> None:
+        """A refused arm: PX4 says only this (the reasons are in the last check report)."""
         self._event("commander_arm_denied_resolve_failures", 2, internal=ev.LOG_INFO)
         self._text("Arming denied: Resolve system health failures first", 2, tab=True)

@@ -33,9 +33,13 @@ class TelemetryMixin:
         self._send(self.mav.local_position_ned_encode(self._boot_ms(), x, y, z, vx, vy, vz))
 
     def _send_attitude(self) -> None:
+        if not self.estimator_ready():  # PX4 sends no attitude before EKF2 has one (~34 s)
+            return
         self._send(self.mav.attitude_encode(self._boot_ms(), 0.0, 0.0, self.yaw, 0.0, 0.0, 0.0))
 
     def _send_global_position(self) -> None:
+        if not self.estimator_ready():  # nor a global position
+            return
         x, y, z = self.pos
         vx, vy, vz = self.vel
         lat, lon = self.proj.reproject(x, y)

@@ -254,6 +254,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                         next_phys = now + 1.0 / cfg.physics_hz
                     self._service_timers(now)
                     self._service_events(now)
+                    self._service_home()
                     self._send_streams(now)
                     if now >= next_hb:
                         self._send_heartbeat()
