@@ -9,7 +9,6 @@ import math
 import threading
 import time
 
-import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
@@ -20,12 +19,14 @@ from sensor_msgs.msg import LaserScan
 from skypilot.grid import load_map
 from skypilot.sim.radar import RadarModel, simulate_scan
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
+from skypilot_common.maps import occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.scans import laser_scan_msg
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_msgs.srv import Takeoff
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
+from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 
 from test_mavlink_support import start_sim
@@ -59,16 +60,12 @@ def localizing(graph, sample_map):
     node = graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
         Parameter("initial_x", value=x), Parameter("initial_y", value=y)]))
     probe = graph.node("localizer_probe")
-    occupancy = OccupancyGrid()
-    occupancy.header.frame_id = "map"
-    occupancy.info.width, occupancy.info.height, occupancy.info.resolution = grid.width, grid.height, grid.resolution
-    occupancy.info.origin.orientation.w = 1.0
-    occupancy.data = np.where(grid.obstacles, 100, 0).astype(np.int8).ravel().tolist()
-    probe.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(occupancy)
-    attitude = QuaternionStamped()
-    attitude.quaternion.z, attitude.quaternion.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    map_pub = probe.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED)
+    map_pub.publish(occupancy_from_grid(grid, Header(frame_id="map")))
     att_pub = probe.create_publisher(QuaternionStamped, "/skypilot/attitude", SENSOR)
     scan_pub = probe.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
+    attitude = QuaternionStamped()
+    attitude.quaternion.z, attitude.quaternion.w = math.sin(yaw / 2), math.cos(yaw / 2)
     scan = laser_scan_msg(simulate_scan(grid, x, y, yaw, RadarModel(beams=90)))
     assert graph.wait_for(lambda: node.sdf is not None and node.yaw is not None,
                           step=lambda: att_pub.publish(attitude))
