@@ -68,13 +68,16 @@ DEMO_PLANNER ?= mission
 DEMO_MODEL ?= models/skypilot-tiny
 DEMO_RECORD ?= mcap
 DEMO_UNMAPPED ?=
+# an external autopilot (PX4 SITL or hardware) instead of the simulated vehicle, e.g.
+# DEMO_AUTOPILOT=udpin:0.0.0.0:14540 (its home at the centre of cell (0, 0); docs/bridge.md)
+DEMO_AUTOPILOT ?=
 
 # The main job: first one plan from the planner graph, then a whole simulated mission
 # (planner, mapper, radar localizer, MAVLink bridge, PX4-like vehicle) over real DDS.
 demo: setup
 	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0
 	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --start 0,0 \
-		--instruction "$(DEMO_INSTRUCTION)" --time-scale 2 --out out/demo \
+		--instruction "$(DEMO_INSTRUCTION)" $(if $(DEMO_AUTOPILOT),--autopilot $(DEMO_AUTOPILOT),--time-scale 2) --out out/demo \
 		--planner $(DEMO_PLANNER) $(if $(filter llm,$(DEMO_PLANNER)),--model-dir $(DEMO_MODEL)) \
 		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD)
 
