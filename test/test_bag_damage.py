@@ -11,6 +11,7 @@ import sqlite3
 from pathlib import Path
 
 import pytest
+
 from skypilot.bags import BagError, BagWriter, bag_damage, bag_topics, read_bag, read_layout, recover_bag
 from skypilot.cli import main
 
@@ -123,7 +124,7 @@ def _killed_mid_transaction(db_dir: str) -> None:
     for i in range(10):
         w.write("/t", "std_msgs/msg/String", i, b"\x00\x01\x00\x00\x02\x00\x00\x00a\x00")
     w.flush()
-    w._writer.storage.conn.execute("PRAGMA cache_size = 2")  # noqa: SLF001 - spill pages into the db file
+    w._writer.storage.conn.execute("PRAGMA cache_size = 2")
     for i in range(3000):
         w.write("/t", "std_msgs/msg/String", 100 + i, b"\x00\x01\x00\x00\x02\x00\x00\x00a\x00" + b"x" * 200)
     import os

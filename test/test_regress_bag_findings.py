@@ -10,6 +10,7 @@ import struct
 from pathlib import Path
 
 import pytest
+
 from skypilot.bags import BagWriter, read_bag, read_bag_config, skypilot_typestore
 from skypilot.bags.health import check_bag
 from skypilot.cli import main

@@ -32,11 +32,11 @@ from typing import Any
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
-from rclpy.qos import QoSProfile
-from rclpy.qos import ReliabilityPolicy
-from skypilot.bags import PUBLISHERS_KEY, BagMessage, BagWriter, read_bag
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+
+from skypilot.bags import PUBLISHERS_KEY, BagMessage, BagWriter, read_bag
 
 # Graph plumbing, never recorded by --all.
 PLUMBING = frozenset({"/rosout", "/parameter_events", "/clock"})

@@ -19,9 +19,9 @@ from pathlib import Path
 from typing import Any
 
 from rclpy.node import Node
+
 from skypilot.bags import BagError, BagWriter, read_bag_config, read_layout
 from skypilot.grid import GridMap
-
 from skypilot_bringup.bag_tools import BagRecorder
 
 # Graph plumbing, not mission data.

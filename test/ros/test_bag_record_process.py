@@ -14,11 +14,12 @@ from pathlib import Path
 
 import pytest
 from geometry_msgs.msg import PoseWithCovarianceStamped
+from skypilot_common.qos import RELIABLE
+from std_msgs.msg import String
+
 from skypilot.bags import bag_topics, read_bag, read_layout
 from skypilot.bags.health import check_bag
 from skypilot.cli import main
-from skypilot_common.qos import RELIABLE
-from std_msgs.msg import String
 
 pytestmark = pytest.mark.ros
 

@@ -200,3 +200,21 @@ def test_a_bag_recorded_elsewhere_replays_with_defaults_seeded_from_its_first_po
     assert rc == 0, out
     paired = next(f for f in _figures(tmp_path / "r") if f["figure"] == "paired poses")
     assert paired["replayed"] >= 0.95
+
+
+@pytest.mark.parametrize("cut", ["last_200_bytes", "half"])
+def test_a_truncated_mcap_replays_up_to_its_last_whole_record_with_a_warning(first_6_s, tmp_path, capsys, cut):
+    # before: "File end magic is invalid", exit 2, nothing replayed
+    import shutil
+
+    bag = tmp_path / "cut"
+    shutil.copytree(first_6_s, bag)
+    (storage,) = bag.glob("*.mcap")
+    data = storage.read_bytes()
+    storage.write_bytes(data[:-200] if cut == "last_200_bytes" else data[: len(data) // 2])
+    rc, out, err = _regress([str(bag), "--rate", "50", "--out", str(tmp_path / "r")], capsys)
+    assert rc == 0, (out, err)  # the recording and its replay end at the same place
+    assert "bag finding: damaged: bag.mcap: truncated MCAP (no footer)" in out, out
+    report = (tmp_path / "r" / "report.md").read_text()
+    assert "## Bag findings" in report and "truncated MCAP" in report
+    assert storage.read_bytes() == (data[:-200] if cut == "last_200_bytes" else data[: len(data) // 2])

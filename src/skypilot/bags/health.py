@@ -105,12 +105,13 @@ def _gaps(topic: str, times: list[int], t0: int) -> list[BagFinding]:
     usual = float(np.median(gaps))
     if usual <= 0 or usual > 500_000_000:
         return []
-    big = np.flatnonzero(gaps > max(GAP_MIN_NS, GAP_FACTOR * usual))
+    limit = int(max(GAP_MIN_NS, GAP_FACTOR * usual))
+    big = np.flatnonzero(gaps > limit)
     if not big.size:
         return []
     i = int(big[np.argmax(gaps[big])])
     at = int(np.sort(np.array(times))[i])
-    return [BagFinding("gap", topic, f"{big.size} silences longer than {max(GAP_MIN_NS, GAP_FACTOR * usual) * 1e-9:.2f} s "
+    return [BagFinding("gap", topic, f"{big.size} silences longer than {limit * 1e-9:.2f} s "
                        f"(usual interval {usual * 1e-6:.0f} ms); the longest {gaps[i] * 1e-9:.2f} s after {_s(at, t0)}")]
 
 

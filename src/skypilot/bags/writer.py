@@ -80,7 +80,7 @@ class _SqliteStorage(Sqlite3Writer):
 
 
 class _Writer(Writer):
-    STORAGE_PLUGINS = {StoragePlugin.SQLITE3: _SqliteStorage, StoragePlugin.MCAP: _McapStorage}  # type: ignore[dict-item]
+    STORAGE_PLUGINS = {StoragePlugin.SQLITE3: _SqliteStorage, StoragePlugin.MCAP: _McapStorage}
 
     def write_seq(self, connection: Any, timestamp: int, data: bytes, sequence: int) -> None:
         if not self.storage:

@@ -15,7 +15,7 @@ import argparse
 import json
 from pathlib import Path
 
-from skypilot.bags import bag_topics, read_bag, read_bag_config, recover_bag, slice_bag
+from skypilot.bags import bag_damage, bag_topics, read_bag, read_bag_config, recover_bag, slice_bag
 from skypilot.bags.health import check_bag
 
 
@@ -123,6 +123,9 @@ def _compare(args: argparse.Namespace) -> int:
     scoring = sorted({*topics, names.coverage})  # plans are scored against the coverage in force
     a, b = load_streams(args.a, scoring, names.namespace), load_streams(args.b, scoring, names.namespace)
     comparison = compare_streams(a, b, tol, topics, pose_pairing=args.pairing)
+    comparison.bag_findings = [f"damaged: {note}" for bag in (args.a, args.b) for note in bag_damage(bag)]
+    for line in comparison.bag_findings:
+        print(f"  warning: {line}")
     if args.topics is None:
         comparison.notes += [f"{t}: in {args.b} only, not compared" for t in sorted(set(topics_b) - set(topics))]
     if args.out:
