@@ -4,8 +4,16 @@
   the geofence, upload it as a mission (GLOBAL_RELATIVE_ALT_INT waypoints), read it back and
   compare. Nothing is sent when any cell is outside the field.
 * ``skypilot mavlink status --url URL``: wait for the autopilot and print what it reports.
+* ``skypilot mavlink arm | takeoff | start | hold | land --url URL``: one command for a person at
+  a terminal; the outcome is printed with PX4's own reason on refusal (its texts and events,
+  docs/bridge_px4_texts.md). ``arm`` and ``takeoff`` go through the bridge's checks (offboard
+  with ``--link-mode offboard``: setpoints stream first); ``start`` flies the mission already on
+  the vehicle (AUTO.MISSION, armed if needed); ``hold`` / ``land`` hand PX4 its own mode.
+* ``skypilot mavlink fly PLAN --origin LAT,LON``: check, upload (or stream, in offboard) and fly a
+  cell plan, printing progress until it completes, fails or Ctrl-C (which holds).
 
-Exit codes: 0 done, 1 the vehicle or the link said no (the message says why), 2 user error.
+Exit codes: 0 done, 1 the vehicle or the link said no (the message says why), 2 user error,
+130 interrupted (the vehicle was told to hold).
 """
 
 from __future__ import annotations
@@ -14,12 +22,14 @@ import argparse
 import json
 import logging
 import math
+import time
 from pathlib import Path
 
 from skypilot.mavlink.bridge import BridgeConfig, VehicleBridge
 from skypilot.mavlink.frames import parse_latlon
 from skypilot.mavlink.link import LinkConfig
 from skypilot.mavlink.mission import MissionTimeouts
+from skypilot.mavlink.px4 import MAV_RESULT_ACCEPTED
 from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S, SafetyLimits, check_cells
 from skypilot.validation import check_int, check_number, check_resolution
 
@@ -72,6 +82,9 @@ def _add_link_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--signing-key", default="", metavar="FILE", help="MAVLink 2 signing key file")
     p.add_argument("--connect-timeout", type=float, default=10.0,
                    help="seconds to wait for the autopilot (default 10)")
+    p.add_argument("--no-gcs-heartbeat", action="store_true",
+                   help="do not also heartbeat as a ground station (PX4 then sends no texts, "
+                        "only events; see docs/bridge_px4_texts.md)")
     p.add_argument("-v", "--verbose", action="store_true", help="log every protocol step")
 
 
@@ -82,26 +95,61 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     up = sub.add_parser("upload", help="check a cell plan and upload it as a PX4 mission")
     _add_link_args(up)
-    up.add_argument("--origin", required=True, metavar="LAT,LON",
-                    help="geodetic position of the field's ENU origin (degrees)")
     up.add_argument("--plan", required=True, metavar="FILE", help="JSON plan (cells)")
-    up.add_argument("--altitude", type=float, default=0.8, help="metres above home (default 0.8)")
-    up.add_argument("--resolution", type=float, default=2.0, help="cell size in metres (default 2)")
-    up.add_argument("--width", type=int, default=10, help="field width in cells (default 10)")
-    up.add_argument("--height", type=int, default=10, help="field height in cells (default 10)")
-    up.add_argument("--grid-origin", default="0,0", metavar="X,Y",
-                    help="ENU metres of cell (0,0)'s SW corner (default 0,0)")
-    up.add_argument("--acceptance-radius", type=float, default=0.3,
-                    help="waypoint acceptance radius in metres, at most half a cell (default 0.3)")
-    up.add_argument("--speed", type=float, default=1.0, help="speed limit m/s (default 1)")
-    up.add_argument("--item-timeout", type=float, default=0.25, help="seconds (default 0.25)")
-    up.add_argument("--retries", type=int, default=5, help="mission retries (default 5)")
+    _add_plan_args(up)
     up.add_argument("--no-verify", action="store_true", help="skip the read-back comparison")
     up.set_defaults(func=_upload)
 
     st = sub.add_parser("status", help="wait for the autopilot and print its state")
     _add_link_args(st)
     st.set_defaults(func=_status)
+    _register_flight(sub)
+
+
+def _add_plan_args(p: argparse.ArgumentParser) -> None:
+    """The field and plan flags that ``upload`` and ``fly`` share."""
+    p.add_argument("--origin", required=True, metavar="LAT,LON",
+                   help="geodetic position of the field's ENU origin (degrees)")
+    p.add_argument("--altitude", type=float, default=0.8, help="metres above home (default 0.8)")
+    p.add_argument("--resolution", type=float, default=2.0, help="cell size in metres (default 2)")
+    p.add_argument("--width", type=int, default=10, help="field width in cells (default 10)")
+    p.add_argument("--height", type=int, default=10, help="field height in cells (default 10)")
+    p.add_argument("--grid-origin", default="0,0", metavar="X,Y",
+                   help="ENU metres of cell (0,0)'s SW corner (default 0,0)")
+    p.add_argument("--acceptance-radius", type=float, default=0.3,
+                   help="waypoint acceptance radius in metres, at most half a cell (default 0.3)")
+    p.add_argument("--speed", type=float, default=1.0, help="speed limit m/s (default 1)")
+    p.add_argument("--item-timeout", type=float, default=0.25, help="seconds (default 0.25)")
+    p.add_argument("--retries", type=int, default=5, help="mission retries (default 5)")
+
+
+def _register_flight(sub: argparse._SubParsersAction) -> None:
+    def add(name: str, help_: str, func) -> argparse.ArgumentParser:
+        p = sub.add_parser(name, help=help_)
+        _add_link_args(p)
+        p.set_defaults(func=func)
+        return p
+
+    for name in ("arm", "takeoff"):
+        p = add(name, f"{name} the vehicle (PX4's reason is printed on refusal)", _single)
+        p.add_argument("--link-mode", choices=("mission", "offboard"), default="mission",
+                       help="mission: PX4's own modes (default); offboard: stream setpoints first")
+        p.add_argument("--arm-timeout", type=float, default=0.0,
+                       help="wait up to this many seconds for PX4 to allow arming, retrying "
+                            "(default 0: one try, PX4's reason at once)")
+    add("start", "fly the mission on the vehicle (AUTO.MISSION; arms if needed)", _start_mission)
+    add("hold", "hold position (PX4 AUTO.LOITER)", _single)
+    add("land", "land where the vehicle is (PX4 AUTO.LAND)", _single)
+    sub.choices["takeoff"].add_argument("--altitude", type=float, default=2.5,
+                                        help="metres above home (default 2.5)")
+    fly = add("fly", "check and fly a cell plan, printing progress", _fly)
+    fly.add_argument("plan", metavar="PLAN", help="JSON plan (cells)")
+    _add_plan_args(fly)
+    fly.add_argument("--link-mode", choices=("mission", "offboard"), default="mission",
+                     help="fly as a PX4 mission (default) or cell by cell in OFFBOARD")
+    fly.add_argument("--timeout", type=float, default=600.0,
+                     help="give up (and hold) after this many seconds of flight (default 600)")
+    fly.add_argument("--land", action="store_true", help="land when the plan is complete")
 
 
 def _bridge(args: argparse.Namespace, **kw) -> VehicleBridge:
@@ -109,9 +157,14 @@ def _bridge(args: argparse.Namespace, **kw) -> VehicleBridge:
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
                         format="%(name)s: %(message)s")
     check_number("--connect-timeout", args.connect_timeout, 0.0, 3600.0, lo_open=True)
-    link = LinkConfig(url=args.url, sysid=args.sysid, compid=args.compid,
-                      signing_key_file=args.signing_key)
+    link = _link_config(args)
     return VehicleBridge(BridgeConfig(link=link, param_check="off", **kw)).open()
+
+
+def _link_config(args: argparse.Namespace) -> LinkConfig:
+    return LinkConfig(url=args.url, sysid=args.sysid, compid=args.compid,
+                      signing_key_file=args.signing_key,
+                      gcs_heartbeat=not getattr(args, "no_gcs_heartbeat", False))
 
 
 def _nobody(bridge: VehicleBridge, args: argparse.Namespace, what: str = "") -> str:
@@ -142,22 +195,28 @@ def _check_upload_flags(args: argparse.Namespace) -> None:
                  lo_open=True)
 
 
-def _upload(args: argparse.Namespace) -> int:
+def _plan_config(args: argparse.Namespace, link_mode: str) -> tuple[dict, list[tuple[int, int]]]:
+    """The bridge settings and the plan's cells from the plan flags, every user error (flags,
+    plan file, a plan outside the field) raised or refused before any I/O."""
     _check_upload_flags(args)
     origin = parse_latlon(args.origin, "--origin")
     cells = load_plan_cells(args.plan)
     limits = SafetyLimits(field_width=args.width, field_height=args.height,
                           resolution=args.resolution, origin=_xy(args.grid_origin),
                           max_speed_m_s=args.speed)
-    cfg = {"link_mode": "mission", "limits": limits, "origin_lat": origin.lat_deg,
-               "origin_lon": origin.lon_deg, "altitude_m": args.altitude,
-               "acceptance_radius_m": args.acceptance_radius, "verify_upload": not args.no_verify,
-               "mission": MissionTimeouts(item_s=args.item_timeout, retries=args.retries)}
-    # user errors before any I/O
-    BridgeConfig(link=LinkConfig(url=args.url, sysid=args.sysid, compid=args.compid), **cfg).validate()
-    check_number("--connect-timeout", args.connect_timeout, 0.0, 3600.0, lo_open=True)
+    cfg = {"link_mode": link_mode, "limits": limits, "origin_lat": origin.lat_deg,
+           "origin_lon": origin.lon_deg, "altitude_m": args.altitude,
+           "acceptance_radius_m": args.acceptance_radius,
+           "verify_upload": not getattr(args, "no_verify", False),
+           "mission": MissionTimeouts(item_s=args.item_timeout, retries=args.retries)}
+    BridgeConfig(link=_link_config(args), **cfg).validate()
+    return cfg, cells
+
+
+def _upload(args: argparse.Namespace) -> int:
+    cfg, cells = _plan_config(args, "mission")
     # check first: a rejected plan must not even open the link
-    verdict = check_cells(limits, cells, args.altitude)
+    verdict = check_cells(cfg["limits"], cells, args.altitude)
     if not verdict.ok:
         print(verdict.message)
         return 1
@@ -196,3 +255,109 @@ def _status(args: argparse.Namespace) -> int:
         return 0
     finally:
         bridge.close()
+
+
+# --- flying from a terminal ------------------------------------------------------------------
+
+def _ready_bridge(args: argparse.Namespace, **kw) -> VehicleBridge | None:
+    """An open bridge with the autopilot ready (link, home, position), or None (said why)."""
+    bridge = _bridge(args, **kw)
+    if bridge.wait_ready(args.connect_timeout):
+        return bridge
+    print(_nobody(bridge, args))
+    bridge.close()
+    return None
+
+
+def _single(args: argparse.Namespace) -> int:
+    """arm / takeoff / hold / land: one bridge action, its outcome printed."""
+    kw: dict = {}
+    if hasattr(args, "link_mode"):
+        check_number("--arm-timeout", args.arm_timeout, 0.0, 3600.0)
+        kw = {"link_mode": args.link_mode, "arm_timeout_s": args.arm_timeout}
+    if args.mavlink_command == "takeoff":
+        check_number("--altitude", args.altitude, 0.0, 120.0, lo_open=True)
+    bridge = _ready_bridge(args, **kw)
+    if bridge is None:
+        return 1
+    try:
+        action = {"arm": bridge.arm, "hold": bridge.hold, "land": bridge.land,
+                  "takeoff": lambda: bridge.takeoff(args.altitude)}[args.mavlink_command]
+        out = action()
+        print(out.message)
+        return 0 if out.ok else 1
+    finally:
+        bridge.close()
+
+
+def _start_mission(args: argparse.Namespace) -> int:
+    """Fly the mission already on the vehicle: AUTO.MISSION, then arm if disarmed (PX4 takes
+    off on its own in mission mode)."""
+    bridge = _ready_bridge(args)
+    if bridge is None:
+        return 1
+    try:
+        cmds = bridge.commands
+        res = cmds.set_mode("mission")
+        print(_said("mission mode", res))
+        if res.result != MAV_RESULT_ACCEPTED:
+            return 1
+        if not bridge.status().armed:
+            res = cmds.arm()
+            print(_said("arm", res))
+            if res.result != MAV_RESULT_ACCEPTED:
+                return 1
+        return 0
+    finally:
+        bridge.close()
+
+
+def _said(what: str, res) -> str:
+    text = f"{what}: {res.result_name}"
+    return text + (f" ({' | '.join(res.status_text)})" if res.status_text else "")
+
+
+def _fly(args: argparse.Namespace) -> int:
+    check_number("--timeout", args.timeout, 0.0, 86400.0, lo_open=True)
+    cfg, cells = _plan_config(args, args.link_mode)
+    verdict = check_cells(cfg["limits"], cells, args.altitude)
+    if not verdict.ok:
+        print(verdict.message)
+        return 1
+    bridge = _ready_bridge(args, **cfg)
+    if bridge is None:
+        return 1
+    try:
+        for step in (lambda: bridge.submit_plan(cells), bridge.start):
+            out = step()
+            print(out.message, flush=True)
+            if not out.ok:
+                return 1
+        return _watch(bridge, len(cells), args)
+    except KeyboardInterrupt:
+        print(f"interrupted: {bridge.hold().message}")
+        return 130
+    finally:
+        bridge.close()
+
+
+def _watch(bridge: VehicleBridge, total: int, args: argparse.Namespace) -> int:
+    """Print progress until the plan completes (0), the bridge stops flying it (1) or the
+    timeout (1, the vehicle told to hold)."""
+    deadline = time.monotonic() + args.timeout
+    shown = (-1, "")
+    while time.monotonic() < deadline:
+        st = bridge.status()
+        if (st.cells_reached, st.status_text) != shown:
+            shown = (st.cells_reached, st.status_text)
+            print(f"{st.cells_reached}/{total} cells  {st.flight_mode}  {st.status_text}", flush=True)
+        if "plan complete" in st.status_text or st.cells_reached >= total:
+            if args.land:
+                print(bridge.land().message)
+            return 0
+        if not st.plan_active and (st.fault or st.failsafe or st.geofence_breach or st.link_lost):
+            print(f"plan stopped: {st.status_text}")
+            return 1
+        time.sleep(0.2)
+    print(f"timeout after {args.timeout:g} s: {bridge.hold().message}")
+    return 1

@@ -1,0 +1,102 @@
+"""``skypilot mavlink arm | takeoff | start | hold | land | fly`` against the simulated PX4,
+through the real CLI entry point: outcomes printed with PX4's own reason on refusal."""
+
+from __future__ import annotations
+
+import json
+
+from skypilot.cli import main
+
+from test_mavlink_support import BOOTED, EXACT_HEIGHT, RANGE_HEIGHT, lawnmower, start_sim, wait_until
+
+ORIGIN = "47.397742,8.545594"
+
+
+def _run(sim, *argv):
+    return main(["mavlink", *argv, "--url", sim.url_for_client, "--connect-timeout", "5"])
+
+
+def test_arm_refused_prints_px4s_reasons(capsys):
+    sim = start_sim(estimator_startup_s=3600.0)  # PX4 still starting: arming refused
+    try:
+        assert wait_until(lambda: sim.sim_time > 2.5, 5.0)  # a check report went out
+        rc = _run(sim, "arm")
+        out = capsys.readouterr().out
+        assert rc == 1
+        assert "TEMPORARILY_REJECTED" in out
+        assert "Arming denied: Resolve system health failures first" in out
+        assert "No valid local position estimate" in out
+        assert not sim.snapshot()["armed"]
+    finally:
+        sim.stop()
+
+
+def test_arm_nav_dll_act_without_gcs_says_so(capsys):
+    sim = start_sim(**BOOTED, params={"NAV_DLL_ACT": 2})
+    try:
+        rc = _run(sim, "arm", "--no-gcs-heartbeat")
+        out = capsys.readouterr().out
+        assert rc == 1 and "No connection to the ground control station" in out
+        rc = _run(sim, "arm")  # our GCS heartbeat is the data link PX4 wants
+        assert rc == 0 and sim.snapshot()["armed"], capsys.readouterr().out
+    finally:
+        sim.stop()
+
+
+def test_takeoff_hold_land_from_the_terminal(capsys):
+    sim = start_sim(**BOOTED, **EXACT_HEIGHT, time_scale=4.0, max_climb_m_s=10.0)
+    try:
+        assert _run(sim, "takeoff", "--altitude", "3.0") == 0, capsys.readouterr().out
+        assert wait_until(lambda: sim.snapshot()["pos_ned"][2] < -2.8, 10.0)
+        assert _run(sim, "hold") == 0 and sim.snapshot()["mode"] == "AUTO.LOITER"
+        assert _run(sim, "land") == 0
+        out = capsys.readouterr().out
+        assert "land: ACCEPTED" in out
+        assert wait_until(lambda: not sim.snapshot()["armed"], 15.0)  # landed, disarmed
+    finally:
+        sim.stop()
+
+
+def test_start_flies_the_uploaded_mission_and_refuses_without_one(tmp_path, capsys):
+    sim = start_sim(**BOOTED, **EXACT_HEIGHT, params=RANGE_HEIGHT)
+    try:
+        rc = _run(sim, "start")
+        out = capsys.readouterr().out
+        assert rc == 1 and "mission mode: TEMPORARILY_REJECTED" in out
+        plan = tmp_path / "plan.json"
+        plan.write_text(json.dumps(lawnmower(3, 1)))
+        assert _run(sim, "upload", "--origin", ORIGIN, "--plan", str(plan)) == 0
+        rc = _run(sim, "start")
+        out = capsys.readouterr().out
+        assert rc == 0 and "arm: ACCEPTED" in out, out
+        assert sim.snapshot()["mode"] == "AUTO.MISSION" and sim.snapshot()["armed"]
+    finally:
+        sim.stop()
+
+
+def test_fly_a_plan_prints_progress_to_the_end(tmp_path, capsys):
+    sim = start_sim(**BOOTED, **EXACT_HEIGHT, params=RANGE_HEIGHT, time_scale=5.0,
+                    max_speed_m_s=10.0, max_climb_m_s=10.0)
+    try:
+        plan = tmp_path / "plan.json"
+        plan.write_text(json.dumps(lawnmower(3, 2)))
+        rc = _run(sim, "fly", str(plan), "--origin", ORIGIN, "--speed", "5", "--timeout", "60",
+                  "--land")
+        out = capsys.readouterr().out
+        assert rc == 0, out
+        assert "6/6 cells" in out
+        assert wait_until(lambda: not sim.snapshot()["armed"], 20.0)
+    finally:
+        sim.stop()
+
+
+def test_fly_refuses_a_plan_outside_the_field_without_connecting(tmp_path, capsys):
+    sim = start_sim(**BOOTED)
+    try:
+        plan = tmp_path / "plan.json"
+        plan.write_text(json.dumps([[0, 0], [1, 0], [1, -1]]))
+        rc = _run(sim, "fly", str(plan), "--origin", ORIGIN)
+        assert rc == 1 and "outside the geofence" in capsys.readouterr().out
+        assert sim.received["HEARTBEAT"] == 0
+    finally:
+        sim.stop()
