@@ -17,6 +17,7 @@ from __future__ import annotations
 import threading
 import time
 import uuid
+import weakref
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -56,17 +57,17 @@ def source_specs(inputs: Mapping[str, list[str]], operators: bool = False) -> tu
 def _participant_of(node: Node) -> bytes:
     """This process context's DDS participant: the GUID prefix of a publisher on a topic of its
     own (two graphs' nodes share names; their participants differ). One per context."""
-    cache = _PARTICIPANTS.setdefault(id(node.context), {})
-    if "prefix" not in cache:
+    prefix = _PARTICIPANTS.get(node.context)
+    if prefix is None:
         topic = f"/_skypilot_source_guard_{uuid.uuid4().hex}"
         pub = node.create_publisher(Empty, topic, 1)
         infos = node.get_publishers_info_by_topic(topic)
         node.destroy_publisher(pub)
-        cache["prefix"] = bytes(infos[0].endpoint_gid)[:12] if infos else b""
-    return cache["prefix"]
+        prefix = _PARTICIPANTS[node.context] = bytes(infos[0].endpoint_gid)[:12] if infos else b""
+    return prefix
 
 
-_PARTICIPANTS: dict[int, dict[str, bytes]] = {}
+_PARTICIPANTS: weakref.WeakKeyDictionary[Any, bytes] = weakref.WeakKeyDictionary()  # context -> prefix
 
 
 class SourceWatch:
