@@ -25,7 +25,7 @@ import sys
 import threading
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import rclpy
@@ -54,6 +54,7 @@ from skypilot.perception.picture import plot_detections
 from skypilot.perception.world import parse_cells, reachable_free, with_obstacles
 from skypilot.progress import progress as tqdm  # tqdm on a terminal, a line every few seconds in logs
 from skypilot.render import plot_mission, render_plan
+from skypilot.sim.sim_config import DEFAULT_PARAMS
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bringup.mission_recorder import MissionRecorder
 
@@ -88,6 +89,10 @@ class MissionReport:
     # max_localization_error_m above is the estimate in force against the vehicle at sampling
     # time, so it also holds the autopilot pose stream's lag)
     fix_error_m: dict[str, float] = field(default_factory=dict)
+    # from the accepted start to the last cell covered, and that per move (the flight's pace)
+    flight_s: float = 0.0
+    s_per_cell: float = 0.0
+    autopilot: str = ""  # the external autopilot's URL; "" = the simulated vehicle
 
 
 class Operator(Node):
@@ -145,11 +150,42 @@ def _fix_errors(fixes, cast) -> dict[str, float]:
             "p95": errors[min(len(errors) - 1, int(0.95 * len(errors)))], "max": errors[-1]}
 
 
+def _vehicle_enu(sim: SimVehicle | None, operator: Operator, sx: float,
+                 sy: float) -> tuple[float, float] | None:
+    """Where the vehicle is while armed, field ENU: the simulator's truth, or (an external
+    autopilot) its own estimate as the bridge reports it."""
+    if sim is not None:
+        snap = sim.snapshot()
+        n, e, _ = snap["pos_ned"]
+        return (sx + e, sy + n) if snap["armed"] else None
+    st = operator.state
+    if st is None or not st.armed or not math.isfinite(st.position_enu.x):
+        return None
+    return st.position_enu.x, st.position_enu.y
+
+
+def _check_vehicle_in_start_cell(operator: Operator, grid, start: Cell) -> None:
+    """An external vehicle cannot be placed: it must stand in the start cell (PX4's home there)."""
+    _wait(lambda: operator.state is not None and math.isfinite(operator.state.position_enu.x),
+          30.0, "a position from the autopilot")
+    p = operator.state.position_enu
+    cell = (math.floor((p.x - grid.origin[0]) / grid.resolution),
+            math.floor((p.y - grid.origin[1]) / grid.resolution))
+    if cell != tuple(start):
+        raise ValueError(f"the autopilot's vehicle is at ({p.x:.2f}, {p.y:.2f}) m, in cell {cell}, not in the "
+                         f"start cell {tuple(start)}: put PX4's home at the start cell's centre "
+                         f"(scripts/px4_sitl.sh does for cell (0, 0)) or pass --start {cell[0]},{cell[1]}")
+
+
 def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
                 timeout_s: float, out_dir: Path | None, no_fly: frozenset[Cell] = frozenset(),
                 quiet: bool = False, planner: str = "mission", model_dir: str = "",
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
-                namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES) -> MissionReport:
+                namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES,
+                autopilot: str = "") -> MissionReport:
+    """Fly the mission; ``autopilot`` (a MAVLink URL, e.g. udpin:0.0.0.0:14540) flies an
+    external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
+    the centre of the start cell, instead of starting the simulated vehicle."""
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
         raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
@@ -160,9 +196,17 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     field_frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
     sx, sy = grid.cell_center(start)
     home_lat, home_lon = field_frame.enu_to_geo(sx, sy)
-    sim = SimVehicle(SimConfig(url="udpin:127.0.0.1:0", home=GeoPoint(home_lat, home_lon, PX4_SITL_HOME.alt_m),
-                               max_speed_m_s=speed, time_scale=time_scale, truth_map=world,
-                               truth_home_enu=(sx, sy))).start()
+    if autopilot and time_scale != 1.0:
+        raise ValueError(f"--time-scale {time_scale:g}: an external autopilot flies in real time (use 1)")
+    # the simulated vehicle is set up as the product asks of PX4: the range finder as height
+    # reference, and its estimator settled (the demo is about the mission, not PX4's boot)
+    range_reference = {k: v for k, v in {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}.items() if k in DEFAULT_PARAMS}
+    settled = {"estimator_startup_s": 0.0} if "estimator_startup_s" in {f.name for f in fields(SimConfig)} else {}
+    sim = None if autopilot else SimVehicle(SimConfig(
+        url="udpin:127.0.0.1:0", home=GeoPoint(home_lat, home_lon, PX4_SITL_HOME.alt_m),
+        max_speed_m_s=speed, time_scale=time_scale, truth_map=world, truth_home_enu=(sx, sy),
+        params=range_reference, **settled)).start()
+    url = autopilot or sim.url_for_client
     rclpy.init()
     flat_no_fly = [v for c in sorted(no_fly) for v in c] or [-1, -1]
     nodes = [
@@ -178,7 +222,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                                                 Parameter("max_speed_m_s", value=speed * time_scale),
                                                 Parameter("prior_topic", value="vehicle_pose")]),
         MavlinkBridgeNode(namespace=namespace, parameter_overrides=[
-            Parameter("url", value=sim.url_for_client), Parameter("link_mode", value="offboard"),
+            Parameter("url", value=url), Parameter("link_mode", value="offboard"),
             Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
             Parameter("resolution", value=grid.resolution),
             Parameter("grid_origin_x", value=grid.origin[0]), Parameter("grid_origin_y", value=grid.origin[1]),
@@ -190,6 +234,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
     recorder = MissionRecorder(out_dir / "bag", nodes, record) if record and out_dir is not None else None
     recorded_mission = {"start": list(start), "instruction": instruction, "time_scale": time_scale,
+                        "autopilot": autopilot,
                         "speed_m_s": speed, "planner": planner, "model_dir": model_dir, "search_nodes": search_nodes,
                         "no_fly": [list(c) for c in sorted(no_fly)]}
     executor = MultiThreadedExecutor(num_threads=6)
@@ -204,8 +249,13 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     required = grid.free_count
     mission_no_fly = frozenset(no_fly)
     t0 = time.monotonic()
+    flight_s = 0.0
+    # PX4 answers with a home position only once its estimator has settled (30 s after boot)
+    link_wait_s, command_wait_s = (180.0, 120.0) if autopilot else (20.0, 60.0)
     try:
-        _wait(lambda: operator.state is not None and operator.state.connected, 20.0, "the autopilot link")
+        _wait(lambda: operator.state is not None and operator.state.connected, link_wait_s, "the autopilot link")
+        if autopilot:
+            _check_vehicle_in_start_cell(operator, grid, start)
         if instruction:
             _wait(lambda: operator.coverage is not None, 10.0, "the coverage map")
             operator.instruction_pub.publish(String(data=instruction))
@@ -213,9 +263,10 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         # a model's first plan (llm: loaded, then generated on the planner's worker thread) can
         # take far longer than grounded's 8 ms on a loaded machine
         _wait(lambda: operator.plans > 0, 20.0 if planner.worker is None else 60.0, "a first plan")
-        for name, srv, req in (("mavlink_bridge/takeoff", Takeoff, Takeoff.Request(altitude_m=0.8)),
+        # altitude 0: the bridge's configured one (it refuses a low flight on an imprecise height source)
+        for name, srv, req in (("mavlink_bridge/takeoff", Takeoff, Takeoff.Request(altitude_m=0.0)),
                                ("mavlink_bridge/start", Trigger, Trigger.Request())):
-            res = _call(operator, srv, name, req)
+            res = _call(operator, srv, name, req, timeout_s=command_wait_s)
             messages.append(f"{name}: {res.message}")
             if not res.success:
                 raise RuntimeError(f"{name} refused: {res.message}")
@@ -225,17 +276,19 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         required = len(reachable_free(world, start, mission_no_fly))  # what the world lets it reach
         bar = tqdm(total=100, desc="coverage", unit="%", disable=quiet, leave=False)
         deadline = t0 + timeout_s
+        flying_since = time.monotonic()
         while time.monotonic() < deadline:
             cov = operator.coverage
             if cov is not None:
                 done = sum(1 for i, v in enumerate(cov.visit_counts) if v and not cov.obstacles[i])
                 bar.n = int(100 * done / max(1, required))
                 bar.refresh()
-                truth = sim.snapshot()["pos_ned"]
-                if localizer.prior is not None and sim.snapshot()["armed"]:
-                    err = math.hypot(localizer.prior[0] - (sx + truth[1]), localizer.prior[1] - (sy + truth[0]))
+                where = _vehicle_enu(sim, operator, sx, sy)
+                if localizer.prior is not None and where is not None:
+                    err = math.hypot(localizer.prior[0] - where[0], localizer.prior[1] - where[1])
                     worst_error = max(worst_error, err)
                 if done >= required:
+                    flight_s = time.monotonic() - flying_since
                     break
             time.sleep(0.05)
         bar.close()
@@ -245,6 +298,12 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         end = time.monotonic() + 2.0
         while land.success and time.monotonic() < end and not (operator.state and operator.state.flight_mode == "AUTO.LAND"):
             time.sleep(0.02)
+        if autopilot and land.success:  # a real vehicle: report it landed and disarmed
+            end = time.monotonic() + 60.0
+            while time.monotonic() < end and operator.state is not None and operator.state.armed:
+                time.sleep(0.1)
+            messages.append("vehicle " + ("still ARMED 60 s after land" if operator.state.armed
+                                          else "landed and disarmed"))
         cov = operator.coverage
         mode = operator.state.flight_mode if operator.state else "?"
     finally:
@@ -258,12 +317,15 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         for node in [*nodes, operator, *([recorder.node] if recorder else [])]:
             node.destroy_node()
         rclpy.try_shutdown()
-        sim.stop()
+        if sim is not None:
+            sim.stop()
         if recorder is not None:
             recorder.close(grid, map_yaml, recorded_mission)
     trajectory = list(nodes[0].tracker.trajectory) if nodes[0].tracker else []
     metrics = evaluate_trajectory(grid, trajectory) if trajectory else None
-    collisions = sim.collisions  # the vehicle's true position in an obstacle cell of the truth map
+    # the vehicle's true position in an obstacle cell of the truth map (an external autopilot:
+    # the flown cells, from its own position estimate)
+    collisions = sim.collisions if sim is not None else sum(1 for c in trajectory if not world.is_free(c))
     reach_cr = reachable_coverage_rate(world, trajectory, start, mission_no_fly) if trajectory else 0.0
     report = MissionReport(
         covered=reach_cr >= 1.0 - 1e-9,
@@ -276,7 +338,9 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         unmapped=sorted(set(unmapped)), obstacle_replans=planner.obstacle_replans, reachable_coverage_rate=reach_cr,
         detections=[o.as_dict() for o in unmapped_outcomes(unmapped, nodes[0].detection_log, trajectory)],
         map_obstacle_entries=nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0,
-        fix_error_m=_fix_errors(localizer.fix_log, nodes[2].cast_poses))
+        fix_error_m=_fix_errors(localizer.fix_log, nodes[2].cast_poses),
+        flight_s=flight_s, s_per_cell=flight_s / max(1, len(trajectory) - 1) if flight_s else 0.0,
+        autopilot=autopilot)
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)
         title = f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  {len(trajectory) - 1} moves"
@@ -284,7 +348,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             plot_detections(grid, trajectory, out_dir / "mission.png", unmapped=unmapped, no_fly=mission_no_fly,
                             detected={tuple(e["cell"]) for e in nodes[0].detection_log},
                             title=f"CR of reachable cells {reach_cr:.1%}  DR {report.duplicate_rate:.1%}  "
-                                  f"{len(trajectory) - 1} moves  {sim.collisions} collisions")
+                                  f"{len(trajectory) - 1} moves  {collisions} collisions")
         else:
             plot_mission(grid, trajectory, out_dir / "mission.png", no_fly=mission_no_fly, title=title)
         (out_dir / "mission.json").write_text(json.dumps({
@@ -293,6 +357,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             "no_fly": [list(c) for c in sorted(mission_no_fly)],
             "entered_no_fly": sorted({c for c in trajectory if c in mission_no_fly}),
             "collisions": collisions, "plans": report.plans, "elapsed_s": report.elapsed_s,
+            "autopilot": autopilot, "flight_s": report.flight_s, "s_per_cell": report.s_per_cell,
             "max_localization_error_m": worst_error, "fix_error_m": report.fix_error_m, "trajectory": [list(c) for c in trajectory],
             "valid": validate_plan(world, trajectory[0], trajectory[1:]) == [] if trajectory else False,
             "unmapped": [list(c) for c in report.unmapped], "detections": report.detections,
@@ -307,9 +372,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--map", required=True, help="map_server YAML of the field")
     parser.add_argument("--start", default="0,0", help="start cell X,Y")
     parser.add_argument("--instruction", default="", help="operator instruction")
-    parser.add_argument("--time-scale", type=float, default=2.0, help="sim physics speed-up")
+    parser.add_argument("--time-scale", type=float, default=None,
+                        help="sim physics speed-up (default 2; 1 with --autopilot)")
     parser.add_argument("--speed", type=float, default=2.0, help="vehicle speed limit, m/s")
-    parser.add_argument("--timeout", type=float, default=240.0, help="give up after N s")
+    parser.add_argument("--timeout", type=float, default=None,
+                        help="give up after N s (default 240; 900 with --autopilot)")
+    parser.add_argument("--autopilot", default="",
+                        help="fly an external autopilot at this MAVLink URL (PX4 SITL or hardware, home at "
+                             "the start cell's centre: udpin:0.0.0.0:14540) instead of the simulated vehicle")
     parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
     parser.add_argument("--planner", default="mission", help="planner backend (e.g. mission, llm)")
     parser.add_argument("--model-dir", default="", help="planner llm: the model directory")
@@ -333,6 +403,10 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--unmapped: {exc}")
     if args.search_nodes < 0:
         parser.error(f"--search-nodes must be 0 (time budgets) or a positive number of nodes, got {args.search_nodes}")
+    if args.autopilot and args.time_scale not in (None, 1.0):
+        parser.error(f"--time-scale {args.time_scale:g} with --autopilot: a real autopilot flies in real time")
+    time_scale = args.time_scale if args.time_scale is not None else (1.0 if args.autopilot else 2.0)
+    timeout_s = args.timeout if args.timeout is not None else (900.0 if args.autopilot else 240.0)
     try:  # a domain of its own: two demos on one host never meet (skypilot.domain)
         print(isolate().describe("mission_demo"), flush=True)
         out = run_dir.claim(Path(args.out))  # a second demo running now writes beside this one
@@ -342,12 +416,19 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{args.out} is in use by another running demo: writing to {out}", flush=True)
         args.out = str(out)
     grid = load_map(args.map)
-    print(f"simulated mission on {args.map} (planner {args.planner}): {grid.width} x {grid.height} cells of {grid.resolution} m, "
-          f"start {start}, vehicle at {args.speed} m/s x{args.time_scale} sim time")
-    report = run_mission(args.map, start, args.instruction, args.time_scale, args.speed,
-                         args.timeout, Path(args.out), planner=args.planner, model_dir=args.model_dir,
-                         record="" if args.record == "none" else args.record, unmapped=unmapped,
-                         namespace=args.namespace, search_nodes=args.search_nodes)
+    vehicle = (f"the autopilot at {args.autopilot}, {args.speed} m/s" if args.autopilot
+               else f"the simulated vehicle at {args.speed} m/s x{time_scale} sim time")
+    print(f"mission on {args.map} (planner {args.planner}): {grid.width} x {grid.height} cells of {grid.resolution} m, "
+          f"start {start}, {vehicle}")
+    try:
+        report = run_mission(args.map, start, args.instruction, time_scale, args.speed,
+                             timeout_s, Path(args.out), planner=args.planner, model_dir=args.model_dir,
+                             record="" if args.record == "none" else args.record, unmapped=unmapped,
+                             namespace=args.namespace, search_nodes=args.search_nodes,
+                             autopilot=args.autopilot)
+    except (ValueError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
+        print(f"mission_demo: {exc}", file=sys.stderr)
+        return 1
     for line in report.messages:
         print(" ", line)
     if report.trajectory:
@@ -359,6 +440,9 @@ def main(argv: list[str] | None = None) -> int:
           + (f" (radar fixes vs their scans' poses: median {report.fix_error_m['median']:.3f} m, "
              f"max {report.fix_error_m['max']:.2f} m)" if report.fix_error_m else "") + ", "
           f"vehicle {report.vehicle_mode}")
+    if report.s_per_cell:
+        print(f"  pace: {report.s_per_cell:.2f} s a move ({report.flight_s:.1f} s from the start to the last cell"
+              f"{', sim time x' + format(time_scale, 'g') if not args.autopilot else ''})")
     for d in report.detections:
         when = (f"detected {d['distance_m']:.1f} m away, " + ("before" if d["detected_before_adjacent"] else "AFTER")
                 + " the vehicle was next to it") if d["detected"] else "NOT DETECTED"

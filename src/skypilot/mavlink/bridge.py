@@ -223,13 +223,18 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         elif t == "HOME_POSITION":
             self._home_count += 1
             home = GeoPoint.from_e7(msg.latitude, msg.longitude, msg.altitude / 1000.0)
-            if home != self._home:
+            if home != self._home or (msg.x, msg.y, msg.z) != self._home_ned:
+                was = self._home
                 with self._lock:
                     self._home, self._home_ned = home, (msg.x, msg.y, msg.z)
                     self._frame = self._link_frame(home, self._home_ned)
                 origin = self._frame.field.geo_origin
-                log.info("home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
-                         home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
+                # PX4 re-sends a home that wanders with its estimate before arming: log moves
+                moved = was is None or abs(home.alt_m - was.alt_m) > 0.3 \
+                    or abs(home.lat_deg - was.lat_deg) + abs(home.lon_deg - was.lon_deg) > 2e-6
+                (log.info if moved else log.debug)(
+                    "home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
+                    home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
         elif t == "EXTENDED_SYS_STATE":
             self._landed_state = msg.landed_state
         elif t == "DISTANCE_SENSOR":
