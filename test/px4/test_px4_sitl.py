@@ -1,0 +1,153 @@
+"""The bridge against real PX4 SITL (SIH quadrotor): what the simulator only imitates.
+
+Each test starts a fresh PX4 (conftest.py) and waits on conditions with deadlines; PX4 runs in
+lockstep at real time, so a test takes as long as the flight (PX4 allows arming 23-36 s after
+boot). Skipped without PX4_SITL_DIR.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import subprocess
+import sys
+import time
+
+import pytest
+
+from skypilot.mavlink import BridgeConfig, LinkConfig, SafetyLimits, VehicleBridge
+from skypilot.mavlink.mission import missions_equal, waypoint_mission
+
+pytestmark = pytest.mark.px4
+ORIGIN = (47.397742, 8.545594)  # the demo's field origin (as in conftest.py)
+
+
+def wait_for(pred, timeout_s: float, period_s: float = 0.2) -> bool:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if pred():
+            return True
+        time.sleep(period_s)
+    return bool(pred())
+
+
+def open_bridge(px4, link_mode: str = "offboard", gcs_heartbeat: bool = True, **kw) -> VehicleBridge:
+    cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=gcs_heartbeat),
+                       link_mode=link_mode, origin_lat=ORIGIN[0], origin_lon=ORIGIN[1],
+                       limits=SafetyLimits(max_speed_m_s=2.0), **kw)
+    bridge = VehicleBridge(cfg).open()
+    assert bridge.wait_ready(30.0), f"no PX4 on {px4.url} (log {px4.log})"
+    return bridge
+
+
+def test_status_locks_on_and_prints_the_vehicle(px4_factory):
+    px4 = px4_factory()
+    out = subprocess.run([sys.executable, "-m", "skypilot.cli", "mavlink", "status", "--url", px4.url,
+                          "--connect-timeout", "30"], capture_output=True, text=True, timeout=90)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert re.search(rf"autopilot {px4.sysid}/1 at 127\.0\.0\.1:\d+: [A-Z.]+, disarmed", out.stdout), out.stdout
+    assert "locked on: HEARTBEAT (autopilot type 12)" in out.stdout
+    assert re.search(r"position ENU \(from home\) -?\d", out.stdout), out.stdout
+
+
+def test_mission_upload_round_trips(px4_factory):
+    px4 = px4_factory()
+    bridge = open_bridge(px4, link_mode="mission", arm_timeout_s=0.0)
+    try:
+        # 89 items as the issue measured: the speed item and a lawnmower over 88 points
+        points = [(ORIGIN[0] + 1e-5 * r, ORIGIN[1] + 1.5e-5 * (c if r % 2 == 0 else 10 - c))
+                  for r in range(8) for c in range(11)]
+        items = waypoint_mission(points, 1.5, 0.3, speed_m_s=2.0, yaw_deg=90.0)
+        assert len(items) == 89
+        up = bridge.missions.upload(items)
+        assert up.ok, up.message
+        result, got = bridge.missions.download()
+        assert result.ok, result.message
+        assert missions_equal(got, items), "read-back differs from the upload"
+        # and the bridge's own path: a plan checked, uploaded and verified
+        out = bridge.submit_plan([(1, 1), (2, 1), (2, 2)])
+        assert out.ok and "verified" in out.message, out.message
+    finally:
+        bridge.close()
+
+
+def test_arm_refused_before_the_estimator_is_ready_then_allowed(px4_factory):
+    px4 = px4_factory()
+    bridge = open_bridge(px4, link_mode="mission", arm_timeout_s=0.0)
+    try:
+        early = bridge.arm()
+        assert not early.ok
+        # PX4's own words, not a bare TEMPORARILY_REJECTED
+        assert "Arming denied" in early.message or "No valid" in early.message, early.message
+        bridge.config.arm_timeout_s = 90.0
+        armed = bridge.arm()
+        after_s = time.monotonic() - px4.started
+        assert armed.ok, armed.message
+        assert 10.0 < after_s < 90.0, after_s
+        assert wait_for(lambda: bridge.status().armed, 5.0)
+        assert bridge.disarm().ok
+    finally:
+        bridge.close()
+
+
+def test_refused_arm_carries_px4_reason_without_a_gcs(px4_factory):
+    # NAV_DLL_ACT 2: PX4 wants a data link (a GCS heartbeat) to arm; the bridge sends none here
+    px4 = px4_factory("NAV_DLL_ACT=2")
+    bridge = open_bridge(px4, link_mode="mission", gcs_heartbeat=False, arm_timeout_s=45.0)
+    try:
+        out = bridge.arm()
+        assert not out.ok
+        assert "No connection to the ground control station" in out.message, out.message
+    finally:
+        bridge.close()
+
+
+def _fly(bridge: VehicleBridge, plan, timeout_s: float = 150.0):
+    out = bridge.submit_plan(plan)
+    assert out.ok, out.message
+    started = bridge.start()
+    assert started.ok, started.message
+    return wait_for(lambda: bridge.status().cells_reached >= len(plan), timeout_s)
+
+
+def _landed_and_disarmed(bridge: VehicleBridge, timeout_s: float = 60.0) -> bool:
+    return wait_for(lambda: not bridge.status().armed, timeout_s)
+
+
+def test_offboard_flight_lands_and_disarms(px4_factory):
+    px4 = px4_factory(home_cell=(1, 1))
+    bridge = open_bridge(px4, altitude_m=1.5, arm_timeout_s=90.0)
+    try:
+        plan = [(1, 1), (2, 1), (3, 1), (3, 2)]
+        assert _fly(bridge, plan), bridge.status().status_text
+        st = bridge.status()
+        assert math.floor(st.position_enu[0] / 2) == 3 and math.floor(st.position_enu[1] / 2) == 2
+        assert 1.0 < st.position_enu[2] < 2.0, st.position_enu
+        assert bridge.land().ok
+        assert _landed_and_disarmed(bridge), bridge.status()
+        assert bridge.status().position_enu[2] < 0.5
+    finally:
+        bridge.close()
+
+
+def test_vehicle_stopped_mid_leg_is_detected_and_landed(px4_factory):
+    px4 = px4_factory(home_cell=(1, 1))
+    bridge = open_bridge(px4, altitude_m=1.5, arm_timeout_s=90.0)
+    try:
+        plan = [(1, 1), (2, 1), (3, 1), (4, 1), (5, 1), (6, 1), (7, 1), (8, 1)]
+        assert bridge.submit_plan(plan).ok
+        assert bridge.start().ok
+        assert wait_for(lambda: bridge.status().cells_reached >= 2, 90.0), bridge.status().status_text
+        px4.param("MPC_XY_VEL_MAX", 0.0)  # PX4 stops the vehicle where it is
+        stopped_at = time.monotonic()
+        timeout = bridge.config.progress.timeout_s
+        assert wait_for(lambda: bridge.status().stalled != "", timeout + 15.0), bridge.status()
+        detected_s = time.monotonic() - stopped_at
+        assert detected_s < timeout + 15.0
+        st = bridge.status()
+        assert st.cells_reached < len(plan)
+        assert st.health[0] == 2, st.health  # an ERROR on /diagnostics
+        # the default policy lands: on the ground and disarmed
+        assert _landed_and_disarmed(bridge, 90.0), bridge.status()
+    finally:
+        bridge.close()
