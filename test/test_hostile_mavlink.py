@@ -327,10 +327,17 @@ def test_after_link_loss_only_the_same_autopilot_locks_on_again():
         assert wait_until(lambda: bridge.link.connected, 3.0)
         assert bridge.link.target_system == 1 and bridge.link.stats.reconnects == 1
         assert bridge.link.autopilot_address == ("127.0.0.1", sim.local_address[1])
-        # the vehicle restarts on another port (a restarted SITL): the same sysid locks on there
+        # the vehicle restarts on another port (a restarted SITL): refused (issue 23 item 1: a
+        # new address is any sender) until the operator says so, then it locks on there
         sim.stop()
         assert wait_until(lambda: not bridge.link.connected, 3.0)
         sim = sending_sim(port)
+        new = ("127.0.0.1", sim.local_address[1])
+        assert wait_until(lambda: new in bridge.link.refused_peers, 3.0)
+        assert not bridge.link.connected
+        assert bridge.link.refused_peers[new].startswith(
+            f"127.0.0.1:{sim.local_address[1]} (sysid 1 compid 1")
+        bridge.link.accept_new_address()
         assert wait_until(lambda: bridge.link.connected, 3.0)
         assert bridge.link.autopilot_address == ("127.0.0.1", sim.local_address[1])
         assert bridge.commands.request_message(242).ok  # and our frames go there now

@@ -9,6 +9,9 @@
   docs/bridge_px4_texts.md). ``arm`` and ``takeoff`` go through the bridge's checks (offboard
   with ``--link-mode offboard``: setpoints stream first); ``start`` flies the mission already on
   the vehicle (AUTO.MISSION, armed if needed); ``hold`` / ``land`` hand PX4 its own mode.
+* ``skypilot mavlink setup-signing --key FILE [--new]``: give the autopilot this MAVLink 2
+  signing key (SETUP_SIGNING over the still unsigned link; ``--new`` writes a fresh key file
+  first); from then on pass ``--signing-key FILE`` (docs/hardening_mavlink.md).
 * ``skypilot mavlink fly PLAN --origin LAT,LON``: check, upload (or stream, in offboard) and fly a
   cell plan, printing progress until it completes, fails or Ctrl-C (which holds).
 
@@ -150,6 +153,11 @@ def _register_flight(sub: argparse._SubParsersAction) -> None:
     fly.add_argument("--timeout", type=float, default=600.0,
                      help="give up (and hold) after this many seconds of flight (default 600)")
     fly.add_argument("--land", action="store_true", help="land when the plan is complete")
+    sig = add("setup-signing", "give the autopilot a MAVLink 2 signing key (SETUP_SIGNING)",
+              _setup_signing)
+    sig.add_argument("--key", required=True, metavar="FILE",
+                     help="the key file (64 hex digits, 32 bytes, or a passphrase)")
+    sig.add_argument("--new", action="store_true", help="write a fresh random key to FILE first")
 
 
 def _bridge(args: argparse.Namespace, **kw) -> VehicleBridge:
@@ -361,3 +369,25 @@ def _watch(bridge: VehicleBridge, total: int, args: argparse.Namespace) -> int:
         time.sleep(0.2)
     print(f"timeout after {args.timeout:g} s: {bridge.hold().message}")
     return 1
+
+
+def _setup_signing(args: argparse.Namespace) -> int:
+    """Write a key (``--new``), connect unsigned, send SETUP_SIGNING to the autopilot."""
+    from skypilot.mavlink.codec import load_signing_key
+    from skypilot.mavlink.signing import send_setup_signing, write_new_key
+    if args.signing_key:
+        raise ValueError("--signing-key: setup-signing talks to an autopilot that has no key yet; "
+                         "give the key with --key")
+    key = write_new_key(args.key) if args.new else load_signing_key(args.key)
+    bridge = _bridge(args)
+    try:
+        if not bridge.link.wait_connected(args.connect_timeout):
+            print(_nobody(bridge, args))
+            return 1
+        send_setup_signing(bridge.link, key)
+        link = bridge.link
+        print(f"SETUP_SIGNING sent to autopilot {link.target_system}/{link.target_component}; "
+              f"on PX4 set MAV_SIGN_CFG 2 (sign always) and reconnect with --signing-key {args.key}")
+        return 0
+    finally:
+        bridge.close()

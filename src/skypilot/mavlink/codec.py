@@ -38,11 +38,13 @@ class LinkStats:
     rx_other_address: int = 0     # datagrams from an address other than our autopilot's (dropped undecoded)
     rx_before_lock: int = 0       # frames heard while no autopilot was locked on (not delivered)
     rx_not_for_us: int = 0        # addressed to another system/component
+    rx_refused_peer: int = 0      # after a link loss: frames from an address the link never had
+    refused_peer: str = ""        # the last such sender, named (address, sysid/compid)
     tx_messages: int = 0
     link_losses: int = 0
     reconnects: int = 0
 
-    def as_dict(self) -> dict[str, int]:
+    def as_dict(self) -> dict[str, int | str]:
         return dict(vars(self))
 
 
@@ -71,7 +73,8 @@ def load_signing_key(path: str | Path) -> bytes:
 def new_mavlink(sysid: int, compid: int, signing_key: bytes | None = None,
                 link_id: int = 0, allow_unsigned: bool = False) -> MAVLink:
     """A pymavlink encoder/decoder with robust parsing (bad input becomes BAD_DATA, never an
-    exception) and, with a key, MAVLink 2 signing of every outgoing frame."""
+    exception) and, with a key, MAVLink 2 signing of every outgoing frame and every incoming
+    frame refused unless signed with that key (``allow_unsigned``: test tools only)."""
     mav = MAVLink(None, sysid, compid)
     mav.robust_parsing = True
     if signing_key is not None:

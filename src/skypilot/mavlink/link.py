@@ -17,13 +17,16 @@ sent a HEARTBEAT of an autopilot (not MAV_AUTOPILOT_INVALID, and from ``target_s
 ``target_component`` when those are configured) and at least ``lock_telemetry_messages`` of
 the telemetry an autopilot streams (ATTITUDE, LOCAL_POSITION_NED, SYS_STATUS, HOME_POSITION,
 ...), of at least two kinds, within ``lock_window_s``; PX4 streams those at 1-100 Hz on every
-link. Only frames whose MAVLink sequence number advances (by 1, or a few more after losses)
+link. That rule is easy to forge, so it is used once: for the first lock. Only frames whose MAVLink sequence number advances (by 1, or a few more after losses)
 count: replayed or pre-recorded frames, the usual flood, repeat or jump back. The choice, and
 who else was heard, is logged. From then on only datagrams from that address are decoded
 (the others are counted in ``rx_other_address``), only frames from that sysid/compid are
-delivered (``rx_foreign``), and our frames go only to that address. After a link loss the
-same sysid/compid must lock on again by the same rule (the address may change: a restarted
-SITL, a new radio); until then we keep sending to the old address.
+delivered (``rx_foreign``), and our frames go only to that address. After a link loss only
+that address (and sysid/compid) is taken back, at its first frame: a sender anywhere else is
+refused however autopilot-like its stream (counted in ``rx_refused_peer``, named in
+``refused_peer`` and the log, never answered), until the operator's ``accept_new_address()``
+lets the next lock come from a new address (a restarted SITL on another port, a new radio).
+With a signing key (docs/hardening_mavlink.md) every frame must be signed with it, always.
 """
 
 from __future__ import annotations
@@ -72,8 +75,7 @@ class LinkConfig:
     heartbeat_hz: float = 1.0
     link_timeout_s: float = 3.0
     reconnect_interval_s: float = 1.0
-    signing_key_file: str = ""        # MAVLink 2 signing when set
-    allow_unsigned: bool = False
+    signing_key_file: str = ""        # MAVLink 2 signing when set: unsigned frames refused
     lock_telemetry_messages: int = 3  # telemetry frames needed, with a HEARTBEAT, to lock on
     lock_window_s: float = 2.0        # ... all within this window
     gcs_heartbeat: bool = True        # also heartbeat as a GCS, so that PX4 sends its texts
@@ -166,12 +168,10 @@ class MavLink:
         config.validate()
         self.config = config
         key = load_signing_key(config.signing_key_file) if config.signing_key_file else None
-        self.codec = FrameCodec(new_mavlink(config.sysid, config.compid, key,
-                                            allow_unsigned=config.allow_unsigned))
+        self.codec = FrameCodec(new_mavlink(config.sysid, config.compid, key))
         self.codec.datagram_boundaries = parse_url(config.url).scheme != "serial"
         # the GCS identity's frames: their own sequence numbers (a second component)
-        self._gcs_codec = FrameCodec(new_mavlink(config.sysid, config.gcs_compid, key,
-                                                 allow_unsigned=config.allow_unsigned),
+        self._gcs_codec = FrameCodec(new_mavlink(config.sysid, config.gcs_compid, key),
                                      stats=self.codec.stats)
         self.target_system = 0      # the locked autopilot (0 until lock-on)
         self.target_component = 0
@@ -179,6 +179,10 @@ class MavLink:
         self.lock_reason = ""       # why this autopilot was chosen (logged, on /diagnostics)
         self._want = (config.target_system, config.target_component)  # 0: any
         self._candidates: dict[tuple, _Candidate] = {}
+        # after a loss only the address the link had is taken back, unless the operator says
+        # otherwise (accept_new_address); who else tried is named here (bounded)
+        self._new_address_allowed = False
+        self.refused_peers: dict[object, str] = {}
         self._lock_heartbeat: MAVLinkMessage | None = None
         self._transport: Transport | None = None
         self._handlers: list[Handler] = []
@@ -377,6 +381,9 @@ class MavLink:
         if self.locked and source == self.autopilot_address and (
                 (src_sys, src_comp) == (self.target_system, self.target_component)):
             return True  # the autopilot we had, heard again where it was
+        if self.locked and source != self.autopilot_address and not self._new_address_allowed:
+            self._refuse(source, src_sys, src_comp, msg)
+            return False
         want_sys, want_comp = (self.target_system, self.target_component) if self.locked \
             else self._want
         if (want_sys and src_sys != want_sys) or (want_comp and src_comp != want_comp):
@@ -408,6 +415,31 @@ class MavLink:
         self._lock_on(cand)
         return True
 
+    def accept_new_address(self) -> None:
+        """The operator's command: after a link loss, let the autopilot lock on again from a
+        new address (a restarted SITL, a new radio) by the lock-on rule; once, for the next
+        lock. Without it only the address the link had is taken back."""
+        self._new_address_allowed = True
+        log.warning("operator: the next autopilot that passes the lock-on rule may lock from a "
+                    "new address")
+
+    def _refuse(self, source: tuple[str, int] | None, src_sys: int, src_comp: int, msg) -> None:
+        """A sender at a new address after a loss: counted, named, never answered."""
+        self.stats.rx_refused_peer += 1
+        where = f"{source[0]}:{source[1]}" if source else "?"
+        kind = f", HEARTBEAT autopilot {msg.autopilot}" if msg.get_type() == "HEARTBEAT" else ""
+        name = f"{where} (sysid {src_sys} compid {src_comp}{kind})"
+        self.stats.refused_peer = name
+        if source not in self.refused_peers:
+            if len(self.refused_peers) >= 16:
+                self.refused_peers.pop(next(iter(self.refused_peers)))
+            self.refused_peers[source] = name
+            had = self.autopilot_address
+            log.warning("refused %s: after the link loss only the autopilot %d/%d at %s is "
+                        "taken back (an operator's accept_new_address() allows a new address)",
+                        name, self.target_system, self.target_component,
+                        f"{had[0]}:{had[1]}" if had else "?")
+
     def _lock_on(self, cand: _Candidate) -> None:
         others = [c.describe() for c in self._candidates.values() if c is not cand]
         relock = self.locked
@@ -421,6 +453,7 @@ class MavLink:
         if self._transport is not None and cand.source is not None:
             self._transport.set_peer(cand.source)
         self._candidates.clear()
+        self._new_address_allowed = False
         where = f" at {cand.source[0]}:{cand.source[1]}" if cand.source else ""
         log.info("autopilot %s: sysid %d compid %d%s (%s)%s", "heard again" if relock else "locked",
                  cand.sysid, cand.compid, where, self.lock_reason,

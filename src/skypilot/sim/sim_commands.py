@@ -296,6 +296,20 @@ class CommandsMixin:
         self._set_mode(name, "commanded")
         return R.MAV_RESULT_ACCEPTED
 
+    def _on_setup_signing(self, msg, src) -> None:
+        """SETUP_SIGNING, as PX4 versions with signing take it: the key is stored and from
+        then on every frame is signed and unsigned ones refused (MAV_SIGN_CFG 2). All zeros
+        turns signing off."""
+        key = bytes(msg.secret_key)
+        signing = self.mav.signing
+        if len(key) != 32 or not any(key):
+            signing.secret_key, signing.sign_outgoing = None, False
+            self._text("Signing disabled", 6)
+            return
+        signing.secret_key, signing.sign_outgoing, signing.link_id = key, True, 0
+        signing.timestamp = max(signing.timestamp, int(msg.initial_timestamp))
+        self._text("Signing key set", 6)
+
     # --- parameters ---
     def _param_value(self, name: str, to_index: int | None = None) -> None:
         value, ptype = self.params[name]
