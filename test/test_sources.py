@@ -123,3 +123,11 @@ def test_any_operator_and_patterns():
 def test_a_bad_policy_is_refused():
     with pytest.raises(ValueError, match="source_policy must be ignore or merge"):
         SourceGuard((POSE,), "trust")
+
+
+def test_a_publisher_whose_node_the_graph_does_not_know_yet_is_named_so_and_is_no_operator():
+    unnamed = Endpoint("_NODE_NAMESPACE_UNKNOWN_/_NODE_NAME_UNKNOWN_", _gid(500))
+    assert unnamed.describe(OWN) == "an unnamed node (process 500, participant 0)"
+    g = _guard(INITIAL)
+    g.observe("initialpose", [unnamed])
+    assert g.states["initialpose"].verdict is Verdict.CONFLICT and not g.admit("initialpose", 1)

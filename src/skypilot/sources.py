@@ -36,6 +36,8 @@ ANY = "*"
 # A reliable keep-last reader may skip numbers (its queue overflowed), a best-effort one more:
 # a message up to this far ahead of its stream's last still continues it.
 MAX_SEQUENCE_GAP = 50
+# rmw's name for an endpoint whose node the graph has not learnt yet (its discovery info lags)
+UNKNOWN_NODE = "_NODE_NAME_UNKNOWN_"
 
 
 class Verdict(Enum):
@@ -61,14 +63,15 @@ class Endpoint:
         """``/skypilot/planner (this participant)`` or ``/skypilot/planner (process 4711, participant
         0)``: two graphs' nodes share names, so the DDS participant tells them apart (Fast DDS
         puts the pid's low 16 bits and the participant's index in the GUID prefix)."""
+        node = "an unnamed node" if self.node.endswith(UNKNOWN_NODE) else self.node
         if len(self.gid) < 12:
-            return self.node
+            return node
         if own_participant and self.participant == own_participant:
-            return f"{self.node} (this participant)"
+            return f"{node} (this participant)"
         if self.gid[:2] == b"\x01\x0f":  # eProsima: vendor, host (2 bytes), pid (2), random (2), participant (4)
             pid, index = struct.unpack("<H", self.gid[4:6])[0], struct.unpack("<I", self.gid[8:12])[0]
-            return f"{self.node} (process {pid}, participant {index})"
-        return f"{self.node} (gid {self.gid[:12].hex()})"
+            return f"{node} (process {pid}, participant {index})"
+        return f"{node} (gid {self.gid[:12].hex()})"
 
 
 @dataclass(frozen=True)
