@@ -211,3 +211,19 @@ def test_nav_dll_act_refuses_arming_without_a_gcs_heartbeat():
     finally:
         link.close()
         sim.stop()
+
+
+def test_sim_cli_knobs_refuse_bad_input_with_one_line(capsys):
+    from skypilot.cli import main
+    for argv, named in ((["--param", "NAV_DLL_ACT"], "--param"), (["--param", "BOGUS=1"], "BOGUS"),
+                        (["--startup", "-1"], "--startup"), (["--startup", "nan"], "--startup")):
+        rc = main(["sim", "vehicle", "--url", "udpin:127.0.0.1:0", "--duration", "0.1", *argv])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert rc == 2 and len(err) == 1 and named in err[0], (argv, err)
+
+
+def test_sim_cli_starts_px4_like_or_booted_with_the_range_finder(capsys):
+    from skypilot.cli import main
+    rc = main(["sim", "vehicle", "--url", "udpin:127.0.0.1:0", "--duration", "0.3", "--startup", "0",
+               "--range-height", "--param", "NAV_DLL_ACT=2"])
+    assert rc == 0 and "AUTO.LOITER" in capsys.readouterr().out

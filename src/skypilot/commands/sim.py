@@ -38,9 +38,29 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     v.add_argument("--drop-out", type=float, default=0.0, help="drop probability from the vehicle")
     v.add_argument("--delay", type=float, default=0.0, help="added latency, seconds")
     v.add_argument("--signing-key", default="", metavar="FILE", help="MAVLink 2 signing key file")
+    v.add_argument("--startup", type=float, default=30.0, metavar="S",
+                   help="seconds after boot during which PX4 refuses to arm, as its estimator "
+                        "starts (default 30, as PX4 SIH measured; 0 for none)")
+    v.add_argument("--range-height", action="store_true",
+                   help="the range finder as height reference (EKF2_HGT_REF 2, EKF2_RNG_CTRL 2): "
+                        "a height estimate within +-0.1 m instead of PX4's default error")
+    v.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="a PX4 parameter at start, e.g. NAV_DLL_ACT=2 (repeatable)")
     v.add_argument("--duration", type=float, default=0.0, help="stop after N seconds (0 = never)")
     v.add_argument("-v", "--verbose", action="store_true", help="log every event")
     v.set_defaults(func=_vehicle)
+
+
+def _params(items: list[str]) -> dict[str, float]:
+    """``NAME=VALUE`` flags as sim parameters (SimConfig refuses unknown names by name)."""
+    out: dict[str, float] = {}
+    for item in items:
+        name, _, value = item.partition("=")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise ValueError(f"--param {item!r}: expected NAME=NUMBER") from None
+    return out
 
 
 def _vehicle(args: argparse.Namespace) -> int:
@@ -57,8 +77,13 @@ def _vehicle(args: argparse.Namespace) -> int:
     check_number("--drop-out", args.drop_out, 0.0, 1.0)
     check_number("--delay", args.delay, 0.0, 10.0)
     check_number("--duration", args.duration, 0.0, 1e7)
+    check_number("--startup", args.startup, 0.0, 3600.0)
+    params = _params(args.param)
+    if args.range_height:
+        params.update({"EKF2_HGT_REF": 2.0, "EKF2_RNG_CTRL": 2.0})
     cfg = SimConfig(url=args.url, sysid=args.sysid, home=home, max_speed_m_s=args.speed,
-                    time_scale=args.time_scale, signing_key_file=args.signing_key)
+                    time_scale=args.time_scale, signing_key_file=args.signing_key,
+                    estimator_startup_s=args.startup, params=params)
     faults = FaultConfig(drop_in=args.drop_in, drop_out=args.drop_out, delay_s=args.delay)
     sim = SimVehicle(cfg, faults).start()
     host, port = sim.local_address
