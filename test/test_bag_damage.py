@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from skypilot.bags import BagError, BagWriter, bag_damage, bag_topics, read_bag, read_layout, recover_bag
+from skypilot.bags import BagError, BagWriter, bag_damage, bag_topics, read_bag, read_layout, recover_bag, slice_bag
 from skypilot.cli import main
 
 GOLDEN = Path(__file__).resolve().parent / "bags" / "demo_mission"
@@ -49,7 +49,7 @@ def test_a_truncated_mcap_is_read_up_to_its_last_whole_record_with_a_warning(gol
     (note,) = bag_damage(golden)
     assert "truncated MCAP (no footer)" in note
     if cut == "last_200_bytes":  # only the index at the end is gone: every message is there
-        assert len(got) == 1208 and "all 1208 messages read" in note and "index" in note
+        assert len(got) == 1208 and "all 1208 messages read" in note and "summary" in note
     else:
         assert f"of {len(data) // 2} bytes" in note
         assert 300 < len(got) < 1208 and "lost" in note
@@ -80,22 +80,27 @@ def test_bad_metadata_and_bit_flips_are_one_line_naming_the_file(tmp_path, capsy
     con.commit()
     con.close()
     _refused(capsys, ["bag", "info", str(bag)], "sqlite_text.db3", "timestamp")
-    # bit flips anywhere in an MCAP: read (the flip may land in message bytes) or one clear line
+    # bit flips in an MCAP (its start, anywhere, its summary at the end): read (the flip may land in
+    # message bytes, or in the index, which the data section stands in for) or one clear line naming
+    # the file (before: "cannot read BAG: Truncated record at offset 31: expected 1995364 bytes",
+    # an offset inside a buffer, for 25 of 120 flips in the summary)
     rng = random.Random(7)
-    data = (GOLDEN / "demo_mission.mcap").read_bytes()
-    for i in range(40):
+    small = tmp_path / "small"
+    slice_bag(GOLDEN, small, end_s=2.0)  # the golden bag's first 2 s (its kinds of record, fewer of them)
+    data = (small / "small.mcap").read_bytes()
+    for i in range(30):
         bag = tmp_path / f"flip{i}"
-        shutil.copytree(GOLDEN, bag)
+        shutil.copytree(small, bag)
         flipped = bytearray(data)
-        pos = rng.randrange(len(data)) if i % 2 else rng.randrange(min(len(data), 400))  # headers, schemas too
+        pos = (rng.randrange(400), rng.randrange(len(data)), len(data) - 1 - rng.randrange(min(len(data), 6_000)))[i % 3]
         flipped[pos] ^= 1 << rng.randrange(8)
-        (bag / "demo_mission.mcap").write_bytes(bytes(flipped))
+        (bag / "small.mcap").write_bytes(bytes(flipped))
         rc = main(["bag", "info", str(bag)])
         captured = capsys.readouterr()
         assert rc in (0, 2), (pos, captured)
         if rc == 2:
             err = captured.err.strip()
-            assert len(err.splitlines()) == 1 and "demo_mission.mcap" in err, (pos, err)
+            assert len(err.splitlines()) == 1 and "small.mcap" in err, (pos, err)
             assert not any(s in err for s in INTERNALS), (pos, err)
 
 
@@ -112,7 +117,7 @@ def test_a_sqlite3_bag_without_metadata_is_named_and_recovered_in_place(tmp_path
     assert "5 messages on 1 topics" in capsys.readouterr().out
     assert bag_topics(bag) == {"/t": ("std_msgs/msg/String", 5)}
     assert {k: v for k, v in _snapshot(bag).items() if k != "metadata.yaml"} == db  # the db3 untouched
-    with pytest.raises(BagError, match="nothing to rebuild in place"):
+    with pytest.raises(BagError, match="nothing to repair in place"):
         recover_bag(bag, in_place=True)
 
 
@@ -146,3 +151,48 @@ def test_a_sqlite3_write_interrupted_mid_transaction_reads_as_of_its_last_commit
     assert _snapshot(bag) == before  # rolled back in a copy, never in the bag
     done = recover_bag(bag)
     assert done.messages == 10 and bag_topics(done.out)["/t"][1] == 10 and not read_layout(done.out).in_progress
+    assert _snapshot(bag) == before
+    # asked to, it repairs the bag itself: the journal rolled back, metadata.yaml rebuilt
+    recover_bag(bag, in_place=True)
+    assert not (bag / "bag.db3-journal").exists() and not read_layout(bag).in_progress
+    assert bag_damage(bag) == [] and bag_topics(bag)["/t"][1] == 10
+
+
+def test_recover_in_place_rewrites_a_truncated_mcap_whole_only_when_asked(golden, capsys):
+    (storage,) = golden.glob("*.mcap")
+    data = storage.read_bytes()
+    storage.write_bytes(data[: len(data) // 2])
+    kept = len(list(read_bag(golden)))
+    assert main(["bag", "recover", str(golden), "--out", str(golden.parent / "copy")]) == 0
+    out = capsys.readouterr().out
+    assert "lost: demo_mission.mcap: truncated MCAP" in out and f"{kept} messages" in out, out
+    assert storage.read_bytes() == data[: len(data) // 2]  # the copy is beside it; the bag unchanged
+    assert bag_damage(golden.parent / "copy") == []
+    assert main(["bag", "recover", str(golden), "--in-place"]) == 0
+    capsys.readouterr()
+    assert bag_damage(golden) == [] and storage.read_bytes().endswith(b"\x89MCAP0\r\n")
+    assert len(list(read_bag(golden))) == kept and sorted(p.name for p in golden.iterdir()) == [
+        "demo_mission.mcap", "metadata.yaml"]
+
+
+@pytest.mark.parametrize("name", ["mcap_talker", "mcap_cdr_test"])
+def test_real_rosbag2_mcap_files_scan_as_rosbags_reads_them_and_read_when_cut(name, real_data, tmp_path):
+    from skypilot.bags.mcap_scan import scan_mcap
+
+    src = real_data / "rosbag2" / name
+    if not src.is_dir():
+        pytest.skip(f"{src} not present")
+    (file,) = src.glob("*.mcap")
+    whole = [(m.topic, m.timestamp_ns, m.raw) for m in read_bag(src)]
+    scan = scan_mcap(file)
+    assert scan.complete and scan.ends_whole
+    scanned = sorted(((scan.topic_of(m.channel_id) or ("", ""))[0], m.log_time, m.data) for m in scan.messages)
+    assert scanned == sorted(whole)
+    data = file.read_bytes()
+    for cut in (200, len(data) // 2):
+        bag = tmp_path / f"{name}_{cut}"
+        shutil.copytree(src, bag)
+        (bag / file.name).write_bytes(data[:-cut])
+        got = [(m.topic, m.timestamp_ns, m.raw) for m in read_bag(bag)]
+        (note,) = bag_damage(bag)
+        assert "truncated MCAP" in note and got and got == whole[: len(got)], (cut, note)

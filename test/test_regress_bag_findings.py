@@ -158,3 +158,22 @@ def test_scans_the_replay_fixed_and_the_live_run_did_not_are_a_separate_finding_
     odd = _bag(tmp_path / "odd", 48, set(range(48)))
     c = compare_streams(rec, load_streams(odd, ["/skypilot/pose"]), topics=["/skypilot/pose"], pose_pairing="stamp")
     assert not c.passed and next(f for f in c.findings if f.figure == "messages").replayed == 39
+
+
+def test_where_sequence_numbers_show_one_writer_repeated_stamps_are_no_second_source(tmp_path):
+    # the demo's simulator, starved on a loaded machine, stamps a scan like the one before (111
+    # of 1 080 at load 10): with the publisher's sequence numbers recorded, one writer is one source
+    def copy(dst: Path, numbered: bool) -> Path:
+        last: dict[str, bytes] = {}
+        with BagWriter(dst, config=read_bag_config(GOLDEN)) as w:
+            for i, m in enumerate(read_bag(GOLDEN)):
+                raw = m.raw
+                if m.topic == "/skypilot/scan" and i % 3 == 0 and m.topic in last:  # a third repeat a stamp
+                    raw = _restamp(raw, _header_ns(last[m.topic]))
+                last[m.topic] = raw
+                w.write(m.topic, m.msgtype, m.timestamp_ns, raw, i + 1 if numbered else 0)
+        return dst
+
+    assert check_bag(copy(tmp_path / "numbered", True)) == []
+    (found,) = check_bag(copy(tmp_path / "plain", False))
+    assert (found.kind, found.topic) == ("foreign publisher", "/skypilot/scan") and "appear twice" in found.detail

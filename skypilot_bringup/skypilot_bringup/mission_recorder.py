@@ -97,7 +97,10 @@ class MissionRecorder:
         # Callbacks write from the executor's threads, one at a time (the lock); the sqlite3
         # writer's connection serves any thread for that.
         self.storage = storage
-        self._writer = BagWriter(self.path, storage)
+        # what is known now goes in at once: a mission killed before close() leaves a bag that
+        # still says which parameters its nodes ran with (close() adds the map and the mission)
+        self._writer = BagWriter(self.path, storage, config={"format": 1, "topics": self.topics,
+                                                              "nodes": self.parameters})
         self._writer.__enter__()
         self._lock = threading.Lock()  # the executor may run the recorder beside close()
         self._closed = False

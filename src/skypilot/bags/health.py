@@ -15,8 +15,9 @@ regressions; a bag recorded with a second graph on the domain was compared pose 
 * **foreign publisher**: a topic one node publishes (scan, attitude, poses, coverage map,
   vehicle state, plan) with more than one source, by the evidence the bag holds: publishers the
   recorder saw (``custom_data["skypilot.publishers"]``), per-message publisher sequence numbers
-  that restart (MCAP, written by ``bag_record`` / the mission recorder), the same header stamp
-  twice, header stamps that step back, positions that jump back and forth between two places;
+  that step back (MCAP, written by ``bag_record`` / the mission recorder; where they are there
+  they decide), else the same header stamp twice, header stamps that step back, positions
+  that jump back and forth between two places;
 * **damaged**: what ``bag_damage`` says (a truncated MCAP, an interrupted sqlite3 write).
 
 Out-of-order log times and foreign publishers make a replay meaningless (``blocks_replay``);
@@ -44,8 +45,10 @@ GAP_MIN_NS = 1_000_000_000
 JUMP_NS = 500_000_000
 ZIGZAG_M = 2.0                 # one step of a pose stream longer than this, and back: two sources
 STEPS_BACK_MIN = 3             # sequence numbers / stamps stepping back this often: more than one writer
-SHARE_MIN = 0.05               # ... and on this share of the topic's messages (the demo's own sim stamps
-                               # two scans alike now and then: 4 of 240)
+SHARE_MIN = 0.05               # ... and on this share of the topic's messages
+DUP_SHARE_MIN = 0.25           # header stamps twice on this share: two localizers fixing each scan give
+                               # half; the demo's own simulator, starved on a loaded machine, stamps a
+                               # scan like the one before (4 of 240 idle, 111 of 1 080 at load 10)
 # A name inside the drone's namespace that exactly one node publishes.
 SINGLE_SOURCE = ("scan", "attitude", "vehicle_pose", "pose", "coverage_map", "vehicle_state", "path_plan")
 POSITION_TYPES = ("geometry_msgs/msg/PoseWithCovarianceStamped", "geometry_msgs/msg/PoseStamped")
@@ -120,7 +123,7 @@ def _clock_jumps(pairs: list[tuple[int, int]]) -> list[tuple[int, int]]:
     (log time, header stamp) in storage order."""
     lag = np.array([a - b for a, b in pairs], dtype=np.int64)
     jumps = []
-    for i in range(1, lag.size - 4):
+    for i in range(2, lag.size - 4):  # not the first: a latched message arrives late, once
         step = int(lag[i] - lag[i - 1])
         if abs(step) > JUMP_NS and abs(int(np.median(lag[i:i + 5])) - int(lag[i - 1])) > JUMP_NS:
             jumps.append((pairs[i][0], step))
@@ -129,7 +132,7 @@ def _clock_jumps(pairs: list[tuple[int, int]]) -> list[tuple[int, int]]:
 
 def _clock_finding(jumps: dict[str, list[tuple[int, int]]], t0: int) -> list[BagFinding]:
     jumps = {t: j for t, j in jumps.items() if j}
-    if not jumps:
+    if len(jumps) < 2:  # the recorder's clock shows on every stamped topic; one topic alone is its publisher's way
         return []
     at, step = max((j for js in jumps.values() for j in js), key=lambda j: abs(j[1]))
     topics = sorted(jumps)
@@ -156,31 +159,49 @@ def _zigzags(positions: list[tuple[float, float]]) -> tuple[int, float]:
     return count, worst
 
 
-def _sources(topic: str, ms: list[BagMessage], stamps: list[int], publishers: list[str]) -> BagFinding | None:
+def _stamp_evidence(stamps: list[int]) -> list[str]:
     evidence = []
-    if len(set(publishers)) > 1 or len(publishers) > 1:
+    dup = len(stamps) - len(set(stamps))
+    if dup >= max(STEPS_BACK_MIN, DUP_SHARE_MIN * len(stamps)):
+        evidence.append(f"{dup} header stamps appear twice")
+    back = sum(1 for a, b in zip(stamps, stamps[1:]) if b < a - BACKSTEP_NS)
+    if _many(back, len(stamps)):
+        evidence.append(f"header stamps step back {back} times")
+    return evidence
+
+
+def _position_evidence(ms: list[BagMessage]) -> list[str]:
+    store = skypilot_typestore()
+    pos = []
+    for m in ms:
+        msg = m.decode(store)
+        p = (msg.pose.pose if hasattr(msg.pose, "pose") else msg.pose).position
+        pos.append((float(p.x), float(p.y)))
+    n, worst = _zigzags(pos)
+    if not _many(n, len(pos)):
+        return []
+    return [f"positions jump {n} times by up to {worst:.1f} m and back between consecutive messages "
+            "(two streams interleaved)"]
+
+
+def _sources(topic: str, ms: list[BagMessage], stamps: list[int], publishers: list[str]) -> BagFinding | None:
+    """The evidence of more than one source. Where every message carries its publisher's
+    sequence number, those decide: a single writer numbers its messages one after another, and
+    the stamps are then its own business (the demo's simulator, starved on a loaded machine,
+    stamps one scan in ten like the one before)."""
+    evidence = []
+    if len(publishers) > 1:
         evidence.append(f"{len(publishers)} publishers seen while recording ({', '.join(publishers)})")
     seqs = [m.sequence for m in ms if m.sequence]
-    if len(seqs) == len(ms) and _many(back := _steps_back(seqs), len(ms)):
-        evidence.append(f"publisher sequence numbers step back {back} times (more than one writer)")
-    if stamps:
-        dup = len(stamps) - len(set(stamps))
-        if _many(dup, len(stamps)):
-            evidence.append(f"{dup} header stamps appear twice")
-        back = sum(1 for a, b in zip(stamps, stamps[1:]) if b < a - BACKSTEP_NS)
-        if _many(back, len(stamps)):
-            evidence.append(f"header stamps step back {back} times")
-    if ms and ms[0].msgtype in POSITION_TYPES:
-        store = skypilot_typestore()
-        pos = []
-        for m in ms:
-            msg = m.decode(store)
-            p = (msg.pose.pose if hasattr(msg.pose, "pose") else msg.pose).position
-            pos.append((float(p.x), float(p.y)))
-        n, worst = _zigzags(pos)
-        if _many(n, len(pos)):
-            evidence.append(f"positions jump {n} times by up to {worst:.1f} m and back between consecutive messages "
-                            "(two streams interleaved)")
+    if len(seqs) == len(ms):
+        back = _steps_back(seqs)
+        if _many(back, len(ms)):
+            evidence.append(f"publisher sequence numbers step back {back} times (more than one writer)")
+            evidence += _stamp_evidence(stamps)
+    else:
+        evidence += _stamp_evidence(stamps)
+        if ms and ms[0].msgtype in POSITION_TYPES:
+            evidence += _position_evidence(ms)
     if not evidence:
         return None
     return BagFinding("foreign publisher", topic, f"more than one source of a single-source topic: {'; '.join(evidence)}")

@@ -5,13 +5,16 @@ What an interrupted recording leaves: a folder with storage files and no ``metad
 killed), an MCAP without its end, a sqlite3 file with a hot journal. ``recover_bag`` reads
 every message that survived (``storage``: an MCAP up to its last complete record, a sqlite3
 file as of its last commit) and writes them to a new, valid bag beside the old one; nothing of
-the old one is changed. With ``in_place`` it writes only the missing (or in-progress)
-``metadata.yaml`` into the old folder, built from the storage, as ``ros2 bag reindex`` does
-for sqlite3; the storage files stay as they are.
+the old one is changed. Asked to (``in_place``), it repairs the old folder instead: a damaged
+MCAP is rewritten whole (what survived, through a temporary file replaced at once), a hot
+sqlite3 journal is rolled back, and ``metadata.yaml`` is rebuilt from the storage, as
+``ros2 bag reindex`` does; a whole bag is refused (nothing to repair).
 """
 
 from __future__ import annotations
 
+import shutil
+import sqlite3
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,7 +23,7 @@ import yaml
 
 from skypilot.bags.layout import RECORDING_KEY, BagLayout, read_layout, storage_files_in
 from skypilot.bags.messages import BagError, BagMessage
-from skypilot.bags.storage import inspect_storage, read_storage
+from skypilot.bags.storage import inspect_storage, read_storage, scan
 from skypilot.bags.writer import BagWriter
 
 RECOVERED_KEY = "skypilot.recovered_from"
@@ -86,6 +89,25 @@ def _reindex(src: Path, files: list[Path], messages: list[BagMessage], topics: d
     tmp.replace(src / "metadata.yaml")
 
 
+def _repair_files(files: list[Path]) -> None:
+    """In place, asked for: each damaged MCAP rewritten whole, each hot journal rolled back."""
+    for f in files:
+        journal = f.with_name(f.name + "-journal")
+        if f.suffix == ".db3" and journal.is_file() and journal.stat().st_size:
+            con = sqlite3.connect(f)
+            con.execute("SELECT count(*) FROM sqlite_master").fetchall()  # rolls the journal back
+            con.close()
+        elif f.suffix == ".mcap" and not scan(f).ends_whole:
+            tmp = f.parent / f".{f.stem}.recovering"
+            if tmp.exists():
+                shutil.rmtree(tmp)  # a repair of ours interrupted before
+            with BagWriter(tmp, "mcap") as bag:
+                for m in read_storage(f):
+                    bag.write(m.topic, m.msgtype, m.timestamp_ns, m.raw, m.sequence)
+            (tmp / f"{tmp.name}.mcap").replace(f)
+            shutil.rmtree(tmp)
+
+
 def recover_bag(src: str | Path, out: str | Path | None = None, in_place: bool = False) -> Recovery:
     """Read what survived of ``src``; write it to ``out`` (default ``SRC.recovered`` beside
     it, which must not exist), or with ``in_place`` rebuild only ``src``'s metadata.yaml."""
@@ -95,9 +117,10 @@ def recover_bag(src: str | Path, out: str | Path | None = None, in_place: bool =
     files, custom, layout = _sources(src)
     messages, topics, lost = _collect(files)
     if in_place:
-        if layout is not None and not layout.in_progress:
-            raise BagError(f"{src}/metadata.yaml is whole (not an interrupted recording); nothing to rebuild in "
+        if layout is not None and not layout.in_progress and not lost:
+            raise BagError(f"{src} is whole (not an interrupted recording, no damaged file); nothing to repair in "
                            "place (without --in-place a recovered copy is written)")
+        _repair_files(files)
         _reindex(src, files, messages, topics, custom)
         dst = src
     else:

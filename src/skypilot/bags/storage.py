@@ -97,8 +97,8 @@ def _scan_fallback(file: Path, why: str, notes: list[str]) -> McapScan:
     found = scan(file)
     if found.complete:
         notes.append(f"{file.name}: truncated MCAP (no footer): its data section is whole: all "
-                     f"{len(found.messages)} messages read; only its index after byte {found.read_to} "
-                     f"({found.size - found.read_to} bytes left of it) is lost" if not found.ends_whole else
+                     f"{len(found.messages)} messages read; only its summary (the index after byte "
+                     f"{found.read_to}) is cut short" if not found.ends_whole else
                      f"{file.name}: its index is unreadable ({why}); all {len(found.messages)} messages read "
                      "from its data section")
     elif not found.messages:

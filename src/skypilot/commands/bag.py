@@ -81,8 +81,11 @@ def _info(args: argparse.Namespace) -> int:
         print("no stored configuration (not recorded by a Skypilot mission)")
         return 0
     mission, field = config.get("mission", {}), config.get("map", {})
-    print(f"configuration: map {field.get('yaml', '?')} ({field.get('width')} x {field.get('height')} cells of "
-          f"{field.get('resolution')} m)")
+    if field:
+        print(f"configuration: map {field.get('yaml', '?')} ({field.get('width')} x {field.get('height')} cells of "
+              f"{field.get('resolution')} m)")
+    else:
+        print("configuration: no map stored (the recorder stores it on close: an interrupted recording?)")
     for row in field.get("rows", []):
         print(f"  {row}")
     for key, value in sorted(mission.items()):
