@@ -165,13 +165,24 @@ def _vehicle_enu(sim: SimVehicle | None, operator: Operator, sx: float,
 
 
 def _check_vehicle_in_start_cell(operator: Operator, grid, start: Cell) -> None:
-    """An external vehicle cannot be placed: it must stand in the start cell (PX4's home there)."""
-    _wait(lambda: operator.state is not None and math.isfinite(operator.state.position_enu.x),
-          30.0, "a position from the autopilot")
-    p = operator.state.position_enu
-    cell = (math.floor((p.x - grid.origin[0]) / grid.resolution),
-            math.floor((p.y - grid.origin[1]) / grid.resolution))
+    """An external vehicle cannot be placed: it must stand in the start cell (PX4's home there).
+    PX4's local position wanders until its estimator settles (tens of metres in the first
+    30 s after boot): the vehicle has 90 s to show up in the start cell."""
+    def cell_now() -> Cell | None:
+        p = operator.state.position_enu if operator.state is not None else None
+        if p is None or not math.isfinite(p.x):
+            return None
+        return (math.floor((p.x - grid.origin[0]) / grid.resolution),
+                math.floor((p.y - grid.origin[1]) / grid.resolution))
+
+    deadline = time.monotonic() + 90.0
+    while cell_now() != tuple(start) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    cell = cell_now()
+    if cell is None:
+        raise TimeoutError("no position from the autopilot within 90 s")
     if cell != tuple(start):
+        p = operator.state.position_enu
         raise ValueError(f"the autopilot's vehicle is at ({p.x:.2f}, {p.y:.2f}) m, in cell {cell}, not in the "
                          f"start cell {tuple(start)}: put PX4's home at the start cell's centre "
                          f"(scripts/px4_sitl.sh does for cell (0, 0)) or pass --start {cell[0]},{cell[1]}")

@@ -224,14 +224,14 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             self._home_count += 1
             home = GeoPoint.from_e7(msg.latitude, msg.longitude, msg.altitude / 1000.0)
             if home != self._home or (msg.x, msg.y, msg.z) != self._home_ned:
-                was = self._home
+                old_home = self._home
                 with self._lock:
                     self._home, self._home_ned = home, (msg.x, msg.y, msg.z)
                     self._frame = self._link_frame(home, self._home_ned)
                 origin = self._frame.field.geo_origin
                 # PX4 re-sends a home that wanders with its estimate before arming: log moves
-                moved = was is None or abs(home.alt_m - was.alt_m) > 0.3 \
-                    or abs(home.lat_deg - was.lat_deg) + abs(home.lon_deg - was.lon_deg) > 2e-6
+                moved = old_home is None or abs(home.alt_m - old_home.alt_m) > 0.3 \
+                    or abs(home.lat_deg - old_home.lat_deg) + abs(home.lon_deg - old_home.lon_deg) > 2e-6
                 (log.info if moved else log.debug)(
                     "home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
                     home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)

@@ -9,15 +9,18 @@ from __future__ import annotations
 import logging
 import math
 import threading
+import time
 from collections.abc import Sequence
 
 from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
+from .commands import CommandResult
 from .frames import LocalFrameLink
 from .legs import passed, run_end
 from .mission import missions_equal, waypoint_mission
-from .px4 import mode_name
+from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
+from .watchdog import MAV_LANDED_STATE_ON_GROUND
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 S = BridgeState
@@ -230,15 +233,19 @@ class BridgePlans:
             # arm first (in hold on the ground), then Mission: older PX4 releases only engage
             # Mission when armed, newer ones accept either order
             was_armed = self._armed
-            if not was_armed:
+            if not was_armed or self._landed_state == MAV_LANDED_STATE_ON_GROUND:
+                # PX4 does not climb into a mission that has no take-off item (seen on SITL:
+                # item 0 "reached" on the ground until auto-disarm): take off first
                 if (late := self._overtaken(since)) is not None:
                     return late
-                armed = self.arm()
-                if not armed:
-                    return armed
+                up = self._takeoff(0.0)
+                if not up or not self._climbed(since):
+                    if not was_armed and not self._overtaken(since):
+                        self.commands.arm(False)  # do not leave it armed on the ground
+                    return up if not up else Outcome(False, "start refused: the take-off did not climb")
             if (late := self._overtaken(since)) is not None:
                 return late
-            mode = self._cmd(self.commands.set_mode("mission"), "AUTO.MISSION")
+            mode = self._cmd(self._set_mode_retrying("mission"), "AUTO.MISSION")
             if not mode:
                 if not was_armed:
                     self.commands.arm(False)  # do not leave it armed on the ground
@@ -278,6 +285,29 @@ class BridgePlans:
         self._status = (f"flying {len(self._plan) - self._next_cell} cells in OFFBOARD "
                         f"from cell ({anchor[0]}, {anchor[1]})")
         return Outcome(True, self._status)
+
+    def _climbed(self, since: int, timeout_s: float = 30.0) -> bool:
+        """After a take-off: the estimate is within 0.3 m of the flight altitude (or PX4 says
+        the take-off is done), before ``timeout_s`` and before any stop."""
+        deadline = time.monotonic() + timeout_s
+        alt = self.flight_altitude()
+        while time.monotonic() < deadline and self._stops == since and self.link.connected:
+            pos = self.position_enu()
+            if pos is not None and pos[2] >= alt - 0.3:
+                return True
+            time.sleep(0.05)
+        return False
+
+    def _set_mode_retrying(self, mode: str, tries: int = 4) -> CommandResult:
+        """PX4 answers TEMPORARILY_REJECTED to AUTO.MISSION right after an upload (its mission
+        check has not run yet; accepted 0.5 s later on SITL): ask again a few times."""
+        res = self.commands.set_mode(mode)
+        for _ in range(tries - 1):
+            if res.result != MAV_RESULT_TEMPORARILY_REJECTED or not self.link.connected:
+                break
+            time.sleep(0.5)
+            res = self.commands.set_mode(mode)
+        return res
 
     def _not_started(self, since: int) -> Outcome:
         """Why a start's state change did not happen (``Outcome`` is falsy when not ok, so
