@@ -166,6 +166,9 @@ def _bridge(args: argparse.Namespace, **kw) -> VehicleBridge:
                         format="%(name)s: %(message)s")
     check_number("--connect-timeout", args.connect_timeout, 0.0, 3600.0, lo_open=True)
     link = _link_config(args)
+    if args.mavlink_command not in ("takeoff", "fly", "upload"):
+        # no flight at the bridge's altitude: its height-source check would only be noise
+        kw.setdefault("height_policy", "off")
     return VehicleBridge(BridgeConfig(link=link, param_check="off", **kw)).open()
 
 
@@ -256,7 +259,9 @@ def _status(args: argparse.Namespace) -> int:
               f"{st.flight_mode}, {'armed' if st.armed else 'disarmed'}")
         print(f"locked on: {link.lock_reason}")
         if not math.isnan(x):
-            print(f"position ENU (from home) {x:.2f} {y:.2f} {z:.2f} m, heading {st.heading_enu:.2f} rad")
+            heading = (f"{st.heading_enu:.2f} rad" if math.isfinite(st.heading_enu)
+                       else "unknown (no ATTITUDE yet: PX4 sends none until its estimator is ready)")
+            print(f"position ENU (from home) {x:.2f} {y:.2f} {z:.2f} m, heading {heading}")
         if not math.isnan(st.battery_remaining):
             print(f"battery {st.battery_remaining * 100:.0f} % {st.battery_voltage:.2f} V")
         print(f"mission: item {st.mission_current} of {st.mission_total}")
