@@ -227,3 +227,29 @@ def test_sim_cli_starts_px4_like_or_booted_with_the_range_finder(capsys):
     rc = main(["sim", "vehicle", "--url", "udpin:127.0.0.1:0", "--duration", "0.3", "--startup", "0",
                "--range-height", "--param", "NAV_DLL_ACT=2"])
     assert rc == 0 and "AUTO.LOITER" in capsys.readouterr().out
+
+
+def test_no_attitude_or_global_position_until_the_estimator_is_ready():
+    sim = start_sim(estimator_startup_s=3.0)
+    link = start_link(sim)  # locks on LOCAL_POSITION_NED / SYS_STATUS, as on PX4 SITL
+    try:
+        early = _collect(link, {"ATTITUDE", "GLOBAL_POSITION_INT", "LOCAL_POSITION_NED"}, 1.0)
+        kinds = {m.get_type() for m in early}
+        assert not sim.estimator_ready() and kinds == {"LOCAL_POSITION_NED"}
+        assert wait_until(lambda: sim.estimator_ready(), 5.0)
+        later = {m.get_type() for m in _collect(link, {"ATTITUDE", "GLOBAL_POSITION_INT"}, 1.0)}
+        assert later == {"ATTITUDE", "GLOBAL_POSITION_INT"}
+    finally:
+        link.close()
+        sim.stop()
+
+
+def test_home_moves_every_two_seconds_while_disarmed_during_start_up():
+    sim = start_sim(estimator_startup_s=60.0, time_scale=4.0, baro_swing_m=1.6)
+    link = start_link(sim)
+    try:
+        homes = {m.altitude for m in _collect(link, {"HOME_POSITION"}, 3.0)}  # 12 sim seconds
+        assert len(homes) >= 3  # a new home (altitude) every 2 s, as PX4 SITL re-homed
+    finally:
+        link.close()
+        sim.stop()
