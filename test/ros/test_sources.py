@@ -256,3 +256,33 @@ def test_two_graphs_on_one_domain_each_report_the_other_and_neither_bridge_start
     finally:
         for g in graphs:
             g.close()
+
+
+def test_the_bridge_refuses_takeoff_while_another_node_of_its_drone_reports_a_conflict(graph, sample_map):
+    """The bridge's own inputs are clean; the localizer's scan has a stray second source: the
+    bridge reads that from /diagnostics and refuses, and takes off again once it is gone."""
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    try:
+        bridge = graph.add(MavlinkBridgeNode(context=graph.context, parameter_overrides=[
+            Parameter("url", value=sim.url_for_client), Parameter("param_check", value="off")]))
+        localizer = graph.add(RadarLocalizerNode(context=graph.context))
+        radar = graph.add(rclpy.create_node("radar_sim", namespace="skypilot", context=graph.context))
+        stray = graph.add(rclpy.create_node("stray_radar", context=graph.context))
+        scan = LaserScan()
+        real = radar.create_publisher(LaserScan, "scan", SENSOR)
+        fake = stray.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
+
+        def takeoff() -> str:
+            out = bridge.on_takeoff(Takeoff.Request(altitude_m=0.8), Takeoff.Response())
+            return "" if out.success else out.message
+
+        assert graph.wait_for(lambda: bridge.lifecycle == "active", timeout_s=15.0)
+        assert graph.wait_for(lambda: "skypilot: radar_localizer" in takeoff() and "/stray_radar" in takeoff(),
+                              step=lambda: (real.publish(scan), fake.publish(scan)), timeout_s=15.0), takeoff()
+        assert bridge.sources.conflicts() == {}  # its own inputs are clean: the refusal is the peer's
+        assert "/skypilot/radar_sim" in takeoff() and localizer.sources.conflicts()
+        stray.destroy_publisher(fake)
+        assert graph.wait_for(lambda: "source conflict" not in takeoff(), step=lambda: real.publish(scan),
+                              timeout_s=15.0), takeoff()
+    finally:
+        sim.stop()
