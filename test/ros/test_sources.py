@@ -150,7 +150,8 @@ def test_a_stray_pose_publisher_is_reported_with_both_names_and_its_poses_ignore
 
     assert graph.wait_for(lambda: reported("skypilot: coverage_mapper") and reported("skypilot: planner"),
                           step=both, timeout_s=10.0)
-    took = time.monotonic() - started  # said in the failure text only: no timed assert
+    took = time.monotonic() - started  # printed, and in the failure text: no timed assert
+    print(f"stray pose publisher reported by the mapper and the planner {took:.2f} s after it was created")
     for _ in range(100):
         both()
         graph.executor.spin_once(timeout_sec=0.005)
