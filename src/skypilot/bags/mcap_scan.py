@@ -68,6 +68,9 @@ class McapScan:
         """One line: how much of the file could not be read, or '' when nothing was lost."""
         if self.complete:
             return ""
+        if not self.lost_bytes:
+            return (f"{self.path.name}: truncated MCAP (no footer): it ends after its last complete chunk; all "
+                    f"{len(self.messages)} messages in it read (what its writer had not flushed yet never reached it)")
         lost = f"the last {self.lost_bytes} of {self.size} bytes (after byte {self.read_to}) lost"
         if self.cut_chunk is not None:
             a, b = self.cut_chunk
