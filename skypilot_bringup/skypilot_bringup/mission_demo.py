@@ -193,7 +193,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                 quiet: bool = False, planner: str = "mission", model_dir: str = "",
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
                 namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES,
-                autopilot: str = "") -> MissionReport:
+                autopilot: str = "", link_mode: str = "offboard") -> MissionReport:
     """Fly the mission; ``autopilot`` (a MAVLink URL, e.g. udpin:0.0.0.0:14540) flies an
     external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
     the centre of the start cell, instead of starting the simulated vehicle."""
@@ -233,7 +233,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                                                 Parameter("max_speed_m_s", value=speed * time_scale),
                                                 Parameter("prior_topic", value="vehicle_pose")]),
         MavlinkBridgeNode(namespace=namespace, parameter_overrides=[
-            Parameter("url", value=url), Parameter("link_mode", value="offboard"),
+            Parameter("url", value=url), Parameter("link_mode", value=link_mode),
             Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
             Parameter("resolution", value=grid.resolution),
             Parameter("grid_origin_x", value=grid.origin[0]), Parameter("grid_origin_y", value=grid.origin[1]),
@@ -245,7 +245,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
     recorder = MissionRecorder(out_dir / "bag", nodes, record) if record and out_dir is not None else None
     recorded_mission = {"start": list(start), "instruction": instruction, "time_scale": time_scale,
-                        "autopilot": autopilot,
+                        "autopilot": autopilot, "link_mode": link_mode,
                         "speed_m_s": speed, "planner": planner, "model_dir": model_dir, "search_nodes": search_nodes,
                         "no_fly": [list(c) for c in sorted(no_fly)]}
     executor = MultiThreadedExecutor(num_threads=6)
@@ -388,6 +388,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--speed", type=float, default=2.0, help="vehicle speed limit, m/s")
     parser.add_argument("--timeout", type=float, default=None,
                         help="give up after N s (default 240; 900 with --autopilot)")
+    parser.add_argument("--link-mode", choices=("offboard", "mission"), default="offboard",
+                        help="how the bridge flies plans: OFFBOARD setpoints, or PX4 missions (AUTO.MISSION)")
     parser.add_argument("--autopilot", default="",
                         help="fly an external autopilot at this MAVLink URL (PX4 SITL or hardware, home at "
                              "the start cell's centre: udpin:0.0.0.0:14540) instead of the simulated vehicle")
@@ -436,7 +438,7 @@ def main(argv: list[str] | None = None) -> int:
                              timeout_s, Path(args.out), planner=args.planner, model_dir=args.model_dir,
                              record="" if args.record == "none" else args.record, unmapped=unmapped,
                              namespace=args.namespace, search_nodes=args.search_nodes,
-                             autopilot=args.autopilot)
+                             autopilot=args.autopilot, link_mode=args.link_mode)
     except (ValueError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
         print(f"mission_demo: {exc}", file=sys.stderr)
         return 1
