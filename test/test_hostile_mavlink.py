@@ -195,7 +195,7 @@ def _fly_while_flooded(plan, timeout_s: float):
         assert wait_until(lambda: "plan complete" in bridge.status().status_text, 2.0)
         # the vehicle never lost the setpoint stream and ended over the last cell
         assert sim.snapshot()["failsafe"] == "" and sim.snapshot()["armed"]
-        assert not any("offboard" in t and "lost" in t for t in sim.statustexts)
+        assert not any("failsafe: offboard signal lost" in e for _, e in sim.events)
         x, y, _ = bridge.status().position_enu
         cx, cy = plan[-1]
         assert math.hypot(x - (2 * cx + 1), y - (2 * cy + 1)) < 0.35

@@ -253,3 +253,26 @@ def test_home_moves_every_two_seconds_while_disarmed_during_start_up():
     finally:
         link.close()
         sim.stop()
+
+
+def test_failsafes_are_told_as_px4_events_and_reach_the_command_side():
+    sim = start_sim(**BOOTED, **EXACT_HEIGHT, params={"NAV_DLL_ACT": 3, "COM_DL_LOSS_T": 1})
+    link = start_link(sim)  # heartbeats as a GCS too: PX4's data link
+    try:
+        cmd = CommandClient(link)
+        assert cmd.arm().ok and cmd.takeoff(490.0).ok
+        with link.subscribe({"EVENT"}) as sub:
+            sim.faults.drop_in = 1.0  # the vehicle stops hearing its GCS
+            event = None
+            import time
+            deadline = time.monotonic() + 4.0
+            while event is None and time.monotonic() < deadline:
+                m = sub.get(0.2)
+                if m is not None and m.id == ev.event_id("commander_failsafe_enter"):
+                    event = ev.decode_event_message(m)
+        assert event is not None and event.text() == "GCS connection loss: switching to land"
+        assert sim.snapshot()["mode"] == "AUTO.LAND"
+        assert wait_until(lambda: any(r.text == event.text() for r in link.reports.recent), 2.0)
+    finally:
+        link.close()
+        sim.stop()

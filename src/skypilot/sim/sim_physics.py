@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 from typing import TYPE_CHECKING
 
 from skypilot.mavlink import px4
@@ -10,6 +11,10 @@ from skypilot.mavlink.mission import MissionItem
 
 if TYPE_CHECKING:
     from .sim_config import _Upload
+
+
+# PX4's failsafe_action_t of the mode a failsafe switches to (src/lib/events/enums.json)
+_FAILSAFE_ACTION = {"AUTO.LOITER": 5, "AUTO.RTL": 6, "AUTO.LAND": 7}
 
 
 class PhysicsMixin:
@@ -76,16 +81,27 @@ class PhysicsMixin:
 
     def _failsafe(self, why: str, action: int, mapping: dict[int, str]) -> None:
         """Run a failsafe action; actions not in ``mapping`` hold (no RC here, so PX4's
-        position/altitude/manual fallbacks end in hold too). Offboard-loss 6/7 disarm."""
+        position/altitude/manual fallbacks end in hold too). Offboard-loss 6/7 disarm.
+        Told as PX4's commander tells it: a failsafe event with the action (and the cause
+        for a data-link loss) and the text "Failsafe activated"."""
         self.failsafe = why
         if why.startswith("offboard") and action in (6, 7):
-            self._text(f"Failsafe: {why} -> disarm", 2)
+            self._failsafe_event(why, 9)  # failsafe_action_t disarm
             self._disarm("failsafe")
             self._set_mode("AUTO.LOITER", why)
             return
         target = mapping.get(action, "AUTO.LOITER")
-        self._text(f"Failsafe: {why} -> {target}", 2)
+        self._failsafe_event(why, _FAILSAFE_ACTION[target])
         self._set_mode(target, "failsafe")
+
+    def _failsafe_event(self, why: str, action: int) -> None:
+        mode = self.mode.custom_mode  # the mode the user wanted (PX4's user_intended_mode)
+        if why == "data link lost":  # failsafe_cause_t gcs_connection_loss
+            self._event("commander_failsafe_enter", 2, mode, action, 2, internal=4)
+        else:
+            self._event("commander_failsafe_enter_generic", 2, mode, action, internal=4)
+        self._text("Failsafe activated", 2, tab=True)
+        self.events.append((time.monotonic(), f"failsafe: {why}"))
 
     # --- physics ---
     def _physics(self, dt: float, now: float) -> None:
