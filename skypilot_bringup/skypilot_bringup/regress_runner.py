@@ -20,6 +20,7 @@ themselves. The bag's map is configuration: always replayed first (latched), nev
 from __future__ import annotations
 
 import heapq
+import importlib
 import itertools
 import math
 import os
@@ -45,8 +46,8 @@ from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 
-from skypilot.domain import own_domain
 from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
+from skypilot.domain import own_domain
 from skypilot.regress.streams import OUTPUT_TIMES_KEY
 from skypilot_bringup.bag_tools import message_class, topic_qos
 from skypilot_bringup.mission_recorder import NOT_RECORDED, type_name
@@ -65,6 +66,7 @@ OPTIONAL_INPUTS = frozenset({"/initialpose", "/skypilot/instruction"})
 # /clock advances in steps of at least this: each tick wakes every node's clock subscription,
 # and the scan, attitude and autopilot pose of one instant arrive within a few ms of each other.
 CLOCK_STEP_NS = 10_000_000
+PLAYER_NAME = "/regress_player"  # the node publishing the bag's inputs (and /clock)
 # Parameters a replay sets itself: the map comes from the bag, the clock from /clock.
 REPLAY_OWNED = frozenset({"use_sim_time", "map_yaml", "start_type_description_service"})
 
@@ -253,7 +255,7 @@ class _Player(Node):
     time plus the wall time the nodes took) so latencies stay measurable."""
 
     def __init__(self, context: Any, inputs: dict[str, str], outputs: dict[str, str], writer: BagWriter) -> None:
-        super().__init__("regress_player", context=context)
+        super().__init__(PLAYER_NAME.lstrip("/"), context=context)
         self.clock_pub = self.create_publisher(Clock, "/clock", 10)
         self.pubs = {t: self.create_publisher(message_class(ty), t, topic_qos(t))
                      for t, ty in inputs.items()}
@@ -321,6 +323,19 @@ def _seed_from_first_pose(bag: str | Path, config: dict[str, Any], pose_topic: s
     return config
 
 
+def _player_as_source(node_class: type[Node], recorded: dict[str, Any]) -> dict[str, Any]:
+    """Every ``<input>_sources`` of the node (recorded, else its default) plus the player: in a
+    replay the player stands in for each recorded publisher, and a node would warn that its
+    inputs come from an unexpected source (``skypilot_common.sources``)."""
+    specs = getattr(importlib.import_module(node_class.__module__), "PARAMETERS", ())
+    out = {}
+    for spec in specs:
+        if spec.name.endswith("_sources") and isinstance(spec.default, list):
+            was = recorded.get(spec.name, spec.default)
+            out[spec.name] = [*(was if isinstance(was, list) else spec.default), PLAYER_NAME]
+    return out
+
+
 def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
                  overrides: dict[str, dict[str, Any]],
                  factories: dict[str, Callable[..., Node]] | None,
@@ -329,7 +344,8 @@ def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
     nodes: list[Node] = []
     for name in names:
         factory = (factories or {}).get(name) or NODE_CLASSES[name]
-        params = _parameters(recorded.get(ROS_NAMES[name], {}), overrides.get(name, {}))
+        mine = recorded.get(ROS_NAMES[name], {})
+        params = _parameters({**mine, **_player_as_source(NODE_CLASSES[name], mine)}, overrides.get(name, {}))
         try:
             nodes.append(factory(context=context, parameter_overrides=params, namespace=namespace))
         except (ValueError, TypeError, rclpy.exceptions.InvalidParameterTypeException,

@@ -8,10 +8,11 @@ import json
 from pathlib import Path
 
 import pytest
-from skypilot.bags import slice_bag
-from skypilot.cli import main
 from skypilot_bringup import regress_runner
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+
+from skypilot.bags import slice_bag
+from skypilot.cli import main
 
 pytestmark = pytest.mark.ros
 
@@ -88,6 +89,12 @@ def test_rate_4_gives_the_verdict_and_figures_of_rate_1(first_6_s, tmp_path, cap
         results[rate] = (rc, _figures(tmp_path / rate))
     assert results["1"][0] == 0, (tmp_path / "1" / "report.md").read_text()
     assert results["1"] == results["4"]  # sim time: the same figures, not just the same verdict
+    # the player stands in for every recorded publisher: no replayed node calls it an unexpected source
+    from skypilot.bags import read_bag
+
+    keys = {kv.key for m in read_bag(tmp_path / "1" / "replayed", ["/diagnostics"]) for st in m.decode().status
+            for kv in st.values}
+    assert "source_warning" not in keys and "source_conflict" not in keys, keys
 
 
 def test_a_bag_without_the_inputs_names_the_missing_topics(short_bag, tmp_path, capsys, real_data):
