@@ -119,7 +119,7 @@ def _take(report: DataReport, seen: dict[str, str], line: str, where: str) -> No
         raise DataError(f"{where}: not JSON ({exc.msg})") from None
     messages = check_messages(doc.get("messages") if isinstance(doc, dict) else None, where)
     answer = messages[-1]["content"].strip()
-    if not MOVES.fullmatch(answer):
+    if not MOVES.fullmatch(answer) and not _region_answer(doc, answer):
         report.not_moves.append(Skipped(where, f"answer {answer[:40]!r}"))
         return
     sid = doc.get("id")
@@ -129,6 +129,16 @@ def _take(report: DataReport, seen: dict[str, str], line: str, where: str) -> No
             return
         seen[sid] = where
     report.samples.append(messages)
+
+
+def _region_answer(doc: Any, answer: str) -> bool:
+    """The instruction reader's samples (``"answer_format": "regions"``, written by
+    skypilot.llm.reader_corpus) answer in its region language, checked by its grammar."""
+    if not isinstance(doc, dict) or doc.get("answer_format") != "regions":
+        return False
+    from skypilot.llm.reader_dsl import is_complete  # noqa: PLC0415
+
+    return is_complete(answer)
 
 
 def load_samples(path: str | Path) -> list[list[dict[str, str]]]:
