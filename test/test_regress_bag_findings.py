@@ -177,3 +177,28 @@ def test_where_sequence_numbers_show_one_writer_repeated_stamps_are_no_second_so
     assert check_bag(copy(tmp_path / "numbered", True)) == []
     (found,) = check_bag(copy(tmp_path / "plain", False))
     assert (found.kind, found.topic) == ("foreign publisher", "/skypilot/scan") and "appear twice" in found.detail
+
+
+def _retimed(dst: Path, retime) -> Path:
+    """The golden bag with each message's log time ``retime(seconds since start, ns)`` (None: dropped)."""
+    ms = list(read_bag(GOLDEN))
+    with BagWriter(dst, config=read_bag_config(GOLDEN)) as w:
+        for m in ms:
+            t = retime((m.timestamp_ns - ms[0].timestamp_ns) * 1e-9, m.timestamp_ns)
+            if t is not None:
+                w.write(m.topic, m.msgtype, t, m.raw)
+    return dst
+
+
+def test_a_gap_and_a_clock_jump_are_told_apart_by_the_header_stamps(tmp_path):
+    # nothing recorded from 5 s to 7 s: a gap on the steady topics, the stamps have the hole too
+    gap = _retimed(tmp_path / "gap", lambda s, ns: None if 5.0 <= s < 7.0 else ns)
+    found = check_bag(gap)
+    gaps = {f.topic for f in found if f.kind == "gap"}
+    assert {"/skypilot/scan", "/skypilot/pose", "/skypilot/attitude"} <= gaps, found
+    assert not any(f.blocks_replay or f.kind == "clock jump" for f in found), found
+    # the recorder's clock leaps 5 s at 6 s: the log times have a hole the stamps do not
+    jump = _retimed(tmp_path / "jump", lambda s, ns: ns + 5_000_000_000 if s >= 6.0 else ns)
+    found = check_bag(jump)
+    (clock,) = [f for f in found if f.kind == "clock jump"]
+    assert "+5.0" in clock.detail and not any(f.kind in ("gap", "out-of-order") for f in found), found

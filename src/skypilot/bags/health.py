@@ -101,21 +101,28 @@ def _out_of_order(messages: list[BagMessage], t0: int) -> list[BagFinding]:
                        "the recording's clock went back, or its times were rewritten")]
 
 
-def _gaps(topic: str, times: list[int], t0: int) -> list[BagFinding]:
+def _gaps(topic: str, times: list[int], stamps: list[int] | None, t0: int) -> list[BagFinding]:
+    """Silences of a steady topic in log time. Where the messages carry header stamps, a
+    silence their stamps do not share is the recorder's clock leaping (a clock jump), not a gap."""
     if len(times) < 20:
         return []
-    gaps = np.diff(np.sort(np.array(times, dtype=np.int64)))
+    order = np.argsort(np.array(times, dtype=np.int64), kind="stable")
+    log = np.array(times, dtype=np.int64)[order]
+    gaps = np.diff(log)
     usual = float(np.median(gaps))
     if usual <= 0 or usual > 500_000_000:
         return []
     limit = int(max(GAP_MIN_NS, GAP_FACTOR * usual))
     big = np.flatnonzero(gaps > limit)
+    if stamps is not None and big.size:
+        st = np.array(stamps, dtype=np.int64)[order]
+        big = big[np.diff(st)[big] > limit]
     if not big.size:
         return []
     i = int(big[np.argmax(gaps[big])])
-    at = int(np.sort(np.array(times))[i])
     return [BagFinding("gap", topic, f"{big.size} silences longer than {limit * 1e-9:.2f} s "
-                       f"(usual interval {usual * 1e-6:.0f} ms); the longest {gaps[i] * 1e-9:.2f} s after {_s(at, t0)}")]
+                       f"(usual interval {usual * 1e-6:.0f} ms); the longest {gaps[i] * 1e-9:.2f} s after "
+                       f"{_s(int(log[i]), t0)}")]
 
 
 def _clock_jumps(pairs: list[tuple[int, int]]) -> list[tuple[int, int]]:
@@ -234,7 +241,7 @@ def check_bag(path: str | Path, namespace: str = "skypilot") -> list[BagFinding]
     jumps: dict[str, list[tuple[int, int]]] = {}
     for topic, ms in sorted(by_topic.items()):
         stamps = [s for m in ms if (s := _header_stamp(m, stamped)) is not None]
-        found += _gaps(topic, [m.timestamp_ns for m in ms], t0)
+        found += _gaps(topic, [m.timestamp_ns for m in ms], stamps if len(stamps) == len(ms) else None, t0)
         if len(stamps) == len(ms) and len(stamps) >= 10:
             jumps[topic] = _clock_jumps([(m.timestamp_ns, s) for m, s in zip(ms, stamps)])
         if topic in single:
