@@ -121,7 +121,7 @@ def test_any_operator_and_patterns():
 
 
 def test_a_bad_policy_is_refused():
-    with pytest.raises(ValueError, match="source_policy must be ignore or merge"):
+    with pytest.raises(ValueError, match="source_policy must be ignore, merge or strict"):
         SourceGuard((POSE,), "trust")
 
 
@@ -131,3 +131,14 @@ def test_a_publisher_whose_node_the_graph_does_not_know_yet_is_named_so_and_is_n
     g = _guard(INITIAL)
     g.observe("initialpose", [unnamed])
     assert g.states["initialpose"].verdict is Verdict.CONFLICT and not g.admit("initialpose", 1)
+
+
+def test_strict_makes_a_sole_unexpected_source_a_conflict_and_takes_none_of_it():
+    g = _guard(policy="strict")
+    g.observe("pose", [STRAY])
+    assert g.conflicts()["pose"].endswith("not from /skypilot/radar_localizer; its messages are refused")
+    assert not any(g.admit("pose", s) for s in range(1, 5))
+    g.observe("pose", [LOC])  # the expected node alone: taken
+    assert g.conflicts() == {} and g.admit("pose", 1)
+    g.observe("pose", [LOC, TWIN])  # two publishers: as ignore, the known stream goes on
+    assert g.admit("pose", 2) and not g.admit("pose", 1)

@@ -41,9 +41,10 @@ def source_specs(inputs: Mapping[str, list[str]], operators: bool = False) -> tu
     """The parameters of a node's guarded inputs: ``source_policy``, one ``<input>_sources``
     per single-source input (its default: ``inputs[input]``), ``operator_nodes`` if it has
     operator inputs."""
-    specs = [P.ParamSpec("source_policy", "ignore", "a single-source input with a second publisher: ignore "
-                         "the messages that do not continue its source's stream (ERROR on /diagnostics either way), "
-                         "or merge them", choices=POLICIES)]
+    specs = [P.ParamSpec("source_policy", "ignore", "a single-source input with a second publisher (ERROR on "
+                         "/diagnostics): ignore the messages that do not continue its source's stream, or merge them; "
+                         "strict: as ignore, and a sole publisher that is not the expected node is refused too",
+                         choices=POLICIES)]
     specs += [P.ParamSpec(f"{name}_sources", list(default), f"nodes expected to publish {name} (fnmatch "
                           "patterns of node names; relative = in this node's namespace; * = any); a second "
                           "publisher is a conflict") for name, default in inputs.items()]

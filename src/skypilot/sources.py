@@ -14,7 +14,8 @@ the node names expected to publish it (``fnmatch`` patterns over fully qualified
   operator (several may be); any other publisher on it is a ``CONFLICT``.
 
 Messages (:meth:`SourceGuard.admit`): while an input is OK or a substitute, every message is
-taken. In conflict, ``policy`` ``merge`` takes them all (reported); ``ignore`` (the default)
+taken (``policy`` ``strict``: a sole unexpected source is a conflict too, none of its messages
+taken). In conflict, ``policy`` ``merge`` takes them all (reported); ``ignore`` (the default)
 takes only those that continue the stream of the source it had before the conflict. rclpy 7.1
 gives a message's per-writer ``publication_sequence_number`` but not the writer's GID (rclcpp's
 ``MessageInfo`` has it), so the stream is followed by its numbers: a newcomer numbers from 1, so
@@ -31,7 +32,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
 
-POLICIES = ("ignore", "merge")
+POLICIES = ("ignore", "merge", "strict")
 ANY = "*"
 # A reliable keep-last reader may skip numbers (its queue overflowed), a best-effort one more:
 # a message up to this far ahead of its stream's last still continues it.
@@ -106,7 +107,7 @@ class SourceGuard:
     def __init__(self, specs: Iterable[InputSpec], policy: str = "ignore",
                  own_nodes: Iterable[str] = (), own_participant: bytes = b"") -> None:
         if policy not in POLICIES:
-            raise ValueError(f"source_policy must be ignore or merge, not {policy!r}")
+            raise ValueError(f"source_policy must be ignore, merge or strict, not {policy!r}")
         self.specs = {s.name: s for s in specs}
         self.policy = policy
         self.own_nodes = frozenset(own_nodes)
@@ -145,6 +146,8 @@ class SourceGuard:
             return Verdict.CONFLICT, f"{spec.topic} has {len(others)} publishers, one expected: {names}"
         if spec.expects(others[0].node):
             return Verdict.OK, ""
+        if self.policy == "strict":
+            return Verdict.CONFLICT, f"{spec.topic} comes from {names}, not from {wanted}; its messages are refused"
         return Verdict.SUBSTITUTE, f"{spec.topic} comes from {names}, not from {wanted}"
 
     def admit(self, name: str, sequence: int | None) -> bool:
@@ -156,8 +159,8 @@ class SourceGuard:
             if sequence is not None:
                 state.trusted = sequence
             return True
-        if spec.operators:
-            state.dropped += 1
+        if spec.operators or (self.policy == "strict" and len(state.publishers) == 1):
+            state.dropped += 1  # a stranger on an operator input, or strict and the sole source a stranger
             return False
         if self.policy == "merge":
             state.merged += 1

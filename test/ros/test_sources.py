@@ -287,3 +287,15 @@ def test_the_bridge_refuses_takeoff_while_another_node_of_its_drone_reports_a_co
                               timeout_s=15.0), takeoff()
     finally:
         sim.stop()
+
+
+def test_strict_refuses_a_sole_stranger(graph, sample_map):
+    grid = load_map(sample_map)
+    mapper = graph.add(CoverageMapperNode(context=graph.context, parameter_overrides=[
+        Parameter("map_yaml", value=str(sample_map)), Parameter("scan_topic", value=""),
+        Parameter("source_policy", value="strict")]))
+    fake = graph.node("stray").create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+    far = grid.cell_center((8, 8))
+    assert graph.wait_for(lambda: "pose" in mapper.sources.conflicts() and mapper.sources.guard.states["pose"].dropped >= 5,
+                          step=lambda: fake.publish(_pose(*far)))
+    assert "/stray" in mapper.sources.conflicts()["pose"] and mapper.tracker.trajectory == []
