@@ -25,7 +25,7 @@ radar_localizer:
     max_cells: 262144        # ... (cells in all) ...
     max_memory_mb: 1024.0    # ... and memory of its distance field (~48 B a pixel of about 0.1 m, 4 m margin)
     # who may publish each input (docs/deployment.md): a second publisher is an ERROR on /diagnostics
-    source_policy: ignore    # ignore: drop what does not continue the source's stream; merge: take all
+    source_policy: ignore    # ignore: drop what does not continue the source's stream; merge: take all; strict: also refuse a sole stranger
     scan_sources: ["*radar*"]  # fnmatch patterns of node names, relative = this namespace; "*" = any
     attitude_sources: [mavlink_bridge]
     vehicle_pose_sources: [mavlink_bridge]

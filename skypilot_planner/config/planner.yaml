@@ -40,7 +40,7 @@ planner:
     max_cells: 262144            # ... (cells in all) ...
     max_memory_mb: 1024.0        # ... and memory of the planners' all-pairs closure (21 B x free cells^2): bigger maps are refused, counted on /diagnostics
     # who may publish each input, instructions only operators (docs/deployment.md)
-    source_policy: ignore        # ignore: drop what does not continue the source's stream; merge: take all
+    source_policy: ignore        # ignore: drop what does not continue the source's stream; merge: take all; strict: also refuse a sole stranger
     coverage_map_sources: [coverage_mapper]  # fnmatch patterns of node names, relative = this namespace
     pose_sources: [radar_localizer]
     operator_nodes: [demo_operator, /rviz2, /rviz, /regress_player, /bag_play]  # "*" = any node
@@ -73,7 +73,7 @@ coverage_mapper:
     max_cells: 262144            # ... (cells in all) ...
     max_memory_mb: 1024.0        # ... and memory; bigger maps are refused, counted on /diagnostics
     # who may publish each input (docs/deployment.md): a second publisher is an ERROR on /diagnostics
-    source_policy: ignore        # ignore: drop what does not continue the source's stream; merge: take all
+    source_policy: ignore        # ignore: drop what does not continue the source's stream; merge: take all; strict: also refuse a sole stranger
     pose_sources: [radar_localizer]  # fnmatch patterns of node names, relative = this namespace; "*" = any
     vehicle_pose_sources: [mavlink_bridge]
     scan_sources: ["*radar*"]
