@@ -66,7 +66,7 @@ def test_default_effort_is_fixed_and_says_so():
     grid, start = episode_map("scattered", "dense", 2, 11, (10, 10))
     plan = make_planner("grounded").plan(grid, None, start)
     assert plan.extras["effort"] == "fixed" and plan.extras["search_capped"] is False
-    assert plan.extras["tour_kicks"] == 800 and plan.extras["effort_cap_s"] == 2.0
+    assert plan.extras["tour_kicks"] == 800 and plan.extras["effort_cap_s"] == 5.0
     trade = make_planner("grounded", c2=2.0).plan(grid, None, start)
     assert trade.extras["search_nodes_used"] >= 120_000 and not trade.extras["search_capped"]
     # only an explicit time budget asks for the anytime search (plans then depend on the load)

@@ -245,7 +245,7 @@ class GroundedPlanner:
     default_kicks: int = DEFAULT_KICKS  # default effort: ILS kicks of a cold covering-tour search on the closure
     effort_kicks: int = 300  # search_nodes set: ILS kicks of the covering-tour search, on large fields per 100 cells
     large_kicks: int = DEFAULT_LARGE_KICKS  # default effort on large fields: kicks per 100 cells the kernel searches, on each thread
-    effort_cap_s: float = 2.0  # fixed effort: wall-clock safety cap of one plan's search (reported when it cuts one)
+    effort_cap_s: float = 5.0  # fixed effort: wall-clock safety cap of one plan's search (reported when it cuts one)
     restarts: int = 8  # greedy constructions descended (as many as the budget allows)
     kicks: int = 10_000  # anytime search (time_budget_s): ILS kicks; in practice the time budget ends the search
     warm_kicks: int = 2

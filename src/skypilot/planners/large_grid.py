@@ -50,7 +50,7 @@ WARM_MAX_SKIP = 8  # the drone may be this many cells along the old walk for it 
 # kernel searches are the planner's large_kicks (search_nodes set: its effort_kicks, 300); a warm replan
 # polishes with WARM_EFFORT_SHARE of effort_kicks (about what its 4 ms hold)
 WARM_EFFORT_SHARE = 0.5
-CAP_FACTOR = 16.0  # a fixed effort's wall-clock cap: at least this many times cold_budget_s (a starved process; 10 x 10: 2 s, ~18 x a c2 plan)
+CAP_FACTOR = 16.0  # a fixed effort's wall-clock cap: at least this many times cold_budget_s (a starved process; 10 x 10: effort_cap_s, 5 s, ~45 x a c2 plan)
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _log = logging.getLogger(__name__)
 _warned = False

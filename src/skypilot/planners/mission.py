@@ -184,7 +184,7 @@ class MissionPlanner:
     search_nodes: int | None = None
     default_kicks: int = DEFAULT_KICKS  # ILS kicks of one plan, shared by its stages by their cells
     effort_kicks: int = 300  # search_nodes set: the same (the effort the committed bags were recorded with)
-    effort_cap_s: float = 2.0  # fixed effort: wall-clock safety cap of one plan's search (reported when it cuts one)
+    effort_cap_s: float = 5.0  # fixed effort: wall-clock safety cap of one plan's search (reported when it cuts one)
     search_threads: int | None = None  # spec=None on a large field: grounded's cold searches at once; None = its default
     min_stage_budget_s: float = 0.001
     reuse_walk: bool = True  # receding horizon: keep the previous walk when the drone followed it
