@@ -61,3 +61,13 @@ def test_a_bench_run_into_a_log_writes_a_bounded_number_of_progress_lines(tmp_pa
     bar_lines = [s for s in re.split(r"[\r\n]+", err) if s.startswith("table1")]
     assert len(bar_lines) == 2, bar_lines
     assert re.match(r"table1: (\d+)/\1 plan \(100 %\)", bar_lines[-1])
+
+
+def test_every_progress_bar_comes_from_the_helper():
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    files = [*root.glob("src/skypilot/**/*.py"), *root.glob("skypilot_*/skypilot_*/**/*.py"), *root.glob("bench/*.py")]
+    direct = [str(f.relative_to(root)) for f in files if f.name != "progress.py"
+              and re.search(r"^\s*(from tqdm\b|import tqdm\b)", f.read_text(encoding="utf-8"), re.M)]
+    assert len(files) > 50 and direct == []
