@@ -196,3 +196,21 @@ def test_real_rosbag2_mcap_files_scan_as_rosbags_reads_them_and_read_when_cut(na
         got = [(m.topic, m.timestamp_ns, m.raw) for m in read_bag(bag)]
         (note,) = bag_damage(bag)
         assert "truncated MCAP" in note and got and got == whole[: len(got)], (cut, note)
+
+
+@pytest.mark.parametrize("storage", ["mcap", "sqlite3"])
+def test_a_bag_whose_writer_died_before_its_first_flush_reads_as_what_it_is(tmp_path, capsys, storage):
+    # before: a 0-byte MCAP (or an uncommitted db3) and no metadata.yaml: "not a rosbag2 bag"
+    bag = tmp_path / "bag"
+    w = BagWriter(bag, storage, flush_every_s=1e9, flush_every_messages=10**9)
+    w.__enter__()  # opened, never flushed nor closed (the process is the test's: the bytes stay as written)
+    try:
+        w.write("/t", "std_msgs/msg/String", 5, b"\x00\x01\x00\x00\x02\x00\x00\x00a\x00")  # pending, not flushed
+        assert read_layout(bag).in_progress and bag_topics(bag) in ({}, {"/t": ("std_msgs/msg/String", 0)})
+        assert main(["bag", "info", str(bag)]) == 0
+        assert "0 messages" in capsys.readouterr().out
+        w.flush()
+        assert bag_topics(bag) == {"/t": ("std_msgs/msg/String", 1)}
+    finally:
+        w.close()
+    assert not read_layout(bag).in_progress and bag_damage(bag) == []

@@ -69,7 +69,7 @@ class McapScan:
         if self.complete:
             return ""
         if not self.lost_bytes:
-            return (f"{self.path.name}: truncated MCAP (no footer): it ends after its last complete chunk; all "
+            return (f"{self.path.name}: truncated MCAP (no footer): it ends after its last complete record; all "
                     f"{len(self.messages)} messages in it read (what its writer had not flushed yet never reached it)")
         lost = f"the last {self.lost_bytes} of {self.size} bytes (after byte {self.read_to}) lost"
         if self.cut_chunk is not None:
@@ -179,6 +179,8 @@ def scan_mcap(path: Path) -> McapScan:
     record inside it does not parse; a truncation is not an error (``lost_bytes``, ``loss_note``)."""
     buf = path.read_bytes()
     scan = McapScan(path, len(buf), ends_whole=len(buf) > 16 and buf.endswith(MAGIC))
+    if not buf:
+        raise BagError(f"{path} is empty (0 bytes): nothing was ever written to it")
     if not buf.startswith(MAGIC):
         raise BagError(f"{path}: not an MCAP file (no MCAP magic at its start)")
     pos = len(MAGIC)

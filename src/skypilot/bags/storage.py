@@ -101,7 +101,7 @@ def _scan_fallback(file: Path, why: str, notes: list[str]) -> McapScan:
                      f"{found.read_to}) is cut short" if not found.ends_whole else
                      f"{file.name}: its index is unreadable ({why}); all {len(found.messages)} messages read "
                      "from its data section")
-    elif not found.messages:
+    elif not found.messages and found.lost_bytes:
         raise BagError(f"cannot read {file}: truncated MCAP with no complete chunk ({found.size} bytes; {why})")
     else:
         notes.append(found.loss_note())

@@ -35,7 +35,8 @@ from skypilot.bags.messages import BagError, skypilot_typestore
 
 
 class _McapStorage(McapWriter):
-    """rosbags' MCAP writer, with the publisher's sequence number per message and ``flush``."""
+    """rosbags' MCAP writer, with the publisher's sequence number per message and ``flush``
+    (``write`` follows rosbags 0.11.9's, the version requirements/core.txt pins)."""
 
     def write(self, connection: Any, timestamp: int, data: bytes | memoryview, sequence: int = 0) -> None:
         self.message_start_time = min(timestamp, self.message_start_time)
@@ -150,6 +151,7 @@ class BagWriter:
 
     def __enter__(self) -> BagWriter:
         self._writer.open()
+        self._writer.flush()  # the MCAP header on disk: a bag killed before its first message is still an MCAP
         self._write_metadata()
         return self
 
