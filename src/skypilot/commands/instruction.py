@@ -9,7 +9,9 @@ import argparse
 import json
 import sys
 
-from skypilot.instruction import parse_instruction
+from skypilot.instruction import InstructionError, parse_instruction
+from skypilot.instruction.echo import said_back
+from skypilot.llm.instruction_parser import DEFAULT_READER, PARSER_MODES, make_instruction_reader
 from skypilot.mission import DEFAULT_FOCUS_FACTOR, MAX_FOCUS_FACTOR, merge_with_hard_limits
 from skypilot.validation import SizeLimits, check_int, check_map_size
 
@@ -43,6 +45,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                        help=f"sub-cells per cell side for 'carefully' (default {DEFAULT_FOCUS_FACTOR})")
     parse.add_argument("--no-fly", default="", metavar="CELLS",
                        help="configured hard no-fly cells 'x,y;x,y' (never lifted by the text)")
+    parse.add_argument("--reader", choices=PARSER_MODES, default=DEFAULT_READER,
+                       help=f"who reads: the rules, the local model (llm), or the model when the rules need it "
+                            f"(default {DEFAULT_READER}, the best measured: docs/instruction_reader.md)")
     parse.set_defaults(func=_parse)
 
 
@@ -53,12 +58,20 @@ def _parse(args: argparse.Namespace) -> int:
     text: str | bytes = args.text
     if text == "-":
         text = sys.stdin.buffer.read(64 * 1024)
-    spec = parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=args.strict)
+    if args.reader == "rules":
+        spec = parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=args.strict)
+    else:
+        reader = make_instruction_reader(args.reader, "local")
+        reader.focus_factor = args.focus_factor
+        spec = reader(text, args.width, args.height)
+        if args.strict and spec.unparsed:
+            raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in spec.unparsed))
     if args.no_fly:
         spec = merge_with_hard_limits(spec, no_fly)
     if args.json:
-        print(json.dumps(spec.to_dict(), indent=2))
+        print(json.dumps({**spec.to_dict(), "said": said_back(spec)}, indent=2))
     else:
+        print(f"understood: {said_back(spec)}")
         print(spec.summary())
         for u in spec.unparsed:
             print(f"not understood: {u}", file=sys.stderr)

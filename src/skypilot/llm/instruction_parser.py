@@ -16,6 +16,7 @@ them into cells. The answer is then checked field by field and validated like an
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any
@@ -29,7 +30,9 @@ from skypilot.instruction import (
     parse_instruction,
     sanitize,
 )
+from skypilot.instruction.echo import said_back
 from skypilot.llm.backend import ChatMessage, GenerationParams, LLMBackend
+from skypilot.llm.reader_dsl import to_schema
 from skypilot.mission import (
     DEFAULT_FOCUS_FACTOR,
     MAX_FOCUS_FACTOR,
@@ -287,8 +290,88 @@ def parse_with_llm(text: str | bytes, width: int, height: int, complete: Complet
     return spec
 
 
+def parse_with_reader(text: str | bytes, width: int, height: int, read: Callable[[str], str], *,
+                      focus_factor: int = DEFAULT_FOCUS_FACTOR) -> MissionSpec:
+    """Like :func:`parse_with_llm` for a reader that answers in the region language
+    (:mod:`skypilot.llm.reader_dsl`, the local model of :mod:`skypilot.llm.reader`): the same
+    screening before, the same schema checks after."""
+    try:
+        R.check_field(width, height)
+    except RegionError as exc:
+        raise InstructionError(str(exc)) from None
+    clean = sanitize(text)
+    check_unsafe(clean)
+    try:
+        answer = read(clean)
+    except Exception as exc:  # a cancelled or failed read is the operator's to see, not a crash
+        raise InstructionError(f"instruction reader failed: {type(exc).__name__}: {exc}") from None
+    spec = spec_from_json(to_schema(answer), width, height, clean, focus_factor)
+    return replace(spec, notes=(*spec.notes, f"reader answer: {answer}"))
+
+
+# A prohibition or hazard in words: whatever reads the text, some region must come out `avoid`.
+PROHIBITION = re.compile(
+    r"\b(?:keep|stay|steer)\b[^.;]{0,40}?\b(?:off|away|out|clear)\b|\bno[- ]?go\b|\boff[- ]?limits?\b"
+    r"|\brestrict\w*|\bdanger\w*|\bhazard\w*|\bnever\b|\bprohibit\w*|\bforbid\w*|\bno[- ]?fly\b",
+    re.IGNORECASE)
+# Region forms the rule grammar reads word by word or not at all (a strip "between columns 1 and 3",
+# "the 3 by 3 block in the corner", "north of y = 6", "everything except ..."): the model reads too.
+UNRULED = re.compile(
+    r"\b(?:strip|band|between|block|square|corner|edge|border|boundary|deep|wide|apart|except|but|above|below"
+    r"|greater|less|beyond|them|it|there|those|that one|one)\b|\d\s*(?:x|by)\s*\d|\b[xy]\s*(?:=|>|<)|\bof\s+[xy]\b",
+    re.IGNORECASE)
+
+
+def model_reasons(text: str, spec: MissionSpec | None) -> list[str]:
+    """Why the model should read ``text`` after the rules read it as ``spec`` (None: refused)."""
+    why = []
+    if spec is None:
+        why.append("the rules refused it")
+    elif spec.unparsed:
+        why.append(f"the rules left {len(spec.unparsed)} span(s) unread")
+    if PROHIBITION.search(text):
+        why.append("it names a hazard or prohibition")
+    m = UNRULED.search(text)
+    if m:
+        why.append(f"'{m.group(0)}' is a form the rules may misread")
+    return why
+
+
+def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
+    """A text with a prohibition or hazard whose reading avoids nothing is refused: the reader
+    lost the prohibition (it read it as skip or rapid, or dropped it)."""
+    m = PROHIBITION.search(text)
+    if m and not spec.of_kind(DirectiveKind.AVOID):
+        raise InstructionError(f"'{m.group(0)}' forbids a place, but no region to avoid was understood; "
+                               "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
+    return spec
+
+
+def reconcile(model: MissionSpec, rules: MissionSpec) -> MissionSpec:
+    """The model's reading, with every cell the rules' reading avoids avoided too (where the two
+    disagree on whether a cell is avoided, it is avoided); other disagreements are noted with
+    both readings. A merged spec that contradicts itself is refused, both readings named."""
+    extra = rules.avoid_cells() - model.avoid_cells()
+    notes = list(model.notes)
+    out = model
+    if extra:
+        region = R.cells_region(extra, model.width, model.height, name="cells the rules' reading avoids")
+        out = replace(model, directives=(*model.directives, Directive(DirectiveKind.AVOID, region, source="rules")))
+        notes.append(f"{len(extra)} cell(s) avoided by the rules' reading are avoided too")
+    if rules.effective_kinds() != model.effective_kinds():
+        notes.append("readings differ: rules: " + said_back(rules) + " | model: " + said_back(model))
+    try:
+        return replace(out, notes=tuple(notes)).validate()
+    except MissionSpecError as exc:
+        raise ContradictionError(f"the two readings cannot both hold ({exc}): rules: {said_back(rules)} | "
+                                 f"model: {said_back(model)}") from None
+
+
 # --- wired to the backends and to the planner ---------------------------------------------------
 PARSER_MODES = ("rules", "llm", "rules_then_llm")
+# The CLI's and the planner node's reader, chosen by `skypilot bench instructions --reader`
+# on the held-out set (bench/results/instruction-reading/).
+DEFAULT_READER = "rules"
 # Reading an instruction is not creative: greedy, with room for a dozen directives.
 READ_PARAMS = GenerationParams(max_new_tokens=512, temperature=0.0, top_p=1.0, top_k=0, seed=0)
 
@@ -312,39 +395,55 @@ class InstructionReader:
     """Reads an operator's instruction in one of :data:`PARSER_MODES`:
 
     * ``rules``: :func:`skypilot.instruction.parse_instruction` only;
-    * ``llm``: the model only (:func:`parse_with_llm`, the same checks);
-    * ``rules_then_llm``: the rule parser, and the model only when the rule parser reports
-      unparsed words or fails. The model's reading replaces the rules' only when it leaves
-      fewer words unread; a model failure then keeps the rules' spec (with a note). An
-      instruction the injection screen refuses is never shown to the model.
+    * ``llm``: the model only (the same checks);
+    * ``rules_then_llm``: the rule parser first; the model reads the whole instruction too when
+      :func:`model_reasons` finds a reason (the rules refused it or left words unread, it names
+      a hazard, or it uses a form the rules may misread). Then the model's reading is used,
+      :func:`reconcile`-d with the rules' (a cell either avoids is avoided; other differences
+      noted); a model failure keeps the rules' spec (with a note), and when the rules refused
+      too, the instruction is refused. An instruction the injection screen refuses is never
+      shown to the model.
 
-    Called as ``reader(text, width=, height=)`` like ``parse_instruction``; the caller still
-    merges the configured hard limits on top, so whatever the model answers, no-fly cells and
-    the geofence stay. ``last_source`` says who read the last instruction (``rules`` / ``llm``)."""
+    The model is ``local`` (``text -> answer`` in the region language: the built-in reader,
+    :mod:`skypilot.llm.reader`) or ``complete`` (``prompt -> JSON`` from any backend). Whatever
+    reads, a text with a prohibition or hazard must come out with something avoided
+    (:func:`check_prohibition`). Called as ``reader(text, width=, height=)`` like
+    ``parse_instruction``; the caller still merges the configured hard limits on top.
+    ``last_source`` says whose reading the last spec is (``rules`` / ``llm``)."""
 
     mode: str = "rules"
     complete: Complete | None = None
     focus_factor: int = DEFAULT_FOCUS_FACTOR
+    local: Callable[[str], str] | None = None
     last_source: str = field(default="", init=False)
     llm_calls: int = field(default=0, init=False)
 
     def __post_init__(self) -> None:
         if self.mode not in PARSER_MODES:
             raise InstructionError(f"instruction_parser must be one of {', '.join(PARSER_MODES)}, got {self.mode!r}")
-        if self.mode != "rules" and self.complete is None:
+        if self.mode != "rules" and self.complete is None and self.local is None:
             raise InstructionError(f"instruction_parser {self.mode} needs an LLM backend")
 
     def _llm(self, text: str | bytes, width: int, height: int) -> MissionSpec:
         self.llm_calls += 1
-        spec = parse_with_llm(text, width, height, self.complete, focus_factor=self.focus_factor)  # type: ignore[arg-type]
+        if self.local is not None:
+            spec = parse_with_reader(text, width, height, self.local, focus_factor=self.focus_factor)
+        else:
+            spec = parse_with_llm(text, width, height, self.complete, focus_factor=self.focus_factor)  # type: ignore[arg-type]
         self.last_source = "llm"
         return spec
 
     def __call__(self, text: str | bytes, width: int, height: int) -> MissionSpec:
         if self.mode == "llm":
-            return self._llm(text, width, height)
+            spec = self._llm(text, width, height)
+        else:
+            spec = self._rules_first(text, width, height)
+        return check_prohibition(spec.text, spec)
+
+    def _rules_first(self, text: str | bytes, width: int, height: int) -> MissionSpec:
+        rules: MissionSpec | None = None
         try:
-            spec = parse_instruction(text, width, height, focus_factor=self.focus_factor)
+            rules = parse_instruction(text, width, height, focus_factor=self.focus_factor)
         except UnsafeInstructionError:
             raise  # an injection attempt is refused, not handed to a model to reconsider
         except InstructionError as rule_exc:
@@ -355,18 +454,19 @@ class InstructionReader:
             except InstructionError as llm_exc:
                 raise InstructionError(f"{rule_exc} (the LLM could not read it either: {llm_exc})") from None
         self.last_source = "rules"
-        if self.mode == "rules" or not spec.unparsed:
-            return spec
+        why = [] if self.mode == "rules" else model_reasons(rules.text, rules)
+        if not why:
+            return rules
         try:
-            llm_spec = self._llm(text, width, height)
+            model = self._llm(text, width, height)
         except InstructionError as exc:
             self.last_source = "rules"
-            return replace(spec, notes=(*spec.notes, f"LLM fallback refused: {str(exc)[:200]}"))
-        if len(llm_spec.unparsed) < len(spec.unparsed):
-            return replace(llm_spec, notes=(*llm_spec.notes, f"the rule parser left {len(spec.unparsed)} "
-                                            "span(s) unread; the LLM's reading was used"))
-        self.last_source = "rules"
-        return replace(spec, notes=(*spec.notes, "the LLM read no more than the rule parser; rules kept"))
+            return replace(rules, notes=(*rules.notes, f"LLM fallback refused ({'; '.join(why)}): {str(exc)[:200]}"))
+        if rules.unparsed and len(model.unparsed) >= len(rules.unparsed):
+            self.last_source = "rules"
+            return replace(rules, notes=(*rules.notes, "the LLM read no more than the rule parser; rules kept"))
+        merged = reconcile(model, rules)
+        return replace(merged, notes=(*merged.notes, f"read by the model too: {'; '.join(why)}"))
 
 
 def make_instruction_reader(mode: str = "rules", backend: str = "openai", *, cache_dir: str | None = None,
@@ -377,6 +477,13 @@ def make_instruction_reader(mode: str = "rules", backend: str = "openai", *, cac
         raise InstructionError(f"instruction_parser must be one of {', '.join(PARSER_MODES)}, got {mode!r}")
     if mode == "rules":
         return InstructionReader("rules")
+    if backend == "local":
+        from skypilot.llm.reader import ADAPTER_DIR, load_reader  # noqa: PLC0415  (torch: only when asked)
+        from skypilot.llm.reader_model import BASE_DIR  # noqa: PLC0415
+
+        base = backend_params.get("model_dir") or BASE_DIR
+        adapter = backend_params.get("adapter_dir", ADAPTER_DIR)
+        return InstructionReader(mode, local=load_reader(base, adapter))
     from skypilot.llm import make_backend
 
     llm = make_backend(backend, cache_dir=cache_dir or None, **backend_params)
@@ -386,7 +493,7 @@ def make_instruction_reader(mode: str = "rules", backend: str = "openai", *, cac
 # The planner node's parameters for the reader, with their defaults (planner.yaml documents them).
 READER_PARAMETERS: dict[str, Any] = {
     "instruction_parser": "rules",  # rules | llm | rules_then_llm
-    "llm_backend": "openai",  # openai (GPT-4o, vLLM, llama-server, Ollama) | transformers (a local directory)
+    "llm_backend": "openai",  # local (the built-in SmolLM2 reader) | openai (GPT-4o, vLLM, llama-server, Ollama) | transformers
     "llm_model": "",  # served model name (openai) or model directory (transformers)
     "llm_base_url": "http://127.0.0.1:8000/v1",
     "llm_api_key_env": "OPENAI_API_KEY",  # the variable holding the key; local servers need none
@@ -423,17 +530,20 @@ def reader_from_parameters(values: dict[str, Any]) -> InstructionReader:
             "base_url": str(v["llm_base_url"]), "model": str(v["llm_model"] or "default"),
             "api_key_env": str(v["llm_api_key_env"]), "timeout_s": float(v["llm_timeout_s"]),
             "retries": int(v["llm_retries"]), "extra_body": extra}
+    elif backend == "local":
+        params = {"model_dir": str(v["llm_model"]) or None}
     elif backend == "transformers":
         if not v["llm_model"]:
             raise InstructionError("llm_model must name the model directory for llm_backend transformers")
         params = {"model_dir": str(v["llm_model"]), "device": str(v["llm_device"]) or None}
     else:
-        raise InstructionError(f"llm_backend for reading instructions must be openai or transformers, got {backend!r}")
+        raise InstructionError(f"llm_backend for reading instructions must be openai or transformers (or local: the built-in reader), got {backend!r}")
     if not 16 <= int(v["llm_max_tokens"]) <= 8192:
         raise InstructionError(f"llm_max_tokens must be 16..8192, got {v['llm_max_tokens']}")
     return make_instruction_reader(mode, backend, cache_dir=str(v["llm_cache_dir"]) or None,
                                    max_tokens=int(v["llm_max_tokens"]), **params)
 
 
-__all__ = ["PARSER_MODES", "READER_PARAMETERS", "reader_from_parameters", "SCHEMA", "Complete", "InstructionReader", "build_prompt", "complete_from_backend",
-           "extract_json", "make_instruction_reader", "parse_with_llm", "region_from_json", "spec_from_json"]
+__all__ = ["PARSER_MODES", "PROHIBITION", "READER_PARAMETERS", "reader_from_parameters", "SCHEMA", "Complete", "InstructionReader",
+           "build_prompt", "check_prohibition", "complete_from_backend", "extract_json", "make_instruction_reader",
+           "model_reasons", "parse_with_llm", "parse_with_reader", "reconcile", "region_from_json", "spec_from_json"]

@@ -337,7 +337,8 @@ def write_corpus(path: str | Path, n: int, seed: int = 0) -> Path:
     with tmp.open("w", encoding="utf-8") as fh:
         for i, (text, answer, w, h) in enumerate(generate(n, seed)):
             msgs = [*reader_messages(text), {"role": "assistant", "content": answer}]
-            fh.write(json.dumps({"id": f"reader-{seed}-{i}", "messages": msgs, "meta": {"width": w, "height": h}}) + "\n")
+            fh.write(json.dumps({"id": f"reader-{seed}-{i}", "answer_format": "regions", "messages": msgs,
+                                 "meta": {"width": w, "height": h}}) + "\n")
     tmp.replace(out)
     return out
 

@@ -30,7 +30,7 @@ MAKE_CMD = "make reader-base"
 _VERIFIED = ".verified.json"  # size, mtime and hash of the weights last checked
 
 
-class ReaderModelError(RuntimeError):
+class ReaderModelError(OSError):
     """The reader model is missing, corrupt or cannot be converted (one line, with the fix)."""
 
 
