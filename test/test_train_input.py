@@ -121,7 +121,7 @@ def test_item17_a_run_trains_each_id_once_reports_the_skips_and_leaves_the_file(
     assert rc == 0, err
     assert "skipped 2 sample(s) with answer(s) that are not moves" in err and "skipped 6 sample(s) with duplicate" in err
     state = json.loads((tmp_path / "run" / "checkpoint" / "state.json").read_text())
-    assert state["n_samples"] == 6  # 12 before: every duplicate trained twice, the two non-moves too
+    assert state["n_samples"] == 6  # 14 before: every duplicate trained twice, the two non-moves too
     assert path.read_bytes() == before
 
 

@@ -181,6 +181,9 @@ class _Handler(BaseHTTPRequestHandler):
 
     loopback: LoopbackServer  # set on the per-server subclass
     protocol_version = "HTTP/1.1"  # keep-alive, as real servers; every answer has a Content-Length
+    # TCP_NODELAY, as uvicorn (vLLM) sets it: headers and body go out as two writes, and with
+    # Nagle's algorithm against the client's delayed ACK every answer waited 40 ms
+    disable_nagle_algorithm = True
 
     def log_message(self, fmt: str, *args: Any) -> None:  # quiet: tests read stats, not logs
         pass
