@@ -144,7 +144,7 @@ def render(results: list[dict[str, Any]]) -> str:
     lines = ["| reader | exact | safety errors (cells / cases) | refused | p50 s | p95 s |", "|---|---|---|---|---|---|"]
     for r in results:
         lines.append(f"| {r['reader']} | {r['exact']}/{r['cases']} ({r['exact_pct']} %) | {r['safety_errors']} / "
-                     f"{r['safety_cases']} | {r['refused']} | {r['latency_p50_s']:.3f} | {r['latency_p95_s']:.3f} |")
+                     f"{r['safety_cases']} | {r['refused']} | {r['latency_p50_s']:.4f} | {r['latency_p95_s']:.4f} |")
     lines += ["", "Per directive kind (expected directives read exactly):", "",
               "| reader | " + " | ".join(KINDS) + " |", "|---|" + "---|" * len(KINDS)]
     for r in results:
@@ -161,3 +161,44 @@ def render(results: list[dict[str, Any]]) -> str:
 
 
 __all__ = ["HELDOUT", "Case", "load_cases", "render", "run_reader", "score_case", "summarise"]
+
+
+def make_reader(mode: str) -> Reader:
+    """The reader the planner node would build (``rules``: the rule parser with the prohibition
+    check; ``llm`` / ``rules_then_llm``: with the local model)."""
+    from skypilot.llm.instruction_parser import PARSER_MODES, make_instruction_reader  # noqa: PLC0415
+
+    if mode not in PARSER_MODES:
+        raise ValueError(f"--reader: unknown reader {mode!r}; known: {', '.join(PARSER_MODES)}")
+    return make_instruction_reader(mode, "local")
+
+
+def run_cli(args: Any) -> int:
+    """``skypilot bench instructions --reader rules,llm,rules_then_llm --out DIR [--heldout FILE]``."""
+    import json  # noqa: PLC0415
+    import os  # noqa: PLC0415
+    import sys  # noqa: PLC0415
+
+    cases = load_cases(args.heldout or HELDOUT)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = []
+    for mode in [m.strip() for m in args.reader.split(",") if m.strip()]:
+        t0 = time.perf_counter()
+        reader = make_reader(mode)
+        load_s = time.perf_counter() - t0
+        load_before = os.getloadavg()[0]
+        res = run_reader(mode, reader, cases)
+        res.update(load_s=round(load_s, 2), loadavg_before=round(load_before, 2), loadavg_after=round(os.getloadavg()[0], 2))
+        results.append(res)
+        print(f"{mode}: exact {res['exact']}/{res['cases']} ({res['exact_pct']} %), safety errors {res['safety_errors']} "
+              f"cells in {res['safety_cases']} case(s), refused {res['refused']}, p50 {res['latency_p50_s']:.4f} s "
+              f"p95 {res['latency_p95_s']:.4f} s (load average {res['loadavg_before']} -> {res['loadavg_after']})")
+    command = "skypilot bench instructions " + " ".join(sys.argv[3:]) if len(sys.argv) > 3 else ""
+    doc = {"command": command, "heldout": str(args.heldout or HELDOUT), "cpu_count": os.cpu_count(), "results": results}
+    (out / "results.json").write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
+    head = (f"Held-out instruction reading ({len(cases)} cases), made with `{command}`; latency is one read "
+            f"on this {os.cpu_count()}-core machine, shared (load averages per reader in results.json).\n\n")
+    (out / "table.md").write_text(head + render(results), encoding="utf-8")
+    print(f"wrote {out / 'results.json'} and {out / 'table.md'}")
+    return 0

@@ -51,6 +51,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="comma list of planners (default mission,grounded; e.g. mission,llm)")
     i.add_argument("--model", default="", help="planner llm: the model directory")
     i.add_argument("--no-progress", action="store_true", help="no progress bar")
+    i.add_argument("--reader", default="", help="instead: score instruction readers (comma list of rules, llm, "
+                   "rules_then_llm) on the held-out set (skypilot.bench.reading)")
+    i.add_argument("--heldout", default="", help="--reader: the held-out YAML (default config/instructions/heldout.yaml)")
     i.set_defaults(func=_instructions)
     m = sub.add_parser("llm", help="the ablation: untrained / trained model with / without the map-aware decoder, + MCTS, grounded")
     from skypilot.bench.llm import add_arguments as llm_arguments  # noqa: PLC0415 (no torch import at parse time)
@@ -94,6 +97,10 @@ def _llm(args: argparse.Namespace) -> int:
 def _instructions(args: argparse.Namespace) -> int:
     from skypilot.bench.instructions import run_cli  # lazy: keep `skypilot --help` light
 
+    if args.reader:  # reading, not flying: the held-out set (skypilot.bench.reading)
+        from skypilot.bench.reading import run_cli as run_reading  # noqa: PLC0415
+
+        return run_reading(args)
     _check_common(args)
     return run_cli(args)
 
