@@ -21,7 +21,8 @@ BUSY = 3  # busy loops pinned to the planner's core while it plans the second ti
 
 def _default_plans() -> list[list[tuple[int, int]]]:
     """A fixed set of plans with every planner's default settings: complete coverage on all six
-    Table I cells, a c2 trade-off, a DR budget, an instruction and a receding-horizon flight."""
+    Table I cells, a c2 trade-off, a DR budget, an instruction, a receding-horizon flight and a
+    large field."""
     out = []
     for family in ("blocks", "scattered"):
         for density in ("sparse", "medium", "dense"):
@@ -34,6 +35,8 @@ def _default_plans() -> list[list[tuple[int, int]]]:
     spec = parse_instruction("cover the north half first, then the rest", width=10, height=10)
     out.append(make_planner("mission").plan(grid, None, start, spec=spec).cells)
     out.append(run_receding_horizon(make_planner("grounded"), grid, start, horizon=1))
+    big = generate_map("scattered", "medium", 36, 36, seed=1)  # a large field: the grid kernel; its second search wins
+    out.append(make_planner("grounded").plan(big, None, big.free_cells()[7]).cells)
     return out
 
 

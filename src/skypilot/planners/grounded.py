@@ -267,7 +267,7 @@ class GroundedPlanner:
     time_budget_s: float | None = None  # set (search_nodes None): an anytime search of this many seconds instead of counts (plans depend on the load)
     replan_budget_s: float = 0.002  # anytime search: warm-started replans (receding horizon) polish for this long
     seed: int = 0
-    search_threads: int | None = None  # large fields' cold plans: searches at once (seeds seed, seed + 1, ...), the shortest kept; None = 2 on 2+ cores
+    search_threads: int | None = None  # large fields' cold plans: searches at once (seeds seed, seed + 1, ...), the shortest kept; None = 2 (anytime: 2 on 2+ cores)
     allow_unreachable: bool = False
     _memo: dict[str, Any] = field(default_factory=dict, repr=False)
     _effort_extras: dict[str, Any] = field(default_factory=dict, repr=False)  # the last plan's search effort

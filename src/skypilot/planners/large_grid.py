@@ -15,8 +15,9 @@ not longer, and expanding an order through shortest paths never lengthens it).
 Cold plans (a mission's first plan, a new map or no-fly set, the drone off the walk) search the
 core of the field only: pendant trees (dead ends, ``pendant``) are flown as excursions spliced in
 afterwards, 2 moves a cell, which a walk cannot beat. They run
-``search_threads`` independent searches at once (the planner's setting; None: 2 where the
-process may use 2 cores, else 1), seeds ``seed``, ``seed + 1``, ..., and keep the shortest walk:
+``search_threads`` independent searches at once (the planner's setting; None: 2 on any
+machine, or in an anytime search 2 where the process may use 2 cores, else 1), seeds ``seed``,
+``seed + 1``, ..., and keep the shortest walk:
 the searches' basins differ by more than longer searches gain. A cold plan then uses that many
 times its wall time in CPU. Warm replans stay on one thread (a few milliseconds).
 
@@ -50,6 +51,7 @@ WARM_MAX_SKIP = 8  # the drone may be this many cells along the old walk for it 
 # kernel searches are the planner's large_kicks (search_nodes set: its effort_kicks, 300); a warm replan
 # polishes with WARM_EFFORT_SHARE of effort_kicks (about what its 4 ms hold)
 WARM_EFFORT_SHARE = 0.5
+DEFAULT_SEARCHES = 2  # a fixed effort's cold plan: the shorter of 2 searches (seeds seed, seed + 1)
 CAP_FACTOR = 16.0  # a fixed effort's wall-clock cap: at least this many times cold_budget_s (a starved process; 10 x 10: effort_cap_s, 5 s, ~45 x a c2 plan)
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _log = logging.getLogger(__name__)
@@ -71,14 +73,15 @@ def cold_budget_s(cells: int, field_cells: int | None = None, free: int | None =
 
 
 def cold_threads(planner: Any) -> int:
-    """Searches a cold plan runs at once: the planner's ``search_threads``, or by default 2
-    where the process may use 2 cores (``grid_tour.default_threads``). Not by the load: the
-    searches' own threads are in it. Where the cores are busy (a 2-core machine with other work),
-    ``search_threads=1`` is better: two searches sharing one core get half the kicks each, and
-    the shorter of two half searches is longer than one whole one (64 x 64 scattered 30 %:
-    +1.29 % against +1.11 % over LKH-3)."""
+    """Searches a cold plan runs at once, one a thread: the planner's ``search_threads``, or by
+    default ``DEFAULT_SEARCHES`` at a fixed effort (on any machine: the searches, not the cores,
+    make the plan; on one core they share it) and, in an anytime search, 2 where the process may
+    use 2 cores (``grid_tour.default_threads``). Not by the load. ``search_threads=1`` halves a
+    cold plan's CPU (another plan, as reproducible)."""
     n = getattr(planner, "search_threads", None)
-    return grid_tour.default_threads() if n is None else grid_tour.check_threads(n, "search_threads")
+    if n is not None:
+        return grid_tour.check_threads(n, "search_threads")
+    return grid_tour.default_threads() if anytime(planner) else DEFAULT_SEARCHES
 
 
 @dataclass
