@@ -72,8 +72,8 @@ def test_item4_nothing_listening_fails_at_once_with_one_line(tmp_path):
                                   "--model", "m", *FAST)
     lines = proc.stderr.strip().splitlines()
     assert proc.returncode == 2 and len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
-    assert "model server is not usable" in lines[0] and "cannot reach" in lines[0] and url in lines[0]
-    assert not (tmp_path / "o" / SAMPLES).exists() or (tmp_path / "o" / SAMPLES).read_text() == ""
+    assert "--backend openai: openai: cannot reach" in lines[0] and url in lines[0]
+    assert not (tmp_path / "o" / SAMPLES).exists()
 
 
 @pytest.mark.parametrize("fault", [Reply.endless(every_s=0.5), Reply.slow(30.0, "N")], ids=["endless", "slow"])

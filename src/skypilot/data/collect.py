@@ -386,11 +386,11 @@ def collect(cfg: CollectConfig, episodes: int, out: str | Path, workers: int = 1
     check_int("--start", start_index, 0, MAX_INDEX)
     check_int("--workers", workers, 1, MAX_WORKERS)
     out = _out_dir(out)
+    _preflight(cfg)
     cache_dir = str(out / "cache") if cfg.cache and cfg.backend != "proposer" else None
     checks = _checks(cfg.episodes.seed)
     _check_run(out, cfg, start_index)
     samples, rejected = (_read_done(out / name, checks[name], log) for name in (SAMPLES, REJECTED))
-    _preflight(cfg)
     from skypilot.data.episodes import episode_id
 
     wanted = range(start_index, start_index + episodes)
@@ -450,7 +450,7 @@ def _preflight(cfg: CollectConfig) -> None:
         backend: Any = make_backend("openai", **cfg.backend_options)
         backend.preflight(min(PREFLIGHT_S, float(backend.timeout_s)))
     except LLMError as exc:
-        raise CollectError(f"the model server is not usable: {exc}") from None
+        raise CollectError(f"--backend openai: {exc}") from None
     finally:
         if "backend" in locals():
             backend.close()

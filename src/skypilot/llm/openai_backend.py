@@ -305,6 +305,8 @@ class OpenAIBackend:
         for attempt in range(self.retries + 1):
             if budget.cancelled:
                 raise LLMCancelled(f"openai: {self.url}: call cancelled")
+            if budget.remaining() <= 0:
+                raise LLMTimeout(self._late(t0, attempt, last or "the deadline had passed"))
             try:
                 return self._once(body, budget), attempt + 1
             except _Expired as exc:
