@@ -135,7 +135,7 @@ def test_arming_gives_up_at_its_deadline_with_the_autopilots_reason():
         out = bridge.takeoff(0.0)
         assert not out.ok
         assert "still refuses to arm" in out.message
-        assert "vertical velocity unstable" in out.message.lower()  # PX4's own reason
+        assert "no valid local position estimate" in out.message.lower()  # PX4's own reason
         assert not sim.snapshot()["armed"]
     finally:
         bridge.close()

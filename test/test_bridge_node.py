@@ -24,7 +24,7 @@ from std_srvs.srv import Trigger  # noqa: E402
 
 from skypilot_bridge.mavlink_bridge_node import PARAMETERS, MavlinkBridgeNode  # noqa: E402
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR  # noqa: E402
-from test_mavlink_support import lawnmower, start_sim  # noqa: E402
+from test_mavlink_support import lawnmower, ready_sim  # noqa: E402
 
 pytestmark = pytest.mark.ros
 WARN = DiagnosticStatus.WARN
@@ -117,7 +117,7 @@ def test_the_bridge_docs_parameter_table_is_generated_from_the_specs():
 
 
 def test_node_connects_publishes_state_and_flies_a_plan():
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "link_mode": "mission", "max_speed_m_s": 100.0,
                  "param_check": "off"})
     try:
@@ -169,7 +169,7 @@ def test_node_connects_publishes_state_and_flies_a_plan():
 
 
 def test_node_offboard_takeoff_and_waypoint():
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 20.0,
                  "param_check": "off", "plan_input": "waypoint"})
     try:
@@ -205,7 +205,7 @@ def test_node_flies_path_plan_waypoints_when_filled():
     if "waypoints" not in PathPlan.get_fields_and_field_types():
         pytest.skip("this skypilot_msgs has no PathPlan.waypoints")
     from geometry_msgs.msg import Point
-    sim = start_sim()
+    sim = ready_sim()
     h = Harness({"url": sim.url_for_client, "param_check": "off"})
     try:
         sim.pos = [3.0, 3.0, 0.0]  # NED: the vehicle stands at the centre of cell (1, 1)
@@ -228,7 +228,7 @@ def test_node_flies_path_plan_waypoints_when_filled():
 def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_for_one():
     # a stand-in planner on /skypilot/plan whose pose lags: its first 3 answers still start from
     # (0, 1), then it plans from the vehicle's real cell
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 4.0,
                  "param_check": "off", "replan_retry_s": 0.5})
     requests: list[tuple[float, tuple[int, int]]] = []
@@ -289,7 +289,7 @@ def _bridge_status(h: Harness):
 
 
 def test_field_comes_from_the_map_and_an_override_that_disagrees_refuses_plans():
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     # no field parameters: the 12 x 6 map of 1 m cells is the field
     h = Harness({"url": sim.url_for_client, "param_check": "off"}, field=field_map(12, 6, 1.0))
     try:
@@ -316,7 +316,7 @@ def test_field_comes_from_the_map_and_an_override_that_disagrees_refuses_plans()
 
 
 def test_field_parameters_are_an_override_checked_against_the_map():
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "param_check": "off", "field_width": 10,
                  "field_height": 10, "resolution": 2.0}, field=field_map(10, 8, 2.0))
     try:
@@ -340,7 +340,7 @@ def test_field_parameters_are_an_override_checked_against_the_map():
 
 
 def test_max_speed_changes_in_flight_and_bad_values_or_read_only_ones_are_refused():
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "param_check": "off"})
     try:
         assert wait_until(lambda: h.states and h.states[-1].connected, 10.0)

@@ -11,14 +11,14 @@ from __future__ import annotations
 
 import threading
 
-from test_mavlink_support import start_bridge, start_sim, wait_until
+from test_mavlink_support import start_bridge, ready_sim, wait_until
 
 from skypilot.mavlink.bridge import BridgeState
 
 
 def fly_short_plan_to_completion():
     """Offboard, airborne at 0.8 m, a two-cell plan flown: the bridge awaits the next plan."""
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=8.0), offboard_rate_hz=100.0,
                           offboard_warmup_s=1.0, acceptance_radius_m=0.1, param_check="off")
     assert bridge.takeoff(0.8).ok

@@ -12,7 +12,7 @@ import math
 import threading
 import time
 
-from test_mavlink_support import start_bridge, start_sim, wait_until
+from test_mavlink_support import start_bridge, ready_sim, wait_until
 
 ROW0 = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 0)]
 CENTRE = (5.0, 1.0)      # of cell (2, 0), where the new plans arrive
@@ -46,7 +46,7 @@ class Track:
 def fly_row0_until_mid_leg(**kw):
     """Sim (fast, tracks its setpoint within a physics tick) + offboard bridge flying row 0 at
     4 m/s; returns when the vehicle is in cell (2, 0) between its centre and the next cell."""
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=4.0), offboard_rate_hz=100.0,
                           offboard_warmup_s=1.2, acceptance_radius_m=0.1, param_check="off", **kw)
     track = Track(sim)
@@ -184,7 +184,7 @@ def test_plan_with_a_jump_is_refused_with_the_step_and_the_old_plan_flies_on():
 
 
 def test_jump_refused_on_the_ground_sends_nothing():
-    sim = start_sim()
+    sim = ready_sim()
     bridge = start_bridge(sim, "offboard")
     try:
         before = dict(sim.received)
@@ -219,7 +219,7 @@ def test_plan_starting_at_the_vehicle_cell_flies_as_before():
 
 
 def test_start_on_the_ground_refuses_a_plan_away_from_the_vehicle_and_arms_nothing():
-    sim = start_sim()
+    sim = ready_sim()
     bridge = start_bridge(sim, "offboard")
     try:
         assert bridge.submit_plan([(2, 0), (3, 0)]).ok  # accepted for later: checked on start
@@ -238,7 +238,7 @@ def test_mission_mode_replacement_starts_at_the_vehicle_cell_centre_or_is_refuse
     # PX4 flies from wherever the vehicle is straight to a mission's first item: the bridge
     # makes that item the centre of the vehicle's cell, and refuses a plan that starts further
     # than a 4-neighbour from it (the mission in flight carries on)
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=2.0), acceptance_radius_m=0.2, param_check="off")
     track = Track(sim)
     try:

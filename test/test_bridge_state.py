@@ -12,7 +12,7 @@ import pytest
 from skypilot.mavlink.bridge_state import (FLIES_NEXT_PLAN, HOLDS, TRANSITIONS, BridgeState,
                                            BridgeStateMachine, settle)
 from skypilot.mavlink.bridge_types import HEALTH_ERROR, HEALTH_OK, HEALTH_WARN, VehicleStatus
-from test_mavlink_support import lawnmower, start_bridge, start_sim, wait_until
+from test_mavlink_support import lawnmower, start_bridge, ready_sim, wait_until
 
 S = BridgeState
 FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0)
@@ -98,7 +98,7 @@ def _states(bridge) -> list[BridgeState]:
 
 
 def test_link_lost_mid_flight_holds_and_the_return_of_the_link_resumes_holding():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "offboard", link=dict(link_timeout_s=1.0, reconnect_interval_s=0.3),
                           limits=dict(max_speed_m_s=8.0), offboard_rate_hz=50.0, param_check="off")
     try:
@@ -129,7 +129,7 @@ def test_link_lost_mid_flight_holds_and_the_return_of_the_link_resumes_holding()
 
 
 def test_plan_refused_at_the_cell_holds_then_the_replan_flies_and_completes():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=4.0), offboard_rate_hz=50.0,
                           acceptance_radius_m=0.1, param_check="off")
     try:

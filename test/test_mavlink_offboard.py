@@ -10,7 +10,7 @@ from skypilot.mavlink import px4
 from skypilot.mavlink.commands import CommandClient
 from skypilot.mavlink.offboard import OffboardConfig, OffboardStreamer
 
-from test_mavlink_support import lawnmower, start_bridge, start_link, start_sim, wait_until
+from test_mavlink_support import lawnmower, start_bridge, start_link, ready_sim, wait_until
 
 # accelerated: the sim may fly 100 m/s and the bridge lets setpoints move that fast
 FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0)
@@ -22,7 +22,7 @@ def fast_offboard_bridge(sim, **kw):
 
 
 def test_offboard_and_arming_refused_without_stream_accepted_after():
-    sim = start_sim()
+    sim = ready_sim()
     link = start_link(sim)
     try:
         cmd = CommandClient(link)
@@ -61,7 +61,7 @@ def test_offboard_and_arming_refused_without_stream_accepted_after():
 
 
 def test_bridge_arms_only_after_streaming_warmup():
-    sim = start_sim()
+    sim = ready_sim()
     bridge = start_bridge(sim, "offboard")
     try:
         t0 = time.monotonic()
@@ -77,7 +77,7 @@ def test_bridge_arms_only_after_streaming_warmup():
 
 
 def test_fly_10x10_coverage_plan_cell_by_cell_with_progress():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = fast_offboard_bridge(sim)
     progress = []
     bridge.on_progress.append(lambda st: progress.append(st.cells_reached))
@@ -100,7 +100,7 @@ def test_fly_10x10_coverage_plan_cell_by_cell_with_progress():
 
 
 def test_link_cut_holds_vehicle_and_bridge_reconnects():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "offboard", link=dict(link_timeout_s=1.0, reconnect_interval_s=0.3),
                           limits=dict(max_speed_m_s=8.0), offboard_rate_hz=50.0)
     try:
@@ -136,7 +136,7 @@ def test_link_cut_holds_vehicle_and_bridge_reconnects():
 
 
 def test_plan_with_one_cell_outside_geofence_rejected_whole_nothing_sent():
-    sim = start_sim()
+    sim = ready_sim()
     for mode in ("mission", "offboard"):
         bridge = start_bridge(sim, mode)
         try:
@@ -157,7 +157,7 @@ def test_plan_with_one_cell_outside_geofence_rejected_whole_nothing_sent():
 
 
 def test_mission_mode_flies_plan_with_progress_from_item_reached():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0), acceptance_radius_m=0.3)
     try:
         plan = lawnmower(10, 3)
@@ -175,7 +175,7 @@ def test_mission_mode_flies_plan_with_progress_from_item_reached():
 
 
 def test_geofence_breach_holds_then_lands_if_it_persists():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "offboard", limits=dict(land_after_breach_s=0.5))
     try:
         assert bridge.arm().ok
@@ -192,7 +192,7 @@ def test_geofence_breach_holds_then_lands_if_it_persists():
 
 
 def test_services_hold_land_rtl_clear_and_takeoff():
-    sim = start_sim(**FAST_FLIGHT, time_scale=4.0)  # the landing at the end, 4x faster
+    sim = ready_sim(**FAST_FLIGHT, time_scale=4.0)  # the landing at the end, 4x faster
     bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0))
     try:
         assert not bridge.takeoff(5.0).ok  # above the 3 m band: refused before sending
@@ -213,7 +213,7 @@ def test_services_hold_land_rtl_clear_and_takeoff():
 
 
 def test_mission_mode_link_loss_vehicle_flies_on_and_bridge_reports_return():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "mission", link=dict(link_timeout_s=0.5, reconnect_interval_s=0.2),
                           limits=dict(max_speed_m_s=5.0))
     try:
@@ -235,7 +235,7 @@ def test_mission_mode_link_loss_vehicle_flies_on_and_bridge_reports_return():
 
 
 def test_dense_waypoint_plan_flown_and_one_point_outside_rejects_it_whole():
-    sim = start_sim(**FAST_FLIGHT)
+    sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0))
     try:
         # a 3 x 3 sub-cell sweep of cell (1, 1) (2..4 m), then on to the centre of cell (2, 1)

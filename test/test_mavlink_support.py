@@ -24,6 +24,13 @@ def start_sim(faults: FaultConfig | None = None, **kw) -> SimVehicle:
     return SimVehicle(cfg, faults).start()
 
 
+def ready_sim(faults: FaultConfig | None = None, **kw) -> SimVehicle:
+    """A vehicle set up as the bridge asks of PX4 (estimator settled, the range finder as height
+    reference), for tests of something else than start-up or height handling."""
+    params = {**RANGE_HEIGHT, **kw.pop("params", {})}
+    return start_sim(faults, **{**BOOTED, "params": params, **kw})
+
+
 def start_link(sim: SimVehicle, timeout_s: float = 5.0, **kw) -> MavLink:
     link = MavLink(LinkConfig(url=sim.url_for_client, **kw)).start()
     assert link.wait_connected(timeout_s), "no HEARTBEAT from the sim"

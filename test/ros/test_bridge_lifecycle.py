@@ -17,7 +17,7 @@ from lifecycle_msgs.srv import ChangeState, GetState  # noqa: E402
 from skypilot_msgs.msg import Cell, PathPlan, VehicleState  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from test_bridge_node import Harness, wait_until  # noqa: E402
-from test_mavlink_support import lawnmower, start_sim  # noqa: E402
+from test_mavlink_support import lawnmower, ready_sim  # noqa: E402
 
 pytestmark = pytest.mark.ros
 NODE = "/skypilot/mavlink_bridge"
@@ -50,7 +50,7 @@ def plan(plan_id: int, width: int = 3) -> PathPlan:
 
 
 def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "autostart": False, "param_check": "off",
                  "max_speed_m_s": 100.0, "on_deactivate": "hold"})
     try:
@@ -155,7 +155,7 @@ def test_configure_fails_without_an_autopilot_and_says_why():
 
 
 def test_shutdown_from_active_closes_the_link():
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "param_check": "off"})  # autostart: configured, active
     try:
         assert wait_until(lambda: h.node.lifecycle == "active", 10.0)
@@ -182,12 +182,11 @@ def _flying_mission(sim, overrides: dict) -> Harness:
     return h
 
 
-PRODUCT_SIM = dict(max_speed_m_s=2.0, max_climb_m_s=10.0, estimator_startup_s=0.0,
-                   params={"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2})
+PRODUCT_SIM = dict(max_speed_m_s=2.0, max_climb_m_s=10.0)
 
 
 def test_deactivate_mid_mission_lands_the_vehicle_and_says_so():
-    sim = start_sim(**PRODUCT_SIM)
+    sim = ready_sim(**PRODUCT_SIM)
     h = _flying_mission(sim, {})
     try:
         bridge = h.node.bridge
@@ -202,7 +201,7 @@ def test_deactivate_mid_mission_lands_the_vehicle_and_says_so():
 
 
 def test_shutting_the_node_down_mid_mission_lands_the_vehicle():
-    sim = start_sim(**PRODUCT_SIM)
+    sim = ready_sim(**PRODUCT_SIM)
     h = _flying_mission(sim, {})
     h.close()  # destroy_node: as Ctrl-C does
     try:

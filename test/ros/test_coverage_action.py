@@ -34,6 +34,7 @@ from skypilot_msgs.action import CoverageSearch  # noqa: E402
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState  # noqa: E402
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode  # noqa: E402
 from skypilot_planner.planner_node import PlannerNode  # noqa: E402
+from test_mavlink_support import BOOTED, RANGE_HEIGHT  # noqa: E402
 
 pytestmark = pytest.mark.ros
 SPEED, TIME_SCALE = 2.0, 2.0
@@ -142,9 +143,10 @@ def mission_graph(tmp_path) -> Iterator[tuple[Graph, Client, SimVehicle, GridMap
     frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
     sx, sy = grid.cell_center((0, 0))
     lat, lon = frame.enu_to_geo(sx, sy)
+    # set up as the bridge asks of PX4: estimator settled, the range finder as height reference
     sim = SimVehicle(SimConfig(url="udpin:127.0.0.1:0", home=GeoPoint(lat, lon, PX4_SITL_HOME.alt_m),
                                max_speed_m_s=SPEED, time_scale=TIME_SCALE, truth_map=grid,
-                               truth_home_enu=(sx, sy))).start()
+                               truth_home_enu=(sx, sy), **BOOTED, params=RANGE_HEIGHT)).start()
     g = Graph()
     ctx = {"context": g.context}
     try:
@@ -175,8 +177,8 @@ def mission_graph(tmp_path) -> Iterator[tuple[Graph, Client, SimVehicle, GridMap
 def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
     g, client, sim, grid = mission_graph
     feedback: list = []
-    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", altitude_m=0.8,
-                         timeout_s=90.0)
+    # altitude_m left at its default 0: the bridge's configured altitude (issue 23 item 15)
+    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=90.0)
     assert handle.accepted
     answer = client.result(handle, 120.0)
     r = answer.result

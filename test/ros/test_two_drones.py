@@ -27,7 +27,7 @@ from skypilot_planner.planner_node import PlannerNode
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from std_msgs.msg import String
 
-from test_mavlink_support import start_sim
+from test_mavlink_support import ready_sim
 
 pytestmark = pytest.mark.ros
 
@@ -58,7 +58,7 @@ class Drone:
 
     def __init__(self, name: str, context, map_yaml: str, probe) -> None:
         self.name = name
-        self.sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+        self.sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
         (north, east), self.cell = STANDS[name]
         self.sim.pos = [north, east, 0.0]
         ns = {"namespace": name, "context": context}
