@@ -69,11 +69,16 @@ class Px4:
     def log(self) -> Path:
         return Path(os.environ.get("PX4_STATE_DIR", "/tmp/skypilot-px4")) / str(self.instance) / "px4.log"
 
+    def command(self, module: str, *args: str) -> str:
+        """A PX4 shell command (``px4-<module> --instance N ...``, PX4's own client)."""
+        client = _build() / "bin" / f"px4-{module}"  # type: ignore[operator]
+        done = subprocess.run([str(client), "--instance", str(self.instance), *args],
+                              check=True, capture_output=True, text=True, timeout=20)
+        return done.stdout
+
     def param(self, name: str, value: float) -> None:
-        """Set a parameter at run time (PX4's own param command through its client)."""
-        client = _build() / "bin" / "px4-param"  # type: ignore[operator]
-        subprocess.run([str(client), "--instance", str(self.instance), "set", name, str(value)],
-                       check=True, capture_output=True, timeout=20)
+        """Set a parameter at run time."""
+        self.command("param", "set", name, str(value))
 
 
 def _instance() -> int:

@@ -130,24 +130,24 @@ def test_offboard_flight_lands_and_disarms(px4_factory):
         bridge.close()
 
 
-def test_vehicle_stopped_mid_leg_is_detected_and_landed(px4_factory):
+def test_vehicle_landed_by_px4_mid_leg_is_detected(px4_factory):
     px4 = px4_factory(home_cell=(1, 1))
     bridge = open_bridge(px4, altitude_m=1.5, arm_timeout_s=90.0)
     try:
-        plan = [(1, 1), (2, 1), (3, 1), (4, 1), (5, 1), (6, 1), (7, 1), (8, 1)]
+        plan = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
         assert bridge.submit_plan(plan).ok
         assert bridge.start().ok
-        assert wait_for(lambda: bridge.status().cells_reached >= 2, 90.0), bridge.status().status_text
-        px4.param("MPC_XY_VEL_MAX", 0.0)  # PX4 stops the vehicle where it is
-        stopped_at = time.monotonic()
-        timeout = bridge.config.progress.timeout_s
-        assert wait_for(lambda: bridge.status().stalled != "", timeout + 15.0), bridge.status()
-        detected_s = time.monotonic() - stopped_at
-        assert detected_s < timeout + 15.0
+        assert wait_for(lambda: bridge.status().cells_reached >= 3, 90.0), bridge.status().status_text
+        px4.command("commander", "land")  # PX4 lands on its own, mid-leg
+        landed_at = time.monotonic()
+        limit = bridge.config.progress.timeout_s + bridge.config.progress.landed_s
+        assert wait_for(lambda: bridge.status().health[0] != 0 and bridge.status().state != "flying",
+                        limit), (bridge.status().state, bridge.status().status_text)
         st = bridge.status()
+        print(f"reported {time.monotonic() - landed_at:.1f} s after PX4 began to land: {st.status_text}")
         assert st.cells_reached < len(plan)
-        assert st.health[0] == 2, st.health  # an ERROR on /diagnostics
-        # the default policy lands: on the ground and disarmed
-        assert _landed_and_disarmed(bridge, 90.0), bridge.status()
+        assert "AUTO.LAND" in st.status_text or st.stalled, st.status_text  # says what happened
+        assert _landed_and_disarmed(bridge, 60.0), bridge.status()
+        assert bridge.status().state != "flying"  # nothing flies on once PX4 has landed it
     finally:
         bridge.close()
