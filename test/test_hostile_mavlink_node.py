@@ -18,6 +18,7 @@ from skypilot.validation import ValidationError  # noqa: E402
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode  # noqa: E402
 from test_bridge_node import Harness, wait_until  # noqa: E402
 from test_hostile_mavlink import Flooder, hostile_datagrams, sending_sim  # noqa: E402
+from test_hostile_mavlink_relock import Forger  # noqa: E402
 
 pytestmark = pytest.mark.ros
 NAME = "skypilot: mavlink_bridge"
@@ -50,6 +51,35 @@ def test_flooded_port_is_counted_on_diagnostics_and_the_link_stays_locked():
         assert flood.received == 0
     finally:
         flood.stop()
+        h.close()
+        sim.stop()
+
+
+def test_a_forger_after_a_link_loss_is_named_on_diagnostics_and_never_locks():
+    """Issue 23 item 1 through the node: the refused peer is counted and named on /diagnostics."""
+    h = Harness({"url": "udpin:127.0.0.1:0", "param_check": "off", "link_timeout_s": 0.5})
+    port = h.node.bridge.link.local_address[1]
+    sim = sending_sim(port)
+    forger = None
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected, 10.0)
+        sim.faults.link_cut = True
+        assert wait_until(lambda: not h.states[-1].connected, 5.0)
+        forger = Forger(port)
+
+        def named():
+            found = [s for d in h.diagnostics for s in d.status if s.name == NAME]
+            v = _values(found[-1]) if found else {}
+            return int(v.get("rx_refused_peer", "0")) > 100 and \
+                v.get("refused_peer", "").startswith(f"127.0.0.1:{forger.address[1]} (sysid 1")
+        assert wait_until(named, 10.0)
+        assert not h.states[-1].connected and forger.received == 0
+        sim.faults.link_cut = False
+        assert wait_until(lambda: h.states[-1].connected, 5.0)  # the real one, taken back
+        assert h.node.bridge.link.autopilot_address == ("127.0.0.1", sim.local_address[1])
+    finally:
+        if forger:
+            forger.stop()
         h.close()
         sim.stop()
 
