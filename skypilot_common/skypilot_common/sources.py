@@ -32,9 +32,10 @@ from skypilot_common.names import status_prefix
 
 CHECK_PERIOD_S = 1.0
 CONFLICT_KEY, WARNING_KEY = "source_conflict", "source_warning"
-# Operators: the demo's scripted ground station, rviz's pose tool, the bag tools. The
+# Operators: the demo's scripted ground station, rviz's pose tool, the bag tools, the live view
+# (skypilot_view: the console page and Foxglove clients, after its own checks). The
 # coverage_executive sends instructions through the planner's plan service, not the topic.
-DEFAULT_OPERATORS = ["demo_operator", "/rviz2", "/rviz", "/regress_player", "/bag_play"]
+DEFAULT_OPERATORS = ["demo_operator", "/rviz2", "/rviz", "/regress_player", "/bag_play", "live_view"]
 
 
 def source_specs(inputs: Mapping[str, list[str]], operators: bool = False) -> tuple[P.ParamSpec, ...]:

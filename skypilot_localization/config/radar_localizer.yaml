@@ -30,4 +30,4 @@ radar_localizer:
     attitude_sources: [mavlink_bridge]
     vehicle_pose_sources: [mavlink_bridge]
     coverage_map_sources: [coverage_mapper]
-    operator_nodes: [demo_operator, /rviz2, /rviz, /regress_player, /bag_play]  # /initialpose only from these
+    operator_nodes: [demo_operator, /rviz2, /rviz, /regress_player, /bag_play, live_view]  # /initialpose only from these

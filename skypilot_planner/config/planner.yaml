@@ -43,7 +43,7 @@ planner:
     source_policy: ignore        # ignore: drop what does not continue the source's stream; merge: take all; strict: also refuse a sole stranger
     coverage_map_sources: [coverage_mapper]  # fnmatch patterns of node names, relative = this namespace
     pose_sources: [radar_localizer]
-    operator_nodes: [demo_operator, /rviz2, /rviz, /regress_player, /bag_play]  # "*" = any node
+    operator_nodes: [demo_operator, /rviz2, /rviz, /regress_player, /bag_play, live_view]  # "*" = any node
 
 coverage_mapper:
   ros__parameters:
