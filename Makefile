@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 VENV_STAMP := .venv/.skypilot-stamp
 WS_STAMP := install/.skypilot-stamp
-ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup
+ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup skypilot_view
 WS_SOURCES := $(shell find $(ROS_PKGS) -type f -not -name '*.pyc' -not -path '*/__pycache__/*' 2>/dev/null)
 NATIVE_LIB := src/skypilot/native/lib/libskypilot_native.so
 NATIVE_SRC := $(wildcard src/skypilot/native/*.c src/skypilot/native/*.h)
@@ -16,10 +16,17 @@ PYTEST_ARGS ?=
 # test/conftest.py gives (--no-loadscope-reorder: not xdist's most-tests-first).
 # TEST_WORKERS=0 runs in one process.
 TEST_WORKERS ?= 3
+# Debian chromium + chromium-driver for the console page's browser test (best effort: the test
+# skips without them; docs/live_view.md)
+BROWSER_STAMP := .venv/.browser-stamp
 
 .PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean px4-sitl test-px4 reader-base reader-model
 
-setup: $(WS_STAMP) $(NATIVE_LIB) $(READER_BASE)
+setup: $(WS_STAMP) $(NATIVE_LIB) $(READER_BASE) $(BROWSER_STAMP)
+
+$(BROWSER_STAMP): scripts/setup_browser.sh $(VENV_STAMP)
+	scripts/setup_browser.sh
+	touch $@
 
 # C search kernels for the planners (ctypes; the planners fall back to Python without them)
 $(NATIVE_LIB): $(NATIVE_SRC) scripts/build_native.sh

@@ -10,5 +10,5 @@ fi
 # --base-paths keeps colcon from crawling .venv; the wheels' colcon has no package selection.
 colcon --log-base log build --symlink-install \
   --event-handlers console_direct- \
-  --base-paths skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup \
+  --base-paths skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup skypilot_view \
   --cmake-args -DPython3_EXECUTABLE="$VIRTUAL_ENV/bin/python" -DBUILD_TESTING=OFF
