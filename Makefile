@@ -78,6 +78,9 @@ DEMO_UNMAPPED ?=
 # an external autopilot (PX4 SITL or hardware) instead of the simulated vehicle, e.g.
 # DEMO_AUTOPILOT=udpin:0.0.0.0:14540 (its home at the centre of cell (0, 0); docs/bridge.md)
 DEMO_AUTOPILOT ?=
+# the live view (console page and Foxglove, docs/live_view.md) runs in every demo and prints its
+# URLs; DEMO_VIEW=1 keeps the graph and the console up after the mission until Ctrl-C
+DEMO_VIEW ?=
 
 # The main job: first one plan from the planner graph, then a whole simulated mission
 # (planner, mapper, radar localizer, MAVLink bridge, PX4-like vehicle) over real DDS.
@@ -86,7 +89,8 @@ demo: setup
 	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --start 0,0 \
 		--instruction "$(DEMO_INSTRUCTION)" $(if $(DEMO_AUTOPILOT),--autopilot $(DEMO_AUTOPILOT),--time-scale 2) --out out/demo \
 		--planner $(DEMO_PLANNER) $(if $(filter llm,$(DEMO_PLANNER)),--model-dir $(DEMO_MODEL)) \
-		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD)
+		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD) \
+		--view $(if $(DEMO_VIEW),--view-hold)
 
 demo-plan: setup
 	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0

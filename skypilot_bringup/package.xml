@@ -21,6 +21,7 @@
   <exec_depend>skypilot_planner</exec_depend>
   <exec_depend>skypilot_localization</exec_depend>
   <exec_depend>skypilot_bridge</exec_depend>
+  <exec_depend>skypilot_view</exec_depend>
   <!-- The skypilot core (src/skypilot, pip-installed from pyproject.toml: no rosdep key) and
        what it needs at run time (pyproject's dependencies), so rosdep installs them. -->
   <exec_depend>python3-numpy</exec_depend>

@@ -50,13 +50,13 @@ from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, vali
 from skypilot.grid import Cell, load_map
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.perception.evaluation import unmapped_outcomes
-from skypilot.perception.picture import plot_detections
 from skypilot.perception.world import parse_cells, reachable_free, with_obstacles
 from skypilot.progress import progress as tqdm  # tqdm on a terminal, a line every few seconds in logs
-from skypilot.render import plot_mission, render_plan
+from skypilot.render import focus_sweeps, plot_mission, render_plan
 from skypilot.sim.sim_config import DEFAULT_PARAMS
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bringup.mission_recorder import MissionRecorder
+from skypilot_view.demo_view import DemoView
 
 # The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the
 # same plans (``skypilot regress``; the bag's stored planner parameters carry it). A c2 = 0
@@ -193,10 +193,12 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                 quiet: bool = False, planner: str = "mission", model_dir: str = "",
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
                 namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES,
-                autopilot: str = "", link_mode: str = "offboard") -> MissionReport:
+                autopilot: str = "", link_mode: str = "offboard", view: str = "") -> MissionReport:
     """Fly the mission; ``autopilot`` (a MAVLink URL, e.g. udpin:0.0.0.0:14540) flies an
     external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
-    the centre of the start cell, instead of starting the simulated vehicle."""
+    the centre of the start cell, instead of starting the simulated vehicle. ``view`` "live":
+    the live view (console page and Foxglove, skypilot_view) runs with the graph; "hold": and
+    stays up after the mission until Ctrl-C."""
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
         raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
@@ -242,6 +244,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             Parameter("max_speed_m_s", value=speed * time_scale)]),
     ]
     operator = Operator(namespace=namespace)
+    viewer = DemoView(namespace) if view else None
     # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
     recorder = MissionRecorder(out_dir / "bag", nodes, record) if record and out_dir is not None else None
     recorded_mission = {"start": list(start), "instruction": instruction, "time_scale": time_scale,
@@ -249,7 +252,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                         "speed_m_s": speed, "planner": planner, "model_dir": model_dir, "search_nodes": search_nodes,
                         "no_fly": [list(c) for c in sorted(no_fly)]}
     executor = MultiThreadedExecutor(num_threads=6)
-    for node in [*nodes, operator, *([recorder.node] if recorder else [])]:
+    for node in [*nodes, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else [])]:
         executor.add_node(node)
     spinner = threading.Thread(target=executor.spin, daemon=True)
     spinner.start()
@@ -317,6 +320,8 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                                           else "landed and disarmed"))
         cov = operator.coverage
         mode = operator.state.flight_mode if operator.state else "?"
+        if viewer is not None and view == "hold":
+            viewer.hold_until_interrupt()
     finally:
         executor.shutdown(timeout_sec=5.0)
         spinner.join(timeout=5.0)
@@ -327,6 +332,8 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             time.sleep(0.01)
         for node in [*nodes, operator, *([recorder.node] if recorder else [])]:
             node.destroy_node()
+        if viewer is not None:
+            viewer.close()
         rclpy.try_shutdown()
         if sim is not None:
             sim.stop()
@@ -356,12 +363,13 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         out_dir.mkdir(parents=True, exist_ok=True)
         title = f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  {len(trajectory) - 1} moves"
         if unmapped or nodes[0].detection_log:
-            plot_detections(grid, trajectory, out_dir / "mission.png", unmapped=unmapped, no_fly=mission_no_fly,
-                            detected={tuple(e["cell"]) for e in nodes[0].detection_log},
-                            title=f"CR of reachable cells {reach_cr:.1%}  DR {report.duplicate_rate:.1%}  "
-                                  f"{len(trajectory) - 1} moves  {collisions} collisions")
-        else:
-            plot_mission(grid, trajectory, out_dir / "mission.png", no_fly=mission_no_fly, title=title)
+            title = (f"CR of reachable cells {reach_cr:.1%}  DR {report.duplicate_rate:.1%}  "
+                     f"{len(trajectory) - 1} moves  {collisions} collisions")
+        # the true flown track: the vehicle poses radar_sim cast its scans from
+        plot_mission(grid, trajectory, out_dir / "mission.png", no_fly=mission_no_fly, title=title,
+                     track=[(x, y) for _stamp, x, y in nodes[2].cast_poses],
+                     sweeps=focus_sweeps(grid, trajectory, planner.session.spec), unmapped=unmapped,
+                     detected={tuple(e["cell"]) for e in nodes[0].detection_log})
         (out_dir / "mission.json").write_text(json.dumps({
             "map": map_yaml, "start": list(start), "instruction": instruction,
             "coverage_rate": report.coverage_rate, "duplicate_rate": report.duplicate_rate,
@@ -402,6 +410,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--search-nodes", type=int, default=DEMO_SEARCH_NODES,
                         help=f"planner search effort per plan, fixed so the bag replays to the same plans "
                              f"(default {DEMO_SEARCH_NODES:,}; 0 = time budgets)")
+    parser.add_argument("--view", action="store_true",
+                        help="run the live view: the console page and Foxglove (URLs printed; docs/live_view.md)")
+    parser.add_argument("--view-hold", action="store_true",
+                        help="with --view: keep the graph and the console up after the mission until Ctrl-C")
     parser.add_argument("--namespace", default=DEFAULT_NAMESPACE,
                         help="the graph's ROS namespace (topics /NAMESPACE/...; default skypilot)")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
@@ -438,7 +450,8 @@ def main(argv: list[str] | None = None) -> int:
                              timeout_s, Path(args.out), planner=args.planner, model_dir=args.model_dir,
                              record="" if args.record == "none" else args.record, unmapped=unmapped,
                              namespace=args.namespace, search_nodes=args.search_nodes,
-                             autopilot=args.autopilot, link_mode=args.link_mode)
+                             autopilot=args.autopilot, link_mode=args.link_mode,
+                             view="hold" if args.view_hold else ("live" if args.view else ""))
     except (ValueError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
         print(f"mission_demo: {exc}", file=sys.stderr)
         return 1

@@ -16,8 +16,8 @@ Every refusal is counted by reason (:class:`Counters`): the node puts them on /d
 from __future__ import annotations
 
 import hmac
-import json
 import ipaddress
+import json
 import threading
 import time
 from collections.abc import Callable

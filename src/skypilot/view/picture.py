@@ -68,4 +68,4 @@ def rgb_north_up(width: int, height: int, classes: Sequence[int], scale: int = 1
 
 def palette() -> dict[str, str]:
     """Class name -> CSS colour, for the page."""
-    return {c.name.lower(): "#%02x%02x%02x" % COLOURS[c] for c in CellClass}
+    return {c.name.lower(): "#{:02x}{:02x}{:02x}".format(*COLOURS[c]) for c in CellClass}

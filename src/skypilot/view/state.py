@@ -84,7 +84,7 @@ def spec_words(spec_json: str) -> tuple[str, dict[str, Any] | None]:
         return "the planner's mission spec is not JSON", None
     if not isinstance(data, dict):
         return "the planner's mission spec is not an object", None
-    summary = data.get("summary") or data.get("said_back")
+    summary = data.get("summary") or data.get("said") or data.get("said_back")
     if isinstance(summary, str) and summary:
         return summary, data
     from skypilot.mission import MissionSpec, MissionSpecError  # noqa: PLC0415 - light import at start
