@@ -363,3 +363,31 @@ def test_max_speed_changes_in_flight_and_bad_values_or_read_only_ones_are_refuse
     finally:
         h.close()
         sim.stop()
+
+
+def test_a_stalled_flight_is_an_error_on_diagnostics_and_in_the_vehicle_state():
+    sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=10.0)
+    h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 2.0,
+                 "param_check": "off", "progress_timeout_s": 1.0, "stall_action": "hold"})
+    try:
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
+        # the default altitude (Takeoff.altitude_m 0): the configured 0.8 m
+        res = h.call(Takeoff, "/skypilot/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=0.0))
+        assert res.success and "0.80 m" in res.message, res.message
+        h.plan_pub.publish(PathPlan(plan_id=1, cells=[Cell(x=x, y=0) for x in range(6)]))
+        assert wait_until(lambda: h.states[-1].status_text.startswith("plan of 6 cells"), 5.0)
+        assert h.call(Trigger, "/skypilot/mavlink_bridge/start", Trigger.Request()).success
+        assert wait_until(lambda: sim.snapshot()["pos_ned"][1] > 4.0, 15.0)
+        with sim._lock:
+            sim.config.max_speed_m_s = 0.0  # stopped mid-leg
+        assert wait_until(lambda: h.states[-1].bridge_state == "stalled", 10.0), h.states[-1]
+        vs = h.states[-1]
+        assert vs.health == VehicleState.HEALTH_ERROR and vs.health_message.startswith("flight stalled: no progress")
+        n = len(h.diagnostics)
+        assert wait_until(lambda: any(s.name == "skypilot: mavlink_bridge" and s.level == DiagnosticStatus.ERROR
+                                      and "flight stalled" in s.message
+                                      for d in h.diagnostics[n:] for s in d.status), 5.0)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)  # held
+    finally:
+        h.close()
+        sim.stop()
