@@ -204,3 +204,31 @@ def test_landed_where_the_mission_ended(replay):
     last = META["plan"][-1]
     assert math.floor(x / 2.0) == last[0] and math.floor(y / 2.0) == last[1], (x, y)
     assert abs(z) < 0.5
+
+
+# --- the demo flown on PX4, as a bag ------------------------------------------------------
+# test/fixtures/px4/demo_bag: the first 30 s of `make demo DEMO_AUTOPILOT=udpin:0.0.0.0:14540`
+# against PX4 SITL (range finder height, 2026-12-24 02:03 UTC): take-off, 15 % of the field
+# (`skypilot bag slice out/demo/bag ... --end 30`)
+PX4_BAG = FIXTURES / "demo_bag"
+
+
+def test_the_px4_demo_bag_is_from_px4():
+    from skypilot.bags import read_bag
+    meta = (PX4_BAG / "metadata.yaml").read_text()
+    assert '"autopilot": "udpin:0.0.0.0:14540"' in meta
+    modes = {m.decode().flight_mode for m in read_bag(PX4_BAG, ["/skypilot/vehicle_state"])}
+    assert "OFFBOARD" in modes  # flown by the bridge on PX4's own mode names
+
+
+@pytest.mark.ros
+def test_skypilot_regress_replays_the_px4_demo_bag(tmp_path):
+    pytest.importorskip("rclpy", reason="regress replays through the nodes: run through scripts/run.sh")
+    from skypilot.commands.regress import DEFAULT_NODES, run_regression
+    from skypilot.regress import Tolerances
+    tol = Tolerances.from_overrides({"latency_slack_s": 60.0})  # wall clock is not judged here
+    passed, regressions = run_regression(str(PX4_BAG), tmp_path / "regress", DEFAULT_NODES.split(","),
+                                         8.0, [], tol)
+    assert passed, regressions
+    report = (tmp_path / "regress" / "report.md").read_text()
+    assert "| /skypilot/coverage_map | cells flown |" in report
