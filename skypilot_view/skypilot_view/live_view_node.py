@@ -26,7 +26,7 @@ import foxglove
 from action_msgs.msg import GoalStatus, GoalStatusArray
 from diagnostic_msgs.msg import DiagnosticArray
 from foxglove import Schema
-from foxglove.websocket import Capability, StatusLevel
+from foxglove.websocket import Capability, ServerListener, StatusLevel
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.action import ActionClient
@@ -70,7 +70,7 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
 )
 
 
-class _FoxgloveListener:
+class _FoxgloveListener(ServerListener):
     """The server's callbacks (foxglove-sdk threads): only ``instruction`` may be published on."""
 
     def __init__(self, view: LiveViewNode) -> None:

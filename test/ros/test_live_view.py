@@ -1,0 +1,170 @@
+"""The live view node over real rclpy with the planner and the coverage mapper, spoken to
+through the Foxglove WebSocket protocol (``websockets``) and its console API (HTTP).
+
+A probe named ``radar_localizer`` (the planner's and mapper's expected pose source) stands in
+for the vehicle: pose, vehicle pose and scans at a cell. The client subscribes to every channel
+and decodes each; its instruction reaches the planner and changes the published spec; a
+malformed message, a flood, an oversized message and an unknown channel are refused, counted on
+/diagnostics (read back through the view's own /diagnostics subscription), and the view keeps serving.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import math
+import subprocess
+import threading
+import time
+import urllib.request
+
+import pytest
+import rclpy
+from foxglove_client import FoxgloveClient
+from geometry_msgs.msg import PoseStamped
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.parameter import Parameter
+from sensor_msgs.msg import LaserScan
+from skypilot.grid import load_map
+from skypilot.view.foxglove_json import CHANNELS
+from skypilot_common.qos import RELIABLE, SENSOR
+from skypilot_planner.conversions import cell_pose_msg
+from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+from skypilot_planner.planner_node import PlannerNode
+from skypilot_view.live_view_node import LiveViewNode
+
+pytestmark = pytest.mark.ros
+
+NO_FLY = "cover the whole field, never enter the no-fly zone at (9, 9)"
+
+
+@pytest.fixture
+def view_graph(sample_map):
+    grid = load_map(sample_map)
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    nodes = [CoverageMapperNode(context=context, parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]),
+             PlannerNode(context=context, parameter_overrides=[Parameter("instruction", value="cover the whole field")]),
+             LiveViewNode(context=context, parameter_overrides=[Parameter("port", value=0),
+                                                                Parameter("foxglove_port", value=0)])]
+    probe = rclpy.create_node("radar_localizer", namespace="skypilot", context=context)
+    pose_pub = probe.create_publisher(type(cell_pose_msg(grid, (0, 0))), "pose", RELIABLE)
+    vpose_pub = probe.create_publisher(PoseStamped, "vehicle_pose", SENSOR)
+    scan_pub = probe.create_publisher(LaserScan, "scan", SENSOR)
+    start = grid.free_cells()[0]
+
+    def tick() -> None:
+        pose = cell_pose_msg(grid, start)
+        pose_pub.publish(pose)
+        vpose_pub.publish(PoseStamped(header=pose.header, pose=pose.pose.pose))
+        scan_pub.publish(LaserScan(header=pose.header, angle_min=-math.pi, angle_max=-math.pi + 15 * math.pi / 8,
+                                   angle_increment=math.pi / 8, range_max=30.0, ranges=[5.0] * 16))
+
+    probe.create_timer(0.1, tick)
+    executor = MultiThreadedExecutor(num_threads=4, context=context)
+    for node in [*nodes, probe]:
+        executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    try:
+        yield nodes[1], nodes[2], grid
+    finally:
+        executor.shutdown(timeout_sec=5.0)
+        spinner.join(timeout=5.0)
+        for node in [*nodes, probe]:
+            node.destroy_node()
+        rclpy.shutdown(context=context)
+        context.destroy()
+
+
+def _state(view: LiveViewNode) -> dict:
+    with urllib.request.urlopen(f"http://127.0.0.1:{view.console.port}/api/state", timeout=5) as r:
+        return json.load(r)
+
+
+def _view_counters(view: LiveViewNode) -> dict[str, int]:
+    """The view's refusal counters as /diagnostics carries them (its own status, read back)."""
+    diag = view.state.diagnostics.get("live_view", {}).get("values", {})
+    return {k: int(v) for k, v in diag.items() if k.startswith(("refused", "instructions"))}
+
+
+async def _session(view: LiveViewNode, planner: PlannerNode) -> None:
+    client = await FoxgloveClient.connect(f"ws://127.0.0.1:{view.fox.port}")
+    topics = {f"/skypilot/{c.topic}" for c in CHANNELS}
+    assert await client.wait_for(lambda: {c["topic"] for c in client.channels.values()} >= topics)
+    assert all(c["encoding"] == "json" for c in client.channels.values())
+    await client.subscribe_all()
+    assert await client.wait_for(lambda: set(client.latest) >= topics, 30.0), \
+        f"no message on {sorted(topics - set(client.latest))}"
+    grid_msg = client.latest["/skypilot/view/coverage_grid"]
+    assert grid_msg["column_count"] == 10 and len(grid_msg["data"]) > 0
+    assert client.latest["/skypilot/view/vehicle_pose"]["pose"]["position"]["x"] == pytest.approx(1.0)
+    assert len(client.latest["/skypilot/view/scan"]["ranges"]) == 16
+    assert client.latest["/skypilot/view/metrics"]["cells_covered"] >= 1
+
+    # an instruction published by the client reaches the planner and changes the spec
+    await client.advertise(1, "instruction")
+    await client.wait_for(lambda: False, 0.5)  # the advertisement is taken before the data
+    await client.publish(1, json.dumps({"data": NO_FLY}).encode())
+    assert await client.wait_for(lambda: [9, 9] in _avoided(client.latest["/skypilot/view/mission_spec"]), 20.0)
+    assert planner.session.spec is not None and (9, 9) in planner.session.spec.avoid_cells()
+
+    # malformed, oversized, unknown channel, flood: refused, counted, the view keeps serving
+    await client.publish(1, b"{not json")
+    await client.publish(1, b"x" * 100_000)
+    await client.advertise(2, "cmd_vel")
+    await client.publish(2, b'{"data": "fly"}')
+    await client.ws.send("{this is no control message")  # a malformed text frame (the SDK refuses it)
+    for _ in range(40):
+        await client.publish(1, json.dumps({"data": NO_FLY}).encode())
+    assert await client.wait_for(lambda: all(_view_counters(view).get(k, 0) >= n for k, n in (
+        ("refused_malformed", 1), ("refused_oversized", 1), ("refused_channel", 2), ("refused_rate", 30))), 20.0), \
+        _view_counters(view)
+    assert _view_counters(view)["instructions"] <= 5  # the burst of 4 and the first: never the flood
+    before = client.counts["/skypilot/view/metrics"]
+    assert await client.wait_for(lambda: client.counts["/skypilot/view/metrics"] > before + 2, 10.0)
+    await client.close()
+
+
+def _avoided(spec_msg: dict) -> list[list[int]]:
+    return [c for d in (spec_msg.get("spec") or {}).get("directives", []) if d["kind"] == "avoid" for c in d["cells"]]
+
+
+def test_foxglove_client_sees_every_channel_and_its_instruction_changes_the_spec(view_graph):
+    planner, view, _grid = view_graph
+    asyncio.run(_session(view, planner))
+    snap = _state(view)
+    assert "(9, 9)" in snap["spec"]["words"] or "9, 9" in snap["spec"]["json"]
+
+
+def test_console_instruction_is_checked_and_published(view_graph):
+    planner, view, _grid = view_graph
+    url = f"http://127.0.0.1:{view.console.port}/api/instruction"
+
+    def post(body: bytes) -> tuple[int, dict]:
+        req = urllib.request.Request(url, data=body, headers={"Content-Type": "application/json"})
+        try:
+            with urllib.request.urlopen(req, timeout=5) as r:
+                return r.status, json.load(r)
+        except urllib.error.HTTPError as exc:
+            return exc.code, json.load(exc)
+
+    assert post(json.dumps({"text": "\x07 beep"}).encode())[0] == 400  # a control character: the topic's check
+    status, answer = post(json.dumps({"text": NO_FLY}).encode())
+    assert status == 200 and answer["published"] == NO_FLY
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline and not (planner.session.spec and (9, 9) in planner.session.spec.avoid_cells()):
+        time.sleep(0.05)
+    assert (9, 9) in planner.session.spec.avoid_cells()
+    codes = [post(json.dumps({"text": NO_FLY}).encode())[0] for _ in range(20)]
+    assert codes.count(429) >= 14  # rate-limited like the topic: a burst of 4, then 1 a second
+
+
+def test_network_bind_without_a_token_refuses_to_start(tmp_path):
+    """host 0.0.0.0 with allow_remote but no token: the node says why in one line and exits 2."""
+    exe = "install/skypilot_view/lib/skypilot_view/live_view"
+    proc = subprocess.run([exe, "--ros-args", "-p", "host:=0.0.0.0", "-p", "allow_remote:=true"],
+                          capture_output=True, text=True, timeout=60, env={**__import__("os").environ,
+                                                                           "SKYPILOT_VIEW_TOKEN": ""})
+    assert proc.returncode == 2
+    assert "token" in proc.stderr and "Traceback" not in proc.stderr
