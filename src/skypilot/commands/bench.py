@@ -61,6 +61,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     llm_arguments(m)
     m.set_defaults(func=_llm)
     _register_scale(sub)
+    from skypilot.bench.fleet_cli import register as register_fleet  # noqa: PLC0415
+
+    register_fleet(sub)
 
 
 MAX_EPISODES = 100_000
