@@ -6,6 +6,7 @@ the operator can open the console (and Foxglove) while the mission flies.
 
 from __future__ import annotations
 
+import os
 import threading
 
 from rclpy.parameter import Parameter
@@ -14,7 +15,10 @@ from skypilot_view.live_view_node import LiveViewNode
 
 
 class DemoView:
-    def __init__(self, namespace: str, port: int = 8766, foxglove_port: int = 8765) -> None:
+    def __init__(self, namespace: str) -> None:
+        # the ports: the node's defaults, or SKYPILOT_VIEW_PORT / SKYPILOT_FOXGLOVE_PORT (0 = any free one)
+        port = int(os.environ.get("SKYPILOT_VIEW_PORT", "8766"))
+        foxglove_port = int(os.environ.get("SKYPILOT_FOXGLOVE_PORT", "8765"))
         self.node = LiveViewNode(namespace=namespace, parameter_overrides=[
             Parameter("port", value=port), Parameter("foxglove_port", value=foxglove_port)])
         print(f"live view: console {self.node.console_url}  Foxglove {self.node.foxglove_url} "
