@@ -155,3 +155,19 @@ def test_mission_png_draws_the_flown_track_and_the_focus_sweeps(tmp_path, sample
     # and the control: nowhere near the sweep is the picture magenta
     away = img.getpixel(picture.to_pixel(1.0, 5 * r + 1.0))
     assert not _near(away, SWEEP_COLOUR)
+
+
+def test_foxglove_layout_opens_every_channel_and_publishes_instructions():
+    layout = json.loads((Path(__file__).resolve().parents[1] / "config" / "foxglove" / "skypilot_live.json").read_text())
+
+    def panels(node):
+        return [node] if isinstance(node, str) else [*panels(node["first"]), *panels(node["second"])]
+
+    shown = panels(layout["layout"])
+    assert sorted(shown) == sorted(layout["configById"])  # every panel configured is laid out, and back
+    text = json.dumps(layout["configById"])
+    from skypilot.view.foxglove_json import CHANNELS, INSTRUCTION_TOPIC
+
+    missing = [c.topic for c in CHANNELS if f"/skypilot/{c.topic}" not in text]
+    assert missing == [], f"the layout shows no panel for {missing}"
+    assert layout["configById"]["Publish!instruction"]["topicName"] == INSTRUCTION_TOPIC
