@@ -47,7 +47,9 @@ def run(args: argparse.Namespace) -> int:
     (out / "results.json").write_text(json.dumps(doc, indent=1) + "\n")
     table = table_md(doc)
     (out / "table.md").write_text(table)
-    (out / "command.txt").write_text("skypilot bench " + " ".join(shlex.quote(a) for a in sys.argv[2:]) + "\n")
+    argv = ["--out", args.out, "--drones", args.drones, "--table1-episodes", str(args.table1_episodes), "--sizes", args.sizes,
+            "--episodes", str(args.episodes), "--seed", str(args.seed)]
+    (out / "command.txt").write_text("skypilot bench fleet " + " ".join(shlex.quote(a) for a in argv) + "\n")
     print(table, end="")
     print(f"wrote {out / 'results.json'}, {out / 'table.md'} in {time.perf_counter() - t0:.0f} s")
     return 0

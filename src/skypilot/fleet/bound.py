@@ -97,7 +97,7 @@ def _min_time(ok: Callable[[float], bool], hint: float) -> float:
 
 def _dead_end_moves(task: FleetTask) -> int:
     """Fewest moves of the whole fleet: new core cells + twice the tree edges to cells to cover,
-    less the N deepest such cells (where walks may end). Trees holding a drone count as core."""
+    less the N deepest such cells (where walks may end). Trees with a drone inside count as core."""
     fly, need = task.fly, task.need
     H, W = fly.shape
     pl = peel(fly)
@@ -110,7 +110,7 @@ def _dead_end_moves(task: FleetTask) -> int:
         root[v] = root[p]
         depth[v] = depth[p] + 1
     starts = {d.start[1] * W + d.start[0] for d in task.drones}
-    start_roots = {int(root[s]) for s in starts}
+    start_roots = {int(root[s]) for s in starts if not pl.alive[s]}  # a drone inside a tree (below its attachment cell)
     steiner = np.zeros(H * W, dtype=bool)  # tree cells on the way to a cell to cover
     for v in pl.order:  # children before parents
         if flat_need[v] or steiner[v]:

@@ -31,6 +31,7 @@ from skypilot.fleet.drone import Drone
 from skypilot.fleet.partition import grow_regions, part_mask
 from skypilot.fleet.strips import best_order, strip_owner
 from skypilot.fleet.task import FleetTask
+from skypilot.fleet.tour_split import tour_owner
 from skypilot.fleet.walk import DroneWalk, WalkEffort, plan_walk
 from skypilot.grid import Cell, GridMap
 from skypilot.mission import MissionSpec
@@ -121,11 +122,12 @@ class FleetPlanner:
         return self.plan_task(task, t0)
 
     def first_splits(self, task: FleetTask) -> list[np.ndarray]:
-        """The candidate first splits: balanced region growing, then vertical and horizontal
-        bands with the best assignment of bands to drones."""
+        """The candidate first splits: balanced region growing, vertical and horizontal bands
+        with the best assignment of bands to drones, and one covering walk cut into pieces."""
         owners = [grow_regions(task)]
         if len(task.drones) > 1:
             owners += [strip_owner(task, v, best_order(task, v)) for v in (True, False)]
+            owners.append(tour_owner(task, self.balance_effort))
         return owners
 
     def plan_task(self, task: FleetTask, t0: float | None = None) -> FleetPlan:
@@ -166,11 +168,13 @@ class FleetPlanner:
 
     def _final(self, task: FleetTask, split: Split) -> list[DroneWalk]:
         """The published walks at the final effort, shortest first: each later drone's part
-        loses the cells the walks already fixed fly over (they are covered on the way), so
+        loses the cells the walks already fixed fly over (covered on the way; focus cells,
+        which a fly-over does not sweep, excepted), so
         borders are not flown twice; a walk is kept only if it is not longer than before.
         Every cell to cover stays on some fixed walk, since fixed walks never change."""
         order = sorted(range(len(split.walks)), key=lambda i: (split.walks[i].seconds, i))
         flown = np.zeros(task.need.shape, dtype=bool)
+        sweep = _focus_mask(task)  # a focus cell flown over is not swept: it stays in its part
         out: list[DroneWalk | None] = [None] * len(split.walks)
         for i in order:
             w = split.walks[i]
@@ -178,8 +182,17 @@ class FleetPlanner:
             f = plan_walk(task, i, part, self.final_effort)
             out[i] = f if f.valid and f.seconds <= w.seconds else w
             for x, y in out[i].cells:  # type: ignore[union-attr]
-                flown[y, x] = True
+                flown[y, x] = not sweep[y, x]
         return [w for w in out if w is not None]
+
+
+def _focus_mask(task: FleetTask) -> np.ndarray:
+    """Cells the spec asks to sweep densely (focus factor above 1)."""
+    m = np.zeros(task.need.shape, dtype=bool)
+    if task.spec is not None:
+        for x, y in task.need_cells():
+            m[y, x] = task.spec.focus_factor_at((x, y)) > 1
+    return m
 
 
 def _mask_of(task: FleetTask, cells: frozenset[Cell]) -> np.ndarray:

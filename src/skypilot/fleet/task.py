@@ -33,6 +33,7 @@ class FleetTask:
     no_fly: frozenset[Cell]
     fly: np.ndarray  # H x W bool: free and not no-fly
     need: np.ndarray  # H x W bool: cells to cover
+    want: np.ndarray  # H x W bool: the mission's required flyable cells, covered or not (drones' cells included)
     _dist: dict[Cell, np.ndarray] = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -48,7 +49,7 @@ class FleetTask:
                 raise FleetError(f"drone {d.name}: start {d.start} is inside the no-fly zone")
         fly = grid.flyable(blocked)
         want = fly.copy() if spec is None else _mask(grid, spec.required_cells(grid.free_cells())) & fly
-        task = cls(grid, coverage, spec, list(drones), blocked, fly, want & ~(coverage.visits > 0))
+        task = cls(grid, coverage, spec, list(drones), blocked, fly, want & ~(coverage.visits > 0), want)
         reach = np.zeros_like(fly)
         for d in drones:
             reach |= task.distances(d.start) >= 0

@@ -1,7 +1,7 @@
 """One drone's walk over its part, planned by the project's own planners at a fixed effort.
 
-The part is handed to the planner as coverage: every cell to cover that is not in the part is
-marked visited, so ``grounded`` (no spec) or ``mission`` (a spec: its stages, focus sweeps,
+The part is handed to the planner as coverage: every required cell that is not in the part
+(the other drones' cells too) is marked visited, so ``grounded`` (no spec) or ``mission`` (a spec: its stages, focus sweeps,
 rapid and skip prices hold on every walk) plans the shortest walk it finds over exactly the
 part, from the drone's cell, on the shared no-fly set. The walk may cross other parts (that is
 allowed; the schedule keeps drones apart). A fresh planner per call: no warm start carries
@@ -64,7 +64,9 @@ def plan_walk(task: FleetTask, i: int, part: np.ndarray, effort: WalkEffort, kee
     it must not fly through this time (a re-route around other drones), on top of the no-fly set."""
     drone = task.drones[i]
     visits = task.coverage.visits.copy()
-    visits[task.need & ~part] = np.maximum(visits[task.need & ~part], 1)
+    others = task.want & ~part  # other parts and the other drones' cells: not this walk's to cover
+    others[drone.start[1], drone.start[0]] = False  # its own cell as it is (a focus cell there is swept first)
+    visits[others] = np.maximum(visits[others], 1)
     cov = CoverageState(visits)
     if not part.any():
         return _walk(task, drone, [], None)
