@@ -15,8 +15,19 @@ from skypilot import cli
 from skypilot.bench.fleet import FleetBenchConfig, fleet_starts, run_fleet_bench, table_md
 from skypilot.bench.table1 import episode_map
 from skypilot.coverage import CoverageState, reachable_coverage_rate, validate_plan
-from skypilot.fleet import (Drone, DroneWalk, FleetError, FleetPlanner, FleetTask, deconflict, find_conflicts,
-                            fleet_compliance, makespan_bound, replan_without, strip_baseline)
+from skypilot.fleet import (
+    Drone,
+    DroneWalk,
+    FleetError,
+    FleetPlanner,
+    FleetTask,
+    deconflict,
+    find_conflicts,
+    fleet_compliance,
+    makespan_bound,
+    replan_without,
+    strip_baseline,
+)
 from skypilot.grid import GridMap
 from skypilot.instruction import parse_instruction
 

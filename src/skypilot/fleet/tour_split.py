@@ -31,7 +31,7 @@ def tour_owner(task: FleetTask, effort: WalkEffort) -> np.ndarray:
     walk = plan_walk(task, 0, task.need, effort)
     order = _first_visits(task, walk.cells)
     if n == 1 or not order:
-        return _fill(task, {c: 0 for c in order})
+        return _fill(task, dict.fromkeys(order, 0))
     perms = itertools.permutations(range(n)) if n <= MAX_PERMUTE else [tuple(range(n))]
     best: tuple[float, list[int], tuple[int, ...]] | None = None
     for perm in perms:
