@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -28,10 +29,12 @@ from skypilot.fleet import (
     replan_without,
     strip_baseline,
 )
-from skypilot.grid import GridMap
+from skypilot.fleet.mission import fly_fleet_mission, single_drone_time
+from skypilot.grid import GridMap, load_map
 from skypilot.instruction import parse_instruction
 
 STEP = 0.4  # s: a 2 m cell at 5 m/s
+SAMPLE = Path(__file__).resolve().parents[1] / "config" / "maps" / "sample_field.yaml"
 
 
 def _fleet(n: int, family: str = "blocks", density: str = "medium", episode: int = 0) -> tuple[GridMap, list[Drone]]:
@@ -212,3 +215,31 @@ def test_bench_fleet_tiny_run_writes_its_table(tmp_path, capsys):
     assert saved["summary"] and (tmp_path / "f" / "command.txt").read_text().startswith("skypilot bench fleet")
     assert cli.main(["bench", "fleet", "--out", str(tmp_path / "g"), "--drones", "7"]) == 2
     assert "--drones" in capsys.readouterr().err
+
+
+def _sample_fleet(n: int):
+    grid = load_map(SAMPLE)
+    return grid, [Drone(f"uav{i + 1}", (i, 0)) for i in range(n)]
+
+
+def test_three_drones_fly_the_sample_field_in_about_a_third_of_the_time():
+    grid, drones = _sample_fleet(3)
+    mission = fly_fleet_mission(grid, drones)
+    assert mission.reachable_cr == 1.0 and mission.collisions == 0
+    assert mission.conflicts_left == 0
+    ratio = mission.mission_s / single_drone_time(grid, drones[0])
+    assert 0.3 < ratio < 0.4  # 0.348 at this effort: 12.1 s against 34.8 s
+
+
+def test_a_drone_cut_off_mid_mission_the_others_cover_its_cells():
+    grid, drones = _sample_fleet(3)
+    whole = fly_fleet_mission(grid, drones)
+    cut = 0.5 * whole.plans[0].schedule.seconds[1]
+    mission = fly_fleet_mission(grid, drones, losses={"uav2": cut})
+    assert mission.lost == ["uav2"] and len(mission.plans) == 2
+    assert mission.reachable_cr == 1.0 and mission.collisions == 0 and mission.conflicts_left == 0
+    planned = set(whole.plans[0].walks[1].cells)
+    flown_by_lost = set(mission.flown["uav2"])
+    left_over = planned - flown_by_lost
+    assert left_over and left_over <= set(mission.flown["uav1"]) | set(mission.flown["uav3"])
+    assert mission.mission_s > whole.mission_s

@@ -13,11 +13,12 @@ from skypilot.fleet.compliance import fleet_compliance, merged_trajectory
 from skypilot.fleet.deconflict import Deconfliction, deconflict
 from skypilot.fleet.drone import Drone, FleetError
 from skypilot.fleet.loss import replan_without
+from skypilot.fleet.mission import FleetMission, fly_fleet_mission, single_drone_time
 from skypilot.fleet.planner import FleetPlan, FleetPlanner
 from skypilot.fleet.schedule import Conflict, find_conflicts
 from skypilot.fleet.task import FleetTask
 from skypilot.fleet.walk import DroneWalk, WalkEffort
 
 __all__ = ["Conflict", "Deconfliction", "Drone", "DroneWalk", "FleetError", "FleetPlan", "FleetPlanner", "FleetTask",
-           "MakespanBound", "WalkEffort", "deconflict", "find_conflicts", "fleet_compliance", "makespan_bound",
-           "merged_trajectory", "replan_without", "strip_baseline"]
+           "FleetMission", "MakespanBound", "WalkEffort", "deconflict", "find_conflicts", "fleet_compliance", "fly_fleet_mission", "makespan_bound",
+           "merged_trajectory", "replan_without", "single_drone_time", "strip_baseline"]
