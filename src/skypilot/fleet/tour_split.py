@@ -90,7 +90,7 @@ def _fill(task: FleetTask, owned: dict[Cell, int]) -> np.ndarray:
     for (x, y), i in owned.items():
         owner[y, x] = i
         q.append((x, y))
-    H, W = int(owner.shape[0]), int(owner.shape[1])
+    H, W = task.fly.shape
     while q:
         x, y = q.popleft()
         for nx, ny in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
