@@ -462,8 +462,9 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             return Outcome(True, "already in OFFBOARD")
         start_at = hold_ned or self._pos_ned
         yaw = self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0
-        if not self.offboard.streaming:
-            self.offboard.start(start_at, yaw)
+        # a stream already running (warming up while PX4 was not ready to arm) restarts its
+        # setpoint here: where the vehicle is now, never where the estimate said it was then
+        self.offboard.start(start_at, yaw)
         wait = self.config.offboard_warmup_s - self.offboard.streaming_for_s
         if wait > 0:
             time.sleep(wait)  # PX4 wants proof of life before it accepts OFFBOARD
@@ -494,8 +495,13 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         def go_on() -> bool:
             return self._stops == since and self.link.connected
 
+        if self.config.link_mode == "offboard" and not self.offboard.streaming and self._pos_ned is not None:
+            # warm the stream up while waiting, so OFFBOARD and the arm follow the moment PX4
+            # allows them (the setpoint is reset to the vehicle before the switch)
+            self.offboard.start(self._pos_ned, self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0)
         not_ready = self.readiness.wait(deadline, go_on, lambda: self._statustext)
         if not go_on():
+            self.offboard.stop()
             return Outcome(False, f"arm refused: {not_ready or 'stopped'}")
         # not ready by the deadline: one arm all the same, for PX4's own reasons in its refusal
         if self.config.link_mode == "offboard":
