@@ -48,7 +48,7 @@ from .params import SAFETY_PARAMS, check_safety_params, read_param
 from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .readiness import ArmReadiness
 from .safety import BreachMonitor, Cell
-from .watchdog import ProgressWatchdog
+from .watchdog import ProgressWatchdog, Stall
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
@@ -606,11 +606,11 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 and self._armed and self.link.connected):
             self.watchdog.reset()
             return
-        reason = self.watchdog.update(now, self._active_target(), self.position_enu(),
-                                      self._landed_state, self.heights(), self.flight_altitude())
-        if reason is not None:
+        stall = self.watchdog.update(now, self._active_target(), self.position_enu(),
+                                     self._landed_state, self.heights(), self.flight_altitude())
+        if stall is not None:
             self.watchdog.reset()
-            self._on_stall(reason)
+            self._on_stall(stall)
 
     def _active_target(self) -> tuple[float, float, float] | None:
         """Where the vehicle should be going now (ENU): the setpoint's target in offboard,
@@ -627,13 +627,12 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         x, y = self._plan[seq - 1]  # item 0 is DO_CHANGE_SPEED; the targets follow
         return x, y, self.flight_altitude()
 
-    def _on_stall(self, reason: str) -> None:
+    def _on_stall(self, stall: Stall) -> None:
         """The watchdog fired: an ERROR (``stalled``) until the next start; hold, then the
         configured policy. A vehicle on the ground is landed whatever the policy: neither a
         hold nor a replan lifts it safely, and landing lets PX4 disarm it."""
-        action = self.config.progress.action
-        if "on the ground" in reason or "height below" in reason:
-            action = "land"
+        reason = stall.message
+        action = "land" if stall.grounded else self.config.progress.action
         log.error("flight stalled: %s; holding, then %s", reason, action)
         self._stalled = reason
         self._preempt("a stalled flight")

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from ..validation import ValidationError, check_number
 
 STALL_ACTIONS = ("hold", "replan", "rtl", "land")
+NO_PROGRESS, ON_GROUND, TOO_LOW = "no_progress", "on_ground", "too_low"
 MAV_LANDED_STATE_ON_GROUND, MAV_LANDED_STATE_IN_AIR = 1, 2
 
 Point = tuple[float, float, float]
@@ -46,6 +47,17 @@ class WatchdogConfig:
                                   f"got {self.action!r}")
 
 
+@dataclass(frozen=True)
+class Stall:
+    kind: str      # NO_PROGRESS, ON_GROUND or TOO_LOW
+    message: str
+
+    @property
+    def grounded(self) -> bool:
+        """The vehicle is on (or at) the ground: only a land helps."""
+        return self.kind in (ON_GROUND, TOO_LOW)
+
+
 class ProgressWatchdog:
     def __init__(self, config: WatchdogConfig, arrived_m: float, low_m: float) -> None:
         self.config = config
@@ -64,7 +76,7 @@ class ProgressWatchdog:
         self._low_since: float | None = None
 
     def update(self, now: float, target: Point | None, position: Point | None,
-               landed_state: int, heights: dict[str, float], flight_height: float) -> str | None:
+               landed_state: int, heights: dict[str, float], flight_height: float) -> Stall | None:
         """Why the flight is stalled now, or None. ``heights``: source name -> metres above
         home or ground as the vehicle reports them (NaN entries ignored)."""
         if landed_state == MAV_LANDED_STATE_IN_AIR:
@@ -88,20 +100,20 @@ class ProgressWatchdog:
         assert self._since is not None
         if now - self._since > self.config.timeout_s:
             x, y, z = target
-            return (f"no progress toward ({x:.2f}, {y:.2f}, {z:.2f}) m for "
-                    f"{now - self._since:.1f} s ({dist:.2f} m away)")
+            return Stall(NO_PROGRESS, f"no progress toward ({x:.2f}, {y:.2f}, {z:.2f}) m for "
+                                      f"{now - self._since:.1f} s ({dist:.2f} m away)")
         return None
 
-    def _ground(self, now: float, landed_state: int, heights: dict[str, float]) -> str | None:
+    def _ground(self, now: float, landed_state: int, heights: dict[str, float]) -> Stall | None:
         grounded = self._airborne and landed_state == MAV_LANDED_STATE_ON_GROUND
         self._ground_since = _since(self._ground_since, now, grounded)
         if self._ground_since is not None and now - self._ground_since >= self.config.landed_s:
-            return "the vehicle reports it is on the ground (landed state) while flying"
+            return Stall(ON_GROUND, "the vehicle reports it is on the ground (landed state) while flying")
         low = {k: v for k, v in heights.items() if v < self.low_m} if self._at_height else {}
         self._low_since = _since(self._low_since, now, bool(low))
         if self._low_since is not None and now - self._low_since >= self.config.landed_s:
             words = ", ".join(f"{k} {v:.2f} m" for k, v in sorted(low.items()))
-            return f"height below {self.low_m:.2f} m while flying ({words})"
+            return Stall(TOO_LOW, f"height below {self.low_m:.2f} m while flying ({words})")
         return None
 
 

@@ -1,0 +1,116 @@
+"""The pure parts of the bridge's flight behaviour: the progress watchdog, straight runs, the
+setpoint's walk and the altitude decision on a height source."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from skypilot.mavlink.height import HeightSource, decide_altitude, range_height
+from skypilot.mavlink.legs import passed, run_end
+from skypilot.mavlink.offboard import OffboardConfig, walk
+from skypilot.mavlink.watchdog import NO_PROGRESS, ON_GROUND, TOO_LOW, ProgressWatchdog, WatchdogConfig
+
+T = (7.0, 1.0, 0.8)
+IN_AIR, ON_GROUND_STATE = 2, 1
+
+
+def dog(**kw) -> ProgressWatchdog:
+    return ProgressWatchdog(WatchdogConfig(**{"timeout_s": 2.0, "landed_s": 0.5, **kw}), 0.35, 0.25)
+
+
+def test_no_progress_for_the_timeout_is_a_stall_and_progress_or_a_new_target_is_not():
+    w = dog()
+    h = {"estimate": 0.8}
+    assert w.update(0.0, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is None
+    assert w.update(1.9, T, (3.1, 1.0, 0.8), IN_AIR, h, 0.8) is None      # 0.1 m: not progress
+    stall = w.update(2.1, T, (3.1, 1.0, 0.8), IN_AIR, h, 0.8)
+    assert stall is not None and stall.kind == NO_PROGRESS and not stall.grounded
+    assert "no progress toward (7.00, 1.00, 0.80) m for 2.1 s (3.90 m away)" == stall.message
+    w = dog()
+    for i in range(40):  # 0.5 m/s toward the target: progress all the way
+        assert w.update(i * 0.1, T, (3.0 + 0.05 * i, 1.0, 0.8), IN_AIR, h, 0.8) is None
+    w = dog()
+    w.update(0.0, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8)
+    assert w.update(1.9, (3.0, 3.0, 0.8), (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is None  # new target
+    assert w.update(3.5, (3.0, 3.0, 0.8), (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is None
+    w = dog()  # at the target, waiting for the bridge to move on: not a stall
+    assert all(w.update(t, T, (6.8, 1.0, 0.8), IN_AIR, h, 0.8) is None for t in (0.0, 5.0, 10.0))
+
+
+def test_on_the_ground_while_flying_is_a_stall_only_after_being_in_the_air():
+    w = dog(timeout_s=100.0)
+    h = {"estimate": 0.0}
+    assert all(w.update(t, T, (1.0, 1.0, 0.0), ON_GROUND_STATE, h, 0.8) is None for t in (0.0, 1.0, 2.0))
+    w.update(2.1, T, (1.0, 1.0, 0.5), IN_AIR, {"estimate": 0.5}, 0.8)
+    assert w.update(2.2, T, (1.0, 1.0, 0.0), ON_GROUND_STATE, h, 0.8) is None
+    stall = w.update(2.8, T, (1.0, 1.0, 0.0), ON_GROUND_STATE, h, 0.8)
+    assert stall is not None and stall.kind == ON_GROUND and stall.grounded
+
+
+def test_a_height_below_the_floor_after_reaching_flight_height_is_a_stall_on_any_source():
+    w = dog(timeout_s=100.0)
+    # climbing from the ground: low, but not yet at flight height
+    assert w.update(0.0, T, (1.0, 1.0, 0.1), IN_AIR, {"estimate": 0.1, "range finder": 0.1}, 0.8) is None
+    assert w.update(1.0, T, (1.0, 1.0, 0.1), IN_AIR, {"estimate": 0.1, "range finder": 0.1}, 0.8) is None
+    assert w.update(2.0, T, (1.0, 1.0, 0.8), IN_AIR, {"estimate": 0.8, "range finder": 0.8}, 0.8) is None
+    # the estimate holds 0.8 m, the range finder says 0.1 m (the SIH incident)
+    low = {"estimate": 0.8, "range finder": 0.1, "nan": math.nan}
+    assert w.update(3.0, T, (2.0, 1.0, 0.8), IN_AIR, low, 0.8) is None
+    stall = w.update(3.6, T, (2.3, 1.0, 0.8), IN_AIR, low, 0.8)
+    assert stall is not None and stall.kind == TOO_LOW
+    assert stall.message == "height below 0.25 m while flying (range finder 0.10 m)"
+
+
+def test_straight_runs_end_at_a_turn_and_points_count_as_passed():
+    pts = [(3.0, 1.0), (5.0, 1.0), (5.0, 1.0), (7.0, 1.0), (7.0, 3.0), (5.0, 3.0)]
+    assert run_end((1.0, 1.0), pts, 0) == 3
+    assert run_end((7.0, 1.0), pts, 4) == 4
+    assert run_end((7.0, 3.0), pts, 5) == 5
+    assert run_end((1.0, 1.0), [(1.0, 3.0), (3.0, 3.0)], 0) == 0
+    start, end = (1.0, 1.0), (7.0, 1.0)
+    assert passed(start, end, (5.0, 1.0), (4.75, 1.2), 0.3, 1.0)      # within 0.3 m along
+    assert not passed(start, end, (5.0, 1.0), (4.5, 1.0), 0.3, 1.0)   # not yet
+    assert not passed(start, end, (5.0, 1.0), (6.0, 2.5), 0.3, 1.0)   # past, but off the row
+
+
+def test_the_walk_ramps_up_cruises_and_stops_on_the_target_with_its_velocity():
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5)
+    sp, speed, speeds = (0.0, 0.0, 0.0), 0.0, []
+    for _ in range(200):
+        sp, vel = walk(sp, (6.0, 0.0, 0.0), speed, cfg, 0.05)
+        speed = math.hypot(*vel)
+        speeds.append(speed)
+        if sp == (6.0, 0.0, 0.0):
+            break
+    assert sp == (6.0, 0.0, 0.0) and speeds[-1] == 0.0
+    assert speeds[0] == pytest.approx(0.2) and max(speeds) == pytest.approx(2.0)  # 4 m/s2 ramp
+    assert all(b - a <= 0.2 + 1e-9 for a, b in zip(speeds, speeds[1:]))
+    assert len(speeds) * 0.05 == pytest.approx(6.0 / 2.0 + 0.5, abs=0.15)  # one ramp's worth longer
+    sp, vel = walk((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0, cfg, 0.05)
+    assert vel == (0.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("ref, rng, policy, want, words", [
+    (2, 2, "refuse", 0.8, ""), (3, 0, "refuse", 0.8, ""), (None, None, "refuse", 0.8, ""),
+    (1, 1, "refuse", None, "refused: 0.80 m is below the safe 2.50 m"),
+    (2, 0, "refuse", None, "EKF2_RNG_CTRL 0"),
+    (0, 2, "raise", 2.5, "raised to 2.50 m"), (1, 1, "off", 0.8, ""),
+])
+def test_the_altitude_on_a_height_source(ref, rng, policy, want, words):
+    d = decide_altitude(0.8, HeightSource(ref, rng), 2.5, policy)
+    assert d.altitude_m == want and words in d.message
+    assert decide_altitude(2.6, HeightSource(1, 1), 2.5, "refuse").altitude_m == 2.6
+
+
+class _Range:
+    def __init__(self, cm: int, orientation: int = 25) -> None:
+        self.current_distance, self.min_distance, self.max_distance = cm, 10, 4000
+        self.orientation = orientation
+
+
+def test_a_downward_range_finder_is_a_height_and_others_are_not():
+    assert range_height(_Range(85)) == 0.85
+    assert math.isnan(range_height(_Range(85, orientation=0)))
+    assert math.isnan(range_height(_Range(4000)))  # at its maximum: out of range
