@@ -69,7 +69,7 @@ def bench_maps(cfg: FleetBenchConfig) -> list[tuple[str, str, GridMap, Cell]]:
 
 def _record(plan: FleetPlan) -> dict[str, Any]:
     s = plan.summary()
-    return {k: s[k] for k in ("makespan_s", "makespan_moves", "bound_s", "over_bound", "plan_s", "valid", "uncovered",
+    return {k: s[k] for k in ("makespan_s", "makespan_moves", "bound_s", "over_bound", "plan_s", "plan_cpu_s", "valid", "uncovered",
                               "conflicts_found", "conflicts_resolved", "conflicts_left", "hold_s", "moves")}
 
 
@@ -92,7 +92,7 @@ def run_fleet_bench(cfg: FleetBenchConfig, log: Callable[[str], None] = lambda s
             rows.append(rec)
             f, b = rec["fleet"], rec["baseline"]
             log(f"{key} N={n}: {f['makespan_moves']} moves (bound {rec['bound_moves']:.0f}, baseline {b['makespan_moves']}), "
-                f"{f['plan_s']:.2f} s, conflicts {f['conflicts_found']}/{f['conflicts_left']} left")
+                f"{f['plan_s']:.2f} s ({f['plan_cpu_s']:.2f} s CPU), conflicts {f['conflicts_found']}/{f['conflicts_left']} left")
     return {
         "config": asdict(cfg), "planner": _planner_doc(planner), "rows": rows, "summary": summarise(rows),
         "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load_avg_before": load_before,
@@ -116,6 +116,7 @@ def summarise(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
         f = [r["fleet"] for r in rs]
         b = [r["baseline"] for r in rs]
         times = sorted(x["plan_s"] for x in f)
+        cpu = sorted(x["plan_cpu_s"] for x in f)
         out.append({
             "group": group, "n": n, "maps": len(rs),
             "over_bound_mean": statistics.fmean(x["over_bound"] for x in f),
@@ -126,6 +127,7 @@ def summarise(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
             "not_above_baseline": sum(1 for x, y in zip(f, b) if x["makespan_s"] <= y["makespan_s"] + 1e-9),
             "valid": sum(1 for x in f if x["valid"]), "baseline_valid": sum(1 for x in b if x["valid"]),
             "plan_s_p50": times[len(times) // 2], "plan_s_max": times[-1],
+            "plan_cpu_s_p50": cpu[len(cpu) // 2], "plan_cpu_s_max": cpu[-1],
             "conflicts_found": sum(x["conflicts_found"] for x in f), "conflicts_resolved": sum(x["conflicts_resolved"] for x in f),
             "conflicts_left": sum(x["conflicts_left"] for x in f), "hold_s": sum(x["hold_s"] for x in f),
         })
@@ -140,15 +142,16 @@ def table_md(doc: dict[str, Any]) -> str:
         f"Load average before / after: {' '.join(f'{v:.1f}' for v in m['load_avg_before'])} / "
         f"{' '.join(f'{v:.1f}' for v in m['load_avg_after'])} on {m['cpus']} CPUs.",
         "Makespan over the lower bound (mean), fleet planner and baseline (N equal strips); maps where the fleet's "
-        "makespan is below the baseline's; valid plans; plan time p50 / max (s); conflicts found / resolved / left.",
+        "makespan is below the baseline's; valid plans; plan time p50 / max (s), wall clock and this process's CPU "
+        "(a shared machine stretches the wall clock, not the CPU time: the walks run on one thread); conflicts found / resolved / left.",
         "",
-        "| maps | N | n | fleet over bound | baseline over bound | fleet moves | baseline moves | below baseline | valid | plan s p50 / max | conflicts |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| maps | N | n | fleet over bound | baseline over bound | fleet moves | baseline moves | below baseline | valid | plan s p50 / max | plan CPU s p50 / max | conflicts |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for s in doc["summary"]:
         lines.append(
             f"| {s['group']} | {s['n']} | {s['maps']} | {100 * s['over_bound_mean']:+.1f} % | {100 * s['baseline_over_bound_mean']:+.1f} % | "
             f"{s['makespan_moves_mean']:.1f} | {s['baseline_makespan_moves_mean']:.1f} | {s['below_baseline']} / {s['maps']} | "
-            f"{s['valid']} / {s['maps']} | {s['plan_s_p50']:.2f} / {s['plan_s_max']:.2f} | "
+            f"{s['valid']} / {s['maps']} | {s['plan_s_p50']:.2f} / {s['plan_s_max']:.2f} | {s['plan_cpu_s_p50']:.2f} / {s['plan_cpu_s_max']:.2f} | "
             f"{s['conflicts_found']} / {s['conflicts_resolved']} / {s['conflicts_left']} |")
     return "\n".join(lines) + "\n"

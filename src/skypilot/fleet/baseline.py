@@ -16,11 +16,12 @@ from skypilot.fleet.task import FleetTask
 
 def strip_baseline(task: FleetTask, planner: FleetPlanner | None = None) -> FleetPlan:
     planner = planner or FleetPlanner()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     vertical = task.grid.width >= task.grid.height
     owner = strip_owner(task, vertical, coordinate_order(task, vertical))
     split = plan_split(task, owner, planner.final_effort)
     res = task.grid.resolution
     step = min(res / d.speed_m_s for d in task.drones)
     sched = deconflict(split.walks, res, planner.dwell_steps * step, planner.margin * step)
-    return FleetPlan(task, owner, split.walks, sched, makespan_bound(task), time.perf_counter() - t0)
+    bound = makespan_bound(task)
+    return FleetPlan(task, owner, split.walks, sched, bound, time.perf_counter() - t0, time.process_time() - c0)

@@ -29,7 +29,7 @@ from skypilot.fleet.bound import MakespanBound, makespan_bound
 from skypilot.fleet.deconflict import Deconfliction, deconflict
 from skypilot.fleet.drone import Drone
 from skypilot.fleet.partition import grow_regions, part_mask
-from skypilot.fleet.strips import best_order, strip_owner
+from skypilot.fleet.strips import best_order, coordinate_order, strip_owner
 from skypilot.fleet.task import FleetTask
 from skypilot.fleet.tour_split import tour_owner
 from skypilot.fleet.walk import DroneWalk, WalkEffort, plan_walk
@@ -47,6 +47,7 @@ class FleetPlan:
     schedule: Deconfliction
     bound: MakespanBound
     plan_s: float
+    plan_cpu_s: float = 0.0  # this process's CPU time for the plan (walks run on one thread): what a shared machine does not stretch
     steps_tried: int = 0
     steps_kept: int = 0
     extras: dict[str, Any] = field(default_factory=dict)
@@ -98,7 +99,7 @@ class FleetPlan:
             "moves": [w.moves for w in self.walks], "seconds": self.schedule.seconds, "valid": self.valid,
             "uncovered": len(self.uncovered()),
             "conflicts_found": len(self.schedule.found), "conflicts_resolved": self.schedule.resolved,
-            "conflicts_left": len(self.schedule.left), "hold_s": self.schedule.hold_s, "plan_s": self.plan_s,
+            "conflicts_left": len(self.schedule.left), "hold_s": self.schedule.hold_s, "plan_s": self.plan_s, "plan_cpu_s": self.plan_cpu_s,
             "balance_steps": self.steps_tried, "balance_kept": self.steps_kept, "over_endurance": self.over_endurance(),
         }
 
@@ -117,22 +118,26 @@ class FleetPlanner:
 
     def plan(self, grid: GridMap, coverage: CoverageState | None, drones: list[Drone], spec: MissionSpec | None = None,
              no_fly: frozenset[Cell] = frozenset()) -> FleetPlan:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         task = FleetTask.build(grid, coverage, spec, drones, no_fly)
-        return self.plan_task(task, t0)
+        return self.plan_task(task, t0, c0)
 
     def first_splits(self, task: FleetTask) -> list[np.ndarray]:
         """The candidate first splits: balanced region growing, vertical and horizontal bands
-        with the best assignment of bands to drones, and one covering walk cut into pieces."""
+        with the best assignment of bands to drones, one covering walk cut into pieces, and the
+        baseline's strips (drones by their start's coordinate)."""
         owners = [grow_regions(task)]
         if len(task.drones) > 1:
             owners += [strip_owner(task, v, best_order(task, v)) for v in (True, False)]
             owners.append(tour_owner(task, self.balance_effort))
+            vertical = task.grid.width >= task.grid.height  # the baseline's own split, so balancing starts no worse
+            owners.append(strip_owner(task, vertical, coordinate_order(task, vertical)))
         return owners
 
-    def plan_task(self, task: FleetTask, t0: float | None = None) -> FleetPlan:
+    def plan_task(self, task: FleetTask, t0: float | None = None, c0: float | None = None) -> FleetPlan:
         """The plan set for ``task``: the best first split by its walks' makespan, balanced."""
         t0 = time.perf_counter() if t0 is None else t0
+        c0 = time.process_time() if c0 is None else c0
         splits = [plan_split(task, owner, self.balance_effort) for owner in self.first_splits(task)]
         first = min(splits, key=lambda s: s.makespan_s)  # the first of equals: region growing before bands
         split = balance(task, first, self.balance_effort, self.rounds)
@@ -142,7 +147,8 @@ class FleetPlanner:
         sched = deconflict(walks, res, self.dwell_steps * step, self.margin * step)
         if sched.left:
             walks, sched = self._reroute(task, split, walks, sched, step)
-        return FleetPlan(task, split.owner, walks, sched, makespan_bound(task), time.perf_counter() - t0,
+        bound = makespan_bound(task)
+        return FleetPlan(task, split.owner, walks, sched, bound, time.perf_counter() - t0, time.process_time() - c0,
                          split.steps_tried, split.steps_kept)
 
     def _reroute(self, task: FleetTask, split: Split, walks: list[DroneWalk], sched: Deconfliction,
