@@ -29,9 +29,11 @@ from skypilot.fleet import (
     replan_without,
     strip_baseline,
 )
+from skypilot.fleet.coordinator import FleetCoordinator
 from skypilot.fleet.mission import fly_fleet_mission, single_drone_time
 from skypilot.grid import GridMap, load_map
 from skypilot.instruction import parse_instruction
+from skypilot.planners.grounded import GroundedPlanner
 
 STEP = 0.4  # s: a 2 m cell at 5 m/s
 SAMPLE = Path(__file__).resolve().parents[1] / "config" / "maps" / "sample_field.yaml"
@@ -243,3 +245,43 @@ def test_a_drone_cut_off_mid_mission_the_others_cover_its_cells():
     left_over = planned - flown_by_lost
     assert left_over and left_over <= set(mission.flown["uav1"]) | set(mission.flown["uav3"])
     assert mission.mission_s > whole.mission_s
+
+
+def test_coordinator_views_split_the_work_and_share_what_was_covered():
+    grid, drones = _fleet(2)
+    coord = FleetCoordinator(grid, drones)
+    plan = coord.resplit()
+    a, b = (set(plan.part(i)) for i in range(2))
+    va, vb = coord.view("uav1"), coord.view("uav2")
+    assert all(va[y, x] == 0 for x, y in a) and all(va[y, x] > 0 for x, y in b)
+    assert all(vb[y, x] == 0 for x, y in b)
+    # uav2 flies over a cell of uav1's part: it is covered in uav1's view at once
+    def walk_of_uav1() -> list:
+        return GroundedPlanner().plan(grid, CoverageState(coord.view("uav1").astype(np.int32)), drones[0].start).cells
+
+    before = walk_of_uav1()
+    c = before[-1]  # the last cell uav1 would cover
+    flown = np.zeros(grid.obstacles.shape, dtype=np.int64)
+    flown[c[1], c[0]] = 1
+    assert coord.report("uav2", visits=flown) is False
+    assert coord.view("uav1")[c[1], c[0]] > 0
+    after = walk_of_uav1()
+    assert set(after) >= a - {c} and len(after) < len(before)  # the walk no longer flies out to c
+
+
+def test_coordinator_found_obstacle_and_lost_drone_resplit():
+    grid, drones = _fleet(3)
+    coord = FleetCoordinator(grid, drones)
+    coord.resplit()
+    free = [c for c in grid.free_cells() if c not in {d.start for d in drones}]
+    rock = free[len(free) // 2]
+    found = np.zeros(grid.obstacles.shape, dtype=bool)
+    found[rock[1], rock[0]] = True
+    assert coord.report("uav1", obstacles=found) is True
+    plan = coord.resplit()
+    assert all(rock not in w.cells for w in plan.walks) and plan.valid
+    plan = coord.lose("uav3")
+    assert plan.names == ["uav1", "uav2"] and plan.valid
+    assert coord.view("uav3").min() >= 0 and (coord.view("uav3")[~coord.field().obstacles] > 0).all()
+    with pytest.raises(FleetError, match="'uav7' is not in the fleet"):
+        coord.report("uav7", cell=(0, 0))

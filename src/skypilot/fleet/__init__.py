@@ -10,6 +10,7 @@ times; the plan set carries its deconflicted schedule, the lower bound and its v
 from skypilot.fleet.baseline import strip_baseline
 from skypilot.fleet.bound import MakespanBound, makespan_bound
 from skypilot.fleet.compliance import fleet_compliance, merged_trajectory
+from skypilot.fleet.coordinator import FleetCoordinator
 from skypilot.fleet.deconflict import Deconfliction, deconflict
 from skypilot.fleet.drone import Drone, FleetError
 from skypilot.fleet.loss import replan_without
@@ -19,6 +20,6 @@ from skypilot.fleet.schedule import Conflict, find_conflicts
 from skypilot.fleet.task import FleetTask
 from skypilot.fleet.walk import DroneWalk, WalkEffort
 
-__all__ = ["Conflict", "Deconfliction", "Drone", "DroneWalk", "FleetError", "FleetPlan", "FleetPlanner", "FleetTask",
+__all__ = ["Conflict", "Deconfliction", "Drone", "DroneWalk", "FleetCoordinator", "FleetError", "FleetPlan", "FleetPlanner", "FleetTask",
            "FleetMission", "MakespanBound", "WalkEffort", "deconflict", "find_conflicts", "fleet_compliance", "fly_fleet_mission", "makespan_bound",
            "merged_trajectory", "replan_without", "single_drone_time", "strip_baseline"]
