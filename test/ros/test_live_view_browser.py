@@ -146,3 +146,35 @@ def test_console_shows_the_mission_live_and_takes_an_instruction(demo, browser):
     raw = img.tobytes()
     greens = sum(1 for i in range(0, len(raw), 3) if all(abs(raw[i + k] - COVERED[k]) < 8 for k in range(3)))
     assert greens > 2000, f"the screenshot shows {greens} covered-cell pixels"
+
+
+def test_page_reconnects_after_a_link_drop_and_says_when_its_data_is_stale(browser):
+    """The console server alone (skypilot.view.console): stopped, the page says offline; back on
+    the same port, it reconnects by itself; a pose that stopped coming is called stale."""
+    from skypilot.view.console import ConsoleServer
+    from skypilot.view.guard import CommandGate
+    from skypilot.view.state import Field, ViewState
+
+    state = ViewState()
+    state.set_field(Field(4, 4, 2.0, (0.0, 0.0), [False] * 16, [1] + [0] * 15))
+    state.set_pose(1.0, 1.0, 0.0)
+    static = REPO / "skypilot_view" / "skypilot_view" / "static"
+
+    def serve(port: int) -> ConsoleServer:
+        return ConsoleServer("127.0.0.1", port, static, state, CommandGate(), dict, dict).start()
+
+    server = serve(0)
+    port = server.port
+    badge = lambda: browser.find_element("id", "link").text  # noqa: E731
+    browser.get(f"http://127.0.0.1:{port}/")
+    _wait(lambda: badge() == "live", 20, "the badge live")
+    server.stop()
+    _wait(lambda: badge().startswith("offline"), 20, "the badge offline")
+    server = serve(port)
+    try:
+        # back, and the pose set above is older than 2 s by now: the data is stale
+        _wait(lambda: badge().startswith("stale: no vehicle pose"), 20, "the badge stale after the reconnect")
+        state.set_pose(3.0, 3.0, 0.0)
+        _wait(lambda: badge() == "live", 20, "the badge live with a fresh pose")
+    finally:
+        server.stop()

@@ -61,9 +61,11 @@ class ConsoleServer:
 
 class _ConsoleHandler(BaseHTTPRequestHandler):
     server_console: ConsoleServer
-    protocol_version = "HTTP/1.1"
+    # HTTP/1.0: one request a connection, so a stopped server (or a dropped link) is seen by the
+    # page's next poll, not hidden behind a kept-alive connection to a handler thread
+    protocol_version = "HTTP/1.0"
 
-    def log_message(self, format: str, *args: Any) -> None:  # noqa: A002 - the stdlib's name
+    def log_message(self, format: str, *args: Any) -> None:
         pass  # the node reports on /diagnostics; a log line per poll would drown its log
 
     def _send(self, status: int, body: bytes, ctype: str = "application/json") -> None:
