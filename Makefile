@@ -19,10 +19,17 @@ TEST_WORKERS ?= 3
 # Debian chromium + chromium-driver for the console page's browser test (best effort: the test
 # skips without them; docs/live_view.md)
 BROWSER_STAMP := .venv/.browser-stamp
+# ROS 2 launch and launch_ros from the vendored jazzy sources (not on the registry; apt's on a
+# full ROS install); composition_interfaces is built with the workspace (docs/launch.md)
+LAUNCH_STAMP := .venv/.launch-stamp
 
 .PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean px4-sitl test-px4 reader-base reader-model
 
-setup: $(WS_STAMP) $(NATIVE_LIB) $(READER_BASE) $(BROWSER_STAMP)
+setup: $(WS_STAMP) $(NATIVE_LIB) $(READER_BASE) $(BROWSER_STAMP) $(LAUNCH_STAMP)
+
+$(LAUNCH_STAMP): scripts/setup_launch.sh requirements/launch.txt $(VENV_STAMP)
+	scripts/setup_launch.sh
+	touch $@
 
 $(BROWSER_STAMP): scripts/setup_browser.sh $(VENV_STAMP)
 	scripts/setup_browser.sh

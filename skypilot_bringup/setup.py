@@ -27,6 +27,7 @@ setup(
             'coverage_search = skypilot_bringup.coverage_client:main',
             'bag_play = skypilot_bringup.bag_tools:play_main',
             'bag_record = skypilot_bringup.bag_tools:record_main',
+            'skypilot_launch = skypilot_bringup.launch_runner:main',
         ],
     },
 )

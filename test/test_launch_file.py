@@ -38,3 +38,14 @@ def test_every_launch_configuration_is_declared():
     declared = {c.args[0].value for c in _calls(tree, "DeclareLaunchArgument") if isinstance(c.args[0], ast.Constant)}
     used = {c.args[0].value for c in _calls(tree, "LaunchConfiguration") if isinstance(c.args[0], ast.Constant)}
     assert "executive" in declared and used - declared == set()
+
+
+def test_argument_defaults_that_become_double_parameters_parse_as_numbers():
+    """launch_ros reads a substituted parameter value as YAML: "nan" is a string there (a
+    double parameter refuses it and the bridge would not start), ".nan" a float."""
+    import yaml  # noqa: PLC0415
+
+    tree = ast.parse(LAUNCH.read_text())
+    defaults = {c.args[0].value: _kw(c, "default_value") for c in _calls(tree, "DeclareLaunchArgument")}
+    for name in ("origin_lat", "origin_lon"):
+        assert isinstance(yaml.safe_load(defaults[name]), float), (name, defaults[name])

@@ -3,8 +3,13 @@
     ros2 launch skypilot_bringup skypilot.launch.py map_yaml:=/path/field.yaml \
         url:=serial:/dev/ttyTHS1:921600 origin_lat:=47.3977 origin_lon:=8.5456
 
+Where ROS comes from PyPI wheels (no ``ros2`` CLI), ``skypilot_launch`` does what ``ros2 launch``
+does: ``install/skypilot_bringup/lib/skypilot_bringup/skypilot_launch map_yaml:=... sim:=true``.
+
 ``sim:=true`` adds radar_sim (ray-cast scans) and the PX4-like vehicle (`skypilot sim vehicle`),
-for a machine with neither radar nor autopilot. ``record:=true`` records the mission to
+for a machine with neither radar nor autopilot: the vehicle stands at the centre of cell
+``start`` (default 0,0) with the range finder as height reference, PX4 SITL's home is the
+field's geodetic origin, and the localizer starts there. ``record:=true`` records the mission to
 ``record_path`` (rosbag2, ``record_storage`` mcap or sqlite3): every topic on the graph, with
 the map and the nodes' parameter files in the bag's metadata, ready for `skypilot regress`.
 ``executive:=true`` (default) adds coverage_executive, the CoverageSearch action server
@@ -16,10 +21,13 @@ a second drone is a second launch with its own namespace, url and (sim) port, e.
     ros2 launch skypilot_bringup skypilot.launch.py namespace:=uav2 sim:=true sim_port:=14541 \
         url:=udpin:0.0.0.0:14541 map_yaml:=...
 
-Each node reads its YAML section (``coverage_mapper:`` ...) here and gets it as a dict, so
-the parameter files need no namespace in their keys. /initialpose is remapped into the
-namespace when it is not the default one (rviz: set the pose tool's topic to /uav2/initialpose).
-Needs launch_ros (a full ROS 2 install).
+Each node reads its section (``coverage_mapper:`` ...) of its parameter file (the package's,
+or ``planner_params:=``, ``localizer_params:=``, ``radar_sim_params:=``, ``bridge_params:=``)
+and gets it as a dict, so the files need no namespace in their keys. A node that refuses its
+parameters exits with its own one-line error; any process of the graph that exits ends the
+launch (one graph, one unit: the bridge lands the vehicle when it is shut down in the air).
+/initialpose is remapped into the namespace when it is not the default one (rviz: set the pose
+tool's topic to /uav2/initialpose). Docs: docs/launch.md.
 """
 
 import os
@@ -27,10 +35,13 @@ import os
 import yaml
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, ExecuteProcess, OpaqueFunction
-from launch.conditions import IfCondition
+from launch.actions import DeclareLaunchArgument, ExecuteProcess, OpaqueFunction, RegisterEventHandler, Shutdown
+from launch.event_handlers import OnProcessExit
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
+from skypilot.grid import load_map
+from skypilot.mavlink.frames import FieldFrame
+from skypilot.sim.vehicle import PX4_SITL_HOME
 
 
 def _share(package, *parts):
@@ -38,64 +49,120 @@ def _share(package, *parts):
 
 
 def _section(path, node):
-    """The node's ``ros__parameters`` from a package YAML (keys without namespace)."""
+    """The node's ``ros__parameters`` from a parameter YAML (keys without namespace)."""
     with open(path) as f:
         return yaml.safe_load(f)[node]["ros__parameters"]
 
 
-def _initialpose_remap(context):
+def _flag(context, name):
+    return LaunchConfiguration(name).perform(context).strip().lower() in ("true", "1", "yes")
+
+
+def _given(context, name):
+    """{name: value} when the launch argument is set, else {} (the parameter file's value)."""
+    value = LaunchConfiguration(name).perform(context)
+    return {name: value} if value else {}
+
+
+def _initialpose_remap(ns):
     """Remap /initialpose into the drone's namespace unless it is the default drone."""
-    ns = context.perform_substitution(LaunchConfiguration("namespace")).strip("/")
-    return [] if ns in ("", "skypilot") else [("/initialpose", f"/{ns}/initialpose")]
+    return [] if ns.strip("/") in ("", "skypilot") else [("/initialpose", f"/{ns.strip('/')}/initialpose")]
+
+
+def _sim_placement(map_yaml, start):
+    """The simulated vehicle's home ("LAT,LON,ALT"), its ENU x and y, and the field's geodetic
+    origin (lat, lon): the vehicle at the centre of cell ``start``, PX4 SITL's home as the origin
+    (as mission_demo places them)."""
+    grid = load_map(map_yaml)
+    cx, cy = (int(v) for v in start.split(","))
+    x, y = grid.cell_center((cx, cy))
+    lat, lon = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin).enu_to_geo(x, y)
+    return f"{lat:.9f},{lon:.9f},{PX4_SITL_HOME.alt_m}", x, y, (PX4_SITL_HOME.lat_deg, PX4_SITL_HOME.lon_deg)
+
+
+def _graph(context):
+    ns = LaunchConfiguration("namespace").perform(context)
+    map_yaml = LaunchConfiguration("map_yaml").perform(context)
+    sim, origin = _flag(context, "sim"), (LaunchConfiguration("origin_lat"), LaunchConfiguration("origin_lon"))
+    params = {key: LaunchConfiguration(key).perform(context)
+              for key in ("planner_params", "localizer_params", "radar_sim_params", "bridge_params")}
+    localizer = {}
+    actions = []
+    if sim:
+        home, x, y, origin = _sim_placement(map_yaml, LaunchConfiguration("start").perform(context))
+        localizer = {"initial_x": x, "initial_y": y, "prior_topic": "vehicle_pose"}
+        actions += [
+            Node(package="skypilot_localization", executable="radar_sim", name="radar_sim", namespace=ns,
+                 parameters=[_section(params["radar_sim_params"], "radar_sim"), {"map_yaml": map_yaml}],
+                 output="screen"),
+            ExecuteProcess(name="sim_vehicle", output="screen", cmd=[
+                "skypilot", "sim", "vehicle", "--url", ["udpout:127.0.0.1:", LaunchConfiguration("sim_port")],
+                "--home", home, "--range-height", "--startup", LaunchConfiguration("sim_startup")])]
+    actions += [
+        Node(package="skypilot_planner", executable="coverage_mapper", name="coverage_mapper", namespace=ns,
+             parameters=[_section(params["planner_params"], "coverage_mapper"), {"map_yaml": map_yaml}],
+             output="screen"),
+        Node(package="skypilot_planner", executable="planner", name="planner", namespace=ns,
+             parameters=[_section(params["planner_params"], "planner")], output="screen"),
+        Node(package="skypilot_localization", executable="radar_localizer", name="radar_localizer", namespace=ns,
+             parameters=[_section(params["localizer_params"], "radar_localizer"), localizer],
+             remappings=_initialpose_remap(ns), output="screen"),
+        Node(package="skypilot_bridge", executable="mavlink_bridge", name="mavlink_bridge", namespace=ns,
+             parameters=[_section(params["bridge_params"], "mavlink_bridge"),
+                         {"url": LaunchConfiguration("url"), "origin_lat": origin[0], "origin_lon": origin[1],
+                          **_given(context, "link_mode")}],
+             output="screen")]
+    if _flag(context, "executive"):
+        actions.append(Node(package="skypilot_bringup", executable="coverage_executive", name="coverage_executive",
+                            namespace=ns, output="screen"))
+    if _flag(context, "record"):
+        actions.append(Node(
+            package="skypilot_bringup", executable="bag_record", name="bag_record", output="screen",
+            arguments=[LaunchConfiguration("record_path"), "--all", "--storage", LaunchConfiguration("record_storage"),
+                       "--map-yaml", map_yaml, "--params", params["planner_params"], params["localizer_params"],
+                       params["bridge_params"]]))
+    return actions
+
+
+def _end_launch(event, context):
+    """Any process of the graph that exits ends the launch; its own error is on its stderr."""
+    return [Shutdown(reason=f"{event.action.name} exited with code {event.returncode}")]
 
 
 def generate_launch_description():
-    map_yaml = LaunchConfiguration("map_yaml")
-    sim = LaunchConfiguration("sim")
-    ns = LaunchConfiguration("namespace")
-    planner_params = _share("skypilot_planner", "config", "planner.yaml")
-    localizer_params = _share("skypilot_localization", "config", "radar_localizer.yaml")
-    radar_sim_params = _share("skypilot_localization", "config", "radar_sim.yaml")
-    bridge_params = _share("skypilot_bridge", "config", "mavlink_bridge.yaml")
     return LaunchDescription([
         DeclareLaunchArgument("map_yaml", description="map_server YAML of the field"),
         DeclareLaunchArgument("namespace", default_value="skypilot",
                               description="ROS namespace of this drone's graph (/NAMESPACE/...)"),
         DeclareLaunchArgument("sim_port", default_value="14540",
                               description="sim:=true: the UDP port the simulated vehicle sends to"),
+        DeclareLaunchArgument("sim_startup", default_value="30",
+                              description="sim:=true: seconds the simulated PX4 refuses to arm after boot"),
+        DeclareLaunchArgument("start", default_value="0,0",
+                              description="sim:=true: the cell X,Y the simulated vehicle stands in"),
         DeclareLaunchArgument("url", default_value="udpin:0.0.0.0:14540",
                               description="MAVLink URL of the autopilot (serial:DEV:BAUD or udpin:HOST:PORT)"),
-        DeclareLaunchArgument("origin_lat", default_value="nan", description="field origin latitude (deg)"),
-        DeclareLaunchArgument("origin_lon", default_value="nan", description="field origin longitude (deg)"),
+        DeclareLaunchArgument("link_mode", default_value="",
+                              description="mavlink_bridge link_mode (mission | offboard); empty = the bridge_params file's"),
+        DeclareLaunchArgument("origin_lat", default_value=".nan",
+                              description="field origin latitude (deg); .nan = PX4's home (sim: PX4 SITL's)"),
+        DeclareLaunchArgument("origin_lon", default_value=".nan", description="field origin longitude (deg)"),
         DeclareLaunchArgument("sim", default_value="false", description="add radar_sim and the simulated vehicle"),
         DeclareLaunchArgument("record", default_value="false", description="record the mission to a rosbag2 bag"),
         DeclareLaunchArgument("executive", default_value="true",
                               description="add coverage_executive (the coverage_search action server)"),
         DeclareLaunchArgument("record_path", default_value="mission_bag", description="bag folder to create"),
         DeclareLaunchArgument("record_storage", default_value="mcap", description="mcap or sqlite3"),
-        Node(package="skypilot_planner", executable="coverage_mapper", name="coverage_mapper", namespace=ns,
-             parameters=[_section(planner_params, "coverage_mapper"), {"map_yaml": map_yaml}], output="screen"),
-        Node(package="skypilot_planner", executable="planner", name="planner", namespace=ns,
-             parameters=[_section(planner_params, "planner")], output="screen"),
-        OpaqueFunction(function=lambda context: [Node(
-            package="skypilot_localization", executable="radar_localizer", name="radar_localizer", namespace=ns,
-            parameters=[_section(localizer_params, "radar_localizer")], remappings=_initialpose_remap(context),
-            output="screen")]),
-        Node(package="skypilot_bridge", executable="mavlink_bridge", name="mavlink_bridge", namespace=ns,
-             parameters=[_section(bridge_params, "mavlink_bridge"), {"url": LaunchConfiguration("url"),
-                                         "origin_lat": LaunchConfiguration("origin_lat"),
-                                         "origin_lon": LaunchConfiguration("origin_lon")}],
-             output="screen"),
-        Node(package="skypilot_bringup", executable="coverage_executive", name="coverage_executive", namespace=ns,
-             output="screen", condition=IfCondition(LaunchConfiguration("executive"))),
-        Node(package="skypilot_localization", executable="radar_sim", name="radar_sim", namespace=ns,
-             parameters=[_section(radar_sim_params, "radar_sim"), {"map_yaml": map_yaml}], output="screen",
-             condition=IfCondition(sim)),
-        ExecuteProcess(cmd=["skypilot", "sim", "vehicle", "--url",
-                            ["udpout:127.0.0.1:", LaunchConfiguration("sim_port")]],
-                       output="screen", condition=IfCondition(sim)),
-        Node(package="skypilot_bringup", executable="bag_record", name="bag_record", output="screen",
-             arguments=[LaunchConfiguration("record_path"), "--all", "--storage", LaunchConfiguration("record_storage"),
-                        "--map-yaml", map_yaml, "--params", planner_params, localizer_params, bridge_params],
-             condition=IfCondition(LaunchConfiguration("record"))),
+        DeclareLaunchArgument("planner_params", default_value=_share("skypilot_planner", "config", "planner.yaml"),
+                              description="parameter file of planner and coverage_mapper"),
+        DeclareLaunchArgument("localizer_params",
+                              default_value=_share("skypilot_localization", "config", "radar_localizer.yaml"),
+                              description="parameter file of radar_localizer"),
+        DeclareLaunchArgument("radar_sim_params",
+                              default_value=_share("skypilot_localization", "config", "radar_sim.yaml"),
+                              description="parameter file of radar_sim (sim:=true)"),
+        DeclareLaunchArgument("bridge_params", default_value=_share("skypilot_bridge", "config", "mavlink_bridge.yaml"),
+                              description="parameter file of mavlink_bridge"),
+        RegisterEventHandler(OnProcessExit(on_exit=_end_launch)),
+        OpaqueFunction(function=_graph),
     ])

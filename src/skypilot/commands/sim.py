@@ -106,6 +106,8 @@ def _vehicle(args: argparse.Namespace) -> int:
                       flush=True)
                 next_report += 5.0
             time.sleep(0.1)
+    except KeyboardInterrupt:  # Ctrl-C is how it is stopped (launch's SIGINT too): exit 0
+        pass
     finally:
         sim.stop()
     return 0

@@ -1,0 +1,20 @@
+"""`skypilot sim vehicle` stopped by Ctrl-C (SIGINT: a terminal, or launch stopping its graph)
+exits 0, as its docstring says; launch reports any other status as a process that died."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+
+
+def test_ctrl_c_stops_the_sim_vehicle_with_status_0():
+    cmd = [sys.executable, "-m", "skypilot.cli", "sim", "vehicle", "--url", "udpin:127.0.0.1:0", "--startup", "0"]
+    with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as p:
+        assert p.stdout is not None
+        first = p.stdout.readline()  # printed once the vehicle runs
+        assert first.startswith("sim vehicle 1/1 on udpin:127.0.0.1:0"), first + p.stderr.read()
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=30)
+    assert p.returncode == 0, err
+    assert "Traceback" not in err
