@@ -1,5 +1,6 @@
-"""One background thread that runs the planner node's replans, so a slow planner (an LLM
-generating for a second or more) does not hold up the node's callbacks.
+"""Background threads of the planner node: one runs its replans, so a slow planner (an LLM
+generating for a second or more) does not hold up the node's callbacks; one reads its
+instructions (:class:`ReadWorker`), so a slow or hanging instruction reader holds up nothing.
 
 Requests coalesce: while a plan is being computed, further requests leave one pending (the
 latest reason wins), because a plan computed from an older map or pose is superseded anyway.
@@ -9,6 +10,8 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable
+from concurrent.futures import CancelledError, Future
+from concurrent.futures import TimeoutError as FutureTimeout
 
 
 class PlanWorker:
@@ -67,3 +70,88 @@ class PlanWorker:
                 with self._wake:
                     self._busy = False
                     self._wake.notify_all()
+
+
+class ReadWorker:
+    """Reads instructions on its own daemon thread, in the order they came, so the callback
+    that receives one (and the executor's threads) never wait on a reader that may take seconds
+    (a model) or hang (a server that never answers). ``submit`` returns a Future of
+    ``read(text)``; a ``coalesce`` submission (the instruction topic) replaces a pending
+    ``coalesce`` one, whose Future is cancelled. ``stop`` cancels what is pending and calls
+    ``on_stop`` (e.g. the reader's cancel) without waiting for a read in progress: the thread is
+    a daemon, so a process shutting down is never held by it."""
+
+    def __init__(self, read: Callable[[str], object], on_stop: Callable[[], None] | None = None) -> None:
+        self._read = read
+        self._on_stop = on_stop
+        self._cv = threading.Condition()
+        self._queue: list[tuple[str, Future, bool]] = []
+        self._stopped = False
+        self.reads = 0  # instructions read (refused ones too)
+        self.superseded = 0  # topic instructions replaced before they were read
+        self._thread = threading.Thread(target=self._loop, name="instruction-reader", daemon=True)
+        self._thread.start()
+
+    def submit(self, text: str, coalesce: bool = False) -> Future:
+        fut: Future = Future()
+        with self._cv:
+            if self._stopped:
+                fut.cancel()
+                return fut
+            if coalesce:
+                for item in [q for q in self._queue if q[2]]:
+                    self._queue.remove(item)
+                    item[1].cancel()
+                    self.superseded += 1
+            self._queue.append((text, fut, coalesce))
+            self._cv.notify()
+        return fut
+
+    @property
+    def busy(self) -> bool:
+        with self._cv:
+            return bool(self._queue) or self._reading
+
+    _reading = False
+
+    def stop(self) -> None:
+        with self._cv:
+            self._stopped = True
+            for _, fut, _ in self._queue:
+                fut.cancel()
+            self._queue.clear()
+            self._cv.notify_all()
+        if self._on_stop is not None:
+            self._on_stop()
+
+    def _loop(self) -> None:
+        while True:
+            with self._cv:
+                self._cv.wait_for(lambda: self._stopped or bool(self._queue))
+                if self._stopped:
+                    return
+                text, fut, _ = self._queue.pop(0)
+                self._reading = True
+            try:
+                if fut.set_running_or_notify_cancel():
+                    try:
+                        fut.set_result(self._read(text))
+                    except BaseException as exc:  # noqa: BLE001 - the Future carries it to the caller
+                        fut.set_exception(exc)
+                    self.reads += 1
+            finally:
+                with self._cv:
+                    self._reading = False
+                    self._cv.notify_all()
+
+
+def wait_for(fut: Future, stopping: Callable[[], bool], poll_s: float = 0.05) -> object:
+    """``fut.result()``, but giving up (CancelledError) as soon as ``stopping()``: a service
+    callback waiting on a read must not hold the executor when the node shuts down."""
+    while True:
+        try:
+            return fut.result(timeout=poll_s)
+        except FutureTimeout:
+            if stopping():
+                fut.cancel()
+                raise CancelledError("the node is shutting down") from None

@@ -18,7 +18,9 @@ runs the same node under its own (skypilot_common.names).
 from __future__ import annotations
 
 import dataclasses
+import json
 import threading
+from concurrent.futures import CancelledError
 import time
 from typing import Any
 
@@ -30,7 +32,8 @@ from rclpy.node import Node
 from skypilot.llm.instruction_parser import PARSER_MODES, READER_PARAMETERS, reader_from_parameters
 from skypilot.planners import PLANNER_NAMES
 from skypilot.planners.mission import MissionPlanner
-from skypilot.session import PlanningSession, PlanResult, plan_waypoints
+from skypilot.instruction.echo import said_back
+from skypilot.session import PlanningSession, PlanResult, SessionError, parse_mission, plan_waypoints
 from skypilot.tracker import settled_cell
 from skypilot.validation import WEIGHT_RANGES, check_cell
 from skypilot_msgs.msg import CoverageMap, PathPlan
@@ -38,7 +41,7 @@ from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
 
 from skypilot_planner import conversions
-from skypilot_planner.plan_worker import PlanWorker
+from skypilot_planner.plan_worker import PlanWorker, ReadWorker, wait_for
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
@@ -64,7 +67,7 @@ _READER_HELP = {  # the instruction reader's parameters (defaults and checks: sk
     "llm_device": "transformers: empty = cuda when present, else cpu",
     "llm_cache_dir": "empty = no cache; a directory = identical instructions are answered from disk",
 }
-_READER_CHOICES = {"instruction_parser": PARSER_MODES, "llm_backend": ("openai", "transformers")}
+_READER_CHOICES = {"instruction_parser": PARSER_MODES, "llm_backend": ("local", "openai", "transformers")}
 # What a runtime set may change (the on-set callback checks them together, the next plan uses them).
 _PLAN_SHAPING = ("planner", "c1", "c2", "c3", "dr_budget", "search_nodes", "horizon", "llm_samples")
 
@@ -160,6 +163,10 @@ class PlannerNode(Node):
         self._lock = threading.RLock()  # the session: callbacks, the service and the worker share it
         self._planning = threading.Lock()  # one planner computation at a time (planners keep caches)
         self.worker = self._make_worker(v["background_planning"], v["planner"])
+        # A model reads off the callbacks (the rule parser, sub-millisecond, reads in them): inputs,
+        # /diagnostics and plain plan requests keep flowing while it reads, and shutdown never waits.
+        self._stopping = threading.Event()
+        self.reading = None if reader is None else ReadWorker(self._read, on_stop=self._cancel_read)
         self.rejected = params.RejectCounter()
         self._pending_instruction: str | None = None
         self._last_instruction_s = -1e9
@@ -223,9 +230,18 @@ class PlannerNode(Node):
                           lambda exc: self._rejected("plans", f"plan failed: {type(exc).__name__}: {exc}", ERROR))
 
     def destroy_node(self) -> None:
+        self._stopping.set()
+        if self.reading is not None:
+            self.reading.stop()  # never joined: a read in progress must not hold the shutdown
         if self.worker is not None:
-            self.worker.stop()
+            self.worker.stop(timeout_s=0.5)
         super().destroy_node()
+
+    def _cancel_read(self) -> None:
+        """Stop a local model's read between two tokens (a server's read is a daemon thread's)."""
+        cancel = getattr(getattr(self.session.instruction_reader, "local", None), "cancel", None)
+        if callable(cancel):
+            cancel()
 
     def _instruction_reader(self, values: dict):
         """The LLM instruction reader, or None (the rule parser). A bad mode or parameter stops
@@ -233,7 +249,7 @@ class PlannerNode(Node):
         directory) leaves the node on the rule parser, said loudly."""
         try:
             reader = reader_from_parameters(values)
-        except RuntimeError as exc:  # LLMError
+        except (RuntimeError, OSError) as exc:  # LLMError; ReaderModelError (the local model is missing)
             self.get_logger().error(f"instruction_parser {values['instruction_parser']} unavailable ({exc}); "
                                     "reading instructions with the rule parser")
             return None
@@ -264,11 +280,64 @@ class PlannerNode(Node):
         if text is None:
             return
         self._last_instruction_s = time.monotonic()
+        if self.reading is not None:
+            self._read_later(text, replan=True)
+            return
         try:
             if self.adopt_instruction(text) is None:
                 self.replan("new instruction")
         except Exception as exc:  # noqa: BLE001 - a node survives anything; counted and reported
             self._rejected("instructions", f"instruction failed: {type(exc).__name__}: {exc}")
+
+    # -- reading on the worker (a model reader) ---------------------------------------------
+    def _read(self, text: str) -> tuple[Any, Any]:
+        """The read itself, on the ReadWorker: the map snapshot is taken under the lock, the
+        model reads without it. Returns (spec, the grid it was read for)."""
+        with self._lock:
+            grid, hard, reader = self.session.grid, self.session.hard_no_fly, self.session.instruction_reader
+        if grid is None:
+            raise SessionError("no map yet: an instruction names places on the map")
+        return parse_mission(text, grid, hard, reader), grid
+
+    def _read_later(self, text: str, replan: bool) -> None:
+        fut = self.reading.submit(text, coalesce=True)
+        fut.add_done_callback(lambda f: self._adopt_read(text, f, replan))
+
+    def _adopt_read(self, text: str, fut: Any, replan: bool) -> None:
+        """A topic instruction's read is done (on the reader's thread): adopt it, replan."""
+        if fut.cancelled() or self._stopping.is_set():
+            return
+        try:
+            spec, grid = fut.result()
+            with self._lock:
+                refused = self._adopt_spec(text, spec, grid)
+            if refused is None and replan:
+                self.replan("new instruction")
+        except ValueError as exc:  # refused: the old instruction stays in force
+            self._rejected("instructions", f"instruction refused: {exc}")
+        except Exception as exc:  # noqa: BLE001 - a node survives anything; counted and reported
+            self._rejected("instructions", f"instruction failed: {type(exc).__name__}: {exc}")
+
+    def _adopt_spec(self, text: str, spec: Any, grid: Any) -> str | None:
+        """Adopt a spec read for ``grid`` (under the lock); a map that changed meanwhile must
+        still hold it. Returns why it was refused, or None."""
+        now = self.session.grid
+        try:
+            if now is not grid:
+                if now is None or (now.width, now.height) != (grid.width, grid.height):
+                    raise SessionError("the map changed size while the instruction was read; send it again")
+                spec.validate(now.obstacles)
+        except ValueError as exc:
+            self._rejected("instructions", f"instruction refused: {exc}")
+            return str(exc)
+        self.session.instruction, self.session.spec = text, spec
+        self.session.spec_json = _spec_json(spec)
+        self.spec_pub.publish(String(data=self.session.spec_json))
+        self.get_logger().info(f"instruction adopted: {text[:120]!r}; understood: {said_back(spec)[:300]}")
+        for note in spec.notes:
+            if note.startswith("readings differ"):
+                self.get_logger().warn(f"instruction {text[:80]!r}: {note[:600]}")
+        return None
 
     def _rejected(self, what: str, why: str, level=WARN) -> None:
         """Count a refused message, report it on /diagnostics, log it at most every 2 s."""
@@ -277,10 +346,11 @@ class PlannerNode(Node):
     def adopt_instruction(self, text: str) -> str | None:
         """Adopt the instruction; returns why it was refused, or None."""
         try:
-            spec_json = self.session.set_instruction(text)
+            self.session.set_instruction(text)
         except ValueError as exc:  # refused: the old instruction stays in force
             self._rejected("instructions", f"instruction refused: {exc}")
             return str(exc)
+        self.session.spec_json = spec_json = _spec_json(self.session.spec)
         self.spec_pub.publish(String(data=spec_json))
         self.get_logger().info(f"instruction adopted: {text[:120]!r}")
         return None
@@ -303,7 +373,10 @@ class PlannerNode(Node):
                 raise
             if self._initial_instruction:
                 text, self._initial_instruction = self._initial_instruction, ""
-                self.adopt_instruction(text)
+                if self.reading is not None:
+                    self._read_later(text, replan=False)
+                else:
+                    self.adopt_instruction(text)
             if msg.has_current_cell:
                 self.update_cell((msg.current_cell.x, msg.current_cell.y))
             blocked = [c for c in self.session.active if not grid.is_free(c)]
@@ -436,6 +509,12 @@ class PlannerNode(Node):
             return response
 
     def _answer(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
+        if request.instruction and self.reading is not None:  # read first, holding no lock (the reader takes it)
+            refused = self._read_now(request.instruction)
+            if refused is not None:
+                response.success, response.message = False, f"instruction refused: {refused}"
+                return response
+            request.instruction = ""  # adopted
         if self.worker is None:  # a fast planner: input callbacks plan under the lock, so do the same
             with self._lock:
                 return self._answer_unlocked(request, response)
@@ -452,6 +531,27 @@ class PlannerNode(Node):
         if msg is not None:
             response.plan = msg
         return response
+
+
+    def _read_now(self, text: str) -> str | None:
+        """A plan request's instruction: read on the ReadWorker (after any read before it), the
+        service waiting for it but not past a shutdown. Returns why it was refused, or None."""
+        try:
+            spec, grid = wait_for(self.reading.submit(text), self._stopping.is_set)
+        except CancelledError:
+            return "the planner is shutting down"
+        except ValueError as exc:
+            self._rejected("instructions", f"instruction refused: {exc}")
+            return str(exc)
+        with self._lock:
+            return self._adopt_spec(text, spec, grid)
+
+
+def _spec_json(spec: Any) -> str:
+    """The spec as JSON for mission_spec, with the one-line reading said back (``said``)."""
+    doc = spec.to_dict()
+    doc["said"] = said_back(spec)
+    return json.dumps(doc)
 
 
 def main(args=None) -> None:
