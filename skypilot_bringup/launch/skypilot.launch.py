@@ -115,6 +115,9 @@ def _graph(context):
     if _flag(context, "executive"):
         actions.append(Node(package="skypilot_bringup", executable="coverage_executive", name="coverage_executive",
                             namespace=ns, output="screen"))
+    if _flag(context, "view"):  # the live view: console page and Foxglove on localhost (docs/live_view.md)
+        actions.append(Node(package="skypilot_view", executable="live_view", name="live_view", namespace=ns,
+                            output="screen"))
     if _flag(context, "record"):
         actions.append(Node(
             package="skypilot_bringup", executable="bag_record", name="bag_record", output="screen",
@@ -151,6 +154,8 @@ def generate_launch_description():
         DeclareLaunchArgument("record", default_value="false", description="record the mission to a rosbag2 bag"),
         DeclareLaunchArgument("executive", default_value="true",
                               description="add coverage_executive (the coverage_search action server)"),
+        DeclareLaunchArgument("view", default_value="true",
+                              description="add live_view (console http://127.0.0.1:8766/, Foxglove ws://127.0.0.1:8765)"),
         DeclareLaunchArgument("record_path", default_value="mission_bag", description="bag folder to create"),
         DeclareLaunchArgument("record_storage", default_value="mcap", description="mcap or sqlite3"),
         DeclareLaunchArgument("planner_params", default_value=_share("skypilot_planner", "config", "planner.yaml"),
