@@ -17,7 +17,17 @@
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>skypilot_msgs</exec_depend>
   <exec_depend>skypilot_common</exec_depend>
-  <!-- foxglove-sdk (PyPI, pinned in requirements/core.txt): no rosdep key -->
+  <!-- foxglove-sdk from PyPI (pinned in requirements/core.txt), as rosdep's pip keys name it -->
+  <exec_depend>python3-foxglove-sdk-pip</exec_depend>
+  <!-- the skypilot core (src/skypilot, pip-installed from pyproject.toml) and what it needs -->
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-rosbags-pip</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

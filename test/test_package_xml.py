@@ -15,12 +15,14 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-PACKAGES = ["skypilot_common", "skypilot_localization", "skypilot_planner", "skypilot_bridge", "skypilot_bringup"]
+PACKAGES = ["skypilot_common", "skypilot_localization", "skypilot_planner", "skypilot_bridge", "skypilot_bringup",
+            "skypilot_view"]
 
 # Python distribution / module -> rosdep key (each checked in ros/rosdistro rosdep/python.yaml).
 ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml", "pyyaml": "python3-yaml",
                "tqdm": "python3-tqdm", "pytest": "python3-pytest", "hypothesis": "python3-hypothesis",
-               "rosbags": "python3-rosbags-pip", "pymavlink": "python3-pymavlink-pip"}
+               "rosbags": "python3-rosbags-pip", "pymavlink": "python3-pymavlink-pip",
+               "foxglove": "python3-foxglove-sdk-pip"}
 CORE = "skypilot"  # src/skypilot: pip-installed from pyproject.toml
 
 
