@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 VENV_STAMP := .venv/.skypilot-stamp
 WS_STAMP := install/.skypilot-stamp
-ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup skypilot_view
+ROS_PKGS := skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup skypilot_view skypilot_fleet
 WS_SOURCES := $(shell find $(ROS_PKGS) -type f -not -name '*.pyc' -not -path '*/__pycache__/*' 2>/dev/null)
 NATIVE_LIB := src/skypilot/native/lib/libskypilot_native.so
 NATIVE_SRC := $(wildcard src/skypilot/native/*.c src/skypilot/native/*.h)

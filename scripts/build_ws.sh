@@ -21,5 +21,5 @@ if [ "${ROS_DISTRO:-}" != "jazzy" ]; then
 fi
 colcon --log-base log build --symlink-install \
   --event-handlers console_direct- \
-  --base-paths skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup skypilot_view \
+  --base-paths skypilot_msgs skypilot_common skypilot_localization skypilot_planner skypilot_bridge skypilot_bringup skypilot_view skypilot_fleet \
   --cmake-args -DPython3_EXECUTABLE="$VIRTUAL_ENV/bin/python" -DBUILD_TESTING=OFF

@@ -1,0 +1,1 @@
+"""Several drones over one field: the fleet_coordinator node."""

@@ -1,0 +1,97 @@
+"""fleet_coordinator over two namespaced drones, real rclpy / Fast DDS: it merges what each drone
+reports, gives each drone's planner a coverage map with the other's part marked covered, so
+uav1's real planner node plans only its own part; a cell uav2 covers leaves uav1's map at once;
+uav2's link lost hands every remaining cell to uav1; every plan set is reported valid with no
+conflict left."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from rclpy.parameter import Parameter
+from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
+from skypilot_planner.conversions import cell_pose_msg, coverage_map_msg
+from std_msgs.msg import Header, String
+
+from skypilot.coverage import CoverageState
+from skypilot.grid import load_map
+
+pytestmark = pytest.mark.ros
+rclpy = pytest.importorskip("rclpy")
+coordinator_node = pytest.importorskip("skypilot_fleet.coordinator_node", reason="skypilot_fleet not built: make setup")
+
+STARTS = {"uav1": (0, 0), "uav2": (7, 8)}
+
+
+def _unvisited(msg: CoverageMap) -> set[tuple[int, int]]:
+    return {(i % msg.width, i // msg.width) for i, (v, o) in enumerate(zip(msg.visit_counts, msg.obstacles)) if not v and not o}
+
+
+def test_coordinator_splits_shares_and_hands_over(graph, sample_map):
+    from skypilot_planner.planner_node import PlannerNode  # noqa: PLC0415
+
+    grid = load_map(sample_map)
+    coord = graph.add(coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
+        Parameter("drones", value=["uav1", "uav2"])]))
+    planner = graph.add(PlannerNode(namespace="uav1", context=graph.context,
+                                    cli_args=["--ros-args", "-r", "coverage_map:=fleet_coverage_map"],
+                                    parameter_overrides=[Parameter("coverage_map_sources", value=["/fleet_coordinator"]),
+                                                         Parameter("pose_sources", value=["/fleet_test_probe"]),
+                                                         Parameter("operator_nodes", value=["/fleet_test_probe"]),
+                                                         Parameter("replan_on_cell_change", value=False)]))
+    probe = graph.node("fleet_test_probe")
+    views: dict[str, list[CoverageMap]] = {"uav1": [], "uav2": []}
+    plan_sets: list[dict] = []
+    plans: list[PathPlan] = []
+    for n in views:
+        probe.create_subscription(CoverageMap, f"/{n}/fleet_coverage_map", views[n].append, LATCHED)
+    probe.create_subscription(String, "/fleet/plan_set", lambda m: plan_sets.append(json.loads(m.data)), LATCHED)
+    probe.create_subscription(PathPlan, "/uav1/path_plan", plans.append, LATCHED)
+    maps = {n: probe.create_publisher(CoverageMap, f"/{n}/coverage_map", LATCHED) for n in STARTS}
+    state2 = probe.create_publisher(VehicleState, "/uav2/vehicle_state", RELIABLE)
+    pose1 = probe.create_publisher(PoseWithCovarianceStamped, "/uav1/pose", RELIABLE)
+    instruction1 = probe.create_publisher(String, "/uav1/instruction", RELIABLE)
+    header = Header(frame_id="map")
+
+    def report(name: str, visited: list[tuple[int, int]]) -> None:
+        maps[name].publish(coverage_map_msg(grid, CoverageState.from_trajectory(grid, visited), visited, header))
+
+    assert graph.wait_for(lambda: probe.count_subscribers("/uav1/coverage_map") > 0 and
+                          probe.count_subscribers("/uav2/coverage_map") > 0, 10)
+    for n, c in STARTS.items():
+        report(n, [c])
+    assert graph.wait_for(lambda: views["uav1"] and views["uav2"] and plan_sets, 20)
+    first = plan_sets[-1]
+    assert first["valid"] and first["conflicts_left"] == 0 and first["drones"] == ["uav1", "uav2"]
+    part1 = {tuple(c) for c in first["parts"]["uav1"]}
+    part2 = {tuple(c) for c in first["parts"]["uav2"]}
+    assert _unvisited(views["uav1"][-1]) == part1 and _unvisited(views["uav2"][-1]) == part2
+    assert part1 and part2 and not part1 & part2
+    assert part1 | part2 | set(STARTS.values()) == set(grid.free_cells())
+
+    # uav1's own planner node plans from its fleet map: its walk covers its part, not the field
+    graph.wait_for(lambda: planner.count_publishers("/uav1/fleet_coverage_map") > 0, 5)
+    graph.wait_for(lambda: planner.count_publishers("/uav1/pose") > 0 and planner.count_publishers("/uav1/instruction") > 0, 5)
+    pose1.publish(cell_pose_msg(grid, STARTS["uav1"]))
+    instruction1.publish(String(data="cover the whole field"))
+    assert graph.wait_for(lambda: bool(plans), 30), "uav1's planner published no plan"
+    walk = [(c.x, c.y) for c in plans[-1].cells]
+    assert set(walk) >= part1 and len(walk) < grid.free_count - 1
+
+    # uav2 flies over a cell of uav1's part: uav1's map has it covered at once
+    c = sorted(part1)[-1]
+    n_views = len(views["uav1"])
+    report("uav2", [STARTS["uav2"], c])
+    assert graph.wait_for(lambda: len(views["uav1"]) > n_views and c not in _unvisited(views["uav1"][-1]), 10)
+
+    # uav2's link is lost: every cell still to cover is uav1's now
+    n_sets = len(plan_sets)
+    state2.publish(VehicleState(link_lost=True))
+    assert graph.wait_for(lambda: len(plan_sets) > n_sets, 10)
+    last = plan_sets[-1]
+    assert last["drones"] == ["uav1"] and last["lost"] == ["uav2"] and last["valid"]
+    assert graph.wait_for(lambda: _unvisited(views["uav1"][-1]) == (part1 | part2) - {c}, 10)
+    del coord
