@@ -170,3 +170,44 @@ def test_network_bind_without_a_token_refuses_to_start(tmp_path):
                                                                            "SKYPILOT_VIEW_TOKEN": ""})
     assert proc.returncode == 2
     assert "token" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_commands_without_executive_or_bridge_say_so_in_one_line(view_graph):
+    """start goes to the coverage_search action, hold to the bridge's service: neither runs here,
+    and the answer says which is missing (the page shows it as the last command's result)."""
+    _planner, view, _grid = view_graph
+    answers = {}
+    for name in ("start", "hold", "cancel"):
+        req = urllib.request.Request(f"http://127.0.0.1:{view.console.port}/api/command",
+                                     data=json.dumps({"name": name}).encode(), headers={"Content-Type": "application/json"})
+        with urllib.request.urlopen(req, timeout=30) as r:
+            answers[name] = json.load(r)
+    assert answers["start"]["ok"] is False and "coverage_search" in answers["start"]["error"]
+    assert answers["hold"]["ok"] is False and "hold service is not available" in answers["hold"]["error"]
+    assert answers["cancel"]["ok"] is False and "no mission goal" in answers["cancel"]["error"]
+    assert _state(view)["last_result"]["command"] == "cancel"
+
+
+def test_the_mission_state_of_the_action_is_shown(view_graph):
+    """The action's feedback and status topics (whoever sent the goal) reach the snapshot."""
+    from action_msgs.msg import GoalStatus, GoalStatusArray
+    from rclpy.qos import qos_profile_action_status_default
+    from skypilot_msgs.action import CoverageSearch
+
+    _planner, view, _grid = view_graph
+    probe = rclpy.create_node("action_probe", namespace="skypilot", context=view.context)
+    try:
+        fb = probe.create_publisher(CoverageSearch.Impl.FeedbackMessage, "coverage_search/_action/feedback", 10)
+        st = probe.create_publisher(GoalStatusArray, "coverage_search/_action/status", qos_profile_action_status_default)
+        msg = CoverageSearch.Impl.FeedbackMessage()
+        msg.feedback.state, msg.feedback.cells_remaining, msg.feedback.coverage_rate = "COVERING", 12, 0.5
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and _state(view)["action"].get("goal_status") != "executing":
+            fb.publish(msg)
+            st.publish(GoalStatusArray(status_list=[GoalStatus(status=GoalStatus.STATUS_EXECUTING)]))
+            time.sleep(0.1)
+        action = _state(view)["action"]
+        assert action["state"] == "COVERING" and action["cells_remaining"] == 12
+        assert action["goal_status"] == "executing"
+    finally:
+        probe.destroy_node()
