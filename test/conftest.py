@@ -76,7 +76,7 @@ FILE_SECONDS = {
     "test/test_dr_budget.py": 17, "test/test_bridge_node.py": 15, "test/test_collect.py": 15,
     "test/ros/test_mission_e2e.py": 15, "test/test_llm_constrained_qwen.py": 14, "test/ros/test_mission_unmapped.py": 14,
     "test/test_planners.py": 13, "test/test_regress.py": 13, "test/test_mavlink_mission.py": 11,
-    "test/test_llm_tokenizer.py": 11,
+    "test/test_llm_tokenizer.py": 11, "test/ros/test_live_view_browser.py": 16, "test/ros/test_live_view.py": 15,
 }
 
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 from PIL import Image
+
 from skypilot.grid import load_map
 from skypilot.render import SWEEP_COLOUR, TRACK_COLOUR, plot_mission
 from skypilot.view.console import ConsoleServer

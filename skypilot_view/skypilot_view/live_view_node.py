@@ -34,20 +34,20 @@ from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import qos_profile_action_status_default
 from sensor_msgs.msg import LaserScan
-from skypilot.view import foxglove_json
-from skypilot.view.console import ConsoleServer
-from skypilot.view.guard import CommandGate, Counters, RateLimiter, Refused, check_bind, client_message
-from skypilot.view.state import Field, Plan, ViewState
-from skypilot_msgs.action import CoverageSearch
-from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
-from std_msgs.msg import String
-from std_srvs.srv import Trigger
-
 from skypilot_common import parameters as P
 from skypilot_common.diagnostics import OK, WARN, Health
 from skypilot_common.names import node_kwargs, status_prefix
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.runner import run_node
+from skypilot_msgs.action import CoverageSearch
+from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+
+from skypilot.view import foxglove_json
+from skypilot.view.console import ConsoleServer
+from skypilot.view.guard import CommandGate, Counters, RateLimiter, Refused, check_bind, client_message
+from skypilot.view.state import Field, Plan, ViewState
 
 STATIC_DIR = Path(__file__).resolve().parent / "static"
 TOKEN_ENV = "SKYPILOT_VIEW_TOKEN"

@@ -25,13 +25,14 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import LaserScan
-from skypilot.grid import load_map
-from skypilot.view.foxglove_json import CHANNELS
 from skypilot_common.qos import RELIABLE, SENSOR
 from skypilot_planner.conversions import cell_pose_msg
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_view.live_view_node import LiveViewNode
+
+from skypilot.grid import load_map
+from skypilot.view.foxglove_json import CHANNELS
 
 pytestmark = pytest.mark.ros
 
