@@ -298,6 +298,10 @@ class _RegionReader:
             ranges, k2 = self.numlist(k)
             if not ranges:
                 raise RegionError(f"which {a.rstrip('s')}? give a number (rows count from 0 at the south edge, columns from 0 at the west edge)")
+            if j > 0 and t(j - 1) == "between" and len(ranges) == 2 and all(lo == hi for lo, hi in ranges):
+                # "between rows 3 and 5" is the strip 3..5, not rows 3 and 5 (a hazard read as two lines
+                # would leave row 4 flyable)
+                ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
             make = R.rows if a.startswith("row") else R.columns
             return R.union([make(lo, hi, w, h) for lo, hi in ranges]), k2
         if a in ("centre", "center", "middle", "central"):
