@@ -212,3 +212,47 @@ def test_the_mission_state_of_the_action_is_shown(view_graph):
         assert action["goal_status"] == "executing"
     finally:
         probe.destroy_node()
+
+
+def test_on_the_network_a_foxglove_client_without_the_token_cannot_instruct():
+    """host 0.0.0.0, allow_remote, a token: a client on this machine's network address publishes
+    without the token (refused, counted, nothing on instruction), then with it (published)."""
+    from std_msgs.msg import String
+    from test_live_view_core import _own_address
+
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    view = LiveViewNode(context=context, parameter_overrides=[
+        Parameter("host", value="0.0.0.0"), Parameter("allow_remote", value=True), Parameter("token", value="t0k"),
+        Parameter("port", value=0), Parameter("foxglove_port", value=0)])
+    probe = rclpy.create_node("instruction_probe", namespace="skypilot", context=context)
+    got: list[str] = []
+    probe.create_subscription(String, "instruction", lambda m: got.append(m.data), RELIABLE)
+    executor = MultiThreadedExecutor(num_threads=2, context=context)
+    for node in (view, probe):
+        executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+
+    async def session() -> None:
+        client = await FoxgloveClient.connect(f"ws://{_own_address()}:{view.fox.port}")
+        await client.advertise(1, "instruction")
+        await client.wait_for(lambda: False, 0.5)
+        await client.publish(1, json.dumps({"data": NO_FLY}).encode())
+        await client.publish(1, json.dumps({"data": NO_FLY, "token": "guess"}).encode())
+        assert await client.wait_for(lambda: view.gate.counters.get("refused_token") == 2, 30.0)
+        await client.wait_for(lambda: False, 1.0)
+        assert got == []
+        await client.publish(1, json.dumps({"data": NO_FLY, "token": "t0k"}).encode())
+        assert await client.wait_for(lambda: got == [NO_FLY], 30.0)
+        await client.close()
+
+    try:
+        asyncio.run(session())
+    finally:
+        executor.shutdown(timeout_sec=5.0)
+        spinner.join(timeout=5.0)
+        for node in (view, probe):
+            node.destroy_node()
+        rclpy.shutdown(context=context)
+        context.destroy()
