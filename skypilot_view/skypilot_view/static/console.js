@@ -103,6 +103,7 @@ async function poll() {
     const r = await fetch("/api/state", { cache: "no-store", signal: abort.signal });
     if (!r.ok) throw new Error("HTTP " + r.status);
     const snap = await r.json();
+    if (!view.snap) legend(snap.palette);
     view.snap = snap; view.lastOk = Date.now(); view.failures = 0;
     drawField(snap); showText(snap); showLink(snap);
   } catch (e) {
@@ -136,7 +137,9 @@ $("instruction-form").addEventListener("submit", (ev) => {
 document.querySelectorAll("#commands button").forEach((b) =>
   b.addEventListener("click", () => post("/api/command", { name: b.dataset.cmd })));
 $("token").addEventListener("change", () => sessionStorage.setItem("skypilot-token", $("token").value));
-$("legend").innerHTML = [["free", "#eceff1"], ["covered", "#81c784"], ["no-fly", "#ef5350"], ["obstacle", "#37474f"],
-  ["detected", "#ff9800"], ["plan", "#1e78b4"], ["focus sweep", "#cc1ab3"], ["track", "#212121"]]
-  .map(([n, c]) => `<span><i style="background:${c}"></i>${n}</span>`).join("");
+function legend(palette) { // the cells' colours as the view sends them, then the lines drawn here
+  const cells = Object.entries(palette).map(([n, c]) => [n.replace("_", "-"), c]);
+  $("legend").innerHTML = [...cells, ["plan", "#1e78b4"], ["focus sweep", "#cc1ab3"], ["track", "#212121"]]
+    .map(([n, c]) => `<span><i style="background:${c}"></i>${n}</span>`).join("");
+}
 poll();
