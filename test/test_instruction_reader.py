@@ -117,7 +117,7 @@ def test_said_back_is_one_line_with_regions_and_cell_counts():
 def test_the_corpus_answers_parse_on_their_field_and_share_no_text_with_the_held_out_set(tmp_path):
     samples = generate(400, seed=3)
     assert samples == generate(400, seed=3)  # seeded
-    for text, answer, w, h in samples:
+    for _text, answer, w, h in samples:
         if answer != "none":
             spec_from_json(to_schema(answer), w, h)
     held = {c.text.lower() for c in load_cases()}

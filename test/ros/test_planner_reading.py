@@ -19,14 +19,15 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from rclpy.parameter import Parameter
-from skypilot.grid import load_map
-from skypilot.instruction import parse_instruction
+from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_msgs.srv import PlanPath
 from skypilot_planner.conversions import cell_pose_msg
 from skypilot_planner.plan_worker import ReadWorker
 from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import String
-from skypilot_common.qos import LATCHED, RELIABLE
+
+from skypilot.grid import load_map
+from skypilot.instruction import parse_instruction
 
 pytestmark = pytest.mark.ros
 

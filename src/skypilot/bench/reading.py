@@ -80,7 +80,7 @@ def score_case(case: Case, read: MissionSpec | None) -> dict[str, Any]:
         row = confusion.setdefault(k.value, {})
         row[g] = row.get(g, 0) + 1
     unsafe = 0 if read is None else sum(1 for c, k in want.items() if k is DirectiveKind.AVOID and got[c] is not k)
-    kinds = {}
+    kinds: dict[str, list[bool]] = {}
     for d in case.expect.directives:
         cells = case.expect.effective_cells(d)
         kinds.setdefault(d.kind.value, []).append(read is not None and all(got[c] is d.kind for c in cells))

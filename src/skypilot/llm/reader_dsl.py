@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from typing import Any
 
-import regex
+import regex  # type: ignore[import-untyped]  # the partial-match engine (no stubs)
 
 from skypilot.instruction.errors import InstructionError
 
