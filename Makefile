@@ -56,11 +56,12 @@ $(READER_BASE): $(VENV_STAMP) config/instructions/smollm2-135m-instruct.sha256 s
 reader-base: $(READER_BASE)
 
 # The reader's LoRA adapter (committed in models/instruction-reader/adapter): the corpus, then
-# skypilot train on this CPU (resumes after a kill; the measured time is in docs/instruction_reader.md).
+# skypilot train on this CPU (resumes after a kill; 46 min here on the shared 2 cores, one torch
+# thread: two spin-wait against the other jobs, 29 vs 57 tokens/s; docs/instruction_reader.md).
 READER_SAMPLES ?= 3000
 reader-model: setup
 	$(RUN) python -m skypilot.llm.reader_corpus --out out/reader/corpus.jsonl --samples $(READER_SAMPLES) --seed 0
-	nice -n 5 $(RUN) skypilot train --data out/reader/corpus.jsonl --model models/smollm2-135m-instruct \
+	OMP_NUM_THREADS=1 nice -n 5 $(RUN) skypilot train --data out/reader/corpus.jsonl --model models/smollm2-135m-instruct \
 		--config config/train/reader.yaml --lora --out models/instruction-reader --resume
 
 $(WS_STAMP): $(VENV_STAMP) $(WS_SOURCES) scripts/build_ws.sh
