@@ -72,7 +72,7 @@ def test_item4_nothing_listening_fails_at_once_with_one_line(tmp_path):
                                   "--model", "m", *FAST)
     lines = proc.stderr.strip().splitlines()
     assert proc.returncode == 2 and len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
-    assert "--backend openai: openai: cannot reach" in lines[0] and url in lines[0]
+    assert lines[0].startswith(f"skypilot collect: error: --backend openai: openai: {url}: cannot reach the server")
     assert not (tmp_path / "o" / SAMPLES).exists()
 
 

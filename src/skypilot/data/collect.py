@@ -219,8 +219,8 @@ class CallWatch:
                 self.report(f"collect: model call failed ({self.failed} of {self.calls} failed so far, "
                             f"process {os.getpid()}): {exc}")
             if self.limit and self.in_row >= self.limit:
-                raise CollectAborted(f"{self.in_row} model calls in a row failed (first: {self.first}; "
-                                     f"last: {exc})") from None
+                seen = f"each: {exc}" if str(exc) == self.first else f"first: {self.first}; last: {exc}"
+                raise CollectAborted(f"{self.in_row} model calls in a row failed ({seen})") from None
             raise
         self.in_row = 0
         return out

@@ -306,11 +306,11 @@ class OpenAIBackend:
             if budget.cancelled:
                 raise LLMCancelled(f"openai: {self.url}: call cancelled")
             if budget.remaining() <= 0:
-                raise LLMTimeout(self._late(t0, attempt, last or "the deadline had passed"))
+                raise LLMTimeout(self._late(t0, attempt, last))
             try:
                 return self._once(body, budget), attempt + 1
-            except _Expired as exc:
-                raise LLMTimeout(self._late(t0, attempt + 1, last or str(exc))) from None
+            except _Expired:
+                raise LLMTimeout(self._late(t0, attempt + 1, last)) from None
             except _Retryable as exc:
                 last, retry_after = str(exc), exc.retry_after
             if attempt == self.retries:
@@ -329,8 +329,9 @@ class OpenAIBackend:
         raise LLMError(f"openai: {self.url} failed after {self.retries + 1} attempt(s): {last}")
 
     def _late(self, t0: float, attempts: int, last: str) -> str:
+        before = f"; the one before: {last}" if last else ""
         return (f"openai: {self.url}: no complete answer by the call's deadline ({time.monotonic() - t0:.1f} s, "
-                f"{attempts} attempt(s); last: {last})")
+                f"{attempts} attempt(s){before})")
 
     def chat(self, messages: list[ChatMessage], params: GenerationParams = GenerationParams(),
              context: PlanningContext | None = None, budget: CallBudget | None = None) -> Completion:
@@ -393,7 +394,7 @@ class OpenAIBackend:
         except _Expired:
             raise LLMTimeout(f"openai: no answer from {self.base_url}/models by the deadline") from None
         except _Retryable as exc:
-            raise LLMError(f"openai: cannot reach {self.base_url}: {exc}") from None
+            raise LLMError(f"openai: {self.base_url}: {exc}") from None
 
 
 __all__ = ["OPENAI_URL", "OpenAIBackend", "estimate_tokens"]
