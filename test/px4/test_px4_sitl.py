@@ -151,3 +151,29 @@ def test_vehicle_landed_by_px4_mid_leg_is_detected(px4_factory):
         assert bridge.status().state != "flying"  # nothing flies on once PX4 has landed it
     finally:
         bridge.close()
+
+
+def test_vehicle_stopped_mid_leg_in_mission_mode_is_detected_and_landed(px4_factory):
+    # in AUTO.MISSION PX4 honours the speed limit 0 (measured: stopped within ~1 s; in OFFBOARD
+    # the vehicle flew on, docs/px4.md)
+    px4 = px4_factory(home_cell=(1, 1))
+    bridge = open_bridge(px4, link_mode="mission", altitude_m=1.5, arm_timeout_s=90.0)
+    try:
+        plan = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
+        assert bridge.submit_plan(plan).ok
+        assert bridge.start().ok, bridge.status().status_text
+        assert wait_for(lambda: bridge.status().cells_reached >= 3, 120.0), bridge.status().status_text
+        px4.param("MPC_XY_VEL_MAX", 0.0)  # the speed limit 0: PX4 stops the vehicle mid-leg
+        stopped_at = time.monotonic()
+        timeout = bridge.config.progress.timeout_s
+        assert wait_for(lambda: bridge.status().stalled != "", timeout + 10.0), (
+            bridge.status().state, bridge.status().status_text)
+        detected_s = time.monotonic() - stopped_at
+        st = bridge.status()
+        print(f"stalled reported {detected_s:.1f} s after the speed limit 0: {st.stalled}")
+        assert f"for {timeout:.1f} s" in st.stalled and st.cells_reached < len(plan)
+        assert st.health[0] == 2, st.health  # an ERROR on /diagnostics
+        px4.param("MPC_XY_VEL_MAX", 12.0)  # PX4's own landing holds position with this limit
+        assert _landed_and_disarmed(bridge, 90.0), bridge.status()  # the default policy: land
+    finally:
+        bridge.close()
