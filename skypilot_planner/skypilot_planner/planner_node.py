@@ -56,7 +56,8 @@ _MISSION = {f.name: f.default for f in dataclasses.fields(MissionPlanner)}  # th
 _READER_HELP = {  # the instruction reader's parameters (defaults and checks: skypilot.llm.instruction_parser)
     "instruction_parser": "rules, llm, or rules_then_llm (the model only when the rules leave words unread or "
                           "fail); the model's reading passes the same checks and hard limits",
-    "llm_backend": "the reader's backend: openai (GPT-4o, vLLM, llama-server, Ollama) or transformers (a local directory)",
+    "llm_backend": "the reader's backend: local (the built-in SmolLM2 reader, docs/instruction_reader.md), openai (GPT-4o, "
+                   "vLLM, llama-server, Ollama) or transformers (a local directory)",
     "llm_model": "served model name (openai; empty = default) or model directory (transformers)",
     "llm_base_url": "the OpenAI-compatible server (vLLM's default; llama-server :8080/v1, Ollama :11434/v1)",
     "llm_api_key_env": "environment variable holding the key (local servers need none)",
