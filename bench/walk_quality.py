@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.python:
         os.environ["SKYPILOT_NATIVE"] = "0"
     from skypilot import native
-    from skypilot.bench.table1 import _run_one, episode_map
+    from skypilot.bench.table1 import episode_map, run_one
 
     doc = json.loads(Path(args.results).read_text())
     seed, size = doc["config"]["seed"], tuple(doc["config"]["size"])
@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
             out = []
             for ep, r in enumerate(ref):
                 grid, start = episode_map(family, density, ep, seed, size)
-                out.append(_run_one("grounded", params, grid, start))
+                out.append(run_one("grounded", params, grid, start))
             ex = np.array([o["path_length"] / r["lower_bound"] - 1 for o, r in zip(out, ref)])
             dr = np.array([o["dr"] for o in out])
             rdr = np.array([r["dr"] for r in ref])

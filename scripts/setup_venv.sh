@@ -12,8 +12,17 @@ VENV=.venv
 if [ "${ROS_DISTRO:-}" = "jazzy" ]; then
   echo "[setup] ROS_DISTRO=jazzy is sourced: using the system ROS 2, not the PyPI wheels"
   [ -x "$VENV/bin/python" ] || "$PY" -m venv --system-site-packages "$VENV"
-  "$VENV/bin/pip" install -q -r requirements/core.txt
-  # torch on a Jetson comes from NVIDIA's JetPack wheel; install it yourself, then `make ml`.
+  # the lock file's pins and the ML requirements, as on the wheel path. torch: a torch the venv
+  # already sees (NVIDIA's JetPack wheel, with CUDA, installed first) is kept; else the lock's.
+  cons=requirements/lock.txt ml=requirements/ml.txt
+  if "$VENV/bin/python" -c 'import torch' 2>/dev/null; then
+    tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+    grep -v '^torch==' requirements/lock.txt > "$tmp/lock.txt"
+    grep -v '^torch==' requirements/ml.txt > "$tmp/ml.txt"
+    cons=$tmp/lock.txt ml=$tmp/ml.txt
+    echo "[setup] keeping torch $("$VENV/bin/python" -c 'import torch; print(torch.__version__)')"
+  fi
+  "$VENV/bin/pip" install -q -c "$cons" -r requirements/core.txt -r "$ml"
 else
   [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
   "$VENV/bin/pip" install -q -c requirements/lock.txt \

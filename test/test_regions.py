@@ -1,4 +1,4 @@
-"""Named regions: DESIGN.md orientation, partitions, and errors for regions off the field."""
+"""Named regions: docs/architecture.md orientation, partitions, and errors for regions off the field."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Grid world: the occupancy grid the drone plans on, its cells, map files and map families.
 
-Conventions (DESIGN.md): a cell is ``(x, y)`` with x east (column) and y north (row counted from
+Conventions (docs/architecture.md): a cell is ``(x, y)`` with x east (column) and y north (row counted from
 the SOUTH edge), so ``obstacles[y, x]`` and ``index = y * width + x`` as in
 ``nav_msgs/OccupancyGrid``. Metres are ENU. Moves are 4-connected (N, E, S, W). Text forms print
 the top (north) row first, like an image and like ROS map_server PGMs.

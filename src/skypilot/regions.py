@@ -1,10 +1,10 @@
 """Named regions of a ``width x height`` field: the nouns of an operator's instruction.
 
 A :class:`Region` is a readable name plus a frozenset of cells ``(x, y)`` (x east / column,
-y north / row counted from the south edge, see DESIGN.md). Everything here works from the
+y north / row counted from the south edge, see docs/architecture.md). Everything here works from the
 field size alone, so the parser does not need a map; obstacles are applied later.
 
-Quadrants follow DESIGN.md: I = top-right (north-east), II = top-left, III = bottom-left,
+Quadrants follow docs/architecture.md: I = top-right (north-east), II = top-left, III = bottom-left,
 IV = bottom-right. On an odd side the middle row / column belongs to the bottom / left half
 (the same split everywhere), so halves and quadrants never overlap.
 

@@ -6,7 +6,7 @@ E = x + 1, S = y - 1, W = x - 1), start excluded. A Qwen tokenizer spends about 
 ``[r, c]`` JSON cell and one on `` N``. The A1 prompt built here is exactly what stage 1 writes
 into the training set and what the ``llm`` planner sends at run time (byte for byte).
 
-Map text (DESIGN.md: top row first, and said so): one line per row, north row first, each row
+Map text (docs/architecture.md: top row first, and said so): one line per row, north row first, each row
 prefixed by its y; legend stated in the prompt. Marks, by precedence: ``@`` the drone, ``#``
 obstacle, ``X`` no-fly (configured or "avoid"), ``o`` visited, then unvisited cells by the
 instruction's meaning: ``F`` search carefully (focus), ``R`` pass quickly (rapid), ``K`` skip,
