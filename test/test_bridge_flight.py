@@ -253,3 +253,21 @@ def test_a_straight_row_is_flown_as_one_leg_with_velocity_feed_forward():
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_a_mission_stopped_mid_leg_is_an_error_then_held_and_landed():
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "mission", param_check="off", limits=dict(max_speed_m_s=2.0),
+                          progress=WatchdogConfig(timeout_s=1.0, action="land"))
+    try:
+        _fly_row_until(sim, bridge, 3.5)  # taken off first, then AUTO.MISSION
+        assert sim.snapshot()["mode"] == "AUTO.MISSION"
+        with sim._lock:
+            sim.config.max_speed_m_s = 0.0
+        assert wait_until(lambda: bool(bridge.status().stalled), 10.0)
+        assert "no progress toward" in bridge.status().stalled
+        assert bridge.status().health[0] == HEALTH_ERROR
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 5.0), sim.snapshot()["mode"]
+    finally:
+        bridge.close()
+        sim.stop()
