@@ -125,6 +125,7 @@ def test_a_call_is_cancelled_from_another_thread_in_any_phase(srv):
     threading.Timer(0.3, cancel.set).start()
     err, _ = timed(lambda: b.chat(MSGS, GREEDY, budget=CallBudget(cancel=cancel)), MARGIN_S)
     assert isinstance(err, LLMCancelled), err
+    assert wait_until(lambda: http_threads() == 0)  # the new connection's socket was shut: no thread left waiting
     # in a 30 s back-off after an HTTP 500
     cancel.clear()
     srv.push(Reply.error(500))

@@ -132,6 +132,18 @@ class _Exchange:
         self.reply: _Reply | None = None
         self.error: BaseException | None = None
 
+    def trace(self, event: str, info: dict[str, Any]) -> None:
+        """httpcore's trace hook: a new connection's socket is known as soon as it connects (a
+        reused one only once the reply's headers are in)."""
+        if event == "connection.connect_tcp.complete":
+            stream = info.get("return_value")
+            self.attach(stream.get_extra_info("socket") if stream is not None else None)
+
+    def attach(self, sock: socket.socket | None) -> None:
+        self.sock = sock
+        if self.aborted.is_set():
+            self.abort()
+
     def abort(self) -> None:
         self.aborted.set()
         sock = self.sock
@@ -226,9 +238,10 @@ class OpenAIBackend:
         import httpx
 
         try:
-            with self._http().stream(method, url, json=body, timeout=httpx.Timeout(max(timeout, 0.001))) as resp:
+            with self._http().stream(method, url, json=body, timeout=httpx.Timeout(max(timeout, 0.001)),
+                                     extensions={"trace": ex.trace}) as resp:
                 stream = resp.extensions.get("network_stream")
-                ex.sock = stream.get_extra_info("socket") if stream is not None else None
+                ex.attach(stream.get_extra_info("socket") if stream is not None else None)
                 if ex.aborted.is_set():
                     return
                 declared = resp.headers.get("content-length")
