@@ -65,9 +65,7 @@ def srv():
 
 def wait_until(pred, timeout_s: float = 10.0) -> bool:
     end = time.monotonic() + timeout_s
-    while time.monotonic() < end:
-        if pred():
-            return True
+    while not pred() and time.monotonic() < end:
         time.sleep(0.02)
     return pred()
 
