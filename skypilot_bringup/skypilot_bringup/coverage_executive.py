@@ -23,6 +23,7 @@ and the cancel says what the vehicle does meanwhile. A cancel while landing is r
 
 from __future__ import annotations
 
+import json
 import math
 import threading
 import time
@@ -300,7 +301,17 @@ class _GoalLink:
         self.node, self.handle = node, handle
         self.coverage, self.vehicle, self.cell_entries = node.coverage, node.vehicle, node.cell_entries
         self.latest_plan_id, self.set_planner = node.latest_plan_id, node.set_planner
-        self.request_plan, self.vehicle_command = node.request_plan, node.vehicle_command
+        self.vehicle_command = node.vehicle_command
+        self.understood = ""  # the planner's one-line reading of the goal's instruction (mission_spec's "said")
+
+    def request_plan(self, instruction: str) -> PlanAnswer:
+        answer = self.node.request_plan(instruction)
+        try:
+            said = json.loads(answer.spec_json).get("said", "") if answer.spec_json else ""
+        except (ValueError, AttributeError):
+            said = ""
+        self.understood = str(said)[:500] if said else self.understood
+        return answer
 
     def publish_feedback(self, state: ExecState, progress: Progress | None, plan_id: int,
                          vehicle: VehicleSnapshot | None, elapsed_s: float) -> None:
@@ -310,6 +321,7 @@ class _GoalLink:
             fb.cells_covered, fb.cells_remaining = progress.cells_covered, max(0, progress.cells_remaining)
         if vehicle is not None:
             fb.vehicle_mode, fb.holding = vehicle.mode, vehicle.holding
+        fb.understood = self.understood
         self.handle.publish_feedback(fb)
 
     def cancel_requested(self) -> bool:

@@ -195,6 +195,8 @@ def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
     crs = [f.coverage_rate for f in covering]
     assert crs == sorted(crs) and crs[0] < 0.5
     assert all(f.cells_covered + f.cells_remaining == 24 for f in covering)
+    # the instruction as the planner read it, said back in one line (issue 22)
+    assert covering[-1].understood == "cover the whole field (30 cells); avoid cell (5, 4) (1 cell)"
     # flown in OFFBOARD; the last feedback may already show the hold the bridge enters when its
     # plan is complete, before the mapper's map with the last cell arrives (a clean clone saw it)
     assert covering[-1].plan_id >= 1 and any(f.vehicle_mode == "OFFBOARD" for f in covering)
