@@ -12,6 +12,10 @@
   <exec_depend>skypilot_msgs</exec_depend>
   <exec_depend>skypilot_common</exec_depend>
   <exec_depend>skypilot_planner</exec_depend>
+  <exec_depend>skypilot_bridge</exec_depend>
+  <exec_depend>skypilot_bringup</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <!-- the skypilot core (pip-installed) and what it needs at run time -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>

@@ -19,6 +19,7 @@ setup(
     entry_points={
         'console_scripts': [
             'fleet_coordinator = skypilot_fleet.coordinator_node:main',
+            'fleet_demo = skypilot_fleet.fleet_demo:main',
         ],
     },
 )
