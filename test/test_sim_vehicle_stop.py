@@ -7,13 +7,20 @@ import signal
 import subprocess
 import sys
 
+import pytest
+
 
 def test_ctrl_c_stops_the_sim_vehicle_with_status_0():
     cmd = [sys.executable, "-m", "skypilot.cli", "sim", "vehicle", "--url", "udpin:127.0.0.1:0", "--startup", "0"]
     with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as p:
         assert p.stdout is not None
-        first = p.stdout.readline()  # printed once the vehicle runs
-        assert first.startswith("sim vehicle 1/1 on udpin:127.0.0.1:0"), first + p.stderr.read()
+        seen = []
+        for line in p.stdout:  # "sim vehicle 1/1 on ..." is printed once the vehicle runs
+            seen.append(line)
+            if line.startswith("sim vehicle 1/1 on udpin:127.0.0.1:0"):
+                break
+        else:
+            pytest.fail(f"the vehicle never ran (exit {p.wait()}): {''.join(seen)}{p.stderr.read()}")
         p.send_signal(signal.SIGINT)
         _, err = p.communicate(timeout=30)
     assert p.returncode == 0, err

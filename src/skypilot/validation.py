@@ -14,7 +14,9 @@ from numbers import Integral, Real
 from pathlib import Path
 from typing import Any
 
-_REPO_LIMITS = Path(__file__).resolve().parents[2] / "config" / "limits.yaml"
+from skypilot import resources
+
+_REPO_LIMITS = resources.path("config/limits.yaml")
 
 
 class ValidationError(ValueError):

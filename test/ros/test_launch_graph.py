@@ -18,13 +18,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from skypilot.grid import GridMap, save_map
 
 pytest.importorskip("launch_ros", reason="launch_ros is installed by make setup (scripts/setup_launch.sh)")
 pytest.importorskip("composition_interfaces", reason="composition_interfaces is built by make setup")
-from action_msgs.msg import GoalStatus  # noqa: E402
-from rclpy.action import ActionClient  # noqa: E402
-from skypilot_msgs.action import CoverageSearch  # noqa: E402
+from action_msgs.msg import GoalStatus
+from rclpy.action import ActionClient
+from skypilot_msgs.action import CoverageSearch
 
 pytestmark = pytest.mark.ros
 REPO = Path(__file__).resolve().parents[2]

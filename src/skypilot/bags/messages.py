@@ -8,7 +8,9 @@ from typing import Any
 
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-_REPO_MSGS = Path(__file__).resolve().parents[3] / "skypilot_msgs"
+from skypilot import resources
+
+_REPO_MSGS = resources.path("skypilot_msgs")
 
 
 class BagError(ValueError):

@@ -38,13 +38,14 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from skypilot import resources
 from skypilot.data.episodes import ALL_KINDS, Episode, EpisodeConfig, make_episode
 from skypilot.data.records import Scan, check_rejected, check_sample, scan
 from skypilot.llm.backend import ChatMessage, Completion, GenerationParams, LLMError, PlanningContext
 from skypilot.validation import ValidationError, check_int, check_number
 
 REPO = Path(__file__).resolve().parents[3]
-DEFAULT_CONFIG = REPO / "config" / "collect.yaml"
+DEFAULT_CONFIG = resources.path("config/collect.yaml")
 SAMPLES = "samples.jsonl"
 REJECTED = "rejected.jsonl"
 TIMING = "timing.jsonl"
@@ -92,7 +93,7 @@ class CollectConfig:
             if mc is not None and not isinstance(mc, str):
                 raise ValidationError(f"mcts_config must be a file name, got {mc!r}")
             if mc and not Path(mc).is_absolute():
-                mc = str(REPO / mc)
+                mc = str(resources.resolve(mc, REPO))
             for key in ("mcts", "backend_options"):
                 if not isinstance(doc.get(key) or {}, dict):
                     raise ValidationError(f"{key} must be a mapping, got {doc[key]!r}")

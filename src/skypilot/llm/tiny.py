@@ -17,7 +17,9 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
-DEFAULT_CONFIG = Path(__file__).resolve().parents[3] / "config" / "llm" / "tiny.yaml"
+from skypilot import resources
+
+DEFAULT_CONFIG = resources.path("config/llm/tiny.yaml")
 
 
 @dataclass(frozen=True)

@@ -47,6 +47,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from skypilot import resources
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap, check_start
 from skypilot.llm.backend import Action, GenerationParams, LLMBackend, LLMError, PlanningContext
@@ -56,7 +57,7 @@ from skypilot.planners.base import Plan
 from skypilot.planners.effort import report_cap
 from skypilot.planners.mcts_reward import PlanScore, RewardWeights, score_plan
 
-DEFAULT_CONFIG = Path(__file__).resolve().parents[3] / "config" / "mcts.yaml"
+DEFAULT_CONFIG = resources.path("config/mcts.yaml")
 
 GOAL_REVISITS = "revisit fewer cells: shorten the transits between the sweeps"
 GOAL_STOP = "stop where covering more would cost more revisits than it gains"

@@ -17,7 +17,9 @@ from typing import Any
 
 import yaml
 
-CONFIG_DIR = Path(__file__).resolve().parents[3] / "config" / "train"
+from skypilot import resources
+
+CONFIG_DIR = resources.path("config/train")
 PRESETS = ("paper", "tiny", "tiny-ego")
 
 

@@ -20,10 +20,11 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from skypilot import resources
 from skypilot.train.config import TrainConfig, load_config
 from skypilot.train.data import IGNORE_INDEX, check_lengths, check_move_alphabet, encode_samples, read_samples
 
-ZERO3 = Path(__file__).resolve().parents[3] / "config" / "train" / "zero3.json"
+ZERO3 = resources.path("config/train/zero3.json")
 
 
 def training_arguments(cfg: TrainConfig, out: str | Path, deepspeed: str | None, bf16: bool) -> Any:
