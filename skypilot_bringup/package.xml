@@ -28,6 +28,7 @@
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-regex</exec_depend>
   <!-- bag_record / bag_play / regress read and write bags with the core's rosbags extra -->
   <exec_depend>python3-rosbags-pip</exec_depend>
 
