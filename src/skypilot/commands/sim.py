@@ -86,12 +86,12 @@ def _vehicle(args: argparse.Namespace) -> int:
                     estimator_startup_s=args.startup, params=params)
     faults = FaultConfig(drop_in=args.drop_in, drop_out=args.drop_out, delay_s=args.delay)
     sim = SimVehicle(cfg, faults).start()
-    host, port = sim.local_address
-    print(f"sim vehicle {args.sysid}/1 on {args.url} (bound {host}:{port}); Ctrl-C stops",
-          flush=True)
-    t0 = time.monotonic()
-    next_report = t0
-    try:
+    try:  # from the line that says Ctrl-C stops it (a SIGINT can land while it is being printed)
+        host, port = sim.local_address
+        print(f"sim vehicle {args.sysid}/1 on {args.url} (bound {host}:{port}); Ctrl-C stops",
+              flush=True)
+        t0 = time.monotonic()
+        next_report = t0
         while not args.duration or time.monotonic() - t0 < args.duration:
             if not sim.alive:  # never report a dead vehicle as running
                 print("skypilot sim: error: the vehicle's thread stopped (see the log)",
