@@ -6,7 +6,7 @@ Each drone is a whole graph under /uavI (simulated vehicle on udp 14540 + I - 1,
 coverage mapper, planner), the fleet_coordinator splits the field among them
 (``skypilot_fleet.fleet_graph``). ``--cut NAME`` closes that drone's link after it has covered
 4 cells (the others cover the rest). ``--compare`` flies the same mission with one drone first,
-for the time ratio. Prints CR, collisions, conflicts, each drone's mode; writes ``bag/`` (mcap).
+for the time ratio; ``--port-base 0`` takes any free ports (14540 is taken where PX4 SITL runs). Prints CR, collisions, conflicts, each drone's mode; writes ``bag/`` (mcap).
 """
 
 from __future__ import annotations
@@ -73,7 +73,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", default="out/fleet-demo")
     p.add_argument("--cut", default=None, help="close this drone's link mid-mission, e.g. uav2")
     p.add_argument("--compare", action="store_true", help="fly one drone first, for the time ratio")
+    p.add_argument("--port-base", type=int, default=14540, help="drone i's vehicle on udp PORT_BASE + i - 1 (0: any free port)")
     args = p.parse_args(argv)
+    if not (args.port_base == 0 or 1024 <= args.port_base <= 65535 - MAX_DRONES):
+        p.error(f"--port-base must be 0 or a port 1024-{65535 - MAX_DRONES}, got {args.port_base}")
     if not 1 <= args.drones <= MAX_DRONES:
         p.error(f"--drones must be 1-{MAX_DRONES}, got {args.drones}")
     if args.cut is not None and args.cut not in {f"uav{i + 1}" for i in range(args.drones)}:
@@ -85,8 +88,8 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         p.error(str(exc))
     try:
-        single = fly(grid, args.map, 1, None, None, 14540) if args.compare else None
-        flight = fly(grid, args.map, args.drones, args.cut, out, 14540)
+        single = fly(grid, args.map, 1, None, None, args.port_base) if args.compare else None
+        flight = fly(grid, args.map, args.drones, args.cut, out, args.port_base)
     except (TimeoutError, RuntimeError, ValueError) as exc:
         print(f"fleet_demo: {exc}", file=sys.stderr)
         return 1
