@@ -95,3 +95,21 @@ def test_coordinator_splits_shares_and_hands_over(graph, sample_map):
     assert last["drones"] == ["uav1"] and last["lost"] == ["uav2"] and last["valid"]
     assert graph.wait_for(lambda: _unvisited(views["uav1"][-1]) == (part1 | part2) - {c}, 10)
     del coord
+
+
+def test_fleet_demo_refuses_bad_arguments_in_one_line(capsys):
+    fleet_demo = pytest.importorskip("skypilot_fleet.fleet_demo")
+    for argv, words in ((["--drones", "7"], "--drones must be 1-4, got 7"),
+                        (["--drones", "2", "--cut", "uav3"], "--cut names no drone of the fleet (uav1..uav2)"),
+                        (["--port-base", "80"], "--port-base must be 0 or a port")):
+        with pytest.raises(SystemExit) as exc:
+            fleet_demo.main(argv)
+        assert exc.value.code == 2
+        err = capsys.readouterr().err
+        assert words in err and "Traceback" not in err
+
+
+def test_coordinator_refuses_repeated_drone_names(graph):
+    with pytest.raises(ValueError, match="drones must be distinct namespace names"):
+        coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
+            Parameter("drones", value=["uav1", "uav1"])])
