@@ -12,6 +12,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=True,
+    extras_require={'test': ['pytest']},  # colcon test runs test/ with pytest (the setuptools pinned here no longer knows tests_require)
     maintainer='Skypilot developers',
     maintainer_email='dev@skypilot-robotics.org',
     description='QoS profiles and diagnostics shared by the Skypilot nodes.',

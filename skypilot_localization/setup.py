@@ -16,6 +16,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=True,
+    extras_require={'test': ['pytest']},  # colcon test runs test/ with pytest (the setuptools pinned here no longer knows tests_require)
     maintainer='Skypilot developers',
     maintainer_email='dev@skypilot-robotics.org',
     description='Skypilot radar_localizer node: scan-to-SDF localization (thin adapter over the skypilot core).',

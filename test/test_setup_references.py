@@ -99,3 +99,20 @@ def test_the_jetson_path_installs_from_the_lock_file_with_the_ml_requirements(tm
     assert {"numpy", "pymavlink", "transformers", "peft"} <= required, lines  # core + ml
     # a torch already there (NVIDIA's JetPack wheel) is neither pinned over nor reinstalled
     assert ("torch" in constraints[0] and "torch" in required) is not torch_importable, lines
+
+
+def test_colcon_test_runs_each_packages_project_tests_with_pytest():
+    """colcon test picks pytest only from a test dependency on it that setuptools keeps
+    (extras_require test: tests_require is unknown to the setuptools pinned here, and colcon then
+    falls back to `setup.py test`, which runs nothing); the pointer finds the package's tests."""
+    import runpy  # noqa: PLC0415
+
+    finder = runpy.run_path(str(REPO / "test" / "package_tests.py"))["package_test_files"]
+    pointed = sorted(p.parents[1].name for p in REPO.glob("skypilot_*/test/test_project_tests.py"))
+    assert {"skypilot_common", "skypilot_localization", "skypilot_planner", "skypilot_bridge",
+            "skypilot_bringup"} <= set(pointed)
+    for package in pointed:
+        setup = (REPO / package / "setup.py").read_text()
+        assert re.search(r"extras_require=\{'test': \['pytest'\]\}", setup), f"{package}/setup.py"
+        assert f'("{package}")' in (REPO / package / "test" / "test_project_tests.py").read_text()
+        assert finder(package), f"no test under test/ imports {package}"
