@@ -248,3 +248,16 @@ def test_a_replays_pose_latency_is_read_from_its_stored_output_times(tmp_path):
     # a list that does not match the poses one for one is not trusted
     odd = load_streams(_outputs(tmp_path / "odd", poses=20, config={OUTPUT_TIMES_KEY: {"/skypilot/pose": times[:5]}}))
     assert odd.pose_latencies_s == pytest.approx([0.003] * 20)
+
+
+def test_mission_specs_compare_by_spec_not_by_the_words_said_back():
+    """A bag recorded before ``said`` existed (or with other wording) still matches the same spec;
+    a different directive does not."""
+    from skypilot.regress.compare import _canonical
+
+    spec = {"directives": [{"kind": "avoid", "cells": [[6, 1]]}], "version": 1}
+    old = json.dumps(spec)
+    new = json.dumps({**spec, "said": "avoid cell (6, 1) (1 cell)"})
+    other = json.dumps({**spec, "directives": [{"kind": "skip", "cells": [[6, 1]]}]})
+    assert _canonical(old) == _canonical(new)
+    assert _canonical(old) != _canonical(other)

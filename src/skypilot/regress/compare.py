@@ -114,11 +114,19 @@ def compare_streams(recorded: Streams, replayed: Streams, tol: Tolerances | None
     return out
 
 
+# Words said back for the operator (``said``) are derived from the spec and their wording may
+# change between versions: the spec is compared, not its phrasing (bags recorded before it held none).
+PRESENTATION_KEYS = frozenset({"said"})
+
+
 def _canonical(text: str) -> str:
     try:
-        return json.dumps(json.loads(text), sort_keys=True)
+        doc = json.loads(text)
     except ValueError:
         return text
+    if isinstance(doc, dict):
+        doc = {k: v for k, v in doc.items() if k not in PRESENTATION_KEYS}
+    return json.dumps(doc, sort_keys=True)
 
 
 def _count(topic: str, rec: int, rep: int, tol: Tolerances) -> Finding:
