@@ -172,7 +172,53 @@ def test_a_hung_reader_blocks_no_plan_request_and_sigint_ends_the_node(graph, sa
         t0 = time.monotonic()
         planner.wait(timeout=30.0)  # before: the read held the callback and the process for llm_timeout_s
         took = time.monotonic() - t0
+        print(f"planner exited {took:.2f} s after SIGINT")
         assert took < 5.0, f"planner took {took:.1f} s to exit on SIGINT"
+    finally:
+        for p in (planner, mapper):
+            if p.poll() is None:
+                p.kill()
+            p.wait(timeout=10)
+
+
+def test_a_hung_reader_is_refused_at_its_deadline_and_plan_requests_still_answer(graph, sample_map, silent_server):
+    """Issue 23 items 2/3: the model's endpoint never answers; with llm_timeout_s 2 the read is
+    refused (counted on /diagnostics) once its one deadline passes, while a plain plan request is
+    answered meanwhile, and SIGINT still ends the node."""
+    port, conns = silent_server
+    mapper = subprocess.Popen([sys.executable, str(LIB / "coverage_mapper"), "--ros-args", "-p", f"map_yaml:={sample_map}"],
+                              env=dict(os.environ), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    planner = subprocess.Popen(
+        [sys.executable, str(LIB / "planner"), "--ros-args", "-p", "instruction_parser:=llm", "-p", "llm_backend:=openai",
+         "-p", f"llm_base_url:=http://127.0.0.1:{port}/v1", "-p", "llm_timeout_s:=2.0", "-p", "llm_retries:=0",
+         "-p", "operator_nodes:=['/deadline_probe']"],
+        env=dict(os.environ), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        grid = load_map(sample_map)
+        probe = graph.node("deadline_probe")
+        statuses: list[DiagnosticArray] = []
+        probe.create_subscription(DiagnosticArray, "/diagnostics", statuses.append, 10)
+        instruction = probe.create_publisher(String, "/skypilot/instruction", RELIABLE)
+        pose = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+        client = probe.create_client(PlanPath, "/skypilot/plan")
+        assert graph.wait_for(lambda: bool(conns), timeout_s=60.0,
+                              step=lambda: (pose.publish(cell_pose_msg(grid, (0, 0))),
+                                            instruction.publish(String(data="search quadrant IV carefully"))))
+        response = graph.call(client, PlanPath.Request(horizon=0), timeout_s=30.0)
+        assert response.success, response.message
+
+        def refused() -> bool:
+            for array in statuses:
+                for st in array.status:
+                    text = " ".join([st.message] + [f"{kv.key}={kv.value}" for kv in st.values])
+                    if "planner" in st.name and "instruction" in text and ("LLMTimeout" in text or "deadline" in text):
+                        print("refusal on /diagnostics:", text[:300])
+                        return True
+            return False
+
+        assert graph.wait_for(refused, timeout_s=60.0), "the hung read was never refused on /diagnostics"
+        planner.send_signal(signal.SIGINT)
+        planner.wait(timeout=30.0)
     finally:
         for p in (planner, mapper):
             if p.poll() is None:
