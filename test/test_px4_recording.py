@@ -232,3 +232,42 @@ def test_skypilot_regress_replays_the_px4_demo_bag(tmp_path):
     assert passed, regressions
     report = (tmp_path / "regress" / "report.md").read_text()
     assert "| /skypilot/coverage_map | cells flown |" in report
+
+
+# --- what this pymavlink's dialect lacks, and the events of every flight -------------------
+def test_px4_messages_the_dialect_lacks_counted_apart_not_as_foreign(replay):
+    _, bridge = replay
+    stats = bridge.link.stats
+    # LINK_NODE_STATUS, TIME_ESTIMATE_TO_TARGET, CURRENT_MODE: PX4's own, not in pymavlink
+    # 2.4.50's common dialect; 191 of them in this flight, once all counted as foreign
+    assert stats.unknown_msgids == "8, 380, 436"
+    assert stats.rx_unknown_msgid == 191
+    assert stats.rx_foreign == 0 and stats.rx_bad_frames == 0
+
+
+# the ids as PX4 sent them in this flight (read off the wire), the names from PX4's source
+FLIGHT_EVENTS = {
+    0x0190CAF3: ("commander_armed_by", "Armed by external command"),
+    0x01414569: ("commander_takeoff_detected", "Takeoff detected"),
+    0x01EE01B1: ("mission_execute", "Executing Mission"),
+    0x017D425C: ("mission_climb_before_start", "Climb to 1.5 m above home"),
+    0x014762F6: ("mission_finished_loiter", "Mission finished, loitering"),
+    0x019638AC: ("commander_landing_detected", "Landing detected"),
+    0x01F46777: ("commander_disarmed_by", "Disarmed by landing"),
+}
+
+
+def test_the_events_of_every_flight_are_named():
+    from skypilot.mavlink import px4_events
+    from skypilot.mavlink.codec import FrameCodec, new_mavlink
+    codec = FrameCodec(new_mavlink(1, 191))
+    told: dict[int, set[str]] = {}
+    for dg in capture.read(RECORDING):
+        if dg.direction == capture.FROM_AUTOPILOT:
+            for msg in codec.unpack(dg.data):
+                if msg.get_type() == "EVENT":
+                    event = px4_events.decode_event_message(msg)
+                    told.setdefault(msg.id, set()).add(f"{event.name}: {event.text()}")
+    for wire_id, (name, text) in FLIGHT_EVENTS.items():
+        assert px4_events.event_id(name) == wire_id, name
+        assert told.get(wire_id) == {f"{name}: {text}"}, (hex(wire_id), told.get(wire_id))

@@ -22,6 +22,7 @@ from pymavlink.dialects.v20.common import MAVLink_message as MAVLinkMessage
 from . import events_wire
 
 events_wire.register()  # EVENT and its protocol, which PX4 sends and this pymavlink lacks
+MAX_UNKNOWN_IDS = 32  # unknown message ids named in LinkStats.unknown_msgids (a flood is bounded)
 
 
 @dataclass
@@ -31,7 +32,10 @@ class LinkStats:
     rx_bytes: int = 0
     rx_messages: int = 0          # good frames delivered
     rx_garbage: int = 0           # bytes runs that are not a frame start
-    rx_bad_frames: int = 0        # CRC, bad length, unknown id
+    rx_bad_frames: int = 0        # CRC, bad length
+    rx_unknown_msgid: int = 0     # well-formed frames of a message id this dialect lacks (PX4's
+                                  # LINK_NODE_STATUS 8, ...): not decoded (no CRC extra), not delivered
+    unknown_msgids: str = ""      # those ids, ascending ("8, 380, 436"; the first MAX_UNKNOWN_IDS)
     rx_truncated: int = 0         # datagram ended inside a frame
     rx_bad_signature: int = 0     # signing on and the signature did not verify
     rx_foreign: int = 0           # from a sysid/compid other than our autopilot
@@ -98,6 +102,7 @@ class FrameCodec:
     stats: LinkStats = field(default_factory=LinkStats)
     datagram_boundaries: bool = True
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+    _unknown_ids: set[int] = field(default_factory=set, repr=False)
 
     def pack(self, msg: MAVLinkMessage) -> bytes:
         with self._lock:
@@ -126,12 +131,24 @@ class FrameCodec:
                     else:
                         self.stats.rx_bad_frames += 1
                     continue
+                if isinstance(m, mavlink2.MAVLink_unknown):
+                    self._unknown(m)
+                    continue
                 good.append(m)
             if self.datagram_boundaries and self.mav.buf_len() > 0:
                 self.stats.rx_truncated += 1
                 self._reset()
             self.stats.rx_messages += len(good)
         return good
+
+    def _unknown(self, msg: MAVLinkMessage) -> None:
+        """A frame of a message id pymavlink's dialect lacks: counted apart from bad frames
+        (its framing was sound) and never delivered (it carries no source ids to filter on)."""
+        self.stats.rx_unknown_msgid += 1
+        msg_id = int(msg.get_type().rpartition("_")[2])  # pymavlink names it UNKNOWN_<id>
+        if msg_id not in self._unknown_ids and len(self._unknown_ids) < MAX_UNKNOWN_IDS:
+            self._unknown_ids.add(msg_id)
+            self.stats.unknown_msgids = ", ".join(str(i) for i in sorted(self._unknown_ids))
 
     def _reset(self) -> None:
         self.mav.buf = bytearray()

@@ -1,8 +1,8 @@
 """The MAVLink events messages pymavlink 2.4.50 lacks: EVENT (410), CURRENT_EVENT_SEQUENCE
 (411), REQUEST_EVENT (412), RESPONSE_EVENT_ERROR (413), as common.xml defines them.
 
-Without them pymavlink drops PX4's EVENT frames as "unknown message id" (counted as bad
-frames), and with them PX4's reasons. ``register()`` adds the four to pymavlink's common
+Without them pymavlink cannot decode PX4's EVENT frames (the link would count them as
+``rx_unknown_msgid``), and with them PX4's reasons. ``register()`` adds the four to pymavlink's common
 dialect so the link decodes them like any other message; the CRC extra byte of each is
 computed from its definition the way mavgen does (EVENT's is 160, as in the C headers).
 """

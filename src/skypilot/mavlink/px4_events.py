@@ -40,7 +40,7 @@ class EventInfo:
     message: str       # PX4's message; {1}, {2} ... are the arguments
     args: str = ""     # struct format of the arguments after the check prefix ("" none)
     check: bool = False  # a health/arming check event: uint32 modes + uint8 component first
-    roles: tuple[str, ...] = ()  # per argument: "action" / "cause" (PX4 enums) or ""
+    roles: tuple[str, ...] = ()  # per argument: "action" / "cause" / "reason" (PX4 enums), "metres" or ""
 
 
 # Names and messages as PX4's commander sends them (the ids of arming denied, the summaries and
@@ -84,6 +84,15 @@ _EVENTS = (
               roles=("", "action")),
     EventInfo("commander_failsafe_enter_low_bat", "Low battery level, return advised"),
     EventInfo("commander_failsafe_enter_crit_bat_warn", "Critical battery level, land now"),
+    # what PX4 says in every flight (Commander.cpp, navigator's mission.cpp / mission_base.cpp)
+    EventInfo("commander_armed_by", "Armed by {1}", "<B", roles=("reason",)),
+    EventInfo("commander_disarmed_by", "Disarmed by {1}", "<B", roles=("reason",)),
+    EventInfo("commander_takeoff_detected", "Takeoff detected"),
+    EventInfo("commander_landing_detected", "Landing detected"),
+    EventInfo("mission_execute", "Executing Mission"),
+    EventInfo("mission_climb_before_start", "Climb to {1} above home", "<f", roles=("metres",)),
+    EventInfo("mission_finished", "Mission finished, landed"),
+    EventInfo("mission_finished_loiter", "Mission finished, loitering"),
 )
 EVENT_NAMES: dict[int, EventInfo] = {event_id(e.name): e for e in _EVENTS}
 EVENT_BY_NAME: dict[str, EventInfo] = {e.name: e for e in _EVENTS}
@@ -96,6 +105,12 @@ FAILSAFE_ACTIONS = {0: "none", 1: "warning", 2: "fallback: position", 3: "fallba
 FAILSAFE_CAUSES = {0: "generic", 1: "manual control loss", 2: "GCS connection loss",
                    3: "low battery level", 4: "critical battery level",
                    5: "emergency battery level", 6: "low remaining flight time"}
+# PX4's arm_disarm_reason_t (the same enums.json): who armed or disarmed
+ARM_DISARM_REASONS = {0: "transition to standby", 1: "RC", 2: "RC (switch)",
+                      3: "internal command", 4: "external command", 5: "mission start",
+                      6: "landing", 7: "auto preflight disarming", 8: "kill switch",
+                      9: "lockdown", 10: "failure detector", 11: "shutdown request",
+                      12: "unit tests", 13: "RC (button)", 14: "failsafe"}
 
 
 # PX4's nav_state of each mode (vehicle_status): an arming check event's first argument is a
@@ -172,6 +187,10 @@ def _show(info: EventInfo, index: int, value: object) -> str:
     if role == "cause" and isinstance(value, int):
         cause = FAILSAFE_CAUSES.get(value, str(value))
         return cause[:1].upper() + cause[1:]
+    if role == "reason" and isinstance(value, int):
+        return ARM_DISARM_REASONS.get(value, str(value))
+    if role == "metres" and isinstance(value, float):
+        return f"{value:.1f} m"
     return str(value)
 
 
