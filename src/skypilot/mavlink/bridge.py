@@ -358,7 +358,7 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self.commands.request_message(242)  # HOME_POSITION (PX4 also streams it)
         if self.config.param_check != "off" and not self._param_warnings:
             values = {name: read_param(self.link, name) for name in SAFETY_PARAMS}
-            self._param_warnings = tuple(check_safety_params(values))
+            self._param_warnings = tuple(check_safety_params(values, self.link.config.gcs_heartbeat))
             for w in self._param_warnings:
                 log.warning("PX4 parameter check: %s", w)
             self.params_checked = True
