@@ -112,6 +112,24 @@ def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming():
         sim.stop()
 
 
+def test_mission_takeoff_climbs_from_where_the_vehicle_stands_not_a_home_from_before_arming():
+    # while the estimator settles PX4 re-sends a home 1-2 m low; the home PX4 sets at arming
+    # comes on its stream later than the arm's ACK: a target from the last home heard before
+    # the ACK lay below the vehicle, and PX4 never climbed
+    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=2.5,
+                    home_jitter_m=2.0, params=RANGE_REFERENCE)
+    bridge = start_bridge(sim, "mission", param_check="off", arm_timeout_s=30.0)
+    try:
+        out = bridge.takeoff(0.8)
+        assert out.ok, out.message
+        assert abs(sim.takeoff_alt - (0.8 - sim.home_ned[2])) < 0.15, (sim.takeoff_alt, sim.home_ned)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 10.0)
+        assert abs(height_above_home(sim) - 0.8) < 0.15
+    finally:
+        bridge.close()
+        sim.stop()
+
+
 def test_takeoff_waits_for_the_autopilot_to_allow_arming_then_arms():
     # PX4 refuses to arm until its estimator settles (here 2.5 s after boot)
     sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=2.5,
@@ -257,7 +275,7 @@ def test_a_straight_row_is_flown_as_one_leg_with_velocity_feed_forward():
 
 def test_a_mission_stopped_mid_leg_is_an_error_then_held_and_landed():
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
-    bridge = start_bridge(sim, "mission", param_check="off", limits=dict(max_speed_m_s=2.0),
+    bridge = start_bridge(sim, "mission", param_check="off", limits={"max_speed_m_s": 2.0},
                           progress=WatchdogConfig(timeout_s=1.0, action="land"))
     try:
         _fly_row_until(sim, bridge, 3.5)  # taken off first, then AUTO.MISSION

@@ -87,6 +87,9 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self._landed_state = 0               # EXTENDED_SYS_STATE (0: not reported)
         self._range = (math.nan, 0.0)        # DISTANCE_SENSOR height (m), when heard
         self._home_count = 0                 # HOME_POSITION messages heard (PX4 re-sets it at arming)
+        self._home_heard_at = 0.0            # monotonic time of the last HOME_POSITION
+        self._global_alt = (math.nan, 0.0)   # GLOBAL_POSITION_INT altitude AMSL (m), when heard
+        self._armed_at = 0.0                 # monotonic time our last arm was accepted
         self.readiness = ArmReadiness()      # SYS_STATUS: can the autopilot arm now?
         self._height_source = HeightSource()
         self.height_checked = threading.Event()  # the height parameters read (or not wanted)
@@ -220,8 +223,11 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         elif t == "ATTITUDE":
             self._yaw_ned = msg.yaw
             self._att = attitude_enu_from_px4_euler(msg.roll, msg.pitch, msg.yaw)
+        elif t == "GLOBAL_POSITION_INT":
+            self._global_alt = (msg.alt / 1000.0, time.monotonic())
         elif t == "HOME_POSITION":
             self._home_count += 1
+            self._home_heard_at = time.monotonic()
             home = GeoPoint.from_e7(msg.latitude, msg.longitude, msg.altitude / 1000.0)
             if home != self._home or (msg.x, msg.y, msg.z) != self._home_ned:
                 old_home = self._home
@@ -517,6 +523,8 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             time.sleep(1.0)
             tries += 1
             res = self.commands.arm(True)
+        if res.ok:
+            self._armed_at = time.monotonic()
         if not res.ok and self.config.link_mode == "offboard":
             self.offboard.stop()
         what = "arm" if tries == 1 else f"arm (after {tries} tries)"
@@ -568,13 +576,36 @@ class VehicleBridge(BridgePlans, BridgeSettings):
             self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
             return Outcome(True, self._status)
         if not self._armed:
-            homes = self._home_count
             armed = self.arm()
             if not armed:
                 return armed
-            self._home_after(homes)
-        return self._cmd(self.commands.takeoff(self._home.alt_m + altitude_m),
+        return self._cmd(self.commands.takeoff(self._takeoff_amsl(altitude_m)),
                          f"takeoff to {altitude_m:.2f} m")
+
+    def _takeoff_amsl(self, height_m: float, timeout_s: float = 3.0) -> float:
+        """The AMSL take-off target: ``height_m`` above the higher of the vehicle's altitude now
+        (GLOBAL_POSITION_INT) and the home PX4 set at arming (a HOME_POSITION heard after the arm
+        was accepted), so never below where the vehicle stands + ``height_m``. Homes heard before
+        arming are no base: PX4 re-sends a wandering home while disarmed (docs/px4.md). Waits,
+        bounded and asking for it, for the new home; falls back to the last home with a WARN."""
+        deadline = time.monotonic() + timeout_s
+        asked = 0.0
+        while self._home_heard_at <= self._armed_at and time.monotonic() < deadline:
+            if time.monotonic() - asked > 1.0:
+                asked = time.monotonic()
+                self.commands.request_message(242)
+            time.sleep(0.02)
+        bases = []
+        if self._home is not None and self._home_heard_at > self._armed_at:
+            bases.append(self._home.alt_m)
+        alt, heard = self._global_alt
+        if math.isfinite(alt) and time.monotonic() - heard < 2.0:
+            bases.append(alt)
+        if not bases and self._home is not None:
+            log.warning("no HOME_POSITION after arming and no GLOBAL_POSITION_INT within %.0f s: "
+                        "take-off altitude above the home from before arming", timeout_s)
+            bases.append(self._home.alt_m)
+        return max(bases) + height_m
 
     def _home_after(self, count: int, timeout_s: float = 3.0) -> bool:
         """PX4 re-sets home at arming: wait (bounded) for a HOME_POSITION newer than the

@@ -118,7 +118,8 @@ class CommandsMixin:
             # param7 AMSL; NaN: MIS_TAKEOFF_ALT above home (local z measured from the origin)
             alt = msg.param7 - self.config.home.alt_m if math.isfinite(msg.param7) else \
                 self.param("MIS_TAKEOFF_ALT") - self.home_ned[2]
-            self.takeoff_alt = max(0.3, alt)
+            # a target not above the vehicle: PX4 stays where it is (and auto-disarms)
+            self.takeoff_alt = alt if alt > 0.1 - self.pos[2] else -self.pos[2]
             self._set_mode("AUTO.TAKEOFF")
             return R.MAV_RESULT_ACCEPTED
         if cmd == R.MAV_CMD_NAV_LAND:

@@ -86,6 +86,7 @@ class SimConfig:
     baro_swing_m: float = 1.6
     baro_period_s: float = 60.0
     range_error_m: float = 0.1          # height error with it
+    home_jitter_m: float = 1.5          # pre-arm homes' altitude low by 0.5-1 x this
     range_finder: bool = True           # SIH has one: DISTANCE_SENSOR at 10 Hz
     params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
     # The world as it is (the truth map, unmapped obstacles included): flying into one of its
@@ -118,6 +119,7 @@ class SimConfig:
         check_number("baro_swing_m", self.baro_swing_m, -100.0, 100.0)
         check_number("baro_period_s", self.baro_period_s, 0.1, 1e6)
         check_number("range_error_m", self.range_error_m, -10.0, 10.0)
+        check_number("home_jitter_m", self.home_jitter_m, 0.0, 100.0)
         if self.truth_map is not None and not isinstance(self.truth_map, GridMap):
             raise ValidationError(f"truth_map must be a GridMap, got {type(self.truth_map).__name__}")
         for i, v in enumerate(self.truth_home_enu):

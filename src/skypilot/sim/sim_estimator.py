@@ -10,7 +10,9 @@ is ``baro_bias_m + baro_swing_m * sin(2 pi t / baro_period_s)`` (t in sim second
 ``range_error_m`` times a faster sine when the range finder is the height reference.
 The ground is truth height 0. Arming re-sets home to the estimated position, so
 HOME_POSITION's altitude moves by the error at that moment (0.4-0.7 m in the runs measured);
-while disarmed in the first 1.5 x start-up, home is re-set every 2 s as PX4 SITL did.
+while disarmed in the first 1.5 x start-up, home is re-set every 2 s as PX4 SITL did, its
+altitude then reading low by 0.5-1 x ``home_jitter_m`` (SITL: 31.2-33.6 m before arming, 34.27 m
+at arming, the vehicle at 34.28 m).
 ATTITUDE and GLOBAL_POSITION_INT are sent only once the estimator is ready (PX4: ~34 s).
 """
 
@@ -50,12 +52,17 @@ class EstimatorMixin:
         """The estimated z at which the vehicle stands on the ground (truth height 0)."""
         return self.height_error_m()
 
-    def _reset_home(self) -> None:
-        """PX4 sets home to where the estimate says the vehicle is when it arms."""
+    def _reset_home(self, settling: bool = False) -> None:
+        """PX4 sets home to where the estimate says the vehicle is when it arms, and sends it
+        on its HOME_POSITION stream (~0.9 s later on SITL). While the estimator settles
+        (``settling``) the home's altitude reads low by up to ``home_jitter_m``."""
         self.home_ned = list(self.pos)
         lat, lon = self.proj.reproject(self.pos[0], self.pos[1])
-        self.home = GeoPoint(lat, lon, self.config.home.alt_m - self.pos[2])
-        self._send_home()
+        low = self.config.home_jitter_m * (0.75 + 0.25 * math.sin(1.3 * self.sim_time)) \
+            if settling else 0.0
+        self.home = GeoPoint(lat, lon, self.config.home.alt_m - self.pos[2] - low)
+        if settling:
+            self._send_home()
 
     def _service_home(self) -> None:
         """Disarmed during start-up PX4 sets a new home every ~2 s (18 homes in 36 s measured,
@@ -63,7 +70,7 @@ class EstimatorMixin:
         if (not self.armed and self.sim_time < 1.5 * self.config.estimator_startup_s
                 and self.sim_time >= self._next_home_s):
             self._next_home_s = self.sim_time + 2.0
-            self._reset_home()
+            self._reset_home(settling=True)
 
     def _send_distance_sensor(self) -> None:
         if not self.config.range_finder:
