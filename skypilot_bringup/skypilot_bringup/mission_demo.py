@@ -93,6 +93,7 @@ class MissionReport:
     flight_s: float = 0.0
     s_per_cell: float = 0.0
     autopilot: str = ""  # the external autopilot's URL; "" = the simulated vehicle
+    ended: str = ""      # why the flight ended before the field was covered ("" = it did not)
 
 
 class Operator(Node):
@@ -121,6 +122,25 @@ class Operator(Node):
 
     def _on_spec(self, msg: String) -> None:
         self.spec_json = msg.data
+
+
+# The bridge flies no more on its own: a stall (then its policy), a breach or failsafe landing,
+# a return. Its replan hold is not here: the flight goes on once the planner answers.
+FLIGHT_OVER_STATES = ("stalled", "landing", "returning")
+
+
+def flight_over(state: VehicleState | None, armed_seen: bool) -> str:
+    """Why the flight is over before the field was covered ("" while it goes on): the bridge
+    stalled, landed or returned the vehicle on its own, or the vehicle disarmed after it was
+    seen armed. The reason carries the bridge's own words (its health message or status)."""
+    if state is None:
+        return ""
+    why = state.health_message or state.status_text or "no reason given"
+    if state.bridge_state in FLIGHT_OVER_STATES:
+        return f"the bridge is {state.bridge_state}: {why}"
+    if armed_seen and not state.armed:
+        return f"the vehicle disarmed in {state.flight_mode or '?'}: {why}"
+    return ""
 
 
 def _wait(condition, timeout_s: float, what: str) -> None:
@@ -263,7 +283,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     required = grid.free_count
     mission_no_fly = frozenset(no_fly)
     t0 = time.monotonic()
-    flight_s = 0.0
+    flight_s, ended = 0.0, ""
     # PX4 answers with a home position only once its estimator has settled (30 s after boot)
     link_wait_s, command_wait_s = (180.0, 120.0) if autopilot else (20.0, 60.0)
     try:
@@ -291,7 +311,13 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         bar = tqdm(total=100, desc="coverage", unit="%", disable=quiet, leave=False)
         deadline = t0 + timeout_s
         flying_since = time.monotonic()
+        armed_seen, ended = False, ""
         while time.monotonic() < deadline:
+            state = operator.state
+            armed_seen = armed_seen or bool(state is not None and state.armed)
+            if (ended := flight_over(state, armed_seen)):
+                messages.append(f"flight ended: {ended}")
+                break
             cov = operator.coverage
             if cov is not None:
                 done = sum(1 for i, v in enumerate(cov.visit_counts) if v and not cov.obstacles[i])
@@ -358,7 +384,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         map_obstacle_entries=nodes[0].tracker.obstacle_entries if nodes[0].tracker else 0,
         fix_error_m=_fix_errors(localizer.fix_log, nodes[2].cast_poses),
         flight_s=flight_s, s_per_cell=flight_s / max(1, len(trajectory) - 1) if flight_s else 0.0,
-        autopilot=autopilot)
+        autopilot=autopilot, ended=ended)
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)
         title = f"CR {report.coverage_rate:.1%}  DR {report.duplicate_rate:.1%}  {len(trajectory) - 1} moves"
@@ -455,6 +481,9 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
         print(f"mission_demo: {exc}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:  # the graph is down (run_mission's finally: the bridge lands it)
+        print("mission_demo: interrupted (Ctrl-C); an armed vehicle was told to land", file=sys.stderr)
+        return 130
     for line in report.messages:
         print(" ", line)
     if report.trajectory:
@@ -480,7 +509,7 @@ def main(argv: list[str] | None = None) -> int:
           + (f"; the mission's bag: {args.out}/bag (skypilot regress {args.out}/bag --out out/regress)"
              if args.record != "none" else ""))
     ok = report.covered and report.collisions == 0 and report.no_fly_entries == 0
-    print("MISSION COMPLETE" if ok else "MISSION INCOMPLETE")
+    print("MISSION COMPLETE" if ok else "MISSION INCOMPLETE" + (f": {report.ended}" if report.ended else ""))
     return 0 if ok else 1
 
 
