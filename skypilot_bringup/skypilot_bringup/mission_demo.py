@@ -41,12 +41,13 @@ from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
 from skypilot_msgs.srv import Takeoff
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
+from skypilot_view.demo_view import DemoView
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from skypilot import run_dir
-from skypilot.domain import isolate
 from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
+from skypilot.domain import isolate
 from skypilot.grid import Cell, load_map
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.perception.evaluation import unmapped_outcomes
@@ -56,7 +57,6 @@ from skypilot.render import focus_sweeps, plot_mission, render_plan
 from skypilot.sim.sim_config import DEFAULT_PARAMS
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
 from skypilot_bringup.mission_recorder import MissionRecorder
-from skypilot_view.demo_view import DemoView
 
 # The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the
 # same plans (``skypilot regress``; the bag's stored planner parameters carry it). A c2 = 0

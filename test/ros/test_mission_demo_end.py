@@ -7,9 +7,10 @@ import threading
 
 import numpy as np
 import pytest
-from skypilot.grid import GridMap, save_map
 from skypilot_bringup.mission_demo import flight_over, run_mission
 from skypilot_msgs.msg import VehicleState
+
+from skypilot.grid import GridMap, save_map
 
 pytestmark = pytest.mark.ros
 
