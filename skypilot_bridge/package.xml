@@ -22,6 +22,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-regex</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-pymavlink-pip</exec_depend>
 

@@ -22,7 +22,7 @@ PACKAGES = ["skypilot_common", "skypilot_localization", "skypilot_planner", "sky
 ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml", "pyyaml": "python3-yaml",
                "tqdm": "python3-tqdm", "pytest": "python3-pytest", "hypothesis": "python3-hypothesis",
                "rosbags": "python3-rosbags-pip", "pymavlink": "python3-pymavlink-pip",
-               "foxglove": "python3-foxglove-sdk-pip"}
+               "foxglove": "python3-foxglove-sdk-pip", "regex": "python3-regex"}
 CORE = "skypilot"  # src/skypilot: pip-installed from pyproject.toml
 
 
@@ -107,5 +107,5 @@ def test_the_check_sees_imports_launches_and_the_core(tmp_path, monkeypatch):
     assert imports_of("demo_pkg") == {"numpy", "nav_msgs", "skypilot", "std_srvs"}
     assert launched_packages("demo_pkg") == {"skypilot_planner"}
     assert required("demo_pkg") - declared("demo_pkg", "exec_depend") == {
-        "python3-numpy", "python3-scipy", "python3-yaml", "python3-tqdm", "std_srvs", "skypilot_planner"}
+        "python3-numpy", "python3-scipy", "python3-yaml", "python3-tqdm", "python3-regex", "std_srvs", "skypilot_planner"}
     assert declared("demo_pkg", "exec_depend") - required("demo_pkg") == {"rclpy"}  # stale
