@@ -9,11 +9,13 @@ reference, estimator settled) unless a test is about exactly that."""
 
 from __future__ import annotations
 
+import math
 import time
 
 from test_mavlink_support import start_bridge, start_sim, wait_until
 
 from skypilot.mavlink.bridge_types import HEALTH_ERROR
+from skypilot.sim.faults import FaultConfig
 from skypilot.mavlink.watchdog import WatchdogConfig
 
 RANGE_REFERENCE = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
@@ -184,6 +186,33 @@ def test_a_vehicle_stopped_mid_leg_is_an_error_then_held_and_landed():
         assert [m for _, m in sim.mode_changes][-2:] == ["AUTO.LOITER", "AUTO.LAND"]
         assert bridge.status().state == "landing"
         assert not bridge.status().plan_active
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_vehicle_held_short_of_each_target_counts_as_arrived_and_the_plan_goes_on():
+    # PX4 after hard braking held the vehicle 0.4-0.9 m short of a still setpoint for 8 s: the
+    # 0.3 m arrival never came and the watchdog landed the flight. Hovering within the settle
+    # radius (0.6 m) with the setpoint on the target is arrival: the plan flies to its end.
+    sim = start_sim(FaultConfig(hold_short_m=0.45), max_speed_m_s=4.0, max_climb_m_s=10.0,
+                    **PRODUCT)
+    plan = [*ROW, (4, 1), (4, 2)]  # a run, a corner, a run
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0},
+                          progress=WatchdogConfig(timeout_s=3.0, action="land"))
+    try:
+        assert bridge.submit_plan(plan).ok
+        out = bridge.start()
+        assert out.ok, out.message
+        assert wait_until(lambda: bridge.status().cells_reached >= len(plan) - 1
+                          or bool(bridge.status().stalled), 60.0), bridge.status()
+        assert not bridge.status().stalled, bridge.status().stalled
+        assert wait_until(lambda: "plan complete" in bridge.status().status_text, 10.0), bridge.status()
+        x, y, _ = bridge.position_enu()
+        end = bridge._frame.field.cell_to_enu((4, 2))
+        assert 0.3 < math.hypot(x - end[0], y - end[1]) < 0.6  # it did stop short of the end
+        assert not bridge.status().stalled and sim.snapshot()["mode"] != "AUTO.LAND"
     finally:
         bridge.close()
         sim.stop()

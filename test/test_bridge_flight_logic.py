@@ -76,7 +76,7 @@ def test_straight_runs_end_at_a_turn_and_points_count_as_passed():
 
 
 def test_the_walk_ramps_up_cruises_and_stops_on_the_target_with_its_velocity():
-    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5)
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, brake_m_s2=4.0)  # brakes as it ramps up
     sp, speed, speeds = (0.0, 0.0, 0.0), 0.0, []
     for _ in range(200):
         sp, vel = walk(sp, (6.0, 0.0, 0.0), speed, cfg, 0.05)
@@ -90,6 +90,26 @@ def test_the_walk_ramps_up_cruises_and_stops_on_the_target_with_its_velocity():
     assert len(speeds) * 0.05 == pytest.approx(6.0 / 2.0 + 0.5, abs=0.15)  # one ramp's worth longer
     sp, vel = walk((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0, cfg, 0.05)
     assert vel == (0.0, 0.0, 0.0)
+
+
+def test_the_walk_brakes_gently_into_a_corner():
+    # a corner braked at 4 m/s^2 left PX4's velocity estimate biased (+0.6 m/s for 8 s) and the
+    # vehicle held short of the corner: the walk brakes at brake_m_s2 (2) whatever its ramp
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5)
+    assert cfg.brake_m_s2 == 2.0
+    sp, speed, speeds = (0.0, 0.0, 0.0), 0.0, []
+    for _ in range(400):
+        sp, vel = walk(sp, (8.0, 0.0, 0.0), speed, cfg, 0.05)
+        speed = math.hypot(*vel)
+        speeds.append(speed)
+        if sp == (8.0, 0.0, 0.0):
+            break
+    assert sp == (8.0, 0.0, 0.0) and speeds[-1] == 0.0
+    assert speeds[0] == pytest.approx(0.2)  # it still speeds up over ramp_s (4 m/s2)
+    slowing = [a - b for a, b in zip(speeds, speeds[1:-1])]  # the last tick snaps onto the target
+    assert max(slowing) <= 2.0 * 0.05 * 1.15, max(slowing)
+    braking_s = 0.05 * sum(1 for d in slowing if d > 1e-9)
+    assert braking_s == pytest.approx(2.0 / 2.0, abs=0.15)  # 2 m/s to 0 at 2 m/s2
 
 
 @pytest.mark.parametrize("ref, rng, policy, want, words", [
@@ -114,3 +134,14 @@ def test_a_downward_range_finder_is_a_height_and_others_are_not():
     assert range_height(_Range(85)) == 0.85
     assert math.isnan(range_height(_Range(85, orientation=0)))
     assert math.isnan(range_height(_Range(4000)))  # at its maximum: out of range
+
+
+def test_hovering_near_a_target_already_reached_is_no_stall_but_short_of_one_not_reached_is():
+    cfg = WatchdogConfig(timeout_s=2.0)
+    for reached, stalls in ((True, False), (False, True)):
+        w = ProgressWatchdog(cfg, arrived_m=0.35, low_m=0.3, settled_m=0.65)
+        out = None
+        for k in range(60):  # 6 s hovering 0.5 m from the target
+            out = w.update(k * 0.1, (5.0, 1.0, 0.8), (4.5, 1.0, 0.8), 2, {"estimate": 0.8}, 0.8,
+                           reached=reached) or out
+        assert (out is not None and out.kind == NO_PROGRESS) == stalls, out

@@ -96,8 +96,10 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         self._height_asked = False
         self._height_warned = ""
         self.watchdog = ProgressWatchdog(config.progress, config.acceptance_radius_m + 0.05,
-                                         config.limits.min_altitude_m / 2)
+                                         config.limits.min_altitude_m / 2,
+                                         settled_m=config.settle_radius_m + 0.05)
         self._stalled = ""                   # the watchdog's reason, until the next start
+        self.accepted_target: tuple[float, float, float] | None = None  # arrived at (local NED)
         self._watch_stop = threading.Event()
         self._watch_thread: threading.Thread | None = None
         self.machine = BridgeStateMachine()  # holding / flying / link lost: bridge_state.py
@@ -637,8 +639,10 @@ class VehicleBridge(BridgePlans, BridgeSettings):
                 and self._armed and self.link.connected):
             self.watchdog.reset()
             return
+        target = self.offboard.target if self.config.link_mode == "offboard" else None
         stall = self.watchdog.update(now, self._active_target(), self.position_enu(),
-                                     self._landed_state, self.heights(), self.flight_altitude())
+                                     self._landed_state, self.heights(), self.flight_altitude(),
+                                     reached=target is not None and target == self.accepted_target)
         if stall is not None:
             self.watchdog.reset()
             self._on_stall(stall)

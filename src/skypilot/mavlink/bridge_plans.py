@@ -11,7 +11,9 @@ import math
 import threading
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 
+from .arrival import ArrivalTest
 from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .commands import CommandResult
@@ -31,6 +33,7 @@ class BridgePlans:
 
     # declared for the type checker (VehicleBridge.__init__ sets them); no class defaults
     _fly_thread: threading.Thread | None
+    accepted_target: tuple[float, float, float] | None  # local NED: the last target arrived at
     field_problem: str
     field_pending: str
 
@@ -429,13 +432,16 @@ class BridgePlans:
         cross_tol = self.config.limits.resolution / 2
         target_ned = frame.enu_to_local_ned(end[0], end[1], alt)
         self.offboard.set_target(target_ned)
+        test = ArrivalTest(self.config.arrival_config())
         while not self._fly_stop.is_set():
             pos = self.position_enu()
             if pos is not None:
                 while (self._next_cell < j and passed(prev, end, self._plan[self._next_cell],
                                                       (pos[0], pos[1]), acc, cross_tol)):
                     self._reach_next()
-                if math.hypot(pos[0] - end[0], pos[1] - end[1]) <= acc and abs(pos[2] - alt) <= 0.3:
+                if test.arrived(time.monotonic(), pos, (end[0], end[1], alt),
+                                self.offboard.setpoint == target_ned):
+                    self.accepted_target = target_ned
                     while self._next_cell <= j:
                         self._reach_next()
                     return True
@@ -459,15 +465,18 @@ class BridgePlans:
 
     def _goto(self, frame: LocalFrameLink, enu: tuple[float, float, float], acc: float,
               exact: bool = False) -> bool:
-        """Stream toward ``enu`` until the vehicle is within ``acc`` of it (and, ``exact``, the
-        setpoint is on it: the next leg then starts exactly there)."""
+        """Stream toward ``enu`` until the vehicle has arrived (``arrival``: within ``acc``, or
+        hovering within the settle radius with the setpoint on it) and, ``exact``, the setpoint
+        is on it: the next leg then starts exactly there."""
         target_ned = frame.enu_to_local_ned(*enu)
         self.offboard.set_target(target_ned)  # heading stays as it was when offboard began
+        test = ArrivalTest(replace(self.config.arrival_config(), radius_m=acc))
         while not self._fly_stop.is_set():
             pos = self.position_enu()
-            if pos is not None and math.hypot(pos[0] - enu[0], pos[1] - enu[1]) <= acc \
-                    and abs(pos[2] - enu[2]) <= 0.3 \
-                    and (not exact or self.offboard.setpoint == target_ned):
+            on_target = self.offboard.setpoint == target_ned
+            if pos is not None and test.arrived(time.monotonic(), pos, enu, on_target) \
+                    and (not exact or on_target):
+                self.accepted_target = target_ned
                 return True
             self._fly_stop.wait(0.005)
         return False

@@ -9,6 +9,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..validation import ValidationError, check_number
+from .arrival import ArrivalConfig
 from .commands import CommandTimeouts
 from .height import HEIGHT_POLICIES
 from .link import LinkConfig
@@ -40,6 +41,7 @@ class BridgeConfig:
     origin_lon: float = math.nan
     altitude_m: float = 0.8
     acceptance_radius_m: float = 0.3
+    settle_radius_m: float = 0.6   # or within this, hovering, with the setpoint on it (arrival.py)
     hold_s: float = 0.0
     mission: MissionTimeouts = field(default_factory=MissionTimeouts)
     commands: CommandTimeouts = field(default_factory=CommandTimeouts)
@@ -51,6 +53,7 @@ class BridgeConfig:
     watchdog_s: float = 0.0        # > 0: heartbeats stop unless feed_watchdog() is called this often
     offboard_ramp_s: float = 0.5   # the setpoint's walk: standstill to full speed (and back)
     offboard_feedforward: bool = True  # velocity feed-forward with the position setpoint
+    offboard_brake_m_s2: float = 2.0   # the walk slows down at most this hard (corners, stops)
     progress: WatchdogConfig = field(default_factory=WatchdogConfig)  # no progress: stalled
     height_policy: str = "refuse"  # a flight below safe_altitude_m without a range-finder height
     safe_altitude_m: float = 2.5   # reference: refused, raised to it (WARN) or "off"
@@ -59,7 +62,10 @@ class BridgeConfig:
     def offboard_config(self) -> OffboardConfig:
         return OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
                               self.limits.max_speed_m_s, self.offboard_ramp_s,
-                              self.offboard_feedforward)
+                              self.offboard_feedforward, self.offboard_brake_m_s2)
+
+    def arrival_config(self) -> ArrivalConfig:
+        return ArrivalConfig(self.acceptance_radius_m, self.settle_radius_m)
 
     def validate(self) -> None:
         """Every setting checked at load (ValidationError, a ValueError, naming it)."""
@@ -81,6 +87,8 @@ class BridgeConfig:
             raise ValueError("param_check must be warn, refuse or off")
         check_number("acceptance_radius_m", self.acceptance_radius_m, 0.0,
                      self.limits.resolution / 2, lo_open=True)  # at most half a cell
+        check_number("settle_radius_m", self.settle_radius_m, self.acceptance_radius_m,
+                     self.limits.resolution / 2)
         check_number("altitude_m", self.altitude_m, self.limits.min_altitude_m,
                      self.limits.max_altitude_m)
         check_number("hold_s", self.hold_s, 0.0, 3600.0)

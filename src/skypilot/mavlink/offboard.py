@@ -5,7 +5,8 @@ or arms in it, and fails safe after COM_OF_LOSS_T without it).
 The streamed setpoint walks toward the commanded target on a straight line from where it is (the
 legs the bridge commands are the legs streamed), at up to ``max_speed_m_s``: it speeds up and
 slows down over ``ramp_s`` (so it stops on the target, and a far target never becomes a step
-input), and with ``feedforward`` the walk's velocity goes with the position (type_mask 2496,
+input), braking at most ``brake_m_s2`` (a corner braked harder left PX4's velocity estimate
+biased for seconds: docs/px4.md), and with ``feedforward`` the walk's velocity goes with the position (type_mask 2496,
 position + velocity + yaw), so PX4 flies the walk instead of chasing a point that runs ahead of
 it; the vehicle stops only where a target ends (a turn, the plan's end). ``freeze()`` ends a
 walk at once (a new plan is flown from where the vehicle is, not from where the old leg was
@@ -37,6 +38,7 @@ class OffboardConfig:
     max_speed_m_s: float = 1.0
     ramp_s: float = 0.5          # from standstill to max_speed_m_s (and back to a stop)
     feedforward: bool = True     # send the walk's velocity with the position
+    brake_m_s2: float = 2.0      # the walk slows down at most this hard; 0: as it speeds up
 
     def validate(self) -> None:
         # PX4 needs > 2 Hz of setpoints for > 1 s before it accepts OFFBOARD
@@ -44,24 +46,28 @@ class OffboardConfig:
         check_number("offboard_warmup_s", self.warmup_s, 1.0, 30.0)
         check_number("max_speed_m_s", self.max_speed_m_s, 0.0, MAX_SPEED_LIMIT_M_S, lo_open=True)
         check_number("offboard_ramp_s", self.ramp_s, 0.0, 10.0)
+        check_number("offboard_brake_m_s2", self.brake_m_s2, 0.0, 100.0)
 
 
 def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
          dt: float) -> tuple[Ned, Ned]:
     """One tick of the setpoint's walk toward ``target``: (new setpoint, its velocity). From
     ``speed`` (the walk's speed last tick) it accelerates by at most max_speed / ramp_s per
-    second and never goes faster than it can still stop on the target at that rate; the
-    setpoint never passes the target (it lands on it with velocity 0)."""
+    second and never goes faster than it can still stop on the target braking at ``brake_m_s2``
+    (or, 0, at the acceleration); the setpoint never passes the target (it lands on it with
+    velocity 0)."""
     d = [t - c for c, t in zip(setpoint, target)]
     dist = math.sqrt(sum(v * v for v in d))
     vmax = config.max_speed_m_s
-    if config.ramp_s > 0:
-        accel = vmax / config.ramp_s
-        v = min(vmax, speed + accel * dt, math.sqrt(2.0 * accel * dist))
-    else:
-        v = vmax
+    accel = vmax / config.ramp_s if config.ramp_s > 0 else math.inf
+    brake = config.brake_m_s2 if config.brake_m_s2 > 0 else accel
+    v = min(vmax, speed + accel * dt)
+    if math.isfinite(brake):
+        # at most the speed from which braking at ``brake`` (tick by tick) stops on the target
+        bdt = brake * dt
+        v = min(v, math.sqrt(bdt * bdt / 4.0 + 2.0 * brake * dist) - bdt / 2.0)
     step = v * dt
-    if dist <= step or dist == 0.0:
+    if dist <= step + 1e-9:
         return target, (0.0, 0.0, 0.0)
     k = step / dist
     new = (setpoint[0] + d[0] * k, setpoint[1] + d[1] * k, setpoint[2] + d[2] * k)

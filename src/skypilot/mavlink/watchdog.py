@@ -7,7 +7,8 @@ why the flight is stalled, or None:
 
 * no progress: the distance to the target has not shrunk by ``min_progress_m`` for
   ``timeout_s`` (a new target starts the clock again; being within ``arrived_m`` of it is
-  progress: the bridge is about to move on);
+  progress: the bridge is about to move on; so is hovering within ``settled_m`` of a target the
+  bridge has already accepted as reached, ``reached``: it waits there for the next plan);
 * on the ground: the vehicle says it has landed (``landed_state`` ON_GROUND) for ``landed_s``,
   after it was seen in the air during this flight;
 * too low: after the vehicle reached flight height once, a reported height (estimate or range
@@ -59,9 +60,11 @@ class Stall:
 
 
 class ProgressWatchdog:
-    def __init__(self, config: WatchdogConfig, arrived_m: float, low_m: float) -> None:
+    def __init__(self, config: WatchdogConfig, arrived_m: float, low_m: float,
+                 settled_m: float = 0.0) -> None:
         self.config = config
         self.arrived_m = arrived_m
+        self.settled_m = max(settled_m, arrived_m)
         self.low_m = low_m
         self.reset()
 
@@ -76,7 +79,8 @@ class ProgressWatchdog:
         self._low_since: float | None = None
 
     def update(self, now: float, target: Point | None, position: Point | None,
-               landed_state: int, heights: dict[str, float], flight_height: float) -> Stall | None:
+               landed_state: int, heights: dict[str, float], flight_height: float,
+               reached: bool = False) -> Stall | None:
         """Why the flight is stalled now, or None. ``heights``: source name -> metres above
         home or ground as the vehicle reports them (NaN entries ignored)."""
         if landed_state == MAV_LANDED_STATE_IN_AIR:
@@ -94,7 +98,8 @@ class ProgressWatchdog:
         if self._target is None or math.dist(target, self._target) > 1e-3:
             self._target, self._best, self._since = target, dist, now
             return None
-        if dist < self._best - self.config.min_progress_m or dist <= self.arrived_m:
+        if (dist < self._best - self.config.min_progress_m or dist <= self.arrived_m
+                or (reached and dist <= self.settled_m)):
             self._best, self._since = min(dist, self._best), now
             return None
         assert self._since is not None

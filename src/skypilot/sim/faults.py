@@ -29,12 +29,16 @@ class FaultConfig:
     command_nack: dict[int, int] = field(default_factory=dict)          # command -> MAV_RESULT
     command_in_progress_s: dict[int, float] = field(default_factory=dict)  # command -> seconds
     preflight_fail: str = ""    # non-empty: arming denied with this reason
+    # OFFBOARD: the vehicle stops this far short of the setpoint it approaches, as PX4 did with
+    # its velocity estimate biased after hard braking (0.4-0.9 m short for > 8 s on SIH)
+    hold_short_m: float = 0.0
     seed: int = 0
 
     def validate(self) -> None:
         for name in ("drop_in", "drop_out", "duplicate", "reorder"):
             check_number(name, getattr(self, name), 0.0, 1.0)  # a probability
         check_number("delay_s", self.delay_s, 0.0, 60.0)
+        check_number("hold_short_m", self.hold_short_m, 0.0, 100.0)
 
 
 @dataclass

@@ -161,12 +161,24 @@ class PhysicsMixin:
         dz = max(-zstep, min(zstep, dz))
         return [self.pos[0] + dx, self.pos[1] + dy, self.pos[2] + dz]
 
+    def _short_of(self, setpoint):
+        """Where the vehicle goes for an OFFBOARD setpoint: the setpoint, or with the
+        ``hold_short_m`` fault that far short of it along the approach."""
+        short = self.faults.hold_short_m
+        if setpoint is None or short <= 0:
+            return setpoint
+        dx, dy = setpoint[0] - self.pos[0], setpoint[1] - self.pos[1]
+        d = math.hypot(dx, dy)
+        if d <= short:
+            return [self.pos[0], self.pos[1], setpoint[2]]
+        return [setpoint[0] - dx / d * short, setpoint[1] - dy / d * short, setpoint[2]]
+
     def _target(self) -> tuple[list[float] | tuple[float, ...] | None, float]:
         cruise = min(self.config.max_speed_m_s,
                      self.speed_override if self.speed_override else self.config.max_speed_m_s)
         name = self.mode.name
         if name == "OFFBOARD":
-            return self.setpoint, self.config.max_speed_m_s
+            return self._short_of(self.setpoint), self.config.max_speed_m_s
         if name == "AUTO.TAKEOFF":
             if self.pos[2] <= -self.takeoff_alt + 0.05:
                 self._set_mode("AUTO.LOITER", "takeoff complete")
