@@ -15,8 +15,8 @@ import time
 from test_mavlink_support import start_bridge, start_sim, wait_until
 
 from skypilot.mavlink.bridge_types import HEALTH_ERROR
-from skypilot.sim.faults import FaultConfig
 from skypilot.mavlink.watchdog import WatchdogConfig
+from skypilot.sim.faults import FaultConfig
 
 RANGE_REFERENCE = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
 PRODUCT = {"estimator_startup_s": 0.0, "params": RANGE_REFERENCE}
