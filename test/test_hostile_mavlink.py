@@ -388,7 +388,7 @@ def test_sim_port_survives_junk_foreign_frames_and_nan_everywhere():
 @pytest.fixture
 def sim_and_link():
     sim = start_sim(**BOOTED)
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=True)  # the refusals' reasons below are texts: GCS only
     yield sim, link
     link.close()
     sim.stop()

@@ -31,14 +31,18 @@ def test_arm_refused_prints_px4s_reasons(capsys):
         sim.stop()
 
 
-def test_arm_nav_dll_act_without_gcs_says_so(capsys):
+def test_arm_nav_dll_act_without_gcs_says_so(capsys, caplog):
     sim = start_sim(**BOOTED, params={"NAV_DLL_ACT": 2})
     try:
-        rc = _run(sim, "arm", "--no-gcs-heartbeat")
+        rc = _run(sim, "arm")  # by default no GCS identity: PX4's reason comes as an event
         out = capsys.readouterr().out
         assert rc == 1 and "No connection to the ground control station" in out
-        rc = _run(sim, "arm")  # our GCS heartbeat is the data link PX4 wants
-        assert rc == 0 and sim.snapshot()["armed"], capsys.readouterr().out
+        rc = _run(sim, "arm", "--no-gcs-heartbeat")  # the old flag, still accepted: the default
+        assert rc == 1 and not sim.snapshot()["armed"], capsys.readouterr().out
+        rc = _run(sim, "arm", "--gcs-heartbeat")  # asked for: PX4 takes us for its data link
+        out = capsys.readouterr().out
+        assert rc == 0 and sim.snapshot()["armed"], out
+        assert "PX4 counts this companion as its GCS link" in caplog.text  # said, as a warning
     finally:
         sim.stop()
 

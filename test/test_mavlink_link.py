@@ -162,7 +162,7 @@ def test_command_retries_with_confirmation_and_reports_no_ack(sim):
 
 
 def test_command_denied_carries_statustext_and_in_progress_waits(sim):
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=True)  # the refusal's reason is a text: GCS only
     try:
         client = CommandClient(link, CommandTimeouts(timeout_s=0.3, retries=1, in_progress_timeout_s=2.0))
         sim.faults.preflight_fail = "sensors not calibrated"

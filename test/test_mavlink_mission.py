@@ -211,7 +211,7 @@ def test_clear_and_empty_count(sim):
 
 
 def test_set_current_accepted_and_out_of_range_denied(sim):
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=True)  # the refusal's reason is a text: GCS only
     try:
         client = MissionClient(link)
         assert client.upload(hundred_items()[:5]).ok

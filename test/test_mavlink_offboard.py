@@ -23,7 +23,7 @@ def fast_offboard_bridge(sim, **kw):
 
 def test_offboard_and_arming_refused_without_stream_accepted_after():
     sim = ready_sim()
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=True)  # the refusal's reason is a text: GCS only
     try:
         cmd = CommandClient(link)
         res = cmd.set_mode("offboard")

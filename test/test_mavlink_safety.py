@@ -128,7 +128,7 @@ def test_param_check_and_int_decoding():
     as_float = struct.unpack("<f", struct.pack("<i", 3))[0]
     assert decode_param_value(as_float, 6) == 3.0
     assert decode_param_value(0.75, 9) == 0.75
-    good = {"COM_OF_LOSS_T": 1.0, "COM_OBL_RC_ACT": 5, "NAV_DLL_ACT": 1, "GF_ACTION": 2}
+    good = {"COM_OF_LOSS_T": 1.0, "COM_OBL_RC_ACT": 5, "NAV_DLL_ACT": 0, "GF_ACTION": 2}
     assert check_safety_params(good) == []
     bad = check_safety_params({"COM_OF_LOSS_T": 0.0, "COM_OBL_RC_ACT": 6, "NAV_DLL_ACT": 0,
                                "GF_ACTION": 1})

@@ -128,7 +128,7 @@ def test_refused_arm_carries_px4s_reason_from_events_alone_without_a_gcs_identit
 
 def test_the_bridge_logs_px4s_reasons_joined_and_keeps_the_last(caplog):
     sim = start_sim(estimator_startup_s=3600.0, params=RANGE_HEIGHT)
-    bridge = start_bridge(sim, "offboard", param_check="off")
+    bridge = start_bridge(sim, "offboard", param_check="off", link={"gcs_heartbeat": True})  # texts too
     try:
         with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
             res = bridge.commands.arm()
@@ -157,7 +157,11 @@ def test_param_advice_never_pushes_nav_dll_act_that_blocks_arming_without_a_gcs(
     # > 0 without a GCS heartbeat on the link: PX4 will refuse to arm, and the advice says so
     (problem,) = check_safety_params({**base, "NAV_DLL_ACT": 2}, gcs_heartbeat=False)
     assert "refuse to arm" in problem and "NAV_DLL_ACT 0" in problem
-    assert check_safety_params({**base, "NAV_DLL_ACT": 2}, gcs_heartbeat=True) == []
+    # > 0 with the link heartbeating as a GCS: PX4 takes the companion for its ground station,
+    # so a lost real GCS triggers nothing: reported as a safety problem, not silently accepted
+    (problem,) = check_safety_params({**base, "NAV_DLL_ACT": 2}, gcs_heartbeat=True)
+    assert problem.startswith("SAFETY:") and "watches the companion, not the GCS" in problem
+    assert check_safety_params({**base, "NAV_DLL_ACT": 0}, gcs_heartbeat=True) == []
 
 
 def test_with_the_advised_settings_the_sim_arms_without_a_gcs():

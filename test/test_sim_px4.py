@@ -53,7 +53,7 @@ def test_statustext_only_reaches_a_link_that_heartbeats_as_a_gcs():
 
 def test_long_texts_arrive_in_50_character_chunks_with_one_id():
     sim = start_sim(**BOOTED)
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=True)  # texts go only to a GCS
     try:
         assert wait_until(lambda: sim.gcs_addresses(), 3.0)
         text = "Mission item 7 of 12: altitude 0.8 m is below the safe minimum for baro height"
@@ -257,7 +257,7 @@ def test_home_moves_every_two_seconds_while_disarmed_during_start_up():
 
 def test_failsafes_are_told_as_px4_events_and_reach_the_command_side():
     sim = start_sim(**BOOTED, **EXACT_HEIGHT, params={"NAV_DLL_ACT": 3, "COM_DL_LOSS_T": 1})
-    link = start_link(sim)  # heartbeats as a GCS too: PX4's data link
+    link = start_link(sim, gcs_heartbeat=True)  # heartbeats as a GCS too: PX4's data link
     try:
         cmd = CommandClient(link)
         assert cmd.arm().ok and cmd.takeoff(490.0).ok

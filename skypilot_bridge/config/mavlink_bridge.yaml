@@ -22,6 +22,7 @@ mavlink_bridge:
     link_timeout_s: 3.0       # no message for this long = link lost (plan paused)
     reconnect_interval_s: 1.0
     signing_key_file: ""      # MAVLink 2 signing key (64 hex digits or a passphrase)
+    gcs_heartbeat: false      # true: also a GCS heartbeat, PX4 sends texts but takes us for its GCS
     # how plans are flown: "mission" (upload, AUTO.MISSION) or "offboard" (setpoints per cell)
     link_mode: "mission"
     plan_input: "path_plan"   # "path_plan" (whole plans) or "waypoint" (one goal at a time); never both

@@ -53,6 +53,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "lost", lo=0.05, hi=600.0),
     ParamSpec("signing_key_file", _L.signing_key_file, "MAVLink 2 signing key file (64 hex digits "
               "or a passphrase); empty: unsigned"),
+    ParamSpec("gcs_heartbeat", _L.gcs_heartbeat, "also heartbeat as a ground station so that PX4 "
+              "sends its texts (events come anyway); PX4 then takes the companion for its GCS: "
+              "with NAV_DLL_ACT > 0 a lost real GCS triggers nothing"),
     # how plans are flown
     ParamSpec("link_mode", _B.link_mode, "mission: upload, AUTO.MISSION; offboard: setpoints cell "
               "by cell", choices=LINK_MODES),
@@ -194,7 +197,8 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
                       lock_window_s=f("lock_window_s"),
                       link_timeout_s=f("link_timeout_s"),
                       reconnect_interval_s=f("reconnect_interval_s"),
-                      signing_key_file=str(p("signing_key_file")))
+                      signing_key_file=str(p("signing_key_file")),
+                      gcs_heartbeat=b("gcs_heartbeat"))
     w, h, res, origin = field_override(p) or (_S.field_width, _S.field_height, _S.resolution, _S.origin)
     limits = SafetyLimits(field_width=w, field_height=h, resolution=check_number("resolution", res),
                           origin=(check_number("grid_origin_x", origin[0]),

@@ -85,9 +85,12 @@ def _add_link_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--signing-key", default="", metavar="FILE", help="MAVLink 2 signing key file")
     p.add_argument("--connect-timeout", type=float, default=10.0,
                    help="seconds to wait for the autopilot (default 10)")
-    p.add_argument("--no-gcs-heartbeat", action="store_true",
-                   help="do not also heartbeat as a ground station (PX4 then sends no texts, "
-                        "only events; see docs/bridge_px4_texts.md)")
+    p.add_argument("--gcs-heartbeat", action="store_true",
+                   help="also heartbeat as a ground station, so that PX4 sends its texts (its "
+                        "events come anyway); PX4 then takes us for its GCS: with NAV_DLL_ACT > 0 "
+                        "it arms without a real GCS and never sees one lost (docs/bridge_px4_texts.md)")
+    p.add_argument("--no-gcs-heartbeat", action="store_false", dest="gcs_heartbeat",
+                   help="heartbeat only as an onboard controller (the default)")
     p.add_argument("-v", "--verbose", action="store_true", help="log every protocol step")
 
 
@@ -175,7 +178,7 @@ def _bridge(args: argparse.Namespace, **kw) -> VehicleBridge:
 def _link_config(args: argparse.Namespace) -> LinkConfig:
     return LinkConfig(url=args.url, sysid=args.sysid, compid=args.compid,
                       signing_key_file=args.signing_key,
-                      gcs_heartbeat=not getattr(args, "no_gcs_heartbeat", False))
+                      gcs_heartbeat=getattr(args, "gcs_heartbeat", False))
 
 
 def _nobody(bridge: VehicleBridge, args: argparse.Namespace, what: str = "") -> str:

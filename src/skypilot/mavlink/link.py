@@ -3,10 +3,11 @@
 One thread owns the socket. It decodes frames, locks on to one autopilot (below), drops
 traffic from anyone else (counted), delivers the rest to handlers and subscriber queues,
 sends our HEARTBEAT at 1 Hz as
-an onboard controller, and (``gcs_heartbeat``, on by default) a second HEARTBEAT of type GCS
+an onboard controller, and (``gcs_heartbeat``, off by default) a second HEARTBEAT of type GCS
 from component ``gcs_compid``: PX4 streams STATUSTEXT only to a link where a GCS heartbeat is
-heard, so without it not one of PX4's texts reaches a companion (docs/bridge_px4_texts.md says
-why, and what it costs: PX4 then counts the companion as its ground station link), and
+heard, but it then counts the companion as its ground station, so it arms with NAV_DLL_ACT > 0
+and no real GCS and a lost real GCS no longer triggers its data-link-loss failsafe; PX4's
+EVENTs, which carry the same reasons, come on every link (docs/bridge_px4_texts.md), and
 declares the link lost after ``link_timeout_s`` of silence, then reopens the transport every
 ``reconnect_interval_s`` until the autopilot is heard again (a USB re-plug or a restarted
 radio needs the reopen; UDP just keeps listening).
@@ -21,7 +22,8 @@ link. That rule is easy to forge, so it is used once: for the first lock. Only f
 count: replayed or pre-recorded frames, the usual flood, repeat or jump back. The choice, and
 who else was heard, is logged. From then on only datagrams from that address are decoded
 (the others are counted in ``rx_other_address``), only frames from that sysid/compid are
-delivered (``rx_foreign``), and our frames go only to that address. After a link loss only
+delivered (``rx_foreign``; frames of a message id the dialect lacks are counted apart,
+``rx_unknown_msgid``), and our frames go only to that address. After a link loss only
 that address (and sysid/compid) is taken back, at its first frame: a sender anywhere else is
 refused however autopilot-like its stream (counted in ``rx_refused_peer``, named in
 ``refused_peer`` and the log, never answered), until the operator's ``accept_new_address()``
@@ -78,7 +80,8 @@ class LinkConfig:
     signing_key_file: str = ""        # MAVLink 2 signing when set: unsigned frames refused
     lock_telemetry_messages: int = 3  # telemetry frames needed, with a HEARTBEAT, to lock on
     lock_window_s: float = 2.0        # ... all within this window
-    gcs_heartbeat: bool = True        # also heartbeat as a GCS, so that PX4 sends its texts
+    gcs_heartbeat: bool = False       # also heartbeat as a GCS so that PX4 sends its texts
+                                      # (PX4 then takes the companion for its GCS: see above)
     gcs_compid: int = MAV_COMP_ID_MISSIONPLANNER  # ... from this component id
 
     def validate(self) -> None:
@@ -211,6 +214,11 @@ class MavLink:
         self._thread.start()
         log.info("link open on %s as sysid %d compid %d", self.config.url,
                  self.config.sysid, self.config.compid)
+        if self.config.gcs_heartbeat:
+            log.warning("gcs_heartbeat on: also heartbeating as a ground station (compid %d); "
+                        "PX4 counts this companion as its GCS link, so its data-link-loss "
+                        "failsafe (NAV_DLL_ACT) watches the companion, not a real GCS",
+                        self.config.gcs_compid)
         return self
 
     def close(self) -> None:

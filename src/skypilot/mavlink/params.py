@@ -42,15 +42,18 @@ def read_param(link: MavLink, name: str, timeout_s: float = 1.0, retries: int = 
 # reaction to losing its *ground station*: only MAV_TYPE_GCS heartbeats count as that link, and
 # with NAV_DLL_ACT > 0 PX4 refuses to arm while none is heard ("No connection to the ground
 # control station"). A companion-only set-up is right with NAV_DLL_ACT 0 (a lost companion is
-# PX4's offboard-loss failsafe, COM_OF_LOSS_T / COM_OBL_RC_ACT, and the bridge's link loss), or
-# with NAV_DLL_ACT > 0 only when the link sends its GCS heartbeat (``LinkConfig.gcs_heartbeat``),
-# which makes the companion PX4's data link (docs/bridge_px4_texts.md).
+# PX4's offboard-loss failsafe, COM_OF_LOSS_T / COM_OBL_RC_ACT, and the bridge's link loss); with
+# a real GCS, NAV_DLL_ACT > 0 makes its loss a failsafe. The link's optional GCS heartbeat
+# (``LinkConfig.gcs_heartbeat``, off by default) makes PX4 take the companion for that GCS:
+# with NAV_DLL_ACT > 0 it then arms without a real GCS and never sees a real one lost, which
+# is reported as a problem (docs/bridge_px4_texts.md).
 SAFETY_PARAMS = ("COM_OF_LOSS_T", "COM_OBL_RC_ACT", "NAV_DLL_ACT", "GF_ACTION")
 
 
-def check_safety_params(values: dict[str, float | None], gcs_heartbeat: bool = True) -> list[str]:
+def check_safety_params(values: dict[str, float | None], gcs_heartbeat: bool = False) -> list[str]:
     """Human-readable problems; empty when the autopilot is configured as the bridge expects.
-    ``gcs_heartbeat``: whether the link heartbeats as a GCS (then NAV_DLL_ACT > 0 can arm)."""
+    ``gcs_heartbeat``: whether the link also heartbeats as a GCS (PX4 then counts the companion
+    as its ground-station link)."""
     problems: list[str] = []
     v = values.get("COM_OF_LOSS_T")
     if v is None or not 0.5 <= v <= 1.0:
@@ -62,11 +65,20 @@ def check_safety_params(values: dict[str, float | None], gcs_heartbeat: bool = T
     if v is None:
         problems.append("NAV_DLL_ACT=None (not read: whether PX4 arms without a ground station "
                         "is unknown)")
-    elif int(v) > 0 and not gcs_heartbeat:
-        problems.append(f"NAV_DLL_ACT={v:g} makes PX4 refuse to arm without a ground station "
-                        "heartbeat (\"No connection to the ground control station\"): for a "
-                        "companion-only set-up set NAV_DLL_ACT 0, or turn the link's gcs_heartbeat on")
+    elif int(v) > 0:
+        problems.append(_data_link_problem(v, gcs_heartbeat))
     v = values.get("GF_ACTION")
     if v is None or int(v) < 2:
         problems.append(f"GF_ACTION={v} (want >= 2: hold, RTL, terminate or land on breach)")
     return problems
+
+
+def _data_link_problem(nav_dll_act: float, gcs_heartbeat: bool) -> str:
+    if gcs_heartbeat:
+        return (f"SAFETY: NAV_DLL_ACT={nav_dll_act:g} with the link's gcs_heartbeat on: PX4 "
+                "counts this companion as its ground station, so its data-link-loss failsafe "
+                "watches the companion, not the GCS: PX4 arms with no real GCS and a lost real "
+                "GCS triggers nothing; turn gcs_heartbeat off (PX4's reasons still come as events)")
+    return (f"NAV_DLL_ACT={nav_dll_act:g} makes PX4 refuse to arm without a ground station "
+            "heartbeat (\"No connection to the ground control station\"): right with a real GCS "
+            "connected (its loss is then a failsafe); for a companion-only set-up set NAV_DLL_ACT 0")
