@@ -15,7 +15,7 @@ from skypilot.mavlink.autopilot_reports import AutopilotReports, explain
 from skypilot.mavlink.commands import CommandClient
 from skypilot.mavlink.statustext import TextAssembler
 
-from test_mavlink_support import BOOTED, RANGE_HEIGHT, start_bridge, start_link, start_sim
+from test_mavlink_support import BOOTED, RANGE_HEIGHT, start_bridge, start_link, start_sim, wait_until
 
 _tx = mavlink2.MAVLink(None, 1, 1)
 _rx = mavlink2.MAVLink(None, 2, 2)
@@ -162,6 +162,30 @@ def test_param_advice_never_pushes_nav_dll_act_that_blocks_arming_without_a_gcs(
     (problem,) = check_safety_params({**base, "NAV_DLL_ACT": 2}, gcs_heartbeat=True)
     assert problem.startswith("SAFETY:") and "watches the companion, not the GCS" in problem
     assert check_safety_params({**base, "NAV_DLL_ACT": 0}, gcs_heartbeat=True) == []
+
+
+def test_the_bridge_is_no_gcs_by_default_and_warns_when_its_gcs_heartbeat_meets_nav_dll_act(caplog):
+    """Safety: by default PX4 never takes the bridge for its ground station; asked to heartbeat
+    as one, with NAV_DLL_ACT > 0, the parameter check says PX4's GCS-loss failsafe is blind."""
+    sim = start_sim(params={"NAV_DLL_ACT": 2}, **BOOTED)
+    try:
+        for gcs in (False, True):
+            # the defaults (param_check warn), then with the GCS heartbeat asked for
+            bridge = start_bridge(sim, "offboard", link={"gcs_heartbeat": True} if gcs else None)
+            try:
+                assert wait_until(lambda: bridge.params_checked, 5.0)
+                warnings = bridge.status().param_warnings
+                assert bool(sim.gcs_addresses()) is gcs
+                safety = [w for w in warnings if w.startswith("SAFETY:")]
+                if gcs:
+                    assert len(safety) == 1 and "watches the companion, not the GCS" in safety[0]
+                    assert f"PX4 parameter check: {safety[0]}" in caplog.text
+                else:
+                    assert not safety and any("refuse to arm" in w for w in warnings), warnings
+            finally:
+                bridge.close()
+    finally:
+        sim.stop()
 
 
 def test_with_the_advised_settings_the_sim_arms_without_a_gcs():
