@@ -38,6 +38,7 @@ mavlink_bridge:
     origin_lon: .nan
     altitude_m: 0.8           # above home
     acceptance_radius_m: 0.3  # at most half a cell (PX4's NAV_ACC_RAD default of 10 m is useless here)
+    settle_radius_m: 0.6      # offboard: or within this, hovering, with the setpoint on the target
     hold_s: 0.0
     # safety, enforced whatever the planner sends
     plan_margin_m: 0.5        # planned points at least this far inside the field
@@ -60,6 +61,7 @@ mavlink_bridge:
     param_check: "warn"       # COM_OF_LOSS_T, COM_OBL_RC_ACT, NAV_DLL_ACT, GF_ACTION: warn | refuse | off
     auto_start: false         # fly a new plan at once if armed (else wait for ~/start)
     offboard_ramp_s: 0.5      # the setpoint's walk: stop to full speed (and back) over this long
+    offboard_brake_m_s2: 2.0  # the walk slows down at most this hard (turns, the end)
     offboard_feedforward: true  # velocity feed-forward with the position setpoint
     # the progress watchdog: no progress for progress_timeout_s, or on the ground while flying
     progress_timeout_s: 8.0

@@ -81,6 +81,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("acceptance_radius_m", _B.acceptance_radius_m, "a cell is reached within this "
               "(PX4's NAV_ACC_RAD default of 10 m is useless here)",
               constraints="(0, resolution / 2]"),
+    ParamSpec("settle_radius_m", _B.settle_radius_m, "offboard: or within this while the vehicle "
+              "hovers with the setpoint on the target (PX4 can hold 0.4-0.9 m short)",
+              constraints="[acceptance_radius_m, resolution / 2]"),
     ParamSpec("hold_s", _B.hold_s, "hold at each mission item", lo=0.0, hi=3600.0),
     # safety, enforced whatever the planner sends
     ParamSpec("plan_margin_m", _S.plan_margin_m, "planned points lie at least this far inside "
@@ -121,6 +124,8 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("offboard_ramp_s", _B.offboard_ramp_s, "the setpoint's walk speeds up from a stop "
               "to max_speed_m_s (and slows to a stop at a turn or the end) over this long",
               lo=0.0, hi=10.0),
+    ParamSpec("offboard_brake_m_s2", _B.offboard_brake_m_s2, "the setpoint's walk slows down at "
+              "most this hard (turns, the end); 0: as fast as it speeds up", lo=0.0, hi=100.0),
     ParamSpec("offboard_feedforward", _B.offboard_feedforward, "send the walk's velocity with "
               "the position setpoint (type_mask 2496): PX4 flies the walk instead of chasing it"),
     # the vehicle's progress and height
@@ -215,6 +220,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         link=link, link_mode=str(p("link_mode")), limits=limits,
         origin_lat=f("origin_lat"), origin_lon=f("origin_lon"),
         altitude_m=f("altitude_m"), acceptance_radius_m=f("acceptance_radius_m"),
+        settle_radius_m=f("settle_radius_m"), offboard_brake_m_s2=f("offboard_brake_m_s2"),
         hold_s=f("hold_s"),
         mission=MissionTimeouts(f("mission_initial_timeout_s"),
                                 f("mission_item_timeout_s"), i("mission_retries")),
