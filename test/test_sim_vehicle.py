@@ -24,7 +24,7 @@ def _home_points(n):
 
 def test_arming_checks_and_disarm_in_air_denied():
     sim = start_sim(**FAST, time_scale=4.0)  # landing and COM_DISARM_LAND run 4x faster
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=True)  # "not landed" below is a text: sent to a GCS only
     try:
         cmd = CommandClient(link)
         assert cmd.set_mode("mission").result == px4.MAV_RESULT_TEMPORARILY_REJECTED  # no mission
@@ -96,7 +96,7 @@ def test_offboard_loss_failsafe_action_follows_com_obl_rc_act():
 
 def test_data_link_loss_action_when_enabled():
     sim = start_sim(**BOOTED, params={"NAV_DLL_ACT": 1, "COM_DL_LOSS_T": 1})  # hold after 1 s
-    link = start_link(sim)
+    link = start_link(sim, gcs_heartbeat=True)  # the data link PX4 watches is a GCS's heartbeat
     try:
         cmd = CommandClient(link)
         assert cmd.arm().ok and cmd.takeoff(490.0).ok
