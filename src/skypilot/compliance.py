@@ -211,11 +211,11 @@ def _task_score(d: Directive, D: frozenset[Cell], fl: _Flight) -> tuple[float, s
     return _rapid_score(fl.cells, D)
 
 
-def _rapid_score(cells: list[Cell], D: frozenset[Cell]) -> tuple[float, str]:
-    """Rapid: the shortest passes through D over the passes flown (1 when never entered)."""
+def rapid_passes(cells: list[Cell], D: frozenset[Cell]) -> tuple[int, int]:
+    """(fewest cells, cells flown) over the passes of one walk through ``D``."""
     ideal = actual = 0
     run: list[Cell] = []
-    for c in cells + [None]:  # None: the sentinel that ends the last run
+    for c in [*cells, None]:  # None: the sentinel that ends the last run
         if c is not None and c in D:
             if not run or run[-1] != c:
                 run.append(c)
@@ -224,6 +224,12 @@ def _rapid_score(cells: list[Cell], D: frozenset[Cell]) -> tuple[float, str]:
             ideal += _shortest_inside(D, run[0], run[-1])
             actual += len(run)
             run = []
+    return ideal, actual
+
+
+def _rapid_score(cells: list[Cell], D: frozenset[Cell]) -> tuple[float, str]:
+    """Rapid: the shortest passes through D over the passes flown (1 when never entered)."""
+    ideal, actual = rapid_passes(cells, D)
     s = 1.0 if actual == 0 else min(1.0, ideal / actual)
     return s, "not entered" if actual == 0 else f"{actual} cells flown where {ideal} would do"
 

@@ -145,17 +145,23 @@ def silent_server():
     srv.close()
 
 
-def test_a_hung_reader_blocks_no_plan_request_and_sigint_ends_the_node(graph, sample_map, silent_server):
-    port, conns = silent_server
+def _mapper_and_llm_planner(sample_map, port: int, timeout_s: float, operator: str):
+    """A coverage mapper and a planner whose instruction reader is the model behind ``port``."""
     exe = LIB / "planner"
     assert exe.is_file(), f"{exe} missing: is the workspace built (make setup)?"
     mapper = subprocess.Popen([sys.executable, str(LIB / "coverage_mapper"), "--ros-args", "-p", f"map_yaml:={sample_map}"],
                               env=dict(os.environ), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     planner = subprocess.Popen(
         [sys.executable, str(exe), "--ros-args", "-p", "instruction_parser:=llm", "-p", "llm_backend:=openai",
-         "-p", f"llm_base_url:=http://127.0.0.1:{port}/v1", "-p", "llm_timeout_s:=120.0", "-p", "llm_retries:=0",
-         "-p", "operator_nodes:=['/hung_probe']"],
-        env=dict(os.environ), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+         "-p", f"llm_base_url:=http://127.0.0.1:{port}/v1", "-p", f"llm_timeout_s:={timeout_s}", "-p", "llm_retries:=0",
+         "-p", f"operator_nodes:=['{operator}']"],
+        env=dict(os.environ), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return mapper, planner
+
+
+def test_a_hung_reader_blocks_no_plan_request_and_sigint_ends_the_node(graph, sample_map, silent_server):
+    port, conns = silent_server
+    mapper, planner = _mapper_and_llm_planner(sample_map, port, timeout_s=120.0, operator="/hung_probe")
     try:
         grid = load_map(sample_map)
         probe = graph.node("hung_probe")
@@ -186,13 +192,7 @@ def test_a_hung_reader_is_refused_at_its_deadline_and_plan_requests_still_answer
     refused (counted on /diagnostics) once its one deadline passes, while a plain plan request is
     answered meanwhile, and SIGINT still ends the node."""
     port, conns = silent_server
-    mapper = subprocess.Popen([sys.executable, str(LIB / "coverage_mapper"), "--ros-args", "-p", f"map_yaml:={sample_map}"],
-                              env=dict(os.environ), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    planner = subprocess.Popen(
-        [sys.executable, str(LIB / "planner"), "--ros-args", "-p", "instruction_parser:=llm", "-p", "llm_backend:=openai",
-         "-p", f"llm_base_url:=http://127.0.0.1:{port}/v1", "-p", "llm_timeout_s:=2.0", "-p", "llm_retries:=0",
-         "-p", "operator_nodes:=['/deadline_probe']"],
-        env=dict(os.environ), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    mapper, planner = _mapper_and_llm_planner(sample_map, port, timeout_s=2.0, operator="/deadline_probe")
     try:
         grid = load_map(sample_map)
         probe = graph.node("deadline_probe")

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from skypilot.compliance import ComplianceReport, DirectiveScore, _shortest_inside, cell_of, compliance
+from skypilot.compliance import ComplianceReport, DirectiveScore, cell_of, compliance, rapid_passes
 from skypilot.fleet.planner import FleetPlan
 from skypilot.fleet.schedule import point_times
 from skypilot.grid import Cell
@@ -58,19 +58,8 @@ def fleet_compliance(spec: MissionSpec, plan: FleetPlan) -> ComplianceReport:
 
 def _rapid_passes(per_drone: list[list[Cell]], D: frozenset[Cell]) -> tuple[int, int]:
     """(fewest cells, cells flown) summed over every drone's passes through ``D``."""
-    ideal = actual = 0
-    for cells in per_drone:
-        run: list[Cell] = []
-        for c in [*cells, None]:
-            if c is not None and c in D:
-                if not run or run[-1] != c:
-                    run.append(c)
-                continue
-            if run:
-                ideal += _shortest_inside(D, run[0], run[-1])
-                actual += len(run)
-                run = []
-    return ideal, actual
+    pairs = [rapid_passes(cells, D) for cells in per_drone]
+    return sum(i for i, _ in pairs), sum(a for _, a in pairs)
 
 
 def _mean(values: list[float | None]) -> float | None:
