@@ -150,6 +150,11 @@ def test_console_instruction_is_checked_and_published(view_graph):
             return exc.code, json.load(exc)
 
     assert post(json.dumps({"text": "\x07 beep"}).encode())[0] == 400  # a control character: the topic's check
+    # an instruction before the planner has its map is refused ("no map yet"): wait for the map
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and planner.session.grid is None:
+        time.sleep(0.05)
+    assert planner.session.grid is not None, "the planner never got the coverage map"
     status, answer = post(json.dumps({"text": NO_FLY}).encode())
     assert status == 200 and answer["published"] == NO_FLY
     deadline = time.monotonic() + 60
