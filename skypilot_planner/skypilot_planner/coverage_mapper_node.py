@@ -117,6 +117,10 @@ class CoverageMapperNode(Node):
         self.health = Health(self)
         self.rejected = params.RejectCounter()
         self.sources = SourceWatch(self, self.health, v)
+        map_yaml = v["map_yaml"]
+        # a bad file fails the start loudly (nothing to map without it), before any publisher is
+        # on the graph: a node that refused to start leaves no stray source of coverage_map behind
+        grid = load_map(map_yaml, self.limits) if map_yaml else None
 
         self.map_pub = self.create_publisher(OccupancyGrid, "map", LATCHED)
         self.coverage_pub = self.create_publisher(CoverageMap, "coverage_map", LATCHED)
@@ -133,9 +137,7 @@ class CoverageMapperNode(Node):
             self.sources.subscribe("scan", LaserScan, self.scan_topic, self.on_scan, SENSOR)
             self.create_timer(self.occupancy_period_s, self.publish_occupancy)
 
-        map_yaml = v["map_yaml"]
-        if map_yaml:
-            grid = load_map(map_yaml, self.limits)  # a bad file fails the start loudly: nothing to map without it
+        if grid is not None:
             self.get_logger().info(
                 f"loaded {map_yaml}: {grid.width} x {grid.height} cells of {grid.resolution} m, "
                 f"{grid.free_count} free"
