@@ -37,7 +37,9 @@ from .autopilot_reports import AutopilotReports, log_report
 from .bridge_plans import BridgePlans
 from .bridge_settings import BridgeSettings
 from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
+from .bridge_takeoff import BridgeFlightStart
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
+from .bridge_watch import BridgeWatch
 from .commands import CommandClient, CommandResult
 from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
 from .height import AltitudeDecision, HeightSource, decide_altitude, range_height, read_height_params
@@ -48,7 +50,7 @@ from .params import SAFETY_PARAMS, check_safety_params, read_param
 from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .readiness import ArmReadiness
 from .safety import BreachMonitor, Cell
-from .watchdog import ProgressWatchdog, Stall
+from .watchdog import ProgressWatchdog
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
@@ -56,7 +58,7 @@ __all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridg
 S = BridgeState
 
 
-class VehicleBridge(BridgePlans, BridgeSettings):
+class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings):
     def __init__(self, config: BridgeConfig) -> None:
         config.validate()
         self.config = config
@@ -485,212 +487,6 @@ class VehicleBridge(BridgePlans, BridgeSettings):
         if not res.ok:
             self.offboard.stop()
         return self._cmd(res, "OFFBOARD")
-
-    def arm(self) -> Outcome:
-        with self._command_lock:
-            return self._arm()
-
-    def _arm(self) -> Outcome:
-        """Wait (up to ``arm_timeout_s``) until the autopilot reports it can arm, then arm,
-        retrying a TEMPORARILY_REJECTED arm until the same deadline; a stop ends the wait."""
-        if (bad := self._need_link()) is not None:
-            return bad
-        if self.config.param_check == "refuse" and self._param_warnings:
-            return Outcome(False, "arming refused by param_check: " + "; ".join(self._param_warnings))
-        since = self._stops
-        deadline = time.monotonic() + self.config.arm_timeout_s
-
-        def go_on() -> bool:
-            return self._stops == since and self.link.connected
-
-        if self.config.link_mode == "offboard" and not self.offboard.streaming and self._pos_ned is not None:
-            # warm the stream up while waiting, so OFFBOARD and the arm follow the moment PX4
-            # allows them (the setpoint is reset to the vehicle before the switch)
-            self.offboard.start(self._pos_ned, self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0)
-        not_ready = self.readiness.wait(deadline, go_on, lambda: self._statustext)
-        if not go_on():
-            self.offboard.stop()
-            return Outcome(False, f"arm refused: {not_ready or 'stopped'}")
-        # not ready by the deadline: one arm all the same, for PX4's own reasons in its refusal
-        if self.config.link_mode == "offboard":
-            engaged = self._engage_offboard()
-            if not engaged:
-                return engaged
-        tries = 1
-        res = self.commands.arm(True)
-        while (res.result == MAV_RESULT_TEMPORARILY_REJECTED and go_on()
-               and time.monotonic() + 1.0 < deadline):
-            log.info("arm temporarily rejected (%s); retrying (try %d)",
-                     " | ".join(res.status_text) or "no reason given", tries + 1)
-            time.sleep(1.0)
-            tries += 1
-            res = self.commands.arm(True)
-        if res.ok:
-            self._armed_at = time.monotonic()
-        if not res.ok and self.config.link_mode == "offboard":
-            self.offboard.stop()
-        what = "arm" if tries == 1 else f"arm (after {tries} tries)"
-        return self._cmd(res, f"{not_ready}; {what}" if not_ready and not res.ok else what)
-
-    def disarm(self) -> Outcome:
-        with self._command_lock:
-            res = self.commands.arm(False)
-            if res.ok:
-                self.offboard.stop()
-            return self._cmd(res, "disarm")
-
-    def takeoff(self, altitude_m: float) -> Outcome:
-        with self._command_lock:
-            return self._takeoff(altitude_m)
-
-    def _takeoff(self, altitude_m: float) -> Outcome:
-        """Arm if needed and climb to ``altitude_m`` above the home PX4 set at arming; 0 means
-        the configured altitude (``flight_altitude``: raised on an imprecise height source)."""
-        lim = self.config.limits
-        if altitude_m == 0.0:
-            altitude_m = self.config.altitude_m
-        if not (math.isfinite(altitude_m) and lim.min_altitude_m <= altitude_m <= lim.max_altitude_m):
-            return Outcome(False, f"takeoff refused: {altitude_m} m outside "
-                                  f"[{lim.min_altitude_m}, {lim.max_altitude_m}] m")
-        self.height_checked.wait(timeout=5.0)  # the verdict comes with the link's first checks
-        decision = self._altitude_decision(altitude_m)
-        if decision.altitude_m is None:
-            return self._fail(f"takeoff to {altitude_m:.2f} m {decision.message}")
-        if decision.message:
-            log.warning("takeoff to %.2f m %s", altitude_m, decision.message)
-        altitude_m = decision.altitude_m
-        if (bad := self._need_link()) is not None:
-            return bad
-        if (why := self.field_problem or self.field_pending):
-            return Outcome(False, f"takeoff refused: {why}")
-        if self._frame is None or self._home is None or self._pos_ned is None:
-            return Outcome(False, "takeoff refused: no HOME_POSITION yet")
-        self._stalled = ""
-        if self.config.link_mode == "offboard":
-            homes = self._home_count
-            armed = self.arm() if not self._armed else Outcome(True, "armed")
-            if not armed:
-                return armed
-            self._home_after(homes)
-            n, e, _ = self._pos_ned
-            self.offboard.set_target((n, e, self._frame.home_ned[2] - altitude_m))
-            self._go(settle(False, self.machine.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
-            self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
-            return Outcome(True, self._status)
-        if not self._armed:
-            armed = self.arm()
-            if not armed:
-                return armed
-        return self._cmd(self.commands.takeoff(self._takeoff_amsl(altitude_m)),
-                         f"takeoff to {altitude_m:.2f} m")
-
-    def _takeoff_amsl(self, height_m: float, timeout_s: float = 3.0) -> float:
-        """The AMSL take-off target: ``height_m`` above the higher of the vehicle's altitude now
-        (GLOBAL_POSITION_INT) and the home PX4 set at arming (a HOME_POSITION heard after the arm
-        was accepted), so never below where the vehicle stands + ``height_m``. Homes heard before
-        arming are no base: PX4 re-sends a wandering home while disarmed (docs/px4.md). Waits,
-        bounded and asking for it, for the new home; falls back to the last home with a WARN."""
-        deadline = time.monotonic() + timeout_s
-        asked = 0.0
-        while self._home_heard_at <= self._armed_at and time.monotonic() < deadline:
-            if time.monotonic() - asked > 1.0:
-                asked = time.monotonic()
-                self.commands.request_message(242)
-            time.sleep(0.02)
-        bases = []
-        if self._home is not None and self._home_heard_at > self._armed_at:
-            bases.append(self._home.alt_m)
-        alt, heard = self._global_alt
-        if math.isfinite(alt) and time.monotonic() - heard < 2.0:
-            bases.append(alt)
-        if not bases and self._home is not None:
-            log.warning("no HOME_POSITION after arming and no GLOBAL_POSITION_INT within %.0f s: "
-                        "take-off altitude above the home from before arming", timeout_s)
-            bases.append(self._home.alt_m)
-        return max(bases) + height_m
-
-    def _home_after(self, count: int, timeout_s: float = 3.0) -> bool:
-        """PX4 re-sets home at arming: wait (bounded) for a HOME_POSITION newer than the
-        ``count``-th, asking for it, so a take-off altitude is above the home now in force."""
-        deadline = time.monotonic() + timeout_s
-        asked = 0.0
-        while self._home_count <= count and time.monotonic() < deadline:
-            if time.monotonic() - asked > 1.0:
-                asked = time.monotonic()
-                self.commands.request_message(242)
-            time.sleep(0.02)
-        if self._home_count <= count:
-            log.warning("no HOME_POSITION after arming within %.0f s: take-off altitude above "
-                        "the home from before arming", timeout_s)
-            return False
-        return True
-
-    # --- the progress watchdog ---
-    def _watch(self) -> None:
-        """10 Hz while the bridge flies (its own flight: flying, or holding between plans)."""
-        while not self._watch_stop.wait(0.1):
-            try:
-                self._watch_once(time.monotonic())
-            except Exception:  # the watchdog must outlive a bug in one of its checks
-                log.exception("progress watchdog failed")
-
-    def _watch_once(self, now: float) -> None:
-        if not (self.machine.state in (S.FLYING, S.AWAITING_PLAN, S.REPLAN_HOLD)
-                and self._armed and self.link.connected):
-            self.watchdog.reset()
-            return
-        target = self.offboard.target if self.config.link_mode == "offboard" else None
-        stall = self.watchdog.update(now, self._active_target(), self.position_enu(),
-                                     self._landed_state, self.heights(), self.flight_altitude(),
-                                     reached=target is not None and target == self.accepted_target)
-        if stall is not None:
-            self.watchdog.reset()
-            self._on_stall(stall)
-
-    def _active_target(self) -> tuple[float, float, float] | None:
-        """Where the vehicle should be going now (ENU): the setpoint's target in offboard,
-        the mission item PX4 flies to in mission mode; None when there is none."""
-        frame = self._frame
-        if frame is None:
-            return None
-        if self.config.link_mode == "offboard":
-            target = self.offboard.target if self.offboard.streaming else None
-            return frame.local_ned_to_enu(*target) if target is not None else None
-        seq = self.progress.current
-        if mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(self._plan):
-            return None
-        x, y = self._plan[seq - 1]  # item 0 is DO_CHANGE_SPEED; the targets follow
-        return x, y, self.flight_altitude()
-
-    def _on_stall(self, stall: Stall) -> None:
-        """The watchdog fired: an ERROR (``stalled``) until the next start; hold, then the
-        configured policy. A vehicle on the ground is landed whatever the policy: neither a
-        hold nor a replan lifts it safely, and landing lets PX4 disarm it."""
-        reason = stall.message
-        action = "land" if stall.grounded else self.config.progress.action
-        log.error("flight stalled: %s; holding, then %s", reason, action)
-        self._stalled = reason
-        self._preempt("a stalled flight")
-        self._go(S.STALLED, reason)
-        self._pool.submit(self._react_stall, reason, action)
-
-    def _react_stall(self, reason: str, action: str) -> None:
-        held = self._stop_and_set_mode("hold", "hold: flight stalled", S.STALLED)
-        if action == "land":
-            done = self.land()
-        elif action == "rtl":
-            done = self.rtl()
-        elif action == "replan":
-            with self._lock:
-                self._replan_needed = f"flight stalled: {reason}"
-                self._go(S.REPLAN_HOLD, "stalled: replan from where the vehicle is")
-            done = held
-        else:
-            done = held
-        self._status = f"flight stalled: {reason}; {action}: {done.message}"
-        self._fault = True
-        log.error(self._status)
-        self._emit_progress()
 
     def _stop_and_set_mode(self, mode: str, label: str, state: BridgeState) -> Outcome:
         """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own.

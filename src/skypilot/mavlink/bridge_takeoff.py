@@ -1,0 +1,156 @@
+"""Arming and take-off of the vehicle bridge: wait until the autopilot allows arming, retry a
+temporarily rejected arm, and take off to a height above where the vehicle stands (PX4 re-sets
+home at arming). A mixin of ``VehicleBridge``, which owns the link, state machine and settings."""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+
+from .bridge_state import settle
+from .bridge_types import Outcome
+from .px4 import MAV_RESULT_TEMPORARILY_REJECTED
+
+log = logging.getLogger("skypilot.mavlink.bridge")
+
+
+class BridgeFlightStart:
+    def arm(self) -> Outcome:
+        with self._command_lock:
+            return self._arm()
+
+    def _arm(self) -> Outcome:
+        """Wait (up to ``arm_timeout_s``) until the autopilot reports it can arm, then arm,
+        retrying a TEMPORARILY_REJECTED arm until the same deadline; a stop ends the wait."""
+        if (bad := self._need_link()) is not None:
+            return bad
+        if self.config.param_check == "refuse" and self._param_warnings:
+            return Outcome(False, "arming refused by param_check: " + "; ".join(self._param_warnings))
+        since = self._stops
+        deadline = time.monotonic() + self.config.arm_timeout_s
+
+        def go_on() -> bool:
+            return self._stops == since and self.link.connected
+
+        if self.config.link_mode == "offboard" and not self.offboard.streaming and self._pos_ned is not None:
+            # warm the stream up while waiting, so OFFBOARD and the arm follow the moment PX4
+            # allows them (the setpoint is reset to the vehicle before the switch)
+            self.offboard.start(self._pos_ned, self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0)
+        not_ready = self.readiness.wait(deadline, go_on, lambda: self._statustext)
+        if not go_on():
+            self.offboard.stop()
+            return Outcome(False, f"arm refused: {not_ready or 'stopped'}")
+        # not ready by the deadline: one arm all the same, for PX4's own reasons in its refusal
+        if self.config.link_mode == "offboard":
+            engaged = self._engage_offboard()
+            if not engaged:
+                return engaged
+        tries = 1
+        res = self.commands.arm(True)
+        while (res.result == MAV_RESULT_TEMPORARILY_REJECTED and go_on()
+               and time.monotonic() + 1.0 < deadline):
+            log.info("arm temporarily rejected (%s); retrying (try %d)",
+                     " | ".join(res.status_text) or "no reason given", tries + 1)
+            time.sleep(1.0)
+            tries += 1
+            res = self.commands.arm(True)
+        if res.ok:
+            self._armed_at = time.monotonic()
+        if not res.ok and self.config.link_mode == "offboard":
+            self.offboard.stop()
+        what = "arm" if tries == 1 else f"arm (after {tries} tries)"
+        return self._cmd(res, f"{not_ready}; {what}" if not_ready and not res.ok else what)
+
+    def disarm(self) -> Outcome:
+        with self._command_lock:
+            res = self.commands.arm(False)
+            if res.ok:
+                self.offboard.stop()
+            return self._cmd(res, "disarm")
+
+    def takeoff(self, altitude_m: float) -> Outcome:
+        with self._command_lock:
+            return self._takeoff(altitude_m)
+
+    def _takeoff(self, altitude_m: float) -> Outcome:
+        """Arm if needed and climb to ``altitude_m`` above the home PX4 set at arming; 0 means
+        the configured altitude (``flight_altitude``: raised on an imprecise height source)."""
+        lim = self.config.limits
+        if altitude_m == 0.0:
+            altitude_m = self.config.altitude_m
+        if not (math.isfinite(altitude_m) and lim.min_altitude_m <= altitude_m <= lim.max_altitude_m):
+            return Outcome(False, f"takeoff refused: {altitude_m} m outside "
+                                  f"[{lim.min_altitude_m}, {lim.max_altitude_m}] m")
+        self.height_checked.wait(timeout=5.0)  # the verdict comes with the link's first checks
+        decision = self._altitude_decision(altitude_m)
+        if decision.altitude_m is None:
+            return self._fail(f"takeoff to {altitude_m:.2f} m {decision.message}")
+        if decision.message:
+            log.warning("takeoff to %.2f m %s", altitude_m, decision.message)
+        altitude_m = decision.altitude_m
+        if (bad := self._need_link()) is not None:
+            return bad
+        if (why := self.field_problem or self.field_pending):
+            return Outcome(False, f"takeoff refused: {why}")
+        if self._frame is None or self._home is None or self._pos_ned is None:
+            return Outcome(False, "takeoff refused: no HOME_POSITION yet")
+        self._stalled = ""
+        if self.config.link_mode == "offboard":
+            homes = self._home_count
+            armed = self.arm() if not self._armed else Outcome(True, "armed")
+            if not armed:
+                return armed
+            self._home_after(homes)
+            n, e, _ = self._pos_ned
+            self.offboard.set_target((n, e, self._frame.home_ned[2] - altitude_m))
+            self._go(settle(False, self.machine.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
+            self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
+            return Outcome(True, self._status)
+        if not self._armed:
+            armed = self.arm()
+            if not armed:
+                return armed
+        return self._cmd(self.commands.takeoff(self._takeoff_amsl(altitude_m)),
+                         f"takeoff to {altitude_m:.2f} m")
+
+    def _takeoff_amsl(self, height_m: float, timeout_s: float = 3.0) -> float:
+        """The AMSL take-off target: ``height_m`` above the higher of the vehicle's altitude now
+        (GLOBAL_POSITION_INT) and the home PX4 set at arming (a HOME_POSITION heard after the arm
+        was accepted), so never below where the vehicle stands + ``height_m``. Homes heard before
+        arming are no base: PX4 re-sends a wandering home while disarmed (docs/px4.md). Waits,
+        bounded and asking for it, for the new home; falls back to the last home with a WARN."""
+        deadline = time.monotonic() + timeout_s
+        asked = 0.0
+        while self._home_heard_at <= self._armed_at and time.monotonic() < deadline:
+            if time.monotonic() - asked > 1.0:
+                asked = time.monotonic()
+                self.commands.request_message(242)
+            time.sleep(0.02)
+        bases = []
+        if self._home is not None and self._home_heard_at > self._armed_at:
+            bases.append(self._home.alt_m)
+        alt, heard = self._global_alt
+        if math.isfinite(alt) and time.monotonic() - heard < 2.0:
+            bases.append(alt)
+        if not bases and self._home is not None:
+            log.warning("no HOME_POSITION after arming and no GLOBAL_POSITION_INT within %.0f s: "
+                        "take-off altitude above the home from before arming", timeout_s)
+            bases.append(self._home.alt_m)
+        return max(bases) + height_m
+
+    def _home_after(self, count: int, timeout_s: float = 3.0) -> bool:
+        """PX4 re-sets home at arming: wait (bounded) for a HOME_POSITION newer than the
+        ``count``-th, asking for it, so a take-off altitude is above the home now in force."""
+        deadline = time.monotonic() + timeout_s
+        asked = 0.0
+        while self._home_count <= count and time.monotonic() < deadline:
+            if time.monotonic() - asked > 1.0:
+                asked = time.monotonic()
+                self.commands.request_message(242)
+            time.sleep(0.02)
+        if self._home_count <= count:
+            log.warning("no HOME_POSITION after arming within %.0f s: take-off altitude above "
+                        "the home from before arming", timeout_s)
+            return False
+        return True

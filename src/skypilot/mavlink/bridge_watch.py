@@ -1,0 +1,83 @@
+"""The progress watchdog's side of the vehicle bridge: sampled at 10 Hz while the bridge flies, a
+stall (no progress toward the active target, or on the ground while flying) is reported, held and
+handled by the configured stall action. A mixin of ``VehicleBridge``."""
+
+from __future__ import annotations
+
+import logging
+import time
+
+from .bridge_state import BridgeState
+from .px4 import mode_name
+from .watchdog import Stall
+
+log = logging.getLogger("skypilot.mavlink.bridge")
+S = BridgeState
+
+
+class BridgeWatch:
+    def _watch(self) -> None:
+        """10 Hz while the bridge flies (its own flight: flying, or holding between plans)."""
+        while not self._watch_stop.wait(0.1):
+            try:
+                self._watch_once(time.monotonic())
+            except Exception:  # the watchdog must outlive a bug in one of its checks
+                log.exception("progress watchdog failed")
+
+    def _watch_once(self, now: float) -> None:
+        if not (self.machine.state in (S.FLYING, S.AWAITING_PLAN, S.REPLAN_HOLD)
+                and self._armed and self.link.connected):
+            self.watchdog.reset()
+            return
+        target = self.offboard.target if self.config.link_mode == "offboard" else None
+        stall = self.watchdog.update(now, self._active_target(), self.position_enu(),
+                                     self._landed_state, self.heights(), self.flight_altitude(),
+                                     reached=target is not None and target == self.accepted_target)
+        if stall is not None:
+            self.watchdog.reset()
+            self._on_stall(stall)
+
+    def _active_target(self) -> tuple[float, float, float] | None:
+        """Where the vehicle should be going now (ENU): the setpoint's target in offboard,
+        the mission item PX4 flies to in mission mode; None when there is none."""
+        frame = self._frame
+        if frame is None:
+            return None
+        if self.config.link_mode == "offboard":
+            target = self.offboard.target if self.offboard.streaming else None
+            return frame.local_ned_to_enu(*target) if target is not None else None
+        seq = self.progress.current
+        if mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(self._plan):
+            return None
+        x, y = self._plan[seq - 1]  # item 0 is DO_CHANGE_SPEED; the targets follow
+        return x, y, self.flight_altitude()
+
+    def _on_stall(self, stall: Stall) -> None:
+        """The watchdog fired: an ERROR (``stalled``) until the next start; hold, then the
+        configured policy. A vehicle on the ground is landed whatever the policy: neither a
+        hold nor a replan lifts it safely, and landing lets PX4 disarm it."""
+        reason = stall.message
+        action = "land" if stall.grounded else self.config.progress.action
+        log.error("flight stalled: %s; holding, then %s", reason, action)
+        self._stalled = reason
+        self._preempt("a stalled flight")
+        self._go(S.STALLED, reason)
+        self._pool.submit(self._react_stall, reason, action)
+
+    def _react_stall(self, reason: str, action: str) -> None:
+        held = self._stop_and_set_mode("hold", "hold: flight stalled", S.STALLED)
+        if action == "land":
+            done = self.land()
+        elif action == "rtl":
+            done = self.rtl()
+        elif action == "replan":
+            with self._lock:
+                self._replan_needed = f"flight stalled: {reason}"
+                self._go(S.REPLAN_HOLD, "stalled: replan from where the vehicle is")
+            done = held
+        else:
+            done = held
+        self._status = f"flight stalled: {reason}; {action}: {done.message}"
+        self._fault = True
+        log.error(self._status)
+        self._emit_progress()
