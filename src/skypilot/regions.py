@@ -189,6 +189,37 @@ def edge_rows(side: str, count: int, width: int, height: int) -> Region:
     raise RegionError(f"unknown side {side!r}")
 
 
+_OPS = (">", "<", ">=", "<=")
+
+
+def beyond(axis: str, op: str, n: int, width: int, height: int) -> Region:
+    """Every cell whose ``axis`` (x / y) compares ``op`` (>, <, >=, <=) with ``n``: "north of
+    y = 6" is ``beyond("y", ">", 6)``, "west of column 2" is ``beyond("x", "<", 2)``."""
+    check_field(width, height)
+    if axis not in ("x", "y") or op not in _OPS:
+        raise RegionError(f"bad relative range {axis} {op} {n}")
+    test = {">": n.__lt__, "<": n.__gt__, ">=": n.__le__, "<=": n.__ge__}[op]
+    cells = frozenset((x, y) for x in range(width) for y in range(height) if test(x if axis == "x" else y))
+    if not cells:
+        raise RegionError(f"no cell has {axis} {op} {n} on a {width} x {height} field")
+    return Region(f"{axis} {op} {n}", cells)
+
+
+CORNERS = {"ne": ("north", "east"), "nw": ("north", "west"), "se": ("south", "east"), "sw": ("south", "west")}
+
+
+def corner_block(corner: str, nx: int, ny: int, width: int, height: int) -> Region:
+    """The ``nx`` (columns) x ``ny`` (rows) block in a corner (ne / nw / se / sw): "the 3 by 3
+    block in the top-right corner" is ``corner_block("ne", 3, 3)``."""
+    check_field(width, height)
+    if corner not in CORNERS or not (1 <= nx <= width and 1 <= ny <= height):
+        raise RegionError(f"no {nx} x {ny} block fits in the {corner} corner of a {width} x {height} field")
+    ns, ew = CORNERS[corner]
+    xs = range(width - nx, width) if ew == "east" else range(0, nx)
+    ys = range(height - ny, height) if ns == "north" else range(0, ny)
+    return Region(f"the {nx} x {ny} block in the {ns}-{ew} corner", _box(xs, ys))
+
+
 def cell(c: Cell, width: int, height: int) -> Region:
     check_field(width, height)
     if not in_field(c, width, height):

@@ -36,12 +36,16 @@ class It(str, Enum):
     CONN = "conn"
     SEP = "sep"
     UNKNOWN = "unknown"
+    PRONOUN = "pronoun"  # "it", "them", "there": a region said before
 
 
 def _ph(*phrases: str) -> list[tuple[str, ...]]:
     return [tuple(p.split()) for p in phrases]
 
 
+# pronouns that stand for a region said before ("a mast on column 3, keep the drone off it")
+PRONOUNS = {("it",), ("them",), ("there",), ("that",), ("those",), ("this",), ("that", "area"),
+            ("that", "spot"), ("that", "cell"), ("that", "place"), ("those", "cells")}
 # (item, value, verb-like?) per phrase; verb-like cues prefer to attach forward
 _LEX: dict[tuple[str, ...], tuple[It, object, bool]] = {}
 
@@ -103,7 +107,10 @@ _add(It.CUE, Cat.AVOID, True,
 _add(It.CUE, Cat.AVOID, False,
      "off limits", "forbidden", "prohibited", "restricted", "out of bounds", "dangerous",
      "a hazard", "hazardous", "keep out", "stay out", "no fly zone", "a no fly zone", "no fly",
-     "is a no go", "banned", "not allowed", "closed")
+     "is a no go", "banned", "not allowed", "closed", "danger", "a danger", "in danger", "hazard",
+     "hazards", "unsafe", "not safe", "must be avoided", "to be avoided", "be avoided", "avoided",
+     "off bounds", "not to be entered", "must not be entered", "never to be entered", "no access",
+     "no entry", "out of limits", "no flying", "no flight")
 _add(It.CUE, Cat.STAY, True,
      "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
      "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
@@ -119,7 +126,10 @@ _add(It.CUE, Cat.SKIP, True,
 _add(It.CUE, Cat.SKIP, False,
      "not needed", "not necessary", "unnecessary", "already searched", "already covered",
      "already scanned", "already done", "already checked", "already been searched",
-     "already been covered", "done already", "alone", "out")
+     "already been covered", "done already", "alone", "out", "skipped", "be skipped", "ignored",
+     "omitted", "excluded", "left out", "not required", "not wanted", "out of the search",
+     "out of the sweep", "out of the survey", "out of the mission", "out of the plan",
+     "out of the coverage", "out of the scan", "out of the search area")
 _add(It.NEG, True, False,
      "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
      "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever")
@@ -162,6 +172,7 @@ _add(It.HOME, True, False,
      "return to the start", "return to launch", "return to the launch point", "rtb", "rth", "rtl",
      "go home", "fly home", "head home", "come back home", "return to the starting point",
      "return to where you started", "return", "head back", "fly back", "go back")
+_add(It.PRONOUN, True, False, *(" ".join(p) for p in PRONOUNS))
 _add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also", "as well")
 _add(It.CONN, "or", False, "or", "nor")
 _add(It.CONN, "but", False, "but", "however", "though", "although", "while", "whereas")
@@ -177,9 +188,13 @@ _FILLER = set(
     whilst meanwhile sector sectors block blocks square squares portion portions bit piece
     yourself try attempt continue keep stay remain remains stays nicely properly thing things
     everything's area's fully completely entirely totally certainly definitely absolutely
-    have has had does did use using"
+    have has had does did use using along them they strip strips band bands stripe lane swath
+    stretch patch might may maybe perhaps think guess probably worth look looks today"
     """.split()
 )
+# misspellings too short for the edit-distance correction (3 letters) but common enough to know
+COMMON_TYPOS = {"teh": "the", "hte": "the", "kep": "keep", "haf": "half", "hlf": "half", "rwo": "row",
+                "clo": "col", "qaud": "quad", "aviod": "avoid", "sikp": "skip"}
 _STOP_FILLER_IN_REGION = {"the", "a", "an", "this", "that", "of", "in", "at", "on", "to", "whole", "entire"}
 
 _NUM_WORDS = {w: i for i, w in enumerate(
@@ -213,7 +228,9 @@ _REGION_WORDS = (
        "everything", "everywhere", "rest", "remaining", "remainder", "else", "elsewhere", "other",
        "others", "edge", "border", "hand", "point", "position", "location", "spot", "obstacles",
        "obstacle", "trees", "buildings", "walls", "geofence", "boundary", "factor", "times", "denser",
-       "finer", "x", "y", "all", "whole", "entire", "full", "field", "map", "grid", "q"}
+       "finer", "x", "y", "all", "whole", "entire", "full", "field", "map", "grid", "q", "above",
+       "below", "under", "beneath", "beyond", "anything", "by", "greater", "less", "more", "than",
+       "least", "most", "inclusive", "included"}
 )
 VOCABULARY: frozenset[str] = frozenset(
     {w for p in _LEX for w in p} | _FILLER | _REGION_WORDS
@@ -259,6 +276,8 @@ def _dl_distance(a: str, b: str) -> int:
 @lru_cache(maxsize=4096)
 def correct_word(word: str) -> str | None:
     """The unique vocabulary word nearest to ``word`` (distance 1, or 2 for 7+ letters), or None."""
+    if word in COMMON_TYPOS:
+        return COMMON_TYPOS[word]
     if word in VOCABULARY or len(word) < 4 or not word.isalpha():
         return None
     limit = 2 if len(word) >= 7 else 1

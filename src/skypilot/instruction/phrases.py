@@ -75,6 +75,11 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.FACTOR, _num(toks[i]), i, k))
             i = k
             continue
+        keep = _keep_away(toks, i)
+        if keep:  # "keep the drone off", "stay well clear of", "keep it away from"
+            items.append(Item(It.CUE, Cat.AVOID, i, keep, verb=True))
+            i = keep
+            continue
         # longest phrase in the lexicon
         for L in range(min(7, n - i), 0, -1):
             key = tuple(x.text for x in toks[i:i + L])
@@ -88,6 +93,31 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                 items.append(Item(It.UNKNOWN, t, i, i + 1))
             i += 1
     return items
+
+
+_KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold"}
+_KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far", "right", "yourself", "safely",
+                 "always", "completely", "entirely", "a", "good", "safe", "distance", "bit", "us", "everything", "clear"}
+_KEEP_PARTICLES = {"off", "away", "clear", "out"}
+
+
+def _keep_away(toks: list[Token], i: int) -> int:
+    """End of a "keep / stay ... off / away / clear / out [of / from]" prohibition starting at
+    ``i`` (with up to four words between, "keep the drone well clear of"), or 0."""
+    if toks[i].text not in _KEEP_VERBS:
+        return 0
+    k = i + 1
+    while k < len(toks) and k - i <= 5 and toks[k].text not in _KEEP_PARTICLES and toks[k].text in _KEEP_OBJECTS:
+        k += 1
+    if k >= len(toks) or toks[k].text not in _KEEP_PARTICLES:
+        if k - 1 > i and toks[k - 1].text == "clear":  # "stay well clear" with "clear" read as an object
+            k -= 1
+        else:
+            return 0
+    k += 1
+    if k < len(toks) and toks[k].text in ("of", "from"):
+        k += 1
+    return k
 
 
 def _span(toks: list[Token], a: int, b: int) -> str:
@@ -114,12 +144,38 @@ class _Phrase:
     has_unknown: bool = False  # words we could not read: never widen such a phrase to the field
     unknown_after_region: bool = False
     keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
+    pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
     kept: list[Special] = field(default_factory=list)
     sentence: int = 0
 
     @property
     def empty(self) -> bool:
         return not self.regions and not self.cues and self.role == "task" and not self.neg_pending
+
+
+def _mark_splits(items: list[Item]) -> None:
+    """A connective (",", "and", "but") before regions that an avoid / skip predicate follows
+    ends the phrase before it: "cover it all, but (2, 5) is a no-go" is two tasks, not one
+    phrase that asks to cover and to avoid (2, 5). Marked as ``prefix`` on the connective."""
+    for i, it in enumerate(items):
+        if it.kind is not It.CONN or it.value not in (",", "and", "but"):
+            continue
+        if not any(x.kind is It.CUE for x in items[:i] if x.start >= _clause_start(items, i)):
+            continue
+        k, regions = i + 1, 0
+        while k < len(items) and (items[k].kind is It.REGION or (items[k].kind is It.CONN and items[k].value in (",", "and", "but"))):
+            regions += items[k].kind is It.REGION
+            k += 1
+        if regions and k < len(items) and items[k].kind is It.CUE and not items[k].verb and items[k].value in (Cat.AVOID, Cat.SKIP):
+            it.prefix = True
+
+
+def _clause_start(items: list[Item], i: int) -> int:
+    """Token index where the sentence holding item ``i`` starts."""
+    for x in reversed(items[:i]):
+        if x.kind is It.SEP:
+            return x.end
+    return 0
 
 
 def _mark_prefix(items: list[Item]) -> None:
@@ -197,6 +253,10 @@ class _Grouper:
                 self.close()
             self.cur.neg_pending = True
             self.cur.items.append(it)
+        elif kind is It.PRONOUN:
+            self.cur.pronoun = True
+        elif kind is It.CONN and it.prefix:
+            self.close()  # see _mark_splits
         elif kind is It.CONN:
             cur = self.cur
             if it.value == "but" and cur.regions and not cur.post_cue and nxt is not None and nxt.kind is It.REGION:
@@ -240,7 +300,11 @@ class _Grouper:
             self.cur.regions
             and it.prefix
             and (it.verb or (prev is not None and prev.kind in (It.CONN, It.NEG)))
-        ) or self.cur.role != "task"
+        ) or self.cur.role != "task" or (
+            # "keep away from it and cover the rest": the pronoun closed the first task
+            self.cur.pronoun and self.cur.cues and not self.cur.regions and it.verb and it.prefix
+            and prev is not None and prev.kind is It.CONN
+        )
         if starts_new and not (prev is not None and prev.kind is It.NEG and self.cur.neg_pending):
             self.close()
         cur = self.cur
@@ -298,6 +362,7 @@ class _Grouper:
 def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
     """The items grouped into phrases (one task, start, end or home each), and the unread items."""
     _mark_prefix(items)
+    _mark_splits(items)
     g = _Grouper()
     for idx, it in enumerate(items):
         nxt = items[idx + 1] if idx + 1 < len(items) else None
@@ -370,7 +435,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
         if (
             last is not None and last.role == "task" and p.role == "task" and last.regions
             and not last.cues and not last.neg_pending and p.cues and not p.regions
-            and last.sentence == p.sentence and p.marker is None
+            and (last.sentence == p.sentence or p.pronoun) and p.marker is None
         ):
             last.cues.extend(p.cues)
             last.items.extend(p.items)

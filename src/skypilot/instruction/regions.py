@@ -27,6 +27,26 @@ from skypilot.instruction.tokens import Token
 from skypilot.regions import Region, RegionError
 
 
+# words of the range readers
+_AXIS_WORDS = {"x": "x", "column": "x", "col": "x", "columns": "x", "cols": "x",
+               "y": "y", "row": "y", "rows": "y"}
+# "north of y = 6" -> (y, >): the direction names the side of the line that is meant
+_RELATIVE = {"north": ("y", ">"), "northern": ("y", ">"), "above": ("y", ">"), "over": ("y", ">"),
+             "beyond": ("y", ">"), "south": ("y", "<"), "southern": ("y", "<"), "below": ("y", "<"),
+             "under": ("y", "<"), "beneath": ("y", "<"), "east": ("x", ">"), "right": ("x", ">"),
+             "eastern": ("x", ">"), "west": ("x", "<"), "left": ("x", "<"), "western": ("x", "<")}
+_BARE_RELATIVE = {"above", "below", "under", "beneath", "over"}  # "above y = 5": no "of" needed
+_COMPARE_WORDS = [(tuple(w.split()), op) for w, op in (
+    ("greater than or equal to", ">="), ("less than or equal to", "<="), ("greater than", ">"),
+    ("more than", ">"), ("bigger than", ">"), ("larger than", ">"), ("higher than", ">"),
+    ("less than", "<"), ("smaller than", "<"), ("lower than", "<"), ("above", ">"), ("over", ">"),
+    ("below", "<"), ("under", "<"), ("at least", ">="), ("at most", "<="))]
+_RANGE_HEADS = {"everything", "anything", "everywhere", "all", "whatever", "cells", "area", "part",
+                "region", "bit", "section", "portion", "zone", "strip", "band", "stretch", "side"}
+_BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone", "box", "grid", "piece"}
+_CORNER_OF_QUAD = {1: "ne", 2: "nw", 3: "sw", 4: "se"}
+
+
 # --- 5. items -------------------------------------------------------------------------------------
 class Special(str, Enum):
     REST = "rest"
@@ -147,6 +167,11 @@ class _RegionReader:
         j = i
         while self.tok(j) in ("the", "a", "an", "this", "that"):
             j += 1
+        if self.tok(j) in _RANGE_HEADS:
+            # "everything south of y = 4", "the part below row 3", "the area from x = 3 to x = 5"
+            ranged = self._read_range(j + 1 + (self.tok(j + 1) == "that" or self.tok(j + 1) == "which"))
+            if isinstance(ranged, tuple):
+                return ranged
         r = self._read(j)
         if r is None:
             return None
@@ -161,7 +186,7 @@ class _RegionReader:
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._read_explicit, self._read_quadrant, self._read_side, self._read_numbered):
+        for reader in (self._read_range, self._read_explicit, self._read_quadrant, self._read_side, self._read_numbered):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r
@@ -209,16 +234,6 @@ class _RegionReader:
             t(j + 3) in (",", "and") and j + 4 < len(self.t) and self.t[j + 4].is_num and t(j + 5) != ","
         ):
             return R.cell((_num(self.t[j]), _num(self.t[j + 2])), w, h), j + 3  # type: ignore[arg-type]
-        if a == "x" and _num(self.t[j + 1] if j + 1 < len(self.t) else None) is not None:
-            # x 1-4, y 2-6
-            xs, k = self.numlist(j + 1)
-            k += t(k) in (",", "and")
-            if t(k) == "y":
-                ys, k2 = self.numlist(k + 1)
-                if len(xs) == 1 and len(ys) == 1:
-                    (x0, x1), (y0, y1) = xs[0], ys[0]
-                    return R.rectangle((x0, y0), (x1, y1), w, h), k2
-            return None
         return _Pass.NEXT
 
     def _read_quadrant(self, j: int) -> _Result | _Pass:
@@ -315,7 +330,9 @@ class _RegionReader:
         # whole field and the rest
         if a in ("everything", "everywhere") and t(j + 1) == "else":
             return Special.REST, j + 2
-        if a in ("everything", "everywhere") or (a == "all" and t(j + 1) in ("of", "areas", "cells", "")):
+        if a == "it" and t(j + 1) == "all":
+            return R.whole(w, h), j + 2  # "cover it all"
+        if a in ("everything", "everywhere", "anything") or (a == "all" and t(j + 1) in ("of", "areas", "cells", "")):
             k = j + 1 + (t(j + 1) == "of" and t(j + 2) == "it")
             k += t(k) == "it"
             return R.whole(w, h), k
@@ -339,6 +356,172 @@ class _RegionReader:
         if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
             return Special.OBSTACLES, j + 1
         return None
+
+    # --- ranges: "north of y = 6", "below row 3", "x from 2 to 4", "between columns 1 and 3", blocks
+    def _read_range(self, j: int) -> _Result | _Pass:
+        """Relative ranges, one-axis ranges and corner blocks; NEXT for other words."""
+        for reader in (self._read_relative, self._read_axis_range, self._read_block):
+            r = reader(j)
+            if r is not _Pass.NEXT:
+                return r
+        return _Pass.NEXT
+
+    def axis_value(self, j: int) -> tuple[str, int | None, int]:
+        """``x = 3`` / ``column 3`` / ``y 4`` / ``row 4`` at ``j``: (axis, number, next index);
+        axis "" where ``j`` names no axis."""
+        a = self.tok(j)
+        axis = _AXIS_WORDS.get(a, "")
+        if not axis:
+            return "", None, j
+        k = j + 1 + (self.tok(j + 1) in ("number", "#"))
+        k += self.tok(k) in ("=", ":")
+        n = _num(self.t[k]) if k < len(self.t) else None
+        return axis, n, k + (n is not None)
+
+    def _read_relative(self, j: int) -> _Result | _Pass:
+        """"north of y = 6" (y > 6), "below row 3" (y < 3), "west of column 2" (x < 2),
+        "y > 6", "x at least 5"; the line named is never included unless the operator says so."""
+        t = self.tok
+        a = t(j)
+        if a in _AXIS_WORDS and a not in ("rows", "columns", "cols"):
+            return self._read_comparison(j)
+        if a not in _RELATIVE:
+            return _Pass.NEXT
+        k = j + 1 + (t(j + 1) == "hand")
+        if t(k) in ("of", "from"):
+            k += 1
+        elif a not in _BARE_RELATIVE:
+            return _Pass.NEXT  # "the north half" is a half, not a range
+        k += t(k) == "the"
+        axis, n, k2 = self.axis_value(k)
+        if not axis:
+            return _Pass.NEXT
+        if n is None:
+            raise RegionError(f"'{a} of {t(k)}' needs a number, e.g. 'north of y = 6'")
+        want, op = _RELATIVE[a]
+        if want != axis:
+            raise RegionError(f"'{a} of {t(k)} {n}' mixes directions: north / south go with y or a row, "
+                              "east / west with x or a column")
+        if t(k2) in ("inclusive", "included"):
+            op, k2 = op + "=", k2 + 1
+        elif t(k2) == "and" and t(k2 + 1) in ("above", "below", "beyond", "more", "up", "higher", "over", "under", "lower"):
+            op, k2 = op + "=", k2 + 2
+        return R.beyond(axis, op, n, self.w, self.h), k2
+
+    def _read_comparison(self, j: int) -> _Result | _Pass:
+        """``y > 6``, ``y >= 6``, ``x < 3``, ``y greater than 5``, ``x at most 3``, ``y above 5``;
+        a lone axis word with a range ("x from 2 to 4") is the axis reader's."""
+        t = self.tok
+        axis = _AXIS_WORDS[t(j)]
+        k = j + 1
+        op = ""
+        if t(k) in (">", "<"):
+            op, k = t(k), k + 1
+            if t(k) == "=":
+                op, k = op + "=", k + 1
+        else:
+            for words, o in _COMPARE_WORDS:
+                if tuple(t(k + i) for i in range(len(words))) == words:
+                    op, k = o, k + len(words)
+                    break
+        if not op:
+            return _Pass.NEXT
+        n = _num(self.t[k]) if k < len(self.t) else None
+        if n is None:
+            raise RegionError(f"'{t(j)} {op}' needs a number, e.g. 'y > 6'")
+        return R.beyond(axis, op, n, self.w, self.h), k + 1
+
+    def _read_axis_range(self, j: int) -> _Result | _Pass:
+        """"x from 2 to 4", "x between 5 and 9", "y = 0 to 2", "from x = 3 to x = 5", "from row 3
+        to row 5", "between columns 1 and 3", "x 1-4, y 2-6" (a rectangle)."""
+        t = self.tok
+        if t(j) in ("from", "between"):
+            axis, a, k = self.axis_value(j + 1)
+            if not axis or a is None or t(k) not in ("to", "and", "-", "through", "thru", "until", "till"):
+                return _Pass.NEXT
+            axis2, b, k2 = self.axis_value(k + 1)
+            if axis2 and axis2 != axis:
+                return _Pass.NEXT
+            if not axis2:
+                b = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
+                k2 = k + 2
+            if b is None:
+                return _Pass.NEXT
+            return self._axis_region(axis, a, b), k2
+        if t(j) not in ("x", "y"):
+            return _Pass.NEXT
+        k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values"))
+        k += t(k) in ("=", ":", "from", "between")
+        ranges, k2 = self.numlist(k)
+        if len(ranges) == 2 and t(k - 1) == "between" and all(lo == hi for lo, hi in ranges):
+            ranges = [(ranges[0][0], ranges[1][0])]  # "x between 5 and 9" is the strip 5..9
+        if len(ranges) != 1:
+            return _Pass.NEXT if not ranges else None
+        (lo, hi), other = ranges[0], {"x": "y", "y": "x"}[t(j)]
+        k3 = k2 + (t(k2) in (",", "and"))
+        if t(k3) == other:  # "x 1-4, y 2-6": a rectangle
+            k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between"))
+            ys, k5 = self.numlist(k4)
+            if len(ys) == 1:
+                (y0, y1) = ys[0]
+                xr, yr = ((lo, hi), (y0, y1)) if t(j) == "x" else ((y0, y1), (lo, hi))
+                return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), k5
+            return None
+        return self._axis_region(t(j), lo, hi), k2
+
+    def _axis_region(self, axis: str, a: int, b: int) -> Region:
+        return (R.columns if axis == "x" else R.rows)(a, b, self.w, self.h)
+
+    def corner_at(self, j: int) -> tuple[str, int] | None:
+        """A corner named at ``j`` ("top-right", "north west", "NE", "upper left hand"):
+        (ne / nw / se / sw, next index after an optional "corner")."""
+        t = self.tok
+        a, b = t(j), t(j + 1)
+        if a in _COMPASS2:
+            name, k = _CORNER_OF_QUAD[_COMPASS2[a][0]], j + 1
+        elif (a in _VERT and b in _HORIZ) or (a in _HORIZ and b in _VERT):
+            v, hz = (_VERT[a], _HORIZ[b]) if a in _VERT else (_VERT[b], _HORIZ[a])
+            name, k = _CORNER_OF_QUAD[_QUAD_OF[(v, hz)]], j + 2
+        else:
+            return None
+        k += t(k) == "hand"
+        k += t(k) in ("corner", "corners")
+        return name, k
+
+    def block_size(self, j: int) -> tuple[int, int, int] | None:
+        """``3 by 3`` / ``3x3`` / ``3 x 2`` / ``three by three`` at ``j``: (columns, rows, next)."""
+        t = self.tok
+        n1 = _num(self.t[j]) if j < len(self.t) else None
+        if n1 is None:
+            return None
+        k = j + 1 + (t(j + 1) == "-")
+        if t(k) not in ("by", "x"):
+            return None
+        k += 1 + (t(k + 1) == "-")
+        n2 = _num(self.t[k]) if k < len(self.t) else None
+        if n2 is None:
+            return None
+        return n1, n2, k + 1
+
+    def _read_block(self, j: int) -> _Result | _Pass:
+        """"the 3 by 3 block in the top-right corner", "a 2x2 square at the NW corner", "the
+        top-left 4 by 4 block" (N columns by M rows in a corner)."""
+        t = self.tok
+        corner = self.corner_at(j)
+        size = self.block_size(corner[1] if corner else j)
+        if size is None:
+            return _Pass.NEXT
+        nx, ny, k = size
+        k += t(k) in ("cell", "cells")
+        k += t(k) in _BLOCK_NOUNS
+        if corner is None:
+            k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
+            k2 += t(k2) == "the"
+            corner = self.corner_at(k2)
+            if corner is None:
+                raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
+            k = corner[1]
+        return R.corner_block(corner[0], nx, ny, self.w, self.h), k
 
     def _cell_or_rect(self, j: int) -> tuple[Region, int]:
         c1, k = self.cell(j)  # type: ignore[misc]
