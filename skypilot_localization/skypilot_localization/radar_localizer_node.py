@@ -36,6 +36,7 @@ from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot.localization.motion import MotionPrior, PriorTrack
+from skypilot.localization.stamped_history import StampedHistory
 from skypilot.grid import GridMap
 from skypilot.validation import check_origin
 from skypilot_msgs.msg import CoverageMap
@@ -110,7 +111,8 @@ class RadarLocalizerNode(Node):
         self.max_skew_ns = int(v["max_attitude_skew_s"] * 1e9)
         self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
         self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
-        self.attitudes: deque[tuple[int, float]] = deque(maxlen=50)  # (stamp ns, yaw)
+        self.attitudes: StampedHistory[float] = StampedHistory(max_len=50)  # yaw by stamp (ns)
+        self._attitude_unstamped = False  # the latest attitude came unstamped: use it as it is
         prior = (float(v["initial_x"]), float(v["initial_y"]))
         if not all(map(math.isnan, prior)):  # NaN (both) = wait for /initialpose; else a real position
             prior = check_origin("initial_x, initial_y", prior)
@@ -189,18 +191,19 @@ class RadarLocalizerNode(Node):
     def on_attitude(self, msg: QuaternionStamped) -> None:
         yaw = yaw_of(msg.quaternion)
         if math.isfinite(yaw):
+            stamp = Time.from_msg(msg.header.stamp).nanoseconds
             with self._stamped_lock:
-                self.yaw = yaw
-                self.attitudes.append((Time.from_msg(msg.header.stamp).nanoseconds, yaw))
+                self.yaw, self._attitude_unstamped = yaw, stamp == 0
+                self.attitudes.add(stamp, yaw)
 
     def yaw_at(self, stamp_ns: int) -> float | None:
         """The attitude nearest the scan's stamp: a scan taken mid-turn with the heading of
         another instant would fit the map in the wrong place. Unstamped data: the latest."""
         with self._stamped_lock:
-            if stamp_ns == 0 or not self.attitudes or self.attitudes[-1][0] == 0:
+            if stamp_ns == 0 or not self.attitudes or self._attitude_unstamped:
                 return self.yaw
-            t, yaw = min(self.attitudes, key=lambda a: abs(a[0] - stamp_ns))
-        return yaw if abs(t - stamp_ns) <= self.max_skew_ns else None
+            near = self.attitudes.nearest(stamp_ns, self.max_skew_ns)
+        return near.value if near is not None else None
 
     def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:
         xy = (msg.pose.pose.position.x, msg.pose.pose.position.y)

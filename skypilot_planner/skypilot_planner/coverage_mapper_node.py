@@ -21,7 +21,6 @@ runs the same node under its own (skypilot_common.names).
 
 from __future__ import annotations
 
-import math
 import time
 from collections import deque
 from typing import Any
@@ -32,8 +31,10 @@ from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
+from skypilot.errors import SkypilotError
 from skypilot.grid import GridMap, load_map
 from skypilot.perception import ObstacleMapper, OccupancyConfig, PromotionConfig, ScanRejected, scan_from_fields
+from skypilot.perception.scan_pairing import Pairing, Pose2D, ScanPosePairing
 from skypilot.tracker import CoverageTracker
 from skypilot_msgs.msg import CoverageMap
 from std_msgs.msg import Header
@@ -158,11 +159,9 @@ class CoverageMapperNode(Node):
             min_occupied_pixels=v["min_occupied_pixels"], allow_clearing_prior=v["allow_clearing_prior"],
             clear_free_fraction=v["clear_free_fraction"], max_pose_outside_m=v["max_pose_outside_m"]).validate()
         self.scan_topic = str(v["scan_topic"])
-        self.max_skew_ns = int(v["max_scan_pose_skew_s"] * 1e9)
         self.occupancy_period_s = v["occupancy_publish_period_s"]
         self.perception: ObstacleMapper | None = None
-        self._poses: deque[tuple[int, float, float, float]] = deque(maxlen=100)  # (stamp ns, x, y, yaw)
-        self._scans: deque = deque(maxlen=20)  # (stamp ns, Scan) waiting for their pose
+        self.pairing: ScanPosePairing = ScanPosePairing(int(v["max_scan_pose_skew_s"] * 1e9), MAX_INTERPOLATED_TURN_RAD)
         self.scan_seconds: deque[float] = deque(maxlen=2000)  # wall time of each scan callback
         self.detection_log: list[dict] = []  # every cell the radar added, with where the flight stood
 
@@ -187,7 +186,7 @@ class CoverageMapperNode(Node):
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
             self.set_grid(grid_from_occupancy(msg, limits=self.limits))
-        except ValueError as exc:  # the map in force (if any) stays
+        except (SkypilotError, ValueError) as exc:  # a refused map (the msg checks raise ValueError): the map in force stays
             self._rejected("maps", f"map rejected: {exc}")
         except Exception as exc:  # noqa: BLE001 - MemoryError and the unforeseen: counted, not fatal
             self._rejected("maps", f"map failed: {type(exc).__name__}: {exc}")
@@ -198,7 +197,7 @@ class CoverageMapperNode(Node):
         pose = msg.pose.pose if isinstance(msg, PoseWithCovarianceStamped) else msg.pose
         try:
             cell = conversions.cell_of_pose(self.tracker.grid, pose)
-        except ValueError as exc:
+        except (SkypilotError, ValueError) as exc:  # off the map (GridError) or not finite (ValueError)
             self.rejected.add("poses")
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
             return
@@ -227,58 +226,25 @@ class CoverageMapperNode(Node):
             self.perception.reject(exc.reason)
             self._rejected(f"scans_{exc.reason}", str(exc), WARN)
             return
-        stamp = Time.from_msg(msg.header.stamp).nanoseconds
-        pose = self._pose_for(stamp)
-        if pose is None:
-            if len(self._scans) == self._scans.maxlen:  # the oldest waited in vain: no fix came for it
-                self.perception.reject("unposed")
-                self.rejected.add("scans_unposed")
-            self._scans.append((stamp, scan))  # its fix is on the way (the localizer matches it first)
-            return
-        self._integrate(scan, stamp, pose)
-
-    def _pose_for(self, stamp: int) -> tuple[float, float, float] | None:
-        """The pose of the scan's instant: one stamped within max_scan_pose_skew_s of it, else
-        interpolated between the poses either side (a scan the localizer gave no fix for sits
-        between two that it did); None while neither exists. An unstamped scan takes the latest.
-        A pose one radar period away would smear the map by a period's flight (0.2 m at 4 m/s)."""
-        if not self._poses:
-            return None
-        if stamp == 0:
-            return self._poses[-1][1:]
-        best = min(self._poses, key=lambda p: abs(p[0] - stamp))
-        if abs(best[0] - stamp) <= self.max_skew_ns:
-            return best[1:]
-        before = max((p for p in self._poses if p[0] < stamp), key=lambda p: p[0], default=None)
-        after = min((p for p in self._poses if p[0] > stamp), key=lambda p: p[0], default=None)
-        if before is None or after is None or after[0] - before[0] > 5e8:  # more than 0.5 s apart: no bracket
-            return None
-        turn = math.remainder(after[3] - before[3], 2 * math.pi)
-        if abs(turn) > MAX_INTERPOLATED_TURN_RAD:
-            # The heading between two fixes across a turn is not their mean (a multirotor turns
-            # on the spot at a corner): beams cast at a guessed heading land in free space and
-            # map obstacles that are not there (seen with a localizer behind on its scans).
-            return None
-        w = (stamp - before[0]) / (after[0] - before[0])
-        return (before[1] + w * (after[1] - before[1]), before[2] + w * (after[2] - before[2]), before[3] + w * turn)
+        # paired with the pose of its instant (the localizer stamps its fix with the scan's
+        # stamp, so the fix usually comes after the scan: the scan waits for it)
+        self._paired(self.pairing.add_scan(Time.from_msg(msg.header.stamp).nanoseconds, scan))
 
     def _pose_arrived(self, stamp: int, pose) -> None:
         if self.perception is None:
             return
-        yaw = yaw_of(pose.orientation)
-        self._poses.append((stamp, float(pose.position.x), float(pose.position.y), yaw))
-        waiting, self._scans = self._scans, deque(maxlen=self._scans.maxlen)
-        for scan_stamp, scan in waiting:
-            match = self._pose_for(scan_stamp)
-            if match is not None:
-                self._integrate(scan, scan_stamp, match)
-            elif stamp - scan_stamp > 5e8:  # no pose for it and none will bracket it any more
-                self.perception.reject("unposed")
-                self.rejected.add("scans_unposed")
-            else:
-                self._scans.append((scan_stamp, scan))
+        xy_yaw = Pose2D(float(pose.position.x), float(pose.position.y), yaw_of(pose.orientation))
+        self._paired(self.pairing.add_pose(stamp, xy_yaw))
 
-    def _integrate(self, scan, stamp: int, pose: tuple[float, float, float]) -> None:
+    def _paired(self, pairing: Pairing) -> None:
+        """Map the scans that found their pose; count those that never will."""
+        for _ in range(pairing.unposed):
+            self.perception.reject("unposed")
+            self.rejected.add("scans_unposed")
+        for p in pairing.paired:
+            self._integrate(p.scan, p.stamp, p.pose)
+
+    def _integrate(self, scan, stamp: int, pose: Pose2D) -> None:
         x, y, yaw = pose
         try:
             update = self.perception.integrate(scan, x, y, yaw, stamp * 1e-9)

@@ -120,8 +120,9 @@ def test_a_fix_far_from_the_estimate_of_its_instant_is_refused(graph, localizer)
         pubs["prior"].publish(prior)
 
     # both taken before the scan (else it were refused for want of an attitude, not for the fix)
-    assert graph.wait_for(lambda: node.track.newest == 200.0 and node.attitudes and node.attitudes[-1][0] == 200 * 10**9,
-                          timeout_s=10.0, step=send), (node.track.newest, list(node.attitudes)[-1:])
+    assert graph.wait_for(lambda: node.track.newest == 200.0 and node.attitudes.newest is not None
+                          and node.attitudes.newest.stamp == 200 * 10**9,
+                          timeout_s=10.0, step=send), (node.track.newest, node.attitudes.newest)
     scan = simulate_scan(grid, 11.0, 5.0, 0.0, RadarModel(beams=72), np.random.default_rng(1))  # ... the scan is of (5, 2)
     msg = laser_scan_msg(scan, stamp=_stamp(200.0))
     assert graph.wait_for(lambda: node.rejections >= 2, step=lambda: pubs["scan"].publish(msg))

@@ -109,7 +109,7 @@ def test_bad_scans_change_nothing_and_are_counted(graph, mapper_graph):
     mapper, prior, pose_pub, scan_pub, _maps, _diag, _occ = mapper_graph
     scan, pose = _posed(prior, 3.0, 11.0, 200.0)
     pose_pub.publish(pose)
-    assert graph.wait_for(lambda: len(mapper._poses) > 0, step=lambda: None)
+    assert graph.wait_for(lambda: len(mapper.pairing.poses) > 0, step=lambda: None)
     bad = []
     for edit in ("nan", "negative", "angles", "pose"):
         msg, p = _posed(prior, 3.0, 11.0, 200.0)
@@ -155,7 +155,7 @@ def test_a_burst_of_scans_at_200_hz_is_mapped_scan_by_scan(graph, mapper_graph):
     last: list = [None, time.monotonic()]
 
     def quiet() -> bool:
-        now_state = (len(mapper.scan_seconds), mapper.perception.scans, len(mapper._scans))
+        now_state = (len(mapper.scan_seconds), mapper.perception.scans, len(mapper.pairing.waiting))
         if now_state != last[0]:
             last[:] = [now_state, time.monotonic()]
         return not sender.is_alive() and time.monotonic() - last[1] >= 0.5
@@ -167,7 +167,7 @@ def test_a_burst_of_scans_at_200_hz_is_mapped_scan_by_scan(graph, mapper_graph):
     # a low floor on arrivals; every scan that arrived is mapped, each with its own pose
     assert arrived >= 50, arrived
     assert mapper.perception.scans == arrived, (mapper.perception.scans, arrived, dict(mapper.perception.rejected))
-    assert len(mapper._scans) == 0  # none left waiting for its fix
+    assert len(mapper.pairing.waiting) == 0  # none left waiting for its fix
     assert mapper.perception.rejected.get("unposed", 0) == 0
     assert mapper.perception.detected == set()
 
@@ -205,7 +205,7 @@ def test_scans_without_a_pose_wait_then_are_counted(graph, mapper_graph):
         scan_pub.publish(scan)
         graph.wait_for(lambda: False, timeout_s=0.02)
     assert graph.wait_for(lambda: mapper.perception.rejected.get("unposed", 0) >= 10)  # 20 wait, the rest counted
-    assert mapper.perception.scans == 0 and len(mapper._scans) == 20
+    assert mapper.perception.scans == 0 and len(mapper.pairing.waiting) == 20
 
 
 def test_a_scan_between_two_fixes_is_interpolated_on_a_leg_not_across_a_turn(graph, mapper_graph):
@@ -217,10 +217,10 @@ def test_a_scan_between_two_fixes_is_interpolated_on_a_leg_not_across_a_turn(gra
     _scan, after = _posed(prior, 3.2, 11.0, 400.1, yaw=0.05)
     for pose in (before, after):
         pose_pub.publish(pose)
-    assert graph.wait_for(lambda: len(mapper._poses) >= 2)
-    x, y, yaw = mapper._pose_for(int(400.05e9))
+    assert graph.wait_for(lambda: len(mapper.pairing.poses) >= 2)
+    x, y, yaw = mapper.pairing.pose_at(int(400.05e9))
     assert (x, y, yaw) == pytest.approx((3.1, 11.0, 0.025), abs=1e-6)
     _scan, turned = _posed(prior, 3.2, 11.0, 400.2, yaw=math.pi / 2)
     pose_pub.publish(turned)
-    assert graph.wait_for(lambda: len(mapper._poses) >= 3)
-    assert mapper._pose_for(int(400.15e9)) is None  # across the turn: waits, then counted unposed
+    assert graph.wait_for(lambda: len(mapper.pairing.poses) >= 3)
+    assert mapper.pairing.pose_at(int(400.15e9)) is None  # across the turn: waits, then counted unposed

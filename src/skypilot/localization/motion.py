@@ -8,9 +8,10 @@ rejected. Both scale with the time since the last fix instead.
 
 from __future__ import annotations
 
-import bisect
 import math
 from dataclasses import dataclass, field
+
+from skypilot.localization.stamped_history import StampedHistory, lerp_xy
 
 
 @dataclass
@@ -66,44 +67,28 @@ class MotionPrior:
 @dataclass
 class PriorTrack:
     """The autopilot's own position estimate over the last seconds, by stamp, so each scan is
-    seeded with where the vehicle was when the scan was cast. The latest estimate is the wrong
-    seed for a scan that waited: a backlog of 0.25 s at 4 m/s is a metre, beyond the matcher's
-    capture range, and the fit then lands on the wrong faces (seen in missions on a loaded
-    machine: fixes 4 m off, false obstacles, a trajectory with jumps). AMCL does the same with
-    its tf lookup of odometry at the scan's stamp."""
+    seeded with where the vehicle was when the scan was cast: the newest estimate is the wrong
+    seed for a scan that waited (a backlog of 0.25 s at 4 m/s is a metre, beyond the matcher's
+    capture range). AMCL does the same with its tf lookup of odometry at the scan's stamp."""
 
     horizon_s: float = 2.0         # estimates kept this long behind the newest
     max_extrapolate_s: float = 0.3  # a scan newer than the newest estimate by more: no seed from here
-    _t: list[float] = field(default_factory=list)
-    _xy: list[tuple[float, float]] = field(default_factory=list)
+    _history: StampedHistory[tuple[float, float]] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self._history = StampedHistory(horizon=self.horizon_s)
 
     def add(self, t: float, x: float, y: float) -> None:
         """One estimate; stamps may arrive out of order, a repeated stamp replaces its estimate."""
-        i = bisect.bisect_left(self._t, t)
-        if i < len(self._t) and self._t[i] == t:
-            self._xy[i] = (x, y)
-        else:
-            self._t.insert(i, t)
-            self._xy.insert(i, (x, y))
-        cut = bisect.bisect_left(self._t, self._t[-1] - self.horizon_s)
-        del self._t[:cut], self._xy[:cut]
+        self._history.add(t, (x, y))
 
     @property
     def newest(self) -> float | None:
-        return self._t[-1] if self._t else None
+        last = self._history.newest
+        return last.stamp if last is not None else None
 
     def at(self, t: float) -> tuple[float, float] | None:
         """The estimate at ``t``: interpolated between the two either side, held from the nearest
-        end a little outside the kept history; None further out (stale, or older than all)."""
-        if not self._t or t < self._t[0] - self.max_extrapolate_s or t > self._t[-1] + self.max_extrapolate_s:
-            return None
-        if t <= self._t[0]:  # a little older than all (the oldest was dropped in transit): the nearest
-            return self._xy[0]
-        i = bisect.bisect_left(self._t, t)
-        if i < len(self._t) and self._t[i] == t:
-            return self._xy[i]
-        if i == len(self._t):  # past the newest: hold it (a velocity from two noisy estimates overshoots)
-            return self._xy[-1]
-        (t0, (x0, y0)), (t1, (x1, y1)) = (self._t[i - 1], self._xy[i - 1]), (self._t[i], self._xy[i])
-        w = (t - t0) / (t1 - t0)
-        return (x0 + w * (x1 - x0), y0 + w * (y1 - y0))
+        end within ``max_extrapolate_s`` outside the kept history (past the newest: held, as a
+        velocity from two noisy estimates overshoots); None further out (stale, or older than all)."""
+        return self._history.interpolated(t, lerp_xy, hold=self.max_extrapolate_s)
