@@ -64,6 +64,16 @@ CASES = [
     # everything except
     ("search everything except quadrant II", {K.SKIP: cells(R.quadrant(2, W, H))}),
     ("skip teh top haf", {K.SKIP: cells(R.half("north", W, H))}),
+    # a safety error on the parser before: "all but" read as quadrant I alone, avoided
+    ("avoid all but quadrant I", {K.AVOID: cells(R.whole(W, H)) - cells(R.quadrant(1, W, H))}),
+    ("keep your distance from (5, 0)", {K.AVOID: {(5, 0)}}),
+    ("avoid everything beyond x = 8", {K.AVOID: cells(R.columns(9, 9, W, H))}),
+    ("there's a restricted strip over column 2", {K.AVOID: cells(R.columns(2, 2, W, H))}),
+    ("do a quick pass over y 5-7", {K.RAPID: cells(R.rows(5, 7, W, H))}),
+    ("avoid the corner cell at the bottom left", {K.AVOID: {(0, 0)}}),
+    ("skip all cells left of x = 3", {K.SKIP: cells(R.columns(0, 2, W, H))}),
+    ("everything above row 7 has been searched already", {K.SKIP: cells(R.rows(8, 9, W, H))}),
+    ("a hazardous spill covers x 6 to 8, y 1 to 2, keep off", {K.AVOID: cells(R.rectangle((6, 1), (8, 2), W, H))}),
 ]
 
 

@@ -56,7 +56,7 @@ def _add(item: It, value: object, verb: bool, *phrases: str) -> None:
 
 
 _add(It.CUE, Cat.SEARCH, True,
-     "cover", "covers", "covered", "covering", "search", "searches", "searched", "searching",
+     "cover", "covered", "covering", "search", "searches", "searched", "searching",
      "scan", "scans", "scanned", "scanning", "sweep", "sweeps", "swept", "sweeping", "survey",
      "surveys", "surveyed", "surveying", "explore", "explores", "explored", "exploring", "inspect",
      "inspects", "inspected", "inspecting", "examine", "examines", "examined", "examining", "check",
@@ -98,7 +98,8 @@ _add(It.CUE, Cat.FOCUS, False,
      "intensive", "finely", "with care", "with great care", "slowly", "attentively", "with a fine comb",
      "with a fine tooth comb", "painstakingly", "rigorously", "exhaustively", "exhaustive",
      "precisely", "fine grained", "at high density", "with extra care", "slow down",
-     "take your time", "take time")
+     "take your time", "take time", "attention", "close attention", "special attention",
+     "extra attention", "careful attention", "a closer look", "closer look", "closer", "close look")
 _add(It.CUE, Cat.AVOID, True,
      "avoid", "avoids", "avoiding", "keep out of", "stay out of", "keep away from", "stay away from",
      "stay clear of", "keep clear of", "steer clear of", "no fly zone", "no fly zones", "no fly area",
@@ -129,7 +130,11 @@ _add(It.CUE, Cat.SKIP, False,
      "already been covered", "done already", "alone", "out", "skipped", "be skipped", "ignored",
      "omitted", "excluded", "left out", "not required", "not wanted", "out of the search",
      "out of the sweep", "out of the survey", "out of the mission", "out of the plan",
-     "out of the coverage", "out of the scan", "out of the search area")
+     "out of the coverage", "out of the scan", "out of the search area", "searched already",
+     "covered already", "scanned already", "checked already", "swept already", "done before",
+     "been searched", "been covered", "been scanned", "been checked", "been swept", "been done",
+     "been inspected", "been surveyed", "already swept", "already inspected", "already surveyed",
+     "already")
 _add(It.NEG, True, False,
      "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
      "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever")
@@ -189,7 +194,8 @@ _FILLER = set(
     yourself try attempt continue keep stay remain remains stays nicely properly thing things
     everything's area's fully completely entirely totally certainly definitely absolutely
     have has had does did use using along them they strip strips band bands stripe lane swath
-    stretch patch might may maybe perhaps think guess probably worth look looks today"
+    stretch patch might may maybe perhaps think guess probably worth look looks today
+    covers spans occupies runs lies sits"
     """.split()
 )
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know
@@ -301,5 +307,7 @@ def correct_word(word: str) -> str | None:
 def _meaning(word: str) -> object:
     if word in _FILLER:
         return "filler"
+    if word in _QUAD_WORDS:
+        return "quadrant"  # "quadrnt": quadrant and the kept misspelling quadrent mean the same
     entry = _LEX.get((word,))
     return (entry[0], entry[1]) if entry else word

@@ -32,10 +32,10 @@ _AXIS_WORDS = {"x": "x", "column": "x", "col": "x", "columns": "x", "cols": "x",
                "y": "y", "row": "y", "rows": "y"}
 # "north of y = 6" -> (y, >): the direction names the side of the line that is meant
 _RELATIVE = {"north": ("y", ">"), "northern": ("y", ">"), "above": ("y", ">"), "over": ("y", ">"),
-             "beyond": ("y", ">"), "south": ("y", "<"), "southern": ("y", "<"), "below": ("y", "<"),
+             "beyond": ("", ">"), "past": ("", ">"), "south": ("y", "<"), "southern": ("y", "<"), "below": ("y", "<"),
              "under": ("y", "<"), "beneath": ("y", "<"), "east": ("x", ">"), "right": ("x", ">"),
              "eastern": ("x", ">"), "west": ("x", "<"), "left": ("x", "<"), "western": ("x", "<")}
-_BARE_RELATIVE = {"above", "below", "under", "beneath", "over"}  # "above y = 5": no "of" needed
+_BARE_RELATIVE = {"above", "below", "under", "beneath", "over", "beyond", "past"}  # "above y = 5": no "of" needed
 _COMPARE_WORDS = [(tuple(w.split()), op) for w, op in (
     ("greater than or equal to", ">="), ("less than or equal to", "<="), ("greater than", ">"),
     ("more than", ">"), ("bigger than", ">"), ("larger than", ">"), ("higher than", ">"),
@@ -43,8 +43,11 @@ _COMPARE_WORDS = [(tuple(w.split()), op) for w, op in (
     ("below", "<"), ("under", "<"), ("at least", ">="), ("at most", "<="))]
 _RANGE_HEADS = {"everything", "anything", "everywhere", "all", "whatever", "cells", "area", "part",
                 "region", "bit", "section", "portion", "zone", "strip", "band", "stretch", "side"}
+_RANGE_GLUE = {"the", "of", "every", "cell", "with", "that", "which", "are", "is", "lying", "located", "to",
+               "its", "their", "whose"}
 _BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone", "box", "grid", "piece"}
 _CORNER_OF_QUAD = {1: "ne", 2: "nw", 3: "sw", 4: "se"}
+_CORNER_CELL = {"ne": (1, 1), "nw": (0, 1), "sw": (0, 0), "se": (1, 0)}  # x, y as 0 / the far side
 
 
 # --- 5. items -------------------------------------------------------------------------------------
@@ -168,8 +171,11 @@ class _RegionReader:
         while self.tok(j) in ("the", "a", "an", "this", "that"):
             j += 1
         if self.tok(j) in _RANGE_HEADS:
-            # "everything south of y = 4", "the part below row 3", "the area from x = 3 to x = 5"
-            ranged = self._read_range(j + 1 + (self.tok(j + 1) == "that" or self.tok(j + 1) == "which"))
+            # "everything south of y = 4", "all cells left of x = 3", "the area from x = 3 to x = 5"
+            k = j
+            while self.tok(k) in _RANGE_HEADS | _RANGE_GLUE:
+                k += 1
+            ranged = self._read_range(k)
             if isinstance(ranged, tuple):
                 return ranged
         r = self._read(j)
@@ -330,6 +336,15 @@ class _RegionReader:
         # whole field and the rest
         if a in ("everything", "everywhere") and t(j + 1) == "else":
             return Special.REST, j + 2
+        if a == "corner" and t(j + 1) in ("cell", "square", "spot", "point"):
+            k = j + 2 + (t(j + 2) in ("at", "in", "on", "of"))
+            k += t(k) == "the"
+            corner = self.corner_at(k)
+            if corner is not None:  # "the corner cell at the bottom left"
+                c = _CORNER_CELL[corner[0]]
+                return R.cell((c[0] * (w - 1), c[1] * (h - 1)), w, h), corner[1]
+        if a == "all" and t(j + 1) in ("but", "except", "apart", "save", "excluding", "besides", "minus", "other"):
+            return R.whole(w, h), j + 1  # "avoid all but quadrant I"
         if a == "it" and t(j + 1) == "all":
             return R.whole(w, h), j + 2  # "cover it all"
         if a in ("everything", "everywhere", "anything") or (a == "all" and t(j + 1) in ("of", "areas", "cells", "")):
@@ -394,12 +409,15 @@ class _RegionReader:
             return _Pass.NEXT  # "the north half" is a half, not a range
         k += t(k) == "the"
         axis, n, k2 = self.axis_value(k)
-        if not axis:
-            return _Pass.NEXT
+        bare = t(j + 1) not in ("of", "from")
+        want, op = _RELATIVE[a]
+        if not axis or (bare and (n is None or want not in ("", axis))):
+            return _Pass.NEXT  # "over column 2" is where, not a range
+        if t(k2) in ("-", "to", "through", "thru", "until", "till") and k2 + 1 < len(self.t) and _num(self.t[k2 + 1]) is not None:
+            return _Pass.NEXT  # "over y 5-7": the range itself, read by the axis reader
         if n is None:
             raise RegionError(f"'{a} of {t(k)}' needs a number, e.g. 'north of y = 6'")
-        want, op = _RELATIVE[a]
-        if want != axis:
+        if want not in ("", axis):
             raise RegionError(f"'{a} of {t(k)} {n}' mixes directions: north / south go with y or a row, "
                               "east / west with x or a column")
         if t(k2) in ("inclusive", "included"):
