@@ -1,10 +1,6 @@
-"""bench/dr_bound.py: the upper bound on the best mean CR at a mean-DR budget (issue 16)."""
+"""skypilot bench dr-bound: the upper bound on the best mean CR at a mean-DR budget (issue 16)."""
 
 from __future__ import annotations
-
-import importlib.util
-import sys
-from pathlib import Path
 
 import pytest
 
@@ -15,13 +11,10 @@ from skypilot.planners.closure import closure_for
 from skypilot.planners.hub_bound import max_cover_with_hubs
 
 
-def _dr_bound():  # bench/dr_bound.py is a script, not a package module
-    spec = importlib.util.spec_from_file_location("dr_bound", Path(__file__).resolve().parents[1] / "bench" / "dr_bound.py")
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["dr_bound"] = mod  # its dataclasses look their module up
-    spec.loader.exec_module(mod)
-    return mod
+def _dr_bound():
+    from skypilot.bench.studies import dr_bound
+
+    return dr_bound
 
 
 def test_the_programme_on_a_hand_made_case() -> None:
@@ -119,10 +112,8 @@ def test_the_bound_is_above_every_real_walk_and_mix_on_a_small_map(start) -> Non
 def test_the_strong_ilp_is_above_the_proved_optimum_on_a_seeded_map() -> None:
     """The exact optimum (C branch and bound, revisit_front) for k = 0, 1, 2 on a 6 x 6 map of the
     benchmark's family is under the ILP bound, and equal to it where the ILP closes."""
-    spec = importlib.util.spec_from_file_location("revisit_front", Path(__file__).resolve().parents[1] / "bench" / "revisit_front.py")
-    assert spec is not None and spec.loader is not None
-    rf = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(rf)
+    from skypilot.bench.studies import revisit_front as rf
+
     grid = generate_map("scattered", "dense", 6, 6, seed=3)
     start = grid.free_cells()[0]
     rec = rf.exact_front(grid, start, 2, need=[0, 0, 0], pair_nodes=50_000, effort=5_000)

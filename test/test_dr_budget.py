@@ -168,15 +168,10 @@ def test_cli_plan_dr_budget(capsys: pytest.CaptureFixture[str]) -> None:
     assert "grounded and mission planners only" in capsys.readouterr().err
 
 
-def _revisit_front():  # bench/revisit_front.py is a script, not a package module
-    import importlib.util
-    from pathlib import Path
+def _revisit_front():
+    from skypilot.bench.studies import revisit_front
 
-    spec = importlib.util.spec_from_file_location("revisit_front", Path(__file__).resolve().parents[1] / "bench" / "revisit_front.py")
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return revisit_front
 
 
 def test_revisit_front_per_mission_optimum_and_when_it_is_proved() -> None:

@@ -41,18 +41,18 @@ def _core_imports(path: Path) -> list[tuple[str, str]]:
             and node.module and node.module.split(".")[0] == "skypilot" for alias in node.names]
 
 
-@pytest.mark.parametrize("script", sorted(p.name for p in REPO.glob("bench/*.py")))
+@pytest.mark.parametrize("script", sorted(p.name for p in REPO.glob("src/skypilot/bench/studies/*.py")))
 def test_every_core_name_a_bench_script_imports_exists(script):
-    """The scripts import inside main(), so importing them proves nothing: each name is looked up."""
+    """The studies import some names inside functions, so importing them proves nothing: each name is looked up."""
     missing = []
-    for module, name in _core_imports(REPO / "bench" / script):
+    for module, name in _core_imports(REPO / "src" / "skypilot" / "bench" / "studies" / script):
         mod = importlib.import_module(module)
         if not hasattr(mod, name):
             try:
                 importlib.import_module(f"{module}.{name}")
             except ImportError:
                 missing.append(f"{module}.{name}")
-    assert missing == [], f"bench/{script} imports names the core does not have: {missing}"
+    assert missing == [], f"skypilot.bench.studies {script} imports names the core does not have: {missing}"
 
 
 def test_the_code_cites_documents_that_exist():

@@ -4,7 +4,6 @@ must refuse, count (on /diagnostics), log throttled, and keep running and servin
 
 from __future__ import annotations
 
-import importlib.util
 import os
 import re
 import subprocess
@@ -287,15 +286,14 @@ def test_item6_a_refused_setting_exits_2_with_one_line(tmp_path):
 
 # --- acceptance: plan latency under a 200 Hz instruction flood ------------------------------------------
 def _bench():
-    spec = importlib.util.spec_from_file_location("plan_flood_latency", REPO / "bench" / "plan_flood_latency.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    from skypilot_bringup import bench_nodes  # skypilot bench plan-flood-latency
+
+    return bench_nodes
 
 
 @pytest.mark.slow  # a timing figure: the fast tier asserts the coalescing itself (next test)
 def test_plan_service_latency_under_a_200_hz_instruction_flood_stays_within_3x(sample_map):
-    """Median of 30 service calls under the flood vs 30 quiet (bench/plan_flood_latency.py).
+    """Median of 30 service calls under the flood vs 30 quiet (skypilot bench plan-flood-latency).
     Load-robust: medians, not maxima, and one re-measure if a load spike hit one phase. Before
     the coalescing every instruction was parsed and planned (measured ratio 4.2)."""
     bench = _bench()

@@ -4,7 +4,6 @@ radar, mapped and flown round, through the real graph over DDS and MAVLink/UDP."
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -49,9 +48,8 @@ def test_an_unmapped_obstacle_is_seen_and_flown_round(tmp_path):
 
 @pytest.mark.slow
 def test_seeded_missions_on_the_sample_field(tmp_path):
-    # The first missions of bench/unmapped_missions.py (1, 2 and 3 unmapped cells), in this process.
-    sys.path.insert(0, str(REPO / "bench"))
-    from unmapped_missions import mission_cells
+    # The first missions of skypilot bench unmapped-missions (1, 2 and 3 unmapped cells), in this process.
+    from skypilot.bench.studies.unmapped_missions import mission_cells
 
     sample = str(REPO / "config" / "maps" / "sample_field.yaml")
     grid = load_map(sample)

@@ -13,11 +13,12 @@ import sys
 import time
 from pathlib import Path
 
+from skypilot.commands.bench_studies import register as register_studies
 from skypilot.validation import SizeLimits, check_int, check_map_size, check_number, check_plannable
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser("bench", help="benchmarks: the paper's Table I, instruction following")
+    p = subparsers.add_parser("bench", help="benchmarks: the paper's Table I, instruction following, large fields, fleet, studies")
     sub = p.add_subparsers(dest="bench_command", metavar="BENCH")
     sub.required = True
     t = sub.add_parser("table1", help="CR / DR / CSI / latency per obstacle density (paper Table I)")
@@ -64,6 +65,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     from skypilot.bench.fleet_cli import register as register_fleet  # noqa: PLC0415
 
     register_fleet(sub)
+    register_studies(sub)
 
 
 MAX_EPISODES = 100_000
@@ -141,7 +143,8 @@ def _budget_points(cfg, seeds: list[int], out: Path, progress: bool) -> int:
 def _table1(args: argparse.Namespace) -> int:
     import yaml  # noqa: PLC0415
 
-    from skypilot.bench.table1 import Table1Config, run_table1, write_outputs
+    from skypilot.bench.config import Table1Config
+    from skypilot.bench.table1 import run_table1, write_outputs
 
     _check_common(args)
     check_int("--jobs", args.jobs, 1, MAX_JOBS)

@@ -14,7 +14,7 @@ mean_i k_i / UB_i(k_i) <= B and mean CR <= mean_i UB_i(k_i) / F_i: the best such
 the linear programme that lets each map mix its options (``mix_bound``), is at least the best
 mean CR any planner reaches. UB_i(k):
 
-* k <= 2 where ``bench/revisit_front.py`` proved the exact optimum (C branch and bound);
+* k <= 2 where ``skypilot bench revisit-front`` proved the exact optimum (C branch and bound);
 * else the hub ILP (``hub_bound.max_cover_with_hubs``, ``strict_start=True``, ``strong_cuts=True``:
   parity-strengthened connectivity cuts, valid by its module doc) or its HiGHS dual bound at
   the time limit; both are upper bounds. Its cap "w_v <= 3 z_v" (a
@@ -35,7 +35,7 @@ mean_i max_k (...) (``lagrangian_bound``, at the programme's dual price).
 The best real mix: the same programme over walks FOUND (``revisit_front --front``: the exact k <= 2
 optima and the trade-off front down from a covering walk; plus any walk the ILP closed on).
 
-    scripts/run.sh nice -n 10 python bench/dr_bound.py --seeds 0 --time-limits 10,40 [--budget-s 3000]
+    skypilot bench dr-bound --seeds 0 --time-limits 10,40 [--budget-s 3000] [--results DIR]
 """
 
 from __future__ import annotations
@@ -44,7 +44,6 @@ import argparse
 import json
 import os
 import statistics
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -54,7 +53,7 @@ import numpy as np
 
 from skypilot.bench.mix_lp import mix_lp
 
-RESULTS = Path(__file__).resolve().parent / "results" / "table1-dr-budget"
+RESULTS = Path("bench/results/table1-dr-budget")  # default --results: the committed folder, from the repository root
 
 
 @dataclass(frozen=True)
@@ -171,7 +170,7 @@ def map_state(rec: dict[str, Any], reach: int, solves: dict[int, dict[str, Any]]
 
 
 def solve(family: str, density: str, seed: int, episode: int, k: int, tl: float) -> dict[str, Any]:
-    from skypilot.bench.table1 import episode_map
+    from skypilot.bench.episode import episode_map
     from skypilot.planners.closure import closure_for
     from skypilot.planners.hub_bound import max_cover_with_hubs
 
@@ -182,7 +181,7 @@ def solve(family: str, density: str, seed: int, episode: int, k: int, tl: float)
 
 
 def reach_of(family: str, density: str, seed: int, episode: int) -> int:
-    from skypilot.bench.table1 import episode_map
+    from skypilot.bench.episode import episode_map
     from skypilot.planners.closure import closure_for
 
     grid, start = episode_map(family, density, episode, seed, (10, 10))
@@ -191,11 +190,11 @@ def reach_of(family: str, density: str, seed: int, episode: int) -> int:
 
 
 def run_seed(family: str, density: str, seed: int, limit: float, time_limits: list[float], deadline: float, log: Any = print,
-             use_exact: bool = True) -> dict[str, Any]:
+             use_exact: bool = True, results: Path = RESULTS) -> dict[str, Any]:
     """Refine lazily (module doc) until every option the programme uses is final at the last time
     limit, or ``deadline`` (time.monotonic) passes; the bound is valid either way."""
-    front = json.loads((RESULTS / f"revisit_front_{family}_{density}_seed{seed}.json").read_text())
-    cache_path = RESULTS / f"dr_bound_cache_{family}_{density}_seed{seed}.json"
+    front = json.loads((results / f"revisit_front_{family}_{density}_seed{seed}.json").read_text())
+    cache_path = results / f"dr_bound_cache_{family}_{density}_seed{seed}.json"
     cache = load_json(cache_path)
     recs = front["maps"]
     reach = [reach_of(family, density, seed, e) for e in range(len(recs))]
@@ -257,22 +256,22 @@ def summarise(family: str, density: str, seed: int, limit: float, st: list[MapSt
             "maps": [{"free": s.free, "reach": s.reach, "ub": suffix_min(s.ub)[: 16], "found": s.found[:16]} for s in st]}
 
 
-def write_table(family: str, density: str, path: Path) -> str:
+def write_table(family: str, density: str, path: Path, results: Path = RESULTS) -> str:
     """The per-seed table of every ``dr_bound_{family}_{density}_seed*.json`` beside the cache, as markdown."""
     rows = []
     def order(p: Path) -> tuple[int, str]:
         tail = p.stem.rsplit("seed", 1)[1]
         return int(tail.split("_")[0]), tail
 
-    for f in sorted(RESULTS.glob(f"dr_bound_{family}_{density}_seed*.json"), key=order):
+    for f in sorted(results.glob(f"dr_bound_{family}_{density}_seed*.json"), key=order):
         r = json.loads(f.read_text())
         open_opts = r.get("unproved_chosen", 0)
         rows.append(f"| {r['seed']}{' (ILP alone)' if r.get('ilp_only') else ''} | {100 * r['bound']:.2f} | {100 * r['bound_at_1.505']:.2f} | {100 * r['real_mix']:.2f} | "
                     f"{100 * r['real_one_walk_per_map']:.2f} | {100 * (r['bound'] - r['real_mix']):.2f} | {r['decided']} | "
                     f"{', '.join(map(str, r['ks_used']))} | {open_opts} | {r['time_limits'][-1]:g}{' (stopped)' if r['stopped_early'] else ''} | "
                     f"{r['ilp_solves_cached']} / {r['ilp_seconds_cached']:.0f} |")
-    text = (f"# Upper bound on mean CR at mean DR <= the paper's DR: {family} {density} (bench/dr_bound.py)\n\n"
-            "Valid for any planner (argument: the module doc of bench/dr_bound.py). Target (issue 16): 75.8 %.\n\n"
+    text = (f"# Upper bound on mean CR at mean DR <= the paper's DR: {family} {density} (skypilot bench dr-bound)\n\n"
+            "Valid for any planner (argument: the module doc of skypilot.bench.studies.dr_bound). Target (issue 16): 75.8 %.\n\n"
             "Bound: the programme over per-map upper bounds (at DR 1.505 %: what rounds to 1.50). Real: the same programme over\n"
             "walks found (it may split one map between two walks), and one walk found per map (the knapsack).\n\n"
             "| seed | bound CR % | at DR 1.505 % | real mix % | real, one walk a map % | gap | 75.8 | k used | options on a dual bound "
@@ -282,41 +281,34 @@ def write_table(family: str, density: str, path: Path) -> str:
     return text
 
 
-def main(argv: list[str] | None = None) -> int:
+def run_cli(args: argparse.Namespace) -> int:
+    """``skypilot bench dr-bound``: bound each seed, write its JSON and the per-seed table."""
     from skypilot.bench import paper
+    from skypilot.errors import RefusedInputError
 
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--family", default="scattered")
-    ap.add_argument("--density", default="dense")
-    ap.add_argument("--seeds", default="0", help="comma-separated; each needs bench/results/table1-dr-budget/revisit_front_*_seed{S}.json")
-    ap.add_argument("--time-limits", default="10", help="ILP time limit per solve, one refinement pass per value, e.g. 10,40")
-    ap.add_argument("--budget-s", type=float, default=3000.0, help="stop solving after this many seconds (the bound stays valid)")
-    ap.add_argument("--json", help="default: bench/results/table1-dr-budget/dr_bound_{family}_{density}_seed{seed}[_ilp_only].json")
-    ap.add_argument("--ilp-only", action="store_true", help="bound k <= 2 by the ILP too (a check independent of revisit_front's proofs)")
-    args = ap.parse_args(argv)
     try:
         seeds = [int(s) for s in args.seeds.split(",") if s.strip()]
         tls = [float(t) for t in args.time_limits.split(",") if t.strip()]
     except ValueError:
-        print("dr_bound: --seeds and --time-limits take comma-separated numbers", file=sys.stderr)
-        return 2
+        raise RefusedInputError("--seeds and --time-limits take comma-separated numbers") from None
     if args.density not in paper.TABLE1[paper.SKYPILOT] or not seeds or not tls:
-        print(f"dr_bound: unknown density {args.density!r}, or no seeds / time limits", file=sys.stderr)
-        return 2
+        raise RefusedInputError(f"unknown density {args.density!r}, or no seeds / time limits")
+    results = Path(args.results)
+    for seed in seeds:
+        front = results / f"revisit_front_{args.family}_{args.density}_seed{seed}.json"
+        if not front.is_file():
+            raise RefusedInputError(f"{front}: missing (run skypilot bench revisit-front --front NODES --json it first)")
     limit = paper.TABLE1[paper.SKYPILOT][args.density][2] / 100
     deadline = time.monotonic() + args.budget_s
     for seed in seeds:
-        out = {**run_seed(args.family, args.density, seed, limit, tls, deadline, use_exact=not args.ilp_only), "ilp_only": args.ilp_only}
+        out = {**run_seed(args.family, args.density, seed, limit, tls, deadline, use_exact=not args.ilp_only, results=results),
+               "ilp_only": args.ilp_only, **args.provenance}
         print(f"{args.family} {args.density} seed {seed}: bound {100 * out['bound']:.2f} % at mean DR <= {100 * limit:.2f} % "
               f"({100 * out['bound_at_1.505']:.2f} % at 1.505 %; Lagrangian {100 * out['lagrangian']:.2f} %), best real mix "
               f"{100 * out['real_mix']:.2f} %, target 75.8: {out['decided']}; k used {out['ks_used']}, {out['seconds']:.0f} s"
               + (" (stopped early)" if out["stopped_early"] else ""))
-        default = str(RESULTS / ("dr_bound_{family}_{density}_seed{seed}" + ("_ilp_only" if args.ilp_only else "") + ".json"))
+        default = str(results / ("dr_bound_{family}_{density}_seed{seed}" + ("_ilp_only" if args.ilp_only else "") + ".json"))
         path = Path((args.json or default).replace("{family}", args.family).replace("{density}", args.density).replace("{seed}", str(seed)))
         save_json(path, out)
-    print(write_table(args.family, args.density, RESULTS / f"dr_bound_{args.family}_{args.density}.md"))
+    print(write_table(args.family, args.density, results / f"dr_bound_{args.family}_{args.density}.md", results))
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

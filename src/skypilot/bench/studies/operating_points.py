@@ -4,7 +4,7 @@ Tuning aid for config/bench/table1.yaml's operating points: choose c2 on a tunin
 then confirm on the reported seed (0). Same maps, starts and scoring as ``skypilot bench
 table1`` (one-shot plan from a random free start, scored with ``evaluate_trajectory``).
 
-    scripts/run.sh python bench/operating_points.py --seed 1000 --episodes 50 \\
+    skypilot bench operating-points --seed 1000 --episodes 50 \\
         --cells blocks/dense scattered/medium --c2 1 1.2 1.5 [--json out.json]
 
 Prints, per cell and c2, mean CR / DR (%), whether it beats the paper's Skypilot row (CR above
@@ -16,19 +16,19 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import sys
 import time
 from typing import Any
 
 from skypilot.bench import paper
-from skypilot.bench.table1 import episode_map
+from skypilot.bench.episode import episode_map
 from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.grid import DENSITIES, FAMILIES
 from skypilot.planners import make_planner
 from skypilot.planners.closure import clear_cache
 
 
 def run_cell(family: str, density: str, c2: float, seed: int, episodes: int, size: tuple[int, int], params: dict[str, Any]) -> dict[str, Any]:
-    recs = []
+    recs: list[dict[str, Any]] = []
     for e in range(episodes):
         grid, start = episode_map(family, density, e, seed, size)
         clear_cache()  # cold plans, as the bench times them
@@ -51,24 +51,27 @@ def run_cell(family: str, density: str, c2: float, seed: int, episodes: int, siz
     }
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--seed", type=int, default=1000)
-    ap.add_argument("--episodes", type=int, default=50)
-    ap.add_argument("--size", type=int, nargs=2, default=(10, 10))
-    ap.add_argument("--cells", nargs="+", default=[f"{f}/{d}" for f in ("blocks", "scattered") for d in ("sparse", "medium", "dense")],
-                    help="family/density pairs, e.g. blocks/dense")
-    ap.add_argument("--c2", type=float, nargs="+", default=[1.0, 1.5, 2.0, 3.0])
-    ap.add_argument("--param", action="append", default=[], help="extra planner field, e.g. --param long_walk_budget_s=0.2 (repeatable)")
-    ap.add_argument("--json", help="write every record here")
-    args = ap.parse_args(argv)
+def run_cli(args: argparse.Namespace) -> int:
+    """``skypilot bench operating-points``: one line per cell and c2; ``--json`` every record."""
+    from skypilot.errors import RefusedInputError
+
     params: dict[str, Any] = {}
     for kv in args.param:
-        k, _, v = kv.partition("=")
-        params[k] = json.loads(v)
-    out = []
+        k, eq, v = kv.partition("=")
+        try:
+            params[k] = json.loads(v)
+        except json.JSONDecodeError:
+            eq = ""
+        if not eq or not k:
+            raise RefusedInputError(f"--param {kv[:60]!r}: expected NAME=JSON, e.g. long_walk_budget_s=0.2")
+    cells = []
     for cell in args.cells:
         family, _, density = cell.partition("/")
+        if family not in FAMILIES or density not in DENSITIES:
+            raise RefusedInputError(f"--cells {cell[:40]!r}: expected FAMILY/DENSITY of {', '.join(FAMILIES)} / {', '.join(DENSITIES)}")
+        cells.append((family, density))
+    out = []
+    for family, density in cells:
         for c2 in args.c2:
             r = run_cell(family, density, c2, args.seed, args.episodes, tuple(args.size), params)
             out.append(r)
@@ -77,9 +80,5 @@ def main(argv: list[str] | None = None) -> int:
                   f"  invalid {r['invalid']}  latency {1000 * r['latency_mean_s']:.0f} ms (max {1000 * r['latency_max_s']:.0f})", flush=True)
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump(out, fh)
+            json.dump({**args.provenance, "records": out}, fh)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

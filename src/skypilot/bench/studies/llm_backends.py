@@ -1,9 +1,8 @@
-#!/usr/bin/env python
 """What one LLM call costs: prompt and answer tokens of the A1-A4 prompts (domain tokenizer and
 Qwen's), and the latency of the tiny Qwen3 model through the transformers backend, directly and
 over HTTP (openai backend -> loopback chat-completions server).
 
-    scripts/run.sh python bench/llm_backends.py [--calls 10] [--out bench/results/llm_backends.json]
+    skypilot bench llm-backends [--calls 10] [--sizes 10,20] [--out bench/results/llm_backends.json]
 
 The tiny model is random: its latency is the code path's overhead, not Qwen3-4B's speed.
 """
@@ -11,17 +10,15 @@ The tiny model is random: its latency is the code path's overhead, not Qwen3-4B'
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import statistics
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
+OUT = "bench/results/llm_backends.json"  # default --out, from the repository root
 
 
 def contexts(size: int, seed: int):
@@ -29,7 +26,7 @@ def contexts(size: int, seed: int):
     from skypilot.grid import GridMap
     from skypilot.instruction import instruction_set, parse_instruction
     from skypilot.llm.backend import Action, PlanningContext
-    from skypilot.planners import make_planner
+    from skypilot.planners.grounded import GroundedPlanner
 
     rng = np.random.default_rng(seed)
     obstacles = rng.random((size, size)) < 0.15
@@ -37,7 +34,7 @@ def contexts(size: int, seed: int):
     grid = GridMap(obstacles)
     cov = CoverageState.empty(grid)
     spec = parse_instruction(instruction_set(seed, 1, size, size)[0], size, size)
-    plan = dataclasses.replace(make_planner("grounded"), allow_unreachable=True).plan(grid, cov, (0, 0)).cells
+    plan = GroundedPlanner(allow_unreachable=True).plan(grid, cov, (0, 0)).cells
     out = {}
     for action in Action:
         ctx = PlanningContext(grid, cov, (0, 0), action, spec, plan=list(plan),
@@ -46,12 +43,8 @@ def contexts(size: int, seed: int):
     return out, plan
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--calls", type=int, default=10)
-    ap.add_argument("--out", default=str(ROOT / "bench/results/llm_backends.json"))
-    a = ap.parse_args(argv)
-
+def run_cli(a: argparse.Namespace) -> int:
+    """``skypilot bench llm-backends``: the prompt sizes and the call latencies, printed and written to ``--out``."""
     from skypilot.llm.backend import GenerationParams
     from skypilot.llm.hf_backend import TransformersBackend
     from skypilot.llm.loopback_server import LoopbackServer
@@ -61,8 +54,8 @@ def main(argv: list[str] | None = None) -> int:
     from skypilot.llm.tokenizer import build_domain_tokenizer, encode_chat, qwen_tokenizer
 
     toks = {"domain": build_domain_tokenizer(), "qwen": qwen_tokenizer()}
-    result: dict = {"prompts": {}, "latency": {}}
-    for size in (10, 20):
+    result: dict = {**a.provenance, "prompts": {}, "latency": {}}
+    for size in a.sizes:
         ctxs, plan = contexts(size, seed=1)
         answer = encode_moves((0, 0), plan)
         row = {"plan_moves": len(plan)}
@@ -113,6 +106,3 @@ def main(argv: list[str] | None = None) -> int:
         print(k, json.dumps({kk: (round(v, 4) if isinstance(v, float) else v) for kk, v in row.items()}))
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

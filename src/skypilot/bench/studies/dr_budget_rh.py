@@ -1,36 +1,32 @@
 """The DR budget over whole receding-horizon missions: plan, fly one cell, replan, until the
 plan is empty; the flown mission's DR against the budget and its CR against the first plan's.
 
-    scripts/run.sh python bench/dr_budget_rh.py [--episodes 10] [--seed 0] [--planner grounded|mission]
+    skypilot bench dr-budget-rh [--episodes 10] [--seed 0] [--planner grounded|mission]
 
 Same maps and starts as ``skypilot bench table1``, budget = the paper's DR per density, the
-bench's fixed search effort (40,000 kernel nodes per plan).
+bench's fixed search effort (40,000 kernel nodes per plan, ``--search-nodes``).
 """
 
 from __future__ import annotations
 
 import argparse
 import statistics
-import sys
 
 from skypilot.bench import paper
-from skypilot.bench.table1 import episode_map
+from skypilot.bench.episode import episode_map
 from skypilot.coverage import evaluate_trajectory, validate_plan
 from skypilot.planners import make_planner, run_receding_horizon
 
 NODES = 40_000
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--episodes", type=int, default=10)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--planner", default="grounded", choices=("grounded", "mission"))
-    args = ap.parse_args(argv)
-    params = {"search_nodes": NODES} if args.planner == "grounded" else {"grounded_params": {"search_nodes": NODES}}
+def run_cli(args: argparse.Namespace) -> int:
+    """``skypilot bench dr-budget-rh``: one line per family and density; exit 1 if a flown DR exceeds its budget."""
+    nodes = args.search_nodes
+    params = {"search_nodes": nodes} if args.planner == "grounded" else {"grounded_params": {"search_nodes": nodes}}
     worst_excess = -1.0
-    for family in ("blocks", "scattered"):
-        for density in paper.DENSITY_ORDER:
+    for family in args.families:
+        for density in args.densities:
             budget = paper.TABLE1[paper.SKYPILOT][density][2] / 100
             rows = []
             for e in range(args.episodes):
@@ -49,6 +45,3 @@ def main(argv: list[str] | None = None) -> int:
     print(f"largest flown DR minus budget: {100 * worst_excess:+.2f} pp ({'within' if worst_excess <= 1e-12 else 'OVER'} the budget on every mission)")
     return 0 if worst_excess <= 1e-12 else 1
 
-
-if __name__ == "__main__":
-    sys.exit(main())

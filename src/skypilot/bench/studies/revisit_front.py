@@ -20,7 +20,7 @@ k = 2 over every pair of hubs (``--kmax 2``). Then:
   (``grounded``, ``dr_budget`` = B, the benchmark's effort) against the per-mission optimum,
   map by map.
 
-    scripts/run.sh python bench/revisit_front.py --family scattered --density dense --seeds 0 \\
+    skypilot bench revisit-front --family scattered --density dense --seeds 0 \\
         [--kmax 2] [--episodes 50] [--json out.json] [--reuse earlier.json] [--front NODES]
 """
 
@@ -29,14 +29,13 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import sys
 import time
 from typing import Any
 
 from skypilot.bench import paper
+from skypilot.bench.config import DEFAULT_NODES
+from skypilot.bench.episode import episode_map, run_one
 from skypilot.bench.mix_lp import mix_lp
-from skypilot.bench.table1 import episode_map, run_one
-from skypilot.bench.table1_budget import DEFAULT_NODES
 from skypilot.planners import long_walk as lw
 from skypilot.planners.grounded import GroundedPlanner, walk_need
 
@@ -175,43 +174,26 @@ def run(family: str, density: str, seed: int, episodes: int, kmax: int, planner:
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--family", default="scattered")
-    ap.add_argument("--density", default="dense")
-    ap.add_argument("--seeds", default="0", help="comma-separated, e.g. 0,11,12,13,14")
-    ap.add_argument("--episodes", type=int, default=50)
-    ap.add_argument("--kmax", type=int, default=2, choices=(1, 2), help="largest revisit count proved (2: every pair of hubs, slow)")
-    ap.add_argument("--no-planner", action="store_true", help="skip the planner's per-mission plans")
-    ap.add_argument("--json", help="write the per-map results here ({seed} is replaced by the seed)")
-    ap.add_argument("--front", type=int, default=0, metavar="NODES", help="also the walks with more revisits (the trade-off front from a "
-                    "covering walk, NODES kernel nodes a map) and the mean-DR optimum with them")
-    ap.add_argument("--reuse", help="an earlier run's --json ({seed} is replaced): reuse its exact figures, rerun the searches")
-    args = ap.parse_args(argv)
+def run_cli(args: argparse.Namespace) -> int:
+    """``skypilot bench revisit-front``: the fronts of each seed, printed and (``--json``) written."""
+    from skypilot.errors import RefusedInputError
+
     try:
         seeds = [int(s) for s in args.seeds.split(",") if s.strip()]
     except ValueError:
-        print(f"revisit_front: --seeds must be comma-separated integers, got {args.seeds!r}", file=sys.stderr)
-        return 2
+        raise RefusedInputError(f"--seeds must be comma-separated integers, got {args.seeds[:40]!r}") from None
     if args.density not in paper.TABLE1[paper.SKYPILOT] or args.episodes < 1 or not seeds:
-        print(f"revisit_front: unknown density {args.density!r}, or no episodes / seeds", file=sys.stderr)
-        return 2
+        raise RefusedInputError(f"unknown density {args.density[:40]!r}, or no episodes / seeds")
     for seed in seeds:
         known = None
         if args.reuse:
             with open(args.reuse.replace("{seed}", str(seed))) as fh:
                 prev = json.load(fh)
             if (prev["family"], prev["density"], prev["seed"]) != (args.family, args.density, seed) or len(prev["maps"]) < args.episodes:
-                print(f"revisit_front: {args.reuse} holds other maps ({prev['family']} {prev['density']} seed {prev['seed']})", file=sys.stderr)
-                return 2
+                raise RefusedInputError(f"--reuse {args.reuse}: holds other maps ({prev['family']} {prev['density']} seed {prev['seed']})")
             known = prev["maps"]
         out = run(args.family, args.density, seed, args.episodes, args.kmax, not args.no_planner, known=known, front_nodes=max(0, args.front))
         if args.json:
-            path = args.json.replace("{seed}", str(seed))
-            with open(path, "w") as fh:
-                json.dump(out, fh, indent=1)
+            with open(args.json.replace("{seed}", str(seed)), "w") as fh:
+                json.dump({**out, **args.provenance}, fh, indent=1)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

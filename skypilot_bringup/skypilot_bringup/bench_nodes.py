@@ -1,0 +1,209 @@
+"""The bench studies that run nodes over real DDS, for ``skypilot bench`` (skypilot.bench.studies).
+
+The core never imports rclpy, so the parts of a study that need the graph live here and the study
+imports this module by name when it runs: the plan service under an instruction flood
+(:func:`measure`), the coverage mapper under a scan burst (:func:`burst`) and one simulated
+mission with unmapped obstacles (:func:`unmapped_mission`).
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+from skypilot import resources
+
+SAMPLE_FIELD = resources.path("config/maps/sample_field.yaml")
+FLOOD = ("cover the whole field", "search quadrant II carefully", "zzzz qqqq", "cover the top half",
+         "never enter the no-fly zone at (3, 5)")
+
+
+def measure(calls: int = 40, flood_hz: float = 200.0, map_yaml: Path | None = None) -> dict:
+    """Latencies (s) of ``calls`` plan requests quiet and under the flood, plus the ratio.
+
+    The planner and the coverage mapper spin in one executor thread, as in one node process; a
+    client in a second rclpy context calls /skypilot/plan ``calls`` times quiet, then again while
+    a thread publishes alternating valid instructions (and some gibberish) on
+    /skypilot/instruction at ``flood_hz``."""
+    import rclpy
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+    from skypilot_common.qos import RELIABLE
+    from skypilot_msgs.srv import PlanPath
+    from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+    from skypilot_planner.planner_node import PlannerNode
+    from std_msgs.msg import String
+
+    from skypilot.grid import load_map
+
+    map_yaml = map_yaml or SAMPLE_FIELD
+    grid = load_map(map_yaml)
+    server_ctx, client_ctx = rclpy.Context(), rclpy.Context()
+    rclpy.init(context=server_ctx)
+    rclpy.init(context=client_ctx)
+    server = SingleThreadedExecutor(context=server_ctx)
+    client_ex = SingleThreadedExecutor(context=client_ctx)
+    mapper = CoverageMapperNode(context=server_ctx, parameter_overrides=[Parameter("map_yaml", value=str(map_yaml))])
+    # the flood comes from an operator node: otherwise the source guard refuses it unread
+    planner = PlannerNode(context=server_ctx, parameter_overrides=[Parameter("replan_on_cell_change", value=False),
+                                                                   Parameter("operator_nodes", value=["/flood_publisher"])])
+    for n in (mapper, planner):
+        server.add_node(n)
+    stop = threading.Event()
+    spin = threading.Thread(target=lambda: [server.spin_once(timeout_sec=0.05) for _ in iter(stop.is_set, True)], daemon=True)
+    spin.start()
+    probe = rclpy.create_node("flood_probe", context=client_ctx)
+    client_ex.add_node(probe)
+    flooder = rclpy.create_node("flood_publisher", context=client_ctx)  # publishes only: never spun
+    pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+    instr_pub = flooder.create_publisher(String, "/skypilot/instruction", RELIABLE)
+    client = probe.create_client(PlanPath, "/skypilot/plan")
+    sent = [0]
+    try:
+        start = grid.free_cells()[0]
+        pose = PoseWithCovarianceStamped()
+        pose.header.frame_id = "map"
+        pose.pose.pose.position.x, pose.pose.pose.position.y = grid.cell_center(start)
+        deadline = time.monotonic() + 20
+        while planner.session.pose != start and time.monotonic() < deadline:
+            pose_pub.publish(pose)
+            client_ex.spin_once(timeout_sec=0.05)
+        if planner.session.pose != start or not client.wait_for_service(timeout_sec=10):
+            raise RuntimeError("planner never got the map and pose")
+
+        def call() -> float:
+            t0 = time.perf_counter()
+            future = client.call_async(PlanPath.Request(horizon=0))
+            client_ex.spin_until_future_complete(future, timeout_sec=30)
+            if not future.done() or not future.result().success:
+                raise RuntimeError(f"plan request failed: {future.result() and future.result().message}")
+            return time.perf_counter() - t0
+
+        for _ in range(3):
+            call()  # warm: closures cached, DDS discovery done
+        quiet = [call() for _ in range(calls)]
+
+        def flood() -> None:
+            period, k, t_next = 1.0 / flood_hz, 0, time.perf_counter()
+            while not stop.is_set():
+                instr_pub.publish(String(data=FLOOD[k % len(FLOOD)]))
+                k += 1
+                sent[0] = k
+                t_next += period
+                time.sleep(max(0.0, t_next - time.perf_counter()))
+
+        flood_thread = threading.Thread(target=flood, daemon=True)
+        flood_thread.start()
+        time.sleep(0.5)  # the flood is in full swing before we measure
+        flooded = [call() for _ in range(calls)]
+        refused = getattr(planner, "rejected", None) and planner.rejected.counts.get("instructions", 0)
+        stop.set()
+        flood_thread.join(timeout=5)
+    finally:
+        stop.set()
+        spin.join(timeout=5)
+        for n in (mapper, planner):
+            server.remove_node(n)
+            n.destroy_node()
+        probe.destroy_node()
+        flooder.destroy_node()
+        server.shutdown()
+        client_ex.shutdown()
+        rclpy.shutdown(context=server_ctx)
+        rclpy.shutdown(context=client_ctx)
+    q, f = statistics.median(quiet), statistics.median(flooded)
+    return {"calls": calls, "flood_hz": flood_hz, "instructions_sent": sent[0], "instructions_refused": refused,
+            "quiet_median_s": q, "flood_median_s": f, "quiet_p90_s": _p90(quiet), "flood_p90_s": _p90(flooded),
+            "ratio_median": f / q, "quiet_s": quiet, "flood_s": flooded}
+
+
+def _p90(xs: list[float]) -> float:
+    return sorted(xs)[int(0.9 * (len(xs) - 1))]
+
+
+def burst(rate_hz: float = 200.0, seconds: float = 2.0) -> dict[str, Any]:
+    """The coverage mapper node over real DDS, fed scans and their fixes at ``rate_hz``."""
+    import numpy as np
+    import rclpy
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import LaserScan
+    from skypilot_common.qos import RELIABLE, SENSOR
+    from skypilot_common.scans import laser_scan_msg
+    from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+
+    from skypilot.bench.studies.perception_speed import stats
+    from skypilot.grid import load_map
+    from skypilot.sim.radar import RadarModel, simulate_scan
+
+    prior = load_map(SAMPLE_FIELD)
+    n = int(rate_hz * seconds)
+    rng = np.random.default_rng(1)
+    msgs = []
+    for k in range(n):
+        x, y, yaw = 3.0 + 0.002 * k, 11.0, 0.3
+        scan = laser_scan_msg(simulate_scan(prior, x, y, yaw, RadarModel(beams=72, noise_std_m=0.02), rng))
+        t = 1000.0 + k / rate_hz
+        scan.header.stamp.sec, scan.header.stamp.nanosec = int(t), int(round((t % 1) * 1e9))
+        pose = PoseWithCovarianceStamped()
+        pose.header.stamp = scan.header.stamp
+        pose.pose.pose.position.x, pose.pose.pose.position.y = x, y
+        pose.pose.pose.orientation.z, pose.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        msgs.append((scan, pose))
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        mapper = CoverageMapperNode(context=context, parameter_overrides=[Parameter("map_yaml", value=str(SAMPLE_FIELD))])
+        probe = rclpy.create_node("burst_probe", context=context)
+        scan_pub = probe.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
+        pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(mapper)
+        spinner = threading.Thread(target=executor.spin, daemon=True)
+        spinner.start()
+        time.sleep(1.0)  # discovery: a benchmark, not a test; the figure is the callback time below
+        mapper.scan_seconds.clear()
+        period = 1.0 / rate_hz
+        t0 = time.perf_counter()
+        for k, (scan, pose) in enumerate(msgs):
+            scan_pub.publish(scan)
+            pose_pub.publish(pose)
+            delay = t0 + (k + 1) * period - time.perf_counter()
+            if delay > 0:
+                time.sleep(delay)
+        sent_s = time.perf_counter() - t0
+        time.sleep(1.0)
+        integrated = mapper.perception.scans
+        st = stats(list(mapper.scan_seconds))
+        executor.shutdown(timeout_sec=2.0)
+        spinner.join(timeout=5.0)
+        mapper.destroy_node()
+        probe.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=context)
+    return {"rate_hz": rate_hz, "sent": n, "sent_in_s": sent_s, "integrated": integrated,
+            "period_ms": 1e3 / rate_hz, "scan_callback": st, "within_period": st["p99_ms"] < 1e3 / rate_hz}
+
+
+def unmapped_mission(map_yaml: str, cells: list[tuple[int, int]], time_scale: float, timeout_s: float) -> dict[str, Any]:
+    """One simulated mission (``mission_demo``'s graph, this process) on a world with ``cells``
+    unmapped: what ``skypilot bench unmapped-missions`` tabulates."""
+    from skypilot_bringup.mission_demo import run_mission
+
+    report = run_mission(map_yaml, (0, 0), "", time_scale=time_scale, speed=2.0, timeout_s=timeout_s,
+                         out_dir=None, quiet=True, unmapped=cells)
+    return {
+        "unmapped": [list(c) for c in report.unmapped], "detections": report.detections,
+        "collisions": report.collisions, "map_obstacle_entries": report.map_obstacle_entries,
+        "covered": report.covered, "reachable_coverage_rate": report.reachable_coverage_rate,
+        "coverage_rate": report.coverage_rate, "duplicate_rate": report.duplicate_rate,
+        "moves": max(0, len(report.trajectory) - 1), "plans": report.plans,
+        "obstacle_replans": report.obstacle_replans, "elapsed_s": report.elapsed_s,
+        "max_localization_error_m": report.max_localization_error_m, "vehicle_mode": report.vehicle_mode,
+    }
