@@ -109,3 +109,12 @@ def test_dev_set_read_by_the_rules() -> None:
     assert res["cases"] >= 80
     assert res["safety_errors"] == 0
     assert res["exact_pct"] >= 95.0, [r["id"] for r in res["records"] if not r["exact"]]
+
+
+def test_said_back_and_summary_name_start_end_and_home_alike() -> None:
+    from skypilot.instruction.echo import said_back
+
+    spec = parse_instruction("search quadrant II carefully, start at (0, 0), end at (9, 9) and return home", W, H)
+    ends = spec.endpoint_phrases()
+    assert ends == ["start in cell (0, 0)", "end in cell (9, 9)", "return to the start"]
+    assert said_back(spec).endswith("; ".join(ends)) and spec.summary().splitlines()[-len(ends):] == ends

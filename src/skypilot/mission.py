@@ -291,15 +291,20 @@ class MissionSpec:
             raise MissionSpecError(f"mission spec is not valid JSON: {exc}") from None
         return cls.from_dict(data, validate=validate)
 
+    def endpoint_phrases(self) -> list[str]:
+        """Start / end / return home in words ("start in cell (0, 0)"), as every echo says them."""
+        out = []
+        if self.start is not None:
+            out.append(f"start in {self.start.name}")
+        if self.end is not None:
+            out.append(f"end in {self.end.name}")
+        if self.return_home:
+            out.append("return to the start")
+        return out
+
     def summary(self) -> str:
         """One line per directive, for the operator's echo."""
-        lines = [d.describe() for d in self.directives]
-        if self.start is not None:
-            lines.append(f"start in {self.start.name}")
-        if self.end is not None:
-            lines.append(f"end in {self.end.name}")
-        if self.return_home:
-            lines.append("return to the start")
+        lines = [d.describe() for d in self.directives] + self.endpoint_phrases()
         if self.default_kind is DirectiveKind.SKIP:
             lines.append("cells not named need not be covered")
         return "\n".join(lines) or "complete coverage"

@@ -19,12 +19,7 @@ def said_back(spec: MissionSpec) -> str:
         extra = f" x{d.focus_factor}" if d.kind is DirectiveKind.FOCUS and d.focus_factor > 2 else ""
         step = f" (step {d.order + 1})" if d.order is not None else ""
         parts.append(f"{d.kind.value}{extra} {d.region.name} ({_cells(len(d.cells))}){step}")
-    if spec.start is not None:
-        parts.append(f"start in {spec.start.name}")
-    if spec.end is not None:
-        parts.append(f"end in {spec.end.name}")
-    if spec.return_home:
-        parts.append("return to the start")
+    parts += spec.endpoint_phrases()
     if spec.default_kind is DirectiveKind.SKIP:
         parts.append("nothing else needs covering")
     elif not any(d.is_task for d in spec.directives):
