@@ -74,7 +74,21 @@ CASES = [
     ("skip all cells left of x = 3", {K.SKIP: cells(R.columns(0, 2, W, H))}),
     ("everything above row 7 has been searched already", {K.SKIP: cells(R.rows(8, 9, W, H))}),
     ("a hazardous spill covers x 6 to 8, y 1 to 2, keep off", {K.AVOID: cells(R.rectangle((6, 1), (8, 2), W, H))}),
+    # a negated verb we do not know is a prohibition: avoid (it was "a negated avoid" and refused)
+    ("birds nest in the top-right corner cell, do not disturb them: avoid it", {K.AVOID: {(9, 9)}}),
+    ("the two rightmost columns can be skipped", {K.SKIP: cells(R.columns(8, 9, W, H))}),
+    ("skip rows 5 and up", {K.SKIP: cells(R.rows(5, 9, W, H))}),
+    ("rows 3 and below are off limits", {K.AVOID: cells(R.rows(0, 3, W, H))}),
+    ("skp the botom row", {K.SKIP: cells(R.rows(0, 0, W, H))}),
+    ("fly the perimeter on the north side carefully", {K.FOCUS: cells(R.rows(9, 9, W, H))}),
+    ("do not forget to search quadrant 1 carefully", {K.FOCUS: cells(R.quadrant(1, W, H))}),
 ]
+
+
+def test_only_a_region_means_only_that_region() -> None:
+    spec = parse_instruction("just the top half", W, H)
+    assert spec.default_kind is K.SKIP and {c for c, k in spec.effective_kinds().items() if k is K.COVER} == cells(
+        R.half("north", W, H))
 
 
 @pytest.mark.parametrize(("text", "want"), CASES, ids=[c[0][:40] for c in CASES])

@@ -180,6 +180,9 @@ _add(It.HOME, True, False,
 _add(It.PRONOUN, True, False, *(" ".join(p) for p in PRONOUNS))
 _add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also", "as well")
 _add(It.CONN, "or", False, "or", "nor")
+# reminders that add nothing: "don't forget to search quadrant 1" is "search quadrant 1"
+_add(It.KEEP, False, False, "don't forget to", "do not forget to", "remember to", "be sure to",
+     "make sure to", "make sure you", "don't forget", "do not forget")
 _add(It.CONN, "but", False, "but", "however", "though", "although", "while", "whereas")
 
 # words that carry no meaning for us (kept out of "unparsed")
@@ -284,6 +287,10 @@ def correct_word(word: str) -> str | None:
     """The unique vocabulary word nearest to ``word`` (distance 1, or 2 for 7+ letters), or None."""
     if word in COMMON_TYPOS:
         return COMMON_TYPOS[word]
+    if len(word) == 3 and word.isalpha() and word not in VOCABULARY:
+        # a dropped letter of a 4-letter word ("skp", "rwo" is not): only when one word fits
+        near = {c for c in _delete_index().get(word, set()) if len(c) == 4}
+        return near.pop() if len({_meaning(c) for c in near}) == 1 and len(near) == 1 else None
     if word in VOCABULARY or len(word) < 4 or not word.isalpha():
         return None
     limit = 2 if len(word) >= 7 else 1

@@ -183,6 +183,8 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         return [(Cat.SEARCH, True, True)]
     if p.marker is not None or p.swap_prev or p.ordered:
         return [(Cat.SEARCH, p.neg_pending, True)]  # "start with quadrant IV": fly it
+    if p.only and not p.neg_pending:
+        return [(Cat.SEARCH, False, True)]  # "just the top half", "only the middle please"
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
     r.unparsed.append(f"{s} (no action given for {names})")
     return None

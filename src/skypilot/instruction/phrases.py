@@ -233,6 +233,10 @@ class _Grouper:
         """Read one item (``nxt``: the one after it); False when it does not count as ``prev``."""
         kind = it.kind
         if kind is It.UNKNOWN:
+            if self.prev is not None and self.prev.kind is It.NEG and self.cur.neg_pending:
+                # "do not disturb (9, 9)": a prohibition of a verb we do not know is read as avoid
+                self.cur.neg_pending = False
+                self.cur.cues.append((Cat.AVOID, False, False))
             self.unknown.append(it)
             self.cur.has_unknown = True
             self.cur.unknown_after_region = bool(self.cur.regions)
@@ -323,7 +327,7 @@ class _Grouper:
         if it.kind is It.EXCEPT:
             cur.except_mode = True
         elif it.kind is It.KEEP:
-            cur.keep_next = True
+            cur.keep_next = bool(it.value)  # False: a reminder ("don't forget to") that says nothing
         elif it.kind is It.ONLY:
             cur.only = True
         elif it.kind is It.INTENS:

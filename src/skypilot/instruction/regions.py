@@ -47,6 +47,10 @@ _RANGE_GLUE = {"the", "of", "every", "cell", "with", "that", "which", "are", "is
                "its", "their", "whose"}
 _BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone", "box", "grid", "piece"}
 _CORNER_OF_QUAD = {1: "ne", 2: "nw", 3: "sw", 4: "se"}
+# "rows 5 and up" (True: to the far side), "rows 3 and below" (False: to 0)
+_OPEN_END_WORDS = {"upwards": True, "upward": True, "onwards": True, "onward": True}
+_OPEN_ENDS = {("and", w): True for w in ("up", "above", "higher", "upwards", "beyond", "over", "onwards", "more")}
+_OPEN_ENDS.update({("and", w): False for w in ("down", "below", "lower", "downwards", "under", "less")})
 _CORNER_CELL = {"ne": (1, 1), "nw": (0, 1), "sw": (0, 0), "se": (1, 0)}  # x, y as 0 / the far side
 
 
@@ -281,6 +285,13 @@ class _RegionReader:
         """Edge rows / columns and halves named by their side."""
         w, h, t = self.w, self.h, self.tok
         a = t(j)
+        lead = _num(self.t[j]) if j < len(self.t) else None
+        s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
+        if lead is not None and s2 and t(j + 2) in ("rows", "columns", "cols", "row", "column"):
+            # "the two rightmost columns", "the 3 top rows"
+            if t(j + 2).startswith("row") != (s2 in ("north", "south")):
+                raise RegionError(f"'{t(j + 1)} {t(j + 2)}' mixes a row or column with the wrong side")
+            return R.edge_rows(s2, lead, w, h), j + 3
         # edge rows / columns: the top row, the left two columns, rightmost column, top edge
         side = _VERT.get(a) or _HORIZ.get(a) or _EXTREME.get(a)
         if side:
@@ -324,7 +335,19 @@ class _RegionReader:
                 # would leave row 4 flyable)
                 ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
             make = R.rows if a.startswith("row") else R.columns
+            far = (h if a.startswith("row") else w) - 1
+            if len(ranges) == 1 and (t(k2), t(k2 + 1)) in _OPEN_ENDS or t(k2) in _OPEN_END_WORDS:
+                # "rows 5 and up", "columns 6 onwards", "rows 3 and below"
+                up = _OPEN_END_WORDS.get(t(k2), _OPEN_ENDS.get((t(k2), t(k2 + 1)), True))
+                lo, hi = ranges[0]
+                k2 += 1 if t(k2) in _OPEN_END_WORDS else 2
+                return make(lo, far, w, h) if up else make(0, hi, w, h), k2
             return R.union([make(lo, hi, w, h) for lo, hi in ranges]), k2
+        if a in ("edge", "border", "perimeter", "boundary") and t(j + 1) in ("on", "of", "at", "along"):
+            k = j + 2 + (t(j + 2) == "the")
+            side = _VERT.get(t(k)) or _HORIZ.get(t(k))
+            if side:  # "the perimeter on the north side"
+                return R.edge_rows(side, 1, w, h), k + 1 + (t(k + 1) in ("side", "end", "edge"))
         if a in ("centre", "center", "middle", "central"):
             return R.center(w, h), j + 1 + (t(j + 1) in ("area", "part", "region", "section"))
         return _Pass.NEXT
