@@ -50,6 +50,7 @@ from dataclasses import replace
 
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
+from rclpy._rclpy_pybind11 import RCLError
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
@@ -160,19 +161,30 @@ class MavlinkBridgeNode(LifecycleNode):
         opened = threading.Event()
 
         def run() -> None:
-            while not self._closing.is_set():
-                if self.trigger_configure() == SUCCESS:
-                    break
-                opened.set()  # a failed configure closed the link: do not keep start waiting
-                self._closing.wait(1.0)
-            opened.set()
-            if not self._closing.is_set() and self.lifecycle == "inactive":
-                self.trigger_activate()
+            try:
+                while not self._stopping():
+                    if self.trigger_configure() == SUCCESS:
+                        break
+                    opened.set()  # a failed configure closed the link: do not keep start waiting
+                    self._closing.wait(1.0)
+                opened.set()
+                if not self._stopping() and self.lifecycle == "inactive":
+                    self.trigger_activate()
+            except RCLError:
+                # Ctrl-C shuts the context down before destroy_node() sets _closing: the
+                # transition in progress can no longer be published. Nothing to report then.
+                opened.set()
+                if not self._stopping():
+                    raise
 
         self._link_opened = opened
         self._autostart = threading.Thread(target=run, name="bridge-autostart", daemon=True)
         self._autostart.start()
         opened.wait(timeout=5.0)
+
+    def _stopping(self) -> bool:
+        """The node is being destroyed, or its context was shut down (Ctrl-C)."""
+        return self._closing.is_set() or not self.context.ok()
 
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Open the link; succeed once the autopilot is locked on with HOME_POSITION known and
@@ -185,6 +197,9 @@ class MavlinkBridgeNode(LifecycleNode):
             if opened is not None:
                 opened.set()
             if not self._wait_configured(bridge):
+                if self._stopping():  # Ctrl-C or destroy: no failure to report (rosout is gone)
+                    self._close_bridge()
+                    return FAILURE
                 why = self._not_ready(bridge)
                 self._closed_message = f"configure failed: {why} within {self._configure_timeout_s:g} s"
                 self.get_logger().error(self._closed_message)
@@ -203,7 +218,7 @@ class MavlinkBridgeNode(LifecycleNode):
 
     def _wait_configured(self, bridge: VehicleBridge) -> bool:
         deadline = time.monotonic() + self._configure_timeout_s
-        while time.monotonic() < deadline and not self._closing.is_set():
+        while time.monotonic() < deadline and not self._stopping():
             bridge.feed_watchdog()  # a ChangeState call blocks this node's timers meanwhile
             if self._not_ready(bridge) == "":
                 return True
