@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
+from skypilot.errors import RefusedInputError
 from skypilot.executive import (
     TRANSITIONS,
     CallResult,
@@ -63,6 +65,8 @@ class FakeWorld:
         self.entries: list = []  # (trajectory_length, cell) of each map since the last cell_entries()
         self.stale_at_cell: int | None = None  # from this cell on, no VehicleState arrives
         self.dropped_steps: set[int] = set()  # walk steps whose maps never reach the executive
+        self.plan_at: float | None = None  # a bridge that reports its plan: accepted from this time on
+        self.bridge_at_cell: tuple[int, str, str] | None = None  # (step, bridge_state, reason) from then on
 
     # the fake clock: the vehicle moves one cell per second while flying
     def now(self) -> float:
@@ -94,8 +98,13 @@ class FakeWorld:
     def vehicle(self):
         lost = self.lose_link_at_cell is not None and self.step >= self.lose_link_at_cell
         stale = self.stale_at_cell is not None and self.step >= self.stale_at_cell
+        plan_items = None if self.plan_at is None else (12 if self.t >= self.plan_at else 0)
+        bridge, reason = "flying", ""
+        if self.bridge_at_cell is not None and self.step >= self.bridge_at_cell[0]:
+            _, bridge, reason = self.bridge_at_cell
         return VehicleSnapshot(connected=self.connected and not lost, armed=self.armed, mode=self.mode,
-                               holding=self.holding, fresh=not stale)
+                               holding=self.holding, fresh=not stale, plan_items=plan_items,
+                               bridge_state=bridge, reason=reason)
 
     def latest_plan_id(self) -> int:
         return self.plans
@@ -117,6 +126,8 @@ class FakeWorld:
             raise RuntimeError("service client broke")
         if name in self.refuse:
             return CallResult(False, self.refuse[name])
+        if name == "start" and self.plan_at is not None and self.t < self.plan_at:
+            return CallResult(False, "start refused: no accepted plan")  # as the bridge says it
         if name == "takeoff":
             self.armed, self.mode = True, "OFFBOARD"
         elif name == "start":
@@ -161,7 +172,7 @@ def states(outcome) -> list[ExecState]:
     ({"planner": "rm -rf"}, "planner must be a backend name"),
 ])
 def test_a_bad_goal_field_is_named(kwargs, message):
-    with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(")", r"\)")
+    with pytest.raises(RefusedInputError, match=message.replace("(", r"\(").replace(")", r"\)")
                        .replace("[", r"\[").replace("]", r"\]")):
         MissionGoal.checked("cover everything", **kwargs)
 
@@ -176,7 +187,7 @@ def test_goal_defaults_and_planner_parameters():
 
 
 def test_executive_config_refuses_a_non_positive_wait():
-    with pytest.raises(ValueError, match="land_wait_s must be > 0 s, got 0.0"):
+    with pytest.raises(RefusedInputError, match="land_wait_s must be > 0 s, got 0.0"):
         ExecutiveConfig(land_wait_s=0.0).validate()
 
 
@@ -342,3 +353,63 @@ def test_an_unexpected_error_in_the_air_lands_and_fails_unknown():
     assert out.error_code is ErrorCode.UNKNOWN and out.error_msg == "RuntimeError: service client broke"
     assert world.commands == ["takeoff", "start", "land"] and not world.armed
     assert states(out)[-2:] == [S.LANDING, S.FAILED]
+
+
+# --- the bridge's plan and the bridge's own end of a flight -------------------------------------
+def test_start_waits_for_the_bridges_first_accepted_plan():
+    # mission mode: the plan's upload to PX4 is still under way after take-off; a start at once
+    # was refused "no accepted plan" (the launch graph's first goal failed START_FAILED so)
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.plan_at = 3.0  # seconds after the goal: the take-off is instant in this world
+    out = run(world)
+    assert out.error_code is ErrorCode.NONE, out.error_msg
+    assert world.commands.count("start") == 1 and world.commands[:2] == ["takeoff", "start"]
+    assert out.progress.complete
+
+
+def test_no_plan_accepted_in_time_is_start_failed_and_lands():
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.plan_at = 1e9
+    config = ExecutiveConfig(map_wait_s=5.0, link_wait_s=5.0, land_wait_s=10.0, hold_wait_s=5.0, plan_wait_s=4.0)
+    out = fly_mission(MissionGoal.checked("cover everything"), world, config, now=world.now, sleep=world.sleep)
+    assert out.error_code is ErrorCode.START_FAILED
+    assert out.error_msg == "start refused: the bridge accepted no plan within 4 s"
+    assert world.commands == ["takeoff", "land"] and not world.armed
+
+
+@pytest.mark.parametrize("bridge, reason, commands", [
+    ("landing", "flight stalled: no progress toward (17.00, 13.00, 0.86) m", ["takeoff", "start", "land"]),
+    ("stalled", "flight stalled: no progress for 8 s", ["takeoff", "start", "land"]),
+    ("returning", "geofence breach: returning", ["takeoff", "start"]),  # its return owns the vehicle
+])
+def test_a_flight_the_bridge_ended_ends_the_mission_with_the_bridges_words(bridge, reason, commands):
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.bridge_at_cell = (4, bridge, reason)
+    out = run(world)
+    assert out.error_code is ErrorCode.UNKNOWN
+    assert out.error_msg == f"the bridge is {bridge}: {reason}"
+    assert world.commands == commands and not out.progress.complete
+    assert states(out)[-1] is S.FAILED
+
+
+def test_a_disarm_in_flight_carries_the_bridges_reason():
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.bridge_at_cell = (3, "idle", "Disarmed by landing")
+    world.sleep = _disarm_at(world, 3)
+    out = run(world)
+    assert out.error_code is ErrorCode.UNKNOWN
+    assert out.error_msg == "the vehicle disarmed in flight (mode AUTO.LOITER): Disarmed by landing"
+
+
+def _disarm_at(world: FakeWorld, step: int):
+    sleep = world.sleep
+
+    def disarming(dt: float) -> None:
+        sleep(dt)
+        if world.step >= step:
+            world.armed, world.flying, world.mode = False, False, "AUTO.LOITER"
+    return disarming

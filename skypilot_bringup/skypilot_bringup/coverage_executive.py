@@ -38,6 +38,7 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallb
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from skypilot.errors import SkypilotError
 from skypilot.executive import (
     CallResult,
     CoverageSnapshot,
@@ -88,6 +89,9 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 "else LAND_FAILED", lo=0.0, lo_open=True),
     P.ParamSpec("hold_wait_s", _DEFAULTS.hold_wait_s, "after hold, wait this long for VehicleState.holding",
                 lo=0.0, lo_open=True),
+    P.ParamSpec("plan_wait_s", _DEFAULTS.plan_wait_s, "after take-off, wait this long for the bridge to accept a "
+                "plan (VehicleState.mission_total > 0; mission mode uploads it to PX4) before start, else "
+                "START_FAILED", lo=0.0, lo_open=True),
     P.ParamSpec("state_timeout_s", 2.0, "a vehicle_state older than this is stale (the bridge publishes "
                 "only while active): NO_LINK before takeoff, LINK_LOST in flight", lo=0.0, lo_open=True),
     P.ParamSpec("feedback_period_s", _DEFAULTS.feedback_period_s, "feedback at most this often",
@@ -108,7 +112,7 @@ class CoverageExecutiveNode(Node):
         v = self.values
         self.config = ExecutiveConfig(map_wait_s=v["map_wait_s"], link_wait_s=v["link_wait_s"],
                                       land_wait_s=v["land_wait_s"], hold_wait_s=v["hold_wait_s"],
-                                      feedback_period_s=v["feedback_period_s"]).validate()
+                                      plan_wait_s=v["plan_wait_s"], feedback_period_s=v["feedback_period_s"]).validate()
         self._lock = threading.Lock()
         self._coverage_msg: CoverageMap | None = None
         self._coverage: tuple[CoverageMap, CoverageSnapshot | None] | None = None  # converted once per map
@@ -192,7 +196,7 @@ class CoverageExecutiveNode(Node):
                                        float(g.altitude_m), g.on_cancel, float(g.timeout_s),
                                        default_instruction=self.values["default_instruction"],
                                        default_timeout_s=self.values["default_timeout_s"])
-        except ValueError as exc:
+        except SkypilotError as exc:
             with self._lock:
                 self._busy = False
             handle.abort()
@@ -232,7 +236,7 @@ class CoverageExecutiveNode(Node):
                 grid=grid, visits=visits,
                 current_cell=(int(msg.current_cell.x), int(msg.current_cell.y)) if msg.has_current_cell else None,
                 duplicate_rate=float(msg.duplicate_rate), trajectory_length=int(msg.trajectory_length))
-        except ValueError as exc:
+        except (SkypilotError, ValueError) as exc:  # ValueError: skypilot_planner.conversions until it is re-based
             self.get_logger().warning(f"coverage_map ignored: {exc}", throttle_duration_sec=5.0)
             snap = None
         self._coverage = (msg, snap)
@@ -253,7 +257,9 @@ class CoverageExecutiveNode(Node):
         return VehicleSnapshot(connected=bool(getattr(msg, "connected", False)) and lifecycle == "active",
                                armed=bool(getattr(msg, "armed", False)), mode=str(getattr(msg, "flight_mode", "")),
                                holding=bool(getattr(msg, "holding", False)),
-                               fresh=time.monotonic() - self._vehicle_at <= self.values["state_timeout_s"])
+                               fresh=time.monotonic() - self._vehicle_at <= self.values["state_timeout_s"],
+                               plan_items=int(msg.mission_total), bridge_state=str(msg.bridge_state),
+                               reason=str(msg.health_message or msg.status_text))
 
     def latest_plan_id(self) -> int:
         return self._plan_id

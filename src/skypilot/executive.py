@@ -30,6 +30,7 @@ from typing import Protocol
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.mission import MissionSpec, MissionSpecError
 
@@ -106,19 +107,19 @@ class MissionGoal:
         """The goal's fields checked; ValueError names the first bad one. An empty instruction
         is ``default_instruction`` (a goal is a whole mission, not "whatever was said last")."""
         if horizon < -1:
-            raise ValueError(f"horizon must be -1 (keep), 0 (whole coverage) or a cell count, got {horizon}")
+            raise RefusedInputError(f"horizon must be -1 (keep), 0 (whole coverage) or a cell count, got {horizon}")
         if not math.isfinite(dr_budget) or dr_budget > 1.0:
-            raise ValueError(f"dr_budget must be a fraction in [0, 1] or negative (keep), got {dr_budget}")
+            raise RefusedInputError(f"dr_budget must be a fraction in [0, 1] or negative (keep), got {dr_budget}")
         if not math.isfinite(altitude_m) or altitude_m < 0.0:
-            raise ValueError(f"altitude_m must be >= 0 (0 = the bridge's altitude), got {altitude_m}")
+            raise RefusedInputError(f"altitude_m must be >= 0 (0 = the bridge's altitude), got {altitude_m}")
         if not math.isfinite(timeout_s) or timeout_s < 0.0:
-            raise ValueError(f"timeout_s must be >= 0 (0 = the executive's default), got {timeout_s}")
+            raise RefusedInputError(f"timeout_s must be >= 0 (0 = the executive's default), got {timeout_s}")
         try:
             cancel = CancelAction(on_cancel.strip().lower() or "land")
         except ValueError:
-            raise ValueError(f"on_cancel must be 'land', 'rtl' or 'hold', got {on_cancel!r}") from None
+            raise RefusedInputError(f"on_cancel must be 'land', 'rtl' or 'hold', got {on_cancel!r}") from None
         if planner and not planner.replace("_", "").isalnum():
-            raise ValueError(f"planner must be a backend name such as 'mission', got {planner!r}")
+            raise RefusedInputError(f"planner must be a backend name such as 'mission', got {planner!r}")
         return cls(instruction=instruction.strip() or default_instruction, planner=planner.strip(),
                    horizon=int(horizon), dr_budget=float(dr_budget), altitude_m=float(altitude_m),
                    on_cancel=cancel, timeout_s=float(timeout_s) or default_timeout_s)
@@ -156,6 +157,21 @@ class VehicleSnapshot:
     mode: str
     holding: bool
     fresh: bool = True  # false: no VehicleState lately (the bridge is inactive, gone or blocked)
+    plan_items: int | None = None  # items of the plan the bridge accepted (0: none yet); None: not reported
+    bridge_state: str = ""  # the bridge's own state (flying, stalled, landing, ...); "" = not reported
+    reason: str = ""        # the bridge's words for it (its health message or status)
+
+
+# The bridge flies no more on its own: a stall (then its policy), a landing or a return it
+# decided (breach, failsafe). Its replan hold is not here: the flight goes on once a plan comes.
+BRIDGE_ENDED_STATES = frozenset({"stalled", "landing", "returning"})
+
+
+def bridge_ended(v: VehicleSnapshot) -> str:
+    """Why the bridge ended the flight by itself, in its own words ("" while it flies on)."""
+    if v.bridge_state not in BRIDGE_ENDED_STATES:
+        return ""
+    return f"the bridge is {v.bridge_state}: {v.reason or 'no reason given'}"
 
 
 @dataclass(frozen=True)
@@ -286,15 +302,16 @@ class ExecutiveConfig:
     link_wait_s: float = 10.0        # for a VehicleState with connected = true
     land_wait_s: float = 60.0        # land / RTL accepted -> disarmed (on the ground)
     hold_wait_s: float = 10.0        # hold accepted -> VehicleState.holding
+    plan_wait_s: float = 30.0        # take-off -> the bridge has accepted a plan (mission mode uploads it)
     feedback_period_s: float = 0.2
     poll_s: float = 0.05
 
     def validate(self) -> ExecutiveConfig:
-        for name in ("map_wait_s", "link_wait_s", "land_wait_s", "hold_wait_s",
+        for name in ("map_wait_s", "link_wait_s", "land_wait_s", "hold_wait_s", "plan_wait_s",
                      "feedback_period_s", "poll_s"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
-                raise ValueError(f"{name} must be > 0 s, got {value}")
+                raise RefusedInputError(f"{name} must be > 0 s, got {value}")
         return self
 
 
@@ -346,6 +363,8 @@ class MissionRun:
         self._obstacles_key = b""
         self._last_feedback = -math.inf
         self._seen_armed = False
+        self._ended_by_bridge = ""  # the bridge's reason, once it ended the flight by itself
+        self._bridge_returning = False  # ... by a return of its own (which then owns the vehicle)
 
     # --- the sequence -----------------------------------------------------------------------
     def run(self) -> MissionOutcome:
@@ -408,6 +427,12 @@ class MissionRun:
             self.machine.fail(ErrorCode.TAKEOFF_FAILED, out.message)
             return False
         self._check_cancel()
+        # the bridge flies an accepted plan only: in mission mode the plan's upload to PX4 may
+        # still be under way after take-off (a start then is refused "no accepted plan")
+        if not self._wait(self._plan_accepted, self.config.plan_wait_s):
+            self._land(S.FAILED, f"start refused: the bridge accepted no plan within "
+                                 f"{self.config.plan_wait_s:g} s", ErrorCode.START_FAILED)
+            return False
         out = self.link.vehicle_command("start")
         if not out.ok:  # in the air (or arming): bring it down before failing
             self._land(S.FAILED, f"start refused: {out.message}", ErrorCode.START_FAILED)
@@ -420,6 +445,12 @@ class MissionRun:
         deadline = self.t0 + self.goal.timeout_s
         done = self._wait(lambda: self.progress is not None and self.progress.complete,
                           max(0.0, deadline - self.now()))
+        if self._ended_by_bridge:
+            if self._bridge_returning:  # its return owns the vehicle: no land over it
+                self.machine.fail(ErrorCode.UNKNOWN, self._ended_by_bridge)
+            else:  # stalled or landing by itself: see it down (land is what it does anyway)
+                self._land(S.FAILED, self._ended_by_bridge, ErrorCode.UNKNOWN)
+            return False
         if self.machine.finished:  # the link dropped or the vehicle came down by itself
             return False
         if not done:
@@ -533,9 +564,15 @@ class MissionRun:
         self._seen_armed = self._seen_armed or v.armed
         if self._seen_armed and not v.armed:
             self.machine.fail(ErrorCode.UNKNOWN, f"the vehicle disarmed in flight (mode {v.mode}): "
-                                                 "an autopilot failsafe?")
+                                                 f"{v.reason or 'an autopilot failsafe?'}")
             return True
-        return False
+        self._ended_by_bridge, self._bridge_returning = bridge_ended(v), v.bridge_state == "returning"
+        return bool(self._ended_by_bridge)
+
+    def _plan_accepted(self) -> bool:
+        """The bridge holds a plan to fly (or does not report it: then start says)."""
+        v = self.link.vehicle()
+        return v is not None and (v.plan_items is None or v.plan_items > 0)
 
     def _snapshot_with_cell(self) -> CoverageSnapshot | None:
         snap = self.link.coverage()
