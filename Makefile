@@ -62,7 +62,7 @@ reader-base: $(READER_BASE)
 # thread: two spin-wait against the other jobs, 29 vs 57 tokens/s; docs/instruction_reader.md).
 READER_SAMPLES ?= 3000
 reader-model: setup
-	$(RUN) python -m skypilot.llm.reader_corpus --out out/reader/corpus.jsonl --samples $(READER_SAMPLES) --seed 0
+	$(RUN) python -m skypilot.instruction.reader_corpus --out out/reader/corpus.jsonl --samples $(READER_SAMPLES) --seed 0
 	OMP_NUM_THREADS=1 nice -n 5 $(RUN) skypilot train --data out/reader/corpus.jsonl --model models/smollm2-135m-instruct \
 		--config config/train/reader.yaml --lora --out models/instruction-reader --resume
 

@@ -32,7 +32,7 @@ generation:                 # decoding settings sent with every call (the seed i
   temperature: 0.7
   top_p: 0.8
   top_k: 20
-proposer:                   # skypilot.llm.proposer operators (ignored by model backends)
+proposer:                   # skypilot.planners.proposer operators (ignored by model backends)
   a1_operators: {grounded: 0.4, mission: 0.3, lawnmower: 0.15, greedy: 0.15}
   a1_kicks: [0, 2, 10, 50]
   a1_restarts: [1, 2, 4]

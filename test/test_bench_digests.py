@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from skypilot.bench.table1 import Table1Config, digest_of, episode_map, plan_digest, run_one, run_table1
+from skypilot.bench.config import Table1Config
+from skypilot.bench.episode import digest_of, episode_map, plan_digest, run_one
+from skypilot.bench.table1 import run_table1
 
 
 def _tiny() -> Table1Config:

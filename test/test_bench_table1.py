@@ -9,7 +9,9 @@ import pytest
 from skypilot import cli
 from skypilot.bench import paper
 from skypilot.bench.report import render_table
-from skypilot.bench.table1 import Table1Config, episode_map, run_table1, write_outputs
+from skypilot.bench.config import Table1Config
+from skypilot.bench.episode import episode_map
+from skypilot.bench.table1 import run_table1, write_outputs
 
 
 def _tiny(**kw) -> Table1Config:
@@ -39,7 +41,7 @@ def test_config_file_has_the_papers_protocol():
     cfg = Table1Config.load()
     assert cfg.episodes == 50 and cfg.size == (10, 10)
     assert set(cfg.densities) == set(paper.DENSITY_ORDER) and set(cfg.families) == {"blocks", "scattered"}
-    from skypilot.bench.table1 import operating_point
+    from skypilot.bench.config import operating_point
 
     assert all(operating_point(cfg.operating_points, f, d) for f in cfg.families for d in paper.DENSITY_ORDER)
     assert operating_point({"dense": {"c2": 2.0}}, "blocks", "dense") == {"c2": 2.0}  # one point for all families

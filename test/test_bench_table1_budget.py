@@ -9,8 +9,9 @@ import pytest
 
 from skypilot import cli
 from skypilot.bench import paper
-from skypilot.bench.table1 import Table1Config, episode_map
-from skypilot.bench.table1_budget import BudgetSettings, budget_records, render_seeds, run_seeds
+from skypilot.bench.config import BudgetSettings, Table1Config
+from skypilot.bench.episode import episode_map
+from skypilot.bench.table1_budget import budget_records, render_seeds, run_seeds
 
 SMALL = {"search_nodes": 5_000}
 

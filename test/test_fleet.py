@@ -14,7 +14,7 @@ import pytest
 
 from skypilot import cli
 from skypilot.bench.fleet import FleetBenchConfig, fleet_starts, run_fleet_bench, table_md
-from skypilot.bench.table1 import episode_map
+from skypilot.bench.episode import episode_map
 from skypilot.coverage import CoverageState, reachable_coverage_rate, validate_plan
 from skypilot.fleet import (
     Drone,

@@ -13,7 +13,7 @@ import pytest
 from skypilot.bench.reading import load_cases, score_case
 from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.instruction.echo import said_back
-from skypilot.llm.instruction_parser import (
+from skypilot.instruction.llm_parser import (
     InstructionReader,
     check_prohibition,
     model_reasons,
@@ -21,8 +21,8 @@ from skypilot.llm.instruction_parser import (
     region_from_json,
     spec_from_json,
 )
-from skypilot.llm.reader_corpus import generate, write_corpus
-from skypilot.llm.reader_dsl import from_schema, is_complete, is_prefix, to_schema
+from skypilot.instruction.reader_corpus import generate, write_corpus
+from skypilot.instruction.reader_dsl import from_schema, is_complete, is_prefix, to_schema
 from skypilot.llm.reader_model import BASE_DIR, ReaderModelError, check_model_dir
 from skypilot.mission import DirectiveKind as K
 from skypilot.mission import merge_with_hard_limits
@@ -154,7 +154,7 @@ def test_constrained_decoding_of_a_tiny_random_model_always_parses():
     import torch
     from transformers import AutoTokenizer, LlamaConfig, LlamaForCausalLM
 
-    from skypilot.llm.reader import ConstrainedReader
+    from skypilot.instruction.reader import ConstrainedReader
 
     tok = AutoTokenizer.from_pretrained(str(BASE_DIR))
     torch.manual_seed(0)
@@ -168,7 +168,7 @@ def test_constrained_decoding_of_a_tiny_random_model_always_parses():
 
 @pytest.mark.slow
 def test_the_real_model_reads_and_cannot_lift_a_configured_no_fly_cell():
-    from skypilot.llm.instruction_parser import make_instruction_reader
+    from skypilot.instruction.reader_factory import make_instruction_reader
 
     rd = make_instruction_reader("llm", "local")
     spec = rd("avoid column 3", 10, 10)

@@ -11,12 +11,9 @@ import pytest
 from skypilot.coverage import validate_plan
 from skypilot.grid import GridMap
 from skypilot.instruction import InstructionError, UnsafeInstructionError
+from skypilot.instruction.llm_parser import InstructionReader, complete_from_backend
+from skypilot.instruction.reader_factory import reader_from_parameters
 from skypilot.llm.backend import LLMError
-from skypilot.llm.instruction_parser import (
-    InstructionReader,
-    complete_from_backend,
-    reader_from_parameters,
-)
 from skypilot.llm.loopback_server import LoopbackServer, Reply
 from skypilot.llm.openai_backend import OpenAIBackend
 from skypilot.mission import DirectiveKind as K

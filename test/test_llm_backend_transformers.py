@@ -181,9 +181,11 @@ def test_a_template_without_the_thinking_switch_still_renders(model_dir, tmp_pat
     assert out.prompt_tokens == len(b.tokenizer.encode(b.render(MSGS), add_special_tokens=False))
 
 
-def test_make_backend_builds_the_proposer_lazily():
-    b = make_backend("proposer")
-    assert b.name == "proposer" and isinstance(b.model, str)
+def test_make_backend_builds_model_backends_only():
+    # The model-free proposer lives with the planners (skypilot.planners.mcts.default_backend):
+    # the llm package builds no planner.
+    with pytest.raises(LLMError, match=r"unknown LLM backend 'proposer' \(one of transformers, openai\)"):
+        make_backend("proposer")
 
 
 def test_concurrent_sampled_calls_stay_reproducible(backend):

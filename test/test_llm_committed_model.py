@@ -12,7 +12,7 @@ import pytest
 pytest.importorskip("torch")
 
 from skypilot.bench.llm import _raw  # noqa: E402
-from skypilot.bench.table1 import episode_map  # noqa: E402
+from skypilot.bench.episode import episode_map  # noqa: E402
 from skypilot.planners import make_planner  # noqa: E402
 
 MODEL = Path(__file__).resolve().parents[1] / "models" / "skypilot-tiny"

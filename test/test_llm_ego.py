@@ -16,11 +16,21 @@ from skypilot.coverage import CoverageState, validate_plan  # noqa: E402
 from skypilot.grid import GridMap, generate_map  # noqa: E402
 from skypilot.llm.backend import PlanningContext  # noqa: E402
 from skypilot.llm.constrained import MapConstraint, MoveTokens, WalkTracker  # noqa: E402
-from skypilot.llm.ego import (FORMAT_FILE, EgoCodec, EgoFormatError, diag_table, ego_tokenizer,  # noqa: E402
-                              observation_vocabulary, parse_a1, prefix_ids, read_format, sample_ids, write_format)
+from skypilot.llm.ego import (  # noqa: E402
+    FORMAT_FILE,
+    EgoCodec,
+    EgoFormatError,
+    diag_table,
+    ego_tokenizer,
+    observation_vocabulary,
+    parse_a1,
+    prefix_ids,
+    read_format,
+    write_format,
+)
 from skypilot.llm.prompts import decode_moves, training_sample  # noqa: E402
 from skypilot.planners import make_planner  # noqa: E402
-from skypilot.train.data import IGNORE_INDEX, DataError, encode_samples  # noqa: E402
+from skypilot.train.data import IGNORE_INDEX, DataError, encode_samples, sample_ids  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -133,8 +143,8 @@ def test_a_sample_the_format_cannot_read_is_refused_with_its_index(tok):
 @pytest.fixture(scope="module")
 def ego_model(tmp_path_factory, tok):
     """An untrained ego-diag model directory (random weights)."""
-    from skypilot.train.model import build_model
     from skypilot.llm.tokenizer import save_tokenizer
+    from skypilot.train.model import build_model
 
     d = tmp_path_factory.mktemp("ego")
     shape = {"hidden_size": 32, "intermediate_size": 64, "num_hidden_layers": 2, "num_attention_heads": 2,
@@ -247,7 +257,7 @@ def test_best_of_8_is_never_longer_than_the_committed_models_greedy_answer():
     from pathlib import Path
 
     from skypilot.bench.llm import _raw
-    from skypilot.bench.table1 import episode_map
+    from skypilot.bench.episode import episode_map
 
     model = Path(__file__).resolve().parents[1] / "models" / "skypilot-tiny"
     one, best = make_planner("llm", model=str(model)), make_planner("llm", model=str(model), samples=8)

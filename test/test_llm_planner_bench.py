@@ -10,7 +10,8 @@ import pytest
 pytest.importorskip("torch")
 
 from skypilot import cli  # noqa: E402
-from skypilot.bench.llm import LLMBenchConfig, render_table, run_llm_bench, summarise  # noqa: E402
+from skypilot.bench.config import LLMBenchConfig  # noqa: E402
+from skypilot.bench.llm import render_table, run_llm_bench, summarise  # noqa: E402
 
 
 @pytest.fixture(scope="module")

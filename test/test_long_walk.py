@@ -146,7 +146,7 @@ def test_budget_search_covers_more_than_the_plain_one_at_the_same_effort() -> No
     # The DR-budget search (hubs by neighbours off the revisit-free walk, hinted) against the
     # plain long_walks at the benchmark's 40,000 nodes on the first 6 scattered medium maps of
     # seed 0 (deterministic: a fixed effort). Measured over 50 maps: 89.2 % against 89.0-89.1 %.
-    from skypilot.bench.table1 import episode_map
+    from skypilot.bench.episode import episode_map
 
     plain = budget = 0
     for e in range(6):
@@ -228,7 +228,7 @@ def test_no_walk_found_beats_the_cached_ilp_bounds() -> None:
     import json
     from pathlib import Path
 
-    from skypilot.bench.table1 import episode_map
+    from skypilot.bench.episode import episode_map
 
     cache = json.loads((Path(__file__).resolve().parents[1] / "bench/results/table1-seed0/hub_bound_cache.json").read_text())
     checked = 0

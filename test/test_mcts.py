@@ -13,10 +13,10 @@ from skypilot.coverage import validate_plan
 from skypilot.grid import GridMap, generate_map
 from skypilot.llm.backend import Completion, LLMError
 from skypilot.llm.prompts import decode_moves
-from skypilot.llm.proposer import ProposerBackend, ProposerConfig
 from skypilot.planners import PLANNER_NAMES, make_planner
 from skypilot.planners.mcts import MCTS, MCTSConfig
 from skypilot.planners.mcts_reward import RewardWeights
+from skypilot.planners.proposer import ProposerBackend, ProposerConfig
 
 # y = 2 at the top; free cells: 10 (obstacles at (0, 2) and (1, 1))
 SMALL = GridMap.from_text("#...\n.#..\n....")
@@ -226,7 +226,8 @@ def test_tree_dump_and_planner_registry(tmp_path):
 
 
 def test_bench_rows_report_the_answer_against_the_best_a1():
-    from skypilot.bench.table1 import Table1Config, episode_map, run_one, summarise
+    from skypilot.bench.config import Table1Config
+    from skypilot.bench.episode import episode_map, run_one, summarise
 
     cfg = Table1Config.load(None)
     recs = []

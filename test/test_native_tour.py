@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from skypilot import native
-from skypilot.bench.table1 import episode_map
+from skypilot.bench.episode import episode_map
 from skypilot.coverage import validate_plan
 from skypilot.grid import GridMap
 from skypilot.planners import make_planner
@@ -102,7 +102,7 @@ def test_warm_start_is_descended_and_checked():
 def test_python_fallback_when_disabled():
     # SKYPILOT_NATIVE=0: the loader says no, and the planner still plans (the Python search)
     code = (
-        "from skypilot import native; from skypilot.planners import make_planner; from skypilot.bench.table1 import episode_map;"
+        "from skypilot import native; from skypilot.planners import make_planner; from skypilot.bench.episode import episode_map;"
         "from skypilot.coverage import validate_plan;"
         "g, s = episode_map('blocks', 'medium', 0, 0, (10, 10)); p = make_planner('grounded').plan(g, None, s);"
         "assert native.load() is None; assert validate_plan(g, s, p.cells) == []; print(len(p.cells))"

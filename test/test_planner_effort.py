@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from skypilot.bench.table1 import episode_map
+from skypilot.bench.episode import episode_map
 from skypilot.grid import GridMap, generate_map
 from skypilot.instruction import parse_instruction
 from skypilot.planners import large_grid, make_planner, run_receding_horizon

@@ -12,11 +12,11 @@ from skypilot.grid import GridMap, generate_map
 from skypilot.instruction import parse_instruction
 from skypilot.llm.backend import Action, GenerationParams, LLMBackend, PlanningContext
 from skypilot.llm.prompts import build_messages, parse_evaluation, parse_plan
-from skypilot.llm.proposer import ProposerBackend, ProposerConfig
 from skypilot.mission import DirectiveKind
 from skypilot.planners import make_planner
-from skypilot.planners.mcts import GOAL_REVISITS, GOAL_STOP
+from skypilot.planners.mcts import GOAL_REVISITS, GOAL_STOP, default_backend
 from skypilot.planners.mcts_reward import RewardWeights, score_plan
+from skypilot.planners.proposer import ProposerBackend, ProposerConfig
 
 GRID = generate_map("blocks", "medium", 10, 10, seed=11)
 START = GRID.free_cells()[0]
@@ -25,6 +25,11 @@ START = GRID.free_cells()[0]
 def ask(backend, ctx, seed=0):
     out = backend.chat(build_messages(ctx), GenerationParams(seed=seed), ctx)
     return out, parse_plan(out.text, ctx.start)
+
+
+def test_default_backend_builds_the_proposer_by_name():
+    b = default_backend("proposer")
+    assert isinstance(b, ProposerBackend) and b.name == "proposer" and isinstance(b.model, str)
 
 
 def test_a1_answers_are_moves_seeded_and_varied():

@@ -1,5 +1,5 @@
 # The instruction reader (issue 22): LoRA on the top 12 of SmolLM2-135M-Instruct's 30 layers,
-# trained on this CPU from the compositional corpus (skypilot.llm.reader_corpus) with short
+# trained on this CPU from the compositional corpus (skypilot.instruction.reader_corpus) with short
 # sequences (prompt = the instruction only, answer = the region language, ~50 tokens a sample).
 # Backward stops at layer 18, so a step costs about 60 % of a full-model step. `make reader-model`.
 lr: 3.0e-4

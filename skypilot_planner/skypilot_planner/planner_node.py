@@ -29,7 +29,8 @@ from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
-from skypilot.llm.instruction_parser import PARSER_MODES, READER_PARAMETERS, reader_from_parameters
+from skypilot.instruction.llm_parser import PARSER_MODES
+from skypilot.instruction.reader_factory import READER_PARAMETERS, reader_from_parameters
 from skypilot.planners import PLANNER_NAMES
 from skypilot.planners.mission import MissionPlanner
 from skypilot.instruction.echo import said_back
@@ -53,7 +54,7 @@ from skypilot_common.names import node_kwargs
 
 SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
 _MISSION = {f.name: f.default for f in dataclasses.fields(MissionPlanner)}  # the weights' defaults
-_READER_HELP = {  # the instruction reader's parameters (defaults and checks: skypilot.llm.instruction_parser)
+_READER_HELP = {  # the instruction reader's parameters (defaults and checks: skypilot.instruction.reader_factory)
     "instruction_parser": "rules, llm, or rules_then_llm (the model only when the rules leave words unread or "
                           "fail); the model's reading passes the same checks and hard limits",
     "llm_backend": "the reader's backend: local (the built-in SmolLM2 reader, docs/instruction_reader.md), openai (GPT-4o, "
@@ -110,7 +111,7 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("background_planning", "auto", "auto: slow planners (llm, mcts) plan on a worker thread, so inputs "
                 "and /diagnostics keep flowing; on / off: always / never", choices=("auto", "on", "off")),
     # .get: a reader parameter new in the core still declares (test_parameters_docs asks for its help text)
-    *(P.ParamSpec(name, default, _READER_HELP.get(name, "instruction reader (skypilot.llm.instruction_parser)"),
+    *(P.ParamSpec(name, default, _READER_HELP.get(name, "instruction reader (skypilot.instruction.reader_factory)"),
                   choices=_READER_CHOICES.get(name, ()))
       for name, default in READER_PARAMETERS.items()),
     *P.LIMIT_SPECS,

@@ -108,7 +108,7 @@ def test_only_the_planners_in_flight_parameters_are_dynamic():
         names = [s.name for s in module.PARAMETERS]
         assert len(names) == len(set(names)), f"{module.__name__} declares a name twice"
         assert all(s.description for s in module.PARAMETERS)
-    from skypilot.llm.instruction_parser import READER_PARAMETERS
+    from skypilot.instruction.reader_factory import READER_PARAMETERS
 
     assert set(planner_node._READER_HELP) == set(READER_PARAMETERS)  # each reader parameter has its own help
 

@@ -23,8 +23,8 @@ from typing import Any
 
 import numpy as np
 
+from skypilot.bench.episode import episode_map
 from skypilot.bench.scale_maps import scale_episode
-from skypilot.bench.table1 import episode_map
 from skypilot.fleet import Drone, FleetPlan, FleetPlanner, FleetTask, strip_baseline
 from skypilot.grid import DENSITIES, FAMILIES, Cell, GridMap
 

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from skypilot.bench.table1 import episode_map
+from skypilot.bench.episode import episode_map
 from skypilot.compliance import compliance
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.grid import DENSITIES, FAMILIES, Cell, GridMap

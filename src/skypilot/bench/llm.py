@@ -33,13 +33,11 @@ from __future__ import annotations
 import json
 import statistics
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 # the ablation's pieces, re-exported: rows and the paper's figures, decode costs, the report
+from skypilot.bench.config import LLMBenchConfig
 from skypilot.bench.llm_costs import decode_costs
 from skypilot.bench.llm_report import render_table, summary_lines, write_outputs
 from skypilot.bench.llm_rows import PAPER_DENSE, ROWS
@@ -50,57 +48,6 @@ from skypilot.grid import Cell, GridMap
 from skypilot.llm.backend import Action, Completion, GenerationParams, PlanningContext
 
 REPO = Path(__file__).resolve().parents[3]
-DEFAULT_CONFIG = REPO / "config" / "bench" / "llm.yaml"
-
-
-@dataclass
-class LLMBenchConfig:
-    episodes: int = 50
-    seed: int = 0
-    size: tuple[int, int] = (10, 10)
-    families: tuple[str, ...] = ("blocks", "scattered")
-    densities: tuple[str, ...] = ("sparse", "medium", "dense")
-    model: str | None = "models/skypilot-tiny"
-    lora_model: str | None = None
-    untrained_seed: int = 0
-    moves_per_cell: float = 3.0
-    revisit_penalty: float = 2.0  # the "trained, revisit penalty" row's soft bias (logits)
-    threads: int = 1
-    mcts_episodes: int = 5
-    mcts_rollouts: int = 8
-    mcts_temperature: float = 0.7
-    reference_cache: str | None = "bench/results/table1-seed0/reference_cache.json"
-    # the grounded row's search: a fixed effort (kernel nodes per plan: same walks on any
-    # machine), or None for the planner's own time budget (8 ms on 10 x 10), as in the committed runs
-    grounded_search_nodes: int | None = None
-    costs: dict[str, Any] = field(default_factory=dict)
-    rows: tuple[str, ...] = ROWS
-
-    @classmethod
-    def load(cls, path: str | Path | None = None, **overrides: Any) -> LLMBenchConfig:
-        p = Path(path) if path else DEFAULT_CONFIG
-        if path and not p.exists():
-            raise FileNotFoundError(f"bench config not found: {p}")
-        doc = (yaml.safe_load(p.read_text()) or {}) if p.exists() else {}
-        if not isinstance(doc, dict):
-            raise ValueError(f"{p}: not a bench config (a mapping)")
-        known = set(cls.__dataclass_fields__)
-        bad = set(doc) - known
-        if bad:
-            raise ValueError(f"{p}: unknown keys {sorted(bad)}")
-        for k in ("size", "families", "densities", "rows"):
-            if k in doc:
-                doc[k] = tuple(doc[k])
-        cfg = cls(**doc)
-        for k, v in overrides.items():
-            if v is not None:
-                setattr(cfg, k, v)
-        if cfg.episodes < 1:
-            raise ValueError(f"--episodes must be at least 1, got {cfg.episodes}")
-        n = cfg.grounded_search_nodes
-        if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < 1):
-            raise ValueError(f"grounded_search_nodes must be a positive integer or null, got {n!r}")
-        return cfg
 
 
 def _resolve(path: str | None) -> str | None:
@@ -312,7 +259,7 @@ def _makers(cfg: LLMBenchConfig, rows: list[str], trained: str | None, lora: str
 
 def _run_rows(cfg: LLMBenchConfig, rows: list[str], makers: dict[str, Any], progress: bool) -> dict[str, dict[str, dict[str, list[dict[str, Any]]]]]:
     """Every row's plans on every family x density's episode maps: family -> density -> row -> records."""
-    from skypilot.bench.table1 import episode_map
+    from skypilot.bench.episode import episode_map
     from skypilot.progress import progress as progress_bar
 
     cells = [(f, d) for f in cfg.families for d in cfg.densities]

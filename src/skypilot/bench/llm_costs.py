@@ -7,13 +7,11 @@ from __future__ import annotations
 import json
 import statistics
 import time
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+from skypilot.bench.config import LLMBenchConfig
 from skypilot.coverage import CoverageState
 from skypilot.llm.backend import PlanningContext
-
-if TYPE_CHECKING:
-    from skypilot.bench.llm import LLMBenchConfig
 
 
 def decode_costs(cfg: LLMBenchConfig, model_dir: str | None = None, log: Any = print) -> dict[str, Any]:
@@ -57,7 +55,7 @@ def _cost_models(shape: dict[str, Any], model_dir: str | None) -> list[tuple[str
 def _model_costs(label: str, model: Any, tk: Any, maps: int, moves: int) -> dict[str, Any]:
     """One model's row: lean-loop plans on ``maps`` maps, and (fresh model only) ``model.generate``
     with and without the processor on the first quarter of them (at least 3)."""
-    from skypilot.bench.table1 import episode_map as emap
+    from skypilot.bench.episode import episode_map as emap
     from skypilot.llm.constrained import MapConstraint, MoveTokens, WalkTracker
     from skypilot.llm.decode import decode, prompt_ids
     from skypilot.llm.prompts import build_messages
@@ -141,7 +139,7 @@ def _qwen_processor_cost(moves: int) -> dict[str, Any]:
     (None and the reason where Qwen's tokenizer is not available)."""
     import torch
 
-    from skypilot.bench.table1 import episode_map as emap
+    from skypilot.bench.episode import episode_map as emap
     from skypilot.llm.constrained import MapConstraint, MapLogitsProcessor, MoveTokens
     from skypilot.llm.tokenizer import TokenizerError
 

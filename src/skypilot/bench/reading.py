@@ -22,7 +22,7 @@ import yaml
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError
-from skypilot.llm.instruction_parser import region_from_json
+from skypilot.instruction.llm_parser import region_from_json
 from skypilot.mission import Directive, DirectiveKind, MissionSpec
 from skypilot.regions import Region
 
@@ -166,7 +166,8 @@ __all__ = ["HELDOUT", "Case", "load_cases", "render", "run_reader", "score_case"
 def make_reader(mode: str) -> Reader:
     """The reader the planner node would build (``rules``: the rule parser with the prohibition
     check; ``llm`` / ``rules_then_llm``: with the local model)."""
-    from skypilot.llm.instruction_parser import PARSER_MODES, make_instruction_reader  # noqa: PLC0415
+    from skypilot.instruction.llm_parser import PARSER_MODES  # noqa: PLC0415
+    from skypilot.instruction.reader_factory import make_instruction_reader  # noqa: PLC0415
 
     if mode not in PARSER_MODES:
         raise ValueError(f"--reader: unknown reader {mode!r}; known: {', '.join(PARSER_MODES)}")

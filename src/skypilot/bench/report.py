@@ -6,7 +6,7 @@ from collections.abc import Callable
 from typing import Any
 
 from skypilot.bench import paper
-from skypilot.bench.operating import operating_point
+from skypilot.bench.config import operating_point
 
 LABELS = {
     "grounded": "grounded (complete coverage)",

@@ -28,42 +28,18 @@ import json
 import math
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from skypilot.bench import paper
-from skypilot.bench.table1 import DEFAULT_CONFIG, Table1Config, episode_map, operating_point, run_one, summarise
+from skypilot.bench.config import DEFAULT_CONFIG, BudgetSettings, Table1Config, operating_point
+from skypilot.bench.episode import episode_map, run_one, summarise
+from skypilot.bench.hub_bounds import bound_lp
 
 ROWS = ("grounded@op", "grounded@dr", "grounded@dr-shared")
-DEFAULT_NODES = 40_000  # kernel nodes per plan: about 0.1-0.15 s on 10 x 10 here
-
-
-@dataclass(frozen=True)
-class BudgetSettings:
-    search_nodes: int = DEFAULT_NODES  # fixed search effort per plan (kernel nodes)
-    shared_cap: float = 8.0  # shared budget: one mission may use at most this x B
-    price_start: float = 2.0  # shared budget: the first mission's c2
-    price_step: float = 0.3  # shared budget: pacing gain (0 = a fixed price)
-    borrow: int = 8  # shared budget: missions' budgets a mission may draw on ahead (later ones can fly DR 0)
-
-    @classmethod
-    def of(cls, cfg: Table1Config) -> BudgetSettings:
-        """From the config's ``dr_budget`` section, checked."""
-        sec = cfg.dr_budget or {}
-        out = cls(int(sec.get("search_nodes", DEFAULT_NODES)), float(sec.get("shared_cap", 8.0)),
-                  float(sec.get("price_start", 2.0)), float(sec.get("price_step", 0.3)), int(sec.get("borrow", 8)))
-        if out.search_nodes < 1:
-            raise ValueError(f"dr_budget.search_nodes must be at least 1, got {out.search_nodes}")
-        if not out.shared_cap >= 1.0:
-            raise ValueError(f"dr_budget.shared_cap must be at least 1 (x the budget), got {out.shared_cap}")
-        if out.borrow < 0:
-            raise ValueError(f"dr_budget.borrow must be at least 0 missions, got {out.borrow}")
-        if not (0.0 <= out.price_start < 1e6 and 0.0 <= out.price_step <= 10.0):
-            raise ValueError(f"dr_budget.price_start / price_step out of range: {out.price_start}, {out.price_step}")
-        return out
 
 
 def timed_run(name: str, params: dict[str, Any], grid: Any, start: Any) -> dict[str, Any]:
@@ -140,8 +116,6 @@ def run_seed(cfg: Table1Config, seed: int, log: Callable[[str], None] = print, b
 def cached_bounds(cfg: Table1Config, seed: int, caches: Sequence[str | Path]) -> dict[str, Any]:
     """The ILP bound at the paper's DR per family and density, from cached per-map results
     only (the ILPs take ~10 s a map: ``hub_bounds`` computes and caches them)."""
-    from skypilot.bench.table1 import bound_lp
-
     hb = cfg.hub_bound or {}
     kmax = int(hb.get("max_hubs", 2))
     loose = not bool(hb.get("strict_start", True))
@@ -234,7 +208,7 @@ def render_seeds(doc: dict[str, Any]) -> str:
         bounds = [(s, doc["seeds"][s][fam][d]["hub_bound"], d) for s in seeds for d in dens if "hub_bound" in doc["seeds"][s][fam][d]]
         if bounds:
             out += ["", f"ILP upper bound on the mean CR any walk reaches at mean DR <= the paper's DR (`{fam}`; cached per-map ILPs, "
-                    "see `skypilot.bench.table1.hub_bounds`):", "", "| seed | density | mean bound CR, k = 0 / 1 / 2 | max mean CR at DR <= paper | "
+                    "see `skypilot.bench.hub_bounds.hub_bounds`):", "", "| seed | density | mean bound CR, k = 0 / 1 / 2 | max mean CR at DR <= paper | "
                     "shared-budget row | share of the gap from the c2 row to the bound closed |", "|---|---|---|---|---|---|"]
             for s, h, d in bounds:
                 cell = doc["seeds"][s][fam][d]

@@ -1,10 +1,14 @@
-"""Language models for Skypilot: one backend interface (:mod:`skypilot.llm.backend`), the
-prompts of the paper's four MCTS actions (:mod:`skypilot.llm.prompts`), instruction parsing
-under a schema (:mod:`skypilot.llm.instruction_parser`) and the backends:
+"""Model I/O for Skypilot: one backend interface (:mod:`skypilot.llm.backend`), model loading
+(:mod:`skypilot.llm.loading`), tokenizers, the answer formats (:mod:`skypilot.llm.prompts`,
+:mod:`skypilot.llm.ego`), decoding and the map-constrained decoder, and the model backends:
 
 * ``transformers``: a local model directory (:class:`skypilot.llm.hf_backend.TransformersBackend`);
-* ``openai``: any OpenAI-compatible server (:class:`skypilot.llm.openai_backend.OpenAIBackend`);
-* ``proposer``: no model, operators over the planners (:class:`skypilot.llm.proposer.ProposerBackend`).
+* ``openai``: any OpenAI-compatible server (:class:`skypilot.llm.openai_backend.OpenAIBackend`).
+
+This package imports no planner, trainer or instruction code (test/test_import_cycles.py): the
+model-free ``proposer`` backend lives with the planners (:mod:`skypilot.planners.proposer`,
+built by :func:`skypilot.planners.mcts.default_backend`), the instruction reader with the
+instruction parser (:mod:`skypilot.instruction.llm_parser`).
 
 Importing this package imports neither torch nor transformers nor httpx: a backend module is
 imported when :func:`make_backend` builds one.
@@ -25,7 +29,7 @@ from skypilot.llm.backend import (
     PlanningContext,
 )
 
-BACKENDS = ("transformers", "openai", "proposer")
+BACKENDS = ("transformers", "openai")
 
 
 def make_backend(name: str, *, cache_dir: str | Path | None = None, **params: Any) -> LLMBackend:
@@ -38,11 +42,6 @@ def make_backend(name: str, *, cache_dir: str | Path | None = None, **params: An
         from skypilot.llm.hf_backend import TransformersBackend as cls
     elif name == "openai":
         from skypilot.llm.openai_backend import OpenAIBackend as cls
-    elif name == "proposer":
-        try:
-            from skypilot.llm.proposer import ProposerBackend as cls
-        except ImportError as exc:
-            raise LLMError(f"proposer backend unavailable: {exc}") from None
     else:
         raise LLMError(f"unknown LLM backend {name!r} (one of {', '.join(BACKENDS)})")
     try:

@@ -4,8 +4,8 @@ Chat messages in; text, token counts and latency out; seeded. Implementations:
 
 * ``transformers`` (:mod:`skypilot.llm.hf_backend`): a local model directory;
 * ``openai`` (:mod:`skypilot.llm.openai_backend`): any OpenAI-compatible chat-completions server;
-* ``proposer`` (:mod:`skypilot.llm.proposer`): no model, programmatic operators over the planners,
-  so stage 1 runs on a machine without one.
+* ``proposer`` (:mod:`skypilot.planners.proposer`, with the planners): no model, programmatic
+  operators over the planners, so stage 1 runs on a machine without one.
 
 A request may carry a :class:`PlanningContext`: the structured task the messages describe (map,
 coverage, start, spec, the current plan and feedback). Model backends ignore it (they read the

@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from skypilot.llm.constrained import _reachable, _step_table
 from skypilot.llm.prompts import MOVE_DELTAS, MOVE_LETTERS
 
 FORMAT_FILE = "skypilot_format.json"
@@ -217,8 +218,6 @@ class ParsedState:
 
 def parse_a1(user_text: str) -> ParsedState:
     """The map, coverage and start of an A1 prompt (:func:`skypilot.llm.prompts.user_prompt`)."""
-    from skypilot.llm.constrained import _reachable, _step_table  # noqa: PLC0415
-
     head, drone = _MAP_HEAD.search(user_text), _DRONE.search(user_text)
     if head is None or drone is None:
         raise EgoFormatError("not an A1 prompt: no 'Map: W x H cells' or 'Drone at (x, y)' line")
@@ -243,13 +242,11 @@ def parse_a1(user_text: str) -> ParsedState:
     return ParsedState(w, h, flyable, todo, start)
 
 
-def sample_ids(tokenizer: Any, fmt: str, user_text: str, answer: str) -> tuple[list[int], list[int]]:
-    """Input ids and labels (-100 on the prompt and every observation) of one stage-1 sample
-    in ``fmt``: prefix, first observation, then per move the move token and its observation,
-    then end of turn."""
-    from skypilot.llm.constrained import _step_table  # noqa: PLC0415
-    from skypilot.train.data import IGNORE_INDEX, end_of_turn_id  # noqa: PLC0415
-
+def answer_sequence(tokenizer: Any, fmt: str, user_text: str, answer: str) -> tuple[list[int], list[bool]]:
+    """The token ids of one stage-1 sample in ``fmt`` after its chat prompt, and which of them
+    the model writes: prefix, first observation, then per move the move token and its
+    observation. Only the move tokens are the model's (True); the prefix and every observation
+    come from the decoder. The end of turn is the caller's (:func:`skypilot.train.data.sample_ids`)."""
     st = parse_a1(user_text)
     step_to = _step_table(st.flyable)
     codec = EgoCodec.build(fmt, step_to, st.flyable, tokenizer)
@@ -257,7 +254,7 @@ def sample_ids(tokenizer: Any, fmt: str, user_text: str, answer: str) -> tuple[l
     todo = st.todo.copy()
     pos = st.start
     ids = prefix_ids(tokenizer) + codec.observe(todo, pos)
-    labels = [IGNORE_INDEX] * len(ids)
+    written = [False] * len(ids)
     for i, m in enumerate(answer.split()):
         if m not in MOVE_DELTAS:
             raise EgoFormatError(f"answer word {i + 1} {m[:10]!r} is not a move N E S W")
@@ -268,11 +265,10 @@ def sample_ids(tokenizer: Any, fmt: str, user_text: str, answer: str) -> tuple[l
         todo[pos] = False
         obs = codec.observe(todo, pos)
         ids += [move_ids[m], *obs]
-        labels += [move_ids[m]] + [IGNORE_INDEX] * len(obs)
-    eot = end_of_turn_id(tokenizer)
-    return ids + [eot], labels + [eot]
+        written += [True] + [False] * len(obs)
+    return ids, written
 
 
 __all__ = ["BLOCKED", "DONE", "EgoCodec", "EgoFormatError", "FORMATS", "FORMAT_FILE", "HINTS", "TODO",
            "check_format", "diag_table", "ego_tokenizer", "observation_ids", "observation_vocabulary", "parse_a1",
-           "prefix_ids", "read_format", "sample_ids", "write_format"]
+           "prefix_ids", "read_format", "answer_sequence", "write_format"]

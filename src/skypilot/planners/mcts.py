@@ -50,12 +50,14 @@ import yaml
 from skypilot import resources
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridMap, check_start
+from skypilot.llm import make_backend
 from skypilot.llm.backend import Action, GenerationParams, LLMBackend, LLMError, PlanningContext
 from skypilot.llm.prompts import build_messages, parse_evaluation, parse_plan
 from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners.base import Plan
 from skypilot.planners.effort import report_cap
 from skypilot.planners.mcts_reward import PlanScore, RewardWeights, score_plan
+from skypilot.planners.proposer import ProposerBackend, ProposerConfig
 
 DEFAULT_CONFIG = resources.path("config/mcts.yaml")
 
@@ -269,12 +271,8 @@ def default_backend(name: str = "proposer", config: MCTSConfig | None = None, **
     """``proposer`` built with the config's operator settings and reward weights; any other
     name through ``skypilot.llm.make_backend`` (its parameters in ``kwargs``)."""
     if name == "proposer":
-        from skypilot.llm.proposer import ProposerBackend, ProposerConfig
-
         cfg = config or MCTSConfig.load()
         return ProposerBackend(ProposerConfig.from_dict(cfg.proposer, cfg.weights))
-    from skypilot.llm import make_backend
-
     try:
         return make_backend(name, **kwargs)
     except LLMError as exc:
@@ -346,8 +344,6 @@ class MCTS:
         ctx = PlanningContext(grid, coverage, start, Action.EVALUATE, spec, frozenset(no_fly), plan=list(node.cells or []),
                               feedback=tuple(s.problems))
         if cfg.a4 == "local":  # the computed E and stopping rule, no model call (cheaper collections)
-            from skypilot.llm.proposer import ProposerBackend, ProposerConfig
-
             text: str | None = ProposerBackend(ProposerConfig(weights=cfg.weights)).evaluate(ctx)
         else:
             text = self._call(ctx, a4_seed, stats)

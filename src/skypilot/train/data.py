@@ -21,6 +21,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from skypilot.instruction.reader_dsl import is_complete
+from skypilot.llm.ego import EgoFormatError, answer_sequence
+from skypilot.llm.tokenizer import move_token_ids
+
 IGNORE_INDEX = -100  # torch's cross_entropy ignore_index
 MOVES = re.compile(r"[NESW](?: [NESW])*")  # an answer: one move letter, then " " + letter each
 SHOWN = 10  # lines named per report line; the rest are counted
@@ -133,11 +137,9 @@ def _take(report: DataReport, seen: dict[str, str], line: str, where: str) -> No
 
 def _region_answer(doc: Any, answer: str) -> bool:
     """The instruction reader's samples (``"answer_format": "regions"``, written by
-    skypilot.llm.reader_corpus) answer in its region language, checked by its grammar."""
+    skypilot.instruction.reader_corpus) answer in its region language, checked by its grammar."""
     if not isinstance(doc, dict) or doc.get("answer_format") != "regions":
         return False
-    from skypilot.llm.reader_dsl import is_complete  # noqa: PLC0415
-
     return is_complete(answer)
 
 
@@ -196,9 +198,16 @@ def encode_samples(tokenizer: Any, samples: Iterable[Sequence[dict[str, str]]],
     return out
 
 
-def _encode_ego(tokenizer: Any, samples: list[Sequence[dict[str, str]]], fmt: str) -> list[EncodedSample]:
-    from skypilot.llm.ego import EgoFormatError, sample_ids  # noqa: PLC0415
+def sample_ids(tokenizer: Any, fmt: str, user_text: str, answer: str) -> tuple[list[int], list[int]]:
+    """Input ids and labels (-100 on the prompt and every observation) of one stage-1 sample
+    in the answer format ``fmt`` (:func:`skypilot.llm.ego.answer_sequence`), then end of turn."""
+    ids, written = answer_sequence(tokenizer, fmt, user_text, answer)
+    eot = end_of_turn_id(tokenizer)
+    labels = [t if learned else IGNORE_INDEX for t, learned in zip(ids, written)]
+    return ids + [eot], labels + [eot]
 
+
+def _encode_ego(tokenizer: Any, samples: list[Sequence[dict[str, str]]], fmt: str) -> list[EncodedSample]:
     out = []
     for n, s in enumerate(samples):
         user = next((m["content"] for m in s if m["role"] == "user"), "")
@@ -222,32 +231,11 @@ def check_lengths(encoded: Sequence[EncodedSample], max_len: int) -> None:
         )
 
 
-def check_move_alphabet(tokenizer: Any, moves: Sequence[str] = ("N", "E", "S", "W")) -> dict[str, tuple[int, ...]]:
+def check_move_alphabet(tokenizer: Any) -> dict[str, tuple[int, ...]]:
     """Each move must be one token of its own inside an answer (the constrained decoder masks
-    per token). Uses ``skypilot.llm.tokenizer.move_token_ids`` when that module has it."""
+    per token): :func:`skypilot.llm.tokenizer.move_token_ids`, its refusal as a DataError."""
     try:
-        from skypilot.llm import tokenizer as domain  # noqa: PLC0415
-
-        finder = getattr(domain, "move_token_ids", None)
-    except ImportError:
-        finder = None
-    if finder is not None:
-        try:
-            found = finder(tokenizer)
-        except Exception as exc:  # its own words say what is missing
-            raise DataError(f"the tokenizer cannot encode the move alphabet: {exc}") from None
-        return {str(k): tuple(int(i) for i in v) for k, v in dict(found).items()}
-    ids: dict[str, tuple[int, ...]] = {}
-    for m in moves:
-        enc = tokenizer(m, add_special_tokens=False)["input_ids"]
-        if len(enc) != 1 or tokenizer.unk_token_id is not None and enc[0] == tokenizer.unk_token_id:
-            raise DataError(f"the tokenizer cannot encode the move {m!r} as one token (got {enc})")
-        ids[m] = (int(enc[0]),)
-    # inside an answer every token must carry at most one move letter (no 'NE' merges)
-    probe = " ".join(list(moves) * 2)
-    pieces = [tokenizer.decode([t]) for t in tokenizer(probe, add_special_tokens=False)["input_ids"]]
-    if any(sum(ch in moves for ch in piece) > 1 for piece in pieces) or sum(
-        sum(ch in moves for ch in piece) for piece in pieces
-    ) != 2 * len(moves):
-        raise DataError(f"the tokenizer merges or drops moves in an answer: {probe!r} -> {pieces}")
-    return ids
+        found = move_token_ids(tokenizer)
+    except Exception as exc:  # its own words say what is missing
+        raise DataError(f"the tokenizer cannot encode the move alphabet: {exc}") from None
+    return {str(k): tuple(int(i) for i in v) for k, v in dict(found).items()}

@@ -1,5 +1,5 @@
 """A compositional training corpus for the instruction reader: operator sentences and their
-answers in the region language (:mod:`skypilot.llm.reader_dsl`).
+answers in the region language (:mod:`skypilot.instruction.reader_dsl`).
 
 Each sample is drawn from parts: a region form (quadrants by every name, halves, rows, columns,
 x / y ranges, strips, edges, corners, blocks, centre, cells, rectangles, "everything except",
@@ -8,7 +8,7 @@ politeness, reasons, one to three clauses, and typos. The vocabulary here is the
 the held-out set (config/instructions/heldout.yaml) was written before it, apart, and this module
 is not tuned to it. Field sizes vary, so the numbers said are always on the field.
 
-``python -m skypilot.llm.reader_corpus --out FILE --samples N --seed S`` writes
+``python -m skypilot.instruction.reader_corpus --out FILE --samples N --seed S`` writes
 ``skypilot train`` JSONL (system, user, assistant messages).
 """
 
@@ -21,7 +21,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from skypilot.llm.reader_dsl import is_complete, to_schema
+from skypilot.instruction.llm_parser import spec_from_json
+from skypilot.instruction.reader_dsl import is_complete, to_schema
 
 SYSTEM = "Turn the drone operator's words into regions."
 SIZES = ((6, 6), (8, 8), (10, 10), (10, 10), (12, 10), (12, 12), (16, 16), (7, 9), (20, 20))
@@ -269,8 +270,6 @@ _VERBS = {f.split(" ", 1)[0] for frames in _FRAMES.values() for f in frames if n
 
 
 def _valid(answer: str, w: int, h: int) -> bool:
-    from skypilot.llm.instruction_parser import spec_from_json  # noqa: PLC0415  (cycle: it imports the DSL)
-
     if answer == "none":
         return True
     try:
@@ -344,7 +343,7 @@ def write_corpus(path: str | Path, n: int, seed: int = 0) -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m skypilot.llm.reader_corpus", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m skypilot.instruction.reader_corpus", description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True)
     ap.add_argument("--samples", type=int, default=3000)
     ap.add_argument("--seed", type=int, default=0)

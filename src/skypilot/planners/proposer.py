@@ -41,7 +41,10 @@ from skypilot.grid import Cell
 from skypilot.llm.backend import Action, ChatMessage, Completion, GenerationParams, PlanningContext
 from skypilot.llm.prompts import MOVE_LETTERS, PromptError, decode_moves, encode_moves
 from skypilot.mission import DirectiveKind
+from skypilot.planners.grounded import GroundedPlanner
 from skypilot.planners.mcts_reward import RewardWeights, hard_no_fly, score_plan
+from skypilot.planners.mission import MissionPlanner
+from skypilot.planners.problem import best_stop, build_problem, prefix_metrics, reroute_transits
 
 VERSION = "proposer-1"
 _STEP = re.compile(r"step (\d+)")
@@ -126,8 +129,6 @@ class ProposerBackend:
     # --- helpers ------------------------------------------------------------------------------
     def _problem(self, ctx: PlanningContext, coverage: CoverageState | None = None, start: Cell | None = None,
                  no_fly: frozenset[Cell] | None = None):
-        from skypilot.planners.problem import build_problem
-
         nf = hard_no_fly(ctx.spec, ctx.no_fly) if no_fly is None else no_fly
         return build_problem(ctx.grid, ctx.coverage if coverage is None else coverage, ctx.start if start is None else start,
                              nf, allow_unreachable=True)
@@ -150,8 +151,6 @@ class ProposerBackend:
     # --- A1 -----------------------------------------------------------------------------------
     def generate(self, ctx: PlanningContext, rng: np.random.Generator, coverage: CoverageState | None = None,
                  start: Cell | None = None, allow_error: bool = True) -> list[Cell]:
-        from skypilot.planners import GroundedPlanner, MissionPlanner
-
         cfg = self.config
         ops = {k: v for k, v in cfg.a1_operators.items() if v > 0 and (k != "mission" or ctx.spec is not None)}
         names = sorted(ops)
@@ -338,8 +337,6 @@ class ProposerBackend:
         return [i for i in order if i in dead]
 
     def _reroute(self, prob, cells: list[Cell], weight: float) -> list[Cell]:
-        from skypilot.planners.problem import reroute_transits
-
         cl = prob.closure
         ys, xs = prob._cell_yx()
         base = np.minimum(prob.coverage.visits[ys, xs], 2).astype(np.int64)
@@ -364,8 +361,6 @@ class ProposerBackend:
 
     def _trim(self, ctx: PlanningContext, prob, plan: list[Cell]) -> list[Cell]:
         """Stop where going on costs more (c2 DR) than it gains (c1 CR); E judged on the result."""
-        from skypilot.planners.problem import best_stop, prefix_metrics
-
         w = self.config.weights
         cr, dr, _ = prefix_metrics(prob, plan)
         k, _ = best_stop(cr, dr, w.c1, w.c2)

@@ -1,10 +1,10 @@
 """The reader model's answer language: a one-line form of the named-region schema.
 
-The local reader (SmolLM2-135M, :mod:`skypilot.llm.reader`) writes a few tokens instead of a
+The local reader (SmolLM2-135M, :mod:`skypilot.instruction.reader`) writes a few tokens instead of a
 JSON object, e.g. ``avoid cols 3 3 ; focus q 4`` or ``only ; cover edge west 1``; each item maps
-one-to-one onto a directive of :data:`skypilot.llm.instruction_parser.SCHEMA` (:func:`to_schema`),
+one-to-one onto a directive of :data:`skypilot.instruction.llm_parser.SCHEMA` (:func:`to_schema`),
 so the answer then goes through exactly the checks, no-fly merge and hard limits of any LLM
-answer (:func:`skypilot.llm.instruction_parser.spec_from_json`).
+answer (:func:`skypilot.instruction.llm_parser.spec_from_json`).
 
 Grammar (:data:`PATTERN`; decoding is constrained to it token by token, so every answer parses)::
 
@@ -72,7 +72,7 @@ def _region(words: list[str]) -> dict[str, Any]:
 
 
 def to_schema(answer: str) -> dict[str, Any]:
-    """The answer as a :data:`~skypilot.llm.instruction_parser.SCHEMA` object. An answer off the
+    """The answer as a :data:`~skypilot.instruction.llm_parser.SCHEMA` object. An answer off the
     grammar (only possible from an unconstrained backend) is an :class:`InstructionError`."""
     text = " ".join(answer.strip().split())
     if not is_complete(text):

@@ -1,11 +1,11 @@
 """The local instruction reader: SmolLM2-135M-Instruct with the trained LoRA adapter, decoding
-constrained to the region language (:mod:`skypilot.llm.reader_dsl`).
+constrained to the region language (:mod:`skypilot.instruction.reader_dsl`).
 
 Decoding is greedy under a grammar mask, as :mod:`skypilot.llm.constrained` masks moves by the
 map: at each step the best-scoring token whose text keeps the answer a prefix of the grammar is
 taken, and the end of the turn is allowed only once the answer is complete, so every answer
 parses. The answer then becomes a schema object and goes through
-:func:`skypilot.llm.instruction_parser.spec_from_json` (the checks, and later the no-fly merge
+:func:`skypilot.instruction.llm_parser.spec_from_json` (the checks, and later the no-fly merge
 and hard limits, of any LLM answer).
 
 :func:`load_reader` verifies the base model (:func:`skypilot.llm.reader_model.check_model_dir`)
@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from skypilot.instruction.reader_corpus import generate, reader_messages
+from skypilot.instruction.reader_dsl import ALPHABET, CORNERS, KINDS, SIDES, is_complete, is_prefix
 from skypilot.llm.decode import torch_threads
-from skypilot.llm.reader_corpus import reader_messages
-from skypilot.llm.reader_dsl import ALPHABET, CORNERS, KINDS, SIDES, is_complete, is_prefix
 from skypilot.llm.reader_model import BASE_DIR, ROOT, ReaderModelError, check_model_dir
 
 ADAPTER_DIR = ROOT / "models" / "instruction-reader" / "adapter"
@@ -108,8 +108,6 @@ def grammar_token_ids(tokenizer: Any) -> set[int]:
     sample of corpus answers (the tokenization the model was trained on), and every
     single-character token of the alphabet (so any answer of the grammar can be spelled). A
     few hundred, so that masking a step costs little."""
-    from skypilot.llm.reader_corpus import generate  # noqa: PLC0415
-
     words = [*KINDS, *SIDES, *CORNERS, "none", "only", "except", "all", "centre", "q", "half", "rows", "cols",
              "rect", "cells", "edge", "corner", *(a + o for a in "xy" for o in (">", "<", ">=", "<=")),
              *(str(n) for n in range(100)), ";", " ;", "; ", " ; "]
