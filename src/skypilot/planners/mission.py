@@ -1,58 +1,19 @@
 """The spec-aware planner: a covering walk that obeys a :class:`~skypilot.mission.MissionSpec`.
 
-``MissionPlanner`` (factory name ``mission``) implements the Planner protocol. With
-``spec=None`` it is exactly ``grounded`` (same walk; cell-centre waypoints added).
+``MissionPlanner`` (factory name ``mission``) implements the Planner protocol; with
+``spec=None`` it is exactly ``grounded``. ``avoid`` cells are removed from the flyable space,
+so no move enters them. The walk is a sequence of stages (``spec.tasks_in_order``, then the
+rest as cover), each an open tour searched with grounded's ILS on a weighted shortest-path
+metric whose step costs price revisits, skip and rapid cells and leaving a focus region; focus
+cells are swept densely on first entry; ``end`` / ``return_home`` add a final leg.
 
-How the spec shapes the walk:
-
-* ``avoid`` is hard: ``no_fly | spec.avoid_cells()`` are removed from the flyable space
-  (``build_problem``), so no move can enter them.
-* Stages: ``spec.tasks_in_order(free)`` (explicit steps first, then unordered focus before
-  cover), then the cells that fall to ``default_kind = cover`` ("the rest"). Each stage is an
-  open tour over its still-unvisited cells, searched with grounded's ILS (``search_order``)
-  on a *weighted* shortest-path metric, started where the previous stage ended; its free end
-  is biased towards the next stage (the dummy node's distance is the transit still to come).
-* Step costs (integer, >= 1, so the tour search's pruning still holds): a target of the
-  current stage 1; a cell visited once 1 + ``revisit_cost`` (it would join DR; one already
-  revisited costs 1); an unvisited skip cell 1 + ``skip_cost`` (E_skip); an unvisited cell of
-  a later task 1 + ``future_cost`` (keeps stages apart); a rapid cell 1 + ``rapid_cost``
-  whether visited or not (one price over the region, so a cheapest pass is a shortest one,
-  E_rapid = 1), + ``out_of_turn_cost`` when it is not that rapid task's turn. In a ``focus``
-  stage every cell outside the focus region costs ``focus_leave_cost`` more, so the walk
-  reaches the region on a path with the fewest outside cells and, where the region is
-  connected within itself, never leaves it until it is complete.
-* ``rapid`` cells are never targets: they are crossed on the way to other work. E's order
-  term dates a rapid task by its last pass, so at the turn of a rapid task that comes after
-  others, the walk passes through it (cheapest route to the next work that touches it, flown
-  until it leaves the region) if that costs nothing extra or if the region was flown over
-  before its turn; otherwise a transit not needed is not flown.
-* ``skip`` cells are never targets either, and cost extra to cross.
-* ``focus``: every focus cell is swept densely the first time the walk enters it (whatever
-  the stage), ``spec.focus_factor_at(c)`` x k sub-cells in a boustrophedon oriented from the
-  entry towards the exit. So "visited" implies "swept" for this planner's flights, and a
-  replan from coverage alone (counts, no sub-cells) stays consistent.
-* ``end`` region / ``return_home``: a final shortest leg.
-
-Output: ``Plan.cells`` is the 4-connected cell walk (start excluded; passes
-``validate_plan``), ``Plan.extras["waypoints"]`` the flown point sequence from the start in
-cell units as (x, y) floats (cell centres, and sub-cell centres in focus cells), cut at the
-horizon like the cells; ``extras["waypoint_index"][i]`` is the first waypoint of cell i of
-``[start, *cells]``; ``extras["walk"]`` the whole planned walk (``cells`` before the horizon
-cut). ``Plan.score`` is the paper's ``c1 CR - c2 DR + c3 E`` for the whole
-planned walk, E = ``compliance(spec, waypoints)``. With ``c2 > 0`` the walk may stop early at
-the stage boundary (or CR/DR stop) that scores best.
-
-Receding horizon: each call plans the remaining tasks from ``coverage``. When the drone flew
-the first cell of the previous plan and nothing else changed, the rest of that walk is
-reused (a replan costs well under a millisecond and the walk does not flip-flop).
-
-Search effort is a count (``skypilot.planners.effort``): each stage's tour search runs
-``restarts`` descents and its share (by cells) of ``default_kicks`` kicks (``effort_kicks``
-with ``search_nodes``, the effort the committed bags were recorded with; spec=None: grounded's
-effort), so the same inputs give the same plan at any load, as a rosbag replay needs. The
-clock only caps a plan (``effort_cap_s``, reported when it cuts one). An explicit
-``time_budget_s`` (without ``search_nodes``) runs the anytime search instead: each stage for
-its share of that budget, so a loaded machine finds a different walk.
+Output: ``Plan.cells`` is the 4-connected walk (start excluded; passes ``validate_plan``),
+``extras["waypoints"]`` the flown points from the start in cell units (sub-cell centres in
+focus cells), ``extras["waypoint_index"]`` and ``extras["walk"]`` map cells to points and keep
+the whole walk; ``Plan.score`` is ``c1 CR - c2 DR + c3 E``. A replan after one step reuses the
+rest of the walk. Search effort is a count (``skypilot.planners.effort``), so the same inputs
+give the same plan at any load. The cost model and stage rules in full: docs/planners.md
+("The mission planner").
 """
 
 from __future__ import annotations
