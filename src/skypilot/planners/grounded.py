@@ -1,34 +1,17 @@
 """The default planner: a near-optimal covering walk, grounded in the map by construction.
 
-Search: shortest open tour from the drone's cell over the unvisited cells on the BFS-distance
-closure (= shortest covering walk), from several greedy Warnsdorff starts, improved by 2-opt /
-Or-opt and iterated local search; consecutive cells are joined by BFS paths, so the walk only
-ever steps onto free, non-no-fly cells. Replans warm-start from the previous walk.
+The walk is the shortest open tour found from the drone's cell over the unvisited cells on the
+BFS-distance closure (greedy Warnsdorff starts, 2-opt / Or-opt, iterated local search), its
+cells joined by BFS paths, so it only ever steps onto free, non-no-fly cells. Replans
+warm-start from the previous walk.
 
-Trade-off: the paper's score Q = c1 CR - c2 DR (mission-wide). With c2 = 0 the plan covers
-everything by the shortest walk found. With c2 > 0 the planner also considers a long
-revisit-free path (Posa rotation-extension) followed by the rest, and stops each candidate
-walk where Q is highest, so a high c2 stops before costly back-tracking. With the native
-kernels built (skypilot.planners.long_walk, C branch and bound) c2 > 0 adds the longest walks
-with 0, 1 and 2 revisited cells and a covered-vs-revisited front (one walk per revisit count,
-hubs dropped one at a time from the covering walk's), each again stopped where Q is highest.
-
-DR budget (``dr_budget``, a fraction): instead of a weight, a limit. The plan is the one with
-the highest mission CR whose mission DR (the flight so far plus this plan) stays within the
-budget (with c2 > 0: the highest c1 CR - c2 DR within it, a price on top of the limit): the
-same candidate walks, each cut at its best prefix within the budget, the
-long-walk search run for the largest number of revisited cells the budget admits at the
-field's size. When replanning, the rest of the previous plan is a candidate too, so the
-budget holds over a whole receding-horizon mission.
-
-Search effort is a count, so the same request and seed give the same plan at any load and on
-any machine: ``default_kicks`` kicks of the covering-tour search after its ``fast_restarts``
-descents, and ``DEFAULT_SEARCH_NODES`` kernel nodes for the long walks (c2 > 0, DR budget);
-``search_nodes`` sets the nodes (and the tour's ``effort_kicks``: the effort the committed
-bags were recorded with). A wall-clock cap (``effort_cap_s``) keeps a starved process
-responsive; where it cuts a search the plan says so (``extras["search_capped"]``, the
-explanation, a log warning). Only an explicit ``time_budget_s`` (without ``search_nodes``)
-asks for an anytime search, whose plans depend on the machine and its load.
+With ``c2 > 0`` (the paper's Q = c1 CR - c2 DR) it also weighs revisit-free and few-revisit
+walks (the C long-walk kernels where built) and stops each candidate where Q is highest;
+``dr_budget`` instead gives the highest mission CR whose mission DR stays within the budget,
+over a whole receding-horizon mission. Search effort is a count (``default_kicks``,
+``search_nodes``), so the same request gives the same plan at any load; a wall-clock cap
+(``effort_cap_s``) only keeps a starved process responsive and is reported when it cuts.
+Details and figures: docs/planners.md.
 """
 
 from __future__ import annotations

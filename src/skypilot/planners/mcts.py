@@ -1,36 +1,17 @@
 """Stage 1's Monte Carlo tree search over LLM actions (paper Sec. III-B, Algorithm 1).
 
-Tree: the root is the input x = (M_t coverage map, I_t instruction, p_t); every other node is a
-candidate trajectory an LLM answer produced. Actions (``skypilot.llm.backend.Action``):
+The root is the input (coverage map, instruction, drone cell); every other node is a candidate
+trajectory an LLM answer produced, by A1 generate (from the root), A2 regenerate with the
+validator's feedback, A3 fine-tune toward a goal of the instruction, and judged by A4 evaluate
+(``skypilot.llm.backend.Action``). Rollouts use UCT selection with progressive widening; a
+node's reward is Eq. 2, Q = c1 CR - c2 DR + c3 E for a valid trajectory, else 0
+(:mod:`skypilot.planners.mcts_reward`), back-propagated by Eq. 3. An answer that does not parse
+is a node with Q = 0 and the parser's feedback, never a crash. The search answers the valid
+node with the highest own reward.
 
-* A1 generate (only from the root, one new proposal per root visit, ``root_children`` in all);
-* A2 regenerate the whole path with the validator's feedback f: always at a node that breaks a
-  hard constraint or did not parse, and with probability ``actions.A2`` at a valid one (then
-  the feedback lists what it misses: uncovered cells, revisits, E below 1);
-* A3 fine-tune toward one qualitative goal of the instruction (focus first, rapid transit,
-  skip, order) or toward fewer revisits / a better stopping point;
-* A4 evaluate: the simulation step; every new valid node is judged (E and whether to keep
-  exploring; STOP makes it terminal). An answer that repeats a trajectory already in the tree
-  (``dedupe``) takes that node's score without an A4 call and is terminal (nothing new below it).
-
-One rollout (Algorithm 1's inner loop, with progressive widening): from the root, at each node
-s: N(s) += 1; if s may still grow (not terminal, depth < ``max_depth``, fewer than its width of
-children), make one child s' by an action drawn as above, evaluate it (A4) and back-propagate;
-then go to the child with the highest UCT = Q(s) + w sqrt((ln N(parent) + 1) / (N(s) + eps))
-(ties: the older child) among those not exhausted; stop at a terminal node (N += 1 there too).
-
-Reward of a node (Eq. 2): Q(s) = c1 CR - c2 DR + c3 E(s, I) if s is valid, else 0
-(:mod:`skypilot.planners.mcts_reward`); an answer that does not parse is a node with Q = 0 and
-the parser's feedback, never a crash. Back-propagation (Eq. 3) from the new node's parent up to
-the root: Q^(s) = (1 - a) Q(s) + a max over children Q^(s'), Q(s) being the node's own reward
-(``backprop.base: reward``) or its previous estimate (``estimate``); the root (no trajectory of
-its own) takes the best child's Q^. The answer of the search is the valid node with the highest
-own reward (ties: the older node).
-
-Deterministic under a seed: each backend call's seed is derived from (search seed, node id) and
-the proposer is seeded by it; a wall-clock cap (``time_budget_s``) is the only thing that can
-make two runs differ, so quality tests and ``skypilot collect`` leave it off (a plan it cut
-says so: ``extras["search_capped"]``).
+Deterministic under a seed (each backend call's seed comes from the search seed and the node
+id); only a wall-clock cap (``time_budget_s``, off by default) can make two runs differ, and a
+plan it cut says so (``extras["search_capped"]``). The algorithm in full: docs/stage1.md.
 """
 
 from __future__ import annotations
