@@ -41,6 +41,7 @@ from .bridge_takeoff import BridgeFlightStart
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
 from .bridge_watch import BridgeWatch
 from .commands import CommandClient, CommandResult
+from .estimate import EstimateWatch
 from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
 from .height import AltitudeDecision, HeightSource, decide_altitude, range_height, read_height_params
 from .link import MavLink
@@ -93,6 +94,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         self._global_alt = (math.nan, 0.0)   # GLOBAL_POSITION_INT altitude AMSL (m), when heard
         self._armed_at = 0.0                 # monotonic time our last arm was accepted
         self.readiness = ArmReadiness()      # SYS_STATUS: can the autopilot arm now?
+        self.estimate = EstimateWatch()      # ESTIMATOR_STATUS + positions: settled on the ground?
         self._height_source = HeightSource()
         self.height_checked = threading.Event()  # the height parameters read (or not wanted)
         self._height_asked = False
@@ -223,6 +225,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         elif t == "LOCAL_POSITION_NED":
             self._pos_ned = (msg.x, msg.y, msg.z)
             self._vel_ned = (msg.vx, msg.vy, msg.vz)
+            if not self._armed:  # standing: every move is the estimator's own
+                self.estimate.on_position(msg.x, msg.y)
             self._check_breach()
         elif t == "ATTITUDE":
             self._yaw_ned = msg.yaw
@@ -245,6 +249,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
                 (log.info if moved else log.debug)(
                     "home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
                     home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
+        elif t == "ESTIMATOR_STATUS":
+            self.estimate.on_estimator_status(msg.flags)
         elif t == "EXTENDED_SYS_STATE":
             self._landed_state = msg.landed_state
         elif t == "DISTANCE_SENSOR":
@@ -296,8 +302,11 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
                     log.exception("progress callback failed")
 
     def position_enu(self) -> tuple[float, float, float] | None:
+        """The vehicle in field ENU; None without a home or a position, or while disarmed
+        before the autopilot fuses a horizontal position (PX4's estimate then walks off by
+        metres: ``estimate.py``)."""
         frame, ned = self._frame, self._pos_ned
-        if frame is None or ned is None:
+        if frame is None or ned is None or (not self._armed and not self.estimate.valid()):
             return None
         return frame.local_ned_to_enu(*ned)
 

@@ -169,7 +169,8 @@ class BridgePlans:
         flight (validated and anchored when it was accepted) and says a replan is needed.
         Returns (targets, cells, anchor items), or the refusal. No position yet: as given."""
         pos = self.position_enu()
-        if pos is None:
+        if pos is None or not (self._armed or self.estimate.settled()):
+            # on the ground with an estimate still moving: the start waits for it to settle
             return targets, cells, 0
         frame = self._frame.field
         cell = vehicle_cell(self.config.limits, pos[0], pos[1])
@@ -239,6 +240,8 @@ class BridgePlans:
             if not was_armed or self._landed_state == MAV_LANDED_STATE_ON_GROUND:
                 # PX4 does not climb into a mission that has no take-off item (seen on SITL:
                 # item 0 "reached" on the ground until auto-disarm): take off first
+                if (unsettled := self._wait_estimate(since)):
+                    return self._fail(f"start refused: {unsettled}")
                 if (late := self._overtaken(since)) is not None:
                     return late
                 up = self._takeoff(0.0)
@@ -260,6 +263,10 @@ class BridgePlans:
         if self._frame is None:
             return Outcome(False, "start refused: no HOME_POSITION yet")
         self._stop_flying()
+        if (unsettled := self._wait_estimate(since)):
+            return self._fail(f"start refused: {unsettled}")
+        if (late := self._overtaken(since)) is not None:
+            return late
         anchor = self._freeze_at_vehicle_cell()
         if anchor is None:
             pos = self.position_enu()

@@ -21,8 +21,9 @@ class BridgeFlightStart:
             return self._arm()
 
     def _arm(self) -> Outcome:
-        """Wait (up to ``arm_timeout_s``) until the autopilot reports it can arm, then arm,
-        retrying a TEMPORARILY_REJECTED arm until the same deadline; a stop ends the wait."""
+        """Wait (up to ``arm_timeout_s``) until the autopilot reports it can arm and its
+        position estimate has settled, then arm, retrying a TEMPORARILY_REJECTED arm until the
+        same deadline; a stop ends the wait."""
         if (bad := self._need_link()) is not None:
             return bad
         if self.config.param_check == "refuse" and self._param_warnings:
@@ -38,9 +39,13 @@ class BridgeFlightStart:
             # allows them (the setpoint is reset to the vehicle before the switch)
             self.offboard.start(self._pos_ned, self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0)
         not_ready = self.readiness.wait(deadline, go_on, lambda: self._statustext)
-        if not go_on():
+        # PX4 allows arming while its position still converges by metres: a take-off from
+        # there flies the vehicle off as it converges (``estimate.py``)
+        # (not ready by the deadline: no wait; the one arm below gets PX4's own reason)
+        unsettled = "" if self._armed or not_ready or not go_on() else self.estimate.wait(deadline, go_on)
+        if not go_on() or unsettled:
             self.offboard.stop()
-            return Outcome(False, f"arm refused: {not_ready or 'stopped'}")
+            return Outcome(False, f"arm refused: {not_ready or unsettled or 'stopped'}")
         # not ready by the deadline: one arm all the same, for PX4's own reasons in its refusal
         if self.config.link_mode == "offboard":
             engaged = self._engage_offboard()
@@ -61,6 +66,15 @@ class BridgeFlightStart:
             self.offboard.stop()
         what = "arm" if tries == 1 else f"arm (after {tries} tries)"
         return self._cmd(res, f"{not_ready}; {what}" if not_ready and not res.ok else what)
+
+    def _wait_estimate(self, since: int) -> str:
+        """On the ground, before a start places anything by the vehicle's position: wait (up to
+        ``arm_timeout_s``) for the autopilot's position estimate to settle (``estimate.py``;
+        PX4 allows arming while it still converges by metres). "" when settled or airborne."""
+        if self._armed:
+            return ""
+        deadline = time.monotonic() + self.config.arm_timeout_s
+        return self.estimate.wait(deadline, lambda: self._stops == since and self.link.connected)
 
     def disarm(self) -> Outcome:
         with self._command_lock:

@@ -87,6 +87,9 @@ class SimConfig:
     baro_period_s: float = 60.0
     range_error_m: float = 0.1          # height error with it
     home_jitter_m: float = 1.5          # pre-arm homes' altitude low by 0.5-1 x this
+    position_wander_m: float = 50.0     # horizontal estimate this far off at the start-up's end
+    position_settle_error_m: float = 3.0  # ... and this far off once aided, converging
+    position_settle_s: float = 6.0      # ... to 5 % of it in this time (sim seconds)
     range_finder: bool = True           # SIH has one: DISTANCE_SENSOR at 10 Hz
     params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
     # The world as it is (the truth map, unmapped obstacles included): flying into one of its
@@ -120,6 +123,9 @@ class SimConfig:
         check_number("baro_period_s", self.baro_period_s, 0.1, 1e6)
         check_number("range_error_m", self.range_error_m, -10.0, 10.0)
         check_number("home_jitter_m", self.home_jitter_m, 0.0, 100.0)
+        check_number("position_wander_m", self.position_wander_m, 0.0, 1e5)
+        check_number("position_settle_error_m", self.position_settle_error_m, 0.0, 1e3)
+        check_number("position_settle_s", self.position_settle_s, 0.0, 3600.0)
         if self.truth_map is not None and not isinstance(self.truth_map, GridMap):
             raise ValidationError(f"truth_map must be a GridMap, got {type(self.truth_map).__name__}")
         for i, v in enumerate(self.truth_home_enu):

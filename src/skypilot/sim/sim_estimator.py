@@ -14,6 +14,13 @@ while disarmed in the first 1.5 x start-up, home is re-set every 2 s as PX4 SITL
 altitude then reading low by 0.5-1 x ``home_jitter_m`` (SITL: 31.2-33.6 m before arming, 34.27 m
 at arming, the vehicle at 34.28 m).
 ATTITUDE and GLOBAL_POSITION_INT are sent only once the estimator is ready (PX4: ~34 s).
+
+The horizontal estimate (what LOCAL_POSITION_NED and GLOBAL_POSITION_INT report; the state
+``pos`` and every truth stay put) as PX4 SIH showed it standing at home: before the estimator
+is ready ESTIMATOR_STATUS reports no horizontal position (CONST_POS_MODE) and the position walks
+off, reaching ``position_wander_m`` at the start-up's end (SIH: 5-400 m); once ready it starts
+``position_settle_error_m`` off and converges (an exponential of ``position_settle_s`` / 3; SIH:
+2.4-5.5 m off when aided, within 0.3 m 5-8 s later), while arming is already allowed.
 """
 
 from __future__ import annotations
@@ -23,6 +30,11 @@ import math
 from skypilot.mavlink.frames import GeoPoint
 
 RANGE_MIN_M, RANGE_MAX_M = 0.1, 40.0  # what the sim's range finder reports (DISTANCE_SENSOR)
+# ESTIMATOR_STATUS flags as PX4 SIH sent them: before a horizontal position is fused (vertical
+# velocity and position, constant-position mode), and after (attitude, velocities, relative and
+# absolute horizontal position, vertical position and height above ground, predicted ones)
+FLAGS_STARTING, FLAGS_AIDED = 0x00E4, 0x037F
+_WANDER_DIRECTION = (math.cos(3.6), math.sin(3.6))  # SIH run 2 walked off south-west
 
 
 class EstimatorMixin:
@@ -32,6 +44,28 @@ class EstimatorMixin:
 
     def estimator_ready(self) -> bool:
         return self.sim_time >= self.config.estimator_startup_s
+
+    def horizontal_error_ne(self) -> tuple[float, float]:
+        """The horizontal estimate minus the state (north, east metres); 0 without a start-up."""
+        c, t = self.config, self.sim_time
+        if c.estimator_startup_s <= 0.0:
+            return 0.0, 0.0
+        if t < c.estimator_startup_s:  # constant-position mode: the estimate walks off
+            d = c.position_wander_m * (t / c.estimator_startup_s) ** 2
+            return d * _WANDER_DIRECTION[0], d * _WANDER_DIRECTION[1]
+        d = c.position_settle_error_m * math.exp(-3.0 * (t - c.estimator_startup_s)
+                                                 / max(c.position_settle_s, 1e-6))
+        return d * _WANDER_DIRECTION[0], d * _WANDER_DIRECTION[1]
+
+    def estimate_ned(self) -> tuple[float, float, float]:
+        """What PX4 reports as the vehicle's local position."""
+        en, ee = self.horizontal_error_ne()
+        return self.pos[0] + en, self.pos[1] + ee, self.pos[2]
+
+    def _send_estimator_status(self) -> None:
+        flags = FLAGS_AIDED if self.estimator_ready() else FLAGS_STARTING
+        self._send(self.mav.estimator_status_encode(int(self.sim_time * 1e6), flags, 0.0, 0.0, 0.0,
+                                                    0.0, 0.0, 0.0, 0.3, 0.1))
 
     def range_is_height_reference(self) -> bool:
         return (self.config.range_finder and int(self.param("EKF2_HGT_REF")) == 2

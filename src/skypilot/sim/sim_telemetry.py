@@ -28,7 +28,7 @@ class TelemetryMixin:
         return int(self.sim_time * 1000) & 0xFFFFFFFF
 
     def _send_local_position(self) -> None:
-        x, y, z = self.pos
+        x, y, z = self.estimate_ned()
         vx, vy, vz = self.vel
         self._send(self.mav.local_position_ned_encode(self._boot_ms(), x, y, z, vx, vy, vz))
 
@@ -40,7 +40,7 @@ class TelemetryMixin:
     def _send_global_position(self) -> None:
         if not self.estimator_ready():  # nor a global position
             return
-        x, y, z = self.pos
+        x, y, z = self.estimate_ned()
         vx, vy, vz = self.vel
         lat, lon = self.proj.reproject(x, y)
         hdg = int(math.degrees(self.yaw) % 360 * 100)

@@ -159,10 +159,11 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
             32: self._send_local_position, 30: self._send_attitude,
             33: self._send_global_position, 1: self._send_sys_status,
             245: self._send_extended_sys_state, 242: self._send_home,
-            42: self._send_mission_current, 132: self._send_distance_sensor}
+            42: self._send_mission_current, 132: self._send_distance_sensor,
+            230: self._send_estimator_status}
         tel = 1.0 / self.config.telemetry_hz
         self._default_interval: dict[int, float] = {32: tel, 30: tel, 33: tel, 1: 1.0, 245: 1.0,
-                                                     242: 1.0, 42: 1.0, 132: 0.1}
+                                                     242: 1.0, 42: 1.0, 132: 0.1, 230: 1.0}
         self.intervals: dict[int, float | None] = dict(self._default_interval)
         self._next_due: dict[int, float] = {}
         self.pos[2] = self._ground_z()  # standing on the ground, as the estimate has it

@@ -1,0 +1,123 @@
+"""Has the autopilot's horizontal position estimate settled? A vehicle that stands on the
+ground does not move, so while disarmed every move of the estimate is the estimator's own.
+
+PX4 (measured on SIH 9ececfd, docs/px4.md) streams LOCAL_POSITION_NED from boot, but until its
+estimator fuses a horizontal position (ESTIMATOR_STATUS without POS_HORIZ_REL / POS_HORIZ_ABS,
+with CONST_POS_MODE) the position walks off by metres to hundreds of metres; once aided it
+still converges by 1-6 m over 5-8 s, and PX4 allows arming 2 s into that. A start cell checked,
+or an offboard plan anchored, on such an estimate lands in the wrong cell or outside the field.
+
+``EstimateWatch`` says the position is *valid* while disarmed once ESTIMATOR_STATUS reports a
+horizontal position (an autopilot that sends no ESTIMATOR_STATUS is taken at its word), and
+*settled* once it has been valid for ``window_s`` and every disarmed position in the last
+``window_s`` lies within ``tolerance_m`` of their mean. Armed, both are true: in the air the
+vehicle's moves are real and the bridge must keep its position.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from pymavlink.dialects.v20 import common as mavlink2
+
+log = logging.getLogger("skypilot.mavlink.bridge")
+
+HORIZONTAL = mavlink2.ESTIMATOR_POS_HORIZ_REL | mavlink2.ESTIMATOR_POS_HORIZ_ABS
+CONST_POS_MODE = mavlink2.ESTIMATOR_CONST_POS_MODE
+
+
+def horizontal_aiding(flags: int) -> bool:
+    """ESTIMATOR_STATUS flags: a horizontal position is fused (not PX4's constant-position mode)."""
+    return bool(flags & HORIZONTAL) and not flags & CONST_POS_MODE
+
+
+@dataclass(frozen=True)
+class SettleConfig:
+    window_s: float = 2.0      # the estimate must hold still this long ...
+    tolerance_m: float = 0.25  # ... every position within this of the window's mean
+
+
+class EstimateWatch:
+    def __init__(self, config: SettleConfig | None = None) -> None:
+        self.config = config or SettleConfig()
+        self._lock = threading.Lock()
+        self.seen = False                 # an ESTIMATOR_STATUS arrived
+        self.aiding = False               # ... and it reported a horizontal position
+        self.aiding_since = 0.0
+        self._samples: deque[tuple[float, float, float]] = deque()
+
+    def on_estimator_status(self, flags: int, now: float | None = None) -> None:
+        aiding = horizontal_aiding(flags)
+        with self._lock:
+            if aiding and not (self.seen and self.aiding):
+                self.aiding_since = time.monotonic() if now is None else now
+            self.seen, self.aiding = True, aiding
+            if not aiding:
+                self._samples.clear()
+
+    def on_position(self, north: float, east: float, now: float | None = None) -> None:
+        """A disarmed position sample (the bridge feeds only those)."""
+        t = time.monotonic() if now is None else now
+        with self._lock:
+            self._samples.append((t, north, east))
+            while self._samples and self._samples[0][0] < t - 2 * self.config.window_s:
+                self._samples.popleft()
+
+    def valid(self) -> bool:
+        return not self.seen or self.aiding
+
+    def spread_m(self, now: float | None = None) -> float:
+        """Largest distance of a position of the last ``window_s`` from their mean; inf when
+        the samples do not cover the window."""
+        t = time.monotonic() if now is None else now
+        with self._lock:
+            window = [(n, e) for ts, n, e in self._samples if ts >= t - self.config.window_s]
+            covered = bool(self._samples) and self._samples[0][0] <= t - self.config.window_s
+        if not window or not covered:
+            return math.inf
+        mn = sum(n for n, _ in window) / len(window)
+        me = sum(e for _, e in window) / len(window)
+        return max(math.hypot(n - mn, e - me) for n, e in window)
+
+    def settled(self, now: float | None = None) -> bool:
+        t = time.monotonic() if now is None else now
+        if self.seen and (not self.aiding or t - self.aiding_since < self.config.window_s):
+            return False
+        return self.spread_m(t) <= self.config.tolerance_m
+
+    def describe(self) -> str:
+        if not self.valid():
+            return "no horizontal position fused yet (ESTIMATOR_STATUS)"
+        spread = self.spread_m()
+        if math.isinf(spread):
+            return "too few positions yet"
+        return (f"the estimate still moves {spread:.2f} m in {self.config.window_s:g} s "
+                f"(standing still; settled within {self.config.tolerance_m:g} m)")
+
+    def wait(self, deadline: float, go_on: Callable[[], bool], log_every_s: float = 5.0) -> str:
+        """Wait until settled, the deadline, or ``go_on()`` turns false; "" when settled, else
+        why not. Logs progress every ``log_every_s``."""
+        if self.settled():
+            return ""
+        start = next_log = time.monotonic()
+        log.info("waiting for the autopilot's position estimate to settle (%s)", self.describe())
+        while not self.settled():
+            now = time.monotonic()
+            if now >= deadline:
+                return (f"the autopilot's position estimate has not settled after {now - start:.0f} s: "
+                        f"{self.describe()}")
+            if not go_on():
+                return "the wait for the position estimate to settle was stopped"
+            if now >= next_log + log_every_s:
+                next_log = now
+                log.info("still waiting for the position estimate to settle (%.0f s): %s",
+                         now - start, self.describe())
+            time.sleep(0.05)
+        log.info("the autopilot's position estimate settled after %.1f s", time.monotonic() - start)
+        return ""

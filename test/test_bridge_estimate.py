@@ -1,0 +1,80 @@
+"""A start on the ground waits for the autopilot's position estimate to settle (issue 21).
+
+PX4 SIH streams a local position from boot that walks off by metres to hundreds of metres until
+its estimator fuses a horizontal position, then converges for 5-8 s while arming is already
+allowed (docs/px4.md). A start cell checked, or an offboard plan anchored, on that estimate is
+wrong (two demo runs on PX4 were refused at start: "not in a cell of the field"). The simulator
+walks off and converges the same way (``horizontal_error_ne``); the vehicle stands at the centre
+of cell (0, 0) throughout.
+"""
+
+from __future__ import annotations
+
+import math
+
+from test_mavlink_support import EXACT_HEIGHT, RANGE_HEIGHT, start_bridge, start_sim, wait_until
+
+from skypilot.mavlink.estimate import EstimateWatch, SettleConfig, horizontal_aiding
+from skypilot.sim.sim_estimator import FLAGS_AIDED, FLAGS_STARTING
+
+FIELD = {"field_width": 6, "field_height": 6, "origin": (-1.0, -1.0)}  # home: cell (0, 0)'s centre
+
+
+def _px4_like_sim(**kw):
+    return start_sim(**EXACT_HEIGHT, params=RANGE_HEIGHT, estimator_startup_s=4.0,
+                     position_wander_m=40.0, position_settle_error_m=3.0, position_settle_s=3.0, **kw)
+
+
+def test_px4s_estimator_flags_before_and_after_a_horizontal_position():
+    assert not horizontal_aiding(FLAGS_STARTING)   # 0x00e4 as PX4 SIH sent it until ~21 s
+    assert horizontal_aiding(FLAGS_AIDED)          # 0x037f after
+    assert not horizontal_aiding(FLAGS_AIDED | 0x80)  # constant-position mode is no position
+
+
+def test_settled_needs_a_still_estimate_over_the_whole_window():
+    w = EstimateWatch(SettleConfig(window_s=2.0, tolerance_m=0.25))
+    assert w.valid() and not w.settled(now=0.0)  # no samples yet
+    w.on_estimator_status(FLAGS_STARTING, now=0.0)
+    assert not w.valid()
+    w.on_estimator_status(FLAGS_AIDED, now=1.0)
+    for i in range(31):  # converging 1 m over 3 s: never still enough
+        w.on_position(1.0 - i / 30, 0.0, now=1.0 + i * 0.1)
+    assert w.valid() and not w.settled(now=4.0)
+    for i in range(31):  # then standing within 5 cm for 3 s
+        w.on_position(0.02 * (-1) ** i, 0.0, now=4.1 + i * 0.1)
+    assert w.settled(now=7.1) and w.spread_m(now=7.1) <= 0.05
+    w.on_estimator_status(FLAGS_STARTING, now=7.2)  # a lost position starts over
+    assert not w.valid() and not w.settled(now=7.2)
+
+
+def test_sim_walks_off_before_the_estimator_is_ready_and_converges_after():
+    sim = _px4_like_sim()
+    try:
+        assert wait_until(lambda: math.hypot(*sim.horizontal_error_ne()) > 5.0, 6.0)
+        assert not sim.estimator_ready()
+        assert wait_until(sim.estimator_ready, 6.0)
+        assert wait_until(lambda: math.hypot(*sim.horizontal_error_ne()) < 0.1, 6.0)
+    finally:
+        sim.stop()
+
+
+def test_offboard_start_before_the_estimate_settles_waits_and_flies_from_the_true_cell():
+    sim = _px4_like_sim()
+    bridge = start_bridge(sim, "offboard", limits=dict(FIELD, max_speed_m_s=3.0),
+                          param_check="off", arm_timeout_s=20.0)
+    try:
+        # the estimate has walked off the field: no position is given for it
+        assert wait_until(lambda: math.hypot(*sim.horizontal_error_ne()) > 3.0, 6.0)
+        assert not sim.estimator_ready() and bridge.position_enu() is None
+        assert math.isnan(bridge.status().position_enu[0])
+        assert bridge.submit_plan([(0, 0), (1, 0), (2, 0)]).ok
+        out = bridge.start()  # waits for the estimate to settle, then anchors and arms
+        assert out.ok, out.message
+        assert "from cell (0, 0)" in out.message
+        assert math.hypot(*sim.horizontal_error_ne()) < 0.5  # it had converged when anchored
+        assert wait_until(lambda: bridge.status().cells_reached >= 3, 30.0), bridge.status()
+        n, e, _ = sim.snapshot()["pos_ned"]
+        assert math.hypot(e - 4.0, n - 0.0) < 0.7  # truly over cell (2, 0)'s centre
+    finally:
+        bridge.close()
+        sim.stop()
