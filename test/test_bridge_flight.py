@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import time
 
+import pytest
 from test_mavlink_support import start_bridge, start_sim, wait_until
 
 from skypilot.mavlink.bridge_types import HEALTH_ERROR
@@ -97,36 +98,26 @@ def test_the_ceiling_holds_for_the_range_finder_when_the_estimate_reads_low():
         sim.stop()
 
 
-def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming():
+@pytest.mark.parametrize("altitude_m, tol_m, sim_kw, bridge_kw", [
     # on the ground the estimate reads 0.6 m low: PX4 re-sets home there at arming
-    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=0.0,
-                    baro_bias_m=0.6, baro_swing_m=0.0)
-    bridge = start_bridge(sim, "mission", param_check="off", height_policy="off")
-    try:
-        out = bridge.takeoff(1.0)
-        assert out.ok, out.message
-        assert sim.home_ned[2] > 0.5  # home moved at arming
-        assert abs(sim.takeoff_alt - (1.0 - sim.home_ned[2])) < 0.05, (sim.takeoff_alt, sim.home_ned)
-        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 10.0)
-        assert abs(height_above_home(sim) - 1.0) < 0.1
-    finally:
-        bridge.close()
-        sim.stop()
-
-
-def test_mission_takeoff_climbs_from_where_the_vehicle_stands_not_a_home_from_before_arming():
+    (1.0, (0.05, 0.1), {"estimator_startup_s": 0.0, "baro_bias_m": 0.6, "baro_swing_m": 0.0}, {"height_policy": "off"}),
     # while the estimator settles PX4 re-sends a home 1-2 m low; the home PX4 sets at arming
     # comes on its stream later than the arm's ACK: a target from the last home heard before
     # the ACK lay below the vehicle, and PX4 never climbed
-    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, estimator_startup_s=2.5,
-                    home_jitter_m=2.0, params=RANGE_REFERENCE)
-    bridge = start_bridge(sim, "mission", param_check="off", arm_timeout_s=30.0)
+    (0.8, (0.15, 0.15), {"estimator_startup_s": 2.5, "home_jitter_m": 2.0, "params": RANGE_REFERENCE}, {"arm_timeout_s": 30.0}),
+], ids=["home-re-set-at-arming", "home-from-before-arming"])
+def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming(altitude_m, tol_m, sim_kw, bridge_kw):
+    sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, **sim_kw)
+    bridge = start_bridge(sim, "mission", param_check="off", **bridge_kw)
     try:
-        out = bridge.takeoff(0.8)
+        out = bridge.takeoff(altitude_m)
         assert out.ok, out.message
-        assert abs(sim.takeoff_alt - (0.8 - sim.home_ned[2])) < 0.15, (sim.takeoff_alt, sim.home_ned)
+        if "baro_bias_m" in sim_kw:
+            assert sim.home_ned[2] > 0.5  # home moved at arming
+        assert abs(sim.takeoff_alt - (altitude_m - sim.home_ned[2])) < tol_m[0], (sim.takeoff_alt, sim.home_ned)
+        # AUTO.LOITER once the take-off is done (the sim switches when within its acceptance)
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 10.0)
-        assert abs(height_above_home(sim) - 0.8) < 0.15
+        assert wait_until(lambda: abs(height_above_home(sim) - altitude_m) < tol_m[1], 5.0), height_above_home(sim)
     finally:
         bridge.close()
         sim.stop()

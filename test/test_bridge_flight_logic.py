@@ -75,15 +75,21 @@ def test_straight_runs_end_at_a_turn_and_points_count_as_passed():
     assert not passed(start, end, (5.0, 1.0), (6.0, 2.5), 0.3, 1.0)   # past, but off the row
 
 
-def test_the_walk_ramps_up_cruises_and_stops_on_the_target_with_its_velocity():
-    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, brake_m_s2=4.0)  # brakes as it ramps up
+def _walk_to(target, cfg, dt=0.05, steps=400):
+    """Walk the setpoint from the origin to ``target`` at rest; (last setpoint, speed per tick)."""
     sp, speed, speeds = (0.0, 0.0, 0.0), 0.0, []
-    for _ in range(200):
-        sp, vel = walk(sp, (6.0, 0.0, 0.0), speed, cfg, 0.05)
+    for _ in range(steps):
+        sp, vel = walk(sp, target, speed, cfg, dt)
         speed = math.hypot(*vel)
         speeds.append(speed)
-        if sp == (6.0, 0.0, 0.0):
+        if sp == target:
             break
+    return sp, speeds
+
+
+def test_the_walk_ramps_up_cruises_and_stops_on_the_target_with_its_velocity():
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, brake_m_s2=4.0)  # brakes as it ramps up
+    sp, speeds = _walk_to((6.0, 0.0, 0.0), cfg)
     assert sp == (6.0, 0.0, 0.0) and speeds[-1] == 0.0
     assert speeds[0] == pytest.approx(0.2) and max(speeds) == pytest.approx(2.0)  # 4 m/s2 ramp
     assert all(b - a <= 0.2 + 1e-9 for a, b in zip(speeds, speeds[1:]))
@@ -97,13 +103,7 @@ def test_the_walk_brakes_gently_into_a_corner():
     # vehicle held short of the corner: the walk brakes at brake_m_s2 (2) whatever its ramp
     cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5)
     assert cfg.brake_m_s2 == 2.0
-    sp, speed, speeds = (0.0, 0.0, 0.0), 0.0, []
-    for _ in range(400):
-        sp, vel = walk(sp, (8.0, 0.0, 0.0), speed, cfg, 0.05)
-        speed = math.hypot(*vel)
-        speeds.append(speed)
-        if sp == (8.0, 0.0, 0.0):
-            break
+    sp, speeds = _walk_to((8.0, 0.0, 0.0), cfg)
     assert sp == (8.0, 0.0, 0.0) and speeds[-1] == 0.0
     assert speeds[0] == pytest.approx(0.2)  # it still speeds up over ramp_s (4 m/s2)
     slowing = [a - b for a, b in zip(speeds, speeds[1:-1])]  # the last tick snaps onto the target
