@@ -1,31 +1,17 @@
 """``skypilot bench llm``: the paper's ablation (Fig. 6) in our terms, and what decoding costs.
 
-Rows, over the Table I maps (``skypilot.bench.table1.episode_map``: same seeds, same starts):
+Rows over the Table I maps (same seeds, same starts): the model's own single answer, untrained
+and trained, with and without the map-aware decoder (:mod:`skypilot.llm.constrained`; an
+invalid answer is a failed mission); trained with a revisit penalty; the ``llm`` planner as
+the node flies it (validator, repair, grounded completion); trained + MCTS at test time; a
+LoRA model when configured; ``grounded`` and ``greedy``. Per row: CR, DR, SR, CSI, moves
+against the proved minimum (the ``reference`` walks ``bench table1`` caches), the share of
+episodes with fewer moves than greedy, latency p50 / p95, tokens and tokens/s.
 
-* ``untrained`` / ``untrained, no mask``: the trained model's architecture with random weights,
-  with and without the map-aware decoder (:mod:`skypilot.llm.constrained`);
-* ``trained`` / ``trained, no mask``: the model from ``make model``, with and without it;
-  these four rows are the model's own answer (one A1 generation, no repair, no completion:
-  an invalid answer counts as a failed mission, CSI 0);
-* ``trained, revisit penalty``: constrained, plus a soft logit penalty on moves into covered
-  cells (``revisit_penalty``; a grounded preference, not a rule);
-* ``llm planner``: what the planner node flies (``planner: llm``): trained + constrained, the
-  validator, repair, grounded completion of a walk left short;
-* ``trained + MCTS``: stage 1's search at test time (``skypilot.planners.mcts``) with the
-  trained model, constrained, as the policy of A1-A3 (sampled; A4 computed, the model was not
-  trained to judge); fewer episodes (``mcts_episodes``: about ten generations per plan);
-* ``lora`` (when a LoRA directory is configured), ``grounded``, ``greedy``.
-
-Per row: CR, DR, SR, CSI (the paper's, per episode CR x success), moves against the proved
-minimum (``reference`` walks cached by ``bench table1``, complete-coverage episodes whose
-minimum is proved), the share of episodes with fewer moves than ``greedy``, latency per plan
-(p50, p95), new tokens and tokens/s.
-
-``costs``: the decoder's per-token price on a fresh model of the issue's size (about 4 M
-parameters, hidden 256, 4 layers) for whole 10 x 10 plans of 90 moves: the model's forward per
-token, the constraint's share (tracker + mask) in the lean loop and as a ``LogitsProcessor``
-inside ``model.generate``, ``generate`` without the processor, and the processor on a
-151,936-entry (Qwen) score vector.
+``costs``: the decoder's per-token price on a fresh model of about 4 M parameters for whole
+10 x 10 plans: the forward pass, the constraint's share in the lean loop and as a
+``LogitsProcessor`` in ``model.generate``, and the processor on a Qwen-sized vocabulary.
+Rows and figures: docs/llm_planner.md.
 """
 
 from __future__ import annotations

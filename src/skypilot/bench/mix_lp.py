@@ -1,4 +1,4 @@
-"""The mixing programme behind the DR-budget bounds (``bench/revisit_front.py``, ``bench/dr_bound.py``):
+"""The mixing programme behind the DR-budget bounds (``skypilot bench revisit-front``, ``skypilot bench dr-bound``):
 the highest mean CR over a run's maps at mean DR <= a limit, each map taking a convex mix of its
 options (one option per walk or bound: its CR and DR). An LP: a relaxation of choosing one option
 per map, so its value bounds that choice from above."""

@@ -1,30 +1,17 @@
 """The egocentric answer format (``ego``) for models trained here: the decoder tells the model
 what it sees after every move, so the model never has to integrate its own position.
 
-Why: with the paper's answer (a bare move string) a model must count its own moves over ~90
-tokens to know its cell and then find that cell's neighbours in a character grid by a
-row/column offset. The small model trained on this CPU did not learn that (its loss stayed at
-a trigram's level). In this format the map-aware decoder, which tracks the walk anyway
-(:class:`~skypilot.llm.constrained.WalkTracker`), injects after each move one or two
-**observation tokens** computed from the map and the coverage so far:
+With the paper's bare move string a model must count its own moves to know its cell; the small
+model trained on this CPU did not learn that. In this format the map-aware decoder (which
+tracks the walk anyway, :class:`~skypilot.llm.constrained.WalkTracker`) injects after each
+move forced observation tokens: ``<oNESWh>`` (each neighbour 0 blocked, 1 nothing to cover,
+2 to cover; ``h``: ``L`` when a neighbour is to cover, else the first move of a shortest path
+to the nearest such cell, or ``D`` when none is left) and, with diagonals, ``<dABCD>``. The
+model chooses only the moves and the end; no loss falls on observation tokens.
 
-* ``<oNESWh>``: the state of the four neighbours N, E, S, W, each ``0`` blocked (obstacle,
-  no-fly, off the map), ``1`` flyable but nothing to cover (visited, or not asked for), ``2``
-  still to cover; and a hint ``h``: ``L`` when a neighbour is still to cover, else the first
-  move (``N E S W``) of a shortest path to the nearest cell still to cover (BFS, ties N, E, S,
-  W), or ``D`` when nothing is left (then end of plan is allowed);
-* ``<dABCD>`` (``ego`` with diagonals): the same 0/1/2 states of the diagonal cells NE, SE,
-  SW, NW (whether a sweep leaves a gap behind).
-
-The model chooses the moves (and the end); the observation tokens are forced (zero entropy, no
-loss on them). Every decision is then local: a policy over observations plus its own history.
-The prompt of this format is the generation prompt plus the first observation; the map
-itself is in the observations, the paper's A1 text is not read by such a model. Training
-derives the form from stage-1 samples (the A1 prompt the collector writes plus its answer,
-:func:`sample_from_messages`), so stage 1 keeps writing the paper's prompt.
-
-Which format a model directory speaks is stored in it (:data:`FORMAT_FILE`); without that file
-it is the paper's format (Qwen3-4B, the committed domain-tokenizer models).
+Training derives the form from stage-1 samples (:func:`sample_from_messages`), so stage 1 keeps
+writing the paper's prompt. A model directory stores the format it speaks (:data:`FORMAT_FILE`);
+without that file it is the paper's format. More: docs/training.md.
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ the visited set), so max sum y is an UPPER bound on the cells such a walk covers
 the HiGHS dual bound is returned (still an upper bound). Used by the benchmark to show which CR
 at DR below the paper's row is possible at all on our maps.
 
-``strong_cuts`` (off by default; ``bench/dr_bound.py`` uses it) tightens the relaxation, so its
+``strong_cuts`` (off by default; ``skypilot bench dr-bound`` uses it) tightens the relaxation, so its
 dual bound is far closer at a time limit (e.g. 43 cells against 56 at 10 s on a seed-0
 scattered dense map, k = 3): the cuts become x(delta(C)) >= 2 y_v - t(C), and every region cut
 off from the start by one edge is cut up front. Valid: in the flown multigraph (flights beyond

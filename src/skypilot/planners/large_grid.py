@@ -1,28 +1,17 @@
 """Grounded plans on large fields: the grid kernel instead of the all-pairs closure.
 
 From ``LARGE_MIN_CELLS`` free cells on, a full-coverage grounded plan (c2 = 0) comes from
-``grid_tour`` (C, O(cells) memory): the closure the small-field search orders cells on is
-n^2 (72 M entries at 100 x 100) and took most of the time there. Same contract as the closure
-path: checked inputs (walled-in cells, start in no-fly, coverage shape), a 4-connected walk
-over free, non-no-fly cells that covers every reachable unvisited cell.
+``grid_tour`` (C, O(cells) memory; the closure is n^2). Same contract as the closure path:
+checked inputs, a 4-connected walk over free, non-no-fly cells covering every reachable
+unvisited cell.
 
-Warm replanning: the planner keeps its last walk (``WarmWalk``, in the planner's memo). When
-the drone has flown the walk's first cells and everything left to cover is still ahead on it,
-the next plan starts from that remainder (the same walk minus its head) and only polishes it
-for ``WARM_BUDGET_S``: never longer than the remainder (the search keeps only walks that are
-not longer, and expanding an order through shortest paths never lengthens it).
-
-Cold plans (a mission's first plan, a new map or no-fly set, the drone off the walk) search the
-core of the field only: pendant trees (dead ends, ``pendant``) are flown as excursions spliced in
-afterwards, 2 moves a cell, which a walk cannot beat. They run
-``search_threads`` independent searches at once (the planner's setting; None: 2 on any
-machine, or in an anytime search 2 where the process may use 2 cores, else 1), seeds ``seed``,
-``seed + 1``, ..., and keep the shortest walk:
-the searches' basins differ by more than longer searches gain. A cold plan then uses that many
-times its wall time in CPU. Warm replans stay on one thread (a few milliseconds).
-
-Without the native library: fields the closure still fits (``FALLBACK_MAX_CELLS``) go back to
-the closure search (slower, same kind of result); bigger ones get a clear error.
+A warm replan (the drone flew the walk's head, everything left is still ahead on it) starts
+from the remainder and polishes it for ``WARM_BUDGET_S``, never making it longer. A cold plan
+searches the field's core, splices pendant trees (dead ends) in as excursions, and runs
+``search_threads`` seeded searches at once, keeping the shortest walk (so its CPU time is up
+to that many times its wall time). Without the native library, fields the closure fits
+(``FALLBACK_MAX_CELLS``) use the closure search; bigger ones are refused with the reason.
+Method and figures: docs/large_fields.md.
 """
 
 from __future__ import annotations

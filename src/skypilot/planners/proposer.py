@@ -1,28 +1,16 @@
 """``proposer``: an LLM backend with no model, so stage 1 runs on a machine without one.
 
 It reads the :class:`~skypilot.llm.backend.PlanningContext` behind a prompt and answers in the
-text a model would give (moves ``N E S W`` for A1-A3, ``SCORE x CONTINUE|STOP`` for A4), so the
-MCTS code path (prompt -> text -> parser -> validator -> reward) is the same for a model and
-for the proposer. Each action is a programmatic operator over the existing planners:
+text a model would give (moves for A1-A3, ``SCORE x CONTINUE|STOP`` for A4), so the MCTS code
+path (prompt -> text -> parser -> validator -> reward) is the same as with a model. Each action
+is a programmatic operator over the planners: A1 a seeded pick of grounded, mission,
+boustrophedon or nearest-unvisited walks, a share ``a1_error_rate`` with one model-like
+mistake; A2 repairs what the feedback flags; A3 edits toward the instruction's goal (focus
+first, rapid / skip crossed only in transit, order, fewer revisits) and answers the best of
+``a3_tries``; A4 computes E(s, I).
 
-* A1 generate: a seeded pick of grounded (low, random search effort and seed), mission (with an
-  instruction), boustrophedon rows or columns from a random corner, or nearest-unvisited with
-  random tie-breaks. A share ``a1_error_rate`` of answers carries one model-like mistake (it
-  ignores the no-fly cells, or cuts a corner), so A2 gets real work as it would with a model.
-* A2 regenerate: reads the flagged steps / cells from the feedback and either splices BFS
-  detours around the offending cells or keeps the walk up to the first flagged step and plans
-  the rest again (grounded, from there, with what the kept part covered).
-* A3 finetune: local edits toward the goal in words: focus region first, rapid / skip cells
-  dropped as targets (crossed only on the way), tasks in the instruction's order, fewer
-  revisits (2-opt and or-opt moves on the order of first visits, transits re-expanded by BFS,
-  so every edit stays a valid walk), or stop before a costly tail. It tries ``a3_tries`` edits
-  and answers the best one by the stage-1 reward.
-* A4 evaluate: E(s, I) computed (``skypilot.compliance``), CONTINUE unless the plan is valid,
-  complete, revisit-free and fully compliant (nothing left to improve).
-
-Deterministic for (context, seed): every random choice comes from ``params.seed`` and a hash of
-the prompt. Token counts are whitespace-separated words of the messages and of the answer (not
-a model tokenizer's tokens; ``extras`` also gives characters and the chars / 4 estimate).
+Deterministic for (context, seed). Token counts are whitespace-separated words, not a
+tokenizer's tokens. More: docs/stage1.md.
 """
 
 from __future__ import annotations
