@@ -1,7 +1,7 @@
 """Progress bars: a live tqdm bar on a terminal, one plain line every few seconds elsewhere.
 
 tqdm redraws on every update; where the stream is not a terminal (a log file, CI, a pipe) each
-redraw is a new line, so a long run filled its log with them (209 kB for one bench run). Every
+redraw would be a new line, so a long run would fill its log. Every
 progress bar in the project comes from ``progress``: on a terminal it is tqdm, otherwise a
 ``LineProgress`` with the same small interface (``update``, ``set_postfix``,
 ``set_postfix_str``, ``refresh``, ``close``, ``n``, a context manager) that writes at most one

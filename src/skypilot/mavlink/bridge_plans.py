@@ -146,8 +146,7 @@ class BridgePlans:
     def _fly_arrived_plan(self, since: int) -> Outcome:
         """A plan that arrived while plans fly as they come (or ``auto_start`` with the vehicle
         armed) flies now, unless a stop came since it arrived: a land at mission complete and
-        the planner's next plan cross often (seen: a landed vehicle re-armed for a one-cell
-        plan). Such a plan is kept and not flown; it never arms the vehicle either."""
+        the planner's next plan cross often, and flying it would re-arm a landed vehicle. Such a plan is kept and not flown; it never arms the vehicle either."""
         accepted = self._status
         with self._command_lock:
             wanted = self.machine.flies_next_plan or (self.config.auto_start and self._armed)

@@ -1,7 +1,7 @@
 """The vehicle bridge's state machine: one ``BridgeState`` at a time, a table of the allowed
 transitions, and one method (``BridgeStateMachine.to``) that changes state.
 
-The states answer two questions the bridge used to keep in separate flags: does the bridge
+The states answer two questions at once, so no flag can contradict another: does the bridge
 hold the vehicle (``HOLDS``: the status reports ``holding``), and does the next accepted plan
 fly at once (``FLIES_NEXT_PLAN``: ``start()`` was called and nothing has stopped it since).
 ``LINK_LOST`` answers neither by itself: it remembers the state the bridge resumes when the

@@ -98,8 +98,8 @@ class SimConfig:
     truth_home_enu: tuple[float, float] = (0.0, 0.0)  # ENU metres of home (NED 0, 0) on truth_map
 
     def validate(self) -> None:
-        """Every setting finite and in range (ValidationError naming it): a NaN time scale
-        or a sysid of 300 used to kill the sim's thread while its owner carried on."""
+        """Every setting finite and in range (ValidationError naming it), checked before the
+        sim's thread starts: a bad value must stop the caller, not the thread alone."""
         parse_url(self.url)
         check_int("sysid", self.sysid, 1, 255)
         check_int("compid", self.compid, 1, 255)

@@ -1,5 +1,5 @@
 """An upper bound on the best mean CR ANY planner reaches at mean DR <= B on the Table I maps,
-with walks of any revisit count (issue 16: scattered dense, B = the paper's 1.50 %).
+with walks of any revisit count (scattered dense, B = the paper's 1.50 %).
 
 Why it is an upper bound. A mission's trajectory is a walk of 4-moves over free cells from the
 episode's start (a step that is not one 4-move, or onto an obstacle, makes the plan invalid).
