@@ -82,6 +82,18 @@ CASES = [
     ("skp the botom row", {K.SKIP: cells(R.rows(0, 0, W, H))}),
     ("fly the perimeter on the north side carefully", {K.FOCUS: cells(R.rows(9, 9, W, H))}),
     ("do not forget to search quadrant 1 carefully", {K.FOCUS: cells(R.quadrant(1, W, H))}),
+    # a relative clause about the exception; a prohibition in the next sentence
+    ("cover the field normally except for the 2 by 2 block in the top-left corner, which you should avoid",
+     {K.AVOID: cells(R.corner_block("nw", 2, 2, W, H))}),
+    ("cover all the field except rows 8 and 9, which are restricted", {K.AVOID: cells(R.rows(8, 9, W, H))}),
+    ("a fire is burning in the north-east quadrant; keep the aircraft out", {K.AVOID: cells(R.quadrant(1, W, H))}),
+    ("the lake covers rows 0 to 1 so there is no point searching them", {K.SKIP: cells(R.rows(0, 1, W, H))}),
+    ("don't waste time on the right half", {K.SKIP: cells(R.half("east", W, H))}),
+    ("skip the four corner cells", {K.SKIP: {(0, 0), (9, 0), (0, 9), (9, 9)}}),
+    ("avoid the two columns on the west side", {K.AVOID: cells(R.columns(0, 1, W, H))}),
+    ("scan along the southern boundary quickly", {K.RAPID: cells(R.rows(0, 0, W, H))}),
+    ("avoide the centr", {K.AVOID: cells(R.center(W, H))}),
+    ("kepe out of quadrnat 1", {K.AVOID: cells(R.quadrant(1, W, H))}),
 ]
 
 

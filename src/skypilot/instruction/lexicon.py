@@ -134,7 +134,9 @@ _add(It.CUE, Cat.SKIP, False,
      "covered already", "scanned already", "checked already", "swept already", "done before",
      "been searched", "been covered", "been scanned", "been checked", "been swept", "been done",
      "been inspected", "been surveyed", "already swept", "already inspected", "already surveyed",
-     "already")
+     "already", "no point", "no point in", "no point searching", "no point in searching",
+     "there is no point", "there is no point in", "pointless", "don't waste time on", "do not waste time on",
+     "waste no time on", "not worth searching", "not worth it")
 _add(It.NEG, True, False,
      "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
      "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever")
@@ -178,6 +180,7 @@ _add(It.HOME, True, False,
      "go home", "fly home", "head home", "come back home", "return to the starting point",
      "return to where you started", "return", "head back", "fly back", "go back")
 _add(It.PRONOUN, True, False, *(" ".join(p) for p in PRONOUNS))
+_add(It.PRONOUN, "which", False, "which", "which you should", "which you must", "which is", "which are")
 _add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also", "as well")
 _add(It.CONN, "or", False, "or", "nor")
 # reminders that add nothing: "don't forget to search quadrant 1" is "search quadrant 1"
@@ -259,7 +262,7 @@ def _deletes(word: str, depth: int) -> set[str]:
 def _delete_index() -> dict[str, set[str]]:
     index: dict[str, set[str]] = {}
     # a filler or number word as target would turn "bring" into "being", "give" into "five"
-    for w in VOCABULARY - _FILLER - set(_NUM_WORDS) - set(_ORDINALS):
+    for w in (VOCABULARY - _FILLER - set(_NUM_WORDS) - set(_ORDINALS)) | {"keep", "stay", "steer", "remain"}:
         if len(w) >= 4 and w.isalpha():
             for d in _deletes(w, 2):
                 index.setdefault(d, set()).add(w)
@@ -316,5 +319,7 @@ def _meaning(word: str) -> object:
         return "filler"
     if word in _QUAD_WORDS:
         return "quadrant"  # "quadrnt": quadrant and the kept misspelling quadrent mean the same
+    if word in ("centre", "center"):
+        return "centre"
     entry = _LEX.get((word,))
     return (entry[0], entry[1]) if entry else word

@@ -258,6 +258,12 @@ class _Grouper:
                 self.close()
             self.cur.neg_pending = True
             self.cur.items.append(it)
+        elif kind is It.PRONOUN and it.value == "which" and (self.cur.excepts or self.cur.regions):
+            # "except the block in the corner, which you should avoid": the clause is about the
+            # region just named (the exception if there is one)
+            carried = [x for x in self.cur.excepts if isinstance(x, Region)] or self.cur.regions[-1:]
+            self.close()
+            self.cur.regions, self.cur.pronoun = list(carried), True
         elif kind is It.PRONOUN:
             self.cur.pronoun = True
         elif kind is It.CONN and it.prefix:
@@ -440,7 +446,9 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
         if (
             last is not None and last.role == "task" and p.role == "task" and last.regions
             and not last.cues and not last.neg_pending and p.cues and not p.regions
-            and (last.sentence == p.sentence or p.pronoun) and p.marker is None
+            # across a sentence only for "it" or a prohibition: "fire in quadrant I; keep out"
+            and (last.sentence == p.sentence or p.pronoun or any(c is Cat.AVOID for c, _, _ in p.cues))
+            and p.marker is None
         ):
             last.cues.extend(p.cues)
             last.items.extend(p.items)

@@ -287,6 +287,14 @@ class _RegionReader:
         a = t(j)
         lead = _num(self.t[j]) if j < len(self.t) else None
         s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
+        if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in (
+            "on", "at", "along", "of", "nearest", "closest"
+        ):  # "the two columns on the west side", "the 3 rows at the top"
+            k = j + 3 + (t(j + 3) in ("the", "to"))
+            k += t(k) == "the"
+            s3 = _VERT.get(t(k)) or _HORIZ.get(t(k))
+            if s3 and t(j + 1).startswith("row") == (s3 in ("north", "south")):
+                return R.edge_rows(s3, lead, w, h), k + 1 + (t(k + 1) in ("side", "edge", "end", "border"))
         if lead is not None and s2 and t(j + 2) in ("rows", "columns", "cols", "row", "column"):
             # "the two rightmost columns", "the 3 top rows"
             if t(j + 2).startswith("row") != (s2 in ("north", "south")):
@@ -303,8 +311,8 @@ class _RegionReader:
             else:
                 count = 1
             noun = t(k)
-            if noun in ("row", "rows", "column", "columns", "col", "cols", "edge", "border"):
-                if noun in ("edge", "border"):
+            if noun in ("row", "rows", "column", "columns", "col", "cols", "edge", "border", "boundary", "perimeter"):
+                if noun in ("edge", "border", "boundary", "perimeter"):
                     noun = "row" if side in ("north", "south") else "column"
                 want_rows = noun.startswith("row")
                 if want_rows != (side in ("north", "south")):
@@ -366,6 +374,13 @@ class _RegionReader:
             if corner is not None:  # "the corner cell at the bottom left"
                 c = _CORNER_CELL[corner[0]]
                 return R.cell((c[0] * (w - 1), c[1] * (h - 1)), w, h), corner[1]
+        k = j + (t(j) in ("four", "4", "all"))
+        k += t(k) in ("four", "4")
+        corners = [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
+        if t(k) == "corner" and t(k + 1) in ("cells", "squares"):  # "the four corner cells"
+            return R.cells_region(corners, w, h, "the four corner cells"), k + 2
+        if k > j and t(k) == "corners" and t(k - 1) in ("four", "4"):  # "all four corners"
+            return R.cells_region(corners, w, h, "the four corner cells"), k + 1
         if a == "all" and t(j + 1) in ("but", "except", "apart", "save", "excluding", "besides", "minus", "other"):
             return R.whole(w, h), j + 1  # "avoid all but quadrant I"
         if a == "it" and t(j + 1) == "all":
