@@ -179,3 +179,15 @@ def test_unmapped_missions_one_mission(tmp_path: Path) -> None:
     assert doc["summary"]["missions"] == 1 and doc["summary"]["collisions"] == 0
     assert doc["command"] == f"skypilot bench unmapped-missions --missions 1 --out {tmp_path}"
     assert f"Reproduce: `{doc['command']}`" in (tmp_path / "table.md").read_text()
+
+
+def test_a_verb_that_writes_a_folder_leaves_its_provenance(tmp_path: Path) -> None:
+    out = tmp_path / "scale"
+    argv = ["bench", "scale", "--sizes", "4", "--episodes", "1", "--no-lkh", "--warm-steps", "0", "--no-plots",
+            "--fractions", "0.15", "--families", "blocks", "--out", str(out)]
+    assert cli.main(argv) == 0
+    record = json.loads((out / "provenance.json").read_text())
+    assert record["command"] == ("skypilot bench scale --out " + str(out) + " --sizes 4 --families blocks --fractions 0.15"
+                                 " --episodes 1 --no-lkh --warm-steps 0 --no-plots")
+    assert cli.build_parser().parse_args(shlex.split(record["command"])[1:]).sizes == "4"  # it parses back
+    assert json.loads((out / "results.json").read_text())["config"]["sizes"] == [4]

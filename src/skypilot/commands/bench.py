@@ -1,18 +1,24 @@
-"""``skypilot bench table1 --episodes 50 --seed S --out DIR``: the paper's Table I, measured.
+"""``skypilot bench``: the benchmarks (Table I, instruction following, the LLM ablation, large
+fields, the fleet) and the studies (``skypilot.commands.bench_studies``).
 
-Writes ``results.json`` (per family, density and planner: mean and std of CR, DR, CSI, path
-length, latency p50/p95, plus walk length against the proved minimum, operating points, the
-CR-DR trade-off, receding-horizon replans and latency growth), ``table.md`` (the paper's rows
-beside ours) and PNG plots.
+``table1`` writes ``results.json`` (per family, density and planner: CR, DR, CSI, path length,
+latency, walk length against the proved minimum, operating points, the CR-DR trade-off,
+receding-horizon replans, latency growth), ``table.md`` (the paper's rows beside ours) and
+plots. Every verb that writes a folder leaves ``provenance.json`` in it after a successful run
+(the command that reproduces it, date, commit, machine load); the studies put the same fields
+in their JSON.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
+from skypilot.commands.bench_studies import STUDIES, provenance
 from skypilot.commands.bench_studies import register as register_studies
 from skypilot.validation import SizeLimits, check_int, check_map_size, check_number, check_plannable
 
@@ -66,6 +72,29 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     register_fleet(sub)
     register_studies(sub)
+    _record_runs(sub)
+
+
+def _record_runs(sub: argparse._SubParsersAction) -> None:
+    """Every verb that writes a folder (``--out``) and is not a study (which records itself in
+    its JSON) leaves ``provenance.json`` there after a successful run: the command that
+    reproduces it, the date, the commit and the machine's load."""
+    for verb, parser in sub.choices.items():
+        if verb not in STUDIES:
+            parser.set_defaults(func=_recorded(verb, parser, parser.get_default("func")))
+
+
+def _recorded(verb: str, parser: argparse.ArgumentParser, func: Callable[[argparse.Namespace], int]
+              ) -> Callable[[argparse.Namespace], int]:
+    def run(args: argparse.Namespace) -> int:
+        record = provenance(f"skypilot bench {verb}", parser, args)
+        rc = int(func(args) or 0)
+        out = Path(str(getattr(args, "out", "") or ""))
+        if rc == 0 and str(out) not in ("", ".") and out.is_dir():
+            (out / "provenance.json").write_text(json.dumps(record, indent=2) + "\n")
+        return rc
+
+    return run
 
 
 MAX_EPISODES = 100_000
