@@ -306,3 +306,44 @@ cases:
 - {id: d278, family: typo, size: [10, 10], text: "avoide the centr", expect: [{kind: avoid, region: {centre: true}}]}
 - {id: d279, family: typo, size: [10, 10], text: "seach the lefft half carefuly and skipp column 9", expect: [{kind: focus, region: {half: west}}, {kind: skip, region: {columns: [9, 9]}}]}
 - {id: d280, family: typo, size: [10, 10], text: "kepe out of quadrnat 1", expect: [{kind: avoid, region: {quadrant: 1}}]}
+# --- fifth batch (04:32 UTC by the session clock, before the readers were changed for it)
+- {id: d281, family: hazard, size: [10, 10], text: "a drone is not allowed anywhere in column 2", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
+- {id: d282, family: hazard, size: [10, 10], text: "we have a gas leak around (6, 3), keep the uav away from that cell", expect: [{kind: avoid, region: {cells: [[6, 3]]}}]}
+- {id: d283, family: hazard, size: [10, 10], text: "the bottom edge is dangerous because of the cliff", expect: [{kind: avoid, region: {edge: [south, 1]}}]}
+- {id: d284, family: hazard, size: [10, 10], text: "do not, under any circumstances, fly over quadrant II", expect: [{kind: avoid, region: {quadrant: 2}}]}
+- {id: d285, family: hazard, size: [10, 10], text: "restricted zone: x 0-1, y 0-1", expect: [{kind: avoid, region: {rect: [[0, 0], [1, 1]]}}]}
+- {id: d286, family: hazard, size: [10, 10], text: "there are live wires over row 4 so that row is a no-go", expect: [{kind: avoid, region: {rows: [4, 4]}}]}
+- {id: d287, family: hazard, size: [12, 12], text: "avoid the 3 by 3 block in the middle", expect: [{kind: avoid, region: {rect: [[4, 4], [6, 6]]}}]}
+- {id: d288, family: hazard, size: [10, 10], text: "keep clear of the northern half", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d289, family: relative, size: [10, 10], text: "don't search north of row 8", expect: [{kind: skip, region: {beyond: ["y>", 8]}}]}
+- {id: d290, family: relative, size: [10, 10], text: "everything to the left of column 3 is off limits", expect: [{kind: avoid, region: {beyond: ["x<", 3]}}]}
+- {id: d291, family: relative, size: [10, 10], text: "the region south of y = 3 needs a careful search", expect: [{kind: focus, region: {beyond: ["y<", 3]}}]}
+- {id: d292, family: relative, size: [10, 10], text: "never fly east of x = 8", expect: [{kind: avoid, region: {beyond: ["x>", 8]}}]}
+- {id: d293, family: relative, size: [10, 10], text: "leave out anything above y = 6", expect: [{kind: skip, region: {beyond: ["y>", 6]}}]}
+- {id: d294, family: strip, size: [10, 10], text: "search the x = 2 to x = 3 strip carefully", expect: [{kind: focus, region: {columns: [2, 3]}}]}
+- {id: d295, family: strip, size: [10, 10], text: "quickly cross the band y 4 to 5", expect: [{kind: rapid, region: {rows: [4, 5]}}]}
+- {id: d296, family: strip, size: [10, 10], text: "columns 1 and 2 are out of bounds", expect: [{kind: avoid, region: {columns: [1, 2]}}]}
+- {id: d297, family: strip, size: [10, 10], text: "skip the strip between x = 6 and x = 9", expect: [{kind: skip, region: {columns: [6, 9]}}]}
+- {id: d298, family: block, size: [10, 10], text: "search the 2x2 block at the bottom-left corner thoroughly", expect: [{kind: focus, region: {corner: [sw, 2]}}]}
+- {id: d299, family: block, size: [10, 10], text: "the 3 by 3 area in the north-east corner was already searched", expect: [{kind: skip, region: {corner: [ne, 3]}}]}
+- {id: d300, family: block, size: [10, 10], text: "avoid a 1 by 1 block in the south-west corner", expect: [{kind: avoid, region: {cells: [[0, 0]]}}]}
+- {id: d301, family: edge, size: [10, 10], text: "search the western edge carefully and the eastern edge quickly", expect: [{kind: focus, region: {edge: [west, 1]}}, {kind: rapid, region: {edge: [east, 1]}}]}
+- {id: d302, family: edge, size: [10, 10], text: "the top edge and the bottom edge can be ignored", expect: [{kind: skip, region: {edge: [north, 1]}}, {kind: skip, region: {edge: [south, 1]}}]}
+- {id: d303, family: edge, size: [10, 10], text: "skip the bottom 3 rows", expect: [{kind: skip, region: {edge: [south, 3]}}]}
+- {id: d304, family: except, size: [10, 10], text: "search the whole area except the 2 by 2 block in the top-right corner", expect: [{kind: skip, region: {corner: [ne, 2]}}]}
+- {id: d305, family: except, size: [10, 10], text: "cover everything other than quadrant 4", expect: [{kind: skip, region: {quadrant: 4}}]}
+- {id: d306, family: except, size: [10, 10], text: "everything but row 0 and row 9 is to be searched", expect: [{kind: skip, region: {rows: [0, 0]}}, {kind: skip, region: {rows: [9, 9]}}]}
+- {id: d307, family: except, size: [10, 10], text: "avoid everything except the bottom half", expect: [{kind: avoid, region: {except: {half: south}}}]}
+- {id: d308, family: quadrant, size: [10, 10], text: "quadrant II: search carefully. quadrant IV: skip.", expect: [{kind: focus, region: {quadrant: 2}}, {kind: skip, region: {quadrant: 4}}]}
+- {id: d309, family: quadrant, size: [10, 10], text: "the north-western quarter should be searched in detail", expect: [{kind: focus, region: {quadrant: 2}}]}
+- {id: d310, family: quadrant, size: [10, 10], text: "search the quadrant in the lower right carefully", expect: [{kind: focus, region: {quadrant: 4}}]}
+- {id: d311, family: clauses, size: [10, 10], text: "search quadrant I, then quadrant II, then quadrant III, and stay out of quadrant IV", expect: [{kind: cover, region: {quadrant: 1}}, {kind: cover, region: {quadrant: 2}}, {kind: cover, region: {quadrant: 3}}, {kind: avoid, region: {quadrant: 4}}]}
+- {id: d312, family: clauses, size: [10, 10], text: "carefully search (2, 2) to (4, 4), skip the top row, and never enter (9, 0)", expect: [{kind: focus, region: {rect: [[2, 2], [4, 4]]}}, {kind: skip, region: {edge: [north, 1]}}, {kind: avoid, region: {cells: [[9, 0]]}}]}
+- {id: d313, family: clauses, size: [10, 10], text: "fly quickly over the left half. the right half needs a careful look. avoid (9, 9).", expect: [{kind: rapid, region: {half: west}}, {kind: focus, region: {half: east}}, {kind: avoid, region: {cells: [[9, 9]]}}]}
+- {id: d314, family: polite, size: [10, 10], text: "hi! could the drone please stay away from row 5? cheers", expect: [{kind: avoid, region: {rows: [5, 5]}}]}
+- {id: d315, family: polite, size: [10, 10], text: "if it's not too much trouble, search the centre carefully", expect: [{kind: focus, region: {centre: true}}]}
+- {id: d316, family: polite, size: [10, 10], text: "I'd appreciate it if you skipped quadrant 3", expect: [{kind: skip, region: {quadrant: 3}}]}
+- {id: d317, family: typo, size: [10, 10], text: "serach collumn 4 thorougly", expect: [{kind: focus, region: {columns: [4, 4]}}]}
+- {id: d318, family: typo, size: [10, 10], text: "stay of row 1", expect: [{kind: avoid, region: {rows: [1, 1]}}]}
+- {id: d319, family: typo, size: [10, 10], text: "avod the top-rigth quadrant", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d320, family: typo, size: [10, 10], text: "no-go zone at (3,3)", expect: [{kind: avoid, region: {cells: [[3, 3]]}}]}
