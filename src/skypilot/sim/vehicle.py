@@ -1,49 +1,13 @@
 """A vehicle that speaks PX4's side of MAVLink over UDP, for testing the bridge without SITL.
 
-Written from the MAVLink and PX4 documentation (no PX4 code): what a companion computer sees
-from PX4 on its MAVLink instance. Modelled:
-
-* HEARTBEAT (1 Hz) with PX4 custom modes and the armed flag; LOCAL_POSITION_NED, ATTITUDE,
-  GLOBAL_POSITION_INT at ``telemetry_hz``; SYS_STATUS (battery), EXTENDED_SYS_STATE (landed
-  state), HOME_POSITION, MISSION_CURRENT (1 Hz and on change), MISSION_ITEM_REACHED
-  (repeated ``reached_repeats`` times, as PX4 does), DISTANCE_SENSOR (10 Hz).
-* PX4's reports (``sim_reports``): STATUSTEXT only to a peer whose MAV_TYPE_GCS heartbeat is
-  heard, in 50-character chunks (``id`` / ``chunk_seq``); EVENT messages to every peer for
-  refusals and failsafes (PX4's event ids and arguments), CURRENT_EVENT_SEQUENCE, REQUEST_EVENT.
-* PX4's estimator (``sim_estimator``): arming refused for ``estimator_startup_s`` after boot
-  ("Preflight Fail: vertical velocity unstable", SYS_STATUS position estimate unhealthy), a
-  height estimate error unless EKF2_HGT_REF 2 / EKF2_RNG_CTRL > 0 select the range finder,
-  home re-set at arming (HOME_POSITION moves).
-* Commands (COMMAND_LONG -> COMMAND_ACK to the sender): arm/disarm (400) with pre-arm checks
-  (a refused arm is TEMPORARILY_REJECTED with PX4's texts and events, as commander does),
-  DO_SET_MODE (176), NAV_TAKEOFF (22, param7 AMSL; accepted disarmed, lifts off once armed),
-  NAV_LAND (21), NAV_RETURN_TO_LAUNCH (20),
-  DO_SET_MISSION_CURRENT (224), REQUEST_MESSAGE (512, AUTOPILOT_VERSION included),
-  GET/SET_MESSAGE_INTERVAL (510/511: every streamed message has its own rate),
-  REQUEST_AUTOPILOT_CAPABILITIES (520 -> AUTOPILOT_VERSION); anything else UNSUPPORTED.
-  As PX4 does, every command is answered: NaN in a param the command does not use is ignored
-  (PX4 rounds with lroundf and reads only what it needs), NaN where a value is needed is
-  DENIED with a STATUSTEXT, and any failure while handling one is ACKed FAILED.
-* SYS_STATUS with PX4's sensor bits (present / enabled / healthy: gyro, accel, mag, baro,
-  GPS, AHRS, battery, motor outputs; RC absent) and MAV_SYS_STATUS_PREARM_CHECK while the
-  vehicle could arm in its current mode (PX4's ``can_arm_mode_flags``).
-* Hostile input: non-finite setpoints, mission values and parameter values are ignored or
-  refused, never taken into the state; the loop survives any exception (logged, counted).
-* OFFBOARD: refused (TEMPORARILY_REJECTED) until setpoints have streamed at > 2 Hz for 1 s;
-  once in it, losing the stream for COM_OF_LOSS_T triggers the COM_OBL_RC_ACT failsafe.
-* The mission protocol as PX4 implements it: one upload at a time (a second partner gets
-  MAV_MISSION_ERROR), a repeated MISSION_COUNT before item 0 is a lost request, re-requests
-  every 250 ms, abort after 5 s of silence, items from others ignored, frames checked
-  (LOCAL_NED -> MAV_MISSION_UNSUPPORTED_FRAME), a duplicate last item re-ACKed, the new mission
-  activated only after the last item (the old one survives a failed upload); download; clear.
-* Kinematics: first-order point mass limited to ``max_speed_m_s`` / ``max_climb_m_s``, with
-  ``time_scale`` to run faster than real time. Data-link loss (NAV_DLL_ACT after
-  COM_DL_LOSS_T without a GCS HEARTBEAT; NAV_DLL_ACT > 0 also refuses arming without a GCS) and a horizontal geofence (GF_MAX_HOR_DIST,
-  GF_ACTION). Parameters over PARAM_REQUEST_READ / PARAM_SET / PARAM_REQUEST_LIST.
-
-Not modelled: attitude dynamics, wind, horizontal estimate errors, RC, sensors and their failures, mission types
-other than 0 (fence/rally uploads are answered MAV_MISSION_UNSUPPORTED), MAVLink routing
-between several links, MAV_CMD_MISSION_START, partial mission upload, COMMAND_INT.
+Written from the MAVLink and PX4 documentation and made to behave as real PX4 SIH was measured
+(no PX4 code): PX4's telemetry streams and reports (STATUSTEXT only to a GCS heartbeat, EVENTs
+to every peer), its estimator start-up and height error (``sim_estimator``), the commands a
+companion sends (every one answered, pre-arm checks, NaN handling as PX4 does), OFFBOARD entry
+and stream-loss failsafe, the mission protocol, a first-order point mass with ``time_scale``,
+data-link loss, a geofence and parameters. Hostile input never enters the state; the loop
+survives any exception (logged, counted). What is and is not modelled, in full:
+docs/bridge.md ("The simulated PX4").
 """
 
 from __future__ import annotations
