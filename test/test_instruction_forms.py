@@ -94,6 +94,16 @@ CASES = [
     ("scan along the southern boundary quickly", {K.RAPID: cells(R.rows(0, 0, W, H))}),
     ("avoide the centr", {K.AVOID: cells(R.center(W, H))}),
     ("kepe out of quadrnat 1", {K.AVOID: cells(R.quadrant(1, W, H))}),
+    # "over row 4" is on row 4, not north of it; "that row" is the row said before
+    ("there are live wires over row 4 so that row is a no-go", {K.AVOID: cells(R.rows(4, 4, W, H))}),
+    ("avoid the 2 by 2 block in the middle", {K.AVOID: cells(R.rectangle((4, 4), (5, 5), W, H))}),
+    ("search the quadrant in the lower right carefully", {K.FOCUS: cells(R.quadrant(4, W, H))}),
+    ("stay of row 1", {K.AVOID: cells(R.rows(1, 1, W, H))}),
+    ("there's a helicopter landing pad at (5, 9); it must never be overflown", {K.AVOID: {(5, 9)}}),
+    ("the farmer does not want us over his barn at (2, 1), keep off", {K.AVOID: {(2, 1)}}),
+    # a negation before unknown words still holds for the verb after them
+    ("under no circumstances enter quadrant 4", {K.AVOID: cells(R.quadrant(4, W, H))}),
+    ("don't let the drone enter the centre", {K.AVOID: cells(R.center(W, H))}),
 ]
 
 

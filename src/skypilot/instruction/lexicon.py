@@ -45,7 +45,10 @@ def _ph(*phrases: str) -> list[tuple[str, ...]]:
 
 # pronouns that stand for a region said before ("a mast on column 3, keep the drone off it")
 PRONOUNS = {("it",), ("them",), ("there",), ("that",), ("those",), ("this",), ("that", "area"),
-            ("that", "spot"), ("that", "cell"), ("that", "place"), ("those", "cells")}
+            ("that", "spot"), ("that", "cell"), ("that", "place"), ("those", "cells"),
+            *((d, n) for d in ("that", "this", "those", "these") for n in (
+                "row", "rows", "column", "columns", "quadrant", "quadrants", "block", "corner", "strip", "area",
+                "region", "zone", "part", "section", "square", "cells"))}
 # (item, value, verb-like?) per phrase; verb-like cues prefer to attach forward
 _LEX: dict[tuple[str, ...], tuple[It, object, bool]] = {}
 
@@ -71,7 +74,8 @@ _add(It.CUE, Cat.MOVE, True,
      "enter", "enters", "entered", "entering", "fly into", "flying into", "fly in", "fly over",
      "flying over", "flown over", "fly to", "go into", "go in", "go to", "go near", "get near",
      "approach", "overfly", "overflying", "touch", "fly above", "hover over", "head to", "head into",
-     "move into", "venture into", "stray into", "drift into", "go there", "fly", "flying", "go")
+     "move into", "venture into", "stray into", "drift into", "go there", "fly", "flying", "go",
+     "overflown", "overflew", "overflies", "flown", "flew")
 _add(It.CUE, Cat.TRANSIT, True,
      "cross", "crossing", "crosses", "pass through", "passing through", "pass over", "pass by",
      "pass", "passing", "passes", "transit", "transiting", "traverse", "traversing", "fly through",
@@ -185,7 +189,8 @@ _add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also"
 _add(It.CONN, "or", False, "or", "nor")
 # reminders that add nothing: "don't forget to search quadrant 1" is "search quadrant 1"
 _add(It.KEEP, False, False, "don't forget to", "do not forget to", "remember to", "be sure to",
-     "make sure to", "make sure you", "don't forget", "do not forget")
+     "make sure to", "make sure you", "don't forget", "do not forget", "if it's not too much trouble",
+     "if it is not too much trouble", "if that's not a problem", "if that is not a problem", "no problem")
 _add(It.CONN, "but", False, "but", "however", "though", "although", "while", "whereas")
 
 # words that carry no meaning for us (kept out of "unparsed")

@@ -107,6 +107,8 @@ def _keep_away(toks: list[Token], i: int) -> int:
     ``i`` (with up to four words between, "keep the drone well clear of"), or 0."""
     if toks[i].text not in _KEEP_VERBS:
         return 0
+    if i + 1 < len(toks) and toks[i + 1].text == "of" and toks[i].text in ("stay", "keep"):
+        return i + 2  # "stay of row 1": "off" with a letter dropped ("stay out of" is read before)
     k = i + 1
     while k < len(toks) and k - i <= 5 and toks[k].text not in _KEEP_PARTICLES and toks[k].text in _KEEP_OBJECTS:
         k += 1
@@ -234,9 +236,11 @@ class _Grouper:
         kind = it.kind
         if kind is It.UNKNOWN:
             if self.prev is not None and self.prev.kind is It.NEG and self.cur.neg_pending:
-                # "do not disturb (9, 9)": a prohibition of a verb we do not know is read as avoid
-                self.cur.neg_pending = False
-                self.cur.cues.append((Cat.AVOID, False, False))
+                # "do not disturb (9, 9)": a negated verb we do not know, before its region, forbids;
+                # otherwise the negation stays for what follows ("under no circumstances enter X")
+                if nxt is not None and nxt.kind in (It.REGION, It.PRONOUN):
+                    self.cur.neg_pending = False
+                    self.cur.cues.append((Cat.AVOID, False, False))
             self.unknown.append(it)
             self.cur.has_unknown = True
             self.cur.unknown_after_region = bool(self.cur.regions)
@@ -320,6 +324,10 @@ class _Grouper:
             self.close()
         cur = self.cur
         neg = cur.neg_pending
+        if neg and it.value is Cat.AVOID and not (prev is not None and prev.kind is It.NEG):
+            # "does not want us over his barn, keep off": a negation of other words does not turn
+            # a prohibition into its opposite ("do not avoid X", with nothing between, is refused)
+            neg = False
         cur.neg_pending = False
         cur.cues.append((it.value, neg, it.verb))  # type: ignore[arg-type]
         cur.except_mode = False

@@ -31,11 +31,12 @@ from skypilot.regions import Region, RegionError
 _AXIS_WORDS = {"x": "x", "column": "x", "col": "x", "columns": "x", "cols": "x",
                "y": "y", "row": "y", "rows": "y"}
 # "north of y = 6" -> (y, >): the direction names the side of the line that is meant
-_RELATIVE = {"north": ("y", ">"), "northern": ("y", ">"), "above": ("y", ">"), "over": ("y", ">"),
+_RELATIVE = {"north": ("y", ">"), "northern": ("y", ">"), "above": ("y", ">"),
              "beyond": ("", ">"), "past": ("", ">"), "south": ("y", "<"), "southern": ("y", "<"), "below": ("y", "<"),
              "under": ("y", "<"), "beneath": ("y", "<"), "east": ("x", ">"), "right": ("x", ">"),
              "eastern": ("x", ">"), "west": ("x", "<"), "left": ("x", "<"), "western": ("x", "<")}
-_BARE_RELATIVE = {"above", "below", "under", "beneath", "over", "beyond", "past"}  # "above y = 5": no "of" needed
+_BARE_RELATIVE = {"above", "below", "under", "beneath", "beyond", "past"}  # "over row 4" is on it
+_DEMONSTRATIVES = {"that", "this", "those", "these"}  # "above y = 5": no "of" needed
 _COMPARE_WORDS = [(tuple(w.split()), op) for w, op in (
     ("greater than or equal to", ">="), ("less than or equal to", "<="), ("greater than", ">"),
     ("more than", ">"), ("bigger than", ">"), ("larger than", ">"), ("higher than", ">"),
@@ -254,8 +255,13 @@ class _RegionReader:
         if a in _QUAD_WORDS or a == "q":
             nums, k = self.quadnums(j + 1)
             if not nums:
-                if a in ("quarter", "quarters"):
-                    return None
+                k = j + 1 + (t(j + 1) in ("in", "at", "on", "to"))
+                k += t(k) == "the"
+                corner = self.corner_at(k) if k > j + 1 else None
+                if corner is not None:  # "the quadrant in the lower right"
+                    return R.quadrant({v: q for q, v in _CORNER_OF_QUAD.items()}[corner[0]], w, h), corner[1]
+                if a in ("quarter", "quarters") or t(j - 1) in _DEMONSTRATIVES:
+                    return None  # "that quadrant" stands for one said before
                 raise RegionError("which quadrant? say I, II, III or IV (I = top-right)")
             return R.union([R.quadrant(n, w, h) for n in nums]), k
         m = re.fullmatch(r"q([1-4]|i{1,3}|iv)", a)
@@ -336,6 +342,8 @@ class _RegionReader:
             k = j + 1 + (t(j + 1) in ("number", "y", "x", "#"))
             k += t(k) in ("=", ":")
             ranges, k2 = self.numlist(k)
+            if not ranges and t(j - 1) in _DEMONSTRATIVES:
+                return None  # "so that row is a no-go": the row said before
             if not ranges:
                 raise RegionError(f"which {a.rstrip('s')}? give a number (rows count from 0 at the south edge, columns from 0 at the west edge)")
             if j > 0 and t(j - 1) == "between" and len(ranges) == 2 and all(lo == hi for lo, hi in ranges):
@@ -573,6 +581,10 @@ class _RegionReader:
         if corner is None:
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
+            if t(k2) in ("middle", "centre", "center") and k2 > k:  # "the 3 by 3 block in the middle"
+                x0, y0 = max(0, (self.w - nx) // 2), max(0, (self.h - ny) // 2)
+                box = R.rectangle((x0, y0), (x0 + nx - 1, y0 + ny - 1), self.w, self.h)
+                return R.Region(f"the {nx} x {ny} block in the middle", box.cells), k2 + 1 + (t(k2 + 1) in ("of", "field"))
             corner = self.corner_at(k2)
             if corner is None:
                 raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
