@@ -21,6 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.llm_parser import spec_from_json
 from skypilot.instruction.reader_dsl import is_complete, to_schema
 
@@ -274,7 +275,7 @@ def _valid(answer: str, w: int, h: int) -> bool:
         return True
     try:
         spec_from_json(to_schema(answer), w, h)
-    except ValueError:
+    except InstructionError:
         return False  # a contradiction or an empty region: drawn again
     return True
 
