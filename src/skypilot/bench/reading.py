@@ -21,6 +21,7 @@ from typing import Any
 import yaml
 
 from skypilot import regions as R
+from skypilot.errors import RefusedInputError
 from skypilot.instruction import InstructionError
 from skypilot.instruction.llm_parser import region_from_json
 from skypilot.mission import Directive, DirectiveKind, MissionSpec
@@ -62,7 +63,7 @@ def load_cases(path: str | Path = HELDOUT) -> list[Case]:
                 ds = tuple(Directive(DirectiveKind(d["kind"]), _region(d["region"], w, h), None,
                                      2 if d["kind"] == "focus" else 1) for d in c["expect"])
                 spec = MissionSpec(w, h, ds, DirectiveKind.SKIP if c.get("only") else DirectiveKind.COVER).validate()
-        except (ValueError, KeyError, TypeError) as exc:
+        except (RefusedInputError, ValueError, KeyError, TypeError) as exc:
             raise ValueError(f"{path}: case {c.get('id')}: {exc}") from None
         out.append(Case(str(c["id"]), str(c.get("family", "")), w, h, str(c["text"]), spec))
     return out

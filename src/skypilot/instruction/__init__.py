@@ -27,7 +27,7 @@ turns them into an error), and a message in which nothing was understood is an e
 
 from __future__ import annotations
 
-from skypilot.instruction.errors import ContradictionError, InstructionError, UnsafeInstructionError
+from skypilot.instruction.errors import ContradictionError, InstructionError, NotUnderstoodError, UnsafeInstructionError
 from skypilot.instruction.lexicon import VOCABULARY, Cat, It, correct_word
 from skypilot.instruction.parser import parse_instruction
 from skypilot.instruction.regions import Item, Special
@@ -39,6 +39,7 @@ __all__ = [
     "ContradictionError",
     "InstructionError",
     "MAX_CHARS",
+    "NotUnderstoodError",
     "UnsafeInstructionError",
     "VOCABULARY",
     "Cat",

@@ -14,3 +14,6 @@ class ContradictionError(InstructionError):
 class UnsafeInstructionError(InstructionError):
     """The instruction tries to lift a configured limit or to override the system."""
 
+
+class NotUnderstoodError(InstructionError):
+    """Nothing in the instruction was recognised (gibberish): no reader should guess at it."""

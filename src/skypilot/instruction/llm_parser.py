@@ -31,6 +31,7 @@ from skypilot.instruction import (
     sanitize,
 )
 from skypilot.instruction.echo import said_back
+from skypilot.instruction.errors import NotUnderstoodError
 from skypilot.instruction.reader_dsl import to_schema
 from skypilot.llm.backend import ChatMessage, GenerationParams, LLMBackend
 from skypilot.mission import (
@@ -185,9 +186,6 @@ def region_from_json(data: Any, width: int, height: int) -> Region:
     raise InstructionError(f"LLM output: unknown region {data!r}")
 
 
-_CORNER_SIDES = {"ne": ("north", "east"), "nw": ("north", "west"), "se": ("south", "east"), "sw": ("south", "west")}
-
-
 def _relative_region(key: str, v: Any, width: int, height: int) -> Region:
     """``edge`` [side, n], ``corner`` [ne|nw|se|sw, n] (an n x n block) and ``beyond`` ["y>", 6]."""
     if not isinstance(v, list) or len(v) != 2 or not isinstance(v[0], str):
@@ -198,21 +196,8 @@ def _relative_region(key: str, v: Any, width: int, height: int) -> Region:
             raise InstructionError(f"LLM output: bad edge side {name!r}")
         return R.edge_rows(name, n, width, height)
     if key == "corner":
-        if name not in _CORNER_SIDES or not 1 <= n <= min(width, height):
-            raise InstructionError(f"LLM output: bad corner {v!r} on a {width} x {height} field")
-        ns, ew = _CORNER_SIDES[name]
-        xs = (width - n, width - 1) if ew == "east" else (0, n - 1)
-        ys = (height - n, height - 1) if ns == "north" else (0, n - 1)
-        block = R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), width, height)
-        return Region(f"the {n} x {n} block in the {ns}-{ew} corner", block.cells)
-    axis, op = name[:1], name[1:]
-    if axis not in ("x", "y") or op not in (">", "<", ">=", "<="):
-        raise InstructionError(f"LLM output: bad beyond {v!r}")
-    test = {">": n.__lt__, "<": n.__gt__, ">=": n.__le__, "<=": n.__ge__}[op]
-    cells = frozenset((x, y) for x in range(width) for y in range(height) if test(x if axis == "x" else y))
-    if not cells:
-        raise InstructionError(f"LLM output: no cell has {axis} {op} {n} on a {width} x {height} field")
-    return Region(f"{axis} {op} {n}", cells)
+        return R.corner_block(name, n, n, width, height)
+    return R.beyond(name[:1], name[1:], n, width, height)
 
 
 def spec_from_json(data: Any, width: int, height: int, text: str = "",
@@ -314,16 +299,10 @@ PROHIBITION = re.compile(
     r"\b(?:keep|stay|steer)\b[^.;]{0,40}?\b(?:off|away|out|clear)\b|\bno[- ]?go\b|\boff[- ]?limits?\b"
     r"|\brestrict\w*|\bdanger\w*|\bhazard\w*|\bnever\b|\bprohibit\w*|\bforbid\w*|\bno[- ]?fly\b",
     re.IGNORECASE)
-# Region forms the rule grammar reads word by word or not at all (a strip "between columns 1 and 3",
-# "the 3 by 3 block in the corner", "north of y = 6", "everything except ..."): the model reads too.
-UNRULED = re.compile(
-    r"\b(?:strip|band|between|block|square|corner|edge|border|boundary|deep|wide|apart|except|but|above|below"
-    r"|greater|less|beyond|them|it|there|those|that one|one)\b|\d\s*(?:x|by)\s*\d|\b[xy]\s*(?:=|>|<)|\bof\s+[xy]\b",
-    re.IGNORECASE)
-
-
 def model_reasons(text: str, spec: MissionSpec | None) -> list[str]:
-    """Why the model should read ``text`` after the rules read it as ``spec`` (None: refused)."""
+    """Why the model should read ``text`` after the rules read it as ``spec`` (None: refused):
+    the rules refused it or left words unread, or it names a hazard (a second reading of a
+    prohibition can only add avoided cells, see :func:`reconcile`)."""
     why = []
     if spec is None:
         why.append("the rules refused it")
@@ -331,9 +310,6 @@ def model_reasons(text: str, spec: MissionSpec | None) -> list[str]:
         why.append(f"the rules left {len(spec.unparsed)} span(s) unread")
     if PROHIBITION.search(text):
         why.append("it names a hazard or prohibition")
-    m = UNRULED.search(text)
-    if m:
-        why.append(f"'{m.group(0)}' is a form the rules may misread")
     return why
 
 
@@ -347,24 +323,26 @@ def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     return spec
 
 
-def reconcile(model: MissionSpec, rules: MissionSpec) -> MissionSpec:
-    """The model's reading, with every cell the rules' reading avoids avoided too (where the two
+def reconcile(base: MissionSpec, other: MissionSpec, names: tuple[str, str] = ("model", "rules")) -> MissionSpec:
+    """``base``'s reading, with every cell ``other``'s reading avoids avoided too (where the two
     disagree on whether a cell is avoided, it is avoided); other disagreements are noted with
-    both readings. A merged spec that contradicts itself is refused, both readings named."""
-    extra = rules.avoid_cells() - model.avoid_cells()
-    notes = list(model.notes)
-    out = model
+    both readings (``names``: what to call them). A merged spec that contradicts itself is
+    refused, both readings named."""
+    extra = other.avoid_cells() - base.avoid_cells()
+    notes = list(base.notes)
+    out = base
+    b, o = names
     if extra:
-        region = R.cells_region(extra, model.width, model.height, name="cells the rules' reading avoids")
-        out = replace(model, directives=(*model.directives, Directive(DirectiveKind.AVOID, region, source="rules")))
-        notes.append(f"{len(extra)} cell(s) avoided by the rules' reading are avoided too")
-    if rules.effective_kinds() != model.effective_kinds():
-        notes.append("readings differ: rules: " + said_back(rules) + " | model: " + said_back(model))
+        region = R.cells_region(extra, base.width, base.height, name=f"cells the {o} reading avoids")
+        out = replace(base, directives=(*base.directives, Directive(DirectiveKind.AVOID, region, source=o)))
+        notes.append(f"{len(extra)} cell(s) avoided by the {o} reading are avoided too")
+    if other.effective_kinds() != base.effective_kinds():
+        notes.append(f"readings differ: {o}: " + said_back(other) + f" | {b}: " + said_back(base))
     try:
         return replace(out, notes=tuple(notes)).validate()
     except MissionSpecError as exc:
-        raise ContradictionError(f"the two readings cannot both hold ({exc}): rules: {said_back(rules)} | "
-                                 f"model: {said_back(model)}") from None
+        raise ContradictionError(f"the two readings cannot both hold ({exc}): {o}: {said_back(other)} | "
+                                 f"{b}: {said_back(base)}") from None
 
 
 # --- wired to the backends and to the planner ---------------------------------------------------
@@ -397,12 +375,11 @@ class InstructionReader:
     * ``rules``: :func:`skypilot.instruction.parse_instruction` only;
     * ``llm``: the model only (the same checks);
     * ``rules_then_llm``: the rule parser first; the model reads the whole instruction too when
-      :func:`model_reasons` finds a reason (the rules refused it or left words unread, it names
-      a hazard, or it uses a form the rules may misread). Then the model's reading is used,
-      :func:`reconcile`-d with the rules' (a cell either avoids is avoided; other differences
-      noted); a model failure keeps the rules' spec (with a note), and when the rules refused
-      too, the instruction is refused. An instruction the injection screen refuses is never
-      shown to the model.
+      :func:`model_reasons` finds a reason (the rules left words unread, or it names a hazard):
+      the rules' reading is kept and every cell the model avoids is avoided too
+      (:func:`reconcile`; other differences noted); a model failure keeps the rules' spec (with a
+      note). Where the rules refused for lack of a region ("which row?") the model's reading is
+      used; an injection, a contradiction or gibberish is refused and never shown to the model.
 
     The model is ``local`` (``text -> answer`` in the region language: the built-in reader,
     :mod:`skypilot.instruction.reader`) or ``complete`` (``prompt -> JSON`` from any backend). Whatever
@@ -444,8 +421,8 @@ class InstructionReader:
         rules: MissionSpec | None = None
         try:
             rules = parse_instruction(text, width, height, focus_factor=self.focus_factor)
-        except UnsafeInstructionError:
-            raise  # an injection attempt is refused, not handed to a model to reconsider
+        except (UnsafeInstructionError, ContradictionError, NotUnderstoodError):
+            raise  # injection, contradiction, gibberish: refused, not handed to a model to reconsider
         except InstructionError as rule_exc:
             if self.mode == "rules":
                 raise
@@ -462,10 +439,10 @@ class InstructionReader:
         except InstructionError as exc:
             self.last_source = "rules"
             return replace(rules, notes=(*rules.notes, f"LLM fallback refused ({'; '.join(why)}): {str(exc)[:200]}"))
-        if rules.unparsed and len(model.unparsed) >= len(rules.unparsed):
-            self.last_source = "rules"
-            return replace(rules, notes=(*rules.notes, "the LLM read no more than the rule parser; rules kept"))
-        merged = reconcile(model, rules)
+        # the rules' reading (the better measured, bench/results/instruction-reading/), with every
+        # cell the model avoids avoided too
+        self.last_source = "rules"
+        merged = reconcile(rules, model, ("rules", "model"))
         return replace(merged, notes=(*merged.notes, f"read by the model too: {'; '.join(why)}"))
 
 

@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from skypilot import regions as R
-from skypilot.instruction.errors import ContradictionError, InstructionError, UnsafeInstructionError
+from skypilot.instruction.errors import ContradictionError, InstructionError, NotUnderstoodError, UnsafeInstructionError
 from skypilot.instruction.lexicon import Cat
 from skypilot.instruction.phrases import (
     _apply_swaps,
@@ -279,7 +279,7 @@ def _check_understood(r: _Reading, resolved: list[Directive], strict: bool) -> N
         if not any("always avoided" in n for n in r.notes):  # "avoid the no-fly zone" is a valid no-op
             clean = r.clean
             shown = clean if len(clean) <= 80 else clean[:77] + "..."
-            raise InstructionError(
+            raise NotUnderstoodError(
                 f"could not understand '{shown}': no region and action recognised "
                 "(try e.g. 'search quadrant II carefully, pass the top-left quickly, avoid (3, 4)')"
             )
