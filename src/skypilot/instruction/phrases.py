@@ -98,7 +98,7 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
 _KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold"}
 _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far", "right", "yourself", "safely",
                  "always", "completely", "entirely", "a", "good", "safe", "bit", "us", "everything", "clear", "your",
-                 "our", "a", "large", "wide", "big", "berth"}
+                 "our", "large", "wide", "big", "berth"}
 _KEEP_PARTICLES = {"off", "away", "clear", "out", "distance"}  # "keep your distance from"
 
 

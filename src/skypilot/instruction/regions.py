@@ -26,7 +26,6 @@ from skypilot.instruction.lexicon import (
 from skypilot.instruction.tokens import Token
 from skypilot.regions import Region, RegionError
 
-
 # words of the range readers
 _AXIS_WORDS = {"x": "x", "column": "x", "col": "x", "columns": "x", "cols": "x",
                "y": "y", "row": "y", "rows": "y"}
