@@ -78,3 +78,24 @@ def test_offboard_start_before_the_estimate_settles_waits_and_flies_from_the_tru
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_mission_start_on_the_ground_checks_the_plan_against_the_settled_cell():
+    sim = _px4_like_sim()
+    bridge = start_bridge(sim, "mission", limits=dict(FIELD, max_speed_m_s=3.0),
+                          param_check="off", arm_timeout_s=20.0)
+    try:
+        # uploaded while PX4 had no horizontal position: nothing to anchor it on yet
+        assert bridge.position_enu() is None
+        assert bridge.submit_plan([(2, 0), (3, 0)]).ok  # two cells from where the vehicle stands
+        out = bridge.start()  # waits for the estimate, then finds the vehicle in cell (0, 0)
+        assert not out.ok and "replan needed" in out.message, out.message
+        assert bridge.status().replan_needed and not sim.snapshot()["armed"]
+        assert math.hypot(*sim.horizontal_error_ne()) < 0.5
+        assert bridge.submit_plan([(0, 0), (1, 0)]).ok
+        out = bridge.start()
+        assert out.ok, out.message
+        assert wait_until(lambda: bridge.status().cells_reached >= 2, 30.0), bridge.status()
+    finally:
+        bridge.close()
+        sim.stop()

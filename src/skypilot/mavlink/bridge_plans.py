@@ -168,8 +168,7 @@ class BridgePlans:
         flight (validated and anchored when it was accepted) and says a replan is needed.
         Returns (targets, cells, anchor items), or the refusal. No position yet: as given."""
         pos = self.position_enu()
-        if pos is None or not (self._armed or self.estimate.settled()):
-            # on the ground with an estimate still moving: the start waits for it to settle
+        if pos is None:  # (on the ground, the start checks the cell again once settled)
             return targets, cells, 0
         frame = self._frame.field
         cell = vehicle_cell(self.config.limits, pos[0], pos[1])
@@ -243,6 +242,8 @@ class BridgePlans:
                     return self._fail(f"start refused: {unsettled}")
                 if (late := self._overtaken(since)) is not None:
                     return late
+                if (moved := self._mission_start_cell()) is not None:
+                    return moved
                 up = self._takeoff(0.0)
                 if not up or not self._climbed(since):
                     if not was_armed and not self._overtaken(since):
@@ -294,6 +295,21 @@ class BridgePlans:
         self._status = (f"flying {len(self._plan) - self._next_cell} cells in OFFBOARD "
                         f"from cell ({anchor[0]}, {anchor[1]})")
         return Outcome(True, self._status)
+
+    def _mission_start_cell(self) -> Outcome | None:
+        """Mission mode on the ground, the estimate settled: the uploaded mission was anchored
+        (or not) on a position that may still have been converging, so its first cell must be
+        the vehicle's cell or a 4-neighbour of it (PX4 flies straight there), else the plan is
+        refused at the vehicle's cell and a replan asked for. None: fly it."""
+        pos = self.position_enu()
+        if pos is None or not self._plan_cells:
+            return None
+        cell = vehicle_cell(self.config.limits, pos[0], pos[1])
+        if cell is None:
+            return self._fail(f"start refused: vehicle at ({pos[0]:.2f}, {pos[1]:.2f}) m, "
+                              "not in a cell of the field")
+        reason = reanchor_check(self._plan_cells, cell)
+        return None if reason is None else self._refuse_at_cell(cell, reason, hold=False)
 
     def _climbed(self, since: int, timeout_s: float = 30.0) -> bool:
         """After a take-off: the estimate is within 0.3 m of the flight altitude (or PX4 says
