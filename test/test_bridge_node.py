@@ -121,8 +121,9 @@ def test_node_connects_publishes_state_and_flies_a_plan():
     h = Harness({"url": sim.url_for_client, "link_mode": "mission", "max_speed_m_s": 100.0,
                  "param_check": "off"})
     try:
-        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0), \
-            "no connected VehicleState / pose"
+        # each topic on its own timer: wait for all three, not for the first two
+        assert wait_until(lambda: h.states and h.states[-1].connected and h.poses and h.attitudes, 10.0), \
+            "no connected VehicleState / pose / attitude"
         st = h.states[-1]
         assert st.flight_mode == "AUTO.LOITER" and not st.armed and st.link_mode == "mission"
         # attitude in ENU: the sim faces north (NED yaw 0) -> ENU yaw 90 deg
@@ -322,8 +323,9 @@ def test_field_parameters_are_an_override_checked_against_the_map():
     try:
         assert wait_until(lambda: h.states and h.states[-1].connected, 10.0)
         assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
+        # the ERROR comes once the latched map arrived, on the next 1 Hz /diagnostics
         assert wait_until(lambda: _bridge_status(h) is not None and _bridge_status(h).level
-                          == DiagnosticStatus.ERROR, 3.0)
+                          == DiagnosticStatus.ERROR, 10.0)
         assert _bridge_status(h).message == ("plans refused: the field parameters say 10x10 cells of "
                                              "2 m at (0, 0), but /skypilot/map is 10x8 cells of 2 m at (0, 0)")
         h.plan_pub.publish(PathPlan(plan_id=1, cells=[Cell(x=x, y=0) for x in range(3)]))
@@ -346,6 +348,8 @@ def test_max_speed_changes_in_flight_and_bad_values_or_read_only_ones_are_refuse
         assert wait_until(lambda: h.states and h.states[-1].connected, 10.0)
         node, bridge = h.node, h.node.bridge
         assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
+        # a plan before the latched map has arrived is refused ("no field geometry yet")
+        assert wait_until(lambda: h.states[-1].field_ok, 10.0), h.states[-1].status_text
         ok = node.set_parameters([Parameter("max_speed_m_s", value=2.5)])[0]
         assert ok.successful, ok.reason
         assert bridge.config.limits.max_speed_m_s == 2.5 and bridge.offboard.config.max_speed_m_s == 2.5
@@ -366,7 +370,10 @@ def test_max_speed_changes_in_flight_and_bad_values_or_read_only_ones_are_refuse
 
 
 def test_a_stalled_flight_is_an_error_on_diagnostics_and_in_the_vehicle_state():
-    sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=10.0)
+    # the sim's offboard-loss failsafe (PX4's COM_OF_LOSS_T 1 s) took the vehicle to hold when
+    # the setpoint thread starved for a second on the loaded 2-core machine: this test is about
+    # the progress watchdog, so the stream may pause for 5 s
+    sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, params={"COM_OF_LOSS_T": 5.0})
     h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 2.0,
                  "param_check": "off", "progress_timeout_s": 1.0, "stall_action": "hold"})
     try:
