@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 
 from skypilot.mavlink import BridgeConfig, LinkConfig, VehicleBridge
+from skypilot.mavlink.estimate import horizontal_aiding
 from skypilot.mavlink.px4 import MAV_MODE_FLAG_SAFETY_ARMED, mode_name
 
 from test_mavlink_support import wait_until
@@ -41,6 +42,8 @@ class Replay:
         self.closest: dict[tuple[int, int], float] = {}  # plan cell -> closest pass (m)
         self.reached: list[int] = []               # MISSION_ITEM_REACHED seqs, first of each
         self.home_alts: list[float] = []           # HOME_POSITION altitudes (m), at each change
+        self.estimator_flags: list[int] = []       # ESTIMATOR_STATUS flags, at each change
+        self.disarmed_positions: list[tuple[bool, bool]] = []  # (PX4 aided, position given)
 
 
 def _replay() -> tuple[Replay, VehicleBridge]:
@@ -64,7 +67,12 @@ def _replay() -> tuple[Replay, VehicleBridge]:
             alt = msg.altitude / 1000.0
             if not seen.home_alts or seen.home_alts[-1] != alt:
                 seen.home_alts.append(alt)
-        elif t == "LOCAL_POSITION_NED" and seen.modes and seen.modes[-1][0] == "AUTO.MISSION":
+        elif t == "ESTIMATOR_STATUS":
+            if not seen.estimator_flags or seen.estimator_flags[-1] != msg.flags:
+                seen.estimator_flags.append(msg.flags)
+        if t == "LOCAL_POSITION_NED" and seen.modes and not seen.modes[-1][1]:
+            seen.disarmed_positions.append((bridge.estimate.aiding, bridge.position_enu() is not None))
+        if t == "LOCAL_POSITION_NED" and seen.modes and seen.modes[-1][0] == "AUTO.MISSION":
             pos = bridge.position_enu()
             if pos is None:
                 return
@@ -116,6 +124,17 @@ def test_locks_on_to_px4(replay):
     assert link.lock_reason.startswith("HEARTBEAT (autopilot type 12)")  # MAV_AUTOPILOT_PX4
     assert link.stats.rx_bad_frames == 0 and link.stats.rx_truncated == 0
     assert link.stats.rx_messages > 20000
+
+
+def test_no_position_while_px4_has_no_horizontal_one(replay):
+    # PX4 streams LOCAL_POSITION_NED from boot; until ESTIMATOR_STATUS reports a horizontal
+    # position the bridge gives none (it walked off by tens of metres, docs/px4.md)
+    seen, _ = replay
+    assert not horizontal_aiding(seen.estimator_flags[0]) and horizontal_aiding(seen.estimator_flags[-1])
+    before = [given for aided, given in seen.disarmed_positions if not aided]
+    after = [given for aided, given in seen.disarmed_positions if aided]
+    assert len(before) > 100 and not any(before)
+    assert len(after) > 100 and all(after)
 
 
 def test_modes_decoded_in_the_order_px4_flew_them(replay):
