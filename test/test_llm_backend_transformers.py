@@ -11,7 +11,8 @@ torch = pytest.importorskip("torch")
 
 from skypilot.llm import make_backend  # noqa: E402
 from skypilot.llm.backend import CachedBackend, ChatMessage, GenerationParams, LLMError  # noqa: E402
-from skypilot.llm.hf_backend import TransformersBackend, pick_device_dtype  # noqa: E402
+from skypilot.llm.hf_backend import TransformersBackend  # noqa: E402
+from skypilot.llm.loading import pick_device_dtype  # noqa: E402
 from skypilot.llm.tiny import TinyModelConfig, build_tiny_model  # noqa: E402
 from skypilot.llm.tokenizer import EMPTY_THINK  # noqa: E402
 

@@ -17,7 +17,7 @@ from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan 
 from skypilot.grid import GridMap, generate_map, load_map  # noqa: E402
 from skypilot.llm.backend import Action  # noqa: E402
 from skypilot.planners import make_planner  # noqa: E402
-from skypilot.planners.llm import Attempt, LLMPlanner, load_model  # noqa: E402
+from skypilot.planners.llm import Attempt, LLMPlanner, load_planner_model  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -135,7 +135,7 @@ def test_search_nodes_is_checked_when_the_planner_is_made(model_dir, bad):
 
 def test_the_model_is_loaded_once_per_directory(model_dir):
     a, b = make_planner("llm", model=model_dir), make_planner("llm", model=model_dir, temperature=0.5)
-    assert a.lm is b.lm is load_model(model_dir)
+    assert a.lm is b.lm is load_planner_model(model_dir)
     assert a.lm.parameters > 10_000 and a.lm.device == "cpu"
 
 

@@ -40,6 +40,7 @@ from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners import Planner, make_planner, run_receding_horizon
 from skypilot.planners.closure import clear_cache
 from skypilot.planners.mission import MissionPlanner
+from skypilot.progress import progress as progress_bar
 
 KINDS = ("cover", "focus", "rapid", "skip", "avoid")
 RH = "mission/rh"
@@ -199,7 +200,6 @@ def summarise(recs: list[dict[str, Any]]) -> dict[str, Any]:
 def run_instruction_bench(cfg: InstructionBenchConfig, progress: bool = False,
                           log: Callable[[str], None] = print) -> dict[str, Any]:
     """Run every planner on every episode; returns the results document (``write_outputs``)."""
-    from skypilot.progress import progress as progress_bar
 
     texts = instruction_set(cfg.seed, cfg.episodes, cfg.size[0], cfg.size[1])
     names = list(cfg.planners) + ([RH] if cfg.receding_horizon else [])

@@ -32,6 +32,7 @@ from skypilot.bench.llm_rows import PAPER_DENSE, ROWS
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.grid import Cell, GridMap
 from skypilot.llm.backend import Action, Completion, GenerationParams, PlanningContext
+from skypilot.llm.loading import load_tokenizer
 
 REPO = Path(__file__).resolve().parents[3]
 
@@ -137,7 +138,7 @@ def _mcts_one(engine: Any, grid: GridMap, start: Cell, seed: int) -> dict[str, A
 def _untrained_dir(trained: str, seed: int, out: Path) -> str:
     """The trained model's architecture and tokenizer with random weights (seeded)."""
     import torch
-    from transformers import AutoConfig, AutoModelForCausalLM, AutoTokenizer
+    from transformers import AutoConfig, AutoModelForCausalLM
 
     d = out / f"untrained-seed{seed}"
     if (d / "config.json").is_file():
@@ -148,7 +149,7 @@ def _untrained_dir(trained: str, seed: int, out: Path) -> str:
         model = AutoModelForCausalLM.from_config(cfg)
     d.mkdir(parents=True, exist_ok=True)
     model.save_pretrained(str(d))
-    AutoTokenizer.from_pretrained(trained, local_files_only=True).save_pretrained(str(d))
+    load_tokenizer(trained).save_pretrained(str(d))
     from skypilot.llm.ego import read_format, write_format
 
     write_format(d, read_format(trained))  # the untrained row speaks the trained model's format

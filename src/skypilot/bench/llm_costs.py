@@ -45,9 +45,9 @@ def _cost_models(shape: dict[str, Any], model_dir: str | None) -> list[tuple[str
         fresh = Qwen3ForCausalLM(qwen3_config(tok, tiny)).eval()
     models: list[tuple[str, Any, Any]] = [("fresh", fresh, tok)]
     if model_dir:
-        from skypilot.planners.llm import load_model
+        from skypilot.planners.llm import load_planner_model
 
-        lm = load_model(model_dir)
+        lm = load_planner_model(model_dir)
         models.append(("trained", lm.model, lm.tokenizer))
     return models
 

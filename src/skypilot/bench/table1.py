@@ -22,15 +22,17 @@ from typing import Any
 import numpy as np
 
 from skypilot.bench import paper
-from skypilot.bench.config import Table1Config, operating_point
+from skypilot.bench.config import BudgetSettings, Table1Config, operating_point
 from skypilot.bench.episode import digest_of, episode_map, plan_digest, run_one, summarise
 from skypilot.bench.hub_bounds import hub_bounds
+from skypilot.bench.plots import write_plots
 from skypilot.bench.report import render_table
-from skypilot.bench.table1_budget import BudgetSettings, budget_records, point
+from skypilot.bench.table1_budget import budget_records, point
 from skypilot.coverage import evaluate_trajectory
 from skypilot.grid import Cell, GridMap
 from skypilot.planners import make_planner, run_receding_horizon
 from skypilot.planners.closure import clear_cache
+from skypilot.progress import progress as progress_bar
 
 
 def _reference_job(args: tuple[str, str, int, int, tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
@@ -45,7 +47,6 @@ Tradeoff = dict[str, dict[str, list[dict[str, float]]]]  # family -> density -> 
 
 def run_table1(cfg: Table1Config, progress: bool = True, log: Callable[[str], None] = print) -> dict[str, Any]:
     """Run the whole benchmark; returns the results document (see ``write_outputs``)."""
-    from skypilot.progress import progress as progress_bar
 
     cells = [(f, d) for f in cfg.families for d in cfg.densities]
     fast = [n for n in cfg.planners if n != "reference"]
@@ -316,8 +317,6 @@ def write_outputs(doc: dict[str, Any], out: str | Path, plots: bool = True) -> l
     p.write_text(render_table(doc) + _mcts_section(doc))
     written.append(p)
     if plots:
-        from skypilot.bench.plots import write_plots
-
         written += write_plots(doc, out)
     return written
 

@@ -23,6 +23,7 @@ from typing import Any
 from skypilot.instruction.reader_corpus import generate, reader_messages
 from skypilot.instruction.reader_dsl import ALPHABET, CORNERS, KINDS, SIDES, is_complete, is_prefix
 from skypilot.llm.decode import torch_threads
+from skypilot.llm.loading import load_model, load_tokenizer
 from skypilot.llm.reader_model import BASE_DIR, ROOT, ReaderModelError, check_model_dir
 
 ADAPTER_DIR = ROOT / "models" / "instruction-reader" / "adapter"
@@ -145,10 +146,9 @@ def _load(base_dir: Path, adapter_dir: Path | None) -> ConstrainedReader:
     if adapter_dir is not None and not (adapter_dir / "adapter_config.json").is_file():
         raise ReaderModelError(f"reader adapter not found at {adapter_dir}; run `make reader-model`")
     import torch  # noqa: PLC0415
-    from transformers import AutoModelForCausalLM, AutoTokenizer  # noqa: PLC0415
 
-    tok = AutoTokenizer.from_pretrained(str(base_dir))
-    model = AutoModelForCausalLM.from_pretrained(str(base_dir), dtype=torch.float32)
+    tok = load_tokenizer(base_dir)
+    model = load_model(base_dir, dtype=torch.float32)
     if adapter_dir is not None:
         from peft import PeftModel  # noqa: PLC0415
 

@@ -33,6 +33,7 @@ import numpy as np
 from skypilot.coverage import CoverageState
 from skypilot.grid import Cell, GridError, GridMap, check_start
 from skypilot.llm.prompts import MOVE_DELTAS, MOVE_LETTERS
+from skypilot.llm.tokenizer import TokenizerError, move_token_ids
 
 # default move budget when neither a horizon nor max_moves is given: a covering walk on the
 # Table I maps needs about 1.05-1.2 moves per free cell; 3x leaves room and still ends
@@ -56,7 +57,6 @@ class MoveTokens:
     def from_tokenizer(cls, tokenizer: Any, extra_end: Iterable[int] = ()) -> MoveTokens:
         """From any tokenizer with single-token moves (the domain one, Qwen's BPE). End ids:
         the tokenizer's EOS and ``<|im_end|>`` (the chat turn's end), plus ``extra_end``."""
-        from skypilot.llm.tokenizer import TokenizerError, move_token_ids
 
         try:
             ids = move_token_ids(tokenizer, strict=True)

@@ -29,6 +29,7 @@ import numpy as np
 from skypilot.grid import Cell
 from skypilot.llm.constrained import MoveTokens, WalkTracker, logits_processor_list
 from skypilot.llm.prompts import MOVE_LETTERS
+from skypilot.llm.tokenizer import encode_chat
 
 MOVE_INDEX = {m: i for i, m in enumerate(MOVE_LETTERS)}
 
@@ -70,7 +71,6 @@ def prompt_ids(tokenizer: Any, messages: Sequence[Any]) -> list[int]:
     """The generation prompt of ``messages`` (ChatMessage or dicts) as token ids, rendered by
     the tokenizer's chat template in non-thinking mode: the same text the training set holds
     before its answer."""
-    from skypilot.llm.tokenizer import encode_chat
 
     dicts = [m.as_dict() if hasattr(m, "as_dict") else dict(m) for m in messages]
     text = encode_chat(tokenizer, dicts, add_generation_prompt=True)

@@ -29,6 +29,7 @@ import numpy as np
 
 from skypilot.llm.constrained import _reachable, _step_table
 from skypilot.llm.prompts import MOVE_DELTAS, MOVE_LETTERS
+from skypilot.llm.tokenizer import tiny_tokenizer
 
 FORMAT_FILE = "skypilot_format.json"
 FORMATS = ("moves", "ego", "ego-diag")  # moves: the paper's bare move string
@@ -63,8 +64,6 @@ def ego_tokenizer(fmt: str = "ego", model_max_length: int = 2048) -> Any:
     """The from-scratch tokenizer (:func:`skypilot.llm.tokenizer.tiny_tokenizer`) plus one token
     per observation of ``fmt``."""
     from tokenizers import AddedToken  # noqa: PLC0415
-
-    from skypilot.llm.tokenizer import tiny_tokenizer  # noqa: PLC0415
 
     check_format(fmt)
     tok = tiny_tokenizer(model_max_length=model_max_length)

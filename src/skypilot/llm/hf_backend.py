@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from skypilot.llm.backend import ChatMessage, Completion, GenerationParams, LLMError, PlanningContext
+from skypilot.llm.loading import ModelLoadError, load_model, load_tokenizer, pick_device_dtype
 from skypilot.llm.prompts import strip_thinking
 
 WEIGHT_FILES = ("model.safetensors", "model.safetensors.index.json", "pytorch_model.bin",
@@ -39,24 +40,6 @@ def check_model_dir(model_dir: str | Path) -> Path:
     return d
 
 
-def pick_device_dtype(device: str | None = None, dtype: str | None = None) -> tuple[str, Any]:
-    """(device, torch dtype): the given ones, else CUDA + bf16 (fp16 without bf16), else CPU +
-    fp32 (CPU half precision is slower than fp32 for these matmuls and less exact)."""
-    import torch
-
-    if device is None:
-        device = "cuda" if torch.cuda.is_available() else "cpu"
-    if dtype is None or dtype == "auto":
-        if str(device).startswith("cuda"):
-            return device, torch.bfloat16 if torch.cuda.is_bf16_supported() else torch.float16
-        return device, torch.float32
-    names = {"bf16": torch.bfloat16, "bfloat16": torch.bfloat16, "fp16": torch.float16, "float16": torch.float16,
-             "fp32": torch.float32, "float32": torch.float32}
-    if dtype not in names:
-        raise LLMError(f"transformers: unknown dtype {dtype!r} (one of {sorted(names)} or auto)")
-    return device, names[dtype]
-
-
 class TransformersBackend:
     """One local causal LM behind the :class:`~skypilot.llm.backend.LLMBackend` interface."""
 
@@ -66,7 +49,6 @@ class TransformersBackend:
                  enable_thinking: bool = False, threads: int | None = None):
         d = check_model_dir(model_dir)
         import torch
-        from transformers import AutoModelForCausalLM, AutoTokenizer
 
         if threads:
             torch.set_num_threads(int(threads))
@@ -74,17 +56,16 @@ class TransformersBackend:
         self.device, self.dtype = pick_device_dtype(device, dtype)
         self.enable_thinking = enable_thinking
         try:
-            self.tokenizer = AutoTokenizer.from_pretrained(str(d), local_files_only=True)
-        except Exception as exc:  # transformers raises many kinds for a broken tokenizer
-            raise LLMError(f"transformers: cannot load the tokenizer of {d}: {type(exc).__name__}: {exc}") from None
+            self.tokenizer = load_tokenizer(d)
+        except ModelLoadError as exc:
+            raise LLMError(f"transformers: {exc}") from None
         if not getattr(self.tokenizer, "chat_template", None):
             raise LLMError(f"transformers: the tokenizer of {d} has no chat template (chat_template in "
                            "tokenizer_config.json or chat_template.jinja)")
         try:
-            self.hf_model = AutoModelForCausalLM.from_pretrained(str(d), local_files_only=True, dtype=self.dtype)
-        except Exception as exc:
-            raise LLMError(f"transformers: cannot load the model in {d}: {type(exc).__name__}: {exc}") from None
-        self.hf_model.to(self.device).eval()
+            self.hf_model = load_model(d, dtype=self.dtype, device=self.device).eval()
+        except ModelLoadError as exc:
+            raise LLMError(f"transformers: {exc}") from None
         self.context_length = int(getattr(self.hf_model.config, "max_position_embeddings", 0) or 0)
         # Stop on <|im_end|> (end of turn) and <|endoftext|> (end of document), whatever the
         # generation config of the checkpoint says.
@@ -178,4 +159,4 @@ class TransformersBackend:
                           extras=extras)
 
 
-__all__ = ["TransformersBackend", "check_model_dir", "pick_device_dtype"]
+__all__ = ["TransformersBackend", "check_model_dir"]

@@ -43,6 +43,7 @@ from skypilot.llm.backend import (
     PlanningContext,
 )
 from skypilot.llm.prompts import strip_thinking
+from skypilot.validation import ValidationError, check_int, check_number
 
 OPENAI_URL = "https://api.openai.com/v1"
 MAX_REPLY_BYTES = 4 << 20  # a 100 x 100 plan is about 20 kB of moves; 4 MiB is far past any answer
@@ -100,7 +101,6 @@ class _Expired(Exception):
 
 def _check_limits(timeout_s: float, attempt_timeout_s: float | None, retries: int, backoff_s: float,
                   max_backoff_s: float, max_reply_bytes: int) -> None:
-    from skypilot.validation import ValidationError, check_int, check_number
 
     try:
         check_number("openai timeout_s", timeout_s, 0.0, 86400.0, lo_open=True)

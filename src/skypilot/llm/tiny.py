@@ -18,6 +18,8 @@ from pathlib import Path
 from typing import Any
 
 from skypilot import resources
+from skypilot.llm.loading import load_model
+from skypilot.llm.tokenizer import build_domain_tokenizer, save_tokenizer
 
 DEFAULT_CONFIG = resources.path("config/llm/tiny.yaml")
 
@@ -74,8 +76,6 @@ def build_tiny_model(out_dir: str | Path, seed: int = 0, shape: TinyModelConfig 
     import torch
     from transformers import GenerationConfig, Qwen3ForCausalLM
 
-    from skypilot.llm.tokenizer import build_domain_tokenizer, save_tokenizer
-
     shape = shape or TinyModelConfig.from_yaml()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -95,9 +95,7 @@ def build_tiny_model(out_dir: str | Path, seed: int = 0, shape: TinyModelConfig 
 
 
 def parameter_count(model_dir: str | Path) -> int:
-    from transformers import AutoModelForCausalLM
-
-    model = AutoModelForCausalLM.from_pretrained(str(model_dir), local_files_only=True)
+    model = load_model(model_dir)
     return sum(p.numel() for p in model.parameters())
 
 

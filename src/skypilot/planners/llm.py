@@ -16,14 +16,15 @@ Pipeline per request (the paper's stage 2, Sec. III-C, made safe):
 So the planner never returns an invalid plan. ``Plan.planner`` names the path that produced
 it (``llm``, ``llm+repair``, ``llm+grounded``, ``llm+repair+grounded``, ``grounded (llm
 fallback)``) and ``extras`` carries the token counts and rates. The model is loaded once per
-directory and process (:func:`load_model`), not per request.
+directory and process (:func:`load_planner_model`, reading it with
+:func:`skypilot.llm.loading.load_model`), not per request.
 """
 
 from __future__ import annotations
 
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -32,8 +33,14 @@ import numpy as np
 from skypilot.coverage import CoverageState, metrics_from_visits, validate_plan
 from skypilot.grid import Cell, GridMap, check_start
 from skypilot.llm.backend import Action, PlanningContext
+from skypilot.llm.constrained import ConstraintError, MapConstraint, MoveTokens, WalkTracker
+from skypilot.llm.decode import decode, decode_ego, decode_ego_best, generate_hf, prompt_ids, torch_threads
+from skypilot.llm.ego import EgoCodec, EgoFormatError, diag_table, observation_ids, prefix_ids, read_format
+from skypilot.llm.loading import ModelLoadError, load_model, load_tokenizer
 from skypilot.llm.prompts import build_messages, parse_plan
 from skypilot.planners.base import Plan
+from skypilot.planners.grounded import GroundedPlanner
+from skypilot.planners.mission import mission_stages, sweep_waypoints
 from skypilot.planners.problem import build_problem
 
 DECODERS = ("lean", "generate")
@@ -59,7 +66,7 @@ _MODELS: dict[tuple[str, float], LoadedModel] = {}
 _MODELS_LOCK = threading.Lock()
 
 
-def load_model(model_dir: str | Path, device: str = "auto") -> LoadedModel:
+def load_planner_model(model_dir: str | Path, device: str = "auto") -> LoadedModel:
     """Load (once per process: cached by resolved path and config time) a causal LM and its
     tokenizer from a local directory, offline. ValueError with the reason when the directory
     is missing, is not a model, or its tokenizer cannot spell a move as one token."""
@@ -78,22 +85,16 @@ def load_model(model_dir: str | Path, device: str = "auto") -> LoadedModel:
             return hit
         t0 = time.perf_counter()
         import torch
-        from transformers import AutoModelForCausalLM, AutoTokenizer
         from transformers.utils import logging as hf_logging
-
-        from skypilot.llm.constrained import ConstraintError, MoveTokens
 
         hf_logging.disable_progress_bar()  # one model load is not a long job: no bar on the CLI
         dev = ("cuda" if torch.cuda.is_available() else "cpu") if device == "auto" else device
         dtype = torch.bfloat16 if dev.startswith("cuda") and torch.cuda.is_bf16_supported() else torch.float32
         try:
-            tok = AutoTokenizer.from_pretrained(str(p), local_files_only=True)
-            model = AutoModelForCausalLM.from_pretrained(str(p), local_files_only=True, dtype=dtype)
-        except (OSError, ValueError, KeyError) as exc:
-            raise ValueError(f"cannot load the model in {p}: {exc}") from None
-        model.to(dev).eval()
-        from skypilot.llm.ego import EgoFormatError, observation_ids, read_format
-
+            tok = load_tokenizer(p)
+            model = load_model(p, dtype=dtype, device=dev).eval()
+        except ModelLoadError as exc:
+            raise ValueError(str(exc)) from None
         try:
             gen_eos = getattr(model.generation_config, "eos_token_id", None)
             extra = [gen_eos] if isinstance(gen_eos, int) else list(gen_eos or [])
@@ -160,13 +161,10 @@ class LLMPlanner:
             raise ValueError(f"decoder must be one of {', '.join(DECODERS)}, got {self.decoder!r}")
         self._grounded()  # its settings (search_nodes) are checked here, not at the first completion
         if self.model:
-            self.lm = load_model(self.model, self.device)  # at construction: the node loads it at start
+            self.lm = load_planner_model(self.model, self.device)  # at construction: the node loads it at start
 
     # -- one generation ------------------------------------------------------------------------
     def _generate(self, lm: LoadedModel, ctx: PlanningContext, constraint: Any) -> Attempt:
-        from skypilot.llm.constrained import WalkTracker
-        from skypilot.llm.decode import decode, generate_hf, prompt_ids, torch_threads
-
         tracker = WalkTracker(constraint, lm.tokens) if self.constrained else None
         if lm.answer_format != "moves":
             res = self._generate_ego(lm, ctx, constraint)
@@ -190,9 +188,6 @@ class LLMPlanner:
     def _generate_ego(self, lm: LoadedModel, ctx: PlanningContext, constraint: Any) -> Any:
         """One generation in the egocentric format: the decoder injects the observations (the
         A1 text is not this model's input; the map reaches it through them)."""
-        from skypilot.llm.constrained import WalkTracker
-        from skypilot.llm.decode import decode_ego, torch_threads
-        from skypilot.llm.ego import EgoCodec, diag_table, prefix_ids
 
         flyable = ~np.asarray(ctx.grid.obstacles, dtype=bool)
         for x, y in ctx.no_fly:
@@ -201,8 +196,6 @@ class LLMPlanner:
         near, diag = lm.observation_ids  # type: ignore[misc]  # set for egocentric models
         codec = EgoCodec(lm.answer_format, constraint.step_to, diag_table(flyable), near, diag)
         if self.samples > 1 and self.constrained:
-            from skypilot.llm.decode import decode_ego_best
-
             with lm.lock, torch_threads(self.threads):
                 return decode_ego_best(lm.model, prefix_ids(lm.tokenizer), lm.tokens,
                                        WalkTracker(constraint, lm.tokens, batch=self.samples), codec,
@@ -218,9 +211,6 @@ class LLMPlanner:
         focus before cover): per stage the observations call only that stage's cells "to
         cover", so the egocentric model sweeps them before it moves on. Rapid stages are
         passes, not sweeps: none of their cells is required."""
-        from dataclasses import replace
-
-        from skypilot.planners.mission import mission_stages
 
         flyable = frozenset(c for c in ctx.grid.free_cells() if c not in ctx.no_fly)
         w = ctx.grid.width
@@ -267,8 +257,6 @@ class LLMPlanner:
         horizon: int | None = None,
         no_fly: frozenset[Cell] = frozenset(),
     ) -> Plan:
-        from skypilot.llm.constrained import ConstraintError, MapConstraint
-
         t0 = time.perf_counter()
         start = check_start(grid, start)
         # the same input checks (and GridError messages) as every other planner: walled-in free
@@ -276,7 +264,7 @@ class LLMPlanner:
         build_problem(grid, coverage, start, no_fly, spec=spec)
         coverage = CoverageState.empty(grid) if coverage is None else coverage
         avoid = frozenset(no_fly) | (frozenset(spec.avoid_cells()) if spec is not None and hasattr(spec, "avoid_cells") else frozenset())
-        lm = self.lm if self.model else load_model(self.model)  # raises the clear "needs a model" error
+        lm = self.lm if self.model else load_planner_model(self.model)  # raises the clear "needs a model" error
         try:
             constraint = MapConstraint.build(grid, coverage, start, spec, avoid, self.max_moves, horizon,
                                              self.moves_per_cell)
@@ -351,8 +339,6 @@ class LLMPlanner:
         return cells + list(g.cells), note
 
     def _grounded(self) -> Any:
-        from skypilot.planners.grounded import GroundedPlanner
-
         return GroundedPlanner(c1=self.c1, c2=self.c2, search_nodes=self.search_nodes)
 
     @staticmethod
@@ -379,8 +365,6 @@ class LLMPlanner:
         if spec is not None and hasattr(spec, "focus_factor_at"):
             # the flown points as the mission planner makes them: a dense sub-cell sweep the first
             # time the walk enters a focus cell ("search carefully"), cell centres elsewhere
-            from skypilot.planners.mission import sweep_waypoints
-
             done = {c for c in grid.free_cells() if coverage.visited(c)}
             if len(done) <= 1:
                 done.discard(start)  # the mission begins here: its start cell is not swept yet
@@ -409,4 +393,4 @@ class LLMPlanner:
         )
 
 
-__all__ = ["DECODERS", "LLMPlanner", "LoadedModel", "load_model"]
+__all__ = ["DECODERS", "LLMPlanner", "LoadedModel", "load_planner_model"]

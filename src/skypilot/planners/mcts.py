@@ -38,6 +38,7 @@ from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners.base import Plan
 from skypilot.planners.effort import report_cap
 from skypilot.planners.mcts_reward import PlanScore, RewardWeights, score_plan
+from skypilot.planners.problem import build_problem
 from skypilot.planners.proposer import ProposerBackend, ProposerConfig
 
 DEFAULT_CONFIG = resources.path("config/mcts.yaml")
@@ -523,7 +524,6 @@ class MCTSPlanner:
         if spec is not None and not isinstance(spec, MissionSpec):
             raise TypeError(f"spec must be a MissionSpec or None, got {type(spec).__name__}")
         t0 = time.perf_counter()
-        from skypilot.planners.problem import build_problem
 
         # the same input checks (and one-line GridErrors) as every planner: start, empty map, walled-in cells
         build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)

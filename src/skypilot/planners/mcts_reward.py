@@ -21,6 +21,7 @@ from skypilot.compliance import compliance
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.grid import Cell, GridMap
 from skypilot.mission import MissionSpec
+from skypilot.planners.mission import sweep_waypoints
 
 
 @dataclass(frozen=True)
@@ -55,7 +56,6 @@ def plan_compliance(grid: GridMap, coverage: CoverageState | None, start: Cell, 
     """E(s, I) of flying ``cells`` from ``start`` (see the module docstring for the prefix)."""
     if spec is None:
         return 1.0
-    from skypilot.planners.mission import sweep_waypoints  # lazy: mission pulls scipy
 
     start = (int(start[0]), int(start[1]))
     done: list[Cell] = []

@@ -22,7 +22,10 @@ from scipy.optimize import LinearConstraint, milp
 from scipy.sparse import coo_matrix, vstack
 from scipy.sparse.csgraph import connected_components
 
+from skypilot.planners.baselines import finish_plan
 from skypilot.planners.closure import Closure
+from skypilot.planners.grounded import GroundedPlanner
+from skypilot.planners.problem import build_problem
 
 
 @dataclass(frozen=True)
@@ -296,10 +299,6 @@ class ReferencePlanner:
     allow_unreachable: bool = False
 
     def plan(self, grid, coverage=None, start=(0, 0), spec=None, horizon=None, no_fly=frozenset()):
-        from skypilot.planners.baselines import finish_plan
-        from skypilot.planners.grounded import GroundedPlanner
-        from skypilot.planners.problem import build_problem
-
         t0 = time.perf_counter()
         prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         if len(prob.targets) == 0:

@@ -18,6 +18,7 @@ from typing import Any
 import yaml
 
 from skypilot import resources
+from skypilot.validation import check_int, check_number
 
 CONFIG_DIR = resources.path("config/train")
 PRESETS = ("paper", "tiny", "tiny-ego")
@@ -88,7 +89,6 @@ class TrainConfig:
         """Refuse settings that cannot train (ValueError naming the field, the range and the
         value): every number finite and in range, before any model or data is touched. Values
         are stored as checked (a YAML ``1e-5`` string becomes a float)."""
-        from skypilot.validation import check_int, check_number  # noqa: PLC0415
 
         self.lr = check_number("lr", self.lr, 0.0, 1.0, lo_open=True)
         self.weight_decay = check_number("weight_decay", self.weight_decay, 0.0, 10.0)

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from skypilot import resources
+from skypilot.llm.loading import ModelLoadError, load_model, load_tokenizer
 from skypilot.train.config import TrainConfig, load_config
 from skypilot.train.data import IGNORE_INDEX, check_lengths, check_move_alphabet, encode_samples, read_samples
 
@@ -97,7 +98,7 @@ def collator(pad_id: int) -> Any:
 
 
 def run(data: str, model_dir: str, out: str, deepspeed: str | None, cfg: TrainConfig) -> Path:
-    from transformers import AutoModelForCausalLM, AutoTokenizer, Trainer  # noqa: PLC0415
+    from transformers import Trainer  # noqa: PLC0415
 
     if deepspeed is not None:
         try:
@@ -106,7 +107,7 @@ def run(data: str, model_dir: str, out: str, deepspeed: str | None, cfg: TrainCo
             raise ValueError("--deepspeed needs DeepSpeed (pip install deepspeed) on a CUDA machine") from None
         if not Path(deepspeed).is_file():
             raise FileNotFoundError(f"DeepSpeed config not found: {deepspeed}")
-    tok = AutoTokenizer.from_pretrained(model_dir, local_files_only=True)
+    tok = load_tokenizer(model_dir)
     check_move_alphabet(tok)
     report = read_samples(data)
     report.say(lambda line: print(line, file=sys.stderr, flush=True))
@@ -115,7 +116,7 @@ def run(data: str, model_dir: str, out: str, deepspeed: str | None, cfg: TrainCo
     # Under ZeRO-3 the Trainer must exist before the weights load (they are partitioned as
     # they load); TrainingArguments with deepspeed set does that via HfDeepSpeedConfig.
     args = training_arguments(cfg, out, deepspeed, bf16)
-    model = AutoModelForCausalLM.from_pretrained(model_dir, local_files_only=True)
+    model = load_model(model_dir)  # after the TrainingArguments (ZeRO-3, above)
     check_lengths(encoded, int(model.config.max_position_embeddings))
     model.config.use_cache = False
     pad = tok.pad_token_id if tok.pad_token_id is not None else tok.eos_token_id
@@ -139,7 +140,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         cfg = load_config(a.config, max_steps=a.max_steps)
         run(a.data, a.model, a.out, a.deepspeed, cfg)
-    except (ValueError, FileNotFoundError) as exc:
+    except (ValueError, FileNotFoundError, ModelLoadError) as exc:
         print(f"skypilot.train.hf_trainer: error: {exc}", file=sys.stderr)
         return 2
     return 0

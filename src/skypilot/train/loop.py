@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from skypilot.llm.ego import ego_tokenizer, write_format
+from skypilot.progress import progress as tqdm
 from skypilot.train import batches as B
 from skypilot.train.config import TrainConfig
 from skypilot.train.data import (
@@ -46,10 +48,10 @@ from skypilot.train.model import (
     apply_lora,
     build_model,
     context_length,
-    load_model,
-    load_tokenizer,
     tiny_tokenizer,
     trainable_parameters,
+    training_model,
+    training_tokenizer,
 )
 
 CHECKPOINT = "checkpoint"
@@ -116,10 +118,8 @@ def prepare(cfg: TrainConfig, data: str | Path, model_dir: str | Path | None, en
     shape = dict(cfg.model_shape or {})
     ctx_len = int(shape.get("max_position_embeddings", 2048))
     if model_dir:
-        tokenizer = load_tokenizer(model_dir)
+        tokenizer = training_tokenizer(model_dir)
     elif cfg.answer_format != "moves":
-        from skypilot.llm.ego import ego_tokenizer  # noqa: PLC0415
-
         tokenizer = ego_tokenizer(cfg.answer_format, ctx_len)
     else:
         tokenizer = tiny_tokenizer(ctx_len)
@@ -132,7 +132,7 @@ def prepare(cfg: TrainConfig, data: str | Path, model_dir: str | Path | None, en
     report = read_samples(data)
     report.say(lambda line: _say(env, line))
     encoded = encode_samples(tokenizer, report.samples, cfg.answer_format)
-    model = load_model(model_dir) if model_dir else build_model(shape, tokenizer, seed=cfg.seed)
+    model = training_model(model_dir) if model_dir else build_model(shape, tokenizer, seed=cfg.seed)
     max_len = min(cfg.max_seq_len or 10**9, context_length(model, tokenizer))
     check_lengths(encoded, max_len)
     return tokenizer, model, encoded
@@ -205,7 +205,6 @@ def _export(out: Path, model: Any, optimizer: Any, tokenizer: Any, cfg: TrainCon
     else:
         target.save_pretrained(str(out))
     tokenizer.save_pretrained(str(out))
-    from skypilot.llm.ego import write_format  # noqa: PLC0415
 
     write_format(out, cfg.answer_format)  # which format the model speaks, for skypilot.planners.llm
 
@@ -213,8 +212,6 @@ def _export(out: Path, model: Any, optimizer: Any, tokenizer: Any, cfg: TrainCon
 def train(cfg: TrainConfig, data: str | Path, out: str | Path, model_dir: str | Path | None = None,
           resume: bool = False, progress: bool = True, device: str | None = None) -> RunResult:
     import torch  # noqa: PLC0415
-
-    from skypilot.progress import progress as tqdm  # noqa: PLC0415 - tqdm on a terminal, a line every few seconds in logs
 
     cfg.check()
     env = init_distributed(device)

@@ -16,28 +16,29 @@ from pathlib import Path
 from typing import Any
 
 # the from-scratch tokenizer lives with the other tokenizers (re-exported for the trainer)
+from skypilot.llm.loading import load_model, load_tokenizer
+from skypilot.llm.tiny import TinyModelConfig, qwen3_config
 from skypilot.llm.tokenizer import PROMPT_PHRASES, tiny_tokenizer  # noqa: F401
 
 
-def load_tokenizer(model_dir: str | Path) -> Any:
-    from transformers import AutoTokenizer  # noqa: PLC0415
-
+def training_tokenizer(model_dir: str | Path) -> Any:
+    """The tokenizer of a local model directory (:func:`skypilot.llm.loading.load_tokenizer`);
+    FileNotFoundError when there is no such directory."""
     p = Path(model_dir)
     if not p.is_dir():
         raise FileNotFoundError(f"model directory not found: {p}")
-    return AutoTokenizer.from_pretrained(str(p), local_files_only=True)
+    return load_tokenizer(p)
 
 
-def load_model(model_dir: str | Path) -> Any:
-    """A causal LM from a local directory, fp32 master weights (mixed precision is autocast's
-    or FSDP's job); nothing is downloaded."""
+def training_model(model_dir: str | Path) -> Any:
+    """A causal LM from a local directory (:func:`skypilot.llm.loading.load_model`), fp32 master
+    weights (mixed precision is autocast's or FSDP's job); nothing is downloaded."""
     import torch  # noqa: PLC0415
-    from transformers import AutoModelForCausalLM  # noqa: PLC0415
 
     p = Path(model_dir)
     if not (p / "config.json").is_file():
         raise FileNotFoundError(f"no model in {p} (config.json missing): pass a downloaded weights directory")
-    return AutoModelForCausalLM.from_pretrained(str(p), local_files_only=True, dtype=torch.float32)
+    return load_model(p, dtype=torch.float32)
 
 
 def build_model(shape: dict[str, Any], tokenizer: Any, seed: int = 0) -> Any:
@@ -45,8 +46,6 @@ def build_model(shape: dict[str, Any], tokenizer: Any, seed: int = 0) -> Any:
     ``tokenizer`` (vocabulary, eos and pad ids from it), seeded."""
     import torch  # noqa: PLC0415
     from transformers import GenerationConfig, Qwen3ForCausalLM  # noqa: PLC0415
-
-    from skypilot.llm.tiny import TinyModelConfig, qwen3_config  # noqa: PLC0415
 
     try:
         cfg = qwen3_config(tokenizer, TinyModelConfig(**shape))

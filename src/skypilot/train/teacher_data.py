@@ -27,6 +27,14 @@ from typing import Any
 
 import numpy as np
 
+from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.grid import generate_map
+from skypilot.instruction import instruction_set, parse_instruction
+from skypilot.llm.backend import PlanningContext
+from skypilot.llm.prompts import training_sample
+from skypilot.planners import make_planner
+from skypilot.progress import progress as tqdm
+
 MAP_SEED_BASE = 10_000_000
 
 
@@ -48,11 +56,6 @@ class Mix:
 
 def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
     """Sample ``index`` of the set with ``seed``: deterministic, independent of the others."""
-    from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan  # noqa: PLC0415
-    from skypilot.grid import generate_map  # noqa: PLC0415
-    from skypilot.llm.backend import PlanningContext  # noqa: PLC0415
-    from skypilot.llm.prompts import training_sample  # noqa: PLC0415
-    from skypilot.planners import make_planner  # noqa: PLC0415
 
     rng = np.random.default_rng([seed & 0xFFFFFFFF, index, zlib.crc32(b"teacher")])
     family = mix.families[int(rng.integers(len(mix.families)))]
@@ -66,8 +69,6 @@ def make_sample(index: int, seed: int = 0, mix: Mix = Mix()) -> dict[str, Any]:
     kind = "mid_mission" if u < mix.mid_mission else "instruction" if u < mix.mid_mission + mix.instruction else "fresh"
     spec, text = None, None
     if kind == "instruction":
-        from skypilot.instruction import instruction_set, parse_instruction  # noqa: PLC0415
-
         text = instruction_set(map_seed, 1, grid.width, grid.height)[0]
         spec = parse_instruction(text, grid.width, grid.height)
     no_fly = frozenset(spec.avoid_cells()) if spec is not None else frozenset()
@@ -105,7 +106,6 @@ def write_set(out: str | Path, samples: int, seed: int = 0, mix: Mix = Mix(), pr
     """Write samples ``0 .. samples - 1`` to ``out`` (JSONL; a state the planners refuse is left
     out). Resumable: complete lines already there (a killed run) are kept and the set continues
     after the last one's index, so no sample is lost or duplicated."""
-    from skypilot.progress import progress as tqdm  # noqa: PLC0415 - tqdm on a terminal, a line every few seconds in logs
 
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
