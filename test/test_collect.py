@@ -18,6 +18,7 @@ from skypilot import cli
 from skypilot.coverage import evaluate_trajectory, validate_plan
 from skypilot.data.collect import SAMPLES, CollectConfig, collect
 from skypilot.data.episodes import ALL_KINDS, EpisodeConfig, episode_id, make_episode
+from skypilot.errors import RefusedInputError
 from skypilot.llm.backend import PlanningContext
 from skypilot.llm.prompts import build_messages, parse_plan
 
@@ -41,7 +42,7 @@ def test_episodes_are_seeded_and_varied():
     assert 10 <= len(mid) <= 30 and any(e.instruction is None for e in eps)
     for e in mid:  # mid-mission: cells visited, the drone on one of them, cells left to cover
         assert e.coverage.visited(e.start) and 1 < (e.coverage.visits > 0).sum() < e.grid.free_count
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         make_episode(cfg, -1)
 
 

@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from skypilot import regions as R
 from skypilot.compliance import cell_of, compliance, compliance_score, subcell_of, subcell_sweep
+from skypilot.errors import RefusedInputError
 from skypilot.instruction import parse_instruction
 from skypilot.mission import Directive, DirectiveKind as K, MissionSpec
 
@@ -121,9 +122,9 @@ def test_start_end_home() -> None:
 def test_empty_spec_and_empty_trajectory() -> None:
     assert compliance_score(MissionSpec(W, H), []) == 1.0
     assert compliance_score(spec(Directive(K.COVER, Q1)), []) == 0.0
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         compliance(spec(Directive(K.COVER, Q1)), [(1, 2, 3)])
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         compliance(spec(Directive(K.COVER, Q1)), [(float("nan"), 1)])
 
 
@@ -158,5 +159,5 @@ def test_obstacles_from_a_gridmap_and_bad_masks() -> None:
     obstacles[3, 2] = obstacles[3, 3] = True
     s = spec(Directive(K.COVER, Q1))
     assert compliance(s, [(2, 2), (3, 2)], GridMap(obstacles)).overall == 1.0
-    with pytest.raises(ValueError, match="does not match"):
+    with pytest.raises(RefusedInputError, match="does not match"):
         compliance(s, [(2, 2)], np.zeros((H + 1, W), dtype=bool))

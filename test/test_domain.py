@@ -6,6 +6,8 @@ import subprocess
 import sys
 
 import pytest
+
+from skypilot.errors import RefusedInputError
 from skypilot import domain
 
 HOLDER = ("import sys; from skypilot.domain import isolate; env = {}; c = isolate(environ=env); "
@@ -67,7 +69,7 @@ def test_without_a_users_domain_one_is_claimed_and_discovery_kept_on_the_host():
 
 @pytest.mark.parametrize("bad", ["abc", "-1", "300"])
 def test_a_bad_users_domain_is_refused_with_one_line(bad):
-    with pytest.raises(ValueError, match="ROS_DOMAIN_ID must be a number in"):
+    with pytest.raises(RefusedInputError, match="ROS_DOMAIN_ID must be a number in"):
         domain.isolate(environ={"ROS_DOMAIN_ID": bad})
 
 

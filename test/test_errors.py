@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from skypilot.errors import (
-    EXIT_CODES,
+    EXIT_ERROR,
+    EXIT_FAULT,
     ErrorKind,
     InfeasibleError,
     RefusedInputError,
@@ -24,11 +25,10 @@ def test_each_kind_has_a_stable_code_and_is_no_value_error(cls, code):
     assert not isinstance(exc, ValueError)
     assert exc.code == code == exc.kind.value
     assert exc.one_line() == "two lines"
-    assert EXIT_CODES[exc.kind] not in (0, 1, 70)
 
 
-def test_exit_codes_are_distinct_per_kind():
-    assert len(set(EXIT_CODES.values())) == len(ErrorKind) == 3
+def test_the_kinds_are_three():
+    assert [k.value for k in ErrorKind] == ["REFUSED_INPUT", "INFEASIBLE", "UNAVAILABLE"]
 
 
 def test_refused_on_value_error_wraps_a_library_value_error_only():
@@ -42,3 +42,42 @@ def test_refused_on_value_error_wraps_a_library_value_error_only():
     with pytest.raises(KeyError):  # other exceptions are not input errors
         with refused_on_value_error("x"):
             raise KeyError("bug")
+
+
+# --- the CLI: the family is one line and exit 2; anything else is a fault with its traceback ----
+
+def _broken_planner(monkeypatch, exc: BaseException) -> None:
+    """The lawnmower planner's plan() raises ``exc``: a bug inside a planner, not an input."""
+    from skypilot.planners import make_planner
+
+    def plan(self, *args, **kwargs):
+        raise exc
+
+    monkeypatch.setattr(type(make_planner("lawnmower")), "plan", plan)
+
+
+@pytest.mark.parametrize("bug", [
+    ValueError("operands could not be broadcast together with shapes (3,) (4,)"),  # numpy-like, a ValueError
+    KeyError("visits"),
+    TypeError("unsupported operand type(s) for +: 'int' and 'NoneType'"),
+])
+def test_a_planner_bug_is_a_fault_with_its_traceback_not_a_refusal(monkeypatch, capsys, sample_map, bug):
+    from skypilot import cli
+
+    _broken_planner(monkeypatch, bug)
+    rc = cli.main(["plan", "--map", str(sample_map), "--start", "0,0", "--planner", "lawnmower"])
+    err = capsys.readouterr().err
+    assert rc == EXIT_FAULT == 70
+    assert "Traceback (most recent call last)" in err and f"{type(bug).__name__}: " in err
+    assert "in plan\n" in err  # the frame that raised is shown
+    assert "internal error (a bug, not your input)" in err.splitlines()[-1]
+
+
+def test_a_refusal_inside_a_planner_stays_one_line_exit_2(monkeypatch, capsys, sample_map):
+    from skypilot import cli
+
+    _broken_planner(monkeypatch, InfeasibleError("2 free cells are walled in"))
+    rc = cli.main(["plan", "--map", str(sample_map), "--start", "0,0", "--planner", "lawnmower"])
+    err = capsys.readouterr().err
+    assert rc == EXIT_ERROR == 2
+    assert err == "skypilot plan: error: 2 free cells are walled in\n"

@@ -33,6 +33,7 @@ from test_mavlink_support import (
 )
 
 from skypilot.cli import main
+from skypilot.errors import RefusedInputError
 from skypilot.mavlink import px4
 from skypilot.mavlink.bridge import BridgeConfig, VehicleBridge
 from skypilot.mavlink.codec import FrameCodec, new_mavlink
@@ -515,12 +516,12 @@ NAN, INF = math.nan, math.inf
     (lambda: BridgeConfig(watchdog_s=NAN), "watchdog_s"),
 ])
 def test_bridge_settings_refuse_nan_inf_and_out_of_range(make, name):
-    with pytest.raises(ValueError, match=name):
+    with pytest.raises(RefusedInputError, match=name):
         make().validate()
 
 
 def test_offboard_streamer_and_sim_settings_refuse_nan_inf_and_out_of_range():
-    with pytest.raises(ValueError, match="max_speed_m_s"):
+    with pytest.raises(RefusedInputError, match="max_speed_m_s"):
         OffboardConfig(max_speed_m_s=NAN).validate()
     for kw, name in ((dict(time_scale=NAN), "time_scale"), (dict(time_scale=INF), "time_scale"),
                      (dict(sysid=300), "sysid"), (dict(max_speed_m_s=INF), "max_speed_m_s"),

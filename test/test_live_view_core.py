@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import load_map
 from skypilot.render import SWEEP_COLOUR, TRACK_COLOUR, plot_mission
 from skypilot.view.console import ConsoleServer
@@ -32,7 +33,7 @@ def test_cells_are_classified_detected_obstacle_no_fly_covered_free():
     image = rgb_north_up(3, 2, classes, scale=2)
     assert len(image) == 3 * 2 * 2 * 2 * 3
     assert image[:3] == bytes((239, 83, 80))  # top-left pixel: cell (0, 1), the north row, no-fly
-    with pytest.raises(ValueError, match="needs 6 cells"):
+    with pytest.raises(RefusedInputError, match="needs 6 cells"):
         classify(3, 2, obstacles[:5], visits)
 
 
@@ -65,9 +66,9 @@ def test_gate_checks_token_rate_and_text_and_counts_each_refusal():
 def test_bind_policy_loopback_open_network_needs_allow_remote_and_token():
     check_bind("127.0.0.1", False, "")
     check_bind("::1", False, "")
-    with pytest.raises(ValueError, match="allow_remote"):
+    with pytest.raises(RefusedInputError, match="allow_remote"):
         check_bind("0.0.0.0", False, "tok")
-    with pytest.raises(ValueError, match="token"):
+    with pytest.raises(RefusedInputError, match="token"):
         check_bind("0.0.0.0", True, "")
     check_bind("0.0.0.0", True, "tok")
 

@@ -7,6 +7,7 @@ import pytest
 
 from skypilot.cli import main
 from skypilot.commands.mavlink import load_plan_cells
+from skypilot.errors import RefusedInputError
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.mavlink.mission import MissionItem
 
@@ -82,7 +83,7 @@ def test_load_plan_forms(tmp_path):
     assert load_plan_cells(_plan(tmp_path, [(1, 2), (2, 2)])) == [(1, 2), (2, 2)]
     assert load_plan_cells(_plan(tmp_path, [(1, 2)], form="pathplan")) == [(1, 2)]
     (tmp_path / "x.json").write_text('{"nope": 1}')
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         load_plan_cells(tmp_path / "x.json")
 
 

@@ -4,6 +4,7 @@ import math
 
 import pytest
 
+from skypilot.errors import RefusedInputError
 from skypilot.mavlink import frames as F
 from skypilot.mavlink import px4
 from skypilot.mavlink.transport import parse_url
@@ -84,9 +85,9 @@ def test_local_frame_link_places_field_relative_to_home_ned():
 
 def test_parse_latlon():
     assert F.parse_latlon("47.1, 8.2") == F.GeoPoint(47.1, 8.2, 0.0)
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         F.parse_latlon("north")
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         F.parse_latlon("95,8")
 
 
@@ -105,7 +106,7 @@ def test_px4_mode_aliases_and_unknown():
     assert px4.px4_mode("hold").name == "AUTO.LOITER"
     assert px4.px4_mode("mission").name == "AUTO.MISSION"
     assert px4.mode_name((4 << 16) | (9 << 24)) == "UNKNOWN(4,9)"
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         px4.px4_mode("warp")
 
 
@@ -117,5 +118,5 @@ def test_parse_url_forms():
     s = parse_url("/dev/ttyACM0:921600")
     assert (s.scheme, s.device, s.baud) == ("serial", "/dev/ttyACM0", 921600)
     for bad in ("tcp:1.2.3.4:5760", "udpout:host:0", "udpin:host", "udpin:h:99999"):
-        with pytest.raises(ValueError):
+        with pytest.raises(RefusedInputError):
             parse_url(bad)

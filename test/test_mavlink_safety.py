@@ -5,6 +5,7 @@ import math
 
 import pytest
 
+from skypilot.errors import RefusedInputError
 from skypilot.mavlink.params import check_safety_params, decode_param_value
 from skypilot.mavlink.safety import (BreachMonitor, SafetyLimits, anchor_legs, check_cells,
                                      check_points, limit_step, reanchor_check, vehicle_cell)
@@ -117,9 +118,9 @@ def test_limit_step_caps_setpoint_motion():
 
 
 def test_safety_limits_validate():
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         SafetyLimits(min_altitude_m=3.0, max_altitude_m=1.0).validate()
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         SafetyLimits(max_speed_m_s=0).validate()
 
 

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from skypilot.coverage import reachable_coverage_rate
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, load_map
 from skypilot.localization import Scan
 from skypilot.localization.carmen import read_flaser
@@ -79,14 +80,14 @@ def test_rep117_beams():
 
 
 def test_bad_configs_and_poses_are_refused():
-    with pytest.raises(ValueError, match="p_miss < 0.5 < p_hit"):
+    with pytest.raises(RefusedInputError, match="p_miss < 0.5 < p_hit"):
         OccupancyConfig(p_hit=0.4).validate()
-    with pytest.raises(ValueError, match="occupied_thresh"):
+    with pytest.raises(RefusedInputError, match="occupied_thresh"):
         OccupancyConfig(occupied_thresh=0.3).validate()
-    with pytest.raises(ValueError, match="must divide"):
+    with pytest.raises(RefusedInputError, match="must divide"):
         ObstacleMapper(GridMap(np.zeros((3, 3), bool)), OccupancyConfig(resolution_m=0.3))
     grid = LogOddsGrid.covering(0.0, 0.0, 4.0, 4.0)
-    with pytest.raises(ValueError, match="finite"):
+    with pytest.raises(RefusedInputError, match="finite"):
         grid.integrate(_one_beam(1.0), float("nan"), 1.0, 0.0)
 
 
@@ -225,12 +226,12 @@ def test_a_splatted_hit_is_shared_and_capped():
 
 def test_world_helpers(prior):
     assert parse_cells("3,4;6,7") == [(3, 4), (6, 7)] and parse_cells("") == []
-    with pytest.raises(ValueError, match="X,Y integers"):
+    with pytest.raises(RefusedInputError, match="X,Y integers"):
         parse_cells("3;4")
     assert flat_cells([-1, -1]) == [] and flat_cells([1, 2, 3, 4]) == [(1, 2), (3, 4)]
-    with pytest.raises(ValueError, match="pairs"):
+    with pytest.raises(RefusedInputError, match="pairs"):
         flat_cells([1, 2, 3])
-    with pytest.raises(ValueError, match="outside|unmapped"):
+    with pytest.raises(RefusedInputError, match="outside|unmapped"):
         with_obstacles(prior, [(10, 0)])
     cells = seed_unmapped(prior, 3, np.random.default_rng(5), start=(0, 0))
     assert len(set(cells)) == 3 and all(prior.is_free(c) and max(c) > 1 for c in cells)
@@ -279,7 +280,7 @@ def test_the_simulated_vehicle_collides_with_the_truth_map_not_the_prior(prior):
     sim.landed, sim.pos = True, [0.0, 0.0, 0.0]
     sim._check_collision(5.0)
     assert sim.collisions == 2
-    with pytest.raises(ValueError, match="truth_map must be a GridMap"):
+    with pytest.raises(RefusedInputError, match="truth_map must be a GridMap"):
         SimVehicle(SimConfig(truth_map="field.yaml"))
 
 

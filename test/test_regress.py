@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 from skypilot.bags import BagWriter, read_bag_config, skypilot_typestore
 from skypilot.cli import main
+from skypilot.errors import RefusedInputError
 from skypilot.grid import load_map
 from skypilot.planners import make_planner
 from skypilot.regress import Tolerances, compare_streams, load_streams
@@ -117,11 +118,11 @@ def test_a_planner_that_revisits_more_regresses_on_dr(bags):
 
 def test_tolerance_overrides_are_checked():
     assert Tolerances.from_overrides(["plan_dr_rise=0.2"]).plan_dr_rise == 0.2
-    with pytest.raises(ValueError, match="unknown tolerance 'nope'"):
+    with pytest.raises(RefusedInputError, match="unknown tolerance 'nope'"):
         Tolerances.from_overrides(["nope=1"])
-    with pytest.raises(ValueError, match="must be finite and >= 0"):
+    with pytest.raises(RefusedInputError, match="must be finite and >= 0"):
         Tolerances.from_overrides(["plan_dr_rise=-1"])
-    with pytest.raises(ValueError, match="NAME=VALUE"):
+    with pytest.raises(RefusedInputError, match="NAME=VALUE"):
         Tolerances.from_overrides(["plan_dr_rise"])
 
 
@@ -227,7 +228,7 @@ def test_cli_bag_compare_takes_another_drones_namespace(bags, tmp_path, capsys):
 def test_a_namespace_that_names_no_drone_is_refused(bad, bags, tmp_path, capsys):
     from skypilot.regress.streams import GraphTopics
 
-    with pytest.raises(ValueError, match="namespace must name a drone"):
+    with pytest.raises(RefusedInputError, match="namespace must name a drone"):
         GraphTopics(bad)
     assert main(["regress", str(bags["ref"]), "--namespace", bad, "--out", str(tmp_path / "r")]) == 2
     err = capsys.readouterr().err.strip()

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, load_map
 from skypilot.session import PlanningSession, SessionError
 from skypilot.tracker import CoverageTracker
@@ -135,7 +136,7 @@ def test_refused_instructions_keep_the_one_in_force(grid, text):
     session.set_pose((0, 0))
     session.set_instruction("cover the bottom half")
     before = session.spec_json
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         session.set_instruction(text)
     assert session.spec_json == before
     assert (8, 3) in session.no_fly()

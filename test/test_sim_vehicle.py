@@ -6,6 +6,7 @@ import time
 import pytest
 from test_mavlink_support import BOOTED, EXACT_HEIGHT, start_link, start_sim, wait_until
 
+from skypilot.errors import RefusedInputError
 from skypilot.mavlink import px4
 from skypilot.mavlink.commands import CommandClient
 from skypilot.mavlink.mission import MissionClient, waypoint_mission
@@ -164,14 +165,14 @@ def test_fault_transport_counts_and_is_seeded():
     assert a == b and ca == cb  # reproducible
     assert 150 < ca.dropped_out < 250 and ca.duplicated > 50 and ca.reordered > 50
     assert a != sorted(a, key=lambda d: int.from_bytes(d, "big"))  # really reordered
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         FaultConfig(drop_in=1.5).validate()
 
 
 def test_sim_config_validation():
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         SimVehicle(SimConfig(url="tcp:1:2"))
-    with pytest.raises(ValueError):
+    with pytest.raises(RefusedInputError):
         SimVehicle(SimConfig(params={"NOT_A_PX4_PARAM": 1}))
     t = UdpTransport(parse_url("udpin:127.0.0.1:0"))  # port 0: a free port, reported back
     try:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import struct
 
 import pytest
+from skypilot.errors import RefusedInputError
 from skypilot.sources import MAX_SEQUENCE_GAP, Endpoint, InputSpec, SourceGuard, Verdict
 
 
@@ -121,7 +122,7 @@ def test_any_operator_and_patterns():
 
 
 def test_a_bad_policy_is_refused():
-    with pytest.raises(ValueError, match="source_policy must be ignore, merge or strict"):
+    with pytest.raises(RefusedInputError, match="source_policy must be ignore, merge or strict"):
         SourceGuard((POSE,), "trust")
 
 

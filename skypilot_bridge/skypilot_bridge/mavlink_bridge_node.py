@@ -65,6 +65,7 @@ from skypilot_msgs.msg import PathPlan, VehicleState
 from skypilot_msgs.srv import PlanPath, Takeoff
 from std_srvs.srv import Trigger
 
+from skypilot.errors import SkypilotError
 from skypilot.mavlink import Outcome, VehicleBridge, VehicleStatus
 from skypilot.mavlink.bridge_types import HEALTH_ERROR, HEALTH_OK
 from skypilot_bridge.bridge_params import PARAMETERS, config_from_params, field_override
@@ -289,7 +290,7 @@ class MavlinkBridgeNode(LifecycleNode):
         if "max_speed_m_s" in changes:
             speed = float(changes["max_speed_m_s"])
             if self.bridge is not None:
-                self.bridge.set_max_speed(speed)  # ValidationError (a ValueError): refused
+                self.bridge.set_max_speed(speed)  # ValidationError (a RefusedInputError): refused
             self.config.limits = replace(self.config.limits, max_speed_m_s=speed)  # next configure
 
     def on_map(self, msg: OccupancyGrid) -> None:
@@ -319,7 +320,7 @@ class MavlinkBridgeNode(LifecycleNode):
         elif not _same_geometry(bridge.field_geometry(), want):
             try:
                 bridge.set_field(*want)
-            except ValueError as exc:
+            except SkypilotError as exc:
                 problem = f"field {self._words(want)} refused: {exc}"
         if problem and problem != bridge.field_problem:
             self.get_logger().error(f"plans refused: {problem}")

@@ -37,6 +37,7 @@ from rclpy.signals import SignalHandlerOptions
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 
 from skypilot.bags import PUBLISHERS_KEY, BagMessage, BagWriter, read_bag
+from skypilot.errors import RefusedInputError, SkypilotError
 
 # Graph plumbing, never recorded by --all.
 PLUMBING = frozenset({"/rosout", "/parameter_events", "/clock"})
@@ -71,14 +72,14 @@ def message_class(msgtype: str) -> type:
         package, kind, name = msgtype.split("/")
         return getattr(importlib.import_module(f"{package}.{kind}"), name)
     except (ValueError, ImportError, AttributeError) as exc:
-        raise ValueError(f"message type {msgtype!r} is not available to rclpy: {exc}") from None
+        raise RefusedInputError(f"message type {msgtype!r} is not available to rclpy: {exc}") from None
 
 
 def _remap(remaps: Iterable[str]) -> dict[str, str]:
     table = {}
     for item in remaps:
         if ":=" not in item:
-            raise ValueError(f"remap must be FROM:=TO, got {item!r}")
+            raise RefusedInputError(f"remap must be FROM:=TO, got {item!r}")
         a, b = item.split(":=", 1)
         table[a] = b
     return table
@@ -90,7 +91,7 @@ class BagPlayer:
     def __init__(self, node: Node, messages: list[BagMessage], rate: float = 1.0,
                  remap: dict[str, str] | None = None) -> None:
         if rate <= 0:
-            raise ValueError("rate must be positive")
+            raise RefusedInputError("rate must be positive")
         self.node, self.messages, self.rate = node, messages, rate
         self.remap = remap or {}
         self.publishers = {}
@@ -161,7 +162,7 @@ class BagRecorder:
             if topic not in PLUMBING and types and topic not in self.topics:
                 try:
                     self.add(topic, types[0])
-                except ValueError:  # a type this install cannot load: not recorded, said once
+                except SkypilotError:  # a type this install cannot load: not recorded, said once
                     self.node.get_logger().warn(f"not recording {topic}: {types[0]} is not available")
                     self.topics[topic] = types[0]
 
@@ -247,7 +248,7 @@ def record_main(argv: list[str] | None = None) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         print("bag_record: interrupted before recording began; nothing written", file=sys.stderr)
         return 130
-    except ValueError as exc:  # a bag that exists, a bad storage name: one line
+    except SkypilotError as exc:  # a bag that exists, a bad storage name: one line
         print(f"bag_record: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     finally:

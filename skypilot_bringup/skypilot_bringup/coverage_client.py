@@ -20,6 +20,7 @@ import rclpy
 from rclpy.action import ActionClient
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.task import Future
+from skypilot.errors import SkypilotError
 from skypilot.executive import ErrorCode, MissionGoal
 from skypilot_common.names import DEFAULT_NAMESPACE
 from skypilot_msgs.action import CoverageSearch
@@ -51,7 +52,7 @@ def main(argv: list[str] | None = None) -> int:
     try:  # the executive checks the same; a bad value here never reaches the graph
         MissionGoal.checked(args.instruction, args.planner, args.horizon, args.dr_budget, args.altitude,
                             args.on_cancel, args.timeout)
-    except ValueError as exc:
+    except SkypilotError as exc:
         print(f"coverage_search: error: {exc}", file=sys.stderr)
         return 2
     goal = CoverageSearch.Goal(instruction=args.instruction, planner=args.planner, horizon=args.horizon,

@@ -17,6 +17,7 @@ import launch
 from ament_index_python.packages import get_package_share_directory
 from launch.event_handlers import OnProcessExit
 from launch.launch_description_sources import AnyLaunchDescriptionSource
+from skypilot.errors import RefusedInputError, SkypilotError
 
 USAGE = "usage: skypilot_launch [FILE] [--show-args] [NAME:=VALUE ...]"
 
@@ -34,15 +35,15 @@ def parse(argv: list[str]) -> tuple[str, list[tuple[str, str]], bool]:
         elif ":=" in arg:
             name, _, value = arg.partition(":=")
             if not name:
-                raise ValueError(f"{arg!r}: a launch argument is NAME:=VALUE")
+                raise RefusedInputError(f"{arg!r}: a launch argument is NAME:=VALUE")
             pairs.append((name, value))
         elif not path and not arg.startswith("-"):
             path = arg
         else:
-            raise ValueError(f"unexpected argument {arg!r}")
+            raise RefusedInputError(f"unexpected argument {arg!r}")
     path = path or default_launch_file()
     if not os.path.isfile(path):
-        raise ValueError(f"{path}: no such launch file")
+        raise RefusedInputError(f"{path}: no such launch file")
     return path, pairs, show
 
 
@@ -58,7 +59,7 @@ def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     try:
         path, pairs, show = parse(args)
-    except ValueError as exc:
+    except SkypilotError as exc:
         print(f"skypilot_launch: error: {exc}\n{USAGE}", file=sys.stderr)
         return 2
     if show:

@@ -48,6 +48,7 @@ from std_srvs.srv import Trigger
 from skypilot import run_dir
 from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
 from skypilot.domain import isolate
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.grid import Cell, load_map
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.perception.evaluation import unmapped_outcomes
@@ -203,9 +204,9 @@ def _check_vehicle_in_start_cell(operator: Operator, grid, start: Cell) -> None:
         raise TimeoutError("no position from the autopilot within 90 s")
     if cell != tuple(start):
         p = operator.state.position_enu
-        raise ValueError(f"the autopilot's vehicle is at ({p.x:.2f}, {p.y:.2f}) m, in cell {cell}, not in the "
-                         f"start cell {tuple(start)}: put PX4's home at the start cell's centre "
-                         f"(scripts/px4_sitl.sh does for cell (0, 0)) or pass --start {cell[0]},{cell[1]}")
+        raise RefusedInputError(f"the autopilot's vehicle is at ({p.x:.2f}, {p.y:.2f}) m, in cell {cell}, not in the "
+                                f"start cell {tuple(start)}: put PX4's home at the start cell's centre "
+                                f"(scripts/px4_sitl.sh does for cell (0, 0)) or pass --start {cell[0]},{cell[1]}")
 
 
 def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float, speed: float,
@@ -221,16 +222,16 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     stays up after the mission until Ctrl-C."""
     grid = load_map(map_yaml)
     if not grid.in_bounds(start) or not grid.is_free(start):
-        raise ValueError(f"start cell {start} is not a free cell of {map_yaml}")
+        raise RefusedInputError(f"start cell {start} is not a free cell of {map_yaml}")
     world = with_obstacles(grid, unmapped)  # the truth map; the graph plans on ``grid``
     if not world.is_free(start):
-        raise ValueError(f"start cell {start} is one of the unmapped obstacles")
+        raise RefusedInputError(f"start cell {start} is one of the unmapped obstacles")
     # The field's geodetic origin is PX4 SITL's home; the vehicle stands in the start cell.
     field_frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
     sx, sy = grid.cell_center(start)
     home_lat, home_lon = field_frame.enu_to_geo(sx, sy)
     if autopilot and time_scale != 1.0:
-        raise ValueError(f"--time-scale {time_scale:g}: an external autopilot flies in real time (use 1)")
+        raise RefusedInputError(f"--time-scale {time_scale:g}: an external autopilot flies in real time (use 1)")
     # the simulated vehicle is set up as the product asks of PX4: the range finder as height
     # reference, and its estimator settled (the demo is about the mission, not PX4's boot)
     range_reference = {k: v for k, v in {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}.items() if k in DEFAULT_PARAMS}
@@ -450,7 +451,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--start must be X,Y integers, got {args.start!r}")
     try:
         unmapped = parse_cells(args.unmapped)
-    except ValueError as exc:
+    except SkypilotError as exc:
         parser.error(f"--unmapped: {exc}")
     if args.search_nodes < 0:
         parser.error(f"--search-nodes must be 0 (time budgets) or a positive number of nodes, got {args.search_nodes}")
@@ -461,7 +462,7 @@ def main(argv: list[str] | None = None) -> int:
     try:  # a domain of its own: two demos on one host never meet (skypilot.domain)
         print(isolate().describe("mission_demo"), flush=True)
         out = run_dir.claim(Path(args.out))  # a second demo running now writes beside this one
-    except ValueError as exc:
+    except SkypilotError as exc:
         parser.error(str(exc))
     if out != Path(args.out):
         print(f"{args.out} is in use by another running demo: writing to {out}", flush=True)
@@ -478,7 +479,7 @@ def main(argv: list[str] | None = None) -> int:
                              namespace=args.namespace, search_nodes=args.search_nodes,
                              autopilot=args.autopilot, link_mode=args.link_mode,
                              view="hold" if args.view_hold else ("live" if args.view else ""))
-    except (ValueError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
+    except (SkypilotError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
         print(f"mission_demo: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:  # the graph is down (run_mission's finally: the bridge lands it)

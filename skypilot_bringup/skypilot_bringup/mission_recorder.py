@@ -21,6 +21,7 @@ from typing import Any
 from rclpy.node import Node
 
 from skypilot.bags import BagError, BagWriter, read_bag_config, read_layout
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap
 from skypilot_bringup.bag_tools import BagRecorder
 
@@ -74,12 +75,12 @@ def _remove_previous(path: Path) -> None:
         except BagError:
             interrupted, ours = False, False
         if interrupted:
-            raise ValueError(f"{path} is an interrupted recording (its mission was killed): recover it with "
-                             f"`skypilot bag recover {path}` or move it; not overwritten")
+            raise RefusedInputError(f"{path} is an interrupted recording (its mission was killed): recover it with "
+                                    f"`skypilot bag recover {path}` or move it; not overwritten")
         if ours:
             shutil.rmtree(path)
             return
-    raise ValueError(f"{path} exists and is not a mission recording; not overwritten")
+    raise RefusedInputError(f"{path} exists and is not a mission recording; not overwritten")
 
 
 class MissionRecorder:

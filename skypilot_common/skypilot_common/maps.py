@@ -7,6 +7,7 @@ import math
 import numpy as np
 from geometry_msgs.msg import Pose
 from nav_msgs.msg import OccupancyGrid
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, ValidationError, check_map_size, check_origin, check_resolution
 from std_msgs.msg import Header
@@ -22,13 +23,13 @@ def grid_from_occupancy(msg: OccupancyGrid, occupied_thresh: int = 65, limits: S
     rotated origin is refused (cells would be read in the wrong place)."""
     info = msg.info
     if info.width == 0 or info.height == 0:
-        raise ValueError("OccupancyGrid is empty (width or height is 0)")
+        raise RefusedInputError("OccupancyGrid is empty (width or height is 0)")
     check_map_size(info.width, info.height, limits, what="OccupancyGrid")
     check_resolution(info.resolution, limits, name="OccupancyGrid resolution")
     check_origin("OccupancyGrid origin", (info.origin.position.x, info.origin.position.y))
     check_unrotated("OccupancyGrid origin", info.origin.orientation)
     if len(msg.data) != info.width * info.height:
-        raise ValueError(
+        raise RefusedInputError(
             f"OccupancyGrid has {len(msg.data)} cells, expected {info.width} x {info.height}"
         )
     data = np.asarray(msg.data, dtype=np.int16).reshape(info.height, info.width)

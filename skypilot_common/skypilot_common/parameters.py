@@ -29,7 +29,7 @@ Example (a node with one read-only and one runtime parameter)::
             self.limits = P.limits_from(values)
             P.on_set(self, PARAMETERS, self._apply)   # after every declare
 
-        def _apply(self, changes: dict) -> None:       # raise ValueError to refuse the set
+        def _apply(self, changes: dict) -> None:       # raise RefusedInputError to refuse the set
             if "speed_m_s" in changes:
                 self.speed = changes["speed_m_s"]
 
@@ -52,6 +52,7 @@ from typing import Any, Union
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.exceptions import InvalidParameterValueException, ParameterException
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_int, check_number
 
 ParamValue = Union[bool, int, float, str, list]  # noqa: UP007 - a runtime alias (py310 target)
@@ -82,16 +83,16 @@ class ParamSpec:
 
     def __post_init__(self) -> None:
         if isinstance(self.default, list) and not self.default:
-            raise ValueError(f"{self.name}: an empty list default has no ROS type; give one element")
+            raise RefusedInputError(f"{self.name}: an empty list default has no ROS type; give one element")
         if self.choices and self.default not in self.choices:
-            raise ValueError(f"{self.name}: default {self.default!r} is not one of {self.choices}")
+            raise RefusedInputError(f"{self.name}: default {self.default!r} is not one of {self.choices}")
         if (self.lo is not None or self.hi is not None) and self.type not in (
                 ParameterType.PARAMETER_INTEGER, ParameterType.PARAMETER_DOUBLE):
-            raise ValueError(f"{self.name}: a range needs an integer or double parameter")
+            raise RefusedInputError(f"{self.name}: a range needs an integer or double parameter")
         try:
             self.check(self.default)
-        except ValueError as exc:  # a spec whose own default it refuses is a bug
-            raise ValueError(f"{self.name}: default {self.default!r} refused: {exc}") from None
+        except SkypilotError as exc:  # a spec whose own default it refuses is a bug
+            raise RefusedInputError(f"{self.name}: default {self.default!r} refused: {exc}") from None
 
     @property
     def type(self) -> int:
@@ -107,7 +108,7 @@ class ParamSpec:
             return ParameterType.PARAMETER_STRING
         if isinstance(d, list) and type(d[0]) in _ARRAY_TYPES and all(type(v) is type(d[0]) for v in d):
             return _ARRAY_TYPES[type(d[0])]
-        raise ValueError(f"{self.name}: unsupported default {d!r}")
+        raise RefusedInputError(f"{self.name}: unsupported default {d!r}")
 
     @property
     def type_name(self) -> str:
@@ -157,7 +158,7 @@ class ParamSpec:
             hi = None if self.hi is None else int(self.hi) - (1 if self.hi_open else 0)
             return check_int(self.name, value, lo, hi)
         if self.choices and value not in self.choices:
-            raise ValueError(f"{self.name} must be {_either(self.choices)}, not {value!r}")
+            raise RefusedInputError(f"{self.name} must be {_either(self.choices)}, not {value!r}")
         return value
 
 
@@ -196,9 +197,9 @@ def declare(node: Any, specs: Iterable[ParamSpec]) -> dict[str, Any]:
                 # to read the value and refuse it with the core's message.
                 loose = ParameterDescriptor(name=spec.name, type=spec.type, description=spec.description)
                 spec.check(node.declare_parameter(spec.name, spec.default, loose).value)
-                raise ValueError(f"{spec.name}: {exc}") from None
+                raise RefusedInputError(f"{spec.name}: {exc}") from None
         except ParameterException as exc:  # a YAML / -p value of another type
-            raise ValueError(f"{spec.name} must be a {spec.type_name}: {exc}") from None
+            raise RefusedInputError(f"{spec.name} must be a {spec.type_name}: {exc}") from None
         values[spec.name] = spec.check(value)
     return values
 
@@ -215,9 +216,9 @@ def on_set(node: Any, specs: Iterable[ParamSpec], apply: Callable[[dict[str, Any
         try:
             changes = {p.name: by_name[p.name].check(p.value) for p in parameters if p.name in by_name}
             apply(changes)
-        except ValueError as exc:
+        except SkypilotError as exc:
             return SetParametersResult(successful=False, reason=str(exc))
-        except Exception as exc:  # noqa: BLE001 - a set that breaks is refused, the node keeps running
+        except Exception as exc:  # noqa: BLE001 - a fault: refused with its type, the node keeps running
             return SetParametersResult(successful=False, reason=f"{type(exc).__name__}: {exc}")
         return SetParametersResult(successful=True)
 

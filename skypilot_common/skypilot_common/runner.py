@@ -8,6 +8,7 @@ from collections.abc import Callable
 import rclpy
 from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.node import Node
+from skypilot.errors import SkypilotError
 
 
 def run_node(factory: Callable[[], Node], args: list[str] | None = None,
@@ -18,7 +19,7 @@ def run_node(factory: Callable[[], Node], args: list[str] | None = None,
     try:
         try:
             node = factory()
-        except ValueError as exc:  # a setting refused at load (NaN, out of range, bad map file)
+        except SkypilotError as exc:  # a setting refused at load (NaN, out of range, bad map file)
             rclpy.logging.get_logger(getattr(factory, "__name__", "node")).fatal(f"refusing to start: {exc}")
             print(f"{getattr(factory, '__name__', 'node')}: error: {exc}", file=sys.stderr)
             raise SystemExit(2) from None

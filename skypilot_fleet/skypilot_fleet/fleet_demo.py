@@ -21,6 +21,7 @@ from skypilot_bringup.mission_recorder import MissionRecorder
 from skypilot import run_dir
 from skypilot.coverage import validate_plan
 from skypilot.domain import isolate
+from skypilot.errors import SkypilotError
 from skypilot.grid import GridMap, load_map
 from skypilot_fleet.fleet_graph import FleetFlight, FleetGraph
 
@@ -85,12 +86,12 @@ def main(argv: list[str] | None = None) -> int:
         print(isolate().describe("fleet_demo"), flush=True)
         out = run_dir.claim(Path(args.out))
         grid = load_map(args.map)
-    except ValueError as exc:
+    except SkypilotError as exc:
         p.error(str(exc))
     try:
         single = fly(grid, args.map, 1, None, None, args.port_base) if args.compare else None
         flight = fly(grid, args.map, args.drones, args.cut, out, args.port_base)
-    except (TimeoutError, RuntimeError, ValueError) as exc:
+    except (TimeoutError, RuntimeError, SkypilotError) as exc:
         print(f"fleet_demo: {exc}", file=sys.stderr)
         return 1
     if single is not None:

@@ -9,8 +9,11 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import traceback
 from collections.abc import Sequence
 from typing import NoReturn
+
+from skypilot.errors import EXIT_ERROR, EXIT_FAULT, SkypilotError
 
 # module path -> registers one or more sub-commands
 COMMAND_MODULES = (
@@ -55,10 +58,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
         return 130
-    except (ValueError, OSError) as exc:  # user errors (bad input, files, ports): say what, no traceback
+    except SkypilotError as exc:  # refused, infeasible, unavailable: say what, no traceback
+        print(f"skypilot {args.command}: error: {exc.one_line()}", file=sys.stderr)
+        return EXIT_ERROR
+    except OSError as exc:  # a file or port the user named that the OS refuses: their input
         text = " ".join(str(exc).split()) or type(exc).__name__
         print(f"skypilot {args.command}: error: {text}", file=sys.stderr)
-        return 2
+        return EXIT_ERROR
+    except Exception:  # noqa: BLE001 - a fault (a bug), never a refusal: the traceback, a distinct status
+        traceback.print_exc()
+        print(f"skypilot {args.command}: internal error (a bug, not your input); exit {EXIT_FAULT}", file=sys.stderr)
+        return EXIT_FAULT
 
 
 if __name__ == "__main__":

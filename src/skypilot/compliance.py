@@ -43,6 +43,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from skypilot.errors import RefusedInputError
 from skypilot.mission import Directive, DirectiveKind, MissionSpec, obstacle_mask
 from skypilot.regions import Cell
 
@@ -92,9 +93,9 @@ def _points(trajectory: Iterable[Any]) -> list[Point]:
             if len(p) != 2:
                 raise TypeError
         except (TypeError, ValueError, IndexError):
-            raise ValueError(f"trajectory point {i} is not an (x, y) pair: {p!r}") from None
+            raise RefusedInputError(f"trajectory point {i} is not an (x, y) pair: {p!r}") from None
         if not (math.isfinite(x) and math.isfinite(y)):
-            raise ValueError(f"trajectory point {i} is not finite: {p!r}")
+            raise RefusedInputError(f"trajectory point {i} is not finite: {p!r}")
         pts.append((x, y))
     return pts
 

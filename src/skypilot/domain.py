@@ -22,6 +22,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
+from skypilot.errors import RefusedInputError
+
 LOWEST, HIGHEST = 1, 101
 _HELD: list[IO[str]] = []  # the claims of this process, held open while it lives
 
@@ -64,7 +66,7 @@ def claim_free(count: int = 1, seed: int | None = None) -> tuple[int, bool]:
     """(first id, True) of ``count`` consecutive ids no other run holds, locked for this
     process's life; (an id, False) when every block is held."""
     if not 1 <= count <= HIGHEST - LOWEST + 1:
-        raise ValueError(f"count must be in [1, {HIGHEST - LOWEST + 1}], got {count}")
+        raise RefusedInputError(f"count must be in [1, {HIGHEST - LOWEST + 1}], got {count}")
     bases = list(range(LOWEST, HIGHEST - count + 2, count))
     random.Random(os.getpid() if seed is None else seed).shuffle(bases)
     for base in bases:
@@ -91,12 +93,12 @@ def isolate(count: int = 1, honour_env: bool = True, seed: int | None = None,
             environ: dict[str, str] | None = None) -> DomainClaim:
     """Set ``ROS_DOMAIN_ID`` (and ``ROS_AUTOMATIC_DISCOVERY_RANGE`` LOCALHOST unless set) in
     ``environ`` (os.environ) for this run, claiming a free domain unless the user set one and
-    ``honour_env``. A set ``ROS_DOMAIN_ID`` that is not a number is refused (ValueError)."""
+    ``honour_env``. A set ``ROS_DOMAIN_ID`` that is not a number is refused (RefusedInputError)."""
     env = os.environ if environ is None else environ
     given = env.get("ROS_DOMAIN_ID", "").strip()
     if given and honour_env:
         if not given.isdigit() or int(given) > 232:
-            raise ValueError(f"ROS_DOMAIN_ID must be a number in [0, 232], got {given!r}")
+            raise RefusedInputError(f"ROS_DOMAIN_ID must be a number in [0, 232], got {given!r}")
         base, source = int(given), "ROS_DOMAIN_ID"
     else:
         base, free = claim_free(count, seed)

@@ -64,12 +64,9 @@ class UnavailableError(SkypilotError):
     kind = ErrorKind.UNAVAILABLE
 
 
-# CLI exit status per kind; 70 (EX_SOFTWARE of sysexits.h) is a fault: any other exception.
-EXIT_CODES: dict[ErrorKind, int] = {
-    ErrorKind.REFUSED_INPUT: 2,
-    ErrorKind.INFEASIBLE: 3,
-    ErrorKind.UNAVAILABLE: 4,
-}
+# CLI exit status: 2 for any error of the family (the kind is in the message's words; scripts
+# already rely on 2 for bad input), 70 (EX_SOFTWARE of sysexits.h) for a fault: any other exception.
+EXIT_ERROR = 2
 EXIT_FAULT = 70
 
 

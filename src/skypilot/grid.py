@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.validation import (
     DEFAULT_LIMITS,
     SizeLimits,
@@ -40,7 +41,7 @@ DENSITIES: dict[str, float] = {"sparse": 0.10, "medium": 0.20, "dense": 0.30}
 FAMILIES: tuple[str, ...] = ("blocks", "scattered")
 
 
-class GridError(ValueError):
+class GridError(RefusedInputError):
     """Any invalid map or cell; the message names the problem (the CLI prints it as is)."""
 
 
@@ -299,13 +300,13 @@ def _read_other_image(path: Path, limits: SizeLimits) -> np.ndarray:
             return np.asarray(im.convert("L"), dtype=np.uint8)
     except UnidentifiedImageError:
         raise GridError(f"map image {path} is not an image (PGM, PNG, ...)") from None
-    except (OSError, SyntaxError, ValueError, Image.DecompressionBombError) as exc:
+    except (OSError, SyntaxError, ValueError, SkypilotError, Image.DecompressionBombError) as exc:
         if isinstance(exc, GridError):
             raise
         raise GridError(f"map image {path} cannot be decoded: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
 
 
-def _map_error(path: Path, exc: ValueError) -> GridError:
+def _map_error(path: Path, exc: ValueError | SkypilotError) -> GridError:
     return exc if isinstance(exc, GridError) and str(path) in str(exc) else GridError(f"{path}: {exc}")
 
 
@@ -329,7 +330,7 @@ def _load_json_map(path: Path, limits: SizeLimits) -> GridMap:
         resolution = check_resolution(doc.get("resolution", 2.0), limits)
         origin = check_origin("origin", doc.get("origin", (0.0, 0.0)))
         return GridMap.from_text("\n".join(rows), resolution=resolution, origin=origin)
-    except ValueError as exc:
+    except (ValueError, SkypilotError) as exc:
         raise _map_error(path, exc) from None
 
 
@@ -376,7 +377,7 @@ def load_map(path: str | Path, limits: SizeLimits | None = None) -> GridMap:
         origin = check_origin("origin", origin_doc)
         if len(origin_doc) > 2 and abs(float(origin_doc[2])) > 1e-9:
             raise GridError(f"rotated maps (origin yaw {origin_doc[2]}) are not supported")
-    except ValueError as exc:
+    except (ValueError, SkypilotError) as exc:
         raise _map_error(path, exc) from None
     image = (path.parent / doc["image"]).resolve()
     if not image.exists():

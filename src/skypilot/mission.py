@@ -32,6 +32,7 @@ from enum import Enum
 from functools import cached_property
 from typing import Any, cast
 
+from skypilot.errors import RefusedInputError
 from skypilot.regions import Cell, Region, RegionError, cells_region, check_field, in_field
 
 MAX_FOCUS_FACTOR = 4
@@ -39,7 +40,7 @@ DEFAULT_FOCUS_FACTOR = 2
 SCHEMA_VERSION = 1
 
 
-class MissionSpecError(ValueError):
+class MissionSpecError(RefusedInputError):
     """A spec that cannot be flown as written: out of bounds, empty, contradictory."""
 
 

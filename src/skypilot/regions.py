@@ -8,7 +8,7 @@ Quadrants follow docs/architecture.md: I = top-right (north-east), II = top-left
 IV = bottom-right. On an odd side the middle row / column belongs to the bottom / left half
 (the same split everywhere), so halves and quadrants never overlap.
 
-Every constructor raises :class:`RegionError` (a ``ValueError``) for a region that lies
+Every constructor raises :class:`RegionError` (a refused input, ``skypilot.errors``) for a region that lies
 outside the field, instead of clipping it silently: an operator who says "(12, 3)" on a
 10 x 10 field has made a mistake we must report, not guess around.
 """
@@ -17,6 +17,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+
+from skypilot.errors import RefusedInputError
 
 Cell = tuple[int, int]
 
@@ -29,7 +31,7 @@ SIDES = ("north", "south", "east", "west")
 _SIDE_WORD = {"north": "top", "south": "bottom", "east": "right", "west": "left"}
 
 
-class RegionError(ValueError):
+class RegionError(RefusedInputError):
     """A region that does not exist on this field (out of bounds, empty, malformed)."""
 
 

@@ -12,6 +12,8 @@ import fcntl
 from pathlib import Path
 from typing import IO
 
+from skypilot.errors import RefusedInputError
+
 LOCK_NAME = ".skypilot-run.lock"
 _HELD: list[IO[str]] = []
 
@@ -29,4 +31,4 @@ def claim(out: Path, tries: int = 100) -> Path:
             continue
         _HELD.append(handle)
         return path
-    raise ValueError(f"{out} and {tries - 1} numbered siblings are all in use by running programs")
+    raise RefusedInputError(f"{out} and {tries - 1} numbered siblings are all in use by running programs")

@@ -16,6 +16,7 @@ import numpy as np
 
 from skypilot.compliance import compliance_score
 from skypilot.coverage import CoverageState, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.instruction import parse_instruction
 from skypilot.mission import MissionSpec, merge_with_hard_limits
@@ -23,7 +24,7 @@ from skypilot.planners import Plan, Planner, make_planner
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_plannable, check_weights
 
 
-class SessionError(ValueError):
+class SessionError(RefusedInputError):
     """The session cannot plan yet (no map, no pose) or the instruction was refused."""
 
 

@@ -32,6 +32,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
 
+from skypilot.errors import RefusedInputError
+
 POLICIES = ("ignore", "merge", "strict")
 ANY = "*"
 # A reliable keep-last reader may skip numbers (its queue overflowed), a best-effort one more:
@@ -107,7 +109,7 @@ class SourceGuard:
     def __init__(self, specs: Iterable[InputSpec], policy: str = "ignore",
                  own_nodes: Iterable[str] = (), own_participant: bytes = b"") -> None:
         if policy not in POLICIES:
-            raise ValueError(f"source_policy must be ignore, merge or strict, not {policy!r}")
+            raise RefusedInputError(f"source_policy must be ignore, merge or strict, not {policy!r}")
         self.specs = {s.name: s for s in specs}
         self.policy = policy
         self.own_nodes = frozenset(own_nodes)

@@ -1,6 +1,6 @@
 """One validation layer for numbers that enter the core: finite, in range, integral, bounded sizes.
 
-Every check raises :class:`ValidationError` (a ``ValueError``) whose message names the setting,
+Every check raises :class:`ValidationError` (a ``RefusedInputError``) whose message names the setting,
 the value and what was expected, e.g. ``max_speed_m_s must be a finite number in (0, 20], got nan``.
 Nodes catch it per message and keep running; the CLI prints it as one line and exits 2.
 """
@@ -15,11 +15,12 @@ from pathlib import Path
 from typing import Any
 
 from skypilot import resources
+from skypilot.errors import RefusedInputError
 
 _REPO_LIMITS = resources.path("config/limits.yaml")
 
 
-class ValidationError(ValueError):
+class ValidationError(RefusedInputError):
     """A value that must not enter the core; the message names it."""
 
 

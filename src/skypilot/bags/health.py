@@ -38,6 +38,7 @@ import numpy as np
 from skypilot.bags.layout import PUBLISHERS_KEY, read_layout
 from skypilot.bags.messages import BagMessage, skypilot_typestore
 from skypilot.bags.reader import bag_damage, read_bag
+from skypilot.errors import SkypilotError
 
 BACKSTEP_NS = 100_000_000      # log times may step back this much (a recorder's threads race)
 GAP_FACTOR = 10.0
@@ -217,7 +218,7 @@ def _sources(topic: str, ms: list[BagMessage], stamps: list[int], publishers: li
 def _stored_publishers(path: Path) -> dict[str, list[str]]:
     try:
         stored = read_layout(path).custom_json(PUBLISHERS_KEY)
-    except ValueError:
+    except SkypilotError:
         return {}
     return {str(k): [str(n) for n in v] for k, v in stored.items() if isinstance(v, list)} \
         if isinstance(stored, dict) else {}

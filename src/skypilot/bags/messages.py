@@ -9,11 +9,12 @@ from typing import Any
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from skypilot import resources
+from skypilot.errors import RefusedInputError
 
 _REPO_MSGS = resources.path("skypilot_msgs")
 
 
-class BagError(ValueError):
+class BagError(RefusedInputError):
     """A bag that cannot be read or written (missing, corrupt, unknown type): one line naming
     the file and the problem."""
 

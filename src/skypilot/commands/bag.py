@@ -17,6 +17,7 @@ from pathlib import Path
 
 from skypilot.bags import bag_damage, bag_topics, read_bag, read_bag_config, recover_bag, slice_bag
 from skypilot.bags.health import check_bag
+from skypilot.errors import RefusedInputError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -108,7 +109,7 @@ def _recover(args: argparse.Namespace) -> int:
 
 def _slice(args: argparse.Namespace) -> int:
     if args.end is not None and not args.end > 0:
-        raise ValueError(f"--end must be a positive number of seconds, got {args.end}")
+        raise RefusedInputError(f"--end must be a positive number of seconds, got {args.end}")
     n = slice_bag(args.src, args.dst, args.end, args.drop, args.storage)
     print(f"wrote {args.dst}: {n} messages of {args.src}")
     return 0
@@ -163,7 +164,7 @@ def _flight(args: argparse.Namespace) -> int:
     try:
         x, y = (int(v) for v in args.start.split(","))
     except ValueError:
-        raise ValueError(f"--start must be X,Y integers, got {args.start[:40]!r}") from None
+        raise RefusedInputError(f"--start must be X,Y integers, got {args.start[:40]!r}") from None
     start = check_start(grid, (x, y))
     cells = make_planner("grounded").plan(grid, None, start).cells
     if args.cells > 0:

@@ -9,6 +9,7 @@ import argparse
 import json
 import sys
 
+from skypilot.errors import RefusedInputError
 from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.instruction.echo import said_back
 from skypilot.instruction.llm_parser import DEFAULT_READER, PARSER_MODES
@@ -25,9 +26,9 @@ def _cells(text: str, width: int, height: int) -> list[tuple[int, int]]:
         try:
             x, y = (int(v) for v in part.strip("()[]").split(","))
         except ValueError:
-            raise ValueError(f"--no-fly: bad cell {part[:40]!r}, expected 'x,y;x,y'") from None
+            raise RefusedInputError(f"--no-fly: bad cell {part[:40]!r}, expected 'x,y;x,y'") from None
         if not (0 <= x < width and 0 <= y < height):
-            raise ValueError(f"--no-fly: cell ({x}, {y}) is outside the {width} x {height} field")
+            raise RefusedInputError(f"--no-fly: cell ({x}, {y}) is outside the {width} x {height} field")
         out.append((x, y))
     return out
 

@@ -28,6 +28,7 @@ import math
 import time
 from pathlib import Path
 
+from skypilot.errors import RefusedInputError
 from skypilot.mavlink.bridge import BridgeConfig, VehicleBridge
 from skypilot.mavlink.frames import parse_latlon
 from skypilot.mavlink.link import LinkConfig
@@ -45,14 +46,14 @@ def load_plan_cells(path: str | Path) -> list[tuple[int, int]]:
     except FileNotFoundError:
         raise
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise ValueError(f"{path}: not JSON ({exc})") from None
+        raise RefusedInputError(f"{path}: not JSON ({exc})") from None
     except RecursionError:
-        raise ValueError(f"{path}: JSON nested too deeply") from None
+        raise RefusedInputError(f"{path}: JSON nested too deeply") from None
     except OSError as exc:
-        raise ValueError(f"{path}: cannot read ({exc.strerror or exc})") from None
+        raise RefusedInputError(f"{path}: cannot read ({exc.strerror or exc})") from None
     cells = data.get("cells") if isinstance(data, dict) else data
     if not isinstance(cells, list):
-        raise ValueError(f"{path}: expected a list of cells or an object with 'cells'")
+        raise RefusedInputError(f"{path}: expected a list of cells or an object with 'cells'")
     out: list[tuple[int, int]] = []
     for i, c in enumerate(cells):
         try:
@@ -64,7 +65,7 @@ def load_plan_cells(path: str | Path) -> list[tuple[int, int]]:
                 raise TypeError
             out.append((int(x), int(y)))
         except (TypeError, ValueError, KeyError, OverflowError):
-            raise ValueError(f"{path}: cell {i} is not an integer pair: {c!r}") from None
+            raise RefusedInputError(f"{path}: cell {i} is not an integer pair: {c!r}") from None
     return out
 
 
@@ -72,7 +73,7 @@ def _xy(text: str) -> tuple[float, float]:
     try:
         x, y = (float(v) for v in text.split(","))
     except ValueError:
-        raise ValueError(f"expected X,Y metres, got {text!r}") from None
+        raise RefusedInputError(f"expected X,Y metres, got {text!r}") from None
     return check_number("--grid-origin x", x, -1e6, 1e6), check_number("--grid-origin y", y, -1e6, 1e6)
 
 
@@ -384,8 +385,8 @@ def _setup_signing(args: argparse.Namespace) -> int:
     from skypilot.mavlink.codec import load_signing_key
     from skypilot.mavlink.signing import send_setup_signing, write_new_key
     if args.signing_key:
-        raise ValueError("--signing-key: setup-signing talks to an autopilot that has no key yet; "
-                         "give the key with --key")
+        raise RefusedInputError("--signing-key: setup-signing talks to an autopilot that has no key yet; "
+                                "give the key with --key")
     key = write_new_key(args.key) if args.new else load_signing_key(args.key)
     bridge = _bridge(args)
     try:

@@ -27,6 +27,7 @@ from pathlib import Path
 
 from skypilot.bags import bag_topics
 from skypilot.bags.health import BagFinding, check_bag
+from skypilot.errors import RefusedInputError
 from skypilot.regress import Tolerances, compare_streams, load_streams
 from skypilot.regress.report import ReportContext, write_refusal, write_report
 from skypilot.regress.streams import GraphTopics
@@ -56,8 +57,8 @@ def _runner():
     try:
         return importlib.import_module("skypilot_bringup.regress_runner")
     except ImportError as exc:
-        raise ValueError(f"replaying needs rclpy and the built workspace (run through scripts/run.sh after "
-                         f"`make setup`): {exc}") from None
+        raise RefusedInputError(f"replaying needs rclpy and the built workspace (run through scripts/run.sh after "
+                                f"`make setup`): {exc}") from None
 
 
 def _prepare_out(bag: Path, out: Path) -> Path:
@@ -65,16 +66,16 @@ def _prepare_out(bag: Path, out: Path) -> Path:
     the input bag, or lies inside it, is refused before anything is written or deleted."""
     src, dst = bag.resolve(), out.resolve()
     if src == dst or src.is_relative_to(dst):
-        raise ValueError(f"--out {out} contains the input bag {bag}: its replayed/ would replace the input; "
-                         "choose another folder (nothing was deleted)")
+        raise RefusedInputError(f"--out {out} contains the input bag {bag}: its replayed/ would replace the input; "
+                                "choose another folder (nothing was deleted)")
     if dst.is_relative_to(src):
-        raise ValueError(f"--out {out} lies inside the input bag {bag}; choose a folder outside it")
+        raise RefusedInputError(f"--out {out} lies inside the input bag {bag}; choose a folder outside it")
     replayed = out / "replayed"
     marker = out / MARKER
     if replayed.exists():
         if not marker.is_file() or "replayed" not in marker.read_text().split():
-            raise ValueError(f"{replayed} exists and was not written by skypilot regress (no {marker}); "
-                             "not deleted: choose another --out")
+            raise RefusedInputError(f"{replayed} exists and was not written by skypilot regress (no {marker}); "
+                                    "not deleted: choose another --out")
         shutil.rmtree(replayed)
     out.mkdir(parents=True, exist_ok=True)
     marker.write_text("replayed\n")  # before the replay creates it: a crash mid-way leaves it ours
@@ -93,7 +94,7 @@ def _bag_findings(bag: str, namespace: str, ignore: bool, ctx: ReportContext, ou
         reason = (f"{bag}: the bag itself is inconsistent ({kinds}): a replay would not judge the nodes; nothing "
                   "replayed (--ignore-bag-findings replays it anyway)")
         write_refusal(out, ctx, [f.line() for f in found], reason)
-        raise ValueError(reason)
+        raise RefusedInputError(reason)
     return found
 
 

@@ -14,6 +14,7 @@ import logging
 import sys
 import time
 
+from skypilot.errors import RefusedInputError
 from skypilot.mavlink.frames import parse_latlon
 from skypilot.sim.faults import FaultConfig
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
@@ -59,7 +60,7 @@ def _params(items: list[str]) -> dict[str, float]:
         try:
             out[name.strip()] = float(value)
         except ValueError:
-            raise ValueError(f"--param {item!r}: expected NAME=NUMBER") from None
+            raise RefusedInputError(f"--param {item!r}: expected NAME=NUMBER") from None
     return out
 
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import argparse
 
+from skypilot.errors import RefusedInputError
+
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data", required=True, help="stage-1 JSONL file or a directory of them")
@@ -46,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     if args.model is None and args.config != "tiny":
         cfg_name = args.config
         if cfg_name is None or cfg_name == "paper":
-            raise ValueError("pass --model DIR (a local weights directory) or --config tiny")
+            raise RefusedInputError("pass --model DIR (a local weights directory) or --config tiny")
     cfg = load_config(args.config, epochs=args.epochs, max_steps=args.max_steps, lr=args.lr,
                       micro_batch=args.micro_batch, grad_accum=args.grad_accum, precision=args.precision,
                       save_every=args.save_every, log_every=args.log_every, seed=args.seed,

@@ -41,6 +41,7 @@ from typing import Any
 from skypilot import resources
 from skypilot.data.episodes import ALL_KINDS, Episode, EpisodeConfig, make_episode
 from skypilot.data.records import Scan, check_rejected, check_sample, scan
+from skypilot.errors import RefusedInputError
 from skypilot.llm.backend import ChatMessage, Completion, GenerationParams, LLMError, PlanningContext
 from skypilot.validation import ValidationError, check_int, check_number
 
@@ -60,7 +61,7 @@ _KEYS = ("seed", "size", "families", "densities", "plain_share", "mid_mission_sh
          "mcts_config", "mcts", "backend", "backend_options", "cache", "max_failed_calls_in_a_row")
 
 
-class CollectError(ValueError):
+class CollectError(RefusedInputError):
     """Input the collector refuses (a setting, a damaged output file, an unreachable server);
     the message is one line that names the file or setting."""
 

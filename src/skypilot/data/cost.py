@@ -20,6 +20,7 @@ import statistics
 import sys
 from typing import Any
 
+from skypilot.errors import RefusedInputError
 from skypilot.llm.backend import ChatMessage, GenerationParams, PlanningContext
 
 
@@ -57,7 +58,7 @@ def measure(episodes: int = 20, seed: int = 0, rollouts: int | None = None, toke
         def counter(text: str) -> int:
             return len(tok.encode(text, add_special_tokens=False))
     elif tokenizer != "estimate":
-        raise ValueError(f"--tokenizer must be qwen or estimate, got {tokenizer!r}")
+        raise RefusedInputError(f"--tokenizer must be qwen or estimate, got {tokenizer!r}")
     relay: _Relay | None = None
 
     def answer(messages: list[dict[str, str]]) -> str:

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap, generate_map
 from skypilot.mission import DirectiveKind, MissionSpec
 
@@ -87,7 +88,7 @@ def make_episode(cfg: EpisodeConfig, index: int) -> Episode:
     from skypilot.mission import MissionSpecError
 
     if index < 0:
-        raise ValueError(f"episode index must be >= 0, got {index}")
+        raise RefusedInputError(f"episode index must be >= 0, got {index}")
     eseed = episode_seed(cfg.seed, index)
     rng = np.random.default_rng(eseed)
     w, h = int(cfg.size[0]), int(cfg.size[1])

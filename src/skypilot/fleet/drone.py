@@ -6,10 +6,11 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell
 
 
-class FleetError(ValueError):
+class FleetError(RefusedInputError):
     """A fleet request that cannot be planned as given (one line naming the drone and the field)."""
 
 

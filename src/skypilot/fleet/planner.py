@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import SkypilotError
 from skypilot.fleet.balance import Split, balance, plan_split
 from skypilot.fleet.bound import MakespanBound, makespan_bound
 from skypilot.fleet.deconflict import Deconfliction, deconflict
@@ -165,7 +166,7 @@ class FleetPlanner:
                 # its part and every cell its old walk covered (other parts may rely on those)
                 part = (part_mask(task, split.owner, i) | (task.need & _mask_of(task, frozenset(walks[i].cells)))) & ~_mask_of(task, keep_out)
                 w = plan_walk(task, i, part, self.final_effort, keep_out)
-            except ValueError:
+            except SkypilotError:
                 continue  # the other starts wall it in: it keeps its walk
             if w.valid and not _left_uncovered(task, trial, i, w):
                 trial[i] = w

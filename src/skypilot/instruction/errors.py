@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from skypilot.errors import RefusedInputError
 
-class InstructionError(ValueError):
+
+class InstructionError(RefusedInputError):
     """The instruction cannot be turned into a spec; the message says why."""
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
 from skypilot.localization.scan import Scan
 
 
@@ -39,7 +40,7 @@ def read_flaser(path: str | Path, range_max: float = 50.0) -> Iterator[CarmenSca
                 x, y, theta = (float(v) for v in parts[2 + n:5 + n])
                 stamp = float(parts[8 + n])
             except (ValueError, IndexError) as exc:
-                raise ValueError(f"{path}:{lineno}: malformed FLASER line: {exc}") from None
+                raise RefusedInputError(f"{path}:{lineno}: malformed FLASER line: {exc}") from None
             increment = math.pi / n  # 1 degree per beam for 180 beams: -90 .. +89 degrees
             ranges = np.where(ranges >= range_max, np.inf, ranges)  # max range = no return
             scan = Scan(ranges=ranges, angle_min=-math.pi / 2, angle_increment=increment,

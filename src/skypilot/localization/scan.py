@@ -6,10 +6,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
+
 MAX_BEAMS = 100_000
 
 
-class ScanError(ValueError):
+class ScanError(RefusedInputError):
     """A scan that cannot be used at all (wrong shape, non-finite geometry)."""
 
 

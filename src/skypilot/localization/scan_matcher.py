@@ -25,11 +25,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
+from skypilot.errors import RefusedInputError
 from skypilot.localization.scan import Scan
 from skypilot.localization.sdf import SignedDistanceField
 
 
-class LocalizationError(ValueError):
+class LocalizationError(RefusedInputError):
     """No trustworthy fix from this scan; the message says why."""
 
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_int, check_memory, check_number, check_resolution
 
@@ -41,9 +42,9 @@ class SignedDistanceField:
         ``surface="centres"``: zero at occupied pixel centres, never negative (maps drawn from
         scan endpoints, whose walls are one pixel thick, as AMCL's likelihood field treats them)."""
         if surface not in ("faces", "centres"):
-            raise ValueError(f"surface must be 'faces' or 'centres', got {surface!r}")
+            raise RefusedInputError(f"surface must be 'faces' or 'centres', got {surface!r}")
         if not grid.obstacles.any():
-            raise ValueError("the map has no obstacles: a range scan cannot fix a position on it")
+            raise RefusedInputError("the map has no obstacles: a range scan cannot fix a position on it")
         check_resolution(grid.resolution, limits, name="map resolution")
         check_number("margin_m", margin_m, 0.0, 1e4)
         up = upsample if upsample is not None else max(1, int(round(grid.resolution / 0.1)))

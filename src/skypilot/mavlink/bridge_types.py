@@ -8,6 +8,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from skypilot.errors import RefusedInputError
+
 from ..validation import ValidationError, check_number
 from .arrival import ArrivalConfig
 from .commands import CommandTimeouts
@@ -68,7 +70,7 @@ class BridgeConfig:
         return ArrivalConfig(self.acceptance_radius_m, self.settle_radius_m)
 
     def validate(self) -> None:
-        """Every setting checked at load (ValidationError, a ValueError, naming it)."""
+        """Every setting checked at load (ValidationError, a refused input, naming it)."""
         self.link.validate()
         self.limits.validate()
         self.mission.validate()
@@ -82,9 +84,9 @@ class BridgeConfig:
                      self.limits.max_altitude_m)
         check_number("arm_timeout_s", self.arm_timeout_s, 0.0, 3600.0)
         if self.link_mode not in LINK_MODES:
-            raise ValueError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
+            raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):
-            raise ValueError("param_check must be warn, refuse or off")
+            raise RefusedInputError("param_check must be warn, refuse or off")
         check_number("acceptance_radius_m", self.acceptance_radius_m, 0.0,
                      self.limits.resolution / 2, lo_open=True)  # at most half a cell
         check_number("settle_radius_m", self.settle_radius_m, self.acceptance_radius_m,

@@ -19,6 +19,8 @@ from pymavlink.dialects.v20 import common as mavlink2
 from pymavlink.dialects.v20.common import MAVLink
 from pymavlink.dialects.v20.common import MAVLink_message as MAVLinkMessage
 
+from skypilot.errors import RefusedInputError
+
 from . import events_wire
 
 events_wire.register()  # EVENT and its protocol, which PX4 sends and this pymavlink lacks
@@ -60,7 +62,7 @@ def load_signing_key(path: str | Path) -> bytes:
     except FileNotFoundError:
         raise
     except OSError as exc:
-        raise ValueError(f"signing key file {path}: cannot read ({exc.strerror or exc})") from None
+        raise RefusedInputError(f"signing key file {path}: cannot read ({exc.strerror or exc})") from None
     text = raw.strip()
     try:
         if len(text) == 64:
@@ -70,7 +72,7 @@ def load_signing_key(path: str | Path) -> bytes:
     if len(raw) == 32:
         return raw
     if not text:
-        raise ValueError(f"signing key file {path} is empty")
+        raise RefusedInputError(f"signing key file {path} is empty")
     return hashlib.sha256(text).digest()
 
 
@@ -83,7 +85,7 @@ def new_mavlink(sysid: int, compid: int, signing_key: bytes | None = None,
     mav.robust_parsing = True
     if signing_key is not None:
         if len(signing_key) != 32:
-            raise ValueError("a MAVLink signing key is 32 bytes")
+            raise RefusedInputError("a MAVLink signing key is 32 bytes")
         mav.signing.secret_key = signing_key
         mav.signing.link_id = link_id
         mav.signing.sign_outgoing = True

@@ -17,6 +17,8 @@ import threading
 import time
 from dataclasses import dataclass, field
 
+from skypilot.errors import RefusedInputError
+
 from ..validation import check_int, check_number
 from .autopilot_reports import AutopilotReports, Report, explain
 from .events_wire import RequestEvent
@@ -85,7 +87,7 @@ class CommandClient:
     def command_long(self, command: int, params: tuple[float, ...] = ()) -> CommandResult:
         p = list(params) + [0.0] * (7 - len(params))
         if len(p) != 7:
-            raise ValueError("COMMAND_LONG has 7 params")
+            raise RefusedInputError("COMMAND_LONG has 7 params")
         # one command in flight at a time: ACKs carry only the command id, not a sequence
         with self._lock, self.link.subscribe({"COMMAND_ACK", *AutopilotReports.TYPES}) as sub:
             reports = AutopilotReports()

@@ -14,6 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from skypilot.errors import RefusedInputError
+
 EARTH_RADIUS_M = 6371000.0  # PX4 CONSTANTS_RADIUS_OF_EARTH
 
 
@@ -37,16 +39,16 @@ class GeoPoint:
 
 
 def parse_latlon(text: str, name: str = "origin") -> GeoPoint:
-    """``"47.397742,8.545594"`` (optionally ``,ALT``) -> GeoPoint; ValueError (naming
+    """``"47.397742,8.545594"`` (optionally ``,ALT``) -> GeoPoint; RefusedInputError (naming
     ``name``) otherwise, NaN and infinities included."""
     parts = [p.strip() for p in text.split(",")]
     try:
         values = [float(p) for p in parts]
     except ValueError:
-        raise ValueError(f"{name} must be LAT,LON[,ALT] in degrees, got {text!r}") from None
+        raise RefusedInputError(f"{name} must be LAT,LON[,ALT] in degrees, got {text!r}") from None
     if len(values) not in (2, 3) or not -90 <= values[0] <= 90 or not -180 <= values[1] <= 180 \
             or not all(math.isfinite(v) for v in values) or (len(values) == 3 and abs(values[2]) > 1e5):
-        raise ValueError(f"{name} must be LAT,LON[,ALT] in degrees (ALT in metres), got {text!r}")
+        raise RefusedInputError(f"{name} must be LAT,LON[,ALT] in degrees (ALT in metres), got {text!r}")
     return GeoPoint(*values)
 
 

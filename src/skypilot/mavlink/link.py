@@ -41,6 +41,8 @@ from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
+from skypilot.errors import SkypilotError
+
 from ..validation import check_int, check_number
 from .autopilot_reports import AutopilotReports
 from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
@@ -482,7 +484,7 @@ class MavLink:
     def _reopen(self) -> None:
         try:
             new = open_transport(self.config.url) if parse_url(self.config.url).scheme != "udpin" else None
-        except (OSError, ValueError) as exc:
+        except (OSError, SkypilotError) as exc:
             log.info("reopen of %s failed: %s", self.config.url, exc)
             return
         if new is not None:  # udpin keeps its bound socket: rebinding could lose the port

@@ -19,6 +19,8 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from skypilot.errors import RefusedInputError
+
 from ..validation import check_int, check_number
 from .commands import CommandClient, CommandResult
 from .link import MavLink
@@ -165,7 +167,7 @@ class MissionClient:
     def _upload(self, items: list[MissionItem]) -> MissionResult:
         for i, it in enumerate(items):
             if it.seq != i:
-                raise ValueError(f"mission item {i} has seq {it.seq}")
+                raise RefusedInputError(f"mission item {i} has seq {it.seq}")
         t = self.timeouts
         start = time.monotonic()
         count = len(items)

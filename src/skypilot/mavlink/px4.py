@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 from pymavlink.dialects.v20 import common as mavlink2
 
+from skypilot.errors import RefusedInputError
+
 # --- MAVLink enums we speak (numbers from common.xml, named as PX4 users know them) ---
 MAV_TYPE_QUADROTOR = mavlink2.MAV_TYPE_QUADROTOR
 MAV_TYPE_GCS = mavlink2.MAV_TYPE_GCS
@@ -104,7 +106,7 @@ def px4_mode(name: str) -> Px4Mode:
     try:
         return PX4_MODES[key]
     except KeyError:
-        raise ValueError(f"unknown PX4 mode {name!r}; known: {', '.join(PX4_MODES)}") from None
+        raise RefusedInputError(f"unknown PX4 mode {name!r}; known: {', '.join(PX4_MODES)}") from None
 
 
 def decode_custom_mode(custom_mode: int) -> tuple[int, int]:

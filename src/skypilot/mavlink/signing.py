@@ -14,6 +14,8 @@ import os
 import time
 from pathlib import Path
 
+from skypilot.errors import RefusedInputError
+
 from .link import MavLink
 
 SIGNING_EPOCH = 1420070400  # 2015-01-01 UTC: signing timestamps count 10 us from here
@@ -29,9 +31,9 @@ def write_new_key(path: str | Path) -> bytes:
     try:
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
     except FileExistsError:
-        raise ValueError(f"{path}: exists; a signing key file is never overwritten") from None
+        raise RefusedInputError(f"{path}: exists; a signing key file is never overwritten") from None
     except OSError as exc:
-        raise ValueError(f"{path}: cannot create ({exc.strerror or exc})") from None
+        raise RefusedInputError(f"{path}: cannot create ({exc.strerror or exc})") from None
     with os.fdopen(fd, "w") as f:
         f.write(key.hex() + "\n")
     return key
@@ -40,7 +42,7 @@ def write_new_key(path: str | Path) -> bytes:
 def send_setup_signing(link: MavLink, key: bytes, repeats: int = 3) -> None:
     """SETUP_SIGNING with ``key`` to the locked autopilot (no ACK exists: sent a few times)."""
     if len(key) != 32:
-        raise ValueError("a MAVLink signing key is 32 bytes")
+        raise RefusedInputError("a MAVLink signing key is 32 bytes")
     for _ in range(repeats):
         link.send(link.mav.setup_signing_encode(link.target_system, link.target_component,
                                                 list(key), signing_timestamp()))

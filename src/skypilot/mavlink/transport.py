@@ -15,7 +15,7 @@ Here a listening transport sends to nobody until its owner names the peer (``set
 address the autopilot's frames came from); after that only that address gets our frames, and
 ``last_source`` tells the owner where each datagram came from, so it can drop the rest.
 A failure to open (unknown host, port in use, no such serial device) is a ``LinkOpenError``,
-a ``ValueError`` whose message says what and where: bad input, not a crash.
+a ``RefusedInputError`` whose message says what and where: bad input, not a crash.
 """
 
 from __future__ import annotations
@@ -27,8 +27,10 @@ import time
 from dataclasses import dataclass
 from typing import Protocol
 
+from skypilot.errors import RefusedInputError, UnavailableError
 
-class LinkOpenError(ValueError):
+
+class LinkOpenError(UnavailableError):
     """The link's URL names something that cannot be opened (host, port, device)."""
 
 
@@ -47,33 +49,33 @@ class LinkUrl:
 
 
 def parse_url(url: str) -> LinkUrl:
-    """Parse a link URL; raise ValueError with the accepted forms on anything else."""
+    """Parse a link URL; raise RefusedInputError with the accepted forms on anything else."""
     text = url.strip()
     if text.startswith("/dev/") or text.startswith("serial:") or text.upper().startswith("COM"):
         body = text[len("serial:"):] if text.startswith("serial:") else text
         device, _, baud = body.partition(":")
         if not device:
-            raise ValueError(f"serial URL without a device: {url!r}")
+            raise RefusedInputError(f"serial URL without a device: {url!r}")
         try:
             rate = int(baud) if baud else 57600
         except ValueError:
-            raise ValueError(f"bad baud rate in {url!r}") from None
+            raise RefusedInputError(f"bad baud rate in {url!r}") from None
         if not 50 <= rate <= 20_000_000:
-            raise ValueError(f"bad baud rate in {url!r}")
+            raise RefusedInputError(f"bad baud rate in {url!r}")
         return LinkUrl("serial", device=device, baud=rate)
     scheme, sep, rest = text.partition(":")
     if not sep or scheme not in ("udpin", "udpout", "udp"):
-        raise ValueError(
+        raise RefusedInputError(
             f"unsupported link URL {url!r}: use udpin:HOST:PORT, udpout:HOST:PORT or serial:DEVICE:BAUD")
     host, sep, port = rest.rpartition(":")
     if not sep:
-        raise ValueError(f"link URL {url!r} needs HOST:PORT")
+        raise RefusedInputError(f"link URL {url!r} needs HOST:PORT")
     try:
         port_no = int(port)
     except ValueError:
-        raise ValueError(f"bad port in {url!r}") from None
+        raise RefusedInputError(f"bad port in {url!r}") from None
     if not 0 <= port_no <= 65535 or (scheme == "udpout" and port_no == 0):
-        raise ValueError(f"bad port in {url!r}")
+        raise RefusedInputError(f"bad port in {url!r}")
     return LinkUrl("udpin" if scheme == "udp" else scheme, host=host or "0.0.0.0", port=port_no)
 
 
@@ -195,7 +197,7 @@ class SerialTransport:
         try:
             import serial
         except ImportError:
-            raise ValueError("serial links need pyserial: pip install pyserial") from None
+            raise UnavailableError("serial links need pyserial: pip install pyserial") from None
         self.url = url
         self.last_source: tuple[str, int] | None = None  # one peer on a wire: nothing to tell apart
         try:

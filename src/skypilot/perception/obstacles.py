@@ -24,13 +24,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.localization.scan import Scan, ScanError
 from skypilot.perception.occupancy import BeamSplit, LogOddsGrid, OccupancyConfig
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_int, check_number
 
 
-class ScanRejected(ValueError):
+class ScanRejected(RefusedInputError):
     """A scan that must not touch the map; ``reason`` is the counter it goes to."""
 
     def __init__(self, reason: str, message: str) -> None:
@@ -123,8 +124,8 @@ class ObstacleMapper:
         ratio = self.prior.resolution / self.occupancy_config.resolution_m
         self.k = int(round(ratio))
         if self.k < 1 or abs(ratio - self.k) > 1e-6:
-            raise ValueError(f"occupancy resolution {self.occupancy_config.resolution_m} m must divide the "
-                             f"coverage cells of {self.prior.resolution} m a whole number of times")
+            raise RefusedInputError(f"occupancy resolution {self.occupancy_config.resolution_m} m must divide the "
+                                    f"coverage cells of {self.prior.resolution} m a whole number of times")
         g = self.prior
         self.occupancy = LogOddsGrid(g.width * self.k, g.height * self.k, g.origin, self.occupancy_config, self.limits)
         self._detected = np.zeros_like(g.obstacles)   # cells promoted from evidence

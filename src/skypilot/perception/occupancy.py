@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
 from skypilot.localization.scan import Scan
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_memory, check_number, check_origin
 
@@ -54,10 +55,10 @@ class OccupancyConfig:
         for name in ("p_hit", "p_miss", "p_min", "p_max", "occupied_thresh", "free_thresh"):
             check_number(name, getattr(self, name), 0.0, 1.0, lo_open=True, hi_open=True)
         if not (self.p_min < self.free_thresh < 0.5 < self.occupied_thresh < self.p_max):
-            raise ValueError("need p_min < free_thresh < 0.5 < occupied_thresh < p_max, got "
-                             f"{self.p_min}, {self.free_thresh}, {self.occupied_thresh}, {self.p_max}")
+            raise RefusedInputError("need p_min < free_thresh < 0.5 < occupied_thresh < p_max, got "
+                                    f"{self.p_min}, {self.free_thresh}, {self.occupied_thresh}, {self.p_max}")
         if not (self.p_miss < 0.5 < self.p_hit):
-            raise ValueError(f"need p_miss < 0.5 < p_hit, got p_miss {self.p_miss}, p_hit {self.p_hit}")
+            raise RefusedInputError(f"need p_miss < 0.5 < p_hit, got p_miss {self.p_miss}, p_hit {self.p_hit}")
         if self.max_usable_range_m is not None:
             check_number("max_usable_range_m", self.max_usable_range_m, 0.0, 1e4, lo_open=True)
         for name in ("hit_depth_m", "free_margin_m"):
@@ -91,7 +92,7 @@ class LogOddsGrid:
                  limits: SizeLimits = DEFAULT_LIMITS) -> None:
         self.config = (config or OccupancyConfig()).validate()
         if not (isinstance(width, int) and isinstance(height, int) and width > 0 and height > 0):
-            raise ValueError(f"an occupancy grid needs a positive integer size, got {width} x {height}")
+            raise RefusedInputError(f"an occupancy grid needs a positive integer size, got {width} x {height}")
         check_memory(f"a {width} x {height} occupancy grid", float(width) * height * BYTES_PER_PIXEL, limits)
         self.origin = check_origin("occupancy origin", origin)
         self.resolution = float(self.config.resolution_m)
@@ -109,7 +110,7 @@ class LogOddsGrid:
         cfg = config or OccupancyConfig()
         res = check_number("resolution_m", cfg.resolution_m, 1e-3, 100.0)
         if not (x1 > x0 and y1 > y0):
-            raise ValueError(f"empty box [{x0}, {x1}] x [{y0}, {y1}]")
+            raise RefusedInputError(f"empty box [{x0}, {x1}] x [{y0}, {y1}]")
         return cls(int(math.ceil((x1 - x0) / res - 1e-9)), int(math.ceil((y1 - y0) / res - 1e-9)), (x0, y0), cfg, limits)
 
     @property
@@ -154,7 +155,7 @@ class LogOddsGrid:
     def integrate(self, scan: Scan, x: float, y: float, yaw: float) -> BeamSplit:
         """Fold one scan taken at (x, y) with heading ``yaw`` (ENU, rad) into the grid."""
         if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(yaw)):
-            raise ValueError(f"scan pose must be finite, got ({x}, {y}, {yaw})")
+            raise RefusedInputError(f"scan pose must be finite, got ({x}, {y}, {yaw})")
         angles, length, hit, info = self.split(scan)
         self.scans += 1
         if angles.size == 0:

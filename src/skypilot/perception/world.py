@@ -7,18 +7,19 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.validation import check_cell
 
 
 def parse_cells(text: str) -> list[Cell]:
-    """``"3,4;6,7"`` (or spaces between pairs) -> [(3, 4), (6, 7)]; ValueError naming the bad pair."""
+    """``"3,4;6,7"`` (or spaces between pairs) -> [(3, 4), (6, 7)]; RefusedInputError naming the bad pair."""
     cells: list[Cell] = []
     for part in text.replace(";", " ").split():
         try:
             x, y = (int(v) for v in part.split(","))
         except ValueError:
-            raise ValueError(f"a cell is X,Y integers, got {part!r}") from None
+            raise RefusedInputError(f"a cell is X,Y integers, got {part!r}") from None
         cells.append((x, y))
     return cells
 
@@ -27,7 +28,7 @@ def flat_cells(flat: Iterable[int]) -> list[Cell]:
     """ROS integer-array parameter form (x0, y0, x1, y1, ...; (-1, -1) = none) -> cells."""
     values = [int(v) for v in flat]
     if len(values) % 2:
-        raise ValueError(f"cells need x, y pairs; got {len(values)} numbers")
+        raise RefusedInputError(f"cells need x, y pairs; got {len(values)} numbers")
     return [(values[i], values[i + 1]) for i in range(0, len(values), 2) if (values[i], values[i + 1]) != (-1, -1)]
 
 
@@ -46,7 +47,7 @@ def seed_unmapped(grid: GridMap, count: int, rng: np.random.Generator, start: Ce
     (Chebyshev) of ``start``: the radar must be able to see one before the vehicle is next to it."""
     candidates = [c for c in grid.free_cells() if max(abs(c[0] - start[0]), abs(c[1] - start[1])) > keep_clear]
     if count > len(candidates):
-        raise ValueError(f"cannot seed {count} unmapped obstacles: only {len(candidates)} free cells away from the start")
+        raise RefusedInputError(f"cannot seed {count} unmapped obstacles: only {len(candidates)} free cells away from the start")
     picks = rng.choice(len(candidates), size=count, replace=False)
     return sorted(candidates[int(i)] for i in picks)
 

@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.mission import MissionSpec
 from skypilot.regress.streams import (
     CoverageSample,
@@ -156,7 +157,7 @@ def _pair_poses(rec: list[PoseSample], rep: list[PoseSample], mode: str) -> list
         by_stamp = {p.stamp_ns: p for p in rep}
         return [(p, by_stamp[p.stamp_ns]) for p in rec if p.stamp_ns in by_stamp]
     if mode != "time":
-        raise ValueError(f"pose_pairing must be stamp or time, got {mode!r}")
+        raise RefusedInputError(f"pose_pairing must be stamp or time, got {mode!r}")
     if not rep:
         return []
     t_rep = np.array([p.stamp_ns - rep[0].stamp_ns for p in rep])
@@ -228,7 +229,7 @@ def _no_fly(spec_json: str) -> frozenset[tuple[int, int]]:
         return frozenset()
     try:
         return MissionSpec.from_json(spec_json).avoid_cells()
-    except ValueError:
+    except (ValueError, SkypilotError):
         return frozenset()
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from skypilot.bags import BagError, read_bag, read_bag_config, skypilot_typestore
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 
 POSE_TOPIC = "/skypilot/pose"  # the default drone's names (namespace skypilot); GraphTopics for others
@@ -41,7 +42,7 @@ class GraphTopics:
         ns = self.namespace.strip("/")
         if not ns or any(not part or not (part[0].isalpha() or part[0] == "_")
                          or not all(ch.isalnum() or ch == "_" for ch in part) for part in ns.split("/")):
-            raise ValueError(f"namespace must name a drone (e.g. skypilot, uav2: letters, digits, _), got {self.namespace!r}")
+            raise RefusedInputError(f"namespace must name a drone (e.g. skypilot, uav2: letters, digits, _), got {self.namespace!r}")
         object.__setattr__(self, "namespace", ns)
 
     def _t(self, name: str) -> str:

@@ -6,6 +6,8 @@ import math
 from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
+from skypilot.errors import RefusedInputError
+
 
 @dataclass(frozen=True)
 class Tolerances:
@@ -32,19 +34,19 @@ class Tolerances:
     @classmethod
     def from_overrides(cls, items: list[str] | dict[str, Any] | None) -> Tolerances:
         """``["plan_dr_rise=0.02", ...]`` (or a dict) over the defaults; a bad name or value is
-        a ValueError naming it."""
+        a RefusedInputError naming it."""
         pairs = dict(_split(i) for i in items) if isinstance(items, list) else dict(items or {})
         known = {f.name: f.type for f in fields(cls)}
         values: dict[str, Any] = {}
         for name, raw in pairs.items():
             if name not in known:
-                raise ValueError(f"unknown tolerance {name!r}; choose one of {', '.join(known)}")
+                raise RefusedInputError(f"unknown tolerance {name!r}; choose one of {', '.join(known)}")
             try:
                 value = int(raw) if known[name] == "int" else float(raw)
             except (TypeError, ValueError):
-                raise ValueError(f"tolerance {name} must be a number, got {raw!r}") from None
+                raise RefusedInputError(f"tolerance {name} must be a number, got {raw!r}") from None
             if not math.isfinite(value) or value < 0:
-                raise ValueError(f"tolerance {name} must be finite and >= 0, got {raw!r}")
+                raise RefusedInputError(f"tolerance {name} must be finite and >= 0, got {raw!r}")
             values[name] = value
         return replace(cls(), **values)
 
@@ -55,5 +57,5 @@ class Tolerances:
 def _split(item: str) -> tuple[str, str]:
     name, sep, value = item.partition("=")
     if not sep:
-        raise ValueError(f"tolerance must be NAME=VALUE, got {item!r}")
+        raise RefusedInputError(f"tolerance must be NAME=VALUE, got {item!r}")
     return name.strip(), value.strip()

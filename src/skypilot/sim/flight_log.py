@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from skypilot.bags import BagWriter
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.sim.radar import RadarModel, simulate_scan
 
@@ -32,7 +33,7 @@ class FlightSample:
 def fly_path(grid: GridMap, cells: Sequence[Cell], speed_m_s: float, rate_hz: float) -> list[FlightSample]:
     """Samples at ``rate_hz`` along straight legs between cell centres, heading along the leg."""
     if len(cells) < 2:
-        raise ValueError("a flight needs at least two cells")
+        raise RefusedInputError("a flight needs at least two cells")
     pts = [grid.cell_center(c) for c in cells]
     samples, t, dt = [], 0.0, 1.0 / rate_hz
     for (x0, y0), (x1, y1) in zip(pts, pts[1:]):

@@ -23,13 +23,14 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from skypilot.errors import RefusedInputError
 from skypilot.instruction import MAX_CHARS, InstructionError, sanitize
 
 COMMANDS = ("start", "hold", "land", "rtl", "resume", "cancel")
 MAX_BODY_BYTES = 4 * MAX_CHARS + 1024  # an instruction at its longest, UTF-8, plus the JSON round it
 
 
-class Refused(Exception):
+class Refused(RefusedInputError):
     """A request refused: ``reason`` is the counter's key, the message one line for the client."""
 
     def __init__(self, reason: str, message: str, status: int = 400) -> None:
@@ -47,14 +48,14 @@ def is_loopback(host: str) -> bool:
 
 
 def check_bind(host: str, allow_remote: bool, token: str) -> None:
-    """ValueError naming the parameter when the bind is not allowed."""
+    """RefusedInputError naming the parameter when the bind is not allowed."""
     if is_loopback(host):
         return
     if not allow_remote:
-        raise ValueError(f"host {host!r} is not a loopback address: set allow_remote true to serve the network")
+        raise RefusedInputError(f"host {host!r} is not a loopback address: set allow_remote true to serve the network")
     if not token:
-        raise ValueError(f"host {host!r} serves the network: set a token (parameter token or the "
-                         "SKYPILOT_VIEW_TOKEN environment variable) that every command must carry")
+        raise RefusedInputError(f"host {host!r} serves the network: set a token (parameter token or the "
+                                "SKYPILOT_VIEW_TOKEN environment variable) that every command must carry")
 
 
 @dataclass

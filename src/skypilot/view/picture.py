@@ -10,6 +10,8 @@ from __future__ import annotations
 from collections.abc import Collection, Sequence
 from enum import IntEnum
 
+from skypilot.errors import RefusedInputError
+
 Cell = tuple[int, int]
 
 
@@ -37,8 +39,8 @@ def classify(width: int, height: int, obstacles: Sequence[bool], visits: Sequenc
     ``prior_obstacles`` None: no prior map is known, so no obstacle counts as detected."""
     n = width * height
     if len(obstacles) != n or len(visits) != n:
-        raise ValueError(f"coverage grid of {width} x {height} needs {n} cells, got {len(obstacles)} obstacles "
-                         f"and {len(visits)} visit counts")
+        raise RefusedInputError(f"coverage grid of {width} x {height} needs {n} cells, got {len(obstacles)} obstacles "
+                                f"and {len(visits)} visit counts")
     if prior_obstacles is not None and len(prior_obstacles) != n:
         prior_obstacles = None  # a prior of another size is another field: nothing is "detected"
     avoid = {y * width + x for x, y in no_fly if 0 <= x < width and 0 <= y < height}

@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from skypilot.errors import SkypilotError
 from skypilot.view.picture import Cell, classify, palette
 
 Point = tuple[float, float]
@@ -87,11 +88,11 @@ def spec_words(spec_json: str) -> tuple[str, dict[str, Any] | None]:
     summary = data.get("summary") or data.get("said") or data.get("said_back")
     if isinstance(summary, str) and summary:
         return summary, data
-    from skypilot.mission import MissionSpec, MissionSpecError  # noqa: PLC0415 - light import at start
+    from skypilot.mission import MissionSpec  # noqa: PLC0415 - light import at start
 
     try:
         return "; ".join(MissionSpec.from_dict(data, validate=False).summary().splitlines()), data
-    except (MissionSpecError, ValueError, TypeError, KeyError):
+    except (SkypilotError, ValueError, TypeError, KeyError):
         return str(data.get("text", "")), data
 
 
