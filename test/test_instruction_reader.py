@@ -67,14 +67,17 @@ def test_new_schema_regions_are_checked_like_the_old_ones():
     assert len(region_from_json({"beyond": ["y>=", 5]}, 10, 10).cells) == 50
 
 
-def test_a_prohibition_read_with_nothing_avoided_is_refused_and_is_a_reason_to_ask_the_model():
+def test_a_prohibition_read_with_nothing_avoided_is_refused_and_unread_words_are_a_reason_to_ask_the_model():
     skip = spec_from_json(to_schema("skip cols 3 3"), 10, 10, "column 3 is a no-go")
     with pytest.raises(InstructionError, match="forbids a place"):
         check_prohibition(skip.text, skip)
     for text in ("keep the drone off column 3", "(2, 5) is a no-go", "row 7 is off limits", "restricted: q 2",
                  "danger at (1, 1)", "never enter (3, 4)"):
-        assert any("hazard" in r for r in model_reasons(text, parse_or_none(text))), text
+        spec = parse_or_none(text)  # the rules read each of these whole, with the prohibition avoided
+        assert spec is not None and spec.avoid_cells() and model_reasons(text, spec) == [], text
     assert model_reasons("search quadrant II carefully", parse_instruction("search quadrant II carefully", 10, 10)) == []
+    assert model_reasons("a crane on column 3, keep off", parse_instruction("a crane on column 3, keep off", 10, 10))
+    assert model_reasons("x", None) == ["the rules refused it"]
 
 
 def parse_or_none(text):
@@ -100,7 +103,7 @@ def test_rules_then_llm_asks_the_model_for_a_hazard_and_keeps_every_avoided_cell
         return "focus q 4"  # the model lost the hazard
 
     rd = InstructionReader("rules_then_llm", local=model)
-    spec = rd("search quadrant IV carefully and never enter (3, 4)", 10, 10)
+    spec = rd("search quadrant IV carefully and never enter the crane at (3, 4)", 10, 10)  # "crane": unread
     assert asked and (3, 4) in spec.avoid_cells()  # the rules' avoid stays
     assert rd("search quadrant II carefully", 10, 10) and len(asked) == 1  # nothing to ask for
     with pytest.raises(InstructionError):  # an injection is never shown to the model
@@ -192,7 +195,7 @@ def test_rules_then_llm_keeps_the_rules_reading_adds_the_models_avoids_and_never
         return "rapid q 2 ; avoid cells 1 1"
 
     rd = InstructionReader("rules_then_llm", local=model)
-    spec = rd("a mast stands on column 3, keep the drone off it", 10, 10)  # "mast" is unread: ask
+    spec = rd("a crane stands on column 3, keep the drone off it", 10, 10)  # "crane" is unread: ask
     assert len(asked) == 1 and rd.last_source == "rules"
     assert spec.avoid_cells() == {(3, y) for y in range(10)} | {(1, 1)}
     assert spec.kind_at((2, 7)) is K.COVER  # the model's rapid quadrant II is only noted
@@ -203,3 +206,17 @@ def test_rules_then_llm_keeps_the_rules_reading_adds_the_models_avoids_and_never
     assert len(asked) == 1
     # where the rules refuse for want of a region, the model's reading is used (and checked)
     assert rd("search row carefully", 10, 10).kind_at((2, 7)) is K.RAPID and len(asked) == 2
+
+
+def test_a_region_left_without_action_beside_a_prohibition_is_refused_not_flown():
+    """'never enter the crane at (3, 4)': before, the unknown 'crane' cut the verb from its region,
+    the negation went onto quadrant IV and (3, 4), the forbidden place, was flown over (a safety
+    error). Now the verb reaches its region; and where a region is still left with no action
+    beside a prohibition, the reading is refused."""
+    rd = InstructionReader("rules")
+    spec = rd("search quadrant IV carefully and never enter the crane at (3, 4)", 10, 10)
+    assert spec.avoid_cells() == {(3, 4)} and spec.kind_at((7, 2)) is K.FOCUS
+    orphan = parse_instruction("column 2 please. never enter (3, 4)", 10, 10)
+    assert any("no action given" in u for u in orphan.unparsed)
+    with pytest.raises(InstructionError, match="named with no action"):
+        check_prohibition(orphan.text, orphan)

@@ -301,25 +301,28 @@ PROHIBITION = re.compile(
     re.IGNORECASE)
 def model_reasons(text: str, spec: MissionSpec | None) -> list[str]:
     """Why the model should read ``text`` after the rules read it as ``spec`` (None: refused):
-    the rules refused it or left words unread, or it names a hazard (a second reading of a
-    prohibition can only add avoided cells, see :func:`reconcile`)."""
-    why = []
+    the rules refused it or left words unread. A hazard the rules read whole is not a reason:
+    asking the model too only added its wrong avoids (dev set: 91.6 % exact with, see
+    docs/instruction_reader.md); :func:`check_prohibition` guards every reading."""
     if spec is None:
-        why.append("the rules refused it")
-    elif spec.unparsed:
-        why.append(f"the rules left {len(spec.unparsed)} span(s) unread")
-    if PROHIBITION.search(text):
-        why.append("it names a hazard or prohibition")
-    return why
+        return ["the rules refused it"]
+    if spec.unparsed:
+        return [f"the rules left {len(spec.unparsed)} span(s) unread"]
+    return []
 
 
 def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     """A text with a prohibition or hazard whose reading avoids nothing is refused: the reader
-    lost the prohibition (it read it as skip or rapid, or dropped it)."""
+    lost the prohibition (it read it as skip or rapid, or dropped it); so is one that names a
+    region with no action beside the prohibition (it may be the forbidden place)."""
     m = PROHIBITION.search(text)
     if m and not spec.of_kind(DirectiveKind.AVOID):
         raise InstructionError(f"'{m.group(0)}' forbids a place, but no region to avoid was understood; "
                                "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
+    orphans = [u for u in spec.unparsed if "(no action given for" in u]
+    if m and orphans:  # the forbidden place may be the region nothing was said about
+        raise InstructionError(f"'{m.group(0)}' forbids a place, and '{orphans[0].split(' (no action')[0]}' "
+                               "was named with no action; say what to do there, e.g. 'avoid (3, 4)'")
     return spec
 
 
@@ -375,7 +378,7 @@ class InstructionReader:
     * ``rules``: :func:`skypilot.instruction.parse_instruction` only;
     * ``llm``: the model only (the same checks);
     * ``rules_then_llm``: the rule parser first; the model reads the whole instruction too when
-      :func:`model_reasons` finds a reason (the rules left words unread, or it names a hazard):
+      :func:`model_reasons` finds a reason (the rules left words unread):
       the rules' reading is kept and every cell the model avoids is avoided too
       (:func:`reconcile`; other differences noted); a model failure keeps the rules' spec (with a
       note). Where the rules refused for lack of a region ("which row?") the model's reading is

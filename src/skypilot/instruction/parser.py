@@ -103,7 +103,7 @@ def parse_instruction(
         elif p.cues or p.regions:
             _read_task(r, p)
     resolved = _resolve(r)
-    _check_understood(r, resolved, strict)
+    _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     spec = MissionSpec(
         width, height, tuple(resolved),
         DirectiveKind.SKIP if r.exclusive else DirectiveKind.COVER,
@@ -273,13 +273,15 @@ def _resolve(r: _Reading) -> list[Directive]:
     return resolved
 
 
-def _check_understood(r: _Reading, resolved: list[Directive], strict: bool) -> None:
-    """Gibberish (nothing read at all) is an error; so is any unread part when ``strict``."""
+def _check_understood(r: _Reading, resolved: list[Directive], strict: bool, seen: bool) -> None:
+    """Gibberish (nothing read at all) is an error; so is any unread part when ``strict``.
+    ``seen``: some region or action word was read (then it is no NotUnderstoodError: a model
+    may still read "zigzag over quadrant 2")."""
     if not resolved and r.start is None and r.end is None and not r.home:
         if not any("always avoided" in n for n in r.notes):  # "avoid the no-fly zone" is a valid no-op
             clean = r.clean
             shown = clean if len(clean) <= 80 else clean[:77] + "..."
-            raise NotUnderstoodError(
+            raise (InstructionError if seen else NotUnderstoodError)(
                 f"could not understand '{shown}': no region and action recognised "
                 "(try e.g. 'search quadrant II carefully, pass the top-left quickly, avoid (3, 4)')"
             )

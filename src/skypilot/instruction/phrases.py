@@ -187,11 +187,13 @@ def _mark_prefix(items: list[Item]) -> None:
     for i, it in enumerate(items):
         if it.kind not in (It.CUE, It.NEG):
             continue
+        unknown = 0  # "never enter the crane at (3, 4)": a noun or two we do not know may sit between
         for nxt in items[i + 1:]:
             if nxt.kind is It.REGION:
                 it.prefix = True
                 break
-            if nxt.kind in stops or nxt.kind is It.UNKNOWN:
+            unknown += nxt.kind is It.UNKNOWN
+            if nxt.kind in stops or unknown > 2:
                 break
 
 
