@@ -1,8 +1,7 @@
 """What a bag's log times and sources say, before anything is replayed from it.
 
 A replay trusts the bag: log times in order, one source per input. A bag that breaks that is
-a bag finding, not a node regression (a 3 s window of reversed log times replayed as 6 node
-regressions; a bag recorded with a second graph on the domain was compared pose by pose).
+a bag finding, not a node regression, and is reported as such before any replay.
 ``check_bag`` reports, each with the topic, the bag time and the evidence:
 
 * **out-of-order** log times: in the order the recorder wrote them, messages logged more than

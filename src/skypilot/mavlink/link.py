@@ -12,8 +12,8 @@ declares the link lost after ``link_timeout_s`` of silence, then reopens the tra
 ``reconnect_interval_s`` until the autopilot is heard again (a USB re-plug or a restarted
 radio needs the reopen; UDP just keeps listening).
 
-Lock-on: a HEARTBEAT alone proves nothing (anyone can send one, and the first one heard used to
-win). A sender becomes the autopilot when, from one source address and sysid/compid, it has
+Lock-on: a HEARTBEAT alone proves nothing (anyone can send one). A sender becomes the
+autopilot when, from one source address and sysid/compid, it has
 sent a HEARTBEAT of an autopilot (not MAV_AUTOPILOT_INVALID, and from ``target_system`` /
 ``target_component`` when those are configured) and at least ``lock_telemetry_messages`` of
 the telemetry an autopilot streams (ATTITUDE, LOCAL_POSITION_NED, SYS_STATUS, HOME_POSITION,
