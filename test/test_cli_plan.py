@@ -22,7 +22,7 @@ def test_plan_json_prints_cells_and_metrics(capsys, sample_map):
     assert rc == 0
     doc = json.loads(out)
     cells = [tuple(c) for c in doc["cells"]]
-    assert doc["planner"] == "grounded" and doc["valid"] and doc["problems"] == []
+    assert doc["planner"] == "mission" and doc["valid"] and doc["problems"] == []  # the default, as the node's
     assert doc["metrics"]["coverage_rate"] == 1.0 and doc["metrics"]["success"]
     assert validate_plan(load_map(sample_map), (0, 0), cells) == []
     assert doc["map"]["free_cells"] == 86
@@ -58,7 +58,8 @@ def test_plan_text_output_draws_the_map(capsys, sample_map):
         (["--start", "12,0"], "outside"),
         (["--start", "a,b"], "--start: expected X,Y"),
         (["--start", "0,0", "--no-fly", "1;2"], "--no-fly: expected X,Y"),
-        (["--start", "0,0", "--planner", "greedy", "--c2", "3"], "apply to the grounded and mcts planners only"),
+        (["--start", "0,0", "--planner", "greedy", "--c2", "3"], "planner greedy takes no parameter c2"),
+        (["--start", "0,0", "--planner", "lawnmower", "--dr-budget", "1%"], "planner lawnmower takes no parameter dr_budget"),
     ],
 )
 def test_plan_user_errors_exit_2_with_a_message(capsys, sample_map, args, message):
@@ -69,3 +70,33 @@ def test_plan_user_errors_exit_2_with_a_message(capsys, sample_map, args, messag
 def test_plan_missing_map_exits_2(capsys, tmp_path):
     rc, _, err = _run(capsys, "plan", "--map", str(tmp_path / "nope.yaml"), "--start", "0,0")
     assert rc == 2 and "not found" in err
+
+
+def test_the_readme_example_sweeps_quadrant_ii_with_the_mission_planner(capsys, sample_map):
+    # README: skypilot plan --map config/maps/sample_field.yaml --start 0,0 --instruction
+    # "search quadrant II carefully" --json. The CLI planned with grounded (avoid cells only), so
+    # "carefully" was silently ignored: no sweep, E not computed.
+    rc, out, _ = _run(capsys, "plan", "--map", str(sample_map), "--start", "0,0",
+                      "--instruction", "search quadrant II carefully", "--json")
+    assert rc == 0
+    doc = json.loads(out)
+    assert doc["planner"] == "mission" and doc["compliance"] == pytest.approx(1.0)
+    grid = load_map(sample_map)
+    r = grid.resolution
+    # focus: quadrant II (top-left, x < 5, y >= 5) is swept at sub-cell spacing, the rest at cell centres
+    off_centre = [(x, y) for x, y in doc["waypoints"] if abs((x / r - 0.5) % 1) > 1e-6 or abs((y / r - 0.5) % 1) > 1e-6]
+    assert len(off_centre) > 20
+    assert all(x < 5 * r and y >= 5 * r for x, y in off_centre)
+    assert doc["waypoints"][0] == pytest.approx(list(grid.cell_center((0, 0))))
+    assert doc["mission_spec"]["directives"][0]["kind"] == "focus"
+
+
+def test_walled_in_cells_are_planned_as_obstacles_as_on_the_node(capsys, tmp_path):
+    # One policy for unreachable cells: the session's (the CLI raised "unreachable" before).
+    path = tmp_path / "walled.json"
+    path.write_text(json.dumps({"rows": ["...#.", "...#.", "...#."], "resolution": 1.0}))
+    rc, out, _ = _run(capsys, "plan", "--map", str(path), "--start", "0,0", "--json")
+    assert rc == 0, out
+    doc = json.loads(out)
+    assert doc["unreachable_cells"] == 3 and doc["metrics"]["coverage_rate"] == 1.0
+    assert all(x < 3 for x, _ in doc["cells"])

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridError, GridMap, generate_map, load_map
 from skypilot.planners import PLANNER_NAMES, Plan, Planner, make_planner, run_receding_horizon
 from skypilot.planners.closure import closure_for
@@ -54,9 +55,9 @@ def test_protocol_and_factory():
     for name in PLANNER_NAMES:
         assert isinstance(build(name), Planner)
     assert make_planner("grounded", c2=3.0).c2 == 3.0
-    with pytest.raises(ValueError, match="unknown planner 'nope'"):
+    with pytest.raises(RefusedInputError, match="unknown planner 'nope'"):
         make_planner("nope")
-    with pytest.raises(ValueError, match="bad parameter"):
+    with pytest.raises(RefusedInputError, match="planner greedy takes no parameter c2"):
         make_planner("greedy", c2=1.0)
 
 

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from skypilot.coverage import evaluate_trajectory, validate_plan
 from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, load_map
-from skypilot.session import PlanningSession, SessionError
+from skypilot.planners import DEFAULT_PLANNER
+from skypilot.session import PlanCode, PlanningSession, SessionError, compute, plan_waypoints
 from skypilot.tracker import CoverageTracker
 
 
@@ -68,12 +70,101 @@ def test_pose_outside_the_map_is_refused(grid):
         session.set_pose((10, 3))
 
 
-def test_weights_a_backend_lacks_are_dropped():
-    # The node declares c1..c3 for every backend; lawnmower has none of them.
-    session = PlanningSession("lawnmower", planner_params={"c1": 1.0, "c2": 2.0, "c3": 1.0})
-    assert session.planner.name == "lawnmower"
-    with pytest.raises(ValueError, match="unknown planner"):
+def test_a_parameter_the_planner_does_not_take_is_refused_not_dropped():
+    # make_planner is the one place parameters become a planner; the session dropped c1..c3
+    # for lawnmower silently (so a typo in a weight's name planned with the default).
+    with pytest.raises(RefusedInputError, match="planner lawnmower takes no parameter c1, c2, c3"):
+        PlanningSession("lawnmower", planner_params={"c1": 1.0, "c2": 2.0, "c3": 1.0})
+    with pytest.raises(RefusedInputError, match="takes no parameter c_2"):
+        PlanningSession("mission", planner_params={"c_2": 4.0})
+    assert PlanningSession("lawnmower").planner.name == "lawnmower"
+    with pytest.raises(RefusedInputError, match="unknown planner"):
         PlanningSession("astar")
+
+
+def test_the_default_planner_is_the_one_that_obeys_instructions():
+    assert PlanningSession().planner_name == DEFAULT_PLANNER == "mission"
+
+
+def test_a_result_carries_its_start_grid_cells_and_waypoints(grid):
+    session = PlanningSession(edge_margin_m=0.25)
+    session.set_map(grid)
+    session.set_pose((0, 0))
+    result = session.plan()
+    assert result.success and result.code is PlanCode.NONE and result.plan_id == 1
+    assert result.start == (0, 0) and result.grid is not None
+    assert list(result.cells) == result.plan.cells
+    assert result.waypoints[0] == pytest.approx(grid.cell_center((0, 0)))
+    assert len(result.waypoints) == len(result.cells) + 1
+    assert result.waypoints == tuple(plan_waypoints(grid, (0, 0), result.plan, 0.25))
+
+
+def test_the_result_is_of_the_snapshot_not_of_the_pose_now(grid):
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose((0, 0))
+    job = session.snapshot()
+    session.set_pose((5, 5))  # the vehicle moved while the plan was computed
+    result = session.adopt(job, compute(job))
+    assert result.success and result.start == (0, 0)
+    assert result.waypoints[0] == pytest.approx(grid.cell_center((0, 0)))
+
+
+def test_a_plan_of_a_replaced_planner_is_not_adopted(grid):
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose((0, 0))
+    job = session.snapshot()
+    session.set_planner("lawnmower", {})
+    result = session.adopt(job, compute(job))
+    assert not result.success and result.code is PlanCode.SUPERSEDED
+    assert session.plans_made == 0 and session.active == []
+    assert session.plan().plan.planner == "lawnmower"
+
+
+def test_a_planner_set_it_refuses_changes_nothing(grid):
+    session = PlanningSession()
+    with pytest.raises(RefusedInputError):
+        session.set_planner("lawnmower", {"c2": 3.0})
+    assert session.planner_name == "mission" and session.generation == 0
+
+
+def test_missing_inputs_have_their_codes():
+    session = PlanningSession()
+    assert session.plan().code is PlanCode.NO_MAP
+    session.set_map(GridMap(obstacles=np.zeros((4, 4), dtype=bool)))
+    assert session.plan().code is PlanCode.NO_POSE
+
+
+def test_walled_in_cells_are_planned_as_obstacles_and_counted():
+    # One policy: the session plans the reachable part and says how many cells it left.
+    obstacles = np.zeros((4, 6), dtype=bool)
+    obstacles[:, 3] = True  # a wall: columns 4 and 5 cannot be reached from (0, 0)
+    grid = GridMap(obstacles=obstacles)
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose((0, 0))
+    result = session.plan()
+    assert result.success and result.unreachable == 8
+    assert {c[0] for c in result.cells} <= {0, 1, 2} and len(set(result.cells)) == 11
+
+
+def test_a_planner_fault_propagates_and_is_not_a_refusal(grid):
+    # A programming error in a planner is not a failed result with a reason: the caller sees
+    # the exception (the node logs its traceback and counts it).
+    session = PlanningSession()
+    session.set_map(grid)
+    session.set_pose((0, 0))
+
+    class Broken:
+        name = "broken"
+
+        def plan(self, *args, **kwargs):
+            raise ValueError("bug")
+
+    session.planner = Broken()
+    with pytest.raises(ValueError, match="bug"):
+        session.plan()
 
 
 def test_replanning_from_covered_cells_covers_the_rest(grid):

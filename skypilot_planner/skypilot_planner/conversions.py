@@ -9,9 +9,10 @@ from geometry_msgs.msg import Point, Pose, PoseStamped, PoseWithCovarianceStampe
 from nav_msgs.msg import Path
 from skypilot.coverage import CoverageState, evaluate_trajectory
 from skypilot.grid import Cell, GridMap
-from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_origin, check_resolution
+from skypilot.session import PlanResult
+from skypilot.validation import DEFAULT_LIMITS, SizeLimits, ValidationError, check_cell, check_map_size, check_origin, check_resolution
 from skypilot_msgs.msg import Cell as CellMsg
-from skypilot_msgs.msg import CoverageMap
+from skypilot_msgs.msg import CoverageMap, PathPlan
 from std_msgs.msg import Header
 
 from skypilot_common.maps import check_unrotated, origin_pose
@@ -47,7 +48,7 @@ def grid_from_coverage_map(msg: CoverageMap, limits: SizeLimits = DEFAULT_LIMITS
     if msg.has_current_cell:
         check_cell("CoverageMap current_cell", (msg.current_cell.x, msg.current_cell.y), msg.width, msg.height)
     if n == 0 or len(msg.obstacles) != n or len(msg.visit_counts) != n:
-        raise ValueError(
+        raise ValidationError(
             f"CoverageMap {msg.width} x {msg.height} carries {len(msg.obstacles)} obstacle and "
             f"{len(msg.visit_counts)} visit entries"
         )
@@ -66,7 +67,7 @@ def cell_msg(cell: Cell) -> CellMsg:
 def cell_of_pose(grid: GridMap, pose: Pose) -> Cell:
     x, y = float(pose.position.x), float(pose.position.y)
     if not (math.isfinite(x) and math.isfinite(y)):
-        raise ValueError(f"pose is not finite: ({x}, {y})")
+        raise ValidationError(f"pose is not finite: ({x}, {y})")
     return grid.cell_at(x, y)
 
 
@@ -90,4 +91,26 @@ def cell_pose_msg(grid: GridMap, cell: Cell, frame_id: str = "map") -> PoseWithC
     msg.header.frame_id = frame_id
     msg.pose.pose.position.x, msg.pose.pose.position.y = grid.cell_center(cell)
     msg.pose.pose.orientation.w = 1.0
+    return msg
+
+
+def path_plan_msg(result: PlanResult, header: Header, altitude_m: float) -> PathPlan:
+    """The PathPlan of a successful result: a pure function of it (start, cells and waypoints
+    are the result's own, never the node's live pose or map)."""
+    plan = result.plan
+    assert plan is not None and result.start is not None, "a successful result has a plan and a start"
+    msg = PathPlan()
+    msg.header = header
+    msg.plan_id = result.plan_id
+    msg.start = cell_msg(result.start)
+    msg.cells = [cell_msg(c) for c in result.cells]
+    msg.waypoints = [Point(x=float(x), y=float(y), z=float(altitude_m)) for x, y in result.waypoints]
+    msg.instruction = result.instruction
+    msg.mission_spec_json = result.spec_json
+    msg.backend = plan.planner
+    msg.predicted_coverage_rate = float(plan.predicted_coverage_rate)
+    msg.predicted_duplicate_rate = float(plan.predicted_duplicate_rate)
+    msg.compliance = float(result.compliance)
+    msg.planning_latency_s = float(plan.latency_s)
+    msg.explanation = plan.explanation
     return msg

@@ -7,9 +7,16 @@ Subscribes /skypilot/instruction (std_msgs/String), /skypilot/coverage_map and
 Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at once; with
 ``replan_on_cell_change`` every new cell in the coverage map replans too.
 
-Slow planners (``llm``, ``mcts``; parameter ``background_planning``) plan on a worker thread
-(``plan_worker``), so maps, poses, instructions and /diagnostics keep flowing while a model
-generates; the session is guarded by one lock and a plan is computed on a snapshot of it.
+Plans are made by the core (``skypilot.plan_runner.PlanRunner`` over a ``PlanningSession``):
+one lock, ``runner.lock``, guards the session and every callback takes it. Slow planners
+(``llm``, ``mcts``; parameter ``background_planning``) plan on the runner's worker thread
+without the lock, so maps, poses, instructions and /diagnostics keep flowing while a model
+generates; a PathPlan is a pure function of the result (``conversions.path_plan_msg``), so
+it starts where the plan was computed from, whatever the pose does meanwhile.
+
+The ``plan`` service is a command (the request's instruction and its plan become the ones in
+force and the plan is published) unless ``dry_run`` makes it a query; ``timeout_s`` abandons
+a slow plan. Its ``error_code`` names why there is no plan (skypilot.session.PlanCode).
 
 Topic and service names are relative: /skypilot/... is the default namespace; another drone
 runs the same node under its own (skypilot_common.names).
@@ -20,21 +27,23 @@ from __future__ import annotations
 import dataclasses
 import json
 import threading
-from concurrent.futures import CancelledError
 import time
+from concurrent.futures import CancelledError
 from typing import Any
 
-from geometry_msgs.msg import Point, PointStamped, PoseWithCovarianceStamped
+from geometry_msgs.msg import PointStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from skypilot.instruction.llm_parser import PARSER_MODES
 from skypilot.instruction.reader_factory import READER_PARAMETERS, reader_from_parameters
-from skypilot.planners import PLANNER_NAMES
+from skypilot.errors import SkypilotError
+from skypilot.plan_runner import PlanOrder, PlanRunner, PlanTicket
+from skypilot.planners import PLANNER_NAMES, planner_parameters
 from skypilot.planners.mission import MissionPlanner
 from skypilot.instruction.echo import said_back
-from skypilot.session import PlanningSession, PlanResult, SessionError, parse_mission, plan_waypoints
+from skypilot.session import PlanCode, PlanningSession, PlanResult, SessionError, code_of, parse_mission
 from skypilot.tracker import settled_cell
 from skypilot.validation import WEIGHT_RANGES, check_cell
 from skypilot_msgs.msg import CoverageMap, PathPlan
@@ -42,10 +51,11 @@ from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
 
 from skypilot_planner import conversions
-from skypilot_planner.plan_worker import PlanWorker, ReadWorker, wait_for
+from skypilot_planner.plan_worker import ReadWorker, wait_for
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.faults import FaultCounter
 from skypilot_common.qos import LATCHED, RELIABLE
 
 from skypilot_common.runner import run_node
@@ -96,8 +106,10 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 hi=WEIGHT_RANGES["c3"][1], dynamic=True),
     P.ParamSpec("dr_budget", -1.0, "grounded / mission: the highest CR whose mission DR stays within this fraction "
                 "(0.015 = 1.5 %)", hi=1.0, dynamic=True, constraints="negative = off"),
-    P.ParamSpec("search_nodes", 0, "grounded / mission: a fixed search effort per plan (kernel nodes), so the same "
-                "inputs give the same plans (rosbag regression); 0 = time budgets", lo=0, hi=10**9, dynamic=True),
+    P.ParamSpec("search_nodes", 0, "grounded / mission: the fixed search effort of a plan in kernel nodes (the same "
+                "inputs give the same plans, as the rosbag regression needs); 0 = the planner's default fixed "
+                "effort (also fixed; only a time_budget_s, not a node parameter, makes plans depend on the load)",
+                lo=0, hi=10**9, dynamic=True),
     P.ParamSpec("search_threads", 0, "grounded / mission on large fields (600+ free cells): a cold plan runs this many "
                 "searches at once, one a thread, and keeps the shortest walk; 0 = 2 where the node may use 2 cores; "
                 "1 where the cores are busy", lo=0, hi=64),
@@ -127,18 +139,22 @@ def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
 
 
 def _planner_params(values: dict[str, Any]) -> dict[str, Any]:
-    """The session's planner parameters from the node's (weights checked by the session)."""
-    weights: dict[str, Any] = {"c1": values["c1"], "c2": values["c2"], "c3": values["c3"]}
+    """The planner's parameters from the node's. The node declares every planner's parameters
+    whatever the backend (with descriptors, so none is misspelt); each goes to the planners that
+    take it (``planner_parameters``: lawnmower takes none), and ``make_planner`` refuses any
+    other, never drops it."""
+    every: dict[str, Any] = {"c1": values["c1"], "c2": values["c2"], "c3": values["c3"]}
     if values["dr_budget"] >= 0:  # off by default; the planner refuses a budget outside [0, 1]
-        weights["dr_budget"] = float(values["dr_budget"])
+        every["dr_budget"] = float(values["dr_budget"])
     if values["search_nodes"]:
-        weights["search_nodes"] = int(values["search_nodes"])
+        every["search_nodes"] = int(values["search_nodes"])
     if values["search_threads"]:
-        weights["search_threads"] = int(values["search_threads"])
+        every["search_threads"] = int(values["search_threads"])
     if values["model_dir"]:
-        weights["model"] = str(values["model_dir"])  # planner llm: loaded once, here at start
-        weights["samples"] = int(values["llm_samples"])
-    return weights
+        every["model"] = str(values["model_dir"])  # planner llm: loaded once, here at start
+        every["samples"] = int(values["llm_samples"])
+    takes = planner_parameters(values["planner"])
+    return {k: v for k, v in every.items() if k in takes}
 
 
 class PlannerNode(Node):
@@ -151,7 +167,7 @@ class PlannerNode(Node):
         reader = self._instruction_reader({k: v[k] for k in READER_PARAMETERS})
         no_fly = {c for c in _cells_param(list(v["no_fly_cells"])) if c != (-1, -1)}
         self.session = PlanningSession(v["planner"], planner_params=_planner_params(v), hard_no_fly=frozenset(no_fly),
-                                       limits=limits, instruction_reader=reader)
+                                       limits=limits, instruction_reader=reader, edge_margin_m=v["edge_margin_m"])
         self.horizon = v["horizon"] or None
         self.replan_on_cell_change = v["replan_on_cell_change"]
         self.replan_when_on_course = v["replan_when_on_course"]
@@ -162,9 +178,10 @@ class PlannerNode(Node):
         self.frame_id = v["frame_id"]
         self.health = Health(self)
         self.last_plan_msg: PathPlan | None = None  # the last plan published (the service answers with it)
-        self._lock = threading.RLock()  # the session: callbacks, the service and the worker share it
-        self._planning = threading.Lock()  # one planner computation at a time (planners keep caches)
-        self.worker = self._make_worker(v["background_planning"], v["planner"])
+        self.faults = FaultCounter()  # exceptions outside the error family: logged with tracebacks, counted
+        self.runner = PlanRunner(self.session, self._publish_result, self._fault,
+                                 background=_background(v["background_planning"], v["planner"]))
+        self._lock = self.runner.lock  # THE lock: the session's; every callback and the service take it
         # A model reads off the callbacks (the rule parser, sub-millisecond, reads in them): inputs,
         # /diagnostics and plain plan requests keep flowing while it reads, and shutdown never waits.
         self._stopping = threading.Event()
@@ -195,48 +212,51 @@ class PlannerNode(Node):
         P.on_set(self, PARAMETERS, self._set_in_flight)  # after every declaration
         self.get_logger().info(f"planner '{v['planner']}' ready, {len(no_fly)} hard no-fly cells")
 
+    @property
+    def worker(self) -> PlanRunner | None:
+        """The runner when it computes on its worker thread (background planning), else None."""
+        return self.runner if self.runner.background else None
+
     def _set_in_flight(self, changes: dict[str, Any]) -> None:
         """A runtime ``ros2 param set`` of the dynamic parameters (each already checked by its
-        spec): the new planner is built first, so a set it refuses (ValueError, the reason
-        rclpy returns) changes nothing; then it is adopted and, if it shapes plans, the vehicle
-        gets a new plan at once (the next plan would use it anyway)."""
+        spec): the new planner is built first, so a set it refuses (the reason rclpy returns)
+        changes nothing; a plan still computed with the old planner is not adopted (the
+        session's generation); if the set shapes plans the vehicle gets a new plan at once."""
         if not changes:
             return
         with self._lock:
             values = {**self._values, **changes}
             if values["planner"] == "llm" and not values["model_dir"]:
                 raise ValueError("planner llm needs model_dir, which is read-only (the model is loaded at start)")
-            session = self.session
-            if any(k in changes for k in _PLAN_SHAPING if k != "horizon"):  # a new planner, same state
-                session = dataclasses.replace(session, planner_name=values["planner"],
-                                              planner_params=_planner_params(values))
-            if self.worker is None:  # a slow planner now: plan on the worker (auto), as at start
-                self.worker = self._make_worker(values["background_planning"], values["planner"])
-            self.session, self._values = session, values
+            if any(k in changes for k in _PLAN_SHAPING if k != "horizon"):  # a new planner, same session
+                try:
+                    self.session.set_planner(values["planner"], _planner_params(values))
+                except SkypilotError as exc:
+                    raise ValueError(exc.one_line()) from None  # rclpy's on-set refuses a ValueError
+            if _background(values["background_planning"], values["planner"]):
+                self.runner.start_background()  # a slow planner now: on the worker, as at start
+            self._values = values
             self.horizon = values["horizon"] or None
             self.replan_on_cell_change = values["replan_on_cell_change"]
             self.replan_when_on_course = values["replan_when_on_course"]
             self.health.update(planner=values["planner"])
             self.get_logger().info("parameters set in flight: "
                                    + ", ".join(f"{k}={v!r}" for k, v in sorted(changes.items())))
+            session = self.session
             replan = any(k in changes for k in _PLAN_SHAPING) and session.grid is not None and session.pose is not None
         if replan:
             self.replan("parameters " + ", ".join(sorted(changes)) + " changed")
 
-    def _make_worker(self, mode: str, planner: str) -> PlanWorker | None:
-        if mode not in ("auto", "on", "off"):
-            raise ValueError(f"background_planning must be auto, on or off, not {mode!r}")
-        if mode == "off" or (mode == "auto" and planner not in SLOW_PLANNERS):
-            return None
-        return PlanWorker(self._plan_in_background,
-                          lambda exc: self._rejected("plans", f"plan failed: {type(exc).__name__}: {exc}", ERROR))
+    def _fault(self, exc: BaseException, where: str = "plans") -> str:
+        """An exception outside the error family: a programming error, logged with its
+        traceback and counted on /diagnostics (never reported as a refused input)."""
+        return self.faults.report(self, self.health, where, exc)
 
     def destroy_node(self) -> None:
         self._stopping.set()
         if self.reading is not None:
             self.reading.stop()  # never joined: a read in progress must not hold the shutdown
-        if self.worker is not None:
-            self.worker.stop(timeout_s=0.5)
+        self.runner.stop(timeout_s=0.5)
         super().destroy_node()
 
     def _cancel_read(self) -> None:
@@ -288,8 +308,8 @@ class PlannerNode(Node):
         try:
             if self.adopt_instruction(text) is None:
                 self.replan("new instruction")
-        except Exception as exc:  # noqa: BLE001 - a node survives anything; counted and reported
-            self._rejected("instructions", f"instruction failed: {type(exc).__name__}: {exc}")
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, node keeps running
+            self._fault(exc, "instructions")
 
     # -- reading on the worker (a model reader) ---------------------------------------------
     def _read(self, text: str) -> tuple[Any, Any]:
@@ -315,10 +335,10 @@ class PlannerNode(Node):
                 refused = self._adopt_spec(text, spec, grid)
             if refused is None and replan:
                 self.replan("new instruction")
-        except ValueError as exc:  # refused: the old instruction stays in force
+        except SkypilotError as exc:  # refused: the old instruction stays in force
             self._rejected("instructions", f"instruction refused: {exc}")
-        except Exception as exc:  # noqa: BLE001 - a node survives anything; counted and reported
-            self._rejected("instructions", f"instruction failed: {type(exc).__name__}: {exc}")
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, node keeps running
+            self._fault(exc, "instructions")
 
     def _adopt_spec(self, text: str, spec: Any, grid: Any) -> str | None:
         """Adopt a spec read for ``grid`` (under the lock); a map that changed meanwhile must
@@ -329,7 +349,7 @@ class PlannerNode(Node):
                 if now is None or (now.width, now.height) != (grid.width, grid.height):
                     raise SessionError("the map changed size while the instruction was read; send it again")
                 spec.validate(now.obstacles)
-        except ValueError as exc:
+        except SkypilotError as exc:
             self._rejected("instructions", f"instruction refused: {exc}")
             return str(exc)
         self.session.instruction, self.session.spec = text, spec
@@ -349,7 +369,7 @@ class PlannerNode(Node):
         """Adopt the instruction; returns why it was refused, or None."""
         try:
             self.session.set_instruction(text)
-        except ValueError as exc:  # refused: the old instruction stays in force
+        except SkypilotError as exc:  # refused: the old instruction stays in force
             self._rejected("instructions", f"instruction refused: {exc}")
             return str(exc)
         self.session.spec_json = spec_json = _spec_json(self.session.spec)
@@ -370,7 +390,7 @@ class PlannerNode(Node):
             self.session.set_map(grid)
             try:
                 self.session.set_visits(visits)
-            except ValueError:
+            except SkypilotError:
                 self.session.grid, self.session.coverage = previous  # all of the message or none of it
                 raise
             if self._initial_instruction:
@@ -388,10 +408,12 @@ class PlannerNode(Node):
                 self.obstacle_replans += 1
                 self.get_logger().warn(f"plan blocked: {blocked[0]} is now an obstacle; replanning")
                 self.replan(f"obstacle at {blocked[0]} on the plan")
-        except ValueError as exc:
+        except SkypilotError as exc:
             self._rejected("coverage_maps", f"coverage map rejected: {exc}", ERROR)
-        except Exception as exc:  # noqa: BLE001 - MemoryError and the unforeseen: counted, not fatal
+        except MemoryError as exc:  # a map too big to build: the message's fault, refused like a bad one
             self._rejected("coverage_maps", f"coverage map failed: {type(exc).__name__}: {exc}", ERROR)
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, node keeps running
+            self._fault(exc, "coverage_maps")
 
     def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
         with self._lock:
@@ -405,12 +427,12 @@ class PlannerNode(Node):
             position = msg.pose.pose.position
             self.update_cell(settled_cell(self.session.grid, position.x, position.y, self._last_cell,
                                           self.hysteresis_m))
-        except ValueError as exc:
+        except SkypilotError as exc:
             self.rejected.add("poses")
             self.health.update(**self.rejected.values())
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
-        except Exception as exc:  # noqa: BLE001
-            self._rejected("poses", f"pose failed: {type(exc).__name__}: {exc}", ERROR)
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, node keeps running
+            self._fault(exc, "poses")
 
     def update_cell(self, cell: tuple[int, int]) -> None:
         self.session.set_pose(cell)
@@ -426,75 +448,39 @@ class PlannerNode(Node):
 
     # -- outputs ----------------------------------------------------------------------------
     def replan(self, reason: str) -> PlanResult | None:
-        """Plan now and publish; with a worker, queue the replan and return None."""
-        if self.worker is not None:
-            self.worker.request(reason)
-            return None
-        with self._lock:
-            return self._publish_result(reason, self.session.plan(self.horizon))
+        """Plan now and publish; in background, queue the replan and return None."""
+        return self.runner.replan(self.horizon, reason)
 
-    def _plan_outside_lock(self, horizon: int | None, reason: str) -> tuple[PlanResult, PathPlan | None]:
-        """Snapshot under the lock, compute without it (inputs keep arriving), adopt and publish
-        under it (one lock hold, so plans go out in the order they are numbered).
-        Lock order: never take _planning while holding _lock, or the worker could deadlock."""
-        with self._lock:
-            inputs = self.session.plan_inputs(horizon)
-        if isinstance(inputs, PlanResult):
-            with self._lock:
-                return self._publish_result(reason, inputs), None
-        with self._planning:
-            result = self.session.compute(inputs)
-        with self._lock:
-            result = self._publish_result(reason, self.session.adopt(inputs, result))
-            return result, (self.last_plan_msg if result.success else None)
-
-    def _plan_in_background(self, reason: str) -> None:
-        """The worker's job."""
-        self._plan_outside_lock(self.horizon, reason)
-
-    def _publish_result(self, reason: str, result: PlanResult) -> PlanResult:
+    def _publish_result(self, reason: str, result: PlanResult) -> None:
+        """The runner's publish callback (under the lock), for every adopting plan."""
         if not result.success:
             self.health.set(WARN, result.message)
             self.get_logger().warn(f"no plan ({reason}): {result.message}", throttle_duration_sec=2.0)
-            return result
+            return
         self.publish_plan(result)
         self.get_logger().debug(f"plan {result.plan_id} ({reason}): {result.message}")
-        return result
 
     def to_msg(self, result: PlanResult) -> PathPlan:
-        plan = result.plan
-        msg = PathPlan()
-        msg.header = self.header()
-        msg.plan_id = result.plan_id
-        msg.start = conversions.cell_msg(self.session.pose)
-        msg.cells = [conversions.cell_msg(c) for c in plan.cells]
-        msg.waypoints = [Point(x=x, y=y, z=self.altitude_m)
-                         for x, y in plan_waypoints(self.session.grid, self.session.pose, plan, self.edge_margin_m)]
-        msg.instruction = result.instruction
-        msg.mission_spec_json = result.spec_json
-        msg.backend = plan.planner
-        msg.predicted_coverage_rate = float(plan.predicted_coverage_rate)
-        msg.predicted_duplicate_rate = float(plan.predicted_duplicate_rate)
-        msg.compliance = float(result.compliance)
-        msg.planning_latency_s = float(plan.latency_s)
-        msg.explanation = plan.explanation
-        return msg
+        return conversions.path_plan_msg(result, self.header(), self.altitude_m)
 
     def publish_plan(self, result: PlanResult) -> PathPlan:
         msg = self.to_msg(result)
         self.last_plan_msg = msg
         self.plan_pub.publish(msg)
         self.path_pub.publish(conversions.path_msg(msg.waypoints, msg.header))
-        if result.plan.cells:
-            self.publish_waypoint(result.plan.cells[0], msg.header)
-        self.health.set(OK, "planning", **self.rejected.values(), plan_id=result.plan_id, cells=len(result.plan.cells),
-                        latency_ms=f"{result.plan.latency_s * 1e3:.2f}",
-                        predicted_cr=f"{result.plan.predicted_coverage_rate:.3f}",
-                        search_capped=bool(result.plan.extras.get("search_capped", False)))  # the safety cap cut its search
+        if result.cells:
+            x, y = result.grid.cell_center(result.cells[0])  # type: ignore[union-attr]  # a plan has its grid
+            self._publish_point(x, y, msg.header)
+        plan = result.plan
+        self.health.set(OK, "planning", **self.rejected.values(), plan_id=result.plan_id, cells=len(result.cells),
+                        latency_ms=f"{plan.latency_s * 1e3:.2f}", predicted_cr=f"{plan.predicted_coverage_rate:.3f}",
+                        search_capped=bool(plan.extras.get("search_capped", False)))  # the safety cap cut its search
         return msg
 
     def publish_waypoint(self, cell: tuple[int, int], header: Header) -> None:
-        x, y = self.session.grid.cell_center(cell)
+        self._publish_point(*self.session.grid.cell_center(cell), header)
+
+    def _publish_point(self, x: float, y: float, header: Header) -> None:
         waypoint = PointStamped(header=header)
         waypoint.point.x, waypoint.point.y, waypoint.point.z = float(x), float(y), self.altitude_m
         self.waypoint_pub.publish(waypoint)
@@ -505,48 +491,83 @@ class PlannerNode(Node):
     def on_plan_request(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
         try:
             return self._answer(request, response)
-        except Exception as exc:  # noqa: BLE001 - the service answers whatever happens
-            self._rejected("plan_requests", f"plan request failed: {type(exc).__name__}: {exc}", ERROR)
-            response.success, response.message = False, f"planner error: {type(exc).__name__}: {exc}"
-            return response
+        except SkypilotError as exc:  # refused (a horizon, the instruction): the request's fault
+            return _respond(response, False, code_of(exc), exc.one_line())
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, answered UNKNOWN
+            return _respond(response, False, PlanCode.UNKNOWN, self._fault(exc, "plan_requests"))
 
     def _answer(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
-        if request.instruction and self.reading is not None:  # read first, holding no lock (the reader takes it)
-            refused = self._read_now(request.instruction)
+        """Read the request's instruction (adopted, or for this query alone), then plan through
+        the runner, waiting at most ``timeout_s``."""
+        reading = None
+        if request.instruction:
+            refused, reading = self._request_instruction(request.instruction, adopt=not request.dry_run)
             if refused is not None:
-                response.success, response.message = False, f"instruction refused: {refused}"
-                return response
-            request.instruction = ""  # adopted
-        if self.worker is None:  # a fast planner: input callbacks plan under the lock, so do the same
-            with self._lock:
-                return self._answer_unlocked(request, response)
-        return self._answer_unlocked(request, response)
-
-    def _answer_unlocked(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
-        with self._lock:
-            refused = self.adopt_instruction(request.instruction) if request.instruction else None
-        if refused is not None:
-            response.success, response.message = False, f"instruction refused: {refused}"
-            return response
-        result, msg = self._plan_outside_lock(int(request.horizon) or self.horizon, "plan request")
-        response.success, response.message = result.success, result.message
-        if msg is not None:
-            response.plan = msg
+                code = PlanCode.UNAVAILABLE if refused == _SHUTTING_DOWN else PlanCode.INVALID_REQUEST
+                return _respond(response, False, code, f"instruction refused: {refused}")
+        order = PlanOrder(int(request.horizon) or self.horizon, "plan request", adopt=not request.dry_run,
+                          reading=reading)
+        ticket = self.runner.submit(order)
+        result = self._wait(ticket, float(request.timeout_s))
+        if result is None:
+            return _respond(response, False, PlanCode.TIMEOUT,
+                            f"no plan within timeout_s {request.timeout_s:g} s: abandoned (nothing adopted or published)")
+        _respond(response, result.success, result.code, result.message)
+        if result.success:
+            response.plan = self.last_plan_msg if order.adopt else self.to_msg(result)
         return response
 
+    def _wait(self, ticket: PlanTicket, timeout_s: float) -> PlanResult | None:
+        """The ticket's result; None once ``timeout_s`` (> 0) passed or the node stops (the
+        plan is then abandoned: neither adopted nor published)."""
+        deadline = time.monotonic() + timeout_s if timeout_s > 0 else None
+        while not ticket.done:
+            if self._stopping.is_set() or (deadline is not None and time.monotonic() >= deadline):
+                return self.runner.abandon(ticket)  # its result if it finished meanwhile
+            ticket.wait_done(0.05 if deadline is None else max(0.0, min(0.05, deadline - time.monotonic())))
+        return ticket.wait(0)
 
-    def _read_now(self, text: str) -> str | None:
-        """A plan request's instruction: read on the ReadWorker (after any read before it), the
-        service waiting for it but not past a shutdown. Returns why it was refused, or None."""
-        try:
-            spec, grid = wait_for(self.reading.submit(text), self._stopping.is_set)
-        except CancelledError:
-            return "the planner is shutting down"
-        except ValueError as exc:
-            self._rejected("instructions", f"instruction refused: {exc}")
-            return str(exc)
+    def _request_instruction(self, text: str, adopt: bool) -> tuple[str | None, Any]:
+        """A plan request's instruction, read (on the ReadWorker with a model reader) and
+        adopted, or for a query returned as (text, spec, JSON). Returns (why refused, reading)."""
+        if self.reading is not None:
+            try:
+                spec, grid = wait_for(self.reading.submit(text), self._stopping.is_set)
+            except CancelledError:
+                return _SHUTTING_DOWN, None
+            except SkypilotError as exc:
+                self._rejected("instructions", f"instruction refused: {exc}")
+                return str(exc), None
+        else:
+            with self._lock:
+                grid = self.session.grid
+                if adopt:
+                    return self.adopt_instruction(text), None
+                if grid is None:
+                    return "no map yet: an instruction names places on the map", None
+                try:
+                    spec = parse_mission(text, grid, self.session.hard_no_fly)
+                except SkypilotError as exc:
+                    return str(exc), None
+        if not adopt:
+            return None, (text, spec, _spec_json(spec))
         with self._lock:
-            return self._adopt_spec(text, spec, grid)
+            return self._adopt_spec(text, spec, grid), None
+
+
+_SHUTTING_DOWN = "the planner is shutting down"
+
+
+def _respond(response: PlanPath.Response, success: bool, code: PlanCode, message: str) -> PlanPath.Response:
+    response.success, response.error_code, response.message = success, int(code), message
+    return response
+
+
+def _background(mode: str, planner: str) -> bool:
+    """Whether plans are computed on the worker thread (background_planning, the planner)."""
+    if mode not in ("auto", "on", "off"):
+        raise ValueError(f"background_planning must be auto, on or off, not {mode!r}")
+    return mode == "on" or (mode == "auto" and planner in SLOW_PLANNERS)
 
 
 def _spec_json(spec: Any) -> str:

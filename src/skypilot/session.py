@@ -1,51 +1,127 @@
-"""A planning session: the state the planner node keeps between messages, without ROS.
+"""A planning session: the one way a plan is made (the planner node, ``skypilot plan``, tests).
 
-The planner node owns one ``PlanningSession``; every callback turns its message into core
-types and calls one method here. Keeping the state machine in the core makes it testable
-without a DDS graph and keeps the node a thin adapter.
+The session holds map, coverage, pose, instruction and the planner as last received. A plan is
+made in three steps: ``snapshot`` copies what the plan depends on into an immutable
+:class:`PlanJob` (pose, grid, coverage, spec, and the planner with its generation); ``compute``
+plans on the job alone (no session state read or written, so it may run on another thread);
+``adopt`` makes the result the plan in force, unless the planner or the instruction changed
+since the snapshot. A :class:`PlanResult` carries its own start, grid, cells and ENU waypoints,
+so whatever publishes it needs nothing else. ``plan`` runs the three in one call.
+
+The session decides whether a map can be planned: free cells walled off from the start become
+obstacles for the planners (``reachable_grid``; the result counts them), and a map too big for
+the planner's memory is refused. Planners called without a session require a map without
+walled-in cells and raise on one (``planners.problem.check_reachable``).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from enum import IntEnum
 
 import numpy as np
 
 from skypilot.compliance import compliance_score
 from skypilot.coverage import CoverageState, validate_plan
-from skypilot.errors import RefusedInputError
+from skypilot.errors import ErrorKind, RefusedInputError, SkypilotError
 from skypilot.grid import Cell, GridMap
 from skypilot.instruction import parse_instruction
 from skypilot.mission import MissionSpec, merge_with_hard_limits
-from skypilot.planners import Plan, Planner, make_planner
+from skypilot.planners import DEFAULT_PLANNER, Plan, Planner, make_planner
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_plannable, check_weights
+
+Point = tuple[float, float]
 
 
 class SessionError(RefusedInputError):
     """The session cannot plan yet (no map, no pose) or the instruction was refused."""
 
 
-@dataclass
+class PlanCode(IntEnum):
+    """Why a plan request has no plan (``NONE`` when it has one). The numbers are the error
+    codes of skypilot_msgs/srv/PlanPath (a test checks they agree)."""
+
+    NONE = 0
+    UNKNOWN = 900  # a fault: an exception outside the error family (logged with its traceback)
+    INVALID_REQUEST = 901  # refused input: the instruction, a parameter, the map
+    NO_VALID_PLAN = 902  # infeasible: the request cannot be planned (too big, no valid plan)
+    UNAVAILABLE = 903  # a resource is missing (a model file, the planner shutting down)
+    NO_MAP = 904  # no map received yet
+    NO_POSE = 905  # no pose received yet
+    SUPERSEDED = 906  # the planner or the instruction changed while it was computed: ask again
+    TIMEOUT = 907  # not planned within the request's timeout; the plan was abandoned
+
+
+_KIND_CODES = {ErrorKind.REFUSED_INPUT: PlanCode.INVALID_REQUEST, ErrorKind.INFEASIBLE: PlanCode.NO_VALID_PLAN,
+               ErrorKind.UNAVAILABLE: PlanCode.UNAVAILABLE}
+
+
+def code_of(exc: SkypilotError) -> PlanCode:
+    """The PlanPath code of an error of the family, by its kind."""
+    return _KIND_CODES.get(exc.kind, PlanCode.UNKNOWN)
+
+
+def build_planner(name: str, params: Mapping[str, object]) -> Planner:
+    """The one place parameters become a planner: weights checked (finite, in range), then
+    ``make_planner``, which refuses a parameter the planner does not take."""
+    return make_planner(name, **check_weights(dict(params)))
+
+
+@dataclass(frozen=True)
+class PlanJob:
+    """A snapshot of everything one plan depends on (the coverage is a copy), and the planner
+    it is computed with; ``generation`` numbers the session's planner (``set_planner``)."""
+
+    grid: GridMap
+    coverage: CoverageState
+    start: Cell
+    spec: MissionSpec | None
+    no_fly: frozenset[Cell]
+    horizon: int | None
+    instruction: str
+    spec_json: str
+    planner_name: str
+    planner: Planner
+    generation: int
+    edge_margin_m: float
+    limits: SizeLimits
+
+
+@dataclass(frozen=True)
 class PlanResult:
-    """What one planning request produced: a validated plan, or why there is none."""
+    """What one plan request produced: a validated plan and where it starts, or why there is
+    none (``code``). ``grid`` is the map planned on (walled-in cells as obstacles);
+    ``waypoints`` are ENU metres from the start (its point first), ``edge_margin_m`` inside the
+    field; ``unreachable`` counts the free cells walled off from the start."""
 
     success: bool
     message: str
+    code: PlanCode = PlanCode.NONE
     plan: Plan | None = None
     plan_id: int = 0
+    start: Cell | None = None
+    grid: GridMap | None = None
+    cells: tuple[Cell, ...] = ()
+    waypoints: tuple[Point, ...] = ()
     instruction: str = ""
     spec_json: str = ""
     compliance: float = float("nan")
+    unreachable: int = 0
+
+
+def failed(code: PlanCode, message: str, plan: Plan | None = None) -> PlanResult:
+    """A result without a plan."""
+    return PlanResult(False, message, code=code, plan=plan)
 
 
 @dataclass
 class PlanningSession:
     """Map, coverage, pose and instruction as last received, and the planner to use."""
 
-    planner_name: str = "mission"  # grounded's plan when there is no instruction
+    planner_name: str = DEFAULT_PLANNER
     planner_params: dict[str, object] = field(default_factory=dict)
     hard_no_fly: frozenset[Cell] = frozenset()  # from operator YAML: no instruction lifts it
     grid: GridMap | None = None
@@ -59,12 +135,21 @@ class PlanningSession:
     limits: SizeLimits = DEFAULT_LIMITS  # biggest map accepted (cells, planning memory)
     # (text, width=, height=) -> MissionSpec; None = the rule parser (an llm InstructionReader plugs in here)
     instruction_reader: Callable[..., MissionSpec] | None = None
+    edge_margin_m: float = 0.5  # waypoints stay this far inside the field (the bridge's plan_margin_m default)
     planner: Planner | None = field(default=None, init=False)
+    generation: int = field(default=0, init=False)  # bumped by every set_planner
 
     def __post_init__(self) -> None:
-        self.planner_params = check_weights(self.planner_params)
         self.hard_no_fly = frozenset(check_cell("no-fly cell", c) for c in self.hard_no_fly)
-        self.planner = _configured_planner(self.planner_name, self.planner_params)
+        self.planner = build_planner(self.planner_name, self.planner_params)
+        self.planner_params = dict(self.planner_params)
+
+    def set_planner(self, name: str, params: Mapping[str, object]) -> None:
+        """Plan with a new planner from now on. It is built first, so one it refuses changes
+        nothing; a plan computed with the old one is not adopted (``generation``)."""
+        planner = build_planner(name, params)
+        self.planner_name, self.planner_params, self.planner = name, dict(params), planner
+        self.generation += 1
 
     # -- inputs -----------------------------------------------------------------------------
     def set_map(self, grid: GridMap) -> None:
@@ -124,88 +209,88 @@ class PlanningSession:
         return frozenset(cells)
 
     def plan(self, horizon: int | None = None) -> PlanResult:
-        """Snapshot the inputs, plan on them, adopt the plan: the three steps below in one call."""
-        inputs = self.plan_inputs(horizon)
-        if isinstance(inputs, PlanResult):
-            return inputs
-        return self.adopt(inputs, self.compute(inputs))
+        """Snapshot, compute, adopt: a plan in force now (or why there is none)."""
+        job = self.snapshot(horizon)
+        if isinstance(job, PlanResult):
+            return job
+        return self.adopt(job, compute(job))
 
-    # The planner node runs a slow planner (an LLM) on a worker thread: only ``plan_inputs``
-    # and ``adopt`` touch the session's state (under the node's lock), ``compute`` reads only
-    # its snapshot, so maps, poses and instructions keep arriving while a plan is generated.
-    def plan_inputs(self, horizon: int | None = None) -> PlanInputs | PlanResult:
-        """What one plan is computed from, copied, or a failed PlanResult saying what is missing."""
+    def snapshot(self, horizon: int | None = None, reading: tuple[str, MissionSpec, str] | None = None
+                 ) -> PlanJob | PlanResult:
+        """What one plan is computed from, copied, or a failed result saying what is missing.
+        ``reading`` (text, spec, spec JSON) plans for an instruction not adopted (a query)."""
         if self.grid is None:
-            return PlanResult(False, "no map received yet (/skypilot/map or map_yaml parameter)")
+            return failed(PlanCode.NO_MAP, "no map received yet (/skypilot/map or map_yaml parameter)")
         if self.pose is None:
-            return PlanResult(False, "no pose received yet (/skypilot/pose)")
+            return failed(PlanCode.NO_POSE, "no pose received yet (/skypilot/pose)")
         coverage = self.coverage if self.coverage is not None else CoverageState.empty(self.grid)
-        return PlanInputs(grid=self.grid, coverage=CoverageState(visits=coverage.visits.copy()), pose=self.pose,
-                          spec=self.spec, no_fly=self.no_fly(), horizon=horizon, instruction=self.instruction,
-                          spec_json=self.spec_json)
+        text, spec, spec_json = reading if reading is not None else (self.instruction, self.spec, self.spec_json)
+        no_fly = self.hard_no_fly | (spec.avoid_cells() if spec is not None else frozenset())
+        return PlanJob(grid=self.grid, coverage=CoverageState(visits=coverage.visits.copy()), start=self.pose,
+                       spec=spec, no_fly=frozenset(no_fly), horizon=horizon, instruction=text, spec_json=spec_json,
+                       planner_name=self.planner_name, planner=self.planner,  # type: ignore[arg-type]  # set in __post_init__
+                       generation=self.generation, edge_margin_m=self.edge_margin_m, limits=self.limits)
 
-    def _grid_kernel_plans(self, grid: GridMap, spec: MissionSpec | None) -> bool:
-        """The large-field grid kernel (linear memory) will plan on ``grid``: a plain
-        full-coverage grounded / mission plan on a large field with the native library built.
-        Anything else orders cells on the n^2 closure."""
-        from skypilot.planners import large_grid  # noqa: PLC0415 - loads the native library
+    def compute(self, job: PlanJob) -> PlanResult:
+        """``compute(job)``: kept as a method for callers that hold a session."""
+        return compute(job)
 
-        return (self.planner_name in ("grounded", "mission") and large_grid.applies(self.planner, grid, spec)
-                and large_grid.grid_tour.available())
-
-    def compute(self, inputs: PlanInputs) -> PlanResult:
-        """Plan and validate on ``inputs`` alone (no session state is read or written)."""
-        if inputs.spec is not None and not self._grid_kernel_plans(inputs.grid, inputs.spec):
-            try:  # an instruction-shaped plan on a large field needs the closure: refuse, do not swap
-                check_plannable(inputs.grid.free_count, self.limits)
-            except ValueError as exc:
-                return PlanResult(False, f"planner {self.planner_name} cannot follow an instruction on this map: {exc}")
-        grid = reachable_grid(inputs.grid, inputs.pose)
-        started = time.perf_counter()
-        try:
-            plan = self.planner.plan(  # type: ignore[union-attr]  # set in __post_init__
-                grid, inputs.coverage, inputs.pose, spec=inputs.spec, horizon=inputs.horizon, no_fly=inputs.no_fly
-            )
-        except ValueError as exc:
-            return PlanResult(False, f"planner {self.planner_name} failed: {exc}")
-        plan.latency_s = time.perf_counter() - started
-        # Nothing leaves this session without the validator's say-so.
-        errors = validate_plan(grid, inputs.pose, plan.cells, no_fly=inputs.no_fly)
-        if errors:
-            return PlanResult(False, "; ".join(errors[:5]), plan=plan)
-        return PlanResult(
-            True,
-            f"{len(plan.cells)} cells, predicted CR {plan.predicted_coverage_rate:.1%}",
-            plan=plan,
-            instruction=inputs.instruction,
-            spec_json=inputs.spec_json,
-            compliance=_compliance(inputs.spec, inputs.grid, inputs.pose, plan),
-        )
-
-    def adopt(self, inputs: PlanInputs, result: PlanResult) -> PlanResult:
-        """Make a computed plan the plan in force and number it. A plan computed for an
-        instruction that has since been replaced is not adopted (the new one replans)."""
+    def adopt(self, job: PlanJob, result: PlanResult) -> PlanResult:
+        """Make a computed plan the plan in force and number it. A plan computed with a planner
+        or for an instruction since replaced is not adopted (SUPERSEDED: the new one replans)."""
         if not result.success:
             return result
-        if inputs.spec is not self.spec:
-            return PlanResult(False, "plan dropped: the instruction changed while it was computed", plan=result.plan)
+        if job.generation != self.generation:
+            return failed(PlanCode.SUPERSEDED, "plan dropped: the planner changed while it was computed", result.plan)
+        if job.spec is not self.spec:
+            return failed(PlanCode.SUPERSEDED, "plan dropped: the instruction changed while it was computed",
+                          result.plan)
         self.plans_made += 1
-        self.active = list(result.plan.cells)  # type: ignore[union-attr]  # a successful result has a plan
+        self.active = list(result.cells)
         return dataclasses.replace(result, plan_id=self.plans_made)
 
+    def _grid_kernel_plans(self, grid: GridMap, spec: MissionSpec | None) -> bool:
+        return grid_kernel_plans(self.planner_name, self.planner, grid, spec)  # type: ignore[arg-type]
 
-@dataclass(frozen=True)
-class PlanInputs:
-    """A snapshot of everything one plan depends on (the coverage is a copy)."""
 
-    grid: GridMap
-    coverage: CoverageState
-    pose: Cell
-    spec: MissionSpec | None
-    no_fly: frozenset[Cell]
-    horizon: int | None
-    instruction: str
-    spec_json: str
+def grid_kernel_plans(name: str, planner: Planner, grid: GridMap, spec: MissionSpec | None) -> bool:
+    """The large-field grid kernel (linear memory) will plan on ``grid``: a plain full-coverage
+    grounded / mission plan on a large field with the native library built. Anything else
+    orders cells on the n^2 closure."""
+    from skypilot.planners import large_grid  # noqa: PLC0415 - loads the native library
+
+    return name in ("grounded", "mission") and large_grid.applies(planner, grid, spec) and large_grid.grid_tour.available()
+
+
+def compute(job: PlanJob) -> PlanResult:
+    """Plan and validate on ``job`` alone. A refusal of the error family is a failed result
+    (its code by kind); any other exception is a fault and propagates to the caller."""
+    if job.spec is not None and not grid_kernel_plans(job.planner_name, job.planner, job.grid, job.spec):
+        try:  # an instruction-shaped plan on a large field needs the closure: refuse, do not swap
+            check_plannable(job.grid.free_count, job.limits)
+        except SkypilotError as exc:
+            return failed(PlanCode.NO_VALID_PLAN,
+                          f"planner {job.planner_name} cannot follow an instruction on this map: {exc}")
+    grid = reachable_grid(job.grid, job.start)
+    started = time.perf_counter()
+    try:
+        plan = job.planner.plan(grid, job.coverage, job.start, spec=job.spec, horizon=job.horizon, no_fly=job.no_fly)
+    except SkypilotError as exc:
+        return failed(code_of(exc), f"planner {job.planner_name} failed: {exc}")
+    plan.latency_s = time.perf_counter() - started
+    # Nothing leaves this session without the validator's say-so.
+    errors = validate_plan(grid, job.start, plan.cells, no_fly=job.no_fly)
+    if errors:
+        return failed(PlanCode.NO_VALID_PLAN, "; ".join(errors[:5]), plan)
+    return PlanResult(
+        True,
+        f"{len(plan.cells)} cells, predicted CR {plan.predicted_coverage_rate:.1%}",
+        plan=plan, start=job.start, grid=grid, cells=tuple(plan.cells),
+        waypoints=tuple(plan_waypoints(grid, job.start, plan, job.edge_margin_m)),
+        instruction=job.instruction, spec_json=job.spec_json,
+        compliance=_compliance(job.spec, job.grid, job.start, plan),
+        unreachable=job.grid.free_count - grid.free_count,
+    )
 
 
 def reachable_grid(grid: GridMap, start: Cell) -> GridMap:
@@ -221,16 +306,6 @@ def reachable_grid(grid: GridMap, start: Cell) -> GridMap:
     for x, y in reach:
         walled[y, x] = False
     return GridMap(obstacles=grid.obstacles | walled, resolution=grid.resolution, origin=grid.origin)
-
-
-def _configured_planner(name: str, params: dict[str, object]) -> Planner:
-    """The named planner with those of ``params`` it has (weights a backend ignores are
-    dropped with no error: a node declares c1..c3 whatever backend it runs)."""
-    planner = make_planner(name)
-    if not dataclasses.is_dataclass(planner):
-        return planner
-    known = {f.name for f in dataclasses.fields(planner) if f.init}
-    return dataclasses.replace(planner, **{k: v for k, v in params.items() if k in known})
 
 
 def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell] = frozenset(),
@@ -261,11 +336,16 @@ def _compliance(spec: MissionSpec | None, grid: GridMap, start: Cell, plan: Plan
     when the planner gives them, else on the cell centres."""
     if spec is None:
         return 1.0
-    points = plan.extras.get("waypoints") or [start, *plan.cells]
-    return float(compliance_score(spec, points, obstacles=grid.obstacles))
+    return float(compliance_score(spec, _points(start, plan), obstacles=grid.obstacles))
 
 
-def plan_waypoints(grid: GridMap, start: Cell, plan: Plan, edge_margin_m: float = 0.0) -> list[tuple[float, float]]:
+def _points(start: Cell, plan: Plan) -> list:
+    """The flown points in cell units from the start: the planner's sub-cell sweeps
+    (``Plan.extras["waypoints"]``, mission's) or the cell centres."""
+    return plan.extras.get("waypoints") or [start, *plan.cells]
+
+
+def plan_waypoints(grid: GridMap, start: Cell, plan: Plan, edge_margin_m: float = 0.0) -> list[Point]:
     """ENU metres to fly, from the start: the planner's waypoints (cell units, integers are
     centres) or, for planners without sub-cell sweeps, the cell centres. Points are kept
     ``edge_margin_m`` inside the field: the bridge refuses a whole plan with a point closer
@@ -275,6 +355,5 @@ def plan_waypoints(grid: GridMap, start: Cell, plan: Plan, edge_margin_m: float 
     m = min(max(edge_margin_m, 0.0), r / 2)
     lo_x, hi_x = ox + m, ox + grid.width * r - m
     lo_y, hi_y = oy + m, oy + grid.height * r - m
-    points = plan.extras.get("waypoints") or [start, *plan.cells]
     return [(min(max(ox + (float(x) + 0.5) * r, lo_x), hi_x), min(max(oy + (float(y) + 0.5) * r, lo_y), hi_y))
-            for x, y in points]
+            for x, y in _points(start, plan)]

@@ -8,14 +8,16 @@ import json
 import threading
 
 import pytest
+from geometry_msgs.msg import PoseWithCovarianceStamped
 from rclpy.parameter import Parameter
-from skypilot.grid import load_map
+from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_msgs.msg import PathPlan
 from skypilot_planner.conversions import cell_pose_msg
 from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import String
-from geometry_msgs.msg import PoseWithCovarianceStamped
-from skypilot_common.qos import LATCHED, RELIABLE
+
+from skypilot.errors import SkypilotError
+from skypilot.grid import load_map
 
 pytestmark = pytest.mark.ros
 
@@ -113,5 +115,5 @@ def test_plan_requests_still_answer_with_the_worker_running(graph, sample_map):
 def test_background_planning_auto_is_on_for_slow_planners_only(graph):
     assert _planner(graph, "auto").worker is None  # mission: 8 ms plans, planned in the callback
     assert _planner(graph, "off").worker is None
-    with pytest.raises(ValueError, match="background_planning must be auto, on or off"):
+    with pytest.raises(SkypilotError, match="background_planning must be auto, on or off"):
         _planner(graph, "sometimes")

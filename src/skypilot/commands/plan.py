@@ -1,7 +1,11 @@
 """``skypilot plan --map FILE --start X,Y [--instruction TEXT] [--planner NAME] [--json]``.
 
-Prints the plan (``cells`` as ``[[x, y], ...]``, start excluded) and its metrics. Exit 0 with a
-plan, 2 for user errors (bad map, start on an obstacle, unknown planner ...).
+Plans through a ``PlanningSession``, as the planner node does (the same default planner,
+``mission``, the same instruction reading, walled-in cells planned as obstacles, the same
+validation), and prints the plan (``cells`` as ``[[x, y], ...]``, start excluded, and ENU
+``waypoints`` from the start), its metrics and E. Exit 0 with a plan; the error family's codes
+otherwise (2 refused input: bad map, start on an obstacle, a flag the planner does not take;
+3 infeasible).
 """
 
 from __future__ import annotations
@@ -10,12 +14,12 @@ import argparse
 import json
 from typing import Any
 
-from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
-from skypilot.errors import RefusedInputError
+from skypilot.coverage import CoverageState, evaluate_trajectory
+from skypilot.errors import InfeasibleError, RefusedInputError, SkypilotError, UnavailableError
 from skypilot.grid import Cell, GridMap, load_map
-from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES, large_grid, make_planner
-from skypilot.session import parse_mission
-from skypilot.validation import SizeLimits, check_int, check_plannable, check_weights
+from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES
+from skypilot.session import PlanCode, PlanningSession, PlanResult
+from skypilot.validation import SizeLimits, check_int
 
 
 def _cell(text: str, what: str, grid: GridMap | None = None) -> Cell:
@@ -41,8 +45,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--no-fly", default="", metavar="CELLS", help="hard no-fly cells 'x,y;x,y'")
     p.add_argument("--visited", default="", metavar="CELLS", help="cells already covered 'x,y;x,y'")
     p.add_argument("--horizon", type=int, default=None, help="return only the first N cells")
-    p.add_argument("--c1", type=float, default=None, help="grounded: weight of CR in Q = c1 CR - c2 DR")
-    p.add_argument("--c2", type=float, default=None, help="grounded: weight of DR (0 = cover everything)")
+    p.add_argument("--c1", type=float, default=None, help="mission, grounded, mcts: weight of CR in Q = c1 CR - c2 DR")
+    p.add_argument("--c2", type=float, default=None, help="mission, grounded, mcts: weight of DR (0 = cover everything)")
     p.add_argument("--dr-budget", default=None, metavar="FRACTION",
                    help="grounded, mission: cap the mission's DR (0.015, or 1.5%%); the plan covers the most it can within it")
     p.add_argument("--model", default=None, metavar="DIR", help="llm: the model directory (e.g. models/skypilot-tiny)")
@@ -51,14 +55,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--tree-dump", default=None, metavar="DIR", help="mcts: write the search tree (tree.json, tree.txt) here")
     p.set_defaults(func=_plan)
-
-
-def _spec(text: str | None, grid: GridMap, no_fly: frozenset[Cell]) -> Any:
-    """The instruction as the planner node would adopt it: parsed, the configured no-fly on
-    top, checked against the map (an end region on an obstacle is refused)."""
-    if not text:
-        return None
-    return parse_mission(text, grid, no_fly)
 
 
 def dr_budget_arg(text: str, flag: str = "--dr-budget") -> float:
@@ -75,70 +71,94 @@ def dr_budget_arg(text: str, flag: str = "--dr-budget") -> float:
     return value
 
 
-def _plan(args: argparse.Namespace) -> int:
-    limits = SizeLimits.load()
-    params: dict[str, Any] = {}
+def _params(args: argparse.Namespace) -> dict[str, Any]:
+    """The planner parameters the flags set; the planner refuses one it does not take
+    (``skypilot.planners.make_planner``, the one place parameters become a planner)."""
+    params: dict[str, Any] = {k: v for k, v in (("c1", args.c1), ("c2", args.c2)) if v is not None}
     if args.dr_budget is not None:
-        if args.planner not in ("grounded", "mission"):
-            raise RefusedInputError("--dr-budget applies to the grounded and mission planners only")
         params["dr_budget"] = dr_budget_arg(args.dr_budget)
-    if args.planner == "grounded":
-        if args.c1 is not None:
-            params["c1"] = args.c1
-        if args.c2 is not None:
-            params["c2"] = args.c2
-    elif args.planner == "mcts" and (args.c1 is not None or args.c2 is not None):
-        params.update({k: v for k, v in (("c1", args.c1), ("c2", args.c2)) if v is not None})
-    elif args.c1 is not None or args.c2 is not None:
-        raise RefusedInputError("--c1/--c2 apply to the grounded and mcts planners only")
-    params = check_weights(params, prefix="--")  # finite, in range: NaN made an empty plan "valid"
     if args.tree_dump:
-        if args.planner != "mcts":
-            raise RefusedInputError("--tree-dump applies to the mcts planner only")
         params["tree_dump"] = args.tree_dump
-    if args.planner == "llm":
-        if not args.model:
-            raise RefusedInputError("--planner llm needs --model DIR (a model directory, e.g. from `make model`)")
+    if args.model is not None:
         params["model"] = args.model
-        if args.samples is not None:
-            params["samples"] = check_int("--samples", args.samples, 1, 64)
-    elif args.model is not None:
-        raise RefusedInputError("--model applies to the llm planner only")
-    elif args.samples is not None:
-        raise RefusedInputError("--samples applies to the llm planner only")
+    if args.samples is not None:
+        params["samples"] = check_int("--samples", args.samples, 1, 64)
+    if args.planner == "llm" and not args.model:
+        raise RefusedInputError("--planner llm needs --model DIR (a model directory, e.g. from `make model`)")
+    return params
+
+
+def _session(args: argparse.Namespace) -> PlanningSession:
+    """A session with the map, coverage, pose and instruction of the flags, ready to plan."""
+    limits = SizeLimits.load()
+    params = _params(args)
     grid = load_map(args.map, limits)
     if args.horizon is not None:
         check_int("--horizon", args.horizon, 0, None)
     start = _cell(args.start, "--start")
-    no_fly = set(_cells(args.no_fly, "--no-fly", grid))
-    spec = _spec(args.instruction, grid, frozenset(no_fly))
-    planner = make_planner(args.planner, **params)
-    # Large fields: the grid kernel's memory is linear; everything else orders cells on the n^2 closure.
-    check_plannable(grid.free_count, limits, grid_kernel=args.planner in ("grounded", "mission")
-                    and large_grid.applies(planner, grid, spec) and large_grid.grid_tour.available())
-    if spec is not None:
-        no_fly |= set(spec.avoid_cells())
+    no_fly = frozenset(_cells(args.no_fly, "--no-fly", grid))
+    session = PlanningSession(args.planner, planner_params=params, hard_no_fly=no_fly, limits=limits)
+    session.set_map(grid)
     coverage = CoverageState.empty(grid)
     for c in _cells(args.visited, "--visited"):
         if not grid.is_free(c):
             raise RefusedInputError(f"--visited: cell {c} is not a free cell of the map")
         coverage.visit(c)
-    plan = planner.plan(grid, coverage, start, spec=spec, horizon=args.horizon, no_fly=frozenset(no_fly))
-    problems = validate_plan(grid, start, plan.cells, no_fly)
-    metrics = evaluate_trajectory(grid, [start, *plan.cells], coverage if args.visited else None)
+    session.set_visits(coverage.visits)
+    session.set_pose(start)
+    if args.instruction:
+        session.set_instruction(args.instruction)
+    return session
+
+
+_FAILURES: dict[PlanCode, type[SkypilotError]] = {PlanCode.INVALID_REQUEST: RefusedInputError,
+                                                  PlanCode.UNAVAILABLE: UnavailableError}
+
+
+def _plan(args: argparse.Namespace) -> int:
+    session = _session(args)
+    result = session.plan(args.horizon or None)
+    if not result.success:  # the session's reason, as the error of its kind (exit code by kind)
+        raise _FAILURES.get(result.code, InfeasibleError)(result.message)
     if args.json:
-        doc = plan.as_dict()
-        doc["metrics"] = metrics.as_dict()
-        doc["valid"] = not problems
-        doc["problems"] = problems
-        doc["map"] = {"width": grid.width, "height": grid.height, "resolution": grid.resolution, "free_cells": grid.free_count}
-        print(json.dumps(doc))
+        print(json.dumps(_doc(session, result, bool(args.visited))))
     else:
-        print(f"{plan.planner}: {len(plan.cells)} cells from {start} in {1e3 * plan.latency_s:.1f} ms")
-        print(plan.explanation)
-        print(f"CR {metrics.coverage_rate:.1%}  DR {metrics.duplicate_rate:.1%}  moves/free cell {metrics.length_per_free_cell:.3f}  valid: {'yes' if not problems else '; '.join(problems)}")
-        marks = dict.fromkeys(plan.cells, "o")
-        marks[start] = "S"
-        print(grid.to_text(marks))
-        print("cells: " + " ".join(f"{x},{y}" for x, y in plan.cells))
-    return 0 if not problems else 1
+        _print(session, result, bool(args.visited))
+    return 0
+
+
+def _metrics(session: PlanningSession, result: PlanResult, visited: bool) -> Any:
+    grid, start = result.grid, result.start
+    assert grid is not None and start is not None, "a successful result has its grid and start"
+    return evaluate_trajectory(grid, [start, *result.cells], session.coverage if visited else None)
+
+
+def _doc(session: PlanningSession, result: PlanResult, visited: bool) -> dict[str, Any]:
+    grid = session.grid
+    assert grid is not None and result.plan is not None, "a successful result has a plan"
+    doc = result.plan.as_dict()
+    doc["metrics"] = _metrics(session, result, visited).as_dict()
+    doc["valid"], doc["problems"] = True, []  # the session validated it (else no result)
+    doc["waypoints"] = [list(p) for p in result.waypoints]
+    doc["compliance"] = result.compliance
+    doc["unreachable_cells"] = result.unreachable
+    if session.spec is not None:
+        doc["mission_spec"] = json.loads(result.spec_json)
+    doc["map"] = {"width": grid.width, "height": grid.height, "resolution": grid.resolution, "free_cells": grid.free_count}
+    return doc
+
+
+def _print(session: PlanningSession, result: PlanResult, visited: bool) -> None:
+    plan, grid, start = result.plan, result.grid, result.start
+    assert plan is not None and grid is not None and start is not None, "a successful result has a plan"
+    metrics = _metrics(session, result, visited)
+    print(f"{plan.planner}: {len(plan.cells)} cells from {start} in {1e3 * plan.latency_s:.1f} ms")
+    print(plan.explanation)
+    print(f"CR {metrics.coverage_rate:.1%}  DR {metrics.duplicate_rate:.1%}  moves/free cell "
+          f"{metrics.length_per_free_cell:.3f}  valid: yes" + (f"  E {result.compliance:.3f}" if session.spec else ""))
+    if result.unreachable:
+        print(f"{result.unreachable} free cell(s) walled off from the start: not planned")
+    marks = dict.fromkeys(plan.cells, "o")
+    marks[start] = "S"
+    print(grid.to_text(marks))
+    print("cells: " + " ".join(f"{x},{y}" for x, y in plan.cells))

@@ -2,26 +2,29 @@
 
 ``make_planner(name, **params)`` builds one of ``PLANNER_NAMES``:
 
-* ``grounded`` (default): near-optimal covering walk, CR/DR trade-off via c1, c2
+* ``mission`` (default): obeys a MissionSpec (order, focus sweeps, rapid transits, skip, avoid)
+  on top of grounded's search; with no spec it returns exactly grounded's plan
+* ``grounded``: near-optimal covering walk, CR/DR trade-off via c1, c2
 * ``lawnmower``: boustrophedon rows with BFS transitions
 * ``greedy``: nearest unvisited cell, again and again
 * ``reference``: exact minimum covering walk by integer programming (slow; the lower bound)
 * ``mcts``: stage 1's Monte Carlo tree search over LLM actions (proposer backend by default)
-* ``mission``: obeys a MissionSpec (order, focus sweeps, rapid transits, skip, avoid) on top
-  of grounded's search; with no spec it returns exactly grounded's plan
 * ``llm``: a causal LM from a model directory (``model=DIR``), map-constrained decoding,
   validator, repair; never an invalid plan (skypilot.planners.llm)
 
 Every planner expands its cell order through BFS paths on free, non-no-fly cells, so every
-returned plan passes ``skypilot.coverage.validate_plan``.
+returned plan passes ``skypilot.coverage.validate_plan``. ``make_planner`` is the one place
+parameters become a planner: a parameter the planner does not take is refused, never dropped.
 """
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 from typing import Any
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap, check_start
 from skypilot.planners.base import Plan, Planner
 from skypilot.planners.baselines import GreedyPlanner, LawnmowerPlanner
@@ -30,7 +33,7 @@ from skypilot.planners.mission import MissionPlanner
 from skypilot.planners.reference import ReferencePlanner
 
 PLANNER_NAMES: tuple[str, ...] = ("grounded", "lawnmower", "greedy", "reference", "mission", "mcts", "llm")
-DEFAULT_PLANNER = "grounded"
+DEFAULT_PLANNER = "mission"  # the one that obeys instructions (grounded's plan without one)
 
 _FACTORIES: dict[str, Callable[..., Planner]] = {
     "grounded": GroundedPlanner,
@@ -43,27 +46,60 @@ _FACTORIES: dict[str, Callable[..., Planner]] = {
 }
 
 
-def _mcts_planner(**params: Any) -> Planner:
-    from skypilot.planners.mcts import MCTSPlanner
+def _mcts_class() -> type:
+    from skypilot.planners.mcts import MCTSPlanner  # noqa: PLC0415 - pulls the LLM prompts
 
-    return MCTSPlanner(**params)
+    return MCTSPlanner
+
+
+def _llm_class() -> type:
+    from skypilot.planners.llm import LLMPlanner  # noqa: PLC0415 - torch only when planning
+
+    return LLMPlanner
+
+
+def _mcts_planner(**params: Any) -> Planner:
+    return _mcts_class()(**params)
 
 
 def _llm_planner(**params: Any) -> Planner:
-    from skypilot.planners.llm import LLMPlanner
+    return _llm_class()(**params)
 
-    return LLMPlanner(**params)
+
+_CLASSES: dict[str, Callable[[], type]] = {"mcts": _mcts_class, "llm": _llm_class}
+
+
+def _key(name: str) -> str:
+    key = name.strip().lower()
+    if key not in _FACTORIES:
+        raise RefusedInputError(f"unknown planner {name!r}; choose one of {', '.join(PLANNER_NAMES)}")
+    return key
+
+
+def planner_parameters(name: str) -> frozenset[str]:
+    """The parameters planner ``name`` takes (its constructor's keywords)."""
+    key = _key(name)
+    cls = _CLASSES[key]() if key in _CLASSES else _FACTORIES[key]
+    return frozenset(p for p in inspect.signature(cls).parameters if p != "name")
 
 
 def make_planner(name: str = DEFAULT_PLANNER, **params: Any) -> Planner:
-    """A planner by name; ``params`` are its dataclass fields (e.g. c1=1, c2=4 for grounded)."""
-    key = name.strip().lower()
-    if key not in _FACTORIES:
-        raise ValueError(f"unknown planner {name!r}; choose one of {', '.join(PLANNER_NAMES)}")
+    """A planner by name; ``params`` are its dataclass fields (e.g. c1=1, c2=4 for grounded). A
+    parameter the planner does not take is refused (RefusedInputError naming it), never dropped."""
+    key = _key(name)
+    unknown = sorted(set(params) - planner_parameters(key))
+    if unknown:
+        takes = ", ".join(sorted(planner_parameters(key) & _COMMON)) or "none"
+        raise RefusedInputError(f"planner {key} takes no parameter {', '.join(unknown)} (of the settable ones it takes: {takes})")
     try:
         return _FACTORIES[key](**params)
     except TypeError as exc:
-        raise ValueError(f"bad parameter for planner {key!r}: {exc}") from None
+        raise RefusedInputError(f"bad parameter for planner {key!r}: {exc}") from None
+
+
+# What the node and the CLI may set (the planners' other fields are tuning, set in code).
+_COMMON = frozenset({"c1", "c2", "c3", "dr_budget", "search_nodes", "search_threads", "time_budget_s",
+                     "model", "samples", "tree_dump"})
 
 
 def run_receding_horizon(
@@ -109,5 +145,6 @@ __all__ = [
     "Planner",
     "ReferencePlanner",
     "make_planner",
+    "planner_parameters",
     "run_receding_horizon",
 ]
