@@ -154,3 +154,16 @@ def test_said_back_and_summary_name_start_end_and_home_alike() -> None:
     ends = spec.endpoint_phrases()
     assert ends == ["start in cell (0, 0)", "end in cell (9, 9)", "return to the start"]
     assert said_back(spec).endswith("; ".join(ends)) and spec.summary().splitlines()[-len(ends):] == ends
+
+
+@pytest.mark.parametrize("text", [
+    # each read a prohibition onto the task before it or dropped it, before (the fuzzing in the
+    # commit: 27 of 3,000 such sentences flew over the forbidden place; 0 now)
+    "search quadrant IV carefully and never ever overfly a nest near row 2",
+    "search quadrant IV carefully and don't go near a nest near row 2 please",
+    "search quadrant IV carefully and never enter the crane at row 2. cover the rest",
+    "cover everything, but never enter the crane at row 2. cover the rest",
+])
+def test_a_prohibition_after_a_task_keeps_its_own_region(text: str) -> None:
+    spec = parse_instruction(text, W, H)
+    assert spec.avoid_cells() == cells(R.rows(2, 2, W, H))

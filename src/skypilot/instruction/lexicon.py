@@ -310,6 +310,12 @@ def correct_word(word: str) -> str | None:
     scored = [(s, c) for s, c in scored if s <= limit]
     if not scored:
         return None
+    if len(word) <= 4:
+        # "nest" is no typo of "next": a short word never becomes an order, negation or link word,
+        # which would re-cut the sentence ("never enter a nest near row 2")
+        scored = [(s, c) for s, c in scored if _LEX.get((c,), (None,))[0] not in _STRUCTURE]
+        if not scored:
+            return None
     best = [c for s, c in scored if s == scored[0][0]]
     if len({_meaning(c) for c in best}) > 1:
         same_initial = [c for c in best if c[0] == word[0]]  # typos rarely hit the first letter
@@ -317,6 +323,9 @@ def correct_word(word: str) -> str | None:
             return None  # two equally close words that mean different things: do not guess
         best = same_initial
     return min(best, key=lambda c: (abs(len(c) - len(word)), c))
+
+
+_STRUCTURE = {It.ORDER, It.REL, It.NEG, It.CONN, It.START, It.END, It.HOME}
 
 
 def _meaning(word: str) -> object:

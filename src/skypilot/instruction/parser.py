@@ -265,8 +265,9 @@ def _resolve(r: _Reading) -> list[Directive]:
     for d, key, is_rest in r.directives:
         region = d.region
         if is_rest:
-            if not rest_cells:
-                raise InstructionError(f"'{d.source}': 'the rest' is empty, every cell is already named")
+            if not rest_cells:  # "cover everything, but avoid (3, 4). cover the rest": nothing is left
+                r.notes.append(f"'{d.source}': the rest is empty (every cell is already named); nothing added")
+                continue
             region = Region("the rest of the field", rest_cells)
         order = ranks.index(key) if key is not None else None
         resolved.append(Directive(d.kind, region, order, d.focus_factor, d.source))

@@ -95,6 +95,7 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
     return items
 
 
+_TASK_CUES = {Cat.SEARCH, Cat.FOCUS, Cat.RAPID, Cat.MOVE, Cat.TRANSIT}
 _KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold"}
 _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far", "right", "yourself", "safely",
                  "always", "completely", "entirely", "a", "good", "safe", "bit", "us", "everything", "clear", "your",
@@ -324,6 +325,13 @@ class _Grouper:
         )
         if starts_new and not (prev is not None and prev.kind is It.NEG and self.cur.neg_pending):
             self.close()
+        if self.cur.neg_pending and it.value in (Cat.MOVE, Cat.TRANSIT) and self.cur.regions and any(
+            not n and c in _TASK_CUES for c, n, _ in self.cur.cues
+        ):
+            # "search quadrant IV and never enter ...": the prohibition is never folded into the task
+            # before it; it waits for its own region (or the reading is refused)
+            self.close()
+            self.cur.neg_pending = True
         cur = self.cur
         neg = cur.neg_pending
         if neg and it.value is Cat.AVOID and not (prev is not None and prev.kind is It.NEG):
