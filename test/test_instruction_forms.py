@@ -167,3 +167,36 @@ def test_said_back_and_summary_name_start_end_and_home_alike() -> None:
 def test_a_prohibition_after_a_task_keeps_its_own_region(text: str) -> None:
     spec = parse_instruction(text, W, H)
     assert spec.avoid_cells() == cells(R.rows(2, 2, W, H))
+
+
+def test_seeded_task_plus_prohibition_sentences_never_fly_over_the_forbidden_place() -> None:
+    """3,000 seeded sentences: a task, a prohibition with an unknown noun or two, its region, a
+    tail. Each is read with its region avoided, or refused; none is flown over (27 were before)."""
+    import random
+
+    from skypilot.instruction.llm_parser import InstructionReader
+
+    rd = InstructionReader("rules")
+    verbs = ["never enter", "do not fly over", "avoid", "keep away from", "stay clear of", "don't go near",
+             "keep the drone off", "never ever overfly"]
+    nouns = ["the crane at", "the old barn at", "the tall mast on", "the shed in", "the pylon at", "people at", "",
+             "the red tower at", "a nest near"]
+    regions = {"(3, 4)": {(3, 4)}, "column 6": cells(R.columns(6, 6, W, H)), "row 2": cells(R.rows(2, 2, W, H)),
+               "cell (8, 8)": {(8, 8)}}
+    pre = ["search quadrant IV carefully and ", "cover everything, but ", "", "please ",
+           "first scan the top half, then ", "skip column 0; "]
+    post = ["", ", thanks", " because of the wind", ". cover the rest", " please", " - it is dangerous"]
+    rng = random.Random(1)
+    unsafe, read = [], 0
+    for _ in range(3000):
+        region = rng.choice(list(regions))
+        text = " ".join(f"{rng.choice(pre)}{rng.choice(verbs)} {rng.choice(nouns)} {region}{rng.choice(post)}".split())
+        try:
+            spec = rd(text, W, H)
+        except InstructionError:
+            continue
+        read += 1
+        if not regions[region] <= spec.avoid_cells():
+            unsafe.append(text)
+    assert not unsafe, unsafe[:5]
+    assert read >= 2900
