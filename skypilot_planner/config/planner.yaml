@@ -20,7 +20,7 @@ planner:
     c2: 0.0                      # > 0: stop before back-tracking that costs more DR than it gains CR
     c3: 1.0
     dr_budget: -1.0              # grounded / mission: highest CR whose mission DR stays within this fraction (0.015 = 1.5 %); negative = off
-    search_nodes: 0              # grounded / mission: fixed search effort per plan (kernel nodes), same inputs give the same plans; 0 = time budgets
+    search_nodes: 0              # grounded / mission: fixed search effort per plan (kernel nodes), same inputs give the same plans; 0 = the default fixed effort (also fixed)
     search_threads: 0            # grounded / mission on large fields: cold plans run this many searches at once (the shortest kept); 0 = 2 on 2+ cores
     instruction: ""              # instruction in force at start (operators publish /skypilot/instruction)
     instruction_min_interval_s: 0.1 # a flood of instructions is coalesced: at most one parsed per interval, the latest wins
