@@ -30,6 +30,7 @@ from skypilot.planners import grid_tour
 from skypilot.planners.base import Plan
 from skypilot.planners.effort import anytime, report_cap
 from skypilot.planners.pendant import pendant_trees
+from skypilot.planners.problem import check_reachable
 
 LARGE_MIN_CELLS = 600  # free cells from which grounded uses the grid kernel (10 x 10 .. 24 x 24: the closure search;
 # at 32 x 32 the kernel's walks were already shorter, measured: 0.7-2.6 % over LKH-3 against 2.7-3.6 %)
@@ -115,7 +116,7 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
     elif coverage.visits.shape != grid.obstacles.shape:
         raise GridError(f"coverage is {coverage.visits.shape[1]} x {coverage.visits.shape[0]} but the map is {grid.width} x {grid.height}")
     if not planner.allow_unreachable:
-        _check_walled(grid, start)
+        check_reachable(grid, start)
     fly = grid.flyable(no_fly)
     labels, _ = ndimage.label(fly, structure=_FOUR)
     comp = labels == labels[start[1], start[0]]
@@ -226,17 +227,6 @@ def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, sea
     if warm:
         return SearchEffort(WARM_BUDGET_S, 1)
     return SearchEffort(float(planner.time_budget_s), cold_threads(planner))
-
-
-def _check_walled(grid: GridMap, start: Cell) -> None:
-    """Free cells the obstacles wall off from the start are a map problem (as in build_problem)."""
-    labels, parts = ndimage.label(~grid.obstacles, structure=_FOUR)
-    if parts <= 1:
-        return
-    ys, xs = np.nonzero(~grid.obstacles & (labels != labels[start[1], start[0]]))
-    shown = ", ".join(str((int(x), int(y))) for x, y in list(zip(xs, ys))[:6])
-    more = f" and {len(xs) - 6} more" if len(xs) > 6 else ""
-    raise GridError(f"{len(xs)} free cell(s) unreachable from start {start}: {shown}{more} (walled in by obstacles)")
 
 
 def _warm_remainder(prev: WarmWalk | None, grid: GridMap, no_fly: frozenset[Cell], start: Cell, need: np.ndarray) -> np.ndarray | None:

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 
 from skypilot.coverage import CoverageMetrics, CoverageState, metrics_from_visits
 from skypilot.grid import Cell, GridError, GridMap, check_start
@@ -77,6 +78,22 @@ class Problem:
         return [cl.cells[i] for i in walk]
 
 
+def check_reachable(grid: GridMap, start: Cell) -> None:
+    """A planner called without a session needs every free cell reachable from ``start``: one
+    walled in by obstacles is a map problem (GridError naming them). The planning session
+    decides for the node and the CLI: it plans such cells as obstacles (session.reachable_grid)."""
+    labels, parts = ndimage.label(~grid.obstacles, structure=_FOUR)
+    if parts <= 1:
+        return
+    ys, xs = np.nonzero(~grid.obstacles & (labels != labels[start[1], start[0]]))
+    shown = ", ".join(str((int(x), int(y))) for x, y in list(zip(xs, ys, strict=True))[:6])
+    more = f" and {len(xs) - 6} more" if len(xs) > 6 else ""
+    raise GridError(f"{len(xs)} free cell(s) unreachable from start {start}: {shown}{more} (walled in by obstacles)")
+
+
+_FOUR = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]])  # 4-connected moves
+
+
 def build_problem(
     grid: GridMap,
     coverage: CoverageState | None,
@@ -98,13 +115,7 @@ def build_problem(
     elif coverage.visits.shape != grid.obstacles.shape:
         raise GridError(f"coverage is {coverage.visits.shape[1]} x {coverage.visits.shape[0]} but the map is {grid.width} x {grid.height}")
     if not allow_unreachable:
-        walled = closure_for(grid)  # obstacles only: unreachable free cells are a map problem
-        sid = walled.index[start]
-        cut = np.flatnonzero(walled.dist[sid] < 0)
-        if cut.size:
-            shown = ", ".join(str(walled.cells[i]) for i in cut[:6])
-            more = f" and {cut.size - 6} more" if cut.size > 6 else ""
-            raise GridError(f"{cut.size} free cell(s) unreachable from start {start}: {shown}{more} (walled in by obstacles)")
+        check_reachable(grid, start)
     closure = closure_for(grid, no_fly)
     s = closure.index[start]
     comp = closure.component(s)
