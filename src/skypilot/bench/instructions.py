@@ -39,7 +39,6 @@ from skypilot.instruction import instruction_set, parse_instruction
 from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners import Planner, make_planner, run_receding_horizon
 from skypilot.planners.closure import clear_cache
-from skypilot.planners.mission import MissionPlanner
 from skypilot.progress import progress as progress_bar
 
 KINDS = ("cover", "focus", "rapid", "skip", "avoid")
@@ -76,9 +75,7 @@ class InstructionBenchConfig:
 
 
 def make_bench_planner(name: str, params: dict[str, Any]) -> Planner:
-    """``mission`` is built here until the factory registers it; the rest by ``make_planner``."""
-    if name == "mission":
-        return MissionPlanner(**params)
+    """The planner a bench row names, built where every planner is (``make_planner``)."""
     return make_planner(name, **params)
 
 
@@ -148,7 +145,7 @@ def run_episode_rh(params: dict[str, Any], spec: MissionSpec, grid: GridMap, sta
     """The mission planner flown one cell per plan; the flown points are the start's points of
     the first plan, then each plan's points for its first cell."""
     clear_cache()
-    planner = MissionPlanner(**params)
+    planner = make_planner("mission", **params)
     pts: list = []
     lat: list[float] = []
 
