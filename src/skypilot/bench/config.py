@@ -13,11 +13,12 @@ from typing import Any
 
 import yaml
 
+from skypilot import resources
 from skypilot.bench.llm_rows import ROWS
 
-DEFAULT_CONFIG = Path(__file__).resolve().parents[3] / "config" / "bench" / "table1.yaml"
-
-LLM_BENCH_CONFIG = DEFAULT_CONFIG.parent / "llm.yaml"  # skypilot bench llm
+DEFAULT_CONFIG = resources.path("config/bench/table1.yaml")  # package data: a wheel install has it too
+LLM_BENCH_CONFIG = resources.path("config/bench/llm.yaml")  # skypilot bench llm
+REPO = Path(__file__).resolve().parents[3]  # a checkout's root: the configs' relative cache paths resolve here
 DEFAULT_NODES = 40_000  # kernel nodes per plan: about 0.1-0.15 s on 10 x 10 here
 
 
@@ -164,4 +165,4 @@ class LLMBenchConfig:
         return cfg
 
 
-__all__ = ["DEFAULT_CONFIG", "DEFAULT_NODES", "LLM_BENCH_CONFIG", "BudgetSettings", "LLMBenchConfig", "Table1Config", "operating_point"]
+__all__ = ["DEFAULT_CONFIG", "DEFAULT_NODES", "LLM_BENCH_CONFIG", "REPO", "BudgetSettings", "LLMBenchConfig", "Table1Config", "operating_point"]

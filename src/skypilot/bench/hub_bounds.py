@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.bench import paper
-from skypilot.bench.config import DEFAULT_CONFIG, Table1Config
+from skypilot.bench.config import REPO, Table1Config
 from skypilot.bench.episode import episode_map
 from skypilot.planners.closure import closure_for
 from skypilot.planners.hub_bound import max_cover_with_hubs
@@ -37,7 +37,7 @@ def hub_bounds(cfg: Table1Config, log: Callable[[str], None] = print) -> dict[st
     cells = [tuple(c) for c in hb.get("cells", [[f, d] for f in cfg.families for d in cfg.densities])]
     cache_path = Path(hb["cache"]) if hb.get("cache") else None
     if cache_path is not None and not cache_path.is_absolute():
-        cache_path = DEFAULT_CONFIG.parents[2] / cache_path
+        cache_path = REPO / cache_path
     cache: dict[str, Any] = json.loads(cache_path.read_text()) if cache_path is not None and cache_path.exists() else {}
     out: dict[str, Any] = {}
     for f, d in cells:

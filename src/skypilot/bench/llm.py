@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 # the ablation's pieces, re-exported: rows and the paper's figures, decode costs, the report
-from skypilot.bench.config import LLMBenchConfig
+from skypilot.bench.config import REPO, LLMBenchConfig
 from skypilot.bench.llm_costs import decode_costs
 from skypilot.bench.llm_report import render_table, summary_lines, write_outputs
 from skypilot.bench.llm_rows import PAPER_DENSE, ROWS
@@ -33,8 +33,6 @@ from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
 from skypilot.grid import Cell, GridMap
 from skypilot.llm.backend import Action, Completion, GenerationParams, PlanningContext
 from skypilot.llm.loading import load_tokenizer
-
-REPO = Path(__file__).resolve().parents[3]
 
 
 def _resolve(path: str | None) -> str | None:

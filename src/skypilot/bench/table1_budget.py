@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.bench import paper
-from skypilot.bench.config import DEFAULT_CONFIG, BudgetSettings, Table1Config, operating_point
+from skypilot.bench.config import REPO, BudgetSettings, Table1Config, operating_point
 from skypilot.bench.episode import episode_map, run_one, summarise
 from skypilot.bench.hub_bounds import bound_lp
 
@@ -123,7 +123,7 @@ def cached_bounds(cfg: Table1Config, seed: int, caches: Sequence[str | Path]) ->
     for c in caches:
         p = Path(c)
         if not p.is_absolute():
-            p = DEFAULT_CONFIG.parents[2] / p
+            p = REPO / p
         if p.exists():
             cache.update(json.loads(p.read_text()))
     out: dict[str, Any] = {}
