@@ -21,7 +21,8 @@
 #   build/px4_sitl_<label>; default $PX4_DIR/build/px4_sitl_$PX4_LABEL), PX4_PYTHON (python with
 #   PX4's build modules; default python3), PX4_JOBS (ninja -j, default 2), PX4_STATE_DIR (default
 #   /tmp/skypilot-px4; instance N runs in $PX4_STATE_DIR/N and logs to px4.log there),
-#   PX4_HOME_LAT / PX4_HOME_LON (1e-7 degrees, integers).
+#   PX4_HOME_LAT / PX4_HOME_LON (1e-7 degrees, integers), PX4_NICE (PX4's nice value, e.g. -10
+#   as root on a loaded machine; default unchanged).
 set -eo pipefail
 
 LABEL=${PX4_LABEL:-sih}
@@ -198,7 +199,9 @@ cmd_run() {
         cd "$state"
         export PATH="$state/hooks:$PATH" PX4_SYS_AUTOSTART=10040 PX4_SIMULATOR=sihsim \
             PX4_SIM_MODEL=sihsim_quadx PX4_HOME_LAT="$HOME_LAT" PX4_HOME_LON="$HOME_LON"
-        exec setsid "$build/bin/px4" -d -i "$n" -w "$state" "$build/etc" >"$state/px4.log" 2>&1 </dev/null
+        # PX4_NICE: PX4's scheduling priority (an autopilot has its own CPU in reality; on a
+        # shared machine PX4_NICE=-10 keeps its lockstep at real time under load, as root)
+        exec ${PX4_NICE:+nice -n "$PX4_NICE"} setsid "$build/bin/px4" -d -i "$n" -w "$state" "$build/etc" >"$state/px4.log" 2>&1 </dev/null
     ) &
     echo $! >"$state/px4.pid"
     if ! wait_port $((14540 + n)) "$timeout" "$!"; then

@@ -177,3 +177,36 @@ def test_vehicle_stopped_mid_leg_in_mission_mode_is_detected_and_landed(px4_fact
         assert _landed_and_disarmed(bridge, 90.0), bridge.status()  # the default policy: land
     finally:
         bridge.close()
+
+
+def test_vehicle_held_by_px4_mid_leg_in_offboard_is_detected_and_nothing_flies_on(px4_factory):
+    # A stop from outside in OFFBOARD: PX4 told to hold by its own commander (as a pilot's or a
+    # GCS's mode switch would). Measured, neither a parameter stops the vehicle while it stays
+    # in OFFBOARD: the speed limit 0 (MPC_XY_VEL_MAX) does not limit the setpoint's velocity
+    # feed-forward, and a tilt limit of 0 (MPC_TILTMAX_AIR) left the attitude setpoint at
+    # 10-19 degrees for 17 s (PX4 ulog); so the progress watchdog's own case is tested in mission
+    # mode (speed limit 0, below) and on the simulator, and here the bridge must see the stop.
+    px4 = px4_factory(home_cell=(1, 1))
+    bridge = open_bridge(px4, altitude_m=1.5, arm_timeout_s=90.0)
+    try:
+        plan = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
+        assert bridge.submit_plan(plan).ok
+        assert bridge.start().ok, bridge.status().status_text
+        assert wait_for(lambda: bridge.status().cells_reached >= 3, 120.0), bridge.status().status_text
+        px4.command("commander", "mode", "auto:loiter")  # PX4 holds, mid-leg
+        held_at = time.monotonic()
+        timeout = bridge.config.progress.timeout_s
+        assert wait_for(lambda: bridge.status().state != "flying", timeout), (
+            bridge.status().state, bridge.status().status_text)
+        st = bridge.status()
+        print(f"reported {time.monotonic() - held_at:.1f} s after PX4 was told to hold: {st.status_text}")
+        assert "PX4 left OFFBOARD for AUTO.LOITER" in st.status_text and st.health[0] != 0, st
+        reached = st.cells_reached
+        assert reached < len(plan) and not st.plan_active
+        # nothing flies on: no cell is reached in the next 3 s (ends early if one is)
+        assert not wait_for(lambda: bridge.status().cells_reached > reached, 3.0)
+        assert bridge.status().flight_mode == "AUTO.LOITER"
+        assert bridge.land().ok
+        assert _landed_and_disarmed(bridge, 90.0), bridge.status()
+    finally:
+        bridge.close()
