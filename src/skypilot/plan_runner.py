@@ -222,6 +222,10 @@ class PlanRunner:
         with self.lock:
             if ticket is not None and ticket.abandoned:
                 return  # the caller gave up: nothing adopted, nothing published
+            if self._stopped:  # shut down meanwhile: nothing adopted, nothing published
+                if ticket is not None:
+                    ticket.finish(failed(PlanCode.UNAVAILABLE, "the planner is shutting down"))
+                return
             try:
                 result = self._conclude(order, job, result)
             except Exception as exc:  # noqa: BLE001 - publishing failed: reported like a fault
