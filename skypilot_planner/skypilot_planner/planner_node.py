@@ -503,18 +503,21 @@ class PlannerNode(Node):
         if request.instruction:
             refused, reading = self._request_instruction(request.instruction, adopt=not request.dry_run)
             if refused is not None:
-                code = PlanCode.UNAVAILABLE if refused == _SHUTTING_DOWN else PlanCode.INVALID_REQUEST
+                code = (PlanCode.UNAVAILABLE if refused == _SHUTTING_DOWN else
+                        PlanCode.NO_MAP if self.session.grid is None else PlanCode.INVALID_REQUEST)
                 return _respond(response, False, code, f"instruction refused: {refused}")
         order = PlanOrder(int(request.horizon) or self.horizon, "plan request", adopt=not request.dry_run,
                           reading=reading)
         ticket = self.runner.submit(order)
         result = self._wait(ticket, float(request.timeout_s))
+        if result is None and self._stopping.is_set():
+            return _respond(response, False, PlanCode.UNAVAILABLE, _SHUTTING_DOWN)
         if result is None:
             return _respond(response, False, PlanCode.TIMEOUT,
                             f"no plan within timeout_s {request.timeout_s:g} s: abandoned (nothing adopted or published)")
         _respond(response, result.success, result.code, result.message)
         if result.success:
-            response.plan = self.last_plan_msg if order.adopt else self.to_msg(result)
+            response.plan = self.to_msg(result)  # this request's plan (a later replan may be out already)
         return response
 
     def _wait(self, ticket: PlanTicket, timeout_s: float) -> PlanResult | None:
