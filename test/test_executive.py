@@ -66,6 +66,8 @@ class FakeWorld:
         self.stale_at_cell: int | None = None  # from this cell on, no VehicleState arrives
         self.dropped_steps: set[int] = set()  # walk steps whose maps never reach the executive
         self.plan_at: float | None = None  # a bridge that reports its plan: accepted from this time on
+        self.in_force: str | None = None  # the planner's instruction (its mission spec's text)
+        self.requests: list[tuple[str, bool]] = []  # (instruction, adopt) of each plan request
         self.bridge_at_cell: tuple[int, str, str] | None = None  # (step, bridge_state, reason) from then on
 
     # the fake clock: the vehicle moves one cell per second while flying
@@ -113,11 +115,18 @@ class FakeWorld:
         self.planner_values = dict(values)
         return CallResult(not self.planner_refusal, self.planner_refusal)
 
-    def request_plan(self, instruction):
+    def instruction_in_force(self):
+        return self.in_force
+
+    def request_plan(self, instruction, adopt=True):
+        self.requests.append((instruction, adopt))
+        if adopt:
+            self.in_force = instruction
         if self.plan_message:
             return PlanAnswer(False, self.plan_message)
         self.plans += 1
-        spec = self.spec_json or parse_instruction(instruction, self.grid.width, self.grid.height).to_json()
+        spec = self.spec_json or parse_instruction(instruction or "cover everything", self.grid.width,
+                                                   self.grid.height).to_json()
         return PlanAnswer(True, "ok", spec, self.plans)
 
     def vehicle_command(self, name, altitude_m=0.0):
@@ -413,3 +422,19 @@ def _disarm_at(world: FakeWorld, step: int):
         if world.step >= step:
             world.armed, world.flying, world.mode = False, False, "AUTO.LOITER"
     return disarming
+
+
+def test_an_instruction_already_in_force_is_asked_as_a_query_not_adopted_again():
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.in_force = "cover everything"  # the operator said it on the instruction topic first
+    assert run(world, instruction="cover everything").error_code is ErrorCode.NONE
+    assert world.requests == [("cover everything", False)]
+    world = FakeWorld(grid, covering_walk(grid))
+    world.in_force = "cover the west half"
+    assert run(world, instruction="cover everything").error_code is ErrorCode.NONE
+    assert world.requests == [("cover everything", True)] and world.in_force == "cover everything"
+    world = FakeWorld(grid, covering_walk(grid))  # "" keeps the planner's (default_instruction ""): a query
+    out = fly_mission(MissionGoal.checked("", default_instruction=""), world,
+                      ExecutiveConfig(map_wait_s=5.0, link_wait_s=5.0), now=world.now, sleep=world.sleep)
+    assert out.error_code is ErrorCode.NONE and world.requests == [("", False)]

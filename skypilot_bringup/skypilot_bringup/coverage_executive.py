@@ -64,6 +64,7 @@ from skypilot_msgs.msg import Cell as CellMsg
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
 from skypilot_msgs.srv import PlanPath, Takeoff
 from skypilot_planner.conversions import grid_from_coverage_map
+from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 # the coverage map as published (latched), with a reader queue: each cell entry's map counts
@@ -101,7 +102,8 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("plan_timeout_s", 60.0, "the first plan may take this long (an llm planner loads and "
                 "generates)", lo=0.0, lo_open=True),
     # who may publish each input (docs/deployment.md): a second publisher is an ERROR, its messages ignored
-    *source_specs({"coverage_map": ["coverage_mapper"], "vehicle_state": ["mavlink_bridge"], "path_plan": ["planner"]}),
+    *source_specs({"coverage_map": ["coverage_mapper"], "vehicle_state": ["mavlink_bridge"], "path_plan": ["planner"],
+                   "mission_spec": ["planner"]}),
 )
 
 
@@ -131,6 +133,8 @@ class CoverageExecutiveNode(Node):
         self.sources.subscribe("vehicle_state", VehicleState, "vehicle_state", self._on_vehicle, RELIABLE,
                                callback_group=inputs)
         self.sources.subscribe("path_plan", PathPlan, "path_plan", self._on_plan, LATCHED, callback_group=inputs)
+        self._in_force: str | None = None  # the planner's instruction, from its mission spec
+        self.sources.subscribe("mission_spec", String, "mission_spec", self._on_spec, LATCHED, callback_group=inputs)
         self.create_timer(1.0, self.health.publish, callback_group=inputs)
         # service answers arrive while the goal's thread waits on them: their own group
         calls = ReentrantCallbackGroup()
@@ -169,6 +173,16 @@ class CoverageExecutiveNode(Node):
 
     def _on_plan(self, msg: PathPlan) -> None:
         self._plan_id = int(msg.plan_id)
+
+    def _on_spec(self, msg: String) -> None:
+        try:
+            text = json.loads(msg.data).get("text") if msg.data else None
+        except (ValueError, AttributeError):
+            text = None
+        self._in_force = str(text) if isinstance(text, str) else None
+
+    def instruction_in_force(self) -> str | None:
+        return self._in_force
 
     # --- the action --------------------------------------------------------------------------
     def _on_goal(self, goal: CoverageSearch.Goal) -> GoalResponse:
@@ -284,9 +298,9 @@ class CoverageExecutiveNode(Node):
             return CallResult(False, why)
         return CallResult(bool(response.result.successful), str(response.result.reason or "refused"))
 
-    def request_plan(self, instruction: str) -> PlanAnswer:
-        response, why = self.call(self._plan_client, PlanPath.Request(instruction=instruction, horizon=0),
-                                  self.values["plan_timeout_s"])
+    def request_plan(self, instruction: str, adopt: bool = True) -> PlanAnswer:
+        request = PlanPath.Request(instruction=instruction, horizon=0, dry_run=not adopt)
+        response, why = self.call(self._plan_client, request, self.values["plan_timeout_s"])
         if response is None:
             return PlanAnswer(False, why)
         return PlanAnswer(bool(response.success), str(response.message), str(response.plan.mission_spec_json),
@@ -307,11 +321,12 @@ class _GoalLink:
         self.node, self.handle = node, handle
         self.coverage, self.vehicle, self.cell_entries = node.coverage, node.vehicle, node.cell_entries
         self.latest_plan_id, self.set_planner = node.latest_plan_id, node.set_planner
+        self.instruction_in_force = node.instruction_in_force
         self.vehicle_command = node.vehicle_command
         self.understood = ""  # the planner's one-line reading of the goal's instruction (mission_spec's "said")
 
-    def request_plan(self, instruction: str) -> PlanAnswer:
-        answer = self.node.request_plan(instruction)
+    def request_plan(self, instruction: str, adopt: bool = True) -> PlanAnswer:
+        answer = self.node.request_plan(instruction, adopt)
         try:
             said = json.loads(answer.spec_json).get("said", "") if answer.spec_json else ""
         except (ValueError, AttributeError):

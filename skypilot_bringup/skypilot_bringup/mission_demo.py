@@ -5,10 +5,12 @@ coverage_mapper, planner, radar_localizer and mavlink_bridge, plus radar_sim (ra
 from the vehicle's pose) standing in for the radar. The autopilot is ``skypilot.sim.vehicle``,
 which speaks PX4's side of MAVLink over UDP on loopback (PX4 SITL cannot be built here).
 
-The operator's part is scripted: publish the instruction, take off, start, watch the coverage
-map until the mission's cells are covered, land. It prints a summary (CR, DR, collisions,
-localization error, plans) and writes the flown path as a PNG. Exit 0 when the field was
-covered with no collision and no geofence breach.
+The mission is one CoverageSearch goal to coverage_executive, the same action an operator
+sends to the launched graph: the executive (``skypilot.executive.MissionRun``) takes off, flies
+the planner's plans until the mission's cells are covered, and lands. The demo's operator says
+the instruction (on ``instruction`` too, so the mission's bag replays it), sends the goal and
+watches. It prints a summary (CR, DR, collisions, localization error, plans) and writes the
+flown path as a PNG. Exit 0 when the field was covered with no collision and no geofence breach.
 
 ``--unmapped X,Y;X,Y``: the world has obstacles the prior map does not know. radar_sim scans
 them and the vehicle collides with them (collisions are counted against this truth map); the
@@ -29,7 +31,7 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import rclpy
-from rclpy.executors import MultiThreadedExecutor
+from rclpy.action import ActionClient
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
@@ -38,21 +40,23 @@ from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_localization.radar_sim_node import RadarSimNode
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
-from skypilot_msgs.srv import Takeoff
+from skypilot_bringup.coverage_executive import CoverageExecutiveNode
+from skypilot_bringup.graph_executor import DrainingExecutor
+from skypilot_msgs.action import CoverageSearch
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_view.demo_view import DemoView
 from std_msgs.msg import String
-from std_srvs.srv import Trigger
 
 from skypilot import run_dir
 from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
 from skypilot.domain import isolate
+from skypilot.executive import ErrorCode, ExecState
 from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.grid import Cell, load_map
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.perception.evaluation import unmapped_outcomes
-from skypilot.perception.world import parse_cells, reachable_free, with_obstacles
+from skypilot.perception.world import parse_cells, with_obstacles
 from skypilot.progress import progress as tqdm  # tqdm on a terminal, a line every few seconds in logs
 from skypilot.render import focus_sweeps, plot_mission, render_plan
 from skypilot.sim.sim_config import DEFAULT_PARAMS
@@ -98,7 +102,8 @@ class MissionReport:
 
 
 class Operator(Node):
-    """Plays the ground station: instruction, takeoff, start; records what the graph says."""
+    """Plays the ground station: says the instruction, sends the CoverageSearch goal, and
+    records what the graph says."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("demo_operator", **node_kwargs(kwargs))  # namespace "skypilot" unless given
@@ -111,6 +116,7 @@ class Operator(Node):
         self.create_subscription(PathPlan, "path_plan", self._on_plan, LATCHED)
         self.create_subscription(String, "mission_spec", self._on_spec, LATCHED)
         self.instruction_pub = self.create_publisher(String, "instruction", RELIABLE)
+        self.action = ActionClient(self, CoverageSearch, "coverage_search")  # destroyed by run_mission
 
     def _on_coverage(self, msg: CoverageMap) -> None:
         self.coverage = msg
@@ -125,23 +131,76 @@ class Operator(Node):
         self.spec_json = msg.data
 
 
-# The bridge flies no more on its own: a stall (then its policy), a breach or failsafe landing,
-# a return. Its replan hold is not here: the flight goes on once the planner answers.
-FLIGHT_OVER_STATES = ("stalled", "landing", "returning")
+# A goal that ends so flew nothing worth a report: the demo says why in one line (exit 1)
+NOT_FLOWN = frozenset({ErrorCode.INVALID_GOAL, ErrorCode.NO_MAP, ErrorCode.NO_LINK, ErrorCode.NO_PLAN,
+                       ErrorCode.TAKEOFF_FAILED, ErrorCode.START_FAILED})
 
 
-def flight_over(state: VehicleState | None, armed_seen: bool) -> str:
-    """Why the flight is over before the field was covered ("" while it goes on): the bridge
-    stalled, landed or returned the vehicle on its own, or the vehicle disarmed after it was
-    seen armed. The reason carries the bridge's own words (its health message or status)."""
-    if state is None:
-        return ""
-    why = state.health_message or state.status_text or "no reason given"
-    if state.bridge_state in FLIGHT_OVER_STATES:
-        return f"the bridge is {state.bridge_state}: {why}"
-    if armed_seen and not state.armed:
-        return f"the vehicle disarmed in {state.flight_mode or '?'}: {why}"
-    return ""
+@dataclass
+class GoalWatch:
+    """What the demo sees of its CoverageSearch goal's feedback: the executive's states in
+    order, the cells covered of those required, and when covering began and was complete."""
+
+    states: list[str] = field(default_factory=list)
+    covered: int = 0
+    required: int = 0
+    covering_since: float | None = None
+    covered_at: float | None = None
+
+    def on_feedback(self, msg) -> None:
+        fb = msg.feedback
+        if not self.states or self.states[-1] != fb.state:
+            self.states.append(fb.state)
+        self.covered, self.required = int(fb.cells_covered), int(fb.cells_covered + fb.cells_remaining)
+        now = time.monotonic()
+        if fb.state == ExecState.COVERING.value and self.covering_since is None:
+            self.covering_since = now
+        if self.covering_since is not None and self.covered_at is None and self.required and not fb.cells_remaining:
+            self.covered_at = now
+
+    def covering(self) -> bool:
+        """Covering the field now (the required cells not all covered yet)."""
+        return bool(self.states) and self.states[-1] == ExecState.COVERING.value and self.covered_at is None
+
+    def flight_s(self) -> float:
+        """From the accepted start to the last required cell covered (0: it never was)."""
+        if self.covering_since is None or self.covered_at is None:
+            return 0.0
+        return self.covered_at - self.covering_since
+
+
+@dataclass
+class GoalRun:
+    """One CoverageSearch goal sent by the operator, accepted, and its result on the way."""
+
+    handle: object
+    answer: object
+
+    @classmethod
+    def send(cls, operator: Operator, goal: CoverageSearch.Goal, watch: GoalWatch, timeout_s: float) -> GoalRun:
+        if not operator.action.wait_for_server(timeout_sec=timeout_s):
+            raise TimeoutError(f"no coverage_search action server within {timeout_s:.0f} s")
+        sent = operator.action.send_goal_async(goal, feedback_callback=watch.on_feedback)
+        _wait(sent.done, timeout_s, "coverage_search to take the goal")
+        handle = sent.result()
+        if not handle.accepted:
+            raise RuntimeError("coverage_search rejected the goal (a mission is already active)")
+        return cls(handle, handle.get_result_async())
+
+    def done(self) -> bool:
+        return self.answer.done()
+
+    def result(self) -> CoverageSearch.Result:
+        return self.answer.result().result
+
+    def cancel_unless_done(self, timeout_s: float) -> None:
+        """Cancel a goal still running (the executive holds, then lands) and wait for its end."""
+        if self.answer.done():
+            return
+        self.handle.cancel_goal_async()
+        deadline = time.monotonic() + timeout_s
+        while not self.answer.done() and time.monotonic() < deadline:
+            time.sleep(0.05)
 
 
 def _wait(condition, timeout_s: float, what: str) -> None:
@@ -150,15 +209,6 @@ def _wait(condition, timeout_s: float, what: str) -> None:
         if time.monotonic() > deadline:
             raise TimeoutError(f"timed out after {timeout_s:.0f} s waiting for {what}")
         time.sleep(0.02)
-
-
-def _call(node: Node, srv_type, name: str, request, timeout_s: float = 15.0):
-    client = node.create_client(srv_type, name)
-    if not client.wait_for_service(timeout_sec=timeout_s):
-        raise TimeoutError(f"service {name} not available")
-    future = client.call_async(request)
-    _wait(future.done, timeout_s, f"an answer from {name}")
-    return future.result()
 
 
 def _fix_errors(fixes, cast) -> dict[str, float]:
@@ -272,8 +322,15 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                         "autopilot": autopilot, "link_mode": link_mode,
                         "speed_m_s": speed, "planner": planner, "model_dir": model_dir, "search_nodes": search_nodes,
                         "no_fly": [list(c) for c in sorted(no_fly)]}
-    executor = MultiThreadedExecutor(num_threads=6)
-    for node in [*nodes, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else [])]:
+    # PX4 answers with a home position only once its estimator has settled (30 s after boot)
+    link_wait_s, command_wait_s = (180.0, 120.0) if autopilot else (20.0, 60.0)
+    executive = CoverageExecutiveNode(namespace=namespace, parameter_overrides=[
+        Parameter("link_wait_s", value=link_wait_s), Parameter("service_timeout_s", value=command_wait_s),
+        Parameter("default_timeout_s", value=timeout_s),
+        Parameter("default_instruction", value="")])  # a goal without one keeps the planner's
+    executor = DrainingExecutor(num_threads=6)
+    graph = [*nodes, executive, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else [])]
+    for node in graph:
         executor.add_node(node)
     spinner = threading.Thread(target=executor.spin, daemon=True)
     spinner.start()
@@ -281,84 +338,65 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     messages: list[str] = []
     worst_error = 0.0
     planner: PlannerNode = nodes[1]
-    required = grid.free_count
-    mission_no_fly = frozenset(no_fly)
     t0 = time.monotonic()
     flight_s, ended = 0.0, ""
-    # PX4 answers with a home position only once its estimator has settled (30 s after boot)
-    link_wait_s, command_wait_s = (180.0, 120.0) if autopilot else (20.0, 60.0)
+    watch = GoalWatch()
+    goal: GoalRun | None = None
     try:
         _wait(lambda: operator.state is not None and operator.state.connected, link_wait_s, "the autopilot link")
         if autopilot:
             _check_vehicle_in_start_cell(operator, grid, start)
-        if instruction:
+        if instruction:  # said on the topic too, so the mission's bag carries it for `skypilot regress`
             _wait(lambda: operator.coverage is not None, 10.0, "the coverage map")
             operator.instruction_pub.publish(String(data=instruction))
             _wait(lambda: bool(operator.spec_json), 10.0, "the mission spec")
         # a model's first plan (llm: loaded, then generated on the planner's worker thread) can
         # take far longer than grounded's 8 ms on a loaded machine
         _wait(lambda: operator.plans > 0, 20.0 if planner.worker is None else 60.0, "a first plan")
-        # altitude 0: the bridge's configured one (it refuses a low flight on an imprecise height source)
-        for name, srv, req in (("mavlink_bridge/takeoff", Takeoff, Takeoff.Request(altitude_m=0.0)),
-                               ("mavlink_bridge/start", Trigger, Trigger.Request())):
-            res = _call(operator, srv, name, req, timeout_s=command_wait_s)
-            messages.append(f"{name}: {res.message}")
-            if not res.success:
-                raise RuntimeError(f"{name} refused: {res.message}")
-        # What the mission needs covered: the free cells minus every no-fly cell, configured
-        # or from the instruction, as the planner understood it.
-        mission_no_fly = planner.session.no_fly()
-        required = len(reachable_free(world, start, mission_no_fly))  # what the world lets it reach
+        # the mission itself: one CoverageSearch goal, flown by the executive (take-off, the
+        # planner's plans, landing); altitude 0 = the bridge's configured one
+        goal = GoalRun.send(operator, CoverageSearch.Goal(
+            instruction=instruction, altitude_m=0.0, on_cancel="land",
+            timeout_s=max(1.0, t0 + timeout_s - time.monotonic())), watch, command_wait_s)
         bar = tqdm(total=100, desc="coverage", unit="%", disable=quiet, leave=False)
-        deadline = t0 + timeout_s
-        flying_since = time.monotonic()
-        armed_seen, ended = False, ""
-        while time.monotonic() < deadline:
-            state = operator.state
-            armed_seen = armed_seen or bool(state is not None and state.armed)
-            if (ended := flight_over(state, armed_seen)):
-                messages.append(f"flight ended: {ended}")
-                break
-            cov = operator.coverage
-            if cov is not None:
-                done = sum(1 for i, v in enumerate(cov.visit_counts) if v and not cov.obstacles[i])
-                bar.n = int(100 * done / max(1, required))
-                bar.refresh()
-                where = _vehicle_enu(sim, operator, sx, sy)
-                if localizer.prior is not None and where is not None:
-                    err = math.hypot(localizer.prior[0] - where[0], localizer.prior[1] - where[1])
-                    worst_error = max(worst_error, err)
-                if done >= required:
-                    flight_s = time.monotonic() - flying_since
-                    break
+        deadline = t0 + timeout_s + 60.0 + command_wait_s  # the goal's own timeout, its landing, a margin
+        while not goal.done():
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"no result from coverage_search {timeout_s:.0f} s after the goal's timeout")
+            bar.n = int(100 * watch.covered / max(1, watch.required))
+            bar.refresh()
+            # sampled while the mission covers, as before the executive flew it (not the landing)
+            where = _vehicle_enu(sim, operator, sx, sy) if watch.covering() else None
+            if localizer.prior is not None and where is not None:
+                worst_error = max(worst_error, math.hypot(localizer.prior[0] - where[0], localizer.prior[1] - where[1]))
             time.sleep(0.05)
         bar.close()
-        land = _call(operator, Trigger, "mavlink_bridge/land", Trigger.Request())
-        messages.append(f"mavlink_bridge/land: {land.message}")
-        # the summary reports the mode PX4 is in, so give the next VehicleState a moment
-        end = time.monotonic() + 2.0
-        while land.success and time.monotonic() < end and not (operator.state and operator.state.flight_mode == "AUTO.LAND"):
-            time.sleep(0.02)
-        if autopilot and land.success:  # a real vehicle: report it landed and disarmed
-            end = time.monotonic() + 60.0
-            while time.monotonic() < end and operator.state is not None and operator.state.armed:
-                time.sleep(0.1)
-            messages.append("vehicle " + ("still ARMED 60 s after land" if operator.state.armed
-                                          else "landed and disarmed"))
-        cov = operator.coverage
+        result = goal.result()
+        code = ErrorCode(result.error_code)
+        messages.append(f"coverage_search: {code.name}" + (f" {result.error_msg}" if result.error_msg else "")
+                        + f" (states {' > '.join(watch.states)})")
+        if code in NOT_FLOWN:
+            raise RuntimeError(f"coverage_search {code.name}: {result.error_msg}")
+        if code is not ErrorCode.NONE:
+            ended = result.error_msg
+            messages.append(f"flight ended: {ended}")
+        flight_s = watch.flight_s()
+        if autopilot:  # a real vehicle: the executive landed it; say whether it is disarmed
+            messages.append("vehicle " + ("still ARMED after land" if operator.state is not None
+                                          and operator.state.armed else "landed and disarmed"))
         mode = operator.state.flight_mode if operator.state else "?"
         if viewer is not None and view == "hold":
             viewer.hold_until_interrupt()
     finally:
+        if goal is not None:
+            goal.cancel_unless_done(timeout_s=30.0)  # Ctrl-C or an error mid-flight: hold, then land
+        # callbacks in flight (a scan being matched) finish before their nodes' handles go
         executor.shutdown(timeout_sec=5.0)
         spinner.join(timeout=5.0)
-        # rclpy Jazzy's Executor.shutdown returns without waiting for callbacks in flight (a
-        # scan being matched): let them finish before their nodes' handles are destroyed
-        deadline = time.monotonic() + 2.0
-        while any(not f.done() for f in getattr(executor, "_futures", [])) and time.monotonic() < deadline:
-            time.sleep(0.01)
-        for node in [*nodes, operator, *([recorder.node] if recorder else [])]:
-            node.destroy_node()
+        operator.action.destroy()
+        for node in graph:
+            if viewer is None or node is not viewer.node:  # the view closes its own
+                node.destroy_node()
         if viewer is not None:
             viewer.close()
         rclpy.try_shutdown()
@@ -366,6 +404,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             sim.stop()
         if recorder is not None:
             recorder.close(grid, map_yaml, recorded_mission)
+    mission_no_fly = planner.session.no_fly()  # configured and the instruction's, as the planner understood them
     trajectory = list(nodes[0].tracker.trajectory) if nodes[0].tracker else []
     metrics = evaluate_trajectory(grid, trajectory) if trajectory else None
     # the vehicle's true position in an obstacle cell of the truth map (an external autopilot:

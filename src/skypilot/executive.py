@@ -287,7 +287,13 @@ class MissionLink(Protocol):
     def vehicle(self) -> VehicleSnapshot | None: ...
     def latest_plan_id(self) -> int: ...
     def set_planner(self, values: dict[str, str | int | float]) -> CallResult: ...
-    def request_plan(self, instruction: str) -> PlanAnswer: ...
+    def instruction_in_force(self) -> str | None:
+        """The planner's instruction as its latest mission spec says (None: not known)."""
+        ...
+    def request_plan(self, instruction: str, adopt: bool = True) -> PlanAnswer:
+        """A plan for ``instruction``: adopted and published by the planner, or (``adopt``
+        false) only computed, as a query."""
+        ...
     def vehicle_command(self, name: str, altitude_m: float = 0.0) -> CallResult: ...
     def publish_feedback(self, state: ExecState, progress: Progress | None, plan_id: int,
                          vehicle: VehicleSnapshot | None, elapsed_s: float) -> None: ...
@@ -400,7 +406,10 @@ class MissionRun:
                 self.machine.fail(ErrorCode.INVALID_GOAL, f"the planner refused {values}: {out.message}")
                 return False
         self._check_cancel()
-        answer = self.link.request_plan(self.goal.instruction)
+        # an instruction already in force (the operator said it on the topic) is not adopted
+        # again: that would only re-plan and publish the same plan once more
+        said = self.goal.instruction
+        answer = self.link.request_plan(said, adopt=bool(said) and said != self.link.instruction_in_force())
         if not answer.ok:
             refused = answer.message.startswith("instruction refused")
             self.machine.fail(ErrorCode.INVALID_GOAL if refused else ErrorCode.NO_PLAN, answer.message)

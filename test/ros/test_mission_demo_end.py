@@ -1,5 +1,6 @@
 """mission_demo ends when the flight does: a stalled-and-landed (or disarmed) vehicle ends the
-demo with its reason and MISSION INCOMPLETE, not a wait for the whole timeout."""
+demo's CoverageSearch goal (the executive sees the bridge end it) with its reason and MISSION
+INCOMPLETE, not a wait for the whole timeout."""
 
 from __future__ import annotations
 
@@ -7,9 +8,10 @@ import threading
 
 import numpy as np
 import pytest
-from skypilot_bringup.mission_demo import flight_over, run_mission
+from skypilot_bringup.mission_demo import run_mission
 from skypilot_msgs.msg import VehicleState
 
+from skypilot.executive import VehicleSnapshot, bridge_ended
 from skypilot.grid import GridMap, save_map
 
 pytestmark = pytest.mark.ros
@@ -22,20 +24,20 @@ def _state(**kw) -> VehicleState:
     return msg
 
 
-def test_flight_over_names_the_bridges_reason_and_ignores_a_flight_going_on():
+def _snapshot(msg: VehicleState):
+    # as coverage_executive reads a VehicleState
+    return VehicleSnapshot(connected=True, armed=msg.armed, mode=msg.flight_mode, holding=msg.holding,
+                           bridge_state=msg.bridge_state, reason=msg.health_message or msg.status_text)
+
+
+def test_bridge_ended_names_the_bridges_reason_and_ignores_a_flight_going_on():
     flying = _state(armed=True, bridge_state="flying", flight_mode="OFFBOARD")
-    assert flight_over(flying, armed_seen=True) == ""
-    assert flight_over(None, armed_seen=True) == ""
-    assert flight_over(_state(armed=True, bridge_state="replan_hold"), armed_seen=True) == ""
+    assert bridge_ended(_snapshot(flying)) == ""
+    assert bridge_ended(_snapshot(_state(armed=True, bridge_state="replan_hold"))) == ""
     stalled = _state(armed=True, bridge_state="landing", flight_mode="AUTO.LAND",
                      health_message="flight stalled: no progress toward (17.00, 13.00, 0.86) m")
-    assert flight_over(stalled, armed_seen=True) == \
+    assert bridge_ended(_snapshot(stalled)) == \
         "the bridge is landing: flight stalled: no progress toward (17.00, 13.00, 0.86) m"
-    disarmed = _state(armed=False, bridge_state="idle", flight_mode="AUTO.LOITER",
-                      status_text="Disarmed by landing")
-    assert flight_over(disarmed, armed_seen=True) == \
-        "the vehicle disarmed in AUTO.LOITER: Disarmed by landing"
-    assert flight_over(disarmed, armed_seen=False) == ""  # not yet armed: the start goes on
 
 
 def _external_vehicle(**kw):

@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 from skypilot.coverage import validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, save_map
 from skypilot_bringup.mission_demo import run_mission
 
@@ -81,7 +82,7 @@ def test_an_external_vehicle_outside_the_start_cell_is_refused_in_one_line(tmp_p
     _, field = _field(tmp_path)
     vehicle = _external_vehicle((2, 0), estimator_startup_s=0.0)
     try:
-        with pytest.raises(ValueError, match=r"in cell \(2, 0\), not in the start cell \(0, 0\)"):
+        with pytest.raises(RefusedInputError, match=r"in cell \(2, 0\), not in the start cell \(0, 0\)"):
             run_mission(field, (0, 0), "", time_scale=1.0, speed=2.0, timeout_s=30.0, out_dir=None,
                         quiet=True, record="", autopilot=vehicle.url_for_client)
         assert vehicle.received["SET_POSITION_TARGET_LOCAL_NED"] == 0 and not vehicle.mode_changes
