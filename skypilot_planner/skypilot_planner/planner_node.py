@@ -25,7 +25,6 @@ runs the same node under its own (skypilot_common.names).
 from __future__ import annotations
 
 import dataclasses
-import json
 import threading
 import time
 from concurrent.futures import CancelledError
@@ -43,7 +42,7 @@ from skypilot.plan_runner import PlanOrder, PlanRunner, PlanTicket
 from skypilot.planners import PLANNER_NAMES, planner_parameters
 from skypilot.planners.mission import MissionPlanner
 from skypilot.instruction.echo import said_back
-from skypilot.session import PlanCode, PlanningSession, PlanResult, SessionError, code_of, parse_mission
+from skypilot.session import PlanCode, PlanningSession, PlanResult, SessionError, code_of, parse_mission, spec_document
 from skypilot.tracker import settled_cell
 from skypilot.validation import WEIGHT_RANGES, check_cell
 from skypilot_msgs.msg import CoverageMap, PathPlan
@@ -343,17 +342,11 @@ class PlannerNode(Node):
     def _adopt_spec(self, text: str, spec: Any, grid: Any) -> str | None:
         """Adopt a spec read for ``grid`` (under the lock); a map that changed meanwhile must
         still hold it. Returns why it was refused, or None."""
-        now = self.session.grid
         try:
-            if now is not grid:
-                if now is None or (now.width, now.height) != (grid.width, grid.height):
-                    raise SessionError("the map changed size while the instruction was read; send it again")
-                spec.validate(now.obstacles)
+            self.session.adopt_reading(text, spec, grid, spec_document(spec))
         except SkypilotError as exc:
             self._rejected("instructions", f"instruction refused: {exc}")
             return str(exc)
-        self.session.instruction, self.session.spec = text, spec
-        self.session.spec_json = _spec_json(spec)
         self.spec_pub.publish(String(data=self.session.spec_json))
         self.get_logger().info(f"instruction adopted: {text[:120]!r}; understood: {said_back(spec)[:300]}")
         for note in spec.notes:
@@ -372,8 +365,7 @@ class PlannerNode(Node):
         except SkypilotError as exc:  # refused: the old instruction stays in force
             self._rejected("instructions", f"instruction refused: {exc}")
             return str(exc)
-        self.session.spec_json = spec_json = _spec_json(self.session.spec)
-        self.spec_pub.publish(String(data=spec_json))
+        self.spec_pub.publish(String(data=self.session.spec_json))
         self.get_logger().info(f"instruction adopted: {text[:120]!r}")
         return None
 
@@ -553,7 +545,7 @@ class PlannerNode(Node):
                 except SkypilotError as exc:
                     return str(exc), None
         if not adopt:
-            return None, (text, spec, _spec_json(spec))
+            return None, (text, spec, spec_document(spec))
         with self._lock:
             return self._adopt_spec(text, spec, grid), None
 
@@ -571,13 +563,6 @@ def _background(mode: str, planner: str) -> bool:
     if mode not in ("auto", "on", "off"):
         raise ValueError(f"background_planning must be auto, on or off, not {mode!r}")
     return mode == "on" or (mode == "auto" and planner in SLOW_PLANNERS)
-
-
-def _spec_json(spec: Any) -> str:
-    """The spec as JSON for mission_spec, with the one-line reading said back (``said``)."""
-    doc = spec.to_dict()
-    doc["said"] = said_back(spec)
-    return json.dumps(doc)
 
 
 def main(args=None) -> None:

@@ -17,6 +17,7 @@ walled-in cells and raise on one (``planners.problem.check_reachable``).
 from __future__ import annotations
 
 import dataclasses
+import json
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -29,6 +30,7 @@ from skypilot.coverage import CoverageState, validate_plan
 from skypilot.errors import ErrorKind, RefusedInputError, SkypilotError
 from skypilot.grid import Cell, GridMap
 from skypilot.instruction import parse_instruction
+from skypilot.instruction.echo import said_back
 from skypilot.mission import MissionSpec, merge_with_hard_limits
 from skypilot.planners import DEFAULT_PLANNER, Plan, Planner, make_planner
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_plannable, check_weights
@@ -190,6 +192,17 @@ class PlanningSession:
         self.spec, self.spec_json = spec, spec_json
         return spec_json
 
+    def adopt_reading(self, text: str, spec: MissionSpec, read_for: GridMap, spec_json: str) -> None:
+        """Adopt an instruction read off the session (a model reads for seconds) for the map
+        ``read_for``: a map received meanwhile must still hold it (same size, its regions
+        free), else it is refused (SessionError / the spec's error) and the old one stays."""
+        now = self.grid
+        if now is not read_for:
+            if now is None or (now.width, now.height) != (read_for.width, read_for.height):
+                raise SessionError("the map changed size while the instruction was read; send it again")
+            spec.validate(now.obstacles)
+        self.instruction, self.spec, self.spec_json = text, spec, spec_json
+
     def follow(self, cell: Cell) -> bool:
         """The vehicle entered ``cell``. True when that is the next cell of the plan in force
         and cells remain: the vehicle is on course and the plan stands. A replan here would
@@ -328,7 +341,15 @@ def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell]
 def _parse_instruction(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell],
                        reader: Callable[..., MissionSpec] | None = None) -> tuple[MissionSpec, str]:
     spec = parse_mission(text, grid, hard_no_fly, reader)
-    return spec, spec.to_json()
+    return spec, spec_document(spec)
+
+
+def spec_document(spec: MissionSpec) -> str:
+    """The spec as JSON (mission_spec, PathPlan, ``skypilot plan``), with the one-line reading
+    said back (``said``)."""
+    doc = spec.to_dict()
+    doc["said"] = said_back(spec)
+    return json.dumps(doc)
 
 
 def _compliance(spec: MissionSpec | None, grid: GridMap, start: Cell, plan: Plan) -> float:

@@ -173,5 +173,6 @@ def test_skypilot_plan_makes_the_nodes_plan_for_the_readme_example(graph, sample
     assert [[c.x, c.y] for c in response.plan.cells] == doc["cells"]
     assert response.plan.compliance == pytest.approx(doc["compliance"]) and doc["compliance"] == pytest.approx(1.0)
     assert response.plan.backend == doc["planner"] == "mission"
+    assert json.loads(response.plan.mission_spec_json) == doc["mission_spec"]  # read and said back alike
     assert [v for p in response.plan.waypoints for v in (p.x, p.y)] == pytest.approx(
         [v for p in doc["waypoints"] for v in p], abs=1e-9)
