@@ -83,11 +83,12 @@ def start_launch(tmp_path: Path, *args: str) -> Launch:
     return Launch(process, log)
 
 
-@pytest.fixture
-def launched(tmp_path) -> Iterator[Launch]:
-    # offboard, as mission_demo and test_coverage_action fly the simulated mission (docs/launch.md
-    # says why not the YAML's mission mode here)
-    run = start_launch(tmp_path, "link_mode:=offboard")
+@pytest.fixture(params=["offboard", "mission"])
+def launched(tmp_path, request) -> Iterator[Launch]:
+    # offboard, as mission_demo and test_coverage_action fly the simulated mission, and the YAML's
+    # mission mode, where the bridge uploads each plan to PX4 before it holds it as accepted (its
+    # first goal was refused START_FAILED: no accepted plan when the start came during the upload)
+    run = start_launch(tmp_path, f"link_mode:={request.param}")
     try:
         yield run
     finally:
