@@ -8,9 +8,9 @@ import json
 import numpy as np
 import pytest
 
+from skypilot.bench.config import InstructionBenchConfig
 from skypilot.bench.instructions import (
     KINDS,
-    InstructionBenchConfig,
     flight_length,
     instruction_form,
     render_instruction_table,

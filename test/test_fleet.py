@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from skypilot import cli
-from skypilot.bench.fleet import FleetBenchConfig, fleet_starts, run_fleet_bench, table_md
+from skypilot.bench.config import FleetBenchConfig
+from skypilot.bench.fleet import fleet_starts, run_fleet_bench, table_md
 from skypilot.bench.episode import episode_map
 from skypilot.coverage import CoverageState, reachable_coverage_rate, validate_plan
 from skypilot.fleet import (

@@ -1,8 +1,9 @@
 """The benchmarks' configuration, in one place: Table I's run (:class:`Table1Config`, read from
 config/bench/table1.yaml), its c2 operating points (:func:`operating_point`) and the DR-budget
 rows' settings (:class:`BudgetSettings`), and the LLM ablation's run (:class:`LLMBenchConfig`,
-config/bench/llm.yaml). The harnesses, the bound and the reports read them here, so none of
-them imports another for its configuration.
+config/bench/llm.yaml), and the instruction, fleet and large-field benches' settings. The
+harnesses, the bound and the reports read them here, so none of them imports another for its
+configuration.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import yaml
 
 from skypilot import resources
 from skypilot.bench.llm_rows import ROWS
+from skypilot.grid import DENSITIES, FAMILIES
 
 DEFAULT_CONFIG = resources.path("config/bench/table1.yaml")  # package data: a wheel install has it too
 LLM_BENCH_CONFIG = resources.path("config/bench/llm.yaml")  # skypilot bench llm
@@ -165,4 +167,55 @@ class LLMBenchConfig:
         return cfg
 
 
-__all__ = ["DEFAULT_CONFIG", "DEFAULT_NODES", "LLM_BENCH_CONFIG", "REPO", "BudgetSettings", "LLMBenchConfig", "Table1Config", "operating_point"]
+@dataclass
+class InstructionBenchConfig:
+    episodes: int = 20  # per family and density (one instruction each)
+    seed: int = 0
+    size: tuple[int, int] = (10, 10)
+    families: tuple[str, ...] = ("blocks", "scattered")
+    densities: tuple[str, ...] = ("sparse", "medium", "dense")
+    planners: dict[str, dict[str, Any]] = field(default_factory=lambda: {"mission": {}, "grounded": {}})
+    receding_horizon: bool = True  # also fly the mission planner one cell per plan ("mission/rh")
+    c1: float = 1.0
+    c2: float = 1.0
+    c3: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.episodes < 1:
+            raise ValueError(f"--episodes must be at least 1, got {self.episodes}")
+        for label, got, known in (("map family", self.families, FAMILIES), ("density", self.densities, DENSITIES)):
+            bad = [g for g in got if g not in known]
+            if bad or not got:
+                raise ValueError(f"unknown {label} {bad[0] if bad else '(none given)'!r}; known: {', '.join(known)}")
+
+
+@dataclass(frozen=True)
+class FleetBenchConfig:
+    drones: tuple[int, ...] = (1, 2, 3, 4)
+    table1_episodes: int = 5  # Table I maps per family and density
+    sizes: tuple[int, ...] = (32, 64)
+    fractions: tuple[float, ...] = (0.15, 0.30)
+    families: tuple[str, ...] = FAMILIES
+    episodes: int = 3  # large fields per size, family and fraction
+    seed: int = 0
+
+
+@dataclass
+class ScaleConfig:
+    sizes: tuple[int, ...] = (10, 32, 64, 100, 200)
+    families: tuple[str, ...] = ("blocks", "scattered")
+    fractions: tuple[float, ...] = (0.15, 0.30)
+    episodes: int = 3  # fields per size, family and fraction
+    seed: int = 0
+    lkh: bool = True  # LKH-3 beside ours where elkai is installed
+    lkh_time_limit_s: float = 1.0
+    lkh_max_cells: int = 9_000  # free cells beyond which LKH is not run (its closure is n^2)
+    lkh_cache: str | None = None  # JSON of LKH results by map key
+    lkh_cache_only: bool = False  # use cached LKH results only (no new LKH runs)
+    warm_steps: int = 20  # receding-horizon replans measured per field (sizes >= warm_min_size)
+    warm_min_size: int = 32
+    planner: dict[str, Any] = field(default_factory=dict)  # GroundedPlanner fields
+
+
+__all__ = ["DEFAULT_CONFIG", "DEFAULT_NODES", "LLM_BENCH_CONFIG", "REPO", "BudgetSettings", "FleetBenchConfig",
+           "InstructionBenchConfig", "LLMBenchConfig", "ScaleConfig", "Table1Config", "operating_point"]

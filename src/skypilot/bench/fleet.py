@@ -18,28 +18,18 @@ import platform
 import statistics
 import zlib
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from typing import Any
 
 import numpy as np
 
+from skypilot.bench.config import FleetBenchConfig
 from skypilot.bench.episode import episode_map
 from skypilot.bench.scale_maps import scale_episode
 from skypilot.fleet import Drone, FleetPlan, FleetPlanner, FleetTask, strip_baseline
-from skypilot.grid import DENSITIES, FAMILIES, Cell, GridMap
+from skypilot.grid import DENSITIES, Cell, GridMap
 
 MAX_DRONES = 4
-
-
-@dataclass(frozen=True)
-class FleetBenchConfig:
-    drones: tuple[int, ...] = (1, 2, 3, 4)
-    table1_episodes: int = 5  # Table I maps per family and density
-    sizes: tuple[int, ...] = (32, 64)
-    fractions: tuple[float, ...] = (0.15, 0.30)
-    families: tuple[str, ...] = FAMILIES
-    episodes: int = 3  # large fields per size, family and fraction
-    seed: int = 0
 
 
 def fleet_starts(grid: GridMap, start: Cell, key: str) -> list[Cell]:

@@ -32,7 +32,8 @@ def _ints(flag: str, text: str, lo: int, hi: int) -> tuple[int, ...]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from skypilot.bench.fleet import MAX_DRONES, FleetBenchConfig, run_fleet_bench, table_md  # noqa: PLC0415
+    from skypilot.bench.config import FleetBenchConfig  # noqa: PLC0415
+    from skypilot.bench.fleet import MAX_DRONES, run_fleet_bench, table_md  # noqa: PLC0415
 
     drones = _ints("--drones", args.drones, 1, MAX_DRONES)
     if not drones:

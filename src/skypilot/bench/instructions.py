@@ -25,16 +25,16 @@ import math
 import statistics
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from skypilot.bench.config import InstructionBenchConfig
 from skypilot.bench.episode import episode_map
 from skypilot.compliance import compliance
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
-from skypilot.grid import DENSITIES, FAMILIES, Cell, GridMap
+from skypilot.grid import Cell, GridMap
 from skypilot.instruction import instruction_set, parse_instruction
 from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners import Planner, make_planner, run_receding_horizon
@@ -50,28 +50,6 @@ LABELS = {
     "lawnmower": "lawnmower",
     "greedy": "greedy",
 }
-
-
-@dataclass
-class InstructionBenchConfig:
-    episodes: int = 20  # per family and density (one instruction each)
-    seed: int = 0
-    size: tuple[int, int] = (10, 10)
-    families: tuple[str, ...] = ("blocks", "scattered")
-    densities: tuple[str, ...] = ("sparse", "medium", "dense")
-    planners: dict[str, dict[str, Any]] = field(default_factory=lambda: {"mission": {}, "grounded": {}})
-    receding_horizon: bool = True  # also fly the mission planner one cell per plan ("mission/rh")
-    c1: float = 1.0
-    c2: float = 1.0
-    c3: float = 1.0
-
-    def __post_init__(self) -> None:
-        if self.episodes < 1:
-            raise ValueError(f"--episodes must be at least 1, got {self.episodes}")
-        for label, got, known in (("map family", self.families, FAMILIES), ("density", self.densities, DENSITIES)):
-            bad = [g for g in got if g not in known]
-            if bad or not got:
-                raise ValueError(f"unknown {label} {bad[0] if bad else '(none given)'!r}; known: {', '.join(known)}")
 
 
 def make_bench_planner(name: str, params: dict[str, Any]) -> Planner:

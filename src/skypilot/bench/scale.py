@@ -25,13 +25,14 @@ import platform
 import statistics
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from skypilot.bench import scale_lkh
+from skypilot.bench.config import ScaleConfig
 from skypilot.bench.scale_maps import scale_episode
 from skypilot.coverage import CoverageState, validate_plan
 from skypilot.grid import Cell, GridMap
@@ -39,23 +40,6 @@ from skypilot.planners import make_planner
 from skypilot.planners.closure import clear_cache
 from skypilot.planners.grid_tour import clear_handles
 from skypilot.planners.pendant import peel
-
-
-@dataclass
-class ScaleConfig:
-    sizes: tuple[int, ...] = (10, 32, 64, 100, 200)
-    families: tuple[str, ...] = ("blocks", "scattered")
-    fractions: tuple[float, ...] = (0.15, 0.30)
-    episodes: int = 3  # fields per size, family and fraction
-    seed: int = 0
-    lkh: bool = True  # LKH-3 beside ours where elkai is installed
-    lkh_time_limit_s: float = 1.0
-    lkh_max_cells: int = 9_000  # free cells beyond which LKH is not run (its closure is n^2)
-    lkh_cache: str | None = None  # JSON of LKH results by map key
-    lkh_cache_only: bool = False  # use cached LKH results only (no new LKH runs)
-    warm_steps: int = 20  # receding-horizon replans measured per field (sizes >= warm_min_size)
-    warm_min_size: int = 32
-    planner: dict[str, Any] = field(default_factory=dict)  # GroundedPlanner fields
 
 
 def lower_bound(grid: GridMap, start: Cell) -> dict[str, int]:

@@ -271,7 +271,8 @@ def _register_scale(sub: argparse._SubParsersAction) -> None:
 
 
 def _scale(args: argparse.Namespace) -> int:
-    from skypilot.bench.scale import ScaleConfig, run_scale, table_md, write_outputs  # noqa: PLC0415
+    from skypilot.bench.config import ScaleConfig  # noqa: PLC0415
+    from skypilot.bench.scale import run_scale, table_md, write_outputs  # noqa: PLC0415
     from skypilot.grid import FAMILIES  # noqa: PLC0415
 
     def ints(flag: str, value: str, lo: int, hi: int) -> tuple[int, ...]:
