@@ -232,34 +232,7 @@ class BridgePlans:
                 return self._not_started(since)
         self.breach.breach_since = None
         if self.config.link_mode == "mission":
-            # arm first (in hold on the ground), then Mission: older PX4 releases only engage
-            # Mission when armed, newer ones accept either order
-            was_armed = self._armed
-            if not was_armed or self._landed_state == MAV_LANDED_STATE_ON_GROUND:
-                # PX4 does not climb into a mission that has no take-off item (seen on SITL:
-                # item 0 "reached" on the ground until auto-disarm): take off first
-                if (unsettled := self._wait_estimate(since)):
-                    return self._fail(f"start refused: {unsettled}")
-                if (late := self._overtaken(since)) is not None:
-                    return late
-                if (moved := self._mission_start_cell()) is not None:
-                    return moved
-                up = self._takeoff(0.0)
-                if not up or not self._climbed(since):
-                    if not was_armed and not self._overtaken(since):
-                        self.commands.arm(False)  # do not leave it armed on the ground
-                    return up if not up else Outcome(False, "start refused: the take-off did not climb")
-            if (late := self._overtaken(since)) is not None:
-                return late
-            mode = self._cmd(self._set_mode_retrying("mission"), "AUTO.MISSION")
-            if not mode:
-                if not was_armed:
-                    self.commands.arm(False)  # do not leave it armed on the ground
-                return mode
-            if not self._go_unless_stopped(since, S.FLYING, "start: mission"):
-                return self._not_started(since)
-            self._status = f"flying mission of {len(self._plan)} cells"
-            return Outcome(True, self._status)
+            return self._start_mission(since)
         if self._frame is None:
             return Outcome(False, "start refused: no HOME_POSITION yet")
         self._stop_flying()
@@ -294,6 +267,38 @@ class BridgePlans:
             self._fly_thread.start()
         self._status = (f"flying {len(self._plan) - self._next_cell} cells in OFFBOARD "
                         f"from cell ({anchor[0]}, {anchor[1]})")
+        return Outcome(True, self._status)
+
+    def _start_mission(self, since: int) -> Outcome:
+        """Mission mode's part of ``_start``: on the ground wait for the estimate, check the
+        mission's first cell, take off; then AUTO.MISSION (retried while PX4 checks it)."""
+        # arm first (in hold on the ground), then Mission: older PX4 releases only engage
+        # Mission when armed, newer ones accept either order
+        was_armed = self._armed
+        if not was_armed or self._landed_state == MAV_LANDED_STATE_ON_GROUND:
+            # PX4 does not climb into a mission that has no take-off item (seen on SITL:
+            # item 0 "reached" on the ground until auto-disarm): take off first
+            if (unsettled := self._wait_estimate(since)):
+                return self._fail(f"start refused: {unsettled}")
+            if (late := self._overtaken(since)) is not None:
+                return late
+            if (moved := self._mission_start_cell()) is not None:
+                return moved
+            up = self._takeoff(0.0)
+            if not up or not self._climbed(since):
+                if not was_armed and not self._overtaken(since):
+                    self.commands.arm(False)  # do not leave it armed on the ground
+                return up if not up else Outcome(False, "start refused: the take-off did not climb")
+        if (late := self._overtaken(since)) is not None:
+            return late
+        mode = self._cmd(self._set_mode_retrying("mission"), "AUTO.MISSION")
+        if not mode:
+            if not was_armed:
+                self.commands.arm(False)  # do not leave it armed on the ground
+            return mode
+        if not self._go_unless_stopped(since, S.FLYING, "start: mission"):
+            return self._not_started(since)
+        self._status = f"flying mission of {len(self._plan)} cells"
         return Outcome(True, self._status)
 
     def _mission_start_cell(self) -> Outcome | None:
