@@ -37,12 +37,14 @@ from sensor_msgs.msg import LaserScan
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot.localization.motion import MotionPrior, PriorTrack
 from skypilot.localization.stamped_history import StampedHistory
+from skypilot.errors import SkypilotError
 from skypilot.grid import GridMap
 from skypilot.validation import check_origin
 from skypilot_msgs.msg import CoverageMap
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.faults import FaultCounter
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
@@ -118,6 +120,7 @@ class RadarLocalizerNode(Node):
             prior = check_origin("initial_x, initial_y", prior)
         self.prior: tuple[float, float] | None = prior if all(map(math.isfinite, prior)) else None
         self.rejected = params.RejectCounter()
+        self.faults = FaultCounter()
         self.yaw: float | None = None
         self.sdf: SignedDistanceField | None = None
         self.map_grid: GridMap | None = None  # the grid the SDF was built from
@@ -160,10 +163,13 @@ class RadarLocalizerNode(Node):
             grid = grid_from_occupancy(msg, self.occupied_thresh, self.limits)
             self.sdf = SignedDistanceField.from_grid(grid, limits=self.limits)
             self.map_grid = self.prior_grid = grid
-        except Exception as exc:  # noqa: BLE001 - ValueError, MemoryError, ...: the map in force stays
+        except (SkypilotError, MemoryError) as exc:  # refused (a huge map: memory): the map in force stays
             self.rejected.add("maps")
             self.health.set(ERROR, f"map rejected: {exc}", **self.rejected.values())
             self.get_logger().error(f"map rejected: {exc}", throttle_duration_sec=2.0)
+            return
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted; the map in force stays
+            self.faults.report(self, self.health, "maps", exc)
             return
         self.get_logger().info(f"SDF built for a {info.width} x {info.height} map")
 
@@ -182,8 +188,11 @@ class RadarLocalizerNode(Node):
             grid = GridMap(obstacles=obstacles, resolution=base.resolution, origin=base.origin)
             self.sdf = SignedDistanceField.from_grid(grid, limits=self.limits)
             self.map_grid = grid
-        except Exception as exc:  # noqa: BLE001 - the SDF in force stays
+        except (SkypilotError, MemoryError) as exc:  # the SDF in force stays
             self._reject_input("map_updates", f"map update rejected: {type(exc).__name__}: {exc}")
+            return
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted; the SDF in force stays
+            self.faults.report(self, self.health, "map_updates", exc)
             return
         self.get_logger().info(f"SDF rebuilt with {int(obstacles.sum() - base.obstacles.sum())} "
                                "obstacle cell(s) from radar perception")
@@ -277,8 +286,8 @@ class RadarLocalizerNode(Node):
         except (ScanError, LocalizationError) as exc:
             self._reject(str(exc))
             return
-        except Exception as exc:  # noqa: BLE001 - a malformed scan never stops the node
-            self._reject(f"{type(exc).__name__}: {exc}")
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted; the node goes on
+            self.faults.report(self, self.health, "scans", exc)
             return
         if from_autopilot:
             off = math.hypot(fix.x - seed[0], fix.y - seed[1])

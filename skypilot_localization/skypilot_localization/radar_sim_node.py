@@ -16,6 +16,7 @@ runs the same node under its own (skypilot_common.names).
 from __future__ import annotations
 
 import math
+import traceback
 from collections import deque
 
 import numpy as np
@@ -24,6 +25,7 @@ from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
+from skypilot.errors import SkypilotError
 from skypilot.grid import GridMap, load_map
 from skypilot.perception.world import flat_cells, with_obstacles
 from skypilot.sim.radar import RadarModel, simulate_scan
@@ -77,8 +79,10 @@ class RadarSimNode(Node):
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
             self.grid = self._world(grid_from_occupancy(msg, limits=self.limits))
-        except Exception as exc:  # noqa: BLE001 - the map in force stays
+        except (SkypilotError, MemoryError) as exc:  # refused: the map in force stays
             self.get_logger().error(f"map rejected: {exc}", throttle_duration_sec=2.0)
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback; the map in force stays
+            self.get_logger().error(f"map failed: {type(exc).__name__}: {exc}\n{traceback.format_exc()}")
 
     def _world(self, grid: GridMap) -> GridMap:
         return with_obstacles(grid, self.unmapped) if self.unmapped else grid
@@ -96,8 +100,11 @@ class RadarSimNode(Node):
         pos = self.pose.pose.position
         try:
             scan = simulate_scan(self.grid, pos.x, pos.y, yaw_of(self.pose.pose.orientation), self.model, self.rng)
-        except Exception as exc:  # noqa: BLE001 - a simulated sensor never stops the graph
+        except SkypilotError as exc:  # refused (a pose off the truth map ...): no scan this period
             self.get_logger().error(f"no scan: {exc}", throttle_duration_sec=2.0)
+        except Exception as exc:  # noqa: BLE001 - a fault, with its traceback; a simulated sensor never stops the graph
+            self.get_logger().error(f"no scan: {type(exc).__name__}: {exc}\n{traceback.format_exc()}",
+                                    throttle_duration_sec=2.0)
             return
         # The scan is of the pose it was cast from: carry that pose's stamp, so the localizer
         # pairs it with the attitude of the same instant.

@@ -44,6 +44,7 @@ from skypilot_planner import conversions
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.faults import FaultCounter
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid, origin_pose
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
@@ -117,6 +118,7 @@ class CoverageMapperNode(Node):
         self.tracker: CoverageTracker | None = None
         self.health = Health(self)
         self.rejected = params.RejectCounter()
+        self.faults = FaultCounter()
         self.sources = SourceWatch(self, self.health, v)
         map_yaml = v["map_yaml"]
         # a bad file fails the start loudly (nothing to map without it), before any publisher is
@@ -186,10 +188,10 @@ class CoverageMapperNode(Node):
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
             self.set_grid(grid_from_occupancy(msg, limits=self.limits))
-        except (SkypilotError, ValueError) as exc:  # a refused map (the msg checks raise ValueError): the map in force stays
+        except (SkypilotError, MemoryError) as exc:  # refused (a huge map: memory): the map in force stays
             self._rejected("maps", f"map rejected: {exc}")
-        except Exception as exc:  # noqa: BLE001 - MemoryError and the unforeseen: counted, not fatal
-            self._rejected("maps", f"map failed: {type(exc).__name__}: {exc}")
+        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, the node goes on
+            self.faults.report(self, self.health, "maps", exc)
 
     def on_pose(self, msg: PoseWithCovarianceStamped | PoseStamped) -> None:
         if self.tracker is None:
@@ -197,7 +199,7 @@ class CoverageMapperNode(Node):
         pose = msg.pose.pose if isinstance(msg, PoseWithCovarianceStamped) else msg.pose
         try:
             cell = conversions.cell_of_pose(self.tracker.grid, pose)
-        except (SkypilotError, ValueError) as exc:  # off the map (GridError) or not finite (ValueError)
+        except SkypilotError as exc:  # off the map, or not finite
             self.rejected.add("poses")
             self.get_logger().warn(f"pose ignored: {exc}", throttle_duration_sec=5.0)
             return
@@ -212,8 +214,8 @@ class CoverageMapperNode(Node):
         started = time.perf_counter()
         try:
             self._scan(msg)
-        except Exception as exc:  # noqa: BLE001 - a scan never stops the mapper
-            self._rejected("scans", f"scan failed: {type(exc).__name__}: {exc}")
+        except Exception as exc:  # noqa: BLE001 - a fault (refusals are counted inside): a scan never stops the mapper
+            self.faults.report(self, self.health, "scans", exc)
         self.scan_seconds.append(time.perf_counter() - started)
 
     def _scan(self, msg: LaserScan) -> None:
