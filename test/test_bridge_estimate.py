@@ -11,6 +11,8 @@ of cell (0, 0) throughout.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from test_mavlink_support import EXACT_HEIGHT, RANGE_HEIGHT, start_bridge, start_sim, wait_until
 
@@ -23,6 +25,18 @@ FIELD = {"field_width": 6, "field_height": 6, "origin": (-1.0, -1.0)}  # home: c
 def _px4_like_sim(**kw):
     return start_sim(**EXACT_HEIGHT, params=RANGE_HEIGHT, estimator_startup_s=4.0,
                      position_wander_m=40.0, position_settle_error_m=3.0, position_settle_s=3.0, **kw)
+
+
+@contextmanager
+def _bridge_on_a_px4_like_sim(link_mode: str) -> Iterator[tuple]:
+    sim = _px4_like_sim()
+    bridge = start_bridge(sim, link_mode, limits={**FIELD, "max_speed_m_s": 3.0},
+                          param_check="off", arm_timeout_s=20.0)
+    try:
+        yield sim, bridge
+    finally:
+        bridge.close()
+        sim.stop()
 
 
 def test_px4s_estimator_flags_before_and_after_a_horizontal_position():
@@ -59,10 +73,7 @@ def test_sim_walks_off_before_the_estimator_is_ready_and_converges_after():
 
 
 def test_offboard_start_before_the_estimate_settles_waits_and_flies_from_the_true_cell():
-    sim = _px4_like_sim()
-    bridge = start_bridge(sim, "offboard", limits=dict(FIELD, max_speed_m_s=3.0),
-                          param_check="off", arm_timeout_s=20.0)
-    try:
+    with _bridge_on_a_px4_like_sim("offboard") as (sim, bridge):
         # the estimate has walked off the field: no position is given for it
         assert wait_until(lambda: math.hypot(*sim.horizontal_error_ne()) > 3.0, 6.0)
         assert not sim.estimator_ready() and bridge.position_enu() is None
@@ -75,16 +86,10 @@ def test_offboard_start_before_the_estimate_settles_waits_and_flies_from_the_tru
         assert wait_until(lambda: bridge.status().cells_reached >= 3, 30.0), bridge.status()
         n, e, _ = sim.snapshot()["pos_ned"]
         assert math.hypot(e - 4.0, n - 0.0) < 0.7  # truly over cell (2, 0)'s centre
-    finally:
-        bridge.close()
-        sim.stop()
 
 
 def test_mission_start_on_the_ground_checks_the_plan_against_the_settled_cell():
-    sim = _px4_like_sim()
-    bridge = start_bridge(sim, "mission", limits=dict(FIELD, max_speed_m_s=3.0),
-                          param_check="off", arm_timeout_s=20.0)
-    try:
+    with _bridge_on_a_px4_like_sim("mission") as (sim, bridge):
         # uploaded while PX4 had no horizontal position: nothing to anchor it on yet
         assert bridge.position_enu() is None
         assert bridge.submit_plan([(2, 0), (3, 0)]).ok  # two cells from where the vehicle stands
@@ -96,6 +101,3 @@ def test_mission_start_on_the_ground_checks_the_plan_against_the_settled_cell():
         out = bridge.start()
         assert out.ok, out.message
         assert wait_until(lambda: bridge.status().cells_reached >= 2, 30.0), bridge.status()
-    finally:
-        bridge.close()
-        sim.stop()

@@ -130,14 +130,27 @@ def test_offboard_flight_lands_and_disarms(px4_factory):
         bridge.close()
 
 
+PLAN_32 = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
+
+
+def _three_cells_into_the_32_cell_plan(px4, link_mode: str = "offboard") -> VehicleBridge:
+    """A bridge flying PLAN_32 on ``px4``, 3 cells in (the caller closes it)."""
+    bridge = open_bridge(px4, link_mode=link_mode, altitude_m=1.5, arm_timeout_s=90.0)
+    try:
+        assert bridge.submit_plan(PLAN_32).ok
+        assert bridge.start().ok, bridge.status().status_text
+        assert wait_for(lambda: bridge.status().cells_reached >= 3, 120.0), bridge.status().status_text
+    except BaseException:
+        bridge.close()
+        raise
+    return bridge
+
+
 def test_vehicle_landed_by_px4_mid_leg_is_detected(px4_factory):
     px4 = px4_factory(home_cell=(1, 1))
-    bridge = open_bridge(px4, altitude_m=1.5, arm_timeout_s=90.0)
+    bridge = _three_cells_into_the_32_cell_plan(px4)
     try:
-        plan = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
-        assert bridge.submit_plan(plan).ok
-        assert bridge.start().ok
-        assert wait_for(lambda: bridge.status().cells_reached >= 3, 90.0), bridge.status().status_text
+        plan = PLAN_32
         px4.command("commander", "land")  # PX4 lands on its own, mid-leg
         landed_at = time.monotonic()
         limit = bridge.config.progress.timeout_s + bridge.config.progress.landed_s
@@ -157,12 +170,9 @@ def test_vehicle_stopped_mid_leg_in_mission_mode_is_detected_and_landed(px4_fact
     # in AUTO.MISSION PX4 honours the speed limit 0 (measured: stopped within ~1 s; in OFFBOARD
     # the vehicle flew on, docs/px4.md)
     px4 = px4_factory(home_cell=(1, 1))
-    bridge = open_bridge(px4, link_mode="mission", altitude_m=1.5, arm_timeout_s=90.0)
+    bridge = _three_cells_into_the_32_cell_plan(px4, link_mode="mission")
     try:
-        plan = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
-        assert bridge.submit_plan(plan).ok
-        assert bridge.start().ok, bridge.status().status_text
-        assert wait_for(lambda: bridge.status().cells_reached >= 3, 120.0), bridge.status().status_text
+        plan = PLAN_32
         px4.param("MPC_XY_VEL_MAX", 0.0)  # the speed limit 0: PX4 stops the vehicle mid-leg
         stopped_at = time.monotonic()
         timeout = bridge.config.progress.timeout_s
@@ -187,12 +197,9 @@ def test_vehicle_held_by_px4_mid_leg_in_offboard_is_detected_and_nothing_flies_o
     # 10-19 degrees for 17 s (PX4 ulog); so the progress watchdog's own case is tested in mission
     # mode (speed limit 0, below) and on the simulator, and here the bridge must see the stop.
     px4 = px4_factory(home_cell=(1, 1))
-    bridge = open_bridge(px4, altitude_m=1.5, arm_timeout_s=90.0)
+    bridge = _three_cells_into_the_32_cell_plan(px4)
     try:
-        plan = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
-        assert bridge.submit_plan(plan).ok
-        assert bridge.start().ok, bridge.status().status_text
-        assert wait_for(lambda: bridge.status().cells_reached >= 3, 120.0), bridge.status().status_text
+        plan = PLAN_32
         px4.command("commander", "mode", "auto:loiter")  # PX4 holds, mid-leg
         held_at = time.monotonic()
         timeout = bridge.config.progress.timeout_s
