@@ -14,8 +14,8 @@ import pytest
 
 from skypilot import cli
 from skypilot.bench.config import FleetBenchConfig
-from skypilot.bench.fleet import fleet_starts, run_fleet_bench, table_md
 from skypilot.bench.episode import episode_map
+from skypilot.bench.fleet import fleet_starts, run_fleet_bench, table_md
 from skypilot.coverage import CoverageState, reachable_coverage_rate, validate_plan
 from skypilot.fleet import (
     Drone,
@@ -286,3 +286,16 @@ def test_coordinator_found_obstacle_and_lost_drone_resplit():
     assert coord.view("uav3").min() >= 0 and (coord.view("uav3")[~coord.field().obstacles] > 0).all()
     with pytest.raises(FleetError, match="'uav7' is not in the fleet"):
         coord.report("uav7", cell=(0, 0))
+
+
+def test_never_above_the_baseline_on_the_map_where_balancing_lost_a_move():
+    # bench 64 x 64 blocks 15 %, seed 0, episode 0, N = 2: the balanced split's walks came out
+    # at 1,773 moves against the baseline strips' 1,772 at the same final effort (balancing
+    # judges splits at its lower effort); the planner now keeps the better of the two
+    from skypilot.bench.scale_maps import scale_episode  # noqa: PLC0415
+
+    grid, start, key = scale_episode("blocks", 0.15, 64, 0, 0)
+    drones = [Drone(f"uav{i + 1}", s) for i, s in enumerate(fleet_starts(grid, start, key)[:2])]
+    fleet = FleetPlanner().plan(grid, None, drones)
+    base = strip_baseline(FleetTask.build(grid, None, None, drones))
+    assert fleet.valid and fleet.makespan_moves <= base.makespan_moves == 1772

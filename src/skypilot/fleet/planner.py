@@ -18,7 +18,7 @@ on any machine and at any load.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -142,15 +142,33 @@ class FleetPlanner:
         splits = [plan_split(task, owner, self.balance_effort) for owner in self.first_splits(task)]
         first = min(splits, key=lambda s: s.makespan_s)  # the first of equals: region growing before bands
         split = balance(task, first, self.balance_effort, self.rounds)
-        walks = self._final(task, split)
         res = task.grid.resolution
         step = min(res / d.speed_m_s for d in task.drones)
-        sched = deconflict(walks, res, self.dwell_steps * step, self.margin * step)
+        owner, walks, sched = self._better_of(task, split, self._final(task, split), step)
         if sched.left:
-            walks, sched = self._reroute(task, split, walks, sched, step)
+            walks, sched = self._reroute(task, replace(split, owner=owner), walks, sched, step)
         bound = makespan_bound(task)
-        return FleetPlan(task, split.owner, walks, sched, bound, time.perf_counter() - t0, time.process_time() - c0,
+        return FleetPlan(task, owner, walks, sched, bound, time.perf_counter() - t0, time.process_time() - c0,
                          split.steps_tried, split.steps_kept)
+
+    def _better_of(self, task: FleetTask, split: Split, walks: list[DroneWalk], step: float
+                   ) -> tuple[np.ndarray, list[DroneWalk], Deconfliction]:
+        """The balanced walks, or the baseline's strips planned at the same final effort, whichever
+        has the shorter makespan (fewer conflicts left first). Balancing judges splits at the
+        lower balancing effort, so a split it left could still win at the final effort: the
+        planner is then never worse than the baseline's split."""
+        res = task.grid.resolution
+        sched = deconflict(walks, res, self.dwell_steps * step, self.margin * step)
+        if len(task.drones) < 2:
+            return split.owner, walks, sched
+        vertical = task.grid.width >= task.grid.height
+        strips = plan_split(task, strip_owner(task, vertical, coordinate_order(task, vertical)), self.final_effort)
+        if not all(w.valid for w in strips.walks):
+            return split.owner, walks, sched
+        alt = deconflict(strips.walks, res, self.dwell_steps * step, self.margin * step)
+        if (len(alt.left), max(alt.seconds)) < (len(sched.left), max(sched.seconds)):
+            return strips.owner, strips.walks, alt
+        return split.owner, walks, sched
 
     def _reroute(self, task: FleetTask, split: Split, walks: list[DroneWalk], sched: Deconfliction,
                  step: float) -> tuple[list[DroneWalk], Deconfliction]:
