@@ -8,17 +8,17 @@ from __future__ import annotations
 import hashlib
 import json
 import statistics
-import time
 import zlib
 from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
 
-from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.coverage import evaluate_trajectory
+from skypilot.errors import InfeasibleError
 from skypilot.grid import Cell, GridMap, generate_map
-from skypilot.planners import make_planner
 from skypilot.planners.closure import clear_cache
+from skypilot.session import PlanningSession
 
 
 def episode_map(family: str, density: str, episode: int, seed: int, size: tuple[int, int]) -> tuple[GridMap, Cell]:
@@ -35,10 +35,16 @@ def run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold:
     if cold:
         clear_cache()
     params = dict(params)
-    planner = make_planner(str(params.pop("planner", name)), **params)  # rows may alias a planner
-    t0 = time.perf_counter()
-    plan = planner.plan(grid, None, start)
-    wall = time.perf_counter() - t0
+    # Through the planning session, as the node and `skypilot plan` plan (the same planner
+    # factory, reachability policy and validator); latency_s is the planner's own time.
+    session = PlanningSession(str(params.pop("planner", name)), planner_params=params)  # rows may alias a planner
+    session.set_map(grid)
+    session.set_pose(start)
+    result = session.plan()
+    plan = result.plan
+    if plan is None:
+        raise InfeasibleError(f"no plan on the episode map from {start}: {result.message}")
+    wall = plan.latency_s
     m = evaluate_trajectory(grid, [start, *plan.cells])
     rec: dict[str, Any] = {
         "cr": m.coverage_rate,
@@ -48,7 +54,7 @@ def run_one(name: str, params: dict[str, Any], grid: GridMap, start: Cell, cold:
         "length_per_free_cell": m.length_per_free_cell,
         "revisit_rate": m.revisit_rate,
         "latency_s": wall,
-        "valid": not validate_plan(grid, start, plan.cells),
+        "valid": result.success,  # the session validated it (a failed check leaves success False)
     }
     rec["plan_sha"] = plan_digest(start, plan.cells)
     if plan.extras.get("search_capped"):  # a fixed-effort plan the wall-clock cap cut (not reproducible)
