@@ -200,3 +200,47 @@ def test_seeded_task_plus_prohibition_sentences_never_fly_over_the_forbidden_pla
             unsafe.append(text)
     assert not unsafe, unsafe[:5]
     assert read >= 2900
+
+
+def test_seeded_prohibition_forms_beside_a_task_are_avoided() -> None:
+    """4,000 seeded sentences: a task and a prohibition in one of 19 forms ("X is a no-go", "no-go:
+    X", "there is a hazard in X", "X: keep off", "a crane in X, keep away from it" ...) over 12
+    region forms, joined by ",", "and", ".", ";", ", but" or " - ". Every one is read with X
+    avoided (9 were not: "skip column 0, there is a hazard in (3, 4)" skipped (3, 4); "skip
+    column 0, but quadrant II: keep off" avoided column 0 except quadrant II); and none is
+    refused (117 were: " - " was no pause)."""
+    import random
+
+    from skypilot.instruction.llm_parser import InstructionReader
+
+    rd = InstructionReader("rules")
+    regions = {"(3, 4)": {(3, 4)}, "column 6": cells(R.columns(6, 6, W, H)), "row 2": cells(R.rows(2, 2, W, H)),
+               "quadrant II": cells(R.quadrant(2, W, H)), "the top-left quadrant": cells(R.quadrant(2, W, H)),
+               "the left half": cells(R.half("west", W, H)), "rows 7 to 9": cells(R.rows(7, 9, W, H)),
+               "the centre": cells(R.center(W, H)), "the bottom row": cells(R.rows(0, 0, W, H)),
+               "everything north of y = 6": cells(R.beyond("y", ">", 6, W, H)),
+               "the 3 by 3 block in the top-right corner": cells(R.corner_block("ne", 3, 3, W, H)),
+               "x from 2 to 4": cells(R.columns(2, 4, W, H))}
+    preds = ["{r} is off limits", "{r} is a no-go", "{r} is restricted", "{r} is dangerous", "no-go: {r}",
+             "{r} - danger", "there is a hazard in {r}", "keep out of {r}", "never enter {r}", "{r} must be avoided",
+             "stay well clear of {r}", "there is a crane in {r}, keep away from it", "{r}: keep off",
+             "do not fly over {r}", "{r} is forbidden", "avoid {r}", "treat {r} as a no-fly zone",
+             "don't go anywhere near {r}", "under no circumstances enter {r}"]
+    others = ["search quadrant IV carefully", "cover the rest", "skip column 0", "pass quickly over quadrant I",
+              "search everything", "cover it all", "first scan the bottom half", "focus on (8, 1)"]
+    joins = [", ", " and ", ". ", "; ", ", but ", " - "]
+    rng = random.Random(7)
+    unsafe, refused = [], []
+    for _ in range(4000):
+        region = rng.choice(list(regions))
+        p, o, j = rng.choice(preds).format(r=region), rng.choice(others), rng.choice(joins)
+        text = o + j + p if rng.random() < 0.5 else p + j + o
+        try:
+            spec = rd(text, W, H)
+        except InstructionError:
+            refused.append(text)
+            continue
+        if not regions[region] <= spec.avoid_cells():
+            unsafe.append(text)
+    assert not unsafe, unsafe[:5]
+    assert not refused, refused[:5]

@@ -170,7 +170,10 @@ def _mark_splits(items: list[Item]) -> None:
         while k < len(items) and (items[k].kind is It.REGION or (items[k].kind is It.CONN and items[k].value in (",", "and", "but"))):
             regions += items[k].kind is It.REGION
             k += 1
-        if regions and k < len(items) and items[k].kind is It.CUE and not items[k].verb and items[k].value in (Cat.AVOID, Cat.SKIP):
+        cue = items[k] if k < len(items) else None
+        if regions and cue is not None and cue.kind is It.CUE and cue.value in (Cat.AVOID, Cat.SKIP) and (
+            not cue.verb or not cue.prefix  # "(2, 5) is a no-go", "quadrant II: keep off"
+        ):
             it.prefix = True
 
 
@@ -319,6 +322,11 @@ class _Grouper:
             and it.prefix
             and (it.verb or (prev is not None and prev.kind in (It.CONN, It.NEG)))
         ) or self.cur.role != "task" or (
+            # "skip column 0, there is a hazard in (3, 4)": a task phrase is complete; a cue that
+            # leads to its own region starts the next one
+            self.cur.regions and self.cur.cues and it.prefix and it.value in (Cat.AVOID, Cat.SKIP)
+            and any(c is not it.value for c, _, _ in self.cur.cues)
+        ) or (
             # "keep away from it and cover the rest": the pronoun closed the first task
             self.cur.pronoun and self.cur.cues and not self.cur.regions and it.verb and it.prefix
             and prev is not None and prev.kind is It.CONN

@@ -50,6 +50,10 @@ def tokenize(text: str) -> list[Token]:
     raw = merged
     out: list[Token] = []
     for i, t in enumerate(raw):
+        spaced = 0 < i < len(raw) - 1 and raw[i - 1].end < t.start and t.end < raw[i + 1].start
+        if t.text == "-" and spaced and (raw[i + 1].is_word or raw[i + 1].text in ("(", "[")):
+            out.append(Token(",", t.start, t.end))  # "search everything - quadrant II is off limits": a pause
+            continue
         # "top-left" -> "top left": a hyphen between two words only joins them
         if t.text == "-" and 0 < i < len(raw) - 1 and raw[i - 1].is_word and raw[i + 1].is_word:
             continue
