@@ -106,12 +106,14 @@ def test_fly_refuses_a_plan_outside_the_field_without_connecting(tmp_path, capsy
         sim.stop()
 
 
-def test_status_during_px4s_start_up_says_the_heading_is_unknown_and_arm_has_no_height_noise(capsys):
-    sim = start_sim(estimator_startup_s=3600.0)  # PX4 sends no ATTITUDE yet
+def test_status_during_px4s_start_up_says_the_position_is_unknown_and_arm_has_no_height_noise(capsys):
+    # PX4 sends no ATTITUDE yet, and no horizontal position (its estimate walks off meanwhile)
+    sim = start_sim(estimator_startup_s=3600.0)
     try:
         assert _run(sim, "status") == 0
         out = capsys.readouterr()
-        assert "heading unknown (no ATTITUDE yet" in out.out
+        assert "position unknown: no HOME_POSITION yet, or the autopilot has no horizontal" in out.out
+        assert "position ENU" not in out.out
         _run(sim, "hold")
         assert "safe 2.50 m" not in capsys.readouterr().err  # no flight at an altitude here
     finally:

@@ -47,7 +47,9 @@ def test_status_locks_on_and_prints_the_vehicle(px4_factory):
     assert out.returncode == 0, out.stdout + out.stderr
     assert re.search(rf"autopilot {px4.sysid}/1 at 127\.0\.0\.1:\d+: [A-Z.]+, disarmed", out.stdout), out.stdout
     assert "locked on: HEARTBEAT (autopilot type 12)" in out.stdout
-    assert re.search(r"position ENU \(from home\) -?\d", out.stdout), out.stdout
+    # right after boot PX4 has no horizontal position yet: the bridge gives none (estimate.py)
+    assert re.search(r"position ENU \(from home\) -?\d", out.stdout) or \
+        "position unknown: no HOME_POSITION yet, or the autopilot has no horizontal" in out.stdout, out.stdout
 
 
 def test_mission_upload_round_trips(px4_factory):

@@ -266,6 +266,9 @@ def _status(args: argparse.Namespace) -> int:
             heading = (f"{st.heading_enu:.2f} rad" if math.isfinite(st.heading_enu)
                        else "unknown (no ATTITUDE yet: PX4 sends none until its estimator is ready)")
             print(f"position ENU (from home) {x:.2f} {y:.2f} {z:.2f} m, heading {heading}")
+        else:
+            print("position unknown: no HOME_POSITION yet, or the autopilot has no horizontal "
+                  "position yet (PX4's walks off until ESTIMATOR_STATUS reports one)")
         if not math.isnan(st.battery_remaining):
             print(f"battery {st.battery_remaining * 100:.0f} % {st.battery_voltage:.2f} V")
         print(f"mission: item {st.mission_current} of {st.mission_total}")

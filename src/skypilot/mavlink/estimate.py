@@ -101,8 +101,9 @@ class EstimateWatch:
                 f"(standing still; settled within {self.config.tolerance_m:g} m)")
 
     def wait(self, deadline: float, go_on: Callable[[], bool], log_every_s: float = 5.0) -> str:
-        """Wait until settled, the deadline, or ``go_on()`` turns false; "" when settled, else
-        why not. Logs progress every ``log_every_s``."""
+        """Wait until settled, the deadline, or ``go_on()`` turns false; "" when settled (or, at
+        the deadline, when too few positions have come to judge), else why not. Logs progress
+        every ``log_every_s``."""
         if self.settled():
             return ""
         start = next_log = time.monotonic()
@@ -110,6 +111,11 @@ class EstimateWatch:
         while not self.settled():
             now = time.monotonic()
             if now >= deadline:
+                if self.valid() and math.isinf(self.spread_m(now)):
+                    # no evidence either way (a link just up, a wait of 0 s): not refused
+                    log.warning("the position estimate could not be judged (%s); going on",
+                                self.describe())
+                    return ""
                 return (f"the autopilot's position estimate has not settled after {now - start:.0f} s: "
                         f"{self.describe()}")
             if not go_on():
