@@ -250,7 +250,7 @@ class CoverageExecutiveNode(Node):
                 grid=grid, visits=visits,
                 current_cell=(int(msg.current_cell.x), int(msg.current_cell.y)) if msg.has_current_cell else None,
                 duplicate_rate=float(msg.duplicate_rate), trajectory_length=int(msg.trajectory_length))
-        except (SkypilotError, ValueError) as exc:  # ValueError: skypilot_planner.conversions until it is re-based
+        except SkypilotError as exc:  # a malformed coverage map (skypilot_planner.conversions)
             self.get_logger().warning(f"coverage_map ignored: {exc}", throttle_duration_sec=5.0)
             snap = None
         self._coverage = (msg, snap)

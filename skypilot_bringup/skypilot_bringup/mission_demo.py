@@ -452,6 +452,34 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     return report
 
 
+# what a fleet flight cannot take from this demo's options (a bad combination, refused in one line)
+_SINGLE_DRONE_ONLY = {"autopilot": "", "unmapped": "", "link_mode": "offboard", "start": "0,0"}
+# what the fleet demo sets itself (said, then not used)
+_FLEET_IGNORES = {"time_scale": None, "speed": 2.0, "planner": "mission", "model_dir": "", "timeout": None,
+                  "record": "mcap", "search_nodes": DEMO_SEARCH_NODES, "view": False, "view_hold": False,
+                  "namespace": DEFAULT_NAMESPACE}
+
+
+def _fleet(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    """``--drones N`` with N > 1: the fleet demo flies it (skypilot_fleet, an optional package)."""
+    if args.drones < 1:
+        parser.error(f"--drones must be 1 (this demo) or 2-4 (the fleet demo), got {args.drones}")
+    refused = [f"--{k.replace('_', '-')}" for k, v in _SINGLE_DRONE_ONLY.items() if getattr(args, k) != v]
+    if refused:
+        parser.error(f"--drones {args.drones} flies simulated vehicles from the south row; "
+                     f"{', '.join(refused)}: for one drone only")
+    ignored = [f"--{k.replace('_', '-')}" for k, v in _FLEET_IGNORES.items() if getattr(args, k) != v]
+    if ignored:
+        print(f"mission_demo --drones {args.drones}: {', '.join(ignored)} not used by the fleet demo", flush=True)
+    try:
+        from skypilot_fleet import fleet_demo
+    except ImportError:
+        parser.error("--drones N > 1 needs the skypilot_fleet package (make setup builds it)")
+    # free ports: the fleet's simulated vehicles never meet a PX4 SITL on 14540
+    return fleet_demo.main(["--drones", str(args.drones), "--map", args.map, "--out", args.out,
+                            "--instruction", args.instruction, "--port-base", "0"])
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--map", required=True, help="map_server YAML of the field")
@@ -482,7 +510,13 @@ def main(argv: list[str] | None = None) -> int:
                         help="with --view: keep the graph and the console up after the mission until Ctrl-C")
     parser.add_argument("--namespace", default=DEFAULT_NAMESPACE,
                         help="the graph's ROS namespace (topics /NAMESPACE/...; default skypilot)")
+    parser.add_argument("--drones", type=int, default=1,
+                        help="fleet size: 1 (default) is this single-drone demo; 2-4 fly the fleet demo "
+                             "(skypilot_fleet.fleet_demo: one FleetCoverageSearch goal, drones /uav1../uavN on "
+                             "simulated vehicles, start cells on the map's south row; docs/fleet.md)")
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
+    if args.drones != 1:
+        return _fleet(parser, args)
     try:
         start = tuple(int(v) for v in args.start.split(","))
         assert len(start) == 2
