@@ -347,3 +347,34 @@ cases:
 - {id: d318, family: typo, size: [10, 10], text: "stay of row 1", expect: [{kind: avoid, region: {rows: [1, 1]}}]}
 - {id: d319, family: typo, size: [10, 10], text: "avod the top-rigth quadrant", expect: [{kind: avoid, region: {quadrant: 1}}]}
 - {id: d320, family: typo, size: [10, 10], text: "no-go zone at (3,3)", expect: [{kind: avoid, region: {cells: [[3, 3]]}}]}
+# --- sixth batch (05:03 UTC by `date`, after the held-out measurement; before the readers were changed for it)
+- {id: d321, family: hazard, size: [10, 10], text: "heads up, there's a cell tower at (7, 1); give it a wide berth", expect: [{kind: avoid, region: {cells: [[7, 1]]}}]}
+- {id: d322, family: hazard, size: [10, 10], text: "nobody is allowed to fly over row 8", expect: [{kind: avoid, region: {rows: [8, 8]}}]}
+- {id: d323, family: hazard, size: [10, 10], text: "the right-hand column is a restricted area", expect: [{kind: avoid, region: {edge: [east, 1]}}]}
+- {id: d324, family: hazard, size: [10, 10], text: "stay at least one cell away from nothing, but avoid (4, 4)", expect: [{kind: avoid, region: {cells: [[4, 4]]}}]}
+- {id: d325, family: hazard, size: [10, 10], text: "please avoid flying anywhere in quadrant 3", expect: [{kind: avoid, region: {quadrant: 3}}]}
+- {id: d326, family: hazard, size: [10, 10], text: "the southeast corner cell has a wasp nest, stay away", expect: [{kind: avoid, region: {cells: [[9, 0]]}}]}
+- {id: d327, family: hazard, size: [10, 10], text: "it is dangerous to fly over columns 0 and 1", expect: [{kind: avoid, region: {columns: [0, 1]}}]}
+- {id: d328, family: hazard, size: [10, 10], text: "quadrant one is closed today", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d329, family: relative, size: [10, 10], text: "the part of the field above y = 4 has already been checked", expect: [{kind: skip, region: {beyond: ["y>", 4]}}]}
+- {id: d330, family: relative, size: [10, 10], text: "cells with x less than 3 are off limits", expect: [{kind: avoid, region: {beyond: ["x<", 3]}}]}
+- {id: d331, family: relative, size: [10, 10], text: "search carefully wherever y is greater than 6", expect: [{kind: focus, region: {beyond: ["y>", 6]}}]}
+- {id: d332, family: relative, size: [10, 10], text: "don't go south of row 1", expect: [{kind: avoid, region: {beyond: ["y<", 1]}}]}
+- {id: d333, family: strip, size: [10, 10], text: "there's a road along row 3; fly quickly across it", expect: [{kind: rapid, region: {rows: [3, 3]}}]}
+- {id: d334, family: strip, size: [10, 10], text: "go over columns 4 to 6 slowly and carefully", expect: [{kind: focus, region: {columns: [4, 6]}}]}
+- {id: d335, family: strip, size: [10, 10], text: "skip the vertical band x = 8..9", expect: [{kind: skip, region: {columns: [8, 9]}}]}
+- {id: d336, family: block, size: [10, 10], text: "a 3-by-3 patch in the lower-left corner needs a thorough search", expect: [{kind: focus, region: {corner: [sw, 3]}}]}
+- {id: d337, family: block, size: [10, 10], text: "in the top right corner, a 2 by 2 block is a no-go", expect: [{kind: avoid, region: {corner: [ne, 2]}}]}
+- {id: d338, family: edge, size: [10, 10], text: "fly along the north edge and the south edge quickly", expect: [{kind: rapid, region: {edge: [north, 1]}}, {kind: rapid, region: {edge: [south, 1]}}]}
+- {id: d339, family: edge, size: [10, 10], text: "the leftmost two columns were done yesterday", expect: [{kind: skip, region: {edge: [west, 2]}}]}
+- {id: d340, family: except, size: [10, 10], text: "search all of the field except for quadrants I and II", expect: [{kind: skip, region: {quadrant: 1}}, {kind: skip, region: {quadrant: 2}}]}
+- {id: d341, family: except, size: [10, 10], text: "everything apart from the middle is restricted", expect: [{kind: avoid, region: {except: {centre: true}}}]}
+- {id: d342, family: except, size: [10, 10], text: "cover the whole grid, with the exception of row 4", expect: [{kind: skip, region: {rows: [4, 4]}}]}
+- {id: d343, family: quadrant, size: [10, 10], text: "start in quadrant III with a careful search, then skip quadrant I", expect: [{kind: focus, region: {quadrant: 3}}, {kind: skip, region: {quadrant: 1}}]}
+- {id: d344, family: quadrant, size: [10, 10], text: "the SE quadrant gets a fast pass only", expect: [{kind: rapid, region: {quadrant: 4}}]}
+- {id: d345, family: half, size: [10, 10], text: "the western half is where the hiker probably is, search it with great care", expect: [{kind: focus, region: {half: west}}]}
+- {id: d346, family: centre, size: [10, 10], text: "keep clear of the middle of the map", expect: [{kind: avoid, region: {centre: true}}]}
+- {id: d347, family: clauses, size: [10, 10], text: "scan row 0 quickly; after that search quadrant II carefully; never enter (9, 9)", expect: [{kind: rapid, region: {rows: [0, 0]}}, {kind: focus, region: {quadrant: 2}}, {kind: avoid, region: {cells: [[9, 9]]}}]}
+- {id: d348, family: clauses, size: [10, 10], text: "avoid (0, 0), (0, 1) and (1, 0); skip the right half", expect: [{kind: avoid, region: {cells: [[0, 0], [0, 1], [1, 0]]}}, {kind: skip, region: {half: east}}]}
+- {id: d349, family: typo, size: [10, 10], text: "plese serch the botom haf carefuly", expect: [{kind: focus, region: {half: south}}]}
+- {id: d350, family: typo, size: [10, 10], text: "avoid teh restircted colum 7", expect: [{kind: avoid, region: {columns: [7, 7]}}]}
