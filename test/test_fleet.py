@@ -291,11 +291,12 @@ def test_coordinator_found_obstacle_and_lost_drone_resplit():
 def test_never_above_the_baseline_on_the_map_where_balancing_lost_a_move():
     # bench 64 x 64 blocks 15 %, seed 0, episode 0, N = 2: the balanced split's walks came out
     # at 1,773 moves against the baseline strips' 1,772 at the same final effort (balancing
-    # judges splits at its lower effort); the planner now keeps the better of the two
+    # judges splits at its lower effort); the planner now keeps the better of the two, and
+    # balances the strips further at the final effort when they win (1,767 here)
     from skypilot.bench.scale_maps import scale_episode  # noqa: PLC0415
 
     grid, start, key = scale_episode("blocks", 0.15, 64, 0, 0)
     drones = [Drone(f"uav{i + 1}", s) for i, s in enumerate(fleet_starts(grid, start, key)[:2])]
     fleet = FleetPlanner().plan(grid, None, drones)
     base = strip_baseline(FleetTask.build(grid, None, None, drones))
-    assert fleet.valid and fleet.makespan_moves <= base.makespan_moves == 1772
+    assert fleet.valid and fleet.makespan_moves < base.makespan_moves == 1772

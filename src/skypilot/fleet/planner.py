@@ -156,7 +156,8 @@ class FleetPlanner:
         """The balanced walks, or the baseline's strips planned at the same final effort, whichever
         has the shorter makespan (fewer conflicts left first). Balancing judges splits at the
         lower balancing effort, so a split it left could still win at the final effort: the
-        planner is then never worse than the baseline's split."""
+        planner is then never worse than the baseline's split. Strips that win are balanced
+        further at the final effort (their walks are planned at it, so a kept step is a gain)."""
         res = task.grid.resolution
         sched = deconflict(walks, res, self.dwell_steps * step, self.margin * step)
         if len(task.drones) < 2:
@@ -166,9 +167,16 @@ class FleetPlanner:
         if not all(w.valid for w in strips.walks):
             return split.owner, walks, sched
         alt = deconflict(strips.walks, res, self.dwell_steps * step, self.margin * step)
-        if (len(alt.left), max(alt.seconds)) < (len(sched.left), max(sched.seconds)):
-            return strips.owner, strips.walks, alt
-        return split.owner, walks, sched
+        if (len(alt.left), max(alt.seconds)) >= (len(sched.left), max(sched.seconds)):
+            return split.owner, walks, sched
+        # the strips won at the final effort: balance them at that effort (their walks are
+        # already planned at it, so a kept step is a real gain)
+        rebalanced = balance(task, strips, self.final_effort, self.rounds)
+        again = rebalanced.walks
+        third = deconflict(again, res, self.dwell_steps * step, self.margin * step)
+        if all(w.valid for w in again) and (len(third.left), max(third.seconds)) < (len(alt.left), max(alt.seconds)):
+            return rebalanced.owner, again, third
+        return strips.owner, strips.walks, alt
 
     def _reroute(self, task: FleetTask, split: Split, walks: list[DroneWalk], sched: Deconfliction,
                  step: float) -> tuple[list[DroneWalk], Deconfliction]:
