@@ -18,6 +18,7 @@ from skypilot.bench.instructions import (
     safe_start,
     write_outputs,
 )
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap
 from skypilot.instruction import parse_instruction
 
@@ -75,7 +76,7 @@ def test_helpers() -> None:
     assert instruction_form(spec) == "cover>focus"
     assert instruction_form(parse_instruction("avoid (1, 1) and cover the rest", 10, 10)) == "cover+avoid"
     assert flight_length([(0.0, 0.0), (0.0, 1.0), (0.5, 1.0)]) == pytest.approx(1.5)
-    with pytest.raises(ValueError, match="episodes"):
+    with pytest.raises(RefusedInputError, match="episodes"):
         InstructionBenchConfig(episodes=0)
 
 

@@ -12,6 +12,7 @@ from skypilot.bench.report import render_table
 from skypilot.bench.config import Table1Config
 from skypilot.bench.episode import episode_map
 from skypilot.bench.table1 import run_table1, write_outputs
+from skypilot.errors import RefusedInputError
 
 
 def _tiny(**kw) -> Table1Config:
@@ -45,7 +46,7 @@ def test_config_file_has_the_papers_protocol():
 
     assert all(operating_point(cfg.operating_points, f, d) for f in cfg.families for d in paper.DENSITY_ORDER)
     assert operating_point({"dense": {"c2": 2.0}}, "blocks", "dense") == {"c2": 2.0}  # one point for all families
-    with pytest.raises(ValueError, match="episodes"):
+    with pytest.raises(RefusedInputError, match="episodes"):
         Table1Config.load(None, episodes=0)
 
 

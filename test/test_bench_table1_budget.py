@@ -12,6 +12,7 @@ from skypilot.bench import paper
 from skypilot.bench.config import BudgetSettings, Table1Config
 from skypilot.bench.episode import episode_map
 from skypilot.bench.table1_budget import budget_records, render_seeds, run_seeds
+from skypilot.errors import RefusedInputError
 
 SMALL = {"search_nodes": 5_000}
 
@@ -45,10 +46,10 @@ def test_shared_budget_holds_the_mean_and_each_mission_its_own() -> None:
 def test_settings_are_checked() -> None:
     cfg = _cfg()
     cfg.dr_budget = {"search_nodes": 0}
-    with pytest.raises(ValueError, match="search_nodes must be at least 1"):
+    with pytest.raises(RefusedInputError, match="search_nodes must be at least 1"):
         BudgetSettings.of(cfg)
     cfg.dr_budget = {"shared_cap": 0.5}
-    with pytest.raises(ValueError, match="shared_cap must be at least 1"):
+    with pytest.raises(RefusedInputError, match="shared_cap must be at least 1"):
         BudgetSettings.of(cfg)
 
 

@@ -9,6 +9,7 @@ import pytest
 
 from skypilot import cli
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import generate_map
 from skypilot.instruction import parse_instruction
 from skypilot.planners import long_walk as lw
@@ -51,9 +52,9 @@ def test_walk_need_is_the_fewest_cells_that_fit() -> None:
 
 @pytest.mark.parametrize("bad", [-0.1, 1.5, float("nan"), "0.1", True])
 def test_bad_budgets_are_refused(bad: object) -> None:
-    with pytest.raises(ValueError, match="dr_budget must be a fraction in"):
+    with pytest.raises(RefusedInputError, match="dr_budget must be a fraction in"):
         make_planner("grounded", dr_budget=bad)
-    with pytest.raises(ValueError, match="dr_budget must be a fraction in"):
+    with pytest.raises(RefusedInputError, match="dr_budget must be a fraction in"):
         make_planner("mission", dr_budget=bad)
 
 
@@ -63,7 +64,7 @@ def test_budget_with_c2_prices_dr_within_the_limit() -> None:
     assert budget_stop(cr, dr, 0.05)[0] == 2  # c2 = 0: the most CR that fits
     assert budget_stop(cr, dr, 0.05, c2=3.0)[0] == 1  # +2 pp CR is not worth +1 pp DR at c2 = 3
     assert budget_stop(cr, dr, 0.015, c2=0.5)[0] == 1  # the limit still holds
-    with pytest.raises(ValueError, match="search_nodes must be a positive integer"):
+    with pytest.raises(RefusedInputError, match="search_nodes must be a positive integer"):
         GroundedPlanner(dr_budget=0.01, search_nodes=0)
 
 

@@ -80,4 +80,15 @@ def test_a_refusal_inside_a_planner_stays_one_line_exit_2(monkeypatch, capsys, s
     rc = cli.main(["plan", "--map", str(sample_map), "--start", "0,0", "--planner", "lawnmower"])
     err = capsys.readouterr().err
     assert rc == EXIT_ERROR == 2
-    assert err == "skypilot plan: error: 2 free cells are walled in\n"
+    assert len(err.splitlines()) == 1 and err.startswith("skypilot plan: error: ")
+    assert "2 free cells are walled in" in err and "Traceback" not in err
+
+
+def test_walled_in_cells_are_infeasible_and_still_a_map_error():
+    from skypilot.grid import GridError, GridMap
+    from skypilot.planners.problem import check_reachable
+
+    grid = GridMap.from_text("..#.\n..#.")  # column 3 is walled off from the start
+    with pytest.raises(InfeasibleError, match=r"2 free cell\(s\) unreachable from start \(0, 0\)") as info:
+        check_reachable(grid, (0, 0))
+    assert isinstance(info.value, GridError) and info.value.code == "INFEASIBLE"

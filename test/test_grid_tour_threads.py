@@ -13,6 +13,7 @@ import pytest
 
 from skypilot.bench.scale_maps import scale_episode
 from skypilot.coverage import CoverageState, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.planners import grid_tour, large_grid, make_planner
 from skypilot.planners.grounded import GroundedPlanner
 
@@ -66,11 +67,11 @@ def test_threads_keep_the_shortest_seed_lowest_on_ties():
 
 @pytest.mark.parametrize("bad", [0, -1, True, False, math.nan, 2.0, "2", None, 10**6, 1e30, grid_tour.MAX_THREADS + 1])
 def test_bad_thread_counts_are_refused(bad):
-    with pytest.raises(ValueError, match="search_threads must be an integer from 1 to 64"):
+    with pytest.raises(RefusedInputError, match="search_threads must be an integer from 1 to 64"):
         GroundedPlanner(search_threads=bad) if bad is not None else grid_tour.check_threads(bad, "search_threads")
     if grid_tour.available():
         grid, start, h = _field(size=32)
-        with pytest.raises(ValueError, match="threads must be an integer"):
+        with pytest.raises(RefusedInputError, match="threads must be an integer"):
             grid_tour.covering_walk(h, ~grid.obstacles, start, 1e6, kicks=10, threads=bad)
 
 

@@ -13,6 +13,7 @@ from skypilot.bench.scale import lower_bound
 from skypilot.bench.scale_maps import scale_episode, scale_field
 from skypilot.cli import main
 from skypilot.coverage import CoverageState, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridError, GridMap
 from skypilot.planners import grid_tour, large_grid, make_planner
 from skypilot.planners.pendant import pendant_trees
@@ -118,7 +119,7 @@ def test_bad_input_gets_clear_errors():
         make_planner("grounded").plan(open_grid, None, (1, 1), no_fly=frozenset({(1, 1)}))
     with pytest.raises(GridError, match="coverage is 3 x 3 but the map is 40 x 40"):
         make_planner("grounded").plan(open_grid, CoverageState(np.zeros((3, 3), dtype=np.int32)), (0, 0))
-    with pytest.raises(ValueError, match="horizon must be at least 1"):
+    with pytest.raises(RefusedInputError, match="horizon must be at least 1"):
         make_planner("grounded").plan(open_grid, None, (0, 0), horizon=0)
 
 

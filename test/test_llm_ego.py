@@ -13,6 +13,7 @@ import pytest
 torch = pytest.importorskip("torch")
 
 from skypilot.coverage import CoverageState, validate_plan  # noqa: E402
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, generate_map  # noqa: E402
 from skypilot.llm.backend import PlanningContext  # noqa: E402
 from skypilot.llm.constrained import MapConstraint, MoveTokens, WalkTracker  # noqa: E402
@@ -238,7 +239,7 @@ def test_train_writes_an_ego_model_the_planner_decodes_that_way(tmp_path):
     grid = generate_map("blocks", "medium", 10, 10, seed=9)
     plan = p.plan(grid, None, grid.free_cells()[0])
     assert validate_plan(grid, grid.free_cells()[0], plan.cells) == []
-    with pytest.raises(ValueError, match="answer_format must be moves, ego or ego-diag"):
+    with pytest.raises(RefusedInputError, match="answer_format must be moves, ego or ego-diag"):
         load_config(str(cfg_path), answer_format="pixels")
 
 

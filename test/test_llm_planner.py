@@ -14,6 +14,7 @@ torch = pytest.importorskip("torch")
 
 from skypilot import cli  # noqa: E402
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan  # noqa: E402
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, generate_map, load_map  # noqa: E402
 from skypilot.llm.backend import Action  # noqa: E402
 from skypilot.planners import make_planner  # noqa: E402
@@ -129,7 +130,7 @@ def test_the_generate_decoder_plans_the_same_as_the_lean_loop(model_dir):
 
 @pytest.mark.parametrize("bad", [0, -1, float("nan"), float("inf"), True, 1.5, "100"])
 def test_search_nodes_is_checked_when_the_planner_is_made(model_dir, bad):
-    with pytest.raises(ValueError, match="search_nodes must be a positive integer"):
+    with pytest.raises(RefusedInputError, match="search_nodes must be a positive integer"):
         make_planner("llm", model=model_dir, search_nodes=bad)
 
 
@@ -141,13 +142,13 @@ def test_the_model_is_loaded_once_per_directory(model_dir):
 
 def test_bad_model_settings_are_clear_errors(model_dir, tmp_path):
     grid, start = _map(0)
-    with pytest.raises(ValueError, match="needs a model directory"):
+    with pytest.raises(RefusedInputError, match="needs a model directory"):
         make_planner("llm").plan(grid, None, start)
-    with pytest.raises(ValueError, match="does not exist"):
+    with pytest.raises(RefusedInputError, match="does not exist"):
         make_planner("llm", model=str(tmp_path / "nope"))
-    with pytest.raises(ValueError, match="not a model directory"):
+    with pytest.raises(RefusedInputError, match="not a model directory"):
         make_planner("llm", model=str(tmp_path))
-    with pytest.raises(ValueError, match="decoder must be one of"):
+    with pytest.raises(RefusedInputError, match="decoder must be one of"):
         make_planner("llm", model=model_dir, decoder="beam")
 
 

@@ -12,6 +12,7 @@ pytest.importorskip("torch")
 from skypilot import cli  # noqa: E402
 from skypilot.bench.config import LLMBenchConfig  # noqa: E402
 from skypilot.bench.llm import render_table, run_llm_bench, summarise  # noqa: E402
+from skypilot.errors import RefusedInputError
 
 
 @pytest.fixture(scope="module")
@@ -126,5 +127,5 @@ def test_merge_rows_takes_only_the_merged_rows_settings():
 
 @pytest.mark.parametrize("bad", [0, -3, True, 1.5, float("nan"), float("inf"), 10**30 * 1.0, "many"])
 def test_grounded_search_nodes_must_be_a_positive_integer(bad):
-    with pytest.raises(ValueError, match="grounded_search_nodes must be a positive integer or null"):
+    with pytest.raises(RefusedInputError, match="grounded_search_nodes must be a positive integer or null"):
         LLMBenchConfig.load(None, grounded_search_nodes=bad)

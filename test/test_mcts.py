@@ -10,6 +10,7 @@ import math
 import pytest
 
 from skypilot.coverage import validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, generate_map
 from skypilot.llm.backend import Completion, LLMError
 from skypilot.llm.prompts import decode_moves
@@ -127,7 +128,7 @@ def test_local_a4_gives_the_same_tree_without_the_calls():
     a, b = small_search(seed=0), small_search(seed=0, a4="local")
     assert [(n.answer, n.reward, n.q, n.n, n.terminal) for n in a.nodes] == [(n.answer, n.reward, n.q, n.n, n.terminal) for n in b.nodes]
     assert "A4" not in b.stats.by_action and b.stats.calls == a.stats.calls - a.stats.by_action["A4"]
-    with pytest.raises(ValueError, match="a4"):
+    with pytest.raises(RefusedInputError, match="a4"):
         small_config(a4="nobody")
 
 
@@ -137,7 +138,7 @@ def test_backprop_base_estimate_and_alpha_one():
     for n in r.nodes:
         if n.children:
             assert n.q == pytest.approx(max(r.nodes[c].q for c in n.children))
-    with pytest.raises(ValueError, match="alpha"):
+    with pytest.raises(RefusedInputError, match="alpha"):
         small_config(alpha=0.0)
 
 
@@ -221,7 +222,7 @@ def test_tree_dump_and_planner_registry(tmp_path):
     assert {"action", "q", "n", "feedback", "reward"} <= set(doc["nodes"][1])
     text = (tmp_path / "tree" / "tree.txt").read_text()
     assert text.splitlines()[1].startswith("#0 root x") and "<- best" in text and "Q^" in text
-    with pytest.raises(ValueError, match="rollouts"):
+    with pytest.raises(RefusedInputError, match="rollouts"):
         make_planner("mcts", rollouts=0).plan(g, None, start)
 
 

@@ -13,6 +13,7 @@ import pytest
 from skypilot import native
 from skypilot.bench.episode import episode_map
 from skypilot.coverage import validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap
 from skypilot.planners import make_planner
 from skypilot.planners.grounded import search_order
@@ -95,7 +96,7 @@ def test_warm_start_is_descended_and_checked():
     bad = warm.copy()
     bad[[1, 2]] = bad[[2, 1]]
     bad[1] = bad[2]  # a repeated node: not a permutation
-    with pytest.raises(ValueError, match="permutation"):
+    with pytest.raises(RefusedInputError, match="permutation"):
         native_search_order(D, adj, deg, np.random.default_rng(0), 0, time.perf_counter() + 0.002, warm=bad)
 
 

@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 from skypilot import regions as R
 from skypilot.compliance import cell_of, compliance, subcell_of
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridError, GridMap, generate_map, load_map
 from skypilot.instruction import parse_instruction
 from skypilot.mission import Directive, DirectiveKind, MissionSpec
@@ -429,9 +430,9 @@ def test_search_nodes_is_checked_and_reaches_the_session() -> None:
 
     assert make_planner("mission", search_nodes=1000).search_nodes == 1000
     for bad in (0, -3, 2.5, True):
-        with pytest.raises(ValueError, match="search_nodes must be a positive integer"):
+        with pytest.raises(RefusedInputError, match="search_nodes must be a positive integer"):
             make_planner("mission", search_nodes=bad)
-    with pytest.raises(ValueError, match="effort_cap_s"):
+    with pytest.raises(RefusedInputError, match="effort_cap_s"):
         MissionPlanner(search_nodes=10, effort_cap_s=0.0)
     # the planner node passes search_nodes through the session: it must not be dropped for mission
     session = PlanningSession("mission", planner_params={"search_nodes": 500})
@@ -447,11 +448,11 @@ def test_a_full_plan_is_fast_enough() -> None:
 
 def test_bad_inputs_are_refused_clearly() -> None:
     spec = parse_instruction("search quadrant II carefully", 8, 8)
-    with pytest.raises(ValueError, match="8 x 8"):
+    with pytest.raises(RefusedInputError, match="8 x 8"):
         MissionPlanner().plan(EMPTY, None, (0, 0), spec=spec)
     with pytest.raises(TypeError, match="MissionSpec"):
         MissionPlanner().plan(EMPTY, None, (0, 0), spec="search quadrant II")
-    with pytest.raises(ValueError, match="horizon"):
+    with pytest.raises(RefusedInputError, match="horizon"):
         MissionPlanner().plan(EMPTY, None, (0, 0), spec=parse_instruction("cover everything", 10, 10), horizon=0)
     with pytest.raises(GridError, match="no-fly"):
         MissionPlanner().plan(EMPTY, None, (0, 0), spec=parse_instruction("avoid (0, 0) and cover the rest", 10, 10))

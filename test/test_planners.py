@@ -162,7 +162,7 @@ def test_horizon_cuts_the_plan_but_predictions_cover_the_whole_walk(field):
     short = make_planner("grounded", search_nodes=EFFORT).plan(field, None, (0, 0), horizon=5)
     assert len(short.cells) == 5 and short.cells == full.cells[:5]
     assert short.predicted_coverage_rate == pytest.approx(1.0)
-    with pytest.raises(ValueError, match="horizon"):
+    with pytest.raises(RefusedInputError, match="horizon"):
         make_planner("grounded").plan(field, None, (0, 0), horizon=0)
 
 

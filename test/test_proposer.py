@@ -8,6 +8,7 @@ import pytest
 
 from skypilot.compliance import compliance
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridMap, generate_map
 from skypilot.instruction import parse_instruction
 from skypilot.llm.backend import Action, GenerationParams, LLMBackend, PlanningContext
@@ -119,5 +120,5 @@ def test_without_context_it_says_so_and_config_is_checked():
     ctx = PlanningContext(GRID, CoverageState.empty(GRID), START)
     out = b.chat(build_messages(ctx), GenerationParams(), None)
     assert out.finish_reason == "error" and not parse_plan(out.text, START).ok
-    with pytest.raises(ValueError, match="unknown proposer setting"):
+    with pytest.raises(RefusedInputError, match="unknown proposer setting"):
         ProposerConfig.from_dict({"a9_tries": 3})

@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 
 from skypilot.bench.scale_maps import scale_episode
+from skypilot.errors import RefusedInputError
 from skypilot.planners import grid_tour
 from skypilot.session import PlanningSession
 from skypilot.validation import DEFAULT_LIMITS, ValidationError, check_plannable
@@ -77,5 +78,5 @@ def test_search_threads_reaches_the_large_field_search(name):
     from skypilot.planners import make_planner
 
     for bad in (0, -1, True, float("nan"), 65, "2"):
-        with pytest.raises(ValueError, match="search_threads"):
+        with pytest.raises(RefusedInputError, match="search_threads"):
             make_planner(name, search_threads=bad)

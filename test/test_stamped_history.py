@@ -6,6 +6,7 @@ import math
 
 import pytest
 
+from skypilot.errors import RefusedInputError
 from skypilot.localization.stamped_history import StampedHistory, StampError, lerp_xy
 from skypilot.perception.scan_pairing import Pose2D, ScanPosePairing
 
@@ -38,9 +39,9 @@ def test_bounds_drop_the_oldest_stamps_by_count_and_by_horizon():
     for stamp in (0.0, 0.5, 1.0, 1.6):
         by_time.add(stamp, 0)
     assert [e.stamp for e in by_time] == [1.0, 1.6]  # 0.6 and more behind the newest kept, 1.1 dropped
-    with pytest.raises(ValueError, match="max_len"):
+    with pytest.raises(RefusedInputError, match="max_len"):
         StampedHistory(max_len=0)
-    with pytest.raises(ValueError, match="horizon"):
+    with pytest.raises(RefusedInputError, match="horizon"):
         StampedHistory(horizon=math.nan)
 
 

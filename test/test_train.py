@@ -18,6 +18,7 @@ torch = pytest.importorskip("torch")
 pytest.importorskip("transformers")
 
 from skypilot.cli import main as cli_main  # noqa: E402
+from skypilot.errors import RefusedInputError
 from skypilot.train import batches as B  # noqa: E402
 from skypilot.train.config import TrainConfig, load_config  # noqa: E402
 from skypilot.train.data import IGNORE_INDEX, DataError, check_move_alphabet, encode_samples, load_samples  # noqa: E402
@@ -147,9 +148,9 @@ def test_defaults_are_the_papers_and_tiny_is_stated_apart():
     assert load_config("paper").as_dict() == {**cfg.as_dict()} | {"save_every": 500}
     tiny = load_config("tiny")
     assert tiny.lr > 10 * cfg.lr and tiny.model_shape["num_hidden_layers"] >= 2
-    with pytest.raises(ValueError, match="unknown training setting 'lrr'"):
+    with pytest.raises(RefusedInputError, match="unknown training setting 'lrr'"):
         load_config(None, lrr=1.0)
-    with pytest.raises(ValueError, match="warmup_ratio"):
+    with pytest.raises(RefusedInputError, match="warmup_ratio"):
         load_config(None, warmup_ratio=1.5)
 
 
@@ -173,7 +174,7 @@ def test_step_plan_is_shared_by_one_and_two_processes():
     assert B.rank_slice(micro, 0, 2) + B.rank_slice(micro, 1, 2) == micro
     assert B.step_at(7, lengths, 4, 2, 1, True) == B.epoch_steps(lengths, 4, 2, 1, 1, True)[2]
     assert B.epoch_steps(lengths, 4, 2, 1, 1) != B.epoch_steps(lengths, 4, 2, 1, 0)
-    with pytest.raises(ValueError, match="do not fill one optimiser step"):
+    with pytest.raises(RefusedInputError, match="do not fill one optimiser step"):
         B.total_steps(5, 4, 2, 1.0, None)
 
 
@@ -293,7 +294,7 @@ def test_resume_after_a_crash_repeats_nothing_and_loses_nothing(tmp_path, data_f
 
     a, b = load_file(str(ref / "model.safetensors")), load_file(str(run / "model.safetensors"))
     assert a.keys() == b.keys() and all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
-    with pytest.raises(ValueError, match="already holds a checkpoint"):
+    with pytest.raises(RefusedInputError, match="already holds a checkpoint"):
         train(load_config(str(cfg_path)), data_file, run, progress=False)
     again = train(load_config(str(cfg_path)), data_file, run, resume=True, progress=False)  # finished: re-export
     assert again.steps == 12 and again.final_loss == pytest.approx(_losses(ref)[-1])
@@ -324,7 +325,7 @@ def test_training_resumes_after_sigkill(tmp_path, data_file, reference_run):
 
     a, b = load_file(str(ref / "model.safetensors")), load_file(str(run / "model.safetensors"))
     assert a.keys() == b.keys() and all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
-    with pytest.raises(ValueError, match="already holds a checkpoint"):
+    with pytest.raises(RefusedInputError, match="already holds a checkpoint"):
         train(load_config(str(cfg_path)), data_file, run, progress=False)
 
 

@@ -13,6 +13,7 @@ pytest.importorskip("torch")
 pytest.importorskip("transformers")
 
 from skypilot.cli import main as cli_main  # noqa: E402
+from skypilot.errors import RefusedInputError
 from skypilot.train.config import load_config  # noqa: E402
 from skypilot.train.data import DataError, read_samples  # noqa: E402
 from skypilot.train.teacher_data import write_set  # noqa: E402
@@ -78,7 +79,7 @@ def test_item12_config_files_are_checked_the_same_way(tmp_path):
                          ("max_grad_norm: .nan\n", "max_grad_norm"), ("lr: [1\n", "not valid YAML"),
                          ("lora_settings: {r: 0}\n", "lora_settings.r"), ("warmup_ratio: 1.0\n", "warmup_ratio")):
         bad.write_text(text)
-        with pytest.raises(ValueError, match=needle.replace("[", r"\[").replace(".", r"\.")):
+        with pytest.raises(RefusedInputError, match=needle.replace("[", r"\[").replace(".", r"\.")):
             load_config(str(bad))
     bad.write_text("lr: 1e-5\n")  # YAML reads this as a string; it is a number
     assert load_config(str(bad)).lr == 1e-5

@@ -48,6 +48,7 @@ from skypilot_planner.planner_node import PlannerNode
 
 from skypilot.bags import BagMessage, BagWriter, bag_topics, read_bag, read_bag_config
 from skypilot.domain import own_domain
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.regress.streams import OUTPUT_TIMES_KEY
 from skypilot_bringup.bag_tools import message_class, topic_qos
 from skypilot_bringup.mission_recorder import NOT_RECORDED, type_name
@@ -123,9 +124,9 @@ def parse_overrides(items: list[str], nodes: list[str]) -> dict[str, dict[str, A
         key, sep, raw = item.partition("=")
         node, dot, param = key.partition(".")
         if not sep or not dot or not param:
-            raise ValueError(f"--set must be NODE.PARAM=VALUE, got {item!r}")
+            raise RefusedInputError(f"--set must be NODE.PARAM=VALUE, got {item!r}")
         if node not in nodes:
-            raise ValueError(f"--set {item!r}: node {node!r} is not replayed (nodes: {', '.join(nodes)})")
+            raise RefusedInputError(f"--set {item!r}: node {node!r} is not replayed (nodes: {', '.join(nodes)})")
         out.setdefault(node, {})[param] = yaml.safe_load(raw) if raw.strip() else ""
     return out
 
@@ -306,7 +307,7 @@ def _names(namespace: str) -> tuple[str, str, frozenset[str]]:
     """(map topic, pose topic, optional inputs) of the graph under ``namespace``."""
     ns = "/" + namespace.strip("/")
     if ns == "/":
-        raise ValueError("namespace must name a drone (e.g. skypilot, uav2), not the root")
+        raise RefusedInputError("namespace must name a drone (e.g. skypilot, uav2), not the root")
     return f"{ns}/map", f"{ns}/pose", frozenset({"/initialpose", f"{ns}/initialpose", f"{ns}/instruction"})
 
 
@@ -348,17 +349,17 @@ def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
         params = _parameters({**mine, **_player_as_source(NODE_CLASSES[name], mine)}, overrides.get(name, {}))
         try:
             nodes.append(factory(context=context, parameter_overrides=params, namespace=namespace))
-        except (ValueError, TypeError, rclpy.exceptions.InvalidParameterTypeException,
+        except (SkypilotError, TypeError, rclpy.exceptions.InvalidParameterTypeException,
                 rclpy.exceptions.InvalidParameterValueException) as exc:
             for n in nodes:
                 n.destroy_node()
-            raise ValueError(f"{ROS_NAMES[name]} does not start with the recorded parameters and --set "
-                             f"overrides: {' '.join(str(exc).split())}") from None
+            raise RefusedInputError(f"{ROS_NAMES[name]} does not start with the recorded parameters and --set "
+                                    f"overrides: {' '.join(str(exc).split())}") from None
         unknown = sorted(k for k in overrides.get(name, {}) if not nodes[-1].has_parameter(k))
         if unknown:
             for n in nodes:
                 n.destroy_node()
-            raise ValueError(f"--set: {ROS_NAMES[name]} has no parameter {', '.join(unknown)}")
+            raise RefusedInputError(f"--set: {ROS_NAMES[name]} has no parameter {', '.join(unknown)}")
     return nodes
 
 
@@ -392,9 +393,9 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
     names = list(dict.fromkeys(names))  # "planner,planner" is one planner
     unknown = [n for n in names if n not in NODE_CLASSES]
     if unknown or not names:
-        raise ValueError(f"--nodes: unknown {', '.join(unknown) or '(none given)'}; choose from {', '.join(NODE_CLASSES)}")
+        raise RefusedInputError(f"--nodes: unknown {', '.join(unknown) or '(none given)'}; choose from {', '.join(NODE_CLASSES)}")
     if not (rate > 0 and math.isfinite(rate)):
-        raise ValueError(f"--rate must be a positive number, got {rate}")
+        raise RefusedInputError(f"--rate must be a positive number, got {rate}")
     in_bag = bag_topics(bag)  # a missing, truncated or foreign bag fails here, before any node starts
     config = (_seed_from_first_pose(bag, read_bag_config(bag) or {}, pose_topic) if "localizer" in names
               else (read_bag_config(bag) or {}))
@@ -410,13 +411,13 @@ def replay(bag: str | Path, out_bag: str | Path, names: list[str], rate: float =
         inputs, outputs, needs = split_topics(nodes, map_topic)
         missing = sorted(t for t in inputs if t not in in_bag and t not in optional)
         if missing:
-            raise ValueError(f"{bag} lacks inputs the nodes need: missing topics "
-                             + ", ".join(f"{t} ({', '.join(needs[t])})" for t in missing)
-                             + f"; the bag has {', '.join(sorted(in_bag)) or 'no topics'}")
+            raise RefusedInputError(f"{bag} lacks inputs the nodes need: missing topics "
+                                    + ", ".join(f"{t} ({', '.join(needs[t])})" for t in missing)
+                                    + f"; the bag has {', '.join(sorted(in_bag)) or 'no topics'}")
         wrong = [f"{t} is {in_bag[t][0]}, the nodes take {ty}" for t, ty in inputs.items()
                  if t in in_bag and in_bag[t][0] != ty]
         if wrong:
-            raise ValueError(f"{bag}: input types differ: {'; '.join(wrong)}")
+            raise RefusedInputError(f"{bag}: input types differ: {'; '.join(wrong)}")
         replayed = {t: ty for t, ty in inputs.items() if t in in_bag}
         with BagWriter(out_bag, "mcap") as writer:
             player = _Player(context, replayed, outputs, writer)

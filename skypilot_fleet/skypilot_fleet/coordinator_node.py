@@ -26,6 +26,7 @@ from skypilot_planner.conversions import coverage_map_msg, grid_from_coverage_ma
 from std_msgs.msg import String
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.fleet import Drone, FleetCoordinator
 
 
@@ -34,7 +35,7 @@ class FleetCoordinatorNode(Node):
         super().__init__("fleet_coordinator", **kwargs)
         names = list(self.declare_parameter("drones", ["uav1", "uav2"]).value)
         if not names or len(set(names)) != len(names) or any(not n or "/" in n for n in names):
-            raise ValueError(f"drones must be distinct namespace names (uav1, uav2, ...), got {names!r}")
+            raise RefusedInputError(f"drones must be distinct namespace names (uav1, uav2, ...), got {names!r}")
         self.names = names
         self.speed = float(self.declare_parameter("speed_m_s", 5.0).value)
         self.coord: FleetCoordinator | None = None
@@ -50,7 +51,7 @@ class FleetCoordinatorNode(Node):
     def on_coverage(self, name: str, msg: CoverageMap) -> None:
         try:
             grid, visits = grid_from_coverage_map(msg)
-        except ValueError as exc:
+        except SkypilotError as exc:
             self.get_logger().error(f"{name}: coverage map refused: {exc}")
             return
         self.latest[name] = msg

@@ -19,6 +19,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from skypilot.coverage import evaluate_trajectory, validate_plan
 from skypilot.domain import isolate
+from skypilot.errors import SkypilotError
 from skypilot.grid import load_map
 from skypilot.render import render_plan
 from skypilot_msgs.srv import PlanPath
@@ -107,7 +108,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--start must be X,Y integers, got {args.start!r}")
     try:  # a domain of its own: two demos on one host never meet (skypilot.domain)
         print(isolate().describe("demo"), flush=True)
-    except ValueError as exc:
+    except SkypilotError as exc:
         parser.error(str(exc))
     return run(args.map, (sx, sy), args.instruction, args.planner, args.timeout)
 

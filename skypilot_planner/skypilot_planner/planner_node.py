@@ -37,7 +37,7 @@ from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from skypilot.instruction.llm_parser import PARSER_MODES
 from skypilot.instruction.reader_factory import READER_PARAMETERS, reader_from_parameters
-from skypilot.errors import SkypilotError
+from skypilot.errors import RefusedInputError, SkypilotError, UnavailableError
 from skypilot.plan_runner import PlanOrder, PlanRunner, PlanTicket
 from skypilot.planners import PLANNER_NAMES, planner_parameters
 from skypilot.planners.mission import MissionPlanner
@@ -133,7 +133,7 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
 
 def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
     if len(flat) % 2:
-        raise ValueError(f"no_fly_cells needs x, y pairs; got {len(flat)} numbers")
+        raise RefusedInputError(f"no_fly_cells needs x, y pairs; got {len(flat)} numbers")
     return frozenset(check_cell("no_fly_cells", (flat[i], flat[i + 1])) for i in range(0, len(flat), 2))
 
 
@@ -226,12 +226,9 @@ class PlannerNode(Node):
         with self._lock:
             values = {**self._values, **changes}
             if values["planner"] == "llm" and not values["model_dir"]:
-                raise ValueError("planner llm needs model_dir, which is read-only (the model is loaded at start)")
+                raise RefusedInputError("planner llm needs model_dir, which is read-only (the model is loaded at start)")
             if any(k in changes for k in _PLAN_SHAPING if k != "horizon"):  # a new planner, same session
-                try:
-                    self.session.set_planner(values["planner"], _planner_params(values))
-                except SkypilotError as exc:
-                    raise ValueError(exc.one_line()) from None  # rclpy's on-set refuses a ValueError
+                self.session.set_planner(values["planner"], _planner_params(values))  # refused: SkypilotError
             if _background(values["background_planning"], values["planner"]):
                 self.runner.start_background()  # a slow planner now: on the worker, as at start
             self._values = values
@@ -266,11 +263,11 @@ class PlannerNode(Node):
 
     def _instruction_reader(self, values: dict):
         """The LLM instruction reader, or None (the rule parser). A bad mode or parameter stops
-        the node at start (ValueError); a backend that cannot be built (a missing model
+        the node at start (RefusedInputError); a backend that cannot be built (a missing model
         directory) leaves the node on the rule parser, said loudly."""
         try:
             reader = reader_from_parameters(values)
-        except (RuntimeError, OSError) as exc:  # LLMError; ReaderModelError (the local model is missing)
+        except UnavailableError as exc:  # LLMError, ReaderModelError: the server or the local model is missing
             self.get_logger().error(f"instruction_parser {values['instruction_parser']} unavailable ({exc}); "
                                     "reading instructions with the rule parser")
             return None
@@ -561,7 +558,7 @@ def _respond(response: PlanPath.Response, success: bool, code: PlanCode, message
 def _background(mode: str, planner: str) -> bool:
     """Whether plans are computed on the worker thread (background_planning, the planner)."""
     if mode not in ("auto", "on", "off"):
-        raise ValueError(f"background_planning must be auto, on or off, not {mode!r}")
+        raise RefusedInputError(f"background_planning must be auto, on or off, not {mode!r}")
     return mode == "on" or (mode == "auto" and planner in SLOW_PLANNERS)
 
 

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
-from skypilot.errors import RefusedInputError, SkypilotError
+from skypilot.errors import ErrorKind, InfeasibleError, RefusedInputError, SkypilotError
 from skypilot.validation import (
     DEFAULT_LIMITS,
     SizeLimits,
@@ -43,6 +43,13 @@ FAMILIES: tuple[str, ...] = ("blocks", "scattered")
 
 class GridError(RefusedInputError):
     """Any invalid map or cell; the message names the problem (the CLI prints it as is)."""
+
+
+class UnreachableCellsError(GridError, InfeasibleError):
+    """Free cells the start cannot reach (walled in by obstacles): a map error to the callers
+    that catch GridError, and of kind INFEASIBLE (the map is well formed; it cannot be covered)."""
+
+    kind = ErrorKind.INFEASIBLE
 
 
 @dataclass(frozen=True, eq=False)

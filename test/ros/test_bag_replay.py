@@ -10,6 +10,7 @@ import pytest
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from rclpy.parameter import Parameter
 from skypilot.bags import BagWriter, read_bag
+from skypilot.errors import RefusedInputError
 from skypilot.grid import load_map
 from skypilot.planners import make_planner
 from skypilot.sim.flight_log import write_flight_bag
@@ -151,6 +152,6 @@ def test_mission_recorder_records_the_nodes_topics_and_their_configuration(graph
     foreign = tmp_path / "someone_elses"
     foreign.mkdir()
     (foreign / "notes.txt").write_text("keep me")
-    with pytest.raises(ValueError, match="not a mission recording; not overwritten"):
+    with pytest.raises(RefusedInputError, match="not a mission recording; not overwritten"):
         MissionRecorder(foreign, [mapper], context=graph.context)
     assert (foreign / "notes.txt").read_text() == "keep me"

@@ -17,6 +17,7 @@ from skypilot_planner.conversions import cell_pose_msg, coverage_map_msg
 from std_msgs.msg import Header, String
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import load_map
 
 pytestmark = pytest.mark.ros
@@ -110,6 +111,6 @@ def test_fleet_demo_refuses_bad_arguments_in_one_line(capsys):
 
 
 def test_coordinator_refuses_repeated_drone_names(graph):
-    with pytest.raises(ValueError, match="drones must be distinct namespace names"):
+    with pytest.raises(RefusedInputError, match="drones must be distinct namespace names"):
         coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
             Parameter("drones", value=["uav1", "uav1"])])

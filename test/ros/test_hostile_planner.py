@@ -18,6 +18,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import OccupancyGrid
 from rclpy.parameter import Parameter
 from skypilot.coverage import CoverageState, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import GridError, load_map
 from skypilot.validation import ValidationError
 from skypilot_msgs.msg import CoverageMap
@@ -273,7 +274,7 @@ def test_item9_hard_no_fly_cells_off_the_map_refuse_the_map_not_silently_drop(gr
     (RadarSimNode, "rate_hz", 0.0), (RadarSimNode, "dropout", float("nan")), (RadarSimNode, "beams", 0),
 ])
 def test_item6_nan_inf_and_out_of_range_parameters_stop_the_node_naming_them(graph, node_cls, name, value):
-    with pytest.raises(ValueError, match=name if name != "initial_x" else "initial_x"):
+    with pytest.raises(RefusedInputError, match=name if name != "initial_x" else "initial_x"):
         node_cls(context=graph.context, parameter_overrides=[Parameter(name, value=value)])
 
 

@@ -8,6 +8,7 @@ import pytest
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from rclpy.parameter import Parameter
 from skypilot.coverage import evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import load_map
 from skypilot_msgs.msg import PathPlan
 from skypilot_msgs.srv import PlanPath
@@ -70,13 +71,13 @@ def test_planner_node_serves_llm_plans(graph, sample_map, model_dir):
 
 
 def test_llm_samples_out_of_range_stops_the_node_at_start(graph, model_dir):
-    with pytest.raises(ValueError, match="llm_samples must be an integer in"):
+    with pytest.raises(RefusedInputError, match="llm_samples must be an integer in"):
         PlannerNode(context=graph.context, parameter_overrides=[
             Parameter("planner", value="llm"), Parameter("model_dir", value=model_dir), Parameter("llm_samples", value=0)])
 
 
 def test_a_missing_model_dir_stops_the_node_at_start_with_the_reason(graph, tmp_path):
-    with pytest.raises(ValueError, match="does not exist"):
+    with pytest.raises(RefusedInputError, match="does not exist"):
         PlannerNode(context=graph.context, parameter_overrides=[
             Parameter("planner", value="llm"), Parameter("model_dir", value=str(tmp_path / "missing"))])
 

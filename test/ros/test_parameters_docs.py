@@ -10,6 +10,7 @@ import sys
 import pytest
 import yaml
 from rcl_interfaces.msg import ParameterType
+from skypilot.errors import RefusedInputError
 from skypilot.localization import MatcherConfig
 from skypilot.localization.motion import MotionPrior, PriorTrack
 from skypilot.perception import OccupancyConfig, PromotionConfig
@@ -119,17 +120,17 @@ def test_spec_descriptor_range_and_checks():
     assert d.type == ParameterType.PARAMETER_DOUBLE and not d.read_only and d.description == "cruise"
     assert (d.floating_point_range[0].from_value, d.floating_point_range[0].to_value) == (0.0, 20.0)
     assert d.additional_constraints == "greater than 0" and spec.requirement() == "(0, 20]"
-    with pytest.raises(ValueError, match=r"speed must be a finite number in \(0, 20\], got 0"):
+    with pytest.raises(RefusedInputError, match=r"speed must be a finite number in \(0, 20\], got 0"):
         spec.check(0.0)
-    with pytest.raises(ValueError, match="speed must be a finite number"):
+    with pytest.raises(RefusedInputError, match="speed must be a finite number"):
         spec.check(math.nan)
     ints = P.ParamSpec("n", 3, "count", lo=1, hi=10)
     assert ints.descriptor().read_only and ints.descriptor().integer_range[0].to_value == 10
     mode = P.ParamSpec("mode", "a", "m", choices=("a", "b", "c"))
     assert mode.descriptor().additional_constraints == "one of: a, b, c"
-    with pytest.raises(ValueError, match="mode must be a, b or c, not 'd'"):
+    with pytest.raises(RefusedInputError, match="mode must be a, b or c, not 'd'"):
         mode.check("d")
-    with pytest.raises(ValueError, match="n: default 9 refused: n must be an integer in"):  # a spec whose default it refuses is a bug
+    with pytest.raises(RefusedInputError, match="n: default 9 refused: n must be an integer in"):  # a spec whose default it refuses is a bug
         P.ParamSpec("n", 9, "count", lo=1, hi=5)
-    with pytest.raises(ValueError, match="empty list"):
+    with pytest.raises(RefusedInputError, match="empty list"):
         P.ParamSpec("cells", [], "cells")

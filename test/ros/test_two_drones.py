@@ -18,6 +18,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.parameter import Parameter
+from skypilot.errors import RefusedInputError
 from skypilot.grid import load_map
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
@@ -224,7 +225,7 @@ def test_a_bag_of_another_drone_replays_under_its_namespace(tmp_path):
     assert result.outputs and all(t.startswith("/uav2/") for t in result.outputs if t != "/diagnostics"), result.outputs
     assert "/uav2/coverage_map" in result.outputs and result.inputs.get("/uav2/pose", 0) > 0, result.inputs
     # the default drone's nodes find none of their inputs in it, and say which
-    with pytest.raises(ValueError, match="missing topics /skypilot/map"):
+    with pytest.raises(RefusedInputError, match="missing topics /skypilot/map"):
         replay(uav2_bag, tmp_path / "replayed_default", ["mapper", "planner"], rate=4.0)
 
 

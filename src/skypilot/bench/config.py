@@ -16,6 +16,7 @@ import yaml
 
 from skypilot import resources
 from skypilot.bench.llm_rows import ROWS
+from skypilot.errors import RefusedInputError
 from skypilot.grid import DENSITIES, FAMILIES
 
 DEFAULT_CONFIG = resources.path("config/bench/table1.yaml")  # package data: a wheel install has it too
@@ -77,7 +78,7 @@ class Table1Config:
             if v is not None:
                 setattr(cfg, k, v)
         if cfg.episodes < 1:
-            raise ValueError(f"--episodes must be at least 1, got {cfg.episodes}")
+            raise RefusedInputError(f"--episodes must be at least 1, got {cfg.episodes}")
         return cfg
 
 
@@ -106,13 +107,13 @@ class BudgetSettings:
         out = cls(int(sec.get("search_nodes", DEFAULT_NODES)), float(sec.get("shared_cap", 8.0)),
                   float(sec.get("price_start", 2.0)), float(sec.get("price_step", 0.3)), int(sec.get("borrow", 8)))
         if out.search_nodes < 1:
-            raise ValueError(f"dr_budget.search_nodes must be at least 1, got {out.search_nodes}")
+            raise RefusedInputError(f"dr_budget.search_nodes must be at least 1, got {out.search_nodes}")
         if not out.shared_cap >= 1.0:
-            raise ValueError(f"dr_budget.shared_cap must be at least 1 (x the budget), got {out.shared_cap}")
+            raise RefusedInputError(f"dr_budget.shared_cap must be at least 1 (x the budget), got {out.shared_cap}")
         if out.borrow < 0:
-            raise ValueError(f"dr_budget.borrow must be at least 0 missions, got {out.borrow}")
+            raise RefusedInputError(f"dr_budget.borrow must be at least 0 missions, got {out.borrow}")
         if not (0.0 <= out.price_start < 1e6 and 0.0 <= out.price_step <= 10.0):
-            raise ValueError(f"dr_budget.price_start / price_step out of range: {out.price_start}, {out.price_step}")
+            raise RefusedInputError(f"dr_budget.price_start / price_step out of range: {out.price_start}, {out.price_step}")
         return out
 
 
@@ -147,11 +148,11 @@ class LLMBenchConfig:
             raise FileNotFoundError(f"bench config not found: {p}")
         doc = (yaml.safe_load(p.read_text()) or {}) if p.exists() else {}
         if not isinstance(doc, dict):
-            raise ValueError(f"{p}: not a bench config (a mapping)")
+            raise RefusedInputError(f"{p}: not a bench config (a mapping)")
         known = set(cls.__dataclass_fields__)
         bad = set(doc) - known
         if bad:
-            raise ValueError(f"{p}: unknown keys {sorted(bad)}")
+            raise RefusedInputError(f"{p}: unknown keys {sorted(bad)}")
         for k in ("size", "families", "densities", "rows"):
             if k in doc:
                 doc[k] = tuple(doc[k])
@@ -160,10 +161,10 @@ class LLMBenchConfig:
             if v is not None:
                 setattr(cfg, k, v)
         if cfg.episodes < 1:
-            raise ValueError(f"--episodes must be at least 1, got {cfg.episodes}")
+            raise RefusedInputError(f"--episodes must be at least 1, got {cfg.episodes}")
         n = cfg.grounded_search_nodes
         if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < 1):
-            raise ValueError(f"grounded_search_nodes must be a positive integer or null, got {n!r}")
+            raise RefusedInputError(f"grounded_search_nodes must be a positive integer or null, got {n!r}")
         return cfg
 
 
@@ -182,11 +183,11 @@ class InstructionBenchConfig:
 
     def __post_init__(self) -> None:
         if self.episodes < 1:
-            raise ValueError(f"--episodes must be at least 1, got {self.episodes}")
+            raise RefusedInputError(f"--episodes must be at least 1, got {self.episodes}")
         for label, got, known in (("map family", self.families, FAMILIES), ("density", self.densities, DENSITIES)):
             bad = [g for g in got if g not in known]
             if bad or not got:
-                raise ValueError(f"unknown {label} {bad[0] if bad else '(none given)'!r}; known: {', '.join(known)}")
+                raise RefusedInputError(f"unknown {label} {bad[0] if bad else '(none given)'!r}; known: {', '.join(known)}")
 
 
 @dataclass(frozen=True)

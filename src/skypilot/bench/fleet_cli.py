@@ -9,6 +9,7 @@ import sys
 import time
 from pathlib import Path
 
+from skypilot.errors import RefusedInputError
 from skypilot.validation import check_int
 
 
@@ -27,7 +28,7 @@ def _ints(flag: str, text: str, lo: int, hi: int) -> tuple[int, ...]:
     try:
         vals = tuple(int(v) for v in text.split(",") if v.strip())
     except ValueError:
-        raise ValueError(f"{flag}: expected a comma list of integers, got {text[:40]!r}") from None
+        raise RefusedInputError(f"{flag}: expected a comma list of integers, got {text[:40]!r}") from None
     return tuple(check_int(flag, v, lo, hi) for v in vals)
 
 
@@ -37,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
 
     drones = _ints("--drones", args.drones, 1, MAX_DRONES)
     if not drones:
-        raise ValueError("--drones: expected a comma list of fleet sizes 1-4, got nothing")
+        raise RefusedInputError("--drones: expected a comma list of fleet sizes 1-4, got nothing")
     cfg = FleetBenchConfig(drones=drones, table1_episodes=check_int("--table1-episodes", args.table1_episodes, 0, 1000),
                            sizes=_ints("--sizes", args.sizes, 4, 256), episodes=check_int("--episodes", args.episodes, 0, 1000),
                            seed=check_int("--seed", args.seed, 0, 2**31 - 1))

@@ -34,6 +34,7 @@ from skypilot.bench.config import InstructionBenchConfig
 from skypilot.bench.episode import episode_map
 from skypilot.compliance import compliance
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.instruction import instruction_set, parse_instruction
 from skypilot.mission import DirectiveKind, MissionSpec
@@ -71,7 +72,7 @@ def safe_start(grid: GridMap, start: Cell, avoid: frozenset[Cell]) -> Cell:
                     return n
                 seen.add(n)
                 queue.append(n)
-    raise ValueError("every reachable cell is a no-fly cell")
+    raise RefusedInputError("every reachable cell is a no-fly cell")
 
 
 def instruction_form(spec: MissionSpec) -> str:
@@ -296,7 +297,7 @@ def run_cli(args: Any) -> int:
     names = split(getattr(args, "planner", None)) or ("mission", "grounded")
     model = getattr(args, "model", "") or ""
     if "llm" in names and not model:
-        raise ValueError("--planner llm needs --model DIR")
+        raise RefusedInputError("--planner llm needs --model DIR")
     planners = {n: ({"model": model} if n == "llm" else {}) for n in names}
     cfg = InstructionBenchConfig(episodes=args.episodes, seed=args.seed, receding_horizon=not args.no_rh,
                                  planners=planners, **over)

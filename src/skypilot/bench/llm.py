@@ -30,6 +30,7 @@ from skypilot.bench.llm_rows import PAPER_DENSE, ROWS
 
 # light imports only: `skypilot` registers this module's arguments at every start
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.llm.backend import Action, Completion, GenerationParams, PlanningContext
 from skypilot.llm.loading import load_tokenizer
@@ -171,7 +172,7 @@ def run_llm_bench(cfg: LLMBenchConfig, out: Path, progress: bool = True, log: An
     needs_model = any(r not in ("grounded", "greedy") for r in rows)
     trained = _resolve(cfg.model) if needs_model else None
     if trained and not (Path(trained) / "config.json").is_file():
-        raise ValueError(f"trained model {trained} not found (make model, or --model DIR)")
+        raise RefusedInputError(f"trained model {trained} not found (make model, or --model DIR)")
     lora = _resolve(cfg.lora_model)
     rows = _rows_for(rows, trained, lora, log)
     makers = _makers(cfg, rows, trained, lora, out)
@@ -335,9 +336,9 @@ def run_cli(args: Any) -> int:
     if rows:
         bad = [r for r in rows if r not in ROWS]
         if bad:
-            raise ValueError(f"--rows: unknown row {bad[0][:40]!r}; known: {', '.join(ROWS)}")
+            raise RefusedInputError(f"--rows: unknown row {bad[0][:40]!r}; known: {', '.join(ROWS)}")
     if args.mcts_episodes is not None and args.mcts_episodes < 0:
-        raise ValueError(f"--mcts-episodes must be at least 0, got {args.mcts_episodes}")
+        raise RefusedInputError(f"--mcts-episodes must be at least 0, got {args.mcts_episodes}")
     cfg = LLMBenchConfig.load(args.config, episodes=args.episodes, seed=args.seed, model=args.model,
                               lora_model=args.lora_model, mcts_episodes=args.mcts_episodes,
                               families=split(args.families), densities=split(args.densities), rows=rows)
@@ -368,14 +369,14 @@ def _merge_into(target: Path, doc: dict[str, Any], plots: bool) -> list[Path]:
 
     base_file = target / "results.json"
     if not base_file.is_file():
-        raise ValueError(f"--merge-into: {base_file} not found")
+        raise RefusedInputError(f"--merge-into: {base_file} not found")
     try:
         base = json.loads(base_file.read_text())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise ValueError(f"--merge-into: {base_file} is not a bench llm results.json ({type(exc).__name__}: {exc})") from None
+        raise RefusedInputError(f"--merge-into: {base_file} is not a bench llm results.json ({type(exc).__name__}: {exc})") from None
     missing = [k for k in ("config", "summary", "episodes") if not isinstance(base, dict) or not isinstance(base.get(k), dict)]
     if missing:
-        raise ValueError(f"--merge-into: {base_file} is not a bench llm results.json (no {', '.join(missing)})")
+        raise RefusedInputError(f"--merge-into: {base_file} is not a bench llm results.json (no {', '.join(missing)})")
     rows = [r for r in doc["config"]["rows"] if r != "greedy"]
     return write_outputs(merge_rows(base, doc, rows), target, plots=plots)
 

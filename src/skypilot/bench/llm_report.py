@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from skypilot.bench.llm_rows import ROWS
+from skypilot.errors import RefusedInputError
 
 
 def _pct(v: float | None, nd: int = 2) -> str:
@@ -120,7 +121,7 @@ def merge_rows(base: dict[str, Any], extra: dict[str, Any], rows: list[str]) -> 
     mismatch = [k for k in ("episodes", "seed", "size") if base["config"].get(k) != extra["config"].get(k)]
     if mismatch:
         said = ", ".join(f"{k} {base['config'].get(k)} vs {extra['config'].get(k)}" for k in mismatch)
-        raise ValueError(f"--merge-into: the earlier run differs in {said}: not the same maps")
+        raise RefusedInputError(f"--merge-into: the earlier run differs in {said}: not the same maps")
     merged = json.loads(json.dumps(base))
     for section in ("summary", "episodes"):
         for f, by_d in extra[section].items():

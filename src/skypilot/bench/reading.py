@@ -64,7 +64,7 @@ def load_cases(path: str | Path = HELDOUT) -> list[Case]:
                                      2 if d["kind"] == "focus" else 1) for d in c["expect"])
                 spec = MissionSpec(w, h, ds, DirectiveKind.SKIP if c.get("only") else DirectiveKind.COVER).validate()
         except (RefusedInputError, ValueError, KeyError, TypeError) as exc:
-            raise ValueError(f"{path}: case {c.get('id')}: {exc}") from None
+            raise RefusedInputError(f"{path}: case {c.get('id')}: {exc}") from None
         out.append(Case(str(c["id"]), str(c.get("family", "")), w, h, str(c["text"]), spec))
     return out
 
@@ -171,7 +171,7 @@ def make_reader(mode: str) -> Reader:
     from skypilot.instruction.reader_factory import make_instruction_reader  # noqa: PLC0415
 
     if mode not in PARSER_MODES:
-        raise ValueError(f"--reader: unknown reader {mode!r}; known: {', '.join(PARSER_MODES)}")
+        raise RefusedInputError(f"--reader: unknown reader {mode!r}; known: {', '.join(PARSER_MODES)}")
     return make_instruction_reader(mode, "local")
 
 

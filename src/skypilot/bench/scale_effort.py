@@ -28,6 +28,7 @@ from skypilot.bench import scale_lkh
 from skypilot.bench.scale import lower_bound
 from skypilot.bench.scale_maps import scale_episode
 from skypilot.coverage import validate_plan
+from skypilot.errors import SkypilotError
 from skypilot.planners import grid_tour  # loads the library at its first call: after --lib
 
 LKH_CACHE = Path(__file__).resolve().parents[3] / "bench" / "results" / "scale" / "lkh_cache.json"  # the committed one
@@ -81,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--sizes takes integers, --families family-fraction pairs (scattered-0.3)")
     try:
         grid_tour.check_threads(a.threads, "--threads")
-    except ValueError as exc:
+    except SkypilotError as exc:
         ap.error(str(exc))
     if a.lib:
         native.LIB_PATH = Path(a.lib)

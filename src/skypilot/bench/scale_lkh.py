@@ -21,6 +21,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 
 MAX_LKH_NODES = 12_000  # beyond this the closure alone is over a GB of text: not run
@@ -62,7 +63,7 @@ def _closure(grid: GridMap) -> tuple[np.ndarray, list[Cell]]:
     adj = csr_matrix((np.ones(len(r)), (r, c)), shape=(n, n))
     dist = shortest_path(adj, method="D", unweighted=True, directed=False)
     if not np.isfinite(dist).all():
-        raise ValueError("LKH yardstick: the map's free cells are not all connected")
+        raise RefusedInputError("LKH yardstick: the map's free cells are not all connected")
     return dist.astype(np.int32), [(int(x), int(y)) for x, y in zip(xs, ys)]
 
 
@@ -74,7 +75,7 @@ def lkh_walk_moves(grid: GridMap, start: Cell, time_limit_s: float = 1.0, seed: 
     D, cells = _closure(grid)
     n = len(cells)
     if n + 1 > MAX_LKH_NODES:
-        raise ValueError(f"LKH yardstick: {n} free cells is over {MAX_LKH_NODES}")
+        raise RefusedInputError(f"LKH yardstick: {n} free cells is over {MAX_LKH_NODES}")
     s = cells.index((start[0], start[1]))
     big = int(4 * D.max() + 4)  # > any detour a misplaced dummy could save
     full = np.full((n + 1, n + 1), big, dtype=np.int32)

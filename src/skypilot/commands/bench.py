@@ -20,6 +20,7 @@ from pathlib import Path
 
 from skypilot.commands.bench_studies import STUDIES, provenance
 from skypilot.commands.bench_studies import register as register_studies
+from skypilot.errors import RefusedInputError
 from skypilot.validation import SizeLimits, check_int, check_map_size, check_number, check_plannable
 
 
@@ -114,11 +115,11 @@ def _check_common(args: argparse.Namespace) -> None:
             continue
         names = tuple(v.strip() for v in value.split(",") if v.strip())
         if not names:
-            raise ValueError(f"{flag}: expected a comma list of {', '.join(known)}, got {value!r}")
+            raise RefusedInputError(f"{flag}: expected a comma list of {', '.join(known)}, got {value!r}")
         bad = [n for n in names if n not in known]
         if bad:
-            raise ValueError(f"{flag}: unknown {'map family' if flag == '--families' else 'density'} "
-                             f"{bad[0][:40]!r}; known: {', '.join(known)}")
+            raise RefusedInputError(f"{flag}: unknown {'map family' if flag == '--families' else 'density'} "
+                                    f"{bad[0][:40]!r}; known: {', '.join(known)}")
 
 
 def _llm(args: argparse.Namespace) -> int:
@@ -143,13 +144,13 @@ def _seeds_arg(text: str) -> list[int]:
     try:
         seeds = [int(v) for v in text.split(",") if v.strip()]
     except ValueError:
-        raise ValueError(f"--seeds: expected a comma list of seeds like 0,11,12, got {text[:40]!r}") from None
+        raise RefusedInputError(f"--seeds: expected a comma list of seeds like 0,11,12, got {text[:40]!r}") from None
     if not seeds:
-        raise ValueError(f"--seeds: expected a comma list of seeds like 0,11,12, got {text[:40]!r}")
+        raise RefusedInputError(f"--seeds: expected a comma list of seeds like 0,11,12, got {text[:40]!r}")
     for s in seeds:
         check_int("--seeds", s, 0, 2**63 - 1)
     if len(set(seeds)) != len(seeds):
-        raise ValueError(f"--seeds: seed {next(s for s in seeds if seeds.count(s) > 1)} is given twice")
+        raise RefusedInputError(f"--seeds: seed {next(s for s in seeds if seeds.count(s) > 1)} is given twice")
     return seeds
 
 
@@ -179,7 +180,7 @@ def _table1(args: argparse.Namespace) -> int:
     check_int("--jobs", args.jobs, 1, MAX_JOBS)
     seeds = _seeds_arg(args.seeds) if args.seeds is not None else None
     if seeds is not None and args.seed is not None:
-        raise ValueError("--seed and --seeds: give one")
+        raise RefusedInputError("--seed and --seeds: give one")
     if args.reference_time_limit is not None:
         check_number("--reference-time-limit", args.reference_time_limit, 0.0, 86_400.0, lo_open=True)
     over: dict = {"episodes": args.episodes, "seed": args.seed, "jobs": args.jobs, "reference_cache": args.reference_cache}
@@ -191,19 +192,19 @@ def _table1(args: argparse.Namespace) -> int:
         try:
             w, h = (int(v) for v in args.size.lower().split("x"))
         except ValueError:
-            raise ValueError(f"--size: expected WxH like 10x10, got {args.size[:40]!r}") from None
+            raise RefusedInputError(f"--size: expected WxH like 10x10, got {args.size[:40]!r}") from None
         limits = SizeLimits.load()
         check_map_size(w, h, limits, what="--size")
         if w < 2 or h < 2:
-            raise ValueError(f"--size: maps are at least 2 x 2, got {w} x {h}")
+            raise RefusedInputError(f"--size: maps are at least 2 x 2, got {w} x {h}")
         check_plannable(w * h, limits)
         over["size"] = (w, h)
     try:
         cfg = Table1Config.load(args.config, **over)
     except yaml.YAMLError as exc:
-        raise ValueError(f"--config {args.config}: not YAML ({' '.join(str(exc).split())[:120]})") from None
+        raise RefusedInputError(f"--config {args.config}: not YAML ({' '.join(str(exc).split())[:120]})") from None
     except (KeyError, TypeError, AttributeError) as exc:  # a YAML of the wrong shape
-        raise ValueError(f"--config {args.config}: not a bench config ({type(exc).__name__}: {exc})") from None
+        raise RefusedInputError(f"--config {args.config}: not a bench config ({type(exc).__name__}: {exc})") from None
     if args.no_reference:
         cfg.planners.pop("reference", None)
     elif args.reference_time_limit is not None and "reference" in cfg.planners:
@@ -279,22 +280,22 @@ def _scale(args: argparse.Namespace) -> int:
         try:
             vals = tuple(int(v) for v in value.split(",") if v.strip())
         except ValueError:
-            raise ValueError(f"{flag}: expected a comma list of integers, got {value[:40]!r}") from None
+            raise RefusedInputError(f"{flag}: expected a comma list of integers, got {value[:40]!r}") from None
         if not vals:
-            raise ValueError(f"{flag}: expected a comma list of integers, got {value[:40]!r}")
+            raise RefusedInputError(f"{flag}: expected a comma list of integers, got {value[:40]!r}")
         return tuple(check_int(flag, v, lo, hi) for v in vals)
 
     sizes = ints("--sizes", args.sizes, 4, 512)
     fams = tuple(f.strip() for f in args.families.split(",") if f.strip())
     bad = [f for f in fams if f not in FAMILIES]
     if not fams or bad:
-        raise ValueError(f"--families: unknown map family {(bad or [args.families])[0][:40]!r}; known: {', '.join(FAMILIES)}")
+        raise RefusedInputError(f"--families: unknown map family {(bad or [args.families])[0][:40]!r}; known: {', '.join(FAMILIES)}")
     try:
         fracs = tuple(float(v) for v in args.fractions.split(",") if v.strip())
     except ValueError:
-        raise ValueError(f"--fractions: expected a comma list of numbers, got {args.fractions[:40]!r}") from None
+        raise RefusedInputError(f"--fractions: expected a comma list of numbers, got {args.fractions[:40]!r}") from None
     if not fracs:
-        raise ValueError(f"--fractions: expected a comma list of numbers, got {args.fractions[:40]!r}")
+        raise RefusedInputError(f"--fractions: expected a comma list of numbers, got {args.fractions[:40]!r}")
     for f in fracs:
         check_number("--fractions", f, 0.0, 0.5)
     check_int("--episodes", args.episodes, 1, MAX_EPISODES)

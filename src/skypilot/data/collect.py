@@ -41,7 +41,7 @@ from typing import Any
 from skypilot import resources
 from skypilot.data.episodes import ALL_KINDS, Episode, EpisodeConfig, make_episode
 from skypilot.data.records import Scan, check_rejected, check_sample, scan
-from skypilot.errors import RefusedInputError
+from skypilot.errors import RefusedInputError, UnavailableError
 from skypilot.llm.backend import ChatMessage, Completion, GenerationParams, LLMError, PlanningContext
 from skypilot.validation import ValidationError, check_int, check_number
 
@@ -66,7 +66,7 @@ class CollectError(RefusedInputError):
     the message is one line that names the file or setting."""
 
 
-class CollectAborted(RuntimeError):
+class CollectAborted(UnavailableError):
     """Too many model calls in a row failed. Not an LLMError, so the search does not take it
     for one failed call: it ends the episode and the run."""
 

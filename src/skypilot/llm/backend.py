@@ -33,13 +33,15 @@ from enum import Enum
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
+from skypilot.errors import UnavailableError
+
 if TYPE_CHECKING:  # the core types only; nothing here imports torch
     from skypilot.coverage import CoverageState
     from skypilot.grid import Cell, GridMap
     from skypilot.mission import MissionSpec
 
 
-class LLMError(RuntimeError):
+class LLMError(UnavailableError):
     """A backend could not produce an answer (server down, junk reply, model missing). The
     message says which backend and why; callers turn it into a Q = 0 node or a fallback."""
 

@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridError, GridMap, check_start
 from skypilot.llm.prompts import MOVE_DELTAS, MOVE_LETTERS
 from skypilot.llm.tokenizer import TokenizerError, move_token_ids
@@ -40,7 +41,7 @@ from skypilot.llm.tokenizer import TokenizerError, move_token_ids
 DEFAULT_MOVES_PER_CELL = 3.0
 
 
-class ConstraintError(ValueError):
+class ConstraintError(RefusedInputError):
     """A constraint that cannot be built (tokenizer without single-token moves, bad start)."""
 
 

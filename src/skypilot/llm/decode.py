@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell
 from skypilot.llm.constrained import MoveTokens, WalkTracker, logits_processor_list
 from skypilot.llm.prompts import MOVE_LETTERS
@@ -180,7 +181,7 @@ def decode(
     import torch
 
     if tracker is not None and tracker.batch != 1:
-        raise ValueError("decode() runs one walk; use generate_hf for batches")
+        raise RefusedInputError("decode() runs one walk; use generate_hf for batches")
     cand = tracker.candidates if tracker is not None else None
     step = _Stepper(model, cand if (tracker is not None and k_row_head) else None)
     device = next(model.parameters()).device
@@ -249,7 +250,7 @@ def decode_ego(
     import torch
 
     if tracker.batch != 1:
-        raise ValueError("decode_ego() runs one walk")
+        raise RefusedInputError("decode_ego() runs one walk")
     cand = tracker.candidates
     step = _Stepper(model, cand if constrained else None)
     device = next(model.parameters()).device

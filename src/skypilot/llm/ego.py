@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
 from skypilot.llm.constrained import _reachable, _step_table
 from skypilot.llm.prompts import MOVE_DELTAS, MOVE_LETTERS
 from skypilot.llm.tokenizer import tiny_tokenizer
@@ -40,7 +41,7 @@ FLYABLE_MARKS = frozenset(".oFRK@")
 TODO_MARKS = frozenset(".F")  # to cover and search carefully; rapid (R) and skip (K) are not required
 
 
-class EgoFormatError(ValueError):
+class EgoFormatError(RefusedInputError):
     """A sample or a tokenizer the egocentric format cannot use."""
 
 

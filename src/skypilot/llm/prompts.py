@@ -20,6 +20,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.llm.backend import Action, ChatMessage, PlanningContext
 from skypilot.mission import DirectiveKind, MissionSpec
@@ -42,7 +43,7 @@ _WORDS = {"NORTH": "N", "EAST": "E", "SOUTH": "S", "WEST": "W", "UP": "N", "DOWN
 _THINK = re.compile(r"<think>.*?</think>", re.S)
 
 
-class PromptError(ValueError):
+class PromptError(RefusedInputError):
     """A context that cannot be put into words (e.g. an A2 prompt without a plan)."""
 
 

@@ -20,6 +20,8 @@ import json
 import os
 from pathlib import Path
 
+from skypilot.errors import UnavailableError
+
 ROOT = Path(__file__).resolve().parents[3]
 BASE_DIR = ROOT / "models" / "smollm2-135m-instruct"
 HASH_FILE = ROOT / "config" / "instructions" / "smollm2-135m-instruct.sha256"
@@ -30,7 +32,7 @@ MAKE_CMD = "make reader-base"
 _VERIFIED = ".verified.json"  # size, mtime and hash of the weights last checked
 
 
-class ReaderModelError(OSError):
+class ReaderModelError(UnavailableError):
     """The reader model is missing, corrupt or cannot be converted (one line, with the fix)."""
 
 

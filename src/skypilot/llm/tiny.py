@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from skypilot import resources
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.llm.loading import load_model
 from skypilot.llm.tokenizer import build_domain_tokenizer, save_tokenizer
 
@@ -53,7 +54,7 @@ class TinyModelConfig:
         known = {f.name for f in fields(cls)}
         bad = set(model) - known
         if bad:
-            raise ValueError(f"{p}: unknown model keys {sorted(bad)} (known: {sorted(known)})")
+            raise RefusedInputError(f"{p}: unknown model keys {sorted(bad)} (known: {sorted(known)})")
         return cls(**model)
 
 
@@ -107,7 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     try:
         shape = TinyModelConfig.from_yaml(a.config)
-    except (OSError, ValueError, TypeError) as exc:
+    except (OSError, SkypilotError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     out = build_tiny_model(a.out_dir, a.seed, shape)

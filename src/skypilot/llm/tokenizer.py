@@ -20,6 +20,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from skypilot.errors import RefusedInputError
 from skypilot.llm import prompts
 from skypilot.llm.prompts import MOVE_LETTERS
 
@@ -74,7 +75,7 @@ CHAT_TEMPLATE = (
 )
 
 
-class TokenizerError(ValueError):
+class TokenizerError(RefusedInputError):
     """A tokenizer that cannot serve Skypilot (a move is not one token, no chat template)."""
 
 

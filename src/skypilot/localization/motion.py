@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from skypilot.errors import RefusedInputError
 from skypilot.localization.stamped_history import StampedHistory, lerp_xy
 
 
@@ -33,7 +34,7 @@ class MotionPrior:
 
     def predict(self, t: float) -> tuple[float, float]:
         if self._xy is None:
-            raise ValueError("no position yet")
+            raise RefusedInputError("no position yet")
         if self._t is None:
             return self._xy
         dt = t - self._t

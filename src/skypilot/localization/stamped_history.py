@@ -16,10 +16,12 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Generic, TypeVar
 
+from skypilot.errors import RefusedInputError
+
 T = TypeVar("T")
 
 
-class StampError(ValueError):
+class StampError(RefusedInputError):
     """A stamp that is not a finite number."""
 
 
@@ -35,9 +37,9 @@ class StampedHistory(Generic[T]):
 
     def __init__(self, max_len: int | None = None, horizon: float | None = None) -> None:
         if max_len is not None and max_len < 1:
-            raise ValueError(f"max_len must be >= 1 or None, got {max_len}")
+            raise RefusedInputError(f"max_len must be >= 1 or None, got {max_len}")
         if horizon is not None and not (math.isfinite(horizon) and horizon >= 0.0):
-            raise ValueError(f"horizon must be a finite number >= 0 or None, got {horizon}")
+            raise RefusedInputError(f"horizon must be a finite number >= 0 or None, got {horizon}")
         self.max_len, self.horizon = max_len, horizon
         self._stamps: list[float] = []
         self._values: list[T] = []

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.planners.base import Plan
 from skypilot.planners.problem import Problem, build_problem, plan_metrics
@@ -19,7 +20,7 @@ from skypilot.planners.problem import Problem, build_problem, plan_metrics
 def finish_plan(name: str, prob: Problem, walk: Sequence[Cell], t0: float, horizon: int | None, label: str, extras: dict[str, Any] | None = None) -> Plan:
     """Score a full walk (start excluded) and cut it to the horizon."""
     if horizon is not None and horizon < 1:
-        raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
+        raise RefusedInputError(f"horizon must be at least 1 cell, got {horizon}")
     m = plan_metrics(prob, walk)
     cells = list(walk) if horizon is None else list(walk[:horizon])
     why = f"{label}: {len(walk)} moves, CR {m.coverage_rate:.1%}, DR {m.duplicate_rate:.1%}"

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from skypilot import native
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 
 _U8P = np.ctypeslib.ndpointer(dtype=np.uint8, flags="C_CONTIGUOUS")
@@ -59,9 +60,9 @@ def check_threads(value: object, name: str = "threads") -> int:
     """``value`` as a thread count (1 .. MAX_THREADS), or a ValueError naming ``name``."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         shown = "nan" if isinstance(value, float) and math.isnan(value) else repr(value)
-        raise ValueError(f"{name} must be an integer from 1 to {MAX_THREADS}, got {shown}")
+        raise RefusedInputError(f"{name} must be an integer from 1 to {MAX_THREADS}, got {shown}")
     if not 1 <= int(value) <= MAX_THREADS:
-        raise ValueError(f"{name} must be an integer from 1 to {MAX_THREADS}, got {int(value)}")
+        raise RefusedInputError(f"{name} must be an integer from 1 to {MAX_THREADS}, got {int(value)}")
     return int(value)
 
 
@@ -141,7 +142,7 @@ def covering_walk(handle: GridHandle, need: np.ndarray, start: Cell, budget_s: f
         raise RuntimeError("native grid kernels not built")
     H, W = handle.shape
     if need.shape != (H, W):
-        raise ValueError(f"need mask is {need.shape[1]} x {need.shape[0]} but the map is {W} x {H}")
+        raise RefusedInputError(f"need mask is {need.shape[1]} x {need.shape[0]} but the map is {W} x {H}")
     needs = np.ascontiguousarray(need, dtype=np.uint8)
     s = int(start[1]) * W + int(start[0])
     w = None if warm is None or len(warm) == 0 else np.ascontiguousarray(warm, dtype=np.int32)

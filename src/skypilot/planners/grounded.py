@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.planners import grid_tour, long_walk
 from skypilot.planners.base import Plan
@@ -66,7 +67,7 @@ def check_dr_budget(budget: Any) -> float | None:
     if budget is None:
         return None
     if isinstance(budget, bool) or not isinstance(budget, (int, float)) or not math.isfinite(budget) or not 0.0 <= budget <= 1.0:
-        raise ValueError(f"dr_budget must be a fraction in [0, 1] (0.015 = 1.5 %), got {budget!r}")
+        raise RefusedInputError(f"dr_budget must be a fraction in [0, 1] (0.015 = 1.5 %), got {budget!r}")
     return float(budget)
 
 
@@ -258,13 +259,13 @@ class GroundedPlanner:
     def __post_init__(self) -> None:
         self.dr_budget = check_dr_budget(self.dr_budget)
         if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int) or self.search_nodes < 1):
-            raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
+            raise RefusedInputError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
         for name in ("default_kicks", "effort_kicks", "large_kicks"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 0:
-                raise ValueError(f"{name} must be a non-negative integer, got {v!r}")
+                raise RefusedInputError(f"{name} must be a non-negative integer, got {v!r}")
         if isinstance(self.effort_cap_s, bool) or not isinstance(self.effort_cap_s, (int, float)) or not math.isfinite(self.effort_cap_s) or self.effort_cap_s <= 0:
-            raise ValueError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
+            raise RefusedInputError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
         if self.search_threads is not None:
             self.search_threads = grid_tour.check_threads(self.search_threads, "search_threads")
 
@@ -305,7 +306,7 @@ class GroundedPlanner:
             return large
         prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         if horizon is not None and horizon < 1:
-            raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
+            raise RefusedInputError(f"horizon must be at least 1 cell, got {horizon}")
         walks = self._candidate_walks(prob, t0)
         best_cells: list[Cell] = []
         best_score = -np.inf

@@ -25,6 +25,7 @@ import numpy as np
 from scipy import ndimage
 
 from skypilot.coverage import CoverageState, metrics_from_visits
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridError, GridMap, check_start
 from skypilot.planners import grid_tour
 from skypilot.planners.base import Plan
@@ -106,7 +107,7 @@ def plan_large(planner: Any, grid: GridMap, coverage: CoverageState | None, star
         raise GridError(f"a {grid.width} x {grid.height} field with {grid.free_count} free cells needs the native grid kernel "
                         "(src/skypilot/native/lib missing: run scripts/build_native.sh)")
     if horizon is not None and horizon < 1:
-        raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
+        raise RefusedInputError(f"horizon must be at least 1 cell, got {horizon}")
     start = check_start(grid, start)
     no_fly = frozenset((int(x), int(y)) for x, y in no_fly if grid.in_bounds((int(x), int(y))))
     if start in no_fly:

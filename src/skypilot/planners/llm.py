@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState, metrics_from_visits, validate_plan
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap, check_start
 from skypilot.llm.backend import Action, PlanningContext
 from skypilot.llm.constrained import ConstraintError, MapConstraint, MoveTokens, WalkTracker
@@ -72,12 +73,12 @@ def load_planner_model(model_dir: str | Path, device: str = "auto") -> LoadedMod
     is missing, is not a model, or its tokenizer cannot spell a move as one token."""
     p = Path(model_dir).expanduser()
     if not str(model_dir).strip():
-        raise ValueError("planner llm needs a model directory (--model DIR / model=DIR / the node's model_dir)")
+        raise RefusedInputError("planner llm needs a model directory (--model DIR / model=DIR / the node's model_dir)")
     if not p.is_dir():
-        raise ValueError(f"model directory {p} does not exist")
+        raise RefusedInputError(f"model directory {p} does not exist")
     cfg = p / "config.json"
     if not cfg.is_file():
-        raise ValueError(f"{p} is not a model directory (no config.json)")
+        raise RefusedInputError(f"{p} is not a model directory (no config.json)")
     key = (str(p.resolve()), cfg.stat().st_mtime)
     with _MODELS_LOCK:
         hit = _MODELS.get(key)
@@ -94,7 +95,7 @@ def load_planner_model(model_dir: str | Path, device: str = "auto") -> LoadedMod
             tok = load_tokenizer(p)
             model = load_model(p, dtype=dtype, device=dev).eval()
         except ModelLoadError as exc:
-            raise ValueError(str(exc)) from None
+            raise RefusedInputError(str(exc)) from None
         try:
             gen_eos = getattr(model.generation_config, "eos_token_id", None)
             extra = [gen_eos] if isinstance(gen_eos, int) else list(gen_eos or [])
@@ -102,7 +103,7 @@ def load_planner_model(model_dir: str | Path, device: str = "auto") -> LoadedMod
             fmt = read_format(p)
             obs = observation_ids(tok, fmt) if fmt != "moves" else None
         except (ConstraintError, EgoFormatError) as exc:
-            raise ValueError(f"{p}: {exc}") from None
+            raise RefusedInputError(f"{p}: {exc}") from None
         if fmt != "moves":  # every move follows an observation token: always the " N" spelling
             tokens = MoveTokens(first=tokens.after, after=tokens.after, end=tokens.end)
         lm = LoadedModel(str(p), model, tok, tokens, dev, sum(q.numel() for q in model.parameters()),
@@ -158,7 +159,7 @@ class LLMPlanner:
 
     def __post_init__(self) -> None:
         if self.decoder not in DECODERS:
-            raise ValueError(f"decoder must be one of {', '.join(DECODERS)}, got {self.decoder!r}")
+            raise RefusedInputError(f"decoder must be one of {', '.join(DECODERS)}, got {self.decoder!r}")
         self._grounded()  # its settings (search_nodes) are checked here, not at the first completion
         if self.model:
             self.lm = load_planner_model(self.model, self.device)  # at construction: the node loads it at start
@@ -269,7 +270,7 @@ class LLMPlanner:
             constraint = MapConstraint.build(grid, coverage, start, spec, avoid, self.max_moves, horizon,
                                              self.moves_per_cell)
         except ConstraintError as exc:
-            raise ValueError(str(exc)) from None
+            raise RefusedInputError(str(exc)) from None
         extras: dict[str, Any] = {"model_dir": lm.path, "constrained": self.constrained, "decoder": self.decoder,
                                   "required_cells": constraint.required_count, "max_moves": constraint.max_moves}
         if constraint.required_count == 0:

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from skypilot import native
+from skypilot.errors import RefusedInputError
 
 _c_int_p = ctypes.POINTER(ctypes.c_int)
 _c_ll_p = ctypes.POINTER(ctypes.c_longlong)
@@ -120,7 +121,7 @@ class Effort:
     @classmethod
     def start(cls, seconds: float, nodes: int | None = None) -> Effort:
         if nodes is not None and nodes < 1:
-            raise ValueError(f"search effort must be at least 1 node, got {nodes}")
+            raise RefusedInputError(f"search effort must be at least 1 node, got {nodes}")
         return cls(time.perf_counter() + max(seconds, 0.0), nodes)
 
     def left_s(self) -> float:
@@ -172,7 +173,7 @@ def longest_path(g: Graph, start: int, lower: int = 0, first_limit: int = 256, m
                              int(first_limit), int(max_nodes), float(max(time_s, 0.0)), int(seed) & ((1 << 64) - 1), _ptr(h) if len(h) else None, len(h), _ptr(out),
                              ctypes.byref(out_len), ctypes.byref(proved), ctypes.byref(nodes))
     if w < 0:
-        raise ValueError("bad graph for the native path kernel (degree over 32 or bad start)")
+        raise RefusedInputError("bad graph for the native path kernel (degree over 32 or bad start)")
     path = g.origin[out[: out_len.value]].tolist()
     return PathResult(int(w), path, bool(proved.value), int(nodes.value))
 

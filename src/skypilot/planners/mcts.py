@@ -30,6 +30,7 @@ import yaml
 
 from skypilot import resources
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap, check_start
 from skypilot.llm import make_backend
 from skypilot.llm.backend import Action, GenerationParams, LLMBackend, LLMError, PlanningContext
@@ -101,24 +102,24 @@ class MCTSConfig:
             elif hasattr(cfg, k):
                 setattr(cfg, k, v)
             else:
-                raise ValueError(f"unknown mcts setting {k!r}")
+                raise RefusedInputError(f"unknown mcts setting {k!r}")
         return cfg.check()
 
     def check(self) -> MCTSConfig:
         if self.rollouts < 1 or self.max_depth < 1 or self.root_children < 1 or self.children_per_node < 1 or self.max_nodes < 1:
-            raise ValueError("mcts: rollouts, max_depth, root_children, children_per_node and max_nodes must be >= 1")
+            raise RefusedInputError("mcts: rollouts, max_depth, root_children, children_per_node and max_nodes must be >= 1")
         if not 0.0 < self.alpha <= 1.0:
-            raise ValueError(f"mcts: backprop alpha must be in (0, 1], got {self.alpha}")
+            raise RefusedInputError(f"mcts: backprop alpha must be in (0, 1], got {self.alpha}")
         if self.eps <= 0 or self.w < 0:
-            raise ValueError("mcts: uct eps must be > 0 and w >= 0")
+            raise RefusedInputError("mcts: uct eps must be > 0 and w >= 0")
         if self.backprop_base not in ("reward", "estimate"):
-            raise ValueError(f"mcts: backprop base must be reward or estimate, got {self.backprop_base!r}")
+            raise RefusedInputError(f"mcts: backprop base must be reward or estimate, got {self.backprop_base!r}")
         if self.a4 not in ("backend", "local"):
-            raise ValueError(f"mcts: evaluate a4 must be backend or local, got {self.a4!r}")
+            raise RefusedInputError(f"mcts: evaluate a4 must be backend or local, got {self.a4!r}")
         if self.compliance_from not in ("model", "computed"):
-            raise ValueError(f"mcts: compliance_from must be model or computed, got {self.compliance_from!r}")
+            raise RefusedInputError(f"mcts: compliance_from must be model or computed, got {self.compliance_from!r}")
         if self.p_a2 < 0 or self.p_a3 < 0 or self.p_a2 + self.p_a3 <= 0:
-            raise ValueError("mcts: action probabilities must be >= 0 and not all 0")
+            raise RefusedInputError("mcts: action probabilities must be >= 0 and not all 0")
         return self
 
 
@@ -258,7 +259,7 @@ def default_backend(name: str = "proposer", config: MCTSConfig | None = None, **
     try:
         return make_backend(name, **kwargs)
     except LLMError as exc:
-        raise ValueError(str(exc)) from None
+        raise RefusedInputError(str(exc)) from None
 
 
 class MCTS:
@@ -520,7 +521,7 @@ class MCTSPlanner:
     def plan(self, grid: GridMap, coverage: CoverageState | None, start: Cell, spec: Any = None,
              horizon: int | None = None, no_fly: frozenset[Cell] = frozenset()) -> Plan:
         if horizon is not None and horizon < 1:
-            raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
+            raise RefusedInputError(f"horizon must be at least 1 cell, got {horizon}")
         if spec is not None and not isinstance(spec, MissionSpec):
             raise TypeError(f"spec must be a MissionSpec or None, got {type(spec).__name__}")
         t0 = time.perf_counter()

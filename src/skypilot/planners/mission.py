@@ -29,6 +29,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from skypilot.compliance import compliance, order_pairs, subcell_sweep
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell, GridMap
 from skypilot.mission import DirectiveKind, MissionSpec
 from skypilot.planners import grid_tour
@@ -159,20 +160,20 @@ class MissionPlanner:
         self.dr_budget = check_dr_budget(self.dr_budget)
         if self.search_nodes is not None and (isinstance(self.search_nodes, bool) or not isinstance(self.search_nodes, int)
                                               or self.search_nodes < 1):
-            raise ValueError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
+            raise RefusedInputError(f"search_nodes must be a positive integer, got {self.search_nodes!r}")
         for label in ("default_kicks", "effort_kicks"):
             v = getattr(self, label)
             if isinstance(v, bool) or not isinstance(v, int) or v < 0:
-                raise ValueError(f"{label} must be a non-negative integer, got {v!r}")
+                raise RefusedInputError(f"{label} must be a non-negative integer, got {v!r}")
         if not (isinstance(self.effort_cap_s, (int, float)) and math.isfinite(self.effort_cap_s) and self.effort_cap_s > 0):
-            raise ValueError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
+            raise RefusedInputError(f"effort_cap_s must be a positive number of seconds, got {self.effort_cap_s!r}")
         if self.search_threads is not None:
             self.search_threads = grid_tour.check_threads(self.search_threads, "search_threads")
         for label in ("revisit_cost", "skip_cost", "future_cost", "focus_leave_cost", "rapid_cost",
                       "out_of_turn_cost"):
             v = getattr(self, label)
             if not isinstance(v, int) or v < 0:
-                raise ValueError(f"{label} must be a non-negative integer, got {v!r}")
+                raise RefusedInputError(f"{label} must be a non-negative integer, got {v!r}")
 
     # --- the protocol ---------------------------------------------------------------------------
     def plan(
@@ -185,13 +186,13 @@ class MissionPlanner:
         no_fly: frozenset[Cell] = frozenset(),
     ) -> Plan:
         if horizon is not None and horizon < 1:
-            raise ValueError(f"horizon must be at least 1 cell, got {horizon}")
+            raise RefusedInputError(f"horizon must be at least 1 cell, got {horizon}")
         if spec is None:
             return self._plain(grid, coverage, start, horizon, no_fly)
         if not isinstance(spec, MissionSpec):
             raise TypeError(f"spec must be a MissionSpec or None, got {type(spec).__name__}")
         if (spec.width, spec.height) != (grid.width, grid.height):
-            raise ValueError(f"spec is for a {spec.width} x {spec.height} field but the map is {grid.width} x {grid.height}")
+            raise RefusedInputError(f"spec is for a {spec.width} x {spec.height} field but the map is {grid.width} x {grid.height}")
         t0 = time.perf_counter()
         prob = build_problem(grid, coverage, start, no_fly, self.allow_unreachable, spec)
         self._remember_home(prob)

@@ -13,6 +13,7 @@ import time
 import numpy as np
 
 from skypilot import native
+from skypilot.errors import RefusedInputError
 
 K_CAND = 8  # near neighbours per cell for Or-opt insertions
 
@@ -38,7 +39,7 @@ def native_search_order(D: np.ndarray, adj: list[np.ndarray], deg: np.ndarray, r
     if warm is not None:
         w = np.ascontiguousarray(warm, dtype=np.int64)
         if w.shape != (n,) or w[0] != 0 or w[-1] != n - 1 or len(np.unique(w)) != n:
-            raise ValueError("warm start must be a permutation of all nodes, node 0 first, dummy last")
+            raise RefusedInputError("warm start must be a permutation of all nodes, node 0 first, dummy last")
     seed = int(rng.integers(0, 2**63 - 1))
     budget = max(0.0, deadline - time.perf_counter())
     # candidate lists (the K_CAND nearest cells of each) are built in C: on a 48 x 48 field

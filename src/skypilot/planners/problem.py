@@ -10,7 +10,7 @@ import numpy as np
 from scipy import ndimage
 
 from skypilot.coverage import CoverageMetrics, CoverageState, metrics_from_visits
-from skypilot.grid import Cell, GridError, GridMap, check_start
+from skypilot.grid import Cell, GridError, GridMap, UnreachableCellsError, check_start
 from skypilot.planners.closure import Closure, closure_for
 from skypilot.planners.tour import with_dummy
 
@@ -80,7 +80,7 @@ class Problem:
 
 def check_reachable(grid: GridMap, start: Cell) -> None:
     """A planner called without a session needs every free cell reachable from ``start``: one
-    walled in by obstacles is a map problem (GridError naming them). The planning session
+    walled in by obstacles is infeasible (UnreachableCellsError, a GridError, naming them). The planning session
     decides for the node and the CLI: it plans such cells as obstacles (session.reachable_grid)."""
     labels, parts = ndimage.label(~grid.obstacles, structure=_FOUR)
     if parts <= 1:
@@ -88,7 +88,7 @@ def check_reachable(grid: GridMap, start: Cell) -> None:
     ys, xs = np.nonzero(~grid.obstacles & (labels != labels[start[1], start[0]]))
     shown = ", ".join(str((int(x), int(y))) for x, y in list(zip(xs, ys, strict=True))[:6])
     more = f" and {len(xs) - 6} more" if len(xs) > 6 else ""
-    raise GridError(f"{len(xs)} free cell(s) unreachable from start {start}: {shown}{more} (walled in by obstacles)")
+    raise UnreachableCellsError(f"{len(xs)} free cell(s) unreachable from start {start}: {shown}{more} (walled in by obstacles)")
 
 
 _FOUR = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]])  # 4-connected moves

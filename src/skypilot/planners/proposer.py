@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState
+from skypilot.errors import RefusedInputError
 from skypilot.grid import Cell
 from skypilot.llm.backend import Action, ChatMessage, Completion, GenerationParams, PlanningContext
 from skypilot.llm.prompts import MOVE_LETTERS, PromptError, decode_moves, encode_moves
@@ -55,7 +56,7 @@ class ProposerConfig:
         cfg = cls(weights=weights or RewardWeights())
         for k, v in d.items():
             if not hasattr(cfg, k) or k == "weights":
-                raise ValueError(f"unknown proposer setting {k!r}")
+                raise RefusedInputError(f"unknown proposer setting {k!r}")
             setattr(cfg, k, tuple(v) if isinstance(v, list) else v)
         return cfg
 

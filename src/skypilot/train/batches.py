@@ -20,6 +20,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
+
 Step = list[list[int]]  # micro-steps, each the global list of sample indices
 
 
@@ -30,7 +32,7 @@ def steps_per_epoch(n_samples: int, global_micro: int, grad_accum: int) -> int:
 def total_steps(n_samples: int, global_micro: int, grad_accum: int, epochs: float, max_steps: int | None) -> int:
     per = steps_per_epoch(n_samples, global_micro, grad_accum)
     if per < 1:
-        raise ValueError(
+        raise RefusedInputError(
             f"{n_samples} samples do not fill one optimiser step of {global_micro * grad_accum} "
             f"(micro batch x world x accumulation); use more data or a smaller batch"
         )

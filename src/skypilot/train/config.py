@@ -18,6 +18,7 @@ from typing import Any
 import yaml
 
 from skypilot import resources
+from skypilot.errors import RefusedInputError
 from skypilot.validation import check_int, check_number
 
 CONFIG_DIR = resources.path("config/train")
@@ -93,7 +94,7 @@ class TrainConfig:
         self.lr = check_number("lr", self.lr, 0.0, 1.0, lo_open=True)
         self.weight_decay = check_number("weight_decay", self.weight_decay, 0.0, 10.0)
         if not isinstance(self.betas, (list, tuple)) or len(self.betas) != 2:
-            raise ValueError(f"betas must be two numbers, got {self.betas!r}")
+            raise RefusedInputError(f"betas must be two numbers, got {self.betas!r}")
         self.betas = (check_number("betas[0]", self.betas[0], 0.0, 1.0, hi_open=True),
                       check_number("betas[1]", self.betas[1], 0.0, 1.0, hi_open=True))
         self.adam_eps = check_number("adam_eps", self.adam_eps, 0.0, 1.0, lo_open=True)
@@ -120,30 +121,30 @@ class TrainConfig:
         lora.dropout = check_number("lora_settings.dropout", lora.dropout, 0.0, 1.0, hi_open=True)
         for name in ("gradient_checkpointing", "group_by_length", "lora"):
             if not isinstance(getattr(self, name), bool):
-                raise ValueError(f"{name} must be true or false, got {getattr(self, name)!r}")
+                raise RefusedInputError(f"{name} must be true or false, got {getattr(self, name)!r}")
         self._check_choices()
 
     def _check_choices(self) -> None:
         if self.scheduler not in ("cosine", "linear", "constant"):
-            raise ValueError(f"scheduler must be cosine, linear or constant, got {self.scheduler!r}")
+            raise RefusedInputError(f"scheduler must be cosine, linear or constant, got {self.scheduler!r}")
         if self.precision not in ("auto", "bf16", "fp32"):
-            raise ValueError(f"precision must be auto, bf16 or fp32, got {self.precision!r}")
+            raise RefusedInputError(f"precision must be auto, bf16 or fp32, got {self.precision!r}")
         if self.shard not in ("auto", "fsdp", "none"):
-            raise ValueError(f"shard must be auto, fsdp or none, got {self.shard!r}")
+            raise RefusedInputError(f"shard must be auto, fsdp or none, got {self.shard!r}")
         if self.answer_format not in ("moves", "ego", "ego-diag"):
-            raise ValueError(f"answer_format must be moves, ego or ego-diag, got {self.answer_format!r}")
+            raise RefusedInputError(f"answer_format must be moves, ego or ego-diag, got {self.answer_format!r}")
         if self.model_shape is not None and not isinstance(self.model_shape, dict):
-            raise ValueError(f"model_shape must be a mapping of Qwen3Config fields, got {self.model_shape!r}")
+            raise RefusedInputError(f"model_shape must be a mapping of Qwen3Config fields, got {self.model_shape!r}")
 
 
 def _apply(cfg: TrainConfig, doc: dict[str, Any], source: str) -> TrainConfig:
     names = {f.name for f in fields(TrainConfig)}
     for key, value in doc.items():
         if key not in names:
-            raise ValueError(f"{source}: unknown training setting {key!r}")
+            raise RefusedInputError(f"{source}: unknown training setting {key!r}")
         if key == "lora_settings":
             if not isinstance(value or {}, dict) or set(value or {}) - {f.name for f in fields(LoraSettings)}:
-                raise ValueError(f"{source}: lora_settings must be a mapping of r, alpha, dropout, target_modules")
+                raise RefusedInputError(f"{source}: lora_settings must be a mapping of r, alpha, dropout, target_modules")
             lora = LoraSettings(**{**asdict(cfg.lora_settings), **(value or {})})
             lora.target_modules = tuple(lora.target_modules)
             if lora.layers_to_transform is not None:
@@ -171,9 +172,9 @@ def load_config(name_or_path: str | None = None, **overrides: Any) -> TrainConfi
         except (yaml.YAMLError, UnicodeDecodeError) as exc:
             mark = getattr(exc, "problem_mark", None)
             at = f" at line {mark.line + 1}" if mark is not None else ""
-            raise ValueError(f"{path}: not valid YAML{at} ({getattr(exc, 'problem', None) or type(exc).__name__})") from None
+            raise RefusedInputError(f"{path}: not valid YAML{at} ({getattr(exc, 'problem', None) or type(exc).__name__})") from None
         if not isinstance(doc, dict):
-            raise ValueError(f"{path}: expected a mapping of training settings")
+            raise RefusedInputError(f"{path}: expected a mapping of training settings")
         cfg = _apply(cfg, doc, str(path))
     cfg = _apply(cfg, {k: v for k, v in overrides.items() if v is not None}, "overrides")
     cfg.check()

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from skypilot.errors import RefusedInputError
 from skypilot.instruction.reader_dsl import is_complete
 from skypilot.llm.ego import EgoFormatError, answer_sequence
 from skypilot.llm.tokenizer import move_token_ids
@@ -30,7 +31,7 @@ MOVES = re.compile(r"[NESW](?: [NESW])*")  # an answer: one move letter, then " 
 SHOWN = 10  # lines named per report line; the rest are counted
 
 
-class DataError(ValueError):
+class DataError(RefusedInputError):
     """Training data that cannot be used (missing, empty, malformed, too long)."""
 
 

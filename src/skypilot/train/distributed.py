@@ -15,6 +15,8 @@ import os
 from dataclasses import dataclass
 from typing import Any
 
+from skypilot.errors import RefusedInputError
+
 
 @dataclass(frozen=True)
 class DistEnv:
@@ -45,7 +47,7 @@ def init_distributed(device: str | None = None) -> DistEnv:
     local_world = int(os.environ.get("LOCAL_WORLD_SIZE", str(world)))
     use_cuda = torch.cuda.is_available() if device is None else device.startswith("cuda")
     if use_cuda and not torch.cuda.is_available():
-        raise ValueError("--device cuda: no CUDA device on this machine")
+        raise RefusedInputError("--device cuda: no CUDA device on this machine")
     dev = f"cuda:{local_rank}" if use_cuda else "cpu"
     if use_cuda:
         torch.cuda.set_device(local_rank)
@@ -81,7 +83,7 @@ def decoder_layers(model: Any) -> list[Any]:
             base = nxt
     layers = getattr(base, "layers", None)
     if layers is None:
-        raise ValueError(f"cannot find the decoder layers of {type(model).__name__} to shard")
+        raise RefusedInputError(f"cannot find the decoder layers of {type(model).__name__} to shard")
     return list(layers)
 
 

@@ -21,7 +21,8 @@ from pathlib import Path
 from typing import Any
 
 from skypilot import resources
-from skypilot.llm.loading import ModelLoadError, load_model, load_tokenizer
+from skypilot.errors import RefusedInputError, SkypilotError
+from skypilot.llm.loading import load_model, load_tokenizer
 from skypilot.train.config import TrainConfig, load_config
 from skypilot.train.data import IGNORE_INDEX, check_lengths, check_move_alphabet, encode_samples, read_samples
 
@@ -104,7 +105,7 @@ def run(data: str, model_dir: str, out: str, deepspeed: str | None, cfg: TrainCo
         try:
             import deepspeed as _ds  # noqa: F401, PLC0415
         except ImportError:
-            raise ValueError("--deepspeed needs DeepSpeed (pip install deepspeed) on a CUDA machine") from None
+            raise RefusedInputError("--deepspeed needs DeepSpeed (pip install deepspeed) on a CUDA machine") from None
         if not Path(deepspeed).is_file():
             raise FileNotFoundError(f"DeepSpeed config not found: {deepspeed}")
     tok = load_tokenizer(model_dir)
@@ -140,7 +141,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         cfg = load_config(a.config, max_steps=a.max_steps)
         run(a.data, a.model, a.out, a.deepspeed, cfg)
-    except (ValueError, FileNotFoundError, ModelLoadError) as exc:
+    except (SkypilotError, FileNotFoundError) as exc:  # ModelLoadError is one
         print(f"skypilot.train.hf_trainer: error: {exc}", file=sys.stderr)
         return 2
     return 0

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from skypilot.errors import RefusedInputError
 from skypilot.llm.ego import ego_tokenizer, write_format
 from skypilot.progress import progress as tqdm
 from skypilot.train import batches as B
@@ -86,7 +87,7 @@ def resolve_precision(cfg: TrainConfig, device: str) -> str:
 
     has_bf16 = device.startswith("cuda") and torch.cuda.is_bf16_supported()
     if cfg.precision == "bf16" and not has_bf16:
-        raise ValueError(f"precision bf16: the device {device} has no bf16 support (use fp32 or auto)")
+        raise RefusedInputError(f"precision bf16: the device {device} has no bf16 support (use fp32 or auto)")
     return "bf16" if cfg.precision == "bf16" or (cfg.precision == "auto" and has_bf16) else "fp32"
 
 
@@ -114,7 +115,7 @@ def _collate(encoded: list, idx: list[int], pad_id: int, device: str) -> tuple[A
 def prepare(cfg: TrainConfig, data: str | Path, model_dir: str | Path | None, env: DistEnv) -> tuple[Any, Any, list]:
     """Tokenizer, model and encoded data, with every refusal before any training starts."""
     if model_dir is None and cfg.model_shape is None:
-        raise ValueError("pass --model DIR (a local weights directory) or --config tiny (build one from scratch)")
+        raise RefusedInputError("pass --model DIR (a local weights directory) or --config tiny (build one from scratch)")
     shape = dict(cfg.model_shape or {})
     ctx_len = int(shape.get("max_position_embeddings", 2048))
     if model_dir:
@@ -258,12 +259,12 @@ class _Progress:
 def _train(cfg, data, out: Path, model_dir, resume, progress, env: DistEnv, torch, tqdm) -> RunResult:  # noqa: ANN001
     ckpt = find_checkpoint(out)
     if ckpt is not None and not resume:
-        raise ValueError(f"{out} already holds a checkpoint (step {json.loads((ckpt / 'state.json').read_text())['step']}); "
-                         "pass --resume to continue it or choose a new --out")
+        raise RefusedInputError(f"{out} already holds a checkpoint (step {json.loads((ckpt / 'state.json').read_text())['step']}); "
+                                "pass --resume to continue it or choose a new --out")
     if resume and ckpt is None:
         _say(env, f"train: no checkpoint in {out}; starting from step 0")
     if cfg.lora and env.world > 1:
-        raise ValueError("--lora runs on one process here (LoRA of a 4B model fits one 24 GB GPU); drop torchrun")
+        raise RefusedInputError("--lora runs on one process here (LoRA of a 4B model fits one 24 GB GPU); drop torchrun")
     torch.manual_seed(cfg.seed)
     run = _setup(cfg, data, out, model_dir, env, torch)
     log = TrainLog(out)
@@ -320,7 +321,7 @@ def _place_model(cfg: TrainConfig, model: Any, env: DistEnv, precision: str) -> 
     model.to(env.device)
     sharded = env.world > 1 and cfg.shard != "none"
     if env.world > 1 and not sharded:
-        raise ValueError("several processes need shard: fsdp (or auto); plain replication is not implemented")
+        raise RefusedInputError("several processes need shard: fsdp (or auto); plain replication is not implemented")
     if sharded:
         model = shard_model(model, bf16=precision == "bf16")
     model.train()
@@ -332,9 +333,9 @@ def _restore(run: _Run, ckpt: Path, log: TrainLog) -> _Progress:
     torch, out = run.torch, run.out
     st = json.loads((ckpt / "state.json").read_text())
     if st.get("total_steps") != run.total or st.get("global_batch") != run.gb or st.get("n_samples") != len(run.encoded):
-        raise ValueError(f"checkpoint in {out} was for {st.get('n_samples')} samples, global batch "
-                         f"{st.get('global_batch')}, {st.get('total_steps')} steps; this run has {len(run.encoded)}, "
-                         f"{run.gb}, {run.total}: resume with the same data and settings")
+        raise RefusedInputError(f"checkpoint in {out} was for {st.get('n_samples')} samples, global batch "
+                                f"{st.get('global_batch')}, {st.get('total_steps')} steps; this run has {len(run.encoded)}, "
+                                f"{run.gb}, {run.total}: resume with the same data and settings")
     model_sd = torch.load(ckpt / "model_state.pt", map_location="cpu", weights_only=True)
     optim_sd = torch.load(ckpt / "optimizer.pt", map_location="cpu", weights_only=False)
     load_full_state(run.model, run.optimizer, model_sd, optim_sd)

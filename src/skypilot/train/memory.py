@@ -23,10 +23,12 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from skypilot.errors import InfeasibleError, RefusedInputError
+
 GB = 1e9  # decimal, as DeepSpeed and the notes count
 
 
-class MemoryError_(ValueError):  # noqa: N801 - not the builtin MemoryError
+class MemoryError_(InfeasibleError):  # noqa: N801 - not the builtin MemoryError
     """The run cannot fit the device (message carries the numbers)."""
 
 
@@ -108,7 +110,7 @@ def estimate_memory(
 ) -> MemoryEstimate:
     """Bytes per device. ``precision`` 'bf16' = mixed precision with fp32 master weights."""
     if world < 1:
-        raise ValueError(f"world must be >= 1, got {world}")
+        raise RefusedInputError(f"world must be >= 1, got {world}")
     n = world if sharded else 1
     p, t = float(dims.n_params), float(dims.n_params if dims.trainable is None else dims.trainable)
     if precision == "bf16":
@@ -116,7 +118,7 @@ def estimate_memory(
     elif precision == "fp32":
         param_b, grad_b, opt_b, act_b = 4.0, 4.0, 8.0, 4.0
     else:
-        raise ValueError(f"precision must be bf16 or fp32, got {precision!r}")
+        raise RefusedInputError(f"precision must be bf16 or fp32, got {precision!r}")
     if dims.trainable is not None and precision == "bf16":
         opt_b = 12.0  # fp32 master + moments of the adapters only
     gathered = 2.0 * param_b * dims.largest_layer if sharded and world > 1 else 0.0

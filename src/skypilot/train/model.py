@@ -15,6 +15,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from skypilot.errors import RefusedInputError
+
 # the from-scratch tokenizer lives with the other tokenizers (re-exported for the trainer)
 from skypilot.llm.loading import load_model, load_tokenizer
 from skypilot.llm.tiny import TinyModelConfig, qwen3_config
@@ -50,7 +52,7 @@ def build_model(shape: dict[str, Any], tokenizer: Any, seed: int = 0) -> Any:
     try:
         cfg = qwen3_config(tokenizer, TinyModelConfig(**shape))
     except TypeError as exc:
-        raise ValueError(f"model_shape: {exc}") from None
+        raise RefusedInputError(f"model_shape: {exc}") from None
     with torch.random.fork_rng(devices=[]):
         torch.manual_seed(seed)
         model = Qwen3ForCausalLM(cfg)

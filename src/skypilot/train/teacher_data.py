@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from skypilot.coverage import CoverageState, evaluate_trajectory, validate_plan
+from skypilot.errors import SkypilotError
 from skypilot.grid import generate_map
 from skypilot.instruction import instruction_set, parse_instruction
 from skypilot.llm.backend import PlanningContext
@@ -127,7 +128,7 @@ def write_set(out: str | Path, samples: int, seed: int = 0, mix: Mix = Mix(), pr
         for i in range(done, samples):
             try:
                 s = make_sample(i, seed, mix)
-            except ValueError as exc:  # a state the planners refuse (e.g. no-fly cuts the field)
+            except SkypilotError as exc:  # a state the planners refuse (e.g. no-fly cuts the field)
                 print(f"teacher_data: sample {i} left out: {exc}", file=sys.stderr)
                 s = None
             if s is not None and (not s["metrics"]["valid"] or not s["messages"][-1]["content"]):
