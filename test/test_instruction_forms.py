@@ -104,6 +104,16 @@ CASES = [
     # a negation before unknown words still holds for the verb after them
     ("under no circumstances enter quadrant 4", {K.AVOID: cells(R.quadrant(4, W, H))}),
     ("don't let the drone enter the centre", {K.AVOID: cells(R.center(W, H))}),
+    # sixth dev batch: "nobody" was no negation, so row 8 was covered (a safety error)
+    ("nobody is allowed to fly over row 8", {K.AVOID: cells(R.rows(8, 8, W, H))}),
+    ("please avoid flying anywhere in quadrant 3", {K.AVOID: cells(R.quadrant(3, W, H))}),
+    ("heads up, there's a cell tower at (7, 1); give it a wide berth", {K.AVOID: {(7, 1)}}),
+    ("the part of the field above y = 4 has already been checked", {K.SKIP: cells(R.rows(5, 9, W, H))}),
+    ("search carefully wherever y is greater than 6", {K.FOCUS: cells(R.rows(7, 9, W, H))}),
+    ("skip the vertical band x = 8..9", {K.SKIP: cells(R.columns(8, 9, W, H))}),
+    ("the leftmost two columns were done yesterday", {K.SKIP: cells(R.columns(0, 1, W, H))}),
+    ("start in quadrant III with a careful search, then skip quadrant I",
+     {K.FOCUS: cells(R.quadrant(3, W, H)), K.SKIP: cells(R.quadrant(1, W, H))}),
 ]
 
 

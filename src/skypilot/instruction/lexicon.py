@@ -108,14 +108,17 @@ _add(It.CUE, Cat.AVOID, True,
      "avoid", "avoids", "avoiding", "keep out of", "stay out of", "keep away from", "stay away from",
      "stay clear of", "keep clear of", "steer clear of", "no fly zone", "no fly zones", "no fly area",
      "no fly", "no flight zone", "no go zone", "no go", "no entry", "exclusion zone", "keep off",
-     "stay off", "go around", "fly around", "route around", "detour around", "stay outside", "out of")
+     "stay off", "go around", "fly around", "route around", "detour around", "stay outside", "out of",
+     "avoid flying", "avoid flying over", "avoid flying into", "avoid flying in", "avoid flying through",
+     "avoid entering", "avoid going into", "avoid going near", "avoid crossing", "avoid passing over",
+     "avoid overflying", "give a wide berth to", "give wide berth to")
 _add(It.CUE, Cat.AVOID, False,
      "off limits", "forbidden", "prohibited", "restricted", "out of bounds", "dangerous",
      "a hazard", "hazardous", "keep out", "stay out", "no fly zone", "a no fly zone", "no fly",
      "is a no go", "banned", "not allowed", "closed", "danger", "a danger", "in danger", "hazard",
      "hazards", "unsafe", "not safe", "must be avoided", "to be avoided", "be avoided", "avoided",
      "off bounds", "not to be entered", "must not be entered", "never to be entered", "no access",
-     "no entry", "out of limits", "no flying", "no flight")
+     "no entry", "out of limits", "no flying", "no flight", "a wide berth", "wide berth")
 _add(It.CUE, Cat.STAY, True,
      "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
      "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
@@ -140,10 +143,12 @@ _add(It.CUE, Cat.SKIP, False,
      "been inspected", "been surveyed", "already swept", "already inspected", "already surveyed",
      "already", "no point", "no point in", "no point searching", "no point in searching",
      "there is no point", "there is no point in", "pointless", "don't waste time on", "do not waste time on",
-     "waste no time on", "not worth searching", "not worth it")
+     "waste no time on", "not worth searching", "not worth it", "done", "were done", "was done",
+     "been done already", "finished", "already finished", "cleared already", "already cleared")
 _add(It.NEG, True, False,
      "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
-     "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever")
+     "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever", "nobody",
+     "no one", "noone")
 _add(It.ORDER, "first", False,
      "first", "firstly", "first of all", "to begin", "to start", "begin with", "start with",
      "starting with", "begin by", "start by", "initially", "at first", "before anything else",

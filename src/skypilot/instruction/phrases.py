@@ -317,6 +317,9 @@ class _Grouper:
 
     def _cue(self, it: Item) -> None:
         prev = self.prev
+        if self.cur.role == "start" and self.cur.regions and not it.prefix and it.value is not Cat.AVOID:
+            # "start in quadrant III with a careful search": the first task, not only a take-off place
+            self.cur.role, self.cur.marker = "task", "first"
         starts_new = (
             self.cur.regions
             and it.prefix

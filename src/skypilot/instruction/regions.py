@@ -41,10 +41,10 @@ _COMPARE_WORDS = [(tuple(w.split()), op) for w, op in (
     ("more than", ">"), ("bigger than", ">"), ("larger than", ">"), ("higher than", ">"),
     ("less than", "<"), ("smaller than", "<"), ("lower than", "<"), ("above", ">"), ("over", ">"),
     ("below", "<"), ("under", "<"), ("at least", ">="), ("at most", "<="))]
-_RANGE_HEADS = {"everything", "anything", "everywhere", "all", "whatever", "cells", "area", "part",
+_RANGE_HEADS = {"everything", "anything", "everywhere", "wherever", "all", "whatever", "cells", "area", "part",
                 "region", "bit", "section", "portion", "zone", "strip", "band", "stretch", "side"}
 _RANGE_GLUE = {"the", "of", "every", "cell", "with", "that", "which", "are", "is", "lying", "located", "to",
-               "its", "their", "whose"}
+               "its", "their", "whose", "field", "map", "grid", "search", "where"}
 _BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone", "box", "grid", "piece"}
 _CORNER_OF_QUAD = {1: "ne", 2: "nw", 3: "sw", 4: "se"}
 # "rows 5 and up" (True: to the far side), "rows 3 and below" (False: to 0)
@@ -476,7 +476,7 @@ class _RegionReader:
         a lone axis word with a range ("x from 2 to 4") is the axis reader's."""
         t = self.tok
         axis = _AXIS_WORDS[t(j)]
-        k = j + 1
+        k = j + 1 + (t(j + 1) in ("is", "are", "values", "value"))  # "wherever y is greater than 6"
         op = ""
         if t(k) in (">", "<"):
             op, k = t(k), k + 1

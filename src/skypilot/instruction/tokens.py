@@ -47,7 +47,7 @@ def tokenize(text: str) -> list[Token]:
             merged.append(Token(t.text[:-2], t.start, t.end - 2))  # "quadrant II's corner"
         else:
             merged.append(t)
-    raw = merged
+    raw = _dots_as_to(merged)
     out: list[Token] = []
     for i, t in enumerate(raw):
         spaced = 0 < i < len(raw) - 1 and raw[i - 1].end < t.start and t.end < raw[i + 1].start
@@ -61,4 +61,20 @@ def tokenize(text: str) -> list[Token]:
             out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
         else:
             out.append(t)
+    return out
+
+
+def _dots_as_to(raw: list[Token]) -> list[Token]:
+    """"8..9" is a range: the two dots become "to" (a dot is otherwise a sentence end)."""
+    out: list[Token] = []
+    i = 0
+    while i < len(raw):
+        t = raw[i]
+        if (t.text == "." and i + 2 < len(raw) and raw[i + 1].text == "." and out and out[-1].is_num
+                and raw[i + 2].is_num and t.start == out[-1].end and raw[i + 1].end == raw[i + 2].start):
+            out.append(Token("to", t.start, raw[i + 1].end))
+            i += 2
+            continue
+        out.append(t)
+        i += 1
     return out
