@@ -378,3 +378,34 @@ cases:
 - {id: d348, family: clauses, size: [10, 10], text: "avoid (0, 0), (0, 1) and (1, 0); skip the right half", expect: [{kind: avoid, region: {cells: [[0, 0], [0, 1], [1, 0]]}}, {kind: skip, region: {half: east}}]}
 - {id: d349, family: typo, size: [10, 10], text: "plese serch the botom haf carefuly", expect: [{kind: focus, region: {half: south}}]}
 - {id: d350, family: typo, size: [10, 10], text: "avoid teh restircted colum 7", expect: [{kind: avoid, region: {columns: [7, 7]}}]}
+# --- seventh batch (05:01 UTC by `date`, after the held-out measurement; before the readers were changed for it)
+- {id: d351, family: hazard, size: [10, 10], text: "warning: unexploded ordnance reported in quadrant IV, do not enter", expect: [{kind: avoid, region: {quadrant: 4}}]}
+- {id: d352, family: hazard, size: [10, 10], text: "power line crosses the field along y = 5, never fly there", expect: [{kind: avoid, region: {rows: [5, 5]}}]}
+- {id: d353, family: hazard, size: [10, 10], text: "mark cells (2, 3) and (2, 4) as no-go", expect: [{kind: avoid, region: {cells: [[2, 3], [2, 4]]}}]}
+- {id: d354, family: hazard, size: [10, 10], text: "absolutely no flying in the top half", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d355, family: hazard, size: [10, 10], text: "the drone is forbidden from entering column 9", expect: [{kind: avoid, region: {columns: [9, 9]}}]}
+- {id: d356, family: hazard, size: [10, 10], text: "keep away from anything east of x = 6", expect: [{kind: avoid, region: {beyond: ["x>", 6]}}]}
+- {id: d357, family: hazard, size: [8, 8], text: "the upper-left 2x2 is hazardous", expect: [{kind: avoid, region: {corner: [nw, 2]}}]}
+- {id: d358, family: hazard, size: [10, 10], text: "avoid both (0, 9) and (9, 0)", expect: [{kind: avoid, region: {cells: [[0, 9], [9, 0]]}}]}
+- {id: d359, family: relative, size: [10, 10], text: "search everything below row 5 carefully", expect: [{kind: focus, region: {beyond: ["y<", 5]}}]}
+- {id: d360, family: relative, size: [10, 10], text: "forget about everything right of column 6", expect: [{kind: skip, region: {beyond: ["x>", 6]}}]}
+- {id: d361, family: relative, size: [10, 10], text: "y > 7 is out of bounds", expect: [{kind: avoid, region: {beyond: ["y>", 7]}}]}
+- {id: d362, family: strip, size: [10, 10], text: "rows two to four need careful attention", expect: [{kind: focus, region: {rows: [2, 4]}}]}
+- {id: d363, family: strip, size: [10, 10], text: "cross the strip of columns 5 and 6 at speed", expect: [{kind: rapid, region: {columns: [5, 6]}}]}
+- {id: d364, family: strip, size: [10, 10], text: "skip x in 0 to 2", expect: [{kind: skip, region: {columns: [0, 2]}}]}
+- {id: d365, family: block, size: [10, 10], text: "leave out the 3 by 3 block in the lower right corner", expect: [{kind: skip, region: {corner: [se, 3]}}]}
+- {id: d366, family: block, size: [12, 12], text: "the four by four block in the north-east corner must be searched carefully", expect: [{kind: focus, region: {corner: [ne, 4]}}]}
+- {id: d367, family: edge, size: [10, 10], text: "fly quickly along the eastern border", expect: [{kind: rapid, region: {edge: [east, 1]}}]}
+- {id: d368, family: edge, size: [10, 10], text: "no need to check the bottom edge", expect: [{kind: skip, region: {edge: [south, 1]}}]}
+- {id: d369, family: except, size: [10, 10], text: "search every part except the centre", expect: [{kind: skip, region: {centre: true}}]}
+- {id: d370, family: except, size: [10, 10], text: "cover everything but columns 0 and 1", expect: [{kind: skip, region: {columns: [0, 1]}}]}
+- {id: d371, family: except, size: [10, 10], text: "the whole map is off limits except quadrant 1", expect: [{kind: avoid, region: {except: {quadrant: 1}}}]}
+- {id: d372, family: quadrant, size: [10, 10], text: "quadrants II and III: quick pass", expect: [{kind: rapid, region: {quadrant: 2}}, {kind: rapid, region: {quadrant: 3}}]}
+- {id: d373, family: quadrant, size: [10, 10], text: "look really carefully at the south-west quadrant", expect: [{kind: focus, region: {quadrant: 3}}]}
+- {id: d374, family: half, size: [10, 10], text: "east half first, carefully; then the west half quickly", expect: [{kind: focus, region: {half: east}}, {kind: rapid, region: {half: west}}]}
+- {id: d375, family: centre, size: [10, 10], text: "sweep the central region with extra care", expect: [{kind: focus, region: {centre: true}}]}
+- {id: d376, family: clauses, size: [10, 10], text: "first cover row 9, then row 8, and stay off row 0", expect: [{kind: cover, region: {rows: [9, 9]}}, {kind: cover, region: {rows: [8, 8]}}, {kind: avoid, region: {rows: [0, 0]}}]}
+- {id: d377, family: clauses, size: [10, 10], text: "quadrant 3 is already searched and quadrant 4 is dangerous", expect: [{kind: skip, region: {quadrant: 3}}, {kind: avoid, region: {quadrant: 4}}]}
+- {id: d378, family: polite, size: [10, 10], text: "would you mind skipping the left column?", expect: [{kind: skip, region: {edge: [west, 1]}}]}
+- {id: d379, family: typo, size: [10, 10], text: "avoid quadrnat IV and serch quadrent II carefuly", expect: [{kind: avoid, region: {quadrant: 4}}, {kind: focus, region: {quadrant: 2}}]}
+- {id: d380, family: typo, size: [10, 10], text: "skipp the top tow rows", expect: [{kind: skip, region: {edge: [north, 2]}}]}
