@@ -100,3 +100,8 @@ def test_walled_in_cells_are_planned_as_obstacles_as_on_the_node(capsys, tmp_pat
     doc = json.loads(out)
     assert doc["unreachable_cells"] == 3 and doc["metrics"]["coverage_rate"] == 1.0
     assert all(x < 3 for x, _ in doc["cells"])
+
+
+def test_the_text_output_says_how_the_instruction_was_understood(capsys, sample_map):
+    rc, out, _ = _run(capsys, "plan", "--map", str(sample_map), "--start", "0,0", "--instruction", "avoid quadrant I")
+    assert rc == 0 and "understood: " in out and "avoid" in out.split("understood: ")[1].splitlines()[0]

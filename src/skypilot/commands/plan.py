@@ -154,6 +154,8 @@ def _print(session: PlanningSession, result: PlanResult, visited: bool) -> None:
     metrics = _metrics(session, result, visited)
     print(f"{plan.planner}: {len(plan.cells)} cells from {start} in {1e3 * plan.latency_s:.1f} ms")
     print(plan.explanation)
+    if session.spec is not None:
+        print(f"understood: {json.loads(result.spec_json)['said']}")
     print(f"CR {metrics.coverage_rate:.1%}  DR {metrics.duplicate_rate:.1%}  moves/free cell "
           f"{metrics.length_per_free_cell:.3f}  valid: yes" + (f"  E {result.compliance:.3f}" if session.spec else ""))
     if result.unreachable:
