@@ -24,6 +24,9 @@ ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "pyth
                "rosbags": "python3-rosbags-pip", "pymavlink": "python3-pymavlink-pip",
                "foxglove": "python3-foxglove-sdk-pip", "regex": "python3-regex"}
 CORE = "skypilot"  # src/skypilot: pip-installed from pyproject.toml
+# imported lazily with a one-line error when absent, and not declared: the imported package
+# depends on the importer (skypilot_fleet runs on skypilot_bringup; mission_demo --drones N)
+OPTIONAL_IMPORTS = {"skypilot_bringup": {"skypilot_fleet"}}
 
 
 def imports_of(package: str) -> set[str]:
@@ -66,7 +69,7 @@ def core_requirements() -> set[str]:
 def required(package: str) -> set[str]:
     """What ``package`` must declare as <exec_depend> / <depend>."""
     need: set[str] = set()
-    for name in imports_of(package) | launched_packages(package):
+    for name in (imports_of(package) | launched_packages(package)) - OPTIONAL_IMPORTS.get(package, set()):
         if name == CORE:
             need |= core_requirements()
         else:
