@@ -92,3 +92,45 @@ def test_walled_in_cells_are_infeasible_and_still_a_map_error():
     with pytest.raises(InfeasibleError, match=r"2 free cell\(s\) unreachable from start \(0, 0\)") as info:
         check_reachable(grid, (0, 0))
     assert isinstance(info.value, GridError) and info.value.code == "INFEASIBLE"
+
+
+# --- a node: the bridge's configure (a lifecycle transition) -----------------------------------
+
+def _bridge_harness(monkeypatch, url: str, bug: BaseException | None):
+    pytest.importorskip("rclpy", reason="needs rclpy")
+    pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make setup)")
+    from skypilot_bridge import mavlink_bridge_node as bn
+    from test_bridge_node import Harness
+
+    if bug is not None:
+        def check_field(self, bridge):
+            raise bug
+        monkeypatch.setattr(bn.MavlinkBridgeNode, "_check_field", check_field)
+    return Harness({"url": url, "autostart": False, "configure_timeout_s": 0.5})
+
+
+def test_a_bug_in_the_bridge_configure_is_logged_with_its_traceback_and_counted(monkeypatch, capfd):
+    from rclpy.lifecycle import TransitionCallbackReturn
+
+    h = _bridge_harness(monkeypatch, "udpin:127.0.0.1:0", KeyError("field_geometry"))
+    try:
+        assert h.node.on_configure(None) == TransitionCallbackReturn.FAILURE
+        assert h.node.faults.values() == {"faults": 1, "faults_configure": 1}
+        assert h.node.health.values["faults"] == "1"
+        assert h.node._closed_message == "configure failed: internal error in configure: KeyError: 'field_geometry'"
+        err = capfd.readouterr().err
+        assert "Traceback (most recent call last)" in err and "in check_field" in err
+    finally:
+        h.close()
+
+
+def test_a_link_that_cannot_open_is_a_refusal_not_a_fault(monkeypatch):
+    from rclpy.lifecycle import TransitionCallbackReturn
+
+    h = _bridge_harness(monkeypatch, "udpout:nohost.invalid:14540", None)
+    try:
+        assert h.node.on_configure(None) == TransitionCallbackReturn.FAILURE
+        assert h.node.faults.total == 0 and "faults" not in h.node.health.values
+        assert h.node._closed_message == "configure failed: cannot open udpout:nohost.invalid:14540: unknown host 'nohost.invalid'"
+    finally:
+        h.close()

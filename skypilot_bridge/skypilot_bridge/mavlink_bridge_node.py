@@ -57,6 +57,7 @@ from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackRet
 from rclpy.node import Node
 from skypilot_common import parameters as P
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
+from skypilot_common.faults import FaultCounter
 from skypilot_common.names import node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.runner import run_node
@@ -118,6 +119,7 @@ class MavlinkBridgeNode(LifecycleNode):
         core_log.addHandler(self._log_handler)
         core_log.setLevel(logging.INFO)
         self.health = Health(self, hardware_id=str(values["url"]))
+        self.faults = FaultCounter()  # exceptions outside the error family: logged with tracebacks, counted
 
         services = ReentrantCallbackGroup()      # commands block on ACKs: never on the timers
         inputs = MutuallyExclusiveCallbackGroup()  # plans are applied one at a time, in order
@@ -206,9 +208,13 @@ class MavlinkBridgeNode(LifecycleNode):
                 self.get_logger().error(self._closed_message)
                 self._close_bridge()
                 return FAILURE
-        except Exception as exc:  # noqa: BLE001 - rclpy would swallow it and say only "error"
-            self._closed_message = f"configure failed: {type(exc).__name__}: {exc}"
+        except SkypilotError as exc:  # a link that cannot open, a refused setting: one line
+            self._closed_message = f"configure failed: {exc.one_line()}"
             self.get_logger().error(self._closed_message)
+            self._close_bridge()
+            return FAILURE
+        except Exception as exc:  # noqa: BLE001 - a fault (rclpy would say only "error"): traceback, counted
+            self._closed_message = f"configure failed: {self.faults.report(self, self.health, 'configure', exc)}"
             self._close_bridge()
             return FAILURE
         self.lifecycle = "inactive"
