@@ -12,7 +12,6 @@ from skypilot.errors import (
     RefusedInputError,
     SkypilotError,
     UnavailableError,
-    refused_on_value_error,
 )
 
 
@@ -29,19 +28,6 @@ def test_each_kind_has_a_stable_code_and_is_no_value_error(cls, code):
 
 def test_the_kinds_are_three():
     assert [k.value for k in ErrorKind] == ["REFUSED_INPUT", "INFEASIBLE", "UNAVAILABLE"]
-
-
-def test_refused_on_value_error_wraps_a_library_value_error_only():
-    with pytest.raises(RefusedInputError, match="--horizon: could not convert") as info:
-        with refused_on_value_error("--horizon"):
-            float("x")
-    assert isinstance(info.value.__cause__, ValueError)
-    with pytest.raises(InfeasibleError):  # the family passes through unchanged
-        with refused_on_value_error("x"):
-            raise InfeasibleError("nothing to plan")
-    with pytest.raises(KeyError):  # other exceptions are not input errors
-        with refused_on_value_error("x"):
-            raise KeyError("bug")
 
 
 # --- the CLI: the family is one line and exit 2; anything else is a fault with its traceback ----

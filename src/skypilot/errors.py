@@ -17,8 +17,6 @@ one-line message; anything else is logged with its traceback and counted as a fa
 
 from __future__ import annotations
 
-import contextlib
-from collections.abc import Iterator
 from enum import Enum
 from typing import ClassVar
 
@@ -68,18 +66,3 @@ class UnavailableError(SkypilotError):
 # already rely on 2 for bad input), 70 (EX_SOFTWARE of sysexits.h) for a fault: any other exception.
 EXIT_ERROR = 2
 EXIT_FAULT = 70
-
-
-@contextlib.contextmanager
-def refused_on_value_error(what: str) -> Iterator[None]:
-    """Turn a library's ``ValueError`` raised inside the block into a :class:`RefusedInputError`.
-
-    For parse boundaries only (``float(text)``, ``json.loads(text)`` of user input), where a
-    ``ValueError`` means the input, not the code, is wrong. ``what`` names the input.
-    """
-    try:
-        yield
-    except SkypilotError:
-        raise
-    except ValueError as exc:
-        raise RefusedInputError(f"{what}: {exc}") from exc
