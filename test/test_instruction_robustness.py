@@ -10,6 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from skypilot import regions as R
+from skypilot.errors import SkypilotError
 from skypilot.instruction import (
     MAX_CHARS,
     ContradictionError,
@@ -266,7 +267,7 @@ def test_word_salad_never_crashes_and_never_lifts_limits(words: list[str], w: in
     hard = frozenset(c for c in HARD if c[0] < w and c[1] < h)
     try:
         out = merge_with_hard_limits(spec, hard)
-    except ValueError:
+    except SkypilotError:
         return  # a merged spec that contradicts itself is refused, never flown
     assert out.avoid_cells() >= hard | spec.avoid_cells()
     assert not any(x.cells & hard for x in out.directives if x.kind is not K.AVOID)

@@ -44,6 +44,7 @@ class BagRegression(pytest.Item):
         pytest.importorskip("rclpy", reason="bag regressions replay through the nodes: run them through scripts/run.sh")
         from skypilot.commands.regress import DEFAULT_NODES, run_regression  # noqa: PLC0415
         from skypilot.regress import Tolerances  # noqa: PLC0415
+        from skypilot.errors import SkypilotError  # noqa: PLC0415
 
         s = self.settings
         nodes = [n.strip() for n in str(s.get("nodes", DEFAULT_NODES)).split(",")]
@@ -55,7 +56,7 @@ class BagRegression(pytest.Item):
         expect = s.get("expect", "pass")
         try:
             passed, regressions = run_regression(str(self.bag), out, nodes, float(s.get("rate", 8.0)), [], tol)
-        except ValueError as exc:
+        except SkypilotError as exc:
             if expect == "refused":
                 return
             raise BagRegressionFailed(f"{self.bag.name}: refused: {exc}") from None
