@@ -1,7 +1,7 @@
 # A second held-out set of operator instructions for `skypilot bench instructions --reader ...
 # --heldout config/instructions/heldout2.yaml` (issue 22).
 #
-# Written by hand on 2026-12-24 between 05:03 and 05:20 UTC by an engineer who had NOT read the
+# Written by hand on 2026-12-24 between 05:03 and 05:05 UTC (by `date` on this machine) by an engineer who had NOT read the
 # readers (src/skypilot/instruction/), the dev set (config/instructions/dev.yaml), the instruction
 # docs, the instruction tests, the training-corpus generator or any reader's output on it. The
 # phrasings imitate different operators on a radio or a tablet: terse, chatty, polite, annoyed,
