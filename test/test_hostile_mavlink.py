@@ -152,7 +152,7 @@ def free_udp_port() -> int:
 def test_stray_sender_on_the_bridge_port_is_counted_never_answered_and_never_redirects():
     bridge = listening_bridge("mission")
     port = bridge.link.local_address[1]
-    sim = sending_sim(port)
+    sim = sending_sim(port, **BOOTED)  # a horizontal position from the start (it is checked below)
     flood = None
     try:
         assert bridge.wait_ready(5.0)
