@@ -21,6 +21,7 @@ the free cells reachable in the truth map, and the picture shows the detected ce
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import sys
@@ -350,6 +351,10 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
             _wait(lambda: operator.coverage is not None, 10.0, "the coverage map")
             operator.instruction_pub.publish(String(data=instruction))
             _wait(lambda: bool(operator.spec_json), 10.0, "the mission spec")
+            # the executive sees it in force too, so the goal does not adopt it a second time (if
+            # it does not within 10 s, the goal adopts it again: one more plan, nothing worse)
+            with contextlib.suppress(TimeoutError):
+                _wait(lambda: executive.instruction_in_force() == instruction.strip(), 10.0, "")
         # a model's first plan (llm: loaded, then generated on the planner's worker thread) can
         # take far longer than grounded's 8 ms on a loaded machine
         _wait(lambda: operator.plans > 0, 20.0 if planner.worker is None else 60.0, "a first plan")
