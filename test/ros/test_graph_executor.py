@@ -1,0 +1,71 @@
+"""DrainingExecutor (mission_demo's): its shutdown waits, bounded, for callbacks in flight;
+rclpy Jazzy's MultiThreadedExecutor.shutdown does not (what the demo used to patch over by
+reading the executor's private ``_futures``)."""
+
+from __future__ import annotations
+
+import threading
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
+from rclpy.executors import MultiThreadedExecutor  # noqa: E402
+from skypilot_bringup.graph_executor import DrainingExecutor  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+
+def _busy_graph(executor_type):
+    """A node whose timer callback blocks until released; returns what the test needs."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = rclpy.create_node("busy", context=context)
+    started, release, finished = threading.Event(), threading.Event(), threading.Event()
+    calls: list[int] = []
+
+    def tick() -> None:
+        if calls:
+            return
+        calls.append(1)
+        started.set()
+        release.wait(30.0)
+        finished.set()
+
+    node.create_timer(0.01, tick)
+    executor = executor_type(num_threads=2, context=context)
+    executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    assert started.wait(10.0), "the timer callback never ran"
+    return context, node, executor, spinner, release, finished
+
+
+def _close(context, node, release, spinner) -> None:
+    release.set()
+    spinner.join(timeout=5.0)
+    node.destroy_node()
+    rclpy.try_shutdown(context=context)
+    context.destroy()
+
+
+def test_shutdown_waits_for_the_callback_in_flight_within_its_timeout():
+    context, node, executor, spinner, release, finished = _busy_graph(DrainingExecutor)
+    try:
+        assert executor.running() == 1
+        assert executor.shutdown(timeout_sec=0.2) is False  # still running: said, not waited for ever
+        assert not finished.is_set()
+        threading.Timer(0.3, release.set).start()
+        assert executor.shutdown(timeout_sec=10.0) is True
+        assert finished.is_set() and executor.running() == 0  # returned only once it had ended
+    finally:
+        _close(context, node, release, spinner)
+
+
+def test_rclpys_multithreaded_shutdown_returns_with_the_callback_still_running():
+    # the reason for DrainingExecutor: if rclpy ever waits, this fails and the demo may go back to it
+    context, node, executor, spinner, release, finished = _busy_graph(MultiThreadedExecutor)
+    try:
+        assert executor.shutdown(timeout_sec=5.0) is True  # "all done" ...
+        assert not finished.is_set()  # ... with the callback still blocked (released only below)
+    finally:
+        _close(context, node, release, spinner)
