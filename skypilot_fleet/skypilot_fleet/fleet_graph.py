@@ -1,7 +1,10 @@
 """N drones' graphs in one process, each under its own namespace (/uav1, /uav2, ...) with its own
 simulated vehicle on its own MAVLink port (udp 14540 + i by default), bridge, coverage mapper and
-planner (its coverage map the coordinator's ``fleet_coverage_map``), plus the fleet_coordinator
-and a ground node that plays the operator. ``FleetGraph.fly`` flies a mission to completion and
+planner (its coverage map the coordinator's ``fleet_coverage_map``; its plans go to the
+coordinator on ``planned_path``, which sends them on to the bridge in segments: the in-flight
+deconfliction), plus the fleet_coordinator and a ground node that plays the operator. What is
+flown is read from the simulated vehicles themselves: their true positions, every drone at
+each instant (``FleetFlight.samples``), checked by ``skypilot.fleet.flown``. ``FleetGraph.fly`` flies a mission to completion and
 says what happened; used by ``fleet_demo`` and the fleet flight tests.
 
 The radar localizer and radar_sim are left out (two ray-casting nodes per drone on shared
@@ -11,24 +14,27 @@ cores): the ground node relays each bridge's ``vehicle_pose`` into that drone's 
 from __future__ import annotations
 
 import json
+import math
 import threading
 import time
 from dataclasses import dataclass, field
+from typing import Any
 
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
+from rclpy.action import ActionClient
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+from skypilot_msgs.action import FleetCoverageSearch
 from skypilot_msgs.msg import CoverageMap, VehicleState
-from skypilot_msgs.srv import Takeoff
 from skypilot_planner.conversions import cell_of_pose
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import String
-from std_srvs.srv import Trigger
 
+from skypilot.fleet.flown import FlownConflict, flown_conflicts
 from skypilot.grid import Cell, GridMap
 from skypilot.sim.vehicle import SimConfig, SimVehicle
 from skypilot_fleet.coordinator_node import FleetCoordinatorNode
@@ -63,6 +69,14 @@ class FleetFlight:
     plan_sets: list[dict]
     modes: dict[str, str]
     lost: list[str]
+    samples: list[tuple[float, dict[str, Cell]]] = field(default_factory=list)
+    points: list[tuple[float, dict[str, tuple[float, float]]]] = field(default_factory=list)  # cell units
+    gate: dict = field(default_factory=dict)
+    result: Any = None  # the FleetCoverageSearch result
+
+    def flown_conflicts(self) -> list[FlownConflict]:
+        """Two drones in one cell at one moment, in the vehicles' true tracks while flying."""
+        return flown_conflicts(self.samples)
 
 
 def _wait(condition, timeout_s: float) -> bool:
@@ -78,15 +92,22 @@ class FleetGraph:
     """Build with the map, the drones' start cells and a port base (0: any free port)."""
 
     def __init__(self, context, grid: GridMap, map_yaml: str, starts: list[Cell], speed_m_s: float = 20.0,
-                 port_base: int = 14540) -> None:
+                 port_base: int = 14540, deconflict_in_flight: bool = True) -> None:
         self.grid = grid
         self.ground = Node(GROUND, context=context)
         self.plan_sets: list[dict] = []
+        self.gate: list[dict] = []
+        self.feedback: list[Any] = []  # FleetCoverageSearch feedback
         self.ground.create_subscription(String, "/fleet/plan_set", lambda m: self.plan_sets.append(json.loads(m.data)), LATCHED)
+        self.ground.create_subscription(String, "/fleet/gate", lambda m: self.gate.append(json.loads(m.data)), LATCHED)
         self.drones = [self._drone(f"uav{i + 1}", c, context, map_yaml, speed_m_s, port_base + i if port_base else 0)
                        for i, c in enumerate(starts)]
         self.coordinator = FleetCoordinatorNode(context=context, parameter_overrides=[
-            Parameter("drones", value=[d.name for d in self.drones])])
+            Parameter("drones", value=[d.name for d in self.drones]),
+            Parameter("deconflict_in_flight", value=deconflict_in_flight)])
+        self.samples: list[tuple[float, dict[str, Cell]]] = []
+        self.points: list[tuple[float, dict[str, tuple[float, float]]]] = []
+        self._sampling = threading.Event()
         self.nodes = [self.ground, self.coordinator, *(n for d in self.drones for n in d.nodes)]
         self.executor = MultiThreadedExecutor(num_threads=6, context=context)
         for n in self.nodes:
@@ -102,11 +123,12 @@ class FleetGraph:
         ns = {"namespace": name, "context": context}
         nodes: list[Node] = [
             MavlinkBridgeNode(**ns, parameter_overrides=[Parameter("url", value=sim.url_for_client),
-                                                         Parameter("param_check", value="off")]),
+                                                         Parameter("param_check", value="off"),
+                                                         Parameter("path_plan_sources", value=["/fleet_coordinator"])]),
             CoverageMapperNode(**ns, parameter_overrides=[Parameter("map_yaml", value=map_yaml),
                                                           Parameter("vehicle_pose_topic", value="vehicle_pose"),
                                                           Parameter("scan_topic", value="")]),
-            PlannerNode(**ns, cli_args=["--ros-args", "-r", "coverage_map:=fleet_coverage_map"],
+            PlannerNode(**ns, cli_args=["--ros-args", "-r", "coverage_map:=fleet_coverage_map", "-r", "path_plan:=planned_path"],
                         parameter_overrides=[Parameter("coverage_map_sources", value=["/fleet_coordinator"]),
                                              Parameter("pose_sources", value=[f"/{GROUND}"]),
                                              Parameter("operator_nodes", value=[f"/{GROUND}"])]),
@@ -127,59 +149,64 @@ class FleetGraph:
         g.create_subscription(PoseStamped, f"/{name}/vehicle_pose", relay, SENSOR)
         return d
 
-    def _call(self, srv_type, name: str, request, timeout_s: float = 30.0):
-        client = self.ground.create_client(srv_type, name)
-        if not client.wait_for_service(timeout_sec=timeout_s):
-            raise TimeoutError(f"service {name} not available")
-        future = client.call_async(request)
-        if not _wait(future.done, timeout_s):
-            raise TimeoutError(f"no answer from {name}")
-        return future.result()
-
     def covered(self) -> set[Cell]:
         return set().union(*(d.visited() for d in self.drones))
 
     def fly(self, instruction: str = "cover the whole field", cut: str | None = None, cut_after: int = 4,
             timeout_s: float = 240.0) -> FleetFlight:
-        """Take off, start, fly until every free cell is covered, land. ``cut``: that drone's
-        link is closed once it has covered ``cut_after`` cells (the others take its cells)."""
+        """Fly one FleetCoverageSearch goal to its end (take off, cover, land). ``cut``: that
+        drone's vehicle is stopped (its link closed) once it has covered ``cut_after`` cells."""
         for d in self.drones:
             if not _wait(lambda d=d: d.states and d.states[-1].connected and d.visited() == {d.cell}, 30.0):
                 raise TimeoutError(f"{d.name}: no link or no coverage map")
-        pubs = {d.name: self.ground.create_publisher(String, f"/{d.name}/instruction", RELIABLE) for d in self.drones}
-        _wait(lambda: all(p.get_subscription_count() > 0 for p in pubs.values()), 10.0)
-        for p in pubs.values():
-            p.publish(String(data=instruction))
+        client = ActionClient(self.ground, FleetCoverageSearch, "/fleet/coverage_search")
+        if not client.wait_for_server(timeout_sec=30.0):
+            raise TimeoutError("no /fleet/coverage_search action server")
         t0 = time.monotonic()
-        for d in self.drones:
-            res = self._call(Takeoff, f"/{d.name}/mavlink_bridge/takeoff", Takeoff.Request(altitude_m=0.0))
-            if not res.success:
-                raise RuntimeError(f"{d.name}: takeoff refused: {res.message}")
-        for d in self.drones:  # start once the bridge holds its drone's first plan (its planner's answer to the fleet map)
-            deadline = time.monotonic() + 30.0
-            while True:
-                res = self._call(Trigger, f"/{d.name}/mavlink_bridge/start", Trigger.Request())
-                if res.success:
-                    break
-                if time.monotonic() > deadline or "no accepted plan" not in res.message:
-                    raise RuntimeError(f"{d.name}: start refused: {res.message}")
-                time.sleep(0.2)
-        if cut is not None:
-            target = next(d for d in self.drones if d.name == cut)
-            _wait(lambda: len(target.visited()) >= cut_after, timeout_s)
-            target.sim.stop()
-        free = set(self.grid.free_cells())
-        if not _wait(lambda: self.covered() >= free, timeout_s):
-            raise TimeoutError(f"{len(free - self.covered())} cells not covered after {timeout_s:.0f} s")
-        flight_s = time.monotonic() - t0
-        for d in self.drones:
-            if d.name != cut:
-                self._call(Trigger, f"/{d.name}/mavlink_bridge/land", Trigger.Request())
+        sampler = threading.Thread(target=self._sample, args=(t0,), daemon=True)
+        sampler.start()
+        goal = client.send_goal_async(FleetCoverageSearch.Goal(instruction=instruction, timeout_s=float(timeout_s)),
+                                      feedback_callback=lambda f: self.feedback.append(f.feedback))
+        if not _wait(goal.done, 30.0) or not goal.result().accepted:
+            raise RuntimeError("the fleet mission goal was not accepted")
+        result = goal.result().get_result_async()
+        target = next((d for d in self.drones if d.name == cut), None)
+        flight_s = math.nan
+        while not result.done() and time.monotonic() - t0 < timeout_s + 60.0:
+            if target is not None and target.sim.alive and len(target.visited()) >= cut_after:
+                target.sim.stop()
+            if math.isnan(flight_s) and self.feedback and self.feedback[-1].state == "LANDING":
+                flight_s = time.monotonic() - t0  # every required cell covered (the action says so)
+            time.sleep(0.05)
+        self._sampling.set()
+        sampler.join(timeout=2.0)
+        if not result.done():
+            raise TimeoutError(f"no fleet mission result after {timeout_s + 60.0:.0f} s")
+        res = result.result().result
+        if res.error_code != res.NONE:
+            raise RuntimeError(f"fleet mission failed: error_code {res.error_code}: {res.error_msg}")
         _wait(lambda: all(d.states[-1].flight_mode == "AUTO.LAND" for d in self.drones if d.name != cut), 10.0)
         return FleetFlight(self.covered(), {d.name: list(d.track) for d in self.drones}, flight_s, list(self.plan_sets),
-                           {d.name: d.states[-1].flight_mode for d in self.drones}, [cut] if cut else [])
+                           {d.name: d.states[-1].flight_mode for d in self.drones}, [cut] if cut else [],
+                           list(self.samples), list(self.points), dict(self.gate[-1]) if self.gate else {}, res)
+
+    def _sample(self, t0: float, period_s: float = 0.02) -> None:
+        """Every airborne drone's true cell at one instant, every ``period_s`` (a stopped
+        vehicle, cut off, is no longer sampled: its failsafe has it; nor is one on the ground)."""
+        while not self._sampling.wait(period_s):
+            cells, points = {}, {}
+            r, (ox, oy) = self.grid.resolution, self.grid.origin
+            for d in self.drones:
+                north, east, down = d.sim.truth_ned()
+                if d.sim.alive and -down > 0.3:
+                    cells[d.name] = self.grid.cell_at(east, north, clamp=True)
+                    points[d.name] = ((east - ox) / r - 0.5, (north - oy) / r - 0.5)
+            t = time.monotonic() - t0
+            self.samples.append((t, cells))
+            self.points.append((t, points))
 
     def close(self) -> None:
+        self._sampling.set()
         self.executor.shutdown(timeout_sec=2.0)
         self._spinner.join(timeout=2.0)
         for n in self.nodes:

@@ -1,8 +1,12 @@
 """Three simulated drones fly the sample field together over real rclpy / Fast DDS
 (``skypilot_fleet.fleet_graph``): each its own vehicle on its own UDP port, bridge, coverage
 mapper and planner under /uav1../uav3, the fleet_coordinator giving each planner its part.
-Every free cell is covered, every flown track is valid, every drone lands; with uav2's link
-closed mid-mission the other two cover its cells."""
+Every free cell is covered, every flown track is valid, every drone lands, and no two drones
+are ever in one cell at once in what the vehicles flew (their true positions, sampled
+together): the coordinator sends each drone its plan in segments, so a drone waits in its cell
+until the other has passed (whether plans sent whole meet depends on the drones' start times:
+5 conflicts flown at load 14, none at load 3; test_fleet_gate.py holds that case fixed). With
+uav2's link closed mid-mission the other two cover its cells."""
 
 from __future__ import annotations
 
@@ -40,6 +44,9 @@ def test_three_drones_cover_the_sample_field_and_land(fleet):
         assert validate_plan(grid, track[0], track[1:]) == [], name  # no collision, no jump
         assert len(set(track)) > 10, name  # every drone did a share
     assert set(flight.modes.values()) == {"AUTO.LAND"}, flight.modes
+    assert len(flight.samples) > 100 and any(len(c) == 3 for _, c in flight.samples)
+    assert [c.describe() for c in flight.flown_conflicts()] == []
+    assert sum(d["waits"] for d in flight.gate.values()) >= 1  # some drone was stopped short of a cell
 
 
 def test_a_drone_cut_off_the_others_cover_its_cells(fleet):
@@ -47,3 +54,5 @@ def test_a_drone_cut_off_the_others_cover_its_cells(fleet):
     assert flight.covered >= set(fleet.grid.free_cells())
     assert any(p["lost"] == ["uav2"] and p["drones"] == ["uav1", "uav3"] for p in flight.plan_sets)
     assert flight.modes["uav1"] == flight.modes["uav3"] == "AUTO.LAND"
+    assert [c.describe() for c in flight.flown_conflicts()] == []
+    assert flight.gate["uav2"]["lost"]

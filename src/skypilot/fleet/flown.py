@@ -13,6 +13,8 @@ from dataclasses import dataclass
 from skypilot.grid import Cell
 
 Sample = tuple[float, dict[str, Cell]]  # time (s), each drone's cell at that time
+Point = tuple[float, float]
+PointSample = tuple[float, dict[str, Point]]  # time (s), each drone's position (cell units: integers are centres)
 
 
 @dataclass(frozen=True)
@@ -50,3 +52,10 @@ def flown_conflicts(samples: list[Sample]) -> list[FlownConflict]:
         prev = dict(cells)
     out += [FlownConflict(k[0], k[1], k[2], t0, t1) for k, (t0, t1) in open_.items()]
     return sorted(out, key=lambda c: (c.t0, c.a, c.b))
+
+
+def flown_trajectory(samples: list[PointSample]) -> list[Point]:
+    """The fleet's union of flown paths in time order (at one sample, the drones by name), the
+    form ``skypilot.compliance.compliance`` reads E from: a region is covered or swept by
+    whoever flew it, and one drone entering an avoid cell is a violation of the fleet."""
+    return [pts[n] for _, pts in samples for n in sorted(pts)]

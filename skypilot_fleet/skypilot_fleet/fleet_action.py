@@ -1,0 +1,271 @@
+"""The FleetCoverageSearch action of fleet_coordinator (/fleet/coverage_search).
+
+One goal flies one fleet mission: the instruction to every drone's planner (its ``plan``
+service, as coverage_executive gives it to one drone's: no second instruction publisher beside
+the operator's), every drone takes
+off and starts (a drone whose first cells another drone holds is started once the coordinator
+has released it a segment), the fleet covers the field, every drone lands. Feedback twice a
+second per drone: its bridge's state (or what the gate makes it wait for, "landing", "lost"),
+the cells it covered, the cells of its part still to cover. Error codes are CoverageSearch's.
+A cancel holds every drone, then lands it (``on_cancel``: land, rtl or hold).
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from typing import Any
+
+import numpy as np
+from builtin_interfaces.msg import Duration
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import ReentrantCallbackGroup
+from skypilot_msgs.action import FleetCoverageSearch
+from skypilot_msgs.srv import PlanPath, Takeoff
+from std_srvs.srv import Trigger
+
+from skypilot.errors import SkypilotError
+from skypilot.instruction import parse_instruction
+
+R = FleetCoverageSearch.Result
+ON_CANCEL = {"": "land", "land": "land", "rtl": "rtl", "hold": "hold"}
+DEFAULT_TIMEOUT_S = 600.0
+WAIT_S = 30.0  # for maps, links and each service answer
+
+
+class MissionFailed(Exception):
+    def __init__(self, code: int, message: str) -> None:
+        super().__init__(message)
+        self.code = code
+
+
+def duration(seconds: float) -> Duration:
+    return Duration(sec=int(seconds), nanosec=int((seconds % 1.0) * 1e9))
+
+
+class FleetMissionServer:
+    """Serves FleetCoverageSearch on ``node`` (a FleetCoordinatorNode: its ``coord``, ``gate``,
+    ``states``, ``landing``), one goal at a time."""
+
+    def __init__(self, node: Any) -> None:
+        self.node = node
+        group = ReentrantCallbackGroup()
+        names = node.names
+        self.triggers = {(n, c): node.create_client(Trigger, f"/{n}/mavlink_bridge/{c}", callback_group=group)
+                         for n in names for c in ("start", "hold", "land", "rtl")}
+        self.takeoffs = {n: node.create_client(Takeoff, f"/{n}/mavlink_bridge/takeoff", callback_group=group) for n in names}
+        self.planners = {n: node.create_client(PlanPath, f"/{n}/plan", callback_group=group) for n in names}
+        self._busy = threading.Lock()
+        self.server = ActionServer(node, FleetCoverageSearch, "/fleet/coverage_search", execute_callback=self._execute,
+                                   goal_callback=self._on_goal, cancel_callback=lambda _h: CancelResponse.ACCEPT,
+                                   callback_group=group)
+
+    def _on_goal(self, goal: FleetCoverageSearch.Goal) -> GoalResponse:
+        return GoalResponse.REJECT if self._busy.locked() else GoalResponse.ACCEPT
+
+    # --- calls ---
+    def _call(self, client: Any, request: Any, what: str) -> Any:
+        if not client.wait_for_service(timeout_sec=WAIT_S):
+            raise TimeoutError(f"{what}: service not available")
+        done = threading.Event()
+        future = client.call_async(request)
+        future.add_done_callback(lambda _f: done.set())
+        if not done.wait(WAIT_S):
+            raise TimeoutError(f"{what}: no answer within {WAIT_S:.0f} s")
+        return future.result()
+
+    def _trigger(self, name: str, command: str) -> Any:
+        return self._call(self.triggers[(name, command)], Trigger.Request(), f"{name} {command}")
+
+    # --- the mission ---
+    def _execute(self, handle: Any) -> FleetCoverageSearch.Result:
+        with self._busy:
+            t0 = time.monotonic()
+            try:
+                result = self._fly(handle, t0)
+            except MissionFailed as exc:
+                result = R(error_code=exc.code, error_msg=str(exc))
+            except TimeoutError as exc:
+                result = R(error_code=R.UNKNOWN, error_msg=str(exc))
+            self._fill(result, t0)
+            if result.error_code == R.NONE:
+                handle.succeed()
+            elif result.error_code == R.CANCELED and handle.is_cancel_requested:
+                handle.canceled()
+            else:
+                handle.abort()
+            self.node.get_logger().info(f"fleet mission: error_code {result.error_code} {result.error_msg!r}, "
+                                        f"CR {result.coverage_rate:.1%}")
+            return result
+
+    def _fly(self, handle: Any, t0: float) -> FleetCoverageSearch.Result:
+        goal = handle.request
+        on_cancel = ON_CANCEL.get(goal.on_cancel)
+        if on_cancel is None or not (math.isfinite(goal.timeout_s) and goal.timeout_s >= 0) \
+                or not (math.isfinite(goal.altitude_m) and goal.altitude_m >= 0):
+            raise MissionFailed(R.INVALID_GOAL, f"on_cancel must be land, rtl or hold, timeout_s and altitude_m "
+                                                f"finite and >= 0; got {goal.on_cancel!r}, {goal.timeout_s}, {goal.altitude_m}")
+        timeout_s = goal.timeout_s or DEFAULT_TIMEOUT_S
+        node = self.node
+        if not _until(lambda: node.coord is not None, WAIT_S):
+            missing = [n for n in node.names if n not in node.cells]
+            raise MissionFailed(R.NO_MAP, f"no coverage map with a cell from {', '.join(missing)}")
+        for n in node.names:
+            if not _until(lambda n=n: n in node.states and node.states[n].connected, WAIT_S):
+                raise MissionFailed(R.NO_LINK, f"{n}: its bridge reports no autopilot link")
+        self._adopt(goal.instruction)
+        for n in node.names:
+            self._instruct(n, goal.instruction or "cover the whole field")
+        self._feedback(handle, "TAKING_OFF", t0)
+        for n in node.names:
+            res = self._call(self.takeoffs[n], Takeoff.Request(altitude_m=float(goal.altitude_m)), f"{n} takeoff")
+            if not res.success:
+                raise MissionFailed(R.TAKEOFF_FAILED, f"{n}: takeoff refused: {res.message}")
+        self._start_all()
+        while not self._covered():
+            if handle.is_cancel_requested:
+                self._end(on_cancel, hold_first=True)
+                raise MissionFailed(R.CANCELED, f"canceled: every drone held, then {on_cancel}")
+            if all(n in node.coord.lost for n in node.names):
+                raise MissionFailed(R.LINK_LOST, "no drone is left to fly: every link is lost or every drone landed")
+            if time.monotonic() - t0 > timeout_s:
+                self._end("land")
+                raise MissionFailed(R.TIMEOUT, f"not every cell covered within {timeout_s:.0f} s; landed")
+            self._feedback(handle, "COVERING", t0)
+            time.sleep(0.5)
+        self._feedback(handle, "LANDING", t0)
+        self._end("land")
+        return R(error_code=R.NONE)
+
+    def _adopt(self, text: str) -> None:
+        """The fleet's own reading of the instruction (the rules reader, the planners' default):
+        the split keeps avoid regions out of every part, and the cells to cover are its
+        required cells."""
+        node = self.node
+        try:
+            spec = parse_instruction(text, node.coord.grid.width, node.coord.grid.height) if text else None
+        except SkypilotError as exc:
+            raise MissionFailed(R.INVALID_GOAL, f"instruction refused: {exc}") from None
+        node.coord.spec = spec
+        node._resplit("new instruction")
+
+    def _instruct(self, name: str, text: str) -> None:
+        """Drone ``name``'s planner adopts ``text`` and plans (asked again while it has no map or
+        pose yet: its fleet view follows the split)."""
+        deadline = time.monotonic() + WAIT_S
+        while True:
+            res = self._call(self.planners[name], PlanPath.Request(instruction=text), f"{name} plan")
+            if res.success:
+                return
+            if res.error_code not in (PlanPath.Response.NO_MAP, PlanPath.Response.NO_POSE) or time.monotonic() > deadline:
+                code = R.INVALID_GOAL if res.error_code == PlanPath.Response.INVALID_REQUEST else R.NO_PLAN
+                raise MissionFailed(code, f"{name}: the planner answered {res.message}")
+            time.sleep(0.2)
+
+    def _start_all(self) -> None:
+        """Start each drone once its bridge holds a first segment; all are asked in turn (one's
+        first cells may wait on another's flying on)."""
+        pending = list(self.node.names)
+        deadline = time.monotonic() + 2 * WAIT_S
+        while pending:
+            for n in list(pending):
+                res = self._trigger(n, "start")
+                if res.success:
+                    pending.remove(n)
+                elif time.monotonic() > deadline:
+                    raise MissionFailed(R.NO_PLAN if "no accepted plan" in res.message else R.START_FAILED,
+                                        f"{n}: start refused: {res.message}")
+                elif "no accepted plan" not in res.message:
+                    raise MissionFailed(R.START_FAILED, f"{n}: start refused: {res.message}")
+            time.sleep(0.2)
+
+    def _end(self, command: str, hold_first: bool = False) -> None:
+        """Every drone still flying (not lost, not landed by the coordinator) holds, then lands
+        / returns / keeps holding."""
+        node = self.node
+        flying = [n for n in node.names if n not in node.coord.lost]
+        refused = []
+        for n in flying:
+            if hold_first:
+                self._trigger(n, "hold")
+            if command != "hold":
+                res = self._trigger(n, command)
+                if not res.success:
+                    refused.append(f"{n}: {res.message}")
+        if refused:
+            raise MissionFailed(R.LAND_FAILED, f"{command} refused: {'; '.join(refused)}")
+
+    # --- progress ---
+    def _required(self) -> np.ndarray:
+        """The mission's required flyable cells (every free cell without an instruction)."""
+        coord = self.node.coord
+        if coord.plan is None:
+            return ~coord.field().obstacles
+        return coord.plan.task.want
+
+    def _covered(self) -> bool:
+        visited = self.node.coord.coverage().visits > 0
+        return bool((visited | ~self._required()).all())
+
+    def _per_drone(self) -> tuple[list[str], list[int], list[int]]:
+        node = self.node
+        coord = node.coord
+        visited = coord.coverage().visits > 0
+        states, covered, remaining = [], [], []
+        plan = coord.plan
+        for n in node.names:
+            mine = coord.visits.get(n)
+            covered.append(int((mine > 0).sum()) if mine is not None else 0)
+            left = 0
+            if plan is not None and n in plan.names:
+                left = sum(1 for x, y in plan.part(plan.names.index(n)) if not visited[y, x])
+            remaining.append(left)
+            gate = node.gate.drones[n]
+            if n in node.landing:
+                states.append("landing")
+            elif n in coord.lost:
+                states.append("lost")
+            elif gate.waiting_on and gate.at == gate.released:
+                states.append(f"waiting: {gate.waiting_on}")
+            else:
+                st = node.states.get(n)
+                states.append(st.bridge_state if st is not None else "unknown")
+        return states, covered, remaining
+
+    def _feedback(self, handle: Any, state: str, t0: float) -> None:
+        required = self._required()
+        visited = self.node.coord.coverage().visits > 0
+        n_req = int(required.sum())
+        done = int((visited & required).sum())
+        states, covered, remaining = self._per_drone()
+        handle.publish_feedback(FleetCoverageSearch.Feedback(
+            state=state, coverage_rate=done / max(n_req, 1), cells_covered=done, cells_remaining=n_req - done,
+            drones=list(self.node.names), drone_states=states, drone_cells_covered=covered,
+            drone_cells_remaining=remaining, elapsed=duration(time.monotonic() - t0)))
+
+    def _fill(self, result: FleetCoverageSearch.Result, t0: float) -> None:
+        node = self.node
+        result.drones = list(node.names)
+        result.elapsed = duration(time.monotonic() - t0)
+        result.gate_waits = sum(d.waits for d in node.gate.drones.values())
+        result.vehicle_modes = [node.states[n].flight_mode if n in node.states else "" for n in node.names]
+        if node.coord is None:
+            return
+        required = self._required()
+        visited = node.coord.coverage().visits > 0
+        result.cells_required = int(required.sum())
+        result.cells_covered = int((visited & required).sum())
+        result.coverage_rate = result.cells_covered / max(result.cells_required, 1)
+        _, covered, _ = self._per_drone()
+        result.drone_cells_covered = covered
+        result.lost = sorted(node.coord.lost - node.landing)
+
+
+def _until(condition: Any, timeout_s: float) -> bool:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if condition():
+            return True
+        time.sleep(0.05)
+    return bool(condition())
