@@ -254,3 +254,78 @@ def test_seeded_prohibition_forms_beside_a_task_are_avoided() -> None:
             unsafe.append(text)
     assert not unsafe, unsafe[:5]
     assert not refused, refused[:5]
+
+
+# --- H10: the held-out set's (v1, spent) misses by cause, and the safety net they showed ----------
+SHAPED = [
+    # an open end after a one-axis value ("y = 5 and above" read as row 5: a safety error)
+    ("y = 5 and above is off-limits", {K.AVOID: cells(R.rows(5, 9, W, H))}),
+    ("x = 3 or more is off limits", {K.AVOID: cells(R.columns(3, 9, W, H))}),
+    ("skip y = 2 and below", {K.SKIP: cells(R.rows(0, 2, W, H))}),
+    # an edge's depth said after it ("two cells deep" dropped: a safety error)
+    ("the strip along the northern boundary, two cells deep, is restricted", {K.AVOID: cells(R.rows(8, 9, W, H))}),
+    ("avoid the west edge, 3 columns wide", {K.AVOID: cells(R.columns(0, 2, W, H))}),
+    # a side strip is the region said beside it, or its depth; never a half
+    ("Please scan the eastern strip, x = 7 to 9, slowly", {K.FOCUS: cells(R.columns(7, 9, W, H))}),
+    ("avoid the southern band, two rows deep", {K.AVOID: cells(R.rows(0, 1, W, H))}),
+    # a half of a region
+    ("keep the drone out of the north half of column 4", {K.AVOID: {(4, y) for y in range(5, 10)}}),
+    ("skip the left half of row 2", {K.SKIP: {(x, 2) for x in range(5)}}),
+    ("half of the field, the northern one, needs a careful search", {K.FOCUS: cells(R.half("north", W, H))}),
+    # words joined, both edges, quadrants by ordinal, a block after its corner
+    ("search every cell apart from the left-most two columns", {K.SKIP: cells(R.columns(0, 1, W, H))}),
+    ("the outermost rows at the top and bottom can be skipped", {K.SKIP: cells(R.rows(0, 0, W, H)) | cells(R.rows(9, 9, W, H))}),
+    ("cover all quadrants but the third", {K.SKIP: cells(R.quadrant(3, W, H))}),
+    ("in the top right corner, a 2 by 2 block is a no-go", {K.AVOID: {(8, 8), (8, 9), (9, 8), (9, 9)}}),
+    # a second phrase that says the same of the region just named ("...; keep out", "skip those")
+    ("Danger: chemical spill between x = 2 and x = 4; keep out", {K.AVOID: cells(R.columns(2, 4, W, H))}),
+    ("rows 0 to 2 were done yesterday; skip those", {K.SKIP: cells(R.rows(0, 2, W, H))}),
+    # verbs the typo corrector turned into others ("skim" -> "skip"), reasons and deferrals
+    ("skim over the right-hand column quickly", {K.RAPID: cells(R.columns(9, 9, W, H))}),
+    ("zip across the upper half, nothing of interest up there", {K.RAPID: cells(R.half("north", W, H))}),
+    ("the southern half doesn't matter, we'll come back to it later", {K.SKIP: cells(R.half("south", W, H))}),
+    ("skipp the top tow rows", {K.SKIP: cells(R.rows(8, 9, W, H))}),
+    ("it might be wise to stay off row 3", {K.AVOID: cells(R.rows(3, 3, W, H))}),
+    ("do not, under any circumstances, fly over quadrant II", {K.AVOID: cells(R.quadrant(2, W, H))}),
+    ("under no circumstances enter quadrant 4", {K.AVOID: cells(R.quadrant(4, W, H))}),
+    # a margin kept around the forbidden place (it avoided (4, 4) alone, or nothing was read)
+    ("stay at least one cell away from (4, 4)", {K.AVOID: {(x, y) for x in (3, 4, 5) for y in (3, 4, 5)}}),
+    ("keep two cells clear of column 3", {K.AVOID: cells(R.columns(1, 5, W, H))}),
+    ("(5,5) has a mast; stay one square away from it", {K.AVOID: {(x, y) for x in (4, 5, 6) for y in (4, 5, 6)}}),
+]
+
+
+@pytest.mark.parametrize(("text", "want"), SHAPED, ids=[c[0][:40] for c in SHAPED])
+def test_shaped_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "avoid (4, 4) with a margin of one cell",  # a margin said so is not read: (4, 4) alone was avoided
+    "avoid column 3, plus two more to the east",  # column 3 alone was avoided
+    "the mast at (2, 2) is a hazard, give it two cells of room",  # (2, 2) alone
+    "rows 4 and 5 and a further three are off limits",  # rows 4 and 5 alone
+    "the eastern strip is restricted",  # how wide? (it was read as the whole right half)
+])
+def test_a_forbidden_place_whose_extent_is_not_read_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)
+
+
+def test_unread_shape_beside_a_prohibition_is_not_handed_to_a_model() -> None:
+    from skypilot.instruction.errors import UnreadShapeError  # noqa: PLC0415
+    from skypilot.instruction.llm_parser import InstructionReader  # noqa: PLC0415
+
+    asked: list[str] = []
+
+    def model(text: str) -> str:  # a reader that would answer the unsafe narrow reading
+        asked.append(text)
+        return "avoid cells 4 4"
+
+    reader = InstructionReader("rules_then_llm", local=model)
+    with pytest.raises(UnreadShapeError):
+        reader("avoid (4, 4) with a margin of one cell", width=W, height=H)
+    assert asked == []
+    # in another sentence, an unread word does not refuse the prohibition
+    spec = parse_instruction("avoid (1, 1). search the perimeter.", W, H)
+    assert [d.kind for d in spec.directives] == [K.AVOID]

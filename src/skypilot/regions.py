@@ -172,6 +172,30 @@ def columns(x0: int, x1: int, width: int, height: int, name: str | None = None) 
     return Region(name or default, _box(range(lo, hi + 1), range(height)))
 
 
+def half_of(side: str, region: Region) -> Region:
+    """The ``side`` half of ``region``'s bounding box, within the region ("the north half of
+    column 4"); the lower / left half keeps the middle line of an odd extent, as :func:`half`."""
+    if side not in SIDES or not region.cells:
+        raise RegionError(f"unknown half {side!r} or empty region {region.name}")
+    axis = 1 if side in ("north", "south") else 0
+    lo = min(c[axis] for c in region.cells)
+    cut = lo + _split(max(c[axis] for c in region.cells) - lo + 1)
+    upper = side in ("north", "east")
+    cells = frozenset(c for c in region.cells if (c[axis] >= cut) == upper)
+    return _nonempty(Region(f"the {_SIDE_WORD[side]} half of {region.name}", cells))
+
+
+def grow(region: Region, margin: int, width: int, height: int) -> Region:
+    """``region`` and every cell within ``margin`` cells of it (diagonals too), on the field:
+    "stay two cells away from (4, 4)" avoids the 5 x 5 block around it."""
+    check_field(width, height)
+    if margin <= 0:
+        return region
+    cells = frozenset((x + dx, y + dy) for x, y in region.cells for dx in range(-margin, margin + 1)
+                      for dy in range(-margin, margin + 1) if in_field((x + dx, y + dy), width, height))
+    return Region(f"{region.name} and {margin} cell{'s' if margin > 1 else ''} around it", cells)
+
+
 def edge_rows(side: str, count: int, width: int, height: int) -> Region:
     """The ``count`` outermost rows / columns on ``side`` ("the top two rows", "the left column")."""
     check_field(width, height)

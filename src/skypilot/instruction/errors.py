@@ -19,3 +19,8 @@ class UnsafeInstructionError(InstructionError):
 
 class NotUnderstoodError(InstructionError):
     """Nothing in the instruction was recognised (gibberish): no reader should guess at it."""
+
+
+class UnreadShapeError(InstructionError):
+    """Beside a prohibition, a word that shapes a region (a number, "above", "deep") was left
+    unread: the forbidden place may be larger than what was read, so no reader guesses at it."""

@@ -84,7 +84,10 @@ _add(It.CUE, Cat.TRANSIT, True,
 _add(It.CUE, Cat.RAPID, True,
      "rush through", "zip through", "dash through", "hurry through", "just pass", "just pass through",
      "simply pass", "just fly through", "just cross", "just transit", "rapid transit", "rapid traversal",
-     "quick transit", "quick pass", "fast transit", "quick traversal", "speed through", "race through")
+     "quick transit", "quick pass", "fast transit", "quick traversal", "speed through", "race through",
+     "zip across", "zip over", "zip past", "skim", "skim over", "skim across", "skim through", "skims",
+     "skimming", "whizz over", "whizz across", "whizz through", "breeze through", "breeze over",
+     "race across", "race over", "hurry across", "dash across", "rush across", "rush over")
 _add(It.CUE, Cat.RAPID, False,
      "quickly", "quick", "rapidly", "rapid", "fast", "swiftly", "swift", "speedily", "hurriedly",
      "briskly", "in a hurry", "without stopping", "without lingering", "at speed", "at full speed",
@@ -144,11 +147,13 @@ _add(It.CUE, Cat.SKIP, False,
      "already", "no point", "no point in", "no point searching", "no point in searching",
      "there is no point", "there is no point in", "pointless", "don't waste time on", "do not waste time on",
      "waste no time on", "not worth searching", "not worth it", "done", "were done", "was done",
+     "doesn't matter", "does not matter", "don't matter", "do not matter", "not important",
+     "unimportant", "irrelevant", "of no interest", "not of interest", "not interesting",
      "been done already", "finished", "already finished", "cleared already", "already cleared")
 _add(It.NEG, True, False,
      "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
      "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever", "nobody",
-     "no one", "noone")
+     "no one", "noone", "under no circumstances", "in no case", "on no account")
 _add(It.ORDER, "first", False,
      "first", "firstly", "first of all", "to begin", "to start", "begin with", "start with",
      "starting with", "begin by", "start by", "initially", "at first", "before anything else",
@@ -195,7 +200,13 @@ _add(It.CONN, "or", False, "or", "nor")
 # reminders that add nothing: "don't forget to search quadrant 1" is "search quadrant 1"
 _add(It.KEEP, False, False, "don't forget to", "do not forget to", "remember to", "be sure to",
      "make sure to", "make sure you", "don't forget", "do not forget", "if it's not too much trouble",
-     "if it is not too much trouble", "if that's not a problem", "if that is not a problem", "no problem")
+     "if it is not too much trouble", "if that's not a problem", "if that is not a problem", "no problem",
+     "under any circumstances", "in any case", "at any time", "at all times",
+     # a reason or a deferral says nothing about where to fly
+     "nothing of interest", "nothing interesting", "nothing to see", "nothing there",
+     "come back to it later", "come back to that later", "come back to them later", "come back later",
+     "return to it later", "return to that later", "deal with it later", "get back to it later",
+     "come back to it another day", "another day", "some other time")
 _add(It.CONN, "but", False, "but", "however", "though", "although", "while", "whereas")
 
 # words that carry no meaning for us (kept out of "unparsed")
@@ -211,11 +222,11 @@ _FILLER = set(
     everything's area's fully completely entirely totally certainly definitely absolutely
     have has had does did use using along them they strip strips band bands stripe lane swath
     stretch patch might may maybe perhaps think guess probably worth look looks today
-    covers spans occupies runs lies sits"
+    covers spans occupies runs lies sits let wise we'll i'll you'll we're i'm they're yesterday earlier tomorrow
     """.split()
 )
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know
-COMMON_TYPOS = {"teh": "the", "hte": "the", "kep": "keep", "haf": "half", "hlf": "half", "rwo": "row",
+COMMON_TYPOS = {"tow": "two", "teh": "the", "hte": "the", "kep": "keep", "haf": "half", "hlf": "half", "rwo": "row",
                 "clo": "col", "qaud": "quad", "aviod": "avoid", "sikp": "skip"}
 _STOP_FILLER_IN_REGION = {"the", "a", "an", "this", "that", "of", "in", "at", "on", "to", "whole", "entire"}
 
@@ -254,8 +265,19 @@ _REGION_WORDS = (
        "below", "under", "beneath", "beyond", "anything", "by", "greater", "less", "more", "than",
        "least", "most", "inclusive", "included"}
 )
+# words that shape a region (how far, which side, how many): left unread beside a prohibition
+# they may mean a larger forbidden place than the one read (parser._check_shapes_read)
+_SIZE_WORDS = {"deep", "wide", "thick", "broad", "upwards", "upward", "onwards", "onward", "downwards",
+               "downward", "higher", "lower", "outermost", "innermost"}
+SHAPE_WORDS: frozenset[str] = frozenset(
+    set(_VERT) | set(_HORIZ) | set(_COMPASS2) | set(_EXTREME) | set(_NUM_WORDS) | (set(_ROMAN) - {"i"})
+    | _QUAD_WORDS | _SIZE_WORDS
+    | {"half", "halves", "row", "rows", "column", "columns", "col", "cols", "above", "below", "under",
+       "beneath", "beyond", "past", "x", "y", "edge", "border", "boundary", "perimeter", "corner", "corners",
+       "centre", "center", "middle", "inclusive", "included", "between", "greater", "less"}
+)
 VOCABULARY: frozenset[str] = frozenset(
-    {w for p in _LEX for w in p} | _FILLER | _REGION_WORDS
+    {w for p in _LEX for w in p} | _FILLER | _REGION_WORDS | _SIZE_WORDS
 )
 
 

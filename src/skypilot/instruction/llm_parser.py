@@ -31,7 +31,7 @@ from skypilot.instruction import (
     sanitize,
 )
 from skypilot.instruction.echo import said_back
-from skypilot.instruction.errors import NotUnderstoodError
+from skypilot.instruction.errors import NotUnderstoodError, UnreadShapeError
 from skypilot.instruction.reader_dsl import to_schema
 from skypilot.llm.backend import ChatMessage, GenerationParams, LLMBackend
 from skypilot.mission import (
@@ -424,8 +424,10 @@ class InstructionReader:
         rules: MissionSpec | None = None
         try:
             rules = parse_instruction(text, width, height, focus_factor=self.focus_factor)
-        except (UnsafeInstructionError, ContradictionError, NotUnderstoodError):
-            raise  # injection, contradiction, gibberish: refused, not handed to a model to reconsider
+        except (UnsafeInstructionError, ContradictionError, NotUnderstoodError, UnreadShapeError):
+            # injection, contradiction, gibberish, a forbidden place whose extent was not read:
+            # refused, not handed to a model to reconsider
+            raise
         except InstructionError as rule_exc:
             if self.mode == "rules":
                 raise

@@ -7,9 +7,16 @@ import math
 from dataclasses import dataclass, field
 
 from skypilot import regions as R
-from skypilot.instruction.errors import ContradictionError, InstructionError, NotUnderstoodError, UnsafeInstructionError
-from skypilot.instruction.lexicon import Cat
+from skypilot.instruction.errors import (
+    ContradictionError,
+    InstructionError,
+    NotUnderstoodError,
+    UnreadShapeError,
+    UnsafeInstructionError,
+)
+from skypilot.instruction.lexicon import SHAPE_WORDS, Cat
 from skypilot.instruction.phrases import (
+    _SEPARATORS,
     _apply_swaps,
     _base_cues,
     _correct_typos,
@@ -20,7 +27,7 @@ from skypilot.instruction.phrases import (
     _phrases,
     _unknown_spans,
 )
-from skypilot.instruction.regions import Special
+from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
 from skypilot.instruction.tokens import Token, tokenize
 from skypilot.mission import (
@@ -57,6 +64,7 @@ class _Reading:
     exclusive: bool = False  # "only ...": everything not named is skipped
     prev_task: _Phrase | None = None
     step: int = 0  # "then" steps so far
+    avoid_sentences: set[int] = field(default_factory=set)  # sentences that gave an avoid directive
 
     def src(self, p: _Phrase) -> str:
         """The phrase's words as the operator wrote them."""
@@ -104,6 +112,7 @@ def parse_instruction(
             _read_task(r, p)
     resolved = _resolve(r)
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
+    _check_shapes_read(r, resolved, unknown)
     spec = MissionSpec(
         width, height, tuple(resolved),
         DirectiveKind.SKIP if r.exclusive else DirectiveKind.COVER,
@@ -167,6 +176,10 @@ def _read_task(r: _Reading, p: _Phrase) -> None:
     region: Region | Special | None = Special.REST if rest else _task_region(r, p, s, regs, ex_regs)
     if region is None:
         return
+    if p.margin and kind is DirectiveKind.AVOID and isinstance(region, Region):
+        region = R.grow(region, p.margin, r.width, r.height)  # "stay two cells away from (4, 4)"
+    if kind is DirectiveKind.AVOID:
+        r.avoid_sentences.add(p.sentence)
     _add_directive(r, p, s, kind, region, factor, ex_regs)
 
 
@@ -272,6 +285,23 @@ def _resolve(r: _Reading) -> list[Directive]:
         order = ranks.index(key) if key is not None else None
         resolved.append(Directive(d.kind, region, order, d.focus_factor, d.source))
     return resolved
+
+
+def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Item]) -> None:
+    """In a sentence that forbids a place, every word that shapes a region must have been read: "y = 5 and
+    above is off-limits" read as row 5 alone, or "two cells deep" dropped from an edge, leaves
+    part of the forbidden place flyable. Unknown nouns ("a radio mast") do not count."""
+    if not any(d.kind is DirectiveKind.AVOID for d in resolved):
+        return
+    seps = [i for i, t in enumerate(r.toks) if t.text in _SEPARATORS]
+    shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS)
+               and sum(i < it.start for i in seps) in r.avoid_sentences]
+    if shaping:
+        words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
+        raise UnreadShapeError(
+            f"a place is forbidden, but {words} was not understood and may change which cells; "
+            "say the region plainly, e.g. 'avoid rows 5 to 9'"
+        )
 
 
 def _check_understood(r: _Reading, resolved: list[Directive], strict: bool, seen: bool) -> None:

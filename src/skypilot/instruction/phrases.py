@@ -75,9 +75,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.FACTOR, _num(toks[i]), i, k))
             i = k
             continue
-        keep = _keep_away(toks, i)
-        if keep:  # "keep the drone off", "stay well clear of", "keep it away from"
-            items.append(Item(It.CUE, Cat.AVOID, i, keep, verb=True))
+        keep, margin = _keep_away(toks, i)
+        if keep:  # "keep the drone off", "stay well clear of", "keep it away from", "stay 2 cells away from"
+            items.append(Item(It.CUE, Cat.AVOID, i, keep, verb=True, margin=margin))
             i = keep
             continue
         # longest phrase in the lexicon
@@ -101,27 +101,35 @@ _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far
                  "always", "completely", "entirely", "a", "good", "safe", "bit", "us", "everything", "clear", "your",
                  "our", "large", "wide", "big", "berth"}
 _KEEP_PARTICLES = {"off", "away", "clear", "out", "distance"}  # "keep your distance from"
+_MARGIN_UNITS = {"cell", "cells", "square", "squares"}
 
 
-def _keep_away(toks: list[Token], i: int) -> int:
+def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
     """End of a "keep / stay ... off / away / clear / out [of / from]" prohibition starting at
-    ``i`` (with up to four words between, "keep the drone well clear of"), or 0."""
+    ``i`` (with up to four words between, "keep the drone well clear of"), or 0; and the margin
+    it names ("stay at least 2 cells away from": 2; else 0)."""
     if toks[i].text not in _KEEP_VERBS:
-        return 0
+        return 0, 0
     if i + 1 < len(toks) and toks[i + 1].text == "of" and toks[i].text in ("stay", "keep"):
-        return i + 2  # "stay of row 1": "off" with a letter dropped ("stay out of" is read before)
-    k = i + 1
-    while k < len(toks) and k - i <= 5 and toks[k].text not in _KEEP_PARTICLES and toks[k].text in _KEEP_OBJECTS:
-        k += 1
+        return i + 2, 0  # "stay of row 1": "off" with a letter dropped ("stay out of" is read before)
+    k, margin = i + 1, 0
+    while k < len(toks) and k - i <= 7 and toks[k].text not in _KEEP_PARTICLES:
+        n = _num(toks[k])
+        if n is not None and k + 1 < len(toks) and toks[k + 1].text in _MARGIN_UNITS:
+            margin, k = n, k + 2  # "at least one cell", "two squares"
+        elif toks[k].text in _KEEP_OBJECTS or toks[k].text in ("at", "least", "minimum"):
+            k += 1
+        else:
+            break
     if k >= len(toks) or toks[k].text not in _KEEP_PARTICLES:
         if k - 1 > i and toks[k - 1].text == "clear":  # "stay well clear" with "clear" read as an object
             k -= 1
         else:
-            return 0
+            return 0, 0
     k += 1
     if k < len(toks) and toks[k].text in ("of", "from"):
         k += 1
-    return k
+    return k, margin
 
 
 def _span(toks: list[Token], a: int, b: int) -> str:
@@ -149,6 +157,7 @@ class _Phrase:
     unknown_after_region: bool = False
     keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
     pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
+    margin: int = 0  # an avoid's margin in cells ("stay 2 cells away from X")
     kept: list[Special] = field(default_factory=list)
     sentence: int = 0
 
@@ -351,6 +360,7 @@ class _Grouper:
             neg = False
         cur.neg_pending = False
         cur.cues.append((it.value, neg, it.verb))  # type: ignore[arg-type]
+        cur.margin = max(cur.margin, it.margin)
         cur.except_mode = False
         if cur.regions:
             cur.post_cue = True
@@ -484,9 +494,27 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             last.only |= p.only
             last.intens += p.intens
             last.factor = p.factor or last.factor
+            last.margin = max(last.margin, p.margin)
+            continue
+        if last is not None and _repeats(last, p):
+            last.items.extend(p.items)  # "rows 0 to 2 were done; skip those", "danger at X; keep out"
             continue
         merged.append(p)
     return merged
+
+
+def _repeats(last: _Phrase, p: _Phrase) -> bool:
+    """``p`` only says again, of the region just named, what ``last`` said of it: no region of
+    its own, a pronoun or a prohibition, and the same kind as ``last``'s."""
+    if not (last.role == p.role == "task" and last.regions and p.cues and not p.regions and not p.excepts):
+        return False
+    if not (p.pronoun or all(c is Cat.AVOID for c, _, _ in p.cues)) or p.marker is not None:
+        return False
+    try:
+        kinds = _phrase_kind(last, ""), _phrase_kind(p, "")
+    except InstructionError:
+        return False
+    return kinds[0] is not None and kinds[0] == kinds[1]
 
 
 def _apply_swaps(phrases: list[_Phrase]) -> list[_Phrase]:

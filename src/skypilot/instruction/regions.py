@@ -52,6 +52,11 @@ _OPEN_END_WORDS = {"upwards": True, "upward": True, "onwards": True, "onward": T
 _OPEN_ENDS = {("and", w): True for w in ("up", "above", "higher", "upwards", "beyond", "over", "onwards", "more")}
 _OPEN_ENDS.update({("and", w): False for w in ("down", "below", "lower", "downwards", "under", "less")})
 _CORNER_CELL = {"ne": (1, 1), "nw": (0, 1), "sw": (0, 0), "se": (1, 0)}  # x, y as 0 / the far side
+_STRIP_NOUNS = {"strip", "band", "stripe", "lane"}  # "the eastern strip": an edge of a width said apart
+_DEPTH_UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "squares"}
+_DEPTH_WORDS = {"deep", "wide", "thick", "broad", "across", "in"}
+_BOTH_EDGES = {("top", "bottom"): "y", ("bottom", "top"): "y", ("north", "south"): "y", ("south", "north"): "y",
+               ("left", "right"): "x", ("right", "left"): "x", ("east", "west"): "x", ("west", "east"): "x"}
 
 
 # --- 5. items -------------------------------------------------------------------------------------
@@ -70,6 +75,7 @@ class Item:
     end: int
     verb: bool = False  # for cues: verb-like (prefers forward)
     prefix: bool = False  # decided later: attaches forward
+    margin: int = 0  # for an avoid cue: cells kept clear around its region ("stay 2 cells away from")
 
 
 def _num(tok: Token | None) -> int | None:
@@ -92,6 +98,8 @@ class _RegionReader:
 
     def __init__(self, toks: list[Token], width: int, height: int):
         self.t, self.w, self.h = toks, width, height
+        self.edge_side = ""  # set by _read_side: the region just read is a side's edge of depth 1 ...
+        self.half_side = ""  # ... or a side's half (both may be refined by what follows them)
 
     def tok(self, i: int) -> str:
         return self.t[i].text if 0 <= i < len(self.t) else ""
@@ -130,6 +138,28 @@ class _RegionReader:
         if n is None:
             return None, j
         return (-n if neg else n), j + neg + 1
+
+    def open_end(self, k: int) -> tuple[bool, int] | None:
+        """"and up" / "and above" / "onwards" (True: to the far side) or "and below" (False:
+        to 0) at ``k``: (direction, next index)."""
+        if self.tok(k) in _OPEN_END_WORDS:
+            return _OPEN_END_WORDS[self.tok(k)], k + 1
+        pair = (self.tok(k), self.tok(k + 1))
+        if pair in _OPEN_ENDS:
+            return _OPEN_ENDS[pair], k + 2
+        if pair in (("or", "more"), ("or", "higher"), ("or", "above"), ("or", "greater")):
+            return True, k + 2
+        if pair in (("or", "less"), ("or", "lower"), ("or", "below"), ("or", "fewer")):
+            return False, k + 2
+        return None
+
+    def _ranged(self, axis: str, lo: int, hi: int, k: int) -> tuple[Region, int]:
+        """Rows / columns ``lo..hi``, extended to the field's edge by an open end after ``k``."""
+        far = (self.h if axis == "y" else self.w) - 1
+        end = self.open_end(k) if lo == hi else None
+        if end is None:
+            return self._axis_region(axis, lo, hi), k
+        return self._axis_region(axis, lo, far) if end[0] else self._axis_region(axis, 0, hi), end[1]
 
     def numlist(self, i: int) -> tuple[list[tuple[int, int]], int]:
         """``2``, ``2-4``, ``2 to 4``, ``2, 3 and 5`` -> inclusive ranges."""
@@ -170,10 +200,41 @@ class _RegionReader:
         return out, j
 
     def read(self, i: int) -> tuple[Region | Special, int] | None:
-        """Region starting at token ``i`` (after optional determiners), or None."""
+        """Region starting at token ``i`` (after optional determiners), or None; an edge or
+        half may be refined by what follows ("..., two cells deep", "the north half of column 4")."""
+        self.edge_side = self.half_side = ""
+        r = self._read_head(i)
+        edge, half = self.edge_side, self.half_side
+        if r is None or not isinstance(r[0], Region):
+            return r
+        region, k = r
+        if edge:
+            depth = self.depth(k + (self.tok(k) == ","))
+            if depth is not None:
+                return R.edge_rows(edge, depth[0], self.w, self.h), depth[1]
+        if half and self.tok(k) == "of":
+            inner = self.read(k + 1)
+            if inner is not None and isinstance(inner[0], Region):
+                return R.half_of(half, inner[0]), inner[1]
+        return r
+
+    def depth(self, j: int) -> tuple[int, int] | None:
+        """"two cells deep" / "3 rows wide" / "2 deep" at ``j``: (count, next index)."""
+        n = _num(self.t[j]) if j < len(self.t) else None
+        if n is None:
+            return None
+        k = j + 1 + (self.tok(j + 1) in _DEPTH_UNITS)
+        if self.tok(k) not in _DEPTH_WORDS or (self.tok(k) == "in" and k == j + 1):
+            return None
+        return n, k + 1
+
+    def _read_head(self, i: int) -> tuple[Region | Special, int] | None:
         j = i
         while self.tok(j) in ("the", "a", "an", "this", "that"):
             j += 1
+        early = self._read_lead(i, j)
+        if early is not None:
+            return early
         if self.tok(j) in _RANGE_HEADS:
             # "everything south of y = 4", "all cells left of x = 3", "the area from x = 3 to x = 5"
             k = j
@@ -187,16 +248,44 @@ class _RegionReader:
             return None
         region, k = r
         # trailing nouns that add nothing: "the top-left quadrant of the field"
-        while self.tok(k) in _QUAD_WORDS | {"corner", "area", "part", "section", "region", "zone", "square", "block", "sector"}:
+        while self.tok(k) in _QUAD_WORDS | {"corner", "area", "part", "section", "region", "zone", "square", "block", "sector",
+                                            "one", "ones"}:  # "the bottom-right one"
             k += 1
         if self.tok(k) == "of" and self.tok(k + 1) == "the" and self.tok(k + 2) in ("field", "map", "grid", "area", "search"):
             k += 3 + (self.tok(k + 2) == "search" and self.tok(k + 3) == "area")
         return region, k
 
+    def _read_lead(self, i: int, j: int) -> _Result:
+        """Forms told by their first words: "in the top right corner, a 2 by 2 block", "half of
+        the field, the northern one", "all quadrants but the third"."""
+        t = self.tok
+        corner = self.corner_at(j)
+        if corner is not None and t(corner[1]) == ",":
+            k = corner[1] + 1
+            k += t(k) in ("a", "an", "the")
+            size = self.block_size(k)
+            if size is not None:
+                k2 = size[2] + (t(size[2]) in ("cell", "cells"))
+                k2 += t(k2) in _BLOCK_NOUNS
+                return R.corner_block(corner[0], size[0], size[1], self.w, self.h), k2
+        if t(j) == "half" and t(j + 1) == "of":
+            inner = self.read(j + 2)
+            k = inner[1] if inner is not None else j + 2
+            side = _VERT.get(t(k + 2)) or _HORIZ.get(t(k + 2)) if t(k) == "," and t(k + 1) == "the" else None
+            if inner is not None and isinstance(inner[0], Region) and side and t(k + 3) in ("one", "half", "side"):
+                return R.half_of(side, inner[0]), k + 4
+            return None
+        a = t(j)
+        if (a in _ORDINALS or a in _ROMAN) and t(i - 1) in ("but", "except") and t(i - 2) in _QUAD_WORDS:
+            n = _ORDINALS.get(a) or _ROMAN[a]  # "all quadrants but the third"
+            return R.quadrant(n, self.w, self.h), j + 1 + (t(j + 1) == "one")
+        return None
+
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._read_range, self._read_explicit, self._read_quadrant, self._read_side, self._read_numbered):
+        for reader in (self._read_range, self._read_explicit, self._read_quadrant, self._read_side, self._outermost,
+                       self._read_numbered):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r
@@ -322,15 +411,50 @@ class _RegionReader:
                 want_rows = noun.startswith("row")
                 if want_rows != (side in ("north", "south")):
                     raise RegionError(f"'{a} {noun}' mixes a {'row' if want_rows else 'column'} with the wrong side")
+                self.edge_side = side if count == 1 and t(j + 1) not in ("1", "one") else ""
                 return R.edge_rows(side, count, w, h), k + 1
             if a in _EXTREME:
                 return R.edge_rows(side, 1, w, h), k
+            if noun in _STRIP_NOUNS:
+                return self._side_strip(side, noun, k + 1)
             if noun in _HALF_NOUNS:
+                self.half_side = side
                 return R.half(side, w, h), k + 1
             if self.tok(j - 1) == "the" and noun not in _VERT and noun not in _HORIZ:
+                self.half_side = side
                 return R.half(side, w, h), k  # "the north", "the left"
             return None
         return _Pass.NEXT
+
+    def _side_strip(self, side: str, noun: str, k: int) -> tuple[Region, int]:
+        """"the eastern strip, x = 9 to 11" (the region said beside it), "the top band, two rows
+        deep"; a strip whose width is not said is refused, never guessed."""
+        t = self.tok
+        if t(k) == ",":
+            depth = self.depth(k + 1)
+            if depth is not None:
+                return R.edge_rows(side, depth[0], self.w, self.h), depth[1]
+            inner = self.read(k + 1)
+            if inner is not None and isinstance(inner[0], Region):
+                return inner  # type: ignore[return-value]
+        depth = self.depth(k)
+        if depth is not None:
+            return R.edge_rows(side, depth[0], self.w, self.h), depth[1]
+        raise RegionError(f"how wide is the {side} {noun}? e.g. 'the {side} {noun}, two cells deep' or 'columns 8 to 9'")
+
+    def _outermost(self, j: int) -> _Result | _Pass:
+        """"the outermost rows (at the top and bottom)", "the outer columns": both edges."""
+        t = self.tok
+        if t(j) not in ("outermost", "outer") or t(j + 1) not in ("rows", "columns", "cols"):
+            return _Pass.NEXT
+        k = j + 2
+        if t(k) in ("at", "on", "along") and t(k + 1) == "the" and t(k + 3) == "and":
+            y = k + 4 + (t(k + 4) == "the")
+            if (t(k + 2), t(y)) in _BOTH_EDGES:
+                k = y + 1 + (t(y + 1) in ("sides", "edges", "ends"))
+        if t(j + 1) == "rows":
+            return R.union([R.edge_rows("north", 1, self.w, self.h), R.edge_rows("south", 1, self.w, self.h)]), k
+        return R.union([R.edge_rows("east", 1, self.w, self.h), R.edge_rows("west", 1, self.w, self.h)]), k
 
     def _read_numbered(self, j: int) -> _Result | _Pass:
         """Rows / columns by number, the centre."""
@@ -350,13 +474,8 @@ class _RegionReader:
                 # would leave row 4 flyable)
                 ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
             make = R.rows if a.startswith("row") else R.columns
-            far = (h if a.startswith("row") else w) - 1
-            if len(ranges) == 1 and (t(k2), t(k2 + 1)) in _OPEN_ENDS or t(k2) in _OPEN_END_WORDS:
-                # "rows 5 and up", "columns 6 onwards", "rows 3 and below"
-                up = _OPEN_END_WORDS.get(t(k2), _OPEN_ENDS.get((t(k2), t(k2 + 1)), True))
-                lo, hi = ranges[0]
-                k2 += 1 if t(k2) in _OPEN_END_WORDS else 2
-                return make(lo, far, w, h) if up else make(0, hi, w, h), k2
+            if len(ranges) == 1:  # "rows 5 and up", "columns 6 onwards", "rows 3 and below"
+                return self._ranged("y" if a.startswith("row") else "x", *ranges[0], k2)
             return R.union([make(lo, hi, w, h) for lo, hi in ranges]), k2
         if a in ("edge", "border", "perimeter", "boundary") and t(j + 1) in ("on", "of", "at", "along"):
             k = j + 2 + (t(j + 2) == "the")
@@ -530,7 +649,7 @@ class _RegionReader:
                 xr, yr = ((lo, hi), (y0, y1)) if t(j) == "x" else ((y0, y1), (lo, hi))
                 return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), k5
             return None
-        return self._axis_region(t(j), lo, hi), k2
+        return self._ranged(t(j), lo, hi, k2)  # "y = 5 and above"
 
     def _axis_region(self, axis: str, a: int, b: int) -> Region:
         return (R.columns if axis == "x" else R.rows)(a, b, self.w, self.h)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from skypilot.instruction.lexicon import VOCABULARY
+from skypilot.instruction.lexicon import _EXTREME, VOCABULARY
 
 
 # --- 3. tokens ---------------------------------------------------------------------------------
@@ -25,6 +25,7 @@ class Token:
         return self.text.isdigit()
 
 
+_EXTREME_WORDS = set(_EXTREME) | {"outermost", "innermost"}
 _TOKEN_RE = re.compile(r"\d+|[^\W\d_]+(?:'[^\W\d_]+)?|\n|[^\s\w]", re.UNICODE)
 _WORD_SPLITS = {
     **{a + b: (a, b) for a in ("top", "bottom", "upper", "lower", "north", "south")
@@ -56,6 +57,9 @@ def tokenize(text: str) -> list[Token]:
             continue
         # "top-left" -> "top left": a hyphen between two words only joins them
         if t.text == "-" and 0 < i < len(raw) - 1 and raw[i - 1].is_word and raw[i + 1].is_word:
+            continue
+        if t.text == "most" and out and out[-1].text + "most" in _EXTREME_WORDS:
+            out[-1] = Token(out[-1].text + "most", out[-1].start, t.end)  # "left-most", "top most"
             continue
         if t.text in _WORD_SPLITS:
             out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
