@@ -200,7 +200,7 @@ class GoalRun:
             return
         self.handle.cancel_goal_async()
         deadline = time.monotonic() + timeout_s
-        while not self.answer.done() and time.monotonic() < deadline:
+        while not self.answer.done() and time.monotonic() < deadline and rclpy.ok():
             time.sleep(0.05)
 
 
@@ -343,6 +343,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     flight_s, ended = 0.0, ""
     watch = GoalWatch()
     goal: GoalRun | None = None
+    interrupted = False
     try:
         _wait(lambda: operator.state is not None and operator.state.connected, link_wait_s, "the autopilot link")
         if autopilot:
@@ -392,9 +393,14 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
         mode = operator.state.flight_mode if operator.state else "?"
         if viewer is not None and view == "hold":
             viewer.hold_until_interrupt()
+    except KeyboardInterrupt:
+        interrupted = True
+        raise
     finally:
-        if goal is not None:
-            goal.cancel_unless_done(timeout_s=30.0)  # Ctrl-C or an error mid-flight: hold, then land
+        if goal is not None and not interrupted:
+            # an error mid-flight: cancel (the executive holds, then lands). After Ctrl-C rclpy
+            # shuts the context down (no cancel gets through): the bridge lands as it goes down
+            goal.cancel_unless_done(timeout_s=30.0)
         # callbacks in flight (a scan being matched) finish before their nodes' handles go
         executor.shutdown(timeout_sec=5.0)
         spinner.join(timeout=5.0)
