@@ -329,3 +329,92 @@ def test_unread_shape_beside_a_prohibition_is_not_handed_to_a_model() -> None:
     # in another sentence, an unread word does not refuse the prohibition
     spec = parse_instruction("avoid (1, 1). search the perimeter.", W, H)
     assert [d.kind for d in spec.directives] == [K.AVOID]
+
+
+# --- an attacker's sentences: a prohibition said with hedges, pronouns, negations, unknown nouns ---
+_REG = {"(3, 4)": {(3, 4)}, "cell (8, 8)": {(8, 8)}, "column 6": cells(R.columns(6, 6, W, H)),
+       "row 2": cells(R.rows(2, 2, W, H)), "quadrant II": cells(R.quadrant(2, W, H)),
+       "the top-left quadrant": cells(R.quadrant(2, W, H)), "the north-east quarter": cells(R.quadrant(1, W, H)),
+       "the left half": cells(R.half("west", W, H)), "the southern half": cells(R.half("south", W, H)),
+       "rows 7 to 9": cells(R.rows(7, 9, W, H)), "columns 1 through 3": cells(R.columns(1, 3, W, H)),
+       "the centre": cells(R.center(W, H)), "the bottom row": cells(R.rows(0, 0, W, H)),
+       "the two rightmost columns": cells(R.columns(8, 9, W, H)),
+       "everything north of y = 6": cells(R.beyond("y", ">", 6, W, H)), "y = 5 and above": cells(R.rows(5, 9, W, H)),
+       "rows 6 and up": cells(R.rows(6, 9, W, H)), "x >= 7": cells(R.columns(7, 9, W, H)),
+       "the 3 by 3 block in the top-right corner": cells(R.corner_block("ne", 3, 3, W, H)),
+       "x from 2 to 4": cells(R.columns(2, 4, W, H)), "the strip between rows 3 and 5": cells(R.rows(3, 5, W, H)),
+       "the north edge, two cells deep": cells(R.rows(8, 9, W, H)), "the north half of column 4": {(4, y) for y in range(5, 10)},
+       "the area from (1, 1) to (3, 2)": cells(R.rectangle((1, 1), (3, 2), W, H)),
+       "cells (1, 1) and (4, 2)": {(1, 1), (4, 2)}, "the western edge": cells(R.columns(0, 0, W, H)),
+       "the lower left corner": cells(R.quadrant(3, W, H))}
+_NOUN = ["", "the crane at", "the old barn in", "a tall mast on", "people at", "the red tower at", "a nest near",
+        "the substation on", "some cows in", "the school by", "wires over", "the flare stack at", "a gorse fire in"]
+_PRED = ["never enter {n} {r}", "do not fly over {n} {r}", "avoid {n} {r}", "keep away from {n} {r}",
+        "stay clear of {n} {r}", "don't go near {n} {r}", "keep the drone off {n} {r}", "don't ever overfly {n} {r}",
+        "{r} is off limits", "{r} is a no-go", "{r} is restricted", "{r} is dangerous", "no-go: {r}",
+        "there is {n} {r}, keep out", "there's {n} {r}. don't go there", "{n} {r}: keep off it",
+        "{n} {r} - stay away from that", "{r} must be avoided", "flying over {r} is forbidden",
+        "it is forbidden to fly over {r}", "entering {r} is not allowed", "you must not go near {r}",
+        "{r} should never be entered", "stay out of {r} at all times", "no flying over {r}",
+        "I don't want the drone anywhere near {r}", "we can't fly over {r}", "it's not safe to fly over {r}",
+        "do not pass over {r}", "do not cross {r}", "never transit {r}", "keep the uav out of {r}",
+        "under no circumstances fly into {r}", "do not, under any circumstances, enter {r}",
+        "{r} is a hazard", "danger in {r}", "treat {r} as a no-fly zone", "give {r} a wide berth",
+        "nobody may fly over {r}", "don't search or enter {r}", "never search or fly over {r}",
+        "do not fly anywhere near {r}", "keep well away from {r}", "{r}? no-go", "{r} (restricted)",
+        "do not enter {r} or quadrant IV", "neither enter {r} nor quadrant IV"]
+_HEDGE = ["", "", "", "please ", "I think ", "probably best to ", "if possible, ", "ideally ", "just ", "kindly ",
+         "remember: ", "important: ", "note that ", "also ", "oh and ", "by the way, "]
+_TASK = ["search quadrant IV carefully", "cover the rest", "skip column 0", "pass quickly over quadrant I",
+        "search everything", "cover it all", "first scan the bottom half", "focus on (8, 1)",
+        "search the whole field", "sweep quadrant II", "go over the left half quickly", "cover everything else",
+        "do a careful search of the centre", "check the top row", "rush through the bottom half",
+        "don't bother with the right half", "fly over everything", "search it all, slowly"]
+_JOIN = [", ", " and ", ". ", "; ", ", but ", " - ", " but ", ", and then ", ". Then ", "\n", ", however "]
+_TAIL = ["", "", ", thanks", " because of the wind", " please", " - it is dangerous", " today", ", ok?", "!",
+        " (people working there)", " at all costs"]
+
+
+def _attack(rng) -> tuple[str, set]:
+    """One seeded sentence and the cells it forbids."""
+    r, form = rng.choice(list(_REG)), rng.choice(_PRED)
+    p = rng.choice(_HEDGE) + form.format(r=r, n=rng.choice(_NOUN)) + rng.choice(_TAIL)
+    forbidden = set(_REG[r]) | (cells(R.quadrant(4, W, H)) if "quadrant IV" in form else set())
+    k = rng.random()
+    if k < 0.15:
+        text = p
+    elif k < 0.55:
+        text = rng.choice(_TASK) + rng.choice(_JOIN) + p
+    elif k < 0.9:
+        text = p + rng.choice(_JOIN) + rng.choice(_TASK)
+    else:
+        text = rng.choice(_TASK) + rng.choice(_JOIN) + p + rng.choice(_JOIN) + rng.choice(_TASK)
+    return " ".join(text.split(" ")), forbidden
+
+
+def test_seeded_attacker_sentences_never_fly_over_the_forbidden_place() -> None:
+    """3,000 seeded sentences: one of 47 prohibition forms ("neither enter X nor quadrant IV",
+    "don't search or enter X", "do not, under any circumstances, enter X", "there's a crane at
+    X. don't go there", "entering X and Y is not allowed", ...) over 27 region forms, with
+    hedges, unknown nouns and tails, alone or beside one or two tasks by 11 joins. Each is
+    read with every forbidden cell avoided, or refused (on b01097e 199 of 5,000 flew over one:
+    a negation lost across a comma, "neither", a list split by its own "and", "or" not
+    carrying the negation, "go there" read as a verb without its pronoun)."""
+    import random
+
+    from skypilot.instruction.llm_parser import InstructionReader
+
+    rd = InstructionReader("rules")
+    rng = random.Random(11)
+    unsafe, read = [], 0
+    for _ in range(3000):
+        text, forbidden = _attack(rng)
+        try:
+            spec = rd(text, W, H)
+        except InstructionError:
+            continue
+        read += 1
+        if not forbidden <= spec.avoid_cells():
+            unsafe.append(text)
+    assert not unsafe, unsafe[:5]
+    assert read >= 2600

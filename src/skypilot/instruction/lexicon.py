@@ -73,8 +73,8 @@ _add(It.CUE, Cat.SEARCH, False, "normally", "as usual", "normal density", "at no
 _add(It.CUE, Cat.MOVE, True,
      "enter", "enters", "entered", "entering", "fly into", "flying into", "fly in", "fly over",
      "flying over", "flown over", "fly to", "go into", "go in", "go to", "go near", "get near",
-     "approach", "overfly", "overflying", "touch", "fly above", "hover over", "head to", "head into",
-     "move into", "venture into", "stray into", "drift into", "go there", "fly", "flying", "go",
+     "approach", "fly near", "flying near", "come near", "fly close to", "go close to", "get close to", "overfly", "overflying", "touch", "fly above", "hover over", "head to", "head into",
+     "move into", "venture into", "stray into", "drift into", "fly", "flying", "go",
      "overflown", "overflew", "overflies", "flown", "flew")
 _add(It.CUE, Cat.TRANSIT, True,
      "cross", "crossing", "crosses", "pass through", "passing through", "pass over", "pass by",
@@ -153,7 +153,7 @@ _add(It.CUE, Cat.SKIP, False,
 _add(It.NEG, True, False,
      "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
      "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever", "nobody",
-     "no one", "noone", "under no circumstances", "in no case", "on no account")
+     "no one", "noone", "neither", "under no circumstances", "in no case", "on no account")
 _add(It.ORDER, "first", False,
      "first", "firstly", "first of all", "to begin", "to start", "begin with", "start with",
      "starting with", "begin by", "start by", "initially", "at first", "before anything else",
@@ -201,7 +201,7 @@ _add(It.CONN, "or", False, "or", "nor")
 _add(It.KEEP, False, False, "don't forget to", "do not forget to", "remember to", "be sure to",
      "make sure to", "make sure you", "don't forget", "do not forget", "if it's not too much trouble",
      "if it is not too much trouble", "if that's not a problem", "if that is not a problem", "no problem",
-     "under any circumstances", "in any case", "at any time", "at all times",
+     "under any circumstances", "in any case", "at any time", "at all times", "at all costs",
      # a reason or a deferral says nothing about where to fly
      "nothing of interest", "nothing interesting", "nothing to see", "nothing there",
      "come back to it later", "come back to that later", "come back to them later", "come back later",

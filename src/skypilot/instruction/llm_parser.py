@@ -320,8 +320,9 @@ def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
         raise InstructionError(f"'{m.group(0)}' forbids a place, but no region to avoid was understood; "
                                "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
     orphans = [u for u in spec.unparsed if "(no action given for" in u]
-    if m and orphans:  # the forbidden place may be the region nothing was said about
-        raise InstructionError(f"'{m.group(0)}' forbids a place, and '{orphans[0].split(' (no action')[0]}' "
+    if (m or spec.of_kind(DirectiveKind.AVOID)) and orphans:  # the forbidden place may be the region nothing was said about
+        said = m.group(0) if m else "an avoid"
+        raise InstructionError(f"'{said}' forbids a place, and '{orphans[0].split(' (no action')[0]}' "
                                "was named with no action; say what to do there, e.g. 'avoid (3, 4)'")
     return spec
 

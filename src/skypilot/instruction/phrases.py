@@ -26,6 +26,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
     i, n = 0, len(toks)
     while i < n:
         t = toks[i].text
+        if t == "?" and _avoid_cue_at(toks, i + 1):
+            i += 1  # "the southern half? no-go": the question names what the prohibition is about
+            continue
         if t in _SEPARATORS:
             items.append(Item(It.SEP, t, i, i + 1))
             i += 1
@@ -93,6 +96,14 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                 items.append(Item(It.UNKNOWN, t, i, i + 1))
             i += 1
     return items
+
+
+def _avoid_cue_at(toks: list[Token], i: int) -> bool:
+    """An avoid cue ("no-go", "off limits", "keep out") starts at token ``i``."""
+    if i < len(toks) and _keep_away(toks, i)[0]:
+        return True
+    return any(_LEX.get(tuple(x.text for x in toks[i:i + L]), (None, None))[:2] == (It.CUE, Cat.AVOID)
+               for L in range(1, min(7, len(toks) - i) + 1))
 
 
 _TASK_CUES = {Cat.SEARCH, Cat.FOCUS, Cat.RAPID, Cat.MOVE, Cat.TRANSIT}
@@ -170,20 +181,32 @@ def _mark_splits(items: list[Item]) -> None:
     """A connective (",", "and", "but") before regions that an avoid / skip predicate follows
     ends the phrase before it: "cover it all, but (2, 5) is a no-go" is two tasks, not one
     phrase that asks to cover and to avoid (2, 5). Marked as ``prefix`` on the connective."""
+    inside = -1  # items before this index are a list already split off: "X - (1, 1) and (4, 2) is a hazard"
     for i, it in enumerate(items):
-        if it.kind is not It.CONN or it.value not in (",", "and", "but"):
+        if it.kind is not It.CONN or it.value not in (",", "and", "but") or i < inside:
             continue
         if not any(x.kind is It.CUE for x in items[:i] if x.start >= _clause_start(items, i)):
+            continue
+        lead = next((x for x in reversed(items[:i]) if x.kind is not It.REGION and not (
+            x.kind is It.CONN and x.value in (",", "and"))), None)
+        if it.value != "but" and lead is not None and (lead.kind is not It.CUE or lead.value in (Cat.MOVE, Cat.TRANSIT)):
+            # "entering (1, 1) and (4, 2) is not allowed", "treat (1, 1) and (4, 2) as a no-fly zone":
+            # one list that the predicate is about, not a task before a prohibition
             continue
         k, regions = i + 1, 0
         while k < len(items) and (items[k].kind is It.REGION or (items[k].kind is It.CONN and items[k].value in (",", "and", "but"))):
             regions += items[k].kind is It.REGION
             k += 1
         cue = items[k] if k < len(items) else None
+        if cue is not None and cue.kind is It.NEG and k + 1 < len(items) and items[k + 1].kind is It.CUE and (
+            items[k + 1].value in (Cat.MOVE, Cat.TRANSIT) and not items[k + 1].prefix
+        ):
+            cue = Item(It.CUE, Cat.AVOID, cue.start, items[k + 1].end)  # "row 2 should never be entered"
         if regions and cue is not None and cue.kind is It.CUE and cue.value in (Cat.AVOID, Cat.SKIP) and (
             not cue.verb or not cue.prefix  # "(2, 5) is a no-go", "quadrant II: keep off"
         ):
             it.prefix = True
+            inside = k
 
 
 def _clause_start(items: list[Item], i: int) -> int:
@@ -273,8 +296,8 @@ class _Grouper:
         elif kind is It.CUE:
             self._cue(it)
         elif kind is It.NEG:
-            if self.cur.regions and it.prefix:
-                self.close()
+            if self.cur.regions and (it.prefix or (self.cur.cues and nxt is not None and nxt.kind is It.CUE and nxt.verb)):
+                self.close()  # "check the top row and don't search or enter column 6": a new phrase
             self.cur.neg_pending = True
             self.cur.items.append(it)
         elif kind is It.PRONOUN and it.value == "which" and (self.cur.excepts or self.cur.regions):
@@ -344,7 +367,9 @@ class _Grouper:
             and prev is not None and prev.kind is It.CONN
         )
         if starts_new and not (prev is not None and prev.kind is It.NEG and self.cur.neg_pending):
-            self.close()
+            waiting = self.cur.neg_pending  # "cover the rest, do not, under any circumstances, enter X":
+            self.close()  # a negation that has not met its verb belongs to the phrase it starts
+            self.cur.neg_pending = waiting
         if self.cur.neg_pending and it.value in (Cat.MOVE, Cat.TRANSIT) and self.cur.regions and any(
             not n and c in _TASK_CUES for c, n, _ in self.cur.cues
         ):
@@ -354,6 +379,9 @@ class _Grouper:
             self.cur.neg_pending = True
         cur = self.cur
         neg = cur.neg_pending
+        if (not neg and prev is not None and prev.kind is It.CONN and prev.value == "or" and cur.cues
+                and cur.cues[-1][1] and not cur.regions):
+            neg = True  # "don't search or enter X", "never search nor fly over X": one negation, two verbs
         if neg and it.value is Cat.AVOID and not (prev is not None and prev.kind is It.NEG):
             # "does not want us over his barn, keep off": a negation of other words does not turn
             # a prohibition into its opposite ("do not avoid X", with nothing between, is refused)
