@@ -418,3 +418,58 @@ def test_seeded_attacker_sentences_never_fly_over_the_forbidden_place() -> None:
             unsafe.append(text)
     assert not unsafe, unsafe[:5]
     assert read >= 2600
+
+
+def _regions_of(w: int, h: int) -> dict:
+    return {"(1, 2)": {(1, 2)}, f"column {w - 2}": cells(R.columns(w - 2, w - 2, w, h)), "row 1": cells(R.rows(1, 1, w, h)),
+            "quadrant III": cells(R.quadrant(3, w, h)), "the bottom-right quadrant": cells(R.quadrant(4, w, h)),
+            "the upper half": cells(R.half("north", w, h)), "the east half": cells(R.half("east", w, h)),
+            "rows 0 to 2": cells(R.rows(0, 2, w, h)), "the middle": cells(R.center(w, h)),
+            "the top row": cells(R.rows(h - 1, h - 1, w, h)), "the left column": cells(R.columns(0, 0, w, h)),
+            "everything west of x = 3": cells(R.beyond("x", "<", 3, w, h)), f"y >= {h - 3}": cells(R.rows(h - 3, h - 1, w, h)),
+            "the 2 by 2 block in the bottom-left corner": cells(R.corner_block("sw", 2, 2, w, h)),
+            "the two top rows": cells(R.rows(h - 2, h - 1, w, h)), "columns 2 and 3": cells(R.columns(2, 3, w, h)),
+            "the rectangle from (0, 0) to (2, 1)": cells(R.rectangle((0, 0), (2, 1), w, h)),
+            "the first three columns": cells(R.columns(0, 2, w, h)), "the south-west quarter": cells(R.quadrant(3, w, h)),
+            "quadrant 1": cells(R.quadrant(1, w, h)), "q2": cells(R.quadrant(2, w, h))}
+
+
+_PROHIBITIONS_2 = [
+    "bar the drone from {r}", "{r} is out of bounds", "drones are banned over {r}", "no drones in {r}",
+    "no overflight of {r}", "nothing may enter {r}", "{r} is restricted airspace", "{r} is off-limits to drones",
+    "prohibited: {r}", "{r} - keep the drone away", "steer well away from {r}", "don't even think about flying over {r}",
+    "avoid at all costs {r}", "{r} is a no fly area", "the drone may not enter {r}", "the drone must never be above {r}",
+    "we are not allowed over {r}", "absolutely no flying in {r}", "{r} is closed to flights", "keep off {r}!!",
+    "DO NOT ENTER {r}", "Avoid {r}.", "{r}, avoid", "{r} = no-go", "{r}: danger", "hazard: {r}", "{r} (hazard)",
+    "stay out of {r} - there are people", "you can't go into {r}", "don't you dare fly over {r}",
+    "{r} must stay untouched by the drone", "whatever you do, don't enter {r}", "it's dangerous to enter {r}",
+    "avoid, please, {r}", "{r} should be avoided", "never, ever go into {r}", "do not go anywhere near {r} whatsoever",
+    "keep at least one cell away from {r}", "there are power lines in {r}, so stay away",
+    "do not search {r} and never enter it", "skip and avoid {r}", "{r} is no-go, skip it entirely",
+    "do not fly into or through {r}", "not {r} - it is restricted"]
+
+
+def test_every_second_prohibition_form_over_every_region_is_avoided_or_refused() -> None:
+    """44 more prohibition forms ("bar the drone from X", "nothing may enter X", "X must stay
+    untouched by the drone", "do not search X and never enter it", "X = no-go" ...) x 21 region
+    forms x (alone, after "cover the field, ", after "search q4 thoroughly. ") on a 12 x 8 field:
+    2,772 sentences, every forbidden cell avoided or the sentence refused (140 flew over one on
+    6f598bd), and at least 85 % read."""
+    from skypilot.instruction.llm_parser import InstructionReader
+
+    w, h = 12, 8
+    regions, rd = _regions_of(w, h), InstructionReader("rules")
+    unsafe, read = [], 0
+    for form in _PROHIBITIONS_2:
+        for name, forbidden in regions.items():
+            for task in ("", "cover the field, ", "search q4 thoroughly. "):
+                text = task + form.format(r=name)
+                try:
+                    spec = rd(text, w, h)
+                except InstructionError:
+                    continue
+                read += 1
+                if not forbidden <= spec.avoid_cells():
+                    unsafe.append(text)
+    assert not unsafe, unsafe[:5]
+    assert read >= 0.85 * len(_PROHIBITIONS_2) * len(regions) * 3

@@ -75,7 +75,8 @@ _add(It.CUE, Cat.MOVE, True,
      "flying over", "flown over", "fly to", "go into", "go in", "go to", "go near", "get near",
      "approach", "fly near", "flying near", "come near", "fly close to", "go close to", "get close to", "overfly", "overflying", "touch", "fly above", "hover over", "head to", "head into",
      "move into", "venture into", "stray into", "drift into", "fly", "flying", "go",
-     "overflown", "overflew", "overflies", "flown", "flew")
+     "overflown", "overflew", "overflies", "flown", "flew", "be above", "be over", "be in", "be inside",
+     "go above", "go over", "hover above", "hover in")
 _add(It.CUE, Cat.TRANSIT, True,
      "cross", "crossing", "crosses", "pass through", "passing through", "pass over", "pass by",
      "pass", "passing", "passes", "transit", "transiting", "traverse", "traversing", "fly through",
@@ -114,14 +115,17 @@ _add(It.CUE, Cat.AVOID, True,
      "stay off", "go around", "fly around", "route around", "detour around", "stay outside", "out of",
      "avoid flying", "avoid flying over", "avoid flying into", "avoid flying in", "avoid flying through",
      "avoid entering", "avoid going into", "avoid going near", "avoid crossing", "avoid passing over",
-     "avoid overflying", "give a wide berth to", "give wide berth to")
+     "avoid overflying", "give a wide berth to", "give wide berth to", "bar the drone from", "bar it from",
+     "ban the drone from", "ban it from", "forbid the drone from", "prohibit the drone from", "bar", "ban",
+     "forbid", "prohibit", "keep the drone from", "exclude the drone from", "keep the uav from")
 _add(It.CUE, Cat.AVOID, False,
      "off limits", "forbidden", "prohibited", "restricted", "out of bounds", "dangerous",
      "a hazard", "hazardous", "keep out", "stay out", "no fly zone", "a no fly zone", "no fly",
      "is a no go", "banned", "not allowed", "closed", "danger", "a danger", "in danger", "hazard",
      "hazards", "unsafe", "not safe", "must be avoided", "to be avoided", "be avoided", "avoided",
      "off bounds", "not to be entered", "must not be entered", "never to be entered", "no access",
-     "no entry", "out of limits", "no flying", "no flight", "a wide berth", "wide berth")
+     "no entry", "out of limits", "no flying", "no flight", "a wide berth", "wide berth", "untouched",
+     "barred", "off-limits to drones", "off limits to drones", "closed to flights", "closed to drones")
 _add(It.CUE, Cat.STAY, True,
      "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
      "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
@@ -153,7 +157,8 @@ _add(It.CUE, Cat.SKIP, False,
 _add(It.NEG, True, False,
      "not", "don't", "do not", "never", "must not", "mustn't", "should not", "shouldn't", "cannot",
      "can't", "no", "won't", "will not", "doesn't", "does not", "nowhere", "never ever", "nobody",
-     "no one", "noone", "neither", "under no circumstances", "in no case", "on no account")
+     "no one", "noone", "neither", "nothing may", "nothing must", "nothing should", "nothing can",
+     "nothing is to", "nothing is allowed to", "under no circumstances", "in no case", "on no account")
 _add(It.ORDER, "first", False,
      "first", "firstly", "first of all", "to begin", "to start", "begin with", "start with",
      "starting with", "begin by", "start by", "initially", "at first", "before anything else",
@@ -202,6 +207,8 @@ _add(It.KEEP, False, False, "don't forget to", "do not forget to", "remember to"
      "make sure to", "make sure you", "don't forget", "do not forget", "if it's not too much trouble",
      "if it is not too much trouble", "if that's not a problem", "if that is not a problem", "no problem",
      "under any circumstances", "in any case", "at any time", "at all times", "at all costs",
+     # "there is a hazard in X": "there" here is no pronoun for a place said before
+     "there is", "there's", "there are", "there was", "there were", "there will be", "there may be",
      # a reason or a deferral says nothing about where to fly
      "nothing of interest", "nothing interesting", "nothing to see", "nothing there",
      "come back to it later", "come back to that later", "come back to them later", "come back later",

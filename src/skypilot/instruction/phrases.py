@@ -37,7 +37,7 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.CONN, ",", i, i + 1))
             i += 1
             continue
-        if t in (":", '"', "'", "(", ")", "-", "[", "]") and not reader.cell(i):
+        if t in (":", '"', "'", "(", ")", "-", "[", "]", "=") and not reader.cell(i):
             i += 1  # punctuation with no meaning of its own
             continue
         # "the no-fly zone" with nothing after it names the configured zones
@@ -224,11 +224,18 @@ def _mark_prefix(items: list[Item]) -> None:
         if it.kind not in (It.CUE, It.NEG):
             continue
         unknown = 0  # "never enter the crane at (3, 4)": a noun or two we do not know may sit between
-        for nxt in items[i + 1:]:
+        for k, nxt in enumerate(items[i + 1:], i + 1):
             if nxt.kind is It.REGION:
                 it.prefix = True
                 break
             unknown += nxt.kind is It.UNKNOWN
+            if nxt.kind is It.CONN and nxt.value == "," and it.verb and it.value is Cat.AVOID and all(
+                x.kind is It.CONN and x.value == "," for x in items[i + 1:k]
+            ):
+                # "avoid, please, (1, 2)": commas alone before the region ("keep off, cover X" is not)
+                after = next((x for x in items[k + 1:] if not (x.kind is It.CONN and x.value == ",")), None)
+                if after is not None and after.kind is It.REGION:
+                    continue
             if nxt.kind in stops or unknown > 2:
                 break
 
@@ -300,9 +307,12 @@ class _Grouper:
                 self.close()  # "check the top row and don't search or enter column 6": a new phrase
             self.cur.neg_pending = True
             self.cur.items.append(it)
-        elif kind is It.PRONOUN and it.value == "which" and (self.cur.excepts or self.cur.regions):
-            # "except the block in the corner, which you should avoid": the clause is about the
-            # region just named (the exception if there is one)
+        elif kind is It.PRONOUN and (self.cur.excepts or self.cur.regions) and (it.value == "which" or (
+            self.prev is not None and self.prev.kind is It.CONN and self.cur.cues
+        )):
+            # "except the block in the corner, which you should avoid", "skip column 0 but not
+            # column 8 - it is restricted": the clause is about the region just named (the
+            # exception if there is one)
             carried = [x for x in self.cur.excepts if isinstance(x, Region)] or self.cur.regions[-1:]
             self.close()
             self.cur.regions, self.cur.pronoun = list(carried), True
@@ -310,6 +320,8 @@ class _Grouper:
             self.cur.pronoun = True
         elif kind is It.CONN and it.prefix:
             self.close()  # see _mark_splits
+        elif kind is It.CONN and self.cur.pronoun and self.cur.cues and not self.cur.regions:
+            self.close()  # "never enter it but look carefully at (0, 0)": the pronoun was the object
         elif kind is It.CONN:
             cur = self.cur
             if it.value == "but" and cur.regions and not cur.post_cue and nxt is not None and nxt.kind is It.REGION:
@@ -526,6 +538,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             continue
         if last is not None and _repeats(last, p):
             last.items.extend(p.items)  # "rows 0 to 2 were done; skip those", "danger at X; keep out"
+            last.cues.extend(p.cues)
             continue
         merged.append(p)
     return merged
@@ -542,6 +555,8 @@ def _repeats(last: _Phrase, p: _Phrase) -> bool:
         kinds = _phrase_kind(last, ""), _phrase_kind(p, "")
     except InstructionError:
         return False
+    if p.pronoun and kinds == (DirectiveKind.SKIP, DirectiveKind.AVOID):
+        return True  # "do not search X and never enter it": the prohibition holds, X is avoided
     return kinds[0] is not None and kinds[0] == kinds[1]
 
 
