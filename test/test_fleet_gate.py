@@ -162,3 +162,15 @@ def test_the_old_segments_next_cell_stays_held_until_the_drone_moves():
     assert {r.name: r.cells for r in gate.releases()} == {"uav2": ((2, 1), (1, 1))}
     gate.moved("uav1", (0, 1))  # it flies the new segment: (1, 0) is free
     assert {r.name: r.cells for r in gate.releases()} == {"uav2": ((2, 1), (1, 1), (1, 0))}
+
+
+def test_a_replan_that_repeats_the_segment_in_flight_is_not_sent_again():
+    gate = PlanGate(["uav1"], speed_m_s=1.0, resolution_m=1.0)
+    gate.moved("uav1", (0, 0))
+    gate.set_plan("uav1", (0, 0), [(1, 0), (2, 0), (3, 0)])
+    assert len(gate.releases()) == 1
+    gate.moved("uav1", (1, 0))
+    gate.set_plan("uav1", (1, 0), [(2, 0), (3, 0)])  # the planner's answer to the same field
+    assert gate.releases() == []
+    gate.set_plan("uav1", (1, 0), [(1, 1)])  # a different plan goes out
+    assert [r.cells for r in gate.releases()] == [((1, 1),)]

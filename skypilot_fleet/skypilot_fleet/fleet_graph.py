@@ -14,7 +14,6 @@ cores): the ground node relays each bridge's ``vehicle_pose`` into that drone's 
 from __future__ import annotations
 
 import json
-import math
 import threading
 import time
 from dataclasses import dataclass, field
@@ -119,7 +118,11 @@ class FleetGraph:
         east, north = self.grid.cell_center(cell)
         sim = SimVehicle(SimConfig(url=f"udpin:127.0.0.1:{port}", max_speed_m_s=speed, max_climb_m_s=speed,
                                    estimator_startup_s=0.0, telemetry_hz=50.0, physics_hz=100.0, params={"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2})).start()
+        # placed at its start cell after boot: where it holds too (a vehicle armed in AUTO.LOITER
+        # flies to its hold point; left at the boot origin it slid 1.1 m toward (0, 0) at arming,
+        # into the next drone's start cell)
         sim.pos = [north, east, 0.0]
+        sim.hold_pos = list(sim.pos)
         ns = {"namespace": name, "context": context}
         nodes: list[Node] = [
             MavlinkBridgeNode(**ns, parameter_overrides=[Parameter("url", value=sim.url_for_client),
@@ -165,19 +168,25 @@ class FleetGraph:
         t0 = time.monotonic()
         sampler = threading.Thread(target=self._sample, args=(t0,), daemon=True)
         sampler.start()
+        covered_at: list[float] = []  # when a feedback first said no required cell is left
+
+        def on_feedback(f) -> None:
+            self.feedback.append(f.feedback)
+            if f.feedback.cells_remaining == 0 and not covered_at:
+                covered_at.append(time.monotonic() - t0)
         goal = client.send_goal_async(FleetCoverageSearch.Goal(instruction=instruction, timeout_s=float(timeout_s)),
-                                      feedback_callback=lambda f: self.feedback.append(f.feedback))
+                                      feedback_callback=on_feedback)
         if not _wait(goal.done, 30.0) or not goal.result().accepted:
             raise RuntimeError("the fleet mission goal was not accepted")
         result = goal.result().get_result_async()
         target = next((d for d in self.drones if d.name == cut), None)
-        flight_s = math.nan
         while not result.done() and time.monotonic() - t0 < timeout_s + 60.0:
             if target is not None and target.sim.alive and len(target.visited()) >= cut_after:
                 target.sim.stop()
-            if math.isnan(flight_s) and self.feedback and self.feedback[-1].state == "LANDING":
-                flight_s = time.monotonic() - t0  # every required cell covered (the action says so)
             time.sleep(0.05)
+        done_s = time.monotonic() - t0
+        _wait(lambda: bool(covered_at), 2.0)  # the LANDING feedback may come after the result
+        flight_s = covered_at[0] if covered_at else done_s
         self._sampling.set()
         sampler.join(timeout=2.0)
         if not result.done():

@@ -147,6 +147,9 @@ class PlanGate:
             if blocked and not d.waiting_on:
                 d.waits += 1
             d.waiting_on = blocked
+            if d.fresh and d.steps[d.at:d.released + 1] == d.sent[d.sent_at:]:
+                d.fresh = False  # a replan that repeats the segment in flight: nothing to send
+                continue
             if d.released > before or (d.fresh and d.released > d.at):
                 d.fresh = False
                 # a bridge that takes a new segment may still cross into the old one's next cell
