@@ -220,3 +220,23 @@ def test_a_region_left_without_action_beside_a_prohibition_is_refused_not_flown(
     assert any("no action given" in u for u in orphan.unparsed)
     with pytest.raises(InstructionError, match="named with no action"):
         check_prohibition(orphan.text, orphan)
+
+
+def test_a_prohibition_the_rules_refuse_is_never_left_to_the_model_alone():
+    """rules_then_llm used the model's reading alone wherever the rules refused for want of a
+    region; on the dev set it read "power line crosses the field along y = 5, never fly there"
+    as y > 5, flying over row 5 (a safety error). A refused text that may forbid a place is now
+    refused whatever the model would say; a refused task with no prohibition still goes to it."""
+    asked = []
+
+    def model(text):
+        asked.append(text)
+        return "avoid y> 5"
+
+    rd = InstructionReader("rules_then_llm", local=model)
+    for text in ("power line crosses the field along y = 5, never fly there", "the eastern strip is off limits",
+                 "do not fly over the row"):
+        with pytest.raises(InstructionError, match="not left to the model alone"):
+            rd(text, 10, 10)
+    assert asked == []
+    assert rd("search row carefully", 10, 10).avoid_cells() and len(asked) == 1  # no prohibition: asked

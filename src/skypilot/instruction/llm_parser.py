@@ -300,6 +300,11 @@ PROHIBITION = re.compile(
     r"|\brestrict\w*|\bdanger\w*|\bhazard\w*|\bnever\b|\bprohibit\w*|\bforbid\w*|\bno[- ]?fly\b"
     r"|\bban(?:ned)?\b|\bbar(?:red)?\b|\buntouched\b|\bout of bounds\b|\bnot allowed\b",
     re.IGNORECASE)
+# Any wording that may forbid a place (wider than PROHIBITION: plain "avoid", negations).
+FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|\bn't\b|\bno\b|\bnothing\b|\bneither\b"
+                     r"|\bnor\b|\bban\w*|\bbar\b", re.IGNORECASE)
+
+
 def model_reasons(text: str, spec: MissionSpec | None) -> list[str]:
     """Why the model should read ``text`` after the rules read it as ``spec`` (None: refused):
     the rules refused it or left words unread. A hazard the rules read whole is not a reason:
@@ -433,6 +438,15 @@ class InstructionReader:
         except InstructionError as rule_exc:
             if self.mode == "rules":
                 raise
+            try:
+                forbids = FORBIDS.search(sanitize(text))
+            except InstructionError:
+                raise rule_exc from None  # not even text: nothing for a model to read
+            if forbids:
+                # the model alone never decides where a prohibition lies: it read "power line along
+                # y = 5, never fly there" as y > 5 (dev set), which flies over row 5
+                raise InstructionError(f"{rule_exc} ('{forbids.group(0)}' forbids a place the rules could not "
+                                       "read; it is not left to the model alone)") from None
             try:
                 return self._llm(text, width, height)
             except InstructionError as llm_exc:
