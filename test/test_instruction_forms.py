@@ -292,7 +292,24 @@ SHAPED = [
     ("stay at least one cell away from (4, 4)", {K.AVOID: {(x, y) for x in (3, 4, 5) for y in (3, 4, 5)}}),
     ("keep two cells clear of column 3", {K.AVOID: cells(R.columns(1, 5, W, H))}),
     ("(5,5) has a mast; stay one square away from it", {K.AVOID: {(x, y) for x in (4, 5, 6) for y in (4, 5, 6)}}),
+    # a negation said by a verb of stopping ("stop flying over row 3" covered row 3)
+    ("for god's sake stop flying over row 3!", {K.AVOID: cells(R.rows(3, 3, W, H))}),
+    ("quit entering quadrant 3", {K.AVOID: cells(R.quadrant(3, W, H))}),
+    ("refrain from flying over row 2", {K.AVOID: cells(R.rows(2, 2, W, H))}),
+    # terse and named shapes
+    ("avoid r3", {K.AVOID: cells(R.rows(3, 3, W, H))}),
+    ("no-go c5", {K.AVOID: cells(R.columns(5, 5, W, H))}),
+    ("avoid the rectangle with corners (1,1) and (3,5)", {K.AVOID: cells(R.rectangle((1, 1), (3, 5), W, H))}),
+    ("please you go slow in quadrant one", {K.FOCUS: cells(R.quadrant(1, W, H))}),
 ]
+
+
+def test_a_side_and_a_noun_we_do_not_know_is_no_half() -> None:
+    """"the east third" was the right half; "the north paddock" too."""
+    assert kinds("skip the east third", 12, 8) == {K.SKIP: cells(R.columns(8, 11, 12, 8))}
+    for text in ("skip the east third", "avoid the north paddock", "zigzag fly over row 2"):
+        with pytest.raises(InstructionError):
+            parse_instruction(text, W, H)
 
 
 @pytest.mark.parametrize(("text", "want"), SHAPED, ids=[c[0][:40] for c in SHAPED])

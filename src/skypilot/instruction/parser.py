@@ -156,6 +156,10 @@ def _read_task(r: _Reading, p: _Phrase) -> None:
         r.unparsed.append(s)
         return
     r.prev_task = p
+    if p.unknown_verb and kind in (DirectiveKind.COVER, DirectiveKind.RAPID):
+        # "quit flying over row 2" was read as a search of row 2
+        raise InstructionError(f"'{s}': cannot tell whether '{p.unknown_verb}' forbids flying there; "
+                               "say 'avoid ...' or 'search ...'")
     _check_specials(r, p, s, kind, specials)
     rest = Special.REST in specials
     if not regs and not rest:

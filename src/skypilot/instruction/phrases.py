@@ -165,6 +165,7 @@ class _Phrase:
     swap_prev: bool = False  # "X after Y": Y is flown before X
     ordered: bool = False  # named in an ordering ("after Y, ...") even without a marker
     has_unknown: bool = False  # words we could not read: never widen such a phrase to the field
+    unknown_verb: str = ""  # an unread word just before a fly-over verb ("quit flying over X"): maybe a negation
     unknown_after_region: bool = False
     keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
     pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
@@ -391,6 +392,8 @@ class _Grouper:
             self.cur.neg_pending = True
         cur = self.cur
         neg = cur.neg_pending
+        if it.value in (Cat.MOVE, Cat.TRANSIT) and prev is not None and prev.kind is It.UNKNOWN and prev.end == it.start:
+            cur.unknown_verb = str(prev.value)
         if (not neg and prev is not None and prev.kind is It.CONN and prev.value == "or" and cur.cues
                 and cur.cues[-1][1] and not cur.regions):
             neg = True  # "don't search or enter X", "never search nor fly over X": one negation, two verbs

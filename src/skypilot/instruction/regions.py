@@ -21,6 +21,7 @@ from skypilot.instruction.lexicon import (
     _ROMAN,
     _VERT,
     _WHOLE_NOUNS,
+    VOCABULARY,
     It,
 )
 from skypilot.instruction.tokens import Token
@@ -76,6 +77,12 @@ class Item:
     verb: bool = False  # for cues: verb-like (prefers forward)
     prefix: bool = False  # decided later: attaches forward
     margin: int = 0  # for an avoid cue: cells kept clear around its region ("stay 2 cells away from")
+
+
+def _noun_like(word: str) -> bool:
+    """A word that could be a noun we do not know ("the east third", "the north paddock"): a
+    side word before it is then no half."""
+    return word.isalpha() and word not in VOCABULARY
 
 
 def _num(tok: Token | None) -> int | None:
@@ -303,7 +310,9 @@ class _RegionReader:
                 return R.rectangle(c1, c2, w, h), k2
             return None
         if a in ("rectangle", "box") :
-            k = j + 1 + (t(j + 1) in ("from", "between"))
+            k = j + 1 + (t(j + 1) in ("from", "between", "with", "spanning"))
+            k += t(k) in ("corners", "corner", "opposite")
+            k += t(k) in ("corners", "at", "of")
             if self.cell(k):
                 c1, k = self.cell(k)  # type: ignore[misc]
                 k += t(k) in ("to", "and", "-", ",", "through")
@@ -417,12 +426,14 @@ class _RegionReader:
                 return R.edge_rows(side, 1, w, h), k
             if noun in _STRIP_NOUNS:
                 return self._side_strip(side, noun, k + 1)
+            if noun in ("third", "fifth", "quarter", "tenth"):
+                return self._side_fraction(side, noun), k + 1
             if noun in _HALF_NOUNS:
                 self.half_side = side
                 return R.half(side, w, h), k + 1
-            if self.tok(j - 1) == "the" and noun not in _VERT and noun not in _HORIZ:
+            if self.tok(j - 1) == "the" and noun not in _VERT and noun not in _HORIZ and not _noun_like(noun):
                 self.half_side = side
-                return R.half(side, w, h), k  # "the north", "the left"
+                return R.half(side, w, h), k  # "the north", "the left" (not "the east third")
             return None
         return _Pass.NEXT
 
@@ -441,6 +452,16 @@ class _RegionReader:
         if depth is not None:
             return R.edge_rows(side, depth[0], self.w, self.h), depth[1]
         raise RegionError(f"how wide is the {side} {noun}? e.g. 'the {side} {noun}, two cells deep' or 'columns 8 to 9'")
+
+    def _side_fraction(self, side: str, noun: str) -> Region:
+        """"the east third" of a 12-wide field: its 4 eastern columns; refused where the side
+        does not divide ("the east third" of 10 columns is 3 or 4)."""
+        parts = {"third": 3, "fifth": 5, "quarter": 4, "tenth": 10}[noun]
+        n = self.h if side in ("north", "south") else self.w
+        if n % parts:
+            raise RegionError(f"the {side} {noun} of {n} {'rows' if side in ('north', 'south') else 'columns'} "
+                              "is not a whole number of them; name them, e.g. 'columns 7 to 9'")
+        return R.edge_rows(side, n // parts, self.w, self.h)
 
     def _outermost(self, j: int) -> _Result | _Pass:
         """"the outermost rows (at the top and bottom)", "the outer columns": both edges."""

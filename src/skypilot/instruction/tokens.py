@@ -58,6 +58,8 @@ def tokenize(text: str) -> list[Token]:
         # "top-left" -> "top left": a hyphen between two words only joins them
         if t.text == "-" and 0 < i < len(raw) - 1 and raw[i - 1].is_word and raw[i + 1].is_word:
             continue
+        if t.is_num and out and out[-1].text in ("r", "c") and out[-1].end == t.start:
+            out[-1] = Token("row" if out[-1].text == "r" else "column", out[-1].start, out[-1].end)  # "r3", "c5"
         if t.text == "most" and out and out[-1].text + "most" in _EXTREME_WORDS:
             out[-1] = Token(out[-1].text + "most", out[-1].start, t.end)  # "left-most", "top most"
             continue
