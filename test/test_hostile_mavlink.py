@@ -293,7 +293,7 @@ def test_upload_cli_succeeds_with_a_spoofer_and_a_flood_on_the_port_and_says_who
         out = capsys.readouterr().out
         assert rc == 1 and "no autopilot locked" in out and "sysid 42" in out, out
         # the vehicle, and on top of the spoofer a 500 Hz flood of junk and spoofed frames
-        sim = sending_sim(port)
+        sim = sending_sim(port, **BOOTED)  # the upload anchors at the vehicle's cell: a position
         flood = Flooder(port, hostile_datagrams(4), rate_hz=500.0)
         try:
             rc = main(["mavlink", "upload", "--url", url, "--origin", ORIGIN, "--plan", str(plan),

@@ -236,6 +236,8 @@ class MavlinkBridgeNode(LifecycleNode):
         st = bridge.status()
         if not bridge.link.locked or not st.connected:
             return "no autopilot HEARTBEAT with telemetry"
+        if st.home_known and math.isnan(st.position_enu[0]) and not bridge.estimate.valid():
+            return "no horizontal position from the autopilot yet (its estimator is starting)"
         if not st.home_known or math.isnan(st.position_enu[0]):
             return "no HOME_POSITION / local position from the autopilot"
         if not bridge.params_checked:
