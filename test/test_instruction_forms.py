@@ -301,6 +301,12 @@ SHAPED = [
     ("no-go c5", {K.AVOID: cells(R.columns(5, 5, W, H))}),
     ("avoid the rectangle with corners (1,1) and (3,5)", {K.AVOID: cells(R.rectangle((1, 1), (3, 5), W, H))}),
     ("please you go slow in quadrant one", {K.FOCUS: cells(R.quadrant(1, W, H))}),
+    # the border, the corners, a middle block, a rectangle by two axis ranges
+    ("avoid the edges of the field", {K.AVOID: cells(R.whole(W, H)) - {(x, y) for x in range(1, 9) for y in range(1, 9)}}),
+    ("skip the corners", {K.SKIP: {(0, 0), (9, 0), (0, 9), (9, 9)}}),
+    ("avoid the four corners", {K.AVOID: {(0, 0), (9, 0), (0, 9), (9, 9)}}),
+    ("search everything apart from the middle 4 by 4 square", {K.SKIP: cells(R.rectangle((3, 3), (6, 6), W, H))}),
+    ("the area between x 3 and 6 and y 2 and 5 is restricted", {K.AVOID: cells(R.rectangle((3, 2), (6, 5), W, H))}),
 ]
 
 
@@ -344,7 +350,7 @@ def test_unread_shape_beside_a_prohibition_is_not_handed_to_a_model() -> None:
         reader("avoid (4, 4) with a margin of one cell", width=W, height=H)
     assert asked == []
     # in another sentence, an unread word does not refuse the prohibition
-    spec = parse_instruction("avoid (1, 1). search the perimeter.", W, H)
+    spec = parse_instruction("avoid (1, 1). search the paddock.", W, H)
     assert [d.kind for d in spec.directives] == [K.AVOID]
 
 

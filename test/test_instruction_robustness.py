@@ -89,8 +89,8 @@ def test_unknown_words_are_reported_not_guessed() -> None:
 
 def test_unread_words_never_widen_to_the_whole_field() -> None:
     with pytest.raises(InstructionError):
-        parse_instruction("patrol the perimeter", W, H)  # not "patrol everything"
-    spec = parse_instruction("avoid (1,1). search the perimeter.", W, H)
+        parse_instruction("patrol the paddock", W, H)  # not "patrol everything" ("the perimeter" is a region now)
+    spec = parse_instruction("avoid (1,1). search the paddock.", W, H)
     assert [x.kind for x in spec.directives] == [K.AVOID]
     assert any("region not understood" in u for u in spec.unparsed)
     spec = parse_instruction("search quadrant I or quadrant II", W, H)

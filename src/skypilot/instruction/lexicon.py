@@ -266,7 +266,7 @@ _REGION_WORDS = (
     | {"row", "rows", "column", "columns", "col", "cols", "cell", "cells", "rectangle", "box", "from",
        "between", "through", "thru", "until", "till", "centre", "center", "middle", "central",
        "everything", "everywhere", "rest", "remaining", "remainder", "else", "elsewhere", "other",
-       "others", "edge", "border", "hand", "point", "position", "location", "spot", "obstacles",
+       "others", "edge", "edges", "border", "borders", "corners", "perimeter", "rim", "hand", "point", "position", "location", "spot", "obstacles",
        "obstacle", "trees", "buildings", "walls", "geofence", "boundary", "factor", "times", "denser",
        "finer", "x", "y", "all", "whole", "entire", "full", "field", "map", "grid", "q", "above",
        "below", "under", "beneath", "beyond", "anything", "by", "greater", "less", "more", "than",

@@ -504,8 +504,18 @@ class _RegionReader:
             if side:  # "the perimeter on the north side"
                 return R.edge_rows(side, 1, w, h), k + 1 + (t(k + 1) in ("side", "end", "edge"))
         if a in ("centre", "center", "middle", "central"):
+            size = self.block_size(j + 1)
+            if size is not None:  # "the middle 4 by 4 square"
+                nx, ny, k = size
+                k += t(k) in ("cell", "cells")
+                return self._middle_block(nx, ny), k + (t(k) in _BLOCK_NOUNS)
             return R.center(w, h), j + 1 + (t(j + 1) in ("area", "part", "region", "section"))
         return _Pass.NEXT
+
+    def _middle_block(self, nx: int, ny: int) -> Region:
+        x0, y0 = max(0, (self.w - nx) // 2), max(0, (self.h - ny) // 2)
+        box = R.rectangle((x0, y0), (x0 + nx - 1, y0 + ny - 1), self.w, self.h)
+        return R.Region(f"the {nx} x {ny} block in the middle", box.cells)
 
     def _read_named(self, j: int) -> _Result:
         """The whole field, the rest, outside the field, obstacles."""
@@ -553,6 +563,17 @@ class _RegionReader:
             if t(k) == "geo" and t(k + 1) == "fence":
                 return Special.OUTSIDE, k + 2
             return None
+        if (a in ("perimeter", "border", "borders", "edges", "boundary", "boundaries", "rim") or (
+            a == "edge" and t(j + 1) == "of" and t(j + 2) == "the" and t(j + 3) in ("field", "map", "grid", "area")
+        )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME):  # "avoid the border": every edge cell ("the north border" is read as an edge before)
+            k = j + 1 + (t(j + 1) == "cells")
+            if t(k) == "of" and t(k + 1) == "the" and t(k + 2) in ("field", "map", "grid", "area"):
+                k += 3
+            ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
+            return R.Region("the border of the field", ring.cells), k
+        if a == "corners" and t(j - 1) in ("the", "all", "four", "4"):  # "skip the corners"
+            corners = [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
+            return R.cells_region(corners, w, h, "the four corner cells"), j + 1
         if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
             return Special.OBSTACLES, j + 1
         return None
@@ -650,7 +671,7 @@ class _RegionReader:
                 k2 = k + 2
             if b is None:
                 return _Pass.NEXT
-            return self._axis_region(axis, a, b), k2
+            return self._axis_pair(axis, a, b, k2)
         if t(j) not in ("x", "y"):
             return _Pass.NEXT
         k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values"))
@@ -671,6 +692,19 @@ class _RegionReader:
                 return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), k5
             return None
         return self._ranged(t(j), lo, hi, k2)  # "y = 5 and above"
+
+    def _axis_pair(self, axis: str, a: int, b: int, k: int) -> tuple[Region, int]:
+        """"between x 3 and 6" and, after it, "and (between) y 2 and 5": a rectangle."""
+        t = self.tok
+        k2 = k + (t(k) in (",", "and"))
+        k2 += t(k2) in ("between", "from")
+        axis2, c, k3 = self.axis_value(k2)
+        if k2 > k and axis2 and axis2 != axis and c is not None and t(k3) in ("and", "to", "-", "through", "thru"):
+            d = _num(self.t[k3 + 1]) if k3 + 1 < len(self.t) else None
+            if d is not None:
+                xs, ys = ((a, b), (c, d)) if axis == "x" else ((c, d), (a, b))
+                return R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), self.w, self.h), k3 + 2
+        return self._axis_region(axis, a, b), k
 
     def _axis_region(self, axis: str, a: int, b: int) -> Region:
         return (R.columns if axis == "x" else R.rows)(a, b, self.w, self.h)
@@ -721,9 +755,7 @@ class _RegionReader:
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
             if t(k2) in ("middle", "centre", "center") and k2 > k:  # "the 3 by 3 block in the middle"
-                x0, y0 = max(0, (self.w - nx) // 2), max(0, (self.h - ny) // 2)
-                box = R.rectangle((x0, y0), (x0 + nx - 1, y0 + ny - 1), self.w, self.h)
-                return R.Region(f"the {nx} x {ny} block in the middle", box.cells), k2 + 1 + (t(k2 + 1) in ("of", "field"))
+                return self._middle_block(nx, ny), k2 + 1 + (t(k2 + 1) in ("of", "field"))
             corner = self.corner_at(k2)
             if corner is None:
                 raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
