@@ -307,7 +307,16 @@ SHAPED = [
     ("avoid the four corners", {K.AVOID: {(0, 0), (9, 0), (0, 9), (9, 9)}}),
     ("search everything apart from the middle 4 by 4 square", {K.SKIP: cells(R.rectangle((3, 3), (6, 6), W, H))}),
     ("the area between x 3 and 6 and y 2 and 5 is restricted", {K.AVOID: cells(R.rectangle((3, 2), (6, 5), W, H))}),
+    # rows / columns counted from a side, the centre cell, a bracketed range
+    ("avoid the third column from the left", {K.AVOID: cells(R.columns(2, 2, W, H))}),
+    ("avoid the second row from the top", {K.AVOID: cells(R.rows(8, 8, W, H))}),
+    ("avoid the center cell", {K.AVOID: {(4, 4), (4, 5), (5, 4), (5, 5)}}),
+    ("avoid x in [2,4]", {K.AVOID: cells(R.columns(2, 4, W, H))}),
 ]
+
+
+def test_the_centre_cell_of_an_odd_field_is_one_cell() -> None:
+    assert kinds("avoid the central cell", 9, 9) == {K.AVOID: {(4, 4)}}  # was the 5 x 5 centre
 
 
 def test_a_side_and_a_noun_we_do_not_know_is_no_half() -> None:

@@ -53,6 +53,8 @@ _OPEN_END_WORDS = {"upwards": True, "upward": True, "onwards": True, "onward": T
 _OPEN_ENDS = {("and", w): True for w in ("up", "above", "higher", "upwards", "beyond", "over", "onwards", "more")}
 _OPEN_ENDS.update({("and", w): False for w in ("down", "below", "lower", "downwards", "under", "less")})
 _CORNER_CELL = {"ne": (1, 1), "nw": (0, 1), "sw": (0, 0), "se": (1, 0)}  # x, y as 0 / the far side
+_NTH = {w: i + 1 for i, w in enumerate(
+    "first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth".split())}
 _STRIP_NOUNS = {"strip", "band", "stripe", "lane"}  # "the eastern strip": an edge of a width said apart
 _DEPTH_UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "squares"}
 _DEPTH_WORDS = {"deep", "wide", "thick", "broad", "across", "in"}
@@ -283,6 +285,16 @@ class _RegionReader:
                 return R.half_of(side, inner[0]), k + 4
             return None
         a = t(j)
+        nth = _NTH.get(a) or (int(a[:-2]) if a[:-2].isdigit() and a[-2:] in ("st", "nd", "rd", "th") else None)
+        if nth is not None and t(j + 1) in ("row", "column", "col") and t(j + 2) == "from" and t(j + 3) == "the":
+            side = _VERT.get(t(j + 4)) or _HORIZ.get(t(j + 4))  # "the third column from the left"
+            if side and (side in ("north", "south")) == (t(j + 1) == "row"):
+                n = self.h if side in ("north", "south") else self.w
+                if not 1 <= nth <= n:
+                    raise RegionError(f"there is no {a} {t(j + 1)} from the {t(j + 4)} on a side of {n}")
+                idx = nth - 1 if side in ("south", "west") else n - nth
+                k = j + 5 + (t(j + 5) in ("side", "edge", "end", "border"))
+                return (R.rows if side in ("north", "south") else R.columns)(idx, idx, self.w, self.h), k
         if (a in _ORDINALS or a in _ROMAN) and t(i - 1) in ("but", "except") and t(i - 2) in _QUAD_WORDS:
             n = _ORDINALS.get(a) or _ROMAN[a]  # "all quadrants but the third"
             return R.quadrant(n, self.w, self.h), j + 1 + (t(j + 1) == "one")
@@ -504,6 +516,9 @@ class _RegionReader:
             if side:  # "the perimeter on the north side"
                 return R.edge_rows(side, 1, w, h), k + 1 + (t(k + 1) in ("side", "end", "edge"))
         if a in ("centre", "center", "middle", "central"):
+            if t(j + 1) in ("cell", "square", "point", "spot"):  # the cell(s) on the centre point
+                xs, ys = {(w - 1) // 2, w // 2}, {(h - 1) // 2, h // 2}
+                return R.cells_region([(x, y) for x in xs for y in ys], w, h, "the centre cell"), j + 2
             size = self.block_size(j + 1)
             if size is not None:  # "the middle 4 by 4 square"
                 nx, ny, k = size
@@ -676,6 +691,10 @@ class _RegionReader:
             return _Pass.NEXT
         k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values"))
         k += t(k) in ("=", ":", "from", "between")
+        if t(k) in ("[", "(") and t(k + 2) in (",", "-", "to") and t(k + 4) in ("]", ")") and t(k - 1) == "in":
+            lo, hi = _num(self.t[k + 1]), _num(self.t[k + 3]) if k + 3 < len(self.t) else None
+            if lo is not None and hi is not None:  # "x in [2, 4]"
+                return self._axis_region(t(j), lo, hi), k + 5
         ranges, k2 = self.numlist(k)
         if len(ranges) == 2 and t(k - 1) == "between" and all(lo == hi for lo, hi in ranges):
             ranges = [(ranges[0][0], ranges[1][0])]  # "x between 5 and 9" is the strip 5..9
