@@ -409,3 +409,25 @@ cases:
 - {id: d378, family: polite, size: [10, 10], text: "would you mind skipping the left column?", expect: [{kind: skip, region: {edge: [west, 1]}}]}
 - {id: d379, family: typo, size: [10, 10], text: "avoid quadrnat IV and serch quadrent II carefuly", expect: [{kind: avoid, region: {quadrant: 4}}, {kind: focus, region: {quadrant: 2}}]}
 - {id: d380, family: typo, size: [10, 10], text: "skipp the top tow rows", expect: [{kind: skip, region: {edge: [north, 2]}}]}
+# --- eighth batch (H10, 05:27 UTC by `date`): probes written while fixing the v1 misses and the attacker
+# sets; the readers WERE changed for most of them (a regression set, not an estimate of new phrasings)
+- {id: d381, family: range, size: [10, 10], text: "y = 5 and above is a no-go", expect: [{kind: avoid, region: {rows: [5, 9]}}]}
+- {id: d382, family: edge, size: [10, 10], text: "the band along the southern boundary, two cells deep, is restricted", expect: [{kind: avoid, region: {rows: [0, 1]}}]}
+- {id: d383, family: hazard, size: [10, 10], text: "stay at least one cell away from (4, 4)", expect: [{kind: avoid, region: {rect: [[3, 3], [5, 5]]}}]}
+- {id: d384, family: hazard, size: [10, 10], text: "for god's sake stop flying over row 3!", expect: [{kind: avoid, region: {rows: [3, 3]}}]}
+- {id: d385, family: hazard, size: [10, 10], text: "don't search or enter the two rightmost columns", expect: [{kind: avoid, region: {columns: [8, 9]}}]}
+- {id: d386, family: hazard, size: [10, 10], text: "neither enter row 2 nor quadrant IV", expect: [{kind: avoid, region: {rows: [2, 2]}}, {kind: avoid, region: {quadrant: 4}}]}
+- {id: d387, family: hazard, size: [10, 10], text: "cover the rest - do not, under any circumstances, enter (3, 4)", expect: [{kind: avoid, region: {cells: [[3, 4]]}}]}
+- {id: d388, family: hazard, size: [10, 10], text: "entering cells (1, 1) and (4, 2) is not allowed", expect: [{kind: avoid, region: {cells: [[1, 1], [4, 2]]}}]}
+- {id: d389, family: hazard, size: [12, 8], text: "nothing may enter the upper half", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d390, family: hazard, size: [12, 8], text: "bar the drone from column 10", expect: [{kind: avoid, region: {columns: [10, 10]}}]}
+- {id: d391, family: hazard, size: [10, 10], text: "skip the left column but not column 8 - it is restricted", expect: [{kind: skip, region: {edge: [west, 1]}}, {kind: avoid, region: {columns: [8, 8]}}]}
+- {id: d392, family: terse, size: [10, 10], text: "no-go c5", expect: [{kind: avoid, region: {columns: [5, 5]}}]}
+- {id: d393, family: block, size: [10, 10], text: "keep the drone out of the south half of column 2", expect: [{kind: avoid, region: {rect: [[2, 0], [2, 4]]}}]}
+- {id: d394, family: edge, size: [12, 8], text: "skip the east third", expect: [{kind: skip, region: {columns: [8, 11]}}]}
+- {id: d395, family: edge, size: [10, 10], text: "avoid the edges of the field", expect: [{kind: avoid, region: {edge: [north, 1]}}, {kind: avoid, region: {edge: [south, 1]}}, {kind: avoid, region: {edge: [east, 1]}}, {kind: avoid, region: {edge: [west, 1]}}]}
+- {id: d396, family: except, size: [10, 10], text: "search everything apart from the middle 4 by 4 square", expect: [{kind: skip, region: {rect: [[3, 3], [6, 6]]}}]}
+- {id: d397, family: edge, size: [10, 10], text: "avoid the third column from the left", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
+- {id: d398, family: rect, size: [10, 10], text: "the area between x 3 and 6 and y 2 and 5 is restricted", expect: [{kind: avoid, region: {rect: [[3, 2], [6, 5]]}}]}
+- {id: d399, family: skip, size: [10, 10], text: "the southern half doesn't matter, we'll come back to it later", expect: [{kind: skip, region: {half: south}}]}
+- {id: d400, family: rapid, size: [8, 8], text: "skim over the right-hand column quickly", expect: [{kind: rapid, region: {columns: [7, 7]}}]}
