@@ -16,6 +16,7 @@
   <exec_depend>skypilot_bringup</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
   <!-- the skypilot core (pip-installed) and what it needs at run time -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
