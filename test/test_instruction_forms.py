@@ -312,6 +312,19 @@ SHAPED = [
     ("avoid the second row from the top", {K.AVOID: cells(R.rows(8, 8, W, H))}),
     ("avoid the center cell", {K.AVOID: {(4, 4), (4, 5), (5, 4), (5, 5)}}),
     ("avoid x in [2,4]", {K.AVOID: cells(R.columns(2, 4, W, H))}),
+    # warnings are prohibitions ("watch out for the mast on column 7" skipped it: "out" is a skip word)
+    ("watch out for the mast on column 7", {K.AVOID: cells(R.columns(7, 7, W, H))}),
+    ("mind the crane at (6, 2)", {K.AVOID: {(6, 2)}}),
+    ("beware of row 4", {K.AVOID: cells(R.rows(4, 4, W, H))}),
+    ("why do you keep flying over column 1? stop it", {K.AVOID: cells(R.columns(1, 1, W, H))}),  # covered it
+    ("never mind quadrant 2, search quadrant 3", {K.SKIP: cells(R.quadrant(2, W, H))}),
+    ("have a careful look at the north east corner block of 3x3 cells", {K.FOCUS: cells(R.corner_block("ne", 3, 3, W, H))}),
+    # from the attacker sets' later seeds (each flew over the forbidden place)
+    ("skip row 1. note that don't search or enter (3, 4)", {K.SKIP: cells(R.rows(1, 1, W, H)), K.AVOID: {(3, 4)}}),
+    ("skip the right half, it is forbidden to fly over the left half", {K.SKIP: cells(R.half("east", W, H)),
+                                                                        K.AVOID: cells(R.half("west", W, H))}),
+    ("search everything but just rows 3 to 5 should never be entered - do a careful search of the centre",
+     {K.AVOID: cells(R.rows(3, 5, W, H)), K.FOCUS: cells(R.center(W, H)) - cells(R.rows(3, 5, W, H))}),
 ]
 
 

@@ -117,7 +117,9 @@ _add(It.CUE, Cat.AVOID, True,
      "avoid entering", "avoid going into", "avoid going near", "avoid crossing", "avoid passing over",
      "avoid overflying", "give a wide berth to", "give wide berth to", "bar the drone from", "bar it from",
      "ban the drone from", "ban it from", "forbid the drone from", "prohibit the drone from", "bar", "ban",
-     "forbid", "prohibit", "keep the drone from", "exclude the drone from", "keep the uav from")
+     "forbid", "prohibit", "keep the drone from", "exclude the drone from", "keep the uav from",
+     "watch out for", "look out for", "beware of", "beware", "mind the", "be careful of", "be careful around",
+     "careful of", "careful around", "be wary of", "wary of", "watch for")
 _add(It.CUE, Cat.AVOID, False,
      "off limits", "forbidden", "prohibited", "restricted", "out of bounds", "dangerous",
      "a hazard", "hazardous", "keep out", "stay out", "no fly zone", "a no fly zone", "no fly",
@@ -126,6 +128,13 @@ _add(It.CUE, Cat.AVOID, False,
      "off bounds", "not to be entered", "must not be entered", "never to be entered", "no access",
      "no entry", "out of limits", "no flying", "no flight", "a wide berth", "wide berth", "untouched",
      "barred", "off-limits to drones", "off limits to drones", "closed to flights", "closed to drones")
+# "it is forbidden to fly over X": "it" is no pronoun for a place said before
+_add(It.CUE, Cat.AVOID, False,
+     "it is forbidden to", "it is prohibited to", "it is not allowed to", "it is dangerous to",
+     "it is not safe to", "it is unsafe to", "it is not permitted to", "it is banned to",
+     "it is too dangerous to", "it's forbidden to", "it's prohibited to", "it's not allowed to",
+     "it's dangerous to", "it's not safe to", "it's unsafe to", "it's not permitted to", "it's banned to",
+     "it's too dangerous to")
 _add(It.CUE, Cat.STAY, True,
      "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
      "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
@@ -137,7 +146,7 @@ _add(It.CUE, Cat.SKIP, True,
      "don't worry about", "do not worry about", "don't care about", "forget about", "exclude",
      "no need to", "there is no need to", "don't need to", "do not need to", "needn't",
      "not necessary to", "it is not necessary to", "you don't have to", "you do not have to",
-     "no need for")
+     "no need for", "never mind", "nevermind")
 _add(It.CUE, Cat.SKIP, False,
      "not needed", "not necessary", "unnecessary", "already searched", "already covered",
      "already scanned", "already done", "already checked", "already been searched",

@@ -195,7 +195,9 @@ def _mark_splits(items: list[Item]) -> None:
             # one list that the predicate is about, not a task before a prohibition
             continue
         k, regions = i + 1, 0
-        while k < len(items) and (items[k].kind is It.REGION or (items[k].kind is It.CONN and items[k].value in (",", "and", "but"))):
+        while k < len(items) and (items[k].kind in (It.REGION, It.ONLY, It.INTENS) or (
+            items[k].kind is It.CONN and items[k].value in (",", "and", "but")
+        )):  # "search everything but just the strip ... should never be entered"
             regions += items[k].kind is It.REGION
             k += 1
         cue = items[k] if k < len(items) else None
@@ -321,7 +323,7 @@ class _Grouper:
             self.cur.pronoun = True
         elif kind is It.CONN and it.prefix:
             self.close()  # see _mark_splits
-        elif kind is It.CONN and self.cur.pronoun and self.cur.cues and not self.cur.regions:
+        elif kind is It.CONN and it.value != "or" and self.cur.pronoun and self.cur.cues and not self.cur.regions:
             self.close()  # "never enter it but look carefully at (0, 0)": the pronoun was the object
         elif kind is It.CONN:
             cur = self.cur
@@ -377,7 +379,12 @@ class _Grouper:
         ) or (
             # "keep away from it and cover the rest": the pronoun closed the first task
             self.cur.pronoun and self.cur.cues and not self.cur.regions and it.verb and it.prefix
-            and prev is not None and prev.kind is It.CONN
+            and prev is not None and prev.kind is It.CONN and prev.value != "or"
+        ) or (
+            # "... should never be entered today - do a careful search of the centre": a negated
+            # verb that found no region does not take the next task's
+            self.cur.cues and not self.cur.regions and it.verb and it.prefix and prev is not None
+            and prev.kind is It.CONN and prev.value != "or" and any(n for _, n, _ in self.cur.cues)
         )
         if starts_new and not (prev is not None and prev.kind is It.NEG and self.cur.neg_pending):
             waiting = self.cur.neg_pending  # "cover the rest, do not, under any circumstances, enter X":
@@ -538,6 +545,12 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             last.intens += p.intens
             last.factor = p.factor or last.factor
             last.margin = max(last.margin, p.margin)
+            continue
+        if last is not None and last.regions and not p.cues and not p.regions and p.pronoun and p.neg_pending and any(
+            c in (Cat.MOVE, Cat.TRANSIT) for c, _, _ in last.cues
+        ):
+            last.cues.append((Cat.MOVE, True, True))  # "you keep flying over column 1? stop it": avoid it
+            last.items.extend(p.items)
             continue
         if last is not None and _repeats(last, p):
             last.items.extend(p.items)  # "rows 0 to 2 were done; skip those", "danger at X; keep out"

@@ -764,7 +764,10 @@ class _RegionReader:
         top-left 4 by 4 block" (N columns by M rows in a corner)."""
         t = self.tok
         corner = self.corner_at(j)
-        size = self.block_size(corner[1] if corner else j)
+        at = corner[1] if corner else j
+        if corner and t(at) in _BLOCK_NOUNS | {"block"} and t(at + 1) == "of":
+            at += 2  # "the north east corner block of 3x3 cells"
+        size = self.block_size(at)
         if size is None:
             return _Pass.NEXT
         nx, ny, k = size
