@@ -17,9 +17,9 @@ from typing import Any
 from skypilot.coverage import CoverageState, evaluate_trajectory
 from skypilot.errors import InfeasibleError, RefusedInputError, SkypilotError, UnavailableError
 from skypilot.grid import Cell, GridMap, load_map
-from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES
+from skypilot.planners import DEFAULT_PLANNER, PLANNER_NAMES, planner_parameters
 from skypilot.session import PlanCode, PlanningSession, PlanResult
-from skypilot.validation import SizeLimits, check_int
+from skypilot.validation import SizeLimits, check_int, check_weights
 
 
 def _cell(text: str, what: str, grid: GridMap | None = None) -> Cell:
@@ -85,7 +85,19 @@ def _params(args: argparse.Namespace) -> dict[str, Any]:
         params["samples"] = check_int("--samples", args.samples, 1, 64)
     if args.planner == "llm" and not args.model:
         raise RefusedInputError("--planner llm needs --model DIR (a model directory, e.g. from `make model`)")
-    return params
+    _check_applies(args.planner, params)
+    return check_weights(params, prefix="--")  # the flag named: "--c1 must be a finite number ..."
+
+
+def _check_applies(planner: str, params: dict[str, Any]) -> None:
+    """Refuse, naming the flag and the planners that take it, a flag ``planner`` does not take
+    (make_planner would refuse it too, but by its parameter name, not the flag the user typed)."""
+    for key in params:
+        if key not in planner_parameters(planner):
+            takers = [n for n in PLANNER_NAMES if key in planner_parameters(n)]
+            names = " and ".join([", ".join(takers[:-1]), takers[-1]] if len(takers) > 1 else takers)
+            raise RefusedInputError(f"--{key.replace('_', '-')} applies to the {names} planner{'s' if len(takers) > 1 else ''} only: "
+                                    f"planner {planner} takes no parameter {key}")
 
 
 def _session(args: argparse.Namespace) -> PlanningSession:
