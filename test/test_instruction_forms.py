@@ -325,6 +325,9 @@ SHAPED = [
                                                                         K.AVOID: cells(R.half("west", W, H))}),
     ("search everything but just rows 3 to 5 should never be entered - do a careful search of the centre",
      {K.AVOID: cells(R.rows(3, 5, W, H)), K.FOCUS: cells(R.center(W, H)) - cells(R.rows(3, 5, W, H))}),
+    # staying inside said with an object or a relative range (both were refused)
+    ("keep the drone inside rows 0 to 5", {K.AVOID: cells(R.rows(6, 9, W, H))}),
+    ("the drone must stay south of y = 4", {K.AVOID: cells(R.rows(4, 9, W, H))}),
 ]
 
 

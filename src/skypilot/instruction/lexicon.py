@@ -189,7 +189,8 @@ _add(It.KEEP, True, False,
      "inside", "within", "respecting", "respect", "obeying", "obey", "honouring", "honoring",
      "while respecting", "while staying inside", "while staying within", "staying inside",
      "staying within", "inside of", "in line with", "according to")
-_add(It.ONLY, True, False, "only", "solely", "exclusively", "just", "nothing but", "nothing else")
+_add(It.ONLY, True, False, "only", "solely", "exclusively", "just", "nothing but", "nothing else", "nothing except",
+     "nothing other than", "nothing apart from", "nothing besides", "nothing except for")
 _add(It.INTENS, True, False,
      "very", "extra", "extremely", "really", "super", "especially", "particularly", "most",
      "ultra", "highly")

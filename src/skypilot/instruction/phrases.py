@@ -78,10 +78,10 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.FACTOR, _num(toks[i]), i, k))
             i = k
             continue
-        keep, margin = _keep_away(toks, i)
-        if keep:  # "keep the drone off", "stay well clear of", "keep it away from", "stay 2 cells away from"
-            items.append(Item(It.CUE, Cat.AVOID, i, keep, verb=True, margin=margin))
-            i = keep
+        keep = _keep_cue(toks, i, reader)
+        if keep is not None:
+            items.append(keep)
+            i = keep.end
             continue
         # longest phrase in the lexicon
         for L in range(min(7, n - i), 0, -1):
@@ -141,6 +141,34 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
     if k < len(toks) and toks[k].text in ("of", "from"):
         k += 1
     return k, margin
+
+
+def _keep_cue(toks: list[Token], i: int, reader: _RegionReader) -> Item | None:
+    """A stay-inside cue ("keep the drone inside rows 0 to 5", "stay south of y = 4") or a keep-away
+    cue ("keep the drone off", "stay well clear of", "stay 2 cells away from") at ``i``, or None."""
+    inside = _keep_inside(toks, i, reader)
+    if inside:
+        return Item(It.CUE, Cat.STAY, i, inside, verb=True)
+    keep, margin = _keep_away(toks, i)
+    return Item(It.CUE, Cat.AVOID, i, keep, verb=True, margin=margin) if keep else None
+
+
+def _keep_inside(toks: list[Token], i: int, reader: _RegionReader) -> int:
+    """End of "keep / stay / remain [the drone] inside / within / in" or of a "stay" that a
+    region follows at once ("stay south of y = 4"), or 0."""
+    if toks[i].text not in ("keep", "stay", "remain"):
+        return 0
+    k = i + 1
+    while k < len(toks) and k - i <= 3 and toks[k].text in ("the", "drone", "uav", "aircraft", "it", "always", "strictly"):
+        k += 1
+    if k < len(toks) and toks[k].text in ("inside", "within", "in") and k > i + 1:
+        return k + 1
+    if k == i + 1 and toks[i].text in ("stay", "remain"):
+        try:
+            return k if reader.read(k) is not None and toks[k].text not in ("out", "off", "away", "clear") else 0
+        except RegionError:
+            return 0
+    return 0
 
 
 def _span(toks: list[Token], a: int, b: int) -> str:
