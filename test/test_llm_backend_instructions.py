@@ -60,15 +60,23 @@ def test_rules_then_llm_asks_the_model_only_when_the_rules_leave_words(srv):
     assert [d.kind for d in spec.directives] == [K.FOCUS] and spec.directives[0].region.name.startswith("quadrant I")
     sent = srv.stats.bodies[-1]
     assert sent["temperature"] == 0.0 and json.dumps(ODD) in sent["messages"][0]["content"]
-    spec = rd(UNREAD, width=10, height=10)  # 'dawn' unread: asked; the model leaves 0 words, the rules 1
-    assert srv.stats.requests == 2 and rd.last_source == "llm" and spec.unparsed == ()
+    # 'dawn' unread: the model is asked, but the rules' reading is kept (docs/instruction_reader.md,
+    # 1d1aab6: it measures better); only the cells the model avoids would be added
+    spec = rd(UNREAD, width=10, height=10)
+    assert srv.stats.requests == 2 and rd.last_source == "rules" and spec.unparsed == ("dawn",)
+    assert [d.kind for d in spec.directives] == [K.COVER, K.FOCUS] and "read by the model too" in spec.notes[-1]
+    srv.push(answer([{"kind": "avoid", "region": {"cells": [[9, 9]]}}]))
+    spec = rd(UNREAD, width=10, height=10)  # the model avoids (9, 9): the rules' reading, (9, 9) avoided too
+    assert srv.stats.requests == 3 and rd.last_source == "rules" and spec.avoid_cells() == frozenset({(9, 9)})
+    assert [d.kind for d in spec.directives] == [K.COVER, K.FOCUS, K.AVOID]
 
 
 def test_the_rules_spec_stays_when_the_model_reads_less_or_fails(srv):
     rd = reader(srv)
     srv.push(answer([{"kind": "cover", "region": {"all": True}}], unparsed=["dawn", "carefully"]))
     spec = rd(UNREAD, width=10, height=10)
-    assert rd.last_source == "rules" and spec.unparsed == ("dawn",) and "rules kept" in spec.notes[-1]
+    assert rd.last_source == "rules" and spec.unparsed == ("dawn",) and "read by the model too" in spec.notes[-1]
+    assert [d.kind for d in spec.directives] == [K.COVER, K.FOCUS]
     srv.push("no json here, sorry")
     spec = rd(UNREAD, width=10, height=10)
     assert rd.last_source == "rules" and "LLM fallback refused" in spec.notes[-1]
