@@ -309,3 +309,39 @@ def test_a_mission_stopped_mid_leg_is_an_error_then_held_and_landed():
     finally:
         bridge.close()
         sim.stop()
+
+
+@pytest.mark.parametrize("nudge_s", [1.0, 0.0])
+def test_a_mission_item_px4_hovers_short_of_in_its_cell_is_moved_on(nudge_s, caplog):
+    # PX4 on SIH hovered 0.75-0.9 m short of a mission item for the watchdog's whole 8 s and
+    # never accepted it: 3 of 3 mission-mode demos stalled. Hovering inside the item's cell, the
+    # cell is covered: the bridge sets the next item current (a WARN) and the plan flies to its
+    # end. Without the nudge (0: the old behaviour) the same flight stalls at the first item.
+    sim = start_sim(FaultConfig(hold_short_m=0.7), max_speed_m_s=4.0, max_climb_m_s=10.0,
+                    **PRODUCT)
+    plan = [*ROW, (4, 1), (4, 2)]  # a run, a corner, a run
+    bridge = start_bridge(sim, "mission", param_check="off", limits={"max_speed_m_s": 2.0},
+                          mission_nudge_s=nudge_s,
+                          progress=WatchdogConfig(timeout_s=4.0, action="land"))
+    caplog.set_level("WARNING", logger="skypilot.mavlink.bridge")
+    try:
+        assert bridge.submit_plan(plan).ok
+        out = bridge.start()
+        assert out.ok, out.message
+        assert wait_until(lambda: "plan complete" in bridge.status().status_text
+                          or bool(bridge.status().stalled), 60.0), bridge.status()
+        if nudge_s == 0.0:
+            assert "no progress toward" in bridge.status().stalled
+            return
+        assert not bridge.status().stalled, bridge.status().stalled
+        assert bridge.status().cells_reached == len(plan)
+        nudged = [r.getMessage() for r in caplog.records if "PX4 stays" in r.getMessage()]
+        assert nudged and all("inside its cell" in m for m in nudged), nudged
+        assert any("0.70 m from it" in m for m in nudged), nudged
+        x, y, _ = bridge.position_enu()
+        end = bridge._frame.field.cell_to_enu((4, 2))
+        assert 0.5 < math.hypot(x - end[0], y - end[1]) < 1.0  # it did stop short of the end
+        assert sim.snapshot()["mode"] == "AUTO.MISSION"
+    finally:
+        bridge.close()
+        sim.stop()

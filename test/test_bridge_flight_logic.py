@@ -9,6 +9,7 @@ import pytest
 
 from skypilot.mavlink.height import HeightSource, decide_altitude, range_height
 from skypilot.mavlink.legs import passed, run_end
+from skypilot.mavlink.mission_nudge import ADVANCE, NONE, MissionNudge, NudgeConfig
 from skypilot.mavlink.offboard import OffboardConfig, walk
 from skypilot.mavlink.watchdog import NO_PROGRESS, ON_GROUND, TOO_LOW, ProgressWatchdog, WatchdogConfig
 
@@ -145,3 +146,26 @@ def test_hovering_near_a_target_already_reached_is_no_stall_but_short_of_one_not
             out = w.update(k * 0.1, (5.0, 1.0, 0.8), (4.5, 1.0, 0.8), 2, {"estimate": 0.8}, 0.8,
                            reached=reached) or out
         assert (out is not None and out.kind == NO_PROGRESS) == stalls, out
+
+
+def _feed(nudge: MissionNudge, seq: int, track, target, t0: float, t1: float) -> list[str]:
+    """Positions ``track(t)`` every 0.1 s from t0 to t1."""
+    return [nudge.update(t0 + 0.1 * i, seq, track(t0 + 0.1 * i), target)
+            for i in range(int(round((t1 - t0) * 10)) + 1)]
+
+
+def test_the_mission_nudge_moves_on_once_from_an_item_px4_stays_short_of_in_its_cell():
+    item = (7.0, 1.0, 0.8)
+    n = MissionNudge(NudgeConfig(cell_m=2.0, radius_m=0.3, window_s=3.0))
+    # hovering 0.9 m short inside the cell: nothing for the window, then ADVANCE, once
+    acts = _feed(n, 5, lambda t: (6.1, 1.0, 0.8), item, 0.0, 6.0)
+    assert acts[:30] == [NONE] * 30 and acts.count(ADVANCE) == 1 and acts[-1] == NONE
+    # drifting about inside the cell without getting closer (PX4's setpoint walked off): ADVANCE
+    acts = _feed(n, 6, lambda t: (6.1, 1.0 + 0.05 * (t - 10.0), 0.8), item, 10.0, 16.0)
+    assert acts.count(ADVANCE) == 1
+    # outside the cell (1.2 m off in x), within PX4's own acceptance radius, at the wrong
+    # height, or still getting closer: never
+    assert set(_feed(n, 7, lambda t: (5.8, 1.0, 0.8), item, 20.0, 25.0)) == {NONE}
+    assert set(_feed(n, 8, lambda t: (6.8, 1.0, 0.8), item, 30.0, 35.0)) == {NONE}
+    assert set(_feed(n, 9, lambda t: (6.1, 1.0, 1.5), item, 40.0, 45.0)) == {NONE}
+    assert set(_feed(n, 10, lambda t: (6.0 + 0.1 * (t - 50.0), 1.0, 0.8), item, 50.0, 56.0)) == {NONE}

@@ -46,6 +46,7 @@ from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_n
 from .height import AltitudeDecision, HeightSource, decide_altitude, range_height, read_height_params
 from .link import MavLink
 from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
+from .mission_nudge import MissionNudge, NudgeConfig
 from .offboard import OffboardStreamer
 from .params import SAFETY_PARAMS, check_safety_params, read_param
 from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, MAV_RESULT_TEMPORARILY_REJECTED, mode_name
@@ -103,6 +104,9 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
                                          config.limits.min_altitude_m / 2,
                                          settled_m=config.settle_radius_m + 0.05)
         self._stalled = ""                   # the watchdog's reason, until the next start
+        # a mission item PX4 hovers short of: moved on by the bridge (mission_nudge.py)
+        self.nudge = MissionNudge(NudgeConfig(config.limits.resolution, config.acceptance_radius_m,
+                                              window_s=config.mission_nudge_s or 1.0))
         self.accepted_target: tuple[float, float, float] | None = None  # arrived at (local NED)
         self._watch_stop = threading.Event()
         self._watch_thread: threading.Thread | None = None

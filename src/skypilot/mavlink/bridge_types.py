@@ -60,6 +60,8 @@ class BridgeConfig:
     height_policy: str = "refuse"  # a flight below safe_altitude_m without a range-finder height
     safe_altitude_m: float = 2.5   # reference: refused, raised to it (WARN) or "off"
     arm_timeout_s: float = 60.0    # arming waits this long for the autopilot to allow it
+    mission_nudge_s: float = 3.0   # mission mode: an item PX4 hovers short of this long is
+                                   # moved on by the bridge (mission_nudge.py); 0 = off
 
     def offboard_config(self) -> OffboardConfig:
         return OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
@@ -83,6 +85,7 @@ class BridgeConfig:
         check_number("safe_altitude_m", self.safe_altitude_m, self.limits.min_altitude_m,
                      self.limits.max_altitude_m)
         check_number("arm_timeout_s", self.arm_timeout_s, 0.0, 3600.0)
+        check_number("mission_nudge_s", self.mission_nudge_s, 0.0, 3600.0)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):

@@ -5,9 +5,11 @@ handled by the configured stall action. A mixin of ``VehicleBridge``."""
 from __future__ import annotations
 
 import logging
+import math
 import time
 
 from .bridge_state import BridgeState
+from .mission_nudge import NONE
 from .px4 import mode_name
 from .watchdog import Stall
 
@@ -30,12 +32,43 @@ class BridgeWatch:
             self.watchdog.reset()
             return
         target = self.offboard.target if self.config.link_mode == "offboard" else None
+        if self.config.link_mode == "mission" and self.config.mission_nudge_s > 0:
+            self._nudge_mission(now)
         stall = self.watchdog.update(now, self._active_target(), self.position_enu(),
                                      self._landed_state, self.heights(), self.flight_altitude(),
                                      reached=target is not None and target == self.accepted_target)
         if stall is not None:
             self.watchdog.reset()
             self._on_stall(stall)
+
+    def _nudge_mission(self, now: float) -> None:
+        """PX4 stays short of the current item inside its cell without accepting it
+        (mission_nudge.py): the cell is covered, and the next item is set current (a WARN).
+        Once per item, before the watchdog's deadline; outside the cell the watchdog decides."""
+        target, position, seq = self._active_target(), self.position_enu(), self.progress.current
+        if target is None or position is None or seq in self.progress.reached:
+            self.nudge.reset()
+            return
+        if self.nudge.update(now, seq, position, target) == NONE:
+            return
+        away = math.hypot(position[0] - target[0], position[1] - target[1])
+        with self._lock:
+            self.progress.reached.add(seq)
+            self._cells_reached = self.progress.cells_reached
+        last = seq + 1 >= self.progress.total
+        log.warning("mission item %d (%.2f, %.2f): PX4 stays %.2f m from it, inside its cell, "
+                    "without accepting it; the cell is covered: %s", seq, target[0], target[1],
+                    away, "the plan's last item" if last else f"setting item {seq + 1} current")
+        if last:
+            self._status = f"plan complete: {self._cells_reached} cells reached"
+        else:
+            self._pool.submit(self._set_mission_current, seq + 1)
+        self._emit_progress()
+
+    def _set_mission_current(self, seq: int) -> None:
+        result = self.missions.set_current_item(seq)
+        if not result.ok:
+            log.warning("setting mission item %d current: %s", seq, result.message)
 
     def _active_target(self) -> tuple[float, float, float] | None:
         """Where the vehicle should be going now (ENU): the setpoint's target in offboard,

@@ -293,6 +293,23 @@ class MissionClient:
     def set_current(self, seq: int) -> CommandResult:
         return self.commands.command_long(MAV_CMD_DO_SET_MISSION_CURRENT, (float(seq),))
 
+    def set_current_item(self, seq: int) -> MissionResult:
+        """The MISSION_SET_CURRENT message, confirmed by MISSION_CURRENT naming ``seq``: PX4
+        9ececfd acts on the message (its mission manager) but has no DO_SET_MISSION_CURRENT
+        command."""
+        ts, tc = self._target()
+        start = time.monotonic()
+        with self.link.subscribe({"MISSION_CURRENT"}) as sub:
+            for attempt in range(self.timeouts.retries + 1):
+                self.link.send(self.link.mav.mission_set_current_encode(ts, tc, seq))
+                if _wait_for(sub, "MISSION_CURRENT", self.timeouts.initial_s,
+                             lambda m: m.seq == seq) is not None:
+                    return MissionResult(True, f"item {seq} current", None,
+                                         time.monotonic() - start, seq, attempt)
+        return MissionResult(False, f"no MISSION_CURRENT {seq} after {self.timeouts.retries + 1} "
+                                    "MISSION_SET_CURRENT", None, time.monotonic() - start, seq,
+                             self.timeouts.retries)
+
 
 def _wait_for(sub, mtype: str, timeout_s: float, pred=None):
     deadline = time.monotonic() + timeout_s

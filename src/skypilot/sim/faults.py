@@ -29,8 +29,9 @@ class FaultConfig:
     command_nack: dict[int, int] = field(default_factory=dict)          # command -> MAV_RESULT
     command_in_progress_s: dict[int, float] = field(default_factory=dict)  # command -> seconds
     preflight_fail: str = ""    # non-empty: arming denied with this reason
-    # OFFBOARD: the vehicle stops this far short of the setpoint it approaches, as PX4 did with
-    # its velocity estimate biased after hard braking (0.4-0.9 m short for > 8 s on SIH)
+    # OFFBOARD and AUTO.MISSION: the vehicle stops this far short of the setpoint or item it
+    # approaches, as PX4 did with its velocity estimate biased after a hard stop (0.4-0.9 m
+    # short for > 8 s on SIH; in a mission it then never accepts the item)
     hold_short_m: float = 0.0
     seed: int = 0
 

@@ -162,8 +162,8 @@ class PhysicsMixin:
         return [self.pos[0] + dx, self.pos[1] + dy, self.pos[2] + dz]
 
     def _short_of(self, setpoint):
-        """Where the vehicle goes for an OFFBOARD setpoint: the setpoint, or with the
-        ``hold_short_m`` fault that far short of it along the approach."""
+        """Where the vehicle goes for an OFFBOARD setpoint or a mission item: the setpoint,
+        or with the ``hold_short_m`` fault that far short of it along the approach."""
         short = self.faults.hold_short_m
         if setpoint is None or short <= 0:
             return setpoint
@@ -190,8 +190,8 @@ class PhysicsMixin:
             if math.hypot(self.pos[0] - hx, self.pos[1] - hy) < 0.3:
                 self._set_mode("AUTO.LAND", "home reached")
             return [hx, hy, self.pos[2]], cruise
-        if name == "AUTO.MISSION":
-            return self._mission_target(), cruise
+        if name == "AUTO.MISSION":  # PX4 was seen to hover short of items too (faults.py)
+            return self._short_of(self._mission_target()), cruise
         if self.landed and name == "AUTO.LOITER":
             return None, cruise
         return self.hold_pos, cruise
