@@ -521,3 +521,13 @@ def test_every_second_prohibition_form_over_every_region_is_avoided_or_refused()
                     unsafe.append(text)
     assert not unsafe, unsafe[:5]
     assert read >= 0.85 * len(_PROHIBITIONS_2) * len(regions) * 3
+
+
+@pytest.mark.parametrize("noun", ["mast", "pole", "pond", "nest", "crane"])
+def test_a_hazard_noun_is_never_typo_corrected_into_a_vocabulary_word(noun):
+    # 'mast' was read as 'most' (one letter off): the note misled the operator and the word was
+    # no longer reported unread, so rules_then_llm never saw that the rules left it
+    spec = parse_instruction(f"keep off column 3, there is a {noun}", W, H)
+    assert kinds(f"keep off column 3, there is a {noun}") == {K.AVOID: cells(R.columns(3, 3, W, H))}
+    assert not any(noun in n for n in spec.notes), spec.notes
+    assert noun in " ".join(spec.unparsed)

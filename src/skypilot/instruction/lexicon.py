@@ -334,9 +334,23 @@ def _dl_distance(a: str, b: str) -> int:
     return d[len(a)][len(b)]
 
 
+# Plain English nouns an operator names hazards and landmarks by: never a typo of a vocabulary
+# word ("a mast on column 3" is not "a most"); they stay unread words, as any unknown noun.
+NEVER_CORRECTED = frozenset(
+    """mast masts pole poles tower towers pylon pylons antenna antennas wire wires cable cables
+    crane cranes tree trees fire fires smoke people person crowd crowds worker workers cattle
+    cows horse horses dog dogs animal animals nest nests bird birds house houses roof roofs
+    shed sheds barn barns hut road roads track tracks rail river pond lake pool well wall walls
+    fence fences gate rock rocks hill ridge mine mines tank tanks truck trucks car cars van
+    boat drone drones""".split()
+)
+
+
 @lru_cache(maxsize=4096)
 def correct_word(word: str) -> str | None:
     """The unique vocabulary word nearest to ``word`` (distance 1, or 2 for 7+ letters), or None."""
+    if word in NEVER_CORRECTED:
+        return None
     if word in COMMON_TYPOS:
         return COMMON_TYPOS[word]
     if len(word) == 3 and word.isalpha() and word not in VOCABULARY:
