@@ -345,3 +345,26 @@ def test_a_mission_item_px4_hovers_short_of_in_its_cell_is_moved_on(nudge_s, cap
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_a_mission_replanned_in_flight_goes_on_from_the_vehicles_cell_without_turning_back():
+    # On PX4 each mission uploaded in flight began with the centre of the vehicle's own cell:
+    # PX4 turned back to it at every replan (68 replans in 223 s at the end of one demo). The
+    # vehicle is in that cell; the mission goes on from the next item instead.
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "mission", param_check="off", limits={"max_speed_m_s": 1.0})
+    try:
+        assert bridge.submit_plan(ROW).ok
+        assert bridge.start().ok
+        # past the centre of cell (1, 0) (x 2..4 m, centre 3 m), on the way to (2, 0)
+        assert wait_until(lambda: (p := bridge.position_enu()) is not None and 3.6 < p[0] < 3.9, 30.0)
+        x0 = bridge.position_enu()[0]
+        out = bridge.submit_plan([(1, 0), (2, 0), (3, 0), (4, 0)])  # the replan from its cell
+        assert out.ok, out.message
+        xs = []
+        assert wait_until(lambda: xs.append(bridge.position_enu()[0]) or xs[-1] > 6.5, 20.0), xs[-5:]
+        assert min(xs) > x0 - 0.1, (x0, min(xs))  # it never turned back (to within 0.3 m of 3 m)
+        assert sim.snapshot()["mode"] == "AUTO.MISSION"
+    finally:
+        bridge.close()
+        sim.stop()

@@ -298,8 +298,31 @@ class BridgePlans:
             return mode
         if not self._go_unless_stopped(since, S.FLYING, "start: mission"):
             return self._not_started(since)
+        if was_armed and self._landed_state != MAV_LANDED_STATE_ON_GROUND:
+            self._skip_own_cell()
         self._status = f"flying mission of {len(self._plan)} cells"
         return Outcome(True, self._status)
+
+    def _skip_own_cell(self) -> None:
+        """A mission uploaded in flight starts with the centre of the vehicle's own cell: PX4
+        flew back to it at every replan, stopped there (its velocity estimate then biased), and
+        the localizer's cell flipped back and forth (replan after replan on PX4 SIH). The vehicle
+        is in that cell (it is covered), and a straight leg from anywhere in it to the centre of
+        a 4-adjacent cell stays inside the two cells: the mission goes on from the next item."""
+        pos, cells = self.position_enu(), self._plan_cells  # cells[i] is item 1 + i
+        cell = vehicle_cell(self.config.limits, pos[0], pos[1]) if pos is not None else None
+        if cell is None or len(cells) < 2 or cells[0] != cell:
+            return
+        nxt = cells[1]
+        if abs(nxt[0] - cell[0]) + abs(nxt[1] - cell[1]) != 1:
+            return
+        result = self.missions.set_current_item(2)
+        if result.ok:
+            with self._lock:
+                self.progress.reached.add(1)
+                self._cells_reached = self.progress.cells_reached
+        log.info("mission in flight: the vehicle is in its first cell (%d, %d); from item 2 (%s)",
+                 cell[0], cell[1], result.message)
 
     def _mission_start_cell(self) -> Outcome | None:
         """Mission mode on the ground, the estimate settled: the uploaded mission was anchored
