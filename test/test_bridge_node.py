@@ -16,13 +16,13 @@ pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make set
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped  # noqa: E402
 from nav_msgs.msg import OccupancyGrid  # noqa: E402
-from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from skypilot_msgs.msg import Cell, PathPlan, VehicleState  # noqa: E402
 from skypilot_msgs.srv import PlanPath, Takeoff  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from skypilot_bridge.mavlink_bridge_node import PARAMETERS, MavlinkBridgeNode  # noqa: E402
+from skypilot_bringup.graph_executor import DrainingExecutor  # noqa: E402
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR  # noqa: E402
 from test_mavlink_support import lawnmower, ready_sim  # noqa: E402
 
@@ -54,7 +54,10 @@ class Harness:
         params = [Parameter(k, value=v) for k, v in overrides.items()]
         self.node = MavlinkBridgeNode(context=self.context, parameter_overrides=params)
         self.probe = rclpy.create_node("bridge_probe", context=self.context)
-        self.executor = MultiThreadedExecutor(num_threads=4, context=self.context)
+        # shutdown waits for the callbacks in flight: rclpy's MultiThreadedExecutor returns with
+        # them running, the nodes destroyed under them fail on destroyed handles, and their
+        # unretrieved errors print into a later test's stderr at garbage collection
+        self.executor = DrainingExecutor(4, context=self.context)
         self.executor.add_node(self.node)
         self.executor.add_node(self.probe)
         self._thread = threading.Thread(target=self.executor.spin, daemon=True)
@@ -84,7 +87,7 @@ class Harness:
         return future.result()
 
     def close(self) -> None:
-        self.executor.shutdown(timeout_sec=2.0)
+        assert self.executor.shutdown(timeout_sec=10.0), "a bridge callback still running after 10 s"
         self.node.destroy_node()
         self.probe.destroy_node()
         rclpy.shutdown(context=self.context)
