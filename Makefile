@@ -26,7 +26,7 @@ LAUNCH_STAMP := .venv/.launch-stamp
 # a rule's prerequisites are expanded when make reads the rule)
 READER_BASE := models/smollm2-135m-instruct/model.safetensors
 
-.PHONY: setup test test-slow test-all demo demo-plan bench model clean distclean px4-sitl test-px4 reader-base reader-model
+.PHONY: setup test test-slow test-all demo demo-fleet demo-plan bench model clean distclean px4-sitl test-px4 reader-base reader-model
 
 setup: $(WS_STAMP) $(NATIVE_LIB) $(READER_BASE) $(BROWSER_STAMP) $(LAUNCH_STAMP)
 
@@ -101,6 +101,12 @@ demo: setup
 		--planner $(DEMO_PLANNER) $(if $(filter llm,$(DEMO_PLANNER)),--model-dir $(DEMO_MODEL)) \
 		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD) \
 		--view $(if $(DEMO_VIEW),--view-hold)
+
+# Several simulated drones fly one FleetCoverageSearch goal (docs/fleet.md).
+DEMO_DRONES ?= 3
+demo-fleet: setup
+	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --drones $(DEMO_DRONES) \
+		--instruction "$(DEMO_INSTRUCTION)" --out out/fleet-demo
 
 demo-plan: setup
 	$(RUN) install/skypilot_planner/lib/skypilot_planner/demo --map $(DEMO_MAP) --start 0,0

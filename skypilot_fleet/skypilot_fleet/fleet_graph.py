@@ -21,10 +21,10 @@ from typing import Any
 
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from rclpy.action import ActionClient
-from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
+from skypilot_bringup.graph_executor import DrainingExecutor  # waits for running callbacks at shutdown
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_msgs.action import FleetCoverageSearch
 from skypilot_msgs.msg import CoverageMap, VehicleState
@@ -108,7 +108,7 @@ class FleetGraph:
         self.points: list[tuple[float, dict[str, tuple[float, float]]]] = []
         self._sampling = threading.Event()
         self.nodes = [self.ground, self.coordinator, *(n for d in self.drones for n in d.nodes)]
-        self.executor = MultiThreadedExecutor(num_threads=6, context=context)
+        self.executor = DrainingExecutor(num_threads=6, context=context)
         for n in self.nodes:
             self.executor.add_node(n)
         self._spinner = threading.Thread(target=self.executor.spin, daemon=True)
