@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Create .venv with pinned dependencies. Two modes:
 #  * ROS_DISTRO=jazzy already sourced (Jetson, apt ROS): the venv sees the system ROS
-#    (--system-site-packages) and gets only the core's dependencies.
+#    (--system-site-packages) and gets the core and ML requirements under the lock file.
 #  * otherwise: ROS 2 Jazzy comes from PyPI wheels (requirements/ros-wheels.txt).
 set -euo pipefail
 # pip warns about every missing folder of the offline index mirrors; that is noise here.
