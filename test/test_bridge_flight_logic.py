@@ -169,3 +169,15 @@ def test_the_mission_nudge_moves_on_once_from_an_item_px4_stays_short_of_in_its_
     assert set(_feed(n, 8, lambda t: (6.8, 1.0, 0.8), item, 30.0, 35.0)) == {NONE}
     assert set(_feed(n, 9, lambda t: (6.1, 1.0, 1.5), item, 40.0, 45.0)) == {NONE}
     assert set(_feed(n, 10, lambda t: (6.0 + 0.1 * (t - 50.0), 1.0, 0.8), item, 50.0, 56.0)) == {NONE}
+
+
+def test_a_restarted_clock_gives_the_watchdog_its_whole_timeout_again():
+    # a nudge 0.9 s before the deadline: the watchdog fired on the old item before PX4's
+    # MISSION_CURRENT for the next one came (PX4 SIH, session 11 m6)
+    w = dog()
+    h = {"estimate": 0.8}
+    assert w.update(0.0, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is None
+    assert w.update(1.5, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is None
+    w.restart_clock(1.5)
+    assert w.update(3.0, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is None   # stalled at 2.1 without it
+    assert w.update(3.6, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is not None

@@ -55,6 +55,9 @@ class BridgeWatch:
         with self._lock:
             self.progress.reached.add(seq)
             self._cells_reached = self.progress.cells_reached
+        # PX4's MISSION_CURRENT for the next item comes later: the watchdog must not fire on
+        # the old item meanwhile (it did, 0.9 s after a nudge, on PX4 SIH)
+        self.watchdog.restart_clock(now)
         last = seq + 1 >= self.progress.total
         log.warning("mission item %d (%.2f, %.2f): PX4 stays %.2f m from it, inside its cell, "
                     "without accepting it; the cell is covered: %s", seq, target[0], target[1],

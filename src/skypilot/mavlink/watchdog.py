@@ -78,6 +78,12 @@ class ProgressWatchdog:
         self._ground_since: float | None = None
         self._low_since: float | None = None
 
+    def restart_clock(self, now: float) -> None:
+        """The bridge moved the flight on itself (a mission item set current): no progress
+        counts from ``now`` again, until the autopilot reports the new target."""
+        if self._since is not None:
+            self._since = now
+
     def update(self, now: float, target: Point | None, position: Point | None,
                landed_state: int, heights: dict[str, float], flight_height: float,
                reached: bool = False) -> Stall | None:
