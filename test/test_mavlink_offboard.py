@@ -274,3 +274,32 @@ def test_dense_waypoint_plan_flown_and_one_point_outside_rejects_it_whole():
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_offboard_refused_for_now_is_asked_again_until_px4_accepts():
+    # on a loaded companion the 20 Hz stream thread can starve past PX4's 0.5 s and PX4 answers
+    # TEMPORARILY_REJECTED twice in a row (seen in a full suite run): the bridge asks again
+    # (three more times, half a warm-up apart) instead of giving up after one retry
+    from skypilot.mavlink.commands import CommandResult
+
+    sim = ready_sim(**FAST_FLIGHT)
+    bridge = fast_offboard_bridge(sim)
+    real = bridge.commands.set_mode
+    asked: list[int] = []
+
+    def flaky(mode, *a, **kw):
+        if mode == "offboard":
+            asked.append(1)
+            if len(asked) <= 2:
+                return CommandResult(176, px4.MAV_RESULT_TEMPORARILY_REJECTED, 1)
+        return real(mode, *a, **kw)
+
+    bridge.commands.set_mode = flaky
+    try:
+        out = bridge.takeoff(1.0)
+        assert out.ok, out.message
+        assert len(asked) == 3
+        assert wait_until(lambda: sim.snapshot()["mode"] == "OFFBOARD", 5.0)
+    finally:
+        bridge.close()
+        sim.stop()

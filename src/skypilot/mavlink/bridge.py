@@ -492,9 +492,12 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         if wait > 0:
             time.sleep(wait)  # PX4 wants proof of life before it accepts OFFBOARD
         res = self.commands.set_mode("offboard")
-        if res.result == MAV_RESULT_TEMPORARILY_REJECTED and self.link.connected:
-            # PX4 has not seen enough of the stream yet (link latency, a busy companion): one
-            # more warm-up, then ask again; a second refusal stands
+        for _ in range(3):
+            # PX4 has not seen enough of the stream yet (link latency, a busy companion whose
+            # 20 Hz stream thread starved past PX4's 0.5 s): half a warm-up, then ask again;
+            # the fourth refusal stands
+            if res.result != MAV_RESULT_TEMPORARILY_REJECTED or not self.link.connected:
+                break
             time.sleep(self.config.offboard_warmup_s / 2)
             res = self.commands.set_mode("offboard")
         if not res.ok:
