@@ -1,4 +1,5 @@
-"""Lint and type check of the core: ruff and mypy on src/skypilot with the pyproject.toml config.
+"""Lint and type check: ruff and mypy on the core (src/skypilot), ruff on the ROS packages, with the
+pyproject.toml config.
 
 They run from this interpreter's environment (the venv that `make test` sets up with the pins
 in requirements/core.txt), so a violation fails `make test`. The planted-violation tests show
@@ -33,6 +34,15 @@ def _report(proc: subprocess.CompletedProcess[str]) -> str:
 def test_ruff_passes_on_the_core():
     proc = _tool("ruff", "check", "--no-fix", "src/skypilot")
     assert proc.returncode == 0, "ruff found violations in src/skypilot:\n" + _report(proc)
+
+
+def test_ruff_passes_on_the_ros_packages():
+    # the nodes are thin adapters, but adapters too: the same rules as the core (mypy and the
+    # function-length rule do not cover them yet: rclpy ships no type stubs here)
+    packages = sorted(str(p.relative_to(REPO)) for p in REPO.glob("skypilot_*") if (p / "package.xml").exists())
+    assert len(packages) >= 7, packages
+    proc = _tool("ruff", "check", "--no-fix", *packages)
+    assert proc.returncode == 0, "ruff found violations in the ROS packages:\n" + _report(proc)
 
 
 def test_mypy_passes_on_the_core():

@@ -12,7 +12,6 @@ is passed as a dict, so its keys need no namespace.
 import os
 
 import yaml
-
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument

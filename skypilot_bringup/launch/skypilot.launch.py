@@ -39,6 +39,7 @@ from launch.actions import DeclareLaunchArgument, ExecuteProcess, OpaqueFunction
 from launch.event_handlers import OnProcessExit
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
+
 from skypilot.grid import load_map
 from skypilot.mavlink.frames import FieldFrame
 from skypilot.sim.vehicle import PX4_SITL_HOME

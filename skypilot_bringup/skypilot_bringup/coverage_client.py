@@ -20,10 +20,11 @@ import rclpy
 from rclpy.action import ActionClient
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.task import Future
-from skypilot.errors import SkypilotError
-from skypilot.executive import ErrorCode, MissionGoal
 from skypilot_common.names import DEFAULT_NAMESPACE
 from skypilot_msgs.action import CoverageSearch
+
+from skypilot.errors import SkypilotError
+from skypilot.executive import ErrorCode, MissionGoal
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -38,6 +38,21 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallb
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from skypilot_common import parameters as P
+from skypilot_common.diagnostics import OK, Health
+from skypilot_common.names import node_kwargs
+from skypilot_common.qos import LATCHED, RELIABLE
+from skypilot_common.runner import run_node
+from skypilot_common.sources import SourceWatch, source_specs
+from skypilot_msgs.action import CoverageSearch
+from skypilot_msgs.msg import Cell as CellMsg
+from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
+from skypilot_msgs.srv import PlanPath, Takeoff
+from skypilot_planner.conversions import grid_from_coverage_map
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+
 from skypilot.errors import SkypilotError
 from skypilot.executive import (
     CallResult,
@@ -52,20 +67,6 @@ from skypilot.executive import (
     Progress,
     VehicleSnapshot,
 )
-from skypilot_common import parameters as P
-from skypilot_common.diagnostics import OK, Health
-from skypilot_common.names import node_kwargs
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from skypilot_common.qos import LATCHED, RELIABLE
-from skypilot_common.runner import run_node
-from skypilot_common.sources import SourceWatch, source_specs
-from skypilot_msgs.action import CoverageSearch
-from skypilot_msgs.msg import Cell as CellMsg
-from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
-from skypilot_msgs.srv import PlanPath, Takeoff
-from skypilot_planner.conversions import grid_from_coverage_map
-from std_msgs.msg import String
-from std_srvs.srv import Trigger
 
 # the coverage map as published (latched), with a reader queue: each cell entry's map counts
 COVERAGE_QOS = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)

@@ -13,7 +13,7 @@ import logging
 import threading
 from typing import Any
 
-from rclpy.executors import ExternalShutdownException, Executor, ShutdownException, TimeoutException
+from rclpy.executors import Executor, ExternalShutdownException, ShutdownException, TimeoutException
 
 log = logging.getLogger("skypilot.graph_executor")
 

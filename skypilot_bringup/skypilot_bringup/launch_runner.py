@@ -17,6 +17,7 @@ import launch
 from ament_index_python.packages import get_package_share_directory
 from launch.event_handlers import OnProcessExit
 from launch.launch_description_sources import AnyLaunchDescriptionSource
+
 from skypilot.errors import RefusedInputError, SkypilotError
 
 USAGE = "usage: skypilot_launch [FILE] [--show-args] [NAME:=VALUE ...]"

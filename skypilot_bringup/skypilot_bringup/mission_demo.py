@@ -40,10 +40,8 @@ from skypilot_common.names import DEFAULT_NAMESPACE, node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_localization.radar_sim_node import RadarSimNode
-from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
-from skypilot_bringup.coverage_executive import CoverageExecutiveNode
-from skypilot_bringup.graph_executor import DrainingExecutor
 from skypilot_msgs.action import CoverageSearch
+from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_view.demo_view import DemoView
@@ -52,8 +50,8 @@ from std_msgs.msg import String
 from skypilot import run_dir
 from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
 from skypilot.domain import isolate
-from skypilot.executive import ErrorCode, ExecState
 from skypilot.errors import RefusedInputError, SkypilotError
+from skypilot.executive import ErrorCode, ExecState
 from skypilot.grid import Cell, load_map
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.perception.evaluation import unmapped_outcomes
@@ -62,6 +60,8 @@ from skypilot.progress import progress as tqdm  # tqdm on a terminal, a line eve
 from skypilot.render import focus_sweeps, plot_mission, render_plan
 from skypilot.sim.sim_config import DEFAULT_PARAMS
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
+from skypilot_bringup.coverage_executive import CoverageExecutiveNode
+from skypilot_bringup.graph_executor import DrainingExecutor
 from skypilot_bringup.mission_recorder import MissionRecorder
 
 # The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the

@@ -7,11 +7,18 @@ import math
 import numpy as np
 from geometry_msgs.msg import Pose
 from nav_msgs.msg import OccupancyGrid
-from skypilot.errors import RefusedInputError
-from skypilot.grid import GridMap
-from skypilot.validation import DEFAULT_LIMITS, SizeLimits, ValidationError, check_map_size, check_origin, check_resolution
 from std_msgs.msg import Header
 
+from skypilot.errors import RefusedInputError
+from skypilot.grid import GridMap
+from skypilot.validation import (
+    DEFAULT_LIMITS,
+    SizeLimits,
+    ValidationError,
+    check_map_size,
+    check_origin,
+    check_resolution,
+)
 from skypilot_common.geometry import yaw_of
 
 OCCUPIED, FREE, UNKNOWN = 100, 0, -1

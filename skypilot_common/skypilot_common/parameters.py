@@ -52,6 +52,7 @@ from typing import Any, Union
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.exceptions import InvalidParameterValueException, ParameterException
+
 from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_int, check_number
 

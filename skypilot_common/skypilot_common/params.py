@@ -7,8 +7,8 @@ import time
 from typing import Any
 
 from rclpy.node import Node
-from skypilot.validation import SizeLimits, check_int, check_number
 
+from skypilot.validation import SizeLimits, check_int, check_number
 from skypilot_common.diagnostics import ERROR
 from skypilot_common.parameters import LIMIT_SPECS, declare, limits_from
 

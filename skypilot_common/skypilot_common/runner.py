@@ -8,6 +8,7 @@ from collections.abc import Callable
 import rclpy
 from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.node import Node
+
 from skypilot.errors import SkypilotError
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 from sensor_msgs.msg import LaserScan
+
 from skypilot.localization import Scan
 
 

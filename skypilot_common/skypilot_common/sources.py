@@ -23,9 +23,9 @@ from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
-from skypilot.sources import ANY, POLICIES, Endpoint, InputSpec, InputState, SourceGuard, Verdict
 from std_msgs.msg import Empty
 
+from skypilot.sources import ANY, POLICIES, Endpoint, InputSpec, InputState, SourceGuard, Verdict
 from skypilot_common import parameters as P
 from skypilot_common.diagnostics import ERROR, Health
 from skypilot_common.names import status_prefix

@@ -34,24 +34,25 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
-from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
-from skypilot.localization.motion import MotionPrior, PriorTrack
-from skypilot.localization.stamped_history import StampedHistory
-from skypilot.errors import SkypilotError
-from skypilot.grid import GridMap
-from skypilot.validation import check_origin
-from skypilot_msgs.msg import CoverageMap
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.faults import FaultCounter
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy
+from skypilot_common.names import node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
-
 from skypilot_common.runner import run_node
 from skypilot_common.sources import SourceWatch, source_specs
-from skypilot_common.names import node_kwargs
+from skypilot_msgs.msg import CoverageMap
+
+from skypilot.errors import SkypilotError
+from skypilot.grid import GridMap
+from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
+from skypilot.localization.motion import MotionPrior, PriorTrack
+from skypilot.localization.stamped_history import StampedHistory
+from skypilot.validation import check_origin
+
 UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
 _MATCH = MatcherConfig()
 _MOTION = MotionPrior()

@@ -25,18 +25,18 @@ from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
+from skypilot_common import parameters as P
+from skypilot_common.geometry import yaw_of
+from skypilot_common.maps import grid_from_occupancy
+from skypilot_common.names import node_kwargs
+from skypilot_common.qos import LATCHED, SENSOR
+from skypilot_common.runner import run_node
+from skypilot_common.scans import laser_scan_msg
+
 from skypilot.errors import SkypilotError
 from skypilot.grid import GridMap, load_map
 from skypilot.perception.world import flat_cells, with_obstacles
 from skypilot.sim.radar import RadarModel, simulate_scan
-from skypilot_common import parameters as P
-from skypilot_common.geometry import yaw_of
-from skypilot_common.maps import grid_from_occupancy
-from skypilot_common.scans import laser_scan_msg
-from skypilot_common.qos import LATCHED, SENSOR
-
-from skypilot_common.runner import run_node
-from skypilot_common.names import node_kwargs
 
 _RADAR = RadarModel()
 

@@ -7,15 +7,23 @@ import math
 import numpy as np
 from geometry_msgs.msg import Point, Pose, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
-from skypilot.coverage import CoverageState, evaluate_trajectory
-from skypilot.grid import Cell, GridMap
-from skypilot.session import PlanResult
-from skypilot.validation import DEFAULT_LIMITS, SizeLimits, ValidationError, check_cell, check_map_size, check_origin, check_resolution
+from skypilot_common.maps import check_unrotated, origin_pose
 from skypilot_msgs.msg import Cell as CellMsg
 from skypilot_msgs.msg import CoverageMap, PathPlan
 from std_msgs.msg import Header
 
-from skypilot_common.maps import check_unrotated, origin_pose
+from skypilot.coverage import CoverageState, evaluate_trajectory
+from skypilot.grid import Cell, GridMap
+from skypilot.session import PlanResult
+from skypilot.validation import (
+    DEFAULT_LIMITS,
+    SizeLimits,
+    ValidationError,
+    check_cell,
+    check_map_size,
+    check_origin,
+    check_resolution,
+)
 
 
 def coverage_map_msg(grid: GridMap, coverage: CoverageState, trajectory: list[Cell], header: Header) -> CoverageMap:

@@ -31,27 +31,26 @@ from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
-from skypilot.errors import SkypilotError
-from skypilot.grid import GridMap, load_map
-from skypilot.perception import ObstacleMapper, OccupancyConfig, PromotionConfig, ScanRejected, scan_from_fields
-from skypilot.perception.scan_pairing import Pairing, Pose2D, ScanPosePairing
-from skypilot.tracker import CoverageTracker
-from skypilot_msgs.msg import CoverageMap
-from std_msgs.msg import Header
-from std_srvs.srv import Trigger
-
-from skypilot_planner import conversions
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.faults import FaultCounter
 from skypilot_common.geometry import yaw_of
 from skypilot_common.maps import grid_from_occupancy, occupancy_from_grid, origin_pose
+from skypilot_common.names import node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
-
 from skypilot_common.runner import run_node
 from skypilot_common.sources import SourceWatch, source_specs
-from skypilot_common.names import node_kwargs
+from skypilot_msgs.msg import CoverageMap
+from std_msgs.msg import Header
+from std_srvs.srv import Trigger
+
+from skypilot.errors import SkypilotError
+from skypilot.grid import GridMap, load_map
+from skypilot.perception import ObstacleMapper, OccupancyConfig, PromotionConfig, ScanRejected, scan_from_fields
+from skypilot.perception.scan_pairing import Pairing, Pose2D, ScanPosePairing
+from skypilot.tracker import CoverageTracker
+from skypilot_planner import conversions
 
 MAX_INTERPOLATED_TURN_RAD = 0.1  # a scan between two fixes this far apart in heading is not interpolated
 

@@ -17,18 +17,18 @@ from geometry_msgs.msg import PoseWithCovarianceStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from skypilot_common.names import DEFAULT_NAMESPACE
+from skypilot_common.qos import RELIABLE
+from skypilot_msgs.srv import PlanPath
+
 from skypilot.coverage import evaluate_trajectory, validate_plan
 from skypilot.domain import isolate
 from skypilot.errors import SkypilotError
 from skypilot.grid import load_map
 from skypilot.render import render_plan
-from skypilot_msgs.srv import PlanPath
-
 from skypilot_planner import conversions
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
-from skypilot_common.names import DEFAULT_NAMESPACE
-from skypilot_common.qos import RELIABLE
 
 
 def _default_map() -> str:

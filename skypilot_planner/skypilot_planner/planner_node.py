@@ -35,31 +35,30 @@ from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
-from skypilot.instruction.llm_parser import PARSER_MODES
-from skypilot.instruction.reader_factory import READER_PARAMETERS, reader_from_parameters
-from skypilot.errors import RefusedInputError, SkypilotError, UnavailableError
-from skypilot.plan_runner import PlanOrder, PlanRunner, PlanTicket
-from skypilot.planners import PLANNER_NAMES, planner_parameters
-from skypilot.planners.mission import MissionPlanner
-from skypilot.instruction.echo import said_back
-from skypilot.session import PlanCode, PlanningSession, PlanResult, SessionError, code_of, parse_mission, spec_document
-from skypilot.tracker import settled_cell
-from skypilot.validation import WEIGHT_RANGES, check_cell
-from skypilot_msgs.msg import CoverageMap, PathPlan
-from skypilot_msgs.srv import PlanPath
-from std_msgs.msg import Header, String
-
-from skypilot_planner import conversions
-from skypilot_planner.plan_worker import ReadWorker, wait_for
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.faults import FaultCounter
+from skypilot_common.names import node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE
-
 from skypilot_common.runner import run_node
 from skypilot_common.sources import SourceWatch, source_specs
-from skypilot_common.names import node_kwargs
+from skypilot_msgs.msg import CoverageMap, PathPlan
+from skypilot_msgs.srv import PlanPath
+from std_msgs.msg import Header, String
+
+from skypilot.errors import RefusedInputError, SkypilotError, UnavailableError
+from skypilot.instruction.echo import said_back
+from skypilot.instruction.llm_parser import PARSER_MODES
+from skypilot.instruction.reader_factory import READER_PARAMETERS, reader_from_parameters
+from skypilot.plan_runner import PlanOrder, PlanRunner, PlanTicket
+from skypilot.planners import PLANNER_NAMES, planner_parameters
+from skypilot.planners.mission import MissionPlanner
+from skypilot.session import PlanCode, PlanningSession, PlanResult, SessionError, code_of, parse_mission, spec_document
+from skypilot.tracker import settled_cell
+from skypilot.validation import WEIGHT_RANGES, check_cell
+from skypilot_planner import conversions
+from skypilot_planner.plan_worker import ReadWorker, wait_for
 
 SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
 _MISSION = {f.name: f.default for f in dataclasses.fields(MissionPlanner)}  # the weights' defaults
