@@ -116,3 +116,13 @@ def test_colcon_test_runs_each_packages_project_tests_with_pytest():
         assert re.search(r"extras_require=\{'test': \['pytest'\]\}", setup), f"{package}/setup.py"
         assert f'("{package}")' in (REPO / package / "test" / "test_project_tests.py").read_text()
         assert finder(package), f"no test under test/ imports {package}"
+
+
+def test_the_readme_is_a_short_front_door_whose_paths_exist():
+    readme = (REPO / "README.md").read_text()
+    assert len(readme.splitlines()) < 150, "README.md is the front door: results go to docs/results.md"
+    assert "┌─ planner node" in readme and "PlanningSession" in readme  # the diagram of a plan request
+    paths = set(re.findall(r"`((?:docs|config|scripts|bench|src|test|models|skypilot_\w+)/[\w./-]*)`", readme))
+    assert len(paths) >= 20, paths
+    missing = sorted(p for p in paths if not (REPO / p.rstrip("/")).exists())
+    assert not missing, f"README.md names paths that do not exist: {missing}"
