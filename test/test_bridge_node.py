@@ -375,10 +375,11 @@ def test_max_speed_changes_in_flight_and_bad_values_or_read_only_ones_are_refuse
 def test_a_stalled_flight_is_an_error_on_diagnostics_and_in_the_vehicle_state():
     # the sim's offboard-loss failsafe (PX4's COM_OF_LOSS_T 1 s) took the vehicle to hold when
     # the setpoint thread starved for a second on the loaded 2-core machine: this test is about
-    # the progress watchdog, so the stream may pause for 5 s
+    # the progress watchdog, so the stream may pause for 5 s; and the watchdog gives 3 s, not 1 s
+    # (a clean clone under load: "no progress toward (1.00, 1.00, 0.70) m for 1.1 s" before the leg)
     sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, params={"COM_OF_LOSS_T": 5.0})
     h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 2.0,
-                 "param_check": "off", "progress_timeout_s": 1.0, "stall_action": "hold"})
+                 "param_check": "off", "progress_timeout_s": 3.0, "stall_action": "hold"})
     try:
         assert wait_until(lambda: h.states and h.states[-1].connected and h.poses, 10.0)
         # the default altitude (Takeoff.altitude_m 0): the configured 0.8 m

@@ -204,7 +204,10 @@ def test_setup_signing_gives_the_sim_our_key_then_only_signed_frames_pass(tmp_pa
             assert CommandClient(signed).request_message(242).ok
             # a client without the key may read the signed stream, but is not obeyed
             assert plain.wait_connected(3.0)
-            res = CommandClient(plain, CommandTimeouts(timeout_s=0.3, retries=1)).request_message(242)
+            # a command the signed client never sent (520, autopilot capabilities): a late or repeated
+            # ACK of its REQUEST_MESSAGE, heard on the same port, read as this one's (a clean clone
+            # under load: result 0 for 512)
+            res = CommandClient(plain, CommandTimeouts(timeout_s=0.3, retries=1)).command_long(520, (1.0,))
             assert res.result == -1  # NO_ACK: the sim dropped the unsigned command
         finally:
             signed.close()
