@@ -76,7 +76,9 @@ class Harness:
         if field is not None:
             self.map_pub.publish(field)
 
-    def call(self, srv_type, name: str, request, timeout_s: float = 10.0):
+    def call(self, srv_type, name: str, request, timeout_s: float = 30.0):
+        # 30 s: a take-off first waits for the estimate to settle and asks OFFBOARD up to four
+        # times; on a loaded machine (a clean clone's 3 workers on 2 cores) that took over 10 s
         client = self.probe.create_client(srv_type, name)
         assert client.wait_for_service(timeout_sec=timeout_s), f"{name} not available"
         future = client.call_async(request)

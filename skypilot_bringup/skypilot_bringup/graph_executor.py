@@ -33,8 +33,8 @@ class DrainingExecutor(Executor):
             handler, _entity, _node = self.wait_for_ready_callbacks(timeout_sec=timeout_sec)
         except (ShutdownException, ExternalShutdownException, TimeoutException):
             return
-        future = self._pool.submit(handler)
-        with self._lock:
+        with self._lock:  # registered before it can run: a callback is never running but uncounted
+            future = self._pool.submit(handler)
             self._running.add(future)
         future.add_done_callback(lambda f, h=handler: self._finished(f, h))
 
