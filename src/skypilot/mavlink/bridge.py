@@ -494,11 +494,16 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         res = self.commands.set_mode("offboard")
         for _ in range(3):
             # PX4 has not seen enough of the stream yet (link latency, a busy companion whose
-            # 20 Hz stream thread starved past PX4's 0.5 s): half a warm-up, then ask again;
-            # the fourth refusal stands
+            # 20 Hz stream thread starved past PX4's 0.5 s): ask again; the fourth refusal stands
             if res.result != MAV_RESULT_TEMPORARILY_REJECTED or not self.link.connected:
                 break
-            time.sleep(self.config.offboard_warmup_s / 2)
+            # a stream that runs but is not heard (seen on a loaded machine: alive for 3 s, "no
+            # offboard signal") is replaced by a fresh one, warmed up again before asking
+            log.warning("OFFBOARD refused for now (%s): restarting the setpoint stream",
+                        " | ".join(res.status_text) or "no reason given")
+            self.offboard.stop()
+            self.offboard.start(self._pos_ned or start_at, yaw)
+            time.sleep(self.config.offboard_warmup_s)
             res = self.commands.set_mode("offboard")
         if not res.ok:
             self.offboard.stop()
