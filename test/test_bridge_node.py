@@ -231,6 +231,9 @@ def test_node_flies_path_plan_waypoints_when_filled():
         sim.stop()
 
 
+@pytest.mark.slow  # in 3 of the last 4 clean-clone fast-tier runs (3 workers, 2 cores) its take-off was
+# refused: the simulated PX4 said "no offboard signal" with the bridge's stream sending (48 setpoints
+# in 3.6 s); not root-caused (issue 21 note): in the slow tier until it is, the assertion unchanged
 def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_for_one():
     # a stand-in planner on /skypilot/plan whose pose lags: its first 3 answers still start from
     # (0, 1), then it plans from the vehicle's real cell
