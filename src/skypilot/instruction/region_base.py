@@ -1,0 +1,205 @@
+"""The region reader's base: token access and the small readers every region form uses
+(cells, signed numbers, number lists, open ends, depths, corners, block sizes, axis values)."""
+
+from __future__ import annotations
+
+from skypilot import regions as R
+from skypilot.instruction.lexicon import (
+    _COMPASS2,
+    _HORIZ,
+    _ORDINALS,
+    _QUAD_OF,
+    _ROMAN,
+    _VERT,
+)
+from skypilot.instruction.region_words import (
+    _AXIS_WORDS,
+    _CORNER_OF_QUAD,
+    _DEPTH_UNITS,
+    _DEPTH_WORDS,
+    _OPEN_END_WORDS,
+    _OPEN_ENDS,
+    Special,
+    _num,
+)
+from skypilot.instruction.tokens import Token
+from skypilot.regions import Region
+
+
+class _ReaderBase:
+    """Token access and the shared sub-readers of :class:`~skypilot.instruction.regions._RegionReader`."""
+
+    def __init__(self, toks: list[Token], width: int, height: int):
+        self.t, self.w, self.h = toks, width, height
+        self.edge_side = ""  # set by _read_side: the region just read is a side's edge of depth 1 ...
+        self.half_side = ""  # ... or a side's half (both may be refined by what follows them)
+
+    def tok(self, i: int) -> str:
+        return self.t[i].text if 0 <= i < len(self.t) else ""
+
+    # cells: (x, y) / [x, y] / (x y) / x=3, y=4
+    def cell(self, i: int) -> tuple[tuple[int, int], int] | None:
+        if self.tok(i) in ("(", "["):
+            j = i + 1
+            x, j = self.signed(j)
+            if x is None:
+                return None
+            if self.tok(j) in (",", ";"):
+                j += 1
+            y, j = self.signed(j)
+            if y is None or self.tok(j) not in (")", "]"):
+                return None
+            return (x, y), j + 1
+        if self.tok(i) == "x":
+            j = i + 1 + (self.tok(i + 1) in ("=", ":"))
+            x, j = self.signed(j)
+            if x is None:
+                return None
+            j += self.tok(j) in (",", "and")
+            if self.tok(j) != "y":
+                return None
+            j += 1 + (self.tok(j + 1) in ("=", ":"))
+            y, j = self.signed(j)
+            if y is None:
+                return None
+            return (x, y), j
+        return None
+
+    def signed(self, j: int) -> tuple[int | None, int]:
+        neg = self.tok(j) == "-"
+        n = _num(self.t[j + neg]) if j + neg < len(self.t) else None
+        if n is None:
+            return None, j
+        return (-n if neg else n), j + neg + 1
+
+    def open_end(self, k: int) -> tuple[bool, int] | None:
+        """"and up" / "and above" / "onwards" (True: to the far side) or "and below" (False:
+        to 0) at ``k``: (direction, next index)."""
+        if self.tok(k) in _OPEN_END_WORDS:
+            return _OPEN_END_WORDS[self.tok(k)], k + 1
+        pair = (self.tok(k), self.tok(k + 1))
+        if pair in _OPEN_ENDS:
+            return _OPEN_ENDS[pair], k + 2
+        if pair in (("or", "more"), ("or", "higher"), ("or", "above"), ("or", "greater")):
+            return True, k + 2
+        if pair in (("or", "less"), ("or", "lower"), ("or", "below"), ("or", "fewer")):
+            return False, k + 2
+        return None
+
+    def _ranged(self, axis: str, lo: int, hi: int, k: int) -> tuple[Region, int]:
+        """Rows / columns ``lo..hi``, extended to the field's edge by an open end after ``k``."""
+        far = (self.h if axis == "y" else self.w) - 1
+        end = self.open_end(k) if lo == hi else None
+        if end is None:
+            return self._axis_region(axis, lo, hi), k
+        return self._axis_region(axis, lo, far) if end[0] else self._axis_region(axis, 0, hi), end[1]
+
+    def numlist(self, i: int) -> tuple[list[tuple[int, int]], int]:
+        """``2``, ``2-4``, ``2 to 4``, ``2, 3 and 5`` -> inclusive ranges."""
+        out: list[tuple[int, int]] = []
+        j = i
+        while True:
+            a = _num(self.t[j]) if j < len(self.t) else None
+            if a is None:
+                break
+            j += 1
+            if self.tok(j) in ("-", "to", "through", "thru", "until", "till") and j + 1 < len(self.t) and _num(self.t[j + 1]) is not None:
+                out.append((a, _num(self.t[j + 1])))  # type: ignore[arg-type]
+                j += 2
+            else:
+                out.append((a, a))
+            if self.tok(j) in (",", "and", "&") and j + 1 < len(self.t) and _num(self.t[j + 1]) is not None:
+                j += 1
+                continue
+            break
+        return out, j
+
+    def quadnums(self, i: int) -> tuple[list[int], int]:
+        out: list[int] = []
+        j = i
+        while True:
+            w = self.tok(j)
+            n = _ROMAN.get(w) if w in _ROMAN else _num(self.t[j]) if j < len(self.t) else None
+            if n is None and w in _ORDINALS:
+                n = _ORDINALS[w]
+            if n is None:
+                break
+            out.append(n)
+            j += 1
+            if self.tok(j) in (",", "and", "&") and (self.tok(j + 1) in _ROMAN or _num(self.t[j + 1] if j + 1 < len(self.t) else None) is not None):
+                j += 1
+                continue
+            break
+        return out, j
+
+    def read(self, i: int) -> tuple[Region | Special, int] | None:
+        """The region at ``i`` (the full reader's; the forms read nested regions through it)."""
+        raise NotImplementedError
+
+    def depth(self, j: int) -> tuple[int, int] | None:
+        """"two cells deep" / "3 rows wide" / "2 deep" at ``j``: (count, next index)."""
+        n = _num(self.t[j]) if j < len(self.t) else None
+        if n is None:
+            return None
+        k = j + 1 + (self.tok(j + 1) in _DEPTH_UNITS)
+        if self.tok(k) not in _DEPTH_WORDS or (self.tok(k) == "in" and k == j + 1):
+            return None
+        return n, k + 1
+
+    def _middle_block(self, nx: int, ny: int) -> Region:
+        x0, y0 = max(0, (self.w - nx) // 2), max(0, (self.h - ny) // 2)
+        box = R.rectangle((x0, y0), (x0 + nx - 1, y0 + ny - 1), self.w, self.h)
+        return R.Region(f"the {nx} x {ny} block in the middle", box.cells)
+
+    def axis_value(self, j: int) -> tuple[str, int | None, int]:
+        """``x = 3`` / ``column 3`` / ``y 4`` / ``row 4`` at ``j``: (axis, number, next index);
+        axis "" where ``j`` names no axis."""
+        a = self.tok(j)
+        axis = _AXIS_WORDS.get(a, "")
+        if not axis:
+            return "", None, j
+        k = j + 1 + (self.tok(j + 1) in ("number", "#"))
+        k += self.tok(k) in ("=", ":")
+        n = _num(self.t[k]) if k < len(self.t) else None
+        return axis, n, k + (n is not None)
+
+    def _axis_region(self, axis: str, a: int, b: int) -> Region:
+        return (R.columns if axis == "x" else R.rows)(a, b, self.w, self.h)
+
+    def corner_at(self, j: int) -> tuple[str, int] | None:
+        """A corner named at ``j`` ("top-right", "north west", "NE", "upper left hand"):
+        (ne / nw / se / sw, next index after an optional "corner")."""
+        t = self.tok
+        a, b = t(j), t(j + 1)
+        if a in _COMPASS2:
+            name, k = _CORNER_OF_QUAD[_COMPASS2[a][0]], j + 1
+        elif (a in _VERT and b in _HORIZ) or (a in _HORIZ and b in _VERT):
+            v, hz = (_VERT[a], _HORIZ[b]) if a in _VERT else (_VERT[b], _HORIZ[a])
+            name, k = _CORNER_OF_QUAD[_QUAD_OF[(v, hz)]], j + 2
+        else:
+            return None
+        k += t(k) == "hand"
+        k += t(k) in ("corner", "corners")
+        return name, k
+
+    def block_size(self, j: int) -> tuple[int, int, int] | None:
+        """``3 by 3`` / ``3x3`` / ``3 x 2`` / ``three by three`` at ``j``: (columns, rows, next)."""
+        t = self.tok
+        n1 = _num(self.t[j]) if j < len(self.t) else None
+        if n1 is None:
+            return None
+        k = j + 1 + (t(j + 1) == "-")
+        if t(k) not in ("by", "x"):
+            return None
+        k += 1 + (t(k + 1) == "-")
+        n2 = _num(self.t[k]) if k < len(self.t) else None
+        if n2 is None:
+            return None
+        return n1, n2, k + 1
+
+    def _cell_or_rect(self, j: int) -> tuple[Region, int]:
+        c1, k = self.cell(j)  # type: ignore[misc]
+        if self.tok(k) in ("to", "-", "through", "thru", "until", "till") and self.cell(k + 1):
+            c2, k2 = self.cell(k + 1)  # type: ignore[misc]
+            return R.rectangle(c1, c2, self.w, self.h), k2
+        return R.cell(c1, self.w, self.h), k

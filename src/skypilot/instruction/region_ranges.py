@@ -1,0 +1,166 @@
+"""Region forms by range: "north of y = 6", "y > 6", "x from 2 to 4", "between columns 1 and 3",
+corner blocks ("the 3 by 3 block in the top-right corner")."""
+
+from __future__ import annotations
+
+from skypilot import regions as R
+from skypilot.instruction.region_base import _ReaderBase
+from skypilot.instruction.region_words import (
+    _AXIS_WORDS,
+    _BARE_RELATIVE,
+    _BLOCK_NOUNS,
+    _COMPARE_WORDS,
+    _RELATIVE,
+    _num,
+    _Pass,
+    _Result,
+)
+from skypilot.regions import Region, RegionError
+
+
+class _RangeForms(_ReaderBase):
+    """Relative ranges, comparisons, one-axis ranges and corner blocks."""
+
+    def _read_range(self, j: int) -> _Result | _Pass:
+        """Relative ranges, one-axis ranges and corner blocks; NEXT for other words."""
+        for reader in (self._read_relative, self._read_axis_range, self._read_block):
+            r = reader(j)
+            if r is not _Pass.NEXT:
+                return r
+        return _Pass.NEXT
+
+    def _read_relative(self, j: int) -> _Result | _Pass:
+        """"north of y = 6" (y > 6), "below row 3" (y < 3), "west of column 2" (x < 2),
+        "y > 6", "x at least 5"; the line named is never included unless the operator says so."""
+        t = self.tok
+        a = t(j)
+        if a in _AXIS_WORDS and a not in ("rows", "columns", "cols"):
+            return self._read_comparison(j)
+        if a not in _RELATIVE:
+            return _Pass.NEXT
+        k = j + 1 + (t(j + 1) == "hand")
+        if t(k) in ("of", "from"):
+            k += 1
+        elif a not in _BARE_RELATIVE:
+            return _Pass.NEXT  # "the north half" is a half, not a range
+        k += t(k) == "the"
+        axis, n, k2 = self.axis_value(k)
+        bare = t(j + 1) not in ("of", "from")
+        want, op = _RELATIVE[a]
+        if not axis or (bare and (n is None or want not in ("", axis))):
+            return _Pass.NEXT  # "over column 2" is where, not a range
+        if t(k2) in ("-", "to", "through", "thru", "until", "till") and k2 + 1 < len(self.t) and _num(self.t[k2 + 1]) is not None:
+            return _Pass.NEXT  # "over y 5-7": the range itself, read by the axis reader
+        if n is None:
+            raise RegionError(f"'{a} of {t(k)}' needs a number, e.g. 'north of y = 6'")
+        if want not in ("", axis):
+            raise RegionError(f"'{a} of {t(k)} {n}' mixes directions: north / south go with y or a row, "
+                              "east / west with x or a column")
+        if t(k2) in ("inclusive", "included"):
+            op, k2 = op + "=", k2 + 1
+        elif t(k2) == "and" and t(k2 + 1) in ("above", "below", "beyond", "more", "up", "higher", "over", "under", "lower"):
+            op, k2 = op + "=", k2 + 2
+        return R.beyond(axis, op, n, self.w, self.h), k2
+
+    def _read_comparison(self, j: int) -> _Result | _Pass:
+        """``y > 6``, ``y >= 6``, ``x < 3``, ``y greater than 5``, ``x at most 3``, ``y above 5``;
+        a lone axis word with a range ("x from 2 to 4") is the axis reader's."""
+        t = self.tok
+        axis = _AXIS_WORDS[t(j)]
+        k = j + 1 + (t(j + 1) in ("is", "are", "values", "value"))  # "wherever y is greater than 6"
+        op = ""
+        if t(k) in (">", "<"):
+            op, k = t(k), k + 1
+            if t(k) == "=":
+                op, k = op + "=", k + 1
+        else:
+            for words, o in _COMPARE_WORDS:
+                if tuple(t(k + i) for i in range(len(words))) == words:
+                    op, k = o, k + len(words)
+                    break
+        if not op:
+            return _Pass.NEXT
+        n = _num(self.t[k]) if k < len(self.t) else None
+        if n is None:
+            raise RegionError(f"'{t(j)} {op}' needs a number, e.g. 'y > 6'")
+        return R.beyond(axis, op, n, self.w, self.h), k + 1
+
+    def _read_axis_range(self, j: int) -> _Result | _Pass:
+        """"x from 2 to 4", "x between 5 and 9", "y = 0 to 2", "from x = 3 to x = 5", "from row 3
+        to row 5", "between columns 1 and 3", "x 1-4, y 2-6" (a rectangle)."""
+        t = self.tok
+        if t(j) in ("from", "between"):
+            axis, a, k = self.axis_value(j + 1)
+            if not axis or a is None or t(k) not in ("to", "and", "-", "through", "thru", "until", "till"):
+                return _Pass.NEXT
+            axis2, b, k2 = self.axis_value(k + 1)
+            if axis2 and axis2 != axis:
+                return _Pass.NEXT
+            if not axis2:
+                b = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
+                k2 = k + 2
+            if b is None:
+                return _Pass.NEXT
+            return self._axis_pair(axis, a, b, k2)
+        if t(j) not in ("x", "y"):
+            return _Pass.NEXT
+        k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values"))
+        k += t(k) in ("=", ":", "from", "between")
+        if t(k) in ("[", "(") and t(k + 2) in (",", "-", "to") and t(k + 4) in ("]", ")") and t(k - 1) == "in":
+            lo, hi = _num(self.t[k + 1]), _num(self.t[k + 3]) if k + 3 < len(self.t) else None
+            if lo is not None and hi is not None:  # "x in [2, 4]"
+                return self._axis_region(t(j), lo, hi), k + 5
+        ranges, k2 = self.numlist(k)
+        if len(ranges) == 2 and t(k - 1) == "between" and all(lo == hi for lo, hi in ranges):
+            ranges = [(ranges[0][0], ranges[1][0])]  # "x between 5 and 9" is the strip 5..9
+        if len(ranges) != 1:
+            return _Pass.NEXT if not ranges else None
+        (lo, hi), other = ranges[0], {"x": "y", "y": "x"}[t(j)]
+        k3 = k2 + (t(k2) in (",", "and"))
+        if t(k3) == other:  # "x 1-4, y 2-6": a rectangle
+            k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between"))
+            ys, k5 = self.numlist(k4)
+            if len(ys) == 1:
+                (y0, y1) = ys[0]
+                xr, yr = ((lo, hi), (y0, y1)) if t(j) == "x" else ((y0, y1), (lo, hi))
+                return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), k5
+            return None
+        return self._ranged(t(j), lo, hi, k2)  # "y = 5 and above"
+
+    def _axis_pair(self, axis: str, a: int, b: int, k: int) -> tuple[Region, int]:
+        """"between x 3 and 6" and, after it, "and (between) y 2 and 5": a rectangle."""
+        t = self.tok
+        k2 = k + (t(k) in (",", "and"))
+        k2 += t(k2) in ("between", "from")
+        axis2, c, k3 = self.axis_value(k2)
+        if k2 > k and axis2 and axis2 != axis and c is not None and t(k3) in ("and", "to", "-", "through", "thru"):
+            d = _num(self.t[k3 + 1]) if k3 + 1 < len(self.t) else None
+            if d is not None:
+                xs, ys = ((a, b), (c, d)) if axis == "x" else ((c, d), (a, b))
+                return R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), self.w, self.h), k3 + 2
+        return self._axis_region(axis, a, b), k
+
+    def _read_block(self, j: int) -> _Result | _Pass:
+        """"the 3 by 3 block in the top-right corner", "a 2x2 square at the NW corner", "the
+        top-left 4 by 4 block" (N columns by M rows in a corner)."""
+        t = self.tok
+        corner = self.corner_at(j)
+        at = corner[1] if corner else j
+        if corner and t(at) in _BLOCK_NOUNS | {"block"} and t(at + 1) == "of":
+            at += 2  # "the north east corner block of 3x3 cells"
+        size = self.block_size(at)
+        if size is None:
+            return _Pass.NEXT
+        nx, ny, k = size
+        k += t(k) in ("cell", "cells")
+        k += t(k) in _BLOCK_NOUNS
+        if corner is None:
+            k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
+            k2 += t(k2) == "the"
+            if t(k2) in ("middle", "centre", "center") and k2 > k:  # "the 3 by 3 block in the middle"
+                return self._middle_block(nx, ny), k2 + 1 + (t(k2 + 1) in ("of", "field"))
+            corner = self.corner_at(k2)
+            if corner is None:
+                raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
+            k = corner[1]
+        return R.corner_block(corner[0], nx, ny, self.w, self.h), k

@@ -1,0 +1,207 @@
+"""Region forms named by a side or a number: quadrants, edges, halves, strips, fractions,
+the outermost rows, rows / columns by number, the centre."""
+
+from __future__ import annotations
+
+import re
+
+from skypilot import regions as R
+from skypilot.instruction.lexicon import (
+    _COMPASS2,
+    _EXTREME,
+    _HALF_NOUNS,
+    _HORIZ,
+    _ORDINALS,
+    _QUAD_OF,
+    _QUAD_WORDS,
+    _ROMAN,
+    _VERT,
+)
+from skypilot.instruction.region_base import _ReaderBase
+from skypilot.instruction.region_words import (
+    _BLOCK_NOUNS,
+    _BOTH_EDGES,
+    _CORNER_OF_QUAD,
+    _DEMONSTRATIVES,
+    _STRIP_NOUNS,
+    _noun_like,
+    _num,
+    _Pass,
+    _Result,
+)
+from skypilot.regions import Region, RegionError
+
+
+class _SideForms(_ReaderBase):
+    """Quadrants, sides, edges, halves, strips, numbered rows and columns, the centre."""
+
+    def _read_quadrant(self, j: int) -> _Result | _Pass:
+        """Quadrants by number, name or compass corner."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
+        # quadrants
+        if a in _QUAD_WORDS or a == "q":
+            nums, k = self.quadnums(j + 1)
+            if not nums:
+                k = j + 1 + (t(j + 1) in ("in", "at", "on", "to"))
+                k += t(k) == "the"
+                corner = self.corner_at(k) if k > j + 1 else None
+                if corner is not None:  # "the quadrant in the lower right"
+                    return R.quadrant({v: q for q, v in _CORNER_OF_QUAD.items()}[corner[0]], w, h), corner[1]
+                if a in ("quarter", "quarters") or t(j - 1) in _DEMONSTRATIVES:
+                    return None  # "that quadrant" stands for one said before
+                raise RegionError("which quadrant? say I, II, III or IV (I = top-right)")
+            return R.union([R.quadrant(n, w, h) for n in nums]), k
+        m = re.fullmatch(r"q([1-4]|i{1,3}|iv)", a)
+        if m:
+            n = int(m.group(1)) if m.group(1).isdigit() else _ROMAN[m.group(1)]
+            return R.quadrant(n, w, h), j + 1
+        if a in _ORDINALS and t(j + 1) in _QUAD_WORDS:
+            return R.quadrant(_ORDINALS[a], w, h), j + 2
+        if a in ("ii", "iii", "iv"):  # bare roman numerals; a bare "i" is the pronoun
+            return R.quadrant(_ROMAN[a], w, h), j + 1
+        if a in ("all", "every", "each") and t(j + 1 + (t(j + 1) == "four")) in _QUAD_WORDS | {"cell", "cells"}:
+            return R.whole(w, h), j + 2 + (t(j + 1) == "four")
+        # compass quadrants: north-east, top left, upper-right hand corner, NE
+        if a in _COMPASS2:
+            return R.quadrant(_COMPASS2[a][0], w, h), j + 1
+        if (a in _VERT and t(j + 1) in _HORIZ) or (a in _HORIZ and t(j + 1) in _VERT):
+            v, hz = (_VERT.get(a), _HORIZ.get(t(j + 1))) if a in _VERT else (_VERT[t(j + 1)], _HORIZ[a])
+            k = j + 2 + (t(j + 2) == "hand")
+            if t(k) == "corner" and t(k + 1) == "cell":
+                x = 0 if hz == "west" else w - 1
+                y = 0 if v == "south" else h - 1
+                return R.cell((x, y), w, h), k + 2
+            return R.quadrant(_QUAD_OF[(v, hz)], w, h), k  # type: ignore[index]
+        return _Pass.NEXT
+
+    def _read_side(self, j: int) -> _Result | _Pass:
+        """Edge rows / columns and halves named by their side."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
+        lead = _num(self.t[j]) if j < len(self.t) else None
+        s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
+        if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in (
+            "on", "at", "along", "of", "nearest", "closest"
+        ):  # "the two columns on the west side", "the 3 rows at the top"
+            k = j + 3 + (t(j + 3) in ("the", "to"))
+            k += t(k) == "the"
+            s3 = _VERT.get(t(k)) or _HORIZ.get(t(k))
+            if s3 and t(j + 1).startswith("row") == (s3 in ("north", "south")):
+                return R.edge_rows(s3, lead, w, h), k + 1 + (t(k + 1) in ("side", "edge", "end", "border"))
+        if lead is not None and s2 and t(j + 2) in ("rows", "columns", "cols", "row", "column"):
+            # "the two rightmost columns", "the 3 top rows"
+            if t(j + 2).startswith("row") != (s2 in ("north", "south")):
+                raise RegionError(f"'{t(j + 1)} {t(j + 2)}' mixes a row or column with the wrong side")
+            return R.edge_rows(s2, lead, w, h), j + 3
+        # edge rows / columns: the top row, the left two columns, rightmost column, top edge
+        side = _VERT.get(a) or _HORIZ.get(a) or _EXTREME.get(a)
+        if side:
+            k = j + 1
+            k += t(k) == "hand"
+            count = _num(self.t[k]) if k < len(self.t) else None
+            if count is not None and t(k + 1) in ("rows", "columns", "cols", "row", "column"):
+                k += 1
+            else:
+                count = 1
+            noun = t(k)
+            if noun in ("row", "rows", "column", "columns", "col", "cols", "edge", "border", "boundary", "perimeter"):
+                if noun in ("edge", "border", "boundary", "perimeter"):
+                    noun = "row" if side in ("north", "south") else "column"
+                want_rows = noun.startswith("row")
+                if want_rows != (side in ("north", "south")):
+                    raise RegionError(f"'{a} {noun}' mixes a {'row' if want_rows else 'column'} with the wrong side")
+                self.edge_side = side if count == 1 and t(j + 1) not in ("1", "one") else ""
+                return R.edge_rows(side, count, w, h), k + 1
+            if a in _EXTREME:
+                return R.edge_rows(side, 1, w, h), k
+            if noun in _STRIP_NOUNS:
+                return self._side_strip(side, noun, k + 1)
+            if noun in ("third", "fifth", "quarter", "tenth"):
+                return self._side_fraction(side, noun), k + 1
+            if noun in _HALF_NOUNS:
+                self.half_side = side
+                return R.half(side, w, h), k + 1
+            if self.tok(j - 1) == "the" and noun not in _VERT and noun not in _HORIZ and not _noun_like(noun):
+                self.half_side = side
+                return R.half(side, w, h), k  # "the north", "the left" (not "the east third")
+            return None
+        return _Pass.NEXT
+
+    def _side_strip(self, side: str, noun: str, k: int) -> tuple[Region, int]:
+        """"the eastern strip, x = 9 to 11" (the region said beside it), "the top band, two rows
+        deep"; a strip whose width is not said is refused, never guessed."""
+        t = self.tok
+        if t(k) == ",":
+            depth = self.depth(k + 1)
+            if depth is not None:
+                return R.edge_rows(side, depth[0], self.w, self.h), depth[1]
+            inner = self.read(k + 1)
+            if inner is not None and isinstance(inner[0], Region):
+                return inner  # type: ignore[return-value]
+        depth = self.depth(k)
+        if depth is not None:
+            return R.edge_rows(side, depth[0], self.w, self.h), depth[1]
+        raise RegionError(f"how wide is the {side} {noun}? e.g. 'the {side} {noun}, two cells deep' or 'columns 8 to 9'")
+
+    def _side_fraction(self, side: str, noun: str) -> Region:
+        """"the east third" of a 12-wide field: its 4 eastern columns; refused where the side
+        does not divide ("the east third" of 10 columns is 3 or 4)."""
+        parts = {"third": 3, "fifth": 5, "quarter": 4, "tenth": 10}[noun]
+        n = self.h if side in ("north", "south") else self.w
+        if n % parts:
+            raise RegionError(f"the {side} {noun} of {n} {'rows' if side in ('north', 'south') else 'columns'} "
+                              "is not a whole number of them; name them, e.g. 'columns 7 to 9'")
+        return R.edge_rows(side, n // parts, self.w, self.h)
+
+    def _outermost(self, j: int) -> _Result | _Pass:
+        """"the outermost rows (at the top and bottom)", "the outer columns": both edges."""
+        t = self.tok
+        if t(j) not in ("outermost", "outer") or t(j + 1) not in ("rows", "columns", "cols"):
+            return _Pass.NEXT
+        k = j + 2
+        if t(k) in ("at", "on", "along") and t(k + 1) == "the" and t(k + 3) == "and":
+            y = k + 4 + (t(k + 4) == "the")
+            if (t(k + 2), t(y)) in _BOTH_EDGES:
+                k = y + 1 + (t(y + 1) in ("sides", "edges", "ends"))
+        if t(j + 1) == "rows":
+            return R.union([R.edge_rows("north", 1, self.w, self.h), R.edge_rows("south", 1, self.w, self.h)]), k
+        return R.union([R.edge_rows("east", 1, self.w, self.h), R.edge_rows("west", 1, self.w, self.h)]), k
+
+    def _read_numbered(self, j: int) -> _Result | _Pass:
+        """Rows / columns by number, the centre."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
+        # rows / columns by number (0-based, row 0 = south edge)
+        if a in ("row", "rows", "column", "columns", "col", "cols"):
+            k = j + 1 + (t(j + 1) in ("number", "y", "x", "#"))
+            k += t(k) in ("=", ":")
+            ranges, k2 = self.numlist(k)
+            if not ranges and t(j - 1) in _DEMONSTRATIVES:
+                return None  # "so that row is a no-go": the row said before
+            if not ranges:
+                raise RegionError(f"which {a.rstrip('s')}? give a number (rows count from 0 at the south edge, columns from 0 at the west edge)")
+            if j > 0 and t(j - 1) == "between" and len(ranges) == 2 and all(lo == hi for lo, hi in ranges):
+                # "between rows 3 and 5" is the strip 3..5, not rows 3 and 5 (a hazard read as two lines
+                # would leave row 4 flyable)
+                ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
+            make = R.rows if a.startswith("row") else R.columns
+            if len(ranges) == 1:  # "rows 5 and up", "columns 6 onwards", "rows 3 and below"
+                return self._ranged("y" if a.startswith("row") else "x", *ranges[0], k2)
+            return R.union([make(lo, hi, w, h) for lo, hi in ranges]), k2
+        if a in ("edge", "border", "perimeter", "boundary") and t(j + 1) in ("on", "of", "at", "along"):
+            k = j + 2 + (t(j + 2) == "the")
+            side = _VERT.get(t(k)) or _HORIZ.get(t(k))
+            if side:  # "the perimeter on the north side"
+                return R.edge_rows(side, 1, w, h), k + 1 + (t(k + 1) in ("side", "end", "edge"))
+        if a in ("centre", "center", "middle", "central"):
+            if t(j + 1) in ("cell", "square", "point", "spot"):  # the cell(s) on the centre point
+                xs, ys = {(w - 1) // 2, w // 2}, {(h - 1) // 2, h // 2}
+                return R.cells_region([(x, y) for x in xs for y in ys], w, h, "the centre cell"), j + 2
+            size = self.block_size(j + 1)
+            if size is not None:  # "the middle 4 by 4 square"
+                nx, ny, k = size
+                k += t(k) in ("cell", "cells")
+                return self._middle_block(nx, ny), k + (t(k) in _BLOCK_NOUNS)
+            return R.center(w, h), j + 1 + (t(j + 1) in ("area", "part", "region", "section"))
+        return _Pass.NEXT
