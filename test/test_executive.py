@@ -10,21 +10,10 @@ import numpy as np
 import pytest
 
 from skypilot.errors import RefusedInputError
-from skypilot.executive import (
-    TRANSITIONS,
-    CallResult,
-    CoverageSnapshot,
-    ErrorCode,
-    ExecState,
-    ExecutiveConfig,
-    MissionGoal,
-    MissionMachine,
-    PlanAnswer,
-    TransitionError,
-    VehicleSnapshot,
-    fly_mission,
-    required_cells,
-)
+from skypilot.executive import CallResult, ExecutiveConfig, PlanAnswer, fly_mission
+from skypilot.executive_goal import ErrorCode, MissionGoal
+from skypilot.executive_progress import CoverageSnapshot, VehicleSnapshot, required_cells
+from skypilot.executive_state import TRANSITIONS, ExecState, MissionMachine, TransitionError
 from skypilot.grid import GridMap
 from skypilot.instruction import parse_instruction
 from skypilot.planners import make_planner

@@ -24,7 +24,7 @@ from skypilot_common.names import DEFAULT_NAMESPACE
 from skypilot_msgs.action import CoverageSearch
 
 from skypilot.errors import SkypilotError
-from skypilot.executive import ErrorCode, MissionGoal
+from skypilot.executive_goal import ErrorCode, MissionGoal
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -1,6 +1,7 @@
 """coverage_executive: the CoverageSearch action server, one coverage mission per goal.
 
-A thin adapter: the mission's logic and its state machine are ``skypilot.executive``; this node
+A thin adapter: the mission's logic and its state machine are ``skypilot.executive`` (and its
+``executive_goal``, ``executive_state``, ``executive_progress``); this node
 gives it the graph. It serves ``coverage_search`` (skypilot_msgs/action/CoverageSearch;
 /skypilot/coverage_search for the default drone) and, for each goal:
 
@@ -54,19 +55,10 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from skypilot.errors import SkypilotError
-from skypilot.executive import (
-    CallResult,
-    CoverageSnapshot,
-    ErrorCode,
-    ExecState,
-    ExecutiveConfig,
-    MissionGoal,
-    MissionOutcome,
-    MissionRun,
-    PlanAnswer,
-    Progress,
-    VehicleSnapshot,
-)
+from skypilot.executive import CallResult, ExecutiveConfig, MissionOutcome, MissionRun, PlanAnswer
+from skypilot.executive_goal import ErrorCode, MissionGoal
+from skypilot.executive_progress import CoverageSnapshot, Progress, VehicleSnapshot
+from skypilot.executive_state import ExecState
 
 # the coverage map as published (latched), with a reader queue: each cell entry's map counts
 COVERAGE_QOS = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)

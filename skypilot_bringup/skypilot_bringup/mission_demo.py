@@ -51,7 +51,8 @@ from skypilot import run_dir
 from skypilot.coverage import evaluate_trajectory, reachable_coverage_rate, validate_plan
 from skypilot.domain import isolate
 from skypilot.errors import RefusedInputError, SkypilotError
-from skypilot.executive import ErrorCode, ExecState
+from skypilot.executive_goal import ErrorCode
+from skypilot.executive_state import ExecState
 from skypilot.grid import Cell, load_map
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
 from skypilot.perception.evaluation import unmapped_outcomes

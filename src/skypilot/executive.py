@@ -1,7 +1,7 @@
 """The coverage mission executive's logic, without ROS: one CoverageSearch goal, start to end.
 
 A goal is checked into a :class:`MissionGoal`; :func:`fly_mission` then drives one explicit
-state machine (:class:`MissionMachine`)::
+state machine (:class:`MissionMachine`, ``skypilot.executive_state``)::
 
     IDLE -> TAKING_OFF -> COVERING -> LANDING -> DONE
       |          |            |          |
@@ -24,241 +24,28 @@ from __future__ import annotations
 import logging
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from enum import Enum, IntEnum
+from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
 from skypilot.errors import RefusedInputError
-from skypilot.grid import Cell, GridMap
-from skypilot.mission import MissionSpec, MissionSpecError
+from skypilot.executive_goal import CancelAction, ErrorCode, MissionGoal
+from skypilot.executive_progress import (
+    CoverageSnapshot,
+    Progress,
+    VehicleSnapshot,
+    bridge_ended,
+    parse_spec,
+    progress,
+    required_cells,
+    required_mask,
+)
+from skypilot.executive_state import AIRBORNE, ExecState, MissionMachine, S
+from skypilot.grid import Cell
+from skypilot.mission import MissionSpec
 
 log = logging.getLogger("skypilot.executive")
-
-
-class ErrorCode(IntEnum):
-    """The result codes of CoverageSearch.action (the same numbers: a test checks it)."""
-
-    NONE = 0
-    UNKNOWN = 900
-    INVALID_GOAL = 901
-    NO_MAP = 902
-    NO_LINK = 903
-    NO_PLAN = 904
-    TAKEOFF_FAILED = 905
-    START_FAILED = 906
-    TIMEOUT = 907
-    CANCELED = 908
-    LINK_LOST = 909
-    LAND_FAILED = 910
-
-
-class ExecState(str, Enum):
-    IDLE = "IDLE"
-    TAKING_OFF = "TAKING_OFF"
-    COVERING = "COVERING"
-    LANDING = "LANDING"
-    CANCELING = "CANCELING"
-    DONE = "DONE"
-    FAILED = "FAILED"
-
-
-S = ExecState
-TRANSITIONS: dict[ExecState, frozenset[ExecState]] = {
-    S.IDLE: frozenset({S.TAKING_OFF, S.CANCELING, S.DONE, S.FAILED}),  # DONE: nothing left to cover
-    S.TAKING_OFF: frozenset({S.COVERING, S.CANCELING, S.LANDING, S.FAILED}),
-    S.COVERING: frozenset({S.LANDING, S.CANCELING, S.FAILED}),
-    S.LANDING: frozenset({S.DONE, S.FAILED}),
-    S.CANCELING: frozenset({S.DONE, S.FAILED}),
-    S.DONE: frozenset(),
-    S.FAILED: frozenset(),
-}
-AIRBORNE = frozenset({S.TAKING_OFF, S.COVERING})  # states where the vehicle was commanded up
-
-
-class TransitionError(RuntimeError):
-    """A state change the table does not allow (a bug in the sequence, never the vehicle's)."""
-
-
-class CancelAction(str, Enum):
-    LAND = "land"
-    RTL = "rtl"
-    HOLD = "hold"
-
-
-@dataclass(frozen=True)
-class MissionGoal:
-    """A checked CoverageSearch goal. ``horizon`` -1 and ``dr_budget`` < 0 keep the planner's."""
-
-    instruction: str
-    planner: str = ""
-    horizon: int = -1
-    dr_budget: float = -1.0
-    altitude_m: float = 0.0
-    on_cancel: CancelAction = CancelAction.LAND
-    timeout_s: float = 300.0
-
-    @classmethod
-    def checked(cls, instruction: str, planner: str = "", horizon: int = -1, dr_budget: float = -1.0,
-                altitude_m: float = 0.0, on_cancel: str = "land", timeout_s: float = 0.0,
-                default_instruction: str = "cover the whole field",
-                default_timeout_s: float = 300.0) -> MissionGoal:
-        """The goal's fields checked; ValueError names the first bad one. An empty instruction
-        is ``default_instruction`` (a goal is a whole mission, not "whatever was said last")."""
-        if horizon < -1:
-            raise RefusedInputError(f"horizon must be -1 (keep), 0 (whole coverage) or a cell count, got {horizon}")
-        if not math.isfinite(dr_budget) or dr_budget > 1.0:
-            raise RefusedInputError(f"dr_budget must be a fraction in [0, 1] or negative (keep), got {dr_budget}")
-        if not math.isfinite(altitude_m) or altitude_m < 0.0:
-            raise RefusedInputError(f"altitude_m must be >= 0 (0 = the bridge's altitude), got {altitude_m}")
-        if not math.isfinite(timeout_s) or timeout_s < 0.0:
-            raise RefusedInputError(f"timeout_s must be >= 0 (0 = the executive's default), got {timeout_s}")
-        try:
-            cancel = CancelAction(on_cancel.strip().lower() or "land")
-        except ValueError:
-            raise RefusedInputError(f"on_cancel must be 'land', 'rtl' or 'hold', got {on_cancel!r}") from None
-        if planner and not planner.replace("_", "").isalnum():
-            raise RefusedInputError(f"planner must be a backend name such as 'mission', got {planner!r}")
-        return cls(instruction=instruction.strip() or default_instruction, planner=planner.strip(),
-                   horizon=int(horizon), dr_budget=float(dr_budget), altitude_m=float(altitude_m),
-                   on_cancel=cancel, timeout_s=float(timeout_s) or default_timeout_s)
-
-    def planner_parameters(self) -> dict[str, str | int | float]:
-        """The planner node's parameters this goal sets (empty: the planner's stay)."""
-        out: dict[str, str | int | float] = {}
-        if self.planner:
-            out["planner"] = self.planner
-        if self.horizon >= 0:
-            out["horizon"] = self.horizon
-        if self.dr_budget >= 0.0:
-            out["dr_budget"] = self.dr_budget
-        return out
-
-
-# --- what the mission observes ------------------------------------------------------------------
-@dataclass(frozen=True)
-class CoverageSnapshot:
-    """One CoverageMap: the map (obstacles as the mapper knows them), visits, where the vehicle is."""
-
-    grid: GridMap
-    visits: np.ndarray  # (height, width) visit counts
-    current_cell: Cell | None
-    duplicate_rate: float
-    trajectory_length: int
-
-
-@dataclass(frozen=True)
-class VehicleSnapshot:
-    """One VehicleState, read defensively (fields another engineer may add are not needed)."""
-
-    connected: bool
-    armed: bool
-    mode: str
-    holding: bool
-    fresh: bool = True  # false: no VehicleState lately (the bridge is inactive, gone or blocked)
-    plan_items: int | None = None  # items of the plan the bridge accepted (0: none yet); None: not reported
-    bridge_state: str = ""  # the bridge's own state (flying, stalled, landing, ...); "" = not reported
-    reason: str = ""        # the bridge's words for it (its health message or status)
-
-
-# The bridge flies no more on its own: a stall (then its policy), a landing or a return it
-# decided (breach, failsafe). Its replan hold is not here: the flight goes on once a plan comes.
-BRIDGE_ENDED_STATES = frozenset({"stalled", "landing", "returning"})
-
-
-def bridge_ended(v: VehicleSnapshot) -> str:
-    """Why the bridge ended the flight by itself, in its own words ("" while it flies on)."""
-    if v.bridge_state not in BRIDGE_ENDED_STATES:
-        return ""
-    return f"the bridge is {v.bridge_state}: {v.reason or 'no reason given'}"
-
-
-@dataclass(frozen=True)
-class Progress:
-    coverage_rate: float  # of the required cells
-    duplicate_rate: float
-    cells_covered: int
-    cells_required: int
-
-    @property
-    def cells_remaining(self) -> int:
-        return self.cells_required - self.cells_covered
-
-    @property
-    def complete(self) -> bool:
-        return self.cells_covered >= self.cells_required
-
-
-def required_cells(grid: GridMap, start: Cell, spec: MissionSpec | None) -> frozenset[Cell]:
-    """What the mission must cover: the free cells reachable from ``start`` without entering a
-    no-fly cell, of those the ones the spec asks for (cover / focus; "skip" and "pass quickly"
-    are not required). Recomputed from each map: an obstacle found in flight may wall cells in."""
-    avoid = spec.avoid_cells() if spec is not None else frozenset()
-    reach = grid.reachable_from(start, blocked=avoid)
-    return spec.required_cells(reach) if spec is not None else frozenset(reach)
-
-
-def required_mask(shape: tuple[int, int], required: frozenset[Cell]) -> np.ndarray:
-    """``required`` as a (height, width) boolean mask (progress is counted at every poll)."""
-    mask = np.zeros(shape, dtype=bool)
-    if required:
-        xs, ys = zip(*required, strict=True)
-        mask[list(ys), list(xs)] = True
-    return mask
-
-
-def progress(snapshot: CoverageSnapshot, required: np.ndarray) -> Progress:
-    """Coverage of the ``required`` mask's cells in ``snapshot`` (its DR is the mapper's)."""
-    total = int(np.count_nonzero(required))
-    covered = int(np.count_nonzero(snapshot.visits[required] > 0)) if total else 0
-    return Progress(coverage_rate=covered / total if total else 1.0,
-                    duplicate_rate=float(snapshot.duplicate_rate),
-                    cells_covered=covered, cells_required=total)
-
-
-def parse_spec(spec_json: str) -> MissionSpec | None:
-    """The planner's understanding of the instruction (PathPlan.mission_spec_json), or None."""
-    if not spec_json:
-        return None
-    try:
-        return MissionSpec.from_json(spec_json, validate=False)
-    except MissionSpecError as exc:
-        log.warning("mission spec unreadable (%s): every reachable free cell is required", exc)
-        return None
-
-
-# --- the state machine --------------------------------------------------------------------------
-@dataclass
-class MissionMachine:
-    """The executive's state, changed only by :meth:`to` (which logs and checks the table)."""
-
-    state: ExecState = S.IDLE
-    error_code: ErrorCode = ErrorCode.NONE
-    error_msg: str = ""
-    history: list[tuple[ExecState, ExecState, str]] = field(default_factory=list)
-    # told of every change (the node logs it as its own: a process may run several executives)
-    listener: Callable[[str], None] | None = None
-
-    def to(self, new: ExecState, reason: str) -> None:
-        if new not in TRANSITIONS[self.state]:
-            raise TransitionError(f"state {self.state.value} -> {new.value} is not allowed ({reason})")
-        line = f"state {self.state.value} -> {new.value} ({reason})"
-        if self.listener is not None:
-            self.listener(line)
-        else:
-            log.info(line)
-        self.history.append((self.state, new, reason))
-        self.state = new
-
-    def fail(self, code: ErrorCode, message: str) -> None:
-        """Record the outcome and go to FAILED."""
-        self.error_code, self.error_msg = code, message
-        self.to(S.FAILED, f"{code.name}: {message}")
-
-    @property
-    def finished(self) -> bool:
-        return not TRANSITIONS[self.state]
 
 
 # --- the world, as the mission sees it ----------------------------------------------------------

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pytest
 from skypilot.coverage import validate_plan
-from skypilot.executive import ErrorCode
+from skypilot.executive_goal import ErrorCode
 from skypilot.grid import GridMap, save_map
 
 rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")

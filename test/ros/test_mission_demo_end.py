@@ -11,7 +11,7 @@ import pytest
 from skypilot_bringup.mission_demo import run_mission
 from skypilot_msgs.msg import VehicleState
 
-from skypilot.executive import VehicleSnapshot, bridge_ended
+from skypilot.executive_progress import VehicleSnapshot, bridge_ended
 from skypilot.grid import GridMap, save_map
 
 pytestmark = pytest.mark.ros
