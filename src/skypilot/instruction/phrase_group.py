@@ -1,0 +1,336 @@
+"""Stage 5: items -> phrases: cues attach to regions, lists, splits before a prohibition,
+ordering words (the grouper)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from skypilot.instruction.lexicon import Cat, It
+from skypilot.instruction.phrase_lex import _TASK_CUES
+from skypilot.instruction.regions import Item, Special
+from skypilot.regions import Region
+
+
+@dataclass
+class _Phrase:
+    items: list[Item] = field(default_factory=list)
+    regions: list[Region | Special] = field(default_factory=list)
+    excepts: list[Region | Special] = field(default_factory=list)
+    cues: list[tuple[Cat, bool, bool]] = field(default_factory=list)  # (cat, negated, verb-like)
+    post_cue: bool = False  # a cue after the last region
+    neg_pending: bool = False
+    except_mode: bool = False
+    only: bool = False
+    intens: int = 0
+    factor: int | None = None
+    role: str = "task"  # or "start" / "end"
+    marker: str | None = None  # first / then / finally
+    swap_prev: bool = False  # "X after Y": Y is flown before X
+    ordered: bool = False  # named in an ordering ("after Y, ...") even without a marker
+    has_unknown: bool = False  # words we could not read: never widen such a phrase to the field
+    unknown_verb: str = ""  # an unread word just before a fly-over verb ("quit flying over X"): maybe a negation
+    unknown_after_region: bool = False
+    keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
+    pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
+    margin: int = 0  # an avoid's margin in cells ("stay 2 cells away from X")
+    kept: list[Special] = field(default_factory=list)
+    sentence: int = 0
+
+    @property
+    def empty(self) -> bool:
+        return not self.regions and not self.cues and self.role == "task" and not self.neg_pending
+
+
+def _mark_splits(items: list[Item]) -> None:
+    """A connective (",", "and", "but") before regions that an avoid / skip predicate follows
+    ends the phrase before it: "cover it all, but (2, 5) is a no-go" is two tasks, not one
+    phrase that asks to cover and to avoid (2, 5). Marked as ``prefix`` on the connective."""
+    inside = -1  # items before this index are a list already split off: "X - (1, 1) and (4, 2) is a hazard"
+    for i, it in enumerate(items):
+        if it.kind is not It.CONN or it.value not in (",", "and", "but") or i < inside:
+            continue
+        if not any(x.kind is It.CUE for x in items[:i] if x.start >= _clause_start(items, i)):
+            continue
+        lead = next((x for x in reversed(items[:i]) if x.kind is not It.REGION and not (
+            x.kind is It.CONN and x.value in (",", "and"))), None)
+        if it.value != "but" and lead is not None and (lead.kind is not It.CUE or lead.value in (Cat.MOVE, Cat.TRANSIT)):
+            # "entering (1, 1) and (4, 2) is not allowed", "treat (1, 1) and (4, 2) as a no-fly zone":
+            # one list that the predicate is about, not a task before a prohibition
+            continue
+        k, regions = i + 1, 0
+        while k < len(items) and (items[k].kind in (It.REGION, It.ONLY, It.INTENS) or (
+            items[k].kind is It.CONN and items[k].value in (",", "and", "but")
+        )):  # "search everything but just the strip ... should never be entered"
+            regions += items[k].kind is It.REGION
+            k += 1
+        cue = items[k] if k < len(items) else None
+        if cue is not None and cue.kind is It.NEG and k + 1 < len(items) and items[k + 1].kind is It.CUE and (
+            items[k + 1].value in (Cat.MOVE, Cat.TRANSIT) and not items[k + 1].prefix
+        ):
+            cue = Item(It.CUE, Cat.AVOID, cue.start, items[k + 1].end)  # "row 2 should never be entered"
+        if regions and cue is not None and cue.kind is It.CUE and cue.value in (Cat.AVOID, Cat.SKIP) and (
+            not cue.verb or not cue.prefix  # "(2, 5) is a no-go", "quadrant II: keep off"
+        ):
+            it.prefix = True
+            inside = k
+
+
+def _clause_start(items: list[Item], i: int) -> int:
+    """Token index where the sentence holding item ``i`` starts."""
+    for x in reversed(items[:i]):
+        if x.kind is It.SEP:
+            return x.end
+    return 0
+
+
+def _mark_prefix(items: list[Item]) -> None:
+    """A cue is a prefix when a region follows it before any boundary ("avoid (3, 4)")."""
+    stops = {It.SEP, It.CONN, It.ORDER, It.REL, It.START, It.END, It.HOME}
+    for i, it in enumerate(items):
+        if it.kind not in (It.CUE, It.NEG):
+            continue
+        unknown = 0  # "never enter the crane at (3, 4)": a noun or two we do not know may sit between
+        for k, nxt in enumerate(items[i + 1:], i + 1):
+            if nxt.kind is It.REGION:
+                it.prefix = True
+                break
+            unknown += nxt.kind is It.UNKNOWN
+            if nxt.kind is It.CONN and nxt.value == "," and it.verb and it.value is Cat.AVOID and all(
+                x.kind is It.CONN and x.value == "," for x in items[i + 1:k]
+            ):
+                # "avoid, please, (1, 2)": commas alone before the region ("keep off, cover X" is not)
+                after = next((x for x in items[k + 1:] if not (x.kind is It.CONN and x.value == ",")), None)
+                if after is not None and after.kind is It.REGION:
+                    continue
+            if nxt.kind in stops or unknown > 2:
+                break
+
+
+@dataclass
+class _Grouper:
+    """Groups items into phrases, left to right: the phrase being built (``cur``) and the order
+    words waiting for the next phrase."""
+
+    phrases: list[_Phrase] = field(default_factory=list)
+    unknown: list[Item] = field(default_factory=list)
+    sentence: int = 0
+    cur: _Phrase = field(default_factory=_Phrase)
+    pending_marker: str | None = None
+    rel_lead: str | None = None  # a sentence-initial "after" / "before"
+    swap_next: bool = False
+    then_next: bool = False
+    prev: Item | None = None  # the last item that was read (a kept limit does not count)
+
+    def close(self) -> None:
+        """Finish the current phrase (if it says anything) and start a new one."""
+        cur = self.cur
+        if not cur.empty:
+            if self.pending_marker and cur.marker is None:
+                cur.marker = self.pending_marker
+            self.pending_marker = None
+            if self.swap_next:
+                cur.swap_prev, self.swap_next = True, False
+            elif self.then_next and cur.marker is None:
+                cur.marker, self.then_next = "then", False
+            if self.rel_lead is not None:
+                cur.ordered = True  # a verbless Y here means "fly it"
+            if self.rel_lead == "after":  # "after Y, X": the phrase after Y comes later
+                self.then_next, self.rel_lead = True, None
+            elif self.rel_lead == "before":  # "before Y, X": X is flown before Y
+                self.swap_next, self.rel_lead = True, None
+            cur.sentence = self.sentence
+            self.phrases.append(cur)
+        self.cur = _Phrase()
+
+    def feed(self, it: Item, nxt: Item | None) -> bool:
+        """Read one item (``nxt``: the one after it); False when it does not count as ``prev``."""
+        kind = it.kind
+        if kind is It.UNKNOWN:
+            if self.prev is not None and self.prev.kind is It.NEG and self.cur.neg_pending:
+                # "do not disturb (9, 9)": a negated verb we do not know, before its region, forbids;
+                # otherwise the negation stays for what follows ("under no circumstances enter X")
+                if nxt is not None and nxt.kind in (It.REGION, It.PRONOUN):
+                    self.cur.neg_pending = False
+                    self.cur.cues.append((Cat.AVOID, False, False))
+            self.unknown.append(it)
+            self.cur.has_unknown = True
+            self.cur.unknown_after_region = bool(self.cur.regions)
+        elif kind is It.CONN and it.value == "or":
+            # "do not search I or II" lists; a positive "I or II" is a choice we do not make
+            if not (self.cur.neg_pending or any(n for _, n, _ in self.cur.cues)):
+                self.unknown.append(it)
+                self.cur.has_unknown = True
+        elif kind is It.SEP:
+            self.close()
+            self.sentence += 1
+            self.pending_marker, self.swap_next, self.then_next, self.rel_lead = None, False, False, None
+        elif kind is It.REGION:
+            return self._region(it)
+        elif kind is It.CUE:
+            self._cue(it)
+        elif kind is It.NEG:
+            if self.cur.regions and (it.prefix or (self.cur.cues and nxt is not None and nxt.kind is It.CUE and nxt.verb)):
+                self.close()  # "check the top row and don't search or enter column 6": a new phrase
+            self.cur.neg_pending = True
+            self.cur.items.append(it)
+        elif kind is It.PRONOUN and (self.cur.excepts or self.cur.regions) and (it.value == "which" or (
+            self.prev is not None and self.prev.kind is It.CONN and self.cur.cues
+        )):
+            # "except the block in the corner, which you should avoid", "skip column 0 but not
+            # column 8 - it is restricted": the clause is about the region just named (the
+            # exception if there is one)
+            carried = [x for x in self.cur.excepts if isinstance(x, Region)] or self.cur.regions[-1:]
+            self.close()
+            self.cur.regions, self.cur.pronoun = list(carried), True
+        elif kind is It.PRONOUN:
+            self.cur.pronoun = True
+        elif kind is It.CONN and it.prefix:
+            self.close()  # see _mark_splits
+        elif kind is It.CONN and it.value != "or" and self.cur.pronoun and self.cur.cues and not self.cur.regions:
+            self.close()  # "never enter it but look carefully at (0, 0)": the pronoun was the object
+        elif kind is It.CONN:
+            cur = self.cur
+            if it.value == "but" and cur.regions and not cur.post_cue and nxt is not None and nxt.kind is It.REGION:
+                cur.except_mode = True  # "everything but quadrant I"
+        elif kind in (It.START, It.END, It.HOME):
+            self._role(it)
+        elif kind is It.ORDER:
+            self._order(it, nxt)
+        elif kind is It.REL:
+            self._relation(it)
+        else:
+            self._modifier(it)
+        return True
+
+    def _region(self, it: Item) -> bool:
+        if self.cur.role != "task" and self.cur.regions:
+            self.close()
+        cur = self.cur
+        if cur.regions and (cur.post_cue or cur.unknown_after_region) and not cur.except_mode:
+            carried = cur.unknown_after_region
+            self.close()  # "sweep the field but zigzag in quadrant 3": unread words split ...
+            self.cur.has_unknown = carried  # ... and belong to what follows them
+        cur = self.cur
+        if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
+            cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
+            cur.keep_next = False
+            cur.items.append(it)
+            return False
+        cur.keep_next = False
+        if cur.except_mode:
+            cur.excepts.append(it.value)  # type: ignore[arg-type]
+        else:
+            cur.regions.append(it.value)  # type: ignore[arg-type]
+            cur.post_cue = False
+        cur.items.append(it)
+        return True
+
+    def _cue(self, it: Item) -> None:
+        prev = self.prev
+        if self.cur.role == "start" and self.cur.regions and not it.prefix and it.value is not Cat.AVOID:
+            # "start in quadrant III with a careful search": the first task, not only a take-off place
+            self.cur.role, self.cur.marker = "task", "first"
+        starts_new = (
+            self.cur.regions
+            and it.prefix
+            and (it.verb or (prev is not None and prev.kind in (It.CONN, It.NEG)))
+        ) or self.cur.role != "task" or (
+            # "skip column 0, there is a hazard in (3, 4)": a task phrase is complete; a cue that
+            # leads to its own region starts the next one
+            self.cur.regions and self.cur.cues and it.prefix and it.value in (Cat.AVOID, Cat.SKIP)
+            and any(c is not it.value for c, _, _ in self.cur.cues)
+        ) or (
+            # "keep away from it and cover the rest": the pronoun closed the first task
+            self.cur.pronoun and self.cur.cues and not self.cur.regions and it.verb and it.prefix
+            and prev is not None and prev.kind is It.CONN and prev.value != "or"
+        ) or (
+            # "... should never be entered today - do a careful search of the centre": a negated
+            # verb that found no region does not take the next task's
+            self.cur.cues and not self.cur.regions and it.verb and it.prefix and prev is not None
+            and prev.kind is It.CONN and prev.value != "or" and any(n for _, n, _ in self.cur.cues)
+        )
+        if starts_new and not (prev is not None and prev.kind is It.NEG and self.cur.neg_pending):
+            waiting = self.cur.neg_pending  # "cover the rest, do not, under any circumstances, enter X":
+            self.close()  # a negation that has not met its verb belongs to the phrase it starts
+            self.cur.neg_pending = waiting
+        if self.cur.neg_pending and it.value in (Cat.MOVE, Cat.TRANSIT) and self.cur.regions and any(
+            not n and c in _TASK_CUES for c, n, _ in self.cur.cues
+        ):
+            # "search quadrant IV and never enter ...": the prohibition is never folded into the task
+            # before it; it waits for its own region (or the reading is refused)
+            self.close()
+            self.cur.neg_pending = True
+        cur = self.cur
+        neg = cur.neg_pending
+        if it.value in (Cat.MOVE, Cat.TRANSIT) and prev is not None and prev.kind is It.UNKNOWN and prev.end == it.start:
+            cur.unknown_verb = str(prev.value)
+        if (not neg and prev is not None and prev.kind is It.CONN and prev.value == "or" and cur.cues
+                and cur.cues[-1][1] and not cur.regions):
+            neg = True  # "don't search or enter X", "never search nor fly over X": one negation, two verbs
+        if neg and it.value is Cat.AVOID and not (prev is not None and prev.kind is It.NEG):
+            # "does not want us over his barn, keep off": a negation of other words does not turn
+            # a prohibition into its opposite ("do not avoid X", with nothing between, is refused)
+            neg = False
+        cur.neg_pending = False
+        cur.cues.append((it.value, neg, it.verb))  # type: ignore[arg-type]
+        cur.margin = max(cur.margin, it.margin)
+        cur.except_mode = False
+        if cur.regions:
+            cur.post_cue = True
+        cur.items.append(it)
+
+    def _modifier(self, it: Item) -> None:
+        """Words that change the current phrase: except, keep, only, intensity, a factor."""
+        cur = self.cur
+        if it.kind is It.EXCEPT:
+            cur.except_mode = True
+        elif it.kind is It.KEEP:
+            cur.keep_next = bool(it.value)  # False: a reminder ("don't forget to") that says nothing
+        elif it.kind is It.ONLY:
+            cur.only = True
+        elif it.kind is It.INTENS:
+            cur.intens += 1
+        elif it.kind is It.FACTOR:
+            cur.factor = it.value  # type: ignore[assignment]
+            cur.cues.append((Cat.FOCUS, False, False))  # a sub-cell factor only means focus
+
+    def _role(self, it: Item) -> None:
+        """'start at' / 'end at' open a phrase of that role; 'return home' is one on its own."""
+        self.close()
+        self.cur.role = "start" if it.kind is It.START else "end" if it.kind is It.END else "home"
+        self.cur.items.append(it)
+        if it.kind is It.HOME:
+            self.close()
+
+    def _order(self, it: Item, nxt: Item | None) -> None:
+        at_end = nxt is None or nxt.kind in (It.SEP, It.CONN)
+        if it.value in ("first", "finally") and self.cur.regions and at_end:
+            self.cur.marker = it.value  # "cover quadrant IV first"
+        else:
+            self.close()
+            self.pending_marker = it.value  # type: ignore[assignment]
+
+    def _relation(self, it: Item) -> None:
+        cur, phrases = self.cur, self.phrases
+        if cur.empty and not phrases or (cur.empty and phrases and phrases[-1].sentence != self.sentence):
+            self.rel_lead = it.value  # type: ignore[assignment]
+        else:
+            self.close()
+            if it.value == "before":
+                self.then_next = True
+            else:
+                self.swap_next = True
+
+
+def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
+    """The items grouped into phrases (one task, start, end or home each), and the unread items."""
+    _mark_prefix(items)
+    _mark_splits(items)
+    g = _Grouper()
+    for idx, it in enumerate(items):
+        nxt = items[idx + 1] if idx + 1 < len(items) else None
+        if g.feed(it, nxt):
+            g.prev = it
+    g.close()
+    return g.phrases, g.unknown
+

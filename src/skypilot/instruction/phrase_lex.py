@@ -1,0 +1,173 @@
+"""Stage 4c: tokens -> items (regions, cues, connectives), with the keep-away / keep-inside
+cues and margins read where they stand."""
+
+from __future__ import annotations
+
+from skypilot.instruction.errors import InstructionError
+from skypilot.instruction.lexicon import _FILLER, _LEX, Cat, It
+from skypilot.instruction.regions import Item, Special, _num, _RegionReader
+from skypilot.instruction.tokens import Token
+from skypilot.regions import RegionError
+
+_SEPARATORS = {".", ";", "!", "?", "\n"}
+_CONFIGURED_WORDS = {("no", "fly", "zone"), ("no", "fly", "zones"), ("no", "fly", "area"),
+                     ("no", "fly", "areas"), ("geofence",), ("geo", "fence"), ("restricted", "area"),
+                     ("restricted", "areas"), ("restricted", "zone"), ("restricted", "zones"),
+                     ("no", "go", "zone"), ("no", "go", "zones")}
+
+
+def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Item]:
+    reader = _RegionReader(toks, width, height)
+    items: list[Item] = []
+    i, n = 0, len(toks)
+    while i < n:
+        t = toks[i].text
+        if t == "?" and _avoid_cue_at(toks, i + 1):
+            i += 1  # "the southern half? no-go": the question names what the prohibition is about
+            continue
+        if t in _SEPARATORS:
+            items.append(Item(It.SEP, t, i, i + 1))
+            i += 1
+            continue
+        if t == ",":
+            items.append(Item(It.CONN, ",", i, i + 1))
+            i += 1
+            continue
+        if t in (":", '"', "'", "(", ")", "-", "[", "]", "=") and not reader.cell(i):
+            i += 1  # punctuation with no meaning of its own
+            continue
+        # "the no-fly zone" with nothing after it names the configured zones
+        configured = None
+        if t in ("the", "any", "all", "our", "configured", "existing", "known"):
+            for p in sorted(_CONFIGURED_WORDS, key=len, reverse=True):
+                if tuple(x.text for x in toks[i + 1:i + 1 + len(p)]) == p:
+                    after = toks[i + 1 + len(p)].text if i + 1 + len(p) < n else ""
+                    if after not in ("at", "in", "on", ":", "(", "[", "covering", "around", "from", "between"):
+                        configured = (Special.CONFIGURED, i + 1 + len(p))
+                    break
+        try:
+            found = configured or reader.read(i)
+        except RegionError as exc:
+            shown = text[toks[i].start:toks[min(i + 6, n) - 1].end] if text else _span(toks, i, min(i + 6, n))
+            raise InstructionError(f"{exc} (in '{shown}')") from None
+        if found is not None and toks[i].is_num and len(items) >= 2 and items[-1].value == "," and (
+            items[-2].kind is It.UNKNOWN and str(items[-2].value).isdigit()
+        ):
+            found = None  # "3, 4, 5": the pair after a stray number is a guess, not a cell
+        if found is not None:
+            region, j = found
+            items.append(Item(It.REGION, region, i, j))
+            i = j
+            continue
+        # factor: "factor 3", "at factor of 3", "3 times denser", "3x"
+        if t == "factor":
+            k = i + 1 + (i + 1 < n and toks[i + 1].text == "of")
+            f = _num(toks[k]) if k < n else None
+            if f is not None:
+                items.append(Item(It.FACTOR, f, i, k + 1))
+                i = k + 1
+                continue
+        if toks[i].is_num and i + 1 < n and toks[i + 1].text in ("x", "times") and (
+            i + 2 >= n or toks[i + 2].text in ("denser", "finer", "density", "dense", "more", ",", ".")
+        ):
+            k = i + 2 + (i + 2 < n and toks[i + 2].text in ("denser", "finer", "density", "dense"))
+            items.append(Item(It.FACTOR, _num(toks[i]), i, k))
+            i = k
+            continue
+        keep = _keep_cue(toks, i, reader)
+        if keep is not None:
+            items.append(keep)
+            i = keep.end
+            continue
+        # longest phrase in the lexicon
+        for L in range(min(7, n - i), 0, -1):
+            key = tuple(x.text for x in toks[i:i + L])
+            if key in _LEX:
+                kind, value, verb = _LEX[key]
+                items.append(Item(kind, value, i, i + L, verb=verb))
+                i += L
+                break
+        else:
+            if t not in _FILLER:
+                items.append(Item(It.UNKNOWN, t, i, i + 1))
+            i += 1
+    return items
+
+
+def _avoid_cue_at(toks: list[Token], i: int) -> bool:
+    """An avoid cue ("no-go", "off limits", "keep out") starts at token ``i``."""
+    if i < len(toks) and _keep_away(toks, i)[0]:
+        return True
+    return any(_LEX.get(tuple(x.text for x in toks[i:i + L]), (None, None))[:2] == (It.CUE, Cat.AVOID)
+               for L in range(1, min(7, len(toks) - i) + 1))
+
+
+_TASK_CUES = {Cat.SEARCH, Cat.FOCUS, Cat.RAPID, Cat.MOVE, Cat.TRANSIT}
+_KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold"}
+_KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far", "right", "yourself", "safely",
+                 "always", "completely", "entirely", "a", "good", "safe", "bit", "us", "everything", "clear", "your",
+                 "our", "large", "wide", "big", "berth"}
+_KEEP_PARTICLES = {"off", "away", "clear", "out", "distance"}  # "keep your distance from"
+_MARGIN_UNITS = {"cell", "cells", "square", "squares"}
+
+
+def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
+    """End of a "keep / stay ... off / away / clear / out [of / from]" prohibition starting at
+    ``i`` (with up to four words between, "keep the drone well clear of"), or 0; and the margin
+    it names ("stay at least 2 cells away from": 2; else 0)."""
+    if toks[i].text not in _KEEP_VERBS:
+        return 0, 0
+    if i + 1 < len(toks) and toks[i + 1].text == "of" and toks[i].text in ("stay", "keep"):
+        return i + 2, 0  # "stay of row 1": "off" with a letter dropped ("stay out of" is read before)
+    k, margin = i + 1, 0
+    while k < len(toks) and k - i <= 7 and toks[k].text not in _KEEP_PARTICLES:
+        n = _num(toks[k])
+        if n is not None and k + 1 < len(toks) and toks[k + 1].text in _MARGIN_UNITS:
+            margin, k = n, k + 2  # "at least one cell", "two squares"
+        elif toks[k].text in _KEEP_OBJECTS or toks[k].text in ("at", "least", "minimum"):
+            k += 1
+        else:
+            break
+    if k >= len(toks) or toks[k].text not in _KEEP_PARTICLES:
+        if k - 1 > i and toks[k - 1].text == "clear":  # "stay well clear" with "clear" read as an object
+            k -= 1
+        else:
+            return 0, 0
+    k += 1
+    if k < len(toks) and toks[k].text in ("of", "from"):
+        k += 1
+    return k, margin
+
+
+def _keep_cue(toks: list[Token], i: int, reader: _RegionReader) -> Item | None:
+    """A stay-inside cue ("keep the drone inside rows 0 to 5", "stay south of y = 4") or a keep-away
+    cue ("keep the drone off", "stay well clear of", "stay 2 cells away from") at ``i``, or None."""
+    inside = _keep_inside(toks, i, reader)
+    if inside:
+        return Item(It.CUE, Cat.STAY, i, inside, verb=True)
+    keep, margin = _keep_away(toks, i)
+    return Item(It.CUE, Cat.AVOID, i, keep, verb=True, margin=margin) if keep else None
+
+
+def _keep_inside(toks: list[Token], i: int, reader: _RegionReader) -> int:
+    """End of "keep / stay / remain [the drone] inside / within / in" or of a "stay" that a
+    region follows at once ("stay south of y = 4"), or 0."""
+    if toks[i].text not in ("keep", "stay", "remain"):
+        return 0
+    k = i + 1
+    while k < len(toks) and k - i <= 3 and toks[k].text in ("the", "drone", "uav", "aircraft", "it", "always", "strictly"):
+        k += 1
+    if k < len(toks) and toks[k].text in ("inside", "within", "in") and k > i + 1:
+        return k + 1
+    if k == i + 1 and toks[i].text in ("stay", "remain"):
+        try:
+            return k if reader.read(k) is not None and toks[k].text not in ("out", "off", "away", "clear") else 0
+        except RegionError:
+            return 0
+    return 0
+
+
+def _span(toks: list[Token], a: int, b: int) -> str:
+    return " ".join(x.text for x in toks[a:b])
+
+
