@@ -58,6 +58,8 @@ class FakeWorld:
         self.in_force: str | None = None  # the planner's instruction (its mission spec's text)
         self.requests: list[tuple[str, bool]] = []  # (instruction, adopt) of each plan request
         self.bridge_at_cell: tuple[int, str, str] | None = None  # (step, bridge_state, reason) from then on
+        self.prestart_state: tuple[str, str, float] | None = None  # (bridge_state, reason, s after the start)
+        self.started_at = 1e9
 
     # the fake clock: the vehicle moves one cell per second while flying
     def now(self) -> float:
@@ -91,6 +93,8 @@ class FakeWorld:
         stale = self.stale_at_cell is not None and self.step >= self.stale_at_cell
         plan_items = None if self.plan_at is None else (12 if self.t >= self.plan_at else 0)
         bridge, reason = "flying", ""
+        if self.prestart_state is not None and self.t < self.started_at + self.prestart_state[2]:
+            bridge, reason = self.prestart_state[:2]  # a state published before the start, read late
         if self.bridge_at_cell is not None and self.step >= self.bridge_at_cell[0]:
             _, bridge, reason = self.bridge_at_cell
         return VehicleSnapshot(connected=self.connected and not lost, armed=self.armed, mode=self.mode,
@@ -129,7 +133,7 @@ class FakeWorld:
         if name == "takeoff":
             self.armed, self.mode = True, "OFFBOARD"
         elif name == "start":
-            self.flying = True
+            self.flying, self.started_at = True, self.t
         elif name == "hold":
             self.flying, self.holding, self.mode = False, True, "AUTO.LOITER"
         elif name in ("land", "rtl"):
@@ -380,14 +384,18 @@ def test_no_plan_accepted_in_time_is_start_failed_and_lands():
 @pytest.mark.parametrize("bridge, reason, commands", [
     ("landing", "flight stalled: no progress toward (17.00, 13.00, 0.86) m", ["takeoff", "start", "land"]),
     ("stalled", "flight stalled: no progress for 8 s", ["takeoff", "start", "land"]),
-    ("returning", "geofence breach: returning", ["takeoff", "start"]),  # its return owns the vehicle
+    ("breach", "geofence breach: 1.4 m outside the field; holding", ["takeoff", "start", "land"]),
+    # ends another owns: nothing is commanded over them
+    ("returning", "geofence breach: returning", ["takeoff", "start"]),
+    ("failsafe", "PX4 left OFFBOARD for AUTO.LOITER", ["takeoff", "start"]),
+    ("holding", "hold", ["takeoff", "start"]),
 ])
-def test_a_flight_the_bridge_ended_ends_the_mission_with_the_bridges_words(bridge, reason, commands):
+def test_a_flight_the_bridge_ended_fails_flight_ended_with_the_bridges_words(bridge, reason, commands):
     grid = field()
     world = FakeWorld(grid, covering_walk(grid))
     world.bridge_at_cell = (4, bridge, reason)
     out = run(world)
-    assert out.error_code is ErrorCode.UNKNOWN
+    assert out.error_code is ErrorCode.FLIGHT_ENDED
     assert out.error_msg == f"the bridge is {bridge}: {reason}"
     assert world.commands == commands and not out.progress.complete
     assert states(out)[-1] is S.FAILED
@@ -399,8 +407,18 @@ def test_a_disarm_in_flight_carries_the_bridges_reason():
     world.bridge_at_cell = (3, "idle", "Disarmed by landing")
     world.sleep = _disarm_at(world, 3)
     out = run(world)
-    assert out.error_code is ErrorCode.UNKNOWN
+    assert out.error_code is ErrorCode.FLIGHT_ENDED
     assert out.error_msg == "the vehicle disarmed in flight (mode AUTO.LOITER): Disarmed by landing"
+
+
+def test_a_hold_left_from_before_the_start_is_not_an_end():
+    # the bridge's last VehicleState before the start said holding (a plan refused on the
+    # ground): read after the start, it must not end the mission the start just began
+    grid = field()
+    world = FakeWorld(grid, covering_walk(grid))
+    world.prestart_state = ("holding", "plan refused at cell (0, 0)", 1.5)
+    out = run(world)
+    assert out.error_code is ErrorCode.NONE and out.progress.complete
 
 
 def _disarm_at(world: FakeWorld, step: int):

@@ -12,7 +12,9 @@ IDLE is the pre-flight part (the map, the link, the planner options, the instruc
 first plan); nothing has been commanded to the vehicle there, so a failure or a cancel in IDLE
 commands nothing. Once airborne, every way out ends on the ground or holding: a timeout lands
 (code TIMEOUT), a lost link fails at once (the autopilot's own failsafe owns the vehicle), a
-cancel holds and then lands, returns or keeps holding as the goal says.
+flight the bridge or the autopilot ended by itself fails with FLIGHT_ENDED and their reason
+(landed first unless another owns the end: a return, PX4's own mode, a hold), a cancel holds
+and then lands, returns or keeps holding as the goal says.
 
 Everything the mission does to the world goes through a :class:`MissionLink` (the ROS node
 implements it with service clients and subscriptions; the tests with a scripted fake), and time
@@ -32,6 +34,9 @@ import numpy as np
 from skypilot.errors import RefusedInputError
 from skypilot.executive_goal import CancelAction, ErrorCode, MissionGoal
 from skypilot.executive_progress import (
+    BRIDGE_FLYING_STATES,
+    BRIDGE_OWNED_ENDS,
+    BRIDGE_PRESTART_HOLDS,
     CoverageSnapshot,
     Progress,
     VehicleSnapshot,
@@ -157,7 +162,8 @@ class MissionRun:
         self._last_feedback = -math.inf
         self._seen_armed = False
         self._ended_by_bridge = ""  # the bridge's reason, once it ended the flight by itself
-        self._bridge_returning = False  # ... by a return of its own (which then owns the vehicle)
+        self._bridge_owned = False  # ... to an end another owns (its return, PX4's mode, a hold)
+        self._seen_flying = False  # the bridge reported flying since COVERING began
 
     # --- the sequence -----------------------------------------------------------------------
     def run(self) -> MissionOutcome:
@@ -242,10 +248,10 @@ class MissionRun:
         done = self._wait(lambda: self.progress is not None and self.progress.complete,
                           max(0.0, deadline - self.now()))
         if self._ended_by_bridge:
-            if self._bridge_returning:  # its return owns the vehicle: no land over it
-                self.machine.fail(ErrorCode.UNKNOWN, self._ended_by_bridge)
-            else:  # stalled or landing by itself: see it down (land is what it does anyway)
-                self._land(S.FAILED, self._ended_by_bridge, ErrorCode.UNKNOWN)
+            if self._bridge_owned:  # its return, PX4's or a pilot's mode, a hold: no land over it
+                self.machine.fail(ErrorCode.FLIGHT_ENDED, self._ended_by_bridge)
+            else:  # stalled, breached or landing by itself: see it down (land is what it does anyway)
+                self._land(S.FAILED, self._ended_by_bridge, ErrorCode.FLIGHT_ENDED)
             return False
         if self.machine.finished:  # the link dropped or the vehicle came down by itself
             return False
@@ -344,7 +350,8 @@ class MissionRun:
             raise _Canceled
 
     def _vehicle_lost(self) -> bool:
-        """Airborne only: the link dropped (LINK_LOST) or the vehicle disarmed by itself."""
+        """Covering only: the link dropped (LINK_LOST), the vehicle disarmed by itself
+        (FLIGHT_ENDED), or the bridge ended the flight (its reason kept for :meth:`_cover`)."""
         if self.machine.state is not S.COVERING:
             return False
         v = self.link.vehicle()
@@ -359,10 +366,13 @@ class MissionRun:
             return True
         self._seen_armed = self._seen_armed or v.armed
         if self._seen_armed and not v.armed:
-            self.machine.fail(ErrorCode.UNKNOWN, f"the vehicle disarmed in flight (mode {v.mode}): "
-                                                 f"{v.reason or 'an autopilot failsafe?'}")
+            self.machine.fail(ErrorCode.FLIGHT_ENDED, f"the vehicle disarmed in flight (mode {v.mode}): "
+                                                      f"{v.reason or 'an autopilot failsafe?'}")
             return True
-        self._ended_by_bridge, self._bridge_returning = bridge_ended(v), v.bridge_state == "returning"
+        self._seen_flying = self._seen_flying or v.bridge_state in BRIDGE_FLYING_STATES
+        if v.bridge_state in BRIDGE_PRESTART_HOLDS and not self._seen_flying:
+            return False  # maybe the state from before the start: not yet an end
+        self._ended_by_bridge, self._bridge_owned = bridge_ended(v), v.bridge_state in BRIDGE_OWNED_ENDS
         return bool(self._ended_by_bridge)
 
     def _plan_accepted(self) -> bool:

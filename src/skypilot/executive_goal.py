@@ -27,6 +27,7 @@ class ErrorCode(IntEnum):
     CANCELED = 908
     LINK_LOST = 909
     LAND_FAILED = 910
+    FLIGHT_ENDED = 911  # the bridge or the autopilot ended the flight by itself (their reason said)
 
 
 

@@ -43,8 +43,17 @@ class VehicleSnapshot:
 
 
 # The bridge flies no more on its own: a stall (then its policy), a landing or a return it
-# decided (breach, failsafe). Its replan hold is not here: the flight goes on once a plan comes.
-BRIDGE_ENDED_STATES = frozenset({"stalled", "landing", "returning"})
+# decided, a geofence breach (held, then landed), PX4 leaving OFFBOARD (a failsafe, a pilot or a
+# GCS: held), a hold another client commanded. Its replan hold is not here: the flight goes on
+# once a plan comes.
+BRIDGE_ENDED_STATES = frozenset({"stalled", "landing", "returning", "breach", "failsafe", "holding"})
+# ... of those, the ends another owns (its return, PX4's or a pilot's mode, an operator's hold):
+# the executive commands nothing over them
+BRIDGE_OWNED_ENDS = frozenset({"returning", "failsafe", "holding"})
+# ... and those a bridge may still report from before the start (a plan refused on the ground
+# holds; a breach or PX4's mode change at take-off): they count once it was seen flying
+BRIDGE_PRESTART_HOLDS = frozenset({"breach", "failsafe", "holding"})
+BRIDGE_FLYING_STATES = frozenset({"flying", "awaiting_plan", "replan_hold"})
 
 
 def bridge_ended(v: VehicleSnapshot) -> str:
