@@ -6,9 +6,16 @@ instruction reader holds up nothing. Plans are computed by the core's
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Callable
 from concurrent.futures import CancelledError, Future
 from concurrent.futures import TimeoutError as FutureTimeout
+from typing import TypeVar
+
+from skypilot.plan_runner import PlanRunner, PlanTicket
+from skypilot.session import PlanResult
+
+T = TypeVar("T")
 
 
 class ReadWorker:
@@ -84,7 +91,7 @@ class ReadWorker:
                     self._cv.notify_all()
 
 
-def wait_for(fut: Future, stopping: Callable[[], bool], poll_s: float = 0.05) -> object:
+def wait_for(fut: Future[T], stopping: Callable[[], bool], poll_s: float = 0.05) -> T:
     """``fut.result()``, but giving up (CancelledError) as soon as ``stopping()``: a service
     callback waiting on a read must not hold the executor when the node shuts down."""
     while True:
@@ -94,3 +101,15 @@ def wait_for(fut: Future, stopping: Callable[[], bool], poll_s: float = 0.05) ->
             if stopping():
                 fut.cancel()
                 raise CancelledError("the node is shutting down") from None
+
+
+def wait_for_plan(runner: PlanRunner, ticket: PlanTicket, timeout_s: float,
+                  stopping: Callable[[], bool]) -> PlanResult | None:
+    """The ticket's result; None once ``timeout_s`` (> 0) passed or ``stopping()`` (the plan
+    is then abandoned: neither adopted nor published)."""
+    deadline = time.monotonic() + timeout_s if timeout_s > 0 else None
+    while not ticket.done:
+        if stopping() or (deadline is not None and time.monotonic() >= deadline):
+            return runner.abandon(ticket)  # its result if it finished meanwhile
+        ticket.wait_done(0.05 if deadline is None else max(0.0, min(0.05, deadline - time.monotonic())))
+    return ticket.wait(0)

@@ -24,7 +24,6 @@ runs the same node under its own (skypilot_common.names).
 
 from __future__ import annotations
 
-import dataclasses
 import threading
 import time
 from concurrent.futures import CancelledError
@@ -35,6 +34,7 @@ from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
+from rclpy.timer import Timer
 from skypilot_common import parameters as P
 from skypilot_common import params
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
@@ -42,117 +42,19 @@ from skypilot_common.faults import FaultCounter
 from skypilot_common.names import node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE
 from skypilot_common.runner import run_node
-from skypilot_common.sources import SourceWatch, source_specs
+from skypilot_common.sources import SourceWatch
 from skypilot_msgs.msg import CoverageMap, PathPlan
 from skypilot_msgs.srv import PlanPath
 from std_msgs.msg import Header, String
 
-from skypilot.errors import RefusedInputError, SkypilotError, UnavailableError
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.instruction.echo import said_back
-from skypilot.instruction.llm_parser import PARSER_MODES
-from skypilot.instruction.reader_factory import READER_PARAMETERS, reader_from_parameters
-from skypilot.plan_runner import PlanOrder, PlanRunner, PlanTicket
-from skypilot.planners import PLANNER_NAMES, planner_parameters
-from skypilot.planners.mission import MissionPlanner
-from skypilot.session import PlanCode, PlanningSession, PlanResult, SessionError, code_of, parse_mission, spec_document
+from skypilot.plan_runner import PlanOrder, PlanRunner
+from skypilot.session import PlanCode, PlanResult, SessionError, code_of, parse_mission, spec_document
 from skypilot.tracker import settled_cell
-from skypilot.validation import WEIGHT_RANGES, check_cell
 from skypilot_planner import conversions
-from skypilot_planner.plan_worker import ReadWorker, wait_for
-
-SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
-_MISSION = {f.name: f.default for f in dataclasses.fields(MissionPlanner)}  # the weights' defaults
-_READER_HELP = {  # the instruction reader's parameters (defaults and checks: skypilot.instruction.reader_factory)
-    "instruction_parser": "rules, llm, or rules_then_llm (the model only when the rules leave words unread or "
-                          "fail); the model's reading passes the same checks and hard limits",
-    "llm_backend": "the reader's backend: local (the built-in SmolLM2 reader, docs/instruction_reader.md), openai (GPT-4o, "
-                   "vLLM, llama-server, Ollama) or transformers (a local directory)",
-    "llm_model": "served model name (openai; empty = default) or model directory (transformers)",
-    "llm_base_url": "the OpenAI-compatible server (vLLM's default; llama-server :8080/v1, Ollama :11434/v1)",
-    "llm_api_key_env": "environment variable holding the key (local servers need none)",
-    "llm_timeout_s": "per request; the instruction callback waits at most timeout x (retries + 1)",
-    "llm_retries": "on 429 / 5xx / timeouts / junk bodies, with exponential back-off",
-    "llm_max_tokens": "the reader's answer length (16 to 8192)",
-    "llm_extra_body": "JSON object merged into each request, e.g. vLLM's chat_template_kwargs",
-    "llm_device": "transformers: empty = cuda when present, else cpu",
-    "llm_cache_dir": "empty = no cache; a directory = identical instructions are answered from disk",
-}
-_READER_CHOICES = {"instruction_parser": PARSER_MODES, "llm_backend": ("local", "openai", "transformers")}
-# What a runtime set may change (the on-set callback checks them together, the next plan uses them).
-_PLAN_SHAPING = ("planner", "c1", "c2", "c3", "dr_budget", "search_nodes", "horizon", "llm_samples")
-
-PARAMETERS: tuple[P.ParamSpec, ...] = (
-    P.ParamSpec("planner", "mission", "planning backend: mission obeys the instruction (grounded's plan without "
-                "one); llm needs model_dir", choices=PLANNER_NAMES, dynamic=True),
-    P.ParamSpec("horizon", 0, "cells per plan; 0 = all remaining coverage", lo=0, hi=1_000_000, dynamic=True),
-    P.ParamSpec("replan_on_cell_change", True, "the paper's receding horizon: replan whenever the vehicle enters "
-                "a new cell (unless it is the plan's next cell)", dynamic=True),
-    P.ParamSpec("replan_when_on_course", False, "true: re-send a plan at every cell, as the paper does", dynamic=True),
-    P.ParamSpec("altitude_m", 0.8, "z of path and waypoint (the paper flies 0.8 m)", lo=0.0, hi=1000.0),
-    P.ParamSpec("hysteresis_m", 0.2, "a pose counts in a new cell once it is this far inside it, as the "
-                "coverage_mapper counts it: border jitter replans nothing", lo=0.0, hi=100.0),
-    P.ParamSpec("edge_margin_m", 0.5, "waypoints (focus sweeps) stay this far inside the field: the bridge's "
-                "plan_margin_m", lo=0.0, hi=1000.0),
-    P.ParamSpec("frame_id", "map", "frame of everything published"),
-    P.ParamSpec("no_fly_cells", [-1, -1], "hard no-fly cells; no instruction lifts them",
-                constraints="flat x, y pairs, e.g. [3, 4, 3, 5]; [-1, -1] = none"),
-    P.ParamSpec("c1", float(_MISSION["c1"]), "weight of CR in the score c1 CR - c2 DR + c3 E",
-                lo=WEIGHT_RANGES["c1"][0], hi=WEIGHT_RANGES["c1"][1], lo_open=WEIGHT_RANGES["c1"][2], dynamic=True),
-    P.ParamSpec("c2", float(_MISSION["c2"]), "weight of DR; > 0 stops before back-tracking that costs more DR than "
-                "it gains CR", lo=WEIGHT_RANGES["c2"][0], hi=WEIGHT_RANGES["c2"][1], dynamic=True),
-    P.ParamSpec("c3", float(_MISSION["c3"]), "weight of compliance E", lo=WEIGHT_RANGES["c3"][0],
-                hi=WEIGHT_RANGES["c3"][1], dynamic=True),
-    P.ParamSpec("dr_budget", -1.0, "grounded / mission: the highest CR whose mission DR stays within this fraction "
-                "(0.015 = 1.5 %)", hi=1.0, dynamic=True, constraints="negative = off"),
-    P.ParamSpec("search_nodes", 0, "grounded / mission: the fixed search effort of a plan in kernel nodes (the same "
-                "inputs give the same plans, as the rosbag regression needs); 0 = the planner's default fixed "
-                "effort (also fixed; only a time_budget_s, not a node parameter, makes plans depend on the load)",
-                lo=0, hi=10**9, dynamic=True),
-    P.ParamSpec("search_threads", 0, "grounded / mission on large fields (600+ free cells): a cold plan runs this many "
-                "searches at once, one a thread, and keeps the shortest walk; 0 = 2 where the node may use 2 cores; "
-                "1 where the cores are busy", lo=0, hi=64),
-    P.ParamSpec("instruction", "", "instruction in force at start (operators publish on instruction)"),
-    P.ParamSpec("model_dir", "", "planner llm: the model directory, loaded once at node start"),
-    # 8, not LLMPlanner's 1: best of 8 walks is 1.07 x the proved minimum instead of 1.13 x, 0.74 s instead of 0.26 s
-    P.ParamSpec("llm_samples", 8, "planner llm, egocentric models: best of N walks decoded in one batch (greedy + "
-                "sampled, the shortest complete one kept); 1 = the single greedy answer", lo=1, hi=64, dynamic=True),
-    P.ParamSpec("instruction_min_interval_s", 0.1, "a flood of instructions is coalesced: at most one parsed and "
-                "planned per interval, the latest wins", lo=0.0, hi=60.0),
-    P.ParamSpec("background_planning", "auto", "auto: slow planners (llm, mcts) plan on a worker thread, so inputs "
-                "and /diagnostics keep flowing; on / off: always / never", choices=("auto", "on", "off")),
-    # .get: a reader parameter new in the core still declares (test_parameters_docs asks for its help text)
-    *(P.ParamSpec(name, default, _READER_HELP.get(name, "instruction reader (skypilot.instruction.reader_factory)"),
-                  choices=_READER_CHOICES.get(name, ()))
-      for name, default in READER_PARAMETERS.items()),
-    *P.LIMIT_SPECS,
-    # who may publish each input, instructions only operators (skypilot_common.sources, docs/deployment.md)
-    *source_specs({"coverage_map": ["coverage_mapper"], "pose": ["radar_localizer"]}, operators=True),
-)
-
-
-def _cells_param(flat: list[int]) -> frozenset[tuple[int, int]]:
-    if len(flat) % 2:
-        raise RefusedInputError(f"no_fly_cells needs x, y pairs; got {len(flat)} numbers")
-    return frozenset(check_cell("no_fly_cells", (flat[i], flat[i + 1])) for i in range(0, len(flat), 2))
-
-
-def _planner_params(values: dict[str, Any]) -> dict[str, Any]:
-    """The planner's parameters from the node's. The node declares every planner's parameters
-    whatever the backend (with descriptors, so none is misspelt); each goes to the planners that
-    take it (``planner_parameters``: lawnmower takes none), and ``make_planner`` refuses any
-    other, never drops it."""
-    every: dict[str, Any] = {"c1": values["c1"], "c2": values["c2"], "c3": values["c3"]}
-    if values["dr_budget"] >= 0:  # off by default; the planner refuses a budget outside [0, 1]
-        every["dr_budget"] = float(values["dr_budget"])
-    if values["search_nodes"]:
-        every["search_nodes"] = int(values["search_nodes"])
-    if values["search_threads"]:
-        every["search_threads"] = int(values["search_threads"])
-    if values["model_dir"]:
-        every["model"] = str(values["model_dir"])  # planner llm: loaded once, here at start
-        every["samples"] = int(values["llm_samples"])
-    takes = planner_parameters(values["planner"])
-    return {k: v for k, v in every.items() if k in takes}
+from skypilot_planner.plan_worker import ReadWorker, wait_for, wait_for_plan
+from skypilot_planner.planner_params import PARAMETERS, PLAN_SHAPING, new_session, planner_params, plans_in_background
 
 
 class PlannerNode(Node):
@@ -161,11 +63,8 @@ class PlannerNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("planner", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         v = self._values = P.declare(self, PARAMETERS)  # ValueError naming a bad setting stops the node
-        limits = P.limits_from(v)
-        reader = self._instruction_reader({k: v[k] for k in READER_PARAMETERS})
-        no_fly = {c for c in _cells_param(list(v["no_fly_cells"])) if c != (-1, -1)}
-        self.session = PlanningSession(v["planner"], planner_params=_planner_params(v), hard_no_fly=frozenset(no_fly),
-                                       limits=limits, instruction_reader=reader, edge_margin_m=v["edge_margin_m"])
+        self.session = new_session(v, self.get_logger().error)  # a bad setting stops the node, as above
+        no_fly, reader = self.session.hard_no_fly, self.session.instruction_reader
         self.horizon = v["horizon"] or None
         self.replan_on_cell_change = v["replan_on_cell_change"]
         self.replan_when_on_course = v["replan_when_on_course"]
@@ -177,8 +76,8 @@ class PlannerNode(Node):
         self.health = Health(self)
         self.last_plan_msg: PathPlan | None = None  # the last plan published (the service answers with it)
         self.faults = FaultCounter()  # exceptions outside the error family: logged with tracebacks, counted
-        self.runner = PlanRunner(self.session, self._publish_result, self._fault,
-                                 background=_background(v["background_planning"], v["planner"]))
+        self.runner = PlanRunner(self.session, self._publish_result, self._plan_fault,
+                                 background=plans_in_background(v["background_planning"], v["planner"]))
         self._lock = self.runner.lock  # THE lock: the session's; every callback and the service take it
         # A model reads off the callbacks (the rule parser, sub-millisecond, reads in them): inputs,
         # /diagnostics and plain plan requests keep flowing while it reads, and shutdown never waits.
@@ -187,11 +86,11 @@ class PlannerNode(Node):
         self.rejected = params.RejectCounter()
         self._pending_instruction: str | None = None
         self._last_instruction_s = -1e9
-        self._instruction_timer = None
+        self._instruction_timer: Timer | None = None
         inputs = " and ".join(self.resolve_topic_name(t) for t in ("coverage_map", "pose"))
         self.health.set(WARN, f"waiting for {inputs}",
                         planner=v["planner"], hard_no_fly=len(no_fly))
-        self._last_cell = None
+        self._last_cell: tuple[int, int] | None = None
 
         # Latched: a node that (re)starts mid-mission (the bridge, rviz) gets the plan in force.
         self.plan_pub = self.create_publisher(PathPlan, "path_plan", LATCHED)
@@ -226,9 +125,9 @@ class PlannerNode(Node):
             values = {**self._values, **changes}
             if values["planner"] == "llm" and not values["model_dir"]:
                 raise RefusedInputError("planner llm needs model_dir, which is read-only (the model is loaded at start)")
-            if any(k in changes for k in _PLAN_SHAPING if k != "horizon"):  # a new planner, same session
-                self.session.set_planner(values["planner"], _planner_params(values))  # refused: SkypilotError
-            if _background(values["background_planning"], values["planner"]):
+            if any(k in changes for k in PLAN_SHAPING if k != "horizon"):  # a new planner, same session
+                self.session.set_planner(values["planner"], planner_params(values))  # refused: SkypilotError
+            if plans_in_background(values["background_planning"], values["planner"]):
                 self.runner.start_background()  # a slow planner now: on the worker, as at start
             self._values = values
             self.horizon = values["horizon"] or None
@@ -238,7 +137,7 @@ class PlannerNode(Node):
             self.get_logger().info("parameters set in flight: "
                                    + ", ".join(f"{k}={v!r}" for k, v in sorted(changes.items())))
             session = self.session
-            replan = any(k in changes for k in _PLAN_SHAPING) and session.grid is not None and session.pose is not None
+            replan = any(k in changes for k in PLAN_SHAPING) and session.grid is not None and session.pose is not None
         if replan:
             self.replan("parameters " + ", ".join(sorted(changes)) + " changed")
 
@@ -246,6 +145,9 @@ class PlannerNode(Node):
         """An exception outside the error family: a programming error, logged with its
         traceback and counted on /diagnostics (never reported as a refused input)."""
         return self.faults.report(self, self.health, where, exc)
+
+    def _plan_fault(self, exc: BaseException) -> None:
+        self._fault(exc, "plans")  # the runner's callback: a plan computed on the worker raised a fault
 
     def destroy_node(self) -> None:
         self._stopping.set()
@@ -259,18 +161,6 @@ class PlannerNode(Node):
         cancel = getattr(getattr(self.session.instruction_reader, "local", None), "cancel", None)
         if callable(cancel):
             cancel()
-
-    def _instruction_reader(self, values: dict):
-        """The LLM instruction reader, or None (the rule parser). A bad mode or parameter stops
-        the node at start (RefusedInputError); a backend that cannot be built (a missing model
-        directory) leaves the node on the rule parser, said loudly."""
-        try:
-            reader = reader_from_parameters(values)
-        except UnavailableError as exc:  # LLMError, ReaderModelError: the server or the local model is missing
-            self.get_logger().error(f"instruction_parser {values['instruction_parser']} unavailable ({exc}); "
-                                    "reading instructions with the rule parser")
-            return None
-        return None if reader.mode == "rules" else reader
 
     # -- inputs -----------------------------------------------------------------------------
     def on_instruction(self, msg: String) -> None:
@@ -298,7 +188,7 @@ class PlannerNode(Node):
             return
         self._last_instruction_s = time.monotonic()
         if self.reading is not None:
-            self._read_later(text, replan=True)
+            self._read_later(self.reading, text, replan=True)
             return
         try:
             if self.adopt_instruction(text) is None:
@@ -316,8 +206,8 @@ class PlannerNode(Node):
             raise SessionError("no map yet: an instruction names places on the map")
         return parse_mission(text, grid, hard, reader), grid
 
-    def _read_later(self, text: str, replan: bool) -> None:
-        fut = self.reading.submit(text, coalesce=True)
+    def _read_later(self, reading: ReadWorker, text: str, replan: bool) -> None:
+        fut = reading.submit(text, coalesce=True)
         fut.add_done_callback(lambda f: self._adopt_read(text, f, replan))
 
     def _adopt_read(self, text: str, fut: Any, replan: bool) -> None:
@@ -384,7 +274,7 @@ class PlannerNode(Node):
             if self._initial_instruction:
                 text, self._initial_instruction = self._initial_instruction, ""
                 if self.reading is not None:
-                    self._read_later(text, replan=False)
+                    self._read_later(self.reading, text, replan=False)
                 else:
                     self.adopt_instruction(text)
             if msg.has_current_cell:
@@ -452,20 +342,23 @@ class PlannerNode(Node):
         return conversions.path_plan_msg(result, self.header(), self.altitude_m)
 
     def publish_plan(self, result: PlanResult) -> PathPlan:
+        plan, grid = result.plan, result.grid
+        if plan is None or grid is None:  # a programming error (a fault), never a refusal
+            raise TypeError(f"plan {result.plan_id} has no plan or grid: only a successful result is published")
         msg = self.to_msg(result)
         self.last_plan_msg = msg
         self.plan_pub.publish(msg)
         self.path_pub.publish(conversions.path_msg(msg.waypoints, msg.header))
         if result.cells:
-            x, y = result.grid.cell_center(result.cells[0])  # type: ignore[union-attr]  # a plan has its grid
-            self._publish_point(x, y, msg.header)
-        plan = result.plan
+            self._publish_point(*grid.cell_center(result.cells[0]), msg.header)
         self.health.set(OK, "planning", **self.rejected.values(), plan_id=result.plan_id, cells=len(result.cells),
                         latency_ms=f"{plan.latency_s * 1e3:.2f}", predicted_cr=f"{plan.predicted_coverage_rate:.3f}",
                         search_capped=bool(plan.extras.get("search_capped", False)))  # the safety cap cut its search
         return msg
 
     def publish_waypoint(self, cell: tuple[int, int], header: Header) -> None:
+        if self.session.grid is None:  # a programming error: a cell to fly to comes from a map
+            raise TypeError(f"waypoint {cell} without a map")
         self._publish_point(*self.session.grid.cell_center(cell), header)
 
     def _publish_point(self, x: float, y: float, header: Header) -> None:
@@ -497,7 +390,7 @@ class PlannerNode(Node):
         order = PlanOrder(int(request.horizon) or self.horizon, "plan request", adopt=not request.dry_run,
                           reading=reading)
         ticket = self.runner.submit(order)
-        result = self._wait(ticket, float(request.timeout_s))
+        result = wait_for_plan(self.runner, ticket, float(request.timeout_s), self._stopping.is_set)
         if result is None and self._stopping.is_set():
             return _respond(response, False, PlanCode.UNAVAILABLE, _SHUTTING_DOWN)
         if result is None:
@@ -507,16 +400,6 @@ class PlannerNode(Node):
         if result.success:
             response.plan = self.to_msg(result)  # this request's plan (a later replan may be out already)
         return response
-
-    def _wait(self, ticket: PlanTicket, timeout_s: float) -> PlanResult | None:
-        """The ticket's result; None once ``timeout_s`` (> 0) passed or the node stops (the
-        plan is then abandoned: neither adopted nor published)."""
-        deadline = time.monotonic() + timeout_s if timeout_s > 0 else None
-        while not ticket.done:
-            if self._stopping.is_set() or (deadline is not None and time.monotonic() >= deadline):
-                return self.runner.abandon(ticket)  # its result if it finished meanwhile
-            ticket.wait_done(0.05 if deadline is None else max(0.0, min(0.05, deadline - time.monotonic())))
-        return ticket.wait(0)
 
     def _request_instruction(self, text: str, adopt: bool) -> tuple[str | None, Any]:
         """A plan request's instruction, read (on the ReadWorker with a model reader) and
@@ -552,13 +435,6 @@ _SHUTTING_DOWN = "the planner is shutting down"
 def _respond(response: PlanPath.Response, success: bool, code: PlanCode, message: str) -> PlanPath.Response:
     response.success, response.error_code, response.message = success, int(code), message
     return response
-
-
-def _background(mode: str, planner: str) -> bool:
-    """Whether plans are computed on the worker thread (background_planning, the planner)."""
-    if mode not in ("auto", "on", "off"):
-        raise RefusedInputError(f"background_planning must be auto, on or off, not {mode!r}")
-    return mode == "on" or (mode == "auto" and planner in SLOW_PLANNERS)
 
 
 def main(args=None) -> None:

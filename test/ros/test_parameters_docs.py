@@ -19,7 +19,7 @@ from skypilot.sim.radar import RadarModel
 from skypilot.validation import DEFAULT_LIMITS
 from skypilot_common import parameters as P
 from skypilot_localization import radar_localizer_node, radar_sim_node
-from skypilot_planner import coverage_mapper_node, planner_node
+from skypilot_planner import coverage_mapper_node, planner_node, planner_params
 
 pytestmark = pytest.mark.ros
 
@@ -111,7 +111,7 @@ def test_only_the_planners_in_flight_parameters_are_dynamic():
         assert all(s.description for s in module.PARAMETERS)
     from skypilot.instruction.reader_factory import READER_PARAMETERS
 
-    assert set(planner_node._READER_HELP) == set(READER_PARAMETERS)  # each reader parameter has its own help
+    assert set(planner_params.READER_HELP) == set(READER_PARAMETERS)  # each reader parameter has its own help
 
 
 def test_spec_descriptor_range_and_checks():
