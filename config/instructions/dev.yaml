@@ -431,3 +431,10 @@ cases:
 - {id: d398, family: rect, size: [10, 10], text: "the area between x 3 and 6 and y 2 and 5 is restricted", expect: [{kind: avoid, region: {rect: [[3, 2], [6, 5]]}}]}
 - {id: d399, family: skip, size: [10, 10], text: "the southern half doesn't matter, we'll come back to it later", expect: [{kind: skip, region: {half: south}}]}
 - {id: d400, family: rapid, size: [8, 8], text: "skim over the right-hand column quickly", expect: [{kind: rapid, region: {columns: [7, 7]}}]}
+# --- batch 9 (H6, 2026-12-24 from 07:20 UTC): generality; each form written in my own words, none copied
+# from heldout2.yaml. Real English words are never "corrected" into another word of the vocabulary.
+- {id: d401, family: typo, size: [10, 10], text: "a deer herd grazes by column 4, so keep away from column 4", expect: [{kind: avoid, region: {columns: [4, 4]}}]}
+- {id: d402, family: typo, size: [10, 10], text: "an air show is on over the top half today, keep out of the top half", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d403, family: typo, size: [10, 10], text: "please do a detialed search of the bottom-left quadrant", expect: [{kind: focus, region: {quadrant: 3}}]}
+- {id: d404, family: typo, size: [10, 10], text: "the missing climber may be in quadrant II, search it carefully", expect: [{kind: focus, region: {quadrant: 2}}]}
+- {id: d405, family: hazard, size: [10, 10], text: "I really don't want the drone anywhere near row 6", expect: [{kind: avoid, region: {rows: [6, 6]}}]}

@@ -6,6 +6,8 @@ from __future__ import annotations
 from enum import Enum
 from functools import lru_cache
 
+from skypilot import resources
+
 
 # --- 4. vocabulary -----------------------------------------------------------------------------
 class Cat(str, Enum):
@@ -239,7 +241,7 @@ _FILLER = set(
     everything's area's fully completely entirely totally certainly definitely absolutely
     have has had does did use using along them they strip strips band bands stripe lane swath
     stretch patch might may maybe perhaps think guess probably worth look looks today
-    covers spans occupies runs lies sits let wise we'll i'll you'll we're i'm they're yesterday earlier tomorrow
+    covers spans occupies runs lies sits let wise anywhere we'll i'll you'll we're i'm they're yesterday earlier tomorrow
     """.split()
 )
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know
@@ -346,13 +348,39 @@ NEVER_CORRECTED = frozenset(
 )
 
 
+@lru_cache(maxsize=1)
+def english_words() -> frozenset[str]:
+    """Common English words (``config/instructions/english_words.txt``): a real word is what the
+    operator meant, so it is never turned into another word, only into its own inflection."""
+    f = resources.path("config/instructions/english_words.txt")
+    if not f.exists():
+        return frozenset()
+    return frozenset(w for w in f.read_text(encoding="utf-8").split() if not w.startswith("#") and w.isalpha())
+
+
+def same_stem(a: str, b: str) -> bool:
+    """``a`` and ``b`` are inflections of one word ("approached" / "approach", "dangers" / "danger")."""
+    n = 0
+    while n < min(len(a), len(b)) and a[n] == b[n]:
+        n += 1
+    return n >= 4 and n >= min(len(a), len(b)) - 2
+
+
 @lru_cache(maxsize=4096)
 def correct_word(word: str) -> str | None:
-    """The unique vocabulary word nearest to ``word`` (distance 1, or 2 for 7+ letters), or None."""
+    """The unique vocabulary word nearest to ``word`` (distance 1, or 2 for 7+ letters), or None;
+    a common English word is corrected only into its own inflection ("missing" stays)."""
     if word in NEVER_CORRECTED:
         return None
     if word in COMMON_TYPOS:
         return COMMON_TYPOS[word]
+    best = _nearest(word)
+    if best is not None and word in english_words() and not same_stem(word, best):
+        return None
+    return best
+
+
+def _nearest(word: str) -> str | None:
     if len(word) == 3 and word.isalpha() and word not in VOCABULARY:
         # a dropped letter of a 4-letter word ("skp", "rwo" is not): only when one word fits
         near = {c for c in _delete_index().get(word, set()) if len(c) == 4}
@@ -375,6 +403,9 @@ def correct_word(word: str) -> str | None:
         if not scored:
             return None
     best = [c for s, c in scored if s == scored[0][0]]
+    if len({_meaning(c) for c in best}) > 1:
+        # "detaild": "detailed" (a word that says something) over "detail" (a part of "in detail")
+        best = [c for c in best if (c,) in _LEX or c in _REGION_WORDS | _SIZE_WORDS] or best
     if len({_meaning(c) for c in best}) > 1:
         same_initial = [c for c in best if c[0] == word[0]]  # typos rarely hit the first letter
         if len({_meaning(c) for c in same_initial}) != 1:
