@@ -46,15 +46,16 @@ import logging
 import math
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import replace
 
 from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
-from rclpy._rclpy_pybind11 import RCLError
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
-from rclpy.node import Node
+from rclpy.task import Future
 from skypilot_common import parameters as P
 from skypilot_common.diagnostics import ERROR, OK, WARN, Health
 from skypilot_common.faults import FaultCounter
@@ -70,6 +71,7 @@ from skypilot.errors import SkypilotError
 from skypilot.mavlink import Outcome, VehicleBridge, VehicleStatus
 from skypilot.mavlink.bridge_types import HEALTH_ERROR, HEALTH_OK
 from skypilot_bridge.bridge_params import PARAMETERS, config_from_params, field_override
+from skypilot_bridge.callback_guard import CallbackGuard, RosLogHandler
 
 __all__ = ["PARAMETERS", "MavlinkBridgeNode", "config_from_params", "state_message"]
 Geometry = tuple[int, int, float, tuple[float, float]]  # width, height, resolution, origin
@@ -79,23 +81,6 @@ LEVELS = {0: OK, 1: WARN, 2: ERROR}
 # who may publish the plan input (skypilot_common.sources): a second planner is a conflict
 SOURCE_PARAMETERS = source_specs({"path_plan": ["planner"], "waypoint": ["planner"]})
 START_COMMANDS = ("takeoff", "start")  # refused while a source conflict stands
-
-
-class _RosLogHandler(logging.Handler):
-    """The core logs with ``logging``; show it in the node's ROS log."""
-
-    def __init__(self, node: Node) -> None:
-        super().__init__()
-        self._logger = node.get_logger()
-
-    def emit(self, record: logging.LogRecord) -> None:
-        text = f"[{record.name.rsplit('.', 1)[-1]}] {record.getMessage()}"
-        if record.levelno >= logging.ERROR:
-            self._logger.error(text)
-        elif record.levelno >= logging.WARNING:
-            self._logger.warning(text)
-        else:
-            self._logger.info(text)
 
 
 class MavlinkBridgeNode(LifecycleNode):
@@ -114,12 +99,13 @@ class MavlinkBridgeNode(LifecycleNode):
         self.lifecycle = "unconfigured"
         self._active = False
         self._closing = threading.Event()
-        self._log_handler = _RosLogHandler(self)
+        self._log_handler = RosLogHandler(self)
         core_log = logging.getLogger("skypilot")
         core_log.addHandler(self._log_handler)
         core_log.setLevel(logging.INFO)
         self.health = Health(self, hardware_id=str(values["url"]))
         self.faults = FaultCounter()  # exceptions outside the error family: logged with tracebacks, counted
+        self.guard = CallbackGuard(self, self.health, self.faults)  # every callback's body runs under it
 
         services = ReentrantCallbackGroup()      # commands block on ACKs: never on the timers
         inputs = MutuallyExclusiveCallbackGroup()  # plans are applied one at a time, in order
@@ -136,7 +122,7 @@ class MavlinkBridgeNode(LifecycleNode):
         else:
             self.sources.subscribe("waypoint", PointStamped, "waypoint", self.on_waypoint, RELIABLE,
                                    callback_group=inputs)
-        self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED, callback_group=inputs)
+        self.create_subscription(OccupancyGrid, "map", self._map_received, LATCHED, callback_group=inputs)
         for name in ("arm", "start", "hold", "land", "rtl", "clear_mission"):
             self.create_service(Trigger, f"~/{name}", self._trigger(name), callback_group=services)
         self.create_service(Takeoff, "~/takeoff", self.on_takeoff, callback_group=services)
@@ -147,11 +133,11 @@ class MavlinkBridgeNode(LifecycleNode):
         self._replan_retry_s = float(values["replan_retry_s"])
         self._replan_asked = -math.inf
         self._replan_lock = threading.Lock()
-        self._replan_future = None
+        self._replan_future: Future | None = None
         self.replan_requests = 0
-        self.create_timer(1.0 / float(values["state_rate_hz"]), self.publish_state)
-        self.create_timer(1.0 / float(values["pose_rate_hz"]), self.publish_pose)
-        self.create_timer(1.0, self.publish_health)
+        self.create_timer(1.0 / float(values["state_rate_hz"]), lambda: self.guard.run("state", self.publish_state))
+        self.create_timer(1.0 / float(values["pose_rate_hz"]), lambda: self.guard.run("pose", self.publish_pose))
+        self.create_timer(1.0, lambda: self.guard.run("health", self.publish_health))
         P.on_set(self, PARAMETERS, self._apply_parameters)
         self._autostart: threading.Thread | None = None
         if values["autostart"]:
@@ -173,7 +159,7 @@ class MavlinkBridgeNode(LifecycleNode):
                 opened.set()
                 if not self._stopping() and self.lifecycle == "inactive":
                     self.trigger_activate()
-            except RCLError:
+            except _rclpy.RCLError:
                 # Ctrl-C shuts the context down before destroy_node() sets _closing: the
                 # transition in progress can no longer be published. Nothing to report then.
                 opened.set()
@@ -245,18 +231,27 @@ class MavlinkBridgeNode(LifecycleNode):
         return ""
 
     def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
-        ret = super().on_activate(state)  # the lifecycle publishers, before anything uses them
+        """Activate the lifecycle publishers, then accept plans; a fault fails the transition
+        (the node stays inactive, counted on /diagnostics)."""
+        if not self.guard.run("activate", lambda: self._activate(state)):
+            return FAILURE
         self._active = True
         self.lifecycle = "active"
         self.get_logger().info("active: publishing, plans accepted")
-        return ret
+        return SUCCESS
+
+    def _activate(self, state: LifecycleState) -> None:
+        ret = LifecycleNode.on_activate(self, state)  # the lifecycle publishers, before anything uses them
+        if ret != SUCCESS:
+            raise RuntimeError(f"rclpy refused to activate the publishers: {ret}")
 
     def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Stop the plan and land the vehicle (or hold it: ``on_deactivate``); plans are
-        refused from here on."""
+        refused from here on. A fault while leaving is counted and the transition goes on: the
+        link stays open for hold / land / rtl."""
         self._active = False
         self.lifecycle = "inactive"
-        self._leave("deactivated")
+        self.guard.run("deactivate", lambda: self._leave("deactivated"))
         return super().on_deactivate(state)
 
     def _leave(self, why: str) -> None:
@@ -264,10 +259,10 @@ class MavlinkBridgeNode(LifecycleNode):
         vehicle while the link is up, and say what the operator must do."""
         if self.bridge is not None:
             out = self.bridge.leave(self._on_deactivate)
-            self._report(out.ok, f"{why}: {out.message}")
+            self.guard.report(out.ok, f"{why}: {out.message}")
 
     def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
-        self._close_bridge()
+        self.guard.run("cleanup", self._close_bridge)  # the bridge is dropped even if closing faults
         self.lifecycle = "unconfigured"
         self._closed_message = "unconfigured: link closed"
         self.get_logger().info("cleaned up: link closed")
@@ -275,15 +270,15 @@ class MavlinkBridgeNode(LifecycleNode):
 
     def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
         if self._active:
-            self._leave("shut down")
+            self.guard.run("shutdown", lambda: self._leave("shut down"))
         self._active = False
-        self._close_bridge()
+        self.guard.run("shutdown", self._close_bridge)
         self.lifecycle = "finalized"
         return SUCCESS
 
     def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._active = False
-        self._close_bridge()
+        self.guard.run("error", self._close_bridge)
         self.lifecycle = "unconfigured"
         return SUCCESS
 
@@ -294,12 +289,26 @@ class MavlinkBridgeNode(LifecycleNode):
 
     # --- parameters and the field ---
     def _apply_parameters(self, changes: dict) -> None:
-        """The runtime-changeable ones (max_speed_m_s): checked by the core, then applied."""
+        """The runtime-changeable ones (max_speed_m_s): checked by the core, then applied. A
+        SkypilotError refuses the set (its message is the reason); a fault is counted with its
+        traceback, and refuses the set too."""
+        try:
+            self._set_parameters(changes)
+        except SkypilotError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - a fault: counted, then rclpy refuses the set
+            self.guard.fault("parameters", exc)
+            raise
+
+    def _set_parameters(self, changes: dict) -> None:
         if "max_speed_m_s" in changes:
             speed = float(changes["max_speed_m_s"])
             if self.bridge is not None:
                 self.bridge.set_max_speed(speed)  # ValidationError (a RefusedInputError): refused
             self.config.limits = replace(self.config.limits, max_speed_m_s=speed)  # next configure
+
+    def _map_received(self, msg: OccupancyGrid) -> None:
+        self.guard.run("map", lambda: self.on_map(msg))
 
     def on_map(self, msg: OccupancyGrid) -> None:
         info = msg.info
@@ -363,25 +372,32 @@ class MavlinkBridgeNode(LifecycleNode):
         # has them and they are filled; else the cells
         points = list(getattr(msg, "waypoints", []) or [])
         what = f"{len(points)} waypoints" if points else f"{len(msg.cells)} cells"
+        self.guard.act("plans", f"plan {msg.plan_id} ({what})", lambda: self._submit_plan(msg, points))
+        self.guard.run("replan", self.request_replan)
+
+    def _submit_plan(self, msg: PathPlan, points: list) -> Outcome:
         out = self._refusal(f"plan {msg.plan_id}")
         if out is None:
             assert self.bridge is not None
             out = (self.bridge.submit_points([(p.x, p.y) for p in points]) if points
                    else self.bridge.submit_plan([(c.x, c.y) for c in msg.cells]))
-        self._report(out.ok, f"plan {msg.plan_id} ({what}): {out.message}")
-        self.request_replan()
+        return out
 
     def on_waypoint(self, msg: PointStamped) -> None:
         if msg.header.frame_id and msg.header.frame_id != self.frame_id:
             self.get_logger().warning(f"waypoint in frame '{msg.header.frame_id}' ignored: "
                                       f"expected '{self.frame_id}' (ENU metres)")
             return
+        self.guard.act("waypoints", f"waypoint ({msg.point.x:.2f}, {msg.point.y:.2f})",
+                       lambda: self._submit_waypoint(msg))
+        self.guard.run("replan", self.request_replan)
+
+    def _submit_waypoint(self, msg: PointStamped) -> Outcome:
         out = self._refusal("waypoint")
         if out is None:
             assert self.bridge is not None
             out = self.bridge.submit_waypoint(msg.point.x, msg.point.y)
-        self._report(out.ok, f"waypoint ({msg.point.x:.2f}, {msg.point.y:.2f}): {out.message}")
-        self.request_replan()
+        return out
 
     def request_replan(self) -> bool:
         """While the bridge holds for a plan from the vehicle's cell, call the planner's
@@ -407,33 +423,32 @@ class MavlinkBridgeNode(LifecycleNode):
                                f"vehicle's cell ({bridge.status().replan_needed})")
         return True
 
-    def _trigger(self, name: str):
-        def cb(_request, response):
-            out = self._refusal(name, name)
-            if out is None:
-                assert self.bridge is not None
-                out = getattr(self.bridge, name)()
+    def _trigger(self, name: str) -> Callable[[Trigger.Request, Trigger.Response], Trigger.Response]:
+        def cb(_request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+            out = self.guard.act(name, name, lambda: self._command(name))
             response.success, response.message = out.ok, out.message
-            self._report(out.ok, f"{name}: {out.message}")
-            self.request_replan()
+            self.guard.run("replan", self.request_replan)
             return response
         return cb
 
-    def on_takeoff(self, request, response):
+    def _command(self, name: str) -> Outcome:
+        out = self._refusal(name, name)
+        if out is None:
+            assert self.bridge is not None
+            out = getattr(self.bridge, name)()
+        return out
+
+    def on_takeoff(self, request: Takeoff.Request, response: Takeoff.Response) -> Takeoff.Response:
+        out = self.guard.act("takeoff", "takeoff", lambda: self._takeoff(float(request.altitude_m)))
+        response.success, response.message = out.ok, out.message
+        return response
+
+    def _takeoff(self, altitude_m: float) -> Outcome:
         out = self._refusal("takeoff")
         if out is None:
             assert self.bridge is not None
-            out = self.bridge.takeoff(float(request.altitude_m))
-        response.success, response.message = out.ok, out.message
-        self._report(out.ok, f"takeoff: {out.message}")
-        return response
-
-    def _report(self, ok: bool, text: str) -> None:
-        # rclpy fixes a severity per call site: one site per severity
-        if ok:
-            self.get_logger().info(text)
-        else:
-            self.get_logger().warning(text)
+            out = self.bridge.takeoff(altitude_m)
+        return out
 
     # --- outputs ---
     def publish_state(self) -> None:
@@ -497,9 +512,9 @@ class MavlinkBridgeNode(LifecycleNode):
         if self._autostart is not None:
             self._autostart.join(timeout=self._configure_timeout_s + 2.0)
         if self._active:  # Ctrl-C or a destroyed node, mid-mission: as a shutdown
-            self._leave("shutting down")
+            self.guard.run("shutdown", lambda: self._leave("shutting down"))
         self._active = False
-        self._close_bridge()
+        self.guard.run("shutdown", self._close_bridge)
         logging.getLogger("skypilot").removeHandler(self._log_handler)
         super().destroy_node()
         # rclpy's LifecycleNode never destroys its state machine, which holds the node and its
