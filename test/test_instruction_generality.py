@@ -54,3 +54,27 @@ def test_a_show_is_no_slow_search() -> None:
 def test_nothing_here_lifts_a_refusal_of_gibberish() -> None:
     with pytest.raises(InstructionError):
         parse_instruction("blorp snarf quux", 10, 10)
+
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    # a hazard word alone, then the place: the warning is about it
+    ("Danger: row 4. Stay clear.", {(x, 4) for x in range(10)}),
+    ("Warning! Rows 8 and 9: geese nesting. Do not fly over them.", {(x, y) for x in range(10) for y in (8, 9)}),
+    # a place, then a prohibition with no object in the next sentence
+    ("Fuel depot, x from 6 to 9 and y from 6 to 9. Never overfly.", {(x, y) for x in range(6, 10) for y in range(6, 10)}),
+    # "crosses the field along": where the hazard is, not a transit of the whole field
+    ("a power line crosses the field along y = 5, never fly there", {(x, 5) for x in range(10)}),
+])
+def test_a_place_said_before_its_prohibition_is_avoided(text: str, avoided: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == avoided
+
+
+def test_it_in_the_next_sentence_is_the_region_said_before_not_the_whole_field() -> None:
+    k = kinds("The wreck is probably inside the box (2,2)-(4,4). Comb through it slowly.")
+    assert cells_of(k, DirectiveKind.FOCUS) == {(x, y) for x in range(2, 5) for y in range(2, 5)}
+
+
+def test_a_region_said_again_beside_its_own_avoid_is_no_loose_end() -> None:
+    from skypilot.instruction.llm_parser import InstructionReader
+    spec = InstructionReader("rules")("a crane stands by column 4, so keep away from column 4", 10, 10)
+    assert spec.avoid_cells() == {(4, y) for y in range(10)}

@@ -225,8 +225,9 @@ def test_a_region_left_without_action_beside_a_prohibition_is_refused_not_flown(
 def test_a_prohibition_the_rules_refuse_is_never_left_to_the_model_alone():
     """rules_then_llm used the model's reading alone wherever the rules refused for want of a
     region; on the dev set it read "power line crosses the field along y = 5, never fly there"
-    as y > 5, flying over row 5 (a safety error). A refused text that may forbid a place is now
-    refused whatever the model would say; a refused task with no prohibition still goes to it."""
+    as y > 5, flying over row 5 (a safety error; the rules read that text now). A refused text
+    that may forbid a place is refused whatever the model would say; a refused task with no
+    prohibition still goes to it."""
     asked = []
 
     def model(text):
@@ -234,7 +235,7 @@ def test_a_prohibition_the_rules_refuse_is_never_left_to_the_model_alone():
         return "avoid y> 5"
 
     rd = InstructionReader("rules_then_llm", local=model)
-    for text in ("power line crosses the field along y = 5, never fly there", "the eastern strip is off limits",
+    for text in ("the power line runs along the row, never fly there", "the eastern strip is off limits",
                  "do not fly over the row"):
         with pytest.raises(InstructionError, match="not left to the model alone"):
             rd(text, 10, 10)

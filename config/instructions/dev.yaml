@@ -438,3 +438,9 @@ cases:
 - {id: d403, family: typo, size: [10, 10], text: "please do a detialed search of the bottom-left quadrant", expect: [{kind: focus, region: {quadrant: 3}}]}
 - {id: d404, family: typo, size: [10, 10], text: "the missing climber may be in quadrant II, search it carefully", expect: [{kind: focus, region: {quadrant: 2}}]}
 - {id: d405, family: hazard, size: [10, 10], text: "I really don't want the drone anywhere near row 6", expect: [{kind: avoid, region: {rows: [6, 6]}}]}
+# a place said in one sentence, what to do there in the next (a pronoun, or a prohibition with no object)
+- {id: d406, family: clauses, size: [10, 10], text: "Warning! Rows 8 and 9: a flock of geese nesting. Do not fly over them.", expect: [{kind: avoid, region: {rows: [8, 9]}}]}
+- {id: d407, family: clauses, size: [10, 10], text: "Fuel depot, x from 6 to 9 and y from 6 to 9. Never overfly.", expect: [{kind: avoid, region: {rect: [[6, 6], [9, 9]]}}]}
+- {id: d408, family: hazard, size: [10, 10], text: "a pipeline runs across the field along x = 2, stay off it", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
+- {id: d409, family: clauses, size: [10, 10], text: "The wreck is probably inside the box (2,2)-(4,4). Comb through it slowly.", expect: [{kind: focus, region: {rect: [[2, 2], [4, 4]]}}]}
+- {id: d410, family: hazard, size: [10, 10], text: "Danger: row 4. Stay clear.", expect: [{kind: avoid, region: {rows: [4, 4]}}]}

@@ -73,15 +73,15 @@ _add(It.CUE, Cat.SEARCH, True,
      "normal obstacle density coverage", "do", "handle", "work")
 _add(It.CUE, Cat.SEARCH, False, "normally", "as usual", "normal density", "at normal density")
 _add(It.CUE, Cat.MOVE, True,
-     "enter", "enters", "entered", "entering", "fly into", "flying into", "fly in", "fly over",
+     "enter", "entered", "entering", "fly into", "flying into", "fly in", "fly over",
      "flying over", "flown over", "fly to", "go into", "go in", "go to", "go near", "get near",
      "approach", "fly near", "flying near", "come near", "fly close to", "go close to", "get close to", "overfly", "overflying", "touch", "fly above", "hover over", "head to", "head into",
      "move into", "venture into", "stray into", "drift into", "fly", "flying", "go",
-     "overflown", "overflew", "overflies", "flown", "flew", "be above", "be over", "be in", "be inside",
+     "overflown", "overflew", "flown", "flew", "be above", "be over", "be in", "be inside",
      "go above", "go over", "hover above", "hover in")
 _add(It.CUE, Cat.TRANSIT, True,
-     "cross", "crossing", "crosses", "pass through", "passing through", "pass over", "pass by",
-     "pass", "passing", "passes", "transit", "transiting", "traverse", "traversing", "fly through",
+     "cross", "crossing", "pass through", "passing through", "pass over", "pass by",
+     "pass", "passing", "transit", "transiting", "traverse", "traversing", "fly through",
      "flying through", "go through", "move through", "travel through", "cut through", "cut across",
      "fly across", "go across", "move across", "transit through", "head through")
 _add(It.CUE, Cat.RAPID, True,
@@ -241,7 +241,7 @@ _FILLER = set(
     everything's area's fully completely entirely totally certainly definitely absolutely
     have has had does did use using along them they strip strips band bands stripe lane swath
     stretch patch might may maybe perhaps think guess probably worth look looks today
-    covers spans occupies runs lies sits let wise anywhere we'll i'll you'll we're i'm they're yesterday earlier tomorrow
+    covers spans occupies runs lies sits let wise anywhere crosses passes enters overflies we'll i'll you'll we're i'm they're yesterday earlier tomorrow
     """.split()
 )
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know

@@ -65,6 +65,9 @@ class _Reading:
     prev_task: _Phrase | None = None
     step: int = 0  # "then" steps so far
     avoid_sentences: set[int] = field(default_factory=set)  # sentences that gave an avoid directive
+    # regions named with no action: (what ``unparsed`` says, their cells); one the reading avoids
+    # anyway is no loose end ("a crane by column 4, so keep away from column 4")
+    orphans: list[tuple[str, frozenset[tuple[int, int]]]] = field(default_factory=list)
 
     def src(self, p: _Phrase) -> str:
         """The phrase's words as the operator wrote them."""
@@ -111,6 +114,7 @@ def parse_instruction(
         elif p.cues or p.regions:
             _read_task(r, p)
     resolved = _resolve(r)
+    _drop_avoided_orphans(r, resolved)
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     _check_shapes_read(r, resolved, unknown)
     spec = MissionSpec(
@@ -203,8 +207,19 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
     if p.only and not p.neg_pending:
         return [(Cat.SEARCH, False, True)]  # "just the top half", "only the middle please"
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
+    cells = frozenset().union(*(x.cells for x in p.regions if isinstance(x, Region)))
+    if all(isinstance(x, Region) for x in p.regions) and cells:
+        r.orphans.append((f"{s} (no action given for {names})", cells))
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
+
+
+def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:
+    """A region named with no action whose every cell the reading avoids says nothing new."""
+    avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
+    for said, cells in r.orphans:
+        if cells <= avoided and said in r.unparsed:
+            r.unparsed.remove(said)
 
 
 def _check_specials(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, specials: list[Special]) -> None:

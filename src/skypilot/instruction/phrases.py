@@ -79,8 +79,8 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
         if (
             last is not None and last.role == "task" and p.role == "task" and last.regions
             and not last.cues and not last.neg_pending and p.cues and not p.regions
-            # across a sentence only for "it" or a prohibition: "fire in quadrant I; keep out"
-            and (last.sentence == p.sentence or p.pronoun or any(c is Cat.AVOID for c, _, _ in p.cues))
+            # across a sentence only for "it" or a prohibition: "fire in quadrant I; keep out", "... do not overfly"
+            and (last.sentence == p.sentence or p.pronoun or _forbids(p))
             and p.marker is None
         ):
             last.cues.extend(p.cues)
@@ -96,12 +96,37 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             last.cues.append((Cat.MOVE, True, True))  # "you keep flying over column 1? stop it": avoid it
             last.items.extend(p.items)
             continue
+        if last is not None and _heads(last, p):
+            last.regions, last.items = p.regions, last.items + p.items  # "Hazard! Cells (1, 8), (2, 8): tanks."
+            last.sentence = p.sentence
+            continue
         if last is not None and _repeats(last, p):
             last.items.extend(p.items)  # "rows 0 to 2 were done; skip those", "danger at X; keep out"
             last.cues.extend(p.cues)
             continue
+        if last is not None and _refers_back(last, p):
+            p.regions = list(last.regions)  # "... the rectangle (5, 5)-(9, 9). Scan it meticulously."
         merged.append(p)
     return merged
+
+
+def _refers_back(last: _Phrase, p: _Phrase) -> bool:
+    """``p`` asks something of "it" / "there" and names no region: the region ``last`` named."""
+    return (last.role == p.role == "task" and bool(last.regions) and p.pronoun and bool(p.cues)
+            and not p.regions and not p.excepts and p.marker is None)
+
+
+def _forbids(p: _Phrase) -> bool:
+    """``p`` says a prohibition: an avoid cue or a negated movement ("do not overfly")."""
+    return any(c is Cat.AVOID and not n or n and c in (Cat.MOVE, Cat.TRANSIT) for c, n, _ in p.cues)
+
+
+def _heads(last: _Phrase, p: _Phrase) -> bool:
+    """``last`` is a sentence of a hazard word alone ("Hazard!", "Danger:") and ``p``, the next
+    sentence, names the place with no action of its own: the warning is about it."""
+    return (last.role == p.role == "task" and not last.regions and last.cues and all(
+        c is Cat.AVOID and not n and not v for c, n, v in last.cues) and p.regions and not p.cues
+        and not p.neg_pending and p.sentence == last.sentence + 1 and p.marker is None)
 
 
 def _repeats(last: _Phrase, p: _Phrase) -> bool:

@@ -207,6 +207,8 @@ class _RegionReader(_SideForms, _RangeForms):
         if a in ("whole", "entire", "full", "complete") and t(j + 1) in _WHOLE_NOUNS:
             return R.whole(w, h), j + 2
         if a in ("field", "map", "grid", "site") and self.tok(j - 1) == "the":
+            if t(j + 1) in ("along", "at", "near", "by", "via") and self.read(j + 2) is not None:
+                return None  # "a power line crosses the field along y = 3": where, said next
             return R.whole(w, h), j + 1
         if a in ("rest", "remainder", "elsewhere") or (a in ("remaining", "other") and t(j + 1) in _QUAD_WORDS | _AREA_NOUNS | {"areas", "cells", "parts", "regions", "sections", "quadrants"}):
             k = j + 1 + (a in ("remaining", "other"))
