@@ -174,3 +174,58 @@ def test_a_replan_that_repeats_the_segment_in_flight_is_not_sent_again():
     assert gate.releases() == []
     gate.set_plan("uav1", (1, 0), [(1, 1)])  # a different plan goes out
     assert [r.cells for r in gate.releases()] == [((1, 1),)]
+
+
+# --- hostile input: each refused in one line, the gate unchanged ----------------------------------
+@pytest.mark.parametrize("kwargs, words", [
+    ({"names": []}, "a fleet needs at least one drone"),
+    ({"names": ["uav1", "uav1"]}, "drone names must be unique: 'uav1' appears more than once"),
+    ({"speed_m_s": float("nan")}, "gate: speed_m_s must be a finite number > 0, got nan"),
+    ({"speed_m_s": float("inf")}, "gate: speed_m_s must be a finite number > 0, got inf"),
+    ({"speed_m_s": 0.0}, "gate: speed_m_s must be a finite number > 0, got 0.0"),
+    ({"speed_m_s": -5.0}, "gate: speed_m_s must be a finite number > 0, got -5.0"),
+    ({"resolution_m": 0.0}, "gate: resolution_m must be a finite number > 0"),
+    ({"speeds": {"uav2": -1.0}}, "gate: speeds['uav2'] must be a finite number > 0, got -1.0"),
+    ({"speeds": {"uav9": 1.0}}, "gate: speeds names 'uav9', not a drone of the fleet (uav1, uav2)"),
+    ({"dwell_steps": float("nan")}, "gate: dwell_steps must be a finite number >= 0, got nan"),
+    ({"margin": -0.25}, "gate: margin must be a finite number >= 0, got -0.25"),
+])
+def test_a_gate_with_a_bad_setting_is_refused_in_one_line(kwargs, words):
+    # before: a speed of 0 divided by zero at the first release, NaN scheduled nothing safely
+    args = {"names": ["uav1", "uav2"], **kwargs}
+    with pytest.raises(FleetError) as exc:
+        PlanGate(**args)
+    assert str(exc.value) == words or str(exc.value).startswith(words)
+
+
+@pytest.mark.parametrize("start, cells, words", [
+    ((0, 0), [(1, 0), (3, 0)], "plan for uav1: step 2 (3, 0) is not next to step 1 (1, 0)"),
+    ((0, 0), [(1, 1)], "plan for uav1: step 1 (1, 1) is not next to step 0 (0, 0)"),
+    ((0, 0), [(0, 0)], "plan for uav1: step 1 (0, 0) is not next to step 0 (0, 0)"),
+])
+def test_a_plan_that_is_not_a_walk_is_refused_and_the_old_plan_stands(start, cells, words):
+    gate = PlanGate(["uav1", "uav2"])
+    gate.set_plan("uav1", (0, 0), [(0, 1), (0, 2)])
+    gate.moved("uav1", (0, 0))
+    with pytest.raises(FleetError, match=words.replace("(", r"\(").replace(")", r"\)")):
+        gate.set_plan("uav1", start, cells)
+    assert gate.drones["uav1"].steps == [(0, 0), (0, 1), (0, 2)]
+
+
+def test_a_plan_off_the_field_is_named_by_check_walk():
+    from skypilot.fleet.gate import check_walk
+
+    with pytest.raises(FleetError, match=r"plan for uav2: step 1 \(-1, 0\) is off the 4 x 3 field"):
+        check_walk("uav2", (0, 0), [(-1, 0)], (3, 4))
+    with pytest.raises(FleetError, match=r"step 0 \(2147483647, 0\) is off the 4 x 3 field"):
+        check_walk("uav2", (2**31 - 1, 0), [], (3, 4))
+    check_walk("uav2", (0, 0), [(1, 0), (1, 1)], (3, 4))  # on the field, a walk: no error
+
+
+def test_a_drone_not_in_the_fleet_is_named():
+    gate = PlanGate(["uav1", "uav2"])
+    for call in (lambda: gate.set_plan("uav3", (0, 0), [(1, 0)]), lambda: gate.moved("uav3", (0, 0)),
+                 lambda: gate.lose("uav3")):
+        with pytest.raises(FleetError, match=r"drone 'uav3' is not in the fleet \(uav1, uav2\)"):
+            call()
+    assert set(gate.drones) == {"uav1", "uav2"} and not gate.lost

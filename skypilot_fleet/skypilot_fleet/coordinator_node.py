@@ -30,11 +30,18 @@ goal flies one fleet mission, with per-drone feedback.
 from __future__ import annotations
 
 import json
+import re
+from collections.abc import Callable
+from functools import partial
+from typing import Any, TypeVar
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
+from skypilot_common import parameters as P
+from skypilot_common.diagnostics import OK, WARN, Health
+from skypilot_common.faults import FaultCounter
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.runner import run_node
 from skypilot_msgs.msg import CoverageMap, PathPlan, VehicleState
@@ -44,51 +51,100 @@ from std_srvs.srv import Trigger
 
 from skypilot.coverage import CoverageState
 from skypilot.errors import RefusedInputError, SkypilotError
-from skypilot.fleet import Drone, FleetCoordinator
-from skypilot.fleet.gate import PlanGate, Release, point_steps
+from skypilot.fleet import Drone, FleetCoordinator, FleetError
+from skypilot.fleet.gate import PlanGate, Release, check_walk, point_steps
+from skypilot.grid import GridError, GridMap
 from skypilot_fleet.fleet_action import FleetMissionServer
+
+# each drone costs 4 subscriptions, 3 publishers and 7 service clients here, and the gate's
+# schedule grows with the square of the fleet: a fleet is a handful of drones, not a swarm
+MAX_DRONES = 16
+# a ROS namespace token: the drone's topics are /<name>/...
+DRONE_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+PARAMETERS: tuple[P.ParamSpec, ...] = (
+    P.ParamSpec("drones", ["uav1", "uav2"], f"the fleet: 1-{MAX_DRONES} distinct namespace names (/<name>/...)"),
+    P.ParamSpec("speed_m_s", 5.0, "every drone's cruise speed, for the split and the gate's schedule",
+                lo=0.0, hi=100.0, lo_open=True),
+    P.ParamSpec("deconflict_in_flight", True, "send each planner's plan to its bridge in segments (the gate); "
+                "false: whole"),
+    P.ParamSpec("land_when_done", True, "land a drone whose planner has nothing left to plan"),
+)
+M = TypeVar("M")
+
+
+def check_drones(names: list[str]) -> list[str]:
+    """The ``drones`` parameter, or RefusedInputError naming what is wrong with it, one line."""
+    if not 1 <= len(names) <= MAX_DRONES:
+        raise RefusedInputError(f"drones must name 1-{MAX_DRONES} drones, got {len(names)}")
+    bad = [n for n in names if not DRONE_NAME.fullmatch(n)]
+    if bad:
+        raise RefusedInputError(f"drones must be namespace names (a letter, then letters, digits or _: uav1), "
+                                f"got {bad[0]!r}")
+    if len(set(names)) != len(names):
+        raise RefusedInputError(f"drones must be distinct namespace names (uav1, uav2, ...), got {names!r}")
+    return names
 
 
 class FleetCoordinatorNode(Node):
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, **kwargs: Any) -> None:
         super().__init__("fleet_coordinator", **kwargs)
-        names = list(self.declare_parameter("drones", ["uav1", "uav2"]).value)
-        if not names or len(set(names)) != len(names) or any(not n or "/" in n for n in names):
-            raise RefusedInputError(f"drones must be distinct namespace names (uav1, uav2, ...), got {names!r}")
-        self.names = names
-        self.speed = float(self.declare_parameter("speed_m_s", 5.0).value)
+        v = P.declare(self, PARAMETERS)
+        names = self.names = check_drones(list(v["drones"]))
+        self.speed = float(v["speed_m_s"])
+        self.health = Health(self)
+        self.health.set(OK, "waiting for every drone's coverage map")
+        self.faults = FaultCounter()
         self.coord: FleetCoordinator | None = None
         self.latest: dict[str, CoverageMap] = {}
         self.states: dict[str, VehicleState] = {}
         self.cells: dict[str, tuple[int, int]] = {}
         self.view_pubs = {n: self.create_publisher(CoverageMap, f"/{n}/fleet_coverage_map", LATCHED) for n in names}
         self.plan_pub = self.create_publisher(String, "/fleet/plan_set", LATCHED)
-        self.gate = PlanGate(names, speed_m_s=self.speed, enforce=bool(self.declare_parameter("deconflict_in_flight", True).value))
+        self.gate = PlanGate(names, speed_m_s=self.speed, enforce=bool(v["deconflict_in_flight"]))
         self.plans: dict[str, PathPlan] = {}
-        self.land_when_done = bool(self.declare_parameter("land_when_done", True).value)
+        self.land_when_done = bool(v["land_when_done"])
         self.landing: set[str] = set()
         self.land_clients = {n: self.create_client(Trigger, f"/{n}/mavlink_bridge/land") for n in names}
-        self.grid = None
+        self.grid: GridMap | None = None
         self.gate_pub = self.create_publisher(String, "/fleet/gate", LATCHED)
         self.segment_pubs = {n: self.create_publisher(PathPlan, f"/{n}/path_plan", LATCHED) for n in names}
         for n in names:
-            self.create_subscription(CoverageMap, f"/{n}/coverage_map", lambda m, n=n: self.on_coverage(n, m), LATCHED)
-            self.create_subscription(VehicleState, f"/{n}/vehicle_state", lambda m, n=n: self.on_state(n, m), RELIABLE)
-            self.create_subscription(PathPlan, f"/{n}/planned_path", lambda m, n=n: self.on_plan(n, m), RELIABLE)
-            self.create_subscription(PoseStamped, f"/{n}/vehicle_pose", lambda m, n=n: self.on_pose(n, m), SENSOR)
+            self._subscribe(CoverageMap, f"/{n}/coverage_map", self.on_coverage, n, LATCHED)
+            self._subscribe(VehicleState, f"/{n}/vehicle_state", self.on_state, n, RELIABLE)
+            self._subscribe(PathPlan, f"/{n}/planned_path", self.on_plan, n, RELIABLE)
+            self._subscribe(PoseStamped, f"/{n}/vehicle_pose", self.on_pose, n, SENSOR)
+        self.create_timer(1.0, self.health.publish)
         self.mission = FleetMissionServer(self)
         self.get_logger().info(f"fleet_coordinator ready for {', '.join(names)}")
 
-    def on_coverage(self, name: str, msg: CoverageMap) -> None:
+    def _subscribe(self, kind: type[M], topic: str, callback: Callable[[str, M], None], name: str, qos: Any) -> None:
+        self.create_subscription(kind, topic, partial(self._guarded, callback, name), qos)
+
+    def _guarded(self, callback: Callable[[str, M], None], name: str, msg: M) -> None:
+        """One drone's message handled: a refused one is a one-line warning, any other error is
+        logged with its traceback and counted on /diagnostics; the coordinator goes on."""
         try:
-            grid, visits = grid_from_coverage_map(msg)
+            callback(name, msg)
         except SkypilotError as exc:
-            self.get_logger().error(f"{name}: coverage map refused: {exc}")
-            return
+            self.get_logger().warning(f"{name}: {type(msg).__name__} refused: {exc}", throttle_duration_sec=2.0)
+            self.health.set(WARN, f"{name}: {type(msg).__name__} refused: {exc}")
+        except Exception as exc:  # noqa: BLE001 - counted and logged with its traceback, never fatal
+            self.faults.report(self, self.health, f"{type(msg).__name__}_callback", exc)
+
+    def on_coverage(self, name: str, msg: CoverageMap) -> None:
+        """A drone's coverage map; one of another size than the fleet's field, or whose current
+        cell is off the field, is refused (the drone's last good map stands)."""
+        grid, _ = grid_from_coverage_map(msg)
+        if self.coord is not None and grid.obstacles.shape != self.coord.grid.obstacles.shape:
+            raise RefusedInputError(f"its map is {grid.width} x {grid.height}, the fleet's field "
+                                    f"{self.coord.grid.width} x {self.coord.grid.height}")
+        cell = (int(msg.current_cell.x), int(msg.current_cell.y))
+        if msg.has_current_cell and not grid.in_bounds(cell):
+            raise RefusedInputError(f"its current cell {cell} is off the {grid.width} x {grid.height} field")
         self.latest[name] = msg
         self.grid = grid
         if msg.has_current_cell:
-            self.cells[name] = (int(msg.current_cell.x), int(msg.current_cell.y))
+            self.cells[name] = cell
         if self.coord is None:
             if all(n in self.cells for n in self.names):
                 self.coord = FleetCoordinator(grid, [Drone(n, self.cells[n], self.speed) for n in self.names])
@@ -104,9 +160,6 @@ class FleetCoordinatorNode(Node):
     def _report(self, name: str, msg: CoverageMap) -> bool:
         assert self.coord is not None
         grid, visits = grid_from_coverage_map(msg)
-        if grid.obstacles.shape != self.coord.grid.obstacles.shape:
-            self.get_logger().error(f"{name}: its map is {grid.width} x {grid.height}, the fleet's field is not")
-            return False
         return self.coord.report(name, visits=visits, obstacles=grid.obstacles, cell=self.cells.get(name))
 
     def on_state(self, name: str, msg: VehicleState) -> None:
@@ -127,8 +180,12 @@ class FleetCoordinatorNode(Node):
     def on_plan(self, name: str, msg: PathPlan) -> None:
         if name in self.gate.lost:
             return
+        start, cells = (int(msg.start.x), int(msg.start.y)), [(int(c.x), int(c.y)) for c in msg.cells]
+        if self.grid is None:  # its planner plans from the fleet's map: a plan before one is not the fleet's
+            raise RefusedInputError("a plan before any coverage map: the field is not known yet")
+        check_walk(name, start, cells, self.grid.obstacles.shape)
+        self.gate.set_plan(name, start, cells)
         self.plans[name] = msg
-        self.gate.set_plan(name, (msg.start.x, msg.start.y), [(c.x, c.y) for c in msg.cells])
         if not msg.cells and self.land_when_done and self.gate.drones[name].sent and name not in self.landing:
             self._land(name)
         self._release()
@@ -148,8 +205,8 @@ class FleetCoordinatorNode(Node):
         if self.grid is None or name in self.gate.lost:
             return
         try:
-            cell = cell_of_pose(self.grid, msg.pose)
-        except ValueError:
+            cell = cell_of_pose(self.grid, msg.pose)  # a pose that is not finite: refused (one line)
+        except GridError:
             return  # off the field: the bridge's geofence answers that, not the gate
         if cell != self.gate.drones[name].cell:
             self.gate.moved(name, cell)
@@ -184,7 +241,11 @@ class FleetCoordinatorNode(Node):
 
     def _resplit(self, why: str) -> None:
         assert self.coord is not None
-        plan = self.coord.resplit()
+        try:
+            plan = self.coord.resplit()
+        except FleetError as exc:  # e.g. every drone lost or landed: the last plan set stands
+            self.get_logger().warning(f"no new plan set ({why}): {exc}")
+            return
         summary = plan.summary() | {"why": why, "parts": {n: [list(c) for c in plan.part(i)] for i, n in enumerate(plan.names)},
                                     "lost": sorted(self.coord.lost)}
         self.plan_pub.publish(String(data=json.dumps(summary)))

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from rclpy.parameter import Parameter
@@ -18,7 +19,7 @@ from std_msgs.msg import Header, String
 
 from skypilot.coverage import CoverageState
 from skypilot.errors import RefusedInputError
-from skypilot.grid import load_map
+from skypilot.grid import GridMap, load_map
 
 pytestmark = pytest.mark.ros
 rclpy = pytest.importorskip("rclpy")
@@ -114,3 +115,86 @@ def test_coordinator_refuses_repeated_drone_names(graph):
     with pytest.raises(RefusedInputError, match="drones must be distinct namespace names"):
         coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
             Parameter("drones", value=["uav1", "uav1"])])
+
+
+@pytest.mark.parametrize("overrides, words", [
+    ([Parameter("drones", value=["uav 1", "uav2"])], "drones must be namespace names (a letter, then letters, "
+                                                      "digits or _: uav1), got 'uav 1'"),
+    ([Parameter("drones", value=["uav1", "/uav2"])], "got '/uav2'"),
+    ([Parameter("drones", value=[f"uav{i}" for i in range(1, 18)])], "drones must name 1-16 drones, got 17"),
+    ([Parameter("speed_m_s", value=float("nan"))], "speed_m_s"),
+    ([Parameter("speed_m_s", value=float("inf"))], "speed_m_s"),
+    ([Parameter("speed_m_s", value=0.0)], "speed_m_s"),
+    ([Parameter("speed_m_s", value=-5.0)], "speed_m_s"),
+    ([Parameter("speed_m_s", value=1e30)], "speed_m_s"),
+    ([Parameter("speed_m_s", value="fast")], "speed_m_s must be a double"),
+])
+def test_coordinator_refuses_a_bad_setting_in_one_line(graph, overrides, words):
+    # before: a NaN, 0 or negative speed started a coordinator that divided by it at the first
+    # plan; a name with a space failed inside rclpy's topic checks with its traceback
+    with pytest.raises(RefusedInputError) as exc:
+        coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=overrides)
+    assert words in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_hostile_messages_are_refused_and_the_coordinator_goes_on(graph, sample_map):
+    """Poses not finite or off the field, maps of another size or with the drone off the field,
+    plans that are not walks or leave the field, every drone lost: each a one-line warning (or
+    nothing, a pose off the field), nothing changed; then the fleet is split as ever. Before,
+    each raised in its callback and stopped the coordinator's executor."""
+    from geometry_msgs.msg import PoseStamped  # noqa: PLC0415
+    from skypilot_common.qos import SENSOR  # noqa: PLC0415
+    from skypilot_msgs.msg import Cell  # noqa: PLC0415
+
+    grid = load_map(sample_map)
+    coord = graph.add(coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
+        Parameter("drones", value=["uav1", "uav2"])]))
+    probe = graph.node("fleet_hostile_probe")
+    plan_sets: list[dict] = []
+    probe.create_subscription(String, "/fleet/plan_set", lambda m: plan_sets.append(json.loads(m.data)), LATCHED)
+    maps = {n: probe.create_publisher(CoverageMap, f"/{n}/coverage_map", LATCHED) for n in STARTS}
+    poses = probe.create_publisher(PoseStamped, "/uav1/vehicle_pose", SENSOR)
+    plans = probe.create_publisher(PathPlan, "/uav1/planned_path", RELIABLE)
+    states = {n: probe.create_publisher(VehicleState, f"/{n}/vehicle_state", RELIABLE) for n in STARTS}
+    header = Header(frame_id="map")
+    assert graph.wait_for(lambda: all(probe.count_subscribers(f"/{n}/coverage_map") for n in STARTS)
+                          and probe.count_subscribers("/uav1/planned_path")
+                          and probe.count_subscribers("/uav1/vehicle_pose"), 10)
+
+    def settle():  # let every message sent so far be taken (a refused one too)
+        graph.wait_for(lambda: False, 0.5)
+
+    # a map whose current cell is off the field; one of another size
+    off = coverage_map_msg(grid, CoverageState.from_trajectory(grid, [(0, 0)]), [(0, 0)], header)
+    off.current_cell.x = 2**31 - 1
+    maps["uav1"].publish(off)
+    settle()
+    assert "uav1" not in coord.cells and coord.coord is None
+    # good maps: the fleet is split as ever
+    for n, c in STARTS.items():
+        maps[n].publish(coverage_map_msg(grid, CoverageState.from_trajectory(grid, [c]), [c], header))
+    assert graph.wait_for(lambda: bool(plan_sets), 20)
+    # plans that are not walks, or leave the field
+    for start, cells in (((0, 0), [(2, 0)]), ((0, 0), [(-1, 0)]), ((0, 0), [(0, 0), (0, 1)]),
+                         ((2**31 - 1, -(2**31)), [])):
+        plans.publish(PathPlan(start=Cell(x=start[0], y=start[1]), cells=[Cell(x=x, y=y) for x, y in cells]))
+    settle()
+    assert coord.gate.drones["uav1"].steps == [] and "uav1" not in coord.plans
+    # after the split: a map of another size; poses not finite and off the field
+    small = GridMap(np.zeros((3, 3), dtype=bool), grid.resolution)
+    maps["uav2"].publish(coverage_map_msg(small, CoverageState.from_trajectory(small, [(0, 0)]), [(0, 0)], header))
+    for x, y in ((float("nan"), 1.0), (1.0, float("inf")), (-1e6, 1e6)):
+        pose = PoseStamped(header=header)
+        pose.pose.position.x, pose.pose.position.y = x, y
+        poses.publish(pose)
+    settle()
+    assert coord.coord.positions["uav2"] == STARTS["uav2"] and coord.gate.drones["uav1"].cell is None
+    # every drone lost: nothing is left to split, the last plan set stands
+    n_sets = len(plan_sets)
+    states["uav1"].publish(VehicleState(link_lost=True))
+    assert graph.wait_for(lambda: len(plan_sets) > n_sets, 10) and plan_sets[-1]["lost"] == ["uav1"]
+    states["uav2"].publish(VehicleState(link_lost=True))
+    assert graph.wait_for(lambda: coord.coord.lost == set(STARTS), 10)
+    settle()
+    assert len(plan_sets) == n_sets + 1  # uav2's loss: no plan set can be made
+    assert coord.faults.total == 0

@@ -43,12 +43,16 @@ class Drone:
 
 def check_fleet(drones: list[Drone], grid_free: Callable[[Cell], bool]) -> None:
     """Refuse an empty fleet, repeated names and starts off the free cells, one line each."""
-    if not drones:
-        raise FleetError("a fleet needs at least one drone")
-    names = [d.name for d in drones]
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        raise FleetError(f"drone names must be unique: {dup[0]!r} appears more than once")
+    check_names([d.name for d in drones])
     for d in drones:
         if not grid_free(d.start):
             raise FleetError(f"drone {d.name}: start {d.start} is not a free cell of the field")
+
+
+def check_names(names: list[str]) -> None:
+    """Refuse an empty fleet or a repeated drone name, one line."""
+    if not names:
+        raise FleetError("a fleet needs at least one drone")
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise FleetError(f"drone names must be unique: {dup[0]!r} appears more than once")

@@ -23,10 +23,11 @@ is not known). ``enforce=False`` releases every plan whole (the holds dropped), 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from skypilot.fleet.deconflict import deconflict
-from skypilot.fleet.drone import Drone, FleetError
+from skypilot.fleet.drone import Drone, FleetError, check_names
 from skypilot.fleet.schedule import Stay, stays
 from skypilot.fleet.walk import DroneWalk
 from skypilot.grid import Cell
@@ -86,6 +87,17 @@ class PlanGate:
     lost: set[str] = field(default_factory=set)
 
     def __post_init__(self) -> None:
+        check_names(self.names)
+        for label, value in (("speed_m_s", self.speed_m_s), ("resolution_m", self.resolution_m),
+                             *((f"speeds[{n!r}]", v) for n, v in self.speeds.items())):
+            if not _finite(value) or value <= 0:
+                raise FleetError(f"gate: {label} must be a finite number > 0, got {value!r}")
+        for label, value in (("dwell_steps", self.dwell_steps), ("margin", self.margin)):
+            if not _finite(value) or value < 0:
+                raise FleetError(f"gate: {label} must be a finite number >= 0, got {value!r}")
+        stray = sorted(set(self.speeds) - set(self.names))
+        if stray:
+            raise FleetError(f"gate: speeds names {stray[0]!r}, not a drone of the fleet ({', '.join(self.names)})")
         self.drones = {n: GatedDrone() for n in self.names} | self.drones
 
     def _get(self, name: str) -> GatedDrone:
@@ -94,8 +106,10 @@ class PlanGate:
         return self.drones[name]
 
     def set_plan(self, name: str, start: Cell, cells: list[Cell]) -> None:
-        """A new plan from drone ``name``'s planner (it replaces the old, from where the drone is)."""
+        """A new plan from drone ``name``'s planner (it replaces the old, from where the drone is).
+        A plan that is not a walk of 4-adjacent steps is refused (FleetError) and the old stands."""
         d = self._get(name)
+        check_walk(name, start, cells)
         d.steps, d.at, d.released, d.fresh = [start, *cells], 0, 0, True
         if d.cell is not None and len(d.steps) > 1 and d.steps[1] == d.cell:
             d.at = d.released = 1  # it flew into the plan's first cell while the plan was made
@@ -200,6 +214,21 @@ class PlanGate:
                         order.setdefault((live[s.drone], self.drones[live[s.drone]].at + k), []).extend(first)
         return order
 
+
+def _finite(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def check_walk(name: str, start: Cell, cells: list[Cell], shape: tuple[int, int] | None = None) -> None:
+    """Refuse drone ``name``'s plan unless every step is 4-adjacent to the one before it and,
+    given the field's (height, width) ``shape``, every cell is on the field; one line naming it."""
+    prev = start
+    for k, c in enumerate([start, *cells]):
+        if shape is not None and not (0 <= c[0] < shape[1] and 0 <= c[1] < shape[0]):
+            raise FleetError(f"plan for {name}: step {k} {c} is off the {shape[1]} x {shape[0]} field")
+        if k and abs(c[0] - prev[0]) + abs(c[1] - prev[1]) != 1:
+            raise FleetError(f"plan for {name}: step {k} {c} is not next to step {k - 1} {prev}")
+        prev = c
 
 
 def point_steps(steps: list[Cell], point_cells: list[Cell]) -> list[int] | None:
