@@ -124,8 +124,8 @@ def _forbids(p: _Phrase) -> bool:
 def _heads(last: _Phrase, p: _Phrase) -> bool:
     """``last`` is a sentence of a hazard word alone ("Hazard!", "Danger:") and ``p``, the next
     sentence, names the place with no action of its own: the warning is about it."""
-    return (last.role == p.role == "task" and not last.regions and last.cues and all(
-        c is Cat.AVOID and not n and not v for c, n, v in last.cues) and p.regions and not p.cues
+    return (last.role == p.role == "task" and not last.regions and bool(last.cues) and all(
+        c is Cat.AVOID and not n and not v for c, n, v in last.cues) and bool(p.regions) and not p.cues
         and not p.neg_pending and p.sentence == last.sentence + 1 and p.marker is None)
 
 
