@@ -24,7 +24,8 @@ class Health:
         self._node = node
         self._pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self._hardware_id = hardware_id
-        self.level, self.message, self.values = OK, "starting", {}
+        self.level, self.message = OK, "starting"
+        self.values: dict[str, str] = {}
         # set() and publish() may run on two executor threads (a node whose timer has its own
         # callback group): one status is never half of two
         self._lock = threading.Lock()
@@ -53,13 +54,12 @@ class Health:
             values.update({k: str(v) for k, v in o_values.items()})
             if o_level is not None and o_level > level:
                 level, message = o_level, o_message
-        values = list(values.items())
         status = DiagnosticStatus(
             level=level,
             name=f"{status_prefix(self._node.get_namespace())}: {self._node.get_name()}",
             message=message,
             hardware_id=self._hardware_id,
-            values=[KeyValue(key=k, value=v) for k, v in values],
+            values=[KeyValue(key=k, value=v) for k, v in values.items()],
         )
         array = DiagnosticArray(status=[status])
         array.header.stamp = self._node.get_clock().now().to_msg()

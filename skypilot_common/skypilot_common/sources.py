@@ -103,7 +103,9 @@ class SourceWatch:
             if self.admit(name, info):
                 callback(msg)
 
-        return self.node.create_subscription(msg_type, topic, guarded, qos, **kwargs)
+        # rclpy 7.1 types the callback as taking the message alone; it passes the MessageInfo
+        # too to a two-argument callback (rclpy.subscription checks the signature)
+        return self.node.create_subscription(msg_type, topic, guarded, qos, **kwargs)  # type: ignore[arg-type]
 
     def admit(self, name: str, info: Any) -> bool:
         seq = info.get("publication_sequence_number") if isinstance(info, dict) else None

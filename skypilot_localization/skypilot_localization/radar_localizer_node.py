@@ -259,15 +259,16 @@ class RadarLocalizerNode(Node):
             with self._stamped_lock:
                 self.track.add(t, *xy)
 
-    def _seed(self, t: float) -> tuple[tuple[float, float], bool]:
+    def _seed(self, t: float, prior: tuple[float, float]) -> tuple[tuple[float, float], bool]:
         """Where the scan of instant ``t`` should find the vehicle, and whether that is the
-        autopilot's estimate of the same instant (else: predicted from the last radar fix)."""
+        autopilot's estimate of the same instant (else: predicted from the last radar fix, or
+        from ``prior`` before the first)."""
         with self._stamped_lock:
             at = self.track.at(t) if self.track is not None else None
         if at is not None:
             return at, True
         if not self.motion.known:
-            self.motion.reset(*self.prior)
+            self.motion.reset(*prior)
         return self.motion.predict(t), False
 
     def on_scan(self, msg: LaserScan) -> None:
@@ -282,7 +283,7 @@ class RadarLocalizerNode(Node):
         try:
             scan = Scan(ranges=np.asarray(msg.ranges, dtype=float), angle_min=msg.angle_min,
                         angle_increment=msg.angle_increment, range_min=msg.range_min, range_max=msg.range_max)
-            seed, from_autopilot = self._seed(t)
+            seed, from_autopilot = self._seed(t, self.prior)
             fix = localize(self.sdf, scan, yaw, seed, self.config)
         except (ScanError, LocalizationError) as exc:
             self._reject(str(exc))

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
-from typing import Any
+from typing import Any, TypedDict
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
@@ -47,6 +47,7 @@ from std_srvs.srv import Trigger
 
 from skypilot.errors import SkypilotError
 from skypilot.grid import GridMap, load_map
+from skypilot.localization.scan import Scan
 from skypilot.perception import ObstacleMapper, OccupancyConfig, PromotionConfig, ScanRejected, scan_from_fields
 from skypilot.perception.scan_pairing import Pairing, Pose2D, ScanPosePairing
 from skypilot.tracker import CoverageTracker
@@ -57,7 +58,16 @@ MAX_INTERPOLATED_TURN_RAD = 0.1  # a scan between two fixes this far apart in he
 
 _OCC = OccupancyConfig()
 _PROMO = PromotionConfig()
-_PROBABILITY = {"lo": 0.0, "hi": 1.0, "lo_open": True, "hi_open": True}
+
+
+class _Range(TypedDict):
+    lo: float
+    hi: float
+    lo_open: bool
+    hi_open: bool
+
+
+_PROBABILITY: _Range = {"lo": 0.0, "hi": 1.0, "lo_open": True, "hi_open": True}
 _ORDER = "p_min < free_thresh < 0.5 < occupied_thresh < p_max and p_miss < 0.5 < p_hit"
 
 PARAMETERS: tuple[P.ParamSpec, ...] = (
@@ -162,7 +172,7 @@ class CoverageMapperNode(Node):
         self.scan_topic = str(v["scan_topic"])
         self.occupancy_period_s = v["occupancy_publish_period_s"]
         self.perception: ObstacleMapper | None = None
-        self.pairing: ScanPosePairing = ScanPosePairing(int(v["max_scan_pose_skew_s"] * 1e9), MAX_INTERPOLATED_TURN_RAD)
+        self.pairing: ScanPosePairing[Scan] = ScanPosePairing(int(v["max_scan_pose_skew_s"] * 1e9), MAX_INTERPOLATED_TURN_RAD)
         self.scan_seconds: deque[float] = deque(maxlen=2000)  # wall time of each scan callback
         self.detection_log: list[dict] = []  # every cell the radar added, with where the flight stood
 
@@ -170,8 +180,8 @@ class CoverageMapperNode(Node):
         return Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
 
     def set_grid(self, grid: GridMap) -> None:
-        same = self.tracker is not None and self.tracker.grid.obstacles.shape == grid.obstacles.shape
-        trajectory = list(self.tracker.trajectory) if same else []
+        old = self.tracker
+        trajectory = list(old.trajectory) if old is not None and old.grid.obstacles.shape == grid.obstacles.shape else []
         if self.perception is None or self.perception.prior != grid:  # a new prior: evidence starts afresh
             self.perception = ObstacleMapper(grid, self.occupancy_config, self.promotion, self.limits)
         self.tracker = CoverageTracker(self.perception.grid)
@@ -229,32 +239,32 @@ class CoverageMapperNode(Node):
             return
         # paired with the pose of its instant (the localizer stamps its fix with the scan's
         # stamp, so the fix usually comes after the scan: the scan waits for it)
-        self._paired(self.pairing.add_scan(Time.from_msg(msg.header.stamp).nanoseconds, scan))
+        self._paired(self.perception, self.pairing.add_scan(Time.from_msg(msg.header.stamp).nanoseconds, scan))
 
     def _pose_arrived(self, stamp: int, pose) -> None:
         if self.perception is None:
             return
         xy_yaw = Pose2D(float(pose.position.x), float(pose.position.y), yaw_of(pose.orientation))
-        self._paired(self.pairing.add_pose(stamp, xy_yaw))
+        self._paired(self.perception, self.pairing.add_pose(stamp, xy_yaw))
 
-    def _paired(self, pairing: Pairing) -> None:
+    def _paired(self, perception: ObstacleMapper, pairing: Pairing[Scan]) -> None:
         """Map the scans that found their pose; count those that never will."""
         for _ in range(pairing.unposed):
-            self.perception.reject("unposed")
+            perception.reject("unposed")
             self.rejected.add("scans_unposed")
         for p in pairing.paired:
-            self._integrate(p.scan, p.stamp, p.pose)
+            self._integrate(perception, p.scan, p.stamp, p.pose)
 
-    def _integrate(self, scan, stamp: int, pose: Pose2D) -> None:
+    def _integrate(self, perception: ObstacleMapper, scan: Scan, stamp: int, pose: Pose2D) -> None:
         x, y, yaw = pose
         try:
-            update = self.perception.integrate(scan, x, y, yaw, stamp * 1e-9)
+            update = perception.integrate(scan, x, y, yaw, stamp * 1e-9)
         except ScanRejected as exc:
             self._rejected(f"scans_{exc.reason}", str(exc), WARN)
             return
         if not update.changed:
             return
-        events = {e.cell: e for e in self.perception.detections[-(len(update.new) + len(update.released)):]}
+        events = {e.cell: e for e in perception.detections[-(len(update.new) + len(update.released)):]}
         for cell in update.new:
             event = events[cell]
             # where the flight stood when the map changed: "detected before the vehicle was next to it"
@@ -266,7 +276,7 @@ class CoverageMapperNode(Node):
         for cell in update.released:
             self.get_logger().info(f"cell {cell} no longer an obstacle (free evidence)")
         if self.tracker is not None:
-            self.tracker.grid = self.perception.grid  # the flight so far stands; obstacles change
+            self.tracker.grid = perception.grid  # the flight so far stands; obstacles change
         self.publish_coverage()
         self.health.publish()  # detections are news: report them now, not at the next period
 

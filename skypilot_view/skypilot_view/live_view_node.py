@@ -187,7 +187,7 @@ class LiveViewNode(Node):
         self.create_subscription(PathPlan, "path_plan", self._on_plan, LATCHED)
         self.create_subscription(PoseStamped, "vehicle_pose", self._on_pose, SENSOR)
         self.create_subscription(LaserScan, "scan", self._on_scan, SENSOR)
-        self.create_subscription(String, "mission_spec", lambda m: self.state.set_spec(m.data), LATCHED)
+        self.create_subscription(String, "mission_spec", self._on_spec, LATCHED)
         self.create_subscription(VehicleState, "vehicle_state", self._on_vehicle, RELIABLE)
         self.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 50)
         self.create_subscription(CoverageSearch.Impl.FeedbackMessage, "coverage_search/_action/feedback",
@@ -209,6 +209,9 @@ class LiveViewNode(Node):
 
     def _on_map(self, msg: OccupancyGrid) -> None:
         self.state.set_prior([v >= 50 or v < 0 for v in msg.data])
+
+    def _on_spec(self, msg: String) -> None:
+        self.state.set_spec(msg.data)
 
     def _on_plan(self, msg: PathPlan) -> None:
         self.state.set_plan(Plan(
