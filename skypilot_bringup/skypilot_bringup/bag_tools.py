@@ -27,11 +27,12 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterable
-from typing import Any
+from typing import Any, Protocol, overload
 
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
@@ -60,8 +61,13 @@ QOS_BY_NAME: dict[str, QoSProfile] = {
 TOPIC_QOS: dict[str, QoSProfile] = {f"/skypilot/{name}": qos for name, qos in QOS_BY_NAME.items()}
 
 
+@overload
+def topic_qos(topic: str) -> QoSProfile: ...
+@overload
+def topic_qos(topic: str, default: None) -> QoSProfile | None: ...
 def topic_qos(topic: str, default: QoSProfile | None = RELIABLE) -> QoSProfile | None:
-    """The graph's QoS for ``topic`` in any drone's namespace (``/NS/name``); else ``default``."""
+    """The graph's QoS for ``topic`` in any drone's namespace (``/NS/name``); else ``default``
+    (RELIABLE unless given)."""
     ns, _, name = topic.rpartition("/")
     return QOS_BY_NAME.get(name, default) if ns else default
 
@@ -94,7 +100,7 @@ class BagPlayer:
             raise RefusedInputError("rate must be positive")
         self.node, self.messages, self.rate = node, messages, rate
         self.remap = remap or {}
-        self.publishers = {}
+        self.publishers: dict[str, Publisher] = {}
         for m in messages:
             topic = self.remap.get(m.topic, m.topic)
             if topic not in self.publishers:
@@ -116,11 +122,19 @@ class BagPlayer:
         return self.sent
 
 
+class BagSink(Protocol):
+    """Where a BagRecorder writes: a ``BagWriter``, or a recorder that guards one (MissionRecorder)."""
+
+    def write(self, topic: str, msgtype: str, timestamp_ns: int, msg: Any, sequence: int = 0) -> None: ...
+
+    def set_custom(self, key: str, value: str) -> None: ...
+
+
 class BagRecorder:
     """Subscribes to ``topics`` (their types given) and writes every message, as received,
     with its publisher's sequence number; ``note_publishers`` stores who publishes each."""
 
-    def __init__(self, node: Node, writer: BagWriter, topics: dict[str, str]) -> None:
+    def __init__(self, node: Node, writer: BagSink, topics: dict[str, str]) -> None:
         self.node, self.writer, self.count = node, writer, 0
         self.topics: dict[str, str] = {}
         self.counts: dict[str, int] = {}  # topic -> messages written

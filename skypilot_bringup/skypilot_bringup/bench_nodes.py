@@ -12,6 +12,7 @@ import math
 import statistics
 import threading
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -29,97 +30,135 @@ def measure(calls: int = 40, flood_hz: float = 200.0, map_yaml: Path | None = No
     client in a second rclpy context calls /skypilot/plan ``calls`` times quiet, then again while
     a thread publishes alternating valid instructions (and some gibberish) on
     /skypilot/instruction at ``flood_hz``."""
-    import rclpy
-    from geometry_msgs.msg import PoseWithCovarianceStamped
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.parameter import Parameter
-    from skypilot_common.qos import RELIABLE
-    from skypilot_msgs.srv import PlanPath
-    from skypilot_planner.coverage_mapper_node import CoverageMapperNode
-    from skypilot_planner.planner_node import PlannerNode
-    from std_msgs.msg import String
-
     from skypilot.grid import load_map
 
     map_yaml = map_yaml or SAMPLE_FIELD
     grid = load_map(map_yaml)
-    server_ctx, client_ctx = rclpy.Context(), rclpy.Context()
-    rclpy.init(context=server_ctx)
-    rclpy.init(context=client_ctx)
-    server = SingleThreadedExecutor(context=server_ctx)
-    client_ex = SingleThreadedExecutor(context=client_ctx)
-    mapper = CoverageMapperNode(context=server_ctx, parameter_overrides=[Parameter("map_yaml", value=str(map_yaml))])
-    # the flood comes from an operator node: otherwise the source guard refuses it unread
-    planner = PlannerNode(context=server_ctx, parameter_overrides=[Parameter("replan_on_cell_change", value=False),
-                                                                   Parameter("operator_nodes", value=["/flood_publisher"])])
-    for n in (mapper, planner):
-        server.add_node(n)
-    stop = threading.Event()
-    spin = threading.Thread(target=lambda: [server.spin_once(timeout_sec=0.05) for _ in iter(stop.is_set, True)], daemon=True)
-    spin.start()
-    probe = rclpy.create_node("flood_probe", context=client_ctx)
-    client_ex.add_node(probe)
-    flooder = rclpy.create_node("flood_publisher", context=client_ctx)  # publishes only: never spun
-    pose_pub = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
-    instr_pub = flooder.create_publisher(String, "/skypilot/instruction", RELIABLE)
-    client = probe.create_client(PlanPath, "/skypilot/plan")
+    rig = _FloodRig.start(map_yaml)
     sent = [0]
     try:
-        start = grid.free_cells()[0]
-        pose = PoseWithCovarianceStamped()
-        pose.header.frame_id = "map"
-        pose.pose.pose.position.x, pose.pose.pose.position.y = grid.cell_center(start)
-        deadline = time.monotonic() + 20
-        while planner.session.pose != start and time.monotonic() < deadline:
-            pose_pub.publish(pose)
-            client_ex.spin_once(timeout_sec=0.05)
-        if planner.session.pose != start or not client.wait_for_service(timeout_sec=10):
-            raise RuntimeError("planner never got the map and pose")
-
-        def call() -> float:
-            t0 = time.perf_counter()
-            future = client.call_async(PlanPath.Request(horizon=0))
-            client_ex.spin_until_future_complete(future, timeout_sec=30)
-            if not future.done() or not future.result().success:
-                raise RuntimeError(f"plan request failed: {future.result() and future.result().message}")
-            return time.perf_counter() - t0
-
+        rig.place_vehicle(grid.cell_center(grid.free_cells()[0]), grid.free_cells()[0])
         for _ in range(3):
-            call()  # warm: closures cached, DDS discovery done
-        quiet = [call() for _ in range(calls)]
-
-        def flood() -> None:
-            period, k, t_next = 1.0 / flood_hz, 0, time.perf_counter()
-            while not stop.is_set():
-                instr_pub.publish(String(data=FLOOD[k % len(FLOOD)]))
-                k += 1
-                sent[0] = k
-                t_next += period
-                time.sleep(max(0.0, t_next - time.perf_counter()))
-
-        flood_thread = threading.Thread(target=flood, daemon=True)
+            rig.call()  # warm: closures cached, DDS discovery done
+        quiet = [rig.call() for _ in range(calls)]
+        flood_thread = threading.Thread(target=rig.flood, args=(flood_hz, sent), daemon=True)
         flood_thread.start()
         time.sleep(0.5)  # the flood is in full swing before we measure
-        flooded = [call() for _ in range(calls)]
-        refused = getattr(planner, "rejected", None) and planner.rejected.counts.get("instructions", 0)
-        stop.set()
+        flooded = [rig.call() for _ in range(calls)]
+        refused = getattr(rig.planner, "rejected", None) and rig.planner.rejected.counts.get("instructions", 0)
+        rig.stop.set()
         flood_thread.join(timeout=5)
     finally:
-        stop.set()
-        spin.join(timeout=5)
-        for n in (mapper, planner):
-            server.remove_node(n)
-            n.destroy_node()
-        probe.destroy_node()
-        flooder.destroy_node()
-        server.shutdown()
-        client_ex.shutdown()
-        rclpy.shutdown(context=server_ctx)
-        rclpy.shutdown(context=client_ctx)
+        rig.close()
     q, f = statistics.median(quiet), statistics.median(flooded)
     return {"calls": calls, "flood_hz": flood_hz, "instructions_sent": sent[0], "instructions_refused": refused,
             "quiet_median_s": q, "flood_median_s": f, "quiet_p90_s": _p90(quiet), "flood_p90_s": _p90(flooded),
             "ratio_median": f / q, "quiet_s": quiet, "flood_s": flooded}
+
+
+@dataclass
+class _FloodRig:
+    """The planner and the mapper spun in a server context (until ``stop``); a probe (pose
+    publisher, plan client) and a flooder (instructions, never spun) in a client context."""
+
+    contexts: tuple[Any, Any]
+    server: Any
+    client_ex: Any
+    mapper: Any
+    planner: Any
+    probe: Any
+    flooder: Any
+    stop: threading.Event
+    spin: threading.Thread
+
+    @classmethod
+    def start(cls, map_yaml: Path) -> _FloodRig:
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.parameter import Parameter
+        from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+        from skypilot_planner.planner_node import PlannerNode
+
+        server_ctx, client_ctx = rclpy.Context(), rclpy.Context()
+        rclpy.init(context=server_ctx)
+        rclpy.init(context=client_ctx)
+        server = SingleThreadedExecutor(context=server_ctx)
+        client_ex = SingleThreadedExecutor(context=client_ctx)
+        mapper = CoverageMapperNode(context=server_ctx, parameter_overrides=[Parameter("map_yaml", value=str(map_yaml))])
+        # the flood comes from an operator node: otherwise the source guard refuses it unread
+        planner = PlannerNode(context=server_ctx, parameter_overrides=[Parameter("replan_on_cell_change", value=False),
+                                                                       Parameter("operator_nodes", value=["/flood_publisher"])])
+        for n in (mapper, planner):
+            server.add_node(n)
+        stop = threading.Event()
+
+        def spin() -> None:
+            while not stop.is_set():
+                server.spin_once(timeout_sec=0.05)
+
+        spinner = threading.Thread(target=spin, daemon=True)
+        spinner.start()
+        probe = rclpy.create_node("flood_probe", context=client_ctx)
+        client_ex.add_node(probe)
+        flooder = rclpy.create_node("flood_publisher", context=client_ctx)  # publishes only: never spun
+        return cls((server_ctx, client_ctx), server, client_ex, mapper, planner, probe, flooder, stop, spinner)
+
+    def __post_init__(self) -> None:
+        from geometry_msgs.msg import PoseWithCovarianceStamped
+        from skypilot_common.qos import RELIABLE
+        from skypilot_msgs.srv import PlanPath
+        from std_msgs.msg import String
+
+        self._pose_type, self._request, self._string = PoseWithCovarianceStamped, PlanPath.Request, String
+        self.pose_pub = self.probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
+        self.instr_pub = self.flooder.create_publisher(String, "/skypilot/instruction", RELIABLE)
+        self.client = self.probe.create_client(PlanPath, "/skypilot/plan")
+
+    def place_vehicle(self, xy: tuple[float, float], cell: tuple[int, int]) -> None:
+        """Publish the pose until the planner stands in ``cell`` and its plan service is up."""
+        pose = self._pose_type()
+        pose.header.frame_id = "map"
+        pose.pose.pose.position.x, pose.pose.pose.position.y = xy
+        deadline = time.monotonic() + 20
+        while self.planner.session.pose != cell and time.monotonic() < deadline:
+            self.pose_pub.publish(pose)
+            self.client_ex.spin_once(timeout_sec=0.05)
+        if self.planner.session.pose != cell or not self.client.wait_for_service(timeout_sec=10):
+            raise RuntimeError("planner never got the map and pose")
+
+    def call(self) -> float:
+        """One plan request's latency (s)."""
+        t0 = time.perf_counter()
+        future = self.client.call_async(self._request(horizon=0))
+        self.client_ex.spin_until_future_complete(future, timeout_sec=30)
+        if not future.done() or not future.result().success:
+            raise RuntimeError(f"plan request failed: {future.result() and future.result().message}")
+        return time.perf_counter() - t0
+
+    def flood(self, flood_hz: float, sent: list[int]) -> None:
+        """Publish FLOOD's instructions in turn at ``flood_hz`` until ``stop``; ``sent[0]`` counts."""
+        period, k, t_next = 1.0 / flood_hz, 0, time.perf_counter()
+        while not self.stop.is_set():
+            self.instr_pub.publish(self._string(data=FLOOD[k % len(FLOOD)]))
+            k += 1
+            sent[0] = k
+            t_next += period
+            time.sleep(max(0.0, t_next - time.perf_counter()))
+
+    def close(self) -> None:
+        import rclpy
+
+        self.stop.set()
+        self.spin.join(timeout=5)
+        for n in (self.mapper, self.planner):
+            self.server.remove_node(n)
+            n.destroy_node()
+        self.probe.destroy_node()
+        self.flooder.destroy_node()
+        self.server.shutdown()
+        self.client_ex.shutdown()
+        for context in self.contexts:
+            rclpy.shutdown(context=context)
 
 
 def _p90(xs: list[float]) -> float:

@@ -9,6 +9,7 @@ callbacks fail on destroyed handles. This executor is built on the public extens
 from __future__ import annotations
 
 import concurrent.futures
+import functools
 import logging
 import threading
 from typing import Any
@@ -30,13 +31,13 @@ class DrainingExecutor(Executor):
 
     def spin_once(self, timeout_sec: float | None = None) -> None:
         try:
-            handler, _entity, _node = self.wait_for_ready_callbacks(timeout_sec=timeout_sec)
+            handler = self.wait_for_ready_callbacks(timeout_sec=timeout_sec)[0]  # (task, entity, node)
         except (ShutdownException, ExternalShutdownException, TimeoutException):
             return
         with self._lock:  # registered before it can run: a callback is never running but uncounted
             future = self._pool.submit(handler)
             self._running.add(future)
-        future.add_done_callback(lambda f, h=handler: self._finished(f, h))
+        future.add_done_callback(functools.partial(self._finished, handler=handler))
 
     def _finished(self, future: concurrent.futures.Future, handler: Any) -> None:
         with self._lock:

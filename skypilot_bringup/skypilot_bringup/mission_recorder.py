@@ -16,9 +16,12 @@ import shutil
 import threading
 from collections.abc import Iterable
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.publisher import Publisher
+from rclpy.subscription import Subscription
 
 from skypilot.bags import BagError, BagWriter, read_bag_config, read_layout
 from skypilot.errors import RefusedInputError
@@ -29,8 +32,9 @@ from skypilot_bringup.bag_tools import BagRecorder
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events", "/clock"})
 
 
-def type_name(msg_type: type) -> str:
-    """rclpy message class -> ``pkg/msg/Name`` (``sensor_msgs.msg._laser_scan`` -> sensor_msgs)."""
+def type_name(msg_type: Any) -> str:
+    """rclpy message class -> ``pkg/msg/Name`` (``sensor_msgs.msg._laser_scan`` -> sensor_msgs).
+    Any: rclpy types an endpoint's ``msg_type`` as an unbound TypeVar, not as a class."""
     package = msg_type.__module__.split(".")[0]
     return f"{package}/msg/{msg_type.__name__}"
 
@@ -39,7 +43,8 @@ def graph_topics(nodes: Iterable[Node]) -> dict[str, str]:
     """topic -> type of everything the nodes publish or subscribe to (services excluded)."""
     topics: dict[str, str] = {}
     for node in nodes:
-        for ep in [*node.publishers, *node.subscriptions]:
+        endpoints: list[Publisher | Subscription] = [*node.publishers, *node.subscriptions]
+        for ep in endpoints:
             name = ep.topic_name
             if name not in NOT_RECORDED:
                 topics.setdefault(name, type_name(ep.msg_type))
@@ -48,7 +53,8 @@ def graph_topics(nodes: Iterable[Node]) -> dict[str, str]:
 
 def node_parameters(node: Node) -> dict[str, Any]:
     """The node's declared parameters as JSON values (what it ran with)."""
-    params = node.get_parameters_by_prefix("")
+    # rclpy's annotation says values; it returns the Parameter objects
+    params = cast("dict[str, Parameter]", node.get_parameters_by_prefix(""))
     return {name: (list(p.value) if isinstance(p.value, (list, tuple)) or hasattr(p.value, "tolist") else p.value)
             for name, p in sorted(params.items()) if name != "use_sim_time"}
 
@@ -105,7 +111,7 @@ class MissionRecorder:
         self._writer.__enter__()
         self._lock = threading.Lock()  # the executor may run the recorder beside close()
         self._closed = False
-        self.recorder = BagRecorder(self.node, self, self.topics)  # type: ignore[arg-type] - write() is all it uses
+        self.recorder = BagRecorder(self.node, self, self.topics)  # a BagSink: writes under the lock
         self._timer = self.node.create_timer(0.5, self._tick)
 
     def _tick(self) -> None:
@@ -115,10 +121,10 @@ class MissionRecorder:
             if not self._closed:
                 self._writer.flush_if_due()
 
-    def write(self, topic: str, msgtype: str, timestamp_ns: int, raw: bytes, sequence: int = 0) -> None:
+    def write(self, topic: str, msgtype: str, timestamp_ns: int, msg: Any, sequence: int = 0) -> None:
         with self._lock:
             if not self._closed:  # a callback in flight after close() is dropped
-                self._writer.write(topic, msgtype, timestamp_ns, raw, sequence)
+                self._writer.write(topic, msgtype, timestamp_ns, msg, sequence)
 
     def set_custom(self, key: str, value: str) -> None:
         with self._lock:

@@ -134,7 +134,7 @@ def parse_overrides(items: list[str], nodes: list[str]) -> dict[str, dict[str, A
 def _run_one(executor: SingleThreadedExecutor, timeout_s: float) -> bool:
     """Run one ready callback (waiting up to ``timeout_s``); False when none became ready."""
     try:
-        handler, _entity, _node = executor.wait_for_ready_callbacks(timeout_sec=timeout_s)
+        handler = executor.wait_for_ready_callbacks(timeout_sec=timeout_s)[0]  # (task, entity, node)
     except (TimeoutException, ShutdownException, ExternalShutdownException):
         return False
     handler()
@@ -179,7 +179,8 @@ class _LockStep:
                 targets = [r for r, sub in enumerate(self._subs) if sub.topic_name == pub.topic_name
                            and qos_check_compatible(pub.qos_profile, sub.qos_profile)[0] != QoSCompatibility.ERROR]
                 if targets:
-                    pub.publish = self._announcing(targets, pub.publish)  # type: ignore[method-assign]
+                    # instrumenting this publisher on purpose: a method replaced on the instance
+                    pub.publish = self._announcing(targets, pub.publish)  # type: ignore[method-assign,assignment]
 
     def _deferred(self, rank: int, sub: Subscription) -> Callable[..., None]:
         callback = sub.callback
@@ -344,7 +345,7 @@ def _build_nodes(context: Any, names: list[str], config: dict[str, Any],
     recorded = config.get("nodes", {}) if config else {}
     nodes: list[Node] = []
     for name in names:
-        factory = (factories or {}).get(name) or NODE_CLASSES[name]
+        factory: Callable[..., Node] = (factories or {}).get(name) or NODE_CLASSES[name]
         mine = recorded.get(ROS_NAMES[name], {})
         params = _parameters({**mine, **_player_as_source(NODE_CLASSES[name], mine)}, overrides.get(name, {}))
         try:
