@@ -78,3 +78,26 @@ def test_a_region_said_again_beside_its_own_avoid_is_no_loose_end() -> None:
     from skypilot.instruction.llm_parser import InstructionReader
     spec = InstructionReader("rules")("a crane stands by column 4, so keep away from column 4", 10, 10)
     assert spec.avoid_cells() == {(4, y) for y in range(10)}
+
+
+@pytest.mark.parametrize(("text", "cells"), [
+    ("avoid column 6 row 2", {(6, 2)}),  # a grid reference, no "and" between: one cell
+    ("avoid row 2 col 6", {(6, 2)}),
+    ("avoid C6R2", {(6, 2)}),
+    ("avoid squares 4/4 and 5/5", {(4, 4), (5, 5)}),
+    ("avoid cell 8-1", {(8, 1)}),
+    ("avoid cell 8/1", {(8, 1)}),
+    ("avoid {2, 7}", {(2, 7)}),
+    ("avoid <2, 7>", {(2, 7)}),
+    ("avoid columns 2-4 rows 1-3", {(x, y) for x in range(2, 5) for y in range(1, 4)}),
+    ("avoid column 6 and row 2", {(6, y) for y in range(10)} | {(x, 2) for x in range(10)}),  # "and": both lines
+    ("avoid x < 2", {(x, y) for x in range(2) for y in range(10)}),  # "<" still compares
+])
+def test_coordinate_notations(text: str, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == cells
+
+
+def test_a_numbered_quadrant() -> None:
+    assert cells_of(kinds("sweep quadrant number two quickly"), DirectiveKind.RAPID) == {
+        (x, y) for x in range(5) for y in range(5, 10)}
+    assert len(cells_of(kinds("quadrant no. 4 is off limits"), DirectiveKind.AVOID)) == 25

@@ -444,3 +444,13 @@ cases:
 - {id: d408, family: hazard, size: [10, 10], text: "a pipeline runs across the field along x = 2, stay off it", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
 - {id: d409, family: clauses, size: [10, 10], text: "The wreck is probably inside the box (2,2)-(4,4). Comb through it slowly.", expect: [{kind: focus, region: {rect: [[2, 2], [4, 4]]}}]}
 - {id: d410, family: hazard, size: [10, 10], text: "Danger: row 4. Stay clear.", expect: [{kind: avoid, region: {rows: [4, 4]}}]}
+# coordinate notations: a grid reference, slashes, dashes, braces, a numbered quadrant
+- {id: d411, family: cell, size: [10, 10], text: "there's a flagpole at column 6 row 2, keep off that cell", expect: [{kind: avoid, region: {cells: [[6, 2]]}}]}
+- {id: d412, family: cell, size: [10, 10], text: "row 7 col 1 needs a close look", expect: [{kind: focus, region: {cells: [[1, 7]]}}]}
+- {id: d413, family: cell, size: [10, 10], text: "ignore squares 4/4 and 5/5", expect: [{kind: skip, region: {cells: [[4, 4], [5, 5]]}}]}
+- {id: d414, family: cell, size: [10, 10], text: "never enter cell 8-1", expect: [{kind: avoid, region: {cells: [[8, 1]]}}]}
+- {id: d415, family: cell, size: [10, 10], text: "avoid {2, 7}", expect: [{kind: avoid, region: {cells: [[2, 7]]}}]}
+- {id: d416, family: quadrant, size: [10, 10], text: "sweep quadrant number two quickly", expect: [{kind: rapid, region: {quadrant: 2}}]}
+- {id: d417, family: quadrant, size: [10, 10], text: "quadrant no. 4 is off limits", expect: [{kind: avoid, region: {quadrant: 4}}]}
+- {id: d418, family: rect, size: [10, 10], text: "skip columns 2-4 rows 1-3", expect: [{kind: skip, region: {rect: [[2, 1], [4, 3]]}}]}
+- {id: d419, family: cell, size: [10, 10], text: "C7R3 has a transmitter on it, stay away", expect: [{kind: avoid, region: {cells: [[7, 3]]}}]}

@@ -41,7 +41,9 @@ class _SideForms(_ReaderBase):
         a = t(j)
         # quadrants
         if a in _QUAD_WORDS or a == "q":
-            nums, k = self.quadnums(j + 1)
+            n1 = j + 1 + (t(j + 1) in ("number", "no", "nr", "num", "#"))  # "quadrant number three", "quadrant no. 3"
+            n1 += n1 > j + 1 and t(n1) == "."
+            nums, k = self.quadnums(n1)
             if not nums:
                 k = j + 1 + (t(j + 1) in ("in", "at", "on", "to"))
                 k += t(k) == "the"
@@ -128,6 +130,23 @@ class _SideForms(_ReaderBase):
             return None
         return _Pass.NEXT
 
+    def _crossing(self, a: str, ranges: list[tuple[int, int]], k: int) -> tuple[Region, int] | None:
+        """"column 3 row 9" / "row 9 col 3" (no "and" between: one cell, as a grid reference
+        is said), "columns 2-4 rows 1-3" (a rectangle); None where the other axis does not follow."""
+        t = self.tok
+        other = ("column", "columns", "col", "cols") if a.startswith("row") else ("row", "rows")
+        if len(ranges) != 1 or t(k) not in other:
+            return None
+        k2 = k + 1 + (t(k + 1) in ("number", "#"))
+        k2 += t(k2) in ("=", ":")
+        second, k3 = self.numlist(k2)
+        if len(second) != 1:
+            return None
+        (xs, ys) = (second[0], ranges[0]) if a.startswith("row") else (ranges[0], second[0])
+        if xs[0] == xs[1] and ys[0] == ys[1]:
+            return R.cell((xs[0], ys[0]), self.w, self.h), k3
+        return R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), self.w, self.h), k3
+
     def _side_strip(self, side: str, noun: str, k: int) -> tuple[Region, int]:
         """"the eastern strip, x = 9 to 11" (the region said beside it), "the top band, two rows
         deep"; a strip whose width is not said is refused, never guessed."""
@@ -186,6 +205,9 @@ class _SideForms(_ReaderBase):
                 # would leave row 4 flyable)
                 ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
             make = R.rows if a.startswith("row") else R.columns
+            crossing = self._crossing(a, ranges, k2)
+            if crossing is not None:
+                return crossing
             if len(ranges) == 1:  # "rows 5 and up", "columns 6 onwards", "rows 3 and below"
                 return self._ranged("y" if a.startswith("row") else "x", *ranges[0], k2)
             return R.union([make(lo, hi, w, h) for lo, hi in ranges]), k2

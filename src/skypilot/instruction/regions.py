@@ -155,7 +155,7 @@ class _RegionReader(_SideForms, _RangeForms):
             k = j + 1 + (t(j + 1) in ("at", "number"))
             x, k2 = self.signed(k)
             if x is not None:
-                k2 += t(k2) in (",", "and")
+                k2 += t(k2) in (",", "and", "-", "/", ";")  # "cell 3, 4", "cell 3-4", "cell 3/4"
                 y, k3 = self.signed(k2)
                 if y is not None:
                     return R.cell((x, y), w, h), k3

@@ -48,7 +48,7 @@ def tokenize(text: str) -> list[Token]:
             merged.append(Token(t.text[:-2], t.start, t.end - 2))  # "quadrant II's corner"
         else:
             merged.append(t)
-    raw = _dots_as_to(merged)
+    raw = _slashed_cells(_dots_as_to(merged))
     out: list[Token] = []
     for i, t in enumerate(raw):
         spaced = 0 < i < len(raw) - 1 and raw[i - 1].end < t.start and t.end < raw[i + 1].start
@@ -67,6 +67,35 @@ def tokenize(text: str) -> list[Token]:
             out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
         else:
             out.append(t)
+    return out
+
+
+_BRACKETS = {"{": "(", "}": ")"}
+_NOT_BEFORE_SLASH = {"the", "a", "first", "last", "top", "bottom", "upper", "lower", "left", "right", "north",
+                     "south", "east", "west", "northern", "southern", "eastern", "western"}
+
+
+def _slashed_cells(raw: list[Token]) -> list[Token]:
+    """"1/1", "3/4" glued is a cell as operators write it ("skip cells 1/1 and 2/2"), never in
+    "the top 1/3" or "3/4 of the field"; "{3, 4}" and "<3, 4>" are brackets."""
+    out: list[Token] = []
+    i = 0
+    while i < len(raw):
+        t = raw[i]
+        if (t.is_num and i + 2 < len(raw) and raw[i + 1].text == "/" and raw[i + 2].is_num
+                and t.end == raw[i + 1].start and raw[i + 1].end == raw[i + 2].start
+                and not (out and out[-1].text in _NOT_BEFORE_SLASH)
+                and not (i + 3 < len(raw) and raw[i + 3].text == "of")):
+            b = raw[i + 2]
+            out.extend([Token("(", t.start, t.start), t, Token(",", t.end, b.start), b, Token(")", b.end, b.end)])
+            i += 3
+            continue
+        if t.text == "<" and [x.text for x in raw[i + 4:i + 5]] == [">"] and raw[i + 1].is_num and raw[i + 3].is_num:
+            out.extend([Token("(", t.start, t.end), raw[i + 1], raw[i + 2], raw[i + 3], Token(")", raw[i + 4].start, raw[i + 4].end)])
+            i += 5  # "<3, 4>" (but "x < 3" compares)
+            continue
+        out.append(Token(_BRACKETS[t.text], t.start, t.end) if t.text in _BRACKETS else t)
+        i += 1
     return out
 
 
