@@ -7,7 +7,8 @@ Subscribes /skypilot/instruction (std_msgs/String), /skypilot/coverage_map and
 Serves /skypilot/plan (skypilot_msgs/PlanPath). A new instruction replans at once; with
 ``replan_on_cell_change`` every new cell in the coverage map replans too.
 
-Plans are made by the core (``skypilot.plan_runner.PlanRunner`` over a ``PlanningSession``):
+Plans are made by the core (``skypilot.plan_runner.PlanRunner`` over a ``PlanningSession``
+built from the parameters by ``planner_params``, which declares them):
 one lock, ``runner.lock``, guards the session and every callback takes it. Slow planners
 (``llm``, ``mcts``; parameter ``background_planning``) plan on the runner's worker thread
 without the lock, so maps, poses, instructions and /diagnostics keep flowing while a model
