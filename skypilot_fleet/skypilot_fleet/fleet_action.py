@@ -7,14 +7,18 @@ off and starts (a drone whose first cells another drone holds is started once th
 has released it a segment), the fleet covers the field, every drone lands. Feedback twice a
 second per drone: its bridge's state (or what the gate makes it wait for, "landing", "lost"),
 the cells it covered, the cells of its part still to cover. Error codes are CoverageSearch's.
-A cancel holds every drone, then lands it (``on_cancel``: land, rtl or hold).
+A cancel holds every drone, then lands it (``on_cancel``: land, rtl or hold); a cancel before
+any take-off commands nothing. One goal at a time: a goal while one is accepted is rejected.
+Any failure once a drone was told to take off lands every drone told to (the result's message
+says the first error, then what the landing did); an unexpected error is UNKNOWN, logged with
+its traceback and counted on /diagnostics.
 """
 
 from __future__ import annotations
 
-import math
 import threading
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -26,10 +30,10 @@ from skypilot_msgs.srv import PlanPath, Takeoff
 from std_srvs.srv import Trigger
 
 from skypilot.errors import SkypilotError
+from skypilot.executive_goal import MissionGoal
 from skypilot.instruction import parse_instruction
 
 R = FleetCoverageSearch.Result
-ON_CANCEL = {"": "land", "land": "land", "rtl": "rtl", "hold": "hold"}
 DEFAULT_TIMEOUT_S = 600.0
 WAIT_S = 30.0  # for maps, links and each service answer
 
@@ -56,13 +60,22 @@ class FleetMissionServer:
                          for n in names for c in ("start", "hold", "land", "rtl")}
         self.takeoffs = {n: node.create_client(Takeoff, f"/{n}/mavlink_bridge/takeoff", callback_group=group) for n in names}
         self.planners = {n: node.create_client(PlanPath, f"/{n}/plan", callback_group=group) for n in names}
-        self._busy = threading.Lock()
+        self._lock = threading.Lock()
+        self._busy = False  # a goal is accepted and not finished: taken at acceptance, not at execute
+        self._up: list[str] = []  # the drones told to take off in this goal (landed on any failure)
+        self._on_cancel = "land"  # this goal's on_cancel, once checked
         self.server = ActionServer(node, FleetCoverageSearch, "/fleet/coverage_search", execute_callback=self._execute,
                                    goal_callback=self._on_goal, cancel_callback=lambda _h: CancelResponse.ACCEPT,
                                    callback_group=group)
 
     def _on_goal(self, goal: FleetCoverageSearch.Goal) -> GoalResponse:
-        return GoalResponse.REJECT if self._busy.locked() else GoalResponse.ACCEPT
+        with self._lock:
+            if self._busy:
+                self.node.get_logger().warning(f"fleet goal {goal.instruction[:80]!r} rejected: a fleet mission "
+                                               "is active; cancel it first")
+                return GoalResponse.REJECT
+            self._busy = True  # a second goal arriving before this one's execute starts is refused too
+        return GoalResponse.ACCEPT
 
     # --- calls ---
     def _call(self, client: Any, request: Any, what: str) -> Any:
@@ -80,53 +93,70 @@ class FleetMissionServer:
 
     # --- the mission ---
     def _execute(self, handle: Any) -> FleetCoverageSearch.Result:
-        with self._busy:
-            t0 = time.monotonic()
-            try:
-                result = self._fly(handle, t0)
-            except MissionFailed as exc:
-                result = R(error_code=exc.code, error_msg=str(exc))
-            except TimeoutError as exc:
-                result = R(error_code=R.UNKNOWN, error_msg=str(exc))
-            self._fill(result, t0)
-            if result.error_code == R.NONE:
-                handle.succeed()
-            elif result.error_code == R.CANCELED and handle.is_cancel_requested:
-                handle.canceled()
-            else:
-                handle.abort()
-            self.node.get_logger().info(f"fleet mission: error_code {result.error_code} {result.error_msg!r}, "
-                                        f"CR {result.coverage_rate:.1%}")
-            return result
+        t0 = time.monotonic()
+        self._up = []
+        try:
+            result = self._fly(handle, t0)
+        except MissionFailed as exc:
+            result = R(error_code=exc.code, error_msg=self._land_after(exc.code, str(exc)))
+        except TimeoutError as exc:
+            result = R(error_code=R.UNKNOWN, error_msg=self._land_after(R.UNKNOWN, str(exc)))
+        except Exception as exc:  # noqa: BLE001 - a goal always gets a result, the drones a safe end
+            why = self.node.faults.report(self.node, self.node.health, "fleet_mission", exc)
+            result = R(error_code=R.UNKNOWN, error_msg=self._land_after(R.UNKNOWN, why))
+        finally:
+            with self._lock:
+                self._busy = False
+        self._fill(result, t0)
+        if result.error_code == R.NONE:
+            handle.succeed()
+        elif result.error_code == R.CANCELED and handle.is_cancel_requested:
+            handle.canceled()
+        else:
+            handle.abort()
+        self.node.get_logger().info(f"fleet mission: error_code {result.error_code} {result.error_msg!r}, "
+                                    f"CR {result.coverage_rate:.1%}")
+        return result
+
+    def _land_after(self, code: int, message: str) -> str:
+        """After a failure with drones told to take off: land them (those the failure's own end
+        did not see down: a cancel, a timeout and a refused landing have ended them already)."""
+        if not self._up or code in (R.CANCELED, R.TIMEOUT, R.LAND_FAILED, R.NONE):
+            return message
+        try:
+            self._end("land", drones=self._up)
+        except (MissionFailed, TimeoutError) as exc:
+            return f"{message}; then {exc}"
+        return f"{message}; every drone told to take off was landed"
 
     def _fly(self, handle: Any, t0: float) -> FleetCoverageSearch.Result:
         goal = handle.request
-        on_cancel = ON_CANCEL.get(goal.on_cancel)
-        if on_cancel is None or not (math.isfinite(goal.timeout_s) and goal.timeout_s >= 0) \
-                or not (math.isfinite(goal.altitude_m) and goal.altitude_m >= 0):
-            raise MissionFailed(R.INVALID_GOAL, f"on_cancel must be land, rtl or hold, timeout_s and altitude_m "
-                                                f"finite and >= 0; got {goal.on_cancel!r}, {goal.timeout_s}, {goal.altitude_m}")
-        timeout_s = goal.timeout_s or DEFAULT_TIMEOUT_S
+        try:  # the single drone's checks and words: NaN, inf, negative, an unknown on_cancel
+            checked = MissionGoal.checked(goal.instruction, altitude_m=float(goal.altitude_m), on_cancel=goal.on_cancel,
+                                          timeout_s=float(goal.timeout_s), default_timeout_s=DEFAULT_TIMEOUT_S)
+        except SkypilotError as exc:
+            raise MissionFailed(R.INVALID_GOAL, str(exc)) from None
+        self._on_cancel, timeout_s = checked.on_cancel.value, checked.timeout_s
         node = self.node
-        if not _until(lambda: node.coord is not None, WAIT_S):
+        if not self._until(handle, lambda: node.coord is not None, WAIT_S):
             missing = [n for n in node.names if n not in node.cells]
             raise MissionFailed(R.NO_MAP, f"no coverage map with a cell from {', '.join(missing)}")
         for n in node.names:
-            if not _until(lambda n=n: n in node.states and node.states[n].connected, WAIT_S):
+            if not self._until(handle, lambda n=n: n in node.states and node.states[n].connected, WAIT_S):
                 raise MissionFailed(R.NO_LINK, f"{n}: its bridge reports no autopilot link")
         self._adopt(goal.instruction)
         for n in node.names:
-            self._instruct(n, goal.instruction or "cover the whole field")
+            self._instruct(handle, n, checked.instruction)
         self._feedback(handle, "TAKING_OFF", t0)
         for n in node.names:
-            res = self._call(self.takeoffs[n], Takeoff.Request(altitude_m=float(goal.altitude_m)), f"{n} takeoff")
+            self._check_cancel(handle)
+            self._up.append(n)
+            res = self._call(self.takeoffs[n], Takeoff.Request(altitude_m=checked.altitude_m), f"{n} takeoff")
             if not res.success:
                 raise MissionFailed(R.TAKEOFF_FAILED, f"{n}: takeoff refused: {res.message}")
-        self._start_all()
+        self._start_all(handle)
         while not self._covered():
-            if handle.is_cancel_requested:
-                self._end(on_cancel, hold_first=True)
-                raise MissionFailed(R.CANCELED, f"canceled: every drone held, then {on_cancel}")
+            self._check_cancel(handle)
             if all(n in node.coord.lost for n in node.names):
                 raise MissionFailed(R.LINK_LOST, "no drone is left to fly: every link is lost or every drone landed")
             if time.monotonic() - t0 > timeout_s:
@@ -137,6 +167,26 @@ class FleetMissionServer:
         self._feedback(handle, "LANDING", t0)
         self._end("land")
         return R(error_code=R.NONE)
+
+    def _check_cancel(self, handle: Any) -> None:
+        """A cancel: before any take-off it ends the goal with nothing commanded; after, every
+        drone told to take off holds, then does what ``on_cancel`` says."""
+        if not handle.is_cancel_requested:
+            return
+        if not self._up:
+            raise MissionFailed(R.CANCELED, "canceled before takeoff: nothing was commanded")
+        self._end(self._on_cancel, hold_first=True, drones=self._up)
+        raise MissionFailed(R.CANCELED, f"canceled: every drone held, then {self._on_cancel}")
+
+    def _until(self, handle: Any, condition: Callable[[], bool], timeout_s: float) -> bool:
+        """Wait for ``condition`` (True) or ``timeout_s`` (False); a cancel ends the wait."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            self._check_cancel(handle)
+            if condition():
+                return True
+            time.sleep(0.05)
+        return bool(condition())
 
     def _adopt(self, text: str) -> None:
         """The fleet's own reading of the instruction (the rules reader, the planners' default):
@@ -150,11 +200,12 @@ class FleetMissionServer:
         node.coord.spec = spec
         node._resplit("new instruction")
 
-    def _instruct(self, name: str, text: str) -> None:
+    def _instruct(self, handle: Any, name: str, text: str) -> None:
         """Drone ``name``'s planner adopts ``text`` and plans (asked again while it has no map or
         pose yet: its fleet view follows the split)."""
         deadline = time.monotonic() + WAIT_S
         while True:
+            self._check_cancel(handle)
             res = self._call(self.planners[name], PlanPath.Request(instruction=text), f"{name} plan")
             if res.success:
                 return
@@ -163,12 +214,13 @@ class FleetMissionServer:
                 raise MissionFailed(code, f"{name}: the planner answered {res.message}")
             time.sleep(0.2)
 
-    def _start_all(self) -> None:
+    def _start_all(self, handle: Any) -> None:
         """Start each drone once its bridge holds a first segment; all are asked in turn (one's
         first cells may wait on another's flying on)."""
         pending = list(self.node.names)
         deadline = time.monotonic() + 2 * WAIT_S
         while pending:
+            self._check_cancel(handle)
             for n in list(pending):
                 res = self._trigger(n, "start")
                 if res.success:
@@ -180,19 +232,24 @@ class FleetMissionServer:
                     raise MissionFailed(R.START_FAILED, f"{n}: start refused: {res.message}")
             time.sleep(0.2)
 
-    def _end(self, command: str, hold_first: bool = False) -> None:
-        """Every drone still flying (not lost, not landed by the coordinator) holds, then lands
-        / returns / keeps holding."""
+    def _end(self, command: str, hold_first: bool = False, drones: list[str] | None = None) -> None:
+        """Every drone still flying (not lost, not landed by the coordinator; of ``drones`` if
+        given) holds, then lands / returns / keeps holding; each is asked whatever another
+        answered (a bridge that does not answer is named with the refusals)."""
         node = self.node
-        flying = [n for n in node.names if n not in node.coord.lost]
+        lost = node.coord.lost if node.coord is not None else set()
+        flying = [n for n in (drones if drones is not None else node.names) if n not in lost]
         refused = []
         for n in flying:
-            if hold_first:
-                self._trigger(n, "hold")
-            if command != "hold":
-                res = self._trigger(n, command)
-                if not res.success:
-                    refused.append(f"{n}: {res.message}")
+            try:
+                if hold_first:
+                    self._trigger(n, "hold")
+                if command != "hold":
+                    res = self._trigger(n, command)
+                    if not res.success:
+                        refused.append(f"{n}: {res.message}")
+            except TimeoutError as exc:
+                refused.append(str(exc))
         if refused:
             raise MissionFailed(R.LAND_FAILED, f"{command} refused: {'; '.join(refused)}")
 
@@ -260,12 +317,3 @@ class FleetMissionServer:
         _, covered, _ = self._per_drone()
         result.drone_cells_covered = covered
         result.lost = sorted(node.coord.lost - node.landing)
-
-
-def _until(condition: Any, timeout_s: float) -> bool:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if condition():
-            return True
-        time.sleep(0.05)
-    return bool(condition())
