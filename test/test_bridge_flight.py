@@ -209,6 +209,54 @@ def test_a_vehicle_held_short_of_each_target_counts_as_arrived_and_the_plan_goes
         sim.stop()
 
 
+def test_at_a_turn_the_next_run_starts_before_the_vehicle_reaches_the_corner():
+    # PX4 trails a stopping setpoint by ~0.6 m and took 0.8 s (median) more to come within 0.3 m
+    # of a corner: 45-55 s of a 170-200 s demo. The next run starts once the vehicle is within
+    # the turn radius (0.8 m), inside the corner's cell; the setpoint still stops on the corner.
+    # Once on the row the vehicle here holds 0.7 m short of every setpoint: beyond the 0.6 m
+    # settle radius, so before this it never arrived at the first corner.
+    sim = start_sim(FaultConfig(), max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    plan = [*ROW, (4, 1), (4, 2), (3, 2), (2, 2)]  # a run, a corner, a run, a corner, a run
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0},
+                          progress=WatchdogConfig(timeout_s=60.0, action="land"))
+    commanded = []  # (target, setpoint when it was commanded), ENU
+    set_target = bridge.offboard.set_target
+
+    def record(target, yaw=None):
+        sp = bridge.offboard.setpoint
+        commanded.append((bridge._frame.local_ned_to_enu(*target),
+                          None if sp is None else bridge._frame.local_ned_to_enu(*sp)))
+        set_target(target, yaw)
+
+    bridge.offboard.set_target = record
+    track = []
+    try:
+        assert bridge.submit_plan(plan).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached >= 2, 20.0), bridge.status()
+        with sim._lock:
+            sim.faults.hold_short_m = 0.7
+        deadline = time.monotonic() + 40.0
+        while bridge.status().cells_reached < len(plan) - 1 and time.monotonic() < deadline:
+            n, e, _ = sim.snapshot()["pos_ned"]
+            track.append((e, n))
+            time.sleep(0.02)
+        # every corner passed; the end (held 0.7 m short, not hovering within 0.6 m) is not
+        assert bridge.status().cells_reached == len(plan) - 1, bridge.status()
+        assert not bridge.status().stalled
+        ends = [(round(t[0], 2), round(t[1], 2)) for t, _ in commanded]
+        assert ends[-3:] == [(9.0, 1.0), (9.0, 5.0), (5.0, 5.0)], ends
+        for (_, sp), (prev, _) in zip(commanded[-2:], commanded[-3:-1]):
+            assert sp is not None and math.dist(sp[:2], prev[:2]) < 1e-6  # it stopped on the corner
+        cells = set(plan)
+        outside = [p for p in track if (int(p[0] // 2), int(p[1] // 2)) not in cells]
+        assert not outside, outside[:5]  # the vehicle never left the plan's cells
+    finally:
+        bridge.close()
+        sim.stop()
+
+
 def test_a_vehicle_on_the_ground_while_flying_is_an_error_and_is_landed():
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
     bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,

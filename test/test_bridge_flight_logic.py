@@ -7,8 +7,9 @@ import math
 
 import pytest
 
+from skypilot.mavlink.arrival import ArrivalConfig, ArrivalTest
 from skypilot.mavlink.height import HeightSource, decide_altitude, range_height
-from skypilot.mavlink.legs import passed, run_end
+from skypilot.mavlink.legs import passed, room_in_cell, run_end, turn_radius
 from skypilot.mavlink.mission_nudge import ADVANCE, NONE, MissionNudge, NudgeConfig
 from skypilot.mavlink.offboard import OffboardConfig, walk
 from skypilot.mavlink.watchdog import NO_PROGRESS, ON_GROUND, TOO_LOW, ProgressWatchdog, WatchdogConfig
@@ -74,6 +75,32 @@ def test_straight_runs_end_at_a_turn_and_points_count_as_passed():
     assert passed(start, end, (5.0, 1.0), (4.75, 1.2), 0.3, 1.0)      # within 0.3 m along
     assert not passed(start, end, (5.0, 1.0), (4.5, 1.0), 0.3, 1.0)   # not yet
     assert not passed(start, end, (5.0, 1.0), (6.0, 2.5), 0.3, 1.0)   # past, but off the row
+
+
+def test_the_turn_radius_stays_inside_the_corners_cell_and_the_shorter_leg():
+    # cell centres of 2 m cells: 0.8 m (within the 1 m to the cell's edge)
+    assert room_in_cell((9.0, 1.0), 2.0) == pytest.approx(1.0)
+    assert turn_radius((1.0, 1.0), (9.0, 1.0), (9.0, 3.0), 0.8, 2.0) == pytest.approx(0.8)
+    assert turn_radius((1.0, 1.0), (9.0, 1.0), (9.0, 3.0), 1.0, 2.0) == pytest.approx(0.8)  # 0.4 x 2 m
+    # a sub-cell sweep point 0.5 m from its cell's edge, 1 m legs: 0.4 m; an origin shifts cells
+    assert turn_radius((0.5, 0.5), (1.5, 0.5), (1.5, 1.5), 0.8, 2.0) == pytest.approx(0.4)
+    assert room_in_cell((1.25, 1.0), 2.0, (0.5, 0.0)) == pytest.approx(0.75)
+    assert turn_radius((9.0, 1.0), (9.0, 2.0), (7.0, 2.0), 0.8, 2.0) == 0.0  # a corner on a cell edge
+    assert turn_radius((9.0, 1.0), (9.0, 1.0), (9.0, 3.0), 0.8, 2.0) == 0.0  # no leg in
+    assert turn_radius((1.0, 1.0), (9.0, 1.0), (9.0, 3.0), 0.0, 2.0) == 0.0  # off
+
+
+def test_at_a_turn_the_vehicle_within_the_turn_radius_has_arrived_without_hovering():
+    corner = (9.0, 1.0, 0.8)
+    moving = [(0.0, (7.9, 1.1, 0.8)), (0.1, (8.1, 1.1, 0.8)), (0.2, (8.3, 1.1, 0.8))]  # 0.7 m short
+    old, new = ArrivalTest(ArrivalConfig()), ArrivalTest(ArrivalConfig())
+    for t, pos in moving:
+        assert not old.arrived(t, pos, corner, True)        # the plan's end: 0.3 m, or hover
+        arrived = new.arrived(t, pos, corner, True, 0.8)
+    assert arrived
+    assert not ArrivalTest(ArrivalConfig()).arrived(0.0, (8.3, 1.1, 0.8), corner, False, 0.8)  # setpoint not there yet
+    assert not ArrivalTest(ArrivalConfig()).arrived(0.0, (8.1, 1.0, 0.8), corner, True, 0.8)   # 0.9 m: not yet
+    assert not ArrivalTest(ArrivalConfig()).arrived(0.0, (8.5, 1.0, 1.5), corner, True, 0.8)   # too high
 
 
 def _walk_to(target, cfg, dt=0.05, steps=400):

@@ -39,6 +39,8 @@ mavlink_bridge:
     altitude_m: 0.8           # above home
     acceptance_radius_m: 0.3  # at most half a cell (PX4's NAV_ACC_RAD default of 10 m is useless here)
     settle_radius_m: 0.6      # offboard: or within this, hovering, with the setpoint on the target
+    turn_radius_m: 0.8        # offboard: at a turn, the next run starts this close to the corner
+    mission_nudge_s: 3.0      # mission mode: an item PX4 stays short of this long is moved on; 0 = off
     hold_s: 0.0
     # safety, enforced whatever the planner sends
     plan_margin_m: 0.5        # planned points at least this far inside the field

@@ -84,6 +84,12 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("settle_radius_m", _B.settle_radius_m, "offboard: or within this while the vehicle "
               "hovers with the setpoint on the target (PX4 can hold 0.4-0.9 m short)",
               constraints="[acceptance_radius_m, resolution / 2]"),
+    ParamSpec("turn_radius_m", _B.turn_radius_m, "offboard: at a turn the next straight run "
+              "starts once the vehicle is this close to the corner (never beyond the corner's "
+              "cell; 0: it must arrive)", constraints="[0, resolution / 2]"),
+    ParamSpec("mission_nudge_s", _B.mission_nudge_s, "mission mode: an item PX4 stays short of "
+              "inside its cell without progress this long is moved on by the bridge "
+              "(MISSION_SET_CURRENT of the next, a WARN); 0: off", lo=0.0, hi=3600.0),
     ParamSpec("hold_s", _B.hold_s, "hold at each mission item", lo=0.0, hi=3600.0),
     # safety, enforced whatever the planner sends
     ParamSpec("plan_margin_m", _S.plan_margin_m, "planned points lie at least this far inside "
@@ -221,6 +227,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         origin_lat=f("origin_lat"), origin_lon=f("origin_lon"),
         altitude_m=f("altitude_m"), acceptance_radius_m=f("acceptance_radius_m"),
         settle_radius_m=f("settle_radius_m"), offboard_brake_m_s2=f("offboard_brake_m_s2"),
+        turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
         hold_s=f("hold_s"),
         mission=MissionTimeouts(f("mission_initial_timeout_s"),
                                 f("mission_item_timeout_s"), i("mission_retries")),

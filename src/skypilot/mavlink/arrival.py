@@ -5,7 +5,9 @@ within the looser ``settle_radius_m`` while the vehicle hovers: it has moved les
 ``slow_m_s`` x ``window_s`` over the last ``window_s``. PX4 can hold a vehicle 0.4-0.9 m short of
 a still setpoint for many seconds after hard braking (its velocity estimate biased; it then
 reports a speed it does not have), so "slow" is measured from the positions, not the reported
-velocity. Pure logic on the caller's clock (docs/bridge.md).
+velocity. At a turn of the plan (``turn_radius_m`` > 0, ``legs.turn_radius``) being within that
+radius with the setpoint on the corner is enough: the next run starts while the vehicle is still
+on its way. Pure logic on the caller's clock (docs/bridge.md).
 """
 
 from __future__ import annotations
@@ -41,7 +43,8 @@ class ArrivalTest:
         self.config = config
         self._track: deque[tuple[float, Point]] = deque()
 
-    def arrived(self, now: float, position: Point, target: Point, setpoint_on_target: bool) -> bool:
+    def arrived(self, now: float, position: Point, target: Point, setpoint_on_target: bool,
+                turn_radius_m: float = 0.0) -> bool:
         c = self.config
         self._track.append((now, position))
         while len(self._track) > 1 and now - self._track[1][0] >= c.window_s:
@@ -49,7 +52,7 @@ class ArrivalTest:
         if abs(position[2] - target[2]) > c.height_tol_m:
             return False
         dist = math.hypot(position[0] - target[0], position[1] - target[1])
-        if dist <= c.radius_m:
+        if dist <= c.radius_m or (setpoint_on_target and dist <= turn_radius_m):
             return True
         if not setpoint_on_target or dist > c.settle_radius_m:
             return False

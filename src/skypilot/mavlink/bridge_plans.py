@@ -18,7 +18,7 @@ from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .commands import CommandResult
 from .frames import LocalFrameLink
-from .legs import passed, run_end
+from .legs import passed, run_end, turn_radius
 from .mission import missions_equal, waypoint_mission
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
@@ -477,9 +477,13 @@ class BridgePlans:
     def _fly_run(self, frame: LocalFrameLink, prev: tuple[float, float], j: int, alt: float,
                  acc: float) -> bool:
         """Fly the straight run from ``prev`` to plan point ``j`` as one leg (``legs``): the
-        points on the way count as reached as the vehicle passes them, ``j`` on arrival."""
+        points on the way count as reached as the vehicle passes them, ``j`` on arrival, or at
+        a turn once the setpoint is on it and the vehicle within the turn radius."""
         end = self._plan[j]
-        cross_tol = self.config.limits.resolution / 2
+        limits = self.config.limits
+        cross_tol = limits.resolution / 2
+        turn = (turn_radius(prev, end, self._plan[j + 1], self.config.turn_radius_m,
+                            limits.resolution, limits.origin) if j + 1 < len(self._plan) else 0.0)
         target_ned = frame.enu_to_local_ned(end[0], end[1], alt)
         self.offboard.set_target(target_ned)
         test = ArrivalTest(self.config.arrival_config())
@@ -490,7 +494,7 @@ class BridgePlans:
                                                       (pos[0], pos[1]), acc, cross_tol)):
                     self._reach_next()
                 if test.arrived(time.monotonic(), pos, (end[0], end[1], alt),
-                                self.offboard.setpoint == target_ned):
+                                self.offboard.setpoint == target_ned, turn):
                     self.accepted_target = target_ned
                     while self._next_cell <= j:
                         self._reach_next()

@@ -44,6 +44,7 @@ class BridgeConfig:
     altitude_m: float = 0.8
     acceptance_radius_m: float = 0.3
     settle_radius_m: float = 0.6   # or within this, hovering, with the setpoint on it (arrival.py)
+    turn_radius_m: float = 0.8     # offboard: at a turn, the next run starts this close (legs.py)
     hold_s: float = 0.0
     mission: MissionTimeouts = field(default_factory=MissionTimeouts)
     commands: CommandTimeouts = field(default_factory=CommandTimeouts)
@@ -94,6 +95,7 @@ class BridgeConfig:
                      self.limits.resolution / 2, lo_open=True)  # at most half a cell
         check_number("settle_radius_m", self.settle_radius_m, self.acceptance_radius_m,
                      self.limits.resolution / 2)
+        check_number("turn_radius_m", self.turn_radius_m, 0.0, self.limits.resolution / 2)
         check_number("altitude_m", self.altitude_m, self.limits.min_altitude_m,
                      self.limits.max_altitude_m)
         check_number("hold_s", self.hold_s, 0.0, 3600.0)

@@ -5,6 +5,11 @@ Cell by cell, the vehicle stopped on every cell centre (a 0.3 m arrival test per
 one straight run; the setpoint walks to the run's end without stopping, and each point on the
 way counts as reached when the vehicle passes it. The legs flown are the legs planned: a run is
 the union of its steps, so it lies in the same cells.
+
+At a turn the setpoint still stops on the corner (the commanded legs are the legs planned), but
+the next run starts as soon as the vehicle is within ``turn_radius`` of the corner, without
+waiting for it to reach the corner or hover: from there, anywhere inside the corner's cell, the
+way to the next run's points stays inside the corner cell and the next run's cells.
 """
 
 from __future__ import annotations
@@ -49,3 +54,24 @@ def passed(start: Point, end: Point, point: Point, pos: Point, acc: float, cross
     along_pt = (point[0] - start[0]) * ux + (point[1] - start[1]) * uy
     cross = abs(-(pos[0] - start[0]) * uy + (pos[1] - start[1]) * ux)
     return along_pos >= along_pt - acc and cross <= cross_tol
+
+
+def room_in_cell(point: Point, resolution: float, origin: Point = (0.0, 0.0)) -> float:
+    """How far ``point`` is from the edge of its grid cell (0 on an edge): every position
+    within this distance of it lies in the same cell."""
+    room = math.inf
+    for p, o in zip(point, origin):
+        u = (p - o) / resolution
+        room = min(room, (u - math.floor(u)) * resolution, (math.ceil(u) - u) * resolution)
+    return max(room, 0.0)
+
+
+def turn_radius(prev: Point, corner: Point, nxt: Point, radius_m: float, resolution: float,
+                origin: Point = (0.0, 0.0)) -> float:
+    """How close to ``corner`` (flown ``prev -> corner -> nxt``) the vehicle must come before the
+    next run may start: ``radius_m``, at most 0.4 of the shorter leg (sub-cell sweeps keep
+    their spacing) and never beyond the corner's own cell (``room_in_cell``). 0: no early turn."""
+    legs = min(math.dist(prev, corner), math.dist(corner, nxt))
+    if legs < 1e-9:
+        return 0.0
+    return max(0.0, min(radius_m, 0.4 * legs, room_in_cell(corner, resolution, origin)))

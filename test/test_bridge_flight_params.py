@@ -1,0 +1,33 @@
+"""The bridge node's flight parameters reach the core configuration: the mission nudge and the
+offboard turn radius are ROS parameters of mavlink_bridge (``bridge_params``), checked as the
+core checks them."""
+
+from __future__ import annotations
+
+import pytest
+from skypilot_bridge.bridge_params import PARAMETERS, config_from_params
+
+from skypilot.validation import ValidationError
+
+DEFAULTS = {s.name: s.default for s in PARAMETERS}
+
+
+def config(**values):
+    params = {**DEFAULTS, **values}
+    return config_from_params(params.__getitem__)
+
+
+def test_the_mission_nudge_and_the_turn_radius_are_node_parameters():
+    assert {"mission_nudge_s", "turn_radius_m"} <= set(DEFAULTS)
+    cfg = config()
+    assert (cfg.mission_nudge_s, cfg.turn_radius_m) == (3.0, 0.8)  # the core's defaults
+    cfg = config(mission_nudge_s=5.0, turn_radius_m=0.5)
+    assert (cfg.mission_nudge_s, cfg.turn_radius_m) == (5.0, 0.5)
+    assert config(mission_nudge_s=0.0, turn_radius_m=0.0).mission_nudge_s == 0.0  # both off
+
+
+@pytest.mark.parametrize("name, value", [("mission_nudge_s", -1.0), ("turn_radius_m", 1.5),
+                                         ("turn_radius_m", float("nan"))])
+def test_a_bad_nudge_or_turn_radius_is_refused_naming_it(name, value):
+    with pytest.raises(ValidationError, match=name):
+        config(**{name: value})
