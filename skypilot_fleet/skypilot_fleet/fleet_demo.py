@@ -109,9 +109,19 @@ def main(argv: list[str] | None = None) -> int:
     if args.cut is not None and args.cut not in {f"uav{i + 1}" for i in range(args.drones)}:
         p.error(f"--cut names no drone of the fleet (uav1..uav{args.drones}), got {args.cut!r}")
     try:
+        grid = load_map(args.map)
+    except (SkypilotError, OSError) as exc:  # a missing or unreadable file is an OSError
+        p.error(f"--map: {exc}")
+    try:  # refused here in one line, not after the fleet has flown (its report reads it again)
+        if args.instruction:
+            parse_instruction(args.instruction, grid.width, grid.height)
+    except SkypilotError as exc:
+        p.error(f"--instruction: {exc}")
+    if len(starts_for(grid, args.drones)) < args.drones:
+        p.error(f"--drones {args.drones}: {args.map} has {grid.free_count} free cell(s), one start each is needed")
+    try:
         print(isolate().describe("fleet_demo"), flush=True)
         out = run_dir.claim(Path(args.out))
-        grid = load_map(args.map)
     except SkypilotError as exc:
         p.error(str(exc))
     try:

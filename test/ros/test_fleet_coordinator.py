@@ -99,16 +99,35 @@ def test_coordinator_splits_shares_and_hands_over(graph, sample_map):
     del coord
 
 
-def test_fleet_demo_refuses_bad_arguments_in_one_line(capsys):
+def test_fleet_demo_refuses_bad_arguments_in_one_line(capsys, tmp_path, sample_map):
+    """Each refused before a node starts (an instruction the rules refuse, or more drones than the
+    field has free cells, flew the whole fleet first before: the report's reading then raised)."""
+    from skypilot.grid import save_map  # noqa: PLC0415
+
     fleet_demo = pytest.importorskip("skypilot_fleet.fleet_demo")
+    tiny = tmp_path / "tiny.yaml"
+    save_map(GridMap(np.array([[False, True, False]]), 2.0), tiny)
+    out = ["--out", str(tmp_path / "out")]
     for argv, words in ((["--drones", "7"], "--drones must be 1-4, got 7"),
+                        (["--drones", "0"], "--drones must be 1-4, got 0"),
+                        (["--drones", "-2"], "--drones must be 1-4, got -2"),
+                        (["--drones", "99999999999999999999"], "--drones must be 1-4, got 99999999999999999999"),
+                        (["--drones", "three"], "argument --drones: invalid int value: 'three'"),
                         (["--drones", "2", "--cut", "uav3"], "--cut names no drone of the fleet (uav1..uav2)"),
-                        (["--port-base", "80"], "--port-base must be 0 or a port")):
+                        (["--port-base", "80"], "--port-base must be 0 or a port"),
+                        (["--map", str(sample_map), "--instruction", "x" * 3000, *out],
+                         "--instruction: instruction too long (3000 characters; at most 2000)"),
+                        (["--map", str(sample_map), "--instruction", "avoid (40, 3)", *out],
+                         "--instruction: cell (40, 3) is outside the 10 x 10 field"),
+                        (["--map", str(tiny), "--drones", "3", *out],
+                         f"--drones 3: {tiny} has 2 free cell(s), one start each is needed"),
+                        (["--map", str(tmp_path / "none.yaml"), *out], "none.yaml")):
         with pytest.raises(SystemExit) as exc:
             fleet_demo.main(argv)
         assert exc.value.code == 2
         err = capsys.readouterr().err
         assert words in err and "Traceback" not in err
+    assert not (tmp_path / "out").exists()  # nothing written for a refused run
 
 
 def test_coordinator_refuses_repeated_drone_names(graph):
