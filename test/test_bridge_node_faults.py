@@ -5,6 +5,8 @@ refusal still reads as one line, as before."""
 
 from __future__ import annotations
 
+import threading
+
 import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
@@ -126,3 +128,38 @@ def test_a_bug_in_a_parameter_set_refuses_the_set_and_counts_it(h, monkeypatch, 
     monkeypatch.undo()
     res = h.node.set_parameters([Parameter("max_speed_m_s", value=3.0)])[0]
     assert res.successful, res.reason
+
+
+def test_under_the_nodes_own_executor_a_bug_no_longer_ends_the_spin(monkeypatch):
+    """``mavlink_bridge`` spins a MultiThreadedExecutor (run_node), whose spin re-raises a
+    callback's exception: before, a bug in any callback ended the spin, and the node's process."""
+    from rclpy.executors import MultiThreadedExecutor
+    from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
+
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = MavlinkBridgeNode(context=context, parameter_overrides=[
+        Parameter("url", value="udpin:127.0.0.1:0"), Parameter("autostart", value=False)])
+    monkeypatch.setattr(node.health, "publish", _raise(KeyError("status")))  # the 1 Hz health timer's last call
+    executor = MultiThreadedExecutor(num_threads=2, context=context)
+    executor.add_node(node)
+    spin_error: list[BaseException] = []
+
+    def spin() -> None:
+        try:
+            executor.spin()
+        except BaseException as exc:  # noqa: BLE001 - what the old node died of
+            spin_error.append(exc)
+
+    thread = threading.Thread(target=spin, daemon=True)
+    thread.start()
+    try:
+        assert wait_until(lambda: node.faults.counts.get("health", 0) >= 2 or spin_error, 10.0)
+        assert not spin_error and thread.is_alive()
+        assert node.faults.counts["health"] >= 2
+    finally:
+        executor.shutdown(timeout_sec=2.0)
+        node.destroy_node()
+        rclpy.shutdown(context=context)
+        thread.join(timeout=2.0)
+        context.destroy()
