@@ -34,8 +34,9 @@ def test_a_common_english_word_is_never_corrected_into_another_word(word: str) -
     assert correct_word(word) is None
 
 
-@pytest.mark.parametrize(("typo", "meant"), [("detaild", "detailed"), ("approached", "approach"),
-                                             ("qaudrant", "quadrant"), ("uper", "upper"), ("carefuly", "careful")])
+@pytest.mark.parametrize(("typo", "meant"), [("detaild", "detailed"), ("approachs", "approach"),
+                                             ("qaudrant", "quadrant"), ("uper", "upper"), ("carefuly", "careful"),
+                                             ("dangers", "danger")])
 def test_typos_and_inflections_are_still_read(typo: str, meant: str) -> None:
     assert correct_word(typo) == meant
 
@@ -101,3 +102,19 @@ def test_a_numbered_quadrant() -> None:
     assert cells_of(kinds("sweep quadrant number two quickly"), DirectiveKind.RAPID) == {
         (x, y) for x in range(5) for y in range(5, 10)}
     assert len(cells_of(kinds("quadrant no. 4 is off limits"), DirectiveKind.AVOID)) == 25
+
+
+@pytest.mark.parametrize(("text", "kind", "n"), [
+    ("the pipeline on column 3 must never be crossed", DirectiveKind.AVOID, 10),  # a passive prohibition
+    ("could you give quadrant 3 a quick once-over", DirectiveKind.RAPID, 25),
+    ("the southern half needs a hi-res pass", DirectiveKind.FOCUS, 50),
+    ("check the right column with special care", DirectiveKind.FOCUS, 10),
+    ("pass over row 5, no need to dwell", DirectiveKind.RAPID, 10),  # was "no need to": a skip
+    ("go slow over the bottom row, leave no stone unturned", DirectiveKind.FOCUS, 10),
+])
+def test_manner_said_as_an_idiom(text: str, kind: DirectiveKind, n: int) -> None:
+    assert len(cells_of(kinds(text), kind)) == n
+
+
+def test_an_adjective_that_adds_nothing_does_not_hide_the_task() -> None:
+    assert kinds("Standard full coverage, please.") == {(x, y): DirectiveKind.COVER for x in range(10) for y in range(10)}

@@ -454,3 +454,14 @@ cases:
 - {id: d417, family: quadrant, size: [10, 10], text: "quadrant no. 4 is off limits", expect: [{kind: avoid, region: {quadrant: 4}}]}
 - {id: d418, family: rect, size: [10, 10], text: "skip columns 2-4 rows 1-3", expect: [{kind: skip, region: {rect: [[2, 1], [4, 3]]}}]}
 - {id: d419, family: cell, size: [10, 10], text: "C7R3 has a transmitter on it, stay away", expect: [{kind: avoid, region: {cells: [[7, 3]]}}]}
+# vocabulary families: other forms of a verb, manner said as a noun phrase or an idiom, adjectives that add nothing
+- {id: d420, family: hazard, size: [10, 10], text: "the pipeline on column 3 must never be crossed", expect: [{kind: avoid, region: {columns: [3, 3]}}]}
+- {id: d421, family: rapid, size: [10, 10], text: "could you give quadrant 3 a quick once-over", expect: [{kind: rapid, region: {quadrant: 3}}]}
+- {id: d422, family: focus, size: [10, 10], text: "the southern half needs a hi-res pass", expect: [{kind: focus, region: {half: south}}]}
+- {id: d423, family: focus, size: [10, 10], text: "check the right column with special care", expect: [{kind: focus, region: {columns: [9, 9]}}]}
+- {id: d424, family: rapid, size: [10, 10], text: "pass over row 5, no need to dwell", expect: [{kind: rapid, region: {rows: [5, 5]}}]}
+- {id: d425, family: cover, size: [10, 10], text: "regular full coverage of the field please", expect: [{kind: cover, region: {all: true}}]}
+- {id: d426, family: focus, size: [10, 10], text: "inspect quadrant I cell by cell", expect: [{kind: focus, region: {quadrant: 1}}]}
+- {id: d427, family: rapid, size: [10, 10], text: "fly fast over the top half, don't hang around", expect: [{kind: rapid, region: {half: north}}]}
+- {id: d428, family: rapid, size: [10, 10], text: "a cursory look at the left half is enough", expect: [{kind: rapid, region: {half: west}}]}
+- {id: d429, family: focus, size: [10, 10], text: "go slow over the bottom row, leave no stone unturned", expect: [{kind: focus, region: {rows: [0, 0]}}]}

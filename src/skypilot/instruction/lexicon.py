@@ -84,8 +84,37 @@ _add(It.CUE, Cat.TRANSIT, True,
      "pass", "passing", "transit", "transiting", "traverse", "traversing", "fly through",
      "flying through", "go through", "move through", "travel through", "cut through", "cut across",
      "fly across", "go across", "move across", "transit through", "head through")
+# the other forms of the verbs above ("must never be crossed", "the mast is being approached"); the
+# third person ("a power line crosses row 3") describes a place and is a filler
+_add(It.CUE, Cat.MOVE, True, "approached", "approaching", "touched", "touching", "overflied")
+_add(It.CUE, Cat.TRANSIT, True, "crossed", "passed", "transited", "traversed", "be crossed", "be passed")
+_add(It.CUE, Cat.SEARCH, True, "canvassed", "canvassing", "patrolled", "scoured", "scouring")
+_add(It.CUE, Cat.FOCUS, True, "focused", "focusing", "focussed", "combed", "combing", "scrutinized",
+     "scrutinised", "scrutinizing", "scrutinising")
+# manner said as a noun phrase or an idiom: "with particular care", "a high-res sweep", "no need to linger"
+_add(It.CUE, Cat.FOCUS, False,
+     "with particular care", "particular care", "special care", "with special care", "extra care", "great care",
+     "utmost care", "with the utmost care", "with much care", "much care", "high res", "hi res", "in high res",
+     "at high res", "in high resolution", "at high resolution", "high definition", "high detail", "fine detail",
+     "in fine detail", "inch by inch", "cell by cell", "square by square", "leave no stone unturned",
+     "no stone unturned", "with a magnifying glass", "good look", "a good look", "a hard look", "hard look",
+     "a really good look", "look closely", "look hard", "double check", "double-check", "extra thorough",
+     "extra carefully", "very slowly", "go slow", "go slowly", "slower", "more slowly", "more carefully",
+     "take it slow", "nice and slow", "low and slow", "scrupulously", "diligently", "minutely", "in minute detail")
+_add(It.CUE, Cat.RAPID, False,
+     "no need to linger", "need not linger", "needn't linger", "no need to dwell", "without dwelling",
+     "don't hang around", "do not hang around", "no hanging around", "keep moving", "keep it moving",
+     "don't spend long", "do not spend long", "don't spend much time", "do not spend much time",
+     "don't waste time there", "do not waste time there", "without wasting time", "no time wasting",
+     "quick look", "a quick look", "quick once over", "once over", "a once over", "quick sweep", "fast sweep",
+     "quick scan", "fast scan", "fast pass", "a fast pass", "quick pass", "a quick pass", "cursory",
+     "cursorily", "a cursory look", "roughly", "coarsely", "coarse", "low res", "low resolution", "lightly",
+     "a light pass", "light pass", "light sweep", "glance", "a glance", "a quick glance", "at a glance",
+     "in a rush", "hastily", "don't dawdle", "do not dawdle", "no dawdling", "pick up the pace",
+     "at pace", "at a good pace", "speedy", "speedily", "a speedy pass", "fly fast", "go fast", "faster",
+     "more quickly", "as quickly as possible", "asap", "in a flash", "real quick", "real fast")
 _add(It.CUE, Cat.RAPID, True,
-     "rush through", "zip through", "dash through", "hurry through", "just pass", "just pass through",
+     "skimmed", "rush through", "zip through", "dash through", "hurry through", "just pass", "just pass through",
      "simply pass", "just fly through", "just cross", "just transit", "rapid transit", "rapid traversal",
      "quick transit", "quick pass", "fast transit", "quick traversal", "speed through", "race through",
      "zip across", "zip over", "zip past", "skim", "skim over", "skim across", "skim through", "skims",
@@ -241,7 +270,9 @@ _FILLER = set(
     everything's area's fully completely entirely totally certainly definitely absolutely
     have has had does did use using along them they strip strips band bands stripe lane swath
     stretch patch might may maybe perhaps think guess probably worth look looks today
-    covers spans occupies runs lies sits let wise anywhere crosses passes enters overflies we'll i'll you'll we're i'm they're yesterday earlier tomorrow
+    covers spans occupies runs lies sits let wise anywhere crosses passes enters overflies
+    standard normal regular usual default basic ordinary routine plain total overall good nice sir madam
+    morning afternoon evening guys team folks much give enough we'll i'll you'll we're i'm they're yesterday earlier tomorrow
     """.split()
 )
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know
