@@ -31,6 +31,7 @@ import time
 from collections import deque
 from typing import Any
 
+import skypilot_common.parameters as P
 from builtin_interfaces.msg import Duration
 from rcl_interfaces.srv import SetParametersAtomically
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -40,7 +41,6 @@ from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from skypilot_common import parameters as P
 from skypilot_common.diagnostics import OK, Health
 from skypilot_common.names import node_kwargs
 from skypilot_common.qos import LATCHED, RELIABLE

@@ -36,10 +36,10 @@ from functools import partial
 from typing import Any, TypeVar
 
 import numpy as np
+import skypilot_common.parameters as P
 from geometry_msgs.msg import PoseStamped
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
-from skypilot_common import parameters as P
 from skypilot_common.diagnostics import OK, WARN, Health
 from skypilot_common.faults import FaultCounter
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR

@@ -50,14 +50,15 @@ def fly(grid: GridMap, map_yaml: str, n: int, cut: str | None, out: Path | None,
     graph = FleetGraph(context, grid, map_yaml, starts_for(grid, n), port_base=port_base,
                        deconflict_in_flight=deconflict_in_flight)
     recorder = None
+    bag = out / "bag" if out is not None else None
     try:
-        if out is not None:
-            recorder = MissionRecorder(out / "bag", graph.nodes, "mcap", context=context)
+        if bag is not None:
+            recorder = MissionRecorder(bag, graph.nodes, "mcap", context=context)
             graph.executor.add_node(recorder.node)
         flight = graph.fly(instruction or "cover the whole field", cut=cut)
         if recorder is not None:
             count = recorder.close(grid, map_yaml, {"drones": n, "cut": cut, "starts": [list(c) for c in starts_for(grid, n)]})
-            print(f"bag {out / 'bag'}: {count} messages of {len(recorder.topics)} topics, the whole fleet")
+            print(f"bag {bag}: {count} messages of {len(recorder.topics)} topics, the whole fleet")
         return flight
     finally:
         graph.close()

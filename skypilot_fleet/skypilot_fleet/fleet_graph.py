@@ -17,6 +17,7 @@ import json
 import threading
 import time
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
@@ -87,6 +88,10 @@ def _wait(condition, timeout_s: float) -> bool:
     return condition()
 
 
+def _append_json(out: list[dict], msg: String) -> None:
+    out.append(json.loads(msg.data))
+
+
 class FleetGraph:
     """Build with the map, the drones' start cells and a port base (0: any free port)."""
 
@@ -97,8 +102,8 @@ class FleetGraph:
         self.plan_sets: list[dict] = []
         self.gate: list[dict] = []
         self.feedback: list[Any] = []  # FleetCoverageSearch feedback
-        self.ground.create_subscription(String, "/fleet/plan_set", lambda m: self.plan_sets.append(json.loads(m.data)), LATCHED)
-        self.ground.create_subscription(String, "/fleet/gate", lambda m: self.gate.append(json.loads(m.data)), LATCHED)
+        self.ground.create_subscription(String, "/fleet/plan_set", partial(_append_json, self.plan_sets), LATCHED)
+        self.ground.create_subscription(String, "/fleet/gate", partial(_append_json, self.gate), LATCHED)
         self.drones = [self._drone(f"uav{i + 1}", c, context, map_yaml, speed_m_s, port_base + i if port_base else 0)
                        for i, c in enumerate(starts)]
         self.coordinator = FleetCoordinatorNode(context=context, parameter_overrides=[
