@@ -118,3 +118,24 @@ def test_manner_said_as_an_idiom(text: str, kind: DirectiveKind, n: int) -> None
 
 def test_an_adjective_that_adds_nothing_does_not_hide_the_task() -> None:
     assert kinds("Standard full coverage, please.") == {(x, y): DirectiveKind.COVER for x in range(10) for y in range(10)}
+
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    ("the top left corner 3x3 is dangerous, a crane is working there, never enter",
+     {(x, y) for x in range(3) for y in range(7, 10)}),
+    ("the far left column has a fence along it, keep off", {(0, y) for y in range(10)}),
+    ("the most bottom row is a ditch edge, no go", {(x, 0) for x in range(10)}),
+])
+def test_a_hazard_clause_then_a_prohibition_with_no_object(text: str, avoided: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == avoided
+
+
+def test_a_task_then_a_prohibition_with_no_object_is_still_refused() -> None:
+    # "never enter" may be about quadrant 2 or about something not said: refused, never guessed
+    with pytest.raises(InstructionError):
+        parse_instruction("search quadrant 2, never enter", 10, 10)
+
+
+def test_an_edge_word_that_shapes_a_forbidden_place_still_refuses() -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction("avoid row 2 two deep", 10, 10)

@@ -465,3 +465,8 @@ cases:
 - {id: d427, family: rapid, size: [10, 10], text: "fly fast over the top half, don't hang around", expect: [{kind: rapid, region: {half: north}}]}
 - {id: d428, family: rapid, size: [10, 10], text: "a cursory look at the left half is enough", expect: [{kind: rapid, region: {half: west}}]}
 - {id: d429, family: focus, size: [10, 10], text: "go slow over the bottom row, leave no stone unturned", expect: [{kind: focus, region: {rows: [0, 0]}}]}
+# a prohibition with no object after the hazard clause; "most" / "far" before a side; a hazard noun with an edge word
+- {id: d430, family: hazard, size: [10, 10], text: "the top left corner 3x3 is dangerous, a crane is working there, never enter", expect: [{kind: avoid, region: {corner: [nw, 3]}}]}
+- {id: d431, family: edge, size: [10, 10], text: "the far left column has a fence along it, keep off", expect: [{kind: avoid, region: {columns: [0, 0]}}]}
+- {id: d432, family: edge, size: [10, 10], text: "the most bottom row is a ditch edge, no go", expect: [{kind: avoid, region: {rows: [0, 0]}}]}
+- {id: d433, family: hazard, size: [10, 10], text: "quadrant 4 is a hazard, do not fly", expect: [{kind: avoid, region: {quadrant: 4}}]}

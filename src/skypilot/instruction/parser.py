@@ -14,7 +14,7 @@ from skypilot.instruction.errors import (
     UnreadShapeError,
     UnsafeInstructionError,
 )
-from skypilot.instruction.lexicon import SHAPE_WORDS, Cat
+from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat
 from skypilot.instruction.phrases import (
     _SEPARATORS,
     _apply_swaps,
@@ -314,13 +314,20 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
         return
     seps = [i for i, t in enumerate(r.toks) if t.text in _SEPARATORS]
     shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS)
-               and sum(i < it.start for i in seps) in r.avoid_sentences]
+               and sum(i < it.start for i in seps) in r.avoid_sentences and not _compound_noun(r.toks, it)]
     if shaping:
         words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
         raise UnreadShapeError(
             f"a place is forbidden, but {words} was not understood and may change which cells; "
             "say the region plainly, e.g. 'avoid rows 5 to 9'"
         )
+
+
+def _compound_noun(toks: list[Token], it: Item) -> bool:
+    """"a cliff edge there", "the river border": an edge word after a noun we do not know names
+    the hazard (the reason), not the shape of a region."""
+    before = toks[it.start - 1].text if it.start > 0 else ""
+    return str(it.value) in ("edge", "edges", "border", "boundary") and before.isalpha() and before not in VOCABULARY
 
 
 def _check_understood(r: _Reading, resolved: list[Directive], strict: bool, seen: bool) -> None:

@@ -134,7 +134,7 @@ def _repeats(last: _Phrase, p: _Phrase) -> bool:
     its own, a pronoun or a prohibition, and the same kind as ``last``'s."""
     if not (last.role == p.role == "task" and last.regions and p.cues and not p.regions and not p.excepts):
         return False
-    if not (p.pronoun or all(c is Cat.AVOID for c, _, _ in p.cues)) or p.marker is not None:
+    if not (p.pronoun or all(c is Cat.AVOID for c, _, _ in p.cues) or _forbids(p)) or p.marker is not None:
         return False
     try:
         kinds = _phrase_kind(last, ""), _phrase_kind(p, "")

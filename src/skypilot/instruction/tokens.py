@@ -26,6 +26,7 @@ class Token:
 
 
 _EXTREME_WORDS = set(_EXTREME) | {"outermost", "innermost"}
+_LINES = {"row", "rows", "column", "columns", "col", "cols", "edge", "border", "side"}
 _TOKEN_RE = re.compile(r"\d+|[^\W\d_]+(?:'[^\W\d_]+)?|\n|[^\s\w]", re.UNICODE)
 _WORD_SPLITS = {
     **{a + b: (a, b) for a in ("top", "bottom", "upper", "lower", "north", "south")
@@ -62,6 +63,10 @@ def tokenize(text: str) -> list[Token]:
             out[-1] = Token("row" if out[-1].text == "r" else "column", out[-1].start, out[-1].end)  # "r3", "c5"
         if t.text == "most" and out and out[-1].text + "most" in _EXTREME_WORDS:
             out[-1] = Token(out[-1].text + "most", out[-1].start, t.end)  # "left-most", "top most"
+            continue
+        nxt = raw[i + 1].text if i + 1 < len(raw) else ""
+        if out and (out[-1].text == "most" or out[-1].text == "far" and nxt in _LINES) and t.text + "most" in _EXTREME_WORDS:
+            out[-1] = Token(t.text + "most", out[-1].start, t.end)  # "the most right column", "the far left column"
             continue
         if t.text in _WORD_SPLITS:
             out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
