@@ -217,3 +217,11 @@ def test_hostile_messages_are_refused_and_the_coordinator_goes_on(graph, sample_
     settle()
     assert len(plan_sets) == n_sets + 1  # uav2's loss: no plan set can be made
     assert coord.faults.total == 0
+
+
+def test_the_docs_parameter_table_is_the_nodes(repo):
+    from skypilot_common.parameters import render_docs  # noqa: PLC0415
+
+    text = (repo / "docs" / "fleet.md").read_text()
+    assert "<!-- parameters: skypilot_fleet.coordinator_node:PARAMETERS -->" in text
+    assert render_docs(text) == text, "stale: python -m skypilot_common.parameters docs/fleet.md"
