@@ -229,9 +229,14 @@ def test_two_graphs_on_one_domain_each_report_the_other_and_neither_bridge_start
                     topic in _value(s, "source_conflict") and _value(s, "source_conflict").count("(") >= 2
                     for s in _statuses(g.diagnostics, name)), 15.0), (name, [
                         (s.message, _value(s, "source_conflict")) for s in _statuses(g.diagnostics, name)][-3:])
-        text = next(_value(s, "source_conflict") for s in _statuses(a.diagnostics, "skypilot: planner")
-                    if "/skypilot/coverage_map" in _value(s, "source_conflict"))
-        assert text.count("/skypilot/coverage_mapper") >= 2 and "participant" in text, text
+        # DDS may announce the other participant before its node name ("an unnamed node"); the
+        # statement that follows discovery names both nodes
+        def named(s) -> bool:
+            text = _value(s, "source_conflict")
+            return "/skypilot/coverage_map" in text and text.count("/skypilot/coverage_mapper") >= 2 \
+                and "participant" in text
+        assert _wait(lambda: any(named(s) for s in _statuses(a.diagnostics, "skypilot: planner")), 15.0), [
+            _value(s, "source_conflict") for s in _statuses(a.diagnostics, "skypilot: planner")][-3:]
         # neither bridge takes off nor starts, by its service or in its own callbacks
         for g in graphs:
             assert _wait(lambda g=g: g.bridge.bridge is not None and g.bridge.lifecycle == "active", 15.0)
