@@ -139,3 +139,9 @@ def test_a_task_then_a_prohibition_with_no_object_is_still_refused() -> None:
 def test_an_edge_word_that_shapes_a_forbidden_place_still_refuses() -> None:
     with pytest.raises(InstructionError):
         parse_instruction("avoid row 2 two deep", 10, 10)
+
+
+def test_an_exclamation_before_a_prohibition_is_a_warning_not_a_focus_of_the_field() -> None:
+    k = kinds("Careful! Keep out of column 2, old trees")
+    assert cells_of(k, DirectiveKind.AVOID) == {(2, y) for y in range(10)}
+    assert not cells_of(k, DirectiveKind.FOCUS)  # was: focus the whole field, and 'trees' refused the reading

@@ -470,3 +470,6 @@ cases:
 - {id: d431, family: edge, size: [10, 10], text: "the far left column has a fence along it, keep off", expect: [{kind: avoid, region: {columns: [0, 0]}}]}
 - {id: d432, family: edge, size: [10, 10], text: "the most bottom row is a ditch edge, no go", expect: [{kind: avoid, region: {rows: [0, 0]}}]}
 - {id: d433, family: hazard, size: [10, 10], text: "quadrant 4 is a hazard, do not fly", expect: [{kind: avoid, region: {quadrant: 4}}]}
+# an exclamation before a prohibition warns; obstacles named as a reason
+- {id: d434, family: hazard, size: [10, 10], text: "Careful! Keep out of column 2, old trees", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
+- {id: d435, family: hazard, size: [10, 10], text: "Slowly!! never enter quadrant 1, buildings there", expect: [{kind: avoid, region: {quadrant: 1}}]}

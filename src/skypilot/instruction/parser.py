@@ -20,6 +20,7 @@ from skypilot.instruction.phrases import (
     _apply_swaps,
     _base_cues,
     _correct_typos,
+    _forbids,
     _lex,
     _merge_cue_pairs,
     _Phrase,
@@ -107,6 +108,9 @@ def parse_instruction(
     r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
                  any(p.marker or p.ordered or p.swap_prev for p in seq))
     for p in seq:
+        if _interjection(p, seq):
+            r.notes.append(f"'{r.src(p)}' read as a warning, not a task")
+            continue
         if p.role == "home":
             r.home = True
         elif p.role in ("start", "end"):
@@ -126,6 +130,14 @@ def parse_instruction(
         return spec.validate()
     except MissionSpecError as exc:
         raise ContradictionError(str(exc)) from None
+
+
+def _interjection(p: _Phrase, seq: list[_Phrase]) -> bool:
+    """"Careful!!" before a prohibition: an exclamation of a manner word alone warns, it sets no
+    task of its own (beside tasks alone it stays a task: "Quick! ..." may mean the manner)."""
+    return (p.exclaimed and p.role == "task" and not p.regions and bool(p.cues)
+            and all(c in (Cat.FOCUS, Cat.RAPID) and not n and not v for c, n, v in p.cues)
+            and any(q.regions and _forbids(q) for q in seq if q is not p))
 
 
 def _read_endpoint(r: _Reading, p: _Phrase) -> None:
@@ -206,6 +218,9 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         return [(Cat.SEARCH, p.neg_pending, True)]  # "start with quadrant IV": fly it
     if p.only and not p.neg_pending:
         return [(Cat.SEARCH, False, True)]  # "just the top half", "only the middle please"
+    if p.regions and all(x is Special.OBSTACLES for x in p.regions):
+        r.notes.append(f"'{s}': obstacles are always avoided")  # "..., tall trees": a reason
+        return None
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
     cells = frozenset().union(*(x.cells for x in p.regions if isinstance(x, Region)))
     if all(isinstance(x, Region) for x in p.regions) and cells:

@@ -34,6 +34,7 @@ class _Phrase:
     pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
     margin: int = 0  # an avoid's margin in cells ("stay 2 cells away from X")
     kept: list[Special] = field(default_factory=list)
+    exclaimed: bool = False  # its sentence ends in "!" ("Careful!!")
     sentence: int = 0
 
     @property
@@ -161,6 +162,7 @@ class _Grouper:
                 self.unknown.append(it)
                 self.cur.has_unknown = True
         elif kind is It.SEP:
+            self.cur.exclaimed = it.value == "!"
             self.close()
             self.sentence += 1
             self.pending_marker, self.swap_next, self.then_next, self.rel_lead = None, False, False, None
