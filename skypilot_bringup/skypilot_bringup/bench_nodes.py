@@ -218,7 +218,7 @@ def burst(rate_hz: float = 200.0, seconds: float = 2.0) -> dict[str, Any]:
                 time.sleep(delay)
         sent_s = time.perf_counter() - t0
         time.sleep(1.0)
-        integrated = mapper.perception.scans
+        integrated = mapper.perception.scans if mapper.perception is not None else 0  # no map: none
         st = stats(list(mapper.scan_seconds))
         executor.shutdown(timeout_sec=2.0)
         spinner.join(timeout=5.0)

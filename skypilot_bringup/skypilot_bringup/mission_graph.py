@@ -1,0 +1,164 @@
+"""The graph ``mission_demo`` flies: every node that would run on the Jetson, the executive, the
+demo's operator, and (when asked) the recorder and the live view, spun by one executor.
+
+``MissionSettings`` is what the demo was asked to fly; ``DemoGraph.build`` starts the graph for
+it on a vehicle at ``url``, ``DemoGraph.close`` takes it down (a goal still running is cancelled
+first, so the executive holds then lands the vehicle).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import rclpy
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+from skypilot_localization.radar_sim_node import RadarSimNode
+from skypilot_planner.coverage_mapper_node import CoverageMapperNode
+from skypilot_planner.planner_node import PlannerNode
+from skypilot_view.demo_view import DemoView
+
+from skypilot.grid import Cell, GridMap
+from skypilot.sim.vehicle import PX4_SITL_HOME
+from skypilot_bringup.coverage_executive import CoverageExecutiveNode
+from skypilot_bringup.graph_executor import DrainingExecutor
+from skypilot_bringup.mission_operator import GoalRun, Operator
+from skypilot_bringup.mission_recorder import MissionRecorder
+
+
+@dataclass(frozen=True)
+class MissionSettings:
+    """What the demo was asked to fly (``run_mission``'s arguments)."""
+
+    map_yaml: str
+    start: Cell
+    instruction: str
+    time_scale: float
+    speed: float
+    timeout_s: float
+    out_dir: Path | None
+    no_fly: frozenset[Cell]
+    quiet: bool
+    planner: str
+    model_dir: str
+    record: str
+    unmapped: Sequence[Cell]
+    namespace: str
+    search_nodes: int
+    autopilot: str
+    link_mode: str
+    view: str
+
+    @property
+    def link_wait_s(self) -> float:
+        # PX4 answers with a home position only once its estimator has settled (30 s after boot)
+        return 180.0 if self.autopilot else 20.0
+
+    @property
+    def command_wait_s(self) -> float:
+        return 120.0 if self.autopilot else 60.0
+
+    def recorded(self) -> dict[str, Any]:
+        """The mission as its bag stores it (``skypilot regress`` reads it back)."""
+        return {"start": list(self.start), "instruction": self.instruction, "time_scale": self.time_scale,
+                "autopilot": self.autopilot, "link_mode": self.link_mode,
+                "speed_m_s": self.speed, "planner": self.planner, "model_dir": self.model_dir,
+                "search_nodes": self.search_nodes, "no_fly": [list(c) for c in sorted(self.no_fly)]}
+
+
+@dataclass
+class DemoGraph:
+    mapper: CoverageMapperNode
+    planner: PlannerNode
+    radar_sim: RadarSimNode
+    localizer: RadarLocalizerNode
+    bridge: MavlinkBridgeNode
+    executive: CoverageExecutiveNode
+    operator: Operator
+    viewer: DemoView | None
+    recorder: MissionRecorder | None
+    executor: DrainingExecutor
+    spinner: threading.Thread
+
+    @property
+    def nodes(self) -> list[Node]:
+        """The onboard nodes (what the recorder records), in the order the bag stores them."""
+        return [self.mapper, self.planner, self.radar_sim, self.localizer, self.bridge]
+
+    @classmethod
+    def build(cls, s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[float, float]) -> DemoGraph:
+        """Create the nodes (after ``rclpy.init()``) and spin them on a thread of their own."""
+        onboard = _onboard_nodes(s, grid, url, start_xy)
+        nodes: list[Node] = list(onboard)
+        operator = Operator(namespace=s.namespace)
+        viewer = DemoView(s.namespace) if s.view else None
+        # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
+        recorder = MissionRecorder(s.out_dir / "bag", nodes, s.record) if s.record and s.out_dir is not None else None
+        executive = CoverageExecutiveNode(namespace=s.namespace, parameter_overrides=[
+            Parameter("link_wait_s", value=s.link_wait_s), Parameter("service_timeout_s", value=s.command_wait_s),
+            Parameter("default_timeout_s", value=s.timeout_s),
+            Parameter("default_instruction", value="")])  # a goal without one keeps the planner's
+        executor = DrainingExecutor(num_threads=6)
+        graph = [*nodes, executive, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else [])]
+        for node in graph:
+            executor.add_node(node)
+        spinner = threading.Thread(target=executor.spin, daemon=True)
+        spinner.start()
+        return cls(*onboard, executive, operator, viewer, recorder, executor, spinner)
+
+    def close(self, goal: GoalRun | None, interrupted: bool) -> None:
+        """Take the graph down: a goal still running is cancelled first, unless Ctrl-C shut
+        the context down (no cancel gets through then: the bridge lands as it goes down)."""
+        if goal is not None and not interrupted:
+            goal.cancel_unless_done(timeout_s=30.0)
+        # callbacks in flight (a scan being matched) finish before their nodes' handles go
+        self.executor.shutdown(timeout_sec=5.0)
+        self.spinner.join(timeout=5.0)
+        self.operator.action.destroy()
+        graph = [*self.nodes, self.executive, self.operator, *([self.recorder.node] if self.recorder else []),
+                 *([self.viewer.node] if self.viewer else [])]
+        for node in graph:
+            if self.viewer is None or node is not self.viewer.node:  # the view closes its own
+                node.destroy_node()
+        if self.viewer is not None:
+            self.viewer.close()
+        rclpy.try_shutdown()
+
+
+Onboard = tuple[CoverageMapperNode, PlannerNode, RadarSimNode, RadarLocalizerNode, MavlinkBridgeNode]
+
+
+def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[float, float]) -> Onboard:
+    """coverage_mapper, planner, radar_sim, radar_localizer and mavlink_bridge, as launched."""
+    sx, sy = start_xy
+    flat_no_fly = [v for c in sorted(s.no_fly) for v in c] or [-1, -1]
+    ns = s.namespace
+    return (
+        CoverageMapperNode(namespace=ns, parameter_overrides=[Parameter("map_yaml", value=s.map_yaml)]),
+        PlannerNode(namespace=ns, parameter_overrides=[Parameter("replan_on_cell_change", value=True),
+                                                       Parameter("no_fly_cells", value=flat_no_fly),
+                                                       Parameter("planner", value=s.planner),
+                                                       Parameter("search_nodes", value=s.search_nodes),
+                                                       Parameter("model_dir", value=s.model_dir)]),
+        RadarSimNode(namespace=ns, parameter_overrides=[
+            Parameter("map_yaml", value=s.map_yaml), Parameter("rate_hz", value=20.0),
+            Parameter("unmapped_cells", value=[v for c in s.unmapped for v in c] or [-1, -1])]),
+        RadarLocalizerNode(namespace=ns, parameter_overrides=[
+            Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
+            Parameter("max_speed_m_s", value=s.speed * s.time_scale),
+            Parameter("prior_topic", value="vehicle_pose")]),
+        MavlinkBridgeNode(namespace=ns, parameter_overrides=[
+            Parameter("url", value=url), Parameter("link_mode", value=s.link_mode),
+            Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
+            Parameter("resolution", value=grid.resolution),
+            Parameter("grid_origin_x", value=grid.origin[0]), Parameter("grid_origin_y", value=grid.origin[1]),
+            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg), Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg),
+            # The bridge runs in wall time, the vehicle at time_scale: the same 'speed' in sim time.
+            Parameter("max_speed_m_s", value=s.speed * s.time_scale)]),
+    )
