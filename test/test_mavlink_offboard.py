@@ -33,12 +33,10 @@ def test_offboard_and_arming_refused_without_stream_accepted_after():
         assert any("offboard signal" in t for t in res.status_text)
         streamer = OffboardStreamer(link, OffboardConfig(rate_hz=20.0))
         streamer.start((0.0, 0.0, 0.0))
-        # streaming, but not for a second yet: ask as soon as the vehicle hears the stream
+        # PX4 9ececfd takes OFFBOARD once it has heard a setpoint within COM_OF_LOSS_T
+        # (commander offboardCheck.cpp): it asks nothing of the stream's age (the bridge still
+        # warms up, as PX4's docs advise)
         assert wait_until(lambda: sim.setpoints_received >= 1, 5.0)
-        assert cmd.set_mode("offboard").result == px4.MAV_RESULT_TEMPORARILY_REJECTED
-        # PX4 wants a second of stream first: wait until the vehicle has had 1.2 s of it
-        assert wait_until(lambda: sim.offboard_signal_ok()
-                          and time.monotonic() - sim.stream_since > 1.2, 5.0)
         assert cmd.set_mode("offboard").ok
         assert cmd.arm(True).ok
         assert wait_until(lambda: sim.snapshot()["armed"] and sim.snapshot()["mode"] == "OFFBOARD", 5.0)

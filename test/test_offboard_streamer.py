@@ -1,4 +1,5 @@
-"""The offboard setpoint stream's thread: one stream at a time, even when a stop times out."""
+"""The offboard setpoint stream's thread: one stream at a time, even when a stop times out; each
+send timed from when it was due."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import threading
 import time
 
 from pymavlink.dialects.v20 import common
+from test_mavlink_support import wait_until
 
 from skypilot.mavlink.offboard import OffboardConfig, OffboardStreamer
 
@@ -50,3 +52,40 @@ def test_a_stop_that_times_out_never_leaves_two_streams():
     assert len(senders) == 1  # one thread sends setpoints
     streamer.stop()
     assert not streamer.streaming and not _stream_threads()
+
+
+class SlowLink(BlockingLink):
+    """Every send takes 30 ms (a loaded machine: the work and the wait for the interpreter)."""
+
+    def send(self, msg) -> None:
+        time.sleep(0.03)
+        super().send(msg)
+
+
+class RecordedWaits(threading.Event):
+    """The streamer's wake-up event, recording how long each wait between sends was asked for."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.asked: list[float] = []
+
+    def wait(self, timeout: float | None = None) -> bool:
+        self.asked.append(-1.0 if timeout is None else timeout)
+        return super().wait(timeout)
+
+
+def test_the_stream_is_timed_from_when_each_send_was_due_not_from_when_it_ended():
+    # at 20 Hz with a send that takes 30 ms, the thread waits what is left of the 50 ms; the
+    # old loop waited a whole period after every send, so the sends came every 80 ms (12.5 Hz)
+    link = SlowLink()
+    streamer = OffboardStreamer(link, OffboardConfig(rate_hz=20.0))  # type: ignore[arg-type]
+    waits = RecordedWaits()
+    streamer._kick = waits
+    streamer.start((0.0, 0.0, -1.0))
+    try:
+        assert wait_until(lambda: len(waits.asked) >= 6, 10.0)
+    finally:
+        streamer.stop()
+    asked = waits.asked[:6]
+    # each send took >= 30 ms, so at most 20 ms is left of its period (0 once it fell behind)
+    assert all(0.0 <= w <= 0.0201 for w in asked), asked

@@ -84,8 +84,7 @@ def test_offboard_loss_failsafe_action_follows_com_obl_rc_act():
         from skypilot.mavlink.offboard import OffboardStreamer
         st = OffboardStreamer(link)
         st.start((0.0, 0.0, -1.0))
-        # PX4's rule: a second of stream before OFFBOARD; wait until the vehicle has had 1.2 s
-        assert wait_until(lambda: sim.offboard_signal_ok() and time.monotonic() - sim.stream_since > 1.2, 5.0)
+        assert wait_until(sim.offboard_signal_ok, 5.0)  # PX4's rule: a setpoint heard lately
         cmd = CommandClient(link)
         assert cmd.set_mode("offboard").ok and cmd.arm().ok
         st.stop()

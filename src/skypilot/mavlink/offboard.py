@@ -162,7 +162,7 @@ class OffboardStreamer:
 
     def _run(self, stop: threading.Event) -> None:
         period = 1.0 / self.config.rate_hz
-        last = time.monotonic()
+        last = due = time.monotonic()
         while not stop.is_set():
             now = time.monotonic()
             dt = min(now - last, 2 * period)
@@ -182,5 +182,13 @@ class OffboardStreamer:
                 self.link.target_component, MAV_FRAME_LOCAL_NED, mask,
                 sp[0], sp[1], sp[2], vel[0], vel[1], vel[2], 0.0, 0.0, 0.0, yaw, 0.0))
             self.sent += 1
-            self._kick.wait(period)
+            # the next send is due a period after this one was due, whatever the work and the
+            # wait for the interpreter took (a fixed sleep after the work added that time to
+            # every period on a loaded machine); a thread that fell a period behind sends at
+            # once and keeps the rate from there: it never bursts to catch up
+            due += period
+            wait = due - time.monotonic()
+            if wait < 0.0:
+                due, wait = time.monotonic(), 0.0
+            self._kick.wait(wait)
             self._kick.clear()

@@ -23,6 +23,8 @@ from __future__ import annotations
 import errno
 import select
 import socket
+import struct
+import sys
 import time
 from dataclasses import dataclass
 from typing import Protocol
@@ -81,6 +83,7 @@ def parse_url(url: str) -> LinkUrl:
 
 class Transport(Protocol):
     last_source: tuple[str, int] | None  # where the last datagram came from (None: serial)
+    last_arrival: float  # time.monotonic() when the last datagram arrived (see UdpTransport)
 
     def recv(self, timeout_s: float) -> bytes | None: ...
     def send(self, data: bytes) -> None: ...
@@ -96,14 +99,20 @@ class UdpTransport:
     ``udpin`` (link use): sends only to the peer set with ``set_peer`` (nobody before), so a
     stray sender never receives, or redirects, our frames. ``udpout``: always sends to its fixed
     remote. ``multi_peer`` (the simulated vehicle): also sends to every recent sender, so that a
-    GCS and a companion can both talk to it, as they do with PX4 (at most ``MAX_PEERS``)."""
+    GCS and a companion can both talk to it, as they do with PX4 (at most ``MAX_PEERS``).
+
+    ``stamp_arrival`` (the simulated vehicle): ``last_arrival`` is when the kernel received the
+    datagram (SO_TIMESTAMPNS, on the monotonic clock), not when its reader got round to it, as
+    PX4's MAVLink receiver thread stamps a setpoint the moment it comes in; without the option,
+    or where the platform has no such stamp, it is the time of the read."""
 
     PEER_EXPIRY_S = 10.0
     MAX_PEERS = 16
 
-    def __init__(self, url: LinkUrl, multi_peer: bool = False) -> None:
+    def __init__(self, url: LinkUrl, multi_peer: bool = False, stamp_arrival: bool = False) -> None:
         self.url = url
         self.multi_peer = multi_peer
+        self.last_arrival = time.monotonic()
         self._remote: tuple[str, int] | None = None
         self._peer: tuple[str, int] | None = None
         self._peers: dict[tuple[str, int], float] = {}
@@ -125,6 +134,13 @@ class UdpTransport:
             self._sock.close()
             raise
         self._sock.setblocking(False)
+        self._kernel_stamps = False
+        if stamp_arrival and SO_TIMESTAMPNS is not None:
+            try:
+                self._sock.setsockopt(socket.SOL_SOCKET, SO_TIMESTAMPNS, 1)
+                self._kernel_stamps = True
+            except OSError:
+                pass  # no kernel stamps here: the time of the read
 
     @property
     def local_address(self) -> tuple[str, int]:
@@ -147,7 +163,12 @@ class UdpTransport:
         if not ready:
             return None
         try:
-            data, addr = self._sock.recvfrom(65535)
+            if self._kernel_stamps:
+                data, ancillary, _flags, addr = self._sock.recvmsg(65535, _TIMESPEC_SPACE)
+                self.last_arrival = _arrival(ancillary)
+            else:
+                data, addr = self._sock.recvfrom(65535)
+                self.last_arrival = time.monotonic()
         except (BlockingIOError, ConnectionRefusedError, OSError):
             return None
         self.last_source = addr
@@ -183,6 +204,24 @@ class UdpTransport:
         self._sock.close()
 
 
+# Python names no SO_TIMESTAMPNS; Linux's is 35 on every architecture this runs on (x86, arm)
+SO_TIMESTAMPNS: int | None = getattr(socket, "SO_TIMESTAMPNS", 35 if sys.platform.startswith("linux") else None)
+_TIMESPEC = struct.Struct("@ll")  # struct timespec: tv_sec, tv_nsec
+_TIMESPEC_SPACE = socket.CMSG_SPACE(_TIMESPEC.size)
+
+
+def _arrival(ancillary: list[tuple[int, int, bytes]]) -> float:
+    """The kernel's receive stamp (CLOCK_REALTIME) moved onto the monotonic clock; the time of
+    the read when there is none. Never later than now (a wall-clock step cannot make a datagram
+    arrive in the future)."""
+    now = time.monotonic()
+    for level, kind, payload in ancillary:
+        if level == socket.SOL_SOCKET and kind == SO_TIMESTAMPNS and len(payload) >= _TIMESPEC.size:
+            sec, nsec = _TIMESPEC.unpack_from(payload)
+            return min(now, sec + nsec * 1e-9 - (time.time() - now))
+    return now
+
+
 def _resolve(url: LinkUrl) -> str:
     try:
         return socket.gethostbyname(url.host)
@@ -200,6 +239,7 @@ class SerialTransport:
             raise UnavailableError("serial links need pyserial: pip install pyserial") from None
         self.url = url
         self.last_source: tuple[str, int] | None = None  # one peer on a wire: nothing to tell apart
+        self.last_arrival = time.monotonic()
         try:
             self._port = serial.Serial(url.device, url.baud, timeout=0)
         except (OSError, ValueError) as exc:  # SerialException is an OSError
@@ -225,6 +265,7 @@ class SerialTransport:
             data = self._port.read(4096)
         except OSError:
             return None
+        self.last_arrival = time.monotonic()
         return bytes(data) or None
 
     def send(self, data: bytes) -> None:

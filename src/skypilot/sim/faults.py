@@ -73,6 +73,10 @@ class FaultyTransport:
     def last_source(self):
         return getattr(self.inner, "last_source", None)
 
+    @property
+    def last_arrival(self) -> float:
+        return self.inner.last_arrival
+
     def set_peer(self, addr) -> None:
         self.inner.set_peer(addr)
 

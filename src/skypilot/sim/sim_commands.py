@@ -28,15 +28,17 @@ class CommandsMixin:
     # declared for the type checker (SimVehicle.__init__ sets them); no class defaults
     setpoint: tuple[float, float, float] | None
     setpoint_yaw: float | None
+    last_setpoint: float
+    _rx_time: float | None
     _wp_hold_until: float | None
 
     def _on_set_position_target_local_ned(self, msg, src) -> None:
         if msg.coordinate_frame not in (px4.MAV_FRAME_LOCAL_NED, px4.MAV_FRAME_BODY_NED):
             return  # PX4 ignores other frames for this message
-        now = time.monotonic()
-        if now - self.last_setpoint > 0.5:  # below 2 Hz: a new stream starts
-            self.stream_since = now
-        self.last_setpoint = now
+        # stamped on arrival, as PX4's receiver publishes offboard_control_mode with the time
+        # it heard the setpoint (not when this loop got round to it)
+        now = self._rx_time if self._rx_time is not None else time.monotonic()
+        self.last_setpoint = max(self.last_setpoint, now)
         self.setpoints_received += 1
         if msg.type_mask & 0b111 == 0 and not all(math.isfinite(v) and abs(v) < 1e6
                                                   for v in (msg.x, msg.y, msg.z)):
@@ -52,8 +54,13 @@ class CommandsMixin:
         self.setpoint_yaw = None if msg.type_mask & 1024 or not math.isfinite(msg.yaw) else msg.yaw
 
     def offboard_signal_ok(self, now: float | None = None) -> bool:
-        now = time.monotonic() if now is None else now
-        return now - self.last_setpoint < 0.5 and now - self.stream_since >= 1.0
+        """PX4's offboard check (9ececfd, commander offboardCheck.cpp): a setpoint heard less
+        than COM_OF_LOSS_T before ``now`` (default: the arrival of the message being handled, a
+        mode request judged when it came, as PX4's commander does; else now). PX4 asks nothing
+        of the stream's rate or age: its docs' "> 2 Hz for a second" is advice, not a check."""
+        if now is None:
+            now = self._rx_time if self._rx_time is not None else time.monotonic()
+        return now - self.last_setpoint < self.param("COM_OF_LOSS_T")
 
     def _on_command_long(self, msg, src) -> None:
         cmd = msg.command

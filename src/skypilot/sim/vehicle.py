@@ -92,8 +92,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         # offboard
         self.setpoint: tuple[float, float, float] | None = None
         self.setpoint_yaw: float | None = None
-        self.last_setpoint = -1e9
-        self.stream_since = -1e9
+        self.last_setpoint = -1e9  # when the last setpoint arrived (monotonic)
         self.setpoints_received = 0
         # mission
         self.mission: list[MissionItem] = []
@@ -116,6 +115,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self.rejected: Counter[str] = Counter()  # hostile input refused, by kind (tests)
         self.loop_errors = 0
         self._rx_address: object = None  # where the datagram being handled came from
+        self._rx_time: float | None = None  # when it arrived (monotonic); None: not from the link
         self._init_reports()
         # streamed messages: id -> sender, and id -> interval in seconds (None: off), which
         # SET_MESSAGE_INTERVAL changes as on PX4
@@ -134,7 +134,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
 
     # --- lifecycle ---
     def start(self) -> SimVehicle:
-        inner = UdpTransport(parse_url(self.config.url), multi_peer=True)
+        inner = UdpTransport(parse_url(self.config.url), multi_peer=True, stamp_arrival=True)
         self.transport = FaultyTransport(inner, self.faults)
         self._running.set()
         self._thread = threading.Thread(target=self._run, name="sim-vehicle", daemon=True)
@@ -189,6 +189,10 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         """The vehicle's thread is running (a CLI watching it exits when it is not)."""
         return self._thread is not None and self._thread.is_alive()
 
+    # datagrams read per loop turn at most: everything that has arrived is heard before the
+    # timeouts are judged, but a flood cannot stop the physics and the telemetry
+    RX_BURST = 64
+
     def _run(self) -> None:
         cfg = self.config
         now = time.monotonic()
@@ -200,18 +204,18 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                 now = time.monotonic()
                 wait = max(0.0, min(next_phys, next_hb, *self._next_due.values()) - now)
                 data = self.transport.recv(min(wait, 0.005))
-                if data:
-                    self._rx_address = self.transport.last_source
-                    for msg in self.codec.unpack(data):
-                        with self._lock:
-                            try:
-                                self._handle(msg)
-                            except Exception:
-                                self.loop_errors += 1
-                                log.exception("sim failed handling %s", msg.get_type())
                 self.transport.poll()
-                now = time.monotonic()
                 with self._lock:
+                    # PX4's receiver thread hears each datagram when it comes; this loop may have
+                    # been kept from running (a busy machine): read what is queued, each stamped
+                    # with its arrival, before the offboard and link timeouts below look at it
+                    for _ in range(self.RX_BURST):
+                        if data:
+                            self._take(data)
+                        data = self.transport.recv(0.0)
+                        if not data:
+                            break
+                    now = time.monotonic()
                     if now >= next_phys:
                         dt = (now - last_phys) * cfg.time_scale
                         last_phys = now
@@ -229,6 +233,20 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                 if self.loop_errors <= 10 or self.loop_errors % 1000 == 0:
                     log.exception("sim loop error %d", self.loop_errors)
                 time.sleep(0.001)
+
+    def _take(self, data: bytes) -> None:
+        """Handle one datagram's messages (the lock held), stamped with where and when it came."""
+        assert self.transport is not None
+        self._rx_address, self._rx_time = self.transport.last_source, self.transport.last_arrival
+        try:
+            for msg in self.codec.unpack(data):
+                try:
+                    self._handle(msg)
+                except Exception:
+                    self.loop_errors += 1
+                    log.exception("sim failed handling %s", msg.get_type())
+        finally:
+            self._rx_time = None
 
     def _send_streams(self, now: float) -> None:
         for mid, interval in self.intervals.items():
