@@ -145,3 +145,21 @@ def test_an_exclamation_before_a_prohibition_is_a_warning_not_a_focus_of_the_fie
     k = kinds("Careful! Keep out of column 2, old trees")
     assert cells_of(k, DirectiveKind.AVOID) == {(2, y) for y in range(10)}
     assert not cells_of(k, DirectiveKind.FOCUS)  # was: focus the whole field, and 'trees' refused the reading
+
+
+def test_a_contrast_after_a_comma_and_but_is_a_second_task() -> None:
+    k = kinds("search the top half, but the north-west quadrant quickly")
+    assert cells_of(k, DirectiveKind.RAPID) == {(x, y) for x in range(5) for y in range(5, 10)}
+    # without the comma, "but" is still an exception
+    k = kinds("search everything but quadrant I carefully")
+    assert len(cells_of(k, DirectiveKind.FOCUS)) == 75 and len(cells_of(k, DirectiveKind.SKIP)) == 25
+
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    ("avoid the bottom row of quadrant 2", {(x, 5) for x in range(5)}),
+    ("avoid the top two rows of the east half", {(x, y) for x in range(5, 10) for y in (8, 9)}),
+    ("avoid the left column of quadrant IV", {(5, y) for y in range(5)}),
+    ("avoid the top row of the field", {(x, 9) for x in range(10)}),
+])
+def test_the_outer_lines_of_a_region(text: str, avoided: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == avoided

@@ -473,3 +473,9 @@ cases:
 # an exclamation before a prohibition warns; obstacles named as a reason
 - {id: d434, family: hazard, size: [10, 10], text: "Careful! Keep out of column 2, old trees", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
 - {id: d435, family: hazard, size: [10, 10], text: "Slowly!! never enter quadrant 1, buildings there", expect: [{kind: avoid, region: {quadrant: 1}}]}
+# a contrast after ", but" is a second task; the outer lines of a region
+- {id: d436, family: clauses, size: [10, 10], text: "cover the field, but the bottom row carefully", expect: [{kind: focus, region: {rows: [0, 0]}}]}
+- {id: d437, family: clauses, size: [10, 10], text: "avoid quadrant 1, but quadrant 2 quickly", expect: [{kind: avoid, region: {quadrant: 1}}, {kind: rapid, region: {quadrant: 2}}]}
+- {id: d438, family: block, size: [10, 10], text: "avoid the bottom row of quadrant 2", expect: [{kind: avoid, region: {rect: [[0, 5], [4, 5]]}}]}
+- {id: d439, family: block, size: [12, 12], text: "the two right columns of the top half are restricted", expect: [{kind: avoid, region: {rect: [[10, 6], [11, 11]]}}]}
+- {id: d440, family: block, size: [10, 10], text: "search the left column of quadrant IV closely", expect: [{kind: focus, region: {rect: [[5, 0], [5, 4]]}}]}

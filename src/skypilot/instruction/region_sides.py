@@ -95,6 +95,7 @@ class _SideForms(_ReaderBase):
             # "the two rightmost columns", "the 3 top rows"
             if t(j + 2).startswith("row") != (s2 in ("north", "south")):
                 raise RegionError(f"'{t(j + 1)} {t(j + 2)}' mixes a row or column with the wrong side")
+            self.edge_lines = (s2, lead)
             return R.edge_rows(s2, lead, w, h), j + 3
         # edge rows / columns: the top row, the left two columns, rightmost column, top edge
         side = _VERT.get(a) or _HORIZ.get(a) or _EXTREME.get(a)
@@ -114,6 +115,7 @@ class _SideForms(_ReaderBase):
                 if want_rows != (side in ("north", "south")):
                     raise RegionError(f"'{a} {noun}' mixes a {'row' if want_rows else 'column'} with the wrong side")
                 self.edge_side = side if count == 1 and t(j + 1) not in ("1", "one") else ""
+                self.edge_lines = (side, count)
                 return R.edge_rows(side, count, w, h), k + 1
             if a in _EXTREME:
                 return R.edge_rows(side, 1, w, h), k

@@ -41,11 +41,17 @@ class _RegionReader(_SideForms, _RangeForms):
         """Region starting at token ``i`` (after optional determiners), or None; an edge or
         half may be refined by what follows ("..., two cells deep", "the north half of column 4")."""
         self.edge_side = self.half_side = ""
+        self.edge_lines = None
         r = self._read_head(i)
-        edge, half = self.edge_side, self.half_side
+        edge, half, lines = self.edge_side, self.half_side, self.edge_lines
         if r is None or not isinstance(r[0], Region):
             return r
         region, k = r
+        whole = ("field", "map", "grid", "area", "search")
+        if lines and self.tok(k) == "of" and self.tok(k + 1 + (self.tok(k + 1) == "the")) not in whole:
+            inner = self.read(k + 1)
+            if inner is not None and isinstance(inner[0], Region):  # "the top two rows of the east half"
+                return _edge_lines_of(lines[0], lines[1], inner[0]), inner[1]
         if edge:
             depth = self.depth(k + (self.tok(k) == ","))
             if depth is not None:
@@ -237,3 +243,18 @@ class _RegionReader(_SideForms, _RangeForms):
         if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
             return Special.OBSTACLES, j + 1
         return None
+
+
+def _edge_lines_of(side: str, count: int, inner: Region) -> Region:
+    """The ``count`` outermost rows (or columns) on ``side`` of ``inner``'s bounding box, within
+    ``inner``: "the top two rows of the east half", "the left column of quadrant III"."""
+    axis = 1 if side in ("north", "south") else 0
+    vals = [c[axis] for c in inner.cells]
+    if side in ("north", "east"):
+        cells = frozenset(c for c in inner.cells if c[axis] > max(vals) - count)
+    else:
+        cells = frozenset(c for c in inner.cells if c[axis] < min(vals) + count)
+    word = {"north": "top", "south": "bottom", "east": "right", "west": "left"}[side]
+    noun = "row" if axis else "column"
+    said = f"the {word} {noun}" if count == 1 else f"the {word} {count} {noun}s"
+    return Region(f"{said} of {inner.name}", cells)
