@@ -19,6 +19,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -36,6 +37,8 @@ from skypilot.instruction import parse_instruction
 R = FleetCoverageSearch.Result
 DEFAULT_TIMEOUT_S = 600.0
 WAIT_S = 30.0  # for maps, links and each service answer
+MODE_WAIT_S = 10.0  # for the drones' vehicle_state to show an accepted land / RTL
+LANDING_MODES = {"land": "AUTO.LAND", "rtl": "AUTO.RTL"}
 
 
 class MissionFailed(Exception):
@@ -142,7 +145,7 @@ class FleetMissionServer:
             missing = [n for n in node.names if n not in node.cells]
             raise MissionFailed(R.NO_MAP, f"no coverage map with a cell from {', '.join(missing)}")
         for n in node.names:
-            if not self._until(handle, lambda n=n: n in node.states and node.states[n].connected, WAIT_S):
+            if not self._until(handle, partial(self._connected, n), WAIT_S):
                 raise MissionFailed(R.NO_LINK, f"{n}: its bridge reports no autopilot link")
         self._adopt(goal.instruction)
         for n in node.names:
@@ -167,6 +170,10 @@ class FleetMissionServer:
         self._feedback(handle, "LANDING", t0)
         self._end("land")
         return R(error_code=R.NONE)
+
+    def _connected(self, name: str) -> bool:
+        state = self.node.states.get(name)
+        return state is not None and bool(state.connected)
 
     def _check_cancel(self, handle: Any) -> None:
         """A cancel: before any take-off it ends the goal with nothing commanded; after, every
@@ -252,6 +259,17 @@ class FleetMissionServer:
                 refused.append(str(exc))
         if refused:
             raise MissionFailed(R.LAND_FAILED, f"{command} refused: {'; '.join(refused)}")
+        # the drones the coordinator landed on their own (their part flown) are coming down too
+        self._await_mode(flying + sorted(node.landing - set(flying)), LANDING_MODES.get(command, ""))
+
+    def _await_mode(self, names: list[str], mode: str) -> None:
+        """Until every drone of ``names`` reports ``mode`` (or is disarmed), at most MODE_WAIT_S:
+        the result's modes are the drones' once the command took, not the state before it."""
+        states = self.node.states
+        deadline = time.monotonic() + MODE_WAIT_S
+        while mode and time.monotonic() < deadline and not all(
+                n in states and (states[n].flight_mode == mode or not states[n].armed) for n in names):
+            time.sleep(0.05)
 
     # --- progress ---
     def _required(self) -> np.ndarray:

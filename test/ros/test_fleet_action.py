@@ -79,24 +79,12 @@ BAD_GOALS = [
 ]
 
 
-def test_a_bad_goal_is_aborted_with_invalid_goal_naming_the_field(context):
-    coord = FleetCoordinatorNode(context=context, parameter_overrides=[Parameter("drones", value=["uav1", "uav2"])])
-    probe = rclpy.create_node("fleet_action_probe", context=context)
-    executor = MultiThreadedExecutor(num_threads=4, context=context)
-    for n in (coord, probe):
-        executor.add_node(n)
-    spin = threading.Thread(target=executor.spin, daemon=True)
-    spin.start()
-    try:
-        for fields, words in BAD_GOALS:  # one after another: each frees the server for the next
-            res = _result(_send(probe, FleetCoverageSearch.Goal(**fields), [])).result
-            assert (res.error_code, res.error_msg) == (R.INVALID_GOAL, words)
-            assert list(res.drones) == ["uav1", "uav2"]
-    finally:
-        executor.shutdown(timeout_sec=2.0)
-        spin.join(timeout=2.0)
-        coord.destroy_node()
-        probe.destroy_node()
+def test_a_bad_goal_is_aborted_with_invalid_goal_naming_the_field(served):
+    _coord, probe, _drones = served
+    for fields, words in BAD_GOALS:  # one after another: each frees the server for the next
+        res = _result(_send(probe, FleetCoverageSearch.Goal(**fields), [])).result
+        assert (res.error_code, res.error_msg) == (R.INVALID_GOAL, words)
+        assert list(res.drones) == ["uav1", "uav2"]
 
 
 @pytest.mark.slow
