@@ -187,7 +187,10 @@ def test_hostile_messages_are_refused_and_the_coordinator_goes_on(graph, sample_
     off = coverage_map_msg(grid, CoverageState.from_trajectory(grid, [(0, 0)]), [(0, 0)], header)
     off.current_cell.x = 2**31 - 1
     maps["uav1"].publish(off)
+    maps["uav2"].publish(CoverageMap(width=3, height=3, resolution=float("nan"), obstacles=[False],
+                                     visit_counts=[1, 2], has_current_cell=True))  # malformed
     settle()
+    assert "uav2" not in coord.cells
     assert "uav1" not in coord.cells and coord.coord is None
     # good maps: the fleet is split as ever
     for n, c in STARTS.items():
