@@ -1,10 +1,11 @@
-"""No function in the core (src/skypilot) is longer than 80 lines unless a comment says why.
+"""No function in the core (src/skypilot) or a ROS package (skypilot_*/, its launch files and
+tests too) is longer than 80 lines unless a comment says why.
 
 A function's length runs from its first decorator (or its def) to its last line, docstring and
 nested functions included; a nested function is measured on its own too. A function may be longer
 when the line right above its def (or above its first decorator) is a comment `# long: <reason>`
 with a non-empty reason. The planted-module tests show the checker fails where it should, so a
-clean result on the core is not vacuous.
+clean result is not vacuous.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 CORE = REPO / "src" / "skypilot"
+ROS_PACKAGES = sorted(p for p in REPO.glob("skypilot_*") if (p / "package.xml").exists())
 MAX_LINES = 80
 REASON_PREFIX = "# long:"
 
@@ -61,6 +63,13 @@ def test_no_core_function_over_80_lines_without_a_reason():
     bad = long_functions(CORE)
     assert not bad, (f"functions over {MAX_LINES} lines without a `{REASON_PREFIX} <reason>` comment "
                      "on the line above: split them or say why\n" + "\n".join(map(str, bad)))
+
+
+def test_no_ros_package_function_over_80_lines_without_a_reason():
+    assert len(ROS_PACKAGES) >= 8, ROS_PACKAGES  # the seven Python packages and skypilot_msgs
+    bad = [f"{pkg.name}/{f}" for pkg in ROS_PACKAGES for f in long_functions(pkg)]
+    assert not bad, (f"functions over {MAX_LINES} lines without a `{REASON_PREFIX} <reason>` comment "
+                     "on the line above: split them or say why\n" + "\n".join(bad))
 
 
 def _body(n: int, indent: int = 4) -> str:
