@@ -163,3 +163,15 @@ def test_a_contrast_after_a_comma_and_but_is_a_second_task() -> None:
 ])
 def test_the_outer_lines_of_a_region(text: str, avoided: set[tuple[int, int]]) -> None:
     assert cells_of(kinds(text), DirectiveKind.AVOID) == avoided
+
+
+def test_a_forbidden_rest_beside_stay_inside_is_outside_it() -> None:
+    k = kinds("Keep the drone inside the left half. The rest is restricted.")
+    assert cells_of(k, DirectiveKind.AVOID) == {(x, y) for x in range(5, 10) for y in range(10)}  # was: all avoided
+    k = kinds("stay inside the top half and search the rest carefully")  # a rest to search is inside
+    assert cells_of(k, DirectiveKind.FOCUS) == {(x, y) for x in range(10) for y in range(5, 10)}
+
+
+def test_a_prohibition_after_an_exception_is_its_own_directive() -> None:
+    k = kinds("keep out of everything except the bottom half, the top is a danger area")
+    assert cells_of(k, DirectiveKind.AVOID) == {(x, y) for x in range(10) for y in range(5, 10)}

@@ -479,3 +479,8 @@ cases:
 - {id: d438, family: block, size: [10, 10], text: "avoid the bottom row of quadrant 2", expect: [{kind: avoid, region: {rect: [[0, 5], [4, 5]]}}]}
 - {id: d439, family: block, size: [12, 12], text: "the two right columns of the top half are restricted", expect: [{kind: avoid, region: {rect: [[10, 6], [11, 11]]}}]}
 - {id: d440, family: block, size: [10, 10], text: "search the left column of quadrant IV closely", expect: [{kind: focus, region: {rect: [[5, 0], [5, 4]]}}]}
+# "the rest" beside "stay inside X" is outside X when forbidden; a prohibition after an exception
+- {id: d441, family: except, size: [10, 10], text: "stay within quadrant 3, the rest is off limits", expect: [{kind: avoid, region: {except: {quadrant: 3}}}]}
+- {id: d442, family: except, size: [10, 10], text: "Keep to the eastern half. Everything else is restricted airspace.", expect: [{kind: avoid, region: {half: west}}]}
+- {id: d443, family: except, size: [10, 10], text: "search all of it except column 0, column 9 is dangerous", expect: [{kind: skip, region: {columns: [0, 0]}}, {kind: avoid, region: {columns: [9, 9]}}]}
+- {id: d444, family: except, size: [10, 10], text: "stay inside the top half and search the rest carefully", expect: [{kind: avoid, region: {half: south}}, {kind: focus, region: {half: north}}]}

@@ -272,7 +272,7 @@ _FILLER = set(
     stretch patch might may maybe perhaps think guess probably worth look looks today
     covers spans occupies runs lies sits let wise anywhere crosses passes enters overflies
     standard normal regular usual default basic ordinary routine plain total overall good nice sir madam
-    morning afternoon evening guys team folks much give enough we'll i'll you'll we're i'm they're yesterday earlier tomorrow
+    morning afternoon evening guys team folks much give enough airspace we'll i'll you'll we're i'm they're yesterday earlier tomorrow
     """.split()
 )
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know

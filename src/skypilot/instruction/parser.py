@@ -69,6 +69,7 @@ class _Reading:
     # regions named with no action: (what ``unparsed`` says, their cells); one the reading avoids
     # anyway is no loose end ("a crane by column 4, so keep away from column 4")
     orphans: list[tuple[str, frozenset[tuple[int, int]]]] = field(default_factory=list)
+    inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
 
     def src(self, p: _Phrase) -> str:
         """The phrase's words as the operator wrote them."""
@@ -281,6 +282,7 @@ def _task_region(r: _Reading, p: _Phrase, s: str, regs: list[Region], ex_regs: l
             raise InstructionError(f"'{s}': nothing is left after the exception")
     if any(c is Cat.STAY and not n for c, n, _ in p.cues):
         inside = region
+        r.inside |= inside.cells
         region = Region(f"everything outside {inside.name}", R.whole(r.width, r.height).cells - inside.cells)
         if not region.cells:
             return None  # staying inside the whole field restricts nothing
@@ -304,14 +306,16 @@ def _add_directive(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, region:
 
 
 def _resolve(r: _Reading) -> list[Directive]:
-    """'the rest': every cell that no other directive names; then order keys -> steps 0, 1, ..."""
+    """'the rest': every cell that no other directive names (beside "stay inside X", a forbidden
+    or skipped rest is outside X: X is named too); then order keys -> steps 0, 1, ..."""
     named = frozenset().union(*(d.cells for d, _, rest in r.directives if not rest))
-    rest_cells = R.whole(r.width, r.height).cells - named
     ranks = sorted({k for _, k, _ in r.directives if k is not None})
     resolved: list[Directive] = []
     for d, key, is_rest in r.directives:
         region = d.region
         if is_rest:
+            inside = r.inside if d.kind in (DirectiveKind.AVOID, DirectiveKind.SKIP) else frozenset()
+            rest_cells = R.whole(r.width, r.height).cells - named - inside
             if not rest_cells:  # "cover everything, but avoid (3, 4). cover the rest": nothing is left
                 r.notes.append(f"'{d.source}': the rest is empty (every cell is already named); nothing added")
                 continue

@@ -54,7 +54,10 @@ def _mark_splits(items: list[Item]) -> None:
             continue
         lead = next((x for x in reversed(items[:i]) if x.kind is not It.REGION and not (
             x.kind is It.CONN and x.value in (",", "and"))), None)
-        if it.value != "but" and lead is not None and (lead.kind is not It.CUE or lead.value in (Cat.MOVE, Cat.TRANSIT)):
+        after_except = lead is not None and lead.kind is It.EXCEPT and it.value == ","  # "... except X, the top is a danger"
+        if it.value != "but" and lead is not None and not after_except and (
+            lead.kind is not It.CUE or lead.value in (Cat.MOVE, Cat.TRANSIT)
+        ):
             # "entering (1, 1) and (4, 2) is not allowed", "treat (1, 1) and (4, 2) as a no-fly zone":
             # one list that the predicate is about, not a task before a prohibition
             continue
