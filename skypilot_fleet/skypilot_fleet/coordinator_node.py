@@ -135,9 +135,9 @@ class FleetCoordinatorNode(Node):
         """A drone's coverage map; one of another size than the fleet's field, or whose current
         cell is off the field, is refused (the drone's last good map stands)."""
         grid, _ = grid_from_coverage_map(msg)
-        if self.coord is not None and grid.obstacles.shape != self.coord.grid.obstacles.shape:
-            raise RefusedInputError(f"its map is {grid.width} x {grid.height}, the fleet's field "
-                                    f"{self.coord.grid.width} x {self.coord.grid.height}")
+        field = self._field_size(name)
+        if field is not None and (grid.width, grid.height) != field:
+            raise RefusedInputError(f"its map is {grid.width} x {grid.height}, the fleet's field {field[0]} x {field[1]}")
         cell = (int(msg.current_cell.x), int(msg.current_cell.y))
         if msg.has_current_cell and not grid.in_bounds(cell):
             raise RefusedInputError(f"its current cell {cell} is off the {grid.width} x {grid.height} field")
@@ -156,6 +156,12 @@ class FleetCoordinatorNode(Node):
             self._resplit(f"{name} found an obstacle")
         else:
             self._publish_views()
+
+    def _field_size(self, name: str) -> tuple[int, int] | None:
+        """The fleet's field (width, height): the split's, or before it the other drones' maps'."""
+        if self.coord is not None:
+            return self.coord.grid.width, self.coord.grid.height
+        return next(((int(m.width), int(m.height)) for n, m in self.latest.items() if n != name), None)
 
     def _report(self, name: str, msg: CoverageMap) -> bool:
         assert self.coord is not None

@@ -191,6 +191,13 @@ def test_hostile_messages_are_refused_and_the_coordinator_goes_on(graph, sample_
                                      visit_counts=[1, 2], has_current_cell=True))  # malformed
     settle()
     assert "uav2" not in coord.cells
+    # before the split too, a map of another size than the other drone's is refused
+    small = GridMap(np.zeros((3, 3), dtype=bool), grid.resolution)
+    maps["uav2"].publish(coverage_map_msg(grid, CoverageState.from_trajectory(grid, [(7, 8)]), [(7, 8)], header))
+    assert graph.wait_for(lambda: "uav2" in coord.cells, 10)
+    maps["uav1"].publish(coverage_map_msg(small, CoverageState.from_trajectory(small, [(0, 0)]), [(0, 0)], header))
+    settle()
+    assert "uav1" not in coord.cells and coord.coord is None
     assert "uav1" not in coord.cells and coord.coord is None
     # good maps: the fleet is split as ever
     for n, c in STARTS.items():
@@ -203,7 +210,6 @@ def test_hostile_messages_are_refused_and_the_coordinator_goes_on(graph, sample_
     settle()
     assert coord.gate.drones["uav1"].steps == [] and "uav1" not in coord.plans
     # after the split: a map of another size; poses not finite and off the field
-    small = GridMap(np.zeros((3, 3), dtype=bool), grid.resolution)
     maps["uav2"].publish(coverage_map_msg(small, CoverageState.from_trajectory(small, [(0, 0)]), [(0, 0)], header))
     for x, y in ((float("nan"), 1.0), (1.0, float("inf")), (-1e6, 1e6)):
         pose = PoseStamped(header=header)
