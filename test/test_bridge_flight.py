@@ -10,6 +10,7 @@ reference, estimator settled) unless a test is about exactly that."""
 from __future__ import annotations
 
 import math
+import threading
 import time
 
 import pytest
@@ -118,6 +119,41 @@ def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming(altitude_m, to
         # AUTO.LOITER once the take-off is done (the sim switches when within its acceptance)
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 10.0)
         assert wait_until(lambda: abs(height_above_home(sim) - altitude_m) < tol_m[1], 5.0), height_above_home(sim)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_a_mission_starts_once_every_height_says_the_take_off_climbed():
+    # PX4 SIH (session 12 m3): at take-off the estimate rose to 0.72 m while the range finder
+    # read 0.20 m; the mission started on the estimate and the watchdog, at flight height on the
+    # estimate alone, called the range finder's 0.20 m a fall: landed after 1 s. The start now
+    # waits until every height is up (the estimate came back to the truth 0.5 s later on PX4).
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=1.0, estimator_startup_s=0.0,
+                    baro_bias_m=0.0, baro_swing_m=0.0)
+    bridge = start_bridge(sim, "mission", param_check="off", height_policy="off",
+                          limits={"max_speed_m_s": 2.0},
+                          progress=WatchdogConfig(timeout_s=10.0, action="land"))
+    result = []
+    try:
+        assert bridge.submit_plan(ROW).ok
+        starter = threading.Thread(target=lambda: result.append(bridge.start()), daemon=True)
+        starter.start()
+        assert wait_until(lambda: height_above_home(sim) > 0.1, 15.0)
+        with sim._lock:  # climbing: the truth is now 0.6 m below what the estimate says
+            sim.config.baro_bias_m = -0.6
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 10.0)  # take-off done
+        assert wait_until(lambda: bridge.heights()["range finder"] < 0.25, 2.0), bridge.heights()
+        assert bridge.heights()["estimate"] > 0.7
+        # the old bridge flew the mission now and stopped it 1 s later as too low
+        assert not wait_until(lambda: bool(bridge.status().stalled), 3.0), bridge.status().stalled
+        assert sim.snapshot()["mode"] == "AUTO.LOITER"  # still waiting for the climb
+        with sim._lock:  # the estimate comes back to the truth, as EKF2's reset did
+            sim.config.baro_bias_m = 0.0
+        starter.join(30.0)
+        assert result and result[0].ok, result
+        assert wait_until(lambda: bridge.status().cells_reached >= 3, 30.0), bridge.status()
+        assert not bridge.status().stalled
     finally:
         bridge.close()
         sim.stop()

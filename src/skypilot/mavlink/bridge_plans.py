@@ -340,13 +340,15 @@ class BridgePlans:
         return None if reason is None else self._refuse_at_cell(cell, reason, hold=False)
 
     def _climbed(self, since: int, timeout_s: float = 30.0) -> bool:
-        """After a take-off: the estimate is within 0.3 m of the flight altitude (or PX4 says
-        the take-off is done), before ``timeout_s`` and before any stop."""
+        """After a take-off: every height the vehicle reports (the estimate, and the range
+        finder when heard) is within 0.3 m of the flight altitude, before ``timeout_s`` and
+        before any stop. On PX4 SIH the estimate once rose to 0.72 m while the range finder read
+        0.20 m; the mission started on the estimate then flew at 0.2 m."""
         deadline = time.monotonic() + timeout_s
         alt = self.flight_altitude()
         while time.monotonic() < deadline and self._stops == since and self.link.connected:
-            pos = self.position_enu()
-            if pos is not None and pos[2] >= alt - 0.3:
+            heights = [h for h in self.heights().values() if math.isfinite(h)]
+            if self.position_enu() is not None and heights and min(heights) >= alt - 0.3:
                 return True
             time.sleep(0.05)
         return False
