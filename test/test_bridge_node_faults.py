@@ -12,7 +12,9 @@ import pytest
 rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
 pytest.importorskip("skypilot_msgs", reason="needs the built workspace (make setup)")
 
+from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
+from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode  # noqa: E402
 from skypilot_msgs.msg import Cell, PathPlan  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from test_bridge_node import Harness, wait_until  # noqa: E402
@@ -46,6 +48,21 @@ def _diag_values(h) -> dict[str, str]:
     return {kv.key: kv.value for kv in found[-1].values} if found else {}
 
 
+class _Stderr:
+    """What the process wrote to stderr since the test began (the ROS log goes there), read as
+    it comes: a log line may follow the state change a test waits on."""
+
+    def __init__(self, capfd) -> None:
+        self._capfd, self.text = capfd, ""
+
+    def read(self) -> str:
+        self.text += self._capfd.readouterr().err
+        return self.text
+
+    def shows(self, *parts: str, timeout_s: float = 10.0) -> bool:
+        return wait_until(lambda: all(p in self.read() for p in parts), timeout_s)
+
+
 def _raise(exc: BaseException):
     def broken(*_args, **_kwargs):
         raise exc
@@ -62,10 +79,10 @@ def test_a_bug_in_the_plan_callback_is_a_counted_fault_with_its_traceback_and_th
     monkeypatch.setattr(VehicleBridge, "submit_plan", _raise(KeyError("cells")))
     h.plan_pub.publish(_plan(101))
     assert wait_until(lambda: h.node.faults.counts.get("plans", 0) == before + 1, 10.0)
-    err = capfd.readouterr().err
-    assert "internal error in plans: KeyError: 'cells'" in err
-    assert TRACEBACK in err and "in broken" in err  # the frame that raised
-    assert "plan 101 (3 cells): refused" not in err  # not reported as a refusal
+    err = _Stderr(capfd)
+    # the traceback's last line, "KeyError: 'cells'", follows the frame that raised
+    assert err.shows("internal error in plans: KeyError: 'cells'", TRACEBACK, "in broken", "KeyError: 'cells'\n")
+    assert "plan 101 (3 cells): refused" not in err.text  # not reported as a refusal
     assert wait_until(lambda: _diag_values(h).get("faults_plans") == str(before + 1), 5.0), _diag_values(h)
     # the node keeps running: the next plan (the bug gone) is uploaded
     monkeypatch.undo()
@@ -77,10 +94,11 @@ def test_a_refusal_still_reads_as_one_line_and_is_no_fault(h, capfd):
     faults = h.node.faults.total
     h.plan_pub.publish(PathPlan(plan_id=103, cells=[Cell(x=0, y=0), Cell(x=0, y=10)]))  # y 10: off the field
     assert wait_until(lambda: "rejected" in h.states[-1].status_text, 10.0), h.states[-1].status_text
-    err = capfd.readouterr().err
-    line = [ln for ln in err.splitlines() if "plan 103 (2 cells): " in ln]
-    assert len(line) == 1 and "WARN" in line[0] and "rejected" in line[0], err
-    assert TRACEBACK not in err and h.node.faults.total == faults
+    err = _Stderr(capfd)
+    assert err.shows("plan 103 (2 cells): ")
+    line = [ln for ln in err.text.splitlines() if "plan 103 (2 cells): " in ln]
+    assert len(line) == 1 and "WARN" in line[0] and "rejected" in line[0], err.text
+    assert TRACEBACK not in err.text and h.node.faults.total == faults
 
 
 def test_a_skypilot_error_raised_in_a_callback_is_a_one_line_refusal(h, monkeypatch, capfd):
@@ -133,9 +151,6 @@ def test_a_bug_in_a_parameter_set_refuses_the_set_and_counts_it(h, monkeypatch, 
 def test_under_the_nodes_own_executor_a_bug_no_longer_ends_the_spin(monkeypatch):
     """``mavlink_bridge`` spins a MultiThreadedExecutor (run_node), whose spin re-raises a
     callback's exception: before, a bug in any callback ended the spin, and the node's process."""
-    from rclpy.executors import MultiThreadedExecutor
-    from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
-
     context = rclpy.Context()
     rclpy.init(context=context)
     node = MavlinkBridgeNode(context=context, parameter_overrides=[
