@@ -349,7 +349,7 @@ def test_shaped_form(text: str, want: dict) -> None:
 
 
 @pytest.mark.parametrize("text", [
-    "avoid (4, 4) with a margin of one cell",  # a margin said so is not read: (4, 4) alone was avoided
+    "avoid (4, 4) and a ring two cells wide around it",  # a margin said so is not read: (4, 4) alone was avoided
     "avoid column 3, plus two more to the east",  # column 3 alone was avoided
     "the mast at (2, 2) is a hazard, give it two cells of room",  # (2, 2) alone
     "rows 4 and 5 and a further three are off limits",  # rows 4 and 5 alone
@@ -372,7 +372,7 @@ def test_unread_shape_beside_a_prohibition_is_not_handed_to_a_model() -> None:
 
     reader = InstructionReader("rules_then_llm", local=model)
     with pytest.raises(UnreadShapeError):
-        reader("avoid (4, 4) with a margin of one cell", width=W, height=H)
+        reader("avoid (4, 4) and a ring two cells wide around it", width=W, height=H)
     assert asked == []
     # in another sentence, an unread word does not refuse the prohibition
     spec = parse_instruction("avoid (1, 1). search the paddock.", W, H)

@@ -175,3 +175,42 @@ def test_a_forbidden_rest_beside_stay_inside_is_outside_it() -> None:
 def test_a_prohibition_after_an_exception_is_its_own_directive() -> None:
     k = kinds("keep out of everything except the bottom half, the top is a danger area")
     assert cells_of(k, DirectiveKind.AVOID) == {(x, y) for x in range(10) for y in range(5, 10)}
+
+
+@pytest.mark.parametrize(("text", "w", "cells"), [
+    ("never fly over column thirty-two", 40, {(32, y) for y in range(40)}),
+    ("avoid rows twenty-one to twenty-five", 30, {(x, y) for x in range(30) for y in range(21, 26)}),
+    ("avoid column thirty", 40, {(30, y) for y in range(40)}),
+    ("avoid cell (eleven, four)", 20, {(11, 4)}),
+])
+def test_numbers_in_words_up_to_the_field_size(text: str, w: int, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text, w, w), DirectiveKind.AVOID) == cells
+
+
+@pytest.mark.parametrize("text", [
+    "avoid (4, 4) with a margin of one cell",
+    "avoid (4, 4) with a 1 cell buffer",
+    "never enter (4, 4) plus one cell around it",
+    "avoid (4, 4) and the cells around it",
+    "avoid the area around (4, 4) by one cell",
+])
+def test_a_margin_said_after_the_place(text: str) -> None:
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == {(x, y) for x in range(3, 6) for y in range(3, 6)}
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the area around (4, 4)",  # how far around is not said
+    "search (4, 4) with a margin of one cell",  # a margin is for a forbidden place
+    "the 3rd row is a no-go",  # counted from which side?
+])
+def test_an_extent_that_is_not_said_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, 10, 10)
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("wind turbine at (6, 6), blades turning, give it plenty of room", DirectiveKind.AVOID),
+    ("whip across (6, 6), it's low priority", DirectiveKind.RAPID),
+])
+def test_idioms_of_distance_and_speed(text: str, kind: DirectiveKind) -> None:
+    assert cells_of(kinds(text), kind) == {(6, 6)}

@@ -114,6 +114,19 @@ _add(It.CUE, Cat.RAPID, False,
      "at pace", "at a good pace", "speedy", "speedily", "a speedy pass", "fly fast", "go fast", "faster",
      "more quickly", "as quickly as possible", "asap", "in a flash", "real quick", "real fast")
 _add(It.CUE, Cat.RAPID, True,
+     "whip across", "whip through", "whip over", "zoom across", "zoom through", "zoom over", "blast through",
+     "blast across", "shoot across", "shoot through", "fly by", "buzz through", "buzz across", "buzz over",
+     "rattle through", "hurry over", "speed across", "speed over", "race past", "dash over", "rip through")
+_add(It.CUE, Cat.RAPID, False, "low priority", "a low priority", "lower priority", "not a priority",
+     "not much of a priority", "less important")
+_add(It.CUE, Cat.FOCUS, False, "high priority", "top priority", "the priority", "a priority", "highest priority",
+     "most important", "the main focus", "main focus")
+_add(It.CUE, Cat.AVOID, False, "plenty of room", "lots of room", "a lot of room", "plenty of space",
+     "lots of space", "a wide margin", "a lot of space", "well away", "a safe distance", "at a safe distance",
+     "stay well away from", "keep well away from", "steer well clear of", "stay well clear of",
+     "keep well clear of", "keep a safe distance from", "keep your distance from", "stay far from",
+     "stay far away from", "keep far away from")
+_add(It.CUE, Cat.RAPID, True,
      "skimmed", "rush through", "zip through", "dash through", "hurry through", "just pass", "just pass through",
      "simply pass", "just fly through", "just cross", "just transit", "rapid transit", "rapid traversal",
      "quick transit", "quick pass", "fast transit", "quick traversal", "speed through", "race through",
@@ -272,7 +285,7 @@ _FILLER = set(
     stretch patch might may maybe perhaps think guess probably worth look looks today
     covers spans occupies runs lies sits let wise anywhere crosses passes enters overflies
     standard normal regular usual default basic ordinary routine plain total overall good nice sir madam
-    morning afternoon evening guys team folks much give enough airspace we'll i'll you'll we're i'm they're yesterday earlier tomorrow
+    morning afternoon evening guys team folks much give enough airspace it's that's we'll i'll you'll we're i'm they're yesterday earlier tomorrow
     """.split()
 )
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know
@@ -283,6 +296,9 @@ _STOP_FILLER_IN_REGION = {"the", "a", "an", "this", "that", "of", "in", "at", "o
 _NUM_WORDS = {w: i for i, w in enumerate(
     "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
     "fifteen sixteen seventeen eighteen nineteen twenty".split())}
+# tens, joined to a unit by the tokenizer ("thirty-two", "forty five" -> 32, 45): numbers in words up to 99
+TENS = {w: 10 * i for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split(), 2)}
+_NUM_WORDS.update(TENS)
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4}
 _ROMAN = {"i": 1, "ii": 2, "iii": 3, "iv": 4, "v": 5, "vi": 6}
 _VERT = {"top": "north", "upper": "north", "north": "north", "northern": "north", "up": "north",
@@ -324,7 +340,8 @@ SHAPE_WORDS: frozenset[str] = frozenset(
     | _QUAD_WORDS | _SIZE_WORDS
     | {"half", "halves", "row", "rows", "column", "columns", "col", "cols", "above", "below", "under",
        "beneath", "beyond", "past", "x", "y", "edge", "border", "boundary", "perimeter", "corner", "corners",
-       "centre", "center", "middle", "inclusive", "included", "between", "greater", "less"}
+       "centre", "center", "middle", "inclusive", "included", "between", "greater", "less", "around",
+       "surrounding", "vicinity", "margin", "buffer"}
 )
 VOCABULARY: frozenset[str] = frozenset(
     {w for p in _LEX for w in p} | _FILLER | _REGION_WORDS | _SIZE_WORDS

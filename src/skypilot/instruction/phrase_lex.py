@@ -74,6 +74,14 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.FACTOR, _num(toks[i]), i, k))
             i = k
             continue
+        if t in _AROUND and any(_margin_after(toks, k) for k in range(i + 1, min(i + 12, n)) if toks[k].text == "by"):
+            i += 1  # "the area around (4, 4) by one cell": the margin says how far around
+            continue
+        margin = _margin_after(toks, i)
+        if margin is not None:  # "avoid (4, 4) with a margin of one cell": a forbidden place grown
+            items.append(Item(It.CUE, Cat.AVOID, i, margin[0], margin=margin[1]))
+            i = margin[0]
+            continue
         keep = _keep_cue(toks, i, reader)
         if keep is not None:
             items.append(keep)
@@ -137,6 +145,40 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
     if k < len(toks) and toks[k].text in ("of", "from"):
         k += 1
     return k, margin
+
+
+_MARGIN_NOUNS = {"margin", "buffer", "border", "ring", "cushion"}
+_AROUND = {"around", "round", "surrounding", "about"}
+
+
+def _margin_after(toks: list[Token], i: int) -> tuple[int, int] | None:
+    """A margin said after a place: "with a margin of one cell", "with a 2-cell buffer", "plus
+    one cell around it", "and the cells around it" (1), "(the area around X) by one cell":
+    (end, cells), or None."""
+    w = [x.text for x in toks[i:i + 8]] + [""] * 8
+    at = 0
+    if w[0] in ("with", "plus", "and", "including") and w[1] in ("a", "an", "the", "its"):
+        at = 2
+    elif w[0] in ("with", "plus", "and", "including"):
+        at = 1
+    n = _num(toks[i + at]) if at and i + at < len(toks) else None
+    if at and n is not None and w[at + 1] in _MARGIN_UNITS and w[at + 2] in _MARGIN_NOUNS:
+        return i + at + 3, n  # "with a 2 cell buffer"
+    if at and n is not None and w[at + 1] in _MARGIN_UNITS and w[at + 2] in _AROUND and w[at + 3] in ("it", "them", "that"):
+        return i + at + 4, n  # "plus one cell around it"
+    if at and w[at] in _MARGIN_NOUNS and w[at + 1] == "of":
+        n = _num(toks[i + at + 2]) if i + at + 2 < len(toks) else None
+        if n is not None:
+            return i + at + 3 + (w[at + 3] in _MARGIN_UNITS), n  # "with a margin of one (cell)"
+    if at and w[at] in ("cells", "squares", "neighbours", "neighbors") and w[at + 1] in _AROUND | {"next"} and (
+        w[at + 2] in ("it", "them", "that", "to")
+    ):
+        return i + at + 3 + (w[at + 2] == "to" and w[at + 3] in ("it", "them")), 1  # "and the cells around it"
+    if w[0] == "by" and (n := _num(toks[i + 1]) if i + 1 < len(toks) else None) is not None and w[2] in _MARGIN_UNITS and any(
+        x.text in _AROUND for x in toks[max(0, i - 12):i]
+    ):
+        return i + 3, n  # "the area around (4, 4) by one cell"
+    return None
 
 
 def _keep_cue(toks: list[Token], i: int, reader: _RegionReader) -> Item | None:

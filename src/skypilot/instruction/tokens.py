@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from skypilot.instruction.lexicon import _EXTREME, VOCABULARY
+from skypilot.instruction.lexicon import _EXTREME, TENS, VOCABULARY
 
 
 # --- 3. tokens ---------------------------------------------------------------------------------
@@ -49,7 +49,7 @@ def tokenize(text: str) -> list[Token]:
             merged.append(Token(t.text[:-2], t.start, t.end - 2))  # "quadrant II's corner"
         else:
             merged.append(t)
-    raw = _slashed_cells(_dots_as_to(merged))
+    raw = _tens_and_units(_slashed_cells(_dots_as_to(merged)))
     out: list[Token] = []
     for i, t in enumerate(raw):
         spaced = 0 < i < len(raw) - 1 and raw[i - 1].end < t.start and t.end < raw[i + 1].start
@@ -78,6 +78,25 @@ def tokenize(text: str) -> list[Token]:
 _BRACKETS = {"{": "(", "}": ")"}
 _NOT_BEFORE_SLASH = {"the", "a", "first", "last", "top", "bottom", "upper", "lower", "left", "right", "north",
                      "south", "east", "west", "northern", "southern", "eastern", "western"}
+
+
+_UNITS = {w: i for i, w in enumerate("one two three four five six seven eight nine".split(), 1)}
+
+
+def _tens_and_units(raw: list[Token]) -> list[Token]:
+    """"thirty-two", "forty five" -> one number token ("32"); "thirty" alone stays a word."""
+    out: list[Token] = []
+    i = 0
+    while i < len(raw):
+        t = raw[i]
+        k = i + 1 + (i + 1 < len(raw) and raw[i + 1].text == "-")
+        if t.text in TENS and k < len(raw) and raw[k].text in _UNITS:
+            out.append(Token(str(TENS[t.text] + _UNITS[raw[k].text]), t.start, raw[k].end))
+            i = k + 1
+            continue
+        out.append(t)
+        i += 1
+    return out
 
 
 def _slashed_cells(raw: list[Token]) -> list[Token]:
