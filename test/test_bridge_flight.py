@@ -126,9 +126,9 @@ def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming(altitude_m, to
 
 def test_a_mission_starts_once_every_height_says_the_take_off_climbed():
     # PX4 SIH (session 12 m3): at take-off the estimate rose to 0.72 m while the range finder
-    # read 0.20 m; the mission started on the estimate and the watchdog, at flight height on the
-    # estimate alone, called the range finder's 0.20 m a fall: landed after 1 s. The start now
-    # waits until every height is up (the estimate came back to the truth 0.5 s later on PX4).
+    # read 0.20 m; the mission started on the estimate and the watchdog called the range
+    # finder's 0.20 m too low: landed after 1 s. The start now waits until every height is up
+    # (the estimate came back to the truth 0.5 s later on PX4).
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=1.0, estimator_startup_s=0.0,
                     baro_bias_m=0.0, baro_swing_m=0.0)
     bridge = start_bridge(sim, "mission", param_check="off", height_policy="off",

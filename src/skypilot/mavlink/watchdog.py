@@ -92,9 +92,7 @@ class ProgressWatchdog:
         if landed_state == MAV_LANDED_STATE_IN_AIR:
             self._airborne = True
         known = {k: v for k, v in heights.items() if math.isfinite(v)}
-        # at flight height once every height says so: on PX4 SIH the estimate rose to 0.72 m at
-        # take-off while the range finder read 0.20 m (a climb in progress, not a fall)
-        if known and min(known.values()) >= flight_height - 0.3:
+        if known and max(known.values()) >= flight_height - 0.3:
             self._at_height = True
         why = self._ground(now, landed_state, known)
         if why is not None:
