@@ -59,20 +59,10 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.REGION, region, i, j))
             i = j
             continue
-        # factor: "factor 3", "at factor of 3", "3 times denser", "3x"
-        if t == "factor":
-            k = i + 1 + (i + 1 < n and toks[i + 1].text == "of")
-            f = _num(toks[k]) if k < n else None
-            if f is not None:
-                items.append(Item(It.FACTOR, f, i, k + 1))
-                i = k + 1
-                continue
-        if toks[i].is_num and i + 1 < n and toks[i + 1].text in ("x", "times") and (
-            i + 2 >= n or toks[i + 2].text in ("denser", "finer", "density", "dense", "more", ",", ".")
-        ):
-            k = i + 2 + (i + 2 < n and toks[i + 2].text in ("denser", "finer", "density", "dense"))
-            items.append(Item(It.FACTOR, _num(toks[i]), i, k))
-            i = k
+        factor = _factor(toks, i)
+        if factor is not None:
+            items.append(factor)
+            i = factor.end
             continue
         if t in _AROUND and any(_margin_after(toks, k) for k in range(i + 1, min(i + 12, n)) if toks[k].text == "by"):
             i += 1  # "the area around (4, 4) by one cell": the margin says how far around
@@ -100,6 +90,21 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                 items.append(Item(It.UNKNOWN, t, i, i + 1))
             i += 1
     return items
+
+
+def _factor(toks: list[Token], i: int) -> Item | None:
+    """A focus factor at ``i``: "factor 3", "at factor of 3", "3 times denser", "3x"."""
+    n = len(toks)
+    if toks[i].text == "factor":
+        k = i + 1 + (i + 1 < n and toks[i + 1].text == "of")
+        f = _num(toks[k]) if k < n else None
+        return Item(It.FACTOR, f, i, k + 1) if f is not None else None
+    if toks[i].is_num and i + 1 < n and toks[i + 1].text in ("x", "times") and (
+        i + 2 >= n or toks[i + 2].text in ("denser", "finer", "density", "dense", "more", ",", ".")
+    ):
+        k = i + 2 + (i + 2 < n and toks[i + 2].text in ("denser", "finer", "density", "dense"))
+        return Item(It.FACTOR, _num(toks[i]), i, k)
+    return None
 
 
 def _avoid_cue_at(toks: list[Token], i: int) -> bool:
