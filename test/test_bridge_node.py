@@ -231,13 +231,13 @@ def test_node_flies_path_plan_waypoints_when_filled():
         sim.stop()
 
 
-@pytest.mark.slow  # in 3 of the last 4 clean-clone fast-tier runs (3 workers, 2 cores) its take-off was
-# refused: the simulated PX4 said "no offboard signal" with the bridge's stream sending (48 setpoints
-# in 3.6 s); not root-caused (issue 21 note): in the slow tier until it is, the assertion unchanged
 def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_for_one():
     # a stand-in planner on /skypilot/plan whose pose lags: its first 3 answers still start from
-    # (0, 1), then it plans from the vehicle's real cell
-    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    # (0, 1), then it plans from the vehicle's real cell. The bridge and the simulated PX4 share
+    # this interpreter: on the loaded machine both stall together for 1-2 s at times, and the
+    # stream's gap is then real to the sim's offboard-loss failsafe (COM_OF_LOSS_T 1 s), which
+    # is not what this test is about: the stream may pause for 5 s (as in the stalled-flight test)
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0, params={"COM_OF_LOSS_T": 5.0})
     h = Harness({"url": sim.url_for_client, "link_mode": "offboard", "max_speed_m_s": 4.0,
                  "param_check": "off", "replan_retry_s": 0.5})
     requests: list[tuple[float, tuple[int, int]]] = []
