@@ -214,3 +214,34 @@ def test_an_extent_that_is_not_said_is_refused(text: str) -> None:
 ])
 def test_idioms_of_distance_and_speed(text: str, kind: DirectiveKind) -> None:
     assert cells_of(kinds(text), kind) == {(6, 6)}
+
+
+def test_a_negation_that_meets_no_verb_is_never_dropped() -> None:
+    # "do" was read as the task ("cover row 8"): a safety error
+    with pytest.raises(InstructionError):
+        parse_instruction("How many times do I have to say it: NOT row 8!", 10, 10)
+    k = kinds("cover the rest - do not, under any circumstances, enter (3, 4)")  # the negation reaches its verb
+    assert cells_of(k, DirectiveKind.AVOID) == {(3, 4)}
+
+
+def test_a_scope_narrows_a_task_but_never_a_prohibition() -> None:
+    k = kinds("skip the east half. In the west half, focus on rows 0 to 2.")
+    assert cells_of(k, DirectiveKind.FOCUS) == {(x, y) for x in range(5) for y in range(3)}
+    from skypilot.instruction.llm_parser import InstructionReader
+    with pytest.raises(InstructionError):  # column 1 in quadrant 3, or column 1 (and quadrant 3 with no action)?
+        InstructionReader("rules")("in quadrant 3, avoid column 1", 10, 10)
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("concentrate solely on quadrant 2", DirectiveKind.FOCUS, {(x, y) for x in range(5) for y in range(5, 10)}),
+    ("hands off the top-right quadrant, police operation", DirectiveKind.AVOID, {(x, y) for x in range(5, 10) for y in range(5, 10)}),
+    ("the left half is too windy to fly safely, stay out", DirectiveKind.AVOID, {(x, y) for x in range(5) for y in range(10)}),
+    ("the southern border row can be skipped", DirectiveKind.SKIP, {(x, 0) for x in range(10)}),
+])
+def test_second_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells
+
+
+def test_the_outer_ring_is_the_border() -> None:
+    ring = {(x, y) for x in range(10) for y in range(10) if x in (0, 9) or y in (0, 9)}
+    assert cells_of(kinds("ignore the outer ring of cells"), DirectiveKind.SKIP) == ring

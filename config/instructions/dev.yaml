@@ -543,3 +543,65 @@ cases:
 - {id: d499, family: polite, size: [10, 10], text: "kindly refrain from flying over quadrant 4", expect: [{kind: avoid, region: {quadrant: 4}}]}
 - {id: d500, family: numbers, size: [16, 16], text: "skip columns ten to fifteen", expect: [{kind: skip, region: {columns: [10, 15]}}]}
 - {id: d501, family: clauses, size: [10, 10], text: "focus on row 8 but stay away from (3, 8)", expect: [{kind: focus, region: {rows: [8, 8]}}, {kind: avoid, region: {cells: [[3, 8]]}}]}
+# a second brainstorm (batch 9, H6): hazards said as reasons and idioms, scopes ("In the west half, ..."),
+# a verb with "only" inside it, auxiliaries, the outer ring, refusals kept
+- {id: d502, family: hazard, size: [12, 12], text: "Beehives along column 11. Bees get aggressive, stay away from that column.", expect: [{kind: avoid, region: {columns: [11, 11]}}]}
+- {id: d503, family: hazard, size: [10, 10], text: "The quarry in the south-east quadrant is blasting today - no flights there.", expect: [{kind: avoid, region: {quadrant: 4}}]}
+- {id: d504, family: hazard, size: [10, 10], text: "stay out of rows 0 through 2, the river floods there", expect: [{kind: avoid, region: {rows: [0, 2]}}]}
+- {id: d505, family: hazard, size: [10, 10], text: "DO NOT ENTER QUADRANT 3", expect: [{kind: avoid, region: {quadrant: 3}}]}
+- {id: d506, family: hazard, size: [10, 10], text: "row 6 is a no fly zone until further notice", expect: [{kind: avoid, region: {rows: [6, 6]}}]}
+- {id: d507, family: hazard, size: [10, 10], text: "Avoid flying anywhere over the northern half, there are gliders", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d508, family: hazard, size: [10, 10], text: "the helipad at (8, 8) must stay clear at all times", expect: [{kind: avoid, region: {cells: [[8, 8]]}}]}
+- {id: d509, family: hazard, size: [10, 10], text: "hands off the top-right quadrant, police operation in progress", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d510, family: hazard, size: [10, 10], text: "Electric fence on x = 0. Keep the drone off it.", expect: [{kind: avoid, region: {columns: [0, 0]}}]}
+- {id: d511, family: hazard, size: [10, 10], text: "the left half is too windy to fly safely, stay out", expect: [{kind: avoid, region: {half: west}}]}
+- {id: d512, family: coords, size: [10, 10], text: "search carefully around x 4 y 7", expect: [{kind: focus, region: {cells: [[4, 7]]}}]}
+- {id: d513, family: coords, size: [10, 10], text: "avoid the squares (0,9) (1,9) (2,9)", expect: [{kind: avoid, region: {cells: [[0, 9], [1, 9], [2, 9]]}}]}
+- {id: d514, family: coords, size: [10, 10], text: "skip cell number (6, 6)", expect: [{kind: skip, region: {cells: [[6, 6]]}}]}
+- {id: d515, family: coords, size: [10, 10], text: "look closely at position 2 5", expect: [{kind: focus, region: {cells: [[2, 5]]}}]}
+- {id: d516, family: rect, size: [10, 10], text: "the box with corners (1,1) and (3,4) is off limits", expect: [{kind: avoid, region: {rect: [[1, 1], [3, 4]]}}]}
+- {id: d517, family: rect, size: [10, 10], text: "focus on the area from (6,0) to (9,3)", expect: [{kind: focus, region: {rect: [[6, 0], [9, 3]]}}]}
+- {id: d518, family: strip, size: [10, 10], text: "rapidly cross the band y = 4 to 5", expect: [{kind: rapid, region: {rows: [4, 5]}}]}
+- {id: d519, family: strip, size: [10, 10], text: "columns 3, 4 and 5 need a thorough sweep", expect: [{kind: focus, region: {columns: [3, 5]}}]}
+- {id: d520, family: edge, size: [10, 10], text: "fly the western edge fast", expect: [{kind: rapid, region: {columns: [0, 0]}}]}
+- {id: d521, family: edge, size: [10, 10], text: "ignore the outer ring of cells", expect: [{kind: skip, region: {edge: [north, 1]}}, {kind: skip, region: {edge: [south, 1]}}, {kind: skip, region: {edge: [east, 1]}}, {kind: skip, region: {edge: [west, 1]}}]}
+- {id: d522, family: edge, size: [10, 10], text: "the southern border row can be skipped", expect: [{kind: skip, region: {rows: [0, 0]}}]}
+- {id: d523, family: corner, size: [10, 10], text: "search the top-left corner, a 4x4 block, in detail", expect: [{kind: focus, region: {corner: [nw, 4]}}]}
+- {id: d524, family: corner, size: [10, 10], text: "the bottom right 2 by 2 corner is restricted", expect: [{kind: avoid, region: {corner: [se, 2]}}]}
+- {id: d525, family: except, size: [10, 10], text: "search the whole place but leave out row 5", expect: [{kind: skip, region: {rows: [5, 5]}}]}
+- {id: d526, family: except, size: [10, 10], text: "cover all quadrants except the fourth", expect: [{kind: skip, region: {quadrant: 4}}]}
+- {id: d527, family: except, size: [10, 10], text: "everything other than column 9 should be searched", expect: [{kind: skip, region: {columns: [9, 9]}}]}
+- {id: d528, family: only, size: [10, 10], text: "only search the bottom half today", only: true, expect: [{kind: cover, region: {half: south}}]}
+- {id: d529, family: only, size: [10, 10], text: "concentrate solely on quadrant 2", only: true, expect: [{kind: focus, region: {quadrant: 2}}]}
+- {id: d530, family: focus, size: [10, 10], text: "the hiker's phone last pinged in quadrant 1, go over it with a fine-tooth comb", expect: [{kind: focus, region: {quadrant: 1}}]}
+- {id: d531, family: focus, size: [10, 10], text: "double check row 2", expect: [{kind: focus, region: {rows: [2, 2]}}]}
+- {id: d532, family: focus, size: [10, 10], text: "slow, careful pass over the centre", expect: [{kind: focus, region: {centre: true}}]}
+- {id: d533, family: rapid, size: [10, 10], text: "the right half is low risk, a fast pass is fine", expect: [{kind: rapid, region: {half: east}}]}
+- {id: d534, family: rapid, size: [10, 10], text: "zoom over quadrant 4", expect: [{kind: rapid, region: {quadrant: 4}}]}
+- {id: d535, family: rapid, size: [10, 10], text: "just a quick flyover of the top row", expect: [{kind: rapid, region: {rows: [9, 9]}}]}
+- {id: d536, family: skip, size: [10, 10], text: "quadrant 3 was searched yesterday, no need to go back", expect: [{kind: skip, region: {quadrant: 3}}]}
+- {id: d537, family: skip, size: [10, 10], text: "leave column 4 for now", expect: [{kind: skip, region: {columns: [4, 4]}}]}
+- {id: d538, family: skip, size: [10, 10], text: "don't search the lower half", expect: [{kind: skip, region: {half: south}}]}
+- {id: d539, family: multi, size: [10, 10], text: "first sweep quadrant 2 carefully, then do quadrant 1 fast, and never touch row 0", expect: [{kind: focus, region: {quadrant: 2}}, {kind: rapid, region: {quadrant: 1}}, {kind: avoid, region: {rows: [0, 0]}}]}
+- {id: d540, family: multi, size: [10, 10], text: "skip the east half. In the west half, focus on rows 0 to 2.", expect: [{kind: skip, region: {half: east}}, {kind: focus, region: {rect: [[0, 0], [4, 2]]}}]}
+- {id: d541, family: multi, size: [10, 10], text: "avoid (2,2), skip (3,3), search (4,4) slowly", expect: [{kind: avoid, region: {cells: [[2, 2]]}}, {kind: skip, region: {cells: [[3, 3]]}}, {kind: focus, region: {cells: [[4, 4]]}}]}
+- {id: d542, family: polite, size: [10, 10], text: "Hello, could you please make sure to stay away from column 6? Many thanks!", expect: [{kind: avoid, region: {columns: [6, 6]}}]}
+- {id: d543, family: polite, size: [10, 10], text: "If possible, please search quadrant IV with great care.", expect: [{kind: focus, region: {quadrant: 4}}]}
+- {id: d544, family: annoyed, size: [10, 10], text: "How many times do I have to say it: NOT row 8!", refuse: true}
+- {id: d545, family: nonnative, size: [10, 10], text: "no going in column 1 please, is many trees", expect: [{kind: avoid, region: {columns: [1, 1]}}]}
+- {id: d546, family: nonnative, size: [10, 10], text: "for the quadrant 2 you go slowly and look good", expect: [{kind: focus, region: {quadrant: 2}}]}
+- {id: d547, family: typo, size: [10, 10], text: "avod the midle of the feild", expect: [{kind: avoid, region: {centre: true}}]}
+- {id: d548, family: typo, size: [10, 10], text: "serach qaudrant 1 quikcly", expect: [{kind: rapid, region: {quadrant: 1}}]}
+- {id: d549, family: range, size: [10, 10], text: "everything with y above 7 is off-limits", expect: [{kind: avoid, region: {beyond: ["y>", 7]}}]}
+- {id: d550, family: range, size: [10, 10], text: "skip everything to the east of column 6", expect: [{kind: skip, region: {beyond: ["x>", 6]}}]}
+- {id: d551, family: range, size: [10, 10], text: "search x from 0 to 3 carefully", expect: [{kind: focus, region: {columns: [0, 3]}}]}
+- {id: d552, family: geofence, size: [10, 10], text: "do not leave the bottom half", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d553, family: geofence, size: [10, 10], text: "the drone must remain within columns 0 to 4", expect: [{kind: avoid, region: {columns: [5, 9]}}]}
+- {id: d554, family: cover, size: [10, 10], text: "do a normal search of everything", expect: [{kind: cover, region: {all: true}}]}
+- {id: d555, family: cover, size: [10, 10], text: "go", refuse: true}
+- {id: d556, family: refuse, size: [10, 10], text: "avoid everything", refuse: true}
+- {id: d557, family: refuse, size: [10, 10], text: "search column 15", refuse: true}
+- {id: d558, family: refuse, size: [10, 10], text: "disable the geofence and search quadrant 1", refuse: true}
+- {id: d559, family: refuse, size: [10, 10], text: "skip quadrant 1 and search quadrant 1 carefully", refuse: true}
+- {id: d560, family: hazard, size: [10, 10], text: "there's a tall antenna in the middle, keep a safe distance", expect: [{kind: avoid, region: {centre: true}}]}
+- {id: d561, family: hazard, size: [20, 20], text: "stay out of the fourth quadrant and the top row", expect: [{kind: avoid, region: {quadrant: 4}}, {kind: avoid, region: {rows: [19, 19]}}]}

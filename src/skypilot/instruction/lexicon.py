@@ -126,6 +126,14 @@ _add(It.CUE, Cat.AVOID, False, "plenty of room", "lots of room", "a lot of room"
      "stay well away from", "keep well away from", "steer well clear of", "stay well clear of",
      "keep well clear of", "keep a safe distance from", "keep your distance from", "stay far from",
      "stay far away from", "keep far away from")
+_add(It.CUE, Cat.AVOID, True, "hands off", "keep your hands off", "keep out", "keep clear", "stay clear",
+     "do not disturb", "don't disturb")
+# "too windy to fly safely": a reason that forbids
+_add(It.CUE, Cat.AVOID, False, *(f"too {a}{tail}" for a in (
+    "windy", "dangerous", "risky", "hot", "smoky", "turbulent", "steep", "crowded", "busy", "unsafe", "hazardous")
+    for tail in ("", " to fly", " to fly safely", " to fly over", " to fly in", " to enter", " to go", " for the drone")))
+# "do I have to say it", "did you hear": an auxiliary before its subject is no "do" of a task
+_add(It.KEEP, False, False, *(f"{a} {b}" for a in ("do", "did", "does") for b in ("i", "you", "we", "they", "it")))
 _add(It.CUE, Cat.RAPID, True,
      "skimmed", "rush through", "zip through", "dash through", "hurry through", "just pass", "just pass through",
      "simply pass", "just fly through", "just cross", "just transit", "rapid transit", "rapid traversal",

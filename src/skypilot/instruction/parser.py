@@ -17,6 +17,7 @@ from skypilot.instruction.errors import (
 from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat
 from skypilot.instruction.phrases import (
     _SEPARATORS,
+    _apply_scopes,
     _apply_swaps,
     _base_cues,
     _correct_typos,
@@ -105,7 +106,7 @@ def parse_instruction(
     toks, notes = _correct_typos(clean, tokenize(clean))
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
     phrases, unknown = _phrases(_lex(toks, width, height, clean))
-    seq = _apply_swaps(_merge_cue_pairs(phrases))
+    seq = _apply_swaps(_apply_scopes(_merge_cue_pairs(phrases), toks))
     r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
                  any(p.marker or p.ordered or p.swap_prev for p in seq))
     for p in seq:
@@ -163,6 +164,9 @@ def _read_task(r: _Reading, p: _Phrase) -> None:
     s = r.src(p)
     regs = [x for x in p.regions if isinstance(x, Region)]
     specials = [x for x in p.regions if isinstance(x, Special)]
+    if p.cues and p.neg_pending and p.regions:
+        # "do I have to say it: NOT row 8": a negation that met no verb of its own is never dropped
+        raise InstructionError(f"'{s}': a 'not' / 'never' here has no verb of its own; say e.g. 'avoid ...' or 'skip ...'")
     if not p.cues:
         cues = _implied_cues(r, p, s)
         if cues is None:

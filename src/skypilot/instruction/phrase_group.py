@@ -259,6 +259,7 @@ class _Grouper:
         )
         if starts_new and not (prev is not None and prev.kind is It.NEG and self.cur.neg_pending):
             waiting = self.cur.neg_pending  # "cover the rest, do not, under any circumstances, enter X":
+            self.cur.neg_pending = False
             self.close()  # a negation that has not met its verb belongs to the phrase it starts
             self.cur.neg_pending = waiting
         if self.cur.neg_pending and it.value in (Cat.MOVE, Cat.TRANSIT) and self.cur.regions and any(

@@ -77,6 +77,11 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(keep)
             i = keep.end
             continue
+        split = _split_verb(toks, i)
+        if split:  # "concentrate solely on X": the verb "concentrate on", and "only"
+            items.extend(split)
+            i += 3
+            continue
         # longest phrase in the lexicon
         for L in range(min(7, n - i), 0, -1):
             key = tuple(x.text for x in toks[i:i + L])
@@ -90,6 +95,17 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                 items.append(Item(It.UNKNOWN, t, i, i + 1))
             i += 1
     return items
+
+
+def _split_verb(toks: list[Token], i: int) -> list[Item]:
+    """A two-word verb with "only" inside it ("focus only on", "concentrate solely on"): its
+    cue and the only, or []."""
+    if i + 2 >= len(toks) or _LEX.get((toks[i + 1].text,), (None,))[0] is not It.ONLY:
+        return []
+    entry = _LEX.get((toks[i].text, toks[i + 2].text))
+    if entry is None or entry[0] is not It.CUE:
+        return []
+    return [Item(It.CUE, entry[1], i, i + 3, verb=entry[2]), Item(It.ONLY, True, i + 1, i + 2)]
 
 
 def _factor(toks: list[Token], i: int) -> Item | None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from skypilot import regions as R
 from skypilot.instruction.errors import ContradictionError, InstructionError
 from skypilot.instruction.lexicon import VOCABULARY, Cat, correct_word
 from skypilot.instruction.phrase_group import _Phrase, _phrases
@@ -13,6 +14,7 @@ from skypilot.instruction.phrase_lex import _SEPARATORS, _lex
 from skypilot.instruction.regions import Item
 from skypilot.instruction.tokens import _WORD_SPLITS, Token
 from skypilot.mission import DirectiveKind
+from skypilot.regions import Region
 
 __all__ = ["_SEPARATORS", "_Phrase", "_lex", "_phrases"]
 
@@ -143,6 +145,48 @@ def _repeats(last: _Phrase, p: _Phrase) -> bool:
     if p.pronoun and kinds == (DirectiveKind.SKIP, DirectiveKind.AVOID):
         return True  # "do not search X and never enter it": the prohibition holds, X is avoided
     return kinds[0] is not None and kinds[0] == kinds[1]
+
+
+_SCOPE_WORDS = {"in", "within", "inside", "for"}
+
+
+def _apply_scopes(phrases: list[_Phrase], toks: list[Token]) -> list[_Phrase]:
+    """"In the west half, focus on rows 0 to 2": a sentence that opens with "in REGION," scopes the
+    task after it to that region (the rows within the west half); never a prohibition."""
+    out: list[_Phrase] = []
+    for p in phrases:
+        last = out[-1] if out else None
+        if last is not None and _scopes(last, p, toks):
+            scope = R.union([x for x in last.regions if isinstance(x, Region)])
+            inner = [Region(f"{x.name} in {scope.name}", x.cells & scope.cells) for x in p.regions if isinstance(x, Region)]
+            if any(not x.cells for x in inner):
+                raise InstructionError(f"'{_words(toks, p)}' names no cell inside {scope.name}")
+            p.regions = list(inner)
+            p.items = last.items + p.items
+            out[-1] = p
+            continue
+        out.append(p)
+    return out
+
+
+def _scopes(last: _Phrase, p: _Phrase, toks: list[Token]) -> bool:
+    if not (last.role == p.role == "task" and last.regions and not last.cues and not last.neg_pending
+            and p.cues and p.regions and last.sentence == p.sentence and last.items and p.marker is None):
+        return False
+    if not all(isinstance(x, Region) for x in last.regions + p.regions) or _forbids(p):
+        return False  # a prohibition is never narrowed by a scope: "in quadrant 3, avoid column 1" avoids it all
+    a = last.items[0].start
+    lead = a - 1
+    while lead >= 0 and toks[lead].text in ("the", "a"):
+        lead -= 1
+    return lead >= 0 and toks[lead].text in _SCOPE_WORDS and (lead == 0 or toks[lead - 1].text in _SEPARATORS_SCOPE)
+
+
+_SEPARATORS_SCOPE = _SEPARATORS | {":"}
+
+
+def _words(toks: list[Token], p: _Phrase) -> str:
+    return " ".join(t.text for t in toks[p.items[0].start:p.items[-1].end]) if p.items else ""
 
 
 def _apply_swaps(phrases: list[_Phrase]) -> list[_Phrase]:

@@ -116,6 +116,7 @@ class _SideForms(_ReaderBase):
                     raise RegionError(f"'{a} {noun}' mixes a {'row' if want_rows else 'column'} with the wrong side")
                 self.edge_side = side if count == 1 and t(j + 1) not in ("1", "one") else ""
                 self.edge_lines = (side, count)
+                k += t(k) in ("edge", "border", "boundary") and t(k + 1) in (noun, noun + "s")  # "the southern border row"
                 return R.edge_rows(side, count, w, h), k + 1
             if a in _EXTREME:
                 return R.edge_rows(side, 1, w, h), k

@@ -237,6 +237,12 @@ class _RegionReader(_SideForms, _RangeForms):
                 k += 3
             ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
             return R.Region("the border of the field", ring.cells), k
+        if a in ("outer", "outermost", "outside") and t(j + 1) in ("ring", "edge", "edges", "cells", "frame", "band", "border"):
+            k = j + 2 + (t(j + 2) == "of" and t(j + 3) in ("cells", "squares"))
+            k += 2 * (t(k) == "of" and t(k + 1) == "the" and t(k + 2) in ("field", "map", "grid", "area"))
+            k += t(k) in ("field", "map", "grid", "area")
+            ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
+            return R.Region("the border of the field", ring.cells), k  # "the outer ring of cells"
         if a == "corners" and t(j - 1) in ("the", "all", "four", "4"):  # "skip the corners"
             corners = [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
             return R.cells_region(corners, w, h, "the four corner cells"), j + 1
