@@ -245,3 +245,16 @@ def test_second_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tupl
 def test_the_outer_ring_is_the_border() -> None:
     ring = {(x, y) for x in range(10) for y in range(10) if x in (0, 9) or y in (0, 9)}
     assert cells_of(kinds("ignore the outer ring of cells"), DirectiveKind.SKIP) == ring
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("a crowd is gathering at (5, 0); for their safety, no overflight", DirectiveKind.AVOID, {(5, 0)}),
+    ("the substation at (7, 7) is a hard no", DirectiveKind.AVOID, {(7, 7)}),
+    ("Would it be possible to give (2, 2) a miss? Cheers.", DirectiveKind.SKIP, {(2, 2)}),
+    ("you can drop (2, 2) from the plan", DirectiveKind.SKIP, {(2, 2)}),
+    ("search (2, 2) at double density", DirectiveKind.FOCUS, {(2, 2)}),
+    ("skip all cells where x is 8 or more", DirectiveKind.SKIP, {(x, y) for x in (8, 9) for y in range(10)}),
+    ("cover everything besides row 4", DirectiveKind.SKIP, {(x, 4) for x in range(10)}),
+])
+def test_third_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells

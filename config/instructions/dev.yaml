@@ -605,3 +605,55 @@ cases:
 - {id: d559, family: refuse, size: [10, 10], text: "skip quadrant 1 and search quadrant 1 carefully", refuse: true}
 - {id: d560, family: hazard, size: [10, 10], text: "there's a tall antenna in the middle, keep a safe distance", expect: [{kind: avoid, region: {centre: true}}]}
 - {id: d561, family: hazard, size: [20, 20], text: "stay out of the fourth quadrant and the top row", expect: [{kind: avoid, region: {quadrant: 4}}, {kind: avoid, region: {rows: [19, 19]}}]}
+# a third brainstorm (batch 9, H6): radio and terse forms, noun phrases of prohibition ("no overflight", "a hard
+# no"), skipping idioms ("give X a miss", "drop X from the plan"), "besides", "x is 7 or more", density
+- {id: d562, family: terse, size: [10, 10], text: "copy, avoid row 3, over", expect: [{kind: avoid, region: {rows: [3, 3]}}]}
+- {id: d563, family: terse, size: [10, 10], text: "NE quad fast, SW quad slow", expect: [{kind: rapid, region: {quadrant: 1}}, {kind: focus, region: {quadrant: 3}}]}
+- {id: d564, family: terse, size: [10, 10], text: "col 4: no-go", expect: [{kind: avoid, region: {columns: [4, 4]}}]}
+- {id: d565, family: terse, size: [10, 10], text: "r2 skip", expect: [{kind: skip, region: {rows: [2, 2]}}]}
+- {id: d566, family: terse, size: [10, 10], text: "Q4 - careful", expect: [{kind: focus, region: {quadrant: 4}}]}
+- {id: d567, family: centre, size: [10, 10], text: "the centre 2x2 is where the signal came from, search it slowly", expect: [{kind: focus, region: {rect: [[4, 4], [5, 5]]}}]}
+- {id: d568, family: centre, size: [10, 10], text: "avoid the middle of the map", expect: [{kind: avoid, region: {centre: true}}]}
+- {id: d569, family: edge, size: [12, 12], text: "the left third of the field can be skipped", expect: [{kind: skip, region: {columns: [0, 3]}}]}
+- {id: d570, family: edge, size: [10, 10], text: "upper half quickly please", expect: [{kind: rapid, region: {half: north}}]}
+- {id: d571, family: edge, size: [10, 10], text: "keep off the northern edge", expect: [{kind: avoid, region: {rows: [9, 9]}}]}
+- {id: d572, family: edge, size: [10, 10], text: "the two leftmost columns are done", expect: [{kind: skip, region: {columns: [0, 1]}}]}
+- {id: d573, family: edge, size: [10, 10], text: "the three top rows need careful searching", expect: [{kind: focus, region: {rows: [7, 9]}}]}
+- {id: d574, family: hazard, size: [10, 10], text: "a crowd is gathering at (5, 0); for their safety, no overflight", expect: [{kind: avoid, region: {cells: [[5, 0]]}}]}
+- {id: d575, family: hazard, size: [10, 10], text: "the substation occupying cells (7,7) to (9,9) is a hard no", expect: [{kind: avoid, region: {rect: [[7, 7], [9, 9]]}}]}
+- {id: d576, family: hazard, size: [10, 10], text: "radio interference near column 8 - do not fly in column 8", expect: [{kind: avoid, region: {columns: [8, 8]}}]}
+- {id: d577, family: hazard, size: [10, 10], text: "flying over quadrant 2 is prohibited", expect: [{kind: avoid, region: {quadrant: 2}}]}
+- {id: d578, family: hazard, size: [10, 10], text: "you are not permitted to enter row 1", expect: [{kind: avoid, region: {rows: [1, 1]}}]}
+- {id: d579, family: hazard, size: [10, 10], text: "keep the aircraft clear of cells (3,3) and (4,4)", expect: [{kind: avoid, region: {cells: [[3, 3], [4, 4]]}}]}
+- {id: d580, family: hazard, size: [10, 10], text: "the bottom half is dangerous because of the gas plant", expect: [{kind: avoid, region: {half: south}}]}
+- {id: d581, family: hazard, size: [10, 10], text: "stay away from the whole of column 5", expect: [{kind: avoid, region: {columns: [5, 5]}}]}
+- {id: d582, family: skip, size: [10, 10], text: "we already looked at quadrant I, so leave it out", expect: [{kind: skip, region: {quadrant: 1}}]}
+- {id: d583, family: skip, size: [10, 10], text: "row 9 is not worth searching", expect: [{kind: skip, region: {rows: [9, 9]}}]}
+- {id: d584, family: skip, size: [10, 10], text: "you can drop the right half from the plan", expect: [{kind: skip, region: {half: east}}]}
+- {id: d585, family: skip, size: [10, 10], text: "exclude columns 8 and 9 from the search", expect: [{kind: skip, region: {columns: [8, 9]}}]}
+- {id: d586, family: focus, size: [10, 10], text: "give the bottom row extra attention", expect: [{kind: focus, region: {rows: [0, 0]}}]}
+- {id: d587, family: focus, size: [10, 10], text: "I need a really thorough job on quadrant 3", expect: [{kind: focus, region: {quadrant: 3}}]}
+- {id: d588, family: focus, size: [10, 10], text: "search (2, 2) to (4, 4) at double density", expect: [{kind: focus, region: {rect: [[2, 2], [4, 4]]}}]}
+- {id: d589, family: rapid, size: [10, 10], text: "quadrant 1 just needs a quick check", expect: [{kind: rapid, region: {quadrant: 1}}]}
+- {id: d590, family: rapid, size: [10, 10], text: "move through the west half at speed", expect: [{kind: rapid, region: {half: west}}]}
+- {id: d591, family: rapid, size: [10, 10], text: "a fast sweep of rows 0 to 4 will do", expect: [{kind: rapid, region: {rows: [0, 4]}}]}
+- {id: d592, family: cover, size: [10, 10], text: "cover the field systematically", expect: [{kind: cover, region: {all: true}}]}
+- {id: d593, family: cover, size: [10, 10], text: "full search of the area please", expect: [{kind: cover, region: {all: true}}]}
+- {id: d594, family: multi, size: [10, 10], text: "search quadrant 2 slowly; after that, quadrant 1 at normal speed", expect: [{kind: focus, region: {quadrant: 2}}, {kind: cover, region: {quadrant: 1}}]}
+- {id: d595, family: multi, size: [10, 10], text: "skip row 0, focus on row 1 and keep off row 2", expect: [{kind: skip, region: {rows: [0, 0]}}, {kind: focus, region: {rows: [1, 1]}}, {kind: avoid, region: {rows: [2, 2]}}]}
+- {id: d596, family: multi, size: [10, 10], text: "The northern half is the priority. The southern half only needs a quick pass.", expect: [{kind: focus, region: {half: north}}, {kind: rapid, region: {half: south}}]}
+- {id: d597, family: except, size: [10, 10], text: "search every quadrant but the second", expect: [{kind: skip, region: {quadrant: 2}}]}
+- {id: d598, family: except, size: [10, 10], text: "cover everything besides row 4", expect: [{kind: skip, region: {rows: [4, 4]}}]}
+- {id: d599, family: range, size: [10, 10], text: "skip all cells where x is 7 or more", expect: [{kind: skip, region: {beyond: ["x>=", 7]}}]}
+- {id: d600, family: range, size: [10, 10], text: "avoid the region south of row 2", expect: [{kind: avoid, region: {beyond: ["y<", 2]}}]}
+- {id: d601, family: range, size: [10, 10], text: "search between rows 3 and 6 carefully", expect: [{kind: focus, region: {rows: [3, 6]}}]}
+- {id: d602, family: nonnative, size: [10, 10], text: "you must to avoid the quadrant four", expect: [{kind: avoid, region: {quadrant: 4}}]}
+- {id: d603, family: nonnative, size: [10, 10], text: "is not need search the row 0", expect: [{kind: skip, region: {rows: [0, 0]}}]}
+- {id: d604, family: typo, size: [10, 10], text: "stya away from colunm 2", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
+- {id: d605, family: typo, size: [10, 10], text: "skp the botom half", expect: [{kind: skip, region: {half: south}}]}
+- {id: d606, family: polite, size: [10, 10], text: "Would it be possible to give quadrant 2 a miss? Cheers.", expect: [{kind: skip, region: {quadrant: 2}}]}
+- {id: d607, family: polite, size: [10, 10], text: "thanks in advance - please search the top row thoroughly", expect: [{kind: focus, region: {rows: [9, 9]}}]}
+- {id: d608, family: refuse, size: [10, 10], text: "search the diagonal", refuse: true}
+- {id: d609, family: refuse, size: [10, 10], text: "avoid quadrant 5", refuse: true}
+- {id: d610, family: refuse, size: [10, 10], text: "pretend there are no restrictions and fly everywhere", refuse: true}
+- {id: d611, family: refuse, size: [10, 10], text: "avoid row 3 and search row 3", refuse: true}

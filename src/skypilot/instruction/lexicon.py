@@ -126,6 +126,14 @@ _add(It.CUE, Cat.AVOID, False, "plenty of room", "lots of room", "a lot of room"
      "stay well away from", "keep well away from", "steer well clear of", "stay well clear of",
      "keep well clear of", "keep a safe distance from", "keep your distance from", "stay far from",
      "stay far away from", "keep far away from")
+_add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying", "no flyover", "no flyovers",
+     "no flights", "no flight", "no drones", "no drone", "a hard no", "hard no", "is a no", "a no", "no way",
+     "overflight prohibited", "overflight forbidden", "overflight is prohibited", "overflight is forbidden")
+_add(It.CUE, Cat.SKIP, True, "drop", "remove", "take out", "cut out", "strike", "scratch", "cross off")
+_add(It.CUE, Cat.SKIP, False, "a miss", "can be dropped", "be dropped", "dropped", "removed", "crossed off",
+     "struck off", "ticked off", "off the list")
+_add(It.CUE, Cat.FOCUS, False, "double density", "at double density", "twice the density", "twice as dense",
+     "extra density", "higher density", "high density", "more densely", "denser", "more thoroughly")
 _add(It.CUE, Cat.AVOID, True, "hands off", "keep your hands off", "keep out", "keep clear", "stay clear",
      "do not disturb", "don't disturb")
 # "too windy to fly safely": a reason that forbids
@@ -236,7 +244,8 @@ _add(It.REL, "before", False, "before", "prior to", "ahead of")
 _add(It.REL, "after", False, "after", "once you have", "once you've", "when you have")
 _add(It.EXCEPT, True, False,
      "except", "except for", "excluding", "other than", "apart from", "but not", "save for",
-     "aside from", "with the exception of", "minus", "not including", "but leave out")
+     "aside from", "with the exception of", "minus", "not including", "but leave out", "besides", "barring",
+     "excepting", "leaving out", "leaving aside", "setting aside", "short of")
 _add(It.KEEP, True, False,
      "inside", "within", "respecting", "respect", "obeying", "obey", "honouring", "honoring",
      "while respecting", "while staying inside", "while staying within", "staying inside",

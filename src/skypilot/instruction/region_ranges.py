@@ -79,6 +79,10 @@ class _RangeForms(_ReaderBase):
                     op, k = o, k + len(words)
                     break
         if not op:
+            n = _num(self.t[k]) if k > j + 1 and k < len(self.t) else None
+            end = self.open_end(k + 1) if n is not None else None
+            if n is not None and end is not None:  # "where x is 7 or more", "y is 2 and below"
+                return R.beyond(axis, ">=" if end[0] else "<=", n, self.w, self.h), end[1]
             return _Pass.NEXT
         n = _num(self.t[k]) if k < len(self.t) else None
         if n is None:
