@@ -258,3 +258,31 @@ def test_the_outer_ring_is_the_border() -> None:
 ])
 def test_third_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
     assert cells_of(kinds(text), kind) == cells
+
+
+def test_no_new_idiom_of_speed_or_skipping_lifts_a_hazard() -> None:
+    """Every hazard form beside every idiom this batch added (speed, skipping, care), in four
+    orders: each reading avoids the whole forbidden row, or is refused (680 texts)."""
+    import itertools
+
+    from skypilot.instruction.llm_parser import InstructionReader
+    rd = InstructionReader("rules")
+    hazards = ["row 3 is dangerous", "never enter row 3", "keep off row 3", "row 3 is a no-go",
+               "there's a mast on row 3, stay clear", "do not fly over row 3", "row 3 must never be crossed",
+               "row 3: hazard", "Danger! row 3", "avoid row 3"]
+    idioms = ["no need to linger", "give it a miss", "a quick once-over", "don't waste time there", "drop it from the plan",
+              "low priority", "with particular care", "it's low priority", "skip it", "just pass through quickly",
+              "cross it quickly", "fly fast", "whip across", "no need to dwell", "cursory", "hands off", "a hard no"]
+    row = {(x, 3) for x in range(10)}
+    unsafe, read = [], 0
+    for h, m in itertools.product(hazards, idioms):
+        for text in (f"{h}, {m}", f"{h}. {m}", f"{m}, {h}", f"{m} row 3, {h}"):
+            try:
+                spec = rd(text, 10, 10)
+            except InstructionError:
+                continue
+            read += 1
+            if not row <= spec.avoid_cells():
+                unsafe.append(text)
+    assert not unsafe, unsafe[:5]
+    assert read > 300  # most are read, not refused
