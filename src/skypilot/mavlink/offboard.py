@@ -1,6 +1,7 @@
 """Offboard setpoint stream: SET_POSITION_TARGET_LOCAL_NED, frame LOCAL_NED, position + yaw
-(type_mask 2552) or position + velocity + yaw (2496), at ``rate_hz`` (20 Hz; PX4 wants > 2 Hz for > 1 s before it accepts OFFBOARD
-or arms in it, and fails safe after COM_OF_LOSS_T without it).
+(type_mask 2552) or position + velocity + yaw (2496), at ``rate_hz`` (20 Hz, each send timed from
+when it was due; PX4's docs ask > 2 Hz for > 1 s before OFFBOARD, PX4 9ececfd checks for a setpoint
+within COM_OF_LOSS_T and fails safe after COM_OF_LOSS_T without one).
 
 The streamed setpoint walks toward the commanded target on a straight line from where it is (the
 legs the bridge commands are the legs streamed), at up to ``max_speed_m_s``: it speeds up and
@@ -41,7 +42,7 @@ class OffboardConfig:
     brake_m_s2: float = 2.0      # the walk slows down at most this hard; 0: as it speeds up
 
     def validate(self) -> None:
-        # PX4 needs > 2 Hz of setpoints for > 1 s before it accepts OFFBOARD
+        # PX4's docs ask > 2 Hz of setpoints for > 1 s before OFFBOARD
         check_number("offboard_rate_hz", self.rate_hz, 5.0, 200.0)
         check_number("offboard_warmup_s", self.warmup_s, 1.0, 30.0)
         check_number("max_speed_m_s", self.max_speed_m_s, 0.0, MAX_SPEED_LIMIT_M_S, lo_open=True)
