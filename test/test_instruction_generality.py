@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 from skypilot.instruction import InstructionError, parse_instruction
-from skypilot.instruction.lexicon import correct_word
+from skypilot.instruction.spelling import correct_word
 from skypilot.mission import DirectiveKind
 
 

@@ -28,11 +28,12 @@ turns them into an error), and a message in which nothing was understood is an e
 from __future__ import annotations
 
 from skypilot.instruction.errors import ContradictionError, InstructionError, NotUnderstoodError, UnsafeInstructionError
-from skypilot.instruction.lexicon import VOCABULARY, Cat, It, correct_word
+from skypilot.instruction.lexicon import VOCABULARY, Cat, It
 from skypilot.instruction.parser import parse_instruction
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.sanitise import MAX_CHARS, check_unsafe, sanitize
 from skypilot.instruction.sets import instruction_set
+from skypilot.instruction.spelling import correct_word
 from skypilot.instruction.tokens import Token, tokenize
 
 __all__ = [

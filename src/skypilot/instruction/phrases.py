@@ -8,10 +8,11 @@ from collections.abc import Iterable
 
 from skypilot import regions as R
 from skypilot.instruction.errors import ContradictionError, InstructionError
-from skypilot.instruction.lexicon import VOCABULARY, Cat, correct_word
+from skypilot.instruction.lexicon import VOCABULARY, Cat
 from skypilot.instruction.phrase_group import _Phrase, _phrases
 from skypilot.instruction.phrase_lex import _SEPARATORS, _lex
 from skypilot.instruction.regions import Item
+from skypilot.instruction.spelling import correct_word
 from skypilot.instruction.tokens import _WORD_SPLITS, Token
 from skypilot.mission import DirectiveKind
 from skypilot.regions import Region
