@@ -286,3 +286,18 @@ def test_no_new_idiom_of_speed_or_skipping_lifts_a_hazard() -> None:
                 unsafe.append(text)
     assert not unsafe, unsafe[:5]
     assert read > 300  # most are read, not refused
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("Kids' football match in quadrant III right now. Stay away!", DirectiveKind.AVOID,
+     {(x, y) for x in range(5) for y in range(5)}),  # "right" was an unread side word beside a hazard
+    ("skip the two outermost columns on the left", DirectiveKind.SKIP, {(x, y) for x in (0, 1) for y in range(10)}),
+    ("forget column 3", DirectiveKind.SKIP, {(3, y) for y in range(10)}),
+])
+def test_fourth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells
+
+
+def test_limit_the_search_to_is_only() -> None:
+    spec = parse_instruction("limit the search to the left half", 10, 10)
+    assert spec.default_kind is DirectiveKind.SKIP and len(spec.directives) == 1

@@ -126,7 +126,12 @@ _add(It.CUE, Cat.AVOID, False, "plenty of room", "lots of room", "a lot of room"
 _add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying", "no flyover", "no flyovers",
      "no flights", "no flight", "no drones", "no drone", "a hard no", "hard no", "is a no", "a no", "no way",
      "overflight prohibited", "overflight forbidden", "overflight is prohibited", "overflight is forbidden")
-_add(It.CUE, Cat.SKIP, True, "drop", "remove", "take out", "cut out", "strike", "scratch", "cross off")
+_add(It.ONLY, True, False, "limit the search to", "restrict the search to", "confine the search to",
+     "keep the search to", "limit it to", "restrict it to", "limit yourself to", "restrict yourself to",
+     "limit the mission to", "restrict the mission to")
+_add(It.KEEP, False, False, "right now", "right away", "just now", "for now", "at the moment", "at present",
+     "this morning", "this afternoon", "until further notice", "as soon as possible")
+_add(It.CUE, Cat.SKIP, True, "forget", "drop", "remove", "take out", "cut out", "strike", "scratch", "cross off")
 _add(It.CUE, Cat.SKIP, False, "a miss", "can be dropped", "be dropped", "dropped", "removed", "crossed off",
      "struck off", "ticked off", "off the list")
 _add(It.CUE, Cat.FOCUS, False, "double density", "at double density", "twice the density", "twice as dense",

@@ -91,6 +91,12 @@ class _SideForms(_ReaderBase):
             s3 = _VERT.get(t(k)) or _HORIZ.get(t(k))
             if s3 and t(j + 1).startswith("row") == (s3 in ("north", "south")):
                 return R.edge_rows(s3, lead, w, h), k + 1 + (t(k + 1) in ("side", "edge", "end", "border"))
+        if lead is not None and t(j + 1) in ("outermost", "outer") and t(j + 2) in ("rows", "columns", "cols") and t(
+            j + 3) in ("on", "at", "along"):  # "the two outermost columns on the left"
+            k = j + 4 + (t(j + 4) == "the")
+            s3 = _VERT.get(t(k)) or _HORIZ.get(t(k))
+            if s3 and t(j + 2).startswith("row") == (s3 in ("north", "south")):
+                return R.edge_rows(s3, lead, w, h), k + 1 + (t(k + 1) in ("side", "edge", "end", "border"))
         if lead is not None and s2 and t(j + 2) in ("rows", "columns", "cols", "row", "column"):
             # "the two rightmost columns", "the 3 top rows"
             if t(j + 2).startswith("row") != (s2 in ("north", "south")):
