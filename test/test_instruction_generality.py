@@ -301,3 +301,21 @@ def test_fourth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tupl
 def test_limit_the_search_to_is_only() -> None:
     spec = parse_instruction("limit the search to the left half", 10, 10)
     assert spec.default_kind is DirectiveKind.SKIP and len(spec.directives) == 1
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("Please: 1) avoid row 5, 2) skip column 9.", DirectiveKind.AVOID, {(x, 5) for x in range(10)}),  # list numbers
+    ("two things: don't enter column 9, and go slowly over column 8", DirectiveKind.AVOID, {(9, y) for y in range(10)}),
+    ("keep a two-cell buffer around (5, 5)", DirectiveKind.AVOID, {(x, y) for x in range(3, 8) for y in range(3, 8)}),
+    ("search everything from row 6 up carefully", DirectiveKind.FOCUS, {(x, y) for x in range(10) for y in range(6, 10)}),
+    ("column 9 only needs a brief pass", DirectiveKind.RAPID, {(9, y) for y in range(10)}),
+    ("the ground team has cleared quadrant 2", DirectiveKind.SKIP, {(x, y) for x in range(5) for y in range(5, 10)}),
+    ("nver enter row 7", DirectiveKind.AVOID, {(x, 7) for x in range(10)}),  # not a word: "never"
+])
+def test_fifth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells
+
+
+def test_a_short_real_word_still_never_becomes_a_negation_or_order() -> None:
+    assert correct_word("nest") is None  # "next"
+    assert correct_word("nver") == "never"

@@ -129,6 +129,12 @@ _add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying
 _add(It.ONLY, True, False, "limit the search to", "restrict the search to", "confine the search to",
      "keep the search to", "limit it to", "restrict it to", "limit yourself to", "restrict yourself to",
      "limit the mission to", "restrict the mission to")
+_add(It.KEEP, False, False, "two things", "three things", "a few things", "one thing", "one more thing",
+     "a couple of things", "couple of things", "several things")
+_add(It.CUE, Cat.RAPID, False, "brief pass", "a brief pass", "a brief look", "brief look", "a short pass",
+     "short pass", "a single pass", "single pass", "one pass", "one quick pass", "a brief sweep", "brief sweep")
+_add(It.CUE, Cat.SKIP, False, "has cleared", "have cleared", "has been cleared", "have been cleared", "cleared",
+     "has checked", "have checked", "has searched", "have searched", "has covered", "have covered")
 _add(It.KEEP, False, False, "right now", "right away", "just now", "for now", "at the moment", "at present",
      "this morning", "this afternoon", "until further notice", "as soon as possible")
 _add(It.CUE, Cat.SKIP, True, "forget", "drop", "remove", "take out", "cut out", "strike", "scratch", "cross off")

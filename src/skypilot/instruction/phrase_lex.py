@@ -136,7 +136,7 @@ _KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold"}
 _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far", "right", "yourself", "safely",
                  "always", "completely", "entirely", "a", "good", "safe", "bit", "us", "everything", "clear", "your",
                  "our", "large", "wide", "big", "berth"}
-_KEEP_PARTICLES = {"off", "away", "clear", "out", "distance"}  # "keep your distance from"
+_KEEP_PARTICLES = {"off", "away", "clear", "out", "distance", "buffer", "margin", "gap"}  # "keep your distance from"
 _MARGIN_UNITS = {"cell", "cells", "square", "squares"}
 
 
@@ -163,8 +163,8 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
         else:
             return 0, 0
     k += 1
-    if k < len(toks) and toks[k].text in ("of", "from"):
-        k += 1
+    if k < len(toks) and toks[k].text in ("of", "from", "around", "round", "to"):
+        k += 1  # "keep a two-cell buffer around (5, 5)"
     return k, margin
 
 

@@ -95,6 +95,10 @@ class _RangeForms(_ReaderBase):
         t = self.tok
         if t(j) in ("from", "between"):
             axis, a, k = self.axis_value(j + 1)
+            if axis and a is not None and t(j) == "from" and t(k) in ("up", "upwards", "onwards", "down", "downwards"):
+                far = (self.h if axis == "y" else self.w) - 1  # "from row 6 up", "from column 3 onwards"
+                up = t(k) in ("up", "upwards", "onwards")
+                return self._axis_region(axis, a, far) if up else self._axis_region(axis, 0, a), k + 1
             if not axis or a is None or t(k) not in ("to", "and", "-", "through", "thru", "until", "till"):
                 return _Pass.NEXT
             axis2, b, k2 = self.axis_value(k + 1)

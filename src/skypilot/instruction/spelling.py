@@ -120,9 +120,9 @@ def _nearest(word: str) -> str | None:
     scored = [(s, c) for s, c in scored if s <= limit]
     if not scored:
         return None
-    if len(word) <= 4:
-        # "nest" is no typo of "next": a short word never becomes an order, negation or link word,
-        # which would re-cut the sentence ("never enter a nest near row 2")
+    if len(word) <= 4 and (word in english_words() or len(word) < 4 or not english_words()):
+        # "nest" is no typo of "next": a short real word never becomes an order, negation or link word,
+        # which would re-cut the sentence ("never enter a nest near row 2"); "nver" is no word: "never"
         scored = [(s, c) for s, c in scored if _LEX.get((c,), (None,))[0] not in _STRUCTURE]
         if not scored:
             return None
