@@ -229,3 +229,18 @@ def test_a_drone_not_in_the_fleet_is_named():
         with pytest.raises(FleetError, match=r"drone 'uav3' is not in the fleet \(uav1, uav2\)"):
             call()
     assert set(gate.drones) == {"uav1", "uav2"} and not gate.lost
+
+
+def test_a_halted_drone_holds_only_its_cell_and_is_sent_nothing():
+    gate = PlanGate(["uav1", "uav2"])
+    gate.moved("uav1", (1, 0))
+    gate.set_plan("uav1", (1, 0), [(1, 1), (1, 2)])
+    gate.moved("uav2", (0, 1))
+    gate.set_plan("uav2", (0, 1), [(1, 1), (2, 1)])
+    gate.releases()
+    gate.halt("uav1")  # its bridge ended the flight in (1, 0): (1, 1) ahead of it is free now
+    gate.set_plan("uav2", (0, 1), [(0, 0), (1, 0), (2, 0)])
+    [release] = gate.releases()
+    assert release.name == "uav2" and release.cells == ((0, 0),)  # stopped short of uav1's cell
+    assert gate.drones["uav2"].waiting_on == "uav1 holds cell (1, 0)"
+    assert gate.drones["uav1"].held() == {(1, 0)} and gate.drones["uav1"].steps == []

@@ -8,7 +8,9 @@ marked visited. Each drone's planner takes that as its coverage map (remap ``cov
 fleet_coverage_map``, ``coverage_map_sources: [/fleet_coordinator]``), so it plans only its
 part, unchanged, and a cell one drone covers leaves the others' plans at their next replan.
 The fleet is split once every drone has reported its cell, again when an obstacle is found,
-and when a drone's link is lost (its cells go to the others). ``/fleet/plan_set`` (std_msgs/
+and when a drone's link is lost or its bridge ends its flight by itself (a stall, its own
+landing or return, a breach, PX4 leaving OFFBOARD: its cells go to the others, and it holds the
+cell it is in until it is on the ground). ``/fleet/plan_set`` (std_msgs/
 String JSON, transient local) reports every published plan set: parts, makespan, lower bound,
 conflicts found / resolved / left, validity.
 
@@ -51,6 +53,7 @@ from std_srvs.srv import Trigger
 
 from skypilot.coverage import CoverageState
 from skypilot.errors import RefusedInputError, SkypilotError
+from skypilot.executive_progress import BRIDGE_ENDED_STATES, BRIDGE_FLYING_STATES
 from skypilot.fleet import Drone, FleetCoordinator, FleetError
 from skypilot.fleet.gate import PlanGate, Release, check_walk, point_steps
 from skypilot.grid import GridError, GridMap
@@ -60,6 +63,10 @@ from skypilot_fleet.fleet_action import FleetMissionServer
 # schedule grows with the square of the fleet: a fleet is a handful of drones, not a swarm
 MAX_DRONES = 16
 # a ROS namespace token: the drone's topics are /<name>/...
+# A drone's bridge ended its flight by itself (CoverageSearch's FLIGHT_ENDED): a stall, its own
+# landing or return, a breach, PX4 leaving OFFBOARD. A hold is not: the operator's or the
+# fleet's own cancel.
+BRIDGE_SELF_ENDS = BRIDGE_ENDED_STATES - {"holding"}
 DRONE_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
 PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("drones", ["uav1", "uav2"], f"the fleet: 1-{MAX_DRONES} distinct namespace names (/<name>/...)"),
@@ -104,6 +111,8 @@ class FleetCoordinatorNode(Node):
         self.plans: dict[str, PathPlan] = {}
         self.land_when_done = bool(v["land_when_done"])
         self.landing: set[str] = set()
+        self.flown: set[str] = set()  # drones whose bridge has reported flying (a state before that is no end)
+        self.ended: dict[str, str] = {}  # drones whose bridge ended the flight by itself, and why
         self.land_clients = {n: self.create_client(Trigger, f"/{n}/mavlink_bridge/land") for n in names}
         self.grid: GridMap | None = None
         self.gate_pub = self.create_publisher(String, "/fleet/gate", LATCHED)
@@ -170,21 +179,38 @@ class FleetCoordinatorNode(Node):
 
     def on_state(self, name: str, msg: VehicleState) -> None:
         self.states[name] = msg
-        if name in self.landing and name not in self.gate.lost and (not msg.armed or msg.position_enu.z < 0.3):
+        coming_down = name in self.landing or name in self.ended
+        if coming_down and name not in self.gate.lost and (not msg.armed or msg.position_enu.z < 0.3):
             self.get_logger().info(f"{name}: on the ground, its cell is free")
             self.gate.lose(name)
             self._release()
-        if self.coord is None or not msg.link_lost or name in self.coord.lost:
+        if msg.bridge_state in BRIDGE_FLYING_STATES:
+            self.flown.add(name)
+        if self.coord is None or name in self.coord.lost:
             return
-        self.get_logger().warning(f"{name}: link lost, its cells go to the others")
+        if msg.link_lost:
+            self._hand_over(name, "link lost")
+        elif name in self.flown and name not in self.landing and msg.bridge_state in BRIDGE_SELF_ENDS:
+            why = f"its bridge is {msg.bridge_state}: {msg.health_message or msg.status_text or 'no reason given'}"
+            self.ended[name] = why
+            self._hand_over(name, why)
+
+    def _hand_over(self, name: str, why: str) -> None:
+        """Drone ``name`` flies no more: its cells go to the others. A lost link holds no cell (where
+        it is is not known); a flight its bridge ended holds the cell it is in until it is down."""
+        assert self.coord is not None
+        self.get_logger().warning(f"{name}: {why}; its cells go to the others")
         self.coord.lost.add(name)
-        self.gate.lose(name)
-        self._resplit(f"{name} lost")
+        if name in self.ended:
+            self.gate.halt(name)
+        else:
+            self.gate.lose(name)
+        self._resplit(f"{name}: {why}")
         self._release()
 
     # --- in-flight deconfliction: plans on to the bridges in segments ---
     def on_plan(self, name: str, msg: PathPlan) -> None:
-        if name in self.gate.lost:
+        if name in self.gate.lost or name in self.ended:  # it flies no more: nothing is sent to it
             return
         start, cells = (int(msg.start.x), int(msg.start.y)), [(int(c.x), int(c.y)) for c in msg.cells]
         if self.grid is None:  # its planner plans from the fleet's map: a plan before one is not the fleet's

@@ -32,6 +32,7 @@ from std_srvs.srv import Trigger
 
 from skypilot.errors import SkypilotError
 from skypilot.executive_goal import MissionGoal
+from skypilot.executive_progress import BRIDGE_OWNED_ENDS
 from skypilot.instruction import parse_instruction
 
 R = FleetCoverageSearch.Result
@@ -161,7 +162,9 @@ class FleetMissionServer:
         while not self._covered():
             self._check_cancel(handle)
             if all(n in node.coord.lost for n in node.names):
-                raise MissionFailed(R.LINK_LOST, "no drone is left to fly: every link is lost or every drone landed")
+                why = "; ".join(f"{n} {node.ended.get(n, 'landed' if n in node.landing else 'link lost')}"
+                                for n in node.names)
+                raise MissionFailed(R.LINK_LOST, f"no drone is left to fly: {why}")
             if time.monotonic() - t0 > timeout_s:
                 self._end("land")
                 raise MissionFailed(R.TIMEOUT, f"not every cell covered within {timeout_s:.0f} s; landed")
@@ -244,7 +247,9 @@ class FleetMissionServer:
         given) holds, then lands / returns / keeps holding; each is asked whatever another
         answered (a bridge that does not answer is named with the refusals)."""
         node = self.node
-        lost = node.coord.lost if node.coord is not None else set()
+        # a drone whose bridge ended its flight is still brought down, unless its end is another's
+        ended = {n for n in node.ended if node.states[n].bridge_state not in BRIDGE_OWNED_ENDS}
+        lost = (node.coord.lost if node.coord is not None else set()) - ended
         flying = [n for n in (drones if drones is not None else node.names) if n not in lost]
         refused = []
         for n in flying:
@@ -252,6 +257,7 @@ class FleetMissionServer:
                 if hold_first:
                     self._trigger(n, "hold")
                 if command != "hold":
+                    node.landing.add(n)  # told to come down: its bridge's landing is no end of its own
                     res = self._trigger(n, command)
                     if not res.success:
                         refused.append(f"{n}: {res.message}")
@@ -299,6 +305,8 @@ class FleetMissionServer:
             gate = node.gate.drones[n]
             if n in node.landing:
                 states.append("landing")
+            elif n in node.ended:
+                states.append(f"ended: {node.ended[n]}")
             elif n in coord.lost:
                 states.append("lost")
             elif gate.waiting_on and gate.at == gate.released:
@@ -334,4 +342,4 @@ class FleetMissionServer:
         result.coverage_rate = result.cells_covered / max(result.cells_required, 1)
         _, covered, _ = self._per_drone()
         result.drone_cells_covered = covered
-        result.lost = sorted(node.coord.lost - node.landing)
+        result.lost = sorted((node.coord.lost - node.landing) | set(node.ended))

@@ -234,3 +234,54 @@ def test_the_docs_parameter_table_is_the_nodes(repo):
     text = (repo / "docs" / "fleet.md").read_text()
     assert "<!-- parameters: skypilot_fleet.coordinator_node:PARAMETERS -->" in text
     assert render_docs(text) == text, "stale: python -m skypilot_common.parameters docs/fleet.md"
+
+
+def test_a_drone_whose_bridge_ended_its_flight_hands_its_cells_over_and_keeps_its_cell(graph, sample_map):
+    """uav2's bridge stalls (after flying): its cells go to uav1 at once, and the gate keeps uav2's
+    cell held (it hovers or comes down there) while sending it nothing more. A stall reported
+    before it ever flew, or a hold (an operator's, the fleet's cancel), is no end. Before, only a
+    lost link handed a drone's cells over: the others waited for the goal's timeout."""
+    from geometry_msgs.msg import PoseStamped  # noqa: PLC0415
+    from skypilot_common.qos import SENSOR  # noqa: PLC0415
+    from skypilot_msgs.msg import Cell  # noqa: PLC0415
+
+    grid = load_map(sample_map)
+    coord = graph.add(coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
+        Parameter("drones", value=["uav1", "uav2"])]))
+    probe = graph.node("fleet_ended_probe")
+    plan_sets: list[dict] = []
+    probe.create_subscription(String, "/fleet/plan_set", lambda m: plan_sets.append(json.loads(m.data)), LATCHED)
+    maps = {n: probe.create_publisher(CoverageMap, f"/{n}/coverage_map", LATCHED) for n in STARTS}
+    state2 = probe.create_publisher(VehicleState, "/uav2/vehicle_state", RELIABLE)
+    pose2 = probe.create_publisher(PoseStamped, "/uav2/vehicle_pose", SENSOR)
+    plan2 = probe.create_publisher(PathPlan, "/uav2/planned_path", RELIABLE)
+    header = Header(frame_id="map")
+    assert graph.wait_for(lambda: all(probe.count_subscribers(f"/{n}/coverage_map") for n in STARTS)
+                          and probe.count_subscribers("/uav2/vehicle_state")
+                          and probe.count_subscribers("/uav2/vehicle_pose"), 10)
+    for n, c in STARTS.items():
+        maps[n].publish(coverage_map_msg(grid, CoverageState.from_trajectory(grid, [c]), [c], header))
+    assert graph.wait_for(lambda: bool(plan_sets), 20)
+    pose = PoseStamped(header=header)
+    pose.pose.position.x, pose.pose.position.y = grid.cell_center(STARTS["uav2"])
+    assert graph.wait_for(lambda: coord.gate.drones["uav2"].cell == STARTS["uav2"], 10, step=lambda: pose2.publish(pose))
+    n_sets = len(plan_sets)
+    # no end: a stall before it ever flew (a state from before the start), a hold
+    for bridge in ("stalled", "flying", "holding"):
+        state2.publish(VehicleState(armed=True, bridge_state=bridge))
+        assert graph.wait_for(lambda b=bridge: coord.states["uav2"].bridge_state == b, 10)
+    assert "uav2" not in coord.coord.lost and len(plan_sets) == n_sets
+    # its bridge stalls in flight: a new split without it
+    state2.publish(VehicleState(armed=True, bridge_state="stalled", health_message="flight stalled: no progress for 8 s"))
+    assert graph.wait_for(lambda: len(plan_sets) > n_sets, 10)
+    assert plan_sets[-1]["lost"] == ["uav2"] and plan_sets[-1]["drones"] == ["uav1"]
+    assert coord.ended == {"uav2": "its bridge is stalled: flight stalled: no progress for 8 s"}
+    assert coord.gate.drones["uav2"].held() == {STARTS["uav2"]}  # its cell, nothing ahead of it
+    # nothing is sent to it any more, a plan of its planner's notwithstanding
+    x, y = STARTS["uav2"]
+    plan2.publish(PathPlan(start=Cell(x=x, y=y), cells=[Cell(x=x - 1, y=y)]))
+    graph.wait_for(lambda: False, 0.5)
+    assert coord.gate.drones["uav2"].steps == [] and "uav2" not in coord.plans
+    # on the ground: its cell is free (a lost drone holds nothing for the gate)
+    state2.publish(VehicleState(armed=False, bridge_state="idle"))
+    assert graph.wait_for(lambda: "uav2" in coord.gate.lost, 10)

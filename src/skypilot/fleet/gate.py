@@ -142,6 +142,12 @@ class PlanGate:
         d = self.drones[name]
         d.steps, d.sent, d.trailing = [], [], set()
 
+    def halt(self, name: str) -> None:
+        """Drone ``name`` flies no more (its bridge ended the flight: held or coming down where it
+        is): it is sent nothing from now on and holds only the cell it is in."""
+        d = self._get(name)
+        d.steps, d.sent, d.sent_at, d.at, d.released, d.fresh, d.waiting_on = [], [], 0, 0, 0, False, ""
+
     def releases(self) -> list[Release]:
         """The segments to send now: every drone whose released part grew since the last call,
         or whose new plan can start (each from the cell it is in to its last released step).
