@@ -431,6 +431,40 @@ def test_a_mission_item_px4_hovers_short_of_in_its_cell_is_moved_on(nudge_s, cap
         sim.stop()
 
 
+@pytest.mark.parametrize("margin_m", [0.3, 0.0], ids=["guard", "no-guard"])
+def test_a_vehicle_px4_takes_off_its_legs_cells_in_a_mission_is_held_and_sent_on(margin_m, caplog):
+    # On PX4 SIH (session 12) PX4's own trajectory walked the vehicle off a mission item: into
+    # an obstacle cell (m5) and out of the field (m6, caught by the geofence). Pushed off the
+    # row into a cell of no leg here, the vehicle is held (AUTO.LOITER) and sent on to its item
+    # (AUTO.MISSION), and the mission flies to its end; without the guard (0, the old bridge)
+    # nothing is done about it.
+    sim = start_sim(max_speed_m_s=2.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "mission", param_check="off", limits={"max_speed_m_s": 2.0},
+                          mission_leg_margin_m=margin_m,
+                          progress=WatchdogConfig(timeout_s=30.0, action="land"))
+    caplog.set_level("WARNING", logger="skypilot.mavlink.bridge")
+    try:
+        assert bridge.submit_plan(ROW).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached >= 2, 30.0), bridge.status()
+        modes_before = len(sim.mode_changes)
+        with sim._lock:  # 1.5 m north of row 0: in cell row 1, which no leg crosses
+            sim.pos[0] += 1.5
+        assert wait_until(lambda: "plan complete" in bridge.status().status_text
+                          or bool(bridge.status().stalled), 60.0), bridge.status()
+        after = [m for _, m in sim.mode_changes[modes_before:]]
+        if margin_m == 0.0:  # it flew on
+            assert "AUTO.LOITER" not in after[:1], after
+            assert not any("outside the cells of its leg" in r.getMessage() for r in caplog.records)
+            return
+        assert after[:2] == ["AUTO.LOITER", "AUTO.MISSION"], after
+        assert any("outside the cells of its leg" in r.getMessage() for r in caplog.records)
+        assert not bridge.status().stalled and bridge.status().cells_reached == len(ROW)
+    finally:
+        bridge.close()
+        sim.stop()
+
+
 def test_a_mission_replanned_in_flight_goes_on_from_the_vehicles_cell_without_turning_back():
     # On PX4 each mission uploaded in flight began with the centre of the vehicle's own cell:
     # PX4 turned back to it at every replan (68 replans in 223 s at the end of one demo). The

@@ -10,6 +10,7 @@ import pytest
 from skypilot.mavlink.arrival import ArrivalConfig, ArrivalTest
 from skypilot.mavlink.height import HeightSource, decide_altitude, range_height
 from skypilot.mavlink.legs import passed, room_in_cell, run_end, turn_radius
+from skypilot.mavlink.mission_guard import INSIDE, LEFT, OUTSIDE, LegGuard, outside_by
 from skypilot.mavlink.mission_nudge import ADVANCE, NONE, MissionNudge, NudgeConfig
 from skypilot.mavlink.offboard import OffboardConfig, walk
 from skypilot.mavlink.watchdog import NO_PROGRESS, ON_GROUND, TOO_LOW, ProgressWatchdog, WatchdogConfig
@@ -208,3 +209,18 @@ def test_a_restarted_clock_gives_the_watchdog_its_whole_timeout_again():
     w.restart_clock(1.5)
     assert w.update(3.0, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is None   # stalled at 2.1 without it
     assert w.update(3.6, T, (3.0, 1.0, 0.8), IN_AIR, h, 0.8) is not None
+
+
+def test_the_leg_guard_fires_once_beyond_the_margin_and_again_only_after_coming_back():
+    leg = [(1, 0), (2, 0), (2, 1)]  # previous, current, next item's cells (2 m)
+    assert outside_by((3.0, 1.0), leg, 2.0) == 0.0
+    assert outside_by((6.5, 1.0), leg, 2.0) == pytest.approx(0.5)   # east of (2, 0)
+    assert outside_by((2.5, 2.5), leg, 2.0) == pytest.approx(0.5)   # north of (1, 0)
+    assert outside_by((3.0, 1.0), leg, 2.0, origin=(2.0, 0.0)) == pytest.approx(1.0)
+    g = LegGuard(0.3)
+    assert g.update((6.0, 1.0), leg, 2.0) == INSIDE            # on the edge
+    assert g.update((6.2, 1.0), leg, 2.0) == OUTSIDE           # within the margin
+    assert g.update((6.5, 1.0), leg, 2.0) == LEFT and g.away_m == pytest.approx(0.5)
+    assert g.update((7.0, 1.0), leg, 2.0) == OUTSIDE           # once
+    assert g.update((5.5, 3.0), leg, 2.0) == INSIDE            # back on the next leg's cell
+    assert g.update((5.5, 4.5), leg, 2.0) == LEFT              # and off again

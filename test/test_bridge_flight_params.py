@@ -1,6 +1,6 @@
-"""The bridge node's flight parameters reach the core configuration: the mission nudge and the
-offboard turn radius are ROS parameters of mavlink_bridge (``bridge_params``), checked as the
-core checks them."""
+"""The bridge node's flight parameters reach the core configuration: the mission nudge, the
+mission leg guard and the offboard turn radius are ROS parameters of mavlink_bridge
+(``bridge_params``), checked as the core checks them."""
 
 from __future__ import annotations
 
@@ -18,16 +18,17 @@ def config(**values):
 
 
 def test_the_mission_nudge_and_the_turn_radius_are_node_parameters():
-    assert {"mission_nudge_s", "turn_radius_m"} <= set(DEFAULTS)
+    assert {"mission_nudge_s", "turn_radius_m", "mission_leg_margin_m"} <= set(DEFAULTS)
     cfg = config()
-    assert (cfg.mission_nudge_s, cfg.turn_radius_m) == (3.0, 0.8)  # the core's defaults
-    cfg = config(mission_nudge_s=5.0, turn_radius_m=0.5)
-    assert (cfg.mission_nudge_s, cfg.turn_radius_m) == (5.0, 0.5)
+    assert (cfg.mission_nudge_s, cfg.turn_radius_m, cfg.mission_leg_margin_m) == (3.0, 0.8, 0.3)
+    cfg = config(mission_nudge_s=5.0, turn_radius_m=0.5, mission_leg_margin_m=0.5)
+    assert (cfg.mission_nudge_s, cfg.turn_radius_m, cfg.mission_leg_margin_m) == (5.0, 0.5, 0.5)
     assert config(mission_nudge_s=0.0, turn_radius_m=0.0).mission_nudge_s == 0.0  # both off
 
 
 @pytest.mark.parametrize("name, value", [("mission_nudge_s", -1.0), ("turn_radius_m", 1.5),
-                                         ("turn_radius_m", float("nan"))])
+                                         ("turn_radius_m", float("nan")),
+                                         ("mission_leg_margin_m", 2.5)])
 def test_a_bad_nudge_or_turn_radius_is_refused_naming_it(name, value):
     with pytest.raises(ValidationError, match=name):
         config(**{name: value})

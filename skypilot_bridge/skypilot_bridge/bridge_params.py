@@ -90,6 +90,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("mission_nudge_s", _B.mission_nudge_s, "mission mode: an item PX4 stays short of "
               "inside its cell without progress this long is moved on by the bridge "
               "(MISSION_SET_CURRENT of the next, a WARN); 0: off", lo=0.0, hi=3600.0),
+    ParamSpec("mission_leg_margin_m", _B.mission_leg_margin_m, "mission mode: the vehicle this "
+              "far outside the cells of its leg (previous, current, next item) is held at once "
+              "and sent on to the item (PX4's own trajectory left them on SITL); 0: off",
+              constraints="[0, resolution]"),
     ParamSpec("hold_s", _B.hold_s, "hold at each mission item", lo=0.0, hi=3600.0),
     # safety, enforced whatever the planner sends
     ParamSpec("plan_margin_m", _S.plan_margin_m, "planned points lie at least this far inside "
@@ -228,6 +232,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         altitude_m=f("altitude_m"), acceptance_radius_m=f("acceptance_radius_m"),
         settle_radius_m=f("settle_radius_m"), offboard_brake_m_s2=f("offboard_brake_m_s2"),
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
+        mission_leg_margin_m=f("mission_leg_margin_m"),
         hold_s=f("hold_s"),
         mission=MissionTimeouts(f("mission_initial_timeout_s"),
                                 f("mission_item_timeout_s"), i("mission_retries")),

@@ -46,6 +46,7 @@ from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_n
 from .height import AltitudeDecision, HeightSource, decide_altitude, range_height, read_height_params
 from .link import MavLink
 from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
+from .mission_guard import LegGuard
 from .mission_nudge import MissionNudge, NudgeConfig
 from .offboard import OffboardStreamer
 from .params import SAFETY_PARAMS, check_safety_params, read_param
@@ -107,6 +108,9 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         # a mission item PX4 hovers short of: moved on by the bridge (mission_nudge.py)
         self.nudge = MissionNudge(NudgeConfig(config.limits.resolution, config.acceptance_radius_m,
                                               window_s=config.mission_nudge_s or 1.0))
+        # a vehicle PX4 takes off its leg's cells: held and sent on (mission_guard.py)
+        self.leg_guard = LegGuard(config.mission_leg_margin_m)
+        self._guard_busy = threading.Event()
         self.accepted_target: tuple[float, float, float] | None = None  # arrived at (local NED)
         self._watch_stop = threading.Event()
         self._watch_thread: threading.Thread | None = None

@@ -63,6 +63,8 @@ class BridgeConfig:
     arm_timeout_s: float = 60.0    # arming waits this long for the autopilot to allow it
     mission_nudge_s: float = 3.0   # mission mode: an item PX4 hovers short of this long is
                                    # moved on by the bridge (mission_nudge.py); 0 = off
+    mission_leg_margin_m: float = 0.3  # mission mode: this far outside its leg's cells the
+                                       # vehicle is held and sent on (mission_guard.py); 0 = off
 
     def offboard_config(self) -> OffboardConfig:
         return OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
@@ -87,6 +89,7 @@ class BridgeConfig:
                      self.limits.max_altitude_m)
         check_number("arm_timeout_s", self.arm_timeout_s, 0.0, 3600.0)
         check_number("mission_nudge_s", self.mission_nudge_s, 0.0, 3600.0)
+        check_number("mission_leg_margin_m", self.mission_leg_margin_m, 0.0, self.limits.resolution)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):

@@ -9,6 +9,7 @@ import math
 import time
 
 from .bridge_state import BridgeState
+from .mission_guard import LEFT
 from .mission_nudge import NONE
 from .px4 import mode_name
 from .watchdog import Stall
@@ -32,6 +33,8 @@ class BridgeWatch:
             self.watchdog.reset()
             return
         target = self.offboard.target if self.config.link_mode == "offboard" else None
+        if self.config.link_mode == "mission" and self.config.mission_leg_margin_m > 0:
+            self._guard_leg(now)
         if self.config.link_mode == "mission" and self.config.mission_nudge_s > 0:
             self._nudge_mission(now)
         stall = self.watchdog.update(now, self._active_target(), self.position_enu(),
@@ -67,6 +70,50 @@ class BridgeWatch:
         else:
             self._pool.submit(self._set_mission_current, seq + 1)
         self._emit_progress()
+
+    def _guard_leg(self, now: float) -> None:
+        """PX4's own trajectory takes the vehicle off the cells of its leg (mission_guard.py):
+        hold at once, then send PX4 on to the item (AUTO.MISSION flies straight back to it)."""
+        seq, position = self.progress.current, self.position_enu()
+        cells = self._plan_cells
+        if (position is None or self._guard_busy.is_set() or self.machine.state is not S.FLYING
+                or mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(cells)):
+            return
+        # item i flies to cells[i - 1]: the previous, current and next items' cells, from the
+        # item PX4 reported current or the one after the last reached, whichever is later
+        ahead = max([seq, *(s + 1 for s in self.progress.reached)])
+        leg = cells[max(seq - 2, 0):ahead + 1]
+        limits = self.config.limits
+        if self.leg_guard.update((position[0], position[1]), leg, limits.resolution,
+                                 limits.origin) != LEFT:
+            return
+        self._guard_busy.set()
+        self.watchdog.restart_clock(now)
+        log.warning("mission item %d: the vehicle is %.2f m outside the cells of its leg, at "
+                    "(%.2f, %.2f): PX4's trajectory left the plan; holding, then on to the item",
+                    seq, self.leg_guard.away_m, position[0], position[1])
+        self._pool.submit(self._back_to_leg, self._stops)
+
+    def _back_to_leg(self, since: int) -> None:
+        """Hold (AUTO.LOITER) until the vehicle has slowed (or 3 s), then AUTO.MISSION again
+        unless a stop came meanwhile or the bridge no longer flies the mission."""
+        try:
+            held = self.commands.set_mode("hold")
+            deadline, last = time.monotonic() + 3.0, self.position_enu()
+            while time.monotonic() < deadline and self._stops == since:
+                time.sleep(0.5)
+                pos = self.position_enu()
+                if pos is not None and last is not None and math.dist(pos[:2], last[:2]) < 0.1:
+                    break
+                last = pos
+            with self._command_lock:
+                if self._stops != since or self.machine.state is not S.FLYING:
+                    return
+                resumed = self._set_mode_retrying("mission")
+            log.warning("mission: held off the leg (%s), on to item %d (%s)", held.message,
+                        self.progress.current, resumed.message)
+        finally:
+            self._guard_busy.clear()
 
     def _set_mission_current(self, seq: int) -> None:
         result = self.missions.set_current_item(seq)
