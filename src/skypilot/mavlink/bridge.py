@@ -108,8 +108,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         # a mission item PX4 hovers short of: moved on by the bridge (mission_nudge.py)
         self.nudge = MissionNudge(NudgeConfig(config.limits.resolution, config.acceptance_radius_m,
                                               window_s=config.mission_nudge_s or 1.0))
-        # a vehicle PX4 takes off its leg's cells: held and sent on (mission_guard.py)
-        self.leg_guard = LegGuard(config.mission_leg_margin_m)
+        self.leg_guard = LegGuard(config.mission_leg_margin_m)  # off its leg: held, sent on
         self._guard_busy = threading.Event()
         self.accepted_target: tuple[float, float, float] | None = None  # arrived at (local NED)
         self._watch_stop = threading.Event()
