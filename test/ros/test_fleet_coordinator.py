@@ -156,32 +156,45 @@ def test_coordinator_refuses_a_bad_setting_in_one_line(graph, overrides, words):
     assert words in str(exc.value) and "\n" not in str(exc.value)
 
 
+class FleetProbe:
+    """A coordinator for uav1, uav2 and a probe node that plays both drones: their coverage maps,
+    vehicle states, poses and planned paths; the plan sets it hears in ``plan_sets``."""
+
+    def __init__(self, graph, name: str) -> None:
+        from geometry_msgs.msg import PoseStamped  # noqa: PLC0415
+        from skypilot_common.qos import SENSOR  # noqa: PLC0415
+
+        self.graph = graph
+        self.coord = graph.add(coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
+            Parameter("drones", value=["uav1", "uav2"])]))
+        probe = graph.node(name)
+        self.plan_sets: list[dict] = []
+        probe.create_subscription(String, "/fleet/plan_set", lambda m: self.plan_sets.append(json.loads(m.data)), LATCHED)
+        self.maps = {n: probe.create_publisher(CoverageMap, f"/{n}/coverage_map", LATCHED) for n in STARTS}
+        self.states = {n: probe.create_publisher(VehicleState, f"/{n}/vehicle_state", RELIABLE) for n in STARTS}
+        self.poses = {n: probe.create_publisher(PoseStamped, f"/{n}/vehicle_pose", SENSOR) for n in STARTS}
+        self.plans = {n: probe.create_publisher(PathPlan, f"/{n}/planned_path", RELIABLE) for n in STARTS}
+        assert graph.wait_for(lambda: all(probe.count_subscribers(f"/{n}/{t}") for n in STARTS for t in (
+            "coverage_map", "vehicle_state", "vehicle_pose", "planned_path")), 10)
+
+    def settle(self) -> None:
+        """Let every message sent so far be taken (a refused one too)."""
+        self.graph.wait_for(lambda: False, 0.5)
+
+
 def test_hostile_messages_are_refused_and_the_coordinator_goes_on(graph, sample_map):
     """Poses not finite or off the field, maps of another size or with the drone off the field,
     plans that are not walks or leave the field, every drone lost: each a one-line warning (or
     nothing, a pose off the field), nothing changed; then the fleet is split as ever. Before,
     each raised in its callback and stopped the coordinator's executor."""
     from geometry_msgs.msg import PoseStamped  # noqa: PLC0415
-    from skypilot_common.qos import SENSOR  # noqa: PLC0415
     from skypilot_msgs.msg import Cell  # noqa: PLC0415
 
     grid = load_map(sample_map)
-    coord = graph.add(coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
-        Parameter("drones", value=["uav1", "uav2"])]))
-    probe = graph.node("fleet_hostile_probe")
-    plan_sets: list[dict] = []
-    probe.create_subscription(String, "/fleet/plan_set", lambda m: plan_sets.append(json.loads(m.data)), LATCHED)
-    maps = {n: probe.create_publisher(CoverageMap, f"/{n}/coverage_map", LATCHED) for n in STARTS}
-    poses = probe.create_publisher(PoseStamped, "/uav1/vehicle_pose", SENSOR)
-    plans = probe.create_publisher(PathPlan, "/uav1/planned_path", RELIABLE)
-    states = {n: probe.create_publisher(VehicleState, f"/{n}/vehicle_state", RELIABLE) for n in STARTS}
+    fleet = FleetProbe(graph, "fleet_hostile_probe")
+    coord, plan_sets, maps, states, settle = fleet.coord, fleet.plan_sets, fleet.maps, fleet.states, fleet.settle
+    poses, plans = fleet.poses["uav1"], fleet.plans["uav1"]
     header = Header(frame_id="map")
-    assert graph.wait_for(lambda: all(probe.count_subscribers(f"/{n}/coverage_map") for n in STARTS)
-                          and probe.count_subscribers("/uav1/planned_path")
-                          and probe.count_subscribers("/uav1/vehicle_pose"), 10)
-
-    def settle():  # let every message sent so far be taken (a refused one too)
-        graph.wait_for(lambda: False, 0.5)
 
     # a map whose current cell is off the field; one of another size
     off = coverage_map_msg(grid, CoverageState.from_trajectory(grid, [(0, 0)]), [(0, 0)], header)
@@ -242,23 +255,13 @@ def test_a_drone_whose_bridge_ended_its_flight_hands_its_cells_over_and_keeps_it
     before it ever flew, or a hold (an operator's, the fleet's cancel), is no end. Before, only a
     lost link handed a drone's cells over: the others waited for the goal's timeout."""
     from geometry_msgs.msg import PoseStamped  # noqa: PLC0415
-    from skypilot_common.qos import SENSOR  # noqa: PLC0415
     from skypilot_msgs.msg import Cell  # noqa: PLC0415
 
     grid = load_map(sample_map)
-    coord = graph.add(coordinator_node.FleetCoordinatorNode(context=graph.context, parameter_overrides=[
-        Parameter("drones", value=["uav1", "uav2"])]))
-    probe = graph.node("fleet_ended_probe")
-    plan_sets: list[dict] = []
-    probe.create_subscription(String, "/fleet/plan_set", lambda m: plan_sets.append(json.loads(m.data)), LATCHED)
-    maps = {n: probe.create_publisher(CoverageMap, f"/{n}/coverage_map", LATCHED) for n in STARTS}
-    state2 = probe.create_publisher(VehicleState, "/uav2/vehicle_state", RELIABLE)
-    pose2 = probe.create_publisher(PoseStamped, "/uav2/vehicle_pose", SENSOR)
-    plan2 = probe.create_publisher(PathPlan, "/uav2/planned_path", RELIABLE)
+    fleet = FleetProbe(graph, "fleet_ended_probe")
+    coord, plan_sets, maps = fleet.coord, fleet.plan_sets, fleet.maps
+    state2, pose2, plan2 = fleet.states["uav2"], fleet.poses["uav2"], fleet.plans["uav2"]
     header = Header(frame_id="map")
-    assert graph.wait_for(lambda: all(probe.count_subscribers(f"/{n}/coverage_map") for n in STARTS)
-                          and probe.count_subscribers("/uav2/vehicle_state")
-                          and probe.count_subscribers("/uav2/vehicle_pose"), 10)
     for n, c in STARTS.items():
         maps[n].publish(coverage_map_msg(grid, CoverageState.from_trajectory(grid, [c]), [c], header))
     assert graph.wait_for(lambda: bool(plan_sets), 20)
