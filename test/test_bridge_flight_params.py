@@ -20,7 +20,7 @@ def config(**values):
 def test_the_mission_nudge_and_the_turn_radius_are_node_parameters():
     assert {"mission_nudge_s", "turn_radius_m", "mission_leg_margin_m"} <= set(DEFAULTS)
     cfg = config()
-    assert (cfg.mission_nudge_s, cfg.turn_radius_m, cfg.mission_leg_margin_m) == (3.0, 0.8, 0.3)
+    assert (cfg.mission_nudge_s, cfg.turn_radius_m, cfg.mission_leg_margin_m) == (3.0, 0.8, 0.1)
     cfg = config(mission_nudge_s=5.0, turn_radius_m=0.5, mission_leg_margin_m=0.5)
     assert (cfg.mission_nudge_s, cfg.turn_radius_m, cfg.mission_leg_margin_m) == (5.0, 0.5, 0.5)
     assert config(mission_nudge_s=0.0, turn_radius_m=0.0).mission_nudge_s == 0.0  # both off

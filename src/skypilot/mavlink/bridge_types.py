@@ -63,7 +63,7 @@ class BridgeConfig:
     arm_timeout_s: float = 60.0    # arming waits this long for the autopilot to allow it
     mission_nudge_s: float = 3.0   # mission mode: an item PX4 hovers short of this long is
                                    # moved on by the bridge (mission_nudge.py); 0 = off
-    mission_leg_margin_m: float = 0.3  # mission mode: this far outside its leg's cells the
+    mission_leg_margin_m: float = 0.1  # mission mode: this far outside its leg's cells the
                                        # vehicle is held and sent on (mission_guard.py); 0 = off
 
     def offboard_config(self) -> OffboardConfig:
