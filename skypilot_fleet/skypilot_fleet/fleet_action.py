@@ -149,6 +149,8 @@ class FleetMissionServer:
             if not self._until(handle, partial(self._connected, n), WAIT_S):
                 raise MissionFailed(R.NO_LINK, f"{n}: its bridge reports no autopilot link")
         self._adopt(goal.instruction)
+        if self._covered():  # as CoverageSearch: nothing to fly is no reason to take off
+            return R(error_code=R.NONE, error_msg="every required cell is covered already: nothing was commanded")
         for n in node.names:
             self._instruct(handle, n, checked.instruction)
         self._feedback(handle, "TAKING_OFF", t0)

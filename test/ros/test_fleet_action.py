@@ -175,7 +175,8 @@ def served(context, sample_map):
 
 
 def test_a_refused_instruction_and_a_refused_takeoff_leave_no_drone_in_the_air(served):
-    """An instruction too long is INVALID_GOAL with nothing commanded; a take-off refused for
+    """An instruction too long is INVALID_GOAL with nothing commanded, one whose cells are covered
+    already is NONE with nothing commanded (before: every drone took off and landed); a take-off refused for
     uav2 (an altitude of 1e30 m) is TAKEOFF_FAILED and uav1, already told to climb, is landed
     (before: it was left flying, its goal aborted)."""
     coord, probe, make = served
@@ -184,6 +185,10 @@ def test_a_refused_instruction_and_a_refused_takeoff_leave_no_drone_in_the_air(s
     assert res.error_code == R.INVALID_GOAL
     assert res.error_msg.startswith("instruction refused: instruction too long (2900 characters; at most 2000)")
     assert not [c for c in drones.calls if c[1] != "plan"]
+    # every cell the instruction asks for is covered already (the drones are in them): nothing to fly
+    res = _result(_send(probe, FleetCoverageSearch.Goal(instruction="only cover (0, 0) and (1, 0)"), []), 60.0).result
+    assert (res.error_code, res.error_msg) == (R.NONE, "every required cell is covered already: nothing was commanded")
+    assert not [c for c in drones.calls if c[1] != "plan"] and res.coverage_rate == 1.0
     res = _result(_send(probe, FleetCoverageSearch.Goal(altitude_m=1e30), []), 60.0).result
     assert res.error_code == R.TAKEOFF_FAILED
     assert res.error_msg == ("uav2: takeoff refused: altitude 1e+30 m is above max_altitude_m 3 m; "
