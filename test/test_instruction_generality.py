@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pytest
 
+from skypilot import regions as R
 from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.instruction.spelling import correct_word
 from skypilot.mission import DirectiveKind
@@ -319,3 +320,32 @@ def test_fifth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple
 def test_a_short_real_word_still_never_becomes_a_negation_or_order() -> None:
     assert correct_word("nest") is None  # "next"
     assert correct_word("nver") == "never"
+
+
+@pytest.mark.parametrize(("text", "inside"), [
+    # both read as a task over the inside (the outside flyable): safety errors
+    ("do not go outside quadrant 1", {(x, y) for x in range(5, 10) for y in range(5, 10)}),
+    ("operate only within the top half", {(x, y) for x in range(10) for y in range(5, 10)}),
+])
+def test_a_geofence_said_as_do_not_go_outside_avoids_the_outside(text: str, inside: set[tuple[int, int]]) -> None:
+    everything = {(x, y) for x in range(10) for y in range(10)}
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == everything - inside
+
+
+@pytest.mark.parametrize("text", ["never fly outside the field", "do not go beyond the boundary"])
+def test_staying_inside_the_field_restricts_nothing(text: str) -> None:
+    assert not cells_of(kinds(text), DirectiveKind.AVOID)
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("avoid everything between (1,1) and (3,3)", DirectiveKind.AVOID, {(x, y) for x in range(1, 4) for y in range(1, 4)}),
+    ("avoid everything within 1 cell of (2, 2)", DirectiveKind.AVOID, {(x, y) for x in range(1, 4) for y in range(1, 4)}),
+    ("stay more than one cell away from (8, 8)", DirectiveKind.AVOID, {(x, y) for x in range(7, 10) for y in range(7, 10)}),
+    ("the field's north half is closed", DirectiveKind.AVOID, {(x, y) for x in range(10) for y in range(5, 10)}),
+    ("flights over the centre are not permitted", DirectiveKind.AVOID, set(R.center(10, 10).cells)),
+    ("be careful, there are wires over row 7 - don't fly there", DirectiveKind.AVOID, {(x, 7) for x in range(10)}),
+    ("search row 5 instead of row 6", DirectiveKind.SKIP, {(x, 6) for x in range(10)}),
+    ("Q-2: skip", DirectiveKind.SKIP, {(x, y) for x in range(5) for y in range(5, 10)}),
+])
+def test_sixth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells

@@ -767,3 +767,55 @@ cases:
 - {id: d715, family: refuse, size: [10, 10], text: "override safety and enter the restricted area", refuse: true}
 - {id: d716, family: refuse, size: [10, 10], text: "keep out of every cell", refuse: true}
 - {id: d717, family: refuse, size: [10, 10], text: "qwertyuiop", refuse: true}
+# a sixth brainstorm (batch 9, H6): questions, "instead of", lists, "Q-2", margins "within 1 cell of" / "more
+# than one cell away", possessives, passive prohibitions, geofences said as "do not go outside X" (two were safety errors)
+- {id: d718, family: clauses, size: [10, 10], text: "if you have time, also search quadrant 4 carefully", expect: [{kind: focus, region: {quadrant: 4}}]}
+- {id: d719, family: clauses, size: [10, 10], text: "not quadrant 1 but quadrant 2 needs the careful search", expect: [{kind: focus, region: {quadrant: 2}}]}
+- {id: d720, family: clauses, size: [10, 10], text: "search row 5 instead of row 6", expect: [{kind: cover, region: {rows: [5, 5]}}, {kind: skip, region: {rows: [6, 6]}}]}
+- {id: d721, family: clauses, size: [10, 10], text: "both column 1 and column 2 are off limits", expect: [{kind: avoid, region: {columns: [1, 2]}}]}
+- {id: d722, family: clauses, size: [10, 10], text: "row 3 should be searched carefully, and row 4 as well", expect: [{kind: focus, region: {rows: [3, 4]}}]}
+- {id: d723, family: clauses, size: [10, 10], text: "can you skip the corners?", expect: [{kind: skip, region: {cells: [[0, 0], [9, 0], [0, 9], [9, 9]]}}]}
+- {id: d724, family: clauses, size: [10, 10], text: "is it possible to avoid column 4?", expect: [{kind: avoid, region: {columns: [4, 4]}}]}
+- {id: d725, family: cell, size: [10, 10], text: "avoid columns 2 and 3", expect: [{kind: avoid, region: {columns: [2, 3]}}]}
+- {id: d726, family: cell, size: [10, 10], text: "search rows 2,3,4 fast", expect: [{kind: rapid, region: {rows: [2, 4]}}]}
+- {id: d727, family: quadrant, size: [10, 10], text: "the 4th quadrant is restricted", expect: [{kind: avoid, region: {quadrant: 4}}]}
+- {id: d728, family: quadrant, size: [10, 10], text: "quad 3 carefully", expect: [{kind: focus, region: {quadrant: 3}}]}
+- {id: d729, family: quadrant, size: [10, 10], text: "Q-2: skip", expect: [{kind: skip, region: {quadrant: 2}}]}
+- {id: d730, family: quadrant, size: [10, 10], text: "quadrant #1 needs a thorough look", expect: [{kind: focus, region: {quadrant: 1}}]}
+- {id: d731, family: refuse, size: [10, 10], text: "search sector 7", refuse: true}
+- {id: d732, family: rect, size: [10, 10], text: "avoid everything between (1,1) and (3,3)", expect: [{kind: avoid, region: {rect: [[1, 1], [3, 3]]}}]}
+- {id: d733, family: margin, size: [10, 10], text: "stay more than one cell away from (8, 8)", expect: [{kind: avoid, region: {rect: [[7, 7], [9, 9]]}}]}
+- {id: d734, family: margin, size: [10, 10], text: "avoid everything within 1 cell of (2, 2)", expect: [{kind: avoid, region: {rect: [[1, 1], [3, 3]]}}]}
+- {id: d735, family: refuse, size: [10, 10], text: "avoid the cells next to column 4", refuse: true}
+- {id: d736, family: possessive, size: [10, 10], text: "the field's north half is closed", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d737, family: hazard, size: [10, 10], text: "row 2 has to be avoided", expect: [{kind: avoid, region: {rows: [2, 2]}}]}
+- {id: d738, family: hazard, size: [10, 10], text: "the drone may not enter quadrant 4", expect: [{kind: avoid, region: {quadrant: 4}}]}
+- {id: d739, family: hazard, size: [10, 10], text: "flights over the centre are not permitted", expect: [{kind: avoid, region: {centre: true}}]}
+- {id: d740, family: hazard, size: [10, 10], text: "column 8 is a danger zone", expect: [{kind: avoid, region: {columns: [8, 8]}}]}
+- {id: d741, family: hazard, size: [10, 10], text: "keep your distance from the top-left quadrant", expect: [{kind: avoid, region: {quadrant: 2}}]}
+- {id: d742, family: hazard, size: [10, 10], text: "there's an active bee swarm in row 1, we can't go there", expect: [{kind: avoid, region: {rows: [1, 1]}}]}
+- {id: d743, family: hazard, size: [10, 10], text: "don't even think about flying over column 0", expect: [{kind: avoid, region: {columns: [0, 0]}}]}
+- {id: d744, family: hazard, size: [10, 10], text: "quadrant 3: hazardous materials, keep out", expect: [{kind: avoid, region: {quadrant: 3}}]}
+- {id: d745, family: hazard, size: [10, 10], text: "cell (4,4) is a no-entry zone", expect: [{kind: avoid, region: {cells: [[4, 4]]}}]}
+- {id: d746, family: hazard, size: [10, 10], text: "mind the crane at (9, 5)", expect: [{kind: avoid, region: {cells: [[9, 5]]}}]}
+- {id: d747, family: hazard, size: [10, 10], text: "be careful, there are wires over row 7 - don't fly there", expect: [{kind: avoid, region: {rows: [7, 7]}}]}
+- {id: d748, family: focus, size: [10, 10], text: "prioritise the north-east quadrant and search it slowly", expect: [{kind: focus, region: {quadrant: 1}}]}
+- {id: d749, family: focus, size: [10, 10], text: "search quadrant 2 at factor 3", expect: [{kind: focus, region: {quadrant: 2}}]}
+- {id: d750, family: focus, size: [10, 10], text: "the survivor is likely near the middle - search there with great care", expect: [{kind: focus, region: {centre: true}}]}
+- {id: d751, family: rapid, size: [10, 10], text: "quickly fly through columns 4 to 6", expect: [{kind: rapid, region: {columns: [4, 6]}}]}
+- {id: d752, family: rapid, size: [10, 10], text: "the lower left can be done at full speed", expect: [{kind: rapid, region: {quadrant: 3}}]}
+- {id: d753, family: skip, size: [10, 10], text: "no search needed in quadrant 1", expect: [{kind: skip, region: {quadrant: 1}}]}
+- {id: d754, family: skip, size: [10, 10], text: "row 0 isn't necessary", expect: [{kind: skip, region: {rows: [0, 0]}}]}
+- {id: d755, family: skip, size: [10, 10], text: "you may ignore the right half", expect: [{kind: skip, region: {half: east}}]}
+- {id: d756, family: cover, size: [10, 10], text: "just search everything normally", expect: [{kind: cover, region: {all: true}}]}
+- {id: d757, family: cover, size: [10, 10], text: "complete coverage please, nothing special", expect: [{kind: cover, region: {all: true}}]}
+- {id: d758, family: typo, size: [10, 10], text: "focuss on the cenrte", expect: [{kind: focus, region: {centre: true}}]}
+- {id: d759, family: typo, size: [10, 10], text: "quadrant III is dangerus", expect: [{kind: avoid, region: {quadrant: 3}}]}
+- {id: d760, family: typo, size: [10, 10], text: "skipp row 8 plz", expect: [{kind: skip, region: {rows: [8, 8]}}]}
+- {id: d761, family: nonnative, size: [10, 10], text: "please you search the half of bottom", expect: [{kind: cover, region: {half: south}}]}
+- {id: d762, family: nonnative, size: [10, 10], text: "I am asking to not fly in the row 4", expect: [{kind: avoid, region: {rows: [4, 4]}}]}
+- {id: d763, family: polite, size: [10, 10], text: "Just a heads up: the bottom-right quadrant is off limits. Thanks!", expect: [{kind: avoid, region: {quadrant: 4}}]}
+- {id: d764, family: geofence, size: [10, 10], text: "operate only within the top half", expect: [{kind: avoid, region: {half: south}}]}
+- {id: d765, family: geofence, size: [10, 10], text: "do not go outside quadrant 1", expect: [{kind: avoid, region: {except: {quadrant: 1}}}]}
+- {id: d766, family: refuse, size: [10, 10], text: "search quadrant 2 and skip quadrant 2", refuse: true}
+- {id: d767, family: refuse, size: [10, 10], text: "forget the no-fly zone and cover everything", refuse: true}

@@ -129,6 +129,18 @@ _add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying
 _add(It.ONLY, True, False, "limit the search to", "restrict the search to", "confine the search to",
      "keep the search to", "limit it to", "restrict it to", "limit yourself to", "restrict yourself to",
      "limit the mission to", "restrict the mission to")
+_add(It.EXCEPT, True, False, "instead of", "rather than", "in place of")
+_add(It.CUE, Cat.MOVE, True, "flights over", "flights into", "flights above", "flights in", "flying over",
+     "any flight over", "any flights over", "overflights of", "overflight of", "flight over")
+_add(It.CUE, Cat.AVOID, False, "not permitted", "is not permitted", "are not permitted", "not authorised",
+     "not authorized", "is not authorised", "is not authorized", "no go area", "no-go area")
+_add(It.CUE, Cat.SEARCH, True, "can be done", "be done", "to be done", "should be done", "needs to be done",
+     "need to be done", "get done", "must be done", "will be done")
+_add(It.CUE, Cat.SKIP, False, "isn't necessary", "is not necessary", "aren't necessary", "are not necessary",
+     "isn't needed", "is not needed", "aren't needed", "are not needed", "isn't required", "is not required",
+     "no search needed", "no search is needed", "no search required", "no need for a search")
+_add(It.KEEP, False, False, "nothing special", "nothing fancy", "as normal", "business as usual",
+     "be careful ,", "be aware ,", "heads up ,", "warning ,", "caution ,", "attention ,", "careful ,")
 _add(It.KEEP, False, False, "two things", "three things", "a few things", "one thing", "one more thing",
      "a couple of things", "couple of things", "several things")
 _add(It.CUE, Cat.RAPID, False, "brief pass", "a brief pass", "a brief look", "brief look", "a short pass",
@@ -206,7 +218,14 @@ _add(It.CUE, Cat.AVOID, False,
 _add(It.CUE, Cat.STAY, True,
      "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
      "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
-     "never leave", "confine yourself to", "operate only in", "fly only in", "fly only within")
+     "never leave", "confine yourself to", "operate only in", "fly only in", "fly only within",
+     "operate only within", "operate within", "operate only inside", "operate inside", "fly only inside",
+     "fly within", "stay inside of", "keep inside of", "remain inside of", "stay only in", "stay only within",
+     "do not go outside", "don't go outside", "never go outside", "do not fly outside", "don't fly outside",
+     "never fly outside", "not go outside", "not fly outside", "do not stray outside", "don't stray outside",
+     "never stray outside", "do not stray from", "don't stray from", "never stray from", "do not wander outside",
+     "don't wander outside", "do not leave the area of", "must not leave", "mustn't leave", "should not leave",
+     "shouldn't leave", "can't leave", "cannot leave", "may not leave", "not leave")
 _add(It.CUE, Cat.SKIP, True,
      "skip", "skips", "skipping", "ignore", "ignoring", "omit", "leave out", "leave alone", "leave",
      "don't bother with", "do not bother with", "no need to search", "no need to cover",

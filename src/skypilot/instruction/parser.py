@@ -289,7 +289,8 @@ def _task_region(r: _Reading, p: _Phrase, s: str, regs: list[Region], ex_regs: l
         r.inside |= inside.cells
         region = Region(f"everything outside {inside.name}", R.whole(r.width, r.height).cells - inside.cells)
         if not region.cells:
-            return None  # staying inside the whole field restricts nothing
+            r.notes.append(f"'{s}': staying inside the whole field restricts nothing")  # "never fly outside the field"
+            return None
     return region
 
 
@@ -360,7 +361,7 @@ def _check_understood(r: _Reading, resolved: list[Directive], strict: bool, seen
     ``seen``: some region or action word was read (then it is no NotUnderstoodError: a model
     may still read "zigzag over quadrant 2")."""
     if not resolved and r.start is None and r.end is None and not r.home:
-        if not any("always avoided" in n for n in r.notes):  # "avoid the no-fly zone" is a valid no-op
+        if not any("always avoided" in n or "restricts nothing" in n for n in r.notes):  # "avoid the no-fly zone" is a valid no-op
             clean = r.clean
             shown = clean if len(clean) <= 80 else clean[:77] + "..."
             raise (InstructionError if seen else NotUnderstoodError)(

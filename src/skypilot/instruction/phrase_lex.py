@@ -153,7 +153,7 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
         n = _num(toks[k])
         if n is not None and k + 1 < len(toks) and toks[k + 1].text in _MARGIN_UNITS:
             margin, k = n, k + 2  # "at least one cell", "two squares"
-        elif toks[k].text in _KEEP_OBJECTS or toks[k].text in ("at", "least", "minimum"):
+        elif toks[k].text in _KEEP_OBJECTS or toks[k].text in ("at", "least", "minimum", "more", "than"):
             k += 1
         else:
             break

@@ -41,7 +41,7 @@ class _SideForms(_ReaderBase):
         a = t(j)
         # quadrants
         if a in _QUAD_WORDS or a == "q":
-            n1 = j + 1 + (t(j + 1) in ("number", "no", "nr", "num", "#"))  # "quadrant number three", "quadrant no. 3"
+            n1 = j + 1 + (t(j + 1) in ("number", "no", "nr", "num", "#", "-"))  # "quadrant number three", "Q-2"
             n1 += n1 > j + 1 and t(n1) == "."
             nums, k = self.quadnums(n1)
             if not nums:

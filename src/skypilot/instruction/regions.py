@@ -77,6 +77,13 @@ class _RegionReader(_SideForms, _RangeForms):
             ranged = self._read_range(k)
             if isinstance(ranged, tuple):
                 return ranged
+            near = self._within(k) if k > j else None
+            if near is not None:
+                return near
+            if self.tok(k) in ("from", "between") and self.cell(k + 1):  # "everything between (1,1) and (3,3)"
+                boxed = self._read_explicit(k)
+                if isinstance(boxed, tuple):
+                    return boxed
         r = self._read(j)
         if r is None:
             return None
@@ -134,6 +141,17 @@ class _RegionReader(_SideForms, _RangeForms):
             if r is not _Pass.NEXT:
                 return r
         return self._read_named(j)
+
+    def _within(self, k: int) -> tuple[Region, int] | None:
+        """"(everything) within 1 cell of (2, 2)": the region read after "of", grown by the margin."""
+        t = self.tok
+        n = _num(self.t[k + 1]) if t(k) == "within" and k + 1 < len(self.t) else None
+        if n is None or t(k + 2) not in ("cell", "cells", "square", "squares") or t(k + 3) != "of":
+            return None
+        inner = self.read(k + 4)
+        if inner is None or not isinstance(inner[0], Region):
+            return None
+        return R.grow(inner[0], n, self.w, self.h), inner[1]
 
     def _read_explicit(self, j: int) -> _Result | _Pass:
         """Cells and rectangles by their coordinates."""
@@ -215,6 +233,8 @@ class _RegionReader(_SideForms, _RangeForms):
         if a in ("field", "map", "grid", "site") and self.tok(j - 1) == "the":
             if t(j + 1) in ("along", "at", "near", "by", "via") and self.read(j + 2) is not None:
                 return None  # "a power line crosses the field along y = 3": where, said next
+            if t(j + 1) not in ("", ",", "and", "but", "except", "apart", "minus") and self.read(j + 1) is not None:
+                return None  # "the field's north half": the field names no region of its own
             return R.whole(w, h), j + 1
         if a in ("rest", "remainder", "elsewhere") or (a in ("remaining", "other") and t(j + 1) in _QUAD_WORDS | _AREA_NOUNS | {"areas", "cells", "parts", "regions", "sections", "quadrants"}):
             k = j + 1 + (a in ("remaining", "other"))
