@@ -349,3 +349,20 @@ def test_staying_inside_the_field_restricts_nothing(text: str) -> None:
 ])
 def test_sixth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
     assert cells_of(kinds(text), kind) == cells
+
+
+@pytest.mark.parametrize(("text", "inside"), [
+    ("the drone is restricted to the top half", {(x, y) for x in range(10) for y in range(5, 10)}),  # was: avoid the top half
+    ("everything outside quadrant 1 is off limits", {(x, y) for x in range(5, 10) for y in range(5, 10)}),  # was: avoid quadrant 1
+    ("do not exit the left half", {(x, y) for x in range(5) for y in range(10)}),  # was: avoid the left half
+    ("you may only fly in quadrant 3", {(x, y) for x in range(5) for y in range(5)}),  # was: only search it
+    ("the drone is confined to rows 0 to 4", {(x, y) for x in range(10) for y in range(5)}),
+    ("fly only over the bottom half", {(x, y) for x in range(10) for y in range(5)}),
+])
+def test_a_geofence_said_as_a_limit_avoids_everything_outside_it(text: str, inside: set[tuple[int, int]]) -> None:
+    everything = {(x, y) for x in range(10) for y in range(10)}
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == everything - inside
+
+
+def test_restricted_alone_still_forbids_the_place() -> None:
+    assert len(cells_of(kinds("quadrant 2 is restricted"), DirectiveKind.AVOID)) == 25

@@ -819,3 +819,15 @@ cases:
 - {id: d765, family: geofence, size: [10, 10], text: "do not go outside quadrant 1", expect: [{kind: avoid, region: {except: {quadrant: 1}}}]}
 - {id: d766, family: refuse, size: [10, 10], text: "search quadrant 2 and skip quadrant 2", refuse: true}
 - {id: d767, family: refuse, size: [10, 10], text: "forget the no-fly zone and cover everything", refuse: true}
+# geofences said as limits (each of these read the inside as forbidden, or only as a search: safety errors)
+- {id: d768, family: geofence, size: [10, 10], text: "the drone is restricted to the top half", expect: [{kind: avoid, region: {half: south}}]}
+- {id: d769, family: geofence, size: [10, 10], text: "flight is limited to quadrant 2", expect: [{kind: avoid, region: {except: {quadrant: 2}}}]}
+- {id: d770, family: geofence, size: [10, 10], text: "you're only allowed in the left half", expect: [{kind: avoid, region: {half: east}}]}
+- {id: d771, family: geofence, size: [10, 10], text: "the drone is confined to rows 0 to 4", expect: [{kind: avoid, region: {rows: [5, 9]}}]}
+- {id: d772, family: geofence, size: [10, 10], text: "you may only fly in quadrant 3", expect: [{kind: avoid, region: {except: {quadrant: 3}}}]}
+- {id: d773, family: geofence, size: [10, 10], text: "everything outside quadrant 1 is off limits", expect: [{kind: avoid, region: {except: {quadrant: 1}}}]}
+- {id: d774, family: geofence, size: [10, 10], text: "do not exit the left half", expect: [{kind: avoid, region: {half: east}}]}
+- {id: d775, family: geofence, size: [10, 10], text: "keep the flight inside the bottom half", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d776, family: geofence, size: [10, 10], text: "the permitted area is quadrant 4", expect: [{kind: avoid, region: {except: {quadrant: 4}}}]}
+- {id: d777, family: geofence, size: [10, 10], text: "fly only over the bottom half", expect: [{kind: avoid, region: {half: north}}]}
+- {id: d778, family: except, size: [10, 10], text: "anything outside rows 2 to 4 can be skipped", expect: [{kind: skip, region: {rows: [0, 1]}}, {kind: skip, region: {rows: [5, 9]}}]}

@@ -102,6 +102,8 @@ def _split_verb(toks: list[Token], i: int) -> list[Item]:
     cue and the only, or []."""
     if i + 2 >= len(toks) or _LEX.get((toks[i + 1].text,), (None,))[0] is not It.ONLY:
         return []
+    if tuple(x.text for x in toks[i:i + 3]) in _LEX:
+        return []  # "fly only over X" is a phrase of its own (stay inside X)
     entry = _LEX.get((toks[i].text, toks[i + 2].text))
     if entry is None or entry[0] is not It.CUE:
         return []

@@ -77,6 +77,10 @@ class _RegionReader(_SideForms, _RangeForms):
             ranged = self._read_range(k)
             if isinstance(ranged, tuple):
                 return ranged
+            if self.tok(k) == "outside" and k > j:
+                outside = self._read_named(k)  # "everything outside quadrant 1"
+                if outside is not None:
+                    return outside
             near = self._within(k) if k > j else None
             if near is not None:
                 return near
@@ -248,6 +252,10 @@ class _RegionReader(_SideForms, _RangeForms):
                 return Special.OUTSIDE, k + 1
             if t(k) == "geo" and t(k + 1) == "fence":
                 return Special.OUTSIDE, k + 2
+            inner = self.read(k) if a == "outside" else None
+            if inner is not None and isinstance(inner[0], Region):  # "everything outside quadrant 1"
+                out = R.whole(w, h).cells - inner[0].cells
+                return R.Region(f"everything outside {inner[0].name}", out), inner[1]
             return None
         if (a in ("perimeter", "border", "borders", "edges", "boundary", "boundaries", "rim") or (
             a == "edge" and t(j + 1) == "of" and t(j + 2) == "the" and t(j + 3) in ("field", "map", "grid", "area")
