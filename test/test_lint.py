@@ -63,7 +63,9 @@ def test_mypy_passes_on_the_ros_packages():
     # override), rclpy's own annotations are checked.
     python_packages = [f"{p}/{Path(p).name}" for p in _ros_packages() if (REPO / p / Path(p).name).is_dir()]
     assert len(python_packages) >= 7, python_packages  # skypilot_msgs has no Python package of its own
-    proc = _tool("mypy", *python_packages)
+    launch_files = sorted(str(f.relative_to(REPO)) for f in REPO.glob("skypilot_*/launch/*.py"))
+    assert launch_files, "no launch files found"
+    proc = _tool("mypy", *python_packages, *launch_files)
     assert proc.returncode == 0, "mypy found errors in the ROS packages:\n" + _report(proc)
     assert "Success: no issues found" in proc.stdout
 
