@@ -366,3 +366,21 @@ def test_a_geofence_said_as_a_limit_avoids_everything_outside_it(text: str, insi
 
 def test_restricted_alone_still_forbids_the_place() -> None:
     assert len(cells_of(kinds("quadrant 2 is restricted"), DirectiveKind.AVOID)) == 25
+
+
+@pytest.mark.parametrize("text", [
+    "cover the field; row 3 is toxic",  # read as "cover the field", row 3 flown: a hazard word we lack
+    "search it all. column 4 is private property",
+    "search everything, quadrant 2 is contaminated",  # quadrant 2 was listed with "search"
+    "sweep the field, there is a military base in quadrant 1",
+])
+def test_a_place_said_with_unread_words_and_no_action_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, 10, 10)
+
+
+def test_a_place_said_with_unread_words_then_given_an_action_is_read() -> None:
+    k = kinds("quadrant IV was flooded, so search it thoroughly")
+    assert len(cells_of(k, DirectiveKind.FOCUS)) == 25
+    k = kinds("the right half is low risk, a fast pass is fine")
+    assert len(cells_of(k, DirectiveKind.RAPID)) == 50

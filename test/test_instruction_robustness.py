@@ -98,10 +98,14 @@ def test_unread_words_never_widen_to_the_whole_field() -> None:
 
 
 def test_unread_words_stop_an_action_from_carrying_over() -> None:
-    # "zigzag" is not a word we know: quadrant 3 must not silently inherit "sweep"
-    spec = parse_instruction("sweep quadrant I but zigzag in quadrant 3", W, H)
+    # "zigzag" is not a word we know: quadrant 3 must not silently inherit "sweep"; a place said
+    # with unread words and no action may be a hazard the vocabulary lacks, so the reading is refused
+    # (it was read as "sweep quadrant I" with quadrant 3 left to the default)
+    with pytest.raises(InstructionError, match="quadrant 3"):
+        parse_instruction("sweep quadrant I but zigzag in quadrant 3", W, H)
+    spec = parse_instruction("sweep quadrant I. zigzag.", W, H)  # an unread word alone names no place
     assert [(x.kind, x.cells) for x in spec.directives] == [(K.COVER, R.quadrant(1, W, H).cells)]
-    assert "zigzag" in spec.unparsed and any("no action" in u for u in spec.unparsed)
+    assert "zigzag" in spec.unparsed
 
 
 def test_region_without_action_is_reported() -> None:

@@ -14,7 +14,7 @@ from skypilot.instruction.errors import (
     UnreadShapeError,
     UnsafeInstructionError,
 )
-from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat
+from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.phrases import (
     _SEPARATORS,
     _apply_scopes,
@@ -69,7 +69,7 @@ class _Reading:
     avoid_sentences: set[int] = field(default_factory=set)  # sentences that gave an avoid directive
     # regions named with no action: (what ``unparsed`` says, their cells); one the reading avoids
     # anyway is no loose end ("a crane by column 4, so keep away from column 4")
-    orphans: list[tuple[str, frozenset[tuple[int, int]]]] = field(default_factory=list)
+    orphans: list[tuple[str, frozenset[tuple[int, int]], bool]] = field(default_factory=list)  # + words not read
     inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
 
     def src(self, p: _Phrase) -> str:
@@ -105,7 +105,8 @@ def parse_instruction(
     check_unsafe(clean)
     toks, notes = _correct_typos(clean, tokenize(clean))
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
-    phrases, unknown = _phrases(_lex(toks, width, height, clean))
+    items = _lex(toks, width, height, clean)
+    phrases, unknown = _phrases(items)
     seq = _apply_swaps(_apply_scopes(_merge_cue_pairs(phrases), toks))
     r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
                  any(p.marker or p.ordered or p.swap_prev for p in seq))
@@ -123,6 +124,7 @@ def parse_instruction(
     _drop_avoided_orphans(r, resolved)
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     _check_shapes_read(r, resolved, unknown)
+    _check_unread_predicates(r, resolved, items)
     spec = MissionSpec(
         width, height, tuple(resolved),
         DirectiveKind.SKIP if r.exclusive else DirectiveKind.COVER,
@@ -229,7 +231,7 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
     cells = frozenset().union(*(x.cells for x in p.regions if isinstance(x, Region)))
     if all(isinstance(x, Region) for x in p.regions) and cells:
-        r.orphans.append((f"{s} (no action given for {names})", cells))
+        r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown))
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
 
@@ -237,9 +239,14 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
 def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:
     """A region named with no action whose every cell the reading avoids says nothing new."""
     avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
-    for said, cells in r.orphans:
+    for said, cells, unread in r.orphans:
         if cells <= avoided and said in r.unparsed:
             r.unparsed.remove(said)
+        elif unread and resolved:
+            # "cover the field; row 3 is toxic": a place said with words not read and no action may be
+            # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed
+            raise InstructionError(f"'{said.split(' (no action')[0]}' names a place with words not understood and "
+                                   "no action; say what to do there, e.g. 'avoid row 3' or 'search row 3'")
 
 
 def _check_specials(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, specials: list[Special]) -> None:
@@ -345,6 +352,34 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
             f"a place is forbidden, but {words} was not understood and may change which cells; "
             "say the region plainly, e.g. 'avoid rows 5 to 9'"
         )
+
+
+_COPULAS = {"is", "are", "was", "were", "seems", "looks", "remains", "stays", "gets", "got", "became", "becomes"}
+_COPULA_GLUE = {"very", "now", "currently", "still", "quite", "really", "totally", "completely", "all", "so", "too",
+                "a", "an", "the", "being", "been", "likely", "probably", "possibly", "partly", "heavily"}
+
+
+def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list[Item]) -> None:
+    """"quadrant 2 is contaminated": a region said to be something we do not know may be a hazard
+    the vocabulary lacks; unless the reading avoids it, the reading is refused, never flown."""
+    avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
+    for i, it in enumerate(items):
+        if it.kind is not It.REGION or not isinstance(it.value, Region) or it.value.cells <= avoided:
+            continue
+        k = it.end
+        if k >= len(r.toks) or r.toks[k].text not in _COPULAS:
+            continue
+        k += 1
+        while k < len(r.toks) and r.toks[k].text in _COPULA_GLUE:
+            k += 1
+        nxt = next((x for x in items[i + 1:] if x.start >= k), None)
+        later = [x for x in items[i + 1:] if x.start > k]
+        end = next((j for j, x in enumerate(later) if x.kind is It.SEP), len(later))
+        told = any(x.kind in (It.CUE, It.PRONOUN) for x in later[:end])  # "..., so search it thoroughly"
+        if nxt is not None and nxt.start == k and nxt.kind is It.UNKNOWN and not told:
+            shown = r.clean[r.toks[it.start].start:r.toks[nxt.end - 1].end]
+            raise InstructionError(f"'{shown}': '{nxt.value}' was not understood and may forbid the place; "
+                                   "say what to do there, e.g. 'avoid row 3' or 'search row 3'")
 
 
 def _compound_noun(toks: list[Token], it: Item) -> bool:
