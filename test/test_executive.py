@@ -445,3 +445,52 @@ def test_an_instruction_already_in_force_is_asked_as_a_query_not_adopted_again()
     out = fly_mission(MissionGoal.checked("", default_instruction=""), world,
                       ExecutiveConfig(map_wait_s=5.0, link_wait_s=5.0), now=world.now, sleep=world.sleep)
     assert out.error_code is ErrorCode.NONE and world.requests == [("", False)]
+
+
+# --- vehicle_state's silence, counted on the watcher's own ticks (executive_watch) ------------
+def _ticked(watch, start: float, end: float, period: float = 0.1) -> None:
+    for k in range(1, round((end - start) / period) + 1):
+        watch.tick(start + k * period)
+
+
+def test_a_silent_source_is_judged_at_its_timeout_while_the_watcher_is_served():
+    from skypilot.executive_watch import SilenceWatch
+
+    watch = SilenceWatch(2.0)
+    assert watch.silent(0.0)  # nothing heard yet
+    watch.heard(10.0)
+    _ticked(watch, 10.0, 11.9)
+    assert not watch.silent(11.95) and watch.silence_s(11.95) == pytest.approx(1.95)
+    _ticked(watch, 11.9, 12.1)
+    assert watch.silent(12.1)  # 2 s of served silence: the configured time, no grace
+
+
+def test_the_watchers_own_stall_is_not_the_sources_silence():
+    from skypilot.executive_watch import MAX_GAP_S, SilenceWatch
+
+    watch = SilenceWatch(2.0)
+    watch.heard(10.0)
+    _ticked(watch, 10.0, 10.1)
+    # the process stalls 3 s; the poller wakes before the executor's first tick, then the tick,
+    # then the message the stall held back
+    assert not watch.silent(13.1) and watch.silence_s(13.1) == pytest.approx(0.1 + MAX_GAP_S)
+    watch.tick(13.1)
+    assert not watch.silent(13.1)
+    watch.heard(13.12)
+    assert watch.silence_s(13.2) == pytest.approx(0.08)
+    # a source that then stops for good: 2 s of served silence after its last message
+    _ticked(watch, 13.12, 15.02)
+    assert not watch.silent(15.05)
+    _ticked(watch, 15.02, 15.22)
+    assert watch.silent(15.22)
+
+
+def test_a_watcher_starved_for_good_still_judges_a_silent_source_within_the_grace():
+    from skypilot.executive_watch import GRACE_S, SilenceWatch
+
+    watch = SilenceWatch(2.0)
+    watch.heard(10.0)  # then no tick and no message: the executor never serves the node again
+    assert not watch.silent(10.0 + 2.0 + GRACE_S - 0.01)
+    assert watch.silent(10.0 + 2.0 + GRACE_S + 0.01)
+    with pytest.raises(RefusedInputError, match="timeout_s must be > 0 s, got 0"):
+        SilenceWatch(0.0)

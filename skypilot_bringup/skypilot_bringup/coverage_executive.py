@@ -59,6 +59,7 @@ from skypilot.executive import CallResult, ExecutiveConfig, MissionOutcome, Miss
 from skypilot.executive_goal import ErrorCode, MissionGoal
 from skypilot.executive_progress import CoverageSnapshot, Progress, VehicleSnapshot
 from skypilot.executive_state import ExecState
+from skypilot.executive_watch import SilenceWatch
 
 # the coverage map as published (latched), with a reader queue: each cell entry's map counts
 COVERAGE_QOS = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
@@ -67,6 +68,9 @@ COVERAGE_QOS = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL,
 GOAL_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
 _DEFAULTS = ExecutiveConfig()
+# the executor's own tick: vehicle_state's silence is counted only while this node is served
+# (executive_watch: a stall of the whole process is the watcher's, not the bridge's)
+WATCH_TICK_S = 0.1
 PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("bridge", "mavlink_bridge", "the bridge node whose takeoff / start / hold / land / rtl "
                 "services the executive calls (relative: <namespace>/mavlink_bridge/...)"),
@@ -86,8 +90,9 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("plan_wait_s", _DEFAULTS.plan_wait_s, "after take-off, wait this long for the bridge to accept a "
                 "plan (VehicleState.mission_total > 0; mission mode uploads it to PX4) before start, else "
                 "START_FAILED", lo=0.0, lo_open=True),
-    P.ParamSpec("state_timeout_s", 2.0, "a vehicle_state older than this is stale (the bridge publishes "
-                "only while active): NO_LINK before takeoff, LINK_LOST in flight", lo=0.0, lo_open=True),
+    P.ParamSpec("state_timeout_s", 2.0, "no vehicle_state for this long is a silent bridge (it publishes only "
+                "while active): NO_LINK before takeoff, LINK_LOST in flight; counted while this node is served "
+                "(a stall of its own process adds at most 3 s)", lo=0.0, lo_open=True),
     P.ParamSpec("feedback_period_s", _DEFAULTS.feedback_period_s, "feedback at most this often",
                 lo=0.0, lo_open=True),
     P.ParamSpec("service_timeout_s", 15.0, "a bridge / planner service call waits this long for its answer",
@@ -113,7 +118,7 @@ class CoverageExecutiveNode(Node):
         self._coverage: tuple[CoverageMap, CoverageSnapshot | None] | None = None  # converted once per map
         self._entries: deque[tuple[int, tuple[int, int]]] = deque(maxlen=100_000)
         self._vehicle_msg: VehicleState | None = None
-        self._vehicle_at = -math.inf  # monotonic time it arrived
+        self._vehicle_watch = SilenceWatch(v["state_timeout_s"])  # its arrivals, against this node's ticks
         self._plan_id = 0
         self._busy = False  # a goal is accepted and not finished (one at a time)
         self._run: MissionRun | None = None  # its mission, once its execute callback started
@@ -129,6 +134,8 @@ class CoverageExecutiveNode(Node):
         self._in_force: str | None = None  # the planner's instruction, from its mission spec
         self.sources.subscribe("mission_spec", String, "mission_spec", self._on_spec, LATCHED, callback_group=inputs)
         self.create_timer(1.0, self.health.publish, callback_group=inputs)
+        # in the inputs' group: a tick is delivered by the same executor, in turn with vehicle_state
+        self.create_timer(WATCH_TICK_S, lambda: self._vehicle_watch.tick(time.monotonic()), callback_group=inputs)
         # service answers arrive while the goal's thread waits on them: their own group
         calls = ReentrantCallbackGroup()
         bridge = v["bridge"]
@@ -162,7 +169,8 @@ class CoverageExecutiveNode(Node):
                 self._entries.append((int(msg.trajectory_length), (int(msg.current_cell.x), int(msg.current_cell.y))))
 
     def _on_vehicle(self, msg: VehicleState) -> None:
-        self._vehicle_msg, self._vehicle_at = msg, time.monotonic()
+        self._vehicle_msg = msg
+        self._vehicle_watch.heard(time.monotonic())
 
     def _on_plan(self, msg: PathPlan) -> None:
         self._plan_id = int(msg.plan_id)
@@ -264,7 +272,7 @@ class CoverageExecutiveNode(Node):
         return VehicleSnapshot(connected=bool(getattr(msg, "connected", False)) and lifecycle == "active",
                                armed=bool(getattr(msg, "armed", False)), mode=str(getattr(msg, "flight_mode", "")),
                                holding=bool(getattr(msg, "holding", False)),
-                               fresh=time.monotonic() - self._vehicle_at <= self.values["state_timeout_s"],
+                               fresh=not self._vehicle_watch.silent(time.monotonic()),
                                plan_items=int(msg.mission_total), bridge_state=str(msg.bridge_state),
                                reason=str(msg.health_message or msg.status_text))
 

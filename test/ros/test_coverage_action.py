@@ -3,6 +3,7 @@ test_mission_e2e (6 x 5 field, PX4-like vehicle on a UDP MAVLink link) through t
 
 from __future__ import annotations
 
+import ctypes
 import math
 import subprocess
 import sys
@@ -316,5 +317,62 @@ def test_under_another_namespace_every_name_follows():
         assert wait(lambda: want_served <= names(node.get_service_names_and_types_by_node)
                     and want_called <= names(node.get_client_names_and_types_by_node), 5.0), \
             (names(node.get_service_names_and_types_by_node), names(node.get_client_names_and_types_by_node))
+    finally:
+        g.close()
+
+
+def hold_the_gil(seconds: float) -> None:
+    """Stall every Python thread of this process, as a loaded machine does (issue 21's notes:
+    0.5-2 s at a time): ``usleep`` called through ``PyDLL`` keeps the GIL while it sleeps."""
+    ctypes.PyDLL(None).usleep(int(seconds * 1e6))
+
+
+def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_stops_is():
+    # the bridge's stand-in publishes vehicle_state at 10 Hz on the executive's executor, as in
+    # mission_demo's one-process graph; a poller reads the executive's snapshot every 0.05 s,
+    # as MissionRun's wait does
+    g = Graph()
+    try:
+        node = g.add(CoverageExecutiveNode(context=g.context))  # state_timeout_s 2.0
+        bridge = g.add(rclpy.create_node("mavlink_bridge", namespace="skypilot", context=g.context))
+        pub = bridge.create_publisher(VehicleState, "vehicle_state", RELIABLE)
+        sent: list[float] = []
+
+        def publish() -> None:
+            pub.publish(VehicleState(connected=True, flight_mode="OFFBOARD", armed=True, bridge_state="flying"))
+            sent.append(time.monotonic())
+
+        timer = bridge.create_timer(0.1, publish)
+        g.start()
+        assert wait(lambda: (v := node.vehicle()) is not None and v.fresh, 10.0), "no vehicle_state arrived"
+        polls: list[tuple[float, bool]] = []
+        stop = threading.Event()
+
+        def poll() -> None:
+            while not stop.is_set():
+                v = node.vehicle()
+                polls.append((time.monotonic(), bool(v and v.fresh)))
+                time.sleep(0.05)
+
+        poller = threading.Thread(target=poll, daemon=True)
+        poller.start()
+        time.sleep(0.3)
+        stalled = time.monotonic()
+        hold_the_gil(3.0)  # longer than state_timeout_s: nothing is published or delivered meanwhile
+        resumed = time.monotonic()
+        assert wait(lambda: sum(t > resumed for t in sent) >= 5 and polls[-1][0] > resumed + 0.5, 10.0)
+        assert resumed - stalled >= 3.0
+        stale = [round(t - resumed, 3) for t, fresh in polls if not fresh]
+        assert stale == [], f"judged stale after the process's own stall, at +{stale} s after it"
+        # a bridge that really stops publishing is still judged silent: not before state_timeout_s,
+        # and within it plus the bounded grace (executive_watch.GRACE_S) and this machine's slack
+        timer.cancel()
+        last = sent[-1]
+        assert wait(lambda: any(not fresh for t, fresh in polls if t > last), 2.0 + 3.0 + 10.0), \
+            "a silent bridge was never judged stale"
+        first_stale = next(t for t, fresh in polls if t > last and not fresh)
+        assert first_stale - last >= 2.0, first_stale - last
+        stop.set()
+        poller.join(timeout=5.0)
     finally:
         g.close()
