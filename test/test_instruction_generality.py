@@ -369,10 +369,10 @@ def test_restricted_alone_still_forbids_the_place() -> None:
 
 
 @pytest.mark.parametrize("text", [
-    "cover the field; row 3 is toxic",  # read as "cover the field", row 3 flown: a hazard word we lack
-    "search it all. column 4 is private property",
-    "search everything, quadrant 2 is contaminated",  # quadrant 2 was listed with "search"
-    "sweep the field, there is a military base in quadrant 1",
+    "cover the field; row 3 is iffy",  # read as "cover the field", row 3 flown: a word we lack
+    "search it all. column 4 is off-piste",
+    "search everything, quadrant 2 is sketchy",  # quadrant 2 was listed with "search"
+    "sweep the field, there is a windmill in quadrant 1",
 ])
 def test_a_place_said_with_unread_words_and_no_action_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
@@ -384,3 +384,13 @@ def test_a_place_said_with_unread_words_then_given_an_action_is_read() -> None:
     assert len(cells_of(k, DirectiveKind.FOCUS)) == 25
     k = kinds("the right half is low risk, a fast pass is fine")
     assert len(cells_of(k, DirectiveKind.RAPID)) == 50
+
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    ("search everything, quadrant 2 is contaminated", 25),
+    ("cover the field; row 3 is toxic", 10),
+    ("sweep the field, there is a military base in quadrant 1", 25),
+    ("the burning barn at (3, 3)", 1),
+])
+def test_hazards_said_as_what_a_place_is(text: str, avoided: int) -> None:
+    assert len(cells_of(kinds(text), DirectiveKind.AVOID)) == avoided

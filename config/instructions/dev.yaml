@@ -831,3 +831,12 @@ cases:
 - {id: d776, family: geofence, size: [10, 10], text: "the permitted area is quadrant 4", expect: [{kind: avoid, region: {except: {quadrant: 4}}}]}
 - {id: d777, family: geofence, size: [10, 10], text: "fly only over the bottom half", expect: [{kind: avoid, region: {half: north}}]}
 - {id: d778, family: except, size: [10, 10], text: "anything outside rows 2 to 4 can be skipped", expect: [{kind: skip, region: {rows: [0, 1]}}, {kind: skip, region: {rows: [5, 9]}}]}
+# hazards said as what a place is; a place said with words not read and no action is refused
+- {id: d779, family: hazard, size: [10, 10], text: "search everything, quadrant 2 is contaminated", expect: [{kind: cover, region: {all: true}}, {kind: avoid, region: {quadrant: 2}}]}
+- {id: d780, family: hazard, size: [10, 10], text: "cover the field; row 3 is toxic", expect: [{kind: avoid, region: {rows: [3, 3]}}]}
+- {id: d781, family: hazard, size: [10, 10], text: "sweep the field, there is a military base in quadrant 1", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d782, family: hazard, size: [10, 10], text: "the burning barn at (3, 3) - search around it but not over it", refuse: true}
+- {id: d783, family: refuse, size: [10, 10], text: "cover the field; row 3 is iffy", refuse: true}
+- {id: d784, family: refuse, size: [10, 10], text: "sweep the field, there is a windmill in quadrant 1", refuse: true}
+- {id: d785, family: hazard, size: [10, 10], text: "column 6 has been cordoned off by the police", expect: [{kind: avoid, region: {columns: [6, 6]}}]}
+- {id: d786, family: hazard, size: [12, 12], text: "the strip x = 9 to 11 is a firing range today", expect: [{kind: avoid, region: {columns: [9, 11]}}]}

@@ -129,6 +129,18 @@ _add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying
 _add(It.ONLY, True, False, "limit the search to", "restrict the search to", "confine the search to",
      "keep the search to", "limit it to", "restrict it to", "limit yourself to", "restrict yourself to",
      "limit the mission to", "restrict the mission to")
+# hazards said as what a place is ("quadrant 2 is contaminated"): a place to avoid
+_add(It.CUE, Cat.AVOID, False, "toxic", "contaminated", "radioactive", "on fire", "burning", "ablaze",
+     "electrified", "unstable", "collapsing", "explosive", "explosives", "mined", "a minefield", "minefield",
+     "military", "a military zone", "military zone", "private property", "private land", "a nature reserve",
+     "nature reserve", "a bird sanctuary", "bird sanctuary", "a wildlife sanctuary", "sanctuary", "protected area",
+     "a protected area", "controlled airspace", "no drone zone", "a no drone zone", "danger area", "a danger area",
+     "hazard zone", "a hazard zone", "danger zone", "a danger zone", "keep out zone", "a keep out zone",
+     "exclusion area", "an exclusion area", "quarantined", "under quarantine", "cordoned off", "fenced off",
+     "closed off", "sealed off", "blocked off", "taped off", "roped off", "prohibited area", "a prohibited area",
+     "prohibited zone", "a prohibited zone", "perilous", "treacherous", "too risky", "high risk", "very risky",
+     "risky", "high voltage", "live wires", "live power lines", "downed power lines", "a firing range",
+     "firing range", "a shooting range", "shooting range", "blasting", "demolition", "under demolition")
 _add(It.EXCEPT, True, False, "instead of", "rather than", "in place of")
 _add(It.CUE, Cat.MOVE, True, "flights over", "flights into", "flights above", "flights in", "flying over",
      "any flight over", "any flights over", "overflights of", "overflight of", "flight over")
