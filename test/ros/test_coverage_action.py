@@ -136,9 +136,11 @@ def field_map(path) -> GridMap:
 
 
 @pytest.fixture
-def mission_graph(tmp_path) -> Iterator[tuple[Graph, Client, SimVehicle, GridMap]]:
+def mission_graph(tmp_path, request) -> Iterator[tuple[Graph, Client, SimVehicle, GridMap]]:
     """The graph mission_demo builds (mapper, planner, radar_sim, localizer, bridge, the sim
-    vehicle), plus coverage_executive and an operator."""
+    vehicle), plus coverage_executive and an operator. An indirect parameter may add PX4
+    parameters for the vehicle ("px4") and executive parameters ("executive")."""
+    extra = getattr(request, "param", {})
     map_yaml = str(tmp_path / "field.yaml")
     grid = field_map(map_yaml)
     frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
@@ -147,7 +149,8 @@ def mission_graph(tmp_path) -> Iterator[tuple[Graph, Client, SimVehicle, GridMap
     # set up as the bridge asks of PX4: estimator settled, the range finder as height reference
     sim = SimVehicle(SimConfig(url="udpin:127.0.0.1:0", home=GeoPoint(lat, lon, PX4_SITL_HOME.alt_m),
                                max_speed_m_s=SPEED, time_scale=TIME_SCALE, truth_map=grid,
-                               truth_home_enu=(sx, sy), **BOOTED, params=RANGE_HEIGHT)).start()
+                               truth_home_enu=(sx, sy), **BOOTED,
+                               params={**RANGE_HEIGHT, **extra.get("px4", {})})).start()
     g = Graph()
     ctx = {"context": g.context}
     try:
@@ -166,7 +169,9 @@ def mission_graph(tmp_path) -> Iterator[tuple[Graph, Client, SimVehicle, GridMap
             Parameter("max_speed_m_s", value=SPEED * TIME_SCALE)]))
         g.add(CoverageExecutiveNode(**ctx, parameter_overrides=[Parameter("land_wait_s", value=20.0),
                                                                  Parameter("map_wait_s", value=40.0),
-                                                                 Parameter("link_wait_s", value=30.0)]))
+                                                                 Parameter("link_wait_s", value=30.0),
+                                                                 *(Parameter(k, value=v) for k, v in
+                                                                   extra.get("executive", {}).items())]))
         client = g.client()
         g.start()
         yield g, client, sim, grid
@@ -376,3 +381,23 @@ def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_s
         poller.join(timeout=5.0)
     finally:
         g.close()
+
+
+# The stall (2.2 s, as measured on this machine: 1.9-2.6 s) is longer than state_timeout_s (1.5 s
+# here) and shorter than the bridge's MAVLink link_timeout_s (3 s: the simulated PX4 stalls too,
+# so nothing is queued for the link to read after it). PX4's offboard-loss failsafe
+# (COM_OF_LOSS_T, 1 s by default) would end the flight on it, rightly: the setpoint stream does
+# stop; allowed 5 s here, so that what is tested is the executive.
+@pytest.mark.parametrize("mission_graph", [{"px4": {"COM_OF_LOSS_T": 5.0}, "executive": {"state_timeout_s": 1.5}}],
+                         indirect=True)
+def test_a_mission_through_a_stall_of_the_whole_process_completes(mission_graph):
+    g, client, sim, grid = mission_graph
+    feedback: list = []
+    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=90.0)
+    assert handle.accepted
+    assert wait(lambda: any(f.state == "COVERING" and f.cells_covered >= 3 for f in feedback), 60.0), \
+        "the vehicle never covered 3 cells"
+    hold_the_gil(2.2)  # the graph, the simulated PX4 and this thread: all stopped
+    r = client.result(handle, 120.0).result
+    assert r.error_code == CoverageSearch.Result.NONE, (r.error_code, r.error_msg)
+    assert r.coverage_rate == pytest.approx(1.0) and r.cells_required == 24 and sim.collisions == 0
