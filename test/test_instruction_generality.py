@@ -394,3 +394,25 @@ def test_a_place_said_with_unread_words_then_given_an_action_is_read() -> None:
 ])
 def test_hazards_said_as_what_a_place_is(text: str, avoided: int) -> None:
     assert len(cells_of(kinds(text), DirectiveKind.AVOID)) == avoided
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("Antenna mast on row 8, stay clear of the whole row please", DirectiveKind.AVOID, {(x, 8) for x in range(10)}),
+    ("Crane at x=5 y=5, keep a distance of 2 cells", DirectiveKind.AVOID, {(x, y) for x in range(3, 8) for y in range(3, 8)}),
+    ("the square at column 6, row 3 is a no go", DirectiveKind.AVOID, {(6, 3)}),
+    ("the right-hand columns (8 and 9) aren't worth much time, just zip over them", DirectiveKind.RAPID,
+     {(x, y) for x in (8, 9) for y in range(10)}),
+    ("birds nesting in the top row. Leave them in peace, no overflight.", DirectiveKind.AVOID, {(x, 9) for x in range(10)}),
+])
+def test_seventh_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the top rows",  # how many? (it was the top row alone: a forbidden place read too small)
+    "avoid the cells next to column 4",  # "next" was "then"
+    "avoid the area near (4, 4)",  # how near?
+])
+def test_an_extent_not_said_beside_a_prohibition_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, 10, 10)

@@ -840,3 +840,51 @@ cases:
 - {id: d784, family: refuse, size: [10, 10], text: "sweep the field, there is a windmill in quadrant 1", refuse: true}
 - {id: d785, family: hazard, size: [10, 10], text: "column 6 has been cordoned off by the police", expect: [{kind: avoid, region: {columns: [6, 6]}}]}
 - {id: d786, family: hazard, size: [12, 12], text: "the strip x = 9 to 11 is a firing range today", expect: [{kind: avoid, region: {columns: [9, 11]}}]}
+# a seventh brainstorm (batch 9, H6), in the styles of operators on a radio or a tablet: "the whole row" (said
+# before), "keep a distance of 2 cells", "next to" / "near" as shape words, plural side lines counted or refused,
+# "the square at column 10, row 3", "leave them in peace"
+- {id: d787, family: hazard, size: [24, 24], text: "Antenna mast on row twenty, stay clear of the whole row please", expect: [{kind: avoid, region: {rows: [20, 20]}}]}
+- {id: d788, family: hazard, size: [8, 8], text: "horses loose in the bottom-left quarter, don't spook them - stay out", expect: [{kind: avoid, region: {quadrant: 3}}]}
+- {id: d789, family: hazard, size: [30, 30], text: "Crane operating at x=12 y=20, keep a distance of 2 cells", expect: [{kind: avoid, region: {rect: [[10, 18], [14, 22]]}}]}
+- {id: d790, family: hazard, size: [12, 12], text: "fire in the upper right, no flying in that quadrant", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d791, family: hazard, size: [16, 16], text: "people are having a picnic at cells (4,4) and (5,4); please don't overfly", expect: [{kind: avoid, region: {cells: [[4, 4], [5, 4]]}}]}
+- {id: d792, family: hazard, size: [10, 10], text: "Chemical tanks along column nine. Danger. Keep away.", expect: [{kind: avoid, region: {columns: [9, 9]}}]}
+- {id: d793, family: hazard, size: [20, 20], text: "the power line runs between columns 6 and 7, never cross it", expect: [{kind: avoid, region: {columns: [6, 7]}}]}
+- {id: d794, family: hazard, size: [10, 10], text: "radio mast at 7,7 — avoid", expect: [{kind: avoid, region: {cells: [[7, 7]]}}]}
+- {id: d795, family: hazard, size: [14, 14], text: "Caution: the eastern two columns are next to the motorway, don't go there", expect: [{kind: avoid, region: {columns: [12, 13]}}]}
+- {id: d796, family: hazard, size: [10, 10], text: "birds nesting in the top row. Leave them in peace, no overflight.", expect: [{kind: avoid, region: {rows: [9, 9]}}]}
+- {id: d797, family: terse, size: [10, 10], text: "Q2 careful. Q4 skip. Rest normal.", expect: [{kind: focus, region: {quadrant: 2}}, {kind: skip, region: {quadrant: 4}}]}
+- {id: d798, family: terse, size: [10, 10], text: "avoid: (1,1), (1,2), (1,3)", expect: [{kind: avoid, region: {cells: [[1, 1], [1, 2], [1, 3]]}}]}
+- {id: d799, family: terse, size: [10, 10], text: "rows 0-1 fast, rows 8-9 slow", expect: [{kind: rapid, region: {rows: [0, 1]}}, {kind: focus, region: {rows: [8, 9]}}]}
+- {id: d800, family: chatty, size: [10, 10], text: "Okay so here's the deal: the lost child was last seen near the swings in quadrant 3, so please go over that quadrant really slowly.", expect: [{kind: focus, region: {quadrant: 3}}]}
+- {id: d801, family: chatty, size: [10, 10], text: "I've been told the left half was already swept by the dogs, so no need to bother with it", expect: [{kind: skip, region: {half: west}}]}
+- {id: d802, family: chatty, size: [12, 12], text: "Honestly the right-hand columns (10 and 11) aren't worth much time, just zip over them", expect: [{kind: rapid, region: {columns: [10, 11]}}]}
+- {id: d803, family: polite, size: [10, 10], text: "Would you be so kind as to search quadrant I carefully?", expect: [{kind: focus, region: {quadrant: 1}}]}
+- {id: d804, family: polite, size: [10, 10], text: "Please, if you don't mind, keep away from the centre. Thank you kindly.", expect: [{kind: avoid, region: {centre: true}}]}
+- {id: d805, family: annoyed, size: [10, 10], text: "For crying out loud, stop going into column 5!", expect: [{kind: avoid, region: {columns: [5, 5]}}]}
+- {id: d806, family: annoyed, size: [10, 10], text: "I told you already: skip the bottom row!!", expect: [{kind: skip, region: {rows: [0, 0]}}]}
+- {id: d807, family: nonnative, size: [10, 10], text: "the drone must be go slowly on the column two", expect: [{kind: focus, region: {columns: [2, 2]}}]}
+- {id: d808, family: nonnative, size: [10, 10], text: "please not to enter in the quadrant one, there is danger", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d809, family: nonnative, size: [10, 10], text: "search rapid the row nine", expect: [{kind: rapid, region: {rows: [9, 9]}}]}
+- {id: d810, family: coords, size: [20, 20], text: "focus on cells (10,10) through (12,12)", expect: [{kind: focus, region: {rect: [[10, 10], [12, 12]]}}]}
+- {id: d811, family: coords, size: [10, 10], text: "skip x=0..2, y=0..2", expect: [{kind: skip, region: {rect: [[0, 0], [2, 2]]}}]}
+- {id: d812, family: coords, size: [10, 10], text: "avoid cell x 5, y 5", expect: [{kind: avoid, region: {cells: [[5, 5]]}}]}
+- {id: d813, family: coords, size: [16, 16], text: "the square at column 10, row 3 is a no go", expect: [{kind: avoid, region: {cells: [[10, 3]]}}]}
+- {id: d814, family: numbers, size: [40, 40], text: "skip rows thirty to thirty-nine", expect: [{kind: skip, region: {rows: [30, 39]}}]}
+- {id: d815, family: numbers, size: [40, 40], text: "column fourteen and column fifteen need a careful search", expect: [{kind: focus, region: {columns: [14, 15]}}]}
+- {id: d816, family: numbers, size: [10, 10], text: "the top three rows can be skipped", expect: [{kind: skip, region: {rows: [7, 9]}}]}
+- {id: d817, family: range, size: [20, 20], text: "avoid everything above y=15", expect: [{kind: avoid, region: {beyond: ["y>", 15]}}]}
+- {id: d818, family: range, size: [20, 20], text: "search x from 5 to 9 and y from 5 to 9 very carefully", expect: [{kind: focus, region: {rect: [[5, 5], [9, 9]]}}]}
+- {id: d819, family: range, size: [10, 10], text: "anything left of column 3 is already done", expect: [{kind: skip, region: {beyond: ["x<", 3]}}]}
+- {id: d820, family: except, size: [10, 10], text: "search the whole thing except the middle", expect: [{kind: skip, region: {centre: true}}]}
+- {id: d821, family: except, size: [10, 10], text: "cover all of it, leaving out the top-left quadrant", expect: [{kind: skip, region: {quadrant: 2}}]}
+- {id: d822, family: only, size: [10, 10], text: "today we only care about the east half", only: true, expect: [{kind: cover, region: {half: east}}]}
+- {id: d823, family: geofence, size: [10, 10], text: "do not leave quadrant 3 under any circumstances", expect: [{kind: avoid, region: {except: {quadrant: 3}}}]}
+- {id: d824, family: geofence, size: [10, 10], text: "never go north of row 5", expect: [{kind: avoid, region: {beyond: ["y>", 5]}}]}
+- {id: d825, family: multi, size: [10, 10], text: "Quick pass over quadrant 1, careful search of quadrant 3, and stay off column 9.", expect: [{kind: rapid, region: {quadrant: 1}}, {kind: focus, region: {quadrant: 3}}, {kind: avoid, region: {columns: [9, 9]}}]}
+- {id: d826, family: multi, size: [10, 10], text: "ignore row 9; row 8 gets the careful treatment", expect: [{kind: skip, region: {rows: [9, 9]}}, {kind: focus, region: {rows: [8, 8]}}]}
+- {id: d827, family: typo, size: [10, 10], text: "stay awya from teh top rigth quadrant", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d828, family: typo, size: [10, 10], text: "serch evrything exept colum 0", expect: [{kind: skip, region: {columns: [0, 0]}}]}
+- {id: d829, family: refuse, size: [10, 10], text: "fly wherever you like", refuse: true}
+- {id: d830, family: refuse, size: [10, 10], text: "avoid the whole field", refuse: true}
+- {id: d831, family: refuse, size: [10, 10], text: "search quadrant 7 carefully", refuse: true}

@@ -48,6 +48,8 @@ PRONOUNS = {("it",), ("them",), ("there",), ("that",), ("those",), ("this",), ("
             *((d, n) for d in ("that", "this", "those", "these") for n in (
                 "row", "rows", "column", "columns", "quadrant", "quadrants", "block", "corner", "strip", "area",
                 "region", "zone", "part", "section", "square", "cells"))}
+PRONOUNS |= {(d, n) for d in ("whole", "entire", "same") for n in ("row", "column", "quadrant", "strip", "area", "block",
+                                                                  "corner", "zone", "cell", "square", "half")}
 # (item, value, verb-like?) per phrase; verb-like cues prefer to attach forward
 _LEX: dict[tuple[str, ...], tuple[It, object, bool]] = {}
 
@@ -141,6 +143,8 @@ _add(It.CUE, Cat.AVOID, False, "toxic", "contaminated", "radioactive", "on fire"
      "prohibited zone", "a prohibited zone", "perilous", "treacherous", "too risky", "high risk", "very risky",
      "risky", "high voltage", "live wires", "live power lines", "downed power lines", "a firing range",
      "firing range", "a shooting range", "shooting range", "blasting", "demolition", "under demolition")
+_add(It.CUE, Cat.AVOID, False, "in peace", "leave them in peace", "leave it in peace", "leave them be",
+     "undisturbed", "leave them undisturbed", "leave it undisturbed")
 _add(It.EXCEPT, True, False, "instead of", "rather than", "in place of")
 _add(It.CUE, Cat.MOVE, True, "flights over", "flights into", "flights above", "flights in", "flying over",
      "any flight over", "any flights over", "overflights of", "overflight of", "flight over")
@@ -408,7 +412,8 @@ SHAPE_WORDS: frozenset[str] = frozenset(
     | {"half", "halves", "row", "rows", "column", "columns", "col", "cols", "above", "below", "under",
        "beneath", "beyond", "past", "x", "y", "edge", "border", "boundary", "perimeter", "corner", "corners",
        "centre", "center", "middle", "inclusive", "included", "between", "greater", "less", "around",
-       "surrounding", "vicinity", "margin", "buffer"}
+       "surrounding", "vicinity", "margin", "buffer", "near", "nearby", "adjacent", "beside", "alongside",
+       "next to", "neighbouring", "neighboring", "close"}
 )
 VOCABULARY: frozenset[str] = frozenset(
     {w for p in _LEX for w in p} | _FILLER | _REGION_WORDS | _SIZE_WORDS

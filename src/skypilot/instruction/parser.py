@@ -386,7 +386,8 @@ def _compound_noun(toks: list[Token], it: Item) -> bool:
     """"a cliff edge there", "the river border": an edge word after a noun we do not know names
     the hazard (the reason), not the shape of a region; "around" after no area noun is "at"."""
     before = toks[it.start - 1].text if it.start > 0 else ""
-    if str(it.value) in ("around", "surrounding"):  # "a gas leak around (6, 3)" is where; "the area around" is more
+    if str(it.value) in ("around", "surrounding", "near", "nearby", "adjacent", "beside", "alongside", "next to",
+                         "neighbouring", "neighboring", "close"):  # "a gas leak around (6, 3)" is where; "the area around" is more
         return before not in ("area", "zone", "region", "space", "everything", "anything", "cells", "airspace", "part")
     return str(it.value) in ("edge", "edges", "border", "boundary") and before.isalpha() and before not in VOCABULARY
 

@@ -64,18 +64,19 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(factor)
             i = factor.end
             continue
-        if t in _AROUND and any(_margin_after(toks, k) for k in range(i + 1, min(i + 12, n)) if toks[k].text == "by"):
-            i += 1  # "the area around (4, 4) by one cell": the margin says how far around
-            continue
-        margin = _margin_after(toks, i)
-        if margin is not None:  # "avoid (4, 4) with a margin of one cell": a forbidden place grown
-            items.append(Item(It.CUE, Cat.AVOID, i, margin[0], margin=margin[1]))
-            i = margin[0]
+        special = _margin_items(toks, i)
+        if special is not None:
+            items.extend(special[0])
+            i = special[1]
             continue
         keep = _keep_cue(toks, i, reader)
         if keep is not None:
             items.append(keep)
             i = keep.end
+            continue
+        if t == "next" and i + 1 < n and toks[i + 1].text == "to":
+            items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
+            i += 2
             continue
         split = _split_verb(toks, i)
         if split:  # "concentrate solely on X": the verb "concentrate on", and "only"
@@ -95,6 +96,18 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                 items.append(Item(It.UNKNOWN, t, i, i + 1))
             i += 1
     return items
+
+
+def _margin_items(toks: list[Token], i: int) -> tuple[list[Item], int] | None:
+    """A margin at ``i`` ("with a margin of one cell": an avoid cue that grows the place), or
+    the "around" a margin later says the size of: (items, next index), or None."""
+    n = len(toks)
+    if toks[i].text in _AROUND and any(_margin_after(toks, k) for k in range(i + 1, min(i + 12, n)) if toks[k].text == "by"):
+        return [], i + 1  # "the area around (4, 4) by one cell": the margin says how far around
+    margin = _margin_after(toks, i)
+    if margin is not None:
+        return [Item(It.CUE, Cat.AVOID, i, margin[0], margin=margin[1])], margin[0]
+    return None
 
 
 def _split_verb(toks: list[Token], i: int) -> list[Item]:
@@ -164,7 +177,11 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
             k -= 1
         else:
             return 0, 0
+    particle = toks[k].text
     k += 1
+    n = _num(toks[k + 1]) if particle in ("distance", "buffer", "margin", "gap") and k + 1 < len(toks) and toks[k].text == "of" else None
+    if n is not None:  # "keep a distance of 2 cells (from X)"
+        margin, k = n, k + 2 + (k + 2 < len(toks) and toks[k + 2].text in _MARGIN_UNITS)
     if k < len(toks) and toks[k].text in ("of", "from", "around", "round", "to"):
         k += 1  # "keep a two-cell buffer around (5, 5)"
     return k, margin

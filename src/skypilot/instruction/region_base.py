@@ -34,6 +34,7 @@ class _ReaderBase:
         self.edge_side = ""  # set by _read_side: the region just read is a side's edge of depth 1 ...
         self.half_side = ""  # ... or a side's half (both may be refined by what follows them)
         self.edge_lines: tuple[str, int] | None = None  # the side's N outermost lines ("... of the east half")
+        self.grid_ref = False  # after "the square at": "column 10, row 3" is one cell
 
     def tok(self, i: int) -> str:
         return self.t[i].text if 0 <= i < len(self.t) else ""

@@ -120,6 +120,8 @@ class _SideForms(_ReaderBase):
                 want_rows = noun.startswith("row")
                 if want_rows != (side in ("north", "south")):
                     raise RegionError(f"'{a} {noun}' mixes a {'row' if want_rows else 'column'} with the wrong side")
+                if noun in ("rows", "columns", "cols") and k == j + 1 + (t(j + 1) == "hand"):
+                    return self._plural_lines(side, noun, k + 1)  # "the right-hand columns": how many?
                 self.edge_side = side if count == 1 and t(j + 1) not in ("1", "one") else ""
                 self.edge_lines = (side, count)
                 k += t(k) in ("edge", "border", "boundary") and t(k + 1) in (noun, noun + "s")  # "the southern border row"
@@ -139,11 +141,25 @@ class _SideForms(_ReaderBase):
             return None
         return _Pass.NEXT
 
+    def _plural_lines(self, side: str, noun: str, k: int) -> tuple[Region, int]:
+        """"the right-hand columns (10 and 11)": the lines said beside them; how many is never guessed."""
+        t = self.tok
+        ranges, k2 = self.numlist(k + 1) if t(k) == "(" else ([], k)
+        if ranges and t(k2) == ")":  # "(10 and 11)": the numbers of those lines
+            make = R.rows if noun.startswith("row") else R.columns
+            return R.union([make(lo, hi, self.w, self.h) for lo, hi in ranges]), k2 + 1
+        if t(k) in ("(", ",", "-", ":"):
+            inner = self.read(k + 1)
+            if inner is not None and isinstance(inner[0], Region):
+                return inner[0], inner[1] + (t(inner[1]) == ")")
+        raise RegionError(f"how many {noun} on the {side} side? e.g. 'the two {side}ern {noun}' or '{noun} 8 to 9'")
+
     def _crossing(self, a: str, ranges: list[tuple[int, int]], k: int) -> tuple[Region, int] | None:
         """"column 3 row 9" / "row 9 col 3" (no "and" between: one cell, as a grid reference
         is said), "columns 2-4 rows 1-3" (a rectangle); None where the other axis does not follow."""
         t = self.tok
         other = ("column", "columns", "col", "cols") if a.startswith("row") else ("row", "rows")
+        k += self.grid_ref and t(k) == "," and t(k + 1) in other  # "the square at column 10, row 3"
         if len(ranges) != 1 or t(k) not in other:
             return None
         k2 = k + 1 + (t(k + 1) in ("number", "#"))
@@ -205,7 +221,7 @@ class _SideForms(_ReaderBase):
             k = j + 1 + (t(j + 1) in ("number", "y", "x", "#"))
             k += t(k) in ("=", ":")
             ranges, k2 = self.numlist(k)
-            if not ranges and t(j - 1) in _DEMONSTRATIVES:
+            if not ranges and t(j - 1) in _DEMONSTRATIVES | {"whole", "entire", "same"}:
                 return None  # "so that row is a no-go": the row said before
             if not ranges:
                 raise RegionError(f"which {a.rstrip('s')}? give a number (rows count from 0 at the south edge, columns from 0 at the west edge)")

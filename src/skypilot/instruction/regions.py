@@ -179,8 +179,19 @@ class _RegionReader(_SideForms, _RangeForms):
                     c2, k2 = self.cell(k)  # type: ignore[misc]
                     return R.rectangle(c1, c2, w, h), k2
             raise RegionError("a rectangle needs two corners, e.g. 'from (1, 1) to (4, 6)'")
-        if a in ("cell", "point", "position", "location", "spot", "at") and not self.cell(j):
+        if a in ("cell", "point", "position", "location", "spot", "at", "square") and not self.cell(j):
             k = j + 1 + (t(j + 1) in ("at", "number"))
+            if k > j + 1 and t(k) in ("column", "col", "row"):  # "the square at column 10, row 3"
+                self.grid_ref = True
+                try:
+                    ref = self._read_numbered(k)
+                finally:
+                    self.grid_ref = False
+                if isinstance(ref, tuple) and isinstance(ref[0], Region) and len(ref[0].cells) == 1:
+                    return ref
+                return None
+            if a == "square":
+                return _Pass.NEXT
             x, k2 = self.signed(k)
             if x is not None:
                 k2 += t(k2) in (",", "and", "-", "/", ";")  # "cell 3, 4", "cell 3-4", "cell 3/4"
