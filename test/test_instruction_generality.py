@@ -416,3 +416,14 @@ def test_seventh_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tup
 def test_an_extent_not_said_beside_a_prohibition_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, 10, 10)
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("the middle rows 4 and 5 are dangerous", DirectiveKind.AVOID, {(x, y) for x in range(10) for y in (4, 5)}),
+    ("row 6 - washing lines everywhere - no flying there", DirectiveKind.AVOID, {(x, 6) for x in range(10)}),
+    ("rows 0 through 3 were covered this morning", DirectiveKind.SKIP, {(x, y) for x in range(10) for y in range(4)}),
+    ("skip anything in column 0 or column 1", DirectiveKind.SKIP, {(x, y) for x in (0, 1) for y in range(10)}),
+    ("avoid column 0 or column 1", DirectiveKind.AVOID, {(x, y) for x in (0, 1) for y in range(10)}),  # both: the safe reading
+])
+def test_eighth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells

@@ -145,6 +145,8 @@ _add(It.CUE, Cat.AVOID, False, "toxic", "contaminated", "radioactive", "on fire"
      "firing range", "a shooting range", "shooting range", "blasting", "demolition", "under demolition")
 _add(It.CUE, Cat.AVOID, False, "in peace", "leave them in peace", "leave it in peace", "leave them be",
      "undisturbed", "leave them undisturbed", "leave it undisturbed")
+_add(It.CUE, Cat.SKIP, False, *(f"{a} {b}" for a in ("was", "were") for b in (
+    "covered", "searched", "swept", "checked", "scanned", "inspected", "surveyed", "cleared", "done")))
 _add(It.EXCEPT, True, False, "instead of", "rather than", "in place of")
 _add(It.CUE, Cat.MOVE, True, "flights over", "flights into", "flights above", "flights in", "flying over",
      "any flight over", "any flights over", "overflights of", "overflight of", "flight over")

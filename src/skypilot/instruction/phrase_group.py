@@ -164,7 +164,8 @@ class _Grouper:
             self.cur.unknown_after_region = bool(self.cur.regions)
         elif kind is It.CONN and it.value == "or":
             # "do not search I or II" lists; a positive "I or II" is a choice we do not make
-            if not (self.cur.neg_pending or any(n for _, n, _ in self.cur.cues)):
+            if not (self.cur.neg_pending or any(n or c in (Cat.AVOID, Cat.SKIP) for c, n, _ in self.cur.cues)):
+                # ("skip X or Y", "avoid X or Y": both, the safe reading)
                 self.unknown.append(it)
                 self.cur.has_unknown = True
         elif kind is It.SEP:

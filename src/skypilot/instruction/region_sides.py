@@ -241,6 +241,10 @@ class _SideForms(_ReaderBase):
             side = _VERT.get(t(k)) or _HORIZ.get(t(k))
             if side:  # "the perimeter on the north side"
                 return R.edge_rows(side, 1, w, h), k + 1 + (t(k + 1) in ("side", "end", "edge"))
+        if a in ("middle", "central") and t(j + 1) in ("row", "rows", "column", "columns") and _num(
+            self.t[j + 2] if j + 2 < len(self.t) else None
+        ) is not None:
+            return self._read_numbered(j + 1)  # "the middle rows 4 and 5"
         if a in ("centre", "center", "middle", "central"):
             if t(j + 1) in ("cell", "square", "point", "spot"):  # the cell(s) on the centre point
                 xs, ys = {(w - 1) // 2, w // 2}, {(h - 1) // 2, h // 2}

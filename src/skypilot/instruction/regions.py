@@ -8,7 +8,9 @@ from skypilot import regions as R
 from skypilot.instruction.lexicon import (
     _AREA_NOUNS,
     _EXTREME,
+    _FILLER,
     _HORIZ,
+    _LEX,
     _ORDINALS,
     _QUAD_WORDS,
     _ROMAN,
@@ -77,6 +79,10 @@ class _RegionReader(_SideForms, _RangeForms):
             ranged = self._read_range(k)
             if isinstance(ranged, tuple):
                 return ranged
+            if self.tok(k) in ("in", "on", "inside", "along") and k > j and self.tok(j) in ("anything", "everything", "all"):
+                inner = self.read(k + 1)  # "anything in column 0", "everything on row 3"
+                if inner is not None and isinstance(inner[0], Region):
+                    return inner
             if self.tok(k) == "outside" and k > j:
                 outside = self._read_named(k)  # "everything outside quadrant 1"
                 if outside is not None:
@@ -239,6 +245,8 @@ class _RegionReader(_SideForms, _RangeForms):
             return R.whole(w, h), j + 1  # "avoid all but quadrant I"
         if a == "it" and t(j + 1) == "all":
             return R.whole(w, h), j + 2  # "cover it all"
+        if a == "everywhere" and j > 0 and self.t[j - 1].is_word and t(j - 1) not in _FILLER and (t(j - 1),) not in _LEX:
+            return None  # "washing lines everywhere": where a hazard is, not the field
         if a in ("everything", "everywhere", "anything") or (a == "all" and t(j + 1) in ("of", "areas", "cells", "")):
             k = j + 1 + (t(j + 1) == "of" and t(j + 2) == "it")
             k += t(k) == "it"
