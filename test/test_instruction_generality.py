@@ -427,3 +427,22 @@ def test_an_extent_not_said_beside_a_prohibition_is_refused(text: str) -> None:
 ])
 def test_eighth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
     assert cells_of(kinds(text), kind) == cells
+
+
+def test_a_geofence_said_as_may_only_operate_in() -> None:
+    k = kinds("the drone may only operate in the bottom half")  # was: only a search of it (the top flyable)
+    assert cells_of(k, DirectiveKind.AVOID) == {(x, y) for x in range(10) for y in range(5, 10)}
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("the pylon at (4, 9) - avoid by at least one cell", DirectiveKind.AVOID, {(x, y) for x in range(3, 6) for y in (8, 9)}),
+    ("Priority one: quadrant 1, carefully. Priority two: quadrant 2, normal.", DirectiveKind.FOCUS,
+     {(x, y) for x in range(5, 10) for y in range(5, 10)}),
+])
+def test_ninth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells
+
+
+def test_the_search_is_limited_to_is_only() -> None:
+    spec = parse_instruction("the search is limited to the left half", 10, 10)
+    assert spec.default_kind is DirectiveKind.SKIP and not spec.avoid_cells()

@@ -128,6 +128,12 @@ _add(It.CUE, Cat.AVOID, False, "plenty of room", "lots of room", "a lot of room"
 _add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying", "no flyover", "no flyovers",
      "no flights", "no flight", "no drones", "no drone", "a hard no", "hard no", "is a no", "a no", "no way",
      "overflight prohibited", "overflight forbidden", "overflight is prohibited", "overflight is forbidden")
+_add(It.ONLY, True, False, "the search is limited to", "search is limited to", "the search is restricted to",
+     "search is restricted to", "the search is confined to", "the mission is limited to", "the task is limited to")
+_add(It.CUE, Cat.SEARCH, False, "normal", "normal pace", "at normal pace", "normal speed", "at normal speed",
+     "regular speed", "at regular speed", "usual speed", "standard search", "normal search")
+_add(It.KEEP, False, False, *(f"priority {n}" for n in ("one", "two", "three", "four", "1", "2", "3", "4")),
+     "first priority", "second priority", "third priority")
 _add(It.ONLY, True, False, "limit the search to", "restrict the search to", "confine the search to",
      "keep the search to", "limit it to", "restrict it to", "limit yourself to", "restrict yourself to",
      "limit the mission to", "restrict the mission to")
@@ -257,7 +263,10 @@ _add(It.CUE, Cat.STAY, True,
      "can only fly in", "can only fly over", "must only fly in", "should only fly in", "only allowed to fly in",
      "only allowed to fly over", "allowed to fly only in", "allowed to fly only over", "only go in",
      "the permitted area is", "the allowed area is", "the safe area is", "the safe zone is",
-     "the permitted zone is", "the allowed zone is", "the flyable area is")
+     "the permitted zone is", "the allowed zone is", "the flyable area is",
+     "may only operate in", "can only operate in", "only operate in", "only operate within", "must only operate in",
+     "may operate only in", "only operates in", "operates only in", "may only operate within", "only operate inside",
+     "is only allowed to operate in", "may only be flown in", "may only fly within", "can only fly within")
 _add(It.CUE, Cat.SKIP, True,
      "skip", "skips", "skipping", "ignore", "ignoring", "omit", "leave out", "leave alone", "leave",
      "don't bother with", "do not bother with", "no need to search", "no need to cover",

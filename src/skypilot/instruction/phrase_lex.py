@@ -214,10 +214,12 @@ def _margin_after(toks: list[Token], i: int) -> tuple[int, int] | None:
         w[at + 2] in ("it", "them", "that", "to")
     ):
         return i + at + 3 + (w[at + 2] == "to" and w[at + 3] in ("it", "them")), 1  # "and the cells around it"
-    if w[0] == "by" and (n := _num(toks[i + 1]) if i + 1 < len(toks) else None) is not None and w[2] in _MARGIN_UNITS and any(
-        x.text in _AROUND for x in toks[max(0, i - 12):i]
-    ):
-        return i + 3, n  # "the area around (4, 4) by one cell"
+    at_least = 2 if w[1:3] == ["at", "least"] else 0
+    n = _num(toks[i + 1 + at_least]) if w[0] == "by" and i + 1 + at_least < len(toks) else None
+    if n is not None and w[2 + at_least] in _MARGIN_UNITS and (any(x.text in _AROUND for x in toks[max(0, i - 12):i]) or (
+        i > 0 and toks[i - 1].text in ("avoid", "clear", "away", "off", "it", "them")
+    )):
+        return i + 3 + at_least, n  # "the area around (4, 4) by one cell", "avoid by at least one cell"
     return None
 
 

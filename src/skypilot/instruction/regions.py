@@ -278,7 +278,8 @@ class _RegionReader(_SideForms, _RangeForms):
             return None
         if (a in ("perimeter", "border", "borders", "edges", "boundary", "boundaries", "rim") or (
             a == "edge" and t(j + 1) == "of" and t(j + 2) == "the" and t(j + 3) in ("field", "map", "grid", "area")
-        )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME):  # "avoid the border": every edge cell ("the north border" is read as an edge before)
+        )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME) | {"they", "it", "which", "that", "who"}:
+            # "avoid the border": every edge cell ("the north border" is read as an edge before; "they border" is a verb)
             k = j + 1 + (t(j + 1) == "cells")
             if t(k) == "of" and t(k + 1) == "the" and t(k + 2) in ("field", "map", "grid", "area"):
                 k += 3
