@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import gc
 import os
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -88,6 +90,30 @@ def pytest_collection_modifyitems(session, config, items) -> None:
         return -FILE_SECONDS.get(path.relative_to(REPO).as_posix(), 0) if path.is_relative_to(REPO) else 0
 
     items.sort(key=weight)
+
+
+_USES_ROS: dict[str, bool] = {}
+
+
+def _uses_ros(request) -> bool:
+    if request.node.get_closest_marker("ros") is not None:
+        return True
+    module = request.module
+    if module.__name__ not in _USES_ROS:
+        _USES_ROS[module.__name__] = any(getattr(v, "__module__", "").startswith("rclpy")
+                                         or getattr(v, "__name__", "").startswith("rclpy") for v in vars(module).values())
+    return _USES_ROS[module.__name__]
+
+
+@pytest.fixture(autouse=True)
+def _collect_ros_garbage(request) -> Iterator[None]:
+    """After a ROS test, collect its garbage while its output is still its own: rclpy prints "The
+    following exception was never retrieved: ..." to stderr when an executor task that failed at
+    shutdown is collected, and a later collection put that line into an unrelated CLI test's
+    captured stderr (a clean-clone failure of test_bag_damage's one-line check)."""
+    yield
+    if _uses_ros(request):
+        gc.collect()
 
 
 @pytest.fixture
