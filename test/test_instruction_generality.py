@@ -446,3 +446,9 @@ def test_ninth_brainstorm_forms(text: str, kind: DirectiveKind, cells: set[tuple
 def test_the_search_is_limited_to_is_only() -> None:
     spec = parse_instruction("the search is limited to the left half", 10, 10)
     assert spec.default_kind is DirectiveKind.SKIP and not spec.avoid_cells()
+
+
+def test_the_refusal_of_a_place_with_unread_words_names_the_place() -> None:
+    # a pronoun clause ("..., which has a fence") has no words of its own to quote: the place is named
+    with pytest.raises(InstructionError, match="'row 9' names a place"):
+        parse_instruction("search everything except row 9, which has a fence", 10, 10)

@@ -245,7 +245,8 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:
         elif unread and resolved:
             # "cover the field; row 3 is toxic": a place said with words not read and no action may be
             # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed
-            raise InstructionError(f"'{said.split(' (no action')[0]}' names a place with words not understood and "
+            place = said.split(" (no action given for ")[0] or said.split(" (no action given for ")[-1].rstrip(")")
+            raise InstructionError(f"'{place}' names a place with words not understood and "
                                    "no action; say what to do there, e.g. 'avoid row 3' or 'search row 3'")
 
 
