@@ -459,6 +459,8 @@ def test_a_vehicle_px4_takes_off_its_legs_cells_in_a_mission_is_held_and_sent_on
             return
         assert after[:2] == ["AUTO.LOITER", "AUTO.MISSION"], after
         assert any("outside the cells of its leg" in r.getMessage() for r in caplog.records)
+        assert any("held off the leg (hold ACCEPTED), on to item" in r.getMessage()
+                   for r in caplog.records), [r.getMessage() for r in caplog.records]
         assert not bridge.status().stalled and bridge.status().cells_reached == len(ROW)
     finally:
         bridge.close()

@@ -108,10 +108,12 @@ class BridgeWatch:
                 last = pos
             with self._command_lock:
                 if self._stops != since or self.machine.state is not S.FLYING:
+                    log.info("mission: held off the leg (hold %s); a stop came first, not resumed",
+                             held.result_name)
                     return
                 resumed = self._set_mode_retrying("mission")
-            log.warning("mission: held off the leg (%s), on to item %d (%s)", held.message,
-                        self.progress.current, resumed.message)
+            log.warning("mission: held off the leg (hold %s), on to item %d (AUTO.MISSION %s)",
+                        held.result_name, self.progress.current, resumed.result_name)
         finally:
             self._guard_busy.clear()
 
