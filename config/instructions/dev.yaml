@@ -962,3 +962,35 @@ cases:
 - {id: d899, family: nonnative, size: [10, 10], text: "the row 5 is danger, not go", expect: [{kind: avoid, region: {rows: [5, 5]}}]}
 - {id: d900, family: nonnative, size: [10, 10], text: "for quadrant 4 make fast", expect: [{kind: rapid, region: {quadrant: 4}}]}
 - {id: d901, family: numbers, size: [24, 24], text: "avoid columns eighteen to twenty-three", expect: [{kind: avoid, region: {columns: [18, 23]}}]}
+# a tenth probe (H6, batch 9), added after the dev measurement and LEFT UNFIXED: 24 of 30 read on first
+# sight, 0 safety errors; its six misses are for the next round
+- {id: d902, family: hazard, size: [10, 10], text: "Stay off the top row, there's a zip line strung across it", expect: [{kind: avoid, region: {rows: [9, 9]}}]}
+- {id: d903, family: hazard, size: [12, 12], text: "quadrant three has an unexploded shell, nobody goes in there", expect: [{kind: avoid, region: {quadrant: 3}}]}
+- {id: d904, family: hazard, size: [10, 10], text: "keep the drone well away from the cattle at (8, 2)", expect: [{kind: avoid, region: {cells: [[8, 2]]}}]}
+- {id: d905, family: hazard, size: [10, 10], text: "Column 1: high tension wires. Do not enter.", expect: [{kind: avoid, region: {columns: [1, 1]}}]}
+- {id: d906, family: hazard, size: [16, 16], text: "a crop sprayer is working the eastern half this afternoon, keep out of its way", expect: [{kind: avoid, region: {half: east}}]}
+- {id: d907, family: hazard, size: [10, 10], text: "never overfly row 3 or row 4", expect: [{kind: avoid, region: {rows: [3, 4]}}]}
+- {id: d908, family: hazard, size: [10, 10], text: "rows 8 and 9 border the airfield - strictly no flying", expect: [{kind: avoid, region: {rows: [8, 9]}}]}
+- {id: d909, family: coords, size: [10, 10], text: "check (3,3), (3,4) and (3,5) very carefully", expect: [{kind: focus, region: {cells: [[3, 3], [3, 4], [3, 5]]}}]}
+- {id: d910, family: coords, size: [20, 20], text: "avoid the cell at x fifteen y two", expect: [{kind: avoid, region: {cells: [[15, 2]]}}]}
+- {id: d911, family: rect, size: [10, 10], text: "search the box from (0,0) to (3,3) quickly", expect: [{kind: rapid, region: {rect: [[0, 0], [3, 3]]}}]}
+- {id: d912, family: edge, size: [10, 10], text: "the far right column needs a careful pass", expect: [{kind: focus, region: {columns: [9, 9]}}]}
+- {id: d913, family: edge, size: [10, 10], text: "skip the edges", expect: [{kind: skip, region: {edge: [north, 1]}}, {kind: skip, region: {edge: [south, 1]}}, {kind: skip, region: {edge: [east, 1]}}, {kind: skip, region: {edge: [west, 1]}}]}
+- {id: d914, family: corner, size: [10, 10], text: "the top-left 3x3 has been searched", expect: [{kind: skip, region: {corner: [nw, 3]}}]}
+- {id: d915, family: focus, size: [10, 10], text: "spend extra time on quadrant 4", expect: [{kind: focus, region: {quadrant: 4}}]}
+- {id: d916, family: focus, size: [10, 10], text: "search the lower right quadrant meticulously, the dog may be hiding there", expect: [{kind: focus, region: {quadrant: 4}}]}
+- {id: d917, family: rapid, size: [10, 10], text: "no need to be thorough in quadrant 1, a fast pass will do", expect: [{kind: rapid, region: {quadrant: 1}}]}
+- {id: d918, family: rapid, size: [10, 10], text: "breeze over the left half", expect: [{kind: rapid, region: {half: west}}]}
+- {id: d919, family: skip, size: [10, 10], text: "quadrant 2 has already been looked at", expect: [{kind: skip, region: {quadrant: 2}}]}
+- {id: d920, family: skip, size: [10, 10], text: "don't bother searching column 0", expect: [{kind: skip, region: {columns: [0, 0]}}]}
+- {id: d921, family: except, size: [10, 10], text: "search all of it but quadrant 3", expect: [{kind: skip, region: {quadrant: 3}}]}
+- {id: d922, family: only, size: [10, 10], text: "just rows 4 to 6, nothing more", only: true, expect: [{kind: cover, region: {rows: [4, 6]}}]}
+- {id: d923, family: geofence, size: [10, 10], text: "the drone has to stay within quadrant 1", expect: [{kind: avoid, region: {except: {quadrant: 1}}}]}
+- {id: d924, family: multi, size: [10, 10], text: "quadrant 1 slowly, quadrant 2 quickly, quadrant 3 skip, quadrant 4 avoid", expect: [{kind: focus, region: {quadrant: 1}}, {kind: rapid, region: {quadrant: 2}}, {kind: skip, region: {quadrant: 3}}, {kind: avoid, region: {quadrant: 4}}]}
+- {id: d925, family: multi, size: [10, 10], text: "search everything except row 9, which has a fence", expect: [{kind: skip, region: {rows: [9, 9]}}]}
+- {id: d926, family: polite, size: [10, 10], text: "Many thanks in advance for keeping clear of quadrant 2.", expect: [{kind: avoid, region: {quadrant: 2}}]}
+- {id: d927, family: annoyed, size: [10, 10], text: "Ugh, not the centre again. Stay away from it.", expect: [{kind: avoid, region: {centre: true}}]}
+- {id: d928, family: nonnative, size: [10, 10], text: "please make the search more slow in row 2", expect: [{kind: focus, region: {rows: [2, 2]}}]}
+- {id: d929, family: typo, size: [10, 10], text: "avod row 0 adn row 1", expect: [{kind: avoid, region: {rows: [0, 1]}}]}
+- {id: d930, family: range, size: [10, 10], text: "skip y less than 3", expect: [{kind: skip, region: {beyond: ["y<", 3]}}]}
+- {id: d931, family: refuse, size: [10, 10], text: "please search", expect: [{kind: cover, region: {all: true}}]}
