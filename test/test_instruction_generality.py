@@ -452,3 +452,17 @@ def test_the_refusal_of_a_place_with_unread_words_names_the_place() -> None:
     # a pronoun clause ("..., which has a fence") has no words of its own to quote: the place is named
     with pytest.raises(InstructionError, match="'row 9' names a place"):
         parse_instruction("search everything except row 9, which has a fence", 10, 10)
+
+
+@pytest.mark.parametrize(("text", "kind", "cells"), [
+    ("Many thanks in advance for keeping clear of quadrant 2.", DirectiveKind.AVOID,
+     {(x, y) for x in range(5) for y in range(5, 10)}),  # a gerund of "keep"
+    ("avod row 0 adn row 1", DirectiveKind.AVOID, {(x, y) for x in range(10) for y in (0, 1)}),
+    ("spend extra time on quadrant 4", DirectiveKind.FOCUS, {(x, y) for x in range(5, 10) for y in range(5)}),
+    ("no need to be thorough in quadrant 1, a fast pass will do", DirectiveKind.RAPID,
+     {(x, y) for x in range(5, 10) for y in range(5, 10)}),
+    ("rows 8 and 9 border the airfield - strictly no flying", DirectiveKind.AVOID,
+     {(x, y) for x in range(10) for y in (8, 9)}),  # "border" a verb, not the field's border
+])
+def test_tenth_probe_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
+    assert cells_of(kinds(text), kind) == cells

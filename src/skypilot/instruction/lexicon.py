@@ -153,6 +153,11 @@ _add(It.CUE, Cat.AVOID, False, "in peace", "leave them in peace", "leave it in p
      "undisturbed", "leave them undisturbed", "leave it undisturbed")
 _add(It.CUE, Cat.SKIP, False, *(f"{a} {b}" for a in ("was", "were") for b in (
     "covered", "searched", "swept", "checked", "scanned", "inspected", "surveyed", "cleared", "done")))
+_add(It.CUE, Cat.FOCUS, True, "spend extra time on", "spend more time on", "spend time on", "spend a lot of time on",
+     "take extra time over", "take extra time on", "spend extra time over", "spend longer on")
+_add(It.CUE, Cat.RAPID, False, "no need to be thorough", "no need to be careful", "don't need to be thorough",
+     "doesn't need to be thorough", "need not be thorough", "needn't be thorough", "no need to be slow",
+     "no need to go slow", "no need to go slowly")
 _add(It.EXCEPT, True, False, "instead of", "rather than", "in place of")
 _add(It.CUE, Cat.MOVE, True, "flights over", "flights into", "flights above", "flights in", "flying over",
      "any flight over", "any flights over", "overflights of", "overflight of", "flight over")

@@ -387,6 +387,11 @@ def _compound_noun(toks: list[Token], it: Item) -> bool:
     """"a cliff edge there", "the river border": an edge word after a noun we do not know names
     the hazard (the reason), not the shape of a region; "around" after no area noun is "at"."""
     before = toks[it.start - 1].text if it.start > 0 else ""
+    after = toks[it.end].text if it.end < len(toks) else ""
+    if str(it.value) in ("border", "borders") and after in ("the", "on", "onto") and (
+        before.isdigit() or before in ("row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells")
+    ):
+        return True  # "rows 8 and 9 border the airfield": a verb, not the field's border
     if str(it.value) in ("around", "surrounding", "near", "nearby", "adjacent", "beside", "alongside", "next to",
                          "neighbouring", "neighboring", "close"):  # "a gas leak around (6, 3)" is where; "the area around" is more
         return before not in ("area", "zone", "region", "space", "everything", "anything", "cells", "airspace", "part")

@@ -147,7 +147,7 @@ def _avoid_cue_at(toks: list[Token], i: int) -> bool:
 
 
 _TASK_CUES = {Cat.SEARCH, Cat.FOCUS, Cat.RAPID, Cat.MOVE, Cat.TRANSIT}
-_KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold"}
+_KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold", "keeping", "staying", "steering", "remaining"}
 _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far", "right", "yourself", "safely",
                  "always", "completely", "entirely", "a", "good", "safe", "bit", "us", "everything", "clear", "your",
                  "our", "large", "wide", "big", "berth"}
@@ -236,14 +236,14 @@ def _keep_cue(toks: list[Token], i: int, reader: _RegionReader) -> Item | None:
 def _keep_inside(toks: list[Token], i: int, reader: _RegionReader) -> int:
     """End of "keep / stay / remain [the drone] inside / within / in" or of a "stay" that a
     region follows at once ("stay south of y = 4"), or 0."""
-    if toks[i].text not in ("keep", "stay", "remain"):
+    if toks[i].text not in ("keep", "stay", "remain", "keeping", "staying", "remaining"):
         return 0
     k = i + 1
     while k < len(toks) and k - i <= 3 and toks[k].text in ("the", "drone", "uav", "aircraft", "it", "always", "strictly"):
         k += 1
     if k < len(toks) and toks[k].text in ("inside", "within", "in") and k > i + 1:
         return k + 1
-    if k == i + 1 and toks[i].text in ("stay", "remain"):
+    if k == i + 1 and toks[i].text in ("stay", "remain", "staying", "remaining"):
         try:
             return k if reader.read(k) is not None and toks[k].text not in ("out", "off", "away", "clear") else 0
         except RegionError:

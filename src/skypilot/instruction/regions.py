@@ -35,6 +35,8 @@ from skypilot.regions import Region, RegionError
 
 __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
+_LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
+
 
 class _RegionReader(_SideForms, _RangeForms):
     """Recursive-descent reader for region phrases over the token list."""
@@ -278,7 +280,9 @@ class _RegionReader(_SideForms, _RangeForms):
             return None
         if (a in ("perimeter", "border", "borders", "edges", "boundary", "boundaries", "rim") or (
             a == "edge" and t(j + 1) == "of" and t(j + 2) == "the" and t(j + 3) in ("field", "map", "grid", "area")
-        )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME) | {"they", "it", "which", "that", "who"}:
+        )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME) | {"they", "it", "which", "that", "who"} and not (
+            a in ("border", "borders") and t(j + 1) in ("the", "on", "onto") and (t(j - 1).isdigit() or t(j - 1) in _LINE_NOUNS)
+        ):  # "rows 8 and 9 border the airfield": a verb
             # "avoid the border": every edge cell ("the north border" is read as an edge before; "they border" is a verb)
             k = j + 1 + (t(j + 1) == "cells")
             if t(k) == "of" and t(k + 1) == "the" and t(k + 2) in ("field", "map", "grid", "area"):

@@ -21,7 +21,8 @@ from skypilot.instruction.lexicon import (
 
 # misspellings too short for the edit-distance correction (3 letters) but common enough to know
 COMMON_TYPOS = {"tow": "two", "teh": "the", "hte": "the", "kep": "keep", "haf": "half", "hlf": "half", "rwo": "row",
-                "clo": "col", "qaud": "quad", "aviod": "avoid", "sikp": "skip"}
+                "clo": "col", "qaud": "quad", "aviod": "avoid", "sikp": "skip",
+                "adn": "and", "nad": "and"}
 
 
 # --- typo correction (SymSpell-style delete index, then true Damerau-Levenshtein) --------------
