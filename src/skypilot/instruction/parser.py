@@ -389,7 +389,8 @@ def _compound_noun(toks: list[Token], it: Item) -> bool:
     before = toks[it.start - 1].text if it.start > 0 else ""
     after = toks[it.end].text if it.end < len(toks) else ""
     if str(it.value) in ("border", "borders") and after in ("the", "on", "onto") and (
-        before.isdigit() or before in ("row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells")
+        before.isdigit() or before in ("row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells",
+                                       "they", "it", "which", "that")
     ):
         return True  # "rows 8 and 9 border the airfield": a verb, not the field's border
     if str(it.value) in ("around", "surrounding", "near", "nearby", "adjacent", "beside", "alongside", "next to",
