@@ -1,0 +1,127 @@
+"""What the phrases of one instruction have said so far (:class:`_Reading`), and the checks
+the entry point runs on it at the end: unread shape words beside a prohibition, places said to be
+something not read, nothing understood."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from skypilot.instruction.errors import InstructionError, NotUnderstoodError, UnreadShapeError
+from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, It
+from skypilot.instruction.phrase_group import _Phrase
+from skypilot.instruction.phrase_lex import _SEPARATORS
+from skypilot.instruction.regions import Item
+from skypilot.instruction.tokens import Token
+from skypilot.mission import Directive, DirectiveKind
+from skypilot.regions import Region
+
+
+@dataclass
+class _Reading:
+    """What the phrases of one instruction have said so far, read in order."""
+
+    width: int
+    height: int
+    clean: str  # the sanitised text
+    toks: list[Token]
+    focus_factor: int
+    unparsed: list[str]
+    notes: list[str]
+    any_marker: bool  # some phrase carries an order ("first", "then", "after Y")
+    # (directive, order key or None, is "the rest" placeholder)
+    directives: list[tuple[Directive, float | None, bool]] = field(default_factory=list)
+    start: Region | None = None
+    end: Region | None = None
+    home: bool = False
+    exclusive: bool = False  # "only ...": everything not named is skipped
+    prev_task: _Phrase | None = None
+    step: int = 0  # "then" steps so far
+    avoid_sentences: set[int] = field(default_factory=set)  # sentences that gave an avoid directive
+    # regions named with no action: (what ``unparsed`` says, their cells); one the reading avoids
+    # anyway is no loose end ("a crane by column 4, so keep away from column 4")
+    orphans: list[tuple[str, frozenset[tuple[int, int]], bool]] = field(default_factory=list)  # + words not read
+    inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
+
+    def src(self, p: _Phrase) -> str:
+        """The phrase's words as the operator wrote them."""
+        if not p.items:
+            return ""
+        a, b = p.items[0].start, p.items[-1].end
+        return self.clean[self.toks[a].start:self.toks[b - 1].end]
+
+
+def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Item]) -> None:
+    """In a sentence that forbids a place, every word that shapes a region must have been read: "y = 5 and
+    above is off-limits" read as row 5 alone, or "two cells deep" dropped from an edge, leaves
+    part of the forbidden place flyable. Unknown nouns ("a radio mast") do not count."""
+    if not any(d.kind is DirectiveKind.AVOID for d in resolved):
+        return
+    seps = [i for i, t in enumerate(r.toks) if t.text in _SEPARATORS]
+    shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS)
+               and sum(i < it.start for i in seps) in r.avoid_sentences and not _compound_noun(r.toks, it)]
+    if shaping:
+        words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
+        raise UnreadShapeError(
+            f"a place is forbidden, but {words} was not understood and may change which cells; "
+            "say the region plainly, e.g. 'avoid rows 5 to 9'"
+        )
+
+
+_COPULAS = {"is", "are", "was", "were", "seems", "looks", "remains", "stays", "gets", "got", "became", "becomes"}
+_COPULA_GLUE = {"very", "now", "currently", "still", "quite", "really", "totally", "completely", "all", "so", "too",
+                "a", "an", "the", "being", "been", "likely", "probably", "possibly", "partly", "heavily"}
+
+
+def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list[Item]) -> None:
+    """"quadrant 2 is contaminated": a region said to be something we do not know may be a hazard
+    the vocabulary lacks; unless the reading avoids it, the reading is refused, never flown."""
+    avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
+    for i, it in enumerate(items):
+        if it.kind is not It.REGION or not isinstance(it.value, Region) or it.value.cells <= avoided:
+            continue
+        k = it.end
+        if k >= len(r.toks) or r.toks[k].text not in _COPULAS:
+            continue
+        k += 1
+        while k < len(r.toks) and r.toks[k].text in _COPULA_GLUE:
+            k += 1
+        nxt = next((x for x in items[i + 1:] if x.start >= k), None)
+        later = [x for x in items[i + 1:] if x.start > k]
+        end = next((j for j, x in enumerate(later) if x.kind is It.SEP), len(later))
+        told = any(x.kind in (It.CUE, It.PRONOUN) for x in later[:end])  # "..., so search it thoroughly"
+        if nxt is not None and nxt.start == k and nxt.kind is It.UNKNOWN and not told:
+            shown = r.clean[r.toks[it.start].start:r.toks[nxt.end - 1].end]
+            raise InstructionError(f"'{shown}': '{nxt.value}' was not understood and may forbid the place; "
+                                   "say what to do there, e.g. 'avoid row 3' or 'search row 3'")
+
+
+def _compound_noun(toks: list[Token], it: Item) -> bool:
+    """"a cliff edge there", "the river border": an edge word after a noun we do not know names
+    the hazard (the reason), not the shape of a region; "around" after no area noun is "at"."""
+    before = toks[it.start - 1].text if it.start > 0 else ""
+    after = toks[it.end].text if it.end < len(toks) else ""
+    if str(it.value) in ("border", "borders") and after in ("the", "on", "onto") and (
+        before.isdigit() or before in ("row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells",
+                                       "they", "it", "which", "that")
+    ):
+        return True  # "rows 8 and 9 border the airfield": a verb, not the field's border
+    if str(it.value) in ("around", "surrounding", "near", "nearby", "adjacent", "beside", "alongside", "next to",
+                         "neighbouring", "neighboring", "close"):  # "a gas leak around (6, 3)" is where; "the area around" is more
+        return before not in ("area", "zone", "region", "space", "everything", "anything", "cells", "airspace", "part")
+    return str(it.value) in ("edge", "edges", "border", "boundary") and before.isalpha() and before not in VOCABULARY
+
+
+def _check_understood(r: _Reading, resolved: list[Directive], strict: bool, seen: bool) -> None:
+    """Gibberish (nothing read at all) is an error; so is any unread part when ``strict``.
+    ``seen``: some region or action word was read (then it is no NotUnderstoodError: a model
+    may still read "zigzag over quadrant 2")."""
+    if not resolved and r.start is None and r.end is None and not r.home:
+        if not any("always avoided" in n or "restricts nothing" in n for n in r.notes):  # "avoid the no-fly zone" is a valid no-op
+            clean = r.clean
+            shown = clean if len(clean) <= 80 else clean[:77] + "..."
+            raise (InstructionError if seen else NotUnderstoodError)(
+                f"could not understand '{shown}': no region and action recognised "
+                "(try e.g. 'search quadrant II carefully, pass the top-left quickly, avoid (3, 4)')"
+            )
+    if strict and r.unparsed:
+        raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in r.unparsed))
