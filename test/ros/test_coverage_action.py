@@ -383,12 +383,12 @@ def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_s
         g.close()
 
 
-# The stall (2.2 s, as measured on this machine: 1.9-2.6 s) is longer than state_timeout_s (1.5 s
-# here) and shorter than the bridge's MAVLink link_timeout_s (3 s: the simulated PX4 stalls too,
-# so nothing is queued for the link to read after it). PX4's offboard-loss failsafe
+# The stall (2 s, as measured on this machine: 1.9-2.6 s) is longer than state_timeout_s (1.2 s
+# here) and leaves a natural stall of up to 1 s before the bridge's MAVLink link_timeout_s (3 s:
+# the simulated PX4 stalls too, so nothing is queued for the link to read after it). PX4's offboard-loss failsafe
 # (COM_OF_LOSS_T, 1 s by default) would end the flight on it, rightly: the setpoint stream does
 # stop; allowed 5 s here, so that what is tested is the executive.
-@pytest.mark.parametrize("mission_graph", [{"px4": {"COM_OF_LOSS_T": 5.0}, "executive": {"state_timeout_s": 1.5}}],
+@pytest.mark.parametrize("mission_graph", [{"px4": {"COM_OF_LOSS_T": 5.0}, "executive": {"state_timeout_s": 1.2}}],
                          indirect=True)
 def test_a_mission_through_a_stall_of_the_whole_process_completes(mission_graph):
     g, client, sim, grid = mission_graph
@@ -397,7 +397,7 @@ def test_a_mission_through_a_stall_of_the_whole_process_completes(mission_graph)
     assert handle.accepted
     assert wait(lambda: any(f.state == "COVERING" and f.cells_covered >= 3 for f in feedback), 60.0), \
         "the vehicle never covered 3 cells"
-    hold_the_gil(2.2)  # the graph, the simulated PX4 and this thread: all stopped
+    hold_the_gil(2.0)  # the graph, the simulated PX4 and this thread: all stopped
     r = client.result(handle, 120.0).result
     assert r.error_code == CoverageSearch.Result.NONE, (r.error_code, r.error_msg)
     assert r.coverage_rate == pytest.approx(1.0) and r.cells_required == 24 and sim.collisions == 0
