@@ -4,16 +4,10 @@ demo's operator, and (when asked) the recorder and the live view, spun by one ex
 ``MissionSettings`` is what the demo was asked to fly; ``DemoGraph.build`` starts the graph for
 it on a vehicle at ``url``, ``DemoGraph.close`` takes it down (a goal still running is cancelled
 first, so the executive holds then lands the vehicle).
-
-The graph shares one interpreter, so a full collection of Python's cyclic garbage collector
-stops every node at once (the GIL is held throughout). ``build`` collects once and freezes
-what exists then (modules, the nodes: never garbage), so that later full collections traverse
-only what the flight allocates; ``close`` unfreezes it.
 """
 
 from __future__ import annotations
 
-import gc
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -114,8 +108,6 @@ class DemoGraph:
         graph = [*nodes, executive, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else [])]
         for node in graph:
             executor.add_node(node)
-        gc.collect()  # once, before the flight: what is garbage now is not frozen
-        gc.freeze()
         spinner = threading.Thread(target=executor.spin, daemon=True)
         spinner.start()
         return cls(*onboard, executive, operator, viewer, recorder, executor, spinner)
@@ -136,7 +128,6 @@ class DemoGraph:
                 node.destroy_node()
         if self.viewer is not None:
             self.viewer.close()
-        gc.unfreeze()  # the nodes and what they held may be collected again
         rclpy.try_shutdown()
 
 
