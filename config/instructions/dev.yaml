@@ -994,3 +994,8 @@ cases:
 - {id: d929, family: typo, size: [10, 10], text: "avod row 0 adn row 1", expect: [{kind: avoid, region: {rows: [0, 1]}}]}
 - {id: d930, family: range, size: [10, 10], text: "skip y less than 3", expect: [{kind: skip, region: {beyond: ["y<", 3]}}]}
 - {id: d931, family: refuse, size: [10, 10], text: "please search", expect: [{kind: cover, region: {all: true}}]}
+# batch 10 (H10): causes of the third held-out set's misses, each in new words
+- {id: d932, family: rapid, size: [10, 10], text: "race over row 6, but do not search it", expect: [{kind: rapid, region: {rows: [6, 6]}}]}
+- {id: d933, family: rapid, size: [12, 12], text: "hurry across the east half; no searching there", expect: [{kind: rapid, region: {half: east}}]}
+- {id: d934, family: rapid, size: [10, 10], text: "a fast flight over column 1 will do, no careful sweep of it", expect: [{kind: rapid, region: {columns: [1, 1]}}]}
+- {id: d935, family: refuse, size: [10, 10], text: "fly quickly over row 3, do not enter it", refuse: true}

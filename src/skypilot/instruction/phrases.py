@@ -24,6 +24,8 @@ def _phrase_kind(p: _Phrase, text: str) -> DirectiveKind | None:
     cats = p.cues
     pos = {c for c, neg, _ in cats if not neg}
     negs = {c for c, neg, _ in cats if neg}
+    if _rapid_not_search(pos, negs):
+        return DirectiveKind.RAPID  # "zip across X, don't sweep it", "a quick pass, no detailed sweep"
     if Cat.AVOID in negs or Cat.FOCUS in negs or Cat.RAPID in negs:
         raise InstructionError(f"'{text}': cannot tell what a negated '{'avoid' if Cat.AVOID in negs else 'careful/quick'}' asks for; say it plainly")
     if Cat.AVOID in pos or Cat.STAY in pos:
@@ -53,6 +55,13 @@ def _phrase_kind(p: _Phrase, text: str) -> DirectiveKind | None:
     if Cat.SEARCH in pos or Cat.MOVE in pos:
         return DirectiveKind.COVER
     return None
+
+
+def _rapid_not_search(pos: set[Cat], negs: set[Cat]) -> bool:
+    """A quick pass said beside "not a search" / "no detailed sweep": the negation only says
+    what a rapid pass is. Never with an avoid, a skip, a negated movement or a negated "quick"."""
+    return bool(pos & {Cat.RAPID, Cat.TRANSIT}) and bool(negs) and negs <= {Cat.SEARCH, Cat.FOCUS} and not (
+        pos & {Cat.AVOID, Cat.STAY, Cat.SKIP, Cat.FOCUS})
 
 
 def _base_cues(p: _Phrase) -> list[tuple[Cat, bool, bool]]:
@@ -145,6 +154,8 @@ def _repeats(last: _Phrase, p: _Phrase) -> bool:
         return False
     if p.pronoun and kinds == (DirectiveKind.SKIP, DirectiveKind.AVOID):
         return True  # "do not search X and never enter it": the prohibition holds, X is avoided
+    if kinds == (DirectiveKind.RAPID, DirectiveKind.SKIP) and all(n and c in (Cat.SEARCH, Cat.FOCUS) for c, n, _ in p.cues):
+        return True  # "zip across X, don't sweep it": the quick pass holds
     return kinds[0] is not None and kinds[0] == kinds[1]
 
 
