@@ -447,14 +447,14 @@ def test_an_instruction_already_in_force_is_asked_as_a_query_not_adopted_again()
     assert out.error_code is ErrorCode.NONE and world.requests == [("", False)]
 
 
-# --- vehicle_state's silence, counted on the watcher's own ticks (executive_watch) ------------
+# --- vehicle_state's silence, counted on the watcher's own ticks (skypilot.silence) ------------
 def _ticked(watch, start: float, end: float, period: float = 0.1) -> None:
     for k in range(1, round((end - start) / period) + 1):
         watch.tick(start + k * period)
 
 
 def test_a_silent_source_is_judged_at_its_timeout_while_the_watcher_is_served():
-    from skypilot.executive_watch import SilenceWatch
+    from skypilot.silence import SilenceWatch
 
     watch = SilenceWatch(2.0)
     assert watch.silent(0.0)  # nothing heard yet
@@ -466,7 +466,7 @@ def test_a_silent_source_is_judged_at_its_timeout_while_the_watcher_is_served():
 
 
 def test_the_watchers_own_stall_is_not_the_sources_silence():
-    from skypilot.executive_watch import MAX_GAP_S, SilenceWatch
+    from skypilot.silence import MAX_GAP_S, SilenceWatch
 
     watch = SilenceWatch(2.0)
     watch.heard(10.0)
@@ -486,7 +486,7 @@ def test_the_watchers_own_stall_is_not_the_sources_silence():
 
 
 def test_a_watcher_starved_for_good_still_judges_a_silent_source_within_the_grace():
-    from skypilot.executive_watch import GRACE_S, SilenceWatch
+    from skypilot.silence import GRACE_S, SilenceWatch
 
     watch = SilenceWatch(2.0)
     watch.heard(10.0)  # then no tick and no message: the executor never serves the node again

@@ -59,7 +59,7 @@ from skypilot.executive import CallResult, ExecutiveConfig, MissionOutcome, Miss
 from skypilot.executive_goal import ErrorCode, MissionGoal
 from skypilot.executive_progress import CoverageSnapshot, Progress, VehicleSnapshot
 from skypilot.executive_state import ExecState
-from skypilot.executive_watch import SilenceWatch
+from skypilot.silence import SilenceWatch
 
 # the coverage map as published (latched), with a reader queue: each cell entry's map counts
 COVERAGE_QOS = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
@@ -69,7 +69,7 @@ GOAL_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPol
                       durability=DurabilityPolicy.VOLATILE)
 _DEFAULTS = ExecutiveConfig()
 # the executor's own tick: vehicle_state's silence is counted only while this node is served
-# (executive_watch: a stall of the whole process is the watcher's, not the bridge's)
+# (skypilot.silence: a stall of the whole process is the watcher's, not the bridge's)
 WATCH_TICK_S = 0.1
 PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("bridge", "mavlink_bridge", "the bridge node whose takeoff / start / hold / land / rtl "

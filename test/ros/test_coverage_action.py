@@ -370,7 +370,7 @@ def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_s
         stale = [round(t - resumed, 3) for t, fresh in polls if not fresh]
         assert stale == [], f"judged stale after the process's own stall, at +{stale} s after it"
         # a bridge that really stops publishing is still judged silent: not before state_timeout_s,
-        # and within it plus the bounded grace (executive_watch.GRACE_S) and this machine's slack
+        # and within it plus the bounded grace (skypilot.silence.GRACE_S) and this machine's slack
         timer.cancel()
         last = sent[-1]
         assert wait(lambda: any(not fresh for t, fresh in polls if t > last), 2.0 + 3.0 + 10.0), \
