@@ -466,3 +466,21 @@ def test_the_refusal_of_a_place_with_unread_words_names_the_place() -> None:
 ])
 def test_tenth_probe_forms(text: str, kind: DirectiveKind, cells: set[tuple[int, int]]) -> None:
     assert cells_of(kinds(text), kind) == cells
+
+
+@pytest.mark.parametrize("text", ["avoid column 3 to column 5", "avoid x = 3 to x = 5", "never fly over x=3 through x=5",
+                                  "keep out of col 3 thru col 5"])
+def test_a_strip_said_end_to_end_is_avoided_whole(text: str) -> None:
+    """Read as its two end lines, column 4 was left flyable under a prohibition."""
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == {(x, y) for x in (3, 4, 5) for y in range(10)}
+
+
+@pytest.mark.parametrize(("text", "kind"), [("zip across row 2, do not sweep it", DirectiveKind.RAPID),
+                                            ("a quick pass over row 2, no detailed sweep there", DirectiveKind.RAPID)])
+def test_a_quick_pass_that_is_no_search_is_rapid(text: str, kind: DirectiveKind) -> None:
+    assert cells_of(kinds(text), kind) == {(x, 2) for x in range(10)}
+
+
+def test_a_quick_pass_beside_a_prohibition_of_the_same_place_is_still_refused() -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction("fly quickly over row 3, do not enter it", 10, 10)

@@ -999,3 +999,9 @@ cases:
 - {id: d933, family: rapid, size: [12, 12], text: "hurry across the east half; no searching there", expect: [{kind: rapid, region: {half: east}}]}
 - {id: d934, family: rapid, size: [10, 10], text: "a fast flight over column 1 will do, no careful sweep of it", expect: [{kind: rapid, region: {columns: [1, 1]}}]}
 - {id: d935, family: refuse, size: [10, 10], text: "fly quickly over row 3, do not enter it", refuse: true}
+- {id: d936, family: range, size: [12, 12], text: "the drone must stay out of x = 4 to x = 7", expect: [{kind: avoid, region: {columns: [4, 7]}}]}
+- {id: d937, family: strip, size: [12, 12], text: "careful pass over the band y=2 through y=5", expect: [{kind: focus, region: {rows: [2, 5]}}]}
+- {id: d938, family: rect, size: [12, 12], text: "skip the box y 6 to 9, x 0 to 2", expect: [{kind: skip, region: {rect: [[0, 6], [2, 9]]}}]}
+- {id: d939, family: coords, size: [12, 12], text: "a crane stands at column 3, row 8; keep away from it", expect: [{kind: avoid, region: {cells: [[3, 8]]}}]}
+- {id: d940, family: strip, size: [10, 10], text: "never overfly anything from row 2 through row 4", expect: [{kind: avoid, region: {rows: [2, 4]}}]}
+- {id: d941, family: strip, size: [10, 10], text: "keep out of column 6 to column 8", expect: [{kind: avoid, region: {columns: [6, 8]}}]}

@@ -124,6 +124,10 @@ class _RangeForms(_ReaderBase):
         if len(ranges) != 1:
             return _Pass.NEXT if not ranges else None
         (lo, hi), other = ranges[0], {"x": "y", "y": "x"}[t(j)]
+        if lo == hi and t(k2) in ("to", "-", "through", "thru", "until", "till"):
+            axis2, b, k5 = self.axis_value(k2 + 1)  # "y = 30 to y = 35": the strip, never its two ends
+            if axis2 == t(j) and b is not None:
+                return self._axis_pair(t(j), lo, b, k5)
         k3 = k2 + (t(k2) in (",", "and"))
         if t(k3) == other:  # "x 1-4, y 2-6": a rectangle
             k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between"))

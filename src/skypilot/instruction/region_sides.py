@@ -154,6 +154,16 @@ class _SideForms(_ReaderBase):
                 return inner[0], inner[1] + (t(inner[1]) == ")")
         raise RegionError(f"how many {noun} on the {side} side? e.g. 'the two {side}ern {noun}' or '{noun} 8 to 9'")
 
+    def _line_to_line(self, a: str, ranges: list[tuple[int, int]], k: int) -> tuple[list[tuple[int, int]], int]:
+        """"column 3 to column 5" is the strip 3..5, never its two ends (a hazard read as two lines
+        would leave column 4 flyable)."""
+        if len(ranges) != 1 or ranges[0][0] != ranges[0][1] or self.tok(k) not in ("to", "-", "through", "thru", "until", "till"):
+            return ranges, k
+        axis, b, k2 = self.axis_value(k + 1)
+        if b is None or axis != ("y" if a.startswith("row") else "x") or self.tok(k + 1) in ("x", "y"):
+            return ranges, k
+        return [(min(ranges[0][0], b), max(ranges[0][0], b))], k2
+
     def _crossing(self, a: str, ranges: list[tuple[int, int]], k: int) -> tuple[Region, int] | None:
         """"column 3 row 9" / "row 9 col 3" (no "and" between: one cell, as a grid reference
         is said), "columns 2-4 rows 1-3" (a rectangle); None where the other axis does not follow."""
@@ -230,6 +240,7 @@ class _SideForms(_ReaderBase):
                 # would leave row 4 flyable)
                 ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
             make = R.rows if a.startswith("row") else R.columns
+            ranges, k2 = self._line_to_line(a, ranges, k2)
             crossing = self._crossing(a, ranges, k2)
             if crossing is not None:
                 return crossing

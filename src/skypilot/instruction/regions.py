@@ -186,10 +186,13 @@ class _RegionReader(_SideForms, _RangeForms):
                 if self.cell(k):
                     c2, k2 = self.cell(k)  # type: ignore[misc]
                     return R.rectangle(c1, c2, w, h), k2
+            axes = self._read_axis_range(k) if t(k) in ("x", "y") else None  # "the rectangle x 0-4, y 15-19"
+            if isinstance(axes, tuple) and isinstance(axes[0], Region) and axes[0].name.startswith("rectangle"):
+                return axes
             raise RegionError("a rectangle needs two corners, e.g. 'from (1, 1) to (4, 6)'")
         if a in ("cell", "point", "position", "location", "spot", "at", "square") and not self.cell(j):
             k = j + 1 + (t(j + 1) in ("at", "number"))
-            if k > j + 1 and t(k) in ("column", "col", "row"):  # "the square at column 10, row 3"
+            if (k > j + 1 or a == "at") and t(k) in ("column", "col", "row"):  # "the square at column 10, row 3", "at column 2, row 5"
                 self.grid_ref = True
                 try:
                     ref = self._read_numbered(k)
