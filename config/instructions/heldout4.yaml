@@ -2,7 +2,7 @@
 # --heldout config/instructions/heldout4.yaml` (issue 22). Not to be opened by whoever changes the
 # readers before it is measured; once measured it is development data like the three before it.
 #
-# Written by hand on 2026-12-24 between 08:47 and 08:52 UTC (by `date` on this machine) by an
+# Written by hand on 2026-12-24 between 08:47 and 08:50 UTC (by `date` on this machine) by an
 # engineer (H9) who had NOT opened or searched the readers (src/skypilot/instruction/,
 # src/skypilot/llm/), the dev set (config/instructions/dev.yaml), heldout.yaml, heldout3.yaml, the
 # cases of heldout2.yaml (only its 45-line header was read, for the format), the word list, the
