@@ -33,6 +33,7 @@ import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 
+from ..silence import SilenceWatch
 from .autopilot_reports import AutopilotReports, log_report
 from .bridge_plans import BridgePlans
 from .bridge_settings import BridgeSettings
@@ -90,10 +91,10 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         self._att = (1.0, 0.0, 0.0, 0.0)
         self._battery = (math.nan, math.nan)
         self._landed_state = 0               # EXTENDED_SYS_STATE (0: not reported)
-        self._range = (math.nan, 0.0)        # DISTANCE_SENSOR height (m), when heard
+        self._range, self._range_heard = math.nan, SilenceWatch(1.0, clock=self.link.clock)  # DISTANCE_SENSOR (m)
         self._home_count = 0                 # HOME_POSITION messages heard (PX4 re-sets it at arming)
         self._home_heard_at = 0.0            # monotonic time of the last HOME_POSITION
-        self._global_alt = (math.nan, 0.0)   # GLOBAL_POSITION_INT altitude AMSL (m), when heard
+        self._global_alt, self._global_heard = math.nan, SilenceWatch(2.0, clock=self.link.clock)  # AMSL (m)
         self._armed_at = 0.0                 # monotonic time our last arm was accepted
         self.readiness = ArmReadiness()      # SYS_STATUS: can the autopilot arm now?
         self.estimate = EstimateWatch()      # ESTIMATOR_STATUS + positions: settled on the ground?
@@ -239,7 +240,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
             self._yaw_ned = msg.yaw
             self._att = attitude_enu_from_px4_euler(msg.roll, msg.pitch, msg.yaw)
         elif t == "GLOBAL_POSITION_INT":
-            self._global_alt = (msg.alt / 1000.0, time.monotonic())
+            self._global_alt = msg.alt / 1000.0
+            self._global_heard.heard(time.monotonic())
         elif t == "HOME_POSITION":
             self._home_count += 1
             self._home_heard_at = time.monotonic()
@@ -261,7 +263,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         elif t == "EXTENDED_SYS_STATE":
             self._landed_state = msg.landed_state
         elif t == "DISTANCE_SENSOR":
-            self._range = (range_height(msg), time.monotonic())
+            self._range = range_height(msg)
+            self._range_heard.heard(time.monotonic())
         elif t == "SYS_STATUS":
             self.readiness.on_sys_status(msg)
             remaining = msg.battery_remaining / 100.0 if msg.battery_remaining >= 0 else math.nan
@@ -437,11 +440,11 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
 
     def heights(self) -> dict[str, float]:
         """Every height the vehicle reports, metres: the estimate (above home) and the range
-        finder (above the ground, NaN when silent for 1 s)."""
+        finder (above the ground, NaN when silent for 1 s of the link's served time, at most
+        1 + ``GRACE_S`` s of wall-clock time)."""
         pos = self.position_enu()
-        rng, at = self._range
         return {"estimate": pos[2] if pos is not None else math.nan,
-                "range finder": rng if time.monotonic() - at < 1.0 else math.nan}
+                "range finder": math.nan if self._range_heard.silent(time.monotonic()) else self._range}
 
     # --- safety ---
     def _check_breach(self) -> None:

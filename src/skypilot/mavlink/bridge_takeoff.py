@@ -144,9 +144,9 @@ class BridgeFlightStart:
         bases = []
         if self._home is not None and self._home_heard_at > self._armed_at:
             bases.append(self._home.alt_m)
-        alt, heard = self._global_alt
-        if math.isfinite(alt) and time.monotonic() - heard < 2.0:
-            bases.append(alt)
+        # heard within 2 s of the link's served time: a stall of this process is not a stale altitude
+        if math.isfinite(self._global_alt) and not self._global_heard.silent(time.monotonic()):
+            bases.append(self._global_alt)
         if not bases and self._home is not None:
             log.warning("no HOME_POSITION after arming and no GLOBAL_POSITION_INT within %.0f s: "
                         "take-off altitude above the home from before arming", timeout_s)

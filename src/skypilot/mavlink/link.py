@@ -10,7 +10,11 @@ and no real GCS and a lost real GCS no longer triggers its data-link-loss failsa
 EVENTs, which carry the same reasons, come on every link (docs/bridge_px4_texts.md), and
 declares the link lost after ``link_timeout_s`` of silence, then reopens the transport every
 ``reconnect_interval_s`` until the autopilot is heard again (a USB re-plug or a restarted
-radio needs the reopen; UDP just keeps listening).
+radio needs the reopen; UDP just keeps listening). Silence is counted on the loop's own turns
+(``skypilot.silence``): each turn first reads everything queued in the socket, and a turn that
+comes late (this process stalled: every thread queued for the GIL on a loaded machine) counts at
+most 0.5 s of its gap, so the link's own starvation is not the autopilot's silence; a loop
+starved for good still judges the link lost ``GRACE_S`` (3 s) after ``link_timeout_s``.
 
 Lock-on: a HEARTBEAT alone proves nothing (anyone can send one). A sender becomes the
 autopilot when, from one source address and sysid/compid, it has
@@ -43,6 +47,7 @@ from dataclasses import dataclass, field
 
 from skypilot.errors import SkypilotError
 
+from ..silence import ServedClock, SilenceWatch
 from ..validation import check_int, check_number
 from .autopilot_reports import AutopilotReports
 from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
@@ -197,7 +202,10 @@ class MavLink:
         self._running = threading.Event()
         self._connected = threading.Event()
         self._ever_connected = False
-        self._last_rx = 0.0
+        # the loop's turns serve this clock; the autopilot's silence and any stream the owner
+        # watches (SilenceWatch(..., clock=link.clock), heard in a handler) are counted on it
+        self.clock = ServedClock()
+        self._silence = SilenceWatch(config.link_timeout_s, clock=self.clock)
         self._last_reopen = 0.0
         self.healthy = True  # the owner clears this on an internal fault: heartbeats stop
         # optional: asked before each HEARTBEAT; False (e.g. a watchdog not fed) skips it
@@ -301,12 +309,17 @@ class MavLink:
                 self._subs.remove(sub)
 
     # --- the loop ---
+    # datagrams read per turn at most: everything queued is heard before the link is judged,
+    # but a flood cannot stop our HEARTBEAT
+    RX_BURST = 256
+
     def _run(self) -> None:
         next_hb = 0.0
         period = 1.0 / self.config.heartbeat_hz
         while self._running.is_set():
             transport = self._transport
             now = time.monotonic()
+            self.clock.tick(now)  # this turn was served (a late one counts at most MAX_GAP_S)
             if now >= next_hb:
                 if self.healthy and (self.health_check is None or self.health_check()):
                     self._send_heartbeat()
@@ -315,16 +328,21 @@ class MavLink:
                 time.sleep(0.01)
                 continue
             data = transport.recv(min(0.02, max(0.0, next_hb - now)))
-            if data:
-                source = transport.last_source
-                if (self.autopilot_address is not None and source is not None
-                        and source != self.autopilot_address and self._connected.is_set()):
-                    # not our autopilot's address: never decoded, never answered
-                    self.stats.rx_other_address += 1
-                else:
-                    for msg in self.codec.unpack(data):
-                        self._accept(msg, source)
+            for _ in range(self.RX_BURST):
+                if not data:
+                    break
+                self._take(data, transport.last_source)
+                data = transport.recv(0.0)
             self._check_link(time.monotonic())
+
+    def _take(self, data: bytes, source: tuple[str, int] | None) -> None:
+        if (self.autopilot_address is not None and source is not None
+                and source != self.autopilot_address and self._connected.is_set()):
+            # not our autopilot's address: never decoded, never answered
+            self.stats.rx_other_address += 1
+            return
+        for msg in self.codec.unpack(data):
+            self._accept(msg, source)
 
     def _send_heartbeat(self) -> None:
         # base_mode 0 / custom_mode 0: we are not a flight controller; state ACTIVE (4)
@@ -360,7 +378,7 @@ class MavLink:
                 or tgt_comp not in (0, self.config.compid)):
             self.stats.rx_not_for_us += 1
             return
-        self._last_rx = time.monotonic()
+        self._silence.heard(time.monotonic())
         if not self._connected.is_set():
             self._connected.set()
             if self._ever_connected:
@@ -470,11 +488,11 @@ class MavLink:
                  f"; also heard, not taken: {'; '.join(others)}" if others else "")
 
     def _check_link(self, now: float) -> None:
-        if self._connected.is_set() and now - self._last_rx > self.config.link_timeout_s:
+        if self._connected.is_set() and self._silence.silent(now):
             self._connected.clear()
             self.stats.link_losses += 1
             self._last_reopen = now
-            log.warning("link lost: nothing from autopilot for %.1f s", self.config.link_timeout_s)
+            log.warning("link lost: nothing from autopilot for %.1f s", self._silence.silence_s(now))
             self._notify(False)
         elif (not self._connected.is_set() and self._ever_connected
               and now - self._last_reopen >= self.config.reconnect_interval_s):
