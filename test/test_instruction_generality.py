@@ -484,3 +484,11 @@ def test_a_quick_pass_that_is_no_search_is_rapid(text: str, kind: DirectiveKind)
 def test_a_quick_pass_beside_a_prohibition_of_the_same_place_is_still_refused() -> None:
     with pytest.raises(InstructionError):
         parse_instruction("fly quickly over row 3, do not enter it", 10, 10)
+
+
+def test_the_rest_after_a_region_without_an_action_is_not_that_region_too() -> None:
+    """"rows 4 to 7 only, the rest ...": the rest was read in the same phrase as rows 4-7, so
+    the whole field was skipped and rows 4-7 silently lost."""
+    k = kinds("rows 4 to 7 only, the rest was searched already")
+    assert cells_of(k, DirectiveKind.COVER) == {(x, y) for x in range(10) for y in (4, 5, 6, 7)}
+    assert len(cells_of(k, DirectiveKind.SKIP)) == 60

@@ -220,6 +220,9 @@ class _Grouper:
             self.close()  # "sweep the field but zigzag in quadrant 3": unread words split ...
             self.cur.has_unknown = carried  # ... and belong to what follows them
         cur = self.cur
+        if it.value is Special.REST and cur.regions and not cur.cues and not cur.except_mode and not cur.neg_pending:
+            self.close()  # "rows 4 to 7 only, the rest was searched": the rest is not rows 4 to 7 too
+        cur = self.cur
         if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
             cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
             cur.keep_next = False
