@@ -1005,3 +1005,13 @@ cases:
 - {id: d939, family: coords, size: [12, 12], text: "a crane stands at column 3, row 8; keep away from it", expect: [{kind: avoid, region: {cells: [[3, 8]]}}]}
 - {id: d940, family: strip, size: [10, 10], text: "never overfly anything from row 2 through row 4", expect: [{kind: avoid, region: {rows: [2, 4]}}]}
 - {id: d941, family: strip, size: [10, 10], text: "keep out of column 6 to column 8", expect: [{kind: avoid, region: {columns: [6, 8]}}]}
+- {id: d942, family: only, size: [10, 10], text: "look over quadrant 1 and nothing else", only: true, expect: [{kind: cover, region: {quadrant: 1}}]}
+- {id: d943, family: only, size: [10, 10], text: "columns 0 to 2 only, the remainder belongs to another team's patch", only: true, expect: [{kind: cover, region: {columns: [0, 2]}}]}
+- {id: d944, family: skip, size: [10, 10], text: "do not waste energy on the top half", expect: [{kind: skip, region: {half: north}}]}
+- {id: d945, family: skip, size: [10, 10], text: "quadrant 4 is somebody else's area", expect: [{kind: skip, region: {quadrant: 4}}]}
+- {id: d946, family: skip, size: [10, 10], text: "row 9 was looked at by the ground team, so no need", expect: [{kind: skip, region: {rows: [9, 9]}}]}
+- {id: d947, family: skip, size: [10, 10], text: "we do not need the left column", expect: [{kind: skip, region: {columns: [0, 0]}}]}
+- {id: d948, family: cover, size: [10, 10], text: "nothing to avoid, cover everything", expect: [{kind: cover, region: {all: true}}]}
+- {id: d949, family: multi, size: [10, 10], text: "Three points. First: avoid column 9. Second: search row 0 slowly. Third: the rest as usual.", expect: [{kind: avoid, region: {columns: [9, 9]}}, {kind: focus, region: {rows: [0, 0]}}]}
+- {id: d950, family: hazard, size: [10, 10], text: "pylons at (2,3) and (6,6); steer clear of both of them", expect: [{kind: avoid, region: {cells: [[2, 3], [6, 6]]}}]}
+- {id: d951, family: only, size: [10, 10], text: "restrict the survey to the bottom half", only: true, expect: [{kind: cover, region: {half: south}}]}

@@ -43,7 +43,7 @@ def _ph(*phrases: str) -> list[tuple[str, ...]]:
 
 
 # pronouns that stand for a region said before ("a mast on column 3, keep the drone off it")
-PRONOUNS = {("it",), ("them",), ("there",), ("that",), ("those",), ("this",), ("that", "area"),
+PRONOUNS = {("it",), ("both",), ("both", "of", "them"), ("all", "of", "them"), ("them",), ("there",), ("that",), ("those",), ("this",), ("that", "area"),
             ("that", "spot"), ("that", "cell"), ("that", "place"), ("those", "cells"),
             *((d, n) for d in ("that", "this", "those", "these") for n in (
                 "row", "rows", "column", "columns", "quadrant", "quadrants", "block", "corner", "strip", "area",
@@ -185,6 +185,20 @@ _add(It.CUE, Cat.FOCUS, False, "double density", "at double density", "twice the
      "extra density", "higher density", "high density", "more densely", "denser", "more thoroughly")
 _add(It.CUE, Cat.AVOID, True, "hands off", "keep your hands off", "keep out", "keep clear", "stay clear",
      "do not disturb", "don't disturb")
+# batch 10: scope said after the task ("search X and that's it"), a task for the whole mission;
+# somebody else's area; effort not to spend; list labels ("One: ...", "Two hazards: ...")
+_add(It.ONLY, True, False, "and that's it", "and that is it", "and that's all", "and that is all", "and nothing else",
+     "and nothing more", *(f"{v} the {n} to" for v in ("limit", "restrict", "confine") for n in (
+         "task", "survey", "sweep", "coverage", "flight plan", "work")))
+_add(It.CUE, Cat.SKIP, False, *(f"{a} {b}" for a in ("not our", "someone else's", "somebody else's", "another team's")
+                                  for b in ("sector", "area", "zone", "job", "responsibility", "problem", "patch")))
+_add(It.CUE, Cat.SKIP, True, *(f"{a} waste {b} on" for a in ("don't", "do not", "no need to") for b in (
+    "time", "battery", "effort", "energy", "flight time")), "don't need", "do not need", "we don't need")
+_add(It.CUE, Cat.SKIP, False, "no need", "not needed there", "no need there")
+_add(It.KEEP, False, False, "nothing to avoid", *(f"{n} :" for n in (
+    "one", "two", "three", "four", "five", "first", "second", "third", "fourth", "fifth")),
+     *(f"{n} {w} :" for n in ("two", "three", "four", "five", "several", "some") for w in (
+         "things", "points", "items", "notes", "changes", "issues", "hazards", "obstacles")))
 # "too windy to fly safely": a reason that forbids
 _add(It.CUE, Cat.AVOID, False, *(f"too {a}{tail}" for a in (
     "windy", "dangerous", "risky", "hot", "smoky", "turbulent", "steep", "crowded", "busy", "unsafe", "hazardous")
