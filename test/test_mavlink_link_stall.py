@@ -111,3 +111,19 @@ def test_watches_sharing_one_served_clock_count_only_its_served_time():
     assert b.silence_s(15.5) == pytest.approx(2.0)
     # then the loop is starved for good: b is judged on the wall-clock bound, 2.5 s counted
     assert not b.silent(10.0 + 3.0 + GRACE_S - 0.01) and b.silent(10.0 + 3.0 + GRACE_S + 0.01)
+
+
+def test_the_take_off_altitude_keeps_the_vehicles_own_altitude_after_a_stall_of_the_whole_process():
+    # a baro estimate 1.5 m above home: the take-off base is the vehicle's own altitude
+    # (GLOBAL_POSITION_INT), used when heard within 2 s
+    sim = start_sim(**BOOTED, baro_bias_m=-1.5, baro_swing_m=0.0)
+    bridge = start_bridge(sim)
+    try:
+        assert wait_until(lambda: bridge._home is not None and bridge._takeoff_amsl(1.0) > bridge._home.alt_m + 2.0, 5.0)
+        before = bridge._takeoff_amsl(1.0)  # the vehicle's altitude + 1 m
+        hold_the_gil(2.5)  # longer than the 2 s; this thread judges before the link reads again
+        assert bridge._takeoff_amsl(1.0) == pytest.approx(before, abs=0.05), \
+            "the process's own stall made the vehicle's altitude stale: the take-off base fell to home"
+    finally:
+        bridge.close()
+        sim.stop()
