@@ -492,3 +492,9 @@ def test_the_rest_after_a_region_without_an_action_is_not_that_region_too() -> N
     k = kinds("rows 4 to 7 only, the rest was searched already")
     assert cells_of(k, DirectiveKind.COVER) == {(x, y) for x in range(10) for y in (4, 5, 6, 7)}
     assert len(cells_of(k, DirectiveKind.SKIP)) == 60
+
+
+def test_two_edits_and_a_new_first_letter_is_no_typo() -> None:
+    """"lambing" was "combing" (a search verb): "no-fly, sheep lambing" read as avoid and search."""
+    assert correct_word("lambing") != "combing"
+    assert correct_word("carefullly") == "carefully"

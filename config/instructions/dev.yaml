@@ -1015,3 +1015,4 @@ cases:
 - {id: d949, family: multi, size: [10, 10], text: "Three points. First: avoid column 9. Second: search row 0 slowly. Third: the rest as usual.", expect: [{kind: avoid, region: {columns: [9, 9]}}, {kind: focus, region: {rows: [0, 0]}}]}
 - {id: d950, family: hazard, size: [10, 10], text: "pylons at (2,3) and (6,6); steer clear of both of them", expect: [{kind: avoid, region: {cells: [[2, 3], [6, 6]]}}]}
 - {id: d951, family: only, size: [10, 10], text: "restrict the survey to the bottom half", only: true, expect: [{kind: cover, region: {half: south}}]}
+- {id: d952, family: hazard, size: [10, 10], text: "keep off column 2, the ewes are lambing there", expect: [{kind: avoid, region: {columns: [2, 2]}}]}

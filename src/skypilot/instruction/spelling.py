@@ -118,7 +118,8 @@ def _nearest(word: str) -> str | None:
     for d in _deletes(word, limit):
         cands |= index.get(d, set())
     scored = sorted((_dl_distance(word, c), c) for c in cands)
-    scored = [(s, c) for s, c in scored if s <= limit]
+    # two edits and a new first letter is another word, not a typo ("lambing" is not "combing")
+    scored = [(s, c) for s, c in scored if s <= 1 or s <= limit and c[0] == word[0]]
     if not scored:
         return None
     if len(word) <= 4 and (word in english_words() or len(word) < 4 or not english_words()):
