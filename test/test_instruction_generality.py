@@ -498,3 +498,16 @@ def test_two_edits_and_a_new_first_letter_is_no_typo() -> None:
     """"lambing" was "combing" (a search verb): "no-fly, sheep lambing" read as avoid and search."""
     assert correct_word("lambing") != "combing"
     assert correct_word("carefullly") == "carefully"
+
+
+def test_a_scope_before_a_prohibition_inside_it_is_no_loose_place() -> None:
+    k = kinds("Ignore the bottom half. In the top half, keep off row 7.")
+    assert cells_of(k, DirectiveKind.AVOID) == {(x, 7) for x in range(10)}
+    spec = parse_instruction("in the west half, never enter column 8", 10, 10)
+    assert any("no action given" in u for u in spec.unparsed)  # not inside the scope: still a loose place
+
+
+def test_a_second_task_after_a_comma_and() -> None:
+    k = kinds("skip rows 0 and 1, and give row 8 a careful search")
+    assert cells_of(k, DirectiveKind.FOCUS) == {(x, 8) for x in range(10)}
+    assert len(cells_of(k, DirectiveKind.SKIP)) == 20

@@ -1016,3 +1016,6 @@ cases:
 - {id: d950, family: hazard, size: [10, 10], text: "pylons at (2,3) and (6,6); steer clear of both of them", expect: [{kind: avoid, region: {cells: [[2, 3], [6, 6]]}}]}
 - {id: d951, family: only, size: [10, 10], text: "restrict the survey to the bottom half", only: true, expect: [{kind: cover, region: {half: south}}]}
 - {id: d952, family: hazard, size: [10, 10], text: "keep off column 2, the ewes are lambing there", expect: [{kind: avoid, region: {columns: [2, 2]}}]}
+- {id: d953, family: multi, size: [10, 10], text: "Within the east half, stay off column 9. Search everything else.", expect: [{kind: avoid, region: {columns: [9, 9]}}]}
+- {id: d954, family: refuse, size: [10, 10], text: "within the east half, stay off row 2", refuse: true}
+- {id: d955, family: multi, size: [10, 10], text: "avoid column 0, skip row 9, and give quadrant 4 a fast pass", expect: [{kind: avoid, region: {columns: [0, 0]}}, {kind: skip, region: {rows: [9, 9]}}, {kind: rapid, region: {quadrant: 4}}]}

@@ -72,9 +72,10 @@ def _mark_splits(items: list[Item]) -> None:
             items[k + 1].value in (Cat.MOVE, Cat.TRANSIT) and not items[k + 1].prefix
         ):
             cue = Item(It.CUE, Cat.AVOID, cue.start, items[k + 1].end)  # "row 2 should never be entered"
-        contrast = it.value == "but" and i > 0 and items[i - 1].value == "," and cue is not None and (
-            cue.kind is It.CUE and cue.value in (Cat.FOCUS, Cat.RAPID) and not cue.verb
-        )  # "search the top half, but the north-west quadrant quickly": a second task, not an exception
+        contrast = it.value in ("but", "and") and i > 0 and items[i - 1].value == "," and cue is not None and (
+            cue.kind is It.CUE and cue.value in (Cat.FOCUS, Cat.RAPID) and (not cue.verb or it.value == "and")
+        )  # "search the top half, but / and the north-west quadrant quickly", ", and give row 8 a careful
+        # search": a second task, not an exception
         if regions and cue is not None and cue.kind is It.CUE and (cue.value in (Cat.AVOID, Cat.SKIP) or contrast) and (
             not cue.verb or not cue.prefix  # "(2, 5) is a no-go", "quadrant II: keep off"
         ):

@@ -170,6 +170,13 @@ def _apply_scopes(phrases: list[_Phrase], toks: list[Token]) -> list[_Phrase]:
         last = out[-1] if out else None
         if last is not None and _scopes(last, p, toks):
             scope = R.union([x for x in last.regions if isinstance(x, Region)])
+            if _forbids(p):
+                if all(isinstance(x, Region) and x.cells <= scope.cells for x in p.regions):
+                    p.items = last.items + p.items  # "in the north half, keep off row 7": row 7, whole
+                    out[-1] = p
+                else:
+                    out.append(p)  # never narrowed: "in quadrant 3, avoid column 1" avoids it all
+                continue
             inner = [Region(f"{x.name} in {scope.name}", x.cells & scope.cells) for x in p.regions if isinstance(x, Region)]
             if any(not x.cells for x in inner):
                 raise InstructionError(f"'{_words(toks, p)}' names no cell inside {scope.name}")
@@ -185,8 +192,8 @@ def _scopes(last: _Phrase, p: _Phrase, toks: list[Token]) -> bool:
     if not (last.role == p.role == "task" and last.regions and not last.cues and not last.neg_pending
             and p.cues and p.regions and last.sentence == p.sentence and last.items and p.marker is None):
         return False
-    if not all(isinstance(x, Region) for x in last.regions + p.regions) or _forbids(p):
-        return False  # a prohibition is never narrowed by a scope: "in quadrant 3, avoid column 1" avoids it all
+    if not all(isinstance(x, Region) for x in last.regions + p.regions):
+        return False
     a = last.items[0].start
     lead = a - 1
     while lead >= 0 and toks[lead].text in ("the", "a"):
