@@ -511,3 +511,9 @@ def test_a_second_task_after_a_comma_and() -> None:
     k = kinds("skip rows 0 and 1, and give row 8 a careful search")
     assert cells_of(k, DirectiveKind.FOCUS) == {(x, 8) for x in range(10)}
     assert len(cells_of(k, DirectiveKind.SKIP)) == 20
+
+
+def test_a_plural_pronoun_stands_for_every_place_of_the_list() -> None:
+    """"a mast at (1, 8) and a tower at (8, 1). Avoid them." took only (8, 1): (1, 8) was a loose place (refused)."""
+    k = kinds("a mast at (1,8) and a tower at (8,1). Avoid them.")
+    assert cells_of(k, DirectiveKind.AVOID) == {(1, 8), (8, 1)}

@@ -357,6 +357,8 @@ _add(It.HOME, True, False,
      "go home", "fly home", "head home", "come back home", "return to the starting point",
      "return to where you started", "return", "head back", "fly back", "go back")
 _add(It.PRONOUN, True, False, *(" ".join(p) for p in PRONOUNS))
+# plural: "a mast at (1, 8) and a turbine at (8, 1); avoid both" stands for every place just listed
+_add(It.PRONOUN, "plural", False, "both", "both of them", "them", "those", "these", "each of them")
 _add(It.PRONOUN, "which", False, "which", "which you should", "which you must", "which is", "which are")
 _add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also", "as well")
 _add(It.CONN, "or", False, "or", "nor")

@@ -32,6 +32,7 @@ class _Phrase:
     unknown_after_region: bool = False
     keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
     pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
+    plural: bool = False  # "both" / "them": for every place of the list said just before
     margin: int = 0  # an avoid's margin in cells ("stay 2 cells away from X")
     kept: list[Special] = field(default_factory=list)
     exclaimed: bool = False  # its sentence ends in "!" ("Careful!!")
@@ -194,6 +195,7 @@ class _Grouper:
             self.cur.regions, self.cur.pronoun = list(carried), True
         elif kind is It.PRONOUN:
             self.cur.pronoun = True
+            self.cur.plural |= it.value == "plural"
         elif kind is It.CONN and it.prefix:
             self.close()  # see _mark_splits
         elif kind is It.CONN and it.value != "or" and self.cur.pronoun and self.cur.cues and not self.cur.regions:

@@ -95,6 +95,12 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             and (last.sentence == p.sentence or p.pronoun or _forbids(p))
             and p.marker is None
         ):
+            if p.plural:  # "a mast at (1, 8) and a turbine at (8, 1). Avoid both.": the whole list
+                listed = _listed_before(merged)
+                del merged[len(merged) - len(listed):]
+                last.regions = [r for q in listed for r in q.regions]
+                last.items = [x for q in listed for x in q.items]
+                merged.append(last)
             last.cues.extend(p.cues)
             last.items.extend(p.items)
             last.only |= p.only
@@ -118,8 +124,21 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             continue
         if last is not None and _refers_back(last, p):
             p.regions = list(last.regions)  # "... the rectangle (5, 5)-(9, 9). Scan it meticulously."
+            if p.plural:  # "a mast at (1, 8) and a turbine at (8, 1). Avoid both.": the whole list
+                p.regions = [r for q in _listed_before(merged) for r in q.regions]
+                del merged[len(merged) - len(_listed_before(merged)):]
         merged.append(p)
     return merged
+
+
+def _listed_before(merged: list[_Phrase]) -> list[_Phrase]:
+    """The phrases of places with no action said one after another in the sentence of the last."""
+    out: list[_Phrase] = []
+    for q in reversed(merged):
+        if q.cues or q.neg_pending or not q.regions or q.role != "task" or q.sentence != merged[-1].sentence:
+            break
+        out.insert(0, q)
+    return out or merged[-1:]
 
 
 def _refers_back(last: _Phrase, p: _Phrase) -> bool:
