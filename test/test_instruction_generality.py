@@ -517,3 +517,10 @@ def test_a_plural_pronoun_stands_for_every_place_of_the_list() -> None:
     """"a mast at (1, 8) and a tower at (8, 1). Avoid them." took only (8, 1): (1, 8) was a loose place (refused)."""
     k = kinds("a mast at (1,8) and a tower at (8,1). Avoid them.")
     assert cells_of(k, DirectiveKind.AVOID) == {(1, 8), (8, 1)}
+
+
+@pytest.mark.parametrize("text", ["never go anywhere but row 2", "no entry anywhere except row 2",
+                                  "do not fly anything other than row 2"])
+def test_nowhere_but_a_place_avoids_everything_else(text: str) -> None:
+    """"never go anywhere but row 2" avoided row 2 alone and flew the rest: a geofence lost."""
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == {(x, y) for x in range(10) for y in range(10) if y != 2}

@@ -1021,3 +1021,5 @@ cases:
 - {id: d955, family: multi, size: [10, 10], text: "avoid column 0, skip row 9, and give quadrant 4 a fast pass", expect: [{kind: avoid, region: {columns: [0, 0]}}, {kind: skip, region: {rows: [9, 9]}}, {kind: rapid, region: {quadrant: 4}}]}
 - {id: d956, family: hazard, size: [10, 10], text: "there is a silo on (0,9) and a water tower on (9,0). Give those a wide berth.", expect: [{kind: avoid, region: {cells: [[0, 9], [9, 0]]}}]}
 - {id: d957, family: focus, size: [10, 10], text: "a backpack at (2,2) and a shoe at (5,5). search both of them carefully", expect: [{kind: focus, region: {cells: [[2, 2], [5, 5]]}}]}
+- {id: d958, family: except, size: [10, 10], text: "the drone is not to go anywhere but the left half", expect: [{kind: avoid, region: {except: {half: west}}}]}
+- {id: d959, family: except, size: [10, 10], text: "don't enter anything except column 4", expect: [{kind: avoid, region: {except: {columns: [4, 4]}}}]}

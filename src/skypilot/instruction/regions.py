@@ -246,8 +246,9 @@ class _RegionReader(_SideForms, _RangeForms):
             return R.cells_region(corners, w, h, "the four corner cells"), k + 2
         if k > j and t(k) == "corners" and t(k - 1) in ("four", "4"):  # "all four corners"
             return R.cells_region(corners, w, h, "the four corner cells"), k + 1
-        if a == "all" and t(j + 1) in ("but", "except", "apart", "save", "excluding", "besides", "minus", "other"):
-            return R.whole(w, h), j + 1  # "avoid all but quadrant I"
+        if a in ("all", "anywhere", "anything") and t(j + 1) in (
+                "but", "except", "apart", "save", "excluding", "besides", "minus", "other"):
+            return R.whole(w, h), j + 1  # "avoid all but quadrant I", "never go anywhere but row 2"
         if a == "it" and t(j + 1) == "all":
             return R.whole(w, h), j + 2  # "cover it all"
         if a == "everywhere" and j > 0 and self.t[j - 1].is_word and t(j - 1) not in _FILLER and (t(j - 1),) not in _LEX:
