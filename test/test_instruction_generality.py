@@ -524,3 +524,9 @@ def test_a_plural_pronoun_stands_for_every_place_of_the_list() -> None:
 def test_nowhere_but_a_place_avoids_everything_else(text: str) -> None:
     """"never go anywhere but row 2" avoided row 2 alone and flew the rest: a geofence lost."""
     assert cells_of(kinds(text), DirectiveKind.AVOID) == {(x, y) for x in range(10) for y in range(10) if y != 2}
+
+
+def test_a_third_person_landing_describes_and_routes_nothing() -> None:
+    """"the balloon lands in the middle ..., keep out of the centre" set the end inside the avoid (refused)."""
+    spec = parse_instruction("The balloon lands in the middle of the field, so keep out of the centre.", 10, 10)
+    assert spec.end is None and spec.of_kind(DirectiveKind.AVOID)

@@ -1023,3 +1023,4 @@ cases:
 - {id: d957, family: focus, size: [10, 10], text: "a backpack at (2,2) and a shoe at (5,5). search both of them carefully", expect: [{kind: focus, region: {cells: [[2, 2], [5, 5]]}}]}
 - {id: d958, family: except, size: [10, 10], text: "the drone is not to go anywhere but the left half", expect: [{kind: avoid, region: {except: {half: west}}}]}
 - {id: d959, family: except, size: [10, 10], text: "don't enter anything except column 4", expect: [{kind: avoid, region: {except: {columns: [4, 4]}}}]}
+- {id: d960, family: hazard, size: [10, 10], text: "the air ambulance lands on quadrant 1 at noon; stay out of that quadrant", expect: [{kind: avoid, region: {quadrant: 1}}]}

@@ -70,7 +70,8 @@ NEVER_CORRECTED = frozenset(
     shed sheds barn barns hut road roads track tracks rail river pond lake pool well wall walls
     fence fences gate rock rocks hill ridge mine mines tank tanks truck trucks car cars van
     boat drone drones""".split()
-)
+) | frozenset(  # third persons of the start / end verbs describe ("the balloon lands in the middle"), never route
+    "lands starts finishes returns departs launches begins".split())
 
 
 @lru_cache(maxsize=1)
