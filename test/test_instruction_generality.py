@@ -530,3 +530,8 @@ def test_a_third_person_landing_describes_and_routes_nothing() -> None:
     """"the balloon lands in the middle ..., keep out of the centre" set the end inside the avoid (refused)."""
     spec = parse_instruction("The balloon lands in the middle of the field, so keep out of the centre.", 10, 10)
     assert spec.end is None and spec.of_kind(DirectiveKind.AVOID)
+
+
+def test_done_it_already_is_a_skip_of_the_place_said_before() -> None:
+    """"did it" was read as an auxiliary ("did it matter"), so "already" had no region (refused)."""
+    assert len(cells_of(kinds("the left half. we did it already."), DirectiveKind.SKIP)) == 50

@@ -1024,3 +1024,4 @@ cases:
 - {id: d958, family: except, size: [10, 10], text: "the drone is not to go anywhere but the left half", expect: [{kind: avoid, region: {except: {half: west}}}]}
 - {id: d959, family: except, size: [10, 10], text: "don't enter anything except column 4", expect: [{kind: avoid, region: {except: {columns: [4, 4]}}}]}
 - {id: d960, family: hazard, size: [10, 10], text: "the air ambulance lands on quadrant 1 at noon; stay out of that quadrant", expect: [{kind: avoid, region: {quadrant: 1}}]}
+- {id: d961, family: skip, size: [10, 10], text: "the top row? someone has done that already", expect: [{kind: skip, region: {rows: [9, 9]}}]}

@@ -359,6 +359,10 @@ _add(It.HOME, True, False,
 _add(It.PRONOUN, True, False, *(" ".join(p) for p in PRONOUNS))
 # plural: "a mast at (1, 8) and a turbine at (8, 1); avoid both" stands for every place just listed
 _add(It.PRONOUN, "plural", False, "both", "both of them", "them", "those", "these", "each of them")
+# "we did it already": the object of a done task, not an auxiliary ("did it" alone is, below)
+_add(It.PRONOUN, True, False, *(f"{a} {b} {c}" for a in ("we", "i", "they", "you", "someone", "somebody")
+                                for b in ("did", "have done", "'ve done", "had done", "already did")
+                                for c in ("it", "that", "this", "them")))
 _add(It.PRONOUN, "which", False, "which", "which you should", "which you must", "which is", "which are")
 _add(It.CONN, "and", False, "and", "&", "as well as", "plus", "also", "and also", "as well")
 _add(It.CONN, "or", False, "or", "nor")
