@@ -535,3 +535,9 @@ def test_a_third_person_landing_describes_and_routes_nothing() -> None:
 def test_done_it_already_is_a_skip_of_the_place_said_before() -> None:
     """"did it" was read as an auxiliary ("did it matter"), so "already" had no region (refused)."""
     assert len(cells_of(kinds("the left half. we did it already."), DirectiveKind.SKIP)) == 50
+
+
+def test_a_block_centred_on_a_cell() -> None:
+    assert cells_of(kinds("avoid the 3x3 block centred on (3, 3)"), DirectiveKind.AVOID) == {
+        (x, y) for x in (2, 3, 4) for y in (2, 3, 4)}
+    assert cells_of(kinds("avoid the 3x3 block around (9, 9)"), DirectiveKind.AVOID) == {(8, 8), (8, 9), (9, 8), (9, 9)}

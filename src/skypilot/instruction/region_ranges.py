@@ -166,6 +166,15 @@ class _RangeForms(_ReaderBase):
         nx, ny, k = size
         k += t(k) in ("cell", "cells")
         k += t(k) in _BLOCK_NOUNS
+        centred = t(k) in ("centred", "centered", "around") or t(k) in ("centre", "center") and t(k + 1) in ("on", "at")
+        if corner is None and centred and nx % 2 == ny % 2 == 1:
+            k2 = k + 1 + (t(k + 1) in ("on", "at", "around"))  # "the 3x3 block centred on (3, 3)"
+            inner = self.read(k2)
+            if inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == 1:
+                (cx, cy), = inner[0].cells  # the block, cut at the field's edges
+                lo = (max(cx - nx // 2, 0), max(cy - ny // 2, 0))
+                hi = (min(cx + nx // 2, self.w - 1), min(cy + ny // 2, self.h - 1))
+                return R.rectangle(lo, hi, self.w, self.h), inner[1]
         if corner is None:
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
