@@ -138,6 +138,8 @@ _add(It.ONLY, True, False, "limit the search to", "restrict the search to", "con
      "keep the search to", "limit it to", "restrict it to", "limit yourself to", "restrict yourself to",
      "limit the mission to", "restrict the mission to")
 # hazards said as what a place is ("quadrant 2 is contaminated"): a place to avoid
+_add(It.CUE, Cat.AVOID, False, *(f"{a} {b}" for a in ("approach", "departure", "landing", "take-off", "takeoff")
+                                 for b in ("path", "paths", "corridor", "lane", "route", "funnel", "zone")))
 _add(It.CUE, Cat.AVOID, False, "toxic", "contaminated", "radioactive", "on fire", "burning", "ablaze",
      "electrified", "unstable", "collapsing", "explosive", "explosives", "mined", "a minefield", "minefield",
      "military", "a military zone", "military zone", "private property", "private land", "a nature reserve",
