@@ -259,11 +259,11 @@ def test_at_a_turn_the_next_run_starts_before_the_vehicle_reaches_the_corner():
     commanded = []  # (target, setpoint when it was commanded), ENU
     set_target = bridge.offboard.set_target
 
-    def record(target, yaw=None):
+    def record(target, yaw=None, **kw):
         sp = bridge.offboard.setpoint
         commanded.append((bridge._frame.local_ned_to_enu(*target),
                           None if sp is None else bridge._frame.local_ned_to_enu(*sp)))
-        set_target(target, yaw)
+        set_target(target, yaw, **kw)
 
     bridge.offboard.set_target = record
     track = []
@@ -288,6 +288,53 @@ def test_at_a_turn_the_next_run_starts_before_the_vehicle_reaches_the_corner():
         cells = set(plan)
         outside = [p for p in track if (int(p[0] // 2), int(p[1] // 2)) not in cells]
         assert not outside, outside[:5]  # the vehicle never left the plan's cells
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_into_a_corner_after_a_short_leg_the_setpoint_slows_so_the_vehicle_can_stop_in_its_cell():
+    # PX4 SIH (session 12 o4): after a 2 m leg the vehicle reached a corner at 1.9 m/s and
+    # stopped 1.3 m past it, 0.27 m into an obstacle cell (SIH truth). The walk into a stop is
+    # now at most sqrt(2 a (d + margin)): a the deceleration PX4 achieves, margin the room in
+    # the stop's cell less the clearance. (The simulated vehicle has no lag of its own.)
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    plan = [(0, 0), (1, 0), (1, 1), (1, 2), (1, 3)]  # 2 m east, a corner, 6 m north
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0})
+    margins = []
+    set_target = bridge.offboard.set_target
+
+    def record(target, yaw=None, margin_m=0.0):
+        margins.append((bridge._frame.local_ned_to_enu(*target), margin_m))
+        set_target(target, yaw, margin_m)
+
+    bridge.offboard.set_target = record
+    samples = []  # (horizontal distance of the setpoint to its target, its speed, target)
+    try:
+        assert bridge.submit_plan(plan).ok
+        assert bridge.start().ok
+        deadline = time.monotonic() + 30.0
+        while bridge.status().cells_reached < len(plan) and time.monotonic() < deadline:
+            with bridge.offboard._lock:
+                sp, target, vel = bridge.offboard._setpoint, bridge.offboard._target, bridge.offboard._velocity
+            if sp is not None and target is not None:
+                samples.append((math.hypot(sp[0] - target[0], sp[1] - target[1]),
+                                math.hypot(vel[0], vel[1]), target))
+            time.sleep(0.005)
+        assert bridge.status().cells_reached == len(plan), bridge.status()
+        corner = (3.0, 1.0)
+        stops = {(round(t[0], 2), round(t[1], 2)): m for t, m in margins}
+        assert stops[corner] == pytest.approx(0.7) and stops[(3.0, 7.0)] == pytest.approx(0.7)
+        a = bridge.config.offboard_stop_decel_m_s2
+        assert a == 0.8
+        to_corner = [(d, v) for d, v, t in samples
+                     if math.dist(bridge._frame.local_ned_to_enu(*t)[:2], corner) < 1e-6 and d < 1.0]
+        assert to_corner and max(v for _, v in to_corner) > 0.5  # it moved toward the corner
+        # the old walk: 2 m/s 1 m before the corner (braking at 2 m/s^2 only); now at most
+        # sqrt(2 * 0.8 * (1 + 0.7)) = 1.65 m/s there, and 1.06 m/s on the corner
+        for d, v in to_corner:
+            assert v <= math.sqrt(2 * a * (d + 0.7)) + 0.05, (d, v)
     finally:
         bridge.close()
         sim.stop()
@@ -345,9 +392,9 @@ def test_a_straight_row_is_flown_as_one_leg_with_velocity_feed_forward():
     targets = []
     set_target = bridge.offboard.set_target
 
-    def record(target, yaw=None):
+    def record(target, yaw=None, **kw):
         targets.append(target)
-        set_target(target, yaw)
+        set_target(target, yaw, **kw)
 
     bridge.offboard.set_target = record
     speeds = []

@@ -12,7 +12,7 @@ from skypilot.mavlink.height import HeightSource, decide_altitude, range_height
 from skypilot.mavlink.legs import passed, room_in_cell, run_end, turn_radius
 from skypilot.mavlink.mission_guard import INSIDE, LEFT, OUTSIDE, LegGuard, outside_by
 from skypilot.mavlink.mission_nudge import ADVANCE, NONE, MissionNudge, NudgeConfig
-from skypilot.mavlink.offboard import OffboardConfig, walk
+from skypilot.mavlink.offboard import OffboardConfig, stop_speed, walk
 from skypilot.mavlink.watchdog import NO_PROGRESS, ON_GROUND, TOO_LOW, ProgressWatchdog, WatchdogConfig
 
 T = (7.0, 1.0, 0.8)
@@ -104,20 +104,56 @@ def test_at_a_turn_the_vehicle_within_the_turn_radius_has_arrived_without_hoveri
     assert not ArrivalTest(ArrivalConfig()).arrived(0.0, (8.5, 1.0, 1.5), corner, True, 0.8)   # too high
 
 
-def _walk_to(target, cfg, dt=0.05, steps=400):
-    """Walk the setpoint from the origin to ``target`` at rest; (last setpoint, speed per tick)."""
+def _walk_to(target, cfg, dt=0.05, steps=400, margin_m=0.0, track=None):
+    """Walk the setpoint from the origin to ``target`` at rest; (last setpoint, speed per tick).
+    ``track`` collects (distance to the target, speed) per tick."""
     sp, speed, speeds = (0.0, 0.0, 0.0), 0.0, []
     for _ in range(steps):
-        sp, vel = walk(sp, target, speed, cfg, dt)
+        sp, vel = walk(sp, target, speed, cfg, dt, margin_m)
         speed = math.hypot(*vel)
         speeds.append(speed)
+        if track is not None:
+            track.append((math.dist(sp, target), speed))
         if sp == target:
             break
     return sp, speeds
 
 
+# PX4 SIH (session 12 o4, SIH truth): at 1.8 m/s 0.68 m before a corner the vehicle stopped
+# 1.27 m past it. A vehicle that reacts after REACTION_S and then brakes at PX4_DECEL stops
+# within v * REACTION_S + v^2 / (2 * PX4_DECEL) of where it is.
+REACTION_S, PX4_DECEL = 0.45, 1.4
+
+
+@pytest.mark.parametrize("leg_m", [2.0, 6.0, 18.0])
+def test_the_walk_into_a_stop_is_slow_enough_for_a_trailing_vehicle_to_stop_in_the_cell(leg_m):
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5)  # the defaults: a = 0.8 m/s^2
+    room, margin = 1.0, 0.7  # a cell centre's room in a 2 m cell, less the 0.3 m clearance
+    track = []
+    sp, _ = _walk_to((leg_m, 0.0, 0.0), cfg, margin_m=margin, track=track)
+    assert sp == (leg_m, 0.0, 0.0)  # it still stops on the stop
+    for d, v in track:
+        assert v <= stop_speed(d, margin, cfg.stop_decel_m_s2) + 0.05, (d, v)
+        # a vehicle at the setpoint (it trails it) with its speed stops inside the stop's cell
+        assert v * REACTION_S + v * v / (2 * PX4_DECEL) <= d + room, (d, v)
+    assert max(v for _, v in track) == pytest.approx(2.0 if leg_m > 2 else 1.9, abs=0.1)
+    # the old walk (braking at 2 m/s^2 only) came in too fast: 2 m/s 1 m before the stop
+    old = []
+    _walk_to((leg_m, 0.0, 0.0), OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, stop_decel_m_s2=0.0), track=old)
+    assert any(v * REACTION_S + v * v / (2 * PX4_DECEL) > d + room for d, v in old)
+
+
+def test_the_stop_bound_is_horizontal_and_a_climb_is_not_slowed():
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, brake_m_s2=4.0)
+    _, speeds = _walk_to((0.0, 0.0, 6.0), cfg)
+    assert max(speeds) == pytest.approx(2.0)
+    assert len(speeds) * 0.05 == pytest.approx(6.0 / 2.0 + 0.5, abs=0.15)  # as without the bound
+    assert stop_speed(1.0, 0.7, 0.8) == pytest.approx(math.sqrt(2 * 0.8 * 1.7))
+    assert stop_speed(0.0, -0.5, 0.8) == 0.0
+
+
 def test_the_walk_ramps_up_cruises_and_stops_on_the_target_with_its_velocity():
-    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, brake_m_s2=4.0)  # brakes as it ramps up
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, brake_m_s2=4.0, stop_decel_m_s2=0.0)  # brakes as it ramps up
     sp, speeds = _walk_to((6.0, 0.0, 0.0), cfg)
     assert sp == (6.0, 0.0, 0.0) and speeds[-1] == 0.0
     assert speeds[0] == pytest.approx(0.2) and max(speeds) == pytest.approx(2.0)  # 4 m/s2 ramp
@@ -130,7 +166,7 @@ def test_the_walk_ramps_up_cruises_and_stops_on_the_target_with_its_velocity():
 def test_the_walk_brakes_gently_into_a_corner():
     # a corner braked at 4 m/s^2 left PX4's velocity estimate biased (+0.6 m/s for 8 s) and the
     # vehicle held short of the corner: the walk brakes at brake_m_s2 (2) whatever its ramp
-    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5)
+    cfg = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, stop_decel_m_s2=0.0)  # the brake alone
     assert cfg.brake_m_s2 == 2.0
     sp, speeds = _walk_to((8.0, 0.0, 0.0), cfg)
     assert sp == (8.0, 0.0, 0.0) and speeds[-1] == 0.0

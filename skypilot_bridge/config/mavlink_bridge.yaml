@@ -65,6 +65,8 @@ mavlink_bridge:
     auto_start: false         # fly a new plan at once if armed (else wait for ~/start)
     offboard_ramp_s: 0.5      # the setpoint's walk: stop to full speed (and back) over this long
     offboard_brake_m_s2: 2.0  # the walk slows down at most this hard (turns, the end)
+    offboard_stop_decel_m_s2: 0.8  # toward a stop: speed <= sqrt(2 a (d + room in its cell - clearance))
+    offboard_stop_clearance_m: 0.3 # a: PX4's real deceleration (SIH truth); clearance: its estimate error
     offboard_feedforward: true  # velocity feed-forward with the position setpoint
     # the progress watchdog: no progress for progress_timeout_s, or on the ground while flying
     progress_timeout_s: 8.0

@@ -136,6 +136,11 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               lo=0.0, hi=10.0),
     ParamSpec("offboard_brake_m_s2", _B.offboard_brake_m_s2, "the setpoint's walk slows down at "
               "most this hard (turns, the end); 0: as fast as it speeds up", lo=0.0, hi=100.0),
+    ParamSpec("offboard_stop_decel_m_s2", _B.offboard_stop_decel_m_s2, "toward a stop (a turn, "
+              "the end) the walk's speed is at most sqrt(2 a (d + margin)), a this: the deceleration "
+              "PX4 really achieves (SIH truth 0.8); 0: off", lo=0.0, hi=100.0),
+    ParamSpec("offboard_stop_clearance_m", _B.offboard_stop_clearance_m, "the margin beyond a "
+              "stop is the room left in its cell less this (PX4's estimate error)", lo=0.0, hi=1.0),
     ParamSpec("offboard_feedforward", _B.offboard_feedforward, "send the walk's velocity with "
               "the position setpoint (type_mask 2496): PX4 flies the walk instead of chasing it"),
     # the vehicle's progress and height
@@ -231,6 +236,8 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         origin_lat=f("origin_lat"), origin_lon=f("origin_lon"),
         altitude_m=f("altitude_m"), acceptance_radius_m=f("acceptance_radius_m"),
         settle_radius_m=f("settle_radius_m"), offboard_brake_m_s2=f("offboard_brake_m_s2"),
+        offboard_stop_decel_m_s2=f("offboard_stop_decel_m_s2"),
+        offboard_stop_clearance_m=f("offboard_stop_clearance_m"),
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
         mission_leg_margin_m=f("mission_leg_margin_m"),
         hold_s=f("hold_s"),

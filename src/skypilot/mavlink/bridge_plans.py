@@ -18,7 +18,7 @@ from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .commands import CommandResult
 from .frames import LocalFrameLink
-from .legs import passed, run_end, turn_radius
+from .legs import passed, room_in_cell, run_end, turn_radius
 from .mission import missions_equal, waypoint_mission
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
@@ -487,7 +487,10 @@ class BridgePlans:
         turn = (turn_radius(prev, end, self._plan[j + 1], self.config.turn_radius_m,
                             limits.resolution, limits.origin) if j + 1 < len(self._plan) else 0.0)
         target_ned = frame.enu_to_local_ned(end[0], end[1], alt)
-        self.offboard.set_target(target_ned)
+        # the vehicle trails the setpoint: toward the run's end it is slowed so that it can
+        # still stop inside the end's cell (less a clearance for PX4's estimate error)
+        margin = room_in_cell(end, limits.resolution, limits.origin) - self.config.offboard_stop_clearance_m
+        self.offboard.set_target(target_ned, margin_m=margin)
         test = ArrivalTest(self.config.arrival_config())
         while not self._fly_stop.is_set():
             pos = self.position_enu()

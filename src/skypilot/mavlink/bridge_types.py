@@ -57,6 +57,8 @@ class BridgeConfig:
     offboard_ramp_s: float = 0.5   # the setpoint's walk: standstill to full speed (and back)
     offboard_feedforward: bool = True  # velocity feed-forward with the position setpoint
     offboard_brake_m_s2: float = 2.0   # the walk slows down at most this hard (corners, stops)
+    offboard_stop_decel_m_s2: float = 0.8  # toward a stop at most sqrt(2 a (d + margin)) (offboard.py)
+    offboard_stop_clearance_m: float = 0.3  # margin: the room in the stop's cell less this
     progress: WatchdogConfig = field(default_factory=WatchdogConfig)  # no progress: stalled
     height_policy: str = "refuse"  # a flight below safe_altitude_m without a range-finder height
     safe_altitude_m: float = 2.5   # reference: refused, raised to it (WARN) or "off"
@@ -69,7 +71,8 @@ class BridgeConfig:
     def offboard_config(self) -> OffboardConfig:
         return OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
                               self.limits.max_speed_m_s, self.offboard_ramp_s,
-                              self.offboard_feedforward, self.offboard_brake_m_s2)
+                              self.offboard_feedforward, self.offboard_brake_m_s2,
+                              self.offboard_stop_decel_m_s2)
 
     def arrival_config(self) -> ArrivalConfig:
         return ArrivalConfig(self.acceptance_radius_m, self.settle_radius_m)
@@ -90,6 +93,8 @@ class BridgeConfig:
         check_number("arm_timeout_s", self.arm_timeout_s, 0.0, 3600.0)
         check_number("mission_nudge_s", self.mission_nudge_s, 0.0, 3600.0)
         check_number("mission_leg_margin_m", self.mission_leg_margin_m, 0.0, self.limits.resolution)
+        check_number("offboard_stop_clearance_m", self.offboard_stop_clearance_m, 0.0,
+                     self.limits.resolution / 2)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):

@@ -7,7 +7,10 @@ The streamed setpoint walks toward the commanded target on a straight line from 
 legs the bridge commands are the legs streamed), at up to ``max_speed_m_s``: it speeds up and
 slows down over ``ramp_s`` (so it stops on the target, and a far target never becomes a step
 input), braking at most ``brake_m_s2`` (a corner braked harder left PX4's velocity estimate
-biased for seconds: docs/px4.md), and with ``feedforward`` the walk's velocity goes with the position (type_mask 2496,
+biased for seconds: docs/px4.md), and toward a stop never faster than the vehicle, braking at
+``stop_decel_m_s2`` (what PX4 really achieves), can still stop within the stop's margin (the
+room left inside its cell beyond it): a vehicle that trails the walk then stays in that cell.
+With ``feedforward`` the walk's velocity goes with the position (type_mask 2496,
 position + velocity + yaw), so PX4 flies the walk instead of chasing a point that runs ahead of
 it; the vehicle stops only where a target ends (a turn, the plan's end). ``freeze()`` ends a
 walk at once (a new plan is flown from where the vehicle is, not from where the old leg was
@@ -40,6 +43,9 @@ class OffboardConfig:
     ramp_s: float = 0.5          # from standstill to max_speed_m_s (and back to a stop)
     feedforward: bool = True     # send the walk's velocity with the position
     brake_m_s2: float = 2.0      # the walk slows down at most this hard; 0: as it speeds up
+    # horizontal speed at most sqrt(2 a (d + margin)) toward a stop: a = the deceleration PX4
+    # really achieves (SIH truth, docs/px4.md section 9); 0: off
+    stop_decel_m_s2: float = 0.8
 
     def validate(self) -> None:
         # PX4's docs ask > 2 Hz of setpoints for > 1 s before OFFBOARD
@@ -48,15 +54,17 @@ class OffboardConfig:
         check_number("max_speed_m_s", self.max_speed_m_s, 0.0, MAX_SPEED_LIMIT_M_S, lo_open=True)
         check_number("offboard_ramp_s", self.ramp_s, 0.0, 10.0)
         check_number("offboard_brake_m_s2", self.brake_m_s2, 0.0, 100.0)
+        check_number("offboard_stop_decel_m_s2", self.stop_decel_m_s2, 0.0, 100.0)
 
 
 def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
-         dt: float) -> tuple[Ned, Ned]:
+         dt: float, margin_m: float = 0.0) -> tuple[Ned, Ned]:
     """One tick of the setpoint's walk toward ``target``: (new setpoint, its velocity). From
     ``speed`` (the walk's speed last tick) it accelerates by at most max_speed / ramp_s per
     second and never goes faster than it can still stop on the target braking at ``brake_m_s2``
-    (or, 0, at the acceleration); the setpoint never passes the target (it lands on it with
-    velocity 0)."""
+    (or, 0, at the acceleration); its horizontal speed is at most ``stop_speed`` (a vehicle at
+    the walk's place and speed stops within ``margin_m`` beyond the target); the setpoint never
+    passes the target (it lands on it with velocity 0)."""
     d = [t - c for c, t in zip(setpoint, target)]
     dist = math.sqrt(sum(v * v for v in d))
     vmax = config.max_speed_m_s
@@ -67,12 +75,21 @@ def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
         # at most the speed from which braking at ``brake`` (tick by tick) stops on the target
         bdt = brake * dt
         v = min(v, math.sqrt(bdt * bdt / 4.0 + 2.0 * brake * dist) - bdt / 2.0)
+    horiz = math.hypot(d[0], d[1])
+    if horiz > 1e-9 and config.stop_decel_m_s2 > 0:
+        v = min(v, stop_speed(horiz, margin_m, config.stop_decel_m_s2) * dist / horiz)
     step = v * dt
     if dist <= step + 1e-9:
         return target, (0.0, 0.0, 0.0)
     k = step / dist
     new = (setpoint[0] + d[0] * k, setpoint[1] + d[1] * k, setpoint[2] + d[2] * k)
     return new, (d[0] / dist * v, d[1] / dist * v, d[2] / dist * v)
+
+
+def stop_speed(dist_m: float, margin_m: float, decel_m_s2: float) -> float:
+    """The highest horizontal speed from which braking at ``decel_m_s2`` stops within
+    ``dist_m`` + ``margin_m``: sqrt(2 a d)."""
+    return math.sqrt(2.0 * decel_m_s2 * max(0.0, dist_m + margin_m))
 
 
 class OffboardStreamer:
@@ -84,6 +101,7 @@ class OffboardStreamer:
         self._setpoint: Ned | None = None
         self._target: Ned | None = None
         self._velocity: Ned = (0.0, 0.0, 0.0)
+        self._margin_m = 0.0
         self._yaw_ned = 0.0
         self._thread: threading.Thread | None = None
         self._stop = threading.Event()
@@ -117,6 +135,7 @@ class OffboardStreamer:
             self._setpoint = initial_ned
             self._target = initial_ned
             self._velocity = (0.0, 0.0, 0.0)
+            self._margin_m = 0.0
             self._yaw_ned = yaw_ned
         if self.streaming:
             return
@@ -128,9 +147,13 @@ class OffboardStreamer:
         self._thread.start()
         log.info("offboard stream started at %.1f Hz", self.config.rate_hz)
 
-    def set_target(self, target_ned: Ned, yaw_ned: float | None = None) -> None:
+    def set_target(self, target_ned: Ned, yaw_ned: float | None = None,
+                   margin_m: float = 0.0) -> None:
+        """Walk to ``target_ned`` and stop there; ``margin_m``: how far beyond it the vehicle
+        may still come to a stop (the room left in the target's cell)."""
         with self._lock:
             self._target = target_ned
+            self._margin_m = max(0.0, margin_m)
             if yaw_ned is not None:
                 self._yaw_ned = yaw_ned
 
@@ -145,6 +168,7 @@ class OffboardStreamer:
             if at is not None:
                 self._setpoint = at
             self._target = (self._setpoint[0], self._setpoint[1], self._target[2])
+            self._margin_m = 0.0
             self._velocity = (0.0, 0.0, self._velocity[2])
             return self._setpoint
 
@@ -173,7 +197,7 @@ class OffboardStreamer:
                 assert self._setpoint is not None and self._target is not None
                 speed = math.sqrt(sum(v * v for v in self._velocity))
                 self._setpoint, self._velocity = walk(self._setpoint, self._target, speed,
-                                                      config, max(dt, 1e-3))
+                                                      config, max(dt, 1e-3), self._margin_m)
                 sp, vel, yaw = self._setpoint, self._velocity, self._yaw_ned
             mask = TYPE_MASK_POSITION_VELOCITY_YAW if config.feedforward else TYPE_MASK_POSITION_YAW
             if not config.feedforward:

@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Where PX4 SIH's true vehicle went, from a PX4 flight log (.ulg), against a field map.
+
+SIH logs its own position (``vehicle_global_position_groundtruth``); the demo's collision count
+comes from the localizer's pose and misses a vehicle inside an obstacle cell. This counts the
+airborne truth samples (above ``--min-height``) in an obstacle cell, in a no-fly cell and
+outside the field, and the deepest each went (metres from the cell's or field's edge).
+
+    scripts/run.sh python scripts/px4_truth.py LOG.ulg --map config/maps/sample_field.yaml \\
+        --origin 47.3977420,8.5455940 --no-fly 6,1 [--json]
+
+``--origin`` is the geodetic position of the field's grid origin (the bridge logs it: "field
+origin LAT, LON"); ``--demo-log FILE`` reads it from such a log instead. Exit 0: no sample in an
+obstacle, no-fly or outside; 1: some; 2: bad input (one line naming it). Needs pyulog
+(``pip install -r requirements/px4.txt``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import sys
+from dataclasses import asdict, dataclass, field
+
+EARTH_RADIUS_M = 6378137.0
+TRUTH_GLOBAL = "vehicle_global_position_groundtruth"
+TRUTH_LOCAL = "vehicle_local_position_groundtruth"
+
+
+@dataclass
+class Entries:
+    samples: int = 0
+    deepest_m: float = 0.0
+
+
+@dataclass
+class TruthReport:
+    airborne_samples: int
+    obstacle: Entries = field(default_factory=Entries)
+    no_fly: Entries = field(default_factory=Entries)
+    outside: Entries = field(default_factory=Entries)
+
+    @property
+    def entries(self) -> int:
+        return self.obstacle.samples + self.no_fly.samples + self.outside.samples
+
+    def line(self) -> str:
+        parts = [f"{name} {e.samples} samples" + (f" (max {e.deepest_m:.2f} m in)" if e.samples else "")
+                 for name, e in (("obstacle", self.obstacle), ("no-fly", self.no_fly),
+                                 ("outside", self.outside))]
+        return f"truth airborne {self.airborne_samples} samples: " + ", ".join(parts)
+
+
+class TruthInputError(Exception):
+    """A bad input: the message names it."""
+
+
+def _add(e: Entries, depth: float) -> None:
+    e.samples += 1
+    e.deepest_m = max(e.deepest_m, depth)
+
+
+def classify(points, grid, no_fly: set[tuple[int, int]]) -> TruthReport:
+    """``points``: (east, north) metres from the grid origin, airborne samples only."""
+    report = TruthReport(airborne_samples=0)
+    res, w, h = grid.resolution, grid.width, grid.height
+    for x, y in points:
+        report.airborne_samples += 1
+        cx, cy = math.floor(x / res), math.floor(y / res)
+        if not (0 <= cx < w and 0 <= cy < h):
+            _add(report.outside, max(-x, x - w * res, -y, y - h * res))
+            continue
+        depth = min(x - res * cx, res * (cx + 1) - x, y - res * cy, res * (cy + 1) - y)
+        if (cx, cy) in no_fly:
+            _add(report.no_fly, depth)
+        elif not grid.is_free((cx, cy)):
+            _add(report.obstacle, depth)
+    return report
+
+
+def truth_points(ulg_path: str, origin: tuple[float, float], min_height_m: float):
+    """SIH's true (east, north) from ``origin``, while more than ``min_height_m`` above the
+    start (the local truth's height)."""
+    try:
+        from pyulog import ULog
+    except ImportError as exc:
+        raise TruthInputError("pyulog is not installed: pip install -r requirements/px4.txt") from exc
+    import numpy as np
+    try:
+        ulog = ULog(ulg_path, [TRUTH_GLOBAL, TRUTH_LOCAL])
+    except (OSError, ValueError, IndexError) as exc:
+        raise TruthInputError(f"{ulg_path}: not a readable PX4 flight log ({exc.__class__.__name__})") from exc
+    topics = {d.name: d.data for d in ulog.data_list if d.multi_id == 0}
+    if TRUTH_GLOBAL not in topics or TRUTH_LOCAL not in topics:
+        raise TruthInputError(f"{ulg_path}: no {TRUTH_GLOBAL} in the log (not a PX4 SIH flight?)")
+    gp, lp = topics[TRUTH_GLOBAL], topics[TRUTH_LOCAL]
+    height = np.interp(gp["timestamp"], lp["timestamp"], -lp["z"])
+    lat0, lon0 = origin
+    east = EARTH_RADIUS_M * math.cos(math.radians(lat0)) * np.radians(gp["lon"] - lon0)
+    north = EARTH_RADIUS_M * np.radians(gp["lat"] - lat0)
+    air = height > min_height_m
+    return list(zip(east[air].tolist(), north[air].tolist()))
+
+
+def _pair(text: str, what: str, kind=float):
+    try:
+        a, b = (kind(v) for v in text.split(","))
+    except ValueError:
+        raise TruthInputError(f"{what}: expected two numbers A,B, got {text!r}") from None
+    return a, b
+
+
+def _origin(args) -> tuple[float, float]:
+    if args.origin:
+        return _pair(args.origin, "--origin")
+    if not args.demo_log:
+        raise TruthInputError("give --origin LAT,LON or --demo-log FILE (the bridge's 'field origin' line)")
+    try:
+        text = open(args.demo_log, errors="replace").read()
+    except OSError as exc:
+        raise TruthInputError(f"--demo-log {args.demo_log}: {exc.strerror}") from None
+    found = re.findall(r"field origin (-?[\d.]+), (-?[\d.]+)", text)
+    if not found:
+        raise TruthInputError(f"--demo-log {args.demo_log}: no 'field origin LAT, LON' line")
+    return float(found[-1][0]), float(found[-1][1])
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="SIH ground truth against a field map")
+    ap.add_argument("ulg")
+    ap.add_argument("--map", required=True)
+    ap.add_argument("--origin", help="LAT,LON of the field's grid origin")
+    ap.add_argument("--demo-log", help="read the origin from the bridge's 'field origin' line")
+    ap.add_argument("--no-fly", action="append", default=[], help="X,Y (repeatable)")
+    ap.add_argument("--min-height", type=float, default=0.3)
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args(argv)
+    try:
+        from skypilot.grid import GridError, load_map
+        try:
+            grid = load_map(args.map)
+        except (GridError, OSError) as exc:
+            raise TruthInputError(f"--map {args.map}: {exc}") from None
+        no_fly = {_pair(c, "--no-fly", int) for c in args.no_fly}
+        report = classify(truth_points(args.ulg, _origin(args), args.min_height), grid, no_fly)
+    except TruthInputError as exc:
+        print(f"px4_truth: {exc}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps({**asdict(report), "entries": report.entries}))
+    else:
+        print(f"{args.ulg}: {report.line()}")
+    return 1 if report.entries else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
