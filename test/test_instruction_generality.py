@@ -541,3 +541,9 @@ def test_a_block_centred_on_a_cell() -> None:
     assert cells_of(kinds("avoid the 3x3 block centred on (3, 3)"), DirectiveKind.AVOID) == {
         (x, y) for x in (2, 3, 4) for y in (2, 3, 4)}
     assert cells_of(kinds("avoid the 3x3 block around (9, 9)"), DirectiveKind.AVOID) == {(8, 8), (8, 9), (9, 8), (9, 9)}
+
+
+def test_all_of_it_except_is_the_region_just_named() -> None:
+    """"skip the north half, all of it except column 5" skipped the whole field but column 5."""
+    k = kinds("skip the north half, all of it except column 5")
+    assert cells_of(k, DirectiveKind.SKIP) == {(x, y) for x in range(10) for y in range(5, 10) if x != 5}

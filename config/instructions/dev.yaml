@@ -1028,3 +1028,4 @@ cases:
 - {id: d962, family: block, size: [10, 10], text: "a careful search of the 3 by 3 square centered at (6, 2)", expect: [{kind: focus, region: {rect: [[5, 1], [7, 3]]}}]}
 - {id: d963, family: block, size: [10, 10], text: "keep out of the 3x3 block around (9, 9)", expect: [{kind: avoid, region: {rect: [[8, 8], [9, 9]]}}]}
 - {id: d964, family: hazard, size: [10, 10], text: "column 8 is the helipad's departure lane", expect: [{kind: avoid, region: {columns: [8, 8]}}]}
+- {id: d965, family: minus, size: [10, 10], text: "leave out the bottom half, all of it except row 0", expect: [{kind: skip, region: {minus: [{half: south}, {rows: [0, 0]}]}}]}

@@ -187,6 +187,7 @@ def _apply_scopes(phrases: list[_Phrase], toks: list[Token]) -> list[_Phrase]:
     out: list[_Phrase] = []
     for p in phrases:
         last = out[-1] if out else None
+        _all_of_it_except(p, toks)
         if last is not None and _scopes(last, p, toks):
             scope = R.union([x for x in last.regions if isinstance(x, Region)])
             if _forbids(p):
@@ -205,6 +206,19 @@ def _apply_scopes(phrases: list[_Phrase], toks: list[Token]) -> list[_Phrase]:
             continue
         out.append(p)
     return out
+
+
+def _all_of_it_except(p: _Phrase, toks: list[Token]) -> None:
+    """"skip the north half, all of it except column 5": "all of it" is the region just named
+    again, so the exception is that region's, not a second task over the whole field."""
+    if len(p.regions) < 2 or not p.excepts:
+        return
+    for x in p.items:
+        words = [t.text for t in toks[x.start:x.end]]
+        if x.kind.value == "region" and words in (["all", "of", "it"], ["all", "of", "that"], ["it", "all"]):
+            if x.value in p.regions[1:]:
+                p.regions.remove(x.value)
+            return
 
 
 def _scopes(last: _Phrase, p: _Phrase, toks: list[Token]) -> bool:
