@@ -216,8 +216,7 @@ def _all_of_it_except(p: _Phrase, toks: list[Token]) -> None:
     for x in p.items:
         words = [t.text for t in toks[x.start:x.end]]
         if x.kind.value == "region" and words in (["all", "of", "it"], ["all", "of", "that"], ["it", "all"]):
-            if x.value in p.regions[1:]:
-                p.regions.remove(x.value)
+            p.regions = [r for i, r in enumerate(p.regions) if i == 0 or r != x.value]
             return
 
 
