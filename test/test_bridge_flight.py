@@ -305,9 +305,9 @@ def test_into_a_corner_after_a_short_leg_the_setpoint_slows_so_the_vehicle_can_s
     margins = []
     set_target = bridge.offboard.set_target
 
-    def record(target, yaw=None, margin_m=0.0):
+    def record(target, yaw=None, margin_m=0.0, **kw):
         margins.append((bridge._frame.local_ned_to_enu(*target), margin_m))
-        set_target(target, yaw, margin_m)
+        set_target(target, yaw, margin_m, **kw)
 
     bridge.offboard.set_target = record
     samples = []  # (horizontal distance of the setpoint to its target, its speed, target)

@@ -12,7 +12,7 @@ from skypilot.mavlink.height import HeightSource, decide_altitude, range_height
 from skypilot.mavlink.legs import passed, room_in_cell, run_end, turn_radius
 from skypilot.mavlink.mission_guard import INSIDE, LEFT, OUTSIDE, LegGuard, outside_by
 from skypilot.mavlink.mission_nudge import ADVANCE, NONE, MissionNudge, NudgeConfig
-from skypilot.mavlink.offboard import OffboardConfig, stop_speed, walk
+from skypilot.mavlink.offboard import OffboardConfig, lag_behind, stop_speed, walk
 from skypilot.mavlink.watchdog import NO_PROGRESS, ON_GROUND, TOO_LOW, ProgressWatchdog, WatchdogConfig
 
 T = (7.0, 1.0, 0.8)
@@ -141,6 +141,29 @@ def test_the_walk_into_a_stop_is_slow_enough_for_a_trailing_vehicle_to_stop_in_t
     old = []
     _walk_to((leg_m, 0.0, 0.0), OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5, stop_decel_m_s2=0.0), track=old)
     assert any(v * REACTION_S + v * v / (2 * PX4_DECEL) > d + room for d, v in old)
+
+
+def test_a_vehicle_trailing_the_walk_is_commanded_no_faster_than_it_can_stop_in_the_cell():
+    # PX4 SIH (session 13 r2): on an 18 m row the vehicle trailed the setpoint by 0.7 m at
+    # 2.5 m/s (PX4 adds MPC_XY_P x the lag to the walk's 2 m/s) and stopped 1.3 m past the row's
+    # end. PX4's command (walk speed + 0.95 x lag) stays under the bound from the vehicle.
+    cfg, margin = OffboardConfig(max_speed_m_s=2.0, ramp_s=0.5), 0.7
+    assert lag_behind((5.0, 0.0, 0.0), (9.0, 0.0, 0.0), (4.3, 0.2, 0.0)) == pytest.approx(0.7)
+    assert lag_behind((5.0, 0.0, 0.0), (5.0, 0.0, 0.0), (4.3, 0.0, 0.0)) == 0.0
+    for lag in (0.0, 0.3, 0.7, 1.2):
+        sp, speed, target = (0.0, 0.0, 0.0), 2.0, (18.0, 0.0, 0.0)
+        while sp != target:
+            sp, vel = walk(sp, target, speed, cfg, 0.05, margin, lag)
+            speed = math.hypot(*vel)
+            d_vehicle = target[0] - sp[0] + lag
+            assert speed + cfg.px4_xy_p * lag <= stop_speed(d_vehicle, margin, cfg.stop_decel_m_s2) + 0.1 \
+                or speed == 0.0, (lag, sp, speed)
+    # far from the stop the lag changes nothing: it cruises at 2 m/s
+    sp, vel = walk((0.0, 0.0, 0.0), (18.0, 0.0, 0.0), 2.0, cfg, 0.05, margin, 0.7)
+    assert math.hypot(*vel) == pytest.approx(2.0)
+    # 1.5 m before the stop, 0.7 m behind: the old bound let the walk go 2.0 m/s (PX4: 2.7)
+    _, vel = walk((16.5, 0.0, 0.0), (18.0, 0.0, 0.0), 2.0, cfg, 0.05, margin, 0.7)
+    assert math.hypot(*vel) < 1.6
 
 
 def test_the_stop_bound_is_horizontal_and_a_climb_is_not_slowed():

@@ -490,7 +490,7 @@ class BridgePlans:
         # the vehicle trails the setpoint: toward the run's end it is slowed so that it can
         # still stop inside the end's cell (less a clearance for PX4's estimate error)
         margin = room_in_cell(end, limits.resolution, limits.origin) - self.config.offboard_stop_clearance_m
-        self.offboard.set_target(target_ned, margin_m=margin)
+        self.offboard.set_target(target_ned, margin_m=margin, vehicle=lambda: self._pos_ned)
         test = ArrivalTest(self.config.arrival_config())
         while not self._fly_stop.is_set():
             pos = self.position_enu()

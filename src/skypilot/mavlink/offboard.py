@@ -9,7 +9,9 @@ slows down over ``ramp_s`` (so it stops on the target, and a far target never be
 input), braking at most ``brake_m_s2`` (a corner braked harder left PX4's velocity estimate
 biased for seconds: docs/px4.md), and toward a stop never faster than the vehicle, braking at
 ``stop_decel_m_s2`` (what PX4 really achieves), can still stop within the stop's margin (the
-room left inside its cell beyond it): a vehicle that trails the walk then stays in that cell.
+room left inside its cell beyond it). PX4 commands the vehicle the walk's velocity plus
+``px4_xy_p`` (MPC_XY_P) times its distance to the setpoint, so a vehicle that trails the walk
+is driven faster than the walk: with the vehicle's position, that command is what is bounded.
 With ``feedforward`` the walk's velocity goes with the position (type_mask 2496,
 position + velocity + yaw), so PX4 flies the walk instead of chasing a point that runs ahead of
 it; the vehicle stops only where a target ends (a turn, the plan's end). ``freeze()`` ends a
@@ -23,6 +25,7 @@ import logging
 import math
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..validation import check_number
@@ -46,6 +49,7 @@ class OffboardConfig:
     # horizontal speed at most sqrt(2 a (d + margin)) toward a stop: a = the deceleration PX4
     # really achieves (SIH truth, docs/px4.md section 9); 0: off
     stop_decel_m_s2: float = 0.8
+    px4_xy_p: float = 0.95       # PX4's MPC_XY_P (default 0.95): its speed per metre of lag
 
     def validate(self) -> None:
         # PX4's docs ask > 2 Hz of setpoints for > 1 s before OFFBOARD
@@ -55,15 +59,17 @@ class OffboardConfig:
         check_number("offboard_ramp_s", self.ramp_s, 0.0, 10.0)
         check_number("offboard_brake_m_s2", self.brake_m_s2, 0.0, 100.0)
         check_number("offboard_stop_decel_m_s2", self.stop_decel_m_s2, 0.0, 100.0)
+        check_number("offboard_px4_xy_p", self.px4_xy_p, 0.0, 10.0)
 
 
 def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
-         dt: float, margin_m: float = 0.0) -> tuple[Ned, Ned]:
+         dt: float, margin_m: float = 0.0, lag_m: float = 0.0) -> tuple[Ned, Ned]:
     """One tick of the setpoint's walk toward ``target``: (new setpoint, its velocity). From
     ``speed`` (the walk's speed last tick) it accelerates by at most max_speed / ramp_s per
     second and never goes faster than it can still stop on the target braking at ``brake_m_s2``
-    (or, 0, at the acceleration); its horizontal speed is at most ``stop_speed`` (a vehicle at
-    the walk's place and speed stops within ``margin_m`` beyond the target); the setpoint never
+    (or, 0, at the acceleration); toward the target PX4's command to a vehicle ``lag_m`` behind
+    the setpoint (its speed plus ``px4_xy_p`` x ``lag_m``) is at most ``stop_speed`` from the
+    vehicle's distance: it can stop within ``margin_m`` beyond the target; the setpoint never
     passes the target (it lands on it with velocity 0)."""
     d = [t - c for c, t in zip(setpoint, target)]
     dist = math.sqrt(sum(v * v for v in d))
@@ -77,7 +83,9 @@ def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
         v = min(v, math.sqrt(bdt * bdt / 4.0 + 2.0 * brake * dist) - bdt / 2.0)
     horiz = math.hypot(d[0], d[1])
     if horiz > 1e-9 and config.stop_decel_m_s2 > 0:
-        v = min(v, stop_speed(horiz, margin_m, config.stop_decel_m_s2) * dist / horiz)
+        lag = max(0.0, lag_m)
+        vh = stop_speed(horiz + lag, margin_m, config.stop_decel_m_s2) - config.px4_xy_p * lag
+        v = min(v, max(0.0, vh) * dist / horiz)
     step = v * dt
     if dist <= step + 1e-9:
         return target, (0.0, 0.0, 0.0)
@@ -92,6 +100,15 @@ def stop_speed(dist_m: float, margin_m: float, decel_m_s2: float) -> float:
     return math.sqrt(2.0 * decel_m_s2 * max(0.0, dist_m + margin_m))
 
 
+def lag_behind(setpoint: Ned, target: Ned, vehicle: Ned) -> float:
+    """How far (horizontally) ``vehicle`` trails ``setpoint`` along the way to ``target``."""
+    dx, dy = target[0] - setpoint[0], target[1] - setpoint[1]
+    d = math.hypot(dx, dy)
+    if d < 1e-9:
+        return 0.0
+    return ((setpoint[0] - vehicle[0]) * dx + (setpoint[1] - vehicle[1]) * dy) / d
+
+
 class OffboardStreamer:
     def __init__(self, link: MavLink, config: OffboardConfig | None = None) -> None:
         self.link = link
@@ -102,6 +119,7 @@ class OffboardStreamer:
         self._target: Ned | None = None
         self._velocity: Ned = (0.0, 0.0, 0.0)
         self._margin_m = 0.0
+        self._vehicle: Callable[[], Ned | None] | None = None
         self._yaw_ned = 0.0
         self._thread: threading.Thread | None = None
         self._stop = threading.Event()
@@ -136,6 +154,7 @@ class OffboardStreamer:
             self._target = initial_ned
             self._velocity = (0.0, 0.0, 0.0)
             self._margin_m = 0.0
+            self._vehicle = None
             self._yaw_ned = yaw_ned
         if self.streaming:
             return
@@ -147,13 +166,15 @@ class OffboardStreamer:
         self._thread.start()
         log.info("offboard stream started at %.1f Hz", self.config.rate_hz)
 
-    def set_target(self, target_ned: Ned, yaw_ned: float | None = None,
-                   margin_m: float = 0.0) -> None:
+    def set_target(self, target_ned: Ned, yaw_ned: float | None = None, margin_m: float = 0.0,
+                   vehicle: Callable[[], Ned | None] | None = None) -> None:
         """Walk to ``target_ned`` and stop there; ``margin_m``: how far beyond it the vehicle
-        may still come to a stop (the room left in the target's cell)."""
+        may still come to a stop (the room left in the target's cell); ``vehicle``: its
+        position now (NED), for its lag behind the setpoint."""
         with self._lock:
             self._target = target_ned
             self._margin_m = max(0.0, margin_m)
+            self._vehicle = vehicle
             if yaw_ned is not None:
                 self._yaw_ned = yaw_ned
 
@@ -169,6 +190,7 @@ class OffboardStreamer:
                 self._setpoint = at
             self._target = (self._setpoint[0], self._setpoint[1], self._target[2])
             self._margin_m = 0.0
+            self._vehicle = None
             self._velocity = (0.0, 0.0, self._velocity[2])
             return self._setpoint
 
@@ -193,11 +215,14 @@ class OffboardStreamer:
             dt = min(now - last, 2 * period)
             last = now
             config = self.config  # one read: a speed change is never half applied
+            vehicle = self._vehicle
+            pos = vehicle() if vehicle is not None else None
             with self._lock:
                 assert self._setpoint is not None and self._target is not None
                 speed = math.sqrt(sum(v * v for v in self._velocity))
+                lag = 0.0 if pos is None else lag_behind(self._setpoint, self._target, pos)
                 self._setpoint, self._velocity = walk(self._setpoint, self._target, speed,
-                                                      config, max(dt, 1e-3), self._margin_m)
+                                                      config, max(dt, 1e-3), self._margin_m, lag)
                 sp, vel, yaw = self._setpoint, self._velocity, self._yaw_ned
             mask = TYPE_MASK_POSITION_VELOCITY_YAW if config.feedforward else TYPE_MASK_POSITION_YAW
             if not config.feedforward:
