@@ -1029,3 +1029,5 @@ cases:
 - {id: d963, family: block, size: [10, 10], text: "keep out of the 3x3 block around (9, 9)", expect: [{kind: avoid, region: {rect: [[8, 8], [9, 9]]}}]}
 - {id: d964, family: hazard, size: [10, 10], text: "column 8 is the helipad's departure lane", expect: [{kind: avoid, region: {columns: [8, 8]}}]}
 - {id: d965, family: minus, size: [10, 10], text: "leave out the bottom half, all of it except row 0", expect: [{kind: skip, region: {minus: [{half: south}, {rows: [0, 0]}]}}]}
+- {id: d966, family: strip, size: [10, 10], text: "stay away from row 1 - row 3, there are wires", expect: [{kind: avoid, region: {rows: [1, 3]}}]}
+- {id: d967, family: strip, size: [10, 10], text: "column 4 up to column 6 is off limits", expect: [{kind: avoid, region: {columns: [4, 6]}}]}

@@ -157,10 +157,14 @@ class _SideForms(_ReaderBase):
     def _line_to_line(self, a: str, ranges: list[tuple[int, int]], k: int) -> tuple[list[tuple[int, int]], int]:
         """"column 3 to column 5" is the strip 3..5, never its two ends (a hazard read as two lines
         would leave column 4 flyable)."""
-        if len(ranges) != 1 or ranges[0][0] != ranges[0][1] or self.tok(k) not in ("to", "-", "through", "thru", "until", "till"):
+        if len(ranges) != 1 or ranges[0][0] != ranges[0][1]:
             return ranges, k
-        axis, b, k2 = self.axis_value(k + 1)
-        if b is None or axis != ("y" if a.startswith("row") else "x") or self.tok(k + 1) in ("x", "y"):
+        step = 1 if self.tok(k) in ("to", "-", "through", "thru", "until", "till") else 2 if (
+            self.tok(k), self.tok(k + 1)) in (("up", "to"), ("right", "to"), ("over", "to")) else 0
+        if not step:
+            return ranges, k
+        axis, b, k2 = self.axis_value(k + step)
+        if b is None or axis != ("y" if a.startswith("row") else "x") or self.tok(k + step) in ("x", "y"):
             return ranges, k
         return [(min(ranges[0][0], b), max(ranges[0][0], b))], k2
 

@@ -38,6 +38,16 @@ _WORD_SPLITS = {
 }
 
 
+_AXES = {"row": "y", "rows": "y", "y": "y", "column": "x", "columns": "x", "col": "x", "cols": "x", "x": "x"}
+
+
+def _line_dash_line(raw: list[Token], i: int) -> bool:
+    """``raw[i]`` is a spaced dash between "row 3" and "row 5" (the same axis on both sides)."""
+    if i < 2 or i + 2 >= len(raw) or not raw[i - 1].is_num or not raw[i + 2].is_num:
+        return False
+    a, b = _AXES.get(raw[i - 2].text.lower()), _AXES.get(raw[i + 1].text.lower())
+    return a is not None and a == b
+
 def tokenize(text: str) -> list[Token]:
     raw = [Token(m.group(0).lower(), m.start(), m.end()) for m in _TOKEN_RE.finditer(text)]
     merged: list[Token] = []
@@ -53,6 +63,9 @@ def tokenize(text: str) -> list[Token]:
     out: list[Token] = []
     for i, t in enumerate(raw):
         spaced = 0 < i < len(raw) - 1 and raw[i - 1].end < t.start and t.end < raw[i + 1].start
+        if t.text == "-" and spaced and _line_dash_line(raw, i):
+            out.append(t)  # "row 3 - row 5": the strip, never a list of its two ends
+            continue
         if t.text == "-" and spaced and (raw[i + 1].is_word or raw[i + 1].text in ("(", "[")):
             out.append(Token(",", t.start, t.end))  # "search everything - quadrant II is off limits": a pause
             continue
