@@ -125,6 +125,7 @@ px4-sitl:
 	PX4_DIR="$(PX4_DIR)" scripts/px4_sitl.sh run $(PX4_SITL_ARGS)
 
 test-px4: setup
+	$(RUN) python -m pip install -q -r requirements/px4.txt  # pyulog: SIH ground truth (scripts/px4_truth.py)
 	PX4_SITL_DIR="$${PX4_SITL_DIR:-$(if $(PX4_DIR),$(PX4_DIR)/build/px4_sitl_sih)}" $(RUN) python -m pytest -m px4 test/px4 $(PYTEST_ARGS)
 
 # Stage 2 on this CPU: a stage-1 set, then a small Qwen3-architecture model trained from scratch
