@@ -90,7 +90,7 @@ def truth_points(ulg_path: str, origin: tuple[float, float], min_height_m: float
     import numpy as np
     try:
         ulog = ULog(ulg_path, [TRUTH_GLOBAL, TRUTH_LOCAL])
-    except (OSError, ValueError, IndexError) as exc:
+    except Exception as exc:  # pyulog raises its own ULogException and struct/index errors
         raise TruthInputError(f"{ulg_path}: not a readable PX4 flight log ({exc.__class__.__name__})") from exc
     topics = {d.name: d.data for d in ulog.data_list if d.multi_id == 0}
     if TRUTH_GLOBAL not in topics or TRUTH_LOCAL not in topics:
