@@ -470,7 +470,9 @@ def test_tenth_probe_forms(text: str, kind: DirectiveKind, cells: set[tuple[int,
 
 @pytest.mark.parametrize("text", ["avoid column 3 to column 5", "avoid x = 3 to x = 5", "never fly over x=3 through x=5",
                                   "keep out of col 3 thru col 5", "avoid column 3 - column 5", "avoid x 3 - x 5",
-                                  "never enter column 3 up to column 5"])
+                                  "never enter column 3 up to column 5", "keep off column 3 all the way to column 5",
+                                  "avoid column 3 all the way over to column 5", "keep out of columns 3 ... 5",
+                                  "never enter column 3 \u2026 column 5", "avoid x 3 ... x 5"])
 def test_a_strip_said_end_to_end_is_avoided_whole(text: str) -> None:
     """Read as its two end lines, column 4 was left flyable under a prohibition."""
     assert cells_of(kinds(text), DirectiveKind.AVOID) == {(x, y) for x in (3, 4, 5) for y in range(10)}

@@ -1031,3 +1031,6 @@ cases:
 - {id: d965, family: minus, size: [10, 10], text: "leave out the bottom half, all of it except row 0", expect: [{kind: skip, region: {minus: [{half: south}, {rows: [0, 0]}]}}]}
 - {id: d966, family: strip, size: [10, 10], text: "stay away from row 1 - row 3, there are wires", expect: [{kind: avoid, region: {rows: [1, 3]}}]}
 - {id: d967, family: strip, size: [10, 10], text: "column 4 up to column 6 is off limits", expect: [{kind: avoid, region: {columns: [4, 6]}}]}
+- {id: d968, family: strip, size: [10, 10], text: "power lines from row 2 all the way to row 4, do not fly there", expect: [{kind: avoid, region: {rows: [2, 4]}}]}
+- {id: d969, family: strip, size: [12, 12], text: "skip columns 7 ... 9, the farmer did those", expect: [{kind: skip, region: {columns: [7, 9]}}]}
+- {id: d970, family: strip, size: [10, 10], text: "search row 6 … row 8 carefully", expect: [{kind: focus, region: {rows: [6, 8]}}]}

@@ -32,6 +32,9 @@ from skypilot.instruction.region_words import (
 from skypilot.regions import Region, RegionError
 
 
+_WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
+
+
 class _SideForms(_ReaderBase):
     """Quadrants, sides, edges, halves, strips, numbered rows and columns, the centre."""
 
@@ -159,9 +162,13 @@ class _SideForms(_ReaderBase):
         would leave column 4 flyable)."""
         if len(ranges) != 1 or ranges[0][0] != ranges[0][1]:
             return ranges, k
-        step = 1 if self.tok(k) in ("to", "-", "through", "thru", "until", "till") else 2 if (
-            self.tok(k), self.tok(k + 1)) in (("up", "to"), ("right", "to"), ("over", "to")) else 0
-        if not step:
+        # "to", or "up / right / over / all the way (down) to": the words before "to" say only how far
+        j = k
+        while self.tok(j) in _WAY_WORDS and j - k < 5:
+            j += 1
+        if self.tok(j) in ("to", "-", "through", "thru", "until", "till") and (j == k or self.tok(j) != "-"):
+            step = j - k + 1
+        else:
             return ranges, k
         axis, b, k2 = self.axis_value(k + step)
         if b is None or axis != ("y" if a.startswith("row") else "x") or self.tok(k + step) in ("x", "y"):

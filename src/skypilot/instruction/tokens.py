@@ -155,16 +155,22 @@ def _slashed_cells(raw: list[Token]) -> list[Token]:
 
 
 def _dots_as_to(raw: list[Token]) -> list[Token]:
-    """"8..9" is a range: the two dots become "to" (a dot is otherwise a sentence end)."""
+    """"8..9", "rows 3 ... 5", "row 3 … row 5" are ranges: a run of two or more dots (or an
+    ellipsis) between a number and a number, or a line of the same kind, becomes "to" (a dot is
+    otherwise a sentence end, and "rows 3 ... 5" read as row 3 with the 5 dropped)."""
     out: list[Token] = []
     i = 0
     while i < len(raw):
-        t = raw[i]
-        if (t.text == "." and i + 2 < len(raw) and raw[i + 1].text == "." and out and out[-1].is_num
-                and raw[i + 2].is_num and t.start == out[-1].end and raw[i + 1].end == raw[i + 2].start):
-            out.append(Token("to", t.start, raw[i + 1].end))
-            i += 2
+        j = i
+        while j < len(raw) and raw[j].text in (".", "\u2026") and (j == i or raw[j - 1].end == raw[j].start):
+            j += 1
+        dots = sum(3 if t.text == "\u2026" else 1 for t in raw[i:j])
+        ends_a_range = j < len(raw) and (raw[j].is_num or (
+            raw[j].text in _AXES and j + 1 < len(raw) and raw[j + 1].is_num))
+        if dots >= 2 and out and out[-1].is_num and ends_a_range:
+            out.append(Token("to", raw[i].start, raw[j - 1].end))
+            i = j
             continue
-        out.append(t)
+        out.append(raw[i])
         i += 1
     return out
