@@ -31,7 +31,6 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
-
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
 
