@@ -550,3 +550,11 @@ def test_all_of_it_except_is_the_region_just_named() -> None:
     """"skip the north half, all of it except column 5" skipped the whole field but column 5."""
     k = kinds("skip the north half, all of it except column 5")
     assert cells_of(k, DirectiveKind.SKIP) == {(x, y) for x in range(10) for y in range(5, 10) if x != 5}
+
+
+@pytest.mark.parametrize("text", ["no-go for (4, 4) and every cell touching it, diagonals included",
+                                  "keep off (4, 4) and all cells adjacent to it", "avoid (4, 4) and the neighbouring cells",
+                                  "never enter (4, 4) and each adjacent square"])
+def test_the_cells_touching_a_forbidden_cell_are_avoided_too(text: str) -> None:
+    """"... and every cell touching it" was dropped: the cell alone was avoided, its neighbours flown."""
+    assert cells_of(kinds(text), DirectiveKind.AVOID) == {(x, y) for x in (3, 4, 5) for y in (3, 4, 5)}

@@ -1034,3 +1034,5 @@ cases:
 - {id: d968, family: strip, size: [10, 10], text: "power lines from row 2 all the way to row 4, do not fly there", expect: [{kind: avoid, region: {rows: [2, 4]}}]}
 - {id: d969, family: strip, size: [12, 12], text: "skip columns 7 ... 9, the farmer did those", expect: [{kind: skip, region: {columns: [7, 9]}}]}
 - {id: d970, family: strip, size: [10, 10], text: "search row 6 … row 8 carefully", expect: [{kind: focus, region: {rows: [6, 8]}}]}
+- {id: d971, family: hazard, size: [10, 10], text: "a wasp nest at (6, 6): stay off it and every cell touching it", expect: [{kind: avoid, region: {cells: [[5, 5], [6, 5], [7, 5], [5, 6], [6, 6], [7, 6], [5, 7], [6, 7], [7, 7]]}}]}
+- {id: d972, family: hazard, size: [12, 12], text: "do not enter (0, 0) or the neighbouring cells, the mast guy wires reach out", expect: [{kind: avoid, region: {cells: [[0, 0], [1, 0], [0, 1], [1, 1]]}}]}

@@ -189,6 +189,23 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
 
 _MARGIN_NOUNS = {"margin", "buffer", "border", "ring", "cushion"}
 _AROUND = {"around", "round", "surrounding", "about"}
+# a cell's neighbours, diagonals included (for an avoid the larger reading is the safe one)
+_NEIGHBOUR_NOUNS = {"cells", "cell", "squares", "square", "neighbours", "neighbors"}
+_TOUCHING = {"next", "touching", "adjacent", "bordering", "neighbouring", "neighboring"}
+
+
+def _diagonals_after(toks: list[Token], e: int) -> int:
+    """Past ", diagonals included" / "including (the) diagonals" / "diagonals too" after the
+    neighbours of a cell (they are in the margin already)."""
+    w = [x.text for x in toks[e:e + 4]] + [""] * 4
+    k = 1 if w[0] == "," else 0
+    if w[k] in ("including", "incl") and w[k + 1] in ("diagonals", "diagonal", "diagonally"):
+        return e + k + 2
+    if w[k] == "including" and w[k + 1] == "the" and w[k + 2] in ("diagonals", "diagonal"):
+        return e + k + 3
+    if w[k] in ("diagonals", "diagonal", "diagonally") and w[k + 1] in ("included", "too", "also"):
+        return e + k + 2
+    return e
 
 
 def _margin_after(toks: list[Token], i: int) -> tuple[int, int] | None:
@@ -197,9 +214,9 @@ def _margin_after(toks: list[Token], i: int) -> tuple[int, int] | None:
     (end, cells), or None."""
     w = [x.text for x in toks[i:i + 8]] + [""] * 8
     at = 0
-    if w[0] in ("with", "plus", "and", "including") and w[1] in ("a", "an", "the", "its"):
+    if w[0] in ("with", "plus", "and", "or", "including") and w[1] in ("a", "an", "the", "its", "every", "each", "all", "any"):
         at = 2
-    elif w[0] in ("with", "plus", "and", "including"):
+    elif w[0] in ("with", "plus", "and", "or", "including"):
         at = 1
     n = _num(toks[i + at]) if at and i + at < len(toks) else None
     if at and n is not None and w[at + 1] in _MARGIN_UNITS and w[at + 2] in _MARGIN_NOUNS:
@@ -210,10 +227,13 @@ def _margin_after(toks: list[Token], i: int) -> tuple[int, int] | None:
         n = _num(toks[i + at + 2]) if i + at + 2 < len(toks) else None
         if n is not None:
             return i + at + 3 + (w[at + 3] in _MARGIN_UNITS), n  # "with a margin of one (cell)"
-    if at and w[at] in ("cells", "squares", "neighbours", "neighbors") and w[at + 1] in _AROUND | {"next"} and (
+    if at and w[at] in _NEIGHBOUR_NOUNS and w[at + 1] in _AROUND | _TOUCHING and (
         w[at + 2] in ("it", "them", "that", "to")
     ):
-        return i + at + 3 + (w[at + 2] == "to" and w[at + 3] in ("it", "them")), 1  # "and the cells around it"
+        # "and the cells around it", "and every cell touching it", "and all cells adjacent to it"
+        return _diagonals_after(toks, i + at + 3 + (w[at + 2] == "to" and w[at + 3] in ("it", "them"))), 1
+    if at and w[at] in _TOUCHING | {"surrounding"} and w[at + 1] in _NEIGHBOUR_NOUNS:
+        return _diagonals_after(toks, i + at + 2), 1  # "and the neighbouring cells", "and every adjacent cell"
     at_least = 2 if w[1:3] == ["at", "least"] else 0
     n = _num(toks[i + 1 + at_least]) if w[0] == "by" and i + 1 + at_least < len(toks) else None
     if n is not None and w[2 + at_least] in _MARGIN_UNITS and (any(x.text in _AROUND for x in toks[max(0, i - 12):i]) or (
