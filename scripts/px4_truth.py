@@ -4,7 +4,9 @@
 SIH logs its own position (``vehicle_global_position_groundtruth``); the demo's collision count
 comes from the localizer's pose and misses a vehicle inside an obstacle cell. This counts the
 airborne truth samples (above ``--min-height``) in an obstacle cell, in a no-fly cell and
-outside the field, and the deepest each went (metres from the cell's or field's edge).
+outside the field, and the deepest each went (metres from the cell's or field's edge);
+``--offboard-only`` keeps the samples while PX4 was in OFFBOARD (``vehicle_status.nav_state`` 14),
+which leaves out PX4's own take-off, hold and landing.
 
     scripts/run.sh python scripts/px4_truth.py LOG.ulg --map config/maps/sample_field.yaml \\
         --origin 47.3977420,8.5455940 --no-fly 6,1 [--json]
@@ -27,6 +29,7 @@ from dataclasses import asdict, dataclass, field
 EARTH_RADIUS_M = 6378137.0
 TRUTH_GLOBAL = "vehicle_global_position_groundtruth"
 TRUTH_LOCAL = "vehicle_local_position_groundtruth"
+NAV_STATE_OFFBOARD = 14  # vehicle_status.nav_state
 
 
 @dataclass
@@ -80,16 +83,17 @@ def classify(points, grid, no_fly: set[tuple[int, int]]) -> TruthReport:
     return report
 
 
-def truth_points(ulg_path: str, origin: tuple[float, float], min_height_m: float):
+def truth_points(ulg_path: str, origin: tuple[float, float], min_height_m: float,
+                 offboard_only: bool = False):
     """SIH's true (east, north) from ``origin``, while more than ``min_height_m`` above the
-    start (the local truth's height)."""
+    start (the local truth's height) and, ``offboard_only``, while PX4 was in OFFBOARD."""
     try:
         from pyulog import ULog
     except ImportError as exc:
         raise TruthInputError("pyulog is not installed: pip install -r requirements/px4.txt") from exc
     import numpy as np
     try:
-        ulog = ULog(ulg_path, [TRUTH_GLOBAL, TRUTH_LOCAL])
+        ulog = ULog(ulg_path, [TRUTH_GLOBAL, TRUTH_LOCAL, "vehicle_status"])
     except Exception as exc:  # pyulog raises its own ULogException and struct/index errors
         raise TruthInputError(f"{ulg_path}: not a readable PX4 flight log ({exc.__class__.__name__})") from exc
     topics = {d.name: d.data for d in ulog.data_list if d.multi_id == 0}
@@ -101,6 +105,12 @@ def truth_points(ulg_path: str, origin: tuple[float, float], min_height_m: float
     east = EARTH_RADIUS_M * math.cos(math.radians(lat0)) * np.radians(gp["lon"] - lon0)
     north = EARTH_RADIUS_M * np.radians(gp["lat"] - lat0)
     air = height > min_height_m
+    if offboard_only:
+        status = topics.get("vehicle_status")
+        if status is None:
+            raise TruthInputError(f"{ulg_path}: no vehicle_status in the log (for --offboard-only)")
+        k = np.clip(np.searchsorted(status["timestamp"], gp["timestamp"], side="right") - 1, 0, None)
+        air &= status["nav_state"][k] == NAV_STATE_OFFBOARD
     return list(zip(east[air].tolist(), north[air].tolist()))
 
 
@@ -135,6 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--demo-log", help="read the origin from the bridge's 'field origin' line")
     ap.add_argument("--no-fly", action="append", default=[], help="X,Y (repeatable)")
     ap.add_argument("--min-height", type=float, default=0.3)
+    ap.add_argument("--offboard-only", action="store_true", help="only while PX4 was in OFFBOARD")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     try:
@@ -144,7 +155,8 @@ def main(argv: list[str] | None = None) -> int:
         except (GridError, OSError) as exc:
             raise TruthInputError(f"--map {args.map}: {exc}") from None
         no_fly = {_pair(c, "--no-fly", int) for c in args.no_fly}
-        report = classify(truth_points(args.ulg, _origin(args), args.min_height), grid, no_fly)
+        points = truth_points(args.ulg, _origin(args), args.min_height, args.offboard_only)
+        report = classify(points, grid, no_fly)
     except TruthInputError as exc:
         print(f"px4_truth: {exc}", file=sys.stderr)
         return 2

@@ -7,11 +7,13 @@ boot). Skipped without PX4_SITL_DIR.
 
 from __future__ import annotations
 
+import importlib.util
 import math
 import re
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -20,6 +22,7 @@ from skypilot.mavlink.mission import missions_equal, waypoint_mission
 
 pytestmark = pytest.mark.px4
 ORIGIN = (47.397742, 8.545594)  # the demo's field origin (as in conftest.py)
+REPO = Path(__file__).resolve().parents[2]
 
 
 def wait_for(pred, timeout_s: float, period_s: float = 0.2) -> bool:
@@ -116,11 +119,35 @@ def _landed_and_disarmed(bridge: VehicleBridge, timeout_s: float = 60.0) -> bool
     return wait_for(lambda: not bridge.status().armed, timeout_s)
 
 
+def _truth(px4, since_wall: float, cells, offboard_only: bool = True):
+    """SIH's ground truth of the flight logged after ``since_wall`` against a 10 x 10 field whose
+    only free cells are ``cells`` (scripts/px4_truth.py: every other cell counts as an
+    obstacle), while PX4 was in OFFBOARD (its own landing drifts on its velocity estimate: up
+    to 1 m here); None when PX4 wrote no such log."""
+    spec = importlib.util.spec_from_file_location("px4_truth", REPO / "scripts" / "px4_truth.py")
+    truth = sys.modules.setdefault("px4_truth", importlib.util.module_from_spec(spec))
+    spec.loader.exec_module(truth)  # registered first: its dataclasses look their module up
+    logs = [p for p in (px4.log.parent / "log").glob("*/*.ulg") if p.stat().st_mtime > since_wall]
+    if not logs:
+        return None
+    import numpy as np
+
+    from skypilot.grid import GridMap
+    obstacles = np.ones((10, 10), bool)
+    for x, y in cells:
+        obstacles[y, x] = False
+    grid = GridMap(obstacles)
+    points = truth.truth_points(str(max(logs, key=lambda p: p.stat().st_mtime)), ORIGIN, 0.3,
+                                offboard_only)
+    return truth.classify(points, grid, set())
+
+
 def test_offboard_flight_lands_and_disarms(px4_factory):
     px4 = px4_factory(home_cell=(1, 1))
     bridge = open_bridge(px4, altitude_m=1.5, arm_timeout_s=90.0)
+    since = time.time()
     try:
-        plan = [(1, 1), (2, 1), (3, 1), (3, 2)]
+        plan = [(1, 1), (2, 1), (3, 1), (3, 2)]  # 4 m east, a corner, 2 m north
         assert _fly(bridge, plan), bridge.status().status_text
         st = bridge.status()
         assert math.floor(st.position_enu[0] / 2) == 3 and math.floor(st.position_enu[1] / 2) == 2
@@ -130,6 +157,11 @@ def test_offboard_flight_lands_and_disarms(px4_factory):
         assert bridge.status().position_enu[2] < 0.5
     finally:
         bridge.close()
+    # by SIH's own truth the vehicle never left the plan's cells in OFFBOARD (the corner included)
+    assert wait_for(lambda: _truth(px4, since, plan) is not None, 20.0), "PX4 wrote no flight log"
+    report = _truth(px4, since, plan)
+    assert report.airborne_samples > 50 and report.entries == 0, \
+        f"{report.line()}; with the landing: {_truth(px4, since, plan, offboard_only=False).line()}"
 
 
 PLAN_32 = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
