@@ -32,3 +32,20 @@ def test_the_mission_nudge_and_the_turn_radius_are_node_parameters():
 def test_a_bad_nudge_or_turn_radius_is_refused_naming_it(name, value):
     with pytest.raises(ValidationError, match=name):
         config(**{name: value})
+
+
+def test_the_stop_bound_is_a_node_parameter_and_reaches_the_setpoint_walk():
+    cfg = config()
+    assert (cfg.offboard_stop_decel_m_s2, cfg.offboard_stop_clearance_m) == (0.8, 0.3)
+    assert cfg.offboard_config().stop_decel_m_s2 == 0.8
+    cfg = config(offboard_stop_decel_m_s2=1.2, offboard_stop_clearance_m=0.5)
+    assert (cfg.offboard_config().stop_decel_m_s2, cfg.offboard_stop_clearance_m) == (1.2, 0.5)
+    assert config(offboard_stop_decel_m_s2=0.0).offboard_config().stop_decel_m_s2 == 0.0  # off
+
+
+@pytest.mark.parametrize("name, value", [("offboard_stop_decel_m_s2", -0.5),
+                                         ("offboard_stop_clearance_m", 1.5),
+                                         ("offboard_stop_clearance_m", float("nan"))])
+def test_a_bad_stop_bound_is_refused_naming_it(name, value):
+    with pytest.raises(ValidationError, match=name):
+        config(**{name: value})
