@@ -182,9 +182,10 @@ def test_stray_sender_on_the_bridge_port_is_counted_never_answered_and_never_red
 
 
 def _fly_while_flooded(plan, timeout_s: float):
-    # a 100 m/s flight brakes as hard as it speeds up (offboard_brake_m_s2 0), not at 2 m/s^2
+    # a 100 m/s flight brakes as hard as it speeds up (offboard_brake_m_s2 0, no stop bound), not
+    # at 2 m/s^2
     bridge = listening_bridge(limits=dict(max_speed_m_s=100.0), offboard_rate_hz=100.0,
-                              offboard_brake_m_s2=0.0)
+                              offboard_brake_m_s2=0.0, offboard_stop_decel_m_s2=0.0)
     port = bridge.link.local_address[1]
     sim = sending_sim(port, **FAST_FLIGHT)
     flood = Flooder(port, hostile_datagrams(1), rate_hz=500.0)
