@@ -127,3 +127,27 @@ def test_the_take_off_altitude_keeps_the_vehicles_own_altitude_after_a_stall_of_
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_every_queued_datagram_is_taken_however_the_turns_cut_the_bursts(sim):
+    """A turn reads at most RX_BURST datagrams; the one read after the last of a burst was
+    dropped unheard (1-11 of the 28,478 of the PX4 recording's replay, test_px4_recording)."""
+    link = start_link(sim)
+    link.RX_BURST = 2  # bursts cut often: every third datagram was the one lost
+    seqs: list[int] = []
+    held = threading.Event()
+
+    def record(msg) -> None:
+        if not held.is_set():
+            held.set()
+            time.sleep(0.5)  # the link's thread only: the sim's stream queues in the socket
+            return
+        seqs.append(msg.get_seq())
+
+    link.add_handler(record)
+    try:
+        assert wait_until(lambda: len(seqs) >= 60, 10.0)
+        gaps = [(a, b) for a, b in zip(seqs, seqs[1:]) if (b - a) % 256 != 1]
+        assert gaps == [], f"datagrams read and never heard: {len(gaps)} gaps in {len(seqs)}"
+    finally:
+        link.close()

@@ -328,10 +328,12 @@ class MavLink:
                 time.sleep(0.01)
                 continue
             data = transport.recv(min(0.02, max(0.0, next_hb - now)))
-            for _ in range(self.RX_BURST):
-                if not data:
-                    break
+            taken = 0
+            while data:
                 self._take(data, transport.last_source)
+                taken += 1
+                if taken >= self.RX_BURST:
+                    break  # never read one more than is taken: a datagram read is a datagram heard
                 data = transport.recv(0.0)
             self._check_link(time.monotonic())
 
