@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 
 import pytest
+from child_signals import default_sigint, parent_signal_state
 
 pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
 
@@ -47,16 +48,20 @@ def test_ctrl_c_during_configure_retries_exits_cleanly(tmp_path, after):
         pytest.skip(f"{EXE} is not built (make setup)")
     log = tmp_path / "bridge.log"
     with log.open("w") as out:
+        state = parent_signal_state()
         proc = subprocess.Popen(
             [sys.executable, str(EXE), "--ros-args", "-p", f"url:=udpin:127.0.0.1:{_free_udp_port()}",
              "-p", "configure_timeout_s:=1.0"],
-            env=dict(os.environ), stdout=out, stderr=subprocess.STDOUT)
+            env=dict(os.environ), stdout=out, stderr=subprocess.STDOUT, preexec_fn=default_sigint)
     try:
         # two configures have failed: the autostart thread is retrying
         assert _wait_for_lines(log, "configure failed", 2, 60.0), log.read_text()
         assert _wait_for_lines(log, after, 3 if after == "link open" else 2, 30.0), log.read_text()
         proc.send_signal(signal.SIGINT)
-        rc = proc.wait(timeout=30.0)
+        try:
+            rc = proc.wait(timeout=30.0)
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"SIGINT not acted on in 30 s ({state}): {log.read_text(errors='replace')[-2000:]}")
     finally:
         if proc.poll() is None:
             proc.kill()

@@ -8,11 +8,14 @@ import subprocess
 import sys
 
 import pytest
+from child_signals import default_sigint, parent_signal_state
 
 
 def test_ctrl_c_stops_the_sim_vehicle_with_status_0():
     cmd = [sys.executable, "-m", "skypilot.cli", "sim", "vehicle", "--url", "udpin:127.0.0.1:0", "--startup", "0"]
-    with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as p:
+    state = parent_signal_state()
+    with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                          preexec_fn=default_sigint) as p:
         assert p.stdout is not None
         seen = []
         for line in p.stdout:  # "sim vehicle 1/1 on ..." is printed once the vehicle runs
@@ -22,6 +25,10 @@ def test_ctrl_c_stops_the_sim_vehicle_with_status_0():
         else:
             pytest.fail(f"the vehicle never ran (exit {p.wait()}): {''.join(seen)}{p.stderr.read()}")
         p.send_signal(signal.SIGINT)
-        _, err = p.communicate(timeout=30)
+        try:
+            _, err = p.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            pytest.fail(f"SIGINT not acted on in 30 s ({state})")
     assert p.returncode == 0, err
     assert "Traceback" not in err
