@@ -531,3 +531,45 @@ def test_a_hazard_noun_is_never_typo_corrected_into_a_vocabulary_word(noun):
     assert kinds(f"keep off column 3, there is a {noun}") == {K.AVOID: cells(R.columns(3, 3, W, H))}
     assert not any(noun in n for n in spec.notes), spec.notes
     assert noun in " ".join(spec.unparsed)
+
+
+# --- region forms counted from a side, lines referred back to, the width of an end said after it --------
+# New phrasings of each class (none copied from a set); each was refused or misread before.
+COUNTED = [
+    # first / last lines: columns count from the west; a side said after or just before wins
+    ("keep clear of the last column", {K.AVOID: cells(R.columns(9, 9, W, H))}),
+    ("give the first two columns a careful look", {K.FOCUS: cells(R.columns(0, 1, W, H))}),
+    ("the final 3 columns can be skipped", {K.SKIP: cells(R.columns(7, 9, W, H))}),
+    ("the two last columns are open pasture, pass fast", {K.RAPID: cells(R.columns(8, 9, W, H))}),
+    ("the last two rows along the top were flown yesterday, skip them", {K.SKIP: cells(R.rows(8, 9, W, H))}),
+    ("the first 3 columns from the east are a quarry, keep out", {K.AVOID: cells(R.columns(7, 9, W, H))}),
+    ("south end, first 2 rows: pass over them quickly", {K.RAPID: cells(R.rows(0, 1, W, H))}),
+    ("the west side, the last 2 columns, slow careful search", {K.FOCUS: cells(R.columns(0, 1, W, H))}),
+    ("avoid column 0 and the last column", {K.AVOID: cells(R.columns(0, 0, W, H)) | cells(R.columns(9, 9, W, H))}),
+    # an edge's width said after it
+    ("stay away from the north edge, 2 rows", {K.AVOID: cells(R.rows(8, 9, W, H))}),
+    ("keep off the east edge, one column", {K.AVOID: cells(R.columns(9, 9, W, H))}),
+    # lines said as a list, then referred back to with a count
+    ("masts stand on x = 1, x = 4 and x = 7; do not cross those three columns",
+     {K.AVOID: cells(R.columns(1, 1, W, H)) | cells(R.columns(4, 4, W, H)) | cells(R.columns(7, 7, W, H))}),
+    ("rows 2 and 6 are flooded, skip both rows", {K.SKIP: cells(R.rows(2, 2, W, H)) | cells(R.rows(6, 6, W, H))}),
+]
+
+
+@pytest.mark.parametrize(("text", "want"), COUNTED, ids=[c[0][:40] for c in COUNTED])
+def test_counted_and_ordinal_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the last row",  # the top one (the highest number) or the bottom one (as a map is read)?
+    "skip the first two rows",
+])
+def test_first_or_last_rows_without_a_side_are_refused(text: str) -> None:
+    with pytest.raises(InstructionError, match="top|bottom"):
+        parse_instruction(text, W, H)
+
+
+def test_first_before_a_numbered_line_is_an_order_not_an_ordinal() -> None:
+    assert kinds("first row 4 carefully, then row 6 quickly") == {
+        K.FOCUS: cells(R.rows(4, 4, W, H)), K.RAPID: cells(R.rows(6, 6, W, H))}

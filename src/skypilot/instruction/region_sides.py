@@ -31,6 +31,7 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
+_FIRST_LAST = {"first": "first", "last": "last", "final": "last"}
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
 
@@ -83,6 +84,9 @@ class _SideForms(_ReaderBase):
         """Edge rows / columns and halves named by their side."""
         w, h, t = self.w, self.h, self.tok
         a = t(j)
+        ordinal = self._ordinal_lines(j) or self._edge_width_later(j)
+        if ordinal is not None:
+            return ordinal
         lead = _num(self.t[j]) if j < len(self.t) else None
         s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
         if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in (
@@ -142,6 +146,87 @@ class _SideForms(_ReaderBase):
                 return R.half(side, w, h), k  # "the north", "the left" (not "the east third")
             return None
         return _Pass.NEXT
+
+    def _ordinal_lines(self, j: int) -> tuple[Region, int] | None:
+        """"the last column", "the first 3 columns", "the two last columns", "the last 2 rows at
+        the top": the outermost lines counted from a side. Columns count from the west, so the
+        first is the west one and the last the east one; rows have no first or last of their own
+        (the south one by number, the top one as a map is read): said with no side they are
+        refused, never guessed. "first row 3" is an order ("first, row 3"), not an ordinal."""
+        t = self.tok
+        lead = _num(self.t[j]) if j < len(self.t) and t(j + 1) in _FIRST_LAST else None
+        k = j + (lead is not None)
+        if t(k) not in _FIRST_LAST:
+            return None
+        count = _num(self.t[k + 1]) if lead is None and k + 1 < len(self.t) else None
+        k2 = k + 1 + (count is not None)
+        noun = t(k2)
+        if noun not in ("row", "rows", "column", "columns", "col", "cols") or _num(
+                self.t[k2 + 1] if k2 + 1 < len(self.t) else None) is not None or t(k2 + 1) in ("x", "y", "#", "number"):
+            return None
+        n = lead or count or 1
+        if (n > 1) != noun.endswith("s"):
+            return None  # "the first columns", "the last 3 column": not a count of lines
+        rows = noun.startswith("row")
+        side, k3 = self._side_after(k2 + 1, rows)
+        side = side or self._side_before(j, rows)
+        if not side and rows:
+            raise RegionError(f"which rows are the '{t(k)} {noun}'? say 'the top {noun}' or 'the bottom {noun}' "
+                              "(rows count from 0 at the south edge)")
+        side = side or ("west" if _FIRST_LAST[t(k)] == "first" else "east")
+        return R.edge_rows(side, n, self.w, self.h), k3
+
+    def _lines_count(self, k: int, side: str) -> tuple[int, int] | None:
+        """", 2 rows" / ", one column" after an edge (its depth, the lines of its own axis):
+        (count, next index), or None."""
+        t = self.tok
+        n = _num(self.t[k + 1]) if t(k) == "," and k + 1 < len(self.t) else None
+        noun = t(k + 2)
+        if n is None or noun not in ("row", "rows", "column", "columns") or (n > 1) != noun.endswith("s"):
+            return None
+        if noun.startswith("row") != (side in ("north", "south")) or _num(
+                self.t[k + 3] if k + 3 < len(self.t) else None) is not None:
+            return None
+        return n, k + 3
+
+    def _edge_width_later(self, j: int) -> tuple[Region, int] | None:
+        """"check the north edge slowly, two rows, ...": a count of lines said on its own, later in
+        the sentence that named an edge of their axis, is that edge's width."""
+        t = self.tok
+        if t(j - 1) != "," or t(j + 2) not in ("", ",", ".", ";", "!", "along", "deep", "wide", "thick"):
+            return None
+        k = j - 1
+        while k > 0 and t(k) not in (".", ";", "!", "?", "\n"):
+            k -= 1
+            side = _VERT.get(t(k)) or _HORIZ.get(t(k))
+            if side and t(k + 1) in ("edge", "border", "boundary"):
+                width = self._lines_count(j - 1, side)
+                return (R.edge_rows(side, width[0], self.w, self.h), width[1]) if width else None
+        return None
+
+    def _side_after(self, k: int, rows: bool) -> tuple[str, int]:
+        """A side said after lines ("... from the east", "... at the top (side)"): (side, next
+        index), or ("", k) where none (or one of the other axis) is said."""
+        t = self.tok
+        if t(k) not in ("from", "on", "at", "along", "of", "nearest", "closest", "in"):
+            return "", k
+        k2 = k + 1 + (t(k + 1) in ("the", "to"))
+        k2 += t(k2) == "the"
+        side = _VERT.get(t(k2)) or _HORIZ.get(t(k2))
+        if not side or (side in ("north", "south")) != rows:
+            return "", k
+        return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border"))
+
+    def _side_before(self, j: int, rows: bool) -> str:
+        """The side said just before ("east end, last 3 columns"; "the west side: the first two
+        columns"), or ""."""
+        t = self.tok
+        k = j - 1 - (t(j - 1) == "the")
+        k -= t(k) in (",", ":", "-")
+        if t(k) not in ("end", "side", "edge"):
+            return ""
+        side = _VERT.get(t(k - 1)) or _HORIZ.get(t(k - 1))
+        return side if side and (side in ("north", "south")) == rows else ""
 
     def _plural_lines(self, side: str, noun: str, k: int) -> tuple[Region, int]:
         """"the right-hand columns (10 and 11)": the lines said beside them; how many is never guessed."""
@@ -241,8 +326,9 @@ class _SideForms(_ReaderBase):
             k = j + 1 + (t(j + 1) in ("number", "y", "x", "#"))
             k += t(k) in ("=", ":")
             ranges, k2 = self.numlist(k)
-            if not ranges and t(j - 1) in _DEMONSTRATIVES | {"whole", "entire", "same"}:
-                return None  # "so that row is a no-go": the row said before
+            back = j - 1 - (_num(self.t[j - 1]) is not None and t(j - 2) in _DEMONSTRATIVES | {"all", "the"} if j > 1 else 0)
+            if not ranges and t(back) in _DEMONSTRATIVES | {"whole", "entire", "same", "all", "both"}:
+                return None  # "so that row is a no-go", "those three columns": the lines said before
             if not ranges:
                 raise RegionError(f"which {a.rstrip('s')}? give a number (rows count from 0 at the south edge, columns from 0 at the west edge)")
             if j > 0 and t(j - 1) == "between" and len(ranges) == 2 and all(lo == hi for lo, hi in ranges):

@@ -57,9 +57,14 @@ class _RegionReader(_SideForms, _RangeForms):
             if inner is not None and isinstance(inner[0], Region):  # "the top two rows of the east half"
                 return _edge_lines_of(lines[0], lines[1], inner[0]), inner[1]
         if edge:
-            depth = self.depth(k + (self.tok(k) == ","))
+            depth = self.depth(k + (self.tok(k) == ",")) or self._lines_count(k, edge)
             if depth is not None:
                 return R.edge_rows(edge, depth[0], self.w, self.h), depth[1]
+        apposed = self.tok(k) in (",", ":", "-")
+        if half and self.tok(k - 1) in ("end", "side") and (apposed or self.tok(k) in ("first", "last", "final")):
+            inner = self.read(k + apposed)  # "the east end, the last 3 columns": how wide the end is, said after it
+            if inner is not None and isinstance(inner[0], Region) and _is_edge_lines(inner[0], half, self.w, self.h):
+                return inner
         if half and self.tok(k) == "of":
             inner = self.read(k + 1)
             if inner is not None and isinstance(inner[0], Region):
@@ -305,6 +310,13 @@ class _RegionReader(_SideForms, _RangeForms):
         if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
             return Special.OBSTACLES, j + 1
         return None
+
+
+def _is_edge_lines(region: Region, side: str, w: int, h: int) -> bool:
+    """Whether ``region`` is some count of the outermost lines on ``side``."""
+    axis = 1 if side in ("north", "south") else 0
+    n = len({c[axis] for c in region.cells})
+    return n <= (h if axis else w) and region.cells == R.edge_rows(side, n, w, h).cells
 
 
 def _edge_lines_of(side: str, count: int, inner: Region) -> Region:
