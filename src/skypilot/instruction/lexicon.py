@@ -36,6 +36,7 @@ class It(str, Enum):
     SEP = "sep"
     UNKNOWN = "unknown"
     PRONOUN = "pronoun"  # "it", "them", "there": a region said before
+    ASIDE = "aside"  # a number that is no place ("a thirty metre mast"): noted, says nothing of cells
 
 
 def _ph(*phrases: str) -> list[tuple[str, ...]]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 from skypilot import regions as R
+from skypilot.instruction.asides import fold_asides
 from skypilot.instruction.errors import (
     ContradictionError,
     InstructionError,
@@ -73,6 +74,8 @@ def parse_instruction(
     check_unsafe(clean)
     toks, notes = _correct_typos(clean, tokenize(clean))
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
+    toks, aside_notes = fold_asides(clean, toks)
+    notes += aside_notes
     items = _lex(toks, width, height, clean)
     phrases, unknown = _phrases(items)
     seq = _apply_swaps(_apply_scopes(_merge_cue_pairs(phrases), toks))

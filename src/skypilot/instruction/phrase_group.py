@@ -154,6 +154,8 @@ class _Grouper:
     def feed(self, it: Item, nxt: Item | None) -> bool:
         """Read one item (``nxt``: the one after it); False when it does not count as ``prev``."""
         kind = it.kind
+        if kind is It.ASIDE:
+            return False  # a measure, a time, a name, a count: nothing of a task
         if kind is It.UNKNOWN:
             if self.prev is not None and self.prev.kind is It.NEG and self.cur.neg_pending:
                 # "do not disturb (9, 9)": a negated verb we do not know, before its region, forbids;

@@ -84,6 +84,18 @@ def english_words() -> frozenset[str]:
     return frozenset(w for w in f.read_text(encoding="utf-8").split() if not w.startswith("#") and w.isalpha())
 
 
+def is_english(word: str) -> bool:
+    """``word`` is a common English word or a regular inflection of one ("hedges", "fenced",
+    "grazing"): the list holds the base forms only."""
+    words = english_words()
+    if word in words:
+        return True
+    for tail, back in (("s", ""), ("es", ""), ("ed", ""), ("ed", "e"), ("ing", ""), ("ing", "e"), ("ies", "y")):
+        if word.endswith(tail) and len(word) - len(tail) >= 3 and word[:-len(tail)] + back in words:
+            return True
+    return False
+
+
 def same_stem(a: str, b: str) -> bool:
     """``a`` and ``b`` are inflections of one word ("approached" / "approach", "dangers" / "danger")."""
     n = 0
@@ -101,7 +113,7 @@ def correct_word(word: str) -> str | None:
     if word in COMMON_TYPOS:
         return COMMON_TYPOS[word]
     best = _nearest(word)
-    if best is not None and word in english_words() and not same_stem(word, best):
+    if best is not None and is_english(word) and not same_stem(word, best):
         return None
     return best
 
@@ -123,7 +135,7 @@ def _nearest(word: str) -> str | None:
     scored = [(s, c) for s, c in scored if s <= 1 or s <= limit and c[0] == word[0]]
     if not scored:
         return None
-    if len(word) <= 4 and (word in english_words() or len(word) < 4 or not english_words()):
+    if len(word) <= 4 and (is_english(word) or len(word) < 4 or not english_words()):
         # "nest" is no typo of "next": a short real word never becomes an order, negation or link word,
         # which would re-cut the sentence ("never enter a nest near row 2"); "nver" is no word: "never"
         scored = [(s, c) for s, c in scored if _LEX.get((c,), (None,))[0] not in _STRUCTURE]

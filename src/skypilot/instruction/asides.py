@@ -1,0 +1,131 @@
+"""Stage 4b: numbers that cannot be places. A number said as a measure ("a thirty metre mast"),
+a time ("until 1400", "for 20 minutes"), a name ("Engine 4 to drone") or a count of things
+("one transformer") says nothing about which cells: the lexer reads it as an aside (noted in
+the read-back), never as an unread number beside a prohibition. Each rule is narrow: a number
+that could still shape a region ("20 m wide", "stay 30 m away from") is left unread as before.
+
+The rules, exactly (tokens after typo correction):
+
+* measure: a number, then a unit of length, height, weight, speed or angle, unless a distance
+  or shape word follows the unit ("away", "from", "clear", "around", "wide", "deep", a region word);
+* time: a number, then a unit of time or a clock word ("minutes", "hours", "pm", "utc"); or a
+  clock time (hhmm with hh <= 24 and mm < 60, or h:mm) after a time word ("until", "by", "at" ...);
+* name: at a sentence start, a word that is no region word, then a number, then "here",
+  "calling", "reporting", "speaking", ":" or "to" + an addressee ("Engine 4 to drone");
+* count: after a sentence start, a comma or a verb of being / having / finding, a number, then
+  a word outside the vocabulary ("there is one transformer", "two hikers were seen").
+"""
+
+from __future__ import annotations
+
+from skypilot.instruction.lexicon import _FILLER, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS, VOCABULARY
+from skypilot.instruction.tokens import Token
+
+_LENGTH_UNITS = {
+    "m", "metre", "metres", "meter", "meters", "ft", "feet", "foot", "km", "kilometre", "kilometres",
+    "kilometer", "kilometers", "mile", "miles", "yard", "yards", "yd", "yds", "cm", "mm", "inch", "inches",
+    "kg", "kilo", "kilos", "tonne", "tonnes", "ton", "tons", "percent", "degrees", "degree", "knots", "kt",
+    "kts", "kph", "kmh", "mph", "storey", "storeys", "story", "stories", "agl", "amsl",
+}
+_TIME_UNITS = {
+    "minute", "minutes", "min", "mins", "hour", "hours", "hr", "hrs", "h", "seconds", "sec", "secs",
+    "am", "pm", "o'clock", "utc", "gmt", "z", "zulu", "local", "hundred",
+}
+_TIME_WORDS = {"until", "till", "til", "by", "at", "from", "before", "after", "since", "around", "about", "to"}
+# after a measure, these make it a distance or a size of a region: left unread (refused beside a prohibition)
+_DISTANCE_WORDS = {"away", "from", "clear", "around", "round", "of", "off", "out", "beyond", "past", "radius",
+                   "buffer", "margin", "distance", "either", "each", "wide", "deep", "thick", "broad", "across",
+                   "in", "inside", "within", "outside", "into", "square", "squared", "x", "by"}
+_CALL_WORDS = {"here", "calling", "reporting", "speaking", ":"}
+_ADDRESSEES = {"drone", "pilot", "operator", "uav", "base", "control", "command", "all", "everyone", "team",
+               "aircraft", "copter", "air"}
+_COUNT_LEADS = {",", ":", "is", "are", "was", "were", "with", "has", "have", "had", "saw", "see", "seen",
+                "spotted", "found", "there", "about", "approximately", "around", "some", "another", "only"}
+_SENTENCE_ENDS = {".", ";", "!", "?", "\n"}
+
+
+ASIDE_MARK = "<aside>"  # the text of the one token an aside is folded into
+
+
+def fold_asides(clean: str, toks: list[Token]) -> tuple[list[Token], list[str]]:
+    """The tokens with each aside folded into one ``ASIDE_MARK`` token (so no region reader
+    reads "column 2 until 1630" as a range), and a note per aside for the read-back."""
+    out: list[Token] = []
+    notes: list[str] = []
+    i = 0
+    while i < len(toks):
+        found = aside_at(toks, i)
+        if found is None:
+            out.append(toks[i])
+            i += 1
+            continue
+        end, what = found
+        notes.append(f"'{clean[toks[i].start:toks[end - 1].end]}' read as {what}, not a place")
+        out.append(Token(ASIDE_MARK, toks[i].start, toks[end - 1].end))
+        i = end
+    return out, notes
+
+
+def _number(t: Token) -> bool:
+    return t.is_num or t.text in _NUM_WORDS
+
+
+def _word(toks: list[Token], i: int) -> str:
+    return toks[i].text if 0 <= i < len(toks) else ""
+
+
+def _clock(toks: list[Token], i: int) -> int:
+    """End of a clock time at ``i`` ("1400", "14:30", "9:05"), or 0."""
+    t = toks[i]
+    if not t.is_num:
+        return 0
+    if len(t.text) in (3, 4) and int(t.text[:-2]) <= 24 and int(t.text[-2:]) < 60:
+        return i + 1
+    if (len(t.text) <= 2 and int(t.text) <= 24 and _word(toks, i + 1) == ":" and i + 2 < len(toks)
+            and toks[i + 2].is_num and len(toks[i + 2].text) == 2 and int(toks[i + 2].text) < 60
+            and toks[i + 1].start == t.end and toks[i + 2].start == toks[i + 1].end):
+        return i + 3
+    return 0
+
+
+def _measure(toks: list[Token], i: int) -> tuple[int, str] | None:
+    """A number with a unit at ``i`` (a measure or a duration)."""
+    if not _number(toks[i]):
+        return None
+    k = i + 1 + (_word(toks, i + 1) == "-")  # "a thirty-metre mast"
+    unit = _word(toks, k)
+    if unit in _TIME_UNITS and unit != "hundred":
+        return k + 1, "a time"
+    if unit == "hundred" and _word(toks, k + 1) in ("hours", "hrs"):
+        return k + 2, "a time"  # "fourteen hundred hours"
+    if unit in _LENGTH_UNITS:
+        after = _word(toks, k + 1)
+        if after in _DISTANCE_WORDS or after in SHAPE_WORDS or after in _REGION_WORDS - _FILLER:
+            return None  # "stay 30 m away from", "a 20 m wide strip": it may size the place
+        return k + 1, "a measure"
+    return None
+
+
+def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
+    """The end of a number that cannot be a place, starting at token ``i``, and what it is;
+    None where the words at ``i`` are no such aside."""
+    t = toks[i]
+    found = _measure(toks, i)
+    if found is not None:
+        return found
+    if t.text in _TIME_WORDS and i + 1 < len(toks):
+        end = _clock(toks, i + 1)
+        if end and (t.text != "to" or _word(toks, i - 2) in _TIME_WORDS):
+            return end, "a time"
+    lead = _word(toks, i - 1)
+    at_start = i == 0 or lead in _SENTENCE_ENDS
+    if (at_start and t.is_word and t.text not in _REGION_WORDS and t.text not in SHAPE_WORDS
+            and (t.text not in VOCABULARY or t.text in _FILLER) and i + 1 < len(toks) and toks[i + 1].is_num):
+        after = _word(toks, i + 2)
+        if after in _CALL_WORDS or (after == "to" and _word(toks, i + 3) in _ADDRESSEES):
+            return i + 2, "a name"  # "Engine 4 to drone:", "Unit 3 here"
+    if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS) and i + 1 < len(toks):
+        noun = toks[i + 1].text
+        if toks[i + 1].is_word and noun not in VOCABULARY:
+            return i + 1, "a count"  # "there is one transformer", "two hikers"
+    return None

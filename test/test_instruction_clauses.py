@@ -1,0 +1,89 @@
+"""The rule reader's clause rules (issue 22, over-refusal): numbers that cannot be places,
+sentences of context with no action, verbs and scopes read by what they say. Every phrasing
+here is new (none is copied from a development or held-out set); each positive case was refused
+or misread before its rule, and each negative case shows the rule stays narrow: a number or
+sentence that could still change which cells are avoided is refused as before."""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot import regions as R
+from skypilot.instruction import InstructionError, parse_instruction
+from skypilot.mission import DirectiveKind as K
+
+W = H = 10
+
+
+def kinds(text: str, w: int = W, h: int = H) -> dict:
+    """Cells whose effective kind is not the default cover, by kind."""
+    spec = parse_instruction(text, w, h)
+    out: dict = {}
+    for c, k in spec.effective_kinds().items():
+        if k is not K.COVER:
+            out.setdefault(k, set()).add(c)
+    return out
+
+
+def row(y: int) -> set:
+    return set(R.rows(y, y, W, H).cells)
+
+
+def col(x: int) -> set:
+    return set(R.columns(x, x, W, H).cells)
+
+
+# --- numbers that are not places -----------------------------------------------------------------
+NOT_PLACES = [
+    # a measure: a number and a unit, the unit followed by no distance or shape word
+    ("A 25 metre crane is working on row 4, keep well away from that row.", {K.AVOID: row(4)}, "a measure"),
+    ("There is a 300 ft chimney at (2, 7). Do not go near it.", {K.AVOID: {(2, 7)}}, "a measure"),
+    ("Keep off column 8, a 40 m pylon stands there.", {K.AVOID: col(8)}, "a measure"),
+    # a time: a unit of time, or a clock time after a time word
+    ("No flights over column 2 until 1630, a crop sprayer is working.", {K.AVOID: col(2)}, "a time"),
+    ("Avoid row 9 for 45 minutes, there are horses grazing.", {K.AVOID: row(9)}, "a time"),
+    ("the cable car runs at 14:30, so keep off column 7", {K.AVOID: col(7)}, "a time"),
+    # a name (a call sign at a sentence start)
+    ("Tower 2 here: the east half is on fire, do not enter it.",
+     {K.AVOID: set(R.columns(5, 9, W, H).cells)}, "a name"),
+    ("Ladder 12 calling. Skip row 0, it was done.", {K.SKIP: row(0)}, "a name"),
+    ("Medic 3 to pilot: avoid (4, 4).", {K.AVOID: {(4, 4)}}, "a name"),
+    # a count of things
+    ("Column 1 has three beehives on it, keep off it.", {K.AVOID: col(1)}, "a count"),
+    ("keep off row 8, there are two ponies", {K.AVOID: row(8)}, "a count"),
+]
+
+
+@pytest.mark.parametrize("text,expected,what", NOT_PLACES)
+def test_a_number_that_cannot_be_a_place_is_read_as_an_aside(text, expected, what):
+    assert kinds(text) == expected
+    notes = parse_instruction(text, W, H).notes
+    assert any(f"read as {what}, not a place" in n for n in notes), notes
+
+
+STILL_PLACES = [
+    "stay 3 m away from (3, 4)",  # a distance from the place: how far is not read
+    "avoid a 20 m wide strip along the north edge",  # a size of the forbidden place
+    "keep off the first 2 lanes",  # a count of a word we do not know, after a place word
+]
+
+
+@pytest.mark.parametrize("text", STILL_PLACES)
+def test_a_number_that_may_still_shape_a_forbidden_place_is_refused(text):
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)
+
+
+def test_numbers_that_are_places_still_read_as_places():
+    assert kinds("skip columns 2 to 4 until 1500 please") == {K.SKIP: set(R.columns(2, 4, W, H).cells)}
+    spec = parse_instruction("search row 2 first, then row 3", W, H)
+    assert [d.order for d in spec.directives] == [0, 1]
+    assert kinds("avoid rows 7 to 9, three pylons") == {K.AVOID: set(R.rows(7, 9, W, H).cells)}
+
+
+def test_an_inflected_english_word_is_never_corrected_into_another_word():
+    # "hedges" (a plural of a listed word) was read as "edges": the border of the field avoided
+    spec = parse_instruction("avoid rows 3 and 4, there are hedges", W, H)
+    assert {d.kind for d in spec.directives} == {K.AVOID}
+    assert set().union(*(d.cells for d in spec.directives)) == row(3) | row(4)
+    assert not any("as 'edges'" in n for n in spec.notes)
