@@ -11,6 +11,7 @@ import time
 from .bridge_state import BridgeState
 from .mission_guard import LEFT
 from .mission_nudge import NONE
+from .mission_resume import RESUME, ResumeConfig, ShortStop
 from .px4 import mode_name
 from .watchdog import Stall
 
@@ -19,8 +20,13 @@ S = BridgeState
 
 
 class BridgeWatch:
+    short_stop: ShortStop  # set by _watch
+
     def _watch(self) -> None:
         """10 Hz while the bridge flies (its own flight: flying, or holding between plans)."""
+        # the watch's own detector: a vehicle PX4 leaves standing short of an item, off its cell
+        self.short_stop = ShortStop(ResumeConfig(self.config.limits.resolution,
+                                                 window_s=self.config.mission_nudge_s or 1.0))
         while not self._watch_stop.wait(0.1):
             try:
                 self._watch_once(time.monotonic())
@@ -37,6 +43,7 @@ class BridgeWatch:
             self._guard_leg(now)
         if self.config.link_mode == "mission" and self.config.mission_nudge_s > 0:
             self._nudge_mission(now)
+            self._resume_short(now)
         stall = self.watchdog.update(now, self._active_target(), self.position_enu(),
                                      self._landed_state, self.heights(), self.flight_altitude(),
                                      reached=target is not None and target == self.accepted_target)
@@ -71,6 +78,26 @@ class BridgeWatch:
             self._pool.submit(self._set_mission_current, seq + 1)
         self._emit_progress()
 
+    def _resume_short(self, now: float) -> None:
+        """PX4 leaves the vehicle standing short of the current item, outside its cell
+        (mission_resume.py): hold, then AUTO.MISSION from the same item, a bounded number of
+        times per item; then the progress watchdog's policy."""
+        target, position, seq = self._active_target(), self.position_enu(), self.progress.current
+        if (target is None or position is None or seq in self.progress.reached
+                or self._guard_busy.is_set() or self.machine.state is not S.FLYING):
+            self.short_stop.reset()
+            return
+        if self.short_stop.update(now, seq, position, target) != RESUME:
+            return
+        self._guard_busy.set()
+        self.watchdog.restart_clock(now)
+        away = math.hypot(position[0] - target[0], position[1] - target[1])
+        log.warning("mission item %d (%.2f, %.2f): PX4 stays %.2f m from it, outside its cell, "
+                    "without getting closer: holding, then resuming from item %d (resume %d of %d)",
+                    seq, target[0], target[1], away, seq, self.short_stop.resumes,
+                    self.short_stop.config.max_resumes)
+        self._pool.submit(self._back_to_leg, self._stops, "stopped short")
+
     def _guard_leg(self, now: float) -> None:
         """PX4's own trajectory takes the vehicle off the cells of its leg (mission_guard.py):
         hold at once, then send PX4 on to the item (AUTO.MISSION flies straight back to it)."""
@@ -92,11 +119,12 @@ class BridgeWatch:
         log.warning("mission item %d: the vehicle is %.2f m outside the cells of its leg, at "
                     "(%.2f, %.2f): PX4's trajectory left the plan; holding, then on to the item",
                     seq, self.leg_guard.away_m, position[0], position[1])
-        self._pool.submit(self._back_to_leg, self._stops)
+        self._pool.submit(self._back_to_leg, self._stops, "held off the leg")
 
-    def _back_to_leg(self, since: int) -> None:
+    def _back_to_leg(self, since: int, why: str) -> None:
         """Hold (AUTO.LOITER) until the vehicle has slowed (or 3 s), then AUTO.MISSION again
-        unless a stop came meanwhile or the bridge no longer flies the mission."""
+        (PX4 flies the current item from where the vehicle is) unless a stop came meanwhile or
+        the bridge no longer flies the mission; ``why`` starts the log lines."""
         try:
             held = self.commands.set_mode("hold")
             deadline, last = time.monotonic() + 3.0, self.position_enu()
@@ -108,11 +136,11 @@ class BridgeWatch:
                 last = pos
             with self._command_lock:
                 if self._stops != since or self.machine.state is not S.FLYING:
-                    log.info("mission: held off the leg (hold %s); a stop came first, not resumed",
+                    log.info("mission: %s (hold %s); a stop came first, not resumed", why,
                              held.result_name)
                     return
                 resumed = self._set_mode_retrying("mission")
-            log.warning("mission: held off the leg (hold %s), on to item %d (AUTO.MISSION %s)",
+            log.warning("mission: %s (hold %s), on to item %d (AUTO.MISSION %s)", why,
                         held.result_name, self.progress.current, resumed.result_name)
         finally:
             self._guard_busy.clear()
