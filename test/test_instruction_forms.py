@@ -573,3 +573,32 @@ def test_first_or_last_rows_without_a_side_are_refused(text: str) -> None:
 def test_first_before_a_numbered_line_is_an_order_not_an_ordinal() -> None:
     assert kinds("first row 4 carefully, then row 6 quickly") == {
         K.FOCUS: cells(R.rows(4, 4, W, H)), K.RAPID: cells(R.rows(6, 6, W, H))}
+
+
+# --- blocks centred on a place said before; cells by offsets from the south-west corner --------------
+PLACED = [
+    ("a fuel drum stands at (6,3). keep out of the 3 by 3 block around it",
+     {K.AVOID: cells(R.rectangle((5, 2), (7, 4), W, H))}),
+    ("avoid (1, 1); a kite stands at (8,8): keep out of the 3x3 square centred on it",
+     {K.AVOID: {(1, 1)} | cells(R.rectangle((7, 7), (9, 9), W, H))}),  # the nearest place, cut at the edge
+    ("a pylon stands at (2, 7); stay out of the 5 x 5 square centred on the pylon",
+     {K.AVOID: cells(R.rectangle((0, 5), (4, 9), W, H))}),
+    ("keep away from the spot 6 across and 2 up", {K.AVOID: {(6, 2)}}),
+    ("the cell 1 east, 8 north is a well: avoid it", {K.AVOID: {(1, 8)}}),
+    ("search the square 5 up and 3 along carefully", {K.FOCUS: {(3, 5)}}),
+    ("avoid cell eight comma two", {K.AVOID: {(8, 2)}}),
+]
+
+
+@pytest.mark.parametrize(("text", "want"), PLACED, ids=[c[0][:40] for c in PLACED])
+def test_placed_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "row 4 is wet. avoid the 3x3 block centred on it",  # centred on a row: which cell?
+    "avoid 2 cells east and 1 north of the mast at (3, 3)",  # counted from the mast, not the corner: never (2, 1)
+])
+def test_a_centre_or_offset_that_names_no_cell_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

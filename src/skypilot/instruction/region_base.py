@@ -25,6 +25,9 @@ from skypilot.instruction.region_words import (
 from skypilot.instruction.tokens import Token
 from skypilot.regions import Region
 
+_OFFSET_WAYS = {"across": "x", "along": "x", "east": "x", "right": "x", "over": "x", "up": "y", "north": "y"}
+_OFFSET_UNITS = {"cell", "cells", "square", "squares", "column", "columns", "row", "rows", "places", "steps"}
+
 
 class _ReaderBase:
     """Token access and the shared sub-readers of :class:`~skypilot.instruction.regions._RegionReader`."""
@@ -35,6 +38,7 @@ class _ReaderBase:
         self.half_side = ""  # ... or a side's half (both may be refined by what follows them)
         self.edge_lines: tuple[str, int] | None = None  # the side's N outermost lines ("... of the east half")
         self.grid_ref = False  # after "the square at": "column 10, row 3" is one cell
+        self.looking_back = False  # reading the places said before a pronoun ("centred on it")
 
     def tok(self, i: int) -> str:
         return self.t[i].text if 0 <= i < len(self.t) else ""
@@ -198,6 +202,26 @@ class _ReaderBase:
         if n2 is None:
             return None
         return n1, n2, k + 1
+
+    def offset_cell(self, j: int) -> tuple[tuple[int, int], int] | None:
+        """"4 across and 13 up", "2 east, 5 north", "13 up 4 along": a cell counted from the
+        south-west corner, each count with the way it goes: ((x, y), next index), or None."""
+        got: dict[str, int] = {}
+        k = j
+        for n_said in range(2):
+            k += n_said and self.tok(k) in (",", "and")
+            n = _num(self.t[k]) if k < len(self.t) else None
+            if n is None:
+                return None
+            k += 1 + (self.tok(k + 1) in _OFFSET_UNITS)
+            way = _OFFSET_WAYS.get(self.tok(k), "")
+            if not way or way in got:
+                return None
+            got[way] = n
+            k += 1
+        if self.tok(k) in ("of", "from", "past", "beyond") or self.tok(k + 1) in ("of", "from"):
+            return None  # "2 east and 1 north of the mast": counted from a place, not the corner
+        return (got["x"], got["y"]), k
 
     def _cell_or_rect(self, j: int) -> tuple[Region, int]:
         c1, k = self.cell(j)  # type: ignore[misc]

@@ -17,6 +17,8 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
+_PRONOUNS = {"it", "that", "this", "there", "them", "him", "her", "which"}
+
 
 class _RangeForms(_ReaderBase):
     """Relative ranges, comparisons, one-axis ranges and corner blocks."""
@@ -169,12 +171,15 @@ class _RangeForms(_ReaderBase):
         centred = t(k) in ("centred", "centered", "around") or t(k) in ("centre", "center") and t(k + 1) in ("on", "at")
         if corner is None and centred and nx % 2 == ny % 2 == 1:
             k2 = k + 1 + (t(k + 1) in ("on", "at", "around"))  # "the 3x3 block centred on (3, 3)"
-            inner = self.read(k2)
+            inner = self.read(k2) or self._place_said_before(j, k2)  # "... centred on it"
             if inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == 1:
                 (cx, cy), = inner[0].cells  # the block, cut at the field's edges
                 lo = (max(cx - nx // 2, 0), max(cy - ny // 2, 0))
                 hi = (min(cx + nx // 2, self.w - 1), min(cy + ny // 2, self.h - 1))
                 return R.rectangle(lo, hi, self.w, self.h), inner[1]
+            if inner is not None:
+                raise RegionError(f"the {nx} by {ny} block is centred on one cell; say which, e.g. "
+                                  f"'the {nx} by {ny} block centred on (4, 4)'")
         if corner is None:
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
@@ -185,3 +190,29 @@ class _RangeForms(_ReaderBase):
                 raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
             k = corner[1]
         return R.corner_block(corner[0], nx, ny, self.w, self.h), k
+
+    def _place_said_before(self, j: int, k: int) -> tuple[Region, int] | None:
+        """"... centred on it / that / there / the mast": the place said last before ``j``, and
+        the index after the pronoun at ``k``; None where ``k`` holds no pronoun or no place was said."""
+        t = self.tok
+        noun = t(k) in ("the", "that", "this") and t(k + 1).isalpha() and t(k + 1) not in _PRONOUNS
+        end = k + 2 if noun else k + 1 if t(k) in _PRONOUNS else 0
+        if not end or self.looking_back:
+            return None
+        self.looking_back = True  # a block read on the way back names no place of its own
+        last: Region | None = None
+        i = 0
+        try:
+            while i < j:  # read as the lexer reads: left to right, each place once
+                try:
+                    found = self.read(i)
+                except RegionError:
+                    found = None
+                if found is None or found[1] > j:
+                    i += 1
+                    continue
+                last = found[0] if isinstance(found[0], Region) else last
+                i = found[1]
+        finally:
+            self.looking_back = False
+        return (last, end) if last is not None else None

@@ -195,6 +195,9 @@ class _RegionReader(_SideForms, _RangeForms):
             if isinstance(axes, tuple) and isinstance(axes[0], Region) and axes[0].name.startswith("rectangle"):
                 return axes
             raise RegionError("a rectangle needs two corners, e.g. 'from (1, 1) to (4, 6)'")
+        offset = self.offset_cell(j + (a in ("cell", "point", "position", "location", "spot", "square")))
+        if offset is not None:  # "the square 4 across and 13 up", "cell 2 east 5 north"
+            return R.cell(offset[0], w, h), offset[1]
         if a in ("cell", "point", "position", "location", "spot", "at", "square") and not self.cell(j):
             k = j + 1 + (t(j + 1) in ("at", "number"))
             if (k > j + 1 or a == "at") and t(k) in ("column", "col", "row"):  # "the square at column 10, row 3", "at column 2, row 5"
@@ -210,7 +213,7 @@ class _RegionReader(_SideForms, _RangeForms):
                 return _Pass.NEXT
             x, k2 = self.signed(k)
             if x is not None:
-                k2 += t(k2) in (",", "and", "-", "/", ";")  # "cell 3, 4", "cell 3-4", "cell 3/4"
+                k2 += t(k2) in (",", "and", "-", "/", ";", "comma")  # "cell 3, 4", "cell 3-4", "cell 3/4"
                 y, k3 = self.signed(k2)
                 if y is not None:
                     return R.cell((x, y), w, h), k3
