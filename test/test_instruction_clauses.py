@@ -87,3 +87,16 @@ def test_an_inflected_english_word_is_never_corrected_into_another_word():
     assert {d.kind for d in spec.directives} == {K.AVOID}
     assert set().union(*(d.cells for d in spec.directives)) == row(3) | row(4)
     assert not any("as 'edges'" in n for n in spec.notes)
+
+
+# --- verbs read by what they say -------------------------------------------------------------------
+@pytest.mark.parametrize("text,expected", [
+    # "no need to <search verb>" negates the search: beside a quick pass it says what the pass is
+    ("Race across row 2, there's no need to scan it properly", {K.RAPID: row(2)}),
+    ("Hurry over column 6 at full speed, no need to survey it.", {K.RAPID: col(6)}),
+    # alone (or beside a skip) it is a skip, as before
+    ("no need to search row 3", {K.SKIP: row(3)}),
+    ("skip row 3, you don't have to check it", {K.SKIP: row(3)}),
+])
+def test_no_need_to_search_beside_a_quick_pass_is_the_quick_pass(text, expected):
+    assert kinds(text) == expected

@@ -83,6 +83,11 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
             i += 2
             continue
+        no_need = _no_need(toks, i)
+        if no_need:  # "no need to sweep it": a negated search, so "zip across X, no need to sweep it" is rapid
+            items.append(Item(It.NEG, True, i, no_need))
+            i = no_need
+            continue
         split = _split_verb(toks, i)
         if split:  # "concentrate solely on X": the verb "concentrate on", and "only"
             items.extend(split)
@@ -113,6 +118,25 @@ def _margin_items(toks: list[Token], i: int) -> tuple[list[Item], int] | None:
     if margin is not None:
         return [Item(It.CUE, Cat.AVOID, i, margin[0], margin=margin[1])], margin[0]
     return None
+
+
+_NO_NEED = sorted((tuple(p.split()) for p in (
+    "no need to", "there is no need to", "there's no need to", "don't need to", "do not need to", "needn't",
+    "need not", "you don't have to", "you do not have to", "no need for you to")), key=len, reverse=True)
+
+
+def _no_need(toks: list[Token], i: int) -> int:
+    """End of a "no need to" said before a search verb ("no need to sweep", "needn't comb"), or 0:
+    it negates the verb (a skip alone, the quick pass's manner beside a quick pass)."""
+    words = tuple(t.text for t in toks[i:i + 6])
+    for p in _NO_NEED:
+        j = i + len(p)
+        if words[:len(p)] == p and j < len(toks):
+            entry = next((_LEX[k] for L in range(min(7, len(toks) - j), 0, -1)
+                          if (k := tuple(x.text for x in toks[j:j + L])) in _LEX), None)  # as the lexer reads it
+            if entry is not None and entry[0] is It.CUE and entry[1] is Cat.SEARCH and entry[2]:
+                return j
+    return 0
 
 
 def _split_verb(toks: list[Token], i: int) -> list[Item]:
