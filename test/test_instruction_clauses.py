@@ -100,3 +100,26 @@ def test_an_inflected_english_word_is_never_corrected_into_another_word():
 ])
 def test_no_need_to_search_beside_a_quick_pass_is_the_quick_pass(text, expected):
     assert kinds(text) == expected
+
+
+# --- a border word that names a thing ----------------------------------------------------------
+@pytest.mark.parametrize("text,expected", [
+    ("Look carefully over (4, 4) for the boundary markers.", {K.FOCUS: {(4, 4)}}),
+    ("row 2 carries the perimeter wiring, keep off it", {K.AVOID: row(2)}),
+    ("Inspector here. Skip column 9, the border hedgerow is there.", {K.SKIP: col(9)}),
+])
+def test_a_border_word_before_a_noun_names_the_thing_not_the_field_border(text, expected):
+    assert kinds(text) == expected
+
+
+def test_the_border_alone_is_still_the_field_border():
+    ring = {(x, y) for x in range(W) for y in range(H) if x in (0, W - 1) or y in (0, H - 1)}
+    assert kinds("avoid the boundary") == {K.AVOID: ring}
+    assert kinds("keep off the perimeter, there are fences") == {K.AVOID: ring}
+
+
+def test_an_agent_noun_is_never_corrected_into_its_verb():
+    # "Surveyor here." was read as "surveyed": a cover of the whole field, so "the rest" was empty
+    spec = parse_instruction("Surveyor here. Search column 0 carefully, the rest is a quick pass.", W, H)
+    assert [d.kind for d in spec.directives] == [K.FOCUS, K.RAPID]
+    assert not any("as 'surveyed'" in n for n in spec.notes)

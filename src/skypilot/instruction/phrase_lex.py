@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from skypilot.instruction.asides import ASIDE_MARK
 from skypilot.instruction.errors import InstructionError
-from skypilot.instruction.lexicon import _FILLER, _LEX, Cat, It
+from skypilot.instruction.lexicon import _FILLER, _LEX, VOCABULARY, Cat, It
 from skypilot.instruction.regions import Item, Special, _num, _RegionReader
 from skypilot.instruction.tokens import Token
 from skypilot.regions import RegionError
@@ -50,6 +50,11 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                     if after not in ("at", "in", "on", ":", "(", "[", "covering", "around", "from", "between"):
                         configured = (Special.CONFIGURED, i + 1 + len(p))
                     break
+        modifier = _noun_modifier(toks, i)
+        if modifier:  # "the boundary stones": a thing named by the border, not the border
+            items.extend(Item(It.UNKNOWN, toks[k].text, k, k + 1) for k in range(i, modifier) if toks[k].text not in _FILLER)
+            i = modifier
+            continue
         try:
             found = configured or reader.read(i)
         except RegionError as exc:
@@ -118,6 +123,19 @@ def _margin_items(toks: list[Token], i: int) -> tuple[list[Item], int] | None:
     if margin is not None:
         return [Item(It.CUE, Cat.AVOID, i, margin[0], margin=margin[1])], margin[0]
     return None
+
+
+_BORDER_NOUNS = {"boundary", "border", "perimeter"}
+
+
+def _noun_modifier(toks: list[Token], i: int) -> int:
+    """End of "[the] boundary / border / perimeter" + a noun we do not know ("the boundary pegs",
+    "the perimeter fence") at ``i``, or 0: the border word names the thing, not the field's border."""
+    k = i + (toks[i].text in ("the", "a", "its", "their", "our", "this", "that"))
+    if k + 1 >= len(toks) or toks[k].text not in _BORDER_NOUNS:
+        return 0
+    noun = toks[k + 1].text
+    return k + 2 if noun.isalpha() and noun not in VOCABULARY else 0
 
 
 _NO_NEED = sorted((tuple(p.split()) for p in (

@@ -108,6 +108,8 @@ def _compound_noun(toks: list[Token], it: Item) -> bool:
     if str(it.value) in ("around", "surrounding", "near", "nearby", "adjacent", "beside", "alongside", "next to",
                          "neighbouring", "neighboring", "close"):  # "a gas leak around (6, 3)" is where; "the area around" is more
         return before not in ("area", "zone", "region", "space", "everything", "anything", "cells", "airspace", "part")
+    if str(it.value) in ("border", "boundary", "perimeter") and after.isalpha() and after not in VOCABULARY:
+        return True  # "the boundary fence": the fence, named by where it stands
     return str(it.value) in ("edge", "edges", "border", "boundary") and before.isalpha() and before not in VOCABULARY
 
 

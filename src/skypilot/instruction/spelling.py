@@ -85,7 +85,7 @@ def english_words() -> frozenset[str]:
 
 
 def is_english(word: str) -> bool:
-    """``word`` is a common English word or a regular inflection of one ("hedges", "fenced",
+    """``word`` is a common English word, a regular inflection of one ("hedges", "fenced",
     "grazing"): the list holds the base forms only."""
     words = english_words()
     if word in words:
@@ -94,6 +94,13 @@ def is_english(word: str) -> bool:
         if word.endswith(tail) and len(word) - len(tail) >= 3 and word[:-len(tail)] + back in words:
             return True
     return False
+
+
+def agent_noun(word: str) -> bool:
+    """``word`` names who does a listed verb ("surveyor", "inspectors", "searchers"): a noun,
+    never a typo of the verb's own forms ("surveyed")."""
+    return any(word.endswith(tail) and len(word) - len(tail) >= 5 and word[:-len(tail)] in english_words()
+               for tail in ("or", "ors", "er", "ers"))
 
 
 def same_stem(a: str, b: str) -> bool:
@@ -108,7 +115,7 @@ def same_stem(a: str, b: str) -> bool:
 def correct_word(word: str) -> str | None:
     """The unique vocabulary word nearest to ``word`` (distance 1, or 2 for 7+ letters), or None;
     a common English word is corrected only into its own inflection ("missing" stays)."""
-    if word in NEVER_CORRECTED:
+    if word in NEVER_CORRECTED or agent_noun(word):
         return None
     if word in COMMON_TYPOS:
         return COMMON_TYPOS[word]
