@@ -602,3 +602,36 @@ def test_placed_form(text: str, want: dict) -> None:
 def test_a_centre_or_offset_that_names_no_cell_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+# --- lines cut by a range of the other axis; a line's open end said with a compass word --------------
+def box(x0: int, y0: int, x1: int, y1: int) -> set:
+    return cells(R.rectangle((x0, y0), (x1, y1), W, H))
+
+
+CUT = [
+    ("columns 1 to 3 above row 6 are a bog, keep out", {K.AVOID: box(1, 7, 3, 9)}),
+    ("pass fast over x 6 to 8 with y 2 to 4", {K.RAPID: box(6, 2, 8, 4)}),
+    ("search carefully north of row 7 in columns 2-5", {K.FOCUS: box(2, 8, 5, 9)}),
+    ("skip rows 1 to 3 of column 8", {K.SKIP: box(8, 1, 8, 3)}),
+    ("the dam: column 4 from row 2 to row 5, stay away", {K.AVOID: box(4, 2, 4, 5)}),
+    ("avoid columns 7 to 9 between rows 0 and 2", {K.AVOID: box(7, 0, 9, 2)}),
+    ("from column 7 eastwards it is all scrub, go quickly", {K.RAPID: box(7, 0, 9, 9)}),
+    ("from row 2 southwards nothing to find, skip", {K.SKIP: box(0, 0, 9, 2)}),
+    ("skip column 5 and everything east of it", {K.SKIP: box(5, 0, 9, 9)}),
+    ("row 7 and north: careful search", {K.FOCUS: box(0, 7, 9, 9)}),
+]
+
+
+@pytest.mark.parametrize(("text", "want"), CUT, ids=[c[0][:40] for c in CUT])
+def test_cut_and_open_ended_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "avoid row 2 in quadrant I",  # quadrant I holds no cell of row 2: never an empty or a guessed cut
+    "avoid column 3 and everything north of it",  # north of a column is no end of it
+])
+def test_a_cut_or_end_that_does_not_fit_the_line_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

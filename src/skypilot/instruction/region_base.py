@@ -25,6 +25,11 @@ from skypilot.instruction.region_words import (
 from skypilot.instruction.tokens import Token
 from skypilot.regions import Region
 
+# "from row 6 northwards", "column 3 and east": the way a line's open end goes (axis, to the far side)
+_COMPASS_ENDS = {w: ("y", True) for w in ("north", "northward", "northwards", "above", "upwards")}
+_COMPASS_ENDS.update({w: ("y", False) for w in ("south", "southward", "southwards", "below", "downwards")})
+_COMPASS_ENDS.update({w: ("x", True) for w in ("east", "eastward", "eastwards")})
+_COMPASS_ENDS.update({w: ("x", False) for w in ("west", "westward", "westwards")})
 _OFFSET_WAYS = {"across": "x", "along": "x", "east": "x", "right": "x", "over": "x", "up": "y", "north": "y"}
 _OFFSET_UNITS = {"cell", "cells", "square", "squares", "column", "columns", "row", "rows", "places", "steps"}
 
@@ -92,10 +97,29 @@ class _ReaderBase:
             return False, k + 2
         return None
 
+    def compass_end(self, axis: str, k: int) -> tuple[bool, int] | None:
+        """"northwards", "and north", "to the east", "and everything north of it" after a line of
+        ``axis`` at ``k``: (True: to the far side, False: to 0; next index), or None (a direction
+        of the other axis is no end of this line)."""
+        t = self.tok
+        j = k + (t(k) == "and")
+        if j > k and t(j) in ("everything", "all", "anything"):
+            j += 1 + (t(j + 1) in ("that", "which")) + (t(j + 1) in ("that", "which") and t(j + 2) in ("is", "lies"))
+            if t(j + 1) not in ("of", "from") or t(j + 2) not in ("it", "that", "this", "there", "them"):
+                return None
+            way, nxt = _COMPASS_ENDS.get(t(j), ("", False)), j + 3
+        elif t(j) == "to" and t(j + 1) == "the":
+            way, nxt = _COMPASS_ENDS.get(t(j + 2), ("", False)), j + 3
+        else:
+            way, nxt = _COMPASS_ENDS.get(t(j), ("", False)), j + 1
+        if way[0] != axis:
+            return None
+        return way[1], nxt
+
     def _ranged(self, axis: str, lo: int, hi: int, k: int) -> tuple[Region, int]:
         """Rows / columns ``lo..hi``, extended to the field's edge by an open end after ``k``."""
         far = (self.h if axis == "y" else self.w) - 1
-        end = self.open_end(k) if lo == hi else None
+        end = (self.open_end(k) or self.compass_end(axis, k)) if lo == hi else None
         if end is None:
             return self._axis_region(axis, lo, hi), k
         return self._axis_region(axis, lo, far) if end[0] else self._axis_region(axis, 0, hi), end[1]

@@ -101,6 +101,10 @@ class _RangeForms(_ReaderBase):
                 far = (self.h if axis == "y" else self.w) - 1  # "from row 6 up", "from column 3 onwards"
                 up = t(k) in ("up", "upwards", "onwards")
                 return self._axis_region(axis, a, far) if up else self._axis_region(axis, 0, a), k + 1
+            compass = self.compass_end(axis, k) if axis and a is not None and t(j) == "from" else None
+            if compass is not None:  # "from row 6 northwards", "from column 3 to the east"
+                far = (self.h if axis == "y" else self.w) - 1
+                return self._axis_region(axis, a, far) if compass[0] else self._axis_region(axis, 0, a), compass[1]  # type: ignore[arg-type]
             if not axis or a is None or t(k) not in ("to", "and", "-", "through", "thru", "until", "till"):
                 return _Pass.NEXT
             axis2, b, k2 = self.axis_value(k + 1)

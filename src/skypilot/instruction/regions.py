@@ -24,6 +24,7 @@ from skypilot.instruction.region_words import (
     _CORNER_CELL,
     _NTH,
     _RANGE_GLUE,
+    _RELATIVE,
     _RANGE_HEADS,
     Item,
     Special,
@@ -35,6 +36,7 @@ from skypilot.regions import Region, RegionError
 
 __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
+_CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
 
 
@@ -69,7 +71,30 @@ class _RegionReader(_SideForms, _RangeForms):
             inner = self.read(k + 1)
             if inner is not None and isinstance(inner[0], Region):
                 return R.half_of(half, inner[0]), inner[1]
-        return r
+        return self._restricted(region, k) or r
+
+    def _restricted(self, region: Region, k: int) -> tuple[Region, int] | None:
+        """"columns 12 to 15 above row 3", "x 35 to 39 with y 0 to 19", "south of row 2 in columns
+        0-3", "rows 0 to 2 of column 4": lines cut to the range of the other axis said right after
+        them (after "in" / "within" / "inside" / "of": to any region); None where none is said."""
+        t = self.tok
+        axis = _lines_axis(region, self.w, self.h)
+        link = t(k) if t(k) in _CUT_LINKS else ""
+        if not axis or (not link and t(k) not in _RELATIVE):
+            return None
+        try:
+            inner = self.read(k + (link not in ("", "between", "from")))
+        except RegionError:
+            return None
+        if inner is None or not isinstance(inner[0], Region):
+            return None
+        other = _lines_axis(inner[0], self.w, self.h)
+        if link not in ("in", "within", "inside", "of") and other in ("", axis):
+            return None  # "rows 2 to 8 above row 5", "column 3 with (4, 4)": no cut of one by the other
+        cut = region.cells & inner[0].cells
+        if not cut:
+            raise RegionError(f"{region.name} and {inner[0].name} share no cell; name the place again")
+        return Region(f"{region.name} within {inner[0].name}", cut), inner[1]
 
     def _read_head(self, i: int) -> tuple[Region | Special, int] | None:
         j = i
@@ -313,6 +338,15 @@ class _RegionReader(_SideForms, _RangeForms):
         if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
             return Special.OBSTACLES, j + 1
         return None
+
+
+def _lines_axis(region: Region, w: int, h: int) -> str:
+    """"x" where ``region`` is whole columns, "y" where it is whole rows, "" otherwise (the whole
+    field is neither: it cuts nothing)."""
+    xs, ys = {c[0] for c in region.cells}, {c[1] for c in region.cells}
+    if len(region.cells) == w * h or len(region.cells) != len(xs) * len(ys):
+        return ""
+    return "x" if len(ys) == h else "y" if len(xs) == w else ""
 
 
 def _is_edge_lines(region: Region, side: str, w: int, h: int) -> bool:
