@@ -26,10 +26,10 @@ from skypilot.instruction.tokens import Token
 from skypilot.regions import Region
 
 # "from row 6 northwards", "column 3 and east": the way a line's open end goes (axis, to the far side)
-_COMPASS_ENDS = {w: ("y", True) for w in ("north", "northward", "northwards", "above", "upwards")}
-_COMPASS_ENDS.update({w: ("y", False) for w in ("south", "southward", "southwards", "below", "downwards")})
-_COMPASS_ENDS.update({w: ("x", True) for w in ("east", "eastward", "eastwards")})
-_COMPASS_ENDS.update({w: ("x", False) for w in ("west", "westward", "westwards")})
+_COMPASS_ENDS = dict.fromkeys(("north", "northward", "northwards", "above", "upwards"), ("y", True))
+_COMPASS_ENDS.update(dict.fromkeys(("south", "southward", "southwards", "below", "downwards"), ("y", False)))
+_COMPASS_ENDS.update(dict.fromkeys(("east", "eastward", "eastwards"), ("x", True)))
+_COMPASS_ENDS.update(dict.fromkeys(("west", "westward", "westwards"), ("x", False)))
 _OFFSET_WAYS = {"across": "x", "along": "x", "east": "x", "right": "x", "over": "x", "up": "y", "north": "y"}
 _OFFSET_UNITS = {"cell", "cells", "square", "squares", "column", "columns", "row", "rows", "places", "steps"}
 

@@ -24,8 +24,8 @@ from skypilot.instruction.region_words import (
     _CORNER_CELL,
     _NTH,
     _RANGE_GLUE,
-    _RELATIVE,
     _RANGE_HEADS,
+    _RELATIVE,
     Item,
     Special,
     _num,
@@ -71,7 +71,7 @@ class _RegionReader(_SideForms, _RangeForms):
             inner = self.read(k + 1)
             if inner is not None and isinstance(inner[0], Region):
                 return R.half_of(half, inner[0]), inner[1]
-        return self._restricted(region, k) or r
+        return (self._restricted(region, k) if isinstance(region, Region) else None) or r
 
     def _restricted(self, region: Region, k: int) -> tuple[Region, int] | None:
         """"columns 12 to 15 above row 3", "x 35 to 39 with y 0 to 19", "south of row 2 in columns
