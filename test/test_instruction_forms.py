@@ -635,3 +635,12 @@ def test_cut_and_open_ended_form(text: str, want: dict) -> None:
 def test_a_cut_or_end_that_does_not_fit_the_line_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("the ditch is column 6, stay out of all of it", {K.AVOID: cells(R.columns(6, 6, W, H))}),
+    ("pass over the north half fast, we can see all of it from the hill", {K.RAPID: cells(R.half("north", W, H))}),
+    ("please search all of it carefully", {K.FOCUS: cells(R.whole(W, H))}),  # no place said before: the field
+])
+def test_all_of_it_is_the_place_said_before(text: str, want: dict) -> None:
+    assert kinds(text) == want

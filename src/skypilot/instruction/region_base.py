@@ -23,7 +23,7 @@ from skypilot.instruction.region_words import (
     _num,
 )
 from skypilot.instruction.tokens import Token
-from skypilot.regions import Region
+from skypilot.regions import Region, RegionError
 
 # "from row 6 northwards", "column 3 and east": the way a line's open end goes (axis, to the far side)
 _COMPASS_ENDS = dict.fromkeys(("north", "northward", "northwards", "above", "upwards"), ("y", True))
@@ -165,6 +165,29 @@ class _ReaderBase:
     def read(self, i: int) -> tuple[Region | Special, int] | None:
         """The region at ``i`` (the full reader's; the forms read nested regions through it)."""
         raise NotImplementedError
+
+    def place_before(self, j: int) -> Region | None:
+        """The place said last before token ``j`` (read as the lexer reads: left to right, each
+        place once), or None; a pronoun's place ("centred on it", "all of it")."""
+        if self.looking_back:
+            return None
+        self.looking_back = True  # a pronoun read on the way back names no place of its own
+        last: Region | None = None
+        i = 0
+        try:
+            while i < j:
+                try:
+                    found = self.read(i)
+                except RegionError:
+                    found = None
+                if found is None or found[1] > j:
+                    i += 1
+                    continue
+                last = found[0] if isinstance(found[0], Region) else last
+                i = found[1]
+        finally:
+            self.looking_back = False
+        return last
 
     def depth(self, j: int) -> tuple[int, int] | None:
         """"two cells deep" / "3 rows wide" / "2 deep" at ``j``: (count, next index)."""

@@ -201,22 +201,7 @@ class _RangeForms(_ReaderBase):
         t = self.tok
         noun = t(k) in ("the", "that", "this") and t(k + 1).isalpha() and t(k + 1) not in _PRONOUNS
         end = k + 2 if noun else k + 1 if t(k) in _PRONOUNS else 0
-        if not end or self.looking_back:
+        if not end:
             return None
-        self.looking_back = True  # a block read on the way back names no place of its own
-        last: Region | None = None
-        i = 0
-        try:
-            while i < j:  # read as the lexer reads: left to right, each place once
-                try:
-                    found = self.read(i)
-                except RegionError:
-                    found = None
-                if found is None or found[1] > j:
-                    i += 1
-                    continue
-                last = found[0] if isinstance(found[0], Region) else last
-                i = found[1]
-        finally:
-            self.looking_back = False
+        last = self.place_before(j)
         return (last, end) if last is not None else None

@@ -36,6 +36,7 @@ from skypilot.regions import Region, RegionError
 
 __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
+_EXCEPT_WORDS = {"except", "but", "apart", "save", "excluding", "besides", "minus", "bar", "other"}
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
 
@@ -282,6 +283,9 @@ class _RegionReader(_SideForms, _RangeForms):
         if a in ("all", "anywhere", "anything") and t(j + 1) in (
                 "but", "except", "apart", "save", "excluding", "besides", "minus", "other"):
             return R.whole(w, h), j + 1  # "avoid all but quadrant I", "never go anywhere but row 2"
+        if a == "all" and t(j + 1) == "of" and t(j + 2) == "it" and t(j + 3) not in _EXCEPT_WORDS and (
+                self.looking_back or self.place_before(j) is not None):
+            return None  # "skip the centre, we can see all of it from here": the place said before
         if a == "it" and t(j + 1) == "all":
             return R.whole(w, h), j + 2  # "cover it all"
         if a == "everywhere" and j > 0 and self.t[j - 1].is_word and t(j - 1) not in _FILLER and (t(j - 1),) not in _LEX:
