@@ -123,3 +123,47 @@ def test_an_agent_noun_is_never_corrected_into_its_verb():
     spec = parse_instruction("Surveyor here. Search column 0 carefully, the rest is a quick pass.", W, H)
     assert [d.kind for d in spec.directives] == [K.FOCUS, K.RAPID]
     assert not any("as 'surveyed'" in n for n in spec.notes)
+
+
+# --- sentences of context with no action -------------------------------------------------------
+CONTEXT = [
+    ("Home is at (0, 0). Skip quadrant IV.", {K.SKIP: set(R.quadrant(4, W, H).cells)}, "where the operator's own"),
+    ("The launch point is in the south-west corner. Avoid row 5.", {K.AVOID: row(5)}, "where the operator's own"),
+    ("Narrow site. Avoid column 3.", {K.AVOID: col(3)}, "the field described"),
+    ("10 by 10 grid. Search column 2 carefully, leave the rest as usual.", {K.FOCUS: col(2)}, "the field described"),
+    ("skip column 2, it's a car park, we can see all of it from the gate", {K.SKIP: col(2)}, "what can be seen"),
+    ("Row 9 is a lake: you could see it from above, hurry across it.", {K.RAPID: row(9)}, "what can be seen"),
+]
+
+
+@pytest.mark.parametrize("text,expected,what", CONTEXT)
+def test_a_sentence_of_context_is_left_out_and_said_so(text, expected, what):
+    spec = parse_instruction(text, W, H)
+    assert kinds(text) == expected
+    assert any("read as context (" + what in n for n in spec.notes), spec.notes
+
+
+@pytest.mark.parametrize("text", [
+    "The mast is at (3, 4). Search everything.",  # a thing we do not know may be a hazard
+    "The pylon zone is at (3, 4). Search everything.",
+    "avoid it, we can see it from row 3",  # a place after "from" is no viewpoint
+])
+def test_a_sentence_that_may_carry_a_hazard_is_never_left_out(text):
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)
+
+
+def test_a_hazard_word_in_an_own_position_clause_is_read():
+    assert kinds("Base is at (3, 4) and it is on fire. Search everything.") == {K.AVOID: {(3, 4)}}
+
+
+def test_a_field_size_that_is_not_the_fields_is_refused_and_a_block_is_still_a_block():
+    with pytest.raises(InstructionError, match="8 by 8 field, but the field is 10 x 10"):
+        parse_instruction("8 by 8 field. Search column 2 carefully.", W, H)
+    assert kinds("skip the 2 by 2 area in the top-right corner") == {K.SKIP: {(8, 8), (8, 9), (9, 8), (9, 9)}}
+
+
+def test_the_rest_said_as_standard_is_covered():
+    # "Everything else standard" was a region with no action beside a prohibition: refused
+    spec = parse_instruction("Keep off column 0. Everything else standard.", W, H)
+    assert [(d.kind, len(d.cells)) for d in spec.directives] == [(K.AVOID, 10), (K.COVER, 90)]

@@ -18,6 +18,7 @@ The rules, exactly (tokens after typo correction):
 
 from __future__ import annotations
 
+from skypilot.instruction.context import context_at
 from skypilot.instruction.lexicon import _FILLER, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS, VOCABULARY
 from skypilot.instruction.tokens import Token
 
@@ -47,20 +48,21 @@ _SENTENCE_ENDS = {".", ";", "!", "?", "\n"}
 ASIDE_MARK = "<aside>"  # the text of the one token an aside is folded into
 
 
-def fold_asides(clean: str, toks: list[Token]) -> tuple[list[Token], list[str]]:
+def fold_asides(clean: str, toks: list[Token], width: int, height: int) -> tuple[list[Token], list[str]]:
     """The tokens with each aside folded into one ``ASIDE_MARK`` token (so no region reader
-    reads "column 2 until 1630" as a range), and a note per aside for the read-back."""
+    reads "column 2 until 1630" as a range), and a note per aside for the read-back. A field
+    size said that is not the field's is an error (the operator means another field)."""
     out: list[Token] = []
     notes: list[str] = []
     i = 0
     while i < len(toks):
-        found = aside_at(toks, i)
+        found = context_at(toks, i, width, height) or aside_at(toks, i)
         if found is None:
             out.append(toks[i])
             i += 1
             continue
         end, what = found
-        notes.append(f"'{clean[toks[i].start:toks[end - 1].end]}' read as {what}, not a place")
+        notes.append(f"'{clean[toks[i].start:toks[end - 1].end]}' read as {what}")
         out.append(Token(ASIDE_MARK, toks[i].start, toks[end - 1].end))
         i = end
     return out, notes
@@ -95,14 +97,14 @@ def _measure(toks: list[Token], i: int) -> tuple[int, str] | None:
     k = i + 1 + (_word(toks, i + 1) == "-")  # "a thirty-metre mast"
     unit = _word(toks, k)
     if unit in _TIME_UNITS and unit != "hundred":
-        return k + 1, "a time"
+        return k + 1, "a time, not a place"
     if unit == "hundred" and _word(toks, k + 1) in ("hours", "hrs"):
-        return k + 2, "a time"  # "fourteen hundred hours"
+        return k + 2, "a time, not a place"  # "fourteen hundred hours"
     if unit in _LENGTH_UNITS:
         after = _word(toks, k + 1)
         if after in _DISTANCE_WORDS or after in SHAPE_WORDS or after in _REGION_WORDS - _FILLER:
             return None  # "stay 30 m away from", "a 20 m wide strip": it may size the place
-        return k + 1, "a measure"
+        return k + 1, "a measure, not a place"
     return None
 
 
@@ -116,16 +118,16 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
     if t.text in _TIME_WORDS and i + 1 < len(toks):
         end = _clock(toks, i + 1)
         if end and (t.text != "to" or _word(toks, i - 2) in _TIME_WORDS):
-            return end, "a time"
+            return end, "a time, not a place"
     lead = _word(toks, i - 1)
     at_start = i == 0 or lead in _SENTENCE_ENDS
     if (at_start and t.is_word and t.text not in _REGION_WORDS and t.text not in SHAPE_WORDS
             and (t.text not in VOCABULARY or t.text in _FILLER) and i + 1 < len(toks) and toks[i + 1].is_num):
         after = _word(toks, i + 2)
         if after in _CALL_WORDS or (after == "to" and _word(toks, i + 3) in _ADDRESSEES):
-            return i + 2, "a name"  # "Engine 4 to drone:", "Unit 3 here"
+            return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here"
     if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS) and i + 1 < len(toks):
         noun = toks[i + 1].text
         if toks[i + 1].is_word and noun not in VOCABULARY:
-            return i + 1, "a count"  # "there is one transformer", "two hikers"
+            return i + 1, "a count, not a place"  # "there is one transformer", "two hikers"
     return None

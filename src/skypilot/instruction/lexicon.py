@@ -71,7 +71,8 @@ _add(It.CUE, Cat.SEARCH, True,
      "standard coverage", "regular coverage", "normal sweep", "regular sweep", "lawnmower",
      "lawn mower", "boustrophedon", "serpentine", "dense obstacle coverage", "obstacle dense coverage",
      "normal obstacle density coverage", "do", "handle", "work")
-_add(It.CUE, Cat.SEARCH, False, "normally", "as usual", "normal density", "at normal density")
+_add(It.CUE, Cat.SEARCH, False, "normally", "as usual", "as normal", "as per normal", "as standard", "as before",
+     "normal density", "at normal density")
 _add(It.CUE, Cat.MOVE, True,
      "enter", "entered", "entering", "fly into", "flying into", "fly in", "fly over",
      "flying over", "flown over", "fly to", "go into", "go in", "go to", "go near", "get near",
@@ -171,7 +172,7 @@ _add(It.CUE, Cat.SEARCH, True, "can be done", "be done", "to be done", "should b
 _add(It.CUE, Cat.SKIP, False, "isn't necessary", "is not necessary", "aren't necessary", "are not necessary",
      "isn't needed", "is not needed", "aren't needed", "are not needed", "isn't required", "is not required",
      "no search needed", "no search is needed", "no search required", "no need for a search")
-_add(It.KEEP, False, False, "nothing special", "nothing fancy", "as normal", "business as usual",
+_add(It.KEEP, False, False, "nothing special", "nothing fancy", "business as usual",
      "be careful ,", "be aware ,", "heads up ,", "warning ,", "caution ,", "attention ,", "careful ,")
 _add(It.KEEP, False, False, "two things", "three things", "a few things", "one thing", "one more thing",
      "a couple of things", "couple of things", "several things")

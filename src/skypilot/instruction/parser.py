@@ -74,7 +74,7 @@ def parse_instruction(
     check_unsafe(clean)
     toks, notes = _correct_typos(clean, tokenize(clean))
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
-    toks, aside_notes = fold_asides(clean, toks)
+    toks, aside_notes = fold_asides(clean, toks, width, height)
     notes += aside_notes
     items = _lex(toks, width, height, clean)
     phrases, unknown = _phrases(items)

@@ -67,6 +67,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
         if found is not None:
             region, j = found
             items.append(Item(It.REGION, region, i, j))
+            if region is Special.REST and j < n and toks[j].text == "standard":
+                items.append(Item(It.CUE, Cat.SEARCH, j, j + 1))  # "everything else standard": covered as usual
+                j += 1
             i = j
             continue
         factor = _factor(toks, i)
@@ -87,6 +90,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
         if t == "next" and i + 1 < n and toks[i + 1].text == "to":
             items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
             i += 2
+            continue
+        if t == "leave" and _as_usual_after(toks, i):
+            i += 1  # "leave the rest as normal": nothing changes there, no skip
             continue
         no_need = _no_need(toks, i)
         if no_need:  # "no need to sweep it": a negated search, so "zip across X, no need to sweep it" is rapid
@@ -123,6 +129,19 @@ def _margin_items(toks: list[Token], i: int) -> tuple[list[Item], int] | None:
     if margin is not None:
         return [Item(It.CUE, Cat.AVOID, i, margin[0], margin=margin[1])], margin[0]
     return None
+
+
+_AS_USUAL = {("as", "normal"), ("as", "usual"), ("as", "standard"), ("as", "is"), ("as", "planned"), ("as", "before")}
+
+
+def _as_usual_after(toks: list[Token], i: int) -> bool:
+    """"leave X as normal / as it is / as planned" (before the clause ends): X is left unchanged."""
+    k = i + 1
+    while k + 1 < len(toks) and toks[k].text not in _SEPARATORS | {","}:
+        if (toks[k].text, toks[k + 1].text) in _AS_USUAL or [t.text for t in toks[k:k + 3]] == ["as", "it", "is"]:
+            return True
+        k += 1
+    return False
 
 
 _BORDER_NOUNS = {"boundary", "border", "perimeter"}

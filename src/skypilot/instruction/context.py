@@ -1,0 +1,123 @@
+"""Stage 4b: sentences of context with no action, read as asides (noted in the read-back, never
+a task): the field described ("Big field.", "5 by 5 field.", "long thin strip."), where the
+operator's own things are ("Base is at (0,0)."), and what the operator can see of a place said
+before ("we can see all of it from the road"). Each rule needs every word of the clause to be
+one it names, so a clause with a word we do not know (a hazard noun: "a mast is at (3, 4)") or
+any verb of flying, searching or avoiding is never one of these: it is read, or refused, as before.
+
+The rules, exactly (tokens after typo correction, a clause ends at ".", ";", "!", "?", a line
+break or a comma):
+
+* the field described: a clause of size or shape words ("big", "long", "thin", "square" ...),
+  articles, "is" and a field noun ("field", "area", "site", "grid", "map", "strip"), or such words
+  and "N by M" / "N x M" before "field", "grid", "map" or "site"; N by M not the field's size
+  (either way round) is an error;
+* an own position: [the / our / my] + a noun of the operator's own ("base", "home", "truck",
+  "car", "operator" ...; or "launch" / "landing" / "command" ... + "point" / "site" / "post" ...)
+  + "is" / "are" + "at" / "in" / "on" / "near" + words of a place only (numbers, brackets,
+  region words);
+* seeing a place said before: "we" / "I" / "you" / "they" + "can" / "could" + "see" + "it" /
+  "all of it" / "everything" / "them" / "the whole thing" [+ "from" + words that are no place].
+"""
+
+from __future__ import annotations
+
+from skypilot.instruction.errors import InstructionError
+from skypilot.instruction.lexicon import _LEX, _REGION_WORDS, SHAPE_WORDS
+from skypilot.instruction.tokens import Token
+
+_ENDS = {".", ";", "!", "?", "\n"}
+_CLAUSE_ENDS = _ENDS | {",", ":"}
+_SIZE_ADJECTIVES = {"big", "small", "large", "huge", "tiny", "long", "short", "thin", "narrow", "wide", "broad",
+                    "square", "rectangular", "flat", "open", "tall", "deep", "shallow", "little", "vast",
+                    "very", "quite", "fairly", "rather", "pretty", "really"}
+_FIELD_NOUNS = {"field", "area", "site", "grid", "map", "strip", "plot", "paddock", "meadow"}
+_WHOLE = {"field", "grid", "map", "site"}  # "a 5 by 5 area" is a block, "a 5 by 5 field" the field
+_ARTICLES = {"the", "a", "an", "this", "our", "its", "it's", "is", "it"}
+_OWN_NOUNS = {"base", "home", "truck", "car", "van", "vehicle", "operator", "pilot", "crew", "trailer", "camp", "hq",
+              "headquarters", "cp"}
+_OWN_FIRSTS = {"launch", "takeoff", "landing", "command", "base", "home", "recovery"}
+_OWN_TAILS = {"point", "site", "pad", "post", "zone", "spot", "position"}  # "the launch point", "the command post"
+_COPULAS = {"is", "are", "'s", "was", "sits", "stands"}
+_AT = {"at", "in", "on", "near", "by", "beside"}
+_PLACE_GLUE = {"the", "of", "and", "(", ")", ",", "[", "]", "=", "-", "/"}
+_SEERS = {"we", "i", "you", "they", "one"}
+_CAN = {"can", "could"}
+_SEE = {"see", "view", "watch", "spot"}
+_SEEN = [("it",), ("all", "of", "it"), ("it", "all"), ("everything",), ("them",), ("all", "of", "them"),
+         ("the", "whole", "thing"), ("the", "lot"), ("that",)]
+
+
+def _clause_end(toks: list[Token], i: int) -> int:
+    k, depth = i, 0
+    while k < len(toks) and not (toks[k].text in _ENDS or toks[k].text in (",", ":") and depth <= 0):
+        depth += (toks[k].text in ("(", "[")) - (toks[k].text in (")", "]"))  # "(0,0)" is one place
+        k += 1
+    return k
+
+
+def _starts_clause(toks: list[Token], i: int) -> bool:
+    return i == 0 or toks[i - 1].text in _CLAUSE_ENDS or toks[i - 1].text in ("and", "but", ":")
+
+
+def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) -> bool:
+    """"5 by 5 field", "a 20 x 30 grid" in toks[i:end]: True when it is the field's size."""
+    words = [t.text for t in toks[i:end]]
+    for k in range(len(words) - 3):
+        if words[k].isdigit() and words[k + 1] in ("by", "x") and words[k + 2].isdigit() and words[k + 3] in _WHOLE:
+            if not all(w in _ARTICLES or w in _SIZE_ADJECTIVES for w in words[:k] + words[k + 4:]):
+                return False  # "skip the 5 by 5 field in the corner": a block, for the region readers
+            a, b = int(words[k]), int(words[k + 2])
+            if (a, b) not in ((width, height), (height, width)):
+                raise InstructionError(f"the instruction says a {a} by {b} field, but the field is {width} x {height}")
+            return True
+    return False
+
+
+def _described_field(toks: list[Token], i: int, end: int) -> bool:
+    words = [t.text for t in toks[i:end]]
+    return (any(w in _FIELD_NOUNS for w in words) and any(w in _SIZE_ADJECTIVES for w in words)
+            and all(w in _FIELD_NOUNS or w in _SIZE_ADJECTIVES or w in _ARTICLES for w in words))
+
+
+def _own_position(toks: list[Token], i: int, end: int) -> bool:
+    words = [t.text for t in toks[i:end]]
+    k = int(bool(words) and words[0] in ("the", "our", "my"))
+    if words[k:k + 3] == ["take", "off", "point"]:
+        words = words[:k] + ["takeoff"] + words[k + 2:]
+    nouns = 0
+    if k + 1 < len(words) and words[k] in _OWN_FIRSTS and words[k + 1] in _OWN_TAILS:
+        k, nouns = k + 2, 1
+    elif k < len(words) and words[k] in _OWN_NOUNS:
+        k, nouns = k + 1, 1
+    if not nouns or k + 2 >= len(words) or words[k] not in _COPULAS or words[k + 1] not in _AT:
+        return False
+    place = words[k + 2:]
+    return all(w.isdigit() or w in _PLACE_GLUE or (w in _REGION_WORDS and (w,) not in _LEX) or w in SHAPE_WORDS
+               for w in place)
+
+
+def _seeing(toks: list[Token], i: int, end: int) -> bool:
+    words = [t.text for t in toks[i:end]]
+    if len(words) < 4 or words[0] not in _SEERS or words[1] not in _CAN or words[2] not in _SEE:
+        return False
+    for obj in _SEEN:
+        if tuple(words[3:3 + len(obj)]) == obj:
+            rest = words[3 + len(obj):]
+            return not rest or rest[0] == "from" and not any(
+                w in _REGION_WORDS or w in SHAPE_WORDS or w.isdigit() for w in rest[1:] if w not in ("the", "here", "above"))
+    return False
+
+
+def context_at(toks: list[Token], i: int, width: int, height: int) -> tuple[int, str] | None:
+    """The end of a clause of context starting at token ``i`` and what it is, or None."""
+    if not _starts_clause(toks, i) or toks[i].text in _CLAUSE_ENDS:
+        return None
+    end = _clause_end(toks, i)
+    if _field_size(toks, i, end, width, height) or _described_field(toks, i, end):
+        return end, "context (the field described), not a task"
+    if _own_position(toks, i, end):
+        return end, "context (where the operator's own things are), not a task"
+    if _seeing(toks, i, end):
+        return end, "context (what can be seen of a place said before), not a task"
+    return None
