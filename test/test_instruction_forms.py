@@ -644,3 +644,34 @@ def test_a_cut_or_end_that_does_not_fit_the_line_is_refused(text: str) -> None:
 ])
 def test_all_of_it_is_the_place_said_before(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+# --- more lines counted, listed and ranged; blocks placed by their centre or a corner ----------------
+MORE = [
+    ("the penultimate column has a hedge, keep off it", {K.AVOID: cells(R.columns(8, 8, W, H))}),
+    ("skip the second to last row at the bottom", {K.SKIP: cells(R.rows(1, 1, W, H))}),
+    ("two columns on each side are road verge, go quickly", {K.RAPID: box(0, 0, 1, 9) | box(8, 0, 9, 9)}),
+    ("stay off rows 1, 4, and 8", {K.AVOID: cells(R.rows(1, 1, W, H)) | cells(R.rows(4, 4, W, H)) | cells(R.rows(8, 8, W, H))}),
+    ("the rows from 3 to 5 need a slow pass", {K.FOCUS: box(0, 3, 9, 5)}),
+    ("columns beyond 6 are private land, avoid", {K.AVOID: box(7, 0, 9, 9)}),
+    ("rows from 7 onwards were flown, skip", {K.SKIP: box(0, 7, 9, 9)}),
+    ("search the 3 by 3 patch with (2,6) in the middle carefully", {K.FOCUS: box(1, 5, 3, 7)}),
+    ("keep out of the 3x3 square with its centre at (8, 1)", {K.AVOID: box(7, 0, 9, 2)}),
+    ("a 2 by 3 area with its top left corner at (4, 6) is off limits", {K.AVOID: box(4, 4, 5, 6)}),
+    ("skip a 5x5 grid of cells around (4, 4)", {K.SKIP: box(2, 2, 6, 6)}),
+]
+
+
+@pytest.mark.parametrize(("text", "want"), MORE, ids=[c[0][:40] for c in MORE])
+def test_more_line_and_block_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the second last row",  # the top or the bottom one?
+    "avoid the 4x4 block centred on (4, 4)",  # an even side has no centre cell
+    "skip rows west of 6",  # west goes with columns
+])
+def test_a_line_or_block_that_cannot_be_placed_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

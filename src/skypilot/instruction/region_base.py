@@ -138,8 +138,9 @@ class _ReaderBase:
                 j += 2
             else:
                 out.append((a, a))
-            if self.tok(j) in (",", "and", "&") and j + 1 < len(self.t) and _num(self.t[j + 1]) is not None:
-                j += 1
+            j2 = j + 1 + (self.tok(j) == "," and self.tok(j + 1) in ("and", "&"))  # "2, 5, and 7"
+            if self.tok(j) in (",", "and", "&") and j2 < len(self.t) and _num(self.t[j2]) is not None:
+                j = j2
                 continue
             break
         return out, j

@@ -172,18 +172,10 @@ class _RangeForms(_ReaderBase):
         nx, ny, k = size
         k += t(k) in ("cell", "cells")
         k += t(k) in _BLOCK_NOUNS
-        centred = t(k) in ("centred", "centered", "around") or t(k) in ("centre", "center") and t(k + 1) in ("on", "at")
-        if corner is None and centred and nx % 2 == ny % 2 == 1:
-            k2 = k + 1 + (t(k + 1) in ("on", "at", "around"))  # "the 3x3 block centred on (3, 3)"
-            inner = self.read(k2) or self._place_said_before(j, k2)  # "... centred on it"
-            if inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == 1:
-                (cx, cy), = inner[0].cells  # the block, cut at the field's edges
-                lo = (max(cx - nx // 2, 0), max(cy - ny // 2, 0))
-                hi = (min(cx + nx // 2, self.w - 1), min(cy + ny // 2, self.h - 1))
-                return R.rectangle(lo, hi, self.w, self.h), inner[1]
-            if inner is not None:
-                raise RegionError(f"the {nx} by {ny} block is centred on one cell; say which, e.g. "
-                                  f"'the {nx} by {ny} block centred on (4, 4)'")
+        k += 2 * (t(k) == "of" and t(k + 1) in ("cells", "squares"))  # "a 3x3 grid of cells"
+        placed = self._placed_block(nx, ny, j, k) if corner is None else None
+        if placed is not None:
+            return placed
         if corner is None:
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
@@ -194,6 +186,53 @@ class _RangeForms(_ReaderBase):
                 raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
             k = corner[1]
         return R.corner_block(corner[0], nx, ny, self.w, self.h), k
+
+    def _placed_block(self, nx: int, ny: int, j: int, k: int) -> tuple[Region, int] | None:
+        """A block placed by a cell after its size at ``k``: "centred on (3, 3)", "around it",
+        "with (4, 4) in the middle", "with its centre at (4, 4)", "with its lower left corner at
+        (1, 1)"; None where no such placing follows."""
+        t = self.tok
+        anchor = ""
+        if t(k) in ("centred", "centered", "around") or t(k) in ("centre", "center") and t(k + 1) in ("on", "at"):
+            at = k + 1 + (t(k + 1) in ("on", "at", "around"))
+            anchor = "centre"
+        elif t(k) == "with" and t(k + 1) in ("its", "the") and t(k + 2) in ("centre", "center", "middle"):
+            at, anchor = k + 3 + (t(k + 3) in ("at", "on", "in", "is")), "centre"
+        elif t(k) == "with" and t(k + 1) in ("its", "the") and self.corner_at(k + 2) is not None:
+            corner = self.corner_at(k + 2)
+            at, anchor = corner[1] + (t(corner[1]) in ("at", "on", "in", "is")), corner[0]  # type: ignore[index]
+        elif t(k) == "with" and self.cell(k + 1):
+            c, at = self.cell(k + 1)  # type: ignore[misc]
+            if t(at) in ("in", "at") and t(at + 1) in ("the", "its") and t(at + 2) in ("middle", "centre", "center"):
+                return self._block_at(nx, ny, "centre", c), at + 3
+            return None
+        if not anchor:
+            return None
+        inner = self.read(at) or self._place_said_before(j, at)  # "... centred on it"
+        if inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == 1:
+            (c,) = inner[0].cells
+            return self._block_at(nx, ny, anchor, c), inner[1]
+        if inner is not None:
+            raise RegionError(f"the {nx} by {ny} block is placed by one cell; say which, e.g. "
+                              f"'the {nx} by {ny} block centred on (4, 4)'")
+        return None
+
+    def _block_at(self, nx: int, ny: int, anchor: str, c: tuple[int, int]) -> Region:
+        """The ``nx`` x ``ny`` block whose centre (odd sides only) or named corner is ``c``, cut
+        at the field's edges."""
+        if anchor == "centre":
+            if nx % 2 == 0 or ny % 2 == 0:
+                raise RegionError(f"a {nx} by {ny} block has no centre cell; give a corner, e.g. 'from (1, 1) to (2, 2)'")
+            lo, hi = (c[0] - nx // 2, c[1] - ny // 2), (c[0] + nx // 2, c[1] + ny // 2)
+        else:
+            x0 = c[0] if anchor in ("sw", "nw") else c[0] - nx + 1
+            y0 = c[1] if anchor in ("sw", "se") else c[1] - ny + 1
+            lo, hi = (x0, y0), (x0 + nx - 1, y0 + ny - 1)
+        if not (0 <= c[0] < self.w and 0 <= c[1] < self.h):
+            raise RegionError(f"cell {c} is off the {self.w} x {self.h} field")
+        lo = (max(lo[0], 0), max(lo[1], 0))
+        hi = (min(hi[0], self.w - 1), min(hi[1], self.h - 1))
+        return R.rectangle(lo, hi, self.w, self.h)
 
     def _place_said_before(self, j: int, k: int) -> tuple[Region, int] | None:
         """"... centred on it / that / there / the mast": the place said last before ``j``, and

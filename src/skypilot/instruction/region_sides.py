@@ -19,10 +19,12 @@ from skypilot.instruction.lexicon import (
 )
 from skypilot.instruction.region_base import _ReaderBase
 from skypilot.instruction.region_words import (
+    _BARE_RELATIVE,
     _BLOCK_NOUNS,
     _BOTH_EDGES,
     _CORNER_OF_QUAD,
     _DEMONSTRATIVES,
+    _RELATIVE,
     _STRIP_NOUNS,
     _noun_like,
     _num,
@@ -31,7 +33,7 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
-_FIRST_LAST = {"first": "first", "last": "last", "final": "last"}
+_FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
 
@@ -97,6 +99,9 @@ class _SideForms(_ReaderBase):
             s3 = _VERT.get(t(k)) or _HORIZ.get(t(k))
             if s3 and t(j + 1).startswith("row") == (s3 in ("north", "south")):
                 return R.edge_rows(s3, lead, w, h), k + 1 + (t(k + 1) in ("side", "edge", "end", "border"))
+        both = self._lines_each_side(j)
+        if both is not None:
+            return both
         if lead is not None and t(j + 1) in ("outermost", "outer") and t(j + 2) in ("rows", "columns", "cols") and t(
             j + 3) in ("on", "at", "along"):  # "the two outermost columns on the left"
             k = j + 4 + (t(j + 4) == "the")
@@ -156,7 +161,13 @@ class _SideForms(_ReaderBase):
         t = self.tok
         lead = _num(self.t[j]) if j < len(self.t) and t(j + 1) in _FIRST_LAST else None
         k = j + (lead is not None)
-        if t(k) not in _FIRST_LAST:
+        inward = 0  # "the second to last column", "the penultimate row": one line in from the last
+        if (t(k), t(k + 1), t(k + 2)) in (("second", "to", "last"), ("next", "to", "last")) or (
+                t(k), t(k + 1)) == ("second", "last"):
+            inward, k = 1, k + 1 + (t(k + 1) == "to")
+        elif t(k) == "penultimate":
+            inward = 1
+        if t(k) not in _FIRST_LAST and not inward:
             return None
         count = _num(self.t[k + 1]) if lead is None and k + 1 < len(self.t) else None
         k2 = k + 1 + (count is not None)
@@ -165,7 +176,7 @@ class _SideForms(_ReaderBase):
                 self.t[k2 + 1] if k2 + 1 < len(self.t) else None) is not None or t(k2 + 1) in ("x", "y", "#", "number"):
             return None
         n = lead or count or 1
-        if (n > 1) != noun.endswith("s"):
+        if (n > 1) != noun.endswith("s") or (inward and n > 1):
             return None  # "the first columns", "the last 3 column": not a count of lines
         rows = noun.startswith("row")
         side, k3 = self._side_after(k2 + 1, rows)
@@ -173,8 +184,12 @@ class _SideForms(_ReaderBase):
         if not side and rows:
             raise RegionError(f"which rows are the '{t(k)} {noun}'? say 'the top {noun}' or 'the bottom {noun}' "
                               "(rows count from 0 at the south edge)")
-        side = side or ("west" if _FIRST_LAST[t(k)] == "first" else "east")
-        return R.edge_rows(side, n, self.w, self.h), k3
+        side = side or ("west" if _FIRST_LAST.get(t(k)) == "first" else "east")
+        lines = R.edge_rows(side, n + inward, self.w, self.h)
+        if inward:
+            outer = R.edge_rows(side, 1, self.w, self.h)
+            return Region(f"the {'row' if rows else 'column'} next to {outer.name}", lines.cells - outer.cells), k3
+        return lines, k3
 
     def _lines_count(self, k: int, side: str) -> tuple[int, int] | None:
         """", 2 rows" / ", one column" after an edge (its depth, the lines of its own axis):
@@ -188,6 +203,51 @@ class _SideForms(_ReaderBase):
                 self.t[k + 3] if k + 3 < len(self.t) else None) is not None:
             return None
         return n, k + 3
+
+    def _lines_by_range(self, axis: str, k: int) -> tuple[Region, int] | None:
+        """The range after a plural line noun: "from 2 to 5", "between 3 and 6", "from 6 onwards /
+        northwards", "above 6", "east of 7", "beyond 7"; None where none follows."""
+        t = self.tok
+        far = (self.h if axis == "y" else self.w) - 1
+        n = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
+        if t(k) in ("from", "between") and n is not None:
+            m = _num(self.t[k + 3]) if k + 3 < len(self.t) else None
+            if t(k + 2) in ("to", "-", "through", "thru", "until", "till", "and") and m is not None:
+                return self._axis_region(axis, min(n, m), max(n, m)), k + 4
+            up = (True, k + 3) if t(k + 2) in ("up", "upwards", "onwards") else self.compass_end(axis, k + 2)
+            if t(k) == "from" and up is not None:
+                return (self._axis_region(axis, n, far) if up[0] else self._axis_region(axis, 0, n)), up[1]
+            return None
+        if t(k) not in _RELATIVE:
+            return None
+        j = k + 1 + (t(k + 1) in ("of", "from"))
+        if j == k + 1 and t(k) not in _BARE_RELATIVE:
+            return None
+        j += t(j) in ("row", "column", "col", "x", "y")
+        j += t(j) in ("=",)
+        n = _num(self.t[j]) if j < len(self.t) else None
+        want, op = _RELATIVE[t(k)]
+        if n is None:
+            return None
+        if want not in ("", axis):
+            raise RegionError(f"'{t(k)}' goes with {'rows' if want == 'y' else 'columns'}, not with lines of the other axis")
+        return R.beyond(axis, op, n, self.w, self.h), j + 1
+
+    def _lines_each_side(self, j: int) -> tuple[Region, int] | None:
+        """"two columns on each side", "the outer 2 rows at both ends": that many outermost lines
+        on both sides of their axis."""
+        t = self.tok
+        k = j + (t(j) in ("outer", "outermost"))
+        n = _num(self.t[k]) if k < len(self.t) else None
+        noun = t(k + 1)
+        if n is None or noun not in ("row", "rows", "column", "columns", "cols") or (n > 1) != noun.endswith("s"):
+            return None
+        if t(k + 2) not in ("on", "at", "along") or t(k + 3) not in ("each", "both", "either") or t(k + 4) not in (
+                "side", "sides", "edge", "edges", "end", "ends"):
+            return None
+        sides = ("north", "south") if noun.startswith("row") else ("east", "west")
+        region = R.union([R.edge_rows(s, n, self.w, self.h) for s in sides])
+        return Region(f"the {n} outermost {noun.rstrip('s')}(s) on each side", region.cells), k + 5
 
     def _edge_width_later(self, j: int) -> tuple[Region, int] | None:
         """"check the north edge slowly, two rows, ...": a count of lines said on its own, later in
@@ -326,6 +386,9 @@ class _SideForms(_ReaderBase):
             k = j + 1 + (t(j + 1) in ("number", "y", "x", "#"))
             k += t(k) in ("=", ":")
             ranges, k2 = self.numlist(k)
+            ranged = self._lines_by_range("y" if a.startswith("row") else "x", k) if not ranges and a.endswith("s") else None
+            if ranged is not None:  # "rows from 2 to 5", "columns beyond 7", "rows from 6 onwards"
+                return ranged
             back = j - 1 - (_num(self.t[j - 1]) is not None and t(j - 2) in _DEMONSTRATIVES | {"all", "the"} if j > 1 else 0)
             if not ranges and t(back) in _DEMONSTRATIVES | {"whole", "entire", "same", "all", "both"}:
                 return None  # "so that row is a no-go", "those three columns": the lines said before
