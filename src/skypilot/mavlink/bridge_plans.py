@@ -19,7 +19,7 @@ from .bridge_types import Outcome
 from .commands import CommandResult
 from .frames import LocalFrameLink
 from .legs import passed, room_in_cell, run_end, turn_radius
-from .mission import missions_equal, waypoint_mission
+from .mission import TURN_HOLD_S, missions_equal, waypoint_mission
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
 from .watchdog import MAV_LANDED_STATE_ON_GROUND
@@ -110,7 +110,7 @@ class BridgePlans:
             items = waypoint_mission([frame.enu_to_geo(x, y) for x, y in targets],
                                      self.flight_altitude(), self.config.acceptance_radius_m,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
-                                     yaw_deg=self._mission_yaw_deg())
+                                     yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S)
             result = self.missions.upload(items)
             if not result.ok:
                 return self._fail(f"mission upload failed: {result.message}")

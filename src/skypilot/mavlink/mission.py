@@ -93,22 +93,51 @@ def missions_equal(a: Sequence[MissionItem], b: Sequence[MissionItem]) -> bool:
     return len(a) == len(b) and all(x.same_as(y) for x, y in zip(a, b))
 
 
+# A hold at a turn makes PX4 (multicopter) brake to a stop on the item before it turns: with a
+# hold time its navigator leaves the next item out of the setpoint triplet. Without it PX4 takes
+# the corner at speed, and on SIH its trajectory and estimate swung the vehicle into obstacle
+# cells beside the next leg (docs/px4_mission_mode.md).
+TURN_HOLD_S = 0.5
+
+
+def turns(points_latlon: Sequence[tuple[float, float]], min_deg: float = 10.0) -> set[int]:
+    """Indices of the points where the path changes direction by more than ``min_deg`` (a
+    local flat projection: a field is metres, not kilometres, wide). Repeated points are
+    skipped; the first and last points are not turns."""
+    def step(a: tuple[float, float], b: tuple[float, float]) -> tuple[float, float]:
+        return ((b[1] - a[1]) * math.cos(math.radians(a[0])), b[0] - a[0])
+    out: set[int] = set()
+    for i in range(1, len(points_latlon) - 1):
+        ax, ay = step(points_latlon[i - 1], points_latlon[i])
+        bx, by = step(points_latlon[i], points_latlon[i + 1])
+        if math.hypot(ax, ay) < 1e-12 or math.hypot(bx, by) < 1e-12:
+            continue
+        angle = abs(math.degrees(math.atan2(ax * by - ay * bx, ax * bx + ay * by)))
+        if angle > min_deg:
+            out.add(i)
+    return out
+
+
 def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: float,
                      acceptance_radius_m: float, hold_s: float = 0.0,
                      speed_m_s: float | None = None,
-                     yaw_deg: float | None = None) -> list[MissionItem]:
+                     yaw_deg: float | None = None,
+                     turn_hold_s: float = 0.0) -> list[MissionItem]:
     """NAV_WAYPOINT items in GLOBAL_RELATIVE_ALT_INT (PX4 rejects LOCAL_NED mission items),
     optionally preceded by DO_CHANGE_SPEED so the speed limit travels with the mission.
     ``yaw_deg`` (NED, degrees) holds one heading on every item (param4); None leaves PX4's
-    yaw mode (NaN)."""
+    yaw mode (NaN). Every item holds ``hold_s`` (param1); an item where the path turns
+    (``turns``) at least ``turn_hold_s``, so that PX4 stops on it before it turns."""
     items: list[MissionItem] = []
+    at_turn = turns(points_latlon) if turn_hold_s > 0 else set()
     if speed_m_s is not None:
         # param1 1 = ground speed, param2 speed, param3 -1 = throttle unchanged
         items.append(MissionItem(seq=0, command=MAV_CMD_DO_CHANGE_SPEED, frame=MAV_FRAME_MISSION,
                                  param1=1.0, param2=float(speed_m_s), param3=-1.0, param4=0.0))
-    for lat, lon in points_latlon:
+    for i, (lat, lon) in enumerate(points_latlon):
+        hold = max(hold_s, turn_hold_s) if i in at_turn else hold_s
         items.append(MissionItem(seq=len(items), command=MAV_CMD_NAV_WAYPOINT,
-                                 param1=float(hold_s), param2=float(acceptance_radius_m),
+                                 param1=float(hold), param2=float(acceptance_radius_m),
                                  param3=0.0, param4=math.nan if yaw_deg is None else float(yaw_deg),
                                  x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
                                  z=float(altitude_m)))
