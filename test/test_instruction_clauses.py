@@ -167,3 +167,15 @@ def test_the_rest_said_as_standard_is_covered():
     # "Everything else standard" was a region with no action beside a prohibition: refused
     spec = parse_instruction("Keep off column 0. Everything else standard.", W, H)
     assert [(d.kind, len(d.cells)) for d in spec.directives] == [(K.AVOID, 10), (K.COVER, 90)]
+
+
+# --- safety: a prohibition keeps every place it is about ------------------------------------------
+@pytest.mark.parametrize("text,expected", [
+    # "out to" is a way ("its boom swings out to ..."), never the skip of "leave X out": both are avoided
+    ("A crane at (1, 1), and its boom swings out to (2, 1). Both cells are off limits.", {K.AVOID: {(1, 1), (2, 1)}}),
+    # an obstacle word after "Do not overfly," is the reason; the prohibition is about the place before
+    ("Logging in column 8. Don't fly over, trees falling.", {K.AVOID: col(8)}),
+    ("Roadworks on row 3. Keep off, buildings either side.", {K.AVOID: row(3)}),
+])
+def test_a_prohibition_keeps_the_place_it_is_about(text, expected):
+    assert kinds(text) == expected

@@ -109,8 +109,8 @@ def _mark_prefix(items: list[Item]) -> None:
             ):
                 # "avoid, please, (1, 2)": commas alone before the region ("keep off, cover X" is not)
                 after = next((x for x in items[k + 1:] if not (x.kind is It.CONN and x.value == ",")), None)
-                if after is not None and after.kind is It.REGION:
-                    continue
+                if after is not None and after.kind is It.REGION and after.value is not Special.OBSTACLES:
+                    continue  # (", trees" after a prohibition is its reason: see _Grouper._reason_after)
             if nxt.kind in stops or unknown > 2:
                 break
 
@@ -198,6 +198,8 @@ class _Grouper:
         elif kind is It.PRONOUN:
             self.cur.pronoun = True
             self.cur.plural |= it.value == "plural"
+        elif kind is It.CONN and it.value == "," and self._reason_after(nxt):
+            self.close()  # "Do not overfly, trees coming down": the trees are why, not where
         elif kind is It.CONN and it.prefix:
             self.close()  # see _mark_splits
         elif kind is It.CONN and it.value != "or" and self.cur.pronoun and self.cur.cues and not self.cur.regions:
@@ -215,6 +217,13 @@ class _Grouper:
         else:
             self._modifier(it)
         return True
+
+    def _reason_after(self, nxt: Item | None) -> bool:
+        """A cue with no region of its own, then a comma and an obstacle word: the obstacles are
+        the reason for the cue, which is about a place said before."""
+        prev = self.prev
+        return (nxt is not None and nxt.kind is It.REGION and nxt.value is Special.OBSTACLES and prev is not None
+                and prev.kind is It.CUE and not prev.prefix and bool(self.cur.cues) and not self.cur.regions)
 
     def _region(self, it: Item) -> bool:
         if self.cur.role != "task" and self.cur.regions:

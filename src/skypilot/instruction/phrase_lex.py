@@ -91,6 +91,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
             items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
             i += 2
             continue
+        if t == "out" and i + 1 < n and toks[i + 1].text in ("to", "towards", "toward", "as"):
+            i += 1  # "wires run out to x 5": a way, not "leave out"
+            continue
         if t == "leave" and _as_usual_after(toks, i):
             i += 1  # "leave the rest as normal": nothing changes there, no skip
             continue
