@@ -319,6 +319,21 @@ class _RegionReader(_SideForms, _RangeForms):
                 out = R.whole(w, h).cells - inner[0].cells
                 return R.Region(f"everything outside {inner[0].name}", out), inner[1]
             return None
+        border = self._read_border(j)
+        if border is not None:
+            return border
+        if a == "corners" and t(j - 1) in ("the", "all", "four", "4"):  # "skip the corners"
+            corners = [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
+            return R.cells_region(corners, w, h, "the four corner cells"), j + 1
+        if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
+            return Special.OBSTACLES, j + 1
+        return None
+
+
+    def _read_border(self, j: int) -> tuple[Region, int] | None:
+        """The field's border: "the perimeter", "the edges of the field", "the outer ring of cells"."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
         if (a in ("perimeter", "border", "borders", "edges", "boundary", "boundaries", "rim") or (
             a == "edge" and t(j + 1) == "of" and t(j + 2) == "the" and t(j + 3) in ("field", "map", "grid", "area")
         )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME) | {"they", "it", "which", "that", "who"} and not (
@@ -336,11 +351,6 @@ class _RegionReader(_SideForms, _RangeForms):
             k += t(k) in ("field", "map", "grid", "area")
             ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
             return R.Region("the border of the field", ring.cells), k  # "the outer ring of cells"
-        if a == "corners" and t(j - 1) in ("the", "all", "four", "4"):  # "skip the corners"
-            corners = [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
-            return R.cells_region(corners, w, h, "the four corner cells"), j + 1
-        if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
-            return Special.OBSTACLES, j + 1
         return None
 
 
