@@ -179,3 +179,13 @@ def test_the_rest_said_as_standard_is_covered():
 ])
 def test_a_prohibition_keeps_the_place_it_is_about(text, expected):
     assert kinds(text) == expected
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Sweep row 4 twice.", {K.FOCUS: row(4)}),
+    ("Do quadrant I two times, the dog may be hiding.", {K.FOCUS: set(R.quadrant(1, W, H).cells)}),
+    ("column 2: a second time, please", {K.FOCUS: col(2)}),
+    ("we flew column 2 twice already, leave it", {K.SKIP: col(2)}),  # a pass said done is no task
+])
+def test_a_second_pass_is_a_denser_search_and_one_said_done_a_skip(text, expected):
+    assert kinds(text) == expected

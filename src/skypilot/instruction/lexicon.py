@@ -185,6 +185,9 @@ _add(It.KEEP, False, False, "right now", "right away", "just now", "for now", "a
 _add(It.CUE, Cat.SKIP, True, "forget", "drop", "remove", "take out", "cut out", "strike", "scratch", "cross off")
 _add(It.CUE, Cat.SKIP, False, "a miss", "can be dropped", "be dropped", "dropped", "removed", "crossed off",
      "struck off", "ticked off", "off the list")
+# a second pass over a place is a denser search ("search it twice"); one said done is a skip ("walked it twice already")
+_add(It.CUE, Cat.FOCUS, False, "twice", "twice over", "two times", "a second time", "two passes", "a double pass")
+_add(It.CUE, Cat.SKIP, False, "twice already", "already twice", "twice before", "done twice")
 _add(It.CUE, Cat.FOCUS, False, "double density", "at double density", "twice the density", "twice as dense",
      "extra density", "higher density", "high density", "more densely", "denser", "more thoroughly")
 _add(It.CUE, Cat.AVOID, True, "hands off", "keep your hands off", "keep out", "keep clear", "stay clear",
