@@ -325,16 +325,18 @@ def test_into_a_corner_after_a_short_leg_the_setpoint_slows_so_the_vehicle_can_s
         assert bridge.status().cells_reached == len(plan), bridge.status()
         corner = (3.0, 1.0)
         stops = {(round(t[0], 2), round(t[1], 2)): m for t, m in margins}
-        assert stops[corner] == pytest.approx(0.7) and stops[(3.0, 7.0)] == pytest.approx(0.7)
+        # beyond the corner (2, 0) and the end (1, 4) are no plan cells: the edge clearance
+        # (0.65 m, PX4's estimate error) leaves 0.35 m of the 1 m to the cells' edges
+        assert stops[corner] == pytest.approx(0.35) and stops[(3.0, 7.0)] == pytest.approx(0.35)
         a = bridge.config.offboard_stop_decel_m_s2
         assert a == 0.8
         to_corner = [(d, v) for d, v, t in samples
                      if math.dist(bridge._frame.local_ned_to_enu(*t)[:2], corner) < 1e-6 and d < 1.0]
         assert to_corner and max(v for _, v in to_corner) > 0.5  # it moved toward the corner
         # the old walk: 2 m/s 1 m before the corner (braking at 2 m/s^2 only); now at most
-        # sqrt(2 * 0.8 * (1 + 0.7)) = 1.65 m/s there, and 1.06 m/s on the corner
+        # sqrt(2 * 0.8 * (1 + 0.35)) = 1.47 m/s there, and 0.75 m/s on the corner
         for d, v in to_corner:
-            assert v <= math.sqrt(2 * a * (d + 0.7)) + 0.05, (d, v)
+            assert v <= math.sqrt(2 * a * (d + 0.35)) + 0.05, (d, v)
     finally:
         bridge.close()
         sim.stop()

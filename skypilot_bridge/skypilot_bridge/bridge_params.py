@@ -141,6 +141,12 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "PX4 really achieves (SIH truth 0.8); 0: off", lo=0.0, hi=100.0),
     ParamSpec("offboard_stop_clearance_m", _B.offboard_stop_clearance_m, "the margin beyond a "
               "stop is the room left in its cell less this (PX4's estimate error)", lo=0.0, hi=1.0),
+    ParamSpec("offboard_edge_clearance_m", _B.offboard_edge_clearance_m, "the clearance instead "
+              "where an overshoot would leave the plan's cells (obstacle, no-fly, outside): PX4's "
+              "estimate error by SIH truth, 0.5 m + (0.5 m/s)^2 / (2 a); 0: off", lo=0.0, hi=1.0),
+    ParamSpec("land_settle_s", _B.land_settle_s, "a land in flight first stops the vehicle inside "
+              "a plan cell and waits up to this long for it to be still; 0: lands at once",
+              lo=0.0, hi=120.0),
     ParamSpec("offboard_feedforward", _B.offboard_feedforward, "send the walk's velocity with "
               "the position setpoint (type_mask 2496): PX4 flies the walk instead of chasing it"),
     # the vehicle's progress and height
@@ -238,6 +244,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         settle_radius_m=f("settle_radius_m"), offboard_brake_m_s2=f("offboard_brake_m_s2"),
         offboard_stop_decel_m_s2=f("offboard_stop_decel_m_s2"),
         offboard_stop_clearance_m=f("offboard_stop_clearance_m"),
+        offboard_edge_clearance_m=f("offboard_edge_clearance_m"), land_settle_s=f("land_settle_s"),
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
         mission_leg_margin_m=f("mission_leg_margin_m"),
         hold_s=f("hold_s"),

@@ -35,6 +35,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from ..silence import SilenceWatch
 from .autopilot_reports import AutopilotReports, log_report
+from .bridge_landing import BridgeLanding
 from .bridge_plans import BridgePlans
 from .bridge_settings import BridgeSettings
 from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
@@ -62,7 +63,7 @@ __all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridg
 S = BridgeState
 
 
-class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings):
+class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, BridgeSettings):
     def __init__(self, config: BridgeConfig) -> None:
         config.validate()
         self.config = config
@@ -124,10 +125,10 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         self._plan: list[tuple[float, float]] = []   # ENU targets of the accepted plan
         self._plan_cells: list[Cell] = []             # the cell of each target
         self._replan_needed = ""
-        self._next_cell = 0
-        self._cells_reached = 0
+        self._next_cell = self._cells_reached = 0  # the next plan point, and points reached
         self._uploaded: list[MissionItem] = []
         self._fly_thread: threading.Thread | None = None
+        self.flying_run: tuple[tuple[float, float], int] | None = None  # offboard: the run flown
         self._fly_stop = threading.Event()
         # One command sequence at a time (start, takeoff, arm, the stops). A stop (hold, land,
         # RTL, clear, breach, failsafe, link loss) also bumps ``_stops`` at once, so a start or
@@ -515,17 +516,22 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
             self.offboard.stop()
         return self._cmd(res, "OFFBOARD")
 
-    def _stop_and_set_mode(self, mode: str, label: str, state: BridgeState) -> Outcome:
-        """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own.
-        The stop wins every race: a start or a new plan in progress gives up at its next step
-        (``_preempt``), the plan's own last command (its hold at plan complete) goes out before
-        ours (the join), and the command lock makes this mode the vehicle's last command."""
+    def _stop_and_set_mode(self, mode: str, label: str, state: BridgeState,
+                           stop_first: bool = False) -> Outcome:
+        """Stop flying the plan (and the setpoint stream), then hand PX4 a mode of its own;
+        ``stop_first`` (a land): an airborne vehicle is first brought to a stop in a cell
+        (``bridge_landing``). The stop wins every race: a start or a new plan in progress gives
+        up at its next step (``_preempt``), the plan's own last command (its hold at plan
+        complete) goes out before ours (the join), and the command lock makes this mode the
+        vehicle's last command (a stop that comes during the wait for stillness ends the wait)."""
         self._preempt(label)
         self._stop_flying()
         with self._command_lock:
             self._go(state, label)
             self._replan_needed = ""
             self._stop_flying()  # a start that was past its last check before the preempt
+            if stop_first:
+                self._stop_before_land()
             self.offboard.stop()
             return self._cmd(self.commands.set_mode(mode), label)
 
@@ -560,7 +566,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeSettings)
         return self._stop_and_set_mode("hold", "hold", S.HOLDING)
 
     def land(self) -> Outcome:
-        return self._stop_and_set_mode("land", "land", S.LANDING)
+        """Land; in flight from a stop inside a cell (``bridge_landing``), then AUTO.LAND."""
+        return self._stop_and_set_mode("land", "land", S.LANDING, stop_first=True)
 
     def rtl(self) -> Outcome:
         return self._stop_and_set_mode("rtl", "RTL", S.RETURNING)

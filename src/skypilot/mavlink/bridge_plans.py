@@ -18,7 +18,7 @@ from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .commands import CommandResult
 from .frames import LocalFrameLink
-from .legs import passed, room_in_cell, run_end, turn_radius
+from .legs import passed, run_end, stop_margin, turn_radius
 from .mission import TURN_HOLD_S, missions_equal, waypoint_mission
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
@@ -33,6 +33,7 @@ class BridgePlans:
 
     # declared for the type checker (VehicleBridge.__init__ sets them); no class defaults
     _fly_thread: threading.Thread | None
+    flying_run: tuple[tuple[float, float], int] | None  # offboard: (from, index of its end)
     accepted_target: tuple[float, float, float] | None  # local NED: the last target arrived at
     field_problem: str
     field_pending: str
@@ -429,6 +430,7 @@ class BridgePlans:
         the centre and holds there (the stream keeps the last setpoint)."""
         frame = self._frame
         assert frame is not None
+        self.flying_run = None
         alt = self.flight_altitude()
         acc = self.config.acceptance_radius_m
         here = self._setpoint_enu() or self.position_enu()
@@ -489,8 +491,9 @@ class BridgePlans:
         target_ned = frame.enu_to_local_ned(end[0], end[1], alt)
         # the vehicle trails the setpoint: toward the run's end it is slowed so that it can
         # still stop inside the end's cell (less a clearance for PX4's estimate error)
-        margin = room_in_cell(end, limits.resolution, limits.origin) - self.config.offboard_stop_clearance_m
-        self.offboard.set_target(target_ned, margin_m=margin, vehicle=lambda: self._pos_ned)
+        self.offboard.set_target(target_ned, margin_m=self._stop_margin(prev, end),
+                                 vehicle=lambda: self._pos_ned)
+        self.flying_run = (prev, j)  # for a land in flight: where the walk can stop (bridge_landing)
         test = ArrivalTest(self.config.arrival_config())
         while not self._fly_stop.is_set():
             pos = self.position_enu()
@@ -506,6 +509,13 @@ class BridgePlans:
                     return True
             self._fly_stop.wait(0.005)
         return False
+
+    def _stop_margin(self, prev: tuple[float, float], end: tuple[float, float]) -> float:
+        """The margin beyond the stop ``end`` (``legs.stop_margin``): the larger clearance
+        where an overshoot leaves the plan's cells."""
+        c, limits = self.config, self.config.limits
+        return stop_margin(prev, end, set(self._plan_cells), limits.resolution, limits.origin,
+                           c.offboard_stop_clearance_m, c.offboard_edge_clearance_m)
 
     def _reach_next(self) -> None:
         with self._lock:

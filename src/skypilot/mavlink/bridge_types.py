@@ -59,6 +59,13 @@ class BridgeConfig:
     offboard_brake_m_s2: float = 2.0   # the walk slows down at most this hard (corners, stops)
     offboard_stop_decel_m_s2: float = 0.8  # toward a stop at most sqrt(2 a (d + margin)) (offboard.py)
     offboard_stop_clearance_m: float = 0.3  # margin: the room in the stop's cell less this
+    # ... less this where the cell beyond the stop is none of the plan's (an obstacle, the no-fly
+    # zone, outside, unknown): PX4's estimate error against SIH's truth, position e_p 0.5 m plus
+    # the stop of a vehicle still moving at the velocity error e_v 0.5 m/s when PX4 believes it
+    # stopped, e_v^2 / (2 a) = 0.16 m at a 0.8 m/s^2 (docs/px4.md section 10); 0: off
+    offboard_edge_clearance_m: float = 0.65
+    land_settle_s: float = 8.0     # a land in flight first stops the vehicle in a cell and waits
+                                   # up to this long for it to be still (stopping.py); 0: at once
     progress: WatchdogConfig = field(default_factory=WatchdogConfig)  # no progress: stalled
     height_policy: str = "refuse"  # a flight below safe_altitude_m without a range-finder height
     safe_altitude_m: float = 2.5   # reference: refused, raised to it (WARN) or "off"
@@ -95,6 +102,9 @@ class BridgeConfig:
         check_number("mission_leg_margin_m", self.mission_leg_margin_m, 0.0, self.limits.resolution)
         check_number("offboard_stop_clearance_m", self.offboard_stop_clearance_m, 0.0,
                      self.limits.resolution / 2)
+        check_number("offboard_edge_clearance_m", self.offboard_edge_clearance_m, 0.0,
+                     self.limits.resolution / 2)
+        check_number("land_settle_s", self.land_settle_s, 0.0, 120.0)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):

@@ -15,7 +15,7 @@ way to the next run's points stays inside the corner cell and the next run's cel
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 Point = tuple[float, float]
 
@@ -75,3 +75,32 @@ def turn_radius(prev: Point, corner: Point, nxt: Point, radius_m: float, resolut
     if legs < 1e-9:
         return 0.0
     return max(0.0, min(radius_m, 0.4 * legs, room_in_cell(corner, resolution, origin)))
+
+
+def cells_beyond(prev: Point, end: Point, resolution: float,
+                 origin: Point = (0.0, 0.0)) -> list[tuple[int, int]]:
+    """The cells a vehicle overshooting ``end`` (flown from ``prev``) enters first: the
+    neighbour of ``end``'s cell on each axis the run moves along (one for the axis-aligned runs
+    of a 4-connected plan). Empty for a run of no horizontal length."""
+    cx = math.floor((end[0] - origin[0]) / resolution)
+    cy = math.floor((end[1] - origin[1]) / resolution)
+    dx, dy = end[0] - prev[0], end[1] - prev[1]
+    out = []
+    if abs(dx) > 1e-9:
+        out.append((cx + (1 if dx > 0 else -1), cy))
+    if abs(dy) > 1e-9:
+        out.append((cx, cy + (1 if dy > 0 else -1)))
+    return out
+
+
+def stop_margin(prev: Point, end: Point, known: Collection[tuple[int, int]], resolution: float,
+                origin: Point, clearance_m: float, edge_clearance_m: float) -> float:
+    """How far beyond the stop ``end`` (flown from ``prev``) the vehicle may come to a stop:
+    the room left in its cell (``room_in_cell``) less ``clearance_m``, or less the larger
+    ``edge_clearance_m`` where an overshoot would enter a cell not in ``known`` (the plan's
+    cells: beyond them, for all the bridge knows, an obstacle, the no-fly zone or outside).
+    Overshooting into a cell of the plan is harmless; into any other it is not."""
+    clearance = clearance_m
+    if any(c not in known for c in cells_beyond(prev, end, resolution, origin)):
+        clearance = max(clearance_m, edge_clearance_m)
+    return room_in_cell(end, resolution, origin) - clearance

@@ -142,6 +142,12 @@ class OffboardStreamer:
             return self._setpoint
 
     @property
+    def velocity(self) -> Ned:
+        """The walk's velocity now (what goes with the setpoint as feed-forward)."""
+        with self._lock:
+            return self._velocity
+
+    @property
     def target(self) -> Ned | None:
         """Where the walk is going (the bridge's active target)."""
         with self._lock:

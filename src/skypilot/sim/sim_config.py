@@ -91,6 +91,10 @@ class SimConfig:
     position_settle_error_m: float = 3.0  # ... and this far off once aided, converging
     position_settle_s: float = 6.0      # ... to 5 % of it in this time (sim seconds)
     range_finder: bool = True           # SIH has one: DISTANCE_SENSOR at 10 Hz
+    # AUTO.LAND commanded while moving: PX4 SIH carried on 1.2-1.5 m from 1.6-1.8 m/s (about
+    # 1 m/s^2 of braking) before it came down where it stopped (docs/px4.md section 10); 0: it
+    # stops at once
+    land_brake_m_s2: float = 1.0
     params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
     # The world as it is (the truth map, unmapped obstacles included): flying into one of its
     # obstacle cells counts a collision (``collisions``). None: no world, nothing to hit.
@@ -126,6 +130,7 @@ class SimConfig:
         check_number("position_wander_m", self.position_wander_m, 0.0, 1e5)
         check_number("position_settle_error_m", self.position_settle_error_m, 0.0, 1e3)
         check_number("position_settle_s", self.position_settle_s, 0.0, 3600.0)
+        check_number("land_brake_m_s2", self.land_brake_m_s2, 0.0, 100.0)
         if self.truth_map is not None and not isinstance(self.truth_map, GridMap):
             raise ValidationError(f"truth_map must be a GridMap, got {type(self.truth_map).__name__}")
         for i, v in enumerate(self.truth_home_enu):

@@ -114,6 +114,8 @@ class PhysicsMixin:
             if self.landed:  # on the ground the estimate wanders with the error
                 self.pos[2] = ground
             return
+        if self.mode.name == "AUTO.LAND":
+            self._brake_land_drift(dt)
         target, speed = self._target()
         if target is None:
             target = self.pos
@@ -140,6 +142,13 @@ class PhysicsMixin:
                 self._disarm("auto disarm: no takeoff")
         self._check_geofence()
         self._check_collision(now)
+
+    def _brake_land_drift(self, dt: float) -> None:
+        vx, vy = self.land_drift
+        v = math.hypot(vx, vy)
+        if v > 0:
+            k = max(0.0, v - self.config.land_brake_m_s2 * dt) / v
+            self.land_drift = (vx * k, vy * k)
 
     def _check_geofence(self) -> None:
         limit = self.param("GF_MAX_HOR_DIST")
@@ -183,8 +192,12 @@ class PhysicsMixin:
             if self.pos[2] <= -self.takeoff_alt + 0.05:
                 self._set_mode("AUTO.LOITER", "takeoff complete")
             return [self.hold_pos[0], self.hold_pos[1], -self.takeoff_alt], cruise
-        if name == "AUTO.LAND":  # descend at MPC_LAND_SPEED until the ground stops it
-            return [self.pos[0], self.pos[1], self.pos[2] + 10.0], cruise
+        if name == "AUTO.LAND":  # descend at MPC_LAND_SPEED until the ground stops it,
+            vx, vy = self.land_drift  # carrying on horizontally while it brakes
+            v = math.hypot(vx, vy)
+            if v < 1e-9:
+                return [self.pos[0], self.pos[1], self.pos[2] + 10.0], cruise
+            return [self.pos[0] + vx / v * 10.0, self.pos[1] + vy / v * 10.0, self.pos[2] + 10.0], v
         if name == "AUTO.RTL":
             hx, hy = self.home_ned[0], self.home_ned[1]
             if math.hypot(self.pos[0] - hx, self.pos[1] - hy) < 0.3:

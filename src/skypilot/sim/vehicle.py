@@ -13,6 +13,7 @@ docs/bridge.md ("The simulated PX4").
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from collections import Counter
@@ -84,6 +85,10 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self.battery_pct = 100.0
         self.failsafe = ""
         self.hold_pos = [0.0, 0.0, 0.0]
+        # AUTO.LAND from a moving vehicle: the horizontal velocity it carries on with, braking
+        # at land_brake_m_s2 (as PX4 SIH did); and each mode change's horizontal speed (tests)
+        self.land_drift = (0.0, 0.0)
+        self.mode_change_speeds: list[tuple[str, float]] = []
         self.takeoff_alt = 2.5
         self.speed_override: float | None = None
         self.sim_time = 0.0
@@ -274,6 +279,9 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         if mode != self.mode:
             self.mode = mode
             self.mode_changes.append((time.monotonic(), name))
+            self.mode_change_speeds.append((name, math.hypot(self.vel[0], self.vel[1])))
+            self.land_drift = ((self.vel[0], self.vel[1]) if name == "AUTO.LAND"
+                               and self.config.land_brake_m_s2 > 0 else (0.0, 0.0))
             self.events.append((time.monotonic(), f"mode {name}{': ' + why if why else ''}"))
             if name in ("AUTO.LOITER", "AUTO.TAKEOFF"):
                 self.hold_pos = list(self.pos)

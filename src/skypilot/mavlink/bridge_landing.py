@@ -1,0 +1,124 @@
+"""A land in flight, from a stop: ``VehicleBridge`` mixes this in (its own state: link,
+offboard stream, plan, telemetry).
+
+PX4's AUTO.LAND commanded while the vehicle moves brakes on its own and drifted 1.2-1.5 m on
+PX4 SIH (``stopping``). Before the land, in OFFBOARD, the walk is ended on the nearest stop of
+the run it flies that the vehicle can still make inside a cell of the plan (the stop bound of
+``offboard.walk``; the vehicle's own cell when it is slow enough); in AUTO.MISSION PX4 is told
+to hold. Then the bridge waits, at most ``land_settle_s`` in all, for the vehicle to be still
+(``StillTest``), logs how it went, and the caller commands the land.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Callable
+
+from .bridge_types import BridgeConfig
+from .commands import CommandClient
+from .frames import LocalFrameLink
+from .legs import room_in_cell
+from .link import MavLink
+from .offboard import OffboardStreamer, lag_behind
+from .px4 import mode_name
+from .stopping import StillConfig, StillTest, StopCandidate, stop_choice
+from .watchdog import MAV_LANDED_STATE_ON_GROUND
+
+log = logging.getLogger("skypilot.mavlink.bridge")
+
+Ned = tuple[float, float, float]
+
+
+class BridgeLanding:
+    """Stop, then land, for ``VehicleBridge``."""
+
+    # declared for the type checker (VehicleBridge.__init__ and the other mixins set them)
+    config: BridgeConfig
+    offboard: OffboardStreamer
+    flying_run: tuple[tuple[float, float], int] | None
+    _plan: list[tuple[float, float]]
+    _next_cell: int
+    _pos_ned: Ned | None
+    _armed: bool
+    _custom_mode: int
+    _landed_state: int
+    _stops: int
+    _frame: LocalFrameLink | None
+    commands: CommandClient
+    link: MavLink
+    _stop_margin: Callable[[tuple[float, float], tuple[float, float]], float]  # BridgePlans'
+
+    def _stop_before_land(self) -> None:
+        """Bring an airborne vehicle to a stop before a land (module docstring). Returns once
+        it is still, at ``land_settle_s``, or at once when another stop comes, the link goes,
+        the stream ends or the vehicle is down."""
+        if self.config.land_settle_s <= 0 or not self._airborne():
+            return
+        t0 = time.monotonic()
+        mode = mode_name(self._custom_mode)
+        stop: Ned | None = None
+        if mode == "OFFBOARD" and self.offboard.streaming:
+            stop = self._end_walk_on_a_stop()
+        elif mode == "AUTO.MISSION":
+            res = self.commands.set_mode("hold")  # PX4 brakes and holds where it stops
+            log.info("land: holding first to stop (%s)", res.describe())
+        self._wait_still(t0, stop)
+
+    def _airborne(self) -> bool:
+        return (self._armed and self.link.connected and self._pos_ned is not None
+                and self._landed_state != MAV_LANDED_STATE_ON_GROUND)
+
+    def _end_walk_on_a_stop(self) -> Ned | None:
+        """Point the walk at the first stop of its run the vehicle can still make (or the
+        target it walks to, outside a run) and return it (local NED)."""
+        frame, pos = self._frame, self._pos_ned
+        sp, target, vel = self.offboard.setpoint, self.offboard.target, self.offboard.velocity
+        if frame is None or pos is None or sp is None or target is None:
+            return None
+        limits = self.config.limits
+        stops: list[Ned] = []
+        candidates: list[StopCandidate] = []
+        run, enu = self.flying_run, frame.local_ned_to_enu(*target)
+        if run is not None and run[1] < len(self._plan):
+            prev, j = run
+            for k in range(self._next_cell, j + 1):  # the points of the run not yet passed
+                x, y = self._plan[k]
+                stops.append(frame.enu_to_local_ned(x, y, enu[2]))  # at the target's height
+                candidates.append(StopCandidate(stops[-1][:2], self._stop_margin(prev, (x, y))))
+        if not candidates:
+            stops.append(target)
+            candidates.append(StopCandidate(target[:2], room_in_cell(
+                enu[:2], limits.resolution, limits.origin) - self.config.offboard_stop_clearance_m))
+        speed = math.hypot(vel[0], vel[1]) + self.offboard.config.px4_xy_p * max(
+            0.0, lag_behind(sp, target, pos))
+        i = stop_choice(pos[:2], sp[:2], speed, candidates, self.offboard.config.stop_decel_m_s2)
+        self.offboard.set_target(stops[i], margin_m=candidates[i].margin_m,
+                                 vehicle=lambda: self._pos_ned)
+        e = frame.local_ned_to_enu(*stops[i])
+        log.info("land: stopping first at (%.2f, %.2f) m (vehicle commanded %.2f m/s, %.2f m away)",
+                 e[0], e[1], speed, math.dist(pos[:2], stops[i][:2]))
+        return stops[i]
+
+    def _wait_still(self, t0: float, stop: Ned | None) -> None:
+        """Wait (bounded by ``land_settle_s`` from ``t0``) until the vehicle is still and, with a
+        ``stop``, the setpoint is on it; log the outcome either way."""
+        since, deadline = self._stops, t0 + self.config.land_settle_s
+        test = StillTest(StillConfig())
+        streaming = self.offboard.streaming
+        ended = ""
+        while not ended:
+            now, pos = time.monotonic(), self._pos_ned
+            if pos is not None and test.still(now, pos) and (stop is None or self.offboard.setpoint == stop):
+                log.info("land: the vehicle is still after %.1f s (within %.2f m for %.1f s); landing",
+                         now - t0, test.drift_m(), test.config.window_s)
+                return
+            ended = ("another stop came" if self._stops != since else
+                     "the setpoint stream ended" if streaming and not self.offboard.streaming else
+                     "the vehicle is down or the link lost" if not self._airborne() else
+                     f"not still after {self.config.land_settle_s:g} s" if now >= deadline else "")
+            if not ended:
+                time.sleep(0.05)
+        log.warning("land: %s (moved %.2f m in the last %.1f s); landing now", ended,
+                    test.drift_m(), test.config.window_s)

@@ -1,0 +1,90 @@
+"""A land in flight comes from a stop inside a cell of the plan, and the clearance beyond each
+stop knows what lies there (issue 21: PX4 SIH's AUTO.LAND from 1.6-1.8 m/s drifted 1.2-1.5 m
+into obstacle cells and out of the field; docs/px4.md section 10)."""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import pytest
+from test_mavlink_support import start_bridge, start_sim, wait_until
+
+from skypilot.mavlink.legs import cells_beyond, stop_margin
+from skypilot.mavlink.stopping import StillConfig, StillTest, StopCandidate, stop_choice
+
+PRODUCT = {"estimator_startup_s": 0.0, "params": {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}}
+ROW = [(x, 0) for x in range(10)]  # 18 m east along the field's south edge
+
+
+def _cell(p) -> tuple[int, int]:
+    return (math.floor(p[0] / 2.0), math.floor(p[1] / 2.0))
+
+
+def test_the_stop_is_the_first_of_the_run_the_vehicle_can_still_make():
+    run = [StopCandidate((x, 0.0), 0.7) for x in (3.0, 5.0, 7.0, 9.0)]
+    # at 2 m/s from x 2.0 braking at 0.8 m/s^2 the vehicle needs 2.5 m: 5.0 is the first it makes
+    # (sqrt(1.6 (3 + 0.7)) = 2.43 >= 2; 3.0: sqrt(1.6 (1 + 0.7)) = 1.65 < 2)
+    assert stop_choice((2.0, 0.0), (2.5, 0.0), 2.0, run, 0.8) == 1
+    assert stop_choice((2.0, 0.0), (2.5, 0.0), 0.5, run, 0.8) == 0  # slow: the nearest
+    # a stop behind the setpoint is never chosen (the walk would turn back)
+    assert stop_choice((2.0, 0.0), (3.5, 0.0), 0.5, run, 0.8) == 1
+    # none it can make: the run's end (the walk's bound keeps it reachable); no bound: the first
+    assert stop_choice((2.0, 0.0), (2.5, 0.0), 9.0, run, 0.8) == 3
+    assert stop_choice((2.0, 0.0), (2.5, 0.0), 9.0, run, 0.0) == 0
+    with pytest.raises(ValueError):
+        stop_choice((0.0, 0.0), (0.0, 0.0), 1.0, [], 0.8)
+
+
+def test_still_means_within_the_radius_for_the_whole_window():
+    test = StillTest(StillConfig(window_s=1.0, radius_m=0.1))
+    assert not test.still(0.0, (0.0, 0.0, -0.8))  # not watched long enough
+    assert not test.still(0.5, (0.3, 0.0, -0.8))  # moving at 0.6 m/s
+    assert not test.still(1.0, (0.35, 0.0, -0.8))
+    assert not test.still(1.5, (0.45, 0.0, -0.8))  # 0.15 m from the one at 0.5 s
+    assert test.still(2.6, (0.45, 0.0, -0.8))
+    assert test.drift_m() < 0.1
+
+
+def test_the_clearance_is_larger_where_an_overshoot_leaves_the_plans_cells():
+    plan = {(0, 0), (1, 0), (2, 0), (2, 1)}
+    # east along row 0 to (1, 0): beyond it (2, 0), a plan cell: the small clearance
+    assert cells_beyond((1.0, 1.0), (3.0, 1.0), 2.0) == [(2, 0)]
+    assert stop_margin((1.0, 1.0), (3.0, 1.0), plan, 2.0, (0.0, 0.0), 0.3, 0.65) == pytest.approx(0.7)
+    # east to (2, 0): beyond it (3, 0), none of the plan's (an obstacle, no-fly, outside?)
+    assert stop_margin((3.0, 1.0), (5.0, 1.0), plan, 2.0, (0.0, 0.0), 0.3, 0.65) == pytest.approx(0.35)
+    # north to (2, 1) and off the field's edge beyond (2, 2) is unknown too; south to (0, 0): outside
+    assert stop_margin((5.0, 1.0), (5.0, 3.0), plan, 2.0, (0.0, 0.0), 0.3, 0.65) == pytest.approx(0.35)
+    assert cells_beyond((1.0, 3.0), (1.0, 1.0), 2.0) == [(0, -1)]
+    # 0 turns the larger clearance off; it never makes the margin larger than the plain one
+    assert stop_margin((3.0, 1.0), (5.0, 1.0), plan, 2.0, (0.0, 0.0), 0.3, 0.0) == pytest.approx(0.7)
+    assert stop_margin((3.0, 1.0), (5.0, 1.0), plan, 2.0, (0.0, 0.0), 0.5, 0.2) == pytest.approx(0.5)
+
+
+def test_a_land_mid_run_stops_the_vehicle_in_a_plan_cell_before_px4s_land(caplog):
+    # PX4 SIH: the executive's land at the mission's end came while the vehicle flew at 1.6-1.8
+    # m/s, and AUTO.LAND carried it 1.2-1.5 m on (into obstacle cells, out of the field). The
+    # simulated PX4 now does the same (land_brake_m_s2 1.0). The bridge stops the walk on the
+    # first point of the run the vehicle can still make, waits until it is still, then lands.
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0})
+    track = []
+    try:
+        assert bridge.submit_plan(ROW).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: (bridge.position_enu() or (0.0,))[0] > 8.0, 30.0), bridge.position_enu()
+        with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
+            out = bridge.land()
+        assert out.ok, out.message
+        assert wait_until(lambda: track.append(sim.snapshot()["truth_ned"]) or not sim.snapshot()["armed"], 30.0)
+        landing = [v for name, v in sim.mode_change_speeds if name == "AUTO.LAND"]
+        assert landing and landing[0] < 0.2, landing  # the old bridge: ~2 m/s
+        assert "land: stopping first at" in caplog.text
+        assert "land: the vehicle is still after" in caplog.text
+        frame = bridge._frame
+        cells = [_cell(frame.local_ned_to_enu(*p)) for p in track]
+        assert set(cells) <= set(ROW), sorted(set(cells) - set(ROW))  # it came down in the row
+    finally:
+        bridge.close()
+        sim.stop()
