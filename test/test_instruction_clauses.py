@@ -189,3 +189,10 @@ def test_a_prohibition_keeps_the_place_it_is_about(text, expected):
 ])
 def test_a_second_pass_is_a_denser_search_and_one_said_done_a_skip(text, expected):
     assert kinds(text) == expected
+
+
+def test_a_word_is_never_corrected_into_one_that_differs_past_its_stem():
+    # "cannon" was corrected into "cannot" (one letter off the shared "canno"): a negation
+    spec = parse_instruction("a gas cannon stands on row 2, keep off it", W, H)
+    assert [(d.kind, set(d.cells)) for d in spec.directives] == [(K.AVOID, row(2))]
+    assert not any("'cannot'" in n for n in spec.notes)

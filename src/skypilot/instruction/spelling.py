@@ -108,7 +108,11 @@ def same_stem(a: str, b: str) -> bool:
     n = 0
     while n < min(len(a), len(b)) and a[n] == b[n]:
         n += 1
-    return n >= 4 and n >= min(len(a), len(b)) - 2
+    # what is left after the shared stem must be an inflection on both sides ("cannon" is no "cannot")
+    return n >= 4 and a[n:] in _INFLECTION_TAILS and b[n:] in _INFLECTION_TAILS
+
+
+_INFLECTION_TAILS = {"", "s", "es", "ed", "d", "ing", "e", "er", "ers", "ly", "y", "ies", "ied", "ment", "ments"}
 
 
 @lru_cache(maxsize=4096)
