@@ -12,7 +12,7 @@ from test_mavlink_support import ready_sim, start_link, wait_until
 
 from skypilot.mavlink import px4
 from skypilot.mavlink.commands import CommandClient
-from skypilot.mavlink.offboard import OffboardStreamer
+from skypilot.mavlink.offboard import OffboardConfig, OffboardStreamer
 
 
 def _setpoint(link, ned=(0.0, 0.0, -1.0)) -> None:
@@ -100,5 +100,33 @@ def test_a_stalled_loop_hears_the_queued_stream_before_it_judges_the_offboard_lo
         assert snap["mode"] == "OFFBOARD" and snap["failsafe"] == "", snap
     finally:
         streamer.stop()
+        link.close()
+        sim.stop()
+
+
+def test_px4s_land_from_a_moving_vehicle_carries_it_on_as_it_brakes():
+    # PX4 SIH (docs/px4.md section 10): AUTO.LAND commanded at 1.6-1.8 m/s carried the vehicle
+    # 1.2-1.5 m on before it came down (about 1 m/s^2); the old simulator stopped it dead
+    sim = ready_sim(max_speed_m_s=2.0, max_climb_m_s=10.0)
+    link = start_link(sim)
+    try:
+        assert sim.config.land_brake_m_s2 == 1.0
+        cmd = CommandClient(link)
+        streamer = OffboardStreamer(link, OffboardConfig(max_speed_m_s=2.0))
+        streamer.start((0.0, 0.0, -1.0))
+        assert wait_until(lambda: sim.offboard_signal_ok(), 10.0)
+        assert cmd.arm(True).ok and cmd.set_mode("offboard").ok
+        assert wait_until(lambda: sim.snapshot()["pos_ned"][2] < -0.9, 10.0)
+        streamer.set_target((40.0, 0.0, -1.0))  # north at 2 m/s
+        assert wait_until(lambda: sim.snapshot()["pos_ned"][0] > 6.0, 20.0)
+        streamer.stop()
+        assert cmd.set_mode("land").ok
+        at = sim.snapshot()["pos_ned"]
+        assert wait_until(lambda: not sim.snapshot()["armed"], 30.0)
+        speed = [v for name, v in sim.mode_change_speeds if name == "AUTO.LAND"][0]
+        drift = sim.snapshot()["pos_ned"][0] - at[0]
+        assert speed > 1.5  # it was flying on
+        assert abs(drift - speed * speed / 2.0) < 0.3, (speed, drift)  # v^2 / (2 x 1 m/s^2)
+    finally:
         link.close()
         sim.stop()
