@@ -196,3 +196,15 @@ def test_a_word_is_never_corrected_into_one_that_differs_past_its_stem():
     spec = parse_instruction("a gas cannon stands on row 2, keep off it", W, H)
     assert [(d.kind, set(d.cells)) for d in spec.directives] == [(K.AVOID, row(2))]
     assert not any("'cannot'" in n for n in spec.notes)
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Row 5 is a car park, nothing to look for there.", {K.SKIP: row(5)}),
+    ("Search everything but quadrant IV, that one is off our list.", {K.SKIP: set(R.quadrant(4, W, H).cells)}),
+    ("Column 3 gets a quick pass, no more than that.", {K.RAPID: col(3)}),
+    ("Keep out of row 1, the farmer said no.", {K.AVOID: row(1)}),
+    # reported speech that goes on is read: "said no flights over" is a prohibition
+    ("the ranger said no flights over column 4", {K.AVOID: col(4)}),
+])
+def test_reasons_limits_and_reported_speech_read_as_said(text, expected):
+    assert kinds(text) == expected

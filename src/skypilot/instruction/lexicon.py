@@ -44,7 +44,7 @@ def _ph(*phrases: str) -> list[tuple[str, ...]]:
 
 
 # pronouns that stand for a region said before ("a mast on column 3, keep the drone off it")
-PRONOUNS = {("it",), ("both",), ("both", "of", "them"), ("all", "of", "them"), ("them",), ("there",), ("that",), ("those",), ("this",), ("that", "area"),
+PRONOUNS = {("it",), ("both",), ("both", "of", "them"), ("all", "of", "them"), ("them",), ("there",), ("that",), ("those",), ("this",), ("that", "one"), ("this", "one"), ("that", "area"),
             ("that", "spot"), ("that", "cell"), ("that", "place"), ("those", "cells"),
             *((d, n) for d in ("that", "this", "those", "these") for n in (
                 "row", "rows", "column", "columns", "quadrant", "quadrants", "block", "corner", "strip", "area",
@@ -184,7 +184,10 @@ _add(It.KEEP, False, False, "right now", "right away", "just now", "for now", "a
      "this morning", "this afternoon", "until further notice", "as soon as possible")
 _add(It.CUE, Cat.SKIP, True, "forget", "drop", "remove", "take out", "cut out", "strike", "scratch", "cross off")
 _add(It.CUE, Cat.SKIP, False, "a miss", "can be dropped", "be dropped", "dropped", "removed", "crossed off",
-     "struck off", "ticked off", "off the list")
+     "struck off", "ticked off", "off the list", "off our list", "off my list", "off your list", "nothing to look for",
+     "nothing to find", "nothing to search for", "nothing to find there", "nothing to look for there")
+# what adds nothing: a limit said of a manner ("a fast pass, no more than that")
+_add(It.KEEP, False, False, "no more than that", "nothing more than that", "no more than this")
 # a second pass over a place is a denser search ("search it twice"); one said done is a skip ("walked it twice already")
 _add(It.CUE, Cat.FOCUS, False, "twice", "twice over", "two times", "a second time", "two passes", "a double pass")
 _add(It.CUE, Cat.SKIP, False, "twice already", "already twice", "twice before", "done twice")

@@ -11,6 +11,7 @@ from skypilot.instruction.tokens import Token
 from skypilot.regions import RegionError
 
 _SEPARATORS = {".", ";", "!", "?", "\n"}
+_ENDS = _SEPARATORS | {","}
 _CONFIGURED_WORDS = {("no", "fly", "zone"), ("no", "fly", "zones"), ("no", "fly", "area"),
                      ("no", "fly", "areas"), ("geofence",), ("geo", "fence"), ("restricted", "area"),
                      ("restricted", "areas"), ("restricted", "zone"), ("restricted", "zones"),
@@ -90,6 +91,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
         if t == "next" and i + 1 < n and toks[i + 1].text == "to":
             items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
             i += 2
+            continue
+        if t in ("said", "says") and i + 1 < n and toks[i + 1].text == "no" and (i + 2 == n or toks[i + 2].text in _ENDS):
+            i += 2  # "keep out, the owner said no": reported speech that ends its clause ("said no flights" is read)
             continue
         if t == "out" and i + 1 < n and toks[i + 1].text in ("to", "towards", "toward", "as"):
             i += 1  # "wires run out to x 5": a way, not "leave out"
