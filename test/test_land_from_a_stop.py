@@ -56,6 +56,15 @@ def test_the_clearance_is_larger_where_an_overshoot_leaves_the_plans_cells():
     # north to (2, 1) and off the field's edge beyond (2, 2) is unknown too; south to (0, 0): outside
     assert stop_margin((5.0, 1.0), (5.0, 3.0), plan, 2.0, (0.0, 0.0), 0.3, 0.65) == pytest.approx(0.35)
     assert cells_beyond((1.0, 3.0), (1.0, 1.0), 2.0) == [(0, -1)]
+    # a turn: east to (1, 1), then south along column 1; an overshoot east goes on beside the
+    # next run (PX4 SIH r1: 0.9 m past such a corner, then 0.9 m east of the next run's line,
+    # 0.06 m from the no-fly cell beside it): (2, 0) beside its first point is none of the plan's
+    turn = {(0, 1), (1, 1), (2, 1), (1, 0)}
+    assert stop_margin((1.0, 3.0), (3.0, 3.0), turn, 2.0, (0.0, 0.0), 0.3, 0.65) == pytest.approx(0.7)
+    assert stop_margin((1.0, 3.0), (3.0, 3.0), turn, 2.0, (0.0, 0.0), 0.3, 0.65,
+                       after=[(3.0, 1.0)]) == pytest.approx(0.35)
+    assert stop_margin((1.0, 3.0), (3.0, 3.0), turn | {(2, 0)}, 2.0, (0.0, 0.0), 0.3, 0.65,
+                       after=[(3.0, 1.0)]) == pytest.approx(0.7)
     # 0 turns the larger clearance off; it never makes the margin larger than the plain one
     assert stop_margin((3.0, 1.0), (5.0, 1.0), plan, 2.0, (0.0, 0.0), 0.3, 0.0) == pytest.approx(0.7)
     assert stop_margin((3.0, 1.0), (5.0, 1.0), plan, 2.0, (0.0, 0.0), 0.5, 0.2) == pytest.approx(0.5)

@@ -491,7 +491,8 @@ class BridgePlans:
         target_ned = frame.enu_to_local_ned(end[0], end[1], alt)
         # the vehicle trails the setpoint: toward the run's end it is slowed so that it can
         # still stop inside the end's cell (less a clearance for PX4's estimate error)
-        self.offboard.set_target(target_ned, margin_m=self._stop_margin(prev, end),
+        # (a turn: the cells beside the next run's first two points, where an overshoot goes on)
+        self.offboard.set_target(target_ned, margin_m=self._stop_margin(prev, end, self._plan[j + 1:j + 3]),
                                  vehicle=lambda: self._pos_ned)
         self.flying_run = (prev, j)  # for a land in flight: where the walk can stop (bridge_landing)
         test = ArrivalTest(self.config.arrival_config())
@@ -510,12 +511,13 @@ class BridgePlans:
             self._fly_stop.wait(0.005)
         return False
 
-    def _stop_margin(self, prev: tuple[float, float], end: tuple[float, float]) -> float:
-        """The margin beyond the stop ``end`` (``legs.stop_margin``): the larger clearance
-        where an overshoot leaves the plan's cells."""
+    def _stop_margin(self, prev: tuple[float, float], end: tuple[float, float],
+                     after: Sequence[tuple[float, float]] = ()) -> float:
+        """The margin beyond the stop ``end`` (``legs.stop_margin``; ``after``: the next run's
+        first points): the larger clearance where an overshoot leaves the plan's cells."""
         c, limits = self.config, self.config.limits
         return stop_margin(prev, end, set(self._plan_cells), limits.resolution, limits.origin,
-                           c.offboard_stop_clearance_m, c.offboard_edge_clearance_m)
+                           c.offboard_stop_clearance_m, c.offboard_edge_clearance_m, after)
 
     def _reach_next(self) -> None:
         with self._lock:

@@ -94,13 +94,21 @@ def cells_beyond(prev: Point, end: Point, resolution: float,
 
 
 def stop_margin(prev: Point, end: Point, known: Collection[tuple[int, int]], resolution: float,
-                origin: Point, clearance_m: float, edge_clearance_m: float) -> float:
+                origin: Point, clearance_m: float, edge_clearance_m: float,
+                after: Sequence[Point] = ()) -> float:
     """How far beyond the stop ``end`` (flown from ``prev``) the vehicle may come to a stop:
     the room left in its cell (``room_in_cell``) less ``clearance_m``, or less the larger
     ``edge_clearance_m`` where an overshoot would enter a cell not in ``known`` (the plan's
     cells: beyond them, for all the bridge knows, an obstacle, the no-fly zone or outside).
-    Overshooting into a cell of the plan is harmless; into any other it is not."""
+    At a turn the overshoot is carried on beside the next run (``after``: its first points):
+    PX4 SIH flew 1 m off the next run's line after a 0.9 m overshoot, so the cells beside those
+    points, on the side of the old direction, count too. Overshooting into a cell of the plan is
+    harmless; into any other it is not."""
+    dx, dy = end[0] - prev[0], end[1] - prev[1]
+    ahead = cells_beyond(prev, end, resolution, origin)
+    for q in after:
+        ahead += cells_beyond((q[0] - dx, q[1] - dy), q, resolution, origin)
     clearance = clearance_m
-    if any(c not in known for c in cells_beyond(prev, end, resolution, origin)):
+    if any(c not in known for c in ahead):
         clearance = max(clearance_m, edge_clearance_m)
     return room_in_cell(end, resolution, origin) - clearance
