@@ -675,3 +675,43 @@ def test_more_line_and_block_form(text: str, want: dict) -> None:
 def test_a_line_or_block_that_cannot_be_placed_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+# --- corners said around a block, grid pairs, a place's side said after it, ranges said as conditions -
+PAIRED = [
+    ("a 3-by-3 patch in the far south-east corner is a slurry pit, keep out", {K.AVOID: box(7, 0, 9, 2)}),
+    ("the top-left corner has a 2 by 2 pond: skip it", {K.SKIP: box(0, 8, 1, 9)}),
+    ("pass quickly over the NE corner, then search the 3 by 3 block in the same corner carefully",
+     {K.RAPID: cells(R.quadrant(1, W, H)) - box(7, 7, 9, 9), K.FOCUS: box(7, 7, 9, 9)}),
+    ("search the 4 by 4 corner at the bottom right carefully", {K.FOCUS: box(6, 0, 9, 3)}),
+    ("a hay barn stands in columns 2 to 3, rows 6 to 7. keep off it", {K.AVOID: box(2, 6, 3, 7)}),
+    ("Column 7, row 2: a well. Stay away.", {K.AVOID: {(7, 2)}}),
+    ("row 9, on the north side: slow and careful", {K.FOCUS: cells(R.rows(9, 9, W, H))}),
+    ("search where x runs 2 to 4, both ends included, carefully", {K.FOCUS: cells(R.columns(2, 4, W, H))}),
+    ("skip rows 1 to 3 inclusive", {K.SKIP: cells(R.rows(1, 3, W, H))}),
+    ("a fox den at easting 6, northing 3, keep away from it", {K.AVOID: {(6, 3)}}),
+    ("the part where y is more big than 7 is forbidden", {K.AVOID: cells(R.rows(8, 9, W, H))}),
+    ("the east half, where x is no less than 8, needs a fast pass", {K.RAPID: cells(R.columns(8, 9, W, H))}),
+]
+
+
+@pytest.mark.parametrize(("text", "want"), PAIRED, ids=[c[0][:40] for c in PAIRED])
+def test_paired_and_placed_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    # after a verb, or before a clause of its own, "column A, row B" is two places: both avoided whole
+    ("avoid column 3, row 5", cells(R.columns(3, 3, W, H)) | cells(R.rows(5, 5, W, H))),
+    ("skip column 0 - rows 7 to 9 is restricted", cells(R.rows(7, 9, W, H))),
+    ("avoid column 1, row 4 and row 6", cells(R.columns(1, 1, W, H)) | cells(R.rows(4, 4, W, H)) | cells(R.rows(6, 6, W, H))),
+    # a second place that opens a clause of its own is never cut down to the first
+    ("skip column 0 where row 3 is restricted", cells(R.rows(3, 3, W, H))),
+    ("search column 2 above row 6 is off limits", cells(R.rows(7, 9, W, H))),
+])
+def test_two_places_side_by_side_are_never_narrowed_to_their_crossing(text: str, avoided: set) -> None:
+    try:
+        read = kinds(text)
+    except InstructionError:
+        return  # refused: nothing flown
+    assert avoided <= read.get(K.AVOID, set())

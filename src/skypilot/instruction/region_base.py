@@ -61,13 +61,13 @@ class _ReaderBase:
             if y is None or self.tok(j) not in (")", "]"):
                 return None
             return (x, y), j + 1
-        if self.tok(i) == "x":
+        if self.tok(i) in ("x", "easting"):  # "x=3, y=4", "easting 4, northing 7"
             j = i + 1 + (self.tok(i + 1) in ("=", ":"))
             x, j = self.signed(j)
             if x is None:
                 return None
             j += self.tok(j) in (",", "and")
-            if self.tok(j) != "y":
+            if self.tok(j) != ("y" if self.tok(i) == "x" else "northing"):
                 return None
             j += 1 + (self.tok(j + 1) in ("=", ":"))
             y, j = self.signed(j)
@@ -224,6 +224,7 @@ class _ReaderBase:
         """A corner named at ``j`` ("top-right", "north west", "NE", "upper left hand"):
         (ne / nw / se / sw, next index after an optional "corner")."""
         t = self.tok
+        j += t(j) in ("far", "extreme", "very")  # "the far north-west corner"
         a, b = t(j), t(j + 1)
         if a in _COMPASS2:
             name, k = _CORNER_OF_QUAD[_COMPASS2[a][0]], j + 1

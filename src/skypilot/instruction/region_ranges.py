@@ -118,7 +118,8 @@ class _RangeForms(_ReaderBase):
             return self._axis_pair(axis, a, b, k2)
         if t(j) not in ("x", "y"):
             return _Pass.NEXT
-        k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values"))
+        k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values", "runs", "goes", "ranges",
+                                  "spans", "extends", "is", "going", "running"))
         k += t(k) in ("=", ":", "from", "between")
         if t(k) in ("[", "(") and t(k + 2) in (",", "-", "to") and t(k + 4) in ("]", ")") and t(k - 1) == "in":
             lo, hi = _num(self.t[k + 1]), _num(self.t[k + 3]) if k + 3 < len(self.t) else None
@@ -177,15 +178,28 @@ class _RangeForms(_ReaderBase):
         if placed is not None:
             return placed
         if corner is None:
+            k += t(k) == "corner" and t(k + 1) in ("in", "at", "on")  # "the 6 by 6 corner in the south-west"
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
             if t(k2) in ("middle", "centre", "center") and k2 > k:  # "the 3 by 3 block in the middle"
                 return self._middle_block(nx, ny), k2 + 1 + (t(k2 + 1) in ("of", "field"))
-            corner = self.corner_at(k2)
+            corner = self.corner_at(k2) or self._corner_said_before(j, k, k2)
             if corner is None:
                 raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
             k = corner[1]
         return R.corner_block(corner[0], nx, ny, self.w, self.h), k
+
+    def _corner_said_before(self, j: int, k: int, k2: int) -> tuple[str, int] | None:
+        """The corner a block at ``j`` (its words end at ``k``) is in when said before it: "in that
+        corner", "in the same corner" (the corner said last): (corner, next index), or None."""
+        t = self.tok
+        if not (k2 > k and t(k2) in ("that", "this", "same") and t(k2 + 1) == "corner"):
+            return None
+        for i in range(j - 1, -1, -1):
+            corner = self.corner_at(i)
+            if corner is not None and t(corner[1] - 1) in ("corner", "corners"):
+                return corner[0], k2 + 2
+        return None
 
     def _placed_block(self, nx: int, ny: int, j: int, k: int) -> tuple[Region, int] | None:
         """A block placed by a cell after its size at ``k``: "centred on (3, 3)", "around it",

@@ -33,6 +33,7 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
+_LINE_WORDS = ("row", "rows", "column", "columns", "col", "cols", "x", "y")
 _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
@@ -319,12 +320,13 @@ class _SideForms(_ReaderBase):
             return ranges, k
         return [(min(ranges[0][0], b), max(ranges[0][0], b))], k2
 
-    def _crossing(self, a: str, ranges: list[tuple[int, int]], k: int) -> tuple[Region, int] | None:
+    def _crossing(self, a: str, ranges: list[tuple[int, int]], k: int, j: int) -> tuple[Region, int] | None:
         """"column 3 row 9" / "row 9 col 3" (no "and" between: one cell, as a grid reference
         is said), "columns 2-4 rows 1-3" (a rectangle); None where the other axis does not follow."""
         t = self.tok
         other = ("column", "columns", "col", "cols") if a.startswith("row") else ("row", "rows")
-        k += self.grid_ref and t(k) == "," and t(k + 1) in other  # "the square at column 10, row 3"
+        comma = t(k) == "," and t(k + 1) in other  # "the square at column 10, row 3", "columns 18 to 21, rows 30 to 33"
+        k += comma
         if len(ranges) != 1 or t(k) not in other:
             return None
         k2 = k + 1 + (t(k + 1) in ("number", "#"))
@@ -332,10 +334,22 @@ class _SideForms(_ReaderBase):
         second, k3 = self.numlist(k2)
         if len(second) != 1:
             return None
+        if comma and not self.grid_ref and not self._grid_pair(j, k3):
+            return None  # "avoid column 3, row 5", "skip column 0, rows 7 to 9 is restricted": two places
         (xs, ys) = (second[0], ranges[0]) if a.startswith("row") else (ranges[0], second[0])
         if xs[0] == xs[1] and ys[0] == ys[1]:
             return R.cell((xs[0], ys[0]), self.w, self.h), k3
         return R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), self.w, self.h), k3
+
+    def _grid_pair(self, j: int, end: int) -> bool:
+        """Whether "column(s) A, row(s) B" from ``j`` to ``end`` is one place (a grid reference, a
+        block): said where a place is ("sits in ...", "block A is ...", or opening the sentence) and
+        standing alone (a clause ends after it). Said after a verb ("avoid column 3, row 5") or
+        before one ("..., rows 7 to 9 is restricted") it is two places: never narrowed to a crossing."""
+        t = self.tok
+        before = t(j - 1 - (t(j - 1) == "the"))
+        opens = j == 0 or before in (".", ";", ":", "!", "?", "\n", "in", "at", "is", "are", "on", "within", "inside")
+        return opens and t(end) in ("", ".", ";", ":", ",", "!", "?", "\n", "(")
 
     def _side_strip(self, side: str, noun: str, k: int) -> tuple[Region, int]:
         """"the eastern strip, x = 9 to 11" (the region said beside it), "the top band, two rows
@@ -400,7 +414,7 @@ class _SideForms(_ReaderBase):
                 ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
             make = R.rows if a.startswith("row") else R.columns
             ranges, k2 = self._line_to_line(a, ranges, k2)
-            crossing = self._crossing(a, ranges, k2)
+            crossing = self._crossing(a, ranges, k2, j)
             if crossing is not None:
                 return crossing
             if len(ranges) == 1:  # "rows 5 and up", "columns 6 onwards", "rows 3 and below"

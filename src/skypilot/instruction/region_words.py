@@ -15,8 +15,8 @@ from skypilot.instruction.tokens import Token
 from skypilot.regions import Region
 
 # words of the range readers
-_AXIS_WORDS = {"x": "x", "column": "x", "col": "x", "columns": "x", "cols": "x",
-               "y": "y", "row": "y", "rows": "y"}
+_AXIS_WORDS = {"x": "x", "column": "x", "col": "x", "columns": "x", "cols": "x", "easting": "x",
+               "y": "y", "row": "y", "rows": "y", "northing": "y"}
 # "north of y = 6" -> (y, >): the direction names the side of the line that is meant
 _RELATIVE = {"north": ("y", ">"), "northern": ("y", ">"), "above": ("y", ">"),
              "beyond": ("", ">"), "past": ("", ">"), "south": ("y", "<"), "southern": ("y", "<"), "below": ("y", "<"),
@@ -28,7 +28,10 @@ _COMPARE_WORDS = [(tuple(w.split()), op) for w, op in (
     ("greater than or equal to", ">="), ("less than or equal to", "<="), ("greater than", ">"),
     ("more than", ">"), ("bigger than", ">"), ("larger than", ">"), ("higher than", ">"),
     ("less than", "<"), ("smaller than", "<"), ("lower than", "<"), ("above", ">"), ("over", ">"),
-    ("below", "<"), ("under", "<"), ("at least", ">="), ("at most", "<="))]
+    ("below", "<"), ("under", "<"), ("at least", ">="), ("at most", "<="),
+    ("more big than", ">"), ("more high than", ">"), ("more small than", "<"), ("more low than", "<"),
+    ("less big than", "<"), ("not less than", ">="), ("not more than", "<="), ("no less than", ">="),
+    ("no more than", "<="))]
 _RANGE_HEADS = {"everything", "anything", "everywhere", "wherever", "all", "whatever", "cells", "area", "part",
                 "region", "bit", "section", "portion", "zone", "strip", "band", "stretch", "side"}
 _RANGE_GLUE = {"the", "of", "every", "cell", "with", "that", "which", "are", "is", "lying", "located", "to",

@@ -36,6 +36,7 @@ from skypilot.regions import Region, RegionError
 
 __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
+_COPULAS = {"is", "are", "was", "were", "has", "have", "must", "should", "can", "may", "will", "needs", "need"}
 _EXCEPT_WORDS = {"except", "but", "apart", "save", "excluding", "besides", "minus", "bar", "other"}
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
@@ -72,14 +73,42 @@ class _RegionReader(_SideForms, _RangeForms):
             inner = self.read(k + 1)
             if inner is not None and isinstance(inner[0], Region):
                 return R.half_of(half, inner[0]), inner[1]
-        return (self._restricted(region, k) if isinstance(region, Region) else None) or r
+        if not isinstance(region, Region):
+            return r
+        k = self._said_inclusive(k)
+        return self._restricted(region, i, k) or self._located(region, k) or (region, k)
 
-    def _restricted(self, region: Region, k: int) -> tuple[Region, int] | None:
+    def _said_inclusive(self, k: int) -> int:
+        """The index after "inclusive", "(both ends) included", ", both inclusive" at ``k``: words
+        that say a range holds its ends, as every range here does."""
+        t = self.tok
+        j = k + (t(k) in (",", "(")) + (t(k + (t(k) in (",", "("))) in ("both", "all"))
+        j += t(j) in ("ends", "end", "limits", "lines", "numbers")
+        if j > k and t(j) in ("inclusive", "included", "counted", "including") or t(k) in ("inclusive", "included"):
+            j = j if j > k else k
+            return j + 1 + (t(j + 1) == ")")
+        return k
+
+    def _located(self, region: Region, k: int) -> tuple[Region, int] | None:
+        """", on the west side" after lines of that side says where they are, no more: "Column 0,
+        on the west side: fast"; None where it does not hold all of the region."""
+        t = self.tok
+        if t(k) != "," or t(k + 1) not in ("on", "at", "along", "by") or t(k + 2) != "the":
+            return None
+        side = _VERT.get(t(k + 3)) or _HORIZ.get(t(k + 3))
+        if not side or t(k + 4) not in ("side", "edge", "end", "border"):
+            return None
+        if not region.cells <= R.half(side, self.w, self.h).cells:
+            return None
+        return region, k + 5
+
+    def _restricted(self, region: Region, i: int, k: int) -> tuple[Region, int] | None:
         """"columns 12 to 15 above row 3", "x 35 to 39 with y 0 to 19", "south of row 2 in columns
         0-3", "rows 0 to 2 of column 4": lines cut to the range of the other axis said right after
         them (after "in" / "within" / "inside" / "of": to any region); None where none is said."""
         t = self.tok
         axis = _lines_axis(region, self.w, self.h)
+        k += t(k) == "," and t(k + 1) == "where"  # "the north, where y is over 6": the range says which part
         link = t(k) if t(k) in _CUT_LINKS else ""
         if not axis or (not link and t(k) not in _RELATIVE):
             return None
@@ -89,8 +118,13 @@ class _RegionReader(_SideForms, _RangeForms):
             return None
         if inner is None or not isinstance(inner[0], Region):
             return None
+        j = i - (t(i - 1) == "the")
+        if t(inner[1]) in _COPULAS and t(j - 1) not in ("", ".", ";", ":", "!", "?", ",", "\n"):
+            return None  # "skip column 0 above row 3 is restricted": after a task, the second place opens a clause
+        if link == "where" and t(k + 1) not in ("x", "y", "easting", "northing"):
+            return None  # "skip the north half, where row 8 is dangerous": a clause about another place
         other = _lines_axis(inner[0], self.w, self.h)
-        if link not in ("in", "within", "inside", "of") and other in ("", axis):
+        if link not in ("in", "within", "inside", "of", "where") and other in ("", axis):
             return None  # "rows 2 to 8 above row 5", "column 3 with (4, 4)": no cut of one by the other
         cut = region.cells & inner[0].cells
         if not cut:
@@ -144,8 +178,8 @@ class _RegionReader(_SideForms, _RangeForms):
         the field, the northern one", "all quadrants but the third"."""
         t = self.tok
         corner = self.corner_at(j)
-        if corner is not None and t(corner[1]) == ",":
-            k = corner[1] + 1
+        if corner is not None and t(corner[1]) in (",", ":", "-", "has", "holds", "contains", "with"):
+            k = corner[1] + 1  # "in the top right corner, a 2 by 2 block", "the bottom-left corner has a 2 by 2 patch"
             k += t(k) in ("a", "an", "the")
             size = self.block_size(k)
             if size is not None:
