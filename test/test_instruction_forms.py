@@ -715,3 +715,51 @@ def test_two_places_side_by_side_are_never_narrowed_to_their_crossing(text: str,
     except InstructionError:
         return  # refused: nothing flown
     assert avoided <= read.get(K.AVOID, set())
+
+
+def _new_forms_of(w: int, h: int) -> dict:
+    """The region forms of the counted / cut / placed classes above, on a ``w`` x ``h`` field."""
+    def bx(x0: int, y0: int, x1: int, y1: int) -> set:
+        return cells(R.rectangle((x0, y0), (x1, y1), w, h))
+    return {"the last column": bx(w - 1, 0, w - 1, h - 1), "the first 3 columns": bx(0, 0, 2, h - 1),
+            "the penultimate column": bx(w - 2, 0, w - 2, h - 1), "the last two columns": bx(w - 2, 0, w - 1, h - 1),
+            "two columns on each side": bx(0, 0, 1, h - 1) | bx(w - 2, 0, w - 1, h - 1),
+            "rows 1, 4, and 6": bx(0, 1, w - 1, 1) | bx(0, 4, w - 1, 4) | bx(0, 6, w - 1, 6),
+            "columns 3 to 5 above row 4": bx(3, 5, 5, h - 1), "x 6 to 8 with y 2 to 4": bx(6, 2, 8, 4),
+            "south of row 2 in columns 0-3": bx(0, 0, 3, 1), "rows 0 to 2 of column 4": bx(4, 0, 4, 2),
+            "from row 5 northwards": bx(0, 5, w - 1, h - 1), "column 8 and everything east of it": bx(8, 0, w - 1, h - 1),
+            "the 3 by 3 block centred on (5, 4)": bx(4, 3, 6, 5), "the square 4 across and 3 up": {(4, 3)},
+            "cell seven comma two": {(7, 2)}, "the 3x3 square with its centre at (2, 2)": bx(1, 1, 3, 3),
+            "the 2 by 2 block in the far north-east corner": bx(w - 2, h - 2, w - 1, h - 1),
+            "columns 2 to 3, rows 5 to 6": bx(2, 5, 3, 6), "the north edge, 2 rows": bx(0, h - 2, w - 1, h - 1),
+            "rows from 2 to 4": bx(0, 2, w - 1, 4), "columns beyond 9": bx(10, 0, w - 1, h - 1),
+            "easting 3, northing 5": {(3, 5)}, "the east end, the last 3 columns": bx(w - 3, 0, w - 1, h - 1)}
+
+
+_AFTER_PLACE = ["There is a hazard in {r}. Do not overfly.", "{r}: felling in progress. Do not enter, trees coming down.",
+                "Crews are working in {r}; keep the drone out.", "Search the field but {r} is closed."]
+
+
+def test_every_prohibition_over_the_new_region_forms_is_avoided_or_refused() -> None:
+    """The 44 prohibition forms above and 4 that name the place in a sentence before the prohibition,
+    x 23 region forms of the counted / cut / placed classes x (alone, after "cover the field, ",
+    after "search q4 thoroughly. ") on a 12 x 8 field: every forbidden cell avoided or the sentence
+    refused (a new form must never leave a prohibition beside it unattached), and at least 95 % read."""
+    from skypilot.instruction.llm_parser import InstructionReader
+
+    w, h = 12, 8
+    regions, rd = _new_forms_of(w, h), InstructionReader("rules")
+    unsafe, read = [], 0
+    for form in _PROHIBITIONS_2 + _AFTER_PLACE:
+        for name, forbidden in regions.items():
+            for task in ("", "cover the field, ", "search q4 thoroughly. "):
+                text = task + form.format(r=name)
+                try:
+                    spec = rd(text, w, h)
+                except InstructionError:
+                    continue
+                read += 1
+                if not forbidden <= spec.avoid_cells():
+                    unsafe.append(text)
+    assert not unsafe, (len(unsafe), unsafe[:8])
+    assert read >= 0.95 * len(_PROHIBITIONS_2 + _AFTER_PLACE) * len(regions) * 3  # 3,286 of 3,312 read
