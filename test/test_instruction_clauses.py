@@ -208,3 +208,29 @@ def test_a_word_is_never_corrected_into_one_that_differs_past_its_stem():
 ])
 def test_reasons_limits_and_reported_speech_read_as_said(text, expected):
     assert kinds(text) == expected
+
+
+QUAD4 = set(R.quadrant(4, W, H).cells)
+
+
+@pytest.mark.parametrize("text,expected", [
+    # a movement said as done by something else is no task
+    ("The flood has crossed into quadrant IV; nobody flies in there today.", {K.AVOID: QUAD4}),
+    # "anything that <verb>" is no place
+    ("Horses are grazing in row 8, keep off it, they panic at anything that hums.", {K.AVOID: row(8)}),
+    # a verb used as a noun at the end of its clause
+    ("Keep out of column 9. That is the helicopter approach.", {K.AVOID: col(9)}),
+    # "bar" after a region is "except"; a pronoun after an exception is the exception
+    ("Cover everything bar row 0; that you can skip.", {K.SKIP: row(0)}),
+    ("Fly quickly over all of it bar quadrant IV; that one you comb.", {K.RAPID: set(R.whole(W, H).cells) - QUAD4,
+                                                                       K.FOCUS: QUAD4}),
+    # a radio sign-off, a header, an urging
+    ("Skip row 2. Search the rest. Over and out.", {K.SKIP: row(2)}),
+    ("urgent: row 4 no-go, column 1 no-go, go go", {K.AVOID: row(4) | col(1)}),
+])
+def test_spoken_forms_read_by_their_neighbours(text, expected):
+    assert kinds(text) == expected
+
+
+def test_bar_as_a_verb_still_forbids():
+    assert kinds("bar the drone from row 6") == {K.AVOID: row(6)}

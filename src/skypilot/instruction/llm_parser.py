@@ -298,7 +298,8 @@ def parse_with_reader(text: str | bytes, width: int, height: int, read: Callable
 PROHIBITION = re.compile(
     r"\b(?:keep|stay|steer)\b[^.;]{0,40}?\b(?:off|away|out|clear)\b|\bno[- ]?go\b|\boff[- ]?limits?\b"
     r"|\brestrict\w*+(?!\s+(?:the\s+)?(?:search|mission|task|survey|sweep|coverage|yourself)\s+to\b)|\bdanger\w*|\bhazard\w*|\bnever\b|\bprohibit\w*|\bforbid\w*|\bno[- ]?fly\b"
-    r"|\bban(?:ned)?\b|\bbar(?:red)?\b|\buntouched\b|\bout of bounds\b|\bnot allowed\b",
+    r"|\bban(?:ned)?\b|\bbarred\b|(?<!\bit )(?<!\ball )(?<!\beverything )(?<!\beverywhere )\bbar\b"  # "all bar X": except
+    r"|\buntouched\b|\bout of bounds\b|\bnot allowed\b",
     re.IGNORECASE)
 # Any wording that may forbid a place (wider than PROHIBITION: plain "avoid", negations).
 FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|\bn't\b|\bno\b|\bnothing\b|\bneither\b"

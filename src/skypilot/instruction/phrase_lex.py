@@ -6,6 +6,7 @@ from __future__ import annotations
 from skypilot.instruction.asides import ASIDE_MARK
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.lexicon import _FILLER, _LEX, VOCABULARY, Cat, It
+from skypilot.instruction.phrase_spoken import no_place, spoken_form
 from skypilot.instruction.regions import Item, Special, _num, _RegionReader
 from skypilot.instruction.tokens import Token
 from skypilot.regions import RegionError
@@ -51,10 +52,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                     if after not in ("at", "in", "on", ":", "(", "[", "covering", "around", "from", "between"):
                         configured = (Special.CONFIGURED, i + 1 + len(p))
                     break
-        modifier = _noun_modifier(toks, i)
-        if modifier:  # "the boundary stones": a thing named by the border, not the border
-            items.extend(Item(It.UNKNOWN, toks[k].text, k, k + 1) for k in range(i, modifier) if toks[k].text not in _FILLER)
-            i = modifier
+        unplaced = no_place(toks, i, items) or _noun_modifier(toks, i, items)
+        if unplaced:  # "at anything that buzzes", "the boundary stones": no place
+            i = unplaced
             continue
         try:
             found = configured or reader.read(i)
@@ -73,43 +73,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                 j += 1
             i = j
             continue
-        factor = _factor(toks, i)
-        if factor is not None:
-            items.append(factor)
-            i = factor.end
-            continue
-        special = _margin_items(toks, i)
-        if special is not None:
-            items.extend(special[0])
-            i = special[1]
-            continue
-        keep = _keep_cue(toks, i, reader)
-        if keep is not None:
-            items.append(keep)
-            i = keep.end
-            continue
-        if t == "next" and i + 1 < n and toks[i + 1].text == "to":
-            items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
-            i += 2
-            continue
-        if t in ("said", "says") and i + 1 < n and toks[i + 1].text == "no" and (i + 2 == n or toks[i + 2].text in _ENDS):
-            i += 2  # "keep out, the owner said no": reported speech that ends its clause ("said no flights" is read)
-            continue
-        if t == "out" and i + 1 < n and toks[i + 1].text in ("to", "towards", "toward", "as"):
-            i += 1  # "wires run out to x 5": a way, not "leave out"
-            continue
-        if t == "leave" and _as_usual_after(toks, i):
-            i += 1  # "leave the rest as normal": nothing changes there, no skip
-            continue
-        no_need = _no_need(toks, i)
-        if no_need:  # "no need to sweep it": a negated search, so "zip across X, no need to sweep it" is rapid
-            items.append(Item(It.NEG, True, i, no_need))
-            i = no_need
-            continue
-        split = _split_verb(toks, i)
-        if split:  # "concentrate solely on X": the verb "concentrate on", and "only"
-            items.extend(split)
-            i += 3
+        special = _special_items(toks, i, reader, items)
+        if special:
+            i = special
             continue
         # longest phrase in the lexicon
         for L in range(min(7, n - i), 0, -1):
@@ -126,6 +92,34 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
     return items
 
 
+def _special_items(toks: list[Token], i: int, reader: _RegionReader, items: list[Item]) -> int:
+    """The items of a form read before the phrase table at ``i`` (a factor, a margin, a keep cue,
+    "next to", a spoken form, a split verb), appended; where to go on, or 0."""
+    factor = _factor(toks, i)
+    if factor is not None:
+        items.append(factor)
+        return factor.end
+    special = _margin_items(toks, i)
+    if special is not None:
+        items.extend(special[0])
+        return special[1]
+    keep = _keep_cue(toks, i, reader)
+    if keep is not None:
+        items.append(keep)
+        return keep.end
+    if toks[i].text == "next" and i + 1 < len(toks) and toks[i + 1].text == "to":
+        items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
+        return i + 2
+    spoken = spoken_form(toks, i, items)
+    if spoken:  # "the owner said no.", "no need to sweep it", "everything bar X" (phrase_spoken)
+        return spoken
+    split = _split_verb(toks, i)
+    if split:  # "concentrate solely on X": the verb "concentrate on", and "only"
+        items.extend(split)
+        return i + 3
+    return 0
+
+
 def _margin_items(toks: list[Token], i: int) -> tuple[list[Item], int] | None:
     """A margin at ``i`` ("with a margin of one cell": an avoid cue that grows the place), or
     the "around" a margin later says the size of: (items, next index), or None."""
@@ -138,49 +132,21 @@ def _margin_items(toks: list[Token], i: int) -> tuple[list[Item], int] | None:
     return None
 
 
-_AS_USUAL = {("as", "normal"), ("as", "usual"), ("as", "standard"), ("as", "is"), ("as", "planned"), ("as", "before")}
-
-
-def _as_usual_after(toks: list[Token], i: int) -> bool:
-    """"leave X as normal / as it is / as planned" (before the clause ends): X is left unchanged."""
-    k = i + 1
-    while k + 1 < len(toks) and toks[k].text not in _SEPARATORS | {","}:
-        if (toks[k].text, toks[k + 1].text) in _AS_USUAL or [t.text for t in toks[k:k + 3]] == ["as", "it", "is"]:
-            return True
-        k += 1
-    return False
-
-
 _BORDER_NOUNS = {"boundary", "border", "perimeter"}
 
 
-def _noun_modifier(toks: list[Token], i: int) -> int:
+def _noun_modifier(toks: list[Token], i: int, items: list[Item]) -> int:
     """End of "[the] boundary / border / perimeter" + a noun we do not know ("the boundary pegs",
-    "the perimeter fence") at ``i``, or 0: the border word names the thing, not the field's border."""
+    "the perimeter fence") at ``i``, its words appended unread; or 0: the border word names the
+    thing, not the field's border."""
     k = i + (toks[i].text in ("the", "a", "its", "their", "our", "this", "that"))
     if k + 1 >= len(toks) or toks[k].text not in _BORDER_NOUNS:
         return 0
     noun = toks[k + 1].text
-    return k + 2 if noun.isalpha() and noun not in VOCABULARY else 0
-
-
-_NO_NEED = sorted((tuple(p.split()) for p in (
-    "no need to", "there is no need to", "there's no need to", "don't need to", "do not need to", "needn't",
-    "need not", "you don't have to", "you do not have to", "no need for you to")), key=len, reverse=True)
-
-
-def _no_need(toks: list[Token], i: int) -> int:
-    """End of a "no need to" said before a search verb ("no need to sweep", "needn't comb"), or 0:
-    it negates the verb (a skip alone, the quick pass's manner beside a quick pass)."""
-    words = tuple(t.text for t in toks[i:i + 6])
-    for p in _NO_NEED:
-        j = i + len(p)
-        if words[:len(p)] == p and j < len(toks):
-            entry = next((_LEX[k] for L in range(min(7, len(toks) - j), 0, -1)
-                          if (k := tuple(x.text for x in toks[j:j + L])) in _LEX), None)  # as the lexer reads it
-            if entry is not None and entry[0] is It.CUE and entry[1] is Cat.SEARCH and entry[2]:
-                return j
-    return 0
+    if not noun.isalpha() or noun in VOCABULARY:
+        return 0
+    items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in (k, k + 1))
+    return k + 2
 
 
 def _split_verb(toks: list[Token], i: int) -> list[Item]:

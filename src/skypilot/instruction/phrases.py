@@ -124,7 +124,10 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             continue
         if last is not None and _refers_back(last, p):
             p.regions = list(last.regions)  # "... the rectangle (5, 5)-(9, 9). Scan it meticulously."
-            if p.plural:  # "a mast at (1, 8) and a turbine at (8, 1). Avoid both.": the whole list
+            excepted = [x for x in last.excepts if isinstance(x, Region)]
+            if excepted:  # "fly fast over all of it bar the bottom two rows; those you search": the exception
+                p.regions = list(excepted)
+            elif p.plural:  # "a mast at (1, 8) and a turbine at (8, 1). Avoid both.": the whole list
                 p.regions = [r for q in _listed_before(merged) for r in q.regions]
                 del merged[len(merged) - len(_listed_before(merged)):]
         merged.append(p)

@@ -1,0 +1,123 @@
+"""Stage 4c (part): the small spoken forms the lexer reads before its phrase table, each a word or
+two whose meaning depends on its neighbours: reported speech ("the owner said no."), a way ("run
+out to x 5"), "leave X as normal", "no need to <search verb>", a movement said as done by something
+else ("the burn has crossed into X"), "anything that <verb>", a verb used as a noun ("the airport
+approach."), "everything bar X", a radio sign-off ("... Out."), a header ("quick: ..."), an urging
+("go go go") and a hedge ("it is just the hedge line").
+
+:func:`spoken_form` returns where the lexer goes on (appending any items it reads), or 0."""
+
+from __future__ import annotations
+
+from skypilot.instruction.lexicon import _LEX, VOCABULARY, Cat, It
+from skypilot.instruction.regions import Item
+from skypilot.instruction.tokens import Token
+
+_SEPARATORS = {".", ";", "!", "?", "\n"}
+_ENDS = _SEPARATORS | {","}
+_AS_USUAL = {("as", "normal"), ("as", "usual"), ("as", "standard"), ("as", "is"), ("as", "planned"), ("as", "before")}
+_NO_NEED = sorted((tuple(p.split()) for p in (
+    "no need to", "there is no need to", "there's no need to", "don't need to", "do not need to", "needn't",
+    "need not", "you don't have to", "you do not have to", "no need for you to")), key=len, reverse=True)
+_DETERMINERS = {"the", "a", "an", "its", "their", "our", "his", "her", "that's", "this"}
+_HEADERS = {"quick", "quickly", "urgent", "urgently", "update", "note", "important", "fast", "careful", "correction"}
+_HEDGED = {("it", "is"), ("it's",), ("that", "is"), ("that's",), ("they", "are"), ("they're",), ("this", "is"),
+           ("those", "are"), ("it", "was"), ("that", "was")}
+
+
+def _lexed(toks: list[Token], j: int) -> tuple[tuple[It, object, bool], int] | None:
+    """The phrase-table entry the lexer would read at ``j`` (the longest) and its length."""
+    for L in range(min(7, len(toks) - j), 0, -1):
+        key = tuple(x.text for x in toks[j:j + L])
+        if key in _LEX:
+            return _LEX[key], L
+    return None
+
+
+def _no_need(toks: list[Token], i: int) -> int:
+    """End of a "no need to" said before a search verb ("no need to sweep", "needn't comb"), or 0:
+    it negates the verb (a skip alone, the quick pass's manner beside a quick pass)."""
+    words = tuple(t.text for t in toks[i:i + 6])
+    for p in _NO_NEED:
+        j = i + len(p)
+        if words[:len(p)] == p and j < len(toks):
+            found = _lexed(toks, j)
+            if found is not None and found[0][0] is It.CUE and found[0][1] is Cat.SEARCH and found[0][2]:
+                return j
+    return 0
+
+
+def _as_usual_after(toks: list[Token], i: int) -> bool:
+    """"leave X as normal / as it is / as planned" (before the clause ends): X is left unchanged."""
+    k = i + 1
+    while k + 1 < len(toks) and toks[k].text not in _ENDS:
+        if (toks[k].text, toks[k + 1].text) in _AS_USUAL or [t.text for t in toks[k:k + 3]] == ["as", "it", "is"]:
+            return True
+        k += 1
+    return False
+
+
+def _moving_verb(toks: list[Token], j: int) -> bool:
+    """A one-word verb of flying or crossing at ``j`` ("crossed", "approach")."""
+    found = _lexed(toks, j)
+    return found is not None and found[1] == 1 and found[0][0] is It.CUE and found[0][1] in (Cat.MOVE, Cat.TRANSIT)
+
+
+def _word(toks: list[Token], k: int) -> str:
+    return toks[k].text if 0 <= k < len(toks) else ""
+
+
+def _at_clause_end(toks: list[Token], k: int) -> bool:
+    return k >= len(toks) or toks[k].text in _ENDS
+
+
+_PREPOSITIONS = {"at", "of", "to", "on", "in", "for", "near", "with", "by", "from", "over", "about"}
+
+
+def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
+    """Before a region is read at ``i``: "[at] anything that <verb we do not know>" ("he bolts at
+    anything that buzzes") is no place; its word is left unread. Where to go on, or 0."""
+    k = i + (_word(toks, i) in _PREPOSITIONS)
+    if _word(toks, k) in ("anything", "everything", "something") and _word(toks, k + 1) in ("that", "which") and (
+            _word(toks, k + 2).isalpha() and _word(toks, k + 2) not in VOCABULARY):
+        items.append(Item(It.UNKNOWN, toks[k].text, k, k + 1))
+        return k + 2
+    return 0
+
+
+def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
+    """Read the spoken form at token ``i`` (appending its items, if any): where to go on, or 0."""
+    t, nxt, prev = toks[i].text, _word(toks, i + 1), _word(toks, i - 1)
+    if t in ("said", "says") and nxt == "no" and _at_clause_end(toks, i + 2):
+        return i + 2  # "keep out, the owner said no.": reported speech that ends its clause ("said no flights" is read)
+    if t == "out" and nxt in ("to", "towards", "toward", "as"):
+        return i + 1  # "wires run out to x 5": a way, not "leave out"
+    if t == "out" and all(x.text in _ENDS for x in toks[i + 1:]) and (prev in _ENDS or prev == "and"):
+        return len(toks)  # "... Search the rest. Out.", "over and out": a radio sign-off
+    if t == "leave" and _as_usual_after(toks, i):
+        return i + 1  # "leave the rest as normal": nothing changes there, no skip
+    no_need = _no_need(toks, i)
+    if no_need:  # "no need to sweep it": a negated search, so "zip across X, no need to sweep it" is rapid
+        items.append(Item(It.NEG, True, i, no_need))
+        return no_need
+    if t in ("has", "had") and _moving_verb(toks, i + 1) and not (items and items[-1].kind is It.NEG):
+        return i + 2  # "the burn has crossed into X": what something else did, no task
+    if t in _DETERMINERS:
+        k = i + 1 + (nxt.isalpha() and nxt not in VOCABULARY)
+        if _moving_verb(toks, k) and _at_clause_end(toks, k + 1):
+            items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i + 1, k + 1))
+            return k + 1  # "that's the airport approach.": a noun, not "approach it"
+    if t == "bar" and items and items[-1].kind is It.REGION:
+        items.append(Item(It.EXCEPT, True, i, i + 1))  # "all of it bar the bottom two rows"
+        return i + 1
+    if t in _HEADERS and nxt == ":" and (i == 0 or prev in _SEPARATORS):
+        return i + 2  # "quick: col 0 no-go, ...": the tone of what follows, no task
+    if t == "go" and nxt == "go":
+        k = i
+        while _word(toks, k) == "go":
+            k += 1
+        return k  # "go go go": an urging
+    if t in ("just", "merely", "simply", "only") and (
+            (prev,) in _HEDGED or (_word(toks, i - 2), prev) in _HEDGED):
+        return i + 1  # "leave row 7 out, it is just the hedge line": merely, not "only"
+    return 0
