@@ -234,3 +234,28 @@ def test_spoken_forms_read_by_their_neighbours(text, expected):
 
 def test_bar_as_a_verb_still_forbids():
     assert kinds("bar the drone from row 6") == {K.AVOID: row(6)}
+
+
+@pytest.mark.parametrize("text,expected", [
+    # a count before a word that is no place, line, shape or action ("two wind pumps")
+    ("There are two wind pumps, at (1, 1) and (8, 8). Avoid both.", {K.AVOID: {(1, 1), (8, 8)}}),
+    # "it is" before a noun we do not know is "it's": a reason, as "it's a tarmac road" always was
+    ("Nothing to look for in row 4, it is a tarmac road.", {K.SKIP: row(4)}),
+    # "no need to look closely" beside a quick pass says what the pass is
+    ("Fly over quadrant IV quickly, no need to look closely.", {K.RAPID: QUAD4}),
+    # weather: "from the west" is where the wind comes from
+    ("Wind is 20 knots from the west, so avoid column 9.", {K.AVOID: col(9)}),
+])
+def test_counts_reasons_manners_and_weather(text, expected):
+    assert kinds(text) == expected
+
+
+def test_an_own_position_that_is_referred_to_is_read_as_a_place():
+    # "Our truck is at (0, 9), keep the drone off that cell": the clause is not left out, "that cell" is it
+    assert kinds("Our truck is at (0, 9), keep the drone off that cell.") == {K.AVOID: {(0, 9)}}
+
+
+def test_it_is_before_a_word_we_read_stays_a_pronoun():
+    # "it is dangerous": the pronoun still carries the prohibition to the place (refused as a contradiction here)
+    with pytest.raises(InstructionError):
+        parse_instruction("Search row 2, it is dangerous", W, H)

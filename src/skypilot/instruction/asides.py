@@ -19,7 +19,7 @@ The rules, exactly (tokens after typo correction):
 from __future__ import annotations
 
 from skypilot.instruction.context import context_at
-from skypilot.instruction.lexicon import _FILLER, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS, VOCABULARY
+from skypilot.instruction.lexicon import _FILLER, _LEX, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS, VOCABULARY
 from skypilot.instruction.tokens import Token
 
 _LENGTH_UNITS = {
@@ -66,6 +66,12 @@ def fold_asides(clean: str, toks: list[Token], width: int, height: int) -> tuple
         out.append(Token(ASIDE_MARK, toks[i].start, toks[end - 1].end))
         i = end
     return out, notes
+
+
+def _thing(word: str) -> bool:
+    """``word`` may name things, never a place, a line, a shape or an action."""
+    return word not in VOCABULARY or (word not in _REGION_WORDS and word not in SHAPE_WORDS and (word,) not in _LEX
+                                      and word not in _FILLER)
 
 
 def _number(t: Token) -> bool:
@@ -128,6 +134,7 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
             return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here"
     if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS) and i + 1 < len(toks):
         noun = toks[i + 1].text
-        if toks[i + 1].is_word and noun not in VOCABULARY:
-            return i + 1, "a count, not a place"  # "there is one transformer", "two hikers"
+        if toks[i + 1].is_word and _thing(noun) and not any(
+                tuple(x.text for x in toks[i:i + L]) in _LEX for L in range(2, 5)):  # "two passes" is a manner
+            return i + 1, "a count, not a place"  # "there is one transformer", "two hikers", "two wind pumps"
     return None

@@ -109,6 +109,39 @@ def _seeing(toks: list[Token], i: int, end: int) -> bool:
     return False
 
 
+_WEATHER = {"wind", "winds", "gusts", "breeze", "rain", "drizzle", "fog", "mist", "cloud", "visibility"}
+_WEATHER_WORDS = {"is", "are", "was", "blowing", "gusting", "coming", "from", "out", "of", "the", "strong", "light",
+                  "moderate", "steady", "about", "around", "up", "to", "at", "and", "with", "good", "poor", "low",
+                  "high", "fresh", "gentle", "today", "now"}
+_REFERRING = {"it", "that", "there", "them", "this", "those", "these"}
+
+
+def _weather(toks: list[Token], i: int, end: int) -> bool:
+    """"Wind is 20 knots from the west": a weather clause (a weather noun first, then only weather
+    words, compass words, numbers and units); "from the west" is where the wind comes from."""
+    words = [t.text for t in toks[i:end]]
+    k = int(bool(words) and words[0] == "the")
+    if k >= len(words) or words[k] not in _WEATHER:
+        return False
+    return all(w in _WEATHER_WORDS or w in _COMPASS or w.isdigit() or w in _WEATHER_UNITS or w == "-"
+               for w in words[k + 1:])
+
+
+_COMPASS = {"north", "south", "east", "west", "northerly", "southerly", "easterly", "westerly", "ne", "nw", "se",
+            "sw", "northeast", "northwest", "southeast", "southwest", "northern", "southern", "eastern", "western"}
+_WEATHER_UNITS = {"knots", "kt", "kts", "mph", "kph", "kmh", "m", "s", "km", "metres", "meters", "per", "hour", "second"}
+
+
+def _referred_to(toks: list[Token], end: int) -> bool:
+    """A word after the clause, in its sentence, refers back ("Our truck is at (0, 11), keep off that cell")."""
+    k = end
+    while k < len(toks) and toks[k].text not in _ENDS:
+        if toks[k].text in _REFERRING:
+            return True
+        k += 1
+    return False
+
+
 def context_at(toks: list[Token], i: int, width: int, height: int) -> tuple[int, str] | None:
     """The end of a clause of context starting at token ``i`` and what it is, or None."""
     if not _starts_clause(toks, i) or toks[i].text in _CLAUSE_ENDS:
@@ -116,7 +149,9 @@ def context_at(toks: list[Token], i: int, width: int, height: int) -> tuple[int,
     end = _clause_end(toks, i)
     if _field_size(toks, i, end, width, height) or _described_field(toks, i, end):
         return end, "context (the field described), not a task"
-    if _own_position(toks, i, end):
+    if _weather(toks, i, end):
+        return end, "context (the weather), not a task"
+    if _own_position(toks, i, end) and not _referred_to(toks, end):
         return end, "context (where the operator's own things are), not a task"
     if _seeing(toks, i, end):
         return end, "context (what can be seen of a place said before), not a task"

@@ -42,7 +42,8 @@ def _no_need(toks: list[Token], i: int) -> int:
         j = i + len(p)
         if words[:len(p)] == p and j < len(toks):
             found = _lexed(toks, j)
-            if found is not None and found[0][0] is It.CUE and found[0][1] is Cat.SEARCH and found[0][2]:
+            if found is not None and found[0][0] is It.CUE and found[0][1] in (Cat.SEARCH, Cat.FOCUS) and (
+                    found[0][2] or found[0][1] is Cat.FOCUS):  # "no need to look closely"
                 return j
     return 0
 
@@ -85,6 +86,18 @@ def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
     return 0
 
 
+_PREDICATE_GLUE = {"a", "an", "the", "just", "only", "mostly", "merely", "all", "very", "quite", "basically",
+                   "simply", "really", "pretty", "fairly", "largely", "mainly", "entirely", "our", "their", "his"}
+
+
+def _unknown_predicate(toks: list[Token], k: int) -> bool:
+    """After "it is": the first word past articles and hedges is one we do not know (a noun of a reason)."""
+    while _word(toks, k) in _PREDICATE_GLUE:
+        k += 1
+    w = _word(toks, k)
+    return w.isalpha() and w not in VOCABULARY
+
+
 def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     """Read the spoken form at token ``i`` (appending its items, if any): where to go on, or 0."""
     t, nxt, prev = toks[i].text, _word(toks, i + 1), _word(toks, i - 1)
@@ -117,6 +130,8 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
         while _word(toks, k) == "go":
             k += 1
         return k  # "go go go": an urging
+    if t == "it" and nxt in ("is", "was") and _unknown_predicate(toks, i + 2):
+        return i + 1  # "skip row 4, it is a tarmac road": read as "it's a tarmac road", a reason
     if t in ("just", "merely", "simply", "only") and (
             (prev,) in _HEDGED or (_word(toks, i - 2), prev) in _HEDGED):
         return i + 1  # "leave row 7 out, it is just the hedge line": merely, not "only"

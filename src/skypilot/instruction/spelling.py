@@ -112,7 +112,7 @@ def same_stem(a: str, b: str) -> bool:
     return n >= 4 and a[n:] in _INFLECTION_TAILS and b[n:] in _INFLECTION_TAILS
 
 
-_INFLECTION_TAILS = {"", "s", "es", "ed", "d", "ing", "e", "er", "ers", "ly", "y", "ies", "ied", "ment", "ments"}
+_INFLECTION_TAILS = {"", "s", "es", "ed", "d", "ing", "e", "er", "ers", "ly", "ies", "ied"}
 
 
 @lru_cache(maxsize=4096)
