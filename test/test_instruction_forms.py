@@ -763,3 +763,36 @@ def test_every_prohibition_over_the_new_region_forms_is_avoided_or_refused() -> 
                     unsafe.append(text)
     assert not unsafe, (len(unsafe), unsafe[:8])
     assert read >= 0.95 * len(_PROHIBITIONS_2 + _AFTER_PLACE) * len(regions) * 3  # 3,286 of 3,312 read
+
+
+# --- ordinal lists, superlative sides, blocks around a place, ranges run to a side ------------------
+REACHED = [
+    ("the first and last columns are hedges, keep off", {K.AVOID: box(0, 0, 0, 9) | box(9, 0, 9, 9)}),
+    ("search the 2nd and 4th columns carefully", {K.FOCUS: box(1, 0, 1, 9) | box(3, 0, 3, 9)}),
+    ("skip the first and last rows", {K.SKIP: box(0, 0, 9, 0) | box(0, 9, 9, 9)}),
+    ("skip the second and third rows from the top", {K.SKIP: box(0, 7, 9, 8)}),
+    ("the 2 columns farthest west can be skipped", {K.SKIP: box(0, 0, 1, 9)}),
+    ("pass fast over the three most northerly rows", {K.RAPID: box(0, 7, 9, 9)}),
+    ("a beehive at (6, 6): keep out of the 3 x 3 square surrounding it", {K.AVOID: box(5, 5, 7, 7)}),
+    ("avoid (2, 7) and its 3x3 neighbourhood", {K.AVOID: box(1, 6, 3, 8)}),
+    ("stay out of everything within the 3x3 block round (5, 2)", {K.AVOID: box(4, 1, 6, 3)}),
+    ("skip the 3-cell by 3-cell patch about (1, 1)", {K.SKIP: box(0, 0, 2, 2)}),
+    ("everything from row 6 to the top has been flown, skip it", {K.SKIP: box(0, 6, 9, 9)}),
+    ("skip column 7 all the way to the east edge", {K.SKIP: box(7, 0, 9, 9)}),
+    ("from row 3 down to the bottom, fly fast", {K.RAPID: box(0, 0, 9, 3)}),
+    ("avoid y between 1 and 2 and x between 5 and 7", {K.AVOID: box(5, 1, 7, 2)}),
+]
+
+
+@pytest.mark.parametrize(("text", "want"), REACHED, ids=[c[0][:40] for c in REACHED])
+def test_reached_and_listed_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the first and second rows",  # from the top or the bottom?
+    "avoid the 3 metre by 3 metre block around (4, 4)",  # metres are no cells
+])
+def test_lines_or_sizes_that_cannot_be_counted_are_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

@@ -30,6 +30,8 @@ _COMPASS_ENDS = dict.fromkeys(("north", "northward", "northwards", "above", "upw
 _COMPASS_ENDS.update(dict.fromkeys(("south", "southward", "southwards", "below", "downwards"), ("y", False)))
 _COMPASS_ENDS.update(dict.fromkeys(("east", "eastward", "eastwards"), ("x", True)))
 _COMPASS_ENDS.update(dict.fromkeys(("west", "westward", "westwards"), ("x", False)))
+_SIZE_UNITS = ("cell", "square")  # "a 3-cell by 3-cell block"
+_WAY_TO = ("up", "down", "right", "left", "over", "across", "all", "the", "way", "right")
 _OFFSET_WAYS = {"across": "x", "along": "x", "east": "x", "right": "x", "over": "x", "up": "y", "north": "y"}
 _OFFSET_UNITS = {"cell", "cells", "square", "squares", "column", "columns", "row", "rows", "places", "steps"}
 
@@ -108,8 +110,18 @@ class _ReaderBase:
             if t(j + 1) not in ("of", "from") or t(j + 2) not in ("it", "that", "this", "there", "them"):
                 return None
             way, nxt = _COMPASS_ENDS.get(t(j), ("", False)), j + 3
-        elif t(j) == "to" and t(j + 1) == "the":
-            way, nxt = _COMPASS_ENDS.get(t(j + 2), ("", False)), j + 3
+        elif t(j) in _WAY_TO or t(j) == "to":  # "to the north", "up to the top", "all the way to the east edge"
+            while t(j) in _WAY_TO and j - k < 4:
+                j += 1
+            side = _VERT.get(t(j + 1 + (t(j + 1) == "the"))) or _HORIZ.get(t(j + 1 + (t(j + 1) == "the")))
+            if t(j) != "to" or not side:
+                return None
+            way = {"north": ("y", True), "south": ("y", False), "east": ("x", True), "west": ("x", False)}[side]
+            nxt = j + 2 + (t(j + 1) == "the")
+            if t(nxt) == "of" and t(nxt + 1) != "the" or t(nxt) == "of" and t(nxt + 2) not in ("field", "map", "grid", "area"):
+                return None  # "column 3 to the left of the barn": where it is, not how far it goes
+            nxt += t(nxt) in ("edge", "side", "end", "border", "boundary", "row", "column")
+            nxt += 3 * (t(nxt) == "of" and t(nxt + 1) == "the" and t(nxt + 2) in ("field", "map", "grid", "area"))
         else:
             way, nxt = _COMPASS_ENDS.get(t(j), ("", False)), j + 1
         if way[0] != axis:
@@ -244,13 +256,17 @@ class _ReaderBase:
         if n1 is None:
             return None
         k = j + 1 + (t(j + 1) == "-")
+        k += t(k) in _SIZE_UNITS and t(k + 1) in ("by", "x")  # "3-cell by 3-cell"
         if t(k) not in ("by", "x"):
             return None
         k += 1 + (t(k + 1) == "-")
         n2 = _num(self.t[k]) if k < len(self.t) else None
         if n2 is None:
             return None
-        return n1, n2, k + 1
+        k += 1
+        k += t(k) == "-" and t(k + 1) in _SIZE_UNITS
+        k += t(k) in _SIZE_UNITS and t(k - 1) == "-"
+        return n1, n2, k
 
     def offset_cell(self, j: int) -> tuple[tuple[int, int], int] | None:
         """"4 across and 13 up", "2 east, 5 north", "13 up 4 along": a cell counted from the

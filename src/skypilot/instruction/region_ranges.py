@@ -17,6 +17,7 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
+_AROUND_NOUNS = {"neighbourhood", "neighborhood", "surroundings", "surrounds", "vicinity"}
 _PRONOUNS = {"it", "that", "this", "there", "them", "him", "her", "which"}
 
 
@@ -97,12 +98,11 @@ class _RangeForms(_ReaderBase):
         t = self.tok
         if t(j) in ("from", "between"):
             axis, a, k = self.axis_value(j + 1)
-            if axis and a is not None and t(j) == "from" and t(k) in ("up", "upwards", "onwards", "down", "downwards"):
-                far = (self.h if axis == "y" else self.w) - 1  # "from row 6 up", "from column 3 onwards"
-                up = t(k) in ("up", "upwards", "onwards")
-                return self._axis_region(axis, a, far) if up else self._axis_region(axis, 0, a), k + 1
             compass = self.compass_end(axis, k) if axis and a is not None and t(j) == "from" else None
-            if compass is not None:  # "from row 6 northwards", "from column 3 to the east"
+            if compass is None and axis and a is not None and t(j) == "from" and t(k) in (
+                    "up", "upwards", "onwards", "down", "downwards"):
+                compass = t(k) in ("up", "upwards", "onwards"), k + 1  # "from row 6 up", "from column 3 onwards"
+            if compass is not None:  # "from row 6 northwards", "from column 3 to the east", "from row 2 down to the bottom"
                 far = (self.h if axis == "y" else self.w) - 1
                 return self._axis_region(axis, a, far) if compass[0] else self._axis_region(axis, 0, a), compass[1]  # type: ignore[arg-type]
             if not axis or a is None or t(k) not in ("to", "and", "-", "through", "thru", "until", "till"):
@@ -139,6 +139,8 @@ class _RangeForms(_ReaderBase):
         if t(k3) == other:  # "x 1-4, y 2-6": a rectangle
             k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between"))
             ys, k5 = self.numlist(k4)
+            if len(ys) == 2 and t(k4 - 1) == "between" and all(lo == hi for lo, hi in ys):
+                ys = [(min(ys[0][0], ys[1][0]), max(ys[0][0], ys[1][0]))]  # "and x between 6 and 8"
             if len(ys) == 1:
                 (y0, y1) = ys[0]
                 xr, yr = ((lo, hi), (y0, y1)) if t(j) == "x" else ((y0, y1), (lo, hi))
@@ -207,7 +209,8 @@ class _RangeForms(_ReaderBase):
         (1, 1)"; None where no such placing follows."""
         t = self.tok
         anchor = ""
-        if t(k) in ("centred", "centered", "around") or t(k) in ("centre", "center") and t(k + 1) in ("on", "at"):
+        if t(k) in ("centred", "centered", "around", "round", "surrounding", "about") or (
+                t(k) in ("centre", "center") and t(k + 1) in ("on", "at")):
             at = k + 1 + (t(k + 1) in ("on", "at", "around"))
             anchor = "centre"
         elif t(k) == "with" and t(k + 1) in ("its", "the") and t(k + 2) in ("centre", "center", "middle"):
@@ -220,6 +223,10 @@ class _RangeForms(_ReaderBase):
             if t(at) in ("in", "at") and t(at + 1) in ("the", "its") and t(at + 2) in ("middle", "centre", "center"):
                 return self._block_at(nx, ny, "centre", c), at + 3
             return None
+        if not anchor and t(j - 1) == "its" and t(k) in _AROUND_NOUNS | {""}:
+            place = self.place_before(j)  # "(4, 4) and its 3x3 neighbourhood"
+            return (self._block_at(nx, ny, "centre", min(place.cells)), k + (t(k) != "")) if (
+                place is not None and len(place.cells) == 1) else None
         if not anchor:
             return None
         inner = self.read(at) or self._place_said_before(j, at)  # "... centred on it"

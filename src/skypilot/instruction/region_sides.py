@@ -17,14 +17,12 @@ from skypilot.instruction.lexicon import (
     _ROMAN,
     _VERT,
 )
-from skypilot.instruction.region_base import _ReaderBase
+from skypilot.instruction.region_counted import _MOST_SIDE, _SIDE_AFTER, _CountedForms
 from skypilot.instruction.region_words import (
-    _BARE_RELATIVE,
     _BLOCK_NOUNS,
     _BOTH_EDGES,
     _CORNER_OF_QUAD,
     _DEMONSTRATIVES,
-    _RELATIVE,
     _STRIP_NOUNS,
     _noun_like,
     _num,
@@ -34,11 +32,10 @@ from skypilot.instruction.region_words import (
 from skypilot.regions import Region, RegionError
 
 _LINE_WORDS = ("row", "rows", "column", "columns", "col", "cols", "x", "y")
-_FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
 
-class _SideForms(_ReaderBase):
+class _SideForms(_CountedForms):
     """Quadrants, sides, edges, halves, strips, numbered rows and columns, the centre."""
 
     def _read_quadrant(self, j: int) -> _Result | _Pass:
@@ -87,19 +84,19 @@ class _SideForms(_ReaderBase):
         """Edge rows / columns and halves named by their side."""
         w, h, t = self.w, self.h, self.tok
         a = t(j)
-        ordinal = self._ordinal_lines(j) or self._edge_width_later(j)
+        ordinal = self._ordinal_lines(j) or self._ordinal_list(j) or self._edge_width_later(j)
         if ordinal is not None:
             return ordinal
         lead = _num(self.t[j]) if j < len(self.t) else None
         s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
-        if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in (
-            "on", "at", "along", "of", "nearest", "closest"
-        ):  # "the two columns on the west side", "the 3 rows at the top"
-            k = j + 3 + (t(j + 3) in ("the", "to"))
-            k += t(k) == "the"
-            s3 = _VERT.get(t(k)) or _HORIZ.get(t(k))
-            if s3 and t(j + 1).startswith("row") == (s3 in ("north", "south")):
-                return R.edge_rows(s3, lead, w, h), k + 1 + (t(k + 1) in ("side", "edge", "end", "border"))
+        if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in _SIDE_AFTER:
+            # "the two columns on the west side", "the 3 rows at the top", "2 columns furthest east"
+            said, k = self._side_after(j + 2, t(j + 1).startswith("row"))
+            if said:
+                return R.edge_rows(said, lead, w, h), k
+        most = _MOST_SIDE.get(t(j + 2), "") if t(j + 1) == "most" else ""
+        if lead and most and t(j + 3) in ("rows", "columns", "cols") and t(j + 3).startswith("row") == (most in ("north", "south")):
+            return R.edge_rows(most, lead, w, h), j + 4  # "the two most easterly columns"
         both = self._lines_each_side(j)
         if both is not None:
             return both
@@ -152,142 +149,6 @@ class _SideForms(_ReaderBase):
                 return R.half(side, w, h), k  # "the north", "the left" (not "the east third")
             return None
         return _Pass.NEXT
-
-    def _ordinal_lines(self, j: int) -> tuple[Region, int] | None:
-        """"the last column", "the first 3 columns", "the two last columns", "the last 2 rows at
-        the top": the outermost lines counted from a side. Columns count from the west, so the
-        first is the west one and the last the east one; rows have no first or last of their own
-        (the south one by number, the top one as a map is read): said with no side they are
-        refused, never guessed. "first row 3" is an order ("first, row 3"), not an ordinal."""
-        t = self.tok
-        lead = _num(self.t[j]) if j < len(self.t) and t(j + 1) in _FIRST_LAST else None
-        k = j + (lead is not None)
-        inward = 0  # "the second to last column", "the penultimate row": one line in from the last
-        if (t(k), t(k + 1), t(k + 2)) in (("second", "to", "last"), ("next", "to", "last")) or (
-                t(k), t(k + 1)) == ("second", "last"):
-            inward, k = 1, k + 1 + (t(k + 1) == "to")
-        elif t(k) == "penultimate":
-            inward = 1
-        if t(k) not in _FIRST_LAST and not inward:
-            return None
-        count = _num(self.t[k + 1]) if lead is None and k + 1 < len(self.t) else None
-        k2 = k + 1 + (count is not None)
-        noun = t(k2)
-        if noun not in ("row", "rows", "column", "columns", "col", "cols") or _num(
-                self.t[k2 + 1] if k2 + 1 < len(self.t) else None) is not None or t(k2 + 1) in ("x", "y", "#", "number"):
-            return None
-        n = lead or count or 1
-        if (n > 1) != noun.endswith("s") or (inward and n > 1):
-            return None  # "the first columns", "the last 3 column": not a count of lines
-        rows = noun.startswith("row")
-        side, k3 = self._side_after(k2 + 1, rows)
-        side = side or self._side_before(j, rows)
-        if not side and rows:
-            raise RegionError(f"which rows are the '{t(k)} {noun}'? say 'the top {noun}' or 'the bottom {noun}' "
-                              "(rows count from 0 at the south edge)")
-        side = side or ("west" if _FIRST_LAST.get(t(k)) == "first" else "east")
-        lines = R.edge_rows(side, n + inward, self.w, self.h)
-        if inward:
-            outer = R.edge_rows(side, 1, self.w, self.h)
-            return Region(f"the {'row' if rows else 'column'} next to {outer.name}", lines.cells - outer.cells), k3
-        return lines, k3
-
-    def _lines_count(self, k: int, side: str) -> tuple[int, int] | None:
-        """", 2 rows" / ", one column" after an edge (its depth, the lines of its own axis):
-        (count, next index), or None."""
-        t = self.tok
-        n = _num(self.t[k + 1]) if t(k) == "," and k + 1 < len(self.t) else None
-        noun = t(k + 2)
-        if n is None or noun not in ("row", "rows", "column", "columns") or (n > 1) != noun.endswith("s"):
-            return None
-        if noun.startswith("row") != (side in ("north", "south")) or _num(
-                self.t[k + 3] if k + 3 < len(self.t) else None) is not None:
-            return None
-        return n, k + 3
-
-    def _lines_by_range(self, axis: str, k: int) -> tuple[Region, int] | None:
-        """The range after a plural line noun: "from 2 to 5", "between 3 and 6", "from 6 onwards /
-        northwards", "above 6", "east of 7", "beyond 7"; None where none follows."""
-        t = self.tok
-        far = (self.h if axis == "y" else self.w) - 1
-        n = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
-        if t(k) in ("from", "between") and n is not None:
-            m = _num(self.t[k + 3]) if k + 3 < len(self.t) else None
-            if t(k + 2) in ("to", "-", "through", "thru", "until", "till", "and") and m is not None:
-                return self._axis_region(axis, min(n, m), max(n, m)), k + 4
-            up = (True, k + 3) if t(k + 2) in ("up", "upwards", "onwards") else self.compass_end(axis, k + 2)
-            if t(k) == "from" and up is not None:
-                return (self._axis_region(axis, n, far) if up[0] else self._axis_region(axis, 0, n)), up[1]
-            return None
-        if t(k) not in _RELATIVE:
-            return None
-        j = k + 1 + (t(k + 1) in ("of", "from"))
-        if j == k + 1 and t(k) not in _BARE_RELATIVE:
-            return None
-        j += t(j) in ("row", "column", "col", "x", "y")
-        j += t(j) in ("=",)
-        n = _num(self.t[j]) if j < len(self.t) else None
-        want, op = _RELATIVE[t(k)]
-        if n is None:
-            return None
-        if want not in ("", axis):
-            raise RegionError(f"'{t(k)}' goes with {'rows' if want == 'y' else 'columns'}, not with lines of the other axis")
-        return R.beyond(axis, op, n, self.w, self.h), j + 1
-
-    def _lines_each_side(self, j: int) -> tuple[Region, int] | None:
-        """"two columns on each side", "the outer 2 rows at both ends": that many outermost lines
-        on both sides of their axis."""
-        t = self.tok
-        k = j + (t(j) in ("outer", "outermost"))
-        n = _num(self.t[k]) if k < len(self.t) else None
-        noun = t(k + 1)
-        if n is None or noun not in ("row", "rows", "column", "columns", "cols") or (n > 1) != noun.endswith("s"):
-            return None
-        if t(k + 2) not in ("on", "at", "along") or t(k + 3) not in ("each", "both", "either") or t(k + 4) not in (
-                "side", "sides", "edge", "edges", "end", "ends"):
-            return None
-        sides = ("north", "south") if noun.startswith("row") else ("east", "west")
-        region = R.union([R.edge_rows(s, n, self.w, self.h) for s in sides])
-        return Region(f"the {n} outermost {noun.rstrip('s')}(s) on each side", region.cells), k + 5
-
-    def _edge_width_later(self, j: int) -> tuple[Region, int] | None:
-        """"check the north edge slowly, two rows, ...": a count of lines said on its own, later in
-        the sentence that named an edge of their axis, is that edge's width."""
-        t = self.tok
-        if t(j - 1) != "," or t(j + 2) not in ("", ",", ".", ";", "!", "along", "deep", "wide", "thick"):
-            return None
-        k = j - 1
-        while k > 0 and t(k) not in (".", ";", "!", "?", "\n"):
-            k -= 1
-            side = _VERT.get(t(k)) or _HORIZ.get(t(k))
-            if side and t(k + 1) in ("edge", "border", "boundary"):
-                width = self._lines_count(j - 1, side)
-                return (R.edge_rows(side, width[0], self.w, self.h), width[1]) if width else None
-        return None
-
-    def _side_after(self, k: int, rows: bool) -> tuple[str, int]:
-        """A side said after lines ("... from the east", "... at the top (side)"): (side, next
-        index), or ("", k) where none (or one of the other axis) is said."""
-        t = self.tok
-        if t(k) not in ("from", "on", "at", "along", "of", "nearest", "closest", "in"):
-            return "", k
-        k2 = k + 1 + (t(k + 1) in ("the", "to"))
-        k2 += t(k2) == "the"
-        side = _VERT.get(t(k2)) or _HORIZ.get(t(k2))
-        if not side or (side in ("north", "south")) != rows:
-            return "", k
-        return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border"))
-
-    def _side_before(self, j: int, rows: bool) -> str:
-        """The side said just before ("east end, last 3 columns"; "the west side: the first two
-        columns"), or ""."""
-        t = self.tok
-        k = j - 1 - (t(j - 1) == "the")
-        k -= t(k) in (",", ":", "-")
-        if t(k) not in ("end", "side", "edge"):
-            return ""
-        side = _VERT.get(t(k - 1)) or _HORIZ.get(t(k - 1))
-        return side if side and (side in ("north", "south")) == rows else ""
 
     def _plural_lines(self, side: str, noun: str, k: int) -> tuple[Region, int]:
         """"the right-hand columns (10 and 11)": the lines said beside them; how many is never guessed."""

@@ -146,7 +146,7 @@ class _RegionReader(_SideForms, _RangeForms):
             ranged = self._read_range(k)
             if isinstance(ranged, tuple):
                 return ranged
-            if self.tok(k) in ("in", "on", "inside", "along") and k > j and self.tok(j) in ("anything", "everything", "all"):
+            if self.tok(k) in ("in", "on", "inside", "along", "within") and k > j and self.tok(j) in ("anything", "everything", "all"):
                 inner = self.read(k + 1)  # "anything in column 0", "everything on row 3"
                 if inner is not None and isinstance(inner[0], Region):
                     return inner

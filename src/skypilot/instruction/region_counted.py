@@ -1,0 +1,194 @@
+"""Region forms counted from a side: "the last column", "the first 3 columns", "the first and
+last columns", "the penultimate column", "two columns on each side", an edge whose width is said
+after it, plural lines with a range after them ("rows from 3 to 5", "columns beyond 6")."""
+
+from __future__ import annotations
+
+from skypilot import regions as R
+from skypilot.instruction.lexicon import _HORIZ, _VERT
+from skypilot.instruction.region_base import _ReaderBase
+from skypilot.instruction.region_words import _BARE_RELATIVE, _NTH, _RELATIVE, _num
+from skypilot.regions import Region, RegionError
+
+_SIDE_AFTER = ("from", "on", "at", "along", "of", "nearest", "closest", "in", "furthest", "farthest", "further", "farther")
+_MOST_SIDE = {"easterly": "east", "westerly": "west", "northerly": "north", "southerly": "south", "eastern": "east",
+              "western": "west", "northern": "north", "southern": "south"}
+_FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
+
+
+class _CountedForms(_ReaderBase):
+    """Lines counted from a side, by ordinal or by count, and plural lines with a range after them."""
+
+    def _ordinal_lines(self, j: int) -> tuple[Region, int] | None:
+        """"the last column", "the first 3 columns", "the two last columns", "the last 2 rows at
+        the top": the outermost lines counted from a side. Columns count from the west, so the
+        first is the west one and the last the east one; rows have no first or last of their own
+        (the south one by number, the top one as a map is read): said with no side they are
+        refused, never guessed. "first row 3" is an order ("first, row 3"), not an ordinal."""
+        t = self.tok
+        lead = _num(self.t[j]) if j < len(self.t) and t(j + 1) in _FIRST_LAST else None
+        k = j + (lead is not None)
+        inward = 0  # "the second to last column", "the penultimate row": one line in from the last
+        if (t(k), t(k + 1), t(k + 2)) in (("second", "to", "last"), ("next", "to", "last")) or (
+                t(k), t(k + 1)) == ("second", "last"):
+            inward, k = 1, k + 1 + (t(k + 1) == "to")
+        elif t(k) == "penultimate":
+            inward = 1
+        if t(k) not in _FIRST_LAST and not inward:
+            return None
+        count = _num(self.t[k + 1]) if lead is None and k + 1 < len(self.t) else None
+        k2 = k + 1 + (count is not None)
+        noun = t(k2)
+        if noun not in ("row", "rows", "column", "columns", "col", "cols") or _num(
+                self.t[k2 + 1] if k2 + 1 < len(self.t) else None) is not None or t(k2 + 1) in ("x", "y", "#", "number"):
+            return None
+        n = lead or count or 1
+        if (n > 1) != noun.endswith("s") or (inward and n > 1):
+            return None  # "the first columns", "the last 3 column": not a count of lines
+        rows = noun.startswith("row")
+        side, k3 = self._side_after(k2 + 1, rows)
+        side = side or self._side_before(j, rows)
+        if not side and rows:
+            raise RegionError(f"which rows are the '{t(k)} {noun}'? say 'the top {noun}' or 'the bottom {noun}' "
+                              "(rows count from 0 at the south edge)")
+        side = side or ("west" if _FIRST_LAST.get(t(k)) == "first" else "east")
+        lines = R.edge_rows(side, n + inward, self.w, self.h)
+        if inward:
+            outer = R.edge_rows(side, 1, self.w, self.h)
+            return Region(f"the {'row' if rows else 'column'} next to {outer.name}", lines.cells - outer.cells), k3
+        return lines, k3
+
+    def _ordinal_list(self, j: int) -> tuple[Region, int] | None:
+        """"the first and last columns", "the 1st and 2nd columns", "the second and third rows from
+        the top": lines by their places counted from a side (columns from the west, "last" from
+        the east; rows only with their side said)."""
+        t = self.tok
+        places: list[int | str] = []
+        k = j
+        while True:
+            a = t(k)
+            nth = _NTH.get(a) or (int(a[:-2]) if a[:-2].isdigit() and a[-2:] in ("st", "nd", "rd", "th") else None)
+            if nth is None and _FIRST_LAST.get(a) != "last":
+                break
+            places.append(nth if nth is not None else "last")
+            k += 1
+            if t(k) in ("and", ",", "&") and t(k + 1 + (t(k + 1) == "the")) not in ("row", "rows", "column", "columns"):
+                k += 1 + (t(k + 1) == "the")
+                continue
+            break
+        noun = t(k)
+        if len(places) < 2 or noun not in ("row", "rows", "column", "columns", "cols"):
+            return None
+        rows = noun.startswith("row")
+        side, k2 = self._side_after(k + 1, rows)
+        if rows and not side and sorted(places, key=str) == [1, "last"]:
+            side = "south"  # "the first and last rows" are the two outer rows, whichever end counts first
+        if (not side and rows) or (side and "last" in places and sorted(places, key=str) != [1, "last"]):
+            raise RegionError(f"which {noun} are meant? count them from a side, e.g. 'the first and second {noun} from the top'")
+        n = self.h if rows else self.w
+        side = side or "west"
+        lines = [n - 1 if p == "last" else p - 1 for p in places]  # type: ignore[operator]
+        if side in ("north", "east"):
+            lines = [n - 1 - i if p != "last" else i for i, p in zip(lines, places, strict=True)]
+        if any(not 0 <= i < n for i in lines):
+            raise RegionError(f"there are only {n} {'rows' if rows else 'columns'}")
+        make = R.rows if rows else R.columns
+        return R.union([make(i, i, self.w, self.h) for i in sorted(set(lines))]), k2
+
+    def _lines_count(self, k: int, side: str) -> tuple[int, int] | None:
+        """", 2 rows" / ", one column" after an edge (its depth, the lines of its own axis):
+        (count, next index), or None."""
+        t = self.tok
+        n = _num(self.t[k + 1]) if t(k) == "," and k + 1 < len(self.t) else None
+        noun = t(k + 2)
+        if n is None or noun not in ("row", "rows", "column", "columns") or (n > 1) != noun.endswith("s"):
+            return None
+        if noun.startswith("row") != (side in ("north", "south")) or _num(
+                self.t[k + 3] if k + 3 < len(self.t) else None) is not None:
+            return None
+        return n, k + 3
+
+    def _lines_by_range(self, axis: str, k: int) -> tuple[Region, int] | None:
+        """The range after a plural line noun: "from 2 to 5", "between 3 and 6", "from 6 onwards /
+        northwards", "above 6", "east of 7", "beyond 7"; None where none follows."""
+        t = self.tok
+        far = (self.h if axis == "y" else self.w) - 1
+        n = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
+        if t(k) in ("from", "between") and n is not None:
+            m = _num(self.t[k + 3]) if k + 3 < len(self.t) else None
+            if t(k + 2) in ("to", "-", "through", "thru", "until", "till", "and") and m is not None:
+                return self._axis_region(axis, min(n, m), max(n, m)), k + 4
+            up = (True, k + 3) if t(k + 2) in ("up", "upwards", "onwards") else self.compass_end(axis, k + 2)
+            if t(k) == "from" and up is not None:
+                return (self._axis_region(axis, n, far) if up[0] else self._axis_region(axis, 0, n)), up[1]
+            return None
+        if t(k) not in _RELATIVE:
+            return None
+        j = k + 1 + (t(k + 1) in ("of", "from"))
+        if j == k + 1 and t(k) not in _BARE_RELATIVE:
+            return None
+        j += t(j) in ("row", "column", "col", "x", "y")
+        j += t(j) in ("=",)
+        n = _num(self.t[j]) if j < len(self.t) else None
+        want, op = _RELATIVE[t(k)]
+        if n is None:
+            return None
+        if want not in ("", axis):
+            raise RegionError(f"'{t(k)}' goes with {'rows' if want == 'y' else 'columns'}, not with lines of the other axis")
+        return R.beyond(axis, op, n, self.w, self.h), j + 1
+
+    def _lines_each_side(self, j: int) -> tuple[Region, int] | None:
+        """"two columns on each side", "the outer 2 rows at both ends": that many outermost lines
+        on both sides of their axis."""
+        t = self.tok
+        k = j + (t(j) in ("outer", "outermost"))
+        n = _num(self.t[k]) if k < len(self.t) else None
+        noun = t(k + 1)
+        if n is None or noun not in ("row", "rows", "column", "columns", "cols") or (n > 1) != noun.endswith("s"):
+            return None
+        if t(k + 2) not in ("on", "at", "along") or t(k + 3) not in ("each", "both", "either") or t(k + 4) not in (
+                "side", "sides", "edge", "edges", "end", "ends"):
+            return None
+        sides = ("north", "south") if noun.startswith("row") else ("east", "west")
+        region = R.union([R.edge_rows(s, n, self.w, self.h) for s in sides])
+        return Region(f"the {n} outermost {noun.rstrip('s')}(s) on each side", region.cells), k + 5
+
+    def _edge_width_later(self, j: int) -> tuple[Region, int] | None:
+        """"check the north edge slowly, two rows, ...": a count of lines said on its own, later in
+        the sentence that named an edge of their axis, is that edge's width."""
+        t = self.tok
+        if t(j - 1) != "," or t(j + 2) not in ("", ",", ".", ";", "!", "along", "deep", "wide", "thick"):
+            return None
+        k = j - 1
+        while k > 0 and t(k) not in (".", ";", "!", "?", "\n"):
+            k -= 1
+            side = _VERT.get(t(k)) or _HORIZ.get(t(k))
+            if side and t(k + 1) in ("edge", "border", "boundary"):
+                width = self._lines_count(j - 1, side)
+                return (R.edge_rows(side, width[0], self.w, self.h), width[1]) if width else None
+        return None
+
+    def _side_after(self, k: int, rows: bool) -> tuple[str, int]:
+        """A side said after lines ("... from the east", "... at the top (side)"): (side, next
+        index), or ("", k) where none (or one of the other axis) is said."""
+        t = self.tok
+        if t(k) not in _SIDE_AFTER:
+            return "", k
+        k2 = k + 1 + (t(k + 1) in ("the", "to"))
+        k2 += t(k2) == "the"
+        k2 += t(k2) in ("far", "very", "extreme")  # "at the far right"
+        side = _VERT.get(t(k2)) or _HORIZ.get(t(k2))
+        if not side or (side in ("north", "south")) != rows:
+            return "", k
+        return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border"))
+
+    def _side_before(self, j: int, rows: bool) -> str:
+        """The side said just before ("east end, last 3 columns"; "the west side: the first two
+        columns"), or ""."""
+        t = self.tok
+        k = j - 1 - (t(j - 1) == "the")
+        k -= t(k) in (",", ":", "-")
+        if t(k) not in ("end", "side", "edge"):
+            return ""
+        side = _VERT.get(t(k - 1)) or _HORIZ.get(t(k - 1))
+        return side if side and (side in ("north", "south")) == rows else ""
