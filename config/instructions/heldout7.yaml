@@ -1,7 +1,7 @@
 # A held-out set of operator instructions (set 7) for `skypilot bench instructions --reader ...
 # --heldout config/instructions/heldout7.yaml` (issue 22's acceptance measurement).
 #
-# Written by hand on 2026-12-24 by engineer W7: planned from 10:48, written 10:50-10:52, reviewed 10:52-10:54 UTC (by `date`);
+# Written by hand on 2026-12-24 by engineer W7: planned from 10:48, written 10:50-10:52, reviewed until 10:52 UTC (by `date`),
 # who had NOT opened, grepped or searched the readers (src/skypilot/instruction/, src/skypilot/llm/),
 # any other config/instructions/*.yaml (beyond the first 45 lines of heldout2.yaml, for the format),
 # config/instructions/english_words.txt, docs/instructions.md, docs/instruction_reader.md, the
