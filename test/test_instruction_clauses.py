@@ -259,3 +259,15 @@ def test_it_is_before_a_word_we_read_stays_a_pronoun():
     # "it is dangerous": the pronoun still carries the prohibition to the place (refused as a contradiction here)
     with pytest.raises(InstructionError):
         parse_instruction("Search row 2, it is dangerous", W, H)
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Field is 10 by 10. Quadrant II, fast pass please.", {K.RAPID: set(R.quadrant(2, W, H).cells)}),
+    ("The grid is 10 x 10 cells. Skip row 0.", {K.SKIP: row(0)}),
+    ("Quick one: skip row 0, it's tarmac.", {K.SKIP: row(0)}),
+    ("Open field, one obstacle: a pylon at (7, 3). Avoid it.", {K.AVOID: {(7, 3)}}),
+    ("Every cell in column 8 is open water, just fly fast over it.", {K.RAPID: col(8)}),
+    ("The walker was last seen in quadrant IV; search it carefully.", {K.FOCUS: QUAD4}),
+])
+def test_headers_labels_sizes_and_when_a_place_was_seen(text, expected):
+    assert kinds(text) == expected

@@ -42,6 +42,8 @@ _ADDRESSEES = {"drone", "pilot", "operator", "uav", "base", "control", "command"
                "aircraft", "copter", "air"}
 _COUNT_LEADS = {",", ":", "is", "are", "was", "were", "with", "has", "have", "had", "saw", "see", "seen",
                 "spotted", "found", "there", "about", "approximately", "around", "some", "another", "only"}
+_LABEL_NOUNS = {"hazard", "hazards", "obstacle", "obstacles", "thing", "things", "issue", "issues", "problem",
+                "problems", "note", "notes", "change", "changes", "item", "items", "request", "requests", "task", "tasks"}
 _SENTENCE_ENDS = {".", ";", "!", "?", "\n"}
 
 
@@ -132,6 +134,8 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         after = _word(toks, i + 2)
         if after in _CALL_WORDS or (after == "to" and _word(toks, i + 3) in _ADDRESSEES):
             return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here"
+    if _number(t) and _word(toks, i + 1) in _LABEL_NOUNS and _word(toks, i + 2) in (":", "-"):
+        return i + 2, "a count, not a place"  # "one obstacle: a pylon at (7, 3)": a list's label
     if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS) and i + 1 < len(toks):
         noun = toks[i + 1].text
         if toks[i + 1].is_word and _thing(noun) and not any(

@@ -38,6 +38,7 @@ _OWN_NOUNS = {"base", "home", "truck", "car", "van", "vehicle", "operator", "pil
               "headquarters", "cp"}
 _OWN_FIRSTS = {"launch", "takeoff", "landing", "command", "base", "home", "recovery"}
 _OWN_TAILS = {"point", "site", "pad", "post", "zone", "spot", "position"}  # "the launch point", "the command post"
+_PLACED = {"parked", "located", "stationed", "positioned", "based", "set", "waiting", "standing", "sitting"}
 _COPULAS = {"is", "are", "'s", "was", "sits", "stands"}
 _AT = {"at", "in", "on", "near", "by", "beside"}
 _PLACE_GLUE = {"the", "of", "and", "(", ")", ",", "[", "]", "=", "-", "/"}
@@ -61,17 +62,24 @@ def _starts_clause(toks: list[Token], i: int) -> bool:
 
 
 def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) -> bool:
-    """"5 by 5 field", "a 20 x 30 grid" in toks[i:end]: True when it is the field's size."""
+    """"5 by 5 field.", "Field is 12 by 12.", "a 20 x 30 grid of cells" in toks[i:end]: True when the
+    clause is nothing but the field's size (a size that is not the field's is an error)."""
     words = [t.text for t in toks[i:end]]
-    for k in range(len(words) - 3):
-        if words[k].isdigit() and words[k + 1] in ("by", "x") and words[k + 2].isdigit() and words[k + 3] in _WHOLE:
-            if not all(w in _ARTICLES or w in _SIZE_ADJECTIVES for w in words[:k] + words[k + 4:]):
-                return False  # "skip the 5 by 5 field in the corner": a block, for the region readers
-            a, b = int(words[k]), int(words[k + 2])
-            if (a, b) not in ((width, height), (height, width)):
-                raise InstructionError(f"the instruction says a {a} by {b} field, but the field is {width} x {height}")
-            return True
-    return False
+    k = next((k for k in range(len(words) - 2)
+              if words[k].isdigit() and words[k + 1] in ("by", "x") and words[k + 2].isdigit()), None)
+    if k is None:
+        return False
+    rest = words[:k] + words[k + 3:]
+    if not any(w in _WHOLE for w in rest) or not all(
+            w in _ARTICLES or w in _SIZE_ADJECTIVES or w in _WHOLE or w in _COPULAS or w in _SIZE_GLUE for w in rest):
+        return False  # "skip the 5 by 5 field in the corner": a block, for the region readers
+    a, b = int(words[k]), int(words[k + 2])
+    if (a, b) not in ((width, height), (height, width)):
+        raise InstructionError(f"the instruction says a {a} by {b} field, but the field is {width} x {height}")
+    return True
+
+
+_SIZE_GLUE = {"cells", "squares", "size", "of"}
 
 
 def _described_field(toks: list[Token], i: int, end: int) -> bool:
@@ -90,6 +98,8 @@ def _own_position(toks: list[Token], i: int, end: int) -> bool:
         k, nouns = k + 2, 1
     elif k < len(words) and words[k] in _OWN_NOUNS:
         k, nouns = k + 1, 1
+    if k + 1 < len(words) and words[k] in _COPULAS and words[k + 1] in _PLACED:
+        del words[k + 1]  # "our van is parked at (0, 0)"
     if not nouns or k + 2 >= len(words) or words[k] not in _COPULAS or words[k + 1] not in _AT:
         return False
     place = words[k + 2:]
@@ -133,9 +143,11 @@ _WEATHER_UNITS = {"knots", "kt", "kts", "mph", "kph", "kmh", "m", "s", "km", "me
 
 
 def _referred_to(toks: list[Token], end: int) -> bool:
-    """A word after the clause, in its sentence, refers back ("Our truck is at (0, 11), keep off that cell")."""
-    k = end
-    while k < len(toks) and toks[k].text not in _ENDS:
+    """A word after the clause, in its sentence or the next, refers back ("Our truck is at (0, 11),
+    keep off that cell", "Our van is parked at (0, 0). Start there")."""
+    k, ends = end, 0
+    while k < len(toks) and ends < 2:
+        ends += toks[k].text in _ENDS
         if toks[k].text in _REFERRING:
             return True
         k += 1

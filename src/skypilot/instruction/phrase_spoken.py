@@ -77,8 +77,13 @@ _PREPOSITIONS = {"at", "of", "to", "on", "in", "for", "near", "with", "by", "fro
 
 def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
     """Before a region is read at ``i``: "[at] anything that <verb we do not know>" ("he bolts at
-    anything that buzzes") is no place; its word is left unread. Where to go on, or 0."""
-    k = i + (_word(toks, i) in _PREPOSITIONS)
+    anything that buzzes") is no place, its word left unread; "every cell in X" is X. Where to go
+    on, or 0."""
+    t, nxt = _word(toks, i), _word(toks, i + 1)
+    if t in ("every", "each", "all") and _word(toks, i + 1 + (nxt == "the")) in ("cell", "cells", "square", "squares") and (
+            _word(toks, i + 2 + (nxt == "the")) in ("in", "of", "on", "inside", "within")):
+        return i + 3 + (nxt == "the")  # "every cell in column 10 is open water": column 10
+    k = i + (t in _PREPOSITIONS)
     if _word(toks, k) in ("anything", "everything", "something") and _word(toks, k + 1) in ("that", "which") and (
             _word(toks, k + 2).isalpha() and _word(toks, k + 2) not in VOCABULARY):
         items.append(Item(It.UNKNOWN, toks[k].text, k, k + 1))
@@ -86,6 +91,8 @@ def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
     return 0
 
 
+_REPORTED = {"seen", "heard", "spotted", "sighted", "reported", "known", "located", "pinged", "observed", "noticed",
+             "found", "contacted", "tracked", "detected"}
 _PREDICATE_GLUE = {"a", "an", "the", "just", "only", "mostly", "merely", "all", "very", "quite", "basically",
                    "simply", "really", "pretty", "fairly", "largely", "mainly", "entirely", "our", "their", "his"}
 
@@ -123,8 +130,11 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if t == "bar" and items and items[-1].kind is It.REGION:
         items.append(Item(It.EXCEPT, True, i, i + 1))  # "all of it bar the bottom two rows"
         return i + 1
-    if t in _HEADERS and nxt == ":" and (i == 0 or prev in _SEPARATORS):
-        return i + 2  # "quick: col 0 no-go, ...": the tone of what follows, no task
+    if t in _HEADERS and (i == 0 or prev in _SEPARATORS) and (
+            nxt == ":" or nxt in ("one", "note", "update", "thing") and _word(toks, i + 2) == ":"):
+        return i + 2 + (nxt != ":")  # "quick: col 0 no-go, ...", "quick one: ...": the tone of what follows
+    if t == "last" and nxt in _REPORTED:
+        return i + 1  # "the dog was last seen in X": when, not "finally"
     if t == "go" and nxt == "go":
         k = i
         while _word(toks, k) == "go":
