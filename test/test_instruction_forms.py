@@ -800,3 +800,34 @@ def test_reached_and_listed_form(text: str, want: dict) -> None:
 def test_lines_or_sizes_that_cannot_be_counted_are_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+# --- middle lines, opposite edges, strips with their width, corner cells -----------------------------
+EDGED = [
+    ("avoid the middle column", {K.AVOID: cells(R.columns(4, 4, 9, 9))}, 9),
+    ("search the central row carefully", {K.FOCUS: cells(R.rows(4, 4, 9, 9))}, 9),
+    ("skip the middle two rows", {K.SKIP: box(0, 4, 9, 5)}, 10),
+    ("the centre 4 columns are the river, go fast", {K.RAPID: box(3, 0, 6, 9)}, 10),
+    ("keep off the left and right columns", {K.AVOID: box(0, 0, 0, 9) | box(9, 0, 9, 9)}, 10),
+    ("skip the top and bottom rows", {K.SKIP: box(0, 0, 9, 0) | box(0, 9, 9, 9)}, 10),
+    ("fly fast along the east and west edges", {K.RAPID: box(0, 0, 0, 9) | box(9, 0, 9, 9)}, 10),
+    ("avoid a strip 3 columns wide along the east edge", {K.AVOID: box(7, 0, 9, 9)}, 10),
+    ("skip the 2 row deep band at the bottom", {K.SKIP: box(0, 0, 9, 1)}, 10),
+    ("search the north side 2 rows deep carefully", {K.FOCUS: box(0, 8, 9, 9)}, 10),
+    ("a gas cannon sits in the top-right cell, avoid it", {K.AVOID: {(9, 9)}}, 10),
+    ("keep away from the cell in the bottom left corner", {K.AVOID: {(0, 0)}}, 10),
+]
+
+
+@pytest.mark.parametrize(("text", "want", "n"), EDGED, ids=[c[0][:40] for c in EDGED])
+def test_middle_edge_and_strip_form(text: str, want: dict, n: int) -> None:
+    assert kinds(text, n, n) == want
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the middle column",  # 10 columns: column 4 or 5?
+    "avoid a strip 2 rows wide along the west edge",  # rows along the west side
+])
+def test_a_middle_or_strip_that_does_not_fit_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

@@ -13,6 +13,8 @@ from skypilot.regions import Region, RegionError
 _SIDE_AFTER = ("from", "on", "at", "along", "of", "nearest", "closest", "in", "furthest", "farthest", "further", "farther")
 _MOST_SIDE = {"easterly": "east", "westerly": "west", "northerly": "north", "southerly": "south", "eastern": "east",
               "western": "west", "northern": "north", "southern": "south"}
+_STRIPS = {"strip", "band", "stripe", "lane", "belt", "corridor"}
+_UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "squares"}
 _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
 
 
@@ -192,3 +194,63 @@ class _CountedForms(_ReaderBase):
             return ""
         side = _VERT.get(t(k - 1)) or _HORIZ.get(t(k - 1))
         return side if side and (side in ("north", "south")) == rows else ""
+
+    def _middle_lines(self, j: int) -> tuple[Region, int] | None:
+        """"the middle column", "the centre row", "the middle two rows", "the central 4 columns":
+        lines about the field's middle; refused where they cannot sit exactly in it (the middle
+        column of 12 is 5 or 6)."""
+        t = self.tok
+        if t(j) not in ("middle", "centre", "center", "central"):
+            return None
+        count = _num(self.t[j + 1]) if j + 1 < len(self.t) else None
+        k = j + 1 + (count is not None)
+        noun, c = t(k), count or 1
+        if noun not in ("row", "rows", "column", "columns") or (c > 1) != noun.endswith("s") or _num(
+                self.t[k + 1] if k + 1 < len(self.t) else None) is not None:
+            return None  # "the middle rows 4 and 5": numbered lines
+        rows = noun.startswith("row")
+        n = self.h if rows else self.w
+        if (n - c) % 2 or c > n:
+            lines = "rows" if rows else "columns"
+            raise RegionError(f"{n} {lines} have no middle {'' if c == 1 else f'{c} '}{noun} that sits exactly in the "
+                              f"middle; name them, e.g. '{lines} {(n - c) // 2} to {(n + c) // 2}'")
+        lo = (n - c) // 2
+        return (R.rows if rows else R.columns)(lo, lo + c - 1, self.w, self.h), k + 1
+
+    def _both_edges(self, j: int) -> tuple[Region, int] | None:
+        """"the left and right columns", "the top and bottom rows", "the east and west edges":
+        the outermost line on each of two opposite sides."""
+        t = self.tok
+        s1 = _VERT.get(t(j)) or _HORIZ.get(t(j))
+        k = j + 2 + (t(j + 2) == "the")
+        s2 = _VERT.get(t(k)) or _HORIZ.get(t(k))
+        noun = t(k + 1)
+        if not s1 or not s2 or t(j + 1) not in ("and", "&") or {s1, s2} not in ({"north", "south"}, {"east", "west"}):
+            return None
+        if noun not in ("rows", "columns", "cols", "edges", "borders", "boundaries", "edge", "border"):
+            return None
+        if noun in ("rows", "columns", "cols") and noun.startswith("row") != (s1 in ("north", "south")):
+            raise RegionError(f"'{t(j)} and {t(k)} {noun}' mixes rows and columns with the wrong sides")
+        return R.union([R.edge_rows(s1, 1, self.w, self.h), R.edge_rows(s2, 1, self.w, self.h)]), k + 2
+
+    def _strip_with_width(self, j: int) -> tuple[Region, int] | None:
+        """"a strip 2 columns wide along the west edge", "the 2 column wide strip on the west", "a
+        band 3 rows deep along the south": the lines of that width on that side."""
+        t = self.tok
+        if t(j) in _STRIPS:
+            depth, unit = self.depth(j + 1), t(j + 2)
+        else:
+            n = _num(self.t[j]) if j < len(self.t) else None
+            k0 = j + 1 + (t(j + 1) == "-")
+            unit = t(k0)
+            ok = n is not None and unit in _UNITS and t(k0 + 1) in ("wide", "deep", "thick") and t(k0 + 2) in _STRIPS
+            depth = (n, k0 + 3) if ok else None  # type: ignore[assignment]
+        if depth is None:
+            return None
+        for rows in (True, False):
+            side, k = self._side_after(depth[1], rows)
+            if side:
+                if unit.startswith(("row", "column")) and unit.startswith("row") != rows:
+                    raise RegionError(f"a strip {depth[0]} {unit} wide on the {side} side mixes rows and columns")
+                return R.edge_rows(side, depth[0], self.w, self.h), k
+        return None

@@ -21,6 +21,7 @@ from skypilot.instruction.region_counted import _MOST_SIDE, _SIDE_AFTER, _Counte
 from skypilot.instruction.region_words import (
     _BLOCK_NOUNS,
     _BOTH_EDGES,
+    _CORNER_CELL,
     _CORNER_OF_QUAD,
     _DEMONSTRATIVES,
     _STRIP_NOUNS,
@@ -68,15 +69,15 @@ class _SideForms(_CountedForms):
         if a in ("all", "every", "each") and t(j + 1 + (t(j + 1) == "four")) in _QUAD_WORDS | {"cell", "cells"}:
             return R.whole(w, h), j + 2 + (t(j + 1) == "four")
         # compass quadrants: north-east, top left, upper-right hand corner, NE
+        corner = self.corner_at(j)
+        if corner is not None and (t(corner[1]) == "cell" or t(corner[1] - 1) == "cell"):
+            x, y = _CORNER_CELL[corner[0]]  # "the top-right cell", "the NE corner cell"
+            return R.cell((x * (w - 1), y * (h - 1)), w, h), corner[1] + (t(corner[1]) == "cell")
         if a in _COMPASS2:
             return R.quadrant(_COMPASS2[a][0], w, h), j + 1
         if (a in _VERT and t(j + 1) in _HORIZ) or (a in _HORIZ and t(j + 1) in _VERT):
             v, hz = (_VERT.get(a), _HORIZ.get(t(j + 1))) if a in _VERT else (_VERT[t(j + 1)], _HORIZ[a])
             k = j + 2 + (t(j + 2) == "hand")
-            if t(k) == "corner" and t(k + 1) == "cell":
-                x = 0 if hz == "west" else w - 1
-                y = 0 if v == "south" else h - 1
-                return R.cell((x, y), w, h), k + 2
             return R.quadrant(_QUAD_OF[(v, hz)], w, h), k  # type: ignore[index]
         return _Pass.NEXT
 
@@ -84,7 +85,8 @@ class _SideForms(_CountedForms):
         """Edge rows / columns and halves named by their side."""
         w, h, t = self.w, self.h, self.tok
         a = t(j)
-        ordinal = self._ordinal_lines(j) or self._ordinal_list(j) or self._edge_width_later(j)
+        ordinal = (self._ordinal_lines(j) or self._ordinal_list(j) or self._edge_width_later(j) or self._middle_lines(j)
+                   or self._both_edges(j) or self._strip_with_width(j))
         if ordinal is not None:
             return ordinal
         lead = _num(self.t[j]) if j < len(self.t) else None

@@ -64,6 +64,12 @@ class _RegionReader(_SideForms, _RangeForms):
             depth = self.depth(k + (self.tok(k) == ",")) or self._lines_count(k, edge)
             if depth is not None:
                 return R.edge_rows(edge, depth[0], self.w, self.h), depth[1]
+        unit = self.tok(k + 1)
+        if half and self.tok(k - 1) in ("side", "end", "edge") and (not unit.startswith(("row", "column")) or unit.startswith(
+                "row") == (half in ("north", "south"))):
+            depth = self.depth(k)  # "the west side 2 columns deep"
+            if depth is not None:
+                return R.edge_rows(half, depth[0], self.w, self.h), depth[1]
         apposed = self.tok(k) in (",", ":", "-")
         if half and self.tok(k - 1) in ("end", "side") and (apposed or self.tok(k) in ("first", "last", "final")):
             inner = self.read(k + apposed)  # "the east end, the last 3 columns": how wide the end is, said after it
@@ -258,6 +264,10 @@ class _RegionReader(_SideForms, _RangeForms):
         offset = self.offset_cell(j + (a in ("cell", "point", "position", "location", "spot", "square")))
         if offset is not None:  # "the square 4 across and 13 up", "cell 2 east 5 north"
             return R.cell(offset[0], w, h), offset[1]
+        if a in ("cell", "square") and t(j + 1) in ("in", "at", "on") and self.corner_at(j + 2 + (t(j + 2) == "the")):
+            corner = self.corner_at(j + 2 + (t(j + 2) == "the"))  # "the cell in the top right corner"
+            cx, cy = _CORNER_CELL[corner[0]]  # type: ignore[index]
+            return R.cell((cx * (w - 1), cy * (h - 1)), w, h), corner[1]  # type: ignore[index]
         if a in ("cell", "point", "position", "location", "spot", "at", "square") and not self.cell(j):
             k = j + 1 + (t(j + 1) in ("at", "number"))
             if (k > j + 1 or a == "at") and t(k) in ("column", "col", "row"):  # "the square at column 10, row 3", "at column 2, row 5"
