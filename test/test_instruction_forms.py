@@ -736,7 +736,9 @@ def _new_forms_of(w: int, h: int) -> dict:
             "easting 3, northing 5": {(3, 5)}, "the east end, the last 3 columns": bx(w - 3, 0, w - 1, h - 1),
             "the first and last columns": bx(0, 0, 0, h - 1) | bx(w - 1, 0, w - 1, h - 1),
             "the three most northerly rows": bx(0, h - 3, w - 1, h - 1), "the 3 x 3 square surrounding (6, 3)": bx(5, 2, 7, 4),
-            "everything from row 5 to the top": bx(0, 5, w - 1, h - 1), "columns 1 to 3 between rows 2 and 4": bx(1, 2, 3, 4)}
+            "everything from row 5 to the top": bx(0, 5, w - 1, h - 1), "columns 1 to 3 between rows 2 and 4": bx(1, 2, 3, 4),
+            "the middle two rows": bx(0, 3, w - 1, 4), "the left and right columns": bx(0, 0, 0, h - 1) | bx(w - 1, 0, w - 1, h - 1),
+            "a strip 3 columns wide along the east edge": bx(w - 3, 0, w - 1, h - 1), "the top-right cell": {(w - 1, h - 1)}}
 
 
 _AFTER_PLACE = ["There is a hazard in {r}. Do not overfly.", "{r}: felling in progress. Do not enter, trees coming down.",
@@ -745,14 +747,14 @@ _AFTER_PLACE = ["There is a hazard in {r}. Do not overfly.", "{r}: felling in pr
 
 def test_every_prohibition_over_the_new_region_forms_is_avoided_or_refused() -> None:
     """The 44 prohibition forms above and 4 that name the place in a sentence before the prohibition,
-    x 28 region forms of the counted / cut / placed classes x (alone, after "cover the field, ",
+    x 32 region forms of the counted / cut / placed classes x (alone, after "cover the field, ",
     after "search q4 thoroughly. ") on a 12 x 8 field: every forbidden cell avoided or the sentence
     refused (a new form must never leave a prohibition beside it unattached), and at least 95 % read."""
     from skypilot.instruction.llm_parser import InstructionReader
 
     w, h = 12, 8
     regions, rd = _new_forms_of(w, h), InstructionReader("rules")
-    assert len(regions) == 28
+    assert len(regions) == 32
     unsafe, read = [], 0
     for form in _PROHIBITIONS_2 + _AFTER_PLACE:
         for name, forbidden in regions.items():
