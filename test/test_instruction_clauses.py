@@ -271,3 +271,14 @@ def test_it_is_before_a_word_we_read_stays_a_pronoun():
 ])
 def test_headers_labels_sizes_and_when_a_place_was_seen(text, expected):
     assert kinds(text) == expected
+
+
+def test_a_place_said_first_is_given_its_action_by_name_in_a_later_sentence():
+    assert kinds("The children were playing near the centre at noon. Comb the centre.") == {
+        K.FOCUS: set(R.center(W, H).cells)}
+    # said after its task, a place with words we do not know may be a warning: refused as before
+    with pytest.raises(InstructionError):
+        parse_instruction("Search row 3. A mast stands on row 3.", W, H)
+    # a later task over a larger region gives the place no action of its own
+    with pytest.raises(InstructionError):
+        parse_instruction("A mast stands on row 3. Search everything.", W, H)

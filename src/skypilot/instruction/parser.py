@@ -202,7 +202,7 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
     cells = frozenset().union(*(x.cells for x in p.regions if isinstance(x, Region)))
     if all(isinstance(x, Region) for x in p.regions) and cells:
-        r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown))
+        r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown, p.sentence))
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
 
@@ -210,8 +210,12 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
 def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:
     """A region named with no action whose every cell the reading avoids says nothing new."""
     avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
-    for said, cells, unread in r.orphans:
+    for said, cells, unread, sentence in r.orphans:
         if cells <= avoided and said in r.unparsed:
+            r.unparsed.remove(said)
+        elif any(c == cells and at > sentence for c, at in r.tasks_at) and said in r.unparsed:
+            # "The kids were playing near the centre. Comb the centre.": the place is given its action
+            # by name in a later sentence (a place said after its task stays refused: it may be a warning)
             r.unparsed.remove(said)
         elif unread and resolved:
             # "cover the field; row 3 is toxic": a place said with words not read and no action may be
@@ -285,6 +289,8 @@ def _add_directive(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, region:
     placeholder = Region("the rest of the field", frozenset())
     # region is a Special only when is_rest (mypy cannot narrow through the flag)
     r.directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))  # type: ignore[arg-type]
+    if isinstance(region, Region):
+        r.tasks_at.append((region.cells, p.sentence))
     if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
         r.directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
 
