@@ -833,3 +833,22 @@ def test_middle_edge_and_strip_form(text: str, want: dict, n: int) -> None:
 def test_a_middle_or_strip_that_does_not_fit_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+# --- rectangles said by their bounds, lines that meet -----------------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    # two cells avoided where the operator meant the rectangle between them (7 of 9 cells flown)
+    ("keep out of the area bounded by (2,2) and (4,4)", {K.AVOID: box(2, 2, 4, 4)}),
+    ("avoid from (1, 6) up to (3, 8)", {K.AVOID: box(1, 6, 3, 8)}),
+    ("the zone delimited by (6,1), (8,3) is restricted", {K.AVOID: box(6, 1, 8, 3)}),
+    ("avoid the intersection of row 4 and column 7", {K.AVOID: {(7, 4)}}),
+    ("search carefully where column 2 crosses row 8", {K.FOCUS: {(2, 8)}}),
+    ("skip cell (row 1, column 5)", {K.SKIP: {(5, 1)}}),
+])
+def test_bounded_and_meeting_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_a_region_bounded_by_one_cell_is_refused() -> None:
+    with pytest.raises(InstructionError, match="two opposite corners"):
+        parse_instruction("avoid the area bounded by (1, 1)", W, H)

@@ -26,11 +26,36 @@ class _RangeForms(_ReaderBase):
 
     def _read_range(self, j: int) -> _Result | _Pass:
         """Relative ranges, one-axis ranges and corner blocks; NEXT for other words."""
-        for reader in (self._read_relative, self._read_axis_range, self._read_block):
+        for reader in (self._read_meeting, self._read_relative, self._read_axis_range, self._read_block):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r
         return _Pass.NEXT
+
+    def _read_meeting(self, j: int) -> _Result | _Pass:
+        """Where a row and a column meet: "the intersection of row 4 and column 3", "where row 4
+        meets column 3", "cell (row 4, column 3)"; NEXT for other words."""
+        t = self.tok
+        link: tuple[str, ...]
+        if t(j) in ("intersection", "crossing", "junction", "meeting") and t(j + 1) == "of":
+            first, link = j + 2 + (t(j + 2) == "the"), ("and", "with", "&")
+        elif t(j) == "where":
+            first, link = j + 1, ("meets", "crosses", "intersects", "cuts", "joins", "meet", "cross", "intersect")
+        elif t(j) in ("cell", "square") and t(j + 1) == "(" and t(j + 2) in ("row", "column", "col"):
+            first, link = j + 2, (",", "and")
+        else:
+            return _Pass.NEXT
+        try:
+            a = self.read(first)
+            b = self.read(a[1] + 1) if a is not None and t(a[1]) in link else None
+        except RegionError:
+            return _Pass.NEXT
+        if a is None or b is None or not isinstance(a[0], Region) or not isinstance(b[0], Region):
+            return _Pass.NEXT
+        cut = a[0].cells & b[0].cells
+        if not cut or cut in (a[0].cells, b[0].cells):
+            return _Pass.NEXT  # not two lines that cross: read as said
+        return Region(f"where {a[0].name} meets {b[0].name}", cut), b[1] + (t(b[1]) == ")" and t(j) in ("cell", "square"))
 
     def _read_relative(self, j: int) -> _Result | _Pass:
         """"north of y = 6" (y > 6), "below row 3" (y < 3), "west of column 2" (x < 2),

@@ -38,6 +38,7 @@ __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
 _COPULAS = {"is", "are", "was", "were", "has", "have", "must", "should", "can", "may", "will", "needs", "need"}
 _EXCEPT_WORDS = {"except", "but", "apart", "save", "excluding", "besides", "minus", "bar", "other"}
+_WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
 
@@ -241,11 +242,16 @@ class _RegionReader(_SideForms, _RangeForms):
         w, h, t = self.w, self.h, self.tok
         a = t(j)
         # explicit cells and rectangles
-        if a in ("from", "between") and self.cell(j + 1):
-            (c1, k) = self.cell(j + 1)  # type: ignore[misc]
-            if t(k) in ("to", "and", "-", "through", "thru", "until", "till") and self.cell(k + 1):
+        by = j + 1 + (t(j + 1) == "by") if a in ("bounded", "bounds", "bound", "delimited", "enclosed", "framed", "defined") else 0
+        if (a in ("from", "between") or t(by - 1) == "by") and self.cell(by or j + 1):
+            (c1, k) = self.cell(by or j + 1)  # type: ignore[misc]  # "the region bounded by (3, 4) and (5, 6)"
+            while t(k) in _WAY_TO and t(k + 1) != "(" and k < len(self.t):
+                k += 1  # "from (3, 4) up to (5, 6)", "from (1, 1) all the way to (4, 4)": how far, no more
+            if (t(k) in ("to", "and", "-", "through", "thru", "until", "till") or by and t(k) == ",") and self.cell(k + 1):
                 c2, k2 = self.cell(k + 1)  # type: ignore[misc]
                 return R.rectangle(c1, c2, w, h), k2
+            if by:  # bounded by one cell, or by cells we cannot pair: never the cells alone
+                raise RegionError("a region bounded by cells needs two opposite corners, e.g. 'bounded by (1, 1) and (4, 6)'")
             return None
         if a in ("rectangle", "box") :
             k = j + 1 + (t(j + 1) in ("from", "between", "with", "spanning"))
