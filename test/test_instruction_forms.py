@@ -738,7 +738,9 @@ def _new_forms_of(w: int, h: int) -> dict:
             "the three most northerly rows": bx(0, h - 3, w - 1, h - 1), "the 3 x 3 square surrounding (6, 3)": bx(5, 2, 7, 4),
             "everything from row 5 to the top": bx(0, 5, w - 1, h - 1), "columns 1 to 3 between rows 2 and 4": bx(1, 2, 3, 4),
             "the middle two rows": bx(0, 3, w - 1, 4), "the left and right columns": bx(0, 0, 0, h - 1) | bx(w - 1, 0, w - 1, h - 1),
-            "a strip 3 columns wide along the east edge": bx(w - 3, 0, w - 1, h - 1), "the top-right cell": {(w - 1, h - 1)}}
+            "a strip 3 columns wide along the east edge": bx(w - 3, 0, w - 1, h - 1), "the top-right cell": {(w - 1, h - 1)},
+            "the area bounded by (2,2) and (4,4)": bx(2, 2, 4, 4), "the block (5,5)..(7,6)": bx(5, 5, 7, 6),
+            "the area with corners at (0,5) and (2,7)": bx(0, 5, 2, 7), "where column 2 crosses row 6": {(2, 6)}}
 
 
 _AFTER_PLACE = ["There is a hazard in {r}. Do not overfly.", "{r}: felling in progress. Do not enter, trees coming down.",
@@ -747,14 +749,14 @@ _AFTER_PLACE = ["There is a hazard in {r}. Do not overfly.", "{r}: felling in pr
 
 def test_every_prohibition_over_the_new_region_forms_is_avoided_or_refused() -> None:
     """The 44 prohibition forms above and 4 that name the place in a sentence before the prohibition,
-    x 32 region forms of the counted / cut / placed classes x (alone, after "cover the field, ",
+    x 36 region forms of the counted / cut / placed classes x (alone, after "cover the field, ",
     after "search q4 thoroughly. ") on a 12 x 8 field: every forbidden cell avoided or the sentence
     refused (a new form must never leave a prohibition beside it unattached), and at least 95 % read."""
     from skypilot.instruction.llm_parser import InstructionReader
 
     w, h = 12, 8
     regions, rd = _new_forms_of(w, h), InstructionReader("rules")
-    assert len(regions) == 32
+    assert len(regions) == 36
     unsafe, read = [], 0
     for form in _PROHIBITIONS_2 + _AFTER_PLACE:
         for name, forbidden in regions.items():
@@ -844,6 +846,11 @@ def test_a_middle_or_strip_that_does_not_fit_is_refused(text: str) -> None:
     ("avoid the intersection of row 4 and column 7", {K.AVOID: {(7, 4)}}),
     ("search carefully where column 2 crosses row 8", {K.FOCUS: {(2, 8)}}),
     ("skip cell (row 1, column 5)", {K.SKIP: {(5, 1)}}),
+    # "(1,1)..(3,3)": the dots ended a sentence, so (1, 1) alone was avoided and (3, 3) said with no action
+    ("avoid the block (5,5)..(7,6)", {K.AVOID: box(5, 5, 7, 6)}),
+    ("stay out of the area with corners at (0,7) and (2,9)", {K.AVOID: box(0, 7, 2, 9)}),
+    ("the patch whose opposite corners are (6,0) and (9,2) is a no-go", {K.AVOID: box(6, 0, 9, 2)}),
+    ("skip the field with (3,3) and (4,5) as its corners", {K.SKIP: box(3, 3, 4, 5)}),
 ])
 def test_bounded_and_meeting_form(text: str, want: dict) -> None:
     assert kinds(text) == want

@@ -290,6 +290,12 @@ class _ReaderBase:
 
     def _cell_or_rect(self, j: int) -> tuple[Region, int]:
         c1, k = self.cell(j)  # type: ignore[misc]
+        dots = 0
+        while self.tok(k + dots) == "." and dots < 3:
+            dots += 1  # "(1,1)..(3,3)": a range, never a sentence's end between two cells
+        if dots >= 2 and self.cell(k + dots):
+            c2, k2 = self.cell(k + dots)  # type: ignore[misc]
+            return R.rectangle(c1, c2, self.w, self.h), k2
         if self.tok(k) in ("to", "-", "through", "thru", "until", "till") and self.cell(k + 1):
             c2, k2 = self.cell(k + 1)  # type: ignore[misc]
             return R.rectangle(c1, c2, self.w, self.h), k2

@@ -26,11 +26,35 @@ class _RangeForms(_ReaderBase):
 
     def _read_range(self, j: int) -> _Result | _Pass:
         """Relative ranges, one-axis ranges and corner blocks; NEXT for other words."""
-        for reader in (self._read_meeting, self._read_relative, self._read_axis_range, self._read_block):
+        for reader in (self._read_meeting, self._read_cornered, self._read_relative, self._read_axis_range, self._read_block):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r
         return _Pass.NEXT
+
+    def _read_cornered(self, j: int) -> _Result | _Pass:
+        """A rectangle said by its corners after the noun: "(the area) with corners (at) A and B",
+        "whose (opposite) corners are A and B", "with A and B as (its) corners"; NEXT otherwise."""
+        t = self.tok
+        if t(j) not in ("with", "whose", "having", "has"):
+            return _Pass.NEXT
+        k = j + 1 + (t(j + 1) in ("its", "the", "opposite"))
+        k += t(k) == "opposite"
+        named = t(k) in ("corners", "corner")  # "with corners at A and B" (else "with A and B as corners")
+        k += named * (1 + (t(k + 1) in ("at", "are", "of", "being")))
+        first = self.cell(k)
+        second = self.cell(first[1] + 1) if first is not None and t(first[1]) in ("and", ",", "to", "&") else None
+        if first is None or second is None:
+            return _Pass.NEXT
+        end = second[1]
+        if not named:
+            end += t(end) == "as"
+            end += t(end) in ("its", "the", "opposite")
+            end += t(end) == "opposite"
+            if t(second[1]) != "as" or t(end) != "corners":
+                return _Pass.NEXT  # "with (1, 1) and (3, 3)": two cells said with something, no corners
+            end += 1
+        return R.rectangle(first[0], second[0], self.w, self.h), end
 
     def _read_meeting(self, j: int) -> _Result | _Pass:
         """Where a row and a column meet: "the intersection of row 4 and column 3", "where row 4
