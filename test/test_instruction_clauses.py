@@ -282,3 +282,25 @@ def test_a_place_said_first_is_given_its_action_by_name_in_a_later_sentence():
     # a later task over a larger region gives the place no action of its own
     with pytest.raises(InstructionError):
         parse_instruction("A mast stands on row 3. Search everything.", W, H)
+
+
+@pytest.mark.parametrize("text,expected", [
+    # a place said to be a thing we do not know, then given its action in a later sentence
+    ("The first column is a farm track; skip it.", {K.SKIP: col(0)}),
+    # a manner alone after a task of flying, in its sentence, is that task's manner
+    ("The runner was heading for quadrant IV. Go over it twice, slowly.", {K.FOCUS: QUAD4}),
+    # a note in brackets never cuts a list under one verb
+    ("keep off the left column (the canal) and row 9 (wind turbines).", {K.AVOID: col(0) | row(9)}),
+])
+def test_later_actions_manners_and_notes_in_brackets(text, expected):
+    assert kinds(text) == expected
+
+
+@pytest.mark.parametrize("text", [
+    "row 3 (mast). Search everything.",  # a note in brackets is still an unread word beside the place
+    "cover row 3 (off limits)",  # a bracket with words we read is read
+    "Search row 3. Row 3 is a quarry.",  # the predicate after the task may be a warning
+])
+def test_notes_and_predicates_that_may_be_hazards_still_refuse(text):
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

@@ -18,7 +18,7 @@ The rules, exactly (tokens after typo correction):
 
 from __future__ import annotations
 
-from skypilot.instruction.context import context_at
+from skypilot.instruction.context import NOTE, context_at
 from skypilot.instruction.lexicon import _FILLER, _LEX, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS, VOCABULARY
 from skypilot.instruction.tokens import Token
 
@@ -48,6 +48,7 @@ _SENTENCE_ENDS = {".", ";", "!", "?", "\n"}
 
 
 ASIDE_MARK = "<aside>"  # the text of the one token an aside is folded into
+NOTE_MARK = "<note>"  # ... and a note in brackets: unread words (a reason, a name) that never cut the phrase
 
 
 def fold_asides(clean: str, toks: list[Token], width: int, height: int) -> tuple[list[Token], list[str]]:
@@ -65,7 +66,7 @@ def fold_asides(clean: str, toks: list[Token], width: int, height: int) -> tuple
             continue
         end, what = found
         notes.append(f"'{clean[toks[i].start:toks[end - 1].end]}' read as {what}")
-        out.append(Token(ASIDE_MARK, toks[i].start, toks[end - 1].end))
+        out.append(Token(NOTE_MARK if what == NOTE else ASIDE_MARK, toks[i].start, toks[end - 1].end))
         i = end
     return out, notes
 

@@ -27,6 +27,7 @@ from skypilot.instruction.lexicon import _LEX, _REGION_WORDS, SHAPE_WORDS
 from skypilot.instruction.tokens import Token
 
 _ENDS = {".", ";", "!", "?", "\n"}
+NOTE = "a note in brackets, not a task"
 _CLAUSE_ENDS = _ENDS | {",", ":"}
 _SIZE_ADJECTIVES = {"big", "small", "large", "huge", "tiny", "long", "short", "thin", "narrow", "wide", "broad",
                     "square", "rectangular", "flat", "open", "tall", "deep", "shallow", "little", "vast",
@@ -154,8 +155,29 @@ def _referred_to(toks: list[Token], end: int) -> bool:
     return False
 
 
+def _parenthetical(toks: list[Token], i: int) -> int:
+    """End of "(the highway)", "(power line)" at ``i``: a bracket of words we do not know (and
+    articles), a name or a reason said of the place before it; or 0 (a bracket with any word we
+    read, "(danger)", "(3, 4)", is read as before)."""
+    if toks[i].text != "(":
+        return 0
+    k = i + 1
+    while k < len(toks) and k - i <= 5 and toks[k].text != ")":
+        k += 1
+    if k >= len(toks) or toks[k].text != ")" or k == i + 1:
+        return 0
+    words = [t.text for t in toks[i + 1:k]]
+    if any(not w.isalpha() or w in _REGION_WORDS or w in SHAPE_WORDS for w in words) or any(
+            tuple(words[a:b]) in _LEX for a in range(len(words)) for b in range(a + 1, len(words) + 1)):
+        return 0  # "(off limits)", "(danger)", "(row 3)": read
+    return k + 1
+
+
 def context_at(toks: list[Token], i: int, width: int, height: int) -> tuple[int, str] | None:
     """The end of a clause of context starting at token ``i`` and what it is, or None."""
+    bracket = _parenthetical(toks, i)
+    if bracket:
+        return bracket, NOTE
     if not _starts_clause(toks, i) or toks[i].text in _CLAUSE_ENDS:
         return None
     end = _clause_end(toks, i)

@@ -290,7 +290,7 @@ def _add_directive(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, region:
     # region is a Special only when is_rest (mypy cannot narrow through the flag)
     r.directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))  # type: ignore[arg-type]
     if isinstance(region, Region):
-        r.tasks_at.append((region.cells, p.sentence))
+        r.tasks_at.append((region.cells, p.said_until))
     if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
         r.directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
 

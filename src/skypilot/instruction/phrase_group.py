@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from skypilot.instruction.asides import NOTE_MARK
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.phrase_lex import _TASK_CUES
 from skypilot.instruction.regions import Item, Special
@@ -37,6 +38,7 @@ class _Phrase:
     kept: list[Special] = field(default_factory=list)
     exclaimed: bool = False  # its sentence ends in "!" ("Careful!!")
     sentence: int = 0
+    said_until: int = 0  # the last sentence its words come from (a later "skip it" merged in)
 
     @property
     def empty(self) -> bool:
@@ -147,7 +149,7 @@ class _Grouper:
                 self.then_next, self.rel_lead = True, None
             elif self.rel_lead == "before":  # "before Y, X": X is flown before Y
                 self.swap_next, self.rel_lead = True, None
-            cur.sentence = self.sentence
+            cur.sentence = cur.said_until = self.sentence
             self.phrases.append(cur)
         self.cur = _Phrase()
 
@@ -155,6 +157,9 @@ class _Grouper:
         """Read one item (``nxt``: the one after it); False when it does not count as ``prev``."""
         kind = it.kind
         if kind is It.ASIDE:
+            if it.value == NOTE_MARK:  # "(the highway)": words not read, but the list goes on past them
+                self.unknown.append(it)
+                self.cur.has_unknown = True
             return False  # a measure, a time, a name, a count: nothing of a task
         if kind is It.UNKNOWN:
             if self.prev is not None and self.prev.kind is It.NEG and self.cur.neg_pending:

@@ -3,7 +3,7 @@ cues and margins read where they stand."""
 
 from __future__ import annotations
 
-from skypilot.instruction.asides import ASIDE_MARK
+from skypilot.instruction.asides import ASIDE_MARK, NOTE_MARK
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.lexicon import _FILLER, _LEX, VOCABULARY, Cat, It
 from skypilot.instruction.phrase_spoken import no_place, spoken_form
@@ -28,7 +28,7 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
         if t == "?" and _avoid_cue_at(toks, i + 1):
             i += 1  # "the southern half? no-go": the question names what the prohibition is about
             continue
-        if t == ASIDE_MARK:  # "a thirty metre mast", "until 1400": no place (asides.fold_asides)
+        if t in (ASIDE_MARK, NOTE_MARK):  # "a thirty metre mast", "until 1400", "(the highway)" (asides.fold_asides)
             items.append(Item(It.ASIDE, t, i, i + 1))
             i += 1
             continue

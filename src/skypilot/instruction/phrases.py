@@ -103,10 +103,16 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
                 merged.append(last)
             last.cues.extend(p.cues)
             last.items.extend(p.items)
+            last.said_until = p.said_until
             last.only |= p.only
             last.intens += p.intens
             last.factor = p.factor or last.factor
             last.margin = max(last.margin, p.margin)
+            continue
+        if last is not None and _manner_of(last, p):
+            last.cues.extend(p.cues)  # "Go over it twice, slowly.": the manner of the task before
+            last.items.extend(p.items)
+            last.intens += p.intens
             continue
         if last is not None and last.regions and not p.cues and not p.regions and p.pronoun and p.neg_pending and any(
             c in (Cat.MOVE, Cat.TRANSIT) for c, _, _ in last.cues
@@ -121,6 +127,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
         if last is not None and _repeats(last, p):
             last.items.extend(p.items)  # "rows 0 to 2 were done; skip those", "danger at X; keep out"
             last.cues.extend(p.cues)
+            last.said_until = p.said_until
             continue
         if last is not None and _refers_back(last, p):
             p.regions = list(last.regions)  # "... the rectangle (5, 5)-(9, 9). Scan it meticulously."
@@ -132,6 +139,16 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
                 del merged[len(merged) - len(_listed_before(merged)):]
         merged.append(p)
     return merged
+
+
+def _manner_of(last: _Phrase, p: _Phrase) -> bool:
+    """``p`` is a manner alone (adverbs, no verb, no place, no negation) said after a task of flying
+    in the same sentence: it is that task's manner, not a task over the whole field."""
+    flying = bool(last.cues) and not any(c in (Cat.AVOID, Cat.SKIP, Cat.STAY) or n for c, n, _ in last.cues)
+    return (last.role == p.role == "task" and flying and (bool(last.regions) or last.pronoun)
+            and last.said_until == p.sentence and bool(p.cues) and not p.regions and not p.pronoun
+            and not p.neg_pending and p.marker is None and not p.only
+            and all(c in (Cat.FOCUS, Cat.RAPID) and not n and not v for c, n, v in p.cues))
 
 
 def _listed_before(merged: list[_Phrase]) -> list[_Phrase]:

@@ -91,6 +91,9 @@ def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list
         later = [x for x in items[i + 1:] if x.start > k]
         end = next((j for j, x in enumerate(later) if x.kind is It.SEP), len(later))
         told = any(x.kind in (It.CUE, It.PRONOUN) for x in later[:end])  # "..., so search it thoroughly"
+        sentence = sum(x.kind is It.SEP for x in items[:i])
+        # "The last column is a road; skip it.": the place is given its action in a later sentence
+        told |= any(c == it.value.cells and at > sentence for c, at in r.tasks_at)
         if nxt is not None and nxt.start == k and nxt.kind is It.UNKNOWN and not told:
             shown = r.clean[r.toks[it.start].start:r.toks[nxt.end - 1].end]
             raise InstructionError(f"'{shown}': '{nxt.value}' was not understood and may forbid the place; "
