@@ -17,23 +17,16 @@ from .watchdog import Stall
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 S = BridgeState
-# PX4's position estimate against SIH's truth in mission flights (0.3-0.5 m, up to 0.62 m):
-# the leg guard holds a vehicle farther than half a cell less this from its legs
-MISSION_ESTIMATE_ERROR_M = 0.5
 
 
 class BridgeWatch:
     short_stop: ShortStop  # set by _watch
-    # mission items (seq, point) the bridge moved on from / resumed from a hold: set by _watch
-    moved_on: set[tuple[int, tuple[float, float]]]
-    resumed: set[tuple[int, tuple[float, float]]]
 
     def _watch(self) -> None:
         """10 Hz while the bridge flies (its own flight: flying, or holding between plans)."""
         # the watch's own detector: a vehicle PX4 leaves standing short of an item, off its cell
         self.short_stop = ShortStop(ResumeConfig(self.config.limits.resolution,
                                                  window_s=self.config.mission_nudge_s or 1.0))
-        self.moved_on, self.resumed = set(), set()
         while not self._watch_stop.wait(0.1):
             try:
                 self._watch_once(time.monotonic())
@@ -69,7 +62,6 @@ class BridgeWatch:
         if self.nudge.update(now, seq, position, target) == NONE:
             return
         away = math.hypot(position[0] - target[0], position[1] - target[1])
-        self._note(self.moved_on, seq)
         with self._lock:
             self.progress.reached.add(seq)
             self._cells_reached = self.progress.cells_reached
@@ -104,7 +96,6 @@ class BridgeWatch:
                     "without getting closer: holding, then resuming from item %d (resume %d of %d)",
                     seq, target[0], target[1], away, seq, self.short_stop.resumes,
                     self.short_stop.config.max_resumes)
-        self._note(self.resumed, seq)
         self._pool.submit(self._back_to_leg, self._stops, "stopped short")
 
     def _guard_leg(self, now: float) -> None:
@@ -120,40 +111,15 @@ class BridgeWatch:
         ahead = max([seq, *(s + 1 for s in self.progress.reached)])
         leg = cells[max(seq - 2, 0):ahead + 1]
         limits = self.config.limits
-        guard = self.leg_guard
-        # off the legs' line by more than half a cell less PX4's estimate error on SIH
-        guard.cross_m = limits.resolution / 2 - MISSION_ESTIMATE_ERROR_M
-        lines = [ln for k in range(seq, ahead + 1) if (ln := self._line_into(k)) is not None]
-        if guard.update((position[0], position[1]), leg, limits.resolution, limits.origin,
-                        legs=lines) != LEFT:
+        if self.leg_guard.update((position[0], position[1]), leg, limits.resolution,
+                                 limits.origin) != LEFT:
             return
         self._guard_busy.set()
         self.watchdog.restart_clock(now)
-        where = (f"{guard.away_m:.2f} m outside the cells of its leg" if guard.away_m > 0 else
-                 f"{guard.off_line_m:.2f} m off the line of its leg")
-        log.warning("mission item %d: the vehicle is %s, at (%.2f, %.2f): PX4's trajectory left "
-                    "the plan; holding, then on to the item", seq, where, position[0], position[1])
-        self._note(self.resumed, seq)
+        log.warning("mission item %d: the vehicle is %.2f m outside the cells of its leg, at "
+                    "(%.2f, %.2f): PX4's trajectory left the plan; holding, then on to the item",
+                    seq, self.leg_guard.away_m, position[0], position[1])
         self._pool.submit(self._back_to_leg, self._stops, "held off the leg")
-
-    def _note(self, items: set[tuple[int, tuple[float, float]]], k: int) -> None:
-        if (key := self._item_key(k)) is not None:
-            items.add(key)
-
-    def _item_key(self, k: int) -> tuple[int, tuple[float, float]] | None:
-        """Mission item ``k`` as (seq, its point): a replanned mission reuses the numbers."""
-        return (k, self._plan[k - 1]) if 1 <= k <= len(self._plan) else None
-
-    def _line_into(self, k: int) -> tuple[tuple[float, float], tuple[float, float]] | None:
-        """The straight leg PX4 flies into item ``k``: from item k - 1's point, when PX4 flew
-        to that point itself (not item 1, whose leg starts wherever the vehicle was, and after
-        which a mission uploaded in flight may skip; not an item the bridge moved on from) and
-        did not resume item ``k`` from a hold (then PX4 flies from the hold's point)."""
-        start, end = self._item_key(k - 1), self._item_key(k)
-        if (start is None or end is None or k - 1 < 2 or start in self.moved_on
-                or end in self.resumed):
-            return None
-        return start[1], end[1]
 
     def _back_to_leg(self, since: int, why: str) -> None:
         """Hold (AUTO.LOITER) until the vehicle has slowed (or 3 s), then AUTO.MISSION again

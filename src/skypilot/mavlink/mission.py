@@ -94,10 +94,11 @@ def missions_equal(a: Sequence[MissionItem], b: Sequence[MissionItem]) -> bool:
 
 
 # A hold at a turn makes PX4 (multicopter) brake to a stop on the item before it turns: with a
-# hold time its navigator leaves the next item out of the setpoint triplet. Without it PX4 takes
-# the corner at speed, and on SIH its trajectory and estimate swung the vehicle into obstacle
-# cells beside the next leg (docs/px4_mission_mode.md).
-TURN_HOLD_S = 0.5
+# hold time its navigator leaves the next item out of the setpoint triplet. Off (0) in the
+# bridge: on PX4 SIH 0.5 s holds made PX4 hover short of the items (its velocity estimate off by
+# 0.3-0.7 m/s) more often, slower (68 % covered in 300 s) and with no fewer truth entries
+# (docs/px4_mission_mode.md, run a1).
+TURN_HOLD_S = 0.0
 
 
 def turns(points_latlon: Sequence[tuple[float, float]], min_deg: float = 10.0) -> set[int]:
