@@ -304,3 +304,9 @@ def test_later_actions_manners_and_notes_in_brackets(text, expected):
 def test_notes_and_predicates_that_may_be_hazards_still_refuse(text):
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+def test_nothing_else_said_alone_limits_the_task_before():
+    spec = parse_instruction("Search columns 0 to 4. Nothing else today.", W, H)
+    assert spec.default_kind is K.SKIP
+    assert [(d.kind, len(d.cells)) for d in spec.directives] == [(K.COVER, 50)]

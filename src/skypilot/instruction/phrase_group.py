@@ -135,6 +135,8 @@ class _Grouper:
     def close(self) -> None:
         """Finish the current phrase (if it says anything) and start a new one."""
         cur = self.cur
+        if cur.empty and cur.only and not cur.has_unknown and self.phrases and self.phrases[-1].said_until == self.sentence - 1:
+            self.phrases[-1].only = True  # "Search columns 0 to 19. Nothing else today.": only the task before
         if not cur.empty:
             if self.pending_marker and cur.marker is None:
                 cur.marker = self.pending_marker
