@@ -859,3 +859,16 @@ def test_bounded_and_meeting_form(text: str, want: dict) -> None:
 def test_a_region_bounded_by_one_cell_is_refused() -> None:
     with pytest.raises(InstructionError, match="two opposite corners"):
         parse_instruction("avoid the area bounded by (1, 1)", W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the two ends alone were avoided (the cells between flown), or an open end read past the far one
+    ("keep off from x=1 over to x=4", {K.AVOID: box(1, 0, 4, 9)}),
+    ("avoid (6,6) up to (8,8)", {K.AVOID: box(6, 6, 8, 8)}),
+    ("stay out of (0,0) all the way to (2,1)", {K.AVOID: box(0, 0, 2, 1)}),
+    ("skip from row 2 up to row 4", {K.SKIP: box(0, 2, 9, 4)}),
+    ("avoid rows 3 up to 5", {K.AVOID: box(0, 3, 9, 5)}),
+    ("fly fast over columns 1 through to 3", {K.RAPID: box(1, 0, 3, 9)}),
+])
+def test_a_range_said_with_how_far_it_goes_holds_every_line_between(text: str, want: dict) -> None:
+    assert kinds(text) == want

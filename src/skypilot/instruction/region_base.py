@@ -31,7 +31,7 @@ _COMPASS_ENDS.update(dict.fromkeys(("south", "southward", "southwards", "below",
 _COMPASS_ENDS.update(dict.fromkeys(("east", "eastward", "eastwards"), ("x", True)))
 _COMPASS_ENDS.update(dict.fromkeys(("west", "westward", "westwards"), ("x", False)))
 _SIZE_UNITS = ("cell", "square")  # "a 3-cell by 3-cell block"
-_WAY_TO = ("up", "down", "right", "left", "over", "across", "all", "the", "way", "right")
+_WAY_TO = ("up", "down", "right", "left", "over", "across", "all", "the", "way", "through", "on")
 _OFFSET_WAYS = {"across": "x", "along": "x", "east": "x", "right": "x", "over": "x", "up": "y", "north": "y"}
 _OFFSET_UNITS = {"cell", "cells", "square", "squares", "column", "columns", "row", "rows", "places", "steps"}
 
@@ -136,6 +136,14 @@ class _ReaderBase:
             return self._axis_region(axis, lo, hi), k
         return self._axis_region(axis, lo, far) if end[0] else self._axis_region(axis, 0, hi), end[1]
 
+    def way_to(self, k: int) -> int:
+        """After "up to", "over to", "through to", "all the way (up) to", "right up to" at ``k``:
+        the index after "to" (the far end comes next), or ``k`` where no such words stand."""
+        j = k
+        while self.tok(j) in _WAY_TO and j - k < 5:
+            j += 1
+        return j + 1 if j > k and self.tok(j) == "to" else k
+
     def numlist(self, i: int) -> tuple[list[tuple[int, int]], int]:
         """``2``, ``2-4``, ``2 to 4``, ``2, 3 and 5`` -> inclusive ranges."""
         out: list[tuple[int, int]] = []
@@ -145,7 +153,11 @@ class _ReaderBase:
             if a is None:
                 break
             j += 1
-            if self.tok(j) in ("-", "to", "through", "thru", "until", "till") and j + 1 < len(self.t) and _num(self.t[j + 1]) is not None:
+            way = self.way_to(j)  # "2 up to 5", "2 through to 5", "2 all the way to 5"
+            if way > j and way < len(self.t) and _num(self.t[way]) is not None:
+                out.append((a, _num(self.t[way])))  # type: ignore[arg-type]
+                j = way + 1
+            elif self.tok(j) in ("-", "to", "through", "thru", "until", "till") and j + 1 < len(self.t) and _num(self.t[j + 1]) is not None:
                 out.append((a, _num(self.t[j + 1])))  # type: ignore[arg-type]
                 j += 2
             else:
@@ -295,6 +307,10 @@ class _ReaderBase:
             dots += 1  # "(1,1)..(3,3)": a range, never a sentence's end between two cells
         if dots >= 2 and self.cell(k + dots):
             c2, k2 = self.cell(k + dots)  # type: ignore[misc]
+            return R.rectangle(c1, c2, self.w, self.h), k2
+        far = self.way_to(k)  # "(2,2) up to (4,4)", "(1,1) all the way to (3,3)"
+        if far > k and self.cell(far):
+            c2, k2 = self.cell(far)  # type: ignore[misc]
             return R.rectangle(c1, c2, self.w, self.h), k2
         if self.tok(k) in ("to", "-", "through", "thru", "until", "till") and self.cell(k + 1):
             c2, k2 = self.cell(k + 1)  # type: ignore[misc]

@@ -147,15 +147,18 @@ class _RangeForms(_ReaderBase):
         t = self.tok
         if t(j) in ("from", "between"):
             axis, a, k = self.axis_value(j + 1)
-            compass = self.compass_end(axis, k) if axis and a is not None and t(j) == "from" else None
-            if compass is None and axis and a is not None and t(j) == "from" and t(k) in (
+            far = self.way_to(k)  # "from column 3 up to column 6": a far end said, no open end
+            ends = far > k and (self.axis_value(far)[1] is not None or _num(self.t[far] if far < len(self.t) else None) is not None)
+            compass = self.compass_end(axis, k) if axis and a is not None and t(j) == "from" and not ends else None
+            if compass is None and not ends and axis and a is not None and t(j) == "from" and t(k) in (
                     "up", "upwards", "onwards", "down", "downwards"):
                 compass = t(k) in ("up", "upwards", "onwards"), k + 1  # "from row 6 up", "from column 3 onwards"
             if compass is not None:  # "from row 6 northwards", "from column 3 to the east", "from row 2 down to the bottom"
                 far = (self.h if axis == "y" else self.w) - 1
                 return self._axis_region(axis, a, far) if compass[0] else self._axis_region(axis, 0, a), compass[1]  # type: ignore[arg-type]
-            if not axis or a is None or t(k) not in ("to", "and", "-", "through", "thru", "until", "till"):
+            if not axis or a is None or (far == k and t(k) not in ("to", "and", "-", "through", "thru", "until", "till")):
                 return _Pass.NEXT
+            k = far - 1 if far > k else k
             axis2, b, k2 = self.axis_value(k + 1)
             if axis2 and axis2 != axis:
                 return _Pass.NEXT
@@ -180,8 +183,9 @@ class _RangeForms(_ReaderBase):
         if len(ranges) != 1:
             return _Pass.NEXT if not ranges else None
         (lo, hi), other = ranges[0], {"x": "y", "y": "x"}[t(j)]
-        if lo == hi and t(k2) in ("to", "-", "through", "thru", "until", "till"):
-            axis2, b, k5 = self.axis_value(k2 + 1)  # "y = 30 to y = 35": the strip, never its two ends
+        far = self.way_to(k2)  # "x=1 over to x=4"
+        if lo == hi and (far > k2 or t(k2) in ("to", "-", "through", "thru", "until", "till")):
+            axis2, b, k5 = self.axis_value(far if far > k2 else k2 + 1)  # "y = 30 to y = 35": the strip, never its two ends
             if axis2 == t(j) and b is not None:
                 return self._axis_pair(t(j), lo, b, k5)
         k3 = k2 + (t(k2) in (",", "and"))
