@@ -310,3 +310,17 @@ def test_nothing_else_said_alone_limits_the_task_before():
     spec = parse_instruction("Search columns 0 to 4. Nothing else today.", W, H)
     assert spec.default_kind is K.SKIP
     assert [(d.kind, len(d.cells)) for d in spec.directives] == [(K.COVER, 50)]
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Tractor 2 is parked at (0, 0) for the next 30 minutes, stay clear.", {K.AVOID: {(0, 0)}}),
+    ("Attention all: row 9 has loose rock, do not fly below 40 m there.", {K.AVOID: row(9)}),
+    ("Search everything except the middle, which is the duck pond.", {K.SKIP: set(R.center(W, H).cells)}),
+])
+def test_names_heights_times_and_a_reason_said_of_an_exception(text, expected):
+    assert kinds(text) == expected
+
+
+def test_the_rest_with_an_order_word_takes_the_manner_after_it():
+    spec = parse_instruction("Search row 0 first. The rest afterwards, quickly.", W, H)
+    assert [(d.kind, len(d.cells), d.order) for d in spec.directives] == [(K.COVER, 10, 0), (K.RAPID, 90, 1)]

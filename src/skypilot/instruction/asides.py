@@ -8,10 +8,13 @@ The rules, exactly (tokens after typo correction):
 
 * measure: a number, then a unit of length, height, weight, speed or angle, unless a distance
   or shape word follows the unit ("away", "from", "clear", "around", "wide", "deep", a region word);
+  with "below" / "above" / "under" before it, a height ("do not fly below 50 m there");
 * time: a number, then a unit of time or a clock word ("minutes", "hours", "pm", "utc"); or a
   clock time (hhmm with hh <= 24 and mm < 60, or h:mm) after a time word ("until", "by", "at" ...);
+  "next" / "past" ... before a duration ("for the next 30 minutes", "the next hour");
 * name: at a sentence start, a word that is no region word, then a number, then "here",
-  "calling", "reporting", "speaking", ":" or "to" + an addressee ("Engine 4 to drone");
+  "calling", "reporting", "speaking", ":", "to" + an addressee ("Engine 4 to drone") or a verb
+  ("Helicopter 2 is refuelling at (0, 0)");
 * count: after a sentence start, a comma or a verb of being / having / finding, a number, then
   a word outside the vocabulary ("there is one transformer", "two hikers were seen").
 """
@@ -37,6 +40,9 @@ _TIME_WORDS = {"until", "till", "til", "by", "at", "from", "before", "after", "s
 _DISTANCE_WORDS = {"away", "from", "clear", "around", "round", "of", "off", "out", "beyond", "past", "radius",
                    "buffer", "margin", "distance", "either", "each", "wide", "deep", "thick", "broad", "across",
                    "in", "inside", "within", "outside", "into", "square", "squared", "x", "by"}
+_SPAN_WORDS = {"next", "coming", "past", "last", "following"}
+_TIME_NOUNS = {"hour", "hours", "minute", "minutes", "day", "days", "week", "while", "half-hour", "fortnight"}
+_NAME_VERBS = {"is", "was", "has", "will", "reports", "says", "needs"}  # "Helicopter 2 is refuelling at (0, 0)"
 _CALL_WORDS = {"here", "calling", "reporting", "speaking", ":"}
 _ADDRESSEES = {"drone", "pilot", "operator", "uav", "base", "control", "command", "all", "everyone", "team",
                "aircraft", "copter", "air"}
@@ -128,12 +134,22 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         end = _clock(toks, i + 1)
         if end and (t.text != "to" or _word(toks, i - 2) in _TIME_WORDS):
             return end, "a time, not a place"
+    if t.text in ("below", "above", "under", "beneath", "lower", "higher") and i + 1 < len(toks):
+        height = _measure(toks, i + 1 + (_word(toks, i + 1) == "than"))
+        if height is not None and height[1].startswith("a measure"):
+            return height[0], "a height, not a place"  # "do not fly below 50 m there"
+    if t.text in _SPAN_WORDS and i + 1 < len(toks):
+        if _word(toks, i + 1) in _TIME_NOUNS:
+            return i + 2, "a time, not a place"  # "for the next hour"
+        later = _measure(toks, i + 1)
+        if later is not None and later[1].startswith("a time"):
+            return later[0], "a time, not a place"  # "for the next 30 minutes": "next" is no "then"
     lead = _word(toks, i - 1)
     at_start = i == 0 or lead in _SENTENCE_ENDS
     if (at_start and t.is_word and t.text not in _REGION_WORDS and t.text not in SHAPE_WORDS
             and (t.text not in VOCABULARY or t.text in _FILLER) and i + 1 < len(toks) and toks[i + 1].is_num):
         after = _word(toks, i + 2)
-        if after in _CALL_WORDS or (after == "to" and _word(toks, i + 3) in _ADDRESSEES):
+        if after in _CALL_WORDS or (after == "to" and _word(toks, i + 3) in _ADDRESSEES) or after in _NAME_VERBS:
             return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here"
     if _number(t) and _word(toks, i + 1) in _LABEL_NOUNS and _word(toks, i + 2) in (":", "-"):
         return i + 2, "a count, not a place"  # "one obstacle: a pylon at (7, 3)": a list's label

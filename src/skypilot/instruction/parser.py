@@ -202,7 +202,9 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
     cells = frozenset().union(*(x.cells for x in p.regions if isinstance(x, Region)))
     if all(isinstance(x, Region) for x in p.regions) and cells:
-        r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown, p.sentence))
+        # a pronoun's place given a task before ("skip the middle, which is the lake"): the words are its reason
+        before = len(r.tasks_at) if p.pronoun else 0
+        r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown, p.sentence, before))
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
 
@@ -210,9 +212,11 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
 def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:
     """A region named with no action whose every cell the reading avoids says nothing new."""
     avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
-    for said, cells, unread, sentence in r.orphans:
+    for said, cells, unread, sentence, before in r.orphans:
         if cells <= avoided and said in r.unparsed:
             r.unparsed.remove(said)
+        elif any(c == cells for c, _ in r.tasks_at[:before]) and said in r.unparsed:
+            r.unparsed.remove(said)  # as "skip row 3, it's a road" always was: a reason, its words unread
         elif any(c == cells and at > sentence for c, at in r.tasks_at) and said in r.unparsed:
             # "The kids were playing near the centre. Comb the centre.": the place is given its action
             # by name in a later sentence (a place said after its task stays refused: it may be a warning)
@@ -293,6 +297,7 @@ def _add_directive(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, region:
         r.tasks_at.append((region.cells, p.said_until))
     if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
         r.directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
+        r.tasks_at.append((R.union(ex_regs).cells, p.said_until))
 
 
 def _resolve(r: _Reading) -> list[Directive]:

@@ -338,8 +338,8 @@ class _Grouper:
 
     def _order(self, it: Item, nxt: Item | None) -> None:
         at_end = nxt is None or nxt.kind in (It.SEP, It.CONN)
-        if it.value in ("first", "finally") and self.cur.regions and at_end:
-            self.cur.marker = it.value  # "cover quadrant IV first"
+        if self.cur.regions and at_end and (it.value in ("first", "finally") or not self.cur.cues):
+            self.cur.marker = str(it.value)  # "cover quadrant IV first", "the rest afterwards, quickly"
         else:
             self.close()
             self.pending_marker = it.value  # type: ignore[assignment]

@@ -20,7 +20,8 @@ _NO_NEED = sorted((tuple(p.split()) for p in (
     "no need to", "there is no need to", "there's no need to", "don't need to", "do not need to", "needn't",
     "need not", "you don't have to", "you do not have to", "no need for you to")), key=len, reverse=True)
 _DETERMINERS = {"the", "a", "an", "its", "their", "our", "his", "her", "that's", "this"}
-_HEADERS = {"quick", "quickly", "urgent", "urgently", "update", "note", "important", "fast", "careful", "correction"}
+_HEADERS = {"quick", "quickly", "urgent", "urgently", "update", "note", "important", "fast", "careful", "correction",
+            "attention"}
 _HEDGED = {("it", "is"), ("it's",), ("that", "is"), ("that's",), ("they", "are"), ("they're",), ("this", "is"),
            ("those", "are"), ("it", "was"), ("that", "was")}
 
@@ -131,7 +132,7 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
         items.append(Item(It.EXCEPT, True, i, i + 1))  # "all of it bar the bottom two rows"
         return i + 1
     if t in _HEADERS and (i == 0 or prev in _SEPARATORS) and (
-            nxt == ":" or nxt in ("one", "note", "update", "thing") and _word(toks, i + 2) == ":"):
+            nxt == ":" or nxt in ("one", "note", "update", "thing", "all", "everyone") and _word(toks, i + 2) == ":"):
         return i + 2 + (nxt != ":")  # "quick: col 0 no-go, ...", "quick one: ...": the tone of what follows
     if t == "last" and nxt in _REPORTED:
         return i + 1  # "the dog was last seen in X": when, not "finally"

@@ -39,7 +39,8 @@ class _Reading:
     avoid_sentences: set[int] = field(default_factory=set)  # sentences that gave an avoid directive
     # regions named with no action: (what ``unparsed`` says, their cells); one the reading avoids
     # anyway is no loose end ("a crane by column 4, so keep away from column 4")
-    orphans: list[tuple[str, frozenset[tuple[int, int]], bool, int]] = field(default_factory=list)  # + words not read, sentence
+    # + words not read, its sentence, and (for a pronoun) how many tasks came before it
+    orphans: list[tuple[str, frozenset[tuple[int, int]], bool, int, int]] = field(default_factory=list)
     # the cells of each task's region and its sentence: a place said first with no action may be given one later
     tasks_at: list[tuple[frozenset[tuple[int, int]], int]] = field(default_factory=list)
     inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
