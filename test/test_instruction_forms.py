@@ -872,3 +872,11 @@ def test_a_region_bounded_by_one_cell_is_refused() -> None:
 ])
 def test_a_range_said_with_how_far_it_goes_holds_every_line_between(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("please search careful the down-left quarter", {K.FOCUS: cells(R.quadrant(3, W, H))}),
+    ("the down right corner is finished, skip", {K.SKIP: cells(R.quadrant(4, W, H))}),
+])
+def test_down_with_a_side_is_the_bottom_corner(text: str, want: dict) -> None:
+    assert kinds(text) == want

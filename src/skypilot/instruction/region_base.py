@@ -250,10 +250,11 @@ class _ReaderBase:
         t = self.tok
         j += t(j) in ("far", "extreme", "very")  # "the far north-west corner"
         a, b = t(j), t(j + 1)
+        vert = {**_VERT, "down": "south"}  # "the down-left quarter" (a non-native speaker's bottom-left)
         if a in _COMPASS2:
             name, k = _CORNER_OF_QUAD[_COMPASS2[a][0]], j + 1
-        elif (a in _VERT and b in _HORIZ) or (a in _HORIZ and b in _VERT):
-            v, hz = (_VERT[a], _HORIZ[b]) if a in _VERT else (_VERT[b], _HORIZ[a])
+        elif (a in vert and b in _HORIZ) or (a in _HORIZ and b in vert):
+            v, hz = (vert[a], _HORIZ[b]) if a in vert else (vert[b], _HORIZ[a])
             name, k = _CORNER_OF_QUAD[_QUAD_OF[(v, hz)]], j + 2
         else:
             return None

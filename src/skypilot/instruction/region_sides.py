@@ -12,7 +12,6 @@ from skypilot.instruction.lexicon import (
     _HALF_NOUNS,
     _HORIZ,
     _ORDINALS,
-    _QUAD_OF,
     _QUAD_WORDS,
     _ROMAN,
     _VERT,
@@ -75,10 +74,10 @@ class _SideForms(_CountedForms):
             return R.cell((x * (w - 1), y * (h - 1)), w, h), corner[1] + (t(corner[1]) == "cell")
         if a in _COMPASS2:
             return R.quadrant(_COMPASS2[a][0], w, h), j + 1
-        if (a in _VERT and t(j + 1) in _HORIZ) or (a in _HORIZ and t(j + 1) in _VERT):
-            v, hz = (_VERT.get(a), _HORIZ.get(t(j + 1))) if a in _VERT else (_VERT[t(j + 1)], _HORIZ[a])
-            k = j + 2 + (t(j + 2) == "hand")
-            return R.quadrant(_QUAD_OF[(v, hz)], w, h), k  # type: ignore[index]
+        if corner is not None and (a in _VERT or a in _HORIZ or a == "down"):
+            k = corner[1] - (t(corner[1] - 1) in ("corner", "corners"))  # "top left", "the down-left quarter"
+            k += t(k) == "hand"
+            return R.quadrant({v: q for q, v in _CORNER_OF_QUAD.items()}[corner[0]], w, h), k
         return _Pass.NEXT
 
     def _read_side(self, j: int) -> _Result | _Pass:
