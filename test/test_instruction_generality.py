@@ -450,8 +450,9 @@ def test_the_search_is_limited_to_is_only() -> None:
 
 def test_the_refusal_of_a_place_with_unread_words_names_the_place() -> None:
     # a pronoun clause ("..., which has a fence") has no words of its own to quote: the place is named
+    # (of a place that has a task of its own, "except row 9, which has a fence", it is the reason: read)
     with pytest.raises(InstructionError, match="'row 9' names a place"):
-        parse_instruction("search everything except row 9, which has a fence", 10, 10)
+        parse_instruction("cover row 2 and row 9, which has a fence", 10, 10)
 
 
 @pytest.mark.parametrize(("text", "kind", "cells"), [
