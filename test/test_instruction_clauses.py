@@ -324,3 +324,10 @@ def test_names_heights_times_and_a_reason_said_of_an_exception(text, expected):
 def test_the_rest_with_an_order_word_takes_the_manner_after_it():
     spec = parse_instruction("Search row 0 first. The rest afterwards, quickly.", W, H)
     assert [(d.kind, len(d.cells), d.order) for d in spec.directives] == [(K.COVER, 10, 0), (K.RAPID, 90, 1)]
+
+
+def test_a_place_said_to_have_a_thing_we_do_not_know_beside_a_task_refuses():
+    # "row 9 has a mast" was folded into the list of the task before it: row 9 covered
+    with pytest.raises(InstructionError, match="'mast' was not understood"):
+        parse_instruction("search everything, row 9 has a mast", W, H)
+    assert kinds("Column 1 has a mast on it, keep off it.") == {K.AVOID: col(1)}  # told what to do

@@ -70,7 +70,8 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
         )
 
 
-_COPULAS = {"is", "are", "was", "were", "seems", "looks", "remains", "stays", "gets", "got", "became", "becomes"}
+_COPULAS = {"is", "are", "was", "were", "seems", "looks", "remains", "stays", "gets", "got", "became", "becomes",
+            "has", "have", "had", "contains", "holds"}  # "row 9 has a mast": said to hold a thing we do not know
 _COPULA_GLUE = {"very", "now", "currently", "still", "quite", "really", "totally", "completely", "all", "so", "too",
                 "a", "an", "the", "being", "been", "likely", "probably", "possibly", "partly", "heavily"}
 
