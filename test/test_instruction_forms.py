@@ -880,3 +880,14 @@ def test_a_range_said_with_how_far_it_goes_holds_every_line_between(text: str, w
 ])
 def test_down_with_a_side_is_the_bottom_corner(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("The shed occupies columns 6 to 7, rows 1 to 2. Keep out.", {K.AVOID: box(6, 1, 7, 2)}),
+    ("North of row 6, in columns 1-2, is a wasp nest: no fly.", {K.AVOID: box(1, 7, 2, 9)}),
+    ("a trough stands 3 east and 2 north from the origin; avoid that cell", {K.AVOID: {(3, 2)}}),
+    ("keep off the far west column and the far north row", {K.AVOID: box(0, 0, 0, 9) | box(0, 9, 9, 9)}),
+    ("Mast at (4, 6). Keep out of a 3 x 3 square centred there.", {K.AVOID: box(3, 5, 5, 7)}),
+])
+def test_a_place_said_where_it_lies_is_one_place(text: str, want: dict) -> None:
+    assert kinds(text) == want

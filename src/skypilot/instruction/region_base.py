@@ -297,9 +297,26 @@ class _ReaderBase:
                 return None
             got[way] = n
             k += 1
+        origin = self._origin_after(k)
+        if origin > k:
+            return (got["x"], got["y"]), origin  # "2 east and 4 north from the origin"
         if self.tok(k) in ("of", "from", "past", "beyond") or self.tok(k + 1) in ("of", "from"):
             return None  # "2 east and 1 north of the mast": counted from a place, not the corner
         return (got["x"], got["y"]), k
+
+    def _origin_after(self, k: int) -> int:
+        """The index after "from the origin" / "of (0, 0)" / "from the south-west corner" at ``k``
+        (what offsets count from anyway), or ``k``."""
+        t = self.tok
+        if t(k) not in ("from", "of"):
+            return k
+        j = k + 1 + (t(k + 1) == "the")
+        if t(j) in ("origin", "start"):
+            return j + 1
+        if self.cell(j) and self.cell(j)[0] == (0, 0):  # type: ignore[index]
+            return self.cell(j)[1]  # type: ignore[index]
+        corner = self.corner_at(j)
+        return corner[1] if corner is not None and corner[0] == "sw" else k
 
     def _cell_or_rect(self, j: int) -> tuple[Region, int]:
         c1, k = self.cell(j)  # type: ignore[misc]

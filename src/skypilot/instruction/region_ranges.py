@@ -263,7 +263,7 @@ class _RangeForms(_ReaderBase):
         t = self.tok
         anchor = ""
         if t(k) in ("centred", "centered", "around", "round", "surrounding", "about") or (
-                t(k) in ("centre", "center") and t(k + 1) in ("on", "at")):
+                t(k) in ("centre", "center") and t(k + 1) in ("on", "at", "there")):  # "centred" is read "centre"
             at = k + 1 + (t(k + 1) in ("on", "at", "around"))
             anchor = "centre"
         elif t(k) == "with" and t(k + 1) in ("its", "the") and t(k + 2) in ("centre", "center", "middle"):

@@ -31,6 +31,9 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
+# words after which "columns A, rows B" says where a thing is (one place), or that open a clause
+_LOCATING = {".", ";", ":", "!", "?", "\n", "in", "at", "is", "are", "on", "within", "inside", "occupies", "occupy",
+             "spans", "span", "fills", "fill", "lies", "lie", "sits", "sit", "stands", "stand", "located", "situated"}
 _LINE_WORDS = ("row", "rows", "column", "columns", "col", "cols", "x", "y")
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
@@ -84,6 +87,9 @@ class _SideForms(_CountedForms):
         """Edge rows / columns and halves named by their side."""
         w, h, t = self.w, self.h, self.tok
         a = t(j)
+        if a in ("far", "extreme", "very") and (_VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1))) and t(j + 2) in (
+                "row", "column", "col", "edge", "side", "end"):
+            return self._read_side(j + 1)  # "the far east column", "the far west edge"
         ordinal = (self._ordinal_lines(j) or self._ordinal_list(j) or self._edge_width_later(j) or self._middle_lines(j)
                    or self._both_edges(j) or self._strip_with_width(j))
         if ordinal is not None:
@@ -210,7 +216,7 @@ class _SideForms(_CountedForms):
         before one ("..., rows 7 to 9 is restricted") it is two places: never narrowed to a crossing."""
         t = self.tok
         before = t(j - 1 - (t(j - 1) == "the"))
-        opens = j == 0 or before in (".", ";", ":", "!", "?", "\n", "in", "at", "is", "are", "on", "within", "inside")
+        opens = j == 0 or before in _LOCATING
         return opens and t(end) in ("", ".", ";", ":", ",", "!", "?", "\n", "(")
 
     def _side_strip(self, side: str, noun: str, k: int) -> tuple[Region, int]:
