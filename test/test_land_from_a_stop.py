@@ -10,7 +10,8 @@ import math
 import pytest
 from test_mavlink_support import start_bridge, start_sim, wait_until
 
-from skypilot.mavlink.legs import cells_beyond, stop_margin
+from skypilot.mavlink.legs import cells_beyond, overshoot_leaves, stop_margin
+from skypilot.mavlink.offboard import OffboardConfig, stop_speed, walk
 from skypilot.mavlink.stopping import StillConfig, StillTest, StopCandidate, stop_choice
 
 PRODUCT = {"estimator_startup_s": 0.0, "params": {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}}
@@ -65,6 +66,8 @@ def test_the_clearance_is_larger_where_an_overshoot_leaves_the_plans_cells():
                        after=[(3.0, 1.0)]) == pytest.approx(0.35)
     assert stop_margin((1.0, 3.0), (3.0, 3.0), turn | {(2, 0)}, 2.0, (0.0, 0.0), 0.3, 0.65,
                        after=[(3.0, 1.0)]) == pytest.approx(0.7)
+    assert overshoot_leaves((1.0, 3.0), (3.0, 3.0), turn, 2.0, after=[(3.0, 1.0)])
+    assert not overshoot_leaves((1.0, 3.0), (3.0, 3.0), turn, 2.0)
     # 0 turns the larger clearance off; it never makes the margin larger than the plain one
     assert stop_margin((3.0, 1.0), (5.0, 1.0), plan, 2.0, (0.0, 0.0), 0.3, 0.0) == pytest.approx(0.7)
     assert stop_margin((3.0, 1.0), (5.0, 1.0), plan, 2.0, (0.0, 0.0), 0.5, 0.2) == pytest.approx(0.5)
@@ -97,3 +100,26 @@ def test_a_land_mid_run_stops_the_vehicle_in_a_plan_cell_before_px4s_land(caplog
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_where_an_overshoot_leaves_the_plan_the_bound_allows_for_px4s_reaction():
+    # PX4 SIH s14 r4: into a corner at the field's edge the vehicle went on at 2.2 m/s for about
+    # 0.7 s after the walk began to brake and stopped 1.2 m past the corner, 0.23 m outside the
+    # field (the bound allowed 0.35 m). With the reaction time the walk is, at every tick, slow
+    # enough that a vehicle going on ``t`` at that speed, then braking at ``a``, stops in the margin
+    cfg = OffboardConfig(max_speed_m_s=2.0, stop_decel_m_s2=0.8)
+    a, t, margin = 0.8, 0.7, 0.35
+    assert stop_speed(1.0, 0.35, a, t) * t + stop_speed(1.0, 0.35, a, t) ** 2 / (2 * a) == pytest.approx(1.35)
+    assert stop_speed(1.0, 0.35, a, 0.0) == pytest.approx(math.sqrt(2 * a * 1.35))  # 0: as before
+    sp, speed, worst = (0.0, 0.0, -0.8), 0.0, -math.inf
+    for _ in range(2000):
+        sp, vel = walk(sp, (18.0, 0.0, -0.8), speed, cfg, 0.02, margin, 0.0, t)
+        speed = math.hypot(vel[0], vel[1])
+        worst = max(worst, sp[0] + speed * t + speed * speed / (2 * a) - (18.0 + margin))
+        if sp[0] == 18.0:
+            break
+    assert sp[0] == 18.0 and worst <= 2.0 * 0.02 + 1e-6, worst  # within a tick of travel
+    # without it the walk came into the last metre at up to sqrt(2 a (1 + 0.35)) = 1.47 m/s:
+    # going on 0.7 s at that speed first, the vehicle ends 1 m beyond the margin
+    v = stop_speed(1.0, margin, a)
+    assert v * t + v * v / (2 * a) - (1.0 + margin) > 1.0

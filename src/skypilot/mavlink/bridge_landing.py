@@ -48,7 +48,7 @@ class BridgeLanding:
     _frame: LocalFrameLink | None
     commands: CommandClient
     link: MavLink
-    _stop_margin: Callable[[tuple[float, float], tuple[float, float]], float]  # BridgePlans'
+    _stop_room: Callable[[tuple[float, float], tuple[float, float]], tuple[float, float]]  # BridgePlans'
 
     def _stop_before_land(self) -> None:
         """Bring an airborne vehicle to a stop before a land (module docstring). Returns once
@@ -86,7 +86,7 @@ class BridgeLanding:
             for k in range(self._next_cell, j + 1):  # the points of the run not yet passed
                 x, y = self._plan[k]
                 stops.append(frame.enu_to_local_ned(x, y, enu[2]))  # at the target's height
-                candidates.append(StopCandidate(stops[-1][:2], self._stop_margin(prev, (x, y))))
+                candidates.append(StopCandidate(stops[-1][:2], *self._stop_room(prev, (x, y))))
         if not candidates:
             stops.append(target)
             candidates.append(StopCandidate(target[:2], room_in_cell(
@@ -95,7 +95,7 @@ class BridgeLanding:
             0.0, lag_behind(sp, target, pos))
         i = stop_choice(pos[:2], sp[:2], speed, candidates, self.offboard.config.stop_decel_m_s2)
         self.offboard.set_target(stops[i], margin_m=candidates[i].margin_m,
-                                 vehicle=lambda: self._pos_ned)
+                                 vehicle=lambda: self._pos_ned, reaction_s=candidates[i].reaction_s)
         e = frame.local_ned_to_enu(*stops[i])
         log.info("land: stopping first at (%.2f, %.2f) m (vehicle commanded %.2f m/s, %.2f m away)",
                  e[0], e[1], speed, math.dist(pos[:2], stops[i][:2]))

@@ -18,7 +18,7 @@ from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .commands import CommandResult
 from .frames import LocalFrameLink
-from .legs import passed, run_end, stop_margin, turn_radius
+from .legs import overshoot_leaves, passed, run_end, stop_margin, turn_radius
 from .mission import TURN_HOLD_S, missions_equal, waypoint_mission
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
@@ -492,8 +492,9 @@ class BridgePlans:
         # the vehicle trails the setpoint: toward the run's end it is slowed so that it can
         # still stop inside the end's cell (less a clearance for PX4's estimate error)
         # (a turn: the cells beside the next run's first two points, where an overshoot goes on)
-        self.offboard.set_target(target_ned, margin_m=self._stop_margin(prev, end, self._plan[j + 1:j + 3]),
-                                 vehicle=lambda: self._pos_ned)
+        margin, reaction = self._stop_room(prev, end, self._plan[j + 1:j + 3])
+        self.offboard.set_target(target_ned, margin_m=margin, vehicle=lambda: self._pos_ned,
+                                 reaction_s=reaction)
         self.flying_run = (prev, j)  # for a land in flight: where the walk can stop (bridge_landing)
         test = ArrivalTest(self.config.arrival_config())
         while not self._fly_stop.is_set():
@@ -511,13 +512,17 @@ class BridgePlans:
             self._fly_stop.wait(0.005)
         return False
 
-    def _stop_margin(self, prev: tuple[float, float], end: tuple[float, float],
-                     after: Sequence[tuple[float, float]] = ()) -> float:
-        """The margin beyond the stop ``end`` (``legs.stop_margin``; ``after``: the next run's
-        first points): the larger clearance where an overshoot leaves the plan's cells."""
+    def _stop_room(self, prev: tuple[float, float], end: tuple[float, float],
+                   after: Sequence[tuple[float, float]] = ()) -> tuple[float, float]:
+        """(margin, reaction) for the stop ``end`` flown from ``prev`` (``after``: the next run's
+        first points): where an overshoot would leave the plan's cells (``legs.overshoot_leaves``)
+        the edge clearance and PX4's reaction time (``offboard.stop_speed``), else the plain
+        clearance and none: overshooting into a cell of the plan is harmless."""
         c, limits = self.config, self.config.limits
-        return stop_margin(prev, end, set(self._plan_cells), limits.resolution, limits.origin,
-                           c.offboard_stop_clearance_m, c.offboard_edge_clearance_m, after)
+        edge = overshoot_leaves(prev, end, set(self._plan_cells), limits.resolution, limits.origin, after)
+        margin = stop_margin(prev, end, set(self._plan_cells), limits.resolution, limits.origin,
+                             c.offboard_stop_clearance_m, c.offboard_edge_clearance_m, after)
+        return margin, c.offboard_stop_reaction_s if edge else 0.0
 
     def _reach_next(self) -> None:
         with self._lock:

@@ -93,22 +93,28 @@ def cells_beyond(prev: Point, end: Point, resolution: float,
     return out
 
 
+def overshoot_leaves(prev: Point, end: Point, known: Collection[tuple[int, int]], resolution: float,
+                     origin: Point = (0.0, 0.0), after: Sequence[Point] = ()) -> bool:
+    """Whether overshooting the stop ``end`` (flown from ``prev``) would enter a cell not in
+    ``known`` (the plan's cells: beyond them, for all the bridge knows, an obstacle, the no-fly
+    zone or outside). At a turn the overshoot is carried on beside the next run (``after``: its
+    first points): PX4 SIH flew 0.9 m off the next run's line after a 0.9 m overshoot, so the
+    cells beside those points, on the side of the old direction, count too."""
+    dx, dy = end[0] - prev[0], end[1] - prev[1]
+    ahead = cells_beyond(prev, end, resolution, origin)
+    for q in after:
+        ahead += cells_beyond((q[0] - dx, q[1] - dy), q, resolution, origin)
+    return any(c not in known for c in ahead)
+
+
 def stop_margin(prev: Point, end: Point, known: Collection[tuple[int, int]], resolution: float,
                 origin: Point, clearance_m: float, edge_clearance_m: float,
                 after: Sequence[Point] = ()) -> float:
     """How far beyond the stop ``end`` (flown from ``prev``) the vehicle may come to a stop:
     the room left in its cell (``room_in_cell``) less ``clearance_m``, or less the larger
-    ``edge_clearance_m`` where an overshoot would enter a cell not in ``known`` (the plan's
-    cells: beyond them, for all the bridge knows, an obstacle, the no-fly zone or outside).
-    At a turn the overshoot is carried on beside the next run (``after``: its first points):
-    PX4 SIH flew 1 m off the next run's line after a 0.9 m overshoot, so the cells beside those
-    points, on the side of the old direction, count too. Overshooting into a cell of the plan is
-    harmless; into any other it is not."""
-    dx, dy = end[0] - prev[0], end[1] - prev[1]
-    ahead = cells_beyond(prev, end, resolution, origin)
-    for q in after:
-        ahead += cells_beyond((q[0] - dx, q[1] - dy), q, resolution, origin)
+    ``edge_clearance_m`` where an overshoot leaves ``known`` (``overshoot_leaves``).
+    Overshooting into a cell of the plan is harmless; into any other it is not."""
     clearance = clearance_m
-    if any(c not in known for c in ahead):
+    if overshoot_leaves(prev, end, known, resolution, origin, after):
         clearance = max(clearance_m, edge_clearance_m)
     return room_in_cell(end, resolution, origin) - clearance

@@ -63,14 +63,16 @@ class OffboardConfig:
 
 
 def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
-         dt: float, margin_m: float = 0.0, lag_m: float = 0.0) -> tuple[Ned, Ned]:
+         dt: float, margin_m: float = 0.0, lag_m: float = 0.0,
+         reaction_s: float = 0.0) -> tuple[Ned, Ned]:
     """One tick of the setpoint's walk toward ``target``: (new setpoint, its velocity). From
     ``speed`` (the walk's speed last tick) it accelerates by at most max_speed / ramp_s per
     second and never goes faster than it can still stop on the target braking at ``brake_m_s2``
     (or, 0, at the acceleration); toward the target PX4's command to a vehicle ``lag_m`` behind
     the setpoint (its speed plus ``px4_xy_p`` x ``lag_m``) is at most ``stop_speed`` from the
-    vehicle's distance: it can stop within ``margin_m`` beyond the target; the setpoint never
-    passes the target (it lands on it with velocity 0)."""
+    vehicle's distance: it can stop within ``margin_m`` beyond the target, after
+    ``reaction_s`` (``stop_speed``); the setpoint never passes the target (it lands on it with
+    velocity 0)."""
     d = [t - c for c, t in zip(setpoint, target)]
     dist = math.sqrt(sum(v * v for v in d))
     vmax = config.max_speed_m_s
@@ -84,7 +86,7 @@ def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
     horiz = math.hypot(d[0], d[1])
     if horiz > 1e-9 and config.stop_decel_m_s2 > 0:
         lag = max(0.0, lag_m)
-        vh = stop_speed(horiz + lag, margin_m, config.stop_decel_m_s2) - config.px4_xy_p * lag
+        vh = stop_speed(horiz + lag, margin_m, config.stop_decel_m_s2, reaction_s) - config.px4_xy_p * lag
         v = min(v, max(0.0, vh) * dist / horiz)
     step = v * dt
     if dist <= step + 1e-9:
@@ -94,10 +96,15 @@ def walk(setpoint: Ned, target: Ned, speed: float, config: OffboardConfig,
     return new, (d[0] / dist * v, d[1] / dist * v, d[2] / dist * v)
 
 
-def stop_speed(dist_m: float, margin_m: float, decel_m_s2: float) -> float:
+def stop_speed(dist_m: float, margin_m: float, decel_m_s2: float, reaction_s: float = 0.0) -> float:
     """The highest horizontal speed from which braking at ``decel_m_s2`` stops within
-    ``dist_m`` + ``margin_m``: sqrt(2 a d)."""
-    return math.sqrt(2.0 * decel_m_s2 * max(0.0, dist_m + margin_m))
+    ``dist_m`` + ``margin_m`` = D: sqrt(2 a D); with a ``reaction_s`` (the time PX4's vehicle
+    goes on at the commanded speed before it brakes as commanded) the v with v t + v^2 / (2 a)
+    = D: a (sqrt(t^2 + 2 D / a) - t)."""
+    room = max(0.0, dist_m + margin_m)
+    if reaction_s <= 0:
+        return math.sqrt(2.0 * decel_m_s2 * room)
+    return decel_m_s2 * (math.sqrt(reaction_s * reaction_s + 2.0 * room / decel_m_s2) - reaction_s)
 
 
 def lag_behind(setpoint: Ned, target: Ned, vehicle: Ned) -> float:
@@ -119,6 +126,7 @@ class OffboardStreamer:
         self._target: Ned | None = None
         self._velocity: Ned = (0.0, 0.0, 0.0)
         self._margin_m = 0.0
+        self._reaction_s = 0.0
         self._vehicle: Callable[[], Ned | None] | None = None
         self._yaw_ned = 0.0
         self._thread: threading.Thread | None = None
@@ -159,7 +167,7 @@ class OffboardStreamer:
             self._setpoint = initial_ned
             self._target = initial_ned
             self._velocity = (0.0, 0.0, 0.0)
-            self._margin_m = 0.0
+            self._margin_m = self._reaction_s = 0.0
             self._vehicle = None
             self._yaw_ned = yaw_ned
         if self.streaming:
@@ -173,13 +181,15 @@ class OffboardStreamer:
         log.info("offboard stream started at %.1f Hz", self.config.rate_hz)
 
     def set_target(self, target_ned: Ned, yaw_ned: float | None = None, margin_m: float = 0.0,
-                   vehicle: Callable[[], Ned | None] | None = None) -> None:
+                   vehicle: Callable[[], Ned | None] | None = None, reaction_s: float = 0.0) -> None:
         """Walk to ``target_ned`` and stop there; ``margin_m``: how far beyond it the vehicle
-        may still come to a stop (the room left in the target's cell); ``vehicle``: its
-        position now (NED), for its lag behind the setpoint."""
+        may still come to a stop (the room left in the target's cell), ``reaction_s`` after
+        it is told to (``stop_speed``); ``vehicle``: its position now (NED), for its lag behind
+        the setpoint."""
         with self._lock:
             self._target = target_ned
             self._margin_m = max(0.0, margin_m)
+            self._reaction_s = max(0.0, reaction_s)
             self._vehicle = vehicle
             if yaw_ned is not None:
                 self._yaw_ned = yaw_ned
@@ -195,7 +205,7 @@ class OffboardStreamer:
             if at is not None:
                 self._setpoint = at
             self._target = (self._setpoint[0], self._setpoint[1], self._target[2])
-            self._margin_m = 0.0
+            self._margin_m = self._reaction_s = 0.0
             self._vehicle = None
             self._velocity = (0.0, 0.0, self._velocity[2])
             return self._setpoint
@@ -228,7 +238,8 @@ class OffboardStreamer:
                 speed = math.sqrt(sum(v * v for v in self._velocity))
                 lag = 0.0 if pos is None else lag_behind(self._setpoint, self._target, pos)
                 self._setpoint, self._velocity = walk(self._setpoint, self._target, speed,
-                                                      config, max(dt, 1e-3), self._margin_m, lag)
+                                                      config, max(dt, 1e-3), self._margin_m, lag,
+                                                      self._reaction_s)
                 sp, vel, yaw = self._setpoint, self._velocity, self._yaw_ned
             mask = TYPE_MASK_POSITION_VELOCITY_YAW if config.feedforward else TYPE_MASK_POSITION_YAW
             if not config.feedforward:

@@ -24,6 +24,7 @@ Point = tuple[float, float]
 class StopCandidate:
     point: Point      # a stop on the way (horizontal, any frame the caller uses throughout)
     margin_m: float   # how far beyond it the vehicle may still come to a stop
+    reaction_s: float = 0.0  # ... braking after this long (offboard.stop_speed)
 
 
 def stop_choice(vehicle: Point, setpoint: Point, speed_m_s: float,
@@ -31,7 +32,7 @@ def stop_choice(vehicle: Point, setpoint: Point, speed_m_s: float,
     """Index of the first of ``candidates`` (in the order flown) that lies ahead of the
     setpoint (the walk goes on forward, never back) and that a vehicle at ``vehicle``, commanded
     ``speed_m_s``, can stop at braking at ``decel_m_s2``, within its margin:
-    ``speed <= stop_speed(distance, margin)``. None qualifies: the last (the run's end, which
+    ``speed <= stop_speed(distance, margin, reaction)``. None qualifies: the last (the run's end, which
     the walk's bound already keeps reachable). ``decel_m_s2`` 0 (no bound): the first ahead."""
     if not candidates:
         raise ValueError("no stop to choose from")
@@ -44,7 +45,7 @@ def stop_choice(vehicle: Point, setpoint: Point, speed_m_s: float,
         if decel_m_s2 <= 0:
             return i
         d = math.dist(vehicle, c.point)
-        if speed_m_s <= stop_speed(d, c.margin_m, decel_m_s2):
+        if speed_m_s <= stop_speed(d, c.margin_m, decel_m_s2, c.reaction_s):
             return i
     return len(candidates) - 1
 
