@@ -235,7 +235,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             self._pos_ned = (msg.x, msg.y, msg.z)
             self._vel_ned = (msg.vx, msg.vy, msg.vz)
             if not self._armed:  # standing: every move is the estimator's own
-                self.estimate.on_position(msg.x, msg.y)
+                self.estimate.on_position(msg.x, msg.y, speed_m_s=math.hypot(msg.vx, msg.vy))
             self._check_breach()
         elif t == "ATTITUDE":
             self._yaw_ned = msg.yaw

@@ -9,9 +9,12 @@ or an offboard plan anchored, on such an estimate lands in the wrong cell or out
 
 ``EstimateWatch`` says the position is *valid* while disarmed once ESTIMATOR_STATUS reports a
 horizontal position (an autopilot that sends no ESTIMATOR_STATUS is taken at its word), and
-*settled* once it has been valid for ``window_s`` and every disarmed position in the last
-``window_s`` lies within ``tolerance_m`` of their mean. Armed, both are true: in the air the
-vehicle's moves are real and the bridge must keep its position.
+*settled* once it has been valid for ``window_s``, every disarmed position in the last
+``window_s`` lies within ``tolerance_m`` of their mean and every velocity it reported there is
+under ``speed_m_s``: on PX4 SIH (s14 r3) the estimate said 0.5-0.8 m/s for the vehicle standing
+still while its position moved 0.15 m in 2 s, and at the take-off PX4 flew the vehicle 1.3 m
+west, 0.27 m out of the field, correcting a move that was never made. Armed, both are true: in
+the air the vehicle's moves are real and the bridge must keep its position.
 """
 
 from __future__ import annotations
@@ -41,6 +44,7 @@ def horizontal_aiding(flags: int) -> bool:
 class SettleConfig:
     window_s: float = 2.0      # the estimate must hold still this long ...
     tolerance_m: float = 0.25  # ... every position within this of the window's mean
+    speed_m_s: float = 0.3     # ... and every reported horizontal speed below this
 
 
 class EstimateWatch:
@@ -50,7 +54,7 @@ class EstimateWatch:
         self.seen = False                 # an ESTIMATOR_STATUS arrived
         self.aiding = False               # ... and it reported a horizontal position
         self.aiding_since = 0.0
-        self._samples: deque[tuple[float, float, float]] = deque()
+        self._samples: deque[tuple[float, float, float, float]] = deque()  # t, n, e, speed
 
     def on_estimator_status(self, flags: int, now: float | None = None) -> None:
         aiding = horizontal_aiding(flags)
@@ -61,11 +65,13 @@ class EstimateWatch:
             if not aiding:
                 self._samples.clear()
 
-    def on_position(self, north: float, east: float, now: float | None = None) -> None:
-        """A disarmed position sample (the bridge feeds only those)."""
+    def on_position(self, north: float, east: float, now: float | None = None,
+                    speed_m_s: float = 0.0) -> None:
+        """A disarmed position sample (the bridge feeds only those), with the horizontal
+        speed the estimate reports with it."""
         t = time.monotonic() if now is None else now
         with self._lock:
-            self._samples.append((t, north, east))
+            self._samples.append((t, north, east, speed_m_s))
             while self._samples and self._samples[0][0] < t - 2 * self.config.window_s:
                 self._samples.popleft()
 
@@ -77,7 +83,7 @@ class EstimateWatch:
         the samples do not cover the window."""
         t = time.monotonic() if now is None else now
         with self._lock:
-            window = [(n, e) for ts, n, e in self._samples if ts >= t - self.config.window_s]
+            window = [(n, e) for ts, n, e, _ in self._samples if ts >= t - self.config.window_s]
             covered = bool(self._samples) and self._samples[0][0] <= t - self.config.window_s
         if not window or not covered:
             return math.inf
@@ -85,11 +91,17 @@ class EstimateWatch:
         me = sum(e for _, e in window) / len(window)
         return max(math.hypot(n - mn, e - me) for n, e in window)
 
+    def speed_m_s(self, now: float | None = None) -> float:
+        """The highest horizontal speed reported in the last ``window_s`` (0 with none)."""
+        t = time.monotonic() if now is None else now
+        with self._lock:
+            return max((v for ts, _, _, v in self._samples if ts >= t - self.config.window_s), default=0.0)
+
     def settled(self, now: float | None = None) -> bool:
         t = time.monotonic() if now is None else now
         if self.seen and (not self.aiding or t - self.aiding_since < self.config.window_s):
             return False
-        return self.spread_m(t) <= self.config.tolerance_m
+        return self.spread_m(t) <= self.config.tolerance_m and self.speed_m_s(t) < self.config.speed_m_s
 
     def describe(self) -> str:
         if not self.valid():
@@ -97,8 +109,9 @@ class EstimateWatch:
         spread = self.spread_m()
         if math.isinf(spread):
             return "too few positions yet"
-        return (f"the estimate still moves {spread:.2f} m in {self.config.window_s:g} s "
-                f"(standing still; settled within {self.config.tolerance_m:g} m)")
+        return (f"the estimate still moves {spread:.2f} m in {self.config.window_s:g} s and says "
+                f"{self.speed_m_s():.2f} m/s (standing still; settled within "
+                f"{self.config.tolerance_m:g} m and under {self.config.speed_m_s:g} m/s)")
 
     def wait(self, deadline: float, go_on: Callable[[], bool], log_every_s: float = 5.0) -> str:
         """Wait until settled, the deadline, or ``go_on()`` turns false; "" when settled (or, at
