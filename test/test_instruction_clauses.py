@@ -65,6 +65,8 @@ STILL_PLACES = [
     "stay 3 m away from (3, 4)",  # a distance from the place: how far is not read
     "avoid a 20 m wide strip along the north edge",  # a size of the forbidden place
     "keep off the first 2 lanes",  # a count of a word we do not know, after a place word
+    "avoid the 2 metre by 2 metre patch around (4, 4)",  # a measure that sizes an area
+    "keep out of a 10 m strip along row 3",
 ]
 
 
@@ -331,3 +333,14 @@ def test_a_place_said_to_have_a_thing_we_do_not_know_beside_a_task_refuses():
     with pytest.raises(InstructionError, match="'mast' was not understood"):
         parse_instruction("search everything, row 9 has a mast", W, H)
     assert kinds("Column 1 has a mast on it, keep off it.") == {K.AVOID: col(1)}  # told what to do
+
+
+def test_an_aside_between_a_place_and_its_predicate_cuts_nothing():
+    # "(power line)" stood between "the bottom row" and "excluded": the whole field was skipped
+    assert kinds("Cover everything, the bottom row (power line) excluded.") == {K.SKIP: row(0)}
+
+
+def test_a_count_after_the_when_a_numbered_place_follows():
+    assert kinds("Keep clear of the 3 pylons in row 6.") == {K.AVOID: row(6)}
+    with pytest.raises(InstructionError):  # "the 3 lines at the top" may be rows: refused
+        parse_instruction("avoid the 3 lines at the top", W, H)

@@ -16,7 +16,9 @@ The rules, exactly (tokens after typo correction):
   "calling", "reporting", "speaking", ":", "to" + an addressee ("Engine 4 to drone") or a verb
   ("Helicopter 2 is refuelling at (0, 0)");
 * count: after a sentence start, a comma or a verb of being / having / finding, a number, then
-  a word outside the vocabulary ("there is one transformer", "two hikers were seen").
+  a word that is no place, line, shape or action ("there is one transformer", "two hikers were
+  seen"); after "the", only when a place with a number follows ("the 3 pylons in row 6"); a
+  number and a word like "hazard" / "things" before a colon ("one obstacle: ...").
 """
 
 from __future__ import annotations
@@ -43,6 +45,9 @@ _DISTANCE_WORDS = {"away", "from", "clear", "around", "round", "of", "off", "out
 _SPAN_WORDS = {"next", "coming", "past", "last", "following"}
 _TIME_NOUNS = {"hour", "hours", "minute", "minutes", "day", "days", "week", "while", "half-hour", "fortnight"}
 _NAME_VERBS = {"is", "was", "has", "will", "reports", "says", "needs"}  # "Helicopter 2 is refuelling at (0, 0)"
+_AREA_WORDS = {"strip", "strips", "band", "bands", "stripe", "lane", "patch", "block", "blocks", "square", "squares",
+               "area", "areas", "zone", "zones", "section", "corridor", "radius", "circle", "box", "rectangle", "part",
+               "region", "sector", "portion", "stretch", "swath", "margin"}
 _CALL_WORDS = {"here", "calling", "reporting", "speaking", ":"}
 _ADDRESSEES = {"drone", "pilot", "operator", "uav", "base", "control", "command", "all", "everyone", "team",
                "aircraft", "copter", "air"}
@@ -83,6 +88,17 @@ def _thing(word: str) -> bool:
                                       and word not in _FILLER)
 
 
+def _counted_at(toks: list[Token], i: int) -> bool:
+    """"the 3 pylons in row 6": after "the", a count when the things are then put at a place said
+    with a number ("in row 6", "at (3, 4)"), so the count never stands for lines of the field."""
+    if _word(toks, i - 1) not in ("the", "those", "these") or _word(toks, i + 2) not in _AT_PLACE:
+        return False
+    return any(t.is_num for t in toks[i + 3:i + 6])
+
+
+_AT_PLACE = {"in", "on", "at", "along", "near", "by", "across", "inside", "around"}
+
+
 def _number(t: Token) -> bool:
     return t.is_num or t.text in _NUM_WORDS
 
@@ -117,8 +133,9 @@ def _measure(toks: list[Token], i: int) -> tuple[int, str] | None:
         return k + 2, "a time, not a place"  # "fourteen hundred hours"
     if unit in _LENGTH_UNITS:
         after = _word(toks, k + 1)
-        if after in _DISTANCE_WORDS or after in SHAPE_WORDS or after in _REGION_WORDS - _FILLER:
-            return None  # "stay 30 m away from", "a 20 m wide strip": it may size the place
+        if (after in _DISTANCE_WORDS or after in SHAPE_WORDS or after in _REGION_WORDS - _FILLER
+                or after in _AREA_WORDS or _word(toks, i - 1) in ("by", "x")):
+            return None  # "stay 30 m away from", "a 20 m wide strip", "3 metre by 3 metre block": it may size the place
         return k + 1, "a measure, not a place"
     return None
 
@@ -153,7 +170,7 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
             return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here"
     if _number(t) and _word(toks, i + 1) in _LABEL_NOUNS and _word(toks, i + 2) in (":", "-"):
         return i + 2, "a count, not a place"  # "one obstacle: a pylon at (7, 3)": a list's label
-    if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS) and i + 1 < len(toks):
+    if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS or _counted_at(toks, i)) and i + 1 < len(toks):
         noun = toks[i + 1].text
         if toks[i + 1].is_word and _thing(noun) and not any(
                 tuple(x.text for x in toks[i:i + L]) in _LEX for L in range(2, 5)):  # "two passes" is a manner

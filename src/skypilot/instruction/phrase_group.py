@@ -358,8 +358,9 @@ class _Grouper:
 
 def _phrases(items: list[Item]) -> tuple[list[_Phrase], list[Item]]:
     """The items grouped into phrases (one task, start, end or home each), and the unread items."""
-    _mark_prefix(items)
-    _mark_splits(items)
+    said = [x for x in items if x.kind is not It.ASIDE]  # asides stand between nothing ("the bottom row (power line) excluded")
+    _mark_prefix(said)
+    _mark_splits(said)
     g = _Grouper()
     for idx, it in enumerate(items):
         nxt = items[idx + 1] if idx + 1 < len(items) else None
