@@ -109,6 +109,8 @@ def test_no_need_to_search_beside_a_quick_pass_is_the_quick_pass(text, expected)
     ("Look carefully over (4, 4) for the boundary markers.", {K.FOCUS: {(4, 4)}}),
     ("row 2 carries the perimeter wiring, keep off it", {K.AVOID: row(2)}),
     ("Inspector here. Skip column 9, the border hedgerow is there.", {K.SKIP: col(9)}),
+    # a noun the vocabulary holds only inside a phrase ("stone" of "leave no stone unturned")
+    ("Comb (2, 2) for the boundary stones.", {K.FOCUS: {(2, 2)}}),
 ])
 def test_a_border_word_before_a_noun_names_the_thing_not_the_field_border(text, expected):
     assert kinds(text) == expected

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from skypilot.instruction.asides import ASIDE_MARK, NOTE_MARK
 from skypilot.instruction.errors import InstructionError
-from skypilot.instruction.lexicon import _FILLER, _LEX, VOCABULARY, Cat, It
+from skypilot.instruction.lexicon import _FILLER, _LEX, _REGION_WORDS, SHAPE_WORDS, Cat, It
 from skypilot.instruction.phrase_spoken import no_place, spoken_form
 from skypilot.instruction.regions import Item, Special, _num, _RegionReader
 from skypilot.instruction.tokens import Token
@@ -142,8 +142,8 @@ def _noun_modifier(toks: list[Token], i: int, items: list[Item]) -> int:
     k = i + (toks[i].text in ("the", "a", "its", "their", "our", "this", "that"))
     if k + 1 >= len(toks) or toks[k].text not in _BORDER_NOUNS:
         return 0
-    noun = toks[k + 1].text
-    if not noun.isalpha() or noun in VOCABULARY:
+    noun = toks[k + 1].text  # a word we do not know, or one only inside a phrase ("stone" of "no stone unturned")
+    if not noun.isalpha() or noun in _FILLER or (noun,) in _LEX or noun in _REGION_WORDS or noun in SHAPE_WORDS:
         return 0
     items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in (k, k + 1))
     return k + 2
