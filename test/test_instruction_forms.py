@@ -891,3 +891,24 @@ def test_down_with_a_side_is_the_bottom_corner(text: str, want: dict) -> None:
 ])
 def test_a_place_said_where_it_lies_is_one_place(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+def test_blocks_centred_on_a_list_of_cells_are_a_block_on_each() -> None:
+    # "the 3x3 block centred on (5,5) and (8,8)" avoided the block and the one cell (8, 8)
+    assert kinds("keep out of the 3x3 blocks centred on (2,2) and (7,6)") == {K.AVOID: box(1, 1, 3, 3) | box(6, 5, 8, 7)}
+    assert kinds("avoid the 3 by 3 block around (1,8), (8,1)") == {K.AVOID: box(0, 7, 2, 9) | box(7, 0, 9, 2)}
+
+
+def test_lines_of_a_part_are_counted_in_that_part() -> None:
+    assert kinds("skip the first 2 columns of the east half") == {K.SKIP: box(5, 0, 6, 9)}
+    assert kinds("avoid the last column of quadrant I") == {K.AVOID: box(9, 5, 9, 9)}
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the first column of each quadrant",  # was the left column of the field alone: column 5 flown
+    "keep off the top row of each half",
+    "avoid the two outer columns of both halves",
+])
+def test_lines_of_each_part_are_refused_never_read_once(text: str) -> None:
+    with pytest.raises(InstructionError, match="per part"):
+        parse_instruction(text, W, H)

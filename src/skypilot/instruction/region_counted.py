@@ -13,6 +13,7 @@ from skypilot.regions import Region, RegionError
 _SIDE_AFTER = ("from", "on", "at", "along", "of", "nearest", "closest", "in", "furthest", "farthest", "further", "farther")
 _MOST_SIDE = {"easterly": "east", "westerly": "west", "northerly": "north", "southerly": "south", "eastern": "east",
               "western": "west", "northern": "north", "southern": "south"}
+_PART_NOUNS = {"half", "halves", "quadrant", "quarter", "part", "portion", "section", "third", "area", "region", "zone"}
 _STRIPS = {"strip", "band", "stripe", "lane", "belt", "corridor"}
 _UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "squares"}
 _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
@@ -55,6 +56,7 @@ class _CountedForms(_ReaderBase):
                               "(rows count from 0 at the south edge)")
         side = side or ("west" if _FIRST_LAST.get(t(k)) == "first" else "east")
         lines = R.edge_rows(side, n + inward, self.w, self.h)
+        self.edge_lines = None if inward else (side, n)  # "the first 3 columns of the east half"
         if inward:
             outer = R.edge_rows(side, 1, self.w, self.h)
             return Region(f"the {'row' if rows else 'column'} next to {outer.name}", lines.cells - outer.cells), k3
@@ -180,8 +182,8 @@ class _CountedForms(_ReaderBase):
         k2 += t(k2) == "the"
         k2 += t(k2) in ("far", "very", "extreme")  # "at the far right"
         side = _VERT.get(t(k2)) or _HORIZ.get(t(k2))
-        if not side or (side in ("north", "south")) != rows:
-            return "", k
+        if not side or (side in ("north", "south")) != rows or t(k2 + 1) in _PART_NOUNS:
+            return "", k  # "the first 3 columns of the east half": lines of a part, not of a side
         return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border"))
 
     def _side_before(self, j: int, rows: bool) -> str:

@@ -285,7 +285,11 @@ class _RangeForms(_ReaderBase):
         inner = self.read(at) or self._place_said_before(j, at)  # "... centred on it"
         if inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == 1:
             (c,) = inner[0].cells
-            return self._block_at(nx, ny, anchor, c), inner[1]
+            block, end = self._block_at(nx, ny, anchor, c), inner[1]
+            while anchor == "centre" and t(end) in ("and", ",", "&") and self.cell(end + 1):
+                c, end = self.cell(end + 1)  # type: ignore[misc]  # "centred on (5,5) and (8,8)": a block on each
+                block = R.union([block, self._block_at(nx, ny, anchor, c)])
+            return block, end
         if inner is not None:
             raise RegionError(f"the {nx} by {ny} block is placed by one cell; say which, e.g. "
                               f"'the {nx} by {ny} block centred on (4, 4)'")

@@ -36,7 +36,8 @@ _RANGE_HEADS = {"everything", "anything", "everywhere", "wherever", "all", "what
                 "region", "bit", "section", "portion", "zone", "strip", "band", "stretch", "side"}
 _RANGE_GLUE = {"the", "of", "every", "cell", "with", "that", "which", "are", "is", "lying", "located", "to",
                "its", "their", "whose", "field", "map", "grid", "search", "where"}
-_BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone", "box", "grid", "piece"}
+_BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone", "box", "grid", "piece",
+                "blocks", "squares", "areas", "patches", "boxes"}
 _CORNER_OF_QUAD = {1: "ne", 2: "nw", 3: "sw", 4: "se"}
 # "rows 5 and up" (True: to the far side), "rows 3 and below" (False: to 0)
 _OPEN_END_WORDS = {"upwards": True, "upward": True, "onwards": True, "onward": True}

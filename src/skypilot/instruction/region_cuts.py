@@ -1,0 +1,91 @@
+"""Region forms that cut or place a region said just before: lines cut by a range of the other
+axis ("columns 12 to 15 above row 3", "south of row 2, in columns 0-3,"), ", on the west side"
+after lines of that side, and words that say a range holds its ends ("inclusive")."""
+
+from __future__ import annotations
+
+from skypilot import regions as R
+from skypilot.instruction.lexicon import _HORIZ, _VERT
+from skypilot.instruction.region_base import _ReaderBase
+from skypilot.instruction.region_words import _RELATIVE
+from skypilot.regions import Region, RegionError
+
+_COPULAS = {"is", "are", "was", "were", "has", "have", "must", "should", "can", "may", "will", "needs", "need"}
+_CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
+
+
+class _CutForms(_ReaderBase):
+    """Cuts and placings of the region read just before."""
+
+    def _said_inclusive(self, k: int) -> int:
+        """The index after "inclusive", "(both ends) included", ", both inclusive" at ``k``: words
+        that say a range holds its ends, as every range here does."""
+        t = self.tok
+        j = k + (t(k) in (",", "(")) + (t(k + (t(k) in (",", "("))) in ("both", "all"))
+        j += t(j) in ("ends", "end", "limits", "lines", "numbers")
+        if j > k and t(j) in ("inclusive", "included", "counted", "including") or t(k) in ("inclusive", "included"):
+            j = j if j > k else k
+            return j + 1 + (t(j + 1) == ")")
+        return k
+
+    def _located(self, region: Region, k: int) -> tuple[Region, int] | None:
+        """", on the west side" after lines of that side says where they are, no more: "Column 0,
+        on the west side: fast"; None where it does not hold all of the region."""
+        t = self.tok
+        if t(k) != "," or t(k + 1) not in ("on", "at", "along", "by") or t(k + 2) != "the":
+            return None
+        side = _VERT.get(t(k + 3)) or _HORIZ.get(t(k + 3))
+        if not side or t(k + 4) not in ("side", "edge", "end", "border"):
+            return None
+        if not region.cells <= R.half(side, self.w, self.h).cells:
+            return None
+        return region, k + 5
+
+    def _restricted(self, region: Region, i: int, k: int) -> tuple[Region, int] | None:
+        """"columns 12 to 15 above row 3", "x 35 to 39 with y 0 to 19", "south of row 2 in columns
+        0-3", "rows 0 to 2 of column 4": lines cut to the range of the other axis said right after
+        them (after "in" / "within" / "inside" / "of": to any region); None where none is said."""
+        t = self.tok
+        axis = _lines_axis(region, self.w, self.h)
+        j = i - (t(i - 1) == "the")
+        opens = t(j - 1) in ("", ".", ";", ":", "!", "?", "\n")
+        comma = t(k) == "," and (t(k + 1) == "where" or opens and t(k + 1) in ("in", "within", "inside"))
+        k += comma  # "the north, where y is over 6", "South of row 2, in columns 0-3, is the pit"
+        link = t(k) if t(k) in _CUT_LINKS else ""
+        if not axis or (not link and t(k) not in _RELATIVE):
+            return None
+        try:
+            inner = self.read(k + (link not in ("", "between", "from")))
+        except RegionError:
+            return None
+        if inner is None or not isinstance(inner[0], Region):
+            return None
+        if t(inner[1]) in _COPULAS and t(j - 1) not in ("", ".", ";", ":", "!", "?", ",", "\n"):
+            return None  # "skip column 0 above row 3 is restricted": after a task, the second place opens a clause
+        if comma and link != "where" and t(inner[1]) not in {",", ".", ";", ":", ""} | _COPULAS:
+            return None  # "row 2, in quadrant I search ...": the comma ends the place
+        if link == "where" and t(k + 1) not in ("x", "y", "easting", "northing"):
+            return None  # "skip the north half, where row 8 is dangerous": a clause about another place
+        other = _lines_axis(inner[0], self.w, self.h)
+        if link not in ("in", "within", "inside", "of", "where") and other in ("", axis):
+            return None  # "rows 2 to 8 above row 5", "column 3 with (4, 4)": no cut of one by the other
+        cut = region.cells & inner[0].cells
+        if not cut:
+            raise RegionError(f"{region.name} and {inner[0].name} share no cell; name the place again")
+        return Region(f"{region.name} within {inner[0].name}", cut), inner[1]
+
+
+def _lines_axis(region: Region, w: int, h: int) -> str:
+    """"x" where ``region`` is whole columns, "y" where it is whole rows, "" otherwise (the whole
+    field is neither: it cuts nothing)."""
+    xs, ys = {c[0] for c in region.cells}, {c[1] for c in region.cells}
+    if len(region.cells) == w * h or len(region.cells) != len(xs) * len(ys):
+        return ""
+    return "x" if len(ys) == h else "y" if len(xs) == w else ""
+
+
+def _is_edge_lines(region: Region, side: str, w: int, h: int) -> bool:
+    """Whether ``region`` is some count of the outermost lines on ``side``."""
+    axis = 1 if side in ("north", "south") else 0
+    n = len({c[axis] for c in region.cells})
+    return n <= (h if axis else w) and region.cells == R.edge_rows(side, n, w, h).cells
