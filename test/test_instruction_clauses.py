@@ -346,3 +346,11 @@ def test_a_count_after_the_when_a_numbered_place_follows():
     assert kinds("Keep clear of the 3 pylons in row 6.") == {K.AVOID: row(6)}
     with pytest.raises(InstructionError):  # "the 3 lines at the top" may be rows: refused
         parse_instruction("avoid the 3 lines at the top", W, H)
+
+
+def test_a_place_said_to_be_safe_needs_nothing_done():
+    spec = parse_instruction("Correction: row 3 is fine, it's row 4 that has the wires. Avoid row 4.", W, H)
+    assert [(d.kind, set(d.cells)) for d in spec.directives] == [(K.AVOID, row(4))]
+    assert any("a place said to be safe" in n for n in spec.notes)
+    with pytest.raises(InstructionError):  # "is fine" beside words we do not know is no such clause
+        parse_instruction("Search everything. Row 3 is fine apart from the wires.", W, H)

@@ -16,6 +16,7 @@ break or a comma):
   "car", "operator" ...; or "launch" / "landing" / "command" ... + "point" / "site" / "post" ...)
   + "is" / "are" + "at" / "in" / "on" / "near" + words of a place only (numbers, brackets,
   region words);
+* a place said to be safe: words of a place only, "is" / "are", then "fine" / "ok" / "safe" ...;
 * seeing a place said before: "we" / "I" / "you" / "they" + "can" / "could" + "see" + "it" /
   "all of it" / "everything" / "them" / "the whole thing" [+ "from" + words that are no place].
 """
@@ -143,6 +144,21 @@ _COMPASS = {"north", "south", "east", "west", "northerly", "southerly", "easterl
 _WEATHER_UNITS = {"knots", "kt", "kts", "mph", "kph", "kmh", "m", "s", "km", "metres", "meters", "per", "hour", "second"}
 
 
+_SAFE = {"fine", "ok", "okay", "safe", "good", "harmless"}
+
+
+def _said_safe(toks: list[Token], i: int, end: int) -> bool:
+    """"column 3 is fine", "row 2 is OK now": words of a place only, "is" / "are", then a word of
+    safety: the place needs nothing done (its cells keep the default)."""
+    words = [t.text for t in toks[i:end]]
+    k = next((k for k, w in enumerate(words) if w in ("is", "are", "'s")), None)
+    if not k or not all(w.isdigit() or w in _PLACE_GLUE or w in SHAPE_WORDS or (w in _REGION_WORDS and (w,) not in _LEX)
+                        for w in words[:k]):
+        return False
+    tail = [w for w in words[k + 1:] if w not in ("now", "again", "actually", "after", "really", "totally")]
+    return tail == ["all", "right"] or (len(tail) == 1 and tail[0] in _SAFE)
+
+
 def _referred_to(toks: list[Token], end: int) -> bool:
     """A word after the clause, in its sentence or the next, refers back ("Our truck is at (0, 11),
     keep off that cell", "Our van is parked at (0, 0). Start there")."""
@@ -183,6 +199,8 @@ def context_at(toks: list[Token], i: int, width: int, height: int) -> tuple[int,
     end = _clause_end(toks, i)
     if _field_size(toks, i, end, width, height) or _described_field(toks, i, end):
         return end, "context (the field described), not a task"
+    if _said_safe(toks, i, end):
+        return end, "context (a place said to be safe), not a task"
     if _weather(toks, i, end):
         return end, "context (the weather), not a task"
     if _own_position(toks, i, end) and not _referred_to(toks, end):
