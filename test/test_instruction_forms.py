@@ -912,3 +912,20 @@ def test_lines_of_a_part_are_counted_in_that_part() -> None:
 def test_lines_of_each_part_are_refused_never_read_once(text: str) -> None:
     with pytest.raises(InstructionError, match="per part"):
         parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # each was the half or a quadrant beside the lines / cells meant
+    ("the top and bottom 2 rows are roads, go fast", {K.RAPID: box(0, 0, 9, 1) | box(0, 8, 9, 9)}),
+    ("skip the north and south edges, 3 rows deep", {K.SKIP: box(0, 0, 9, 2) | box(0, 7, 9, 9)}),
+    ("avoid the top-left and bottom-right corner cells", {K.AVOID: {(0, 9), (9, 0)}}),
+    ("search the corner cells of quadrant III carefully", {K.FOCUS: {(0, 0), (0, 4), (4, 0), (4, 4)}}),
+    ("skip the edges of quadrant I", {K.SKIP: box(5, 5, 9, 9) - box(6, 6, 8, 8)}),
+])
+def test_paired_sides_and_parts_edges_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_paired_edges_with_a_depth_of_the_other_axis_are_refused() -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction("avoid the north and south edges, 2 columns deep", W, H)

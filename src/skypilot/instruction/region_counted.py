@@ -226,14 +226,21 @@ class _CountedForms(_ReaderBase):
         s1 = _VERT.get(t(j)) or _HORIZ.get(t(j))
         k = j + 2 + (t(j + 2) == "the")
         s2 = _VERT.get(t(k)) or _HORIZ.get(t(k))
-        noun = t(k + 1)
+        count = _num(self.t[k + 1]) if k + 1 < len(self.t) else None  # "the top and bottom 2 rows"
+        noun = t(k + 1 + (count is not None))
         if not s1 or not s2 or t(j + 1) not in ("and", "&") or {s1, s2} not in ({"north", "south"}, {"east", "west"}):
             return None
         if noun not in ("rows", "columns", "cols", "edges", "borders", "boundaries", "edge", "border"):
             return None
         if noun in ("rows", "columns", "cols") and noun.startswith("row") != (s1 in ("north", "south")):
             raise RegionError(f"'{t(j)} and {t(k)} {noun}' mixes rows and columns with the wrong sides")
-        return R.union([R.edge_rows(s1, 1, self.w, self.h), R.edge_rows(s2, 1, self.w, self.h)]), k + 2
+        end = k + 2 + (count is not None)
+        depth = self.depth(end + (t(end) == ",")) if count is None else None  # "the north and south edges, 2 rows deep"
+        unit = t(end + (t(end) == ",") + 1)
+        if depth is not None and unit.startswith(("row", "column")) and unit.startswith("row") != (s1 in ("north", "south")):
+            raise RegionError(f"the {t(j)} and {t(k)} {noun} are {'rows' if s1 in ('north', 'south') else 'columns'}, not {unit}")
+        n, end = (count, end) if count is not None else depth if depth is not None else (1, end)
+        return R.union([R.edge_rows(s1, n, self.w, self.h), R.edge_rows(s2, n, self.w, self.h)]), end
 
     def _strip_with_width(self, j: int) -> tuple[Region, int] | None:
         """"a strip 2 columns wide along the west edge", "the 2 column wide strip on the west", "a

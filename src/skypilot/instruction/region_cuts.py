@@ -17,6 +17,19 @@ _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "
 class _CutForms(_ReaderBase):
     """Cuts and placings of the region read just before."""
 
+    def part_after(self, k: int) -> tuple[Region, int] | None:
+        """"of quadrant II" / "of the east half" at ``k`` (a part that is not the whole field): the
+        part and the index after it, or None."""
+        if self.tok(k) != "of" or self.tok(k + 1) in ("each", "every", "both", "either", "all"):
+            return None
+        try:
+            inner = self.read(k + 1)
+        except RegionError:
+            return None
+        if inner is None or not isinstance(inner[0], Region) or len(inner[0].cells) == self.w * self.h:
+            return None
+        return inner[0], inner[1]
+
     def _said_inclusive(self, k: int) -> int:
         """The index after "inclusive", "(both ends) included", ", both inclusive" at ``k``: words
         that say a range holds its ends, as every range here does."""

@@ -75,6 +75,10 @@ class _SideForms(_CountedForms):
         if corner is not None and (t(corner[1]) == "cell" or t(corner[1] - 1) == "cell"):
             x, y = _CORNER_CELL[corner[0]]  # "the top-right cell", "the NE corner cell"
             return R.cell((x * (w - 1), y * (h - 1)), w, h), corner[1] + (t(corner[1]) == "cell")
+        second = self.corner_at(corner[1] + 1 + (t(corner[1] + 1) == "the")) if corner and t(corner[1]) in ("and", "&") else None
+        if corner is not None and second is not None and t(second[1]) in ("cells", "squares"):
+            cs = [_CORNER_CELL[c] for c in (corner[0], second[0])]  # "the top-left and top-right corner cells"
+            return R.cells_region([(x * (w - 1), y * (h - 1)) for x, y in cs], w, h, "corner cells"), second[1] + 1
         if a in _COMPASS2:
             return R.quadrant(_COMPASS2[a][0], w, h), j + 1
         if corner is not None and (a in _VERT or a in _HORIZ or a == "down"):

@@ -276,6 +276,11 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         k += t(k) in ("four", "4")
         corners = [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
         if t(k) == "corner" and t(k + 1) in ("cells", "squares"):  # "the four corner cells"
+            part = self.part_after(k + 2)
+            if part is not None:  # "the corner cells of quadrant I"
+                xs, ys = {c[0] for c in part[0].cells}, {c[1] for c in part[0].cells}
+                box = [(x, y) for x in (min(xs), max(xs)) for y in (min(ys), max(ys))]
+                return R.cells_region(box, w, h, f"the corner cells of {part[0].name}"), part[1]
             return R.cells_region(corners, w, h, "the four corner cells"), k + 2
         if k > j and t(k) == "corners" and t(k - 1) in ("four", "4"):  # "all four corners"
             return R.cells_region(corners, w, h, "the four corner cells"), k + 1
@@ -342,6 +347,9 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             k = j + 1 + (t(j + 1) == "cells")
             if t(k) == "of" and t(k + 1) == "the" and t(k + 2) in ("field", "map", "grid", "area"):
                 k += 3
+            part = self.part_after(k)
+            if part is not None:  # "the edges of quadrant II": the ring of that part
+                return Region(f"the border of {part[0].name}", _ring(part[0].cells)), part[1]
             ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
             return R.Region("the border of the field", ring.cells), k
         if a in ("outer", "outermost", "outside") and t(j + 1) in ("ring", "edge", "edges", "cells", "frame", "band", "border"):
@@ -351,6 +359,11 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
             return R.Region("the border of the field", ring.cells), k  # "the outer ring of cells"
         return None
+
+
+def _ring(cells: frozenset) -> frozenset:
+    """The cells of ``cells`` with a 4-neighbour outside it (its border)."""
+    return frozenset(c for c in cells if any((c[0] + dx, c[1] + dy) not in cells for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1))))
 
 
 def _edge_lines_of(side: str, count: int, inner: Region) -> Region:
