@@ -354,3 +354,21 @@ def test_a_place_said_to_be_safe_needs_nothing_done():
     assert any("a place said to be safe" in n for n in spec.notes)
     with pytest.raises(InstructionError):  # "is fine" beside words we do not know is no such clause
         parse_instruction("Search everything. Row 3 is fine apart from the wires.", W, H)
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Search the top half. Also quadrant III.", {K.COVER: set(R.half("north", W, H).cells) | set(
+        R.quadrant(3, W, H).cells)}),
+    ("Avoid row 3. Row 4 too.", {K.AVOID: row(3) | row(4)}),
+    ("row 2 should be searched slowly, and row 5 as well", {K.FOCUS: row(2) | row(5)}),
+    ("please you search quadrant I very careful, the lady maybe there", {K.FOCUS: set(R.quadrant(1, W, H).cells)}),
+    ("Danger!!! Row 7!!! Keep out!!!", {K.AVOID: row(7)}),
+    ("search colums 1-3 carefuly", {K.FOCUS: set(R.columns(1, 3, W, H).cells)}),
+])
+def test_also_too_as_well_marks_and_typos(text, expected):
+    got = kinds(text)
+    if K.COVER in expected:  # kinds() leaves out the default cover: check the directives instead
+        spec = parse_instruction(text, W, H)
+        assert set().union(*(d.cells for d in spec.directives if d.kind is K.COVER)) == expected[K.COVER]
+    else:
+        assert got == expected

@@ -188,6 +188,9 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
     prev = r.prev_task
     same = prev is not None and prev.sentence == p.sentence and not p.has_unknown
     inherited = _base_cues(prev) if same and prev is not None else []
+    if prev is not None and p.also and not p.has_unknown and not p.neg_pending:
+        # "Search the top half. Also the bottom-left quadrant.", "row 3 carefully, and row 4 as well": all of it
+        inherited = list(prev.cues)
     if inherited:
         return [(c, n ^ p.neg_pending, v) for c, n, v in inherited]
     if p.neg_pending and same:

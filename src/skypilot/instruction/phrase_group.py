@@ -39,6 +39,7 @@ class _Phrase:
     exclaimed: bool = False  # its sentence ends in "!" ("Careful!!")
     sentence: int = 0
     said_until: int = 0  # the last sentence its words come from (a later "skip it" merged in)
+    also: bool = False  # "Also X." / "X as well.": a place with no action of its own takes the task before
 
     @property
     def empty(self) -> bool:
@@ -179,6 +180,8 @@ class _Grouper:
                 # ("skip X or Y", "avoid X or Y": both, the safe reading)
                 self.unknown.append(it)
                 self.cur.has_unknown = True
+        elif kind is It.SEP and self.prev is not None and self.prev.kind is It.SEP:
+            pass  # "Danger!!! Row 7!!!": one sentence end, however many marks
         elif kind is It.SEP:
             self.cur.exclaimed = it.value == "!"
             self.close()
@@ -213,6 +216,9 @@ class _Grouper:
             self.close()  # "never enter it but look carefully at (0, 0)": the pronoun was the object
         elif kind is It.CONN:
             cur = self.cur
+            if it.value == "and" and (cur.empty and (self.prev is None or self.prev.kind is It.SEP) or (
+                    cur.regions and not cur.cues and (nxt is None or nxt.kind is It.SEP))):
+                cur.also = True  # "Also the bottom-left quadrant.", "Row 4 as well.": the task before, again
             if it.value == "but" and cur.regions and not cur.post_cue and nxt is not None and nxt.kind is It.REGION:
                 cur.except_mode = True  # "everything but quadrant I"
         elif kind in (It.START, It.END, It.HOME):

@@ -134,6 +134,12 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if t in _HEADERS and (i == 0 or prev in _SEPARATORS) and (
             nxt == ":" or nxt in ("one", "note", "update", "thing", "all", "everyone") and _word(toks, i + 2) == ":"):
         return i + 2 + (nxt != ":")  # "quick: col 0 no-go, ...", "quick one: ...": the tone of what follows
+    if t == "too" and items and items[-1].kind is It.REGION and _at_clause_end(toks, i + 1):
+        items.append(Item(It.CONN, "and", i, i + 1))  # "Avoid row 3. Row 4 too.": as "row 4 as well"
+        return i + 1
+    if t == "careful" and nxt == "," and prev not in _SEPARATORS and prev not in ("", "be", ":"):
+        items.append(Item(It.CUE, Cat.FOCUS, i, i + 1))  # "search X very careful, the man may be there": a manner
+        return i + 1  # (at a sentence start "Careful, ..." warns, and says no task)
     if t == "last" and nxt in _REPORTED:
         return i + 1  # "the dog was last seen in X": when, not "finally"
     if t == "go" and nxt == "go":

@@ -164,6 +164,7 @@ def _nearest(word: str) -> str | None:
     return min(best, key=lambda c: (abs(len(c) - len(word)), c))
 
 
+_LINE_FORMS = {"row": "row", "rows": "row", "column": "column", "columns": "column", "cell": "cell", "cells": "cell"}
 _STRUCTURE = {It.ORDER, It.REL, It.NEG, It.CONN, It.START, It.END, It.HOME}
 
 
@@ -174,5 +175,7 @@ def _meaning(word: str) -> object:
         return "quadrant"  # "quadrnt": quadrant and the kept misspelling quadrent mean the same
     if word in ("centre", "center"):
         return "centre"
+    if word in _LINE_FORMS:
+        return _LINE_FORMS[word]  # "colums": column or columns, one line word either way
     entry = _LEX.get((word,))
     return (entry[0], entry[1]) if entry else word
