@@ -737,7 +737,7 @@ def _new_forms_of(w: int, h: int) -> dict:
             "the first and last columns": bx(0, 0, 0, h - 1) | bx(w - 1, 0, w - 1, h - 1),
             "the three most northerly rows": bx(0, h - 3, w - 1, h - 1), "the 3 x 3 square surrounding (6, 3)": bx(5, 2, 7, 4),
             "everything from row 5 to the top": bx(0, 5, w - 1, h - 1), "columns 1 to 3 between rows 2 and 4": bx(1, 2, 3, 4),
-            "the middle two rows": bx(0, 3, w - 1, 4), "the left and right columns": bx(0, 0, 0, h - 1) | bx(w - 1, 0, w - 1, h - 1),
+            "the middle two rows": bx(0, (h - 2) // 2, w - 1, (h - 2) // 2 + 1), "the left and right columns": bx(0, 0, 0, h - 1) | bx(w - 1, 0, w - 1, h - 1),
             "a strip 3 columns wide along the east edge": bx(w - 3, 0, w - 1, h - 1), "the top-right cell": {(w - 1, h - 1)},
             "the area bounded by (2,2) and (4,4)": bx(2, 2, 4, 4), "the block (5,5)..(7,6)": bx(5, 5, 7, 6),
             "the area with corners at (0,5) and (2,7)": bx(0, 5, 2, 7), "where column 2 crosses row 6": {(2, 6)}}
@@ -747,14 +747,14 @@ _AFTER_PLACE = ["There is a hazard in {r}. Do not overfly.", "{r}: felling in pr
                 "Crews are working in {r}; keep the drone out.", "Search the field but {r} is closed."]
 
 
-def test_every_prohibition_over_the_new_region_forms_is_avoided_or_refused() -> None:
+@pytest.mark.parametrize(("w", "h"), [(12, 8), (25, 10)])
+def test_every_prohibition_over_the_new_region_forms_is_avoided_or_refused(w: int, h: int) -> None:
     """The 44 prohibition forms above and 4 that name the place in a sentence before the prohibition,
     x 36 region forms of the counted / cut / placed classes x (alone, after "cover the field, ",
-    after "search q4 thoroughly. ") on a 12 x 8 field: every forbidden cell avoided or the sentence
+    after "search q4 thoroughly. ") on a 12 x 8 and a 25 x 10 field: every forbidden cell avoided or the sentence
     refused (a new form must never leave a prohibition beside it unattached), and at least 95 % read."""
     from skypilot.instruction.llm_parser import InstructionReader
 
-    w, h = 12, 8
     regions, rd = _new_forms_of(w, h), InstructionReader("rules")
     assert len(regions) == 36
     unsafe, read = [], 0
