@@ -12,7 +12,14 @@ which leaves out PX4's own take-off, hold and landing.
         --origin 47.3977420,8.5455940 --no-fly 6,1 [--json]
 
 ``--origin`` is the geodetic position of the field's grid origin (the bridge logs it: "field
-origin LAT, LON"); ``--demo-log FILE`` reads it from such a log instead. Exit 0: no sample in an
+origin LAT, LON"); ``--demo-log FILE`` reads it from such a log instead. ``--mission FILE`` (the
+demo's ``mission.json``) gives the map and the no-fly cells of that run, so after a demo on SIH:
+
+    make demo DEMO_AUTOPILOT=udpin:0.0.0.0:14540 2>&1 | tee demo.log
+    scripts/run.sh python scripts/px4_truth.py "$(ls -t /tmp/skypilot-px4/0/log/*/*.ulg | head -1)" \
+        --mission out/demo/mission.json --demo-log demo.log
+
+Exit 0: no sample in an
 obstacle, no-fly or outside; 1: some; 2: bad input (one line naming it). Needs pyulog
 (``pip install -r requirements/px4.txt``).
 """
@@ -137,10 +144,28 @@ def _origin(args) -> tuple[float, float]:
     return float(found[-1][0]), float(found[-1][1])
 
 
+def _mission(args) -> tuple[str, set[tuple[int, int]]]:
+    """The map path and no-fly cells: ``--map``, or the demo's ``--mission`` file."""
+    if not args.mission:
+        if not args.map:
+            raise TruthInputError("give --map FILE or --mission out/demo/mission.json")
+        return args.map, set()
+    try:
+        with open(args.mission) as f:
+            run = json.load(f)
+        cells = {(int(c[0]), int(c[1])) for c in run.get("no_fly") or []}
+        return args.map or str(run["map"]), cells
+    except OSError as exc:
+        raise TruthInputError(f"--mission {args.mission}: {exc.strerror}") from None
+    except (ValueError, KeyError, TypeError, IndexError):
+        raise TruthInputError(f"--mission {args.mission}: not a demo mission.json (needs map, no_fly)") from None
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="SIH ground truth against a field map")
     ap.add_argument("ulg")
-    ap.add_argument("--map", required=True)
+    ap.add_argument("--map", help="the field map (or --mission)")
+    ap.add_argument("--mission", help="the demo's mission.json: its map and no-fly cells")
     ap.add_argument("--origin", help="LAT,LON of the field's grid origin")
     ap.add_argument("--demo-log", help="read the origin from the bridge's 'field origin' line")
     ap.add_argument("--no-fly", action="append", default=[], help="X,Y (repeatable)")
@@ -150,11 +175,12 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     try:
         from skypilot.grid import GridError, load_map
+        map_path, no_fly = _mission(args)
         try:
-            grid = load_map(args.map)
+            grid = load_map(map_path)
         except (GridError, OSError) as exc:
-            raise TruthInputError(f"--map {args.map}: {exc}") from None
-        no_fly = {_pair(c, "--no-fly", int) for c in args.no_fly}
+            raise TruthInputError(f"--map {map_path}: {exc}") from None
+        no_fly |= {_pair(c, "--no-fly", int) for c in args.no_fly}
         points = truth_points(args.ulg, _origin(args), args.min_height, args.offboard_only)
         report = classify(points, grid, no_fly)
     except TruthInputError as exc:
