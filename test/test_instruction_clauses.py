@@ -372,3 +372,16 @@ def test_also_too_as_well_marks_and_typos(text, expected):
         assert set().union(*(d.cells for d in spec.directives if d.kind is K.COVER)) == expected[K.COVER]
     else:
         assert got == expected
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("The site is 200 m by 200 m, so each cell is 20 m. Avoid column 0.", {K.AVOID: col(0)}),
+    ("Every square is 25 metres across. Skip row 9.", {K.SKIP: row(9)}),
+])
+def test_sizes_in_metres_are_context(text, expected):
+    assert kinds(text) == expected
+
+
+def test_a_time_after_start_at_keeps_the_start_place():
+    spec = parse_instruction("Start at 0900 in the south-west corner. Search quadrant I.", W, H)
+    assert spec.start is not None and spec.start.cells == R.quadrant(3, W, H).cells

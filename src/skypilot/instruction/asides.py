@@ -42,6 +42,7 @@ _TIME_WORDS = {"until", "till", "til", "by", "at", "from", "before", "after", "s
 _DISTANCE_WORDS = {"away", "from", "clear", "around", "round", "of", "off", "out", "beyond", "past", "radius",
                    "buffer", "margin", "distance", "either", "each", "wide", "deep", "thick", "broad", "across",
                    "in", "inside", "within", "outside", "into", "square", "squared", "x", "by"}
+_ENDPOINT_VERBS = {"start", "begin", "starting", "beginning", "launch", "land", "end", "finish", "return", "off"}
 _SPAN_WORDS = {"next", "coming", "past", "last", "following"}
 _TIME_NOUNS = {"hour", "hours", "minute", "minutes", "day", "days", "week", "while", "half-hour", "fortnight"}
 _NAME_VERBS = {"is", "was", "has", "will", "reports", "says", "needs"}  # "Helicopter 2 is refuelling at (0, 0)"
@@ -147,10 +148,12 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
     found = _measure(toks, i)
     if found is not None:
         return found
-    if t.text in _TIME_WORDS and i + 1 < len(toks):
-        end = _clock(toks, i + 1)
+    if t.text in _TIME_WORDS and i + 1 < len(toks) and _word(toks, i - 1) not in _ENDPOINT_VERBS:
+        end = _clock(toks, i + 1)  # ("start at 0900 in the corner": "start at" is kept for its place)
         if end and (t.text != "to" or _word(toks, i - 2) in _TIME_WORDS):
             return end, "a time, not a place"
+    if _clock(toks, i) and _word(toks, i - 1) in _TIME_WORDS and _word(toks, i - 2) in _ENDPOINT_VERBS:
+        return _clock(toks, i), "a time, not a place"
     if t.text in ("below", "above", "under", "beneath", "lower", "higher") and i + 1 < len(toks):
         height = _measure(toks, i + 1 + (_word(toks, i + 1) == "than"))
         if height is not None and height[1].startswith("a measure"):

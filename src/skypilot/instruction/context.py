@@ -60,13 +60,19 @@ def _clause_end(toks: list[Token], i: int) -> int:
 
 
 def _starts_clause(toks: list[Token], i: int) -> bool:
-    return i == 0 or toks[i - 1].text in _CLAUSE_ENDS or toks[i - 1].text in ("and", "but", ":")
+    return i == 0 or toks[i - 1].text in _CLAUSE_ENDS or toks[i - 1].text in ("and", "but", ":", "so", "because", "since")
 
 
 def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) -> bool:
     """"5 by 5 field.", "Field is 12 by 12.", "a 20 x 30 grid of cells" in toks[i:end]: True when the
     clause is nothing but the field's size (a size that is not the field's is an error)."""
     words = [t.text for t in toks[i:end]]
+    metric = [k for k in range(len(words) - 4) if words[k].isdigit() and words[k + 1] in _LENGTHS
+              and words[k + 2] in ("by", "x") and words[k + 3].isdigit() and words[k + 4] in _LENGTHS]
+    if metric:  # "The field is 100 m by 100 m": a size in metres, which no cell count checks
+        words = words[:metric[0]] + words[metric[0] + 5:]
+        return any(w in _WHOLE for w in words) and all(
+            w in _ARTICLES or w in _SIZE_ADJECTIVES or w in _WHOLE or w in _COPULAS or w in _SIZE_GLUE for w in words)
     k = next((k for k in range(len(words) - 2)
               if words[k].isdigit() and words[k + 1] in ("by", "x") and words[k + 2].isdigit()), None)
     if k is None:
@@ -82,6 +88,20 @@ def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) ->
 
 
 _SIZE_GLUE = {"cells", "squares", "size", "of"}
+_LENGTHS = {"m", "metre", "metres", "meter", "meters", "ft", "feet", "km", "yards", "yd"}
+
+
+def _cell_size(toks: list[Token], i: int, end: int) -> bool:
+    """"each cell is 10 m", "a square is 25 metres across", "cells are 5 m wide": the size of a cell."""
+    words = [t.text for t in toks[i:end]]
+    k = int(bool(words) and words[0] in ("each", "every", "a", "one", "the"))
+    if k >= len(words) or words[k] not in ("cell", "cells", "square", "squares", "grid"):
+        return False
+    k += 1 + (k + 1 < len(words) and words[k + 1] == "square")
+    tail = words[k:]
+    return (len(tail) >= 3 and tail[0] in _COPULAS and tail[1].isdigit() and tail[2] in _LENGTHS
+            and all(w in ("across", "wide", "square", "by", "on", "a", "side", "each") or w.isdigit() or w in _LENGTHS
+                    for w in tail[3:]))
 
 
 def _described_field(toks: list[Token], i: int, end: int) -> bool:
@@ -199,6 +219,8 @@ def context_at(toks: list[Token], i: int, width: int, height: int) -> tuple[int,
     end = _clause_end(toks, i)
     if _field_size(toks, i, end, width, height) or _described_field(toks, i, end):
         return end, "context (the field described), not a task"
+    if _cell_size(toks, i, end):
+        return end, "context (the size of a cell), not a task"
     if _said_safe(toks, i, end):
         return end, "context (a place said to be safe), not a task"
     if _weather(toks, i, end):
