@@ -929,3 +929,15 @@ def test_paired_sides_and_parts_edges_form(text: str, want: dict) -> None:
 def test_paired_edges_with_a_depth_of_the_other_axis_are_refused() -> None:
     with pytest.raises(InstructionError):
         parse_instruction("avoid the north and south edges, 2 columns deep", W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the place alone was avoided and its neighbours left unread (8 cells flown)
+    ("a wasp nest at (4,4): avoid it and its neighbours", {K.AVOID: box(3, 3, 5, 5)}),
+    ("stay out of (7,2) plus its immediate surroundings", {K.AVOID: box(6, 1, 8, 3)}),
+    ("keep off row 6 together with its neighbors", {K.AVOID: box(0, 5, 9, 7)}),
+    ("skip where x < 3 and y < 2", {K.SKIP: box(0, 0, 2, 1)}),
+    ("avoid the strip 2 cells wide along the northern boundary", {K.AVOID: box(0, 8, 9, 9)}),
+])
+def test_neighbours_and_joint_conditions_form(text: str, want: dict) -> None:
+    assert kinds(text) == want

@@ -184,7 +184,7 @@ class _CountedForms(_ReaderBase):
         side = _VERT.get(t(k2)) or _HORIZ.get(t(k2))
         if not side or (side in ("north", "south")) != rows or t(k2 + 1) in _PART_NOUNS:
             return "", k  # "the first 3 columns of the east half": lines of a part, not of a side
-        return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border"))
+        return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border", "boundary", "fence"))
 
     def _side_before(self, j: int, rows: bool) -> str:
         """The side said just before ("east end, last 3 columns"; "the west side: the first two

@@ -7,15 +7,40 @@ from __future__ import annotations
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _HORIZ, _VERT
 from skypilot.instruction.region_base import _ReaderBase
-from skypilot.instruction.region_words import _RELATIVE
+from skypilot.instruction.region_words import _RELATIVE, _Pass
 from skypilot.regions import Region, RegionError
 
 _COPULAS = {"is", "are", "was", "were", "has", "have", "must", "should", "can", "may", "will", "needs", "need"}
+_NEIGHBOURS = {"neighbours", "neighbors", "neighbour", "neighbor", "surroundings", "surrounds", "vicinity"}
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 
 
 class _CutForms(_ReaderBase):
     """Cuts and placings of the region read just before."""
+
+    def _with_neighbours(self, region: Region, k: int) -> tuple[Region, int] | None:
+        """"(3, 3) and its neighbours", "row 3 plus its surroundings": the region grown by one cell
+        (it was the region alone, the neighbours left unread)."""
+        t = self.tok
+        if t(k) not in ("and", "plus", "with", "including", "together"):
+            return None
+        j = k + 1 + (t(k) == "together" and t(k + 1) == "with")
+        j += t(j) == "all"
+        j += t(j) in ("its", "their", "the")
+        j += t(j) in ("immediate", "direct", "nearest", "closest", "adjacent", "surrounding", "neighbouring", "neighboring")
+        if t(j) not in _NEIGHBOURS:
+            return None
+        return R.grow(region, 1, self.w, self.h), j + 1
+
+    def _pronoun_neighbours(self, j: int) -> tuple[Region, int] | _Pass:
+        """"avoid it and its neighbours": the place said before, grown by one cell (the pronoun
+        alone took the place and the neighbours were left unread); NEXT otherwise."""
+        if self.tok(j) not in ("it", "that", "this", "them", "there") or self.looking_back or not any(
+                self.tok(i) in _NEIGHBOURS for i in range(j + 2, j + 7)):
+            return _Pass.NEXT
+        place = self.place_before(j)
+        grown = self._with_neighbours(place, j + 1) if place is not None else None
+        return grown if grown is not None else _Pass.NEXT
 
     def part_after(self, k: int) -> tuple[Region, int] | None:
         """"of quadrant II" / "of the east half" at ``k`` (a part that is not the whole field): the

@@ -63,8 +63,9 @@ class _RangeForms(_ReaderBase):
         link: tuple[str, ...]
         if t(j) in ("intersection", "crossing", "junction", "meeting") and t(j + 1) == "of":
             first, link = j + 2 + (t(j + 2) == "the"), ("and", "with", "&")
-        elif t(j) == "where":
-            first, link = j + 1, ("meets", "crosses", "intersects", "cuts", "joins", "meet", "cross", "intersect")
+        elif t(j) == "where":  # "where x < 5 and y < 5": both hold
+            first, link = j + 1, ("meets", "crosses", "intersects", "cuts", "joins", "meet", "cross", "intersect") + (
+                ("and",) if t(j + 1) in ("x", "y") else ())
         elif t(j) in ("cell", "square") and t(j + 1) == "(" and t(j + 2) in ("row", "column", "col"):
             first, link = j + 2, (",", "and")
         else:

@@ -85,7 +85,7 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         if not isinstance(region, Region):
             return r
         k = self._said_inclusive(k)
-        return self._restricted(region, i, k) or self._located(region, k) or (region, k)
+        return self._restricted(region, i, k) or self._located(region, k) or self._with_neighbours(region, k) or (region, k)
 
     def _read_head(self, i: int) -> tuple[Region | Special, int] | None:
         j = i
@@ -168,8 +168,8 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._read_range, self._read_explicit, self._read_quadrant, self._read_side, self._outermost,
-                       self._read_numbered):
+        for reader in (self._pronoun_neighbours, self._read_range, self._read_explicit, self._read_quadrant, self._read_side,
+                       self._outermost, self._read_numbered):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r
