@@ -385,3 +385,18 @@ def test_sizes_in_metres_are_context(text, expected):
 def test_a_time_after_start_at_keeps_the_start_place():
     spec = parse_instruction("Start at 0900 in the south-west corner. Search quadrant I.", W, H)
     assert spec.start is not None and spec.start.cells == R.quadrant(3, W, H).cells
+
+
+def test_a_spaced_dash_between_two_cells_is_a_range():
+    # "(2,2) - (2,5)" was cut into a list of its two ends: (2, 3) and (2, 4) flown
+    assert kinds("avoid cells (2,2) - (2,5)") == {K.AVOID: {(2, 2), (2, 3), (2, 4), (2, 5)}}
+    # after a task with no range word it is still a pause: the second cell is forbidden alone
+    assert kinds("focus on (8, 1) - (3, 4) is off limits") == {K.FOCUS: {(8, 1)}, K.AVOID: {(3, 4)}}
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Search the down-left quarter carefully.", {K.FOCUS: set(R.quadrant(3, W, H).cells)}),
+    ("An oil slick covering quadrant IV. Do not enter, the fumes are toxic.", {K.AVOID: QUAD4}),
+])
+def test_down_left_and_a_thing_covering_a_place(text, expected):
+    assert kinds(text) == expected

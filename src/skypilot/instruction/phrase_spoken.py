@@ -1,7 +1,7 @@
 """Stage 4c (part): the small spoken forms the lexer reads before its phrase table, each a word or
 two whose meaning depends on its neighbours: reported speech ("the owner said no."), a way ("run
 out to x 5"), "leave X as normal", "no need to <search verb>", a movement said as done by something
-else ("the burn has crossed into X"), "anything that <verb>", a verb used as a noun ("the airport
+else ("the burn has crossed into X", "a spill covering X"), "anything that <verb>", a verb used as a noun ("the airport
 approach."), "everything bar X", a radio sign-off ("... Out."), a header ("quick: ..."), an urging
 ("go go go") and a hedge ("it is just the hedge line").
 
@@ -121,6 +121,8 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if no_need:  # "no need to sweep it": a negated search, so "zip across X, no need to sweep it" is rapid
         items.append(Item(It.NEG, True, i, no_need))
         return no_need
+    if t in ("covering", "covers") and items and items[-1].kind is It.UNKNOWN and items[-1].end == i:
+        return i + 1  # "a chemical spill covering the corner": how far the spill goes, no task
     if t in ("has", "had") and _moving_verb(toks, i + 1) and not (items and items[-1].kind is It.NEG):
         return i + 2  # "the burn has crossed into X": what something else did, no task
     if t in _DETERMINERS:

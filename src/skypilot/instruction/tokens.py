@@ -48,6 +48,20 @@ def _line_dash_line(raw: list[Token], i: int) -> bool:
     a, b = _AXES.get(raw[i - 2].text.lower()), _AXES.get(raw[i + 1].text.lower())
     return a is not None and a == b
 
+_RANGE_NOUNS = {"cells", "squares", "from", "rectangle", "box", "block", "area", "between"}
+
+
+def _cells_range_before(raw: list[Token], i: int) -> bool:
+    """``raw[i]`` is a dash after a cell that a plural cell word or a range word names ("cells (2,2)
+    - (2,5)", "the rectangle (1,1) - (4,4)"); "focus on (8, 1) - (3, 4) is off limits" is a pause."""
+    if i < 1 or raw[i - 1].text not in (")", "]"):
+        return False
+    j = i - 1
+    while j > 0 and raw[j].text not in ("(", "["):
+        j -= 1
+    return j > 0 and raw[j - 1].text.lower() in _RANGE_NOUNS
+
+
 def tokenize(text: str) -> list[Token]:
     raw = [Token(m.group(0).lower(), m.start(), m.end()) for m in _TOKEN_RE.finditer(text)]
     merged: list[Token] = []
@@ -66,6 +80,9 @@ def tokenize(text: str) -> list[Token]:
         if t.text == "-" and spaced and _line_dash_line(raw, i):
             out.append(t)  # "row 3 - row 5": the strip, never a list of its two ends
             continue
+        if t.text == "-" and spaced and raw[i + 1].text in ("(", "[") and _cells_range_before(raw, i):
+            out.append(t)  # "cells (2,2) - (2,5)": a range between two cells, never a list of its two ends
+            continue
         if t.text == "-" and spaced and (raw[i + 1].is_word or raw[i + 1].text in ("(", "[")):
             out.append(Token(",", t.start, t.end))  # "search everything - quadrant II is off limits": a pause
             continue
@@ -80,6 +97,9 @@ def tokenize(text: str) -> list[Token]:
         nxt = raw[i + 1].text if i + 1 < len(raw) else ""
         if out and (out[-1].text == "most" or out[-1].text == "far" and nxt in _LINES) and t.text + "most" in _EXTREME_WORDS:
             out[-1] = Token(t.text + "most", out[-1].start, t.end)  # "the most right column", "the far left column"
+            continue
+        if t.text == "down" and nxt in ("left", "right"):
+            out.append(Token("bottom", t.start, t.end))  # "the down-left quarter": the bottom-left
             continue
         if t.text in _WORD_SPLITS:
             out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
