@@ -941,3 +941,16 @@ def test_paired_edges_with_a_depth_of_the_other_axis_are_refused() -> None:
 ])
 def test_neighbours_and_joint_conditions_form(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("keep off the columns numbered 2 to 3", {K.AVOID: box(2, 0, 3, 9)}),
+    ("skip row no. 6", {K.SKIP: box(0, 6, 9, 6)}),
+    ("search col. 8 carefully", {K.FOCUS: box(8, 0, 8, 9)}),
+    ("skip the second column counting from the right", {K.SKIP: box(8, 0, 8, 9)}),
+    ("avoid x equals 4", {K.AVOID: box(4, 0, 4, 9)}),
+    ("skip y equal to 1", {K.SKIP: box(0, 1, 9, 1)}),
+    ("stay off the row at y = 7", {K.AVOID: box(0, 7, 9, 7)}),
+])
+def test_a_line_named_with_its_number_said_another_way(text: str, want: dict) -> None:
+    assert kinds(text) == want

@@ -237,7 +237,8 @@ class _ReaderBase:
         if not axis:
             return "", None, j
         k = j + 1 + (self.tok(j + 1) in ("number", "#"))
-        k += self.tok(k) in ("=", ":")
+        k += self.tok(k) in ("=", ":", "equals")  # "x equals 3", "y equal to 5"
+        k += 2 * (self.tok(k) == "equal" and self.tok(k + 1) == "to")
         n = _num(self.t[k]) if k < len(self.t) else None
         return axis, n, k + (n is not None)
 

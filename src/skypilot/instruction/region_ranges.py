@@ -172,7 +172,8 @@ class _RangeForms(_ReaderBase):
         if t(j) not in ("x", "y"):
             return _Pass.NEXT
         k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values", "runs", "goes", "ranges",
-                                  "spans", "extends", "is", "going", "running"))
+                                  "spans", "extends", "is", "going", "running", "equals"))
+        k += 2 * (t(k) == "equal" and t(k + 1) == "to")  # "y equal to 5"
         k += t(k) in ("=", ":", "from", "between")
         if t(k) in ("[", "(") and t(k + 2) in (",", "-", "to") and t(k + 4) in ("]", ")") and t(k - 1) == "in":
             lo, hi = _num(self.t[k + 1]), _num(self.t[k + 3]) if k + 3 < len(self.t) else None

@@ -269,8 +269,13 @@ class _SideForms(_CountedForms):
         a = t(j)
         # rows / columns by number (0-based, row 0 = south edge)
         if a in ("row", "rows", "column", "columns", "col", "cols"):
-            k = j + 1 + (t(j + 1) in ("number", "y", "x", "#"))
+            k = j + 1 + (t(j + 1) == "." and a in ("col", "cols"))  # "col. 4"
+            k += t(k) in ("number", "numbered", "no", "nr", "num", "y", "x", "#")  # "row no. 5", "the columns numbered 4 to 6"
+            k += t(k) == "." and t(k - 1) in ("no", "nr", "num")
             k += t(k) in ("=", ":")
+            if t(k) in ("at", "where") and self.axis_value(k + 1)[0] == ("y" if a.startswith("row") else "x"):
+                k += 1 + (t(k + 2) in ("=", ":", "is")) + 1  # "the column at x = 7", "the row at y 5"
+                k += t(k) in ("=",)
             ranges, k2 = self.numlist(k)
             ranged = self._lines_by_range("y" if a.startswith("row") else "x", k) if not ranges and a.endswith("s") else None
             if ranged is not None:  # "rows from 2 to 5", "columns beyond 7", "rows from 6 onwards"

@@ -151,14 +151,15 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             return None
         a = t(j)
         nth = _NTH.get(a) or (int(a[:-2]) if a[:-2].isdigit() and a[-2:] in ("st", "nd", "rd", "th") else None)
-        if nth is not None and t(j + 1) in ("row", "column", "col") and t(j + 2) == "from" and t(j + 3) == "the":
-            side = _VERT.get(t(j + 4)) or _HORIZ.get(t(j + 4))  # "the third column from the left"
+        f = j + 2 + (t(j + 2) in ("counting", "counted", "numbered"))  # "the fifth column (counting) from the left"
+        if nth is not None and t(j + 1) in ("row", "column", "col") and t(f) == "from" and t(f + 1) == "the":
+            side = _VERT.get(t(f + 2)) or _HORIZ.get(t(f + 2))  # "the third column from the left"
             if side and (side in ("north", "south")) == (t(j + 1) == "row"):
                 n = self.h if side in ("north", "south") else self.w
                 if not 1 <= nth <= n:
-                    raise RegionError(f"there is no {a} {t(j + 1)} from the {t(j + 4)} on a side of {n}")
+                    raise RegionError(f"there is no {a} {t(j + 1)} from the {t(f + 2)} on a side of {n}")
                 idx = nth - 1 if side in ("south", "west") else n - nth
-                k = j + 5 + (t(j + 5) in ("side", "edge", "end", "border"))
+                k = f + 3 + (t(f + 3) in ("side", "edge", "end", "border"))
                 return (R.rows if side in ("north", "south") else R.columns)(idx, idx, self.w, self.h), k
         if (a in _ORDINALS or a in _ROMAN) and t(i - 1) in ("but", "except") and t(i - 2) in _QUAD_WORDS:
             n = _ORDINALS.get(a) or _ROMAN[a]  # "all quadrants but the third"
