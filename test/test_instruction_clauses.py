@@ -400,3 +400,17 @@ def test_a_spaced_dash_between_two_cells_is_a_range():
 ])
 def test_down_left_and_a_thing_covering_a_place(text, expected):
     assert kinds(text) == expected
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("A gas leak at (7, 7). Avoid it and everything next to it.",
+     {K.AVOID: {(x, y) for x in (6, 7, 8) for y in (6, 7, 8)}}),
+    ("Mast with stays at (5, 5); give it a one-cell margin.", {K.AVOID: {(x, y) for x in (4, 5, 6) for y in (4, 5, 6)}}),
+    ("Children are flying kites in row 9, steer clear.", {K.AVOID: row(9)}),
+])
+def test_margins_said_as_everything_next_to_it_and_what_others_are_doing(text, expected):
+    assert kinds(text) == expected
+
+
+def test_we_are_flying_is_still_a_task_of_ours():
+    assert kinds("we are flying over row 2 quickly") == {K.RAPID: row(2)}

@@ -266,13 +266,17 @@ def _margin_after(toks: list[Token], i: int) -> tuple[int, int] | None:
         n = _num(toks[i + at + 2]) if i + at + 2 < len(toks) else None
         if n is not None:
             return i + at + 3 + (w[at + 3] in _MARGIN_UNITS), n  # "with a margin of one (cell)"
-    if at and w[at] in _NEIGHBOUR_NOUNS and w[at + 1] in _AROUND | _TOUCHING and (
+    if at and w[at] in _NEIGHBOUR_NOUNS | {"everything", "anything"} and w[at + 1] in _AROUND | _TOUCHING and (
         w[at + 2] in ("it", "them", "that", "to")
     ):
         # "and the cells around it", "and every cell touching it", "and all cells adjacent to it"
         return _diagonals_after(toks, i + at + 3 + (w[at + 2] == "to" and w[at + 3] in ("it", "them"))), 1
     if at and w[at] in _TOUCHING | {"surrounding"} and w[at + 1] in _NEIGHBOUR_NOUNS:
         return _diagonals_after(toks, i + at + 2), 1  # "and the neighbouring cells", "and every adjacent cell"
+    if w[0] == "give" and w[1] in ("it", "them", "that", "this") and w[2] in ("a", "an"):
+        n = _num(toks[i + 3]) if i + 3 < len(toks) else None
+        if n is not None and w[4] in _MARGIN_UNITS and w[5] in _MARGIN_NOUNS | {"berth"}:
+            return i + 6, n  # "give it a two-cell margin": the place said before, and n cells around it
     at_least = 2 if w[1:3] == ["at", "least"] else 0
     n = _num(toks[i + 1 + at_least]) if w[0] == "by" and i + 1 + at_least < len(toks) else None
     if n is not None and w[2 + at_least] in _MARGIN_UNITS and (any(x.text in _AROUND for x in toks[max(0, i - 12):i]) or (

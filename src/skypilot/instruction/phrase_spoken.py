@@ -123,6 +123,9 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return no_need
     if t in ("covering", "covers") and items and items[-1].kind is It.UNKNOWN and items[-1].end == i:
         return i + 1  # "a chemical spill covering the corner": how far the spill goes, no task
+    if t in ("is", "are", "was", "were") and _moving_verb(toks, i + 1) and toks[i + 1].text.endswith("ing") and (
+            prev not in ("you", "we", "i", "drone", "uav") and not (items and items[-1].kind is It.NEG)):
+        return i + 2  # "kids are flying kites in row 9": what others do there, no task
     if t in ("has", "had") and _moving_verb(toks, i + 1) and not (items and items[-1].kind is It.NEG):
         return i + 2  # "the burn has crossed into X": what something else did, no task
     if t in _DETERMINERS:
