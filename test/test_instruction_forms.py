@@ -954,3 +954,20 @@ def test_neighbours_and_joint_conditions_form(text: str, want: dict) -> None:
 ])
 def test_a_line_named_with_its_number_said_another_way(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # (6, 6) alone was avoided: its 4 neighbours flown
+    ("avoid the 4 cells around (6, 6)", {K.AVOID: {(6, 6), (5, 6), (7, 6), (6, 5), (6, 7)}}),
+    ("a hornet nest at (2,2): keep off the eight squares surrounding it", {K.AVOID: box(1, 1, 3, 3)}),
+    ("From the west edge to column 3, fly fast", {K.RAPID: box(0, 0, 3, 9)}),
+    ("skip between the top and row 7", {K.SKIP: box(0, 7, 9, 9)}),
+    ("skip the north side of row 6", {K.SKIP: box(0, 7, 9, 9)}),
+])
+def test_cells_around_and_sides_of_a_line_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_an_odd_count_of_cells_around_a_place_is_refused() -> None:
+    with pytest.raises(InstructionError, match="which 5 cells"):
+        parse_instruction("avoid the 5 cells around (6, 6)", W, H)

@@ -7,10 +7,11 @@ from __future__ import annotations
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _HORIZ, _VERT
 from skypilot.instruction.region_base import _ReaderBase
-from skypilot.instruction.region_words import _RELATIVE, _Pass
+from skypilot.instruction.region_words import _RELATIVE, _num, _Pass
 from skypilot.regions import Region, RegionError
 
 _COPULAS = {"is", "are", "was", "were", "has", "have", "must", "should", "can", "may", "will", "needs", "need"}
+_AROUND = {"around", "round", "surrounding", "about", "next", "adjacent", "beside", "bordering", "touching"}
 _NEIGHBOURS = {"neighbours", "neighbors", "neighbour", "neighbor", "surroundings", "surrounds", "vicinity"}
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 
@@ -41,6 +42,25 @@ class _CutForms(_ReaderBase):
         place = self.place_before(j)
         grown = self._with_neighbours(place, j + 1) if place is not None else None
         return grown if grown is not None else _Pass.NEXT
+
+    def _cells_around(self, j: int) -> tuple[Region, int] | _Pass:
+        """"the 4 cells around (6, 6)" (its 4 neighbours), "the eight squares surrounding it" (all 8),
+        with the place itself; another count is refused, never guessed. NEXT for other words."""
+        t = self.tok
+        n = _num(self.t[j]) if j < len(self.t) else None
+        if n is None or t(j + 1) not in ("cells", "squares", "neighbours", "neighbors") or t(j + 2) not in _AROUND:
+            return _Pass.NEXT
+        at = j + 3 + (t(j + 2) in ("next", "adjacent") and t(j + 3) == "to")
+        inner = self.read(at) if t(at) not in ("it", "that", "this", "there") else None
+        place = (inner[0], inner[1]) if inner is not None and isinstance(inner[0], Region) else None
+        if place is None and t(at) in ("it", "that", "this", "there") and self.place_before(j) is not None:
+            place = self.place_before(j), at + 1  # type: ignore[assignment]
+        if place is None or len(place[0].cells) != 1 or n not in (4, 8):
+            raise RegionError(f"which {n} cells? say e.g. 'the 3 by 3 block around (6, 6)' or '(6, 6) and one cell around it'")
+        (x, y), = place[0].cells
+        ring = [(x + dx, y + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if n == 8 or dx * dy == 0]
+        cells = [c for c in ring if 0 <= c[0] < self.w and 0 <= c[1] < self.h]
+        return R.cells_region(cells, self.w, self.h, f"({x}, {y}) and the {n} cells around it"), place[1]
 
     def part_after(self, k: int) -> tuple[Region, int] | None:
         """"of quadrant II" / "of the east half" at ``k`` (a part that is not the whole field): the

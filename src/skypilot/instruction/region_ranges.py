@@ -4,6 +4,7 @@ corner blocks ("the 3 by 3 block in the top-right corner")."""
 from __future__ import annotations
 
 from skypilot import regions as R
+from skypilot.instruction.lexicon import _HORIZ, _VERT
 from skypilot.instruction.region_base import _ReaderBase
 from skypilot.instruction.region_words import (
     _AXIS_WORDS,
@@ -91,7 +92,7 @@ class _RangeForms(_ReaderBase):
             return self._read_comparison(j)
         if a not in _RELATIVE:
             return _Pass.NEXT
-        k = j + 1 + (t(j + 1) == "hand")
+        k = j + 1 + (t(j + 1) in ("hand", "side", "part"))  # "the west side of column 6"
         if t(k) in ("of", "from"):
             k += 1
         elif a not in _BARE_RELATIVE:
@@ -146,6 +147,9 @@ class _RangeForms(_ReaderBase):
         """"x from 2 to 4", "x between 5 and 9", "y = 0 to 2", "from x = 3 to x = 5", "from row 3
         to row 5", "between columns 1 and 3", "x 1-4, y 2-6" (a rectangle)."""
         t = self.tok
+        edge = self._edge_to_line(j)
+        if edge is not None:
+            return edge
         if t(j) in ("from", "between"):
             axis, a, k = self.axis_value(j + 1)
             far = self.way_to(k)  # "from column 3 up to column 6": a far end said, no open end
@@ -202,6 +206,23 @@ class _RangeForms(_ReaderBase):
                 return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), k5
             return None
         return self._ranged(t(j), lo, hi, k2)  # "y = 5 and above"
+
+    def _edge_to_line(self, j: int) -> tuple[Region, int] | None:
+        """"from the west edge to column 3", "between the top and row 15": the lines from a side
+        to a line of its axis (both included)."""
+        t = self.tok
+        if t(j) not in ("from", "between"):
+            return None
+        k = j + 1 + (t(j + 1) == "the")
+        side = _VERT.get(t(k)) or _HORIZ.get(t(k))
+        k += 1 + (t(k + 1) in ("edge", "side", "end", "border", "boundary"))
+        if not side or t(k) not in ("to", "and", "through", "until", "till"):
+            return None
+        axis, n, k2 = self.axis_value(k + 1)
+        if n is None or axis != ("y" if side in ("north", "south") else "x"):
+            return None
+        far = (self.h if axis == "y" else self.w) - 1
+        return (self._axis_region(axis, n, far) if side in ("north", "east") else self._axis_region(axis, 0, n)), k2
 
     def _axis_pair(self, axis: str, a: int, b: int, k: int) -> tuple[Region, int]:
         """"between x 3 and 6" and, after it, "and (between) y 2 and 5": a rectangle."""
