@@ -414,3 +414,11 @@ def test_margins_said_as_everything_next_to_it_and_what_others_are_doing(text, e
 
 def test_we_are_flying_is_still_a_task_of_ours():
     assert kinds("we are flying over row 2 quickly") == {K.RAPID: row(2)}
+
+
+def test_no_way_before_a_subject_is_no_prohibition_and_when_you_are_done_orders():
+    assert kinds("The west half is marsh, there's no way anyone is in there, so skip it.") == {
+        K.SKIP: set(R.half("west", W, H).cells)}
+    assert kinds("row 3: no way, keep out") == {K.AVOID: row(3)}  # "no way" alone still forbids
+    spec = parse_instruction("Search quadrant I. When you're done, come back to (0, 0).", W, H)
+    assert spec.end is not None and spec.end.cells == frozenset({(0, 0)})

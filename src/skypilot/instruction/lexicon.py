@@ -333,7 +333,8 @@ _add(It.ORDER, "then", False,
      "then", "next", "after that", "after this", "afterwards", "afterward", "and then",
      "followed by", "subsequently", "once done", "once that is done", "when done", "when finished",
      "once finished", "second", "secondly", "third", "thirdly", "later", "after which",
-     "and after that", "once that's done")
+     "and after that", "once that's done", *(f"{a} {b} {c}" for a in ("when", "once", "after") for b in ("you're", "you are")
+                                             for c in ("done", "finished", "through")))
 _add(It.ORDER, "finally", False,
      "finally", "lastly", "last", "at the end", "in the end", "end with", "finish with",
      "finish by", "to finish", "to end", "last of all", "at last", "end by")

@@ -94,6 +94,7 @@ def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
 
 _REPORTED = {"seen", "heard", "spotted", "sighted", "reported", "known", "located", "pinged", "observed", "noticed",
              "found", "contacted", "tracked", "detected"}
+_SOMEONE = {"anyone", "anybody", "someone", "somebody", "he", "she", "they", "the", "a", "an", "anything", "that", "we"}
 _PREDICATE_GLUE = {"a", "an", "the", "just", "only", "mostly", "merely", "all", "very", "quite", "basically",
                    "simply", "really", "pretty", "fairly", "largely", "mainly", "entirely", "our", "their", "his"}
 
@@ -139,6 +140,8 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if t in _HEADERS and (i == 0 or prev in _SEPARATORS) and (
             nxt == ":" or nxt in ("one", "note", "update", "thing", "all", "everyone") and _word(toks, i + 2) == ":"):
         return i + 2 + (nxt != ":")  # "quick: col 0 no-go, ...", "quick one: ...": the tone of what follows
+    if t == "no" and nxt == "way" and _word(toks, i + 2) in _SOMEONE:
+        return i + 2  # "there's no way anyone is out there": nobody there, not "no way!" (a prohibition)
     if t == "too" and items and items[-1].kind is It.REGION and _at_clause_end(toks, i + 1):
         items.append(Item(It.CONN, "and", i, i + 1))  # "Avoid row 3. Row 4 too.": as "row 4 as well"
         return i + 1
