@@ -185,13 +185,11 @@ _add(It.KEEP, False, False, "right now", "right away", "just now", "for now", "a
 _add(It.CUE, Cat.SKIP, True, "forget", "drop", "remove", "take out", "cut out", "strike", "scratch", "cross off")
 _add(It.CUE, Cat.SKIP, False, "a miss", "can be dropped", "be dropped", "dropped", "removed", "crossed off",
      "struck off", "ticked off", "off the list", "off our list", "off my list", "off your list", "nothing to look for",
-     "nothing to find", "nothing to search for", "nothing to find there", "nothing to look for there")
-# what adds nothing: a limit said of a manner ("a fast pass, no more than that")
-_add(It.KEEP, False, False, "no more than that", "nothing more than that", "no more than this")
-# a second pass over a place is a denser search ("search it twice"); one said done is a skip ("walked it twice already")
-_add(It.CUE, Cat.FOCUS, False, "twice", "twice over", "two times", "a second time", "two passes", "a double pass")
-_add(It.CUE, Cat.SKIP, False, "twice already", "already twice", "twice before", "done twice")
-_add(It.CUE, Cat.FOCUS, False, "double density", "at double density", "twice the density", "twice as dense",
+     "nothing to find", "nothing to search for", "nothing to find there", "nothing to look for there",
+     "twice already", "already twice", "twice before", "done twice")  # a second pass said done: a skip
+_add(It.KEEP, False, False, "no more than that", "nothing more than that", "no more than this")  # "a fast pass, no more than that"
+# a second pass over a place is a denser search ("search it twice", "twice over")
+_add(It.CUE, Cat.FOCUS, False, "twice", "twice over", "two times", "a second time", "two passes", "a double pass", "double density", "at double density", "twice the density", "twice as dense",
      "extra density", "higher density", "high density", "more densely", "denser", "more thoroughly")
 _add(It.CUE, Cat.AVOID, True, "hands off", "keep your hands off", "keep out", "keep clear", "stay clear",
      "do not disturb", "don't disturb")
