@@ -7,22 +7,11 @@ sentence that could still change which cells are avoided is refused as before.""
 from __future__ import annotations
 
 import pytest
+from test_instruction_forms import H, W, kinds  # cells by non-default kind, on the forms' 10 x 10 field
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.mission import DirectiveKind as K
-
-W = H = 10
-
-
-def kinds(text: str, w: int = W, h: int = H) -> dict:
-    """Cells whose effective kind is not the default cover, by kind."""
-    spec = parse_instruction(text, w, h)
-    out: dict = {}
-    for c, k in spec.effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return out
 
 
 def row(y: int) -> set:
