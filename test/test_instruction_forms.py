@@ -971,3 +971,13 @@ def test_cells_around_and_sides_of_a_line_form(text: str, want: dict) -> None:
 def test_an_odd_count_of_cells_around_a_place_is_refused() -> None:
     with pytest.raises(InstructionError, match="which 5 cells"):
         parse_instruction("avoid the 5 cells around (6, 6)", W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("skip the row above row 5", {K.SKIP: box(0, 6, 9, 6)}),
+    ("keep off the column left of column 3", {K.AVOID: box(2, 0, 2, 9)}),
+    ("avoid rows 3 and 6 and everything in between", {K.AVOID: box(0, 3, 9, 6)}),
+    ("columns 2 and 5 and the columns between them are a bog, avoid", {K.AVOID: box(2, 0, 5, 9)}),
+])
+def test_a_line_beside_a_line_and_lines_between_two(text: str, want: dict) -> None:
+    assert kinds(text) == want

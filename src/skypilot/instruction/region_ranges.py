@@ -139,6 +139,8 @@ class _RangeForms(_ReaderBase):
                 return R.beyond(axis, ">=" if end[0] else "<=", n, self.w, self.h), end[1]
             return _Pass.NEXT
         n = _num(self.t[k]) if k < len(self.t) else None
+        if n is None and t(j) in ("row", "column", "col") and (t(k) in _AXIS_WORDS or t(k) == "the"):
+            return _Pass.NEXT  # "the row above row 5": the line beside another, read with the numbered lines
         if n is None:
             raise RegionError(f"'{t(j)} {op}' needs a number, e.g. 'y > 6'")
         return R.beyond(axis, op, n, self.w, self.h), k + 1

@@ -223,6 +223,19 @@ class _SideForms(_CountedForms):
         opens = j == 0 or before in _LOCATING
         return opens and t(end) in ("", ".", ";", ":", ",", "!", "?", "\n", "(")
 
+    def _and_between(self, k: int) -> int:
+        """The index after "and everything (in) between (them)", "and the rows / ones between them",
+        "and all in between" at ``k``, or ``k``."""
+        t = self.tok
+        if t(k) not in ("and", "plus", "&"):
+            return k
+        j = k + 1 + (t(k + 1) in ("everything", "all", "the", "anything"))
+        j += t(j) in ("rows", "columns", "ones", "lines", "cells")
+        j += t(j) == "in"
+        if t(j) not in ("between", "inbetween"):
+            return k
+        return j + 1 + (t(j + 1) in ("them", "those", "these"))
+
     def _side_strip(self, side: str, noun: str, k: int) -> tuple[Region, int]:
         """"the eastern strip, x = 9 to 11" (the region said beside it), "the top band, two rows
         deep"; a strip whose width is not said is refused, never guessed."""
@@ -277,7 +290,8 @@ class _SideForms(_CountedForms):
                 k += 1 + (t(k + 2) in ("=", ":", "is")) + 1  # "the column at x = 7", "the row at y 5"
                 k += t(k) in ("=",)
             ranges, k2 = self.numlist(k)
-            ranged = self._lines_by_range("y" if a.startswith("row") else "x", k) if not ranges and a.endswith("s") else None
+            axis = "y" if a.startswith("row") else "x"
+            ranged = (self._lines_by_range(axis, k) if a.endswith("s") else self._line_beside(axis, k)) if not ranges else None
             if ranged is not None:  # "rows from 2 to 5", "columns beyond 7", "rows from 6 onwards"
                 return ranged
             back = j - 1 - (_num(self.t[j - 1]) is not None and t(j - 2) in _DEMONSTRATIVES | {"all", "the"} if j > 1 else 0)
@@ -289,6 +303,9 @@ class _SideForms(_CountedForms):
                 # "between rows 3 and 5" is the strip 3..5, not rows 3 and 5 (a hazard read as two lines
                 # would leave row 4 flyable)
                 ranges = [(min(ranges[0][0], ranges[1][0]), max(ranges[0][0], ranges[1][0]))]
+            between = self._and_between(k2) if len(ranges) == 2 else k2
+            if between > k2:  # "rows 3 and 6 and everything in between": the strip, its ends alone left the middle flown
+                ranges, k2 = [(min(ranges[0][0], ranges[1][1]), max(ranges[0][1], ranges[1][1]))], between
             make = R.rows if a.startswith("row") else R.columns
             ranges, k2 = self._line_to_line(a, ranges, k2)
             crossing = self._crossing(a, ranges, k2, j)
