@@ -981,3 +981,18 @@ def test_an_odd_count_of_cells_around_a_place_is_refused() -> None:
 ])
 def test_a_line_beside_a_line_and_lines_between_two(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Keep out of the 3x3 area centred on the trough at (4,5).", {K.AVOID: box(3, 4, 5, 6)}),
+    ("Columns 1 through 3, north of row 6: a bog, skip.", {K.SKIP: box(1, 7, 3, 9)}),
+    ("Skip the 2x2 in each corner.", {K.SKIP: box(0, 0, 1, 1) | box(8, 0, 9, 1) | box(0, 8, 1, 9) | box(8, 8, 9, 9)}),
+    ("The rectangle bounded by (5,5) and (7,8) is a quarry: no entry.", {K.AVOID: box(5, 5, 7, 8)}),
+])
+def test_blocks_in_each_corner_and_things_placed_at_a_cell(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_a_comma_range_before_a_clause_of_its_own_is_no_cut() -> None:
+    # "Columns 1 to 3, north of row 6 is restricted": two places, never narrowed to their crossing
+    assert box(0, 7, 9, 9) <= kinds("Columns 1 to 3, north of row 6 is restricted")[K.AVOID]

@@ -107,7 +107,7 @@ class _CutForms(_ReaderBase):
         axis = _lines_axis(region, self.w, self.h)
         j = i - (t(i - 1) == "the")
         opens = t(j - 1) in ("", ".", ";", ":", "!", "?", "\n")
-        comma = t(k) == "," and (t(k + 1) == "where" or opens and t(k + 1) in ("in", "within", "inside"))
+        comma = t(k) == "," and (t(k + 1) == "where" or opens and (t(k + 1) in ("in", "within", "inside") or t(k + 1) in _RELATIVE))
         k += comma  # "the north, where y is over 6", "South of row 2, in columns 0-3, is the pit"
         link = t(k) if t(k) in _CUT_LINKS else ""
         if not axis or (not link and t(k) not in _RELATIVE):
@@ -120,7 +120,7 @@ class _CutForms(_ReaderBase):
             return None
         if t(inner[1]) in _COPULAS and t(j - 1) not in ("", ".", ";", ":", "!", "?", ",", "\n"):
             return None  # "skip column 0 above row 3 is restricted": after a task, the second place opens a clause
-        if comma and link != "where" and t(inner[1]) not in {",", ".", ";", ":", ""} | _COPULAS:
+        if comma and link != "where" and t(inner[1]) not in {",", ".", ";", ":", ""} | (_COPULAS if link else set()):
             return None  # "row 2, in quadrant I search ...": the comma ends the place
         if link == "where" and t(k + 1) not in ("x", "y", "easting", "northing"):
             return None  # "skip the north half, where row 8 is dangerous": a clause about another place

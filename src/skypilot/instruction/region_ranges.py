@@ -257,6 +257,11 @@ class _RangeForms(_ReaderBase):
         placed = self._placed_block(nx, ny, j, k) if corner is None else None
         if placed is not None:
             return placed
+        e = k + (t(k) in ("in", "at", "of", "on")) if corner is None else 0
+        if e > k and t(e) in ("each", "every", "all", "the") and t(e + 1 + (t(e + 1) == "four")) in ("corner", "corners") and (
+                t(e) != "the" or t(e + 1) == "four"):  # "the 2x2 in each corner": a block in every corner
+            blocks = [R.corner_block(c, nx, ny, self.w, self.h) for c in ("ne", "nw", "sw", "se")]
+            return R.Region(f"the {nx} x {ny} block in each corner", R.union(blocks).cells), e + 2 + (t(e + 1) == "four")
         if corner is None:
             k += t(k) == "corner" and t(k + 1) in ("in", "at", "on")  # "the 6 by 6 corner in the south-west"
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
@@ -307,6 +312,8 @@ class _RangeForms(_ReaderBase):
                 place is not None and len(place.cells) == 1) else None
         if not anchor:
             return None
+        if t(at) in ("the", "a", "an") and t(at + 1).isalpha() and t(at + 2) in ("at", "in", "on") and self.cell(at + 3):
+            at += 3  # "centred on the well at (7,7)": the thing's cell
         inner = self.read(at) or self._place_said_before(j, at)  # "... centred on it"
         if inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == 1:
             (c,) = inner[0].cells

@@ -205,6 +205,7 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             return None
         if a in ("rectangle", "box") :
             k = j + 1 + (t(j + 1) in ("from", "between", "with", "spanning"))
+            k += 2 * (t(k) in ("bounded", "bounds", "delimited", "defined", "enclosed") and t(k + 1) == "by")
             k += t(k) in ("corners", "corner", "opposite")
             k += t(k) in ("corners", "at", "of")
             if self.cell(k):
