@@ -411,3 +411,18 @@ def test_no_way_before_a_subject_is_no_prohibition_and_when_you_are_done_orders(
     assert kinds("row 3: no way, keep out") == {K.AVOID: row(3)}  # "no way" alone still forbids
     spec = parse_instruction("Search quadrant I. When you're done, come back to (0, 0).", W, H)
     assert spec.end is not None and spec.end.cells == frozenset({(0, 0)})
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Survey grid, 10 by 10 cells. Sweep it all but leave out row 0.", {K.SKIP: row(0)}),
+    ("Run the usual pattern but leave out row 0.", {K.SKIP: row(0)}),  # an exception alone: a skip, said
+    ("The search dog team is working quadrant II, so skip it to avoid disturbing them.",
+     {K.SKIP: set(R.quadrant(2, W, H).cells)}),
+])
+def test_exceptions_alone_purposes_and_search_as_a_noun(text, expected):
+    assert kinds(text) == expected
+
+
+def test_an_exception_from_a_prohibition_never_makes_its_cells_flyable_by_itself():
+    spec = parse_instruction("Avoid the top half. Except row 9.", W, H)
+    assert row(9) <= set(spec.avoid_cells())

@@ -78,11 +78,14 @@ def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) ->
     if k is None:
         return False
     rest = words[:k] + words[k + 3:]
-    if not any(w in _WHOLE for w in rest) or not all(
+    whole = any(w in _WHOLE for w in rest)
+    if not (whole or rest in (["cells"], ["squares"])) or not all(
             w in _ARTICLES or w in _SIZE_ADJECTIVES or w in _WHOLE or w in _COPULAS or w in _SIZE_GLUE for w in rest):
         return False  # "skip the 5 by 5 field in the corner": a block, for the region readers
     a, b = int(words[k]), int(words[k + 2])
     if (a, b) not in ((width, height), (height, width)):
+        if not whole:
+            return False  # "3 by 3 cells" alone may be a block said apart from its corner
         raise InstructionError(f"the instruction says a {a} by {b} field, but the field is {width} x {height}")
     return True
 

@@ -91,6 +91,10 @@ def parse_instruction(
             _read_endpoint(r, p)
         elif p.cues or p.regions:
             _read_task(r, p)
+        elif p.excepts:  # "Run the standard pattern but leave out row 0": what is left out is skipped
+            p.regions, p.excepts, p.cues = list(p.excepts), [], [(Cat.SKIP, False, True)]
+            r.notes.append(f"'{r.src(p)}': an exception with no task of its own, read as a skip")
+            _read_task(r, p)
     resolved = _resolve(r)
     _drop_avoided_orphans(r, resolved)
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))

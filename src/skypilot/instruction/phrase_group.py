@@ -43,7 +43,8 @@ class _Phrase:
 
     @property
     def empty(self) -> bool:
-        return not self.regions and not self.cues and self.role == "task" and not self.neg_pending
+        return (not self.regions and not self.excepts and not self.cues and self.role == "task"
+                and not self.neg_pending)
 
 
 def _mark_splits(items: list[Item]) -> None:

@@ -94,6 +94,7 @@ def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
 
 _REPORTED = {"seen", "heard", "spotted", "sighted", "reported", "known", "located", "pinged", "observed", "noticed",
              "found", "contacted", "tracked", "detected"}
+_TEAM_NOUNS = {"dog", "dogs", "team", "teams", "party", "parties", "crew", "crews", "and", "helicopter", "unit", "units"}
 _SOMEONE = {"anyone", "anybody", "someone", "somebody", "he", "she", "they", "the", "a", "an", "anything", "that", "we"}
 _PREDICATE_GLUE = {"a", "an", "the", "just", "only", "mostly", "merely", "all", "very", "quite", "basically",
                    "simply", "really", "pretty", "fairly", "largely", "mainly", "entirely", "our", "their", "his"}
@@ -142,6 +143,12 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 2 + (nxt != ":")  # "quick: col 0 no-go, ...", "quick one: ...": the tone of what follows
     if t == "no" and nxt == "way" and _word(toks, i + 2) in _SOMEONE:
         return i + 2  # "there's no way anyone is out there": nobody there, not "no way!" (a prohibition)
+    if t == "to" and nxt == "avoid" and _word(toks, i + 2).endswith("ing") and not _moving_verb(toks, i + 2):
+        items.append(Item(It.UNKNOWN, toks[i + 2].text, i + 2, i + 3))
+        return i + 3  # "skip it to avoid disturbing them": why, not a prohibition of its own
+    if t in ("search", "survey", "rescue") and prev in _DETERMINERS and nxt in _TEAM_NOUNS:
+        items.append(Item(It.UNKNOWN, t, i, i + 1))
+        return i + 1  # "the search dog team is working quadrant II": a noun, no task
     if t == "too" and items and items[-1].kind is It.REGION and _at_clause_end(toks, i + 1):
         items.append(Item(It.CONN, "and", i, i + 1))  # "Avoid row 3. Row 4 too.": as "row 4 as well"
         return i + 1
