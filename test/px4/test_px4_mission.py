@@ -1,0 +1,36 @@
+"""Mission mode against real PX4 SITL (SIH quadrotor): a plan with corners beside cells that are
+not the plan's, flown as a PX4 mission (AUTO.MISSION) to its end, landed and disarmed, and by
+SIH's own ground truth never outside the plan's cells from take-off to landing
+(docs/px4_mission_mode.md). Skipped without PX4_SITL_DIR (conftest.py)."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import pytest
+from test_px4_sitl import _fly, _landed_and_disarmed, _truth, open_bridge, wait_for
+
+pytestmark = pytest.mark.px4
+
+# an S over three rows: each of its four corners has a cell beyond it that is not the plan's
+# ((4, 1), (4, 2), (0, 2), (0, 3)), where PX4's corner at speed took the vehicle on SIH
+PLAN_S = [(1, 1), (2, 1), (3, 1), (3, 2), (2, 2), (1, 2), (1, 3), (2, 3), (3, 3)]
+
+
+def test_a_mission_with_corners_flies_to_its_end_inside_the_plan_cells(px4_factory):
+    px4 = px4_factory(home_cell=(1, 1))
+    bridge = open_bridge(px4, link_mode="mission", altitude_m=1.5, arm_timeout_s=90.0)
+    since = time.time()
+    try:
+        assert _fly(bridge, PLAN_S, timeout_s=180.0), bridge.status().status_text
+        st = bridge.status()
+        assert not st.stalled, st.stalled
+        assert (math.floor(st.position_enu[0] / 2), math.floor(st.position_enu[1] / 2)) == (3, 3)
+        assert bridge.land().ok
+        assert _landed_and_disarmed(bridge), bridge.status()
+    finally:
+        bridge.close()
+    assert wait_for(lambda: _truth(px4, since, PLAN_S) is not None, 20.0), "PX4 wrote no flight log"
+    report = _truth(px4, since, PLAN_S, offboard_only=False)  # take-off to landing
+    assert report.airborne_samples > 50 and report.entries == 0, report.line()
