@@ -426,3 +426,9 @@ def test_exceptions_alone_purposes_and_search_as_a_noun(text, expected):
 def test_an_exception_from_a_prohibition_never_makes_its_cells_flyable_by_itself():
     spec = parse_instruction("Avoid the top half. Except row 9.", W, H)
     assert row(9) <= set(spec.avoid_cells())
+
+
+def test_its_n_by_m_is_the_field_size_only_when_it_is_the_fields():
+    assert kinds("Sweep the field, it's 10 by 10, but skip row 9.") == {K.SKIP: row(9)}
+    with pytest.raises(InstructionError):  # "it's 3 by 3" of a place: a block, never folded away
+        parse_instruction("Avoid (1, 1), it's 3 by 3.", W, H)
