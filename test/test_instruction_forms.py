@@ -996,3 +996,12 @@ def test_blocks_in_each_corner_and_things_placed_at_a_cell(text: str, want: dict
 def test_a_comma_range_before_a_clause_of_its_own_is_no_cut() -> None:
     # "Columns 1 to 3, north of row 6 is restricted": two places, never narrowed to their crossing
     assert box(0, 7, 9, 9) <= kinds("Columns 1 to 3, north of row 6 is restricted")[K.AVOID]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("skip every cell east of x = 7", {K.SKIP: box(8, 0, 9, 9)}),  # was the whole field and x > 7
+    ("search carefully where x is between 2 and 4 and y is between 6 and 8", {K.FOCUS: box(2, 6, 4, 8)}),  # x dropped
+    ("skip the two columns on either side of column 5", {K.SKIP: box(3, 0, 4, 9) | box(6, 0, 7, 9)}),
+])
+def test_every_cell_joint_ranges_and_lines_either_side_of_a_line(text: str, want: dict) -> None:
+    assert kinds(text) == want

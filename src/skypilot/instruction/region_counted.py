@@ -172,7 +172,14 @@ class _CountedForms(_ReaderBase):
         if t(k + 2) not in ("on", "at", "along") or t(k + 3) not in ("each", "both", "either") or t(k + 4) not in (
                 "side", "sides", "edge", "edges", "end", "ends"):
             return None
-        sides = ("north", "south") if noun.startswith("row") else ("east", "west")
+        rows = noun.startswith("row")
+        axis, c, end = self.axis_value(k + 6) if t(k + 5) == "of" else ("", None, k + 5)
+        if c is not None and axis == ("y" if rows else "x"):  # "the two columns on either side of column 15"
+            lines = [i for i in (*range(c - n, c), *range(c + 1, c + n + 1)) if 0 <= i < (self.h if rows else self.w)]
+            make = R.rows if rows else R.columns
+            return Region(f"the {n} {noun} on each side of {'row' if rows else 'column'} {c}",
+                          R.union([make(i, i, self.w, self.h) for i in lines]).cells), end
+        sides = ("north", "south") if rows else ("east", "west")
         region = R.union([R.edge_rows(s, n, self.w, self.h) for s in sides])
         return Region(f"the {n} outermost {noun.rstrip('s')}(s) on each side", region.cells), k + 5
 

@@ -198,7 +198,8 @@ class _RangeForms(_ReaderBase):
                 return self._axis_pair(t(j), lo, b, k5)
         k3 = k2 + (t(k2) in (",", "and"))
         if t(k3) == other:  # "x 1-4, y 2-6": a rectangle
-            k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between"))
+            k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between", "is", "runs", "goes", "ranges", "spans"))
+            k4 += t(k4) in ("from", "between") and t(k4 - 1) in ("is", "runs", "goes", "ranges", "spans")  # "y is between"
             ys, k5 = self.numlist(k4)
             if len(ys) == 2 and t(k4 - 1) == "between" and all(lo == hi for lo, hi in ys):
                 ys = [(min(ys[0][0], ys[1][0]), max(ys[0][0], ys[1][0]))]  # "and x between 6 and 8"
