@@ -432,3 +432,14 @@ def test_its_n_by_m_is_the_field_size_only_when_it_is_the_fields():
     assert kinds("Sweep the field, it's 10 by 10, but skip row 9.") == {K.SKIP: row(9)}
     with pytest.raises(InstructionError):  # "it's 3 by 3" of a place: a block, never folded away
         parse_instruction("Avoid (1, 1), it's 3 by 3.", W, H)
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Car 7, over: avoid the east half.", {K.AVOID: set(R.half("east", W, H).cells)}),
+    ("Ladder 3 and Engine 5 are working in row 2; keep out.", {K.AVOID: row(2)}),
+    ("From 10:00 to 12:00, column 3 is closed.", {K.AVOID: col(3)}),
+    ("Two 50 m masts at (1, 1) and (8, 8), avoid both.", {K.AVOID: {(1, 1), (8, 8)}}),
+    ("Approx 200 sheep in the south half, don't fly there.", {K.AVOID: set(R.half("south", W, H).cells)}),
+])
+def test_more_call_signs_times_and_counts(text, expected):
+    assert kinds(text) == expected

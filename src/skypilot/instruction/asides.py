@@ -45,7 +45,7 @@ _DISTANCE_WORDS = {"away", "from", "clear", "around", "round", "of", "off", "out
 _ENDPOINT_VERBS = {"start", "begin", "starting", "beginning", "launch", "land", "end", "finish", "return", "off"}
 _SPAN_WORDS = {"next", "coming", "past", "last", "following"}
 _TIME_NOUNS = {"hour", "hours", "minute", "minutes", "day", "days", "week", "while", "half-hour", "fortnight"}
-_NAME_VERBS = {"is", "was", "has", "will", "reports", "says", "needs"}  # "Helicopter 2 is refuelling at (0, 0)"
+_NAME_VERBS = {"is", "was", "has", "will", "reports", "says", "needs", "are"}  # "Helicopter 2 is refuelling at (0, 0)"
 _AREA_WORDS = {"strip", "strips", "band", "bands", "stripe", "lane", "patch", "block", "blocks", "square", "squares",
                "area", "areas", "zone", "zones", "section", "corridor", "radius", "circle", "box", "rectangle", "part",
                "region", "sector", "portion", "stretch", "swath", "margin"}
@@ -53,7 +53,8 @@ _CALL_WORDS = {"here", "calling", "reporting", "speaking", ":"}
 _ADDRESSEES = {"drone", "pilot", "operator", "uav", "base", "control", "command", "all", "everyone", "team",
                "aircraft", "copter", "air"}
 _COUNT_LEADS = {",", ":", "is", "are", "was", "were", "with", "has", "have", "had", "saw", "see", "seen",
-                "spotted", "found", "there", "about", "approximately", "around", "some", "another", "only"}
+                "spotted", "found", "there", "about", "approximately", "approx", "around", "some", "another", "only",
+                "nearly", "almost", "perhaps", "maybe"}
 _LABEL_NOUNS = {"hazard", "hazards", "obstacle", "obstacles", "thing", "things", "issue", "issues", "problem",
                 "problems", "note", "notes", "change", "changes", "item", "items", "request", "requests", "task", "tasks"}
 _SENTENCE_ENDS = {".", ";", "!", "?", "\n"}
@@ -89,6 +90,22 @@ def _thing(word: str) -> bool:
                                       and word not in _FILLER)
 
 
+def _name_at(toks: list[Token], i: int) -> bool:
+    """A call sign at ``i``: at a sentence start (or after "and" and another call sign), a word that is no
+    region word, a number, then "here" / "calling" / ":" / "to" + an addressee / a verb / ", over"."""
+    t, lead = toks[i], _word(toks, i - 1)
+    listed = lead == "and" and _word(toks, i - 2).isdigit() and _word(toks, i - 3).isalpha()
+    if not (i == 0 or lead in _SENTENCE_ENDS or listed) or not t.is_word or t.text in _REGION_WORDS or (
+            t.text in SHAPE_WORDS or (t.text in VOCABULARY and t.text not in _FILLER)):
+        return False
+    if i + 1 >= len(toks) or not toks[i + 1].is_num:
+        return False
+    after, then = _word(toks, i + 2), _word(toks, i + 3)
+    return (after in _CALL_WORDS or after in _NAME_VERBS or (after == "to" and then in _ADDRESSEES)
+            or (after == "," and then in ("over", "come", "this", "copy", "calling"))
+            or (after == "and" and then.isalpha() and then not in _REGION_WORDS and _word(toks, i + 4).isdigit()))
+
+
 def _counted_at(toks: list[Token], i: int) -> bool:
     """"the 3 pylons in row 6": after "the", a count when the things are then put at a place said
     with a number ("in row 6", "at (3, 4)"), so the count never stands for lines of the field."""
@@ -122,6 +139,11 @@ def _clock(toks: list[Token], i: int) -> int:
     return 0
 
 
+def _ends_clock(toks: list[Token], i: int) -> bool:
+    """A clock time ends just before ``i`` ("from 10:00 to 12:00")."""
+    return any(_clock(toks, k) == i for k in range(max(0, i - 3), i))
+
+
 def _measure(toks: list[Token], i: int) -> tuple[int, str] | None:
     """A number with a unit at ``i`` (a measure or a duration)."""
     if not _number(toks[i]):
@@ -150,7 +172,7 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         return found
     if t.text in _TIME_WORDS and i + 1 < len(toks) and _word(toks, i - 1) not in _ENDPOINT_VERBS:
         end = _clock(toks, i + 1)  # ("start at 0900 in the corner": "start at" is kept for its place)
-        if end and (t.text != "to" or _word(toks, i - 2) in _TIME_WORDS):
+        if end and (t.text != "to" or _word(toks, i - 2) in _TIME_WORDS or _ends_clock(toks, i)):
             return end, "a time, not a place"
     if _clock(toks, i) and _word(toks, i - 1) in _TIME_WORDS and _word(toks, i - 2) in _ENDPOINT_VERBS:
         return _clock(toks, i), "a time, not a place"
@@ -164,18 +186,18 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         later = _measure(toks, i + 1)
         if later is not None and later[1].startswith("a time"):
             return later[0], "a time, not a place"  # "for the next 30 minutes": "next" is no "then"
-    lead = _word(toks, i - 1)
-    at_start = i == 0 or lead in _SENTENCE_ENDS
-    if (at_start and t.is_word and t.text not in _REGION_WORDS and t.text not in SHAPE_WORDS
-            and (t.text not in VOCABULARY or t.text in _FILLER) and i + 1 < len(toks) and toks[i + 1].is_num):
-        after = _word(toks, i + 2)
-        if after in _CALL_WORDS or (after == "to" and _word(toks, i + 3) in _ADDRESSEES) or after in _NAME_VERBS:
-            return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here"
+    if _name_at(toks, i):
+        return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here", "Ladder 3 and Engine 5 are"
     if _number(t) and _word(toks, i + 1) in _LABEL_NOUNS and _word(toks, i + 2) in (":", "-"):
         return i + 2, "a count, not a place"  # "one obstacle: a pylon at (7, 3)": a list's label
+    lead = _word(toks, i - 1)
     if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS or _counted_at(toks, i)) and i + 1 < len(toks):
-        noun = toks[i + 1].text
-        if toks[i + 1].is_word and _thing(noun) and not any(
+        k = i + 1
+        sized = _measure(toks, k) if toks[k].is_num else None
+        if sized is not None and sized[1].startswith("a measure"):
+            k = sized[0]  # "two 50 m masts": the count of things a measure describes
+        noun = _word(toks, k)
+        if noun.isalpha() and _thing(noun) and not any(
                 tuple(x.text for x in toks[i:i + L]) in _LEX for L in range(2, 5)):  # "two passes" is a manner
-            return i + 1, "a count, not a place"  # "there is one transformer", "two hikers", "two wind pumps"
+            return k, "a count, not a place"  # "there is one transformer", "two hikers", "two wind pumps"
     return None
