@@ -443,3 +443,10 @@ def test_its_n_by_m_is_the_field_size_only_when_it_is_the_fields():
 ])
 def test_more_call_signs_times_and_counts(text, expected):
     assert kinds(text) == expected
+
+
+def test_a_bracketed_list_number_is_no_place():
+    spec = parse_instruction("Please: (1) avoid row 5, (2) search quadrant III carefully, (3) return home.", W, H)
+    assert [(d.kind, set(d.cells)) for d in spec.directives] == [
+        (K.AVOID, row(5)), (K.FOCUS, set(R.quadrant(3, W, H).cells))]
+    assert spec.return_home

@@ -136,7 +136,15 @@ def _drop_enumerators(raw: list[Token]) -> list[Token]:
     """"1) avoid row 5, 2) search ...": a list's numbers are no numbers of a region."""
     out: list[Token] = []
     depth = 0  # open brackets: "(5,6) and" closes a cell
+    skip_to = -1
     for i, t in enumerate(raw):
+        if i < skip_to:
+            continue
+        if (t.text in ("(", "[") and i + 3 < len(raw) and raw[i + 1].is_num and raw[i + 2].text in (")", "]")
+                and raw[i + 3].is_word and (i == 0 or raw[i - 1].text in (",", ":", ";", ".", "\n"))):
+            out.append(Token(",", t.start, raw[i + 2].end))  # "Please: (1) avoid row 5, (2) search ...": a list's number
+            skip_to = i + 3
+            continue
         depth += (t.text in ("(", "[")) - (t.text in (")", "]"))
         if t.is_num and depth <= 0 and i + 2 < len(raw) and raw[i + 1].text == ")" and raw[i + 2].is_word and (
             i == 0 or raw[i - 1].text in (",", ":", ";", ".", "\n")
