@@ -23,6 +23,8 @@ from skypilot.sim.faults import FaultConfig
 RANGE_REFERENCE = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
 PRODUCT = {"estimator_startup_s": 0.0, "params": RANGE_REFERENCE}
 ROW = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0)]
+# tests of where the legs end set offboard_edge_inset_m 0: the walk then stops on the planned
+# points (with it, 0.7 m short of a stop whose overshoot would leave the plan: test_land_from_a_stop)
 
 
 def height_above_home(sim) -> float:
@@ -226,7 +228,7 @@ def test_a_vehicle_held_short_of_each_target_counts_as_arrived_and_the_plan_goes
                     **PRODUCT)
     plan = [*ROW, (4, 1), (4, 2)]  # a run, a corner, a run
     bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
-                          limits={"max_speed_m_s": 2.0},
+                          limits={"max_speed_m_s": 2.0}, offboard_edge_inset_m=0.0,
                           progress=WatchdogConfig(timeout_s=3.0, action="land"))
     try:
         assert bridge.submit_plan(plan).ok
@@ -254,7 +256,7 @@ def test_at_a_turn_the_next_run_starts_before_the_vehicle_reaches_the_corner():
     sim = start_sim(FaultConfig(), max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
     plan = [*ROW, (4, 1), (4, 2), (3, 2), (2, 2)]  # a run, a corner, a run, a corner, a run
     bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
-                          limits={"max_speed_m_s": 2.0},
+                          limits={"max_speed_m_s": 2.0}, offboard_edge_inset_m=0.0,
                           progress=WatchdogConfig(timeout_s=60.0, action="land"))
     commanded = []  # (target, setpoint when it was commanded), ENU
     set_target = bridge.offboard.set_target
@@ -301,7 +303,7 @@ def test_into_a_corner_after_a_short_leg_the_setpoint_slows_so_the_vehicle_can_s
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
     plan = [(0, 0), (1, 0), (1, 1), (1, 2), (1, 3)]  # 2 m east, a corner, 6 m north
     bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
-                          limits={"max_speed_m_s": 2.0})
+                          limits={"max_speed_m_s": 2.0}, offboard_edge_inset_m=0.0)
     margins = []
     set_target = bridge.offboard.set_target
 
@@ -390,7 +392,7 @@ def test_replan_policy_holds_and_asks_for_a_plan_from_where_the_vehicle_is():
 def test_a_straight_row_is_flown_as_one_leg_with_velocity_feed_forward():
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
     bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
-                          limits={"max_speed_m_s": 2.0})
+                          limits={"max_speed_m_s": 2.0}, offboard_edge_inset_m=0.0)
     targets = []
     set_target = bridge.offboard.set_target
 

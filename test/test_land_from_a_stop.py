@@ -10,7 +10,7 @@ import math
 import pytest
 from test_mavlink_support import start_bridge, start_sim, wait_until
 
-from skypilot.mavlink.legs import cells_beyond, overshoot_leaves, stop_margin
+from skypilot.mavlink.legs import cells_beyond, inset_stop, overshoot_leaves, stop_margin
 from skypilot.mavlink.offboard import OffboardConfig, stop_speed, walk
 from skypilot.mavlink.stopping import StillConfig, StillTest, StopCandidate, stop_choice
 
@@ -123,3 +123,45 @@ def test_where_an_overshoot_leaves_the_plan_the_bound_allows_for_px4s_reaction()
     # going on 0.7 s at that speed first, the vehicle ends 1 m beyond the margin
     v = stop_speed(1.0, margin, a)
     assert v * t + v * v / (2 * a) - (1.0 + margin) > 1.0
+
+
+def test_where_an_overshoot_leaves_the_plan_the_walk_stops_short_inside_the_cell():
+    # PX4 SIH s14 r4 / r6: 1.2-1.3 m past an edge stop whose bound allowed 0.35 m (PX4's estimate
+    # 0.4 m and 0.3-0.9 m/s off the truth): 0.23-0.33 m out of the field. The walk now stops
+    # short of such a stop (inside its cell), so the room beyond grows by that much
+    assert inset_stop((1.0, 1.0), (19.0, 1.0), 0.5) == pytest.approx((18.5, 1.0))
+    assert inset_stop((1.0, 3.0), (1.0, 1.0), 0.5) == pytest.approx((1.0, 1.5))
+    assert inset_stop((1.0, 1.0), (2.0, 1.0), 0.5) == pytest.approx((1.6, 1.0))  # 0.4 of a short run
+    assert inset_stop((1.0, 1.0), (19.0, 1.0), 0.0) == (19.0, 1.0)
+
+
+def test_the_bridge_flies_each_edge_stop_short_with_the_edge_clearance():
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    plan = [(0, 0), (1, 0), (2, 0), (2, 1), (1, 1), (1, 2)]  # east, north, west, north
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0})
+    targets = []
+    set_target = bridge.offboard.set_target
+
+    def record(target, yaw=None, margin_m=0.0, **kw):
+        e = bridge._frame.local_ned_to_enu(*target)
+        targets.append(((round(e[0], 2), round(e[1], 2)), round(margin_m, 2), kw.get("reaction_s", 0.0)))
+        set_target(target, yaw, margin_m, **kw)
+
+    bridge.offboard.set_target = record
+    try:
+        assert bridge.submit_plan(plan).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached == len(plan), 30.0), bridge.status()
+        stops = {t: (m, r) for t, m, r in targets}
+        # (2, 0) at the east edge of the plan: 0.7 m short, with the edge clearance (no reaction)
+        assert stops[(4.3, 1.0)] == (0.35, 0.0), targets
+        # (2, 1): beyond it north (2, 2) and beside the next run (3, 1): none of the plan's
+        assert stops[(5.0, 2.3)] == (0.35, 0.0), targets
+        # (1, 1): beyond it west (0, 1) is none of the plan's either: short too
+        assert stops[(3.7, 3.0)] == (0.35, 0.0), targets
+        # the plan's end (1, 2): beyond it (1, 3) none of the plan's: short
+        assert stops[(3.0, 4.3)] == (0.35, 0.0), targets
+    finally:
+        bridge.close()
+        sim.stop()

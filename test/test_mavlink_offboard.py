@@ -17,11 +17,12 @@ FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0)
 
 
 def fast_offboard_bridge(sim, **kw):
-    # brakes as hard as it speeds up (offboard_brake_m_s2 0, no stop bound): the defaults for real
-    # vehicles would make a 100 m/s test flight crawl into every turn
+    # brakes as hard as it speeds up (offboard_brake_m_s2 0, no stop bound, no edge inset): the
+    # defaults for real vehicles would make a 100 m/s test flight crawl into every turn
     return start_bridge(sim, "offboard", limits=dict(max_speed_m_s=100.0),
                         offboard_rate_hz=100.0,
-                        **{"offboard_brake_m_s2": 0.0, "offboard_stop_decel_m_s2": 0.0, **kw})
+                        **{"offboard_brake_m_s2": 0.0, "offboard_stop_decel_m_s2": 0.0,
+                           "offboard_edge_inset_m": 0.0, **kw})
 
 
 def test_offboard_and_arming_refused_without_stream_accepted_after():

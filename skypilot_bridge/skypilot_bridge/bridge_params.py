@@ -146,7 +146,11 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "estimate error by SIH truth, 0.5 m + (0.5 m/s)^2 / (2 a); 0: off", lo=0.0, hi=1.0),
     ParamSpec("offboard_stop_reaction_s", _B.offboard_stop_reaction_s, "where the edge clearance "
               "applies the stop bound also allows this long at the commanded speed before PX4's "
-              "vehicle brakes (SIH truth 0.68 s); 0: off", lo=0.0, hi=5.0),
+              "vehicle brakes (SIH truth 0.68 s; off by default: it cost time and did not shorten "
+              "the overshoot); 0: off", lo=0.0, hi=5.0),
+    ParamSpec("offboard_edge_inset_m", _B.offboard_edge_inset_m, "where the edge clearance "
+              "applies the walk stops this short of the stop (at most 0.4 of the run), inside its "
+              "cell; 0: off", lo=0.0, hi=1.0),
     ParamSpec("land_settle_s", _B.land_settle_s, "a land in flight first stops the vehicle inside "
               "a plan cell and waits up to this long for it to be still; 0: lands at once",
               lo=0.0, hi=120.0),
@@ -249,6 +253,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         offboard_stop_clearance_m=f("offboard_stop_clearance_m"),
         offboard_edge_clearance_m=f("offboard_edge_clearance_m"), land_settle_s=f("land_settle_s"),
         offboard_stop_reaction_s=f("offboard_stop_reaction_s"),
+        offboard_edge_inset_m=f("offboard_edge_inset_m"),
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
         mission_leg_margin_m=f("mission_leg_margin_m"),
         hold_s=f("hold_s"),

@@ -48,7 +48,7 @@ class BridgeLanding:
     _frame: LocalFrameLink | None
     commands: CommandClient
     link: MavLink
-    _stop_room: Callable[[tuple[float, float], tuple[float, float]], tuple[float, float]]  # BridgePlans'
+    _stop_room: Callable[[tuple[float, float], tuple[float, float]], tuple[float, float, bool]]  # BridgePlans'
 
     def _stop_before_land(self) -> None:
         """Bring an airborne vehicle to a stop before a land (module docstring). Returns once
@@ -86,7 +86,7 @@ class BridgeLanding:
             for k in range(self._next_cell, j + 1):  # the points of the run not yet passed
                 x, y = self._plan[k]
                 stops.append(frame.enu_to_local_ned(x, y, enu[2]))  # at the target's height
-                candidates.append(StopCandidate(stops[-1][:2], *self._stop_room(prev, (x, y))))
+                candidates.append(StopCandidate(stops[-1][:2], *self._stop_room(prev, (x, y))[:2]))
         if not candidates:
             stops.append(target)
             candidates.append(StopCandidate(target[:2], room_in_cell(

@@ -18,7 +18,7 @@ from .bridge_state import BridgeState, settle
 from .bridge_types import Outcome
 from .commands import CommandResult
 from .frames import LocalFrameLink
-from .legs import overshoot_leaves, passed, run_end, stop_margin, turn_radius
+from .legs import inset_stop, overshoot_leaves, passed, run_end, stop_margin, turn_radius
 from .mission import TURN_HOLD_S, missions_equal, waypoint_mission
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
@@ -488,11 +488,13 @@ class BridgePlans:
         cross_tol = limits.resolution / 2
         turn = (turn_radius(prev, end, self._plan[j + 1], self.config.turn_radius_m,
                             limits.resolution, limits.origin) if j + 1 < len(self._plan) else 0.0)
-        target_ned = frame.enu_to_local_ned(end[0], end[1], alt)
         # the vehicle trails the setpoint: toward the run's end it is slowed so that it can
         # still stop inside the end's cell (less a clearance for PX4's estimate error)
-        # (a turn: the cells beside the next run's first two points, where an overshoot goes on)
-        margin, reaction = self._stop_room(prev, end, self._plan[j + 1:j + 3])
+        # (a turn: the cells beside the next run's first two points, where an overshoot goes on);
+        # where an overshoot leaves the plan's cells the walk stops short of the end (inset_stop)
+        margin, reaction, edge = self._stop_room(prev, end, self._plan[j + 1:j + 3])
+        stop = inset_stop(prev, end, self.config.offboard_edge_inset_m if edge else 0.0)
+        target_ned = frame.enu_to_local_ned(stop[0], stop[1], alt)
         self.offboard.set_target(target_ned, margin_m=margin, vehicle=lambda: self._pos_ned,
                                  reaction_s=reaction)
         self.flying_run = (prev, j)  # for a land in flight: where the walk can stop (bridge_landing)
@@ -503,7 +505,7 @@ class BridgePlans:
                 while (self._next_cell < j and passed(prev, end, self._plan[self._next_cell],
                                                       (pos[0], pos[1]), acc, cross_tol)):
                     self._reach_next()
-                if test.arrived(time.monotonic(), pos, (end[0], end[1], alt),
+                if test.arrived(time.monotonic(), pos, (stop[0], stop[1], alt),
                                 self.offboard.setpoint == target_ned, turn):
                     self.accepted_target = target_ned
                     while self._next_cell <= j:
@@ -513,8 +515,8 @@ class BridgePlans:
         return False
 
     def _stop_room(self, prev: tuple[float, float], end: tuple[float, float],
-                   after: Sequence[tuple[float, float]] = ()) -> tuple[float, float]:
-        """(margin, reaction) for the stop ``end`` flown from ``prev`` (``after``: the next run's
+                   after: Sequence[tuple[float, float]] = ()) -> tuple[float, float, bool]:
+        """(margin, reaction, edge) for the stop ``end`` flown from ``prev`` (``after``: the next run's
         first points): where an overshoot would leave the plan's cells (``legs.overshoot_leaves``)
         the edge clearance and PX4's reaction time (``offboard.stop_speed``), else the plain
         clearance and none: overshooting into a cell of the plan is harmless."""
@@ -522,7 +524,7 @@ class BridgePlans:
         edge = overshoot_leaves(prev, end, set(self._plan_cells), limits.resolution, limits.origin, after)
         margin = stop_margin(prev, end, set(self._plan_cells), limits.resolution, limits.origin,
                              c.offboard_stop_clearance_m, c.offboard_edge_clearance_m, after)
-        return margin, c.offboard_stop_reaction_s if edge else 0.0
+        return margin, c.offboard_stop_reaction_s if edge else 0.0, edge
 
     def _reach_next(self) -> None:
         with self._lock:

@@ -64,10 +64,13 @@ class BridgeConfig:
     # the stop of a vehicle still moving at the velocity error e_v 0.5 m/s when PX4 believes it
     # stopped, e_v^2 / (2 a) = 0.16 m at a 0.8 m/s^2 (docs/px4.md section 10); 0: off
     offboard_edge_clearance_m: float = 0.65
-    # ... and there the vehicle is taken to go on this long at the commanded speed before it
-    # brakes as commanded: PX4 SIH s14 r4, from the walk's braking onset at 2.2 m/s the vehicle
-    # took 4.6 m to stop, 2.2 t + 2.2^2 / (2 x 0.8) -> t 0.68 s (docs/px4.md section 10); 0: off
-    offboard_stop_reaction_s: float = 0.7
+    # ... and there the bound may allow for the vehicle going on this long at the commanded speed
+    # before it brakes as commanded (PX4 SIH s14 r4: t 0.68 s from the walk's braking onset, 2.2
+    # m/s, 4.6 m). Off (0): with 0.7 s, r5-r7 flew 1.91-2.06 s a move and still overshot 1.3 m
+    offboard_stop_reaction_s: float = 0.0
+    # ... and the walk stops this short of such a stop, inside its cell (legs.inset_stop): PX4 SIH
+    # overshot bounded stops by 0.9-1.3 m (SIH truth, s14 r1 / r4 / r6) whatever the bound; 0: off
+    offboard_edge_inset_m: float = 0.7
     land_settle_s: float = 8.0     # a land in flight first stops the vehicle in a cell and waits
                                    # up to this long for it to be still (stopping.py); 0: at once
     progress: WatchdogConfig = field(default_factory=WatchdogConfig)  # no progress: stalled
@@ -110,6 +113,7 @@ class BridgeConfig:
                      self.limits.resolution / 2)
         check_number("land_settle_s", self.land_settle_s, 0.0, 120.0)
         check_number("offboard_stop_reaction_s", self.offboard_stop_reaction_s, 0.0, 5.0)
+        check_number("offboard_edge_inset_m", self.offboard_edge_inset_m, 0.0, self.limits.resolution / 2)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         if self.param_check not in ("warn", "refuse", "off"):

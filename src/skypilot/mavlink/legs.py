@@ -118,3 +118,16 @@ def stop_margin(prev: Point, end: Point, known: Collection[tuple[int, int]], res
     if overshoot_leaves(prev, end, known, resolution, origin, after):
         clearance = max(clearance_m, edge_clearance_m)
     return room_in_cell(end, resolution, origin) - clearance
+
+
+def inset_stop(prev: Point, end: Point, inset_m: float) -> Point:
+    """Where the walk stops for the run ``prev -> end`` when an overshoot of ``end`` would leave
+    the plan's cells: ``inset_m`` short of it along the run (at most 0.4 of the run), inside the
+    end's cell, so the room the vehicle overshoots into grows by that much (PX4 SIH s14 r4, r6:
+    1.2-1.3 m past such stops on PX4's estimate error and reaction, 0.2-0.3 m outside the field,
+    where the bound allowed 0.35 m). The next run then starts there, inside the same cells."""
+    d = math.dist(prev, end)
+    if d < 1e-9 or inset_m <= 0:
+        return end
+    s = min(inset_m, 0.4 * d)
+    return (end[0] - (end[0] - prev[0]) / d * s, end[1] - (end[1] - prev[1]) / d * s)
