@@ -1005,3 +1005,15 @@ def test_a_comma_range_before_a_clause_of_its_own_is_no_cut() -> None:
 ])
 def test_every_cell_joint_ranges_and_lines_either_side_of_a_line(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # each flew cells the operator meant forbidden: "to the end" dropped, the arrow split the corners,
+    # "at centre (5,5)" read as the field's middle block beside the one cell
+    ("avoid x from 6 to the end", {K.AVOID: box(6, 0, 9, 9)}),
+    ("keep off column 7 to the end of the field", {K.AVOID: box(7, 0, 9, 9)}),
+    ("avoid (1,1)->(3,2)", {K.AVOID: box(1, 1, 3, 2)}),
+    ("avoid the block 3x3 at centre (6,6)", {K.AVOID: box(5, 5, 7, 7)}),
+])
+def test_a_range_to_the_end_an_arrow_and_a_block_at_a_centre_cell(text: str, want: dict) -> None:
+    assert kinds(text) == want

@@ -113,6 +113,12 @@ class _ReaderBase:
         elif t(j) in _WAY_TO or t(j) == "to":  # "to the north", "up to the top", "all the way to the east edge"
             while t(j) in _WAY_TO and j - k < 4:
                 j += 1
+            e = j + 1 + (t(j + 1) == "the")
+            e += t(e) in ("far", "very")
+            if t(j) == "to" and t(e) == "end":  # "x from 7 to the end": the far end, as lines are counted
+                e += 1
+                e += 3 * (t(e) == "of" and t(e + 1) == "the" and t(e + 2) in ("field", "map", "grid", "area"))
+                return True, e
             side = _VERT.get(t(j + 1 + (t(j + 1) == "the"))) or _HORIZ.get(t(j + 1 + (t(j + 1) == "the")))
             if t(j) != "to" or not side:
                 return None
@@ -326,6 +332,9 @@ class _ReaderBase:
             dots += 1  # "(1,1)..(3,3)": a range, never a sentence's end between two cells
         if dots >= 2 and self.cell(k + dots):
             c2, k2 = self.cell(k + dots)  # type: ignore[misc]
+            return R.rectangle(c1, c2, self.w, self.h), k2
+        if self.tok(k) == "-" and self.tok(k + 1) == ">" and self.cell(k + 2):
+            c2, k2 = self.cell(k + 2)  # type: ignore[misc]  # "(2,2)->(4,4)"
             return R.rectangle(c1, c2, self.w, self.h), k2
         far = self.way_to(k)  # "(2,2) up to (4,4)", "(1,1) all the way to (3,3)"
         if far > k and self.cell(far):

@@ -267,6 +267,10 @@ class _RangeForms(_ReaderBase):
             k += t(k) == "corner" and t(k + 1) in ("in", "at", "on")  # "the 6 by 6 corner in the south-west"
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
+            at = k2 + 1 + (t(k2 + 1) in ("at", "on", "of"))
+            if t(k2) in ("middle", "centre", "center") and k2 > k and self.cell(at):
+                c, end = self.cell(at)  # type: ignore[misc]  # "the block 3x3 at centre (5,5)": centred there
+                return self._block_at(nx, ny, "centre", c), end
             if t(k2) in ("middle", "centre", "center") and k2 > k:  # "the 3 by 3 block in the middle"
                 return self._middle_block(nx, ny), k2 + 1 + (t(k2 + 1) in ("of", "field"))
             corner = self.corner_at(k2) or self._corner_said_before(j, k, k2)
