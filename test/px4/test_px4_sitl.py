@@ -122,8 +122,8 @@ def _landed_and_disarmed(bridge: VehicleBridge, timeout_s: float = 60.0) -> bool
 def _truth(px4, since_wall: float, cells, offboard_only: bool = True):
     """SIH's ground truth of the flight logged after ``since_wall`` against a 10 x 10 field whose
     only free cells are ``cells`` (scripts/px4_truth.py: every other cell counts as an
-    obstacle), while PX4 was in OFFBOARD (its own landing drifts on its velocity estimate: up
-    to 1 m here); None when PX4 wrote no such log."""
+    obstacle), the whole airborne flight or (``offboard_only``) while PX4 was in OFFBOARD;
+    None when PX4 wrote no such log."""
     spec = importlib.util.spec_from_file_location("px4_truth", REPO / "scripts" / "px4_truth.py")
     truth = sys.modules.setdefault("px4_truth", importlib.util.module_from_spec(spec))
     spec.loader.exec_module(truth)  # registered first: its dataclasses look their module up
@@ -157,11 +157,12 @@ def test_offboard_flight_lands_and_disarms(px4_factory):
         assert bridge.status().position_enu[2] < 0.5
     finally:
         bridge.close()
-    # by SIH's own truth the vehicle never left the plan's cells in OFFBOARD (the corner included)
+    # by SIH's own truth the vehicle never left the plan's cells, from the take-off through the
+    # landing (the corner included; the land comes from a stop: bridge_landing)
     assert wait_for(lambda: _truth(px4, since, plan) is not None, 20.0), "PX4 wrote no flight log"
-    report = _truth(px4, since, plan)
+    report = _truth(px4, since, plan, offboard_only=False)
     assert report.airborne_samples > 50 and report.entries == 0, \
-        f"{report.line()}; with the landing: {_truth(px4, since, plan, offboard_only=False).line()}"
+        f"{report.line()}; in OFFBOARD alone: {_truth(px4, since, plan).line()}"
 
 
 PLAN_32 = [(x if y % 2 else 9 - x, y) for y in range(1, 5) for x in range(1, 9)]  # 32 cells
