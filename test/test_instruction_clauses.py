@@ -450,3 +450,10 @@ def test_a_bracketed_list_number_is_no_place():
     assert [(d.kind, set(d.cells)) for d in spec.directives] == [
         (K.AVOID, row(5)), (K.FOCUS, set(R.quadrant(3, W, H).cells))]
     assert spec.return_home
+
+
+def test_a_manner_header_is_a_task_unless_a_warning_or_a_task_follows():
+    assert kinds("no fly: row 0. careful: row 9. rest: normal.") == {K.AVOID: row(0), K.FOCUS: row(9)}
+    assert kinds("quick: col 0 no-go, row 9 no-go") == {K.AVOID: col(0) | row(9)}
+    with pytest.raises(InstructionError):  # "careful: there is a mast ...": a warning, never a careful search of it
+        parse_instruction("Careful: there's a mast at (3, 3). Search everything else.", W, H)

@@ -100,6 +100,19 @@ _PREDICATE_GLUE = {"a", "an", "the", "just", "only", "mostly", "merely", "all", 
                    "simply", "really", "pretty", "fairly", "largely", "mainly", "entirely", "our", "their", "his"}
 
 
+_MANNER_HEADERS = {"quick", "quickly", "fast", "careful"}
+
+
+def _cue_in_clause(toks: list[Token], k: int) -> bool:
+    """The clause from ``k`` (to a comma or a sentence end) holds a cue of its own."""
+    while k < len(toks) and toks[k].text not in _ENDS:
+        found = _lexed(toks, k)
+        if found is not None and found[0][0] in (It.CUE, It.NEG):
+            return True
+        k += found[1] if found is not None else 1
+    return False
+
+
 def _unknown_predicate(toks: list[Token], k: int) -> bool:
     """After "it is": the first word past articles and hedges is one we do not know (a noun of a reason)."""
     while _word(toks, k) in _PREDICATE_GLUE:
@@ -140,7 +153,11 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 1
     if t in _HEADERS and (i == 0 or prev in _SEPARATORS) and (
             nxt == ":" or nxt in ("one", "note", "update", "thing", "all", "everyone") and _word(toks, i + 2) == ":"):
-        return i + 2 + (nxt != ":")  # "quick: col 0 no-go, ...", "quick one: ...": the tone of what follows
+        k = i + 2 + (nxt != ":")
+        warns = _word(toks, k) == "there's" or (_word(toks, k) == "there" and _word(toks, k + 1) in ("is", "are"))
+        if t not in _MANNER_HEADERS or warns or _cue_in_clause(toks, k):  # ("careful: there is a mast": a warning)
+            return k  # "quick: col 0 no-go, ...", "quick one: ...": the tone of what follows
+        # ("careful: row 9." asks a careful search of row 9: read as before)
     if t == "no" and nxt == "way" and _word(toks, i + 2) in _SOMEONE:
         return i + 2  # "there's no way anyone is out there": nobody there, not "no way!" (a prohibition)
     if t == "to" and nxt == "avoid" and _word(toks, i + 2).endswith("ing") and not _moving_verb(toks, i + 2):
