@@ -934,7 +934,7 @@ def test_paired_edges_with_a_depth_of_the_other_axis_are_refused() -> None:
 @pytest.mark.parametrize(("text", "want"), [
     # the place alone was avoided and its neighbours left unread (8 cells flown)
     ("a wasp nest at (4,4): avoid it and its neighbours", {K.AVOID: box(3, 3, 5, 5)}),
-    ("stay out of (7,2) plus its immediate surroundings", {K.AVOID: box(6, 1, 8, 3)}),
+    ("stay out of (7,2) plus its immediate neighbours", {K.AVOID: box(6, 1, 8, 3)}),
     ("keep off row 6 together with its neighbors", {K.AVOID: box(0, 5, 9, 7)}),
     ("skip where x < 3 and y < 2", {K.SKIP: box(0, 0, 2, 1)}),
     ("avoid the strip 2 cells wide along the northern boundary", {K.AVOID: box(0, 8, 9, 9)}),
@@ -1017,3 +1017,17 @@ def test_every_cell_joint_ranges_and_lines_either_side_of_a_line(text: str, want
 ])
 def test_a_range_to_the_end_an_arrow_and_a_block_at_a_centre_cell(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    # how far around is not said: each avoided the one cell before, the rest left unread
+    "avoid (4,4) and a bit around it", "avoid (5,5) and the ring around it", "avoid (5,5) and nearby",
+    "avoid (5,5) and the immediate area", "keep off (2,2) and its surroundings",
+])
+def test_a_place_and_a_vague_surrounding_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError, match="how far around"):
+        parse_instruction(text, W, H)
+
+
+def test_and_on_after_a_line_is_its_open_end() -> None:
+    assert kinds("avoid columns 6 and on") == {K.AVOID: box(6, 0, 9, 9)}  # column 6 alone was avoided

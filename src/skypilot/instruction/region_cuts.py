@@ -12,7 +12,8 @@ from skypilot.regions import Region, RegionError
 
 _COPULAS = {"is", "are", "was", "were", "has", "have", "must", "should", "can", "may", "will", "needs", "need"}
 _AROUND = {"around", "round", "surrounding", "about", "next", "adjacent", "beside", "bordering", "touching"}
-_NEIGHBOURS = {"neighbours", "neighbors", "neighbour", "neighbor", "surroundings", "surrounds", "vicinity"}
+_NEIGHBOURS = {"neighbours", "neighbors", "neighbour", "neighbor"}  # the cells touching it: one cell around
+_VAGUE = {"surroundings", "surrounds", "vicinity", "nearby", "environs", "around"}  # how far is not said: refused
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 
 
@@ -27,8 +28,11 @@ class _CutForms(_ReaderBase):
             return None
         j = k + 1 + (t(k) == "together" and t(k + 1) == "with")
         j += t(j) == "all"
-        j += t(j) in ("its", "their", "the")
+        j += t(j) in ("its", "their", "the", "a")
         j += t(j) in ("immediate", "direct", "nearest", "closest", "adjacent", "surrounding", "neighbouring", "neighboring")
+        vague = t(j) in _VAGUE or (t(j) in ("bit", "ring", "area", "zone", "space") and t(j + 1) in ("around", "round"))
+        if vague or (t(j) in ("area", "zone") and t(j - 1) == "immediate"):
+            raise RegionError(f"how far around {region.name}? say e.g. '{region.name} and one cell around it'")
         if t(j) not in _NEIGHBOURS:
             return None
         return R.grow(region, 1, self.w, self.h), j + 1

@@ -41,7 +41,7 @@ _BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone",
 _CORNER_OF_QUAD = {1: "ne", 2: "nw", 3: "sw", 4: "se"}
 # "rows 5 and up" (True: to the far side), "rows 3 and below" (False: to 0)
 _OPEN_END_WORDS = {"upwards": True, "upward": True, "onwards": True, "onward": True}
-_OPEN_ENDS = {("and", w): True for w in ("up", "above", "higher", "upwards", "beyond", "over", "onwards", "more")}
+_OPEN_ENDS = {("and", w): True for w in ("up", "above", "higher", "upwards", "beyond", "over", "onwards", "more", "on")}
 _OPEN_ENDS.update({("and", w): False for w in ("down", "below", "lower", "downwards", "under", "less")})
 _CORNER_CELL = {"ne": (1, 1), "nw": (0, 1), "sw": (0, 0), "se": (1, 0)}  # x, y as 0 / the far side
 _NTH = {w: i + 1 for i, w in enumerate(
