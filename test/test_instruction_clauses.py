@@ -457,3 +457,14 @@ def test_a_manner_header_is_a_task_unless_a_warning_or_a_task_follows():
     assert kinds("quick: col 0 no-go, row 9 no-go") == {K.AVOID: col(0) | row(9)}
     with pytest.raises(InstructionError):  # "careful: there is a mast ...": a warning, never a careful search of it
         parse_instruction("Careful: there's a mast at (3, 3). Search everything else.", W, H)
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("skip everything except row 3 quickly", {K.SKIP: set(R.whole(W, H).cells) - row(3), K.RAPID: row(3)}),
+    ("quick pass over everything, except (2,2) no-go", {K.RAPID: set(R.whole(W, H).cells) - {(2, 2)},
+                                                         K.AVOID: {(2, 2)}}),
+    # no conflict: the manner is the whole task's
+    ("search everything except row 3 carefully", {K.FOCUS: set(R.whole(W, H).cells) - row(3), K.SKIP: row(3)}),
+])
+def test_an_exception_with_a_task_of_its_own(text, expected):
+    assert kinds(text) == expected

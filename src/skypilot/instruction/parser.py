@@ -302,7 +302,7 @@ def _add_directive(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, region:
     r.directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))  # type: ignore[arg-type]
     if isinstance(region, Region):
         r.tasks_at.append((region.cells, p.said_until))
-    if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
+    if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS) and not p.excepts_told:
         r.directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
         r.tasks_at.append((R.union(ex_regs).cells, p.said_until))
 

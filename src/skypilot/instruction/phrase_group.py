@@ -40,6 +40,7 @@ class _Phrase:
     sentence: int = 0
     said_until: int = 0  # the last sentence its words come from (a later "skip it" merged in)
     also: bool = False  # "Also X." / "X as well.": a place with no action of its own takes the task before
+    excepts_told: bool = False  # its exception was given a task of its own ("skip all except row 3 quickly")
 
     @property
     def empty(self) -> bool:
@@ -117,6 +118,15 @@ def _mark_prefix(items: list[Item]) -> None:
                     continue  # (", trees" after a prohibition is its reason: see _Grouper._reason_after)
             if nxt.kind in stops or unknown > 2:
                 break
+
+
+_CONFLICTS = {frozenset({Cat.FOCUS, Cat.RAPID}), frozenset({Cat.SKIP, Cat.FOCUS}), frozenset({Cat.SKIP, Cat.RAPID}),
+              *(frozenset({Cat.AVOID, c}) for c in (Cat.SEARCH, Cat.FOCUS, Cat.RAPID, Cat.MOVE, Cat.TRANSIT, Cat.SKIP))}
+
+
+def _conflict(a: Cat, b: Cat) -> bool:
+    """Two cues that cannot both be a phrase's task ("quickly" and "carefully", "avoid" and "search")."""
+    return frozenset({a, b}) in _CONFLICTS
 
 
 @dataclass
@@ -267,6 +277,16 @@ class _Grouper:
 
     def _cue(self, it: Item) -> None:
         prev = self.prev
+        cur = self.cur
+        if (cur.except_mode and cur.excepts and cur.regions and prev is not None and prev.kind is It.REGION
+                and any(_conflict(c, it.value) for c, n, _ in cur.cues if not n)):  # type: ignore[arg-type]
+            # "skip everything except row 3 quickly", "quick pass everything, except (2,2) no-go": the
+            # exception's own task (the first task keeps its exception, and skips nothing for it)
+            carried = [x for x in cur.excepts if isinstance(x, Region)]
+            if carried:
+                cur.excepts_told = True
+                self.close()
+                self.cur.regions = list(carried)
         if self.cur.role == "start" and self.cur.regions and not it.prefix and it.value is not Cat.AVOID:
             # "start in quadrant III with a careful search": the first task, not only a take-off place
             self.cur.role, self.cur.marker = "task", "first"
