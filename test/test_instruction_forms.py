@@ -975,6 +975,8 @@ def test_an_odd_count_of_cells_around_a_place_is_refused() -> None:
 
 @pytest.mark.parametrize(("text", "want"), [
     ("skip the row above row 5", {K.SKIP: box(0, 6, 9, 6)}),
+    ("avoid the 2 rows below row 5", {K.AVOID: box(0, 3, 9, 4)}),
+    ("keep off the two columns right of column 3", {K.AVOID: box(4, 0, 5, 9)}),
     ("keep off the column left of column 3", {K.AVOID: box(2, 0, 2, 9)}),
     ("avoid rows 3 and 6 and everything in between", {K.AVOID: box(0, 3, 9, 6)}),
     ("columns 2 and 5 and the columns between them are a bog, avoid", {K.AVOID: box(2, 0, 5, 9)}),

@@ -141,9 +141,9 @@ class _CountedForms(_ReaderBase):
             raise RegionError(f"'{t(k)}' goes with {'rows' if want == 'y' else 'columns'}, not with lines of the other axis")
         return R.beyond(axis, op, n, self.w, self.h), j + 1
 
-    def _line_beside(self, axis: str, k: int) -> tuple[Region, int] | None:
-        """"the row above row 5", "the column left of column 3", "the row north of y = 2": the one
-        line next to a line of the same axis; None where none follows."""
+    def _line_beside(self, axis: str, k: int, count: int = 1) -> tuple[Region, int] | None:
+        """"the row above row 5", "the column left of column 3", "the 2 rows below row 5": the
+        ``count`` lines next to a line of the same axis; None where none follows."""
         t = self.tok
         if t(k) not in _RELATIVE or t(k) in ("beyond", "past"):
             return None
@@ -154,11 +154,11 @@ class _CountedForms(_ReaderBase):
         line_axis, n, end = self.axis_value(j + (t(j) == "the"))
         if n is None or line_axis != axis or want not in ("", axis):
             return None
-        i = n + (1 if op == ">" else -1)
-        if not 0 <= i < (self.h if axis == "y" else self.w):
+        lo, hi = (n + 1, n + count) if op == ">" else (n - count, n - 1)
+        if lo < 0 or hi >= (self.h if axis == "y" else self.w):
             noun = "row" if axis == "y" else "column"
-            raise RegionError(f"there is no {noun} {t(k)} {noun} {n}: it is on the edge of the field")
-        return (R.rows if axis == "y" else R.columns)(i, i, self.w, self.h), end
+            raise RegionError(f"there are not {count} {noun}s {t(k)} {noun} {n} on this field")
+        return (R.rows if axis == "y" else R.columns)(lo, hi, self.w, self.h), end
 
     def _lines_each_side(self, j: int) -> tuple[Region, int] | None:
         """"two columns on each side", "the outer 2 rows at both ends": that many outermost lines
