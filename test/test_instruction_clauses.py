@@ -468,3 +468,14 @@ def test_a_manner_header_is_a_task_unless_a_warning_or_a_task_follows():
 ])
 def test_an_exception_with_a_task_of_its_own(text, expected):
     assert kinds(text) == expected
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Skip rows 0 to 2 - the shepherds have been through there twice today.", {K.SKIP: row(0) | row(1) | row(2)}),
+    ("Scan all of quadrant I; there may be an injured deer.", {}),  # quadrant I covered (the default), no more
+])
+def test_twice_of_a_task_done_and_all_of_a_place(text, expected):
+    assert kinds(text) == expected
+    if not expected:
+        spec = parse_instruction(text, W, H)
+        assert [set(d.cells) for d in spec.directives] == [set(R.quadrant(1, W, H).cells)]

@@ -81,6 +81,8 @@ def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
     anything that buzzes") is no place, its word left unread; "every cell in X" is X. Where to go
     on, or 0."""
     t, nxt = _word(toks, i), _word(toks, i + 1)
+    if t == "all" and nxt == "of" and _word(toks, i + 2) in ("the", "quadrant", "row", "rows", "column", "columns"):
+        return i + 2  # "scan all of quadrant I": quadrant I ("all of it" is the place said before, read elsewhere)
     if t in ("every", "each", "all") and _word(toks, i + 1 + (nxt == "the")) in ("cell", "cells", "square", "squares") and (
             _word(toks, i + 2 + (nxt == "the")) in ("in", "of", "on", "inside", "within")):
         return i + 3 + (nxt == "the")  # "every cell in column 10 is open water": column 10
@@ -110,6 +112,20 @@ def _cue_in_clause(toks: list[Token], k: int) -> bool:
         if found is not None and found[0][0] in (It.CUE, It.NEG):
             return True
         k += found[1] if found is not None else 1
+    return False
+
+
+_PERFECT = {"have", "has", "had", "'ve", "been", "already", "did", "done", "walked", "checked", "searched", "covered",
+            "swept", "flown", "flew", "went", "gone"}
+
+
+def _done_before(toks: list[Token], i: int) -> bool:
+    """A word of a task done ("have been", "walked", "already") earlier in the clause of ``i``."""
+    k = i - 1
+    while k >= 0 and toks[k].text not in _ENDS:
+        if toks[k].text in _PERFECT:
+            return True
+        k -= 1
     return False
 
 
@@ -166,6 +182,8 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if t in ("search", "survey", "rescue") and prev in _DETERMINERS and nxt in _TEAM_NOUNS:
         items.append(Item(It.UNKNOWN, t, i, i + 1))
         return i + 1  # "the search dog team is working quadrant II": a noun, no task
+    if t in ("twice", "two") and _done_before(toks, i):
+        return i + 1 + (t == "two" and nxt == "times")  # "the shepherds have been through there twice": done, no focus
     if t == "too" and items and items[-1].kind is It.REGION and _at_clause_end(toks, i + 1):
         items.append(Item(It.CONN, "and", i, i + 1))  # "Avoid row 3. Row 4 too.": as "row 4 as well"
         return i + 1
