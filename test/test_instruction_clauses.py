@@ -479,3 +479,7 @@ def test_twice_of_a_task_done_and_all_of_a_place(text, expected):
     if not expected:
         spec = parse_instruction(text, W, H)
         assert [set(d.cells) for d in spec.directives] == [set(R.quadrant(1, W, H).cells)]
+
+
+def test_a_plural_prohibition_takes_the_places_listed_in_the_sentences_before():
+    assert kinds("Search row 1. Mast: (5, 5). Pylon: (6, 6). Avoid them.") == {K.AVOID: {(5, 5), (6, 6)}}

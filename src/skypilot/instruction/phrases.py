@@ -152,10 +152,12 @@ def _manner_of(last: _Phrase, p: _Phrase) -> bool:
 
 
 def _listed_before(merged: list[_Phrase]) -> list[_Phrase]:
-    """The phrases of places with no action said one after another in the sentence of the last."""
+    """The phrases of places with no action said one after another, in the sentence of the last or in
+    the sentences just before it ("Electric fence: column 0. Horses: quadrant II. Avoid both.")."""
     out: list[_Phrase] = []
     for q in reversed(merged):
-        if q.cues or q.neg_pending or not q.regions or q.role != "task" or q.sentence != merged[-1].sentence:
+        said = out[0].sentence if out else merged[-1].sentence
+        if q.cues or q.neg_pending or not q.regions or q.role != "task" or q.sentence not in (said, said - 1):
             break
         out.insert(0, q)
     return out or merged[-1:]
