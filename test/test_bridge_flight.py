@@ -24,7 +24,7 @@ RANGE_REFERENCE = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
 PRODUCT = {"estimator_startup_s": 0.0, "params": RANGE_REFERENCE}
 ROW = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0)]
 # tests of where the legs end set offboard_edge_inset_m 0: the walk then stops on the planned
-# points (with it, 0.7 m short of a stop whose overshoot would leave the plan: test_land_from_a_stop)
+# points (with it, 0.5 m short of a stop whose overshoot would leave the plan: test_land_from_a_stop)
 
 
 def height_above_home(sim) -> float:

@@ -154,14 +154,14 @@ def test_the_bridge_flies_each_edge_stop_short_with_the_edge_clearance():
         assert bridge.start().ok
         assert wait_until(lambda: bridge.status().cells_reached == len(plan), 30.0), bridge.status()
         stops = {t: (m, r) for t, m, r in targets}
-        # (2, 0) at the east edge of the plan: 0.7 m short, with the edge clearance (no reaction)
-        assert stops[(4.3, 1.0)] == (0.35, 0.0), targets
+        # (2, 0) at the east edge of the plan: 0.5 m short, with the edge clearance (no reaction)
+        assert stops[(4.5, 1.0)] == (0.35, 0.0), targets
         # (2, 1): beyond it north (2, 2) and beside the next run (3, 1): none of the plan's
-        assert stops[(5.0, 2.3)] == (0.35, 0.0), targets
+        assert stops[(5.0, 2.5)] == (0.35, 0.0), targets
         # (1, 1): beyond it west (0, 1) is none of the plan's either: short too
-        assert stops[(3.7, 3.0)] == (0.35, 0.0), targets
+        assert stops[(3.5, 3.0)] == (0.35, 0.0), targets
         # the plan's end (1, 2): beyond it (1, 3) none of the plan's: short
-        assert stops[(3.0, 4.3)] == (0.35, 0.0), targets
+        assert stops[(3.0, 4.5)] == (0.35, 0.0), targets
     finally:
         bridge.close()
         sim.stop()

@@ -69,7 +69,7 @@ mavlink_bridge:
     offboard_stop_clearance_m: 0.3 # a: PX4's real deceleration (SIH truth); clearance: its estimate error
     offboard_edge_clearance_m: 0.65  # [0, 1] where an overshoot leaves the plan's cells: 0.5 m + (0.5 m/s)^2/(2 a); 0: off
     offboard_stop_reaction_s: 0.0  # [0, 5] there PX4's vehicle goes on this long before braking (SIH truth 0.68 s); 0: off
-    offboard_edge_inset_m: 0.7  # [0, 1] there the walk stops this short of the stop, inside its cell; 0: off
+    offboard_edge_inset_m: 0.5  # [0, 1] there the walk stops this short of the stop, inside its cell; 0: off
     land_settle_s: 8.0        # [0, 120] a land in flight: stop in a plan cell, wait this long at most to be still; 0: at once
     offboard_feedforward: true  # velocity feed-forward with the position setpoint
     # the progress watchdog: no progress for progress_timeout_s, or on the ground while flying

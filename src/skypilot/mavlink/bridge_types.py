@@ -69,8 +69,10 @@ class BridgeConfig:
     # m/s, 4.6 m). Off (0): with 0.7 s, r5-r7 flew 1.91-2.06 s a move and still overshot 1.3 m
     offboard_stop_reaction_s: float = 0.0
     # ... and the walk stops this short of such a stop, inside its cell (legs.inset_stop): PX4 SIH
-    # overshot bounded stops by 0.9-1.3 m (SIH truth, s14 r1 / r4 / r6) whatever the bound; 0: off
-    offboard_edge_inset_m: float = 0.7
+    # overshot bounded stops by 0.9-1.3 m (SIH truth, s14 r1 / r4 / r6) whatever the bound. 0.5,
+    # not 0.7: a stop 0.3 m inside a cell is within the planner's 0.2 m hysteresis plus the pose
+    # error, and r8 (0.7) replanned 15 times, revisiting 14 % of its cells; 0: off
+    offboard_edge_inset_m: float = 0.5
     land_settle_s: float = 8.0     # a land in flight first stops the vehicle in a cell and waits
                                    # up to this long for it to be still (stopping.py); 0: at once
     progress: WatchdogConfig = field(default_factory=WatchdogConfig)  # no progress: stalled
