@@ -1033,3 +1033,17 @@ def test_a_place_and_a_vague_surrounding_is_refused(text: str) -> None:
 
 def test_and_on_after_a_line_is_its_open_end() -> None:
     assert kinds("avoid columns 6 and on") == {K.AVOID: box(6, 0, 9, 9)}  # column 6 alone was avoided
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # brainstorm round 1 (R3): each was refused or a contradiction ("map" read as the verb)
+    ("please no flying in the quadrant up right", {K.AVOID: box(5, 5, 9, 9)}),  # the side after the noun
+    ("keep out of the quadrant bottom left", {K.AVOID: box(0, 0, 4, 4)}),
+    ("avoid south west quarter of map", {K.AVOID: box(0, 0, 4, 4)}),  # "of map": the article dropped
+    ("don't fly the column on the far left", {K.AVOID: box(0, 0, 0, 9)}),  # one line, its side said after
+    ("skip the row at the top of quadrant II", {K.SKIP: box(0, 9, 4, 9)}),
+    ("avoid the top left and bottom right corners", {K.AVOID: box(0, 5, 4, 9) | box(5, 0, 9, 4)}),  # as one corner
+    ("avoid the NE and SW quadrants", {K.AVOID: box(5, 5, 9, 9) | box(0, 0, 4, 4)}),
+])
+def test_a_side_after_its_noun_an_article_dropped_and_two_corners(text: str, want: dict) -> None:
+    assert kinds(text) == want

@@ -25,6 +25,8 @@ from skypilot.instruction.region_words import (
 from skypilot.instruction.tokens import Token
 from skypilot.regions import Region, RegionError
 
+_CORNER_NOUNS = {"corner", "corners", "quadrant", "quarter", "part", "side", "hand", "area", "section"}
+
 # "from row 6 northwards", "column 3 and east": the way a line's open end goes (axis, to the far side)
 _COMPASS_ENDS = dict.fromkeys(("north", "northward", "northwards", "above", "upwards"), ("y", True))
 _COMPASS_ENDS.update(dict.fromkeys(("south", "southward", "southwards", "below", "downwards"), ("y", False)))
@@ -258,6 +260,8 @@ class _ReaderBase:
         j += t(j) in ("far", "extreme", "very")  # "the far north-west corner"
         a, b = t(j), t(j + 1)
         vert = {**_VERT, "down": "south"}  # "the down-left quarter" (a non-native speaker's bottom-left)
+        if a == "up" and (t(j - 1) in ("quadrant", "quarter", "the", "in", "at") or t(j + 2) in _CORNER_NOUNS):
+            vert["up"] = "north"  # "the quadrant up right"; "up" alone before a side may be a way ("go up, right")
         if a in _COMPASS2:
             name, k = _CORNER_OF_QUAD[_COMPASS2[a][0]], j + 1
         elif (a in vert and b in _HORIZ) or (a in _HORIZ and b in vert):
@@ -268,6 +272,16 @@ class _ReaderBase:
         k += t(k) == "hand"
         k += t(k) in ("corner", "corners")
         return name, k
+
+    def of_whole(self, k: int) -> int:
+        """The index after "of the field" / "of the map" / "of field" (an article dropped) at ``k``,
+        or ``k``: the whole field said after a part of it names no region of its own."""
+        t = self.tok
+        if t(k) != "of":
+            return k
+        e = k + 1 + (t(k + 1) in ("the", "this", "our", "whole", "entire"))
+        e += t(e) in ("whole", "entire")
+        return e + 1 if t(e) in ("field", "map", "grid") or t(e) == "area" and e > k + 1 else k
 
     def block_size(self, j: int) -> tuple[int, int, int] | None:
         """``3 by 3`` / ``3x3`` / ``3 x 2`` / ``three by three`` at ``j``: (columns, rows, next)."""

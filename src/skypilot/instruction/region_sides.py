@@ -53,7 +53,7 @@ class _SideForms(_CountedForms):
             if not nums:
                 k = j + 1 + (t(j + 1) in ("in", "at", "on", "to"))
                 k += t(k) == "the"
-                corner = self.corner_at(k) if k > j + 1 else None
+                corner = self.corner_at(k) if k > j + 1 or a in ("quadrant", "quad") else None  # "the quadrant top right"
                 if corner is not None:  # "the quadrant in the lower right"
                     return R.quadrant({v: q for q, v in _CORNER_OF_QUAD.items()}[corner[0]], w, h), corner[1]
                 if a in ("quarter", "quarters") or t(j - 1) in _DEMONSTRATIVES:
@@ -79,6 +79,10 @@ class _SideForms(_CountedForms):
         if corner is not None and second is not None and t(second[1]) in ("cells", "squares"):
             cs = [_CORNER_CELL[c] for c in (corner[0], second[0])]  # "the top-left and top-right corner cells"
             return R.cells_region([(x * (w - 1), y * (h - 1)) for x, y in cs], w, h, "corner cells"), second[1] + 1
+        if corner is not None and second is not None and (t(second[1] - 1) == "corners" or t(second[1]) in ("quadrants", "quarters")):
+            quads = [{v: q for q, v in _CORNER_OF_QUAD.items()}[c] for c in (corner[0], second[0])]
+            end = second[1] + (t(second[1]) in ("quadrants", "quarters"))  # "the top left and bottom right corners"
+            return R.union([R.quadrant(n, w, h) for n in quads]), end  # each a quadrant, as one corner said alone is
         if a in _COMPASS2:
             return R.quadrant(_COMPASS2[a][0], w, h), j + 1
         if corner is not None and (a in _VERT or a in _HORIZ or a == "down"):
@@ -98,6 +102,11 @@ class _SideForms(_CountedForms):
                    or self._both_edges(j) or self._strip_with_width(j))
         if ordinal is not None:
             return ordinal
+        if a in ("row", "column", "col") and t(j + 1) in _SIDE_AFTER:
+            said, k = self._side_after(j + 1, a == "row")  # "the column on the far left", "the row at the top"
+            if said:
+                self.edge_lines = (said, 1)
+                return R.edge_rows(said, 1, w, h), k
         lead = _num(self.t[j]) if j < len(self.t) else None
         s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
         if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in _SIDE_AFTER:

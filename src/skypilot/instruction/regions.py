@@ -125,9 +125,9 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         while self.tok(k) in _QUAD_WORDS | {"corner", "area", "part", "section", "region", "zone", "square", "block", "sector",
                                             "one", "ones"}:  # "the bottom-right one"
             k += 1
-        if self.tok(k) == "of" and self.tok(k + 1) == "the" and self.tok(k + 2) in ("field", "map", "grid", "area", "search"):
-            k += 3 + (self.tok(k + 2) == "search" and self.tok(k + 3) == "area")
-        return region, k
+        if self.tok(k) == "of" and self.tok(k + 1) == "the" and self.tok(k + 2) == "search":
+            k += 3 + (self.tok(k + 3) == "area")
+        return region, self.of_whole(k)
 
     def _read_lead(self, i: int, j: int) -> _Result:
         """Forms told by their first words: "in the top right corner, a 2 by 2 block", "half of
