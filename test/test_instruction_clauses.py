@@ -483,3 +483,26 @@ def test_twice_of_a_task_done_and_all_of_a_place(text, expected):
 
 def test_a_plural_prohibition_takes_the_places_listed_in_the_sentences_before():
     assert kinds("Search row 1. Mast: (5, 5). Pylon: (6, 6). Avoid them.") == {K.AVOID: {(5, 5), (6, 6)}}
+
+
+# --- a counted pronoun counts what it stands for ---------------------------------------------------
+@pytest.mark.parametrize("text", [
+    "Rows 3 and 6 are waterlogged. Keep off those three rows.",  # two said, three claimed: the third is flown
+    "Column 2 and column 8 have cattle; avoid all 3 columns.",
+    "The quadrant II field is a bog. Do not fly over those two rows.",  # a quadrant is not whole rows
+    "Masts at (1, 1) and (8, 8), keep clear of these three cells.",
+])
+def test_a_count_that_does_not_match_the_places_said_before_is_refused(text):
+    with pytest.raises(InstructionError, match="does not match what was named before"):
+        parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("Rows 3 and 6 are waterlogged. Keep off those two rows.", {K.AVOID: row(3) | row(6)}),
+    ("Columns 4 to 6 are a quarry; avoid those 3 columns.", {K.AVOID: col(4) | col(5) | col(6)}),
+    ("Row 0 and row 9 were flown yesterday, skip both rows.", {K.SKIP: row(0) | row(9)}),
+])
+def test_a_count_that_matches_is_read_with_its_places(text, expected):
+    spec = parse_instruction(text, W, H)
+    assert kinds(text) == expected
+    assert not [u for u in spec.unparsed if "row" in u or "column" in u]  # the count is read, not left unparsed

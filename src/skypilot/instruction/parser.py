@@ -25,6 +25,7 @@ from skypilot.instruction.phrases import (
     _phrase_kind,
     _phrases,
     _unknown_spans,
+    check_counts,
 )
 from skypilot.instruction.reading_state import (
     _check_shapes_read,
@@ -79,6 +80,7 @@ def parse_instruction(
     items = _lex(toks, width, height, clean)
     phrases, unknown = _phrases(items)
     seq = _apply_swaps(_apply_scopes(_merge_cue_pairs(phrases), toks))
+    check_counts(seq, width, height)
     r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
                  any(p.marker or p.ordered or p.swap_prev for p in seq))
     for p in seq:

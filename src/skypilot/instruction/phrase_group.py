@@ -34,6 +34,7 @@ class _Phrase:
     keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
     pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
     plural: bool = False  # "both" / "them": for every place of the list said just before
+    count: tuple[int, str] | None = None  # "those three rows": how many it says (phrases.check_counts)
     margin: int = 0  # an avoid's margin in cells ("stay 2 cells away from X")
     kept: list[Special] = field(default_factory=list)
     exclaimed: bool = False  # its sentence ends in "!" ("Careful!!")
@@ -218,7 +219,9 @@ class _Grouper:
             self.cur.regions, self.cur.pronoun = list(carried), True
         elif kind is It.PRONOUN:
             self.cur.pronoun = True
-            self.cur.plural |= it.value == "plural"
+            self.cur.plural |= it.value == "plural" or isinstance(it.value, tuple)
+            if isinstance(it.value, tuple):
+                self.cur.count = (it.value[1], it.value[2])
         elif kind is It.CONN and it.value == "," and self._reason_after(nxt):
             self.close()  # "Do not overfly, trees coming down": the trees are why, not where
         elif kind is It.CONN and it.prefix:

@@ -95,7 +95,7 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
 def _special_items(toks: list[Token], i: int, reader: _RegionReader, items: list[Item]) -> int:
     """The items of a form read before the phrase table at ``i`` (a factor, a margin, a keep cue,
     "next to", a spoken form, a split verb), appended; where to go on, or 0."""
-    factor = _factor(toks, i)
+    factor = _factor(toks, i) or _counted_pronoun(toks, i)
     if factor is not None:
         items.append(factor)
         return factor.end
@@ -147,6 +147,26 @@ def _noun_modifier(toks: list[Token], i: int, items: list[Item]) -> int:
         return 0
     items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in (k, k + 1))
     return k + 2
+
+
+# nouns a counted pronoun counts ("those three rows", "both cells"); rows / columns by lines
+_COUNTED = {"rows": "row", "columns": "column", "cells": "cell", "squares": "cell", "quadrants": "region",
+            "corners": "region", "blocks": "region", "areas": "region", "zones": "region", "spots": "region",
+            "places": "region", "patches": "region", "strips": "region", "sections": "region"}
+
+
+def _counted_pronoun(toks: list[Token], i: int) -> Item | None:
+    """"those three rows", "these 2 cells", "all four quadrants", "both columns": a pronoun for
+    the places said before, with the count it claims (value ``("count", n, unit)``, checked
+    against them in ``phrases.check_counts``), or None."""
+    if toks[i].text not in ("those", "these", "the", "all", "both") or i + 1 >= len(toks):
+        return None
+    both = toks[i].text == "both"
+    count = 2 if both else _num(toks[i + 1])
+    k = i + 1 if both else i + 2
+    if count is None or k >= len(toks) or toks[k].text not in _COUNTED:
+        return None
+    return Item(It.PRONOUN, ("count", count, _COUNTED[toks[k].text]), i, k + 1)
 
 
 def _split_verb(toks: list[Token], i: int) -> list[Item]:

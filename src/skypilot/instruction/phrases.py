@@ -104,6 +104,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             last.cues.extend(p.cues)
             last.items.extend(p.items)
             last.said_until = p.said_until
+            last.count = last.count or p.count
             last.only |= p.only
             last.intens += p.intens
             last.factor = p.factor or last.factor
@@ -127,6 +128,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
         if last is not None and _repeats(last, p):
             last.items.extend(p.items)  # "rows 0 to 2 were done; skip those", "danger at X; keep out"
             last.cues.extend(p.cues)
+            last.count = last.count or p.count
             last.said_until = p.said_until
             continue
         if last is not None and _refers_back(last, p):
@@ -139,6 +141,32 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
                 del merged[len(merged) - len(_listed_before(merged)):]
         merged.append(p)
     return merged
+
+
+def check_counts(phrases: list[_Phrase], width: int, height: int) -> None:
+    """A counted pronoun ("avoid those three rows") must count what it stands for: where the
+    places said before are not that many rows / columns / cells / places, refuse (avoiding two
+    rows for "those three rows" may fly over the third)."""
+    for p in phrases:
+        if p.count is None or not p.regions:
+            continue  # no place to stand for: refused later as a pronoun with nothing before it
+        n, unit = p.count
+        regs = [r for r in p.regions if isinstance(r, Region)]
+        cells = {c for r in regs for c in r.cells}
+        if unit == "cell":
+            found: int | None = len(cells)
+        elif unit == "region":
+            found = len(regs)
+        else:
+            axis = 1 if unit == "row" else 0
+            lines = {c[axis] for c in cells}
+            span = range(width if unit == "row" else height)
+            whole = {((x, y) if unit == "row" else (y, x)) for y in lines for x in span}
+            found = len(lines) if whole == cells else None
+        if len(regs) < len(p.regions) or found != n:
+            said = "not whole " + unit + "s" if found is None else f"{found} {unit}{'s' * (found != 1)}"
+            raise InstructionError(f"'{n} {unit}s' does not match what was named before ({said}); "
+                                   f"name the {unit}s again, e.g. 'avoid rows 2, 3 and 4'")
 
 
 def _manner_of(last: _Phrase, p: _Phrase) -> bool:
