@@ -1047,3 +1047,22 @@ def test_and_on_after_a_line_is_its_open_end() -> None:
 ])
 def test_a_side_after_its_noun_an_article_dropped_and_two_corners(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # brainstorm round 2 (R3): each was refused
+    ("no entry for y from 0 up till 2", {K.AVOID: box(0, 0, 9, 2)}),  # "up till": how far, as "up to"
+    ("avoid every column after 6", {K.AVOID: box(7, 0, 9, 9)}),  # lines after a number: past it
+    ("keep off the rows after row 4", {K.AVOID: box(0, 5, 9, 9)}),
+    ("avoid the square from 2,2 to 4,4", {K.AVOID: box(2, 2, 4, 4)}),  # corners as bare pairs
+    ("keep out of the box 1,1 - 3,3", {K.AVOID: box(1, 1, 3, 3)}),
+    ("cover the lot except quadrant 3", {K.SKIP: box(0, 0, 4, 4)}),  # "the lot": all of it
+])
+def test_a_range_up_till_lines_after_a_number_bare_corner_pairs_and_the_lot(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_a_number_list_after_from_is_no_rectangle() -> None:
+    # "2, 3, 4" is a list: never paired into corners
+    with pytest.raises(InstructionError):
+        parse_instruction("avoid from 1, 2, 3 to 5, 6", W, H)

@@ -80,6 +80,17 @@ class _ReaderBase:
             return (x, y), j
         return None
 
+    def corner_cell(self, i: int) -> tuple[tuple[int, int], int] | None:
+        """A rectangle's corner at ``i``: a cell, or a bare pair "2,2" (only where a corner is
+        expected: after "from" / "between" / "box", with a second corner to pair it)."""
+        c = self.cell(i)
+        if c is not None or self.tok(i + 1) != ",":
+            return c
+        x, y = (_num(self.t[i]) if i < len(self.t) else None), (_num(self.t[i + 2]) if i + 2 < len(self.t) else None)
+        if x is None or y is None or self.tok(i + 3) == "," and _num(self.t[i + 4] if i + 4 < len(self.t) else None) is not None:
+            return None  # "2, 3, 4": a list, no pair
+        return (x, y), i + 3
+
     def signed(self, j: int) -> tuple[int | None, int]:
         neg = self.tok(j) == "-"
         n = _num(self.t[j + neg]) if j + neg < len(self.t) else None
@@ -150,7 +161,7 @@ class _ReaderBase:
         j = k
         while self.tok(j) in _WAY_TO and j - k < 5:
             j += 1
-        return j + 1 if j > k and self.tok(j) == "to" else k
+        return j + 1 if j > k and self.tok(j) in ("to", "till", "until") else k  # "up till 2"
 
     def numlist(self, i: int) -> tuple[list[tuple[int, int]], int]:
         """``2``, ``2-4``, ``2 to 4``, ``2, 3 and 5`` -> inclusive ranges."""

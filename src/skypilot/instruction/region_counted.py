@@ -7,7 +7,7 @@ from __future__ import annotations
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _HORIZ, _VERT
 from skypilot.instruction.region_base import _ReaderBase
-from skypilot.instruction.region_words import _BARE_RELATIVE, _NTH, _RELATIVE, _num
+from skypilot.instruction.region_words import _AXIS_WORDS, _BARE_RELATIVE, _NTH, _RELATIVE, _num
 from skypilot.regions import Region, RegionError
 
 _SIDE_AFTER = ("from", "on", "at", "along", "of", "nearest", "closest", "in", "furthest", "farthest", "further", "farther")
@@ -126,6 +126,12 @@ class _CountedForms(_ReaderBase):
             if t(k) == "from" and up is not None:
                 return (self._axis_region(axis, n, far) if up[0] else self._axis_region(axis, 0, n)), up[1]
             return None
+        if t(k) == "after":  # "the columns after 6", "every row after row 4": lines counted on past it
+            j = k + 1 + (t(k + 1) in _AXIS_WORDS)
+            m = _num(self.t[j]) if j < len(self.t) else None
+            if m is None or j > k + 1 and _AXIS_WORDS[t(k + 1)] != axis:
+                return None
+            return R.beyond(axis, ">", m, self.w, self.h), j + 1
         if t(k) not in _RELATIVE:
             return None
         j = k + 1 + (t(k + 1) in ("of", "from"))

@@ -304,7 +304,8 @@ class _SideForms(_CountedForms):
                 k += t(k) in ("=",)
             ranges, k2 = self.numlist(k)
             axis = "y" if a.startswith("row") else "x"
-            ranged = (self._lines_by_range(axis, k) if a.endswith("s") else self._line_beside(axis, k)) if not ranges else None
+            plural = a.endswith("s") or t(j - 1) in ("every", "each", "any", "all")  # "every column after 6"
+            ranged = (self._lines_by_range(axis, k) if plural else self._line_beside(axis, k)) if not ranges else None
             if ranged is not None:  # "rows from 2 to 5", "columns beyond 7", "rows from 6 onwards"
                 return ranged
             back = j - 1 - (_num(self.t[j - 1]) is not None and t(j - 2) in _DEMONSTRATIVES | {"all", "the"} if j > 1 else 0)

@@ -193,8 +193,13 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         a = t(j)
         # explicit cells and rectangles
         by = j + 1 + (t(j + 1) == "by") if a in ("bounded", "bounds", "bound", "delimited", "enclosed", "framed", "defined") else 0
-        if (a in ("from", "between") or t(by - 1) == "by") and self.cell(by or j + 1):
-            (c1, k) = self.cell(by or j + 1)  # type: ignore[misc]  # "the region bounded by (3, 4) and (5, 6)"
+        first = self.corner_cell(by or j + 1) if a in ("from", "between") or t(by - 1) == "by" else None
+        bare = first is not None and not self.cell(by or j + 1)
+        if first is not None and bare:  # "from 2,2 to 4,4": two bare pairs, or no rectangle
+            second = self.corner_cell(first[1] + 1) if t(first[1]) in ("to", "-", "and", "through", "thru") else None
+            return (R.rectangle(first[0], second[0], w, h), second[1]) if second else None
+        if first is not None:
+            (c1, k) = first  # "the region bounded by (3, 4) and (5, 6)"
             while t(k) in _WAY_TO and t(k + 1) != "(" and k < len(self.t):
                 k += 1  # "from (3, 4) up to (5, 6)", "from (1, 1) all the way to (4, 4)": how far, no more
             if (t(k) in ("to", "and", "-", "through", "thru", "until", "till") or by and t(k) == ",") and self.cell(k + 1):
@@ -208,11 +213,11 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             k += 2 * (t(k) in ("bounded", "bounds", "delimited", "defined", "enclosed") and t(k + 1) == "by")
             k += t(k) in ("corners", "corner", "opposite")
             k += t(k) in ("corners", "at", "of")
-            if self.cell(k):
-                c1, k = self.cell(k)  # type: ignore[misc]
+            if self.corner_cell(k):
+                c1, k = self.corner_cell(k)  # type: ignore[misc]
                 k += t(k) in ("to", "and", "-", ",", "through")
-                if self.cell(k):
-                    c2, k2 = self.cell(k)  # type: ignore[misc]
+                if self.corner_cell(k):
+                    c2, k2 = self.corner_cell(k)  # type: ignore[misc]
                     return R.rectangle(c1, c2, w, h), k2
             axes = self._read_axis_range(k) if t(k) in ("x", "y") else None  # "the rectangle x 0-4, y 15-19"
             if isinstance(axes, tuple) and isinstance(axes[0], Region) and axes[0].name.startswith("rectangle"):
@@ -300,8 +305,11 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             k = j + 1 + (t(j + 1) == "of" and t(j + 2) == "it")
             k += t(k) == "it"
             return R.whole(w, h), k
-        if a in ("whole", "entire", "full", "complete") and t(j + 1) in _WHOLE_NOUNS:
-            return R.whole(w, h), j + 2
+        if a in ("whole", "entire", "full", "complete") and t(j + 1) in _WHOLE_NOUNS | {"lot"}:
+            return R.whole(w, h), j + 2  # "the whole lot"
+        if a == "lot" and t(j - 1) == "the" and t(j + 1) in ("", ",", ".", ";", "except", "but", "apart", "save", "bar",
+                                                            "minus", "excluding", "and", "then", "please"):
+            return R.whole(w, h), j + 1  # "cover the lot except ...": all of it ("the lot by the barn" is a place)
         if a in ("field", "map", "grid", "site") and self.tok(j - 1) == "the":
             if t(j + 1) in ("along", "at", "near", "by", "via") and self.read(j + 2) is not None:
                 return None  # "a power line crosses the field along y = 3": where, said next
