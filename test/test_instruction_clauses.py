@@ -506,3 +506,15 @@ def test_a_count_that_matches_is_read_with_its_places(text, expected):
     spec = parse_instruction(text, W, H)
     assert kinds(text) == expected
     assert not [u for u in spec.unparsed if "row" in u or "column" in u]  # the count is read, not left unparsed
+
+
+# --- an obstacle said of a place to skip ----------------------------------------------------------
+@pytest.mark.parametrize("text,expected", [
+    ("skip column 6, it is strung with cables", {K.AVOID: col(6)}),
+    ("Leave out row 8 - there are two pylons on it.", {K.AVOID: row(8)}),
+    ("Don't bother with the top row. It has a radio antenna.", {K.AVOID: row(9)}),
+    # a thing that does not stand up into the flight level stays a skip
+    ("skip column 6, it is a ditch", {K.SKIP: col(6)}),
+])
+def test_an_obstacle_said_of_a_skipped_place_makes_it_avoided(text, expected):
+    assert kinds(text) == expected

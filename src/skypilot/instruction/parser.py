@@ -12,7 +12,7 @@ from skypilot.instruction.errors import (
     InstructionError,
     UnsafeInstructionError,
 )
-from skypilot.instruction.lexicon import Cat
+from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.phrases import (
     _apply_scopes,
     _apply_swaps,
@@ -33,7 +33,7 @@ from skypilot.instruction.reading_state import (
     _check_unread_predicates,
     _Reading,
 )
-from skypilot.instruction.regions import Special
+from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
 from skypilot.instruction.tokens import tokenize
 from skypilot.mission import (
@@ -83,6 +83,7 @@ def parse_instruction(
     check_counts(seq, width, height)
     r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
                  any(p.marker or p.ordered or p.swap_prev for p in seq))
+    r.obstacle_after = _obstacles_after(items)
     for p in seq:
         if _interjection(p, seq):
             r.notes.append(f"'{r.src(p)}' read as a warning, not a task")
@@ -155,6 +156,10 @@ def _read_task(r: _Reading, p: _Phrase) -> None:
     if kind is None:
         r.unparsed.append(s)
         return
+    obstacle = next((r.obstacle_after[x.start] for x in p.items if x.start in r.obstacle_after), None)
+    if kind is DirectiveKind.SKIP and obstacle is not None:
+        kind = DirectiveKind.AVOID  # "skip row 3, it is full of wires": not searched, and never flown over
+        r.notes.append(f"'{s}': '{obstacle}' is said of it, read as avoid")
     r.prev_task = p
     if p.unknown_verb and kind in (DirectiveKind.COVER, DirectiveKind.RAPID):
         # "quit flying over row 2" was read as a search of row 2
@@ -216,6 +221,24 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown, p.sentence, before))
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
+
+
+# things that stand up into the flight level or carry current; said of a place to skip, it is avoided
+_OBSTACLES = {"wire", "wires", "cable", "cables", "power", "powerline", "powerlines", "mast", "masts", "pylon",
+              "pylons", "antenna", "antennas", "aerial", "aerials", "tower", "towers", "crane", "cranes", "turbine",
+              "turbines", "chimney", "chimneys", "transmitter", "transmitters", "pole", "poles"}
+
+
+def _obstacles_after(items: list[Item]) -> dict[int, str]:
+    """The start of the region item said last before each unread obstacle word, and the word."""
+    out: dict[int, str] = {}
+    last: int | None = None
+    for it in items:
+        if it.kind is It.REGION:
+            last = it.start
+        elif it.kind is It.UNKNOWN and str(it.value) in _OBSTACLES and last is not None:
+            out.setdefault(last, str(it.value))
+    return out
 
 
 def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:

@@ -44,6 +44,8 @@ class _Reading:
     # the cells of each task's region and its sentence: a place said first with no action may be given one later
     tasks_at: list[tuple[frozenset[tuple[int, int]], int]] = field(default_factory=list)
     inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
+    # the places an obstacle word is said after ("skip row 3, it is full of wires"): region item starts
+    obstacle_after: dict[int, str] = field(default_factory=dict)
 
     def src(self, p: _Phrase) -> str:
         """The phrase's words as the operator wrote them."""
