@@ -1066,3 +1066,20 @@ def test_a_number_list_after_from_is_no_rectangle() -> None:
     # "2, 3, 4" is a list: never paired into corners
     with pytest.raises(InstructionError):
         parse_instruction("avoid from 1, 2, 3 to 5, 6", W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # SAFETY (R3 brainstorm round 3): "and above" / "and below" before a place of its own was this
+    # line's open end and the second place a line alone: rows 8-9 (or y < 3 right of x = 3) flown
+    ("avoid everything south of row 2 and above row 7", {K.AVOID: box(0, 0, 9, 1) | box(0, 8, 9, 9)}),
+    ("avoid column 3 and below row 4", {K.AVOID: box(3, 0, 3, 9) | box(0, 0, 9, 3)}),
+    ("avoid everything left of x=3 and below y=3", {K.AVOID: box(0, 0, 2, 9) | box(0, 0, 9, 2)}),
+    ("avoid row 6 and above", {K.AVOID: box(0, 6, 9, 9)}),  # an open end still
+])
+def test_and_above_before_a_place_is_a_second_range(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_and_above_an_unknown_thing_is_refused() -> None:
+    with pytest.raises(InstructionError, match="not understood"):  # rows 6-9 avoided, 'barn' unread
+        parse_instruction("avoid row 6 and above the barn", W, H)

@@ -104,6 +104,8 @@ class _ReaderBase:
         if self.tok(k) in _OPEN_END_WORDS:
             return _OPEN_END_WORDS[self.tok(k)], k + 1
         pair = (self.tok(k), self.tok(k + 1))
+        if pair in _OPEN_ENDS and self.place_follows(k + 2):
+            return None  # "south of row 2 and above row 7": a second range, never this line's open end
         if pair in _OPEN_ENDS:
             return _OPEN_ENDS[pair], k + 2
         if pair in (("or", "more"), ("or", "higher"), ("or", "above"), ("or", "greater")):
@@ -111,6 +113,13 @@ class _ReaderBase:
         if pair in (("or", "less"), ("or", "lower"), ("or", "below"), ("or", "fewer")):
             return False, k + 2
         return None
+
+    def place_follows(self, k: int) -> bool:
+        """Whether a place starts at ``k`` (an axis word, a number, a cell, "the", "of"): after
+        "and above" it makes "above" a range of its own, not an open end."""
+        after = self.tok(k)
+        return after in _AXIS_WORDS or after in ("the", "of", "(", "[", "=") or (
+            k < len(self.t) and _num(self.t[k]) is not None)
 
     def compass_end(self, axis: str, k: int) -> tuple[bool, int] | None:
         """"northwards", "and north", "to the east", "and everything north of it" after a line of
@@ -143,6 +152,8 @@ class _ReaderBase:
             nxt += 3 * (t(nxt) == "of" and t(nxt + 1) == "the" and t(nxt + 2) in ("field", "map", "grid", "area"))
         else:
             way, nxt = _COMPASS_ENDS.get(t(j), ("", False)), j + 1
+            if j > k and self.place_follows(j + 1):
+                return None  # "row 6 and above the barn", "column 3 and east of row 2": a place of its own
         if way[0] != axis:
             return None
         return way[1], nxt

@@ -112,7 +112,8 @@ class _RangeForms(_ReaderBase):
                               "east / west with x or a column")
         if t(k2) in ("inclusive", "included"):
             op, k2 = op + "=", k2 + 1
-        elif t(k2) == "and" and t(k2 + 1) in ("above", "below", "beyond", "more", "up", "higher", "over", "under", "lower"):
+        elif t(k2) == "and" and t(k2 + 1) in ("above", "below", "beyond", "more", "up", "higher", "over", "under", "lower") and (
+                not self.place_follows(k2 + 2)):  # "south of row 2 and above row 7": two ranges
             op, k2 = op + "=", k2 + 2
         return R.beyond(axis, op, n, self.w, self.h), k2
 
