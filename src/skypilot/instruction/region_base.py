@@ -115,11 +115,12 @@ class _ReaderBase:
         return None
 
     def place_follows(self, k: int) -> bool:
-        """Whether a place starts at ``k`` (an axis word, a number, a cell, "the", "of"): after
+        """Whether a place starts at ``k`` (an axis word, a number, a cell, "the", "of"; a bracket
+        of words is a note): after
         "and above" it makes "above" a range of its own, not an open end."""
         after = self.tok(k)
-        return after in _AXIS_WORDS or after in ("the", "of", "(", "[", "=") or (
-            k < len(self.t) and _num(self.t[k]) is not None)
+        return after in _AXIS_WORDS or after in ("the", "of", "=") or self.cell(k) is not None or (
+            k < len(self.t) and _num(self.t[k]) is not None)  # "rows 6 and up (people working)": a note
 
     def compass_end(self, axis: str, k: int) -> tuple[bool, int] | None:
         """"northwards", "and north", "to the east", "and everything north of it" after a line of
