@@ -1083,3 +1083,20 @@ def test_and_above_before_a_place_is_a_second_range(text: str, want: dict) -> No
 def test_and_above_an_unknown_thing_is_refused() -> None:
     with pytest.raises(InstructionError, match="not understood"):  # rows 6-9 avoided, 'barn' unread
         parse_instruction("avoid row 6 and above the barn", W, H)
+
+
+@pytest.mark.parametrize(("text", "w", "want"), [
+    # brainstorm round 3 (R3): each was refused
+    ("avoid the 3 middle rows", 9, {K.AVOID: {(x, y) for x in range(9) for y in (3, 4, 5)}}),  # count before "middle"
+    ("avoid a band 3 rows high along the top", 10, {K.AVOID: box(0, 7, 9, 9)}),  # "high" / "tall" is a width
+    ("avoid the top strip of 3 rows", 10, {K.AVOID: box(0, 7, 9, 9)}),  # the width as lines of its axis
+    ("keep clear of the inner 4 by 4", 10, {K.AVOID: box(3, 3, 6, 6)}),  # "inner": the block in the middle
+])
+def test_a_count_before_middle_a_strip_high_or_of_n_rows_and_the_inner_block(text: str, w: int, want: dict) -> None:
+    assert kinds(text, w, w) == want
+
+
+@pytest.mark.parametrize("text", ["avoid the east strip of 2 rows", "avoid the 3 middle rows"])
+def test_a_strip_of_the_wrong_lines_or_a_middle_that_cannot_sit_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

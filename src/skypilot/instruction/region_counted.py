@@ -234,10 +234,13 @@ class _CountedForms(_ReaderBase):
         lines about the field's middle; refused where they cannot sit exactly in it (the middle
         column of 12 is 5 or 6)."""
         t = self.tok
-        if t(j) not in ("middle", "centre", "center", "central"):
+        mids = ("middle", "centre", "center", "central")
+        lead = _num(self.t[j]) if t(j + 1) in mids else None  # "the 3 middle rows"
+        if t(j) not in mids and lead is None:
             return None
-        count = _num(self.t[j + 1]) if j + 1 < len(self.t) else None
-        k = j + 1 + (count is not None)
+        j += lead is not None
+        count = lead or (_num(self.t[j + 1]) if j + 1 < len(self.t) else None)
+        k = j + 1 + (count is not None and lead is None)
         noun, c = t(k), count or 1
         if noun not in ("row", "rows", "column", "columns") or (c > 1) != noun.endswith("s") or _num(
                 self.t[k + 1] if k + 1 < len(self.t) else None) is not None:

@@ -263,6 +263,11 @@ class _SideForms(_CountedForms):
         depth = self.depth(k)
         if depth is not None:
             return R.edge_rows(side, depth[0], self.w, self.h), depth[1]
+        n = _num(self.t[k + 1]) if t(k) == "of" and k + 1 < len(self.t) else None
+        unit = t(k + 2)  # "the top strip of 3 rows": its width said as lines of its own axis
+        if n is not None and (unit in ("cell", "cells") or unit.startswith(("row", "column")) and unit.startswith("row") == (
+                side in ("north", "south"))):
+            return R.edge_rows(side, n, self.w, self.h), k + 3
         raise RegionError(f"how wide is the {side} {noun}? e.g. 'the {side} {noun}, two cells deep' or 'columns 8 to 9'")
 
     def _side_fraction(self, side: str, noun: str) -> Region:
@@ -347,4 +352,8 @@ class _SideForms(_CountedForms):
                 k += t(k) in ("cell", "cells")
                 return self._middle_block(nx, ny), k + (t(k) in _BLOCK_NOUNS)
             return R.center(w, h), j + 1 + (t(j + 1) in ("area", "part", "region", "section"))
+        size = self.block_size(j + 1) if a in ("inner", "innermost") else None
+        if size is not None:  # "the inner 4 by 4": the block in the middle
+            k = size[2] + (t(size[2]) in ("cell", "cells"))
+            return self._middle_block(size[0], size[1]), k + (t(k) in _BLOCK_NOUNS)
         return _Pass.NEXT

@@ -48,7 +48,7 @@ _NTH = {w: i + 1 for i, w in enumerate(
     "first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth".split())}
 _STRIP_NOUNS = {"strip", "band", "stripe", "lane"}  # "the eastern strip": an edge of a width said apart
 _DEPTH_UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "squares"}
-_DEPTH_WORDS = {"deep", "wide", "thick", "broad", "across", "in"}
+_DEPTH_WORDS = {"deep", "wide", "thick", "broad", "across", "in", "high", "tall"}
 _BOTH_EDGES = {("top", "bottom"): "y", ("bottom", "top"): "y", ("north", "south"): "y", ("south", "north"): "y",
                ("left", "right"): "x", ("right", "left"): "x", ("east", "west"): "x", ("west", "east"): "x"}
 
