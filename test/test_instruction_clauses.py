@@ -518,3 +518,22 @@ def test_a_count_that_matches_is_read_with_its_places(text, expected):
 ])
 def test_an_obstacle_said_of_a_skipped_place_makes_it_avoided(text, expected):
     assert kinds(text) == expected
+
+
+# --- refusals that say what to say instead ---------------------------------------------------------
+@pytest.mark.parametrize("text", ["keep the drone 15 m away from (2, 2)", "Stay at least 40 feet clear of column 7.",
+                                  "steer a good 100 yards clear of row 1"])
+def test_a_keep_away_distance_in_length_units_says_to_use_cells(text):
+    with pytest.raises(InstructionError, match="say it in cells"):
+        parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize("text", ["Keep off zone 3, the ground crew is there.", "search sector C carefully",
+                                  "Avoid paddock 2 today."])
+def test_a_zone_of_another_map_is_refused_by_name(text):
+    with pytest.raises(InstructionError, match="is not a place on this grid"):
+        parse_instruction(text, W, H)
+
+
+def test_a_cell_said_with_a_zone_noun_is_still_a_cell():
+    assert kinds("avoid square x4 y6") == {K.AVOID: {(4, 6)}}

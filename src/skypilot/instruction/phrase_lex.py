@@ -43,6 +43,7 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
         if t in (":", '"', "'", "(", ")", "-", "[", "]", "=") and not reader.cell(i):
             i += 1  # punctuation with no meaning of its own
             continue
+        _check_named_zone(toks, i)
         # "the no-fly zone" with nothing after it names the configured zones
         configured = None
         if t in ("the", "any", "all", "our", "configured", "existing", "known"):
@@ -169,6 +170,24 @@ def _counted_pronoun(toks: list[Token], i: int) -> Item | None:
     return Item(It.PRONOUN, ("count", count, _COUNTED[toks[k].text]), i, k + 1)
 
 
+_ZONE_NOUNS = {"zone", "sector", "sectors", "zones", "plot", "paddock", "lot", "parcel", "grid", "square", "box"}
+
+
+def _check_named_zone(toks: list[Token], i: int) -> None:
+    """"Avoid zone 4", "search sector 2": a zone named by a number on some other map is not a
+    place on this grid; refuse saying so (the generic "could not understand" said nothing)."""
+    if toks[i].text not in _ZONE_NOUNS or i + 1 >= len(toks) or not (
+            toks[i + 1].is_num or len(toks[i + 1].text) == 1 and toks[i + 1].text.isalpha() and toks[i + 1].text not in "axy"):
+        return
+    nxt = toks[i + 2] if i + 2 < len(toks) else None
+    pair = nxt is not None and (nxt.is_num or nxt.text in ("x", "by") or (
+        nxt.text == "," and i + 3 < len(toks) and toks[i + 3].is_num))
+    if pair or i > 0 and toks[i - 1].text in ("a", "each", "per"):
+        return  # "square 3, 4" is a cell; "a 5 by 5 square" a size
+    raise InstructionError(f"'{_span(toks, i, i + 2)}' is not a place on this grid (a zone of another map?); "
+                           "name it by rows, columns, a quadrant or cells, e.g. 'avoid rows 5 to 9'")
+
+
 def _split_verb(toks: list[Token], i: int) -> list[Item]:
     """A two-word verb with "only" inside it ("focus only on", "concentrate solely on"): its
     cue and the only, or []."""
@@ -212,6 +231,7 @@ _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far
                  "our", "large", "wide", "big", "berth"}
 _KEEP_PARTICLES = {"off", "away", "clear", "out", "distance", "buffer", "margin", "gap"}  # "keep your distance from"
 _MARGIN_UNITS = {"cell", "cells", "square", "squares"}
+_LENGTH_UNITS = {"m", "metre", "metres", "meter", "meters", "ft", "foot", "feet", "yard", "yards", "yd", "yds", "km"}
 
 
 def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
@@ -227,6 +247,11 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
         n = _num(toks[k])
         if n is not None and k + 1 < len(toks) and toks[k + 1].text in _MARGIN_UNITS:
             margin, k = n, k + 2  # "at least one cell", "two squares"
+        elif n is not None and k + 1 < len(toks) and toks[k + 1].text in _LENGTH_UNITS:
+            # "keep 20 m away from (5, 5)": how many cells that is depends on the cell size, never guessed
+            raise InstructionError(f"'{_span(toks, i, min(k + 4, len(toks)))}': a distance in "
+                                   f"{toks[k + 1].text} is not read (the field is counted in cells); say it in "
+                                   "cells, e.g. 'stay 2 cells away from (5, 5)'")
         elif toks[k].text in _KEEP_OBJECTS or toks[k].text in ("at", "least", "minimum", "more", "than"):
             k += 1
         else:
