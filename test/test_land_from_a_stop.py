@@ -165,3 +165,30 @@ def test_the_bridge_flies_each_edge_stop_short_with_the_edge_clearance():
     finally:
         bridge.close()
         sim.stop()
+
+
+@pytest.mark.parametrize("settle_s", [8.0, 0.0])
+def test_at_the_plans_end_px4s_hold_comes_once_the_vehicle_is_still(settle_s, caplog):
+    # PX4 SIH s14 r9: the plan's end counted as arrived within 0.3 m at 0.4 m/s, AUTO.LOITER then
+    # braked on its own on a velocity estimate 0.6 m/s off and drifted 0.22 m out of the field.
+    # The bridge now holds the last setpoint in OFFBOARD until the vehicle is still (settle_s 0:
+    # the hold at once, as before). The simulated vehicle stops dead on its setpoint, so the
+    # speed does not tell the two apart here: the wait's log line does (absent on the old bridge)
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "offboard", param_check="off", offboard_warmup_s=1.0,
+                          limits={"max_speed_m_s": 2.0}, land_settle_s=settle_s)
+    try:
+        with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
+            assert bridge.submit_plan(ROW[:4]).ok
+            assert bridge.start().ok
+            assert wait_until(lambda: "plan complete" in bridge.status().status_text, 30.0), bridge.status()
+        hold = [v for name, v in sim.mode_change_speeds if name == "AUTO.LOITER"]
+        assert hold, sim.mode_change_speeds
+        if settle_s:
+            assert "plan complete: the vehicle is still after" in caplog.text
+            assert hold[-1] < 0.05, hold
+        else:
+            assert "plan complete: the vehicle is still" not in caplog.text
+    finally:
+        bridge.close()
+        sim.stop()

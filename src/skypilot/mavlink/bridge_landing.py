@@ -101,7 +101,15 @@ class BridgeLanding:
                  e[0], e[1], speed, math.dist(pos[:2], stops[i][:2]))
         return stops[i]
 
-    def _wait_still(self, t0: float, stop: Ned | None) -> None:
+    def settle_at_plan_end(self) -> None:
+        """At a plan's end in OFFBOARD, before PX4's own hold: wait (``land_settle_s`` at
+        most) until the vehicle is still on the walk's last setpoint. PX4 SIH s14 r9: AUTO.LOITER
+        engaged at 0.4 m/s braked on its own and, on a velocity estimate 0.6 m/s off, drifted the
+        vehicle 0.22 m out of the field; in OFFBOARD PX4 holds the setpoint inside the cell."""
+        if self.config.land_settle_s > 0 and self._airborne() and self.offboard.streaming:
+            self._wait_still(time.monotonic(), self.offboard.target, "plan complete", "holding")
+
+    def _wait_still(self, t0: float, stop: Ned | None, what: str = "land", then: str = "landing") -> None:
         """Wait (bounded by ``land_settle_s`` from ``t0``) until the vehicle is still and, with a
         ``stop``, the setpoint is on it; log the outcome either way."""
         since, deadline = self._stops, t0 + self.config.land_settle_s
@@ -111,8 +119,8 @@ class BridgeLanding:
         while not ended:
             now, pos = time.monotonic(), self._pos_ned
             if pos is not None and test.still(now, pos) and (stop is None or self.offboard.setpoint == stop):
-                log.info("land: the vehicle is still after %.1f s (within %.2f m for %.1f s); landing",
-                         now - t0, test.drift_m(), test.config.window_s)
+                log.info("%s: the vehicle is still after %.1f s (within %.2f m for %.1f s); %s",
+                         what, now - t0, test.drift_m(), test.config.window_s, then)
                 return
             ended = ("another stop came" if self._stops != since else
                      "the setpoint stream ended" if streaming and not self.offboard.streaming else
@@ -120,5 +128,5 @@ class BridgeLanding:
                      f"not still after {self.config.land_settle_s:g} s" if now >= deadline else "")
             if not ended:
                 time.sleep(0.05)
-        log.warning("land: %s (moved %.2f m in the last %.1f s); landing now", ended,
-                    test.drift_m(), test.config.window_s)
+        log.warning("%s: %s (moved %.2f m in the last %.1f s); %s now", what, ended,
+                    test.drift_m(), test.config.window_s, then)

@@ -10,7 +10,7 @@ import logging
 import math
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 from .arrival import ArrivalTest
@@ -34,6 +34,7 @@ class BridgePlans:
     # declared for the type checker (VehicleBridge.__init__ sets them); no class defaults
     _fly_thread: threading.Thread | None
     flying_run: tuple[tuple[float, float], int] | None  # offboard: (from, index of its end)
+    settle_at_plan_end: Callable[[], None]  # BridgeLanding's
     accepted_target: tuple[float, float, float] | None  # local NED: the last target arrived at
     field_problem: str
     field_pending: str
@@ -467,6 +468,7 @@ class BridgePlans:
             prev = self._plan[i - 1] if i > 0 else centre
             if not self._fly_run(frame, prev, run_end(prev, self._plan, i), alt, acc):
                 return
+        self.settle_at_plan_end()  # still on the last setpoint before PX4's own hold (bridge_landing)
         with self._lock:  # atomic with _preempt: a stop that came first owns the next mode
             if self._fly_stop.is_set():
                 return
