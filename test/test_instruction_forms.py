@@ -1100,3 +1100,13 @@ def test_a_count_before_middle_a_strip_high_or_of_n_rows_and_the_inner_block(tex
 def test_a_strip_of_the_wrong_lines_or_a_middle_that_cannot_sit_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize("text", [
+    # SAFETY (R3): "around" / "near" right after the verb names the area around the place, how far
+    # not said; each avoided the one cell, "around" left unread ("a gas leak around (6, 3)" is where)
+    "avoid around (5,5)", "keep off near (2,2)", "stay away from around (5,5)",
+])
+def test_around_a_place_right_after_the_verb_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError, match="not understood"):
+        parse_instruction(text, W, H)

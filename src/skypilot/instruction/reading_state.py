@@ -104,6 +104,11 @@ def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list
                                    "say what to do there, e.g. 'avoid row 3' or 'search row 3'")
 
 
+# "avoid around (5, 5)": a verb, then "around" (not "anywhere near": the sets read that as the place)
+_AROUND_AFTER_VERB = {"avoid", "off", "clear", "out", "away", "from", "enter", "overfly", "cross", "over", "skip",
+                      "go", "fly", "flying", "stay", "entering", "crossing"}
+
+
 def _compound_noun(toks: list[Token], it: Item) -> bool:
     """"a cliff edge there", "the river border": an edge word after a noun we do not know names
     the hazard (the reason), not the shape of a region; "around" after no area noun is "at"."""
@@ -116,7 +121,8 @@ def _compound_noun(toks: list[Token], it: Item) -> bool:
         return True  # "rows 8 and 9 border the airfield": a verb, not the field's border
     if str(it.value) in ("around", "surrounding", "near", "nearby", "adjacent", "beside", "alongside", "next to",
                          "neighbouring", "neighboring", "close"):  # "a gas leak around (6, 3)" is where; "the area around" is more
-        return before not in ("area", "zone", "region", "space", "everything", "anything", "cells", "airspace", "part")
+        return before not in ("area", "zone", "region", "space", "everything", "anything", "cells", "airspace", "part") and (
+            before not in _AROUND_AFTER_VERB)  # "avoid around (5, 5)": the area around it, how far not said (R3)
     if str(it.value) in ("border", "boundary", "perimeter") and after.isalpha() and after not in VOCABULARY:
         return True  # "the boundary fence": the fence, named by where it stands
     return str(it.value) in ("edge", "edges", "border", "boundary") and before.isalpha() and before not in VOCABULARY
