@@ -537,3 +537,20 @@ def test_a_zone_of_another_map_is_refused_by_name(text):
 
 def test_a_cell_said_with_a_zone_noun_is_still_a_cell():
     assert kinds("avoid square x4 y6") == {K.AVOID: {(4, 6)}}
+
+
+@pytest.mark.parametrize("text,expected", [
+    # how someone feels, said of no place, is no prohibition
+    ("Keep out of column 8 please, the landowner is not pleased.", {K.AVOID: col(8)}),
+    ("Search row 6 carefully, the owner is not amused.", {K.FOCUS: row(6)}),
+    # "only" after the task's place does not join the skip of "the rest" to it
+    ("Give rows 0 to 1 a fast pass only, the rest was flown yesterday.",
+     {K.RAPID: row(0) | row(1), K.SKIP: set(R.whole(W, H).cells) - row(0) - row(1)}),
+])
+def test_a_mood_said_of_someone_and_a_task_said_only_before_a_done_rest(text, expected):
+    assert kinds(text) == expected
+
+
+def test_a_negated_word_said_of_a_place_is_still_refused():
+    with pytest.raises(InstructionError):
+        parse_instruction("Search everything. Column 4 is not passable.", W, H)

@@ -156,7 +156,7 @@ _add(It.CUE, Cat.AVOID, False, "toxic", "contaminated", "radioactive", "on fire"
 _add(It.CUE, Cat.AVOID, False, "in peace", "leave them in peace", "leave it in peace", "leave them be",
      "undisturbed", "leave them undisturbed", "leave it undisturbed")
 _add(It.CUE, Cat.SKIP, False, *(f"{a} {b}" for a in ("was", "were") for b in (
-    "covered", "searched", "swept", "checked", "scanned", "inspected", "surveyed", "cleared", "done")))
+    "covered", "searched", "swept", "checked", "scanned", "inspected", "surveyed", "cleared", "done", "flown")))
 _add(It.CUE, Cat.FOCUS, True, "spend extra time on", "spend more time on", "spend time on", "spend a lot of time on",
      "take extra time over", "take extra time on", "spend extra time over", "spend longer on")
 _add(It.CUE, Cat.RAPID, False, "no need to be thorough", "no need to be careful", "don't need to be thorough",

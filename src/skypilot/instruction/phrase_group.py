@@ -59,7 +59,7 @@ def _mark_splits(items: list[Item]) -> None:
             continue
         if not any(x.kind is It.CUE for x in items[:i] if x.start >= _clause_start(items, i)):
             continue
-        lead = next((x for x in reversed(items[:i]) if x.kind is not It.REGION and not (
+        lead = next((x for x in reversed(items[:i]) if x.kind not in (It.REGION, It.ONLY) and not (  # "X only, ..."
             x.kind is It.CONN and x.value in (",", "and"))), None)
         after_except = lead is not None and lead.kind is It.EXCEPT and it.value == ","  # "... except X, the top is a danger"
         if it.value != "but" and lead is not None and not after_except and (

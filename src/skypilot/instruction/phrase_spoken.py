@@ -137,6 +137,28 @@ def _unknown_predicate(toks: list[Token], k: int) -> bool:
     return w.isalpha() and w not in VOCABULARY
 
 
+def _negated_mood(toks: list[Token], i: int, items: list[Item]) -> int:
+    """"the owner is not happy.", "they aren't keen": a copula, "not" and one word we do not
+    know ending the clause, said of no place (the subject is no region or pronoun): how someone
+    feels, no prohibition; the word is appended unread. Where to go on, or 0. ("row 3 is not
+    passable" is said of a place: read, or refused, as before.)"""
+    t = toks[i].text
+    k = i + 1 + (t in ("is", "are", "was", "were") and _word(toks, i + 1) == "not")
+    if k == i + 1 and t not in ("isn't", "aren't", "wasn't", "weren't"):
+        return 0
+    k += _word(toks, k) in ("very", "too", "so", "at", "all") and _word(toks, k + 1) not in _ENDS
+    word = _word(toks, k)
+    if not word.isalpha() or word in VOCABULARY or not _at_clause_end(toks, k + 1):
+        return 0
+    for it in reversed(items):
+        if it.kind in (It.SEP, It.CONN) and it.value in (".", ";", "!", "?", "\n", ","):
+            break
+        if it.kind in (It.REGION, It.PRONOUN, It.CUE, It.NEG):
+            return 0  # said of a place, or beside a task: read as before
+    items.append(Item(It.UNKNOWN, word, k, k + 1))
+    return k + 1
+
+
 def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     """Read the spoken form at token ``i`` (appending its items, if any): where to go on, or 0."""
     t, nxt, prev = toks[i].text, _word(toks, i + 1), _word(toks, i - 1)
@@ -197,6 +219,9 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
         while _word(toks, k) == "go":
             k += 1
         return k  # "go go go": an urging
+    negated = _negated_mood(toks, i, items)
+    if negated:
+        return negated
     if t == "it" and nxt in ("is", "was") and _unknown_predicate(toks, i + 2):
         return i + 1  # "skip row 4, it is a tarmac road": read as "it's a tarmac road", a reason
     if t in ("just", "merely", "simply", "only") and (
