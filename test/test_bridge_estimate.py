@@ -30,8 +30,9 @@ def _px4_like_sim(**kw):
 @contextmanager
 def _bridge_on_a_px4_like_sim(link_mode: str) -> Iterator[tuple]:
     sim = _px4_like_sim()
+    # offboard_edge_inset_m 0: the walk stops on the plan's points (the end is checked at its centre)
     bridge = start_bridge(sim, link_mode, limits={**FIELD, "max_speed_m_s": 3.0},
-                          param_check="off", arm_timeout_s=20.0)
+                          param_check="off", arm_timeout_s=20.0, offboard_edge_inset_m=0.0)
     try:
         yield sim, bridge
     finally:

@@ -182,8 +182,9 @@ def test_at_the_plans_end_px4s_hold_comes_once_the_vehicle_is_still(settle_s, ca
             assert bridge.submit_plan(ROW[:4]).ok
             assert bridge.start().ok
             assert wait_until(lambda: "plan complete" in bridge.status().status_text, 30.0), bridge.status()
+            assert wait_until(lambda: "AUTO.LOITER" in [m for m, _ in sim.mode_change_speeds], 10.0), \
+                sim.mode_change_speeds
         hold = [v for name, v in sim.mode_change_speeds if name == "AUTO.LOITER"]
-        assert hold, sim.mode_change_speeds
         if settle_s:
             assert "plan complete: the vehicle is still after" in caplog.text
             assert hold[-1] < 0.05, hold
