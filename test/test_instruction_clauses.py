@@ -554,3 +554,7 @@ def test_a_mood_said_of_someone_and_a_task_said_only_before_a_done_rest(text, ex
 def test_a_negated_word_said_of_a_place_is_still_refused():
     with pytest.raises(InstructionError):
         parse_instruction("Search everything. Column 4 is not passable.", W, H)
+
+
+def test_prioritise_is_a_careful_search():
+    assert kinds("Prioritize rows 7 to 9, the walkers were heading north.") == {K.FOCUS: row(7) | row(8) | row(9)}

@@ -93,7 +93,7 @@ _add(It.CUE, Cat.MOVE, True, "approached", "approaching", "touched", "touching",
 _add(It.CUE, Cat.TRANSIT, True, "crossed", "passed", "transited", "traversed", "be crossed", "be passed")
 _add(It.CUE, Cat.SEARCH, True, "canvassed", "canvassing", "patrolled", "scoured", "scouring")
 _add(It.CUE, Cat.FOCUS, True, "focused", "focusing", "focussed", "combed", "combing", "scrutinized",
-     "scrutinised", "scrutinizing", "scrutinising")
+     "scrutinised", "scrutinizing", "scrutinising", "prioritise", "prioritize", "prioritising", "prioritizing")
 # manner said as a noun phrase or an idiom: "with particular care", "a high-res sweep", "no need to linger"
 _add(It.CUE, Cat.FOCUS, False,
      "with particular care", "particular care", "special care", "with special care", "extra care", "great care",
