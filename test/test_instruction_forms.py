@@ -1110,3 +1110,13 @@ def test_a_strip_of_the_wrong_lines_or_a_middle_that_cannot_sit_is_refused(text:
 def test_around_a_place_right_after_the_verb_is_refused(text: str) -> None:
     with pytest.raises(InstructionError, match="not understood"):
         parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # brainstorm round 4 (R3): each was refused
+    ("avoid everything further east than column 7", {K.AVOID: box(8, 0, 9, 9)}),  # a comparison of sides
+    ("avoid all cells farther west than x = 2", {K.AVOID: box(0, 0, 1, 9)}),
+    ("avoid cells 3,3 to 5,5", {K.AVOID: box(3, 3, 5, 5)}),  # corners as bare pairs after "cells"
+])
+def test_further_east_than_a_line_and_bare_corner_pairs_after_cells(text: str, want: dict) -> None:
+    assert kinds(text) == want

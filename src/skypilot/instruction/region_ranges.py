@@ -90,10 +90,12 @@ class _RangeForms(_ReaderBase):
         a = t(j)
         if a in _AXIS_WORDS and a not in ("rows", "columns", "cols"):
             return self._read_comparison(j)
+        if a in ("further", "farther", "more") and t(j + 1) in _RELATIVE and t(j + 2) == "than":
+            j, a = j + 1, t(j + 1)  # "further east than column 7": east of it
         if a not in _RELATIVE:
             return _Pass.NEXT
         k = j + 1 + (t(j + 1) in ("hand", "side", "part"))  # "the west side of column 6"
-        if t(k) in ("of", "from"):
+        if t(k) in ("of", "from", "than"):
             k += 1
         elif a not in _BARE_RELATIVE:
             return _Pass.NEXT  # "the north half" is a half, not a range
