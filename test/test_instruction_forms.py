@@ -1120,3 +1120,18 @@ def test_around_a_place_right_after_the_verb_is_refused(text: str) -> None:
 ])
 def test_further_east_than_a_line_and_bare_corner_pairs_after_cells(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # brainstorm round 5 (R3): each was refused ("each side" with no "on", one line with no count)
+    ("skip the 2 columns each side of column 5", {K.SKIP: box(3, 0, 4, 9) | box(6, 0, 7, 9)}),
+    ("avoid the row either side of row 3", {K.AVOID: box(0, 2, 9, 2) | box(0, 4, 9, 4)}),
+])
+def test_lines_each_side_of_a_line_with_no_preposition_or_count(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_lines_either_side_of_a_pronoun_are_never_the_outer_lines() -> None:
+    # "of it" is not read here: refused, never the field's two outer columns (a draft read them)
+    with pytest.raises(InstructionError):
+        parse_instruction("avoid column 5 and the column either side of it", W, H)

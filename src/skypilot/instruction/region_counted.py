@@ -172,14 +172,19 @@ class _CountedForms(_ReaderBase):
         t = self.tok
         k = j + (t(j) in ("outer", "outermost"))
         n = _num(self.t[k]) if k < len(self.t) else None
+        if n is None and t(k) in ("row", "column") and t(j - 1) == "the":
+            n, k = 1, k - 1  # "the column on either side of column 5"
         noun = t(k + 1)
         if n is None or noun not in ("row", "rows", "column", "columns", "cols") or (n > 1) != noun.endswith("s"):
             return None
-        if t(k + 2) not in ("on", "at", "along") or t(k + 3) not in ("each", "both", "either") or t(k + 4) not in (
-                "side", "sides", "edge", "edges", "end", "ends"):
+        p = k + 2 + (t(k + 2) in ("on", "at", "along"))  # "the 2 columns each side of column 5"
+        if t(p) not in ("each", "both", "either") or t(p + 1) not in ("side", "sides", "edge", "edges", "end", "ends") or (
+                p == k + 2 and t(p + 2) != "of"):
             return None
         rows = noun.startswith("row")
-        axis, c, end = self.axis_value(k + 6) if t(k + 5) == "of" else ("", None, k + 5)
+        axis, c, end = self.axis_value(p + 3) if t(p + 2) == "of" else ("", None, p + 2)
+        if t(p + 2) == "of" and (c is None or axis != ("y" if rows else "x")):
+            return None  # "either side of it" / "of row 3": not read here, never the field's outer lines
         if c is not None and axis == ("y" if rows else "x"):  # "the two columns on either side of column 15"
             lines = [i for i in (*range(c - n, c), *range(c + 1, c + n + 1)) if 0 <= i < (self.h if rows else self.w)]
             make = R.rows if rows else R.columns
@@ -187,7 +192,7 @@ class _CountedForms(_ReaderBase):
                           R.union([make(i, i, self.w, self.h) for i in lines]).cells), end
         sides = ("north", "south") if rows else ("east", "west")
         region = R.union([R.edge_rows(s, n, self.w, self.h) for s in sides])
-        return Region(f"the {n} outermost {noun.rstrip('s')}(s) on each side", region.cells), k + 5
+        return Region(f"the {n} outermost {noun.rstrip('s')}(s) on each side", region.cells), p + 2
 
     def _edge_width_later(self, j: int) -> tuple[Region, int] | None:
         """"check the north edge slowly, two rows, ...": a count of lines said on its own, later in
