@@ -558,3 +558,14 @@ def test_a_negated_word_said_of_a_place_is_still_refused():
 
 def test_prioritise_is_a_careful_search():
     assert kinds("Prioritize rows 7 to 9, the walkers were heading north.") == {K.FOCUS: row(7) | row(8) | row(9)}
+
+
+# --- a negation whose verb of flying is left out -------------------------------------------------
+@pytest.mark.parametrize("text,expected", [
+    ("Sweep row 1 quickly but never over row 8.", {K.RAPID: row(1), K.AVOID: row(8)}),  # was: skip row 8
+    ("Fly over column 0 and not into column 1, the hedge is tall.", {K.AVOID: col(1)}),
+    ("cover everything, but not over column 5", {K.AVOID: col(5)}),  # was: skip column 5
+    ("search everything but not column 5", {K.SKIP: col(5)}),  # no verb of flying left out: an exception
+])
+def test_a_negation_before_a_flying_preposition_forbids_flying_there(text, expected):
+    assert kinds(text) == expected

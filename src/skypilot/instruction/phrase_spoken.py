@@ -219,6 +219,14 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
         while _word(toks, k) == "go":
             k += 1
         return k  # "go go go": an urging
+    if t in ("over", "above", "across", "through", "into") and items and items[-1].end == i and (
+            items[-1].kind is It.EXCEPT and toks[i - 1].text == "not" and i - items[-1].start == 2):
+        lead = items.pop()  # "search everything, but not over row 3": not an exception, a prohibition
+        items.extend((Item(It.CONN, "but", lead.start, lead.start + 1), Item(It.NEG, True, lead.start + 1, i)))
+    if t in ("over", "above", "across", "through", "into") and items and items[-1].kind is It.NEG and (
+            items[-1].end == i):
+        items.append(Item(It.CUE, Cat.MOVE, i, i + 1, verb=True))  # "a quick pass over X but never over Y":
+        return i + 1  # the verb of flying is left out after the negation; never flying over Y is avoiding it
     negated = _negated_mood(toks, i, items)
     if negated:
         return negated
