@@ -160,8 +160,8 @@ def test_the_bridge_flies_each_edge_stop_short_with_the_edge_clearance():
         assert stops[(5.0, 2.5)] == (0.35, 0.0), targets
         # (1, 1): beyond it west (0, 1) is none of the plan's either: short too
         assert stops[(3.5, 3.0)] == (0.35, 0.0), targets
-        # the plan's end (1, 2): beyond it (1, 3) none of the plan's: short
-        assert stops[(3.0, 4.5)] == (0.35, 0.0), targets
+        # the plan's end (1, 2): the edge clearance, but flown to (a plan's end is reached)
+        assert stops[(3.0, 5.0)] == (0.35, 0.0), targets
     finally:
         bridge.close()
         sim.stop()

@@ -493,9 +493,11 @@ class BridgePlans:
         # the vehicle trails the setpoint: toward the run's end it is slowed so that it can
         # still stop inside the end's cell (less a clearance for PX4's estimate error)
         # (a turn: the cells beside the next run's first two points, where an overshoot goes on);
-        # where an overshoot leaves the plan's cells the walk stops short of the end (inset_stop)
+        # where an overshoot leaves the plan's cells the walk stops short of a turn (inset_stop);
+        # the plan's last point is reached (a waypoint commanded is a waypoint flown to)
         margin, reaction, edge = self._stop_room(prev, end, self._plan[j + 1:j + 3])
-        stop = inset_stop(prev, end, self.config.offboard_edge_inset_m if edge else 0.0)
+        turn_inset = self.config.offboard_edge_inset_m if edge and j + 1 < len(self._plan) else 0.0
+        stop = inset_stop(prev, end, turn_inset)
         target_ned = frame.enu_to_local_ned(stop[0], stop[1], alt)
         self.offboard.set_target(target_ned, margin_m=margin, vehicle=lambda: self._pos_ned,
                                  reaction_s=reaction)
