@@ -569,3 +569,10 @@ def test_prioritise_is_a_careful_search():
 ])
 def test_a_negation_before_a_flying_preposition_forbids_flying_there(text, expected):
     assert kinds(text) == expected
+
+
+def test_a_plural_pronoun_after_a_place_of_its_own_takes_the_places_listed_before_in_its_sentence():
+    assert kinds("Row 0 is nettles, row 9 is a bog, keep off both.") == {K.AVOID: row(0) | row(9)}
+    assert kinds("Column 1 has geese, column 8 has deer, skip them.") == {K.SKIP: col(1) | col(8)}
+    with pytest.raises(InstructionError):  # "it" is one place: the other is still a place with no action
+        parse_instruction("Row 0 is nettles, row 9 is a bog, keep off it.", W, H)

@@ -34,6 +34,7 @@ class _Phrase:
     keep_next: bool = False  # "inside / respecting" before a configured limit: a no-op
     pronoun: bool = False  # "it" / "them" / "there": may stand for the region said just before
     plural: bool = False  # "both" / "them": for every place of the list said just before
+    pronoun_at: int = -1  # the token where its (last) pronoun stands
     count: tuple[int, str] | None = None  # "those three rows": how many it says (phrases.check_counts)
     margin: int = 0  # an avoid's margin in cells ("stay 2 cells away from X")
     kept: list[Special] = field(default_factory=list)
@@ -219,6 +220,7 @@ class _Grouper:
             self.cur.regions, self.cur.pronoun = list(carried), True
         elif kind is It.PRONOUN:
             self.cur.pronoun = True
+            self.cur.pronoun_at = it.start
             self.cur.plural |= it.value == "plural" or isinstance(it.value, tuple)
             if isinstance(it.value, tuple):
                 self.cur.count = (it.value[1], it.value[2])

@@ -8,7 +8,7 @@ from collections.abc import Iterable
 
 from skypilot import regions as R
 from skypilot.instruction.errors import ContradictionError, InstructionError
-from skypilot.instruction.lexicon import VOCABULARY, Cat
+from skypilot.instruction.lexicon import VOCABULARY, Cat, It
 from skypilot.instruction.phrase_group import _Phrase, _phrases
 from skypilot.instruction.phrase_lex import _SEPARATORS, _lex
 from skypilot.instruction.regions import Item
@@ -88,6 +88,12 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
     merged: list[_Phrase] = []
     for p in phrases:
         last = merged[-1] if merged else None
+        if last is not None and _plural_after_own_place(last, p):
+            # "Column 2 is sheep, column 3 is cows, avoid both.": "both" is the list, not column 3 alone
+            listed = _listed_before(merged)
+            del merged[len(merged) - len(listed):]
+            p.regions = [r for q in listed for r in q.regions] + p.regions
+            p.items = [x for q in listed for x in q.items] + p.items
         if (
             last is not None and last.role == "task" and p.role == "task" and last.regions
             and not last.cues and not last.neg_pending and p.cues and not p.regions
@@ -167,6 +173,15 @@ def check_counts(phrases: list[_Phrase], width: int, height: int) -> None:
             said = "not whole " + unit + "s" if found is None else f"{found} {unit}{'s' * (found != 1)}"
             raise InstructionError(f"'{n} {unit}s' does not match what was named before ({said}); "
                                    f"name the {unit}s again, e.g. 'avoid rows 2, 3 and 4'")
+
+
+def _plural_after_own_place(last: _Phrase, p: _Phrase) -> bool:
+    """``p`` names a place, then a plural pronoun after its cue ("column 3 is cows, avoid both"),
+    and ``last`` is a place said with no action in the same sentence: the pronoun is the list."""
+    regs = [x.start for x in p.items if x.kind is It.REGION]
+    return (p.plural and bool(p.regions) and bool(p.cues) and bool(regs) and p.pronoun_at > max(regs)
+            and last.role == p.role == "task" and bool(last.regions) and not last.cues and not last.neg_pending
+            and last.sentence == p.sentence and last.marker is None and p.marker is None and not p.excepts)
 
 
 def _manner_of(last: _Phrase, p: _Phrase) -> bool:
