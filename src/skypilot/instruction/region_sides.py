@@ -99,14 +99,9 @@ class _SideForms(_CountedForms):
                 "row", "column", "col", "edge", "side", "end"):
             return self._read_side(j + 1)  # "the far east column", "the far west edge"
         ordinal = (self._ordinal_lines(j) or self._ordinal_list(j) or self._edge_width_later(j) or self._middle_lines(j)
-                   or self._both_edges(j) or self._strip_with_width(j))
+                   or self._both_edges(j) or self._strip_with_width(j) or self._line_on_side(j))
         if ordinal is not None:
             return ordinal
-        if a in ("row", "column", "col") and t(j + 1) in _SIDE_AFTER:
-            said, k = self._side_after(j + 1, a == "row")  # "the column on the far left", "the row at the top"
-            if said:
-                self.edge_lines = (said, 1)
-                return R.edge_rows(said, 1, w, h), k
         lead = _num(self.t[j]) if j < len(self.t) else None
         s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
         if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in _SIDE_AFTER:
@@ -173,6 +168,16 @@ class _SideForms(_CountedForms):
                 return R.half(side, w, h), k  # "the north", "the left" (not "the east third")
             return None
         return _Pass.NEXT
+
+    def _line_on_side(self, j: int) -> tuple[Region, int] | None:
+        """"the column on the far left", "the row at the top": one line, its side said after it."""
+        if self.tok(j) not in ("row", "column", "col") or self.tok(j + 1) not in _SIDE_AFTER:
+            return None
+        said, k = self._side_after(j + 1, self.tok(j) == "row")
+        if not said:
+            return None
+        self.edge_lines = (said, 1)
+        return R.edge_rows(said, 1, self.w, self.h), k
 
     def _plural_lines(self, side: str, noun: str, k: int) -> tuple[Region, int]:
         """"the right-hand columns (10 and 11)": the lines said beside them; how many is never guessed."""

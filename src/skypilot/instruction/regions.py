@@ -256,10 +256,9 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             return None
         if self.cell(j):
             return self._cell_or_rect(j)
-        first = self.corner_cell(j) if t(j - 1) in ("cells", "squares", "area", "zone", "block", "region") else None
-        second = self.corner_cell(first[1] + 1) if first and t(first[1]) in ("to", "-", "through", "thru") else None
-        if first and second:  # "avoid cells 3,3 to 5,5": corners as bare pairs
-            return R.rectangle(first[0], second[0], w, h), second[1]
+        corners = self._bare_corners(j)
+        if corners is not None:
+            return corners
         if (  # a bare "3, 4" (rows / columns / quadrant lists were read before we get here)
             self.t[j].is_num if j < len(self.t) else False
         ) and t(j + 1) == "," and j + 2 < len(self.t) and self.t[j + 2].is_num and t(j + 3) not in ("-", "to") and not (
@@ -268,6 +267,14 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         ):
             return R.cell((_num(self.t[j]), _num(self.t[j + 2])), w, h), j + 3  # type: ignore[arg-type]
         return _Pass.NEXT
+
+    def _bare_corners(self, j: int) -> tuple[Region, int] | None:
+        """"avoid cells 3,3 to 5,5": a rectangle's corners as bare pairs after a noun of cells."""
+        if self.tok(j - 1) not in ("cells", "squares", "area", "zone", "block", "region"):
+            return None
+        first = self.corner_cell(j)
+        second = self.corner_cell(first[1] + 1) if first and self.tok(first[1]) in ("to", "-", "through", "thru") else None
+        return (R.rectangle(first[0], second[0], self.w, self.h), second[1]) if first and second else None
 
     def _read_named(self, j: int) -> _Result:
         """The whole field, the rest, outside the field, obstacles."""
