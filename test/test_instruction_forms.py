@@ -1135,3 +1135,12 @@ def test_lines_either_side_of_a_pronoun_are_never_the_outer_lines() -> None:
     # "of it" is not read here: refused, never the field's two outer columns (a draft read them)
     with pytest.raises(InstructionError):
         parse_instruction("avoid column 5 and the column either side of it", W, H)
+
+
+def test_side_lines_with_their_numbers_after_them() -> None:
+    # brainstorm round 6 (R3): "the top rows 8 and 9" was refused (how many?); numbers that are not
+    # that side's outer lines are refused, never one reading guessed
+    assert kinds("avoid the top rows 8 and 9") == {K.AVOID: box(0, 8, 9, 9)}
+    assert kinds("avoid the right-hand columns 8 to 9") == {K.AVOID: box(8, 0, 9, 9)}
+    with pytest.raises(InstructionError, match="do not agree"):
+        parse_instruction("avoid the top rows 0 and 1", W, H)

@@ -186,6 +186,14 @@ class _SideForms(_CountedForms):
         if ranges and t(k2) == ")":  # "(10 and 11)": the numbers of those lines
             make = R.rows if noun.startswith("row") else R.columns
             return R.union([make(lo, hi, self.w, self.h) for lo, hi in ranges]), k2 + 1
+        ranges, k2 = self.numlist(k) if k < len(self.t) and _num(self.t[k]) is not None else ([], k)
+        if ranges:  # "the top rows 8 and 9": the numbers, only where they are that side's outer lines
+            make = R.rows if noun.startswith("row") else R.columns
+            said = R.union([make(lo, hi, self.w, self.h) for lo, hi in ranges])
+            if said.cells != R.edge_rows(side, len({c[1 if noun.startswith("row") else 0] for c in said.cells}), self.w,
+                                         self.h).cells:
+                raise RegionError(f"the {side}ern {noun} and the numbers said do not agree; name the {noun} by number alone")
+            return said, k2
         if t(k) in ("(", ",", "-", ":"):
             inner = self.read(k + 1)
             if inner is not None and isinstance(inner[0], Region):
