@@ -576,3 +576,8 @@ def test_a_plural_pronoun_after_a_place_of_its_own_takes_the_places_listed_befor
     assert kinds("Column 1 has geese, column 8 has deer, skip them.") == {K.SKIP: col(1) | col(8)}
     with pytest.raises(InstructionError):  # "it" is one place: the other is still a place with no action
         parse_instruction("Row 0 is nettles, row 9 is a bog, keep off it.", W, H)
+
+
+def test_an_obstacle_said_before_its_place_in_the_sentence_of_a_skip():
+    assert kinds("The radio tower at (6, 1) - skip it.") == {K.AVOID: {(6, 1)}}
+    assert kinds("Rows 1 and 7: skip those two rows.") == {K.SKIP: row(1) | row(7)}

@@ -230,14 +230,23 @@ _OBSTACLES = {"wire", "wires", "cable", "cables", "power", "powerline", "powerli
 
 
 def _obstacles_after(items: list[Item]) -> dict[int, str]:
-    """The start of the region item said last before each unread obstacle word, and the word."""
+    """The start of the region item said last before each unread obstacle word (and of the next one
+    in its sentence), and the word."""
     out: dict[int, str] = {}
     last: int | None = None
+    waiting: str | None = None  # "The tower at (3,8) - skip it.": said before its place, in its sentence
     for it in items:
         if it.kind is It.REGION:
             last = it.start
-        elif it.kind is It.UNKNOWN and str(it.value) in _OBSTACLES and last is not None:
-            out.setdefault(last, str(it.value))
+            if waiting is not None:
+                out.setdefault(last, waiting)
+                waiting = None
+        elif it.kind is It.SEP:
+            waiting = None
+        elif it.kind is It.UNKNOWN and str(it.value) in _OBSTACLES:
+            waiting = str(it.value)
+            if last is not None:
+                out.setdefault(last, str(it.value))
     return out
 
 

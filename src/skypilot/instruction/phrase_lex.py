@@ -156,6 +156,10 @@ _COUNTED = {"rows": "row", "columns": "column", "cells": "cell", "squares": "cel
             "places": "region", "patches": "region", "strips": "region", "sections": "region"}
 
 
+_PLACE_PREPOSITIONS = {"on", "in", "at", "of", "along", "to", "from", "near", "by", "nearest", "closest", "next",
+                       "beside", "around", "east", "west", "north", "south", "left", "right", "either", "each"}
+
+
 def _counted_pronoun(toks: list[Token], i: int) -> Item | None:
     """"those three rows", "these 2 cells", "all four quadrants", "both columns": a pronoun for
     the places said before, with the count it claims (value ``("count", n, unit)``, checked
@@ -167,6 +171,9 @@ def _counted_pronoun(toks: list[Token], i: int) -> Item | None:
     k = i + 1 if both else i + 2
     if count is None or k >= len(toks) or toks[k].text not in _COUNTED:
         return None
+    after = toks[k + 1].text if k + 1 < len(toks) else ""
+    if after in _REGION_WORDS or after in SHAPE_WORDS or after in _PLACE_PREPOSITIONS:
+        return None  # "both corners on the right", "the two rows at the top": a place described, no pronoun
     return Item(It.PRONOUN, ("count", count, _COUNTED[toks[k].text]), i, k + 1)
 
 
