@@ -1106,6 +1106,7 @@ def test_a_strip_of_the_wrong_lines_or_a_middle_that_cannot_sit_is_refused(text:
     # SAFETY (R3): "around" / "near" right after the verb names the area around the place, how far
     # not said; each avoided the one cell, "around" left unread ("a gas leak around (6, 3)" is where)
     "avoid around (5,5)", "keep off near (2,2)", "stay away from around (5,5)",
+    "keep out of around (5,5)", "around (5,5) is off limits", "around (5,5) - no-go",  # no thing said there
 ])
 def test_around_a_place_right_after_the_verb_is_refused(text: str) -> None:
     with pytest.raises(InstructionError, match="not understood"):

@@ -106,7 +106,7 @@ def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list
 
 # "avoid around (5, 5)": a verb, then "around" (not "anywhere near": the sets read that as the place)
 _AROUND_AFTER_VERB = {"avoid", "off", "clear", "out", "away", "from", "enter", "overfly", "cross", "over", "skip",
-                      "go", "fly", "flying", "stay", "entering", "crossing"}
+                      "go", "fly", "flying", "stay", "entering", "crossing", "of", "", ",", ":", "."}  # nothing said there
 
 
 def _compound_noun(toks: list[Token], it: Item) -> bool:
