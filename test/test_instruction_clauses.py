@@ -581,3 +581,10 @@ def test_a_plural_pronoun_after_a_place_of_its_own_takes_the_places_listed_befor
 def test_an_obstacle_said_before_its_place_in_the_sentence_of_a_skip():
     assert kinds("The radio tower at (6, 1) - skip it.") == {K.AVOID: {(6, 1)}}
     assert kinds("Rows 1 and 7: skip those two rows.") == {K.SKIP: row(1) | row(7)}
+
+
+def test_a_counted_pronoun_counts_each_place_of_a_list_read_as_one_region():
+    assert kinds("Quadrants II and IV were flown at dawn. Skip both quadrants.") == {
+        K.SKIP: set(R.quadrant(2, W, H).cells) | set(R.quadrant(4, W, H).cells)}
+    with pytest.raises(InstructionError, match="does not match"):
+        parse_instruction("Quadrants I, II and III are done. Skip those two quadrants.", W, H)

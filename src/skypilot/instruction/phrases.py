@@ -161,8 +161,8 @@ def check_counts(phrases: list[_Phrase], width: int, height: int) -> None:
         cells = {c for r in regs for c in r.cells}
         if unit == "cell":
             found: int | None = len(cells)
-        elif unit == "region":
-            found = len(regs)
+        elif unit == "region":  # a list read as one region is named "A and B"
+            found = sum(len(r.name.split(" and ")) for r in regs)
         else:
             axis = 1 if unit == "row" else 0
             lines = {c[axis] for c in cells}
