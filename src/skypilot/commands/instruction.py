@@ -60,14 +60,15 @@ def _parse(args: argparse.Namespace) -> int:
     text: str | bytes = args.text
     if text == "-":
         text = sys.stdin.buffer.read(64 * 1024)
-    if args.reader == "rules":
-        spec = parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=args.strict)
-    else:
-        reader = make_instruction_reader(args.reader, "local")
-        reader.focus_factor = args.focus_factor
-        spec = reader(text, args.width, args.height)
-        if args.strict and spec.unparsed:
-            raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in spec.unparsed))
+    if args.strict and args.reader == "rules":  # the rules' own strict refusal, then the reader's guard below
+        parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=True)
+    # every reader, the rules included, through InstructionReader: the node's path, with the same
+    # prohibition guard (check_prohibition), so the CLI never prints a reading the node would refuse
+    reader = make_instruction_reader(args.reader, "local")
+    reader.focus_factor = args.focus_factor
+    spec = reader(text, args.width, args.height)
+    if args.strict and spec.unparsed:
+        raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in spec.unparsed))
     if args.no_fly:
         spec = merge_with_hard_limits(spec, no_fly)
     if args.json:
