@@ -588,3 +588,20 @@ def test_a_counted_pronoun_counts_each_place_of_a_list_read_as_one_region():
         K.SKIP: set(R.quadrant(2, W, H).cells) | set(R.quadrant(4, W, H).cells)}
     with pytest.raises(InstructionError, match="does not match"):
         parse_instruction("Quadrants I, II and III are done. Skip those two quadrants.", W, H)
+
+
+@pytest.mark.parametrize("text", [
+    "Column 3 is busy. Fly not there.",
+    "Cows in column 3. You go not there.",
+    "you fly not in column 3",
+])
+def test_a_verb_of_flying_then_its_not_forbids_the_place(text: str) -> None:
+    # non-native order (verb, then "not"): the not was dropped when the place came from a sentence
+    # before ("... Fly not there." was read as cover column 3) and refused otherwise
+    assert kinds(text) == {K.AVOID: {(3, y) for y in range(H)}}
+
+
+@pytest.mark.parametrize("text", ["search not column 3", "Column 3 is busy. Search not there."])
+def test_a_not_after_a_verb_that_is_not_of_flying_still_refuses(text: str) -> None:
+    with pytest.raises(InstructionError, match="no verb of its own"):
+        parse_instruction(text, W, H)

@@ -139,12 +139,26 @@ def _read_endpoint(r: _Reading, p: _Phrase) -> None:
         r.end = region
 
 
+_FLYING = (Cat.MOVE, Cat.TRANSIT)
+
+
+def _verb_then_not(p: _Phrase) -> bool:
+    """A verb of flying right before the phrase's pending negation, with no other cue in the phrase."""
+    kinds = [(x.kind, x.value) for x in p.items if x.kind in (It.CUE, It.NEG)]
+    return (len(kinds) == 2 and kinds[0][0] is It.CUE and kinds[0][1] in _FLYING and kinds[1][0] is It.NEG
+            and all(c in _FLYING and not n for c, n, _ in p.cues))
+
+
 def _read_task(r: _Reading, p: _Phrase) -> None:
     """One task phrase (cues and / or regions) into directives, or into ``unparsed`` / notes."""
     s = r.src(p)
     regs = [x for x in p.regions if isinstance(x, Region)]
     specials = [x for x in p.regions if isinstance(x, Special)]
-    if p.cues and p.neg_pending and p.regions:
+    if p.cues and p.neg_pending and (p.regions or p.pronoun) and _verb_then_not(p):
+        # "you fly not there" / "go not into row 2" (a verb, then its not: non-native order): avoid
+        p.cues = [(c, True, v) if c in _FLYING else (c, n, v) for c, n, v in p.cues]
+        p.neg_pending = False
+    if p.cues and p.neg_pending and (p.regions or p.pronoun):  # a pronoun's place too: "fly not there"
         # "do I have to say it: NOT row 8": a negation that met no verb of its own is never dropped
         raise InstructionError(f"'{s}': a 'not' / 'never' here has no verb of its own; say e.g. 'avoid ...' or 'skip ...'")
     if not p.cues:

@@ -109,6 +109,9 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
                 merged.append(last)
             last.cues.extend(p.cues)
             last.items.extend(p.items)
+            # "Column 3 is busy. Fly not there.": a not left over is never dropped (one beside a
+            # prohibition already said adds nothing: "Off limits for the drone, full stop.")
+            last.neg_pending |= p.neg_pending and not _forbids(p)
             last.said_until = p.said_until
             last.count = last.count or p.count
             last.only |= p.only
