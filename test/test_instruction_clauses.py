@@ -150,6 +150,18 @@ def test_a_hazard_word_in_an_own_position_clause_is_read():
     assert kinds("Base is at (3, 4) and it is on fire. Search everything.") == {K.AVOID: {(3, 4)}}
 
 
+@pytest.mark.parametrize("text", ["the field is ten by ten. Skip row 0.", "grid is 10 by ten, skip row 0",
+                                  "Field is ten by 10; skip row 0."])
+def test_a_field_size_said_in_words_is_context(text):
+    # heldout7's misses (R5), new phrasings: "ten by ten" was read as a block and refused (which corner?)
+    assert kinds(text) == {K.SKIP: row(0)}
+
+
+def test_a_field_size_said_in_words_that_is_not_the_fields_is_refused():
+    with pytest.raises(InstructionError, match="12 by 12 field, but the field is 10 x 10"):
+        parse_instruction("The field is twelve by twelve. Skip row 0.", W, H)
+
+
 def test_a_field_size_that_is_not_the_fields_is_refused_and_a_block_is_still_a_block():
     with pytest.raises(InstructionError, match="8 by 8 field, but the field is 10 x 10"):
         parse_instruction("8 by 8 field. Search column 2 carefully.", W, H)

@@ -1145,3 +1145,20 @@ def test_side_lines_with_their_numbers_after_them() -> None:
     assert kinds("avoid the right-hand columns 8 to 9") == {K.AVOID: box(8, 0, 9, 9)}
     with pytest.raises(InstructionError, match="do not agree"):
         parse_instruction("avoid the top rows 0 and 1", W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # heldout6's misses (R5), new phrasings: a corner, then its block said as "that / this N by N
+    # bit" or "a square N by N" after a comma, was refused ("which corner is the block in?")
+    ("the sheep are in the top left corner, that two by two bit; keep away from them",
+     {K.AVOID: box(0, 8, 1, 9)}),
+    ("a wasp nest at north-east, a square 3 by 3. Do not fly there.", {K.AVOID: box(7, 7, 9, 9)}),
+    ("the bottom right corner, this 2 by 2 patch, gets a quick pass", {K.RAPID: box(8, 0, 9, 1)}),
+])
+def test_a_corner_then_its_block_said_as_that_bit_or_a_square_n_by_n(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_a_square_after_a_corner_with_no_size_is_still_the_corner_quadrant() -> None:
+    # "square" is only passed over when a size follows it; a corner with no size is read as before
+    assert kinds("avoid the top right corner") == {K.AVOID: box(5, 5, 9, 9)}

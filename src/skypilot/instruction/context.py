@@ -24,7 +24,7 @@ break or a comma):
 from __future__ import annotations
 
 from skypilot.instruction.errors import InstructionError
-from skypilot.instruction.lexicon import _LEX, _REGION_WORDS, SHAPE_WORDS
+from skypilot.instruction.lexicon import _LEX, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS
 from skypilot.instruction.tokens import Token
 
 _ENDS = {".", ";", "!", "?", "\n"}
@@ -65,8 +65,9 @@ def _starts_clause(toks: list[Token], i: int) -> bool:
 
 def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) -> bool:
     """"5 by 5 field.", "Field is 12 by 12.", "a 20 x 30 grid of cells" in toks[i:end]: True when the
-    clause is nothing but the field's size (a size that is not the field's is an error)."""
-    words = [t.text for t in toks[i:end]]
+    clause is nothing but the field's size (a size that is not the field's is an error); numbers in
+    words count as digits ("the field is ten by six")."""
+    words = [str(_NUM_WORDS[t.text]) if t.text in _NUM_WORDS else t.text for t in toks[i:end]]
     metric = [k for k in range(len(words) - 4) if words[k].isdigit() and words[k + 1] in _LENGTHS
               and words[k + 2] in ("by", "x") and words[k + 3].isdigit() and words[k + 4] in _LENGTHS]
     if metric:  # "The field is 100 m by 100 m": a size in metres, which no cell count checks

@@ -136,11 +136,12 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         corner = self.corner_at(j)
         if corner is not None and t(corner[1]) in (",", ":", "-", "has", "holds", "contains", "with"):
             k = corner[1] + 1  # "in the top right corner, a 2 by 2 block", "the bottom-left corner has a 2 by 2 patch"
-            k += t(k) in ("a", "an", "the")
+            k += t(k) in ("a", "an", "the", "that", "this")  # "the bottom left corner, that 3 by 3 bit"
+            k += t(k) == "square" and self.block_size(k + 1) is not None  # "south-west, a square 4 by 4"
             size = self.block_size(k)
             if size is not None:
                 k2 = size[2] + (t(size[2]) in ("cell", "cells"))
-                k2 += t(k2) in _BLOCK_NOUNS
+                k2 += t(k2) in _BLOCK_NOUNS or t(k2) == "bit"
                 return R.corner_block(corner[0], size[0], size[1], self.w, self.h), k2
         if t(j) == "half" and t(j + 1) == "of":
             inner = self.read(j + 2)
