@@ -617,3 +617,28 @@ def test_a_verb_of_flying_then_its_not_forbids_the_place(text: str) -> None:
 def test_a_not_after_a_verb_that_is_not_of_flying_still_refuses(text: str) -> None:
     with pytest.raises(InstructionError, match="no verb of its own"):
         parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    # heldout6 / heldout7 misses (R5), new phrasings: a purpose after a task of flying ("so you don't
+    # stress them") was read as a negation with no verb, or as a prohibition of the task's own place
+    ("Pass quickly over row 2 so you don't spook the horses.", {K.RAPID: row(2)}),
+    ("Zip across column 4 so that we do not delay the harvest.", {K.RAPID: col(4)}),
+    ("Search column 6 slowly so we won't miss anyone.", {K.FOCUS: col(6)}),
+])
+def test_a_purpose_of_how_a_flight_is_felt_keeps_its_task(text, expected):
+    assert kinds(text) == expected
+
+
+@pytest.mark.parametrize("text", [
+    "Skip row 2 so you don't spook the horses.",  # after a skip: avoided as before, never a bare skip
+    "Fly over row 2 so you don't hit the mast.",  # a verb of touching: the mast may be there
+    "Fly over row 2 so you don't disturb the horses in row 5.",  # a place in the purpose
+])
+def test_a_purpose_that_may_forbid_a_place_is_read_as_before(text):
+    # each keeps the reading it had before the purpose rule: the place is avoided, or the text refused
+    try:
+        read = kinds(text)
+    except InstructionError:
+        return
+    assert K.AVOID in read

@@ -159,9 +159,49 @@ def _negated_mood(toks: list[Token], i: int, items: list[Item]) -> int:
     return k + 1
 
 
+# verbs of a purpose that say how a flight is felt, never where it goes ("so you don't stress them");
+# a verb of touching ("hit", "clip") is not here: it may say an obstacle
+_PURPOSE_VERBS = {"stress", "disturb", "spook", "scare", "frighten", "upset", "wake", "startle", "bother", "annoy",
+                  "panic", "worry", "agitate", "delay", "miss"}
+_PURPOSE_NEGS = [("don't",), ("do", "not"), ("won't",), ("will", "not")]
+_PURPOSE_OBJECTS = {"them", "it", "him", "her", "anyone", "anybody", "anything", "everyone", "us", "the", "any",
+                    "a", "an", "our", "their", "too", "much", "up"}
+
+
+def _purpose(toks: list[Token], i: int, items: list[Item]) -> int:
+    """"... over the centre so you don't stress them", "so that we do not miss anything": a purpose
+    after a task of flying, whose verb says how the flight is felt and whose object names no place;
+    its words are appended unread (noted), the task stands. Where to go on, or 0. Never after a skip or
+    an avoid, never with a place, a number or a phrase we read in its clause (read, or refused, as
+    before)."""
+    k = i + 1 + (_word(toks, i + 1) == "that")
+    if toks[i].text != "so" or _word(toks, k) not in ("you", "we", "i"):
+        return 0
+    neg = next((n for n in _PURPOSE_NEGS if tuple(_word(toks, k + 1 + m) for m in range(len(n))) == n), None)
+    verb = k + 1 + len(neg) if neg else 0
+    if not neg or _word(toks, verb) not in _PURPOSE_VERBS and _word(toks, verb) != "hold":
+        return 0
+    end = verb + 1
+    while end < len(toks) and toks[end].text not in _ENDS:
+        w = toks[end].text
+        if w not in _PURPOSE_OBJECTS and (not w.isalpha() or w in VOCABULARY or _lexed(toks, end) is not None):
+            return 0  # "so you don't disturb the horses in row 3": a place, read as before
+        end += 1
+    for it in reversed(items):
+        if it.kind is It.SEP:
+            break
+        if it.kind in (It.NEG, It.EXCEPT) or it.kind is It.CUE and it.value in (Cat.SKIP, Cat.AVOID, Cat.STAY):
+            return 0  # "skip row 3 so you don't disturb the cows": read, or refused, as before
+    items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(verb, end))
+    return end
+
+
 def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     """Read the spoken form at token ``i`` (appending its items, if any): where to go on, or 0."""
     t, nxt, prev = toks[i].text, _word(toks, i + 1), _word(toks, i - 1)
+    purpose = _purpose(toks, i, items)
+    if purpose:
+        return purpose
     if t in ("said", "says") and nxt == "no" and _at_clause_end(toks, i + 2):
         return i + 2  # "keep out, the owner said no.": reported speech that ends its clause ("said no flights" is read)
     if t == "out" and nxt in ("to", "towards", "toward", "as"):
