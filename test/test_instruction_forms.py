@@ -1162,3 +1162,13 @@ def test_a_corner_then_its_block_said_as_that_bit_or_a_square_n_by_n(text: str, 
 def test_a_square_after_a_corner_with_no_size_is_still_the_corner_quadrant() -> None:
     # "square" is only passed over when a size follows it; a corner with no size is read as before
     assert kinds("avoid the top right corner") == {K.AVOID: box(5, 5, 9, 9)}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # heldout6's misses (R5), new phrasings: the British zero and the radio nine were refused (which row?)
+    ("keep clear of row nought, the hedge is tall there", {K.AVOID: box(0, 0, 9, 0)}),
+    ("skip columns nought to one", {K.SKIP: box(0, 0, 1, 9)}),
+    ("avoid column niner", {K.AVOID: box(9, 0, 9, 9)}),
+])
+def test_nought_and_niner_are_numbers(text: str, want: dict) -> None:
+    assert kinds(text) == want

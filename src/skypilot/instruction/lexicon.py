@@ -400,6 +400,7 @@ _NUM_WORDS = {w: i for i, w in enumerate(
 # tens, joined to a unit by the tokenizer ("thirty-two", "forty five" -> 32, 45): numbers in words up to 99
 TENS = {w: 10 * i for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split(), 2)}
 _NUM_WORDS.update(TENS)
+_NUM_WORDS.update({"nought": 0, "naught": 0, "niner": 9})  # British zero, the radio nine
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4}
 _ROMAN = {"i": 1, "ii": 2, "iii": 3, "iv": 4, "v": 5, "vi": 6}
 _VERT = {"top": "north", "upper": "north", "north": "north", "northern": "north", "up": "north",
