@@ -642,3 +642,23 @@ def test_a_purpose_that_may_forbid_a_place_is_read_as_before(text):
     except InstructionError:
         return
     assert K.AVOID in read
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    # heldout6 / heldout7 misses (R5), new phrasings: a participle after a wish ("I want it searched
+    # twice") was read as a pass already done, so the second pass was lost (a plain cover)
+    ("We need column 3 checked twice.", {K.FOCUS: col(3)}),
+    ("The owner wants row 7 searched twice, the ring was lost there", {K.FOCUS: row(7)}),
+    ("Fly fast over it all except column 1, which I'd like swept twice.",
+     {K.RAPID: set(R.columns(0, 9, W, H).cells) - col(1), K.FOCUS: col(1)}),
+])
+def test_a_second_pass_asked_for_with_a_participle_is_a_denser_search(text, expected):
+    assert kinds(text) == expected
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("Row 7 was searched twice.", {K.SKIP: row(7)}),  # said done: still a skip
+    ("Column 3 has been checked twice, we need nothing there.", {K.SKIP: col(3)}),
+])
+def test_a_second_pass_said_done_is_still_a_skip(text, expected):
+    assert kinds(text) == expected

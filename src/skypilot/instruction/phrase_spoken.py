@@ -119,14 +119,21 @@ _PERFECT = {"have", "has", "had", "'ve", "been", "already", "did", "done", "walk
             "swept", "flown", "flew", "went", "gone"}
 
 
+_PARTICIPLES = {"searched", "checked", "covered", "swept", "flown"}
+_WISHES = {"want", "wants", "need", "needs", "like", "please", "be"}  # "I want it searched twice": asked, not done
+
+
 def _done_before(toks: list[Token], i: int) -> bool:
-    """A word of a task done ("have been", "walked", "already") earlier in the clause of ``i``."""
+    """A word of a task done ("have been", "walked", "already") earlier in the clause of ``i``; a
+    participle alone ("searched") after a wish ("I want row 3 searched twice", "to be checked") is
+    asked for, not done."""
     k = i - 1
+    words = []
     while k >= 0 and toks[k].text not in _ENDS:
-        if toks[k].text in _PERFECT:
-            return True
+        words.append(toks[k].text)
         k -= 1
-    return False
+    done = {w for w in words if w in _PERFECT}
+    return bool(done) and not (done <= _PARTICIPLES and any(w in _WISHES for w in words))
 
 
 def _unknown_predicate(toks: list[Token], k: int) -> bool:
