@@ -1172,3 +1172,14 @@ def test_a_square_after_a_corner_with_no_size_is_still_the_corner_quadrant() -> 
 ])
 def test_nought_and_niner_are_numbers(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # heldout7's misses (R5), new phrasings: the whole field said "of your field" / "of my field" /
+    # "of the site" after a part of it was left unread, so the forbidden place was refused
+    ("keep out of the northern edge of your field, 2 rows deep", {K.AVOID: box(0, 8, 9, 9)}),
+    ("skip the west half of my field", {K.SKIP: box(0, 0, 4, 9)}),
+    ("a hoist in the middle of the site; stay away from the centre", {K.AVOID: cells(R.center(W, H))}),
+])
+def test_a_part_of_your_field_or_of_the_site_is_that_part(text: str, want: dict) -> None:
+    assert kinds(text) == want

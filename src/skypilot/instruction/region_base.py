@@ -302,9 +302,9 @@ class _ReaderBase:
         t = self.tok
         if t(k) != "of":
             return k
-        e = k + 1 + (t(k + 1) in ("the", "this", "our", "whole", "entire"))
+        e = k + 1 + (t(k + 1) in ("the", "this", "our", "your", "my", "whole", "entire"))  # not "their": another's
         e += t(e) in ("whole", "entire")
-        return e + 1 if t(e) in ("field", "map", "grid") or t(e) == "area" and e > k + 1 else k
+        return e + 1 if t(e) in ("field", "map", "grid", "site") or t(e) == "area" and e > k + 1 else k
 
     def block_size(self, j: int) -> tuple[int, int, int] | None:
         """``3 by 3`` / ``3x3`` / ``3 x 2`` / ``three by three`` at ``j``: (columns, rows, next)."""
