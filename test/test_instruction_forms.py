@@ -1183,3 +1183,23 @@ def test_nought_and_niner_are_numbers(text: str, want: dict) -> None:
 ])
 def test_a_part_of_your_field_or_of_the_site_is_that_part(text: str, want: dict) -> None:
     assert kinds(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # heldout6's misses (R5), new phrasings: "the other two quadrants" was refused (which quadrant?)
+    ("Keep out of quadrant II and quadrant IV. Fly fast over the other two quadrants.",
+     {K.AVOID: box(0, 5, 4, 9) | box(5, 0, 9, 4), K.RAPID: box(5, 5, 9, 9) | box(0, 0, 4, 4)}),
+    ("skip the top-left quadrant; search the remaining quadrants carefully",
+     {K.SKIP: box(0, 5, 4, 9), K.FOCUS: box(5, 5, 9, 9) | box(0, 0, 9, 4)}),
+])
+def test_the_other_quadrants_are_those_not_named_before(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Avoid quadrant I. Search the other two quadrants.",  # three are left: the count does not match
+    "Avoid the north half, search the other quadrants.",  # no quadrant named before
+])
+def test_other_quadrants_that_do_not_add_up_are_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)

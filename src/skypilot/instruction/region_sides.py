@@ -41,10 +41,37 @@ _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "wa
 class _SideForms(_CountedForms):
     """Quadrants, sides, edges, halves, strips, numbered rows and columns, the centre."""
 
+    def _other_quadrants(self, j: int) -> _Result:
+        """"the other two quadrants", "the remaining quadrants": the quadrants not named before ``j``
+        (a count said must match; none named before, or all four, is refused)."""
+        t = self.tok
+        k = j + 1
+        count = _num(self.t[k]) if k < len(self.t) else None
+        k += count is not None
+        if t(k) not in ("quadrants", "quarters"):
+            return None
+        named: set[int] = set()
+        for i in range(j):
+            if t(i) in ("other", "remaining"):
+                continue
+            try:
+                r = self._read_quadrant(i)
+            except RegionError:
+                continue
+            if isinstance(r, tuple) and isinstance(r[0], Region):
+                named |= {n for n in (1, 2, 3, 4) if R.quadrant(n, self.w, self.h).cells <= r[0].cells}
+        others = sorted({1, 2, 3, 4} - named)
+        if not named or not others or count is not None and count != len(others):
+            raise RegionError("which are the other quadrants? name them, e.g. 'quadrants I and IV'")
+        return R.union([R.quadrant(n, self.w, self.h) for n in others]), k + 1
+
     def _read_quadrant(self, j: int) -> _Result | _Pass:
         """Quadrants by number, name or compass corner."""
         w, h, t = self.w, self.h, self.tok
         a = t(j)
+        if a in ("other", "remaining") and t(j + 1 + (_num(self.t[j + 1]) is not None if j + 1 < len(self.t) else 0)) in (
+                "quadrants", "quarters"):
+            return self._other_quadrants(j)  # "the other two quadrants"
         # quadrants
         if a in _QUAD_WORDS or a == "q":
             n1 = j + 1 + (t(j + 1) in ("number", "no", "nr", "num", "#", "-"))  # "quadrant number three", "Q-2"
