@@ -1203,3 +1203,19 @@ def test_the_other_quadrants_are_those_not_named_before(text: str, want: dict) -
 def test_other_quadrants_that_do_not_add_up_are_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # heldout6's misses (R5), new phrasings: "the northern ones" after quadrants was refused (skip what?)
+    ("Cover quadrants III and IV carefully; the northern ones get a fast pass.",
+     {K.FOCUS: box(0, 0, 9, 4), K.RAPID: box(0, 5, 9, 9)}),
+    ("The eastern quadrants were flown yesterday, so leave the eastern ones.", {K.SKIP: box(5, 0, 9, 9)}),
+])
+def test_side_ones_after_quadrants_are_those_quadrants(text: str, want: dict) -> None:
+    assert kinds(text) == want
+
+
+def test_side_ones_after_lines_are_still_refused() -> None:
+    # how many lines "the northern ones" are is never guessed
+    with pytest.raises(InstructionError):
+        parse_instruction("Search rows 1 and 2. Skip the northern ones.", W, H)

@@ -105,6 +105,22 @@ def tokenize(text: str) -> list[Token]:
             out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
         else:
             out.append(t)
+    return _ones_as_quadrants(out)
+
+
+_SIDE_ADJECTIVES = {"northern", "southern", "eastern", "western", "north", "south", "east", "west", "top", "bottom",
+                    "upper", "lower", "left", "right"}
+
+
+def _ones_as_quadrants(toks: list[Token]) -> list[Token]:
+    """"... quadrants. The northern ones were searched": "ones" after a side word stands for the
+    quadrants said before it (only quadrants: a count of lines is never guessed)."""
+    out = list(toks)
+    for i, t in enumerate(out):
+        if t.text == "ones" and i > 0 and out[i - 1].text in _SIDE_ADJECTIVES:
+            said = next((p.text for p in reversed(out[:i - 1]) if p.text in ("quadrants", "quarters")), None)
+            if said is not None:
+                out[i] = Token(said, t.start, t.end)
     return out
 
 
