@@ -47,10 +47,11 @@ def fly_row0_until_mid_leg(**kw):
     """Sim (fast, tracks its setpoint within a physics tick) + offboard bridge flying row 0 at
     4 m/s; returns when the vehicle is in cell (2, 0) between its centre and the next cell."""
     sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
-    # the geometry of the legs, not PX4's braking: no stop bound (offboard_stop_decel_m_s2 0)
+    # the geometry of the legs, not PX4's braking: no stop bound (offboard_stop_decel_m_s2 0) and no
+    # inset of the stops beside non-plan cells (offboard_edge_inset_m 0: the legs end on the points)
     bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=4.0), offboard_rate_hz=100.0,
                           offboard_warmup_s=1.2, acceptance_radius_m=0.1, param_check="off",
-                          **{"offboard_stop_decel_m_s2": 0.0, **kw})
+                          **{"offboard_stop_decel_m_s2": 0.0, "offboard_edge_inset_m": 0.0, **kw})
     track = Track(sim)
     assert bridge.submit_plan(ROW0).ok
     assert bridge.start().ok
