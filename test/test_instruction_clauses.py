@@ -22,6 +22,10 @@ def col(x: int) -> set:
     return set(R.columns(x, x, W, H).cells)
 
 
+# phrasings read exactly: each later class adds its table (READ += [...]), one test reads them all
+READ: list[tuple[str, dict]] = []
+
+
 # --- numbers that are not places -----------------------------------------------------------------
 NOT_PLACES = [
     # a measure: a number and a unit, the unit followed by no distance or shape word
@@ -81,28 +85,24 @@ def test_an_inflected_english_word_is_never_corrected_into_another_word():
 
 
 # --- verbs read by what they say -------------------------------------------------------------------
-@pytest.mark.parametrize("text,expected", [
+READ += [  # no need to search beside a quick pass is the quick pass
     # "no need to <search verb>" negates the search: beside a quick pass it says what the pass is
     ("Race across row 2, there's no need to scan it properly", {K.RAPID: row(2)}),
     ("Hurry over column 6 at full speed, no need to survey it.", {K.RAPID: col(6)}),
     # alone (or beside a skip) it is a skip, as before
     ("no need to search row 3", {K.SKIP: row(3)}),
     ("skip row 3, you don't have to check it", {K.SKIP: row(3)}),
-])
-def test_no_need_to_search_beside_a_quick_pass_is_the_quick_pass(text, expected):
-    assert kinds(text) == expected
+]
 
 
 # --- a border word that names a thing ----------------------------------------------------------
-@pytest.mark.parametrize("text,expected", [
+READ += [  # a border word before a noun names the thing not the field border
     ("Look carefully over (4, 4) for the boundary markers.", {K.FOCUS: {(4, 4)}}),
     ("row 2 carries the perimeter wiring, keep off it", {K.AVOID: row(2)}),
     ("Inspector here. Skip column 9, the border hedgerow is there.", {K.SKIP: col(9)}),
     # a noun the vocabulary holds only inside a phrase ("stone" of "leave no stone unturned")
     ("Comb (2, 2) for the boundary stones.", {K.FOCUS: {(2, 2)}}),
-])
-def test_a_border_word_before_a_noun_names_the_thing_not_the_field_border(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_the_border_alone_is_still_the_field_border():
@@ -175,25 +175,21 @@ def test_the_rest_said_as_standard_is_covered():
 
 
 # --- safety: a prohibition keeps every place it is about ------------------------------------------
-@pytest.mark.parametrize("text,expected", [
+READ += [  # a prohibition keeps the place it is about
     # "out to" is a way ("its boom swings out to ..."), never the skip of "leave X out": both are avoided
     ("A crane at (1, 1), and its boom swings out to (2, 1). Both cells are off limits.", {K.AVOID: {(1, 1), (2, 1)}}),
     # an obstacle word after "Do not overfly," is the reason; the prohibition is about the place before
     ("Logging in column 8. Don't fly over, trees falling.", {K.AVOID: col(8)}),
     ("Roadworks on row 3. Keep off, buildings either side.", {K.AVOID: row(3)}),
-])
-def test_a_prohibition_keeps_the_place_it_is_about(text, expected):
-    assert kinds(text) == expected
+]
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # a second pass is a denser search and one said done a skip
     ("Sweep row 4 twice.", {K.FOCUS: row(4)}),
     ("Do quadrant I two times, the dog may be hiding.", {K.FOCUS: set(R.quadrant(1, W, H).cells)}),
     ("column 2: a second time, please", {K.FOCUS: col(2)}),
     ("we flew column 2 twice already, leave it", {K.SKIP: col(2)}),  # a pass said done is no task
-])
-def test_a_second_pass_is_a_denser_search_and_one_said_done_a_skip(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_a_word_is_never_corrected_into_one_that_differs_past_its_stem():
@@ -203,22 +199,20 @@ def test_a_word_is_never_corrected_into_one_that_differs_past_its_stem():
     assert not any("'cannot'" in n for n in spec.notes)
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # reasons limits and reported speech read as said
     ("Row 5 is a car park, nothing to look for there.", {K.SKIP: row(5)}),
     ("Search everything but quadrant IV, that one is off our list.", {K.SKIP: set(R.quadrant(4, W, H).cells)}),
     ("Column 3 gets a quick pass, no more than that.", {K.RAPID: col(3)}),
     ("Keep out of row 1, the farmer said no.", {K.AVOID: row(1)}),
     # reported speech that goes on is read: "said no flights over" is a prohibition
     ("the ranger said no flights over column 4", {K.AVOID: col(4)}),
-])
-def test_reasons_limits_and_reported_speech_read_as_said(text, expected):
-    assert kinds(text) == expected
+]
 
 
 QUAD4 = set(R.quadrant(4, W, H).cells)
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # spoken forms read by their neighbours
     # a movement said as done by something else is no task
     ("The flood has crossed into quadrant IV; nobody flies in there today.", {K.AVOID: QUAD4}),
     # "anything that <verb>" is no place
@@ -232,16 +226,14 @@ QUAD4 = set(R.quadrant(4, W, H).cells)
     # a radio sign-off, a header, an urging
     ("Skip row 2. Search the rest. Over and out.", {K.SKIP: row(2)}),
     ("urgent: row 4 no-go, column 1 no-go, go go", {K.AVOID: row(4) | col(1)}),
-])
-def test_spoken_forms_read_by_their_neighbours(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_bar_as_a_verb_still_forbids():
     assert kinds("bar the drone from row 6") == {K.AVOID: row(6)}
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # counts reasons manners and weather
     # a count before a word that is no place, line, shape or action ("two wind pumps")
     ("There are two wind pumps, at (1, 1) and (8, 8). Avoid both.", {K.AVOID: {(1, 1), (8, 8)}}),
     # "it is" before a noun we do not know is "it's": a reason, as "it's a tarmac road" always was
@@ -250,9 +242,7 @@ def test_bar_as_a_verb_still_forbids():
     ("Fly over quadrant IV quickly, no need to look closely.", {K.RAPID: QUAD4}),
     # weather: "from the west" is where the wind comes from
     ("Wind is 20 knots from the west, so avoid column 9.", {K.AVOID: col(9)}),
-])
-def test_counts_reasons_manners_and_weather(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_an_own_position_that_is_referred_to_is_read_as_a_place():
@@ -266,16 +256,14 @@ def test_it_is_before_a_word_we_read_stays_a_pronoun():
         parse_instruction("Search row 2, it is dangerous", W, H)
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # headers labels sizes and when a place was seen
     ("Field is 10 by 10. Quadrant II, fast pass please.", {K.RAPID: set(R.quadrant(2, W, H).cells)}),
     ("The grid is 10 x 10 cells. Skip row 0.", {K.SKIP: row(0)}),
     ("Quick one: skip row 0, it's tarmac.", {K.SKIP: row(0)}),
     ("Open field, one obstacle: a pylon at (7, 3). Avoid it.", {K.AVOID: {(7, 3)}}),
     ("Every cell in column 8 is open water, just fly fast over it.", {K.RAPID: col(8)}),
     ("The walker was last seen in quadrant IV; search it carefully.", {K.FOCUS: QUAD4}),
-])
-def test_headers_labels_sizes_and_when_a_place_was_seen(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_a_place_said_first_is_given_its_action_by_name_in_a_later_sentence():
@@ -289,16 +277,14 @@ def test_a_place_said_first_is_given_its_action_by_name_in_a_later_sentence():
         parse_instruction("A mast stands on row 3. Search everything.", W, H)
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # later actions manners and notes in brackets
     # a place said to be a thing we do not know, then given its action in a later sentence
     ("The first column is a farm track; skip it.", {K.SKIP: col(0)}),
     # a manner alone after a task of flying, in its sentence, is that task's manner
     ("The runner was heading for quadrant IV. Go over it twice, slowly.", {K.FOCUS: QUAD4}),
     # a note in brackets never cuts a list under one verb
     ("keep off the left column (the canal) and row 9 (wind turbines).", {K.AVOID: col(0) | row(9)}),
-])
-def test_later_actions_manners_and_notes_in_brackets(text, expected):
-    assert kinds(text) == expected
+]
 
 
 @pytest.mark.parametrize("text", [
@@ -317,13 +303,11 @@ def test_nothing_else_said_alone_limits_the_task_before():
     assert [(d.kind, len(d.cells)) for d in spec.directives] == [(K.COVER, 50)]
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # names heights times and a reason said of an exception
     ("Tractor 2 is parked at (0, 0) for the next 30 minutes, stay clear.", {K.AVOID: {(0, 0)}}),
     ("Attention all: row 9 has loose rock, do not fly below 40 m there.", {K.AVOID: row(9)}),
     ("Search everything except the middle, which is the duck pond.", {K.SKIP: set(R.center(W, H).cells)}),
-])
-def test_names_heights_times_and_a_reason_said_of_an_exception(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_the_rest_with_an_order_word_takes_the_manner_after_it():
@@ -375,12 +359,10 @@ def test_also_too_as_well_marks_and_typos(text, expected):
         assert got == expected
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # sizes in metres are context
     ("The site is 200 m by 200 m, so each cell is 20 m. Avoid column 0.", {K.AVOID: col(0)}),
     ("Every square is 25 metres across. Skip row 9.", {K.SKIP: row(9)}),
-])
-def test_sizes_in_metres_are_context(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_a_time_after_start_at_keeps_the_start_place():
@@ -395,22 +377,18 @@ def test_a_spaced_dash_between_two_cells_is_a_range():
     assert kinds("focus on (8, 1) - (3, 4) is off limits") == {K.FOCUS: {(8, 1)}, K.AVOID: {(3, 4)}}
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # down left and a thing covering a place
     ("Search the down-left quarter carefully.", {K.FOCUS: set(R.quadrant(3, W, H).cells)}),
     ("An oil slick covering quadrant IV. Do not enter, the fumes are toxic.", {K.AVOID: QUAD4}),
-])
-def test_down_left_and_a_thing_covering_a_place(text, expected):
-    assert kinds(text) == expected
+]
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # margins said as everything next to it and what others are doing
     ("A gas leak at (7, 7). Avoid it and everything next to it.",
      {K.AVOID: {(x, y) for x in (6, 7, 8) for y in (6, 7, 8)}}),
     ("Mast with stays at (5, 5); give it a one-cell margin.", {K.AVOID: {(x, y) for x in (4, 5, 6) for y in (4, 5, 6)}}),
     ("Children are flying kites in row 9, steer clear.", {K.AVOID: row(9)}),
-])
-def test_margins_said_as_everything_next_to_it_and_what_others_are_doing(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_we_are_flying_is_still_a_task_of_ours():
@@ -425,14 +403,12 @@ def test_no_way_before_a_subject_is_no_prohibition_and_when_you_are_done_orders(
     assert spec.end is not None and spec.end.cells == frozenset({(0, 0)})
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # exceptions alone purposes and search as a noun
     ("Survey grid, 10 by 10 cells. Sweep it all but leave out row 0.", {K.SKIP: row(0)}),
     ("Run the usual pattern but leave out row 0.", {K.SKIP: row(0)}),  # an exception alone: a skip, said
     ("The search dog team is working quadrant II, so skip it to avoid disturbing them.",
      {K.SKIP: set(R.quadrant(2, W, H).cells)}),
-])
-def test_exceptions_alone_purposes_and_search_as_a_noun(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_an_exception_from_a_prohibition_never_makes_its_cells_flyable_by_itself():
@@ -446,15 +422,13 @@ def test_its_n_by_m_is_the_field_size_only_when_it_is_the_fields():
         parse_instruction("Avoid (1, 1), it's 3 by 3.", W, H)
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # more call signs times and counts
     ("Car 7, over: avoid the east half.", {K.AVOID: set(R.half("east", W, H).cells)}),
     ("Ladder 3 and Engine 5 are working in row 2; keep out.", {K.AVOID: row(2)}),
     ("From 10:00 to 12:00, column 3 is closed.", {K.AVOID: col(3)}),
     ("Two 50 m masts at (1, 1) and (8, 8), avoid both.", {K.AVOID: {(1, 1), (8, 8)}}),
     ("Approx 200 sheep in the south half, don't fly there.", {K.AVOID: set(R.half("south", W, H).cells)}),
-])
-def test_more_call_signs_times_and_counts(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_a_bracketed_list_number_is_no_place():
@@ -471,15 +445,13 @@ def test_a_manner_header_is_a_task_unless_a_warning_or_a_task_follows():
         parse_instruction("Careful: there's a mast at (3, 3). Search everything else.", W, H)
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # an exception with a task of its own
     ("skip everything except row 3 quickly", {K.SKIP: set(R.whole(W, H).cells) - row(3), K.RAPID: row(3)}),
     ("quick pass over everything, except (2,2) no-go", {K.RAPID: set(R.whole(W, H).cells) - {(2, 2)},
                                                          K.AVOID: {(2, 2)}}),
     # no conflict: the manner is the whole task's
     ("search everything except row 3 carefully", {K.FOCUS: set(R.whole(W, H).cells) - row(3), K.SKIP: row(3)}),
-])
-def test_an_exception_with_a_task_of_its_own(text, expected):
-    assert kinds(text) == expected
+]
 
 
 @pytest.mark.parametrize("text,expected", [
@@ -521,15 +493,13 @@ def test_a_count_that_matches_is_read_with_its_places(text, expected):
 
 
 # --- an obstacle said of a place to skip ----------------------------------------------------------
-@pytest.mark.parametrize("text,expected", [
+READ += [  # an obstacle said of a skipped place makes it avoided
     ("skip column 6, it is strung with cables", {K.AVOID: col(6)}),
     ("Leave out row 8 - there are two pylons on it.", {K.AVOID: row(8)}),
     ("Don't bother with the top row. It has a radio antenna.", {K.AVOID: row(9)}),
     # a thing that does not stand up into the flight level stays a skip
     ("skip column 6, it is a ditch", {K.SKIP: col(6)}),
-])
-def test_an_obstacle_said_of_a_skipped_place_makes_it_avoided(text, expected):
-    assert kinds(text) == expected
+]
 
 
 # --- refusals that say what to say instead ---------------------------------------------------------
@@ -551,16 +521,14 @@ def test_a_cell_said_with_a_zone_noun_is_still_a_cell():
     assert kinds("avoid square x4 y6") == {K.AVOID: {(4, 6)}}
 
 
-@pytest.mark.parametrize("text,expected", [
+READ += [  # a mood said of someone and a task said only before a done rest
     # how someone feels, said of no place, is no prohibition
     ("Keep out of column 8 please, the landowner is not pleased.", {K.AVOID: col(8)}),
     ("Search row 6 carefully, the owner is not amused.", {K.FOCUS: row(6)}),
     # "only" after the task's place does not join the skip of "the rest" to it
     ("Give rows 0 to 1 a fast pass only, the rest was flown yesterday.",
      {K.RAPID: row(0) | row(1), K.SKIP: set(R.whole(W, H).cells) - row(0) - row(1)}),
-])
-def test_a_mood_said_of_someone_and_a_task_said_only_before_a_done_rest(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_a_negated_word_said_of_a_place_is_still_refused():
@@ -573,14 +541,12 @@ def test_prioritise_is_a_careful_search():
 
 
 # --- a negation whose verb of flying is left out -------------------------------------------------
-@pytest.mark.parametrize("text,expected", [
+READ += [  # a negation before a flying preposition forbids flying there
     ("Sweep row 1 quickly but never over row 8.", {K.RAPID: row(1), K.AVOID: row(8)}),  # was: skip row 8
     ("Fly over column 0 and not into column 1, the hedge is tall.", {K.AVOID: col(1)}),
     ("cover everything, but not over column 5", {K.AVOID: col(5)}),  # was: skip column 5
     ("search everything but not column 5", {K.SKIP: col(5)}),  # no verb of flying left out: an exception
-])
-def test_a_negation_before_a_flying_preposition_forbids_flying_there(text, expected):
-    assert kinds(text) == expected
+]
 
 
 def test_a_plural_pronoun_after_a_place_of_its_own_takes_the_places_listed_before_in_its_sentence():
@@ -619,15 +585,13 @@ def test_a_not_after_a_verb_that_is_not_of_flying_still_refuses(text: str) -> No
         parse_instruction(text, W, H)
 
 
-@pytest.mark.parametrize(("text", "expected"), [
+READ += [  # a purpose of how a flight is felt keeps its task
     # heldout6 / heldout7 misses (R5), new phrasings: a purpose after a task of flying ("so you don't
     # stress them") was read as a negation with no verb, or as a prohibition of the task's own place
     ("Pass quickly over row 2 so you don't spook the horses.", {K.RAPID: row(2)}),
     ("Zip across column 4 so that we do not delay the harvest.", {K.RAPID: col(4)}),
     ("Search column 6 slowly so we won't miss anyone.", {K.FOCUS: col(6)}),
-])
-def test_a_purpose_of_how_a_flight_is_felt_keeps_its_task(text, expected):
-    assert kinds(text) == expected
+]
 
 
 @pytest.mark.parametrize("text", [
@@ -644,21 +608,22 @@ def test_a_purpose_that_may_forbid_a_place_is_read_as_before(text):
     assert K.AVOID in read
 
 
-@pytest.mark.parametrize(("text", "expected"), [
+READ += [  # a second pass asked for with a participle is a denser search
     # heldout6 / heldout7 misses (R5), new phrasings: a participle after a wish ("I want it searched
     # twice") was read as a pass already done, so the second pass was lost (a plain cover)
     ("We need column 3 checked twice.", {K.FOCUS: col(3)}),
     ("The owner wants row 7 searched twice, the ring was lost there", {K.FOCUS: row(7)}),
     ("Fly fast over it all except column 1, which I'd like swept twice.",
      {K.RAPID: set(R.columns(0, 9, W, H).cells) - col(1), K.FOCUS: col(1)}),
-])
-def test_a_second_pass_asked_for_with_a_participle_is_a_denser_search(text, expected):
-    assert kinds(text) == expected
+]
 
 
-@pytest.mark.parametrize(("text", "expected"), [
+READ += [  # a second pass said done is still a skip
     ("Row 7 was searched twice.", {K.SKIP: row(7)}),  # said done: still a skip
     ("Column 3 has been checked twice, we need nothing there.", {K.SKIP: col(3)}),
-])
-def test_a_second_pass_said_done_is_still_a_skip(text, expected):
+]
+
+
+@pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
+def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

@@ -123,11 +123,6 @@ def test_only_a_region_means_only_that_region() -> None:
         R.half("north", W, H))
 
 
-@pytest.mark.parametrize(("text", "want"), CASES, ids=[c[0][:40] for c in CASES])
-def test_form(text: str, want: dict) -> None:
-    assert kinds(text) == want
-
-
 @pytest.mark.parametrize("text", [
     "avoid the 3 by 3 block",  # which corner?
     "skip everything north of column 3",  # north goes with y / rows
@@ -637,13 +632,11 @@ def test_a_cut_or_end_that_does_not_fit_the_line_is_refused(text: str) -> None:
         parse_instruction(text, W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # all of it is the place said before
     ("the ditch is column 6, stay out of all of it", {K.AVOID: cells(R.columns(6, 6, W, H))}),
     ("pass over the north half fast, we can see all of it from the hill", {K.RAPID: cells(R.half("north", W, H))}),
     ("please search all of it carefully", {K.FOCUS: cells(R.whole(W, H))}),  # no place said before: the field
-])
-def test_all_of_it_is_the_place_said_before(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 # --- more lines counted, listed and ranged; blocks placed by their centre or a corner ----------------
@@ -838,7 +831,7 @@ def test_a_middle_or_strip_that_does_not_fit_is_refused(text: str) -> None:
 
 
 # --- rectangles said by their bounds, lines that meet -----------------------------------------------
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # bounded and meeting form
     # two cells avoided where the operator meant the rectangle between them (7 of 9 cells flown)
     ("keep out of the area bounded by (2,2) and (4,4)", {K.AVOID: box(2, 2, 4, 4)}),
     ("avoid from (1, 6) up to (3, 8)", {K.AVOID: box(1, 6, 3, 8)}),
@@ -851,9 +844,7 @@ def test_a_middle_or_strip_that_does_not_fit_is_refused(text: str) -> None:
     ("stay out of the area with corners at (0,7) and (2,9)", {K.AVOID: box(0, 7, 2, 9)}),
     ("the patch whose opposite corners are (6,0) and (9,2) is a no-go", {K.AVOID: box(6, 0, 9, 2)}),
     ("skip the field with (3,3) and (4,5) as its corners", {K.SKIP: box(3, 3, 4, 5)}),
-])
-def test_bounded_and_meeting_form(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_a_region_bounded_by_one_cell_is_refused() -> None:
@@ -861,7 +852,7 @@ def test_a_region_bounded_by_one_cell_is_refused() -> None:
         parse_instruction("avoid the area bounded by (1, 1)", W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a range said with how far it goes holds every line between
     # the two ends alone were avoided (the cells between flown), or an open end read past the far one
     ("keep off from x=1 over to x=4", {K.AVOID: box(1, 0, 4, 9)}),
     ("avoid (6,6) up to (8,8)", {K.AVOID: box(6, 6, 8, 8)}),
@@ -869,28 +860,22 @@ def test_a_region_bounded_by_one_cell_is_refused() -> None:
     ("skip from row 2 up to row 4", {K.SKIP: box(0, 2, 9, 4)}),
     ("avoid rows 3 up to 5", {K.AVOID: box(0, 3, 9, 5)}),
     ("fly fast over columns 1 through to 3", {K.RAPID: box(1, 0, 3, 9)}),
-])
-def test_a_range_said_with_how_far_it_goes_holds_every_line_between(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # down with a side is the bottom corner
     ("please search careful the down-left quarter", {K.FOCUS: cells(R.quadrant(3, W, H))}),
     ("the down right corner is finished, skip", {K.SKIP: cells(R.quadrant(4, W, H))}),
-])
-def test_down_with_a_side_is_the_bottom_corner(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a place said where it lies is one place
     ("The shed occupies columns 6 to 7, rows 1 to 2. Keep out.", {K.AVOID: box(6, 1, 7, 2)}),
     ("North of row 6, in columns 1-2, is a wasp nest: no fly.", {K.AVOID: box(1, 7, 2, 9)}),
     ("a trough stands 3 east and 2 north from the origin; avoid that cell", {K.AVOID: {(3, 2)}}),
     ("keep off the far west column and the far north row", {K.AVOID: box(0, 0, 0, 9) | box(0, 9, 9, 9)}),
     ("Mast at (4, 6). Keep out of a 3 x 3 square centred there.", {K.AVOID: box(3, 5, 5, 7)}),
-])
-def test_a_place_said_where_it_lies_is_one_place(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_blocks_centred_on_a_list_of_cells_are_a_block_on_each() -> None:
@@ -914,16 +899,14 @@ def test_lines_of_each_part_are_refused_never_read_once(text: str) -> None:
         parse_instruction(text, W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # paired sides and parts edges form
     # each was the half or a quadrant beside the lines / cells meant
     ("the top and bottom 2 rows are roads, go fast", {K.RAPID: box(0, 0, 9, 1) | box(0, 8, 9, 9)}),
     ("skip the north and south edges, 3 rows deep", {K.SKIP: box(0, 0, 9, 2) | box(0, 7, 9, 9)}),
     ("avoid the top-left and bottom-right corner cells", {K.AVOID: {(0, 9), (9, 0)}}),
     ("search the corner cells of quadrant III carefully", {K.FOCUS: {(0, 0), (0, 4), (4, 0), (4, 4)}}),
     ("skip the edges of quadrant I", {K.SKIP: box(5, 5, 9, 9) - box(6, 6, 8, 8)}),
-])
-def test_paired_sides_and_parts_edges_form(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_paired_edges_with_a_depth_of_the_other_axis_are_refused() -> None:
@@ -931,19 +914,17 @@ def test_paired_edges_with_a_depth_of_the_other_axis_are_refused() -> None:
         parse_instruction("avoid the north and south edges, 2 columns deep", W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # neighbours and joint conditions form
     # the place alone was avoided and its neighbours left unread (8 cells flown)
     ("a wasp nest at (4,4): avoid it and its neighbours", {K.AVOID: box(3, 3, 5, 5)}),
     ("stay out of (7,2) plus its immediate neighbours", {K.AVOID: box(6, 1, 8, 3)}),
     ("keep off row 6 together with its neighbors", {K.AVOID: box(0, 5, 9, 7)}),
     ("skip where x < 3 and y < 2", {K.SKIP: box(0, 0, 2, 1)}),
     ("avoid the strip 2 cells wide along the northern boundary", {K.AVOID: box(0, 8, 9, 9)}),
-])
-def test_neighbours_and_joint_conditions_form(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a line named with its number said another way
     ("keep off the columns numbered 2 to 3", {K.AVOID: box(2, 0, 3, 9)}),
     ("skip row no. 6", {K.SKIP: box(0, 6, 9, 6)}),
     ("search col. 8 carefully", {K.FOCUS: box(8, 0, 8, 9)}),
@@ -951,21 +932,17 @@ def test_neighbours_and_joint_conditions_form(text: str, want: dict) -> None:
     ("avoid x equals 4", {K.AVOID: box(4, 0, 4, 9)}),
     ("skip y equal to 1", {K.SKIP: box(0, 1, 9, 1)}),
     ("stay off the row at y = 7", {K.AVOID: box(0, 7, 9, 7)}),
-])
-def test_a_line_named_with_its_number_said_another_way(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # cells around and sides of a line form
     # (6, 6) alone was avoided: its 4 neighbours flown
     ("avoid the 4 cells around (6, 6)", {K.AVOID: {(6, 6), (5, 6), (7, 6), (6, 5), (6, 7)}}),
     ("a hornet nest at (2,2): keep off the eight squares surrounding it", {K.AVOID: box(1, 1, 3, 3)}),
     ("From the west edge to column 3, fly fast", {K.RAPID: box(0, 0, 3, 9)}),
     ("skip between the top and row 7", {K.SKIP: box(0, 7, 9, 9)}),
     ("skip the north side of row 6", {K.SKIP: box(0, 7, 9, 9)}),
-])
-def test_cells_around_and_sides_of_a_line_form(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_an_odd_count_of_cells_around_a_place_is_refused() -> None:
@@ -973,26 +950,22 @@ def test_an_odd_count_of_cells_around_a_place_is_refused() -> None:
         parse_instruction("avoid the 5 cells around (6, 6)", W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a line beside a line and lines between two
     ("skip the row above row 5", {K.SKIP: box(0, 6, 9, 6)}),
     ("avoid the 2 rows below row 5", {K.AVOID: box(0, 3, 9, 4)}),
     ("keep off the two columns right of column 3", {K.AVOID: box(4, 0, 5, 9)}),
     ("keep off the column left of column 3", {K.AVOID: box(2, 0, 2, 9)}),
     ("avoid rows 3 and 6 and everything in between", {K.AVOID: box(0, 3, 9, 6)}),
     ("columns 2 and 5 and the columns between them are a bog, avoid", {K.AVOID: box(2, 0, 5, 9)}),
-])
-def test_a_line_beside_a_line_and_lines_between_two(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # blocks in each corner and things placed at a cell
     ("Keep out of the 3x3 area centred on the trough at (4,5).", {K.AVOID: box(3, 4, 5, 6)}),
     ("Columns 1 through 3, north of row 6: a bog, skip.", {K.SKIP: box(1, 7, 3, 9)}),
     ("Skip the 2x2 in each corner.", {K.SKIP: box(0, 0, 1, 1) | box(8, 0, 9, 1) | box(0, 8, 1, 9) | box(8, 8, 9, 9)}),
     ("The rectangle bounded by (5,5) and (7,8) is a quarry: no entry.", {K.AVOID: box(5, 5, 7, 8)}),
-])
-def test_blocks_in_each_corner_and_things_placed_at_a_cell(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_a_comma_range_before_a_clause_of_its_own_is_no_cut() -> None:
@@ -1000,25 +973,21 @@ def test_a_comma_range_before_a_clause_of_its_own_is_no_cut() -> None:
     assert box(0, 7, 9, 9) <= kinds("Columns 1 to 3, north of row 6 is restricted")[K.AVOID]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # every cell joint ranges and lines either side of a line
     ("skip every cell east of x = 7", {K.SKIP: box(8, 0, 9, 9)}),  # was the whole field and x > 7
     ("search carefully where x is between 2 and 4 and y is between 6 and 8", {K.FOCUS: box(2, 6, 4, 8)}),  # x dropped
     ("skip the two columns on either side of column 5", {K.SKIP: box(3, 0, 4, 9) | box(6, 0, 7, 9)}),
-])
-def test_every_cell_joint_ranges_and_lines_either_side_of_a_line(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a range to the end an arrow and a block at a centre cell
     # each flew cells the operator meant forbidden: "to the end" dropped, the arrow split the corners,
     # "at centre (5,5)" read as the field's middle block beside the one cell
     ("avoid x from 6 to the end", {K.AVOID: box(6, 0, 9, 9)}),
     ("keep off column 7 to the end of the field", {K.AVOID: box(7, 0, 9, 9)}),
     ("avoid (1,1)->(3,2)", {K.AVOID: box(1, 1, 3, 2)}),
     ("avoid the block 3x3 at centre (6,6)", {K.AVOID: box(5, 5, 7, 7)}),
-])
-def test_a_range_to_the_end_an_arrow_and_a_block_at_a_centre_cell(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 @pytest.mark.parametrize("text", [
@@ -1035,7 +1004,7 @@ def test_and_on_after_a_line_is_its_open_end() -> None:
     assert kinds("avoid columns 6 and on") == {K.AVOID: box(6, 0, 9, 9)}  # column 6 alone was avoided
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a side after its noun an article dropped and two corners
     # brainstorm round 1 (R3): each was refused or a contradiction ("map" read as the verb)
     ("please no flying in the quadrant up right", {K.AVOID: box(5, 5, 9, 9)}),  # the side after the noun
     ("keep out of the quadrant bottom left", {K.AVOID: box(0, 0, 4, 4)}),
@@ -1044,12 +1013,10 @@ def test_and_on_after_a_line_is_its_open_end() -> None:
     ("skip the row at the top of quadrant II", {K.SKIP: box(0, 9, 4, 9)}),
     ("avoid the top left and bottom right corners", {K.AVOID: box(0, 5, 4, 9) | box(5, 0, 9, 4)}),  # as one corner
     ("avoid the NE and SW quadrants", {K.AVOID: box(5, 5, 9, 9) | box(0, 0, 4, 4)}),
-])
-def test_a_side_after_its_noun_an_article_dropped_and_two_corners(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a range up till lines after a number bare corner pairs and the lot
     # brainstorm round 2 (R3): each was refused
     ("no entry for y from 0 up till 2", {K.AVOID: box(0, 0, 9, 2)}),  # "up till": how far, as "up to"
     ("avoid every column after 6", {K.AVOID: box(7, 0, 9, 9)}),  # lines after a number: past it
@@ -1057,9 +1024,7 @@ def test_a_side_after_its_noun_an_article_dropped_and_two_corners(text: str, wan
     ("avoid the square from 2,2 to 4,4", {K.AVOID: box(2, 2, 4, 4)}),  # corners as bare pairs
     ("keep out of the box 1,1 - 3,3", {K.AVOID: box(1, 1, 3, 3)}),
     ("cover the lot except quadrant 3", {K.SKIP: box(0, 0, 4, 4)}),  # "the lot": all of it
-])
-def test_a_range_up_till_lines_after_a_number_bare_corner_pairs_and_the_lot(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_a_number_list_after_from_is_no_rectangle() -> None:
@@ -1068,16 +1033,14 @@ def test_a_number_list_after_from_is_no_rectangle() -> None:
         parse_instruction("avoid from 1, 2, 3 to 5, 6", W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # and above before a place is a second range
     # SAFETY (R3 brainstorm round 3): "and above" / "and below" before a place of its own was this
     # line's open end and the second place a line alone: rows 8-9 (or y < 3 right of x = 3) flown
     ("avoid everything south of row 2 and above row 7", {K.AVOID: box(0, 0, 9, 1) | box(0, 8, 9, 9)}),
     ("avoid column 3 and below row 4", {K.AVOID: box(3, 0, 3, 9) | box(0, 0, 9, 3)}),
     ("avoid everything left of x=3 and below y=3", {K.AVOID: box(0, 0, 2, 9) | box(0, 0, 9, 2)}),
     ("avoid row 6 and above", {K.AVOID: box(0, 6, 9, 9)}),  # an open end still
-])
-def test_and_above_before_a_place_is_a_second_range(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_and_above_an_unknown_thing_is_refused() -> None:
@@ -1113,23 +1076,19 @@ def test_around_a_place_right_after_the_verb_is_refused(text: str) -> None:
         parse_instruction(text, W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # further east than a line and bare corner pairs after cells
     # brainstorm round 4 (R3): each was refused
     ("avoid everything further east than column 7", {K.AVOID: box(8, 0, 9, 9)}),  # a comparison of sides
     ("avoid all cells farther west than x = 2", {K.AVOID: box(0, 0, 1, 9)}),
     ("avoid cells 3,3 to 5,5", {K.AVOID: box(3, 3, 5, 5)}),  # corners as bare pairs after "cells"
-])
-def test_further_east_than_a_line_and_bare_corner_pairs_after_cells(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # lines each side of a line with no preposition or count
     # brainstorm round 5 (R3): each was refused ("each side" with no "on", one line with no count)
     ("skip the 2 columns each side of column 5", {K.SKIP: box(3, 0, 4, 9) | box(6, 0, 7, 9)}),
     ("avoid the row either side of row 3", {K.AVOID: box(0, 2, 9, 2) | box(0, 4, 9, 4)}),
-])
-def test_lines_each_side_of_a_line_with_no_preposition_or_count(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_lines_either_side_of_a_pronoun_are_never_the_outer_lines() -> None:
@@ -1147,16 +1106,14 @@ def test_side_lines_with_their_numbers_after_them() -> None:
         parse_instruction("avoid the top rows 0 and 1", W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a corner then its block said as that bit or a square n by n
     # heldout6's misses (R5), new phrasings: a corner, then its block said as "that / this N by N
     # bit" or "a square N by N" after a comma, was refused ("which corner is the block in?")
     ("the sheep are in the top left corner, that two by two bit; keep away from them",
      {K.AVOID: box(0, 8, 1, 9)}),
     ("a wasp nest at north-east, a square 3 by 3. Do not fly there.", {K.AVOID: box(7, 7, 9, 9)}),
     ("the bottom right corner, this 2 by 2 patch, gets a quick pass", {K.RAPID: box(8, 0, 9, 1)}),
-])
-def test_a_corner_then_its_block_said_as_that_bit_or_a_square_n_by_n(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_a_square_after_a_corner_with_no_size_is_still_the_corner_quadrant() -> None:
@@ -1164,36 +1121,30 @@ def test_a_square_after_a_corner_with_no_size_is_still_the_corner_quadrant() -> 
     assert kinds("avoid the top right corner") == {K.AVOID: box(5, 5, 9, 9)}
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # nought and niner are numbers
     # heldout6's misses (R5), new phrasings: the British zero and the radio nine were refused (which row?)
     ("keep clear of row nought, the hedge is tall there", {K.AVOID: box(0, 0, 9, 0)}),
     ("skip columns nought to one", {K.SKIP: box(0, 0, 1, 9)}),
     ("avoid column niner", {K.AVOID: box(9, 0, 9, 9)}),
-])
-def test_nought_and_niner_are_numbers(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # a part of your field or of the site is that part
     # heldout7's misses (R5), new phrasings: the whole field said "of your field" / "of my field" /
     # "of the site" after a part of it was left unread, so the forbidden place was refused
     ("keep out of the northern edge of your field, 2 rows deep", {K.AVOID: box(0, 8, 9, 9)}),
     ("skip the west half of my field", {K.SKIP: box(0, 0, 4, 9)}),
     ("a hoist in the middle of the site; stay away from the centre", {K.AVOID: cells(R.center(W, H))}),
-])
-def test_a_part_of_your_field_or_of_the_site_is_that_part(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # the other quadrants are those not named before
     # heldout6's misses (R5), new phrasings: "the other two quadrants" was refused (which quadrant?)
     ("Keep out of quadrant II and quadrant IV. Fly fast over the other two quadrants.",
      {K.AVOID: box(0, 5, 4, 9) | box(5, 0, 9, 4), K.RAPID: box(5, 5, 9, 9) | box(0, 0, 4, 4)}),
     ("skip the top-left quadrant; search the remaining quadrants carefully",
      {K.SKIP: box(0, 5, 4, 9), K.FOCUS: box(5, 5, 9, 9) | box(0, 0, 9, 4)}),
-])
-def test_the_other_quadrants_are_those_not_named_before(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 @pytest.mark.parametrize("text", [
@@ -1205,17 +1156,21 @@ def test_other_quadrants_that_do_not_add_up_are_refused(text: str) -> None:
         parse_instruction(text, W, H)
 
 
-@pytest.mark.parametrize(("text", "want"), [
+CASES += [  # side ones after quadrants are those quadrants
     # heldout6's misses (R5), new phrasings: "the northern ones" after quadrants was refused (skip what?)
     ("Cover quadrants III and IV carefully; the northern ones get a fast pass.",
      {K.FOCUS: box(0, 0, 9, 4), K.RAPID: box(0, 5, 9, 9)}),
     ("The eastern quadrants were flown yesterday, so leave the eastern ones.", {K.SKIP: box(5, 0, 9, 9)}),
-])
-def test_side_ones_after_quadrants_are_those_quadrants(text: str, want: dict) -> None:
-    assert kinds(text) == want
+]
 
 
 def test_side_ones_after_lines_are_still_refused() -> None:
     # how many lines "the northern ones" are is never guessed
     with pytest.raises(InstructionError):
         parse_instruction("Search rows 1 and 2. Skip the northern ones.", W, H)
+
+
+# every table above (CASES and the CASES += [...] of each later class of forms), read by one test
+@pytest.mark.parametrize(("text", "want"), CASES, ids=[c[0][:40] for c in CASES])
+def test_form(text: str, want: dict) -> None:
+    assert kinds(text) == want
