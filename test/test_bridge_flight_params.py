@@ -49,3 +49,12 @@ def test_the_stop_bound_is_a_node_parameter_and_reaches_the_setpoint_walk():
 def test_a_bad_stop_bound_is_refused_naming_it(name, value):
     with pytest.raises(ValidationError, match=name):
         config(**{name: value})
+
+
+@pytest.mark.parametrize("name", ["offboard_edge_clearance_m", "offboard_edge_inset_m", "offboard_stop_reaction_s",
+                                  "land_settle_s"])
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), float("-inf"), -0.1, 1e9])
+def test_a_bad_edge_room_or_land_settle_value_is_refused_naming_it(name, value):
+    assert name in DEFAULTS
+    with pytest.raises(ValidationError, match=name):
+        config(**{name: value})
