@@ -5,17 +5,14 @@ PX4 mission PX4 makes the trajectory itself, and on PX4 SIH it was seen to walk 
 an item and back, 2.7 m off an item into an obstacle cell, 1 m out of the field (docs/px4.md
 section 8). ``LegGuard`` is fed the vehicle's position and the cells of the previous, current and
 next items (PX4's MISSION_CURRENT comes once a second, so the next leg counts too) and answers
-``LEFT`` once when the vehicle is more than ``margin_m`` outside all of them, or, given the legs
-between those items, more than ``cross_m`` from every one of them (inside a cell, but so far off
-its line that PX4's estimate error, 0.3-0.5 m on SIH, may already put the true vehicle beyond
-the cell): the bridge then holds at once and sends PX4 on to the item. It answers ``LEFT`` again
-only after the vehicle has been back inside. Pure logic (docs/px4_mission_mode.md).
+``LEFT`` once when the vehicle is more than ``margin_m`` outside all of them: the bridge then holds
+at once and sends PX4 on to the item. It answers ``LEFT`` again only after the vehicle has been
+back inside. Pure logic (docs/bridge.md, "Mission mode on PX4"; docs/px4_mission_mode.md).
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 
 Cell = tuple[int, int]
 INSIDE, OUTSIDE, LEFT = "inside", "outside", "left"
@@ -35,43 +32,21 @@ def outside_by(position: tuple[float, float], cells: Iterable[Cell], resolution:
     return best
 
 
-Segment = tuple[tuple[float, float], tuple[float, float]]
-
-
-def off_legs_by(position: tuple[float, float], legs: Sequence[Segment]) -> float:
-    """How far ``position`` lies from the nearest of the ``legs`` (segments); 0 without any
-    (no leg to be off)."""
-    best = math.inf
-    x, y = position
-    for (ax, ay), (bx, by) in legs:
-        dx, dy = bx - ax, by - ay
-        length2 = dx * dx + dy * dy
-        t = 0.0 if length2 == 0.0 else max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / length2))
-        best = min(best, math.hypot(x - (ax + t * dx), y - (ay + t * dy)))
-    return 0.0 if best == math.inf else best
-
-
 class LegGuard:
-    def __init__(self, margin_m: float, cross_m: float = math.inf) -> None:
+    def __init__(self, margin_m: float) -> None:
         self.margin_m = margin_m
-        self.cross_m = cross_m
         self.armed = True
-        self.away_m = 0.0  # how far outside the cells at the last update
-        self.off_line_m = 0.0  # how far from the nearest leg at the last update
+        self.away_m = 0.0  # how far outside at the last update
 
     def update(self, position: tuple[float, float], cells: Iterable[Cell], resolution: float,
-               origin: tuple[float, float] = (0.0, 0.0),
-               legs: Sequence[Segment] = ()) -> str:
-        """``LEFT`` the first time the vehicle is beyond the margin (or ``cross_m`` off all the
-        ``legs``, segments), ``OUTSIDE`` while it stays beyond it (or is
-        outside within the margin), ``INSIDE`` otherwise."""
+               origin: tuple[float, float] = (0.0, 0.0)) -> str:
+        """``LEFT`` the first time the vehicle is beyond the margin, ``OUTSIDE`` while it stays
+        beyond it (or is outside within the margin), ``INSIDE`` otherwise."""
         self.away_m = outside_by(position, cells, resolution, origin)
-        self.off_line_m = off_legs_by(position, legs)
-        off_line = self.off_line_m > self.cross_m
-        if self.away_m <= 0.0 and not off_line:
+        if self.away_m <= 0.0:
             self.armed = True
             return INSIDE
-        if (self.away_m > self.margin_m or off_line) and self.armed:
+        if self.away_m > self.margin_m and self.armed:
             self.armed = False
             return LEFT
         return OUTSIDE
