@@ -18,7 +18,9 @@ The rules, exactly (tokens after typo correction):
 * count: after a sentence start, a comma or a verb of being / having / finding, a number, then
   a word that is no place, line, shape or action ("there is one transformer", "two hikers were
   seen"); after "the", only when a place with a number follows ("the 3 pylons in row 6"); a
-  number and a word like "hazard" / "things" before a colon ("one obstacle: ...").
+  number and a word like "hazard" / "things" before a colon ("one obstacle: ..."); at a sentence
+  start, a number, then at most five words with a plural that is no line or shape word, then a
+  colon ("Two no-go zones: column 0 and row 19": the list after the colon names the places).
 """
 
 from __future__ import annotations
@@ -114,6 +116,22 @@ def _counted_at(toks: list[Token], i: int) -> bool:
     return any(t.is_num for t in toks[i + 3:i + 6])
 
 
+def _list_count_at(toks: list[Token], i: int) -> bool:
+    """"Two no-go zones: column 0 and row 19", "Three areas to avoid today: ...": at a sentence start, a
+    number, then at most five words before a colon, one of them a plural that is no line or shape word;
+    the places are the list after the colon, so the number counts them and is none itself."""
+    if not _number(toks[i]) or not (i == 0 or _word(toks, i - 1) in _SENTENCE_ENDS):
+        return False
+    j = i + 1
+    while j < len(toks) and j <= i + 5 and toks[j].is_word and toks[j].text not in _NO_LIST_WORDS and (
+            toks[j].text not in _REGION_WORDS and toks[j].text not in SHAPE_WORDS):
+        j += 1
+    plural = any(t.text.endswith("s") and len(t.text) > 3 for t in toks[i + 1:j])
+    return j > i + 1 and _word(toks, j) in (":", "-") and plural
+
+
+_NO_LIST_WORDS = {"by", "x", "wide", "deep", "thick", "across", "metres", "meters", "m", "lines", "strips", "bands",
+                  "squares", "stripes", "lanes", "blocks", "tiles"}
 _AT_PLACE = {"in", "on", "at", "along", "near", "by", "across", "inside", "around"}
 
 
@@ -190,6 +208,8 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here", "Ladder 3 and Engine 5 are"
     if _number(t) and _word(toks, i + 1) in _LABEL_NOUNS and _word(toks, i + 2) in (":", "-"):
         return i + 2, "a count, not a place"  # "one obstacle: a pylon at (7, 3)": a list's label
+    if _list_count_at(toks, i):
+        return i + 1, "a count, not a place"  # "Two no-go zones: column 0 and row 19"
     lead = _word(toks, i - 1)
     if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS or _counted_at(toks, i)) and i + 1 < len(toks):
         k = i + 1

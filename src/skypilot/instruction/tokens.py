@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from skypilot.instruction.clause_lists import drop_enumerators
 from skypilot.instruction.lexicon import _EXTREME, TENS, VOCABULARY
 
 
@@ -73,7 +74,7 @@ def tokenize(text: str) -> list[Token]:
             merged.append(Token(t.text[:-2], t.start, t.end - 2))  # "quadrant II's corner"
         else:
             merged.append(t)
-    raw = _tens_and_units(_slashed_cells(_drop_enumerators(_dots_as_to(merged))))
+    raw = _tens_and_units(_slashed_cells(drop_enumerators(_dots_as_to(merged), Token)))
     out: list[Token] = []
     for i, t in enumerate(raw):
         spaced = 0 < i < len(raw) - 1 and raw[i - 1].end < t.start and t.end < raw[i + 1].start
@@ -145,32 +146,6 @@ def _tens_and_units(raw: list[Token]) -> list[Token]:
             continue
         out.append(t)
         i += 1
-    return out
-
-
-def _drop_enumerators(raw: list[Token]) -> list[Token]:
-    """"1) avoid row 5, 2) search ...": a list's numbers are no numbers of a region."""
-    out: list[Token] = []
-    depth = 0  # open brackets: "(5,6) and" closes a cell
-    skip_to = -1
-    for i, t in enumerate(raw):
-        if i < skip_to:
-            continue
-        if (t.text in ("(", "[") and i + 3 < len(raw) and raw[i + 1].is_num and raw[i + 2].text in (")", "]")
-                and raw[i + 3].is_word and (i == 0 or raw[i - 1].text in (",", ":", ";", ".", "\n"))):
-            out.append(Token(",", t.start, raw[i + 2].end))  # "Please: (1) avoid row 5, (2) search ...": a list's number
-            skip_to = i + 3
-            continue
-        depth += (t.text in ("(", "[")) - (t.text in (")", "]"))
-        if t.is_num and depth <= 0 and i + 2 < len(raw) and raw[i + 1].text == ")" and raw[i + 2].is_word and (
-            i == 0 or raw[i - 1].text in (",", ":", ";", ".", "\n")
-        ):
-            depth += 1  # its ")" is skipped next
-            out.append(Token(",", t.start, raw[i + 1].end))
-            continue
-        if i > 0 and raw[i - 1].is_num and t.text == ")" and out and out[-1].text == "," and out[-1].end == t.end:
-            continue
-        out.append(t)
     return out
 
 

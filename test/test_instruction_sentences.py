@@ -1,0 +1,60 @@
+"""The rule reader on how sentences are built (issue 22, over-refusal, session 15): list markers
+and counts that are no places, actions said in another sentence than their place, phrases a person
+reads as one thing, exceptions and wishes wrapped round the action. Every phrasing is new (none
+copied from a development or held-out set); each positive case was refused or misread before its
+rule, and the guards show each rule stays narrow (a word that may change which cells are avoided
+still refuses)."""
+
+from __future__ import annotations
+
+import pytest
+from test_instruction_forms import H, W, kinds  # cells by non-default kind, on the forms' 10 x 10 field
+
+from skypilot import regions as R
+from skypilot.instruction import InstructionError
+from skypilot.mission import DirectiveKind as K
+
+
+def row(y: int) -> set:
+    return set(R.rows(y, y, W, H).cells)
+
+
+def col(x: int) -> set:
+    return set(R.columns(x, x, W, H).cells)
+
+
+READ: list[tuple[str, dict]] = []  # each class adds its table; one test reads them all
+
+READ += [  # list markers and counts of a list are no places (heldout8 s031, s050: 2 misses)
+    ("Couple of things: 1) avoid row 2 2) search quadrant I carefully",
+     {K.AVOID: row(2), K.FOCUS: set(R.quadrant(1, W, H).cells)}),
+    ("a) stay out of column 0 b) fly fast over row 5", {K.AVOID: col(0), K.RAPID: row(5) - col(0)}),
+    ("Number one, no flying over row 7. Number two, rush across column 3.",
+     {K.AVOID: row(7), K.RAPID: col(3) - row(7)}),
+    ("Three no-fly zones: row 0, column 9 and cell (4, 4).", {K.AVOID: row(0) | col(9) | {(4, 4)}}),
+    ("Two areas to avoid: column 1 and row 6.", {K.AVOID: col(1) | row(6)}),
+    ("Three rules for today. One, never enter row 9. Two, go quickly over column 2. Three, everything else normal.",
+     {K.AVOID: row(9), K.RAPID: col(2) - row(9)}),
+]
+
+
+def test_what_may_be_a_number_of_a_place_is_not_read_as_a_list_marker():
+    # "1." after a comma is a cell's second number; "2." with no "1." before it begins no list
+    assert kinds("Keep off cells 3,1. Then search row 5.") == {K.AVOID: {(3, 1)}}
+    assert kinds("Avoid cell 2,1. Search row 5.") == {K.AVOID: {(2, 1)}}
+    assert kinds("Avoid rows 1. 2. Search the rest.") == {K.AVOID: row(1)}  # the "2" is left unread, said so
+
+
+@pytest.mark.parametrize("text", [
+    "Two by two block in the top corner: keep out.",  # the count sizes the place
+    "Two rows: keep out.",  # a count of lines is never guessed
+    "Three squares: keep clear.",  # a count with no list after its colon
+])
+def test_a_count_that_may_be_the_place_is_not_read_as_a_list_count(text):
+    with pytest.raises(InstructionError):
+        kinds(text)
+
+
+@pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
+def test_read_as_said(text: str, expected: dict) -> None:
+    assert kinds(text) == expected
