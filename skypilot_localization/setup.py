@@ -25,6 +25,7 @@ setup(
         'console_scripts': [
             'radar_localizer = skypilot_localization.radar_localizer_node:main',
             'radar_sim = skypilot_localization.radar_sim_node:main',
+            'sih_truth = skypilot_localization.sih_truth_node:main',
         ],
     },
 )

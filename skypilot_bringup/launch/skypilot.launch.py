@@ -9,9 +9,11 @@ does: ``install/skypilot_bringup/lib/skypilot_bringup/skypilot_launch map_yaml:=
 ``sim:=true`` adds radar_sim (ray-cast scans) and the PX4-like vehicle (`skypilot sim vehicle`),
 for a machine with neither radar nor autopilot: the vehicle stands at the centre of cell
 ``start`` (default 0,0) with the range finder as height reference, PX4 SITL's home is the
-field's geodetic origin, and the localizer starts there. ``record:=true`` records the mission to
-``record_path`` (rosbag2, ``record_storage`` mcap or sqlite3): every topic on the graph, with
-the map and the nodes' parameter files in the bag's metadata, ready for `skypilot regress`.
+field's geodetic origin, and the localizer starts there. ``sih_truth:=true`` (PX4 SIH SITL as
+the autopilot) adds sih_truth (SIH's true pose from UDP 19410) and radar_sim casting from it, with
+the same placement. ``record:=true`` records the mission to ``record_path`` (rosbag2,
+``record_storage`` mcap or sqlite3): every topic on the graph, with the map and the nodes'
+parameter files in the bag's metadata, ready for `skypilot regress`.
 ``executive:=true`` (default) adds coverage_executive, the CoverageSearch action server
 (``ros2 action send_goal /skypilot/coverage_search skypilot_msgs/action/CoverageSearch ...``);
 it commands nothing until a goal arrives, and ``executive:=false`` leaves the graph as before.
@@ -99,6 +101,15 @@ def _graph(context):
             ExecuteProcess(name="sim_vehicle", output="screen", cmd=[
                 "skypilot", "sim", "vehicle", "--url", ["udpout:127.0.0.1:", LaunchConfiguration("sim_port")],
                 "--home", home, "--range-height", "--startup", LaunchConfiguration("sim_startup")])]
+    elif _flag(context, "sih_truth"):  # PX4 SIH: the radar sees SIH's own truth, not PX4's estimate
+        _home, x, y, origin = _sim_placement(map_yaml, LaunchConfiguration("start").perform(context))
+        localizer = {"initial_x": x, "initial_y": y, "prior_topic": "vehicle_pose"}
+        actions += [
+            Node(package="skypilot_localization", executable="sih_truth", name="sih_truth", namespace=ns,
+                 parameters=[{"origin_lat": origin[0], "origin_lon": origin[1]}], output="screen"),
+            Node(package="skypilot_localization", executable="radar_sim", name="radar_sim", namespace=ns,
+                 parameters=[_section(params["radar_sim_params"], "radar_sim"),
+                             {"map_yaml": map_yaml, "pose_topic": "sim_truth_pose"}], output="screen")]
     actions += [
         Node(package="skypilot_planner", executable="coverage_mapper", name="coverage_mapper", namespace=ns,
              parameters=[_section(params["planner_params"], "coverage_mapper"), {"map_yaml": map_yaml}],
@@ -152,6 +163,8 @@ def generate_launch_description():
                               description="field origin latitude (deg); .nan = PX4's home (sim: PX4 SITL's)"),
         DeclareLaunchArgument("origin_lon", default_value=".nan", description="field origin longitude (deg)"),
         DeclareLaunchArgument("sim", default_value="false", description="add radar_sim and the simulated vehicle"),
+        DeclareLaunchArgument("sih_truth", default_value="false",
+                              description="PX4 SIH: add sih_truth and radar_sim casting from SIH's truth (not with sim)"),
         DeclareLaunchArgument("record", default_value="false", description="record the mission to a rosbag2 bag"),
         DeclareLaunchArgument("executive", default_value="true",
                               description="add coverage_executive (the coverage_search action server)"),

@@ -11,6 +11,7 @@ radar_sim:
     seed: 0                  # noise seed: the same flight gives the same scans
     truth_map_yaml: ""       # the world as it is; "" = the prior map
     unmapped_cells: [-1, -1] # obstacles the prior map does not know (flat x, y pairs); [-1, -1] = none
+    pose_topic: vehicle_pose # PoseStamped the scans are cast from (sim_truth_pose: SIH's truth, sih_truth)
     max_cells_per_side: 1024 # biggest map accepted (cells per side) ...
     max_cells: 262144        # ... (cells in all) ...
     max_memory_mb: 1024.0    # ... and memory

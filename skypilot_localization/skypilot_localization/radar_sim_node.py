@@ -3,7 +3,8 @@
 Ray-casts the N-beam scan of the paper from the vehicle's reported pose on the field map and
 publishes it as sensor_msgs/LaserScan on /skypilot/scan, so that radar_localizer runs on the
 same input it gets in flight. Subscribes /skypilot/vehicle_pose (geometry_msgs/PoseStamped,
-ENU, from mavlink_bridge) and /skypilot/map (or loads ``map_yaml``).
+ENU, from mavlink_bridge; ``pose_topic`` names another, e.g. sim_truth_pose: PX4 SIH's truth) and
+/skypilot/map (or loads ``map_yaml``).
 
 The world it scans may differ from the prior map the graph plans on: ``truth_map_yaml`` (a
 map file of the world as it is) replaces the map, and ``unmapped_cells`` (flat x, y pairs) adds
@@ -52,6 +53,10 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     P.ParamSpec("truth_map_yaml", "", "the world as it is; empty = the prior map"),
     P.ParamSpec("unmapped_cells", [-1, -1], "obstacles the prior map does not know, added to the world",
                 constraints="flat x, y pairs; [-1, -1] = none"),
+    # where the scan is cast from: the autopilot's estimate (the bridge's vehicle_pose), or the
+    # world's truth where a simulator gives one (sim_truth_pose from sih_truth: PX4 SIH)
+    P.ParamSpec("pose_topic", "vehicle_pose", "PoseStamped the scans are cast from: vehicle_pose (the autopilot's "
+                "estimate) or sim_truth_pose (SIH's truth, from sih_truth)"),
     *P.LIMIT_SPECS,
 )
 
@@ -71,7 +76,7 @@ class RadarSimNode(Node):
         self.pose: PoseStamped | None = None
         self.cast_poses: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (stamp ns, x, y) of each scan
         self.scan_pub = self.create_publisher(LaserScan, "scan", SENSOR)
-        self.create_subscription(PoseStamped, "vehicle_pose", self.on_pose, SENSOR)
+        self.create_subscription(PoseStamped, v["pose_topic"], self.on_pose, SENSOR)
         if self.grid is None:
             self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
         self.create_timer(1.0 / rate_hz, self.on_timer)
