@@ -1170,6 +1170,38 @@ def test_side_ones_after_lines_are_still_refused() -> None:
         parse_instruction("Search rows 1 and 2. Skip the northern ones.", W, H)
 
 
+def span(x0: int, y0: int, x1: int, y1: int) -> set:
+    """The cells of the rectangle (x0, y0)-(x1, y1), on any field."""
+    return {(x, y) for x in range(x0, x1 + 1) for y in range(y0, y1 + 1)}
+
+
+SIZED: list = [  # (text, width, height, want): forms that need a field larger than 10 x 10
+    # heldout7 / heldout8 misses (R2), new phrasings: numbers said digit by digit (the radio) were
+    # refused or read as their first digit ("skip columns one five through one nine" skipped column 1)
+    ("stay clear of column one seven, there is a crane", 20, 20, {K.AVOID: span(17, 0, 17, 19)}),
+    ("Tower at x one-two y zero-three, keep off", 20, 20, {K.AVOID: {(12, 3)}}),
+    ("search columns one zero to one four carefully", 20, 20, {K.FOCUS: span(10, 0, 14, 19)}),
+    ("skip rows one two thru one five, already done", 20, 20, {K.SKIP: span(0, 12, 19, 15)}),
+    ("keep out of column one-one, I say again one-one, over", 20, 20, {K.AVOID: span(11, 0, 11, 19)}),
+    ("row two four is the motorway, never overfly it", 30, 30, {K.AVOID: span(0, 24, 29, 24)}),
+]
+
+
+@pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
+def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
+    assert kinds(text, w, h) == want
+
+
+@pytest.mark.parametrize(("text", "w", "h"), [
+    ("avoid rows one two and three", 20, 20),  # a list said without commas, or 12 and 3: never guessed
+    ("avoid row one nine", 16, 16),  # 19 is off a 16-row field: not folded, and "nine" is left unread
+    ("avoid rows one five", 20, 20),  # after a plural, 15 or rows 1 and 5
+])
+def test_spoken_digits_that_may_say_a_list_are_refused(text: str, w: int, h: int) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, w, h)
+
+
 # every table above (CASES and the CASES += [...] of each later class of forms), read by one test
 @pytest.mark.parametrize(("text", "want"), CASES, ids=[c[0][:40] for c in CASES])
 def test_form(text: str, want: dict) -> None:

@@ -33,6 +33,7 @@ from skypilot.instruction.reading_state import (
     _check_unread_predicates,
     _Reading,
 )
+from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
 from skypilot.instruction.tokens import tokenize
@@ -74,6 +75,8 @@ def parse_instruction(
     clean = sanitize(text)
     check_unsafe(clean)
     toks, notes = _correct_typos(clean, tokenize(clean))
+    toks, spoken = fold_spoken_numbers(clean, toks, width, height)  # "column one five": 15
+    notes += spoken
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
     toks, aside_notes = fold_asides(clean, toks, width, height)
     notes += aside_notes
