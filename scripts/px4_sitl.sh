@@ -2,7 +2,7 @@
 # Real PX4 SITL for Skypilot: PX4's SIH quadrotor (physics inside PX4, no Gazebo), headless.
 #
 #   PX4_DIR=/path/to/PX4-Autopilot scripts/px4_sitl.sh build
-#   scripts/px4_sitl.sh run  [-i N] [--range-height] [-p NAME=VALUE]... [--timeout S]
+#   scripts/px4_sitl.sh run  [-i N] [--range-height] [--vision] [-p NAME=VALUE]... [--timeout S]
 #   scripts/px4_sitl.sh stop [-i N]
 #   scripts/px4_sitl.sh status [-i N]
 #
@@ -14,7 +14,9 @@
 #   returns once PX4's onboard MAVLink link sends to UDP 14540+N (connect with
 #   udpin:0.0.0.0:$((14540+N))). MAV_SYS_ID is N+1. -p sets a parameter during PX4's start-up,
 #   before the estimator starts; --range-height is -p EKF2_HGT_REF=2 -p EKF2_RNG_CTRL=2 (the
-#   range finder as height reference). The port is free again when run returns.
+#   range finder as height reference); --vision is -p EKF2_EV_CTRL=1 -p EKF2_GPS_CTRL=0
+#   -p EKF2_EV_DELAY=50 -p EKF2_EVP_NOISE=0.05 (PX4 flies on the companion's pose, sent by the
+#   bridge with vision on: docs/px4_vision.md). The port is free again when run returns.
 # stop: ends instance N (its process group) and waits until it has gone.
 #
 # Environment: PX4_DIR (source tree), PX4_LABEL (default sih), PX4_SITL_DIR (a build directory
@@ -220,6 +222,9 @@ main() {
             -i) n=${2:?-i needs an instance number}; shift 2 ;;
             -p) params+=("${2:?-p needs NAME=VALUE}"); shift 2 ;;
             --range-height) params+=(EKF2_HGT_REF=2 EKF2_RNG_CTRL=2); shift ;;
+            # the companion's localizer as PX4's position (docs/px4_vision.md): vision horizontal
+            # position only, GPS lat/lon off, the pose's age, its variance floor
+            --vision) params+=(EKF2_EV_CTRL=1 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=50 EKF2_EVP_NOISE=0.05); shift ;;
             --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
             *) die "unknown option '$1' (see the head of $0)" ;;
         esac
@@ -229,7 +234,7 @@ main() {
         run) cmd_run "$n" "$timeout" "${params[@]}" ;;
         stop) cmd_stop "$n" ;;
         status) if pid=$(instance_pid "$n"); then echo "px4_sitl: instance $n running (pid $pid)"; else echo "px4_sitl: instance $n not running"; exit 1; fi ;;
-        *) die "usage: $0 build | run [-i N] [--range-height] [-p NAME=VALUE]... | stop [-i N] | status [-i N]" ;;
+        *) die "usage: $0 build | run [-i N] [--range-height] [--vision] [-p NAME=VALUE]... | stop [-i N] | status [-i N]" ;;
     esac
 }
 

@@ -87,6 +87,12 @@ mavlink_bridge:
     # vehicle holds at that cell's centre: ask the planner (PlanPath) for a new plan; "" = don't
     replan_service: "plan"
     replan_retry_s: 1.0       # at most one request this often while the refusal stands
+    # the localizer's pose to PX4 as external vision (ODOMETRY; docs/px4_vision.md): off | auto
+    # (when PX4's EKF2_EV_CTRL fuses horizontal position) | on; needs origin_lat / origin_lon
+    vision: "off"
+    vision_topic: "pose"      # PoseWithCovarianceStamped in field ENU (the radar localizer's)
+    vision_max_age_s: 0.5     # [0.01, 10] an older pose is not sent (WARN on /diagnostics)
+    vision_origin_alt_m: 0.0  # [-500, 9000] altitude AMSL of the global origin sent with origin_lat/lon
     # outputs
     state_rate_hz: 10.0
     pose_rate_hz: 20.0

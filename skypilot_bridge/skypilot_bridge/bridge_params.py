@@ -21,11 +21,13 @@ from skypilot.mavlink.bridge_types import LINK_MODES
 from skypilot.mavlink.commands import CommandTimeouts
 from skypilot.mavlink.height import HEIGHT_POLICIES
 from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S
+from skypilot.mavlink.vision import VISION_MODES, VisionConfig
 from skypilot.mavlink.watchdog import STALL_ACTIONS, WatchdogConfig
 from skypilot.validation import DEFAULT_LIMITS, ValidationError, check_int, check_number
 
 _L, _S, _B = LinkConfig(), SafetyLimits(), BridgeConfig()
 _M, _C, _W = MissionTimeouts(), CommandTimeouts(), WatchdogConfig()
+_V = VisionConfig()
 PLAN_INPUTS = ("path_plan", "waypoint")
 DEACTIVATE_ACTIONS = ("land", "hold")
 
@@ -185,6 +187,16 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "cell after a refusal there; empty: never ask"),
     ParamSpec("replan_retry_s", 1.0, "at most one replan request this often while the refusal "
               "stands", lo=0.05, hi=600.0),
+    # the localizer's pose to PX4 as external vision (docs/px4_vision.md)
+    ParamSpec("vision", _V.mode, "send the localizer's pose to PX4 as ODOMETRY: off, on, or auto "
+              "(when PX4's EKF2_EV_CTRL fuses horizontal position); needs origin_lat / origin_lon "
+              "(sent once as PX4's global origin)", choices=VISION_MODES),
+    ParamSpec("vision_topic", "pose", "the pose sent (PoseWithCovarianceStamped, field ENU: the "
+              "radar localizer's)"),
+    ParamSpec("vision_max_age_s", _V.max_age_s, "a pose older than this is stale: not sent "
+              "(WARN on /diagnostics)", lo=0.01, hi=10.0),
+    ParamSpec("vision_origin_alt_m", _V.origin_alt_m, "altitude AMSL of the global origin sent",
+              lo=-500.0, hi=9000.0),
     # outputs
     ParamSpec("state_rate_hz", 10.0, "VehicleState rate", lo=0.1, hi=100.0),
     ParamSpec("pose_rate_hz", 20.0, "vehicle_pose and attitude rate", lo=0.1, hi=200.0),
@@ -267,7 +279,8 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         progress=WatchdogConfig(f("progress_timeout_s"), f("progress_min_m"),
                                 f("progress_landed_s"), str(p("stall_action"))),
         height_policy=str(p("height_policy")), safe_altitude_m=f("safe_altitude_m"),
-        arm_timeout_s=f("arm_timeout_s"))
+        arm_timeout_s=f("arm_timeout_s"),
+        vision=VisionConfig(str(p("vision")), f("vision_max_age_s"), f("vision_origin_alt_m")))
     cfg.validate()
     # the node's own settings
     for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):
@@ -276,6 +289,8 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         raise ValidationError(f"on_deactivate must be 'land' or 'hold', got {p('on_deactivate')!r}")
     if str(p("plan_input")) not in PLAN_INPUTS:
         raise ValidationError(f"plan_input must be 'path_plan' or 'waypoint', got {p('plan_input')!r}")
+    if cfg.vision.mode != "off" and not str(p("vision_topic")):
+        raise ValidationError("vision_topic must not be empty with vision on or auto")
     if not str(p("frame_id")):
         raise ValidationError("frame_id must not be empty")
     return cfg

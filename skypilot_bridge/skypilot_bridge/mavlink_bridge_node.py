@@ -49,7 +49,7 @@ import time
 from collections.abc import Callable
 from dataclasses import replace
 
-from geometry_msgs.msg import PointStamped, PoseStamped, QuaternionStamped
+from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
@@ -70,6 +70,7 @@ from std_srvs.srv import Trigger
 from skypilot.errors import SkypilotError
 from skypilot.mavlink import Outcome, VehicleBridge, VehicleStatus
 from skypilot.mavlink.bridge_types import HEALTH_ERROR, HEALTH_OK
+from skypilot.mavlink.vision import VisionPose
 from skypilot_bridge.bridge_params import PARAMETERS, config_from_params, field_override
 from skypilot_bridge.callback_guard import CallbackGuard, RosLogHandler
 
@@ -123,6 +124,9 @@ class MavlinkBridgeNode(LifecycleNode):
             self.sources.subscribe("waypoint", PointStamped, "waypoint", self.on_waypoint, RELIABLE,
                                    callback_group=inputs)
         self.create_subscription(OccupancyGrid, "map", self._map_received, LATCHED, callback_group=inputs)
+        if self.config.vision.mode != "off":  # the localizer's pose to PX4, never behind a plan
+            self.create_subscription(PoseWithCovarianceStamped, str(values["vision_topic"]), self.on_vision_pose,
+                                     SENSOR, callback_group=MutuallyExclusiveCallbackGroup())
         for name in ("arm", "start", "hold", "land", "rtl", "clear_mission"):
             self.create_service(Trigger, f"~/{name}", self._trigger(name), callback_group=services)
         self.create_service(Takeoff, "~/takeoff", self.on_takeoff, callback_group=services)
@@ -383,6 +387,14 @@ class MavlinkBridgeNode(LifecycleNode):
                    else self.bridge.submit_plan([(c.x, c.y) for c in msg.cells]))
         return out
 
+    def on_vision_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        """The localizer's pose to PX4 (``VehicleBridge.send_vision``); a refusal shows on
+        /diagnostics through the bridge's status."""
+        bridge = self.bridge
+        if bridge is not None:
+            now_s = self.get_clock().now().nanoseconds * 1e-9
+            self.guard.run("vision", lambda: bridge.send_vision(vision_pose(msg), now_s))
+
     def on_waypoint(self, msg: PointStamped) -> None:
         if msg.header.frame_id and msg.header.frame_id != self.frame_id:
             self.get_logger().warning(f"waypoint in frame '{msg.header.frame_id}' ignored: "
@@ -503,7 +515,8 @@ class MavlinkBridgeNode(LifecycleNode):
                         link_mode=st.link_mode, cells_reached=st.cells_reached,
                         replan_needed=st.replan_needed, replan_requests=self.replan_requests,
                         last_statustext=st.last_statustext, bridge_state=st.state,
-                        lifecycle_state=self.lifecycle, field=self._field_words(), **st.stats)
+                        lifecycle_state=self.lifecycle, field=self._field_words(), vision=st.vision,
+                        **st.stats)
         self.request_replan()  # retry while the refusal stands
         self.health.publish()
 
@@ -526,6 +539,13 @@ class MavlinkBridgeNode(LifecycleNode):
 def _same_geometry(a: Geometry, b: Geometry) -> bool:
     return a[:2] == b[:2] and all(math.isclose(u, v, rel_tol=1e-6, abs_tol=1e-6)
                                   for u, v in ((a[2], b[2]), (a[3][0], b[3][0]), (a[3][1], b[3][1])))
+
+
+def vision_pose(msg: PoseWithCovarianceStamped) -> VisionPose:
+    """PoseWithCovarianceStamped (field ENU, 6x6 row-major covariance) -> the core's pose."""
+    p, c = msg.pose.pose.position, msg.pose.covariance
+    stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+    return VisionPose(p.x, p.y, p.z, float(c[0]), float(c[7]), float(c[1]), stamp)
 
 
 def state_message(st: VehicleStatus, stamp, frame_id: str, lifecycle: str = "active") -> VehicleState:

@@ -41,6 +41,7 @@ from .bridge_settings import BridgeSettings
 from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
 from .bridge_takeoff import BridgeFlightStart
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
+from .bridge_vision import BridgeVision, VisionStream
 from .bridge_watch import BridgeWatch
 from .commands import CommandClient, CommandResult
 from .estimate import EstimateWatch
@@ -51,7 +52,7 @@ from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
 from .mission_guard import LegGuard
 from .mission_nudge import MissionNudge, NudgeConfig
 from .offboard import OffboardStreamer
-from .params import SAFETY_PARAMS, check_safety_params, read_param
+from .params import SAFETY_PARAMS, VISION_PARAMS, check_safety_params, check_vision_params, read_param
 from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .readiness import ArmReadiness
 from .safety import BreachMonitor, Cell
@@ -63,7 +64,7 @@ __all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridg
 S = BridgeState
 
 
-class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, BridgeSettings):
+class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, BridgeSettings, BridgeVision):
     def __init__(self, config: BridgeConfig) -> None:
         config.validate()
         self.config = config
@@ -97,9 +98,9 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
         self._home_heard_at = 0.0            # monotonic time of the last HOME_POSITION
         self._global_alt, self._global_heard = math.nan, SilenceWatch(2.0, clock=self.link.clock)  # AMSL (m)
         self._armed_at = 0.0                 # monotonic time our last arm was accepted
-        self.readiness = ArmReadiness()      # SYS_STATUS: can the autopilot arm now?
-        self.estimate = EstimateWatch()      # ESTIMATOR_STATUS + positions: settled on the ground?
-        self._height_source = HeightSource()
+        # SYS_STATUS: can the autopilot arm now? The localizer's pose to PX4 (bridge_vision.py)
+        self.readiness, self.vision = ArmReadiness(), VisionStream()
+        self.estimate, self._height_source = EstimateWatch(), HeightSource()  # settled on the ground?
         self.height_checked = threading.Event()  # the height parameters read (or not wanted)
         self._height_asked = False
         self._height_warned = ""
@@ -261,6 +262,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
                     home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
         elif t == "ESTIMATOR_STATUS":
             self.estimate.on_estimator_status(msg.flags)
+        elif t == "GPS_GLOBAL_ORIGIN":
+            self._on_global_origin(msg)
         elif t == "EXTENDED_SYS_STATE":
             self._landed_state = msg.landed_state
         elif t == "DISTANCE_SENSOR":
@@ -324,6 +327,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
     def status(self) -> VehicleStatus:
         pos = self.position_enu()
         v = self._vel_ned
+        vision = self.vision.report(time.monotonic())
         with self._lock:
             return VehicleStatus(
                 connected=self.link.connected, armed=self._armed,
@@ -349,7 +353,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
                 failsafe=self.machine.effective is S.FAILSAFE, fault=self._fault,
                 field_problem=self.field_problem, field_pending=self.field_pending,
                 stalled=self._stalled, height_source=self._height_source.describe()
-                if self.height_checked.is_set() else "", flight_altitude_m=self.flight_altitude())
+                if self.height_checked.is_set() else "", flight_altitude_m=self.flight_altitude(),
+                vision=vision[1], vision_level=vision[0])
 
     # --- link events ---
     def _on_connection(self, up: bool) -> None:
@@ -387,11 +392,15 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
                              daemon=True).start()
         self.commands.request_message(242)  # HOME_POSITION (PX4 also streams it)
         if self.config.param_check != "off" and not self._param_warnings:
-            values = {name: read_param(self.link, name) for name in SAFETY_PARAMS}
-            self._param_warnings = tuple(check_safety_params(values, self.link.config.gcs_heartbeat))
+            vision = self.config.vision.mode
+            names = SAFETY_PARAMS + (VISION_PARAMS if vision != "off" else ())
+            values = {name: read_param(self.link, name) for name in names}
+            self._param_warnings = tuple(check_safety_params(values, self.link.config.gcs_heartbeat)
+                                         + check_vision_params(values, vision))
             for w in self._param_warnings:
                 log.warning("PX4 parameter check: %s", w)
             self.params_checked = True
+        self._vision_setup()
         if self.machine.state is S.STARTING:
             self._go(S.IDLE, "link up")
             self._status = "connected"

@@ -18,6 +18,7 @@ from .link import LinkConfig
 from .mission import MissionTimeouts
 from .offboard import OffboardConfig
 from .safety import SafetyLimits
+from .vision import VisionConfig
 from .watchdog import WatchdogConfig
 
 LINK_MODES = ("mission", "offboard")
@@ -83,6 +84,7 @@ class BridgeConfig:
                                    # moved on by the bridge (mission_nudge.py); 0 = off
     mission_leg_margin_m: float = 0.1  # mission mode: this far outside its leg's cells the
                                        # vehicle is held and sent on (mission_guard.py); 0 = off
+    vision: VisionConfig = field(default_factory=VisionConfig)  # the localizer's pose to PX4 (vision.py)
 
     def offboard_config(self) -> OffboardConfig:
         return OffboardConfig(self.offboard_rate_hz, self.offboard_warmup_s,
@@ -118,6 +120,10 @@ class BridgeConfig:
         check_number("offboard_edge_inset_m", self.offboard_edge_inset_m, 0.0, self.limits.resolution / 2)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
+        self.vision.validate()
+        if self.vision.mode != "off" and (math.isnan(self.origin_lat) or math.isnan(self.origin_lon)):
+            raise ValidationError(f"vision {self.vision.mode} needs origin_lat and origin_lon: the global "
+                                  "origin sent to PX4, where its local frame and the field's ENU frame meet")
         if self.param_check not in ("warn", "refuse", "off"):
             raise RefusedInputError("param_check must be warn, refuse or off")
         check_number("acceptance_radius_m", self.acceptance_radius_m, 0.0,
@@ -176,6 +182,8 @@ class VehicleStatus:
     stalled: str = ""         # the progress watchdog's reason (an error until the next start)
     height_source: str = ""   # the autopilot's height reference, as the bridge judged it
     flight_altitude_m: float = math.nan  # what plans fly at (altitude_m, or raised)
+    vision: str = ""          # the vision stream to PX4, in words ("" when off)
+    vision_level: int = 0     # its health: 0 ok, 1 warn (stale, origin unconfirmed), 2 error
 
     @property
     def health(self) -> tuple[int, str]:
@@ -189,8 +197,12 @@ class VehicleStatus:
             return HEALTH_ERROR, f"flight stalled: {self.stalled}"
         if self.field_problem:
             return HEALTH_ERROR, f"plans refused: {self.field_problem}"
+        if self.vision_level == HEALTH_ERROR:
+            return HEALTH_ERROR, self.vision
         if self.param_warnings:
             return HEALTH_WARN, "; ".join(self.param_warnings)
+        if self.vision_level == HEALTH_WARN:
+            return HEALTH_WARN, self.vision
         if self.geofence_breach or self.failsafe or self.fault:
             return HEALTH_WARN, self.status_text
         if self.replan_needed:

@@ -82,3 +82,36 @@ def _data_link_problem(nav_dll_act: float, gcs_heartbeat: bool) -> str:
     return (f"NAV_DLL_ACT={nav_dll_act:g} makes PX4 refuse to arm without a ground station "
             "heartbeat (\"No connection to the ground control station\"): right with a real GCS "
             "connected (its loss is then a failsafe); for a companion-only set-up set NAV_DLL_ACT 0")
+
+
+# What PX4's EKF2 needs to fly on the companion's localizer (docs/px4_vision.md): vision's
+# horizontal position fused (EKF2_EV_CTRL bit 0) and nothing else of it (the localizer sends no
+# height, velocity or yaw: bit 1 would fuse the pose's constant z as the height), and GPS
+# lat/lon off (with it EKF2 fuses vision only relative to GPS, through a bias estimator, its
+# variance floored at EKF2_GPS_P_NOISE^2, so PX4's position stays GPS's).
+VISION_PARAMS = ("EKF2_EV_CTRL", "EKF2_GPS_CTRL", "EKF2_EVP_NOISE")
+VISION_SETTINGS = {"EKF2_EV_CTRL": 1, "EKF2_GPS_CTRL": 0, "EKF2_EV_DELAY": 50, "EKF2_EVP_NOISE": 0.05}
+EVP_NOISE_MAX_M = 0.2  # a larger floor makes PX4 trust the localizer less than it measures
+
+
+def check_vision_params(values: dict[str, float | None], mode: str) -> list[str]:
+    """Problems with PX4's EKF2 settings for vision ``mode`` (off, auto, on); auto is checked
+    only where EKF2_EV_CTRL asks for vision position (else the bridge sends none)."""
+    ev = values.get("EKF2_EV_CTRL")
+    if mode == "off" or (mode == "auto" and (ev is None or not int(ev) & 1)):
+        return []
+    problems: list[str] = []
+    if ev is None or not int(ev) & 1:
+        problems.append(f"EKF2_EV_CTRL={ev} (want 1: vision on, but PX4 fuses no vision position)")
+    elif int(ev) != 1:
+        problems.append(f"EKF2_EV_CTRL={int(ev)} (want 1: horizontal position only; the localizer "
+                        "sends no height, velocity or yaw)")
+    gps = values.get("EKF2_GPS_CTRL")
+    if gps is None or int(gps) & 1:
+        problems.append(f"EKF2_GPS_CTRL={gps} (want 0: with GPS lat/lon fused PX4 takes vision only "
+                        "relative to GPS, and its position stays GPS's)")
+    noise = values.get("EKF2_EVP_NOISE")
+    if noise is not None and noise > EVP_NOISE_MAX_M:
+        problems.append(f"EKF2_EVP_NOISE={noise:g} (want <= {EVP_NOISE_MAX_M:g} m, e.g. 0.05: PX4 floors "
+                        "the localizer's variance at its square)")
+    return problems

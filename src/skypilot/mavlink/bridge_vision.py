@@ -1,0 +1,131 @@
+"""The vision stream of ``VehicleBridge``: the localizer's pose to PX4 as ODOMETRY.
+
+At connect (``vision`` not off) the bridge reads EKF2_EV_CTRL, decides whether to stream
+(``vision.vision_wanted``) and, if so, sends the field's geodetic origin once as
+SET_GPS_GLOBAL_ORIGIN; PX4's GPS_GLOBAL_ORIGIN confirms it (real PX4 sends that only once its
+local position is valid, i.e. after the first vision samples are fused). Each pose offered is
+checked (``vision.check_pose``) and sent, or refused and counted. The stream's state is one
+line for /diagnostics: an ERROR while the last pose was refused as malformed, a WARN while it is
+stale, no pose came for a second, or the origin is unconfirmed.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+
+from .bridge_types import HEALTH_ERROR, HEALTH_OK, HEALTH_WARN, BridgeConfig, Outcome
+from .frames import GeoPoint
+from .link import MavLink
+from .params import read_param
+from .vision import (
+    FieldBounds,
+    VisionPose,
+    VisionRefused,
+    VisionStale,
+    odometry_from_pose,
+    origin_matches,
+    origin_message,
+    vision_wanted,
+)
+
+log = logging.getLogger("skypilot.mavlink.bridge")
+
+SILENT_AFTER_S = 1.0      # no pose for this long while streaming: WARN (PX4 drops vision after 1 s)
+ORIGIN_PATIENCE_S = 15.0  # the origin unconfirmed this long after it was sent: WARN
+
+
+class VisionStream:
+    """What was decided, sent and refused; the clock is the caller's (monotonic seconds)."""
+
+    def __init__(self) -> None:
+        self.wanted = False
+        self.reason = ""
+        self.origin: GeoPoint | None = None
+        self.origin_sent_at = 0.0
+        self.origin_confirmed = False
+        self.sent = self.refused = 0
+        self.last_refusal = ""
+        self.refusal_level = HEALTH_OK
+        self.last_sent_at = 0.0
+
+    def report(self, now: float) -> tuple[int, str]:
+        """(level, words) for the status; (0, "") while vision is off."""
+        if not self.reason:
+            return HEALTH_OK, ""
+        if not self.wanted:
+            return HEALTH_OK, self.reason
+        counts = f"{self.sent} poses sent, {self.refused} refused"
+        if self.refusal_level:
+            return self.refusal_level, f"vision pose not sent: {self.last_refusal} ({counts})"
+        if self.sent and now - self.last_sent_at > SILENT_AFTER_S:
+            return HEALTH_WARN, f"vision: no pose for {now - self.last_sent_at:.1f} s ({counts})"
+        if not self.origin_confirmed and now - self.origin_sent_at > ORIGIN_PATIENCE_S:
+            return HEALTH_WARN, f"vision: PX4 has not confirmed the global origin ({counts})"
+        origin = "origin confirmed" if self.origin_confirmed else "origin sent"
+        return HEALTH_OK, f"vision to PX4: {counts}, {origin}"
+
+
+class BridgeVision:
+    """Mixed into ``VehicleBridge``: uses its link, config and lock."""
+
+    link: MavLink
+    config: BridgeConfig
+    vision: VisionStream
+    _lock: threading.RLock
+
+    def _vision_setup(self) -> None:
+        """At connect: decide whether to stream, and send the global origin if so (once per
+        bridge: a second origin while PX4 fuses vision would move its local frame)."""
+        cfg = self.config.vision
+        if cfg.mode == "off" or self.vision.origin is not None:
+            return
+        ev_ctrl = read_param(self.link, "EKF2_EV_CTRL") if cfg.mode == "auto" else None
+        wanted, reason = vision_wanted(cfg.mode, ev_ctrl)
+        origin = GeoPoint(self.config.origin_lat, self.config.origin_lon, cfg.origin_alt_m)
+        with self._lock:
+            self.vision.wanted, self.vision.reason = wanted, reason
+            if not wanted:
+                log.info(reason)
+                return
+            self.vision.origin, self.vision.origin_sent_at = origin, time.monotonic()
+        self.link.send(origin_message(self.link.mav, self.link.target_system, origin))
+        log.info("%s; global origin %.7f, %.7f, %.1f m sent", reason, origin.lat_deg,
+                 origin.lon_deg, origin.alt_m)
+
+    def _on_global_origin(self, msg) -> None:  # link thread
+        origin = self.vision.origin
+        if origin is None or self.vision.origin_confirmed:
+            return
+        if origin_matches(msg.latitude, msg.longitude, origin):
+            self.vision.origin_confirmed = True
+            log.info("PX4 confirmed the global origin %.7f, %.7f", msg.latitude / 1e7, msg.longitude / 1e7)
+        else:
+            log.warning("PX4's global origin %.7f, %.7f is not the one sent (%.7f, %.7f)",
+                        msg.latitude / 1e7, msg.longitude / 1e7, origin.lat_deg, origin.lon_deg)
+
+    def send_vision(self, pose: VisionPose, now_s: float) -> Outcome:
+        """Send one pose (field ENU, stamped on the clock of ``now_s``) as ODOMETRY, or refuse it."""
+        v = self.vision
+        if not v.wanted:
+            return Outcome(False, v.reason or "vision off")
+        if not self.link.connected:
+            return Outcome(False, "no link to the autopilot")
+        lim = self.config.limits
+        bounds = FieldBounds(lim.origin[0], lim.origin[1], lim.origin[0] + lim.field_width * lim.resolution,
+                             lim.origin[1] + lim.field_height * lim.resolution)
+        try:
+            odo = odometry_from_pose(pose, now_s, self.config.vision.max_age_s, bounds)
+        except VisionRefused as exc:
+            with self._lock:
+                v.refused += 1
+                v.last_refusal = exc.one_line()
+                v.refusal_level = HEALTH_WARN if isinstance(exc, VisionStale) else HEALTH_ERROR
+            return Outcome(False, v.last_refusal)
+        self.link.send(odo.encode(self.link.mav))
+        with self._lock:
+            v.sent += 1
+            v.last_sent_at = time.monotonic()
+            v.refusal_level, v.last_refusal = HEALTH_OK, ""
+        return Outcome(True, "sent")

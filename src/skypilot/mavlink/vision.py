@@ -1,0 +1,170 @@
+"""The companion's localizer as PX4's external vision: a pose in field ENU -> MAVLink ODOMETRY.
+
+Pure (no link, no clock of its own). The encoding is the one PX4 9ececfd decodes
+(``docs/px4_vision.md`` has the file:line facts):
+
+* ``frame_id`` MAV_FRAME_LOCAL_NED; x north, y east, z down in PX4's local frame. With GPS off
+  (``EKF2_GPS_CTRL`` 0) EKF2 resets its horizontal position to the first vision sample, so the
+  field's ENU frame, whose geodetic point is the global origin the bridge sends
+  (SET_GPS_GLOBAL_ORIGIN), *is* PX4's local frame: ``enu_to_ned`` with no offset.
+* no attitude and no velocity (NaN: PX4 then fuses neither, its magnetometer keeps the yaw);
+* ``pose_covariance`` the 21-entry upper triangle in NED: [0] north, [1] north-east, [6] east,
+  [11] down (a large constant: the height is the range finder's, not vision's); PX4 floors the
+  horizontal variances at ``EKF2_EVP_NOISE``^2;
+* ``time_usec`` the pose's stamp; PX4 without TIMESYNC stamps the sample at arrival, the pose's
+  age is ``EKF2_EV_DELAY``.
+
+A pose that is not finite, lies far outside the field, has a negative or non-finite variance,
+or is older than ``max_age_s`` is refused (``VisionRefused``, one line saying why).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from skypilot.errors import RefusedInputError
+from skypilot.validation import check_number
+
+from .frames import GeoPoint, enu_to_ned
+
+VISION_MODES = ("off", "auto", "on")
+MAV_FRAME_LOCAL_NED = 1
+MAV_FRAME_BODY_FRD = 12
+MAV_ESTIMATOR_TYPE_VISION = 2
+EV_CTRL_HPOS = 1           # EKF2_EV_CTRL bit 0: horizontal position
+GPS_CTRL_LATLON = 1        # EKF2_GPS_CTRL bit 0: lat/lon
+HEIGHT_VARIANCE_M2 = 1.0   # down: never fused from vision (EKF2_EV_CTRL bit 1 off)
+FIELD_MARGIN_M = 50.0      # a pose this far outside the field is no pose of this vehicle
+ORIGIN_TOLERANCE_E7 = 2    # GPS_GLOBAL_ORIGIN back within 2e-7 degrees (about 2 cm)
+
+
+class VisionRefused(RefusedInputError):
+    """A pose the bridge will not send to the autopilot: malformed or impossible."""
+
+
+class VisionStale(VisionRefused):
+    """A well-formed pose too old (or too far ahead) to send."""
+
+
+@dataclass(frozen=True)
+class VisionConfig:
+    mode: str = "off"          # off | auto (when PX4 fuses vision position) | on
+    max_age_s: float = 0.5     # an older pose is stale: not sent
+    origin_alt_m: float = 0.0  # altitude (AMSL) of the global origin sent with the field's lat/lon
+
+    def validate(self) -> None:
+        if self.mode not in VISION_MODES:
+            raise RefusedInputError(f"vision must be one of {', '.join(VISION_MODES)}, got {self.mode!r}")
+        check_number("vision_max_age_s", self.max_age_s, 0.01, 10.0)
+        check_number("vision_origin_alt_m", self.origin_alt_m, -500.0, 9000.0)
+
+
+@dataclass(frozen=True)
+class VisionPose:
+    """The localizer's pose: field ENU metres, its x/y covariance (m^2), its stamp (s)."""
+
+    x: float
+    y: float
+    z: float
+    var_x: float
+    var_y: float
+    cov_xy: float
+    stamp_s: float
+
+
+@dataclass(frozen=True)
+class FieldBounds:
+    """The field in ENU metres: [x0, x1] x [y0, y1]."""
+
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+
+    def contains(self, x: float, y: float, margin: float) -> bool:
+        return self.x0 - margin <= x <= self.x1 + margin and self.y0 - margin <= y <= self.y1 + margin
+
+
+@dataclass(frozen=True)
+class Odometry:
+    """The fields of one MAVLink ODOMETRY, in pymavlink's ``odometry_encode`` order."""
+
+    time_usec: int
+    x: float
+    y: float
+    z: float
+    pose_covariance: tuple[float, ...]
+
+    def encode(self, mav):  # mav: the link's pymavlink encoder
+        nan = math.nan
+        return mav.odometry_encode(
+            self.time_usec, MAV_FRAME_LOCAL_NED, MAV_FRAME_BODY_FRD, self.x, self.y, self.z,
+            [nan, 0.0, 0.0, 0.0], nan, nan, nan, nan, nan, nan,
+            list(self.pose_covariance), [nan] + [0.0] * 20,
+            reset_counter=0, estimator_type=MAV_ESTIMATOR_TYPE_VISION, quality=100)
+
+
+def pose_covariance_ned(var_x: float, var_y: float, cov_xy: float) -> tuple[float, ...]:
+    """ENU x/y covariance -> the ODOMETRY upper triangle in NED (x north = ENU y)."""
+    cov = [0.0] * 21
+    cov[0], cov[1], cov[6], cov[11] = var_y, cov_xy, var_x, HEIGHT_VARIANCE_M2
+    cov[15] = cov[18] = cov[20] = math.nan  # no attitude sent
+    return tuple(cov)
+
+
+def check_pose(pose: VisionPose, now_s: float, max_age_s: float, bounds: FieldBounds) -> None:
+    """VisionRefused (one line) unless the pose may go to the autopilot."""
+    values = (pose.x, pose.y, pose.z, pose.var_x, pose.var_y, pose.cov_xy, pose.stamp_s)
+    if not all(math.isfinite(v) for v in values):
+        raise VisionRefused(f"pose not finite: x {pose.x}, y {pose.y}, z {pose.z}, "
+                            f"var {pose.var_x}, {pose.var_y}, stamp {pose.stamp_s}")
+    if not bounds.contains(pose.x, pose.y, FIELD_MARGIN_M):
+        raise VisionRefused(f"pose ({pose.x:.6g}, {pose.y:.6g}) m is more than {FIELD_MARGIN_M:g} m "
+                            "outside the field")
+    if abs(pose.z) > 1e4:
+        raise VisionRefused(f"pose z {pose.z:.6g} m is out of range")
+    if pose.var_x < 0 or pose.var_y < 0 or pose.cov_xy * pose.cov_xy > pose.var_x * pose.var_y * (1 + 1e-9):
+        raise VisionRefused(f"pose covariance is not one: var {pose.var_x:g}, {pose.var_y:g}, "
+                            f"cov {pose.cov_xy:g}")
+    if max(pose.var_x, pose.var_y) > 1e4:
+        raise VisionRefused(f"pose variance {max(pose.var_x, pose.var_y):g} m^2 is out of range")
+    age = now_s - pose.stamp_s
+    if age > max_age_s:
+        raise VisionStale(f"pose {age:.2f} s old (vision_max_age_s {max_age_s:g})")
+    if age < -max_age_s:
+        raise VisionStale(f"pose stamped {-age:.2f} s in the future")
+
+
+def odometry_from_pose(pose: VisionPose, now_s: float, max_age_s: float,
+                       bounds: FieldBounds) -> Odometry:
+    """The ODOMETRY for a pose in field ENU; VisionRefused for one that may not be sent."""
+    check_pose(pose, now_s, max_age_s, bounds)
+    north, east, down = enu_to_ned(pose.x, pose.y, pose.z)
+    return Odometry(int(round(pose.stamp_s * 1e6)), north, east, down,
+                    pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy))
+
+
+def vision_wanted(mode: str, ev_ctrl: float | None) -> tuple[bool, str]:
+    """Whether to stream, and why: ``on`` always, ``off`` never, ``auto`` when PX4's
+    EKF2_EV_CTRL fuses horizontal position (bit 0); an unread EKF2_EV_CTRL is no."""
+    if mode == "on":
+        return True, "vision on"
+    if mode == "off":
+        return False, "vision off"
+    if ev_ctrl is None:
+        return False, "vision auto: EKF2_EV_CTRL not read, not sent"
+    fuses = bool(int(ev_ctrl) & EV_CTRL_HPOS)
+    return fuses, (f"vision auto: EKF2_EV_CTRL {int(ev_ctrl)} "
+                   + ("fuses horizontal position: sent" if fuses else "fuses no horizontal position: not sent"))
+
+
+def origin_message(mav, target_system: int, origin: GeoPoint):
+    """SET_GPS_GLOBAL_ORIGIN for the field's geodetic origin (altitude in mm)."""
+    return mav.set_gps_global_origin_encode(target_system, origin.lat_e7, origin.lon_e7,
+                                            int(round(origin.alt_m * 1000.0)))
+
+
+def origin_matches(lat_e7: int, lon_e7: int, origin: GeoPoint) -> bool:
+    """PX4's GPS_GLOBAL_ORIGIN is the one sent (within the 1e-7 degree encoding)."""
+    return abs(lat_e7 - origin.lat_e7) <= ORIGIN_TOLERANCE_E7 and abs(lon_e7 - origin.lon_e7) <= ORIGIN_TOLERANCE_E7
