@@ -88,6 +88,9 @@ DEMO_UNMAPPED ?=
 # an external autopilot (PX4 SITL or hardware) instead of the simulated vehicle, e.g.
 # DEMO_AUTOPILOT=udpin:0.0.0.0:14540 (its home at the centre of cell (0, 0); docs/bridge.md)
 DEMO_AUTOPILOT ?=
+# DEMO_VISION=1 with a PX4 SIH DEMO_AUTOPILOT: the radar sees SIH's truth and PX4 flies on the
+# radar localizer's pose (external vision; collisions counted by SIH's truth)
+DEMO_VISION ?=
 # the live view (console page and Foxglove, docs/live_view.md) runs in every demo and prints its
 # URLs; DEMO_VIEW=1 keeps the graph and the console up after the mission until Ctrl-C
 DEMO_VIEW ?=
@@ -99,7 +102,7 @@ demo: setup
 	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --start 0,0 \
 		--instruction "$(DEMO_INSTRUCTION)" $(if $(DEMO_AUTOPILOT),--autopilot $(DEMO_AUTOPILOT),--time-scale 2) --out out/demo \
 		--planner $(DEMO_PLANNER) $(if $(filter llm,$(DEMO_PLANNER)),--model-dir $(DEMO_MODEL)) \
-		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD) \
+		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD) $(if $(DEMO_VISION),--vision) \
 		--view $(if $(DEMO_VIEW),--view-hold)
 
 # Several simulated drones fly one FleetCoverageSearch goal (docs/fleet.md).

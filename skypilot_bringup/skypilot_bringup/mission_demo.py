@@ -54,7 +54,14 @@ from skypilot_bringup.mission_operator import (
     vehicle_enu,
     wait_for,
 )
-from skypilot_bringup.mission_report import FlownField, MissionReport, fix_errors, print_summary, write_outputs
+from skypilot_bringup.mission_report import (
+    FlownField,
+    MissionReport,
+    fix_errors,
+    judged_by_truth,
+    print_summary,
+    write_outputs,
+)
 
 # The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the
 # same plans (``skypilot regress``; the bag's stored planner parameters carry it). A c2 = 0
@@ -87,14 +94,20 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                 quiet: bool = False, planner: str = "mission", model_dir: str = "",
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
                 namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES,
-                autopilot: str = "", link_mode: str = "offboard", view: str = "") -> MissionReport:
+                autopilot: str = "", link_mode: str = "offboard", view: str = "",
+                vision: bool = False) -> MissionReport:
     """Fly the mission; ``autopilot`` (a MAVLink URL, e.g. udpin:0.0.0.0:14540) flies an
     external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
     the centre of the start cell, instead of starting the simulated vehicle. ``view`` "live":
     the live view (console page and Foxglove, skypilot_view) runs with the graph; "hold": and
-    stays up after the mission until Ctrl-C."""
+    stays up after the mission until Ctrl-C. ``vision`` (PX4 SIH): radar_sim casts from SIH's
+    truth (sih_truth), PX4 flies on the radar localizer's pose (external vision), and the
+    report counts collisions and no-fly entries by SIH's truth."""
+    if vision and not autopilot:
+        raise RefusedInputError("--vision flies PX4 SIH on the radar localizer: it needs --autopilot URL")
     s = MissionSettings(map_yaml, start, instruction, time_scale, speed, timeout_s, out_dir, no_fly, quiet,
-                        planner, model_dir, record, unmapped, namespace, search_nodes, autopilot, link_mode, view)
+                        planner, model_dir, record, unmapped, namespace, search_nodes, autopilot, link_mode, view,
+                        vision)
     grid, world = _field(s)
     start_xy = grid.cell_center(start)
     if autopilot and time_scale != 1.0:
@@ -232,8 +245,14 @@ def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, 
     trajectory = list(mapper.tracker.trajectory) if mapper.tracker else []
     metrics = evaluate_trajectory(grid, trajectory) if trajectory else None
     # the vehicle's true position in an obstacle cell of the truth map (an external autopilot:
-    # the flown cells, from its own position estimate)
+    # the flown cells, from its own position estimate; PX4 SIH with --vision: SIH's truth)
     collisions = sim.collisions if sim is not None else sum(1 for c in trajectory if not world.is_free(c))
+    no_fly_entries = sum(1 for c in trajectory if c in mission_no_fly)
+    truth: dict = {}
+    if demo.truth is not None and demo.probe is not None:
+        entries, truth = judged_by_truth(list(demo.truth.track), list(demo.probe.fixes), list(demo.probe.estimates),
+                                         world, mission_no_fly)
+        collisions, no_fly_entries = entries.obstacle, entries.no_fly
     reach_cr = reachable_coverage_rate(world, trajectory, s.start, mission_no_fly) if trajectory else 0.0
     flight_s = flight.flight_s
     return MissionReport(
@@ -243,7 +262,8 @@ def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, 
         trajectory=trajectory, collisions=collisions, plans=demo.operator.plans,
         elapsed_s=time.monotonic() - flight.t0, max_localization_error_m=flight.worst_error,
         vehicle_mode=flight.mode, messages=flight.messages,
-        no_fly_entries=sum(1 for c in trajectory if c in mission_no_fly),
+        no_fly_entries=no_fly_entries, counted_by="SIH's truth" if truth else "the estimate",
+        outside_entries=truth["entries"]["outside"] if truth else 0, truth=truth,
         unmapped=sorted(set(s.unmapped)), obstacle_replans=demo.planner.obstacle_replans,
         reachable_coverage_rate=reach_cr,
         detections=[o.as_dict() for o in unmapped_outcomes(s.unmapped, mapper.detection_log, trajectory)],
@@ -254,7 +274,7 @@ def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, 
 
 
 # what a fleet flight cannot take from this demo's options (a bad combination, refused in one line)
-_SINGLE_DRONE_ONLY = {"autopilot": "", "unmapped": "", "link_mode": "offboard", "start": "0,0"}
+_SINGLE_DRONE_ONLY = {"autopilot": "", "unmapped": "", "link_mode": "offboard", "start": "0,0", "vision": False}
 # what the fleet demo sets itself (said, then not used)
 _FLEET_IGNORES = {"time_scale": None, "speed": 2.0, "planner": "mission", "model_dir": "", "timeout": None,
                   "record": "mcap", "search_nodes": DEMO_SEARCH_NODES, "view": False, "view_hold": False,
@@ -296,6 +316,10 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--autopilot", default="",
                         help="fly an external autopilot at this MAVLink URL (PX4 SITL or hardware, home at "
                              "the start cell's centre: udpin:0.0.0.0:14540) instead of the simulated vehicle")
+    parser.add_argument("--vision", action="store_true",
+                        help="with --autopilot on PX4 SIH: the radar sees SIH's truth (sih_truth, UDP 19410), PX4 "
+                             "flies on the radar localizer's pose (MAVLink ODOMETRY), and collisions and no-fly "
+                             "entries are counted by SIH's truth")
     parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
     parser.add_argument("--planner", default="mission", help="planner backend (e.g. mission, llm)")
     parser.add_argument("--model-dir", default="", help="planner llm: the model directory")
@@ -342,6 +366,8 @@ def _checked(parser: argparse.ArgumentParser, args: argparse.Namespace) -> _Opti
         parser.error(f"--unmapped: {exc}")
     if args.search_nodes < 0:
         parser.error(f"--search-nodes must be 0 (time budgets) or a positive number of nodes, got {args.search_nodes}")
+    if args.vision and not args.autopilot:
+        parser.error("--vision flies PX4 SIH on the radar localizer: it needs --autopilot URL")
     if args.autopilot and args.time_scale not in (None, 1.0):
         parser.error(f"--time-scale {args.time_scale:g} with --autopilot: a real autopilot flies in real time")
     time_scale = args.time_scale if args.time_scale is not None else (1.0 if args.autopilot else 2.0)
@@ -380,7 +406,7 @@ def main(argv: list[str] | None = None) -> int:
                              record="" if args.record == "none" else args.record, unmapped=opts.unmapped,
                              namespace=args.namespace, search_nodes=args.search_nodes,
                              autopilot=args.autopilot, link_mode=args.link_mode,
-                             view="hold" if args.view_hold else ("live" if args.view else ""))
+                             view="hold" if args.view_hold else ("live" if args.view else ""), vision=args.vision)
     except (SkypilotError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
         print(f"mission_demo: {exc}", file=sys.stderr)
         return 1

@@ -20,6 +20,7 @@ from rclpy.parameter import Parameter
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_localization.radar_sim_node import RadarSimNode
+from skypilot_localization.sih_truth_node import SihTruthNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_view.demo_view import DemoView
@@ -30,6 +31,7 @@ from skypilot_bringup.coverage_executive import CoverageExecutiveNode
 from skypilot_bringup.graph_executor import DrainingExecutor
 from skypilot_bringup.mission_operator import GoalRun, Operator
 from skypilot_bringup.mission_recorder import MissionRecorder
+from skypilot_bringup.vision_probe import VisionProbe
 
 
 @dataclass(frozen=True)
@@ -54,6 +56,9 @@ class MissionSettings:
     autopilot: str
     link_mode: str
     view: str
+    # PX4 SIH flies on the radar localizer (external vision): radar_sim casts from SIH's truth
+    # (sih_truth), the bridge sends the localizer's pose to PX4 (its ``vision`` parameter)
+    vision: bool = False
 
     @property
     def link_wait_s(self) -> float:
@@ -69,7 +74,8 @@ class MissionSettings:
         return {"start": list(self.start), "instruction": self.instruction, "time_scale": self.time_scale,
                 "autopilot": self.autopilot, "link_mode": self.link_mode,
                 "speed_m_s": self.speed, "planner": self.planner, "model_dir": self.model_dir,
-                "search_nodes": self.search_nodes, "no_fly": [list(c) for c in sorted(self.no_fly)]}
+                "search_nodes": self.search_nodes, "no_fly": [list(c) for c in sorted(self.no_fly)],
+                "vision": self.vision}
 
 
 @dataclass
@@ -85,6 +91,8 @@ class DemoGraph:
     recorder: MissionRecorder | None
     executor: DrainingExecutor
     spinner: threading.Thread
+    truth: SihTruthNode | None = None  # --vision: SIH's truth, and what PX4 flew on against it
+    probe: VisionProbe | None = None
 
     @property
     def nodes(self) -> list[Node]:
@@ -96,6 +104,10 @@ class DemoGraph:
         """Create the nodes (after ``rclpy.init()``) and spin them on a thread of their own."""
         onboard = _onboard_nodes(s, grid, url, start_xy)
         nodes: list[Node] = list(onboard)
+        truth = SihTruthNode(namespace=s.namespace, parameter_overrides=[
+            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg),
+            Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg)]) if s.vision else None
+        probe = VisionProbe(namespace=s.namespace) if s.vision else None
         operator = Operator(namespace=s.namespace)
         viewer = DemoView(s.namespace) if s.view else None
         # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
@@ -105,12 +117,13 @@ class DemoGraph:
             Parameter("default_timeout_s", value=s.timeout_s),
             Parameter("default_instruction", value="")])  # a goal without one keeps the planner's
         executor = DrainingExecutor(num_threads=6)
-        graph = [*nodes, executive, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else [])]
+        graph = [*nodes, executive, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else []),
+                 *([truth, probe] if truth and probe else [])]
         for node in graph:
             executor.add_node(node)
         spinner = threading.Thread(target=executor.spin, daemon=True)
         spinner.start()
-        return cls(*onboard, executive, operator, viewer, recorder, executor, spinner)
+        return cls(*onboard, executive, operator, viewer, recorder, executor, spinner, truth, probe)
 
     def close(self, goal: GoalRun | None, interrupted: bool) -> None:
         """Take the graph down: a goal still running is cancelled first, unless Ctrl-C shut
@@ -122,7 +135,7 @@ class DemoGraph:
         self.spinner.join(timeout=5.0)
         self.operator.action.destroy()
         graph = [*self.nodes, self.executive, self.operator, *([self.recorder.node] if self.recorder else []),
-                 *([self.viewer.node] if self.viewer else [])]
+                 *([self.viewer.node] if self.viewer else []), *([self.truth, self.probe] if self.truth and self.probe else [])]
         for node in graph:
             if self.viewer is None or node is not self.viewer.node:  # the view closes its own
                 node.destroy_node()
@@ -148,6 +161,7 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[
                                                        Parameter("model_dir", value=s.model_dir)]),
         RadarSimNode(namespace=ns, parameter_overrides=[
             Parameter("map_yaml", value=s.map_yaml), Parameter("rate_hz", value=20.0),
+            Parameter("pose_topic", value="sim_truth_pose" if s.vision else "vehicle_pose"),
             Parameter("unmapped_cells", value=[v for c in s.unmapped for v in c] or [-1, -1])]),
         RadarLocalizerNode(namespace=ns, parameter_overrides=[
             Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
@@ -155,6 +169,7 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[
             Parameter("prior_topic", value="vehicle_pose")]),
         MavlinkBridgeNode(namespace=ns, parameter_overrides=[
             Parameter("url", value=url), Parameter("link_mode", value=s.link_mode),
+            *([Parameter("vision", value="on")] if s.vision else []),
             Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
             Parameter("resolution", value=grid.resolution),
             Parameter("grid_origin_x", value=grid.origin[0]), Parameter("grid_origin_y", value=grid.origin[1]),

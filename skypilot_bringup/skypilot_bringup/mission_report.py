@@ -13,6 +13,16 @@ from typing import Any
 from skypilot.coverage import validate_plan
 from skypilot.grid import Cell, GridMap
 from skypilot.render import focus_sweeps, plot_mission, render_plan
+from skypilot.sim.truth_check import (
+    Percentiles,
+    TrackErrors,
+    TruthEntries,
+    TruthSample,
+    TruthTrack,
+    airborne_window,
+    track_errors,
+    truth_entries,
+)
 
 
 @dataclass
@@ -43,6 +53,11 @@ class MissionReport:
     s_per_cell: float = 0.0
     autopilot: str = ""  # the external autopilot's URL; "" = the simulated vehicle
     ended: str = ""      # why the flight ended before the field was covered ("" = it did not)
+    # what collisions and no-fly entries were counted by: "the estimate" (the flown cells) or
+    # "SIH's truth" (--vision: SIH's own position, take-off to landing; ``truth`` its figures)
+    counted_by: str = "the estimate"
+    outside_entries: int = 0
+    truth: dict[str, Any] = field(default_factory=dict)
 
 
 def fix_errors(fixes: Iterable[tuple[Any, float, float]], cast: Iterable[tuple[Any, float, float]]) -> dict[str, float]:
@@ -53,6 +68,36 @@ def fix_errors(fixes: Iterable[tuple[Any, float, float]], cast: Iterable[tuple[A
         return {}
     return {"fixes": len(errors), "median": errors[len(errors) // 2],
             "p95": errors[min(len(errors) - 1, int(0.95 * len(errors)))], "max": errors[-1]}
+
+
+def _errors(e: TrackErrors) -> dict[str, Any]:
+    def d(p: Percentiles | None) -> dict[str, float] | None:
+        return None if p is None else {"n": p.n, "p50": p.p50, "p95": p.p95, "max": p.max}
+    return {"at_stamp_m": d(e.at_stamp), "at_arrival_m": d(e.at_arrival), "latency_s": d(e.latency_s)}
+
+
+def judged_by_truth(track: Sequence[TruthSample], fixes: Sequence[tuple[int, int, float, float]],
+                    estimates: Sequence[tuple[int, int, float, float]], world: GridMap,
+                    no_fly: frozenset[Cell]) -> tuple[TruthEntries, dict[str, Any]]:
+    """SIH's truth from take-off to landing: its entries into obstacle / no-fly cells and out of
+    the field, the radar localizer's fixes (PX4's vision input) and PX4's estimate against it."""
+    entries = truth_entries(track, world, no_fly)
+    truth, window = TruthTrack(track), airborne_window(track)
+    return entries, {"entries": {"airborne_samples": entries.airborne_samples, "obstacle": entries.obstacle,
+                                 "no_fly": entries.no_fly, "outside": entries.outside,
+                                 "cells": [list(c) for c in entries.cells]},
+                     "localizer": _errors(track_errors(truth, fixes, window)),
+                     "px4_estimate": _errors(track_errors(truth, estimates, window))}
+
+
+def truth_lines(truth: dict[str, Any]) -> list[str]:
+    """The summary's lines for ``MissionReport.truth``."""
+    def fmt(d: dict[str, float] | None, unit: str, scale: float = 1.0) -> str:
+        return "none" if not d else f"p50 {d['p50'] * scale:.3f}, p95 {d['p95'] * scale:.3f}, max {d['max'] * scale:.3f} {unit}"
+    loc, est = truth["localizer"], truth["px4_estimate"]
+    return [f"radar localizer (PX4's vision input) vs SIH's truth: at its scan's instant {fmt(loc['at_stamp_m'], 'm')}; "
+            f"when it arrived {fmt(loc['at_arrival_m'], 'm')}; latency {fmt(loc['latency_s'], 'ms', 1000.0)}",
+            f"PX4's estimate vs SIH's truth (take-off to landing): {fmt(est['at_arrival_m'], 'm')}"]
 
 
 @dataclass(frozen=True)
@@ -95,6 +140,7 @@ def write_outputs(out_dir: Path, report: MissionReport, flown: FlownField, map_y
         "detection_log": flown.detection_log, "obstacle_replans": report.obstacle_replans,
         "reachable_coverage_rate": report.reachable_coverage_rate,
         "map_obstacle_entries": report.map_obstacle_entries,
+        "counted_by": report.counted_by, "outside_entries": report.outside_entries, "truth": report.truth,
     }, indent=2))
 
 
@@ -108,7 +154,9 @@ def print_summary(report: MissionReport, grid: GridMap, out: str, recorded: bool
         print(render_plan(grid, report.trajectory[0], report.trajectory[1:]))
     print(f"flown {len(report.trajectory) - 1} moves in {report.elapsed_s:.1f} s wall: "
           f"CR {report.coverage_rate:.2%}, DR {report.duplicate_rate:.2%}, collisions {report.collisions}, "
-          f"no-fly entries {report.no_fly_entries}, "
+          f"no-fly entries {report.no_fly_entries}"
+          + (f", outside the field {report.outside_entries}" if report.truth else "")
+          + f" (by {report.counted_by}), "
           f"{report.plans} plans, worst localization error {report.max_localization_error_m:.2f} m"
           + (f" (radar fixes vs their scans' poses: median {report.fix_error_m['median']:.3f} m, "
              f"max {report.fix_error_m['max']:.2f} m)" if report.fix_error_m else "") + ", "
@@ -116,6 +164,8 @@ def print_summary(report: MissionReport, grid: GridMap, out: str, recorded: bool
     if report.s_per_cell:
         print(f"  pace: {report.s_per_cell:.2f} s a move ({report.flight_s:.1f} s from the start to the last cell"
               f"{', sim time x' + format(time_scale, 'g') if not report.autopilot else ''})")
+    for line in truth_lines(report.truth) if report.truth else []:
+        print(" ", line)
     for d in report.detections:
         when = (f"detected {d['distance_m']:.1f} m away, " + ("before" if d["detected_before_adjacent"] else "AFTER")
                 + " the vehicle was next to it") if d["detected"] else "NOT DETECTED"
@@ -125,6 +175,6 @@ def print_summary(report: MissionReport, grid: GridMap, out: str, recorded: bool
               f"{report.reachable_coverage_rate:.2%}")
     print(f"wrote {out}/mission.png and {out}/mission.json"
           + (f"; the mission's bag: {out}/bag (skypilot regress {out}/bag --out out/regress)" if recorded else ""))
-    ok = report.covered and report.collisions == 0 and report.no_fly_entries == 0
+    ok = report.covered and report.collisions == 0 and report.no_fly_entries == 0 and report.outside_entries == 0
     print("MISSION COMPLETE" if ok else "MISSION INCOMPLETE" + (f": {report.ended}" if report.ended else ""))
     return ok

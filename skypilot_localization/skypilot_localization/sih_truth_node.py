@@ -55,7 +55,7 @@ class SihTruthNode(Node):
         self.frame_id = v["frame_id"]
         self.silent_after_s = v["silent_after_s"]
         self.latest: TruthPose | None = None
-        self.track: deque[tuple[int, float, float]] = deque(maxlen=100_000)  # (stamp ns, x, y) published
+        self.track: deque[tuple[int, float, float, float]] = deque(maxlen=100_000)  # (stamp ns, x, y, z) published
         self._last_rx = time.monotonic()
         self._started = self._last_rx
         self.health = Health(self)
@@ -98,7 +98,7 @@ class SihTruthNode(Node):
         p.x, p.y, p.z = pose.x, pose.y, pose.z
         o.w, o.x, o.y, o.z = pose.q
         self.latest = pose
-        self.track.append((Time.from_msg(msg.header.stamp).nanoseconds, pose.x, pose.y))
+        self.track.append((Time.from_msg(msg.header.stamp).nanoseconds, pose.x, pose.y, pose.z))
         self.pose_pub.publish(msg)
 
     def _publish_health(self) -> None:
