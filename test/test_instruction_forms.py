@@ -1186,6 +1186,23 @@ SIZED: list = [  # (text, width, height, want): forms that need a field larger t
     ("row two four is the motorway, never overfly it", 30, 30, {K.AVOID: span(0, 24, 29, 24)}),
 ]
 
+SIZED += [  # counted and fractional sides
+    # heldout6 / heldout7 / heldout8 misses (R2), new phrasings: a fraction with a numerator was read as
+    # a half with its numerator unread ("skip the lower two-thirds" skipped the bottom half), the count
+    # after "outermost" was unread, "that side" and a side said after a comma were refused
+    ("skip the lower two-thirds", 12, 12, {K.SKIP: span(0, 0, 11, 7)}),
+    ("search the upper two thirds carefully", 12, 12, {K.FOCUS: span(0, 4, 11, 11)}),
+    ("skip the eastern three quarters", 12, 12, {K.SKIP: span(3, 0, 11, 11)}),
+    ("the outermost two rows on the north side are trees, avoid them", 12, 12, {K.AVOID: span(0, 10, 11, 11)}),
+    ("keep out of the outermost three columns on the east side", 12, 12, {K.AVOID: span(9, 0, 11, 11)}),
+    ("The east boundary has a fence; stay out of the two outermost columns on that side", 12, 12,
+     {K.AVOID: span(10, 0, 11, 11)}),
+    ("avoid the last row, the top one", 8, 12, {K.AVOID: span(0, 11, 7, 11)}),
+    ("skip the last two rows, the bottom ones", 8, 12, {K.SKIP: span(0, 0, 7, 1)}),
+    ("Both side columns are hedges, keep out of them", 12, 8, {K.AVOID: span(0, 0, 0, 7) | span(11, 0, 11, 7)}),
+    ("skip the two side columns", 12, 8, {K.SKIP: span(0, 0, 0, 7) | span(11, 0, 11, 7)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1200,6 +1217,18 @@ def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
 def test_spoken_digits_that_may_say_a_list_are_refused(text: str, w: int, h: int) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, w, h)
+
+
+@pytest.mark.parametrize("text", [
+    "skip the lower two thirds",  # 2/3 of 10 rows is no whole number of rows
+    "avoid the northern four thirds",  # no part of the field
+    "avoid the first column, the easternmost one",  # the first column is the west one
+    "The north edge is wet. Avoid the two outermost columns on that side.",  # columns on a north side
+    "avoid the side rows",  # the sides are east and west
+])
+def test_counted_sides_that_do_not_fit_are_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)
 
 
 # every table above (CASES and the CASES += [...] of each later class of forms), read by one test

@@ -5,7 +5,7 @@ after it, plural lines with a range after them ("rows from 3 to 5", "columns bey
 from __future__ import annotations
 
 from skypilot import regions as R
-from skypilot.instruction.lexicon import _HORIZ, _VERT
+from skypilot.instruction.lexicon import _EXTREME, _HORIZ, _VERT
 from skypilot.instruction.region_base import _ReaderBase
 from skypilot.instruction.region_words import _AXIS_WORDS, _BARE_RELATIVE, _NTH, _RELATIVE, _num
 from skypilot.regions import Region, RegionError
@@ -16,6 +16,7 @@ _MOST_SIDE = {"easterly": "east", "westerly": "west", "northerly": "north", "sou
 _PART_NOUNS = {"half", "halves", "quadrant", "quarter", "part", "portion", "section", "third", "area", "region", "zone"}
 _STRIPS = {"strip", "band", "stripe", "lane", "belt", "corridor"}
 _UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "squares"}
+_SIDE_NOUNS = {"side", "edge", "end", "border", "boundary", "fence", "perimeter"}
 _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
 
 
@@ -51,6 +52,8 @@ class _CountedForms(_ReaderBase):
         rows = noun.startswith("row")
         side, k3 = self._side_after(k2 + 1, rows)
         side = side or self._side_before(j, rows)
+        if not side and not inward:
+            side, k3 = self._apposed_side(k3, rows, t(k))  # "the last row, the northernmost one"
         if not side and rows:
             raise RegionError(f"which rows are the '{t(k)} {noun}'? say 'the top {noun}' or 'the bottom {noun}' "
                               "(rows count from 0 at the south edge)")
@@ -218,10 +221,39 @@ class _CountedForms(_ReaderBase):
         k2 = k + 1 + (t(k + 1) in ("the", "to"))
         k2 += t(k2) == "the"
         k2 += t(k2) in ("far", "very", "extreme")  # "at the far right"
+        if t(k2) in ("that", "this", "same") and t(k2 + 1) in _SIDE_NOUNS:
+            said = self._side_said_before(k)  # "... on that side": the side whose edge was said before
+            return (said, k2 + 2) if said and (said in ("north", "south")) == rows else ("", k)
         side = _VERT.get(t(k2)) or _HORIZ.get(t(k2))
         if not side or (side in ("north", "south")) != rows or t(k2 + 1) in _PART_NOUNS:
             return "", k  # "the first 3 columns of the east half": lines of a part, not of a side
         return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border", "boundary", "fence"))
+
+    def _apposed_side(self, k: int, rows: bool, end: str) -> tuple[str, int]:
+        """The side said after a comma for lines counted from no side: ", the northernmost one",
+        ", the top one(s)", ", the easternmost column": (side, next index), or ("", k). A side that
+        the count cannot start from ("the first column, the easternmost one") is refused."""
+        t = self.tok
+        if t(k) != "," or t(k + 1) != "the":
+            return "", k
+        word = t(k + 2)
+        side = _EXTREME.get(word) or _VERT.get(word) or _HORIZ.get(word) or ""
+        noun = t(k + 3)
+        if not side or noun not in ("one", "ones", "row", "rows", "column", "columns", "line", "lines"):
+            return "", k
+        if (side in ("north", "south")) != rows or noun.startswith(("row", "column")) and noun.startswith("row") != rows:
+            raise RegionError(f"'the {end} {'row' if rows else 'column'}, the {word} {noun}' mixes rows and columns")
+        if not rows and side != ("west" if _FIRST_LAST.get(end) == "first" else "east"):
+            raise RegionError(f"the {end} column counts from the {'west' if end == 'first' else 'east'}, not the {side}; "
+                              "give its number, e.g. 'column 0'")
+        return side, k + 4
+
+    def _side_said_before(self, k: int) -> str:
+        """The one side named with its edge before ``k`` ("along the east boundary", "the north
+        edge"), or "" where none or two different sides were said."""
+        t = self.tok
+        sides = {_VERT.get(t(i)) or _HORIZ.get(t(i)) or "" for i in range(k) if t(i + 1) in _SIDE_NOUNS} - {""}
+        return sides.pop() if len(sides) == 1 else ""
 
     def _side_before(self, j: int, rows: bool) -> str:
         """The side said just before ("east end, last 3 columns"; "the west side: the first two

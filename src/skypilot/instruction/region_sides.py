@@ -35,6 +35,7 @@ from skypilot.regions import Region, RegionError
 _LOCATING = {".", ";", ":", "!", "?", "\n", "in", "at", "is", "are", "on", "within", "inside", "occupies", "occupy",
              "spans", "span", "fills", "fill", "lies", "lie", "sits", "sit", "stands", "stand", "located", "situated"}
 _LINE_WORDS = ("row", "rows", "column", "columns", "col", "cols", "x", "y")
+_FRACTIONS = {"thirds": "third", "quarters": "quarter", "fifths": "fifth", "tenths": "tenth"}  # "two-thirds"
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
 
@@ -146,12 +147,9 @@ class _SideForms(_CountedForms):
         both = self._lines_each_side(j)
         if both is not None:
             return both
-        if lead is not None and t(j + 1) in ("outermost", "outer") and t(j + 2) in ("rows", "columns", "cols") and t(
-            j + 3) in ("on", "at", "along"):  # "the two outermost columns on the left"
-            k = j + 4 + (t(j + 4) == "the")
-            s3 = _VERT.get(t(k)) or _HORIZ.get(t(k))
-            if s3 and t(j + 2).startswith("row") == (s3 in ("north", "south")):
-                return R.edge_rows(s3, lead, w, h), k + 1 + (t(k + 1) in ("side", "edge", "end", "border"))
+        outer = self._outermost_on_side(j)
+        if outer is not None:
+            return outer
         if lead is not None and s2 and t(j + 2) in ("rows", "columns", "cols", "row", "column"):
             # "the two rightmost columns", "the 3 top rows"
             if t(j + 2).startswith("row") != (s2 in ("north", "south")):
@@ -187,6 +185,9 @@ class _SideForms(_CountedForms):
                 return self._side_strip(side, noun, k + 1)
             if noun in ("third", "fifth", "quarter", "tenth"):
                 return self._side_fraction(side, noun), k + 1
+            upper = _num(self.t[k]) if k < len(self.t) else None
+            if upper is not None and t(k + 1) in _FRACTIONS:  # "the lower two-thirds": never a half
+                return self._side_fraction(side, _FRACTIONS[t(k + 1)], upper), k + 2
             if noun in _HALF_NOUNS:
                 self.half_side = side
                 return R.half(side, w, h), k + 1
@@ -310,20 +311,44 @@ class _SideForms(_CountedForms):
             return R.edge_rows(side, n, self.w, self.h), k + 3
         raise RegionError(f"how wide is the {side} {noun}? e.g. 'the {side} {noun}, two cells deep' or 'columns 8 to 9'")
 
-    def _side_fraction(self, side: str, noun: str) -> Region:
-        """"the east third" of a 12-wide field: its 4 eastern columns; refused where the side
-        does not divide ("the east third" of 10 columns is 3 or 4)."""
+    def _side_fraction(self, side: str, noun: str, count: int = 1) -> Region:
+        """"the east third" of a 12-wide field: its 4 eastern columns; "the lower two-thirds" of 12
+        rows: the 8 southern rows; refused where the side does not divide ("the east third" of 10
+        columns is 3 or 4) or the fraction is no proper part ("four thirds")."""
         parts = {"third": 3, "fifth": 5, "quarter": 4, "tenth": 10}[noun]
         n = self.h if side in ("north", "south") else self.w
-        if n % parts:
-            raise RegionError(f"the {side} {noun} of {n} {'rows' if side in ('north', 'south') else 'columns'} "
+        said = f"{count} {noun}s" if count > 1 else noun
+        if not 1 <= count < parts:
+            raise RegionError(f"'the {side} {said}' is not a part of the field; name the lines, e.g. 'columns 7 to 9'")
+        if (n * count) % parts:
+            raise RegionError(f"the {side} {said} of {n} {'rows' if side in ('north', 'south') else 'columns'} "
                               "is not a whole number of them; name them, e.g. 'columns 7 to 9'")
-        return R.edge_rows(side, n // parts, self.w, self.h)
+        return R.edge_rows(side, n * count // parts, self.w, self.h)
+
+    def _outermost_on_side(self, j: int) -> tuple[Region, int] | None:
+        """"the two outermost columns on the left", "the outermost three columns on the east
+        side", "the 2 outer rows on that side" (the side said before): that many edge lines."""
+        t = self.tok
+        first = t(j) in ("outermost", "outer")
+        lead = _num(self.t[j + first]) if j + first < len(self.t) else None
+        if lead is None or (not first and t(j + 1) not in ("outermost", "outer")):
+            return None
+        noun = t(j + 2)
+        if noun not in ("rows", "columns", "cols") or t(j + 3) not in ("on", "at", "along"):
+            return None
+        side, k = self._side_after(j + 3, noun == "rows")
+        return (R.edge_rows(side, lead, self.w, self.h), k) if side else None
 
     def _outermost(self, j: int) -> _Result | _Pass:
-        """"the outermost rows (at the top and bottom)", "the outer columns": both edges."""
+        """"the outermost rows (at the top and bottom)", "the outer columns", "both side columns":
+        both edges (the sides are east and west: "side rows" are no form)."""
         t = self.tok
-        if t(j) not in ("outermost", "outer") or t(j + 1) not in ("rows", "columns", "cols"):
+        if t(j) in ("two", "2") and t(j + 1) == "side" and t(j + 2) in ("columns", "cols"):
+            j += 1  # "the two side columns"
+        elif t(j) == "side" and t(j - 1) not in ("both", "the"):
+            return _Pass.NEXT
+        if t(j) not in ("outermost", "outer", "side") or t(j + 1) not in ("rows", "columns", "cols") or (
+                t(j) == "side" and t(j + 1) == "rows"):
             return _Pass.NEXT
         k = j + 2
         if t(k) in ("at", "on", "along") and t(k + 1) == "the" and t(k + 3) == "and":
