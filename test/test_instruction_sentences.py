@@ -55,6 +55,37 @@ def test_a_count_that_may_be_the_place_is_not_read_as_a_list_count(text):
         kinds(text)
 
 
+READ += [  # the action in a sentence or clause of its own, or said with no verb (heldout6 q006, heldout8 s045,
+    # s078, s123, s129, s149: 6 misses)
+    ("Columns 0 to 1 are a lake. Skip.", {K.SKIP: col(0) | col(1)}),
+    ("Row 9: power cables. Absolutely not.", {K.AVOID: row(9)}),
+    ("Cell (4, 4), the chimney. Never.", {K.AVOID: {(4, 4)}}),
+    ("Quadrant IV. Quick pass.", {K.RAPID: set(R.quadrant(4, W, H).cells)}),  # was a quick pass of the whole field
+    ("Column 6 is a quarry. Not there.", {K.AVOID: col(6)}),
+    ("column 9 no. rest yes.", {K.AVOID: col(9)}),
+    ("Column 2: no. Column 5: yes, carefully.", {K.AVOID: col(2), K.FOCUS: col(5)}),  # column 2 was left unread
+    ("Quadrant II. Search carefully. Avoid row 0.", {K.FOCUS: set(R.quadrant(2, W, H).cells) - row(0), K.AVOID: row(0)}),
+    # a negative subject and a verb of flying in the third person
+    ("Column 4 flooded, nobody goes in.", {K.AVOID: col(4)}),
+    ("The top half is the airfield. Nothing flies over that.", {K.AVOID: set(R.half("north", W, H).cells)}),
+    ("Row 2 is the rifle range: no one enters it.", {K.AVOID: row(2)}),
+    ("Columns 7 to 9: asbestos roofs, nobody goes in, drone included.", {K.AVOID: col(7) | col(8) | col(9)}),
+]
+
+
+def test_an_action_alone_takes_the_place_of_the_sentence_before_only_when_it_names_one():
+    with pytest.raises(InstructionError, match="skip what"):
+        kinds("Row 3 is wet, column 4 is dry. Skip.")  # two places said before: which is skipped is not guessed
+    assert kinds("NO. Not quadrant 1. Avoid it.") == {K.AVOID: set(R.quadrant(1, W, H).cells)}  # a no with no place before
+    assert kinds("No. Search row 3.") == {}  # a no with no place before it forbids nothing new
+    assert kinds("Search row 3, not row 4.") == {K.SKIP: row(4)}  # a negation before its place: as before
+
+
+def test_a_third_person_verb_of_flying_without_a_negative_subject_still_describes():
+    with pytest.raises(InstructionError, match="no action"):
+        kinds("A power line crosses row 3. Search the field.")  # a thing that crosses a place: no task
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

@@ -130,6 +130,7 @@ def _list_count_at(toks: list[Token], i: int) -> bool:
     return j > i + 1 and _word(toks, j) in (":", "-") and plural
 
 
+_CELL_WORDS = {"cell", "cells", "square", "squares", "at", "point", "position", "spot", "location"}
 _NO_LIST_WORDS = {"by", "x", "wide", "deep", "thick", "across", "metres", "meters", "m", "lines", "strips", "bands",
                   "squares", "stripes", "lanes", "blocks", "tiles"}
 _AT_PLACE = {"in", "on", "at", "along", "near", "by", "across", "inside", "around"}
@@ -211,7 +212,10 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
     if _list_count_at(toks, i):
         return i + 1, "a count, not a place"  # "Two no-go zones: column 0 and row 19"
     lead = _word(toks, i - 1)
-    if _number(t) and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS or _counted_at(toks, i)) and i + 1 < len(toks):
+    paired = lead == "," and t.is_num and i >= 2 and toks[i - 2].is_num and (  # "cell 3,4 theres a hot spot":
+        _word(toks, i - 3) in _CELL_WORDS or toks[i - 2].end == toks[i - 1].start == t.start - 1)  # a cell, no count
+    if _number(t) and not paired and (i == 0 or lead in _SENTENCE_ENDS or lead in _COUNT_LEADS or _counted_at(toks, i)) and (
+            i + 1 < len(toks)):
         k = i + 1
         sized = _measure(toks, k) if toks[k].is_num else None
         if sized is not None and sized[1].startswith("a measure"):

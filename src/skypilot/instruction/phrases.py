@@ -7,6 +7,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from skypilot import regions as R
+from skypilot.instruction.clause_ellipsis import elliptic_action, phrases_per_sentence, read_bare_negation
 from skypilot.instruction.errors import ContradictionError, InstructionError
 from skypilot.instruction.lexicon import VOCABULARY, Cat, It
 from skypilot.instruction.phrase_group import _Phrase, _phrases
@@ -86,8 +87,10 @@ def _correct_typos(clean: str, toks: list[Token]) -> tuple[list[Token], list[str
 def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
     """"quadrant II, carefully": a region-only phrase takes the cue-only phrase after it."""
     merged: list[_Phrase] = []
+    per_sentence = phrases_per_sentence(phrases)
     for p in phrases:
         last = merged[-1] if merged else None
+        read_bare_negation(p, last)  # "column 9 no.", "... Absolutely not.": avoid
         if last is not None and _plural_after_own_place(last, p):
             # "Column 2 is sheep, column 3 is cows, avoid both.": "both" is the list, not column 3 alone
             listed = _listed_before(merged)
@@ -98,7 +101,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             last is not None and last.role == "task" and p.role == "task" and last.regions
             and not last.cues and not last.neg_pending and p.cues and not p.regions
             # across a sentence only for "it" or a prohibition: "fire in quadrant I; keep out", "... do not overfly"
-            and (last.sentence == p.sentence or p.pronoun or _forbids(p))
+            and (last.sentence == p.sentence or p.pronoun or _forbids(p) or elliptic_action(last, p, per_sentence))
             and p.marker is None
         ):
             if p.plural:  # "a mast at (1, 8) and a turbine at (8, 1). Avoid both.": the whole list

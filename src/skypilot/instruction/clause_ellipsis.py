@@ -1,0 +1,53 @@
+"""Stage 5 (part): actions said without a verb of their own, or in a sentence of their own.
+
+* A negation alone after a place, as the rest of its clause ("column 9 no.", "Row 3: never.",
+  "quadrant II, absolutely not") or as a sentence of its own after a sentence that names a place
+  ("... the 4 by 4 block in the north-east corner. Absolutely not.", "Not there."), forbids the
+  place: read as avoid (the one reading that never flies where a "no" may forbid).
+* An action alone in a sentence ("Skip.", "Quick pass.", "Search carefully.") after a sentence
+  whose only phrase names a place with no action ("The three eastern columns are sea. Skip.") is
+  the action of that place. Only when that sentence names exactly one such phrase (a phrase may
+  list places: "rows 2 and 4"); else nothing changes (refused or read as before).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from skypilot.instruction.lexicon import Cat, It
+from skypilot.instruction.phrase_group import _Phrase
+
+_BARE = {It.REGION, It.NEG, It.CONN, It.PRONOUN, It.ASIDE}
+
+
+def read_bare_negation(p: _Phrase, last: _Phrase | None) -> None:
+    """``p`` with a negation alone after its place, or alone after ``last``, a place with no action
+    in its sentence or the one before, read as an avoid cue (see the module)."""
+    if p.role != "task" or p.cues or not p.neg_pending or p.excepts or p.marker is not None or p.has_unknown:
+        return
+    if not p.regions and (last is None or last.role != "task" or not last.regions or last.cues or last.neg_pending
+                          or p.sentence - last.sentence not in (0, 1)):
+        return  # "NO. Not quadrant 1. Avoid it.": a no with no place said before it is read as before
+    kinds = [x.kind for x in p.items if x.kind is not It.CONN]
+    if not kinds or kinds[-1] is not It.NEG or any(k not in _BARE for k in kinds):
+        return
+    if It.REGION in kinds and kinds.index(It.REGION) > kinds.index(It.NEG):
+        return  # "not row 3, ...": a negation before its place is read as before
+    p.cues = [(Cat.AVOID, False, True)]
+    p.neg_pending = False
+
+
+def phrases_per_sentence(phrases: list[_Phrase]) -> Counter[int]:
+    return Counter(q.sentence for q in phrases)
+
+
+def elliptic_action(last: _Phrase, p: _Phrase, per_sentence: Counter[int]) -> bool:
+    """``p`` is an action alone in its sentence and ``last`` the only phrase of the sentence before,
+    a place with no action: ``p``'s action is ``last``'s."""
+    return (p.role == last.role == "task" and bool(p.cues) and not p.regions and not p.pronoun and not p.excepts
+            and not p.neg_pending and not p.has_unknown and p.marker is None and bool(last.regions)
+            and not last.cues and last.sentence == p.sentence - 1
+            and per_sentence[p.sentence] == 1 and per_sentence[last.sentence] == 1)
+
+
+__all__ = ["elliptic_action", "phrases_per_sentence", "read_bare_negation"]
