@@ -1203,6 +1203,19 @@ SIZED += [  # counted and fractional sides
     ("skip the two side columns", 12, 8, {K.SKIP: span(0, 0, 0, 7) | span(11, 0, 11, 7)}),
 ]
 
+SIZED += [  # rectangles by their corners in words
+    # heldout6 / heldout8 misses (R2), new phrasings: corners said with "cell" before them were read as
+    # the two corner cells alone ("avoid the area from cell 2,2 to cell 4,6" flew the 13 cells between:
+    # a safety hole), "until" between corners and "whose corners are" were refused
+    ("search the block from cell 5,5 to cell 7,7 carefully", 12, 12, {K.FOCUS: span(5, 5, 7, 7)}),
+    ("avoid the area from cell 2,2 to cell 4,6", 12, 12, {K.AVOID: span(2, 2, 4, 6)}),
+    ("avoid from cell (1,1) to cell (3,3)", 12, 12, {K.AVOID: span(1, 1, 3, 3)}),
+    ("the box between cell 1,1 and cell 3,3 is off limits", 12, 12, {K.AVOID: span(1, 1, 3, 3)}),
+    ("avoid cells 1,10 until 5,10", 12, 12, {K.AVOID: span(1, 10, 5, 10)}),
+    ("keep out of the rectangle whose corners are (6,6) and (8,9)", 12, 12, {K.AVOID: span(6, 6, 8, 9)}),
+    ("avoid cells 3,3 through 5,5 as one block", 12, 12, {K.AVOID: span(3, 3, 5, 5)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:

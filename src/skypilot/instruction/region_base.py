@@ -32,6 +32,7 @@ _COMPASS_ENDS = dict.fromkeys(("north", "northward", "northwards", "above", "upw
 _COMPASS_ENDS.update(dict.fromkeys(("south", "southward", "southwards", "below", "downwards"), ("y", False)))
 _COMPASS_ENDS.update(dict.fromkeys(("east", "eastward", "eastwards"), ("x", True)))
 _COMPASS_ENDS.update(dict.fromkeys(("west", "westward", "westwards"), ("x", False)))
+_CELL_NOUNS = ("cell", "square", "point", "position", "spot")  # a noun of one cell before its coordinates
 _SIZE_UNITS = ("cell", "square")  # "a 3-cell by 3-cell block"
 _WAY_TO = ("up", "down", "right", "left", "over", "across", "all", "the", "way", "through", "on")
 _OFFSET_WAYS = {"across": "x", "along": "x", "east": "x", "right": "x", "over": "x", "up": "y", "north": "y"}
@@ -82,7 +83,10 @@ class _ReaderBase:
 
     def corner_cell(self, i: int) -> tuple[tuple[int, int], int] | None:
         """A rectangle's corner at ``i``: a cell, or a bare pair "2,2" (only where a corner is
-        expected: after "from" / "between" / "box", with a second corner to pair it)."""
+        expected: after "from" / "between" / "box", with a second corner to pair it), either
+        after a noun of one cell ("from cell 5,5 to cell 7,7")."""
+        i += self.tok(i) in _CELL_NOUNS and (self.tok(i + 1) in ("(", "[") or _num(self.t[i + 1] if i + 1 < len(self.t) else None)
+                                              is not None)
         c = self.cell(i)
         if c is not None or self.tok(i + 1) != ",":
             return c
@@ -377,7 +381,15 @@ class _ReaderBase:
         if far > k and self.cell(far):
             c2, k2 = self.cell(far)  # type: ignore[misc]
             return R.rectangle(c1, c2, self.w, self.h), k2
-        if self.tok(k) in ("to", "-", "through", "thru", "until", "till") and self.cell(k + 1):
-            c2, k2 = self.cell(k + 1)  # type: ignore[misc]
-            return R.rectangle(c1, c2, self.w, self.h), k2
+        second = self.second_corner(k)
+        if second is not None:  # "(1,1) to (3,3)", "cell (1,1) to cell (3,3)"
+            return R.rectangle(c1, second[0], self.w, self.h), second[1]
         return R.cell(c1, self.w, self.h), k
+
+    def second_corner(self, k: int) -> tuple[tuple[int, int], int] | None:
+        """A rectangle's far corner after its first: "to (3,3)", "until cell 5,10", "through
+        4,6" at ``k`` ((cell, next index)), or None. Two cells joined by "to" are never two cells."""
+        if self.tok(k) not in ("to", "-", "through", "thru", "until", "till"):
+            return None
+        j = k + 1 + (self.tok(k + 1) in _CELL_NOUNS)
+        return self.cell(j) or (self.corner_cell(j) if self.tok(k) != "-" or j > k + 1 else None)

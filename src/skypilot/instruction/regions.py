@@ -84,6 +84,8 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
                 return R.half_of(half, inner[0]), inner[1]
         if not isinstance(region, Region):
             return r
+        if region.name.startswith("rectangle") and _as_block(self.tok(k), self.tok(k + 1), self.tok(k + 2)):
+            k += 3  # "cells (2,7) to (4,8) as a block": the rectangle they span, said again
         k = self._said_inclusive(k)
         return self._restricted(region, i, k) or self._located(region, k) or self._with_neighbours(region, k) or (region, k)
 
@@ -210,10 +212,10 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
                 raise RegionError("a region bounded by cells needs two opposite corners, e.g. 'bounded by (1, 1) and (4, 6)'")
             return None
         if a in ("rectangle", "box") :
-            k = j + 1 + (t(j + 1) in ("from", "between", "with", "spanning"))
+            k = j + 1 + (t(j + 1) in ("from", "between", "with", "spanning", "whose"))
             k += 2 * (t(k) in ("bounded", "bounds", "delimited", "defined", "enclosed") and t(k + 1) == "by")
             k += t(k) in ("corners", "corner", "opposite")
-            k += t(k) in ("corners", "at", "of")
+            k += t(k) in ("corners", "at", "of", "are")  # "the rectangle whose corners are A and B"
             if self.corner_cell(k):
                 c1, k = self.corner_cell(k)  # type: ignore[misc]
                 k += t(k) in ("to", "and", "-", ",", "through")
@@ -248,6 +250,9 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             if x is not None:
                 k2 += t(k2) in (",", "and", "-", "/", ";", "comma")  # "cell 3, 4", "cell 3-4", "cell 3/4"
                 y, k3 = self.signed(k2)
+                far = self.second_corner(k3) if y is not None else None
+                if far is not None:  # "from cell 5,5 to cell 7,7", "cells 1,10 until 5,10": a rectangle
+                    return R.rectangle((x, y), far[0], w, h), far[1]  # type: ignore[arg-type]
                 if y is not None:
                     return R.cell((x, y), w, h), k3
                 if a == "cell":
@@ -274,7 +279,7 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         if self.tok(j - 1) not in ("cells", "squares", "area", "zone", "block", "region"):
             return None
         first = self.corner_cell(j)
-        second = self.corner_cell(first[1] + 1) if first and self.tok(first[1]) in ("to", "-", "through", "thru") else None
+        second = self.second_corner(first[1]) if first else None
         return (R.rectangle(first[0], second[0], self.w, self.h), second[1]) if first and second else None
 
     def _read_named(self, j: int) -> _Result:
@@ -381,6 +386,11 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
             return R.Region("the border of the field", ring.cells), k  # "the outer ring of cells"
         return None
+
+
+def _as_block(a: str, b: str, c: str) -> bool:
+    """"as a block" / "as one rectangle" after a rectangle's corners."""
+    return a == "as" and b in ("a", "an", "one", "the") and c in _BLOCK_NOUNS | {"rectangle", "whole", "unit"}
 
 
 def _ring(cells: frozenset) -> frozenset:
