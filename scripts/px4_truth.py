@@ -36,6 +36,7 @@ from dataclasses import asdict, dataclass, field
 EARTH_RADIUS_M = 6378137.0
 TRUTH_GLOBAL = "vehicle_global_position_groundtruth"
 TRUTH_LOCAL = "vehicle_local_position_groundtruth"
+ESTIMATE_GLOBAL = "vehicle_global_position"  # PX4's own estimate
 NAV_STATE_OFFBOARD = 14  # vehicle_status.nav_state
 
 
@@ -121,6 +122,28 @@ def truth_points(ulg_path: str, origin: tuple[float, float], min_height_m: float
     return list(zip(east[air].tolist(), north[air].tolist()))
 
 
+def estimate_error(ulg_path: str, min_height_m: float) -> dict | None:
+    """PX4's horizontal estimate (``vehicle_global_position``) against SIH's truth at the same
+    instants, while airborne: {samples, p50_m, p95_m, max_m}; None without an estimate."""
+    from pyulog import ULog
+    import numpy as np
+    ulog = ULog(ulg_path, [TRUTH_GLOBAL, TRUTH_LOCAL, ESTIMATE_GLOBAL])
+    topics = {d.name: d.data for d in ulog.data_list if d.multi_id == 0}
+    if ESTIMATE_GLOBAL not in topics:
+        return None
+    est, gp, lp = topics[ESTIMATE_GLOBAL], topics[TRUTH_GLOBAL], topics[TRUTH_LOCAL]
+    t = est["timestamp"]
+    air = np.interp(t, lp["timestamp"], -lp["z"]) > min_height_m
+    if not air.any():
+        return None
+    lat, lon = np.interp(t, gp["timestamp"], gp["lat"]), np.interp(t, gp["timestamp"], gp["lon"])
+    north = EARTH_RADIUS_M * np.radians(est["lat"] - lat)
+    east = EARTH_RADIUS_M * np.cos(np.radians(lat)) * np.radians(est["lon"] - lon)
+    err = np.hypot(north, east)[air]
+    return {"samples": int(err.size), "p50_m": round(float(np.percentile(err, 50)), 3),
+            "p95_m": round(float(np.percentile(err, 95)), 3), "max_m": round(float(err.max()), 3)}
+
+
 def _pair(text: str, what: str, kind=float):
     try:
         a, b = (kind(v) for v in text.split(","))
@@ -183,13 +206,17 @@ def main(argv: list[str] | None = None) -> int:
         no_fly |= {_pair(c, "--no-fly", int) for c in args.no_fly}
         points = truth_points(args.ulg, _origin(args), args.min_height, args.offboard_only)
         report = classify(points, grid, no_fly)
+        error = estimate_error(args.ulg, args.min_height)
     except TruthInputError as exc:
         print(f"px4_truth: {exc}", file=sys.stderr)
         return 2
     if args.json:
-        print(json.dumps({**asdict(report), "entries": report.entries}))
+        print(json.dumps({**asdict(report), "entries": report.entries, "estimate_error": error}))
     else:
         print(f"{args.ulg}: {report.line()}")
+        if error:
+            print(f"PX4's estimate vs the truth (airborne, horizontal, {error['samples']} samples): "
+                  f"p50 {error['p50_m']:.3f} m, p95 {error['p95_m']:.3f} m, max {error['max_m']:.3f} m")
     return 1 if report.entries else 0
 
 

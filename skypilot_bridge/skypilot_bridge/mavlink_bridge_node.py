@@ -226,13 +226,15 @@ class MavlinkBridgeNode(LifecycleNode):
         st = bridge.status()
         if not bridge.link.locked or not st.connected:
             return "no autopilot HEARTBEAT with telemetry"
+        if bridge.flies_on_vision and bridge.params_checked:
+            return ""  # PX4's position comes from the vision the node streams once configured
         if st.home_known and math.isnan(st.position_enu[0]) and not bridge.estimate.valid():
             return "no horizontal position from the autopilot yet (its estimator is starting)"
         if not st.home_known or math.isnan(st.position_enu[0]):
             return "no HOME_POSITION / local position from the autopilot"
         if not bridge.params_checked:
             return "PX4 parameter check not done"
-        return ""
+        return bridge.vision_pending()
 
     def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Activate the lifecycle publishers, then accept plans; a fault fails the transition
@@ -477,16 +479,19 @@ class MavlinkBridgeNode(LifecycleNode):
         if bridge is None or not self._active:
             return
         st = bridge.status()
-        if not st.home_known or math.isnan(st.position_enu[0]):
-            return
         stamp = self.get_clock().now().to_msg()
-        pose = PoseStamped()
-        pose.header.stamp, pose.header.frame_id = stamp, self.frame_id
-        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = st.position_enu
         w, x, y, z = st.attitude_enu
-        q = pose.pose.orientation
-        q.w, q.x, q.y, q.z = w, x, y, z
-        self.pose_pub.publish(pose)
+        # the attitude flows before PX4 has a position: with vision the localizer needs it to
+        # make the poses PX4's position will come from (its yaw is PX4's magnetometer's)
+        if st.home_known and not math.isnan(st.position_enu[0]):
+            pose = PoseStamped()
+            pose.header.stamp, pose.header.frame_id = stamp, self.frame_id
+            pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = st.position_enu
+            q = pose.pose.orientation
+            q.w, q.x, q.y, q.z = w, x, y, z
+            self.pose_pub.publish(pose)
+        elif not bridge.flies_on_vision or not bridge.attitude_heard:
+            return
         att = QuaternionStamped()
         att.header.stamp, att.header.frame_id = stamp, self.frame_id
         att.quaternion.w, att.quaternion.x, att.quaternion.y, att.quaternion.z = w, x, y, z

@@ -315,6 +315,11 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
                 except Exception:
                     log.exception("progress callback failed")
 
+    @property
+    def attitude_heard(self) -> bool:
+        """An ATTITUDE came from the autopilot (``status().attitude_enu`` is its, not the default)."""
+        return math.isfinite(self._yaw_ned)
+
     def position_enu(self) -> tuple[float, float, float] | None:
         """The vehicle in field ENU; None without a home or a position, or while disarmed
         before the autopilot fuses a horizontal position (PX4's estimate then walks off by

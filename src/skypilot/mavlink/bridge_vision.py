@@ -40,6 +40,7 @@ class VisionStream:
     """What was decided, sent and refused; the clock is the caller's (monotonic seconds)."""
 
     def __init__(self) -> None:
+        self.decided = False  # EKF2_EV_CTRL read (auto) and the origin sent, or vision not wanted
         self.wanted = False
         self.reason = ""
         self.origin: GeoPoint | None = None
@@ -79,20 +80,34 @@ class BridgeVision:
         """At connect: decide whether to stream, and send the global origin if so (once per
         bridge: a second origin while PX4 fuses vision would move its local frame)."""
         cfg = self.config.vision
-        if cfg.mode == "off" or self.vision.origin is not None:
+        if cfg.mode == "off" or self.vision.decided:
             return
         ev_ctrl = read_param(self.link, "EKF2_EV_CTRL") if cfg.mode == "auto" else None
         wanted, reason = vision_wanted(cfg.mode, ev_ctrl)
         origin = GeoPoint(self.config.origin_lat, self.config.origin_lon, cfg.origin_alt_m)
         with self._lock:
             self.vision.wanted, self.vision.reason = wanted, reason
-            if not wanted:
-                log.info(reason)
-                return
-            self.vision.origin, self.vision.origin_sent_at = origin, time.monotonic()
-        self.link.send(origin_message(self.link.mav, self.link.target_system, origin))
-        log.info("%s; global origin %.7f, %.7f, %.1f m sent", reason, origin.lat_deg,
-                 origin.lon_deg, origin.alt_m)
+            if wanted:
+                self.vision.origin, self.vision.origin_sent_at = origin, time.monotonic()
+        if wanted:
+            self.link.send(origin_message(self.link.mav, self.link.target_system, origin))
+            log.info("%s; global origin %.7f, %.7f, %.1f m sent", reason, origin.lat_deg,
+                     origin.lon_deg, origin.alt_m)
+        else:
+            log.info(reason)
+        self.vision.decided = True
+
+    def vision_pending(self) -> str:
+        """Why configure must wait for the vision set-up ("" when done or vision is off)."""
+        if self.config.vision.mode == "off" or self.vision.decided:
+            return ""
+        return "vision set-up (EKF2_EV_CTRL, the global origin) not done"
+
+    @property
+    def flies_on_vision(self) -> bool:
+        """The autopilot's position will come from the poses this bridge sends: it has none
+        before they flow, so nothing may wait for it before the bridge streams."""
+        return self.vision.wanted
 
     def _on_global_origin(self, msg) -> None:  # link thread
         origin = self.vision.origin
