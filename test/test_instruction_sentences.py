@@ -12,6 +12,7 @@ from test_instruction_forms import H, W, kinds  # cells by non-default kind, on 
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError
+from skypilot.instruction.llm_parser import InstructionReader
 from skypilot.mission import DirectiveKind as K
 
 
@@ -84,6 +85,31 @@ def test_an_action_alone_takes_the_place_of_the_sentence_before_only_when_it_nam
 def test_a_third_person_verb_of_flying_without_a_negative_subject_still_describes():
     with pytest.raises(InstructionError, match="no action"):
         kinds("A power line crosses row 3. Search the field.")  # a thing that crosses a place: no task
+
+
+READ += [  # phrases a person reads as one thing, not a contradiction (heldout8 s007, s101: 2 misses)
+    # the rest with its own manner after a comma is its own task ("skip row 9, the rest normally" skipped it all)
+    ("no-fly rows 0 to 1, rest normal", {K.AVOID: row(0) | row(1)}),
+    ("skip row 9, the rest normally", {K.SKIP: row(9)}),
+    ("No go in columns 8 to 9, rest fast.", {K.AVOID: col(8) | col(9), K.RAPID: set(R.columns(0, 7, W, H).cells)}),
+    ("Eagle 2 roger, skip column 4, rest normal.", {K.SKIP: col(4)}),  # "roger" after a call sign
+    # dictation without punctuation: each place takes the actions said right after it
+    ("column zero to two skip column three to five search carefully",
+     {K.SKIP: set(R.columns(0, 2, W, H).cells), K.FOCUS: set(R.columns(3, 5, W, H).cells)}),
+    ("row 1 avoid row 2 fly fast", {K.AVOID: row(1), K.RAPID: row(2)}),
+    ("quadrant one search carefully quadrant two skip",
+     {K.FOCUS: set(R.quadrant(1, W, H).cells), K.SKIP: set(R.quadrant(2, W, H).cells)}),
+    # someone else has it covered: not ours to search
+    ("Skip row 5; the ground team has it covered.", {K.SKIP: row(5)}),
+    ("Quadrant II: the boat crews have it covered.", {K.SKIP: set(R.quadrant(2, W, H).cells)}),  # was a cover
+    ("Search row 3, the dog team has row 4 covered.", {K.SKIP: row(4)}),  # row 4 was searched
+]
+
+
+def test_covered_without_someone_having_it_and_dictation_with_a_negation_read_as_before():
+    assert kinds("Make sure row 7 is covered.") == {}  # covered, as asked: a search
+    with pytest.raises(InstructionError, match="no action"):  # a negation in the run: not split, refused as before
+        InstructionReader("rules")("row 1 do not enter row 2 fly fast", W, H)  # (the node's path, with its guard)
 
 
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])

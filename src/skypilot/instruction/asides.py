@@ -51,7 +51,7 @@ _NAME_VERBS = {"is", "was", "has", "will", "reports", "says", "needs", "are"}  #
 _AREA_WORDS = {"strip", "strips", "band", "bands", "stripe", "lane", "patch", "block", "blocks", "square", "squares",
                "area", "areas", "zone", "zones", "section", "corridor", "radius", "circle", "box", "rectangle", "part",
                "region", "sector", "portion", "stretch", "swath", "margin"}
-_CALL_WORDS = {"here", "calling", "reporting", "speaking", ":"}
+_CALL_WORDS = {"here", "calling", "reporting", "speaking", ":", "copy", "copies", "roger", "acknowledges"}
 _ADDRESSEES = {"drone", "pilot", "operator", "uav", "base", "control", "command", "all", "everyone", "team",
                "aircraft", "copter", "air"}
 _COUNT_LEADS = {",", ":", "is", "are", "was", "were", "with", "has", "have", "had", "saw", "see", "seen",

@@ -8,6 +8,10 @@
   whose only phrase names a place with no action ("The three eastern columns are sea. Skip.") is
   the action of that place. Only when that sentence names exactly one such phrase (a phrase may
   list places: "rows 2 and 4"); else nothing changes (refused or read as before).
+* Dictation without punctuation, "rows 0 to 4 search carefully rows 5 to 9 fly fast": where a
+  place with no action is followed, in the same sentence, by a phrase with actions both before and
+  after its own place (and no negation or connective), the actions before that place are the
+  first place's: each place takes the actions said right after it.
 """
 
 from __future__ import annotations
@@ -50,4 +54,29 @@ def elliptic_action(last: _Phrase, p: _Phrase, per_sentence: Counter[int]) -> bo
             and per_sentence[p.sentence] == 1 and per_sentence[last.sentence] == 1)
 
 
-__all__ = ["elliptic_action", "phrases_per_sentence", "read_bare_negation"]
+def split_dictation(last: _Phrase, p: _Phrase) -> None:
+    """Move the actions ``p`` says before its place onto ``last`` (see the module) where they belong."""
+    if (last.role != "task" or p.role != "task" or not last.regions or last.cues or last.neg_pending or last.excepts
+            or last.sentence != p.sentence or not p.regions or p.excepts or p.marker is not None):
+        return
+    kinds = {x.kind for x in p.items}
+    cues = [x for x in p.items if x.kind is It.CUE]
+    if It.NEG in kinds or It.CONN in kinds or It.UNKNOWN in kinds or len(cues) != len(p.cues):
+        return
+    places = [x.start for x in p.items if x.kind is It.REGION]
+    if not places:
+        return  # a place that a pronoun stands for
+    before = [x for x in cues if x.start < min(places)]
+    if not before or not any(x.start > max(places) for x in cues):
+        return
+    moved = [(Cat(x.value), False, x.verb) for x in before]
+    if any(c not in p.cues for c in moved):
+        return
+    for c in moved:
+        p.cues.remove(c)
+    last.cues = moved
+    last.items = last.items + before
+    p.items = [x for x in p.items if x not in before]
+
+
+__all__ = ["elliptic_action", "phrases_per_sentence", "read_bare_negation", "split_dictation"]

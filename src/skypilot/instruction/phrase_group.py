@@ -84,7 +84,10 @@ def _mark_splits(items: list[Item]) -> None:
             cue.kind is It.CUE and cue.value in (Cat.FOCUS, Cat.RAPID) and (not cue.verb or it.value == "and")
         )  # "search the top half, but / and the north-west quadrant quickly", ", and give row 8 a careful
         # search": a second task, not an exception
-        if regions and cue is not None and cue.kind is It.CUE and (cue.value in (Cat.AVOID, Cat.SKIP) or contrast) and (
+        rest = it.value == "," and regions > 0 and all(  # "no-go rows 0 to 2, rest standard": the rest's own task
+            x.value is Special.REST for x in items[i + 1:k] if x.kind is It.REGION)
+        if regions and cue is not None and cue.kind is It.CUE and (cue.value in (Cat.AVOID, Cat.SKIP) or contrast
+                                                                   or rest) and (
             not cue.verb or not cue.prefix  # "(2, 5) is a no-go", "quadrant II: keep off"
         ):
             it.prefix = True

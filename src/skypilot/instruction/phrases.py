@@ -7,7 +7,12 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from skypilot import regions as R
-from skypilot.instruction.clause_ellipsis import elliptic_action, phrases_per_sentence, read_bare_negation
+from skypilot.instruction.clause_ellipsis import (
+    elliptic_action,
+    phrases_per_sentence,
+    read_bare_negation,
+    split_dictation,
+)
 from skypilot.instruction.errors import ContradictionError, InstructionError
 from skypilot.instruction.lexicon import VOCABULARY, Cat, It
 from skypilot.instruction.phrase_group import _Phrase, _phrases
@@ -91,6 +96,8 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
     for p in phrases:
         last = merged[-1] if merged else None
         read_bare_negation(p, last)  # "column 9 no.", "... Absolutely not.": avoid
+        if last is not None:
+            split_dictation(last, p)  # "rows 0 to 4 search carefully rows 5 to 9 fly fast"
         if last is not None and _plural_after_own_place(last, p):
             # "Column 2 is sheep, column 3 is cows, avoid both.": "both" is the list, not column 3 alone
             listed = _listed_before(merged)
