@@ -1216,6 +1216,20 @@ SIZED += [  # rectangles by their corners in words
     ("avoid cells 3,3 through 5,5 as one block", 12, 12, {K.AVOID: span(3, 3, 5, 5)}),
 ]
 
+SIZED += [  # a place said once and named again: by its extent, as the rest of a part, as "that box"
+    # heldout6 / heldout7 misses (R2), new phrasings: "spans columns A to B and rows C to D" was the two
+    # bands (a rectangle meant), "the rest of the south half" was the rest of the field, "that box"
+    # after a rectangle was refused (a rectangle needs two corners)
+    ("the wreck spans rows 3 to 4 and columns 1 to 2; search it carefully", 12, 12, {K.FOCUS: span(1, 3, 2, 4)}),
+    ("the marquee occupies columns 5 to 7 and rows 8 to 9, never fly over it", 12, 12, {K.AVOID: span(5, 8, 7, 9)}),
+    ("skip quadrant I, search the rest of the north half carefully", 12, 12,
+     {K.SKIP: span(6, 6, 11, 11), K.FOCUS: span(0, 6, 5, 11)}),
+    ("avoid (0,0) to (2,2). The rest of the south half gets a quick pass.", 12, 12,
+     {K.AVOID: span(0, 0, 2, 2), K.RAPID: span(0, 0, 11, 5) - span(0, 0, 2, 2)}),
+    ("the debris lies in x 3 to 6, y 2 to 4. Search that box carefully.", 12, 12, {K.FOCUS: span(3, 2, 6, 4)}),
+    ("The pen is x 1 to 2, y 1 to 2; keep out of that rectangle", 12, 12, {K.AVOID: span(1, 1, 2, 2)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1242,6 +1256,21 @@ def test_spoken_digits_that_may_say_a_list_are_refused(text: str, w: int, h: int
 def test_counted_sides_that_do_not_fit_are_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize("text", [
+    "avoid the fire perimeter",  # the border of a fire, not of the field (was: the field's border)
+    "search the flood boundary carefully",
+    "avoid that box",  # no rectangle said before
+    "skip the north half, then skip the rest of the north half",  # nothing is left of it
+])
+def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)
+
+
+def test_the_field_border_is_still_read() -> None:
+    assert kinds("fly the perimeter slowly") == {K.FOCUS: box(0, 0, 9, 9) - box(1, 1, 8, 8)}
 
 
 # every table above (CASES and the CASES += [...] of each later class of forms), read by one test

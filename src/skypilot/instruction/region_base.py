@@ -229,10 +229,15 @@ class _ReaderBase:
     def place_before(self, j: int) -> Region | None:
         """The place said last before token ``j`` (read as the lexer reads: left to right, each
         place once), or None; a pronoun's place ("centred on it", "all of it")."""
+        places = self.places_before(j)
+        return places[-1] if places else None
+
+    def places_before(self, j: int) -> list[Region]:
+        """The places said before token ``j``, in order (none while already looking back)."""
         if self.looking_back:
-            return None
+            return []
         self.looking_back = True  # a pronoun read on the way back names no place of its own
-        last: Region | None = None
+        places: list[Region] = []
         i = 0
         try:
             while i < j:
@@ -243,11 +248,12 @@ class _ReaderBase:
                 if found is None or found[1] > j:
                     i += 1
                     continue
-                last = found[0] if isinstance(found[0], Region) else last
+                if isinstance(found[0], Region):
+                    places.append(found[0])
                 i = found[1]
         finally:
             self.looking_back = False
-        return last
+        return places
 
     def depth(self, j: int) -> tuple[int, int] | None:
         """"two cells deep" / "3 rows wide" / "2 deep" at ``j``: (count, next index)."""

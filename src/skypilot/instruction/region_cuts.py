@@ -14,6 +14,8 @@ _COPULAS = {"is", "are", "was", "were", "has", "have", "must", "should", "can", 
 _AROUND = {"around", "round", "surrounding", "about", "next", "adjacent", "beside", "bordering", "touching"}
 _NEIGHBOURS = {"neighbours", "neighbors", "neighbour", "neighbor"}  # the cells touching it: one cell around
 _VAGUE = {"surroundings", "surrounds", "vicinity", "nearby", "environs", "around"}  # how far is not said: refused
+# "the pit spans columns 10 to 19 and rows 0 to 6": one place, so the two ranges cut each other
+_EXTENT_VERBS = {"spans", "span", "spanning", "occupies", "occupy", "occupying", "fills", "fill", "filling"}
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 
 
@@ -113,7 +115,7 @@ class _CutForms(_ReaderBase):
         opens = t(j - 1) in ("", ".", ";", ":", "!", "?", "\n")
         comma = t(k) == "," and (t(k + 1) == "where" or opens and (t(k + 1) in ("in", "within", "inside") or t(k + 1) in _RELATIVE))
         k += comma  # "the north, where y is over 6", "South of row 2, in columns 0-3, is the pit"
-        link = t(k) if t(k) in _CUT_LINKS else ""
+        link = t(k) if t(k) in _CUT_LINKS or t(k) == "and" and t(j - 1) in _EXTENT_VERBS else ""
         if not axis or (not link and t(k) not in _RELATIVE):
             return None
         try:

@@ -37,6 +37,8 @@ from skypilot.regions import Region, RegionError
 __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
 _EXCEPT_WORDS = {"except", "but", "apart", "save", "excluding", "besides", "minus", "bar", "other"}
+_THING_NOUNS = {"fire", "wildfire", "blaze", "flood", "spill", "plume", "smoke", "crowd", "cordon", "exclusion", "blast",
+                "pond", "lake", "wood", "forest", "quarry", "pit", "building", "house", "barn", "yard", "village"}
 _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
 
@@ -225,6 +227,9 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             axes = self._read_axis_range(k) if t(k) in ("x", "y") else None  # "the rectangle x 0-4, y 15-19"
             if isinstance(axes, tuple) and isinstance(axes[0], Region) and axes[0].name.startswith("rectangle"):
                 return axes
+            said = self.place_before(j) if t(j - 1) in ("that", "this", "same") and k == j + 1 else None
+            if said is not None and _is_box(said):
+                return said, j + 1  # "x 3 to 6, y 2 to 4. Search that box": the rectangle said before
             raise RegionError("a rectangle needs two corners, e.g. 'from (1, 1) to (4, 6)'")
         offset = self.offset_cell(j + (a in ("cell", "point", "position", "location", "spot", "square")))
         if offset is not None:  # "the square 4 across and 13 up", "cell 2 east 5 north"
@@ -337,6 +342,12 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             k = j + 1 + (a in ("remaining", "other"))
             if t(k) == "of" and t(k + 1) == "the":
                 k += 3 if t(k + 2) in ("field", "map", "grid", "area", "quadrants") else 0
+            part = self.part_after(k) if a in ("rest", "remainder") and not self.looking_back else None
+            if part is not None:  # "the rest of the south half": that part less the places said before
+                said = frozenset().union(*(p.cells for p in self.places_before(j)))
+                if not part[0].cells - said:
+                    raise RegionError(f"nothing is left of {part[0].name} after the places said before it")
+                return Region(f"the rest of {part[0].name}", part[0].cells - said), part[1]
             return Special.REST, k
         if a in ("outside", "beyond", "past"):
             k = j + 1 + (t(j + 1) == "of")
@@ -369,7 +380,7 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             a == "edge" and t(j + 1) == "of" and t(j + 2) == "the" and t(j + 3) in ("field", "map", "grid", "area")
         )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME) | {"they", "it", "which", "that", "who"} and not (
             a in ("border", "borders") and t(j + 1) in ("the", "on", "onto") and (t(j - 1).isdigit() or t(j - 1) in _LINE_NOUNS)
-        ):  # "rows 8 and 9 border the airfield": a verb
+        ) and not _thing_border(t(j - 1)):  # "rows 8 and 9 border the airfield": a verb
             # "avoid the border": every edge cell ("the north border" is read as an edge before; "they border" is a verb)
             k = j + 1 + (t(j + 1) == "cells")
             if t(k) == "of" and t(k + 1) == "the" and t(k + 2) in ("field", "map", "grid", "area"):
@@ -386,6 +397,19 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             ring = R.union([R.edge_rows(s, 1, w, h) for s in ("north", "south", "east", "west")])
             return R.Region("the border of the field", ring.cells), k  # "the outer ring of cells"
         return None
+
+
+def _is_box(region: Region) -> bool:
+    """Whether ``region`` is one filled rectangle of cells."""
+    xs, ys = {c[0] for c in region.cells}, {c[1] for c in region.cells}
+    return len(region.cells) == len(xs) * len(ys) == (max(xs) - min(xs) + 1) * (max(ys) - min(ys) + 1)
+
+
+def _thing_border(before: str) -> bool:
+    """Whether a border word after ``before`` is a thing's border, not the field's: "the wildfire
+    perimeter", "the flood boundary", "the pond edge" (where that thing is, is not said; "the farm
+    boundary" may be the field's own)."""
+    return before in _THING_NOUNS
 
 
 def _as_block(a: str, b: str, c: str) -> bool:
