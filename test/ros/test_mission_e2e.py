@@ -80,7 +80,8 @@ def test_the_demo_flies_an_external_autopilot_with_the_same_graph(tmp_path):
 
 def test_an_external_vehicle_outside_the_start_cell_is_refused_in_one_line(tmp_path):
     _, field = _field(tmp_path)
-    vehicle = _external_vehicle((2, 0), estimator_startup_s=0.0)
+    # an exact estimate (no GNSS error): the refusal names the cell the vehicle stands in
+    vehicle = _external_vehicle((2, 0), estimator_startup_s=0.0, gps_error_m=0.0, gps_error_swing_m=0.0)
     try:
         with pytest.raises(RefusedInputError, match=r"in cell \(2, 0\), not in the start cell \(0, 0\)"):
             run_mission(field, (0, 0), "", time_scale=1.0, speed=2.0, timeout_s=30.0, out_dir=None,

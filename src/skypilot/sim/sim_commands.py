@@ -239,8 +239,9 @@ class CommandsMixin:
         ALL, OFFBOARD, MISSION = 0xFFFFFFFF, 1 << 14, 1 << 3
         out: list[tuple[str, int, int, int, int]] = []
         if not self.estimator_ready():  # EKF2 converging: no attitude, no position yet
-            out += [("check_modes_attitude", 2, ALL, 16, ALL),
-                    ("check_modes_local_pos", 3, ALL, 17, ALL),
+            out.append(("check_modes_attitude", 2, ALL, 16, ALL))
+        if not self.position_valid():  # converging, or no horizontal source (GNSS off, no vision)
+            out += [("check_modes_local_pos", 3, ALL, 17, ALL),
                     ("check_modes_global_pos", 3, ALL, 24, ALL)]
         if not self.mission:
             out.append(("check_modes_mission", 6, MISSION, 20, MISSION))

@@ -34,6 +34,13 @@ DEFAULT_PARAMS: dict[str, tuple[float, int]] = {
     "COM_DISARM_PRFLT": (10.0, PARAM_REAL32),
     "EKF2_HGT_REF": (1, PARAM_INT32),       # 0 baro, 1 GNSS, 2 range finder, 3 vision
     "EKF2_RNG_CTRL": (1, PARAM_INT32),      # 0 off, 1 conditional, 2 enabled
+    # the horizontal position source (sim_vision.py): GNSS and external vision, as PX4 9ececfd
+    "EKF2_GPS_CTRL": (7, PARAM_INT32),      # bit 0 lat/lon
+    "EKF2_EV_CTRL": (15, PARAM_INT32),      # bit 0 horizontal position
+    "EKF2_EV_DELAY": (0.0, PARAM_REAL32),   # ms: the age PX4 gives each vision sample
+    "EKF2_EVP_NOISE": (0.1, PARAM_REAL32),
+    "EKF2_EV_NOISE_MD": (0, PARAM_INT32),
+    "EKF2_NOAID_TOUT": (5000000, PARAM_INT32),  # us of dead reckoning before the position is invalid
 }
 
 MAV_CMD_GET_MESSAGE_INTERVAL, MAV_CMD_SET_MESSAGE_INTERVAL = 510, 511
@@ -91,6 +98,13 @@ class SimConfig:
     position_settle_error_m: float = 3.0  # ... and this far off once aided, converging
     position_settle_s: float = 6.0      # ... to 5 % of it in this time (sim seconds)
     range_finder: bool = True           # SIH has one: DISTANCE_SENSOR at 10 Hz
+    # the estimate's horizontal error on GNSS, PX4 SIH against its truth: 0.4-1.2 m (sim_vision.py)
+    gps_error_m: float = 0.8
+    gps_error_swing_m: float = 0.4
+    gps_error_period_s: float = 40.0
+    # where its truth goes as PX4 SIH sends it (HIL_STATE_QUATERNION, 25 Hz): "" none, or
+    # udpout:HOST:PORT (SIH: 127.0.0.1:19410 + instance; the sih_truth node listens there)
+    truth_url: str = ""
     # AUTO.LAND commanded while moving: PX4 SIH carried on 1.2-1.5 m from 1.6-1.8 m/s (about
     # 1 m/s^2 of braking) before it came down where it stopped (docs/px4.md section 10); 0: it
     # stops at once
@@ -105,6 +119,8 @@ class SimConfig:
         """Every setting finite and in range (ValidationError naming it), checked before the
         sim's thread starts: a bad value must stop the caller, not the thread alone."""
         parse_url(self.url)
+        if self.truth_url and parse_url(self.truth_url).scheme != "udpout":
+            raise ValidationError(f"truth_url must be udpout:HOST:PORT, got {self.truth_url!r}")
         check_int("sysid", self.sysid, 1, 255)
         check_int("compid", self.compid, 1, 255)
         check_number("home latitude", self.home.lat_deg, -90.0, 90.0)
@@ -131,6 +147,9 @@ class SimConfig:
         check_number("position_settle_error_m", self.position_settle_error_m, 0.0, 1e3)
         check_number("position_settle_s", self.position_settle_s, 0.0, 3600.0)
         check_number("land_brake_m_s2", self.land_brake_m_s2, 0.0, 100.0)
+        check_number("gps_error_m", self.gps_error_m, 0.0, 100.0)
+        check_number("gps_error_swing_m", self.gps_error_swing_m, 0.0, 100.0)
+        check_number("gps_error_period_s", self.gps_error_period_s, 0.1, 1e6)
         if self.truth_map is not None and not isinstance(self.truth_map, GridMap):
             raise ValidationError(f"truth_map must be a GridMap, got {type(self.truth_map).__name__}")
         for i, v in enumerate(self.truth_home_enu):

@@ -34,6 +34,7 @@ RANGE_MIN_M, RANGE_MAX_M = 0.1, 40.0  # what the sim's range finder reports (DIS
 # velocity and position, constant-position mode), and after (attitude, velocities, relative and
 # absolute horizontal position, vertical position and height above ground, predicted ones)
 FLAGS_STARTING, FLAGS_AIDED = 0x00E4, 0x037F
+FLAGS_UNAIDED = 0x00E5  # attitude, vertical only, constant-position mode: no horizontal source
 _WANDER_DIRECTION = (math.cos(3.6), math.sin(3.6))  # SIH run 2 walked off south-west
 
 
@@ -63,7 +64,7 @@ class EstimatorMixin:
         return self.pos[0] + en, self.pos[1] + ee, self.pos[2]
 
     def _send_estimator_status(self) -> None:
-        flags = FLAGS_AIDED if self.estimator_ready() else FLAGS_STARTING
+        flags = (FLAGS_AIDED if self.position_valid() else FLAGS_UNAIDED) if self.estimator_ready() else FLAGS_STARTING
         self._send(self.mav.estimator_status_encode(int(self.sim_time * 1e6), flags, 0.0, 0.0, 0.0,
                                                     0.0, 0.0, 0.0, 0.3, 0.1))
 
@@ -80,7 +81,7 @@ class EstimatorMixin:
 
     def truth_ned(self) -> list[float]:
         x, y, z = self.pos
-        return [x, y, z - self.height_error_m()]
+        return [x - self.nav_error[0], y - self.nav_error[1], z - self.height_error_m()]
 
     def _ground_z(self) -> float:
         """The estimated z at which the vehicle stands on the ground (truth height 0)."""

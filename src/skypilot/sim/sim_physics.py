@@ -32,8 +32,9 @@ class PhysicsMixin:
         truth = self.config.truth_map
         if truth is None:
             return
-        east = self.config.truth_home_enu[0] + self.pos[1]  # NED -> ENU on the map
-        north = self.config.truth_home_enu[1] + self.pos[0]
+        truth_ned = self.truth_ned()  # the vehicle as it is, not PX4's estimate
+        east = self.config.truth_home_enu[0] + truth_ned[1]  # NED -> ENU on the map
+        north = self.config.truth_home_enu[1] + truth_ned[0]
         cell = (math.floor((east - truth.origin[0]) / truth.resolution),
                 math.floor((north - truth.origin[1]) / truth.resolution))
         inside = truth.in_bounds(cell) and not truth.is_free(cell) and not self.landed
@@ -106,6 +107,7 @@ class PhysicsMixin:
     # --- physics ---
     def _physics(self, dt: float, now: float) -> None:
         self.sim_time += dt
+        self._update_horizontal_source(dt)
         if self.armed:
             self.battery_pct = max(0.0, self.battery_pct - self.config.battery_drain_pct_s * dt)
         ground = self._ground_z()

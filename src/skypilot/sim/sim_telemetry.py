@@ -58,7 +58,7 @@ class TelemetryMixin:
         health = present | S["rc"]  # no RC fitted and none required: no warning, so "healthy"
         if self.battery_pct < 15:
             health &= ~S["battery"]
-        if not self.estimator_ready():  # PX4: local_position_estimate -> XY_POSITION_CONTROL
+        if not self.position_valid():  # PX4: local_position_estimate -> XY_POSITION_CONTROL
             health &= ~S["position"]
         if not self.prearm_failure():
             health |= MAV_SYS_STATUS_PREARM_CHECK

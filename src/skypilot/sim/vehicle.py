@@ -49,12 +49,13 @@ from .sim_mission import MissionProtocolMixin
 from .sim_physics import PhysicsMixin
 from .sim_reports import ReportsMixin
 from .sim_telemetry import TelemetryMixin
+from .sim_vision import HorizontalSourceMixin
 
 log = logging.getLogger("skypilot.sim.vehicle")
 
 
 class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMixin, ReportsMixin,
-                 EstimatorMixin):
+                 EstimatorMixin, HorizontalSourceMixin):
     """``SimVehicle(SimConfig(url=...)).start()``; ``stop()``. Thread-safe read accessors."""
 
     def __init__(self, config: SimConfig | None = None, faults: FaultConfig | None = None) -> None:
@@ -122,6 +123,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self._rx_address: object = None  # where the datagram being handled came from
         self._rx_time: float | None = None  # when it arrived (monotonic); None: not from the link
         self._init_reports()
+        self._init_horizontal_source()
         # streamed messages: id -> sender, and id -> interval in seconds (None: off), which
         # SET_MESSAGE_INTERVAL changes as on PX4
         self._streams = {
@@ -129,11 +131,13 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
             33: self._send_global_position, 1: self._send_sys_status,
             245: self._send_extended_sys_state, 242: self._send_home,
             42: self._send_mission_current, 132: self._send_distance_sensor,
-            230: self._send_estimator_status}
+            230: self._send_estimator_status, 49: self._send_gps_global_origin, 115: self._send_truth}
         tel = 1.0 / self.config.telemetry_hz
         self._default_interval: dict[int, float] = {32: tel, 30: tel, 33: tel, 1: 1.0, 245: 1.0,
-                                                     242: 1.0, 42: 1.0, 132: 0.1, 230: 1.0}
+                                                     242: 1.0, 42: 1.0, 132: 0.1, 230: 1.0, 49: 1.0}
         self.intervals: dict[int, float | None] = dict(self._default_interval)
+        if self.config.truth_url:  # HIL_STATE_QUATERNION at 25 Hz, as SIH streams it
+            self.intervals[115] = 0.04
         self._next_due: dict[int, float] = {}
         self.pos[2] = self._ground_z()  # standing on the ground, as the estimate has it
 
@@ -154,6 +158,8 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
             self._thread.join(timeout=2.0)
         if self.transport is not None:
             self.transport.close()
+        if self._truth_socket is not None:
+            self._truth_socket.close()
 
     def __enter__(self) -> SimVehicle:
         return self.start()
