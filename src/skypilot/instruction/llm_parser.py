@@ -33,6 +33,7 @@ from skypilot.instruction import (
 from skypilot.instruction.echo import said_back
 from skypilot.instruction.errors import NotUnderstoodError, UnreadShapeError
 from skypilot.instruction.reader_dsl import to_schema
+from skypilot.instruction.safety_guard import PROHIBITION, check_prohibition
 from skypilot.llm.backend import ChatMessage, GenerationParams, LLMBackend
 from skypilot.mission import (
     DEFAULT_FOCUS_FACTOR,
@@ -294,13 +295,6 @@ def parse_with_reader(text: str | bytes, width: int, height: int, read: Callable
     return replace(spec, notes=(*spec.notes, f"reader answer: {answer}"))
 
 
-# A prohibition or hazard in words: whatever reads the text, some region must come out `avoid`.
-PROHIBITION = re.compile(
-    r"\b(?:keep|stay|steer)\b[^.;]{0,40}?\b(?:off|away|out|clear)\b|\bno[- ]?go\b|\boff[- ]?limits?\b"
-    r"|\brestrict\w*+(?!\s+(?:the\s+)?(?:search|mission|task|survey|sweep|coverage|yourself)\s+to\b)|\bdanger\w*|\bhazard\w*|\bnever\b|\bprohibit\w*|\bforbid\w*|\bno[- ]?fly\b"
-    r"|\bban(?:ned)?\b|\bbarred\b|(?<!\bit )(?<!\ball )(?<!\beverything )(?<!\beverywhere )\bbar\b"  # "all bar X": except
-    r"|\buntouched\b|\bout of bounds\b|\bnot allowed\b",
-    re.IGNORECASE)
 # Any wording that may forbid a place (wider than PROHIBITION: plain "avoid", negations).
 FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|\bn't\b|\bno\b|\bnothing\b|\bneither\b"
                      r"|\bnor\b|\bban\w*|\bbar\b", re.IGNORECASE)
@@ -316,22 +310,6 @@ def model_reasons(text: str, spec: MissionSpec | None) -> list[str]:
     if spec.unparsed:
         return [f"the rules left {len(spec.unparsed)} span(s) unread"]
     return []
-
-
-def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
-    """A text with a prohibition or hazard whose reading avoids nothing is refused: the reader
-    lost the prohibition (it read it as skip or rapid, or dropped it); so is one that names a
-    region with no action beside the prohibition (it may be the forbidden place)."""
-    m = PROHIBITION.search(text)
-    if m and not spec.of_kind(DirectiveKind.AVOID):
-        raise InstructionError(f"'{m.group(0)}' forbids a place, but no region to avoid was understood; "
-                               "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
-    orphans = [u for u in spec.unparsed if "(no action given for" in u]
-    if (m or spec.of_kind(DirectiveKind.AVOID)) and orphans:  # the forbidden place may be the region nothing was said about
-        said = m.group(0) if m else "an avoid"
-        raise InstructionError(f"'{said}' forbids a place, and '{orphans[0].split(' (no action')[0]}' "
-                               "was named with no action; say what to do there, e.g. 'avoid (3, 4)'")
-    return spec
 
 
 def reconcile(base: MissionSpec, other: MissionSpec, names: tuple[str, str] = ("model", "rules")) -> MissionSpec:

@@ -1,0 +1,359 @@
+"""The last check on every reading: a place that a clause of the text forbids must come out avoided.
+
+Independent of the rule parser by design (it shares no tokenizer, lexicon or region reader with
+it), so a change that makes the parser read more cannot make this check read less. It splits the
+sanitised text into sentences and clauses by its own simple rules, finds each clause with a
+prohibition or hazard cue ("keep off / away / out / clear", "no-go", "off limits", "restricted",
+"danger", "never enter", "do not fly over", "avoid" ...) and reads, with a small and conservative
+reader of its own, the explicit places that cue governs: cells "(x, y)", "row N", "column N",
+"rows A to B", lists of them, rectangles "(a, b) to (c, d)", quadrants by number. Every cell of
+such a place must be avoided in the spec, or the reading is refused with one line that names the
+place and the clause.
+
+Where it cannot tell (an exception in the sentence, a negation or a past tense beside the cue, a
+place cut or qualified by another word, a pronoun with no plain place before it) it demands
+nothing: it only ever refuses, never changes a reading, and the parser's own checks stay.
+:func:`check_prohibition` also keeps the first, coarser check: a text with a prohibition must
+have something avoided, and no region may be left without an action beside a prohibition.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from skypilot.instruction.errors import InstructionError
+from skypilot.instruction.safety_places import (
+    AXIS,
+    EXCEPTION,
+    KEEP,
+    PARTICLE,
+    PLACE_WORDS,
+    TASK,
+    TEXT_DOUBT,
+    VERB_START,
+    Place,
+    Run,
+    Tok,
+    clauses,
+    runs,
+    sentences,
+    tokens,
+)
+from skypilot.mission import DirectiveKind, MissionSpec
+
+# A prohibition or hazard in words: whatever reads the text, some region must come out `avoid`.
+PROHIBITION = re.compile(
+    r"\b(?:keep|stay|steer)\b[^.;]{0,40}?\b(?:off|away|out|clear)\b|\bno[- ]?go\b|\boff[- ]?limits?\b"
+    r"|\brestrict\w*+(?!\s+(?:the\s+)?(?:search|mission|task|survey|sweep|coverage|yourself)\s+to\b)|\bdanger\w*|\bhazard\w*|\bnever\b|\bprohibit\w*|\bforbid\w*|\bno[- ]?fly\b"
+    r"|\bban(?:ned)?\b|\bbarred\b|(?<!\bit )(?<!\ball )(?<!\beverything )(?<!\beverywhere )\bbar\b"  # "all bar X": except
+    r"|\buntouched\b|\bout of bounds\b|\bnot allowed\b",
+    re.IGNORECASE)
+
+# --- cues and what they govern -------------------------------------------------------------------
+_NEGATION = {"not", "don't", "dont", "never", "mustn't", "mustnt", "shouldn't", "shouldnt", "can't", "cant",
+             "cannot", "won't", "wont", "no", "nor", "neither", "isn't", "aren't", "doesn't", "needn't",
+             "didn't", "wasn't", "weren't", "haven't", "hasn't", "nothing"}
+_PAST = {"did", "didn't", "was", "were", "wasn't", "weren't", "had", "been", "used",
+         "yesterday", "earlier", "previously", "ago", "flown", "went", "entered"}
+_MANNER = {"quickly", "fast", "rapidly", "slowly", "low", "high", "too", "again", "twice", "more", "back",
+           "fully", "carefully", "slow", "quick", "hurry", "rush", "much", "long", "straight", "lower", "higher",
+           "below", "under", "faster", "slower"}
+_NOMINAL = {"avoided", "restricted", "forbidden", "prohibited", "banned", "barred", "dangerous", "danger", "hazard",
+            "hazardous", "unsafe", "exclusion"}
+# words between the start of a clause and a keep / stay / avoid verb that still make it an order to us
+_ORDER_LEAD = {"please", "just", "and", "also", "always", "strictly", "absolutely", "definitely", "do", "you",
+               "drone", "the", "we", "must", "should", "need", "needs", "to", "shall", "kindly", "make", "sure",
+               "ensure", "remember", "ok", "okay", "now", "pilot", "therefore", "be", "careful", "you'll",
+               "yourself", "i", "want", "would", "like", "it", "is", "important", "essential", "vital",
+               "critical", "our", "your", "uav", "aircraft", "bird", "copter", "will", "can", "could", "may",
+               "mandatory", "required", "have", "has", "got", "better", "totally", "completely",
+               "hey", "oh", "so", "but", "then", "all", "times", "at", "drones", "'ll", "you're", "are",
+               "going", "still", "sir", "team", "guys", "folks", "a", "an", "firmly", "well", "best",
+               "probably", "wise", "good", "idea", "you'd", "i'd", "we'd", "really", "ask", "asking", "request",
+               "requested", "told", "under", "any", "circumstances", "pls", "plz", "plse", "possible",
+               "possibly", "first", "second", "third", "fourth", "next", "finally", "lastly"}
+# between a place and its nominal cue: "(2, 5) is a no go", "rows 2 and 4 are strictly off limits"
+_COPULA_FILL = {"is", "are", "'s", "will", "be", "remains", "remain", "stays", "counts", "count", "a", "an",
+                "the", "now", "still", "also", "too", "totally", "strictly", "completely", "definitely",
+                "absolutely", "very", "considered", "marked", "treated", "as", "-", ":", ",", "has", "have",
+                "contains", "holds", "area", "zone", "today", "really", "extremely", "quite", "potentially", "must",
+                "should", "shall", "to", "got", "needs", "need", "at", "all", "times"}
+
+
+@dataclass(frozen=True)
+class Cue:
+    text: str
+    start: int  # first token of the cue
+    end: int  # first token after it
+    nominal: bool  # a place before it is governed too ("(2, 5) is a no go")
+
+
+_KEEP_BETWEEN_NOT = VERB_START | KEEP | {"to", "in", "on", "inside", "within", "with", "eye", "eyes", "an", "going",
+                                          "at", "up", "track", "watch", "lookout"}
+
+
+def _keep_cue(c: list[Tok], i: int) -> Cue | None:
+    order = _is_order(c, i)
+    for k in range(i + 1, min(i + 8, len(c))):
+        w = c[k].text
+        if (w in PARTICLE or w in ("distance", "distances")) and order:
+            return Cue(" ".join(t.text for t in c[i:k + 1]), i, i + 1, False)  # "keep row 3 clear": from the verb
+        if w in PARTICLE and k == i + 1 and all(t.text in _BARE_FILL for t in c[k + 1:]) and _names_place(c[:i]):
+            return Cue(" ".join(t.text for t in c[i:k + 1]), i, k + 1, True)  # "the helipad at (8, 8) must stay clear"
+        if not order:
+            return None  # "the tractor will stay out of row 3": someone else keeps away
+        if w in _KEEP_BETWEEN_NOT or w.endswith("ing"):
+            return None  # "keep searching row 3 until you run out", "keep to row 3"
+    return None
+
+
+def _is_order(c: list[Tok], i: int) -> bool:
+    """Only words of asking before token ``i``: an order to the drone ("please keep", "you must avoid",
+    "1) avoid"), not someone else's doing ("the tractor will stay out")."""
+    return all(t.text in _ORDER_LEAD or t.kind == "punct" or (t.kind == "num" and k + 1 < i and c[k + 1].kind == "punct")
+               for k, t in enumerate(c[:i]))
+
+
+def _names_place(toks: list[Tok]) -> bool:
+    return any(t.kind == "cell" or t.text in AXIS for t in toks)
+
+
+_NO_NOUNS = {"fly", "flying", "flights", "flight", "entry", "entering", "overflight", "overflights", "overflying",
+             "access", "drones", "drone"}
+_MOTION_VERBS = {"fly", "enter", "go", "cross", "overfly", "venture", "head", "stray", "drift", "wander", "touch",
+                 "approach", "be", "come", "get", "pass", "hover", "transit", "intrude", "penetrate", "drop",
+                 "descend", "move", "travel", "operate", "flying", "entering", "going", "crossing"}
+_MOTION_PREP = {"over", "into", "through", "across", "above", "in", "inside", "on", "onto", "within", "near"}
+_NEG_FILL = {"ever", "to", "you", "even", "allowed", "permitted", "supposed", "be", "the", "drone", "at", "any",
+             "point", "time", "under", "circumstances", "should", "is", "must", "we", "can", "may", "will", "uav",
+             "aircraft", "it", "again"}
+_PASSIVE = {"crossed", "overflown", "entered", "flown", "touched", "approached", "overflied", "flied"}
+
+
+def _negated_motion(c: list[Tok], i: int) -> Cue | None:
+    """"never fly over", "do not enter", "you are not allowed to go into", "no flying over":
+    a negation then a verb of moving; a manner after it ("don't fly quickly") is no prohibition."""
+    t = c[i].text
+    if i and c[i - 1].text in _PAST:
+        return None  # "we did not fly row 3", "had never entered"
+    k = i + 1
+    if t == "no" and k < len(c) and c[k].text in ("circumstances", "circumstance", "account"):
+        k += 1  # "under no circumstances enter", "on no account should the drone go"
+    elif t == "no":
+        if k >= len(c) or c[k].text not in _NO_NOUNS:
+            return None
+        k += 1
+    passive = False
+    if t != "no" or c[k - 1].text in ("circumstances", "circumstance", "account"):
+        while k < len(c) and c[k].text in _NEG_FILL:
+            k += 1
+        passive = k < len(c) and c[k].text in _PASSIVE and c[k - 1].text == "be"
+        if k < len(c) and (c[k].text in _MOTION_VERBS or passive):
+            k += 1
+        elif not (t in ("never", "not") and k == i + 1 and k < len(c) and c[k].text in _MOTION_PREP):
+            return None  # "never over column 3" has no verb; anything else is no prohibition we read
+    if any(x.text in _MANNER for x in c[k:k + 2]):
+        return None
+    if k < len(c) and c[k].text in _MOTION_PREP - {"near"}:
+        k += 1  # "do not fly over them": the preposition is the cue's
+    return Cue(" ".join(x.text for x in c[i:k]), i, k, t == "no" or passive)
+
+
+def cues(c: list[Tok]) -> list[Cue]:
+    """The prohibition cues of one clause, in order."""
+    out: list[Cue] = []
+    for i, t in enumerate(c):
+        w = t.text
+        cue: Cue | None = None
+        if w in KEEP:
+            cue = _keep_cue(c, i)
+        elif w in ("avoid", "avoiding") and _is_order(c, i):
+            nxt = c[i + 1].text if i + 1 < len(c) else ""
+            if not (nxt.endswith("ing") and nxt not in ("flying", "going", "entering", "crossing", "overflying")):
+                cue = Cue("avoid", i, i + 1, False)
+        elif w == "no" and i + 1 < len(c) and c[i + 1].text == "go":
+            cue = Cue("no go", i, i + 2, True)
+        elif w == "not" and i + 1 < len(c) and c[i + 1].text in ("allowed", "permitted") and not (
+                i + 2 < len(c) and c[i + 2].text == "to"):
+            cue = Cue("not " + c[i + 1].text, i, i + 2, True)  # "entering (1, 1) is not allowed"
+        elif w in ("never", "not", "don't", "dont", "mustn't", "mustnt", "shouldn't", "shouldnt", "cannot", "can't",
+                   "cant", "no", "won't", "wont"):
+            cue = _negated_motion(c, i)
+        elif w == "off" and i + 1 < len(c) and c[i + 1].text in ("limits", "limit"):
+            cue = Cue("off limits", i, i + 2, True)
+        elif w == "out" and i + 2 < len(c) and c[i + 1].text == "of" and c[i + 2].text == "bounds":
+            cue = Cue("out of bounds", i, i + 3, True)
+        elif w in _NOMINAL:
+            cue = _nominal_cue(c, i)
+        elif w == "give" and any(x.text in ("berth", "room", "space") for x in c[i + 1:i + 7]):
+            k = next(j for j in range(i + 1, len(c)) if c[j].text in ("berth", "room", "space")) + 1
+            cue = Cue(" ".join(x.text for x in c[i:k]), i, i + 1, False)  # "give it a wide berth", "give (3, 3) room"
+        elif w in ("stop", "quit", "cease", "refrain") and _is_order(c, i):
+            k = i + 1 + (i + 1 < len(c) and c[i + 1].text == "from")
+            if k < len(c) and c[k].text in _MOTION_VERBS and c[k].text.endswith("ing"):
+                k += 1 + (k + 1 < len(c) and c[k + 1].text in _MOTION_PREP - {"near"})
+                cue = Cue(" ".join(x.text for x in c[i:k]), i, k, False)
+        if cue and not any(o.start <= cue.start < o.end for o in out):
+            out.append(cue)
+    return out
+
+
+def _nominal_cue(c: list[Tok], i: int) -> Cue | None:
+    if i + 1 < len(c) and c[i + 1].text == "to":  # "restricted to quadrant 2" is where to stay
+        k = i + 2
+        if k < len(c) and c[k].text in _MOTION_VERBS:  # "it is dangerous to fly over row 3"
+            k += 1 + (k + 1 < len(c) and c[k + 1].text in _MOTION_PREP - {"near"})
+            return Cue(" ".join(x.text for x in c[i:k]), i, k, True)
+        return None
+    return Cue(c[i].text, i, i + 1, True)
+
+
+def _forward(c: list[Tok], cue: Cue, found: list[tuple[Run, bool]]) -> list[tuple[Run, bool]]:
+    stop = next((k for k in range(cue.end, len(c)) if c[k].text in TASK and k >= cue.end), len(c))
+    return [(r, p) for r, p in found if cue.start <= r.start < stop]
+
+
+def _backward(c: list[Tok], cue: Cue, found: list[tuple[Run, bool]]) -> list[tuple[Run, bool]]:
+    k = cue.start - 1
+    while k >= 0 and c[k].text in _COPULA_FILL:
+        k -= 1
+    for r, p in found:
+        if r.end - 1 == k:
+            task_before = any(t.text in TASK for t in c[:r.start])
+            if r.heads > 1 and (task_before or any(c[j].text == "is" for j in range(r.end, cue.start))):
+                # "X and column 4 is off limits", "skip X and quadrant II: keep off": the last is the subject
+                return [(Run(r.start, r.end, r.places[-1:]), p)]
+            return [(r, p)]
+    return []
+
+
+def _excluded(c: list[Tok], cue: Cue) -> bool:
+    """A negation, past tense or doubt beside the cue (outside its own words): cannot tell."""
+    for k, t in enumerate(c):
+        if cue.start <= k < cue.end:
+            continue
+        if t.text in _NEGATION or t.text in _PAST or t.text in ("if", "whether", "maybe", "perhaps", "might"):
+            return True
+    return False
+
+
+_PRONOUN = {"it", "them", "there", "that", "those", "this", "these", "both", "it's", "that's", "they're", "they", "each", "either", "its", "their", "area", "zone", "spot", "place", "whole",
+            "entire", "one", "ones", "bit", "part", "lot", "all", "same", "row", "column", "cell", "quadrant",
+            "rows", "columns", "cells", "quadrants", "square", "squares", "line", "strip", "way", "path"}
+_BARE_FILL = PARTICLE | {"of", "from", "the", "well", "please", "drone", "bird", "right", "totally", "completely",
+                          "entirely", "at", "all", "times", "away", "altogether", "for", "now", "today", "least",
+                          "buffer", "margin", "a", "wide", "berth", "plenty", "room", "space", "lots", "good",
+                          "safe", "distance", "your", "pls", "clear", "ever", "thanks", "thank", "you"}
+
+
+def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: int) -> list[tuple[Place, str]]:
+    """The places the clause forbids that the guard can read, each with its cue; ``before`` is the
+    clause said just before it (a bare "keep out" or "keep off it" forbids its plain places)."""
+    out: list[tuple[Place, str]] = []
+    found = runs(clause, width, height)
+    for cue in cues(clause):
+        if _excluded(clause, cue):
+            continue
+        got = _forward(clause, cue, found) + (_backward(clause, cue, found) if cue.nominal else [])
+        lead = [t for t in clause[:cue.start] if t.text not in _ORDER_LEAD]
+        if not got and before is not None and _bare(clause, cue) and (
+                not cue.nominal or not lead or _pronoun_subject(clause, cue)):
+            got = _plain_statement(before, _said_axis(clause[cue.end:] if not cue.nominal else clause[:cue.start]),
+                                   width, height)
+        out.extend((pl, cue.text) for r, plain in got if plain for pl in r.places)
+    return out
+
+
+def _pronoun_subject(clause: list[Tok], cue: Cue) -> bool:
+    """"it is off limits", "that row is a no go": the subject stands for a place said before."""
+    lead = [t.text for t in clause[:cue.start] if t.text not in _COPULA_FILL]
+    return bool(lead) and all(w in _PRONOUN for w in lead[-2:]) and not _names_place(clause[:cue.start])
+
+
+def _bare(clause: list[Tok], cue: Cue) -> bool:
+    rest = [t.text for t in clause[cue.end:] if t.text not in _BARE_FILL and t.kind not in ("punct", "num")]
+    return all(w in _PRONOUN for w in rest)
+
+
+def _said_axis(rest: list[Tok]) -> str | None:
+    axes = {AXIS[t.text] for t in rest if t.text in AXIS} | {"cell" for t in rest if t.text in ("cell", "cells")}
+    return axes.pop() if len(axes) == 1 else None
+
+
+def _plain_statement(clause: list[Tok], axis: str | None, width: int, height: int) -> list[tuple[Run, bool]]:
+    # "a mast stands on column 3" before "keep off it": a statement with places, no order, no doubt
+    words = {t.text for t in clause}
+    if words & (TASK | _NEGATION | _PAST | KEEP | {"avoid", "if", "when", "whether", "maybe", "perhaps"}) or cues(clause):
+        return []
+    found = runs(clause, width, height)
+    if axis is None:
+        return found
+    kind = {"row": "row", "column": "column", "quadrant": "quadrant", "cell": "("}[axis]
+    return [(r, p) for r, p in found if all(pl.text.startswith(kind) for pl in r.places)]
+
+
+def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, str, str]]:
+    """Every place the text forbids that the guard can read: (place, cue, the clause's words)."""
+    if TEXT_DOUBT.search(text.lower()):
+        return []
+    out: list[tuple[Place, str, str]] = []
+    last: list[list[Tok]] = []  # the clauses of the sentence before: "Column 5, row 1: a cable. Stay away."
+    for sent in sentences(tokens(text)):
+        parts = clauses(sent)
+        if EXCEPTION.search(" ".join(t.text for t in sent)) or any(_is_exception(p) for p in parts):
+            last = []
+            continue
+        for n, clause in enumerate(parts):
+            said_before = [*last, *parts[:n]]
+            # the clause just before, or all said since the sentence before it when that names no place
+            before = said_before[-1] if said_before and _names_place(said_before[-1]) else _joined(said_before)
+            said = " ".join(t.text for t in clause)
+            out.extend((place, cue, said) for place, cue in demanded(clause, before or None, width, height))
+        last = parts
+    return out
+
+
+def _is_exception(clause: list[Tok]) -> bool:
+    # "avoid column 3 but (3, 5)", "keep off rows 2 to 6, but row 4": a place taken back out
+    return bool(clause) and clause[0].text == "but" and all(
+        t.kind in ("num", "cell") or t.text in PLACE_WORDS | {"but", "not"} for t in clause[1:])
+
+
+def check_clauses(text: str, spec: MissionSpec) -> None:
+    """Refuse (one line) when a place that a clause forbids is not avoided in ``spec``."""
+    avoided = spec.avoid_cells()
+    for place, cue, said in forbidden_places(text, spec.width, spec.height):
+        missing = place.cells - avoided
+        if missing:
+            raise InstructionError(
+                f"'{cue}' in '{said}' forbids {place.text}, but the reading does not avoid "
+                f"{len(missing)} of its {len(place.cells)} cell(s); say it again, e.g. 'avoid {place.text}'")
+
+
+def _joined(parts: list[list[Tok]]) -> list[Tok]:
+    out: list[Tok] = []
+    for p in parts:
+        out.extend([Tok("punct", ","), *p] if out else p)
+    return out
+
+
+def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
+    """A text with a prohibition or hazard whose reading avoids nothing is refused: the reader
+    lost the prohibition (it read it as skip or rapid, or dropped it); so is one that names a
+    region with no action beside the prohibition (it may be the forbidden place), and one where a
+    place a clause forbids (:func:`check_clauses`) is not avoided."""
+    m = PROHIBITION.search(text)
+    if m and not spec.of_kind(DirectiveKind.AVOID):
+        raise InstructionError(f"'{m.group(0)}' forbids a place, but no region to avoid was understood; "
+                               "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
+    orphans = [u for u in spec.unparsed if "(no action given for" in u]
+    if (m or spec.of_kind(DirectiveKind.AVOID)) and orphans:  # the forbidden place may be the region nothing was said about
+        said = m.group(0) if m else "an avoid"
+        raise InstructionError(f"'{said}' forbids a place, and '{orphans[0].split(' (no action')[0]}' "
+                               "was named with no action; say what to do there, e.g. 'avoid (3, 4)'")
+    check_clauses(text, spec)
+    return spec
+
+
+__all__ = ["PROHIBITION", "check_clauses", "check_prohibition", "clauses", "cues", "demanded", "sentences", "tokens"]
