@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import math
+import socket
 import sys
 import time
 from collections.abc import Sequence
@@ -100,14 +101,13 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
     the centre of the start cell, instead of starting the simulated vehicle. ``view`` "live":
     the live view (console page and Foxglove, skypilot_view) runs with the graph; "hold": and
-    stays up after the mission until Ctrl-C. ``vision`` (PX4 SIH): radar_sim casts from SIH's
-    truth (sih_truth), PX4 flies on the radar localizer's pose (external vision), and the
-    report counts collisions and no-fly entries by SIH's truth."""
-    if vision and not autopilot:
-        raise RefusedInputError("--vision flies PX4 SIH on the radar localizer: it needs --autopilot URL")
+    stays up after the mission until Ctrl-C. ``vision``: radar_sim casts from the vehicle's truth
+    (sih_truth: PX4 SIH's on UDP 19410, or the simulated PX4's, which then has GNSS off), PX4
+    flies on the radar localizer's pose (external vision), and the report counts collisions and
+    no-fly entries by that truth."""
     s = MissionSettings(map_yaml, start, instruction, time_scale, speed, timeout_s, out_dir, no_fly, quiet,
                         planner, model_dir, record, unmapped, namespace, search_nodes, autopilot, link_mode, view,
-                        vision)
+                        vision, _free_udp_port() if vision and not autopilot else 0)
     grid, world = _field(s)
     start_xy = grid.cell_center(start)
     if autopilot and time_scale != 1.0:
@@ -156,11 +156,21 @@ def _start_sim(s: MissionSettings, grid: GridMap, world: GridMap) -> SimVehicle:
     field_frame = FieldFrame(geo_origin=PX4_SITL_HOME, resolution=grid.resolution, origin=grid.origin)
     sx, sy = grid.cell_center(s.start)
     home_lat, home_lon = field_frame.enu_to_geo(sx, sy)
-    range_reference: dict[str, float] = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
+    params: dict[str, float] = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
+    if s.vision:  # as PX4 SIH is set up for it: GNSS off, vision position, its age (ms)
+        params |= {"EKF2_GPS_CTRL": 0, "EKF2_EV_CTRL": 1, "EKF2_EV_DELAY": 50}
     return SimVehicle(SimConfig(
         url="udpin:127.0.0.1:0", home=GeoPoint(home_lat, home_lon, PX4_SITL_HOME.alt_m),
         max_speed_m_s=s.speed, time_scale=s.time_scale, truth_map=world, truth_home_enu=(sx, sy),
-        params=range_reference, estimator_startup_s=0.0)).start()
+        params=params, estimator_startup_s=0.0,
+        truth_url=f"udpout:127.0.0.1:{s.truth_port}" if s.vision else "")).start()
+
+
+def _free_udp_port() -> int:
+    """A UDP port free now on loopback, for the simulated PX4's truth stream (SIH's is 19410)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
 
 
 def _client_url(sim: SimVehicle | None) -> str:
@@ -262,7 +272,8 @@ def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, 
         trajectory=trajectory, collisions=collisions, plans=demo.operator.plans,
         elapsed_s=time.monotonic() - flight.t0, max_localization_error_m=flight.worst_error,
         vehicle_mode=flight.mode, messages=flight.messages,
-        no_fly_entries=no_fly_entries, counted_by="SIH's truth" if truth else "the estimate",
+        no_fly_entries=no_fly_entries,
+        counted_by=("SIH's truth" if s.autopilot else "the simulated PX4's truth") if truth else "the estimate",
         outside_entries=truth["entries"]["outside"] if truth else 0, truth=truth,
         unmapped=sorted(set(s.unmapped)), obstacle_replans=demo.planner.obstacle_replans,
         reachable_coverage_rate=reach_cr,
@@ -317,9 +328,9 @@ def _parser() -> argparse.ArgumentParser:
                         help="fly an external autopilot at this MAVLink URL (PX4 SITL or hardware, home at "
                              "the start cell's centre: udpin:0.0.0.0:14540) instead of the simulated vehicle")
     parser.add_argument("--vision", action="store_true",
-                        help="with --autopilot on PX4 SIH: the radar sees SIH's truth (sih_truth, UDP 19410), PX4 "
-                             "flies on the radar localizer's pose (MAVLink ODOMETRY), and collisions and no-fly "
-                             "entries are counted by SIH's truth")
+                        help="the radar sees the vehicle's truth (sih_truth: PX4 SIH's on UDP 19410, or the simulated "
+                             "PX4's, GNSS off), PX4 flies on the radar localizer's pose (MAVLink ODOMETRY), and "
+                             "collisions and no-fly entries are counted by that truth")
     parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
     parser.add_argument("--planner", default="mission", help="planner backend (e.g. mission, llm)")
     parser.add_argument("--model-dir", default="", help="planner llm: the model directory")
@@ -366,8 +377,6 @@ def _checked(parser: argparse.ArgumentParser, args: argparse.Namespace) -> _Opti
         parser.error(f"--unmapped: {exc}")
     if args.search_nodes < 0:
         parser.error(f"--search-nodes must be 0 (time budgets) or a positive number of nodes, got {args.search_nodes}")
-    if args.vision and not args.autopilot:
-        parser.error("--vision flies PX4 SIH on the radar localizer: it needs --autopilot URL")
     if args.autopilot and args.time_scale not in (None, 1.0):
         parser.error(f"--time-scale {args.time_scale:g} with --autopilot: a real autopilot flies in real time")
     time_scale = args.time_scale if args.time_scale is not None else (1.0 if args.autopilot else 2.0)

@@ -59,6 +59,7 @@ class MissionSettings:
     # PX4 SIH flies on the radar localizer (external vision): radar_sim casts from SIH's truth
     # (sih_truth), the bridge sends the localizer's pose to PX4 (its ``vision`` parameter)
     vision: bool = False
+    truth_port: int = 0  # where sih_truth listens: 0 = SIH's (19410); the simulated PX4's truth port
 
     @property
     def link_wait_s(self) -> float:
@@ -104,9 +105,11 @@ class DemoGraph:
         """Create the nodes (after ``rclpy.init()``) and spin them on a thread of their own."""
         onboard = _onboard_nodes(s, grid, url, start_xy)
         nodes: list[Node] = list(onboard)
+        # SIH's ground is SIH_LOC_H0 (the node's default); the simulated PX4's, its home's altitude
+        ground = [] if s.autopilot else [Parameter("ground_alt_m", value=PX4_SITL_HOME.alt_m)]
         truth = SihTruthNode(namespace=s.namespace, parameter_overrides=[
-            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg),
-            Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg)]) if s.vision else None
+            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg), Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg),
+            Parameter("port", value=s.truth_port), *ground]) if s.vision else None
         probe = VisionProbe(namespace=s.namespace) if s.vision else None
         operator = Operator(namespace=s.namespace)
         viewer = DemoView(s.namespace) if s.view else None
@@ -166,7 +169,9 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[
         RadarLocalizerNode(namespace=ns, parameter_overrides=[
             Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
             Parameter("max_speed_m_s", value=s.speed * s.time_scale),
-            Parameter("prior_topic", value="vehicle_pose")]),
+            # with vision PX4's estimate IS the localizer's pose: a measurement seeded from it would
+            # follow its own error (and, before PX4 fuses the first pose, PX4 has no position at all)
+            Parameter("prior_topic", value="" if s.vision else "vehicle_pose")]),
         MavlinkBridgeNode(namespace=ns, parameter_overrides=[
             Parameter("url", value=url), Parameter("link_mode", value=s.link_mode),
             *([Parameter("vision", value="on")] if s.vision else []),

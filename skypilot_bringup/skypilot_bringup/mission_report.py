@@ -90,14 +90,14 @@ def judged_by_truth(track: Sequence[TruthSample], fixes: Sequence[tuple[int, int
                      "px4_estimate": _errors(track_errors(truth, estimates, window))}
 
 
-def truth_lines(truth: dict[str, Any]) -> list[str]:
-    """The summary's lines for ``MissionReport.truth``."""
+def truth_lines(truth: dict[str, Any], whose: str) -> list[str]:
+    """The summary's lines for ``MissionReport.truth`` (``whose``: "SIH's truth" ...)."""
     def fmt(d: dict[str, float] | None, unit: str, scale: float = 1.0) -> str:
         return "none" if not d else f"p50 {d['p50'] * scale:.3f}, p95 {d['p95'] * scale:.3f}, max {d['max'] * scale:.3f} {unit}"
     loc, est = truth["localizer"], truth["px4_estimate"]
-    return [f"radar localizer (PX4's vision input) vs SIH's truth: at its scan's instant {fmt(loc['at_stamp_m'], 'm')}; "
+    return [f"radar localizer (PX4's vision input) vs {whose}: at its scan's instant {fmt(loc['at_stamp_m'], 'm')}; "
             f"when it arrived {fmt(loc['at_arrival_m'], 'm')}; latency {fmt(loc['latency_s'], 'ms', 1000.0)}",
-            f"PX4's estimate vs SIH's truth (take-off to landing): {fmt(est['at_arrival_m'], 'm')}"]
+            f"PX4's estimate vs {whose} (take-off to landing): {fmt(est['at_arrival_m'], 'm')}"]
 
 
 @dataclass(frozen=True)
@@ -164,7 +164,7 @@ def print_summary(report: MissionReport, grid: GridMap, out: str, recorded: bool
     if report.s_per_cell:
         print(f"  pace: {report.s_per_cell:.2f} s a move ({report.flight_s:.1f} s from the start to the last cell"
               f"{', sim time x' + format(time_scale, 'g') if not report.autopilot else ''})")
-    for line in truth_lines(report.truth) if report.truth else []:
+    for line in truth_lines(report.truth, report.counted_by) if report.truth else []:
         print(" ", line)
     for d in report.detections:
         when = (f"detected {d['distance_m']:.1f} m away, " + ("before" if d["detected_before_adjacent"] else "AFTER")

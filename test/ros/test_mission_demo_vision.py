@@ -1,26 +1,18 @@
-"""mission_demo --vision: refused without an autopilot, and a report counted by SIH's truth says so
-(collisions and no-fly entries from the truth track, not from the flown cells)."""
+"""mission_demo --vision: a report counted by the truth says so (collisions and no-fly entries from
+the truth track, not from the flown cells), and the simulated PX4 flies the demo on the radar
+localizer alone (GNSS off) with no entry by its truth."""
 
 from __future__ import annotations
 
 import json
 
 import pytest
-from skypilot.grid import load_map
-from skypilot_bringup import mission_demo
 from skypilot_bringup.mission_report import FlownField, MissionReport, judged_by_truth, print_summary, write_outputs
+
+from skypilot.grid import load_map
 
 pytestmark = pytest.mark.ros
 MS = 1_000_000
-
-
-def test_vision_without_an_autopilot_is_refused_in_one_line(sample_map, capsys):
-    with pytest.raises(SystemExit) as exc:
-        mission_demo.main(["mission_demo", "--map", str(sample_map), "--vision"])
-    assert exc.value.code == 2
-    err = capsys.readouterr().err
-    assert "--vision flies PX4 SIH on the radar localizer: it needs --autopilot URL" in err
-    assert "Traceback" not in err
 
 
 def _report(sample_map, track, fixes):
@@ -63,3 +55,26 @@ def test_a_clean_truth_passes_and_a_report_without_truth_says_by_the_estimate(sa
                           collisions=0, plans=1, elapsed_s=1.0, max_localization_error_m=0.0, vehicle_mode="x")
     assert print_summary(plain, grid, str(tmp_path), False, 1.0, False) is True
     assert "(by the estimate)" in capsys.readouterr().out
+
+
+def test_the_simulated_px4_flies_the_demo_on_the_radar_localizer_alone_with_no_entry_by_its_truth(tmp_path):
+    # GNSS off: PX4 has no position until the bridge streams the localizer's pose, and the
+    # localizer sees the world from the vehicle's truth. A bridge that waits for PX4's position
+    # before it streams, or a localizer seeded from PX4's estimate, never takes off here.
+    import numpy as np
+    from skypilot.grid import GridMap, save_map
+    from skypilot_bringup.mission_demo import run_mission
+
+    obstacles = np.zeros((5, 6), dtype=bool)
+    obstacles[2, 1:4] = True  # structure for the radar to fix on (test_mission_e2e's field)
+    obstacles[0, 4] = obstacles[4, 0] = True
+    save_map(GridMap(obstacles=obstacles, resolution=2.0), tmp_path / "field.yaml")
+    report = run_mission(str(tmp_path / "field.yaml"), (0, 0), "cover everything, never enter (5, 4)",
+                         time_scale=2.0, speed=2.0, timeout_s=120.0, out_dir=tmp_path / "out", quiet=True,
+                         record="", vision=True)
+    assert report.covered, report
+    assert report.counted_by == "the simulated PX4's truth"
+    assert (report.collisions, report.no_fly_entries, report.outside_entries) == (0, 0, 0), report.truth
+    loc = report.truth["localizer"]
+    assert loc["at_stamp_m"]["n"] > 50 and loc["at_stamp_m"]["p50"] < 0.05  # fixes of the world, not of PX4
+    assert report.truth["entries"]["airborne_samples"] > 100
