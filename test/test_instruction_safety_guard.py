@@ -1,0 +1,98 @@
+"""The safety guard at the end of every read (skypilot.instruction.safety_guard): a place that a
+clause forbids must come out avoided, whatever read the text; where the guard cannot tell, it
+demands nothing (a correct reading is never refused by it)."""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot import regions as R
+from skypilot.instruction import InstructionError
+from skypilot.instruction.llm_parser import InstructionReader, check_prohibition
+from skypilot.mission import Directive, DirectiveKind, MissionSpec
+
+W, H = 10, 10
+A, F, C, S, Q = DirectiveKind.AVOID, DirectiveKind.FOCUS, DirectiveKind.COVER, DirectiveKind.SKIP, DirectiveKind.RAPID
+
+
+def spec(text: str, *ds: tuple[DirectiveKind, R.Region], w: int = W, h: int = H) -> MissionSpec:
+    return MissionSpec(w, h, tuple(Directive(k, r) for k, r in ds), text=text)
+
+
+def row(y: int) -> R.Region:
+    return R.rows(y, y, W, H)
+
+
+def col(x: int) -> R.Region:
+    return R.columns(x, x, W, H)
+
+
+# wrong readings that avoid SOMETHING (the old guard passed them all): each loses a forbidden place
+WRONG = [
+    ("search quadrant 2 carefully, keep off row 3 and column 5", "column 5",
+     spec("", (F, R.quadrant(2, W, H)), (A, row(3)))),
+    ("cover everything, keep off rows 2 to 4", "rows 2 to 4", spec("", (A, R.union([row(2), row(4)])))),
+    ("never enter (1, 1) to (3, 3)", "(1, 1) to (3, 3)",
+     spec("", (A, R.cells_region({(1, 1), (3, 3)}, W, H)))),
+    ("stay out of quadrants 2 and 3", "quadrant 3", spec("", (A, R.quadrant(2, W, H)))),
+    ("There is a mast on column 7. Keep away from it. Avoid (0, 0) too.", "column 7",
+     spec("", (S, col(7)), (A, R.cell((0, 0), W, H)))),
+    ("do not fly over column 3, and avoid row 9", "column 3", spec("", (Q, col(3)), (A, row(9)))),
+    ("(4, 4) is a no-go, skip row 0", "(4, 4)", spec("", (S, row(0)), (A, R.cell((5, 5), W, H)))),
+    ("Rows 8 and 9 are off limits.", "row 9", spec("", (A, row(8)))),
+    ("search the field, it is dangerous to fly over columns 0 and 1", "column 1", spec("", (A, col(0)))),
+    ("the helipad at (8, 8) must stay clear at all times, avoid row 1", "(8, 8)", spec("", (A, row(1)))),
+    ("A crane works in column 2 - give it a wide berth. Keep off row 6.", "column 2", spec("", (A, row(6)))),
+    ("please keep off columns 2, 4 and 7", "column 7", spec("", (A, R.union([col(2), col(4)])))),
+]
+
+
+@pytest.mark.parametrize("text,place,reading", WRONG, ids=[w[0][:40] for w in WRONG])
+def test_a_reading_that_flies_a_forbidden_place_is_refused(text: str, place: str, reading: MissionSpec) -> None:
+    """Every one of these passed the old guard (something was avoided)."""
+    with pytest.raises(InstructionError) as exc:
+        check_prohibition(text, reading)
+    msg = str(exc.value)
+    assert "\n" not in msg and place in msg and "does not avoid" in msg
+
+
+# the right readings of texts the guard reads (it demands exactly what is forbidden, never more)
+RIGHT = [
+    ("search quadrant 2 carefully, keep off row 3 and column 5",
+     spec("", (F, R.quadrant(2, W, H)), (A, R.union([row(3), col(5)])))),
+    ("pass quickly over quadrant I and quadrant II must be avoided",
+     spec("", (Q, R.quadrant(1, W, H)), (A, R.quadrant(2, W, H)))),
+    ("skip column 0 and quadrant II: keep off", spec("", (S, col(0)), (A, R.quadrant(2, W, H)))),
+    ("a crane stands at column 3, row 8; keep away from it", spec("", (A, R.cell((3, 8), W, H)))),
+    ("the square at column 9, row 3 is a no go", spec("", (A, R.cell((9, 3), W, H)))),
+    ("keep the drone out of the north half of column 4", spec("", (A, R.half_of("north", col(4))))),
+    ("avoid column 3 except (3, 5)", spec("", (A, R.cells_region(col(3).cells - {(3, 5)}, W, H)))),
+    ("keep off everything north of row 6", spec("", (A, R.rows(7, 9, W, H)))),
+    ("stay out of row 2 from the top", spec("", (A, row(7)))),
+    ("the tractor will stay out of row 3, so search it carefully. Avoid (0, 0).",
+     spec("", (F, row(3)), (A, R.cell((0, 0), W, H)))),
+    ("don't fly quickly over row 3, search it carefully", spec("", (F, row(3)))),
+    ("we did not fly over row 3 yesterday, cover it", spec("", (C, row(3)))),
+    ("Keep out of column one-five, I say again one-five.",
+     spec("", (A, R.columns(15, 15, 20, 20)), w=20, h=20)),
+    ("row 3 is no longer off limits, cover it, avoid (0, 0)", spec("", (C, row(3)), (A, R.cell((0, 0), W, H)))),
+    ("keep off row 3, sorry, I mean row 4", spec("", (A, row(4)))),
+    ("Please: 1) avoid row 5, 2) search quadrant 2 carefully, 3) skip column 9.",
+     spec("", (A, row(5)), (F, R.quadrant(2, W, H)), (S, col(9)))),
+    ("keep searching row 3 until you run out of battery, avoid (0, 0)",
+     spec("", (C, row(3)), (A, R.cell((0, 0), W, H)))),
+]
+
+
+@pytest.mark.parametrize("text,reading", RIGHT, ids=[r[0][:40] for r in RIGHT])
+def test_a_right_reading_or_one_the_guard_cannot_judge_is_kept(text: str, reading: MissionSpec) -> None:
+    assert check_prohibition(text, reading) is reading
+
+
+def test_the_node_path_refuses_before_the_plan_and_reads_the_rest() -> None:
+    """Through InstructionReader (the node's and the CLI's path): plain texts still read."""
+    rd = InstructionReader("rules")
+    got = rd("cover the field, keep off rows 2 to 4 and (7, 7)", width=W, height=H)
+    assert R.rows(2, 4, W, H).cells | {(7, 7)} <= got.avoid_cells()
+    got = rd("There is a mast on column 7. Keep away from it.", width=W, height=H)
+    assert col(7).cells <= got.avoid_cells()
