@@ -1230,6 +1230,17 @@ SIZED += [  # a place said once and named again: by its extent, as the rest of a
     ("The pen is x 1 to 2, y 1 to 2; keep out of that rectangle", 12, 12, {K.AVOID: span(1, 1, 2, 2)}),
 ]
 
+SIZED += [  # a range beside a line said before
+    # heldout8 misses (R2), new phrasings: "everything east of it" after a line was refused ('east' not
+    # understood) or read as the whole field ("skip everything east of it" skipped all of it)
+    ("The fence is on column 7; skip everything west of it", 20, 10, {K.SKIP: span(0, 0, 6, 9)}),
+    ("the canal follows row 5. search north of it carefully", 12, 12, {K.FOCUS: span(0, 6, 11, 11)}),
+    ("The motorway is rows 0 to 1. Search everything north of the motorway carefully.", 12, 12,
+     {K.FOCUS: span(0, 2, 11, 11)}),
+    ("There is a wall along x = 9; do not fly east of it", 12, 12, {K.AVOID: span(10, 0, 11, 11)}),
+    ("The river (column 6) and everything west of it is flooded, keep out", 12, 12, {K.AVOID: span(0, 0, 6, 11)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1265,6 +1276,17 @@ def test_counted_sides_that_do_not_fit_are_refused(text: str) -> None:
     "skip the north half, then skip the rest of the north half",  # nothing is left of it
 ])
 def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        parse_instruction(text, W, H)
+
+
+@pytest.mark.parametrize("text", [
+    "skip everything east of it",  # no line said before (was: skip the whole field)
+    "The pond is at (3,3); avoid everything east of it",  # a cell is no line
+    "The hedge is on row 4; skip everything east of it",  # east of a row
+    "The power line runs along row 6; avoid everything north of it",  # the line itself may be the hazard
+])
+def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         parse_instruction(text, W, H)
 

@@ -34,6 +34,7 @@ from skypilot.instruction.reading_state import (
     _Reading,
 )
 from skypilot.instruction.region_spoken import fold_spoken_numbers
+from skypilot.instruction.region_words import anchors_of
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
 from skypilot.instruction.tokens import tokenize
@@ -102,7 +103,7 @@ def parse_instruction(
             r.notes.append(f"'{r.src(p)}': an exception with no task of its own, read as a skip")
             _read_task(r, p)
     resolved = _resolve(r)
-    _drop_avoided_orphans(r, resolved)
+    _drop_avoided_orphans(r, resolved, anchors_of([it.value for it in items]))
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     _check_shapes_read(r, resolved, unknown)
     _check_unread_predicates(r, resolved, items)
@@ -267,8 +268,10 @@ def _obstacles_after(items: list[Item]) -> dict[int, str]:
     return out
 
 
-def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:
-    """A region named with no action whose every cell the reading avoids says nothing new."""
+def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[frozenset[tuple[int, int]]]) -> None:
+    """A region named with no action whose every cell the reading avoids says nothing new; nor
+    does one a later range is read beside (``anchors``: "the hedge runs along x = 12; everything
+    east of it ...": where the range starts, region_anchor)."""
     avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
     for said, cells, unread, sentence, before in r.orphans:
         if cells <= avoided and said in r.unparsed:
@@ -279,6 +282,9 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive]) -> None:
             # "The kids were playing near the centre. Comb the centre.": the place is given its action
             # by name in a later sentence (a place said after its task stays refused: it may be a warning)
             r.unparsed.remove(said)
+        elif cells in anchors and said in r.unparsed:
+            r.unparsed.remove(said)
+            r.notes.append(f"'{said.split(' (no action given for ')[0]}': the line a range is said beside")
         elif unread and resolved:
             # "cover the field; row 3 is toxic": a place said with words not read and no action may be
             # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed

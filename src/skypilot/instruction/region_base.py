@@ -232,8 +232,10 @@ class _ReaderBase:
         places = self.places_before(j)
         return places[-1] if places else None
 
-    def places_before(self, j: int) -> list[Region]:
-        """The places said before token ``j``, in order (none while already looking back)."""
+    def places_before(self, j: int, strict: bool = False) -> list[Region]:
+        """The places said before token ``j``, in order (none while already looking back);
+        ``strict``: only those ending before ``j`` (not the head words of the phrase at ``j``,
+        "everything" in "everything east of it")."""
         if self.looking_back:
             return []
         self.looking_back = True  # a pronoun read on the way back names no place of its own
@@ -245,7 +247,7 @@ class _ReaderBase:
                     found = self.read(i)
                 except RegionError:
                     found = None
-                if found is None or found[1] > j:
+                if found is None or found[1] > j - strict:
                     i += 1
                     continue
                 if isinstance(found[0], Region):

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _HORIZ, _VERT
-from skypilot.instruction.region_base import _ReaderBase
+from skypilot.instruction.region_anchor import _AnchorForms
 from skypilot.instruction.region_words import (
     _AXIS_WORDS,
     _BARE_RELATIVE,
@@ -22,7 +22,7 @@ _AROUND_NOUNS = {"neighbourhood", "neighborhood", "surroundings", "surrounds", "
 _PRONOUNS = {"it", "that", "this", "there", "them", "him", "her", "which"}
 
 
-class _RangeForms(_ReaderBase):
+class _RangeForms(_AnchorForms):
     """Relative ranges, comparisons, one-axis ranges and corner blocks."""
 
     def _read_range(self, j: int) -> _Result | _Pass:
@@ -99,6 +99,12 @@ class _RangeForms(_ReaderBase):
             k += 1
         elif a not in _BARE_RELATIVE:
             return _Pass.NEXT  # "the north half" is a half, not a range
+        beside = self._beside_said_line(j, k) if t(k) in ("the", "it", "that", "this", "them") else None
+        if beside is not None:
+            return beside  # "east of it", "north of the road": beside the line said before
+        if t(k) in ("it", "that", "this", "them") and t(j + 1) in ("of", "from") and not self.looking_back:
+            raise RegionError(f"'{a} of {t(k)}' needs the line it starts from, e.g. '{a} of "
+                              f"{'row' if _RELATIVE[a][0] == 'y' else 'column'} 6'")  # never the whole field
         k += t(k) == "the"
         axis, n, k2 = self.axis_value(k)
         bare = t(j + 1) not in ("of", "from")

@@ -72,6 +72,25 @@ class Item:
     margin: int = 0  # for an avoid cue: cells kept clear around its region ("stay 2 cells away from")
 
 
+class AnchoredRegion(Region):
+    """A region read beside a place said before it ("everything east of it"); ``anchor`` holds
+    that place's cells (set by :func:`anchored`)."""
+
+    anchor: frozenset[tuple[int, int]]
+
+
+def anchored(region: Region, anchor: frozenset[tuple[int, int]], name: str) -> AnchoredRegion:
+    """``region`` named ``name``, read beside the place whose cells are ``anchor``."""
+    out = AnchoredRegion(name, region.cells)
+    object.__setattr__(out, "anchor", anchor)  # a frozen dataclass: set once, here
+    return out
+
+
+def anchors_of(values: list[object]) -> set[frozenset[tuple[int, int]]]:
+    """The anchors of the anchored regions among ``values`` (the lexed items' values)."""
+    return {v.anchor for v in values if isinstance(v, AnchoredRegion)}
+
+
 def _noun_like(word: str) -> bool:
     """A word that could be a noun we do not know ("the east third", "the north paddock"): a
     side word before it is then no half."""

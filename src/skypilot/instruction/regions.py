@@ -213,24 +213,8 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             if by:  # bounded by one cell, or by cells we cannot pair: never the cells alone
                 raise RegionError("a region bounded by cells needs two opposite corners, e.g. 'bounded by (1, 1) and (4, 6)'")
             return None
-        if a in ("rectangle", "box") :
-            k = j + 1 + (t(j + 1) in ("from", "between", "with", "spanning", "whose"))
-            k += 2 * (t(k) in ("bounded", "bounds", "delimited", "defined", "enclosed") and t(k + 1) == "by")
-            k += t(k) in ("corners", "corner", "opposite")
-            k += t(k) in ("corners", "at", "of", "are")  # "the rectangle whose corners are A and B"
-            if self.corner_cell(k):
-                c1, k = self.corner_cell(k)  # type: ignore[misc]
-                k += t(k) in ("to", "and", "-", ",", "through")
-                if self.corner_cell(k):
-                    c2, k2 = self.corner_cell(k)  # type: ignore[misc]
-                    return R.rectangle(c1, c2, w, h), k2
-            axes = self._read_axis_range(k) if t(k) in ("x", "y") else None  # "the rectangle x 0-4, y 15-19"
-            if isinstance(axes, tuple) and isinstance(axes[0], Region) and axes[0].name.startswith("rectangle"):
-                return axes
-            said = self.place_before(j) if t(j - 1) in ("that", "this", "same") and k == j + 1 else None
-            if said is not None and _is_box(said):
-                return said, j + 1  # "x 3 to 6, y 2 to 4. Search that box": the rectangle said before
-            raise RegionError("a rectangle needs two corners, e.g. 'from (1, 1) to (4, 6)'")
+        if a in ("rectangle", "box"):
+            return self._read_box(j)
         offset = self.offset_cell(j + (a in ("cell", "point", "position", "location", "spot", "square")))
         if offset is not None:  # "the square 4 across and 13 up", "cell 2 east 5 north"
             return R.cell(offset[0], w, h), offset[1]
@@ -278,6 +262,28 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
         ):
             return R.cell((_num(self.t[j]), _num(self.t[j + 2])), w, h), j + 3  # type: ignore[arg-type]
         return _Pass.NEXT
+
+    def _read_box(self, j: int) -> _Result:
+        """"the rectangle (from / with corners / whose corners are) A and B", "the rectangle x 0-4,
+        y 15-19", "that box" (the rectangle said before); refused with no corners."""
+        w, h, t = self.w, self.h, self.tok
+        k = j + 1 + (t(j + 1) in ("from", "between", "with", "spanning", "whose"))
+        k += 2 * (t(k) in ("bounded", "bounds", "delimited", "defined", "enclosed") and t(k + 1) == "by")
+        k += t(k) in ("corners", "corner", "opposite")
+        k += t(k) in ("corners", "at", "of", "are")  # "the rectangle whose corners are A and B"
+        if self.corner_cell(k):
+            c1, k = self.corner_cell(k)  # type: ignore[misc]
+            k += t(k) in ("to", "and", "-", ",", "through")
+            if self.corner_cell(k):
+                c2, k2 = self.corner_cell(k)  # type: ignore[misc]
+                return R.rectangle(c1, c2, w, h), k2
+        axes = self._read_axis_range(k) if t(k) in ("x", "y") else None  # "the rectangle x 0-4, y 15-19"
+        if isinstance(axes, tuple) and isinstance(axes[0], Region) and axes[0].name.startswith("rectangle"):
+            return axes
+        said = self.place_before(j) if t(j - 1) in ("that", "this", "same") and k == j + 1 else None
+        if said is not None and _is_box(said):
+            return said, j + 1  # "x 3 to 6, y 2 to 4. Search that box": the rectangle said before
+        raise RegionError("a rectangle needs two corners, e.g. 'from (1, 1) to (4, 6)'")
 
     def _bare_corners(self, j: int) -> tuple[Region, int] | None:
         """"avoid cells 3,3 to 5,5": a rectangle's corners as bare pairs after a noun of cells."""
@@ -339,16 +345,7 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
                 return None  # "the field's north half": the field names no region of its own
             return R.whole(w, h), j + 1
         if a in ("rest", "remainder", "elsewhere") or (a in ("remaining", "other") and t(j + 1) in _QUAD_WORDS | _AREA_NOUNS | {"areas", "cells", "parts", "regions", "sections", "quadrants"}):
-            k = j + 1 + (a in ("remaining", "other"))
-            if t(k) == "of" and t(k + 1) == "the":
-                k += 3 if t(k + 2) in ("field", "map", "grid", "area", "quadrants") else 0
-            part = self.part_after(k) if a in ("rest", "remainder") and not self.looking_back else None
-            if part is not None:  # "the rest of the south half": that part less the places said before
-                said = frozenset().union(*(p.cells for p in self.places_before(j)))
-                if not part[0].cells - said:
-                    raise RegionError(f"nothing is left of {part[0].name} after the places said before it")
-                return Region(f"the rest of {part[0].name}", part[0].cells - said), part[1]
-            return Special.REST, k
+            return self._read_rest(j)
         if a in ("outside", "beyond", "past"):
             k = j + 1 + (t(j + 1) == "of")
             k += t(k) == "the"
@@ -371,6 +368,21 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             return Special.OBSTACLES, j + 1
         return None
 
+
+    def _read_rest(self, j: int) -> _Result:
+        """"the rest (of the field)", "the remaining areas": what no other directive names;
+        "the rest of the south half": that part less every place said before it."""
+        t, a = self.tok, self.tok(j)
+        k = j + 1 + (a in ("remaining", "other"))
+        if t(k) == "of" and t(k + 1) == "the":
+            k += 3 if t(k + 2) in ("field", "map", "grid", "area", "quadrants") else 0
+        part = self.part_after(k) if a in ("rest", "remainder") and not self.looking_back else None
+        if part is not None:
+            said = frozenset().union(*(p.cells for p in self.places_before(j)))
+            if not part[0].cells - said:
+                raise RegionError(f"nothing is left of {part[0].name} after the places said before it")
+            return Region(f"the rest of {part[0].name}", part[0].cells - said), part[1]
+        return Special.REST, k
 
     def _read_border(self, j: int) -> tuple[Region, int] | None:
         """The field's border: "the perimeter", "the edges of the field", "the outer ring of cells"."""
