@@ -89,17 +89,20 @@ def _instance() -> int:
 
 @pytest.fixture
 def px4_factory():
-    """``start(*params, home_cell=(1, 1), range_height=True)``: a fresh PX4; stopped after the test."""
+    """``start(*params, home_cell=(1, 1), range_height=True, vision=False)``: a fresh PX4 (``vision``:
+    ``px4_sitl.sh run --vision``, EKF2 on the companion's pose, GPS off); stopped after the test."""
     reason = _skip_reason()
     if reason:
         pytest.skip(reason)
     n = _instance()
     running: list[int] = []
 
-    def start(*params: str, home_cell: tuple[int, int] = (1, 1), range_height: bool = True) -> Px4:
+    def start(*params: str, home_cell: tuple[int, int] = (1, 1), range_height: bool = True,
+              vision: bool = False) -> Px4:
         lat, lon = home_e7(home_cell)
         args = [str(SCRIPT), "run", "-i", str(n), "--timeout", str(START_TIMEOUT_S)]
         args += ["--range-height"] if range_height else []
+        args += ["--vision"] if vision else []
         for p in params:
             args += ["-p", p]
         env = {**os.environ, "PX4_HOME_LAT": str(lat), "PX4_HOME_LON": str(lon)}

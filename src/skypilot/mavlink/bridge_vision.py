@@ -12,8 +12,10 @@ stale, no pose came for a second, or the origin is unconfirmed.
 from __future__ import annotations
 
 import logging
+import statistics
 import threading
 import time
+from collections import deque
 
 from .bridge_types import HEALTH_ERROR, HEALTH_OK, HEALTH_WARN, BridgeConfig, Outcome
 from .frames import GeoPoint
@@ -50,6 +52,12 @@ class VisionStream:
         self.last_refusal = ""
         self.refusal_level = HEALTH_OK
         self.last_sent_at = 0.0
+        self.ages: deque[float] = deque(maxlen=200)  # of the poses sent (s): for EKF2_EV_DELAY
+
+    def age_words(self) -> str:
+        if not self.ages:
+            return ""
+        return f", age p50 {statistics.median(self.ages) * 1000:.0f} ms, max {max(self.ages) * 1000:.0f} ms"
 
     def report(self, now: float) -> tuple[int, str]:
         """(level, words) for the status; (0, "") while vision is off."""
@@ -65,7 +73,7 @@ class VisionStream:
         if not self.origin_confirmed and now - self.origin_sent_at > ORIGIN_PATIENCE_S:
             return HEALTH_WARN, f"vision: PX4 has not confirmed the global origin ({counts})"
         origin = "origin confirmed" if self.origin_confirmed else "origin sent"
-        return HEALTH_OK, f"vision to PX4: {counts}, {origin}"
+        return HEALTH_OK, f"vision to PX4: {counts}, {origin}{self.age_words()}"
 
 
 class BridgeVision:
@@ -142,5 +150,6 @@ class BridgeVision:
         with self._lock:
             v.sent += 1
             v.last_sent_at = time.monotonic()
+            v.ages.append(now_s - pose.stamp_s)
             v.refusal_level, v.last_refusal = HEALTH_OK, ""
         return Outcome(True, "sent")
