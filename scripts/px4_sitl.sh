@@ -15,7 +15,7 @@
 #   udpin:0.0.0.0:$((14540+N))). MAV_SYS_ID is N+1. -p sets a parameter during PX4's start-up,
 #   before the estimator starts; --range-height is -p EKF2_HGT_REF=2 -p EKF2_RNG_CTRL=2 (the
 #   range finder as height reference); --vision is -p EKF2_EV_CTRL=1 -p EKF2_GPS_CTRL=0
-#   -p EKF2_EV_DELAY=50 -p EKF2_EVP_NOISE=0.05 -p EKF2_IMU_CTRL=3 -p EKF2_HEAD_NOISE=0.05 (PX4 flies on the companion's pose, sent by the
+#   -p EKF2_EV_DELAY=10 -p EKF2_EVP_NOISE=0.05 -p EKF2_IMU_CTRL=3 -p EKF2_HEAD_NOISE=0.05 (PX4 flies on the companion's pose, sent by the
 #   bridge with vision on: docs/px4_vision.md). The port is free again when run returns.
 # stop: ends instance N (its process group) and waits until it has gone.
 #
@@ -223,14 +223,15 @@ main() {
             -p) params+=("${2:?-p needs NAME=VALUE}"); shift 2 ;;
             --range-height) params+=(EKF2_HGT_REF=2 EKF2_RNG_CTRL=2); shift ;;
             # the companion's localizer as PX4's position (docs/px4_vision.md): vision horizontal
-            # position only, GPS lat/lon off, the pose's age, its variance floor; and gravity
+            # position only, GPS lat/lon off, the link delay (the bridge carries a pose to the send
+            # instant: vision_carry_forward), its variance floor; and gravity
             # fusion off (EKF2_IMU_CTRL 3): on SIH the vehicle on the ground is never "at rest", so
             # with it EKF2 levels without its fake position, dead-reckons for 20-30 s at up to
             # 24 m/s, and then refuses the vision samples against that velocity (measured); and the
             # magnetometer's heading trusted (EKF2_HEAD_NOISE 0.05 rad, SIH's is clean): the radar
             # localizer takes PX4's yaw, and with 0.3 PX4's yaw followed the poses made with it,
             # 45 deg off in 60 s on the ground, the poses 6 m off (s15 v1)
-            --vision) params+=(EKF2_EV_CTRL=1 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=50 EKF2_EVP_NOISE=0.05 EKF2_IMU_CTRL=3
+            --vision) params+=(EKF2_EV_CTRL=1 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=10 EKF2_EVP_NOISE=0.05 EKF2_IMU_CTRL=3
                                EKF2_HEAD_NOISE=0.05); shift ;;
             --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
             *) die "unknown option '$1' (see the head of $0)" ;;

@@ -15,10 +15,12 @@ from skypilot.mavlink.frames import GeoPoint
 from skypilot.mavlink.params import check_vision_params
 from skypilot.mavlink.vision import (
     FieldBounds,
+    Track,
     VisionConfig,
     VisionPose,
     VisionRefused,
     VisionStale,
+    carry_forward,
     odometry_from_pose,
     origin_matches,
     origin_message,
@@ -134,3 +136,33 @@ def test_the_stream_state_reads_as_health() -> None:
     assert v.report(21.0)[0] == HEALTH_WARN  # silent for 1.5 s
     v.refused, v.refusal_level, v.last_refusal = 1, HEALTH_ERROR, "pose not finite: x nan"
     assert v.report(19.6) == (HEALTH_ERROR, "vision pose not sent: pose not finite: x nan (5 poses sent, 1 refused)")
+
+
+def test_a_late_pose_is_carried_by_px4s_own_displacement_to_the_send_instant() -> None:
+    track = Track()
+    for i in range(11):  # PX4 flies east at 2 m/s from x = 1, sampled every 50 ms
+        track.add(100.0 + 0.05 * i, 1.0 + 0.1 * i, 3.0)
+    late = pose(x=1.21, y=3.02, stamp_s=100.1)  # made where PX4 was 0.4 s before its latest sample
+    carried = carry_forward(late, track, 100.6, max_speed_m_s=3.0)
+    assert (carried.x, carried.y, carried.stamp_s) == pytest.approx((2.01, 3.02, 100.6))
+    assert carried.var_x == late.var_x
+    assert track.at(100.125) == pytest.approx((1.25, 3.0))
+
+
+@pytest.mark.parametrize("stamp, speed", [(99.0, 3.0), (100.6, 3.0), (100.1, 1.0)])
+def test_a_pose_outside_the_track_or_a_jump_faster_than_flight_is_not_carried(stamp: float, speed: float) -> None:
+    track = Track()
+    for i in range(11):
+        track.add(100.0 + 0.05 * i, 1.0 + 0.1 * i, 3.0)
+    late = pose(stamp_s=stamp)
+    assert carry_forward(late, track, 101.0, max_speed_m_s=speed) is late  # 2 m/s > 1 m/s: dead-reckoning
+
+
+def test_the_track_keeps_its_horizon_in_order_and_refuses_what_is_no_position() -> None:
+    track = Track(horizon_s=1.0)
+    for t in (0.0, 0.5, 1.0, 1.6):
+        track.add(t, t, 0.0)
+    track.add(1.2, 9.0, 9.0)       # out of order
+    track.add(1.7, math.nan, 0.0)  # not a position
+    assert track.at(0.4) is None and track.at(1.3) == pytest.approx((1.3, 0.0))
+    assert track.latest() == (1.6, (1.6, 0.0))

@@ -197,6 +197,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "(WARN on /diagnostics)", lo=0.01, hi=10.0),
     ParamSpec("vision_origin_alt_m", _V.origin_alt_m, "altitude AMSL of the global origin sent",
               lo=-500.0, hi=9000.0),
+    ParamSpec("vision_carry_forward", _V.carry_forward, "move each pose by PX4's own displacement "
+              "since its stamp and send it as of now (PX4 stamps vision on arrival; the pose's "
+              "latency then needs no EKF2_EV_DELAY)"),
     # outputs
     ParamSpec("state_rate_hz", 10.0, "VehicleState rate", lo=0.1, hi=100.0),
     ParamSpec("pose_rate_hz", 20.0, "vehicle_pose and attitude rate", lo=0.1, hi=200.0),
@@ -280,7 +283,8 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
                                 f("progress_landed_s"), str(p("stall_action"))),
         height_policy=str(p("height_policy")), safe_altitude_m=f("safe_altitude_m"),
         arm_timeout_s=f("arm_timeout_s"),
-        vision=VisionConfig(str(p("vision")), f("vision_max_age_s"), f("vision_origin_alt_m")))
+        vision=VisionConfig(str(p("vision")), f("vision_max_age_s"), f("vision_origin_alt_m"),
+                            b("vision_carry_forward")))
     cfg.validate()
     # the node's own settings
     for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):

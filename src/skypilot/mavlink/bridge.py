@@ -234,6 +234,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             self._mode_current = True
         elif t == "LOCAL_POSITION_NED":
             self._pos_ned = (msg.x, msg.y, msg.z)
+            self.vision.track.add(time.time(), msg.y, msg.x)  # ENU: the pose clock is wall-clock
             self._vel_ned = (msg.vx, msg.vy, msg.vz)
             if not self._armed:  # standing: every move is the estimator's own
                 self.estimate.on_position(msg.x, msg.y, speed_m_s=math.hypot(msg.vx, msg.vy))
@@ -314,6 +315,9 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
                     cb(st)
                 except Exception:
                     log.exception("progress callback failed")
+
+    def _px4_fuses_position(self) -> bool:
+        return self.estimate.seen and self.estimate.aiding
 
     @property
     def attitude_heard(self) -> bool:

@@ -23,9 +23,12 @@ from .link import MavLink
 from .params import read_param
 from .vision import (
     FieldBounds,
+    Track,
     VisionPose,
     VisionRefused,
     VisionStale,
+    carry_forward,
+    check_pose,
     odometry_from_pose,
     origin_matches,
     origin_message,
@@ -52,7 +55,9 @@ class VisionStream:
         self.last_refusal = ""
         self.refusal_level = HEALTH_OK
         self.last_sent_at = 0.0
-        self.ages: deque[float] = deque(maxlen=200)  # of the poses sent (s): for EKF2_EV_DELAY
+        self.ages: deque[float] = deque(maxlen=200)  # of the poses offered (s), before carry_forward
+        self.track = Track()  # PX4's own position by wall-clock time (carry_forward)
+        self.carried = 0      # poses moved to the send instant
 
     def age_words(self) -> str:
         if not self.ages:
@@ -128,6 +133,9 @@ class BridgeVision:
             log.warning("PX4's global origin %.7f, %.7f is not the one sent (%.7f, %.7f)",
                         msg.latitude / 1e7, msg.longitude / 1e7, origin.lat_deg, origin.lon_deg)
 
+    def _px4_fuses_position(self) -> bool:
+        raise NotImplementedError  # VehicleBridge: its estimate watch says PX4 fuses a horizontal position
+
     def send_vision(self, pose: VisionPose, now_s: float) -> Outcome:
         """Send one pose (field ENU, stamped on the clock of ``now_s``) as ODOMETRY, or refuse it."""
         v = self.vision
@@ -139,6 +147,10 @@ class BridgeVision:
         bounds = FieldBounds(lim.origin[0], lim.origin[1], lim.origin[0] + lim.field_width * lim.resolution,
                              lim.origin[1] + lim.field_height * lim.resolution)
         try:
+            offered = pose
+            if self.config.vision.carry_forward and self._px4_fuses_position():
+                check_pose(pose, now_s, self.config.vision.max_age_s, bounds)  # the pose as made
+                pose = carry_forward(pose, v.track, now_s, lim.max_speed_m_s * 1.5)
             odo = odometry_from_pose(pose, now_s, self.config.vision.max_age_s, bounds)
         except VisionRefused as exc:
             with self._lock:
@@ -150,6 +162,7 @@ class BridgeVision:
         with self._lock:
             v.sent += 1
             v.last_sent_at = time.monotonic()
-            v.ages.append(now_s - pose.stamp_s)
+            v.ages.append(now_s - offered.stamp_s)
+            v.carried += pose is not offered
             v.refusal_level, v.last_refusal = HEALTH_OK, ""
         return Outcome(True, "sent")

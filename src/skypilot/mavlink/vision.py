@@ -11,8 +11,10 @@ Pure (no link, no clock of its own). The encoding is the one PX4 9ececfd decodes
 * ``pose_covariance`` the 21-entry upper triangle in NED: [0] north, [1] north-east, [6] east,
   [11] down (a large constant: the height is the range finder's, not vision's); PX4 floors the
   horizontal variances at ``EKF2_EVP_NOISE``^2;
-* ``time_usec`` the pose's stamp; PX4 without TIMESYNC stamps the sample at arrival, the pose's
-  age is ``EKF2_EV_DELAY``.
+* ``time_usec`` the pose's stamp; PX4 without TIMESYNC stamps the sample at arrival. So a pose
+  that is ``age`` old when sent would be fused as the position of now: ``carry_forward`` moves it
+  by PX4's own displacement over that age (``Track``, PX4's local position by wall-clock time)
+  and restamps it now; what is left for ``EKF2_EV_DELAY`` is the link's own delay.
 
 A pose that is not finite, lies far outside the field, has a negative or non-finite variance,
 or is older than ``max_age_s`` is refused (``VisionRefused``, one line saying why).
@@ -20,8 +22,10 @@ or is older than ``max_age_s`` is refused (``VisionRefused``, one line saying wh
 
 from __future__ import annotations
 
+import bisect
 import math
-from dataclasses import dataclass
+from collections import deque
+from dataclasses import dataclass, replace
 
 from skypilot.errors import RefusedInputError
 from skypilot.validation import check_number
@@ -52,6 +56,7 @@ class VisionConfig:
     mode: str = "off"          # off | auto (when PX4 fuses vision position) | on
     max_age_s: float = 0.5     # an older pose is stale: not sent
     origin_alt_m: float = 0.0  # altitude (AMSL) of the global origin sent with the field's lat/lon
+    carry_forward: bool = True  # move a pose by PX4's displacement since its stamp (``carry_forward``)
 
     def validate(self) -> None:
         if self.mode not in VISION_MODES:
@@ -143,6 +148,54 @@ def odometry_from_pose(pose: VisionPose, now_s: float, max_age_s: float,
     north, east, down = enu_to_ned(pose.x, pose.y, pose.z)
     return Odometry(int(round(pose.stamp_s * 1e6)), north, east, down,
                     pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy))
+
+
+class Track:
+    """PX4's own horizontal position (field ENU x, y: PX4's local frame is the vision frame) by
+    wall-clock time, the last ``horizon_s`` of it; read back by linear interpolation."""
+
+    def __init__(self, horizon_s: float = 2.0) -> None:
+        self.horizon_s = horizon_s
+        self._t: deque[float] = deque()
+        self._xy: deque[tuple[float, float]] = deque()
+
+    def add(self, t: float, x: float, y: float) -> None:
+        if not (math.isfinite(t) and math.isfinite(x) and math.isfinite(y)) or (self._t and t <= self._t[-1]):
+            return  # out of order or not a position: PX4's stream is in order, so nothing is lost
+        self._t.append(t)
+        self._xy.append((x, y))
+        while self._t and self._t[0] < t - self.horizon_s:
+            self._t.popleft()
+            self._xy.popleft()
+
+    def latest(self) -> tuple[float, tuple[float, float]] | None:
+        return (self._t[-1], self._xy[-1]) if self._t else None
+
+    def at(self, t: float) -> tuple[float, float] | None:
+        """The position at ``t``; None outside the history."""
+        if not self._t or not self._t[0] <= t <= self._t[-1]:
+            return None
+        i = bisect.bisect_left(self._t, t)
+        if self._t[i] == t:
+            return self._xy[i]
+        t0, t1 = self._t[i - 1], self._t[i]
+        (x0, y0), (x1, y1) = self._xy[i - 1], self._xy[i]
+        f = (t - t0) / (t1 - t0)
+        return x0 + f * (x1 - x0), y0 + f * (y1 - y0)
+
+
+def carry_forward(pose: VisionPose, track: Track, now_s: float, max_speed_m_s: float) -> VisionPose:
+    """The pose moved by PX4's displacement from its stamp to PX4's latest position, stamped
+    ``now_s``; unchanged where the track does not cover the stamp, or where the displacement is
+    faster than ``max_speed_m_s`` (PX4 dead-reckoning before it fuses vision: not a motion)."""
+    then, latest = track.at(pose.stamp_s), track.latest()
+    if then is None or latest is None:
+        return pose
+    dt = max(latest[0] - pose.stamp_s, 0.0)
+    dx, dy = latest[1][0] - then[0], latest[1][1] - then[1]
+    if math.hypot(dx, dy) > max_speed_m_s * dt + 0.05:
+        return pose
+    return replace(pose, x=pose.x + dx, y=pose.y + dy, stamp_s=now_s)
 
 
 def vision_wanted(mode: str, ev_ctrl: float | None) -> tuple[bool, str]:
