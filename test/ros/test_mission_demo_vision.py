@@ -57,6 +57,7 @@ def test_a_clean_truth_passes_and_a_report_without_truth_says_by_the_estimate(sa
     assert "(by the estimate)" in capsys.readouterr().out
 
 
+@pytest.mark.slow  # about 45 s: a 25-cell mission at time scale 2
 def test_the_simulated_px4_flies_the_demo_on_the_radar_localizer_alone_with_no_entry_by_its_truth(tmp_path):
     # GNSS off: PX4 has no position until the bridge streams the localizer's pose, and the
     # localizer sees the world from the vehicle's truth. A bridge that waits for PX4's position

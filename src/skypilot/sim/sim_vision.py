@@ -60,6 +60,7 @@ class HorizontalSourceMixin:
             url = parse_url(self.config.truth_url)
             self._truth_address = (url.host, url.port)
             self._truth_socket = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self.intervals[115] = 0.04  # HIL_STATE_QUATERNION at 25 Hz, as SIH streams it
 
     def _send_truth(self) -> None:
         """HIL_STATE_QUATERNION of the vehicle as it is, as PX4 SIH sends it (lat / lon e7, alt

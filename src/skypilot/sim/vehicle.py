@@ -123,7 +123,6 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self._rx_address: object = None  # where the datagram being handled came from
         self._rx_time: float | None = None  # when it arrived (monotonic); None: not from the link
         self._init_reports()
-        self._init_horizontal_source()
         # streamed messages: id -> sender, and id -> interval in seconds (None: off), which
         # SET_MESSAGE_INTERVAL changes as on PX4
         self._streams = {
@@ -136,9 +135,8 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self._default_interval: dict[int, float] = {32: tel, 30: tel, 33: tel, 1: 1.0, 245: 1.0,
                                                      242: 1.0, 42: 1.0, 132: 0.1, 230: 1.0, 49: 1.0}
         self.intervals: dict[int, float | None] = dict(self._default_interval)
-        if self.config.truth_url:  # HIL_STATE_QUATERNION at 25 Hz, as SIH streams it
-            self.intervals[115] = 0.04
         self._next_due: dict[int, float] = {}
+        self._init_horizontal_source()
         self.pos[2] = self._ground_z()  # standing on the ground, as the estimate has it
 
     # --- lifecycle ---
