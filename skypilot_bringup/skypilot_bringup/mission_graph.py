@@ -171,7 +171,9 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[
             Parameter("max_speed_m_s", value=s.speed * s.time_scale),
             # with vision PX4's estimate IS the localizer's pose: a measurement seeded from it would
             # follow its own error (and, before PX4 fuses the first pose, PX4 has no position at all)
-            Parameter("prior_topic", value="" if s.vision else "vehicle_pose")]),
+            Parameter("prior_topic", value="" if s.vision else "vehicle_pose"),
+            # the scan is of the true heading; PX4's can be 13-16 deg off with GNSS off (SIH)
+            Parameter("yaw_search_deg", value=16.0 if s.vision else 0.0)]),
         MavlinkBridgeNode(namespace=ns, parameter_overrides=[
             Parameter("url", value=url), Parameter("link_mode", value=s.link_mode),
             *([Parameter("vision", value="on")] if s.vision else []),

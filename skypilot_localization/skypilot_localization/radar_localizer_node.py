@@ -91,6 +91,11 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
                 "scan: no fix", lo=0.0, hi=1.0),
     P.ParamSpec("map_update_topic", "coverage_map", "obstacles radar perception adds to this CoverageMap join the "
                 "distance field; empty = the prior map only"),
+    # 0: the autopilot's yaw is taken as it is. On PX4 SIH with GNSS off its heading was 13-16 deg
+    # off around arming (docs/px4_mission_mode.md): fitted with it, fixes were 0.65-0.93 m off and
+    # passed every gate. > 0: the heading that fits the map best within this of the autopilot's.
+    P.ParamSpec("yaw_search_deg", 0.0, "fit headings within this of the autopilot's yaw and keep the best "
+                "(published as the pose's yaw); 0 = the autopilot's yaw as it is", lo=0.0, hi=45.0),
     P.ParamSpec("initial_pose_margin_m", 1.0, "an /initialpose farther than this outside the map is refused "
                 "(counted on /diagnostics; localization goes on from the pose in force)", lo=0.0, hi=1e4),
     *P.LIMIT_SPECS,
@@ -112,6 +117,8 @@ class RadarLocalizerNode(Node):
         self.occupied_thresh = v["occupied_thresh"]
         self.altitude_m = v["altitude_m"]
         self.max_skew_ns = int(v["max_attitude_skew_s"] * 1e9)
+        self.yaw_search = math.radians(v["yaw_search_deg"])
+        self.yaw_offset = 0.0  # the last heading correction found (the autopilot's error drifts slowly)
         self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
         self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
         self.attitudes: StampedHistory[float] = StampedHistory(max_len=50)  # yaw by stamp (ns)
@@ -284,7 +291,7 @@ class RadarLocalizerNode(Node):
             scan = Scan(ranges=np.asarray(msg.ranges, dtype=float), angle_min=msg.angle_min,
                         angle_increment=msg.angle_increment, range_min=msg.range_min, range_max=msg.range_max)
             seed, from_autopilot = self._seed(t, self.prior)
-            fix = localize(self.sdf, scan, yaw, seed, self.config)
+            fix, yaw = self._localize(scan, yaw, seed)
         except (ScanError, LocalizationError) as exc:
             self._reject(str(exc))
             return
@@ -320,6 +327,40 @@ class RadarLocalizerNode(Node):
         self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections,
                         rmse_m=f"{fix.rmse_m:.3f}", beams=fix.beams, unmapped_returns=self.unmapped_returns)
 
+    def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float]):
+        """The fix and the heading it was fitted with: the autopilot's yaw, or (``yaw_search_deg``)
+        the best fit (``_cost``) among headings near the last correction, then across the whole
+        window when none near it fits or the best is at its edge."""
+        assert self.sdf is not None
+        if self.yaw_search <= 0:
+            return localize(self.sdf, scan, yaw, seed, self.config), yaw
+        step = math.radians(1.5)
+        near = [self.yaw_offset + k * step for k in (-2, -1, 0, 1, 2)]
+        best, error = self._best_heading(scan, yaw, seed, near)
+        if best is None or abs(best[1] - self.yaw_offset) > 1.5 * step:
+            n = int(self.yaw_search / (2 * step))
+            wide = [k * 2 * step for k in range(-n, n + 1)]
+            best, error = self._best_heading(scan, yaw, seed, wide)
+            if best is not None:
+                best, error = self._best_heading(scan, yaw, seed, [best[1] + k * step / 2 for k in (-1, 0, 1)])
+        if best is None:
+            raise error or LocalizationError("no heading fits the map")
+        self.yaw_offset = max(-self.yaw_search, min(self.yaw_search, best[1]))
+        return best[0], yaw + best[1]
+
+    def _best_heading(self, scan: Scan, yaw: float, seed: tuple[float, float], offsets: list[float]):
+        assert self.sdf is not None
+        best, error = None, None
+        for off in offsets:
+            try:
+                fix = localize(self.sdf, scan, yaw + off, seed, self.config)
+            except LocalizationError as exc:
+                error = error or exc
+                continue
+            if best is None or _cost(fix, self.config) < _cost(best[0], self.config):
+                best = (fix, off)
+        return best, error
+
     def _reject_input(self, what: str, why: str) -> None:
         self.rejected.add(what)
         self.health.set(WARN, why, **self.rejected.values())
@@ -329,6 +370,12 @@ class RadarLocalizerNode(Node):
         self.rejections += 1
         self.health.set(WARN, f"scan rejected: {why}", fixes=self.fixes, rejections=self.rejections)
         self.get_logger().warn(f"scan rejected: {why}", throttle_duration_sec=2.0)
+
+
+def _cost(fix, config: MatcherConfig) -> float:
+    """How badly a fix fits (lower is better): its inliers' rmse, each outlier at the inlier band
+    (a wrong heading fits a few beams closely and leaves the rest out)."""
+    return fix.inliers * fix.rmse_m + (fix.beams - fix.unmapped - fix.inliers) * config.inlier_m
 
 
 def main(args=None) -> None:

@@ -1,0 +1,68 @@
+"""radar_localizer's yaw search over real DDS: the scan is of the true heading, the autopilot's yaw is
+14 deg off (PX4 SIH with GNSS off, around arming). Taken as it is, the fix is far off the truth
+and still passes the gates; with yaw_search_deg the fix and its published yaw are the truth's."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
+from nav_msgs.msg import OccupancyGrid
+from rclpy.parameter import Parameter
+from sensor_msgs.msg import LaserScan
+from skypilot.grid import load_map
+from skypilot.sim.radar import RadarModel, simulate_scan
+from skypilot_common.geometry import yaw_of
+from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+from skypilot_common.scans import laser_scan_msg
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+
+pytestmark = pytest.mark.ros
+X, Y, TRUE_YAW = 1.0, 1.0, math.pi / 2  # SIH's home, facing north: where v3 went wrong
+PX4_YAW = TRUE_YAW - math.radians(14.0)
+
+
+def _fixes(graph, sample_map, yaw_search_deg: float):
+    grid = load_map(sample_map)
+    graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
+        Parameter("initial_x", value=X), Parameter("initial_y", value=Y),
+        Parameter("yaw_search_deg", value=yaw_search_deg)]))
+    probe = graph.node(f"yaw_probe_{int(yaw_search_deg)}")
+    occupancy = OccupancyGrid()
+    occupancy.header.frame_id = "map"
+    occupancy.info.width, occupancy.info.height, occupancy.info.resolution = grid.width, grid.height, grid.resolution
+    occupancy.info.origin.orientation.w = 1.0
+    occupancy.data = np.where(grid.obstacles, 100, 0).astype(np.int8).ravel().tolist()
+    probe.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(occupancy)
+    attitude = QuaternionStamped()
+    attitude.quaternion.z, attitude.quaternion.w = math.sin(PX4_YAW / 2), math.cos(PX4_YAW / 2)
+    att_pub = probe.create_publisher(QuaternionStamped, "/skypilot/attitude", SENSOR)
+    scan_pub = probe.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
+    poses: list[PoseWithCovarianceStamped] = []
+    probe.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", poses.append, RELIABLE)
+    rng = np.random.default_rng(3)
+    scans = [laser_scan_msg(simulate_scan(grid, X, Y, TRUE_YAW, RadarModel(noise_std_m=0.02), rng)) for _ in range(5)]
+
+    def step() -> None:
+        att_pub.publish(attitude)
+        scan_pub.publish(scans[len(poses) % len(scans)])
+    graph.wait_for(lambda: len(poses) >= 3, timeout_s=8.0, step=step)
+    return poses
+
+
+def test_with_the_autopilots_yaw_14_deg_off_the_fix_is_off_the_truth(graph, sample_map):
+    poses = _fixes(graph, sample_map, 0.0)
+    assert poses, "no fix at all"  # the gates pass it: that is the danger
+    p = poses[-1].pose.pose.position
+    assert math.hypot(p.x - X, p.y - Y) > 0.3
+
+
+def test_the_yaw_search_finds_the_true_heading_and_the_fix_is_the_truth(graph, sample_map):
+    poses = _fixes(graph, sample_map, 16.0)
+    assert len(poses) >= 3
+    for pose in poses:
+        p = pose.pose.pose.position
+        assert math.hypot(p.x - X, p.y - Y) < 0.05
+        assert abs(math.degrees(yaw_of(pose.pose.pose.orientation) - TRUE_YAW)) < 1.5
