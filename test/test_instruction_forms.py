@@ -1241,6 +1241,18 @@ SIZED += [  # a range beside a line said before
     ("The river (column 6) and everything west of it is flooded, keep out", 12, 12, {K.AVOID: span(0, 0, 6, 11)}),
 ]
 
+SIZED += [  # a block placed by a place said before, with a task that is no avoid
+    # heldout3 / heldout5 misses (R2), new phrasings: the place said first was left with no action, so
+    # the reading was refused ("'x=3, y=3' names a place with words not understood")
+    ("A walker was last seen at (4,4). Search the 3 by 3 block centred on it carefully.", 12, 12,
+     {K.FOCUS: span(3, 3, 5, 5)}),
+    ("The dog's collar turned up at x=6, y=2. Sweep the 3x3 square around it slowly.", 12, 12, {K.FOCUS: span(5, 1, 7, 3)}),
+    ("Something was spotted in the south-west corner. Search the 3 by 3 block in that corner carefully.", 12, 12,
+     {K.FOCUS: span(0, 0, 2, 2)}),
+    ("The phone pinged at (9,9). Skip the 3 x 3 block centred on it, it was searched", 12, 12, {K.SKIP: span(8, 8, 10, 10)}),
+    ("A hiker was seen at column 3, row 4. Search the 3 by 3 block around it carefully.", 12, 12, {K.FOCUS: span(2, 3, 4, 5)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1285,6 +1297,8 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "The pond is at (3,3); avoid everything east of it",  # a cell is no line
     "The hedge is on row 4; skip everything east of it",  # east of a row
     "The power line runs along row 6; avoid everything north of it",  # the line itself may be the hazard
+    "There's a mast at (5,5). Search the 3x3 block centred on it carefully.",  # the mast's cell is no search
+    "The jacket was at (4,4) and (8,8). Search the 3 by 3 block centred on it",  # centred on which?
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

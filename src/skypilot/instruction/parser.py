@@ -284,7 +284,7 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             r.unparsed.remove(said)
         elif cells in anchors and said in r.unparsed:
             r.unparsed.remove(said)
-            r.notes.append(f"'{said.split(' (no action given for ')[0]}': the line a range is said beside")
+            r.notes.append(f"'{said.split(' (no action given for ')[0]}': the place the region after it is read from")
         elif unread and resolved:
             # "cover the field; row 3 is toxic": a place said with words not read and no action may be
             # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed

@@ -10,7 +10,8 @@ said before (a wire, a mast: the line itself may be the hazard) leaves the words
 readers, which refuse them as before.
 
 The range read is an :class:`AnchoredRegion`: the parser drops the line's own mention (a place
-named with no action) as the range's anchor, not a place left without a task."""
+named with no action) as the range's anchor, not a place left without a task; so are blocks
+placed by a place said before them (:meth:`_AnchorForms.placed_on`)."""
 
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ from skypilot import regions as R
 from skypilot.instruction.region_base import _ReaderBase
 from skypilot.instruction.region_cuts import _lines_axis
 from skypilot.instruction.region_words import _AXIS_WORDS, _RELATIVE, AnchoredRegion, anchored
-from skypilot.regions import RegionError
+from skypilot.regions import Region, RegionError
 
 __all__ = ["AnchoredRegion", "_AnchorForms"]
 
@@ -34,6 +35,16 @@ _NOT_THINGS = set(_AXIS_WORDS) | set(_RELATIVE) | {"field", "map", "grid", "cent
 class _AnchorForms(_ReaderBase):
     """A relative range whose line is a place said before."""
 
+    def standing_before(self, j: int) -> bool:
+        """Whether a thing that stands up into the flight level is named before token ``j``."""
+        return any(self.tok(i) in _STANDING for i in range(j))
+
+    def placed_on(self, region: Region, place: Region, j: int) -> Region:
+        """``region`` (read at ``j``) placed by ``place``, said before it ("the 3x3 block centred on
+        it", "the 4 by 4 block in that corner"): anchored there, so the place's own mention is no
+        place left without a task; never where a standing thing was named (it may be the place)."""
+        return region if self.standing_before(j) else anchored(region, place.cells, region.name)
+
     def _beside_said_line(self, j: int, k: int) -> tuple[AnchoredRegion, int] | None:
         """The range "<side word at j> of <it / the noun at k>" beside the line said before, or None."""
         t = self.tok
@@ -47,7 +58,7 @@ class _AnchorForms(_ReaderBase):
             end = k + 2  # "the lane", the noun said with its line before
         else:
             return None
-        if any(t(i) in _STANDING for i in range(j)):
+        if self.standing_before(j):
             return None  # "the power line runs along x = 12; east of it ...": the line may itself be the hazard
         said = self.places_before(j, strict=True)
         line = said[-1] if said else None

@@ -264,6 +264,7 @@ class _RangeForms(_AnchorForms):
         k += t(k) in ("cell", "cells")
         k += t(k) in _BLOCK_NOUNS
         k += 2 * (t(k) == "of" and t(k + 1) in ("cells", "squares"))  # "a 3x3 grid of cells"
+        before: tuple[str, int] | None = None  # the corner said before ("in that corner")
         placed = self._placed_block(nx, ny, j, k) if corner is None else None
         if placed is not None:
             return placed
@@ -282,11 +283,17 @@ class _RangeForms(_AnchorForms):
                 return self._block_at(nx, ny, "centre", c), end
             if t(k2) in ("middle", "centre", "center") and k2 > k:  # "the 3 by 3 block in the middle"
                 return self._middle_block(nx, ny), k2 + 1 + (t(k2 + 1) in ("of", "field"))
-            corner = self.corner_at(k2) or self._corner_said_before(j, k, k2)
+            corner = self.corner_at(k2)
+            before = None if corner else self._corner_said_before(j, k, k2)
+            corner = corner or before
             if corner is None:
                 raise RegionError(f"which corner is the {nx} by {ny} block in? e.g. 'the {nx} by {ny} block in the top-right corner'")
             k = corner[1]
-        return R.corner_block(corner[0], nx, ny, self.w, self.h), k
+        block = R.corner_block(corner[0], nx, ny, self.w, self.h)
+        said = self.places_before(j, strict=True) if before is not None else []
+        if said and block.cells & said[-1].cells:  # "... near the north-east corner. Search the 6 by 6 block in that corner"
+            return self.placed_on(block, said[-1], j), k
+        return block, k
 
     def _corner_said_before(self, j: int, k: int, k2: int) -> tuple[str, int] | None:
         """The corner a block at ``j`` (its words end at ``k``) is in when said before it: "in that
@@ -328,14 +335,15 @@ class _RangeForms(_AnchorForms):
             return None
         if t(at) in ("the", "a", "an") and t(at + 1).isalpha() and t(at + 2) in ("at", "in", "on") and self.cell(at + 3):
             at += 3  # "centred on the well at (7,7)": the thing's cell
-        inner = self.read(at) or self._place_said_before(j, at)  # "... centred on it"
+        said = self.read(at)
+        inner = said or self._place_said_before(j, at)  # "... centred on it"
         if inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == 1:
             (c,) = inner[0].cells
             block, end = self._block_at(nx, ny, anchor, c), inner[1]
             while anchor == "centre" and t(end) in ("and", ",", "&") and self.cell(end + 1):
                 c, end = self.cell(end + 1)  # type: ignore[misc]  # "centred on (5,5) and (8,8)": a block on each
                 block = R.union([block, self._block_at(nx, ny, anchor, c)])
-            return block, end
+            return (block if said else self.placed_on(block, inner[0], j)), end
         if inner is not None:
             raise RegionError(f"the {nx} by {ny} block is placed by one cell; say which, e.g. "
                               f"'the {nx} by {ny} block centred on (4, 4)'")
