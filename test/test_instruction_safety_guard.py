@@ -89,6 +89,23 @@ def test_a_right_reading_or_one_the_guard_cannot_judge_is_kept(text: str, readin
     assert check_prohibition(text, reading) is reading
 
 
+def test_a_negation_with_no_verb_after_a_place_must_avoid() -> None:
+    """"row 3 no, rest normal" was read as "skip the rest of the field" (row 3 flown, since 5b67223 at
+    least): a clause ending in a verbless negation forbids the place before it. Read by the guard's
+    place reader, the place itself must be avoided; otherwise something must be."""
+    rest = R.cells_region(R.whole(W, H).cells - row(3).cells, W, H)
+    with pytest.raises(InstructionError, match="forbids row 3"):
+        check_prohibition("row 3 no, rest normal", spec("", (S, rest), (A, R.cell((0, 0), W, H))))
+    left = R.half("west", W, H)
+    for text in ("the left half no, rest normal", "The left half. Absolutely not, rest normal",
+                 "1) search quadrant IV carefully, 2) the left half: never, 3) cover the rest."):
+        with pytest.raises(InstructionError, match="no region to avoid"):
+            check_prohibition(text, spec("", (C, left), (S, R.cells_region(R.whole(W, H).cells - left.cells, W, H))))
+    ok = spec("", (A, left), (C, R.cells_region(R.whole(W, H).cells - left.cells, W, H)))
+    assert check_prohibition("the left half no, rest normal", ok) is ok
+    assert check_prohibition("Absolutely not.", spec("", (C, left))) is not None  # nothing said before it
+
+
 def test_the_node_path_refuses_before_the_plan_and_reads_the_rest() -> None:
     """Through InstructionReader (the node's and the CLI's path): plain texts still read."""
     rd = InstructionReader("rules")

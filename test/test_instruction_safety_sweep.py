@@ -59,7 +59,8 @@ FORMS = ["keep off {r}", "stay away from {r}", "keep the drone out of {r}", "ste
          "never fly over {r}", "do not fly over {r}", "don't enter {r}", "avoid {r}", "{r} must be avoided",
          "no-go zone: {r}", "stay out of {r}", "{r} is out of bounds", "under no circumstances enter {r}",
          "you must not fly over {r}", "{r}: keep out", "the restricted area is {r}", "there is a hazard in {r}",
-         "a mast stands in {r}, keep away from it", "there are power lines over {r}. Stay clear of them"]
+         "a mast stands in {r}, keep away from it", "there are power lines over {r}. Stay clear of them",
+         "{r}: never", "{r} no", "{r}. Absolutely not", "nobody goes into {r}", "the crew has {r} covered, keep off it"]
 TASK = "search quadrant IV carefully"
 TYPOS = {"keep": "kepe", "avoid": "aviod", "never": "nevr", "away": "awya", "enter": "entr", "stay": "saty"}
 
@@ -76,6 +77,10 @@ def _positions(p: str) -> Iterator[tuple[str, str]]:
     yield "with a reason", f"{p}, there are people working there"
     yield "dictated", re.sub(r"[^\w\s]", "", f"{TASK} {p}").lower()
     yield "with a typo", " ".join(TYPOS.get(w, w) for w in f"{TASK}, {p}".split())
+    yield "numbered with stops", f"1. {cap}. 2. {TASK[0].upper()}{TASK[1:]}. 3. Cover the rest."
+    yield "counted in words", f"Two things. One, {p}. Two, {TASK}."
+    yield "after a call sign", f"Hawk 3 copy, {p}, over."
+    yield "the rest after it", f"{p}, rest normal"
 
 
 def _cases(regions: list[str], forms: list[str]) -> Iterator[tuple[str, str, int, int]]:
@@ -109,12 +114,12 @@ def _sweep(cases: list[tuple[str, str, int, int]]) -> tuple[list[str], int]:
 
 
 def test_sweep_every_forbidden_cell_is_avoided_or_the_text_refused() -> None:
-    """20 region forms x 24 prohibition forms x 9 positions x 3 field sizes (12,960 readings).
+    """20 region forms x 29 prohibition forms x 13 positions x 3 field sizes (22,620 readings).
     It found ff4fadd's hole: "2) there are power lines over columns 1 through 3. Stay clear of
     them, 3) cover the rest." avoided column 1 alone ("3." read as a list marker); the guard refuses it."""
     unsafe, read = _sweep(list(_cases(list(REGIONS), FORMS)))
     assert not unsafe, unsafe[:5]
-    assert read >= 10000, f"only {read} of 12960 read: the sweep tests too little"  # 11,742 read at b46241b
+    assert read >= 15000, f"only {read} of 22620 read: the sweep tests too little"
 
 
 TWO = ["{a} and {b}", "{a}. Also {b}.", "{a}; {b}, then cover the rest", "cover everything but {a}, and {b}"]

@@ -166,7 +166,9 @@ def cues(c: list[Tok]) -> list[Cue]:
     for i, t in enumerate(c):
         w = t.text
         cue: Cue | None = None
-        if w in KEEP:
+        if w in _VERBLESS and all(x.text in _ELLIPSIS_TAIL or x.kind == "punct" for x in c[i + 1:]):
+            cue = _ellipsis_cue(c, i)
+        elif w in KEEP:
             cue = _keep_cue(c, i)
         elif w in ("avoid", "avoiding") and _is_order(c, i):
             nxt = c[i + 1].text if i + 1 < len(c) else ""
@@ -197,6 +199,26 @@ def cues(c: list[Tok]) -> list[Cue]:
         if cue and not any(o.start <= cue.start < o.end for o in out):
             out.append(cue)
     return out
+
+
+_VERBLESS = ("no", "not", "never", "nope")
+_ELLIPSIS_TAIL = {"there", "ever", "way", "thanks", "please", "at", "all"}
+_ELLIPSIS_LEAD = {"absolutely", "definitely", "certainly", "really", "just", "please", "but", "and", "oh", "so",
+                  "simply", "strictly", "totally", "that's", "is", "a", "big", "hard", "firm", "flat"}
+
+
+def _ellipsis_cue(c: list[Tok], i: int) -> Cue | None:
+    """A negation with no verb at the end of its clause: after a place ("row 3 no", "(2, 2): never")
+    it forbids that place; alone ("Absolutely not.", "Not there.") the plain statement before it."""
+    k = i - 1
+    while k >= 0 and c[k].text in (":", "-", ","):
+        k -= 1
+    text = " ".join(x.text for x in c[i:])
+    if k >= 0 and c[k].text not in _ELLIPSIS_LEAD:
+        return Cue(text, i, len(c), True)  # a place before it, read or not: "the left half no"
+    if all(x.text in _ELLIPSIS_LEAD or x.kind == "punct" for x in c[:i]):
+        return Cue(text, i, len(c), False)
+    return None
 
 
 def _nominal_cue(c: list[Tok], i: int) -> Cue | None:
@@ -320,6 +342,19 @@ def _is_exception(clause: list[Tok]) -> bool:
         t.kind in ("num", "cell") or t.text in PLACE_WORDS | {"but", "not"} for t in clause[1:])
 
 
+def verbless_negation(text: str) -> str | None:
+    """The first clause that ends in a negation with no verb after something said ("row 3 no",
+    "the left half: never"): whatever the place, some region must come out avoided."""
+    said = False  # "Absolutely not." first in the text answers nothing
+    for sent in sentences(tokens(text)):
+        for clause in clauses(sent):
+            for cue in cues(clause):
+                if (cue.nominal or said) and cue.end == len(clause) and clause[cue.start].text in _VERBLESS:
+                    return " ".join(t.text for t in clause)
+            said = True
+    return None
+
+
 def check_clauses(text: str, spec: MissionSpec) -> None:
     """Refuse (one line) when a place that a clause forbids is not avoided in ``spec``."""
     avoided = spec.avoid_cells()
@@ -344,6 +379,10 @@ def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     region with no action beside the prohibition (it may be the forbidden place), and one where a
     place a clause forbids (:func:`check_clauses`) is not avoided."""
     m = PROHIBITION.search(text)
+    verbless = verbless_negation(text) if not spec.of_kind(DirectiveKind.AVOID) else None
+    if verbless:
+        raise InstructionError(f"'{verbless}' forbids a place, but no region to avoid was understood; "
+                               "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
     if m and not spec.of_kind(DirectiveKind.AVOID):
         raise InstructionError(f"'{m.group(0)}' forbids a place, but no region to avoid was understood; "
                                "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
