@@ -184,10 +184,14 @@ class Track:
         return x0 + f * (x1 - x0), y0 + f * (y1 - y0)
 
 
+CARRY_SIGMA_M_S = 0.3  # PX4's velocity error with vision (s15: p50 0.14-0.17, p95 0.32-0.41 m/s)
+
+
 def carry_forward(pose: VisionPose, track: Track, now_s: float, max_speed_m_s: float) -> VisionPose:
     """The pose moved by PX4's displacement from its stamp to PX4's latest position, stamped
-    ``now_s``; unchanged where the track does not cover the stamp, or where the displacement is
-    faster than ``max_speed_m_s`` (PX4 dead-reckoning before it fuses vision: not a motion)."""
+    ``now_s``, its variance grown by PX4's velocity error over that time; unchanged where the
+    track does not cover the stamp, or where the displacement is faster than ``max_speed_m_s``
+    (PX4 dead-reckoning before it fuses vision: not a motion)."""
     then, latest = track.at(pose.stamp_s), track.latest()
     if then is None or latest is None:
         return pose
@@ -195,7 +199,9 @@ def carry_forward(pose: VisionPose, track: Track, now_s: float, max_speed_m_s: f
     dx, dy = latest[1][0] - then[0], latest[1][1] - then[1]
     if math.hypot(dx, dy) > max_speed_m_s * dt + 0.05:
         return pose
-    return replace(pose, x=pose.x + dx, y=pose.y + dy, stamp_s=now_s)
+    grown = (CARRY_SIGMA_M_S * max(now_s - pose.stamp_s, 0.0)) ** 2
+    return replace(pose, x=pose.x + dx, y=pose.y + dy, stamp_s=now_s,
+                   var_x=pose.var_x + grown, var_y=pose.var_y + grown)
 
 
 def vision_wanted(mode: str, ev_ctrl: float | None) -> tuple[bool, str]:
