@@ -118,7 +118,6 @@ class RadarLocalizerNode(Node):
         self.altitude_m = v["altitude_m"]
         self.max_skew_ns = int(v["max_attitude_skew_s"] * 1e9)
         self.yaw_search = math.radians(v["yaw_search_deg"])
-        self.yaw_offset = 0.0  # the last heading correction found (the autopilot's error drifts slowly)
         self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
         self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
         self.attitudes: StampedHistory[float] = StampedHistory(max_len=50)  # yaw by stamp (ns)
@@ -329,37 +328,30 @@ class RadarLocalizerNode(Node):
 
     def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float]):
         """The fix and the heading it was fitted with: the autopilot's yaw, or (``yaw_search_deg``)
-        the best fit (``_cost``) among headings near the last correction, then across the whole
-        window when none near it fits or the best is at its edge."""
+        the heading whose beams best meet the map's faces (scored at the seed every 2 deg across
+        the window, then every 0.5 deg within 2 deg at the fix; two fits, the rest is cheap)."""
         assert self.sdf is not None
-        if self.yaw_search <= 0:
-            return localize(self.sdf, scan, yaw, seed, self.config), yaw
-        step = math.radians(1.5)
-        near = [self.yaw_offset + k * step for k in (-2, -1, 0, 1, 2)]
-        best, error = self._best_heading(scan, yaw, seed, near)
-        if best is None or abs(best[1] - self.yaw_offset) > 1.5 * step:
-            n = int(self.yaw_search / (2 * step))
-            wide = [k * 2 * step for k in range(-n, n + 1)]
-            best, error = self._best_heading(scan, yaw, seed, wide)
-            if best is not None:
-                best, error = self._best_heading(scan, yaw, seed, [best[1] + k * step / 2 for k in (-1, 0, 1)])
-        if best is None:
-            raise error or LocalizationError("no heading fits the map")
-        self.yaw_offset = max(-self.yaw_search, min(self.yaw_search, best[1]))
-        return best[0], yaw + best[1]
+        fix = localize(self.sdf, scan, yaw, seed, self.config) if self.yaw_search <= 0 else None
+        if fix is not None:
+            return fix, yaw
+        n = int(self.yaw_search / math.radians(2.0))
+        coarse = self._best_offset(scan, yaw, seed, [k * math.radians(2.0) for k in range(-n, n + 1)])
+        fix = localize(self.sdf, scan, yaw + coarse, seed, self.config)
+        fine = self._best_offset(scan, yaw, fix.position, [coarse + k * math.radians(0.5) for k in range(-4, 5)])
+        if fine != coarse:
+            fix = localize(self.sdf, scan, yaw + fine, fix.position, self.config)
+        return fix, yaw + fine
 
-    def _best_heading(self, scan: Scan, yaw: float, seed: tuple[float, float], offsets: list[float]):
+    def _best_offset(self, scan: Scan, yaw: float, at: tuple[float, float], offsets: list[float]) -> float:
+        """The heading offset whose scan endpoints, placed at ``at``, lie nearest the map's faces
+        (each beam counted at most the inlier band, so a beam into open space does not decide)."""
         assert self.sdf is not None
-        best, error = None, None
-        for off in offsets:
-            try:
-                fix = localize(self.sdf, scan, yaw + off, seed, self.config)
-            except LocalizationError as exc:
-                error = error or exc
-                continue
-            if best is None or _cost(fix, self.config) < _cost(best[0], self.config):
-                best = (fix, off)
-        return best, error
+        band = self.config.inlier_m
+
+        def cost(off: float) -> float:
+            pts = scan.endpoints(yaw + off)
+            return float(np.sum(np.minimum(np.abs(self.sdf(pts + np.asarray(at))), band))) if len(pts) else 0.0
+        return min(offsets, key=cost)
 
     def _reject_input(self, what: str, why: str) -> None:
         self.rejected.add(what)
@@ -370,12 +362,6 @@ class RadarLocalizerNode(Node):
         self.rejections += 1
         self.health.set(WARN, f"scan rejected: {why}", fixes=self.fixes, rejections=self.rejections)
         self.get_logger().warn(f"scan rejected: {why}", throttle_duration_sec=2.0)
-
-
-def _cost(fix, config: MatcherConfig) -> float:
-    """How badly a fix fits (lower is better): its inliers' rmse, each outlier at the inlier band
-    (a wrong heading fits a few beams closely and leaves the rest out)."""
-    return fix.inliers * fix.rmse_m + (fix.beams - fix.unmapped - fix.inliers) * config.inlier_m
 
 
 def main(args=None) -> None:
