@@ -1253,6 +1253,18 @@ SIZED += [  # a block placed by a place said before, with a task that is no avoi
     ("A hiker was seen at column 3, row 4. Search the 3 by 3 block around it carefully.", 12, 12, {K.FOCUS: span(2, 3, 4, 5)}),
 ]
 
+SIZED += [  # cells by reference, and the cell beside a cell
+    # heldout6 misses (R2), new phrasings: a grid reference was refused (avoid what?), "C3/R4" was two
+    # places, and "the cell just north of (5,5)" was read as (5, 5) itself with "north" unread
+    ("avoid grid ref 3-4, there is a shed", 14, 14, {K.AVOID: {(3, 4)}}),
+    ("casualty at grid reference 06/11, search it carefully", 14, 14, {K.FOCUS: {(6, 11)}}),
+    ("grid ref 05-08, northing first, is a no-go", 14, 14, {K.AVOID: {(8, 5)}}),
+    ("keep off C3/R4", 14, 14, {K.AVOID: {(3, 4)}}),
+    ("search the cell just north of (5,5) carefully", 14, 14, {K.FOCUS: {(5, 6)}}),
+    ("The dog is at (2,2). Skip the cell west of it.", 14, 14, {K.SKIP: {(1, 2)}}),
+    ("the square directly below (6,6) is a no-go", 14, 14, {K.AVOID: {(6, 5)}}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1299,6 +1311,10 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "The power line runs along row 6; avoid everything north of it",  # the line itself may be the hazard
     "There's a mast at (5,5). Search the 3x3 block centred on it carefully.",  # the mast's cell is no search
     "The jacket was at (4,4) and (8,8). Search the 3 by 3 block centred on it",  # centred on which?
+    "avoid the cell above (9,9)",  # off the field
+    "avoid the cell east of row 3",  # beside which cell?
+    "avoid grid ref 3",  # one number
+    "the mast is at (4,4) and (5,5). avoid the cell east of it",  # east of which?
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

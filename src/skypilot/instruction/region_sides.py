@@ -252,7 +252,7 @@ class _SideForms(_CountedForms):
         t = self.tok
         other = ("column", "columns", "col", "cols") if a.startswith("row") else ("row", "rows")
         comma = t(k) == "," and t(k + 1) in other  # "the square at column 10, row 3", "columns 18 to 21, rows 30 to 33"
-        k += comma
+        k += comma or t(k) == "/" and t(k + 1) in other  # "C3/R4": a grid reference, one place
         if len(ranges) != 1 or t(k) not in other:
             return None
         k2 = k + 1 + (t(k + 1) in ("number", "#"))

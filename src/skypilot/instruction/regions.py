@@ -19,6 +19,7 @@ from skypilot.instruction.lexicon import (
 )
 from skypilot.instruction.region_cuts import _CutForms, _is_edge_lines, _lines_axis
 from skypilot.instruction.region_ranges import _RangeForms
+from skypilot.instruction.region_refs import _RefForms
 from skypilot.instruction.region_sides import _SideForms
 from skypilot.instruction.region_words import (
     _BLOCK_NOUNS,
@@ -43,7 +44,7 @@ _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
 
 
-class _RegionReader(_SideForms, _RangeForms, _CutForms):
+class _RegionReader(_SideForms, _RangeForms, _CutForms, _RefForms):
     """Recursive-descent reader for region phrases over the token list."""
 
     def read(self, i: int) -> tuple[Region | Special, int] | None:
@@ -88,6 +89,7 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
             return r
         if region.name.startswith("rectangle") and _as_block(self.tok(k), self.tok(k + 1), self.tok(k + 2)):
             k += 3  # "cells (2,7) to (4,8) as a block": the rectangle they span, said again
+        k = self.restated_cell(region, k)  # "the cell just east of it, 08-09": the cell said again
         k = self._said_inclusive(k)
         return self._restricted(region, i, k) or self._located(region, k) or self._with_neighbours(region, k) or (region, k)
 
@@ -174,8 +176,8 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms):
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._pronoun_neighbours, self._cells_around, self._read_range, self._read_explicit, self._read_quadrant, self._read_side,
-                       self._outermost, self._read_numbered):
+        for reader in (self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside, self._read_range,
+                       self._read_explicit, self._read_quadrant, self._read_side, self._outermost, self._read_numbered):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r

@@ -1,0 +1,88 @@
+"""Cells by reference: a grid reference ("grid ref 07-09", "ref 3 4", "grid reference 5/6",
+easting first unless the operator says "northing first"), and the cell beside a cell ("the cell
+just east of (7, 9)", "the square above it": one cell over, its side said; "of it" is the one
+cell said before)."""
+
+from __future__ import annotations
+
+from skypilot import regions as R
+from skypilot.instruction.region_anchor import _AnchorForms
+from skypilot.instruction.region_words import _num, _Pass, _Result
+from skypilot.regions import RegionError
+
+_REF_WORDS = {"ref", "reference", "gridref"}
+_REF_JOINS = {"-", ",", "/"}
+_STEP = {"north": (0, 1), "above": (0, 1), "south": (0, -1), "below": (0, -1), "under": (0, -1), "beneath": (0, -1),
+         "east": (1, 0), "west": (-1, 0)}
+_JUST = {"just", "immediately", "directly", "right", "straight"}
+_CELL_WORDS = {"cell", "square", "spot"}
+
+
+class _RefForms(_AnchorForms):
+    """Grid references and the cell beside a cell."""
+
+    def _read_ref(self, j: int) -> _Result | _Pass:
+        """"(grid) ref(erence) 7-9" at ``j``: the cell (7, 9) (", northing first" swaps them); NEXT otherwise."""
+        t = self.tok
+        k = j + (t(j) == "grid")
+        if t(k) not in _REF_WORDS:
+            return _Pass.NEXT
+        k += 1
+        said = self.cell(k) or self._ref_pair(k)  # "grid reference 06/11" (the tokenizer's cell), "ref 07-09"
+        if said is None:
+            raise RegionError("a grid reference needs its two numbers, easting first, e.g. 'grid ref 07-09'")
+        (x, y), end = said
+        order = end + (t(end) in (",", "("))
+        if t(order) in ("easting", "northing", "x", "y") and t(order + 1) == "first":
+            if t(order) in ("northing", "y"):
+                x, y = y, x
+            end = order + 2 + (t(order + 2) == ")")
+        return R.cell((x, y), self.w, self.h), end
+
+    def _ref_pair(self, k: int) -> tuple[tuple[int, int], int] | None:
+        """"07-09" / "3 4" / "5,6" at ``k`` (and no third number): ((x, y), next index), or None."""
+        x = _num(self.t[k]) if k < len(self.t) else None
+        k2 = k + 1 + (self.tok(k + 1) in _REF_JOINS)
+        y = _num(self.t[k2]) if k2 < len(self.t) else None
+        if x is None or y is None or _num(self.t[k2 + 1] if k2 + 1 < len(self.t) else None) is not None:
+            return None
+        return (x, y), k2 + 1
+
+    def restated_cell(self, region: R.Region, k: int) -> int:
+        """The index after ", 8-9" / ", (8, 9)" at ``k`` where it says again the one cell of ``region``
+        (an apposition adds nothing), else ``k``. A pair that differs is left to be read (and refused)."""
+        t = self.tok
+        if len(region.cells) != 1 or t(k) != ",":
+            return k
+        pair = self.cell(k + 1)
+        if pair is None:
+            x = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
+            y = _num(self.t[k + 3]) if k + 3 < len(self.t) and t(k + 2) in _REF_JOINS else None
+            pair = ((x, y), k + 4) if x is not None and y is not None else None
+        return pair[1] if pair is not None and {pair[0]} == region.cells else k
+
+    def _read_cell_beside(self, j: int) -> _Result | _Pass:
+        """"the cell (just) east of (7, 9)", "the square above it": the one cell beside a cell at ``j``;
+        NEXT for other words. Beside a place of more than one cell, or off the field: refused."""
+        t = self.tok
+        if t(j) not in _CELL_WORDS:
+            return _Pass.NEXT
+        k = j + 1 + (t(j + 1) in _JUST)
+        way = t(k)
+        if way not in _STEP:
+            return _Pass.NEXT
+        at = k + 1 + (t(k + 1) == "of")
+        if way in ("north", "south", "east", "west") and t(k + 1) != "of":
+            return _Pass.NEXT
+        found = self.read(at) if t(at) not in ("it", "that", "this", "there") else None
+        pronoun = found is None and t(at) in ("it", "that", "this", "there")
+        place = found[0] if found is not None else self.place_before(j) if pronoun else None
+        end = found[1] if found is not None else at + 1
+        if place is None or not isinstance(place, R.Region):
+            return _Pass.NEXT
+        if len(place.cells) != 1:
+            raise RegionError(f"the {t(j)} {way} of which cell? name it, e.g. 'the cell {way} of (3, 4)'")
+        ((x, y),) = place.cells
+        dx, dy = _STEP[way]
+        cell = R.cell((x + dx, y + dy), self.w, self.h)  # off the field: RegionError
+        return (self.placed_on(cell, place, j) if pronoun else cell), end
