@@ -1,5 +1,5 @@
 """The bridge's vision stream (bridge_vision.py) on its own: what goes on the link for a pose,
-a refused pose, a late pose, and between poses (the hold), through real MAVLink 2 bytes."""
+a refused pose and a late pose, through real MAVLink 2 bytes."""
 
 from __future__ import annotations
 
@@ -37,7 +37,6 @@ class Stream(BridgeVision):
         self.vision = VisionStream()
         self.vision.wanted, self.vision.reason = True, "vision on"
         self._lock = threading.RLock()
-        self._watch_stop = threading.Event()
         self.fuses = fuses
 
     def _px4_fuses_position(self) -> bool:
@@ -65,23 +64,6 @@ def test_a_late_pose_goes_out_carried_to_now_and_a_fresh_one_as_made() -> None:
     s.fuses = False  # before PX4 fuses a position nothing is carried
     assert s.send_vision(pose(stamp=100.2), now_s=100.5).ok
     assert (s.link.got[-1].y, s.link.got[-1].time_usec) == (pytest.approx(3.0), 100_200_000)
-
-
-def test_between_poses_the_last_one_is_held_carried_and_less_trusted() -> None:
-    s = Stream()
-    flying_east(s)
-    assert s.send_vision(pose(stamp=100.1), now_s=100.15).ok
-    s.vision.last_sent_at = 0.0  # long ago: the hold is due
-    assert s._vision_hold(100.5)
-    held = s.link.got[-1]
-    assert held.y == pytest.approx(3.4, abs=1e-5) and held.time_usec == 100_500_000
-    assert held.pose_covariance[6] == pytest.approx(0.0025 + (0.3 * 0.4) ** 2, abs=1e-6)
-    assert s.vision.resent == 1 and "1 held" in s.vision.report(0.0)[1]
-    s.vision.last_sent_at = 0.0
-    assert not s._vision_hold(100.7)  # the last pose is 0.6 s old: stale, PX4 is told nothing
-    s.fuses, s.vision.last_sent_at = False, 0.0
-    assert not s._vision_hold(100.4)  # PX4 without a position: holding would say nothing new
-    assert len(s.link.got) == 2
 
 
 @pytest.mark.parametrize("bad, level", [

@@ -128,14 +128,14 @@ def test_the_stream_state_reads_as_health() -> None:
     assert v.report(0.0) == (HEALTH_OK, "")  # off
     v.reason, v.wanted, v.origin_sent_at = "vision on", True, 0.0
     assert v.report(1.0)[0] == HEALTH_OK
-    assert v.report(20.0) == (HEALTH_WARN, "vision: PX4 has not confirmed the global origin (0 poses sent (0 held), 0 refused)")
+    assert v.report(20.0) == (HEALTH_WARN, "vision: PX4 has not confirmed the global origin (0 poses sent (0 carried), 0 refused)")
     v.origin_confirmed, v.sent, v.last_sent_at = True, 5, 19.5
-    assert v.report(20.0) == (HEALTH_OK, "vision to PX4: 5 poses sent (0 held), 0 refused, origin confirmed")
+    assert v.report(20.0) == (HEALTH_OK, "vision to PX4: 5 poses sent (0 carried), 0 refused, origin confirmed")
     v.ages.extend([0.04, 0.06, 0.3])
     assert v.report(20.0)[1].endswith("origin confirmed, age p50 60 ms, max 300 ms")
     assert v.report(21.0)[0] == HEALTH_WARN  # silent for 1.5 s
     v.refused, v.refusal_level, v.last_refusal = 1, HEALTH_ERROR, "pose not finite: x nan"
-    assert v.report(19.6) == (HEALTH_ERROR, "vision pose not sent: pose not finite: x nan (5 poses sent (0 held), 1 refused)")
+    assert v.report(19.6) == (HEALTH_ERROR, "vision pose not sent: pose not finite: x nan (5 poses sent (0 carried), 1 refused)")
 
 
 def test_a_late_pose_is_carried_by_px4s_own_displacement_to_the_send_instant() -> None:

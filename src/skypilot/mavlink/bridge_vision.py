@@ -37,7 +37,6 @@ from .vision import (
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
-RESEND_S = 0.1           # the last pose again, carried, after this long without a new one
 SILENT_AFTER_S = 1.0      # no pose for this long while streaming: WARN (PX4 drops vision after 1 s)
 ORIGIN_PATIENCE_S = 15.0  # the origin unconfirmed this long after it was sent: WARN
 
@@ -59,7 +58,6 @@ class VisionStream:
         self.ages: deque[float] = deque(maxlen=200)  # of the poses offered (s), before carry_forward
         self.track = Track()  # PX4's own position by wall-clock time (carry_forward)
         self.carried = 0      # poses moved to the send instant
-        self.resent = 0       # ... of them the last pose again, between the localizer's (vision hold)
         self.last_pose: VisionPose | None = None  # the last pose accepted, as the localizer made it
 
     def age_words(self) -> str:
@@ -73,7 +71,7 @@ class VisionStream:
             return HEALTH_OK, ""
         if not self.wanted:
             return HEALTH_OK, self.reason
-        counts = f"{self.sent} poses sent ({self.resent} held), {self.refused} refused"
+        counts = f"{self.sent} poses sent ({self.carried} carried), {self.refused} refused"
         if self.refusal_level:
             return self.refusal_level, f"vision pose not sent: {self.last_refusal} ({counts})"
         if self.sent and now - self.last_sent_at > SILENT_AFTER_S:
@@ -91,7 +89,6 @@ class BridgeVision:
     config: BridgeConfig
     vision: VisionStream
     _lock: threading.RLock
-    _watch_stop: threading.Event
 
     def _vision_setup(self) -> None:
         """At connect: decide whether to stream, and send the global origin if so (once per
@@ -108,8 +105,6 @@ class BridgeVision:
                 self.vision.origin, self.vision.origin_sent_at = origin, time.monotonic()
         if wanted:
             self.link.send(origin_message(self.link.mav, self.link.target_system, origin))
-            threading.Thread(target=self._vision_hold_loop, args=(self._watch_stop,), name="bridge-vision",
-                             daemon=True).start()
             log.info("%s; global origin %.7f, %.7f, %.1f m sent", reason, origin.lat_deg,
                      origin.lon_deg, origin.alt_m)
         else:
@@ -185,24 +180,3 @@ class BridgeVision:
             v.last_sent_at = time.monotonic()
             v.carried += sent is not pose
         return True
-
-    def _vision_hold(self, now_s: float) -> bool:
-        """Between the localizer's poses (each ``RESEND_S`` without one), the last pose again,
-        carried to now: PX4 drops vision after 0.4 s without a sample and resets its position
-        to the next one, and the demo's poses came at irregular 0.05-1.4 s. Only while the last
-        pose is younger than ``vision_max_age_s`` and PX4 fuses a position (else it is not carried
-        and would say nothing new)."""
-        v = self.vision
-        last = v.last_pose
-        if (not v.wanted or last is None or not self.link.connected or not self.config.vision.carry_forward
-                or time.monotonic() - v.last_sent_at < RESEND_S or not self._px4_fuses_position()
-                or now_s - last.stamp_s > self.config.vision.max_age_s):
-            return False
-        if self._send_pose(last, now_s):
-            v.resent += 1
-            return True
-        return False
-
-    def _vision_hold_loop(self, stop: threading.Event) -> None:
-        while not stop.wait(RESEND_S / 2):
-            self._vision_hold(time.time())
