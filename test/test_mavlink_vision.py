@@ -166,3 +166,20 @@ def test_the_track_keeps_its_horizon_in_order_and_refuses_what_is_no_position() 
     track.add(1.7, math.nan, 0.0)  # not a position
     assert track.at(0.4) is None and track.at(1.3) == pytest.approx((1.3, 0.0))
     assert track.latest() == (1.6, (1.6, 0.0))
+
+
+def test_with_yaw_on_the_heading_goes_as_a_yaw_only_ned_attitude() -> None:
+    mav = mavlink2.MAVLink(None, srcSystem=1, srcComponent=191)
+    east = pose(yaw=0.0, var_yaw=1e6)  # facing east (ENU yaw 0) = NED yaw 90 deg; variance unknown
+    got = wire(odometry_from_pose(east, NOW, 0.5, FIELD, math.radians(1.0)).encode(mav))
+    assert tuple(got.q) == pytest.approx((math.sqrt(0.5), 0.0, 0.0, math.sqrt(0.5)), abs=1e-6)
+    assert got.pose_covariance[20] == pytest.approx(math.radians(1.0) ** 2)  # the configured sigma
+    north = pose(yaw=math.pi / 2, var_yaw=1e-5)
+    got = wire(odometry_from_pose(north, NOW, 0.5, FIELD, math.radians(1.0)).encode(mav))
+    assert tuple(got.q) == pytest.approx((1.0, 0.0, 0.0, 0.0), abs=1e-6)
+    assert got.pose_covariance[20] == pytest.approx(1e-5)  # the pose's own
+    assert math.isnan(wire(odometry_from_pose(north, NOW, 0.5, FIELD).encode(mav)).q[0])  # yaw off
+    with pytest.raises(VisionRefused, match="yaw"):
+        odometry_from_pose(pose(yaw=math.inf), NOW, 0.5, FIELD, math.radians(1.0))
+    assert check_vision_params({"EKF2_EV_CTRL": 9.0, "EKF2_GPS_CTRL": 0.0}, "on", yaw=True) == []
+    assert "want 9" in check_vision_params({"EKF2_EV_CTRL": 1.0, "EKF2_GPS_CTRL": 0.0}, "on", yaw=True)[0]

@@ -94,6 +94,8 @@ mavlink_bridge:
     vision_max_age_s: 0.5     # [0.01, 10] an older pose is not sent (WARN on /diagnostics)
     vision_origin_alt_m: 0.0  # [-500, 9000] altitude AMSL of the global origin sent with origin_lat/lon
     vision_carry_forward: true  # move a pose by PX4's displacement since its stamp, send it as of now
+    vision_yaw: false         # send the pose's heading too (a localizer fitting it; EKF2_EV_CTRL 9)
+    vision_yaw_sigma_deg: 1.0 # [0.01, 90] the heading's sigma where the pose gives none
     # outputs
     state_rate_hz: 10.0
     pose_rate_hz: 20.0

@@ -200,6 +200,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("vision_carry_forward", _V.carry_forward, "move each pose by PX4's own displacement "
               "since its stamp and send it as of now (PX4 stamps vision on arrival; the pose's "
               "latency then needs no EKF2_EV_DELAY)"),
+    ParamSpec("vision_yaw", _V.yaw, "send the pose's heading too (EKF2_EV_CTRL bit 3 fuses it): for a "
+              "localizer that fits its own heading (radar_localizer yaw_search_deg > 0)"),
+    ParamSpec("vision_yaw_sigma_deg", _V.yaw_sigma_deg, "the heading's standard deviation where the "
+              "pose gives none", lo=0.01, hi=90.0),
     # outputs
     ParamSpec("state_rate_hz", 10.0, "VehicleState rate", lo=0.1, hi=100.0),
     ParamSpec("pose_rate_hz", 20.0, "vehicle_pose and attitude rate", lo=0.1, hi=200.0),
@@ -284,7 +288,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         height_policy=str(p("height_policy")), safe_altitude_m=f("safe_altitude_m"),
         arm_timeout_s=f("arm_timeout_s"),
         vision=VisionConfig(str(p("vision")), f("vision_max_age_s"), f("vision_origin_alt_m"),
-                            b("vision_carry_forward")))
+                            b("vision_carry_forward"), b("vision_yaw"), f("vision_yaw_sigma_deg")))
     cfg.validate()
     # the node's own settings
     for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):

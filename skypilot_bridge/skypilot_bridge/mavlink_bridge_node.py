@@ -548,9 +548,10 @@ def _same_geometry(a: Geometry, b: Geometry) -> bool:
 
 def vision_pose(msg: PoseWithCovarianceStamped) -> VisionPose:
     """PoseWithCovarianceStamped (field ENU, 6x6 row-major covariance) -> the core's pose."""
-    p, c = msg.pose.pose.position, msg.pose.covariance
+    p, o, c = msg.pose.pose.position, msg.pose.pose.orientation, msg.pose.covariance
     stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
-    return VisionPose(p.x, p.y, p.z, float(c[0]), float(c[7]), float(c[1]), stamp)
+    yaw = math.atan2(2 * (o.w * o.z + o.x * o.y), 1 - 2 * (o.y * o.y + o.z * o.z))
+    return VisionPose(p.x, p.y, p.z, float(c[0]), float(c[7]), float(c[1]), stamp, yaw, float(c[35]))
 
 
 def state_message(st: VehicleStatus, stamp, frame_id: str, lifecycle: str = "active") -> VehicleState:

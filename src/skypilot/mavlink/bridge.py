@@ -405,7 +405,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             names = SAFETY_PARAMS + (VISION_PARAMS if vision != "off" else ())
             values = {name: read_param(self.link, name) for name in names}
             self._param_warnings = tuple(check_safety_params(values, self.link.config.gcs_heartbeat)
-                                         + check_vision_params(values, vision))
+                                         + check_vision_params(values, vision, self.config.vision.yaw))
             for w in self._param_warnings:
                 log.warning("PX4 parameter check: %s", w)
             self.params_checked = True

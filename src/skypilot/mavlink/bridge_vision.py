@@ -12,6 +12,7 @@ stale, no pose came for a second, or the origin is unconfirmed.
 from __future__ import annotations
 
 import logging
+import math
 import statistics
 import threading
 import time
@@ -171,7 +172,9 @@ class BridgeVision:
         if self.config.vision.carry_forward and self._px4_fuses_position():
             sent = carry_forward(pose, v.track, now_s, self.config.limits.max_speed_m_s * 1.5)
         try:
-            odo = odometry_from_pose(sent, now_s, self.config.vision.max_age_s, self._field_bounds())
+            cfg = self.config.vision
+            odo = odometry_from_pose(sent, now_s, cfg.max_age_s, self._field_bounds(),
+                                     math.radians(cfg.yaw_sigma_deg) if cfg.yaw else None)
         except VisionRefused:
             return False  # carried out of the field or gone stale: the next pose decides
         self.link.send(odo.encode(self.link.mav))

@@ -94,18 +94,20 @@ VISION_SETTINGS = {"EKF2_EV_CTRL": 1, "EKF2_GPS_CTRL": 0, "EKF2_EV_DELAY": 50, "
 EVP_NOISE_MAX_M = 0.2  # a larger floor makes PX4 trust the localizer less than it measures
 
 
-def check_vision_params(values: dict[str, float | None], mode: str) -> list[str]:
+def check_vision_params(values: dict[str, float | None], mode: str, yaw: bool = False) -> list[str]:
     """Problems with PX4's EKF2 settings for vision ``mode`` (off, auto, on); auto is checked
-    only where EKF2_EV_CTRL asks for vision position (else the bridge sends none)."""
+    only where EKF2_EV_CTRL asks for vision position (else the bridge sends none). ``yaw``: the
+    bridge sends the heading too, so EKF2_EV_CTRL 9 (position and yaw) is right."""
     ev = values.get("EKF2_EV_CTRL")
     if mode == "off" or (mode == "auto" and (ev is None or not int(ev) & 1)):
         return []
     problems: list[str] = []
     if ev is None or not int(ev) & 1:
         problems.append(f"EKF2_EV_CTRL={ev} (want 1: vision on, but PX4 fuses no vision position)")
-    elif int(ev) != 1:
-        problems.append(f"EKF2_EV_CTRL={int(ev)} (want 1: horizontal position only; the localizer "
-                        "sends no height, velocity or yaw)")
+    elif int(ev) != (9 if yaw else 1):
+        problems.append(f"EKF2_EV_CTRL={int(ev)} (want {9 if yaw else 1}: horizontal position"
+                        + (" and yaw; the localizer sends no height or velocity)" if yaw else
+                           " only; the localizer sends no height, velocity or yaw)"))
     gps = values.get("EKF2_GPS_CTRL")
     if gps is None or int(gps) & 1:
         problems.append(f"EKF2_GPS_CTRL={gps} (want 0: with GPS lat/lon fused PX4 takes vision only "

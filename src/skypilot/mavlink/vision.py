@@ -7,7 +7,9 @@ Pure (no link, no clock of its own). The encoding is the one PX4 9ececfd decodes
   (``EKF2_GPS_CTRL`` 0) EKF2 resets its horizontal position to the first vision sample, so the
   field's ENU frame, whose geodetic point is the global origin the bridge sends
   (SET_GPS_GLOBAL_ORIGIN), *is* PX4's local frame: ``enu_to_ned`` with no offset.
-* no attitude and no velocity (NaN: PX4 then fuses neither, its magnetometer keeps the yaw);
+* no velocity, and no attitude (q NaN: PX4's magnetometer keeps the yaw) unless ``yaw`` is on:
+  then the pose's heading as a yaw-only quaternion in NED (EKF2_EV_CTRL bit 3 fuses it), for a
+  localizer that fits its own heading;
 * ``pose_covariance`` the 21-entry upper triangle in NED: [0] north, [1] north-east, [6] east,
   [11] down (a large constant: the height is the range finder's, not vision's); PX4 floors the
   horizontal variances at ``EKF2_EVP_NOISE``^2;
@@ -30,7 +32,7 @@ from dataclasses import dataclass, replace
 from skypilot.errors import RefusedInputError
 from skypilot.validation import check_number
 
-from .frames import GeoPoint, enu_to_ned
+from .frames import GeoPoint, enu_to_ned, yaw_enu_to_ned
 
 VISION_MODES = ("off", "auto", "on")
 MAV_FRAME_LOCAL_NED = 1
@@ -57,12 +59,15 @@ class VisionConfig:
     max_age_s: float = 0.5     # an older pose is stale: not sent
     origin_alt_m: float = 0.0  # altitude (AMSL) of the global origin sent with the field's lat/lon
     carry_forward: bool = True  # move a pose by PX4's displacement since its stamp (``carry_forward``)
+    yaw: bool = False          # send the pose's heading too (a localizer that fits it)
+    yaw_sigma_deg: float = 1.0  # its standard deviation where the pose gives none
 
     def validate(self) -> None:
         if self.mode not in VISION_MODES:
             raise RefusedInputError(f"vision must be one of {', '.join(VISION_MODES)}, got {self.mode!r}")
         check_number("vision_max_age_s", self.max_age_s, 0.01, 10.0)
         check_number("vision_origin_alt_m", self.origin_alt_m, -500.0, 9000.0)
+        check_number("vision_yaw_sigma_deg", self.yaw_sigma_deg, 0.01, 90.0)
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,8 @@ class VisionPose:
     var_y: float
     cov_xy: float
     stamp_s: float
+    yaw: float = math.nan      # ENU heading (rad), NaN: none
+    var_yaw: float = math.nan  # its variance (rad^2), NaN: none given
 
 
 @dataclass(frozen=True)
@@ -100,21 +107,23 @@ class Odometry:
     y: float
     z: float
     pose_covariance: tuple[float, ...]
+    q: tuple[float, float, float, float] = (math.nan, 0.0, 0.0, 0.0)  # NED/FRD, NaN: no attitude
 
     def encode(self, mav):  # mav: the link's pymavlink encoder
         nan = math.nan
         return mav.odometry_encode(
             self.time_usec, MAV_FRAME_LOCAL_NED, MAV_FRAME_BODY_FRD, self.x, self.y, self.z,
-            [nan, 0.0, 0.0, 0.0], nan, nan, nan, nan, nan, nan,
+            list(self.q), nan, nan, nan, nan, nan, nan,
             list(self.pose_covariance), [nan] + [0.0] * 20,
             reset_counter=0, estimator_type=MAV_ESTIMATOR_TYPE_VISION, quality=100)
 
 
-def pose_covariance_ned(var_x: float, var_y: float, cov_xy: float) -> tuple[float, ...]:
-    """ENU x/y covariance -> the ODOMETRY upper triangle in NED (x north = ENU y)."""
+def pose_covariance_ned(var_x: float, var_y: float, cov_xy: float, var_yaw: float = math.nan) -> tuple[float, ...]:
+    """ENU x/y covariance -> the ODOMETRY upper triangle in NED (x north = ENU y); roll, pitch
+    and yaw variances ``var_yaw`` (NaN: no attitude sent; PX4 takes the yaw only)."""
     cov = [0.0] * 21
     cov[0], cov[1], cov[6], cov[11] = var_y, cov_xy, var_x, HEIGHT_VARIANCE_M2
-    cov[15] = cov[18] = cov[20] = math.nan  # no attitude sent
+    cov[15] = cov[18] = cov[20] = var_yaw
     return tuple(cov)
 
 
@@ -139,15 +148,29 @@ def check_pose(pose: VisionPose, now_s: float, max_age_s: float, bounds: FieldBo
         raise VisionStale(f"pose {age:.2f} s old (vision_max_age_s {max_age_s:g})")
     if age < -max_age_s:
         raise VisionStale(f"pose stamped {-age:.2f} s in the future")
+    if math.isfinite(pose.yaw) and abs(pose.yaw) > 2 * math.pi or math.isinf(pose.yaw):
+        raise VisionRefused(f"pose yaw {pose.yaw} rad is out of range")
 
 
-def odometry_from_pose(pose: VisionPose, now_s: float, max_age_s: float,
-                       bounds: FieldBounds) -> Odometry:
-    """The ODOMETRY for a pose in field ENU; VisionRefused for one that may not be sent."""
+def yaw_quaternion_ned(yaw_enu: float) -> tuple[float, float, float, float]:
+    """An ENU heading as PX4's yaw-only attitude (body FRD in NED)."""
+    yaw = yaw_enu_to_ned(yaw_enu)
+    return math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)
+
+
+def odometry_from_pose(pose: VisionPose, now_s: float, max_age_s: float, bounds: FieldBounds,
+                       yaw_sigma_rad: float | None = None) -> Odometry:
+    """The ODOMETRY for a pose in field ENU, with its heading where ``yaw_sigma_rad`` is given
+    (the pose's own yaw variance where it has one below that sigma's 100-fold); VisionRefused
+    for one that may not be sent."""
     check_pose(pose, now_s, max_age_s, bounds)
     north, east, down = enu_to_ned(pose.x, pose.y, pose.z)
-    return Odometry(int(round(pose.stamp_s * 1e6)), north, east, down,
-                    pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy))
+    stamp = int(round(pose.stamp_s * 1e6))
+    if yaw_sigma_rad is None or not math.isfinite(pose.yaw):
+        return Odometry(stamp, north, east, down, pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy))
+    var = pose.var_yaw if 0 <= pose.var_yaw < 100 * yaw_sigma_rad ** 2 else yaw_sigma_rad ** 2
+    return Odometry(stamp, north, east, down, pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy, var),
+                    yaw_quaternion_ned(pose.yaw))
 
 
 class Track:
