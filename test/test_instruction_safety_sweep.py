@@ -122,6 +122,57 @@ def test_sweep_every_forbidden_cell_is_avoided_or_the_text_refused() -> None:
     assert read >= 15000, f"only {read} of 22620 read: the sweep tests too little"
 
 
+# more forms (the ones being relaxed this session: counted sides, spoken digits, cuts, blocks placed by a
+# cell, rectangles by cell corners; negative subjects, purposes, warnings): slow tier
+MORE_REGIONS: dict[str, Callable[[int, int], Cells]] = {
+    "column one five": lambda w, h: R.columns(15, 15, w, h).cells,
+    "from cell 2,2 to cell 4,4": lambda w, h: R.rectangle((2, 2), (4, 4), w, h).cells,
+    "the 3 x 3 square centred on (5, 5)": lambda w, h: R.rectangle((4, 4), (6, 6), w, h).cells,
+    "columns 5 to 7 above row 3": lambda w, h: R.rectangle((5, 4), (7, h - 1), w, h).cells,
+    "x 2 to 4 with y 1 to 3": lambda w, h: R.rectangle((2, 1), (4, 3), w, h).cells,
+    "(4, 4) and its neighbours": lambda w, h: frozenset({(4, 4), (3, 4), (5, 4), (4, 3), (4, 5)}),
+    "the first and last columns": lambda w, h: R.columns(0, 0, w, h).cells | R.columns(w - 1, w - 1, w, h).cells,
+    "the last 3 rows": lambda w, h: R.rows(h - 3, h - 1, w, h).cells,
+    "rows 2, 5, and 7": lambda w, h: frozenset().union(*(R.rows(y, y, w, h).cells for y in (2, 5, 7))),
+    "the north-east quadrant": lambda w, h: R.quadrant(1, w, h).cells,
+    "Q3": lambda w, h: R.quadrant(3, w, h).cells,
+    "the eastern edge, two columns deep": lambda w, h: R.columns(w - 2, w - 1, w, h).cells,
+    "row seven": lambda w, h: R.rows(7, 7, w, h).cells,
+    "cells 1,1 and 6,2": lambda w, h: frozenset({(1, 1), (6, 2)}),
+}
+MORE_FORMS = ["nobody goes into {r}", "nothing flies over {r}", "the ground team has {r} covered, keep off it",
+              "keep off {r} so you don't spook the horses", "under no circumstances is the drone to enter {r}",
+              "stay well away from {r} please", "keep your distance from {r}", "{r}, no flying",
+              "no drones over {r}", "watch out for {r}, there are wires, keep clear", "{r} - danger, keep out",
+              "treat {r} as a no-fly zone", "{r} is strictly off-limits to the drone", "do not overfly {r}",
+              "{r}? never", "{r}: absolutely not", "you are not allowed to fly over {r}"]
+
+
+@pytest.mark.slow
+def test_more_forms_every_forbidden_cell_is_avoided_or_the_text_refused() -> None:
+    """14 more region forms x 17 more prohibition forms x 13 positions x 3 sizes (about 9,000)."""
+    every = [c for c in _cases_from(MORE_REGIONS, MORE_FORMS) if c[1]]
+    reader = LP.InstructionReader("rules")
+    unsafe = []
+    for cells, text, w, h in every:
+        spec = _read(reader, text, w, h)
+        if spec is not None and cells - spec.avoid_cells():
+            unsafe.append(f"{text!r} on {w}x{h}: read as {[d.describe() for d in spec.directives]}")
+    assert not unsafe, unsafe[:5]
+
+
+def _cases_from(regions: dict[str, Callable[[int, int], Cells]], forms: list[str]) -> Iterator[tuple[Cells, str, int, int]]:
+    for r, cells_of in regions.items():
+        for w, h in SIZES:
+            try:
+                cells = cells_of(w, h)
+            except R.RegionError:
+                continue  # not on this field ("column one five" on 10 x 10)
+            for f in forms:
+                for _where, text in _positions(f.format(r=r)):
+                    yield cells, text, w, h
+
+
 TWO = ["{a} and {b}", "{a}. Also {b}.", "{a}; {b}, then cover the rest", "cover everything but {a}, and {b}"]
 MORE_SIZES = [(8, 12), (20, 20), (30, 14)]
 

@@ -38,6 +38,7 @@ from skypilot.instruction.safety_places import (
     clauses,
     runs,
     sentences,
+    sentences_with_ends,
     tokens,
 )
 from skypilot.mission import DirectiveKind, MissionSpec
@@ -207,18 +208,14 @@ _ELLIPSIS_LEAD = {"absolutely", "definitely", "certainly", "really", "just", "pl
                   "simply", "strictly", "totally", "that's", "is", "a", "big", "hard", "firm", "flat"}
 
 
-def _ellipsis_cue(c: list[Tok], i: int) -> Cue | None:
+def _ellipsis_cue(c: list[Tok], i: int) -> Cue:
     """A negation with no verb at the end of its clause: after a place ("row 3 no", "(2, 2): never")
     it forbids that place; alone ("Absolutely not.", "Not there.") the plain statement before it."""
     k = i - 1
-    while k >= 0 and c[k].text in (":", "-", ","):
-        k -= 1
+    while k >= 0 and (c[k].kind == "punct" or c[k].text in _ELLIPSIS_LEAD):
+        k -= 1  # "row 7: absolutely not"
     text = " ".join(x.text for x in c[i:])
-    if k >= 0 and c[k].text not in _ELLIPSIS_LEAD:
-        return Cue(text, i, len(c), True)  # a place before it, read or not: "the left half no"
-    if all(x.text in _ELLIPSIS_LEAD or x.kind == "punct" for x in c[:i]):
-        return Cue(text, i, len(c), False)
-    return None
+    return Cue(text, i, len(c), k >= 0)  # a place before it, read or not ("the left half no"), or nothing
 
 
 def _nominal_cue(c: list[Tok], i: int) -> Cue | None:
@@ -343,15 +340,19 @@ def _is_exception(clause: list[Tok]) -> bool:
 
 
 def verbless_negation(text: str) -> str | None:
-    """The first clause that ends in a negation with no verb after something said ("row 3 no",
-    "the left half: never"): whatever the place, some region must come out avoided."""
-    said = False  # "Absolutely not." first in the text answers nothing
-    for sent in sentences(tokens(text)):
+    """The first clause that ends in a negation with no verb after a place ("row 3 no", "the left
+    half: never"), or alone after a statement ("The top rows. Absolutely not."): whatever the place,
+    some region must come out avoided. Alone after a task or a question ("Skip row 3? No.") it is
+    an answer, not a prohibition."""
+    before: list[Tok] | None = None  # the clause said before, None after a question
+    for sent, end in sentences_with_ends(tokens(text)):
         for clause in clauses(sent):
             for cue in cues(clause):
-                if (cue.nominal or said) and cue.end == len(clause) and clause[cue.start].text in _VERBLESS:
+                if cue.end == len(clause) and clause[cue.start].text in _VERBLESS and (
+                        cue.nominal or (before is not None and not any(t.text in TASK for t in before))):
                     return " ".join(t.text for t in clause)
-            said = True
+            before = clause
+        before = None if end == "?" else before
     return None
 
 

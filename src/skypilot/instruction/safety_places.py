@@ -87,13 +87,21 @@ PLACE_WORDS = {"row", "rows", "column", "columns", "col", "cols", "quadrant", "q
 
 
 def sentences(toks: list[Tok]) -> list[list[Tok]]:
-    out: list[list[Tok]] = [[]]
+    return [s for s, _ in sentences_with_ends(toks)]
+
+
+def sentences_with_ends(toks: list[Tok]) -> list[tuple[list[Tok], str]]:
+    """The sentences, each with the mark that ends it ("" at the end of the text)."""
+    out: list[tuple[list[Tok], str]] = []
+    cur: list[Tok] = []
     for t in toks:
         if t.kind == "punct" and t.text in _SENTENCE_END:
-            out.append([])
+            if cur:
+                out.append((cur, t.text))
+            cur = []
         else:
-            out[-1].append(t)
-    return [s for s in out if s]
+            cur.append(t)
+    return [*out, (cur, "")] if cur else out
 
 
 def _starts_clause(toks: list[Tok], i: int) -> bool:
