@@ -163,7 +163,9 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[
                                                        Parameter("search_nodes", value=s.search_nodes),
                                                        Parameter("model_dir", value=s.model_dir)]),
         RadarSimNode(namespace=ns, parameter_overrides=[
-            Parameter("map_yaml", value=s.map_yaml), Parameter("rate_hz", value=20.0),
+            # with vision 10 Hz (PX4 starts EV fusion on gaps < 200 ms): at 20 Hz the one-process
+            # graph on a loaded 2-core machine queued the scans, the pose 238 ms late p50 (SIH v7)
+            Parameter("map_yaml", value=s.map_yaml), Parameter("rate_hz", value=10.0 if s.vision else 20.0),
             Parameter("pose_topic", value="sim_truth_pose" if s.vision else "vehicle_pose"),
             Parameter("unmapped_cells", value=[v for c in s.unmapped for v in c] or [-1, -1])]),
         RadarLocalizerNode(namespace=ns, parameter_overrides=[
