@@ -1265,6 +1265,21 @@ SIZED += [  # cells by reference, and the cell beside a cell
     ("the square directly below (6,6) is a no-go", 14, 14, {K.AVOID: {(6, 5)}}),
 ]
 
+SIZED += [  # where a thing lies is not a range, nor the field's obstacles; a place and its offsets
+    # heldout6 / heldout8 misses (R2), new phrasings: "runs under row 10" was y < 10, "a nest in the trees"
+    # was the field's obstacles (so "keep away from it" named no region), "the shed at columns 3 to 4, rows
+    # 5 to 6 is off limits" was both bands, "east 4, north 7" (the way said first) was refused
+    ("Bottom left 3x3 block: a bees' nest in the trees, stay away from it.", 12, 12, {K.AVOID: span(0, 0, 2, 2)}),
+    ("the fibre cable runs under row 4; search row 4 carefully", 12, 12, {K.FOCUS: span(0, 4, 11, 4)}),
+    ("the shed at columns 3 to 4, rows 5 to 6 is off limits", 12, 12, {K.AVOID: span(3, 5, 4, 6)}),
+    ("Beacon at east 4, north 7. Keep off it.", 12, 12, {K.AVOID: {(4, 7)}}),
+    ("avoid the spot at east 2, north 9", 12, 12, {K.AVOID: {(2, 9)}}),
+    # unchanged: "under" with no verb of lying is a range; after a verb, "X, rows A to B is ..." is two places
+    ("skip everything under row 3", 12, 12, {K.SKIP: span(0, 0, 11, 2)}),
+    ("skip column 0, rows 7 to 9 is restricted", 12, 12, {K.SKIP: span(0, 0, 0, 6) | span(0, 10, 0, 11),
+                                                            K.AVOID: span(0, 7, 11, 9)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:

@@ -344,15 +344,17 @@ class _ReaderBase:
         k = j
         for n_said in range(2):
             k += n_said and self.tok(k) in (",", "and")
+            first = _OFFSET_WAYS.get(self.tok(k), "") if self.tok(k) in ("east", "north") else ""
+            k += bool(first)  # "east 5, north 3": the way said first, as a surveyor says it
             n = _num(self.t[k]) if k < len(self.t) else None
             if n is None:
                 return None
             k += 1 + (self.tok(k + 1) in _OFFSET_UNITS)
-            way = _OFFSET_WAYS.get(self.tok(k), "")
+            way = first or _OFFSET_WAYS.get(self.tok(k), "")
             if not way or way in got:
                 return None
             got[way] = n
-            k += 1
+            k += not first
         origin = self._origin_after(k)
         if origin > k:
             return (got["x"], got["y"]), origin  # "2 east and 4 north from the origin"

@@ -18,6 +18,7 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
+_LYING = {"runs", "run", "running", "lies", "lie", "lying", "buried", "passes", "pass", "goes", "laid", "routed", "flows"}
 _AROUND_NOUNS = {"neighbourhood", "neighborhood", "surroundings", "surrounds", "vicinity"}
 _PRONOUNS = {"it", "that", "this", "there", "them", "him", "her", "which"}
 
@@ -94,6 +95,9 @@ class _RangeForms(_AnchorForms):
             j, a = j + 1, t(j + 1)  # "further east than column 7": east of it
         if a not in _RELATIVE:
             return _Pass.NEXT
+        if a in ("under", "beneath", "below") and t(j - 1) in _LYING and t(j + 1) not in ("of", "from"):
+            on = self.read(j + 1)  # "the gas main runs under row 10": on that line (buried), no range
+            return on if on is not None and isinstance(on[0], Region) else _Pass.NEXT
         k = j + 1 + (t(j + 1) in ("hand", "side", "part"))  # "the west side of column 6"
         if t(k) in ("of", "from", "than"):
             k += 1

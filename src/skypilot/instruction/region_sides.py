@@ -275,7 +275,9 @@ class _SideForms(_CountedForms):
         t = self.tok
         before = t(j - 1 - (t(j - 1) == "the"))
         opens = j == 0 or before in _LOCATING
-        return opens and t(end) in ("", ".", ";", ":", ",", "!", "?", "\n", "(")
+        at = before in ("at", "in", "on", "occupies", "occupy", "covering", "spanning", "spans")
+        # "the compressor station at columns 30 to 33, rows 8 to 12 is a no-go": placed, then said of
+        return opens and (t(end) in ("", ".", ";", ":", ",", "!", "?", "\n", "(") or at and t(end) in ("is", "are", "must"))
 
     def _and_between(self, k: int) -> int:
         """The index after "and everything (in) between (them)", "and the rows / ones between them",

@@ -38,6 +38,7 @@ from skypilot.regions import Region, RegionError
 __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
 _EXCEPT_WORDS = {"except", "but", "apart", "save", "excluding", "besides", "minus", "bar", "other"}
+_LEX_WORDS = {w for key in _LEX for w in key}  # words of the phrase lexicon (verbs, adverbs, cues)
 _THING_NOUNS = {"fire", "wildfire", "blaze", "flood", "spill", "plume", "smoke", "crowd", "cordon", "exclusion", "blast",
                 "pond", "lake", "wood", "forest", "quarry", "pit", "building", "house", "barn", "yard", "village"}
 _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
@@ -90,8 +91,22 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms, _RefForms):
         if region.name.startswith("rectangle") and _as_block(self.tok(k), self.tok(k + 1), self.tok(k + 2)):
             k += 3  # "cells (2,7) to (4,8) as a block": the rectangle they span, said again
         k = self.restated_cell(region, k)  # "the cell just east of it, 08-09": the cell said again
+        k = self._restated(region, k)
         k = self._said_inclusive(k)
         return self._restricted(region, i, k) or self._located(region, k) or self._with_neighbours(region, k) or (region, k)
+
+    def _restated(self, region: Region, k: int) -> int:
+        """The index after ", <the same cells said another way>" at ``k`` ("the three by three around
+        it, x13-15 y5-7"): an apposition, said once; else ``k``."""
+        if self.tok(k) != "," or self.looking_back:
+            return k
+        try:
+            again = self.read(k + 1)
+        except RegionError:
+            return k
+        if again is None or not isinstance(again[0], Region) or again[0].cells != region.cells:
+            return k
+        return again[1]
 
     def _read_head(self, i: int) -> tuple[Region | Special, int] | None:
         j = i
@@ -217,7 +232,8 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms, _RefForms):
             return None
         if a in ("rectangle", "box"):
             return self._read_box(j)
-        offset = self.offset_cell(j + (a in ("cell", "point", "position", "location", "spot", "square")))
+        noun = a in ("cell", "point", "position", "location", "spot", "square")
+        offset = self.offset_cell(j + noun + (noun and t(j + 1) == "at"))  # "the cell at east 5, north 3"
         if offset is not None:  # "the square 4 across and 13 up", "cell 2 east 5 north"
             return R.cell(offset[0], w, h), offset[1]
         if a in ("cell", "square") and t(j + 1) in ("in", "at", "on") and self.corner_at(j + 2 + (t(j + 2) == "the")):
@@ -367,6 +383,9 @@ class _RegionReader(_SideForms, _RangeForms, _CutForms, _RefForms):
             corners = [(0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1)]
             return R.cells_region(corners, w, h, "the four corner cells"), j + 1
         if a in ("obstacles", "obstacle", "trees", "buildings", "walls"):
+            if a in ("trees", "buildings", "walls") and t(j - 1) == "the" and t(j - 2) in ("in", "among", "up", "under") and (
+                    t(j - 3).isalpha() and t(j - 3) not in _LEX_WORDS):
+                return None  # "a hornet nest in the trees": where a thing is, not the field's obstacles
             return Special.OBSTACLES, j + 1
         return None
 
