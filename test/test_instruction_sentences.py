@@ -11,7 +11,7 @@ import pytest
 from test_instruction_forms import H, W, kinds  # cells by non-default kind, on the forms' 10 x 10 field
 
 from skypilot import regions as R
-from skypilot.instruction import InstructionError
+from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.instruction.llm_parser import InstructionReader
 from skypilot.mission import DirectiveKind as K
 
@@ -44,6 +44,22 @@ def test_what_may_be_a_number_of_a_place_is_not_read_as_a_list_marker():
     assert kinds("Keep off cells 3,1. Then search row 5.") == {K.AVOID: {(3, 1)}}
     assert kinds("Avoid cell 2,1. Search row 5.") == {K.AVOID: {(2, 1)}}
     assert kinds("Avoid rows 1. 2. Search the rest.") == {K.AVOID: row(1)}  # the "2" is left unread, said so
+
+
+READ += [  # a "no" said of a place ends its clause: it never negates the clause after it (R3's sweep forms:
+    # "row 3 no, rest normal" read as a skip of the rest, row 3 flown)
+    ("row 3 no, rest normal", {K.AVOID: row(3)}),
+    ("Row 3. Absolutely not, rest normal.", {K.AVOID: row(3)}),
+    ("1) search quadrant IV carefully, 2) (3, 4) no, 3) cover the rest.",
+     {K.FOCUS: set(R.quadrant(4, W, H).cells), K.AVOID: {(3, 4)}}),  # "4)" of the cell was a list marker
+]
+
+
+def test_a_number_that_ends_a_range_is_never_the_next_list_marker():
+    # ff4fadd read "3." as the third marker after "1)", "2)": columns 2 and 3 were flown (R3's sweep found it)
+    text = ("1) search quadrant IV carefully, 2) there are power lines over columns 1 through 3. Stay clear of them, "
+            "3) cover the rest.")
+    assert kinds(text)[K.AVOID] == col(1) | col(2) | col(3)
 
 
 @pytest.mark.parametrize("text", [
@@ -110,6 +126,47 @@ def test_covered_without_someone_having_it_and_dictation_with_a_negation_read_as
     assert kinds("Make sure row 7 is covered.") == {}  # covered, as asked: a search
     with pytest.raises(InstructionError, match="no action"):  # a negation in the run: not split, refused as before
         InstructionReader("rules")("row 1 do not enter row 2 fly fast", W, H)  # (the node's path, with its guard)
+
+
+READ += [  # hazards with an exception, "otherwise", others' whereabouts (heldout7 r101, heldout8 s132, s143: 3 misses)
+    ("Keep out of the north half except column 0, which is the access track.",
+     {K.AVOID: set(R.half("north", W, H).cells) - col(0)}),
+    ("Avoid row 0 except cell (0, 0), which is our landing spot.", {K.AVOID: row(0) - {(0, 0)}}),
+    ("Avoid the east half except for column 9, which the owner has cleared for us to search.",
+     {K.AVOID: set(R.half("east", W, H).cells) - col(9)}),  # column 9 was skipped ("cleared" read as done)
+    ("Skip quadrant II. Otherwise fly fast.",
+     {K.SKIP: set(R.quadrant(2, W, H).cells), K.RAPID: set(R.whole(W, H).cells) - set(R.quadrant(2, W, H).cells)}),
+    ("Avoid column 0, otherwise normal coverage.", {K.AVOID: col(0)}),
+    ("Skip row 4, otherwise a quick pass.", {K.SKIP: row(4), K.RAPID: set(R.whole(W, H).cells) - row(4)}),
+    ("The cows will be in quadrant II this afternoon, keep away from them.", {K.AVOID: set(R.quadrant(2, W, H).cells)}),
+    ("Right, so, avoid column 0 and search the rest.", {K.AVOID: col(0)}),  # "Right" was a side beside the avoid
+]
+
+READ += [  # wishes and scope said round the action (heldout6 q036, q051, q113; heldout7 r057; heldout8 s096, s098: 6)
+    ("The client wants photos of quadrant I, slow and thorough. Nothing else required.",
+     {K.FOCUS: set(R.quadrant(1, W, H).cells), K.SKIP: set(R.whole(W, H).cells) - set(R.quadrant(1, W, H).cells)}),
+    ("Search quadrant II. Other places no need.",
+     {K.SKIP: set(R.whole(W, H).cells) - set(R.quadrant(2, W, H).cells)}),
+    ("Search row 2. Nothing else is needed.", {K.SKIP: set(R.whole(W, H).cells) - row(2)}),
+    ("The ring fell in column 4, have a proper look there please.", {K.FOCUS: col(4)}),
+    ("Quadrant III is the marsh, that's where he'll be, so look there properly.",
+     {K.FOCUS: set(R.quadrant(3, W, H).cells)}),
+    ("Look harder at the centre.", {K.FOCUS: set(R.center(W, H).cells)}),
+]
+
+
+def test_an_exception_with_an_obstacle_and_otherwise_before_a_subject_read_as_before():
+    with pytest.raises(InstructionError, match="no action"):  # an obstacle said of the exception: refused
+        InstructionReader("rules")("Avoid the north half except column 0, which has power lines.", W, H)
+    spec = parse_instruction("Avoid row 3, otherwise you will hit the mast.", W, H)  # a consequence, no rest
+    assert [(d.kind, len(d.cells)) for d in spec.directives] == [(K.AVOID, 10)] and "otherwise" in spec.unparsed
+
+
+def test_we_will_be_and_go_ahead_and_read_as_before():
+    assert kinds("You will be in quadrant I first, search it carefully.") == {K.FOCUS: set(R.quadrant(1, W, H).cells)}
+    with pytest.raises(InstructionError):
+        kinds("Go ahead and avoid row 3.")  # never a search as usual beside the avoid (refused as before)
+    assert kinds("Search row 3 properly.") == {}  # "properly" alone is still no careful search
 
 
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])

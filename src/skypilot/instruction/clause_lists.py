@@ -9,8 +9,10 @@ The rules, exactly (tokens before tens and units are joined):
   "(...)"), or a digit or number word then "." / "," / ":" , or "number" / "item" / "point" then a
   number; a word (no number) follows it;
 * the first marker of a list is 1 (or "a") and stands at the text's start or after ":", ";", ".",
-  "!", "?" or a new line (a marker with ")" after "," too: "2,1. Give ..." is a cell); each later one counts on by one (2 after 1, "b" after "a") and
-  may follow any word ("avoid row 2 2) search ..."): a count that does not go on is no list.
+  "!", "?" or a new line (a marker with ")" after "," too: "2,1. Give ..." is a cell); each later
+  one counts on by one (2 after 1, "b" after "a") and may follow any word ("avoid row 2 2) search
+  ...") but one that takes a number (a line, range or shape word, "to", "through", "and": "columns 1
+  through 3. Stay clear" ends its range): a count that does not go on is no list.
   A digit in brackets, "(1) ...", keeps the rule it had: after a pause, whatever its number.
 """
 
@@ -18,6 +20,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from typing import Protocol, TypeVar
+
+from skypilot.instruction.lexicon import _REGION_WORDS, SHAPE_WORDS
 
 
 class _Tok(Protocol):
@@ -38,6 +42,9 @@ class _Tok(Protocol):
 T = TypeVar("T", bound=_Tok)
 
 _PAUSES = {",", ":", ";", ".", "!", "?", "\n"}
+# a number right after these is the line's or the range's ("columns 1 through 3. Stay clear ..."), never a marker
+_TAKES_A_NUMBER = _REGION_WORDS | SHAPE_WORDS | {"to", "through", "thru", "till", "until", "and", "or", "-", "from",
+                                                  "between", "by", "x", "y", "at", "&", "plus", "cells", "number", "no"}
 _WORD_NUMBERS = {w: i for i, w in enumerate("one two three four five six seven eight nine ten".split(), 1)}
 _LETTERS = {c: i for i, c in enumerate("abcdefgh", 1)}
 _LABELS = {"number", "item", "point"}
@@ -79,7 +86,7 @@ def _marker_at(raw: list[T], i: int) -> tuple[int, int, bool] | None:
     if letter:
         ok = True
     elif t.is_num and mark.text == ")":  # "2) search ...": after a pause any number (the rule before lists counted)
-        return (i + 2, n, False) if raw[i + 2:i + 3] and raw[i + 2].is_word else None
+        return (i + 2, n, False) if raw[i + 2:i + 3] and (raw[i + 2].is_word or raw[i + 2].text == "(") else None
     elif t.is_num:
         ok = mark.text == "." and mark.start == t.end and i + 2 < len(raw) and raw[i + 2].start > mark.end
     else:
@@ -106,12 +113,12 @@ def drop_enumerators(raw: list[T], make: Callable[[str, int, int], T]) -> list[T
             bracket = _text(raw, i + 1) == ")" or t.text == "("
             paused = i == 0 or raw[i - 1].text in (_PAUSES if bracket else _PAUSES - {","})
             first = paused and (n == 1 or (t.is_num and bracket))
-            if first or expect.get(letter) == n:
+            if first or (expect.get(letter) == n and _text(raw, i - 1) not in _TAKES_A_NUMBER):
                 expect[letter] = n + 1
                 out.append(make(",", t.start, raw[end - 1].end))
                 i = end
                 continue
-        depth += (t.text in ("(", "[")) - (t.text in (")", "]"))
+        depth = max(0, depth + (t.text in ("(", "[")) - (t.text in (")", "]")))  # a stray ")" opens nothing
         out.append(t)
         i += 1
     return out

@@ -6,6 +6,7 @@ from __future__ import annotations
 from enum import Enum
 
 from skypilot.instruction.lexicon_filler import FILLER as _FILLER  # words read past (a table kept apart)
+from skypilot.instruction.lexicon_wishes import ENTRIES
 
 
 # --- 4. vocabulary -----------------------------------------------------------------------------
@@ -195,15 +196,9 @@ _add(It.CUE, Cat.FOCUS, False, "twice", "twice over", "two times", "a second tim
      "extra density", "higher density", "high density", "more densely", "denser", "more thoroughly")
 _add(It.CUE, Cat.AVOID, True, "hands off", "keep your hands off", "keep out", "keep clear", "stay clear",
      "do not disturb", "don't disturb")
-# batch 10: scope said after the task ("search X and that's it"), a task for the whole mission;
-# somebody else's area; effort not to spend; list labels ("One: ...", "Two hazards: ...")
-_add(It.ONLY, True, False, "and that's it", "and that is it", "and that's all", "and that is all", "and nothing else",
-     "and nothing more", *(f"{v} the {n} to" for v in ("limit", "restrict", "confine") for n in (
-         "task", "survey", "sweep", "coverage", "flight plan", "work")))
-_add(It.CUE, Cat.SKIP, False, *(f"{a} {b}" for a in ("not our", "someone else's", "somebody else's", "another team's")
-                                  for b in ("sector", "area", "zone", "job", "responsibility", "problem", "patch")))
-_add(It.CUE, Cat.SKIP, True, *(f"{a} waste {b} on" for a in ("don't", "do not", "no need to") for b in (
-    "time", "battery", "effort", "energy", "flight time")), "don't need", "do not need", "we don't need")
+# scope, somebody else's area, effort not to spend, "nothing else needed" (a table kept apart: lexicon_wishes)
+for _item, _value, _verb, _said in ENTRIES:
+    _add(It[_item], Cat[_value] if isinstance(_value, str) else _value, _verb, *_said)
 _add(It.CUE, Cat.SKIP, False, "no need", "not needed there", "no need there")
 _add(It.KEEP, False, False, "nothing to avoid", *(f"{n} :" for n in (
     "one", "two", "three", "four", "five", "first", "second", "third", "fourth", "fifth")),

@@ -207,6 +207,7 @@ def _read_task(r: _Reading, p: _Phrase) -> None:
         region = R.grow(region, p.margin, r.width, r.height)  # "stay two cells away from (4, 4)"
     if kind is DirectiveKind.AVOID:
         r.avoid_sentences.add(p.sentence)
+        r.avoid_excepts += [e.cells for e in ex_regs]
     _add_directive(r, p, s, kind, region, factor, ex_regs)
 
 
@@ -233,6 +234,11 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         return None
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
     cells = frozenset().union(*(x.cells for x in p.regions if isinstance(x, Region)))
+    if p.pronoun and cells in r.avoid_excepts and not _obstacle_in_sentence(r, p):
+        # "avoid the south half except the corner, which is our landing pad": what the exception is, its
+        # words unread (an obstacle said of it is refused as before: "..., which has power lines")
+        r.notes.append(f"'{s or 'which ...'}': said of the exception to an avoid, read as its description")
+        return None
     if all(isinstance(x, Region) for x in p.regions) and cells:
         # a pronoun's place given a task before ("skip the middle, which is the lake"): the words are its reason
         before = len(r.tasks_at) if p.pronoun else 0
@@ -245,6 +251,17 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
 _OBSTACLES = {"wire", "wires", "cable", "cables", "power", "powerline", "powerlines", "mast", "masts", "pylon",
               "pylons", "antenna", "antennas", "aerial", "aerials", "tower", "towers", "crane", "cranes", "turbine",
               "turbines", "chimney", "chimneys", "transmitter", "transmitters", "pole", "poles"}
+
+
+def _obstacle_in_sentence(r: _Reading, p: _Phrase) -> bool:
+    """An obstacle word stands in the sentence of ``p``."""
+    sentence, ends = 0, (".", ";", "!", "?", "\n")
+    for i, t in enumerate(r.toks):
+        if t.text in ends:
+            sentence += i == 0 or r.toks[i - 1].text not in ends  # "!!!" ends one sentence (as the grouper counts)
+        elif sentence == p.sentence and t.text in _OBSTACLES:
+            return True
+    return False
 
 
 def _obstacles_after(items: list[Item]) -> dict[int, str]:

@@ -8,7 +8,21 @@ by a clause built another way than a verb in the imperative.
 * "have it covered" / "has got the east half covered": someone has that place in hand, so the
   drone need not search it (a skip, as "done"), never a search of it; "covered" right after its
   object, with "have" / "has" / "got" before the object in its clause;
-* "yes" right after a place, ending its clause ("column 9 no. rest yes."), is "as usual" there;
+* "look there properly" / "look at it hard": a careful look at the place a pronoun stands for
+  (as "look properly there", lexicon_wishes);
+* "otherwise" at a clause start before a task ("Otherwise go ahead as normal.", ", otherwise
+  normal coverage") or at the end of one ("Fly the rest as usual otherwise.") is the rest of the
+  field; before a subject ("otherwise you will hit the mast") it is a consequence, left unread;
+* "go ahead" / "carry on" / "proceed" as the task ("go ahead as normal") is a search as usual
+  (never before "and": "go ahead and avoid row 3" is the avoid);
+* "cleared for us to <verb>": leave to do it, the verb read (never a skip: "cleared" alone is done);
+* "the horses will be in the paddock", "they'll be at X": where others will be, no task of ours ("be in"
+  is otherwise "fly in"); with "you" / "we" / "the drone" / "it" before the modal it is read as before;
+* "Right, so, ...", "right so there's ...", "Right then, ...": at a sentence start, "right" before a pause
+  or a discourse word is an interjection, never the east side;
+* "yes" right after a place, ending its clause ("column 9 no. rest yes."), is "as usual" there, and
+  "no" / "not" / "never" there, or alone before a pause in the sentence after it ("Row 3. Absolutely
+  not, rest normal."), forbids it ("row 3 no, rest normal": the clause ends with it);
 * "drone included" / "including the drone" after a prohibition says who it holds for: no place
   ("included" is otherwise a word of a range, "rows 2 to 4 included").
 
@@ -18,7 +32,7 @@ by a clause built another way than a verb in the imperative.
 from __future__ import annotations
 
 from skypilot.instruction.lexicon import Cat, It
-from skypilot.instruction.regions import Item
+from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.tokens import Token
 
 _NOBODY = {("nobody",), ("no", "one"), ("noone",), ("nothing",), ("no-one",)}
@@ -55,6 +69,8 @@ _ENDS = {".", ";", "!", "?", "\n", ",", ""}
 _AIRCRAFT = {"drone", "drones", "uav", "uavs", "aircraft", "copter", "quadcopter"}
 
 
+_PLACE_PRONOUNS = {"there", "it", "them", "that", "this"}
+_HARD = {"properly", "hard", "harder", "closely", "carefully", "thoroughly"}
 _HAVE = {"have", "has", "had", "got", "gotten"}
 
 
@@ -66,6 +82,48 @@ def _held(toks: list[Token], i: int, items: list[Item]) -> bool:
     return _word(toks, k) in _HAVE or _word(toks, k).endswith("'ve")
 
 
+_SUBJECTS = {"you", "we", "i", "it", "they", "he", "she", "the", "there", "you'll", "we'll", "it'll", "they'll",
+             "that", "that's", "this", "someone", "somebody"}
+_GO_ON = {("go", "ahead"), ("carry", "on"), ("proceed",), ("crack", "on"), ("press", "on")}
+_PERMITTED = {"us", "you", "the", "drone", "drones", "our", "your"}
+
+
+_DISCOURSE = {",", ".", "!", "so", "then", "okay", "ok", "well", "now", "listen", "guys", "team", "folks", "everyone", "lads",
+              "here's", "here", "let's"}
+_MODALS = {"will", "might", "may", "could", "would", "should", "must", "shall"}
+_OURS = {"you", "we", "i", "drone", "it", "uav", "aircraft", "you'll", "we'll", "i'll", "it'll"}
+
+
+def _others_will_be(toks: list[Token], i: int) -> bool:
+    """"be" at ``i`` after a modal whose subject is someone else ("the horses will be", "they'll be")."""
+    prev = _word(toks, i - 1)
+    if prev in ("they'll", "he'll", "she'll"):
+        return True
+    return prev in _MODALS and i >= 2 and toks[i - 2].is_word and _word(toks, i - 2) not in _OURS and (
+        _word(toks, i - 2) not in ("not", "never", "don't"))
+
+
+def _otherwise(toks: list[Token], i: int, items: list[Item]) -> int:
+    """"otherwise" as the rest, "go ahead" as the task, "cleared for us to" (see the module); or 0."""
+    t, prev, nxt = toks[i].text, _word(toks, i - 1), _word(toks, i + 1)
+    if t == "otherwise" and nxt not in _SUBJECTS and (prev in _ENDS or nxt in _ENDS):
+        items.append(Item(It.REGION, Special.REST, i, i + 1))  # "Otherwise go ahead as normal.": the rest
+        return i + 1
+    for said in _GO_ON:
+        end = i + len(said)
+        if tuple(x.text for x in toks[i:end]) == said and _word(toks, end) != "and":
+            items.append(Item(It.CUE, Cat.SEARCH, i, end))  # "go ahead as normal": the usual search
+            return end
+    c = i + (t in _HAVE or t in ("is", "are", "been", "was"))  # "has cleared for us to": not "has cleared" (done)
+    if _word(toks, c) == "cleared" and _word(toks, c + 1) == "for":
+        k = c + 2
+        while _word(toks, k) in _PERMITTED:
+            k += 1
+        if _word(toks, k) == "to" and k > c + 2:
+            return k + 1  # "which the owner has cleared for us to search": leave to search, not "done"
+    return 0
+
+
 def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
     """Read the clause form at token ``i`` (appending its items): where to go on, or 0."""
     n = _negative_subject(toks, i)
@@ -74,13 +132,32 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         items.append(Item(It.NEG, True, i, i + n))  # "nobody goes in", "nothing flies over that": forbidden
         items.append(Item(It.CUE, Cat.MOVE, i + n, i + n + 1 + near, verb=True))
         return i + n + 1 + near
+    if toks[i].text == "right" and (i == 0 or _word(toks, i - 1) in _ENDS - {","}) and _word(toks, i + 1) in _DISCOURSE:
+        then = _word(toks, i + 1) == "then" and _word(toks, i + 2) == ","
+        return i + 1 + 2 * then  # "Right, so, the vet's coming ...": an interjection, no side
+    if toks[i].text == "be" and _others_will_be(toks, i):
+        return i + 1  # "the horses will be in the paddock": where they will be, not "fly in"
+    found = _otherwise(toks, i, items)
+    if found:
+        return found
+    k = i + 1 + (_word(toks, i + 1) == "at")
+    if toks[i].text == "look" and _word(toks, k) in _PLACE_PRONOUNS and _word(toks, k + 1) in _HARD:
+        items.append(Item(It.CUE, Cat.FOCUS, i, i + 1, verb=True))  # "so look there properly": a careful look there
+        items.append(Item(It.PRONOUN, True, k, k + 1))
+        return k + 2
     if toks[i].text == "covered" and _held(toks, i, items):
         items.append(Item(It.CUE, Cat.SKIP, i, i + 1))  # "the divers have it covered": in hand, not ours to search
         return i + 1
-    if toks[i].text == "yes" and items and items[-1].kind is It.REGION and _word(toks, i + 1) in _ENDS and (
-            items[-1].end == i or items[-1].end == i - 1 and _word(toks, i - 1) == ":"):
+    said_of_place = items and items[-1].kind is It.REGION and _word(toks, i + 1) in _ENDS and (
+        items[-1].end == i or items[-1].end == i - 1 and _word(toks, i - 1) in (":", ")", "]"))
+    if toks[i].text == "yes" and said_of_place:
         items.append(Item(It.CUE, Cat.SEARCH, i, i + 1))  # "rest yes.", "Column 5: yes, carefully": fly it as usual
         return i + 1
+    after_place = len(items) >= 2 and items[-1].kind is It.SEP and items[-2].kind is It.REGION and (
+        _word(toks, i + 1) in _ENDS)  # "Row 3. Absolutely not, rest normal.": of the place just said
+    if toks[i].text in ("no", "not", "never", "nope") and (said_of_place or after_place):
+        items.append(Item(It.CUE, Cat.AVOID, i, i + 1))  # "row 3 no, rest normal": that place is forbidden, and the
+        return i + 1  # clause ends there (a "no" left pending negated "normal": the rest was skipped)
     return _drone_included(toks, i, items)
 
 

@@ -46,6 +46,8 @@ class _Reading:
     inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
     # the places an obstacle word is said after ("skip row 3, it is full of wires"): region item starts
     obstacle_after: dict[int, str] = field(default_factory=dict)
+    # the cells excepted from each avoid ("avoid the south half except the corner, which is our landing pad")
+    avoid_excepts: list[frozenset[tuple[int, int]]] = field(default_factory=list)
 
     def src(self, p: _Phrase) -> str:
         """The phrase's words as the operator wrote them."""

@@ -1,0 +1,33 @@
+"""Phrase-table entries of scope and wishes (a table of ``lexicon``, kept apart for its size; as
+plain names, since ``lexicon`` imports it): (item, category or value, verb-like?, phrases).
+
+* scope said after the task ("search X and that's it", "Nothing else needed."), a task for the
+  whole mission; somebody else's area; effort not to spend (batch 10);
+* "nothing else needed / required / necessary", "other places no need", "no need for anything
+  else" said after a task: that task only (session 15); "look harder", "look properly": a careful look.
+"""
+
+from __future__ import annotations
+
+_LIMITS = ("limit", "restrict", "confine")
+_PLACES = ("place", "places", "area", "areas", "parts", "part", "cells", "bits")
+_NEEDED = ("needed", "required", "necessary", "wanted", "need", "to do")
+
+ENTRIES: list[tuple[str, object, bool, tuple[str, ...]]] = [
+    ("ONLY", True, False, ("and that's it", "and that is it", "and that's all", "and that is all", "and nothing else",
+                           "and nothing more", *(f"{v} the {n} to" for v in _LIMITS for n in (
+                               "task", "survey", "sweep", "coverage", "flight plan", "work")))),
+    ("CUE", "SKIP", False, tuple(f"{a} {b}" for a in ("not our", "someone else's", "somebody else's", "another team's")
+                                 for b in ("sector", "area", "zone", "job", "responsibility", "problem", "patch"))),
+    ("CUE", "SKIP", True, (*(f"{a} waste {b} on" for a in ("don't", "do not", "no need to") for b in (
+        "time", "battery", "effort", "energy", "flight time")), "don't need", "do not need", "we don't need")),
+    # "Director wants aerials of quadrant II. Nothing else needed.": that task only
+    ("ONLY", True, False, (*(f"nothing {e} {b}{n}" for e in ("else", "more") for b in ("", "is ")
+                             for n in _NEEDED), *(f"other {p} no need" for p in _PLACES),
+                           *(f"{o} {p} not needed" for o in ("other", "all other") for p in _PLACES),
+                           "no need for anything else", "no need for anything more", "nowhere else needed")),
+    ("CUE", "FOCUS", True, ("look harder", "looking harder", "look properly", "look really properly",
+                            "look very properly", "have a proper look", "a proper look", "a proper search")),
+]
+
+__all__ = ["ENTRIES"]
