@@ -175,7 +175,9 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[
             # follow its own error (and, before PX4 fuses the first pose, PX4 has no position at all)
             Parameter("prior_topic", value="" if s.vision else "vehicle_pose"),
             # the scan is of the true heading; PX4's can be 13-16 deg off with GNSS off (SIH)
-            Parameter("yaw_search_deg", value=16.0 if s.vision else 0.0)]),
+            Parameter("yaw_search_deg", value=16.0 if s.vision else 0.0),
+            # PX4 takes each pose as of its arrival: a fix of a queued scan is a fix of the past
+            Parameter("scan_queue_depth", value=1 if s.vision else 5)]),
         MavlinkBridgeNode(namespace=ns, parameter_overrides=[
             Parameter("url", value=url), Parameter("link_mode", value=s.link_mode),
             *([Parameter("vision", value="on")] if s.vision else []),

@@ -32,6 +32,7 @@ from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, Quaternion
 from nav_msgs.msg import OccupancyGrid
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
+from rclpy.qos import QoSProfile
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot_common import parameters as P
@@ -96,6 +97,9 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     # passed every gate. > 0: the heading that fits the map best within this of the autopilot's.
     P.ParamSpec("yaw_search_deg", 0.0, "fit headings within this of the autopilot's yaw and keep the best "
                 "(published as the pose's yaw); 0 = the autopilot's yaw as it is", lo=0.0, hi=45.0),
+    # 5 (the sensor profile's): every scan is fitted in turn. 1: only the newest waiting scan is,
+    # so a localizer behind (a loaded machine) never fits a backlog: PX4 fuses its pose as of now
+    P.ParamSpec("scan_queue_depth", 5, "scans kept waiting for the localizer; 1 = only the newest", lo=1, hi=100),
     P.ParamSpec("initial_pose_margin_m", 1.0, "an /initialpose farther than this outside the map is refused "
                 "(counted on /diagnostics; localization goes on from the pose in force)", lo=0.0, hi=1e4),
     *P.LIMIT_SPECS,
@@ -155,7 +159,10 @@ class RadarLocalizerNode(Node):
                                callback_group=self.stamped_inputs)
         self.sources.subscribe("initialpose", PoseWithCovarianceStamped, "/initialpose", self.on_initial_pose,
                                RELIABLE, operators=True)
-        self.sources.subscribe("scan", LaserScan, "scan", self.on_scan, SENSOR)
+        scan_qos = SENSOR if v["scan_queue_depth"] == SENSOR.depth else QoSProfile(
+            depth=v["scan_queue_depth"], history=SENSOR.history, reliability=SENSOR.reliability,
+            durability=SENSOR.durability)
+        self.sources.subscribe("scan", LaserScan, "scan", self.on_scan, scan_qos)
         if v["prior_topic"]:
             self.sources.subscribe("vehicle_pose", PoseStamped, v["prior_topic"], self.on_prior, SENSOR,
                                    callback_group=self.stamped_inputs)
@@ -336,11 +343,22 @@ class RadarLocalizerNode(Node):
             return fix, yaw
         n = int(self.yaw_search / math.radians(2.0))
         coarse = self._best_offset(scan, yaw, seed, [k * math.radians(2.0) for k in range(-n, n + 1)])
-        fix = localize(self.sdf, scan, yaw + coarse, seed, self.config)
-        fine = self._best_offset(scan, yaw, fix.position, [coarse + k * math.radians(0.5) for k in range(-4, 5)])
-        if fine != coarse:
-            fix = localize(self.sdf, scan, yaw + fine, fix.position, self.config)
-        return fix, yaw + fine
+        try:
+            fix = localize(self.sdf, scan, yaw + coarse, seed, self.config)
+            fine = self._best_offset(scan, yaw, fix.position, [coarse + k * math.radians(0.5) for k in range(-4, 5)])
+            if fine != coarse:
+                fix = localize(self.sdf, scan, yaw + fine, fix.position, self.config)
+        except LocalizationError:
+            return localize(self.sdf, scan, yaw, seed, self.config), yaw
+        if fine == 0.0:
+            return fix, yaw
+        # a corrected heading must fit clearly better than the autopilot's own: a field with
+        # symmetries scores a wrong heading as well as the right one at a seed a little off
+        try:
+            own = localize(self.sdf, scan, yaw, seed, self.config)
+        except LocalizationError:
+            return fix, yaw + fine
+        return (fix, yaw + fine) if _cost(fix, self.config) < 0.8 * _cost(own, self.config) else (own, yaw)
 
     def _best_offset(self, scan: Scan, yaw: float, at: tuple[float, float], offsets: list[float]) -> float:
         """The heading offset whose scan endpoints, placed at ``at``, lie nearest the map's faces
@@ -362,6 +380,11 @@ class RadarLocalizerNode(Node):
         self.rejections += 1
         self.health.set(WARN, f"scan rejected: {why}", fixes=self.fixes, rejections=self.rejections)
         self.get_logger().warn(f"scan rejected: {why}", throttle_duration_sec=2.0)
+
+
+def _cost(fix, config: MatcherConfig) -> float:
+    """How badly a fix fits (lower is better): its inliers' rmse, each outlier at the inlier band."""
+    return fix.inliers * fix.rmse_m + (fix.beams - fix.unmapped - fix.inliers) * config.inlier_m
 
 
 def main(args=None) -> None:
