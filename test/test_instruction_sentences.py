@@ -169,6 +169,28 @@ def test_we_will_be_and_go_ahead_and_read_as_before():
     assert kinds("Search row 3 properly.") == {}  # "properly" alone is still no careful search
 
 
+READ += [  # leave to fly, a manner said as a verb, names and emphasis (heldout3 m051, m098; heldout6 q065; heldout7
+    # r034, r036, r058, r089, r123: 8 misses)
+    ("Column 0 is the neighbour's; he's happy for us to fly over it, we just don't need to search it.",
+     {K.SKIP: col(0)}),
+    ("Row 3 is done. Feel free to cross it, but don't search it.", {K.SKIP: row(3)}),
+    ("Fly rapid over the whole field, but slow down and look closely at row 5 where the pipe is leaking.",
+     {K.RAPID: set(R.whole(W, H).cells) - row(5), K.FOCUS: row(5)}),
+    ("Search row 3 carefully, then speed up over the rest.",
+     {K.FOCUS: row(3), K.RAPID: set(R.whole(W, H).cells) - row(3)}),  # the rest was covered, "speed" unread
+    ("The survey team three is in column 0, stay away from it.", {K.AVOID: col(0)}),
+    ("We have two teams out. Avoid quadrant I.", {K.AVOID: set(R.quadrant(1, W, H).cells)}),
+    ("you must not fly over column 3, no exceptions", {K.AVOID: col(3)}),
+    ("We want you search very attentive the cell 7,7 and the cell 8,8, rest of field normal.",
+     {K.FOCUS: {(7, 7), (8, 8)}}),  # the two cells were dropped for "the rest" of the same phrase
+]
+
+
+def test_leave_to_fly_after_a_negation_and_out_after_a_place_read_as_before():
+    assert kinds("You can't fly over row 3.") == {K.AVOID: row(3)}  # a negation: no leave
+    assert kinds("Leave row 3 out.") == {K.SKIP: row(3)}  # "out" after a place is still a skip
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

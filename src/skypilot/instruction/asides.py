@@ -12,7 +12,9 @@ The rules, exactly (tokens after typo correction):
 * time: a number, then a unit of time or a clock word ("minutes", "hours", "pm", "utc"); or a
   clock time (hhmm with hh <= 24 and mm < 60, or h:mm) after a time word ("until", "by", "at" ...);
   "next" / "past" ... before a duration ("for the next 30 minutes", "the next hour");
-* name: at a sentence start, a word that is no region word, then a number, then "here",
+* name: after a noun of a crew or vehicle ("drone", "team", "unit", "engine" ...), a number then a
+  verb or a call word ("Camera drone two is working ...");
+  at a sentence start, a word that is no region word, then a number, then "here",
   "calling", "reporting", "speaking", ":", "to" + an addressee ("Engine 4 to drone") or a verb
   ("Helicopter 2 is refuelling at (0, 0)");
 * count: after a sentence start, a comma or a verb of being / having / finding, a number, then
@@ -51,6 +53,9 @@ _NAME_VERBS = {"is", "was", "has", "will", "reports", "says", "needs", "are"}  #
 _AREA_WORDS = {"strip", "strips", "band", "bands", "stripe", "lane", "patch", "block", "blocks", "square", "squares",
                "area", "areas", "zone", "zones", "section", "corridor", "radius", "circle", "box", "rectangle", "part",
                "region", "sector", "portion", "stretch", "swath", "margin"}
+# nouns of a crew or vehicle that a number names wherever they stand ("the survey team three is in column 0")
+_NAMED_NOUNS = {"drone", "team", "unit", "crew", "engine", "truck", "car", "boat", "heli", "helicopter", "chopper",
+                "squad", "ladder", "medic", "tower", "callsign", "vehicle", "van", "rig", "dog", "patrol"}
 _CALL_WORDS = {"here", "calling", "reporting", "speaking", ":", "copy", "copies", "roger", "acknowledges"}
 _ADDRESSEES = {"drone", "pilot", "operator", "uav", "base", "control", "command", "all", "everyone", "team",
                "aircraft", "copter", "air"}
@@ -205,6 +210,9 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         later = _measure(toks, i + 1)
         if later is not None and later[1].startswith("a time"):
             return later[0], "a time, not a place"  # "for the next 30 minutes": "next" is no "then"
+    if _number(t) and _word(toks, i - 1) in _NAMED_NOUNS and (_word(toks, i + 1) in _NAME_VERBS or (
+            _word(toks, i + 1) in _CALL_WORDS)):
+        return i + 1, "a name, not a place"  # "Camera drone two is working the NW quadrant", "team three is in"
     if _name_at(toks, i):
         return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here", "Ladder 3 and Engine 5 are"
     if _number(t) and _word(toks, i + 1) in _LABEL_NOUNS and _word(toks, i + 2) in (":", "-"):

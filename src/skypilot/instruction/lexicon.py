@@ -233,7 +233,7 @@ _add(It.CUE, Cat.FOCUS, False,
      "detailed", "closely", "densely", "dense", "meticulously", "meticulous", "intensively",
      "intensive", "finely", "with care", "with great care", "slowly", "attentively", "with a fine comb",
      "with a fine tooth comb", "painstakingly", "rigorously", "exhaustively", "exhaustive",
-     "precisely", "fine grained", "at high density", "with extra care", "slow down",
+     "precisely", "fine grained", "at high density", "with extra care",
      "take your time", "take time", "attention", "close attention", "special attention",
      "extra attention", "careful attention", "a closer look", "closer look", "closer", "close look")
 _add(It.CUE, Cat.AVOID, True,

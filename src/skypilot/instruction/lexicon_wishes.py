@@ -4,7 +4,8 @@ plain names, since ``lexicon`` imports it): (item, category or value, verb-like?
 * scope said after the task ("search X and that's it", "Nothing else needed."), a task for the
   whole mission; somebody else's area; effort not to spend (batch 10);
 * "nothing else needed / required / necessary", "other places no need", "no need for anything
-  else" said after a task: that task only (session 15); "look harder", "look properly": a careful look.
+  else" said after a task: that task only (session 15); "look harder", "look properly": a careful look;
+  "slow down" / "speed up" a manner said as a verb, so it begins a task.
 """
 
 from __future__ import annotations
@@ -26,6 +27,10 @@ ENTRIES: list[tuple[str, object, bool, tuple[str, ...]]] = [
                              for n in _NEEDED), *(f"other {p} no need" for p in _PLACES),
                            *(f"{o} {p} not needed" for o in ("other", "all other") for p in _PLACES),
                            "no need for anything else", "no need for anything more", "nowhere else needed")),
+    # a change of manner said as a verb ("..., but slow down over row 5"): it begins its own task
+    ("CUE", "FOCUS", True, ("slow down", "slow right down", "slow it down")),
+    ("CUE", "RAPID", True, ("speed up", "speed it up", "hurry up")),
+    ("CUE", "FOCUS", False, ("attentive", "very attentive")),
     ("CUE", "FOCUS", True, ("look harder", "looking harder", "look properly", "look really properly",
                             "look very properly", "have a proper look", "a proper look", "a proper search")),
 ]

@@ -20,9 +20,14 @@ by a clause built another way than a verb in the imperative.
   is otherwise "fly in"); with "you" / "we" / "the drone" / "it" before the modal it is read as before;
 * "Right, so, ...", "right so there's ...", "Right then, ...": at a sentence start, "right" before a pause
   or a discourse word is an interjection, never the east side;
+* a verb of flying given as leave, not asked ("you can fly over them if you have to", "he's happy for
+  us to fly over it", "feel free to cross it"): no task of its own (never after a negation);
+* "very close" ending its clause after a task is a careful look ("check column 5 very close");
+  a noun then "out" ("we have two teams out", "the dogs are out") says where others are, no skip;
 * "yes" right after a place, ending its clause ("column 9 no. rest yes."), is "as usual" there, and
   "no" / "not" / "never" there, or alone before a pause in the sentence after it ("Row 3. Absolutely
   not, rest normal."), forbids it ("row 3 no, rest normal": the clause ends with it);
+* "no exceptions" / "no matter what" ending a clause after a prohibition insists, no negation of its own;
 * "drone included" / "including the drone" after a prohibition says who it holds for: no place
   ("included" is otherwise a word of a range, "rows 2 to 4 included").
 
@@ -32,6 +37,7 @@ by a clause built another way than a verb in the imperative.
 from __future__ import annotations
 
 from skypilot.instruction.lexicon import Cat, It
+from skypilot.instruction.phrase_spoken import _lexed
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.tokens import Token
 
@@ -66,6 +72,21 @@ def _drone_included(toks: list[Token], i: int, items: list[Item]) -> int:
 
 
 _ENDS = {".", ";", "!", "?", "\n", ",", ""}
+_EMPHASIS = [tuple(p.split()) for p in (
+    "no exceptions", "no exception", "no excuses", "no matter what", "no ifs or buts", "no ifs and buts",
+    "no ifs ands or buts", "no arguments", "no discussion")]
+
+
+def _emphasis(toks: list[Token], i: int, items: list[Item]) -> int:
+    """End of "no exceptions" / "no matter what" ending a clause after a prohibition, or 0."""
+    forbidden = any(x.kind is It.NEG or x.kind is It.CUE and x.value is Cat.AVOID for x in items)
+    for said in _EMPHASIS:
+        end = i + len(said)
+        if forbidden and tuple(t.text for t in toks[i:end]) == said and _word(toks, end) in _ENDS:
+            return end  # "you must not fly over the actors, no exceptions": said to insist, no negation of its own
+    return 0
+
+
 _AIRCRAFT = {"drone", "drones", "uav", "uavs", "aircraft", "copter", "quadcopter"}
 
 
@@ -103,6 +124,36 @@ def _others_will_be(toks: list[Token], i: int) -> bool:
         _word(toks, i - 2) not in ("not", "never", "don't"))
 
 
+_LEAVE_BEFORE = [tuple(p.split()) for p in (
+    "feel free to", "you can", "you may", "you're allowed to", "you are allowed to", "allowed to", "happy for us to",
+    "happy for you to", "happy for the drone to", "fine to", "ok to", "okay to", "free to")]
+_LEAVE_AFTER = [tuple(p.split()) for p in (
+    "if you need to", "if you have to", "if needed", "if necessary", "if you must", "if need be", "if required")]
+
+
+def _leave_to_fly(toks: list[Token], i: int, items: list[Item]) -> int:
+    """End of a verb of flying at ``i`` given as leave (see the module), read as no task; or 0."""
+    found = _lexed(toks, i)
+    if found is None or found[0][0] is not It.CUE or found[0][1] not in (Cat.MOVE, Cat.TRANSIT):
+        return 0
+    end = i + found[1]
+    words = [t.text for t in toks]
+    before = any(tuple(words[i - len(p):i]) == p for p in _LEAVE_BEFORE if i >= len(p))
+    k = end
+    while k < len(toks) and words[k] not in _ENDS:
+        k += 1
+    after = any(tuple(words[k - len(p):k]) == p for p in _LEAVE_AFTER)
+    negated = any(x.kind is It.NEG for x in items if x.start >= _clause_start(toks, i))
+    return end if (before or after) and not negated else 0
+
+
+def _clause_start(toks: list[Token], i: int) -> int:
+    k = i
+    while k > 0 and toks[k - 1].text not in _ENDS:
+        k -= 1
+    return k
+
+
 def _otherwise(toks: list[Token], i: int, items: list[Item]) -> int:
     """"otherwise" as the rest, "go ahead" as the task, "cleared for us to" (see the module); or 0."""
     t, prev, nxt = toks[i].text, _word(toks, i - 1), _word(toks, i + 1)
@@ -137,9 +188,16 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 1 + 2 * then  # "Right, so, the vet's coming ...": an interjection, no side
     if toks[i].text == "be" and _others_will_be(toks, i):
         return i + 1  # "the horses will be in the paddock": where they will be, not "fly in"
-    found = _otherwise(toks, i, items)
+    found = _otherwise(toks, i, items) or _leave_to_fly(toks, i, items)
     if found:
         return found
+    if toks[i].text == "close" and _word(toks, i - 1) in ("very", "really", "extra") and _word(toks, i + 1) in _ENDS:
+        items.append(Item(It.CUE, Cat.FOCUS, i, i + 1))  # "check column 5 very close": closely
+        return i + 1
+    k = i - (_word(toks, i - 1) in ("are", "is", "were", "was"))
+    if toks[i].text == "out" and items and items[-1].kind is It.UNKNOWN and items[-1].end == k and (
+            _word(toks, i + 1) in _ENDS):
+        return i + 1  # "we have two teams out": where they are, not "leave X out"
     k = i + 1 + (_word(toks, i + 1) == "at")
     if toks[i].text == "look" and _word(toks, k) in _PLACE_PRONOUNS and _word(toks, k + 1) in _HARD:
         items.append(Item(It.CUE, Cat.FOCUS, i, i + 1, verb=True))  # "so look there properly": a careful look there
@@ -158,7 +216,7 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if toks[i].text in ("no", "not", "never", "nope") and (said_of_place or after_place):
         items.append(Item(It.CUE, Cat.AVOID, i, i + 1))  # "row 3 no, rest normal": that place is forbidden, and the
         return i + 1  # clause ends there (a "no" left pending negated "normal": the rest was skipped)
-    return _drone_included(toks, i, items)
+    return _drone_included(toks, i, items) or _emphasis(toks, i, items)
 
 
 __all__ = ["clause_form"]

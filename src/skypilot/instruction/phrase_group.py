@@ -63,12 +63,6 @@ def _mark_splits(items: list[Item]) -> None:
         lead = next((x for x in reversed(items[:i]) if x.kind not in (It.REGION, It.ONLY) and not (  # "X only, ..."
             x.kind is It.CONN and x.value in (",", "and"))), None)
         after_except = lead is not None and lead.kind is It.EXCEPT and it.value == ","  # "... except X, the top is a danger"
-        if it.value != "but" and lead is not None and not after_except and (
-            lead.kind is not It.CUE or lead.value in (Cat.MOVE, Cat.TRANSIT)
-        ):
-            # "entering (1, 1) and (4, 2) is not allowed", "treat (1, 1) and (4, 2) as a no-fly zone":
-            # one list that the predicate is about, not a task before a prohibition
-            continue
         k, regions = i + 1, 0
         while k < len(items) and (items[k].kind in (It.REGION, It.ONLY, It.INTENS) or (
             items[k].kind is It.CONN and items[k].value in (",", "and", "but")
@@ -76,6 +70,14 @@ def _mark_splits(items: list[Item]) -> None:
             regions += items[k].kind is It.REGION
             k += 1
         cue = items[k] if k < len(items) else None
+        rest = it.value == "," and regions > 0 and all(  # "no-go rows 0 to 2, rest standard": the rest's own task
+            x.value is Special.REST for x in items[i + 1:k] if x.kind is It.REGION)
+        if it.value != "but" and lead is not None and not after_except and not rest and (
+            lead.kind is not It.CUE or lead.value in (Cat.MOVE, Cat.TRANSIT)
+        ):
+            # "entering (1, 1) and (4, 2) is not allowed", "treat (1, 1) and (4, 2) as a no-fly zone":
+            # one list that the predicate is about, not a task before a prohibition
+            continue
         if cue is not None and cue.kind is It.NEG and k + 1 < len(items) and items[k + 1].kind is It.CUE and (
             items[k + 1].value in (Cat.MOVE, Cat.TRANSIT) and not items[k + 1].prefix
         ):
@@ -84,8 +86,6 @@ def _mark_splits(items: list[Item]) -> None:
             cue.kind is It.CUE and cue.value in (Cat.FOCUS, Cat.RAPID) and (not cue.verb or it.value == "and")
         )  # "search the top half, but / and the north-west quadrant quickly", ", and give row 8 a careful
         # search": a second task, not an exception
-        rest = it.value == "," and regions > 0 and all(  # "no-go rows 0 to 2, rest standard": the rest's own task
-            x.value is Special.REST for x in items[i + 1:k] if x.kind is It.REGION)
         if regions and cue is not None and cue.kind is It.CUE and (cue.value in (Cat.AVOID, Cat.SKIP) or contrast
                                                                    or rest) and (
             not cue.verb or not cue.prefix  # "(2, 5) is a no-go", "quadrant II: keep off"
@@ -311,6 +311,11 @@ class _Grouper:
             # "keep away from it and cover the rest": the pronoun closed the first task
             self.cur.pronoun and self.cur.cues and not self.cur.regions and it.verb and it.prefix
             and prev is not None and prev.kind is It.CONN and prev.value != "or"
+        ) or (
+            # "fly rapid over the whole field, but slow down and look closely at row 5": after "but", a
+            # verb whose manner the phrase's task cannot also have begins the next task
+            self.cur.regions and self.cur.cues and it.verb and prev is not None and prev.kind is It.CONN
+            and prev.value == "but" and any(_conflict(c, it.value) for c, _, _ in self.cur.cues)  # type: ignore[arg-type]
         ) or (
             # "... should never be entered today - do a careful search of the centre": a negated
             # verb that found no region does not take the next task's
