@@ -113,3 +113,28 @@ def test_the_node_path_refuses_before_the_plan_and_reads_the_rest() -> None:
     assert R.rows(2, 4, W, H).cells | {(7, 7)} <= got.avoid_cells()
     got = rd("There is a mast on column 7. Keep away from it.", width=W, height=H)
     assert col(7).cells <= got.avoid_cells()
+
+
+def test_the_planning_session_guards_the_rule_parser_too(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The node in its default mode (instruction_parser rules) and `skypilot plan` read through
+    PlanningSession with no reader object, i.e. the rule parser alone: the guard ran only in
+    InstructionReader (the CLI's parse), so a reading the CLI refused was flown by the node. With the
+    parser broken (it loses the last forbidden cell), the session now refuses."""
+    import numpy as np
+
+    import skypilot.session as S
+    from skypilot.grid import GridMap
+
+    real = S.parse_instruction
+
+    def losing(text: str | bytes, width: int, height: int, **kw: object) -> MissionSpec:
+        got = real(text, width, height, **kw)
+        ds = tuple(Directive(d.kind, R.cells_region(d.cells - {max(d.cells)}, width, height, name=d.region.name))
+                   if d.kind is A and len(d.cells) > 1 else d for d in got.directives)
+        return MissionSpec(width, height, ds, got.default_kind, text=got.text)
+
+    monkeypatch.setattr(S, "parse_instruction", losing)
+    grid = GridMap(obstacles=np.zeros((H, W), dtype=bool))
+    with pytest.raises(InstructionError, match="forbids rows 2 to 4"):
+        S.parse_mission("search quadrant 1, keep off rows 2 to 4", grid)
+    assert S.parse_mission("search quadrant 1 carefully", grid).of_kind(F)

@@ -31,6 +31,7 @@ from skypilot.errors import ErrorKind, RefusedInputError, SkypilotError
 from skypilot.grid import Cell, GridMap
 from skypilot.instruction import parse_instruction
 from skypilot.instruction.echo import said_back
+from skypilot.instruction.safety_guard import check_prohibition
 from skypilot.mission import MissionSpec, merge_with_hard_limits
 from skypilot.planners import DEFAULT_PLANNER, Plan, Planner, make_planner
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_plannable, check_weights
@@ -328,6 +329,7 @@ def parse_mission(text: str | bytes, grid: GridMap, hard_no_fly: frozenset[Cell]
     A start or end region with no free, flyable cell is refused too (a plan cannot end on an
     obstacle; the planner would otherwise end wherever it liked and call it done)."""
     spec = (reader or parse_instruction)(text, width=grid.width, height=grid.height)
+    spec = check_prohibition(spec.text, spec)  # the safety guard, whatever read it (the rules alone too)
     spec = merge_with_hard_limits(spec, hard_no_fly)
     spec.validate(grid.obstacles)
     avoid = spec.avoid_cells()

@@ -119,7 +119,8 @@ def _starts_clause(toks: list[Tok], i: int) -> bool:
 def _list_goes_on(before: list[Tok], body: list[Tok]) -> bool:
     # "columns 2, 4 and 7 is a no go", "(1, 1), (2, 2) are off limits": the list goes on after the comma
     return (before[-1].kind in ("num", "cell") and body[0].kind == before[-1].kind
-            and not (len(body) > 1 and body[1].text in (")", ":", ".")))  # "2) search ...": an item's number
+            and not (len(body) > 1 and body[1].text in (")", ":", "."))  # "2) search ...": an item's number
+            and (body[0].kind == "cell" or _bare_number_item(body, 0)))
 
 
 def _other_line(before: list[Tok], body: list[Tok]) -> bool:
@@ -249,7 +250,8 @@ def _read_run(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
             k = j + 1
             while k < len(toks) and toks[k].text in _JOIN | {"the"}:
                 k += 1
-            if k < len(toks) and (toks[k].kind == "cell" or toks[k].text in AXIS or (axis and toks[k].kind == "num")):
+            if k < len(toks) and (toks[k].kind == "cell" or toks[k].text in AXIS or (
+                    axis and toks[k].kind == "num" and _bare_number_item(toks, k))):
                 comma = {x.text for x in toks[j:k]} <= {",", "the"}
                 j = k
                 continue
@@ -257,7 +259,19 @@ def _read_run(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
     if not places:
         return None
     heads = sum(1 for t in toks[i:j] if t.kind == "cell" or t.text in AXIS)
+    lines = {p.text.split()[0].rstrip("s") for p in places} & {"row", "column"}
+    # "columns 5 to 7 and rows 8 to 9": ranges on both axes may name their block, not their union
+    crossed = crossed or (len(lines) == 2 and any(" to " in p.text for p in places))
     return Run(i, j, tuple(places), crossed, heads)
+
+
+_ITEM_NEXT = {"and", "or", "to", "through", "thru", ",", "&", "-", "is", "are", "inclusive", "too", "also", "please",
+              "as", ":", "must", "should", "will"}
+
+
+def _bare_number_item(toks: list[Tok], k: int) -> bool:
+    # "rows 2, 3 and 4" goes on; "rows 7 to 9, three pylons" does not (a count of things)
+    return k + 1 >= len(toks) or toks[k + 1].kind != "word" or toks[k + 1].text in _ITEM_NEXT
 
 
 def _read_numbers(toks: list[Tok], j: int, axis: str, width: int, height: int) -> tuple[Place, int] | None:
