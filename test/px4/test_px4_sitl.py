@@ -254,51 +254,12 @@ def test_vehicle_held_by_px4_mid_leg_in_offboard_is_detected_and_nothing_flies_o
         bridge.close()
 
 
-class TruthFeeder:
-    """Stands in for the radar localizer in a test without the ROS graph: SIH's truth (UDP
-    19410 + instance) plus Gaussian noise of ``sigma`` metres, offered to the bridge's vision
-    stream (``VehicleBridge.send_vision``, the node's path) at about ``rate_hz``."""
-
-    def __init__(self, bridge: VehicleBridge, instance: int, sigma: float = 0.05, rate_hz: float = 10.0) -> None:
-        import random
-        import socket
-        import threading
-
-        from skypilot.mavlink.frames import FieldFrame, GeoPoint
-        from skypilot.sim.sih_truth import SIH_TRUTH_PORT, TruthDecoder, TruthStream
-        self.bridge, self.sigma, self.period = bridge, sigma, 1.0 / rate_hz
-        self.stream = TruthStream(TruthDecoder(FieldFrame(GeoPoint(ORIGIN[0], ORIGIN[1]), 2.0)))
-        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.sock.bind(("127.0.0.1", SIH_TRUTH_PORT + instance))
-        self.sock.settimeout(0.2)
-        self.rng, self.sent, self.refused = random.Random(7), 0, 0
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._run, name="truth-feeder", daemon=True)
-        self._thread.start()
-
-    def _run(self) -> None:
-        from skypilot.mavlink.vision import VisionPose
-        last = 0.0
-        while not self._stop.is_set():
-            try:
-                data = self.sock.recv(65536)
-            except OSError:
-                continue
-            for t in self.stream.feed(data):
-                if time.monotonic() - last < self.period - 0.01:
-                    continue
-                last, var = time.monotonic(), self.sigma ** 2
-                pose = VisionPose(t.x + self.rng.gauss(0, self.sigma), t.y + self.rng.gauss(0, self.sigma),
-                                  t.z, var, var, 0.0, time.time())
-                if self.bridge.send_vision(pose, time.time()).ok:
-                    self.sent += 1
-                else:
-                    self.refused += 1
-
-    def close(self) -> None:
-        self._stop.set()
-        self._thread.join(timeout=2.0)
-        self.sock.close()
+def _fixture(name: str):
+    """A module of test/fixtures/px4/ (tools shared with the recording scripts there)."""
+    spec = importlib.util.spec_from_file_location(name, REPO / "test" / "fixtures" / "px4" / f"{name}.py")
+    module = sys.modules.setdefault(name, importlib.util.module_from_spec(spec))
+    spec.loader.exec_module(module)
+    return module
 
 
 def _estimate_error(px4, since_wall: float) -> dict | None:
@@ -317,6 +278,7 @@ def test_offboard_flight_on_vision_stays_in_its_cells_by_the_truth(px4_factory):
     plan's cells by SIH's truth from take-off to landing, and PX4's estimate is within 0.35 m of
     the truth at p95 (measured 0.29 m with GPS off and vision on, 0.49 m on GPS: docs/px4.md 12)."""
     from skypilot.mavlink.vision import VisionConfig
+    TruthFeeder = _fixture("truth_feeder").TruthFeeder
     px4 = px4_factory(home_cell=(1, 1), vision=True)
     cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=True), link_mode="offboard",
                        origin_lat=ORIGIN[0], origin_lon=ORIGIN[1], limits=SafetyLimits(max_speed_m_s=2.0),
