@@ -122,6 +122,7 @@ class RadarLocalizerNode(Node):
         self.altitude_m = v["altitude_m"]
         self.max_skew_ns = int(v["max_attitude_skew_s"] * 1e9)
         self.yaw_search = math.radians(v["yaw_search_deg"])
+        self.yaw_offset = 0.0  # the heading correction tracked (yaw_search_deg)
         self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
         self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
         self.attitudes: StampedHistory[float] = StampedHistory(max_len=50)  # yaw by stamp (ns)
@@ -335,30 +336,29 @@ class RadarLocalizerNode(Node):
 
     def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float]):
         """The fix and the heading it was fitted with: the autopilot's yaw, or (``yaw_search_deg``)
-        the heading whose beams best meet the map's faces (scored at the seed every 2 deg across
-        the window, then every 0.5 deg within 2 deg at the fix; two fits, the rest is cheap)."""
+        the autopilot's yaw plus a tracked correction. The first fix scores the whole window every
+        2 deg; each later one scores headings within 3 deg of the last correction (beams to the map's faces at the seed, every 0.5 deg; then within
+        1 deg at the fix, every 0.25 deg) and fits at the best; the correction follows the
+        autopilot's heading error (it drifts, 13-16 deg within seconds on PX4 SIH at arming) but
+        never jumps to a heading that only a symmetry of the field makes fit."""
         assert self.sdf is not None
-        fix = localize(self.sdf, scan, yaw, seed, self.config) if self.yaw_search <= 0 else None
-        if fix is not None:
-            return fix, yaw
-        n = int(self.yaw_search / math.radians(2.0))
-        coarse = self._best_offset(scan, yaw, seed, [k * math.radians(2.0) for k in range(-n, n + 1)])
-        try:
-            fix = localize(self.sdf, scan, yaw + coarse, seed, self.config)
-            fine = self._best_offset(scan, yaw, fix.position, [coarse + k * math.radians(0.5) for k in range(-4, 5)])
-            if fine != coarse:
-                fix = localize(self.sdf, scan, yaw + fine, fix.position, self.config)
-        except LocalizationError:
+        if self.yaw_search <= 0:
             return localize(self.sdf, scan, yaw, seed, self.config), yaw
-        if fine == 0.0:
-            return fix, yaw
-        # a corrected heading must fit clearly better than the autopilot's own: a field with
-        # symmetries scores a wrong heading as well as the right one at a seed a little off
-        try:
-            own = localize(self.sdf, scan, yaw, seed, self.config)
-        except LocalizationError:
-            return fix, yaw + fine
-        return (fix, yaw + fine) if _cost(fix, self.config) < 0.8 * _cost(own, self.config) else (own, yaw)
+
+        def window(centre: float, half_deg: float, step_deg: float) -> list[float]:
+            n = int(round(half_deg / step_deg))
+            offsets = (centre + math.radians(k * step_deg) for k in range(-n, n + 1))
+            return [o for o in offsets if abs(o) <= self.yaw_search + 1e-9] or [centre]
+        # the first fix searches the whole window; later ones track the correction
+        first = self.fixes == 0
+        coarse = self._best_offset(scan, yaw, seed, window(0.0, math.degrees(self.yaw_search), 2.0) if first
+                                   else window(self.yaw_offset, 3.0, 0.5))
+        fix = localize(self.sdf, scan, yaw + coarse, seed, self.config)
+        fine = self._best_offset(scan, yaw, fix.position, window(coarse, 1.0, 0.25))
+        if fine != coarse:
+            fix = localize(self.sdf, scan, yaw + fine, fix.position, self.config)
+        self.yaw_offset = fine
+        return fix, yaw + fine
 
     def _best_offset(self, scan: Scan, yaw: float, at: tuple[float, float], offsets: list[float]) -> float:
         """The heading offset whose scan endpoints, placed at ``at``, lie nearest the map's faces
@@ -380,11 +380,6 @@ class RadarLocalizerNode(Node):
         self.rejections += 1
         self.health.set(WARN, f"scan rejected: {why}", fixes=self.fixes, rejections=self.rejections)
         self.get_logger().warn(f"scan rejected: {why}", throttle_duration_sec=2.0)
-
-
-def _cost(fix, config: MatcherConfig) -> float:
-    """How badly a fix fits (lower is better): its inliers' rmse, each outlier at the inlier band."""
-    return fix.inliers * fix.rmse_m + (fix.beams - fix.unmapped - fix.inliers) * config.inlier_m
 
 
 def main(args=None) -> None:
