@@ -1280,6 +1280,18 @@ SIZED += [  # where a thing lies is not a range, nor the field's obstacles; a pl
                                                             K.AVOID: span(0, 7, 11, 9)}),
 ]
 
+SIZED += [  # an extreme side's fraction, two edges each counted, a run of cells along a line
+    # new phrasings (R2's brainstorm, in no set): each was a silent misread before: "the westernmost quarter"
+    # was its one edge column, "skip the top five" the top half, "cells 3-5 in row 7" the whole row
+    ("skip the westernmost quarter", 20, 20, {K.SKIP: span(0, 0, 4, 19)}),
+    ("the northernmost quarter is a bog, fly fast over it", 20, 20, {K.RAPID: span(0, 15, 19, 19)}),
+    ("skip the top five and bottom five rows", 20, 20, {K.SKIP: span(0, 0, 19, 4) | span(0, 15, 19, 19)}),
+    ("avoid the left two and right three columns", 20, 20, {K.AVOID: span(0, 0, 1, 19) | span(17, 0, 19, 19)}),
+    ("search cells 3-5 in row 7 carefully", 20, 20, {K.FOCUS: span(3, 7, 5, 7)}),
+    ("avoid squares 2 to 4 of column 9", 20, 20, {K.AVOID: span(9, 2, 9, 4)}),
+    ("cells 10 to 14 on row 0 are a car park, skip them", 20, 20, {K.SKIP: span(10, 0, 14, 0)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1330,6 +1342,8 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "avoid the cell east of row 3",  # beside which cell?
     "avoid grid ref 3",  # one number
     "the mast is at (4,4) and (5,5). avoid the cell east of it",  # east of which?
+    "skip the top five",  # five what? (was: the top half)
+    "avoid the top five and left two columns",  # no pair of opposite sides
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

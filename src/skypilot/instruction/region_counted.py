@@ -229,6 +229,38 @@ class _CountedForms(_ReaderBase):
             return "", k  # "the first 3 columns of the east half": lines of a part, not of a side
         return side, k2 + 1 + (t(k2 + 1) in ("side", "edge", "end", "border", "boundary", "fence"))
 
+    def _paired_edges(self, side: str, n: int, k: int) -> tuple[Region, int] | None:
+        """"the top five and (the) bottom three rows" (the count at ``k``): the edge lines of two
+        opposite sides, each its own count; None where no second side and its lines follow."""
+        t = self.tok
+        j = k + 1
+        if t(j) not in ("and", "&"):
+            return None
+        j += 1 + (t(j + 1) == "the")
+        other = _VERT.get(t(j)) or _HORIZ.get(t(j)) or _EXTREME.get(t(j))
+        m = _num(self.t[j + 1]) if j + 1 < len(self.t) else None
+        noun = t(j + 2)
+        if not other or m is None or noun not in ("rows", "columns", "cols") or {side, other} not in (
+                {"north", "south"}, {"east", "west"}):
+            return None
+        if noun.startswith("row") != (side in ("north", "south")):
+            raise RegionError(f"'{t(j)} {t(j + 1)} {noun}' mixes rows and columns with the wrong sides")
+        return R.union([R.edge_rows(side, n, self.w, self.h), R.edge_rows(other, m, self.w, self.h)]), j + 3
+
+    def _outermost_on_side(self, j: int) -> tuple[Region, int] | None:
+        """"the two outermost columns on the left", "the outermost three columns on the east
+        side", "the 2 outer rows on that side" (the side said before): that many edge lines."""
+        t = self.tok
+        first = t(j) in ("outermost", "outer")
+        lead = _num(self.t[j + first]) if j + first < len(self.t) else None
+        if lead is None or (not first and t(j + 1) not in ("outermost", "outer")):
+            return None
+        noun = t(j + 2)
+        if noun not in ("rows", "columns", "cols") or t(j + 3) not in ("on", "at", "along"):
+            return None
+        side, k = self._side_after(j + 3, noun == "rows")
+        return (R.edge_rows(side, lead, self.w, self.h), k) if side else None
+
     def _apposed_side(self, k: int, rows: bool, end: str) -> tuple[str, int]:
         """The side said after a comma for lines counted from no side: ", the northernmost one",
         ", the top one(s)", ", the easternmost column": (side, next index), or ("", k). A side that

@@ -1,4 +1,4 @@
-"""Cells by reference: a grid reference ("grid ref 07-09", "ref 3 4", "grid reference 5/6",
+"""Cells by reference: a run of cells along a line ("cells 3-5 in row 7"), a grid reference ("grid ref 07-09", "ref 3 4", "grid reference 5/6",
 easting first unless the operator says "northing first"), and the cell beside a cell ("the cell
 just east of (7, 9)", "the square above it": one cell over, its side said; "of it" is the one
 cell said before)."""
@@ -47,6 +47,26 @@ class _RefForms(_AnchorForms):
         if x is None or y is None or _num(self.t[k2 + 1] if k2 + 1 < len(self.t) else None) is not None:
             return None
         return (x, y), k2 + 1
+
+    def _read_cells_on_line(self, j: int) -> _Result | _Pass:
+        """"cells 3-5 in row 7", "squares 2 to 4 of column 9": a run of cells along one line, counted
+        along it (x along a row, y along a column); NEXT for other words."""
+        t = self.tok
+        if t(j) not in ("cells", "squares"):
+            return _Pass.NEXT
+        a = _num(self.t[j + 1]) if j + 1 < len(self.t) else None
+        k = j + 2
+        b = _num(self.t[k + 1]) if a is not None and t(k) in ("-", "to", "through", "thru") and k + 1 < len(self.t) else None
+        at = k + 2 + (t(k + 2) in ("in", "of", "on", "along"))
+        at += t(at) == "the"
+        line = t(at)
+        n = _num(self.t[at + 1]) if at + 1 < len(self.t) else None
+        if a is None or b is None or at == k + 2 or line not in ("row", "column", "col") or n is None:
+            return _Pass.NEXT
+        lo, hi = min(a, b), max(a, b)
+        if line == "row":
+            return R.rectangle((lo, n), (hi, n), self.w, self.h), at + 2
+        return R.rectangle((n, lo), (n, hi), self.w, self.h), at + 2
 
     def restated_cell(self, region: R.Region, k: int) -> int:
         """The index after ", 8-9" / ", (8, 9)" at ``k`` where it says again the one cell of ``region``

@@ -156,12 +156,21 @@ class _SideForms(_CountedForms):
                 raise RegionError(f"'{t(j + 1)} {t(j + 2)}' mixes a row or column with the wrong side")
             self.edge_lines = (s2, lead)
             return R.edge_rows(s2, lead, w, h), j + 3
-        # edge rows / columns: the top row, the left two columns, rightmost column, top edge
+        return self._side_word(j)
+
+    def _side_word(self, j: int) -> _Result | _Pass:
+        """Edge rows / columns and halves said by a side word at ``j``: the top row, the left two
+        columns, the rightmost column, the top edge, the east third, the north half."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
         side = _VERT.get(a) or _HORIZ.get(a) or _EXTREME.get(a)
         if side:
             k = j + 1
             k += t(k) == "hand"
             count = _num(self.t[k]) if k < len(self.t) else None
+            paired = self._paired_edges(side, count, k) if count is not None else None
+            if paired is not None:
+                return paired  # "the top five and bottom five rows"
             if count is not None and t(k + 1) in ("rows", "columns", "cols", "row", "column"):
                 k += 1
             else:
@@ -179,6 +188,11 @@ class _SideForms(_CountedForms):
                 self.edge_lines = (side, count)
                 k += t(k) in ("edge", "border", "boundary") and t(k + 1) in (noun, noun + "s")  # "the southern border row"
                 return R.edge_rows(side, count, w, h), k + 1
+            if a in _EXTREME and noun in ("third", "fifth", "quarter", "tenth"):
+                return self._side_fraction(side, noun), k + 1  # "the westernmost quarter": never its one edge line
+            if a in _EXTREME and noun == "half":
+                self.half_side = side
+                return R.half(side, w, h), k + 1  # "the northernmost half"
             if a in _EXTREME:
                 return R.edge_rows(side, 1, w, h), k
             if noun in _STRIP_NOUNS:
@@ -191,7 +205,8 @@ class _SideForms(_CountedForms):
             if noun in _HALF_NOUNS:
                 self.half_side = side
                 return R.half(side, w, h), k + 1
-            if self.tok(j - 1) == "the" and noun not in _VERT and noun not in _HORIZ and not _noun_like(noun):
+            if self.tok(j - 1) == "the" and noun not in _VERT and noun not in _HORIZ and not _noun_like(noun) and (
+                    _num(self.t[k] if k < len(self.t) else None) is None):  # "the top five ...": a count, no half
                 self.half_side = side
                 return R.half(side, w, h), k  # "the north", "the left" (not "the east third")
             return None
@@ -326,20 +341,6 @@ class _SideForms(_CountedForms):
             raise RegionError(f"the {side} {said} of {n} {'rows' if side in ('north', 'south') else 'columns'} "
                               "is not a whole number of them; name them, e.g. 'columns 7 to 9'")
         return R.edge_rows(side, n * count // parts, self.w, self.h)
-
-    def _outermost_on_side(self, j: int) -> tuple[Region, int] | None:
-        """"the two outermost columns on the left", "the outermost three columns on the east
-        side", "the 2 outer rows on that side" (the side said before): that many edge lines."""
-        t = self.tok
-        first = t(j) in ("outermost", "outer")
-        lead = _num(self.t[j + first]) if j + first < len(self.t) else None
-        if lead is None or (not first and t(j + 1) not in ("outermost", "outer")):
-            return None
-        noun = t(j + 2)
-        if noun not in ("rows", "columns", "cols") or t(j + 3) not in ("on", "at", "along"):
-            return None
-        side, k = self._side_after(j + 3, noun == "rows")
-        return (R.edge_rows(side, lead, self.w, self.h), k) if side else None
 
     def _outermost(self, j: int) -> _Result | _Pass:
         """"the outermost rows (at the top and bottom)", "the outer columns", "both side columns":

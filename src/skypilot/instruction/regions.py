@@ -182,8 +182,9 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside, self._read_range,
-                       self._read_explicit, self._read_quadrant, self._read_side, self._outermost, self._read_numbered):
+        for reader in (self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
+                       self._read_cells_on_line, self._read_range, self._read_explicit, self._read_quadrant,
+                       self._read_side, self._outermost, self._read_numbered):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r
