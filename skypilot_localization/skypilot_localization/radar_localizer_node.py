@@ -363,12 +363,13 @@ class RadarLocalizerNode(Node):
     def _best_offset(self, scan: Scan, yaw: float, at: tuple[float, float], offsets: list[float]) -> float:
         """The heading offset whose scan endpoints, placed at ``at``, lie nearest the map's faces
         (each beam counted at most the inlier band, so a beam into open space does not decide)."""
-        assert self.sdf is not None
+        sdf = self.sdf
+        assert sdf is not None
         band = self.config.inlier_m
 
         def cost(off: float) -> float:
             pts = scan.endpoints(yaw + off)
-            return float(np.sum(np.minimum(np.abs(self.sdf(pts + np.asarray(at))), band))) if len(pts) else 0.0
+            return float(np.sum(np.minimum(np.abs(sdf(pts + np.asarray(at))), band))) if len(pts) else 0.0
         return min(offsets, key=cost)
 
     def _reject_input(self, what: str, why: str) -> None:
