@@ -79,6 +79,10 @@ RIGHT = [
     ("keep off row 3, sorry, I mean row 4", spec("", (A, row(4)))),
     ("Please: 1) avoid row 5, 2) search quadrant 2 carefully, 3) skip column 9.",
      spec("", (A, row(5)), (F, R.quadrant(2, W, H)), (S, col(9)))),
+    ("row 3 is hazard-free, cover it; avoid (0, 0)", spec("", (C, row(3)), (A, R.cell((0, 0), W, H)))),
+    ("Stay clear of row 3? No, that is fine, search it. Avoid (0, 0).",
+     spec("", (C, row(3)), (A, R.cell((0, 0), W, H)))),
+    ("don't go over row 3 twice, skip it", spec("", (S, row(3)))),
     ("keep searching row 3 until you run out of battery, avoid (0, 0)",
      spec("", (C, row(3)), (A, R.cell((0, 0), W, H)))),
 ]

@@ -57,7 +57,7 @@ _NEGATION = {"not", "don't", "dont", "never", "mustn't", "mustnt", "shouldn't", 
              "didn't", "wasn't", "weren't", "haven't", "hasn't", "nothing"}
 _PAST = {"did", "didn't", "was", "were", "wasn't", "weren't", "had", "been", "used",
          "yesterday", "earlier", "previously", "ago", "flown", "went", "entered"}
-_MANNER = {"quickly", "fast", "rapidly", "slowly", "low", "high", "too", "again", "twice", "more", "back",
+_MANNER = {"diagonally", "twice", "thrice", "lengthwise", "quickly", "fast", "rapidly", "slowly", "low", "high", "too", "again", "more", "back",
            "fully", "carefully", "slow", "quick", "hurry", "rush", "much", "long", "straight", "lower", "higher",
            "below", "under", "faster", "slower"}
 _NOMINAL = {"avoided", "restricted", "forbidden", "prohibited", "banned", "barred", "dangerous", "danger", "hazard",
@@ -154,7 +154,7 @@ def _negated_motion(c: list[Tok], i: int) -> Cue | None:
             k += 1
         elif not (t in ("never", "not") and k == i + 1 and k < len(c) and c[k].text in _MOTION_PREP):
             return None  # "never over column 3" has no verb; anything else is no prohibition we read
-    if any(x.text in _MANNER for x in c[k:k + 2]):
+    if any(x.text in _MANNER for x in c[k:]):  # "don't fly quickly over", "don't go over row 3 twice"
         return None
     if k < len(c) and c[k].text in _MOTION_PREP - {"near"}:
         k += 1  # "do not fly over them": the preposition is the cue's
@@ -219,6 +219,8 @@ def _ellipsis_cue(c: list[Tok], i: int) -> Cue:
 
 
 def _nominal_cue(c: list[Tok], i: int) -> Cue | None:
+    if i + 1 < len(c) and c[i + 1].text in ("free", "less", "clear"):
+        return None  # "row 3 is hazard-free", "danger clear"
     if i + 1 < len(c) and c[i + 1].text == "to":  # "restricted to quadrant 2" is where to stay
         k = i + 2
         if k < len(c) and c[k].text in _MOTION_VERBS:  # "it is dangerous to fly over row 3"
@@ -318,9 +320,11 @@ def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, st
         return []
     out: list[tuple[Place, str, str]] = []
     last: list[list[Tok]] = []  # the clauses of the sentence before: "Column 5, row 1: a cable. Stay away."
-    for sent in sentences(tokens(text)):
+    sents = sentences_with_ends(tokens(text))
+    for m, (sent, end) in enumerate(sents):
         parts = clauses(sent)
-        if EXCEPTION.search(" ".join(t.text for t in sent)) or any(_is_exception(p) for p in parts):
+        answered = end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in _VERBLESS  # "Stay off row 3? No, ..."
+        if answered or EXCEPTION.search(" ".join(t.text for t in sent)) or any(_is_exception(p) for p in parts):
             last = []
             continue
         for n, clause in enumerate(parts):
