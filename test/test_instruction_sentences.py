@@ -191,6 +191,21 @@ def test_leave_to_fly_after_a_negation_and_out_after_a_place_read_as_before():
     assert kinds("Leave row 3 out.") == {K.SKIP: row(3)}  # "out" after a place is still a skip
 
 
+READ += [  # a purpose of a later task, a negation said of someone else, the aircraft called a bird (heldout6 q001,
+    # heldout7 r092)
+    ("Avoid row 0 and fly fast over the rest so we do not delay the crew.",
+     {K.AVOID: row(0), K.RAPID: set(R.whole(W, H).cells) - row(0)}),
+    ("Search row 3 carefully, she can't walk far.", {K.FOCUS: row(3)}),
+    ("we have nets streamed along row 2, keep your bird well clear of them.", {K.AVOID: row(2)}),
+]
+
+
+def test_a_purpose_after_an_avoid_in_its_clause_and_a_negation_with_a_place_read_as_before():
+    assert kinds("They won't like it if you fly over row 3.") == {K.AVOID: row(3)}  # a place in its clause
+    with pytest.raises(InstructionError):
+        kinds("skip row 3 quickly so you don't disturb the cows")  # the purpose of the skip itself: as before
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

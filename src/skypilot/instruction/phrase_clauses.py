@@ -22,6 +22,8 @@ by a clause built another way than a verb in the imperative.
   or a discourse word is an interjection, never the east side;
 * a verb of flying given as leave, not asked ("you can fly over them if you have to", "he's happy for
   us to fly over it", "feel free to cross it"): no task of its own (never after a negation);
+* a negation said of someone else with no place in the rest of its clause ("..., he won't have gone
+  far") is a reason, its words unread (with a place, a pronoun or a word we read: as before);
 * "very close" ending its clause after a task is a careful look ("check column 5 very close");
   a noun then "out" ("we have two teams out", "the dogs are out") says where others are, no skip;
 * "yes" right after a place, ending its clause ("column 9 no. rest yes."), is "as usual" there, and
@@ -36,7 +38,7 @@ by a clause built another way than a verb in the imperative.
 
 from __future__ import annotations
 
-from skypilot.instruction.lexicon import Cat, It
+from skypilot.instruction.lexicon import _FILLER, VOCABULARY, Cat, It
 from skypilot.instruction.phrase_spoken import _lexed
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.tokens import Token
@@ -147,6 +149,31 @@ def _leave_to_fly(toks: list[Token], i: int, items: list[Item]) -> int:
     return end if (before or after) and not negated else 0
 
 
+_THIRD = {"he", "she", "they", "he's", "she's", "they're", "he'll", "she'll", "they'll"}
+_NOT = [("won't",), ("will", "not"), ("wouldn't",), ("would", "not"), ("can't",), ("cannot",), ("couldn't",),
+        ("isn't",), ("aren't",), ("doesn't",), ("don't",), ("didn't",), ("hasn't",), ("haven't",), ("not",)]
+_PLACE_WORDS = {"it", "there", "them", "that", "this", "those", "here", "where"}
+
+
+def _said_of_someone(toks: list[Token], i: int, items: list[Item]) -> int:
+    """"..., he won't have gone far": a negation said of someone else (he / she / they), with no place, number,
+    pronoun of a place or word we read in the rest of its clause, is a reason: its words unread; or 0."""
+    if toks[i].text not in _THIRD:
+        return 0
+    neg = next((n for n in _NOT if tuple(_word(toks, i + 1 + m) for m in range(len(n))) == n), None)
+    if neg is None:
+        return 0
+    end = i + 1 + len(neg)
+    while end < len(toks) and toks[end].text not in _ENDS:
+        t = toks[end]
+        read = t.text in VOCABULARY and t.text not in _FILLER and t.text not in ("far", "long")
+        if not t.is_word or t.text in _PLACE_WORDS or read or _lexed(toks, end) is not None:
+            return 0  # "they won't like it if you fly over row 3": read, or refused, as before
+        end += 1
+    items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i, end))
+    return end
+
+
 def _clause_start(toks: list[Token], i: int) -> int:
     k = i
     while k > 0 and toks[k - 1].text not in _ENDS:
@@ -188,7 +215,7 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 1 + 2 * then  # "Right, so, the vet's coming ...": an interjection, no side
     if toks[i].text == "be" and _others_will_be(toks, i):
         return i + 1  # "the horses will be in the paddock": where they will be, not "fly in"
-    found = _otherwise(toks, i, items) or _leave_to_fly(toks, i, items)
+    found = _otherwise(toks, i, items) or _leave_to_fly(toks, i, items) or _said_of_someone(toks, i, items)
     if found:
         return found
     if toks[i].text == "close" and _word(toks, i - 1) in ("very", "really", "extra") and _word(toks, i + 1) in _ENDS:

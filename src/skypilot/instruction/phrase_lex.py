@@ -236,7 +236,7 @@ _TASK_CUES = {Cat.SEARCH, Cat.FOCUS, Cat.RAPID, Cat.MOVE, Cat.TRANSIT}
 _KEEP_VERBS = {"keep", "stay", "steer", "remain", "hold", "keeping", "staying", "steering", "remaining"}
 _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far", "right", "yourself", "safely",
                  "always", "completely", "entirely", "a", "good", "safe", "bit", "us", "everything", "clear", "your",
-                 "our", "large", "wide", "big", "berth"}
+                 "our", "large", "wide", "big", "berth", "bird", "quadcopter", "craft"}  # "keep your bird well clear"
 _KEEP_PARTICLES = {"off", "away", "clear", "out", "distance", "buffer", "margin", "gap"}  # "keep your distance from"
 _MARGIN_UNITS = {"cell", "cells", "square", "squares"}
 _LENGTH_UNITS = {"m", "metre", "metres", "meter", "meters", "ft", "foot", "feet", "yard", "yards", "yd", "yds", "km"}

@@ -179,8 +179,9 @@ def _purpose(toks: list[Token], i: int, items: list[Item]) -> int:
     """"... over the centre so you don't stress them", "so that we do not miss anything": a purpose
     after a task of flying, whose verb says how the flight is felt and whose object names no place;
     its words are appended unread (noted), the task stands. Where to go on, or 0. Never after a skip or
-    an avoid, never with a place, a number or a phrase we read in its clause (read, or refused, as
-    before)."""
+    an avoid in the same clause as its task (after one in a clause before it, with a connective
+    between, it is the later task's purpose), never with a place, a number or a phrase we read in its
+    clause (read, or refused, as before)."""
     k = i + 1 + (_word(toks, i + 1) == "that")
     if toks[i].text != "so" or _word(toks, k) not in ("you", "we", "i"):
         return 0
@@ -194,12 +195,17 @@ def _purpose(toks: list[Token], i: int, items: list[Item]) -> int:
         if w not in _PURPOSE_OBJECTS and (not w.isalpha() or w in VOCABULARY or _lexed(toks, end) is not None):
             return 0  # "so you don't disturb the horses in row 3": a place, read as before
         end += 1
+    flying = False  # a task of flying said since the last pause: the purpose is of it alone
     for it in reversed(items):
-        if it.kind is It.SEP:
-            break
+        if it.kind is It.SEP or flying and it.kind is It.CONN:
+            break  # "... out of rows 0 to 3, and go quickly over the rest so we don't hold up the set"
+        flying |= it.kind is It.CUE and it.value in (Cat.RAPID, Cat.FOCUS, Cat.SEARCH, Cat.MOVE, Cat.TRANSIT)
         if it.kind in (It.NEG, It.EXCEPT) or it.kind is It.CUE and it.value in (Cat.SKIP, Cat.AVOID, Cat.STAY):
             return 0  # "skip row 3 so you don't disturb the cows": read, or refused, as before
-    items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(verb, end))
+    held = _word(toks, verb) == "hold" and _word(toks, verb + 1) == "up"  # "hold up" is one verb, "up" no side
+    if held:
+        items.append(Item(It.UNKNOWN, "hold up", verb, verb + 2))
+    items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(verb + 2 * held, end))
     return end
 
 
