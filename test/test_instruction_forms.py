@@ -1292,6 +1292,15 @@ SIZED += [  # an extreme side's fraction, two edges each counted, a run of cells
     ("cells 10 to 14 on row 0 are a car park, skip them", 20, 20, {K.SKIP: span(10, 0, 14, 0)}),
 ]
 
+SIZED += [  # more forms from R2's brainstorm (in no set); the first three were silent misreads for skip
+    ("skip the area north-east of (10,10)", 20, 20, {K.SKIP: span(11, 11, 19, 19)}),  # was quadrant I and (10, 10)
+    ("skip everything southwest of (3,4)", 20, 20, {K.SKIP: span(0, 0, 2, 3)}),
+    ("skip x=5 to x=7, y=2 to y=4", 20, 20, {K.SKIP: span(5, 2, 7, 4)}),  # was both strips (111 cells)
+    ("skip the bottom two-fifths", 20, 20, {K.SKIP: span(0, 0, 19, 7)}),  # was refused: the typo pass made it singular
+    ("avoid the lowest row", 20, 20, {K.AVOID: span(0, 0, 19, 0)}),
+    ("avoid the highest two rows", 20, 20, {K.AVOID: span(0, 18, 19, 19)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:

@@ -18,6 +18,9 @@ from skypilot.instruction.region_words import (
 )
 from skypilot.regions import Region, RegionError
 
+_DIAGONALS = {"northeast": ("north", "east"), "northwest": ("north", "west"), "southeast": ("south", "east"),
+              "southwest": ("south", "west"), "ne": ("north", "east"), "nw": ("north", "west"), "se": ("south", "east"),
+              "sw": ("south", "west")}
 _LYING = {"runs", "run", "running", "lies", "lie", "lying", "buried", "passes", "pass", "goes", "laid", "routed", "flows"}
 _AROUND_NOUNS = {"neighbourhood", "neighborhood", "surroundings", "surrounds", "vicinity"}
 _PRONOUNS = {"it", "that", "this", "there", "them", "him", "her", "which"}
@@ -93,6 +96,9 @@ class _RangeForms(_AnchorForms):
             return self._read_comparison(j)
         if a in ("further", "farther", "more") and t(j + 1) in _RELATIVE and t(j + 2) == "than":
             j, a = j + 1, t(j + 1)  # "further east than column 7": east of it
+        diagonal = self._diagonal_of(j)
+        if diagonal is not None:
+            return diagonal
         if a not in _RELATIVE:
             return _Pass.NEXT
         if a in ("under", "beneath", "below") and t(j - 1) in _LYING and t(j + 1) not in ("of", "from"):
@@ -208,7 +214,7 @@ class _RangeForms(_AnchorForms):
         if lo == hi and (far > k2 or t(k2) in ("to", "-", "through", "thru", "until", "till")):
             axis2, b, k5 = self.axis_value(far if far > k2 else k2 + 1)  # "y = 30 to y = 35": the strip, never its two ends
             if axis2 == t(j) and b is not None:
-                return self._axis_pair(t(j), lo, b, k5)
+                return self._with_other_axis(self._axis_pair(t(j), lo, b, k5), other)
         k3 = k2 + (t(k2) in (",", "and"))
         if t(k3) == other:  # "x 1-4, y 2-6": a rectangle
             k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between", "is", "runs", "goes", "ranges", "spans"))
@@ -222,6 +228,39 @@ class _RangeForms(_AnchorForms):
                 return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), k5
             return None
         return self._ranged(t(j), lo, hi, k2)  # "y = 5 and above"
+
+    def _diagonal_of(self, j: int) -> tuple[Region, int] | None:
+        """"north-east of (10, 10)" / "southwest of (3, 4)": the cells beyond the cell on both axes
+        (its row and column excluded, as in "north of y = 6"); it was the quadrant and the cell."""
+        t = self.tok
+        ways = (t(j), t(j + 1)) if t(j) in ("north", "south") and t(j + 1) in ("east", "west") else _DIAGONALS.get(t(j))
+        if ways is None:
+            return None
+        k = j + (2 if t(j) in ("north", "south") else 1)
+        if t(k) != "of" or not self.cell(k + 1):
+            return None
+        (x, y), end = self.cell(k + 1)  # type: ignore[misc]
+        ys = R.beyond("y", ">" if ways[0] == "north" else "<", y, self.w, self.h)
+        xs = R.beyond("x", ">" if ways[1] == "east" else "<", x, self.w, self.h)
+        cut = ys.cells & xs.cells
+        if not cut:
+            raise RegionError(f"nothing lies {ways[0]}-{ways[1]} of ({x}, {y}) on this field")
+        return Region(f"{xs.name} and {ys.name}", cut), end
+
+    def _with_other_axis(self, strip: tuple[Region, int], other: str) -> tuple[Region, int]:
+        """``strip`` cut by a range of the ``other`` axis said right after it: "x=5 to x=7, y=2 to
+        y=4" is their rectangle (it was the two strips); ``strip`` where none follows."""
+        t, (region, k) = self.tok, strip
+        k2 = k + (t(k) in (",", "and"))
+        if t(k2) != other:
+            return strip
+        second = self._read_axis_range(k2)
+        if not isinstance(second, tuple) or not isinstance(second[0], Region):
+            return strip
+        cut = region.cells & second[0].cells
+        if not cut or len(second[0].cells) == len(cut):
+            return strip  # not a range of whole lines of the other axis
+        return Region(f"{region.name} within {second[0].name}", cut), second[1]
 
     def _edge_to_line(self, j: int) -> tuple[Region, int] | None:
         """"from the west edge to column 3", "between the top and row 15": the lines from a side

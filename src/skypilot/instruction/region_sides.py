@@ -35,7 +35,10 @@ from skypilot.regions import Region, RegionError
 _LOCATING = {".", ";", ":", "!", "?", "\n", "in", "at", "is", "are", "on", "within", "inside", "occupies", "occupy",
              "spans", "span", "fills", "fill", "lies", "lie", "sits", "sit", "stands", "stand", "located", "situated"}
 _LINE_WORDS = ("row", "rows", "column", "columns", "col", "cols", "x", "y")
-_FRACTIONS = {"thirds": "third", "quarters": "quarter", "fifths": "fifth", "tenths": "tenth"}  # "two-thirds"
+_SUPERLATIVE = {"lowest": "south", "highest": "north"}  # of rows only: "the lowest row"
+# "two-thirds" ("two fifth": a plural the typo pass made singular, or said so)
+_FRACTIONS = {"thirds": "third", "quarters": "quarter", "fifths": "fifth", "tenths": "tenth", "third": "third",
+              "quarter": "quarter", "fifth": "fifth", "tenth": "tenth"}
 _WAY_WORDS = ("up", "down", "right", "left", "over", "across", "all", "the", "way")
 
 
@@ -164,6 +167,8 @@ class _SideForms(_CountedForms):
         w, h, t = self.w, self.h, self.tok
         a = t(j)
         side = _VERT.get(a) or _HORIZ.get(a) or _EXTREME.get(a)
+        rows_next = t(j + 1 + (_num(self.t[j + 1]) is not None if j + 1 < len(self.t) else False)) in ("row", "rows")
+        side = side or (_SUPERLATIVE.get(a, "") if rows_next else "")  # "the lowest row", "the highest two rows"
         if side:
             k = j + 1
             k += t(k) == "hand"
