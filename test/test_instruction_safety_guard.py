@@ -110,6 +110,25 @@ def test_a_negation_with_no_verb_after_a_place_must_avoid() -> None:
     assert check_prohibition("Absolutely not.", spec("", (C, left))) is not None  # nothing said before it
 
 
+def test_a_negative_subject_with_a_verb_of_flying_forbids() -> None:
+    """"Nothing east of column 7 may be overflown; cover the rest." was read as "cover x > 7" (the
+    reader since 5b67223 at least, found by a fresh phrasing of mine): the negative subject forbids."""
+    east = R.beyond("x", ">", 7, W, H)
+    with pytest.raises(InstructionError, match="no region to avoid"):
+        check_prohibition("Nothing east of column 7 may be overflown; cover the rest.", spec("", (C, east)))
+    with pytest.raises(InstructionError, match="no region to avoid"):
+        check_prohibition("Nothing in quadrant 2 may be overflown.", spec("", (C, R.quadrant(2, W, H))))
+    with pytest.raises(InstructionError, match="forbids quadrant 2"):
+        check_prohibition("Nothing in quadrant 2 may be overflown.",
+                          spec("", (C, R.quadrant(2, W, H)), (A, R.cell((9, 0), W, H))))
+    with pytest.raises(InstructionError, match="forbids column 4"):
+        check_prohibition("nobody flies over column 4, avoid (0, 0)", spec("", (A, R.cell((0, 0), W, H))))
+    for text, kind in (("Nothing in quadrant 2 may be searched twice.", S), ("nobody has flown row 3 yet, search it", C),
+                       ("nothing in row 3 needs a search", S)):
+        ok = spec("", (kind, R.quadrant(2, W, H) if "quadrant" in text else row(3)))
+        assert check_prohibition(text, ok) is ok
+
+
 def test_the_node_path_refuses_before_the_plan_and_reads_the_rest() -> None:
     """Through InstructionReader (the node's and the CLI's path): plain texts still read."""
     rd = InstructionReader("rules")

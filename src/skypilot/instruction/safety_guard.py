@@ -88,6 +88,7 @@ class Cue:
     start: int  # first token of the cue
     end: int  # first token after it
     nominal: bool  # a place before it is governed too ("(2, 5) is a no go")
+    whole: bool = False  # it governs its whole clause ("nothing east of column 7 may be overflown")
 
 
 _KEEP_BETWEEN_NOT = VERB_START | KEEP | {"to", "in", "on", "inside", "within", "with", "eye", "eyes", "an", "going",
@@ -167,6 +168,11 @@ def cues(c: list[Tok]) -> list[Cue]:
     for i, t in enumerate(c):
         w = t.text
         cue: Cue | None = None
+        if w in ("nothing", "nobody", "noone") or (w == "no" and i + 1 < len(c) and c[i + 1].text in _NO_SUBJECT):
+            cue = _negative_subject(c, i)
+            if cue:
+                out.append(cue)
+                break  # it governs the whole clause
         if w in _VERBLESS and all(x.text in _ELLIPSIS_TAIL or x.kind == "punct" for x in c[i + 1:]):
             cue = _ellipsis_cue(c, i)
         elif w in KEEP:
@@ -203,6 +209,21 @@ def cues(c: list[Tok]) -> list[Cue]:
 
 
 _VERBLESS = ("no", "not", "never", "nope")
+_NO_SUBJECT = {"one", "drone", "drones", "aircraft", "uav", "part", "flights", "flight", "cell", "square"}
+_MOTION_FINITE = {"flies", "enters", "goes", "crosses", "overflies", "passes", "flown", "overflown", "entered",
+                  "crossed", "overflied", "visited", "touched"}
+
+
+def _negative_subject(c: list[Tok], i: int) -> Cue | None:
+    """"Nothing east of column 7 may be overflown", "nobody flies over column 4", "no drone may enter
+    rows 2 to 4": a negative subject and a verb of flying forbid every place of the clause."""
+    for k in range(i + 1, len(c)):
+        w = c[k].text
+        if w in _PAST - {"flown", "entered"} or w in ("has", "have", "yet", "needs", "need", "left", "found", "seen"):
+            return None  # "nobody has flown row 3 yet", "nothing in row 3 needs a search"
+        if w in _MOTION_VERBS - {"be", "get", "come", "drop", "move", "operate"} or w in _MOTION_FINITE:
+            return Cue(" ".join(x.text for x in c[i:k + 1]), 0, len(c), False, whole=True)
+    return None
 _ELLIPSIS_TAIL = {"there", "ever", "way", "thanks", "please", "at", "all"}
 _ELLIPSIS_LEAD = {"absolutely", "definitely", "certainly", "really", "just", "please", "but", "and", "oh", "so",
                   "simply", "strictly", "totally", "that's", "is", "a", "big", "hard", "firm", "flat"}
@@ -352,6 +373,8 @@ def verbless_negation(text: str) -> str | None:
     for sent, end in sentences_with_ends(tokens(text)):
         for clause in clauses(sent):
             for cue in cues(clause):
+                if cue.whole:
+                    return " ".join(t.text for t in clause)  # a negative subject ("nothing ... may be overflown")
                 if cue.end == len(clause) and clause[cue.start].text in _VERBLESS and (
                         cue.nominal or (before is not None and not any(t.text in TASK for t in before))):
                     return " ".join(t.text for t in clause)
