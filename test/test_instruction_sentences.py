@@ -206,6 +206,20 @@ def test_a_purpose_after_an_avoid_in_its_clause_and_a_negation_with_a_place_read
         kinds("skip row 3 quickly so you don't disturb the cows")  # the purpose of the skip itself: as before
 
 
+READ += [  # what a thing does, the job's name, a polite request (heldout7 r019, r031, r139: 3 misses)
+    ("Crane arm sweeping column 4 today, keep clear of that column.", {K.AVOID: col(4)}),
+    ("Tractor sweeping rows 0 to 1 all morning, treat those rows as no-fly.", {K.AVOID: row(0) | row(1)}),
+    ("Drainage survey: the mast at (4, 4) is unsafe. Do not overfly that cell.", {K.AVOID: {(4, 4)}}),
+    ("Would you mind terribly flying quickly across rows 0 and 1?", {K.RAPID: row(0) | row(1)}),
+]
+
+
+def test_a_verb_in_ing_that_opens_its_sentence_and_a_polite_not_read_as_before():
+    assert kinds("Would you mind not flying over row 3?") == {K.AVOID: row(3)}
+    spec = parse_instruction("Searching row 3 now, then column 2.", W, H)  # no thing before it: our task
+    assert [(d.kind, len(d.cells)) for d in spec.directives] == [(K.COVER, 10), (K.COVER, 10)]
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

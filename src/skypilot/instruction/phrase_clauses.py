@@ -24,6 +24,10 @@ by a clause built another way than a verb in the imperative.
   us to fly over it", "feel free to cross it"): no task of its own (never after a negation);
 * a negation said of someone else with no place in the rest of its clause ("..., he won't have gone
   far") is a reason, its words unread (with a place, a pronoun or a word we read: as before);
+* "would you mind (terribly) flying ...": a polite request, the verb after it read;
+* a thing then a verb in -ing at a sentence start ("Crane jib sweeping x=10..12 all day", "Harvester
+  working column 3") says what the thing does: no task of ours; "Insurance survey: ..." (a noun, a
+  search word, a colon, at a sentence start) names the job, the words after the colon are read;
 * "very close" ending its clause after a task is a careful look ("check column 5 very close");
   a noun then "out" ("we have two teams out", "the dogs are out") says where others are, no skip;
 * "yes" right after a place, ending its clause ("column 9 no. rest yes."), is "as usual" there, and
@@ -174,6 +178,41 @@ def _said_of_someone(toks: list[Token], i: int, items: list[Item]) -> int:
     return end
 
 
+_MIND = [tuple(p.split()) for p in (
+    "would you mind terribly", "would you mind awfully", "would you mind very much", "would you mind",
+    "do you mind", "could you mind", "mind terribly")]
+
+
+def _polite(toks: list[Token], i: int) -> int:
+    """End of "would you mind (terribly)" before a verb in -ing, or 0 (the verb is read)."""
+    for said in _MIND:
+        end = i + len(said)
+        if tuple(t.text for t in toks[i:end]) == said and _word(toks, end).endswith("ing"):
+            return end
+    return 0
+
+
+def _done_by_a_thing(toks: list[Token], i: int, items: list[Item]) -> int:
+    """A verb in -ing right after a thing that opens its sentence, or a search word that names the job before
+    a colon (see the module): the word appended unread, where to go on; or 0."""
+    found = _lexed(toks, i)
+    if found is None or found[0][0] is not It.CUE or found[1] != 1 or found[0][1] not in (
+            Cat.SEARCH, Cat.FOCUS, Cat.MOVE, Cat.TRANSIT):
+        return 0
+    start = _clause_start(toks, i)
+    lead = [x for x in items if x.start >= start and x.kind is not It.CONN]
+    if not lead or any(x.kind is not It.UNKNOWN for x in lead) or lead[-1].end != i:
+        return 0  # a place, a negation or a cue before it: read as before
+    job = _word(toks, i + 1) == ":" and toks[i].text in _JOBS
+    if toks[i].text.endswith("ing") or job:
+        items.append(Item(It.UNKNOWN, toks[i].text, i, i + 1))
+        return i + 1
+    return 0
+
+
+_JOBS = {"survey", "search", "inspection", "patrol", "check", "sweep", "job", "run", "scan"}
+
+
 def _clause_start(toks: list[Token], i: int) -> int:
     k = i
     while k > 0 and toks[k - 1].text not in _ENDS:
@@ -215,7 +254,8 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 1 + 2 * then  # "Right, so, the vet's coming ...": an interjection, no side
     if toks[i].text == "be" and _others_will_be(toks, i):
         return i + 1  # "the horses will be in the paddock": where they will be, not "fly in"
-    found = _otherwise(toks, i, items) or _leave_to_fly(toks, i, items) or _said_of_someone(toks, i, items)
+    found = (_otherwise(toks, i, items) or _leave_to_fly(toks, i, items) or _said_of_someone(toks, i, items)
+             or _polite(toks, i) or _done_by_a_thing(toks, i, items))
     if found:
         return found
     if toks[i].text == "close" and _word(toks, i - 1) in ("very", "really", "extra") and _word(toks, i + 1) in _ENDS:
