@@ -159,10 +159,13 @@ def _start_sim(s: MissionSettings, grid: GridMap, world: GridMap) -> SimVehicle:
     params: dict[str, float] = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
     if s.vision:  # as PX4 SIH is set up for it: GNSS off, vision position, its age (ms)
         params |= {"EKF2_GPS_CTRL": 0, "EKF2_EV_CTRL": 1, "EKF2_EV_DELAY": 50}
+    # The demo's GNSS is exact (with vision it is off), as it skips PX4's boot: the simulated
+    # PX4's own (0.4-1.2 m off, as SIH measured) takes the true vehicle into obstacle cells as it
+    # did on SIH (1 collision by its truth on the sample field): what --vision is for.
     return SimVehicle(SimConfig(
         url="udpin:127.0.0.1:0", home=GeoPoint(home_lat, home_lon, PX4_SITL_HOME.alt_m),
         max_speed_m_s=s.speed, time_scale=s.time_scale, truth_map=world, truth_home_enu=(sx, sy),
-        params=params, estimator_startup_s=0.0,
+        params=params, estimator_startup_s=0.0, gps_error_m=0.0, gps_error_swing_m=0.0,
         truth_url=f"udpout:127.0.0.1:{s.truth_port}" if s.vision else "")).start()
 
 
@@ -273,7 +276,8 @@ def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, 
         elapsed_s=time.monotonic() - flight.t0, max_localization_error_m=flight.worst_error,
         vehicle_mode=flight.mode, messages=flight.messages,
         no_fly_entries=no_fly_entries,
-        counted_by=("SIH's truth" if s.autopilot else "the simulated PX4's truth") if truth else "the estimate",
+        counted_by=("SIH's truth" if s.autopilot else "the simulated PX4's truth") if truth or sim is not None
+        else "the estimate",
         outside_entries=truth["entries"]["outside"] if truth else 0, truth=truth,
         unmapped=sorted(set(s.unmapped)), obstacle_replans=demo.planner.obstacle_replans,
         reachable_coverage_rate=reach_cr,
