@@ -1301,6 +1301,15 @@ SIZED += [  # more forms from R2's brainstorm (in no set); the first three were 
     ("avoid the highest two rows", 20, 20, {K.AVOID: span(0, 18, 19, 19)}),
 ]
 
+SIZED += [  # an area the instruction names and defines ("Zone 4 is ..."): its later mentions are that region
+    # new phrasings (R2): every one was refused ("'zone 4' is not a place on this grid")
+    ("Zone 4 is the north-east quadrant. Avoid zone 4.", 12, 12, {K.AVOID: span(6, 6, 11, 11)}),
+    ("Sector B: columns 5 to 9. Search sector B carefully.", 12, 12, {K.FOCUS: span(5, 0, 9, 11)}),
+    ("area C = rows 1-3; skip area C", 12, 12, {K.SKIP: span(0, 1, 11, 3)}),
+    ("Paddock 2 is the west half, the horses are there: keep out of paddock 2", 12, 12, {K.AVOID: span(0, 0, 5, 11)}),
+    ("Block D is x 2 to 4, y 2 to 4. Search block D slowly.", 12, 12, {K.FOCUS: span(2, 2, 4, 4)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1353,6 +1362,9 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "the mast is at (4,4) and (5,5). avoid the cell east of it",  # east of which?
     "skip the top five",  # five what? (was: the top half)
     "avoid the top five and left two columns",  # no pair of opposite sides
+    "avoid zone 4",  # a zone of some other map
+    "avoid zone 4. Zone 4 is column 1.",  # named after its use
+    "Zone 4 is column 1. Zone 4 is column 2. avoid zone 4",  # named twice
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

@@ -33,6 +33,7 @@ from skypilot.instruction.reading_state import (
     _check_unread_predicates,
     _Reading,
 )
+from skypilot.instruction.region_names import fold_named_areas
 from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.region_words import anchors_of
 from skypilot.instruction.regions import Item, Special
@@ -78,6 +79,8 @@ def parse_instruction(
     toks, notes = _correct_typos(clean, tokenize(clean))
     toks, spoken = fold_spoken_numbers(clean, toks, width, height)  # "column one five": 15
     notes += spoken
+    toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."
+    notes += named
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
     toks, aside_notes = fold_asides(clean, toks, width, height)
     notes += aside_notes
