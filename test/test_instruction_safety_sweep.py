@@ -145,12 +145,13 @@ MORE_FORMS = ["nobody goes into {r}", "nothing flies over {r}", "the ground team
               "stay well away from {r} please", "keep your distance from {r}", "{r}, no flying",
               "no drones over {r}", "watch out for {r}, there are wires, keep clear", "{r} - danger, keep out",
               "treat {r} as a no-fly zone", "{r} is strictly off-limits to the drone", "do not overfly {r}",
-              "{r}? never", "{r}: absolutely not", "you are not allowed to fly over {r}"]
+              "{r}? never", "{r}: absolutely not", "you are not allowed to fly over {r}",
+              "nothing in {r} may be overflown", "no drone may enter {r}", "{r} is to be avoided at all costs"]
 
 
 @pytest.mark.slow
 def test_more_forms_every_forbidden_cell_is_avoided_or_the_text_refused() -> None:
-    """14 more region forms x 17 more prohibition forms x 13 positions x 3 sizes (about 9,000)."""
+    """14 more region forms x 20 more prohibition forms x 13 positions x 3 sizes (about 10,000)."""
     every = [c for c in _cases_from(MORE_REGIONS, MORE_FORMS) if c[1]]
     reader = LP.InstructionReader("rules")
     unsafe = []

@@ -167,12 +167,10 @@ def cues(c: list[Tok]) -> list[Cue]:
     out: list[Cue] = []
     for i, t in enumerate(c):
         w = t.text
-        cue: Cue | None = None
-        if w in ("nothing", "nobody", "noone") or (w == "no" and i + 1 < len(c) and c[i + 1].text in _NO_SUBJECT):
-            cue = _negative_subject(c, i)
-            if cue:
-                out.append(cue)
-                break  # it governs the whole clause
+        cue = _negative_subject(c, i)
+        if cue:
+            out.append(cue)
+            break  # it governs the whole clause
         if w in _VERBLESS and all(x.text in _ELLIPSIS_TAIL or x.kind == "punct" for x in c[i + 1:]):
             cue = _ellipsis_cue(c, i)
         elif w in KEEP:
@@ -217,6 +215,9 @@ _MOTION_FINITE = {"flies", "enters", "goes", "crosses", "overflies", "passes", "
 def _negative_subject(c: list[Tok], i: int) -> Cue | None:
     """"Nothing east of column 7 may be overflown", "nobody flies over column 4", "no drone may enter
     rows 2 to 4": a negative subject and a verb of flying forbid every place of the clause."""
+    w = c[i].text
+    if not (w in ("nothing", "nobody", "noone") or (w == "no" and i + 1 < len(c) and c[i + 1].text in _NO_SUBJECT)):
+        return None
     for k in range(i + 1, len(c)):
         w = c[k].text
         if w in _PAST - {"flown", "entered"} or w in ("has", "have", "yet", "needs", "need", "left", "found", "seen"):
@@ -371,6 +372,9 @@ def verbless_negation(text: str) -> str | None:
     an answer, not a prohibition."""
     before: list[Tok] | None = None  # the clause said before, None after a question
     for sent, end in sentences_with_ends(tokens(text)):
+        whole = next((cue for i in range(len(sent)) if (cue := _negative_subject(sent, i))), None)
+        if whole:  # "nothing in the eastern edge, two columns deep, may be overflown"
+            return whole.text
         for clause in clauses(sent):
             for cue in cues(clause):
                 if cue.whole:

@@ -118,6 +118,8 @@ def _starts_clause(toks: list[Tok], i: int) -> bool:
 
 def _list_goes_on(before: list[Tok], body: list[Tok]) -> bool:
     # "columns 2, 4 and 7 is a no go", "(1, 1), (2, 2) are off limits": the list goes on after the comma
+    if len(body) > 1 and body[0].text in ("and", "or"):
+        body = body[1:]  # "rows 2, 5, and 7 may be overflown"
     return (before[-1].kind in ("num", "cell") and body[0].kind == before[-1].kind
             and not (len(body) > 1 and body[1].text in (")", ":", "."))  # "2) search ...": an item's number
             and (body[0].kind == "cell" or _bare_number_item(body, 0)))
