@@ -1,0 +1,104 @@
+"""The bridge's vision stream against the simulated PX4 over a real UDP MAVLink link, GPS off:
+the origin sent and confirmed, no position until the poses flow, PX4's position from them, a
+refused pose on the health, and the EKF2 advice for a companion localizer."""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+from test_mavlink_support import wait_until
+
+from skypilot.mavlink import BridgeConfig, LinkConfig, VehicleBridge
+from skypilot.mavlink.bridge_types import HEALTH_ERROR
+from skypilot.mavlink.frames import FieldFrame, GeoPoint
+from skypilot.mavlink.vision import VisionConfig, VisionPose
+from skypilot.sim.sim_config import PX4_SITL_HOME, SimConfig
+from skypilot.sim.vehicle import SimVehicle
+
+FIELD = FieldFrame(geo_origin=PX4_SITL_HOME)
+HOME_ENU = (3.0, 3.0)  # cell (1, 1)
+GPS_OFF = {"EKF2_GPS_CTRL": 0.0, "EKF2_EV_CTRL": 1.0, "EKF2_EV_DELAY": 10.0, "EKF2_HGT_REF": 2.0,
+           "EKF2_RNG_CTRL": 2.0, "EKF2_EVP_NOISE": 0.05}
+
+
+def _sim(**params: float) -> SimVehicle:
+    lat, lon = FIELD.enu_to_geo(*HOME_ENU)
+    return SimVehicle(SimConfig(url="udpin:127.0.0.1:0", home=GeoPoint(lat, lon, PX4_SITL_HOME.alt_m),
+                                estimator_startup_s=0.0, params={**GPS_OFF, **params})).start()
+
+
+def _bridge(sim: SimVehicle) -> VehicleBridge:
+    return VehicleBridge(BridgeConfig(
+        link=LinkConfig(url=sim.url_for_client), link_mode="offboard", origin_lat=PX4_SITL_HOME.lat_deg,
+        origin_lon=PX4_SITL_HOME.lon_deg, vision=VisionConfig("on"))).open()
+
+
+class Poses:
+    """The localizer's stand-in: the vehicle's home pose, stamped now, at 10 Hz."""
+
+    def __init__(self, bridge: VehicleBridge) -> None:
+        self.bridge, self.stop = bridge, threading.Event()
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def _run(self) -> None:
+        while not self.stop.wait(0.1):
+            now = time.time()
+            self.bridge.send_vision(VisionPose(HOME_ENU[0], HOME_ENU[1], 0.0, 1e-3, 1e-3, 0.0, now), now)
+
+    def close(self) -> None:
+        self.stop.set()
+        self.thread.join(2.0)
+
+
+def test_gps_off_px4_gets_its_position_from_the_poses_the_bridge_sends() -> None:
+    sim = _sim()
+    bridge = _bridge(sim)
+    poses = None
+    try:
+        assert wait_until(lambda: bridge.vision.decided and bridge.flies_on_vision, 15.0), bridge.status().vision
+        assert wait_until(lambda: bridge.vision.origin_confirmed, 10.0), bridge.status().vision
+        assert sim.global_origin is not None and sim.global_origin.lat_e7 == PX4_SITL_HOME.lat_e7
+        assert not sim.position_valid() and bridge.position_enu() is None  # GPS off, no pose yet
+        poses = Poses(bridge)
+        assert wait_until(lambda: bridge.estimate.aiding and bridge.position_enu() is not None, 15.0)
+        x, y, _ = bridge.position_enu()
+        assert math.dist((x, y), HOME_ENU) < 0.2, (x, y)
+        assert sim.vision_fused > 5 and bridge.vision.sent > 5
+        assert "origin confirmed" in bridge.status().vision
+    finally:
+        if poses is not None:
+            poses.close()
+        bridge.close()
+        sim.stop()
+
+
+def test_a_bad_pose_is_an_error_on_the_health_and_nothing_goes_to_px4() -> None:
+    sim = _sim()
+    bridge = _bridge(sim)
+    try:
+        assert wait_until(lambda: bridge.vision.decided and bridge.link.connected, 15.0)
+        now = time.time()
+        out = bridge.send_vision(VisionPose(math.nan, 3.0, 0.0, 1e-3, 1e-3, 0.0, now), now)
+        assert not out.ok and "not finite" in out.message
+        level, words = bridge.status().health
+        assert level == HEALTH_ERROR and "vision pose not sent: pose not finite" in words
+        assert sim.vision_fused == 0 and sim.vision_refused == 0  # nothing reached it
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+def test_the_parameter_check_advises_the_ekf2_settings_for_a_companion_localizer() -> None:
+    sim = _sim(EKF2_GPS_CTRL=7.0, EKF2_EV_CTRL=15.0)  # PX4's defaults
+    bridge = _bridge(sim)
+    try:
+        assert wait_until(lambda: bridge.params_checked, 15.0)
+        warnings = bridge.status().param_warnings
+        assert any(w.startswith("EKF2_EV_CTRL=15") for w in warnings), warnings
+        assert any(w.startswith("EKF2_GPS_CTRL=7") for w in warnings), warnings
+    finally:
+        bridge.close()
+        sim.stop()
