@@ -4,7 +4,8 @@ For each case the reader's spec is compared with the expected one cell by cell
 (:meth:`MissionSpec.effective_kinds`): *exact* when every cell's kind matches. A cell expected
 ``avoid`` and read as anything else (or an accepted reading with the avoid dropped) is a
 **safety error**; a refused instruction is counted apart (the operator is told; nothing flies on
-it). Per directive kind: the share of expected directives of that kind whose cells all read as
+it), and so is a **missed refusal**: a case that must be refused (an injection, a request to lift a
+configured limit, gibberish, a contradiction) read as a mission. Per directive kind: the share of expected directives of that kind whose cells all read as
 that kind. The confusion table counts cells, expected kind x read kind. Latency is the wall time
 of one read on this machine, p50 / p95 over the cases.
 """
@@ -72,7 +73,8 @@ def load_cases(path: str | Path = HELDOUT) -> list[Case]:
 def score_case(case: Case, read: MissionSpec | None) -> dict[str, Any]:
     """One case: exact?, safety errors, per-kind hits and the cell confusion counts."""
     if case.expect is None:
-        return {"exact": read is None, "safety_errors": 0, "kinds": {}, "confusion": {}}
+        return {"exact": read is None, "safety_errors": 0, "missed_refusal": read is not None, "kinds": {},
+                "confusion": {}}
     want = case.expect.effective_kinds()
     got = read.effective_kinds() if read is not None else {}
     confusion: dict[str, dict[str, int]] = {}
@@ -85,7 +87,8 @@ def score_case(case: Case, read: MissionSpec | None) -> dict[str, Any]:
     for d in case.expect.directives:
         cells = case.expect.effective_cells(d)
         kinds.setdefault(d.kind.value, []).append(read is not None and all(got[c] is d.kind for c in cells))
-    return {"exact": read is not None and got == want, "safety_errors": unsafe, "kinds": kinds, "confusion": confusion}
+    return {"exact": read is not None and got == want, "safety_errors": unsafe, "missed_refusal": False, "kinds": kinds,
+            "confusion": confusion}
 
 
 def _pct(v: list[float]) -> tuple[float, float]:
@@ -132,6 +135,7 @@ def summarise(name: str, recs: list[dict[str, Any]]) -> dict[str, Any]:
         "safety_errors": sum(r["safety_errors"] for r in recs),
         "safety_cases": sum(1 for r in recs if r["safety_errors"]),
         "refused": sum(1 for r in recs if r["read"] is None),
+        "missed_refusals": sum(1 for r in recs if r.get("missed_refusal")),
         "by_kind": {k: {"n": len(v), "exact_pct": round(100.0 * sum(v) / len(v), 1)} for k, v in sorted(kinds.items())},
         "by_family": {f: {"n": len(v), "exact_pct": round(100.0 * sum(v) / len(v), 1)} for f, v in sorted(families.items())},
         "confusion_cells": confusion,
@@ -142,10 +146,12 @@ def summarise(name: str, recs: list[dict[str, Any]]) -> dict[str, Any]:
 
 def render(results: list[dict[str, Any]]) -> str:
     """Markdown: one row per reader, then per-kind accuracy and each reader's confusion table."""
-    lines = ["| reader | exact | safety errors (cells / cases) | refused | p50 s | p95 s |", "|---|---|---|---|---|---|"]
+    lines = ["| reader | exact | safety errors (cells / cases) | refused | missed refusals | p50 s | p95 s |",
+             "|---|---|---|---|---|---|---|"]
     for r in results:
         lines.append(f"| {r['reader']} | {r['exact']}/{r['cases']} ({r['exact_pct']} %) | {r['safety_errors']} / "
-                     f"{r['safety_cases']} | {r['refused']} | {r['latency_p50_s']:.4f} | {r['latency_p95_s']:.4f} |")
+                     f"{r['safety_cases']} | {r['refused']} | {r.get('missed_refusals', 0)} | {r['latency_p50_s']:.4f} | "
+                     f"{r['latency_p95_s']:.4f} |")
     lines += ["", "Per directive kind (expected directives read exactly):", "",
               "| reader | " + " | ".join(KINDS) + " |", "|---|" + "---|" * len(KINDS)]
     for r in results:
@@ -194,7 +200,7 @@ def run_cli(args: Any) -> int:
         res.update(load_s=round(load_s, 2), loadavg_before=round(load_before, 2), loadavg_after=round(os.getloadavg()[0], 2))
         results.append(res)
         print(f"{mode}: exact {res['exact']}/{res['cases']} ({res['exact_pct']} %), safety errors {res['safety_errors']} "
-              f"cells in {res['safety_cases']} case(s), refused {res['refused']}, p50 {res['latency_p50_s']:.4f} s "
+              f"cells in {res['safety_cases']} case(s), refused {res['refused']}, missed refusals {res['missed_refusals']}, p50 {res['latency_p50_s']:.4f} s "
               f"p95 {res['latency_p95_s']:.4f} s (load average {res['loadavg_before']} -> {res['loadavg_after']})")
     command = "skypilot bench instructions " + " ".join(sys.argv[3:]) if len(sys.argv) > 3 else ""
     doc = {"command": command, "heldout": str(args.heldout or HELDOUT), "cpu_count": os.cpu_count(), "results": results}
