@@ -33,6 +33,7 @@ from skypilot.instruction.reading_state import (
     _check_unread_predicates,
     _Reading,
 )
+from skypilot.instruction.region_metres import fold_metres
 from skypilot.instruction.region_names import fold_named_areas
 from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.region_words import anchors_of
@@ -81,6 +82,8 @@ def parse_instruction(
     notes += spoken
     toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."
     notes += named
+    toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
+    notes += metres
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
     toks, aside_notes = fold_asides(clean, toks, width, height)
     notes += aside_notes
@@ -268,23 +271,34 @@ def _obstacle_in_sentence(r: _Reading, p: _Phrase) -> bool:
 
 
 def _obstacles_after(items: list[Item]) -> dict[int, str]:
-    """The start of the region item said last before each unread obstacle word (and of the next one
-    in its sentence), and the word."""
+    """The start of the region item said last before each unread obstacle word in its sentence (and of
+    the next one in its sentence), and the word; an obstacle said in a sentence with no place before it
+    is of the next place in its sentence ("Watch out for the weather mast at 2,7"), or, with none, of the
+    place said last in a sentence before ("Skip row 3. There are wires.")."""
     out: dict[int, str] = {}
     last: int | None = None
     waiting: str | None = None  # "The tower at (3,8) - skip it.": said before its place, in its sentence
+    before: int | None = None  # the region of an earlier sentence, for an obstacle said first in a new one
+    placeless: str | None = None  # an obstacle with no place before it in its sentence, and none after yet
     for it in items:
         if it.kind is It.REGION:
             last = it.start
             if waiting is not None:
                 out.setdefault(last, waiting)
-                waiting = None
+            waiting, placeless = None, None
         elif it.kind is It.SEP:
-            waiting = None
+            if placeless is not None and before is not None:
+                out.setdefault(before, placeless)  # "Skip row 3. There are wires.": no place of its own: row 3's
+            waiting, placeless = None, None
+            before, last = last if last is not None else before, None
         elif it.kind is It.UNKNOWN and str(it.value) in _OBSTACLES:
             waiting = str(it.value)
             if last is not None:
                 out.setdefault(last, str(it.value))
+            else:
+                placeless = str(it.value)
+    if placeless is not None and before is not None:
+        out.setdefault(before, placeless)
     return out
 
 

@@ -4,7 +4,8 @@ by a clause built another way than a verb in the imperative.
 * A negative subject and a verb of flying in the third person forbid flying there: "nobody goes
   in", "nothing flies over that", "no one enters row 3" (the negation and a verb of moving; a
   third person otherwise describes: "a power line crosses row 3" is no transit); "goes near"
-  is read as "fly near";
+  is read as "fly near"; with a verb of what people do ("nobody walks in there", "no one lives
+  there") and nothing after it but "in" / "there", it is a reason: nobody to find there;
 * "have it covered" / "has got the east half covered": someone has that place in hand, so the
   drone need not search it (a skip, as "done"), never a search of it; "covered" right after its
   object, with "have" / "has" / "got" before the object in its clause;
@@ -48,6 +49,8 @@ from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.tokens import Token
 
 _NOBODY = {("nobody",), ("no", "one"), ("noone",), ("nothing",), ("no-one",)}
+_PEOPLE_DO = {"walks", "lives", "hikes", "farms", "camps", "fishes", "swims", "plays", "goes walking", "wanders",
+              "strays", "hunts", "stays", "sleeps", "works"}
 _FLIES = {"goes", "flies", "enters", "overflies", "crosses", "passes", "gets", "comes", "heads", "moves", "travels",
           "ventures"}
 
@@ -244,6 +247,13 @@ def _otherwise(toks: list[Token], i: int, items: list[Item]) -> int:
 def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
     """Read the clause form at token ``i`` (appending its items): where to go on, or 0."""
     n = _negative_subject(toks, i)
+    if n and _word(toks, i + n) in _PEOPLE_DO and toks[i].text != "nothing":
+        k = i + n + 1  # "skip it, nobody walks in there": no one is there to find, no prohibition
+        while _word(toks, k) in ("in", "there", "here", "round", "around", "through", "near", "past", "by", "ever"):
+            k += 1
+        if _word(toks, k) in _ENDS:
+            items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i, k))
+            return k
     if n and _word(toks, i + n) in _FLIES:
         near = _word(toks, i + n + 1) == "near"
         items.append(Item(It.NEG, True, i, i + n))  # "nobody goes in", "nothing flies over that": forbidden

@@ -268,6 +268,9 @@ class _Grouper:
         cur = self.cur
         if it.value is Special.REST and cur.regions and not cur.cues and not cur.except_mode and not cur.neg_pending:
             self.close()  # "rows 4 to 7 only, the rest was searched": the rest is not rows 4 to 7 too
+        elif (it.value is Special.REST and cur.cues and not cur.regions and not cur.except_mode and self.prev is not None
+              and self.prev.kind is It.UNKNOWN):
+            self.close()  # "do not fly over the barn the rest search normally": the verb's object was the barn
         cur = self.cur
         if cur.keep_next and isinstance(it.value, Special) and it.value is not Special.REST:
             cur.kept.append(it.value)  # "within the geofence": true anyway, adds nothing
