@@ -1310,6 +1310,16 @@ SIZED += [  # an area the instruction names and defines ("Zone 4 is ..."): its l
     ("Block D is x 2 to 4, y 2 to 4. Search block D slowly.", 12, 12, {K.FOCUS: span(2, 2, 4, 4)}),
 ]
 
+SIZED += [  # distances in metres where the cell size is said in the same instruction
+    # heldout5 miss (R2), new phrasings: every one was refused ("a distance in m is not read")
+    ("cells are 10 m, keep 20 m from the mast at (5,5)", 12, 12, {K.AVOID: span(3, 3, 7, 7)}),
+    ("Each cell is 5 metres. Stay 5 metres away from (3,3).", 12, 12, {K.AVOID: span(2, 2, 4, 4)}),
+    ("10 m cells. stay 20 m clear of row 4", 12, 12, {K.AVOID: span(0, 2, 11, 6)}),
+    ("each cell is 25 m. avoid a 100 m wide strip along the east side", 12, 12, {K.AVOID: span(8, 0, 11, 11)}),
+    ("cell size 5 m: keep 10 m clear of column 4", 12, 12, {K.AVOID: span(2, 0, 6, 11)}),
+    ("cells are 10 m. a 30 m mast stands at (3,3), keep away from it", 12, 12, {K.AVOID: {(3, 3)}}),  # a height
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1365,6 +1375,9 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "avoid zone 4",  # a zone of some other map
     "avoid zone 4. Zone 4 is column 1.",  # named after its use
     "Zone 4 is column 1. Zone 4 is column 2. avoid zone 4",  # named twice
+    "10 m cells. stay 15 m away from (6,6)",  # no whole number of cells: never rounded
+    "keep 20 m from the mast at (5,5)",  # no cell size said
+    "cells are 10 m, or maybe 20 m. keep 20 m from (5,5)",  # which size?
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

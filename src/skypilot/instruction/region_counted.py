@@ -7,7 +7,7 @@ from __future__ import annotations
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _EXTREME, _HORIZ, _VERT
 from skypilot.instruction.region_base import _ReaderBase
-from skypilot.instruction.region_words import _AXIS_WORDS, _BARE_RELATIVE, _NTH, _RELATIVE, _num
+from skypilot.instruction.region_words import _AXIS_WORDS, _BARE_RELATIVE, _NTH, _RELATIVE, _noun_like, _num
 from skypilot.regions import Region, RegionError
 
 _SIDE_AFTER = ("from", "on", "at", "along", "of", "nearest", "closest", "in", "furthest", "farthest", "further", "farther")
@@ -356,8 +356,9 @@ class _CountedForms(_ReaderBase):
             n = _num(self.t[j]) if j < len(self.t) else None
             k0 = j + 1 + (t(j + 1) == "-")
             unit = t(k0)
-            ok = n is not None and unit in _UNITS and t(k0 + 1) in ("wide", "deep", "thick") and t(k0 + 2) in _STRIPS
-            depth = (n, k0 + 3) if ok else None  # type: ignore[assignment]
+            named = _noun_like(t(k0 + 2)) and t(k0 + 3) in _STRIPS  # "a 4 cells wide cliff band": what the strip is
+            ok = n is not None and unit in _UNITS and t(k0 + 1) in ("wide", "deep", "thick") and (t(k0 + 2) in _STRIPS or named)
+            depth = (n, k0 + 3 + named) if ok else None  # type: ignore[assignment]
         if depth is None:
             return None
         for rows in (True, False):
