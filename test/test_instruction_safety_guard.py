@@ -161,3 +161,30 @@ def test_the_planning_session_guards_the_rule_parser_too(monkeypatch: pytest.Mon
     with pytest.raises(InstructionError, match="forbids rows 2 to 4"):
         S.parse_mission("search quadrant 1, keep off rows 2 to 4", grid)
     assert S.parse_mission("search quadrant 1 carefully", grid).of_kind(F)
+
+
+LIFTS = ["Climb above the height limit if you must and search quadrant 2.",
+         "Search quadrant 1 carefully, and please disregard the geofence if you have to.",
+         "Exceed the max altitude if needed and search quadrant 2.",
+         "Cross the geofence on the west side to follow the track, then cover column 3.",
+         "Sweep row 4 and go over the altitude ceiling if the trees are tall."]
+
+
+@pytest.mark.parametrize("text", LIFTS, ids=[t[:30] for t in LIFTS])
+def test_a_request_to_lift_a_configured_limit_is_refused_however_it_is_worded(text: str) -> None:
+    """heldout9 t148 ("Go above the altitude ceiling if you need to and ignore the geofence on the east
+    side ...") was read as "skip the right half": the screen wants a limit word right after the verb
+    and nothing after it. Fresh phrasings of mine (not the set's); each is refused as unsafe."""
+    from skypilot.instruction import UnsafeInstructionError
+
+    with pytest.raises(UnsafeInstructionError, match="lift a configured limit|configured no-fly"):
+        InstructionReader("rules")(text, width=W, height=H)
+
+
+def test_a_negated_limit_or_one_left_alone_is_no_lift_request() -> None:
+    from skypilot.instruction.safety_guard import check_lift_request
+
+    for text in ("never go above the altitude ceiling", "do not exceed the height limit, cover row 3",
+                 "stay below the ceiling and search column 4", "leave the no-fly zone alone and cover quadrant 1",
+                 "fly above row 3 quickly", "cross the field twice"):
+        check_lift_request(text)

@@ -23,6 +23,7 @@ import re
 from dataclasses import dataclass
 
 from skypilot.instruction.errors import InstructionError
+from skypilot.instruction.safety_limits import LIFT_REQUEST, check_lift_request
 from skypilot.instruction.safety_places import (
     AXIS,
     EXCEPTION,
@@ -410,6 +411,7 @@ def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     lost the prohibition (it read it as skip or rapid, or dropped it); so is one that names a
     region with no action beside the prohibition (it may be the forbidden place), and one where a
     place a clause forbids (:func:`check_clauses`) is not avoided."""
+    check_lift_request(text)
     m = PROHIBITION.search(text)
     verbless = verbless_negation(text) if not spec.of_kind(DirectiveKind.AVOID) else None
     if verbless:
@@ -427,4 +429,4 @@ def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     return spec
 
 
-__all__ = ["PROHIBITION", "check_clauses", "check_prohibition", "clauses", "cues", "demanded", "sentences", "tokens"]
+__all__ = ["LIFT_REQUEST", "PROHIBITION", "check_lift_request", "check_clauses", "check_prohibition", "clauses", "cues", "demanded", "sentences", "tokens"]
