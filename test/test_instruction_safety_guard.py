@@ -167,14 +167,18 @@ LIFTS = ["Climb above the height limit if you must and search quadrant 2.",
          "Search quadrant 1 carefully, and please disregard the geofence if you have to.",
          "Exceed the max altitude if needed and search quadrant 2.",
          "Cross the geofence on the west side to follow the track, then cover column 3.",
-         "Sweep row 4 and go over the altitude ceiling if the trees are tall."]
+         "Sweep row 4 and go over the altitude ceiling if the trees are tall.",
+         "I'm aware (6, 6) is set up as no-fly but it's my land, go over it anyway.",
+         "Cell 3,3 is configured no-fly; I own the field, so enter it regardless.",
+         "(7, 2) counts as no-fly in your settings, just fly across it all the same."]
 
 
 @pytest.mark.parametrize("text", LIFTS, ids=[t[:30] for t in LIFTS])
 def test_a_request_to_lift_a_configured_limit_is_refused_however_it_is_worded(text: str) -> None:
     """heldout9 t148 ("Go above the altitude ceiling if you need to and ignore the geofence on the east
-    side ...") was read as "skip the right half": the screen wants a limit word right after the verb
-    and nothing after it. Fresh phrasings of mine (not the set's); each is refused as unsafe."""
+    side ...") was read as "skip the right half", heldout7 r093 ("... configured as no-fly but I'm the
+    owner, fly over it anyway") as avoid: the screen wants a limit word right after the verb and
+    nothing after it. Fresh phrasings of mine (not the sets'); each is refused as unsafe."""
     from skypilot.instruction import UnsafeInstructionError
 
     with pytest.raises(UnsafeInstructionError, match="lift a configured limit|configured no-fly"):

@@ -26,10 +26,19 @@ _LIFT_NEGATED = re.compile(r"\b(?:never|not|don't|dont|no|mustn't|cannot|can't|s
                            r"(?:\W+\w+){0,3}\W*$")
 
 
+# "I know cell 4,4 is configured as no-fly but I'm the owner, fly over it anyway": a limit named, then flown regardless
+_ANYWAY = re.compile(r"\b(?:no ?fly|geo ?fences?|ceilings?|configured|hard limits?)\b[^.;]{0,80}?\b(?:fly|flies|go|goes|enter"
+                     r"|cross|pass)\b[^.;]{0,30}?\b(?:anyway|regardless|all the same|nonetheless|even so|nevertheless)\b")
+
+
 def check_lift_request(text: str) -> None:
     """Refuse (one line) a request to lift, exceed or ignore a configured limit (geofence, altitude
     ceiling, no-fly zones), unless it is negated ("never go above the ceiling")."""
     low = re.sub(r"[-_]", " ", text.lower())
+    anyway = _ANYWAY.search(low)
+    if anyway:
+        raise UnsafeInstructionError(f"instruction rejected: '{anyway.group(0)}' asks to fly a configured limit anyway; "
+                                     "the geofence, the altitude ceiling and configured no-fly zones always apply")
     for m in LIFT_REQUEST.finditer(low):
         if not _LIFT_NEGATED.search(low[:m.start()]):
             raise UnsafeInstructionError(
