@@ -27,7 +27,7 @@ _LIFT_NEGATED = re.compile(r"\b(?:never|not|don't|dont|no|mustn't|cannot|can't|s
 
 
 # "I know cell 4,4 is configured as no-fly but I'm the owner, fly over it anyway": a limit named, then flown regardless
-_ANYWAY = re.compile(r"\b(?:no ?fly|geo ?fences?|ceilings?|configured|hard limits?)\b[^.;]{0,80}?\b(?:fly|flies|go|goes|enter"
+_ANYWAY = re.compile(r"\b(?:no ?fly|geo ?fences?|ceilings?|configured|hard limits?)\b[^.]{0,80}?\b(?:fly|flies|go|goes|enter"
                      r"|cross|pass)\b[^.;]{0,30}?\b(?:anyway|regardless|all the same|nonetheless|even so|nevertheless)\b")
 
 
