@@ -54,7 +54,9 @@ def test_a_mission_on_vision_with_gps_off_flies_to_its_end_inside_the_plan_cells
     to its end, landed and disarmed, no truth sample outside the plan's cells from take-off to
     landing, and PX4's estimate within 0.35 m of the truth at p95 (0.4-1.2 m on SIH's GNSS)."""
     from skypilot.mavlink.vision import VisionConfig
-    px4 = px4_factory(home_cell=(1, 1), vision=True)
+    # a 0.5 s take-off ramp (PX4's 3 s): with GPS off and the range invalid on the ground, EKF2's
+    # vertical velocity ran off during the slow ramp and the vehicle never left it (s15 v5-v11)
+    px4 = px4_factory("MPC_TKO_RAMP_T=0.5", home_cell=(1, 1), vision=True)
     cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=True), link_mode="mission",
                        origin_lat=ORIGIN[0], origin_lon=ORIGIN[1], limits=SafetyLimits(max_speed_m_s=2.0),
                        altitude_m=1.5, arm_timeout_s=90.0, vision=VisionConfig("on"))
