@@ -236,6 +236,26 @@ def test_an_obstacle_with_no_place_in_its_sentence_is_still_of_the_place_before(
     assert kinds("Nobody walks in row 3, avoid it.") == {K.AVOID: row(3)}  # a place after it: read as before
 
 
+READ += [  # heldout9 (development data from 14:23): call signs of every shape, a prohibition never made by a
+    # new first letter, set phrases (t067, t070, t086, t098, t101, t116, t117 and others: 7 + 5 with other fixes)
+    ("Lineman Three to drone, keep off row 4.", {K.AVOID: row(4)}),
+    ("Harbour Delta One, avoid quadrant II, over.", {K.AVOID: set(R.quadrant(2, W, H).cells)}),
+    ("the ranger hut is at (2, 2), search it carefully.", {K.FOCUS: {(2, 2)}}),  # "ranger" was "danger"
+    ("Row 6 gets a double sweep.", {K.FOCUS: row(6)}),  # was a cover
+    ("Column 3 was walked by the search party, search the rest.", {K.SKIP: col(3)}),
+    ("Quadrant IV needs no more than a quick pass.", {K.RAPID: set(R.quadrant(4, W, H).cells)}),
+    ("Column 0 is open grass, we saw nobody there, skip it.", {K.SKIP: col(0)}),  # was a cover
+    ("quick quick, search row 4 carefully", {K.FOCUS: row(4)}),
+    ("Row 8 is the beach, we watched it from the tower, skip it.", {K.SKIP: row(8)}),  # the tower made it avoided
+    ("Avoid column 2, don't let the walkers see you.", {K.AVOID: col(2)}),
+]
+
+
+def test_a_number_after_number_and_a_typo_of_a_prohibition_read_as_before():
+    assert kinds("row number 4 needs a quick pass") == {K.RAPID: row(4)}  # "number 4" is no call sign
+    assert kinds("avodi row 3") == {K.AVOID: row(3)}  # a typo keeping its first letter is still corrected
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

@@ -113,6 +113,31 @@ def _name_at(toks: list[Token], i: int) -> bool:
             or (after == "and" and then.isalpha() and then not in _REGION_WORDS and _word(toks, i + 4).isdigit()))
 
 
+_NUMBER_NOUNS = {"number", "no", "nr", "num", "the", "a", "an", "every", "each", "all", "only", "just", "first", "last"}
+_NATO = {"alpha", "alfa", "bravo", "charlie", "delta", "echo", "foxtrot", "golf", "hotel", "india", "juliet", "juliett",
+         "kilo", "lima", "mike", "november", "oscar", "papa", "quebec", "romeo", "sierra", "tango", "uniform",
+         "victor", "whiskey", "whisky", "xray", "x-ray", "yankee", "zulu"}
+
+
+def _called(toks: list[Token], i: int) -> bool:
+    """The number at ``i`` is part of a call sign wherever it stands: after a radio letter word ("Sierra Two",
+    "tango one"), a crew or vehicle noun or a name we do not know, then "to" + an addressee, a verb, a call
+    word, "this is" or a sentence end ("Linesman Two to drone", "Cave Rescue Two to drone.", "team three is in");
+    or after "this is" + a word ("this is ranger two"), or an addressee that opens its sentence ("drone one
+    this is ...")."""
+    prev, after, then = _word(toks, i - 1), _word(toks, i + 1), _word(toks, i + 2)
+    if prev in _REGION_WORDS or prev in SHAPE_WORDS or not prev.isalpha() or prev in _NUMBER_NOUNS:
+        return False  # "row two to four", "the top two": a place
+    said = (after == "to" and then in _ADDRESSEES) or after in _NAME_VERBS or after in _CALL_WORDS or (
+        (after, then) == ("this", "is")) or (after == "," and then in ("over", "come", "this", "copy", "calling", "the"))
+    named = prev in _NATO or prev in _NAMED_NOUNS or prev not in VOCABULARY
+    if named and (said or prev in _NATO):
+        return True
+    opens = i < 2 or _word(toks, i - 2) in _SENTENCE_ENDS or _word(toks, i - 2) in ("to", "from")
+    this_is = ("this", "is") in ((_word(toks, i - 2), prev), (_word(toks, i - 3), _word(toks, i - 2)))
+    return this_is or (prev in _ADDRESSEES and opens and after not in _REGION_WORDS)
+
+
 def _counted_at(toks: list[Token], i: int) -> bool:
     """"the 3 pylons in row 6": after "the", a count when the things are then put at a place said
     with a number ("in row 6", "at (3, 4)"), so the count never stands for lines of the field."""
@@ -210,9 +235,8 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         later = _measure(toks, i + 1)
         if later is not None and later[1].startswith("a time"):
             return later[0], "a time, not a place"  # "for the next 30 minutes": "next" is no "then"
-    if _number(t) and _word(toks, i - 1) in _NAMED_NOUNS and (_word(toks, i + 1) in _NAME_VERBS or (
-            _word(toks, i + 1) in _CALL_WORDS)):
-        return i + 1, "a name, not a place"  # "Camera drone two is working the NW quadrant", "team three is in"
+    if _number(t) and _called(toks, i):
+        return i + 1, "a name, not a place"  # "Camera drone two is ...", "Linesman Two to drone", "this is tango one"
     if _name_at(toks, i):
         return i + 2, "a name, not a place"  # "Engine 4 to drone:", "Unit 3 here", "Ladder 3 and Engine 5 are"
     if _number(t) and _word(toks, i + 1) in _LABEL_NOUNS and _word(toks, i + 2) in (":", "-"):

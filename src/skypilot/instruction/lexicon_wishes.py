@@ -5,7 +5,8 @@ plain names, since ``lexicon`` imports it): (item, category or value, verb-like?
   whole mission; somebody else's area; effort not to spend (batch 10);
 * "nothing else needed / required / necessary", "other places no need", "no need for anything
   else" said after a task: that task only (session 15); "look harder", "look properly": a careful look;
-  "slow down" / "speed up" a manner said as a verb, so it begins a task.
+  "slow down" / "speed up" a manner said as a verb, so it begins a task; "a double sweep" a denser search;
+  "was walked" done.
 """
 
 from __future__ import annotations
@@ -31,6 +32,11 @@ ENTRIES: list[tuple[str, object, bool, tuple[str, ...]]] = [
     ("CUE", "FOCUS", True, ("slow down", "slow right down", "slow it down")),
     ("CUE", "RAPID", True, ("speed up", "speed it up", "hurry up")),
     ("CUE", "FOCUS", False, ("attentive", "very attentive")),
+    # a second pass said as a noun ("gets a double sweep", "double search there"): a denser search, as "twice"
+    ("CUE", "FOCUS", False, tuple(f"{a}double {n}" for a in ("", "a ") for n in (
+        "sweep", "search", "pass", "scan", "look", "coverage", "check", "sweeps", "passes"))),
+    # a place walked by people is done ("the south was walked by the line crew yesterday")
+    ("CUE", "SKIP", False, ("was walked", "were walked", "been walked", "we walked", "they walked", "walked by")),
     ("CUE", "FOCUS", True, ("look harder", "looking harder", "look properly", "look really properly",
                             "look very properly", "have a proper look", "a proper look", "a proper search")),
 ]

@@ -40,7 +40,7 @@ from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.region_words import anchors_of
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
-from skypilot.instruction.tokens import tokenize
+from skypilot.instruction.tokens import Token, tokenize
 from skypilot.mission import (
     DEFAULT_FOCUS_FACTOR,
     MAX_FOCUS_FACTOR,
@@ -96,7 +96,7 @@ def parse_instruction(
     check_counts(seq, width, height)
     r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
                  any(p.marker or p.ordered or p.swap_prev for p in seq))
-    r.obstacle_after = _obstacles_after(items)
+    r.obstacle_after = _obstacles_after(items, toks)
     for p in seq:
         if _interjection(p, seq):
             r.notes.append(f"'{r.src(p)}' read as a warning, not a task")
@@ -273,7 +273,7 @@ def _obstacle_in_sentence(r: _Reading, p: _Phrase) -> bool:
     return False
 
 
-def _obstacles_after(items: list[Item]) -> dict[int, str]:
+def _obstacles_after(items: list[Item], toks: list[Token]) -> dict[int, str]:
     """The start of the region item said last before each unread obstacle word in its sentence (and of
     the next one in its sentence), and the word; an obstacle said in a sentence with no place before it
     is of the next place in its sentence ("Watch out for the weather mast at 2,7"), or, with none, of the
@@ -294,7 +294,7 @@ def _obstacles_after(items: list[Item]) -> dict[int, str]:
                 out.setdefault(before, placeless)  # "Skip row 3. There are wires.": no place of its own: row 3's
             waiting, placeless = None, None
             before, last = last if last is not None else before, None
-        elif it.kind is It.UNKNOWN and str(it.value) in _OBSTACLES:
+        elif it.kind is It.UNKNOWN and str(it.value) in _OBSTACLES and not _vantage(toks, it.start):
             waiting = str(it.value)
             if last is not None:
                 out.setdefault(last, str(it.value))
@@ -303,6 +303,12 @@ def _obstacles_after(items: list[Item]) -> dict[int, str]:
     if placeless is not None and before is not None:
         out.setdefault(before, placeless)
     return out
+
+
+def _vantage(toks: list[Token], k: int) -> bool:
+    """The word at ``k`` is where someone looked or came from ("we could see nobody there from the tower")."""
+    before = [t.text for t in toks[max(0, k - 3):k]]
+    return "from" in before and not any(t in (",", ".", ";") for t in before[before.index("from"):])
 
 
 def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[frozenset[tuple[int, int]]]) -> None:

@@ -17,8 +17,11 @@ by a clause built another way than a verb in the imperative.
 * "go ahead" / "carry on" / "proceed" as the task ("go ahead as normal") is a search as usual
   (never before "and": "go ahead and avoid row 3" is the avoid);
 * "cleared for us to <verb>": leave to do it, the verb read (never a skip: "cleared" alone is done);
+  "cleared for us" ending its clause is leave; "on the way out", "no more than a" and "we could see
+  nobody there" are no task and no place;
 * "the horses will be in the paddock", "they'll be at X": where others will be, no task of ours ("be in"
   is otherwise "fly in"); with "you" / "we" / "the drone" / "it" before the modal it is read as before;
+* "quick quick, ..." said twice at a sentence start urges, no manner;
 * "Right, so, ...", "right so there's ...", "Right then, ...": at a sentence start, "right" before a pause
   or a discourse word is an interjection, never the east side;
 * a verb of flying given as leave, not asked ("you can fly over them if you have to", "he's happy for
@@ -96,6 +99,29 @@ def _emphasis(toks: list[Token], i: int, items: list[Item]) -> int:
     return 0
 
 
+_WAYS = {"out", "back", "home", "in", "through", "there", "over", "past"}
+_SEEN = {"see", "saw", "seen", "found", "spotted", "heard", "met", "find"}
+
+
+def _set_phrase(toks: list[Token], i: int, items: list[Item]) -> int:
+    """Set phrases that are no task and no place: "on the way out", "no more than a rapid pass" (just a),
+    "we could see nobody there" (a report), "cleared for us" ending its clause (leave); where to go on, or 0."""
+    words = [t.text for t in toks[i:i + 4]]
+    if words[:3] == ["on", "the", "way"] and _word(toks, i + 3) in _WAYS:
+        return i + 4  # "give column 0 a quick pass on the way out": when, not "leave out"
+    if words[:3] == ["no", "more", "than"] and _word(toks, i + 3) in ("a", "an", "one", "just"):
+        return i + 3  # "needs no more than a rapid pass": only that
+    n = _negative_subject(toks, i + 1)
+    if toks[i].text in _SEEN and n:
+        items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i, i + 1 + n))
+        return i + 1 + n  # "we could see nobody there from the tower": a report, no prohibition
+    c = i + (toks[i].text in _HAVE or toks[i].text in ("is", "are", "been", "was"))
+    if _word(toks, c) == "cleared" and _word(toks, c + 1) == "for" and _word(toks, c + 2) in _PERMITTED and (
+            _word(toks, c + 3) in _ENDS):
+        return c + 3  # "the east half, which the rail operator cleared for us": leave to fly it, not done
+    return 0
+
+
 _AIRCRAFT = {"drone", "drones", "uav", "uavs", "aircraft", "copter", "quadcopter"}
 
 
@@ -118,6 +144,7 @@ _GO_ON = {("go", "ahead"), ("carry", "on"), ("proceed",), ("crack", "on"), ("pre
 _PERMITTED = {"us", "you", "the", "drone", "drones", "our", "your"}
 
 
+_HURRY = {"quick", "quickly", "fast", "hurry", "urgent", "now"}
 _DISCOURSE = {",", ".", "!", "so", "then", "okay", "ok", "well", "now", "listen", "guys", "team", "folks", "everyone", "lads",
               "here's", "here", "let's"}
 _MODALS = {"will", "might", "may", "could", "would", "should", "must", "shall"}
@@ -159,21 +186,30 @@ def _leave_to_fly(toks: list[Token], i: int, items: list[Item]) -> int:
 _THIRD = {"he", "she", "they", "he's", "she's", "they're", "he'll", "she'll", "they'll"}
 _NOT = [("won't",), ("will", "not"), ("wouldn't",), ("would", "not"), ("can't",), ("cannot",), ("couldn't",),
         ("isn't",), ("aren't",), ("doesn't",), ("don't",), ("didn't",), ("hasn't",), ("haven't",), ("not",)]
+_LET_OBJECTS = {"them", "him", "her", "anyone", "anybody", "people", "the", "any", "everyone"}
 _PLACE_WORDS = {"it", "there", "them", "that", "this", "those", "here", "where"}
 
 
 def _said_of_someone(toks: list[Token], i: int, items: list[Item]) -> int:
-    """"..., he won't have gone far": a negation said of someone else (he / she / they), with no place, number,
+    """"..., he won't have gone far", "don't let them see you": a negation said of someone else (he / she / they,
+    or whom we let do something), with no place, number,
     pronoun of a place or word we read in the rest of its clause, is a reason: its words unread; or 0."""
-    if toks[i].text not in _THIRD:
+    if toks[i].text in _THIRD:
+        neg = next((n for n in _NOT if tuple(_word(toks, i + 1 + m) for m in range(len(n))) == n), None)
+        if neg is None:
+            return 0
+        end = i + 1 + len(neg)
+    elif toks[i].text in ("don't", "dont", "do") and _word(toks, i + 1 + (toks[i].text == "do")) == "let" and (
+            toks[i].text != "do" or _word(toks, i + 1) == "not"):
+        end = i + 2 + (toks[i].text == "do")  # "avoid it, dont let them see you": how, not where
+        if _word(toks, end) not in _LET_OBJECTS:
+            return 0
+        end += 1 + (_word(toks, end) in ("the", "any"))  # past whom: "them", "the walkers"
+    else:
         return 0
-    neg = next((n for n in _NOT if tuple(_word(toks, i + 1 + m) for m in range(len(n))) == n), None)
-    if neg is None:
-        return 0
-    end = i + 1 + len(neg)
     while end < len(toks) and toks[end].text not in _ENDS:
         t = toks[end]
-        read = t.text in VOCABULARY and t.text not in _FILLER and t.text not in ("far", "long")
+        read = t.text in VOCABULARY and t.text not in _FILLER and t.text not in ("far", "long", "see", "hear", "notice")
         if not t.is_word or t.text in _PLACE_WORDS or read or _lexed(toks, end) is not None:
             return 0  # "they won't like it if you fly over row 3": read, or refused, as before
         end += 1
@@ -259,6 +295,8 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         items.append(Item(It.NEG, True, i, i + n))  # "nobody goes in", "nothing flies over that": forbidden
         items.append(Item(It.CUE, Cat.MOVE, i + n, i + n + 1 + near, verb=True))
         return i + n + 1 + near
+    if toks[i].text in _HURRY and _word(toks, i + 1) == toks[i].text and (i == 0 or _word(toks, i - 1) in _ENDS):
+        return i + 2  # "quick quick, swimmer in trouble ...": urgency, no manner of a task
     if toks[i].text == "right" and (i == 0 or _word(toks, i - 1) in _ENDS - {","}) and _word(toks, i + 1) in _DISCOURSE:
         then = _word(toks, i + 1) == "then" and _word(toks, i + 2) == ","
         return i + 1 + 2 * then  # "Right, so, the vet's coming ...": an interjection, no side
@@ -273,7 +311,7 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 1
     k = i - (_word(toks, i - 1) in ("are", "is", "were", "was"))
     if toks[i].text == "out" and items and items[-1].kind is It.UNKNOWN and items[-1].end == k and (
-            _word(toks, i + 1) in _ENDS):
+            _word(toks, i + 1) in _ENDS | {"and", "but", "so"}):
         return i + 1  # "we have two teams out": where they are, not "leave X out"
     k = i + 1 + (_word(toks, i + 1) == "at")
     if toks[i].text == "look" and _word(toks, k) in _PLACE_PRONOUNS and _word(toks, k + 1) in _HARD:
@@ -293,7 +331,7 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if toks[i].text in ("no", "not", "never", "nope") and (said_of_place or after_place):
         items.append(Item(It.CUE, Cat.AVOID, i, i + 1))  # "row 3 no, rest normal": that place is forbidden, and the
         return i + 1  # clause ends there (a "no" left pending negated "normal": the rest was skipped)
-    return _drone_included(toks, i, items) or _emphasis(toks, i, items)
+    return _drone_included(toks, i, items) or _emphasis(toks, i, items) or _set_phrase(toks, i, items)
 
 
 __all__ = ["clause_form"]

@@ -112,7 +112,7 @@ def _special_items(toks: list[Token], i: int, reader: _RegionReader, items: list
     if toks[i].text == "next" and i + 1 < len(toks) and toks[i + 1].text == "to":
         items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
         return i + 2
-    spoken = spoken_form(toks, i, items) or clause_form(toks, i, items)
+    spoken = clause_form(toks, i, items) or spoken_form(toks, i, items)
     if spoken:  # "the owner said no.", "no need to sweep it", "everything bar X" (phrase_spoken)
         return spoken
     split = _split_verb(toks, i)

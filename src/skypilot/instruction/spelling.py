@@ -16,6 +16,7 @@ from skypilot.instruction.lexicon import (
     _REGION_WORDS,
     _SIZE_WORDS,
     VOCABULARY,
+    Cat,
     It,
 )
 
@@ -69,7 +70,7 @@ NEVER_CORRECTED = frozenset(
     cows horse horses dog dogs animal animals nest nests bird birds house houses roof roofs
     shed sheds barn barns hut road roads track tracks rail river pond lake pool well wall walls
     fence fences gate rock rocks hill ridge mine mines tank tanks truck trucks car cars van
-    boat drone drones""".split()
+    boat drone drones boulder boulders cliff cliffs crag crags""".split()
 ) | frozenset(  # third persons of the start / end verbs describe ("the balloon lands in the middle"), never route
     "lands starts finishes returns departs launches begins".split())
 
@@ -144,6 +145,8 @@ def _nearest(word: str) -> str | None:
     scored = sorted((_dl_distance(word, c), c) for c in cands)
     # two edits and a new first letter is another word, not a typo ("lambing" is not "combing")
     scored = [(s, c) for s, c in scored if s <= 1 or s <= limit and c[0] == word[0]]
+    # a prohibition is never made by a new first letter: "ranger" is no "danger", "wasps" no "avoid"-word
+    scored = [(s, c) for s, c in scored if c[0] == word[0] or _LEX.get((c,), (None, None))[1] not in _FORBIDDING]
     if not scored:
         return None
     if len(word) <= 4 and (is_english(word) or len(word) < 4 or not english_words()):
@@ -165,6 +168,7 @@ def _nearest(word: str) -> str | None:
 
 
 _LINE_FORMS = {"row": "row", "rows": "row", "column": "column", "columns": "column", "cell": "cell", "cells": "cell"}
+_FORBIDDING = {Cat.AVOID, Cat.STAY, True}  # an avoid / stay cue, or a negation (its value is True)
 _STRUCTURE = {It.ORDER, It.REL, It.NEG, It.CONN, It.START, It.END, It.HOME}
 
 
