@@ -15,7 +15,8 @@
 #   udpin:0.0.0.0:$((14540+N))). MAV_SYS_ID is N+1. -p sets a parameter during PX4's start-up,
 #   before the estimator starts; --range-height is -p EKF2_HGT_REF=2 -p EKF2_RNG_CTRL=2 (the
 #   range finder as height reference); --vision is -p EKF2_EV_CTRL=1 -p EKF2_GPS_CTRL=0
-#   -p EKF2_EV_DELAY=10 -p EKF2_EVP_NOISE=0.05 -p EKF2_IMU_CTRL=3 -p EKF2_HEAD_NOISE=0.05 (PX4 flies on the companion's pose, sent by the
+#   -p EKF2_EV_DELAY=10 -p EKF2_EVP_NOISE=0.05 -p EKF2_IMU_CTRL=3 -p EKF2_HEAD_NOISE=0.05
+#   -p MPC_TKO_RAMP_T=0.5 (PX4 flies on the companion's pose, sent by the
 #   bridge with vision on: docs/px4_vision.md). The port is free again when run returns.
 # stop: ends instance N (its process group) and waits until it has gone.
 #
@@ -230,9 +231,12 @@ main() {
             # 24 m/s, and then refuses the vision samples against that velocity (measured); and the
             # magnetometer's heading trusted (EKF2_HEAD_NOISE 0.05 rad, SIH's is clean): the radar
             # localizer takes PX4's yaw, and with 0.3 PX4's yaw followed the poses made with it,
-            # 45 deg off in 60 s on the ground, the poses 6 m off (s15 v1)
+            # 45 deg off in 60 s on the ground, the poses 6 m off (s15 v1); and a take-off thrust ramp
+            # of 0.5 s (MPC_TKO_RAMP_T, 3 s by default): with GPS off nothing holds PX4's height once
+            # the land detector says airborne and the range (0 on the ground) drops out, the estimate
+            # climbed 0.3 m/s while the vehicle sat, and the controller cut the thrust (s15 v8)
             --vision) params+=(EKF2_EV_CTRL=1 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=10 EKF2_EVP_NOISE=0.05 EKF2_IMU_CTRL=3
-                               EKF2_HEAD_NOISE=0.05); shift ;;
+                               EKF2_HEAD_NOISE=0.05 MPC_TKO_RAMP_T=0.5); shift ;;
             --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
             *) die "unknown option '$1' (see the head of $0)" ;;
         esac

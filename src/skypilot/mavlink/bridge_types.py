@@ -63,7 +63,9 @@ class BridgeConfig:
     # ... less this where the cell beyond the stop is none of the plan's (an obstacle, the no-fly
     # zone, outside, unknown): PX4's estimate error against SIH's truth, position e_p 0.5 m plus
     # the stop of a vehicle still moving at the velocity error e_v 0.5 m/s when PX4 believes it
-    # stopped, e_v^2 / (2 a) = 0.16 m at a 0.8 m/s^2 (docs/px4.md section 10); 0: off
+    # stopped, e_v^2 / (2 a) = 0.16 m at a 0.8 m/s^2 (docs/px4.md section 10); 0: off. On the radar
+    # localizer as PX4's vision (GPS off, docs/px4.md section 12) SIH measured e_p 0.25-0.28 m and
+    # e_v 0.38 m/s (p95): 0.28 + 0.38^2 / 1.6 = 0.37 m would do there; the default stays GNSS's
     offboard_edge_clearance_m: float = 0.65
     # ... and there the bound may allow for the vehicle going on this long at the commanded speed
     # before it brakes as commanded (PX4 SIH s14 r4: t 0.68 s from the walk's braking onset, 2.2
