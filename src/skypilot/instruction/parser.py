@@ -34,7 +34,6 @@ from skypilot.instruction.reading_state import (
     _Reading,
 )
 from skypilot.instruction.region_metres import fold_metres
-from skypilot.instruction.region_metres import fold_metres
 from skypilot.instruction.region_names import fold_named_areas
 from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.region_words import anchors_of
@@ -83,8 +82,6 @@ def parse_instruction(
     notes += spoken
     toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."
     notes += named
-    toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
-    notes += metres
     toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
     notes += metres
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
