@@ -1320,6 +1320,19 @@ SIZED += [  # distances in metres where the cell size is said in the same instru
     ("cells are 10 m. a 30 m mast stands at (3,3), keep away from it", 12, 12, {K.AVOID: {(3, 3)}}),  # a height
 ]
 
+SIZED += [  # heldout9 misses (R2), new phrasings of each class
+    ("the 3x3 squares in each of the four corners are hides, skip them", 20, 20,
+     {K.SKIP: span(0, 0, 2, 2) | span(17, 0, 19, 2) | span(0, 17, 2, 19) | span(17, 17, 19, 19)}),
+    ("The row from 4 until 6 is a ditch, avoid it", 20, 20, {K.AVOID: span(0, 4, 19, 6)}),
+    ("skip the first column and the first row, that's the hedge", 20, 20, {K.SKIP: span(0, 0, 0, 19) | span(0, 0, 19, 0)}),
+    ("avoid x 0-9, y 0-9, in other words quadrant III", 20, 20, {K.AVOID: span(0, 0, 9, 9)}),
+    ("Sector x 10-19, y 0-9 gets a quick pass", 20, 20, {K.RAPID: span(10, 0, 19, 9)}),
+    ("skip from x = 2 to x = 4 and from y = 5 to y = 8", 20, 20, {K.SKIP: span(2, 5, 4, 8)}),
+    ("Columns 18 to 19 are the garden centre, skip them.", 20, 20, {K.SKIP: span(18, 0, 19, 19)}),  # no field centre
+    ("skip the squares on either side of (5,5) in the same row", 20, 20, {K.SKIP: {(4, 5), (6, 5)}}),
+    ("Search the col where the tents were, the centre, carefully.", 20, 20, {K.FOCUS: set(R.center(20, 20).cells)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1378,6 +1391,10 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "10 m cells. stay 15 m away from (6,6)",  # no whole number of cells: never rounded
     "keep 20 m from the mast at (5,5)",  # no cell size said
     "cells are 10 m, or maybe 20 m. keep 20 m from (5,5)",  # which size?
+    "avoid the last row",  # which end? (paired with "the last column" it counts by number)
+    "avoid the cells either side of (4,4)",  # along its row or its column?
+    "avoid the col",  # a mountain col, no column
+    "Keep south of row 15, no permission past there.",  # past row 15 is north of it: never the range said
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

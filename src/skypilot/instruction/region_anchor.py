@@ -45,12 +45,14 @@ class _AnchorForms(_ReaderBase):
         place left without a task; never where a standing thing was named (it may be the place)."""
         return region if self.standing_before(j) else anchored(region, place.cells, region.name)
 
-    def _beside_said_line(self, j: int, k: int) -> tuple[AnchoredRegion, int] | None:
-        """The range "<side word at j> of <it / the noun at k>" beside the line said before, or None."""
+    def _beside_said_line(self, j: int, k: int) -> tuple[Region, int] | None:
+        """The range "<side word at j> of <it / the noun at k>" beside the line said before, or None.
+        "past there" is never read: past the line on which side ("keep south of row 15, ... not past
+        there" is north of it, "don't fly east of column 34 ... past there" east)."""
         t = self.tok
         want, op = _RELATIVE[t(j)]
-        if not want or self.looking_back:
-            return None  # "beyond it": which way is not said
+        if not want or self.looking_back or t(j) in ("under", "beneath"):
+            return None  # "beyond it": which way is not said; "under the panels": beneath a thing, no side of it
         noun = t(k + 1) if t(k) == "the" else ""
         if t(k) in _POINTERS:
             end = k + 1
@@ -69,5 +71,5 @@ class _AnchorForms(_ReaderBase):
         try:
             ranged = R.beyond(want, op, bound, self.w, self.h)
         except RegionError:
-            raise RegionError(f"nothing lies {t(j)} of {line.name} on this field") from None
+            return None  # nothing lies beyond it: not this form ("... below the south half")
         return anchored(ranged, line.cells, f"{ranged.name} ({t(j)} of {line.name})"), end

@@ -54,6 +54,8 @@ class _CountedForms(_ReaderBase):
         side = side or self._side_before(j, rows)
         if not side and not inward:
             side, k3 = self._apposed_side(k3, rows, t(k))  # "the last row, the northernmost one"
+        if not side and rows and self._counted_column_before(j, t(k)):
+            side = "south" if _FIRST_LAST.get(t(k)) == "first" else "north"  # "the last column and the last row": by number
         if not side and rows:
             raise RegionError(f"which rows are the '{t(k)} {noun}'? say 'the top {noun}' or 'the bottom {noun}' "
                               "(rows count from 0 at the south edge)")
@@ -260,6 +262,18 @@ class _CountedForms(_ReaderBase):
             return None
         side, k = self._side_after(j + 3, noun == "rows")
         return (R.edge_rows(side, lead, self.w, self.h), k) if side else None
+
+    def _counted_column_before(self, j: int, word: str) -> bool:
+        """Whether "the <word> column(s)" was said just before ``j`` in its sentence ("the last column
+        and the last row"): lines counted the same way in one breath are counted by number, and a
+        column's first and last go by number (west to east)."""
+        t = self.tok
+        for i in range(j - 1, max(-1, j - 8), -1):
+            if t(i) in (".", ";", "!", "?", "\n"):
+                return False
+            if t(i) in ("column", "columns") and _FIRST_LAST.get(t(i - 1)) == _FIRST_LAST.get(word):
+                return True
+        return False
 
     def _apposed_side(self, k: int, rows: bool, end: str) -> tuple[str, int]:
         """The side said after a comma for lines counted from no side: ", the northernmost one",

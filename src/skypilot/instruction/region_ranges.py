@@ -193,7 +193,7 @@ class _RangeForms(_AnchorForms):
                 k2 = k + 2
             if b is None:
                 return _Pass.NEXT
-            return self._axis_pair(axis, a, b, k2)
+            return self._with_other_axis(self._axis_pair(axis, a, b, k2), {"x": "y", "y": "x"}[axis])
         if t(j) not in ("x", "y"):
             return _Pass.NEXT
         k = j + 1 + (t(j + 1) in ("=", ":", "from", "between", "in", "of", "range", "values", "runs", "goes", "ranges",
@@ -252,8 +252,8 @@ class _RangeForms(_AnchorForms):
         y=4" is their rectangle (it was the two strips); ``strip`` where none follows."""
         t, (region, k) = self.tok, strip
         k2 = k + (t(k) in (",", "and"))
-        if t(k2) != other:
-            return strip
+        if t(k2) != other and not (t(k2) in ("from", "between") and t(k2 + 1) == other):
+            return strip  # "... and from y equals 12 to y equals 16" is the other axis too
         second = self._read_axis_range(k2)
         if not isinstance(second, tuple) or not isinstance(second[0], Region):
             return strip
@@ -312,10 +312,12 @@ class _RangeForms(_AnchorForms):
         if placed is not None:
             return placed
         e = k + (t(k) in ("in", "at", "of", "on")) if corner is None else 0
-        if e > k and t(e) in ("each", "every", "all", "the") and t(e + 1 + (t(e + 1) == "four")) in ("corner", "corners") and (
+        at_c = e + 1 + 2 * (t(e) in ("each", "all") and t(e + 1) == "of" and t(e + 2) == "the")  # "in each of the four corners"
+        at_c += t(at_c) == "the" and t(e) == "all"  # "in all the corners"
+        if e > k and t(e) in ("each", "every", "all", "the") and t(at_c + (t(at_c) == "four")) in ("corner", "corners") and (
                 t(e) != "the" or t(e + 1) == "four"):  # "the 2x2 in each corner": a block in every corner
-            blocks = [R.corner_block(c, nx, ny, self.w, self.h) for c in ("ne", "nw", "sw", "se")]
-            return R.Region(f"the {nx} x {ny} block in each corner", R.union(blocks).cells), e + 2 + (t(e + 1) == "four")
+            blocks = [R.corner_block(q, nx, ny, self.w, self.h) for q in ("ne", "nw", "sw", "se")]
+            return R.Region(f"the {nx} x {ny} block in each corner", R.union(blocks).cells), at_c + 1 + (t(at_c) == "four")
         if corner is None:
             k += t(k) == "corner" and t(k + 1) in ("in", "at", "on")  # "the 6 by 6 corner in the south-west"
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))

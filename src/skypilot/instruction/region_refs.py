@@ -68,6 +68,35 @@ class _RefForms(_AnchorForms):
             return R.rectangle((lo, n), (hi, n), self.w, self.h), at + 2
         return R.rectangle((n, lo), (n, hi), self.w, self.h), at + 2
 
+    def _read_either_side(self, j: int) -> _Result | _Pass:
+        """"the cells either side of it on the same row", "the squares on either side of (4, 4) in its
+        column": the two cells beside a cell along that line (the cell itself not included). With no
+        line said, which two is not known: refused. NEXT for other words."""
+        t = self.tok
+        if t(j) not in ("cells", "squares"):
+            return _Pass.NEXT
+        k = j + 1 + (t(j + 1) == "on")
+        if t(k) not in ("either", "each", "both") or t(k + 1) != "side" or t(k + 2) != "of":
+            return _Pass.NEXT
+        at = k + 3
+        found = self.read(at) if t(at) not in ("it", "that", "this", "there") else None
+        place = found[0] if found is not None else self.place_before(j)
+        end = found[1] if found is not None else at + 1
+        if not isinstance(place, R.Region) or len(place.cells) != 1:
+            raise RegionError("the cells either side of which cell? name it, e.g. 'the cells either side of (3, 4) in its row'")
+        e = end + (t(end) in ("on", "in", "along"))
+        e += t(e) in ("the", "its", "that", "this", "same")
+        e += t(e) == "same"
+        line = t(e)
+        if line not in ("row", "column", "col"):
+            raise RegionError("either side along its row or its column? say e.g. 'the cells either side of it in the same row'")
+        ((x, y),) = place.cells
+        dx, dy = (1, 0) if line == "row" else (0, 1)
+        cells = [(x - dx, y - dy), (x + dx, y + dy)]
+        cells = [c for c in cells if 0 <= c[0] < self.w and 0 <= c[1] < self.h]
+        region = R.cells_region(cells, self.w, self.h, f"the cells either side of ({x}, {y}) in its {line}")
+        return (region if found is not None else self.placed_on(region, place, j)), e + 1
+
     def restated_cell(self, region: R.Region, k: int) -> int:
         """The index after ", 8-9" / ", (8, 9)" at ``k`` where it says again the one cell of ``region``
         (an apposition adds nothing), else ``k``. A pair that differs is left to be read (and refused)."""

@@ -35,6 +35,10 @@ from skypilot.regions import Region, RegionError
 _LOCATING = {".", ";", ":", "!", "?", "\n", "in", "at", "is", "are", "on", "within", "inside", "occupies", "occupy",
              "spans", "span", "fills", "fill", "lies", "lie", "sits", "sit", "stands", "stand", "located", "situated"}
 _LINE_WORDS = ("row", "rows", "column", "columns", "col", "cols", "x", "y")
+_BUILDING_CENTRES = {"visitor", "visitors", "community", "shopping", "town", "city", "leisure", "sports", "garden",
+                     "health", "medical", "control", "operations", "command", "data", "call", "training", "test",
+                     "distribution", "information", "conference", "rescue", "education", "heritage", "activity",
+                     "outdoor", "riding", "equestrian", "recycling", "youth", "day", "arts", "service"}
 _SUPERLATIVE = {"lowest": "south", "highest": "north"}  # of rows only: "the lowest row"
 # "two-thirds" ("two fifth": a plural the typo pass made singular, or said so)
 _FRACTIONS = {"thirds": "third", "quarters": "quarter", "fifths": "fifth", "tenths": "tenth", "third": "third",
@@ -382,13 +386,16 @@ class _SideForms(_CountedForms):
                 k += t(k) in ("=",)
             ranges, k2 = self.numlist(k)
             axis = "y" if a.startswith("row") else "x"
-            plural = a.endswith("s") or t(j - 1) in ("every", "each", "any", "all")  # "every column after 6"
+            plural = a.endswith("s") or t(j - 1) in ("every", "each", "any", "all") or (  # "every column after 6"
+                t(k) in ("from", "between") and not ranges)  # "the column from 6 until 8": lines 6 to 8
             ranged = (self._lines_by_range(axis, k) if plural else self._line_beside(axis, k)) if not ranges else None
             if ranged is not None:  # "rows from 2 to 5", "columns beyond 7", "rows from 6 onwards"
                 return ranged
             back = j - 1 - (_num(self.t[j - 1]) is not None and t(j - 2) in _DEMONSTRATIVES | {"all", "the"} if j > 1 else 0)
             if not ranges and t(back) in _DEMONSTRATIVES | {"whole", "entire", "same", "all", "both"}:
                 return None  # "so that row is a no-go", "those three columns": the lines said before
+            if not ranges and a == "col" and t(k) in ("where", "that", "which", "above", "below", "is", ",", ".", ""):
+                return None  # "that's the col where the tent was": a mountain col, no column
             if not ranges:
                 raise RegionError(f"which {a.rstrip('s')}? give a number (rows count from 0 at the south edge, columns from 0 at the west edge)")
             if j > 0 and t(j - 1) == "between" and len(ranges) == 2 and all(lo == hi for lo, hi in ranges):
@@ -415,6 +422,8 @@ class _SideForms(_CountedForms):
             self.t[j + 2] if j + 2 < len(self.t) else None
         ) is not None:
             return self._read_numbered(j + 1)  # "the middle rows 4 and 5"
+        if a in ("centre", "center") and t(j - 1) in _BUILDING_CENTRES:
+            return None  # "the car park and visitor centre": a building, not the field's centre
         if a in ("centre", "center", "middle", "central"):
             if t(j + 1) in ("cell", "square", "point", "spot"):  # the cell(s) on the centre point
                 xs, ys = {(w - 1) // 2, w // 2}, {(h - 1) // 2, h // 2}

@@ -33,7 +33,7 @@ _COMPARE_WORDS = [(tuple(w.split()), op) for w, op in (
     ("less big than", "<"), ("not less than", ">="), ("not more than", "<="), ("no less than", ">="),
     ("no more than", "<="))]
 _RANGE_HEADS = {"everything", "anything", "everywhere", "wherever", "all", "every", "each", "whatever", "cells", "area", "part",
-                "region", "bit", "section", "portion", "zone", "strip", "band", "stretch", "side"}
+                "region", "bit", "section", "portion", "zone", "strip", "band", "stretch", "side", "sector"}
 _RANGE_GLUE = {"the", "of", "every", "cell", "with", "that", "which", "are", "is", "lying", "located", "to",
                "its", "their", "whose", "field", "map", "grid", "search", "where"}
 _BLOCK_NOUNS = {"block", "square", "area", "patch", "section", "region", "zone", "box", "grid", "piece",

@@ -87,12 +87,15 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
         return self._restricted(region, i, k) or self._located(region, k) or self._with_neighbours(region, k) or (region, k)
 
     def _restated(self, region: Region, k: int) -> int:
-        """The index after ", <the same cells said another way>" at ``k`` ("the three by three around
-        it, x13-15 y5-7"): an apposition, said once; else ``k``."""
+        """The index after ", (in other words / that is / namely) <the same cells said another way>"
+        at ``k`` ("x 0-7, y 8-15, in other words quadrant II"): an apposition, said once; else ``k``."""
         if self.tok(k) != "," or self.looking_back:
             return k
+        said = [self.tok(k + n) for n in range(1, 5)]
+        say = k + 1 + (3 if said[:3] == ["in", "other", "words"] else 2 if said[:2] == ["that", "is"] else
+                       4 if said == ["i", ".", "e", "."] else 1 if said[0] in ("namely", "ie") else 0)
         try:
-            again = self.read(k + 1)
+            again = self.read(say)
         except RegionError:
             return k
         if again is None or not isinstance(again[0], Region) or again[0].cells != region.cells:
@@ -183,7 +186,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
         for reader in (self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
-                       self._read_cells_on_line, self._read_range, self._read_explicit, self._read_quadrant,
+                       self._read_cells_on_line, self._read_either_side, self._read_range, self._read_explicit, self._read_quadrant,
                        self._read_side, self._outermost, self._read_numbered):
             r = reader(j)
             if r is not _Pass.NEXT:
