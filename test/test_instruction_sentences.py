@@ -256,6 +256,24 @@ def test_a_number_after_number_and_a_typo_of_a_prohibition_read_as_before():
     assert kinds("avodi row 3") == {K.AVOID: row(3)}  # a typo keeping its first letter is still corrected
 
 
+READ += [  # heldout9, second pass: measures of electricity, a counted pronoun with no noun, a pronoun that closes
+    # its task in dictation, a verb word inside a noun (t004, t011, t020, t042, t076: 5 misses)
+    ("Along the northern edge, the top row, there's an 11 kV line. Never fly there.", {K.AVOID: row(9)}),
+    ("Search the top half twice, but cells (5,8) and (6,8) hold the mast and its anchors, keep off those two.",
+     {K.FOCUS: set(R.half("north", W, H).cells) - {(5, 8), (6, 8)}, K.AVOID: {(5, 8), (6, 8)}}),
+    ("gate crew to drone column 0 and column 9 are the gate lines keep off both search row 5 carefully",
+     {K.AVOID: col(0) | col(9), K.FOCUS: row(5) - col(0) - col(9)}),
+    ("There's a moored survey vessel at cell (6, 3). Keep the drone off that cell.", {K.AVOID: {(6, 3)}}),
+    ("the walkers cross row 2 often, avoid it", {K.AVOID: row(2)}),
+]
+
+
+def test_a_counted_pronoun_that_does_not_match_and_a_verb_after_a_known_word_read_as_before():
+    with pytest.raises(InstructionError, match="does not match"):
+        kinds("Rows 2 and 5 are wet, keep off those three.")
+    assert kinds("Search boats at (1, 1) and (2, 2) carefully.") == {K.FOCUS: {(1, 1), (2, 2)}}  # a verb at its start
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

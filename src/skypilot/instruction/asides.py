@@ -36,6 +36,8 @@ _LENGTH_UNITS = {
     "kilometer", "kilometers", "mile", "miles", "yard", "yards", "yd", "yds", "cm", "mm", "inch", "inches",
     "kg", "kilo", "kilos", "tonne", "tonnes", "ton", "tons", "percent", "degrees", "degree", "knots", "kt",
     "kts", "kph", "kmh", "mph", "storey", "storeys", "story", "stories", "agl", "amsl",
+    # electricity and pressure ("a 132 kV line"): a measure of the thing, never of a place
+    "kv", "v", "volt", "volts", "kilovolt", "kilovolts", "amp", "amps", "kw", "mw", "kilowatt", "megawatt", "bar", "psi",
 }
 _TIME_UNITS = {
     "minute", "minutes", "min", "mins", "hour", "hours", "hr", "hrs", "h", "seconds", "sec", "secs",

@@ -32,6 +32,8 @@ by a clause built another way than a verb in the imperative.
 * a thing then a verb in -ing at a sentence start ("Crane jib sweeping x=10..12 all day", "Harvester
   working column 3") says what the thing does: no task of ours; "Insurance survey: ..." (a noun, a
   search word, a colon, at a sentence start) names the job, the words after the colon are read;
+* a verb word inside a noun ("a moored survey vessel", "the pressure drop showed up") or the verb of
+  a plural thing said with "the" ("where the three pipelines cross the site") is no task of ours;
 * "very close" ending its clause after a task is a careful look ("check column 5 very close");
   a noun then "out" ("we have two teams out", "the dogs are out") says where others are, no skip;
 * "yes" right after a place, ending its clause ("column 9 no. rest yes."), is "as usual" there, and
@@ -46,7 +48,8 @@ by a clause built another way than a verb in the imperative.
 
 from __future__ import annotations
 
-from skypilot.instruction.lexicon import _FILLER, VOCABULARY, Cat, It
+from skypilot.instruction.asides import ASIDE_MARK
+from skypilot.instruction.lexicon import _FILLER, _NUM_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.phrase_spoken import _lexed
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.tokens import Token
@@ -236,17 +239,36 @@ def _done_by_a_thing(toks: list[Token], i: int, items: list[Item]) -> int:
     a colon (see the module): the word appended unread, where to go on; or 0."""
     found = _lexed(toks, i)
     if found is None or found[0][0] is not It.CUE or found[1] != 1 or found[0][1] not in (
-            Cat.SEARCH, Cat.FOCUS, Cat.MOVE, Cat.TRANSIT):
+            Cat.SEARCH, Cat.FOCUS, Cat.MOVE, Cat.TRANSIT, Cat.SKIP):
         return 0
+    if _in_a_noun(toks, i, items, found[0][1]):
+        items.append(Item(It.UNKNOWN, toks[i].text, i, i + 1))
+        return i + 1
     start = _clause_start(toks, i)
     lead = [x for x in items if x.start >= start and x.kind is not It.CONN]
     if not lead or any(x.kind is not It.UNKNOWN for x in lead) or lead[-1].end != i:
         return 0  # a place, a negation or a cue before it: read as before
     job = _word(toks, i + 1) == ":" and toks[i].text in _JOBS
-    if toks[i].text.endswith("ing") or job:
+    if found[0][1] is not Cat.SKIP and (toks[i].text.endswith("ing") or job):
         items.append(Item(It.UNKNOWN, toks[i].text, i, i + 1))
         return i + 1
     return 0
+
+
+def _in_a_noun(toks: list[Token], i: int, items: list[Item], cat: object) -> bool:
+    """The verb word at ``i`` is inside a noun: between two words we do not read ("a moored survey vessel",
+    "the pressure drop showed up"), or the verb of a plural thing said with "the" ("where the three pipelines
+    cross the site"): it says what things are or do, no task of ours."""
+    before = items[-1] if items else None
+    if before is None or before.kind is not It.UNKNOWN or before.end != i:
+        return False
+    nxt = toks[i + 1] if i + 1 < len(toks) else None
+    if nxt is not None and nxt.is_word and nxt.text not in VOCABULARY:
+        return True  # a noun compound
+    plural = str(before.value).endswith("s") and len(str(before.value)) > 3
+    lead = [t.text for t in toks[max(0, before.start - 2):before.start]]
+    return cat in (Cat.MOVE, Cat.TRANSIT) and plural and (
+        "the" in lead or any(w in _NUM_WORDS or w == ASIDE_MARK for w in lead))
 
 
 _JOBS = {"survey", "search", "inspection", "patrol", "check", "sweep", "job", "run", "scan"}

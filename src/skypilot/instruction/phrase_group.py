@@ -311,9 +311,10 @@ class _Grouper:
             self.cur.regions and self.cur.cues and it.prefix and it.value in (Cat.AVOID, Cat.SKIP)
             and any(c is not it.value for c, _, _ in self.cur.cues)
         ) or (
-            # "keep away from it and cover the rest": the pronoun closed the first task
+            # "keep away from it and cover the rest", "keep off both search row 5" (dictation): the pronoun
+            # closed the first task
             self.cur.pronoun and self.cur.cues and not self.cur.regions and it.verb and it.prefix
-            and prev is not None and prev.kind is It.CONN and prev.value != "or"
+            and prev is not None and (prev.kind is It.CONN and prev.value != "or" or prev.kind is It.PRONOUN)
         ) or (
             # "fly rapid over the whole field, but slow down and look closely at row 5": after "but", a
             # verb whose manner the phrase's task cannot also have begins the next task

@@ -170,6 +170,8 @@ def _counted_pronoun(toks: list[Token], i: int) -> Item | None:
     both = toks[i].text == "both"
     count = 2 if both else _num(toks[i + 1])
     k = i + 1 if both else i + 2
+    if count is not None and toks[i].text in ("those", "these") and (k >= len(toks) or toks[k].text in _ENDS):
+        return Item(It.PRONOUN, ("count", count, "region"), i, k)  # "keep off those two": the places said before
     if count is None or k >= len(toks) or toks[k].text not in _COUNTED:
         return None
     after = toks[k + 1].text if k + 1 < len(toks) else ""
