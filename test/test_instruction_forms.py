@@ -1377,6 +1377,7 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "The pond is at (3,3); avoid everything east of it",  # a cell is no line
     "The hedge is on row 4; skip everything east of it",  # east of a row
     "The power line runs along row 6; avoid everything north of it",  # the line itself may be the hazard
+    "A tall hedge runs along column 6; avoid everything east of it",  # so may a tall thing
     "There's a mast at (5,5). Search the 3x3 block centred on it carefully.",  # the mast's cell is no search
     "The jacket was at (4,4) and (8,8). Search the 3 by 3 block centred on it",  # centred on which?
     "avoid the cell above (9,9)",  # off the field

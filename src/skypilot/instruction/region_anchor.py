@@ -24,10 +24,11 @@ from skypilot.regions import Region, RegionError
 __all__ = ["AnchoredRegion", "_AnchorForms"]
 
 _POINTERS = {"it", "that", "this", "them"}
-# things that stand up into the flight level or carry current: a line said with one is never only a landmark
+# things that stand up into the flight level or carry current, and words of height ("a tall hedge"): a line
+# said with one is never only a landmark
 _STANDING = {"wire", "wires", "cable", "cables", "power", "powerline", "powerlines", "mast", "masts", "pylon", "pylons",
              "antenna", "antennas", "aerial", "aerials", "tower", "towers", "crane", "cranes", "turbine", "turbines",
-             "chimney", "chimneys", "pole", "poles", "overhead", "zipline", "kite", "kites"}
+             "chimney", "chimneys", "pole", "poles", "overhead", "zipline", "kite", "kites", "tall", "high", "towering"}
 _NOT_THINGS = set(_AXIS_WORDS) | set(_RELATIVE) | {"field", "map", "grid", "centre", "center", "middle", "rest", "whole",
                                                   "half", "quadrant", "edge", "border", "boundary", "corner", "line"}
 
@@ -60,12 +61,13 @@ class _AnchorForms(_ReaderBase):
             end = k + 2  # "the lane", the noun said with its line before
         else:
             return None
-        if self.standing_before(j):
-            return None  # "the power line runs along x = 12; east of it ...": the line may itself be the hazard
         said = self.places_before(j, strict=True)
         line = said[-1] if said else None
         if line is None or _lines_axis(line, self.w, self.h) != want:
             return None
+        if self.standing_before(j):  # "the power line runs along x = 12; east of it ...": the line may be the hazard
+            raise RegionError(f"'{t(j)} of {t(k)}': {line.name} is said with a thing that stands up or a height; "
+                              f"say what to do there too, e.g. 'avoid {line.name} and everything {t(j)} of it'")
         vals = {c[0] if want == "x" else c[1] for c in line.cells}
         bound = max(vals) if op == ">" else min(vals)
         try:
