@@ -129,6 +129,19 @@ def test_a_negative_subject_with_a_verb_of_flying_forbids() -> None:
         assert check_prohibition(text, ok) is ok
 
 
+def test_a_cue_the_guard_reads_needs_something_avoided_whatever_its_place() -> None:
+    """"search quadrnt iv carefully 3 4 is of limits" (dictated, two typos; a sweep of mine) was read as
+    focus quadrant IV alone: "of limits" is no word of the coarse check and "3 4" no place the guard
+    reads. A cue the guard reads, in a clause that names a place or a number, needs some avoid."""
+    q4 = R.quadrant(4, W, H)
+    for text in ("search quadrnt iv carefully 3 4 is of limits", "search quadrant 4 carefully, (3, 4) is of limits"):
+        with pytest.raises(InstructionError, match="no region to avoid"):
+            check_prohibition(text, spec("", (F, q4)))
+    for text, reading in (("avoid obstacles and search row 3", spec("", (C, row(3)))),
+                          ("No. Search row 3.", spec("", (C, row(3))))):
+        assert check_prohibition(text, reading) is reading
+
+
 def test_the_node_path_refuses_before_the_plan_and_reads_the_rest() -> None:
     """Through InstructionReader (the node's and the CLI's path): plain texts still read."""
     rd = InstructionReader("rules")

@@ -188,7 +188,7 @@ def cues(c: list[Tok]) -> list[Cue]:
         elif w in ("never", "not", "don't", "dont", "mustn't", "mustnt", "shouldn't", "shouldnt", "cannot", "can't",
                    "cant", "no", "won't", "wont"):
             cue = _negated_motion(c, i)
-        elif w == "off" and i + 1 < len(c) and c[i + 1].text in ("limits", "limit"):
+        elif w in ("off", "of") and i + 1 < len(c) and c[i + 1].text in ("limits", "limit"):  # "of limits": typed
             cue = Cue("off limits", i, i + 2, True)
         elif w == "out" and i + 2 < len(c) and c[i + 1].text == "of" and c[i + 2].text == "bounds":
             cue = Cue("out of bounds", i, i + 3, True)
@@ -388,6 +388,28 @@ def verbless_negation(text: str) -> str | None:
     return None
 
 
+def first_cue(text: str) -> str | None:
+    """The first clause with a prohibition cue the guard reads as one (not negated, past or in doubt),
+    or None: a reading of such a text must avoid something, whatever its place ("(3, 4) is of limits")."""
+    if TEXT_DOUBT.search(text.lower()):
+        return None
+    sents = sentences_with_ends(tokens(text))
+    for m, (sent, end) in enumerate(sents):
+        if end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in _VERBLESS:
+            continue  # "Stay off row 3? No, ..."
+        for clause in clauses(sent):
+            if not any(t.kind in ("num", "cell") or t.text in _PLACE_NOUNS for t in clause):
+                continue  # "avoid obstacles", "do not go beyond the boundary": no place of the field said
+            if any(not _excluded(clause, cue) and not (cue.text in _VERBLESS and not cue.nominal) for cue in cues(clause)):
+                return " ".join(t.text for t in clause)
+    return None
+
+
+_PLACE_NOUNS = {"row", "rows", "column", "columns", "col", "quadrant", "quadrants", "cell", "cells", "half", "corner",
+                "edge", "side", "block", "strip", "zone", "area", "centre", "center", "middle", "border", "perimeter",
+                "square", "squares", "part", "bit", "section", "quarter", "third"}
+
+
 def check_clauses(text: str, spec: MissionSpec) -> None:
     """Refuse (one line) when a place that a clause forbids is not avoided in ``spec``."""
     avoided = spec.avoid_cells()
@@ -413,7 +435,7 @@ def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     place a clause forbids (:func:`check_clauses`) is not avoided."""
     check_lift_request(text)
     m = PROHIBITION.search(text)
-    verbless = verbless_negation(text) if not spec.of_kind(DirectiveKind.AVOID) else None
+    verbless = (verbless_negation(text) or first_cue(text)) if not spec.of_kind(DirectiveKind.AVOID) else None
     if verbless:
         raise InstructionError(f"'{verbless}' forbids a place, but no region to avoid was understood; "
                                "name it, e.g. 'avoid column 3' or 'never enter (3, 4)'")
