@@ -274,6 +274,20 @@ def test_a_counted_pronoun_that_does_not_match_and_a_verb_after_a_known_word_rea
     assert kinds("Search boats at (1, 1) and (2, 2) carefully.") == {K.FOCUS: {(1, 1), (2, 2)}}  # a verb at its start
 
 
+READ += [  # heldout9, third pass: the field's size with "only", done said of what follows, a thing that fell
+    # (t097, t103, t128: 3 misses)
+    ("Small plot, just 10 by 10. Search row 3 carefully.", {K.FOCUS: row(3)}),
+    ("Only column 2, the ground team have done the rest.", {K.SKIP: set(R.whole(W, H).cells) - col(2)}),
+    ("Search quadrant II carefully, the phone dropped somewhere in there.", {K.FOCUS: set(R.quadrant(2, W, H).cells)}),
+]
+
+
+def test_only_a_size_that_is_not_the_fields_and_drop_as_a_verb_read_as_before():
+    with pytest.raises(InstructionError, match="which corner"):
+        kinds("Search only 3 by 3 carefully.")  # not the field's size: a block, whose corner is not said
+    assert kinds("Drop row 3 from the plan.") == {K.SKIP: row(3)}
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

@@ -80,8 +80,10 @@ def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) ->
         return False
     rest = words[:k] + words[k + 3:]
     whole = any(w in _WHOLE for w in rest)
-    if not (whole or rest in (["cells"], ["squares"], ["it's"], ["it", "is"])) or not all(
-            w in _ARTICLES or w in _SIZE_ADJECTIVES or w in _WHOLE or w in _COPULAS or w in _SIZE_GLUE for w in rest):
+    alone = bool(rest) and all(w in ("only", "just") or w in _SIZE_ADJECTIVES for w in rest)  # "Tiny shelf, only 5 by 5."
+    if not (whole or alone or rest in (["cells"], ["squares"], ["it's"], ["it", "is"])) or not all(
+            w in _ARTICLES or w in _SIZE_ADJECTIVES or w in _WHOLE or w in _COPULAS or w in _SIZE_GLUE
+            or w in ("only", "just") for w in rest):
         return False  # "skip the 5 by 5 field in the corner": a block, for the region readers
     a, b = int(words[k]), int(words[k + 2])
     if (a, b) not in ((width, height), (height, width)):

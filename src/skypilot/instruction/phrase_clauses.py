@@ -36,6 +36,8 @@ by a clause built another way than a verb in the imperative.
   a plural thing said with "the" ("where the three pipelines cross the site") is no task of ours;
 * "very close" ending its clause after a task is a careful look ("check column 5 very close");
   a noun then "out" ("we have two teams out", "the dogs are out") says where others are, no skip;
+* "has done the rest": done said of what follows it; "the collar dropped in there": a thing fell,
+  no skip ("drop X" is one);
 * "yes" right after a place, ending its clause ("column 9 no. rest yes."), is "as usual" there, and
   "no" / "not" / "never" there, or alone before a pause in the sentence after it ("Row 3. Absolutely
   not, rest normal."), forbids it ("row 3 no, rest normal": the clause ends with it);
@@ -130,7 +132,16 @@ _AIRCRAFT = {"drone", "drones", "uav", "uavs", "aircraft", "copter", "quadcopter
 
 _PLACE_PRONOUNS = {"there", "it", "them", "that", "this"}
 _HARD = {"properly", "hard", "harder", "closely", "carefully", "thoroughly"}
+_OWNED = {"the", "a", "an", "my", "his", "her", "their", "our", "your", "its"}
 _HAVE = {"have", "has", "had", "got", "gotten"}
+
+
+def _noun_start(items: list[Item]) -> int:
+    """Where the run of unread words that ends ``items`` starts ("the tracking collar": at "tracking")."""
+    j = len(items) - 1
+    while j > 0 and items[j - 1].kind is It.UNKNOWN and items[j - 1].end == items[j].start:
+        j -= 1
+    return items[j].start
 
 
 def _held(toks: list[Token], i: int, items: list[Item]) -> bool:
@@ -340,6 +351,14 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         items.append(Item(It.CUE, Cat.FOCUS, i, i + 1, verb=True))  # "so look there properly": a careful look there
         items.append(Item(It.PRONOUN, True, k, k + 1))
         return k + 2
+    if toks[i].text == "done" and (_word(toks, i - 1) in _HAVE or _word(toks, i - 1).endswith("'ve")) and (
+            _word(toks, i + 1) in ("the", "all", "that", "those", "rows", "row", "column", "columns", "quadrant")):
+        items.append(Item(It.CUE, Cat.SKIP, i, i + 1, verb=True))  # "the dog handler has done the rest of the hill":
+        return i + 1  # done said of what follows it
+    if toks[i].text in ("dropped", "fell", "landed") and items and items[-1].kind is It.UNKNOWN and (
+            items[-1].end == i) and _word(toks, _noun_start(items) - 1) in _OWNED:
+        items.append(Item(It.UNKNOWN, toks[i].text, i, i + 1))  # "the tracking collar dropped in there": it fell
+        return i + 1
     if toks[i].text == "covered" and _held(toks, i, items):
         items.append(Item(It.CUE, Cat.SKIP, i, i + 1))  # "the divers have it covered": in hand, not ours to search
         return i + 1
