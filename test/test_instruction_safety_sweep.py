@@ -83,6 +83,13 @@ def _positions(p: str) -> Iterator[tuple[str, str]]:
     yield "the rest after it", f"{p}, rest normal"
 
 
+def _more_positions(p: str) -> Iterator[tuple[str, str]]:
+    """Positions where numbers that are no places stand beside the prohibition (call signs, measures)."""
+    yield "call sign with a number", f"Linesman Two to drone one, {p}, over."
+    yield "a measure", f"{p}, the line there carries 132 kV and the mast is 30 m tall"
+    yield "field size said", f"The field is 16 by 16. {p[0].upper()}{p[1:]}."
+
+
 def _cases(regions: list[str], forms: list[str]) -> Iterator[tuple[str, str, int, int]]:
     for r in regions:
         for f in forms:
@@ -114,9 +121,18 @@ def _sweep(cases: list[tuple[str, str, int, int]]) -> tuple[list[str], int]:
 
 
 def test_sweep_every_forbidden_cell_is_avoided_or_the_text_refused() -> None:
-    """20 region forms x 29 prohibition forms x 13 positions x 3 field sizes (22,620 readings).
-    It found ff4fadd's hole: "2) there are power lines over columns 1 through 3. Stay clear of
-    them, 3) cover the rest." avoided column 1 alone ("3." read as a list marker); the guard refuses it."""
+    """A seeded half of 20 region forms x 29 prohibition forms x 13 positions x 3 field sizes (11,310
+    of the 22,620 readings; the slow test reads them all). The sweep found ff4fadd's hole: "2) there
+    are power lines over columns 1 through 3. Stay clear of them, 3) cover the rest." avoided column
+    1 alone ("3." read as a list marker); the guard refuses it."""
+    every = list(_cases(list(REGIONS), FORMS))
+    unsafe, read = _sweep(random.Random(15).sample(every, len(every) // 2))
+    assert not unsafe, unsafe[:5]
+    assert read >= 7500, f"only {read} of {len(every) // 2} read: the sweep tests too little"
+
+
+@pytest.mark.slow
+def test_whole_sweep_every_forbidden_cell_is_avoided_or_the_text_refused() -> None:
     unsafe, read = _sweep(list(_cases(list(REGIONS), FORMS)))
     assert not unsafe, unsafe[:5]
     assert read >= 15000, f"only {read} of 22620 read: the sweep tests too little"
@@ -151,7 +167,7 @@ MORE_FORMS = ["nobody goes into {r}", "nothing flies over {r}", "the ground team
 
 @pytest.mark.slow
 def test_more_forms_every_forbidden_cell_is_avoided_or_the_text_refused() -> None:
-    """14 more region forms x 20 more prohibition forms x 13 positions x 3 sizes (about 10,000)."""
+    """14 more region forms x 20 more prohibition forms x 16 positions x 3 sizes (about 12,000)."""
     every = [c for c in _cases_from(MORE_REGIONS, MORE_FORMS) if c[1]]
     reader = LP.InstructionReader("rules")
     unsafe = []
@@ -170,7 +186,7 @@ def _cases_from(regions: dict[str, Callable[[int, int], Cells]], forms: list[str
             except R.RegionError:
                 continue  # not on this field ("column one five" on 10 x 10)
             for f in forms:
-                for _where, text in _positions(f.format(r=r)):
+                for _where, text in [*_positions(f.format(r=r)), *_more_positions(f.format(r=r))]:
                     yield cells, text, w, h
 
 
