@@ -1333,6 +1333,14 @@ SIZED += [  # heldout9 misses (R2), new phrasings of each class
     ("Search the col where the tents were, the centre, carefully.", 20, 20, {K.FOCUS: set(R.center(20, 20).cells)}),
 ]
 
+SIZED += [  # cells and lines beside a cell or a line, counted (R2's brainstorm, in no set)
+    ("avoid the two cells north of (5,5)", 12, 12, {K.AVOID: {(5, 6), (5, 7)}}),
+    ("avoid the cell two east of (3,3)", 12, 12, {K.AVOID: {(5, 3)}}),
+    ("The dog is at (2,2). Skip the three squares east of it.", 12, 12, {K.SKIP: {(3, 2), (4, 2), (5, 2)}}),
+    ("avoid row 5 and the rows either side", 12, 12, {K.AVOID: span(0, 4, 11, 6)}),
+    ("search the columns on either side of column 3 carefully", 12, 12, {K.FOCUS: span(2, 0, 2, 11) | span(4, 0, 4, 11)}),
+]
+
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])
 def test_sized_form(text: str, w: int, h: int, want: dict) -> None:
@@ -1396,6 +1404,9 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "avoid the cells either side of (4,4)",  # along its row or its column?
     "avoid the col",  # a mountain col, no column
     "Keep south of row 15, no permission past there.",  # past row 15 is north of it: never the range said
+    "avoid the cells north of (5,5)",  # how many?
+    "avoid the rows either side",  # of which row?
+    "avoid the 3 cells east of (8,8)",  # off the field
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from skypilot import regions as R
 from skypilot.instruction.region_anchor import _AnchorForms
+from skypilot.instruction.region_cuts import _lines_axis
 from skypilot.instruction.region_words import _num, _Pass, _Result
 from skypilot.regions import RegionError
 
@@ -73,6 +74,8 @@ class _RefForms(_AnchorForms):
         column": the two cells beside a cell along that line (the cell itself not included). With no
         line said, which two is not known: refused. NEXT for other words."""
         t = self.tok
+        if t(j) in ("rows", "columns"):
+            return self._lines_either_side(j)
         if t(j) not in ("cells", "squares"):
             return _Pass.NEXT
         k = j + 1 + (t(j + 1) == "on")
@@ -97,6 +100,27 @@ class _RefForms(_AnchorForms):
         region = R.cells_region(cells, self.w, self.h, f"the cells either side of ({x}, {y}) in its {line}")
         return (region if found is not None else self.placed_on(region, place, j)), e + 1
 
+    def _lines_either_side(self, j: int) -> _Result | _Pass:
+        """"row 5 and the rows either side", "the columns on either side of column 3": the line on each
+        side of one line (said after "of", or said just before); NEXT for other words."""
+        t = self.tok
+        k = j + 1 + (t(j + 1) == "on")
+        if t(k) not in ("either", "each", "both") or t(k + 1) not in ("side", "sides"):
+            return _Pass.NEXT
+        found = self.read(k + 3) if t(k + 2) == "of" and t(k + 3) not in ("it", "that", "this") else None
+        said = self.places_before(j, strict=True)
+        line = found[0] if found is not None else said[-1] if said else None
+        end = found[1] if found is not None else k + 2 + 2 * (t(k + 2) == "of")
+        axis = "y" if t(j) == "rows" else "x"
+        if not isinstance(line, R.Region) or _lines_axis(line, self.w, self.h) != axis or len(
+                {c[1] if axis == "y" else c[0] for c in line.cells}) != 1:
+            raise RegionError(f"the {t(j)} either side of which {t(j)[:-1]}? say e.g. 'the {t(j)} either side of {t(j)[:-1]} 5'")
+        n = next(iter(line.cells))[1 if axis == "y" else 0]
+        make, top = (R.rows, self.h) if axis == "y" else (R.columns, self.w)
+        lines = [make(m, m, self.w, self.h) for m in (n - 1, n + 1) if 0 <= m < top]
+        region = R.Region(f"the {t(j)} either side of {line.name}", R.union(lines).cells)
+        return (region if found is not None else self.placed_on(region, line, j)), end
+
     def restated_cell(self, region: R.Region, k: int) -> int:
         """The index after ", 8-9" / ", (8, 9)" at ``k`` where it says again the one cell of ``region``
         (an apposition adds nothing), else ``k``. A pair that differs is left to be read (and refused)."""
@@ -111,18 +135,22 @@ class _RefForms(_AnchorForms):
         return pair[1] if pair is not None and {pair[0]} == region.cells else k
 
     def _read_cell_beside(self, j: int) -> _Result | _Pass:
-        """"the cell (just) east of (7, 9)", "the square above it": the one cell beside a cell at ``j``;
-        NEXT for other words. Beside a place of more than one cell, or off the field: refused."""
+        """"the cell (just) east of (7, 9)", "the square above it", "the cell two east of (3, 3)", "the
+        two cells north of (5, 5)": cells beside a cell at ``j`` in one direction; NEXT for other words.
+        Beside a place of more than one cell, or off the field: refused."""
         t = self.tok
-        if t(j) not in _CELL_WORDS:
+        count = _num(self.t[j]) if j < len(self.t) and t(j + 1) in ("cells", "squares") else None
+        w0 = j + (count is not None)
+        if t(w0) not in _CELL_WORDS and count is None:
             return _Pass.NEXT
-        k = j + 1 + (t(j + 1) in _JUST)
+        k = w0 + 1
+        far = _num(self.t[k]) if count is None and k < len(self.t) and t(k + 1) in _STEP else None
+        k += far is not None  # "the cell two east of (3, 3)"
+        k += t(k) in _JUST
         way = t(k)
-        if way not in _STEP:
+        if way not in _STEP or (way in ("north", "south", "east", "west") and t(k + 1) != "of"):
             return _Pass.NEXT
         at = k + 1 + (t(k + 1) == "of")
-        if way in ("north", "south", "east", "west") and t(k + 1) != "of":
-            return _Pass.NEXT
         found = self.read(at) if t(at) not in ("it", "that", "this", "there") else None
         pronoun = found is None and t(at) in ("it", "that", "this", "there")
         place = found[0] if found is not None else self.place_before(j) if pronoun else None
@@ -130,8 +158,13 @@ class _RefForms(_AnchorForms):
         if place is None or not isinstance(place, R.Region):
             return _Pass.NEXT
         if len(place.cells) != 1:
-            raise RegionError(f"the {t(j)} {way} of which cell? name it, e.g. 'the cell {way} of (3, 4)'")
+            raise RegionError(f"the {t(w0)} {way} of which cell? name it, e.g. 'the cell {way} of (3, 4)'")
         ((x, y),) = place.cells
         dx, dy = _STEP[way]
-        cell = R.cell((x + dx, y + dy), self.w, self.h)  # off the field: RegionError
-        return (self.placed_on(cell, place, j) if pronoun else cell), end
+        steps = range(1, count + 1) if count is not None else [far or 1]
+        cells = [(x + dx * n, y + dy * n) for n in steps]
+        for c in cells:
+            R.cell(c, self.w, self.h)  # off the field: RegionError
+        said = f"the {len(cells)} cells" if len(cells) > 1 else f"the cell {far}" if far and far > 1 else "the cell"
+        region = R.cells_region(cells, self.w, self.h, f"{said} {way} of ({x}, {y})")
+        return (self.placed_on(region, place, j) if pronoun else region), end
