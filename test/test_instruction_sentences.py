@@ -113,6 +113,9 @@ READ += [  # phrases a person reads as one thing, not a contradiction (heldout8 
     ("column zero to two skip column three to five search carefully",
      {K.SKIP: set(R.columns(0, 2, W, H).cells), K.FOCUS: set(R.columns(3, 5, W, H).cells)}),
     ("row 1 avoid row 2 fly fast", {K.AVOID: row(1), K.RAPID: row(2)}),
+    ("rows 0 to 2 skip rows 3 to 5 search carefully rest normal",  # a run of three: was rows 0-2 unread, rest focused
+     {K.SKIP: set(R.rows(0, 2, W, H).cells), K.FOCUS: set(R.rows(3, 5, W, H).cells)}),
+    ("column 0 avoid column 1 fly fast column 2 search carefully", {K.AVOID: col(0), K.RAPID: col(1), K.FOCUS: col(2)}),
     ("quadrant one search carefully quadrant two skip",
      {K.FOCUS: set(R.quadrant(1, W, H).cells), K.SKIP: set(R.quadrant(2, W, H).cells)}),
     # someone else has it covered: not ours to search

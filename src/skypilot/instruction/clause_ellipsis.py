@@ -11,7 +11,8 @@
 * Dictation without punctuation, "rows 0 to 4 search carefully rows 5 to 9 fly fast": where a
   place with no action is followed, in the same sentence, by a phrase with actions both before and
   after its own place (and no negation or connective), the actions before that place are the
-  first place's: each place takes the actions said right after it.
+  first place's: each place takes the actions said right after it (in a sentence said place first,
+  with no pause, negation or unread word, along a run of any number of places).
 """
 
 from __future__ import annotations
@@ -54,8 +55,22 @@ def elliptic_action(last: _Phrase, p: _Phrase, per_sentence: Counter[int]) -> bo
             and per_sentence[p.sentence] == 1 and per_sentence[last.sentence] == 1)
 
 
-def split_dictation(last: _Phrase, p: _Phrase) -> None:
-    """Move the actions ``p`` says before its place onto ``last`` (see the module) where they belong."""
+def region_first(phrases: list[_Phrase]) -> set[int]:
+    """The sentences said place first, then its actions, with no pause, negation or unread word ("rows 0 to 2 skip
+    rows 3 to 5 search carefully rest normal"): the first phrase opens with a place, the last ends with an action."""
+    out: set[int] = set()
+    for n in {q.sentence for q in phrases}:
+        said = [x for q in phrases if q.sentence == n for x in q.items if x.kind is not It.SEP]
+        if (len(said) >= 4 and said[0].kind is It.REGION and said[-1].kind is It.CUE
+                and not any(x.kind in (It.NEG, It.CONN, It.UNKNOWN, It.EXCEPT) for x in said)):
+            out.add(n)
+    return out
+
+
+def split_dictation(last: _Phrase, p: _Phrase, dictated: set[int] | None = None) -> None:
+    """Move the actions ``p`` says before its place onto ``last`` (see the module) where they belong; in a
+    sentence said place first (``dictated``) also when ``p`` has no action after its own place (a run of
+    three or more places: the next phrase's first actions are then ``p``'s, moved in the next step)."""
     if (last.role != "task" or p.role != "task" or not last.regions or last.cues or last.neg_pending or last.excepts
             or last.sentence != p.sentence or not p.regions or p.excepts or p.marker is not None):
         return
@@ -67,7 +82,7 @@ def split_dictation(last: _Phrase, p: _Phrase) -> None:
     if not places:
         return  # a place that a pronoun stands for
     before = [x for x in cues if x.start < min(places)]
-    if not before or not any(x.start > max(places) for x in cues):
+    if not before or not (any(x.start > max(places) for x in cues) or p.sentence in (dictated or set())):
         return
     moved = [(Cat(x.value), False, x.verb) for x in before]
     if any(c not in p.cues for c in moved):
@@ -79,4 +94,4 @@ def split_dictation(last: _Phrase, p: _Phrase) -> None:
     p.items = [x for x in p.items if x not in before]
 
 
-__all__ = ["elliptic_action", "phrases_per_sentence", "read_bare_negation", "split_dictation"]
+__all__ = ["elliptic_action", "phrases_per_sentence", "read_bare_negation", "region_first", "split_dictation"]

@@ -11,6 +11,7 @@ from skypilot.instruction.clause_ellipsis import (
     elliptic_action,
     phrases_per_sentence,
     read_bare_negation,
+    region_first,
     split_dictation,
 )
 from skypilot.instruction.errors import ContradictionError, InstructionError
@@ -93,11 +94,12 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
     """"quadrant II, carefully": a region-only phrase takes the cue-only phrase after it."""
     merged: list[_Phrase] = []
     per_sentence = phrases_per_sentence(phrases)
+    dictated = region_first(phrases)
     for p in phrases:
         last = merged[-1] if merged else None
         read_bare_negation(p, last)  # "column 9 no.", "... Absolutely not.": avoid
         if last is not None:
-            split_dictation(last, p)  # "rows 0 to 4 search carefully rows 5 to 9 fly fast"
+            split_dictation(last, p, dictated)  # "rows 0 to 4 search carefully rows 5 to 9 fly fast"
         if last is not None and _plural_after_own_place(last, p):
             # "Column 2 is sheep, column 3 is cows, avoid both.": "both" is the list, not column 3 alone
             listed = _listed_before(merged)
