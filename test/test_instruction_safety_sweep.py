@@ -256,3 +256,35 @@ def test_the_guard_alone_refuses_a_reading_that_loses_a_forbidden_cell(monkeypat
                     flown.append(text)
     assert checked >= 200
     assert not flown, flown[:5]
+
+
+EXCEPT_FORMS = ["keep off {a} except {b}", "avoid {a} apart from {b}", "{a} is off limits, except {b}",
+                "never enter {a} but {b} is fine", "stay out of {a} other than {b}", "avoid all of {a} but {b}",
+                "keep off {a}, but not {b}", "{a} is a no-go zone, {b} excluded", "avoid {a} excluding {b}",
+                "keep clear of {a} except for {b}, which you may cross", "do not fly over {a}, with the exception of {b}"]
+
+
+def test_where_the_guard_stands_down_an_exception_never_frees_more_than_it_says() -> None:
+    """The guard demands nothing in a sentence with an exception: the reader alone must avoid the
+    region less the exception (6 pairs x 11 forms x 3 positions on 10 x 10)."""
+    w = h = 10
+    pairs = [("column 3", R.columns(3, 3, w, h).cells, "(3, 5)", {(3, 5)}),
+             ("rows 2 to 4", R.rows(2, 4, w, h).cells, "row 3", R.rows(3, 3, w, h).cells),
+             ("quadrant II", R.quadrant(2, w, h).cells, "(1, 8)", {(1, 8)}),
+             ("the top half", R.half("north", w, h).cells, "column 0", R.columns(0, 0, w, h).cells),
+             ("columns 5 to 7", R.columns(5, 7, w, h).cells, "column 6", R.columns(6, 6, w, h).cells),
+             ("row 9", R.rows(9, 9, w, h).cells, "the last cell", {(9, 9)})]
+    reader = LP.InstructionReader("rules")
+    flown, read = [], 0
+    for a, cells_a, b, cells_b in pairs:
+        for f in EXCEPT_FORMS:
+            for pre in ("", f"{TASK}, ", "Cover the field. "):
+                text = pre + f.format(a=a, b=b)
+                spec = _read(reader, text, w, h)
+                if spec is None:
+                    continue
+                read += 1
+                if (cells_a - cells_b) - spec.avoid_cells():
+                    flown.append(f"{text!r}: {[d.describe() for d in spec.directives]}")
+    assert not flown, flown[:5]
+    assert read >= 150  # 193 of 198 read at 77fc756
