@@ -1335,6 +1335,7 @@ SIZED += [  # heldout9 misses (R2), new phrasings of each class
 
 SIZED += [  # cells and lines beside a cell or a line, counted (R2's brainstorm, in no set)
     ("avoid the two cells north of (5,5)", 12, 12, {K.AVOID: {(5, 6), (5, 7)}}),
+    ("search the square north-west of (5,5) carefully", 12, 12, {K.FOCUS: {(4, 6)}}),  # was the 30 cells beyond it
     ("avoid the cell two east of (3,3)", 12, 12, {K.AVOID: {(5, 3)}}),
     ("The dog is at (2,2). Skip the three squares east of it.", 12, 12, {K.SKIP: {(3, 2), (4, 2), (5, 2)}}),
     ("avoid row 5 and the rows either side", 12, 12, {K.AVOID: span(0, 4, 11, 6)}),

@@ -148,6 +148,8 @@ class _RefForms(_AnchorForms):
         k += far is not None  # "the cell two east of (3, 3)"
         k += t(k) in _JUST
         way = t(k)
+        diagonal = way in ("north", "south") and t(k + 1) in ("east", "west") and t(k + 2) == "of"
+        k += diagonal  # "the square north-west of (5, 5)": one step on each axis
         if way not in _STEP or (way in ("north", "south", "east", "west") and t(k + 1) != "of"):
             return _Pass.NEXT
         at = k + 1 + (t(k + 1) == "of")
@@ -161,6 +163,8 @@ class _RefForms(_AnchorForms):
             raise RegionError(f"the {t(w0)} {way} of which cell? name it, e.g. 'the cell {way} of (3, 4)'")
         ((x, y),) = place.cells
         dx, dy = _STEP[way]
+        if diagonal:
+            dx, way = _STEP[t(k)][0], f"{way}-{t(k)}"
         steps = range(1, count + 1) if count is not None else [far or 1]
         cells = [(x + dx * n, y + dy * n) for n in steps]
         for c in cells:
