@@ -282,6 +282,7 @@ READ += [  # heldout9, third pass: the field's size with "only", done said of wh
     ("Small plot, just 10 by 10. Search row 3 carefully.", {K.FOCUS: row(3)}),
     ("Only column 2, the ground team have done the rest.", {K.SKIP: set(R.whole(W, H).cells) - col(2)}),
     ("Search quadrant II carefully, the phone dropped somewhere in there.", {K.FOCUS: set(R.quadrant(2, W, H).cells)}),
+    ("We don't want the drone over row 3.", {K.AVOID: row(3)}),  # heldout9 t038: a negation, a wish, then "over"
 ]
 
 

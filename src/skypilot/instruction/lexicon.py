@@ -198,7 +198,7 @@ _add(It.CUE, Cat.AVOID, True, "hands off", "keep your hands off", "keep out", "k
      "do not disturb", "don't disturb")
 # scope, somebody else's area, effort not to spend, "nothing else needed" (a table kept apart: lexicon_wishes)
 for _item, _value, _verb, _said in ENTRIES:
-    _add(It[_item], Cat[_value] if isinstance(_value, str) else _value, _verb, *_said)
+    _add(It[_item], Cat[str(_value)] if _item == "CUE" else _value, _verb, *_said)
 _add(It.CUE, Cat.SKIP, False, "no need", "not needed there", "no need there")
 _add(It.KEEP, False, False, "nothing to avoid", *(f"{n} :" for n in (
     "one", "two", "three", "four", "five", "first", "second", "third", "fourth", "fifth")),

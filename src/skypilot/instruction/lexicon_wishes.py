@@ -37,6 +37,9 @@ ENTRIES: list[tuple[str, object, bool, tuple[str, ...]]] = [
         "sweep", "search", "pass", "scan", "look", "coverage", "check", "sweeps", "passes"))),
     # a place walked by people is done ("the south was walked by the line crew yesterday")
     ("CUE", "SKIP", False, ("was walked", "were walked", "been walked", "we walked", "they walked", "walked by")),
+    # "Search each of those rows twice": every place of the list said before
+    ("PRONOUN", "plural", False, tuple(f"each of {d}{n}" for d in ("those", "these", "the") for n in (
+        "", " rows", " columns", " cells", " quadrants", " places", " areas", " spots", " lines"))),
     ("CUE", "FOCUS", True, ("look harder", "looking harder", "look properly", "look really properly",
                             "look very properly", "have a proper look", "a proper look", "a proper search")),
 ]

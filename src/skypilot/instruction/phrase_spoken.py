@@ -15,6 +15,8 @@ from skypilot.instruction.tokens import Token
 
 _SEPARATORS = {".", ";", "!", "?", "\n"}
 _ENDS = _SEPARATORS | {","}
+_WANT_FILLER = {"want", "wanna", "need", "the", "our", "your", "drone", "uav", "aircraft", "it", "you", "anything",
+                "anyone", "to", "be", "go", "going", "flying"}  # between a negation and its "over"
 _AS_USUAL = {("as", "normal"), ("as", "usual"), ("as", "standard"), ("as", "is"), ("as", "planned"), ("as", "before")}
 _NO_NEED = sorted((tuple(p.split()) for p in (
     "no need to", "there is no need to", "there's no need to", "don't need to", "do not need to", "needn't",
@@ -276,8 +278,8 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
             items[-1].kind is It.EXCEPT and toks[i - 1].text == "not" and i - items[-1].start == 2):
         lead = items.pop()  # "search everything, but not over row 3": not an exception, a prohibition
         items.extend((Item(It.CONN, "but", lead.start, lead.start + 1), Item(It.NEG, True, lead.start + 1, i)))
-    if t in ("over", "above", "across", "through", "into") and items and items[-1].kind is It.NEG and (
-            items[-1].end == i):
+    if t in ("over", "above", "across", "through", "into") and items and items[-1].kind is It.NEG and all(
+            x.text in _WANT_FILLER for x in toks[items[-1].end:i]):  # "we don't want the drone over the panels"
         items.append(Item(It.CUE, Cat.MOVE, i, i + 1, verb=True))  # "a quick pass over X but never over Y":
         return i + 1  # the verb of flying is left out after the negation; never flying over Y is avoiding it
     negated = _negated_mood(toks, i, items)
