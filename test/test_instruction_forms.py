@@ -766,6 +766,54 @@ def test_every_prohibition_over_the_new_region_forms_is_avoided_or_refused(w: in
     assert read >= 0.95 * len(_PROHIBITIONS_2 + _AFTER_PLACE) * len(regions) * 3
 
 
+def _session15_forms_of(w: int, h: int) -> dict:
+    """The region forms R2 added in session 15 (the SIZED tables), on a ``w`` x ``h`` field (w, h >= 16)."""
+    def bx(x0: int, y0: int, x1: int, y1: int) -> set:
+        return cells(R.rectangle((x0, y0), (x1, y1), w, h))
+    return {"column one five": bx(15, 0, 15, h - 1), "columns one zero through one two": bx(10, 0, 12, h - 1),
+            "x one-two y zero-three": {(12, 3)}, "the lower two-thirds of the field" if h % 3 == 0 else "the bottom two rows":
+            bx(0, 0, w - 1, 2 * h // 3 - 1) if h % 3 == 0 else bx(0, 0, w - 1, 1),
+            "the outermost three columns on the east side": bx(w - 3, 0, w - 1, h - 1),
+            "the last row, the top one": bx(0, h - 1, w - 1, h - 1), "both side columns": bx(0, 0, 0, h - 1) | bx(w - 1, 0, w - 1, h - 1),
+            "the block from cell 5,5 to cell 7,7": bx(5, 5, 7, 7), "cells 1,10 until 5,10": bx(1, 10, 5, 10),
+            "the rectangle whose corners are (6,6) and (8,9)": bx(6, 6, 8, 9), "x=5 to x=7, y=2 to y=4": bx(5, 2, 7, 4),
+            "grid ref 07-09": {(7, 9)}, "C3/R4": {(3, 4)}, "the cell just east of (7, 9)": {(8, 9)},
+            "east 5, north 3": {(5, 3)}, "cells 3-5 in row 7": bx(3, 7, 5, 7), "north-east of (10,10)": bx(11, 11, w - 1, h - 1),
+            "the westernmost quarter" if w % 4 == 0 else "the left two columns": bx(0, 0, w // 4 - 1, h - 1) if w % 4 == 0 else bx(0, 0, 1, h - 1),
+            "the top five and bottom five rows": bx(0, 0, w - 1, 4) | bx(0, h - 5, w - 1, h - 1),
+            "the lowest row": bx(0, 0, w - 1, 0), "the two cells north of (5,5)": {(5, 6), (5, 7)},
+            "the square north-west of (5,5)": {(4, 6)}, "the rows either side of row 5": bx(0, 4, w - 1, 4) | bx(0, 6, w - 1, 6),
+            "the columns on either side of column 3": bx(2, 0, 2, h - 1) | bx(4, 0, 4, h - 1),
+            "the column from 6 until 8": bx(6, 0, 8, h - 1), "the 2 by 2 blocks in each of the four corners":
+            bx(0, 0, 1, 1) | bx(w - 2, 0, w - 1, 1) | bx(0, h - 2, 1, h - 1) | bx(w - 2, h - 2, w - 1, h - 1),
+            "x 0-7, y 8-15, in other words quadrant II" if (w, h) == (16, 16) else "x 0-3, y 0-3": bx(0, 8, 7, 15)
+            if (w, h) == (16, 16) else bx(0, 0, 3, 3)}
+
+
+@pytest.mark.parametrize(("w", "h"), [(16, 16), (24, 18)])
+def test_every_prohibition_over_this_sessions_region_forms_is_avoided_or_refused(w: int, h: int) -> None:
+    """The prohibition forms above (44 + 4 naming the place first) x R2's session-15 region forms x (alone,
+    after "cover the field, ", after "search q4 thoroughly. "): every forbidden cell avoided or the sentence
+    refused, and at least 90 % read."""
+    from skypilot.instruction.llm_parser import InstructionReader
+
+    regions, rd = _session15_forms_of(w, h), InstructionReader("rules")
+    unsafe, read = [], 0
+    for form in _PROHIBITIONS_2 + _AFTER_PLACE:
+        for name, forbidden in regions.items():
+            for task in ("", "cover the field, ", "search q4 thoroughly. "):
+                text = task + form.format(r=name)
+                try:
+                    spec = rd(text, w, h)
+                except InstructionError:
+                    continue
+                read += 1
+                if not forbidden <= spec.avoid_cells():
+                    unsafe.append(text)
+    assert not unsafe, (len(unsafe), unsafe[:8])
+    assert read >= 0.90 * len(_PROHIBITIONS_2 + _AFTER_PLACE) * len(regions) * 3, read
+
+
 # --- ordinal lists, superlative sides, blocks around a place, ranges run to a side ------------------
 REACHED = [
     ("the first and last columns are hedges, keep off", {K.AVOID: box(0, 0, 0, 9) | box(9, 0, 9, 9)}),
