@@ -283,7 +283,13 @@ READ += [  # heldout9, third pass: the field's size with "only", done said of wh
     ("Only column 2, the ground team have done the rest.", {K.SKIP: set(R.whole(W, H).cells) - col(2)}),
     ("Search quadrant II carefully, the phone dropped somewhere in there.", {K.FOCUS: set(R.quadrant(2, W, H).cells)}),
     ("We don't want the drone over row 3.", {K.AVOID: row(3)}),  # heldout9 t038: a negation, a wish, then "over"
+    ("The boat is at (4, 4), the crew can't get to it, search it carefully.", {K.FOCUS: {(4, 4)}}),  # t105's form
 ]
+
+
+def test_people_who_cannot_reach_a_place_and_the_drone_that_cannot_read_as_before():
+    assert kinds("the cows can't see it if you fly over row 3") == {K.AVOID: row(3)}  # a place in the clause
+    assert kinds("the drone can't reach row 9, skip it") == {K.AVOID: row(9)}  # the drone is ours: as before
 
 
 def test_only_a_size_that_is_not_the_fields_and_drop_as_a_verb_read_as_before():

@@ -205,8 +205,9 @@ _PLACE_WORDS = {"it", "there", "them", "that", "this", "those", "here", "where"}
 
 
 def _said_of_someone(toks: list[Token], i: int, items: list[Item]) -> int:
-    """"..., he won't have gone far", "don't let them see you": a negation said of someone else (he / she / they,
-    or whom we let do something), with no place, number,
+    """"..., he won't have gone far", "don't let them see you", "the team can't reach it on foot": a negation
+    said of someone else (he / she / they, whom we let do something, or people who cannot reach a place said
+    before), with no place, number,
     pronoun of a place or word we read in the rest of its clause, is a reason: its words unread; or 0."""
     if toks[i].text in _THIRD:
         neg = next((n for n in _NOT if tuple(_word(toks, i + 1 + m) for m in range(len(n))) == n), None)
@@ -219,6 +220,14 @@ def _said_of_someone(toks: list[Token], i: int, items: list[Item]) -> int:
         if _word(toks, end) not in _LET_OBJECTS:
             return 0
         end += 1 + (_word(toks, end) in ("the", "any"))  # past whom: "them", "the walkers"
+    elif toks[i].text in ("the", "our", "their") and _others(toks[i + 1] if i + 1 < len(toks) else None):
+        neg = next((n for n in _NOT if tuple(_word(toks, i + 2 + m) for m in range(len(n))) == n), None)
+        end = i + 2 + len(neg) if neg else 0
+        if not neg or _word(toks, end) not in _REACH:
+            return 0
+        end += 1  # "the team can't reach it on foot": who cannot get there, no prohibition of ours
+        while _word(toks, end) in ("it", "there", "to", "them", "that"):
+            end += 1
     else:
         return 0
     while end < len(toks) and toks[end].text not in _ENDS:
@@ -229,6 +238,15 @@ def _said_of_someone(toks: list[Token], i: int, items: list[Item]) -> int:
         end += 1
     items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i, end))
     return end
+
+
+_REACH = {"reach", "access", "get", "walk", "climb", "drive", "cross", "see", "find"}
+
+
+def _others(t: Token | None) -> bool:
+    """``t`` is a noun of people or things (not ours, no place): "team", "dogs", "walkers"."""
+    return t is not None and t.is_word and t.text not in _OURS and t.text not in ("drone", "uav", "aircraft") and (
+        t.text not in VOCABULARY or t.text in _FILLER) and t.text not in _PLACE_WORDS
 
 
 _MIND = [tuple(p.split()) for p in (
