@@ -1384,6 +1384,9 @@ SIZED += [  # heldout9 misses (R2), new phrasings of each class
 SIZED += [  # cells and lines beside a cell or a line, counted (R2's brainstorm, in no set)
     ("avoid the two cells north of (5,5)", 12, 12, {K.AVOID: {(5, 6), (5, 7)}}),
     ("search the square north-west of (5,5) carefully", 12, 12, {K.FOCUS: {(4, 6)}}),  # was the 30 cells beyond it
+    # "the half of <side>" (a non-native order: dev d761, heldout6 q050) and "the half of the field in the west"
+    ("skip the half of north, it was searched", 12, 12, {K.SKIP: span(0, 6, 11, 11)}),
+    ("fly fast over the half of the field to the west", 12, 12, {K.RAPID: span(0, 0, 5, 11)}),
     ("avoid the cell two east of (3,3)", 12, 12, {K.AVOID: {(5, 3)}}),
     ("The dog is at (2,2). Skip the three squares east of it.", 12, 12, {K.SKIP: {(3, 2), (4, 2), (5, 2)}}),
     ("avoid row 5 and the rows either side", 12, 12, {K.AVOID: span(0, 4, 11, 6)}),
@@ -1456,6 +1459,8 @@ def test_a_border_or_box_that_names_no_known_place_is_refused(text: str) -> None
     "avoid the cells north of (5,5)",  # how many?
     "avoid the rows either side",  # of which row?
     "avoid the 3 cells east of (8,8)",  # off the field
+    "skip half of the field",  # which half? (was: skip the whole field, "half" unread)
+    "skip half of quadrant I",  # which half? (was: all of quadrant I)
 ])
 def test_a_range_beside_no_line_said_before_is_refused(text: str) -> None:
     with pytest.raises(InstructionError):

@@ -33,6 +33,8 @@ from skypilot.regions import Region, RegionError
 
 __all__ = ["Item", "Special", "_RegionReader", "_num"]
 
+_PART_WORDS = {"half", "halves", "quadrant", "quarter", "corner", "edge", "row", "rows", "column", "columns", "third",
+               "strip", "border", "boundary"}
 _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 
 
@@ -159,12 +161,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
                 k2 += t(k2) in _BLOCK_NOUNS or t(k2) == "bit"
                 return R.corner_block(corner[0], size[0], size[1], self.w, self.h), k2
         if t(j) == "half" and t(j + 1) == "of":
-            inner = self.read(j + 2)
-            k = inner[1] if inner is not None else j + 2
-            side = _VERT.get(t(k + 2)) or _HORIZ.get(t(k + 2)) if t(k) == "," and t(k + 1) == "the" else None
-            if inner is not None and isinstance(inner[0], Region) and side and t(k + 3) in ("one", "half", "side"):
-                return R.half_of(side, inner[0]), k + 4
-            return None
+            return self._half_of(j)
         a = t(j)
         nth = _NTH.get(a) or (int(a[:-2]) if a[:-2].isdigit() and a[-2:] in ("st", "nd", "rd", "th") else None)
         f = j + 2 + (t(j + 2) in ("counting", "counted", "numbered"))  # "the fifth column (counting) from the left"
@@ -180,6 +177,30 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
         if (a in _ORDINALS or a in _ROMAN) and t(i - 1) in ("but", "except") and t(i - 2) in _QUAD_WORDS:
             n = _ORDINALS.get(a) or _ROMAN[a]  # "all quadrants but the third"
             return R.quadrant(n, self.w, self.h), j + 1 + (t(j + 1) == "one")
+        return None
+
+    def _half_of(self, j: int) -> _Result:
+        """"half of the field, the northern one", "the half of bottom", "the half of the field in the
+        west": a half named after "half of"; "half of the field" with no side said is refused (it was
+        the whole field, "half" unread)."""
+        t = self.tok
+        s0 = j + 2 + (t(j + 2) == "the")
+        side0 = _VERT.get(t(s0)) or _HORIZ.get(t(s0))
+        if side0 and t(s0 + 1) not in _PART_WORDS:  # "the half of north" (a non-native order)
+            return R.half(side0, self.w, self.h), s0 + 1 + (t(s0 + 1) in ("side", "part", "one", "end"))
+        inner = self.read(j + 2)
+        k = inner[1] if inner is not None else j + 2
+        side = _VERT.get(t(k + 2)) or _HORIZ.get(t(k + 2)) if t(k) == "," and t(k + 1) == "the" else None
+        if inner is not None and isinstance(inner[0], Region) and side and t(k + 3) in ("one", "half", "side"):
+            return R.half_of(side, inner[0]), k + 4
+        at = k + (t(k) in ("in", "on", "at", "to", "towards", "toward"))
+        at += at > k and t(at) == "the"
+        side = _VERT.get(t(at)) or _HORIZ.get(t(at)) if at > k else None
+        whole = inner is not None and isinstance(inner[0], Region) and len(inner[0].cells) == self.w * self.h
+        if whole and side:  # "the half of the field in the west"
+            return R.half(side, self.w, self.h), at + 1 + (t(at + 1) in ("side", "part", "end"))
+        if inner is not None and isinstance(inner[0], Region):  # "half of quadrant I": never all of it
+            raise RegionError(f"which half of {'the field' if whole else inner[0].name}? say e.g. 'the north half'")
         return None
 
     def _read(self, j: int) -> _Result:
