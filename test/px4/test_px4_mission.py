@@ -12,8 +12,8 @@ import time
 import pytest
 from test_px4_sitl import (
     ORIGIN,
-    TruthFeeder,
     _estimate_error,
+    _fixture,
     _fly,
     _landed_and_disarmed,
     _truth,
@@ -54,9 +54,11 @@ def test_a_mission_on_vision_with_gps_off_flies_to_its_end_inside_the_plan_cells
     to its end, landed and disarmed, no truth sample outside the plan's cells from take-off to
     landing, and PX4's estimate within 0.35 m of the truth at p95 (0.4-1.2 m on SIH's GNSS)."""
     from skypilot.mavlink.vision import VisionConfig
-    # a 0.5 s take-off ramp (PX4's 3 s): with GPS off and the range invalid on the ground, EKF2's
-    # vertical velocity ran off during the slow ramp and the vehicle never left it (s15 v5-v11)
-    px4 = px4_factory("MPC_TKO_RAMP_T=0.5", home_cell=(1, 1), vision=True)
+    TruthFeeder = _fixture("truth_feeder").TruthFeeder
+    # the hover feed-forward above SIH's lift-off thrust (0.53-0.57; PX4's 0.5): with GPS off and the
+    # range invalid on the ground EKF2's vertical velocity ran off at take-off and the vehicle never
+    # left it (s15 v5-v13; docs/px4_mission_mode.md); a 0.5 s ramp as in the demo runs v12-v15
+    px4 = px4_factory("MPC_TKO_RAMP_T=0.5", "MPC_THR_HOVER=0.56", home_cell=(1, 1), vision=True)
     cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=True), link_mode="mission",
                        origin_lat=ORIGIN[0], origin_lon=ORIGIN[1], limits=SafetyLimits(max_speed_m_s=2.0),
                        altitude_m=1.5, arm_timeout_s=90.0, vision=VisionConfig("on"))
