@@ -142,6 +142,22 @@ def test_a_cue_the_guard_reads_needs_something_avoided_whatever_its_place() -> N
         assert check_prohibition(text, reading) is reading
 
 
+def test_halves_and_quadrants_by_their_corner_are_read_too() -> None:
+    """"the north half", "the south-west quarter", "the top right quadrant": a reading that loses part
+    of them is refused; "of" a place or a half "of the field" is judged as said."""
+    north = R.half("north", W, H)
+    lost = R.cells_region(north.cells - R.rows(9, 9, W, H).cells, W, H)
+    with pytest.raises(InstructionError, match="forbids the north half"):
+        check_prohibition("search quadrant 4 carefully, keep off the north half of the field", spec("", (A, lost)))
+    with pytest.raises(InstructionError, match="forbids quadrant 3"):
+        check_prohibition("The south-west quarter is a no-go, cover the rest.", spec("", (A, R.cell((0, 0), W, H))))
+    top_right = R.cells_region({(x, y) for x in (8, 9) for y in range(5, 10)}, W, H)
+    for text, reading in (("keep off the north half of column 4", spec("", (A, R.half_of("north", col(4))))),
+                          ("the two right columns of the top half are restricted", spec("", (A, top_right))),
+                          ("stay out of the top right quadrant", spec("", (A, R.quadrant(1, W, H))))):
+        assert check_prohibition(text, reading) is reading
+
+
 def test_the_node_path_refuses_before_the_plan_and_reads_the_rest() -> None:
     """Through InstructionReader (the node's and the CLI's path): plain texts still read."""
     rd = InstructionReader("rules")

@@ -314,7 +314,7 @@ def runs(clause: list[Tok], width: int, height: int) -> list[tuple[Run, bool]]:
     i = 0
     while i < len(clause):
         t = clause[i]
-        run = _read_run(clause, i, width, height) if (t.kind == "cell" or t.text in AXIS) else None
+        run = _read_run(clause, i, width, height) if (t.kind == "cell" or t.text in AXIS) else _read_named(clause, i, width, height)
         if run is None:
             i += 1
             continue
@@ -327,6 +327,28 @@ def runs(clause: list[Tok], width: int, height: int) -> list[tuple[Run, bool]]:
     return _crossed(out)
 
 
+_HALF_SIDE = {"north": "north", "northern": "north", "top": "north", "upper": "north", "south": "south",
+              "southern": "south", "bottom": "south", "lower": "south", "east": "east", "eastern": "east",
+              "right": "east", "west": "west", "western": "west", "left": "west"}
+_CORNER = {("north", "east"): 1, ("top", "right"): 1, ("upper", "right"): 1, ("north", "west"): 2, ("top", "left"): 2,
+           ("upper", "left"): 2, ("south", "west"): 3, ("bottom", "left"): 3, ("lower", "left"): 3,
+           ("south", "east"): 4, ("bottom", "right"): 4, ("lower", "right"): 4}
+_CORNER_WORD = {"northeast": 1, "ne": 1, "northwest": 2, "nw": 2, "southwest": 3, "sw": 3, "southeast": 4, "se": 4}
+
+
+def _read_named(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
+    """"the north half", "the south-west quadrant", "the top right quarter", "the NE quadrant"."""
+    w = [t.text for t in toks[i:i + 3]] + ["", "", ""]
+    if i and toks[i - 1].text in _HALF_SIDE | _CORNER_WORD:
+        return None  # the second word of a pair read from its first
+    if w[0] in _HALF_SIDE and w[1] == "half":
+        return Run(i, i + 2, (Place(f"the {w[0]} half", R.half(_HALF_SIDE[w[0]], width, height).cells),))
+    n, k = (_CORNER.get((w[0], w[1])), 2) if (w[0], w[1]) in _CORNER else (_CORNER_WORD.get(w[0]), 1)
+    if n is not None and w[k] in ("quadrant", "quarter"):
+        return Run(i, i + k + 1, (Place(f"quadrant {n}", R.quadrant(n, width, height).cells),))
+    return None
+
+
 _PREP_CUTS = {"at", "in", "on", "from", "within", "inside", "between"}
 _PLACE_NEXT = {"the", "row", "rows", "column", "columns", "col", "cell", "cells", "quadrant", "quadrants", "x", "y",
                "north", "south", "east", "west", "top", "bottom", "left", "right", "its", "each", "either", "both"}
@@ -336,6 +358,9 @@ def _cut_after(clause: list[Tok], k: int) -> bool:
     if k >= len(clause) or clause[k].text not in _CUT_AFTER:
         return False
     nxt = clause[k + 1] if k + 1 < len(clause) else None
+    if clause[k].text == "of" and [t.text for t in clause[k + 1:k + 3]] in (["the", "field"], ["the", "site"],
+                                                                               ["the", "map"], ["the", "area"]):
+        return _cut_after(clause, k + 3)  # "the north half of the field"
     if clause[k].text == "right" and nxt is not None and nxt.text == "now":
         return False  # "in quadrant III right now"
     if clause[k].text in _PREP_CUTS:  # "at noon" is a time; "at the east end", "in row 4" cut the place
@@ -344,6 +369,9 @@ def _cut_after(clause: list[Tok], k: int) -> bool:
 
 
 def _cut_before(clause: list[Tok], run: Run) -> bool:
+    start = run.start - 1 if run.start and clause[run.start - 1].text == "the" else run.start
+    if start != run.start:  # "the top half": the word before "the" says
+        return _cut_before(clause, Run(start, run.end, run.places))
     before = clause[run.start - 1].text if run.start else ""
     if before == "of" and run.start >= 2 and clause[run.start - 2].text in PARTICLE | {
             "bounds", "free", "distance", "length", "whole", "all", "entirety"}:
