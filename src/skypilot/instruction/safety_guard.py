@@ -26,8 +26,10 @@ from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.safety_limits import LIFT_REQUEST, check_lift_request
 from skypilot.instruction.safety_places import (
     AXIS,
+    COPULA_FILL,
     EXCEPTION,
     KEEP,
+    ORDER_LEAD,
     PARTICLE,
     PLACE_WORDS,
     TASK,
@@ -63,24 +65,6 @@ _MANNER = {"diagonally", "twice", "thrice", "lengthwise", "quickly", "fast", "ra
            "below", "under", "faster", "slower"}
 _NOMINAL = {"avoided", "restricted", "forbidden", "prohibited", "banned", "barred", "dangerous", "danger", "hazard",
             "hazardous", "unsafe", "exclusion"}
-# words between the start of a clause and a keep / stay / avoid verb that still make it an order to us
-_ORDER_LEAD = {"please", "just", "and", "also", "always", "strictly", "absolutely", "definitely", "do", "you",
-               "drone", "the", "we", "must", "should", "need", "needs", "to", "shall", "kindly", "make", "sure",
-               "ensure", "remember", "ok", "okay", "now", "pilot", "therefore", "be", "careful", "you'll",
-               "yourself", "i", "want", "would", "like", "it", "is", "important", "essential", "vital",
-               "critical", "our", "your", "uav", "aircraft", "bird", "copter", "will", "can", "could", "may",
-               "mandatory", "required", "have", "has", "got", "better", "totally", "completely",
-               "hey", "oh", "so", "but", "then", "all", "times", "at", "drones", "'ll", "you're", "are",
-               "going", "still", "sir", "team", "guys", "folks", "a", "an", "firmly", "well", "best",
-               "probably", "wise", "good", "idea", "you'd", "i'd", "we'd", "really", "ask", "asking", "request",
-               "requested", "told", "under", "any", "circumstances", "pls", "plz", "plse", "possible",
-               "possibly", "first", "second", "third", "fourth", "next", "finally", "lastly"}
-# between a place and its nominal cue: "(2, 5) is a no go", "rows 2 and 4 are strictly off limits"
-_COPULA_FILL = {"is", "are", "'s", "will", "be", "remains", "remain", "stays", "counts", "count", "a", "an",
-                "the", "now", "still", "also", "too", "totally", "strictly", "completely", "definitely",
-                "absolutely", "very", "considered", "marked", "treated", "as", "-", ":", ",", "has", "have",
-                "contains", "holds", "area", "zone", "today", "really", "extremely", "quite", "potentially", "must",
-                "should", "shall", "to", "got", "needs", "need", "at", "all", "times"}
 
 
 @dataclass(frozen=True)
@@ -114,7 +98,7 @@ def _keep_cue(c: list[Tok], i: int) -> Cue | None:
 def _is_order(c: list[Tok], i: int) -> bool:
     """Only words of asking before token ``i``: an order to the drone ("please keep", "you must avoid",
     "1) avoid"), not someone else's doing ("the tractor will stay out")."""
-    return all(t.text in _ORDER_LEAD or t.kind == "punct" or (t.kind == "num" and k + 1 < i and c[k + 1].kind == "punct")
+    return all(t.text in ORDER_LEAD or t.kind == "punct" or (t.kind == "num" and k + 1 < i and c[k + 1].kind == "punct")
                for k, t in enumerate(c[:i]))
 
 
@@ -260,7 +244,7 @@ def _forward(c: list[Tok], cue: Cue, found: list[tuple[Run, bool]]) -> list[tupl
 
 def _backward(c: list[Tok], cue: Cue, found: list[tuple[Run, bool]]) -> list[tuple[Run, bool]]:
     k = cue.start - 1
-    while k >= 0 and c[k].text in _COPULA_FILL:
+    while k >= 0 and c[k].text in COPULA_FILL:
         k -= 1
     for r, p in found:
         if r.end - 1 == k:
@@ -300,7 +284,7 @@ def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: in
         if _excluded(clause, cue):
             continue
         got = _forward(clause, cue, found) + (_backward(clause, cue, found) if cue.nominal else [])
-        lead = [t for t in clause[:cue.start] if t.text not in _ORDER_LEAD]
+        lead = [t for t in clause[:cue.start] if t.text not in ORDER_LEAD]
         if not got and before is not None and _bare(clause, cue) and (
                 not cue.nominal or not lead or _pronoun_subject(clause, cue)):
             got = _plain_statement(before, _said_axis(clause[cue.end:] if not cue.nominal else clause[:cue.start]),
@@ -311,7 +295,7 @@ def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: in
 
 def _pronoun_subject(clause: list[Tok], cue: Cue) -> bool:
     """"it is off limits", "that row is a no go": the subject stands for a place said before."""
-    lead = [t.text for t in clause[:cue.start] if t.text not in _COPULA_FILL]
+    lead = [t.text for t in clause[:cue.start] if t.text not in COPULA_FILL]
     return bool(lead) and all(w in _PRONOUN for w in lead[-2:]) and not _names_place(clause[:cue.start])
 
 

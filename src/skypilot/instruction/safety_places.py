@@ -23,6 +23,24 @@ TASK = {"search", "searching", "cover", "covering", "scan", "scanning", "sweep",
          "covered", "checked", "scanned", "swept", "surveyed", "need", "needs", "want", "take"}
 VERB_START = TASK | KEEP | {"avoid", "never", "don't", "dont", "please", "then", "stay", "steer"}
 PARTICLE = {"off", "away", "out", "clear"}
+# words between the start of a clause and a keep / stay / avoid verb that still make it an order to us
+ORDER_LEAD = {"please", "just", "and", "also", "always", "strictly", "absolutely", "definitely", "do", "you",
+               "drone", "the", "we", "must", "should", "need", "needs", "to", "shall", "kindly", "make", "sure",
+               "ensure", "remember", "ok", "okay", "now", "pilot", "therefore", "be", "careful", "you'll",
+               "yourself", "i", "want", "would", "like", "it", "is", "important", "essential", "vital",
+               "critical", "our", "your", "uav", "aircraft", "bird", "copter", "will", "can", "could", "may",
+               "mandatory", "required", "have", "has", "got", "better", "totally", "completely",
+               "hey", "oh", "so", "but", "then", "all", "times", "at", "drones", "'ll", "you're", "are",
+               "going", "still", "sir", "team", "guys", "folks", "a", "an", "firmly", "well", "best",
+               "probably", "wise", "good", "idea", "you'd", "i'd", "we'd", "really", "ask", "asking", "request",
+               "requested", "told", "under", "any", "circumstances", "pls", "plz", "plse", "possible",
+               "possibly", "first", "second", "third", "fourth", "next", "finally", "lastly"}
+# between a place and its nominal cue: "(2, 5) is a no go", "rows 2 and 4 are strictly off limits"
+COPULA_FILL = {"is", "are", "'s", "will", "be", "remains", "remain", "stays", "counts", "count", "a", "an",
+                "the", "now", "still", "also", "too", "totally", "strictly", "completely", "definitely",
+                "absolutely", "very", "considered", "marked", "treated", "as", "-", ":", ",", "has", "have",
+                "contains", "holds", "area", "zone", "today", "really", "extremely", "quite", "potentially", "must",
+                "should", "shall", "to", "got", "needs", "need", "at", "all", "times"}
 # --- tokens ----------------------------------------------------------------------------------------
 _TOKEN = re.compile(
     r"(?P<cell>[(\[]\s*(?P<cx>\d+)\s*[,;]\s*(?P<cy>\d+)\s*[)\]])"
