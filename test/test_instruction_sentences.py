@@ -298,6 +298,26 @@ def test_only_a_size_that_is_not_the_fields_and_drop_as_a_verb_read_as_before():
     assert kinds("Drop row 3 from the plan.") == {K.SKIP: row(3)}
 
 
+READ += [  # manner said as a prepositional noun phrase with words of degree (clause_manner; R4 batch 1: 15/18 at
+    # first try, the one true miss this class: "with attention ," was a header and lost its manner)
+    ("please you search the north half with attention, the south half is not needed",
+     {K.FOCUS: set(R.half("north", W, H).cells), K.SKIP: set(R.half("south", W, H).cells)}),
+    ("check column 2 with full attention, then column 5 quick", {K.FOCUS: col(2), K.RAPID: col(5)}),
+    ("search row 3 with much attention and row 5 with less attention", {K.FOCUS: row(3), K.RAPID: row(5)}),
+    ("sweep row 2 at a brisk pace, row 6 at a slow pace", {K.RAPID: row(2), K.FOCUS: row(6)}),
+    ("fly rows 0 to 2 with haste, the rest with real care",
+     {K.RAPID: row(0) | row(1) | row(2), K.FOCUS: set(R.whole(W, H).cells) - row(0) - row(1) - row(2)}),
+    ("go over quadrant I at a crawl, rest at normal pace", {K.FOCUS: set(R.quadrant(1, W, H).cells)}),
+    ("Search column 3 with undivided attention. Skip column 4.", {K.FOCUS: col(3), K.SKIP: col(4)}),
+]
+
+
+def test_caution_and_a_place_after_with_or_at_are_no_manner():
+    assert kinds("search row 3 with caution, skip row 4") == {K.SKIP: row(4)}  # a warning, no manner
+    assert kinds("search row 3 at a normal pace, skip row 4") == {K.SKIP: row(4)}  # no degree of its own
+    assert kinds("Avoid row 2 at all costs.") == {K.AVOID: row(2)}
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

@@ -70,7 +70,8 @@ NEVER_CORRECTED = frozenset(
     cows horse horses dog dogs animal animals nest nests bird birds house houses roof roofs
     shed sheds barn barns hut road roads track tracks rail river pond lake pool well wall walls
     fence fences gate rock rocks hill ridge mine mines tank tanks truck trucks car cars van
-    boat drone drones boulder boulders cliff cliffs crag crags walker walkers hiker hikers""".split()
+    boat drone drones boulder boulders cliff cliffs crag crags walker walkers hiker hikers
+    haste diligence thoroughness""".split()
 ) | frozenset(  # third persons of the start / end verbs describe ("the balloon lands in the middle"), never route
     "lands starts finishes returns departs launches begins".split())
 
