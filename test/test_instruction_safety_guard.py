@@ -127,6 +127,9 @@ def test_a_negative_subject_with_a_verb_of_flying_forbids() -> None:
                        ("nothing in row 3 needs a search", S)):
         ok = spec("", (kind, R.quadrant(2, W, H) if "quadrant" in text else row(3)))
         assert check_prohibition(text, ok) is ok
+    # dictated: the task before the subject is not forbidden (the guard refused this right reading once)
+    ok = spec("", (F, R.quadrant(4, W, H)), (A, row(3)))
+    assert check_prohibition("search quadrant iv carefully nobody goes into row 3", ok) is ok
 
 
 def test_a_cue_the_guard_reads_needs_something_avoided_whatever_its_place() -> None:

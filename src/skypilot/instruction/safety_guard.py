@@ -73,7 +73,7 @@ class Cue:
     start: int  # first token of the cue
     end: int  # first token after it
     nominal: bool  # a place before it is governed too ("(2, 5) is a no go")
-    whole: bool = False  # it governs its whole clause ("nothing east of column 7 may be overflown")
+    whole: bool = False  # it governs its clause from its subject on ("nothing east of column 7 may be overflown")
 
 
 _KEEP_BETWEEN_NOT = VERB_START | KEEP | {"to", "in", "on", "inside", "within", "with", "eye", "eyes", "an", "going",
@@ -208,7 +208,7 @@ def _negative_subject(c: list[Tok], i: int) -> Cue | None:
         if w in _PAST - {"flown", "entered"} or w in ("has", "have", "yet", "needs", "need", "left", "found", "seen"):
             return None  # "nobody has flown row 3 yet", "nothing in row 3 needs a search"
         if w in _MOTION_VERBS - {"be", "get", "come", "drop", "move", "operate"} or w in _MOTION_FINITE:
-            return Cue(" ".join(x.text for x in c[i:k + 1]), 0, len(c), False, whole=True)
+            return Cue(" ".join(x.text for x in c[i:k + 1]), i, len(c), False, whole=True)  # from its subject on
     return None
 _ELLIPSIS_TAIL = {"there", "ever", "way", "thanks", "please", "at", "all"}
 _ELLIPSIS_LEAD = {"absolutely", "definitely", "certainly", "really", "just", "please", "but", "and", "oh", "so",
