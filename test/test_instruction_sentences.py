@@ -318,6 +318,27 @@ def test_caution_and_a_place_after_with_or_at_are_no_manner():
     assert kinds("Avoid row 2 at all costs.") == {K.AVOID: row(2)}
 
 
+READ += [  # a direction of travel names no cells (asides._travel_at), and a task said with no place before an
+    # imperative avoid / skip with its own place is of the whole field (phrase_group; R4 batch 2: 17/18 at first
+    # try, its miss "Begin at column 0 and work east, ..., but stay off row 4" refused on 'east')
+    ("search the field from west to east, avoid column 2", {K.AVOID: col(2)}),
+    ("start from the west edge and work eastwards, stay off row 4", {K.AVOID: row(4)}),
+    ("Search carefully, avoid column 2", {K.FOCUS: set(R.whole(W, H).cells) - col(2), K.AVOID: col(2)}),
+    ("Work from north to south, avoid column 2", {K.AVOID: col(2)}),
+    ("Search, but keep off row 3", {K.AVOID: row(3)}),
+    ("Search quickly and do not fly over row 3", {K.RAPID: set(R.whole(W, H).cells) - row(3), K.AVOID: row(3)}),
+    ("Work your way north slowly, no-go column 1", {K.FOCUS: set(R.whole(W, H).cells) - col(1), K.AVOID: col(1)}),
+]
+
+
+def test_a_direction_with_a_place_and_a_task_after_a_negation_read_as_before():
+    assert kinds("head north of row 4 and search there") == {}  # "north of" is a place: y > 4 is covered
+    with pytest.raises(InstructionError):
+        kinds("Don't search, avoid column 2")  # a negated task has no place to take
+    with pytest.raises(InstructionError, match="contradiction"):
+        kinds("Fly, avoid column 3")  # "fly" alone before an avoid: as before
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

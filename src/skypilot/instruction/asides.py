@@ -237,6 +237,9 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         later = _measure(toks, i + 1)
         if later is not None and later[1].startswith("a time"):
             return later[0], "a time, not a place"  # "for the next 30 minutes": "next" is no "then"
+    travel = _travel_at(toks, i)
+    if travel:
+        return travel, "a direction of travel, not a place"  # "work from west to east", "then head north"
     if _number(t) and _called(toks, i):
         return i + 1, "a name, not a place"  # "Camera drone two is ...", "Linesman Two to drone", "this is tango one"
     if _name_at(toks, i):
@@ -259,3 +262,44 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
                 tuple(x.text for x in toks[i:i + L]) in _LEX for L in range(2, 5)):  # "two passes" is a manner
             return k, "a count, not a place"  # "there is one transformer", "two hikers", "two wind pumps"
     return None
+
+
+_OPPOSITE = {"north": "south", "south": "north", "east": "west", "west": "east", "northwards": "southwards",
+             "southwards": "northwards", "eastwards": "westwards", "westwards": "eastwards"}
+_TRAVEL_VERBS = {"work", "working", "head", "heading", "move", "moving", "travel", "travelling", "traveling",
+                 "progress", "progressing", "proceed", "proceeding", "advance", "advancing", "continue", "continuing"}
+_WAY_WORDS = {"your", "its", "the", "way", "then"}
+_AFTER_TRAVEL = _SENTENCE_ENDS | {",", "and", "then", "from", "across", "through", "carefully", "slowly", "quickly",
+                                   "fast", "as", "until", "till", "while", "-"}
+
+
+def _direction(word: str) -> str:
+    """The compass direction ``word`` names as a way to go ("east", "eastwards", "eastward"), or ""."""
+    base = word[:-1] if word.endswith("ward") and word + "s" in _OPPOSITE else word
+    return base + "s" if base + "s" in _OPPOSITE and base.endswith("ward") else (base if base in _OPPOSITE else "")
+
+
+def _travel_at(toks: list[Token], i: int) -> int:
+    """The end of a direction of travel at ``i``, or 0: "from west to east" / "from the north to the south"
+    (two opposite directions and no place noun or "of" after), or a verb of going on ("work", "head",
+    "move" ...) then a direction ("work east", "head your way north", "move southwards") before a pause, a
+    manner or a connective. The order of the sweep names no cells; read as a place it was the west half
+    and the east half (a contradiction), or a refusal beside a prohibition."""
+    if toks[i].text == "from":
+        k = i + 1 + (_word(toks, i + 1) == "the")
+        d1 = _direction(_word(toks, k))
+        if not d1 or _word(toks, k + 1) != "to":
+            return 0
+        m = k + 2 + (_word(toks, k + 2) == "the")
+        if _direction(_word(toks, m)) != _OPPOSITE[d1] or _word(toks, m + 1) not in _AFTER_TRAVEL | {""}:
+            return 0
+        return m + 1
+    if toks[i].text not in _TRAVEL_VERBS:
+        return 0
+    k = i + 1
+    while _word(toks, k) in _WAY_WORDS and k < i + 4:
+        k += 1
+    if not _direction(_word(toks, k)) or _word(toks, k + 1) not in _AFTER_TRAVEL | {""}:
+        return 0
+    return k + 1
+

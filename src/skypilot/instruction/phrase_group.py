@@ -60,6 +60,9 @@ def _mark_splits(items: list[Item]) -> None:
             continue
         if not any(x.kind is It.CUE for x in items[:i] if x.start >= _clause_start(items, i)):
             continue
+        if _placeless_task_before(items, i):
+            it.prefix = True  # "Search carefully, avoid column 2": the task before is of the whole field
+            continue
         lead = next((x for x in reversed(items[:i]) if x.kind not in (It.REGION, It.ONLY) and not (  # "X only, ..."
             x.kind is It.CONN and x.value in (",", "and"))), None)
         after_except = lead is not None and lead.kind is It.EXCEPT and it.value == ","  # "... except X, the top is a danger"
@@ -92,6 +95,35 @@ def _mark_splits(items: list[Item]) -> None:
         ):
             it.prefix = True
             inside = k
+
+
+def _placeless_task_before(items: list[Item], i: int) -> bool:
+    """The connective ``i`` follows a task said with no place in its sentence ("Search carefully", "Work
+    from north to south", "Fly quickly") and comes before an imperative avoid / skip verb and its own
+    place ("avoid", "keep off", "do not fly over"): the two are two tasks, the first of the whole field,
+    as when said in two sentences ("fly" alone is a cover). Not after a negation, a region, an exception
+    or a word not read (then the first task has a place or is no task)."""
+    before = [x for x in items[:i] if x.start >= _clause_start(items, i)]
+    if not before or any(x.kind in (It.REGION, It.NEG, It.EXCEPT, It.UNKNOWN) for x in before) or not any(
+            x.kind is It.CUE and x.value in (Cat.SEARCH, Cat.FOCUS, Cat.RAPID) for x in before):
+        return False
+    if any(x.kind is It.CUE and x.value in (Cat.AVOID, Cat.SKIP, Cat.TRANSIT) for x in before):
+        return False
+    k = i + 1
+    while k < len(items) and items[k].kind is It.CONN and items[k].value in ("and", "but"):
+        k += 1
+    if k + 1 < len(items) and items[k].kind is It.NEG and items[k + 1].kind is It.CUE and items[k + 1].value in (
+            Cat.MOVE, Cat.TRANSIT):
+        k += 1  # "Search quickly and do not fly over row 3"
+    elif k >= len(items) or items[k].kind is not It.CUE or items[k].value not in (Cat.AVOID, Cat.SKIP) or not (
+            items[k].verb):
+        return False
+    for x in items[k + 1:]:
+        if x.kind is It.SEP:
+            return False
+        if x.kind is It.REGION:
+            return True
+    return False
 
 
 def _clause_start(items: list[Item], i: int) -> int:
