@@ -339,6 +339,18 @@ def test_a_direction_with_a_place_and_a_task_after_a_negation_read_as_before():
         kinds("Fly, avoid column 3")  # "fly" alone before an avoid: as before
 
 
+READ += [  # a warning header after "be" ("Be careful:", "Please be careful:", "be warned:") and a verb of flying
+    # after "being" (what others do there now) are no task (R4 batch 3: 15/18 at first try)
+    ("Be careful: there are kites being flown over row 5, do not fly there.", {K.AVOID: row(5)}),
+    ("Please be careful: there is a mast at (4,4), keep away from it", {K.AVOID: {(4, 4)}}),
+    ("Model planes are being flown over quadrant II, keep away from it", {K.AVOID: set(R.quadrant(2, W, H).cells)}),
+]
+
+
+def test_a_careful_header_before_a_place_alone_is_still_a_careful_search():
+    assert kinds("Be careful: row 9.") == {K.FOCUS: row(9)}  # no warning after it: the manner, as before
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

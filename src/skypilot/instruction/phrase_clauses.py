@@ -264,9 +264,14 @@ def _polite(toks: list[Token], i: int) -> int:
 
 
 def _done_by_a_thing(toks: list[Token], i: int, items: list[Item]) -> int:
-    """A verb in -ing right after a thing that opens its sentence, or a search word that names the job before
-    a colon (see the module): the word appended unread, where to go on; or 0."""
+    """A verb in -ing right after a thing that opens its sentence, a search word that names the job before
+    a colon (see the module), or a verb of flying after "being" (the progressive passive: what others do
+    there now, no task): the words appended unread, where to go on; or 0."""
     found = _lexed(toks, i)
+    if found is not None and found[0][0] is It.CUE and found[0][1] in (Cat.MOVE, Cat.TRANSIT) and (
+            _word(toks, i - 1) == "being"):  # "there are kites being flown over row 5": others fly there now
+        items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i, i + found[1]))
+        return i + found[1]
     if found is None or found[0][0] is not It.CUE or found[1] != 1 or found[0][1] not in (
             Cat.SEARCH, Cat.FOCUS, Cat.MOVE, Cat.TRANSIT, Cat.SKIP):
         return 0

@@ -23,7 +23,7 @@ _NO_NEED = sorted((tuple(p.split()) for p in (
     "need not", "you don't have to", "you do not have to", "no need for you to")), key=len, reverse=True)
 _DETERMINERS = {"the", "a", "an", "its", "their", "our", "his", "her", "that's", "this"}
 _HEADERS = {"quick", "quickly", "urgent", "urgently", "update", "note", "important", "fast", "careful", "correction",
-            "attention"}
+            "attention", "warned"}
 _HEDGED = {("it", "is"), ("it's",), ("that", "is"), ("that's",), ("they", "are"), ("they're",), ("this", "is"),
            ("those", "are"), ("it", "was"), ("that", "was")}
 
@@ -105,6 +105,17 @@ _PREDICATE_GLUE = {"a", "an", "the", "just", "only", "mostly", "merely", "all", 
 
 
 _MANNER_HEADERS = {"quick", "quickly", "fast", "careful"}
+_OPENERS = {"please", "do", "just", "so", "ok", "okay", "and", "now", "but"}
+
+
+def _opens_sentence(toks: list[Token], i: int) -> bool:
+    """``i`` opens its sentence, or only "be" and openers ("please", "so", "just" ...) stand before it."""
+    k = i - 1
+    if k >= 0 and toks[k].text == "be":
+        k -= 1
+        while k >= 0 and toks[k].text in _OPENERS:
+            k -= 1
+    return k < 0 or toks[k].text in _SEPARATORS
 
 
 def _cue_in_clause(toks: list[Token], k: int) -> bool:
@@ -244,7 +255,7 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if t == "bar" and items and items[-1].kind is It.REGION:
         items.append(Item(It.EXCEPT, True, i, i + 1))  # "all of it bar the bottom two rows"
         return i + 1
-    if t in _HEADERS and (i == 0 or prev in _SEPARATORS) and (
+    if t in _HEADERS and _opens_sentence(toks, i) and (  # "Careful: ...", "Be careful: there are kites ...": a warning
             nxt == ":" or nxt in ("one", "note", "update", "thing", "all", "everyone") and _word(toks, i + 2) == ":"):
         k = i + 2 + (nxt != ":")
         warns = _word(toks, k) == "there's" or (_word(toks, k) == "there" and _word(toks, k + 1) in ("is", "are"))
