@@ -351,6 +351,20 @@ def test_a_careful_header_before_a_place_alone_is_still_a_careful_search():
     assert kinds("Be careful: row 9.") == {K.FOCUS: row(9)}  # no warning after it: the manner, as before
 
 
+READ += [  # leave to do a task said "(you are) cleared / authorised to <verb>", and "eyes on X" a look at X
+    # (R4 batch 4: 14/18 at first try; "cleared to search the whole field" SKIPPED it, a silent misread)
+    ("Echo Two, you are cleared to search the whole field, but keep out of column 4, over.", {K.AVOID: col(4)}),
+    ("You're cleared to fly the east half quickly", {K.RAPID: set(R.half("east", W, H).cells)}),
+    ("Right, we need eyes on column 5, the river bank. Everything else, a quick look is fine.",
+     {K.RAPID: set(R.whole(W, H).cells) - col(5)}),
+    ("we need eyes on row 3 carefully, keep off row 4", {K.FOCUS: row(3), K.AVOID: row(4)}),
+]
+
+
+def test_cleared_alone_is_still_done():
+    assert kinds("Column 2 cleared. Search the rest.") == {K.SKIP: col(2)}
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

@@ -6,7 +6,7 @@ plain names, since ``lexicon`` imports it): (item, category or value, verb-like?
 * "nothing else needed / required / necessary", "other places no need", "no need for anything
   else" said after a task: that task only (session 15); "look harder", "look properly": a careful look;
   "slow down" / "speed up" a manner said as a verb, so it begins a task; "a double sweep" a denser search;
-  "was walked" done.
+  "was walked" done; "eyes on X" a look at X.
 """
 
 from __future__ import annotations
@@ -40,6 +40,9 @@ ENTRIES: list[tuple[str, object, bool, tuple[str, ...]]] = [
     # "Search each of those rows twice": every place of the list said before
     ("PRONOUN", "plural", False, tuple(f"each of {d}{n}" for d in ("those", "these", "the") for n in (
         "", " rows", " columns", " cells", " quadrants", " places", " areas", " spots", " lines"))),
+    # "we need eyes on column 5", "get eyes on the river bank": a look at the place (a search verb)
+    ("CUE", "SEARCH", True, tuple(f"{v}eyes on" for v in ("", "get ", "put ", "keep ", "some ", "get some ",
+                                                             "more ", "a pair of ", "fresh "))),
     ("CUE", "FOCUS", True, ("look harder", "looking harder", "look properly", "look really properly",
                             "look very properly", "have a proper look", "a proper look", "a proper search")),
 ]

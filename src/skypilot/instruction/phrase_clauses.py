@@ -16,7 +16,8 @@ by a clause built another way than a verb in the imperative.
   field; before a subject ("otherwise you will hit the mast") it is a consequence, left unread;
 * "go ahead" / "carry on" / "proceed" as the task ("go ahead as normal") is a search as usual
   (never before "and": "go ahead and avoid row 3" is the avoid);
-* "cleared for us to <verb>": leave to do it, the verb read (never a skip: "cleared" alone is done);
+* "cleared for us to <verb>", "(you are) cleared / authorised to <verb>": leave to do it, the verb read
+  (never a skip: "cleared" alone is done);
   "cleared for us" ending its clause is leave; "on the way out", "no more than a" and "we could see
   nobody there" are no task and no place;
 * "the horses will be in the paddock", "they'll be at X": where others will be, no task of ours ("be in"
@@ -333,6 +334,10 @@ def _otherwise(toks: list[Token], i: int, items: list[Item]) -> int:
             k += 1
         if _word(toks, k) == "to" and k > c + 2:
             return k + 1  # "which the owner has cleared for us to search": leave to search, not "done"
+    if _word(toks, c) in ("cleared", "clear", "authorised", "authorized", "approved") and _word(toks, c + 1) == "to":
+        verb = _lexed(toks, c + 2)  # "you are cleared to search the whole field": leave to search it
+        if verb is not None and verb[0][0] is It.CUE and verb[0][1] in (Cat.SEARCH, Cat.FOCUS, Cat.RAPID, Cat.MOVE):
+            return c + 2
     return 0
 
 
