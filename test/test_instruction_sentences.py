@@ -358,7 +358,14 @@ READ += [  # leave to do a task said "(you are) cleared / authorised to <verb>",
     ("Right, we need eyes on column 5, the river bank. Everything else, a quick look is fine.",
      {K.RAPID: set(R.whole(W, H).cells) - col(5)}),
     ("we need eyes on row 3 carefully, keep off row 4", {K.FOCUS: row(3), K.AVOID: row(4)}),
+    ("The north half is all yours, skip the south half", {K.SKIP: set(R.half("south", W, H).cells)}),
 ]
+
+
+def test_the_rest_is_yours_is_the_usual_search_of_the_rest():
+    spec = InstructionReader("rules")("Base to Hawk: negative on row 9, no flying there, the rest is yours.", W, H)
+    assert not any("rest" in u for u in spec.unparsed)  # was: 'the rest' named with no action (refused)
+    assert kinds("Base to Hawk: negative on row 9, no flying there, the rest is yours.") == {K.AVOID: row(9)}
 
 
 def test_cleared_alone_is_still_done():

@@ -40,6 +40,9 @@ ENTRIES: list[tuple[str, object, bool, tuple[str, ...]]] = [
     # "Search each of those rows twice": every place of the list said before
     ("PRONOUN", "plural", False, tuple(f"each of {d}{n}" for d in ("those", "these", "the") for n in (
         "", " rows", " columns", " cells", " quadrants", " places", " areas", " spots", " lines"))),
+    # "the rest is yours", "the north half is all yours", "the rest is up to you": the usual search there
+    ("CUE", "SEARCH", False, ("is yours", "are yours", "is all yours", "are all yours", "is up to you",
+                              "are up to you", "is your call", "as you see fit")),
     # "we need eyes on column 5", "get eyes on the river bank": a look at the place (a search verb)
     ("CUE", "SEARCH", True, tuple(f"{v}eyes on" for v in ("", "get ", "put ", "keep ", "some ", "get some ",
                                                              "more ", "a pair of ", "fresh "))),
