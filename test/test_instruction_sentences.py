@@ -372,6 +372,16 @@ def test_cleared_alone_is_still_done():
     assert kinds("Column 2 cleared. Search the rest.") == {K.SKIP: col(2)}
 
 
+READ += [  # R4 batch 5 (10 fresh, after the fixes above: 6/10 at first try): a direction of travel before a
+    # preposition keeps its verb; a warning header after ", but be"
+    ("Work from west to east over the north half, thoroughly, and keep clear of cell 8,8.",
+     {K.FOCUS: set(R.half("north", W, H).cells) - {(8, 8)}, K.AVOID: {(8, 8)}}),
+    ("work east along row 4, avoid row 2", {K.AVOID: row(2)}),
+    ("quick sweep of the whole field, but be careful: no flying over row 0, the school.",
+     {K.RAPID: set(R.whole(W, H).cells) - row(0), K.AVOID: row(0)}),
+]
+
+
 @pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
 def test_read_as_said(text: str, expected: dict) -> None:
     assert kinds(text) == expected

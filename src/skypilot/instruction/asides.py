@@ -270,7 +270,7 @@ _TRAVEL_VERBS = {"work", "working", "head", "heading", "move", "moving", "travel
                  "progress", "progressing", "proceed", "proceeding", "advance", "advancing", "continue", "continuing"}
 _WAY_WORDS = {"your", "its", "the", "way", "then"}
 _AFTER_TRAVEL = _SENTENCE_ENDS | {",", "and", "then", "from", "across", "through", "carefully", "slowly", "quickly",
-                                   "fast", "as", "until", "till", "while", "-"}
+                                   "fast", "as", "until", "till", "while", "-", "over", "along", "in", "on", "within"}
 
 
 def _direction(word: str) -> str:
@@ -283,7 +283,7 @@ def _travel_at(toks: list[Token], i: int) -> int:
     """The end of a direction of travel at ``i``, or 0: "from west to east" / "from the north to the south"
     (two opposite directions and no place noun or "of" after), or a verb of going on ("work", "head",
     "move" ...) then a direction ("work east", "head your way north", "move southwards") before a pause, a
-    manner or a connective. The order of the sweep names no cells; read as a place it was the west half
+    manner, a connective or a preposition (the direction alone is folded: the verb stays). The order of the sweep names no cells; read as a place it was the west half
     and the east half (a contradiction), or a refusal beside a prohibition."""
     if toks[i].text == "from":
         k = i + 1 + (_word(toks, i + 1) == "the")
@@ -294,12 +294,10 @@ def _travel_at(toks: list[Token], i: int) -> int:
         if _direction(_word(toks, m)) != _OPPOSITE[d1] or _word(toks, m + 1) not in _AFTER_TRAVEL | {""}:
             return 0
         return m + 1
-    if toks[i].text not in _TRAVEL_VERBS:
+    if not _direction(toks[i].text) or _word(toks, i + 1) not in _AFTER_TRAVEL | {""}:
         return 0
-    k = i + 1
-    while _word(toks, k) in _WAY_WORDS and k < i + 4:
-        k += 1
-    if not _direction(_word(toks, k)) or _word(toks, k + 1) not in _AFTER_TRAVEL | {""}:
-        return 0
-    return k + 1
+    k = i - 1  # the direction only: the verb stays the task's ("work east along row 4")
+    while _word(toks, k) in _WAY_WORDS and k > i - 4:
+        k -= 1
+    return i + 1 if _word(toks, k) in _TRAVEL_VERBS else 0
 

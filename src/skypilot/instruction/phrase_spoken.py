@@ -109,12 +109,15 @@ _OPENERS = {"please", "do", "just", "so", "ok", "okay", "and", "now", "but"}
 
 
 def _opens_sentence(toks: list[Token], i: int) -> bool:
-    """``i`` opens its sentence, or only "be" and openers ("please", "so", "just" ...) stand before it."""
+    """``i`` opens its sentence, or only "be" and openers ("please", "so", "just" ...) stand before it,
+    or ", but be" / ", and be" (a new clause)."""
     k = i - 1
     if k >= 0 and toks[k].text == "be":
         k -= 1
         while k >= 0 and toks[k].text in _OPENERS:
             k -= 1
+        if k >= 0 and toks[k].text == "," and toks[k + 1].text in ("but", "and", "so"):
+            return True  # "quick sweep of it all, but be careful: no flying over row 0"
     return k < 0 or toks[k].text in _SEPARATORS
 
 
