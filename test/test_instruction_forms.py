@@ -1392,6 +1392,12 @@ SIZED += [  # cells and lines beside a cell or a line, counted (R2's brainstorm,
     ("avoid row 5 and the rows either side", 12, 12, {K.AVOID: span(0, 4, 11, 6)}),
     ("search the columns on either side of column 3 carefully", 12, 12, {K.FOCUS: span(2, 0, 2, 11) | span(4, 0, 4, 11)}),
 ]
+SIZED += [  # a line to "the" line is the strip between them, never its two ends (heldout10 u101, a safety error:
+    # "from column 3 to the column 6" avoided columns 3 and 6 and flew 4-5); new phrasings of the class
+    ("It is forbidden the area from row 2 to the row 5. The rest search normal.", 12, 12, {K.AVOID: span(0, 2, 11, 5)}),
+    ("never enter column 7 through the column 9", 12, 12, {K.AVOID: span(7, 0, 9, 11)}),
+    ("skip from the row 3 to the row 8, we did it", 12, 12, {K.SKIP: span(0, 3, 11, 8)}),
+]
 
 
 @pytest.mark.parametrize(("text", "w", "h", "want"), SIZED, ids=[c[0][:40] for c in SIZED])

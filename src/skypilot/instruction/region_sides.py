@@ -265,6 +265,7 @@ class _SideForms(_CountedForms):
             step = j - k + 1
         else:
             return ranges, k
+        step += self.tok(k + step) == "the"  # "from column 3 to the column 6" (non-native): still the strip
         axis, b, k2 = self.axis_value(k + step)
         if b is None or axis != ("y" if a.startswith("row") else "x") or self.tok(k + step) in ("x", "y"):
             return ranges, k
