@@ -15,12 +15,16 @@ FAST = dict(telemetry_hz=50.0, physics_hz=100.0)
 # else. Tests of the product's start-up handling keep PX4's defaults or a short start-up.
 BOOTED = dict(estimator_startup_s=0.0)
 EXACT_HEIGHT = dict(baro_bias_m=0.0, baro_swing_m=0.0, range_error_m=0.0)
+# The simulated PX4's GNSS estimate is 0.4-1.2 m off its truth by default, as PX4 SIH's was measured
+# (sim_vision.py); the bridge's tests assert distances the bridge computes from the estimate, so they
+# fly an exact GNSS unless a test passes its own gps_error_m (test_sim_vision.py tests the error itself).
+EXACT_GNSS = dict(gps_error_m=0.0, gps_error_swing_m=0.0)
 # the height settings the bridge asks for below its safe altitude: the range finder as reference
 RANGE_HEIGHT = {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}
 
 
 def start_sim(faults: FaultConfig | None = None, **kw) -> SimVehicle:
-    cfg = SimConfig(url="udpin:127.0.0.1:0", **{**FAST, **kw})
+    cfg = SimConfig(url="udpin:127.0.0.1:0", **{**FAST, **EXACT_GNSS, **kw})
     return SimVehicle(cfg, faults).start()
 
 
