@@ -17,7 +17,7 @@ free cell or two 4-adjacent free cells of the plan, never across a corner.
 Every action returns an ``Outcome`` (ok + a sentence saying what happened), which the node
 turns into service responses and the CLI into exit codes.
 
-The code is split by responsibility: ``bridge_types`` (``Outcome``, ``BridgeConfig``,
+The code is split by responsibility: ``bridge_limits`` (the height source and the geofence), ``bridge_types`` (``Outcome``, ``BridgeConfig``,
 ``VehicleStatus``, re-exported here), ``bridge_plans`` (plan acceptance and offboard flying,
 mixed into ``VehicleBridge``), ``bridge_state`` (the state machine: one ``BridgeState``, a table
 of allowed transitions, every change logged "state A -> B (reason)") and this module (link
@@ -36,6 +36,7 @@ from concurrent.futures import ThreadPoolExecutor
 from ..silence import SilenceWatch
 from .autopilot_reports import AutopilotReports, log_report
 from .bridge_landing import BridgeLanding
+from .bridge_limits import BridgeLimits
 from .bridge_plans import BridgePlans
 from .bridge_settings import BridgeSettings
 from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
@@ -46,7 +47,7 @@ from .bridge_watch import BridgeWatch
 from .commands import CommandClient, CommandResult
 from .estimate import EstimateWatch
 from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
-from .height import AltitudeDecision, HeightSource, decide_altitude, range_height, read_height_params
+from .height import HeightSource, range_height
 from .link import MavLink
 from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
 from .mission_guard import LegGuard
@@ -64,7 +65,8 @@ __all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridg
 S = BridgeState
 
 
-class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, BridgeSettings, BridgeVision):
+class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, BridgeSettings, BridgeVision,
+                    BridgeLimits):
     def __init__(self, config: BridgeConfig) -> None:
         config.validate()
         self.config = config
@@ -434,58 +436,6 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             self._emit_progress()
         else:  # a second connect without a loss between them: nothing to restore
             self._status = "connected"
-
-    # --- height ---
-    def _check_height_source(self) -> None:
-        """Read the autopilot's height reference (``height``) once per bridge; log the verdict."""
-        if self.config.height_policy != "off":
-            self._height_source = read_height_params(self.link)
-        self.height_checked.set()
-        decision = self._altitude_decision(self.config.altitude_m)
-        log.info("%s; flight altitude %s", self._height_source.describe(),
-                 f"{decision.altitude_m:.2f} m" if decision.altitude_m is not None else "refused")
-        if decision.message:
-            log.warning("altitude %.2f m %s", self.config.altitude_m, decision.message)
-
-    def _altitude_decision(self, requested_m: float) -> AltitudeDecision:
-        return decide_altitude(requested_m, self._height_source, self.config.safe_altitude_m,
-                               self.config.height_policy)
-
-    def flight_altitude(self) -> float:
-        """The altitude plans fly at: ``altitude_m``, or raised to the safe minimum on an
-        imprecise height source (a refused one stays as configured: take-off refuses it)."""
-        decided = self._altitude_decision(self.config.altitude_m).altitude_m
-        return self.config.altitude_m if decided is None else decided
-
-    def heights(self) -> dict[str, float]:
-        """Every height the vehicle reports, metres: the estimate (above home) and the range
-        finder (above the ground, NaN when silent for 1 s of the link's served time, at most
-        1 + ``GRACE_S`` s of wall-clock time)."""
-        pos = self.position_enu()
-        return {"estimate": pos[2] if pos is not None else math.nan,
-                "range finder": math.nan if self._range_heard.silent(time.monotonic()) else self._range}
-
-    # --- safety ---
-    def _check_breach(self) -> None:
-        if not self._armed:
-            return
-        pos = self.position_enu()
-        if pos is None:
-            return
-        # the ceiling holds for every height the vehicle reports, not the estimate alone
-        known = [h for h in self.heights().values() if math.isfinite(h)]
-        action = self.breach.update(pos[0], pos[1], max(known) if known else pos[2])
-        if action is not None:
-            log.error("geofence breach: %s -> %s", self.breach.reason, action)
-            self._status = f"geofence breach: {self.breach.reason}; {action}"
-            self._preempt("a geofence breach")
-            self._go(S.BREACH, f"{self.breach.reason}; {action}")
-            self._pool.submit(self._react, action)
-
-    def _react(self, action: str) -> None:
-        with self._command_lock:  # after a start in progress has given up (it was preempted)
-            self.offboard.stop()
-            self.commands.set_mode(action)
 
     # --- commands ---
     def _cmd(self, res: CommandResult, what: str) -> Outcome:
