@@ -12,12 +12,15 @@ from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import LaserScan
-from skypilot.grid import load_map
-from skypilot.sim.radar import RadarModel, simulate_scan
 from skypilot_common.geometry import yaw_of
+from skypilot_common.maps import occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from skypilot_common.scans import laser_scan_msg
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+from std_msgs.msg import Header
+
+from skypilot.grid import load_map
+from skypilot.sim.radar import RadarModel, simulate_scan
 
 pytestmark = pytest.mark.ros
 X, Y, TRUE_YAW = 1.0, 1.0, math.pi / 2  # SIH's home, facing north: where v3 went wrong
@@ -30,11 +33,7 @@ def _fixes(graph, sample_map, yaw_search_deg: float):
         Parameter("initial_x", value=X), Parameter("initial_y", value=Y),
         Parameter("yaw_search_deg", value=yaw_search_deg)]))
     probe = graph.node(f"yaw_probe_{int(yaw_search_deg)}")
-    occupancy = OccupancyGrid()
-    occupancy.header.frame_id = "map"
-    occupancy.info.width, occupancy.info.height, occupancy.info.resolution = grid.width, grid.height, grid.resolution
-    occupancy.info.origin.orientation.w = 1.0
-    occupancy.data = np.where(grid.obstacles, 100, 0).astype(np.int8).ravel().tolist()
+    occupancy = occupancy_from_grid(grid, Header(frame_id="map"))
     probe.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(occupancy)
     attitude = QuaternionStamped()
     attitude.quaternion.z, attitude.quaternion.w = math.sin(PX4_YAW / 2), math.cos(PX4_YAW / 2)
