@@ -16,7 +16,7 @@
 #   before the estimator starts; --range-height is -p EKF2_HGT_REF=2 -p EKF2_RNG_CTRL=2 (the
 #   range finder as height reference); --vision is -p EKF2_EV_CTRL=1 -p EKF2_GPS_CTRL=0
 #   -p EKF2_EV_DELAY=10 -p EKF2_EVP_NOISE=0.05 -p EKF2_IMU_CTRL=3 -p EKF2_HEAD_NOISE=0.05
-#   -p MPC_TKO_RAMP_T=0.5 (PX4 flies on the companion's pose, sent by the
+#   -p MPC_TKO_RAMP_T=0.5 -p MPC_THR_HOVER=0.56 (PX4 flies on the companion's pose, sent by the
 #   bridge with vision on: docs/px4_vision.md). The port is free again when run returns.
 # stop: ends instance N (its process group) and waits until it has gone.
 #
@@ -234,9 +234,14 @@ main() {
             # 45 deg off in 60 s on the ground, the poses 6 m off (s15 v1); and a take-off thrust ramp
             # of 0.5 s (MPC_TKO_RAMP_T, 3 s by default): with GPS off nothing holds PX4's height once
             # the land detector says airborne and the range (0 on the ground) drops out, the estimate
-            # climbed 0.3 m/s while the vehicle sat, and the controller cut the thrust (s15 v8)
+            # climbed 0.3 m/s while the vehicle sat, and the controller cut the thrust (s15 v8); and
+            # the hover thrust's feed-forward above SIH's lift-off thrust (MPC_THR_HOVER 0.56, 0.5 by
+            # default): SIH's ground holds the quad until thrust 0.53-0.57 (s15 v9, v12), its hover in
+            # flight is 0.49 (PX4's hover estimator learns it after lift-off); at 0.5 the take-off
+            # thrust peaked at 0.50 while EKF2's vz ran to -0.3 m/s and the quad never lifted (s15 v5,
+            # v8, v10, v11, v13); with 0.56 every take-off lifted at once (s15 v14, v15)
             --vision) params+=(EKF2_EV_CTRL=1 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=10 EKF2_EVP_NOISE=0.05 EKF2_IMU_CTRL=3
-                               EKF2_HEAD_NOISE=0.05 MPC_TKO_RAMP_T=0.5); shift ;;
+                               EKF2_HEAD_NOISE=0.05 MPC_TKO_RAMP_T=0.5 MPC_THR_HOVER=0.56); shift ;;
             --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
             *) die "unknown option '$1' (see the head of $0)" ;;
         esac

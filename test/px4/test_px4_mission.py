@@ -55,10 +55,8 @@ def test_a_mission_on_vision_with_gps_off_flies_to_its_end_inside_the_plan_cells
     landing, and PX4's estimate within 0.35 m of the truth at p95 (0.4-1.2 m on SIH's GNSS)."""
     from skypilot.mavlink.vision import VisionConfig
     TruthFeeder = _fixture("truth_feeder").TruthFeeder
-    # the hover feed-forward above SIH's lift-off thrust (0.53-0.57; PX4's 0.5): with GPS off and the
-    # range invalid on the ground EKF2's vertical velocity ran off at take-off and the vehicle never
-    # left it (s15 v5-v13; docs/px4_mission_mode.md); a 0.5 s ramp as in the demo runs v12-v15
-    px4 = px4_factory("MPC_TKO_RAMP_T=0.5", "MPC_THR_HOVER=0.56", home_cell=(1, 1), vision=True)
+    # --vision sets the take-off SIH needs with GPS off (MPC_TKO_RAMP_T 0.5, MPC_THR_HOVER 0.56)
+    px4 = px4_factory(home_cell=(1, 1), vision=True)
     cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=True), link_mode="mission",
                        origin_lat=ORIGIN[0], origin_lon=ORIGIN[1], limits=SafetyLimits(max_speed_m_s=2.0),
                        altitude_m=1.5, arm_timeout_s=90.0, vision=VisionConfig("on"))
