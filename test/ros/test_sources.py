@@ -8,16 +8,15 @@ from __future__ import annotations
 import math
 import threading
 import time
+import traceback
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
-from rclpy.executors import MultiThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import LaserScan
-from skypilot.grid import load_map
-from skypilot.sim.radar import RadarModel, simulate_scan
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
 from skypilot_common.maps import occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
@@ -28,8 +27,10 @@ from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import Header
 from std_srvs.srv import Trigger
-
 from test_mavlink_support import start_sim
+
+from skypilot.grid import load_map
+from skypilot.sim.radar import RadarModel, simulate_scan
 
 pytestmark = pytest.mark.ros
 rclpy = pytest.importorskip("rclpy")
@@ -192,8 +193,16 @@ class _Graph:
         self.executor = MultiThreadedExecutor(num_threads=3, context=self.context)
         for n in self.nodes:
             self.executor.add_node(n)
-        self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
+        self.spin_error = ""  # a callback that raised ends spin(): the test names it
+        self.spinner = threading.Thread(target=self._spin, daemon=True)
         self.spinner.start()
+
+    def _spin(self) -> None:
+        try:
+            self.executor.spin()
+        except BaseException:
+            self.spin_error = traceback.format_exc()
+            raise
 
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=2.0)
@@ -244,21 +253,25 @@ def test_two_graphs_on_one_domain_each_report_the_other_and_neither_bridge_start
             assert not out.success and "source conflict" in out.message, out.message
             start = g.bridge._trigger("start")(Trigger.Request(), Trigger.Response())
             assert not start.success and "source conflict" in start.message, start.message
+        # the operator's client spins in an executor of its own on this thread: adding it to the
+        # graph's executor and destroying it there races that executor's threads
         client_node = rclpy.create_node("demo_operator", namespace="skypilot", context=a.context)
+        operator = SingleThreadedExecutor(context=a.context)
         try:
             client = client_node.create_client(Takeoff, "mavlink_bridge/takeoff")
             assert client.wait_for_service(timeout_sec=10.0)
             future = client.call_async(Takeoff.Request(altitude_m=0.8))
-            a.executor.add_node(client_node)
-            assert _wait(future.done, 15.0)
+            operator.add_node(client_node)
+            operator.spin_until_future_complete(future, timeout_sec=15.0)
+            assert future.done()
             assert not future.result().success and "source conflict" in future.result().message
         finally:
-            a.executor.remove_node(client_node)
+            operator.shutdown()
             client_node.destroy_node()
         time.sleep(0.5)  # room for a takeoff that must not happen
         assert not a.sim.snapshot()["armed"] and not b.sim.snapshot()["armed"]
         # nothing crashed: every spinner still runs, every node still reports
-        assert all(g.spinner.is_alive() for g in graphs)
+        assert all(g.spinner.is_alive() for g in graphs), [g.spin_error for g in graphs]
     finally:
         for g in graphs:
             g.close()
