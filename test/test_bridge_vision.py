@@ -78,3 +78,47 @@ def test_a_refused_pose_sends_nothing_and_shows_in_the_health(bad: VisionPose, l
     assert got_level == level and out.message in words
     assert s.send_vision(pose(stamp=100.0), now_s=100.0).ok  # the next good pose clears it
     assert s.vision.report(0.0)[0] == 0 and len(s.link.got) == 1
+
+
+def uncertain_pose(var_x: float = 0.0025, var_y: float = 400.0, cov_xy: float = 0.0) -> VisionPose:
+    """A well-formed pose the localizer is unsure of along one axis (s15 w4's landing stop: 400 m^2)."""
+    return VisionPose(3.0, 7.0, 0.8, var_x, var_y, cov_xy, 100.0)
+
+
+@pytest.mark.parametrize("var_x, var_y, cov_xy", [
+    (0.0025, 400.0, 0.0), (400.0, 0.0025, 0.0), (0.1, 0.1, 0.0),  # sigma 20 m, 20 m, 0.32 m
+    (0.05, 0.05, 0.049),  # each axis 0.22 m, but along the diagonal 0.32 m
+])
+def test_a_pose_less_sure_than_vision_max_sigma_m_is_not_sent_but_counted_with_a_warn(
+        var_x: float, var_y: float, cov_xy: float) -> None:
+    import time
+    s = Stream()  # vision_max_sigma_m 0.3 by default
+    s.vision.origin_confirmed = True
+    out = s.send_vision(uncertain_pose(var_x, var_y, cov_xy), now_s=100.0)
+    assert not out.ok and "vision_max_sigma_m" in out.message and s.link.got == []
+    assert (s.vision.refused, s.vision.uncertain) == (1, 1)
+    level, words = s.vision.report(time.monotonic())
+    assert level == HEALTH_WARN and "1 refused (1 above vision_max_sigma_m)" in words
+    assert s.send_vision(pose(stamp=100.0), now_s=100.0).ok and len(s.link.got) == 1
+    level, words = s.vision.report(time.monotonic())  # the next good pose goes, the drop still shows
+    assert level == HEALTH_WARN and "too uncertain" in words
+    s.vision.last_uncertain_at -= 2.5  # and goes once the drops have stopped for 2 s
+    assert s.vision.report(time.monotonic())[0] == 0
+
+
+def test_vision_max_sigma_m_is_the_bridges_setting() -> None:
+    s = Stream()
+    s.config = BridgeConfig(vision=VisionConfig("on", max_sigma_m=25.0), origin_lat=47.4, origin_lon=8.5)
+    assert s.send_vision(uncertain_pose(), now_s=100.0).ok  # 20 m under a 25 m gate
+    assert s.vision.uncertain == 0 and len(s.link.got) == 1
+
+
+@pytest.mark.parametrize("bad", [
+    uncertain_pose(var_y=math.nan), uncertain_pose(var_y=math.inf), uncertain_pose(cov_xy=math.nan),
+    uncertain_pose(var_y=1e7),
+])
+def test_a_non_finite_or_absurd_covariance_is_an_error_not_an_uncertain_pose(bad: VisionPose) -> None:
+    s = Stream()
+    out = s.send_vision(bad, now_s=100.0)
+    assert not out.ok and s.link.got == [] and s.vision.uncertain == 0
+    assert s.vision.report(0.0)[0] == HEALTH_ERROR

@@ -183,3 +183,27 @@ def test_with_yaw_on_the_heading_goes_as_a_yaw_only_ned_attitude() -> None:
         odometry_from_pose(pose(yaw=math.inf), NOW, 0.5, FIELD, math.radians(1.0))
     assert check_vision_params({"EKF2_EV_CTRL": 9.0, "EKF2_GPS_CTRL": 0.0}, "on", yaw=True) == []
     assert "want 9" in check_vision_params({"EKF2_EV_CTRL": 1.0, "EKF2_GPS_CTRL": 0.0}, "on", yaw=True)[0]
+
+
+@pytest.mark.parametrize("var_x, var_y, cov_xy, sigma", [
+    (0.04, 0.01, 0.0, 0.2), (0.01, 0.04, 0.0, 0.2), (0.0, 0.0, 0.0, 0.0),
+    (0.05, 0.05, 0.04, 0.3),  # correlated: eigenvalues 0.09 and 0.01
+    (400.0, 0.0025, 0.0, 20.0),
+])
+def test_horizontal_sigma_is_the_least_certain_axis(var_x: float, var_y: float, cov_xy: float, sigma: float) -> None:
+    from skypilot.mavlink.vision import horizontal_sigma
+    assert horizontal_sigma(var_x, var_y, cov_xy) == pytest.approx(sigma)
+
+
+def test_check_sigma_passes_an_honest_fix_and_refuses_an_unsure_or_nan_one() -> None:
+    from skypilot.mavlink.vision import VisionUncertain, check_sigma
+    check_sigma(VisionPose(1.0, 1.0, 0.8, 1e-3, 1e-3, 0.0, NOW), 0.3)  # 0.03 m: s15's honest fixes
+    for var in (400.0, 0.1, math.nan):
+        with pytest.raises(VisionUncertain, match="vision_max_sigma_m 0.3"):
+            check_sigma(VisionPose(1.0, 1.0, 0.8, 1e-3, var, 0.0, NOW), 0.3)
+
+
+@pytest.mark.parametrize("sigma", [0.0, -1.0, math.nan, 1e3])
+def test_vision_max_sigma_m_out_of_range_is_a_one_line_error(sigma: float) -> None:
+    with pytest.raises(ValidationError, match="vision_max_sigma_m"):
+        VisionConfig("on", max_sigma_m=sigma).validate()

@@ -204,6 +204,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "localizer that fits its own heading (radar_localizer yaw_search_deg > 0)"),
     ParamSpec("vision_yaw_sigma_deg", _V.yaw_sigma_deg, "the heading's standard deviation where the "
               "pose gives none", lo=0.01, hi=90.0),
+    ParamSpec("vision_max_sigma_m", _V.max_sigma_m, "a pose whose horizontal standard deviation (its "
+              "covariance's larger axis) exceeds this is not sent to PX4, counted (WARN on "
+              "/diagnostics); honest radar fixes carry 0.01-0.03 m", lo=0.01, hi=100.0),
     # outputs
     ParamSpec("state_rate_hz", 10.0, "VehicleState rate", lo=0.1, hi=100.0),
     ParamSpec("pose_rate_hz", 20.0, "vehicle_pose and attitude rate", lo=0.1, hi=200.0),
@@ -288,7 +291,8 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         height_policy=str(p("height_policy")), safe_altitude_m=f("safe_altitude_m"),
         arm_timeout_s=f("arm_timeout_s"),
         vision=VisionConfig(str(p("vision")), f("vision_max_age_s"), f("vision_origin_alt_m"),
-                            b("vision_carry_forward"), b("vision_yaw"), f("vision_yaw_sigma_deg")))
+                            b("vision_carry_forward"), b("vision_yaw"), f("vision_yaw_sigma_deg"),
+                            f("vision_max_sigma_m")))
     cfg.validate()
     # the node's own settings
     for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):

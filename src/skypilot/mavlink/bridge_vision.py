@@ -4,9 +4,10 @@ At connect (``vision`` not off) the bridge reads EKF2_EV_CTRL, decides whether t
 (``vision.vision_wanted``) and, if so, sends the field's geodetic origin once as
 SET_GPS_GLOBAL_ORIGIN; PX4's GPS_GLOBAL_ORIGIN confirms it (real PX4 sends that only once its
 local position is valid, i.e. after the first vision samples are fused). Each pose offered is
-checked (``vision.check_pose``) and sent, or refused and counted. The stream's state is one
-line for /diagnostics: an ERROR while the last pose was refused as malformed, a WARN while it is
-stale, no pose came for a second, or the origin is unconfirmed.
+checked (``vision.check_pose``, ``vision.check_sigma``) and sent, or refused and counted. The
+stream's state is one line for /diagnostics: an ERROR while the last pose was refused as
+malformed, a WARN while it is stale, a pose was dropped as too uncertain (``vision_max_sigma_m``)
+in the last ``UNCERTAIN_WARN_S``, no pose came for a second, or the origin is unconfirmed.
 """
 
 from __future__ import annotations
@@ -28,8 +29,10 @@ from .vision import (
     VisionPose,
     VisionRefused,
     VisionStale,
+    VisionUncertain,
     carry_forward,
     check_pose,
+    check_sigma,
     odometry_from_pose,
     origin_matches,
     origin_message,
@@ -40,6 +43,7 @@ log = logging.getLogger("skypilot.mavlink.bridge")
 
 SILENT_AFTER_S = 1.0      # no pose for this long while streaming: WARN (PX4 drops vision after 1 s)
 ORIGIN_PATIENCE_S = 15.0  # the origin unconfirmed this long after it was sent: WARN
+UNCERTAIN_WARN_S = 2.0    # a pose dropped as too uncertain within this: WARN (seen at 1 Hz diagnostics)
 
 
 class VisionStream:
@@ -53,6 +57,8 @@ class VisionStream:
         self.origin_sent_at = 0.0
         self.origin_confirmed = False
         self.sent = self.refused = 0
+        self.uncertain = 0         # of the refused: well-formed, above vision_max_sigma_m
+        self.last_uncertain_at = -math.inf
         self.last_refusal = ""
         self.refusal_level = HEALTH_OK
         self.last_sent_at = 0.0
@@ -73,8 +79,11 @@ class VisionStream:
         if not self.wanted:
             return HEALTH_OK, self.reason
         counts = f"{self.sent} poses sent ({self.carried} carried), {self.refused} refused"
+        counts += f" ({self.uncertain} above vision_max_sigma_m)" if self.uncertain else ""
         if self.refusal_level:
             return self.refusal_level, f"vision pose not sent: {self.last_refusal} ({counts})"
+        if now - self.last_uncertain_at < UNCERTAIN_WARN_S:
+            return HEALTH_WARN, f"vision: poses dropped as too uncertain ({counts})"
         if self.sent and now - self.last_sent_at > SILENT_AFTER_S:
             return HEALTH_WARN, f"vision: no pose for {now - self.last_sent_at:.1f} s ({counts})"
         if not self.origin_confirmed and now - self.origin_sent_at > ORIGIN_PATIENCE_S:
@@ -147,11 +156,16 @@ class BridgeVision:
             return Outcome(False, "no link to the autopilot")
         try:
             check_pose(pose, now_s, self.config.vision.max_age_s, self._field_bounds())
+            check_sigma(pose, self.config.vision.max_sigma_m)
         except VisionRefused as exc:
             with self._lock:
                 v.refused += 1
                 v.last_refusal = exc.one_line()
                 v.refusal_level = HEALTH_WARN if isinstance(exc, VisionStale) else HEALTH_ERROR
+                if isinstance(exc, VisionUncertain):
+                    v.uncertain += 1
+                    v.last_uncertain_at = time.monotonic()
+                    v.refusal_level = HEALTH_WARN
             return Outcome(False, v.last_refusal)
         with self._lock:
             v.last_pose = pose

@@ -19,7 +19,10 @@ Pure (no link, no clock of its own). The encoding is the one PX4 9ececfd decodes
   and restamps it now; what is left for ``EKF2_EV_DELAY`` is the link's own delay.
 
 A pose that is not finite, lies far outside the field, has a negative or non-finite variance,
-or is older than ``max_age_s`` is refused (``VisionRefused``, one line saying why).
+or is older than ``max_age_s`` is refused (``VisionRefused``, one line saying why). A well-formed
+pose whose horizontal standard deviation (``horizontal_sigma``: the larger axis of its x/y
+covariance) exceeds ``max_sigma_m`` is the localizer saying it does not know: ``VisionUncertain``,
+never sent (PX4 would fuse it as a fix: its ``EKF2_EVP_NOISE`` floor is a minimum, not a gate).
 """
 
 from __future__ import annotations
@@ -53,6 +56,10 @@ class VisionStale(VisionRefused):
     """A well-formed pose too old (or too far ahead) to send."""
 
 
+class VisionUncertain(VisionRefused):
+    """A well-formed pose the localizer itself gives a horizontal sigma above ``max_sigma_m``."""
+
+
 @dataclass(frozen=True)
 class VisionConfig:
     mode: str = "off"          # off | auto (when PX4 fuses vision position) | on
@@ -61,6 +68,10 @@ class VisionConfig:
     carry_forward: bool = True  # move a pose by PX4's displacement since its stamp (``carry_forward``)
     yaw: bool = False          # send the pose's heading too (a localizer that fits it)
     yaw_sigma_deg: float = 1.0  # its standard deviation where the pose gives none
+    # a pose less sure than this (horizontal sigma, m) is not sent: honest radar fixes carry
+    # 0.01-0.03 m, their error against SIH's truth is p95 0.05 m at the scan and 0.10-0.17 m on
+    # arrival (s15 v12, v15); at a one-sided landing stop half the fixes carried 20 m (s15 w4)
+    max_sigma_m: float = 0.3
 
     def validate(self) -> None:
         if self.mode not in VISION_MODES:
@@ -68,6 +79,7 @@ class VisionConfig:
         check_number("vision_max_age_s", self.max_age_s, 0.01, 10.0)
         check_number("vision_origin_alt_m", self.origin_alt_m, -500.0, 9000.0)
         check_number("vision_yaw_sigma_deg", self.yaw_sigma_deg, 0.01, 90.0)
+        check_number("vision_max_sigma_m", self.max_sigma_m, 0.01, 100.0)
 
 
 @dataclass(frozen=True)
@@ -150,6 +162,20 @@ def check_pose(pose: VisionPose, now_s: float, max_age_s: float, bounds: FieldBo
         raise VisionStale(f"pose stamped {-age:.2f} s in the future")
     if math.isfinite(pose.yaw) and abs(pose.yaw) > 2 * math.pi or math.isinf(pose.yaw):
         raise VisionRefused(f"pose yaw {pose.yaw} rad is out of range")
+
+
+def horizontal_sigma(var_x: float, var_y: float, cov_xy: float) -> float:
+    """The standard deviation along the x/y covariance's least certain axis (m): the square root
+    of its larger eigenvalue (NaN for a non-finite covariance)."""
+    half_trace, half_diff = (var_x + var_y) / 2, (var_x - var_y) / 2
+    return math.sqrt(max(half_trace + math.hypot(half_diff, cov_xy), 0.0))
+
+
+def check_sigma(pose: VisionPose, max_sigma_m: float) -> None:
+    """VisionUncertain where a checked pose's horizontal sigma exceeds ``max_sigma_m``."""
+    sigma = horizontal_sigma(pose.var_x, pose.var_y, pose.cov_xy)
+    if not sigma <= max_sigma_m:
+        raise VisionUncertain(f"pose sigma {sigma:.3g} m above vision_max_sigma_m {max_sigma_m:g}")
 
 
 def yaw_quaternion_ned(yaw_enu: float) -> tuple[float, float, float, float]:
