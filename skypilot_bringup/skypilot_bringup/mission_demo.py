@@ -1,9 +1,10 @@
 """mission_demo: a whole simulated coverage mission through the real graph.
 
-Everything that would run on the Jetson runs here, in one process over real Fast DDS:
-coverage_mapper, planner, radar_localizer and mavlink_bridge, plus radar_sim (ray-cast scans
-from the vehicle's pose) standing in for the radar. The autopilot is ``skypilot.sim.vehicle``,
-which speaks PX4's side of MAVLink over UDP on loopback (PX4 SITL cannot be built here).
+Everything that would run on the Jetson runs here over real Fast DDS: coverage_mapper, planner
+and mavlink_bridge in this process, radar_localizer and radar_sim (ray-cast scans from the
+vehicle's pose, standing in for the radar) in a process of their own (``sensor_process``). The
+autopilot is ``skypilot.sim.vehicle``, which speaks PX4's side of MAVLink over UDP on loopback,
+or (``--autopilot``) an external PX4.
 
 The mission is one CoverageSearch goal to coverage_executive, the same action an operator
 sends to the launched graph: the executive (``skypilot.executive.MissionRun``) takes off, flies
@@ -63,6 +64,7 @@ from skypilot_bringup.mission_report import (
     print_summary,
     write_outputs,
 )
+from skypilot_bringup.sensor_process import SensorRecords
 
 # The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the
 # same plans (``skypilot regress``; the bag's stored planner parameters carry it). A c2 = 0
@@ -116,23 +118,24 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     rclpy.init()
     demo = DemoGraph.build(s, grid, autopilot or _client_url(sim), start_xy)
     flight = Flight(t0=time.monotonic())
+    records = SensorRecords()
     try:
         _fly(demo, flight, s, grid, sim, start_xy)
     except KeyboardInterrupt:
         flight.interrupted = True
         raise
     finally:
-        demo.close(flight.goal, flight.interrupted)
+        records = demo.close(flight.goal, flight.interrupted)
         if sim is not None:
             sim.stop()
         if demo.recorder is not None:
             demo.recorder.close(grid, map_yaml, s.recorded())
     mission_no_fly = demo.planner.session.no_fly()  # configured and the instruction's, as the planner understood them
-    report = _report(demo, flight, s, grid, world, sim, mission_no_fly)
+    report = _report(demo, records, flight, s, grid, world, sim, mission_no_fly)
     if out_dir is not None:
         write_outputs(out_dir, report, FlownField(
             grid, world, mission_no_fly, unmapped, demo.mapper.detection_log,
-            track=[(x, y) for _stamp, x, y in demo.radar_sim.cast_poses], spec=demo.planner.session.spec),
+            track=[(x, y) for _stamp, x, y in records.cast_poses], spec=demo.planner.session.spec),
             map_yaml, start, instruction)
     return report
 
@@ -238,22 +241,23 @@ def _watch(demo: DemoGraph, flight: Flight, s: MissionSettings, sim: SimVehicle 
     assert flight.goal is not None
     bar = tqdm(total=100, desc="coverage", unit="%", disable=s.quiet, leave=False)
     deadline = flight.t0 + s.timeout_s + 60.0 + s.command_wait_s  # the goal's own timeout, its landing, a margin
-    localizer, watch = demo.localizer, flight.watch
+    fixes, watch = demo.probe.fixes, flight.watch
     while not flight.goal.done():
         if time.monotonic() > deadline:
             raise TimeoutError(f"no result from coverage_search {s.timeout_s:.0f} s after the goal's timeout")
+        demo.sensors.check()  # a dead localizer is the demo's error, not a silent stall
         bar.n = int(100 * watch.covered / max(1, watch.required))
         bar.refresh()
         where = vehicle_enu(sim, demo.operator, *start_xy) if watch.covering() else None
-        if localizer.prior is not None and where is not None:
-            flight.worst_error = max(flight.worst_error,
-                                     math.hypot(localizer.prior[0] - where[0], localizer.prior[1] - where[1]))
+        if fixes and where is not None:
+            _arrival, _stamp, x, y = fixes[-1]
+            flight.worst_error = max(flight.worst_error, math.hypot(x - where[0], y - where[1]))
         time.sleep(0.05)
     bar.close()
 
 
-def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, world: GridMap,
-            sim: SimVehicle | None, mission_no_fly: frozenset[Cell]) -> MissionReport:
+def _report(demo: DemoGraph, records: SensorRecords, flight: Flight, s: MissionSettings, grid: GridMap,
+            world: GridMap, sim: SimVehicle | None, mission_no_fly: frozenset[Cell]) -> MissionReport:
     mapper = demo.mapper
     trajectory = list(mapper.tracker.trajectory) if mapper.tracker else []
     metrics = evaluate_trajectory(grid, trajectory) if trajectory else None
@@ -262,8 +266,8 @@ def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, 
     collisions = sim.collisions if sim is not None else sum(1 for c in trajectory if not world.is_free(c))
     no_fly_entries = sum(1 for c in trajectory if c in mission_no_fly)
     truth: dict = {}
-    if demo.truth is not None and demo.probe is not None:
-        entries, truth = judged_by_truth(list(demo.truth.track), list(demo.probe.fixes), list(demo.probe.estimates),
+    if s.vision:
+        entries, truth = judged_by_truth(records.truth_track, list(demo.probe.fixes), list(demo.probe.estimates),
                                          world, mission_no_fly)
         collisions, no_fly_entries = entries.obstacle, entries.no_fly
     reach_cr = reachable_coverage_rate(world, trajectory, s.start, mission_no_fly) if trajectory else 0.0
@@ -283,7 +287,7 @@ def _report(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, 
         reachable_coverage_rate=reach_cr,
         detections=[o.as_dict() for o in unmapped_outcomes(s.unmapped, mapper.detection_log, trajectory)],
         map_obstacle_entries=mapper.tracker.obstacle_entries if mapper.tracker else 0,
-        fix_error_m=fix_errors(demo.localizer.fix_log, demo.radar_sim.cast_poses),
+        fix_error_m=fix_errors(records.fix_log, records.cast_poses),
         flight_s=flight_s, s_per_cell=flight_s / max(1, len(trajectory) - 1) if flight_s else 0.0,
         autopilot=s.autopilot, ended=flight.ended)
 

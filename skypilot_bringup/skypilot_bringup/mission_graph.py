@@ -1,9 +1,12 @@
 """The graph ``mission_demo`` flies: every node that would run on the Jetson, the executive, the
-demo's operator, and (when asked) the recorder and the live view, spun by one executor.
+demo's operator, and (when asked) the recorder and the live view, spun by one executor; the
+sensing (radar_sim, radar_localizer, with vision sih_truth) in a process of its own
+(``sensor_process``: a localizer that waits for the interpreter sends PX4 late poses).
 
 ``MissionSettings`` is what the demo was asked to fly; ``DemoGraph.build`` starts the graph for
 it on a vehicle at ``url``, ``DemoGraph.close`` takes it down (a goal still running is cancelled
-first, so the executive holds then lands the vehicle).
+first, so the executive holds then lands the vehicle; the sensors stop after it) and hands
+back the sensor process's records.
 """
 
 from __future__ import annotations
@@ -18,9 +21,6 @@ import rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
-from skypilot_localization.radar_localizer_node import RadarLocalizerNode
-from skypilot_localization.radar_sim_node import RadarSimNode
-from skypilot_localization.sih_truth_node import SihTruthNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_view.demo_view import DemoView
@@ -31,6 +31,7 @@ from skypilot_bringup.coverage_executive import CoverageExecutiveNode
 from skypilot_bringup.graph_executor import DrainingExecutor
 from skypilot_bringup.mission_operator import GoalRun, Operator
 from skypilot_bringup.mission_recorder import MissionRecorder
+from skypilot_bringup.sensor_process import Overrides, SensorProcess, SensorRecords, SensorSpec
 from skypilot_bringup.vision_probe import VisionProbe
 
 
@@ -83,76 +84,103 @@ class MissionSettings:
 class DemoGraph:
     mapper: CoverageMapperNode
     planner: PlannerNode
-    radar_sim: RadarSimNode
-    localizer: RadarLocalizerNode
     bridge: MavlinkBridgeNode
+    sensors: SensorProcess  # radar_sim, radar_localizer (and sih_truth) in their own process
     executive: CoverageExecutiveNode
     operator: Operator
     viewer: DemoView | None
     recorder: MissionRecorder | None
     executor: DrainingExecutor
     spinner: threading.Thread
-    truth: SihTruthNode | None = None  # --vision: SIH's truth, and what PX4 flew on against it
-    probe: VisionProbe | None = None
+    probe: VisionProbe  # every localizer pose and PX4 estimate, as they arrive here
 
     @property
     def nodes(self) -> list[Node]:
-        """The onboard nodes (what the recorder records), in the order the bag stores them."""
-        return [self.mapper, self.planner, self.radar_sim, self.localizer, self.bridge]
+        """The onboard nodes of this process (what the recorder records, with the sensors')."""
+        return [self.mapper, self.planner, self.bridge]
 
     @classmethod
     def build(cls, s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[float, float]) -> DemoGraph:
-        """Create the nodes (after ``rclpy.init()``) and spin them on a thread of their own."""
-        onboard = _onboard_nodes(s, grid, url, start_xy)
+        """Start the sensor process, create the nodes (after ``rclpy.init()``) and spin them on a
+        thread of their own."""
+        sensors = SensorProcess.start(_sensor_spec(s, start_xy))
+        try:
+            onboard = _onboard_nodes(s, grid, url)
+        except BaseException:
+            sensors.stop()
+            raise
         nodes: list[Node] = list(onboard)
-        # SIH's ground is SIH_LOC_H0 (the node's default); the simulated PX4's, its home's altitude
-        ground = [] if s.autopilot else [Parameter("ground_alt_m", value=PX4_SITL_HOME.alt_m)]
-        truth = SihTruthNode(namespace=s.namespace, parameter_overrides=[
-            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg), Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg),
-            Parameter("port", value=s.truth_port), *ground]) if s.vision else None
-        probe = VisionProbe(namespace=s.namespace) if s.vision else None
+        probe = VisionProbe(namespace=s.namespace)
         operator = Operator(namespace=s.namespace)
         viewer = DemoView(s.namespace) if s.view else None
         # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
-        recorder = MissionRecorder(s.out_dir / "bag", nodes, s.record) if s.record and s.out_dir is not None else None
+        recorder = MissionRecorder(s.out_dir / "bag", nodes, s.record,
+                                   elsewhere=(sensors.graph.topics, sensors.graph.parameters)) \
+            if s.record and s.out_dir is not None else None
         executive = CoverageExecutiveNode(namespace=s.namespace, parameter_overrides=[
             Parameter("link_wait_s", value=s.link_wait_s), Parameter("service_timeout_s", value=s.command_wait_s),
             Parameter("default_timeout_s", value=s.timeout_s),
             Parameter("default_instruction", value="")])  # a goal without one keeps the planner's
         executor = DrainingExecutor(num_threads=6)
-        graph = [*nodes, executive, operator, *([recorder.node] if recorder else []), *([viewer.node] if viewer else []),
-                 *([truth, probe] if truth and probe else [])]
+        graph = [*nodes, executive, operator, probe, *([recorder.node] if recorder else []),
+                 *([viewer.node] if viewer else [])]
         for node in graph:
             executor.add_node(node)
         spinner = threading.Thread(target=executor.spin, daemon=True)
         spinner.start()
-        return cls(*onboard, executive, operator, viewer, recorder, executor, spinner, truth, probe)
+        return cls(*onboard, sensors, executive, operator, viewer, recorder, executor, spinner, probe)
 
-    def close(self, goal: GoalRun | None, interrupted: bool) -> None:
+    def close(self, goal: GoalRun | None, interrupted: bool) -> SensorRecords:
         """Take the graph down: a goal still running is cancelled first, unless Ctrl-C shut
-        the context down (no cancel gets through then: the bridge lands as it goes down)."""
+        the context down (no cancel gets through then: the bridge lands as it goes down); the
+        sensor process last (PX4 on vision flies on its poses to the end)."""
         if goal is not None and not interrupted:
             goal.cancel_unless_done(timeout_s=30.0)
         # callbacks in flight (a scan being matched) finish before their nodes' handles go
         self.executor.shutdown(timeout_sec=5.0)
         self.spinner.join(timeout=5.0)
         self.operator.action.destroy()
-        graph = [*self.nodes, self.executive, self.operator, *([self.recorder.node] if self.recorder else []),
-                 *([self.viewer.node] if self.viewer else []), *([self.truth, self.probe] if self.truth and self.probe else [])]
+        graph = [*self.nodes, self.executive, self.operator, self.probe, *([self.recorder.node] if self.recorder else []),
+                 *([self.viewer.node] if self.viewer else [])]
         for node in graph:
             if self.viewer is None or node is not self.viewer.node:  # the view closes its own
                 node.destroy_node()
         if self.viewer is not None:
             self.viewer.close()
         rclpy.try_shutdown()
+        return self.sensors.stop()
 
 
-Onboard = tuple[CoverageMapperNode, PlannerNode, RadarSimNode, RadarLocalizerNode, MavlinkBridgeNode]
+Onboard = tuple[CoverageMapperNode, PlannerNode, MavlinkBridgeNode]
 
 
-def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[float, float]) -> Onboard:
-    """coverage_mapper, planner, radar_sim, radar_localizer and mavlink_bridge, as launched."""
+def _sensor_spec(s: MissionSettings, start_xy: tuple[float, float]) -> SensorSpec:
+    """radar_sim, radar_localizer and (vision) sih_truth, as launched."""
     sx, sy = start_xy
+    radar: Overrides = (
+        # with vision 10 Hz (PX4 starts EV fusion on gaps < 200 ms): at 20 Hz the one-process
+        # graph on a loaded 2-core machine queued the scans, the pose 238 ms late p50 (SIH v7)
+        ("map_yaml", s.map_yaml), ("rate_hz", 10.0 if s.vision else 20.0),
+        ("pose_topic", "sim_truth_pose" if s.vision else "vehicle_pose"),
+        ("unmapped_cells", [v for c in s.unmapped for v in c] or [-1, -1]))
+    localizer: Overrides = (
+        ("initial_x", sx), ("initial_y", sy), ("max_speed_m_s", s.speed * s.time_scale),
+        # with vision PX4's estimate IS the localizer's pose: a measurement seeded from it would
+        # follow its own error (and, before PX4 fuses the first pose, PX4 has no position at all)
+        ("prior_topic", "" if s.vision else "vehicle_pose"),
+        # the scan is of the true heading; PX4's can be 13-16 deg off with GNSS off (SIH)
+        ("yaw_search_deg", 16.0 if s.vision else 0.0),
+        # PX4 takes each pose as of its arrival: a fix of a queued scan is a fix of the past
+        ("scan_queue_depth", 1 if s.vision else 5))
+    # SIH's ground is SIH_LOC_H0 (the node's default); the simulated PX4's, its home's altitude
+    ground: Overrides = () if s.autopilot else (("ground_alt_m", PX4_SITL_HOME.alt_m),)
+    truth: Overrides = (("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),
+                        ("port", s.truth_port), *ground)
+    return SensorSpec(s.namespace, radar, localizer, truth if s.vision else None)
+
+
+def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str) -> Onboard:
+    """coverage_mapper, planner and mavlink_bridge, as launched."""
     flat_no_fly = [v for c in sorted(s.no_fly) for v in c] or [-1, -1]
     ns = s.namespace
     return (
@@ -162,22 +190,6 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[
                                                        Parameter("planner", value=s.planner),
                                                        Parameter("search_nodes", value=s.search_nodes),
                                                        Parameter("model_dir", value=s.model_dir)]),
-        RadarSimNode(namespace=ns, parameter_overrides=[
-            # with vision 10 Hz (PX4 starts EV fusion on gaps < 200 ms): at 20 Hz the one-process
-            # graph on a loaded 2-core machine queued the scans, the pose 238 ms late p50 (SIH v7)
-            Parameter("map_yaml", value=s.map_yaml), Parameter("rate_hz", value=10.0 if s.vision else 20.0),
-            Parameter("pose_topic", value="sim_truth_pose" if s.vision else "vehicle_pose"),
-            Parameter("unmapped_cells", value=[v for c in s.unmapped for v in c] or [-1, -1])]),
-        RadarLocalizerNode(namespace=ns, parameter_overrides=[
-            Parameter("initial_x", value=sx), Parameter("initial_y", value=sy),
-            Parameter("max_speed_m_s", value=s.speed * s.time_scale),
-            # with vision PX4's estimate IS the localizer's pose: a measurement seeded from it would
-            # follow its own error (and, before PX4 fuses the first pose, PX4 has no position at all)
-            Parameter("prior_topic", value="" if s.vision else "vehicle_pose"),
-            # the scan is of the true heading; PX4's can be 13-16 deg off with GNSS off (SIH)
-            Parameter("yaw_search_deg", value=16.0 if s.vision else 0.0),
-            # PX4 takes each pose as of its arrival: a fix of a queued scan is a fix of the past
-            Parameter("scan_queue_depth", value=1 if s.vision else 5)]),
         MavlinkBridgeNode(namespace=ns, parameter_overrides=[
             Parameter("url", value=url), Parameter("link_mode", value=s.link_mode),
             *([Parameter("vision", value="on")] if s.vision else []),

@@ -93,11 +93,16 @@ class MissionRecorder:
     """Records ``graph_topics(nodes)`` to ``path`` from its own node; ``close`` stores the
     configuration (map, each node's parameters, ``mission``) in the bag's metadata."""
 
-    def __init__(self, path: Path, nodes: list[Node], storage: str = "mcap", **node_kwargs: Any) -> None:
+    def __init__(self, path: Path, nodes: list[Node], storage: str = "mcap", *,
+                 elsewhere: tuple[dict[str, str], dict[str, dict[str, Any]]] | None = None, **node_kwargs: Any) -> None:
+        """``elsewhere``: the topics and parameters of nodes in another process (the demo's
+        sensor process), recorded as if they were among ``nodes``."""
         self.path = Path(path)
         _remove_previous(self.path)
-        self.topics = graph_topics(nodes)
-        self.parameters = {n.get_name(): node_parameters(n) for n in nodes}  # now: nodes die before close()
+        elsewhere = elsewhere or ({}, {})
+        self.topics = dict(sorted((graph_topics(nodes) | elsewhere[0]).items()))
+        # now: nodes die before close()
+        self.parameters = {n.get_name(): node_parameters(n) for n in nodes} | elsewhere[1]
         if storage not in ("mcap", "sqlite3"):
             raise BagError(f"storage must be mcap or sqlite3, got {storage!r}")
         self.node = Node("mission_recorder", **node_kwargs)
