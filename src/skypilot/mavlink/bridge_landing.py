@@ -6,7 +6,9 @@ PX4 SIH (``stopping``). Before the land, in OFFBOARD, the walk is ended on the n
 the run it flies that the vehicle can still make inside a cell of the plan (the stop bound of
 ``offboard.walk``; the vehicle's own cell when it is slow enough); in AUTO.MISSION PX4 is told
 to hold. Then the bridge waits, at most ``land_settle_s`` in all, for the vehicle to be still
-(``StillTest``), logs how it went, and the caller commands the land.
+(``StillTest``), logs how it went, and the caller commands the land. On vision, a stop in a cell
+where the localizer's poses were poor goes first, in OFFBOARD, back along the cells flown to the
+nearest good one (``vision_cells``), and stops there: PX4 lands on those poses.
 """
 
 from __future__ import annotations
@@ -16,9 +18,10 @@ import math
 import time
 from collections.abc import Callable
 
-from .bridge_types import BridgeConfig
+from .bridge_types import BridgeConfig, Outcome
+from .bridge_vision import VisionStream
 from .commands import CommandClient
-from .frames import LocalFrameLink
+from .frames import LocalFrameLink, cell_to_enu, enu_to_cell
 from .legs import room_in_cell
 from .link import MavLink
 from .offboard import OffboardStreamer, lag_behind
@@ -49,6 +52,8 @@ class BridgeLanding:
     commands: CommandClient
     link: MavLink
     _stop_room: Callable[[tuple[float, float], tuple[float, float]], tuple[float, float, bool]]  # BridgePlans'
+    vision: VisionStream
+    _engage_offboard: Callable[..., Outcome]  # VehicleBridge's
 
     def _stop_before_land(self) -> None:
         """Bring an airborne vehicle to a stop before a land (module docstring). Returns once
@@ -65,6 +70,30 @@ class BridgeLanding:
             res = self.commands.set_mode("hold")  # PX4 brakes and holds where it stops
             log.info("land: holding first to stop (%s)", res.describe())
         self._wait_still(t0, stop)
+        self._retreat_for_vision()
+
+    def _retreat_for_vision(self) -> None:
+        """On vision, stopped in a cell whose poses were poor: back along the cells flown to the
+        nearest good one (``VisionCells.retreat_path``), in OFFBOARD, stopping on each centre."""
+        frame, pos = self._frame, self._pos_ned
+        if not self.vision.wanted or frame is None or pos is None or not self._airborne():
+            return
+        lim = self.config.limits
+        enu = frame.local_ned_to_enu(*pos)
+        here = enu_to_cell(enu[0], enu[1], lim.resolution, lim.origin)
+        path = self.vision.cells.retreat_path(here, time.monotonic())
+        if not path:
+            return
+        if not (mode_name(self._custom_mode) == "OFFBOARD" and self.offboard.streaming):
+            res = self._engage_offboard()
+            if not res.ok:
+                log.warning("land: the poses in %s were poor, but %s: landing here", here, res.message)
+                return
+        log.warning("land: the poses in %s were poor; back through %s first", here, path)
+        for cell in path:
+            target = frame.enu_to_local_ned(*cell_to_enu(cell, lim.resolution, lim.origin), enu[2])
+            self.offboard.set_target(target)
+            self._wait_still(time.monotonic(), target, f"land (back to {cell})", "on")
 
     def _airborne(self) -> bool:
         return (self._armed and self.link.connected and self._pos_ned is not None

@@ -20,7 +20,7 @@ import time
 from collections import deque
 
 from .bridge_types import HEALTH_ERROR, HEALTH_OK, HEALTH_WARN, BridgeConfig, Outcome
-from .frames import GeoPoint
+from .frames import GeoPoint, enu_to_cell
 from .link import MavLink
 from .params import read_param
 from .vision import (
@@ -38,6 +38,7 @@ from .vision import (
     origin_message,
     vision_wanted,
 )
+from .vision_cells import VisionCells
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
@@ -66,6 +67,7 @@ class VisionStream:
         self.track = Track()  # PX4's own position by wall-clock time (carry_forward)
         self.carried = 0      # poses moved to the send instant
         self.last_pose: VisionPose | None = None  # the last pose accepted, as the localizer made it
+        self.cells = VisionCells()  # where the poses were good (monotonic clock): the landing spot
 
     def age_words(self) -> str:
         if not self.ages:
@@ -166,6 +168,7 @@ class BridgeVision:
                     v.uncertain += 1
                     v.last_uncertain_at = time.monotonic()
                     v.refusal_level = HEALTH_WARN
+                    v.cells.dropped(self._pose_cell(pose))
             return Outcome(False, v.last_refusal)
         with self._lock:
             v.last_pose = pose
@@ -173,6 +176,10 @@ class BridgeVision:
             v.refusal_level, v.last_refusal = HEALTH_OK, ""
         self._send_pose(pose, now_s)
         return Outcome(True, "sent")
+
+    def _pose_cell(self, pose: VisionPose) -> tuple[int, int]:
+        lim = self.config.limits
+        return enu_to_cell(pose.x, pose.y, lim.resolution, lim.origin)
 
     def _field_bounds(self) -> FieldBounds:
         lim = self.config.limits
@@ -196,4 +203,5 @@ class BridgeVision:
             v.sent += 1
             v.last_sent_at = time.monotonic()
             v.carried += sent is not pose
+            v.cells.sent(self._pose_cell(pose), v.last_sent_at)
         return True

@@ -1,0 +1,80 @@
+"""A land on vision comes down where the localizer's poses were good (bridge_landing
+``_retreat_for_vision``, mavlink/vision_cells.py), against the simulated PX4 on a real UDP
+MAVLink link with GPS off: PX4 SIH s15 w4 / v15 landed at the demo's end in (0, 1), where a
+quarter of the poses carried 400 m^2 or none came, and PX4's estimate left the truth 1.2-17 m."""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+
+import pytest
+from test_mavlink_support import start_bridge, start_sim, wait_until
+
+from skypilot.mavlink.frames import FieldFrame, GeoPoint
+from skypilot.mavlink.vision import VisionConfig, VisionPose
+from skypilot.sim.sim_config import PX4_SITL_HOME
+
+FIELD = FieldFrame(geo_origin=PX4_SITL_HOME)
+GPS_OFF = {"EKF2_GPS_CTRL": 0.0, "EKF2_EV_CTRL": 1.0, "EKF2_EV_DELAY": 10.0, "EKF2_HGT_REF": 2.0,
+           "EKF2_RNG_CTRL": 2.0, "EKF2_EVP_NOISE": 0.05}
+PLAN = [(0, 0), (1, 0), (2, 0)]
+POOR = (2, 0)  # the plan's last cell: the localizer is unsure there
+
+
+class TruthPoses:
+    """The localizer's stand-in at 10 Hz: the simulated vehicle's truth in field ENU, with a
+    variance of 400 m^2 (one side seen) while it is in ``POOR``."""
+
+    def __init__(self, sim, bridge) -> None:
+        self.sim, self.bridge, self.stop = sim, bridge, threading.Event()
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def enu(self) -> tuple[float, float]:
+        north, east, _ = self.sim.snapshot()["truth_ned"]
+        off_n, off_e = self.sim._origin_offset  # the global origin in the vehicle's local NED
+        return east - off_e, north - off_n
+
+    def _run(self) -> None:
+        while not self.stop.wait(0.1):
+            x, y = self.enu()
+            var = 400.0 if FIELD.enu_to_cell(x, y) == POOR else 1e-3
+            now = time.time()
+            self.bridge.send_vision(VisionPose(x, y, 0.0, var, var, 0.0, now), now)
+
+    def close(self) -> None:
+        self.stop.set()
+        self.thread.join(2.0)
+
+
+@pytest.mark.parametrize("link_mode", ["offboard", "mission"])
+def test_a_land_where_the_poses_were_poor_comes_down_in_the_last_good_cell(link_mode: str, caplog) -> None:
+    lat, lon = FIELD.enu_to_geo(1.0, 1.0)  # home at cell (0, 0)'s centre
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, estimator_startup_s=0.0, params=GPS_OFF,
+                    home=GeoPoint(lat, lon, PX4_SITL_HOME.alt_m))
+    bridge = start_bridge(sim, link_mode, param_check="off", offboard_warmup_s=1.0, altitude_m=1.5,
+                          limits={"max_speed_m_s": 2.0}, origin_lat=PX4_SITL_HOME.lat_deg,
+                          origin_lon=PX4_SITL_HOME.lon_deg, vision=VisionConfig("on"))
+    poses = TruthPoses(sim, bridge)
+    track: list[tuple[float, float]] = []
+    try:
+        assert wait_until(lambda: bridge.position_enu() is not None, 15.0), bridge.status().vision
+        assert bridge.submit_plan(PLAN).ok
+        assert bridge.start().ok
+        assert wait_until(lambda: bridge.status().cells_reached == len(PLAN), 60.0), bridge.status()
+        assert wait_until(lambda: FIELD.enu_to_cell(*poses.enu()) == POOR and bridge.vision.uncertain > 3, 20.0)
+        with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
+            out = bridge.land()
+        assert out.ok, out.message
+        assert wait_until(lambda: track.append(poses.enu()) or not sim.snapshot()["armed"], 60.0)
+        down = track[-1]
+        assert FIELD.enu_to_cell(*down) == (1, 0), down  # the old bridge: landed in (2, 0)
+        assert math.dist(down, FIELD.cell_to_enu((1, 0))) < 0.5, down
+        assert "land: the poses in (2, 0) were poor; back through [(1, 0)] first" in caplog.text
+    finally:
+        poses.close()
+        bridge.close()
+        sim.stop()
