@@ -342,12 +342,16 @@ def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_s
         bridge = g.add(rclpy.create_node("mavlink_bridge", namespace="skypilot", context=g.context))
         pub = bridge.create_publisher(VehicleState, "vehicle_state", RELIABLE)
         sent: list[float] = []
+        silent, sending = threading.Event(), threading.Lock()
 
         def publish() -> None:
-            pub.publish(VehicleState(connected=True, flight_mode="OFFBOARD", armed=True, bridge_state="flying"))
-            sent.append(time.monotonic())
+            with sending:
+                if silent.is_set():
+                    return
+                pub.publish(VehicleState(connected=True, flight_mode="OFFBOARD", armed=True, bridge_state="flying"))
+                sent.append(time.monotonic())
 
-        timer = bridge.create_timer(0.1, publish)
+        bridge.create_timer(0.1, publish)
         g.start()
         assert wait(lambda: (v := node.vehicle()) is not None and v.fresh, 10.0), "no vehicle_state arrived"
         polls: list[tuple[float, bool]] = []
@@ -371,7 +375,10 @@ def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_s
         assert stale == [], f"judged stale after the process's own stall, at +{stale} s after it"
         # a bridge that really stops publishing is still judged silent: not before state_timeout_s,
         # and within it plus the bounded grace (skypilot.silence.GRACE_S) and this machine's slack
-        timer.cancel()
+        # (a flag, not timer.cancel(): a timer cancelled from this thread while the executor's
+        # thread takes it ends that thread's spin, "failed to call timer: timer is canceled")
+        with sending:
+            silent.set()
         last = sent[-1]
         assert wait(lambda: any(not fresh for t, fresh in polls if t > last), 2.0 + 3.0 + 10.0), \
             "a silent bridge was never judged stale"
