@@ -6,10 +6,13 @@ from __future__ import annotations
 
 import logging
 import math
+import types
 
 import pytest
 from test_mavlink_support import start_bridge, start_sim, wait_until
 
+from skypilot.mavlink import BridgeConfig
+from skypilot.mavlink.bridge_landing import BridgeLanding
 from skypilot.mavlink.legs import cells_beyond, inset_stop, overshoot_leaves, stop_margin
 from skypilot.mavlink.offboard import OffboardConfig, stop_speed, walk
 from skypilot.mavlink.stopping import StillConfig, StillTest, StopCandidate, stop_choice
@@ -193,3 +196,39 @@ def test_at_the_plans_end_px4s_hold_comes_once_the_vehicle_is_still(settle_s, ca
     finally:
         bridge.close()
         sim.stop()
+
+
+class _Hovering(BridgeLanding):
+    """The landing mixin alone: a vehicle whose positions come from ``path`` (one per poll)."""
+
+    def __init__(self, path) -> None:
+        self.config = BridgeConfig(land_settle_s=8.0)
+        self.offboard = types.SimpleNamespace(streaming=False, setpoint=None)  # type: ignore[assignment]
+        self.link = types.SimpleNamespace(connected=True)  # type: ignore[assignment]
+        self._armed, self._landed_state, self._stops = True, 0, 0
+        self._path = iter(path)
+        self._pos_ned = next(self._path)
+
+    def step(self, _dt: float) -> None:
+        self._pos_ned = next(self._path, self._pos_ned)
+
+
+def test_the_wait_for_stillness_runs_on_the_clock_it_is_given(caplog):
+    # a drifting vehicle (0.2 m a poll) is never still: the wait ends at land_settle_s of the
+    # given clock (8 s in 161 polls of 0.05 s), not of the wall clock (the test takes no 8 s)
+    t = [0.0]
+    drifting = _Hovering([(0.2 * i, 0.0, -0.8) for i in range(1000)])
+
+    def sleep(dt: float) -> None:
+        t[0] += dt
+        drifting.step(dt)
+
+    with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
+        drifting._wait_still(0.0, None, clock=lambda: t[0], sleep=sleep)
+    assert t[0] == pytest.approx(8.0, abs=0.06)
+    assert "land: not still after 8 s" in caplog.text
+    t[0] = 0.0
+    still = _Hovering([(1.0, 1.0, -0.8)])
+    with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
+        still._wait_still(0.0, None, clock=lambda: t[0], sleep=sleep)
+    assert t[0] == pytest.approx(1.0, abs=0.06) and "the vehicle is still after 1.0 s" in caplog.text

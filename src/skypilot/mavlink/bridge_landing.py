@@ -138,15 +138,17 @@ class BridgeLanding:
         if self.config.land_settle_s > 0 and self._airborne() and self.offboard.streaming:
             self._wait_still(time.monotonic(), self.offboard.target, "plan complete", "holding")
 
-    def _wait_still(self, t0: float, stop: Ned | None, what: str = "land", then: str = "landing") -> None:
-        """Wait (bounded by ``land_settle_s`` from ``t0``) until the vehicle is still and, with a
-        ``stop``, the setpoint is on it; log the outcome either way."""
+    def _wait_still(self, t0: float, stop: Ned | None, what: str = "land", then: str = "landing",
+                    clock: Callable[[], float] = time.monotonic,
+                    sleep: Callable[[float], None] = time.sleep) -> None:
+        """Wait (bounded by ``land_settle_s`` from ``t0``, on ``clock``) until the vehicle is
+        still and, with a ``stop``, the setpoint is on it; log the outcome either way."""
         since, deadline = self._stops, t0 + self.config.land_settle_s
         test = StillTest(StillConfig())
         streaming = self.offboard.streaming
         ended = ""
         while not ended:
-            now, pos = time.monotonic(), self._pos_ned
+            now, pos = clock(), self._pos_ned
             if pos is not None and test.still(now, pos) and (stop is None or self.offboard.setpoint == stop):
                 log.info("%s: the vehicle is still after %.1f s (within %.2f m for %.1f s); %s",
                          what, now - t0, test.drift_m(), test.config.window_s, then)
@@ -156,6 +158,6 @@ class BridgeLanding:
                      "the vehicle is down or the link lost" if not self._airborne() else
                      f"not still after {self.config.land_settle_s:g} s" if now >= deadline else "")
             if not ended:
-                time.sleep(0.05)
+                sleep(0.05)
         log.warning("%s: %s (moved %.2f m in the last %.1f s); %s now", what, ended,
                     test.drift_m(), test.config.window_s, then)
