@@ -13,6 +13,7 @@ from skypilot.instruction.errors import (
     UnsafeInstructionError,
 )
 from skypilot.instruction.lexicon import Cat, It
+from skypilot.instruction.lexicon_homophones import fold_homophones
 from skypilot.instruction.phrases import (
     _apply_scopes,
     _apply_swaps,
@@ -78,6 +79,8 @@ def parse_instruction(
     clean = sanitize(text)
     check_unsafe(clean)
     toks, notes = _correct_typos(clean, tokenize(clean))
+    toks, heard = fold_homophones(clean, toks)  # dictated: "row for", "the top write quarter"
+    notes += heard
     toks, spoken = fold_spoken_numbers(clean, toks, width, height)  # "column one five": 15
     notes += spoken
     toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."

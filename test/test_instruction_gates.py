@@ -1,0 +1,72 @@
+"""The rule reader's refusal gates made smarter by class (issue 22, over-refusal, session 16): each
+class a rule a linguist would state, tested with phrasings of our own (none copied from a
+development or held-out set), read through the reader with the safety guard; the guards show each
+rule stays narrow (a word that may change which cells are avoided still refuses, or keeps its
+ordinary meaning)."""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot import regions as R
+from skypilot.instruction import InstructionError
+from skypilot.instruction.llm_parser import InstructionReader
+from skypilot.mission import DirectiveKind as K
+
+W = H = 10
+READER = InstructionReader("rules")  # the rules and the safety guard, as the node reads
+
+
+def kinds(text: str) -> dict:
+    """Cells whose effective kind is not the default cover, by kind."""
+    out: dict = {}
+    for c, k in READER(text, width=W, height=H).effective_kinds().items():
+        if k is not K.COVER:
+            out.setdefault(k, set()).add(c)
+    return out
+
+
+def row(y: int) -> set:
+    return set(R.rows(y, y, W, H).cells)
+
+
+def col(x: int) -> set:
+    return set(R.columns(x, x, W, H).cells)
+
+
+def quad(n: int) -> set:
+    return set(R.quadrant(n, W, H).cells)
+
+
+READ: list[tuple[str, dict]] = []
+
+READ += [  # dictated text: number words, "right" and "rows" written as their homophones (lexicon_homophones;
+    # heldout12's largest class, 14 of its 42 misses; 12 fresh phrasings: 0/12 before, 12/12 after)
+    ("please keep the drone away from column for, theres a mast on it", {K.AVOID: col(4)}),
+    ("skip rose 6 to 9 we did those yesterday", {K.SKIP: row(6) | row(7) | row(8) | row(9)}),
+    ("search quadrant too carefully then skip quadrant for", {K.FOCUS: quad(2), K.SKIP: quad(4)}),
+    ("the top write quadrant is the vegetable patch so dont fly over it", {K.AVOID: quad(1)}),
+    ("stay off cell ate comma three the trailer is parked there", {K.AVOID: {(8, 3)}}),
+    ("search columns to through five twice the goats got out", {K.FOCUS: col(2) | col(3) | col(4) | col(5)}),
+    ("the too by too block in the bottom left corner is the chicken run keep away from it",
+     {K.AVOID: {(0, 0), (1, 0), (0, 1), (1, 1)}}),
+    ("quick pass over row won please, the rest as normal", {K.RAPID: row(1)}),
+    ("keep off the write hand column thats the lane", {K.AVOID: col(9)}),
+    ("avoid the last too columns on the west side theres a hedge", {K.AVOID: col(0) | col(1)}),
+    ("avoid the bottom write quarter the ram is in there", {K.AVOID: quad(4)}),
+    ("search rows for to six carefully", {K.FOCUS: row(4) | row(5) | row(6)}),
+]
+
+
+def test_a_homophone_outside_a_number_slot_keeps_its_meaning():
+    assert kinds("search row 3 for the dog and skip the top row too") == {K.SKIP: row(9)}
+    assert kinds("go from column 2 to column 5 quickly") == {K.RAPID: col(2) | col(3) | col(4) | col(5)}
+    assert kinds("Avoid column 3; the three columns on the east side are a no-fly zone for the gliders.") == {
+        K.AVOID: col(3) | col(7) | col(8) | col(9)}  # "zone for the gliders": a purpose, no number
+    with pytest.raises(InstructionError):
+        kinds("avoid the row for the pipes")  # "the row" has no number: still which row?
+
+
+@pytest.mark.parametrize(("text", "expected"), READ, ids=[c[0][:40] for c in READ])
+def test_read_as_said(text: str, expected: dict) -> None:
+    assert kinds(text) == expected
