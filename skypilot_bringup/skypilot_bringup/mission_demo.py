@@ -1,8 +1,8 @@
 """mission_demo: a whole simulated coverage mission through the real graph.
 
-Everything that would run on the Jetson runs here over real Fast DDS: coverage_mapper, planner
-and mavlink_bridge in this process, radar_localizer and radar_sim (ray-cast scans from the
-vehicle's pose, standing in for the radar) in a process of their own (``sensor_process``). The
+Everything that would run on the Jetson runs here over real Fast DDS: coverage_mapper and
+planner in this process; radar_localizer, mavlink_bridge and radar_sim (ray-cast scans from the
+vehicle's pose, standing in for the radar) in a process of their own (``flight_process``). The
 autopilot is ``skypilot.sim.vehicle``, which speaks PX4's side of MAVLink over UDP on loopback,
 or (``--autopilot``) an external PX4.
 
@@ -47,6 +47,7 @@ from skypilot.perception.evaluation import unmapped_outcomes
 from skypilot.perception.world import parse_cells, with_obstacles
 from skypilot.progress import progress as tqdm  # tqdm on a terminal, a line every few seconds in logs
 from skypilot.sim.vehicle import PX4_SITL_HOME, SimConfig, SimVehicle
+from skypilot_bringup.flight_process import FlightRecords
 from skypilot_bringup.mission_graph import DemoGraph, MissionSettings
 from skypilot_bringup.mission_operator import (
     NOT_FLOWN,
@@ -64,7 +65,6 @@ from skypilot_bringup.mission_report import (
     print_summary,
     write_outputs,
 )
-from skypilot_bringup.sensor_process import SensorRecords
 
 # The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the
 # same plans (``skypilot regress``; the bag's stored planner parameters carry it). A c2 = 0
@@ -118,7 +118,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     rclpy.init()
     demo = DemoGraph.build(s, grid, autopilot or _client_url(sim), start_xy)
     flight = Flight(t0=time.monotonic())
-    records = SensorRecords()
+    records = FlightRecords()
     try:
         _fly(demo, flight, s, grid, sim, start_xy)
     except KeyboardInterrupt:
@@ -245,7 +245,7 @@ def _watch(demo: DemoGraph, flight: Flight, s: MissionSettings, sim: SimVehicle 
     while not flight.goal.done():
         if time.monotonic() > deadline:
             raise TimeoutError(f"no result from coverage_search {s.timeout_s:.0f} s after the goal's timeout")
-        demo.sensors.check()  # a dead localizer is the demo's error, not a silent stall
+        demo.flight.check()  # a dead localizer or bridge is the demo's error, not a silent stall
         bar.n = int(100 * watch.covered / max(1, watch.required))
         bar.refresh()
         where = vehicle_enu(sim, demo.operator, *start_xy) if watch.covering() else None
@@ -256,7 +256,7 @@ def _watch(demo: DemoGraph, flight: Flight, s: MissionSettings, sim: SimVehicle 
     bar.close()
 
 
-def _report(demo: DemoGraph, records: SensorRecords, flight: Flight, s: MissionSettings, grid: GridMap,
+def _report(demo: DemoGraph, records: FlightRecords, flight: Flight, s: MissionSettings, grid: GridMap,
             world: GridMap, sim: SimVehicle | None, mission_no_fly: frozenset[Cell]) -> MissionReport:
     mapper = demo.mapper
     trajectory = list(mapper.tracker.trajectory) if mapper.tracker else []
@@ -267,7 +267,7 @@ def _report(demo: DemoGraph, records: SensorRecords, flight: Flight, s: MissionS
     no_fly_entries = sum(1 for c in trajectory if c in mission_no_fly)
     truth: dict = {}
     if s.vision:
-        entries, truth = judged_by_truth(records.truth_track, list(demo.probe.fixes), list(demo.probe.estimates),
+        entries, truth = judged_by_truth(records.truth_track, records.fixes, records.estimates,
                                          world, mission_no_fly)
         collisions, no_fly_entries = entries.obstacle, entries.no_fly
     reach_cr = reachable_coverage_rate(world, trajectory, s.start, mission_no_fly) if trajectory else 0.0

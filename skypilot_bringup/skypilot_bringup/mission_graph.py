@@ -1,12 +1,12 @@
 """The graph ``mission_demo`` flies: every node that would run on the Jetson, the executive, the
 demo's operator, and (when asked) the recorder and the live view, spun by one executor; the
 sensing (radar_sim, radar_localizer, with vision sih_truth) in a process of its own
-(``sensor_process``: a localizer that waits for the interpreter sends PX4 late poses).
+(``flight_process``: a localizer that waits for the interpreter sends PX4 late poses).
 
 ``MissionSettings`` is what the demo was asked to fly; ``DemoGraph.build`` starts the graph for
 it on a vehicle at ``url``, ``DemoGraph.close`` takes it down (a goal still running is cancelled
-first, so the executive holds then lands the vehicle; the sensors stop after it) and hands
-back the sensor process's records.
+first, so the executive holds then lands the vehicle; the flight process stops after it) and
+hands back the flight process's records.
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ from typing import Any
 import rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
 from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from skypilot_view.demo_view import DemoView
@@ -28,10 +27,10 @@ from skypilot_view.demo_view import DemoView
 from skypilot.grid import Cell, GridMap
 from skypilot.sim.vehicle import PX4_SITL_HOME
 from skypilot_bringup.coverage_executive import CoverageExecutiveNode
+from skypilot_bringup.flight_process import FlightProcess, FlightRecords, FlightSpec, Overrides
 from skypilot_bringup.graph_executor import DrainingExecutor
 from skypilot_bringup.mission_operator import GoalRun, Operator
 from skypilot_bringup.mission_recorder import MissionRecorder
-from skypilot_bringup.sensor_process import Overrides, SensorProcess, SensorRecords, SensorSpec
 from skypilot_bringup.vision_probe import VisionProbe
 
 
@@ -84,30 +83,29 @@ class MissionSettings:
 class DemoGraph:
     mapper: CoverageMapperNode
     planner: PlannerNode
-    bridge: MavlinkBridgeNode
-    sensors: SensorProcess  # radar_sim, radar_localizer (and sih_truth) in their own process
+    flight: FlightProcess  # radar_sim, radar_localizer, mavlink_bridge (and sih_truth) in their own process
     executive: CoverageExecutiveNode
     operator: Operator
     viewer: DemoView | None
     recorder: MissionRecorder | None
     executor: DrainingExecutor
     spinner: threading.Thread
-    probe: VisionProbe  # every localizer pose and PX4 estimate, as they arrive here
+    probe: VisionProbe  # every localizer pose as it arrives here (the report's worst error)
 
     @property
     def nodes(self) -> list[Node]:
-        """The onboard nodes of this process (what the recorder records, with the sensors')."""
-        return [self.mapper, self.planner, self.bridge]
+        """The onboard nodes of this process (what the recorder records, with the flight process's)."""
+        return [self.mapper, self.planner]
 
     @classmethod
     def build(cls, s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[float, float]) -> DemoGraph:
-        """Start the sensor process, create the nodes (after ``rclpy.init()``) and spin them on a
+        """Start the flight process, create the nodes (after ``rclpy.init()``) and spin them on a
         thread of their own."""
-        sensors = SensorProcess.start(_sensor_spec(s, start_xy))
+        flight = FlightProcess.start(_flight_spec(s, grid, url, start_xy))
         try:
-            onboard = _onboard_nodes(s, grid, url)
+            onboard = _onboard_nodes(s)
         except BaseException:
-            sensors.stop()
+            flight.stop()
             raise
         nodes: list[Node] = list(onboard)
         probe = VisionProbe(namespace=s.namespace)
@@ -115,7 +113,7 @@ class DemoGraph:
         viewer = DemoView(s.namespace) if s.view else None
         # Every mission records itself (record: mcap | sqlite3 | "" for none): out_dir/bag
         recorder = MissionRecorder(s.out_dir / "bag", nodes, s.record,
-                                   elsewhere=(sensors.graph.topics, sensors.graph.parameters)) \
+                                   elsewhere=(flight.graph.topics, flight.graph.parameters)) \
             if s.record and s.out_dir is not None else None
         executive = CoverageExecutiveNode(namespace=s.namespace, parameter_overrides=[
             Parameter("link_wait_s", value=s.link_wait_s), Parameter("service_timeout_s", value=s.command_wait_s),
@@ -128,12 +126,12 @@ class DemoGraph:
             executor.add_node(node)
         spinner = threading.Thread(target=executor.spin, daemon=True)
         spinner.start()
-        return cls(*onboard, sensors, executive, operator, viewer, recorder, executor, spinner, probe)
+        return cls(*onboard, flight, executive, operator, viewer, recorder, executor, spinner, probe)
 
-    def close(self, goal: GoalRun | None, interrupted: bool) -> SensorRecords:
+    def close(self, goal: GoalRun | None, interrupted: bool) -> FlightRecords:
         """Take the graph down: a goal still running is cancelled first, unless Ctrl-C shut
         the context down (no cancel gets through then: the bridge lands as it goes down); the
-        sensor process last (PX4 on vision flies on its poses to the end)."""
+        flight process last (PX4 on vision flies on its poses to the end)."""
         if goal is not None and not interrupted:
             goal.cancel_unless_done(timeout_s=30.0)
         # callbacks in flight (a scan being matched) finish before their nodes' handles go
@@ -148,14 +146,14 @@ class DemoGraph:
         if self.viewer is not None:
             self.viewer.close()
         rclpy.try_shutdown()
-        return self.sensors.stop()
+        return self.flight.stop()
 
 
-Onboard = tuple[CoverageMapperNode, PlannerNode, MavlinkBridgeNode]
+Onboard = tuple[CoverageMapperNode, PlannerNode]
 
 
-def _sensor_spec(s: MissionSettings, start_xy: tuple[float, float]) -> SensorSpec:
-    """radar_sim, radar_localizer and (vision) sih_truth, as launched."""
+def _flight_spec(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[float, float]) -> FlightSpec:
+    """radar_sim, radar_localizer, mavlink_bridge and (vision) sih_truth, as launched."""
     sx, sy = start_xy
     radar: Overrides = (
         # with vision 10 Hz (PX4 starts EV fusion on gaps < 200 ms): at 20 Hz the one-process
@@ -176,11 +174,18 @@ def _sensor_spec(s: MissionSettings, start_xy: tuple[float, float]) -> SensorSpe
     ground: Overrides = () if s.autopilot else (("ground_alt_m", PX4_SITL_HOME.alt_m),)
     truth: Overrides = (("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),
                         ("port", s.truth_port), *ground)
-    return SensorSpec(s.namespace, radar, localizer, truth if s.vision else None)
+    bridge: Overrides = (
+        ("url", url), ("link_mode", s.link_mode), *((("vision", "on"),) if s.vision else ()),
+        ("field_width", grid.width), ("field_height", grid.height), ("resolution", grid.resolution),
+        ("grid_origin_x", grid.origin[0]), ("grid_origin_y", grid.origin[1]),
+        ("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),
+        # The bridge runs in wall time, the vehicle at time_scale: the same 'speed' in sim time.
+        ("max_speed_m_s", s.speed * s.time_scale))
+    return FlightSpec(s.namespace, radar, localizer, truth if s.vision else None, bridge)
 
 
-def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str) -> Onboard:
-    """coverage_mapper, planner and mavlink_bridge, as launched."""
+def _onboard_nodes(s: MissionSettings) -> Onboard:
+    """coverage_mapper and planner, as launched."""
     flat_no_fly = [v for c in sorted(s.no_fly) for v in c] or [-1, -1]
     ns = s.namespace
     return (
@@ -190,13 +195,4 @@ def _onboard_nodes(s: MissionSettings, grid: GridMap, url: str) -> Onboard:
                                                        Parameter("planner", value=s.planner),
                                                        Parameter("search_nodes", value=s.search_nodes),
                                                        Parameter("model_dir", value=s.model_dir)]),
-        MavlinkBridgeNode(namespace=ns, parameter_overrides=[
-            Parameter("url", value=url), Parameter("link_mode", value=s.link_mode),
-            *([Parameter("vision", value="on")] if s.vision else []),
-            Parameter("field_width", value=grid.width), Parameter("field_height", value=grid.height),
-            Parameter("resolution", value=grid.resolution),
-            Parameter("grid_origin_x", value=grid.origin[0]), Parameter("grid_origin_y", value=grid.origin[1]),
-            Parameter("origin_lat", value=PX4_SITL_HOME.lat_deg), Parameter("origin_lon", value=PX4_SITL_HOME.lon_deg),
-            # The bridge runs in wall time, the vehicle at time_scale: the same 'speed' in sim time.
-            Parameter("max_speed_m_s", value=s.speed * s.time_scale)]),
     )

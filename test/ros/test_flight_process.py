@@ -1,4 +1,4 @@
-"""mission_demo's sensing in a process of its own (skypilot_bringup.sensor_process): radar_sim and
+"""mission_demo's sensing in a process of its own (skypilot_bringup.flight_process): radar_sim and
 radar_localizer run in a child with its own rclpy context and interpreter, meet this process's
 graph over DDS only, hand back their records at stop, say what the bag must record, ignore
 Ctrl-C (PX4 on vision needs their poses while the demo lands), and a death or a bad setting is
@@ -15,7 +15,7 @@ import rclpy
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
-from skypilot_bringup.sensor_process import SensorProcess, SensorProcessError, SensorSpec
+from skypilot_bringup.flight_process import FlightProcess, FlightProcessError, FlightSpec
 from skypilot_common.maps import occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from std_msgs.msg import Header
@@ -26,8 +26,8 @@ pytestmark = pytest.mark.ros
 X, Y = 1.0, 1.0  # the centre of cell (0, 0)
 
 
-def _spec(sample_map, **localizer) -> SensorSpec:
-    return SensorSpec("skypilot", radar_sim=(("map_yaml", str(sample_map)), ("rate_hz", 20.0)),
+def _spec(sample_map, **localizer) -> FlightSpec:
+    return FlightSpec("skypilot", radar_sim=(("map_yaml", str(sample_map)), ("rate_hz", 20.0)),
                       localizer=(("initial_x", X), ("initial_y", Y), ("prior_topic", "vehicle_pose"),
                                  *localizer.items()))
 
@@ -57,7 +57,7 @@ def _feed(graph, sample_map):
 
 
 def test_the_sensors_run_in_another_process_and_hand_back_their_records(graph, sample_map):
-    sensors = SensorProcess.start(_spec(sample_map))
+    sensors = FlightProcess.start(_spec(sample_map))
     try:
         assert sensors.process.pid != os.getpid() and sensors.process.is_alive()
         assert sensors.graph.topics["/skypilot/scan"] == "sensor_msgs/msg/LaserScan"
@@ -81,17 +81,17 @@ def test_the_sensors_run_in_another_process_and_hand_back_their_records(graph, s
     assert records.truth_track == []  # no sih_truth without vision
 
 
-def test_a_dead_sensor_process_is_one_clear_error(sample_map):
-    sensors = SensorProcess.start(_spec(sample_map))
+def test_a_dead_flight_process_is_one_clear_error(sample_map):
+    sensors = FlightProcess.start(_spec(sample_map))
     os.kill(sensors.process.pid, signal.SIGKILL)
     sensors.process.join(10.0)
-    with pytest.raises(SensorProcessError, match=r"the sensor process \(radar_sim, radar_localizer\) died "
+    with pytest.raises(FlightProcessError, match=r"the flight process \(radar_sim, radar_localizer\) died "
                                                  r"\(exit code -9\): no scans, no radar fixes"):
         sensors.check()
     assert sensors.stop().fix_log == []  # nothing to hand over, and no hang
 
 
 def test_a_bad_setting_refuses_the_start_in_one_line_naming_it(sample_map):
-    with pytest.raises(SensorProcessError, match=r"refused to start: .*max_rmse_m") as err:
-        SensorProcess.start(_spec(sample_map, max_rmse_m=-1.0))
+    with pytest.raises(FlightProcessError, match=r"refused to start: .*max_rmse_m") as err:
+        FlightProcess.start(_spec(sample_map, max_rmse_m=-1.0))
     assert "\n" not in str(err.value)
