@@ -58,6 +58,22 @@ READ += [  # dictated text: number words, "right" and "rows" written as their ho
 ]
 
 
+READ += [  # "and the rest" with a manner of its own is the rest's own task (phrase_group._mark_splits, as after a
+    # comma): "Leave out column 0 and the rest as usual" SKIPPED the whole field, "fly fast over column 2 and the
+    # rest normally" rushed it, "avoid row 4 and the rest as normal" was a contradiction. 11 fresh: 1/11 before, 11/11
+    ("Leave out column 1 and the rest as usual please", {K.SKIP: col(1)}),
+    ("rush over row 8 and the rest normally", {K.RAPID: row(8)}),
+    ("stay off row 2 and the rest as normal", {K.AVOID: row(2)}),
+    ("skip quadrant III and the rest just a normal sweep", {K.SKIP: quad(3)}),
+    ("don't fly over column 6 and everything else as per normal", {K.AVOID: col(6)}),
+]
+
+
+def test_and_the_rest_without_a_manner_of_its_own_shares_the_task():
+    assert kinds("skip row 4 and the rest") == {K.SKIP: set(R.whole(W, H).cells)}
+    assert kinds("fly fast over column 3 and the rest too") == {K.RAPID: set(R.whole(W, H).cells)}
+
+
 def test_a_homophone_outside_a_number_slot_keeps_its_meaning():
     assert kinds("search row 3 for the dog and skip the top row too") == {K.SKIP: row(9)}
     assert kinds("go from column 2 to column 5 quickly") == {K.RAPID: col(2) | col(3) | col(4) | col(5)}

@@ -73,6 +73,8 @@ def _mark_splits(items: list[Item]) -> None:
             regions += items[k].kind is It.REGION
             k += 1
         cue = items[k] if k < len(items) else None
+        if _list_then_pronoun(items, i, k):
+            continue  # "do not search row 5 and row 6 and never enter it": row 6 ends the list before
         rest = it.value == "," and regions > 0 and all(  # "no-go rows 0 to 2, rest standard": the rest's own task
             x.value is Special.REST for x in items[i + 1:k] if x.kind is It.REGION)
         if it.value != "but" and lead is not None and not after_except and not rest and (
@@ -95,6 +97,17 @@ def _mark_splits(items: list[Item]) -> None:
         ):
             it.prefix = True
             inside = k
+
+
+def _list_then_pronoun(items: list[Item], i: int, k: int) -> bool:
+    """The places after the connective ``i`` end in "and" / "," and the predicate at ``k`` has a
+    pronoun for its object: the places close the list before it, and the pronoun stands for that
+    whole list ("... row 5 and row 6 and never enter it"), so the connective splits nothing."""
+    if k >= len(items) or not (i + 1 < k and items[k - 1].kind is It.CONN and items[k - 1].value in ("and", ",")):
+        return False
+    j = k + 1 if items[k].kind is It.NEG else k
+    return (j + 1 < len(items) and items[j].kind is It.CUE and items[j].verb and items[j + 1].kind is It.PRONOUN
+            and items[i].value in ("and", ","))
 
 
 def _placeless_task_before(items: list[Item], i: int) -> bool:
@@ -330,7 +343,8 @@ class _Grouper:
                 cur.excepts_told = True
                 self.close()
                 self.cur.regions = list(carried)
-        if self.cur.role == "start" and self.cur.regions and not it.prefix and it.value is not Cat.AVOID:
+        if self.cur.role == "start" and self.cur.regions and not it.prefix and it.value is not Cat.AVOID and not (
+                it.verb and prev is not None and prev.kind is It.CONN):  # "Start at column 0, search carefully": two
             # "start in quadrant III with a careful search": the first task, not only a take-off place
             self.cur.role, self.cur.marker = "task", "first"
         starts_new = (
