@@ -129,3 +129,28 @@ def test_a_plan_arriving_while_plans_fly_on_never_arms_a_vehicle_that_disarmed()
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_a_start_during_the_first_mission_upload_waits_for_it_and_flies():
+    # PX4 SIH s16 m2 (load 14): 89 items took 2.7 s to go up, the executive's start came in the
+    # meantime and was refused "no accepted plan"; the demo ended START_FAILED on the ground.
+    # Here each datagram from the vehicle is 20 ms late, so the upload takes seconds too.
+    from skypilot.sim.faults import FaultConfig
+    sim = ready_sim(FaultConfig(delay_s=0.02), max_speed_m_s=100.0, max_climb_m_s=50.0)
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=8.0), param_check="off",
+                          verify_upload=False)
+    try:
+        plan = [(x, y) for y in range(3) for x in (range(10) if y % 2 == 0 else range(9, -1, -1))]
+        submitted: list = []
+        upload = threading.Thread(target=lambda: submitted.append(bridge.submit_plan(plan)))
+        upload.start()
+        assert wait_until(lambda: sim._upload is not None, 5.0)  # the sim is taking the items
+        out = bridge.start()
+        upload.join(30.0)
+        assert submitted and submitted[0].ok, submitted
+        assert out.ok, out.message  # the old bridge: "start refused: no accepted plan"
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.MISSION" and sim.snapshot()["armed"], 15.0), \
+            sim.snapshot()["mode"]
+    finally:
+        bridge.close()
+        sim.stop()

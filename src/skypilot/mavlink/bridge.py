@@ -130,6 +130,9 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
         self._replan_needed = ""
         self._next_cell = self._cells_reached = 0  # the next plan point, and points reached
         self._uploaded: list[MissionItem] = []
+        self._upload_idle = threading.Event()  # cleared while a mission upload is in progress
+        self._upload_idle.set()
+        self._upload_elapsed_s = 0.0
         self._fly_thread: threading.Thread | None = None
         self.flying_run: tuple[tuple[float, float], int] | None = None  # offboard: the run flown
         self._fly_stop = threading.Event()

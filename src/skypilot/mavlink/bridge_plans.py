@@ -19,13 +19,14 @@ from .bridge_types import Outcome
 from .commands import CommandResult
 from .frames import LocalFrameLink
 from .legs import inset_stop, overshoot_leaves, passed, run_end, stop_margin, turn_radius
-from .mission import TURN_HOLD_S, missions_equal, waypoint_mission
+from .mission import TURN_HOLD_S, MissionItem, missions_equal, waypoint_mission
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
 from .watchdog import MAV_LANDED_STATE_ON_GROUND
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 S = BridgeState
+UPLOAD_WAIT_S = 30.0  # a start waits this long at most for the first mission's upload
 
 
 class BridgePlans:
@@ -38,6 +39,8 @@ class BridgePlans:
     accepted_target: tuple[float, float, float] | None  # local NED: the last target arrived at
     field_problem: str
     field_pending: str
+    _upload_idle: threading.Event  # cleared while a mission upload is in progress
+    _upload_elapsed_s: float  # the last upload's (the status line)
 
     def check_plan(self, cells: Sequence[tuple[int, int]],
                    altitude_m: float | None = None) -> PlanCheck:
@@ -113,21 +116,20 @@ class BridgePlans:
                                      self.flight_altitude(), self.config.acceptance_radius_m,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
                                      yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S)
-            result = self.missions.upload(items)
-            if not result.ok:
-                return self._fail(f"mission upload failed: {result.message}")
-            if self.config.verify_upload:
-                got_result, got = self.missions.download()
-                if not got_result.ok or not missions_equal(got, items):
-                    return self._fail(f"mission read-back mismatch ({got_result.message})")
-            with self._lock:
-                self._uploaded = items
-                self._plan, self._plan_cells = targets, cells
-                self._cells_reached = 0
-                # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
-                self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
+            self._upload_idle.clear()  # a start meanwhile waits for this plan (``_start``)
+            try:
+                if (failed := self._upload_verified(items)) is not None:
+                    return failed
+                with self._lock:
+                    self._uploaded = items
+                    self._plan, self._plan_cells = targets, cells
+                    self._cells_reached = 0
+                    # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
+                    self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
+            finally:
+                self._upload_idle.set()
             self._status = (f"mission of {what} uploaded ({len(items)} items, "
-                            f"{result.elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
+                            f"{self._upload_elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
             log.info(self._status)
             if self.machine.flies_next_plan or (self.config.auto_start and self._armed):
                 return self._fly_arrived_plan(since)  # receding horizon: it replaces the old in flight
@@ -144,6 +146,18 @@ class BridgePlans:
         if was_flying or self.machine.flies_next_plan or (self.config.auto_start and self._armed):
             return self._fly_arrived_plan(since)
         return Outcome(True, self._status)
+
+    def _upload_verified(self, items: list[MissionItem]) -> Outcome | None:
+        """Upload (and read back, ``verify_upload``) a mission: None, or the failure."""
+        result = self.missions.upload(items)
+        if not result.ok:
+            return self._fail(f"mission upload failed: {result.message}")
+        if self.config.verify_upload:
+            got_result, got = self.missions.download()
+            if not got_result.ok or not missions_equal(got, items):
+                return self._fail(f"mission read-back mismatch ({got_result.message})")
+        self._upload_elapsed_s = result.elapsed_s
+        return None
 
     def _fly_arrived_plan(self, since: int) -> Outcome:
         """A plan that arrived while plans fly as they come (or ``auto_start`` with the vehicle
@@ -219,6 +233,11 @@ class BridgePlans:
         operator's start) never arms the vehicle."""
         if (bad := self._need_link()) is not None:
             return bad
+        if not self._plan and not self._upload_idle.is_set():
+            # the first plan is still going up (89 items took 2.7-2.9 s on a loaded machine, and
+            # the executive's start came first: s16 m2): wait for it, bounded
+            log.info("start: waiting for the mission upload in progress")
+            self._upload_idle.wait(UPLOAD_WAIT_S)
         if not self._plan:
             return Outcome(False, "start refused: no accepted plan")
         if (why := self.field_problem or self.field_pending):
