@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import threading
 import time
 from pathlib import Path
 
@@ -24,6 +23,7 @@ from std_srvs.srv import Trigger  # noqa: E402
 from skypilot_bridge.mavlink_bridge_node import PARAMETERS, MavlinkBridgeNode  # noqa: E402
 from skypilot_bringup.graph_executor import DrainingExecutor  # noqa: E402
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR  # noqa: E402
+from spinning import Spinner  # noqa: E402
 from test_mavlink_support import lawnmower, ready_sim  # noqa: E402
 
 pytestmark = pytest.mark.ros
@@ -60,8 +60,7 @@ class Harness:
         self.executor = DrainingExecutor(4, context=self.context)
         self.executor.add_node(self.node)
         self.executor.add_node(self.probe)
-        self._thread = threading.Thread(target=self.executor.spin, daemon=True)
-        self._thread.start()
+        self.spinner = Spinner(self.executor).start()  # stopped before the shutdown (test/spinning.py)
         self.states: list[VehicleState] = []
         self.poses: list[PoseStamped] = []
         self.attitudes: list[QuaternionStamped] = []
@@ -89,11 +88,11 @@ class Harness:
         return future.result()
 
     def close(self) -> None:
+        self.spinner.stop()
         assert self.executor.shutdown(timeout_sec=10.0), "a bridge callback still running after 10 s"
         self.node.destroy_node()
         self.probe.destroy_node()
         rclpy.shutdown(context=self.context)
-        self._thread.join(timeout=2.0)  # the spin loop reads the context until it sees the shutdown
         self.context.destroy()  # its DDS participant now, not at garbage collection
 
 

@@ -5,7 +5,6 @@ and cells of its part still to cover); a cancel holds and lands every drone (CAN
 
 from __future__ import annotations
 
-import threading
 import time
 
 import pytest
@@ -22,6 +21,7 @@ from skypilot_fleet.coordinator_node import FleetCoordinatorNode  # noqa: E402
 from skypilot_msgs.action import FleetCoverageSearch  # noqa: E402
 from skypilot_msgs.msg import CoverageMap, VehicleState  # noqa: E402
 from skypilot_msgs.srv import PlanPath, Takeoff  # noqa: E402
+from spinning import Spinner  # noqa: E402
 from skypilot_planner.conversions import coverage_map_msg  # noqa: E402
 from std_msgs.msg import Header  # noqa: E402
 from skypilot_common.qos import LATCHED, RELIABLE  # noqa: E402
@@ -160,16 +160,16 @@ def served(context, sample_map):
     executor = MultiThreadedExecutor(num_threads=6, context=context)
     for n in (coord, probe):
         executor.add_node(n)
-    spin = threading.Thread(target=executor.spin, daemon=True)
-    spin.start()
+    spinner = Spinner(executor).start()
 
     def drones(takeoff=lambda n: (True, "ok"), plan=lambda n: (True, 0, "ok")):
         return Drones(probe, load_map(sample_map), takeoff, plan)
     try:
         yield coord, probe, drones
+        spinner.assert_alive()  # nothing the test did ended the coordinator's executor
     finally:
+        spinner.stop()
         executor.shutdown(timeout_sec=2.0)
-        spin.join(timeout=2.0)
         coord.destroy_node()
         probe.destroy_node()
 

@@ -14,13 +14,13 @@ import asyncio
 import json
 import math
 import subprocess
-import threading
 import time
 import urllib.request
 
 import pytest
 import rclpy
 from foxglove_client import FoxgloveClient
+from spinning import Spinner
 from geometry_msgs.msg import PoseStamped
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.parameter import Parameter
@@ -65,13 +65,13 @@ def view_graph(sample_map):
     executor = MultiThreadedExecutor(num_threads=4, context=context)
     for node in [*nodes, probe]:
         executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
-    spinner.start()
+    spinner = Spinner(executor).start()
     try:
         yield nodes[1], nodes[2], grid
+        spinner.assert_alive()  # nothing the test did ended the graph's executor
     finally:
+        spinner.stop()
         executor.shutdown(timeout_sec=5.0)
-        spinner.join(timeout=5.0)
         for node in [*nodes, probe]:
             node.destroy_node()
         rclpy.shutdown(context=context)
@@ -236,8 +236,7 @@ def test_on_the_network_a_foxglove_client_without_the_token_cannot_instruct():
     executor = MultiThreadedExecutor(num_threads=2, context=context)
     for node in (view, probe):
         executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
-    spinner.start()
+    spinner = Spinner(executor).start()
 
     async def session() -> None:
         client = await FoxgloveClient.connect(f"ws://{_own_address()}:{view.fox.port}")
@@ -254,9 +253,10 @@ def test_on_the_network_a_foxglove_client_without_the_token_cannot_instruct():
 
     try:
         asyncio.run(session())
+        spinner.assert_alive()
     finally:
+        spinner.stop()
         executor.shutdown(timeout_sec=5.0)
-        spinner.join(timeout=5.0)
         for node in (view, probe):
             node.destroy_node()
         rclpy.shutdown(context=context)

@@ -9,7 +9,6 @@ mapped false obstacles from the wrong pose and the trajectory jumped a cell diag
 from __future__ import annotations
 
 import math
-import threading
 import time
 
 import numpy as np
@@ -28,6 +27,7 @@ from skypilot_common.scans import laser_scan_msg
 from skypilot_localization import radar_localizer_node
 from skypilot_localization.radar_localizer_node import RadarLocalizerNode
 from skypilot_msgs.msg import CoverageMap
+from spinning import Spinner
 
 pytestmark = pytest.mark.ros
 
@@ -142,8 +142,7 @@ def test_a_localizer_behind_on_its_scans_still_takes_priors_and_map_updates(grap
     graph.executor.remove_node(node)
     executor = MultiThreadedExecutor(num_threads=4, context=graph.context)
     executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
-    spinner.start()
+    spinner = Spinner(executor).start()
     scan = laser_scan_msg(simulate_scan(grid, 5.0, 1.0, 0.0, RadarModel(beams=72), np.random.default_rng(2)))
     blocked = with_obstacles(grid, [(5, 0)])
     coverage = CoverageMap(width=grid.width, height=grid.height, resolution=grid.resolution,
@@ -177,9 +176,10 @@ def test_a_localizer_behind_on_its_scans_still_takes_priors_and_map_updates(grap
         graph.wait_for(taken, timeout_s=10.0, step=behind)
         newest = node.track.newest
         merged = bool(node.map_grid is not None and node.map_grid.obstacles[0, 5])
+        spinner.assert_alive()
     finally:
+        spinner.stop()
         executor.shutdown(timeout_sec=2.0)
-        spinner.join(timeout=2.0)
         graph.executor.add_node(node)
     assert newest is not None and newest >= t0 + 0.05 * 39 - 0.3, newest  # priors kept up
     assert merged  # the perception update reached the SDF while the scans queued

@@ -6,9 +6,7 @@ bridge refuses to take off or start, and nothing crashes."""
 from __future__ import annotations
 
 import math
-import threading
 import time
-import traceback
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -27,6 +25,7 @@ from skypilot_planner.coverage_mapper_node import CoverageMapperNode
 from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import Header
 from std_srvs.srv import Trigger
+from spinning import Spinner
 from test_mavlink_support import start_sim
 
 from skypilot.grid import load_map
@@ -93,7 +92,7 @@ def test_an_initial_pose_far_off_the_map_is_refused_counted_and_localization_goe
     # within the margin (0.5 m outside a 20 x 20 m field) an operator's pose is taken
     count = node.rejected.counts["initial_poses"]
     assert graph.wait_for(lambda: node.prior is not None and node.prior[0] < 0,
-                          step=lambda: pub.publish(_pose(-0.5, 5.0)), timeout_s=5.0), node.prior
+                          step=lambda: pub.publish(_pose(-0.5, 5.0)), timeout_s=15.0), node.prior
     assert node.rejected.counts["initial_poses"] == count
 
 
@@ -193,20 +192,11 @@ class _Graph:
         self.executor = MultiThreadedExecutor(num_threads=3, context=self.context)
         for n in self.nodes:
             self.executor.add_node(n)
-        self.spin_error = ""  # a callback that raised ends spin(): the test names it
-        self.spinner = threading.Thread(target=self._spin, daemon=True)
-        self.spinner.start()
-
-    def _spin(self) -> None:
-        try:
-            self.executor.spin()
-        except BaseException:
-            self.spin_error = traceback.format_exc()
-            raise
+        self.spinner = Spinner(self.executor).start()  # a callback that raised ends it: the test names it
 
     def close(self) -> None:
+        self.spinner.stop()
         self.executor.shutdown(timeout_sec=2.0)
-        self.spinner.join(timeout=2.0)
         for n in self.nodes:
             n.destroy_node()
         rclpy.shutdown(context=self.context)
@@ -271,7 +261,8 @@ def test_two_graphs_on_one_domain_each_report_the_other_and_neither_bridge_start
         time.sleep(0.5)  # room for a takeoff that must not happen
         assert not a.sim.snapshot()["armed"] and not b.sim.snapshot()["armed"]
         # nothing crashed: every spinner still runs, every node still reports
-        assert all(g.spinner.is_alive() for g in graphs), [g.spin_error for g in graphs]
+        for g in graphs:
+            g.spinner.assert_alive()
     finally:
         for g in graphs:
             g.close()

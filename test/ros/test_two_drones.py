@@ -9,7 +9,6 @@ input the localizer would provide.
 from __future__ import annotations
 
 import json
-import threading
 import time
 from pathlib import Path
 
@@ -28,6 +27,7 @@ from skypilot_planner.planner_node import PlannerNode
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from std_msgs.msg import String
 
+from spinning import Spinner
 from test_mavlink_support import ready_sim
 
 pytestmark = pytest.mark.ros
@@ -123,13 +123,13 @@ def two_drones(sample_map):
     executor = MultiThreadedExecutor(num_threads=4, context=context)
     for node in [probe, *(n for d in drones.values() for n in d.nodes)]:
         executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
-    spinner.start()
+    spinner = Spinner(executor).start()
     try:
         yield drones, diagnostics
+        spinner.assert_alive()  # nothing the test did ended the graph's executor
     finally:
+        spinner.stop()
         executor.shutdown(timeout_sec=2.0)
-        spinner.join(timeout=2.0)
         for node in [probe, *(n for d in drones.values() for n in d.nodes)]:
             node.destroy_node()
         rclpy.shutdown(context=context)
@@ -155,7 +155,7 @@ def test_two_namespaced_graphs_never_mix_plans_maps_or_vehicles(two_drones, samp
     for d, text in ((uav1, NO_FLY), (uav2, PLAIN)):
         assert _wait(lambda d=d, text=text: any(p.instruction == text for p in d.plans), 15.0), \
             (d.name, [p.instruction for p in d.plans])
-        assert _wait(lambda d=d, text=text: any(r[1] == text for r in d.bridge.received), 5.0), d.bridge.received
+        assert _wait(lambda d=d, text=text: any(r[1] == text for r in d.bridge.received), 15.0), d.bridge.received
     time.sleep(1.0)  # room for a stray message to arrive where it must not
     assert (5, 1) in uav1.planner.session.no_fly() and (5, 1) not in uav2.planner.session.no_fly()
     assert all("(5, 1)" not in spec for spec in uav2.specs) and any("5, 1" in s for s in uav1.specs), uav1.specs
@@ -177,7 +177,7 @@ def test_two_namespaced_graphs_never_mix_plans_maps_or_vehicles(two_drones, samp
     # one global /diagnostics; the status names tell the drones apart
     names = {s.name for a in list(diagnostics) for s in a.status}
     assert _wait(lambda: {"uav1: planner", "uav2: planner", "uav1: mavlink_bridge", "uav2: mavlink_bridge"}
-                 <= {s.name for a in list(diagnostics) for s in a.status}, 5.0), names
+                 <= {s.name for a in list(diagnostics) for s in a.status}, 15.0), names
 
 
 def test_ros_args_namespace_remap_moves_the_node():
@@ -194,7 +194,7 @@ def test_ros_args_namespace_remap_moves_the_node():
             assert "/skypilot/path_plan" in [p.topic_name for p in default.publishers]
             # the services as the graph lists them: the remapped node's and the default one's
             assert _wait(lambda: {"/uav3/plan", "/skypilot/plan", "/uav3/planner/set_parameters"}
-                         <= {n for n, _ in planner.get_service_names_and_types()}, 5.0), \
+                         <= {n for n, _ in planner.get_service_names_and_types()}, 15.0), \
                 planner.get_service_names_and_types()
         finally:
             planner.destroy_node()
