@@ -82,6 +82,17 @@ FILE_SECONDS = {
 }
 
 
+THREAD_EXCEPTIONS_FAIL = "error::pytest.PytestUnhandledThreadExceptionWarning"
+
+
+def pytest_configure(config) -> None:
+    """A thread that dies of an exception fails the test phase it died in (pytest's default is a
+    warning in the summary): a spinner thread ends when its executor re-raises a callback's
+    error (rclpy's ``spin`` does), and the test should say so, with that traceback, not time out
+    or pass with a dead graph."""
+    config.addinivalue_line("filterwarnings", THREAD_EXCEPTIONS_FAIL)
+
+
 def pytest_collection_modifyitems(session, config, items) -> None:
     """Heaviest files first (a stable sort: the order inside a file, which module fixtures
     rely on, stays); the same on every worker, as xdist requires."""

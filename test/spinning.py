@@ -5,7 +5,8 @@ Why not ``threading.Thread(target=executor.spin)``: rclpy Jazzy (7.1) ends ``spi
 exception out of a callback (MultiThreadedExecutor re-raises it from ``spin_once``), and three
 things the tests did raised one in the executor's own thread: a node added to a spinning
 executor, then removed and destroyed from the test thread (InvalidHandle: "cannot use Destroyable
-because destruction was requested"; /work/team/f1_repro/repro_destroy.py: it died within 3 to 6 cycles, 3 runs of 3); a timer cancelled from
+because destruction was requested"; reproduced: a node added, removed and destroyed every few ms
+beside a spinning executor ended its spin within 3 to 6 cycles, 3 runs of 3); a timer cancelled from
 the test thread ("failed to call timer: timer is canceled", rclpy#1485); and ``shutdown`` called
 while the thread spins (it destroys the executor's guard condition without waiting for that
 thread). So: the loop here is ``spin_once`` until ``stop``, which ends the thread before anything
