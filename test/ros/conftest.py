@@ -28,7 +28,10 @@ class Graph:
     def node(self, name: str):
         return self.add(rclpy.create_node(name, context=self.context))
 
-    def wait_for(self, condition: Callable[[], bool], timeout_s: float = 10.0, step: Callable[[], None] | None = None) -> bool:
+    # A wait returns as soon as its condition holds; its timeout is only how long a failing run
+    # takes. 20 s by default: DDS discovery and a service's first answer on the 2-core CI box
+    # with its test workers took several seconds (waits of 2-5 s for them were the flakes).
+    def wait_for(self, condition: Callable[[], bool], timeout_s: float = 20.0, step: Callable[[], None] | None = None) -> bool:
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             if step is not None:
@@ -38,7 +41,7 @@ class Graph:
                 return True
         return condition()
 
-    def call(self, client, request, timeout_s: float = 10.0):
+    def call(self, client, request, timeout_s: float = 20.0):
         assert self.wait_for(client.service_is_ready, timeout_s), f"service {client.srv_name} not available"
         future = client.call_async(request)
         self.executor.spin_until_future_complete(future, timeout_sec=timeout_s)

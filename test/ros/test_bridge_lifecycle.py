@@ -39,9 +39,9 @@ def latest_health(h: Harness) -> DiagnosticStatus | None:
 
 
 def health_next(h: Harness) -> DiagnosticStatus | None:
-    """The next bridge status on /diagnostics (1 Hz), within 3 s."""
+    """The next bridge status on /diagnostics (1 Hz; waited for up to 15 s: a loaded machine)."""
     n = len(h.diagnostics)
-    assert wait_until(lambda: any(s.name == NAME for d in h.diagnostics[n:] for s in d.status), 3.0)
+    assert wait_until(lambda: any(s.name == NAME for d in h.diagnostics[n:] for s in d.status), 15.0)
     return latest_health(h)
 
 
@@ -55,7 +55,7 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
                  "max_speed_m_s": 100.0, "on_deactivate": "hold"})
     try:
         # unconfigured: no link, nothing heard by the vehicle, plans refused
-        assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 5.0)
+        assert wait_until(lambda: h.plan_pub.get_subscription_count() > 0, 15.0)
         assert lifecycle_state(h) == "unconfigured" and h.node.bridge is None
         # the bridges of earlier tests in this process are gone from the graph (rclpy left a
         # lifecycle node's state machine alive: a second mavlink_bridge, a dead change_state)
@@ -75,7 +75,7 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         bridge = h.node.bridge
         assert bridge is not None and bridge.link.connected and bridge.link.locked
         assert bridge.status().home_known
-        assert wait_until(lambda: sim.received["HEARTBEAT"] > 0, 3.0)  # the vehicle hears us
+        assert wait_until(lambda: sim.received["HEARTBEAT"] > 0, 15.0)  # the vehicle hears us
         h.plan_pub.publish(plan(2))
         res = h.call(Trigger, f"{NODE}/start", Trigger.Request())
         assert not res.success and "inactive, not active" in res.message
@@ -87,15 +87,15 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         # activate: VehicleState flows (with its structured health), plans fly
         assert change(h, Transition.TRANSITION_ACTIVATE)
         assert lifecycle_state(h) == "active"
-        assert wait_until(lambda: bool(h.states), 3.0)
+        assert wait_until(lambda: bool(h.states), 15.0)
         vs: VehicleState = h.states[-1]
         assert vs.connected and vs.lifecycle_state == "active" and vs.bridge_state == "idle"
         assert vs.health == VehicleState.HEALTH_OK and vs.field_ok and not vs.link_lost
         h.plan_pub.publish(plan(3))
-        assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 5.0)
+        assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 15.0)
         # the vehicle holds the items a moment before the bridge has the upload's final ACK (a clean
         # clone saw "start refused: no accepted plan"): start as soon as the bridge has accepted it
-        assert wait_until(lambda: h.call(Trigger, f"{NODE}/start", Trigger.Request()).success, 5.0)
+        assert wait_until(lambda: h.call(Trigger, f"{NODE}/start", Trigger.Request()).success, 15.0)
         assert wait_until(lambda: h.states[-1].cells_reached >= 1 and h.states[-1].bridge_state == "flying", 10.0)
         assert sim.snapshot()["armed"]
 
@@ -103,7 +103,7 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         # hold still served
         assert change(h, Transition.TRANSITION_DEACTIVATE)
         assert lifecycle_state(h) == "inactive"
-        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 3.0)
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 15.0)
         assert bridge.status().state == "holding" and bridge.status().holding
         # a VehicleState sent just before the deactivation may still be in transit: wait until
         # none came for 0.5 s (five periods at 10 Hz; a bridge still publishing never gets there)
@@ -127,10 +127,19 @@ def test_configure_activate_deactivate_cleanup_against_the_simulated_vehicle():
         # cleanup: the link closes; the vehicle stops hearing us
         assert change(h, Transition.TRANSITION_CLEANUP)
         assert lifecycle_state(h) == "unconfigured" and h.node.bridge is None
-        time.sleep(0.3)
-        heard = sim.received["HEARTBEAT"]
-        time.sleep(1.5)  # heartbeat_hz 1
-        assert sim.received["HEARTBEAT"] == heard
+        # no HEARTBEAT for 1.5 s (heartbeat_hz 1: a link still open never gets there), and at
+        # most the one in transit when it closed (was a fixed 0.3 s for that one: a loaded
+        # machine delivers it later)
+        closed = sim.received["HEARTBEAT"]
+        heard = [closed, time.monotonic()]
+
+        def no_heartbeat() -> bool:
+            if sim.received["HEARTBEAT"] != heard[0]:
+                heard[:] = [sim.received["HEARTBEAT"], time.monotonic()]
+            return time.monotonic() - heard[1] >= 1.5
+
+        assert wait_until(no_heartbeat, 15.0), "the vehicle still hears HEARTBEATs after cleanup"
+        assert sim.received["HEARTBEAT"] - closed <= 1, sim.received["HEARTBEAT"] - closed
 
         # and configure again works (a new link), then shutdown from inactive closes it
         assert change(h, Transition.TRANSITION_CONFIGURE)
@@ -159,7 +168,7 @@ def test_shutdown_from_active_closes_the_link():
     h = Harness({"url": sim.url_for_client, "param_check": "off"})  # autostart: configured, active
     try:
         assert wait_until(lambda: h.node.lifecycle == "active", 10.0)
-        assert h.states or wait_until(lambda: bool(h.states), 3.0)
+        assert h.states or wait_until(lambda: bool(h.states), 15.0)
         assert change(h, Transition.TRANSITION_ACTIVE_SHUTDOWN)
         assert lifecycle_state(h) == "finalized" and h.node.bridge is None
     finally:
@@ -173,10 +182,10 @@ def _flying_mission(sim, overrides: dict) -> Harness:
     assert wait_until(lambda: h.node.lifecycle == "active" and h.node.bridge is not None
                       and not h.node.bridge.field_pending, 10.0)
     h.plan_pub.publish(plan(1, width=6))
-    assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 5.0)
+    assert wait_until(lambda: len(sim.snapshot()["mission"]) > 0, 15.0)
     answers = []
     assert wait_until(lambda: answers.append(h.call(Trigger, f"{NODE}/start", Trigger.Request()))
-                      or answers[-1].success, 5.0), answers[-1].message
+                      or answers[-1].success, 15.0), answers[-1].message
     assert wait_until(lambda: sim.snapshot()["armed"] and not sim.snapshot()["landed"]
                       and h.node.bridge.status().state == "flying", 10.0)
     return h
@@ -191,7 +200,7 @@ def test_deactivate_mid_mission_lands_the_vehicle_and_says_so():
     try:
         bridge = h.node.bridge
         assert change(h, Transition.TRANSITION_DEACTIVATE)
-        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 3.0), sim.snapshot()["mode"]
+        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 15.0), sim.snapshot()["mode"]
         assert bridge.status().state == "landing"
         assert "disarms the vehicle on touch-down" in bridge.status().status_text
         assert wait_until(lambda: not sim.snapshot()["armed"], 20.0)  # PX4 disarms on touch-down

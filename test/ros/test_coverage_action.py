@@ -230,9 +230,14 @@ def test_cancel_mid_flight_holds_the_vehicle_and_planner_options_reach_the_plann
     assert r.error_code == CoverageSearch.Result.CANCELED and r.error_msg == "canceled: held"
     assert 0.0 < r.coverage_rate < 1.0 and r.cells_covered >= 5
     # the vehicle holds: the bridge says so, PX4 loiters, armed in the air, and it stays put
-    assert wait(lambda: client.states[-1].holding and client.states[-1].flight_mode == "AUTO.LOITER", 3.0), \
+    assert wait(lambda: client.states[-1].holding and client.states[-1].flight_mode == "AUTO.LOITER", 15.0), \
         (client.states[-1].holding, client.states[-1].flight_mode)
-    time.sleep(0.5)  # braking
+    def braked() -> bool:  # no motion over 0.2 s (was a fixed 0.5 s for the braking)
+        start = sim.snapshot()["pos_ned"]
+        time.sleep(0.2)
+        return math.dist(start[:2], sim.snapshot()["pos_ned"][:2]) < 0.02
+
+    assert wait(braked, 15.0), "the vehicle never stopped after the cancel"
     before = sim.snapshot()
     time.sleep(1.0)
     after = sim.snapshot()
@@ -320,7 +325,7 @@ def test_under_another_namespace_every_name_follows():
             return {n for n, _ in get("coverage_executive", "/uav2")}
 
         assert wait(lambda: want_served <= names(node.get_service_names_and_types_by_node)
-                    and want_called <= names(node.get_client_names_and_types_by_node), 5.0), \
+                    and want_called <= names(node.get_client_names_and_types_by_node), 15.0), \
             (names(node.get_service_names_and_types_by_node), names(node.get_client_names_and_types_by_node))
     finally:
         g.close()

@@ -75,8 +75,8 @@ def test_coordinator_splits_shares_and_hands_over(graph, sample_map):
     assert part1 | part2 | set(STARTS.values()) == set(grid.free_cells())
 
     # uav1's own planner node plans from its fleet map: its walk covers its part, not the field
-    graph.wait_for(lambda: planner.count_publishers("/uav1/fleet_coverage_map") > 0, 5)
-    graph.wait_for(lambda: planner.count_publishers("/uav1/pose") > 0 and planner.count_publishers("/uav1/instruction") > 0, 5)
+    graph.wait_for(lambda: planner.count_publishers("/uav1/fleet_coverage_map") > 0, 15)
+    graph.wait_for(lambda: planner.count_publishers("/uav1/pose") > 0 and planner.count_publishers("/uav1/instruction") > 0, 15)
     pose1.publish(cell_pose_msg(grid, STARTS["uav1"]))
     instruction1.publish(String(data="cover the whole field"))
     assert graph.wait_for(lambda: bool(plans), 30), "uav1's planner published no plan"

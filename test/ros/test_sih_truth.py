@@ -61,7 +61,7 @@ def test_stray_bytes_and_refused_truths_publish_nothing_are_counted_and_the_node
     assert graph.wait_for(lambda: node.stream.refused == 2 and node.stream.stats.rx_bytes > 0)
     assert poses == []
     assert graph.wait_for(lambda: any(("refused", "2") in {(kv.key, kv.value) for kv in s.values}
-                                      for s in statuses), timeout_s=5.0)
+                                      for s in statuses), timeout_s=15.0)
     datagram = frame(hil(north=2.0))
     assert graph.wait_for(lambda: bool(poses), step=lambda: send(datagram))  # still listening
     assert poses[-1].pose.position.y == pytest.approx(3.0, abs=0.02)
@@ -71,7 +71,7 @@ def test_a_silent_port_is_a_warn_naming_it(graph, truth):
     node, poses, statuses, _send = truth
     port = node.address[1]
     assert graph.wait_for(lambda: any(f"UDP 127.0.0.1:{port}" in s.message and s.level == WARN for s in statuses),
-                          timeout_s=5.0)
+                          timeout_s=15.0)
     assert poses == []
 
 
