@@ -75,7 +75,8 @@ def _mark_splits(items: list[Item]) -> None:
         cue = items[k] if k < len(items) else None
         if _list_then_pronoun(items, i, k):
             continue  # "do not search row 5 and row 6 and never enter it": row 6 ends the list before
-        rest = it.value == "," and regions > 0 and all(  # "no-go rows 0 to 2, rest standard": the rest's own task
+        rest = it.value in (",", "and") and regions > 0 and all(  # "no-go rows 0 to 2, rest standard", "skip X
+            # and the rest normally": the rest's own task
             x.value is Special.REST for x in items[i + 1:k] if x.kind is It.REGION)
         if it.value != "but" and lead is not None and not after_except and not rest and (
             lead.kind is not It.CUE or lead.value in (Cat.MOVE, Cat.TRANSIT)
