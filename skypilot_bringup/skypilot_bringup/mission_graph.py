@@ -169,7 +169,10 @@ def _flight_spec(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[fl
         # the scan is of the true heading; PX4's can be 13-16 deg off with GNSS off (SIH)
         ("yaw_search_deg", 16.0 if s.vision else 0.0),
         # PX4 takes each pose as of its arrival: a fix of a queued scan is a fix of the past
-        ("scan_queue_depth", 1 if s.vision else 5))
+        ("scan_queue_depth", 1 if s.vision else 5),
+        # PX4 fuses what it gets: with vision a fix looser than 0.15 m is not sent (the corner fixes of
+        # s15 v14, 0.3-0.7 m off, come out at 0.2-0.3 m; 1-2 % of the good fixes of a flight at 0.15)
+        ("max_sigma_m", 0.15 if s.vision else 0.3))
     # SIH's ground is SIH_LOC_H0 (the node's default); the simulated PX4's, its home's altitude
     ground: Overrides = () if s.autopilot else (("ground_alt_m", PX4_SITL_HOME.alt_m),)
     truth: Overrides = (("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),

@@ -100,6 +100,11 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     # 5 (the sensor profile's): every scan is fitted in turn. 1: only the newest waiting scan is,
     # so a localizer behind (a loaded machine) never fits a backlog: PX4 fuses its pose as of now
     P.ParamSpec("scan_queue_depth", 5, "scans kept waiting for the localizer; 1 = only the newest", lo=1, hi=100),
+    # The published covariance is the fit's own (skypilot.localization.scan_matcher.fit_covariance:
+    # heading and misfit included); a fix looser than this is not published: the bridge fuses every
+    # pose it gets into PX4 (it drops above its vision_max_sigma_m, 0.3 m), a corner fix 0.7 m off said 0.05
+    P.ParamSpec("max_sigma_m", 0.3, "a fix whose covariance's largest sigma exceeds this is not published "
+                "(untrusted_fixes on /diagnostics); 0 = publish every fix", lo=0.0, hi=1e4),
     P.ParamSpec("initial_pose_margin_m", 1.0, "an /initialpose farther than this outside the map is refused "
                 "(counted on /diagnostics; localization goes on from the pose in force)", lo=0.0, hi=1e4),
     *P.LIMIT_SPECS,
@@ -137,7 +142,8 @@ class RadarLocalizerNode(Node):
         self.sdf: SignedDistanceField | None = None
         self.map_grid: GridMap | None = None  # the grid the SDF was built from
         self.prior_grid: GridMap | None = None  # the map as received on /skypilot/map
-        self.fixes = self.rejections = 0
+        self.fixes = self.rejections = self.untrusted = 0
+        self.max_sigma_m = v["max_sigma_m"]
         self.unmapped_returns = 0
         self.fix_log: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (scan stamp ns, x, y) of each fix
         self.health = Health(self)
@@ -315,6 +321,10 @@ class RadarLocalizerNode(Node):
             self._reject(f"fix ({fix.x:.2f}, {fix.y:.2f}) is more than {self.motion.allowed_jump(t):.2f} m "
                          "from the last one (max_jump_m + max_speed_m_s x elapsed)")
             return
+        sigma = math.sqrt(max(0.0, float(np.max(np.linalg.eigvalsh(fix.covariance)))))
+        if self.max_sigma_m > 0 and not sigma <= self.max_sigma_m:
+            self._untrusted(fix.x, fix.y, sigma)
+            return
         self.fixes += 1
         self.unmapped_returns += fix.unmapped
         self.fix_log.append((stamp_ns, fix.x, fix.y))
@@ -331,8 +341,9 @@ class RadarLocalizerNode(Node):
         cov[:2, :2] = fix.covariance
         out.pose.covariance = cov.ravel().tolist()
         self.pose_pub.publish(out)
-        self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections,
-                        rmse_m=f"{fix.rmse_m:.3f}", beams=fix.beams, unmapped_returns=self.unmapped_returns)
+        self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections, untrusted_fixes=self.untrusted,
+                        rmse_m=f"{fix.rmse_m:.3f}", sigma_m=f"{sigma:.3f}", beams=fix.beams,
+                        unmapped_returns=self.unmapped_returns)
 
     def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float]):
         """The fix and the heading it was fitted with: the autopilot's yaw, or (``yaw_search_deg``)
@@ -377,9 +388,18 @@ class RadarLocalizerNode(Node):
         self.health.set(WARN, why, **self.rejected.values())
         self.get_logger().warn(why, throttle_duration_sec=2.0)
 
+    def _untrusted(self, x: float, y: float, sigma: float) -> None:
+        """A fix the scan cannot support (it sees one side: a corner, an edge): not published, so
+        the last good pose stands and the autopilot does not fuse it; counted apart from refusals."""
+        self.untrusted += 1
+        why = f"fix ({x:.2f}, {y:.2f}) not published: sigma {sigma:.2f} m > max_sigma_m {self.max_sigma_m:g}"
+        self.health.set(WARN, why, fixes=self.fixes, rejections=self.rejections, untrusted_fixes=self.untrusted)
+        self.get_logger().warn(why, throttle_duration_sec=2.0)
+
     def _reject(self, why: str) -> None:
         self.rejections += 1
-        self.health.set(WARN, f"scan rejected: {why}", fixes=self.fixes, rejections=self.rejections)
+        self.health.set(WARN, f"scan rejected: {why}", fixes=self.fixes, rejections=self.rejections,
+                        untrusted_fixes=self.untrusted)
         self.get_logger().warn(f"scan rejected: {why}", throttle_duration_sec=2.0)
 
 

@@ -27,11 +27,11 @@ X, Y, TRUE_YAW = 1.0, 1.0, math.pi / 2  # SIH's home, facing north: where v3 wen
 PX4_YAW = TRUE_YAW - math.radians(14.0)
 
 
-def _fixes(graph, sample_map, yaw_search_deg: float):
+def _fixes(graph, sample_map, yaw_search_deg: float, max_sigma_m: float = 0.3):
     grid = load_map(sample_map)
     graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
         Parameter("initial_x", value=X), Parameter("initial_y", value=Y),
-        Parameter("yaw_search_deg", value=yaw_search_deg)]))
+        Parameter("yaw_search_deg", value=yaw_search_deg), Parameter("max_sigma_m", value=max_sigma_m)]))
     probe = graph.node(f"yaw_probe_{int(yaw_search_deg)}")
     occupancy = occupancy_from_grid(grid, Header(frame_id="map"))
     probe.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(occupancy)
@@ -51,11 +51,18 @@ def _fixes(graph, sample_map, yaw_search_deg: float):
     return poses
 
 
-def test_with_the_autopilots_yaw_14_deg_off_the_fix_is_off_the_truth(graph, sample_map):
-    poses = _fixes(graph, sample_map, 0.0)
-    assert poses, "no fix at all"  # the gates pass it: that is the danger
-    p = poses[-1].pose.pose.position
-    assert math.hypot(p.x - X, p.y - Y) > 0.3
+def test_with_the_autopilots_yaw_14_deg_off_the_fix_is_off_the_truth_and_its_covariance_says_so(graph, sample_map):
+    poses = _fixes(graph, sample_map, 0.0, max_sigma_m=0.0)  # every fix published
+    assert poses, "no fix at all"  # the rmse / inlier / jump gates pass it: that is the danger
+    p = poses[-1].pose
+    off = math.hypot(p.pose.position.x - X, p.pose.position.y - Y)
+    assert off > 0.3
+    sigma = math.sqrt(float(np.max(np.linalg.eigvalsh(np.asarray(p.covariance).reshape(6, 6)[:2, :2]))))
+    assert sigma > 0.3 and off < 3.0 * sigma  # was 0.02-0.05 m: a 0.65-0.93 m error fused as a good fix
+
+
+def test_with_the_autopilots_yaw_14_deg_off_no_fix_is_published_at_the_default_max_sigma(graph, sample_map):
+    assert _fixes(graph, sample_map, 0.0) == []
 
 
 def test_the_yaw_search_finds_the_true_heading_and_the_fix_is_the_truth(graph, sample_map):

@@ -13,13 +13,20 @@ the map's free space: their residual is a large positive distance. They are coun
 so a pole next to the vehicle costs the fix a few beams instead of rejecting it; a scan where
 more than ``max_unmapped_ratio`` of the returns are such is still refused.
 
-The covariance is s^2 (J^T J)^-1 with s^2 the residual variance over inliers, floored at the
-radar's range noise: the Gauss-Newton estimate, large along directions the scan cannot see (a
-corridor) rather than silently small, and never tighter than the sensor.
+The covariance (``fit_covariance``) is the Gauss-Newton one of the fit in x, y and yaw, with the
+yaw marginalised under the attitude's uncertainty (``yaw_sigma_deg``): a scan that sees little (a
+corner or an edge of the field: a few returns on one or two faces, far away) trades a heading
+error for a position error, and the x/y covariance says so. The range noise averages over the
+beams; a misfit beyond it does not (it is systematic: the fit has settled on the wrong faces or
+the wrong heading, as at PX4 SIH's field corner, rmse 0.08-0.12 m against 0.02 m of noise, 0.3-0.7
+m off), so it counts once per beam, not once per scan. Directions the scan cannot see (a corridor)
+get a variance of ``1 / UNOBSERVED_INFORMATION`` (400 m^2), never silently small, and no direction
+is ever tighter than the sensor.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,6 +35,8 @@ from scipy.optimize import least_squares
 from skypilot.errors import RefusedInputError
 from skypilot.localization.scan import Scan
 from skypilot.localization.sdf import SignedDistanceField
+
+UNOBSERVED_INFORMATION = 1.0 / 400.0  # m^-2: a direction no return constrains gets 400 m^2 (sigma 20 m)
 
 
 class LocalizationError(RefusedInputError):
@@ -48,6 +57,7 @@ class MatcherConfig:
     unmapped_m: float = 0.5        # residual above this (endpoint deep in the map's free space): an unmapped return
     max_unmapped_ratio: float = 0.6  # more unmapped returns than this share: the scan is refused
     max_inside_obstacle_m: float = 0.25  # a fix deeper than this inside a mapped obstacle is refused
+    yaw_sigma_deg: float = 2.0     # the attitude's heading uncertainty, marginalised into the x/y covariance
 
 
 @dataclass(frozen=True)
@@ -155,11 +165,25 @@ def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Match
         # A drone cannot be inside a wall: such a fit matched a subset of the beams to the wrong
         # faces (seen in a mission: a fix in the bar of a 6 x 5 field, then false obstacles).
         raise LocalizationError(f"fix ({sol.x[0]:.2f}, {sol.x[1]:.2f}) is {depth:.2f} m inside an obstacle")
-    jac = sdf.gradient(pts[inlier] + sol.x)
-    s2 = float(np.sum(residuals[inlier] ** 2) / max(1, n_in - 2))
-    # The small ridge keeps an unobservable direction (corridor) at a huge variance, not zero.
-    covariance = max(s2, cfg.range_sigma_m**2) * np.linalg.inv(jac.T @ jac + 1e-6 * np.eye(2))
+    covariance = fit_covariance(sdf, pts[inlier], residuals[inlier], sol.x, cfg)
     return LocalizationResult(
         x=float(sol.x[0]), y=float(sol.x[1]), covariance=covariance, rmse_m=rmse,
         beams=len(pts), inliers=n_in, iterations=nfev, unmapped=n_unmapped,
     )
+
+
+def fit_covariance(sdf: SignedDistanceField, pts: np.ndarray, residuals: np.ndarray, xy: np.ndarray,
+                   cfg: MatcherConfig) -> np.ndarray:
+    """The x/y covariance (2 x 2, m^2) of a fit at ``xy`` of the inlier endpoints ``pts`` (rotated
+    beams, N x 2) with their ``residuals``: Gauss-Newton in (x, y, yaw), the yaw's prior sigma
+    ``cfg.yaw_sigma_deg``; per-beam variance the range noise plus N times the misfit beyond it."""
+    n = len(pts)
+    grad = sdf.gradient(pts + xy)
+    # an endpoint R(yaw) q + p moves by perp(R q) = (-y, x) of the rotated beam per radian of yaw
+    jac = np.column_stack((grad, grad[:, 1] * pts[:, 0] - grad[:, 0] * pts[:, 1]))
+    noise = cfg.range_sigma_m**2
+    misfit = max(0.0, float(np.sum(residuals**2)) / max(1, n - 3) - noise)
+    per_beam = noise + misfit * n  # noise averages over the beams; a systematic misfit does not
+    yaw_information = 1.0 / max(1e-9, math.radians(cfg.yaw_sigma_deg)) ** 2
+    prior = np.diag([UNOBSERVED_INFORMATION, UNOBSERVED_INFORMATION, yaw_information])
+    return np.asarray(np.linalg.inv(jac.T @ jac / per_beam + prior)[:2, :2])
