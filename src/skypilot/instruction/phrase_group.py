@@ -111,13 +111,25 @@ def _list_then_pronoun(items: list[Item], i: int, k: int) -> bool:
             and items[i].value in ("and", ","))
 
 
+def _without_start(items: list[Item]) -> list[Item]:
+    """``items`` less a take-off place and its places ("Start at the top row, search carefully, skip
+    column 5": the search names no place of its own)."""
+    s = next((n for n, x in enumerate(items) if x.kind is It.START), None)
+    if s is None:
+        return items
+    e = s + 1
+    while e < len(items) and items[e].kind is It.REGION:
+        e += 1
+    return items[:s] + items[e:]
+
+
 def _placeless_task_before(items: list[Item], i: int) -> bool:
     """The connective ``i`` follows a task said with no place in its sentence ("Search carefully", "Work
     from north to south", "Fly quickly") and comes before an imperative avoid / skip verb and its own
     place ("avoid", "keep off", "do not fly over"): the two are two tasks, the first of the whole field,
     as when said in two sentences ("fly" alone is a cover). Not after a negation, a region, an exception
     or a word not read (then the first task has a place or is no task)."""
-    before = [x for x in items[:i] if x.start >= _clause_start(items, i)]
+    before = _without_start([x for x in items[:i] if x.start >= _clause_start(items, i)])
     if not before or any(x.kind in (It.REGION, It.NEG, It.EXCEPT, It.UNKNOWN) for x in before) or not any(
             x.kind is It.CUE and x.value in (Cat.SEARCH, Cat.FOCUS, Cat.RAPID) for x in before):
         return False
@@ -252,7 +264,7 @@ class _Grouper:
         elif kind is It.REGION:
             return self._region(it)
         elif kind is It.CUE:
-            self._cue(it)
+            self._cue(it, nxt)
         elif kind is It.NEG:
             if self.cur.regions and (it.prefix or (self.cur.cues and nxt is not None and nxt.kind is It.CUE and nxt.verb)):
                 self.close()  # "check the top row and don't search or enter column 6": a new phrase
@@ -332,7 +344,7 @@ class _Grouper:
         cur.items.append(it)
         return True
 
-    def _cue(self, it: Item) -> None:
+    def _cue(self, it: Item, nxt: Item | None = None) -> None:
         prev = self.prev
         cur = self.cur
         if (cur.except_mode and cur.excepts and cur.regions and prev is not None and prev.kind is It.REGION
@@ -345,7 +357,8 @@ class _Grouper:
                 self.close()
                 self.cur.regions = list(carried)
         if self.cur.role == "start" and self.cur.regions and not it.prefix and it.value is not Cat.AVOID and not (
-                it.verb and prev is not None and prev.kind is It.CONN):  # "Start at column 0, search carefully": two
+                it.verb and prev is not None and prev.kind is It.CONN and (nxt is None or nxt.kind is not It.PRONOUN)):
+            # ("Start at column 0, search carefully": a take-off place, then a task of its own; "... and search it")
             # "start in quadrant III with a careful search": the first task, not only a take-off place
             self.cur.role, self.cur.marker = "task", "first"
         starts_new = (

@@ -42,6 +42,17 @@ _OFFSET_UNITS = {"cell", "cells", "square", "squares", "column", "columns", "row
 class _ReaderBase:
     """Token access and the shared sub-readers of :class:`~skypilot.instruction.regions._RegionReader`."""
 
+    def _said_inclusive(self, k: int) -> int:
+        """The index after "inclusive", "(both ends) included", ", both inclusive" at ``k``: words
+        that say a range holds its ends, as every range here does."""
+        t = self.tok
+        j = k + (t(k) in (",", "(")) + (t(k + (t(k) in (",", "("))) in ("both", "all"))
+        j += t(j) in ("ends", "end", "limits", "lines", "numbers")
+        if j > k and t(j) in ("inclusive", "included", "counted", "including") or t(k) in ("inclusive", "included"):
+            j = j if j > k else k
+            return j + 1 + (t(j + 1) == ")")
+        return k
+
     def __init__(self, toks: list[Token], width: int, height: int):
         self.t, self.w, self.h = toks, width, height
         self.edge_side = ""  # set by _read_side: the region just read is a side's edge of depth 1 ...

@@ -1,6 +1,6 @@
 """Region forms that cut or place a region said just before: lines cut by a range of the other
 axis ("columns 12 to 15 above row 3", "south of row 2, in columns 0-3,"), ", on the west side"
-after lines of that side, and words that say a range holds its ends ("inclusive")."""
+after lines of that side ("inclusive" is read in region_base)."""
 
 from __future__ import annotations
 
@@ -80,17 +80,6 @@ class _CutForms(_ReaderBase):
         if inner is None or not isinstance(inner[0], Region) or len(inner[0].cells) == self.w * self.h:
             return None
         return inner[0], inner[1]
-
-    def _said_inclusive(self, k: int) -> int:
-        """The index after "inclusive", "(both ends) included", ", both inclusive" at ``k``: words
-        that say a range holds its ends, as every range here does."""
-        t = self.tok
-        j = k + (t(k) in (",", "(")) + (t(k + (t(k) in (",", "("))) in ("both", "all"))
-        j += t(j) in ("ends", "end", "limits", "lines", "numbers")
-        if j > k and t(j) in ("inclusive", "included", "counted", "including") or t(k) in ("inclusive", "included"):
-            j = j if j > k else k
-            return j + 1 + (t(j + 1) == ")")
-        return k
 
     def _located(self, region: Region, k: int) -> tuple[Region, int] | None:
         """", on the west side" after lines of that side says where they are, no more: "Column 0,

@@ -215,7 +215,8 @@ class _RangeForms(_AnchorForms):
             axis2, b, k5 = self.axis_value(far if far > k2 else k2 + 1)  # "y = 30 to y = 35": the strip, never its two ends
             if axis2 == t(j) and b is not None:
                 return self._with_other_axis(self._axis_pair(t(j), lo, b, k5), other)
-        k3 = k2 + (t(k2) in (",", "and"))
+        k2i = self._said_inclusive(k2)  # "x between 5 and 9 inclusive, y ...": said of the first range
+        k3 = k2i + (t(k2i) in (",", "and"))
         if t(k3) == other:  # "x 1-4, y 2-6": a rectangle
             k4 = k3 + 1 + (t(k3 + 1) in ("=", ":", "from", "between", "is", "runs", "goes", "ranges", "spans"))
             k4 += t(k4) in ("from", "between") and t(k4 - 1) in ("is", "runs", "goes", "ranges", "spans")  # "y is between"
@@ -225,7 +226,7 @@ class _RangeForms(_AnchorForms):
             if len(ys) == 1:
                 (y0, y1) = ys[0]
                 xr, yr = ((lo, hi), (y0, y1)) if t(j) == "x" else ((y0, y1), (lo, hi))
-                return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), k5
+                return R.rectangle((xr[0], yr[0]), (xr[1], yr[1]), self.w, self.h), self._said_inclusive(k5)
             return None
         return self._ranged(t(j), lo, hi, k2)  # "y = 5 and above"
 
@@ -282,14 +283,15 @@ class _RangeForms(_AnchorForms):
     def _axis_pair(self, axis: str, a: int, b: int, k: int) -> tuple[Region, int]:
         """"between x 3 and 6" and, after it, "and (between) y 2 and 5": a rectangle."""
         t = self.tok
-        k2 = k + (t(k) in (",", "and"))
+        k1 = self._said_inclusive(k)  # "x between 5 and 9 inclusive, y between 12 and 20 inclusive"
+        k2 = k1 + (t(k1) in (",", "and"))
         k2 += t(k2) in ("between", "from")
         axis2, c, k3 = self.axis_value(k2)
-        if k2 > k and axis2 and axis2 != axis and c is not None and t(k3) in ("and", "to", "-", "through", "thru"):
+        if k2 > k1 and axis2 and axis2 != axis and c is not None and t(k3) in ("and", "to", "-", "through", "thru"):
             d = _num(self.t[k3 + 1]) if k3 + 1 < len(self.t) else None
             if d is not None:
                 xs, ys = ((a, b), (c, d)) if axis == "x" else ((c, d), (a, b))
-                return R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), self.w, self.h), k3 + 2
+                return R.rectangle((xs[0], ys[0]), (xs[1], ys[1]), self.w, self.h), self._said_inclusive(k3 + 2)
         return self._axis_region(axis, a, b), k
 
     def _read_block(self, j: int) -> _Result | _Pass:

@@ -1,0 +1,61 @@
+"""More region forms and the take-off place (issue 22): each reading pinned with fresh phrasings.
+
+* "x between 5 and 9 inclusive, y between 12 and 20 inclusive" is the rectangle, as without
+  "inclusive" (it was the union of the columns and the rows: 305 cells for 45);
+* "Start at column 0, search carefully": the start is a take-off place, the search a task of the
+  whole field (it searched column 0 only); "start at row 0 and search it carefully" is row 0.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot import regions as R
+from skypilot.instruction import parse_instruction
+from skypilot.mission import DirectiveKind as K
+
+
+def _cells_of(text: str, w: int, h: int, kind: K) -> frozenset:
+    s = parse_instruction(text, w, h)
+    return frozenset(c for c, k in s.effective_kinds().items() if k is kind)
+
+
+@pytest.mark.parametrize("text,kind,box", [
+    ("Target area: x between 5 and 9 inclusive, y between 12 and 20 inclusive. Please search it twice.", K.FOCUS,
+     ((5, 12), (9, 20))),
+    ("search x from 5 to 9 inclusive and y from 12 to 20 inclusive carefully", K.FOCUS, ((5, 12), (9, 20))),
+    ("avoid x between 2 and 4 inclusive, y between 0 and 3", K.AVOID, ((2, 0), (4, 3))),
+    ("x 3 to 6 included, y 10 to 12 included: no-fly", K.AVOID, ((3, 10), (6, 12))),
+    ("skip x 0 to 4 (inclusive), y 20 to 24 (inclusive)", K.SKIP, ((0, 20), (4, 24))),
+    ("rapid over x between 10 and 14 both inclusive, y between 1 and 2 both inclusive", K.RAPID, ((10, 1), (14, 2))),
+    ("keep out of x 20 to 24 inclusive and y 0 to 5 inclusive", K.AVOID, ((20, 0), (24, 5))),
+    ("search the box x 1 to 3 inclusive, y 1 to 3 inclusive, twice", K.FOCUS, ((1, 1), (3, 3))),
+])
+def test_an_x_range_and_a_y_range_said_inclusive_are_one_rectangle(text: str, kind: K, box: tuple) -> None:
+    assert _cells_of(text, 25, 25, kind) == R.rectangle(box[0], box[1], 25, 25).cells
+
+
+@pytest.mark.parametrize("text", [
+    "Start at column 0, search carefully",
+    "start at (0, 0) and search carefully",
+    "start from the bottom row and search slowly",
+    "take off from (0,0), sweep everything slowly",
+    "start at (11,11), and search thoroughly",
+    "Start at the south-west corner and then search slowly",
+])
+def test_a_take_off_place_then_a_search_searches_the_whole_field(text: str) -> None:
+    s = parse_instruction(text, 12, 12)
+    assert s.start is not None
+    assert all(k is K.FOCUS for k in s.effective_kinds().values())
+
+
+def test_a_take_off_place_keeps_the_tasks_said_after_it() -> None:
+    s = parse_instruction("start at the top row, search carefully, skip column 5", 12, 12)
+    assert s.kind_at((5, 3)) is K.SKIP and s.kind_at((4, 3)) is K.FOCUS and s.kind_at((4, 11)) is K.FOCUS
+    assert s.start is not None and s.start.cells == R.rows(11, 11, 12, 12).cells
+
+
+@pytest.mark.parametrize("text", ["start at row 0 and search it carefully", "start at row 0 and search there carefully",
+                                  "start in the bottom row with a careful search"])
+def test_a_start_place_that_the_task_names_is_the_task(text: str) -> None:
+    assert _cells_of(text, 12, 12, K.FOCUS) == R.rows(0, 0, 12, 12).cells
