@@ -88,8 +88,10 @@ DEMO_UNMAPPED ?=
 # an external autopilot (PX4 SITL or hardware) instead of the simulated vehicle, e.g.
 # DEMO_AUTOPILOT=udpin:0.0.0.0:14540 (its home at the centre of cell (0, 0); docs/bridge.md)
 DEMO_AUTOPILOT ?=
-# DEMO_VISION=1 with a PX4 SIH DEMO_AUTOPILOT: the radar sees SIH's truth and PX4 flies on the
-# radar localizer's pose (external vision; collisions counted by SIH's truth)
+# With DEMO_AUTOPILOT (PX4 SIH) the radar sees SIH's truth and the bridge sends PX4 the radar
+# localizer's pose when PX4 fuses it (EKF2_EV_CTRL: px4_sitl.sh --vision), collisions counted by
+# SIH's truth (mission_demo --vision auto, its default there). DEMO_VISION=1: always send it
+# (--vision on; also the simulated PX4 on vision); DEMO_VISION=0: none (hardware, no SIH truth)
 DEMO_VISION ?=
 # the live view (console page and Foxglove, docs/live_view.md) runs in every demo and prints its
 # URLs; DEMO_VIEW=1 keeps the graph and the console up after the mission until Ctrl-C
@@ -102,7 +104,7 @@ demo: setup
 	$(RUN) install/skypilot_bringup/lib/skypilot_bringup/mission_demo --map $(DEMO_MAP) --start 0,0 \
 		--instruction "$(DEMO_INSTRUCTION)" $(if $(DEMO_AUTOPILOT),--autopilot $(DEMO_AUTOPILOT),--time-scale 2) --out out/demo \
 		--planner $(DEMO_PLANNER) $(if $(filter llm,$(DEMO_PLANNER)),--model-dir $(DEMO_MODEL)) \
-		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD) $(if $(DEMO_VISION),--vision) \
+		$(if $(DEMO_UNMAPPED),--unmapped "$(DEMO_UNMAPPED)") --record $(DEMO_RECORD) $(if $(filter 0,$(DEMO_VISION)),--vision off,$(if $(DEMO_VISION),--vision on)) \
 		--view $(if $(DEMO_VIEW),--view-hold)
 
 # Several simulated drones fly one FleetCoverageSearch goal (docs/fleet.md).

@@ -62,6 +62,8 @@ class FlightRecords:
     truth_track: list[tuple[int, float, float, float]] = field(default_factory=list)
     fixes: list[Sample] = field(default_factory=list)
     estimates: list[Sample] = field(default_factory=list)
+    # the bridge's vision stream: whether it sent PX4 the localizer's pose, why, and how many
+    vision: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -189,5 +191,10 @@ def _nodes(spec: FlightSpec) -> dict[str, Any]:
 
 def _records(nodes: dict[str, Any]) -> FlightRecords:
     truth, probe = nodes.get("sih_truth"), nodes["vision_probe"]
+    link = getattr(nodes.get("mavlink_bridge"), "bridge", None)  # None: no bridge here, or its link closed
+    stream = getattr(link, "vision", None)
+    vision = {} if stream is None else {"wanted": bool(stream.wanted), "reason": str(stream.reason),
+                                        "sent": int(stream.sent), "refused": int(stream.refused)}
     return FlightRecords(list(nodes["radar_sim"].cast_poses), list(nodes["radar_localizer"].fix_log),
-                         list(truth.track) if truth is not None else [], list(probe.fixes), list(probe.estimates))
+                         list(truth.track) if truth is not None else [], list(probe.fixes), list(probe.estimates),
+                         vision)

@@ -98,7 +98,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
                 namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES,
                 autopilot: str = "", link_mode: str = "offboard", view: str = "",
-                vision: bool = False) -> MissionReport:
+                vision: bool | str = False) -> MissionReport:
     """Fly the mission; ``autopilot`` (a MAVLink URL, e.g. udpin:0.0.0.0:14540) flies an
     external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
     the centre of the start cell, instead of starting the simulated vehicle. ``view`` "live":
@@ -106,10 +106,13 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     stays up after the mission until Ctrl-C. ``vision``: radar_sim casts from the vehicle's truth
     (sih_truth: PX4 SIH's on UDP 19410, or the simulated PX4's, which then has GNSS off), PX4
     flies on the radar localizer's pose (external vision), and the report counts collisions and
-    no-fly entries by that truth."""
+    no-fly entries by that truth. ``vision`` "auto": that wiring, and the bridge sends the poses
+    only if PX4 fuses them (its EKF2_EV_CTRL); True / "on": always; False / "off": none."""
+    mode = ("on" if vision else "off") if isinstance(vision, bool) else vision
+    wired = mode != "off"
     s = MissionSettings(map_yaml, start, instruction, time_scale, speed, timeout_s, out_dir, no_fly, quiet,
                         planner, model_dir, record, unmapped, namespace, search_nodes, autopilot, link_mode, view,
-                        vision, _free_udp_port() if vision and not autopilot else 0)
+                        wired, _free_udp_port() if wired and not autopilot else 0, mode if wired else "on")
     grid, world = _field(s)
     start_xy = grid.cell_center(start)
     if autopilot and time_scale != 1.0:
@@ -266,7 +269,7 @@ def _report(demo: DemoGraph, records: FlightRecords, flight: Flight, s: MissionS
     collisions = sim.collisions if sim is not None else sum(1 for c in trajectory if not world.is_free(c))
     no_fly_entries = sum(1 for c in trajectory if c in mission_no_fly)
     truth: dict = {}
-    if s.vision:
+    if s.vision and records.truth_track:  # no truth heard (no SIH): counted by the estimate, said so
         entries, truth = judged_by_truth(records.truth_track, records.fixes, records.estimates,
                                          world, mission_no_fly)
         collisions, no_fly_entries = entries.obstacle, entries.no_fly
@@ -289,11 +292,22 @@ def _report(demo: DemoGraph, records: FlightRecords, flight: Flight, s: MissionS
         map_obstacle_entries=mapper.tracker.obstacle_entries if mapper.tracker else 0,
         fix_error_m=fix_errors(records.fix_log, records.cast_poses),
         flight_s=flight_s, s_per_cell=flight_s / max(1, len(trajectory) - 1) if flight_s else 0.0,
-        autopilot=s.autopilot, ended=flight.ended)
+        autopilot=s.autopilot, ended=flight.ended, flew_on=_flew_on(records.vision))
+
+
+def _flew_on(vision: dict) -> str:
+    """Which position the autopilot flew on, from the bridge's vision stream ("" if unknown)."""
+    if not vision:
+        return ""
+    reason = vision["reason"] or "vision off"
+    if vision["wanted"]:
+        return (f"the radar localizer's pose as external vision ({vision['sent']} poses sent, "
+                f"{vision['refused']} refused; {reason})")
+    return f"its own position estimate, no external vision ({reason})"
 
 
 # what a fleet flight cannot take from this demo's options (a bad combination, refused in one line)
-_SINGLE_DRONE_ONLY = {"autopilot": "", "unmapped": "", "link_mode": "offboard", "start": "0,0", "vision": False}
+_SINGLE_DRONE_ONLY = {"autopilot": "", "unmapped": "", "link_mode": "offboard", "start": "0,0", "vision": None}
 # what the fleet demo sets itself (said, then not used)
 _FLEET_IGNORES = {"time_scale": None, "speed": 2.0, "planner": "mission", "model_dir": "", "timeout": None,
                   "record": "mcap", "search_nodes": DEMO_SEARCH_NODES, "view": False, "view_hold": False,
@@ -335,10 +349,13 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--autopilot", default="",
                         help="fly an external autopilot at this MAVLink URL (PX4 SITL or hardware, home at "
                              "the start cell's centre: udpin:0.0.0.0:14540) instead of the simulated vehicle")
-    parser.add_argument("--vision", action="store_true",
+    parser.add_argument("--vision", nargs="?", const="on", default=None, choices=("auto", "on", "off"),
                         help="the radar sees the vehicle's truth (sih_truth: PX4 SIH's on UDP 19410, or the simulated "
                              "PX4's, GNSS off), PX4 flies on the radar localizer's pose (MAVLink ODOMETRY), and "
-                             "collisions and no-fly entries are counted by that truth")
+                             "collisions and no-fly entries are counted by that truth. auto: the poses are sent only "
+                             "if PX4 fuses them (EKF2_EV_CTRL); on (--vision alone): always; off: the radar casts "
+                             "from the autopilot's estimate. Default: auto with --autopilot (PX4 SIH), else off; "
+                             "off for an autopilot that is not SIH (hardware)")
     parser.add_argument("--out", default="out/demo", help="folder for mission.png and mission.json")
     parser.add_argument("--planner", default="mission", help="planner backend (e.g. mission, llm)")
     parser.add_argument("--model-dir", default="", help="planner llm: the model directory")
@@ -369,6 +386,7 @@ class _Options:
     unmapped: list[Cell]
     time_scale: float
     timeout_s: float
+    vision: str  # auto | on | off
 
 
 def _checked(parser: argparse.ArgumentParser, args: argparse.Namespace) -> _Options:
@@ -389,7 +407,8 @@ def _checked(parser: argparse.ArgumentParser, args: argparse.Namespace) -> _Opti
         parser.error(f"--time-scale {args.time_scale:g} with --autopilot: a real autopilot flies in real time")
     time_scale = args.time_scale if args.time_scale is not None else (1.0 if args.autopilot else 2.0)
     timeout_s = args.timeout if args.timeout is not None else (900.0 if args.autopilot else 240.0)
-    return _Options((start[0], start[1]), list(unmapped), time_scale, timeout_s)
+    vision = args.vision or ("auto" if args.autopilot else "off")
+    return _Options((start[0], start[1]), list(unmapped), time_scale, timeout_s, vision)
 
 
 def _claim(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
@@ -423,7 +442,7 @@ def main(argv: list[str] | None = None) -> int:
                              record="" if args.record == "none" else args.record, unmapped=opts.unmapped,
                              namespace=args.namespace, search_nodes=args.search_nodes,
                              autopilot=args.autopilot, link_mode=args.link_mode,
-                             view="hold" if args.view_hold else ("live" if args.view else ""), vision=args.vision)
+                             view="hold" if args.view_hold else ("live" if args.view else ""), vision=opts.vision)
     except (SkypilotError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
         print(f"mission_demo: {exc}", file=sys.stderr)
         return 1

@@ -60,6 +60,9 @@ class MissionSettings:
     # (sih_truth), the bridge sends the localizer's pose to PX4 (its ``vision`` parameter)
     vision: bool = False
     truth_port: int = 0  # where sih_truth listens: 0 = SIH's (19410); the simulated PX4's truth port
+    # the bridge's vision parameter with that wiring: "on", or "auto" (sent only when PX4's
+    # EKF2_EV_CTRL fuses horizontal position: an external autopilot's default, see mission_demo)
+    vision_mode: str = "on"
 
     @property
     def link_wait_s(self) -> float:
@@ -76,7 +79,7 @@ class MissionSettings:
                 "autopilot": self.autopilot, "link_mode": self.link_mode,
                 "speed_m_s": self.speed, "planner": self.planner, "model_dir": self.model_dir,
                 "search_nodes": self.search_nodes, "no_fly": [list(c) for c in sorted(self.no_fly)],
-                "vision": self.vision}
+                "vision": self.vision, "vision_mode": self.vision_mode if self.vision else "off"}
 
 
 @dataclass
@@ -178,7 +181,7 @@ def _flight_spec(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[fl
     truth: Overrides = (("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),
                         ("port", s.truth_port), *ground)
     bridge: Overrides = (
-        ("url", url), ("link_mode", s.link_mode), *((("vision", "on"),) if s.vision else ()),
+        ("url", url), ("link_mode", s.link_mode), *((("vision", s.vision_mode),) if s.vision else ()),
         ("field_width", grid.width), ("field_height", grid.height), ("resolution", grid.resolution),
         ("grid_origin_x", grid.origin[0]), ("grid_origin_y", grid.origin[1]),
         ("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),

@@ -58,6 +58,7 @@ class MissionReport:
     counted_by: str = "the estimate"
     outside_entries: int = 0
     truth: dict[str, Any] = field(default_factory=dict)
+    flew_on: str = ""  # which position the autopilot flew on (the bridge's vision stream), "" unknown
 
 
 def fix_errors(fixes: Iterable[tuple[Any, float, float]], cast: Iterable[tuple[Any, float, float]]) -> dict[str, float]:
@@ -141,6 +142,7 @@ def write_outputs(out_dir: Path, report: MissionReport, flown: FlownField, map_y
         "reachable_coverage_rate": report.reachable_coverage_rate,
         "map_obstacle_entries": report.map_obstacle_entries,
         "counted_by": report.counted_by, "outside_entries": report.outside_entries, "truth": report.truth,
+        "flew_on": report.flew_on,
     }, indent=2))
 
 
@@ -164,6 +166,8 @@ def print_summary(report: MissionReport, grid: GridMap, out: str, recorded: bool
     if report.s_per_cell:
         print(f"  pace: {report.s_per_cell:.2f} s a move ({report.flight_s:.1f} s from the start to the last cell"
               f"{', sim time x' + format(time_scale, 'g') if not report.autopilot else ''})")
+    if report.flew_on:
+        print(f"  the autopilot flew on {report.flew_on}")
     for line in truth_lines(report.truth, report.counted_by) if report.truth else []:
         print(" ", line)
     for d in report.detections:

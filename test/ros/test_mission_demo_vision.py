@@ -57,14 +57,48 @@ def test_a_clean_truth_passes_and_a_report_without_truth_says_by_the_estimate(sa
     assert "(by the estimate)" in capsys.readouterr().out
 
 
+def test_an_external_autopilot_implies_the_vision_wiring_in_auto_and_hardware_can_turn_it_off():
+    # make demo DEMO_AUTOPILOT=...: the radar from SIH's truth, the poses sent only if PX4 fuses them
+    from skypilot_bringup.mission_demo import _checked, _parser
+
+    def vision(*argv: str) -> str:
+        parser = _parser()
+        return _checked(parser, parser.parse_args(["--map", "m.yaml", *argv])).vision
+    assert vision("--autopilot", "udpin:0.0.0.0:14540") == "auto"
+    assert vision("--autopilot", "udpin:0.0.0.0:14540", "--vision", "off") == "off"  # DEMO_VISION=0
+    assert vision("--autopilot", "udpin:0.0.0.0:14540", "--vision") == "on"  # DEMO_VISION=1, as before
+    assert vision() == "off" and vision("--vision") == "on"  # the simulated vehicle: as before
+
+
+def test_the_report_says_which_position_the_autopilot_flew_on(sample_map, tmp_path, capsys):
+    from skypilot_bringup.mission_demo import _flew_on
+
+    on_gnss = _flew_on({"wanted": False, "sent": 0, "refused": 0,
+                        "reason": "vision auto: EKF2_EV_CTRL 0 fuses no horizontal position: not sent"})
+    assert on_gnss == ("its own position estimate, no external vision (vision auto: EKF2_EV_CTRL 0 fuses no "
+                       "horizontal position: not sent)")
+    on_vision = _flew_on({"wanted": True, "sent": 2900, "refused": 3,
+                          "reason": "vision auto: EKF2_EV_CTRL 1 fuses horizontal position: sent"})
+    assert on_vision.startswith("the radar localizer's pose as external vision (2900 poses sent, 3 refused")
+    assert _flew_on({}) == ""
+    grid, report = _report(sample_map, [(t * 40 * MS, 1.0 + 0.01 * t, 1.0, 0.8) for t in range(50)], [])
+    report.flew_on = on_vision
+    print_summary(report, grid, str(tmp_path), False, 1.0, False)
+    assert "the autopilot flew on the radar localizer's pose as external vision (2900" in capsys.readouterr().out
+    write_outputs(tmp_path, report, FlownField(grid, grid, frozenset(), [], [], track=[], spec=None),
+                  str(sample_map), (0, 0), "")
+    assert json.loads((tmp_path / "mission.json").read_text())["flew_on"] == on_vision
+
+
 @pytest.mark.slow  # about 45 s: a 25-cell mission at time scale 2
 def test_the_simulated_px4_flies_the_demo_on_the_radar_localizer_alone_with_no_entry_by_its_truth(tmp_path):
     # GNSS off: PX4 has no position until the bridge streams the localizer's pose, and the
     # localizer sees the world from the vehicle's truth. A bridge that waits for PX4's position
     # before it streams, or a localizer seeded from PX4's estimate, never takes off here.
     import numpy as np
-    from skypilot.grid import GridMap, save_map
     from skypilot_bringup.mission_demo import run_mission
+
+    from skypilot.grid import GridMap, save_map
 
     obstacles = np.zeros((5, 6), dtype=bool)
     obstacles[2, 1:4] = True  # structure for the radar to fix on (test_mission_e2e's field)
@@ -72,8 +106,9 @@ def test_the_simulated_px4_flies_the_demo_on_the_radar_localizer_alone_with_no_e
     save_map(GridMap(obstacles=obstacles, resolution=2.0), tmp_path / "field.yaml")
     report = run_mission(str(tmp_path / "field.yaml"), (0, 0), "cover everything, never enter (5, 4)",
                          time_scale=2.0, speed=2.0, timeout_s=120.0, out_dir=tmp_path / "out", quiet=True,
-                         record="", vision=True)
+                         record="", vision="auto")  # the simulated PX4 fuses vision (EKF2_EV_CTRL 1)
     assert report.covered, report
+    assert report.flew_on.startswith("the radar localizer's pose as external vision"), report.flew_on
     assert report.counted_by == "the simulated PX4's truth"
     assert (report.collisions, report.no_fly_entries, report.outside_entries) == (0, 0, 0), report.truth
     loc = report.truth["localizer"]
