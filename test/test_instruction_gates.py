@@ -74,6 +74,27 @@ def test_and_the_rest_without_a_manner_of_its_own_shares_the_task():
     assert kinds("fly fast over column 3 and the rest too") == {K.RAPID: set(R.whole(W, H).cells)}
 
 
+READ += [  # a negation that states a fact about others is no order (clause_facts): a negative subject with a verb of
+    # no moving, someone else's negated "be" / verb of no moving, a negated past (heldout5-11: 11 of the 79 refusals
+    # left; 15 fresh: 5/15 before, 10/15 after: 2 more are refused by the guard, 3 other forms)
+    ("Fly fast over quadrant II, nobody can hide in that scrub.", {K.RAPID: quad(2)}),
+    ("A quick pass over row 3 will do, nothing can hide there.", {K.RAPID: row(3)}),
+    ("Zip over the west half, the lost dog won't be in the lake.", {K.RAPID: set(R.half("west", W, H).cells)}),
+    ("Search quadrant I twice, my husband went walking there and did not come home.", {K.FOCUS: quad(1)}),
+    ("Just whizz along column 7, no one could be lying there unseen.", {K.RAPID: col(7)}),
+]
+
+
+def test_a_negation_that_may_forbid_the_place_reads_as_before():
+    assert kinds("Search the field, nobody goes into row 3.") == {K.AVOID: row(3)}
+    assert kinds("Quadrant II is the school, nobody is allowed in there.") == {K.AVOID: quad(2)}
+    assert kinds("Row 4 is the road, traffic must not enter it.") == {K.AVOID: row(4)}
+    assert kinds("Search the field but nothing can fly over row 3.") == {K.AVOID: row(3)}
+    assert kinds("Skip row 5, nobody can hide in row 3.") == {K.SKIP: row(5), K.AVOID: row(3)}  # a place said
+    assert kinds("Search the field, nothing may be flown over column 8.") == {K.AVOID: col(8)}
+    assert kinds("Quick pass over row 1, they never go into column 4.") == {K.RAPID: row(1) - col(4), K.AVOID: col(4)}
+
+
 def test_a_homophone_outside_a_number_slot_keeps_its_meaning():
     assert kinds("search row 3 for the dog and skip the top row too") == {K.SKIP: row(9)}
     assert kinds("go from column 2 to column 5 quickly") == {K.RAPID: col(2) | col(3) | col(4) | col(5)}

@@ -216,7 +216,9 @@ _add(It.CUE, Cat.RAPID, True,
      "quick transit", "quick pass", "fast transit", "quick traversal", "speed through", "race through",
      "zip across", "zip over", "zip past", "skim", "skim over", "skim across", "skim through", "skims",
      "skimming", "whizz over", "whizz across", "whizz through", "breeze through", "breeze over",
-     "race across", "race over", "hurry across", "dash across", "rush across", "rush over")
+     "race across", "race over", "hurry across", "dash across", "rush across", "rush over",
+     *(f"{v} {p}" for v in ("zip", "whizz", "whiz", "zoom", "race", "dash", "rush", "hurry", "speed", "breeze", "nip",
+                           "scoot") for p in ("along", "down", "up", "round", "around", "past", "through", "over")))
 _add(It.CUE, Cat.RAPID, False,
      "quickly", "quick", "rapidly", "rapid", "fast", "swiftly", "swift", "speedily", "hurriedly",
      "briskly", "in a hurry", "without stopping", "without lingering", "at speed", "at full speed",
