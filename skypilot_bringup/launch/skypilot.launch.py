@@ -89,7 +89,8 @@ def _graph(context):
     sim, origin = _flag(context, "sim"), (LaunchConfiguration("origin_lat"), LaunchConfiguration("origin_lon"))
     params = {key: LaunchConfiguration(key).perform(context)
               for key in ("planner_params", "localizer_params", "radar_sim_params", "bridge_params")}
-    localizer = {}
+    localizer: dict = {}
+    bridge: dict = {}
     actions = []
     if sim:
         home, x, y, origin = _sim_placement(map_yaml, LaunchConfiguration("start").perform(context))
@@ -103,13 +104,19 @@ def _graph(context):
                 "--home", home, "--range-height", "--startup", LaunchConfiguration("sim_startup")])]
     elif _flag(context, "sih_truth"):  # PX4 SIH: the radar sees SIH's own truth, not PX4's estimate
         _home, x, y, origin = _sim_placement(map_yaml, LaunchConfiguration("start").perform(context))
-        localizer = {"initial_x": x, "initial_y": y, "prior_topic": "vehicle_pose"}
+        # as mission_demo flies PX4 SIH on the localizer (docs/localization.md, docs/px4_vision.md):
+        # no seed from PX4's estimate (it is the localizer's own pose), PX4's heading searched, only
+        # the newest scan fitted, loose fixes not published; the bridge sends the poses when PX4 fuses them
+        localizer = {"initial_x": x, "initial_y": y, "prior_topic": "", "yaw_search_deg": 16.0,
+                     "scan_queue_depth": 1, "max_sigma_m": 0.15}
+        bridge = {"vision": "auto"}
         actions += [
             Node(package="skypilot_localization", executable="sih_truth", name="sih_truth", namespace=ns,
                  parameters=[{"origin_lat": origin[0], "origin_lon": origin[1]}], output="screen"),
             Node(package="skypilot_localization", executable="radar_sim", name="radar_sim", namespace=ns,
                  parameters=[_section(params["radar_sim_params"], "radar_sim"),
-                             {"map_yaml": map_yaml, "pose_topic": "sim_truth_pose"}], output="screen")]
+                             {"map_yaml": map_yaml, "pose_topic": "sim_truth_pose", "rate_hz": 10.0}],
+                 output="screen")]
     actions += [
         Node(package="skypilot_planner", executable="coverage_mapper", name="coverage_mapper", namespace=ns,
              parameters=[_section(params["planner_params"], "coverage_mapper"), {"map_yaml": map_yaml}],
@@ -122,7 +129,7 @@ def _graph(context):
         Node(package="skypilot_bridge", executable="mavlink_bridge", name="mavlink_bridge", namespace=ns,
              parameters=[_section(params["bridge_params"], "mavlink_bridge"),
                          {"url": LaunchConfiguration("url"), "origin_lat": origin[0], "origin_lon": origin[1],
-                          **_given(context, "link_mode")}],
+                          **_given(context, "link_mode"), **bridge}],
              output="screen")]
     if _flag(context, "executive"):
         actions.append(Node(package="skypilot_bringup", executable="coverage_executive", name="coverage_executive",
