@@ -11,11 +11,16 @@ of cell (0, 0) throughout.
 from __future__ import annotations
 
 import math
+import threading
+import time
+import types
 from collections.abc import Iterator
 from contextlib import contextmanager
 
 from test_mavlink_support import EXACT_HEIGHT, RANGE_HEIGHT, start_bridge, start_sim, wait_until
 
+from skypilot.mavlink import BridgeConfig
+from skypilot.mavlink.bridge_takeoff import BridgeFlightStart
 from skypilot.mavlink.estimate import EstimateWatch, SettleConfig, horizontal_aiding
 from skypilot.sim.sim_estimator import FLAGS_AIDED, FLAGS_STARTING
 
@@ -102,3 +107,38 @@ def test_mission_start_on_the_ground_checks_the_plan_against_the_settled_cell():
         out = bridge.start()
         assert out.ok, out.message
         assert wait_until(lambda: bridge.status().cells_reached >= 2, 30.0), bridge.status()
+
+
+class _Starting(BridgeFlightStart):
+    """The start's wait alone: an estimate that keeps moving, a vehicle PX4 armed whose HEARTBEAT
+    saying so comes ``armed_after_s`` later."""
+
+    def __init__(self, armed_after_s: float) -> None:
+        self.config = BridgeConfig(arm_timeout_s=3.0)
+        self.link = types.SimpleNamespace(connected=True)  # type: ignore[assignment]
+        self._stops, self._armed = 0, False
+        self.estimate = EstimateWatch()
+        self.done = threading.Event()
+        t0 = time.monotonic()
+        threading.Timer(armed_after_s, lambda: setattr(self, "_armed", True)).start()
+        threading.Thread(target=self._moving, args=(t0,), daemon=True).start()
+
+    def _moving(self, t0: float) -> None:
+        """Positions 0.1 m apart every 0.05 s (2 m/s): never settled."""
+        i = 0
+        while not self.done.wait(0.0):
+            self.estimate.on_position(0.1 * i, 0.0, now=t0 + 0.05 * i)
+            i += 1
+            time.sleep(0.05)
+
+
+def test_a_start_waiting_for_the_estimate_goes_on_once_the_vehicle_is_armed():
+    # PX4 SIH s16 m5: the executive's start came right after its take-off, before PX4's HEARTBEAT
+    # said armed; the start then waited for the (now moving) estimate to settle for 25 s while
+    # the vehicle hovered over the start corner, until PX4 lost its position there
+    start = _Starting(armed_after_s=0.3)
+    try:
+        assert start._wait_estimate(since=0) == ""  # the old bridge: "... has not settled after 3 s"
+        assert start._armed
+    finally:
+        start.done.set()

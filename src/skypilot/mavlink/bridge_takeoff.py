@@ -70,11 +70,15 @@ class BridgeFlightStart:
     def _wait_estimate(self, since: int) -> str:
         """On the ground, before a start places anything by the vehicle's position: wait (up to
         ``arm_timeout_s``) for the autopilot's position estimate to settle (``estimate.py``;
-        PX4 allows arming while it still converges by metres). "" when settled or airborne."""
+        PX4 allows arming while it still converges by metres). "" when settled or armed, also
+        once PX4's HEARTBEAT says armed during the wait: a start right after a take-off (the
+        executive's, s16 m5) came before PX4's next HEARTBEAT and waited here for 25 s while the
+        vehicle hovered over the start corner, until PX4 lost its position there."""
         if self._armed:
             return ""
         deadline = time.monotonic() + self.config.arm_timeout_s
-        return self.estimate.wait(deadline, lambda: self._stops == since and self.link.connected)
+        why = self.estimate.wait(deadline, lambda: self._stops == since and self.link.connected and not self._armed)
+        return "" if self._armed and self._stops == since and self.link.connected else why
 
     def disarm(self) -> Outcome:
         with self._command_lock:
