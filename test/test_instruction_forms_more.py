@@ -59,3 +59,26 @@ def test_a_take_off_place_keeps_the_tasks_said_after_it() -> None:
                                   "start in the bottom row with a careful search"])
 def test_a_start_place_that_the_task_names_is_the_task(text: str) -> None:
     assert _cells_of(text, 12, 12, K.FOCUS) == R.rows(0, 0, 12, 12).cells
+
+
+@pytest.mark.parametrize("text,kind,cells", [
+    ("First aid tents are at 2 9, 3 9 and 4 9 (x then y). Give those squares a careful look", K.FOCUS,
+     [(2, 9), (3, 9), (4, 9)]),
+    ("search 2 9, 3 9 and 4 9 carefully", K.FOCUS, [(2, 9), (3, 9), (4, 9)]),
+    ("avoid 1 1 and 1 2", K.AVOID, [(1, 1), (1, 2)]),
+    ("avoid cells 1 1 and 1 2", K.AVOID, [(1, 1), (1, 2)]),
+    ("skip 6 6 and 7 6", K.SKIP, [(6, 6), (7, 6)]),
+    ("the pond is at 6 6 and 7 6 skip them", K.SKIP, [(6, 6), (7, 6)]),
+    ("the tents are at 2 9 and 3 9, avoid them", K.AVOID, [(2, 9), (3, 9)]),
+    ("ok so the too sheds are at 1 1 and 1 2 dont go near them there full of chemicals", K.AVOID, [(1, 1), (1, 2)]),
+    ("search cells 4 4, 5 5, 6 6 slowly", K.FOCUS, [(4, 4), (5, 5), (6, 6)]),
+    ("keep off 0 11 & 1 11", K.AVOID, [(0, 11), (1, 11)]),
+])
+def test_cells_said_as_bare_pairs_in_a_list_are_every_cell(text: str, kind: K, cells: list) -> None:
+    assert _cells_of(text, 12, 12, kind) == frozenset(cells)
+
+
+def test_a_number_of_one_pair_is_never_the_first_of_the_next() -> None:
+    # "2 9, 3 9" read "9, 3" as the cell (9, 3): a number right after a number is no bare "x, y" pair
+    s = parse_instruction("search 2 9, 3 9 and 4 9 carefully", 12, 12)
+    assert s.kind_at((9, 3)) is K.COVER

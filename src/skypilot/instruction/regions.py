@@ -14,6 +14,7 @@ from skypilot.instruction.lexicon import (
 )
 from skypilot.instruction.region_cuts import _CutForms, _is_edge_lines, _lines_axis
 from skypilot.instruction.region_named import _NamedForms
+from skypilot.instruction.region_pairs import _PairForms
 from skypilot.instruction.region_ranges import _RangeForms
 from skypilot.instruction.region_refs import _RefForms
 from skypilot.instruction.region_sides import _SideForms
@@ -38,7 +39,7 @@ _PART_WORDS = {"half", "halves", "quadrant", "quarter", "corner", "edge", "row",
 _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 
 
-class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
+class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, _PairForms):
     """Recursive-descent reader for region phrases over the token list."""
 
     def read(self, i: int) -> tuple[Region | Special, int] | None:
@@ -206,7 +207,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
+        for reader in (self._read_pair_list, self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
                        self._read_cells_on_line, self._read_either_side, self._read_range, self._read_explicit, self._read_quadrant,
                        self._read_side, self._outermost, self._read_numbered):
             r = reader(j)
@@ -290,7 +291,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms):
             return corners
         if (  # a bare "3, 4" (rows / columns / quadrant lists were read before we get here)
             self.t[j].is_num if j < len(self.t) else False
-        ) and t(j + 1) == "," and j + 2 < len(self.t) and self.t[j + 2].is_num and t(j + 3) not in ("-", "to") and not (
+        ) and not (j > 0 and self.t[j - 1].is_num) and t(j + 1) == "," and j + 2 < len(self.t) and self.t[j + 2].is_num and t(j + 3) not in ("-", "to") and not (
             # "3, 4, 5": a third number makes the pair ambiguous; "3,4 and 5,6" is two cells
             t(j + 3) in (",", "and") and j + 4 < len(self.t) and self.t[j + 4].is_num and t(j + 5) != ","
         ):
