@@ -340,8 +340,8 @@ def test_trained_directory_loads_as_a_plain_transformers_model(tmp_path, data_fi
     model = AutoModelForCausalLM.from_pretrained(str(out), local_files_only=True)
     assert move_token_ids(tok) == move_token_ids(tiny_tokenizer())
     enc = encode_samples(tok, load_samples(data_file)[:1])[0]
-    loss = model(input_ids=torch.tensor([enc.input_ids]), labels=torch.tensor([enc.labels])).loss
-    assert math.isfinite(float(loss)) and float(loss) < math.log(len(tok))  # better than uniform after 2 steps
+    loss = model(input_ids=torch.tensor([enc.input_ids]), labels=torch.tensor([enc.labels])).loss.item()
+    assert math.isfinite(loss) and loss < math.log(len(tok))  # better than uniform after 2 steps
 
 
 def test_lora_trains_adapters_only_and_exports_a_merged_model(tmp_path, data_file, capsys):

@@ -47,7 +47,7 @@ def training_arguments(cfg: TrainConfig, out: str | Path, deepspeed: str | None,
         max_steps=cfg.max_steps or -1,
         max_grad_norm=cfg.max_grad_norm,
         bf16=bf16,
-        gradient_checkpointing=cfg.gradient_checkpointing,
+        activation_checkpointing=cfg.gradient_checkpointing,  # transformers 5.27: gradient_checkpointing warns
         deepspeed=deepspeed,
         logging_steps=cfg.log_every,
         save_steps=cfg.save_every,

@@ -314,8 +314,8 @@ def _setup(cfg: TrainConfig, data: str | Path, out: Path, model_dir: str | Path 
 def _place_model(cfg: TrainConfig, model: Any, env: DistEnv, precision: str) -> tuple[Any, bool]:
     """The model ready to train on its device (checkpointed, FSDP-sharded over several processes); (model, sharded)."""
     model.config.use_cache = False
-    if cfg.gradient_checkpointing and hasattr(model, "gradient_checkpointing_enable"):
-        model.gradient_checkpointing_enable(gradient_checkpointing_kwargs={"use_reentrant": False})
+    if cfg.gradient_checkpointing and hasattr(model, "activation_checkpointing_enable"):  # transformers 5.27's name
+        model.activation_checkpointing_enable(activation_checkpointing_kwargs={"use_reentrant": False})
         if cfg.lora and hasattr(model, "enable_input_require_grads"):
             model.enable_input_require_grads()
     model.to(env.device)
