@@ -4,6 +4,8 @@ demands nothing (a correct reading is never refused by it)."""
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from skypilot import regions as R
@@ -224,3 +226,92 @@ def test_a_negated_limit_or_one_left_alone_is_no_lift_request() -> None:
                  "stay below the ceiling and search column 4", "leave the no-fly zone alone and cover quadrant 1",
                  "fly above row 3 quickly", "cross the field twice"):
         check_lift_request(text)
+
+
+def test_a_pronoun_after_a_list_of_places_forbids_the_whole_list() -> None:
+    """"do not search row 5 and row 6, and never enter them" was read as skip row 5, avoid row 6 (the
+    reader before session 16 too; the guard passed it: the clause before has a task word, so its
+    "plain statement" rule demanded nothing). A pronoun a prohibition takes stands for the nearest
+    list said before it, every place of it."""
+    c02 = R.cell((2, 2), W, H)
+    for text, reading, place in (
+            ("do not search row 5 and row 6, and never enter them", spec("", (S, row(5)), (A, row(6))), "row 5"),
+            ("do not search row 5 and row 6 and never enter it", spec("", (S, row(5)), (A, row(6))), "row 5"),
+            ("Skip column 2 and column 4 and keep away from them.", spec("", (S, col(2)), (A, col(4))), "column 2"),
+            ("Don't bother with (2, 2) and (4, 4), just keep away from them.",
+             spec("", (S, c02), (A, R.cell((4, 4), W, H))), "(2, 2)"),
+            ("Leave out row 2 and row 7, and don't fly over them either.", spec("", (S, row(2)), (A, row(7))), "row 2")):
+        with pytest.raises(InstructionError, match=f"forbids {re.escape(place)}"):
+            check_prohibition(text, reading)
+        ok = spec("", (A, R.union([d.region for d in reading.directives])))
+        assert check_prohibition(text, ok) is ok
+    # a thing said after the list is what the pronoun may mean: nothing more is demanded
+    well = spec("", (F, R.columns(0, 4, W, H)), (A, c02))
+    assert check_prohibition("Search columns 0 to 4 carefully, but (2, 2) is an open well, keep out of it.", well) is well
+    mast = spec("", (S, R.half("east", W, H)), (A, R.cell((2, 7), W, H)))
+    text = "You don't need to search the east half. Watch out for the weather mast at 2,7 - never overfly it."
+    assert check_prohibition(text, mast) is mast
+
+
+@pytest.mark.parametrize("text,reading", [
+    ("a) column 0 no-go b) row 11 quick pass", spec("", (A, R.columns(0, 0, 12, 12)), (Q, R.rows(11, 11, 12, 12)),
+                                                     w=12, h=12)),
+    ("(a) row 4 is a no-go (b) quadrant 2 needs a careful look", spec("", (A, row(4)), (F, R.quadrant(2, W, H)))),
+    ("1) column 4 is restricted 2) row 2 once over quickly", spec("", (A, col(4)), (Q, row(2)))),
+    ("a) avoid column 0 b) row 8 quick pass", spec("", (A, col(0)), (Q, row(8)))),
+    ("* row 5 is a no-go * column 2 quick pass", spec("", (A, row(5)), (Q, col(2)))),
+    ("\u2022 column 7 is off limits \u2022 careful search of row 1", spec("", (A, col(7)), (F, row(1)))),
+    ("iii) row 9 is restricted iv) column 3 fast", spec("", (A, row(9)), (Q, col(3)))),
+])
+def test_a_list_marker_ends_the_item_before_it(text: str, reading: MissionSpec) -> None:
+    """"a) column 0 no-go b) row 11 quick pass" (R4's fresh phrasing, session 15) was refused: the
+    guard's clause ran on past "b)", so the no-go governed row 11 too."""
+    assert check_prohibition(text, reading) is reading
+
+
+def test_a_number_before_a_bracket_after_a_range_word_is_no_list_marker() -> None:
+    """"columns 1 through 3)" keeps its end: the hole R1's list markers opened in session 15."""
+    with pytest.raises(InstructionError, match="forbids columns 1 to 3"):
+        check_prohibition("1) keep off columns 1 through 3) search row 8", spec("", (A, col(1)), (C, row(8))))
+    with pytest.raises(InstructionError, match="forbids row 3"):
+        check_prohibition("keep off rows 2 and 3) search row 8", spec("", (A, row(2)), (C, row(8))))
+
+
+def test_nothing_as_an_object_is_no_negative_subject() -> None:
+    """"The clear-cut in the lower half has nothing worth seeing, just fly through it fast." (heldout11
+    v033, read right by the parser) was refused: "nothing" was taken as the subject of "fly"."""
+    for text, reading in (
+            ("The clear-cut in the lower half has nothing worth seeing, just fly through it fast.",
+             spec("", (Q, R.half("south", 15, 15)), w=15, h=15)),
+            ("There's nothing to see in row 3, fly over it fast.", spec("", (Q, row(3)))),
+            ("Column 6 shows nothing of interest, pass quickly over it.", spec("", (Q, col(6)))),
+            ("We found nothing in quadrant II last time, go over it quickly.", spec("", (Q, R.quadrant(2, W, H))))):
+        assert check_prohibition(text, reading) is reading
+    with pytest.raises(InstructionError, match="no region to avoid"):
+        check_prohibition("The rule is nobody flies over column 4, search the rest.", spec("", (C, col(4))))
+
+
+def test_the_bar_after_an_article_is_a_place_not_a_prohibition() -> None:
+    """heldout12 a052 "The bar area is everything north of row 20. Skip it, ..." (its gold reading
+    skips it): "bar" was the coarse check's "bar X" (a ban, or "all bar X") after an article too."""
+    north = R.beyond("y", ">", 20, 25, 25)
+    gold = spec("", (S, north), w=25, h=25)
+    text = "The bar area is everything north of row 20. Skip it, the cameras there already cover it."
+    assert check_prohibition(text, gold) is gold
+    with pytest.raises(InstructionError, match="'Bar' forbids"):
+        check_prohibition("Bar the drone from row 3.", spec("", (S, row(3))))
+
+
+def test_a_list_of_numbers_before_a_manner_is_read_whole() -> None:
+    """"Search rows 1 and 5 carefully, but never enter them Rest normal." (dictated, a sweep of mine) was
+    read as focus rows 1 and 5, avoid the rest: the guard read "rows 1" only (a number before a word was
+    taken as a count of things, "rows 7 to 9, three pylons") and "them rest normal" as no pronoun alone."""
+    wrong = spec("", (F, R.union([row(1), row(5)])), (A, R.cells_region(
+        R.whole(W, H).cells - row(1).cells - row(5).cells, W, H)))
+    with pytest.raises(InstructionError, match="forbids row 1"):
+        check_prohibition("Search rows 1 and 5 carefully, but never enter them Rest normal.", wrong)
+    half = spec("", (F, R.union([row(1), row(5)])), (A, row(1)))
+    with pytest.raises(InstructionError, match="forbids row 5"):
+        check_prohibition("Search rows 1 and 5 carefully, but never enter them.", half)
+    ok = spec("", (A, R.rows(7, 9, W, H)))
+    assert check_prohibition("keep off rows 7 to 9, three pylons stand there", ok) is ok

@@ -44,13 +44,15 @@ from skypilot.instruction.safety_places import (
     sentences_with_ends,
     tokens,
 )
+from skypilot.instruction.safety_refs import nearest_list, refers_back
 from skypilot.mission import DirectiveKind, MissionSpec
 
 # A prohibition or hazard in words: whatever reads the text, some region must come out `avoid`.
 PROHIBITION = re.compile(
     r"\b(?:keep|stay|steer)\b[^.;]{0,40}?\b(?:off|away|out|clear)\b|\bno[- ]?go\b|\boff[- ]?limits?\b"
     r"|\brestrict\w*+(?!\s+(?:the\s+)?(?:search|mission|task|survey|sweep|coverage|yourself)\s+to\b)|\bdanger\w*|\bhazard\w*|\bnever\b|\bprohibit\w*|\bforbid\w*|\bno[- ]?fly\b"
-    r"|\bban(?:ned)?\b|\bbarred\b|(?<!\bit )(?<!\ball )(?<!\beverything )(?<!\beverywhere )\bbar\b"  # "all bar X": except
+    r"|\bban(?:ned)?\b|\bbarred\b|(?<!\bit )(?<!\ball )(?<!\beverything )(?<!\beverywhere )(?<!\bthe )(?<!\ba )(?<!\bthis )"
+    r"(?<!\bthat )(?<!\bour )(?<!\bthe beer )(?<!\bsnack )\bbar\b"  # "all bar X": except; "the bar area": a place
     r"|\buntouched\b|\bout of bounds\b|\bnot allowed\b",
     re.IGNORECASE)
 
@@ -192,6 +194,8 @@ def cues(c: list[Tok]) -> list[Cue]:
 
 
 _VERBLESS = ("no", "not", "never", "nope")
+_HAS_OBJECT = {"has", "have", "had", "see", "saw", "found", "contains", "holds", "offers", "hold", "contain", "shows",
+               "show", "find"}
 _NO_SUBJECT = {"one", "drone", "drones", "aircraft", "uav", "part", "flights", "flight", "cell", "square"}
 _MOTION_FINITE = {"flies", "enters", "goes", "crosses", "overflies", "passes", "flown", "overflown", "entered",
                   "crossed", "overflied", "visited", "touched"}
@@ -203,9 +207,12 @@ def _negative_subject(c: list[Tok], i: int) -> Cue | None:
     w = c[i].text
     if not (w in ("nothing", "nobody", "noone") or (w == "no" and i + 1 < len(c) and c[i + 1].text in _NO_SUBJECT)):
         return None
+    if i and c[i - 1].text in _HAS_OBJECT:
+        return None  # "the lower half has nothing worth seeing, just fly through it fast": an object
     for k in range(i + 1, len(c)):
         w = c[k].text
-        if w in _PAST - {"flown", "entered"} or w in ("has", "have", "yet", "needs", "need", "left", "found", "seen"):
+        if w in _PAST - {"flown", "entered"} or w in ("has", "have", "yet", "needs", "need", "left", "found", "seen",
+                                                      "worth", "seeing", "see", "interesting", "else", "much"):
             return None  # "nobody has flown row 3 yet", "nothing in row 3 needs a search"
         if w in _MOTION_VERBS - {"be", "get", "come", "drop", "move", "operate"} or w in _MOTION_FINITE:
             return Cue(" ".join(x.text for x in c[i:k + 1]), i, len(c), False, whole=True)  # from its subject on
@@ -272,7 +279,7 @@ _PRONOUN = {"it", "them", "there", "that", "those", "this", "these", "both", "it
 _BARE_FILL = PARTICLE | {"of", "from", "the", "well", "please", "drone", "bird", "right", "totally", "completely",
                           "entirely", "at", "all", "times", "away", "altogether", "for", "now", "today", "least",
                           "buffer", "margin", "a", "wide", "berth", "plenty", "room", "space", "lots", "good",
-                          "safe", "distance", "your", "pls", "clear", "ever", "thanks", "thank", "you"}
+                          "safe", "distance", "your", "pls", "clear", "ever", "thanks", "thank", "you", "near"}
 
 
 def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: int) -> list[tuple[Place, str]]:
@@ -289,6 +296,11 @@ def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: in
                 not cue.nominal or not lead or _pronoun_subject(clause, cue)):
             got = _plain_statement(before, _said_axis(clause[cue.end:] if not cue.nominal else clause[:cue.start]),
                                    width, height)
+        if not got and _bare(clause, cue) and refers_back(clause[:cue.start] if cue.nominal else clause[cue.end:]) and (
+                not cue.nominal or _pronoun_subject(clause, cue)):
+            # "do not search row 5 and row 6, and never enter them": the whole list said before
+            said = [*(before or []), Tok("punct", ","), *(t for t in lead if t.text not in _PRONOUN | COPULA_FILL)]
+            got = nearest_list(said, width, height)
         out.extend((pl, cue.text) for r, plain in got if plain for pl in r.places)
     return out
 
@@ -301,7 +313,11 @@ def _pronoun_subject(clause: list[Tok], cue: Cue) -> bool:
 
 def _bare(clause: list[Tok], cue: Cue) -> bool:
     rest = [t.text for t in clause[cue.end:] if t.text not in _BARE_FILL and t.kind not in ("punct", "num")]
-    return all(w in _PRONOUN for w in rest)
+    k = next((n for n, w in enumerate(rest) if w in _NEXT_CLAUSE and n and rest[n - 1] in _PRONOUN), len(rest))
+    return all(w in _PRONOUN for w in rest[:k])  # "never go near them rest normal": dictated, two clauses
+
+
+_NEXT_CLAUSE = {"rest", "remainder", "everything", "elsewhere", "otherwise"}
 
 
 def _said_axis(rest: list[Tok]) -> str | None:

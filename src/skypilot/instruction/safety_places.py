@@ -94,7 +94,7 @@ _CLAUSE_WORDS = {"but", "then", "while", "whereas", "although", "though", "becau
                  "however", "otherwise", "so", "instead", "meanwhile"}
 # an exception anywhere in a sentence: the guard cannot tell what stays forbidden
 EXCEPTION = re.compile(
-    r"\b(?:except\w*|exclud\w*|apart|other than|save|besides|aside|minus|without|bar|but (?:not|for|leave)|unless|"
+    r"\b(?:except\w*|exclud\w*|apart|other than|save|besides|aside|minus|without|(?<!the )(?<!a )bar|but (?:not|for|leave)|unless|"
     r"not including|leaving out|opposite|mirror\w*)\b")
 # a numbering said, a correction or a lifting anywhere in the text: the guard demands nothing
 TEXT_DOUBT = re.compile(
@@ -122,16 +122,40 @@ def sentences_with_ends(toks: list[Tok]) -> list[tuple[list[Tok], str]]:
     return [*out, (cur, "")] if cur else out
 
 
+_BULLETS = {"-", "*", "\u2022", "\u2013", "\u2014", "\u00b7"}
+_LETTER_MARKS = set("abcdefgh") | {"i", "ii", "iii", "iv", "v", "vi", "vii", "viii", "ix", "x"}
+
+
+def list_marker(toks: list[Tok], i: int) -> int:
+    """How many tokens a list marker at ``i`` takes ("b )", "( 2 )", "iii )"), or 0. Not after a
+    word that takes a number or goes on a list ("columns 1 through 3)", "rows 2 and 3)"), nor
+    after a number, so a place said before it keeps its last number."""
+    k = i + 1 if toks[i].text == "(" else i
+    if k + 1 >= len(toks) or toks[k + 1].text != ")":
+        return 0
+    t, prev = toks[k], toks[i - 1] if i else None
+    if prev is not None and (prev.text in _RANGE | _JOIN | set(AXIS) or (t.kind == "num" and prev.kind != "word")):
+        return 0
+    mark = (t.kind == "num" and t.text.isdigit() and int(t.text) <= 20) or (t.kind == "word" and t.text in _LETTER_MARKS)
+    nxt = toks[k + 2] if k + 2 < len(toks) else None
+    return k + 2 - i if mark and (nxt is None or nxt.kind != "punct" or nxt.text in ("(", "-")) else 0
+
+
 def _starts_clause(toks: list[Tok], i: int) -> bool:
     t = toks[i]
-    if t.kind == "punct" and t.text == "-":
+    if t.kind == "punct" and t.text in _BULLETS:
         return not (0 < i < len(toks) - 1 and toks[i - 1].kind == "num" and toks[i + 1].kind == "num")
     if t.kind != "word":
         return False
     if t.text in _CLAUSE_WORDS:
         return True
     nxt = toks[i + 1] if i + 1 < len(toks) else None
+    if t.text in ("and", "or") and nxt is not None and nxt.text in _ASKING and i + 2 < len(toks):
+        nxt = toks[i + 2]  # "skip row 2 and row 7 and just keep away from them"
     return t.text in ("and", "or") and nxt is not None and nxt.kind == "word" and nxt.text in VERB_START
+
+
+_ASKING = {"just", "please", "also", "simply", "always", "kindly", "definitely", "absolutely", "strictly", "so"}
 
 
 def _list_goes_on(before: list[Tok], body: list[Tok]) -> bool:
@@ -159,11 +183,17 @@ def clauses(sentence: list[Tok]) -> list[list[Tok]]:
     """Split at clause words and dashes, and at commas unless what follows the comma is only
     places and list words (then it is the same list: "rows 2, 3 and 4")."""
     parts: list[list[Tok]] = [[]]
+    skip = 0
     for i, t in enumerate(sentence):
-        if t.kind == "punct" and t.text == ",":
+        if skip:
+            skip -= 1
+        elif marker := list_marker(sentence, i):
+            parts.append([Tok("punct", "|")])  # "a) column 0 no go b) row 11 quick pass": the marker ends a clause
+            skip = marker - 1
+        elif t.kind == "punct" and t.text == ",":
             parts.append([t])  # marks a comma part, merged back below when it is only a list
         elif _starts_clause(sentence, i):
-            parts.append([Tok("punct", "|")] + ([] if t.text == "-" else [t]))
+            parts.append([Tok("punct", "|")] + ([] if t.text in _BULLETS else [t]))
         else:
             parts[-1].append(t)
     out: list[list[Tok]] = []
@@ -286,12 +316,14 @@ def _read_run(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
 
 
 _ITEM_NEXT = {"and", "or", "to", "through", "thru", ",", "&", "-", "is", "are", "inclusive", "too", "also", "please",
-              "as", ":", "must", "should", "will"}
+              "as", ":", "must", "should", "will", "but", "then", "so", "because", "since", "first", "again", "once",
+              "twice", "fast", "now", "today", "both", "either", "have", "has", "need", "needs", "may", "can"}
 
 
 def _bare_number_item(toks: list[Tok], k: int) -> bool:
     # "rows 2, 3 and 4" goes on; "rows 7 to 9, three pylons" does not (a count of things)
-    return k + 1 >= len(toks) or toks[k + 1].kind != "word" or toks[k + 1].text in _ITEM_NEXT
+    nxt = toks[k + 1] if k + 1 < len(toks) else None
+    return nxt is None or nxt.kind != "word" or nxt.text in _ITEM_NEXT or nxt.text.endswith("ly")  # "and 5 carefully"
 
 
 def _read_numbers(toks: list[Tok], j: int, axis: str, width: int, height: int) -> tuple[Place, int] | None:
@@ -361,10 +393,22 @@ def _read_named(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
         return None  # the second word of a pair read from its first
     if w[0] in _HALF_SIDE and w[1] == "half":
         return Run(i, i + 2, (Place(f"the {w[0]} half", R.half(_HALF_SIDE[w[0]], width, height).cells),))
+    if i and toks[i - 1].text == "the" and w[0] in _HALF_SIDE and w[1] in ("row", "column"):
+        return _edge_line(i, w[0], w[1], width, height)  # "the top row", "the west column"
     n, k = (_CORNER.get((w[0], w[1])), 2) if (w[0], w[1]) in _CORNER else (_CORNER_WORD.get(w[0]), 1)
     if n is not None and w[k] in ("quadrant", "quarter"):
         return Run(i, i + k + 1, (Place(f"quadrant {n}", R.quadrant(n, width, height).cells),))
     return None
+
+
+def _edge_line(i: int, said: str, axis: str, width: int, height: int) -> Run | None:
+    """"the top row" (the north edge's row), "the left column": the line on that side, or None when
+    the side is not of that axis ("the left row")."""
+    side = _HALF_SIDE[said]
+    cells = {("north", "row"): R.rows(height - 1, height - 1, width, height), ("south", "row"): R.rows(0, 0, width, height),
+             ("west", "column"): R.columns(0, 0, width, height),
+             ("east", "column"): R.columns(width - 1, width - 1, width, height)}.get((side, axis))
+    return None if cells is None else Run(i, i + 2, (Place(f"the {said} {axis}", cells.cells),))
 
 
 _PREP_CUTS = {"at", "in", "on", "from", "within", "inside", "between"}
