@@ -228,9 +228,10 @@ def _fly(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, sim
 def _say_instruction(demo: DemoGraph, instruction: str) -> None:
     """Said on the topic too, so the mission's bag carries it for ``skypilot regress``."""
     operator = demo.operator
-    wait_for(lambda: operator.coverage is not None, 10.0, "the coverage map")
+    # 30 s, not 10: at a load of 20 on the 2 shared cores the mission spec took longer (s16 s2)
+    wait_for(lambda: operator.coverage is not None, 30.0, "the coverage map")
     operator.instruction_pub.publish(String(data=instruction))
-    wait_for(lambda: bool(operator.spec_json), 10.0, "the mission spec")
+    wait_for(lambda: bool(operator.spec_json), 30.0, "the mission spec")
     # the executive sees it in force too, so the goal does not adopt it a second time (if
     # it does not within 10 s, the goal adopts it again: one more plan, nothing worse)
     with contextlib.suppress(TimeoutError):

@@ -79,7 +79,12 @@ class RadarSimNode(Node):
         self.create_subscription(PoseStamped, v["pose_topic"], self.on_pose, SENSOR)
         if self.grid is None:
             self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
-        self.create_timer(1.0 / rate_hz, self.on_timer)
+        # a scan is cast as a pose arrives, at most rate_hz (its stamp then is as fresh as the pose:
+        # on a loaded machine a timer's phase and wake-up added 0-100 ms before the fix even began);
+        # the timer casts the latest pose when none came for a period
+        self.period_s = 1.0 / rate_hz
+        self.last_cast_s = -float("inf")
+        self.create_timer(self.period_s, self.on_timer)
 
     def on_map(self, msg: OccupancyGrid) -> None:
         try:
@@ -98,8 +103,19 @@ class RadarSimNode(Node):
             self.get_logger().warn(f"vehicle pose ignored: not finite ({pos.x}, {pos.y})", throttle_duration_sec=2.0)
             return
         self.pose = msg
+        self._cast_if_due()
 
     def on_timer(self) -> None:
+        self._cast_if_due()
+
+    def _cast_if_due(self) -> None:
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if now - self.last_cast_s < 0.9 * self.period_s or self.grid is None or self.pose is None:
+            return
+        self.last_cast_s = now
+        self.cast()
+
+    def cast(self) -> None:
         if self.grid is None or self.pose is None:
             return
         pos = self.pose.pose.position
