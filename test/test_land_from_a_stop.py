@@ -15,7 +15,8 @@ from skypilot.mavlink import BridgeConfig
 from skypilot.mavlink.bridge_landing import BridgeLanding
 from skypilot.mavlink.legs import cells_beyond, inset_stop, overshoot_leaves, stop_margin
 from skypilot.mavlink.offboard import OffboardConfig, stop_speed, walk
-from skypilot.mavlink.stopping import StillConfig, StillTest, StopCandidate, stop_choice
+from skypilot.mavlink.still_window import StillWindow, WindowConfig
+from skypilot.mavlink.stopping import StopCandidate, stop_choice
 
 PRODUCT = {"estimator_startup_s": 0.0, "params": {"EKF2_HGT_REF": 2, "EKF2_RNG_CTRL": 2}}
 ROW = [(x, 0) for x in range(10)]  # 18 m east along the field's south edge
@@ -40,14 +41,18 @@ def test_the_stop_is_the_first_of_the_run_the_vehicle_can_still_make():
         stop_choice((0.0, 0.0), (0.0, 0.0), 1.0, [], 0.8)
 
 
-def test_still_means_within_the_radius_for_the_whole_window():
-    test = StillTest(StillConfig(window_s=1.0, radius_m=0.1))
-    assert not test.still(0.0, (0.0, 0.0, -0.8))  # not watched long enough
-    assert not test.still(0.5, (0.3, 0.0, -0.8))  # moving at 0.6 m/s
-    assert not test.still(1.0, (0.35, 0.0, -0.8))
-    assert not test.still(1.5, (0.45, 0.0, -0.8))  # 0.15 m from the one at 0.5 s
-    assert test.still(2.6, (0.45, 0.0, -0.8))
-    assert test.drift_m() < 0.1
+def test_still_means_within_the_radius_of_the_mean_for_the_whole_window_and_slow_by_px4():
+    test = StillWindow(WindowConfig(window_s=1.0, radius_m=0.05, speed_m_s=0.5))
+    test.add(0.0, 0.0, 0.0)
+    assert not test.still(0.0)  # not watched long enough
+    test.add(0.5, 0.3, 0.0)
+    test.add(1.0, 0.35, 0.0)
+    assert not test.still(1.0)  # moving at 0.35 m/s
+    test.add(1.5, 0.45, 0.0)
+    test.add(2.6, 0.45, 0.0)
+    assert test.still(2.6) and test.spread_m(2.6) < 0.05
+    test.add(2.7, 0.45, 0.0, speed_m_s=0.8)  # PX4 says it moves (a stalled position stream?)
+    assert not test.still(2.7) and test.speed_m_s(2.7) == 0.8
 
 
 def test_the_clearance_is_larger_where_an_overshoot_leaves_the_plans_cells():
@@ -206,6 +211,7 @@ class _Hovering(BridgeLanding):
         self.offboard = types.SimpleNamespace(streaming=False, setpoint=None)  # type: ignore[assignment]
         self.link = types.SimpleNamespace(connected=True)  # type: ignore[assignment]
         self._armed, self._landed_state, self._stops = True, 0, 0
+        self._vel_ned = (0.0, 0.0, 0.0)
         self._path = iter(path)
         self._pos_ned = next(self._path)
 
@@ -232,3 +238,17 @@ def test_the_wait_for_stillness_runs_on_the_clock_it_is_given(caplog):
     with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
         still._wait_still(0.0, None, clock=lambda: t[0], sleep=sleep)
     assert t[0] == pytest.approx(1.0, abs=0.06) and "the vehicle is still after 1.0 s" in caplog.text
+
+
+def test_the_land_waits_while_px4_reports_speed_even_with_the_positions_still(caplog):
+    # the same positions, PX4 saying 0.8 m/s all along: never still, the wait ends at 8 s
+    t = [0.0]
+    reported = _Hovering([(1.0, 1.0, -0.8)])
+    reported._vel_ned = (0.8, 0.0, 0.0)
+
+    def sleep(dt: float) -> None:
+        t[0] += dt
+
+    with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
+        reported._wait_still(0.0, None, clock=lambda: t[0], sleep=sleep)
+    assert t[0] == pytest.approx(8.0, abs=0.06) and "PX4 says 0.80 m/s" in caplog.text

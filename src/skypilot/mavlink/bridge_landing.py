@@ -6,7 +6,8 @@ PX4 SIH (``stopping``). Before the land, in OFFBOARD, the walk is ended on the n
 the run it flies that the vehicle can still make inside a cell of the plan (the stop bound of
 ``offboard.walk``; the vehicle's own cell when it is slow enough); in AUTO.MISSION PX4 is told
 to hold. Then the bridge waits, at most ``land_settle_s`` in all, for the vehicle to be still
-(``StillTest``), logs how it went, and the caller commands the land. On vision, a stop in a cell
+(``still_window``: its positions within 0.05 m of their mean for 1 s, PX4's reported speed under
+0.5 m/s), logs how it went, and the caller commands the land. On vision, a stop in a cell
 where the localizer's poses were poor goes first, in OFFBOARD, back along the cells flown to the
 nearest good one (``vision_cells``), and stops there: PX4 lands on those poses.
 """
@@ -26,7 +27,8 @@ from .legs import room_in_cell
 from .link import MavLink
 from .offboard import OffboardStreamer, lag_behind
 from .px4 import mode_name
-from .stopping import StillConfig, StillTest, StopCandidate, stop_choice
+from .still_window import StillWindow, WindowConfig
+from .stopping import StopCandidate, stop_choice
 from .watchdog import MAV_LANDED_STATE_ON_GROUND
 
 log = logging.getLogger("skypilot.mavlink.bridge")
@@ -44,6 +46,7 @@ class BridgeLanding:
     _plan: list[tuple[float, float]]
     _next_cell: int
     _pos_ned: Ned | None
+    _vel_ned: Ned
     _armed: bool
     _custom_mode: int
     _landed_state: int
@@ -144,14 +147,17 @@ class BridgeLanding:
         """Wait (bounded by ``land_settle_s`` from ``t0``, on ``clock``) until the vehicle is
         still and, with a ``stop``, the setpoint is on it; log the outcome either way."""
         since, deadline = self._stops, t0 + self.config.land_settle_s
-        test = StillTest(StillConfig())
+        test = StillWindow(WindowConfig())
         streaming = self.offboard.streaming
         ended = ""
         while not ended:
             now, pos = clock(), self._pos_ned
-            if pos is not None and test.still(now, pos) and (stop is None or self.offboard.setpoint == stop):
-                log.info("%s: the vehicle is still after %.1f s (within %.2f m for %.1f s); %s",
-                         what, now - t0, test.drift_m(), test.config.window_s, then)
+            if pos is not None:
+                test.add(now, pos[0], pos[1], math.hypot(self._vel_ned[0], self._vel_ned[1]))
+            if pos is not None and test.still(now) and (stop is None or self.offboard.setpoint == stop):
+                log.info("%s: the vehicle is still after %.1f s (within %.2f m of its mean for %.1f s, "
+                         "PX4 says %.2f m/s); %s", what, now - t0, test.spread_m(now),
+                         test.config.window_s, test.speed_m_s(now), then)
                 return
             ended = ("another stop came" if self._stops != since else
                      "the setpoint stream ended" if streaming and not self.offboard.streaming else
@@ -159,5 +165,5 @@ class BridgeLanding:
                      f"not still after {self.config.land_settle_s:g} s" if now >= deadline else "")
             if not ended:
                 sleep(0.05)
-        log.warning("%s: %s (moved %.2f m in the last %.1f s); %s now", what, ended,
-                    test.drift_m(), test.config.window_s, then)
+        log.warning("%s: %s (%.2f m from its mean in the last %.1f s, PX4 says %.2f m/s); %s now",
+                    what, ended, test.spread_m(now), test.config.window_s, test.speed_m_s(now), then)

@@ -11,7 +11,7 @@ or an offboard plan anchored, on such an estimate lands in the wrong cell or out
 horizontal position (an autopilot that sends no ESTIMATOR_STATUS is taken at its word), and
 *settled* once it has been valid for ``window_s``, every disarmed position in the last
 ``window_s`` lies within ``tolerance_m`` of their mean and every velocity it reported there is
-under ``speed_m_s``: on PX4 SIH (s14 r3) the estimate said 0.5-0.8 m/s for the vehicle standing
+under ``speed_m_s`` (``still_window``, the landing's test too): on PX4 SIH (s14 r3) the estimate said 0.5-0.8 m/s for the vehicle standing
 still while its position moved 0.15 m in 2 s, and at the take-off PX4 flew the vehicle 1.3 m
 west, 0.27 m out of the field, correcting a move that was never made. Armed, both are true: in
 the air the vehicle's moves are real and the bridge must keep its position.
@@ -23,11 +23,12 @@ import logging
 import math
 import threading
 import time
-from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 
 from pymavlink.dialects.v20 import common as mavlink2
+
+from .still_window import StillWindow, WindowConfig
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
@@ -46,6 +47,9 @@ class SettleConfig:
     tolerance_m: float = 0.25  # ... every position within this of the window's mean
     speed_m_s: float = 0.3     # ... and every reported horizontal speed below this
 
+    def window(self) -> WindowConfig:
+        return WindowConfig(self.window_s, self.tolerance_m, self.speed_m_s)
+
 
 class EstimateWatch:
     def __init__(self, config: SettleConfig | None = None) -> None:
@@ -54,7 +58,7 @@ class EstimateWatch:
         self.seen = False                 # an ESTIMATOR_STATUS arrived
         self.aiding = False               # ... and it reported a horizontal position
         self.aiding_since = 0.0
-        self._samples: deque[tuple[float, float, float, float]] = deque()  # t, n, e, speed
+        self._still = StillWindow(self.config.window())  # the disarmed positions and speeds
 
     def on_estimator_status(self, flags: int, now: float | None = None) -> None:
         aiding = horizontal_aiding(flags)
@@ -63,17 +67,14 @@ class EstimateWatch:
                 self.aiding_since = time.monotonic() if now is None else now
             self.seen, self.aiding = True, aiding
             if not aiding:
-                self._samples.clear()
+                self._still.clear()
 
     def on_position(self, north: float, east: float, now: float | None = None,
                     speed_m_s: float = 0.0) -> None:
         """A disarmed position sample (the bridge feeds only those), with the horizontal
         speed the estimate reports with it."""
-        t = time.monotonic() if now is None else now
         with self._lock:
-            self._samples.append((t, north, east, speed_m_s))
-            while self._samples and self._samples[0][0] < t - 2 * self.config.window_s:
-                self._samples.popleft()
+            self._still.add(time.monotonic() if now is None else now, north, east, speed_m_s)
 
     def valid(self) -> bool:
         return not self.seen or self.aiding
@@ -81,21 +82,13 @@ class EstimateWatch:
     def spread_m(self, now: float | None = None) -> float:
         """Largest distance of a position of the last ``window_s`` from their mean; inf when
         the samples do not cover the window."""
-        t = time.monotonic() if now is None else now
         with self._lock:
-            window = [(n, e) for ts, n, e, _ in self._samples if ts >= t - self.config.window_s]
-            covered = bool(self._samples) and self._samples[0][0] <= t - self.config.window_s
-        if not window or not covered:
-            return math.inf
-        mn = sum(n for n, _ in window) / len(window)
-        me = sum(e for _, e in window) / len(window)
-        return max(math.hypot(n - mn, e - me) for n, e in window)
+            return self._still.spread_m(time.monotonic() if now is None else now)
 
     def speed_m_s(self, now: float | None = None) -> float:
         """The highest horizontal speed reported in the last ``window_s`` (0 with none)."""
-        t = time.monotonic() if now is None else now
         with self._lock:
-            return max((v for ts, _, _, v in self._samples if ts >= t - self.config.window_s), default=0.0)
+            return self._still.speed_m_s(time.monotonic() if now is None else now)
 
     def settled(self, now: float | None = None) -> bool:
         t = time.monotonic() if now is None else now

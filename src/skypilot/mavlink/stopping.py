@@ -4,17 +4,15 @@ PX4's AUTO.LAND commanded while the vehicle moves brakes on its own: on PX4 SIH 
 m/s it drifted 1.2-1.5 m on (SIH truth, docs/px4.md section 10), into obstacle cells and out of
 the field. So a land in flight first ends the walk on a stop the vehicle can still make inside
 a cell of the plan (``stop_choice``: with the walk's own stop bound, ``offboard.stop_speed``),
-and waits until the vehicle is still (``StillTest``), then lands.
+and waits until the vehicle is still (``still_window``), then lands.
 """
 
 from __future__ import annotations
 
 import math
-from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ..validation import check_number
 from .offboard import stop_speed
 
 Point = tuple[float, float]
@@ -48,39 +46,3 @@ def stop_choice(vehicle: Point, setpoint: Point, speed_m_s: float,
         if speed_m_s <= stop_speed(d, c.margin_m, decel_m_s2, c.reaction_s):
             return i
     return len(candidates) - 1
-
-
-@dataclass(frozen=True)
-class StillConfig:
-    window_s: float = 1.0   # still: over this long ...
-    radius_m: float = 0.1   # ... every position within this of the newest (speed < r / window)
-
-    def validate(self) -> None:
-        check_number("still_window_s", self.window_s, 0.0, 60.0, lo_open=True)
-        check_number("still_radius_m", self.radius_m, 0.0, 10.0, lo_open=True)
-
-
-class StillTest:
-    """Fed the vehicle's positions; ``still`` once it has stayed within ``radius_m`` for
-    ``window_s``. Measured on positions, not the reported velocity: after a stop PX4's velocity
-    estimate was seen 0.3-0.6 m/s off for seconds (docs/px4.md)."""
-
-    def __init__(self, config: StillConfig) -> None:
-        self.config = config
-        self._track: deque[tuple[float, tuple[float, ...]]] = deque()
-
-    def still(self, now: float, position: Sequence[float]) -> bool:
-        c = self.config
-        self._track.append((now, tuple(position)))
-        while len(self._track) > 1 and now - self._track[1][0] >= c.window_s:
-            self._track.popleft()  # keep one sample at least window_s old
-        if now - self._track[0][0] < c.window_s:
-            return False
-        return all(math.dist(p[:2], position[:2]) <= c.radius_m for _, p in self._track)
-
-    def drift_m(self) -> float:
-        """How far the positions of the window spread (for the log line)."""
-        if not self._track:
-            return math.nan
-        newest = self._track[-1][1]
-        return max(math.dist(p[:2], newest[:2]) for _, p in self._track)
