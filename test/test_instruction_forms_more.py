@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 
 from skypilot import regions as R
-from skypilot.instruction import parse_instruction
+from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.mission import DirectiveKind as K
 
 
@@ -82,3 +82,23 @@ def test_a_number_of_one_pair_is_never_the_first_of_the_next() -> None:
     # "2 9, 3 9" read "9, 3" as the cell (9, 3): a number right after a number is no bare "x, y" pair
     s = parse_instruction("search 2 9, 3 9 and 4 9 carefully", 12, 12)
     assert s.kind_at((9, 3)) is K.COVER
+
+
+@pytest.mark.parametrize("text,kind,side,n", [
+    ("Electric fence along the western edge, the outermost column. Stay off it.", K.AVOID, "west", 1),
+    ("Run a quick pass down the western edge, the one column along the fence.", K.RAPID, "west", 1),
+    ("Could you swing by the west edge, the outer four columns, real quick?", K.RAPID, "west", 4),
+    ("skip the north edge, the outermost two rows", K.SKIP, "north", 2),
+    ("avoid the south edge, the one row along the road", K.AVOID, "south", 1),
+    ("search the eastern edge, the last column, carefully", K.FOCUS, "east", 1),
+    ("fly fast along the east edge, the outer 3 columns", K.RAPID, "east", 3),
+    ("avoid the east edge, two columns deep", K.AVOID, "east", 2),
+    ("keep away from the outermost column on the west side", K.AVOID, "west", 1),
+])
+def test_an_edge_and_an_apposition_of_its_lines_is_that_many_lines(text: str, kind: K, side: str, n: int) -> None:
+    assert _cells_of(text, 18, 18, kind) == R.edge_rows(side, n, 18, 18).cells
+
+
+def test_an_apposition_of_the_other_axis_is_refused() -> None:
+    with pytest.raises(InstructionError, match="rows, not column"):
+        parse_instruction("avoid the north edge, the outer column", 18, 18)

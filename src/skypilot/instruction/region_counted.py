@@ -19,6 +19,9 @@ _UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "square
 _SIDE_NOUNS = {"side", "edge", "end", "border", "boundary", "fence", "perimeter"}
 _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
 
+# words of an apposition that says how many edge lines an edge is (", the outermost column")
+_APPOSED = {"the", "outermost", "outer", "one", "single", "very", "edge", "last"}
+_LINE_NOUNS = {"row", "rows", "column", "columns", "col", "cols", "line", "lines"}
 
 class _CountedForms(_ReaderBase):
     """Lines counted from a side, by ordinal or by count, and plural lines with a range after them."""
@@ -249,12 +252,38 @@ class _CountedForms(_ReaderBase):
             raise RegionError(f"'{t(j)} {t(j + 1)} {noun}' mixes rows and columns with the wrong sides")
         return R.union([R.edge_rows(side, n, self.w, self.h), R.edge_rows(other, m, self.w, self.h)]), j + 3
 
+    def edge_apposition(self, side: str, k: int) -> tuple[int, int] | None:
+        """", the outermost column", ", the one column", ", one row", ", the outer four columns" at
+        ``k`` after an edge said with no count: how many of its lines it is (count, next index).
+        A line with a number of its own (", row 3") is a place of its own; lines of the other axis
+        are refused."""
+        t = self.tok
+        if t(k) != ",":
+            return None
+        j = k + 1
+        while t(j) in _APPOSED:
+            j += 1
+        n = _num(self.t[j]) if j < len(self.t) else None
+        j += n is not None
+        while t(j) in _APPOSED:
+            j += 1  # "the two outermost columns"
+        noun = t(j)
+        if noun not in _LINE_NOUNS or j == k + 1 or (n is None and noun.endswith("s")) or (
+                j + 1 < len(self.t) and _num(self.t[j + 1]) is not None) or t(j + 1) in ("deep", "wide", "thick"):
+            return None  # ", two columns deep": the edge's depth, read as before
+        if noun not in ("line", "lines") and noun.startswith("row") != (side in ("north", "south")):
+            raise RegionError(f"the {side} edge is {'rows' if side in ('north', 'south') else 'columns'}, not {noun}")
+        return (1 if n is None else n), j + 1
+
     def _outermost_on_side(self, j: int) -> tuple[Region, int] | None:
         """"the two outermost columns on the left", "the outermost three columns on the east
         side", "the 2 outer rows on that side" (the side said before): that many edge lines."""
         t = self.tok
         first = t(j) in ("outermost", "outer")
         lead = _num(self.t[j + first]) if j + first < len(self.t) else None
+        if lead is None and first and t(j + 1) in ("row", "column", "col") and t(j + 2) in ("on", "at", "along"):
+            side, k = self._side_after(j + 2, t(j + 1) == "row")  # "the outermost column on that side": one
+            return (R.edge_rows(side, 1, self.w, self.h), k) if side else None
         if lead is None or (not first and t(j + 1) not in ("outermost", "outer")):
             return None
         noun = t(j + 2)

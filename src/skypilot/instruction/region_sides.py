@@ -196,6 +196,10 @@ class _SideForms(_CountedForms):
                 self.edge_side = side if count == 1 and t(j + 1) not in ("1", "one") else ""
                 self.edge_lines = (side, count)
                 k += t(k) in ("edge", "border", "boundary") and t(k + 1) in (noun, noun + "s")  # "the southern border row"
+                apposed = self.edge_apposition(side, k + 1) if count == 1 and t(j + 1) not in ("1", "one") else None
+                if apposed is not None:  # "the western edge, the outermost column", "the west edge, the outer four columns"
+                    self.edge_side, self.edge_lines = "", (side, apposed[0])
+                    return R.edge_rows(side, apposed[0], w, h), apposed[1]
                 return R.edge_rows(side, count, w, h), k + 1
             if a in _EXTREME and noun in ("third", "fifth", "quarter", "tenth"):
                 return self._side_fraction(side, noun), k + 1  # "the westernmost quarter": never its one edge line
