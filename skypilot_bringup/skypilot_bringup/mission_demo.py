@@ -230,6 +230,8 @@ def _say_instruction(demo: DemoGraph, instruction: str) -> None:
     operator = demo.operator
     # 30 s, not 10: at a load of 20 on the 2 shared cores the mission spec took longer (s16 s2)
     wait_for(lambda: operator.coverage is not None, 30.0, "the coverage map")
+    # the planner reads places on its map: an instruction before it has one is refused (s16 s2)
+    wait_for(lambda: demo.planner.session.grid is not None, 30.0, "the planner's map")
     operator.instruction_pub.publish(String(data=instruction))
     wait_for(lambda: bool(operator.spec_json), 30.0, "the mission spec")
     # the executive sees it in force too, so the goal does not adopt it a second time (if
