@@ -25,7 +25,6 @@ from dataclasses import dataclass
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.safety_limits import LIFT_REQUEST, check_lift_request
 from skypilot.instruction.safety_places import (
-    AXIS,
     COPULA_FILL,
     EXCEPTION,
     KEEP,
@@ -44,7 +43,16 @@ from skypilot.instruction.safety_places import (
     sentences_with_ends,
     tokens,
 )
-from skypilot.instruction.safety_refs import nearest_list, refers_back
+from skypilot.instruction.safety_refs import (
+    BARE_FILL,
+    PRONOUN,
+    bare,
+    names_place,
+    nearest_list,
+    pronoun_subject,
+    refers_back,
+    said_axis,
+)
 from skypilot.mission import DirectiveKind, MissionSpec
 
 # A prohibition or hazard in words: whatever reads the text, some region must come out `avoid`.
@@ -88,7 +96,7 @@ def _keep_cue(c: list[Tok], i: int) -> Cue | None:
         w = c[k].text
         if (w in PARTICLE or w in ("distance", "distances")) and order:
             return Cue(" ".join(t.text for t in c[i:k + 1]), i, i + 1, False)  # "keep row 3 clear": from the verb
-        if w in PARTICLE and k == i + 1 and all(t.text in _BARE_FILL for t in c[k + 1:]) and _names_place(c[:i]):
+        if w in PARTICLE and k == i + 1 and all(t.text in BARE_FILL for t in c[k + 1:]) and names_place(c[:i]):
             return Cue(" ".join(t.text for t in c[i:k + 1]), i, k + 1, True)  # "the helipad at (8, 8) must stay clear"
         if not order:
             return None  # "the tractor will stay out of row 3": someone else keeps away
@@ -102,10 +110,6 @@ def _is_order(c: list[Tok], i: int) -> bool:
     "1) avoid"), not someone else's doing ("the tractor will stay out")."""
     return all(t.text in ORDER_LEAD or t.kind == "punct" or (t.kind == "num" and k + 1 < i and c[k + 1].kind == "punct")
                for k, t in enumerate(c[:i]))
-
-
-def _names_place(toks: list[Tok]) -> bool:
-    return any(t.kind == "cell" or t.text in AXIS for t in toks)
 
 
 _NO_NOUNS = {"fly", "flying", "flights", "flight", "entry", "entering", "overflight", "overflights", "overflying",
@@ -273,13 +277,7 @@ def _excluded(c: list[Tok], cue: Cue) -> bool:
     return False
 
 
-_PRONOUN = {"it", "them", "there", "that", "those", "this", "these", "both", "it's", "that's", "they're", "they", "each", "either", "its", "their", "area", "zone", "spot", "place", "whole",
-            "entire", "one", "ones", "bit", "part", "lot", "all", "same", "row", "column", "cell", "quadrant",
-            "rows", "columns", "cells", "quadrants", "square", "squares", "line", "strip", "way", "path"}
-_BARE_FILL = PARTICLE | {"of", "from", "the", "well", "please", "drone", "bird", "right", "totally", "completely",
-                          "entirely", "at", "all", "times", "away", "altogether", "for", "now", "today", "least",
-                          "buffer", "margin", "a", "wide", "berth", "plenty", "room", "space", "lots", "good",
-                          "safe", "distance", "your", "pls", "clear", "ever", "thanks", "thank", "you", "near"}
+
 
 
 def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: int) -> list[tuple[Place, str]]:
@@ -292,37 +290,17 @@ def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: in
             continue
         got = _forward(clause, cue, found) + (_backward(clause, cue, found) if cue.nominal else [])
         lead = [t for t in clause[:cue.start] if t.text not in ORDER_LEAD]
-        if not got and before is not None and _bare(clause, cue) and (
-                not cue.nominal or not lead or _pronoun_subject(clause, cue)):
-            got = _plain_statement(before, _said_axis(clause[cue.end:] if not cue.nominal else clause[:cue.start]),
+        if not got and before is not None and bare(clause[cue.end:]) and (
+                not cue.nominal or not lead or pronoun_subject(clause[:cue.start])):
+            got = _plain_statement(before, said_axis(clause[cue.end:] if not cue.nominal else clause[:cue.start]),
                                    width, height)
-        if not got and _bare(clause, cue) and refers_back(clause[:cue.start] if cue.nominal else clause[cue.end:]) and (
-                not cue.nominal or _pronoun_subject(clause, cue)):
+        if not got and bare(clause[cue.end:]) and refers_back(clause[:cue.start] if cue.nominal else clause[cue.end:]) and (
+                not cue.nominal or pronoun_subject(clause[:cue.start])):
             # "do not search row 5 and row 6, and never enter them": the whole list said before
-            said = [*(before or []), Tok("punct", ","), *(t for t in lead if t.text not in _PRONOUN | COPULA_FILL)]
+            said = [*(before or []), Tok("punct", ","), *(t for t in lead if t.text not in PRONOUN | COPULA_FILL)]
             got = nearest_list(said, width, height)
         out.extend((pl, cue.text) for r, plain in got if plain for pl in r.places)
     return out
-
-
-def _pronoun_subject(clause: list[Tok], cue: Cue) -> bool:
-    """"it is off limits", "that row is a no go": the subject stands for a place said before."""
-    lead = [t.text for t in clause[:cue.start] if t.text not in COPULA_FILL]
-    return bool(lead) and all(w in _PRONOUN for w in lead[-2:]) and not _names_place(clause[:cue.start])
-
-
-def _bare(clause: list[Tok], cue: Cue) -> bool:
-    rest = [t.text for t in clause[cue.end:] if t.text not in _BARE_FILL and t.kind not in ("punct", "num")]
-    k = next((n for n, w in enumerate(rest) if w in _NEXT_CLAUSE and n and rest[n - 1] in _PRONOUN), len(rest))
-    return all(w in _PRONOUN for w in rest[:k])  # "never go near them rest normal": dictated, two clauses
-
-
-_NEXT_CLAUSE = {"rest", "remainder", "everything", "elsewhere", "otherwise"}
-
-
-def _said_axis(rest: list[Tok]) -> str | None:
-    axes = {AXIS[t.text] for t in rest if t.text in AXIS} | {"cell" for t in rest if t.text in ("cell", "cells")}
-    return axes.pop() if len(axes) == 1 else None
 
 
 def _plain_statement(clause: list[Tok], axis: str | None, width: int, height: int) -> list[tuple[Run, bool]]:
@@ -353,7 +331,7 @@ def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, st
         for n, clause in enumerate(parts):
             said_before = [*last, *parts[:n]]
             # the clause just before, or all said since the sentence before it when that names no place
-            before = said_before[-1] if said_before and _names_place(said_before[-1]) else _joined(said_before)
+            before = said_before[-1] if said_before and names_place(said_before[-1]) else _joined(said_before)
             said = " ".join(t.text for t in clause)
             out.extend((place, cue, said) for place, cue in demanded(clause, before or None, width, height))
         last = parts

@@ -5,12 +5,14 @@ from it": a pronoun ("it", "them", "there", "both") that a prohibition takes, wi
 own, stands for the nearest list of places said before it in the same sentence: the whole
 coordinated list, never only its last item (a singular "it" after "A and B" may mean either, so
 both are demanded, and a reading that avoids one of them is refused). Only plain places count (no
-word beside them cuts or qualifies them), as everywhere in the guard.
+word beside them cuts or qualifies them), as everywhere in the guard. Also here: when the words
+after a cue name no place of their own (:func:`bare`), and a pronoun as the subject of a
+nominal cue ("it is off limits").
 """
 
 from __future__ import annotations
 
-from skypilot.instruction.safety_places import Run, Tok, runs
+from skypilot.instruction.safety_places import AXIS, COPULA_FILL, PARTICLE, Run, Tok, runs
 
 # a pronoun that stands for places said before ("never enter it", "keep off them", "never go there")
 REFERRING = {"it", "them", "there", "both", "they", "those", "these", "that"}
@@ -49,4 +51,40 @@ def nearest_list(said: list[Tok], width: int, height: int) -> list[tuple[Run, bo
     return found[n:]
 
 
-__all__ = ["REFERRING", "nearest_list", "refers_back"]
+PRONOUN = {"it", "them", "there", "that", "those", "this", "these", "both", "it's", "that's", "they're", "they", "each", "either", "its", "their", "area", "zone", "spot", "place", "whole",
+           "entire", "one", "ones", "bit", "part", "lot", "all", "same", "row", "column", "cell", "quadrant",
+           "rows", "columns", "cells", "quadrants", "square", "squares", "line", "strip", "way", "path"}
+BARE_FILL = PARTICLE | {"of", "from", "the", "well", "please", "drone", "bird", "right", "totally", "completely",
+                        "entirely", "at", "all", "times", "away", "altogether", "for", "now", "today", "least",
+                        "buffer", "margin", "a", "wide", "berth", "plenty", "room", "space", "lots", "good",
+                        "safe", "distance", "your", "pls", "clear", "ever", "thanks", "thank", "you", "near"}
+
+
+def names_place(toks: list[Tok]) -> bool:
+    """A cell or a line / quadrant word among the tokens."""
+    return any(t.kind == "cell" or t.text in AXIS for t in toks)
+
+
+def pronoun_subject(before_cue: list[Tok]) -> bool:
+    """"it is off limits", "that row is a no go": the subject stands for a place said before."""
+    lead = [t.text for t in before_cue if t.text not in COPULA_FILL]
+    return bool(lead) and all(w in PRONOUN for w in lead[-2:]) and not names_place(before_cue)
+
+
+def bare(after_cue: list[Tok]) -> bool:
+    """Only pronouns and filler after a cue: it names no place of its own ("keep off it", "stay away")."""
+    rest = [t.text for t in after_cue if t.text not in BARE_FILL and t.kind not in ("punct", "num")]
+    k = next((n for n, w in enumerate(rest) if w in _NEXT_CLAUSE and n and rest[n - 1] in PRONOUN), len(rest))
+    return all(w in PRONOUN for w in rest[:k])  # "never go near them rest normal": dictated, two clauses
+
+
+_NEXT_CLAUSE = {"rest", "remainder", "everything", "elsewhere", "otherwise"}
+
+
+def said_axis(rest: list[Tok]) -> str | None:
+    axes = {AXIS[t.text] for t in rest if t.text in AXIS} | {"cell" for t in rest if t.text in ("cell", "cells")}
+    return axes.pop() if len(axes) == 1 else None
+
+
+__all__ = ["BARE_FILL", "PRONOUN", "REFERRING", "bare", "names_place", "nearest_list", "pronoun_subject",
+           "refers_back", "said_axis"]
