@@ -116,3 +116,57 @@ def px4_factory():
     yield start
     for i in running[-1:]:
         subprocess.run([str(SCRIPT), "stop", "-i", str(i)], capture_output=True, timeout=30)
+
+
+@dataclass
+class VisionFlight:
+    """A PX4 on external vision (GPS off) with the bridge streaming SIH's truth + noise as the
+    localizer's pose (test/fixtures/px4/truth_feeder.py), PX4 ready: what both vision tests fly."""
+
+    px4: Px4
+    bridge: object       # skypilot.mavlink.VehicleBridge
+    feeder: object       # truth_feeder.TruthFeeder
+    since: float         # wall clock before the bridge opened (the flight log after it)
+    closed: bool = False
+
+    def close(self) -> None:
+        if not self.closed:
+            self.closed = True
+            self.feeder.close()  # type: ignore[attr-defined]
+            self.bridge.close()  # type: ignore[attr-defined]
+
+
+@pytest.fixture
+def vision_flight(px4_factory):
+    """``start(link_mode)``: PX4 (--vision, home (1, 1)), the bridge (vision on, 2 m/s, 1.5 m,
+    origin the field's) and the truth feeder, waited until PX4 has a position from the poses;
+    closed after the test (``close`` may come earlier: it is the test's to call first)."""
+    import importlib.util  # noqa: PLC0415
+    import sys  # noqa: PLC0415
+
+    from skypilot.mavlink import BridgeConfig, LinkConfig, SafetyLimits, VehicleBridge  # noqa: PLC0415
+    from skypilot.mavlink.vision import VisionConfig  # noqa: PLC0415
+    spec = importlib.util.spec_from_file_location("truth_feeder", REPO / "test" / "fixtures" / "px4" / "truth_feeder.py")
+    feeders = sys.modules.setdefault("truth_feeder", importlib.util.module_from_spec(spec))
+    spec.loader.exec_module(feeders)
+    flights: list[VisionFlight] = []
+
+    def start(link_mode: str) -> VisionFlight:
+        px4 = px4_factory(home_cell=(1, 1), vision=True)
+        cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=True), link_mode=link_mode,
+                           origin_lat=ORIGIN[0], origin_lon=ORIGIN[1], limits=SafetyLimits(max_speed_m_s=2.0),
+                           altitude_m=1.5, arm_timeout_s=90.0, vision=VisionConfig("on"))
+        since = time.time()
+        bridge = VehicleBridge(cfg).open()
+        deadline = time.monotonic() + 30.0
+        while not bridge.vision.wanted and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert bridge.vision.wanted, bridge.status().vision
+        flight = VisionFlight(px4, bridge, feeders.TruthFeeder(bridge, px4.instance), since)
+        flights.append(flight)
+        assert bridge.wait_ready(60.0), f"PX4 has no position on vision: {bridge.status().vision} (log {px4.log})"
+        return flight
+
+    yield start
+    for flight in flights:
+        flight.close()

@@ -11,17 +11,13 @@ import time
 
 import pytest
 from test_px4_sitl import (
-    ORIGIN,
     _estimate_error,
-    _fixture,
     _fly,
     _landed_and_disarmed,
     _truth,
     open_bridge,
     wait_for,
 )
-
-from skypilot.mavlink import BridgeConfig, LinkConfig, SafetyLimits, VehicleBridge
 
 pytestmark = pytest.mark.px4
 
@@ -48,36 +44,22 @@ def test_a_mission_with_corners_flies_to_its_end_inside_the_plan_cells(px4_facto
     assert report.airborne_samples > 50 and report.entries == 0, report.line()
 
 
-def test_a_mission_on_vision_with_gps_off_flies_to_its_end_inside_the_plan_cells(px4_factory):
+def test_a_mission_on_vision_with_gps_off_flies_to_its_end_inside_the_plan_cells(vision_flight):
     """The same S in AUTO.MISSION with PX4's EKF2 on the companion's pose (GPS off; SIH's truth +
     0.05 m noise at 10 Hz standing in for the radar localizer, as in the OFFBOARD vision test):
     to its end, landed and disarmed, no truth sample outside the plan's cells from take-off to
-    landing, and PX4's estimate within 0.35 m of the truth at p95 (0.4-1.2 m on SIH's GNSS)."""
-    from skypilot.mavlink.vision import VisionConfig
-    TruthFeeder = _fixture("truth_feeder").TruthFeeder
-    # --vision sets the take-off SIH needs with GPS off (MPC_TKO_RAMP_T 0.5, MPC_THR_HOVER 0.56)
-    px4 = px4_factory(home_cell=(1, 1), vision=True)
-    cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=True), link_mode="mission",
-                       origin_lat=ORIGIN[0], origin_lon=ORIGIN[1], limits=SafetyLimits(max_speed_m_s=2.0),
-                       altitude_m=1.5, arm_timeout_s=90.0, vision=VisionConfig("on"))
-    bridge = VehicleBridge(cfg).open()
-    since = time.time()
-    feeder = None
-    try:
-        assert wait_for(lambda: bridge.vision.wanted, 30.0), bridge.status().vision
-        feeder = TruthFeeder(bridge, px4.instance)
-        assert bridge.wait_ready(60.0), f"PX4 has no position on vision: {bridge.status().vision} (log {px4.log})"
-        assert _fly(bridge, PLAN_S, timeout_s=180.0), bridge.status().status_text
-        assert not bridge.status().stalled, bridge.status().stalled
-        assert bridge.land().ok
-        assert _landed_and_disarmed(bridge), bridge.status()
-        assert feeder.sent > 100, (feeder.sent, feeder.refused, bridge.status().vision)
-    finally:
-        if feeder is not None:
-            feeder.close()
-        bridge.close()
-    assert wait_for(lambda: _truth(px4, since, PLAN_S) is not None, 20.0), "PX4 wrote no flight log"
-    report = _truth(px4, since, PLAN_S, offboard_only=False)
+    landing, and PX4's estimate within 0.35 m of the truth at p95 (0.4-1.2 m on SIH's GNSS).
+    (``--vision`` sets the take-off SIH needs with GPS off: MPC_TKO_RAMP_T 0.5, MPC_THR_HOVER 0.56.)"""
+    flight = vision_flight("mission")
+    px4, bridge, feeder = flight.px4, flight.bridge, flight.feeder
+    assert _fly(bridge, PLAN_S, timeout_s=180.0), bridge.status().status_text
+    assert not bridge.status().stalled, bridge.status().stalled
+    assert bridge.land().ok
+    assert _landed_and_disarmed(bridge), bridge.status()
+    assert feeder.sent > 100, (feeder.sent, feeder.refused, bridge.status().vision)
+    flight.close()
+    assert wait_for(lambda: _truth(px4, flight.since, PLAN_S) is not None, 20.0), "PX4 wrote no flight log"
+    report = _truth(px4, flight.since, PLAN_S, offboard_only=False)
     assert report.airborne_samples > 50 and report.entries == 0, report.line()
-    error = _estimate_error(px4, since)
+    error = _estimate_error(px4, flight.since)
     assert error is not None and error["p95_m"] < 0.35, error

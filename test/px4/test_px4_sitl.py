@@ -254,14 +254,6 @@ def test_vehicle_held_by_px4_mid_leg_in_offboard_is_detected_and_nothing_flies_o
         bridge.close()
 
 
-def _fixture(name: str):
-    """A module of test/fixtures/px4/ (tools shared with the recording scripts there)."""
-    spec = importlib.util.spec_from_file_location(name, REPO / "test" / "fixtures" / "px4" / f"{name}.py")
-    module = sys.modules.setdefault(name, importlib.util.module_from_spec(spec))
-    spec.loader.exec_module(module)
-    return module
-
-
 def _estimate_error(px4, since_wall: float) -> dict | None:
     """PX4's estimate against SIH's truth over the flight logged after ``since_wall``
     (scripts/px4_truth.py ``estimate_error``: airborne, horizontal)."""
@@ -272,36 +264,22 @@ def _estimate_error(px4, since_wall: float) -> dict | None:
     return truth.estimate_error(str(max(logs, key=lambda p: p.stat().st_mtime)), 0.3) if logs else None
 
 
-def test_offboard_flight_on_vision_stays_in_its_cells_by_the_truth(px4_factory):
+def test_offboard_flight_on_vision_stays_in_its_cells_by_the_truth(vision_flight):
     """GPS off, PX4's EKF2 on the companion's pose (here SIH's truth + 0.05 m noise standing in
     for the localizer) sent by the bridge: the global origin is confirmed, the flight stays in the
     plan's cells by SIH's truth from take-off to landing, and PX4's estimate is within 0.35 m of
     the truth at p95 (measured 0.29 m with GPS off and vision on, 0.49 m on GPS: docs/px4.md 12)."""
-    from skypilot.mavlink.vision import VisionConfig
-    TruthFeeder = _fixture("truth_feeder").TruthFeeder
-    px4 = px4_factory(home_cell=(1, 1), vision=True)
-    cfg = BridgeConfig(link=LinkConfig(url=px4.url, gcs_heartbeat=True), link_mode="offboard",
-                       origin_lat=ORIGIN[0], origin_lon=ORIGIN[1], limits=SafetyLimits(max_speed_m_s=2.0),
-                       altitude_m=1.5, arm_timeout_s=90.0, vision=VisionConfig("on"))
-    bridge = VehicleBridge(cfg).open()
-    since = time.time()
-    feeder = None
-    try:
-        assert wait_for(lambda: bridge.vision.wanted, 30.0), bridge.status().vision
-        feeder = TruthFeeder(bridge, px4.instance)
-        assert bridge.wait_ready(60.0), f"PX4 has no position on vision: {bridge.status().vision} (log {px4.log})"
-        assert wait_for(lambda: bridge.vision.origin_confirmed, 10.0), bridge.status().vision
-        plan = [(1, 1), (2, 1), (3, 1), (3, 2), (2, 2)]
-        assert _fly(bridge, plan), bridge.status().status_text
-        assert bridge.land().ok
-        assert _landed_and_disarmed(bridge), bridge.status()
-        assert feeder.sent > 100 and feeder.refused == 0, (feeder.sent, feeder.refused, bridge.status().vision)
-    finally:
-        if feeder is not None:
-            feeder.close()
-        bridge.close()
-    assert wait_for(lambda: _truth(px4, since, plan) is not None, 20.0), "PX4 wrote no flight log"
-    report = _truth(px4, since, plan, offboard_only=False)
+    flight = vision_flight("offboard")
+    px4, bridge, feeder = flight.px4, flight.bridge, flight.feeder
+    assert wait_for(lambda: bridge.vision.origin_confirmed, 10.0), bridge.status().vision
+    plan = [(1, 1), (2, 1), (3, 1), (3, 2), (2, 2)]
+    assert _fly(bridge, plan), bridge.status().status_text
+    assert bridge.land().ok
+    assert _landed_and_disarmed(bridge), bridge.status()
+    assert feeder.sent > 100 and feeder.refused == 0, (feeder.sent, feeder.refused, bridge.status().vision)
+    flight.close()
+    assert wait_for(lambda: _truth(px4, flight.since, plan) is not None, 20.0), "PX4 wrote no flight log"
+    report = _truth(px4, flight.since, plan, offboard_only=False)
     assert report.airborne_samples > 50 and report.entries == 0, report.line()
-    error = _estimate_error(px4, since)
+    error = _estimate_error(px4, flight.since)
     assert error is not None and error["p95_m"] < 0.35, error
