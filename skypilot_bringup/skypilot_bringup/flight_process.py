@@ -14,6 +14,9 @@ publish, subscribe to and run with, for the mission's bag); ``check`` raises
 exit. The child ignores Ctrl-C: the demo stops it after its own graph is down (with the bridge
 here, the bridge lands a vehicle still flying as it goes down, as before); it also ends when
 the demo's end of the pipe closes (the demo died). Its log goes to the demo's stdout / stderr.
+The child is spawned (a fresh interpreter), so a script that calls ``run_mission`` at its top
+level must guard it with ``if __name__ == "__main__":`` (else the child runs the script again and
+dies at start-up, said as such).
 """
 
 from __future__ import annotations
