@@ -102,3 +102,23 @@ def test_an_edge_and_an_apposition_of_its_lines_is_that_many_lines(text: str, ki
 def test_an_apposition_of_the_other_axis_is_refused() -> None:
     with pytest.raises(InstructionError, match="rows, not column"):
         parse_instruction("avoid the north edge, the outer column", 18, 18)
+
+
+@pytest.mark.parametrize("text,rest,kind", [
+    ("Search everything apart from quadrant 2, quadrant 2 is done", (15, 5), K.COVER),
+    ("Search everything except row 3, row 3 was done yesterday", (4, 4), K.COVER),
+    ("cover the field except column 0, column 0 has been flown", (5, 5), K.COVER),
+    ("skip everything except row 5, row 5 needs a careful look", (4, 4), K.SKIP),
+])
+def test_a_place_said_again_before_a_verb_is_a_clause_of_its_own(text: str, rest: tuple, kind: K) -> None:
+    # it was an apposition ("X, X"): "is done" then skipped the whole field except quadrant II (inverted)
+    s = parse_instruction(text, 20, 20)
+    assert s.kind_at(rest) is kind
+    named = {"quadrant": (2, 15), "row 3": (7, 3), "column 0": (0, 9), "row 5": (9, 5)}
+    cell = next(v for k, v in named.items() if k in text)
+    assert s.kind_at(cell) is (K.FOCUS if "careful" in text else K.SKIP)
+
+
+def test_a_place_said_again_in_other_words_is_still_one_place() -> None:
+    s = parse_instruction("x 0-9, y 10-19, in other words quadrant II, is to be avoided", 20, 20)
+    assert s.avoid_cells() == R.quadrant(2, 20, 20).cells

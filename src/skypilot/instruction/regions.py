@@ -38,6 +38,9 @@ _PART_WORDS = {"half", "halves", "quadrant", "quarter", "corner", "edge", "row",
                "strip", "border", "boundary"}
 _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 
+# words that make a place said again the subject of a clause of its own, not an apposition
+_PREDICATE_HEADS = {"is", "are", "was", "were", "has", "have", "had", "needs", "need", "can", "could", "should", "must",
+                    "will", "would", "may", "might", "got", "gets", "does", "did", "doesn't", "isn't", "wasn't", "'s"}
 
 class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, _PairForms):
     """Recursive-descent reader for region phrases over the token list."""
@@ -103,6 +106,8 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
             return k
         if again is None or not isinstance(again[0], Region) or again[0].cells != region.cells:
             return k
+        if say == k + 1 and self.tok(again[1]) in _PREDICATE_HEADS:
+            return k  # "everything apart from quadrant 2, quadrant 2 is already done": the subject of a clause
         return again[1]
 
     def _read_head(self, i: int) -> tuple[Region | Special, int] | None:
