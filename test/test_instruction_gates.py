@@ -95,6 +95,34 @@ def test_a_negation_that_may_forbid_the_place_reads_as_before():
     assert kinds("Quick pass over row 1, they never go into column 4.") == {K.RAPID: row(1) - col(4), K.AVOID: col(4)}
 
 
+READ += [  # a word of the grid's vocabulary inside a noun of context is no place and no task (L2: 15 of the 79
+    # first-sight refusals left): a job word between a determiner and a noun ("the survey mast"), "works" after a
+    # noun ("the sewage works"), the field itself said with no action ("the site manager", "the map"), "tow" and
+    # "quad" where no number / quadrant name fits, "another one". 15 fresh: 5/15 before, 13/15 after (left: "a row
+    # of oak trees" (which row?), region form; "the survey team will be in column 8" already read)
+    ("Keep clear of (5,5) and (5,6), the survey mast and its stays.", {K.AVOID: {(5, 5), (5, 6)}}),
+    ("Search everything except quadrant II; that's the sewage works, so keep out of it.", {K.AVOID: quad(2)}),
+    ("Quick pass over row 0, then the rest normally. The site crane at (7,7) is a no-go.",
+     {K.RAPID: row(0), K.AVOID: {(7, 7)}}),
+    ("I'm the site manager here. Please search the north half carefully.", {K.FOCUS: set(R.half("north", W, H).cells)}),
+    ("I've been looking at the map and the dog is probably in quadrant IV, search it twice.", {K.FOCUS: quad(4)}),
+    ("x=4 y=4 is where the quad bike rolled, keep clear of it.", {K.AVOID: {(4, 4)}}),
+    ("The farmer's quad is parked on row 2, stay off that row.", {K.AVOID: row(2)}),
+    ("Keep clear of the tow rope, columns 3 to 4.", {K.AVOID: col(3) | col(4)}),
+    ("Mast at cell 2,2 and another one at 9,9. Both no-fly.", {K.AVOID: {(2, 2), (9, 9)}}),
+]
+
+
+def test_grid_words_inside_nouns_keep_their_grid_meaning_where_they_can():
+    assert kinds("avoid the NE quad, search quad 2 carefully") == {K.AVOID: quad(1), K.FOCUS: quad(2)}
+    assert kinds("avoid tow columns on the east side") == {K.AVOID: col(8) | col(9)}  # the typo of two, before a count
+    assert kinds("Skip the search of row 3, avoid row 4") == {K.SKIP: row(3), K.AVOID: row(4)}
+    with pytest.raises(InstructionError):
+        kinds("Search row 5. Everything except row 3 is the neighbour's land.")  # an exception: no mere setting
+    with pytest.raises(InstructionError):
+        kinds("Keep away from the tow line and one more, row 3")  # "one" that may count a place: still refused
+
+
 def test_a_homophone_outside_a_number_slot_keeps_its_meaning():
     assert kinds("search row 3 for the dog and skip the top row too") == {K.SKIP: row(9)}
     assert kinds("go from column 2 to column 5 quickly") == {K.RAPID: col(2) | col(3) | col(4) | col(5)}

@@ -19,6 +19,11 @@ row 3 for the dog", "row 4 too" keep their words):
   quarter", "the write hand column");
 * "rose" before a number ("rose 15 to 19").
 
+Two look-alikes of the grid's words are read as the thing they name where no grid word fits: "tow"
+(the typo table's "two") outside a number slot ("the tow rope", "the glider tow path"), and "quad"
+with no quadrant's name beside it ("the quad bike", "the farmer's quad is parked on row 2"; "the NE
+quad", "quad 2", "top left quad" stay quadrants).
+
 :func:`fold_homophones` returns the tokens with the homophones replaced and a note for each.
 """
 
@@ -66,6 +71,25 @@ def _number_slot(toks: list[Token], i: int) -> bool:
     return prev in ("by", "comma") and (_numeric(_word(toks, i - 2)) or _word(toks, i - 2) in ("cell", "square"))
 
 
+_QUAD_NAMES = {"1", "2", "3", "4", "i", "ii", "iii", "iv", "one", "two", "three", "four", "first", "second", "third",
+               "fourth", "ne", "nw", "se", "sw", "northeast", "northwest", "southeast", "southwest", "north", "south",
+               "east", "west", "northern", "southern", "eastern", "western", "top", "bottom", "upper", "lower", "left",
+               "right", "-", "north-east", "north-west", "south-east", "south-west", "each", "every", "other", "that",
+               "this", "which", "same"}
+
+
+def _look_alike(clean: str, toks: list[Token], i: int) -> str | None:
+    """The word a look-alike of a grid word stands for at ``i`` (see the module), or None."""
+    t = toks[i]
+    if t.text == "two" and clean[t.start:t.end].lower() == "tow" and not _number_slot(toks, i) and (
+            not _numeric(_word(toks, i - 1)) and _word(toks, i + 1) not in _PLURAL | {"by", "x"}):
+        return "tow"  # "keep clear of the tow rope"
+    near = {_word(toks, k) for k in (i - 2, i - 1, i + 1, i + 2)}
+    if t.text == "quad" and not near & _QUAD_NAMES:
+        return "quadbike"  # a vehicle: "the quad bike rolled", "your quad"
+    return None
+
+
 def fold_homophones(clean: str, toks: list[Token]) -> tuple[list[Token], list[str]]:
     """Tokens with the grid's homophones replaced (see the module), and a note per replacement."""
     out: list[Token] = []
@@ -78,6 +102,10 @@ def fold_homophones(clean: str, toks: list[Token]) -> tuple[list[Token], list[st
             new = "right"
         elif t.text == "rose" and _numeric(_word(toks, i + 1)) and _word(toks, i + 1) not in _NUMBERS:
             new = "rows"
+        alike = _look_alike(clean, toks, i) if new is None else None
+        if alike is not None:
+            out.append(Token(alike, t.start, t.end))  # its own word again, unread (no note: nothing was changed)
+            continue
         if new is None:
             out.append(t)
             continue

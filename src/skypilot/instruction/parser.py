@@ -325,6 +325,12 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             # "The kids were playing near the centre. Comb the centre.": the place is given its action
             # by name in a later sentence (a place said after its task stays refused: it may be a warning)
             r.unparsed.remove(said)
+        elif said.endswith("(no action given for the whole field)") and resolved and said in r.unparsed and not (
+                _EXCEPTING & set(said.lower().split())):
+            # "I'm the site manager", "I've been staring at the map": the field itself said with no action is where
+            # every task is, the setting; it cannot be a place to avoid beside a task that flies it
+            r.unparsed.remove(said)
+            r.notes.append(f"'{said.split(' (no action given for ')[0]}': the field itself, read as the setting")
         elif cells in anchors and said in r.unparsed:
             r.unparsed.remove(said)
             r.notes.append(f"'{said.split(' (no action given for ')[0]}': the place the region after it is read from")
@@ -334,6 +340,9 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             place = said.split(" (no action given for ")[0] or said.split(" (no action given for ")[-1].rstrip(")")
             raise InstructionError(f"'{place}' names a place with words not understood and "
                                    "no action; say what to do there, e.g. 'avoid row 3' or 'search row 3'")
+
+
+_EXCEPTING = {"except", "apart", "excluding", "bar", "besides", "but", "outside"}  # "everything except X" is no setting
 
 
 def _check_specials(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, specials: list[Special]) -> None:

@@ -295,9 +295,15 @@ def _in_a_noun(toks: list[Token], i: int, items: list[Item], cat: object) -> boo
     "the pressure drop showed up"), or the verb of a plural thing said with "the" ("where the three pipelines
     cross the site"): it says what things are or do, no task of ours."""
     before = items[-1] if items else None
+    nxt = toks[i + 1] if i + 1 < len(toks) else None
+    if toks[i].text in _JOBS and i > 0 and toks[i - 1].text in _OWNED | {"this", "that"} and nxt is not None and nxt.is_word and (
+            nxt.text not in VOCABULARY and nxt.text not in _WHEN):
+        return True  # "the survey mast", "a search vessel": the verb word names what the noun after it is for
+    if toks[i].text in ("works", "work") and before is not None and before.kind is It.UNKNOWN and before.end == i and (
+            _word(toks, before.start - 1) in _OWNED and _word(toks, i + 1) in _ENDS | {"so", "and", "but", "is", "are"}):
+        return True  # "that's the sewage works, so ...": the works (a plant), no verb
     if before is None or before.kind is not It.UNKNOWN or before.end != i:
         return False
-    nxt = toks[i + 1] if i + 1 < len(toks) else None
     if nxt is not None and nxt.is_word and nxt.text not in VOCABULARY:
         return True  # a noun compound
     plural = str(before.value).endswith("s") and len(str(before.value)) > 3
@@ -306,6 +312,7 @@ def _in_a_noun(toks: list[Token], i: int, items: list[Item], cat: object) -> boo
         "the" in lead or any(w in _NUM_WORDS or w == ASIDE_MARK for w in lead))
 
 
+_WHEN = {"tonight", "tomorrow", "morning", "afternoon", "evening", "later", "soon", "asap", "thoroughly", "properly"}
 _JOBS = {"survey", "search", "inspection", "patrol", "check", "sweep", "job", "run", "scan"}
 
 

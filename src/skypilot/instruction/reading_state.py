@@ -65,7 +65,8 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
         return
     seps = [i for i, t in enumerate(r.toks) if t.text in _SEPARATORS]
     shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS)
-               and sum(i < it.start for i in seps) in r.avoid_sentences and not _compound_noun(r.toks, it)]
+               and sum(i < it.start for i in seps) in r.avoid_sentences and not _compound_noun(r.toks, it)
+               and not _pronoun_one(r.toks, it)]
     if shaping:
         words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
         raise UnreadShapeError(
@@ -109,6 +110,17 @@ def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list
 # "avoid around (5, 5)": a verb, then "around" (not "anywhere near": the sets read that as the place)
 _AROUND_AFTER_VERB = {"avoid", "off", "clear", "out", "away", "from", "enter", "overfly", "cross", "over", "skip",
                       "go", "fly", "flying", "stay", "entering", "crossing", "of", "", ",", ":", "."}  # nothing said there
+
+
+_ONE_AFTER = {"another", "other", "this", "that", "each", "which", "every", "any", "same"}
+
+
+def _pronoun_one(toks: list[Token], it: Item) -> bool:
+    """"a hoist at 3,9 and another one at 8,9": "one" after "another" / "the other" / "that" ... and before no
+    noun of a place stands for a thing said before, it counts nothing."""
+    after = toks[it.end].text if it.end < len(toks) else ""
+    return (str(it.value) == "one" and it.start > 0 and toks[it.start - 1].text in _ONE_AFTER
+            and after not in SHAPE_WORDS and not after.isdigit())
 
 
 def _compound_noun(toks: list[Token], it: Item) -> bool:
