@@ -104,8 +104,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
         self.readiness, self.vision = ArmReadiness(), VisionStream()
         self.estimate, self._height_source = EstimateWatch(), HeightSource()  # settled on the ground?
         self.height_checked = threading.Event()  # the height parameters read (or not wanted)
-        self._height_asked = False
-        self._height_warned = ""
+        self._height_asked, self._height_warned = False, ""
         self.watchdog = ProgressWatchdog(config.progress, config.acceptance_radius_m + 0.05,
                                          config.limits.min_altitude_m / 2,
                                          settled_m=config.settle_radius_m + 0.05)
@@ -130,9 +129,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
         self._replan_needed = ""
         self._next_cell = self._cells_reached = 0  # the next plan point, and points reached
         self._uploaded: list[MissionItem] = []
-        self._upload_idle = threading.Event()  # cleared while a mission upload is in progress
-        self._upload_idle.set()
-        self._upload_elapsed_s = 0.0
+        self._uploading = threading.Lock()  # held while a mission upload is in progress
         self._fly_thread: threading.Thread | None = None
         self.flying_run: tuple[tuple[float, float], int] | None = None  # offboard: the run flown
         self._fly_stop = threading.Event()

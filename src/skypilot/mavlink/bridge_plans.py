@@ -39,8 +39,7 @@ class BridgePlans:
     accepted_target: tuple[float, float, float] | None  # local NED: the last target arrived at
     field_problem: str
     field_pending: str
-    _upload_idle: threading.Event  # cleared while a mission upload is in progress
-    _upload_elapsed_s: float  # the last upload's (the status line)
+    _uploading: threading.Lock  # held while a mission upload is in progress
 
     def check_plan(self, cells: Sequence[tuple[int, int]],
                    altitude_m: float | None = None) -> PlanCheck:
@@ -116,10 +115,13 @@ class BridgePlans:
                                      self.flight_altitude(), self.config.acceptance_radius_m,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
                                      yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S)
-            self._upload_idle.clear()  # a start meanwhile waits for this plan (``_start``)
+            # a start meanwhile waits for this plan (``_start``); a second upload at once is
+            # the mission client's to refuse, as before
+            held = self._uploading.acquire(blocking=False)
             try:
-                if (failed := self._upload_verified(items)) is not None:
-                    return failed
+                elapsed = self._upload_verified(items)
+                if isinstance(elapsed, Outcome):
+                    return elapsed
                 with self._lock:
                     self._uploaded = items
                     self._plan, self._plan_cells = targets, cells
@@ -127,9 +129,10 @@ class BridgePlans:
                     # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
                     self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
             finally:
-                self._upload_idle.set()
+                if held:
+                    self._uploading.release()
             self._status = (f"mission of {what} uploaded ({len(items)} items, "
-                            f"{self._upload_elapsed_s:.2f} s{', verified' if self.config.verify_upload else ''})")
+                            f"{elapsed:.2f} s{', verified' if self.config.verify_upload else ''})")
             log.info(self._status)
             if self.machine.flies_next_plan or (self.config.auto_start and self._armed):
                 return self._fly_arrived_plan(since)  # receding horizon: it replaces the old in flight
@@ -147,8 +150,8 @@ class BridgePlans:
             return self._fly_arrived_plan(since)
         return Outcome(True, self._status)
 
-    def _upload_verified(self, items: list[MissionItem]) -> Outcome | None:
-        """Upload (and read back, ``verify_upload``) a mission: None, or the failure."""
+    def _upload_verified(self, items: list[MissionItem]) -> float | Outcome:
+        """Upload (and read back, ``verify_upload``) a mission: its upload time (s), or the failure."""
         result = self.missions.upload(items)
         if not result.ok:
             return self._fail(f"mission upload failed: {result.message}")
@@ -156,8 +159,7 @@ class BridgePlans:
             got_result, got = self.missions.download()
             if not got_result.ok or not missions_equal(got, items):
                 return self._fail(f"mission read-back mismatch ({got_result.message})")
-        self._upload_elapsed_s = result.elapsed_s
-        return None
+        return result.elapsed_s
 
     def _fly_arrived_plan(self, since: int) -> Outcome:
         """A plan that arrived while plans fly as they come (or ``auto_start`` with the vehicle
@@ -233,11 +235,12 @@ class BridgePlans:
         operator's start) never arms the vehicle."""
         if (bad := self._need_link()) is not None:
             return bad
-        if not self._plan and not self._upload_idle.is_set():
+        if not self._plan and self._uploading.locked():
             # the first plan is still going up (89 items took 2.7-2.9 s on a loaded machine, and
             # the executive's start came first: s16 m2): wait for it, bounded
             log.info("start: waiting for the mission upload in progress")
-            self._upload_idle.wait(UPLOAD_WAIT_S)
+            if self._uploading.acquire(timeout=UPLOAD_WAIT_S):
+                self._uploading.release()
         if not self._plan:
             return Outcome(False, "start refused: no accepted plan")
         if (why := self.field_problem or self.field_pending):
