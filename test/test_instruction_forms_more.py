@@ -122,3 +122,36 @@ def test_a_place_said_again_before_a_verb_is_a_clause_of_its_own(text: str, rest
 def test_a_place_said_again_in_other_words_is_still_one_place() -> None:
     s = parse_instruction("x 0-9, y 10-19, in other words quadrant II, is to be avoided", 20, 20)
     assert s.avoid_cells() == R.quadrant(2, 20, 20).cells
+
+
+@pytest.mark.parametrize("text,kind,a,b", [
+    ("Hazard box: lower-left (8,8), upper-right (11,11). A crane is working there. Keep out.", K.AVOID, (8, 8), (11, 11)),
+    ("search the box with lower-left (2,2) and upper-right (5,6) carefully", K.FOCUS, (2, 2), (5, 6)),
+    ("avoid the rectangle SW corner (1, 1) and NE corner (4, 4)", K.AVOID, (1, 1), (4, 4)),
+    ("the box: top-left (0,11), bottom-right (3,8) is a no-go", K.AVOID, (0, 8), (3, 11)),
+    ("skip the rectangle north-west corner at (2, 9), south-east corner at (6, 5)", K.SKIP, (2, 5), (6, 9)),
+    ("rectangle: bottom-left is 4,4 and top-right is 7,7, search it slowly", K.FOCUS, (4, 4), (7, 7)),
+    ("search the area with bottom left (1,1) and top right (3,3)", K.COVER, (1, 1), (3, 3)),
+    ("avoid lower left (2,2), upper right (5,5)", K.AVOID, (2, 2), (5, 5)),
+])
+def test_a_rectangle_by_two_named_corners(text: str, kind: K, a: tuple, b: tuple) -> None:
+    want = R.rectangle(a, b, 12, 12).cells
+    s = parse_instruction(text, 12, 12)
+    assert frozenset(c for c in want if s.kind_at(c) is kind) == want
+    if kind is K.AVOID:
+        assert s.avoid_cells() == want
+
+
+@pytest.mark.parametrize("text,match", [
+    ("avoid the box lower-left (8,8), lower-right (11,8)", "not opposite"),
+    ("avoid the box lower-left (8,8), upper-right (5,5)", "cannot be the SW corner"),
+    ("avoid the box lower-left (8,8)", "two opposite corners"),
+])
+def test_named_corners_that_make_no_rectangle_are_refused(text: str, match: str) -> None:
+    with pytest.raises(InstructionError, match=match):
+        parse_instruction(text, 12, 12)
+
+
+def test_the_fields_own_corner_cells_named_are_no_rectangle() -> None:
+    s = parse_instruction("avoid the SW corner (0,0) and the NE corner (11,11)", 12, 12)
+    assert {(0, 0), (11, 11)} <= s.avoid_cells() and len(s.avoid_cells()) < 144

@@ -212,7 +212,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._read_pair_list, self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
+        for reader in (self._read_pair_list, self._read_corner_pair, self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
                        self._read_cells_on_line, self._read_either_side, self._read_range, self._read_explicit, self._read_quadrant,
                        self._read_side, self._outermost, self._read_numbered):
             r = reader(j)
@@ -317,6 +317,9 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
             if self.corner_cell(k):
                 c2, k2 = self.corner_cell(k)  # type: ignore[misc]
                 return R.rectangle(c1, c2, w, h), k2
+        named = self._named_corners(k + (t(k) == ":"))  # "Hazard box: lower-left (8,8), upper-right (11,11)"
+        if named is not None:
+            return named
         axes = self._read_axis_range(k) if t(k) in ("x", "y") else None  # "the rectangle x 0-4, y 15-19"
         if isinstance(axes, tuple) and isinstance(axes[0], Region) and axes[0].name.startswith("rectangle"):
             return axes
@@ -324,6 +327,53 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
         if said is not None and _is_box(said):
             return said, j + 1  # "x 3 to 6, y 2 to 4. Search that box": the rectangle said before
         raise RegionError("a rectangle needs two corners, e.g. 'from (1, 1) to (4, 6)'")
+
+    def _corner_and_cell(self, k: int) -> tuple[str, tuple[int, int], int] | None:
+        """"lower-left (8, 8)", "the NE corner at (5, 5)", "top right is 11,11" at ``k``."""
+        k += self.tok(k) == "the"
+        corner = self.corner_at(k)
+        if corner is None:
+            return None
+        j = corner[1] + (self.tok(corner[1]) in ("at", "is", "=", ":", "of"))
+        cell = self.corner_cell(j)
+        return (corner[0], cell[0], cell[1]) if cell is not None else None
+
+    def _read_corner_pair(self, j: int) -> _Result | _Pass:
+        """"bottom left (1,1) and top right (3,3)" said with no noun of a box: a corner named with
+        its cell is never the quadrant; two of them are the rectangle."""
+        if self._corner_and_cell(j) is None or self.corner_at(j + (self.tok(j) == "the")) is None:
+            return _Pass.NEXT
+        first = self._corner_and_cell(j)
+        k = first[2] + (self.tok(first[2]) in (",", ";", "and")) if first else j
+        second = self._corner_and_cell(k + (self.tok(k) == "and"))
+        if first is None or second is None or any(self._field_corner(n) == c for n, c, _ in (first, second)):
+            return _Pass.NEXT  # "the SW corner (0,0) and the NE corner (11,11)": the field's own corner cells
+        return self._named_corners(j)
+
+    def _field_corner(self, name: str) -> tuple[int, int]:
+        return (self.w - 1 if name[1] == "e" else 0, self.h - 1 if name[0] == "n" else 0)
+
+    def _named_corners(self, k: int) -> tuple[Region, int] | None:
+        """A rectangle by two opposite corners named with their cells: "lower-left (8,8), upper-right
+        (11,11)", "SW corner (1, 1) and NE corner (5, 5)". Corners that are not opposite, or cells
+        that do not lie as their names say, are refused: never a guessed rectangle."""
+        first = self._corner_and_cell(k)
+        if first is None:
+            return None
+        j = first[2] + (self.tok(first[2]) in (",", ";", "and"))
+        j += self.tok(j) == "and"
+        second = self._corner_and_cell(j)
+        if second is None:
+            raise RegionError("a rectangle needs two opposite corners, e.g. 'lower-left (1, 1), upper-right (4, 6)'")
+        (n1, c1, _), (n2, c2, end) = first, second
+        if {n1, n2} not in ({"ne", "sw"}, {"nw", "se"}):
+            raise RegionError(f"the {n1.upper()} and {n2.upper()} corners are not opposite corners of a rectangle")
+        for name, c, other in ((n1, c1, c2), (n2, c2, c1)):
+            east, north = name[1] == "e", name[0] == "n"
+            if (c[0] < other[0]) == east and c[0] != other[0] or (c[1] < other[1]) == north and c[1] != other[1]:
+                raise RegionError(f"({c[0]}, {c[1]}) cannot be the {name.upper()} corner of a rectangle with "
+                                  f"({other[0]}, {other[1]})")
+        return R.rectangle(c1, c2, self.w, self.h), end
 
     def _bare_corners(self, j: int) -> tuple[Region, int] | None:
         """"avoid cells 3,3 to 5,5": a rectangle's corners as bare pairs after a noun of cells."""
