@@ -52,7 +52,7 @@ def test_golden_flight_bag_drives_localizer_and_mapper(graph, sample_map, tmp_pa
     plan = make_planner("grounded", search_nodes=20_000).plan(grid, None, (0, 0))  # fixed effort: the same flight at any load
     cells = [(0, 0), *plan.cells[:8]]
     samples = write_flight_bag(tmp_path / "flight", grid, cells, speed_m_s=2.0, rate_hz=10.0, start_ns=START_NS)
-    graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
+    localizer = graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
         Parameter("initial_x", value=samples[0].x), Parameter("initial_y", value=samples[0].y)]))
     mapper = graph.add(CoverageMapperNode(context=graph.context,
                                           parameter_overrides=[Parameter("map_yaml", value=str(sample_map))]))
@@ -62,10 +62,18 @@ def test_golden_flight_bag_drives_localizer_and_mapper(graph, sample_map, tmp_pa
     probe.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", poses.append, RELIABLE)
     probe.create_subscription(CoverageMap, "/skypilot/coverage_map", maps.append, LATCHED)
     player = BagPlayer(probe, list(read_bag(tmp_path / "flight", ["/skypilot/scan", "/skypilot/attitude"])), rate=1.5)
-    assert graph.wait_for(lambda: probe.count_subscribers("/skypilot/scan") > 0)
+    assert graph.wait_for(lambda: probe.count_subscribers("/skypilot/scan") > 0 and localizer.sdf is not None)
     spin_for(graph, 0.5)
-    player.play(lambda s: graph.executor.spin_once(timeout_sec=s))
-    graph.wait_for(lambda: maps and maps[-1].trajectory_length >= len(cells), timeout_s=5.0)
+    # In lockstep, not at the bag's pace: each scan once the localizer has answered the last one
+    # (a fix or a rejection). At the bag's pace this one thread, on a loaded machine, fell
+    # behind, the subscription queue overflowed and 18 of 81 scans were never seen (load 15).
+    scans = 0
+    for m in player.messages:
+        player.publishers[m.topic].publish(m.raw)
+        if m.topic == "/skypilot/scan":
+            scans += 1
+            graph.wait_for(lambda n=scans: localizer.fixes + localizer.rejections >= n, timeout_s=2.0)
+    graph.wait_for(lambda: maps and maps[-1].trajectory_length >= len(cells), timeout_s=15.0)
     # The mapper saw exactly the cells flown, in order, from radar fixes alone.
     assert mapper.tracker.trajectory == cells, (mapper.tracker.trajectory, len(poses), len(samples))
     # Each pose carries its scan's stamp: pair it with the truth of that instant.
