@@ -315,3 +315,33 @@ def test_a_list_of_numbers_before_a_manner_is_read_whole() -> None:
         check_prohibition("Search rows 1 and 5 carefully, but never enter them.", half)
     ok = spec("", (A, R.rows(7, 9, W, H)))
     assert check_prohibition("keep off rows 7 to 9, three pylons stand there", ok) is ok
+
+
+def test_a_verbless_under_no_circumstances_forbids_its_place() -> None:
+    """"Under no circumstances row 7. Search column 2 slowly." was read as focus column 2 (row 7
+    dropped, nothing unread) and the guard passed it: "under no circumstances" wanted a verb after it."""
+    for text in ("Under no circumstances row 7. Search column 2 slowly.", "Search column 2 slowly. On no account row 7."):
+        with pytest.raises(InstructionError, match="no region to avoid"):
+            check_prohibition(text, spec("", (F, col(2))))
+        with pytest.raises(InstructionError, match="forbids row 7"):
+            check_prohibition(text, spec("", (F, col(2)), (A, R.cell((0, 0), W, H))))
+        ok = spec("", (A, row(7)), (F, col(2)))
+        assert check_prohibition(text, ok) is ok
+    with pytest.raises(InstructionError, match=r"forbids \(4, 4\)"):
+        check_prohibition("Under no circumstances (4, 4), it is a well. Avoid row 0.", spec("", (A, row(0))))
+
+
+@pytest.mark.parametrize("text,reading", [
+    ("row 4 no go column 2 quick pass", spec("", (A, row(4)), (Q, col(2)))),
+    ("column 7 off limits row 1 careful search", spec("", (A, col(7)), (F, row(1)))),
+    ("quadrant 2 is a no go quadrant 4 search carefully", spec("", (A, R.quadrant(2, W, H)), (F, R.quadrant(4, W, H)))),
+    ("(3 3) restricted row 8 fast", spec("", (A, R.cell((3, 3), W, H)), (Q, row(8)))),
+    ("the left half is dangerous row 9 quickly", spec("", (A, R.half("west", W, H)), (Q, row(9)))),
+])
+def test_dictated_a_no_go_after_its_place_does_not_reach_the_next_place_with_a_task(text: str,
+                                                                                   reading: MissionSpec) -> None:
+    """Dictation without stops: the place after a no-go that governs the place before it, with a task or a
+    manner of its own after it, is that task's place (these were refused: the no-go reached on to it)."""
+    assert check_prohibition(text, reading) is reading
+    with pytest.raises(InstructionError, match="forbids column 4"):
+        check_prohibition("row 2 is off limits column 4 too", spec("", (A, row(2)), (C, col(4))))

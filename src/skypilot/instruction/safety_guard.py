@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.safety_limits import LIFT_REQUEST, check_lift_request
 from skypilot.instruction.safety_places import (
+    AXIS,
     COPULA_FILL,
     EXCEPTION,
     KEEP,
@@ -144,8 +145,9 @@ def _negated_motion(c: list[Tok], i: int) -> Cue | None:
         passive = k < len(c) and c[k].text in _PASSIVE and c[k - 1].text == "be"
         if k < len(c) and (c[k].text in _MOTION_VERBS or passive):
             k += 1
-        elif not (t in ("never", "not") and k == i + 1 and k < len(c) and c[k].text in _MOTION_PREP):
-            return None  # "never over column 3" has no verb; anything else is no prohibition we read
+        elif not (t in ("never", "not") and k == i + 1 and k < len(c) and c[k].text in _MOTION_PREP) and not (
+                t == "no" and k < len(c) and (c[k].kind == "cell" or c[k].text in AXIS or c[k].text in _MOTION_PREP)):
+            return None  # "never over column 3", "under no circumstances row 7" have no verb; else no prohibition
     if any(x.text in _MANNER for x in c[k:]):  # "don't fly quickly over", "don't go over row 3 twice"
         return None
     if k < len(c) and c[k].text in _MOTION_PREP - {"near"}:
@@ -267,6 +269,16 @@ def _backward(c: list[Tok], cue: Cue, found: list[tuple[Run, bool]]) -> list[tup
     return []
 
 
+_TASK_MANNER = TASK | {"quick", "quickly", "fast", "careful", "carefully", "slow", "slowly", "thorough", "thoroughly",
+                       "rapid", "rapidly", "normal", "normally", "once", "twice", "detailed", "close", "closely"}
+
+
+def _task_follows(c: list[Tok], k: int) -> bool:
+    """A task or its manner right after a place: "row 4 no go column 2 quick pass" (dictated) gives
+    column 2 its own task; the no-go that governs row 4 before it does not reach it."""
+    return k < len(c) and c[k].text in _TASK_MANNER
+
+
 def _excluded(c: list[Tok], cue: Cue) -> bool:
     """A negation, past tense or doubt beside the cue (outside its own words): cannot tell."""
     for k, t in enumerate(c):
@@ -288,7 +300,9 @@ def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: in
     for cue in cues(clause):
         if _excluded(clause, cue):
             continue
-        got = _forward(clause, cue, found) + (_backward(clause, cue, found) if cue.nominal else [])
+        back = _backward(clause, cue, found) if cue.nominal else []
+        subject = bool(back) or (cue.nominal and any(t.kind in ("num", "cell", "dec") for t in clause[:cue.start]))
+        got = [*(f for f in _forward(clause, cue, found) if not (subject and _task_follows(clause, f[0].end))), *back]
         lead = [t for t in clause[:cue.start] if t.text not in ORDER_LEAD]
         if not got and before is not None and bare(clause[cue.end:]) and (
                 not cue.nominal or not lead or pronoun_subject(clause[:cue.start])):
