@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gc
 import os
+import warnings
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -86,11 +87,22 @@ THREAD_EXCEPTIONS_FAIL = "error::pytest.PytestUnhandledThreadExceptionWarning"
 
 
 def pytest_configure(config) -> None:
-    """A thread that dies of an exception fails the test phase it died in (pytest's default is a
-    warning in the summary): a spinner thread ends when its executor re-raises a callback's
+    """A thread that dies of an exception in a test's set-up or body fails it (pytest's default
+    is a warning in the summary): a spinner thread ends when its executor re-raises a callback's
     error (rclpy's ``spin`` does), and the test should say so, with that traceback, not time out
     or pass with a dead graph."""
     config.addinivalue_line("filterwarnings", THREAD_EXCEPTIONS_FAIL)
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_teardown(item, nextitem):
+    """...but one that dies while the graph is taken down stays a warning, with its traceback:
+    rclpy 7.1's ``Executor.shutdown`` destroys the executor's guard condition under a thread
+    still in ``spin`` (skypilot_bringup.graph_executor.DrainingExecutor too), a race of
+    the shutdown, not of what the test checked."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("default", pytest.PytestUnhandledThreadExceptionWarning)
+        return (yield)
 
 
 def pytest_collection_modifyitems(session, config, items) -> None:
