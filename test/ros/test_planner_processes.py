@@ -42,6 +42,8 @@ def processes(sample_map):
             proc.wait(timeout=10)
         except subprocess.TimeoutExpired:
             proc.kill()
+            proc.wait()
+        proc.stdout.close()  # read only to explain a death; left open it was a ResourceWarning
 
 
 def test_plan_service_and_path_plan_across_processes(graph, processes, sample_map):

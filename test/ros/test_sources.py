@@ -26,7 +26,7 @@ from skypilot_planner.planner_node import PlannerNode
 from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 from spinning import Spinner
-from test_mavlink_support import start_sim
+from test_mavlink_support import BOOTED, start_sim
 
 from skypilot.grid import load_map
 from skypilot.sim.radar import RadarModel, simulate_scan
@@ -171,7 +171,9 @@ class _Graph:
     def __init__(self, sample_map) -> None:
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
-        self.sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+        # estimator settled (BOOTED): the bridges' configure is not what this tests, and with the
+        # simulated PX4's 30 s start-up a loaded box (load 25) passed configure_timeout_s first
+        self.sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0, **BOOTED)
         ctx = {"context": self.context}
         self.bridge = MavlinkBridgeNode(**ctx, parameter_overrides=[
             Parameter("url", value=self.sim.url_for_client), Parameter("param_check", value="off")])
