@@ -155,3 +155,23 @@ def test_named_corners_that_make_no_rectangle_are_refused(text: str, match: str)
 def test_the_fields_own_corner_cells_named_are_no_rectangle() -> None:
     s = parse_instruction("avoid the SW corner (0,0) and the NE corner (11,11)", 12, 12)
     assert {(0, 0), (11, 11)} <= s.avoid_cells() and len(s.avoid_cells()) < 144
+
+
+@pytest.mark.parametrize("text,named,kind,rest", [
+    ("Only the rows 4 to 6, nothing more, the other rows are already done.", R.rows(4, 6, 14, 10), K.COVER, K.SKIP),
+    ("Please you make careful search in column 4 and column 5, the other columns not necessary.",
+     R.columns(4, 5, 14, 10), K.FOCUS, K.SKIP),
+    ("search rows 2 and 3 carefully, the other rows normally", R.rows(2, 3, 14, 10), K.FOCUS, K.COVER),
+    ("skip rows 0 to 2, all the other rows need a careful search", R.rows(0, 2, 14, 10), K.SKIP, K.FOCUS),
+    ("Search column 7 slowly and the other columns quickly", R.columns(7, 7, 14, 10), K.FOCUS, K.RAPID),
+    ("fly fast over rows 8 and 9; the remaining rows get a normal sweep", R.rows(8, 9, 14, 10), K.RAPID, K.COVER),
+])
+def test_the_other_lines_after_lines_said_are_the_rest(text: str, named: R.Region, kind: K, rest: K) -> None:
+    kinds = parse_instruction(text, 14, 10).effective_kinds()
+    assert all(kinds[c] is kind for c in named.cells)
+    assert all(k is rest for c, k in kinds.items() if c not in named.cells)
+
+
+def test_the_other_lines_with_no_lines_said_are_refused() -> None:
+    with pytest.raises(InstructionError, match="which are the other rows"):
+        parse_instruction("search (3,3) carefully, the other rows normally", 14, 10)

@@ -7,13 +7,14 @@ from __future__ import annotations
 
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _AREA_NOUNS, _EXTREME, _FILLER, _HORIZ, _LEX, _QUAD_WORDS, _VERT, _WHOLE_NOUNS
-from skypilot.instruction.region_cuts import _CutForms
+from skypilot.instruction.region_cuts import _CutForms, _lines_axis
 from skypilot.instruction.region_words import _CORNER_CELL, Special, _Result
 from skypilot.regions import Region, RegionError
 
 _LEX_WORDS = {w for key in _LEX for w in key}  # words of the phrase lexicon (verbs, adverbs, cues)
 _THING_NOUNS = {"fire", "wildfire", "blaze", "flood", "spill", "plume", "smoke", "crowd", "cordon", "exclusion", "blast",
                 "pond", "lake", "wood", "forest", "quarry", "pit", "building", "house", "barn", "yard", "village"}
+_OTHER_LINES = {"rows", "columns", "cols"}
 _EXCEPT_WORDS = {"except", "but", "apart", "save", "excluding", "besides", "minus", "bar", "other"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
 
@@ -74,6 +75,8 @@ class _NamedForms(_CutForms):
             return R.whole(w, h), j + 1
         if a in ("rest", "remainder", "elsewhere") or (a in ("remaining", "other") and t(j + 1) in _QUAD_WORDS | _AREA_NOUNS | {"areas", "cells", "parts", "regions", "sections", "quadrants"}):
             return self._read_rest(j)
+        if a in ("remaining", "other") and t(j - 1) in ("the", "all") and t(j + 1) in _OTHER_LINES:
+            return self._other_lines(j)
         if a in ("outside", "beyond", "past"):
             k = j + 1 + (t(j + 1) == "of")
             k += t(k) == "the"
@@ -99,6 +102,15 @@ class _NamedForms(_CutForms):
             return Special.OBSTACLES, j + 1
         return None
 
+
+    def _other_lines(self, j: int) -> _Result:
+        """"the other rows" after rows said before ("search rows 2 and 3 carefully, the other rows
+        normally"): the rest of the field. With no lines of that axis said before, refused."""
+        axis = "y" if self.tok(j + 1).startswith("row") else "x"
+        if not any(_lines_axis(p, self.w, self.h) == axis for p in self.places_before(j)):
+            raise RegionError(f"which are the other {self.tok(j + 1)}? name them, e.g. "
+                              f"'{'rows' if axis == 'y' else 'columns'} 5 to 9'")
+        return Special.REST, j + 2
 
     def _read_rest(self, j: int) -> _Result:
         """"the rest (of the field)", "the remaining areas": what no other directive names;
