@@ -123,6 +123,28 @@ def test_grid_words_inside_nouns_keep_their_grid_meaning_where_they_can():
         kinds("Keep away from the tow line and one more, row 3")  # "one" that may count a place: still refused
 
 
+READ += [  # a place said done, then a quick pass asked of it, is the quick pass; a careful word beside "no need to
+    # look" is the negated look's; "flying over it is fine" is leave, no task (L3: 5 of the 79 left, 4 of heldout12's;
+    # 11 fresh: 2/11 before, 11/11 after)
+    ("Quadrant III was searched at dawn, so just zip over it.", {K.RAPID: quad(3)}),
+    ("Row 6 has been checked already, only a fast pass over it please.", {K.RAPID: row(6)}),
+    ("Columns 1 to 2 were covered by the dog team, so just skim over them.", {K.RAPID: col(1) | col(2)}),
+    ("The south half is bare sand, no need to look at it in detail, fly over it quickly.",
+     {K.RAPID: set(R.half("south", W, H).cells)}),
+    ("Row 8 is concrete: don't bother searching it closely, skim it.", {K.RAPID: row(8)}),
+]
+
+
+def test_done_and_leave_beside_other_tasks_read_as_before():
+    assert kinds("Row 4 was done yesterday, skip it.") == {K.SKIP: row(4)}
+    assert kinds("The west half was searched yesterday, avoid row 2 there.") == {
+        K.SKIP: set(R.half("west", W, H).cells) - row(2), K.AVOID: row(2)}
+    with pytest.raises(InstructionError):
+        kinds("Row 7 was searched, so avoid it but zip over it")  # an avoid beside the quick pass: still refused
+    with pytest.raises(InstructionError):
+        kinds("Skip row 3 quickly")  # a skip said as a verb, and quickly: still a contradiction
+
+
 def test_a_homophone_outside_a_number_slot_keeps_its_meaning():
     assert kinds("search row 3 for the dog and skip the top row too") == {K.SKIP: row(9)}
     assert kinds("go from column 2 to column 5 quickly") == {K.RAPID: col(2) | col(3) | col(4) | col(5)}

@@ -179,7 +179,8 @@ _LEAVE_BEFORE = [tuple(p.split()) for p in (
     "feel free to", "you can", "you may", "you're allowed to", "you are allowed to", "allowed to", "happy for us to",
     "happy for you to", "happy for the drone to", "fine to", "ok to", "okay to", "free to")]
 _LEAVE_AFTER = [tuple(p.split()) for p in (
-    "if you need to", "if you have to", "if needed", "if necessary", "if you must", "if need be", "if required")]
+    "if you need to", "if you have to", "if needed", "if necessary", "if you must", "if need be", "if required",
+    *(f"{b} {w}" for b in ("is", "are", "'s") for w in ("fine", "ok", "okay", "allowed", "permitted", "alright")))]
 
 
 def _leave_to_fly(toks: list[Token], i: int, items: list[Item]) -> int:

@@ -31,7 +31,7 @@ def _phrase_kind(p: _Phrase, text: str) -> DirectiveKind | None:
     cats = p.cues
     pos = {c for c, neg, _ in cats if not neg}
     negs = {c for c, neg, _ in cats if neg}
-    if _rapid_not_search(pos, negs):
+    if _rapid_not_search(pos, negs) or _rapid_after_done(cats, pos, negs):
         return DirectiveKind.RAPID  # "zip across X, don't sweep it", "a quick pass, no detailed sweep"
     if Cat.AVOID in negs or Cat.FOCUS in negs or Cat.RAPID in negs:
         raise InstructionError(f"'{text}': cannot tell what a negated '{'avoid' if Cat.AVOID in negs else 'careful/quick'}' asks for; say it plainly")
@@ -66,9 +66,19 @@ def _phrase_kind(p: _Phrase, text: str) -> DirectiveKind | None:
 
 def _rapid_not_search(pos: set[Cat], negs: set[Cat]) -> bool:
     """A quick pass said beside "not a search" / "no detailed sweep": the negation only says
-    what a rapid pass is. Never with an avoid, a skip, a negated movement or a negated "quick"."""
+    what a rapid pass is ("no need to look at it in detail, fly over it quickly": the careful word is
+    the negated look's). Never with an avoid, a skip, a negated movement or a negated "quick"."""
     return bool(pos & {Cat.RAPID, Cat.TRANSIT}) and bool(negs) and negs <= {Cat.SEARCH, Cat.FOCUS} and not (
-        pos & {Cat.AVOID, Cat.STAY, Cat.SKIP, Cat.FOCUS})
+        pos & {Cat.AVOID, Cat.STAY, Cat.SKIP}) and (Cat.FOCUS not in pos or Cat.SEARCH in negs)
+
+
+def _rapid_after_done(cats: list[tuple[Cat, bool, bool]], pos: set[Cat], negs: set[Cat]) -> bool:
+    """"the east half was searched yesterday, so just zip over it": a place said done (a skip word that
+    is no verb) and a quick pass asked of it in the same phrase: done, so only the quick pass. Never
+    beside an avoid, a careful word, a negation or a skip said as a verb ("skip row 3 quickly")."""
+    skips = [v for c, n, v in cats if c is Cat.SKIP and not n]
+    return bool(skips) and not any(skips) and bool(pos & {Cat.RAPID}) and not negs and not (
+        pos & {Cat.AVOID, Cat.STAY, Cat.FOCUS})
 
 
 def _base_cues(p: _Phrase) -> list[tuple[Cat, bool, bool]]:
