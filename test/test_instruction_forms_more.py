@@ -175,3 +175,19 @@ def test_the_other_lines_after_lines_said_are_the_rest(text: str, named: R.Regio
 def test_the_other_lines_with_no_lines_said_are_refused() -> None:
     with pytest.raises(InstructionError, match="which are the other rows"):
         parse_instruction("search (3,3) carefully, the other rows normally", 14, 10)
+
+
+@pytest.mark.parametrize("text,kind,cells", [
+    ("the NE corner (11,11) is a no-go", K.AVOID, [(11, 11)]),
+    ("search the north-east corner, (11, 11), carefully", K.FOCUS, [(11, 11)]),
+    ("avoid the SW corner (0,0) and the NE corner (11,11)", K.AVOID, [(0, 0), (11, 11)]),
+    ("the south-west corner at 0,0 has a mast, keep off", K.AVOID, [(0, 0)]),
+])
+def test_a_corner_said_with_its_cell_is_the_cell(text: str, kind: K, cells: list) -> None:
+    # it was the corner's quadrant and the cell (36 cells for 1)
+    assert _cells_of(text, 12, 12, kind) == frozenset(cells)
+
+
+def test_a_cell_outside_the_corner_named_keeps_both_places() -> None:
+    s = parse_instruction("avoid the NE corner (2,2)", 12, 12)
+    assert R.quadrant(1, 12, 12).cells | {(2, 2)} <= s.avoid_cells()

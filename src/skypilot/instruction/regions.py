@@ -341,14 +341,29 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
     def _read_corner_pair(self, j: int) -> _Result | _Pass:
         """"bottom left (1,1) and top right (3,3)" said with no noun of a box: a corner named with
         its cell is never the quadrant; two of them are the rectangle."""
-        if self._corner_and_cell(j) is None or self.corner_at(j + (self.tok(j) == "the")) is None:
-            return _Pass.NEXT
+        corner = self.corner_at(j + (self.tok(j) == "the"))
         first = self._corner_and_cell(j)
-        k = first[2] + (self.tok(first[2]) in (",", ";", "and")) if first else j
+        if corner is not None and first is None and self.tok(corner[1]) == "," and self.cell(corner[1] + 1):
+            cell, end = self.cell(corner[1] + 1)  # type: ignore[misc]  # "the north-east corner, (11, 11),"
+            return self._cell_in_corner(corner[0], cell, end)
+        if corner is None or first is None:
+            return _Pass.NEXT
+        k = first[2] + (self.tok(first[2]) in (",", ";", "and"))
         second = self._corner_and_cell(k + (self.tok(k) == "and"))
-        if first is None or second is None or any(self._field_corner(n) == c for n, c, _ in (first, second)):
-            return _Pass.NEXT  # "the SW corner (0,0) and the NE corner (11,11)": the field's own corner cells
+        if second is None or any(self._field_corner(n) == c for n, c, _ in (first, second)):
+            return self._cell_in_corner(*first)  # "the SW corner (0,0) and the NE corner (11,11)": two cells
         return self._named_corners(j)
+
+    def _cell_in_corner(self, name: str, cell: tuple[int, int], end: int) -> _Result | _Pass:
+        """"the NE corner (11, 11)", "the south-west corner at 0,0": the cell, said with where it
+        lies (it was the quadrant and the cell); a cell outside that corner's quadrant, or the
+        first corner of a range ("the NE corner (9,9) to (11,11)"), is left to the other readers."""
+        if self.tok(end) in ("to", "-", "through", "thru", "until", "till") or self.tok(end) == "," and self.cell(end + 1):
+            return _Pass.NEXT
+        quadrant = {"ne": 1, "nw": 2, "sw": 3, "se": 4}[name]
+        if cell not in R.quadrant(quadrant, self.w, self.h).cells:
+            return _Pass.NEXT
+        return R.cell(cell, self.w, self.h), end
 
     def _field_corner(self, name: str) -> tuple[int, int]:
         return (self.w - 1 if name[1] == "e" else 0, self.h - 1 if name[0] == "n" else 0)
