@@ -24,6 +24,7 @@ import numpy as np
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.node import Node
+from rclpy.qos import QoSProfile
 from rclpy.time import Time
 from sensor_msgs.msg import LaserScan
 from skypilot_common import parameters as P
@@ -76,7 +77,10 @@ class RadarSimNode(Node):
         self.pose: PoseStamped | None = None
         self.cast_poses: deque[tuple[int, float, float]] = deque(maxlen=20_000)  # (stamp ns, x, y) of each scan
         self.scan_pub = self.create_publisher(LaserScan, "scan", SENSOR)
-        self.create_subscription(PoseStamped, v["pose_topic"], self.on_pose, SENSOR)
+        # only the newest pose waits: a radar_sim behind on a loaded machine would cast from a backlog
+        # (5 poses of SIH's 25 Hz truth: 0.2 s old) and stamp its scans with that past
+        newest = QoSProfile(depth=1, history=SENSOR.history, reliability=SENSOR.reliability, durability=SENSOR.durability)
+        self.create_subscription(PoseStamped, v["pose_topic"], self.on_pose, newest)
         if self.grid is None:
             self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
         # a scan is cast as a pose arrives, at most rate_hz (its stamp then is as fresh as the pose:
