@@ -191,3 +191,14 @@ def test_a_corner_said_with_its_cell_is_the_cell(text: str, kind: K, cells: list
 def test_a_cell_outside_the_corner_named_keeps_both_places() -> None:
     s = parse_instruction("avoid the NE corner (2,2)", 12, 12)
     assert R.quadrant(1, 12, 12).cells | {(2, 2)} <= s.avoid_cells()
+
+
+@pytest.mark.parametrize("text,kind,cells", [
+    ("Warning, chlorine leak at the pool: cells 9,9 9,10 10,9 10,10 are a no-go", K.AVOID,
+     [(9, 9), (9, 10), (10, 9), (10, 10)]),
+    ("avoid cells 1,1 2,2 3,3", K.AVOID, [(1, 1), (2, 2), (3, 3)]),
+    ("Focus cells 3,9 4,9 5,9", K.FOCUS, [(3, 9), (4, 9), (5, 9)]),
+])
+def test_comma_pairs_said_one_after_another_are_still_every_cell(text: str, kind: K, cells: list) -> None:
+    # 9961216 stopped "9,10" after "9,9" from being read (a number right after a number): refused / lost cells
+    assert _cells_of(text, 12, 12, kind) == frozenset(cells)

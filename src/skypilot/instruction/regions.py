@@ -296,12 +296,20 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
             return corners
         if (  # a bare "3, 4" (rows / columns / quadrant lists were read before we get here)
             self.t[j].is_num if j < len(self.t) else False
-        ) and not (j > 0 and self.t[j - 1].is_num) and t(j + 1) == "," and j + 2 < len(self.t) and self.t[j + 2].is_num and t(j + 3) not in ("-", "to") and not (
+        ) and not self._in_space_pair(j) and t(j + 1) == "," and j + 2 < len(self.t) and self.t[j + 2].is_num and t(j + 3) not in ("-", "to") and not (
             # "3, 4, 5": a third number makes the pair ambiguous; "3,4 and 5,6" is two cells
             t(j + 3) in (",", "and") and j + 4 < len(self.t) and self.t[j + 4].is_num and t(j + 5) != ","
         ):
             return R.cell((_num(self.t[j]), _num(self.t[j + 2])), w, h), j + 3  # type: ignore[arg-type]
         return _Pass.NEXT
+
+    def _in_space_pair(self, j: int) -> bool:
+        """Whether the number at ``j`` is the y of a pair said with a space ("2 9, 3 9": the 9 is
+        no x of a bare "9, 3"); a number after a comma pair ("9,9 9,10") starts a pair of its own."""
+        prev = self.t[j - 1] if j > 0 else None
+        if prev is None or not prev.is_num:
+            return False
+        return not (self.tok(j - 2) == "," and j > 2 and self.t[j - 3].is_num)
 
     def _read_box(self, j: int) -> _Result:
         """"the rectangle (from / with corners / whose corners are) A and B", "the rectangle x 0-4,
