@@ -22,6 +22,7 @@ radar_localizer:
     map_update_topic: coverage_map          # obstacles radar perception adds are merged into the SDF; "" = prior map only
     yaw_search_deg: 0.0      # fit headings within this of the autopilot's yaw, keep the best; 0 = its yaw as it is
     scan_queue_depth: 5      # scans kept waiting for the localizer; 1 = only the newest
+    max_sigma_m: 0.3         # a fix whose covariance's largest sigma exceeds this is not published (untrusted_fixes); 0 = all
     initial_pose_margin_m: 1.0 # an /initialpose farther than this off the map is refused (counted on /diagnostics)
     max_cells_per_side: 1024 # biggest map accepted (cells per side) ...
     max_cells: 262144        # ... (cells in all) ...
