@@ -309,7 +309,9 @@ def _recorded_config(map_yaml: str, param_files: list[str]) -> dict | None:
                          "rows": ["".join("#" if grid.obstacles[y, x] else "." for x in range(grid.width))
                                   for y in reversed(range(grid.height))]}
     for path in param_files:
-        for name, section in (yaml.safe_load(open(path)) or {}).items():
+        with open(path) as stream:
+            loaded = yaml.safe_load(stream) or {}
+        for name, section in loaded.items():
             params = (section or {}).get("ros__parameters", {}) if isinstance(section, dict) else {}
             config["nodes"].setdefault(name.lstrip("/"), {}).update(params)
     return config

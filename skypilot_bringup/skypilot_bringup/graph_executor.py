@@ -14,6 +14,7 @@ import logging
 import threading
 from typing import Any
 
+from rclpy.exceptions import InvalidHandle
 from rclpy.executors import Executor, ExternalShutdownException, ShutdownException, TimeoutException
 
 log = logging.getLogger("skypilot.graph_executor")
@@ -34,6 +35,12 @@ class DrainingExecutor(Executor):
             handler = self.wait_for_ready_callbacks(timeout_sec=timeout_sec)[0]  # (task, entity, node)
         except (ShutdownException, ExternalShutdownException, TimeoutException):
             return
+        except (AttributeError, InvalidHandle):
+            # rclpy's shutdown destroys the executor's guard condition without waiting for the
+            # thread inside this wait, which then fails on it: the end of spin, not an error
+            if self._is_shutdown:
+                return
+            raise
         with self._lock:  # registered before it can run: a callback is never running but uncounted
             future = self._pool.submit(handler)
             self._running.add(future)

@@ -9,6 +9,7 @@ import threading
 import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them through `make test`")
+from rclpy.exceptions import InvalidHandle  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from skypilot_bringup.graph_executor import DrainingExecutor  # noqa: E402
 
@@ -69,3 +70,24 @@ def test_rclpys_multithreaded_shutdown_returns_with_the_callback_still_running()
         assert not finished.is_set()  # ... with the callback still blocked (released only below)
     finally:
         _close(context, node, release, spinner)
+
+
+@pytest.mark.parametrize("error", [AttributeError("'NoneType' object has no attribute 'handle'"), InvalidHandle("destroyed")])
+def test_a_wait_broken_by_shutdown_ends_spin_quietly_and_the_same_failure_while_running_is_raised(monkeypatch, error):
+    """rclpy's shutdown destroys the guard condition under a thread that waits on it: that
+    thread's failure is the end of its spin, not an error; before a shutdown it is one."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    executor = DrainingExecutor(num_threads=1, context=context)
+
+    def broken_wait(*args, **kwargs):
+        raise error
+    monkeypatch.setattr(executor, "wait_for_ready_callbacks", broken_wait)
+    try:
+        with pytest.raises(type(error)):
+            executor.spin_once(timeout_sec=0.01)
+        executor._is_shutdown = True  # what rclpy's shutdown sets before it destroys the guard
+        executor.spin_once(timeout_sec=0.01)
+    finally:
+        rclpy.try_shutdown(context=context)
+        context.destroy()
