@@ -345,3 +345,34 @@ def test_dictated_a_no_go_after_its_place_does_not_reach_the_next_place_with_a_t
     assert check_prohibition(text, reading) is reading
     with pytest.raises(InstructionError, match="forbids column 4"):
         check_prohibition("row 2 is off limits column 4 too", spec("", (A, row(2)), (C, col(4))))
+
+
+@pytest.mark.parametrize("text,kind,place", [
+    ("Nobody can hide in row 3, so go quickly over it.", Q, row(3)),
+    ("No one lives in quadrant 2, pass quickly over it.", Q, R.quadrant(2, W, H)),
+    ("The dog never goes near column 0, skip it.", S, col(0)),
+    ("Cows don't enter row 9, no need to search it.", S, row(9)),
+    ("The hikers never cross row 5, so skip it.", S, row(5)),
+    ("The sheep can't get into column 9, so just fly over it fast.", Q, col(9)),
+    ("No drone has ever crossed column 3, give it a careful search.", F, col(3)),
+    ("Avoid flying low over row 3, the horses spook; search it from high up.", C, row(3)),
+    ("Avoid going slowly over row 3, just zip across it.", Q, row(3)),
+])
+def test_a_negation_that_states_a_fact_about_others_demands_nothing(text: str, kind: DirectiveKind,
+                                                                     place: R.Region) -> None:
+    """Facts about others ("cows don't enter row 9"), a negative subject whose verb is not one of flying
+    ("nobody can hide in row 3, so go ..."), a manner avoided ("avoid flying low"): the right readings
+    were refused (the negation or "never" taken as an order to the drone; R1 reads these now)."""
+    reading = spec("", (kind, place))
+    assert check_prohibition(text, reading) is reading
+
+
+def test_an_order_to_the_drone_beside_a_fact_about_others_is_still_demanded() -> None:
+    for text, place in (("The dog never goes near column 0, but never enter column 0 yourself.", "column 0"),
+                        ("You must never enter row 3.", "row 3"), ("Please never fly over row 3.", "row 3"),
+                        ("Row 3: the drone must not enter it, the cows don't.", "row 3"),
+                        ("The sheep can't get into column 9 and you must not enter it either.", "column 9")):
+        with pytest.raises(InstructionError, match=f"forbids {place}|no region to avoid"):
+            check_prohibition(text, spec("", (S, col(0) if "column 0" in place else row(3) if "row" in place else col(9))))
+    with pytest.raises(InstructionError, match="'Never' forbids"):
+        check_prohibition("Never, ever go there.", spec("", (C, row(3))))

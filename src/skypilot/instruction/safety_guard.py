@@ -131,6 +131,8 @@ def _negated_motion(c: list[Tok], i: int) -> Cue | None:
     t = c[i].text
     if i and c[i - 1].text in _PAST:
         return None  # "we did not fly row 3", "had never entered"
+    if t != "no" and _someone_else(c, i):
+        return None  # "cows don't enter row 9", "the hikers never cross row 5": a fact about others
     k = i + 1
     if t == "no" and k < len(c) and c[k].text in ("circumstances", "circumstance", "account"):
         k += 1  # "under no circumstances enter", "on no account should the drone go"
@@ -138,6 +140,8 @@ def _negated_motion(c: list[Tok], i: int) -> Cue | None:
         if k >= len(c) or c[k].text not in _NO_NOUNS:
             return None
         k += 1
+        if k < len(c) and c[k].kind == "word" and c[k].text in _FINITE:
+            return None  # "no drone has ever crossed column 3": a subject, not "no drones over X"
     passive = False
     if t != "no" or c[k - 1].text in ("circumstances", "circumstance", "account"):
         while k < len(c) and c[k].text in _NEG_FILL:
@@ -155,6 +159,24 @@ def _negated_motion(c: list[Tok], i: int) -> Cue | None:
     return Cue(" ".join(x.text for x in c[i:k]), i, k, t == "no" or passive)
 
 
+_AUX = {"do", "does", "did", "can", "could", "will", "would", "may", "might", "must", "should", "shall", "'ll"}
+_FINITE = {"has", "have", "had", "is", "are", "was", "were", "ever", "can", "could", "will", "would", "did", "do",
+           "does"}
+
+
+def _someone_else(c: list[Tok], i: int) -> bool:
+    """A noun right before the negation (and its auxiliary) that is not the drone, us or a place: its
+    subject is someone else ("the sheep can't get into column 9"), so this is no order to the drone."""
+    j = i - 1
+    while j >= 0 and c[j].text in _AUX:
+        j -= 1
+    if j < 0 or c[j].kind != "word":
+        return False
+    w = c[j].text
+    return not (w in ORDER_LEAD or w in PLACE_WORDS or w in AXIS or w in PARTICLE or w.endswith("ly")
+                or w in ("and", "or", "but", "then", "so", "also", "please", "that", "which", "who"))
+
+
 def cues(c: list[Tok]) -> list[Cue]:
     """The prohibition cues of one clause, in order."""
     out: list[Cue] = []
@@ -170,7 +192,10 @@ def cues(c: list[Tok]) -> list[Cue]:
             cue = _keep_cue(c, i)
         elif w in ("avoid", "avoiding") and _is_order(c, i):
             nxt = c[i + 1].text if i + 1 < len(c) else ""
-            if not (nxt.endswith("ing") and nxt not in ("flying", "going", "entering", "crossing", "overflying")):
+            gerund = nxt.endswith("ing")
+            if not (gerund and nxt not in ("flying", "going", "entering", "crossing", "overflying")) and not (
+                    gerund and any(x.text in _MANNER - {"again", "more", "back", "too"} for x in c[i + 2:])):
+                # "avoid flying low over row 3": the manner is avoided, not the place
                 cue = Cue("avoid", i, i + 1, False)
         elif w == "no" and i + 1 < len(c) and c[i + 1].text == "go":
             cue = Cue("no go", i, i + 2, True)
@@ -217,12 +242,17 @@ def _negative_subject(c: list[Tok], i: int) -> Cue | None:
         return None  # "the lower half has nothing worth seeing, just fly through it fast": an object
     for k in range(i + 1, len(c)):
         w = c[k].text
+        if w in _NEXT_ORDER or (w == "," and k + 1 < len(c) and c[k + 1].text in VERB_START | _NEXT_ORDER):
+            return None  # "Nobody can hide in row 3, so go quickly over it": the verb of flying is the next order's
         if w in _PAST - {"flown", "entered"} or w in ("has", "have", "yet", "needs", "need", "left", "found", "seen",
                                                       "worth", "seeing", "see", "interesting", "else", "much"):
             return None  # "nobody has flown row 3 yet", "nothing in row 3 needs a search"
         if w in _MOTION_VERBS - {"be", "get", "come", "drop", "move", "operate"} or w in _MOTION_FINITE:
             return Cue(" ".join(x.text for x in c[i:k + 1]), i, len(c), False, whole=True)  # from its subject on
     return None
+_NEXT_ORDER = {"so", "but", "then", "just", "please", "therefore", "hence"}
+
+
 _ELLIPSIS_TAIL = {"there", "ever", "way", "thanks", "please", "at", "all"}
 _ELLIPSIS_LEAD = {"absolutely", "definitely", "certainly", "really", "just", "please", "but", "and", "oh", "so",
                   "simply", "strictly", "totally", "that's", "is", "a", "big", "hard", "firm", "flat"}
@@ -420,13 +450,21 @@ def _joined(parts: list[list[Tok]]) -> list[Tok]:
     return out
 
 
+def _prohibition_word(text: str) -> re.Match[str] | None:
+    """The first prohibition word of the coarse check; a "never" whose subject is someone else in
+    every clause it stands in ("The dog never goes near column 0, skip it") is no order to the drone."""
+    orders = [c for s in sentences(tokens(text)) for c in clauses(s)
+              if any(t.text == "never" and not _someone_else(c, n) for n, t in enumerate(c))]
+    return next((m for m in PROHIBITION.finditer(text) if m.group(0).lower() != "never" or orders), None)
+
+
 def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     """A text with a prohibition or hazard whose reading avoids nothing is refused: the reader
     lost the prohibition (it read it as skip or rapid, or dropped it); so is one that names a
     region with no action beside the prohibition (it may be the forbidden place), and one where a
     place a clause forbids (:func:`check_clauses`) is not avoided."""
     check_lift_request(text)
-    m = PROHIBITION.search(text)
+    m = _prohibition_word(text)
     verbless = (verbless_negation(text) or first_cue(text)) if not spec.of_kind(DirectiveKind.AVOID) else None
     if verbless:
         raise InstructionError(f"'{verbless}' forbids a place, but no region to avoid was understood; "

@@ -150,6 +150,8 @@ def _starts_clause(toks: list[Tok], i: int) -> bool:
     if t.text in _CLAUSE_WORDS:
         return True
     nxt = toks[i + 1] if i + 1 < len(toks) else None
+    if t.text in ("and", "or") and nxt is not None and nxt.text in ("you", "we", "i", "you'll", "we'll"):
+        return True  # "the sheep can't get into column 9 and you must not enter it": a clause of its own subject
     if t.text in ("and", "or") and nxt is not None and nxt.text in _ASKING and i + 2 < len(toks):
         nxt = toks[i + 2]  # "skip row 2 and row 7 and just keep away from them"
     return t.text in ("and", "or") and nxt is not None and nxt.kind == "word" and nxt.text in VERB_START
