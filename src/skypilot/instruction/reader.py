@@ -15,6 +15,7 @@ target that builds it.
 
 from __future__ import annotations
 
+import inspect
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,7 +23,7 @@ from typing import Any
 
 from skypilot.instruction.reader_corpus import generate, reader_messages
 from skypilot.instruction.reader_dsl import ALPHABET, CORNERS, KINDS, SIDES, is_complete, is_prefix
-from skypilot.llm.decode import torch_threads
+from skypilot.llm.decode import cache_of, torch_threads
 from skypilot.llm.loading import load_model, load_tokenizer
 from skypilot.llm.reader_model import BASE_DIR, ROOT, ReaderModelError, check_model_dir
 
@@ -54,6 +55,8 @@ class ConstrainedReader:
                 self._pieces[tid] = piece
         self._allowed = torch.tensor(sorted(self._pieces), dtype=torch.long)
         self._end = int(self.tokenizer.convert_tokens_to_ids("<|im_end|>"))
+        # transformers 5 renamed the KV-cache keyword; the old one is a FutureWarning
+        self._cache_kw = "cache" if "cache" in inspect.signature(self.model.forward).parameters else "past_key_values"
 
     def prompt_ids(self, text: str) -> list[int]:
         prompt = self.tokenizer.apply_chat_template(reader_messages(text), tokenize=False, add_generation_prompt=True)
@@ -97,7 +100,7 @@ class ConstrainedReader:
                 if tid is None or tid == self._end:
                     break
                 answer += self._pieces[tid]
-                out = self.model(input_ids=torch.tensor([[tid]]), past_key_values=out.past_key_values, use_cache=True)
+                out = self.model(input_ids=torch.tensor([[tid]]), use_cache=True, **{self._cache_kw: cache_of(out)})
             if not is_complete(answer):
                 return "none"  # cut off mid-item: nothing half-read is used
             return answer

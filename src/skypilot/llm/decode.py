@@ -123,16 +123,17 @@ class _Stepper:
         """Logits of the last position: [batch, K] on the K-row head, else [batch, vocab]."""
         if self.head is not None:
             out = self.base(input_ids=ids, use_cache=True, **{self.base_cache_kw: self.cache})
-            self.cache = _cache_of(out)
+            self.cache = cache_of(out)
             h = out.last_hidden_state[:, -1]
             logits = h @ self.head.T
             return logits if self.head_bias is None else logits + self.head_bias
         out = self.model(input_ids=ids, use_cache=True, logits_to_keep=1, **{self.cache_kw: self.cache})
-        self.cache = _cache_of(out)
+        self.cache = cache_of(out)
         return out.logits[:, -1]
 
 
-def _cache_of(out: Any) -> Any:
+def cache_of(out: Any) -> Any:
+    """A forward output's KV cache, by its transformers 5 name or the older one."""
     cache = getattr(out, "cache", None)
     return cache if cache is not None else getattr(out, "past_key_values", None)
 
