@@ -154,3 +154,29 @@ def test_a_start_during_the_first_mission_upload_waits_for_it_and_flies():
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_a_start_after_a_landing_holds_first_then_arms_in_mission_mode(caplog):
+    # PX4 arms in no mode with mode_req_prevent_arming (AUTO.LAND among them) and its SYS_STATUS
+    # pre-arm bit stays unhealthy there: landed, the vehicle sits disarmed in AUTO.LAND, and a
+    # start waited out arm_timeout_s, then armed "all the same" and was DENIED (mission mode)
+    import logging
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=8.0), param_check="off",
+                          arm_timeout_s=5.0)
+    try:
+        assert bridge.takeoff(0.8).ok
+        assert wait_until(lambda: sim.snapshot()["armed"] and not sim.snapshot()["landed"], 15.0)
+        assert bridge.land().ok
+        assert wait_until(lambda: not sim.snapshot()["armed"] and sim.snapshot()["mode"] == "AUTO.LAND", 30.0)
+        assert bridge.submit_plan([(0, 0), (1, 0)]).ok
+        with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
+            out = bridge.start()
+        assert out.ok, out.message  # the old bridge: refused after 5 s, the arm DENIED in AUTO.LAND
+        assert "arm: PX4 does not arm in AUTO.LAND; hold first" in caplog.text
+        changes = [m for _, m in sim.mode_changes]
+        landed = max(i for i, m in enumerate(changes) if m == "AUTO.LAND")
+        assert changes[landed + 1] == "AUTO.LOITER", changes[landed:]  # hold, then the take-off
+    finally:
+        bridge.close()
+        sim.stop()

@@ -10,7 +10,11 @@ import time
 
 from .bridge_state import settle
 from .bridge_types import Outcome
-from .px4 import MAV_RESULT_TEMPORARILY_REJECTED
+from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
+
+# modes PX4 9ececfd refuses to arm in (mode_req_prevent_arming) that the bridge decodes; its
+# DESCEND failsafe reads as AUTO.LAND on MAVLink (commander/px4_custom_mode.h 143-146)
+UNARMABLE_MODES = ("AUTO.LAND", "AUTO.RTL")
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
@@ -38,6 +42,7 @@ class BridgeFlightStart:
             # warm the stream up while waiting, so OFFBOARD and the arm follow the moment PX4
             # allows them (the setpoint is reset to the vehicle before the switch)
             self.offboard.start(self._pos_ned, self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0)
+        self._leave_unarmable_mode()
         not_ready = self.readiness.wait(deadline, go_on, lambda: self._statustext)
         # PX4 allows arming while its position still converges by metres: a take-off from
         # there flies the vehicle off as it converges (``estimate.py``)
@@ -66,6 +71,16 @@ class BridgeFlightStart:
             self.offboard.stop()
         what = "arm" if tries == 1 else f"arm (after {tries} tries)"
         return self._cmd(res, f"{not_ready}; {what}" if not_ready and not res.ok else what)
+
+    def _leave_unarmable_mode(self) -> None:
+        """PX4 never arms in a mode with ``mode_req_prevent_arming`` (``ModeUtil/mode_requirements.cpp``
+        114-172: RTL, DESCEND and AUTO.LAND among them), and its SYS_STATUS pre-arm bit stays
+        unhealthy there (``mavlink/streams/SYS_STATUS.hpp`` 140): after a landing the vehicle sits
+        disarmed in AUTO.LAND, so a start waited out ``arm_timeout_s`` for nothing. Hold first."""
+        mode = mode_name(self._custom_mode)
+        if not self._armed and mode in UNARMABLE_MODES:
+            res = self.commands.set_mode("hold")
+            log.info("arm: PX4 does not arm in %s; hold first (%s)", mode, res.describe())
 
     def _wait_estimate(self, since: int) -> str:
         """On the ground, before a start places anything by the vehicle's position: wait (up to
