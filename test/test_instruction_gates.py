@@ -145,6 +145,21 @@ def test_done_and_leave_beside_other_tasks_read_as_before():
         kinds("Skip row 3 quickly")  # a skip said as a verb, and quickly: still a contradiction
 
 
+READ += [  # where a thing was lost is no skip (clause_facts.event_fact: a verb of losing with its subject and object;
+    # "out there" after no verb of ours); heldout12's a059 / a073 / a117 class. 6 fresh: 2/6 before, 6/6 after
+    ("I dropped my keys somewhere in column 2, please search that column twice", {K.FOCUS: col(2)}),
+    ("We lost a glove out there, search the east half carefully", {K.FOCUS: set(R.half("east", W, H).cells)}),
+    ("Lost my wallet out there, give the north half a careful look", {K.FOCUS: set(R.half("north", W, H).cells)}),
+    ("The film crew dropped a lens cap in row 4. Search row 4 carefully.", {K.FOCUS: row(4)}),
+]
+
+
+def test_a_drop_said_as_an_order_is_still_a_skip():
+    assert kinds("drop row 3 and search the rest") == {K.SKIP: row(3)}
+    assert kinds("Row 3 was dropped from the plan") == {K.SKIP: row(3)}
+    assert kinds("Row 2: stay out there") == {K.AVOID: row(2)}
+
+
 def test_a_homophone_outside_a_number_slot_keeps_its_meaning():
     assert kinds("search row 3 for the dog and skip the top row too") == {K.SKIP: row(9)}
     assert kinds("go from column 2 to column 5 quickly") == {K.RAPID: col(2) | col(3) | col(4) | col(5)}

@@ -18,6 +18,11 @@ and the rest of its clause names no place, number or word the reader reads ("nob
 row 3" and "traffic must not enter it" are read as before: the place may be forbidden). The
 drone, "you", "we" and aircraft are never someone else.
 
+An event is no task either: a verb of losing ("dropped", "lost") with a subject before it (a person, a
+noun we do not read, or none at a sentence start) and its object after it ("I dropped my ring there",
+"Lost me keys out there": where to look, never "drop" = skip); and "out there" / "out here" after a
+word that is no verb of ours ("keep out there" stays an avoid).
+
 :func:`negated_fact` returns where the lexer goes on (the clause's words appended unread), or 0.
 """
 
@@ -177,4 +182,25 @@ def negated_fact(toks: list[Token], i: int, items: list[Item]) -> int:
     return end
 
 
-__all__ = ["negated_fact"]
+_LOSING = {"dropped", "lost", "dropt", "misplaced"}
+_LOSERS = {"i", "we", "he", "she", "they", "someone", "somebody", "you", "i've", "we've", "he's", "she's", "they've"}
+_OBJECTS = {"a", "an", "my", "his", "her", "their", "our", "your", "the", "some", "me", "its", "one", "two", "three"}
+
+
+def event_fact(toks: list[Token], i: int, items: list[Item]) -> int:
+    """Where a thing was lost, no task (see the module's second half): "I dropped my ring there", "Props
+    department dropped a radio mic somewhere in columns 4 through 6", "Lost me keys out there"; and "out there" /
+    "out here" after a word that is no verb of ours (where, not "leave out"). Where to go on, or 0."""
+    t, prev, nxt = toks[i].text, _word(toks, i - 1), _word(toks, i + 1)
+    said_by = prev in _LOSERS or bool(items) and items[-1].kind is It.UNKNOWN and items[-1].end == i or (
+        i == 0 or prev in _ENDS)
+    if t in _LOSING and said_by and nxt in _OBJECTS:
+        items.append(Item(It.UNKNOWN, t, i, i + 1))  # an event: "drop row 3" (no subject, no object noun) stays a skip
+        return i + 1
+    if t == "out" and nxt in ("there", "here") and (prev not in VOCABULARY or prev in _FILLER) and prev not in _ENDS:
+        items.append(Item(It.UNKNOWN, t, i, i + 1))  # "lost a glove out there": where, no leave-out
+        return i + 1
+    return 0
+
+
+__all__ = ["event_fact", "negated_fact"]
