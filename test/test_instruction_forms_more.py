@@ -202,3 +202,11 @@ def test_a_cell_outside_the_corner_named_keeps_both_places() -> None:
 def test_comma_pairs_said_one_after_another_are_still_every_cell(text: str, kind: K, cells: list) -> None:
     # 9961216 stopped "9,10" after "9,9" from being read (a number right after a number): refused / lost cells
     assert _cells_of(text, 12, 12, kind) == frozenset(cells)
+
+
+@pytest.mark.parametrize("text", ["bar the drone from north-east of (10,10)", "north-east of (10,10) is out of bounds",
+                                  "avoid north-east of (10,10)"])
+def test_a_direction_of_a_cell_is_never_read_as_the_cell_in_a_corner(text: str) -> None:
+    # cc4b16f read "north-east of (10,10)" as the corner's cell (10, 10): 24 forbidden cells flown (safety)
+    want = R.rectangle((11, 11), (15, 15), 16, 16).cells
+    assert want <= parse_instruction(text, 16, 16).avoid_cells()

@@ -342,7 +342,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
         corner = self.corner_at(k)
         if corner is None:
             return None
-        j = corner[1] + (self.tok(corner[1]) in ("at", "is", "=", ":", "of"))
+        j = corner[1] + (self.tok(corner[1]) in ("at", "is", "=", ":"))  # never "of": "north-east of (10,10)"
         cell = self.corner_cell(j)
         return (corner[0], cell[0], cell[1]) if cell is not None else None
 
@@ -350,27 +350,28 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
         """"bottom left (1,1) and top right (3,3)" said with no noun of a box: a corner named with
         its cell is never the quadrant; two of them are the rectangle."""
         corner = self.corner_at(j + (self.tok(j) == "the"))
+        said = corner is not None and self.tok(corner[1] - 1) in ("corner", "corners")  # "the NE corner", not "north-east"
         first = self._corner_and_cell(j)
         if corner is not None and first is None and self.tok(corner[1]) == "," and self.cell(corner[1] + 1):
             cell, end = self.cell(corner[1] + 1)  # type: ignore[misc]  # "the north-east corner, (11, 11),"
-            return self._cell_in_corner(corner[0], cell, end)
+            return self._cell_in_corner(corner[0], cell, end, said)
         if corner is None or first is None:
             return _Pass.NEXT
         k = first[2] + (self.tok(first[2]) in (",", ";", "and"))
         second = self._corner_and_cell(k + (self.tok(k) == "and"))
         if second is None or any(self._field_corner(n) == c for n, c, _ in (first, second)):
-            return self._cell_in_corner(*first)  # "the SW corner (0,0) and the NE corner (11,11)": two cells
+            return self._cell_in_corner(*first, said)  # "the SW corner (0,0) and the NE corner (11,11)": two cells
         return self._named_corners(j)
 
-    def _cell_in_corner(self, name: str, cell: tuple[int, int], end: int) -> _Result | _Pass:
+    def _cell_in_corner(self, name: str, cell: tuple[int, int], end: int, said: bool) -> _Result | _Pass:
         """"the NE corner (11, 11)", "the south-west corner at 0,0": the cell, said with where it
         lies (it was the quadrant and the cell); a cell outside that corner's quadrant, or the
         first corner of a range ("the NE corner (9,9) to (11,11)"), is left to the other readers."""
         if self.tok(end) in ("to", "-", "through", "thru", "until", "till") or self.tok(end) == "," and self.cell(end + 1):
             return _Pass.NEXT
         quadrant = {"ne": 1, "nw": 2, "sw": 3, "se": 4}[name]
-        if cell not in R.quadrant(quadrant, self.w, self.h).cells:
-            return _Pass.NEXT
+        if cell not in R.quadrant(quadrant, self.w, self.h).cells or not said:
+            return _Pass.NEXT  # only a corner said as one ("the NE corner (11,11)"), never "north-east of (10,10)"
         return R.cell(cell, self.w, self.h), end
 
     def _field_corner(self, name: str) -> tuple[int, int]:
