@@ -145,19 +145,23 @@ def serve(spec: FlightSpec, conn: Connection) -> None:
         conn.send(("error", f"{type(exc).__name__}: {exc}"))
         rclpy.try_shutdown()
         return
-    executor = DrainingExecutor(num_threads=4)
-    for node in nodes.values():
-        executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
-    spinner.start()
+    # two executors: the sensor chain never waits in the bridge's queue (its services block for
+    # seconds in a take-off) nor pays for the bridge's many entities in each wait
+    executors = [DrainingExecutor(num_threads=2), DrainingExecutor(num_threads=3)]
+    for name, node in nodes.items():
+        executors[name == "mavlink_bridge"].add_node(node)
+    spinners = [threading.Thread(target=e.spin, daemon=True) for e in executors]
+    for spinner in spinners:
+        spinner.start()
     recorded = [n for name, n in nodes.items() if name in ("radar_sim", "radar_localizer", "mavlink_bridge")]
     conn.send(("ready", FlightGraph(graph_topics(recorded), {n.get_name(): node_parameters(n) for n in recorded})))
     try:
         conn.recv()  # "stop"
     except EOFError:  # the demo is gone
         pass
-    executor.shutdown(timeout_sec=5.0)
-    spinner.join(timeout=5.0)
+    for executor, spinner in zip(executors, spinners, strict=True):
+        executor.shutdown(timeout_sec=5.0)
+        spinner.join(timeout=5.0)
     records = _records(nodes)
     for node in nodes.values():
         node.destroy_node()
