@@ -59,7 +59,9 @@ def test_plan_service_and_path_plan_across_processes(graph, processes, sample_ma
 
     # replan_on_cell_change: the planner process publishes a plan as soon as it knows the cell,
     # latched, so this late subscriber gets it too.
-    got_plan = graph.wait_for(lambda: bool(plans), timeout_s=30.0, step=lambda: pose_pub.publish(pose))
+    # 60 s: two fresh processes import rclpy, start and discover this one (stress run 3 at a load
+    # of 33: not within 30 s)
+    got_plan = graph.wait_for(lambda: bool(plans), timeout_s=60.0, step=lambda: pose_pub.publish(pose))
     if not got_plan:
         outputs = [p.stdout.read() if p.poll() is not None else "(running)" for p in processes]
         pytest.fail(f"no PathPlan from the planner process; outputs: {outputs}")
