@@ -14,9 +14,9 @@ mission, ``skip`` when the operator said "only ..."). Where directives overlap, 
 always wins (it may punch holes in a task region, but a task lying wholly inside an avoid
 region is a contradiction); otherwise the more specific (smaller) region wins where one
 lies inside the other or crosses it (a row and a column, a band across a band: see
-:func:`_cross`), and ``focus`` beats ``cover`` on any overlap; regions of one size that cross give
-the crossing to the more thorough task (focus, cover, rapid, skip), as a person reads "skip row 0,
-search column 6 carefully". Any other overlap (the same place given two kinds, parallel bands or
+:func:`skypilot.mission_overlap.crosses`), and ``focus`` beats ``cover`` on any overlap; regions
+of one size that cross give the crossing to the more thorough task (focus, cover, rapid, skip),
+as a person reads "skip row 0, search column 6 carefully". Any other overlap (the same place given two kinds, parallel bands or
 halves that share part of their cells) is a contradiction that :meth:`MissionSpec.validate`
 rejects, e.g. "avoid quadrant I" with "search quadrant I carefully".
 
@@ -36,6 +36,7 @@ from functools import cached_property
 from typing import Any, cast
 
 from skypilot.errors import RefusedInputError
+from skypilot.mission_overlap import crosses
 from skypilot.regions import Cell, Region, RegionError, cells_region, check_field, in_field
 
 MAX_FOCUS_FACTOR = 4
@@ -345,7 +346,7 @@ def _conflict(a: Directive, b: Directive) -> str | None:
         av, other = (a, b) if a.kind is DirectiveKind.AVOID else (b, a)
         if other.kind is DirectiveKind.SKIP or not other.cells <= av.cells:
             return None  # no-fly holes in a task region are fine; swallowing the task is not
-    elif a.cells < b.cells or b.cells < a.cells or _cross(a.cells, b.cells, overlap):
+    elif a.cells < b.cells or b.cells < a.cells or crosses(a.cells, b.cells, overlap):
         return None  # the smaller region refines the larger one; a crossing goes to the smaller
     x, y = min(overlap)
     return (
@@ -353,26 +354,6 @@ def _conflict(a: Directive, b: Directive) -> str | None:
         f"'{b.source or b.describe()}' ({b.kind.value} {b.region.name}) both claim "
         f"{len(overlap)} cell(s), e.g. ({x}, {y})"
     )
-
-
-def _box(cells: frozenset[Cell]) -> tuple[int, int, int, int] | None:
-    """(x0, x1, y0, y1) of ``cells`` where they fill that rectangle, else None."""
-    xs = [c[0] for c in cells]
-    ys = [c[1] for c in cells]
-    box = (min(xs), max(xs), min(ys), max(ys))
-    return box if (box[1] - box[0] + 1) * (box[3] - box[2] + 1) == len(cells) else None
-
-
-def _cross(a: frozenset[Cell], b: frozenset[Cell], overlap: frozenset[Cell]) -> bool:
-    """Whether two rectangles cross as a row crosses a column: the shared block is one's width
-    by the other's height (or the reverse) and under half of the larger. Parallel bands that overlap
-    ("rows 2 to 8 carefully, rows 6 to 12 quickly") or halves sharing a quadrant do not cross."""
-    ba, bb, bo = _box(a), _box(b), _box(overlap)
-    if ba is None or bb is None or bo is None or 2 * len(overlap) >= max(len(a), len(b)):
-        return False
-    xa, ya, xb, yb = ba[:2], ba[2:], bb[:2], bb[2:]
-    xo, yo = bo[:2], bo[2:]
-    return (xo == xb != xa and yo == ya != yb) or (xo == xa != xb and yo == yb != ya)
 
 
 def spec_problems(spec: MissionSpec, obstacles: Any = None) -> list[str]:
