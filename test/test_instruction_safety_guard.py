@@ -298,7 +298,7 @@ def test_the_bar_after_an_article_is_a_place_not_a_prohibition() -> None:
     gold = spec("", (S, north), w=25, h=25)
     text = "The bar area is everything north of row 20. Skip it, the cameras there already cover it."
     assert check_prohibition(text, gold) is gold
-    with pytest.raises(InstructionError, match="'Bar' forbids"):
+    with pytest.raises(InstructionError, match="forbids a place"):
         check_prohibition("Bar the drone from row 3.", spec("", (S, row(3))))
 
 
@@ -376,3 +376,23 @@ def test_an_order_to_the_drone_beside_a_fact_about_others_is_still_demanded() ->
             check_prohibition(text, spec("", (S, col(0) if "column 0" in place else row(3) if "row" in place else col(9))))
     with pytest.raises(InstructionError, match="'Never' forbids"):
         check_prohibition("Never, ever go there.", spec("", (C, row(3))))
+
+
+def test_lines_and_corners_beyond_a_place_are_read_and_bar_is_a_verb_of_forbidding() -> None:
+    """"bar the drone from north-east of (10,10)" avoided (10, 10) only for ~20 min (R2's cc4b16f, caught by
+    R2's own test; the guard passed it: it read no range and "bar" was an exception word). The lines or
+    cells beyond a place ("north of row 6": rows 7 up; "north-east of (10, 10)": x > 10 and y > 10, the
+    least any reading forbids) are read now, and "bar" / "ban" / "forbid" at the head of an order is a cue."""
+    n = 16
+    with pytest.raises(InstructionError, match=r"forbids north-east of \(10,10\)"):
+        check_prohibition("bar the drone from north-east of (10,10)", spec("", (A, R.cell((10, 10), n, n)), w=n, h=n))
+    ok = spec("", (A, R.rectangle((11, 11), (15, 15), n, n)), w=n, h=n)
+    assert check_prohibition("bar the drone from north-east of (10,10)", ok) is ok
+    with pytest.raises(InstructionError, match="forbids north of row 6"):
+        check_prohibition("never fly north of row 6, search the rest", spec("", (A, R.rows(8, 9, W, H))))
+    with pytest.raises(InstructionError, match="forbids east of column 7"):
+        check_prohibition("keep off everything east of column 7", spec("", (A, col(9))))
+    for text, reading in (("keep off everything east of column 7", spec("", (A, R.columns(8, 9, W, H)))),
+                          ("keep out of column 3 north of row 6", spec("", (A, R.cell((3, 9), W, H)))),
+                          ("Search all bar row 3.", spec("", (S, row(3))))):
+        assert check_prohibition(text, reading) is reading

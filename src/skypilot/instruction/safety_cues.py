@@ -141,6 +141,8 @@ def cues(c: list[Tok]) -> list[Cue]:
             cue = _ellipsis_cue(c, i)
         elif w in KEEP:
             cue = _keep_cue(c, i)
+        elif w in ("bar", "ban", "forbid", "prohibit") and _is_order(c, i) and not (i and c[i - 1].text in ("the", "a")):
+            cue = Cue(w, i, i + 1, False)  # "bar the drone from north of row 6", "I forbid flying over row 3"
         elif w in ("avoid", "avoiding") and _is_order(c, i):
             nxt = c[i + 1].text if i + 1 < len(c) else ""
             gerund = nxt.endswith("ing")

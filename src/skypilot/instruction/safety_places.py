@@ -12,35 +12,25 @@ import re
 from dataclasses import dataclass
 
 from skypilot import regions as R
+from skypilot.instruction.safety_words import (  # noqa: F401 (the words are read from here too)
+    _BEYOND,
+    _CORNER,
+    _CORNER_WORD,
+    _CUT_AFTER,
+    _CUT_BEFORE,
+    _HALF_SIDE,
+    _PLACE_NEXT,
+    _PREP_CUTS,
+    COPULA_FILL,
+    KEEP,
+    ORDER_LEAD,
+    PARTICLE,
+    TASK,
+    VERB_START,
+)
 
 Cell = tuple[int, int]
 
-KEEP = {"keep", "keeps", "keeping", "stay", "stays", "staying", "steer", "remain", "hold"}
-TASK = {"search", "searching", "cover", "covering", "scan", "scanning", "sweep", "sweeping", "survey", "check",
-         "inspect", "look", "focus", "examine", "map", "photograph", "film", "patrol", "explore", "comb",
-         "visit", "skip", "ignore", "leave", "start", "begin", "finish", "end", "land", "return", "prioritise",
-         "prioritize", "concentrate", "hurry", "rush", "do", "include", "fly", "pass", "go", "cross", "searched",
-         "covered", "checked", "scanned", "swept", "surveyed", "need", "needs", "want", "take"}
-VERB_START = TASK | KEEP | {"avoid", "never", "don't", "dont", "please", "then", "stay", "steer"}
-PARTICLE = {"off", "away", "out", "clear"}
-# words between the start of a clause and a keep / stay / avoid verb that still make it an order to us
-ORDER_LEAD = {"please", "just", "and", "also", "always", "strictly", "absolutely", "definitely", "do", "you",
-               "drone", "the", "we", "must", "should", "need", "needs", "to", "shall", "kindly", "make", "sure",
-               "ensure", "remember", "ok", "okay", "now", "pilot", "therefore", "be", "careful", "you'll",
-               "yourself", "i", "want", "would", "like", "it", "is", "important", "essential", "vital",
-               "critical", "our", "your", "uav", "aircraft", "bird", "copter", "will", "can", "could", "may",
-               "mandatory", "required", "have", "has", "got", "better", "totally", "completely",
-               "hey", "oh", "so", "but", "then", "all", "times", "at", "drones", "'ll", "you're", "are",
-               "going", "still", "sir", "team", "guys", "folks", "a", "an", "firmly", "well", "best",
-               "probably", "wise", "good", "idea", "you'd", "i'd", "we'd", "really", "ask", "asking", "request",
-               "requested", "told", "under", "any", "circumstances", "pls", "plz", "plse", "possible",
-               "possibly", "first", "second", "third", "fourth", "next", "finally", "lastly"}
-# between a place and its nominal cue: "(2, 5) is a no go", "rows 2 and 4 are strictly off limits"
-COPULA_FILL = {"is", "are", "'s", "will", "be", "remains", "remain", "stays", "counts", "count", "a", "an",
-                "the", "now", "still", "also", "too", "totally", "strictly", "completely", "definitely",
-                "absolutely", "very", "considered", "marked", "treated", "as", "-", ":", ",", "has", "have",
-                "contains", "holds", "area", "zone", "today", "really", "extremely", "quite", "potentially", "must",
-                "should", "shall", "to", "got", "needs", "need", "at", "all", "times"}
 # --- tokens ----------------------------------------------------------------------------------------
 _TOKEN = re.compile(
     r"(?P<cell>[(\[]\s*(?P<cx>\d+)\s*[,;]\s*(?P<cy>\d+)\s*[)\]])"
@@ -94,7 +84,7 @@ _CLAUSE_WORDS = {"but", "then", "while", "whereas", "although", "though", "becau
                  "however", "otherwise", "so", "instead", "meanwhile"}
 # an exception anywhere in a sentence: the guard cannot tell what stays forbidden
 EXCEPTION = re.compile(
-    r"\b(?:except\w*|exclud\w*|apart|other than|save|besides|aside|minus|without|(?<!the )(?<!a )bar|but (?:not|for|leave)|unless|"
+    r"\b(?:except\w*|exclud\w*|apart|other than|save|besides|aside|minus|without|(?<=\w )(?<!the )(?<!a )(?<!please )(?<!must )(?<!to )(?<!then )(?<!and )bar|but (?:not|for|leave)|unless|"
     r"not including|leaving out|opposite|mirror\w*)\b")
 # a numbering said, a correction or a lifting anywhere in the text: the guard demands nothing
 TEXT_DOUBT = re.compile(
@@ -232,22 +222,6 @@ AXIS = {"row": "row", "rows": "row", "column": "column", "columns": "column", "c
          "quadrant": "quadrant", "quadrants": "quadrant"}
 _JOIN = {",", "and", "or", "&", "plus"}
 _RANGE = {"to", "through", "thru", "-"}
-# a word right before a run, or right after it, that cuts, moves or qualifies the place
-_CUT_BEFORE = {"of", "above", "below", "beneath", "under", "underneath", "beyond", "past", "after", "before",
-               "north", "south", "east", "west", "left", "right", "than", "between", "around", "near", "beside",
-               "next", "adjacent", "nearby", "behind", "outside", "within", "inside", "until", "till", "up",
-               "down", "cell", "cells", "square", "first", "last", "x", "by", "except"}
-_CUT_AFTER = {"of", "in", "inside", "within", "between", "at", "on", "above", "below", "beneath", "under",
-              "beyond", "past", "north", "south", "east", "west", "northern", "southern", "eastern", "western",
-              "top", "bottom", "upper", "lower", "left", "right", "up", "down", "half", "part", "side", "end",
-              "edge", "corner", "cell", "cells", "square", "squares", "x", "by", "deep", "wide", "thick", "long",
-              "high", "m", "metres", "meters", "ft", "feet", "minutes", "only", "near", "next", "beside",
-              "adjacent", "around", "close", "nearest", "closest", "from", "where", "'s", "s", "northward",
-              "northwards", "southward", "southwards", "eastward", "eastwards", "westward", "westwards",
-              "upward", "upwards", "downward", "downwards", "column", "columns", "row", "rows", "col", "over",
-              "across", "along", "quadrant", "quadrants", "except", "excluding"}
-
-
 def _axis_cells(axis: str, a: int, b: int, width: int, height: int) -> frozenset[Cell] | None:
     lo, hi = min(a, b), max(a, b)
     if axis == "row":
@@ -379,15 +353,6 @@ def runs(clause: list[Tok], width: int, height: int) -> list[tuple[Run, bool]]:
     return _crossed(out)
 
 
-_HALF_SIDE = {"north": "north", "northern": "north", "top": "north", "upper": "north", "south": "south",
-              "southern": "south", "bottom": "south", "lower": "south", "east": "east", "eastern": "east",
-              "right": "east", "west": "west", "western": "west", "left": "west"}
-_CORNER = {("north", "east"): 1, ("top", "right"): 1, ("upper", "right"): 1, ("north", "west"): 2, ("top", "left"): 2,
-           ("upper", "left"): 2, ("south", "west"): 3, ("bottom", "left"): 3, ("lower", "left"): 3,
-           ("south", "east"): 4, ("bottom", "right"): 4, ("lower", "right"): 4}
-_CORNER_WORD = {"northeast": 1, "ne": 1, "northwest": 2, "nw": 2, "southwest": 3, "sw": 3, "southeast": 4, "se": 4}
-
-
 def _read_named(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
     """"the north half", "the south-west quadrant", "the top right quarter", "the NE quadrant"."""
     w = [t.text for t in toks[i:i + 3]] + ["", "", ""]
@@ -400,7 +365,50 @@ def _read_named(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
     n, k = (_CORNER.get((w[0], w[1])), 2) if (w[0], w[1]) in _CORNER else (_CORNER_WORD.get(w[0]), 1)
     if n is not None and w[k] in ("quadrant", "quarter"):
         return Run(i, i + k + 1, (Place(f"quadrant {n}", R.quadrant(n, width, height).cells),))
-    return None
+    return _beyond(toks, i, width, height)
+
+
+def _beyond(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
+    """"north of row 6" (rows 7 up), "west of column 3" (columns 0 to 2): the lines beyond the line
+    named, the line itself excluded (the least any reading of it forbids). Not after a place it
+    would cut ("column 3 north of row 6"), not with a second range or an end ("north of row 6 to
+    row 8", "south of row 8 and north of row 2")."""
+    w = [t.text for t in toks[i:i + 4]] + ["", "", "", ""]
+    if w[0] in ("north", "south") and w[1] in ("east", "west") and w[2] == "of" and toks[i + 3:i + 4] \
+            and toks[i + 3].kind == "cell":
+        return _beyond_cell(toks, i, w[0], w[1], width, height)  # "north-east of (10, 10)": x > 10 and y > 10
+    if w[0] not in _BEYOND or w[1] != "of" or AXIS.get(w[2]) != _BEYOND[w[0]][0] or toks[i + 3:i + 4] == [] \
+            or toks[i + 3].kind != "num" or not isinstance(toks[i + 3].value, int):
+        return None
+    if i and (toks[i - 1].kind in ("num", "cell", "dec") or toks[i - 1].text in AXIS):
+        return None
+    if sum(1 for j in range(len(toks) - 1) if toks[j].text in _BEYOND and toks[j + 1].text == "of") > 1:
+        return None
+    if i + 4 < len(toks) and toks[i + 4].text in _RANGE | _JOIN | {"until", "till", "up", "as", "inclusive", "and"}:
+        return None
+    axis, sign = _BEYOND[w[0]]
+    n = toks[i + 3].value
+    assert isinstance(n, int)
+    side = height if axis == "row" else width
+    lo, hi = (n + 1, side - 1) if sign > 0 else (0, n - 1)
+    if not 0 <= n < side or lo > hi:
+        return None
+    cells = _axis_cells(axis, lo, hi, width, height)
+    return None if cells is None else Run(i, i + 4, (Place(f"{w[0]} of {axis} {n}", cells),))
+
+
+def _beyond_cell(toks: list[Tok], i: int, ns: str, ew: str, width: int, height: int) -> Run | None:
+    if i and (toks[i - 1].kind in ("num", "cell", "dec") or toks[i - 1].text in AXIS):
+        return None
+    if i + 4 < len(toks) and toks[i + 4].text in _RANGE | _JOIN | {"until", "till", "up", "as", "inclusive"}:
+        return None
+    value = toks[i + 3].value
+    assert isinstance(value, tuple)
+    x, y = value
+    xs = range(x + 1, width) if ew == "east" else range(0, min(x, width))
+    ys = range(y + 1, height) if ns == "north" else range(0, min(y, height))
+    cells = frozenset((a, b) for a in xs for b in ys)
+    return Run(i, i + 4, (Place(f"{ns}-{ew} of {toks[i + 3].text}", cells),)) if cells and R.in_field(value, width, height) else None
 
 
 def _edge_line(i: int, said: str, axis: str, width: int, height: int) -> Run | None:
@@ -411,11 +419,6 @@ def _edge_line(i: int, said: str, axis: str, width: int, height: int) -> Run | N
              ("west", "column"): R.columns(0, 0, width, height),
              ("east", "column"): R.columns(width - 1, width - 1, width, height)}.get((side, axis))
     return None if cells is None else Run(i, i + 2, (Place(f"the {said} {axis}", cells.cells),))
-
-
-_PREP_CUTS = {"at", "in", "on", "from", "within", "inside", "between"}
-_PLACE_NEXT = {"the", "row", "rows", "column", "columns", "col", "cell", "cells", "quadrant", "quadrants", "x", "y",
-               "north", "south", "east", "west", "top", "bottom", "left", "right", "its", "each", "either", "both"}
 
 
 def _cut_after(clause: list[Tok], k: int) -> bool:
