@@ -160,6 +160,26 @@ def test_a_drop_said_as_an_order_is_still_a_skip():
     assert kinds("Row 2: stay out there") == {K.AVOID: row(2)}
 
 
+READ += [  # a negated verb of spending time or effort is that verb's negation, not a prohibition
+    # (clause_facts.negated_effort): "the top two rows are only the ditch, don't be wasting battery on them, skip
+    # them" read COVER (the "don't" negated the skip: a silent misread), heldout12 a121 / a091. 10 fresh: 4/10
+    # before (2 read avoid for a skip), 9/10 after (left: "don't rush it" beside "carefully", a contradiction)
+    ("the top row is only rock, don't be wasting time on it, skip it", {K.SKIP: row(9)}),
+    ("Column 4 is done, don't be bothering with it, skip column 4", {K.SKIP: col(4)}),
+    ("quick pass over the west half, dont hang about", {K.RAPID: set(R.half("west", W, H).cells)}),
+    ("Skip row 8, don't waste battery there", {K.SKIP: row(8)}),
+    ("Rush over row 1, don't be lingering", {K.RAPID: row(1)}),
+]
+
+
+def test_a_negated_effort_before_a_verb_we_read_or_a_flight_verb_reads_as_before():
+    assert kinds("don't bother searching column 0") == {K.SKIP: col(0)}
+    assert kinds("The river runs down column 0, don't bother searching there.") == {K.SKIP: col(0)}
+    assert kinds("don't linger over row 3") == {K.RAPID: row(3)}  # the table's phrase: a quick pass
+    assert kinds("don't be flying over row 6") == {K.AVOID: row(6)}
+    assert kinds("don't ever enter row 3") == {K.AVOID: row(3)}
+
+
 def test_a_homophone_outside_a_number_slot_keeps_its_meaning():
     assert kinds("search row 3 for the dog and skip the top row too") == {K.SKIP: row(9)}
     assert kinds("go from column 2 to column 5 quickly") == {K.RAPID: col(2) | col(3) | col(4) | col(5)}

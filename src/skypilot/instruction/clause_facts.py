@@ -203,4 +203,30 @@ def event_fact(toks: list[Token], i: int, items: list[Item]) -> int:
     return 0
 
 
-__all__ = ["event_fact", "negated_fact"]
+_NEGATIONS = [("don't",), ("dont",), ("do", "not"), ("never",), ("no", "need", "to")]
+# verbs of spending time or effort: negated, they say how little to spend, never where not to fly
+_EFFORT = {f + e for f in ("wast", "bother", "worr", "hang", "hesitat", "fuss", "faff", "dawdl", "dall", "spend",
+                           "mess", "stress", "sweat", "dither", "loiter", "linger")
+           for e in ("", "e", "y", "ing", "ed", "s", "es", "ies")}
+
+
+def negated_effort(toks: list[Token], i: int, items: list[Item]) -> int:
+    """"don't be wasting time on them", "dont hang about", "don't bother with it": a negated verb of spending time or
+    effort is that verb's negation, not a prohibition (what follows it is read as before: "on them, skip them").
+    Where to go on, or 0."""
+    n = _match(toks, i, _NEGATIONS)
+    entry = _lexed(toks, i)
+    if not n or entry is not None and entry[1] > n:
+        return 0  # a phrase of the table ("don't dawdle", "don't linger": a quick pass) is read as the table says
+    k = i + n + (_word(toks, i + n) == "be")
+    if _word(toks, k) not in _EFFORT:
+        return 0
+    k += 1 + (_word(toks, k + 1) in ("about", "around", "round"))
+    after = _lexed(toks, k + (_word(toks, k) in ("with", "to")))
+    if after is not None and after[0][0] is It.CUE:
+        return 0  # "don't bother searching column 0", "don't waste time searching it": the negated search, as before
+    items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i, k))
+    return k
+
+
+__all__ = ["event_fact", "negated_effort", "negated_fact"]

@@ -4,7 +4,7 @@ cues and margins read where they stand."""
 from __future__ import annotations
 
 from skypilot.instruction.asides import ASIDE_MARK, NOTE_MARK
-from skypilot.instruction.clause_facts import event_fact, negated_fact
+from skypilot.instruction.clause_facts import event_fact, negated_effort, negated_fact
 from skypilot.instruction.clause_manner import manner_phrase
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.lexicon import _FILLER, _LEX, _REGION_WORDS, SHAPE_WORDS, Cat, It
@@ -115,7 +115,7 @@ def _special_items(toks: list[Token], i: int, reader: _RegionReader, items: list
         items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
         return i + 2
     spoken = (manner_phrase(toks, i, items) or negated_fact(toks, i, items) or event_fact(toks, i, items)
-              or clause_form(toks, i, items) or spoken_form(toks, i, items))
+              or negated_effort(toks, i, items) or clause_form(toks, i, items) or spoken_form(toks, i, items))
     if spoken:  # "the owner said no.", "no need to sweep it", "everything bar X" (phrase_spoken)
         return spoken
     split = _split_verb(toks, i)
