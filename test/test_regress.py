@@ -262,3 +262,24 @@ def test_mission_specs_compare_by_spec_not_by_the_words_said_back():
     other = json.dumps({**spec, "directives": [{"kind": "skip", "cells": [[6, 1]]}]})
     assert _canonical(old) == _canonical(new)
     assert _canonical(old) != _canonical(other)
+
+
+def test_recorded_poses_whose_scan_the_bag_lacks_are_counted_apart_not_judged():
+    """A recorder that matched the localizer before the radar keeps the first fixes without their
+    scans: no replay can give those again. They are reported, and the pairing and the pose count
+    are judged on the rest; a replayable pose the replay loses still regresses."""
+    from skypilot.regress.streams import PoseSample, Streams
+
+    def streams(stamps: list[int], scans: set[int]) -> Streams:
+        s = Streams(poses=[PoseSample(t, t, 1.0, 1.0, 1e-4, 0.0, 1e-4) for t in stamps], scan_stamps=scans)
+        s.counts[s.names.pose] = len(stamps)
+        return s
+
+    recorded = streams(list(range(100)), set(range(20, 100)))  # the first 20 fixes came before the scans
+    topics = [recorded.names.pose]
+    found = {f.figure: f for f in compare_streams(recorded, streams(list(range(20, 100)), set()), topics=topics).findings}
+    assert found["recorded poses whose scan is not in the bag (not replayable)"].replayed == 20
+    assert found["paired poses"].replayed == 1.0 and found["paired poses"].ok
+    assert found["messages"].ok
+    lost = compare_streams(recorded, streams(list(range(30, 100)), set()), topics=topics).findings
+    assert not next(f for f in lost if f.figure == "paired poses").ok  # 70 of 80 replayable

@@ -5,6 +5,7 @@ golden bag, as the rosbags library's tests make theirs."""
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import struct
 from pathlib import Path
@@ -71,7 +72,9 @@ def test_the_golden_bag_has_no_findings():
 def test_a_reversed_time_window_is_reported_as_out_of_order_log_times(reversed_window, capsys):
     kinds = {f.kind: f for f in check_bag(reversed_window)}
     late = kinds["out-of-order"]
-    assert "up to 2.99 s before" in late.detail and "log times 4.0" in late.detail, late
+    # the window is 3 s long; the bag's own skew between stamps and log times moves it a little
+    before = float(re.search(r"up to ([0-9.]+) s before", late.detail).group(1))
+    assert 2.9 <= before <= 3.0 and "log times 4.0" in late.detail, late
     assert "clock jump" in kinds and "foreign publisher" not in kinds
     assert main(["bag", "info", str(reversed_window)]) == 0
     assert "bag finding: out-of-order:" in capsys.readouterr().out
@@ -201,4 +204,6 @@ def test_a_gap_and_a_clock_jump_are_told_apart_by_the_header_stamps(tmp_path):
     jump = _retimed(tmp_path / "jump", lambda s, ns: ns + 5_000_000_000 if s >= 6.0 else ns)
     found = check_bag(jump)
     (clock,) = [f for f in found if f.kind == "clock jump"]
-    assert "+5.0" in clock.detail and not any(f.kind in ("gap", "out-of-order") for f in found), found
+    leap = float(re.search(r"up to \+([0-9.]+) s", clock.detail).group(1))
+    # 5 s, plus at most the bag's own latency between a stamp and its log time (0.3-0.4 s here)
+    assert 5.0 <= leap <= 5.5 and not any(f.kind in ("gap", "out-of-order") for f in found), found

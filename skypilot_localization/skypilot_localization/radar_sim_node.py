@@ -85,7 +85,7 @@ class RadarSimNode(Node):
             self.create_subscription(OccupancyGrid, "map", self.on_map, LATCHED)
         # a scan is cast as a pose arrives, at most rate_hz (its stamp then is as fresh as the pose:
         # on a loaded machine a timer's phase and wake-up added 0-100 ms before the fix even began);
-        # the timer casts the latest pose when none came for a period
+        # the timer casts a pose that came too soon after the last cast; never a pose twice
         self.period_s = 1.0 / rate_hz
         self.last_cast_s = -float("inf")
         self.create_timer(self.period_s, self.on_timer)
@@ -115,6 +115,10 @@ class RadarSimNode(Node):
     def _cast_if_due(self) -> None:
         now = self.get_clock().now().nanoseconds * 1e-9
         if now - self.last_cast_s < 0.9 * self.period_s or self.grid is None or self.pose is None:
+            return
+        # one scan a pose: a second scan of the same pose would carry the same stamp, which a bag
+        # reads as a second publisher of /skypilot/scan (and the localizer would fix it twice)
+        if self.cast_poses and self.cast_poses[-1][0] == Time.from_msg(self.pose.header.stamp).nanoseconds:
             return
         self.last_cast_s = now
         self.cast()

@@ -149,7 +149,8 @@ def test_replay_is_counted_lock_step_the_same_bag_twice_even_with_no_quiet_perio
         runs.append(_replayed(tmp_path / f"r{i}"))
     assert runs[0] == runs[1]
     poses = [r for r in runs[0] if r[0] == "/skypilot/pose"]
-    assert len(poses) >= 100 and {r[0] for r in runs[0]} >= {"/skypilot/coverage_map", "/skypilot/path_plan",
+    # the bag's first 6 s: a scan for each vehicle pose (15-20 Hz), every one fixed
+    assert len(poses) >= 60 and {r[0] for r in runs[0]} >= {"/skypilot/coverage_map", "/skypilot/path_plan",
                                                              "/skypilot/occupancy", "/diagnostics"}
     # the wall-clock output times (latencies) are kept beside the deterministic stamps
     times = read_bag_config(tmp_path / "r0")[OUTPUT_TIMES_KEY]

@@ -94,7 +94,8 @@ def compare_streams(recorded: Streams, replayed: Streams, tol: Tolerances | None
         elif topic != t.diagnostics:  # diagnostics also come from nodes that were not replayed
             out.findings.append(_count(topic, recorded.counts[topic], replayed.counts.get(topic, 0), tol))
     if t.pose in wanted and recorded.poses:
-        out.findings += _poses(recorded.poses, replayed.poses, tol, pose_pairing, t)
+        out.findings += _poses(_replayable(recorded) if pose_pairing == "stamp" else recorded.poses,
+                               replayed.poses, tol, pose_pairing, t)
     if t.coverage in wanted and recorded.coverage:
         out.findings += _coverage(recorded.coverage[-1], replayed.coverage[-1] if replayed.coverage else None, tol, t)
     if t.plan in wanted and recorded.plans:
@@ -143,13 +144,25 @@ def _pose_count(recorded: Streams, replayed: Streams, tol: Tolerances) -> list[F
     fixed_live = {p.stamp_ns for p in recorded.poses}
     extra = {p.stamp_ns for p in replayed.poses
              if p.stamp_ns in recorded.scan_stamps and p.stamp_ns not in fixed_live}
-    rec = recorded.counts.get(topic, 0)
+    unreplayable = len(recorded.poses) - len(_replayable(recorded))
+    rec = recorded.counts.get(topic, 0) - unreplayable
     rep = replayed.counts.get(topic, 0) - sum(1 for p in replayed.poses if p.stamp_ns in extra)
     found = [_count(topic, rec, rep, tol)]
     if recorded.scan_stamps:
         found.append(Finding(topic, "scans fixed in the replay only (not by the live run)", 0, len(extra),
                              "reported, not judged", True))
+        found.append(Finding(topic, "recorded poses whose scan is not in the bag (not replayable)", 0, unreplayable,
+                             "reported, not judged", True))
     return found
+
+
+def _replayable(recorded: Streams) -> list[PoseSample]:
+    """The recorded poses a replay can give again: those whose scan is in the bag. A recorder
+    that matched the localizer's publisher before the radar's keeps the first fixes without
+    their scans; those are counted apart, not judged. A bag with no scans keeps them all."""
+    if not recorded.scan_stamps:
+        return recorded.poses
+    return [p for p in recorded.poses if p.stamp_ns in recorded.scan_stamps]
 
 
 def _pair_poses(rec: list[PoseSample], rep: list[PoseSample], mode: str) -> list[tuple[PoseSample, PoseSample]]:
