@@ -394,5 +394,7 @@ def test_lines_and_corners_beyond_a_place_are_read_and_bar_is_a_verb_of_forbiddi
         check_prohibition("keep off everything east of column 7", spec("", (A, col(9))))
     for text, reading in (("keep off everything east of column 7", spec("", (A, R.columns(8, 9, W, H)))),
                           ("keep out of column 3 north of row 6", spec("", (A, R.cell((3, 9), W, H)))),
-                          ("Search all bar row 3.", spec("", (S, row(3))))):
+                          ("Search all bar row 3.", spec("", (S, row(3)))),
+                          ("bar the drone from south of row 2 in columns 0-3",
+                           spec("", (A, R.rectangle((0, 0), (3, 1), W, H))))):
         assert check_prohibition(text, reading) is reading

@@ -384,8 +384,8 @@ def _beyond(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
         return None
     if sum(1 for j in range(len(toks) - 1) if toks[j].text in _BEYOND and toks[j + 1].text == "of") > 1:
         return None
-    if i + 4 < len(toks) and toks[i + 4].text in _RANGE | _JOIN | {"until", "till", "up", "as", "inclusive", "and"}:
-        return None
+    if i + 4 < len(toks) and toks[i + 4].text in _RANGE | _JOIN | _CUT_AFTER | {"until", "till", "as", "inclusive"}:
+        return None  # "south of row 2 in columns 0-3": the range is cut by what follows, not read
     axis, sign = _BEYOND[w[0]]
     n = toks[i + 3].value
     assert isinstance(n, int)
@@ -400,7 +400,7 @@ def _beyond(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
 def _beyond_cell(toks: list[Tok], i: int, ns: str, ew: str, width: int, height: int) -> Run | None:
     if i and (toks[i - 1].kind in ("num", "cell", "dec") or toks[i - 1].text in AXIS):
         return None
-    if i + 4 < len(toks) and toks[i + 4].text in _RANGE | _JOIN | {"until", "till", "up", "as", "inclusive"}:
+    if i + 4 < len(toks) and toks[i + 4].text in _RANGE | _JOIN | _CUT_AFTER | {"until", "till", "as", "inclusive"}:
         return None
     value = toks[i + 3].value
     assert isinstance(value, tuple)
