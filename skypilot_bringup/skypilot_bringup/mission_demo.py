@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import math
+import signal
 import socket
 import sys
 import time
@@ -32,6 +33,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import rclpy
+from rclpy.signals import SignalHandlerOptions
 from skypilot_common.names import DEFAULT_NAMESPACE
 from skypilot_msgs.action import CoverageSearch
 from std_msgs.msg import String
@@ -118,7 +120,9 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     if autopilot and time_scale != 1.0:
         raise RefusedInputError(f"--time-scale {time_scale:g}: an external autopilot flies in real time (use 1)")
     sim = None if autopilot else _start_sim(s, grid, world)
-    rclpy.init()
+    # Ctrl-C is ours: rclpy's handler would shut the context down first, and then no cancel,
+    # no landing and no goal result gets through (the demo hung with a dead graph)
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     demo = DemoGraph.build(s, grid, autopilot or _client_url(sim), start_xy)
     flight = Flight(t0=time.monotonic())
     records = FlightRecords()
@@ -427,7 +431,15 @@ def _claim(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
         args.out = str(out)
 
 
+def _interrupt(_signum: int, _frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
+    # Ctrl-C and a launcher's SIGTERM land the vehicle and stop, even where the shell started us
+    # with SIGINT ignored (a background job of a script)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, _interrupt)
     parser = _parser()
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv if argv is not None else sys.argv)[1:])
     if args.drones != 1:

@@ -132,11 +132,11 @@ class DemoGraph:
         return cls(*onboard, flight, executive, operator, viewer, recorder, executor, spinner, probe)
 
     def close(self, goal: GoalRun | None, interrupted: bool) -> FlightRecords:
-        """Take the graph down: a goal still running is cancelled first, unless Ctrl-C shut
-        the context down (no cancel gets through then: the bridge lands as it goes down); the
-        flight process last (PX4 on vision flies on its poses to the end)."""
-        if goal is not None and not interrupted:
-            goal.cancel_unless_done(timeout_s=30.0)
+        """Take the graph down: a goal still running is cancelled first (the executive lands
+        the vehicle; after Ctrl-C too: the demo keeps the context up, rclpy's own SIGINT handler
+        is off); the flight process last (PX4 on vision flies on its poses to the end)."""
+        if goal is not None:
+            goal.cancel_unless_done(timeout_s=60.0 if interrupted else 30.0)
         # callbacks in flight (a scan being matched) finish before their nodes' handles go
         self.executor.shutdown(timeout_sec=5.0)
         self.spinner.join(timeout=5.0)
