@@ -19,7 +19,7 @@ from skypilot.localization import MatcherConfig, Scan, SignedDistanceField, loca
 
 FIXTURE = Path(__file__).parent / "fixtures" / "px4" / "corner_scans.json"
 NODE_MATCH = MatcherConfig(min_inlier_ratio=0.8, search_radius_m=0.5)  # radar_localizer's defaults
-UNTRUSTED_SIGMA_M = 0.15  # mission_demo --vision's radar_localizer max_sigma_m
+UNTRUSTED_SIGMA_M = 0.15  # a fix this loose is no fix to fly a 2 m cell on (the s15 corner fixes)
 
 
 @pytest.fixture(scope="module")

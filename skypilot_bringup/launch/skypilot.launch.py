@@ -108,7 +108,7 @@ def _graph(context):
         # no seed from PX4's estimate (it is the localizer's own pose), PX4's heading searched, only
         # the newest scan fitted, loose fixes not published; the bridge sends the poses when PX4 fuses them
         localizer = {"initial_x": x, "initial_y": y, "prior_topic": "", "yaw_search_deg": 16.0,
-                     "scan_queue_depth": 1, "max_sigma_m": 0.15}
+                     "scan_queue_depth": 1, "max_sigma_m": 0.3}
         bridge = {"vision": "auto"}
         actions += [
             Node(package="skypilot_localization", executable="sih_truth", name="sih_truth", namespace=ns,

@@ -173,9 +173,11 @@ def _flight_spec(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[fl
         ("yaw_search_deg", 16.0 if s.vision else 0.0),
         # PX4 takes each pose as of its arrival: a fix of a queued scan is a fix of the past
         ("scan_queue_depth", 1 if s.vision else 5),
-        # PX4 fuses what it gets: with vision a fix looser than 0.15 m is not sent (the corner fixes of
-        # s15 v14, 0.3-0.7 m off, come out at 0.2-0.3 m; 1-2 % of the good fixes of a flight at 0.15)
-        ("max_sigma_m", 0.15 if s.vision else 0.3))
+        # a fix looser than 0.3 m is not published (the bridge's vision_max_sigma_m too). With vision
+        # 0.15 was flown in session 16: along the field's edges and corners it held back fixes of
+        # sigma 0.17-0.32 and PX4, with no pose for over a second, went to its failsafe (m8, m9, q4,
+        # q7, q9, q10); a pose it weights by an honest 0.2-0.3 m keeps it flying
+        ("max_sigma_m", 0.3))
     # SIH's ground is SIH_LOC_H0 (the node's default); the simulated PX4's, its home's altitude
     ground: Overrides = () if s.autopilot else (("ground_alt_m", PX4_SITL_HOME.alt_m),)
     truth: Overrides = (("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),
