@@ -42,6 +42,7 @@ def golden(tmp_path) -> Path:
 @pytest.mark.parametrize("cut", ["half", "last_200_bytes"])
 def test_a_truncated_mcap_is_read_up_to_its_last_whole_record_with_a_warning(golden, capsys, cut):
     (storage,) = golden.glob("*.mcap")
+    total = len(list(read_bag(golden)))  # the shipped bag whole (922 messages since 2ea0f72)
     data = storage.read_bytes()
     storage.write_bytes(data[: len(data) // 2] if cut == "half" else data[:-200])
     before = _snapshot(golden)
@@ -49,10 +50,10 @@ def test_a_truncated_mcap_is_read_up_to_its_last_whole_record_with_a_warning(gol
     (note,) = bag_damage(golden)
     assert "truncated MCAP (no footer)" in note
     if cut == "last_200_bytes":  # only the index at the end is gone: every message is there
-        assert len(got) == 1208 and "all 1208 messages read" in note and "summary" in note
+        assert len(got) == total and f"all {total} messages read" in note and "summary" in note
     else:
         assert f"of {len(data) // 2} bytes" in note
-        assert 300 < len(got) < 1208 and "lost" in note
+        assert total // 4 < len(got) < total and "lost" in note
     assert [m.timestamp_ns for m in got] == sorted(m.timestamp_ns for m in got)
     assert main(["bag", "info", str(golden)]) == 0
     out = capsys.readouterr().out

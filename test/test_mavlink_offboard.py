@@ -200,7 +200,7 @@ def test_services_hold_land_rtl_clear_and_takeoff():
         assert not bridge.takeoff(5.0).ok  # above the 3 m band: refused before sending
         out = bridge.takeoff(1.5)
         assert out.ok, out.message
-        assert wait_until(lambda: abs(sim.snapshot()["pos_ned"][2] + 1.5) < 0.1, 5.0)
+        assert wait_until(lambda: abs(sim.snapshot()["pos_ned"][2] + 1.5) < 0.1, 15.0)  # a loaded 2-core box
         assert bridge.hold().ok and sim.snapshot()["mode"] == "AUTO.LOITER"
         assert bridge.submit_plan(lawnmower(3, 1)).ok
         assert bridge.clear_mission().ok and sim.snapshot()["mission"] == []

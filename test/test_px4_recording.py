@@ -245,7 +245,10 @@ def test_skypilot_regress_replays_the_px4_demo_bag(tmp_path):
     pytest.importorskip("rclpy", reason="regress replays through the nodes: run through scripts/run.sh")
     from skypilot.commands.regress import DEFAULT_NODES, run_regression
     from skypilot.regress import Tolerances
-    tol = Tolerances.from_overrides({"latency_slack_s": 60.0})  # wall clock is not judged here
+    # wall clock is not judged here; the bag was flown before the localizer's covariance became
+    # honest (5bb8a7b): its recorded sigmas are the old ones (replayed sigma p95 1.03 relative
+    # apart), so the sigma is not judged until the bag is flown again on PX4; positions still are
+    tol = Tolerances.from_overrides({"latency_slack_s": 60.0, "pose_sigma_p95_rel": 1e9})
     passed, regressions = run_regression(str(PX4_BAG), tmp_path / "regress", DEFAULT_NODES.split(","),
                                          8.0, [], tol)
     assert passed, regressions
