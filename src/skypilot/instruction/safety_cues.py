@@ -14,8 +14,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from skypilot.instruction.safety_places import AXIS, KEEP, ORDER_LEAD, PARTICLE, PLACE_WORDS, VERB_START, Tok
 from skypilot.instruction.safety_refs import BARE_FILL, names_place
+from skypilot.instruction.safety_text import PLACE_WORDS, Tok
+from skypilot.instruction.safety_words import AXIS, KEEP, ORDER_LEAD, PARTICLE, VERB_START
 
 NEGATION = {"not", "don't", "dont", "never", "mustn't", "mustnt", "shouldn't", "shouldnt", "can't", "cant",
              "cannot", "won't", "wont", "no", "nor", "neither", "isn't", "aren't", "doesn't", "needn't",

@@ -13,8 +13,9 @@ place and the clause.
 Where it cannot tell (an exception in the sentence, a negation or a past tense beside the cue, a
 place cut or qualified by another word, a pronoun with no plain place before it) it demands
 nothing: it only ever refuses, never changes a reading, and the parser's own checks stay. The cues
-are found by :mod:`~skypilot.instruction.safety_cues`, the places by
-:mod:`~skypilot.instruction.safety_places`, pronouns by :mod:`~skypilot.instruction.safety_refs`.
+are found by :mod:`~skypilot.instruction.safety_cues`, the clauses by
+:mod:`~skypilot.instruction.safety_text`, the places by :mod:`~skypilot.instruction.safety_places`,
+pronouns by :mod:`~skypilot.instruction.safety_refs`.
 :func:`check_prohibition` also keeps the first, coarser check: a text with a prohibition must
 have something avoided, and no region may be left without an action beside a prohibition.
 """
@@ -26,23 +27,7 @@ import re
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.safety_cues import NEGATION, PAST, VERBLESS, Cue, cues, negative_subject, someone_else
 from skypilot.instruction.safety_limits import LIFT_REQUEST, check_lift_request
-from skypilot.instruction.safety_places import (
-    COPULA_FILL,
-    EXCEPTION,
-    KEEP,
-    ORDER_LEAD,
-    PLACE_WORDS,
-    TASK,
-    TEXT_DOUBT,
-    Place,
-    Run,
-    Tok,
-    clauses,
-    runs,
-    sentences,
-    sentences_with_ends,
-    tokens,
-)
+from skypilot.instruction.safety_places import Place, Run, runs
 from skypilot.instruction.safety_refs import (
     PRONOUN,
     bare,
@@ -52,6 +37,17 @@ from skypilot.instruction.safety_refs import (
     refers_back,
     said_axis,
 )
+from skypilot.instruction.safety_text import (
+    EXCEPTION,
+    PLACE_WORDS,
+    TEXT_DOUBT,
+    Tok,
+    clauses,
+    sentences,
+    sentences_with_ends,
+    tokens,
+)
+from skypilot.instruction.safety_words import COPULA_FILL, KEEP, ORDER_LEAD, TASK
 from skypilot.mission import DirectiveKind, MissionSpec
 
 # A prohibition or hazard in words: whatever reads the text, some region must come out `avoid`.

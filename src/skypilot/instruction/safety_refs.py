@@ -12,7 +12,9 @@ nominal cue ("it is off limits").
 
 from __future__ import annotations
 
-from skypilot.instruction.safety_places import AXIS, COPULA_FILL, PARTICLE, Run, Tok, runs
+from skypilot.instruction.safety_places import Run, runs
+from skypilot.instruction.safety_text import Tok
+from skypilot.instruction.safety_words import AXIS, COPULA_FILL, PARTICLE
 
 # a pronoun that stands for places said before ("never enter it", "keep off them", "never go there")
 REFERRING = {"it", "them", "there", "both", "they", "those", "these", "that"}

@@ -59,4 +59,12 @@ _PLACE_NEXT = {"the", "row", "rows", "column", "columns", "col", "cell", "cells"
                "north", "south", "east", "west", "top", "bottom", "left", "right", "its", "each", "either", "both"}
 
 
-__all__ = ["KEEP", "TASK", "VERB_START", "PARTICLE", "ORDER_LEAD", "COPULA_FILL", "_CUT_BEFORE", "_CUT_AFTER", "_HALF_SIDE", "_CORNER", "_CORNER_WORD", "_BEYOND", "_PREP_CUTS", "_PLACE_NEXT"]
+
+# the line words and the words that join places or make a range of them
+AXIS = {"row": "row", "rows": "row", "column": "column", "columns": "column", "col": "column", "cols": "column",
+         "quadrant": "quadrant", "quadrants": "quadrant"}
+_JOIN = {",", "and", "or", "&", "plus"}
+_RANGE = {"to", "through", "thru", "-"}
+
+__all__ = ["KEEP", "TASK", "VERB_START", "PARTICLE", "ORDER_LEAD", "COPULA_FILL", "_CUT_BEFORE", "_CUT_AFTER", "_HALF_SIDE", "_CORNER", "_CORNER_WORD", "_BEYOND", "_PREP_CUTS", "_PLACE_NEXT",
+           "AXIS", "_JOIN", "_RANGE"]
