@@ -14,6 +14,8 @@ publish, subscribe to and run with, for the mission's bag); ``check`` raises
 exit. The child ignores Ctrl-C: the demo stops it after its own graph is down (with the bridge
 here, the bridge lands a vehicle still flying as it goes down, as before); it also ends when
 the demo's end of the pipe closes (the demo died). Its log goes to the demo's stdout / stderr.
+Before it starts a thread the child asks the OS for the spec's ``priority`` (``os_priority``:
+PX4 drops vision poses that come late); what it got is in ``graph.priority``.
 The child is spawned (a fresh interpreter), so a script that calls ``run_mission`` at its top
 level must guard it with ``if __name__ == "__main__":`` (else the child runs the script again and
 dies at start-up, said as such).
@@ -29,6 +31,7 @@ from multiprocessing.connection import Connection
 from typing import Any
 
 from skypilot.errors import UnavailableError
+from skypilot_bringup.os_priority import Outcome, Priority, apply
 
 Overrides = tuple[tuple[str, Any], ...]  # (parameter name, value): picklable, unlike rclpy's Parameter
 Sample = tuple[int, int, float, float]  # (arrival ns, stamp ns, x, y), as VisionProbe keeps them
@@ -47,6 +50,7 @@ class FlightSpec:
     localizer: Overrides
     truth: Overrides | None = None
     bridge: Overrides | None = None
+    priority: Priority = Priority("off")  # asked of the OS for the whole child (os_priority)
 
     @property
     def names(self) -> str:
@@ -75,6 +79,7 @@ class FlightGraph:
 
     topics: dict[str, str]
     parameters: dict[str, dict[str, Any]]
+    priority: Outcome | None = None  # what the OS granted the child
 
 
 class FlightProcess:
@@ -132,6 +137,7 @@ class FlightProcess:
 def serve(spec: FlightSpec, conn: Connection) -> None:
     """The child: build the nodes, say ready, spin until told to stop (or the demo is gone)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the demo stops us after its own graph
+    priority = apply(spec.priority)  # first: every thread started from here on inherits it
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
@@ -154,7 +160,8 @@ def serve(spec: FlightSpec, conn: Connection) -> None:
     for spinner in spinners:
         spinner.start()
     recorded = [n for name, n in nodes.items() if name in ("radar_sim", "radar_localizer", "mavlink_bridge")]
-    conn.send(("ready", FlightGraph(graph_topics(recorded), {n.get_name(): node_parameters(n) for n in recorded})))
+    conn.send(("ready", FlightGraph(graph_topics(recorded), {n.get_name(): node_parameters(n) for n in recorded},
+                                    priority)))
     try:
         conn.recv()  # "stop"
     except EOFError:  # the demo is gone

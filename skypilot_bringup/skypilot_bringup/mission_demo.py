@@ -67,6 +67,7 @@ from skypilot_bringup.mission_report import (
     print_summary,
     write_outputs,
 )
+from skypilot_bringup.os_priority import DEFAULT_PRIORITY, Priority
 
 # The planner's search effort: fixed, not time-budgeted, so the mission's bag replays to the
 # same plans (``skypilot regress``; the bag's stored planner parameters carry it). A c2 = 0
@@ -100,7 +101,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
                 namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES,
                 autopilot: str = "", link_mode: str = "offboard", view: str = "",
-                vision: bool | str = False) -> MissionReport:
+                vision: bool | str = False, flight_priority: str = DEFAULT_PRIORITY) -> MissionReport:
     """Fly the mission; ``autopilot`` (a MAVLink URL, e.g. udpin:0.0.0.0:14540) flies an
     external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
     the centre of the start cell, instead of starting the simulated vehicle. ``view`` "live":
@@ -109,12 +110,14 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     (sih_truth: PX4 SIH's on UDP 19410, or the simulated PX4's, which then has GNSS off), PX4
     flies on the radar localizer's pose (external vision), and the report counts collisions and
     no-fly entries by that truth. ``vision`` "auto": that wiring, and the bridge sends the poses
-    only if PX4 fuses them (its EKF2_EV_CTRL); True / "on": always; False / "off": none."""
+    only if PX4 fuses them (its EKF2_EV_CTRL); True / "on": always; False / "off": none.
+    ``flight_priority``: what the flight process asks the OS for (``os_priority``: off, nice:N, rr:N)."""
     mode = ("on" if vision else "off") if isinstance(vision, bool) else vision
     wired = mode != "off"
     s = MissionSettings(map_yaml, start, instruction, time_scale, speed, timeout_s, out_dir, no_fly, quiet,
                         planner, model_dir, record, unmapped, namespace, search_nodes, autopilot, link_mode, view,
-                        wired, _free_udp_port() if wired and not autopilot else 0, mode if wired else "on")
+                        wired, _free_udp_port() if wired and not autopilot else 0, mode if wired else "on",
+                        Priority.parse(flight_priority))
     grid, world = _field(s)
     start_xy = grid.cell_center(start)
     if autopilot and time_scale != 1.0:
@@ -318,7 +321,7 @@ _SINGLE_DRONE_ONLY = {"autopilot": "", "unmapped": "", "link_mode": "offboard", 
 # what the fleet demo sets itself (said, then not used)
 _FLEET_IGNORES = {"time_scale": None, "speed": 2.0, "planner": "mission", "model_dir": "", "timeout": None,
                   "record": "mcap", "search_nodes": DEMO_SEARCH_NODES, "view": False, "view_hold": False,
-                  "namespace": DEFAULT_NAMESPACE}
+                  "namespace": DEFAULT_NAMESPACE, "flight_priority": DEFAULT_PRIORITY}
 
 
 def _fleet(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
@@ -376,6 +379,11 @@ def _parser() -> argparse.ArgumentParser:
                         help="run the live view: the console page and Foxglove (URLs printed; docs/live_view.md)")
     parser.add_argument("--view-hold", action="store_true",
                         help="with --view: keep the graph and the console up after the mission until Ctrl-C")
+    parser.add_argument("--flight-priority", default=DEFAULT_PRIORITY,
+                        help=f"what the flight process (radar, localizer, bridge) asks the OS for, so that its "
+                             f"poses reach PX4 within EKF2's 200 ms on a busy machine: nice:N (N added to its nice "
+                             f"value; its own session's CPU group too), rr:N (SCHED_RR), off (default {DEFAULT_PRIORITY}; "
+                             f"needs CAP_SYS_NICE, else one WARN and it flies at the priority it has)")
     parser.add_argument("--namespace", default=DEFAULT_NAMESPACE,
                         help="the graph's ROS namespace (topics /NAMESPACE/...; default skypilot)")
     parser.add_argument("--drones", type=int, default=1,
@@ -415,6 +423,10 @@ def _checked(parser: argparse.ArgumentParser, args: argparse.Namespace) -> _Opti
     time_scale = args.time_scale if args.time_scale is not None else (1.0 if args.autopilot else 2.0)
     timeout_s = args.timeout if args.timeout is not None else (900.0 if args.autopilot else 240.0)
     vision = args.vision or ("auto" if args.autopilot else "off")
+    try:
+        Priority.parse(args.flight_priority)
+    except SkypilotError as exc:
+        parser.error(f"--flight-priority: {exc}")
     return _Options((start[0], start[1]), list(unmapped), time_scale, timeout_s, vision)
 
 
@@ -457,7 +469,8 @@ def main(argv: list[str] | None = None) -> int:
                              record="" if args.record == "none" else args.record, unmapped=opts.unmapped,
                              namespace=args.namespace, search_nodes=args.search_nodes,
                              autopilot=args.autopilot, link_mode=args.link_mode,
-                             view="hold" if args.view_hold else ("live" if args.view else ""), vision=opts.vision)
+                             view="hold" if args.view_hold else ("live" if args.view else ""), vision=opts.vision,
+                             flight_priority=args.flight_priority)
     except (SkypilotError, TimeoutError, RuntimeError) as exc:  # one line, not a traceback
         print(f"mission_demo: {exc}", file=sys.stderr)
         return 1

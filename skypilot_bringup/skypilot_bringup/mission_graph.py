@@ -11,6 +11,7 @@ hands back the flight process's records.
 
 from __future__ import annotations
 
+import sys
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -31,6 +32,7 @@ from skypilot_bringup.flight_process import FlightProcess, FlightRecords, Flight
 from skypilot_bringup.graph_executor import DrainingExecutor
 from skypilot_bringup.mission_operator import GoalRun, Operator
 from skypilot_bringup.mission_recorder import MissionRecorder
+from skypilot_bringup.os_priority import DEFAULT_PRIORITY, Priority
 from skypilot_bringup.vision_probe import VisionProbe
 
 
@@ -63,6 +65,8 @@ class MissionSettings:
     # the bridge's vision parameter with that wiring: "on", or "auto" (sent only when PX4's
     # EKF2_EV_CTRL fuses horizontal position: an external autopilot's default, see mission_demo)
     vision_mode: str = "on"
+    # what the flight process asks the OS for (os_priority): its poses reach PX4 in time on a busy machine
+    flight_priority: Priority = Priority.parse(DEFAULT_PRIORITY)
 
     @property
     def link_wait_s(self) -> float:
@@ -105,6 +109,9 @@ class DemoGraph:
         """Start the flight process, create the nodes (after ``rclpy.init()``) and spin them on a
         thread of their own."""
         flight = FlightProcess.start(_flight_spec(s, grid, url, start_xy))
+        granted = flight.graph.priority
+        if granted is not None and granted.asked.policy != "off" and not (s.quiet and granted.granted):
+            print(granted.line, file=sys.stdout if granted.granted else sys.stderr, flush=True)
         try:
             onboard = _onboard_nodes(s)
         except BaseException:
@@ -189,7 +196,7 @@ def _flight_spec(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[fl
         ("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),
         # The bridge runs in wall time, the vehicle at time_scale: the same 'speed' in sim time.
         ("max_speed_m_s", s.speed * s.time_scale))
-    return FlightSpec(s.namespace, radar, localizer, truth if s.vision else None, bridge)
+    return FlightSpec(s.namespace, radar, localizer, truth if s.vision else None, bridge, s.flight_priority)
 
 
 def _onboard_nodes(s: MissionSettings) -> Onboard:

@@ -16,6 +16,7 @@ from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, Quaternion
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 from skypilot_bringup.flight_process import FlightProcess, FlightProcessError, FlightSpec
+from skypilot_bringup.os_priority import AUTOGROUP_ENABLED, Priority
 from skypilot_common.maps import occupancy_from_grid
 from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
 from std_msgs.msg import Header
@@ -26,10 +27,10 @@ pytestmark = pytest.mark.ros
 X, Y = 1.0, 1.0  # the centre of cell (0, 0)
 
 
-def _spec(sample_map, **localizer) -> FlightSpec:
+def _spec(sample_map, priority: Priority = Priority("off"), **localizer) -> FlightSpec:
     return FlightSpec("skypilot", radar_sim=(("map_yaml", str(sample_map)), ("rate_hz", 20.0)),
                       localizer=(("initial_x", X), ("initial_y", Y), ("prior_topic", "vehicle_pose"),
-                                 *localizer.items()))
+                                 *localizer.items()), priority=priority)
 
 
 def _feed(graph, sample_map):
@@ -95,3 +96,19 @@ def test_a_bad_setting_refuses_the_start_in_one_line_naming_it(sample_map):
     with pytest.raises(FlightProcessError, match=r"refused to start: .*max_rmse_m") as err:
         FlightProcess.start(_spec(sample_map, max_rmse_m=-1.0))
     assert "\n" not in str(err.value)
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="raising a priority needs CAP_SYS_NICE (root here)")
+def test_every_thread_of_the_flight_process_runs_at_the_priority_it_asked_for(sample_map):
+    start = os.getpriority(os.PRIO_PROCESS, 0)
+    sensors = FlightProcess.start(_spec(sample_map, Priority("nice", -10)))
+    try:
+        pid = sensors.process.pid
+        tasks = os.listdir(f"/proc/{pid}/task")
+        nices = {int(open(f"/proc/{pid}/task/{t}/stat").read().rsplit(")", 1)[1].split()[16]) for t in tasks}
+        assert len(tasks) >= 5 and nices == {max(-20, start - 10)}, nices  # DDS's and the executors' threads too
+        assert sensors.graph.priority is not None and sensors.graph.priority.granted, sensors.graph.priority
+        if AUTOGROUP_ENABLED.exists() and AUTOGROUP_ENABLED.read_text().strip() == "1":
+            assert os.getsid(pid) == pid  # a session and so a CPU group of its own (nice counts only inside one)
+    finally:
+        sensors.stop()
