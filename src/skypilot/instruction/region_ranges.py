@@ -6,6 +6,7 @@ from __future__ import annotations
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _HORIZ, _VERT
 from skypilot.instruction.region_anchor import _AnchorForms
+from skypilot.instruction.region_conditions import _ConditionForms
 from skypilot.instruction.region_words import (
     _AXIS_WORDS,
     _BARE_RELATIVE,
@@ -26,12 +27,12 @@ _AROUND_NOUNS = {"neighbourhood", "neighborhood", "surroundings", "surrounds", "
 _PRONOUNS = {"it", "that", "this", "there", "them", "him", "her", "which"}
 
 
-class _RangeForms(_AnchorForms):
+class _RangeForms(_ConditionForms, _AnchorForms):
     """Relative ranges, comparisons, one-axis ranges and corner blocks."""
 
     def _read_range(self, j: int) -> _Result | _Pass:
         """Relative ranges, one-axis ranges and corner blocks; NEXT for other words."""
-        for reader in (self._read_meeting, self._read_cornered, self._read_relative, self._read_axis_range, self._read_block):
+        for reader in (self._read_condition, self._read_meeting, self._read_cornered, self._read_relative, self._read_axis_range, self._read_block):
             r = reader(j)
             if r is not _Pass.NEXT:
                 return r
