@@ -4,6 +4,10 @@ rclpy Jazzy's ``Executor.shutdown`` returns without waiting for callbacks that a
 scan being matched, an action goal's mission): destroying their nodes then makes those
 callbacks fail on destroyed handles. This executor is built on the public extension point
 (``wait_for_ready_callbacks``) with a pool of its own, so it knows what is still running.
+Jazzy's shutdown also destroys the executor's guard condition at once, and every callback
+already handed to the pool triggers it as it starts: a callback queued behind a busy one then
+failed on it ("a callback raised InvalidHandle", the demo's teardown). So this shutdown first
+stops taking callbacks, waits for those handed over, and only then lets rclpy tear down.
 """
 
 from __future__ import annotations
@@ -12,6 +16,7 @@ import concurrent.futures
 import functools
 import logging
 import threading
+import time
 from typing import Any
 
 from rclpy.exceptions import InvalidHandle
@@ -29,8 +34,12 @@ class DrainingExecutor(Executor):
         self._pool = concurrent.futures.ThreadPoolExecutor(num_threads, thread_name_prefix="graph")
         self._running: set[concurrent.futures.Future] = set()
         self._lock = threading.Lock()
+        self._stopping = threading.Event()  # shutdown began: no new callback is handed over
 
     def spin_once(self, timeout_sec: float | None = None) -> None:
+        if self._stopping.is_set():  # shutdown waits for the callbacks handed over; spin ends after it
+            self._stopping.wait(0.05 if timeout_sec is None else min(0.05, timeout_sec))
+            return
         try:
             handler = self.wait_for_ready_callbacks(timeout_sec=timeout_sec)[0]  # (task, entity, node)
         except (ShutdownException, ExternalShutdownException, TimeoutException):
@@ -59,11 +68,20 @@ class DrainingExecutor(Executor):
             return len(self._running)
 
     def shutdown(self, timeout_sec: float | None = None) -> bool:
-        """Stop taking callbacks, then wait up to ``timeout_sec`` (None: for ever) for those
-        running; True when none is left."""
-        super().shutdown(timeout_sec=0)
-        with self._lock:
-            running = list(self._running)
-        _done, left = concurrent.futures.wait(running, timeout=timeout_sec)
+        """Stop taking callbacks, wait up to ``timeout_sec`` (None: for ever) for those handed
+        over (running or queued), then shut down; True when none is left."""
+        self._stopping.set()
+        deadline = None if timeout_sec is None else time.monotonic() + timeout_sec
+        left: set[concurrent.futures.Future] = set()
+        while True:  # a thread that was inside its wait may still hand one over: wait for it too
+            with self._lock:
+                running = set(self._running)
+            if not running:
+                break
+            wait_s = None if deadline is None else max(0.0, deadline - time.monotonic())
+            _done, left = concurrent.futures.wait(running, timeout=wait_s)
+            if left:
+                break
+        super().shutdown(timeout_sec=0)  # destroys the guard condition those callbacks trigger
         self._pool.shutdown(wait=False)
         return not left

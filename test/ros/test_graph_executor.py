@@ -91,3 +91,54 @@ def test_a_wait_broken_by_shutdown_ends_spin_quietly_and_the_same_failure_while_
     finally:
         rclpy.try_shutdown(context=context)
         context.destroy()
+
+
+def test_a_callback_queued_behind_a_busy_one_at_shutdown_runs_without_an_invalid_handle(caplog):
+    """rclpy's shutdown destroys the guard condition that every handed-over callback triggers as
+    it starts: one queued behind a busy callback failed on it at the demo's teardown."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = rclpy.create_node("queued", context=context)
+    group = rclpy.callback_groups.ReentrantCallbackGroup()
+    busy, release = threading.Event(), threading.Event()
+    ran: list[str] = []
+
+    def slow() -> None:
+        if not busy.is_set():
+            busy.set()
+            release.wait(30.0)
+            ran.append("slow")
+
+    def quick() -> None:
+        if busy.is_set():
+            ran.append("quick")
+    node.create_timer(0.01, slow, callback_group=group)
+    node.create_timer(0.01, quick, callback_group=group)
+    executor = DrainingExecutor(num_threads=1, context=context)  # one thread: quick waits behind slow
+    executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    try:
+        assert busy.wait(10.0), "the slow callback never ran"
+        assert _wait(lambda: executor.running() >= 2), "no callback queued behind the busy one"
+        threading.Timer(0.3, release.set).start()
+        with caplog.at_level("ERROR", logger="skypilot.graph_executor"):
+            assert executor.shutdown(timeout_sec=10.0) is True
+            spinner.join(timeout=5.0)
+        assert "slow" in ran and "quick" in ran  # the queued one ran too, before the teardown
+        assert not [r for r in caplog.records if "a callback raised" in r.getMessage()], caplog.text
+        assert not spinner.is_alive()
+    finally:
+        release.set()
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+        context.destroy()
+
+
+def _wait(cond, timeout_s: float = 10.0) -> bool:
+    done = threading.Event()
+    for _ in range(int(timeout_s / 0.01)):
+        if cond():
+            return True
+        done.wait(0.01)
+    return cond()
