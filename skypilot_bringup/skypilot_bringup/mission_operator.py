@@ -26,11 +26,18 @@ from skypilot.errors import RefusedInputError
 from skypilot.executive_goal import ErrorCode
 from skypilot.executive_state import ExecState
 from skypilot.grid import Cell, GridMap
+from skypilot.mavlink.estimate import SettleConfig
+from skypilot.mavlink.still_window import StillWindow, WindowConfig
 from skypilot.sim.vehicle import SimVehicle
 
 # A goal that ends so flew nothing worth a report: the demo says why in one line (exit 1)
 NOT_FLOWN = frozenset({ErrorCode.INVALID_GOAL, ErrorCode.NO_MAP, ErrorCode.NO_LINK, ErrorCode.NO_PLAN,
                        ErrorCode.TAKEOFF_FAILED, ErrorCode.START_FAILED})
+# An external vehicle's estimate outside the start cell: refused once it holds still as the bridge
+# judges a settled estimate (2 s within 0.25 m), or after this long (PX4 SIH: its estimator
+# fused a position 30-35 s after boot)
+START_CELL_WAIT_S = 90.0
+START_CELL_SETTLE = SettleConfig().window()
 
 
 class Operator(Node):
@@ -152,10 +159,13 @@ def vehicle_enu(sim: SimVehicle | None, operator: Operator, sx: float,
     return st.position_enu.x, st.position_enu.y
 
 
-def check_vehicle_in_start_cell(operator: Operator, grid: GridMap, start: Cell) -> None:
+def check_vehicle_in_start_cell(operator: Operator, grid: GridMap, start: Cell, wait_s: float = START_CELL_WAIT_S,
+                                settle: WindowConfig = START_CELL_SETTLE) -> None:
     """An external vehicle cannot be placed: it must stand in the start cell (PX4's home there).
-    PX4's local position wanders until its estimator settles (tens of metres in the first
-    30 s after boot): the vehicle has 90 s to show up in the start cell."""
+    The bridge publishes no position until PX4's estimator fuses one, and the estimate then still
+    converges by metres over 5-8 s (``skypilot.mavlink.estimate``). So the vehicle passes as soon
+    as its estimate is in the start cell, and is refused once the estimate has held still
+    elsewhere (``settle``: the bridge's own settle window) or after ``wait_s`` at most."""
     def position() -> Any:
         p = operator.state.position_enu if operator.state is not None else None
         return p if p is not None and math.isfinite(p.x) else None
@@ -166,13 +176,20 @@ def check_vehicle_in_start_cell(operator: Operator, grid: GridMap, start: Cell) 
         return (math.floor((p.x - grid.origin[0]) / grid.resolution),
                 math.floor((p.y - grid.origin[1]) / grid.resolution))
 
-    deadline = time.monotonic() + 90.0
+    still, seen, heard = StillWindow(settle), None, -math.inf
+    deadline = time.monotonic() + wait_s
     while cell_of(position()) != tuple(start) and time.monotonic() < deadline:
-        time.sleep(0.1)
+        state, now = operator.state, time.monotonic()
+        if state is not seen and state is not None and math.isfinite(state.position_enu.x):
+            seen, heard = state, now  # one sample a message, and the stream must still flow:
+            still.add(now, state.position_enu.y, state.position_enu.x)  # a stalled one looks still
+        if now - heard < 0.5 and still.still(now):
+            break
+        time.sleep(0.05)
     p = position()  # one reading for the cell and the message
     cell = cell_of(p)
     if cell is None:
-        raise TimeoutError("no position from the autopilot within 90 s")
+        raise TimeoutError(f"no position from the autopilot within {wait_s:.0f} s")
     if cell != tuple(start):
         raise RefusedInputError(f"the autopilot's vehicle is at ({p.x:.2f}, {p.y:.2f}) m, in cell {cell}, not in the "
                                 f"start cell {tuple(start)}: put PX4's home at the start cell's centre "
