@@ -49,6 +49,7 @@ QOS_BY_NAME: dict[str, QoSProfile] = {
     "scan": SENSOR,
     "attitude": SENSOR,
     "vehicle_pose": SENSOR,
+    "sim_truth_pose": SENSOR,  # sih_truth's: a recorder up before it is discovered must not guess RELIABLE
     "map": LATCHED,
     "coverage_map": LATCHED,
     "coverage_grid": LATCHED,

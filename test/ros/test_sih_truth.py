@@ -94,3 +94,24 @@ def test_radar_sim_casts_from_the_truth_pose_when_told(graph, truth, sample_map)
     assert graph.wait_for(lambda: bool(scans), step=lambda: send(datagram))
     _stamp, x, y = radar.cast_poses[-1]
     assert (x, y) == (pytest.approx(7.0, abs=0.02), pytest.approx(5.0, abs=0.02))
+
+
+def test_a_recorder_started_before_sih_truth_records_its_truth_pose(graph, tmp_path):
+    """The demo's recorder subscribes before the flight process's sih_truth is discovered: it must
+    take the QoS the node offers (best effort), not guess RELIABLE (no message would match)."""
+    from skypilot_bringup.bag_tools import BagRecorder
+
+    from skypilot.bags import BagWriter, read_bag
+    port = _free_port()
+    with BagWriter(tmp_path / "bag", "mcap") as writer:
+        recorder = BagRecorder(graph.node("truth_recorder"), writer,
+                               {"/skypilot/sim_truth_pose": "geometry_msgs/msg/PoseStamped"})
+        graph.add(SihTruthNode(context=graph.context, parameter_overrides=[Parameter("port", value=port)]))
+        out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            assert graph.wait_for(lambda: recorder.counts.get("/skypilot/sim_truth_pose", 0) >= 3, timeout_s=20.0,
+                                  step=lambda: out.sendto(frame(hil(north=2.0, east=3.0)), ("127.0.0.1", port))), \
+                "the recorder received no truth pose (a QoS mismatch drops them all)"
+        finally:
+            out.close()
+    assert sum(1 for m in read_bag(tmp_path / "bag") if m.topic == "/skypilot/sim_truth_pose") >= 3
