@@ -33,8 +33,8 @@ from skypilot.errors import RefusedInputError
 DEFAULT_PRIORITY = "nice:-10"
 AUTOGROUP_ENABLED = Path("/proc/sys/kernel/sched_autogroup_enabled")
 _HOW = ("needs CAP_SYS_NICE: run as root, give the interpreter the capability "
-        "(sudo setcap cap_sys_nice+ep <python>), or start the demo from a systemd unit with "
-        "Nice=-10 (CPUSchedulingPolicy=rr for rr)")
+        "(sudo setcap cap_sys_nice+ep <python>), or start it from a systemd unit with "
+        "AmbientCapabilities=CAP_SYS_NICE (or CPUWeight= / Nice=-10 / CPUSchedulingPolicy=rr)")
 
 
 @dataclass(frozen=True)
