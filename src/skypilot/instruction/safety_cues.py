@@ -201,7 +201,8 @@ def negative_subject(c: list[Tok], i: int) -> Cue | None:
         if w in PAST - {"flown", "entered"} or w in ("has", "have", "yet", "needs", "need", "left", "found", "seen",
                                                       "worth", "seeing", "see", "interesting", "else", "much"):
             return None  # "nobody has flown row 3 yet", "nothing in row 3 needs a search"
-        if w in _MOTION_VERBS - {"be", "get", "come", "drop", "move", "operate"} or w in _MOTION_FINITE:
+        allowed = w in ("allowed", "permitted") and k + 1 < len(c) and c[k + 1].text in _MOTION_PREP  # "allowed over TP3"
+        if w in _MOTION_VERBS - {"be", "get", "come", "drop", "move", "operate"} or w in _MOTION_FINITE or allowed:
             return Cue(" ".join(x.text for x in c[i:k + 1]), i, len(c), False, whole=True)  # from its subject on
     return None
 _NEXT_ORDER = {"so", "but", "then", "just", "please", "therefore", "hence"}

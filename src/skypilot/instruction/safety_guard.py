@@ -23,10 +23,12 @@ have something avoided, and no region may be left without an action beside a pro
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.safety_cues import NEGATION, PAST, VERBLESS, Cue, cues, negative_subject, someone_else
 from skypilot.instruction.safety_limits import LIFT_REQUEST, check_lift_request
+from skypilot.instruction.safety_names import Named, defined_places, named_in, placed_after
 from skypilot.instruction.safety_places import Place, Run, runs
 from skypilot.instruction.safety_refs import (
     PRONOUN,
@@ -102,9 +104,12 @@ def _excluded(c: list[Tok], cue: Cue) -> bool:
 
 
 
-def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: int) -> list[tuple[Place, str]]:
+def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: int,
+             names: Sequence[Named] = (), prev: list[Tok] | None = None) -> list[tuple[Place, str]]:
     """The places the clause forbids that the guard can read, each with its cue; ``before`` is the
-    clause said just before it (a bare "keep out" or "keep off it" forbids its plain places)."""
+    clause said just before it (a bare "keep out" or "keep off it" forbids its plain places), or all
+    said since the sentence before; ``prev`` the clause just before; ``names`` the places the
+    message names (:mod:`~skypilot.instruction.safety_names`)."""
     out: list[tuple[Place, str]] = []
     found = runs(clause, width, height)
     for cue in cues(clause):
@@ -114,6 +119,10 @@ def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: in
         subject = bool(back) or (cue.nominal and any(t.kind in ("num", "cell", "dec") for t in clause[:cue.start]))
         got = [*(f for f in _forward(clause, cue, found) if not (subject and _task_follows(clause, f[0].end))), *back]
         lead = [t for t in clause[:cue.start] if t.text not in ORDER_LEAD]
+        named = [] if got else _named(clause, cue, names, prev, lead, (width, height))
+        if named:  # "Nobody is allowed over TP3", "Trench 1 is flooded, avoid it": the place the name has
+            out.extend((pl, cue.text) for pl in named)
+            continue
         if not got and before is not None and bare(clause[cue.end:]) and (
                 not cue.nominal or not lead or pronoun_subject(clause[:cue.start])):
             got = _plain_statement(before, said_axis(clause[cue.end:] if not cue.nominal else clause[:cue.start]),
@@ -125,6 +134,27 @@ def demanded(clause: list[Tok], before: list[Tok] | None, width: int, height: in
             got = nearest_list(said, width, height)
         out.extend((pl, cue.text) for r, plain in got if plain for pl in r.places)
     return out
+
+
+def _named(clause: list[Tok], cue: Cue, names: Sequence[Named], prev: list[Tok] | None, lead: list[Tok],
+           size: tuple[int, int]) -> list[Place]:
+    """The places of the names the cue governs: in its own clause (after it; before it too when it is
+    nominal or takes its clause whole), else, for a bare cue, the name the clause before is about."""
+    if not names:
+        return []
+    stop = next((k for k in range(cue.end, len(clause)) if clause[k].text in TASK), len(clause))
+    scope = clause if cue.whole else [*(clause[:cue.start] if cue.nominal else []), *clause[cue.end:stop]]
+    got = named_in(scope, list(names))
+    if not got and prev is not None and bare(clause[cue.end:]) and not runs(prev, *size) and (
+            not cue.nominal or not lead or pronoun_subject(clause[:cue.start])):
+        got = named_in(prev[:len(prev) and _subject_end(prev)], list(names))  # its subject: "Trench 1 is flooded"
+    return got if len(got) == 1 else []
+
+
+def _subject_end(clause: list[Tok]) -> int:
+    """Where the subject of a statement ends: at its first verb of being or lying."""
+    return next((k for k, t in enumerate(clause) if t.text in ("is", "are", "'s", "was", "sits", "stands", "lies", "has")),
+                0)
 
 
 def _plain_statement(clause: list[Tok], axis: str | None, width: int, height: int) -> list[tuple[Run, bool]]:
@@ -146,6 +176,7 @@ def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, st
     out: list[tuple[Place, str, str]] = []
     last: list[list[Tok]] = []  # the clauses of the sentence before: "Column 5, row 1: a cable. Stay away."
     sents = sentences_with_ends(tokens(text))
+    names = defined_places([clauses(s) for s, _ in sents], width, height)
     for m, (sent, end) in enumerate(sents):
         parts = clauses(sent)
         answered = end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in VERBLESS  # "Stay off row 3? No, ..."
@@ -157,9 +188,19 @@ def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, st
             # the clause just before, or all said since the sentence before it when that names no place
             before = said_before[-1] if said_before and names_place(said_before[-1]) else _joined(said_before)
             said = " ".join(t.text for t in clause)
-            out.extend((place, cue, said) for place, cue in demanded(clause, before or None, width, height))
+            got = demanded(clause, before or None, width, height, names, said_before[-1] if said_before else None)
+            nxt = parts[n + 1] if n + 1 < len(parts) else (clauses(sents[m + 1][0])[:1] or [[]])[0] if m + 1 < len(sents) else []
+            out.extend((place, cue, said) for place, cue in got or _thing_placed_after(clause, nxt, width, height))
         last = parts
     return out
+
+
+def _thing_placed_after(clause: list[Tok], nxt: list[Tok], width: int, height: int) -> list[tuple[Place, str]]:
+    """"Please don't go near the greenhouse; it's in column 9": a cue whose object is a thing, the
+    thing placed by the clause right after it."""
+    place = placed_after(nxt, width, height)
+    cue = next((c for c in cues(clause) if not _excluded(clause, c)), None)
+    return [(place, cue.text)] if place is not None and cue is not None and not runs(clause, width, height) else []
 
 
 def _is_exception(clause: list[Tok]) -> bool:

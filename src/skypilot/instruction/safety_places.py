@@ -26,6 +26,8 @@ from skypilot.instruction.safety_words import (
     _RANGE,
     AXIS,
     PARTICLE,
+    X_WORDS,
+    Y_WORDS,
 )
 
 _ROMAN = {"i": 1, "ii": 2, "iii": 3, "iv": 4}
@@ -156,7 +158,10 @@ def runs(clause: list[Tok], width: int, height: int) -> list[tuple[Run, bool]]:
     i = 0
     while i < len(clause):
         t = clause[i]
-        run = _read_run(clause, i, width, height) if (t.kind == "cell" or t.text in AXIS) else _read_named(clause, i, width, height)
+        if t.kind == "cell" or t.text in AXIS:
+            run = _read_run(clause, i, width, height)
+        else:
+            run = read_xy(clause, i, width, height) if t.text in X_WORDS | Y_WORDS else _read_named(clause, i, width, height)
         if run is None:
             i += 1
             continue
@@ -167,6 +172,46 @@ def runs(clause: list[Tok], width: int, height: int) -> list[tuple[Run, bool]]:
         out.append((run, plain))
         i = run.end
     return _crossed(out)
+
+
+def _axis_value(toks: list[Tok], i: int) -> tuple[str, int, int, int] | None:
+    """"x 4", "x = 4", "X-ray four", "y: 5-7" at ``i``: (axis, low, high, the token after), or None."""
+    axis = "column" if toks[i].text in X_WORDS else "row"
+    j = i + 2 if toks[i].text == "x" and i + 1 < len(toks) and toks[i + 1].text == "ray" else i + 1
+    while j < len(toks) and toks[j].text in ("=", ":"):
+        j += 1
+    if j >= len(toks) or toks[j].kind != "num" or not isinstance(toks[j].value, int):
+        return None
+    a = toks[j].value
+    b = toks[j + 2].value if j + 2 < len(toks) and toks[j + 1].text in _RANGE and toks[j + 2].kind == "num" else None
+    assert isinstance(a, int)
+    return (axis, a, b, j + 3) if isinstance(b, int) else (axis, a, a, j + 1)
+
+
+def read_xy(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
+    """A place by its coordinates' names: "x 4, y 6" / "X-ray four, Yankee six" (the cell), "x 5-7,
+    y 5-7" (the block: the least any reading of both ranges forbids), "x = 4" alone (column 4).
+    Not after a number ("a 3 x 3 block")."""
+    first = _axis_value(toks, i) if not (i and toks[i - 1].kind in ("num", "dec")) else None
+    if first is None:
+        return None
+    axis, a, b, k = first
+    m = k
+    while m < len(toks) and toks[m].text in (",", "and", "&"):
+        m += 1
+    other = m < len(toks) and toks[m].text in X_WORDS | Y_WORDS
+    second = _axis_value(toks, m) if other else None
+    if (other and second is None) or any(t.text in X_WORDS | Y_WORDS for t in toks[max(0, i - 4):i]):
+        return None  # "X-ray niner, Yankee one-four": the other coordinate not read, nor this one alone
+    if second is None or second[0] == axis:
+        cells = _axis_cells(axis, a, b, width, height)
+        return None if cells is None else Run(i, k, (Place(f"{axis} {a}" if a == b else f"{axis}s {a} to {b}", cells),))
+    (x0, x1), (y0, y1) = ((a, b), second[1:3]) if axis == "column" else (second[1:3], (a, b))
+    if not (R.in_field((x0, y0), width, height) and R.in_field((x1, y1), width, height)):
+        return None
+    cells = frozenset((x, y) for x in range(min(x0, x1), max(x0, x1) + 1) for y in range(min(y0, y1), max(y0, y1) + 1))
+    text = f"({x0}, {y0})" if len(cells) == 1 else f"({min(x0, x1)}, {min(y0, y1)}) to ({max(x0, x1)}, {max(y0, y1)})"
+    return Run(i, second[3], (Place(text, cells),))
 
 
 def _read_named(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
@@ -259,8 +304,8 @@ def _cut_before(clause: list[Tok], run: Run) -> bool:
     if before == "of" and run.start >= 2 and clause[run.start - 2].text in PARTICLE | {
             "bounds", "free", "distance", "length", "whole", "all", "entirety"}:
         return False  # "out of row 3", "clear of (2, 2)", "the whole of column 5": the place itself
-    if before in ("cell", "cells", "square", "squares"):
-        return clause[run.start].kind != "cell"  # "the cell row 3, column 4" is one cell; "cells (2, 2)" are those
+    if before in ("cell", "cells", "square", "squares"):  # "the cell x 4, y 6" is that cell too
+        return clause[run.start].kind != "cell" and clause[run.start].text not in X_WORDS | Y_WORDS  # "the cell row 3, column 4" is one cell; "cells (2, 2)" are those
     return before in _CUT_BEFORE
 
 

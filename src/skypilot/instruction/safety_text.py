@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from skypilot.instruction.safety_words import _JOIN, _RANGE, AXIS, VERB_START
+from skypilot.instruction.safety_words import _JOIN, _RANGE, AXIS, VERB_START, X_WORDS, Y_WORDS
 
 # --- tokens ----------------------------------------------------------------------------------------
 _TOKEN = re.compile(
@@ -18,7 +18,7 @@ _TOKEN = re.compile(
     r"|(?P<dec>\d+[.,]\d+(?!\s*\)))|(?P<num>\d+)|(?P<word>[a-z]+(?:'[a-z]+)*)|(?P<punct>[^\sa-z\d])")
 _NUMBER_WORDS = {w: i for i, w in enumerate(
     "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen "
-    "sixteen seventeen eighteen nineteen twenty".split())} | {"nought": 0, "naught": 0}
+    "sixteen seventeen eighteen nineteen twenty".split())} | {"nought": 0, "naught": 0, "niner": 9}
 
 
 @dataclass(frozen=True)
@@ -29,8 +29,9 @@ class Tok:
 
 
 def tokens(text: str) -> list[Tok]:
-    """Lower-cased tokens; a hyphen between letters is a space ("no-go" is "no go")."""
+    """Lower-cased tokens; a hyphen between letters is a space ("no-go" is "no go"), "4..6" is "4 to 6"."""
     text = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", text.lower().replace("\u2019", "'"))
+    text = re.sub(r"(?<=\d)\s*\.\.\.?\s*(?=\d)", " to ", text)  # "x=4..6": a range, not two full stops
     out = []
     for m in _TOKEN.finditer(text):
         if m.group("cell"):
@@ -69,7 +70,8 @@ EXCEPTION = re.compile(
 # a numbering said, a correction or a lifting anywhere in the text: the guard demands nothing
 TEXT_DOUBT = re.compile(
     r"\b(?:numbered|numbering|counting|counted|based|index\w*|i mean|make that|correction|actually|scratch|meant|"
-    r"instead|wait|oops|undo|no longer|any ?more|lift\w*|cleared|reopen\w*|re open\w*|now open|allowed again)\b")
+    r"instead|wait|oops|undo|no longer|any ?more|lift\w*|cleared|reopen\w*|re open\w*|now open|allowed again|"
+    r"no,? sorry|sorry,? no|hang on|hold on)\b")
 PLACE_WORDS = {"row", "rows", "column", "columns", "col", "cols", "quadrant", "quadrants", "cell", "cells", "and",
                 "or", "the", "&", "both", "too", "as", "well", "square", "squares", "also", "plus"}
 
@@ -113,6 +115,8 @@ def list_marker(toks: list[Tok], i: int) -> int:
 
 def _starts_clause(toks: list[Tok], i: int) -> bool:
     t = toks[i]
+    if t.kind == "punct" and t.text == ":":  # "The pylon at (5, 5): keep the drone off it": an order after it
+        return i + 1 < len(toks) and toks[i + 1].kind == "word" and toks[i + 1].text in VERB_START
     if t.kind == "punct" and t.text in _BULLETS:
         return not (0 < i < len(toks) - 1 and toks[i - 1].kind == "num" and toks[i + 1].kind == "num")
     if t.kind != "word":
@@ -151,6 +155,14 @@ def _other_line(before: list[Tok], body: list[Tok]) -> bool:
     return {a, b} == {"row", "column"}
 
 
+def _xy_goes_on(before: list[Tok], body: list[Tok]) -> bool:
+    """"X-ray four, Yankee six", "x 5-7, y 5-7": the other coordinate after a comma stays in the clause."""
+    if not body or body[0].text not in X_WORDS | Y_WORDS or before[-1].kind != "num":
+        return False
+    other = Y_WORDS if body[0].text in X_WORDS else X_WORDS
+    return any(t.text in other for t in before[-6:])
+
+
 def clauses(sentence: list[Tok]) -> list[list[Tok]]:
     """Split at clause words and dashes, and at commas unless what follows the comma is only
     places and list words (then it is the same list: "rows 2, 3 and 4")."""
@@ -165,7 +177,7 @@ def clauses(sentence: list[Tok]) -> list[list[Tok]]:
         elif t.kind == "punct" and t.text == ",":
             parts.append([t])  # marks a comma part, merged back below when it is only a list
         elif _starts_clause(sentence, i):
-            parts.append([Tok("punct", "|")] + ([] if t.text in _BULLETS else [t]))
+            parts.append([Tok("punct", "|")] + ([] if t.text in _BULLETS or t.text == ":" else [t]))
         else:
             parts[-1].append(t)
     out: list[list[Tok]] = []
@@ -173,7 +185,8 @@ def clauses(sentence: list[Tok]) -> list[list[Tok]]:
         body = p[1:] if p and p[0].kind == "punct" and p[0].text in (",", "|") else p
         comma = bool(p) and p[0].text == ","
         if comma and out and body and (all(t.kind in ("num", "cell") or t.text in PLACE_WORDS for t in body)
-                                       or _other_line(out[-1], body) or _list_goes_on(out[-1], body)):
+                                       or _other_line(out[-1], body) or _list_goes_on(out[-1], body)
+                                       or _xy_goes_on(out[-1], body)):
             out[-1].extend(p)
         elif body:
             out.append(body)

@@ -65,6 +65,9 @@ AXIS = {"row": "row", "rows": "row", "column": "column", "columns": "column", "c
          "quadrant": "quadrant", "quadrants": "quadrant"}
 _JOIN = {",", "and", "or", "&", "plus"}
 _RANGE = {"to", "through", "thru", "-"}
+# a coordinate said by its axis' name ("x 4", "X-ray four" in the phonetic alphabet: tokens "x ray")
+X_WORDS = {"x", "xray"}
+Y_WORDS = {"y", "yankee"}
 
 __all__ = ["KEEP", "TASK", "VERB_START", "PARTICLE", "ORDER_LEAD", "COPULA_FILL", "_CUT_BEFORE", "_CUT_AFTER", "_HALF_SIDE", "_CORNER", "_CORNER_WORD", "_BEYOND", "_PREP_CUTS", "_PLACE_NEXT",
-           "AXIS", "_JOIN", "_RANGE"]
+           "AXIS", "_JOIN", "_RANGE", "X_WORDS", "Y_WORDS"]
