@@ -26,10 +26,11 @@ POOR = (2, 0)  # the plan's last cell: the localizer is unsure there
 
 class TruthPoses:
     """The localizer's stand-in at 10 Hz: the simulated vehicle's truth in field ENU, with a
-    variance of 400 m^2 (one side seen) while it is in ``POOR``."""
+    variance of 400 m^2 (one side seen) while it is in ``POOR``: every pose there, or every
+    other one (``every`` 2: the cell is poor, but poses still come at 5 Hz)."""
 
-    def __init__(self, sim, bridge) -> None:
-        self.sim, self.bridge, self.stop = sim, bridge, threading.Event()
+    def __init__(self, sim, bridge, every: int = 1) -> None:
+        self.sim, self.bridge, self.stop, self.every, self.n = sim, bridge, threading.Event(), every, 0
         self.thread = threading.Thread(target=self._run, daemon=True)
         self.thread.start()
 
@@ -41,7 +42,8 @@ class TruthPoses:
     def _run(self) -> None:
         while not self.stop.wait(0.1):
             x, y = self.enu()
-            var = 400.0 if FIELD.enu_to_cell(x, y) == POOR else 1e-3
+            self.n += 1
+            var = 400.0 if FIELD.enu_to_cell(x, y) == POOR and self.n % self.every == 0 else 1e-3
             now = time.time()
             self.bridge.send_vision(VisionPose(x, y, 0.0, var, var, 0.0, now), now)
 
@@ -50,15 +52,15 @@ class TruthPoses:
         self.thread.join(2.0)
 
 
-@pytest.mark.parametrize("link_mode", ["offboard", "mission"])
-def test_a_land_where_the_poses_were_poor_comes_down_in_the_last_good_cell(link_mode: str, caplog) -> None:
+def fly_and_land(link_mode: str, every: int, caplog) -> tuple[float, float]:
+    """Fly PLAN on TruthPoses(every), land in POOR; return where the vehicle came down (ENU)."""
     lat, lon = FIELD.enu_to_geo(1.0, 1.0)  # home at cell (0, 0)'s centre
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, estimator_startup_s=0.0, params=GPS_OFF,
                     home=GeoPoint(lat, lon, PX4_SITL_HOME.alt_m))
     bridge = start_bridge(sim, link_mode, param_check="off", offboard_warmup_s=1.0, altitude_m=1.5,
                           limits={"max_speed_m_s": 2.0}, origin_lat=PX4_SITL_HOME.lat_deg,
                           origin_lon=PX4_SITL_HOME.lon_deg, vision=VisionConfig("on"))
-    poses = TruthPoses(sim, bridge)
+    poses = TruthPoses(sim, bridge, every)
     track: list[tuple[float, float]] = []
     try:
         assert wait_until(lambda: bridge.position_enu() is not None, 15.0), bridge.status().vision
@@ -70,11 +72,26 @@ def test_a_land_where_the_poses_were_poor_comes_down_in_the_last_good_cell(link_
             out = bridge.land()
         assert out.ok, out.message
         assert wait_until(lambda: track.append(poses.enu()) or not sim.snapshot()["armed"], 60.0)
-        down = track[-1]
-        assert FIELD.enu_to_cell(*down) == (1, 0), down  # the old bridge: landed in (2, 0)
-        assert math.dist(down, FIELD.cell_to_enu((1, 0))) < 0.5, down
-        assert "land: the poses in (2, 0) were poor; back through [(1, 0)] first" in caplog.text
+        return track[-1]
     finally:
         poses.close()
         bridge.close()
         sim.stop()
+
+
+@pytest.mark.parametrize("link_mode", ["offboard", "mission"])
+def test_a_land_where_the_poses_were_poor_comes_down_in_the_last_good_cell(link_mode: str, caplog) -> None:
+    down = fly_and_land(link_mode, 2, caplog)  # half the poses in POOR dropped, the rest come
+    assert FIELD.enu_to_cell(*down) == (1, 0), down  # the old bridge: landed in (2, 0)
+    assert math.dist(down, FIELD.cell_to_enu((1, 0))) < 0.5, down
+    assert "land: the poses in (2, 0) were poor; back through [(1, 0)] first" in caplog.text
+
+
+@pytest.mark.parametrize("link_mode", ["offboard", "mission"])
+def test_a_land_where_the_poses_stopped_comes_down_at_once_there(link_mode: str, caplog) -> None:
+    """No pose in POOR at all: the hold does not wait out land_settle_s and no way back is flown
+    blind (PX4 SIH s16 q6 / q14: it lost PX4's position); PX4 lands on its last poses."""
+    down = fly_and_land(link_mode, 1, caplog)
+    assert FIELD.enu_to_cell(*down) == POOR, down  # the old bridge: flew back to (1, 0)
+    assert "land: the poses stopped" in caplog.text or "land: no pose for over 0.3 s" in caplog.text
+    assert "back through" not in caplog.text

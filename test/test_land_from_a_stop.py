@@ -210,6 +210,7 @@ class _Hovering(BridgeLanding):
         self.config = BridgeConfig(land_settle_s=8.0)
         self.offboard = types.SimpleNamespace(streaming=False, setpoint=None)  # type: ignore[assignment]
         self.link = types.SimpleNamespace(connected=True)  # type: ignore[assignment]
+        self.vision = types.SimpleNamespace(wanted=False)  # type: ignore[assignment]
         self._armed, self._landed_state, self._stops = True, 0, 0
         self._vel_ned = (0.0, 0.0, 0.0)
         self._path = iter(path)

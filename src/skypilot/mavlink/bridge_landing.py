@@ -9,7 +9,11 @@ to hold. Then the bridge waits, at most ``land_settle_s`` in all, for the vehicl
 (``still_window``: its positions within 0.05 m of their mean for 1 s, PX4's reported speed under
 0.5 m/s), logs how it went, and the caller commands the land. On vision, a stop in a cell
 where the localizer's poses were poor goes first, in OFFBOARD, back along the cells flown to the
-nearest good one (``vision_cells``), and stops there: PX4 lands on those poses.
+nearest good one (``vision_cells``), and stops there: PX4 lands on those poses. Only while the
+poses come: once they stop (none for ``VisionCells.gap_s``) the wait ends, as soon as the
+vehicle is slower than the still test's speed, and PX4 lands where it is on its last poses,
+before its estimate drifts (PX4 SIH s16 q6 / q14: a hold on vision never still for 8 s, the
+poses stopped in it, and a way back flown without them lost PX4's position).
 """
 
 from __future__ import annotations
@@ -81,6 +85,10 @@ class BridgeLanding:
         frame, pos = self._frame, self._pos_ned
         if not self.vision.wanted or frame is None or pos is None or not self._airborne():
             return
+        if self._poses_stopped():
+            log.warning("land: no pose for over %.1f s: landing here (a way back needs the poses)",
+                        self.vision.cells.gap_s)
+            return
         lim = self.config.limits
         enu = frame.local_ned_to_enu(*pos)
         here = enu_to_cell(enu[0], enu[1], lim.resolution, lim.origin)
@@ -97,6 +105,15 @@ class BridgeLanding:
             target = frame.enu_to_local_ned(*cell_to_enu(cell, lim.resolution, lim.origin), enu[2])
             self.offboard.set_target(target)
             self._wait_still(time.monotonic(), target, f"land (back to {cell})", "on")
+            if self._poses_stopped():
+                return
+
+    def _poses_stopped(self) -> bool:
+        """On vision, poses were sent and none for ``VisionCells.gap_s`` (monotonic clock)."""
+        if not self.vision.wanted:
+            return False
+        cells = self.vision.cells
+        return cells.last_sent_s is not None and cells.silent(time.monotonic())
 
     def _airborne(self) -> bool:
         return (self._armed and self.link.connected and self._pos_ned is not None
@@ -151,9 +168,9 @@ class BridgeLanding:
         streaming = self.offboard.streaming
         ended = ""
         while not ended:
-            now, pos = clock(), self._pos_ned
+            now, pos, speed = clock(), self._pos_ned, math.hypot(self._vel_ned[0], self._vel_ned[1])
             if pos is not None:
-                test.add(now, pos[0], pos[1], math.hypot(self._vel_ned[0], self._vel_ned[1]))
+                test.add(now, pos[0], pos[1], speed)
             if pos is not None and test.still(now) and (stop is None or self.offboard.setpoint == stop):
                 log.info("%s: the vehicle is still after %.1f s (within %.2f m of its mean for %.1f s, "
                          "PX4 says %.2f m/s); %s", what, now - t0, test.spread_m(now),
@@ -162,6 +179,7 @@ class BridgeLanding:
             ended = ("another stop came" if self._stops != since else
                      "the setpoint stream ended" if streaming and not self.offboard.streaming else
                      "the vehicle is down or the link lost" if not self._airborne() else
+                     "the poses stopped" if self._poses_stopped() and speed < test.config.speed_m_s else
                      f"not still after {self.config.land_settle_s:g} s" if now >= deadline else "")
             if not ended:
                 sleep(0.05)

@@ -8,6 +8,8 @@ through edge-adjacent cells already flown, to the nearest cell that is not poor
 (``retreat_path``): PX4 holds its position on the poses through the descent, and where the radar
 sees one side only they are scarce or wrong (the sample field's (0, 1), where the demo ends:
 22-32 % of the poses there carried 400 m^2 in s15 w4 / v15, and v15 lost them and its position).
+The bridge flies that way back only while poses come (``silent`` false): without them PX4
+flies it on its drifting estimate (s16 q6 / q14).
 """
 
 from __future__ import annotations
