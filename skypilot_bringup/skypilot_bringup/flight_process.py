@@ -11,9 +11,10 @@ graph but DDS, as the launch file runs every node.
 ``FlightProcess.start`` spawns the child and waits until its nodes are up (it says what they
 publish, subscribe to and run with, for the mission's bag); ``check`` raises
 ``FlightProcessError`` once the child has died; ``stop`` takes its records and waits for it to
-exit. The child ignores Ctrl-C: the demo stops it after its own graph is down (with the bridge
-here, the bridge lands a vehicle still flying as it goes down, as before); it also ends when
-the demo's end of the pipe closes (the demo died). Its log goes to the demo's stdout / stderr.
+exit. The child ignores Ctrl-C and SIGTERM (a terminal's or a launcher's signal to the whole
+process group): the demo lands the vehicle through it and then stops it (with the bridge here,
+the bridge lands a vehicle still flying as it goes down, as before); it also ends when the
+demo's end of the pipe closes (the demo died). Its log goes to the demo's stdout / stderr.
 Before it starts a thread the child asks the OS for the spec's ``priority`` (``os_priority``:
 PX4 drops vision poses that come late); what it got is in ``graph.priority``.
 The child is spawned (a fresh interpreter), so a script that calls ``run_mission`` at its top
@@ -136,7 +137,8 @@ class FlightProcess:
 
 def serve(spec: FlightSpec, conn: Connection) -> None:
     """The child: build the nodes, say ready, spin until told to stop (or the demo is gone)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the demo stops us after its own graph
+    for signum in (signal.SIGINT, signal.SIGTERM):  # the demo lands through us, then stops us
+        signal.signal(signum, signal.SIG_IGN)
     priority = apply(spec.priority)  # first: every thread started from here on inherits it
     import rclpy
     from rclpy.signals import SignalHandlerOptions

@@ -1,5 +1,6 @@
-"""Ctrl-C (or a launcher's SIGTERM) in the middle of a mission: mission_demo cancels the goal,
-the executive holds and lands the vehicle, and the demo exits 130. Before, rclpy's own SIGINT
+"""Ctrl-C (or a launcher's SIGTERM), to the demo's whole process group, in the middle of a
+mission: mission_demo cancels the goal, the executive holds and lands the vehicle through the
+flight process (which outlives the signal), and the demo exits 130. Before, rclpy's own SIGINT
 handler shut the context down first: no cancel got through, "landing after an error failed
 too", and the demo kept running with a dead graph (still running 170 s after the signal)."""
 
@@ -18,11 +19,11 @@ pytestmark = pytest.mark.ros
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _demo_until_covering(out: Path) -> tuple[subprocess.Popen, list[str]]:
+def _demo_until_covering(out: Path, priority: str) -> tuple[subprocess.Popen, list[str]]:
     proc = subprocess.Popen(
         ["install/skypilot_bringup/lib/skypilot_bringup/mission_demo", "--map", "config/maps/sample_field.yaml",
          "--start", "0,0", "--instruction", "cover the whole field", "--time-scale", "1", "--out", str(out),
-         "--record", "none"],
+         "--record", "none", "--flight-priority", priority],
         cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     lines: list[str] = []
     deadline = time.monotonic() + 180
@@ -35,14 +36,17 @@ def _demo_until_covering(out: Path) -> tuple[subprocess.Popen, list[str]]:
     raise AssertionError("the mission never started covering:\n" + "".join(lines[-30:]))
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, pytest.param(signal.SIGTERM, marks=pytest.mark.slow)])
-def test_a_signal_mid_mission_lands_the_vehicle_and_the_demo_exits_130(tmp_path, signum):
-    proc, lines = _demo_until_covering(tmp_path / "out")
+@pytest.mark.parametrize(("signum", "priority"), [
+    (signal.SIGINT, "nice:0"),
+    pytest.param(signal.SIGTERM, "nice:0", marks=pytest.mark.slow),
+    # the flight process in the demo's process group (no session of its own): it ignores the SIGTERM
+    pytest.param(signal.SIGTERM, "off", marks=pytest.mark.slow)])
+def test_a_signal_to_the_group_mid_mission_lands_the_vehicle_and_the_demo_exits_130(tmp_path, signum, priority):
+    """As a terminal's Ctrl-C or a launcher's SIGTERM reaches the whole process group: the flight
+    process (radar, localizer, bridge) must outlive the landing the demo asks of it."""
+    proc, lines = _demo_until_covering(tmp_path / "out", priority)
     try:
-        if signum == signal.SIGINT:
-            os.killpg(proc.pid, signum)  # as a terminal's Ctrl-C reaches the whole process group
-        else:  # `kill PID`: the demo only (its flight process, which the demo stops, dies on a SIGTERM)
-            os.kill(proc.pid, signum)
+        os.killpg(proc.pid, signum)
         out, _ = proc.communicate(timeout=120)
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
