@@ -66,6 +66,21 @@ def test_a_late_pose_goes_out_carried_to_now_and_a_fresh_one_as_made() -> None:
     assert (s.link.got[-1].y, s.link.got[-1].time_usec) == (pytest.approx(3.0), 100_200_000)
 
 
+def test_a_pose_up_to_a_second_late_goes_out_by_default_carried_and_less_sure() -> None:
+    """PX4 stops fusing vision 0.4 s after its last pose (ev_control.cpp 79-89): a pose 0.8 s
+    late, carried by PX4's displacement, is sent with the defaults; one 1.2 s late is not."""
+    s = Stream()
+    s.config = BridgeConfig(vision=VisionConfig("on"), origin_lat=47.4, origin_lon=8.5)
+    for i in range(21):  # PX4 east at 1 m/s from x = 3 over 99.5-100.5 s
+        s.vision.track.add(99.5 + 0.05 * i, 3.0 + 0.05 * i, 7.0)
+    assert s.send_vision(pose(x=3.2, stamp=99.7), now_s=100.5).ok  # 0.80 s old (the old default 0.5: refused)
+    odo = s.link.got[-1]
+    assert odo.y == pytest.approx(3.2 + 0.8) and odo.time_usec == 100_500_000
+    assert odo.pose_covariance[0] == pytest.approx(0.0025 + (0.3 * 0.8) ** 2)
+    out = s.send_vision(pose(stamp=99.3), now_s=100.5)
+    assert not out.ok and "1.20 s old (vision_max_age_s 1)" in out.message
+
+
 @pytest.mark.parametrize("bad, level", [
     (pose(x=math.nan), HEALTH_ERROR), (pose(y=1e9), HEALTH_ERROR), (pose(var=-1.0), HEALTH_ERROR),
     (pose(stamp=99.0), HEALTH_WARN),

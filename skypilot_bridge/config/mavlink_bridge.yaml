@@ -91,7 +91,7 @@ mavlink_bridge:
     # (when PX4's EKF2_EV_CTRL fuses horizontal position) | on; needs origin_lat / origin_lon
     vision: "off"
     vision_topic: "pose"      # PoseWithCovarianceStamped in field ENU (the radar localizer's)
-    vision_max_age_s: 0.5     # [0.01, 10] an older pose is not sent (WARN on /diagnostics)
+    vision_max_age_s: 1.0     # [0.01, 10] an older pose is not sent (WARN on /diagnostics)
     vision_max_sigma_m: 0.3   # [0.01, 100] a pose less sure than this (horizontal sigma) is not sent
     vision_origin_alt_m: 0.0  # [-500, 9000] altitude AMSL of the global origin sent with origin_lat/lon
     vision_carry_forward: true  # move a pose by PX4's displacement since its stamp, send it as of now

@@ -63,7 +63,11 @@ class VisionUncertain(VisionRefused):
 @dataclass(frozen=True)
 class VisionConfig:
     mode: str = "off"          # off | auto (when PX4 fuses vision position) | on
-    max_age_s: float = 0.5     # an older pose is stale: not sent
+    # an older pose is stale: not sent. A late pose is carried by PX4's own displacement, its
+    # variance grown 0.3 m/s x its age; carried 1.0 s it is off p50 0.10-0.12, p95 0.27-0.41 m
+    # from SIH's truth (s16 q6, q14, q15, s17 a1, m1), no worse than PX4's own estimate (p95
+    # 0.29-0.45 m), and without it PX4 stops vision after 0.4 s (ev_control.cpp 79-89)
+    max_age_s: float = 1.0
     origin_alt_m: float = 0.0  # altitude (AMSL) of the global origin sent with the field's lat/lon
     carry_forward: bool = True  # move a pose by PX4's displacement since its stamp (``carry_forward``)
     yaw: bool = False          # send the pose's heading too (a localizer that fits it)
