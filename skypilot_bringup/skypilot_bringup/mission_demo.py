@@ -53,6 +53,7 @@ from skypilot_bringup.flight_process import FlightRecords
 from skypilot_bringup.mission_graph import DemoGraph, MissionSettings
 from skypilot_bringup.mission_operator import (
     NOT_FLOWN,
+    START_CELL_SETTLE,
     GoalRun,
     GoalWatch,
     check_vehicle_in_start_cell,
@@ -201,7 +202,8 @@ def _fly(demo: DemoGraph, flight: Flight, s: MissionSettings, grid: GridMap, sim
     operator = demo.operator
     wait_for(lambda: operator.state is not None and operator.state.connected, s.link_wait_s, "the autopilot link")
     if s.autopilot:
-        check_vehicle_in_start_cell(operator, grid, s.start)
+        # on vision PX4's estimate is not a measurement until it fuses the localizer's first pose
+        check_vehicle_in_start_cell(operator, grid, s.start, settle=None if s.vision else START_CELL_SETTLE)
     if s.instruction:
         _say_instruction(demo, s.instruction)
     # a model's first plan (llm: loaded, then generated on the planner's worker thread) can

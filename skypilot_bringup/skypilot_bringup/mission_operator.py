@@ -160,12 +160,14 @@ def vehicle_enu(sim: SimVehicle | None, operator: Operator, sx: float,
 
 
 def check_vehicle_in_start_cell(operator: Operator, grid: GridMap, start: Cell, wait_s: float = START_CELL_WAIT_S,
-                                settle: WindowConfig = START_CELL_SETTLE) -> None:
+                                settle: WindowConfig | None = START_CELL_SETTLE) -> None:
     """An external vehicle cannot be placed: it must stand in the start cell (PX4's home there).
     The bridge publishes no position until PX4's estimator fuses one, and the estimate then still
     converges by metres over 5-8 s (``skypilot.mavlink.estimate``). So the vehicle passes as soon
     as its estimate is in the start cell, and is refused once the estimate has held still
-    elsewhere (``settle``: the bridge's own settle window) or after ``wait_s`` at most."""
+    elsewhere (``settle``: the bridge's own settle window) or after ``wait_s`` at most. ``settle``
+    None: only after ``wait_s`` (PX4 on external vision: its estimate holds still wherever it was
+    until it fuses the first pose, then jumps to it; SIH s17 s4 was refused at (2.07, 2.12))."""
     def position() -> Any:
         p = operator.state.position_enu if operator.state is not None else None
         return p if p is not None and math.isfinite(p.x) else None
@@ -176,14 +178,14 @@ def check_vehicle_in_start_cell(operator: Operator, grid: GridMap, start: Cell, 
         return (math.floor((p.x - grid.origin[0]) / grid.resolution),
                 math.floor((p.y - grid.origin[1]) / grid.resolution))
 
-    still, seen, heard = StillWindow(settle), None, -math.inf
+    still, seen, heard = StillWindow(settle or START_CELL_SETTLE), None, -math.inf
     deadline = time.monotonic() + wait_s
     while cell_of(position()) != tuple(start) and time.monotonic() < deadline:
         state, now = operator.state, time.monotonic()
         if state is not seen and state is not None and math.isfinite(state.position_enu.x):
             seen, heard = state, now  # one sample a message, and the stream must still flow:
             still.add(now, state.position_enu.y, state.position_enu.x)  # a stalled one looks still
-        if now - heard < 0.5 and still.still(now):
+        if settle is not None and now - heard < 0.5 and still.still(now):
             break
         time.sleep(0.05)
     p = position()  # one reading for the cell and the message

@@ -126,3 +126,13 @@ def test_a_stalled_stream_is_not_taken_for_a_settled_estimate(graph):
     worker.join(timeout=20.0)
     assert outcome and isinstance(outcome[0], RefusedInputError)  # at wait_s, as before
     spinner.assert_alive()
+
+
+def test_on_vision_an_estimate_still_elsewhere_before_the_first_fused_pose_then_jumping_in_passes(graph):
+    # PX4 on external vision (GNSS off): the estimate holds still where EKF2 started (SIH s17 s4:
+    # (2.07, 2.12), cell (1, 1)) until it fuses the localizer's first pose, then resets to it
+    operator, _, spinner = graph(lambda t: (2.07, 2.12) if t < 4.0 else (1.0, 1.0))
+    check_vehicle_in_start_cell(operator, GRID, (0, 0), wait_s=20.0, settle=None)  # no refusal at 2 s still
+    p = operator.state.position_enu
+    assert (math.floor(p.x / 2.0), math.floor(p.y / 2.0)) == (0, 0)
+    spinner.assert_alive()
