@@ -39,6 +39,7 @@ from test_mavlink_support import BOOTED, RANGE_HEIGHT  # noqa: E402
 
 pytestmark = pytest.mark.ros
 SPEED, TIME_SCALE = 2.0, 2.0
+MISSION_LIMIT_S = 300.0  # a whole mission's goal timeout: bounds a failing run only (30-40 s on a quiet box)
 
 
 def wait(condition: Callable[[], bool], timeout_s: float) -> bool:
@@ -184,9 +185,11 @@ def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
     g, client, sim, grid = mission_graph
     feedback: list = []
     # altitude_m left at its default 0: the bridge's configured altitude (issue 23 item 15)
-    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=90.0)
+    # the goal's time limit only bounds a failing run: a 30 s mission that ran out of 90 s at a
+    # load of 25-33 failed on coverage, which is what the test checks, not its speed
+    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=MISSION_LIMIT_S)
     assert handle.accepted
-    answer = client.result(handle, 120.0)
+    answer = client.result(handle, MISSION_LIMIT_S + 30.0)
     r = answer.result
     assert answer.status == GoalStatus.STATUS_SUCCEEDED, (r.error_code, r.error_msg)
     assert r.error_code == CoverageSearch.Result.NONE and r.error_msg == ""
@@ -405,11 +408,11 @@ def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_s
 def test_a_mission_through_a_stall_of_the_whole_process_completes(mission_graph):
     g, client, sim, grid = mission_graph
     feedback: list = []
-    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=90.0)
+    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=MISSION_LIMIT_S)
     assert handle.accepted
     assert wait(lambda: any(f.state == "COVERING" and f.cells_covered >= 3 for f in feedback), 60.0), \
         "the vehicle never covered 3 cells"
     hold_the_gil(2.0)  # the graph, the simulated PX4 and this thread: all stopped
-    r = client.result(handle, 120.0).result
+    r = client.result(handle, MISSION_LIMIT_S + 30.0).result
     assert r.error_code == CoverageSearch.Result.NONE, (r.error_code, r.error_msg)
     assert r.coverage_rate == pytest.approx(1.0) and r.cells_required == 24 and sim.collisions == 0

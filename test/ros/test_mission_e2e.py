@@ -21,8 +21,10 @@ def test_small_field_is_covered_without_collision_or_no_fly(tmp_path):
     obstacles[2, 1:4] = True  # a bar in the middle
     obstacles[0, 4] = obstacles[4, 0] = True
     save_map(GridMap(obstacles=obstacles, resolution=2.0), tmp_path / "field.yaml")
+    # a 30-40 s mission; its time limit only bounds a failing run (at a load of 33 on 2 cores the
+    # real-time graph took over 90 s and the test failed on coverage, not on anything it checks)
     report = run_mission(str(tmp_path / "field.yaml"), (0, 0), "cover everything, never enter (5, 4)",
-                         time_scale=2.0, speed=2.0, timeout_s=90.0, out_dir=tmp_path / "out", quiet=True)
+                         time_scale=2.0, speed=2.0, timeout_s=300.0, out_dir=tmp_path / "out", quiet=True)
     assert report.covered, report
     assert report.collisions == 0 and report.no_fly_entries == 0
     assert (5, 4) not in report.trajectory

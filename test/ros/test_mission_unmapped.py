@@ -32,7 +32,8 @@ def test_an_unmapped_obstacle_is_seen_and_flown_round(tmp_path):
     obstacles[0, 4] = obstacles[4, 0] = True
     save_map(GridMap(obstacles=obstacles, resolution=2.0), tmp_path / "field.yaml")
     unmapped = [(4, 3)]  # north-east of the bar; the prior map has it free
-    report = run_mission(str(tmp_path / "field.yaml"), (0, 0), "", time_scale=2.0, speed=2.0, timeout_s=90.0,
+    # timeout_s only bounds a failing run (at a load of 33 the real-time graph ran out of 90 s at CR 0.92)
+    report = run_mission(str(tmp_path / "field.yaml"), (0, 0), "", time_scale=2.0, speed=2.0, timeout_s=300.0,
                          out_dir=tmp_path / "out", quiet=True, unmapped=unmapped, record="")
     _check(report, unmapped)
     saved = json.loads((tmp_path / "out" / "mission.json").read_text())
