@@ -6,8 +6,16 @@ from __future__ import annotations
 
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _EXTREME, _HORIZ, _VERT
-from skypilot.instruction.region_base import _ReaderBase
-from skypilot.instruction.region_words import _AXIS_WORDS, _BARE_RELATIVE, _NTH, _RELATIVE, _noun_like, _num
+from skypilot.instruction.region_offsets import _OffsetForms
+from skypilot.instruction.region_words import (
+    _AXIS_WORDS,
+    _BARE_RELATIVE,
+    _DEPTH_UNITS,
+    _NTH,
+    _RELATIVE,
+    _noun_like,
+    _num,
+)
 from skypilot.regions import Region, RegionError
 
 _SIDE_AFTER = ("from", "on", "at", "along", "of", "nearest", "closest", "in", "furthest", "farthest", "further", "farther")
@@ -15,7 +23,7 @@ _MOST_SIDE = {"easterly": "east", "westerly": "west", "northerly": "north", "sou
               "western": "west", "northern": "north", "southern": "south"}
 _PART_NOUNS = {"half", "halves", "quadrant", "quarter", "part", "portion", "section", "third", "area", "region", "zone"}
 _STRIPS = {"strip", "band", "stripe", "lane", "belt", "corridor"}
-_UNITS = {"cell", "cells", "row", "rows", "column", "columns", "square", "squares"}
+_UNITS = _DEPTH_UNITS
 _SIDE_NOUNS = {"side", "edge", "end", "border", "boundary", "fence", "perimeter"}
 _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns count from the west
 
@@ -23,7 +31,7 @@ _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns cou
 _APPOSED = {"the", "outermost", "outer", "one", "single", "very", "edge", "last"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "col", "cols", "line", "lines"}
 
-class _CountedForms(_ReaderBase):
+class _CountedForms(_OffsetForms):
     """Lines counted from a side, by ordinal or by count, and plural lines with a range after them."""
 
     def _ordinal_lines(self, j: int) -> tuple[Region, int] | None:
@@ -154,25 +162,6 @@ class _CountedForms(_ReaderBase):
         if want not in ("", axis):
             raise RegionError(f"'{t(k)}' goes with {'rows' if want == 'y' else 'columns'}, not with lines of the other axis")
         return R.beyond(axis, op, n, self.w, self.h), j + 1
-
-    def _line_beside(self, axis: str, k: int, count: int = 1) -> tuple[Region, int] | None:
-        """"the row above row 5", "the column left of column 3", "the 2 rows below row 5": the
-        ``count`` lines next to a line of the same axis; None where none follows."""
-        t = self.tok
-        if t(k) not in _RELATIVE or t(k) in ("beyond", "past"):
-            return None
-        j = k + 1 + (t(k + 1) in ("of", "from"))
-        if j == k + 1 and t(k) not in _BARE_RELATIVE:
-            return None
-        want, op = _RELATIVE[t(k)]
-        line_axis, n, end = self.axis_value(j + (t(j) == "the"))
-        if n is None or line_axis != axis or want not in ("", axis):
-            return None
-        lo, hi = (n + 1, n + count) if op == ">" else (n - count, n - 1)
-        if lo < 0 or hi >= (self.h if axis == "y" else self.w):
-            noun = "row" if axis == "y" else "column"
-            raise RegionError(f"there are not {count} {noun}s {t(k)} {noun} {n} on this field")
-        return (R.rows if axis == "y" else R.columns)(lo, hi, self.w, self.h), end
 
     def _lines_each_side(self, j: int) -> tuple[Region, int] | None:
         """"two columns on each side", "the outer 2 rows at both ends": that many outermost lines

@@ -144,8 +144,8 @@ class _SideForms(_CountedForms):
             said, k = self._side_after(j + 2, t(j + 1).startswith("row"))
             if said:
                 return R.edge_rows(said, lead, w, h), k
-        beside = self._line_beside("y" if t(j + 1).startswith("row") else "x", j + 2, lead) if lead and t(j + 1) in (
-            "rows", "columns", "cols") else None
+        beside = self._line_beside("y" if t(j + 1).startswith("row") else "x", j + 2, lead, j) if lead and t(j + 1) in (
+            "rows", "columns", "cols") + ("row", "column") * (lead == 1) else None
         if beside is not None:  # "the 2 rows below row 5"
             return beside
         most = _MOST_SIDE.get(t(j + 2), "") if t(j + 1) == "most" else ""

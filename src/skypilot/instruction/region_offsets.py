@@ -1,0 +1,68 @@
+"""Lines beside a line or a cell: "the row above row 5", "the 2 rows below row 5" (the band next
+to it), "the row just / immediately / directly / right south of row 4", "the column just to the
+west of column 6", "the row immediately north of (3, 7)" (the row beside the cell's row), and a
+line placed by its distance: "Two columns west of column 9 there's a channel" (column 7),
+"Four rows south of (12, 19), along the whole row, there is a platform" (row 15).
+
+A count with no article that opens a clause and is followed by what lies there ("... there is",
+"... is", "... runs", ", ...") is a distance, as in "two miles west of the town is a lake": the one
+line that far away. Said any other way ("avoid the two columns west of column 9", "two columns
+west of column 9 are muddy") it is the band of that many lines next to the line, as before."""
+
+from __future__ import annotations
+
+from skypilot import regions as R
+from skypilot.instruction.region_base import _ReaderBase
+from skypilot.instruction.region_words import _BARE_RELATIVE, _RELATIVE
+from skypilot.regions import Region, RegionError
+
+_CLOSE = {"just", "immediately", "directly", "right", "straight"}  # "the row just south of row 4": the next one
+_CLAUSE_OPENS = {"", ".", ";", ":", "!", "?", "\n", ","}
+_WHAT_LIES = {"there", "there's", "theres", "is", "lies", "runs", "stands", "sits", "you", "we", ",", "has"}
+
+
+class _OffsetForms(_ReaderBase):
+    """Lines next to a line or a cell's line, and a line at a distance from one."""
+
+    def _line_beside(self, axis: str, k: int, count: int = 1, at: int = -1) -> tuple[Region, int] | None:
+        """The ``count`` lines of ``axis`` next to the line (or the cell) after the direction at
+        ``k``; the one line ``count`` away where the count at ``at`` says a distance (module
+        docstring); None where no direction and line follow."""
+        t = self.tok
+        k += t(k) in _CLOSE and (t(k + 1) in _RELATIVE or t(k + 1) == "to")  # never "right of column 3" (east of it)
+        to = t(k) == "to" and t(k + 1) == "the" and t(k + 2) in _RELATIVE and t(k + 3) == "of"  # "just to the west of"
+        k += 2 * to
+        if t(k) not in _RELATIVE or t(k) in ("beyond", "past"):
+            return None
+        j = k + 1 + (t(k + 1) in ("of", "from"))
+        if j == k + 1 and t(k) not in _BARE_RELATIVE:
+            return None
+        want, op = _RELATIVE[t(k)]
+        line = self._line_of(axis, j + (t(j) == "the"))
+        if line is None or want not in ("", axis):
+            return None
+        n, end = line
+        near = count if at >= 0 and self._distance(at, end) else 1  # a distance: the one line that far
+        lo, hi = (n + near, n + count) if op == ">" else (n - count, n - near)
+        if lo < 0 or hi >= (self.h if axis == "y" else self.w):
+            noun = "row" if axis == "y" else "column"
+            raise RegionError(f"there are not {count} {noun}s {t(k)} {noun} {n} on this field")
+        return (R.rows if axis == "y" else R.columns)(lo, hi, self.w, self.h), end
+
+    def _line_of(self, axis: str, j: int) -> tuple[int, int] | None:
+        """The number of the line of ``axis`` at ``j``: a line of that axis ("row 4", "y = 4") or
+        a cell's coordinate ("(12, 19)" is row 19); (number, next index) or None."""
+        line_axis, n, end = self.axis_value(j)
+        if n is not None and line_axis == axis:
+            return n, end
+        cell = self.cell(j) if not line_axis else None
+        if cell is None:
+            return None
+        (x, y), end = cell
+        return (y if axis == "y" else x), end
+
+    def _distance(self, at: int, end: int) -> bool:
+        """Whether the count at ``at`` is a distance: no article before it, at a clause's opening,
+        and what lies there said after the line ending at ``end``."""
+        t = self.tok
+        return t(at - 1) in _CLAUSE_OPENS and t(end) in _WHAT_LIES and not (t(end) == "," and t(end + 1) == "and")
