@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from skypilot.instruction.context import NOTE, context_at
 from skypilot.instruction.lexicon import _FILLER, _LEX, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS, VOCABULARY
+from skypilot.instruction.lexicon_marks import SENTENCE_ENDS
 from skypilot.instruction.tokens import Token
 
 _LENGTH_UNITS = {
@@ -66,7 +67,7 @@ _COUNT_LEADS = {",", ":", "is", "are", "was", "were", "with", "has", "have", "ha
                 "nearly", "almost", "perhaps", "maybe"}
 _LABEL_NOUNS = {"hazard", "hazards", "obstacle", "obstacles", "thing", "things", "issue", "issues", "problem",
                 "problems", "note", "notes", "change", "changes", "item", "items", "request", "requests", "task", "tasks"}
-_SENTENCE_ENDS = {".", ";", "!", "?", "\n"}
+_SENTENCE_ENDS = SENTENCE_ENDS
 
 
 ASIDE_MARK = "<aside>"  # the text of the one token an aside is folded into

@@ -29,6 +29,7 @@ word that is no verb of ours ("keep out there" stays an avoid).
 from __future__ import annotations
 
 from skypilot.instruction.lexicon import _FILLER, VOCABULARY, It
+from skypilot.instruction.lexicon_marks import CLAUSE_ENDS
 from skypilot.instruction.phrase_spoken import _lexed
 from skypilot.instruction.regions import Item
 from skypilot.instruction.tokens import Token
@@ -59,7 +60,7 @@ _GLUE = {"in", "there", "here", "it", "back", "from", "home", "out", "up", "down
          "been", "being", "really", "possibly", "even", "still", "since", "for", "hours", "days", "like", "likes",
          "much", "very", "too", "so", "well", "anywhere", "by", "their", "his", "its", "over", "beneath", "below",
          "behind", "either", "and", "not", "come", "came", "return", "returned", "show", "showed", "turn", "turned"}
-_ENDS = {".", ";", "!", "?", "\n", ",", ":", ""}
+_ENDS = CLAUSE_ENDS
 _CLAUSE_LINKS = {"and", "but", "so", "then", "or"}
 
 

@@ -22,6 +22,7 @@ from collections.abc import Callable
 from typing import Protocol, TypeVar
 
 from skypilot.instruction.lexicon import _REGION_WORDS, SHAPE_WORDS
+from skypilot.instruction.lexicon_marks import PAUSES
 
 
 class _Tok(Protocol):
@@ -41,7 +42,7 @@ class _Tok(Protocol):
 
 T = TypeVar("T", bound=_Tok)
 
-_PAUSES = {",", ":", ";", ".", "!", "?", "\n"}
+_PAUSES = PAUSES
 # a number right after these is the line's or the range's ("columns 1 through 3. Stay clear ..."), never a marker
 _TAKES_A_NUMBER = _REGION_WORDS | SHAPE_WORDS | {"to", "through", "thru", "till", "until", "and", "or", "-", "from",
                                                   "between", "by", "x", "y", "at", "&", "plus", "cells", "number", "no"}

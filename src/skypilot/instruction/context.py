@@ -25,9 +25,10 @@ from __future__ import annotations
 
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.lexicon import _LEX, _NUM_WORDS, _REGION_WORDS, SHAPE_WORDS
+from skypilot.instruction.lexicon_marks import SENTENCE_ENDS
 from skypilot.instruction.tokens import Token
 
-_ENDS = {".", ";", "!", "?", "\n"}
+_ENDS = SENTENCE_ENDS
 NOTE = "a note in brackets, not a task"
 _CLAUSE_ENDS = _ENDS | {",", ":"}
 _SIZE_ADJECTIVES = {"big", "small", "large", "huge", "tiny", "long", "short", "thin", "narrow", "wide", "broad",

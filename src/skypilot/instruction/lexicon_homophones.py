@@ -30,6 +30,7 @@ quad", "quad 2", "top left quad" stay quadrants).
 from __future__ import annotations
 
 from skypilot.instruction.lexicon import _NUM_WORDS
+from skypilot.instruction.lexicon_marks import CLAUSE_ENDS
 from skypilot.instruction.tokens import Token
 
 _NUMBERS = {"to": "two", "too": "two", "for": "four", "fore": "four", "ate": "eight", "won": "one"}
@@ -43,7 +44,7 @@ _POSITION = {"the", "last", "first", "top", "bottom", "outer", "outermost", "inn
              "these", "far", "lowest", "highest", "northern", "southern", "eastern", "western", "north", "south",
              "east", "west", "left", "right", "end"}
 _RANGE = {"to", "through", "thru", "until", "till", "and", "-", "or", "by", "comma", ","}
-_ENDS = {".", ";", "!", "?", "\n", ",", ":", ""}
+_ENDS = CLAUSE_ENDS
 _SIDE_BEFORE = {"top", "bottom", "upper", "lower", "far"}
 _SIDE_AFTER = {"hand", "side", "half", "quarter", "corner", "edge", "column", "columns", "quadrant", "part",
                "end", "bit"}

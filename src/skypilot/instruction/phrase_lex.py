@@ -8,13 +8,14 @@ from skypilot.instruction.clause_facts import event_fact, negated_effort, negate
 from skypilot.instruction.clause_manner import manner_phrase
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.lexicon import _FILLER, _LEX, _REGION_WORDS, SHAPE_WORDS, Cat, It
+from skypilot.instruction.lexicon_marks import SENTENCE_ENDS
 from skypilot.instruction.phrase_clauses import clause_form
 from skypilot.instruction.phrase_spoken import no_place, spoken_form
 from skypilot.instruction.regions import Item, Special, _num, _RegionReader
 from skypilot.instruction.tokens import Token
 from skypilot.regions import RegionError
 
-_SEPARATORS = {".", ";", "!", "?", "\n"}
+_SEPARATORS = SENTENCE_ENDS
 _ENDS = _SEPARATORS | {","}
 _CONFIGURED_WORDS = {("no", "fly", "zone"), ("no", "fly", "zones"), ("no", "fly", "area"),
                      ("no", "fly", "areas"), ("geofence",), ("geo", "fence"), ("restricted", "area"),

@@ -10,10 +10,11 @@ approach."), "everything bar X", a radio sign-off ("... Out."), a header ("quick
 from __future__ import annotations
 
 from skypilot.instruction.lexicon import _LEX, VOCABULARY, Cat, It
+from skypilot.instruction.lexicon_marks import SENTENCE_ENDS
 from skypilot.instruction.regions import Item
 from skypilot.instruction.tokens import Token
 
-_SEPARATORS = {".", ";", "!", "?", "\n"}
+_SEPARATORS = SENTENCE_ENDS
 _ENDS = _SEPARATORS | {","}
 _WANT_FILLER = {"want", "wanna", "need", "the", "our", "your", "drone", "uav", "aircraft", "it", "you", "anything",
                 "anyone", "to", "be", "go", "going", "flying"}  # between a negation and its "over"
