@@ -105,3 +105,61 @@ def test_a_right_reading_is_kept(text: str, reading: MissionSpec) -> None:
     name in a clause that is not its subject is not the pronoun's, a coordinate it cannot read
     ("one-four") is not read alone as its line, "x=2..4" is a range, a corrected place is not held."""
     assert check_prohibition(text, reading) is reading
+
+
+# the lead's two classes (19:52): a name defined in the message forbidden with a relation, and
+# letter-digit cell names; each wrong reading avoids something else, so the guard of cf7cb07 passed it
+RELATED = [
+    ("The boundary hedge runs along row 7. Nothing goes north of the boundary hedge.", "north of row 7",
+     spec(12, 12, (A, R.rows(7, 7, 12, 12)))),
+    ("The ditch runs along column 5. Do not fly east of the ditch.", "east of column 5",
+     spec(12, 12, (A, R.columns(5, 5, 12, 12)))),
+    ("Call the strip from column 2 to 4 Alpha. Keep out of Alpha.", "columns 2 to 4",
+     spec(12, 12, (A, R.columns(3, 3, 12, 12)))),
+    ("We'll label rows 9 to 11 Zone Q. Zone Q is off limits.", "rows 9 to 11", spec(12, 12, (A, R.rows(9, 9, 12, 12)))),
+    ("Let's call columns 0 to 3 'the Strip'. Never fly over the Strip.", "columns 0 to 3",
+     spec(12, 12, (S, R.columns(0, 3, 12, 12)), (A, R.rows(0, 0, 12, 12)))),
+    ("a1 is the south-west cell. Don't touch b2 and g7.", "(1, 1)", spec(8, 8, (A, R.cell((0, 0), 8, 8)))),
+    ("A1 is the top-left square, letters are rows. Never enter c5.", "(4, 7)", spec(10, 10, (A, cell(2, 4)))),
+]
+
+
+@pytest.mark.parametrize("text,place,reading", RELATED, ids=[r[0][:40] for r in RELATED])
+def test_a_name_or_grid_reference_forbidden_must_be_avoided(text: str, place: str, reading: MissionSpec) -> None:
+    with pytest.raises(InstructionError) as exc:
+        check_prohibition(text, reading)
+    assert place in str(exc.value) and "does not avoid" in str(exc.value)
+
+
+UNCHECKABLE = [
+    ("TP3 is the block x 5-7, y 5-7. Never fly north of TP3.", spec(12, 12, (A, R.rows(8, 11, 12, 12)))),
+    ("The track runs along row 4. Keep clear of everything beyond the track.", spec(12, 12, (A, R.rows(5, 11, 12, 12)))),
+    ("Keep off f3.", spec(8, 8, (A, R.cell((5, 2), 8, 8)))),
+    ("Cell C4 is a no-go.", spec(10, 10, (A, cell(2, 3)))),
+    ("Square B-7 has a mast, stay away from it.", spec(10, 10, (A, cell(1, 6)))),
+]
+
+
+@pytest.mark.parametrize("text,reading", UNCHECKABLE, ids=[u[0][:40] for u in UNCHECKABLE])
+def test_a_forbidden_place_the_guard_cannot_check_refuses_the_reading(text: str, reading: MissionSpec) -> None:
+    """A relation the guard cannot turn into cells ("north of" a block, "beyond"), or a letter-digit
+    cell with no convention stated: never passed with some other cell, whatever the reading."""
+    with pytest.raises(InstructionError, match="cannot be checked"):
+        check_prohibition(text, reading)
+
+
+KEPT = [
+    ("The boundary hedge runs along row 7. Nothing goes north of the boundary hedge.", spec(12, 12, (A, R.rows(8, 11, 12, 12)))),
+    ("Pipeline P runs along column 6. Nobody flies west of pipeline P.", spec(12, 12, (A, R.columns(0, 5, 12, 12)))),
+    ("a1 is the south-west cell. Don't touch b2 and g7.", spec(8, 8, (A, R.cells_region({(1, 1), (6, 6)}, 8, 8)))),
+    ("Using a0 = (0, 0): avoid d2 and search row 9.", spec(10, 10, (A, cell(3, 2)), (F, rows(9, 9)))),
+    ("no-go c5", spec(10, 10, (A, cols(5, 5)))),  # dev d392: "c5" is column 5 when no grid is stated
+    ("Restricted area R-7 covers everything west of column 4. Remain outside.", spec(10, 10, (A, cols(0, 3)))),
+    ("Search quadrant 1 carefully and avoid row 2, then land at a 1 metre height.",
+     spec(10, 10, (A, rows(2, 2)), (F, R.quadrant(1, 10, 10)))),
+]
+
+
+@pytest.mark.parametrize("text,reading", KEPT, ids=[k[0][:40] for k in KEPT])
+def test_a_right_reading_of_a_name_or_grid_reference_is_kept(text: str, reading: MissionSpec) -> None:
+    assert check_prohibition(text, reading) is reading

@@ -27,6 +27,7 @@ from collections.abc import Sequence
 
 from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.safety_cues import NEGATION, PAST, VERBLESS, Cue, cues, negative_subject, someone_else
+from skypilot.instruction.safety_grid import grid_places
 from skypilot.instruction.safety_limits import LIFT_REQUEST, check_lift_request
 from skypilot.instruction.safety_names import Named, defined_places, named_in, placed_after
 from skypilot.instruction.safety_places import Place, Run, runs
@@ -144,10 +145,10 @@ def _named(clause: list[Tok], cue: Cue, names: Sequence[Named], prev: list[Tok] 
         return []
     stop = next((k for k in range(cue.end, len(clause)) if clause[k].text in TASK), len(clause))
     scope = clause if cue.whole else [*(clause[:cue.start] if cue.nominal else []), *clause[cue.end:stop]]
-    got = named_in(scope, list(names))
+    got = named_in(scope, list(names), *size)
     if not got and prev is not None and bare(clause[cue.end:]) and not runs(prev, *size) and (
             not cue.nominal or not lead or pronoun_subject(clause[:cue.start])):
-        got = named_in(prev[:len(prev) and _subject_end(prev)], list(names))  # its subject: "Trench 1 is flooded"
+        got = named_in(prev[:len(prev) and _subject_end(prev)], list(names), *size)  # its subject: "Trench 1 is flooded"
     return got if len(got) == 1 else []
 
 
@@ -191,8 +192,20 @@ def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, st
             got = demanded(clause, before or None, width, height, names, said_before[-1] if said_before else None)
             nxt = parts[n + 1] if n + 1 < len(parts) else (clauses(sents[m + 1][0])[:1] or [[]])[0] if m + 1 < len(sents) else []
             out.extend((place, cue, said) for place, cue in got or _thing_placed_after(clause, nxt, width, height))
+            grid_said = clause if any(t.kind == "grid" for t in clause) or not said_before else [*clause, *said_before[-1]]
+            out.extend((place, cue, said) for place, cue in _grid_names(clause, grid_said, text, (width, height)))
         last = parts
     return out
+
+
+def _grid_names(clause: list[Tok], said: list[Tok], text: str, size: tuple[int, int]) -> list[tuple[Place, str]]:
+    """"don't touch b2 and g7": the letter-digit names a cue of the clause forbids (:mod:`safety_grid`);
+    for a bare cue ("Square B-7 has a mast, stay away from it"), those of the clause before too (``said``)."""
+    cue = next((c for c in cues(clause) if not _excluded(clause, c)), None)
+    if cue is None or (said is not clause and not bare(clause[cue.end:])):
+        return []
+    refs = [(t.text, said[k - 1].text if k else "") for k, t in enumerate(said) if t.kind == "grid"]
+    return [(pl, cue.text) for pl in grid_places(refs, text, *size)] if refs else []
 
 
 def _thing_placed_after(clause: list[Tok], nxt: list[Tok], width: int, height: int) -> list[tuple[Place, str]]:
@@ -241,7 +254,7 @@ def first_cue(text: str) -> str | None:
         if end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in VERBLESS:
             continue  # "Stay off row 3? No, ..."
         for clause in clauses(sent):
-            if not any(t.kind in ("num", "cell") or t.text in _PLACE_NOUNS for t in clause):
+            if not any(t.kind in ("num", "cell", "grid") or t.text in _PLACE_NOUNS for t in clause):
                 continue  # "avoid obstacles", "do not go beyond the boundary": no place of the field said
             if any(not _excluded(clause, cue) and not (cue.text in VERBLESS and not cue.nominal) for cue in cues(clause)):
                 return " ".join(t.text for t in clause)
@@ -257,6 +270,10 @@ def check_clauses(text: str, spec: MissionSpec) -> None:
     """Refuse (one line) when a place that a clause forbids is not avoided in ``spec``."""
     avoided = spec.avoid_cells()
     for place, cue, said in forbidden_places(text, spec.width, spec.height):
+        if not place.checkable:
+            raise InstructionError(
+                f"'{cue}' in '{said}' forbids {place.text}, which cannot be checked against the reading; "
+                "say it by rows, columns or cells, e.g. 'avoid rows 8 to 11'")
         missing = place.cells - avoided
         if missing:
             raise InstructionError(

@@ -18,7 +18,12 @@ from skypilot.instruction.safety_text import Tok
 from skypilot.instruction.safety_words import AXIS, KEEP, PARTICLE, TASK
 
 _LINK = {"is", "are", "=", ":", "sits", "sit", "stands", "stand", "lies", "lie", "covers", "cover", "spans", "span",
-         "occupies", "means"}
+         "occupies", "means", "runs", "run", "follows", "marks"}
+_CALL = {"call", "calling", "label", "labelled", "labeled", "name", "dub", "called", "named", "labelling"}
+# a relation before a name that the guard cannot turn into cells ("beyond the fence", "either side of Alpha")
+_RELATION = {"beyond", "past", "behind", "between", "beside", "alongside", "next", "adjacent", "either", "both",
+             "side", "sides", "outside", "within", "up", "until", "till", "around", "surrounding", "across"}
+_DIRECTION = {"north": (1, 1), "above": (1, 1), "south": (1, -1), "below": (1, -1), "east": (0, 1), "west": (0, -1)}
 _LINK_FILL = {"located", "situated", "found", "placed", "at", "in", "on", "over", "along", "across", "within",
               "inside", "the", "a", "an", "block", "area", "square", "strip", "zone", "region", "rectangle",
               "cell", "part", "patch", "section", "bit", "plot", "just", "right", "exactly", "roughly", "all", "of"}
@@ -43,6 +48,7 @@ class Named:
 
     key: tuple[str, ...]
     place: Place
+    words: tuple[str, ...] = ()  # the whole name as said ("boundary hedge" for the key "hedge")
 
 
 def _key(name: list[Tok]) -> tuple[str, ...] | None:
@@ -52,10 +58,14 @@ def _key(name: list[Tok]) -> tuple[str, ...] | None:
     if not words or len(words) > 4 or any(w in _NOT_A_NAME and w not in ("area", "zone", "grid", "site") for w in words):
         return None
     last = words[-1]
-    if name[-1].kind == "num" or len(last) == 1 or last in ("north", "south", "east", "west", "alpha", "bravo"):
+    if name[-1].kind == "num" or len(last) == 1 or last in _DIRECTION:
         # "trench 1", "area a", "area north", "tp3": the last two words
         return tuple(words[-2:]) if len(words) > 1 and words[-2] not in _NOT_A_NAME - {"area", "zone", "grid", "site"} else None
     return None if last in ("area", "zone", "grid", "site") else (last,)
+
+
+def _named(key: tuple[str, ...] | None, name: list[Tok], place: Place) -> Named | None:
+    return None if key is None else Named(key, place, tuple(t.text for t in name if t.kind != "punct"))
 
 
 def _definition(clause: list[Tok], width: int, height: int) -> Named | None:
@@ -71,31 +81,79 @@ def _definition(clause: list[Tok], width: int, height: int) -> Named | None:
             j += 1
         at = [(r, p) for r, p in found if r.start == j]
         if key is not None and at and at[0][1] and len(at[0][0].places) == 1:
-            return Named(key, at[0][0].places[0])
+            return _named(key, clause[start:k], at[0][0].places[0])
     return None
+
+
+def _called(clause: list[Tok], width: int, height: int) -> Named | None:
+    """"call the strip from column 2 to 4 Alpha", "let's call columns 0 to 3 'the Strip'", "we labelled
+    the square from (1, 1) to (3, 3) Grid Alpha": the place after the verb, the name after the place."""
+    k = next((n for n, t in enumerate(clause) if t.text in _CALL), None)
+    if k is None or any(t.text in _DOUBT for t in clause):
+        return None
+    after = [(r, p) for r, p in runs(clause, width, height) if r.start > k]
+    if not after or not after[0][1] or len(after[0][0].places) != 1:
+        return None
+    run = after[0][0]
+    if not all(t.text in _LINK_FILL | {"from", "it", "this"} for t in clause[k + 1:run.start]):
+        return None
+    rest = [t for t in clause[run.end:] if t.text not in ("as", "'", '"')]
+    return _named(_key(rest) if rest and rest[0].kind != "num" else None, rest, run.places[0])
 
 
 def defined_places(sentences: list[list[list[Tok]]], width: int, height: int) -> list[Named]:
     """Every name the message gives a place (``sentences``: each a list of clauses), once: a key
     given two different places is dropped."""
-    got: dict[tuple[str, ...], Place | None] = {}
+    got: dict[tuple[str, ...], Named | None] = {}
     for sent in sentences:
         for clause in sent:
-            d = _definition(clause, width, height)
+            d = _definition(clause, width, height) or _called(clause, width, height)
             if d is not None:
-                got[d.key] = d.place if got.get(d.key, d.place) == d.place else None
-    return [Named(k, p) for k, p in got.items() if p is not None]
+                got[d.key] = d if got.get(d.key, d) == d else None
+    return [d for d in got.values() if d is not None]
 
 
-def named_in(words: list[Tok], names: list[Named]) -> list[Place]:
-    """The places of the names said among ``words`` ("nobody is allowed over TP3")."""
+def named_in(words: list[Tok], names: list[Named], width: int, height: int) -> list[Place]:
+    """The places of the names said among ``words`` ("nobody is allowed over TP3"); after "north of"
+    ... "west of" a named line, the lines beyond it ("nothing goes north of the fence line"); after
+    another relation, or beyond a name that is no line, a place the guard cannot check."""
     texts = [t.text for t in words]
     out = []
     for n in names:
         m = len(n.key)
-        if any(tuple(texts[i:i + m]) == n.key for i in range(len(texts) - m + 1)):
-            out.append(n.place)
+        for i in (i for i in range(len(texts) - m + 1) if tuple(texts[i:i + m]) == n.key):
+            out.append(_related(texts[:i], n, width, height))
+            break
     return out
+
+
+def _related(before: list[str], name: Named, width: int, height: int) -> Place:
+    k = len(before)
+    while k and before[k - 1] in name.words:
+        k -= 1  # "north of the boundary hedge": the name's own words before its key
+    words = [w for w in before[max(0, k - 4):k] if w not in ("the", "our", "that", "this")]
+    said = " ".join(name.key)
+    if len(words) >= 2 and words[-1] == "of" and words[-2] in _DIRECTION:
+        beyond = _beyond_line(name.place, words[-2], width, height)
+        return beyond or Place(f"{words[-2]} of '{said}'", frozenset(), checkable=False)
+    if words and (words[-1] in _RELATION or (words[-1] in ("of", "to") and len(words) > 1 and words[-2] in _RELATION)):
+        return Place(f"the place {words[-1]} '{said}'", frozenset(), checkable=False)
+    return name.place
+
+
+def _beyond_line(place: Place, direction: str, width: int, height: int) -> Place | None:
+    """The lines beyond a place of whole lines of the direction's axis ("north of" rows 7 to 8: rows 9
+    up), or None."""
+    axis, sign = _DIRECTION[direction]
+    ys = {c[axis] for c in place.cells}
+    side, other = (height, width) if axis == 1 else (width, height)
+    if len(place.cells) != len(ys) * other:
+        return None  # not whole lines of that axis
+    lo, hi = (max(ys) + 1, side - 1) if sign > 0 else (0, min(ys) - 1)
+    if lo > hi:
+        return None
+    cells = frozenset((a, b) if axis == 1 else (b, a) for b in range(lo, hi + 1) for a in range(other))
+    return Place(f"{direction} of {place.text}", cells)
 
 
 def placed_after(clause: list[Tok], width: int, height: int) -> Place | None:

@@ -38,6 +38,7 @@ Cell = tuple[int, int]
 class Place:
     text: str
     cells: frozenset[Cell]
+    checkable: bool = True  # False: forbidden, but the guard cannot tell its cells ("north of Alpha", "b2")
 
 
 @dataclass(frozen=True)

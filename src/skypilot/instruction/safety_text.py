@@ -15,6 +15,7 @@ from skypilot.instruction.safety_words import _JOIN, _RANGE, AXIS, VERB_START, X
 # --- tokens ----------------------------------------------------------------------------------------
 _TOKEN = re.compile(
     r"(?P<cell>[(\[]\s*(?P<cx>\d+)\s*[,;]\s*(?P<cy>\d+)\s*[)\]])"
+    r"|(?P<grid>(?<![a-z'\d])[a-pr-wz]-?\d{1,2}(?![a-z\d]))"  # "b2", "B-7": a letter-digit cell name (safety_grid)
     r"|(?P<dec>\d+[.,]\d+(?!\s*\)))|(?P<num>\d+)|(?P<word>[a-z]+(?:'[a-z]+)*)|(?P<punct>[^\sa-z\d])")
 _NUMBER_WORDS = {w: i for i, w in enumerate(
     "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen "
@@ -23,7 +24,7 @@ _NUMBER_WORDS = {w: i for i, w in enumerate(
 
 @dataclass(frozen=True)
 class Tok:
-    kind: str  # word / num / cell / dec / punct
+    kind: str  # word / num / cell / dec / grid / punct
     text: str
     value: object = None
 
@@ -36,6 +37,8 @@ def tokens(text: str) -> list[Tok]:
     for m in _TOKEN.finditer(text):
         if m.group("cell"):
             out.append(Tok("cell", m.group(0), (int(m.group("cx")), int(m.group("cy")))))
+        elif m.group("grid"):
+            out.append(Tok("grid", m.group(0).replace("-", "")))
         elif m.group("num"):
             out.append(Tok("num", m.group(0), int(m.group(0))))
         elif m.group("word"):
