@@ -167,7 +167,9 @@ def test_page_reconnects_after_a_link_drop_and_says_when_its_data_is_stale(brows
     port = server.port
     badge = lambda: browser.find_element("id", "link").text  # noqa: E731
     browser.get(f"http://127.0.0.1:{port}/")
-    _wait(lambda: badge() == "live", 20, "the badge live")
+    # the pose kept fresh while the page loads: a load slower than the page's stale limit (the
+    # base run of session 17, load 8-14) showed "stale" and never "live"
+    _wait(lambda: state.set_pose(1.0, 1.0, 0.0) or badge() == "live", 60, "the badge live")
     server.stop()
     _wait(lambda: badge().startswith("offline"), 20, "the badge offline")
     server = serve(port)
