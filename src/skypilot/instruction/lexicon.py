@@ -51,7 +51,7 @@ PRONOUNS = {("it",), ("both",), ("both", "of", "them"), ("all", "of", "them"), (
             ("that", "spot"), ("that", "cell"), ("that", "place"), ("those", "cells"),
             *((d, n) for d in ("that", "this", "those", "these") for n in (
                 "row", "rows", "column", "columns", "quadrant", "quadrants", "block", "corner", "strip", "area",
-                "region", "zone", "part", "section", "square", "cells"))}
+                "region", "zone", "part", "section", "square", "cells", "quarter", "quarters", "half", "halves"))}
 PRONOUNS |= {(d, n) for d in ("whole", "entire", "same") for n in ("row", "column", "quadrant", "strip", "area", "block",
                                                                   "corner", "zone", "cell", "square", "half")}
 # (item, value, verb-like?) per phrase; verb-like cues prefer to attach forward

@@ -14,6 +14,7 @@ from skypilot.instruction.errors import (
 )
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.lexicon_homophones import fold_homophones
+from skypilot.instruction.phrase_names import fold_defined_names
 from skypilot.instruction.phrases import (
     _apply_scopes,
     _apply_swaps,
@@ -85,6 +86,8 @@ def parse_instruction(
     notes += spoken
     toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."
     notes += named
+    toks, defined = fold_defined_names(clean, toks, width, height)  # "call columns 0 to 3 'the Strip'"
+    notes += defined
     toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
     notes += metres
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
@@ -374,6 +377,8 @@ def _whole_field_or_none(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, s
     if p.has_unknown:
         r.unparsed.append(f"{s} (region not understood)")
         return None
+    if p.pronoun:  # "Row 4 is fine. Search that half carefully.": it stands for a place, none is said before it
+        raise InstructionError(f"'{s}': which place does it stand for? name it, e.g. 'search quadrant II carefully'")
     return R.whole(r.width, r.height)
 
 

@@ -300,6 +300,9 @@ def _in_a_noun(toks: list[Token], i: int, items: list[Item], cat: object) -> boo
     if toks[i].text in _JOBS and i > 0 and toks[i - 1].text in _OWNED | {"this", "that"} and nxt is not None and nxt.is_word and (
             nxt.text not in VOCABULARY and nxt.text not in _WHEN):
         return True  # "the survey mast", "a search vessel": the verb word names what the noun after it is for
+    if toks[i].text in _JOBS | {"work"} and (toks[i].text == "work" and _word(toks, i - 1) == "at" or _word(
+            toks, i - 1) in _OWNED | {"this", "that"} and _word(toks, i - 2) in _SOURCE):
+        return True  # "the crew at work", "From the survey: ...", "in the last search": what was or is done, no task
     if toks[i].text in ("works", "work") and before is not None and before.kind is It.UNKNOWN and before.end == i and (
             _word(toks, before.start - 1) in _OWNED and _word(toks, i + 1) in _ENDS | {"so", "and", "but", "is", "are"}):
         return True  # "that's the sewage works, so ...": the works (a plant), no verb
@@ -313,6 +316,7 @@ def _in_a_noun(toks: list[Token], i: int, items: list[Item], cat: object) -> boo
         "the" in lead or any(w in _NUM_WORDS or w == ASIDE_MARK for w in lead))
 
 
+_SOURCE = {"from", "in", "per", "during", "since", "after"}  # "from the survey": a noun of what was done
 _WHEN = {"tonight", "tomorrow", "morning", "afternoon", "evening", "later", "soon", "asap", "thoroughly", "properly"}
 _JOBS = {"survey", "search", "inspection", "patrol", "check", "sweep", "job", "run", "scan"}
 

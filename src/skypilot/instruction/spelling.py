@@ -128,7 +128,19 @@ def correct_word(word: str) -> str | None:
     best = _nearest(word)
     if best is not None and is_english(word) and not same_stem(word, best):
         return None
+    if best is not None and _thing_form(word, best):
+        return None
     return best
+
+
+def _thing_form(word: str, best: str) -> bool:
+    """A common word in -s is no typo of the verb or manner word it ends: a plural noun or a verb of its
+    own subject ("road works", "the river rapids", "autumn leaves", "it slows the pump"), never an order
+    to the drone; a forbidding word keeps its fold ("the owner forbids it" stays a prohibition)."""
+    entry = _LEX.get((best,))
+    sibilant = best.endswith(("s", "sh", "ch", "x", "z"))
+    plural = word == best + "es" if sibilant else word == best + "s"  # "focuss" is a typo of "focus", no form of it
+    return plural and is_english(word) and entry is not None and entry[0] is It.CUE and entry[1] not in _FORBIDDING
 
 
 def _nearest(word: str) -> str | None:

@@ -102,6 +102,9 @@ def tokenize(text: str) -> list[Token]:
         if t.text == "down" and nxt in ("left", "right"):
             out.append(Token("bottom", t.start, t.end))  # "the down-left quarter": the bottom-left
             continue
+        if t.text in ("it's", "its") and nxt in ("already", "been"):
+            out += [Token("it", t.start, t.end), Token("has", t.start, t.end)]  # "..., it's already been checked":
+            continue  # the place said before is the subject of its state, not the task before it
         if t.text in _WORD_SPLITS:
             out.extend(Token(p, t.start, t.end) for p in _WORD_SPLITS[t.text])
         else:
