@@ -18,6 +18,7 @@ from skypilot.instruction.region_pairs import _PairForms
 from skypilot.instruction.region_ranges import _RangeForms
 from skypilot.instruction.region_refs import _RefForms
 from skypilot.instruction.region_sides import _SideForms
+from skypilot.instruction.region_thirds import _ThirdForms
 from skypilot.instruction.region_words import (
     _BLOCK_NOUNS,
     _CORNER_CELL,
@@ -42,7 +43,7 @@ _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 _PREDICATE_HEADS = {"is", "are", "was", "were", "has", "have", "had", "needs", "need", "can", "could", "should", "must",
                     "will", "would", "may", "might", "got", "gets", "does", "did", "doesn't", "isn't", "wasn't", "'s"}
 
-class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, _PairForms):
+class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, _PairForms, _ThirdForms):
     """Recursive-descent reader for region phrases over the token list."""
 
     def read(self, i: int) -> tuple[Region | Special, int] | None:
@@ -212,7 +213,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
     def _read(self, j: int) -> _Result:
         """The region at token ``j``: each kind of phrase is tried in turn, the first that
         claims the words decides (a claimed phrase may still read as None)."""
-        for reader in (self._read_pair_list, self._read_corner_pair, self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
+        for reader in (self._read_fraction_part, self._read_pair_list, self._read_corner_pair, self._pronoun_neighbours, self._cells_around, self._read_ref, self._read_cell_beside,
                        self._read_cells_on_line, self._read_either_side, self._read_range, self._read_explicit, self._read_quadrant,
                        self._read_side, self._outermost, self._read_numbered):
             r = reader(j)
