@@ -135,13 +135,18 @@ class _CountedForms(_OffsetForms):
         far = (self.h if axis == "y" else self.w) - 1
         n = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
         if t(k) in ("from", "between") and n is not None:
-            m = _num(self.t[k + 3]) if k + 3 < len(self.t) else None
-            if t(k + 2) in ("to", "-", "through", "thru", "until", "till", "and") and m is not None:
-                return self._axis_region(axis, min(n, m), max(n, m)), k + 4
+            way = self.way_to(k + 2)  # "rows from 5 up to 8", "from 2 all the way to 4": the far end, never "up"
+            to = way - 1 if way > k + 2 else k + 2
+            m = _num(self.t[to + 1]) if to + 1 < len(self.t) else None
+            if (way > k + 2 or t(to) in ("to", "-", "through", "thru", "until", "till", "and")) and m is not None:
+                return self._axis_region(axis, min(n, m), max(n, m)), to + 2
             up = (True, k + 3) if t(k + 2) in ("up", "upwards", "onwards") else self.compass_end(axis, k + 2)
             if t(k) == "from" and up is not None:
                 return (self._axis_region(axis, n, far) if up[0] else self._axis_region(axis, 0, n)), up[1]
             return None
+        upto = self._lines_up_to(axis, k)
+        if upto is not None:
+            return upto
         if t(k) == "after":  # "the columns after 6", "every row after row 4": lines counted on past it
             j = k + 1 + (t(k + 1) in _AXIS_WORDS)
             m = _num(self.t[j]) if j < len(self.t) else None
@@ -162,6 +167,25 @@ class _CountedForms(_OffsetForms):
         if want not in ("", axis):
             raise RegionError(f"'{t(k)}' goes with {'rows' if want == 'y' else 'columns'}, not with lines of the other axis")
         return R.beyond(axis, op, n, self.w, self.h), j + 1
+
+    def _lines_up_to(self, axis: str, k: int) -> tuple[Region, int] | None:
+        """"rows up to (and including) 4", "columns up to column 2", "rows as far as 6": the lines
+        from 0 to that one, held; "up to but not including 4" stops before it; None otherwise."""
+        t = self.tok
+        j = self.way_to(k) if t(k) in ("up", "as") or t(k) == "all" else k + 1 if t(k) in ("until", "till", "through") else k
+        if t(k) == "as" and (t(k + 1), t(k + 2)) == ("far", "as"):
+            j = k + 3
+        if j == k:
+            return None
+        words = tuple(t(j + i) for i in range(3))
+        held = 0 if words[:3] in (("but", "not", "including"), ("but", "excluding", "")) or words[0] == "excluding" else 1
+        j += 2 if words[:2] == ("and", "including") else 3 if words[:3] == ("but", "not", "including") else (
+            words[0] in ("including", "excluding") or words[:2] == ("but", "excluding")) + (words[:2] == ("but", "excluding"))
+        j += t(j) in _AXIS_WORDS and _AXIS_WORDS[t(j)] == axis
+        n = _num(self.t[j]) if j < len(self.t) else None
+        if n is None or n - 1 + held < 0:
+            return None
+        return self._axis_region(axis, 0, n - 1 + held), self._said_inclusive(j + 1)
 
     def _lines_each_side(self, j: int) -> tuple[Region, int] | None:
         """"two columns on each side", "the outer 2 rows at both ends": that many outermost lines
