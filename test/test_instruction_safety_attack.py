@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import pytest
 import test_instruction_safety_relaxed as RELAXED
+import test_instruction_safety_relaxed_s17 as RELAXED17
 import test_instruction_safety_sweep as SWEEP
 
 from skypilot.instruction import InstructionError, parse_instruction
@@ -30,7 +31,7 @@ def attack_texts() -> Iterator[Case]:
     for r, text, w, h in SWEEP._cases(list(SWEEP.REGIONS), SWEEP.FORMS):
         yield SWEEP.REGIONS[r](w, h), text, w, h
     yield from SWEEP._cases_from(SWEEP.MORE_REGIONS, SWEEP.MORE_FORMS)
-    for gen in RELAXED.SWEEPS.values():
+    for gen in [*RELAXED.SWEEPS.values(), *RELAXED17.SWEEPS.values()]:
         yield from gen()
 
 

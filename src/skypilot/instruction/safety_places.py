@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from skypilot import regions as R
+from skypilot.instruction.safety_conditions import condition, lower_before
 from skypilot.instruction.safety_text import Tok, _bare_number_item
 from skypilot.instruction.safety_words import (
     _BEYOND,
@@ -175,10 +176,18 @@ def runs(clause: list[Tok], width: int, height: int) -> list[tuple[Run, bool]]:
     return _crossed(out)
 
 
-def _axis_value(toks: list[Tok], i: int) -> tuple[str, int, int, int] | None:
-    """"x 4", "x = 4", "X-ray four", "y: 5-7" at ``i``: (axis, low, high, the token after), or None."""
+def _axis_value(toks: list[Tok], i: int, width: int, height: int) -> tuple[str, int, int, int] | None:
+    """"x 4", "x = 4", "X-ray four", "y: 5-7", "x > 6", "3 < x < 6" at ``i``: (axis, low, high, the
+    token after), or None."""
     axis = "column" if toks[i].text in X_WORDS else "row"
     j = i + 2 if toks[i].text == "x" and i + 1 < len(toks) and toks[i + 1].text == "ray" else i + 1
+    side = width if axis == "column" else height
+    low = lower_before(toks, i)
+    cond = condition(toks, j, side)
+    if cond is not None or low is not None:  # "x > 6", "3 < x < 6", "x in [2, 4]"
+        lo, hi, k = cond if cond is not None else (0, side - 1, j)
+        lo = max(lo, low[0]) if low is not None else lo
+        return (axis, lo, hi, k) if lo <= hi else None
     while j < len(toks) and toks[j].text in ("=", ":"):
         j += 1
     if j >= len(toks) or toks[j].kind != "num" or not isinstance(toks[j].value, int):
@@ -193,7 +202,7 @@ def read_xy(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
     """A place by its coordinates' names: "x 4, y 6" / "X-ray four, Yankee six" (the cell), "x 5-7,
     y 5-7" (the block: the least any reading of both ranges forbids), "x = 4" alone (column 4).
     Not after a number ("a 3 x 3 block")."""
-    first = _axis_value(toks, i) if not (i and toks[i - 1].kind in ("num", "dec")) else None
+    first = _axis_value(toks, i, width, height) if not (i and toks[i - 1].kind in ("num", "dec")) else None
     if first is None:
         return None
     axis, a, b, k = first
@@ -201,7 +210,7 @@ def read_xy(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
     while m < len(toks) and toks[m].text in (",", "and", "&"):
         m += 1
     other = m < len(toks) and toks[m].text in X_WORDS | Y_WORDS
-    second = _axis_value(toks, m) if other else None
+    second = _axis_value(toks, m, width, height) if other else None
     if (other and second is None) or any(t.text in X_WORDS | Y_WORDS for t in toks[max(0, i - 4):i]):
         return None  # "X-ray niner, Yankee one-four": the other coordinate not read, nor this one alone
     if second is None or second[0] == axis:
@@ -222,12 +231,26 @@ def _read_named(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
         return None  # the second word of a pair read from its first
     if w[0] in _HALF_SIDE and w[1] == "half":
         return Run(i, i + 2, (Place(f"the {w[0]} half", R.half(_HALF_SIDE[w[0]], width, height).cells),))
+    if w[0] in _HALF_SIDE and w[1] == "third":
+        return _third(i, w[0], width, height)
     if i and toks[i - 1].text == "the" and w[0] in _HALF_SIDE and w[1] in ("row", "column"):
         return _edge_line(i, w[0], w[1], width, height)  # "the top row", "the west column"
     n, k = (_CORNER.get((w[0], w[1])), 2) if (w[0], w[1]) in _CORNER else (_CORNER_WORD.get(w[0]), 1)
     if n is not None and w[k] in ("quadrant", "quarter"):
         return Run(i, i + k + 1, (Place(f"quadrant {n}", R.quadrant(n, width, height).cells),))
     return _beyond(toks, i, width, height)
+
+
+def _third(i: int, said: str, width: int, height: int) -> Run | None:
+    """"the east third": the third of the lines on that side, rounded down (the least any reading of
+    it forbids: "the western third" of 10 columns is columns 0 to 2 at least)."""
+    side = _HALF_SIDE[said]
+    n = (width if side in ("east", "west") else height) // 3
+    if n == 0:
+        return None
+    region = {"east": lambda: R.columns(width - n, width - 1, width, height), "west": lambda: R.columns(0, n - 1, width, height),
+              "north": lambda: R.rows(height - n, height - 1, width, height), "south": lambda: R.rows(0, n - 1, width, height)}[side]()
+    return Run(i, i + 2, (Place(f"the {said} third", region.cells),))
 
 
 def _beyond(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
