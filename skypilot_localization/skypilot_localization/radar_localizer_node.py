@@ -55,6 +55,7 @@ from skypilot.localization.stamped_history import StampedHistory
 from skypilot.validation import check_origin
 
 UNKNOWN_VARIANCE = 1e6  # z, roll, pitch, yaw are not estimated here
+SEARCH_SEED_SKEW_NS = 1_000_000_000  # with yaw_search_deg: how old an attitude may still seed the search
 _MATCH = MatcherConfig()
 _MOTION = MotionPrior()
 
@@ -96,7 +97,8 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     # off around arming (docs/px4_mission_mode.md): fitted with it, fixes were 0.65-0.93 m off and
     # passed every gate. > 0: the heading that fits the map best within this of the autopilot's.
     P.ParamSpec("yaw_search_deg", 0.0, "fit headings within this of the autopilot's yaw and keep the best "
-                "(published as the pose's yaw); 0 = the autopilot's yaw as it is", lo=0.0, hi=45.0),
+                "(published as the pose's yaw; a scan with no attitude within max_attitude_skew_s then takes the "
+                "nearest within 1 s); 0 = the autopilot's yaw as it is", lo=0.0, hi=45.0),
     # 5 (the sensor profile's): every scan is fitted in turn. 1: only the newest waiting scan is,
     # so a localizer behind (a loaded machine) never fits a backlog: PX4 fuses its pose as of now
     P.ParamSpec("scan_queue_depth", 5, "scans kept waiting for the localizer; 1 = only the newest", lo=1, hi=100),
@@ -127,6 +129,9 @@ class RadarLocalizerNode(Node):
         self.altitude_m = v["altitude_m"]
         self.max_skew_ns = int(v["max_attitude_skew_s"] * 1e9)
         self.yaw_search = math.radians(v["yaw_search_deg"])
+        # with a search the attitude only seeds it: an older one (the bridge's stream stalled for
+        # 0.35-0.9 s on SIH, s17 s5, and every scan was rejected until PX4 went blind) still does
+        self.seed_skew_ns = max(self.max_skew_ns, SEARCH_SEED_SKEW_NS) if self.yaw_search > 0 else self.max_skew_ns
         self.yaw_offset = 0.0  # the heading correction tracked (yaw_search_deg)
         self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
         self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
@@ -232,7 +237,7 @@ class RadarLocalizerNode(Node):
         with self._stamped_lock:
             if stamp_ns == 0 or not self.attitudes or self._attitude_unstamped:
                 return self.yaw
-            near = self.attitudes.nearest(stamp_ns, self.max_skew_ns)
+            near = self.attitudes.nearest(stamp_ns, self.seed_skew_ns)
         return near.value if near is not None else None
 
     def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:

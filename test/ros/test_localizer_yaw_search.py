@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+import rclpy.duration
 from geometry_msgs.msg import PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
 from rclpy.parameter import Parameter
@@ -72,3 +73,41 @@ def test_the_yaw_search_finds_the_true_heading_and_the_fix_is_the_truth(graph, s
         p = pose.pose.pose.position
         assert math.hypot(p.x - X, p.y - Y) < 0.05
         assert abs(math.degrees(yaw_of(pose.pose.pose.orientation) - TRUE_YAW)) < 1.5
+
+
+def _fix_of_a_scan_after_the_attitude(graph, sample_map, yaw_search_deg: float, gap_s: float) -> list:
+    """Every attitude stamped ``gap_s`` before the scan (a bridge whose stream stalled)."""
+    grid = load_map(sample_map)
+    graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
+        Parameter("initial_x", value=X), Parameter("initial_y", value=Y), Parameter("yaw_search_deg", value=yaw_search_deg)]))
+    probe = graph.node(f"stale_probe_{int(yaw_search_deg)}")
+    probe.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(occupancy_from_grid(grid, Header(frame_id="map")))
+    att_pub = probe.create_publisher(QuaternionStamped, "/skypilot/attitude", SENSOR)
+    scan_pub = probe.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
+    poses: list[PoseWithCovarianceStamped] = []
+    probe.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", poses.append, RELIABLE)
+    rng = np.random.default_rng(5)
+
+    def step() -> None:
+        now = probe.get_clock().now()
+        attitude = QuaternionStamped()
+        attitude.header.stamp = (now - rclpy.duration.Duration(seconds=gap_s)).to_msg()
+        attitude.quaternion.z, attitude.quaternion.w = math.sin(PX4_YAW / 2), math.cos(PX4_YAW / 2)
+        att_pub.publish(attitude)
+        scan = laser_scan_msg(simulate_scan(grid, X, Y, TRUE_YAW, RadarModel(noise_std_m=0.02), rng))
+        scan.header.stamp = now.to_msg()
+        scan_pub.publish(scan)
+    graph.wait_for(lambda: len(poses) >= 3, timeout_s=8.0, step=step)
+    return poses
+
+
+def test_with_a_yaw_search_an_attitude_0_6_s_older_than_the_scan_still_seeds_a_true_fix(graph, sample_map):
+    poses = _fix_of_a_scan_after_the_attitude(graph, sample_map, 16.0, gap_s=0.6)
+    assert len(poses) >= 3, "scans rejected: no attitude within max_attitude_skew_s"
+    p = poses[-1].pose.pose
+    assert math.hypot(p.position.x - X, p.position.y - Y) < 0.1
+    assert abs(yaw_of(p.orientation) - TRUE_YAW) < math.radians(3.0)
+
+
+def test_without_a_search_such_a_scan_is_still_rejected(graph, sample_map):
+    assert _fix_of_a_scan_after_the_attitude(graph, sample_map, 0.0, gap_s=0.6) == []
