@@ -14,6 +14,7 @@ from skypilot.instruction.errors import (
 )
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.lexicon_homophones import fold_homophones
+from skypilot.instruction.phrase_landmarks import fold_landmarks
 from skypilot.instruction.phrase_names import fold_defined_names
 from skypilot.instruction.phrases import (
     _apply_scopes,
@@ -88,6 +89,8 @@ def parse_instruction(
     notes += named
     toks, defined = fold_defined_names(clean, toks, width, height)  # "call columns 0 to 3 'the Strip'"
     notes += defined
+    toks, placed = fold_landmarks(clean, toks, width, height)  # "The pylon stands in column 9. West of the pylon"
+    notes += placed
     toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
     notes += metres
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
