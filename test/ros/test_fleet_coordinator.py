@@ -271,8 +271,11 @@ def test_a_drone_whose_bridge_ended_its_flight_hands_its_cells_over_and_keeps_it
     n_sets = len(plan_sets)
     # no end: a stall before it ever flew (a state from before the start), a hold
     for bridge in ("stalled", "flying", "holding"):
-        state2.publish(VehicleState(armed=True, bridge_state=bridge))
-        assert graph.wait_for(lambda b=bridge: coord.states["uav2"].bridge_state == b, 10)
+        # sent until heard: the first may go out before the state topic is matched (session 17,
+        # load 12-18: the coordinator had no uav2 state 10 s later, KeyError)
+        said = VehicleState(armed=True, bridge_state=bridge)
+        assert graph.wait_for(lambda b=bridge: getattr(coord.states.get("uav2"), "bridge_state", "") == b, 20,
+                              step=lambda m=said: state2.publish(m))
     assert "uav2" not in coord.coord.lost and len(plan_sets) == n_sets
     # its bridge stalls in flight: a new split without it
     state2.publish(VehicleState(armed=True, bridge_state="stalled", health_message="flight stalled: no progress for 8 s"))

@@ -109,21 +109,29 @@ def _pose(url: str) -> dict:
         return json.load(r)["pose"]
 
 
+def _drawn_near_the_latest(browser, demo: str) -> dict | None:
+    """The drone's drawing when the view's pose read right after it lies within a cell of it."""
+    d = browser.execute_script(DRONE_PIXEL)
+    if not d:
+        return None
+    fresh = _pose(demo)
+    return d if math.dist((d["drawn"]["x"], d["drawn"]["y"]), (fresh["x"], fresh["y"])) < d["resolution"] else None
+
+
 def test_console_shows_the_mission_live_and_takes_an_instruction(demo, browser):
     browser.get(demo)
-    first = _wait(lambda: browser.execute_script(DRONE_PIXEL), what="the drone drawn")
-    # drawn where the vehicle is: the drawing's own pose to the pixel, the view's latest within a cell
+    # drawn where the vehicle is: the drawing's own pose to the pixel, and the view's latest pose
+    # (read right after it) within a cell. Waited for, not asserted once: at a load of 12-18 one
+    # drawing lagged the vehicle by 2.8 m (session 17); a page stuck on an old pose never matches
+    first = _wait(lambda: _drawn_near_the_latest(browser, demo), what="the drone drawn within a cell of its pose")
     assert math.dist((first["drawn"]["x"], first["drawn"]["y"]), (first["pose"]["x"], first["pose"]["y"])) < 0.05
     assert all(abs(a - b) < 30 for a, b in zip(first["rgb"], DRONE)), first["rgb"]
-    fresh = _pose(demo)
-    assert math.dist((first["drawn"]["x"], first["drawn"]["y"]), (fresh["x"], fresh["y"])) < first["resolution"]
 
     covered0 = browser.execute_script(COUNT_COVERED, *COVERED)
-    moved = _wait(lambda: (d := browser.execute_script(DRONE_PIXEL)) and math.dist(
+    _wait(lambda: (d := browser.execute_script(DRONE_PIXEL)) and math.dist(
         (d["drawn"]["x"], d["drawn"]["y"]), (first["drawn"]["x"], first["drawn"]["y"])) > 3.0 and d,
         what="the drone drawn 3 m further")
-    fresh = _pose(demo)
-    assert math.dist((moved["drawn"]["x"], moved["drawn"]["y"]), (fresh["x"], fresh["y"])) < moved["resolution"]
+    _wait(lambda: _drawn_near_the_latest(browser, demo), what="the moved drone drawn within a cell of its pose")
     _wait(lambda: browser.execute_script(COUNT_COVERED, *COVERED) > covered0 + 1, what="more covered cells drawn")
 
     plan_before = browser.execute_script("return window.skypilotView.snap.plan.plan_id")
