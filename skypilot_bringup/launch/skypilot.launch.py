@@ -105,10 +105,11 @@ def _graph(context):
     elif _flag(context, "sih_truth"):  # PX4 SIH: the radar sees SIH's own truth, not PX4's estimate
         _home, x, y, origin = _sim_placement(map_yaml, LaunchConfiguration("start").perform(context))
         # as mission_demo flies PX4 SIH on the localizer (docs/localization.md, docs/px4_vision.md):
-        # no seed from PX4's estimate (it is the localizer's own pose), PX4's heading searched, only
-        # the newest scan fitted, loose fixes not published; the bridge sends the poses when PX4 fuses them
-        localizer = {"initial_x": x, "initial_y": y, "prior_topic": "", "yaw_search_deg": 16.0,
-                     "scan_queue_depth": 1, "max_sigma_m": 0.3}
+        # no seed from PX4's estimate (it is the localizer's own pose) but across a gap in the fixes,
+        # PX4's heading searched, only the newest scan fitted, loose fixes not published; the bridge
+        # sends the poses when PX4 fuses them
+        localizer = {"initial_x": x, "initial_y": y, "prior_topic": "vehicle_pose", "prior_after_gap_s": 0.5,
+                     "yaw_search_deg": 16.0, "scan_queue_depth": 1, "max_sigma_m": 0.3}
         bridge = {"vision": "auto"}
         actions += [
             Node(package="skypilot_localization", executable="sih_truth", name="sih_truth", namespace=ns,

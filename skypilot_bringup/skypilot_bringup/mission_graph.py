@@ -174,8 +174,9 @@ def _flight_spec(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[fl
     localizer: Overrides = (
         ("initial_x", sx), ("initial_y", sy), ("max_speed_m_s", s.speed * s.time_scale),
         # with vision PX4's estimate IS the localizer's pose: a measurement seeded from it would
-        # follow its own error (and, before PX4 fuses the first pose, PX4 has no position at all)
-        ("prior_topic", "" if s.vision else "vehicle_pose"),
+        # follow its own error (and, before PX4 fuses the first pose, PX4 has no position at all);
+        # only across a gap in the fixes is it the IMU's, and a better seed than the last fix
+        ("prior_topic", "vehicle_pose"), ("prior_after_gap_s", 0.5 if s.vision else 0.0),
         # the scan is of the true heading; PX4's can be 13-16 deg off with GNSS off (SIH)
         ("yaw_search_deg", 16.0 if s.vision else 0.0),
         # PX4 takes each pose as of its arrival: a fix of a queued scan is a fix of the past

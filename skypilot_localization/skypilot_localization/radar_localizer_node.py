@@ -78,6 +78,12 @@ PARAMETERS: tuple[P.ParamSpec, ...] = (
     # bridge) at the scan's stamp, as AMCL seeds from odometry; "" = from the last radar fix.
     P.ParamSpec("prior_topic", "", "empty = seed from the last fix; vehicle_pose = the autopilot's estimate at the "
                 "scan's stamp, interpolated"),
+    # On external vision the autopilot's estimate is the fixes' own echo, but across a gap in
+    # them it is its IMU's: SIH s17 s8, 2.2 s without a fix while the vehicle flew 2 m, PX4's
+    # estimate stayed within 0.34 m of the truth, the fix seeded from the last one locked on the
+    # map one cell off (sigma 0.05) and PX4 followed it
+    P.ParamSpec("prior_after_gap_s", 0.0, "with prior_topic: 0 = the autopilot's estimate seeds every scan; > 0 = "
+                "only a scan this long after the last fix (else the last fix does)", lo=0.0, hi=60.0),
     P.ParamSpec("prior_history_s", PriorTrack().horizon_s, "autopilot estimates kept, so a scan that waited in the "
                 "queue is seeded where it was cast", lo=0.0, hi=60.0, lo_open=True),
     P.ParamSpec("altitude_m", 0.8, "z of the published pose (the field is planar)", lo=-1000.0, hi=1000.0),
@@ -135,6 +141,7 @@ class RadarLocalizerNode(Node):
         self.yaw_offset = 0.0  # the heading correction tracked (yaw_search_deg)
         self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
         self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
+        self.prior_after_gap_s = v["prior_after_gap_s"]
         self.attitudes: StampedHistory[float] = StampedHistory(max_len=50)  # yaw by stamp (ns)
         self._attitude_unstamped = False  # the latest attitude came unstamped: use it as it is
         prior = (float(v["initial_x"]), float(v["initial_y"]))
@@ -279,7 +286,8 @@ class RadarLocalizerNode(Node):
             # history (the horizon counts back from the newest): refuse it, count it.
             self._reject_input("priors", f"prior pose stamped {t - now:.1f} s in the future")
             return
-        self.prior = xy
+        if self.prior_after_gap_s <= 0:  # else it only seeds a scan after a gap, from the track
+            self.prior = xy
         if self.track is not None:
             with self._stamped_lock:
                 self.track.add(t, *xy)
@@ -288,8 +296,9 @@ class RadarLocalizerNode(Node):
         """Where the scan of instant ``t`` should find the vehicle, and whether that is the
         autopilot's estimate of the same instant (else: predicted from the last radar fix, or
         from ``prior`` before the first)."""
+        gap = self.prior_after_gap_s <= 0 or self.motion.since(t) > self.prior_after_gap_s
         with self._stamped_lock:
-            at = self.track.at(t) if self.track is not None else None
+            at = self.track.at(t) if self.track is not None and gap else None
         if at is not None:
             return at, True
         if not self.motion.known:

@@ -42,6 +42,10 @@ class MotionPrior:
             return self._xy
         return (self._xy[0] + self._v[0] * dt, self._xy[1] + self._v[1] * dt)
 
+    def since(self, t: float) -> float:
+        """Seconds from the last timed position to ``t`` (0 before the first: an initial pose)."""
+        return 0.0 if self._t is None else max(0.0, t - self._t)
+
     def allowed_jump(self, t: float) -> float:
         dt = 0.0 if self._t is None else max(0.0, t - self._t)
         return self.max_jump_m + self.max_speed_m_s * dt

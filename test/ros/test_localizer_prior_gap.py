@@ -1,0 +1,86 @@
+"""radar_localizer's prior_after_gap_s (the demo on external vision): the autopilot's estimate,
+which there echoes the fixes, does not seed a scan while fixes flow, and does across a gap in
+them (SIH s17 s8: 2.2 s without a fix, the fix seeded from the last one locked on one cell off)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import rclpy.duration
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
+from nav_msgs.msg import OccupancyGrid
+from rclpy.parameter import Parameter
+from sensor_msgs.msg import LaserScan
+from skypilot_common.maps import occupancy_from_grid
+from skypilot_common.qos import LATCHED, RELIABLE, SENSOR
+from skypilot_common.scans import laser_scan_msg
+from skypilot_localization.radar_localizer_node import RadarLocalizerNode
+from std_msgs.msg import Header
+
+from skypilot.grid import load_map
+from skypilot.sim.radar import RadarModel, simulate_scan
+
+pytestmark = pytest.mark.ros
+A = (1.0, 1.0)  # the start cell's centre
+
+
+class Feed:
+    """The map, the attitude, the autopilot's estimate (``estimate``) and scans of the truth (``truth``),
+    all stamped now; ``fixes``: what the localizer published."""
+
+    def __init__(self, graph, sample_map, gap_s: float) -> None:
+        self.grid = load_map(sample_map)
+        graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
+            Parameter("initial_x", value=A[0]), Parameter("initial_y", value=A[1]),
+            Parameter("prior_topic", value="vehicle_pose"), Parameter("prior_after_gap_s", value=gap_s),
+            Parameter("max_speed_m_s", value=1.0)]))
+        self.node = graph.node(f"gap_feed_{int(gap_s * 10)}")
+        self.node.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(
+            occupancy_from_grid(self.grid, Header(frame_id="map")))
+        self.att = self.node.create_publisher(QuaternionStamped, "/skypilot/attitude", SENSOR)
+        self.est = self.node.create_publisher(PoseStamped, "/skypilot/vehicle_pose", SENSOR)
+        self.scan = self.node.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
+        self.fixes: list[PoseWithCovarianceStamped] = []
+        self.node.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.fixes.append, RELIABLE)
+        self.truth, self.estimate, self.scans_on = A, A, True
+        self.rng = np.random.default_rng(7)
+
+    def step(self) -> None:
+        now = self.node.get_clock().now()
+        att = QuaternionStamped()
+        att.header.stamp, att.quaternion.w = now.to_msg(), 1.0
+        self.att.publish(att)
+        est = PoseStamped()
+        est.header.stamp, est.header.frame_id = now.to_msg(), "map"
+        est.pose.position.x, est.pose.position.y, est.pose.orientation.w = *self.estimate, 1.0
+        self.est.publish(est)
+        if self.scans_on:
+            scan = laser_scan_msg(simulate_scan(self.grid, *self.truth, 0.0, RadarModel(noise_std_m=0.02), self.rng))
+            scan.header.stamp = now.to_msg()
+            self.scan.publish(scan)
+
+    def last(self) -> tuple[float, float]:
+        p = self.fixes[-1].pose.pose.position
+        return p.x, p.y
+
+
+def test_while_fixes_flow_an_estimate_off_by_metres_does_not_seed_them(graph, sample_map):
+    feed = Feed(graph, sample_map, gap_s=0.5)
+    feed.estimate = (A[0] + 4.0, A[1] + 3.0)  # the echo of a bad moment, 5 m off
+    assert graph.wait_for(lambda: len(feed.fixes) >= 5, timeout_s=20.0, step=feed.step), "no fix"
+    assert math.dist(feed.last(), A) < 0.1  # seeded from the last fix, not from 5 m off
+
+
+def test_across_a_gap_the_estimate_seeds_the_first_scan(graph, sample_map):
+    feed = Feed(graph, sample_map, gap_s=0.5)
+    assert graph.wait_for(lambda: len(feed.fixes) >= 3, timeout_s=20.0, step=feed.step), "no fix"
+    feed.scans_on = False  # no scan for 1 s while the vehicle moves 1 m east (the estimate follows)
+    b = (A[0] + 1.0, A[1])
+    feed.truth = feed.estimate = b
+    deadline = feed.node.get_clock().now() + rclpy.duration.Duration(seconds=1.0)
+    graph.wait_for(lambda: feed.node.get_clock().now() > deadline, timeout_s=5.0, step=feed.step)
+    feed.scans_on, seen = True, len(feed.fixes)
+    assert graph.wait_for(lambda: len(feed.fixes) > seen, timeout_s=20.0, step=feed.step), "no fix after the gap"
+    assert math.dist(feed.last(), b) < 0.1
