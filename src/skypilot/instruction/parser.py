@@ -7,6 +7,7 @@ import math
 
 from skypilot import regions as R
 from skypilot.instruction.asides import fold_asides
+from skypilot.instruction.clause_corrections import fold_corrections
 from skypilot.instruction.errors import (
     ContradictionError,
     InstructionError,
@@ -91,6 +92,8 @@ def parse_instruction(
     notes += defined
     toks, placed = fold_landmarks(clean, toks, width, height)  # "The pylon stands in column 9. West of the pylon"
     notes += placed
+    toks, corrected = fold_corrections(clean, toks, width, height)  # "Skip columns 2 to 4 - wait, I mean 2 to 5"
+    notes += corrected
     toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
     notes += metres
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes

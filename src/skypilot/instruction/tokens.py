@@ -4,6 +4,7 @@ words ("topleft", "nofly") are split."""
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass
 
 from skypilot.instruction.clause_lists import drop_enumerators
@@ -63,6 +64,18 @@ def _cells_range_before(raw: list[Token], i: int) -> bool:
     return j > 0 and raw[j - 1].text.lower() in _RANGE_NOUNS
 
 
+_DETERMINERS = {"the", "a", "an", "my", "our", "your", "this", "that", "his", "her", "their"}
+
+
+def _pictograph(merged: list[Token], t: Token) -> None:
+    """An emoji after a determiner is the noun it draws ("keep the \U0001f681 clear": read past); anywhere else
+    a pause, as a bullet or a full stop would be ("\U0001f440 search the west half ..., \U0001f3c3 fast pass")."""
+    if unicodedata.category(t.text) == "Mn" or merged and merged[-1].text in _DETERMINERS | {","}:
+        return
+    if merged:
+        merged.append(Token(",", t.start, t.end))
+
+
 def tokenize(text: str) -> list[Token]:
     raw = [Token(m.group(0).lower(), m.start(), m.end()) for m in _TOKEN_RE.finditer(text)]
     merged: list[Token] = []
@@ -72,6 +85,8 @@ def tokenize(text: str) -> list[Token]:
             merged[-1] = Token(prev.text + t.text, prev.start, t.end)  # "2nd" is one word
         elif t.text.endswith("'s") and t.text not in VOCABULARY:
             merged.append(Token(t.text[:-2], t.start, t.end - 2))  # "quadrant II's corner"
+        elif len(t.text) == 1 and unicodedata.category(t.text) in ("So", "Mn"):
+            _pictograph(merged, t)
         else:
             merged.append(t)
     raw = _tens_and_units(_slashed_cells(drop_enumerators(_dots_as_to(merged), Token)))
