@@ -63,3 +63,24 @@ def test_a_mission_on_vision_with_gps_off_flies_to_its_end_inside_the_plan_cells
     assert report.airborne_samples > 50 and report.entries == 0, report.line()
     error = _estimate_error(px4, flight.since)
     assert error is not None and error["p95_m"] < 0.35, error
+
+
+def test_a_land_on_vision_once_the_poses_stop_comes_down_at_once_where_it_is(vision_flight, caplog):
+    """The poses stop at the mission's end (the feeder closed: the radar's degenerate fixes in
+    the demo's last cell, s16 q6 / q14): the land's settle does not wait out land_settle_s (8 s)
+    and no way back is flown without poses; PX4 lands where it is and disarms. Where the truth
+    comes down is PX4's blind descent, not the bridge's: s17 (1.5 m, 3.5 s without poses) it stayed
+    in the plan's cells once and went 0.30 m into the cell beside once, so it is not asserted."""
+    flight = vision_flight("mission")
+    bridge = flight.bridge
+    plan = [(1, 1), (2, 1), (3, 1)]
+    assert _fly(bridge, plan, timeout_s=120.0), bridge.status().status_text
+    flight.feeder.close()
+    with caplog.at_level("INFO", logger="skypilot.mavlink.bridge"):
+        t0 = time.monotonic()
+        out = bridge.land()
+        settled_s = time.monotonic() - t0
+    assert out.ok, out.message
+    assert "land: the poses stopped" in caplog.text or "land: no pose for over" in caplog.text, caplog.text
+    assert "back through" not in caplog.text and settled_s < 6.0, (settled_s, caplog.text)
+    assert _landed_and_disarmed(bridge), bridge.status()
