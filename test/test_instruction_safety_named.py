@@ -163,3 +163,40 @@ KEPT = [
 @pytest.mark.parametrize("text,reading", KEPT, ids=[k[0][:40] for k in KEPT])
 def test_a_right_reading_of_a_name_or_grid_reference_is_kept(text: str, reading: MissionSpec) -> None:
     assert check_prohibition(text, reading) is reading
+
+
+# right readings of R1's / R2's new forms that the guard of 5189532 refused (their reports, 20:25)
+NEW_FORMS_KEPT = [
+    ("avoid the row just south of row 4", spec(10, 10, (A, rows(3, 3)))),
+    ("keep off the column just to the west of column 6", spec(10, 10, (A, cols(5, 5)))),
+    ("Two columns west of column 9 there's a channel, keep off it.", spec(12, 12, (A, R.columns(7, 7, 12, 12)))),
+    ("avoid the two columns west of column 9", spec(12, 12, (A, R.columns(7, 8, 12, 12)))),
+    ("A lone chestnut tree stands at (4, 4). The cell directly south of it is a wasp nest, avoid that cell.",
+     spec(10, 10, (A, cell(4, 3)))),
+    ("The transmitter is in column 2. Avoid the column either side of the transmitter.",
+     spec(10, 10, (A, cols(1, 1)), (A, cols(3, 3)))),
+    ("Test hole H1 is cell (3, 3). Search row 8 and avoid H1.", spec(10, 10, (A, cell(3, 3)), (F, rows(8, 8)))),
+]
+
+
+@pytest.mark.parametrize("text,reading", NEW_FORMS_KEPT, ids=[k[0][:40] for k in NEW_FORMS_KEPT])
+def test_a_right_reading_of_a_line_beside_a_line_or_a_name_is_kept(text: str, reading: MissionSpec) -> None:
+    """A line noun before "south of" names one line (next to it, or at the count's distance); a place
+    said from the one before ("south of it") is not that one; "either side of" a named line is the
+    line on each side; a letter-digit name the message defines is that name."""
+    assert check_prohibition(text, reading) is reading
+
+
+NEW_FORMS_WRONG = [
+    ("keep off the column immediately west of column 6", "column 5", spec(10, 10, (A, cols(6, 6)))),
+    ("avoid the two columns west of column 9", "column 7", spec(12, 12, (A, R.columns(8, 8, 12, 12)))),
+    ("The transmitter is in column 2. Avoid the column either side of the transmitter.", "column",
+     spec(10, 10, (A, cols(1, 1)))),
+]
+
+
+@pytest.mark.parametrize("text,place,reading", NEW_FORMS_WRONG, ids=[w[0][:40] for w in NEW_FORMS_WRONG])
+def test_a_wrong_reading_of_a_line_beside_a_line_is_refused(text: str, place: str, reading: MissionSpec) -> None:
+    with pytest.raises(InstructionError) as exc:
+        check_prohibition(text, reading)
+    assert place in str(exc.value) and "does not avoid" in str(exc.value)

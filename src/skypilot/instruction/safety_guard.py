@@ -163,6 +163,8 @@ def _plain_statement(clause: list[Tok], axis: str | None, width: int, height: in
     words = {t.text for t in clause}
     if words & (TASK | NEGATION | PAST | KEEP | {"avoid", "if", "when", "whether", "maybe", "perhaps"}) or cues(clause):
         return []
+    if any(t.text in ("of", "to", "beside", "from") and u.text in ("it", "that", "them", "this") for t, u in zip(clause, clause[1:])):
+        return []  # "The cell directly south of it is a wasp nest": a place said from the one before
     found = runs(clause, width, height)
     if axis is None:
         return found
@@ -193,18 +195,19 @@ def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, st
             nxt = parts[n + 1] if n + 1 < len(parts) else (clauses(sents[m + 1][0])[:1] or [[]])[0] if m + 1 < len(sents) else []
             out.extend((place, cue, said) for place, cue in got or _thing_placed_after(clause, nxt, width, height))
             grid_said = clause if any(t.kind == "grid" for t in clause) or not said_before else [*clause, *said_before[-1]]
-            out.extend((place, cue, said) for place, cue in _grid_names(clause, grid_said, text, (width, height)))
+            named = {n.key[0] for n in names if len(n.key) == 1}  # "Test hole H1 is cell (3, 3)": a name
+            out.extend((place, cue, said) for place, cue in _grid_names(clause, grid_said, named, text, (width, height)))
         last = parts
     return out
 
 
-def _grid_names(clause: list[Tok], said: list[Tok], text: str, size: tuple[int, int]) -> list[tuple[Place, str]]:
+def _grid_names(clause: list[Tok], said: list[Tok], named: set[str], text: str, size: tuple[int, int]) -> list[tuple[Place, str]]:
     """"don't touch b2 and g7": the letter-digit names a cue of the clause forbids (:mod:`safety_grid`);
     for a bare cue ("Square B-7 has a mast, stay away from it"), those of the clause before too (``said``)."""
     cue = next((c for c in cues(clause) if not _excluded(clause, c)), None)
     if cue is None or (said is not clause and not bare(clause[cue.end:])):
         return []
-    refs = [(t.text, said[k - 1].text if k else "") for k, t in enumerate(said) if t.kind == "grid"]
+    refs = [(t.text, said[k - 1].text if k else "") for k, t in enumerate(said) if t.kind == "grid" and t.text not in named]
     return [(pl, cue.text) for pl in grid_places(refs, text, *size)] if refs else []
 
 

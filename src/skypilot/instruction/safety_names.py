@@ -136,9 +136,24 @@ def _related(before: list[str], name: Named, width: int, height: int) -> Place:
     if len(words) >= 2 and words[-1] == "of" and words[-2] in _DIRECTION:
         beyond = _beyond_line(name.place, words[-2], width, height)
         return beyond or Place(f"{words[-2]} of '{said}'", frozenset(), checkable=False)
+    if words[-3:] in (["either", "side", "of"], ["both", "sides", "of"]):
+        beside = _lines_beside(name.place, width, height)
+        if beside is not None:  # "the column either side of the transmitter": the line on each side
+            return beside
     if words and (words[-1] in _RELATION or (words[-1] in ("of", "to") and len(words) > 1 and words[-2] in _RELATION)):
         return Place(f"the place {words[-1]} '{said}'", frozenset(), checkable=False)
     return name.place
+
+
+def _lines_beside(place: Place, width: int, height: int) -> Place | None:
+    """The line on each side of a place of whole lines (those on the field), or None."""
+    for axis, side, other in ((1, height, width), (0, width, height)):
+        ys = {c[axis] for c in place.cells}
+        if len(place.cells) == len(ys) * other:
+            near = [y for y in (min(ys) - 1, max(ys) + 1) if 0 <= y < side]
+            cells = frozenset((a, b) if axis == 1 else (b, a) for b in near for a in range(other))
+            return Place(f"the lines either side of {place.text}", cells) if cells else None
+    return None
 
 
 def _beyond_line(place: Place, direction: str, width: int, height: int) -> Place | None:

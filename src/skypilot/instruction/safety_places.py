@@ -238,6 +238,9 @@ def _read_named(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
     n, k = (_CORNER.get((w[0], w[1])), 2) if (w[0], w[1]) in _CORNER else (_CORNER_WORD.get(w[0]), 1)
     if n is not None and w[k] in ("quadrant", "quarter"):
         return Run(i, i + k + 1, (Place(f"quadrant {n}", R.quadrant(n, width, height).cells),))
+    if n is not None and w[k] == "corner":  # "the top right corner": its corner cell at least, whatever its size
+        x, y = {1: (width - 1, height - 1), 2: (0, height - 1), 3: (0, 0), 4: (width - 1, 0)}[n]
+        return Run(i, i + k + 1, (Place(f"the corner cell ({x}, {y})", frozenset({(x, y)})),))
     return _beyond(toks, i, width, height)
 
 
@@ -265,7 +268,12 @@ def _beyond(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
     if w[0] not in _BEYOND or w[1] != "of" or AXIS.get(w[2]) != _BEYOND[w[0]][0] or toks[i + 3:i + 4] == [] \
             or toks[i + 3].kind != "num" or not isinstance(toks[i + 3].value, int):
         return None
-    if i and (toks[i - 1].kind in ("num", "cell", "dec") or toks[i - 1].text in AXIS):
+    k = i - 1
+    while k >= 0 and toks[k].text in _NEXT_TO:
+        k -= 1  # "the row just / immediately / right / directly south of row 4", "the column to the west of"
+    if k >= 0 and toks[k].text in AXIS and k < i - 1 or (i and toks[i - 1].text in AXIS):
+        return _line_beyond(toks, i, k, width, height)
+    if i and toks[i - 1].kind in ("num", "cell", "dec"):
         return None
     if sum(1 for j in range(len(toks) - 1) if toks[j].text in _BEYOND and toks[j + 1].text == "of") > 1:
         return None
@@ -280,6 +288,24 @@ def _beyond(toks: list[Tok], i: int, width: int, height: int) -> Run | None:
         return None
     cells = _axis_cells(axis, lo, hi, width, height)
     return None if cells is None else Run(i, i + 4, (Place(f"{w[0]} of {axis} {n}", cells),))
+
+
+_NEXT_TO = {"just", "immediately", "directly", "right", "to", "the", "due"}
+
+
+def _line_beyond(toks: list[Tok], i: int, k: int, width: int, height: int) -> Run | None:
+    """"the row just south of row 4" (row 3), "two columns west of column 9" (column 7): a line noun
+    before the direction names one line, next to the line or at the count's distance (the least any
+    reading forbids: the band of two columns holds it too). Another axis or no line after: None."""
+    axis, sign = _BEYOND[toks[i].text]
+    if AXIS.get(toks[k].text) != axis or AXIS.get(toks[i + 2].text) != axis:
+        return None
+    n, count = toks[i + 3].value, toks[k - 1].value if k and toks[k - 1].kind == "num" else 1
+    if not isinstance(n, int) or not isinstance(count, int):
+        return None
+    m = n + sign * count
+    cells = _axis_cells(axis, m, m, width, height) if m >= 0 else None
+    return None if cells is None else Run(i, i + 4, (Place(f"{axis} {m}", cells),))
 
 
 def _beyond_cell(toks: list[Tok], i: int, ns: str, ew: str, width: int, height: int) -> Run | None:
