@@ -16,6 +16,7 @@ _NEIGHBOURS = {"neighbours", "neighbors", "neighbour", "neighbor"}  # the cells 
 _VAGUE = {"surroundings", "surrounds", "vicinity", "nearby", "environs", "around"}  # how far is not said: refused
 # "the pit spans columns 10 to 19 and rows 0 to 6": one place, so the two ranges cut each other
 _EXTENT_VERBS = {"spans", "span", "spanning", "occupies", "occupy", "occupying", "fills", "fill", "filling"}
+_LINE_WORDS = {"x": {"row", "rows", "y"}, "y": {"column", "columns", "col", "cols", "x"}}  # the other axis's lines
 _CUT_LINKS = {"with", "in", "within", "inside", "of", "between", "from", "by", "for", "where"}
 
 
@@ -120,6 +121,10 @@ class _CutForms(_ReaderBase):
         if link == "where" and t(k + 1) not in ("x", "y", "easting", "northing"):
             return None  # "skip the north half, where row 8 is dangerous": a clause about another place
         other = _lines_axis(inner[0], self.w, self.h)
+        said = t(k + 1) in _LINE_WORDS[axis] or t(k + 1) == "the" and (_VERT if axis == "x" else _HORIZ).get(t(k + 2))
+        whole = len(inner[0].cells) == self.w * self.h and link in ("from", "between") and said
+        if whole:
+            return region, inner[1]  # "column 2 from row 0 to row 11": the line said end to end, never the field
         if link not in ("in", "within", "inside", "of", "where") and other in ("", axis):
             return None  # "rows 2 to 8 above row 5", "column 3 with (4, 4)": no cut of one by the other
         cut = region.cells & inner[0].cells

@@ -15,6 +15,7 @@ _LEX_WORDS = {w for key in _LEX for w in key}  # words of the phrase lexicon (ve
 _THING_NOUNS = {"fire", "wildfire", "blaze", "flood", "spill", "plume", "smoke", "crowd", "cordon", "exclusion", "blast",
                 "pond", "lake", "wood", "forest", "quarry", "pit", "building", "house", "barn", "yard", "village"}
 _OTHER_LINES = {"rows", "columns", "cols"}
+_SAID_TO_BE = {"is", "was", "are", "were", "marks", "mark", "forms", "form", "makes"}  # "X is the border": a predicate
 _EXCEPT_WORDS = {"except", "but", "apart", "save", "excluding", "besides", "minus", "bar", "other"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "half", "quadrant", "strip", "edge", "cells", "area", "zone"}
 
@@ -135,7 +136,8 @@ class _NamedForms(_CutForms):
             a == "edge" and t(j + 1) == "of" and t(j + 2) == "the" and t(j + 3) in ("field", "map", "grid", "area")
         )) and t(j - 1) not in set(_VERT) | set(_HORIZ) | set(_EXTREME) | {"they", "it", "which", "that", "who"} and not (
             a in ("border", "borders") and t(j + 1) in ("the", "on", "onto") and (t(j - 1).isdigit() or t(j - 1) in _LINE_NOUNS)
-        ) and not _thing_border(t(j - 1)):  # "rows 8 and 9 border the airfield": a verb
+        ) and not _thing_border(t(j - 1)) and not (t(j - 1) in ("the", "a") and t(j - 2) in _SAID_TO_BE):  # "rows 8 and 9
+            # border the airfield": a verb; "the river is the border": what a thing is, no place of the field
             # "avoid the border": every edge cell ("the north border" is read as an edge before; "they border" is a verb)
             k = j + 1 + (t(j + 1) == "cells")
             if t(k) == "of" and t(k + 1) == "the" and t(k + 2) in ("field", "map", "grid", "area"):

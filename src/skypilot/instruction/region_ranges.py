@@ -272,10 +272,15 @@ class _RangeForms(_ConditionForms, _AnchorForms):
             return None
         k = j + 1 + (t(j + 1) == "the")
         side = _VERT.get(t(k)) or _HORIZ.get(t(k))
-        k += 1 + (t(k + 1) in ("edge", "side", "end", "border", "boundary"))
+        k += 1 + (t(k + 1) in ("edge", "side", "end", "border", "boundary", "row", "column"))
         if not side or t(k) not in ("to", "and", "through", "until", "till"):
             return None
         axis, n, k2 = self.axis_value(k + 1)
+        opposite = {"north": "south", "south": "north", "east": "west", "west": "east"}[side]
+        k3 = k + 2 + (t(k + 1) == "the")
+        if t(k + 1) in ("the", *_VERT, *_HORIZ) and (_VERT.get(t(k3 - 1)) or _HORIZ.get(t(k3 - 1))) == opposite:
+            k3 += t(k3) in ("edge", "side", "end", "border", "boundary", "row", "column")  # "from the bottom row to the top row"
+            return R.whole(self.w, self.h), k3
         if n is None or axis != ("y" if side in ("north", "south") else "x"):
             return None
         far = (self.h if axis == "y" else self.w) - 1
