@@ -137,6 +137,10 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
             near = self._within(k) if k > j else None
             if near is not None:
                 return near
+            around = self.read(k + 1) if k > j and self.tok(k) in ("around", "round", "surrounding", "near", "about") else None
+            if around is not None and self.tok(around[1]) not in ("by", "within", "to", "up", "out", "for"):  # "... by one cell"
+                raise RegionError(f"how far is '{self.tok(j)} {self.tok(k)}'? say e.g. 'the 3 by 3 block around (4, 4)' "
+                                  "or '(4, 4) and one cell around it'")  # never the place alone
             if self.tok(k) in ("from", "between") and self.cell(k + 1):  # "everything between (1,1) and (3,3)"
                 boxed = self._read_explicit(k)
                 if isinstance(boxed, tuple):
