@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 
 import pytest
+from region_kinds import kinds
 
 from skypilot import regions as R
 from skypilot.bench.reading import make_reader
@@ -20,11 +21,7 @@ READ = make_reader("rules")  # the default reader, safety guard included
 
 
 def _kinds(text: str) -> dict[K, frozenset]:
-    out: dict[K, set] = {}
-    for c, k in READ(text, W, H).effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return {k: frozenset(v) for k, v in out.items()}
+    return kinds(text, W, H, READ)
 
 
 def _box(x0: int, x1: int, y0: int, y1: int) -> frozenset:

@@ -7,6 +7,7 @@ row to the top row" flew column 1 and the two edge rows."""
 from __future__ import annotations
 
 import pytest
+from region_kinds import kinds
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError, parse_instruction
@@ -16,11 +17,7 @@ W = H = 12
 
 
 def _kinds(text: str) -> dict[K, frozenset]:
-    out: dict[K, set] = {}
-    for c, k in parse_instruction(text, W, H).effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return {k: frozenset(v) for k, v in out.items()}
+    return kinds(text, W, H)
 
 
 @pytest.mark.parametrize("text,kind,cells", [

@@ -7,20 +7,16 @@ Each was refused ("which row?") or read as a band of lines before."""
 from __future__ import annotations
 
 import pytest
+from region_kinds import kinds
 
 from skypilot import regions as R
-from skypilot.instruction import parse_instruction
 from skypilot.mission import DirectiveKind as K
 
 W = H = 20
 
 
 def _kinds(text: str) -> dict[K, frozenset]:
-    out: dict[K, set] = {}
-    for c, k in parse_instruction(text, W, H).effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return {k: frozenset(v) for k, v in out.items()}
+    return kinds(text, W, H)
 
 
 def _rows(a: int, b: int) -> frozenset:

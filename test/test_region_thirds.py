@@ -6,6 +6,7 @@ middle third of the columns" was refused ("which column?")."""
 from __future__ import annotations
 
 import pytest
+from region_kinds import kinds
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError, parse_instruction
@@ -14,12 +15,8 @@ from skypilot.mission import DirectiveKind as K
 W, H = 30, 12
 
 
-def _kinds(text: str, w: int = W, h: int = H) -> dict[K, frozenset]:
-    out: dict[K, set] = {}
-    for c, k in parse_instruction(text, w, h).effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return {k: frozenset(v) for k, v in out.items()}
+def _kinds(text: str) -> dict[K, frozenset]:
+    return kinds(text, W, H)
 
 
 @pytest.mark.parametrize("text,kind,cells", [

@@ -6,20 +6,16 @@ first were refused ("which row?") and "skip rows from 5 up to 8" skipped rows 5 
 from __future__ import annotations
 
 import pytest
+from region_kinds import kinds
 
 from skypilot import regions as R
-from skypilot.instruction import parse_instruction
 from skypilot.mission import DirectiveKind as K
 
 W, H = 10, 20
 
 
 def _kinds(text: str) -> dict[K, frozenset]:
-    out: dict[K, set] = {}
-    for c, k in parse_instruction(text, W, H).effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return {k: frozenset(v) for k, v in out.items()}
+    return kinds(text, W, H)
 
 
 @pytest.mark.parametrize("text,kind,axis,lo,hi", [
