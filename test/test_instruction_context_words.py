@@ -78,3 +78,17 @@ def test_that_quarter_stands_for_the_place_before(text: str, kind: str, cells: s
 def test_a_pronoun_with_no_place_before_it_is_refused(text: str) -> None:
     with pytest.raises(InstructionError, match="which place does it stand for"):
         parse_instruction(text, 10, 10)  # read as "focus the whole field" before
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("The top three rows are forest canopy, too tall to fly through. Avoid.", {"avoid": _row(7) | _row(8) | _row(9)}),
+    ("Column 4 is scaffolding, far too high to fly over. Keep out.", {"avoid": _col(4)}),
+    ("Row 6 has a crane too tall to fly over, avoid row 6.", {"avoid": _row(6)}),
+    ("The bottom row is too steep to cross on foot; give it a careful look.", {"focus": _row(0)}),
+])
+def test_too_high_to_fly_over_is_a_reason_not_a_task(text: str, want: dict[str, set[tuple[int, int]]]) -> None:
+    assert _kinds(text) == want  # "fly over" / "cross" read as a task of its own before: refused
+
+
+def test_too_dangerous_to_enter_still_forbids() -> None:
+    assert _kinds("Row 8 is too dangerous to enter.") == {"avoid": _row(8)}

@@ -265,6 +265,23 @@ def _polite(toks: list[Token], i: int) -> int:
     return 0
 
 
+def _too_to(toks: list[Token], i: int, items: list[Item]) -> int:
+    """"too tall to fly through", "too boggy to walk on": what cannot be done there is a reason, no task; its words
+    read past (an adjective of ours is read as before: "too dangerous to enter" forbids); or 0."""
+    said = _lexed(toks, i + 1) if i + 1 < len(toks) else None
+    if toks[i].text != "too" or _word(toks, i + 2) != "to" or not toks[i + 1].is_word or (
+            said is not None and said[0][0] is It.CUE):
+        return 0
+    found = _lexed(toks, i + 3)
+    if found is None or found[0][0] is not It.CUE or found[0][1] not in (Cat.MOVE, Cat.TRANSIT, Cat.SEARCH):
+        return 0
+    end = i + 3 + found[1]
+    while _word(toks, end) in ("through", "over", "into", "in", "on", "across", "it", "there"):
+        end += 1
+    items.extend(Item(It.UNKNOWN, toks[j].text, j, j + 1) for j in range(i, end))
+    return end
+
+
 def _done_by_a_thing(toks: list[Token], i: int, items: list[Item]) -> int:
     """A verb in -ing right after a thing that opens its sentence, a search word that names the job before
     a colon (see the module), or a verb of flying after "being" (the progressive passive: what others do
@@ -376,7 +393,7 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if toks[i].text == "be" and _others_will_be(toks, i):
         return i + 1  # "the horses will be in the paddock": where they will be, not "fly in"
     found = (_otherwise(toks, i, items) or _leave_to_fly(toks, i, items) or _said_of_someone(toks, i, items)
-             or _polite(toks, i) or _done_by_a_thing(toks, i, items))
+             or _polite(toks, i) or _done_by_a_thing(toks, i, items) or _too_to(toks, i, items))
     if found:
         return found
     if toks[i].text == "close" and _word(toks, i - 1) in ("very", "really", "extra") and _word(toks, i + 1) in _ENDS:
