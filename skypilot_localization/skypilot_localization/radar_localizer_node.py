@@ -296,11 +296,17 @@ class RadarLocalizerNode(Node):
         """Where the scan of instant ``t`` should find the vehicle, and whether that is the
         autopilot's estimate of the same instant (else: predicted from the last radar fix, or
         from ``prior`` before the first)."""
-        gap = self.prior_after_gap_s <= 0 or self.motion.since(t) > self.prior_after_gap_s
+        always = self.prior_after_gap_s <= 0
+        gap = always or self.motion.since(t) > self.prior_after_gap_s
         with self._stamped_lock:
             at = self.track.at(t) if self.track is not None and gap else None
-        if at is not None:
+        if at is not None and always:
             return at, True
+        # across a gap: the estimate seeds the fit only where the vehicle can be since the last fix,
+        # and the fix is judged against that fix (SIH s17 s10: PX4's estimate 20 m off at the
+        # landing, every true fix was refused as far from it)
+        if at is not None and math.dist(at, self.motion.predict(t)) <= self.motion.allowed_jump(t):
+            return at, False
         if not self.motion.known:
             self.motion.reset(*prior)
         return self.motion.predict(t), False

@@ -84,3 +84,17 @@ def test_across_a_gap_the_estimate_seeds_the_first_scan(graph, sample_map):
     feed.scans_on, seen = True, len(feed.fixes)
     assert graph.wait_for(lambda: len(feed.fixes) > seen, timeout_s=20.0, step=feed.step), "no fix after the gap"
     assert math.dist(feed.last(), b) < 0.1
+
+
+def test_across_a_gap_an_estimate_the_vehicle_cannot_have_reached_seeds_nothing(graph, sample_map):
+    # SIH s17 s10: at the landing PX4's estimate went 20 m off; every true fix was refused as
+    # "20.94 m from the autopilot's estimate", and the localizer never came back
+    feed = Feed(graph, sample_map, gap_s=0.5)
+    assert graph.wait_for(lambda: len(feed.fixes) >= 3, timeout_s=20.0, step=feed.step), "no fix"
+    feed.scans_on = False
+    feed.estimate = (A[0] + 15.0, A[1] + 12.0)  # 19 m off; the vehicle has not moved
+    deadline = feed.node.get_clock().now() + rclpy.duration.Duration(seconds=1.0)
+    graph.wait_for(lambda: feed.node.get_clock().now() > deadline, timeout_s=5.0, step=feed.step)
+    feed.scans_on, seen = True, len(feed.fixes)
+    assert graph.wait_for(lambda: len(feed.fixes) >= seen + 3, timeout_s=20.0, step=feed.step), "true fixes refused"
+    assert math.dist(feed.last(), A) < 0.1
