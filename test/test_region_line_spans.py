@@ -54,3 +54,16 @@ def test_the_field_border_said_as_a_place_is_still_the_border() -> None:
     border = frozenset(c for c in R.whole(W, H).cells if c[0] in (0, W - 1) or c[1] in (0, H - 1))
     assert _kinds("avoid the border") == {K.AVOID: border}
     assert _kinds("The hedge is the boundary; skip columns 0 and 1") == {K.SKIP: R.columns(0, 1, W, H).cells}
+
+
+@pytest.mark.parametrize("text,kind,cells", [
+    ("Avoid column 9 and both neighbours.", K.AVOID, R.columns(8, 10, W, H).cells),
+    ("skip row 4 and both its neighbours", K.SKIP, R.rows(3, 5, W, H).cells),
+])
+def test_a_line_and_both_its_neighbours_are_the_lines_either_side_too(text: str, kind: K, cells: frozenset) -> None:
+    assert _kinds(text) == {kind: cells}
+
+
+def test_both_neighbours_of_a_cell_are_refused() -> None:
+    with pytest.raises(InstructionError, match="which two neighbours"):
+        parse_instruction("avoid (3, 3) and both neighbours", W, H)

@@ -31,6 +31,8 @@ class _CutForms(_ReaderBase):
             return None
         j = k + 1 + (t(k) == "together" and t(k + 1) == "with")
         j += t(j) == "all"
+        both = t(j) == "both"  # "column 9 and both (its) neighbours": a line's two neighbours, the lines either side
+        j += both
         j += t(j) in ("its", "their", "the", "a")
         j += t(j) in ("immediate", "direct", "nearest", "closest", "adjacent", "surrounding", "neighbouring", "neighboring")
         vague = t(j) in _VAGUE or (t(j) in ("bit", "ring", "area", "zone", "space") and t(j + 1) in ("around", "round"))
@@ -38,6 +40,8 @@ class _CutForms(_ReaderBase):
             raise RegionError(f"how far around {region.name}? say e.g. '{region.name} and one cell around it'")
         if t(j) not in _NEIGHBOURS:
             return None
+        if both and not _lines_axis(region, self.w, self.h):  # a cell has more than two
+            raise RegionError(f"which two neighbours of {region.name}? say e.g. '{region.name} and one cell around it'")
         return R.grow(region, 1, self.w, self.h), j + 1
 
     def _pronoun_neighbours(self, j: int) -> tuple[Region, int] | _Pass:
