@@ -9,7 +9,7 @@ thing is said again by name ("the pylon", "the barn's column", "the gate's row")
 after a side word and "of" ("north of it", "either side of it") where one landmark alone is placed,
 the mention is replaced by the place's words and the landmark's own clause is folded away (a note
 says each): it said where a thing is, to place what follows. A thing never said again, one placed
-twice, or a clause holding an order, negation or hazard word is left as it was (the reader then
+twice, one placed at several places and then used with "of" ("east of it": of which?), or a clause holding an order, negation or hazard word is left as it was (the reader then
 reads or refuses it as before); so is "the barn's row" where the barn was placed by a column."""
 
 from __future__ import annotations
@@ -46,6 +46,8 @@ def fold_landmarks(clean: str, toks: list[Token], width: int, height: int) -> tu
     i = 0
     while i < len(toks):
         m, n = _mention(toks, i, marks)
+        if m is not None and i >= 1 and toks[i - 1].text == "of" and _several(m):
+            m = None  # "east of" a thing placed at two places: east of which? Left to the reader, which refuses
         if m is None:
             out.append(toks[i])
             i += 1
@@ -59,6 +61,16 @@ def fold_landmarks(clean: str, toks: list[Token], width: int, height: int) -> tu
     notes[:0] = [f"'{_said(clean, toks[a:b])}' read as where a thing is, to place what follows" for a, b in folds]
     kept = [t for t, tok in zip(out, _origin(toks, out), strict=True) if not any(a <= tok < b for a, b in folds)]
     return (kept, notes) if folds else (toks, [])
+
+
+def _several(m: _Mark) -> bool:
+    """The thing was placed at more than one place ("at (4, 4) and (5, 5)", "in rows 2, 5")."""
+    words, depth = [w.text for w in m.defn.places], 0
+    for k, t in enumerate(words):
+        depth += (t == "(") - (t == ")")  # the comma inside "(10, 10)" joins nothing
+        if depth == 0 and (t in {"and", "or", "&"} or (t == "," and words[k + 1:k + 2] == ["("])):
+            return True
+    return False
 
 
 def _said(clean: str, words: tuple[Token, ...] | list[Token]) -> str:
