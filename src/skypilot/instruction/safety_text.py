@@ -70,10 +70,11 @@ _CLAUSE_WORDS = {"but", "then", "while", "whereas", "although", "though", "becau
 EXCEPTION = re.compile(
     r"\b(?:except\w*|exclud\w*|apart|other than|save|besides|aside|minus|without|(?<=\w )(?<!the )(?<!a )(?<!please )(?<!must )(?<!to )(?<!then )(?<!and )bar|but (?:not|for|leave)|unless|"
     r"not including|leaving out|opposite|mirror\w*)\b")
-# a numbering said, a correction or a lifting anywhere in the text: the guard demands nothing
+# a numbering said, a correction or a lifting anywhere in the text: the guard demands nothing ("being cleared",
+# "not (yet) cleared" say the hazard is still there: no lifting)
 TEXT_DOUBT = re.compile(
     r"\b(?:numbered|numbering|counting|counted|based|index\w*|i mean|make that|correction|actually|scratch|meant|"
-    r"instead|wait|oops|undo|no longer|any ?more|lift\w*|cleared|reopen\w*|re open\w*|now open|allowed again|"
+    r"instead|wait|oops|undo|no longer|any ?more|lift\w*|(?<!being )(?<!not )(?<!yet )(?<!never )cleared(?! yet)|reopen\w*|re open\w*|now open|allowed again|"
     r"no,? sorry|sorry,? no|hang on|hold on)\b")
 PLACE_WORDS = {"row", "rows", "column", "columns", "col", "cols", "quadrant", "quadrants", "cell", "cells", "and",
                 "or", "the", "&", "both", "too", "as", "well", "square", "squares", "also", "plus"}
