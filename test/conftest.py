@@ -69,22 +69,17 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 # workers on this 2-core machine). pytest-xdist's loadfile hands out files in collection order,
 # and alphabetically the heaviest (test_train*.py) came last, so one worker ran them alone at the
 # end; heaviest first evens the workers out (a simulation of the measured run: 276 -> 238 s).
-# Raised where clean clone cc27 (2026-12-24) showed a file's slowest tests alone above its figure
-# (test_mission_e2e was 15 for 131 s; 60 once the start-cell check stopped waiting 90 s).
 # Only the order matters; a file not listed keeps its place after these.
 FILE_SECONDS = {
-    "test/ros/test_coverage_action.py": 90, "test/test_train.py": 70, "test/ros/test_mission_e2e.py": 60,
-    "test/ros/test_mission_unmapped.py": 41, "test/ros/test_regress_replay.py": 39, "test/test_bridge_flight.py": 37,
-    "test/test_lint.py": 32, "test/test_bridge_reanchor.py": 27, "test/test_hostile_mavlink.py": 26,
-    "test/test_llm_constrained.py": 26, "test/test_hostile_cli.py": 25, "test/test_px4_recording.py": 25,
-    "test/bags/demo_mission/metadata.yaml": 23, "test/test_mavlink_offboard.py": 23,
-    "test/test_train_distributed.py": 23, "test/test_bridge_vision_landing.py": 21,
-    "test/test_land_from_a_stop.py": 21, "test/test_bench_table1.py": 20, "test/test_llm_planner_bench.py": 20,
-    "test/test_collect.py": 20, "test/test_bridge_races.py": 19, "test/ros/test_hostile_planner.py": 18,
-    "test/test_dr_budget.py": 17, "test/test_instruction_safety_sweep.py": 17,
-    "test/ros/test_live_view_browser.py": 16, "test/test_bridge_state.py": 16, "test/test_bridge_node.py": 15,
-    "test/ros/test_live_view.py": 15, "test/test_llm_constrained_qwen.py": 14, "test/test_planners.py": 13,
-    "test/test_regress.py": 13, "test/test_mavlink_mission.py": 11, "test/test_llm_tokenizer.py": 11,
+    "test/test_train.py": 70, "test/ros/test_regress_replay.py": 39, "test/ros/test_coverage_action.py": 33,
+    "test/test_lint.py": 30, "test/test_bridge_reanchor.py": 27, "test/test_hostile_mavlink.py": 26,
+    "test/test_llm_constrained.py": 26, "test/test_hostile_cli.py": 25, "test/bags/demo_mission/metadata.yaml": 23,
+    "test/test_mavlink_offboard.py": 23, "test/test_train_distributed.py": 23, "test/test_bench_table1.py": 20,
+    "test/test_llm_planner_bench.py": 20, "test/test_bridge_races.py": 19, "test/ros/test_hostile_planner.py": 18,
+    "test/test_dr_budget.py": 17, "test/test_bridge_node.py": 15, "test/test_collect.py": 15,
+    "test/ros/test_mission_e2e.py": 15, "test/test_llm_constrained_qwen.py": 14, "test/ros/test_mission_unmapped.py": 14,
+    "test/test_planners.py": 13, "test/test_regress.py": 13, "test/test_mavlink_mission.py": 11,
+    "test/test_llm_tokenizer.py": 11, "test/ros/test_live_view_browser.py": 16, "test/ros/test_live_view.py": 15,
 }
 
 
