@@ -77,7 +77,7 @@ from skypilot_bringup.os_priority import DEFAULT_PRIORITY, Priority
 # (skypilot bench table1's, about 0.1-0.15 s). Planners without the parameter (llm) ignore it.
 DEMO_SEARCH_NODES = 40_000
 
-__all__ = ["DEMO_SEARCH_NODES", "MissionReport", "main", "run_mission"]
+__all__ = ["DEMO_SEARCH_NODES", "MissionReport", "default_flight_priority", "main", "run_mission"]
 
 
 @dataclass
@@ -102,7 +102,7 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
                 record: str = "mcap", unmapped: Sequence[Cell] = (),
                 namespace: str = DEFAULT_NAMESPACE, search_nodes: int = DEMO_SEARCH_NODES,
                 autopilot: str = "", link_mode: str = "offboard", view: str = "",
-                vision: bool | str = False, flight_priority: str = DEFAULT_PRIORITY) -> MissionReport:
+                vision: bool | str = False, flight_priority: str | None = None) -> MissionReport:
     """Fly the mission; ``autopilot`` (a MAVLink URL, e.g. udpin:0.0.0.0:14540) flies an
     external one (PX4 SITL or hardware, in real time: ``time_scale`` must be 1) whose home is
     the centre of the start cell, instead of starting the simulated vehicle. ``view`` "live":
@@ -112,13 +112,14 @@ def run_mission(map_yaml: str, start: Cell, instruction: str, time_scale: float,
     flies on the radar localizer's pose (external vision), and the report counts collisions and
     no-fly entries by that truth. ``vision`` "auto": that wiring, and the bridge sends the poses
     only if PX4 fuses them (its EKF2_EV_CTRL); True / "on": always; False / "off": none.
-    ``flight_priority``: what the flight process asks the OS for (``os_priority``: off, nice:N, rr:N)."""
+    ``flight_priority``: what the flight process asks the OS for (``os_priority``: off, nice:N, rr:N;
+    None: ``default_flight_priority(autopilot)``)."""
     mode = ("on" if vision else "off") if isinstance(vision, bool) else vision
     wired = mode != "off"
     s = MissionSettings(map_yaml, start, instruction, time_scale, speed, timeout_s, out_dir, no_fly, quiet,
                         planner, model_dir, record, unmapped, namespace, search_nodes, autopilot, link_mode, view,
                         wired, _free_udp_port() if wired and not autopilot else 0, mode if wired else "on",
-                        Priority.parse(flight_priority))
+                        Priority.parse(flight_priority or default_flight_priority(autopilot)))
     grid, world = _field(s)
     start_xy = grid.cell_center(start)
     if autopilot and time_scale != 1.0:
@@ -318,12 +319,20 @@ def _flew_on(vision: dict) -> str:
     return f"its own position estimate, no external vision ({reason})"
 
 
+def default_flight_priority(autopilot: str) -> str:
+    """What the flight process asks for unless told: nice:-10 beside a real autopilot; off beside the
+    simulated PX4, which runs in the demo's own process: a flight process ranked above it starved the
+    stand-in autopilot (its setpoint stream fell to 16.5-17 Hz and its 1 s offboard-loss failsafe ended 2 of
+    4 demos at load 1.4; off: 19.7 Hz, complete)."""
+    return DEFAULT_PRIORITY if autopilot else "off"
+
+
 # what a fleet flight cannot take from this demo's options (a bad combination, refused in one line)
 _SINGLE_DRONE_ONLY = {"autopilot": "", "unmapped": "", "link_mode": "offboard", "start": "0,0", "vision": None}
 # what the fleet demo sets itself (said, then not used)
 _FLEET_IGNORES = {"time_scale": None, "speed": 2.0, "planner": "mission", "model_dir": "", "timeout": None,
                   "record": "mcap", "search_nodes": DEMO_SEARCH_NODES, "view": False, "view_hold": False,
-                  "namespace": DEFAULT_NAMESPACE, "flight_priority": DEFAULT_PRIORITY}
+                  "namespace": DEFAULT_NAMESPACE, "flight_priority": None}
 
 
 def _fleet(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
@@ -381,10 +390,11 @@ def _parser() -> argparse.ArgumentParser:
                         help="run the live view: the console page and Foxglove (URLs printed; docs/live_view.md)")
     parser.add_argument("--view-hold", action="store_true",
                         help="with --view: keep the graph and the console up after the mission until Ctrl-C")
-    parser.add_argument("--flight-priority", default=DEFAULT_PRIORITY,
+    parser.add_argument("--flight-priority", default=None,
                         help=f"what the flight process (radar, localizer, bridge) asks the OS for, so that its "
                              f"poses reach PX4 within EKF2's 200 ms on a busy machine: nice:N (N added to its nice "
-                             f"value; its own session's CPU group too), rr:N (SCHED_RR), off (default {DEFAULT_PRIORITY}; "
+                             f"value; its own session's CPU group too), rr:N (SCHED_RR), off (default {DEFAULT_PRIORITY} with "
+                             f"--autopilot, off with the simulated PX4, which runs in this process; "
                              f"needs CAP_SYS_NICE, else one WARN and it flies at the priority it has)")
     parser.add_argument("--namespace", default=DEFAULT_NAMESPACE,
                         help="the graph's ROS namespace (topics /NAMESPACE/...; default skypilot)")
@@ -426,7 +436,7 @@ def _checked(parser: argparse.ArgumentParser, args: argparse.Namespace) -> _Opti
     timeout_s = args.timeout if args.timeout is not None else (900.0 if args.autopilot else 240.0)
     vision = args.vision or ("auto" if args.autopilot else "off")
     try:
-        Priority.parse(args.flight_priority)
+        Priority.parse(args.flight_priority or DEFAULT_PRIORITY)
     except SkypilotError as exc:
         parser.error(f"--flight-priority: {exc}")
     return _Options((start[0], start[1]), list(unmapped), time_scale, timeout_s, vision)
