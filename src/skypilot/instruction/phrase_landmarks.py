@@ -18,6 +18,7 @@ from dataclasses import dataclass, replace
 
 from skypilot.instruction.lexicon import VOCABULARY
 from skypilot.instruction.phrase_names import _clause_end, _Def, _orders_in, _places_end
+from skypilot.instruction.phrase_names import _clause_starts as _starts
 from skypilot.instruction.tokens import Token
 
 _THERE = {"there's", "theres"}
@@ -26,7 +27,6 @@ _BE = {"is", "stands", "sits", "lies", "stand", "sit", "lie", "'s", "are"}
 _AT = {"in", "on", "at"}
 _SIDES = {"north", "south", "east", "west", "side", "sides", "left", "right", "above", "below"}
 _LINES = {"row": "row", "column": "column", "col": "column"}
-_ENDS_HERE = {".", ";", "!", "?", "\n", ",", ":"}
 
 
 @dataclass(frozen=True)
@@ -81,10 +81,6 @@ def _origin(toks: list[Token], out: list[Token]) -> list[int]:
     """The index in ``toks`` each token of ``out`` came from (a replaced mention: -1, never folded)."""
     at = {id(t): k for k, t in enumerate(toks)}
     return [at.get(id(t), -1) for t in out]
-
-
-def _starts(toks: list[Token]) -> list[int]:
-    return [i for i in range(len(toks)) if i == 0 or toks[i - 1].text in _ENDS_HERE]
 
 
 def _landmark(toks: list[Token], s: int, width: int, height: int) -> _Mark | None:

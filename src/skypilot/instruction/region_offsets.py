@@ -12,12 +12,12 @@ west of column 9 are muddy") it is the band of that many lines next to the line,
 from __future__ import annotations
 
 from skypilot import regions as R
+from skypilot.instruction.lexicon_marks import CLAUSE_ENDS
 from skypilot.instruction.region_base import _ReaderBase
 from skypilot.instruction.region_words import _BARE_RELATIVE, _RELATIVE
 from skypilot.regions import Region, RegionError
 
 _CLOSE = {"just", "immediately", "directly", "right", "straight"}  # "the row just south of row 4": the next one
-_CLAUSE_OPENS = {"", ".", ";", ":", "!", "?", "\n", ","}
 _WHAT_LIES = {"there", "there's", "theres", "is", "lies", "runs", "stands", "sits", "you", "we", ",", "has"}
 
 
@@ -65,4 +65,4 @@ class _OffsetForms(_ReaderBase):
         """Whether the count at ``at`` is a distance: no article before it, at a clause's opening,
         and what lies there said after the line ending at ``end``."""
         t = self.tok
-        return t(at - 1) in _CLAUSE_OPENS and t(end) in _WHAT_LIES and not (t(end) == "," and t(end + 1) == "and")
+        return t(at - 1) in CLAUSE_ENDS and t(end) in _WHAT_LIES and not (t(end) == "," and t(end + 1) == "and")
