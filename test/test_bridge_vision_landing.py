@@ -52,6 +52,13 @@ class TruthPoses:
         self.thread.join(2.0)
 
 
+def _still(poses: TruthPoses) -> bool:
+    """The vehicle moved under 2 cm in 0.3 s."""
+    before = poses.enu()
+    time.sleep(0.3)
+    return math.dist(before, poses.enu()) < 0.02
+
+
 def fly_and_land(link_mode: str, every: int, caplog) -> tuple[float, float]:
     """Fly PLAN on TruthPoses(every), land in POOR; return where the vehicle came down (ENU)."""
     lat, lon = FIELD.enu_to_geo(1.0, 1.0)  # home at cell (0, 0)'s centre
@@ -68,6 +75,9 @@ def fly_and_land(link_mode: str, every: int, caplog) -> tuple[float, float]:
         assert bridge.start().ok
         assert wait_until(lambda: bridge.status().cells_reached == len(PLAN), 60.0), bridge.status()
         assert wait_until(lambda: FIELD.enu_to_cell(*poses.enu()) == POOR and bridge.vision.uncertain > 3, 20.0)
+        # land from a hover: the simulated vehicle reaches its speed in one step, and a land
+        # commanded in that step carried it 8 m on (at 4 m/s, 1 m/s^2 of braking: CI, stop 33)
+        assert wait_until(lambda: _still(poses), 20.0)
         with caplog.at_level(logging.INFO, logger="skypilot.mavlink.bridge"):
             out = bridge.land()
         assert out.ok, out.message

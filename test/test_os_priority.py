@@ -42,12 +42,22 @@ def _raised(conn, text: str, uid: int | None) -> None:
     t = threading.Thread(target=lambda: seen.append(_thread_nice(threading.get_native_id())))
     t.start()
     t.join()
-    with open("/proc/self/autogroup") as f:
-        group = f.read().split()[-1]
-    conn.send((outcome, _thread_nice(threading.get_native_id()), seen[0], os.getsid(0) == os.getpid(), int(group)))
+    conn.send((outcome, _thread_nice(threading.get_native_id()), seen[0], os.getsid(0) == os.getpid(),
+               _autogroup_nice()))
 
 
-def _run(text: str, uid: int | None = None) -> tuple[Outcome, int, int, bool, int]:
+def _autogroup_nice() -> int | None:
+    """The nice of this process's autogroup ("/autogroup-879 nice 0"); None where the kernel
+    shows none (CI's kernel: the file reads empty)."""
+    try:
+        with open("/proc/self/autogroup") as f:
+            words = f.read().split()
+    except OSError:
+        return None
+    return int(words[-1]) if words and words[-1].lstrip("-").isdigit() else None
+
+
+def _run(text: str, uid: int | None = None) -> tuple[Outcome, int, int, bool, int | None]:
     ctx = multiprocessing.get_context("spawn")
     ours, theirs = ctx.Pipe()
     child = ctx.Process(target=_raised, args=(theirs, text, uid))

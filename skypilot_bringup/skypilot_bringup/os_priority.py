@@ -102,5 +102,8 @@ def _own_autogroup(nice: int) -> str:
         return ""
     if os.getsid(0) != os.getpid():
         os.setsid()
-    Path("/proc/self/autogroup").write_text(f"{nice}\n")
+    try:
+        Path("/proc/self/autogroup").write_text(f"{nice}\n")
+    except OSError as err:  # e.g. a container's kernel that shows no autogroup: the nice alone counts
+        return f", no CPU group of its own ({err.strerror or err})"
     return f", its own session's CPU group at nice {nice}"
