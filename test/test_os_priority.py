@@ -6,9 +6,11 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import resource
 import threading
 
 import pytest
+from os_caps import CAP_SETUID, can_raise_priority, has_capability
 from skypilot_bringup.os_priority import AUTOGROUP_ENABLED, Outcome, Priority, apply
 
 from skypilot.errors import RefusedInputError
@@ -68,10 +70,23 @@ def _run(text: str, uid: int | None = None) -> tuple[Outcome, int, int, bool, in
     return result
 
 
-needs_root = pytest.mark.skipif(os.geteuid() != 0, reason="raising a priority needs CAP_SYS_NICE (root here)")
+needs_cap_sys_nice = pytest.mark.skipif(not can_raise_priority(), reason="raising a priority needs CAP_SYS_NICE, which this "
+                                "process lacks (a container's root may: Docker's default capabilities)")
 
 
-@needs_root
+def _refused_uid() -> int | None:
+    """A uid whose raise the OS refuses: nobody's where this process may raise one and drop to it,
+    None (stay) where it already may not; skip where neither holds."""
+    if not can_raise_priority():
+        if resource.getrlimit(resource.RLIMIT_NICE)[0] or resource.getrlimit(resource.RLIMIT_RTPRIO)[0]:
+            pytest.skip("RLIMIT_NICE / RLIMIT_RTPRIO let this user raise its priority without CAP_SYS_NICE")
+        return None
+    if not has_capability(CAP_SETUID):
+        pytest.skip("cannot drop to an unprivileged uid (no CAP_SETUID) to be refused")
+    return 65534  # nobody: no CAP_SYS_NICE
+
+
+@needs_cap_sys_nice
 def test_a_raised_nice_covers_the_threads_started_after_it_and_its_own_cpu_group():
     start = os.getpriority(os.PRIO_PROCESS, 0)
     outcome, main_nice, thread_nice, leader, group_nice = _run("nice:-10")
@@ -90,12 +105,12 @@ def test_off_asks_nothing():
     assert outcome.granted and main_nice == thread_nice == start and not leader
 
 
-@needs_root
 def test_where_the_os_refuses_one_warn_names_cap_sys_nice_and_the_flight_goes_on():
     start = os.getpriority(os.PRIO_PROCESS, 0)
-    outcome, main_nice, thread_nice, _leader, _group = _run("nice:-10", uid=65534)  # nobody: no CAP_SYS_NICE
+    uid = _refused_uid()
+    outcome, main_nice, thread_nice, _leader, _group = _run("nice:-10", uid=uid)
     assert not outcome.granted and main_nice == thread_nice == start
     assert outcome.line.startswith("WARN flight process: the OS refused nice -10 (needs CAP_SYS_NICE")
     assert "Nice=-10" in outcome.line and "--flight-priority off" in outcome.line and "\n" not in outcome.line
-    outcome, *_ = _run("rr:10", uid=65534)
+    outcome, *_ = _run("rr:10", uid=uid)
     assert not outcome.granted and "refused SCHED_RR 10" in outcome.line

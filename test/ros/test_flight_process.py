@@ -14,6 +14,7 @@ import pytest
 import rclpy
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, QuaternionStamped
 from nav_msgs.msg import OccupancyGrid
+from os_caps import can_raise_priority
 from sensor_msgs.msg import LaserScan
 from skypilot_bringup.flight_process import FlightProcess, FlightProcessError, FlightSpec
 from skypilot_bringup.os_priority import AUTOGROUP_ENABLED, Priority
@@ -98,7 +99,7 @@ def test_a_bad_setting_refuses_the_start_in_one_line_naming_it(sample_map):
     assert "\n" not in str(err.value)
 
 
-@pytest.mark.skipif(os.geteuid() != 0, reason="raising a priority needs CAP_SYS_NICE (root here)")
+@pytest.mark.skipif(not can_raise_priority(), reason="raising a priority needs CAP_SYS_NICE (a container's root may lack it)")
 def test_every_thread_of_the_flight_process_runs_at_the_priority_it_asked_for(sample_map):
     start = os.getpriority(os.PRIO_PROCESS, 0)
     sensors = FlightProcess.start(_spec(sample_map, Priority("nice", -10)))
