@@ -10,7 +10,7 @@ from skypilot import regions as R
 from skypilot.instruction import ContradictionError, InstructionError, UnsafeInstructionError, parse_instruction
 from skypilot.instruction.llm_parser import SCHEMA, build_prompt, parse_with_llm
 from skypilot.mission import DirectiveKind as K
-from skypilot.mission import merge_with_hard_limits
+from skypilot.mission_limits import merge_with_hard_limits
 
 W = H = 10
 

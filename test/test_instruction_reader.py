@@ -25,7 +25,7 @@ from skypilot.instruction.reader_corpus import generate, write_corpus
 from skypilot.instruction.reader_dsl import from_schema, is_complete, is_prefix, to_schema
 from skypilot.llm.reader_model import BASE_DIR, ReaderModelError, check_model_dir
 from skypilot.mission import DirectiveKind as K
-from skypilot.mission import merge_with_hard_limits
+from skypilot.mission_limits import merge_with_hard_limits
 
 ROOT = Path(__file__).resolve().parents[1]
 

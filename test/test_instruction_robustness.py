@@ -21,7 +21,8 @@ from skypilot.instruction import (
     sanitize,
 )
 from skypilot.mission import DirectiveKind as K
-from skypilot.mission import MissionSpec, merge_with_hard_limits
+from skypilot.mission import MissionSpec
+from skypilot.mission_limits import merge_with_hard_limits
 
 W = H = 10
 HARD = frozenset({(3, 4), (6, 6), (6, 7)})

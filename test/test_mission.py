@@ -13,11 +13,11 @@ from skypilot import regions as R
 from skypilot.mission import (
     ORIGIN_HARD_LIMIT,
     Directive,
-    DirectiveKind as K,
     MissionSpec,
     MissionSpecError,
-    merge_with_hard_limits,
 )
+from skypilot.mission import DirectiveKind as K
+from skypilot.mission_limits import merge_with_hard_limits
 
 W = H = 10
 Q = {n: R.quadrant(n, W, H) for n in range(1, 5)}

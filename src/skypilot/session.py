@@ -32,7 +32,8 @@ from skypilot.grid import Cell, GridMap
 from skypilot.instruction import parse_instruction
 from skypilot.instruction.echo import said_back
 from skypilot.instruction.safety_guard import check_prohibition
-from skypilot.mission import MissionSpec, merge_with_hard_limits
+from skypilot.mission import MissionSpec
+from skypilot.mission_limits import merge_with_hard_limits
 from skypilot.planners import DEFAULT_PLANNER, Plan, Planner, make_planner
 from skypilot.validation import DEFAULT_LIMITS, SizeLimits, check_cell, check_map_size, check_plannable, check_weights
 

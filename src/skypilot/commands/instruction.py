@@ -14,7 +14,8 @@ from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.instruction.echo import said_back
 from skypilot.instruction.llm_parser import DEFAULT_READER, PARSER_MODES
 from skypilot.instruction.reader_factory import make_instruction_reader
-from skypilot.mission import DEFAULT_FOCUS_FACTOR, MAX_FOCUS_FACTOR, merge_with_hard_limits
+from skypilot.mission import DEFAULT_FOCUS_FACTOR, MAX_FOCUS_FACTOR
+from skypilot.mission_limits import merge_with_hard_limits
 from skypilot.validation import SizeLimits, check_int, check_map_size
 
 

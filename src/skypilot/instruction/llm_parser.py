@@ -9,7 +9,7 @@ them into cells. The answer is then checked field by field and validated like an
 * the text is sanitised and screened for injection *before* the model sees it
   (:func:`skypilot.instruction.sanitize`, :func:`skypilot.instruction.check_unsafe`);
 * anything off-schema, off the field or contradictory is an :class:`InstructionError`;
-* hard limits still go through :func:`skypilot.mission.merge_with_hard_limits` afterwards,
+* hard limits still go through :func:`skypilot.mission_limits.merge_with_hard_limits` afterwards,
   so whatever the model says, configured no-fly cells and the geofence stay.
 """
 
