@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import os
+import socket
 import warnings
 from collections.abc import Iterator
 from pathlib import Path
@@ -64,6 +66,24 @@ settings.load_profile("skypilot")
 # Set before any rclpy.init(); discovery kept on this host.
 os.environ["ROS_DOMAIN_ID"] = str(ros_domain_id())
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+
+def _bypass_proxy_for_this_host() -> None:
+    """The servers tests talk to are on this host (the live view's console and Foxglove, a loopback
+    OpenAI server), and urllib, httpx and websockets route through a CI's http(s)_proxy unless
+    no_proxy names the host (with a dead proxy set, test_live_view_core's client failed: "No route
+    to host"). Other hosts (pip in the slow tier) keep the proxy."""
+    names = ["127.0.0.1", "localhost", "::1"]
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        with contextlib.suppress(OSError):
+            s.connect(("192.0.2.1", 9))  # only a route lookup: this host's address on its network
+            names.append(s.getsockname()[0])
+    for key in ("no_proxy", "NO_PROXY"):
+        given = [n for n in os.environ.get(key, "").split(",") if n.strip()]
+        os.environ[key] = ",".join(given + [n for n in names if n not in given])
+
+
+_bypass_proxy_for_this_host()
 
 # Seconds per file in the fast tier (`make test PYTEST_ARGS=--durations=0`, 2026-12-21, three
 # workers on this 2-core machine). pytest-xdist's loadfile hands out files in collection order,
