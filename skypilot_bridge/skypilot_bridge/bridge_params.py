@@ -96,6 +96,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "far outside the cells of its leg (previous, current, next item) is held at once "
               "and sent on to the item (PX4's own trajectory left them on SITL); 0: off",
               constraints="[0, resolution]"),
+    ParamSpec("mission_straight_legs", _B.mission_straight_legs, "mission mode: one item at the "
+              "end of each straight run of the plan (PX4 plans its speed over the run; the points "
+              "on the way count as passed); false: an item on every point"),
     ParamSpec("hold_s", _B.hold_s, "hold at each mission item", lo=0.0, hi=3600.0),
     # safety, enforced whatever the planner sends
     ParamSpec("plan_margin_m", _S.plan_margin_m, "planned points lie at least this far inside "
@@ -277,7 +280,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         offboard_stop_reaction_s=f("offboard_stop_reaction_s"),
         offboard_edge_inset_m=f("offboard_edge_inset_m"),
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
-        mission_leg_margin_m=f("mission_leg_margin_m"),
+        mission_leg_margin_m=f("mission_leg_margin_m"), mission_straight_legs=b("mission_straight_legs"),
         hold_s=f("hold_s"),
         mission=MissionTimeouts(f("mission_initial_timeout_s"),
                                 f("mission_item_timeout_s"), i("mission_retries")),

@@ -51,6 +51,7 @@ from .height import HeightSource, range_height
 from .link import MavLink
 from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
 from .mission_guard import LegGuard
+from .mission_legs import LegProgress
 from .mission_nudge import MissionNudge, NudgeConfig
 from .offboard import OffboardStreamer
 from .params import SAFETY_PARAMS, VISION_PARAMS, check_safety_params, check_vision_params, read_param
@@ -75,7 +76,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
         self.missions = MissionClient(self.link, config.mission, self.commands)
         self.offboard = OffboardStreamer(self.link, config.offboard_config())
         self.breach = BreachMonitor(config.limits)
-        self.progress = MissionProgress()
+        self.progress, self.leg_progress = MissionProgress(), LegProgress()  # items; plan points reached
         self._lock = threading.RLock()
         self._pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="bridge-react")
         self._frame: LocalFrameLink | None = None
@@ -279,8 +280,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
                              if msg.voltage_battery != 65535 else math.nan)
         elif t in ("MISSION_CURRENT", "MISSION_ITEM_REACHED"):
             if self.progress.on_message(msg) and self.config.link_mode == "mission":
-                with self._lock:
-                    self._cells_reached = self.progress.cells_reached
+                if t == "MISSION_ITEM_REACHED":
+                    self._item_reached(msg.seq)
                 if t == "MISSION_ITEM_REACHED":
                     log.info("mission item %d reached (%d cells)", msg.seq, self._cells_reached)
                     if self.progress.done and self._plan:
@@ -537,6 +538,14 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
         """Land; in flight from a stop inside a cell (``bridge_landing``), then AUTO.LAND."""
         return self._stop_and_set_mode("land", "land", S.LANDING, stop_first=True)
 
+    def _item_reached(self, seq: int) -> None:
+        """Mission item ``seq`` reached (by PX4, or passed over by the bridge): every plan point
+        of its leg counts (item 0 is DO_CHANGE_SPEED, waypoint item k is ``seq`` k + 1)."""
+        with self._lock:
+            self.progress.reached.add(seq)
+            self.leg_progress.item_reached(seq - 1)
+            self._cells_reached = self.leg_progress.count
+
     def rtl(self) -> Outcome:
         return self._stop_and_set_mode("rtl", "RTL", S.RETURNING)
 
@@ -548,6 +557,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             self._stop_flying()
             with self._lock:
                 self._plan, self._plan_cells, self._uploaded, self._next_cell = [], [], [], 0
+                self.leg_progress = LegProgress()
             result = self.missions.clear()
             self._status = f"clear mission: {result.message}"
             return Outcome(result.ok, self._status)

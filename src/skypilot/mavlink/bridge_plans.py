@@ -20,6 +20,7 @@ from .commands import CommandResult
 from .frames import LocalFrameLink
 from .legs import inset_stop, overshoot_leaves, passed, run_end, stop_margin, turn_radius
 from .mission import TURN_HOLD_S, MissionItem, missions_equal, waypoint_mission
+from .mission_legs import LegProgress, mission_legs
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, anchor_legs, check_cells, check_points, reanchor_check, vehicle_cell
 from .watchdog import MAV_LANDED_STATE_ON_GROUND
@@ -40,6 +41,8 @@ class BridgePlans:
     field_problem: str
     field_pending: str
     _uploading: threading.Lock  # held while a mission upload is in progress
+    leg_progress: LegProgress  # mission mode: the plan points reached
+    _item_reached: Callable[[int], None]  # VehicleBridge's
 
     def check_plan(self, cells: Sequence[tuple[int, int]],
                    altitude_m: float | None = None) -> PlanCheck:
@@ -109,9 +112,10 @@ class BridgePlans:
             if isinstance(anchored, Outcome):
                 return anchored
             targets, cells, n_anchor = anchored
+            legs = mission_legs(targets, self.config.mission_straight_legs)
             # one heading for the whole mission (param4): PX4's default yaw toward the next
             # waypoint swung the vehicle off 2 m legs as it turned
-            items = waypoint_mission([frame.enu_to_geo(x, y) for x, y in targets],
+            items = waypoint_mission([frame.enu_to_geo(*targets[i]) for i in legs.ends],
                                      self.flight_altitude(), self.config.acceptance_radius_m,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
                                      yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S)
@@ -128,6 +132,7 @@ class BridgePlans:
                     self._cells_reached = 0
                     # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
                     self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
+                    self.leg_progress = LegProgress(legs, first_point=n_anchor)
             finally:
                 if held:
                     self._uploading.release()
@@ -340,11 +345,9 @@ class BridgePlans:
         nxt = cells[1]
         if abs(nxt[0] - cell[0]) + abs(nxt[1] - cell[1]) != 1:
             return
-        result = self.missions.set_current_item(2)
+        result = self.missions.set_current_item(2)  # (mission_legs: item 2 flies to cells[1])
         if result.ok:
-            with self._lock:
-                self.progress.reached.add(1)
-                self._cells_reached = self.progress.cells_reached
+            self._item_reached(1)
         log.info("mission in flight: the vehicle is in its first cell (%d, %d); from item 2 (%s)",
                  cell[0], cell[1], result.message)
 

@@ -86,6 +86,8 @@ class BridgeConfig:
                                    # moved on by the bridge (mission_nudge.py); 0 = off
     mission_leg_margin_m: float = 0.1  # mission mode: this far outside its leg's cells the
                                        # vehicle is held and sent on (mission_guard.py); 0 = off
+    mission_straight_legs: bool = True  # mission mode: one item per straight run's end, not per
+                                        # point (PX4 plans its speed over the run; mission_legs.py)
     vision: VisionConfig = field(default_factory=VisionConfig)  # the localizer's pose to PX4 (vision.py)
 
     def offboard_config(self) -> OffboardConfig:

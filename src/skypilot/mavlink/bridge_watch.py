@@ -39,6 +39,8 @@ class BridgeWatch:
             self.watchdog.reset()
             return
         target = self.offboard.target if self.config.link_mode == "offboard" else None
+        if self.config.link_mode == "mission":
+            self._count_passed()
         if self.config.link_mode == "mission" and self.config.mission_leg_margin_m > 0:
             self._guard_leg(now)
         if self.config.link_mode == "mission" and self.config.mission_nudge_s > 0:
@@ -62,9 +64,7 @@ class BridgeWatch:
         if self.nudge.update(now, seq, position, target) == NONE:
             return
         away = math.hypot(position[0] - target[0], position[1] - target[1])
-        with self._lock:
-            self.progress.reached.add(seq)
-            self._cells_reached = self.progress.cells_reached
+        self._item_reached(seq)
         # PX4's MISSION_CURRENT for the next item comes later: the watchdog must not fire on
         # the old item meanwhile (it did, 0.9 s after a nudge, on PX4 SIH)
         self.watchdog.restart_clock(now)
@@ -106,10 +106,11 @@ class BridgeWatch:
         if (position is None or self._guard_busy.is_set() or self.machine.state is not S.FLYING
                 or mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(cells)):
             return
-        # item i flies to cells[i - 1]: the previous, current and next items' cells, from the
-        # item PX4 reported current or the one after the last reached, whichever is later
+        # waypoint item k (seq k + 1) flies to cells[ends[k]] (mission_legs): the cells from the
+        # previous item's to the next item's, from the item PX4 reported current or the one
+        # after the last reached, whichever is later
         ahead = max([seq, *(s + 1 for s in self.progress.reached)])
-        leg = cells[max(seq - 2, 0):ahead + 1]
+        leg = [cells[i] for i in self.leg_progress.legs.span(seq - 2, ahead) if i < len(cells)]
         limits = self.config.limits
         if self.leg_guard.update((position[0], position[1]), leg, limits.resolution,
                                  limits.origin) != LEFT:
@@ -159,11 +160,27 @@ class BridgeWatch:
         if self.config.link_mode == "offboard":
             target = self.offboard.target if self.offboard.streaming else None
             return frame.local_ned_to_enu(*target) if target is not None else None
-        seq = self.progress.current
-        if mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(self._plan):
+        seq, ends = self.progress.current, self.leg_progress.legs.ends
+        if (mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(ends)
+                or ends[seq - 1] >= len(self._plan)):
             return None
-        x, y = self._plan[seq - 1]  # item 0 is DO_CHANGE_SPEED; the targets follow
+        x, y = self._plan[ends[seq - 1]]  # item 0 is DO_CHANGE_SPEED; the legs' ends follow
         return x, y, self.flight_altitude()
+
+    def _count_passed(self) -> None:
+        """Mission mode: the plan points of the current item's leg the vehicle has passed
+        count as reached (mission_legs.LegProgress.passing)."""
+        pos, seq = self.position_enu(), self.progress.current
+        if pos is None or mode_name(self._custom_mode) != "AUTO.MISSION":
+            return
+        limits = self.config.limits
+        with self._lock:
+            more = self.leg_progress.passing(seq - 1, self._plan, (pos[0], pos[1]),
+                                             self.config.acceptance_radius_m, limits.resolution / 2)
+            if more:
+                self._cells_reached = self.leg_progress.count
+        if more:
+            self._emit_progress()
 
     def _on_stall(self, stall: Stall) -> None:
         """The watchdog fired: an ERROR (``stalled``) until the next start; hold, then the
