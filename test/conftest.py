@@ -6,6 +6,7 @@ import contextlib
 import gc
 import os
 import socket
+import tempfile
 import warnings
 from collections.abc import Iterator
 from pathlib import Path
@@ -84,6 +85,22 @@ def _bypass_proxy_for_this_host() -> None:
 
 
 _bypass_proxy_for_this_host()
+
+
+def _writable_ros_log_dir() -> None:
+    """rclpy.init raises "failed to initialize logging" where ~/.ros/log cannot be made (HOME unset
+    or read-only, as in some CI sandboxes): every ROS test failed so (checked, HOME=/proc/x). There
+    the nodes' logs go to the temp directory; subprocesses inherit it."""
+    if os.environ.get("ROS_LOG_DIR") or os.environ.get("ROS_HOME"):
+        return
+    log = Path(os.environ.get("HOME") or "/nonexistent") / ".ros" / "log"
+    with contextlib.suppress(OSError):
+        log.mkdir(parents=True, exist_ok=True)
+    if not (log.is_dir() and os.access(log, os.W_OK | os.X_OK)):
+        os.environ["ROS_LOG_DIR"] = str(Path(tempfile.gettempdir()) / f"skypilot-test-ros-log-{os.getuid()}")
+
+
+_writable_ros_log_dir()
 
 # Seconds per file in the fast tier (`make test PYTEST_ARGS=--durations=0`, 2026-12-21, three
 # workers on this 2-core machine). pytest-xdist's loadfile hands out files in collection order,
