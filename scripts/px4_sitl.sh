@@ -14,7 +14,7 @@
 #   returns once PX4's onboard MAVLink link sends to UDP 14540+N (connect with
 #   udpin:0.0.0.0:$((14540+N))). MAV_SYS_ID is N+1. -p sets a parameter during PX4's start-up,
 #   before the estimator starts; --range-height is -p EKF2_HGT_REF=2 -p EKF2_RNG_CTRL=2 (the
-#   range finder as height reference); --vision is -p EKF2_EV_CTRL=1 -p EKF2_GPS_CTRL=0
+#   range finder as height reference); --vision is -p EKF2_EV_CTRL=5 -p EKF2_GPS_CTRL=0
 #   -p EKF2_EV_DELAY=10 -p EKF2_EVP_NOISE=0.05 -p EKF2_IMU_CTRL=3 -p EKF2_HEAD_NOISE=0.05
 #   -p MPC_TKO_RAMP_T=0.5 -p MPC_THR_HOVER=0.56 (PX4 flies on the companion's pose, sent by the
 #   bridge with vision on: docs/px4_vision.md). The port is free again when run returns.
@@ -224,7 +224,8 @@ main() {
             -p) params+=("${2:?-p needs NAME=VALUE}"); shift 2 ;;
             --range-height) params+=(EKF2_HGT_REF=2 EKF2_RNG_CTRL=2); shift ;;
             # the companion's localizer as PX4's position (docs/px4_vision.md): vision horizontal
-            # position only, GPS lat/lon off, the link delay (the bridge carries a pose to the send
+            # position and velocity (EKF2_EV_CTRL 5; PX4 fuses a velocity only when ODOMETRY carries
+            # one, vision_velocity), never its height, GPS lat/lon off, the link delay (the bridge carries a pose to the send
             # instant: vision_carry_forward), its variance floor; and gravity
             # fusion off (EKF2_IMU_CTRL 3): on SIH the vehicle on the ground is never "at rest", so
             # with it EKF2 levels without its fake position, dead-reckons for 20-30 s at up to
@@ -240,7 +241,7 @@ main() {
             # flight is 0.49 (PX4's hover estimator learns it after lift-off); at 0.5 the take-off
             # thrust peaked at 0.50 while EKF2's vz ran to -0.3 m/s and the quad never lifted (s15 v5,
             # v8, v10, v11, v13); with 0.56 every take-off lifted at once (s15 v14, v15)
-            --vision) params+=(EKF2_EV_CTRL=1 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=10 EKF2_EVP_NOISE=0.05 EKF2_IMU_CTRL=3
+            --vision) params+=(EKF2_EV_CTRL=5 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=10 EKF2_EVP_NOISE=0.05 EKF2_IMU_CTRL=3
                                EKF2_HEAD_NOISE=0.05 MPC_TKO_RAMP_T=0.5 MPC_THR_HOVER=0.56); shift ;;
             --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
             *) die "unknown option '$1' (see the head of $0)" ;;

@@ -113,6 +113,20 @@ def test_the_ekf2_advice_for_a_companion_localizer() -> None:
     assert "EKF2_EV_CTRL=None" in check_vision_params({"EKF2_GPS_CTRL": 0.0}, "on")[0]
 
 
+def test_the_ekf2_advice_asks_for_vision_velocity_fusion_where_the_bridge_sends_a_velocity() -> None:
+    base = {"EKF2_GPS_CTRL": 0.0, "EKF2_EVP_NOISE": 0.05}
+    # bit 2 (velocity) without a velocity sent does nothing in PX4: px4_sitl.sh --vision sets 5
+    assert check_vision_params({**base, "EKF2_EV_CTRL": 5.0}, "on") == []
+    assert check_vision_params({**base, "EKF2_EV_CTRL": 5.0}, "on", velocity=True) == []
+    assert check_vision_params({**base, "EKF2_EV_CTRL": 13.0}, "on", yaw=True, velocity=True) == []
+    assert check_vision_params({**base, "EKF2_EV_CTRL": 9.0}, "on", yaw=True) == []
+    missing = check_vision_params({**base, "EKF2_EV_CTRL": 1.0}, "on", velocity=True)
+    assert len(missing) == 1 and "EKF2_EV_CTRL=1 (want 5" in missing[0] and "velocity" in missing[0]
+    height = check_vision_params({**base, "EKF2_EV_CTRL": 7.0}, "on", velocity=True)
+    assert len(height) == 1 and "EKF2_EV_CTRL=7 (want 5" in height[0] and "no height" in height[0]
+    assert "want 13" in check_vision_params({**base, "EKF2_EV_CTRL": 5.0}, "on", yaw=True, velocity=True)[0]
+
+
 def test_vision_without_an_origin_is_one_line_naming_it() -> None:
     with pytest.raises(ValidationError, match="vision on needs origin_lat and origin_lon"):
         BridgeConfig(vision=VisionConfig("on")).validate()

@@ -85,29 +85,34 @@ def _data_link_problem(nav_dll_act: float, gcs_heartbeat: bool) -> str:
 
 
 # What PX4's EKF2 needs to fly on the companion's localizer (docs/px4_vision.md): vision's
-# horizontal position fused (EKF2_EV_CTRL bit 0) and nothing else of it (the localizer sends no
-# height, velocity or yaw: bit 1 would fuse the pose's constant z as the height), and GPS
-# lat/lon off (with it EKF2 fuses vision only relative to GPS, through a bias estimator, its
-# variance floored at EKF2_GPS_P_NOISE^2, so PX4's position stays GPS's).
+# horizontal position fused (EKF2_EV_CTRL bit 0), its velocity (bit 2) where the bridge sends one,
+# its yaw (bit 3) where it sends the heading, and never its height (bit 1: the pose's z is a
+# constant, fused as the height); bit 2 without a velocity sent does nothing (PX4 starts EV
+# velocity fusion only on finite velocities, ev_vel_control.cpp). GPS lat/lon off (with it EKF2
+# fuses vision only relative to GPS, through a bias estimator, its variance floored at
+# EKF2_GPS_P_NOISE^2, so PX4's position stays GPS's).
 VISION_PARAMS = ("EKF2_EV_CTRL", "EKF2_GPS_CTRL", "EKF2_EVP_NOISE")
-VISION_SETTINGS = {"EKF2_EV_CTRL": 1, "EKF2_GPS_CTRL": 0, "EKF2_EV_DELAY": 50, "EKF2_EVP_NOISE": 0.05}
+VISION_SETTINGS = {"EKF2_EV_CTRL": 5, "EKF2_GPS_CTRL": 0, "EKF2_EV_DELAY": 50, "EKF2_EVP_NOISE": 0.05}
 EVP_NOISE_MAX_M = 0.2  # a larger floor makes PX4 trust the localizer less than it measures
+EV_POS, EV_VEL, EV_YAW = 1, 4, 8  # EKF2_EV_CTRL bits 0, 2, 3 (bit 1: height, never wanted)
 
 
-def check_vision_params(values: dict[str, float | None], mode: str, yaw: bool = False) -> list[str]:
+def check_vision_params(values: dict[str, float | None], mode: str, yaw: bool = False,
+                        velocity: bool = False) -> list[str]:
     """Problems with PX4's EKF2 settings for vision ``mode`` (off, auto, on); auto is checked
-    only where EKF2_EV_CTRL asks for vision position (else the bridge sends none). ``yaw``: the
-    bridge sends the heading too, so EKF2_EV_CTRL 9 (position and yaw) is right."""
+    only where EKF2_EV_CTRL asks for vision position (else the bridge sends none). ``yaw`` /
+    ``velocity``: the bridge sends the heading / the velocity too, so EKF2_EV_CTRL must fuse it."""
     ev = values.get("EKF2_EV_CTRL")
-    if mode == "off" or (mode == "auto" and (ev is None or not int(ev) & 1)):
+    if mode == "off" or (mode == "auto" and (ev is None or not int(ev) & EV_POS)):
         return []
     problems: list[str] = []
-    if ev is None or not int(ev) & 1:
-        problems.append(f"EKF2_EV_CTRL={ev} (want 1: vision on, but PX4 fuses no vision position)")
-    elif int(ev) != (9 if yaw else 1):
-        problems.append(f"EKF2_EV_CTRL={int(ev)} (want {9 if yaw else 1}: horizontal position"
-                        + (" and yaw; the localizer sends no height or velocity)" if yaw else
-                           " only; the localizer sends no height, velocity or yaw)"))
+    want = EV_POS | (EV_VEL if velocity else 0) | (EV_YAW if yaw else 0)
+    sent = ["horizontal position"] + (["velocity"] if velocity else []) + (["yaw"] if yaw else [])
+    if ev is None or not int(ev) & EV_POS:
+        problems.append(f"EKF2_EV_CTRL={ev} (want {want}: vision on, but PX4 fuses no vision position)")
+    elif int(ev) & ~EV_VEL != want & ~EV_VEL or (velocity and not int(ev) & EV_VEL):
+        problems.append(f"EKF2_EV_CTRL={int(ev)} (want {want}: the localizer sends "
+                        f"{' and '.join(sent)}; no height" + ("" if yaw else " or yaw") + ")")
     gps = values.get("EKF2_GPS_CTRL")
     if gps is None or int(gps) & 1:
         problems.append(f"EKF2_GPS_CTRL={gps} (want 0: with GPS lat/lon fused PX4 takes vision only "
