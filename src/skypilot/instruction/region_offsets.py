@@ -18,6 +18,7 @@ from skypilot.instruction.region_words import _BARE_RELATIVE, _RELATIVE
 from skypilot.regions import Region, RegionError
 
 _CLOSE = {"just", "immediately", "directly", "right", "straight"}  # "the row just south of row 4": the next one
+_COMPASS = {"north", "south", "east", "west"}
 _WHAT_LIES = {"there", "there's", "theres", "is", "lies", "runs", "stands", "sits", "you", "we", ",", "has"}
 
 
@@ -46,7 +47,8 @@ class _OffsetForms(_ReaderBase):
         lo, hi = (n + near, n + count) if op == ">" else (n - count, n - near)
         if lo < 0 or hi >= (self.h if axis == "y" else self.w):
             noun = "row" if axis == "y" else "column"
-            raise RegionError(f"there are not {count} {noun}s {t(k)} {noun} {n} on this field")
+            lines, rel = (f"{count} {noun}s" if count > 1 else f"a {noun}"), t(k) + " of" * (t(k) in _COMPASS)
+            raise RegionError(f"there {'are' if count > 1 else 'is'} not {lines} {rel} {noun} {n} on this field")
         return (R.rows if axis == "y" else R.columns)(lo, hi, self.w, self.h), end
 
     def _line_of(self, axis: str, j: int) -> tuple[int, int] | None:

@@ -1,11 +1,10 @@
 """Fractions the side readers cannot place: a middle fraction ("the middle third of the columns",
-"the central third of the rows": the lines between the two outer thirds) and a fraction said with
+"the central third of the rows": the lines between the two outer parts) and a fraction said with
 a corner ("the NE third", "the top-left third"), which has no one meaning.
 
-A middle third whose axis is not said ("search the middle third carefully") is refused, unless the
-lines it is said to be follow it in apposition ("the middle third, columns 10 to 19,"); a corner's
-fraction is always refused. Both were read as something else before: "the middle third" as the
-centre block with "third" dropped, "the NE third" as quadrant I."""
+A middle fraction whose axis is not said ("search the middle third carefully") is refused, unless
+the lines said in apposition after it are that fraction of their axis ("the middle third, columns
+10 to 19,"); a corner's fraction is always refused, never read as the centre block or a quadrant."""
 
 from __future__ import annotations
 
@@ -36,7 +35,7 @@ class _ThirdForms(_ReaderBase):
         axis = _AXIS_NOUNS.get(t(of), "") if of > k else ""
         if axis:
             return self._middle_part(axis, _PARTS[t(j + 1)]), of + 1
-        apposed = self._apposed_lines(k)
+        apposed = self._apposed_lines(k, _PARTS[t(j + 1)])
         if apposed is not None:
             return apposed
         raise RegionError(f"the {t(j)} {t(j + 1)} of the rows or of the columns? say e.g. 'the middle {t(j + 1)} "
@@ -53,9 +52,9 @@ class _ThirdForms(_ReaderBase):
         return Region(f"the middle {'third' if parts == 3 else 'fifth'} of the {'columns' if axis == 'x' else 'rows'} "
                       f"({region.name})", region.cells)
 
-    def _apposed_lines(self, k: int) -> _Result | None:
+    def _apposed_lines(self, k: int, parts: int) -> _Result | None:
         """", columns 10 to 19," after "the middle third" at ``k``: those lines where they are the
-        middle third of their axis; None otherwise (the caller refuses)."""
+        middle of ``parts`` parts of their axis (the fraction said); None otherwise (the caller refuses)."""
         if self.tok(k) not in (",", "(", "-", ":"):
             return None
         noun = self.tok(k + 1)
@@ -63,8 +62,7 @@ class _ThirdForms(_ReaderBase):
         said = self.read(k + 1) if axis else None
         if said is None or not isinstance(said[0], Region):
             return None
-        for parts in _PARTS.values():
-            n = self.w if axis == "x" else self.h
-            if n % parts == 0 and said[0].cells == self._middle_part(axis, parts).cells:
-                return said[0], said[1]
+        n = self.w if axis == "x" else self.h
+        if n % parts == 0 and said[0].cells == self._middle_part(axis, parts).cells:
+            return said[0], said[1]
         return None

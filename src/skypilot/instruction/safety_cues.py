@@ -146,7 +146,7 @@ def cues(c: list[Tok]) -> list[Cue]:
             cue = Cue(w, i, i + 1, False)  # "bar the drone from north of row 6", "I forbid flying over row 3"
         elif w in ("avoid", "avoiding") and _is_order(c, i):
             nxt = c[i + 1].text if i + 1 < len(c) else ""
-            gerund = nxt.endswith("ing")
+            gerund = _gerund(nxt)
             if not (gerund and nxt not in ("flying", "going", "entering", "crossing", "overflying")) and not (
                     gerund and any(x.text in _MANNER - {"again", "more", "back", "too"} for x in c[i + 2:])):
                 # "avoid flying low over row 3": the manner is avoided, not the place
@@ -176,6 +176,18 @@ def cues(c: list[Tok]) -> list[Cue]:
         if cue and not any(o.start <= cue.start < o.end for o in out):
             out.append(cue)
     return out
+
+
+# words in -ing that name a thing, never a manner avoided ("avoid everything north of row 5", "avoid building 3")
+_ING_NOUNS = {"everything", "anything", "something", "nothing", "building", "ceiling", "clearing", "parking", "railing",
+              "siding", "housing", "morning", "evening", "awning", "planking", "bedding", "piping", "fencing", "decking"}
+
+
+def _gerund(word: str) -> bool:
+    """``word`` is a verb's -ing form: a stem with a vowel before "ing" ("ring", "wing", "spring" are
+    nouns), and no noun in -ing."""
+    stem = word[:-3]
+    return word.endswith("ing") and word not in _ING_NOUNS and any(v in stem for v in "aeiouy")
 
 
 VERBLESS = ("no", "not", "never", "nope")

@@ -38,6 +38,9 @@ _DOUBT = {"not", "no", "never", "was", "were", "had", "if", "maybe", "perhaps", 
           "used", "until", "till", "unless", "isn't", "aren't", "wasn't"}
 # "it's in column 9", "which is at (3, 4)": the thing just forbidden, placed after its prohibition
 _PLACED_AFTER = {"it's", "it", "which", "that's", "they're", "they", "that"}
+_NEXT_TO = {"just", "immediately", "directly", "right", "due", "to"}
+_LINE_AXIS = {"row": 1, "rows": 1, "column": 0, "columns": 0, "col": 0, "cols": 0}
+_COUNTS = {str(n): n for n in range(1, 10)} | {"two": 2, "three": 3, "four": 4, "five": 5}
 _NOUN_BEFORE_NUMBER = {"trench", "pit", "area", "zone", "site", "plot", "field", "sector", "grid", "block", "box",
                        "square", "point", "target", "tp", "test"}
 
@@ -134,6 +137,9 @@ def _related(before: list[str], name: Named, width: int, height: int) -> Place:
     words = [w for w in before[max(0, k - 4):k] if w not in ("the", "our", "that", "this")]
     said = " ".join(name.key)
     if len(words) >= 2 and words[-1] == "of" and words[-2] in _DIRECTION:
+        beside = _line_next_to(words[:-2], name.place, words[-2], width, height)
+        if beside is not None:  # "the column just east of the tower": that one column
+            return beside
         beyond = _beyond_line(name.place, words[-2], width, height)
         return beyond or Place(f"{words[-2]} of '{said}'", frozenset(), checkable=False)
     if words[-3:] in (["either", "side", "of"], ["both", "sides", "of"]):
@@ -154,6 +160,26 @@ def _lines_beside(place: Place, width: int, height: int) -> Place | None:
             cells = frozenset((a, b) if axis == 1 else (b, a) for b in near for a in range(other))
             return Place(f"the lines either side of {place.text}", cells) if cells else None
     return None
+
+
+def _line_next_to(lead: list[str], place: Place, direction: str, width: int, height: int) -> Place | None:
+    """"the column [just] east of the tower" (the column after the tower's easternmost), "the two rows
+    north of the barn" (the second row past it): a line noun of the direction's axis before it names
+    one line at the count's distance, the least any reading forbids (the band of two holds it too);
+    None where no such noun stands there or that line is off the field."""
+    while lead and lead[-1] in _NEXT_TO:
+        lead = lead[:-1]
+    axis, sign = _DIRECTION[direction]
+    if not lead or _LINE_AXIS.get(lead[-1]) != axis:
+        return None
+    count = 1 if lead[-1] in ("row", "column", "col") else _COUNTS.get(lead[-2] if len(lead) > 1 else "", 0)
+    ys = {c[axis] for c in place.cells}
+    m = max(ys) + count if sign > 0 else min(ys) - count
+    side, other = (height, width) if axis == 1 else (width, height)
+    if not count or not 0 <= m < side:
+        return None
+    cells = frozenset((a, m) if axis == 1 else (m, a) for a in range(other))
+    return Place(f"{'row' if axis == 1 else 'column'} {m}", cells)
 
 
 def _beyond_line(place: Place, direction: str, width: int, height: int) -> Place | None:
