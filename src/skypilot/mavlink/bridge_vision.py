@@ -4,7 +4,9 @@ At connect (``vision`` not off) the bridge reads EKF2_EV_CTRL, decides whether t
 (``vision.vision_wanted``) and, if so, sends the field's geodetic origin once as
 SET_GPS_GLOBAL_ORIGIN; PX4's GPS_GLOBAL_ORIGIN confirms it (real PX4 sends that only once its
 local position is valid, i.e. after the first vision samples are fused). Each pose offered is
-checked (``vision.check_pose``, ``vision.check_sigma``) and sent, or refused and counted. The
+checked (``vision.check_pose``, ``vision.check_sigma``) and sent, or refused and counted; with
+``vision_velocity`` each pose sent also feeds a velocity filter (``vision_velocity``) whose
+estimate goes in the same ODOMETRY, carried like the pose to the send instant. The
 stream's state is one line for /diagnostics: an ERROR while the last pose was refused as
 malformed, a WARN while it is stale, a pose was dropped as too uncertain (``vision_max_sigma_m``)
 in the last ``UNCERTAIN_WARN_S``, no pose came for a second, or the origin is unconfirmed.
@@ -31,6 +33,7 @@ from .vision import (
     VisionStale,
     VisionUncertain,
     carry_forward,
+    carry_velocity,
     check_pose,
     check_sigma,
     odometry_from_pose,
@@ -39,6 +42,7 @@ from .vision import (
     vision_wanted,
 )
 from .vision_cells import VisionCells
+from .vision_velocity import VelocityFilter
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
@@ -68,6 +72,8 @@ class VisionStream:
         self.carried = 0      # poses moved to the send instant
         self.last_pose: VisionPose | None = None  # the last pose accepted, as the localizer made it
         self.cells = VisionCells()  # where the poses were good (monotonic clock): the landing spot
+        self.velocity = VelocityFilter()  # the localizer's velocity, from the poses accepted
+        self.with_velocity = 0  # poses sent with a velocity
 
     def age_words(self) -> str:
         if not self.ages:
@@ -80,7 +86,8 @@ class VisionStream:
             return HEALTH_OK, ""
         if not self.wanted:
             return HEALTH_OK, self.reason
-        counts = f"{self.sent} poses sent ({self.carried} carried), {self.refused} refused"
+        with_velocity = f", {self.with_velocity} with velocity" if self.with_velocity else ""
+        counts = f"{self.sent} poses sent ({self.carried} carried{with_velocity}), {self.refused} refused"
         counts += f" ({self.uncertain} above vision_max_sigma_m)" if self.uncertain else ""
         if self.refusal_level:
             return self.refusal_level, f"vision pose not sent: {self.last_refusal} ({counts})"
@@ -173,6 +180,7 @@ class BridgeVision:
         with self._lock:
             v.last_pose = pose
             v.ages.append(now_s - pose.stamp_s)
+            v.velocity.add(pose.x, pose.y, pose.var_x, pose.var_y, pose.stamp_s)
             v.refusal_level, v.last_refusal = HEALTH_OK, ""
         self._send_pose(pose, now_s)
         return Outcome(True, "sent")
@@ -188,14 +196,14 @@ class BridgeVision:
 
     def _send_pose(self, pose: VisionPose, now_s: float) -> bool:
         """One ODOMETRY for a checked pose, carried to ``now_s`` where PX4 fuses a position."""
-        v = self.vision
-        sent = pose
-        if self.config.vision.carry_forward and self._px4_fuses_position():
+        v, cfg = self.vision, self.config.vision
+        sent, velocity = pose, v.velocity.estimate() if cfg.velocity else None
+        if cfg.carry_forward and self._px4_fuses_position():
             sent = carry_forward(pose, v.track, now_s, self.config.limits.max_speed_m_s * 1.5)
+            velocity = velocity and carry_velocity(velocity, v.track, now_s)
         try:
-            cfg = self.config.vision
             odo = odometry_from_pose(sent, now_s, cfg.max_age_s, self._field_bounds(),
-                                     math.radians(cfg.yaw_sigma_deg) if cfg.yaw else None)
+                                     math.radians(cfg.yaw_sigma_deg) if cfg.yaw else None, velocity)
         except VisionRefused:
             return False  # carried out of the field or gone stale: the next pose decides
         self.link.send(odo.encode(self.link.mav))
@@ -203,5 +211,6 @@ class BridgeVision:
             v.sent += 1
             v.last_sent_at = time.monotonic()
             v.carried += sent is not pose
+            v.with_velocity += odo.velocity is not None
             v.cells.sent(self._pose_cell(pose), v.last_sent_at)
         return True

@@ -7,9 +7,14 @@ Pure (no link, no clock of its own). The encoding is the one PX4 9ececfd decodes
   (``EKF2_GPS_CTRL`` 0) EKF2 resets its horizontal position to the first vision sample, so the
   field's ENU frame, whose geodetic point is the global origin the bridge sends
   (SET_GPS_GLOBAL_ORIGIN), *is* PX4's local frame: ``enu_to_ned`` with no offset.
-* no velocity, and no attitude (q NaN: PX4's magnetometer keeps the yaw) unless ``yaw`` is on:
-  then the pose's heading as a yaw-only quaternion in NED (EKF2_EV_CTRL bit 3 fuses it), for a
-  localizer that fits its own heading;
+* the localizer's horizontal velocity where ``velocity`` is on and the filter has one
+  (``vision_velocity``; EKF2_EV_CTRL bit 2 fuses it): ``child_frame_id`` MAV_FRAME_LOCAL_NED
+  (PX4 takes vx, vy, vz only all finite, and fuses all three or none), vz 0 with a variance of
+  ``VZ_VARIANCE_M2_S2`` (nothing measures it here; the climb and descent stay far inside its
+  3-sigma gate), ``velocity_covariance`` [0] north, [6] east, [11] down; otherwise NaN;
+* no attitude (q NaN: PX4's magnetometer keeps the yaw) unless ``yaw`` is on: then the pose's
+  heading as a yaw-only quaternion in NED (EKF2_EV_CTRL bit 3 fuses it), for a localizer that
+  fits its own heading;
 * ``pose_covariance`` the 21-entry upper triangle in NED: [0] north, [1] north-east, [6] east,
   [11] down (a large constant: the height is the range finder's, not vision's); PX4 floors the
   horizontal variances at ``EKF2_EVP_NOISE``^2;
@@ -36,12 +41,15 @@ from skypilot.errors import RefusedInputError
 from skypilot.validation import check_number
 
 from .frames import GeoPoint, enu_to_ned, yaw_enu_to_ned
+from .vision_velocity import Velocity
 
 VISION_MODES = ("off", "auto", "on")
 MAV_FRAME_LOCAL_NED = 1
 MAV_FRAME_BODY_FRD = 12
 MAV_ESTIMATOR_TYPE_VISION = 2
 EV_CTRL_HPOS = 1           # EKF2_EV_CTRL bit 0: horizontal position
+EV_CTRL_VEL = 4            # EKF2_EV_CTRL bit 2: 3-D velocity
+VZ_VARIANCE_M2_S2 = 4.0    # the vertical velocity sent (0): 2 m/s, PX4's take-off climb is 1.5 m/s
 GPS_CTRL_LATLON = 1        # EKF2_GPS_CTRL bit 0: lat/lon
 HEIGHT_VARIANCE_M2 = 1.0   # down: never fused from vision (EKF2_EV_CTRL bit 1 off)
 FIELD_MARGIN_M = 50.0      # a pose this far outside the field is no pose of this vehicle
@@ -76,6 +84,8 @@ class VisionConfig:
     # 0.01-0.03 m, their error against SIH's truth is p95 0.05 m at the scan and 0.10-0.17 m on
     # arrival (s15 v12, v15); at a one-sided landing stop half the fixes carried 20 m (s15 w4)
     max_sigma_m: float = 0.3
+    # send the localizer's velocity too (vision_velocity.VelocityFilter; EKF2_EV_CTRL bit 2 fuses it)
+    velocity: bool = True
 
     def validate(self) -> None:
         if self.mode not in VISION_MODES:
@@ -124,13 +134,17 @@ class Odometry:
     z: float
     pose_covariance: tuple[float, ...]
     q: tuple[float, float, float, float] = (math.nan, 0.0, 0.0, 0.0)  # NED/FRD, NaN: no attitude
+    velocity: tuple[float, float, float] | None = None  # NED m/s, None: none sent
+    velocity_covariance: tuple[float, ...] = (math.nan,) + (0.0,) * 20
 
     def encode(self, mav):  # mav: the link's pymavlink encoder
         nan = math.nan
+        vel = self.velocity or (nan, nan, nan)
+        child = MAV_FRAME_LOCAL_NED if self.velocity else MAV_FRAME_BODY_FRD
         return mav.odometry_encode(
-            self.time_usec, MAV_FRAME_LOCAL_NED, MAV_FRAME_BODY_FRD, self.x, self.y, self.z,
-            list(self.q), nan, nan, nan, nan, nan, nan,
-            list(self.pose_covariance), [nan] + [0.0] * 20,
+            self.time_usec, MAV_FRAME_LOCAL_NED, child, self.x, self.y, self.z,
+            list(self.q), vel[0], vel[1], vel[2], nan, nan, nan,
+            list(self.pose_covariance), list(self.velocity_covariance),
             reset_counter=0, estimator_type=MAV_ESTIMATOR_TYPE_VISION, quality=100)
 
 
@@ -141,6 +155,19 @@ def pose_covariance_ned(var_x: float, var_y: float, cov_xy: float, var_yaw: floa
     cov[0], cov[1], cov[6], cov[11] = var_y, cov_xy, var_x, HEIGHT_VARIANCE_M2
     cov[15] = cov[18] = cov[20] = var_yaw
     return tuple(cov)
+
+
+def velocity_ned(v: Velocity) -> tuple[tuple[float, float, float], tuple[float, ...]]:
+    """An ENU horizontal velocity -> ODOMETRY's NED velocity (vz 0) and its covariance triangle."""
+    cov = [0.0] * 21
+    cov[0], cov[6], cov[11] = v.var_vy, v.var_vx, VZ_VARIANCE_M2_S2
+    return (v.vy, v.vx, 0.0), tuple(cov)
+
+
+def check_velocity(v: Velocity) -> bool:
+    """Finite, under 50 m/s, variances finite and non-negative: else not sent (the pose still is)."""
+    values = (v.vx, v.vy, v.var_vx, v.var_vy)
+    return all(math.isfinite(c) for c in values) and math.hypot(v.vx, v.vy) < 50.0 and min(v.var_vx, v.var_vy) >= 0
 
 
 def check_pose(pose: VisionPose, now_s: float, max_age_s: float, bounds: FieldBounds) -> None:
@@ -189,18 +216,22 @@ def yaw_quaternion_ned(yaw_enu: float) -> tuple[float, float, float, float]:
 
 
 def odometry_from_pose(pose: VisionPose, now_s: float, max_age_s: float, bounds: FieldBounds,
-                       yaw_sigma_rad: float | None = None) -> Odometry:
+                       yaw_sigma_rad: float | None = None, velocity: Velocity | None = None) -> Odometry:
     """The ODOMETRY for a pose in field ENU, with its heading where ``yaw_sigma_rad`` is given
-    (the pose's own yaw variance where it has one below that sigma's 100-fold); VisionRefused
-    for one that may not be sent."""
+    (the pose's own yaw variance where it has one below that sigma's 100-fold) and ``velocity``
+    where given and sound (``check_velocity``); VisionRefused for a pose that may not be sent."""
     check_pose(pose, now_s, max_age_s, bounds)
     north, east, down = enu_to_ned(pose.x, pose.y, pose.z)
     stamp = int(round(pose.stamp_s * 1e6))
+    odo = Odometry(stamp, north, east, down, pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy))
+    if velocity is not None and check_velocity(velocity):
+        vel, vel_cov = velocity_ned(velocity)
+        odo = replace(odo, velocity=vel, velocity_covariance=vel_cov)
     if yaw_sigma_rad is None or not math.isfinite(pose.yaw):
-        return Odometry(stamp, north, east, down, pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy))
+        return odo
     var = pose.var_yaw if 0 <= pose.var_yaw < 100 * yaw_sigma_rad ** 2 else yaw_sigma_rad ** 2
-    return Odometry(stamp, north, east, down, pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy, var),
-                    yaw_quaternion_ned(pose.yaw))
+    return replace(odo, pose_covariance=pose_covariance_ned(pose.var_x, pose.var_y, pose.cov_xy, var),
+                   q=yaw_quaternion_ned(pose.yaw))
 
 
 class Track:
@@ -211,15 +242,30 @@ class Track:
         self.horizon_s = horizon_s
         self._t: deque[float] = deque()
         self._xy: deque[tuple[float, float]] = deque()
+        self._v: deque[tuple[float, float]] = deque()  # PX4's velocity (NaN where not given)
 
-    def add(self, t: float, x: float, y: float) -> None:
+    def add(self, t: float, x: float, y: float, vx: float = math.nan, vy: float = math.nan) -> None:
         if not (math.isfinite(t) and math.isfinite(x) and math.isfinite(y)) or (self._t and t <= self._t[-1]):
             return  # out of order or not a position: PX4's stream is in order, so nothing is lost
         self._t.append(t)
         self._xy.append((x, y))
+        self._v.append((vx, vy))
         while self._t and self._t[0] < t - self.horizon_s:
             self._t.popleft()
             self._xy.popleft()
+            self._v.popleft()
+
+    def velocity_change(self, t: float) -> tuple[float, float] | None:
+        """PX4's own velocity at its latest sample minus at ``t`` (interpolated); None outside the
+        history or where PX4's velocity was not given."""
+        if not self._t or not self._t[0] <= t <= self._t[-1]:
+            return None
+        i = bisect.bisect_left(self._t, t)
+        (ax, ay), (bx, by) = self._v[max(i - 1, 0)], self._v[i]
+        f = 1.0 if i == 0 or self._t[i] == t else (t - self._t[i - 1]) / (self._t[i] - self._t[i - 1])
+        then = (ax + f * (bx - ax), ay + f * (by - ay))
+        dv = (self._v[-1][0] - then[0], self._v[-1][1] - then[1])
+        return dv if math.isfinite(dv[0]) and math.isfinite(dv[1]) else None
 
     def latest(self) -> tuple[float, tuple[float, float]] | None:
         return (self._t[-1], self._xy[-1]) if self._t else None
@@ -255,6 +301,17 @@ def carry_forward(pose: VisionPose, track: Track, now_s: float, max_speed_m_s: f
     grown = (CARRY_SIGMA_M_S * max(now_s - pose.stamp_s, 0.0)) ** 2
     return replace(pose, x=pose.x + dx, y=pose.y + dy, stamp_s=now_s,
                    var_x=pose.var_x + grown, var_y=pose.var_y + grown)
+
+
+def carry_velocity(v: Velocity, track: Track, now_s: float) -> Velocity:
+    """The velocity moved by PX4's own change of velocity from its stamp to PX4's latest sample
+    (its IMU sees a turn at once; a velocity 60-100 ms old is off p95 0.55-0.62 m/s in a turn
+    uncarried, 0.41-0.46 carried: s17 s11, s12), stamped ``now_s``; unchanged where the track
+    does not cover the stamp or has no velocity."""
+    dv = track.velocity_change(v.stamp_s)
+    if dv is None:
+        return v
+    return replace(v, vx=v.vx + dv[0], vy=v.vy + dv[1], stamp_s=now_s)
 
 
 def vision_wanted(mode: str, ev_ctrl: float | None) -> tuple[bool, str]:

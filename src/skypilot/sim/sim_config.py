@@ -109,6 +109,11 @@ class SimConfig:
     # 1 m/s^2 of braking) before it came down where it stopped (docs/px4.md section 10); 0: it
     # stops at once
     land_brake_m_s2: float = 1.0
+    # PX4 on vision position alone: its velocity estimate lags the truth (PX4 SIH: p95 0.46-0.54
+    # m/s off, 0.7 m/s in a gap's turn, docs/px4_vision.md section 9), and in a vision gap it
+    # dead-reckons on that. The estimate's velocity is ``1 - ev_velocity_lag`` of the true one
+    # unless vision velocity is fused (EKF2_EV_CTRL bit 2: then the sample's error); 0: no lag
+    ev_velocity_lag: float = 0.0
     params: dict[str, float] = field(default_factory=dict)  # overrides of DEFAULT_PARAMS
     # The world as it is (the truth map, unmapped obstacles included): flying into one of its
     # obstacle cells counts a collision (``collisions``). None: no world, nothing to hit.
@@ -147,6 +152,7 @@ class SimConfig:
         check_number("position_settle_error_m", self.position_settle_error_m, 0.0, 1e3)
         check_number("position_settle_s", self.position_settle_s, 0.0, 3600.0)
         check_number("land_brake_m_s2", self.land_brake_m_s2, 0.0, 100.0)
+        check_number("ev_velocity_lag", self.ev_velocity_lag, 0.0, 1.0)
         check_number("gps_error_m", self.gps_error_m, 0.0, 100.0)
         check_number("gps_error_swing_m", self.gps_error_swing_m, 0.0, 100.0)
         check_number("gps_error_period_s", self.gps_error_period_s, 0.1, 1e6)

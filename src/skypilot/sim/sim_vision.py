@@ -13,6 +13,11 @@ the estimate, never the truth (an EKF correction), and the controllers then move
   the configured delay shows as an error along the track, as on PX4. ODOMETRY is in PX4's local
   NED about the global origin the companion set (SET_GPS_GLOBAL_ORIGIN, answered with
   GPS_GLOBAL_ORIGIN at once and at 1 Hz); before one is set, about the vehicle's own origin.
+  A sample corrects the estimate for ``EV_SAMPLE_HOLD_S``; after that, until the next, PX4
+  dead-reckons: the error grows by the estimate's velocity error (``nav_vel_error``). That is
+  ``-ev_velocity_lag`` x the true velocity on vision position alone, or, where
+  ``EKF2_EV_CTRL`` bit 2 asks for vision velocity and the sample carries one (vx, vy, vz all
+  finite, MAV_FRAME_LOCAL_NED), the sample's velocity minus the truth's of its instant.
 * Its truth as PX4 SIH streams it (``SimConfig.truth_url``, e.g. udpout:127.0.0.1:19410):
   HIL_STATE_QUATERNION at 25 Hz (``skypilot.sim.sih_truth`` decodes it), so the radar can see the
   world on the simulated PX4 as on SIH.
@@ -32,7 +37,9 @@ from skypilot.mavlink.transport import parse_url
 
 EV_TIMEOUT_S = 1.0       # vision older than this is not fused (PX4: EV stops after about 1 s)
 EV_CTRL_HPOS = GPS_CTRL_LATLON = 1
+EV_CTRL_VEL = 4          # EKF2_EV_CTRL bit 2: 3-D velocity
 EV_FUSION_TAU_S = 0.1    # how fast the estimate follows a vision sample (EKF gain, sim seconds)
+EV_SAMPLE_HOLD_S = 0.2   # a sample corrects this long; then dead reckoning until the next (10 Hz poses)
 GPS_TAU_S = 2.0          # ... and the GNSS error
 TRUTH_HISTORY_S = 2.0    # the truth kept to find the instant a vision sample describes
 
@@ -42,18 +49,22 @@ class HorizontalSourceMixin:
 
     nav_error: list[float]
     global_origin: GeoPoint | None
+    nav_vel_error: list[float]
     vision_fused: int
     vision_refused: int
+    vision_velocity_fused: int
 
     def _init_horizontal_source(self) -> None:
         self.nav_error = [0.0, 0.0]  # estimate minus truth, north / east metres
+        self.nav_vel_error = [0.0, 0.0]  # the estimate's velocity minus the truth's, m/s
+        self._vel_target: tuple[float, float] | None = None  # from the last sample's velocity
         self.global_origin = None
         self._origin_offset = (0.0, 0.0)  # the global origin in the vehicle's local NED
         self._vision_target: tuple[float, float] | None = None
         self._vision_at = -1e9  # sim time of the last fused sample
         self._aided_at = 0.0    # sim time horizontal aiding was last present
-        self._truth_history: deque[tuple[float, float, float]] = deque()
-        self.vision_fused = self.vision_refused = 0
+        self._truth_history: deque[tuple[float, float, float, float, float]] = deque()  # t, n, e, vn, ve
+        self.vision_fused = self.vision_refused = self.vision_velocity_fused = 0
         self._truth_socket: socket.socket | None = None
         self._truth_address: tuple[str, int] | None = None
         if self.config.truth_url:
@@ -107,14 +118,20 @@ class HorizontalSourceMixin:
     # --- every physics step ---
     def _update_horizontal_source(self, dt: float) -> None:
         truth_n, truth_e = self.pos[0] - self.nav_error[0], self.pos[1] - self.nav_error[1]
-        self._truth_history.append((self.sim_time, truth_n, truth_e))
+        self._truth_history.append((self.sim_time, truth_n, truth_e, self.vel[0], self.vel[1]))
         while self._truth_history and self._truth_history[0][0] < self.sim_time - TRUTH_HISTORY_S:
             self._truth_history.popleft()
         source = self.horizontal_source()
-        if source == "none":
-            return  # dead reckoning: the error stays as it was
+        self._update_velocity_error(source, dt)
+        if source == "none":  # dead reckoning on the estimate's velocity
+            self.nav_error = [e + v * dt for e, v in zip(self.nav_error, self.nav_vel_error)]
+            self.pos[0], self.pos[1] = truth_n + self.nav_error[0], truth_e + self.nav_error[1]
+            return
         self._aided_at = self.sim_time
         if source == "vision" and self._vision_target is not None:
+            if self.sim_time - self._vision_at > EV_SAMPLE_HOLD_S:  # between samples: dead reckoning
+                self._vision_target = (self._vision_target[0] + self.nav_vel_error[0] * dt,
+                                       self._vision_target[1] + self.nav_vel_error[1] * dt)
             target, tau = self._vision_target, EV_FUSION_TAU_S
         else:
             target, tau = self.gps_error_ne(), GPS_TAU_S
@@ -123,15 +140,31 @@ class HorizontalSourceMixin:
         self.pos[0], self.pos[1] = truth_n + new[0], truth_e + new[1]  # the truth stays put
         self.nav_error = new
 
-    def _truth_at(self, t: float) -> tuple[float, float]:
-        """The true horizontal position at sim time ``t`` (the oldest kept, if older)."""
+    def _update_velocity_error(self, source: str, dt: float) -> None:
+        """The estimate's velocity error: the last vision velocity's, or on vision position alone
+        ``ev_velocity_lag`` behind the truth; none on GNSS; held while nothing aids."""
+        if source == "none":
+            return
+        if source == "gps":
+            target = (0.0, 0.0)
+        elif self._vel_target is not None:
+            target = self._vel_target
+        else:
+            lag = self.config.ev_velocity_lag
+            target = (-lag * self.vel[0], -lag * self.vel[1])
+        k = min(1.0, dt / EV_FUSION_TAU_S) if dt > 0 else 0.0
+        self.nav_vel_error = [e + k * (t - e) for e, t in zip(self.nav_vel_error, target)]
+
+    def _truth_at(self, t: float) -> tuple[float, float, float, float]:
+        """The true horizontal position and velocity (n, e, vn, ve) at sim time ``t`` (the
+        oldest kept, if older)."""
         best = None
-        for when, n, e in self._truth_history:
+        for when, n, e, vn, ve in self._truth_history:
             if when > t:
                 break
-            best = (n, e)
+            best = (n, e, vn, ve)
         if best is None:
-            return self.pos[0] - self.nav_error[0], self.pos[1] - self.nav_error[1]
+            return self.pos[0] - self.nav_error[0], self.pos[1] - self.nav_error[1], self.vel[0], self.vel[1]
         return best
 
     # --- input ---
@@ -164,3 +197,8 @@ class HorizontalSourceMixin:
         self._vision_target = (north - described[0], east - described[1])
         self._vision_at = self.sim_time
         self.vision_fused += 1
+        self._vel_target = None
+        vel = (float(msg.vx), float(msg.vy), float(msg.vz))
+        if int(self.param("EKF2_EV_CTRL")) & EV_CTRL_VEL and msg.child_frame_id == 1 and all(map(math.isfinite, vel)):
+            self._vel_target = (vel[0] - described[2], vel[1] - described[3])  # PX4: NED, all three or none
+            self.vision_velocity_fused += 1
