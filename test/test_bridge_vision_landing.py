@@ -25,12 +25,15 @@ POOR = (2, 0)  # the plan's last cell: the localizer is unsure there
 
 
 class TruthPoses:
-    """The localizer's stand-in at 10 Hz: the simulated vehicle's truth in field ENU, with a
+    """The localizer's stand-in at 20 Hz: the simulated vehicle's truth in field ENU, with a
     variance of 400 m^2 (one side seen) while it is in ``POOR``: every pose there, or every
-    other one (``every`` 2: the cell is poor, but poses still come at 5 Hz)."""
+    other one (``every`` 2: the cell is poor, but poses still come at 10 Hz, 0.1 s apart: at
+    10 Hz, 0.2 s apart, one late wake-up of this thread under load made a gap over the bridge's
+    0.3 s, "the poses stopped", and the way back was cut short in (2, 0))."""
 
     def __init__(self, sim, bridge, every: int = 1) -> None:
         self.sim, self.bridge, self.stop, self.every, self.n = sim, bridge, threading.Event(), every, 0
+        self.longest_gap_s, self._last = 0.0, time.monotonic()  # between two of its poses (a stall)
         self.thread = threading.Thread(target=self._run, daemon=True)
         self.thread.start()
 
@@ -40,12 +43,13 @@ class TruthPoses:
         return east - off_e, north - off_n
 
     def _run(self) -> None:
-        while not self.stop.wait(0.1):
+        while not self.stop.wait(0.05):
             x, y = self.enu()
             self.n += 1
             var = 400.0 if FIELD.enu_to_cell(x, y) == POOR and self.n % self.every == 0 else 1e-3
             now = time.time()
             self.bridge.send_vision(VisionPose(x, y, 0.0, var, var, 0.0, now), now)
+            self.longest_gap_s, self._last = max(self.longest_gap_s, time.monotonic() - self._last), time.monotonic()
 
     def close(self) -> None:
         self.stop.set()
@@ -59,8 +63,9 @@ def _still(poses: TruthPoses) -> bool:
     return math.dist(before, poses.enu()) < 0.02
 
 
-def fly_and_land(link_mode: str, every: int, caplog) -> tuple[float, float]:
-    """Fly PLAN on TruthPoses(every), land in POOR; return where the vehicle came down (ENU)."""
+def fly_and_land(link_mode: str, every: int, caplog) -> tuple[tuple[float, float], str]:
+    """Fly PLAN on TruthPoses(every), land in POOR; return where the vehicle came down (ENU) and
+    what the bridge knew (its poor cells, its trail, the stand-in's longest gap) for a failure."""
     lat, lon = FIELD.enu_to_geo(1.0, 1.0)  # home at cell (0, 0)'s centre
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, estimator_startup_s=0.0, params=GPS_OFF,
                     home=GeoPoint(lat, lon, PX4_SITL_HOME.alt_m))
@@ -82,7 +87,9 @@ def fly_and_land(link_mode: str, every: int, caplog) -> tuple[float, float]:
             out = bridge.land()
         assert out.ok, out.message
         assert wait_until(lambda: track.append(poses.enu()) or not sim.snapshot()["armed"], 60.0)
-        return track[-1]
+        cells = bridge.vision.cells
+        return track[-1], (f"down at {track[-1]}; poor cells {sorted(cells.poor)}, trail {cells.trail}, "
+                           f"the stand-in's longest gap {poses.longest_gap_s:.2f} s")
     finally:
         poses.close()
         bridge.close()
@@ -91,9 +98,9 @@ def fly_and_land(link_mode: str, every: int, caplog) -> tuple[float, float]:
 
 @pytest.mark.parametrize("link_mode", ["offboard", "mission"])
 def test_a_land_where_the_poses_were_poor_comes_down_in_the_last_good_cell(link_mode: str, caplog) -> None:
-    down = fly_and_land(link_mode, 2, caplog)  # half the poses in POOR dropped, the rest come
-    assert FIELD.enu_to_cell(*down) == (1, 0), down  # the old bridge: landed in (2, 0)
-    assert math.dist(down, FIELD.cell_to_enu((1, 0))) < 0.5, down
+    down, why = fly_and_land(link_mode, 2, caplog)  # half the poses in POOR dropped, the rest come
+    assert FIELD.enu_to_cell(*down) == (1, 0), why  # the old bridge: landed in (2, 0)
+    assert math.dist(down, FIELD.cell_to_enu((1, 0))) < 0.5, why
     assert "land: the poses in (2, 0) were poor; back through [(1, 0)] first" in caplog.text
 
 
@@ -101,7 +108,7 @@ def test_a_land_where_the_poses_were_poor_comes_down_in_the_last_good_cell(link_
 def test_a_land_where_the_poses_stopped_comes_down_at_once_there(link_mode: str, caplog) -> None:
     """No pose in POOR at all: the hold does not wait out land_settle_s and no way back is flown
     blind (PX4 SIH s16 q6 / q14: it lost PX4's position); PX4 lands on its last poses."""
-    down = fly_and_land(link_mode, 1, caplog)
-    assert FIELD.enu_to_cell(*down) == POOR, down  # the old bridge: flew back to (1, 0)
+    down, why = fly_and_land(link_mode, 1, caplog)
+    assert FIELD.enu_to_cell(*down) == POOR, why  # the old bridge: flew back to (1, 0)
     assert "land: the poses stopped" in caplog.text or "land: no pose for over 0.3 s" in caplog.text
     assert "back through" not in caplog.text
