@@ -51,6 +51,8 @@ class DrainingExecutor(Executor):
                 return
             raise
         with self._lock:  # registered before it can run: a callback is never running but uncounted
+            if self._stopping.is_set():  # its wait began before the shutdown: not handed over (the
+                return  # pool may be gone; shutdown takes no new callbacks)
             future = self._pool.submit(handler)
             self._running.add(future)
         future.add_done_callback(functools.partial(self._finished, handler=handler))
@@ -70,10 +72,11 @@ class DrainingExecutor(Executor):
     def shutdown(self, timeout_sec: float | None = None) -> bool:
         """Stop taking callbacks, wait up to ``timeout_sec`` (None: for ever) for those handed
         over (running or queued), then shut down; True when none is left."""
-        self._stopping.set()
+        with self._lock:  # after this no spin thread hands a callback over (spin_once checks it)
+            self._stopping.set()
         deadline = None if timeout_sec is None else time.monotonic() + timeout_sec
         left: set[concurrent.futures.Future] = set()
-        while True:  # a thread that was inside its wait may still hand one over: wait for it too
+        while True:
             with self._lock:
                 running = set(self._running)
             if not running:

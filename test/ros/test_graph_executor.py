@@ -93,6 +93,43 @@ def test_a_wait_broken_by_shutdown_ends_spin_quietly_and_the_same_failure_while_
         context.destroy()
 
 
+def test_a_callback_ready_after_the_shutdown_began_is_not_handed_over(monkeypatch):
+    """A spin thread inside its wait when the shutdown begins gets a callback back after the
+    pool is gone: not handed over, no error (cc30: "cannot schedule new futures after
+    shutdown" killed the spin thread in test_mission_e2e's teardown)."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    executor = DrainingExecutor(num_threads=1, context=context)
+    inside, shut = threading.Event(), threading.Event()
+    ran: list[int] = []
+
+    def wait_across_the_shutdown(*args, **kwargs):
+        inside.set()
+        assert shut.wait(10.0)
+        return (lambda: ran.append(1), None, None)
+    monkeypatch.setattr(executor, "wait_for_ready_callbacks", wait_across_the_shutdown)
+    errors: list[BaseException] = []
+
+    def spin_once() -> None:
+        try:
+            executor.spin_once(timeout_sec=1.0)
+        except BaseException as err:  # noqa: BLE001 - what the spin thread would die of
+            errors.append(err)
+    spinner = threading.Thread(target=spin_once, daemon=True)
+    spinner.start()
+    try:
+        assert inside.wait(10.0)
+        assert executor.shutdown(timeout_sec=1.0) is True
+        shut.set()
+        spinner.join(timeout=5.0)
+        assert not errors, errors
+        assert not ran and executor.running() == 0
+    finally:
+        shut.set()
+        rclpy.try_shutdown(context=context)
+        context.destroy()
+
+
 def test_a_callback_queued_behind_a_busy_one_at_shutdown_runs_without_an_invalid_handle(caplog):
     """rclpy's shutdown destroys the guard condition that every handed-over callback triggers as
     it starts: one queued behind a busy callback failed on it at the demo's teardown."""
