@@ -96,6 +96,7 @@ mavlink_bridge:
     vision_max_sigma_m: 0.3   # [0.01, 100] a pose less sure than this (horizontal sigma) is not sent
     vision_origin_alt_m: 0.0  # [-500, 9000] altitude AMSL of the global origin sent with origin_lat/lon
     vision_carry_forward: true  # move a pose by PX4's displacement since its stamp, send it as of now
+    vision_velocity: true     # send the localizer's velocity too (EKF2_EV_CTRL 5: bit 2 fuses it)
     vision_yaw: false         # send the pose's heading too (a localizer fitting it; EKF2_EV_CTRL 9)
     vision_yaw_sigma_deg: 1.0 # [0.01, 90] the heading's sigma where the pose gives none
     # outputs

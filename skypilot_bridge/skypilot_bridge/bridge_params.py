@@ -203,6 +203,8 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("vision_carry_forward", _V.carry_forward, "move each pose by PX4's own displacement "
               "since its stamp and send it as of now (PX4 stamps vision on arrival; the pose's "
               "latency then needs no EKF2_EV_DELAY)"),
+    ParamSpec("vision_velocity", _V.velocity, "send the localizer's velocity in ODOMETRY too "
+              "(EKF2_EV_CTRL bit 2 fuses it; PX4 then does not drift on its own velocity in a gap)"),
     ParamSpec("vision_yaw", _V.yaw, "send the pose's heading too (EKF2_EV_CTRL bit 3 fuses it): for a "
               "localizer that fits its own heading (radar_localizer yaw_search_deg > 0)"),
     ParamSpec("vision_yaw_sigma_deg", _V.yaw_sigma_deg, "the heading's standard deviation where the "
@@ -295,7 +297,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         arm_timeout_s=f("arm_timeout_s"),
         vision=VisionConfig(str(p("vision")), f("vision_max_age_s"), f("vision_origin_alt_m"),
                             b("vision_carry_forward"), b("vision_yaw"), f("vision_yaw_sigma_deg"),
-                            f("vision_max_sigma_m")))
+                            f("vision_max_sigma_m"), velocity=b("vision_velocity")))
     cfg.validate()
     # the node's own settings
     for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):

@@ -237,7 +237,7 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             self._mode_current = True
         elif t == "LOCAL_POSITION_NED":
             self._pos_ned = (msg.x, msg.y, msg.z)
-            self.vision.track.add(time.time(), msg.y, msg.x)  # ENU: the pose clock is wall-clock
+            self.vision.track.add(time.time(), msg.y, msg.x, msg.vy, msg.vx)  # ENU; the pose clock is wall-clock
             self._vel_ned = (msg.vx, msg.vy, msg.vz)
             if not self._armed:  # standing: every move is the estimator's own
                 self.estimate.on_position(msg.x, msg.y, speed_m_s=math.hypot(msg.vx, msg.vy))
@@ -408,7 +408,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             names = SAFETY_PARAMS + (VISION_PARAMS if vision != "off" else ())
             values = {name: read_param(self.link, name) for name in names}
             self._param_warnings = tuple(check_safety_params(values, self.link.config.gcs_heartbeat)
-                                         + check_vision_params(values, vision, self.config.vision.yaw))
+                                         + check_vision_params(values, vision, self.config.vision.yaw,
+                                                              self.config.vision.velocity))
             for w in self._param_warnings:
                 log.warning("PX4 parameter check: %s", w)
             self.params_checked = True
