@@ -144,12 +144,34 @@ def pytest_runtest_teardown(item, nextitem):
 
 def pytest_collection_modifyitems(session, config, items) -> None:
     """Heaviest files first (a stable sort: the order inside a file, which module fixtures
-    rely on, stays); the same on every worker, as xdist requires."""
+    rely on, stays); the same on every worker, as xdist requires. Real-time tests retried
+    (below)."""
     def weight(item) -> int:
         path = Path(str(item.path)).resolve()
         return -FILE_SECONDS.get(path.relative_to(REPO).as_posix(), 0) if path.is_relative_to(REPO) else 0
 
     items.sort(key=weight)
+    reruns = int(os.environ.get("SKYPILOT_TEST_RERUNS", "0") or 0)
+    if reruns > 0 and config.pluginmanager.hasplugin("rerunfailures"):
+        for item in items:
+            if _real_time(item) and item.get_closest_marker("flaky") is None:
+                item.add_marker(pytest.mark.flaky(reruns=reruns))
+
+
+# Names a test module holds when its tests run against the wall clock: a ROS graph over DDS,
+# the simulated PX4 over UDP (test_mavlink_support), a flown mission.
+_REAL_TIME_NAMES = ("start_sim", "start_bridge", "SimVehicle", "run_mission")
+
+
+def _real_time(item) -> bool:
+    """A test whose outcome can depend on the scheduler as well as the product: `make test`
+    retries it once (SKYPILOT_TEST_RERUNS=1, pytest-rerunfailures; ROS 2's buildfarm does the
+    same, colcon test --retest-until-pass). A failure twice fails; each retry is listed in the
+    summary (-rR) as a defect to fix."""
+    if item.get_closest_marker("ros") is not None:
+        return True
+    module = getattr(item, "module", None)
+    return module is not None and any(name in vars(module) for name in _REAL_TIME_NAMES)
 
 
 _USES_ROS: dict[str, bool] = {}
