@@ -32,6 +32,7 @@ class LoraSettings:
     dropout: float = 0.05
     target_modules: tuple[str, ...] = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
     layers_to_transform: tuple[int, ...] | None = None  # None = every layer; the top few train faster on a CPU
+    init_from: str | None = None  # a peft adapter directory to continue training (its r / layers replace these)
 
 
 @dataclass

@@ -69,9 +69,15 @@ def context_length(model: Any, tokenizer: Any) -> int:
 
 
 def apply_lora(model: Any, settings: Any) -> Any:
-    """LoRA adapters (peft) on the attention and MLP projections; only they train."""
-    from peft import LoraConfig, get_peft_model  # noqa: PLC0415
+    """LoRA adapters (peft) on the attention and MLP projections; only they train. With
+    ``settings.init_from`` the adapter saved there is loaded, trainable, instead of a fresh one."""
+    from peft import LoraConfig, PeftModel, get_peft_model  # noqa: PLC0415
 
+    init = getattr(settings, "init_from", None)
+    if init:
+        if not (Path(init) / "adapter_config.json").is_file():
+            raise RefusedInputError(f"lora_settings.init_from: no peft adapter at {init} (adapter_config.json missing)")
+        return PeftModel.from_pretrained(model, str(init), is_trainable=True)
     cfg = LoraConfig(r=settings.r, lora_alpha=settings.alpha, lora_dropout=settings.dropout,
                      target_modules=list(settings.target_modules), task_type="CAUSAL_LM",
                      layers_to_transform=(None if getattr(settings, "layers_to_transform", None) is None
