@@ -127,3 +127,44 @@ def test_a_late_velocity_is_carried_by_px4s_own_change_of_velocity() -> None:
     for i in range(11):
         no_velocity.add(100.0 + 0.05 * i, 3.0, 7.0)
     assert carry_velocity(Velocity(0.9, 0.0, 0.04, 0.04, 100.1), no_velocity, 100.5).vx == 0.9
+
+
+def test_px4s_own_change_of_velocity_carries_the_filter_through_a_turn() -> None:
+    """East at 2 m/s, turned to north at 2 m/s between t = 1.0 and 1.4 s (about 7 m/s^2): with
+    PX4's change of velocity between the poses (its IMU saw the turn) the filter is on the new
+    velocity at the turn's end; without it, it lags (constant velocity)."""
+    def velocity(t: float) -> tuple[float, float]:
+        f = min(max((t - 1.0) / 0.4, 0.0), 1.0)
+        return 2.0 * (1 - f), 2.0 * f
+
+    aided, plain = VelocityFilter(), VelocityFilter()
+    x, y, step = 3.0, 7.0, 0.001
+    for i in range(15):  # 10 Hz up to t = 1.4 s
+        t = i / 10
+        if i:
+            for k in range(100):  # the true position, integrated finely
+                vx, vy = velocity(t - 0.1 + (k + 0.5) * step)
+                x, y = x + vx * step, y + vy * step
+        before, after = velocity(max(t - 0.1, 0.0)), velocity(t)
+        aided.add(x, y, 0.0004, 0.0004, 100.0 + t, (after[0] - before[0], after[1] - before[1]) if i else None)
+        plain.add(x, y, 0.0004, 0.0004, 100.0 + t)
+    a, p = aided.estimate(), plain.estimate()
+    assert a is not None and p is not None
+    assert math.hypot(a.vx - 0.0, a.vy - 2.0) < 0.1
+    assert math.hypot(p.vx - 0.0, p.vy - 2.0) > 0.4  # the constant-velocity filter is still turning
+
+
+def test_the_bridge_feeds_the_filter_px4s_change_of_velocity_between_the_poses_stamps() -> None:
+    s = Stream(fuses=False)
+    for i in range(41):  # PX4: east 1 m/s until 100.5, then north 1 m/s (its own velocity, 20 Hz)
+        t = 100.0 + 0.025 * i
+        s.vision.track.add(t, 3.0, 7.0, 1.0 if t < 100.5 else 0.0, 0.0 if t < 100.5 else 1.0)
+    assert s.vision.track.velocity_change(100.4, 100.6) == (pytest.approx(-1.0), pytest.approx(1.0))
+    assert s.vision.track.velocity_change(100.4) == (pytest.approx(-1.0), pytest.approx(1.0))
+    assert s.vision.track.velocity_change(99.0, 100.6) is None
+    for i in range(6):  # poses east at 1 m/s to 100.5, then one north
+        t = 100.0 + 0.1 * i
+        s.send_vision(pose(x=3.0 + 0.1 * i, stamp=t), now_s=t)
+    s.send_vision(pose(x=3.5, y=7.1, stamp=100.6), now_s=100.6)
+    v = s.vision.velocity.estimate()
+    assert v is not None and math.hypot(v.vx, v.vy - 1.0) < 0.3

@@ -180,7 +180,9 @@ class BridgeVision:
         with self._lock:
             v.last_pose = pose
             v.ages.append(now_s - pose.stamp_s)
-            v.velocity.add(pose.x, pose.y, pose.var_x, pose.var_y, pose.stamp_s)
+            prev = v.velocity.stamp_s
+            dv = v.track.velocity_change(prev, pose.stamp_s) if prev is not None else None
+            v.velocity.add(pose.x, pose.y, pose.var_x, pose.var_y, pose.stamp_s, dv)
             v.refusal_level, v.last_refusal = HEALTH_OK, ""
         self._send_pose(pose, now_s)
         return Outcome(True, "sent")

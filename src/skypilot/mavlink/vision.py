@@ -255,17 +255,25 @@ class Track:
             self._xy.popleft()
             self._v.popleft()
 
-    def velocity_change(self, t: float) -> tuple[float, float] | None:
-        """PX4's own velocity at its latest sample minus at ``t`` (interpolated); None outside the
-        history or where PX4's velocity was not given."""
+    def velocity_at(self, t: float) -> tuple[float, float] | None:
+        """PX4's own velocity at ``t`` (interpolated); None outside the history or where PX4's
+        velocity was not given."""
         if not self._t or not self._t[0] <= t <= self._t[-1]:
             return None
         i = bisect.bisect_left(self._t, t)
         (ax, ay), (bx, by) = self._v[max(i - 1, 0)], self._v[i]
         f = 1.0 if i == 0 or self._t[i] == t else (t - self._t[i - 1]) / (self._t[i] - self._t[i - 1])
-        then = (ax + f * (bx - ax), ay + f * (by - ay))
-        dv = (self._v[-1][0] - then[0], self._v[-1][1] - then[1])
-        return dv if math.isfinite(dv[0]) and math.isfinite(dv[1]) else None
+        v = (ax + f * (bx - ax), ay + f * (by - ay))
+        return v if math.isfinite(v[0]) and math.isfinite(v[1]) else None
+
+    def velocity_change(self, t0: float, t1: float | None = None) -> tuple[float, float] | None:
+        """PX4's own velocity at ``t1`` (default: its latest sample) minus at ``t0``; None where
+        either is not known."""
+        then = self.velocity_at(t0)
+        now = self.velocity_at(t1) if t1 is not None else (self.velocity_at(self._t[-1]) if self._t else None)
+        if then is None or now is None:
+            return None
+        return now[0] - then[0], now[1] - then[1]
 
     def latest(self) -> tuple[float, tuple[float, float]] | None:
         return (self._t[-1], self._xy[-1]) if self._t else None
