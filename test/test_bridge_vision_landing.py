@@ -34,6 +34,7 @@ class TruthPoses:
     def __init__(self, sim, bridge, every: int = 1) -> None:
         self.sim, self.bridge, self.stop, self.every, self.n = sim, bridge, threading.Event(), every, 0
         self.longest_gap_s, self._last = 0.0, time.monotonic()  # between two of its poses (a stall)
+        self.longest_send_s, self.gap_cell = 0.0, (-1, -1)  # inside send_vision; where the gap ended
         self.thread = threading.Thread(target=self._run, daemon=True)
         self.thread.start()
 
@@ -47,9 +48,13 @@ class TruthPoses:
             x, y = self.enu()
             self.n += 1
             var = 400.0 if FIELD.enu_to_cell(x, y) == POOR and self.n % self.every == 0 else 1e-3
-            now = time.time()
+            now, t0 = time.time(), time.monotonic()
             self.bridge.send_vision(VisionPose(x, y, 0.0, var, var, 0.0, now), now)
-            self.longest_gap_s, self._last = max(self.longest_gap_s, time.monotonic() - self._last), time.monotonic()
+            t1 = time.monotonic()
+            self.longest_send_s = max(self.longest_send_s, t1 - t0)
+            if t1 - self._last > self.longest_gap_s:
+                self.longest_gap_s, self.gap_cell = t1 - self._last, FIELD.enu_to_cell(x, y)
+            self._last = t1
 
     def close(self) -> None:
         self.stop.set()
@@ -89,7 +94,8 @@ def fly_and_land(link_mode: str, every: int, caplog) -> tuple[tuple[float, float
         assert wait_until(lambda: track.append(poses.enu()) or not sim.snapshot()["armed"], 60.0)
         cells = bridge.vision.cells
         return track[-1], (f"down at {track[-1]}; poor cells {sorted(cells.poor)}, trail {cells.trail}, "
-                           f"the stand-in's longest gap {poses.longest_gap_s:.2f} s")
+                           f"the stand-in's longest gap {poses.longest_gap_s:.2f} s (ending in {poses.gap_cell}; "
+                           f"the longest send_vision call {poses.longest_send_s:.2f} s)")
     finally:
         poses.close()
         bridge.close()
