@@ -99,7 +99,6 @@ def no_place(toks: list[Token], i: int, items: list[Item]) -> int:
 
 _REPORTED = {"seen", "heard", "spotted", "sighted", "reported", "known", "located", "pinged", "observed", "noticed",
              "found", "contacted", "tracked", "detected"}
-_TEAM_NOUNS = {"dog", "dogs", "team", "teams", "party", "parties", "crew", "crews", "and", "helicopter", "unit", "units"}
 _SOMEONE = {"anyone", "anybody", "someone", "somebody", "he", "she", "they", "the", "a", "an", "anything", "that", "we"}
 _PREDICATE_GLUE = {"a", "an", "the", "just", "only", "mostly", "merely", "all", "very", "quite", "basically",
                    "simply", "really", "pretty", "fairly", "largely", "mainly", "entirely", "our", "their", "his"}
@@ -244,8 +243,6 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if no_need:  # "no need to sweep it": a negated search, so "zip across X, no need to sweep it" is rapid
         items.append(Item(It.NEG, True, i, no_need))
         return no_need
-    if t in ("covering", "covers") and items and items[-1].kind is It.UNKNOWN and items[-1].end == i:
-        return i + 1  # "a chemical spill covering the corner": how far the spill goes, no task
     if t in ("is", "are", "was", "were") and _moving_verb(toks, i + 1) and toks[i + 1].text.endswith("ing") and (
             prev not in ("you", "we", "i", "drone", "uav") and not (items and items[-1].kind is It.NEG)):
         return i + 2  # "kids are flying kites in row 9": what others do there, no task
@@ -271,9 +268,6 @@ def spoken_form(toks: list[Token], i: int, items: list[Item]) -> int:
     if t == "to" and nxt == "avoid" and _word(toks, i + 2).endswith("ing") and not _moving_verb(toks, i + 2):
         items.append(Item(It.UNKNOWN, toks[i + 2].text, i + 2, i + 3))
         return i + 3  # "skip it to avoid disturbing them": why, not a prohibition of its own
-    if t in ("search", "survey", "rescue") and prev in _DETERMINERS and nxt in _TEAM_NOUNS:
-        items.append(Item(It.UNKNOWN, t, i, i + 1))
-        return i + 1  # "the search dog team is working quadrant II": a noun, no task
     if t in ("twice", "two") and _done_before(toks, i):
         return i + 1 + (t == "two" and nxt == "times")  # "the shepherds have been through there twice": done, no focus
     if t == "too" and items and items[-1].kind is It.REGION and _at_clause_end(toks, i + 1):

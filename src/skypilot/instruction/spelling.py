@@ -99,10 +99,10 @@ def is_english(word: str) -> bool:
 
 
 def agent_noun(word: str) -> bool:
-    """``word`` names who does a listed verb ("surveyor", "inspectors", "searchers"): a noun,
-    never a typo of the verb's own forms ("surveyed")."""
-    return any(word.endswith(tail) and len(word) - len(tail) >= 5 and word[:-len(tail)] in english_words()
-               for tail in ("or", "ors", "er", "ers"))
+    """``word`` names who does a verb ("surveyor", "inspectors", "searchers", "surfers", "hikers"): a
+    noun, never a typo of a listed verb's forms ("surveyed", "surveys")."""
+    stems = [word[:-len(tail)] for tail in ("or", "ors", "er", "ers", "r", "rs") if word.endswith(tail)]
+    return any(len(s) >= 4 and s in english_words() and (s.endswith("e") or word[len(s)] != "r") for s in stems)
 
 
 def same_stem(a: str, b: str) -> bool:

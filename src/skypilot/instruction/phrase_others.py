@@ -1,0 +1,51 @@
+"""Task and hazard words that are no order to the drone: what other people or things do or need.
+
+* a task word that names a crew ("survey team", "Search party notice", "the search dog team"): a
+  noun, its word left unread;
+* a task verb in -s / -ing right after a noun we do not read ("the crane jib sweeps over columns 9
+  to 11", "a chemical spill covering the corner", "the radar beam scans column 8"): what that thing
+  does there, read past (never after the drone's own name: "the drone sweeps quadrant 2");
+* a hazard "too steep / too rough ... for" someone named ("too steep for the walkers, so search it
+  from the air"): why they cannot go, read past; "too steep for the drone", or with no one named,
+  stays a prohibition (``lexicon``).
+
+None of these words may widen what is avoided: each is a task word read as no task, or a hazard
+that names someone else as the one it stops."""
+
+from __future__ import annotations
+
+from skypilot.instruction.lexicon import It
+from skypilot.instruction.regions import Item
+from skypilot.instruction.tokens import Token
+
+_CREW_WORDS = {"search", "survey", "rescue", "sweep", "inspection", "scan"}
+_CREW = {"dog", "dogs", "team", "teams", "party", "parties", "crew", "crews", "helicopter", "unit", "units", "squad"}
+_DETERMINERS = {"the", "a", "an", "its", "their", "our", "his", "her", "that's", "this"}
+_THING_VERBS = {"covering", "covers", "sweeps", "sweeping", "scans", "scanning", "searches", "surveys", "crosses",
+                "passes", "flies"}
+_DRONE = {"drone", "drones", "uav", "aircraft", "copter", "quadcopter", "it", "you", "we"}
+_TOO = {"steep", "rough", "soft", "deep", "dangerous", "risky", "hot", "smoky", "crowded", "busy", "unsafe", "hazardous",
+        "windy", "turbulent", "muddy", "wet", "boggy", "rocky", "dense", "thick", "overgrown", "far", "remote"}
+_FOR_DETS = {"the", "a", "an", "our", "their", "any", "your"}
+
+
+def _word(toks: list[Token], k: int) -> str:
+    return toks[k].text if 0 <= k < len(toks) else ""
+
+
+def others_do(toks: list[Token], i: int, items: list[Item]) -> int:
+    """Where to go on after a task or hazard word at ``i`` that is no order to the drone (module
+    docstring), its items appended; or 0."""
+    t, nxt, prev = _word(toks, i), _word(toks, i + 1), _word(toks, i - 1)
+    if t in _CREW_WORDS and (nxt in _CREW or nxt == "and" and prev in _DETERMINERS and _word(toks, i + 3) in _CREW):
+        items.append(Item(It.UNKNOWN, t, i, i + 1))
+        return i + 1  # "Bird survey team:", "the search and rescue team": a noun, no task
+    if t in _THING_VERBS and items and items[-1].kind is It.UNKNOWN and items[-1].end == i and prev not in _DRONE:
+        return i + 1  # "the crane jib sweeps over X": what a thing does there
+    if t == "too" and nxt in _TOO and _word(toks, i + 2) == "for":
+        k = i + 3 + (_word(toks, i + 3) in _FOR_DETS)
+        who = _word(toks, k)
+        if who.isalpha() and who not in _DRONE and who not in ("flying", "flight", "flights", "us", "me"):
+            items.append(Item(It.UNKNOWN, f"too {nxt}", i, i + 2))
+            return i + 2  # "too steep for the walkers": why they cannot go
+    return 0
