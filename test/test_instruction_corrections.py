@@ -59,3 +59,22 @@ def test_an_emoji_is_a_pause_or_the_noun_it_draws(text: str, want: list[str]) ->
 def test_an_emoji_inside_a_prohibition_is_still_refused_not_dropped() -> None:
     with pytest.raises(InstructionError):
         _read("keep \U0001f681 off row 3 please", 10)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Search quadrant I carefully. Actually, make that quadrant III.", ["focus x2 quadrant III (bottom-left)"]),
+    ("Skip row 3. Actually, I mean row 4.", ["skip row 4"]),
+    ("Fly fast over column 2 - actually, make that column 5.", ["rapid column 5"]),
+    ("Search row 8 carefully, actually no, row 9.", ["focus x2 row 9"]),
+    ("Skip column 1. Actually, scratch that, column 2.", ["skip column 2"]),  # was skip column 1, silently
+])
+def test_a_correction_opened_by_actually_is_the_new_place(text: str, want: list[str]) -> None:
+    assert _read(text, 10) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Search quadrant I carefully. Actually, skip row 2 as well.", ["focus x2 quadrant I (top-right)", "skip row 2"]),
+    ("Avoid row 3. Actually, row 4 is fine to search.", ["avoid row 3", "cover row 4"]),
+])
+def test_actually_with_no_correction_word_corrects_nothing(text: str, want: list[str]) -> None:
+    assert _read(text, 10) == want

@@ -2,8 +2,8 @@
 - no, scratch that - quadrant 4", "Skip column 6... sorry, my mistake, I meant row 6".
 
 A correction is a pause, one or more correction words ("sorry", "I mean(t)", "scratch that", "correction", "wait",
-"hang on", "my mistake", "make that", "or rather"; a bare "no" only beside one of them: "row 3 no, rest normal" is a
-prohibition), then a place read whole to its clause's end, or numbers alone that take the line word of the place
+"hang on", "my mistake", "make that", "or rather"; a bare "no", "actually", "oh" or "hmm" only beside one of them: "row 3 no, rest normal" is a
+prohibition, "Actually, skip row 2 as well" adds a task), then a place read whole to its clause's end, or numbers alone that take the line word of the place
 before ("columns 2 to 4 - wait, I mean 2 to 5"). The place said right before the pause is replaced by the new one,
 and the correction's words are read past (a note says so). Where no place stands right before the pause, or the new
 place does not read whole, nothing changes (the reader reads or refuses it as before)."""
@@ -18,8 +18,9 @@ from skypilot.instruction.tokens import Token
 
 _MARKS = [tuple(p.split()) for p in (
     "no sorry", "sorry", "i mean", "i meant", "i mean to say", "scratch that", "correction", "wait", "no wait",
-    "hang on", "no hang on", "my mistake", "my bad", "make that", "or rather", "rather")]
+    "hang on", "no hang on", "my mistake", "my bad", "make that", "or rather", "rather", "actually no")]
 _LINES = {"row", "rows", "column", "columns", "col", "cols", "x", "y"}
+_OPENERS = {"no", "actually", "oh", "um", "uh", "er", "hmm", "sorry"}  # said around a correction word, none alone
 
 
 def fold_corrections(clean: str, toks: list[Token], width: int, height: int) -> tuple[list[Token], list[str]]:
@@ -53,7 +54,7 @@ def _correction(toks: list[Token], i: int, width: int, height: int) -> tuple[tup
                   if tuple(t.text for t in toks[k:k + len(p)]) == p), 0)
         if m:
             k, marked = k + m, True
-        elif toks[k].text in PAUSES or toks[k].text == "no":
+        elif toks[k].text in PAUSES or toks[k].text in _OPENERS:
             k += 1
         else:
             break

@@ -136,7 +136,8 @@ _add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying
 _add(It.ONLY, True, False, "the search is limited to", "search is limited to", "the search is restricted to",
      "search is restricted to", "the search is confined to", "the mission is limited to", "the task is limited to")
 _add(It.CUE, Cat.SEARCH, False, "normal", "normal pace", "at normal pace", "normal speed", "at normal speed",
-     "regular speed", "at regular speed", "usual speed", "standard search", "normal search")
+     "regular speed", "at regular speed", "usual speed", "standard search", "normal search", *(f"just {m}" for m in (
+         "normal", "normally", "as normal", "as usual", "a normal search", "standard", "regular", "the usual")))  # "merely"
 _add(It.KEEP, False, False, *(f"priority {n}" for n in ("one", "two", "three", "four", "1", "2", "3", "4")),
      "first priority", "second priority", "third priority")
 _add(It.ONLY, True, False, "limit the search to", "restrict the search to", "confine the search to",
@@ -210,6 +211,7 @@ _add(It.CUE, Cat.AVOID, False, *(f"too {a}{tail}" for a in (
     for tail in ("", " to fly", " to fly safely", " to fly over", " to fly in", " to enter", " to go", " for the drone")))
 # "do I have to say it", "did you hear": an auxiliary before its subject is no "do" of a task
 _add(It.KEEP, False, False, *(f"{a} {b}" for a in ("do", "did", "does") for b in ("i", "you", "we", "they", "it")))
+_add(It.KEEP, False, False, "do the needful")  # "kindly do the needful and avoid X": a politeness, no task
 _add(It.CUE, Cat.RAPID, True,
      "skimmed", "rush through", "zip through", "dash through", "hurry through", "just pass", "just pass through",
      "simply pass", "just fly through", "just cross", "just transit", "rapid transit", "rapid traversal",
