@@ -15,6 +15,7 @@ from skypilot.instruction.errors import (
 )
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.lexicon_homophones import fold_homophones
+from skypilot.instruction.phrase_edges import fold_edge_things
 from skypilot.instruction.phrase_landmarks import fold_landmarks
 from skypilot.instruction.phrase_names import fold_defined_names
 from skypilot.instruction.phrases import (
@@ -92,6 +93,8 @@ def parse_instruction(
     notes += defined
     toks, placed = fold_landmarks(clean, toks, width, height)  # "The pylon stands in column 9. West of the pylon"
     notes += placed
+    toks, edged = fold_edge_things(clean, toks)  # "The river is the east edge. The two columns nearest the river"
+    notes += edged
     toks, corrected = fold_corrections(clean, toks, width, height)  # "Skip columns 2 to 4 - wait, I mean 2 to 5"
     notes += corrected
     toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
