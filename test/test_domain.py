@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+import os
+import shutil
 import subprocess
 import sys
+import tempfile
+from pathlib import Path
 
 import pytest
 
 from skypilot.errors import RefusedInputError
 from skypilot import domain
+from os_caps import CAP_SETUID, has_capability
 
 HOLDER = ("import sys; from skypilot.domain import isolate; env = {}; c = isolate(environ=env); "
           "print(c.domain_id, c.source, env['ROS_AUTOMATIC_DISCOVERY_RANGE'], flush=True); sys.stdin.read()")
@@ -78,3 +83,74 @@ def test_blocks_for_test_runs_hold_every_id_of_the_block():
     assert free
     for i in range(base, base + 4):  # each id of the block is held: a demo cannot take one
         assert domain._lock_block(i, 1) is None
+
+
+# --- a second user on the host: lock files another user made, or cannot be opened ---
+
+NOBODY = 65534
+_AS_NOBODY = ("import os, sys; from skypilot import domain; os.setuid({uid}); "
+              "print(*domain.claim_free({count}, seed=1), flush=True)")
+needs_setuid = pytest.mark.skipif(not (os.geteuid() == 0 and has_capability(CAP_SETUID)),
+                                  reason="needs root with CAP_SETUID to run a child as a second user (nobody)")
+
+
+@pytest.fixture
+def shared_tmp():
+    """A sticky, world-writable temp dir like /tmp (tmp_path's parents are private to its user)."""
+    where = Path(tempfile.mkdtemp(prefix="skypilot-f2-domain-", dir="/tmp"))
+    where.chmod(0o1777)
+    yield where
+    shutil.rmtree(where, ignore_errors=True)
+
+
+def _claim_as_nobody(where: Path, count: int = 4) -> subprocess.CompletedProcess:
+    env = {**os.environ, "TMPDIR": str(where)}
+    return subprocess.run([sys.executable, "-c", _AS_NOBODY.format(uid=NOBODY, count=count)],
+                          env=env, capture_output=True, text=True, timeout=60)
+
+
+@needs_setuid
+def test_a_second_user_claims_through_lock_files_another_user_made(shared_tmp):
+    for i in range(domain.LOWEST, domain.HIGHEST + 1):  # as a first user's runs leave them: 0o644, theirs
+        (shared_tmp / f"skypilot-domain-{i}.lock").touch(mode=0o644)
+    done = _claim_as_nobody(shared_tmp)
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+    base, free = done.stdout.split()
+    assert free == "True" and domain.LOWEST <= int(base) <= domain.HIGHEST
+
+
+@needs_setuid
+def test_lock_files_a_run_makes_are_lockable_by_every_user(shared_tmp):
+    done = _claim_as_nobody(shared_tmp, count=1)
+    assert done.returncode == 0, done.stderr
+    made = shared_tmp / f"skypilot-domain-{done.stdout.split()[0]}.lock"
+    assert made.stat().st_uid == NOBODY and made.stat().st_mode & 0o777 == 0o666
+
+
+@needs_setuid
+def test_ids_whose_files_a_second_user_cannot_open_are_held_and_said_in_one_line(shared_tmp):
+    for i in range(domain.LOWEST, domain.HIGHEST + 1):
+        (shared_tmp / f"skypilot-domain-{i}.lock").touch(mode=0o600)
+        (shared_tmp / f"skypilot-domain-{i}.lock").chmod(0o000)
+    done = _claim_as_nobody(shared_tmp)
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+    assert done.stdout.split()[1] == "False"
+    said = [line for line in done.stderr.splitlines() if line.strip()]
+    assert len(said) == 1 and str(shared_tmp) in said[0] and "ROS_DOMAIN_ID" in said[0], said
+
+
+def test_an_id_whose_lock_file_cannot_be_opened_counts_as_held(monkeypatch, tmp_path, caplog):
+    """The same without a second user: every open of a lock file refused (EACCES)."""
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+
+    def refused(path, *args, **kwargs):
+        raise PermissionError(13, "Permission denied", str(path))
+
+    monkeypatch.setattr(domain.os, "open", refused)
+    monkeypatch.setattr("builtins.open", refused)
+    with caplog.at_level("WARNING", logger="skypilot.domain"):
+        assert domain.claim_free(1, seed=3)[1] is False
+    (line,) = caplog.messages
+    assert str(tmp_path) in line and "ROS_DOMAIN_ID" in line
+    claim = domain.isolate(seed=3, environ={})
+    assert claim.source == "shared" and "may meet another graph" in claim.describe("demo")

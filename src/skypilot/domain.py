@@ -14,7 +14,9 @@ worker); a demo or a replay claims one. The claim must come before ``rclpy.init`
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
+import logging
 import os
 import random
 import tempfile
@@ -25,7 +27,7 @@ from typing import IO
 from skypilot.errors import RefusedInputError
 
 LOWEST, HIGHEST = 1, 101
-_HELD: list[IO[str]] = []  # the claims of this process, held open while it lives
+_HELD: list[IO[bytes]] = []  # the claims of this process, held open while it lives
 
 
 @dataclass(frozen=True)
@@ -39,7 +41,7 @@ class DomainClaim:
         ids = str(self.domain_id) if self.count == 1 else f"{self.domain_id}-{self.domain_id + self.count - 1}"
         why = {"claimed": "claimed for this run, no other Skypilot run on this host has it",
                "ROS_DOMAIN_ID": "from ROS_DOMAIN_ID as set by the user",
-               "shared": "every domain is held by another run: this one may meet another graph"}[self.source]
+               "shared": "no domain free (said above): this one may meet another graph"}[self.source]
         return f"{who}: ROS domain {ids} ({why}), discovery {self.discovery}"
 
 
@@ -47,24 +49,70 @@ def lock_path(domain_id: int) -> Path:
     return Path(tempfile.gettempdir()) / f"skypilot-domain-{domain_id}.lock"
 
 
-def _lock_block(base: int, count: int) -> list[IO[str]] | None:
-    handles: list[IO[str]] = []
-    for domain_id in range(base, base + count):
-        handle = open(lock_path(domain_id), "w")  # kept open: the lock is the claim
+def _open_lock(path: Path) -> IO[bytes] | None:
+    """The lock file of one id, opened for ``flock``; None where this user cannot open it (a
+    file another user made and keeps from us): that id counts as held. An existing file is
+    opened read-only without O_CREAT (flock needs no write access, and O_CREAT on another
+    user's file in a sticky temp dir is refused under ``fs.protected_regular``); an absent
+    one is made with mode 0o666 so every user of the host can lock it after us."""
+    flags = os.O_RDONLY | os.O_CLOEXEC | os.O_NOFOLLOW | os.O_NONBLOCK  # a planted link or FIFO: held
+    for _ in range(3):  # absent, then made by another run between our two opens: open again
         try:
-            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return os.fdopen(os.open(path, flags), "rb")
+        except FileNotFoundError:
+            pass
         except OSError:
-            handle.close()
+            return None
+        try:
+            fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666)
+        except FileExistsError:
+            continue
+        except OSError:
+            return None
+        with contextlib.suppress(OSError):
+            os.fchmod(fd, 0o666)  # past this process's umask
+        return os.fdopen(fd, "rb")
+    return None
+
+
+def _locked(handle: IO[bytes] | None) -> bool:
+    """Whether the exclusive lock on ``handle`` was taken; closes it where not."""
+    if handle is None:
+        return False
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        handle.close()
+        return False
+    return True
+
+
+def _lock_block(base: int, count: int) -> list[IO[bytes]] | None:
+    handles: list[IO[bytes]] = []
+    for domain_id in range(base, base + count):
+        handle = _open_lock(lock_path(domain_id))  # kept open: the lock is the claim
+        if not _locked(handle):
             for h in handles:
                 h.close()
             return None
+        assert handle is not None
         handles.append(handle)
     return handles
 
 
+def no_free_domain_line(count: int) -> str:
+    """The one line said when no block of ``count`` ids can be claimed."""
+    where = lock_path(0).parent
+    what = "ROS domain id" if count == 1 else f"block of {count} ROS domain ids"
+    return (f"skypilot.domain: no free {what} in {LOWEST}-{HIGHEST}: each lock file skypilot-domain-N.lock"
+            f" in {where} is held by another run or not this user's to open; this run may meet another"
+            " graph: set ROS_DOMAIN_ID to choose one")
+
+
 def claim_free(count: int = 1, seed: int | None = None) -> tuple[int, bool]:
     """(first id, True) of ``count`` consecutive ids no other run holds, locked for this
-    process's life; (an id, False) when every block is held."""
+    process's life; (an id, False) when every block is held or cannot be opened by this user,
+    said in one logged warning (:func:`no_free_domain_line`). Never raises for the lock files."""
     if not 1 <= count <= HIGHEST - LOWEST + 1:
         raise RefusedInputError(f"count must be in [1, {HIGHEST - LOWEST + 1}], got {count}")
     bases = list(range(LOWEST, HIGHEST - count + 2, count))
@@ -74,6 +122,7 @@ def claim_free(count: int = 1, seed: int | None = None) -> tuple[int, bool]:
         if handles is not None:
             _HELD.extend(handles)
             return base, True
+    logging.getLogger(__name__).warning(no_free_domain_line(count))
     return bases[0], False
 
 
