@@ -10,10 +10,10 @@ import tempfile
 from pathlib import Path
 
 import pytest
-
-from skypilot.errors import RefusedInputError
-from skypilot import domain
 from os_caps import CAP_SETUID, has_capability
+
+from skypilot import domain
+from skypilot.errors import RefusedInputError
 
 HOLDER = ("import sys; from skypilot.domain import isolate; env = {}; c = isolate(environ=env); "
           "print(c.domain_id, c.source, env['ROS_AUTOMATIC_DISCOVERY_RANGE'], flush=True); sys.stdin.read()")
