@@ -10,7 +10,7 @@ import pytest
 from skypilot.llm import make_backend
 from skypilot.llm.backend import CachedBackend, ChatMessage, GenerationParams, LLMError
 from skypilot.llm.loopback_server import LoopbackServer, Reply
-from skypilot.llm.openai_backend import OpenAIBackend, _retry_after
+from skypilot.llm.openai_backend import OpenAIBackend, _retry_after, is_loopback
 from skypilot.llm.prompts import parse_plan
 
 MSGS = [ChatMessage("system", "You are Skypilot."), ChatMessage("user", "Plan the path.")]
@@ -191,3 +191,40 @@ def test_the_backend_pickles_for_a_process_pool(srv):
     again = pickle.loads(pickle.dumps(b))
     assert again._client is None and again.chat(MSGS, GREEDY).text == "N E E S"
     assert srv.stats.requests == 2
+
+
+@pytest.fixture
+def dead_proxy(monkeypatch):
+    """A proxy in the environment that answers nothing (a closed port), no_proxy cleared (the
+    test conftest sets one for this host)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        proxy = f"http://127.0.0.1:{s.getsockname()[1]}"
+    for key in ("no_proxy", "NO_PROXY"):
+        monkeypatch.delenv(key, raising=False)
+    for key in ("http_proxy", "https_proxy", "all_proxy"):
+        monkeypatch.setenv(key, proxy)
+        monkeypatch.setenv(key.upper(), proxy)
+    return proxy
+
+
+@pytest.mark.parametrize("host", ["127.0.0.1", "localhost"])
+def test_a_loopback_server_is_reached_directly_past_a_proxy_in_the_environment(srv, dead_proxy, host):
+    b = client(srv, retries=0)
+    b.base_url = srv.base_url.replace("127.0.0.1", host)
+    assert b.chat(MSGS, GREEDY).text == "N E E S"
+    assert srv.stats.requests == 1
+
+
+@pytest.mark.parametrize("url, loopback", [
+    ("http://127.0.0.1:8080/v1", True), ("http://127.3.4.5/v1", True), ("http://[::1]:9/v1", True),
+    ("http://LOCALHOST:1/v1", True), ("http://api.localhost/v1", True), ("https://api.openai.com/v1", False),
+    ("http://10.0.0.7:8000/v1", False), ("http://127.0.0.1.example.com/v1", False), ("http://[::2]/v1", False),
+])
+def test_which_servers_count_as_this_machine(url, loopback):
+    assert is_loopback(url) is loopback
+
+
+def test_a_remote_server_keeps_the_proxy_of_the_environment(dead_proxy):
+    b = OpenAIBackend("http://192.0.2.10:8000/v1", model="m", retries=0, timeout_s=5.0, sleep=Sleeps())
+    assert b._http().trust_env, "the environment's proxy (and CA settings) dropped for a remote server"

@@ -20,6 +20,7 @@ is shut when the caller gives up.
 from __future__ import annotations
 
 import email.utils
+import ipaddress
 import json
 import os
 import random
@@ -30,6 +31,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
+from urllib.parse import urlsplit
 
 from skypilot.llm.backend import (
     POLL_S,
@@ -97,6 +99,19 @@ class _TooBig(Exception):
 
 class _Expired(Exception):
     """The budget's deadline passed in the middle of an attempt."""
+
+
+def is_loopback(url: str) -> bool:
+    """Whether ``url``'s host is this machine (localhost, 127.0.0.0/8, ::1): such a server is
+    reached directly, never through the http(s)_proxy of the environment (httpx honours it and
+    would send a local llama-server's requests to the proxy)."""
+    host = (urlsplit(url).hostname or "").rstrip(".").lower()
+    if host == "localhost" or host.endswith(".localhost"):
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
 
 
 def _check_limits(timeout_s: float, attempt_timeout_s: float | None, retries: int, backoff_s: float,
@@ -208,7 +223,9 @@ class OpenAIBackend:
             headers = {"Content-Type": "application/json"}
             if self.api_key:
                 headers["Authorization"] = f"Bearer {self.api_key}"
-            self._client = httpx.Client(timeout=self.timeout_s, headers=headers)
+            # trust_env off only for loopback: a remote server keeps the user's proxy and CA settings
+            self._client = httpx.Client(timeout=self.timeout_s, headers=headers,
+                                        trust_env=not is_loopback(self.base_url))
         return self._client
 
     def close(self) -> None:
