@@ -24,7 +24,9 @@ with what to do, instead of failing the flight.
 
 from __future__ import annotations
 
+import errno
 import os
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -32,6 +34,8 @@ from skypilot.errors import RefusedInputError
 
 DEFAULT_PRIORITY = "nice:-10"
 AUTOGROUP_ENABLED = Path("/proc/sys/kernel/sched_autogroup_enabled")
+# Without CAP_SYS_ADMIN the kernel takes one autogroup nice write per 100 ms machine-wide (EAGAIN else)
+AUTOGROUP_TRIES, AUTOGROUP_RETRY_S = 5, 0.15
 _HOW = ("needs CAP_SYS_NICE: run as root, give the interpreter the capability "
         "(sudo setcap cap_sys_nice+ep <python>), or start it from a systemd unit with "
         "AmbientCapabilities=CAP_SYS_NICE (or CPUWeight= / Nice=-10 / CPUSchedulingPolicy=rr)")
@@ -102,8 +106,15 @@ def _own_autogroup(nice: int) -> str:
         return ""
     if os.getsid(0) != os.getpid():
         os.setsid()
-    try:
-        Path("/proc/self/autogroup").write_text(f"{nice}\n")
-    except OSError as err:  # e.g. a container's kernel that shows no autogroup: the nice alone counts
-        return f", no CPU group of its own ({err.strerror or err})"
-    return f", its own session's CPU group at nice {nice}"
+    for tries in range(1, AUTOGROUP_TRIES + 1):
+        try:
+            Path("/proc/self/autogroup").write_text(f"{nice}\n")
+        except OSError as err:  # e.g. a container's kernel that shows no autogroup: the nice alone counts
+            if err.errno == errno.EAGAIN and tries < AUTOGROUP_TRIES:
+                time.sleep(AUTOGROUP_RETRY_S)  # another process set an autogroup's nice in the last 100 ms
+                continue
+            limit = f", {tries} tries {AUTOGROUP_RETRY_S} s apart" if err.errno == errno.EAGAIN else ""
+            return f", no CPU group of its own ({err.strerror or err}{limit})"
+        break
+    retried = f" ({tries - 1} retries: the kernel's rate limit, EAGAIN)" if tries > 1 else ""
+    return f", its own session's CPU group at nice {nice}{retried}"
