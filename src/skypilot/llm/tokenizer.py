@@ -9,13 +9,23 @@ template renders exactly as Qwen3's does in non-thinking mode: ChatML, the last 
 ``<think>\\n\\n</think>\\n\\n``. Built from constants only: the same ids on every machine.
 
 :func:`qwen_tokenizer` builds Qwen's byte-level BPE offline from the ranks that the ``dashscope``
-package ships (``dashscope/resources/qwen.tiktoken``), with Qwen3's special-token ids.
+package ships (``dashscope/resources/qwen.tiktoken``), with Qwen3's special-token ids. The built
+core (its JSON, about 7 MB, ten seconds of CPU) is kept in a disk cache keyed by the ranks file's
+hash and the ``tokenizers`` version: ``$XDG_CACHE_HOME/skypilot``, else the virtual environment's
+``cache/skypilot``, else ``~/.cache/skypilot``. It is written to a temp file and renamed (two
+processes at once each leave a whole file), carries its own checksum (a damaged one is rebuilt,
+with one warning), and is only an optimisation: where it cannot be written the core is built.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import hashlib
+import logging
 import os
+import sys
+import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
@@ -217,8 +227,7 @@ def qwen_tiktoken_path() -> Path:
     return path
 
 
-@functools.lru_cache(maxsize=2)
-def _qwen_core(path: str) -> Any:
+def _build_qwen_core(path: str) -> str:
     from tokenizers import AddedToken
     from transformers.convert_slow_tokenizer import TikTokenConverter
 
@@ -229,7 +238,74 @@ def _qwen_core(path: str) -> Any:
     from tokenizers import normalizers
     core.normalizer = normalizers.NFC()
     core.add_special_tokens([AddedToken(t, special=True, normalized=False) for t in QWEN_SPECIAL_TOKENS])
-    return core.to_str()
+    return str(core.to_str())
+
+
+def cache_dir() -> Path:
+    """Where built artefacts are kept between processes (never the repository's tracked files)."""
+    if os.environ.get("XDG_CACHE_HOME"):
+        return Path(os.environ["XDG_CACHE_HOME"]) / "skypilot"
+    if sys.prefix != sys.base_prefix:  # a virtual environment: beside the packages it built from
+        return Path(sys.prefix) / "cache" / "skypilot"
+    return Path.home() / ".cache" / "skypilot"
+
+
+def _core_cache_file(path: str) -> Path:
+    """The cache file of the core built from the ranks at ``path``: named by the ranks' hash and
+    what else shapes the JSON (the pattern, the special tokens, the tokenizers version)."""
+    import tokenizers
+
+    key = hashlib.sha256(Path(path).read_bytes())
+    key.update(repr((QWEN_PATTERN, QWEN_SPECIAL_TOKENS, tokenizers.__version__)).encode())
+    return cache_dir() / f"qwen3-core-{key.hexdigest()[:24]}.json"
+
+
+def _read_core_cache(file: Path) -> str | None:
+    """The cached JSON, None when absent; a file whose checksum line does not match its body is
+    said (one warning) and treated as absent."""
+    try:
+        raw = file.read_bytes()
+    except OSError:
+        return None
+    digest, _, body = raw.partition(b"\n")
+    if hashlib.sha256(body).hexdigest().encode() == digest:
+        with contextlib.suppress(UnicodeDecodeError):
+            return body.decode("utf-8")
+    logging.getLogger(__name__).warning("%s: damaged tokenizer cache, rebuilt", file)
+    return None
+
+
+def _write_core_cache(file: Path, text: str) -> None:
+    """Write ``file`` whole or not at all (temp file, then rename); failures are ignored."""
+    body = text.encode("utf-8")
+    try:
+        file.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=file.parent, prefix=file.name + ".", suffix=".tmp")
+    except OSError:
+        return
+    try:
+        with os.fdopen(fd, "wb") as out:
+            os.fchmod(out.fileno(), 0o644)  # mkstemp's 0o600: other users of a shared venv may read it
+            out.write(hashlib.sha256(body).hexdigest().encode() + b"\n" + body)
+        os.replace(tmp, file)
+    except OSError:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+
+
+@functools.lru_cache(maxsize=2)
+def _qwen_core(path: str) -> str:
+    """The core's JSON for the ranks at ``path``: from the disk cache, else built and cached."""
+    try:
+        file: Path | None = _core_cache_file(path)
+    except (OSError, RuntimeError, KeyError):  # ranks unreadable (the build says so), or no home dir
+        file = None
+    text = _read_core_cache(file) if file else None
+    if text is None:
+        text = _build_qwen_core(path)
+        if file:
+            _write_core_cache(file, text)
+    return text
 
 
 def qwen_tokenizer(path: str | Path | None = None) -> Any:
