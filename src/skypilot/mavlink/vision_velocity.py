@@ -5,10 +5,10 @@ delay does not enter). Between two poses the velocity changes by PX4's own chang
 over that time where the bridge has it (``dv``: PX4's IMU sees a turn at once), leaving white
 acceleration of ``SIGMA_ACC_AIDED_M_S2`` for the filter; without it, constant velocity and
 ``SIGMA_ACC_M_S2``. Chosen by measurement against SIH's truth (docs/px4_vision.md section 9; s17
-s12 and s18 s2, bags and ulogs, clocks aligned by the truth), error at the pose's stamp: with
-PX4's change p50 0.06, p95 0.26-0.28 m/s; constant velocity p50 0.10, p95 0.40 (raw pose
+s12 and s18 s1-s4, bags and ulogs, clocks aligned by the truth), error at the pose's stamp: with
+PX4's change p50 0.07, p95 0.17-0.24 m/s; constant velocity p50 0.10, p95 0.40 (raw pose
 differences p95 0.46-0.53; a 0.2-0.4 s line fit 0.35-0.49; PX4's own velocity on vision p95
-0.43-0.54); the filter's own sigma honest (error over sigma p95 1.6 and 1.25).
+0.37-0.54); the filter's own sigma honest (``SIGMA_ACC_AIDED_M_S2``).
 
 An estimate exists after ``MIN_UPDATES`` poses no more than ``reset_gap_s`` apart; a longer gap,
 or a stamp that goes back, starts the filter again. A pose more than ``GATE_SIGMAS`` from the
@@ -21,7 +21,9 @@ import math
 from dataclasses import dataclass
 
 SIGMA_ACC_M_S2 = 3.0   # white acceleration: the vehicle turns at 2-4 m/s^2 on the demo's legs
-SIGMA_ACC_AIDED_M_S2 = 1.0  # what PX4's own change of velocity leaves unexplained
+# what PX4's own change of velocity leaves unexplained: 0.5-1.0 equally accurate (p95 0.16-0.24 m/s);
+# 0.5 makes the filter's sigma honest (error over sigma p95 1.8-2.5, a 2-D normal's 2.45; 1.0: 1.0-1.4)
+SIGMA_ACC_AIDED_M_S2 = 0.5
 POSE_SIGMA_MIN_M = 0.03  # the localizer's sigma is 0.01 p50; its error against the truth is larger
 RESET_GAP_S = 0.5      # poses further apart than this share no velocity
 START_VAR_M2_S2 = 4.0  # the velocity's variance before any motion is seen (2 m/s, the demo's speed)
