@@ -539,3 +539,24 @@ def test_a_mission_replanned_in_flight_goes_on_from_the_vehicles_cell_without_tu
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_a_mission_uploaded_in_flight_marks_the_item_px4_is_to_fly_first():
+    # PX4 9ececfd keeps the number of the item it flies across an upload unless an uploaded
+    # item is marked current (mission_base.cpp 100-101): after a replan in flight it flew the
+    # new mission's item of the old number from where it was, 1.2 s until the bridge set item
+    # 2 (PX4 SIH s18 m2). The bridge marks the item to fly first: 1 on the ground; in flight,
+    # from the vehicle's own first cell, item 2 (the next cell). The old bridge marked none.
+    sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    bridge = start_bridge(sim, "mission", param_check="off", limits={"max_speed_m_s": 1.0})
+    try:
+        assert bridge.submit_plan(ROW).ok
+        assert [it.seq for it in sim.mission if it.current] == [1]
+        assert bridge.start().ok
+        assert wait_until(lambda: (p := bridge.position_enu()) is not None and 3.6 < p[0] < 3.9, 30.0)
+        assert bridge.submit_plan([(1, 0), (2, 0), (3, 0), (4, 0)]).ok  # the replan from its cell
+        assert [it.seq for it in sim.mission if it.current] == [2]
+        assert wait_until(lambda: bridge.status().cells_reached == 4, 20.0), bridge.status()
+    finally:
+        bridge.close()
+        sim.stop()

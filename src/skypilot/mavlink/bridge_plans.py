@@ -113,12 +113,17 @@ class BridgePlans:
                 return anchored
             targets, cells, n_anchor = anchored
             legs = mission_legs(targets, self.config.mission_straight_legs)
+            # the item PX4 flies first: in flight PX4 kept its item's number across an upload
+            # and flew the new mission's item of that number from where it was, 1.2 s until
+            # the bridge set another (s18 m2); from its own first cell straight on (item 2)
+            first = 2 if self._flies_on_at_once() and self._in_first_cell(cells) else 1
             # one heading for the whole mission (param4): PX4's default yaw toward the next
             # waypoint swung the vehicle off 2 m legs as it turned
             items = waypoint_mission([frame.enu_to_geo(*targets[i]) for i in legs.ends],
                                      self.flight_altitude(), self.config.acceptance_radius_m,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
-                                     yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S)
+                                     yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S,
+                                     current_seq=first)
             # a start meanwhile waits for this plan (``_start``); a second upload at once is
             # the mission client's to refuse, as before
             held = self._uploading.acquire(blocking=False)
@@ -133,6 +138,8 @@ class BridgePlans:
                     # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
                     self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
                     self.leg_progress = LegProgress(legs, first_point=n_anchor)
+                if first == 2:
+                    self._item_reached(1)  # the vehicle's own cell
             finally:
                 if held:
                     self._uploading.release()
@@ -338,18 +345,26 @@ class BridgePlans:
         the localizer's cell flipped back and forth (replan after replan on PX4 SIH). The vehicle
         is in that cell (it is covered), and a straight leg from anywhere in it to the centre of
         a 4-adjacent cell stays inside the two cells: the mission goes on from the next item."""
-        pos, cells = self.position_enu(), self._plan_cells  # cells[i] is item 1 + i
-        cell = vehicle_cell(self.config.limits, pos[0], pos[1]) if pos is not None else None
-        if cell is None or len(cells) < 2 or cells[0] != cell:
+        if not self._in_first_cell(self._plan_cells):
             return
-        nxt = cells[1]
-        if abs(nxt[0] - cell[0]) + abs(nxt[1] - cell[1]) != 1:
-            return
+        cell = self._plan_cells[0]
         result = self.missions.set_current_item(2)  # (mission_legs: item 2 flies to cells[1])
         if result.ok:
             self._item_reached(1)
         log.info("mission in flight: the vehicle is in its first cell (%d, %d); from item 2 (%s)",
                  cell[0], cell[1], result.message)
+
+    def _in_first_cell(self, cells: Sequence[Cell]) -> bool:
+        """The vehicle is in ``cells[0]`` (item 1's) and ``cells[1]`` is a 4-neighbour of it."""
+        pos = self.position_enu()
+        cell = vehicle_cell(self.config.limits, pos[0], pos[1]) if pos is not None else None
+        return (cell is not None and len(cells) >= 2 and cells[0] == cell
+                and abs(cells[1][0] - cell[0]) + abs(cells[1][1] - cell[1]) == 1)
+
+    def _flies_on_at_once(self) -> bool:
+        """A plan arriving now replaces the mission in flight (receding horizon, or auto_start)."""
+        return (self._armed and self._landed_state != MAV_LANDED_STATE_ON_GROUND
+                and (self.machine.flies_next_plan or self.config.auto_start))
 
     def _mission_start_cell(self) -> Outcome | None:
         """Mission mode on the ground, the estimate settled: the uploaded mission was anchored

@@ -123,12 +123,15 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
                      acceptance_radius_m: float, hold_s: float = 0.0,
                      speed_m_s: float | None = None,
                      yaw_deg: float | None = None,
-                     turn_hold_s: float = 0.0) -> list[MissionItem]:
+                     turn_hold_s: float = 0.0,
+                     current_seq: int | None = None) -> list[MissionItem]:
     """NAV_WAYPOINT items in GLOBAL_RELATIVE_ALT_INT (PX4 rejects LOCAL_NED mission items),
     optionally preceded by DO_CHANGE_SPEED so the speed limit travels with the mission.
     ``yaw_deg`` (NED, degrees) holds one heading on every item (param4); None leaves PX4's
     yaw mode (NaN). Every item holds ``hold_s`` (param1); an item where the path turns
-    (``turns``) at least ``turn_hold_s``, so that PX4 stops on it before it turns."""
+    (``turns``) at least ``turn_hold_s``, so that PX4 stops on it before it turns. The item
+    ``current_seq`` is marked current: PX4 flies it first (with none marked, PX4 9ececfd keeps
+    the number of the item it was flying, ``MissionBase`` in mission_base.cpp 100-101)."""
     items: list[MissionItem] = []
     at_turn = turns(points_latlon) if turn_hold_s > 0 else set()
     if speed_m_s is not None:
@@ -141,7 +144,7 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
                                  param1=float(hold), param2=float(acceptance_radius_m),
                                  param3=0.0, param4=math.nan if yaw_deg is None else float(yaw_deg),
                                  x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
-                                 z=float(altitude_m)))
+                                 z=float(altitude_m), current=int(len(items) == current_seq)))
     return items
 
 
