@@ -38,9 +38,11 @@ def test_a_built_core_is_cached_and_a_new_process_reads_it_back(cache, real_core
     T._qwen_core.cache_clear()  # as a new process
     monkeypatch.setattr(T, "_build_qwen_core", _no_build)
     assert T._qwen_core(path) == text
-    qwen = T.qwen_tokenizer(path)
-    assert qwen.convert_tokens_to_ids(["<|im_end|>", "</think>"]) == [151645, 151668]
-    assert [p.name for p in cache.iterdir()] == [file.name]  # no temp file left
+    from tokenizers import Tokenizer
+
+    core = Tokenizer.from_str(T._qwen_core(path))  # what qwen_tokenizer wraps
+    assert [core.token_to_id(t) for t in ("<|im_end|>", "</think>")] == [151645, 151668]
+    assert sorted(p.name for p in cache.iterdir()) == [file.name, file.name + ".lock"]  # no temp file left
 
 
 def test_the_key_is_the_ranks_files_content(cache, tmp_path):
@@ -111,3 +113,34 @@ def test_an_unwritable_cache_only_costs_the_build(monkeypatch, tmp_path, real_co
         assert T._qwen_core(path) == text
     finally:
         T._qwen_core.cache_clear()
+
+
+def test_a_second_process_waits_for_the_first_ones_build_and_reads_its_cache(cache, real_core, monkeypatch):
+    """The first builder is stood in for by this test holding the build lock (flock locks are per
+    open file, so they exclude a thread of the same process too)."""
+    import fcntl
+    import os
+
+    path, text = real_core
+    file = T._core_cache_file(path)
+    file.parent.mkdir(parents=True)
+    held = os.open(file.with_name(file.name + ".lock"), os.O_RDWR | os.O_CREAT)
+    fcntl.flock(held, fcntl.LOCK_EX)
+    built, got = [], []
+    monkeypatch.setattr(T, "_build_qwen_core", lambda p: built.append(p) or text)
+    real_read, looked = T._read_core_cache, threading.Event()
+
+    def read(f, *args, **kwargs):
+        found = real_read(f, *args, **kwargs)
+        looked.set()  # the second process found no cache: next it would build (or wait)
+        return found
+
+    monkeypatch.setattr(T, "_read_core_cache", read)
+    second = threading.Thread(target=lambda: got.append(T._qwen_core(path)))
+    second.start()
+    assert looked.wait(timeout=60)
+    T._write_core_cache(file, text)  # the first builder's result, then its lock freed
+    fcntl.flock(held, fcntl.LOCK_UN)
+    os.close(held)
+    second.join(timeout=60)
+    assert got == [text] and built == []

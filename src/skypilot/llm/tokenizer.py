@@ -20,13 +20,15 @@ with one warning), and is only an optimisation: where it cannot be written the c
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import functools
 import hashlib
 import logging
 import os
 import sys
 import tempfile
-from collections.abc import Iterable
+import time
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -260,9 +262,9 @@ def _core_cache_file(path: str) -> Path:
     return cache_dir() / f"qwen3-core-{key.hexdigest()[:24]}.json"
 
 
-def _read_core_cache(file: Path) -> str | None:
+def _read_core_cache(file: Path, say_damage: bool = True) -> str | None:
     """The cached JSON, None when absent; a file whose checksum line does not match its body is
-    said (one warning) and treated as absent."""
+    said (one warning unless not ``say_damage``) and treated as absent."""
     try:
         raw = file.read_bytes()
     except OSError:
@@ -271,7 +273,8 @@ def _read_core_cache(file: Path) -> str | None:
     if hashlib.sha256(body).hexdigest().encode() == digest:
         with contextlib.suppress(UnicodeDecodeError):
             return body.decode("utf-8")
-    logging.getLogger(__name__).warning("%s: damaged tokenizer cache, rebuilt", file)
+    if say_damage:
+        logging.getLogger(__name__).warning("%s: damaged tokenizer cache, rebuilt", file)
     return None
 
 
@@ -293,6 +296,37 @@ def _write_core_cache(file: Path, text: str) -> None:
             os.unlink(tmp)
 
 
+BUILD_WAIT_S = 300.0  # past this a process builds beside a slow (or hung) one instead of waiting
+
+
+@contextlib.contextmanager
+def _build_lock(file: Path) -> Iterator[None]:
+    """Held while this process builds ``file``'s core, so that a second process (another pytest
+    worker) waits and reads the cache instead of building beside it; not held where the lock
+    file cannot be made, or after BUILD_WAIT_S of waiting. The kernel frees it with its process."""
+    try:
+        file.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(file.with_name(file.name + ".lock"), os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+    except OSError:
+        yield
+        return
+    try:
+        deadline = time.monotonic() + BUILD_WAIT_S
+        while True:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if time.monotonic() > deadline:
+                    break
+                time.sleep(0.2)
+            except OSError:
+                break
+        yield
+    finally:
+        os.close(fd)
+
+
 @functools.lru_cache(maxsize=2)
 def _qwen_core(path: str) -> str:
     """The core's JSON for the ranks at ``path``: from the disk cache, else built and cached."""
@@ -300,11 +334,15 @@ def _qwen_core(path: str) -> str:
         file: Path | None = _core_cache_file(path)
     except (OSError, RuntimeError, KeyError):  # ranks unreadable (the build says so), or no home dir
         file = None
-    text = _read_core_cache(file) if file else None
+    if file is None:
+        return _build_qwen_core(path)
+    text = _read_core_cache(file)
     if text is None:
-        text = _build_qwen_core(path)
-        if file:
-            _write_core_cache(file, text)
+        with _build_lock(file):
+            text = _read_core_cache(file, say_damage=False)  # another process may have built it meanwhile
+            if text is None:
+                text = _build_qwen_core(path)
+                _write_core_cache(file, text)
     return text
 
 
