@@ -72,3 +72,18 @@ def test_a_hazard_for_the_walkers_that_is_also_a_danger_is_still_refused_by_the_
     """"dangerous" is a prohibition to the guard, whoever it is said of: no reading without an avoid."""
     with pytest.raises(InstructionError):
         _READ("Row 4 is too dangerous for the walkers, so search it carefully.", W, H)
+
+
+@pytest.mark.parametrize("text,cells", [
+    ("Cells (1,1) and (3,1): fox dens. Keep out.", {K.AVOID: frozenset({(1, 1), (3, 1)})}),
+    ("Cell (4,4): the old lion dens. Avoid it.", {K.AVOID: frozenset({(4, 4)})}),
+    ("Row 2 has otter dens, keep off it.", {K.AVOID: R.rows(2, 2, W, H).cells}),
+])
+def test_an_english_plural_is_no_typo_of_another_word(text: str, cells: dict) -> None:
+    """"dens" (of den) was corrected to "dense" (a careful search): an English word is corrected
+    only into an inflection of its own base."""
+    assert _cells(text) == cells
+
+
+def test_real_typos_are_still_corrected() -> None:
+    assert _cells("serch colums 5-7 twise pls") == {K.FOCUS: R.columns(5, 7, W, H).cells}

@@ -15,6 +15,7 @@ from skypilot.instruction.errors import (
 )
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.lexicon_homophones import fold_homophones
+from skypilot.instruction.phrase_chess import fold_chess
 from skypilot.instruction.phrase_edges import fold_edge_things
 from skypilot.instruction.phrase_landmarks import fold_landmarks
 from skypilot.instruction.phrase_names import fold_defined_names
@@ -85,6 +86,8 @@ def parse_instruction(
     toks, notes = _correct_typos(clean, tokenize(clean))
     toks, heard = fold_homophones(clean, toks)  # dictated: "row for", "the top write quarter"
     notes += heard
+    toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
+    notes += chess
     toks, spoken = fold_spoken_numbers(clean, toks, width, height)  # "column one five": 15
     notes += spoken
     toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."

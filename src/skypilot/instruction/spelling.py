@@ -86,16 +86,23 @@ def english_words() -> frozenset[str]:
     return frozenset(w for w in f.read_text(encoding="utf-8").split() if not w.startswith("#") and w.isalpha())
 
 
+_TAILS = (("s", ""), ("es", ""), ("ed", ""), ("ed", "e"), ("ing", ""), ("ing", "e"), ("ies", "y"))
+
+
 def is_english(word: str) -> bool:
     """``word`` is a common English word, a regular inflection of one ("hedges", "fenced",
     "grazing"): the list holds the base forms only."""
     words = english_words()
     if word in words:
         return True
-    for tail, back in (("s", ""), ("es", ""), ("ed", ""), ("ed", "e"), ("ing", ""), ("ing", "e"), ("ies", "y")):
-        if word.endswith(tail) and len(word) - len(tail) >= 3 and word[:-len(tail)] + back in words:
-            return True
-    return False
+    return any(word.endswith(tail) and len(word) - len(tail) >= 3 and word[:-len(tail)] + back in words
+               for tail, back in _TAILS)
+
+
+def _plural_of_another(word: str, best: str) -> bool:
+    """``word`` is the plural of an English noun and ``best`` that plural with an "e" ("dens": den,
+    never "dense"; "tens" never "tense"): another word, no inflection of it."""
+    return best == word + "e" and word.endswith("s") and word[:-1] in english_words()
 
 
 def agent_noun(word: str) -> bool:
@@ -126,8 +133,8 @@ def correct_word(word: str) -> str | None:
     if word in COMMON_TYPOS:
         return COMMON_TYPOS[word]
     best = _nearest(word)
-    if best is not None and is_english(word) and not same_stem(word, best):
-        return None
+    if best is not None and is_english(word) and (not same_stem(word, best) or _plural_of_another(word, best)):
+        return None  # an English word only into its own inflection: "dens" (den) is no "dense"
     if best is not None and _thing_form(word, best):
         return None
     return best
