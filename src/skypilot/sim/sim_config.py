@@ -78,6 +78,12 @@ class SimConfig:
     heartbeat_hz: float = 1.0
     max_speed_m_s: float = 5.0
     max_climb_m_s: float = 3.0
+    # horizontal acceleration limit (m/s^2; 0: none, full speed in one physics step). PX4 SIH's
+    # truth in OFFBOARD: p95 2.4-2.5, p99 2.9-3.0 m/s^2 (MPC_ACC_HOR 3); mission mode p99 1.9.
+    # Off by default: at 3 the sim and bridge test files went from 6 to 10 failures under load
+    # (test_bridge_reanchor 1 -> 5: the vehicle passes a cell centre by 0.5-1.7 m before it
+    # turns, which those tests take for no re-anchor), docs/px4.md section 12 session 18
+    max_acc_m_s2: float = 0.0
     time_scale: float = 1.0
     mission_rerequest_s: float = 0.25
     mission_timeout_s: float = 5.0
@@ -136,6 +142,7 @@ class SimConfig:
         check_number("heartbeat_hz", self.heartbeat_hz, 0.1, 50.0)
         check_number("max_speed_m_s", self.max_speed_m_s, 0.0, 100.0, lo_open=True)
         check_number("max_climb_m_s", self.max_climb_m_s, 0.0, 100.0, lo_open=True)
+        check_number("max_acc_m_s2", self.max_acc_m_s2, 0.0, 100.0)
         check_number("time_scale", self.time_scale, 0.0, 100.0, lo_open=True)
         check_number("mission_rerequest_s", self.mission_rerequest_s, 0.0, 10.0, lo_open=True)
         check_number("mission_timeout_s", self.mission_timeout_s, 0.0, 600.0, lo_open=True)

@@ -163,14 +163,33 @@ class PhysicsMixin:
     def _step(self, target, speed: float, dt: float) -> list[float]:
         dx, dy = target[0] - self.pos[0], target[1] - self.pos[1]
         dz = target[2] - self.pos[2]
-        d = math.hypot(dx, dy)
-        step = speed * dt
-        if d > step:
-            dx, dy = dx * step / d, dy * step / d
+        acc = self.config.max_acc_m_s2
+        if acc > 0 and dt > 0:
+            dx, dy = self._accelerated(dx, dy, speed, acc, dt)
+        else:
+            d = math.hypot(dx, dy)
+            step = speed * dt
+            if d > step:
+                dx, dy = dx * step / d, dy * step / d
         zstep = (self.param("MPC_LAND_SPEED") if self.mode.name == "AUTO.LAND"
                  else self.config.max_climb_m_s) * dt
         dz = max(-zstep, min(zstep, dz))
         return [self.pos[0] + dx, self.pos[1] + dy, self.pos[2] + dz]
+
+    def _accelerated(self, dx: float, dy: float, speed: float, acc: float, dt: float) -> tuple[float, float]:
+        """This step's horizontal move towards a target (dx, dy) away: the velocity that still
+        stops there at ``acc`` (at most ``speed``), reached from the present velocity at most
+        ``acc`` per second (PX4 limits it: MPC_ACC_HOR 3 m/s^2; SIH's truth p99 2.9-3.0 m/s^2
+        in OFFBOARD)."""
+        d = math.hypot(dx, dy)
+        want = min(speed, math.sqrt(2 * acc * d), d / dt)
+        wx, wy = (dx / d * want, dy / d * want) if d > 1e-9 else (0.0, 0.0)
+        vx, vy = self.vel[0], self.vel[1]
+        cx, cy = wx - vx, wy - vy
+        change = math.hypot(cx, cy)
+        if change > acc * dt:
+            cx, cy = cx * acc * dt / change, cy * acc * dt / change
+        return (vx + cx) * dt, (vy + cy) * dt
 
     def _short_of(self, setpoint):
         """Where the vehicle goes for an OFFBOARD setpoint or a mission item: the setpoint,
