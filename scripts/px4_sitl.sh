@@ -16,7 +16,7 @@
 #   before the estimator starts; --range-height is -p EKF2_HGT_REF=2 -p EKF2_RNG_CTRL=2 (the
 #   range finder as height reference); --vision is -p EKF2_EV_CTRL=5 -p EKF2_GPS_CTRL=0
 #   -p EKF2_EV_DELAY=10 -p EKF2_EVP_NOISE=0.05 -p EKF2_IMU_CTRL=3 -p EKF2_HEAD_NOISE=0.05
-#   -p MPC_TKO_RAMP_T=0.5 -p MPC_THR_HOVER=0.56 (PX4 flies on the companion's pose, sent by the
+#   -p MPC_TKO_RAMP_T=0.5 -p MPC_THR_HOVER=0.56 -p EKF2_EVV_GATE=6 (PX4 flies on the companion's pose, sent by the
 #   bridge with vision on: docs/px4_vision.md). The port is free again when run returns.
 # stop: ends instance N (its process group) and waits until it has gone.
 #
@@ -240,9 +240,12 @@ main() {
             # default): SIH's ground holds the quad until thrust 0.53-0.57 (s15 v9, v12), its hover in
             # flight is 0.49 (PX4's hover estimator learns it after lift-off); at 0.5 the take-off
             # thrust peaked at 0.50 while EKF2's vz ran to -0.3 m/s and the quad never lifted (s15 v5,
-            # v8, v10, v11, v13); with 0.56 every take-off lifted at once (s15 v14, v15)
+            # v8, v10, v11, v13); with 0.56 every take-off lifted at once (s15 v14, v15); and the vision
+            # velocity's gate at 6 SD (EKF2_EVV_GATE, 3 by default): after a 1.4 s gap PX4's own velocity was
+            # 1.8 m/s off and for 3 s it rejected poses and velocities within 0.1 m/s of SIH's truth, until
+            # its 1 s "fusion failing" resets (s18 P2 s6, 0.53 m into the no-fly cell; not flown before)
             --vision) params+=(EKF2_EV_CTRL=5 EKF2_GPS_CTRL=0 EKF2_EV_DELAY=10 EKF2_EVP_NOISE=0.05 EKF2_IMU_CTRL=3
-                               EKF2_HEAD_NOISE=0.05 MPC_TKO_RAMP_T=0.5 MPC_THR_HOVER=0.56); shift ;;
+                               EKF2_HEAD_NOISE=0.05 MPC_TKO_RAMP_T=0.5 MPC_THR_HOVER=0.56 EKF2_EVV_GATE=6); shift ;;
             --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
             *) die "unknown option '$1' (see the head of $0)" ;;
         esac
