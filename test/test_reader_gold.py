@@ -1,4 +1,4 @@
-"""The written sets as reader training data (skypilot.instruction.reader_gold): gold -> region language,
+"""The written sets as reader training data (skypilot.bench.reader_gold): gold -> region language,
 checked by round trip through the model's path and the bench's scoring."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import yaml
 
 from skypilot.bench.reading import load_cases
 from skypilot.instruction import InstructionError
-from skypilot.instruction.reader_gold import SETS_DIR, convert, gold_answer, main, round_trip, text_numbers
+from skypilot.bench.reader_gold import SETS_DIR, convert, gold_answer, main, round_trip, text_numbers
 
 
 def _case(text: str, size: list[int], expect: list | None = None, **extra: object) -> dict:

@@ -1,6 +1,6 @@
 # The instruction reader, second stage (issue 22): the synthetic-corpus adapter (config/train/reader.yaml)
 # trained on, with the ~2,900 instructions independent writers wrote (dev.yaml, heldout.yaml ..
-# heldout14.yaml through skypilot.instruction.reader_gold) plus fresh synthetic samples.
+# heldout14.yaml through skypilot.bench.reader_gold) plus fresh synthetic samples.
 # heldout15 / heldout16 are kept out as the validation sets. `make reader-model`.
 lr: 3.0e-4
 weight_decay: 0.0

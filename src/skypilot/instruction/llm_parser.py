@@ -295,8 +295,9 @@ def parse_with_reader(text: str | bytes, width: int, height: int, read: Callable
     return replace(spec, notes=(*spec.notes, f"reader answer: {answer}"))
 
 
-# Any wording that may forbid a place (wider than PROHIBITION: plain "avoid", negations).
-FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|\bn't\b|\bno\b|\bnothing\b|\bneither\b"
+# Any wording that may forbid a place (wider than PROHIBITION: plain "avoid", negations; "n't" has no
+# word boundary before it: "don't" never matched "\bn't", so "... Don't overfly them" reached the model alone).
+FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|n['\u2019]t\b|\bno\b|\bnothing\b|\bneither\b"
                      r"|\bnor\b|\bban\w*|\bbar\b", re.IGNORECASE)
 
 
@@ -381,6 +382,10 @@ class InstructionReader:
     complete: Complete | None = None
     focus_factor: int = DEFAULT_FOCUS_FACTOR
     local: Callable[[str], str] | None = None
+    # ask the model too when the rules read the text but left words unread (reconcile). Off for the
+    # built-in 135M reader: on heldout15 it turned 16 of the rules' exact readings into misses there
+    # (docs/instruction_reader.md, session 18); it then reads only what the rules refused softly.
+    model_on_unread: bool = True
     last_source: str = field(default="", init=False)
     llm_calls: int = field(default=0, init=False)
 
@@ -431,7 +436,7 @@ class InstructionReader:
             except InstructionError as llm_exc:
                 raise InstructionError(f"{rule_exc} (the LLM could not read it either: {llm_exc})") from None
         self.last_source = "rules"
-        why = [] if self.mode == "rules" else model_reasons(rules.text, rules)
+        why = [] if self.mode == "rules" or not self.model_on_unread else model_reasons(rules.text, rules)
         if not why:
             return rules
         try:

@@ -30,7 +30,8 @@ def make_instruction_reader(mode: str = "rules", backend: str = "openai", *, cac
 
         base = backend_params.get("model_dir") or BASE_DIR
         adapter = backend_params.get("adapter_dir", ADAPTER_DIR)
-        return InstructionReader(mode, local=load_reader(base, adapter))
+        # the built-in reader reads only what the rules refused softly (model_on_unread: measured)
+        return InstructionReader(mode, local=load_reader(base, adapter), model_on_unread=False)
     llm = make_backend(backend, cache_dir=cache_dir or None, **backend_params)
     return InstructionReader(mode, complete_from_backend(llm, replace(READ_PARAMS, max_new_tokens=int(max_tokens))))
 

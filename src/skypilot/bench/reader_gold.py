@@ -15,7 +15,7 @@ Every answer is checked by round trip: through :func:`reader_dsl.to_schema`, the
 (:func:`skypilot.bench.reading.score_case`) it must give exactly the gold's cells per kind.
 A case with no such answer is skipped with its reason (:func:`convert`).
 
-``python -m skypilot.instruction.reader_gold --sets dev heldout ... --out FILE`` writes
+``python -m skypilot.bench.reader_gold --sets dev heldout ... --out FILE`` writes
 ``skypilot train`` JSONL like :mod:`skypilot.instruction.reader_corpus`.
 """
 
