@@ -30,7 +30,7 @@ LAUNCH_STAMP := .venv/.launch-stamp
 # a rule's prerequisites are expanded when make reads the rule)
 READER_BASE := models/smollm2-135m-instruct/model.safetensors
 
-.PHONY: setup test test-slow test-all demo demo-fleet demo-plan bench model clean distclean px4-sitl test-px4 reader-base reader-model
+.PHONY: setup test test-slow test-all demo demo-fleet demo-plan bench model clean distclean px4-sitl test-px4 reader-base reader-model reader-model-gold
 
 setup: $(WS_STAMP) $(NATIVE_LIB) $(READER_BASE) $(BROWSER_STAMP) $(LAUNCH_STAMP)
 
@@ -69,6 +69,19 @@ reader-model: setup
 	$(RUN) python -m skypilot.instruction.reader_corpus --out out/reader/corpus.jsonl --samples $(READER_SAMPLES) --seed 0
 	OMP_NUM_THREADS=1 nice -n 5 $(RUN) skypilot train --data out/reader/corpus.jsonl --model models/smollm2-135m-instruct \
 		--config config/train/reader.yaml --lora --out models/instruction-reader --resume
+
+# The second-stage adapter (models/instruction-reader-gold, not the default: docs/instruction_reader.md,
+# session 18): the committed adapter trained on with the written sets dev.yaml, heldout.yaml .. heldout14.yaml
+# (skypilot.bench.reader_gold) and 300 fresh synthetic samples, 120 steps of 16 (31 min here, 52 tokens/s);
+# heldout15 / heldout16 stay out as the validation sets.
+READER_GOLD_SETS ?= dev heldout heldout2 heldout3 heldout4 heldout5 heldout6 heldout7 heldout8 heldout9 heldout10 heldout11 heldout12 heldout13 heldout14
+reader-model-gold: setup
+	$(RUN) python -m skypilot.bench.reader_gold --sets $(READER_GOLD_SETS) --out out/reader/l1/gold.jsonl
+	$(RUN) python -m skypilot.instruction.reader_corpus --out out/reader/l1/synth.jsonl --samples 300 --seed 1
+	OMP_NUM_THREADS=1 nice -n 5 $(RUN) skypilot train --data out/reader/l1 --model models/smollm2-135m-instruct \
+		--config config/train/reader-gold.yaml --lora --out out/reader/l1-run --max-steps 120 --resume
+	mkdir -p models/instruction-reader-gold && cp -r out/reader/l1-run/adapter out/reader/l1-run/train_log.csv \
+		out/reader/l1-run/train_log.json out/reader/l1-run/loss.png models/instruction-reader-gold/
 
 $(WS_STAMP): $(VENV_STAMP) $(WS_SOURCES) scripts/build_ws.sh
 	scripts/build_ws.sh
