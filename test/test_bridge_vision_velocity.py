@@ -168,3 +168,17 @@ def test_the_bridge_feeds_the_filter_px4s_change_of_velocity_between_the_poses_s
     s.send_vision(pose(x=3.5, y=7.1, stamp=100.6), now_s=100.6)
     v = s.vision.velocity.estimate()
     assert v is not None and math.hypot(v.vx, v.vy - 1.0) < 0.3
+
+
+def test_a_velocity_older_than_its_limit_is_not_sent_but_the_pose_is() -> None:
+    """A pose 0.5 s late goes out carried; its velocity does not (carried by PX4's own change of
+    velocity that far it would hand PX4 its own dead-reckoning error)."""
+    s = Stream(fuses=False)
+    for i in range(6):  # east at 1 m/s, 10 Hz, sent at once
+        s.send_vision(pose(x=3.0 + 0.1 * i, stamp=100.0 + 0.1 * i), now_s=100.0 + 0.1 * i)
+    assert s.link.got[-1].child_frame_id == MAV_FRAME_LOCAL_NED
+    assert s.send_vision(pose(x=3.6, stamp=100.6), now_s=100.85).ok  # 0.25 s late: velocity sent
+    assert not math.isnan(s.link.got[-1].vx)
+    assert s.send_vision(pose(x=3.7, stamp=100.7), now_s=101.2).ok  # 0.5 s late: pose only
+    late = s.link.got[-1]
+    assert math.isnan(late.vx) and late.child_frame_id == MAV_FRAME_BODY_FRD

@@ -49,6 +49,9 @@ log = logging.getLogger("skypilot.mavlink.bridge")
 SILENT_AFTER_S = 1.0      # no pose for this long while streaming: WARN (PX4 drops vision after 1 s)
 ORIGIN_PATIENCE_S = 15.0  # the origin unconfirmed this long after it was sent: WARN
 UNCERTAIN_WARN_S = 2.0    # a pose dropped as too uncertain within this: WARN (seen at 1 Hz diagnostics)
+# a velocity older than this is not sent (the pose still is): carried further by PX4's own change of
+# velocity it would carry PX4's dead-reckoning error (s18 s6: 1.5 m/s^2 in a 1.4 s gap) back to it
+VELOCITY_MAX_AGE_S = 0.3
 
 
 class VisionStream:
@@ -200,6 +203,8 @@ class BridgeVision:
         """One ODOMETRY for a checked pose, carried to ``now_s`` where PX4 fuses a position."""
         v, cfg = self.vision, self.config.vision
         sent, velocity = pose, v.velocity.estimate() if cfg.velocity else None
+        if velocity is not None and now_s - velocity.stamp_s > VELOCITY_MAX_AGE_S:
+            velocity = None
         if cfg.carry_forward and self._px4_fuses_position():
             sent = carry_forward(pose, v.track, now_s, self.config.limits.max_speed_m_s * 1.5)
             velocity = velocity and carry_velocity(velocity, v.track, now_s)
