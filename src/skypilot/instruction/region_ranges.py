@@ -23,6 +23,27 @@ _DIAGONALS = {"northeast": ("north", "east"), "northwest": ("north", "west"), "s
               "southwest": ("south", "west"), "ne": ("north", "east"), "nw": ("north", "west"), "se": ("south", "east"),
               "sw": ("south", "west")}
 _LYING = {"runs", "run", "running", "lies", "lie", "lying", "buried", "passes", "pass", "goes", "laid", "routed", "flows"}
+# Words before "under / below / beneath <a line>" that make it the half-plane beyond the line ("everything
+# under row 3", "stay below row 3"); any other word names a thing lying at the line ("the gas main under row 3").
+_HALF_PLANE_BEFORE = {"everything", "anything", "all", "area", "areas", "part", "parts", "region", "regions", "zone",
+                      "zones", "cells", "cell", "squares", "square", "ground", "field", "rows", "row", "side", "half",
+                      "section", "sections", "space", "bit", "whatever", "nothing", "stuff", "land", "portion", "rest",
+                      "stay", "keep", "remain", "fly", "flying", "flight", "go", "going", "avoid", "skip", "search",
+                      "cover", "exclude", "scan", "sweep", "check", "survey", "look", "only", "anywhere", "everywhere",
+                      "somewhere", "and", "or", "but", "then", "also", "just", "not", "no", "to", "of", "at", "in",
+                      "on", "with", "the", "a", "an", "from", "right", "left", "well", "straight", "directly", "that",
+                      "which", "is", "are", "lies", "lie", "far", "further", "farther", "way", "drone", "uav", "it",
+                      "stays", "remains", "everything's", "anything's", "those", "these", "ones", "one"}
+_LOCATED = {"located", "situated", "placed", "sits", "sit", "sitting", "being", "up", "dug", "built"}
+
+
+def _thing_word(word: str) -> bool:
+    """Whether the word before "under <a line>" names a thing lying at that line rather than the area beyond it."""
+    if word in _LYING or word in _LOCATED:
+        return True
+    return word.isalpha() and len(word) > 2 and word not in _HALF_PLANE_BEFORE
+
+
 _AROUND_NOUNS = {"neighbourhood", "neighborhood", "surroundings", "surrounds", "vicinity"}
 _PRONOUNS = {"it", "that", "this", "there", "them", "him", "her", "which"}
 
@@ -88,6 +109,14 @@ class _RangeForms(_ConditionForms, _AnchorForms):
             return _Pass.NEXT  # not two lines that cross: read as said
         return Region(f"where {a[0].name} meets {b[0].name}", cut), b[1] + (t(b[1]) == ")" and t(j) in ("cell", "square"))
 
+    def _thing_before(self, j: int) -> bool:
+        """Whether "under" at j places a thing at the line after it: "the pipe (that is) under row 3" names
+        row 3, "everything (that is) under row 3" the rows beyond it."""
+        k = j - 1
+        while k > 0 and self.tok(k) in ("is", "are", "that", "which", "lies", "lie") and k > j - 4:
+            k -= 1
+        return _thing_word(self.tok(k)) if k < j - 1 else _thing_word(self.tok(j - 1))
+
     def _read_relative(self, j: int) -> _Result | _Pass:
         """"north of y = 6" (y > 6), "below row 3" (y < 3), "west of column 2" (x < 2),
         "y > 6", "x at least 5"; the line named is never included unless the operator says so."""
@@ -102,8 +131,8 @@ class _RangeForms(_ConditionForms, _AnchorForms):
             return diagonal
         if a not in _RELATIVE:
             return _Pass.NEXT
-        if a in ("under", "beneath", "below") and t(j - 1) in _LYING and t(j + 1) not in ("of", "from"):
-            on = self.read(j + 1)  # "the gas main runs under row 10": on that line (buried), no range
+        if a in ("under", "beneath", "below") and self._thing_before(j) and t(j + 1) not in ("of", "from"):
+            on = self.read(j + 1)  # "the gas main (runs) under row 10": on that line (buried), no range
             return on if on is not None and isinstance(on[0], Region) else _Pass.NEXT
         k = j + 1 + (t(j + 1) in ("hand", "side", "part"))  # "the west side of column 6"
         if t(k) in ("of", "from", "than"):
