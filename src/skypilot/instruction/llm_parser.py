@@ -34,6 +34,7 @@ from skypilot.instruction.echo import said_back
 from skypilot.instruction.errors import NotUnderstoodError, UnreadShapeError
 from skypilot.instruction.reader_dsl import to_schema
 from skypilot.instruction.safety_guard import PROHIBITION, check_prohibition
+from skypilot.instruction.safety_spelling import prohibitions_respelled
 from skypilot.llm.backend import ChatMessage, GenerationParams, LLMBackend
 from skypilot.mission import (
     DEFAULT_FOCUS_FACTOR,
@@ -423,7 +424,7 @@ class InstructionReader:
             if self.mode == "rules":
                 raise
             try:
-                forbids = FORBIDS.search(sanitize(text))
+                forbids = FORBIDS.search(prohibitions_respelled(sanitize(text)))  # "avoiid" forbids too
             except InstructionError:
                 raise rule_exc from None  # not even text: nothing for a model to read
             if forbids:

@@ -40,6 +40,7 @@ from skypilot.instruction.safety_refs import (
     refers_back,
     said_axis,
 )
+from skypilot.instruction.safety_spelling import prohibitions_respelled
 from skypilot.instruction.safety_text import (
     EXCEPTION,
     PLACE_WORDS,
@@ -257,8 +258,8 @@ def first_cue(text: str) -> str | None:
         if end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in VERBLESS:
             continue  # "Stay off row 3? No, ..."
         for clause in clauses(sent):
-            if not any(t.kind in ("num", "cell", "grid") or t.text in _PLACE_NOUNS for t in clause):
-                continue  # "avoid obstacles", "do not go beyond the boundary": no place of the field said
+            if not any(t.kind in ("num", "cell", "grid", "dec") or t.text in _PLACE_NOUNS for t in clause):
+                continue  # "avoid obstacles", "do not go beyond the boundary": no place of the field said ("at 11,0" is one)
             if any(not _excluded(clause, cue) and not (cue.text in VERBLESS and not cue.nominal) for cue in cues(clause)):
                 return " ".join(t.text for t in clause)
     return None
@@ -303,7 +304,9 @@ def check_prohibition(text: str, spec: MissionSpec) -> MissionSpec:
     """A text with a prohibition or hazard whose reading avoids nothing is refused: the reader
     lost the prohibition (it read it as skip or rapid, or dropped it); so is one that names a
     region with no action beside the prohibition (it may be the forbidden place), and one where a
-    place a clause forbids (:func:`check_clauses`) is not avoided."""
+    place a clause forbids (:func:`check_clauses`) is not avoided. Misspelled prohibition words
+    count as spelled right (:mod:`~skypilot.instruction.safety_spelling`)."""
+    text = prohibitions_respelled(text)
     check_lift_request(text)
     m = _prohibition_word(text)
     verbless = (verbless_negation(text) or first_cue(text)) if not spec.of_kind(DirectiveKind.AVOID) else None
