@@ -43,6 +43,8 @@ HALF_PLANE = [  # unchanged: the area beyond the line
     ("avoid the area below row 3", _below(3)),
     ("avoid anything below row 2", _below(2)),
     ("everything that is under row 3 is off limits", _below(3)),
+    ("everything underneath row 3 is off limits", _below(3)),  # "underneath" was dropped: row 3 alone
+    ("avoid the area underneath row 3", _below(3)),  # likewise on the old reader
 ]
 
 

@@ -37,6 +37,7 @@ _WORD_SPLITS = {
     "cant": ("can't",), "mustnt": ("mustn't",), "shouldnt": ("shouldn't",), "lets": ("let's",),
     "takeoff": ("take", "off"), "finegrained": ("fine", "grained"), "nogo": ("no", "go"),
     "offlimits": ("off", "limits"), "righthand": ("right", "hand"), "lefthand": ("left", "hand"),
+    "underneath": ("beneath",),  # "everything underneath row 3" is y < 3, as "beneath" (it was dropped: row 3)
 }
 
 
