@@ -123,7 +123,7 @@ def test_the_bridge_docs_parameter_table_is_generated_from_the_specs():
 def test_node_connects_publishes_state_and_flies_a_plan():
     sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     h = Harness({"url": sim.url_for_client, "link_mode": "mission", "max_speed_m_s": 100.0,
-                 "param_check": "off"})
+                 "param_check": "off", "mission_straight_legs": False})  # an item per cell
     try:
         # each topic on its own timer: wait for all three, not for the first two
         assert wait_until(lambda: h.states and h.states[-1].connected and h.poses and h.attitudes, 10.0), \
@@ -211,7 +211,7 @@ def test_node_flies_path_plan_waypoints_when_filled():
         pytest.skip("this skypilot_msgs has no PathPlan.waypoints")
     from geometry_msgs.msg import Point
     sim = ready_sim()
-    h = Harness({"url": sim.url_for_client, "param_check": "off"})
+    h = Harness({"url": sim.url_for_client, "param_check": "off", "mission_straight_legs": False})
     try:
         sim.pos = [3.0, 3.0, 0.0]  # NED: the vehicle stands at the centre of cell (1, 1)
         assert wait_until(lambda: h.states and h.states[-1].connected and h.poses

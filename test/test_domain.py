@@ -10,6 +10,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
+from log_capture import logged
 from os_caps import CAP_SETUID, has_capability
 
 from skypilot import domain
@@ -139,7 +140,7 @@ def test_ids_whose_files_a_second_user_cannot_open_are_held_and_said_in_one_line
     assert len(said) == 1 and str(shared_tmp) in said[0] and "ROS_DOMAIN_ID" in said[0], said
 
 
-def test_an_id_whose_lock_file_cannot_be_opened_counts_as_held(monkeypatch, tmp_path, caplog):
+def test_an_id_whose_lock_file_cannot_be_opened_counts_as_held(monkeypatch, tmp_path):
     """The same without a second user: every open of a lock file refused (EACCES)."""
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
 
@@ -148,9 +149,9 @@ def test_an_id_whose_lock_file_cannot_be_opened_counts_as_held(monkeypatch, tmp_
 
     monkeypatch.setattr(domain.os, "open", refused)
     monkeypatch.setattr("builtins.open", refused)
-    with caplog.at_level("WARNING", logger="skypilot.domain"):
+    with logged("skypilot.domain") as messages:
         assert domain.claim_free(1, seed=3)[1] is False
-    (line,) = caplog.messages
+    (line,) = messages
     assert str(tmp_path) in line and "ROS_DOMAIN_ID" in line
     claim = domain.isolate(seed=3, environ={})
     assert claim.source == "shared" and "may meet another graph" in claim.describe("demo")

@@ -6,6 +6,7 @@ from __future__ import annotations
 import threading
 
 import pytest
+from log_capture import logged
 
 from skypilot.llm import tokenizer as T
 
@@ -55,7 +56,7 @@ def test_the_key_is_the_ranks_files_content(cache, tmp_path):
 
 
 @pytest.mark.parametrize("damage", [b"", b"garbage", "truncated"])
-def test_a_damaged_cache_is_rebuilt_with_one_warning(cache, real_core, monkeypatch, caplog, damage):
+def test_a_damaged_cache_is_rebuilt_with_one_warning(cache, real_core, monkeypatch, damage):
     path, text = real_core
     file = T._core_cache_file(path)
     file.parent.mkdir(parents=True)
@@ -64,10 +65,10 @@ def test_a_damaged_cache_is_rebuilt_with_one_warning(cache, real_core, monkeypat
     file.write_bytes(whole[: len(whole) // 2] if damage == "truncated" else damage)
     built = []
     monkeypatch.setattr(T, "_build_qwen_core", lambda p: built.append(p) or text)
-    with caplog.at_level("WARNING", logger="skypilot.llm.tokenizer"):
+    with logged("skypilot.llm.tokenizer") as messages:
         assert T._qwen_core(path) == text
     assert built == [path]
-    (line,) = caplog.messages
+    (line,) = messages
     assert str(file) in line and "damaged" in line
     assert file.read_bytes() == whole  # rewritten whole
 

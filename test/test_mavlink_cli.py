@@ -34,9 +34,11 @@ def test_upload_plan_file_to_sim(tmp_path, capsys):
                    "--plan", str(path), "--connect-timeout", "5"])
         out = capsys.readouterr().out
         assert rc == 0, out
-        assert "uploaded (21 items" in out and "verified" in out
+        # DO_CHANGE_SPEED, the first two cells, then one item at each straight run's end:
+        # (9, 0), (9, 1), (0, 1) (mission_straight_legs, the default)
+        assert "uploaded (6 items" in out and "verified" in out
         mission = sim.snapshot()["mission"]
-        assert len(mission) == 21 and all(isinstance(i, MissionItem) for i in mission)
+        assert len(mission) == 6 and all(isinstance(i, MissionItem) for i in mission)
         # item 1 is cell (0, 0): its centre, 1 m east and 1 m north of the given origin
         lat, lon = FieldFrame(GeoPoint(47.397742, 8.545594)).cell_to_geo((0, 0))
         assert (mission[1].x, mission[1].y) == (round(lat * 1e7), round(lon * 1e7))

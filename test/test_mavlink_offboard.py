@@ -160,7 +160,8 @@ def test_plan_with_one_cell_outside_geofence_rejected_whole_nothing_sent():
 
 def test_mission_mode_flies_plan_with_progress_from_item_reached():
     sim = ready_sim(**FAST_FLIGHT)
-    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0), acceptance_radius_m=0.3)
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0), acceptance_radius_m=0.3,
+                          mission_straight_legs=False)  # an item per cell: progress item by item
     try:
         plan = lawnmower(10, 3)
         out = bridge.submit_plan(plan)
@@ -238,7 +239,8 @@ def test_mission_mode_link_loss_vehicle_flies_on_and_bridge_reports_return():
 
 def test_dense_waypoint_plan_flown_and_one_point_outside_rejects_it_whole():
     sim = ready_sim(**FAST_FLIGHT)
-    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0))
+    bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=100.0),
+                          mission_straight_legs=False)  # every sub-cell point an item
     try:
         # a 3 x 3 sub-cell sweep of cell (1, 1) (2..4 m), then on to the centre of cell (2, 1)
         sweep = [(2.333 + 0.667 * (i if j % 2 == 0 else 2 - i), 2.333 + 0.667 * j)
