@@ -5,6 +5,7 @@ Avoid c3 and f6" (cells (2, 2), (5, 5)), files ("the b-file", "the c- to e-files
 from __future__ import annotations
 
 import pytest
+from region_kinds import kinds
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError
@@ -16,11 +17,8 @@ _READ = make_instruction_reader("rules", "local")
 
 
 def _cells(text: str) -> dict[K, frozenset]:
-    out: dict[K, set] = {}
-    for c, k in _READ(text, W, H).effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return {k: frozenset(v) for k, v in out.items()}
+    """The cells of each kind but cover in the default reader's reading (its guard included)."""
+    return kinds(text, W, H, _READ)
 
 
 READ = [

@@ -6,6 +6,7 @@ Each was refused as "it asks both to avoid and to fly there", or searched where 
 from __future__ import annotations
 
 import pytest
+from region_kinds import kinds
 
 from skypilot import regions as R
 from skypilot.instruction import ContradictionError, InstructionError
@@ -18,11 +19,7 @@ _READ = make_instruction_reader("rules", "local")
 
 def _cells(text: str) -> dict[K, frozenset]:
     """The cells of each kind but cover in the default reader's reading (its guard included)."""
-    out: dict[K, set] = {}
-    for c, k in _READ(text, W, H).effective_kinds().items():
-        if k is not K.COVER:
-            out.setdefault(k, set()).add(c)
-    return {k: frozenset(v) for k, v in out.items()}
+    return kinds(text, W, H, _READ)
 
 
 Q3 = R.quadrant(3, W, H).cells
