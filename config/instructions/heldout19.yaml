@@ -1,7 +1,7 @@
 # An independent held-out set of operator instructions (issue 22), heldout19.yaml, for
 # `skypilot bench instructions --reader ... --heldout config/instructions/heldout19.yaml`.
 #
-# Written by hand on 2026-12-25 between 02:02 and 02:12 UTC (by `date -u` on this machine) by W19, an
+# Written by hand on 2026-12-25 between 02:02 and 02:06 UTC (by `date -u` on this machine) by W19, an
 # engineer who did NOT open, grep, search or run anything under src/skypilot/instruction/,
 # src/skypilot/llm/, test/, docs/, bench/, any other config/instructions/*.yaml (only the first 45 lines
 # of heldout2.yaml, for the format), config/instructions/english_words.txt, the corpus generator, the
