@@ -156,3 +156,37 @@ def _check_understood(r: _Reading, resolved: list[Directive], strict: bool, seen
             )
     if strict and r.unparsed:
         raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in r.unparsed))
+
+
+def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[frozenset[tuple[int, int]]]) -> None:
+    """A region named with no action whose every cell the reading avoids says nothing new; nor
+    does one a later range is read beside (``anchors``: "the hedge runs along x = 12; everything
+    east of it ...": where the range starts, region_anchor)."""
+    avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
+    for said, cells, unread, sentence, before in r.orphans:
+        if cells <= avoided and said in r.unparsed:
+            r.unparsed.remove(said)
+        elif any(c == cells for c, _ in r.tasks_at[:before]) and said in r.unparsed:
+            r.unparsed.remove(said)  # as "skip row 3, it's a road" always was: a reason, its words unread
+        elif any(c == cells and at > sentence for c, at in r.tasks_at) and said in r.unparsed:
+            # "The kids were playing near the centre. Comb the centre.": the place is given its action
+            # by name in a later sentence (a place said after its task stays refused: it may be a warning)
+            r.unparsed.remove(said)
+        elif said.endswith("(no action given for the whole field)") and resolved and said in r.unparsed and not (
+                _EXCEPTING & set(said.lower().split())):
+            # "I'm the site manager", "I've been staring at the map": the field itself said with no action is where
+            # every task is, the setting; it cannot be a place to avoid beside a task that flies it
+            r.unparsed.remove(said)
+            r.notes.append(f"'{said.split(' (no action given for ')[0]}': the field itself, read as the setting")
+        elif cells in anchors and said in r.unparsed:
+            r.unparsed.remove(said)
+            r.notes.append(f"'{said.split(' (no action given for ')[0]}': the place the region after it is read from")
+        elif unread and resolved:
+            # "cover the field; row 3 is toxic": a place said with words not read and no action may be
+            # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed
+            place = said.split(" (no action given for ")[0] or said.split(" (no action given for ")[-1].rstrip(")")
+            raise InstructionError(f"'{place}' names a place with words not understood and "
+                                   "no action; say what to do there, e.g. 'avoid row 3' or 'search row 3'")
+
+
+_EXCEPTING = {"except", "apart", "excluding", "bar", "besides", "but", "outside"}  # "everything except X" is no setting
