@@ -23,6 +23,7 @@ runs the same node under its own (skypilot_common.names).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import threading
 from collections import deque
@@ -50,7 +51,9 @@ from skypilot_msgs.msg import CoverageMap
 from skypilot.errors import SkypilotError
 from skypilot.grid import GridMap
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
+from skypilot.localization.aliases import resolve
 from skypilot.localization.motion import MotionPrior, PriorTrack
+from skypilot.localization.seeding import Seed, SeedPolicy
 from skypilot.localization.stamped_history import StampedHistory
 from skypilot.validation import check_origin
 
@@ -142,6 +145,7 @@ class RadarLocalizerNode(Node):
         self.motion = MotionPrior(max_speed_m_s=v["max_speed_m_s"], max_jump_m=v["max_jump_m"])
         self.track = PriorTrack(horizon_s=v["prior_history_s"]) if v["prior_topic"] else None
         self.prior_after_gap_s = v["prior_after_gap_s"]
+        self.seeds = SeedPolicy(self.motion, self.prior_after_gap_s, with_track=self.track is not None)
         self.attitudes: StampedHistory[float] = StampedHistory(max_len=50)  # yaw by stamp (ns)
         self._attitude_unstamped = False  # the latest attitude came unstamped: use it as it is
         prior = (float(v["initial_x"]), float(v["initial_y"]))
@@ -292,24 +296,12 @@ class RadarLocalizerNode(Node):
             with self._stamped_lock:
                 self.track.add(t, *xy)
 
-    def _seed(self, t: float, prior: tuple[float, float]) -> tuple[tuple[float, float], bool]:
-        """Where the scan of instant ``t`` should find the vehicle, and whether that is the
-        autopilot's estimate of the same instant (else: predicted from the last radar fix, or
-        from ``prior`` before the first)."""
-        always = self.prior_after_gap_s <= 0
-        gap = always or self.motion.since(t) > self.prior_after_gap_s
+    def _seed(self, t: float, prior: tuple[float, float]) -> Seed:
+        """Where the scan of instant ``t`` should find the vehicle (``SeedPolicy``: the autopilot's
+        estimate of the instant, or the last fix's prediction; after a gap, the estimate once it came)."""
         with self._stamped_lock:
-            at = self.track.at(t) if self.track is not None and gap else None
-        if at is not None and always:
-            return at, True
-        # across a gap: the estimate seeds the fit only where the vehicle can be since the last fix,
-        # and the fix is judged against that fix (SIH s17 s10: PX4's estimate 20 m off at the
-        # landing, every true fix was refused as far from it)
-        if at is not None and math.dist(at, self.motion.predict(t)) <= self.motion.allowed_jump(t):
-            return at, False
-        if not self.motion.known:
-            self.motion.reset(*prior)
-        return self.motion.predict(t), False
+            at = self.track.at(t) if self.track is not None else None
+        return self.seeds.seed(t, prior, at)
 
     def on_scan(self, msg: LaserScan) -> None:
         if self.sdf is None or self.yaw is None or self.prior is None:
@@ -323,49 +315,58 @@ class RadarLocalizerNode(Node):
         try:
             scan = Scan(ranges=np.asarray(msg.ranges, dtype=float), angle_min=msg.angle_min,
                         angle_increment=msg.angle_increment, range_min=msg.range_min, range_max=msg.range_max)
-            seed, from_autopilot = self._seed(t, self.prior)
-            fix, yaw = self._localize(scan, yaw, seed)
+            seed = self._seed(t, self.prior)
+            # after a gap the scan may fit as well a cell away (a straight wall): probe, let the seed's reference decide
+            config = dataclasses.replace(self.config, alias_step_m=self.map_grid.resolution) \
+                if seed.after_gap and self.map_grid is not None else self.config
+            fix, yaw = self._localize(scan, yaw, seed.xy, config)
         except (ScanError, LocalizationError) as exc:
             self._reject(str(exc))
             return
         except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted; the node goes on
             self.faults.report(self, self.health, "scans", exc)
             return
-        if from_autopilot:
-            off = math.hypot(fix.x - seed[0], fix.y - seed[1])
+        best = resolve(fix.position, fix.covariance, fix.aliases, seed.reference, seed.sigma_m)
+        x, y = best.position
+        if seed.from_autopilot:
+            off = math.hypot(x - seed.xy[0], y - seed.xy[1])
             if off > self.motion.max_jump_m:
-                self._reject(f"fix ({fix.x:.2f}, {fix.y:.2f}) is {off:.2f} m from the autopilot's estimate at the "
+                self._reject(f"fix ({x:.2f}, {y:.2f}) is {off:.2f} m from the autopilot's estimate at the "
                              f"scan's stamp (max_jump_m {self.motion.max_jump_m:.2f})")
                 return
-        elif not self.motion.accepts(t, fix.x, fix.y):
-            self._reject(f"fix ({fix.x:.2f}, {fix.y:.2f}) is more than {self.motion.allowed_jump(t):.2f} m "
+        elif not self.motion.accepts(t, x, y):
+            self._reject(f"fix ({x:.2f}, {y:.2f}) is more than {self.motion.allowed_jump(t):.2f} m "
                          "from the last one (max_jump_m + max_speed_m_s x elapsed)")
             return
-        sigma = math.sqrt(max(0.0, float(np.max(np.linalg.eigvalsh(fix.covariance)))))
+        sigma = math.sqrt(max(0.0, float(np.max(np.linalg.eigvalsh(best.covariance)))))
         if self.max_sigma_m > 0 and not sigma <= self.max_sigma_m:
-            self._untrusted(fix.x, fix.y, sigma)
+            self._untrusted(x, y, sigma, len(fix.aliases))
             return
+        if best.alias:
+            self.get_logger().info(f"after a gap the scan fits at ({fix.x:.2f}, {fix.y:.2f}) and ({x:.2f}, {y:.2f}) m; "
+                                   f"the autopilot's estimate picks the latter (weight {best.weight:.2f})")
         self.fixes += 1
+        self.seeds.fixed()
         self.unmapped_returns += fix.unmapped
-        self.fix_log.append((stamp_ns, fix.x, fix.y))
-        self.motion.update(t, fix.x, fix.y)
-        self.prior = fix.position
+        self.fix_log.append((stamp_ns, x, y))
+        self.motion.update(t, x, y)
+        self.prior = best.position
         out = PoseWithCovarianceStamped()
         out.header.stamp = msg.header.stamp
         out.header.frame_id = self.frame_id
-        out.pose.pose.position.x, out.pose.pose.position.y = fix.x, fix.y
+        out.pose.pose.position.x, out.pose.pose.position.y = x, y
         out.pose.pose.position.z = self.altitude_m
         out.pose.pose.orientation.z = math.sin(yaw / 2)
         out.pose.pose.orientation.w = math.cos(yaw / 2)
         cov = np.diag([0.0, 0.0] + [UNKNOWN_VARIANCE] * 4)
-        cov[:2, :2] = fix.covariance
+        cov[:2, :2] = best.covariance
         out.pose.covariance = cov.ravel().tolist()
         self.pose_pub.publish(out)
         self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections, untrusted_fixes=self.untrusted,
                         rmse_m=f"{fix.rmse_m:.3f}", sigma_m=f"{sigma:.3f}", beams=fix.beams,
                         unmapped_returns=self.unmapped_returns)
 
-    def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float]):
+    def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float], config: MatcherConfig):
         """The fix and the heading it was fitted with: the autopilot's yaw, or (``yaw_search_deg``)
         the autopilot's yaw plus a tracked correction. The first fix scores the whole window every
         2 deg; each later one scores headings within 3 deg of the last correction (beams to the map's faces at the seed, every 0.5 deg; then within
@@ -374,7 +375,7 @@ class RadarLocalizerNode(Node):
         never jumps to a heading that only a symmetry of the field makes fit."""
         assert self.sdf is not None
         if self.yaw_search <= 0:
-            return localize(self.sdf, scan, yaw, seed, self.config), yaw
+            return localize(self.sdf, scan, yaw, seed, config), yaw
 
         def window(centre: float, half_deg: float, step_deg: float) -> list[float]:
             n = int(round(half_deg / step_deg))
@@ -384,10 +385,10 @@ class RadarLocalizerNode(Node):
         first = self.fixes == 0
         coarse = self._best_offset(scan, yaw, seed, window(0.0, math.degrees(self.yaw_search), 2.0) if first
                                    else window(self.yaw_offset, 3.0, 0.5))
-        fix = localize(self.sdf, scan, yaw + coarse, seed, self.config)
+        fix = localize(self.sdf, scan, yaw + coarse, seed, config)
         fine = self._best_offset(scan, yaw, fix.position, window(coarse, 1.0, 0.25))
         if fine != coarse:
-            fix = localize(self.sdf, scan, yaw + fine, fix.position, self.config)
+            fix = localize(self.sdf, scan, yaw + fine, fix.position, config)
         self.yaw_offset = fine
         return fix, yaw + fine
 
@@ -408,11 +409,13 @@ class RadarLocalizerNode(Node):
         self.health.set(WARN, why, **self.rejected.values())
         self.get_logger().warn(why, throttle_duration_sec=2.0)
 
-    def _untrusted(self, x: float, y: float, sigma: float) -> None:
-        """A fix the scan cannot support (it sees one side: a corner, an edge): not published, so
-        the last good pose stands and the autopilot does not fuse it; counted apart from refusals."""
+    def _untrusted(self, x: float, y: float, sigma: float, aliases: int = 0) -> None:
+        """A fix the scan cannot support (it sees one side: a corner, an edge; or it fits as well a
+        cell away and nothing tells which): not published, so the last good pose stands and the
+        autopilot does not fuse it; counted apart from refusals."""
         self.untrusted += 1
         why = f"fix ({x:.2f}, {y:.2f}) not published: sigma {sigma:.2f} m > max_sigma_m {self.max_sigma_m:g}"
+        why += f" (the scan fits as well at {aliases} other place(s) a cell away)" if aliases else ""
         self.health.set(WARN, why, fixes=self.fixes, rejections=self.rejections, untrusted_fixes=self.untrusted)
         self.get_logger().warn(why, throttle_duration_sec=2.0)
 

@@ -30,12 +30,13 @@ class Feed:
     """The map, the attitude, the autopilot's estimate (``estimate``) and scans of the truth (``truth``),
     all stamped now; ``fixes``: what the localizer published."""
 
-    def __init__(self, graph, sample_map, gap_s: float) -> None:
+    def __init__(self, graph, sample_map, gap_s: float, start: tuple[float, float] = A, speed: float = 1.0) -> None:
         self.grid = load_map(sample_map)
-        graph.add(RadarLocalizerNode(context=graph.context, parameter_overrides=[
-            Parameter("initial_x", value=A[0]), Parameter("initial_y", value=A[1]),
+        self.localizer = RadarLocalizerNode(context=graph.context, parameter_overrides=[
+            Parameter("initial_x", value=start[0]), Parameter("initial_y", value=start[1]),
             Parameter("prior_topic", value="vehicle_pose"), Parameter("prior_after_gap_s", value=gap_s),
-            Parameter("max_speed_m_s", value=1.0)]))
+            Parameter("max_speed_m_s", value=speed)])
+        graph.add(self.localizer)
         self.node = graph.node(f"gap_feed_{int(gap_s * 10)}")
         self.node.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(
             occupancy_from_grid(self.grid, Header(frame_id="map")))
@@ -44,7 +45,7 @@ class Feed:
         self.scan = self.node.create_publisher(LaserScan, "/skypilot/scan", SENSOR)
         self.fixes: list[PoseWithCovarianceStamped] = []
         self.node.create_subscription(PoseWithCovarianceStamped, "/skypilot/pose", self.fixes.append, RELIABLE)
-        self.truth, self.estimate, self.scans_on = A, A, True
+        self.truth, self.estimate, self.scans_on, self.estimates_on = start, start, True, True
         self.rng = np.random.default_rng(7)
 
     def step(self) -> None:
@@ -52,10 +53,11 @@ class Feed:
         att = QuaternionStamped()
         att.header.stamp, att.quaternion.w = now.to_msg(), 1.0
         self.att.publish(att)
-        est = PoseStamped()
-        est.header.stamp, est.header.frame_id = now.to_msg(), "map"
-        est.pose.position.x, est.pose.position.y, est.pose.orientation.w = *self.estimate, 1.0
-        self.est.publish(est)
+        if self.estimates_on:
+            est = PoseStamped()
+            est.header.stamp, est.header.frame_id = now.to_msg(), "map"
+            est.pose.position.x, est.pose.position.y, est.pose.orientation.w = *self.estimate, 1.0
+            self.est.publish(est)
         if self.scans_on:
             scan = laser_scan_msg(simulate_scan(self.grid, *self.truth, 0.0, RadarModel(noise_std_m=0.02), self.rng))
             scan.header.stamp = now.to_msg()
@@ -64,6 +66,20 @@ class Feed:
     def last(self) -> tuple[float, float]:
         p = self.fixes[-1].pose.pose.position
         return p.x, p.y
+
+    def after(self, seen: int) -> list[tuple[float, float]]:
+        return [(f.pose.pose.position.x, f.pose.pose.position.y) for f in self.fixes[seen:]]
+
+    def wait(self, graph, seconds: float) -> None:
+        deadline = self.node.get_clock().now() + rclpy.duration.Duration(seconds=seconds)
+        graph.wait_for(lambda: self.node.get_clock().now() > deadline, timeout_s=seconds + 5.0, step=self.step)
+
+
+def _stall(graph, feed: Feed, seconds: float, to: tuple[float, float]) -> None:
+    """A stall of the flight process: no scan and no estimate while the vehicle flies to ``to``."""
+    feed.scans_on = feed.estimates_on = False
+    feed.truth = to
+    feed.wait(graph, seconds)
 
 
 def test_while_fixes_flow_an_estimate_off_by_metres_does_not_seed_them(graph, sample_map):
@@ -98,3 +114,33 @@ def test_across_a_gap_an_estimate_the_vehicle_cannot_have_reached_seeds_nothing(
     feed.scans_on, seen = True, len(feed.fixes)
     assert graph.wait_for(lambda: len(feed.fixes) >= seen + 3, timeout_s=20.0, step=feed.step), "true fixes refused"
     assert math.dist(feed.last(), A) < 0.1
+
+
+S8_LAST_FIX, S8_TRUTH = (12.58, 18.71), (7.32, 18.90)  # PX4 SIH s18 s8, the bag's last fix and the truth after 2.9 s
+
+
+def test_after_a_stall_the_scans_that_come_before_the_estimate_wait_for_it(graph, sample_map):
+    # s18 s8: a 2.9 s stall; the first scans came before the bridge's next estimate, were seeded
+    # from the last fix held 5.3 m behind, and fixed 8 m off at sigma 0.25: PX4 followed it out
+    feed = Feed(graph, sample_map, gap_s=0.5, start=S8_LAST_FIX, speed=2.0)
+    assert graph.wait_for(lambda: len(feed.fixes) >= 3, timeout_s=20.0, step=feed.step), "no fix"
+    _stall(graph, feed, 2.9, S8_TRUTH)
+    feed.scans_on, seen = True, len(feed.fixes)  # the scans resume; the estimate not yet
+    feed.wait(graph, 0.3)
+    feed.estimates_on, feed.estimate = True, (S8_TRUTH[0] + 0.4, S8_TRUTH[1] - 0.3)  # PX4 dead-reckoned 0.5 m off
+    assert graph.wait_for(lambda: len(feed.fixes) >= seen + 3, timeout_s=20.0, step=feed.step), "no fix after"
+    assert all(math.dist(xy, S8_TRUTH) < 0.15 for xy in feed.after(seen)), feed.after(seen)
+
+
+def test_after_a_stall_with_no_estimate_at_all_an_aliased_scan_publishes_nothing(graph, sample_map):
+    # s18 s7's lock: on the east edge the scan at (19.2, 14.04) fits as well one cell south, where
+    # the last fix is; with no estimate to tell them apart the fix says so and is not published
+    last, truth = (19.2, 12.0), (19.2, 14.04)
+    feed = Feed(graph, sample_map, gap_s=0.5, start=last, speed=2.0)
+    assert graph.wait_for(lambda: len(feed.fixes) >= 3, timeout_s=20.0, step=feed.step), "no fix"
+    _stall(graph, feed, 1.4, truth)
+    feed.scans_on, seen = True, len(feed.fixes)
+    untrusted = feed.localizer.untrusted
+    feed.wait(graph, 1.5)
+    assert all(math.dist(xy, truth) < 0.15 for xy in feed.after(seen)), feed.after(seen)
+    assert feed.localizer.untrusted > untrusted  # the aliased fix was made, and held back

@@ -33,6 +33,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from skypilot.errors import RefusedInputError
+from skypilot.localization.aliases import PROBE_COST_FACTOR, is_alias, probe_offsets, robust_cost
 from skypilot.localization.scan import Scan
 from skypilot.localization.sdf import SignedDistanceField
 
@@ -58,6 +59,9 @@ class MatcherConfig:
     max_unmapped_ratio: float = 0.6  # more unmapped returns than this share: the scan is refused
     max_inside_obstacle_m: float = 0.25  # a fix deeper than this inside a mapped obstacle is refused
     yaw_sigma_deg: float = 2.0     # the attitude's heading uncertainty, marginalised into the x/y covariance
+    # > 0: probe this far (the map's cell) each way for positions where the scan fits as well
+    # (``aliases``; the covariance is local and cannot see them). 0: no probe
+    alias_step_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -70,6 +74,7 @@ class LocalizationResult:
     inliers: int
     iterations: int
     unmapped: int = 0              # returns from things the prior map does not know (left out)
+    aliases: tuple[tuple[float, float], ...] = ()  # other positions the scan fits as well (alias_step_m)
 
     @property
     def position(self) -> tuple[float, float]:
@@ -166,10 +171,35 @@ def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Match
         # faces (seen in a mission: a fix in the bar of a 6 x 5 field, then false obstacles).
         raise LocalizationError(f"fix ({sol.x[0]:.2f}, {sol.x[1]:.2f}) is {depth:.2f} m inside an obstacle")
     covariance = fit_covariance(sdf, pts[inlier], residuals[inlier], sol.x, cfg)
+    aliases = find_aliases(sdf, pts, keep, sol.x, n_in, rmse, cfg) if cfg.alias_step_m > 0 else ()
     return LocalizationResult(
         x=float(sol.x[0]), y=float(sol.x[1]), covariance=covariance, rmse_m=rmse,
-        beams=len(pts), inliers=n_in, iterations=nfev, unmapped=n_unmapped,
+        beams=len(pts), inliers=n_in, iterations=nfev, unmapped=n_unmapped, aliases=aliases,
     )
+
+
+def find_aliases(sdf: SignedDistanceField, pts: np.ndarray, keep: np.ndarray, xy: np.ndarray, inliers: int,
+                 rmse: float, cfg: MatcherConfig) -> tuple[tuple[float, float], ...]:
+    """Positions one ``cfg.alias_step_m`` each way from the fix ``xy`` where the scan's endpoints
+    ``pts`` (the fitted ones: ``keep``) fit as well as at the fix (``aliases`` module). Each shifted
+    position is scored first and refitted only when it scores near the fix: a scan with no alias
+    costs eight evaluations of the field, not eight fits."""
+    base = robust_cost(sdf(pts[keep] + xy), cfg.inlier_m)
+    found: list[np.ndarray] = []
+    for off in probe_offsets(cfg.alias_step_m):
+        if robust_cost(sdf(pts[keep] + xy + off), cfg.inlier_m) > PROBE_COST_FACTOR * base + cfg.range_sigma_m * keep.sum():
+            continue
+        at = _fit(sdf, pts[keep], xy + off, cfg).x
+        if np.hypot(*(at - xy)) < 0.5 * cfg.alias_step_m or any(np.hypot(*(at - f)) < 0.5 * cfg.alias_step_m
+                                                                for f in found):
+            continue  # slid back to the fix, or to an alias already found
+        r = sdf(pts + at)
+        inlier = np.abs(r) < cfg.inlier_m
+        n_in = int(inlier.sum())
+        if n_in and is_alias(n_in, float(np.sqrt(np.mean(r[inlier] ** 2))), inliers, rmse) \
+                and inside_obstacle_m(sdf, (float(at[0]), float(at[1]))) <= cfg.max_inside_obstacle_m:
+            found.append(at)
+    return tuple((float(a[0]), float(a[1])) for a in found)
 
 
 def fit_covariance(sdf: SignedDistanceField, pts: np.ndarray, residuals: np.ndarray, xy: np.ndarray,
