@@ -6,7 +6,8 @@ SET_GPS_GLOBAL_ORIGIN; PX4's GPS_GLOBAL_ORIGIN confirms it (real PX4 sends that 
 local position is valid, i.e. after the first vision samples are fused). Each pose offered is
 checked (``vision.check_pose``, ``vision.check_sigma``) and sent, or refused and counted; with
 ``vision_velocity`` each pose sent also feeds a velocity filter (``vision_velocity``) whose
-estimate goes in the same ODOMETRY, carried like the pose to the send instant. The
+estimate goes in the same ODOMETRY, carried like the pose to the send instant. The first pose
+after a gap of ``RESET_AFTER_GAP_S`` steps ODOMETRY's ``reset_counter``, so PX4 resets to it. The
 stream's state is one line for /diagnostics: an ERROR while the last pose was refused as
 malformed, a WARN while it is stale, a pose was dropped as too uncertain (``vision_max_sigma_m``)
 in the last ``UNCERTAIN_WARN_S``, no pose came for a second, or the origin is unconfirmed.
@@ -20,6 +21,7 @@ import statistics
 import threading
 import time
 from collections import deque
+from dataclasses import replace
 
 from .bridge_types import HEALTH_ERROR, HEALTH_OK, HEALTH_WARN, BridgeConfig, Outcome
 from .frames import GeoPoint, enu_to_cell
@@ -52,6 +54,13 @@ UNCERTAIN_WARN_S = 2.0    # a pose dropped as too uncertain within this: WARN (s
 # a velocity older than this is not sent (the pose still is): carried further by PX4's own change of
 # velocity it would carry PX4's dead-reckoning error (s18 s6: 1.5 m/s^2 in a 1.4 s gap) back to it
 VELOCITY_MAX_AGE_S = 0.3
+# the first pose sent after a gap this long (the poses' own stamps) steps ODOMETRY's reset_counter:
+# EKF2 9ececfd then resets its horizontal position to it (ev_control.cpp 51, ev_pos_control.cpp 183,
+# 226-234) instead of gating it by its dead reckoning. s18 s6: after a 1.4 s stall PX4's estimate was
+# 3-4 m off, and its EVP / EVV gates rejected 3 s of accurate poses until its own 1-s "fusion failing"
+# resets; meanwhile the vehicle flew into the no-fly cell. The localizer's first fix after a gap is the
+# one it checks against PX4's dead reckoning (skypilot.localization.seeding: prior_after_gap_s 0.5 s)
+RESET_AFTER_GAP_S = 0.5
 
 
 class VisionStream:
@@ -77,6 +86,8 @@ class VisionStream:
         self.cells = VisionCells()  # where the poses were good (monotonic clock): the landing spot
         self.velocity = VelocityFilter()  # the localizer's velocity, from the poses accepted
         self.with_velocity = 0  # poses sent with a velocity
+        self.reset_counter = 0  # ODOMETRY's, stepped on the first pose after a gap
+        self.sent_stamp_s: float | None = None  # the localizer's stamp of the last pose sent
 
     def age_words(self) -> str:
         if not self.ages:
@@ -90,7 +101,8 @@ class VisionStream:
         if not self.wanted:
             return HEALTH_OK, self.reason
         with_velocity = f", {self.with_velocity} with velocity" if self.with_velocity else ""
-        counts = f"{self.sent} poses sent ({self.carried} carried{with_velocity}), {self.refused} refused"
+        resets = f", {self.reset_counter} resets after a gap" if self.reset_counter else ""
+        counts = f"{self.sent} poses sent ({self.carried} carried{with_velocity}{resets}), {self.refused} refused"
         counts += f" ({self.uncertain} above vision_max_sigma_m)" if self.uncertain else ""
         if self.refusal_level:
             return self.refusal_level, f"vision pose not sent: {self.last_refusal} ({counts})"
@@ -213,8 +225,14 @@ class BridgeVision:
                                      math.radians(cfg.yaw_sigma_deg) if cfg.yaw else None, velocity)
         except VisionRefused:
             return False  # carried out of the field or gone stale: the next pose decides
-        self.link.send(odo.encode(self.link.mav))
+        after_gap = v.sent_stamp_s is not None and pose.stamp_s - v.sent_stamp_s > RESET_AFTER_GAP_S
+        self.link.send(replace(odo, reset_counter=v.reset_counter + after_gap).encode(self.link.mav))
+        if after_gap:
+            log.info("vision: first pose after %.2f s without one: reset_counter %d, PX4 resets to it",
+                     pose.stamp_s - (v.sent_stamp_s or 0.0), v.reset_counter + 1)
         with self._lock:
+            v.reset_counter += after_gap
+            v.sent_stamp_s = pose.stamp_s
             v.sent += 1
             v.last_sent_at = time.monotonic()
             v.carried += sent is not pose

@@ -18,6 +18,8 @@ Pure (no link, no clock of its own). The encoding is the one PX4 9ececfd decodes
 * ``pose_covariance`` the 21-entry upper triangle in NED: [0] north, [1] north-east, [6] east,
   [11] down (a large constant: the height is the range finder's, not vision's); PX4 floors the
   horizontal variances at ``EKF2_EVP_NOISE``^2;
+* ``reset_counter``: the bridge steps it on the first pose after a gap (``bridge_vision``); EKF2
+  then resets its horizontal position to that sample instead of gating it (ev_pos_control.cpp);
 * ``time_usec`` the pose's stamp; PX4 without TIMESYNC stamps the sample at arrival. So a pose
   that is ``age`` old when sent would be fused as the position of now: ``carry_forward`` moves it
   by PX4's own displacement over that age (``Track``, PX4's local position by wall-clock time)
@@ -136,6 +138,7 @@ class Odometry:
     q: tuple[float, float, float, float] = (math.nan, 0.0, 0.0, 0.0)  # NED/FRD, NaN: no attitude
     velocity: tuple[float, float, float] | None = None  # NED m/s, None: none sent
     velocity_covariance: tuple[float, ...] = (math.nan,) + (0.0,) * 20
+    reset_counter: int = 0  # a change makes EKF2 reset its position to this sample (``bridge_vision``)
 
     def encode(self, mav):  # mav: the link's pymavlink encoder
         nan = math.nan
@@ -145,7 +148,7 @@ class Odometry:
             self.time_usec, MAV_FRAME_LOCAL_NED, child, self.x, self.y, self.z,
             list(self.q), vel[0], vel[1], vel[2], nan, nan, nan,
             list(self.pose_covariance), list(self.velocity_covariance),
-            reset_counter=0, estimator_type=MAV_ESTIMATOR_TYPE_VISION, quality=100)
+            reset_counter=self.reset_counter % 256, estimator_type=MAV_ESTIMATOR_TYPE_VISION, quality=100)
 
 
 def pose_covariance_ned(var_x: float, var_y: float, cov_xy: float, var_yaw: float = math.nan) -> tuple[float, ...]:
