@@ -39,6 +39,7 @@ DEFAULT_PARAMS: dict[str, tuple[float, int]] = {
     "EKF2_EV_CTRL": (15, PARAM_INT32),      # bit 0 horizontal position
     "EKF2_EV_DELAY": (0.0, PARAM_REAL32),   # ms: the age PX4 gives each vision sample
     "EKF2_EVP_NOISE": (0.1, PARAM_REAL32),
+    "EKF2_EVP_GATE": (5.0, PARAM_REAL32),   # SD: the vision position's innovation gate (sim_vision)
     "EKF2_EV_NOISE_MD": (0, PARAM_INT32),
     "EKF2_NOAID_TOUT": (5000000, PARAM_INT32),  # us of dead reckoning before the position is invalid
 }

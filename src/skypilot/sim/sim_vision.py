@@ -18,6 +18,13 @@ the estimate, never the truth (an EKF correction), and the controllers then move
   ``-ev_velocity_lag`` x the true velocity on vision position alone, or, where
   ``EKF2_EV_CTRL`` bit 2 asks for vision velocity and the sample carries one (vx, vy, vz all
   finite, MAV_FRAME_LOCAL_NED), the sample's velocity minus the truth's of its instant.
+* EKF2's innovation gate (ev_pos_control.cpp): while vision fuses, a sample farther from the
+  estimate than ``EKF2_EVP_GATE`` x sqrt(its variance, floored at ``EKF2_EVP_NOISE``^2, plus the
+  estimate's, ``EV_STATE_SIGMA_M`` growing by ``EV_STATE_SIGMA_M_S`` a second since the last fused
+  sample) is rejected; after ``EV_FAIL_RESET_S`` of rejections PX4 resets to the sample ("fusion
+  failing"); a sample whose ``reset_counter`` differs from the last one's resets at once, as does
+  the first sample after vision timed out (fusion starts with a reset). s18 s6 on PX4 SIH: after a
+  1.4 s gap the estimate was 3-4 m off and 3 s of accurate samples were rejected.
 * Its truth as PX4 SIH streams it (``SimConfig.truth_url``, e.g. udpout:127.0.0.1:19410):
   HIL_STATE_QUATERNION at 25 Hz (``skypilot.sim.sih_truth`` decodes it), so the radar can see the
   world on the simulated PX4 as on SIH.
@@ -42,6 +49,11 @@ EV_FUSION_TAU_S = 0.1    # how fast the estimate follows a vision sample (EKF ga
 EV_SAMPLE_HOLD_S = 0.2   # a sample corrects this long; then dead reckoning until the next (10 Hz poses)
 GPS_TAU_S = 2.0          # ... and the GNSS error
 TRUTH_HISTORY_S = 2.0    # the truth kept to find the instant a vision sample describes
+# the estimate's horizontal sigma as EKF2 holds it while fusing vision, and its growth in dead
+# reckoning: EKF2's own covariance, not its error (s18 s6: 3-4 m off after 1.4 s, still gating)
+EV_STATE_SIGMA_M = 0.1
+EV_STATE_SIGMA_M_S = 0.3
+EV_FAIL_RESET_S = 1.0    # EKF2's no_aid_timeout_max: rejected this long, it resets to the sample
 
 
 class HorizontalSourceMixin:
@@ -65,6 +77,8 @@ class HorizontalSourceMixin:
         self._aided_at = 0.0    # sim time horizontal aiding was last present
         self._truth_history: deque[tuple[float, float, float, float, float]] = deque()  # t, n, e, vn, ve
         self.vision_fused = self.vision_refused = self.vision_velocity_fused = 0
+        self.vision_rejected = self.vision_resets = 0  # by the innovation gate; resets to a sample
+        self._reset_counter: int | None = None  # the last sample's ODOMETRY reset_counter
         self._truth_socket: socket.socket | None = None
         self._truth_address: tuple[str, int] | None = None
         if self.config.truth_url:
@@ -183,6 +197,25 @@ class HorizontalSourceMixin:
             self._send(self.mav.gps_global_origin_encode(o.lat_e7, o.lon_e7, int(round(o.alt_m * 1000)),
                                                          int(self.sim_time * 1e6)))
 
+    def _vision_gate(self, msg, north: float, east: float) -> bool:
+        """EKF2's gate on a vision sample: fuse it? A reset passes (the reset_counter changed, or
+        nothing fused for ``EV_FAIL_RESET_S``: vision timed out or every sample was rejected) and
+        marks ``_vision_at`` now, so the caller moves the estimate onto the sample at once."""
+        counter = int(msg.reset_counter)
+        stepped = self._reset_counter is not None and counter != self._reset_counter
+        self._reset_counter = counter
+        since = self.sim_time - self._vision_at
+        if stepped or since > EV_FAIL_RESET_S:
+            self.vision_resets += 1
+            self._vision_at = self.sim_time
+            return True
+        var = msg.pose_covariance[0] if math.isfinite(msg.pose_covariance[0]) else 0.0
+        var = max(var, self.param("EKF2_EVP_NOISE") ** 2) + (EV_STATE_SIGMA_M + EV_STATE_SIGMA_M_S * since) ** 2
+        if math.hypot(north - self.pos[0], east - self.pos[1]) > self.param("EKF2_EVP_GATE") * math.sqrt(var):
+            self.vision_rejected += 1
+            return False
+        return True
+
     def _on_odometry(self, msg, src) -> None:
         """An external vision sample: fused when EKF2_EV_CTRL asks for horizontal position,
         it is finite and in PX4's local NED frame."""
@@ -193,8 +226,14 @@ class HorizontalSourceMixin:
         if not int(self.param("EKF2_EV_CTRL")) & EV_CTRL_HPOS:
             return
         north, east = x + self._origin_offset[0], y + self._origin_offset[1]
+        if not self._vision_gate(msg, north, east):
+            return
         described = self._truth_at(self.sim_time - self.param("EKF2_EV_DELAY") * 1e-3)
         self._vision_target = (north - described[0], east - described[1])
+        if self._vision_at == self.sim_time:  # a reset: the estimate jumps to the sample, the truth stays
+            truth = (self.pos[0] - self.nav_error[0], self.pos[1] - self.nav_error[1])
+            self.nav_error = list(self._vision_target)
+            self.pos[0], self.pos[1] = truth[0] + self.nav_error[0], truth[1] + self.nav_error[1]
         self._vision_at = self.sim_time
         self.vision_fused += 1
         self._vel_target = None
