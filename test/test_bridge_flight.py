@@ -103,13 +103,16 @@ def test_the_ceiling_holds_for_the_range_finder_when_the_estimate_reads_low():
 
 @pytest.mark.parametrize("altitude_m, tol_m, sim_kw, bridge_kw", [
     # on the ground the estimate reads 0.6 m low: PX4 re-sets home there at arming
-    (1.0, (0.05, 0.1), {"estimator_startup_s": 0.0, "baro_bias_m": 0.6, "baro_swing_m": 0.0}, {"height_policy": "off"}),
+    (1.0, (0.05, 0.1), {"estimator_startup_s": 0.0, "baro_bias_m": 0.6, "baro_swing_m": 0.0},
+     {"height_policy": "off", "mission_takeoff": "auto"}),
     # while the estimator settles PX4 re-sends a home 1-2 m low; the home PX4 sets at arming
     # comes on its stream later than the arm's ACK: a target from the last home heard before
     # the ACK lay below the vehicle, and PX4 never climbed
-    (0.8, (0.15, 0.15), {"estimator_startup_s": 2.5, "home_jitter_m": 2.0, "params": RANGE_REFERENCE}, {"arm_timeout_s": 30.0}),
+    (0.8, (0.15, 0.15), {"estimator_startup_s": 2.5, "home_jitter_m": 2.0, "params": RANGE_REFERENCE},
+     {"arm_timeout_s": 30.0, "mission_takeoff": "auto"}),
 ], ids=["home-re-set-at-arming", "home-from-before-arming"])
 def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming(altitude_m, tol_m, sim_kw, bridge_kw):
+    # PX4's AUTO.TAKEOFF (mission_takeoff "auto"): its AMSL target
     sim = start_sim(max_speed_m_s=20.0, max_climb_m_s=10.0, **sim_kw)
     bridge = start_bridge(sim, "mission", param_check="off", **bridge_kw)
     try:
@@ -126,15 +129,16 @@ def test_mission_takeoff_climbs_above_the_home_px4_sets_at_arming(altitude_m, to
         sim.stop()
 
 
-def test_a_mission_starts_once_every_height_says_the_take_off_climbed():
+@pytest.mark.parametrize("takeoff", ["offboard", "auto"])
+def test_a_mission_starts_once_every_height_says_the_take_off_climbed(takeoff):
     # PX4 SIH (session 12 m3): at take-off the estimate rose to 0.72 m while the range finder
     # read 0.20 m; the mission started on the estimate and the watchdog called the range
     # finder's 0.20 m too low: landed after 1 s. The start now waits until every height is up
-    # (the estimate came back to the truth 0.5 s later on PX4).
+    # (the estimate came back to the truth 0.5 s later on PX4), whichever mode flies the take-off.
     sim = start_sim(max_speed_m_s=4.0, max_climb_m_s=1.0, estimator_startup_s=0.0,
                     baro_bias_m=0.0, baro_swing_m=0.0)
     bridge = start_bridge(sim, "mission", param_check="off", height_policy="off",
-                          limits={"max_speed_m_s": 2.0},
+                          limits={"max_speed_m_s": 2.0}, mission_takeoff=takeoff,
                           progress=WatchdogConfig(timeout_s=10.0, action="land"))
     result = []
     try:
@@ -144,12 +148,14 @@ def test_a_mission_starts_once_every_height_says_the_take_off_climbed():
         assert wait_until(lambda: height_above_home(sim) > 0.1, 15.0)
         with sim._lock:  # climbing: the truth is now 0.6 m below what the estimate says
             sim.config.baro_bias_m = -0.6
-        assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 10.0)  # take-off done
+        # take-off done (AUTO.TAKEOFF: PX4 holds in AUTO.LOITER; OFFBOARD: at its setpoint)
+        assert wait_until(lambda: bridge.heights()["estimate"] > 0.75 and sim.snapshot()["mode"]
+                          == ("AUTO.LOITER" if takeoff == "auto" else "OFFBOARD"), 10.0)
         assert wait_until(lambda: bridge.heights()["range finder"] < 0.25, 2.0), bridge.heights()
         assert bridge.heights()["estimate"] > 0.7
         # the old bridge flew the mission now and stopped it 1 s later as too low
         assert not wait_until(lambda: bool(bridge.status().stalled), 3.0), bridge.status().stalled
-        assert sim.snapshot()["mode"] == "AUTO.LOITER"  # still waiting for the climb
+        assert sim.snapshot()["mode"] != "AUTO.MISSION"  # still waiting for the climb
         with sim._lock:  # the estimate comes back to the truth, as EKF2's reset did
             sim.config.baro_bias_m = 0.0
         starter.join(30.0)

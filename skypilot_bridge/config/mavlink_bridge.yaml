@@ -43,6 +43,7 @@ mavlink_bridge:
     mission_nudge_s: 3.0      # mission mode: an item PX4 stays short of this long is moved on; 0 = off
     mission_leg_margin_m: 0.1  # mission mode: this far off its leg's cells: hold, then on; 0 = off
     mission_straight_legs: true  # mission mode: one item per straight run (PX4 plans its speed over it)
+    mission_takeoff: offboard  # mission mode: take off in OFFBOARD, then AUTO.MISSION; auto: AUTO.TAKEOFF
     hold_s: 0.0
     # safety, enforced whatever the planner sends
     plan_margin_m: 0.5        # planned points at least this far inside the field

@@ -17,7 +17,7 @@ from typing import Any
 from skypilot_common.parameters import ParamSpec
 
 from skypilot.mavlink import BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits
-from skypilot.mavlink.bridge_types import LINK_MODES
+from skypilot.mavlink.bridge_types import LINK_MODES, MISSION_TAKEOFFS
 from skypilot.mavlink.commands import CommandTimeouts
 from skypilot.mavlink.height import HEIGHT_POLICIES
 from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S
@@ -99,6 +99,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("mission_straight_legs", _B.mission_straight_legs, "mission mode: one item at the "
               "end of each straight run of the plan (PX4 plans its speed over the run; the points "
               "on the way count as passed); false: an item on every point"),
+    ParamSpec("mission_takeoff", _B.mission_takeoff, "mission mode: offboard (the take-off flown "
+              "in OFFBOARD to the flight altitude, then AUTO.MISSION) or auto (PX4's AUTO.TAKEOFF, "
+              "whose height estimate ran away on SIH with GPS off)", choices=MISSION_TAKEOFFS),
     ParamSpec("hold_s", _B.hold_s, "hold at each mission item", lo=0.0, hi=3600.0),
     # safety, enforced whatever the planner sends
     ParamSpec("plan_margin_m", _S.plan_margin_m, "planned points lie at least this far inside "
@@ -283,7 +286,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         offboard_edge_inset_m=f("offboard_edge_inset_m"),
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
         mission_leg_margin_m=f("mission_leg_margin_m"), mission_straight_legs=b("mission_straight_legs"),
-        hold_s=f("hold_s"),
+        mission_takeoff=str(p("mission_takeoff")), hold_s=f("hold_s"),
         mission=MissionTimeouts(f("mission_initial_timeout_s"),
                                 f("mission_item_timeout_s"), i("mission_retries")),
         commands=CommandTimeouts(f("command_timeout_s"), i("command_retries")),

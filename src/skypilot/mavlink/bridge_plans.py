@@ -326,6 +326,9 @@ class BridgePlans(BridgeOffboardWalk):
             if not was_armed:
                 self.commands.arm(False)  # do not leave it armed on the ground
             return mode
+        # an OFFBOARD take-off's setpoints (``mission_takeoff``) end once PX4 flies the mission,
+        # not before: PX4 would take their end for an offboard loss while still in OFFBOARD
+        self.offboard.stop()
         if not self._go_unless_stopped(since, S.FLYING, "start: mission"):
             return self._not_started(since)
         if was_armed and self._landed_state != MAV_LANDED_STATE_ON_GROUND:

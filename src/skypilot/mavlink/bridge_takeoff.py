@@ -38,7 +38,7 @@ class BridgeFlightStart:
         def go_on() -> bool:
             return self._stops == since and self.link.connected
 
-        if self.config.link_mode == "offboard" and not self.offboard.streaming and self._pos_ned is not None:
+        if self._takes_off_in_offboard() and not self.offboard.streaming and self._pos_ned is not None:
             # warm the stream up while waiting, so OFFBOARD and the arm follow the moment PX4
             # allows them (the setpoint is reset to the vehicle before the switch)
             self.offboard.start(self._pos_ned, self._yaw_ned if math.isfinite(self._yaw_ned) else 0.0)
@@ -52,7 +52,7 @@ class BridgeFlightStart:
             self.offboard.stop()
             return Outcome(False, f"arm refused: {not_ready or unsettled or 'stopped'}")
         # not ready by the deadline: one arm all the same, for PX4's own reasons in its refusal
-        if self.config.link_mode == "offboard":
+        if self._takes_off_in_offboard():
             engaged = self._engage_offboard()
             if not engaged:
                 return engaged
@@ -67,10 +67,17 @@ class BridgeFlightStart:
             res = self.commands.arm(True)
         if res.ok:
             self._armed_at = time.monotonic()
-        if not res.ok and self.config.link_mode == "offboard":
+        if not res.ok and self._takes_off_in_offboard():
             self.offboard.stop()
         what = "arm" if tries == 1 else f"arm (after {tries} tries)"
         return self._cmd(res, f"{not_ready}; {what}" if not_ready and not res.ok else what)
+
+    def _takes_off_in_offboard(self) -> bool:
+        """The take-off (and so the arm) goes through OFFBOARD: always in offboard, and in
+        mission mode unless ``mission_takeoff`` is "auto" (``BridgeConfig``: PX4's AUTO.TAKEOFF
+        let the height estimate run away on SIH with GPS off). Mission mode then switches from
+        the OFFBOARD hover at the flight altitude to AUTO.MISSION (``_start_mission``)."""
+        return self.config.link_mode == "offboard" or self.config.mission_takeoff == "offboard"
 
     def _leave_unarmable_mode(self) -> None:
         """PX4 never arms in a mode with ``mode_req_prevent_arming`` (``ModeUtil/mode_requirements.cpp``
@@ -129,7 +136,7 @@ class BridgeFlightStart:
         if self._frame is None or self._home is None or self._pos_ned is None:
             return Outcome(False, "takeoff refused: no HOME_POSITION yet")
         self._stalled = ""
-        if self.config.link_mode == "offboard":
+        if self._takes_off_in_offboard():
             homes = self._home_count
             armed = self.arm() if not self._armed else Outcome(True, "armed")
             if not armed:
@@ -137,7 +144,9 @@ class BridgeFlightStart:
             self._home_after(homes)
             n, e, _ = self._pos_ned
             self.offboard.set_target((n, e, self._frame.home_ned[2] - altitude_m))
-            self._go(settle(False, self.machine.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
+            if self.config.link_mode == "offboard":
+                # (mission mode keeps its state: the start that follows flies the mission)
+                self._go(settle(False, self.machine.flies_next_plan), f"takeoff to {altitude_m:.2f} m")
             self._status = f"taking off to {altitude_m:.2f} m in OFFBOARD"
             return Outcome(True, self._status)
         if not self._armed:

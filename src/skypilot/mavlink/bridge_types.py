@@ -22,6 +22,7 @@ from .vision import VisionConfig
 from .watchdog import WatchdogConfig
 
 LINK_MODES = ("mission", "offboard")
+MISSION_TAKEOFFS = ("offboard", "auto")  # BridgeConfig.mission_takeoff
 # VehicleStatus.health levels (diagnostic_msgs/DiagnosticStatus and VehicleState.health)
 HEALTH_OK, HEALTH_WARN, HEALTH_ERROR = 0, 1, 2
 
@@ -88,6 +89,13 @@ class BridgeConfig:
                                        # vehicle is held and sent on (mission_guard.py); 0 = off
     mission_straight_legs: bool = True  # mission mode: one item per straight run's end, not per
                                         # point (PX4 plans its speed over the run; mission_legs.py)
+    # mission mode: the take-off is flown in OFFBOARD to the flight altitude, then AUTO.MISSION
+    # ("offboard"), or by PX4's AUTO.TAKEOFF (NAV_TAKEOFF, "auto"). On PX4 SIH with GPS off
+    # AUTO.TAKEOFF's slow thrust ramp left the vehicle on the ground for seconds after PX4 said
+    # airborne, the range finder (below its minimum there) left the height fusion, and the height
+    # estimate ran away to the 3 m band while the vehicle sat (s18 m1, m3: 2 of 6); OFFBOARD's
+    # take-off lifted every time (docs/px4_mission_mode.md, session 19)
+    mission_takeoff: str = "offboard"
     vision: VisionConfig = field(default_factory=VisionConfig)  # the localizer's pose to PX4 (vision.py)
 
     def offboard_config(self) -> OffboardConfig:
@@ -124,6 +132,9 @@ class BridgeConfig:
         check_number("offboard_edge_inset_m", self.offboard_edge_inset_m, 0.0, self.limits.resolution / 2)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
+        if self.mission_takeoff not in MISSION_TAKEOFFS:
+            raise RefusedInputError(f"mission_takeoff must be one of {MISSION_TAKEOFFS}, "
+                                    f"got {self.mission_takeoff!r}")
         self.vision.validate()
         if self.vision.mode != "off" and (math.isnan(self.origin_lat) or math.isnan(self.origin_lon)):
             raise ValidationError(f"vision {self.vision.mode} needs origin_lat and origin_lon: the global "
