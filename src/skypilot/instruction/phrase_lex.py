@@ -7,11 +7,12 @@ from skypilot.instruction.asides import ASIDE_MARK, NOTE_MARK
 from skypilot.instruction.clause_facts import event_fact, negated_effort, negated_fact
 from skypilot.instruction.clause_manner import manner_phrase
 from skypilot.instruction.errors import InstructionError
-from skypilot.instruction.lexicon import _FILLER, _LEX, _REGION_WORDS, SHAPE_WORDS, Cat, It
+from skypilot.instruction.lexicon import _FILLER, _LEX, _REGION_WORDS, SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.lexicon_marks import SENTENCE_ENDS
 from skypilot.instruction.phrase_clauses import clause_form
 from skypilot.instruction.phrase_others import others_do
 from skypilot.instruction.phrase_spoken import no_place, spoken_form
+from skypilot.instruction.phrase_under import state_under
 from skypilot.instruction.regions import Item, Special, _num, _RegionReader
 from skypilot.instruction.tokens import Token
 from skypilot.regions import RegionError
@@ -58,8 +59,9 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                     if after not in ("at", "in", "on", ":", "(", "[", "covering", "around", "from", "between"):
                         configured = (Special.CONFIGURED, i + 1 + len(p))
                     break
-        unplaced = no_place(toks, i, items) or _noun_modifier(toks, i, items) or others_do(toks, i, items)
-        if unplaced:  # "at anything that buzzes", "the boundary stones": no place
+        unplaced = (no_place(toks, i, items) or _noun_modifier(toks, i, items) or others_do(toks, i, items)
+                    or state_under(toks, i, items))
+        if unplaced:  # "at anything that buzzes", "the boundary stones", "are under a closure order": no place
             i = unplaced
             continue
         try:
@@ -116,6 +118,9 @@ def _special_items(toks: list[Token], i: int, reader: _RegionReader, items: list
     if toks[i].text == "next" and i + 1 < len(toks) and toks[i + 1].text == "to":
         items.append(Item(It.UNKNOWN, "next to", i, i + 2))  # a place beside another, not "then"
         return i + 2
+    if _next_as_adjective(toks, i):
+        items.append(Item(It.UNKNOWN, "next " + toks[i + 1 + (toks[i + 1].text == "-")].text, i, i + 1))
+        return i + 1  # "the farm next door", "the next-door garden": no order ("then") that splits the sentence
     spoken = (manner_phrase(toks, i, items) or negated_fact(toks, i, items) or event_fact(toks, i, items)
               or negated_effort(toks, i, items) or clause_form(toks, i, items) or spoken_form(toks, i, items))
     if spoken:  # "the owner said no.", "no need to sweep it", "everything bar X" (phrase_spoken)
@@ -125,6 +130,17 @@ def _special_items(toks: list[Token], i: int, reader: _RegionReader, items: list
         items.extend(split)
         return i + 3
     return 0
+
+
+def _next_as_adjective(toks: list[Token], i: int) -> bool:
+    """"next" at ``i`` before a noun we do not know ("next door", "next-door", "next week"): an
+    adjective, never the order word "then" (it split "row 3 belongs to the farm next door, avoid it"
+    before its pronoun). Before a verb, a place, a comma or a word of the lexicon it stays an order."""
+    if toks[i].text != "next":
+        return False
+    k = i + 1 + (i + 1 < len(toks) and toks[i + 1].text == "-")
+    w = toks[k].text if k < len(toks) else ""
+    return w.isalpha() and w not in VOCABULARY and w not in SHAPE_WORDS and _num(toks[k]) is None
 
 
 def _margin_items(toks: list[Token], i: int) -> tuple[list[Item], int] | None:

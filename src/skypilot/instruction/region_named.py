@@ -6,7 +6,18 @@ and the obstacles ("the trees": not "a nest in the trees")."""
 from __future__ import annotations
 
 from skypilot import regions as R
-from skypilot.instruction.lexicon import _AREA_NOUNS, _EXTREME, _FILLER, _HORIZ, _LEX, _QUAD_WORDS, _VERT, _WHOLE_NOUNS
+from skypilot.instruction.lexicon import (
+    _AREA_NOUNS,
+    _EXTREME,
+    _FILLER,
+    _HORIZ,
+    _LEX,
+    _QUAD_WORDS,
+    _VERT,
+    _WHOLE_NOUNS,
+    SHAPE_WORDS,
+    VOCABULARY,
+)
 from skypilot.instruction.region_cuts import _CutForms, _lines_axis
 from skypilot.instruction.region_words import _CORNER_CELL, Special, _Result
 from skypilot.regions import Region, RegionError
@@ -69,6 +80,8 @@ class _NamedForms(_CutForms):
                                                             "minus", "excluding", "and", "then", "please"):
             return R.whole(w, h), j + 1  # "cover the lot except ...": all of it ("the lot by the barn" is a place)
         if a in ("field", "map", "grid", "site") and self.tok(j - 1) == "the":
+            if _noun_after(t(j + 1)) and (a,) not in _LEX:  # ("map" is a verb too: "the map board" stays the map)
+                return None  # "the site office", "the field gate": the field word names a thing, not the field
             if t(j + 1) in ("along", "at", "near", "by", "via") and self.read(j + 2) is not None:
                 return None  # "a power line crosses the field along y = 3": where, said next
             if t(j + 1) not in ("", ",", "and", "but", "except", "apart", "minus") and self.read(j + 1) is not None:
@@ -166,3 +179,10 @@ def _thing_border(before: str) -> bool:
 def _ring(cells: frozenset) -> frozenset:
     """The cells of ``cells`` with a 4-neighbour outside it (its border)."""
     return frozenset(c for c in cells if any((c[0] + dx, c[1] + dy) not in cells for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1))))
+
+
+def _noun_after(word: str) -> bool:
+    """``word`` after "the field" / "the site" is a noun we do not know ("office", "gate", "hut"), so
+    the field word is its modifier; an adverb in -ly ("the site entirely"), a word we read, a number
+    or a shape word leaves the field as the place."""
+    return word.isalpha() and len(word) > 2 and not word.endswith("ly") and word not in VOCABULARY and word not in SHAPE_WORDS
