@@ -18,7 +18,6 @@ class MissionProtocolMixin:
     _upload: _Upload | None
     _last_upload: tuple[tuple[int, int], int, float] | None
     _wp_hold_until: float | None
-    speed_override: float | None
 
     # --- mission protocol (vehicle side) ---
     def _request_item(self, up: _Upload, now: float) -> None:
@@ -100,7 +99,7 @@ class MissionProtocolMixin:
             self._request_item(up, now)
             return
         self._upload = None
-        self._set_mission(up.items)
+        self._set_uploaded(up.items)
         self._last_upload = (src, up.count, now)
         self._mission_ack(src, px4.MAV_MISSION_ACCEPTED)
         self._text(f"Mission accepted: {up.count} items", 6)
@@ -121,11 +120,26 @@ class MissionProtocolMixin:
             return None
         return px4.MAV_MISSION_UNSUPPORTED
 
-    def _set_mission(self, items: list[MissionItem]) -> None:
+    def _set_uploaded(self, items: list[MissionItem]) -> None:
+        """A complete upload, as PX4 9ececfd takes it: a mission equal to the one in force
+        changes nothing, not even its current item (``mavlink_mission.cpp`` 1254-1257: PX4
+        publishes a mission only when its CRC changed, and the CRC leaves the current mark out);
+        otherwise the item marked current (the last one so marked) is current, and with none
+        marked PX4 keeps the number of its current item, clamped to the new mission
+        (``mission_base.cpp`` 100-101): in flight it then flew the new mission's item of the old
+        number from where it was (s18 m2, 1.2 s until the bridge set another)."""
+        if self.mission and len(items) == len(self.mission) and all(
+                a.same_as(b) for a, b in zip(items, self.mission)):
+            self._send_mission_current()
+            return
+        marked = [it.seq for it in items if it.current]
+        keep = min(max(self.mission_current, 0), len(items) - 1)
+        self._set_mission(items, current=marked[-1] if marked else keep)
+
+    def _set_mission(self, items: list[MissionItem], current: int = 0) -> None:
         self.mission = list(items)
-        self.mission_current, self.mission_done = 0, False
+        self.mission_current, self.mission_done = current, False
         self._wp_hold_until = None
-        self.speed_override = None
         if not items and self.mode.name == "AUTO.MISSION":
             self._set_mode("AUTO.LOITER", "mission cleared")
         self._send_mission_current()

@@ -289,7 +289,21 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
             self.events.append((time.monotonic(), f"mode {name}{': ' + why if why else ''}"))
             if name in ("AUTO.LOITER", "AUTO.TAKEOFF"):
                 self.hold_pos = list(self.pos)
+            # PX4 9ececfd's cruise speed: reset by loiter, land, RTL and take-off; a mission's
+            # activation resets it and replays the last DO_CHANGE_SPEED before its current item
+            # (MissionBase::on_activation, replayCachedSpeedChangeItems): a mission started at
+            # item 1 or 2 still flies at its speed; an upload in flight leaves it as it is
+            if name == "AUTO.MISSION":
+                self.speed_override = self._speed_before(self.mission_current)
+            elif name in ("AUTO.LOITER", "AUTO.LAND", "AUTO.RTL", "AUTO.TAKEOFF"):
+                self.speed_override = None
             self._send_heartbeat()
+
+    def _speed_before(self, seq: int) -> float | None:
+        """The speed of the last DO_CHANGE_SPEED item before item ``seq`` (None: none)."""
+        speeds = [it.param2 for it in self.mission[:max(seq, 0)]
+                  if it.command == px4.MAV_CMD_DO_CHANGE_SPEED and math.isfinite(it.param2) and it.param2 > 0]
+        return speeds[-1] if speeds else None
 
     # --- input ---
     def _handle(self, msg) -> None:
