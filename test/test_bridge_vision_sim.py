@@ -61,12 +61,21 @@ def test_gps_off_px4_gets_its_position_from_the_poses_the_bridge_sends() -> None
         assert wait_until(lambda: bridge.vision.decided and bridge.flies_on_vision, 15.0), bridge.status().vision
         assert wait_until(lambda: bridge.vision.origin_confirmed, 10.0), bridge.status().vision
         assert sim.global_origin is not None and sim.global_origin.lat_e7 == PX4_SITL_HOME.lat_e7
-        assert not sim.position_valid() and bridge.position_enu() is None  # GPS off, no pose yet
+        # GPS off, no pose yet: no position, once PX4 has said so. Its first ESTIMATOR_STATUS goes
+        # to nobody when the bridge's first datagram comes after it (udpin), and until the next, 1 s
+        # on, the bridge takes LOCAL_POSITION_NED as valid (PX4 sends it unaided too): 7 of 10 failed
+        # here with the bridge opened 0.2 s late, as under load
+        assert wait_until(lambda: bridge.estimate.seen, 5.0), "no ESTIMATOR_STATUS from the sim"
+        assert not sim.position_valid() and bridge.position_enu() is None
         poses = Poses(bridge)
-        assert wait_until(lambda: bridge.estimate.aiding and bridge.position_enu() is not None, 15.0)
+        # PX4 says it is aided in its next ESTIMATOR_STATUS (1 Hz) after the first fused pose: 0-1 s
+        # on, so 1-10 poses in, by where in that second the poses began (a late start under load:
+        # "1 > 5" when the count was asserted at the first aided status). Wait for all of it.
+        assert wait_until(lambda: bridge.estimate.aiding and bridge.position_enu() is not None
+                          and sim.vision_fused > 5 and bridge.vision.sent > 5, 15.0), \
+            (bridge.estimate.aiding, sim.vision_fused, bridge.vision.sent)
         x, y, _ = bridge.position_enu()
         assert math.dist((x, y), HOME_ENU) < 0.2, (x, y)
-        assert sim.vision_fused > 5 and bridge.vision.sent > 5
         assert "origin confirmed" in bridge.status().vision
     finally:
         if poses is not None:

@@ -121,14 +121,17 @@ def test_params_read_and_set_bytewise_ints():
 
 
 def test_horizontal_geofence_param():
-    sim = start_sim(**FAST, params={"GF_MAX_HOR_DIST": 5.0})
+    # At 4 m/s, not FAST's 50: the sim steps by the time that passed (at most 0.2 s), so the
+    # breach is seen at most 0.8 m past the fence; at 50 m/s one late step under load carried the
+    # vehicle 6.0-7.0 m out before the hold (7 of 50 beside four CPU burners)
+    sim = start_sim(**{**FAST, "max_speed_m_s": 4.0}, params={"GF_MAX_HOR_DIST": 5.0})
     link = start_link(sim)
     try:
         cmd = CommandClient(link)
         items = waypoint_mission([(47.397742 + 9e-5, 8.545594)], 1.0, 0.3)  # 10 m north
         assert MissionClient(link).upload(items).ok
         assert cmd.set_mode("mission").ok and cmd.arm().ok
-        assert wait_until(lambda: sim.snapshot()["failsafe"] == "geofence breached", 5.0)
+        assert wait_until(lambda: sim.snapshot()["failsafe"] == "geofence breached", 15.0)
         assert sim.snapshot()["mode"] == "AUTO.LOITER"  # GF_ACTION 2 = hold
         assert math.hypot(*sim.snapshot()["pos_ned"][:2]) < 6.0
     finally:
