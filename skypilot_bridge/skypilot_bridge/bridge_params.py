@@ -21,6 +21,7 @@ from skypilot.mavlink.bridge_types import LINK_MODES, MISSION_TAKEOFFS
 from skypilot.mavlink.commands import CommandTimeouts
 from skypilot.mavlink.height import HEIGHT_POLICIES
 from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S
+from skypilot.mavlink.start_fix import StartFixConfig
 from skypilot.mavlink.vision import VISION_MODES, VisionConfig
 from skypilot.mavlink.watchdog import STALL_ACTIONS, WatchdogConfig
 from skypilot.validation import DEFAULT_LIMITS, ValidationError, check_int, check_number
@@ -102,6 +103,14 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("mission_takeoff", _B.mission_takeoff, "mission mode: offboard (the take-off flown "
               "in OFFBOARD to the flight altitude, then AUTO.MISSION) or auto (PX4's AUTO.TAKEOFF, "
               "whose height estimate ran away on SIH with GPS off)", choices=MISSION_TAKEOFFS),
+    ParamSpec("start_cell", "", "the cell X,Y the vehicle stands in at the start ('' = unknown): before "
+              "arming its position must lie within start_fix_max_offset_m of the cell's centre"),
+    ParamSpec("start_fix_max_offset_m", _B.start_fix.max_offset_m, "before arming: the position within this "
+              "of the start cell's centre and, on vision, the localizer's pose this close to PX4's estimate",
+              lo=0.05, hi=100.0),
+    ParamSpec("start_fix_hold_s", _B.start_fix.hold_s, "... without a break this long, waited for up to "
+              "arm_timeout_s, else the arm is refused (a wrong first lock took off, s18 m6); 0: off",
+              lo=0.0, hi=60.0),
     ParamSpec("hold_s", _B.hold_s, "hold at each mission item", lo=0.0, hi=3600.0),
     # safety, enforced whatever the planner sends
     ParamSpec("plan_margin_m", _S.plan_margin_m, "planned points lie at least this far inside "
@@ -234,6 +243,17 @@ def field_override(p: Callable[[str], Any]) -> tuple[int, int, float, tuple[floa
     return w, h, float(p("resolution")), (float(p("grid_origin_x")), float(p("grid_origin_y")))
 
 
+def start_cell(text: str) -> tuple[int, int] | None:
+    """The ``start_cell`` parameter: '' (unknown) or 'X,Y', two cell indices."""
+    if not text.strip():
+        return None
+    try:
+        x, y = (int(v) for v in text.split(","))
+    except ValueError:
+        raise ValidationError(f"start_cell must be 'X,Y' (two cell indices) or '', got {text!r}") from None
+    return x, y
+
+
 def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
     """``p(name)`` -> value; builds (and validates) the core configuration. Every number is
     checked as itself first (``int()`` would truncate 1.7 and choke on NaN without saying
@@ -287,6 +307,8 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
         mission_leg_margin_m=f("mission_leg_margin_m"), mission_straight_legs=b("mission_straight_legs"),
         mission_takeoff=str(p("mission_takeoff")), hold_s=f("hold_s"),
+        start_cell=start_cell(str(p("start_cell"))),
+        start_fix=StartFixConfig(f("start_fix_max_offset_m"), f("start_fix_hold_s")),
         mission=MissionTimeouts(f("mission_initial_timeout_s"),
                                 f("mission_item_timeout_s"), i("mission_retries")),
         commands=CommandTimeouts(f("command_timeout_s"), i("command_retries")),

@@ -195,6 +195,9 @@ def _flight_spec(s: MissionSettings, grid: GridMap, url: str, start_xy: tuple[fl
         ("field_width", grid.width), ("field_height", grid.height), ("resolution", grid.resolution),
         ("grid_origin_x", grid.origin[0]), ("grid_origin_y", grid.origin[1]),
         ("origin_lat", PX4_SITL_HOME.lat_deg), ("origin_lon", PX4_SITL_HOME.lon_deg),
+        # where the vehicle stands: before arming its position must be near that cell's centre
+        # (a wrong first lock of the localizer took off on PX4 SIH, s18 m6)
+        ("start_cell", f"{s.start[0]},{s.start[1]}"),
         # The bridge runs in wall time, the vehicle at time_scale: the same 'speed' in sim time.
         ("max_speed_m_s", s.speed * s.time_scale))
     return FlightSpec(s.namespace, radar, localizer, truth if s.vision else None, bridge, s.flight_priority)

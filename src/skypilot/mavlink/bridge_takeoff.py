@@ -7,10 +7,12 @@ from __future__ import annotations
 import logging
 import math
 import time
+from collections.abc import Callable
 
 from .bridge_state import settle
 from .bridge_types import Outcome
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
+from .start_fix import StartFix
 
 # modes PX4 9ececfd refuses to arm in (mode_req_prevent_arming) that the bridge decodes; its
 # DESCEND failsafe reads as AUTO.LAND on MAVLink (commander/px4_custom_mode.h 143-146)
@@ -48,6 +50,8 @@ class BridgeFlightStart:
         # there flies the vehicle off as it converges (``estimate.py``)
         # (not ready by the deadline: no wait; the one arm below gets PX4's own reason)
         unsettled = "" if self._armed or not_ready or not go_on() else self.estimate.wait(deadline, go_on)
+        if not (unsettled or self._armed or not_ready) and go_on():
+            unsettled = self._wait_start_fix(deadline, go_on)
         if not go_on() or unsettled:
             self.offboard.stop()
             return Outcome(False, f"arm refused: {not_ready or unsettled or 'stopped'}")
@@ -71,6 +75,46 @@ class BridgeFlightStart:
             self.offboard.stop()
         what = "arm" if tries == 1 else f"arm (after {tries} tries)"
         return self._cmd(res, f"{not_ready}; {what}" if not_ready and not res.ok else what)
+
+    def _wait_start_fix(self, deadline: float, go_on: Callable[[], bool], log_every_s: float = 5.0) -> str:
+        """On the ground before the arm: wait (up to ``deadline``, logged) until the position is
+        believable where the vehicle stands for ``start_fix.hold_s`` (``start_fix.py``: on vision the
+        localizer's pose and PX4's estimate agree, and both are near the start cell's centre). ""
+        when it is, or the check is off; else why not (the arm is refused: s18 m6 took off on a fix
+        1.4 m off and left the field)."""
+        cfg, vision = self.config.start_fix, self.flies_on_vision
+        start = self._start_centre()
+        if cfg.hold_s <= 0 or (not vision and start is None):
+            return ""
+        check, logged = StartFix(cfg), time.monotonic()
+        while go_on():
+            now = time.monotonic()
+            pos = self.position_enu()
+            check.observe(now, self._recent_pose(), pos[:2] if pos is not None else None, start, vision)
+            if check.held(now):
+                return ""
+            if now >= deadline:
+                break
+            if now - logged >= log_every_s:
+                log.info("arm: waiting for a believable position at the start: %s", check.problem)
+                logged = now
+            time.sleep(0.05)
+        return (f"the position at the start is not believable: {check.problem} "
+                f"(start_fix_max_offset_m {cfg.max_offset_m:g})")
+
+    def _start_centre(self) -> tuple[float, float] | None:
+        """The centre of ``start_cell`` (field ENU), or None: none configured."""
+        if (cell := self.config.start_cell) is None:
+            return None
+        lim = self.config.limits
+        return (lim.origin[0] + (cell[0] + 0.5) * lim.resolution, lim.origin[1] + (cell[1] + 0.5) * lim.resolution)
+
+    def _recent_pose(self) -> tuple[float, float] | None:
+        """The localizer's last pose accepted, if no older than ``vision_max_age_s``."""
+        pose = self.vision.last_pose
+        if pose is None or time.time() - pose.stamp_s > self.config.vision.max_age_s:
+            return None
+        return pose.x, pose.y
 
     def _takes_off_in_offboard(self) -> bool:
         """The take-off (and so the arm) goes through OFFBOARD: always in offboard, and in

@@ -18,6 +18,7 @@ from .link import LinkConfig
 from .mission import MissionTimeouts
 from .offboard import OffboardConfig
 from .safety import SafetyLimits
+from .start_fix import StartFixConfig
 from .vision import VisionConfig
 from .watchdog import WatchdogConfig
 
@@ -96,6 +97,10 @@ class BridgeConfig:
     # estimate ran away to the 3 m band while the vehicle sat (s18 m1, m3: 2 of 6); OFFBOARD's
     # take-off lifted every time (docs/px4_mission_mode.md, session 19)
     mission_takeoff: str = "offboard"
+    # where the operator put the vehicle (None: unknown); before arming the position must be near
+    # its centre, and on vision the localizer's pose and PX4's estimate near each other (start_fix.py)
+    start_cell: tuple[int, int] | None = None
+    start_fix: StartFixConfig = field(default_factory=StartFixConfig)
     vision: VisionConfig = field(default_factory=VisionConfig)  # the localizer's pose to PX4 (vision.py)
 
     def offboard_config(self) -> OffboardConfig:
@@ -132,6 +137,10 @@ class BridgeConfig:
         check_number("offboard_edge_inset_m", self.offboard_edge_inset_m, 0.0, self.limits.resolution / 2)
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
+        self.start_fix.validate()
+        # (inside the field is checked at the arm: the node's field comes with the map)
+        if self.start_cell is not None and min(self.start_cell) < 0:
+            raise ValidationError(f"start_cell must be a cell X,Y of the field, got {self.start_cell}")
         if self.mission_takeoff not in MISSION_TAKEOFFS:
             raise RefusedInputError(f"mission_takeoff must be one of {MISSION_TAKEOFFS}, "
                                     f"got {self.mission_takeoff!r}")
