@@ -268,6 +268,7 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         # a pronoun's place given a task before ("skip the middle, which is the lake"): the words are its reason
         before = len(r.tasks_at) if p.pronoun else 0
         r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown, p.sentence, before))
+        r.orphan_ends[f"{s} (no action given for {names})"] = p.items[-1].end if p.items else 0
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
 
@@ -395,6 +396,7 @@ def _add_directive(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, region:
     r.directives.append((Directive(kind, placeholder if is_rest else region, None, factor, s), order_key, is_rest))  # type: ignore[arg-type]
     if isinstance(region, Region):
         r.tasks_at.append((region.cells, p.said_until))
+        r.task_starts.append((region.cells, p.items[0].start if p.items else 0))
     if ex_regs and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS) and not p.excepts_told:
         r.directives.append((Directive(DirectiveKind.SKIP, R.union(ex_regs), None, 1, s), None, False))
         r.tasks_at.append((R.union(ex_regs).cells, p.said_until))

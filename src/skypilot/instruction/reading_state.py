@@ -43,6 +43,11 @@ class _Reading:
     orphans: list[tuple[str, frozenset[tuple[int, int]], bool, int, int]] = field(default_factory=list)
     # the cells of each task's region and its sentence: a place said first with no action may be given one later
     tasks_at: list[tuple[frozenset[tuple[int, int]], int]] = field(default_factory=list)
+    # ... and the token each task's words start at; an orphan's last token (by what ``unparsed`` says): a place
+    # said with no action is given one by a task said after it, in its sentence too ("sheep in the left half so
+    # a quick pass over the left half")
+    task_starts: list[tuple[frozenset[tuple[int, int]], int]] = field(default_factory=list)
+    orphan_ends: dict[str, int] = field(default_factory=dict)
     inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
     # the places an obstacle word is said after ("skip row 3, it is full of wires"): region item starts
     obstacle_after: dict[int, str] = field(default_factory=dict)
@@ -104,6 +109,30 @@ def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list
         if nxt is not None and nxt.start == k and nxt.kind is It.UNKNOWN and not told:
             shown = r.clean[r.toks[it.start].start:r.toks[nxt.end - 1].end]
             raise InstructionError(f"'{shown}': '{nxt.value}' was not understood and may forbid the place; "
+                                   "say what to do there, e.g. 'avoid row 3' or 'search row 3'")
+    _check_unread_subjects(r, resolved, items)
+
+
+def _check_unread_subjects(r: _Reading, resolved: list[Directive], items: list[Item]) -> None:
+    """"A tower crane swings over the left half, search the field quickly": the place is what words not read
+    say something of (they stand right before it, its clause has no cue before it), and the cue after the
+    comma has a region of its own. Read region first ("row 3, search"), the crane's half was searched: a
+    hazard the vocabulary lacks, flown. Unless the reading avoids or skips the place, it is refused."""
+    kept = frozenset().union(*(d.cells for d in resolved if d.kind in (DirectiveKind.AVOID, DirectiveKind.SKIP)))
+    for i, it in enumerate(items):
+        if it.kind is not It.REGION or not isinstance(it.value, Region) or it.value.cells <= kept:
+            continue
+        if i == 0 or items[i - 1].kind is not It.UNKNOWN or i + 3 >= len(items):
+            continue
+        start = max((j + 1 for j in range(i) if items[j].kind in (It.SEP, It.CONN)), default=0)
+        if any(x.kind in (It.CUE, It.NEG, It.PRONOUN, It.ONLY, It.ORDER) for x in items[start:i]):
+            continue  # "search the area where the dogs barked, row 3": the clause's own task
+        after = items[i + 1:i + 4]
+        if (after[0].kind is It.CONN and after[0].value == "," and after[1].kind is It.CUE
+                and after[2].kind is It.REGION and not _given_later(r, it.value.cells, after[2].start)):
+            # (the place read as an orphan, as it should have been: refused as _drop_avoided_orphans refuses one)
+            said = r.clean[r.toks[items[start].start].start:r.toks[it.end - 1].end]
+            raise InstructionError(f"'{said}': cannot tell what '{items[i - 1].value}' says of the place; "
                                    "say what to do there, e.g. 'avoid row 3' or 'search row 3'")
 
 
@@ -172,6 +201,10 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             # "The kids were playing near the centre. Comb the centre.": the place is given its action
             # by name in a later sentence (a place said after its task stays refused: it may be a warning)
             r.unparsed.remove(said)
+        elif _given_later(r, cells, r.orphan_ends.get(said, -1)) and said in r.unparsed:
+            r.unparsed.remove(said)
+            r.notes.append(f"'{said.split(' (no action given for ')[0]}': said before the task that names it, "
+                           "read as its reason")
         elif said.endswith("(no action given for the whole field)") and resolved and said in r.unparsed and not (
                 _EXCEPTING & set(said.lower().split())):
             # "I'm the site manager", "I've been staring at the map": the field itself said with no action is where
@@ -190,3 +223,12 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
 
 
 _EXCEPTING = {"except", "apart", "excluding", "bar", "besides", "but", "outside"}  # "everything except X" is no setting
+
+
+def _given_later(r: _Reading, cells: frozenset[tuple[int, int]], end: int) -> bool:
+    """A task said after the place (``end``: its last token), in its own sentence too, names the place's cells
+    again: "sheep in the left half so a quick pass over the left half". The operator put the place's action in
+    words. A task over a wider region gives it none: the whole field, a half, and also the block around it
+    ("There's a mast at (5,5). Search the 3x3 block centred on it": the mast's cell is no search), so a place
+    with words not read under it stays refused ("the crane swings over row 3, search the field")."""
+    return end >= 0 and bool(cells) and any(start >= end and c == cells for c, start in r.task_starts)
