@@ -44,6 +44,7 @@ mavlink_bridge:
     mission_leg_margin_m: 0.1  # mission mode: this far off its leg's cells: hold, then on; 0 = off
     mission_straight_legs: true  # mission mode: one item per straight run (PX4 plans its speed over it)
     mission_takeoff: offboard  # mission mode: take off in OFFBOARD, then AUTO.MISSION; auto: AUTO.TAKEOFF
+    mission_turn_acceptance_m: 0.8  # mission mode: the acceptance radius at right-angle turns; 0 = acceptance_radius_m
     start_cell: ""            # X,Y where the vehicle stands at the start ('' = unknown)
     start_fix_max_offset_m: 0.5  # before arming: the position this near the start cell's centre (and pose ~ estimate)
     start_fix_hold_s: 2.0     # ... for this long, else the arm is refused; 0 = off

@@ -103,6 +103,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("mission_takeoff", _B.mission_takeoff, "mission mode: offboard (the take-off flown "
               "in OFFBOARD to the flight altitude, then AUTO.MISSION) or auto (PX4's AUTO.TAKEOFF, "
               "whose height estimate ran away on SIH with GPS off)", choices=MISSION_TAKEOFFS),
+    ParamSpec("mission_turn_acceptance_m", _B.mission_turn_acceptance_m, "mission mode: the acceptance "
+              "radius at a right-angle turn (within the corner's cell less 0.2 m and 0.4 of the shorter leg; "
+              "PX4 plans its speed through the turn from it); 0: acceptance_radius_m",
+              constraints="0 or [acceptance_radius_m, resolution / 2]"),
     ParamSpec("start_cell", "", "the cell X,Y the vehicle stands in at the start ('' = unknown): before "
               "arming its position must lie within start_fix_max_offset_m of the cell's centre"),
     ParamSpec("start_fix_max_offset_m", _B.start_fix.max_offset_m, "before arming: the position within this "
@@ -307,6 +311,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         turn_radius_m=f("turn_radius_m"), mission_nudge_s=f("mission_nudge_s"),
         mission_leg_margin_m=f("mission_leg_margin_m"), mission_straight_legs=b("mission_straight_legs"),
         mission_takeoff=str(p("mission_takeoff")), hold_s=f("hold_s"),
+        mission_turn_acceptance_m=f("mission_turn_acceptance_m"),
         start_cell=start_cell(str(p("start_cell"))),
         start_fix=StartFixConfig(f("start_fix_max_offset_m"), f("start_fix_hold_s")),
         mission=MissionTimeouts(f("mission_initial_timeout_s"),

@@ -18,6 +18,7 @@ from .bridge_types import Outcome
 from .commands import CommandResult
 from .mission import TURN_HOLD_S, MissionItem, missions_equal, waypoint_mission
 from .mission_legs import LegProgress, mission_legs
+from .mission_turns import acceptance_radii
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .safety import Cell, PlanCheck, check_cells, check_points, reanchor_check, vehicle_cell
 from .watchdog import MAV_LANDED_STATE_ON_GROUND
@@ -113,8 +114,11 @@ class BridgePlans(BridgeOffboardWalk):
             first = 2 if self._flies_on_at_once() and self._in_first_cell(cells) else 1
             # one heading for the whole mission (param4): PX4's default yaw toward the next
             # waypoint swung the vehicle off 2 m legs as it turned
+            lim = self.config.limits  # a larger radius at right-angle turns: PX4 turns faster there
+            radii = acceptance_radii([targets[i] for i in legs.ends], self.config.acceptance_radius_m,
+                                     self.config.mission_turn_acceptance_m, lim.resolution, lim.origin)
             items = waypoint_mission([frame.enu_to_geo(*targets[i]) for i in legs.ends],
-                                     self.flight_altitude(), self.config.acceptance_radius_m,
+                                     self.flight_altitude(), radii,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
                                      yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S,
                                      current_seq=first)

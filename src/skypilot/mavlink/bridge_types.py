@@ -97,6 +97,10 @@ class BridgeConfig:
     # estimate ran away to the 3 m band while the vehicle sat (s18 m1, m3: 2 of 6); OFFBOARD's
     # take-off lifted every time (docs/px4_mission_mode.md, session 19)
     mission_takeoff: str = "offboard"
+    # mission mode: the acceptance radius of an item where the path turns a right angle (at most
+    # the corner's cell less 0.2 m and 0.4 of the shorter leg: mission_turns.py); PX4 plans the
+    # speed through a turn from it (0.67 m/s at 0.3 m, 1.10 at 0.8); 0: acceptance_radius_m there too
+    mission_turn_acceptance_m: float = 0.8
     # where the operator put the vehicle (None: unknown); before arming the position must be near
     # its centre, and on vision the localizer's pose and PX4's estimate near each other (start_fix.py)
     start_cell: tuple[int, int] | None = None
@@ -138,6 +142,9 @@ class BridgeConfig:
         if self.link_mode not in LINK_MODES:
             raise RefusedInputError(f"link_mode must be one of {LINK_MODES}, got {self.link_mode!r}")
         self.start_fix.validate()
+        if self.mission_turn_acceptance_m != 0.0:
+            check_number("mission_turn_acceptance_m", self.mission_turn_acceptance_m, self.acceptance_radius_m,
+                         self.limits.resolution / 2)
         # (inside the field is checked at the arm: the node's field comes with the map)
         if self.start_cell is not None and min(self.start_cell) < 0:
             raise ValidationError(f"start_cell must be a cell X,Y of the field, got {self.start_cell}")

@@ -120,7 +120,7 @@ def turns(points_latlon: Sequence[tuple[float, float]], min_deg: float = 10.0) -
 
 
 def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: float,
-                     acceptance_radius_m: float, hold_s: float = 0.0,
+                     acceptance_radius_m: float | Sequence[float], hold_s: float = 0.0,
                      speed_m_s: float | None = None,
                      yaw_deg: float | None = None,
                      turn_hold_s: float = 0.0,
@@ -131,7 +131,12 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
     yaw mode (NaN). Every item holds ``hold_s`` (param1); an item where the path turns
     (``turns``) at least ``turn_hold_s``, so that PX4 stops on it before it turns. The item
     ``current_seq`` is marked current: PX4 flies it first (with none marked, PX4 9ececfd keeps
-    the number of the item it was flying, ``MissionBase`` in mission_base.cpp 100-101)."""
+    the number of the item it was flying, ``MissionBase`` in mission_base.cpp 100-101).
+    ``acceptance_radius_m``: one for every item, or one per point (``mission_turns``)."""
+    radii = ([float(acceptance_radius_m)] * len(points_latlon) if isinstance(acceptance_radius_m, (int, float))
+             else [float(r) for r in acceptance_radius_m])
+    if len(radii) != len(points_latlon):
+        raise ValueError(f"{len(radii)} acceptance radii for {len(points_latlon)} points")
     items: list[MissionItem] = []
     at_turn = turns(points_latlon) if turn_hold_s > 0 else set()
     if speed_m_s is not None:
@@ -141,7 +146,7 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
     for i, (lat, lon) in enumerate(points_latlon):
         hold = max(hold_s, turn_hold_s) if i in at_turn else hold_s
         items.append(MissionItem(seq=len(items), command=MAV_CMD_NAV_WAYPOINT,
-                                 param1=float(hold), param2=float(acceptance_radius_m),
+                                 param1=float(hold), param2=radii[i],
                                  param3=0.0, param4=math.nan if yaw_deg is None else float(yaw_deg),
                                  x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
                                  z=float(altitude_m), current=int(len(items) == current_seq)))

@@ -1,0 +1,77 @@
+"""Mission mode's acceptance radius at right-angle turns (``mission_turns``, issue 21 item 3): PX4
+plans the speed through a turn item from its radius (0.67 m/s at 0.3 m, 1.10 at 0.8); the radius
+grows only where the cut of the corner stays in the corner's cell."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from test_mavlink_support import ready_sim, start_bridge, wait_until
+
+from skypilot.mavlink.bridge_types import BridgeConfig
+from skypilot.mavlink.mission_turns import acceptance_radii, turn_angle_deg
+from skypilot.validation import ValidationError
+
+
+def centres(cells):
+    return [(2.0 * x + 1.0, 2.0 * y + 1.0) for x, y in cells]
+
+
+def test_right_angle_turns_get_the_turn_radius_and_nothing_else_does():
+    # anchor (0, 0), east to (3, 0), north to (3, 2), west to (1, 2), back east to (2, 2) (a reversal)
+    pts = centres([(0, 0), (3, 0), (3, 2), (1, 2), (2, 2)])
+    assert acceptance_radii(pts, 0.3, 0.8, 2.0) == [0.3, 0.8, 0.8, 0.3, 0.3]
+    assert acceptance_radii(pts, 0.3, 0.0, 2.0) == [0.3] * 5  # off
+    assert turn_angle_deg(pts[0], pts[1], pts[2]) == pytest.approx(90.0)
+    assert turn_angle_deg(pts[2], pts[3], pts[4]) == pytest.approx(180.0)
+
+
+def test_the_radius_stays_inside_the_corner_cell_and_short_legs_keep_theirs():
+    # a corner 0.5 m from its cell's edge: 0.5 - 0.2 m of room
+    assert acceptance_radii([(0.0, 1.0), (3.5, 1.0), (3.5, 4.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.3)
+    assert acceptance_radii([(0.0, 1.0), (3.2, 1.0), (3.2, 4.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.6)
+    assert acceptance_radii([(0.0, 1.0), (3.6, 1.0), (3.6, 4.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.3)  # floor
+    # a 1 m leg (a sweep's step): 0.4 m at most
+    assert acceptance_radii([(0.0, 1.0), (1.0, 1.0), (1.0, 2.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.4)
+    # the chord of the cut keeps sqrt(2) x 1 - r / sqrt(2) from the cell diagonally inside the turn
+    r = max(acceptance_radii(centres([(0, 0), (2, 0), (2, 2)]), 0.3, 0.8, 2.0))
+    assert math.sqrt(2.0) - r / math.sqrt(2.0) > 0.8
+
+
+def test_the_setting_is_checked():
+    with pytest.raises(ValidationError, match="mission_turn_acceptance_m"):
+        BridgeConfig(mission_turn_acceptance_m=1.5).validate()  # beyond half a 2 m cell
+    with pytest.raises(ValidationError, match="mission_turn_acceptance_m"):
+        BridgeConfig(mission_turn_acceptance_m=0.2).validate()  # below acceptance_radius_m
+    BridgeConfig(mission_turn_acceptance_m=0.0).validate()
+
+
+SNAKE = [(0, 0), (1, 0), (2, 0), (3, 0), (3, 1), (2, 1), (1, 1), (0, 1), (0, 2), (1, 2)]
+
+
+def test_a_mission_uploads_its_turns_with_the_turn_radius_and_flies_inside_the_plan_cells():
+    sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=2.0)
+    bridge = start_bridge(sim, "mission", param_check="off", altitude_m=1.0, height_policy="off",
+                          limits={"max_speed_m_s": 2.0}, offboard_warmup_s=1.0)
+    outside: list[tuple[float, float]] = []
+    try:
+        assert bridge.submit_plan(SNAKE).ok
+        frame = bridge._frame.field
+        items = [it for it in sim.snapshot()["mission"] if it.command == 16]  # NAV_WAYPOINT
+        at = {frame.enu_to_cell(*frame.geo_to_enu(it.x / 1e7, it.y / 1e7)): round(it.param2, 3) for it in items}
+        # the run ends: (3, 0), (3, 1), (0, 1), (0, 2) turn a right angle; the first two and the last do not
+        assert at == {(0, 0): 0.3, (1, 0): 0.3, (3, 0): 0.8, (3, 1): 0.8, (0, 1): 0.8, (0, 2): 0.8,
+                      (1, 2): 0.3}, at
+        assert bridge.start().ok
+
+        def watch() -> bool:
+            n, e, _ = sim.snapshot()["truth_ned"]
+            if frame.enu_to_cell(e, n) not in SNAKE and sim.snapshot()["pos_ned"][2] < -0.5:
+                outside.append((e, n))
+            return bridge.status().cells_reached >= len(SNAKE) - 1
+        assert wait_until(watch, 40.0), bridge.status()
+        assert not outside, outside[:5]
+    finally:
+        bridge.close()
+        sim.stop()
