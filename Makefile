@@ -20,6 +20,7 @@ TEST_WORKERS ?= 3
 # once and each retry is listed (-rR): on a busy 2-core runner a scheduler stall fails such a
 # test now and then; a product bug fails it twice. TEST_RERUNS=0: no retry.
 TEST_RERUNS ?= 1
+# --durations=30 and test/conftest.py's heaviest files: every run's log says where its minutes went.
 # Debian chromium + chromium-driver for the console page's browser test (best effort: the test
 # skips without them; docs/live_view.md)
 BROWSER_STAMP := .venv/.browser-stamp
@@ -88,7 +89,7 @@ $(WS_STAMP): $(VENV_STAMP) $(WS_SOURCES) scripts/build_ws.sh
 	touch $@
 
 test: setup
-	SKYPILOT_MAKE_TEST=1 SKYPILOT_TEST_RERUNS=$(TEST_RERUNS) $(RUN) python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder -rR $(PYTEST_ARGS)
+	SKYPILOT_MAKE_TEST=1 SKYPILOT_TEST_RERUNS=$(TEST_RERUNS) $(RUN) python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder -rR --durations=30 $(PYTEST_ARGS)
 
 test-slow: setup
 	$(RUN) python -m pytest -m slow $(PYTEST_ARGS)

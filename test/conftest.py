@@ -120,6 +120,27 @@ FILE_SECONDS = {
 }
 
 
+# Seconds each file took in this run (set-up + call + teardown of its tests, reruns included),
+# summed where the reports arrive (xdist's controller): the summary lists the heaviest, so a
+# clean clone's log says where the minutes went and FILE_SECONDS can be kept current.
+_FILE_SECONDS_RUN: dict[str, float] = {}
+HEAVIEST_FILES_SHOWN = 30
+
+
+def pytest_runtest_logreport(report) -> None:
+    path = report.nodeid.split("::", 1)[0]
+    _FILE_SECONDS_RUN[path] = _FILE_SECONDS_RUN.get(path, 0.0) + report.duration
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config) -> None:
+    if os.environ.get("PYTEST_XDIST_WORKER") or len(_FILE_SECONDS_RUN) < 2:
+        return
+    heaviest = sorted(_FILE_SECONDS_RUN.items(), key=lambda kv: -kv[1])[:HEAVIEST_FILES_SHOWN]
+    terminalreporter.write_sep("=", f"{len(heaviest)} heaviest files (s: set-up + call + teardown, summed)")
+    for path, seconds in heaviest:
+        terminalreporter.write_line(f"{seconds:8.1f}  {path}")
+
+
 THREAD_EXCEPTIONS_FAIL = "error::pytest.PytestUnhandledThreadExceptionWarning"
 
 
