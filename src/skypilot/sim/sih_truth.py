@@ -9,6 +9,10 @@ at ``SIH_LOC_H0``), ``vehicle_local_position_groundtruth`` (vx, vy, vz in cm/s N
 the field's geodetic origin is the bridge's ``origin_lat`` / ``origin_lon``), and refuses one
 that is not finite or not on the field (``TruthError``, a ``RefusedInputError`` naming the field).
 ``TruthStream`` decodes whole datagrams: stray bytes and other messages are counted, never raised.
+The same link carries HIL_ACTUATOR_CONTROLS at 200 Hz beside the 25 Hz truth; a datagram of whole
+frames none of which is the truth is counted by its frame headers, not parsed (``other_frames``):
+py-spy on PX4 SIH (s19 s7) found the truth thread holding the flight process's interpreter lock for
+15 % of the samples with it held, most of it pymavlink's per-byte parser on frames then dropped.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ SIH_GROUND_ALT_M = 32.34  # SIH_LOC_H0's default: the AMSL altitude of SIH's gro
 MAX_OFFSET_M = 1000.0  # a truth farther than this from the field's origin is not this field's
 MAX_SPEED_M_S = 100.0
 MAX_HEIGHT_M = 1000.0
+HIL_STATE_QUATERNION_ID = 115
 
 
 class TruthError(RefusedInputError):
@@ -105,6 +110,11 @@ class TruthStream:
         return self.codec.stats
 
     def feed(self, datagram: bytes) -> list[TruthPose]:
+        skipped = other_frames(datagram)
+        if skipped:
+            self.other += skipped
+            self.codec.stats.rx_bytes += len(datagram)
+            return []
         out: list[TruthPose] = []
         for msg in self.codec.unpack(datagram):
             if msg.get_type() != "HIL_STATE_QUATERNION":
@@ -117,3 +127,25 @@ class TruthStream:
                 self.last_refusal = str(exc)
         self.poses += len(out)
         return out
+
+
+def other_frames(datagram: bytes) -> int:
+    """How many frames the datagram holds if it is nothing but whole MAVLink 1 / 2 frames, none of
+    them a HIL_STATE_QUATERNION (read from the headers: magic, length, message id, signature flag);
+    0 otherwise (the codec then parses it and counts what is wrong)."""
+    i, n, size = 0, 0, len(datagram)
+    while i < size:
+        magic = datagram[i]
+        if magic == 0xFD and i + 10 <= size:
+            length, flags = datagram[i + 1], datagram[i + 2]
+            msgid = datagram[i + 7] | datagram[i + 8] << 8 | datagram[i + 9] << 16
+            end = i + 10 + length + 2 + (13 if flags & 1 else 0)
+        elif magic == 0xFE and i + 6 <= size:
+            length, msgid = datagram[i + 1], datagram[i + 5]
+            end = i + 6 + length + 2
+        else:
+            return 0
+        if msgid == HIL_STATE_QUATERNION_ID or end > size:
+            return 0
+        i, n = end, n + 1
+    return n
