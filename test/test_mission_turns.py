@@ -23,6 +23,10 @@ def test_right_angle_turns_get_the_turn_radius_and_nothing_else_does():
     pts = centres([(0, 0), (3, 0), (3, 2), (1, 2), (2, 2)])
     assert acceptance_radii(pts, 0.3, 0.8, 2.0) == [0.3, 0.8, 0.8, 0.3, 0.3]
     assert acceptance_radii(pts, 0.3, 0.0, 2.0) == [0.3] * 5  # off
+    # an item after a turn that flies on straight is raised to the turn's radius: PX4 would be "off
+    # track" there (farther off the new leg than its radius) and fly back to the corner first
+    straight_on = centres([(0, 0), (1, 0), (3, 0), (3, 2), (3, 4), (5, 4)])
+    assert acceptance_radii(straight_on, 0.3, 0.8, 2.0) == [0.3, 0.3, 0.8, 0.8, 0.8, 0.3]
     assert turn_angle_deg(pts[0], pts[1], pts[2]) == pytest.approx(90.0)
     assert turn_angle_deg(pts[2], pts[3], pts[4]) == pytest.approx(180.0)
 

@@ -15,7 +15,17 @@ the cut of the corner lies in the triangle between the two points ``radius`` alo
   sqrt(2) x (half a cell) - 0.8 / sqrt(2) = 0.85 m from the cell diagonally inside the turn on a 2 m
   grid, the one the cut heads for (an obstacle there is no nearer than that);
 * only at right-angle turns (80-100 deg): straight on PX4 flies through at any radius, and a
-  reversal has no speed to gain (tan 0) but would be accepted short of its cell's centre.
+  reversal has no speed to gain (tan 0) but would be accepted short of its cell's centre;
+* where it can, no larger than the next item's: when PX4 takes the next item the vehicle is up to the turn's
+  radius off the new leg's line, and farther off it than the new item's radius PX4 is "off track"
+  (``FlightTaskAuto::_getCurrentState``) and first flies to the nearest point of the line, the
+  corner itself (s19 m3: a 0.8 m turn before a 0.3 m reversal; PX4 went back to the corner, the
+  bridge saw no progress for 3 s and resumed). So an item after a turn that flies on (straight or
+  turning again) is raised to the turn's radius within its own bounds. The last item and a
+  reversal keep ``base_m`` (raised, PX4 would end the mission, or turn back, 0.8 m short of their
+  centres); a turn before one of them keeps its radius all the same: lowering it would only move
+  the same detour to the turn before (a chain of turns back to the first), and PX4's detour there
+  is back to the corner, inside its cell, the bridge's resume its cure (m3: on its first try).
 
 Beyond the corner, along the incoming leg, nothing grows: PX4 starts the turn earlier, at 1.1 m/s
 with 0.8 m left to the corner, and stops that in 0.2 m at its 3 m/s^2. Pure logic
@@ -51,12 +61,18 @@ def acceptance_radii(points: Sequence[Point], base_m: float, turn_m: float, reso
     radii = [base_m] * len(points)
     if turn_m <= base_m:
         return radii
+    bound = [0.0] * len(points)  # the largest radius an item that flies on may have
+    turn = [False] * len(points)
     for i in range(1, len(points) - 1):
         prev, corner, nxt = points[i - 1], points[i], points[i + 1]
         angle = turn_angle_deg(prev, corner, nxt)
-        if angle is None or abs(angle - 90.0) > RIGHT_ANGLE_TOL_DEG:
-            continue
+        if angle is None or angle > 90.0 + RIGHT_ANGLE_TOL_DEG:
+            continue  # a reversal (or no leg): stays at base_m
         room = room_in_cell(corner, resolution, origin) - margin_m
-        legs = 0.4 * min(math.dist(prev, corner), math.dist(corner, nxt))
-        radii[i] = max(base_m, min(turn_m, room, legs))
+        bound[i] = max(base_m, min(turn_m, room, 0.4 * min(math.dist(prev, corner), math.dist(corner, nxt))))
+        if abs(angle - 90.0) <= RIGHT_ANGLE_TOL_DEG:
+            turn[i], radii[i] = True, bound[i]
+    for i in range(1, len(points) - 1):  # the item after a turn that flies on: raised to it, within its bound
+        if turn[i] and bound[i + 1] > 0.0:
+            radii[i + 1] = max(radii[i + 1], min(radii[i], bound[i + 1]))
     return radii
