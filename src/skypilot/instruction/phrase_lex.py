@@ -10,6 +10,7 @@ from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.lexicon import _FILLER, _LEX, _REGION_WORDS, SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.lexicon_marks import SENTENCE_ENDS
 from skypilot.instruction.phrase_clauses import clause_form
+from skypilot.instruction.phrase_extent import extent_of_field
 from skypilot.instruction.phrase_others import others_do
 from skypilot.instruction.phrase_spoken import no_place, spoken_form
 from skypilot.instruction.phrase_under import state_under
@@ -60,7 +61,7 @@ def _lex(toks: list[Token], width: int, height: int, text: str = "") -> list[Ite
                         configured = (Special.CONFIGURED, i + 1 + len(p))
                     break
         unplaced = (no_place(toks, i, items) or _noun_modifier(toks, i, items) or others_do(toks, i, items)
-                    or state_under(toks, i, items))
+                    or state_under(toks, i, items) or extent_of_field(toks, i, items))
         if unplaced:  # "at anything that buzzes", "the boundary stones", "are under a closure order": no place
             i = unplaced
             continue

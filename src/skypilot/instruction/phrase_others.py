@@ -14,7 +14,7 @@ that names someone else as the one it stops."""
 
 from __future__ import annotations
 
-from skypilot.instruction.lexicon import It
+from skypilot.instruction.lexicon import _LEX, VOCABULARY, Cat, It
 from skypilot.instruction.regions import Item
 from skypilot.instruction.tokens import Token
 
@@ -33,6 +33,35 @@ def _word(toks: list[Token], k: int) -> str:
     return toks[k].text if 0 <= k < len(toks) else ""
 
 
+_PARTICLES = {"in", "up", "down", "out", "away", "along", "by", "on", "off", "through", "past", "across", "around"}
+_BE = {"is", "are", "was", "were", "be", "been", "keeps", "kept"}
+
+
+def _unread(word: str) -> bool:
+    return word.isalpha() and word not in VOCABULARY and word not in _DRONE
+
+
+def _thing_verb(toks: list[Token], k: int) -> bool:
+    """The word at ``k`` is a verb of a thing we do not read: in -ing after its subject or "is" ("water
+    is rising", "smoke spreading"), in -s after a noun ("the river flows", "the tide comes")."""
+    verb, before = _word(toks, k), _word(toks, k - 1)
+    if not _unread(verb):
+        return False
+    if verb.endswith("ing") and len(verb) > 5:
+        return before in _BE or _unread(before)
+    return verb.endswith("s") and not verb.endswith("ss") and len(verb) > 3 and _unread(before)
+
+
+def _manner_of_a_thing(toks: list[Token], i: int) -> bool:
+    """The manner word at ``i`` says how a thing moves: a thing's verb right before it (one particle
+    between may stand: "comes in quickly")."""
+    entry = _LEX.get((_word(toks, i),))
+    if entry is None or entry[0] is not It.CUE or entry[1] not in (Cat.RAPID, Cat.FOCUS) or entry[2]:
+        return False
+    k = i - 1 - (_word(toks, i - 1) in _PARTICLES)
+    return _thing_verb(toks, k)
+
+
 def others_do(toks: list[Token], i: int, items: list[Item]) -> int:
     """Where to go on after a task or hazard word at ``i`` that is no order to the drone (module
     docstring), its items appended; or 0."""
@@ -42,6 +71,9 @@ def others_do(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 1  # "Bird survey team:", "the search and rescue team": a noun, no task
     if t in _THING_VERBS and items and items[-1].kind is It.UNKNOWN and items[-1].end == i and prev not in _DRONE:
         return i + 1  # "the crane jib sweeps over X": what a thing does there
+    if _manner_of_a_thing(toks, i):
+        items.append(Item(It.UNKNOWN, t, i, i + 1))
+        return i + 1  # "the water is rising fast": how the water moves
     if t == "too" and nxt in _TOO and _word(toks, i + 2) == "for":
         k = i + 3 + (_word(toks, i + 3) in _FOR_DETS)
         who = _word(toks, k)

@@ -12,6 +12,7 @@ from skypilot.instruction.lexicon import (
     _ROMAN,
     _VERT,
 )
+from skypilot.instruction.region_boxes import _BoxForms
 from skypilot.instruction.region_cuts import _CutForms, _is_edge_lines, _lines_axis
 from skypilot.instruction.region_named import _NamedForms
 from skypilot.instruction.region_pairs import _PairForms
@@ -43,7 +44,7 @@ _WAY_TO = {"up", "down", "over", "across", "all", "the", "way", "right", "on"}
 _PREDICATE_HEADS = {"is", "are", "was", "were", "has", "have", "had", "needs", "need", "can", "could", "should", "must",
                     "will", "would", "may", "might", "got", "gets", "does", "did", "doesn't", "isn't", "wasn't", "'s"}
 
-class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, _PairForms, _ThirdForms):
+class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, _PairForms, _ThirdForms, _BoxForms):
     """Recursive-descent reader for region phrases over the token list."""
 
     def read(self, i: int) -> tuple[Region | Special, int] | None:
@@ -115,7 +116,7 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
         j = i
         while self.tok(j) in ("the", "a", "an", "this", "that"):
             j += 1
-        early = self._read_lead(i, j)
+        early = self._read_lead(i, j) or self._lines_box(j)  # "the box columns 2-4, rows 1-3"
         if early is not None:
             return early
         if self.tok(j) in _RANGE_HEADS:
