@@ -8,6 +8,7 @@ import math
 from skypilot import regions as R
 from skypilot.instruction.asides import fold_asides
 from skypilot.instruction.clause_corrections import fold_corrections
+from skypilot.instruction.clause_only import only_of_place
 from skypilot.instruction.errors import (
     ContradictionError,
     InstructionError,
@@ -40,6 +41,7 @@ from skypilot.instruction.reading_state import (
     _drop_avoided_orphans,
     _Reading,
 )
+from skypilot.instruction.region_axis_names import fold_axis_names
 from skypilot.instruction.region_metres import fold_metres
 from skypilot.instruction.region_names import fold_named_areas
 from skypilot.instruction.region_spoken import fold_spoken_numbers
@@ -89,6 +91,8 @@ def parse_instruction(
     notes += heard
     toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
     notes += chess
+    toks, axes = fold_axis_names(clean, toks)  # "X-ray four, Yankee six", "x equals three": x 4, y 6; x = 3
+    notes += axes
     toks, spoken = fold_spoken_numbers(clean, toks, width, height)  # "column one five": 15
     notes += spoken
     toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."
@@ -223,8 +227,8 @@ def _read_task(r: _Reading, p: _Phrase) -> None:
         factor = p.factor if p.factor is not None else min(r.focus_factor + p.intens, MAX_FOCUS_FACTOR)
         if not 2 <= factor <= MAX_FOCUS_FACTOR:
             raise InstructionError(f"'{s}': focus factor {factor} is outside 2..{MAX_FOCUS_FACTOR}")
-    if p.only and kind in (DirectiveKind.COVER, DirectiveKind.FOCUS):
-        r.exclusive = True
+    if p.only and (kind in (DirectiveKind.COVER, DirectiveKind.FOCUS) or kind is DirectiveKind.RAPID and only_of_place(p, r.toks)):
+        r.exclusive = True  # "only the top row, and fast": the rest is skipped (clause_only)
     region: Region | Special | None = Special.REST if rest else _task_region(r, p, s, regs, ex_regs)
     if region is None:
         return

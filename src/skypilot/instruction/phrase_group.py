@@ -22,6 +22,7 @@ class _Phrase:
     neg_pending: bool = False
     except_mode: bool = False
     only: bool = False
+    only_at: tuple[int, int] = (-1, -1)  # the tokens of its last "only" (clause_only: of the place or the manner)
     intens: int = 0
     factor: int | None = None
     role: str = "task"  # or "start" / "end"
@@ -425,7 +426,7 @@ class _Grouper:
         elif it.kind is It.KEEP:
             cur.keep_next = bool(it.value)  # False: a reminder ("don't forget to") that says nothing
         elif it.kind is It.ONLY:
-            cur.only = True
+            cur.only, cur.only_at = True, (it.start, it.end)
         elif it.kind is It.INTENS:
             cur.intens += 1
         elif it.kind is It.FACTOR:
