@@ -48,6 +48,11 @@ REFUSED = [
     "stay under the trees, avoid row 2",  # a verb of staying before it
     "avoid row 2 and anything under the power line",
     "no flying under the wires, cover the field",
+    # R2's must-refuse forms (session 19, coordination.md)
+    "avoid row 8 and everything under the jib",
+    "Avoid row 4 and the area beneath the gantry.",
+    "do not fly under the zip line, avoid row 2",
+    "The ground under the tower crane, row 5, is off limits.",
 ]
 
 
