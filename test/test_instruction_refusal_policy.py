@@ -90,3 +90,31 @@ def test_gibberish_injection_and_contradictions_are_still_refused() -> None:
                  "the gantry slews over the left half so a quick pass over the left half and never enter the left half"):
         with pytest.raises(RefusedInputError):
             READ(text, 10, 10)
+
+
+# a prohibition with no place of its own ("Keep out.") after a place whose "not" met no verb, or whose only task
+# is a skip: it can only forbid that place (refused before as "avoid what?")
+BARE_PROHIBITION_AFTER = [
+    ("Row 9 is the neighbour's orchard, not our land. Keep out.", {(x, 9) for x in range(12)}),
+    ("Columns 0 to 2 are the railway cutting, not part of the job. Stay well clear.",
+     {(x, y) for x in range(3) for y in range(12)}),
+    ("Skip row 3. Keep clear.", {(x, 3) for x in range(12)}),
+    ("The hay store at (2, 8), the farmer doesn't cover drone damage. Avoid.", {(2, 8)}),
+]
+
+
+@pytest.mark.parametrize(("text", "place"), BARE_PROHIBITION_AFTER, ids=[t[:40] for t, _ in BARE_PROHIBITION_AFTER])
+def test_a_bare_prohibition_forbids_the_place_said_before_it(text: str, place: set[tuple[int, int]]) -> None:
+    spec = READ(text, 12, 12)
+    assert spec.avoid_cells() == place, text
+
+
+def test_a_negation_of_no_verb_before_a_task_is_still_refused() -> None:
+    """Only a prohibition lifts the pending "not": a task after it does not make the place flown."""
+    for text in ("Column 4, not a problem. Search the field.", "Column 10 is not dangerous. Search it.",
+                 # a "not" before a place: the place meant may be another ("Not row 3 but row 5" read avoid row 3,
+                 # row 5 flown, in a first version of this rule)
+                 "Not row 3 but row 5. Keep out.", "Not row 3, row 5. Keep out.", "Skip row 3, not row 5. Avoid.",
+                 "Row 3, not row 5. Keep out."):
+        with pytest.raises(InstructionError):
+            READ(text, 12, 12)

@@ -118,7 +118,8 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             p.items = [x for q in listed for x in q.items] + p.items
         if (
             last is not None and last.role == "task" and p.role == "task" and last.regions
-            and not last.cues and not last.neg_pending and p.cues and not p.regions
+            and not last.cues and (not last.neg_pending or _bare_prohibition(p) and _not_after_place(last))
+            and p.cues and not p.regions
             # across a sentence only for "it" or a prohibition: "fire in quadrant I; keep out", "... do not overfly"
             and (last.sentence == p.sentence or p.pronoun or _forbids(p) or elliptic_action(last, p, per_sentence))
             and p.marker is None
@@ -134,6 +135,10 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             # "Column 3 is busy. Fly not there.": a not left over is never dropped (one beside a
             # prohibition already said adds nothing: "Off limits for the drone, full stop.")
             last.neg_pending |= p.neg_pending and not _forbids(p)
+            if _bare_prohibition(p):
+                # "Column 10 is the next county, not our warrant. Keep out.": a "not" that met no verb, then a
+                # prohibition of no place of its own: the place is forbidden (neither can make it flown)
+                last.neg_pending = False
             last.said_until = p.said_until
             last.count = last.count or p.count
             last.only |= p.only
@@ -237,6 +242,21 @@ def _refers_back(last: _Phrase, p: _Phrase) -> bool:
             and not p.regions and not p.excepts and p.marker is None)
 
 
+def _bare_prohibition(p: _Phrase) -> bool:
+    """``p`` is a prohibition alone: avoid cues and no place, pronoun, exception, order or negation of its own
+    ("Keep out.", "Avoid.", "Remain well clear."): it can only forbid the place said before it."""
+    return (bool(p.cues) and all(c is Cat.AVOID and not n for c, n, _ in p.cues) and not p.regions and not p.pronoun
+            and not p.excepts and not p.neg_pending and p.marker is None)
+
+
+def _not_after_place(p: _Phrase) -> bool:
+    """``p``'s "not" comes after its one place, with no exception ("Row 9 is the orchard, not our land"): it is
+    said of the place. Not "Not row 3 but row 5" (the place after "but" is the one meant) nor ", not row 5"."""
+    regions = [x.start for x in p.items if x.kind is It.REGION]
+    negs = [x.start for x in p.items if x.kind is It.NEG]
+    return len(p.regions) == 1 and not p.excepts and bool(regions) and bool(negs) and min(negs) > max(regions)
+
+
 def _forbids(p: _Phrase) -> bool:
     """``p`` says a prohibition: an avoid cue or a negated movement ("do not overfly")."""
     return any(c is Cat.AVOID and not n or n and c in (Cat.MOVE, Cat.TRANSIT) for c, n, _ in p.cues)
@@ -261,8 +281,10 @@ def _repeats(last: _Phrase, p: _Phrase) -> bool:
         kinds = _phrase_kind(last, ""), _phrase_kind(p, "")
     except InstructionError:
         return False
-    if p.pronoun and kinds == (DirectiveKind.SKIP, DirectiveKind.AVOID):
-        return True  # "do not search X and never enter it": the prohibition holds, X is avoided
+    if kinds == (DirectiveKind.SKIP, DirectiveKind.AVOID) and (p.pronoun or _bare_prohibition(p)):
+        # "do not search X and never enter it", "(2, 8), our insurance doesn't cover it. Avoid.": the prohibition
+        # holds, X is avoided (a bare "Avoid." has no place but the one said with no other task before it)
+        return True
     if kinds == (DirectiveKind.RAPID, DirectiveKind.SKIP) and all(n and c in (Cat.SEARCH, Cat.FOCUS) for c, n, _ in p.cues):
         return True  # "zip across X, don't sweep it": the quick pass holds
     return kinds[0] is not None and kinds[0] == kinds[1]
