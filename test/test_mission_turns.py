@@ -79,3 +79,38 @@ def test_a_mission_uploads_its_turns_with_the_turn_radius_and_flies_inside_the_p
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_the_simulated_px4_is_off_track_as_px4_after_a_turn_taken_early():
+    """PX4 9ececfd (s19 m3): a 0.8 m turn item, then a 0.3 m reversal; taken 0.8 m before the corner
+    the vehicle is 0.8 m off the new leg, farther than 0.3 m: PX4 first flies back to the corner's
+    line (FlightTaskAuto offtrack). The sim did not: it cut straight to the next item."""
+    from test_mavlink_support import BOOTED, EXACT_HEIGHT, start_link, start_sim  # noqa: PLC0415
+
+    from skypilot.mavlink.commands import CommandClient  # noqa: PLC0415
+    from skypilot.mavlink.mission import MissionClient, waypoint_mission  # noqa: PLC0415
+
+    sim = start_sim(max_speed_m_s=2.0, max_climb_m_s=5.0, **BOOTED, **EXACT_HEIGHT)
+    link = start_link(sim)
+    track: list[tuple[float, float]] = []
+    try:
+        lat0, lon0, dlat, dlon = 47.397742, 8.545594, 1.8e-5, 2.66e-5  # ~2 m north, ~2 m east
+        # north 4 m, turn east (0.8 m), then a 4 m leg ending in a reversal back west by 2 m (0.3 m)
+        pts = [(lat0, lon0), (lat0 + 2 * dlat, lon0), (lat0 + 2 * dlat, lon0 + 2 * dlon),
+               (lat0 + 2 * dlat, lon0 + dlon)]
+        items = waypoint_mission(pts, 1.0, [0.3, 0.8, 0.3, 0.3], speed_m_s=2.0)
+        assert MissionClient(link).upload(items).ok
+        cmd = CommandClient(link)
+        assert cmd.set_mode("mission").ok and cmd.arm().ok
+
+        def done() -> bool:
+            n, e, _ = sim.snapshot()["pos_ned"]
+            track.append((n, e))
+            return sim.snapshot()["mission_done"]
+        assert wait_until(done, 30.0)
+        corner = sim.proj.project(pts[1][0], pts[1][1])  # the turn item, north-east of home
+        # back on the corner's line: within 0.35 m of the corner itself before heading east
+        assert min(math.dist(p, corner) for p in track) < 0.35, min(math.dist(p, corner) for p in track)
+    finally:
+        link.close()
+        sim.stop()

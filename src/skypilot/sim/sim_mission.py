@@ -18,6 +18,7 @@ class MissionProtocolMixin:
     _upload: _Upload | None
     _last_upload: tuple[tuple[int, int], int, float] | None
     _wp_hold_until: float | None
+    _leg_from: list[float] | None
 
     # --- mission protocol (vehicle side) ---
     def _request_item(self, up: _Upload, now: float) -> None:
@@ -140,6 +141,7 @@ class MissionProtocolMixin:
         self.mission = list(items)
         self.mission_current, self.mission_done = current, False
         self._wp_hold_until = None
+        self._leg_from = None
         if not items and self.mode.name == "AUTO.MISSION":
             self._set_mode("AUTO.LOITER", "mission cleared")
         self._send_mission_current()
@@ -179,4 +181,5 @@ class MissionProtocolMixin:
     def _on_mission_set_current(self, msg, src) -> None:
         if 0 <= msg.seq < len(self.mission):
             self.mission_current, self.mission_done = msg.seq, False
+            self._leg_from = None
             self._send_mission_current()

@@ -9,6 +9,8 @@ from typing import TYPE_CHECKING
 from skypilot.mavlink import px4
 from skypilot.mavlink.mission import MissionItem
 
+from .sim_config import NAV_COMMANDS
+
 if TYPE_CHECKING:
     from .sim_config import _Upload
 
@@ -263,6 +265,8 @@ class PhysicsMixin:
         if self.pos[2] > 0.5 * tgt[2]:
             return [self.pos[0], self.pos[1], tgt[2]]  # implicit takeoff: climb first
         acc = it.param2 if math.isfinite(it.param2) and it.param2 > 0 else self.param("NAV_ACC_RAD")
+        if (back := self._off_track(tgt, acc)) is not None:
+            return back
         horiz = math.hypot(tgt[0] - self.pos[0], tgt[1] - self.pos[1])
         if horiz <= acc and abs(tgt[2] - self.pos[2]) <= self.param("NAV_MC_ALT_RAD"):
             if self._wp_hold_until is None:
@@ -273,10 +277,33 @@ class PhysicsMixin:
                 self._advance(reached=True)
         return tgt
 
+    def _off_track(self, tgt: list[float], acc: float) -> list[float] | None:
+        """PX4 9ececfd's "off track" (``FlightTaskAuto::_getCurrentState``): farther than the item's
+        acceptance radius from the line from the previous item to it, the vehicle first flies to
+        the nearest point of that line. It happens when a larger radius took the previous item
+        early (a turn's: the vehicle up to that radius off the new leg; s19 m3 on SIH). None: on track."""
+        start = self._leg_from
+        if start is None:
+            return None
+        ux, uy = tgt[0] - start[0], tgt[1] - start[1]
+        length = math.hypot(ux, uy)
+        if length < 1e-6:
+            return None
+        ux, uy = ux / length, uy / length
+        along = (self.pos[0] - start[0]) * ux + (self.pos[1] - start[1]) * uy
+        closest = [start[0] + ux * along, start[1] + uy * along, tgt[2]]
+        if math.hypot(self.pos[0] - closest[0], self.pos[1] - closest[1]) <= acc:
+            return None
+        return closest
+
     def _advance(self, reached: bool) -> None:
         seq = self.mission_current
         if reached:
             self._reached_queue.append([seq, max(1, self.config.reached_repeats)])
+        # the leg to the next item starts at this one (PX4's triplet: previous, current); a
+        # set-current or a new mission has none, and then the vehicle flies straight to its item
+        it = self.mission[seq] if 0 <= seq < len(self.mission) else None
+        self._leg_from = self._item_ned(it) if reached and it is not None and it.command in NAV_COMMANDS else None
         if seq + 1 >= len(self.mission):
             self.mission_done = True
             self.hold_pos = list(self.pos)

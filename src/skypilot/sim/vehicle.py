@@ -105,6 +105,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self.mission_current = 0
         self.mission_done = False
         self._wp_hold_until: float | None = None
+        self._leg_from: list[float] | None = None  # the previous item reached: its leg's start (sim_physics)
         self._upload: _Upload | None = None
         self._last_upload: tuple[tuple[int, int], int, float] | None = None
         self._reached_queue: list[list[int]] = []  # [seq, repeats left]
