@@ -42,3 +42,30 @@ def test_the_counter_wraps_as_the_uint8_it_is() -> None:
     s.vision.reset_counter = 255
     _send(s, 100.0)
     assert _send(s, 101.0) == 0 and s.vision.reset_counter == 256
+
+
+def _px4_at(s: Stream, t: float, x: float, y: float = 7.0) -> None:
+    s.vision.track.add(t, x, y)  # PX4's own position (ENU) by the stream's clock
+
+
+def test_three_poses_in_a_row_far_from_px4s_position_step_the_counter_once() -> None:
+    # s19 s11: accurate poses every 0.03 s, PX4's estimate 0.65-1.64 m off them, rejected by its gate for ~1 s
+    s = Stream(fuses=False)
+    counters = []
+    for i in range(7):
+        t = 100.0 + 0.1 * i
+        _px4_at(s, t, 3.0 + 0.8)  # PX4 0.8 m east of every pose
+        counters.append(_send(s, t))
+    assert counters == [0, 0, 1, 1, 1, 2, 2]  # the 3rd and the 6th pose in a row
+    assert s.vision.reset_counter == 2
+
+
+def test_a_pose_that_agrees_ends_the_run_and_small_offsets_step_nothing() -> None:
+    s = Stream(fuses=False)
+    offsets = [0.8, 0.8, 0.1, 0.8, 0.8, 0.4, 0.4, 0.4]
+    counters = []
+    for i, off in enumerate(offsets):
+        t = 100.0 + 0.1 * i
+        _px4_at(s, t, 3.0 + off)
+        counters.append(_send(s, t))
+    assert counters == [0] * len(offsets)

@@ -61,6 +61,13 @@ VELOCITY_MAX_AGE_S = 0.3
 # resets; meanwhile the vehicle flew into the no-fly cell. The localizer's first fix after a gap is the
 # one it checks against PX4's dead reckoning (skypilot.localization.seeding: prior_after_gap_s 0.5 s)
 RESET_AFTER_GAP_S = 0.5
+# ... and so does the last of RESET_AFTER_DISAGREE poses in a row each farther than RESET_DISAGREE_M
+# from PX4's own position at the send instant. s19 s11: the poses flowed every 0.03 s within 0.05-0.19 m
+# of SIH's truth while PX4's estimate left them by 0.65-1.64 m; its EVP gate rejected them (test ratio
+# up to 5.9) for about 1 s twice until its own "fusion failing" resets, and the vehicle overshot the
+# west edge by 0.87 m. Three poses are 0.3 s at the localizer's 10 Hz instead of PX4's 1 s.
+RESET_AFTER_DISAGREE = 3
+RESET_DISAGREE_M = 0.5
 
 
 class VisionStream:
@@ -88,6 +95,7 @@ class VisionStream:
         self.with_velocity = 0  # poses sent with a velocity
         self.reset_counter = 0  # ODOMETRY's, stepped on the first pose after a gap
         self.sent_stamp_s: float | None = None  # the localizer's stamp of the last pose sent
+        self.disagreeing = 0  # poses in a row sent farther than RESET_DISAGREE_M from PX4's position
 
     def age_words(self) -> str:
         if not self.ages:
@@ -226,12 +234,20 @@ class BridgeVision:
         except VisionRefused:
             return False  # carried out of the field or gone stale: the next pose decides
         after_gap = v.sent_stamp_s is not None and pose.stamp_s - v.sent_stamp_s > RESET_AFTER_GAP_S
-        self.link.send(replace(odo, reset_counter=v.reset_counter + after_gap).encode(self.link.mav))
+        latest = v.track.latest()
+        off = math.dist((sent.x, sent.y), latest[1]) if latest is not None else 0.0
+        disagreeing = v.disagreeing + 1 if off > RESET_DISAGREE_M else 0
+        reset = after_gap or disagreeing >= RESET_AFTER_DISAGREE
+        self.link.send(replace(odo, reset_counter=v.reset_counter + reset).encode(self.link.mav))
         if after_gap:
             log.info("vision: first pose after %.2f s without one: reset_counter %d, PX4 resets to it",
                      pose.stamp_s - (v.sent_stamp_s or 0.0), v.reset_counter + 1)
+        elif reset:
+            log.info("vision: PX4's position %.2f m from %d poses in a row: reset_counter %d, PX4 resets to it",
+                     off, disagreeing, v.reset_counter + 1)
         with self._lock:
-            v.reset_counter += after_gap
+            v.reset_counter += reset
+            v.disagreeing = 0 if reset else disagreeing
             v.sent_stamp_s = pose.stamp_s
             v.sent += 1
             v.last_sent_at = time.monotonic()
