@@ -195,6 +195,16 @@ def _real_time(item) -> bool:
     return module is not None and any(name in vars(module) for name in _REAL_TIME_NAMES)
 
 
+def pytest_collection_finish(session) -> None:
+    """What collection built (every test module imported: torch, transformers, rclpy ... on each
+    xdist worker, ~435,000 objects) lives to the end of the run: moved out of the collector's
+    reach (gc.freeze) after one last collection, so each ROS test's gc.collect below, and Python's
+    own full collections, walk only what the tests made since. Measured here after collecting the
+    whole suite (load ~14): gc.collect 1.2-1.6 s, 0.0 s frozen."""
+    gc.collect()
+    gc.freeze()
+
+
 _USES_ROS: dict[str, bool] = {}
 
 
