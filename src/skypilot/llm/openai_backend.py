@@ -329,6 +329,7 @@ class OpenAIBackend:
     def post(self, body: dict[str, Any], budget: CallBudget | None = None) -> tuple[dict[str, Any], int]:
         """The decoded response of one chat-completions call and the attempts it took, all of
         them inside one deadline (``timeout_s``, tightened by ``budget``)."""
+        self._http()  # made once, outside the deadline (see preflight)
         budget = self.budget(budget)
         t0 = time.monotonic()
         last = ""
@@ -403,6 +404,7 @@ class OpenAIBackend:
 
     def list_models(self, budget: CallBudget | None = None) -> list[str]:
         """GET {base_url}/models: the served model names (within ``timeout_s`` / ``budget``)."""
+        self._http()
         resp = self._get_models(self.budget(budget))
         if resp.status != 200:
             raise LLMError(f"openai: {self.base_url}/models answered HTTP {resp.status}: {_error_text(resp.body)}")
@@ -414,6 +416,9 @@ class OpenAIBackend:
     def preflight(self, timeout_s: float = PREFLIGHT_S) -> None:
         """Is a server there? GET {base_url}/models within ``timeout_s``: any HTTP answer but a
         refused key counts (some servers have no /models); nothing, or a refusal, is an LLMError."""
+        # The client is made before the clock starts: httpx's import and its TLS context (the CA
+        # bundle, even for http://) took 0.7 s of a 1 s preflight here, over 1 s beside other work.
+        self._http()
         resp = self._get_models(self.budget(CallBudget.within(timeout_s)))
         if resp.status in (401, 403):
             raise LLMError(f"openai: {self.base_url} refused the key (HTTP {resp.status}: {_error_text(resp.body)})")
