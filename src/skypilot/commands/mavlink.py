@@ -295,6 +295,11 @@ def _single(args: argparse.Namespace) -> int:
     if hasattr(args, "link_mode"):
         check_number("--arm-timeout", args.arm_timeout, 0.0, 3600.0)
         kw = {"link_mode": args.link_mode, "arm_timeout_s": args.arm_timeout}
+        if args.link_mode == "mission":
+            # a take-off in OFFBOARD (the bridge's mission-mode default) lasts only while this
+            # process streams setpoints: once the command exits PX4 fails safe and the vehicle
+            # lands/disarms. AUTO.TAKEOFF climbs and then holds in AUTO.LOITER on PX4's own.
+            kw["mission_takeoff"] = "auto"
     if args.mavlink_command == "takeoff":
         check_number("--altitude", args.altitude, 0.0, 120.0, lo_open=True)
     bridge = _ready_bridge(args, **kw)
