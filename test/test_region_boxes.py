@@ -31,7 +31,7 @@ READ = [
     ("avoid the rectangle columns 2 to 4, rows 1 to 3", {K.AVOID: _box(2, 1, 4, 3)}),
     ("search the block rows 5-7, columns 0-2 carefully", {K.FOCUS: _box(0, 5, 2, 7)}),
     ("Area columns 6-8, rows 6-8 is off limits.", {K.AVOID: _box(6, 6, 8, 8)}),
-    ("the box covering columns 8-9 and rows 0-1 must be avoided", {K.AVOID: _box(8, 0, 9, 1)}),
+    ("the box covering columns 8-9, rows 0-1 must be avoided", {K.AVOID: _box(8, 0, 9, 1)}),
     ("Skip the section rows 9 to 11, columns 9 to 11, already done.", {K.SKIP: _box(9, 9, 11, 11)}),
     ("quick pass over the patch columns 0-1, rows 10-11", {K.RAPID: _box(0, 10, 1, 11)}),
 ]

@@ -10,6 +10,7 @@ from skypilot.instruction.errors import InstructionError, NotUnderstoodError, Un
 from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, It
 from skypilot.instruction.phrase_group import _Phrase
 from skypilot.instruction.phrase_lex import _SEPARATORS
+from skypilot.instruction.reading_unlocated import check_unlocated_things
 from skypilot.instruction.regions import Item
 from skypilot.instruction.tokens import Token
 from skypilot.mission import Directive, DirectiveKind
@@ -111,6 +112,7 @@ def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list
             raise InstructionError(f"'{shown}': '{nxt.value}' was not understood and may forbid the place; "
                                    "say what to do there, e.g. 'avoid row 3' or 'search row 3'")
     _check_unread_subjects(r, resolved, items)
+    check_unlocated_things(r.toks, r.clean, resolved, items)  # "Avoid the barn and row 3": never row 3 alone
 
 
 def _check_unread_subjects(r: _Reading, resolved: list[Directive], items: list[Item]) -> None:
@@ -187,6 +189,14 @@ def _check_understood(r: _Reading, resolved: list[Directive], strict: bool, seen
         raise InstructionError("did not understand: " + "; ".join(f"'{u}'" for u in r.unparsed))
 
 
+def _listed_on(r: _Reading, end: int) -> bool:
+    """The place ending at ``end`` is joined by "and" to what follows ("Column 5, and the site east of it, is
+    a no-fly zone"): one item of a list, so no mere anchor of the region after it (S1, V1's F3: dropped as
+    one, column 5 was flown)."""
+    words = [t.text for t in r.toks[max(end, 0):end + 2]] if end >= 0 else []
+    return words[:1] == ["and"] or words == [",", "and"]
+
+
 def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[frozenset[tuple[int, int]]]) -> None:
     """A region named with no action whose every cell the reading avoids says nothing new; nor
     does one a later range is read beside (``anchors``: "the hedge runs along x = 12; everything
@@ -211,7 +221,7 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             # every task is, the setting; it cannot be a place to avoid beside a task that flies it
             r.unparsed.remove(said)
             r.notes.append(f"'{said.split(' (no action given for ')[0]}': the field itself, read as the setting")
-        elif cells in anchors and said in r.unparsed:
+        elif cells in anchors and said in r.unparsed and not _listed_on(r, r.orphan_ends.get(said, -1)):
             r.unparsed.remove(said)
             r.notes.append(f"'{said.split(' (no action given for ')[0]}': the place the region after it is read from")
         elif unread and resolved:

@@ -1,6 +1,10 @@
 """A box named by a noun of one place and the lines of both axes: "the rectangle columns 2 to 4, rows 1
 to 3", "the box columns 2-4, rows 1-3", "Area columns 6-8, rows 6-8 is off limits", "the block rows 5-7,
 columns 0-2". The noun says one place, so the two ranges cut each other (the cells in both).
+Only where the bands are joined by a comma, "by" or "x": "the area rows 5 to 7 and columns 0 to 2" may
+as well name both bands, so it is left to the other readers, which read every cell of both (for an
+avoid the larger reading is the safe one; session 19 S1, V1's F2: read as the 9-cell crossing, 54 of
+the 63 forbidden cells were flown).
 
 Before: "rectangle" / "box" with no corners was refused ("a rectangle needs two corners"), and "the block
 rows 5-7, columns 0-2" / "Area columns 6-8, rows 6-8" were read as the two bands together, every cell of
@@ -16,7 +20,7 @@ from skypilot.regions import Region, RegionError
 _BOX_NOUNS = {"rectangle", "box", "block", "area", "zone", "square", "section", "region", "patch", "sector", "rect"}
 _LINE_WORDS = {"row", "rows", "column", "columns", "col", "cols"}
 _GLUE = {"of", "covering", "spanning", "at", "with", ":", "over"}  # "the box covering columns 2-4, rows 1-3"
-_JOIN = {",", "and", "by", "x", "×", ";"}
+_JOIN = {",", "by", "x", "×", ";"}  # never "and": see the module docstring
 
 
 class _BoxForms(_ReaderBase):
@@ -38,8 +42,9 @@ class _BoxForms(_ReaderBase):
         axis = _lines_axis(lines, self.w, self.h)
         if not axis:
             return None
+        if t(m) == "and" or (t(m) in _JOIN and t(m + 1) == "and"):
+            return None  # "the area rows 5-7 and columns 0-2": "and" may add the second band (docstring)
         m += t(m) in _JOIN
-        m += t(m) == "and"  # ", and rows 1-3"
         second = self._lines_at(m) if t(m) in _LINE_WORDS else None
         if second is None or _lines_axis(second[0], self.w, self.h) in ("", axis):
             return None
