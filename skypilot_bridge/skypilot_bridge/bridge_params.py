@@ -258,27 +258,34 @@ def start_cell(text: str) -> tuple[int, int] | None:
     return x, y
 
 
-def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
-    """``p(name)`` -> value; builds (and validates) the core configuration. Every number is
-    checked as itself first (``int()`` would truncate 1.7 and choke on NaN without saying
-    which parameter), then the core checks its range: a ValidationError names the parameter.
-    Without a field override the limits hold the core's default field until the map comes."""
-    def f(name: str) -> float:
-        value = p(name)
+class _Typed:
+    """The parameters read as their types: every number is checked as itself first (``int()``
+    would truncate 1.7 and choke on NaN without saying which parameter); a ValidationError
+    names the parameter. The core checks the ranges."""
+
+    def __init__(self, p: Callable[[str], Any]) -> None:
+        self.p = p
+
+    def f(self, name: str) -> float:
+        value = self.p(name)
         if name in ("origin_lat", "origin_lon") and isinstance(value, float) and math.isnan(value):
             return value  # NaN here means "use HOME_POSITION"
         return check_number(name, value)
 
-    def i(name: str) -> int:
-        return check_int(name, p(name))
+    def i(self, name: str) -> int:
+        return check_int(name, self.p(name))
 
-    def b(name: str) -> bool:
-        value = p(name)
+    def b(self, name: str) -> bool:
+        value = self.p(name)
         if not isinstance(value, bool):
             raise ValidationError(f"{name} must be true or false, got {value!r}")
         return value
 
-    link = LinkConfig(url=str(p("url")), sysid=i("sysid"), compid=i("compid"),
+
+def _link_config(t: _Typed) -> LinkConfig:
+    """The MAVLink link's parameters."""
+    f, i, b, p = t.f, t.i, t.b, t.p
+    return LinkConfig(url=str(p("url")), sysid=i("sysid"), compid=i("compid"),
                       target_system=i("target_system"), heartbeat_hz=f("heartbeat_hz"),
                       lock_telemetry_messages=i("lock_telemetry_messages"),
                       lock_window_s=f("lock_window_s"),
@@ -286,18 +293,46 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
                       reconnect_interval_s=f("reconnect_interval_s"),
                       signing_key_file=str(p("signing_key_file")),
                       gcs_heartbeat=b("gcs_heartbeat"))
-    w, h, res, origin = field_override(p) or (_S.field_width, _S.field_height, _S.resolution, _S.origin)
-    limits = SafetyLimits(field_width=w, field_height=h, resolution=check_number("resolution", res),
-                          origin=(check_number("grid_origin_x", origin[0]),
-                                  check_number("grid_origin_y", origin[1])),
-                          plan_margin_m=f("plan_margin_m"),
-                          breach_margin_m=f("breach_margin_m"),
-                          min_altitude_m=f("min_altitude_m"),
-                          max_altitude_m=f("max_altitude_m"),
-                          max_speed_m_s=f("max_speed_m_s"),
-                          max_plan_cells=i("max_plan_cells"),
-                          max_plan_points=i("max_plan_points"),
-                          land_after_breach_s=f("land_after_breach_s"))
+
+
+def _limits(t: _Typed) -> SafetyLimits:
+    """The geofence and flight limits. Without a field override they hold the core's default
+    field until the map comes."""
+    f, i = t.f, t.i
+    w, h, res, origin = field_override(t.p) or (_S.field_width, _S.field_height, _S.resolution, _S.origin)
+    return SafetyLimits(field_width=w, field_height=h, resolution=check_number("resolution", res),
+                        origin=(check_number("grid_origin_x", origin[0]),
+                                check_number("grid_origin_y", origin[1])),
+                        plan_margin_m=f("plan_margin_m"),
+                        breach_margin_m=f("breach_margin_m"),
+                        min_altitude_m=f("min_altitude_m"),
+                        max_altitude_m=f("max_altitude_m"),
+                        max_speed_m_s=f("max_speed_m_s"),
+                        max_plan_cells=i("max_plan_cells"),
+                        max_plan_points=i("max_plan_points"),
+                        land_after_breach_s=f("land_after_breach_s"))
+
+
+def _check_node_params(p: Callable[[str], Any], cfg: BridgeConfig) -> None:
+    """The node's own settings (not the core's): rates, deactivation, plan input, topics."""
+    for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):
+        SPECS[name].check(p(name))
+    if str(p("on_deactivate")) not in DEACTIVATE_ACTIONS:
+        raise ValidationError(f"on_deactivate must be 'land' or 'hold', got {p('on_deactivate')!r}")
+    if str(p("plan_input")) not in PLAN_INPUTS:
+        raise ValidationError(f"plan_input must be 'path_plan' or 'waypoint', got {p('plan_input')!r}")
+    if cfg.vision.mode != "off" and not str(p("vision_topic")):
+        raise ValidationError("vision_topic must not be empty with vision on or auto")
+    if not str(p("frame_id")):
+        raise ValidationError("frame_id must not be empty")
+
+
+def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
+    """``p(name)`` -> value; builds (and validates) the core configuration, then checks the
+    node's own settings (``_Typed``: how each value is checked)."""
+    t = _Typed(p)
+    f, i, b = t.f, t.i, t.b
+    link, limits = _link_config(t), _limits(t)
     cfg = BridgeConfig(
         link=link, link_mode=str(p("link_mode")), limits=limits,
         origin_lat=f("origin_lat"), origin_lon=f("origin_lon"),
@@ -329,15 +364,5 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
                             b("vision_carry_forward"), b("vision_yaw"), f("vision_yaw_sigma_deg"),
                             f("vision_max_sigma_m"), velocity=b("vision_velocity")))
     cfg.validate()
-    # the node's own settings
-    for name in ("state_rate_hz", "pose_rate_hz", "replan_retry_s", "configure_timeout_s"):
-        SPECS[name].check(p(name))
-    if str(p("on_deactivate")) not in DEACTIVATE_ACTIONS:
-        raise ValidationError(f"on_deactivate must be 'land' or 'hold', got {p('on_deactivate')!r}")
-    if str(p("plan_input")) not in PLAN_INPUTS:
-        raise ValidationError(f"plan_input must be 'path_plan' or 'waypoint', got {p('plan_input')!r}")
-    if cfg.vision.mode != "off" and not str(p("vision_topic")):
-        raise ValidationError("vision_topic must not be empty with vision on or auto")
-    if not str(p("frame_id")):
-        raise ValidationError("frame_id must not be empty")
+    _check_node_params(p, cfg)
     return cfg
