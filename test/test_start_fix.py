@@ -39,6 +39,39 @@ def test_the_position_is_believable_only_near_the_start_and_in_agreement():
     assert "the autopilot's estimate (4.00, 3.00) m is 1.00 m" in disagreement(None, (4.0, 3.0), CENTRE, 0.5, False)
 
 
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize("bad", [(NAN, 3.0), (3.0, NAN), (INF, 3.0), (3.0, -INF)])
+def test_a_non_finite_estimate_or_pose_is_never_believable(bad):
+    # "d > max" is False for a NaN distance: a NaN fix passed (V1 item 3)
+    for start in (CENTRE, None):
+        assert "the autopilot's estimate is not finite" in disagreement((3.0, 3.0), bad, start, 0.5, True)
+        assert "the autopilot's estimate is not finite" in disagreement(None, bad, start, 0.5, False)
+        assert "the localizer's pose is not finite" in disagreement(bad, (3.0, 3.0), start, 0.5, True)
+    fix = StartFix(StartFixConfig(max_offset_m=0.5, hold_s=0.0))
+    fix.observe(0.0, bad, bad, CENTRE, True)
+    assert fix.problem and not fix.held(10.0)
+
+
+class _Lpos:
+    """A LOCAL_POSITION_NED as pymavlink hands it over."""
+
+    def __init__(self, x: float, y: float) -> None:
+        self.x, self.y, self.z, self.vx, self.vy, self.vz = x, y, -0.1, 0.0, 0.0, 0.0
+
+    def get_type(self) -> str:
+        return "LOCAL_POSITION_NED"
+
+
+@pytest.mark.parametrize("bad", [(NAN, 1.0), (1.0, NAN), (INF, 1.0), (1.0, -INF)])
+def test_the_bridge_keeps_no_non_finite_local_position(bad):
+    bridge = VehicleBridge(BridgeConfig(link=LinkConfig(url="udpin:127.0.0.1:0")))
+    bridge._on_message(_Lpos(1.0, 2.0))
+    bridge._on_message(_Lpos(*bad))
+    assert bridge._pos_ned is not None and bridge._pos_ned[:2] == (1.0, 2.0)
+
+
 def test_it_must_hold_without_a_break():
     fix = StartFix(StartFixConfig(max_offset_m=0.5, hold_s=2.0))
     for t in (0.0, 1.0, 1.9):

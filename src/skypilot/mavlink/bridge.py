@@ -236,6 +236,8 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
                 self._left_offboard(mode_name(msg.custom_mode))
             self._mode_current = True
         elif t == "LOCAL_POSITION_NED":
+            if not (math.isfinite(msg.x) and math.isfinite(msg.y)):
+                return  # no position: a NaN would pass every "farther than" check downstream
             self._pos_ned = (msg.x, msg.y, msg.z)
             self.vision.track.add(time.time(), msg.y, msg.x, msg.vy, msg.vx)  # ENU; the pose clock is wall-clock
             self._vel_ned = (msg.vx, msg.vy, msg.vz)

@@ -40,16 +40,21 @@ def disagreement(pose: Point | None, estimate: Point | None, start: Point | None
         return "no position from the autopilot"
     if vision and pose is None:
         return "no recent pose from the localizer"
+    # a NaN compares False with everything: "d > max" would let a NaN fix through, hence
+    # the explicit finiteness check and "not d <= max" below
+    for name, q in (("the autopilot's estimate", estimate), ("the localizer's pose", pose)):
+        if q is not None and not all(math.isfinite(v) for v in q):
+            return f"{name} is not finite ({q[0]}, {q[1]})"
     points = [("the autopilot's estimate", estimate)]
     if vision and pose is not None:
-        if (d := math.dist(pose, estimate)) > max_offset_m:
+        if not (d := math.dist(pose, estimate)) <= max_offset_m:
             return (f"the localizer's pose ({pose[0]:.2f}, {pose[1]:.2f}) m and the autopilot's estimate "
                     f"({estimate[0]:.2f}, {estimate[1]:.2f}) m are {d:.2f} m apart")
         points.insert(0, ("the localizer's pose", pose))
     if start is None:
         return ""
     for name, p in points:
-        if (d := math.dist(p, start)) > max_offset_m:
+        if not (d := math.dist(p, start)) <= max_offset_m:
             return (f"{name} ({p[0]:.2f}, {p[1]:.2f}) m is {d:.2f} m from the start cell's centre "
                     f"({start[0]:.2f}, {start[1]:.2f})")
     return ""
