@@ -72,6 +72,38 @@ def test_the_bridge_keeps_no_non_finite_local_position(bad):
     assert bridge._pos_ned is not None and bridge._pos_ned[:2] == (1.0, 2.0)
 
 
+class _ArmRecorder:
+    def __init__(self) -> None:
+        self.arms = 0
+
+    def arm(self, _on: bool):
+        self.arms += 1
+        raise AssertionError("armed on a position that is not believable")
+
+
+def _not_ready_bridge(monkeypatch, at_ned: tuple[float, float]) -> tuple[VehicleBridge, _ArmRecorder]:
+    """A bridge (no link) whose autopilot never says ready to arm, the vehicle standing at
+    ``at_ned`` (field NED, the field origin at home), start cell (1, 1)."""
+    bridge = VehicleBridge(BridgeConfig(
+        link=LinkConfig(url="udpin:127.0.0.1:0"), mission_takeoff="auto", start_cell=(1, 1),
+        start_fix=StartFixConfig(max_offset_m=0.5, hold_s=0.3), arm_timeout_s=0.2))
+    recorder = _ArmRecorder()
+    monkeypatch.setattr(bridge, "_need_link", lambda: None)
+    monkeypatch.setattr(bridge.link, "_connected", type("On", (), {"is_set": lambda self: True})())
+    monkeypatch.setattr(bridge.readiness, "wait", lambda *a, **k: "not ready to arm: stub")
+    monkeypatch.setattr(bridge, "commands", recorder)
+    monkeypatch.setattr(bridge, "position_enu", lambda: (at_ned[1], at_ned[0], 0.0))
+    return bridge, recorder
+
+
+def test_the_arm_after_a_not_ready_deadline_still_needs_a_believable_start(monkeypatch):
+    # V1 item 4: not ready by the deadline, "one arm all the same" skipped the start-fix check
+    bridge, recorder = _not_ready_bridge(monkeypatch, (5.0, 5.0))  # 2.83 m from the start centre
+    out = bridge.arm()
+    assert not out.ok and recorder.arms == 0, out.message
+    assert "not ready to arm: stub" in out.message and "from the start cell's centre" in out.message
+
+
 def test_it_must_hold_without_a_break():
     fix = StartFix(StartFixConfig(max_offset_m=0.5, hold_s=2.0))
     for t in (0.0, 1.0, 1.9):

@@ -50,11 +50,15 @@ class BridgeFlightStart:
         # there flies the vehicle off as it converges (``estimate.py``)
         # (not ready by the deadline: no wait; the one arm below gets PX4's own reason)
         unsettled = "" if self._armed or not_ready or not go_on() else self.estimate.wait(deadline, go_on)
-        if not (unsettled or self._armed or not_ready) and go_on():
-            unsettled = self._wait_start_fix(deadline, go_on)
+        if not (unsettled or self._armed) and go_on():
+            # the one arm after a not-ready deadline (below) must not go on a fix that is not
+            # believable either: the start-fix check then gets a short window of its own
+            fix_by = time.monotonic() + self.config.start_fix.hold_s + 1.0 if not_ready else deadline
+            unsettled = self._wait_start_fix(fix_by, go_on)
         if not go_on() or unsettled:
             self.offboard.stop()
-            return Outcome(False, f"arm refused: {not_ready or unsettled or 'stopped'}")
+            why = "; ".join(w for w in (not_ready, unsettled) if w) or "stopped"
+            return Outcome(False, f"arm refused: {why}")
         # not ready by the deadline: one arm all the same, for PX4's own reasons in its refusal
         if self._takes_off_in_offboard():
             engaged = self._engage_offboard()
