@@ -13,6 +13,7 @@ from test_mavlink_support import wait_until
 
 from skypilot.mavlink import BridgeConfig, LinkConfig, VehicleBridge
 from skypilot.mavlink.frames import FieldFrame, GeoPoint
+from skypilot.mavlink.safety import SafetyLimits
 from skypilot.mavlink.start_fix import StartFix, StartFixConfig, disagreement
 from skypilot.mavlink.vision import VisionConfig, VisionPose
 from skypilot.sim.sim_config import PX4_SITL_HOME, SimConfig
@@ -120,6 +121,25 @@ def test_bad_settings_are_refused(bad):
         BridgeConfig(start_fix=StartFixConfig(**bad)).validate()
     with pytest.raises(ValidationError, match="start_cell"):
         BridgeConfig(start_cell=(-1, 0)).validate()
+
+
+@pytest.mark.parametrize("cell", [(10, 0), (0, 10), (99, 99), (-1, 0)])
+def test_a_start_cell_outside_the_field_is_refused_by_name(cell):
+    # V1 item 7: (10, 0) of a 10 x 10 field passed validation; its centre anchored the start fix
+    limits = SafetyLimits(field_width=10, field_height=10)
+    with pytest.raises(ValidationError, match=r"start_cell must be a cell X,Y of the field \(10 x 10"):
+        BridgeConfig(limits=limits, start_cell=cell).validate()
+    BridgeConfig(limits=limits, start_cell=(9, 9)).validate()
+
+
+def test_a_field_adopted_later_must_hold_the_start_cell():
+    bridge = VehicleBridge(BridgeConfig(link=LinkConfig(url="udpin:127.0.0.1:0"),
+                                        limits=SafetyLimits(field_width=10, field_height=10), start_cell=(8, 8)))
+    with pytest.raises(ValidationError, match="start_cell must be a cell X,Y of the field \\(6 x 6"):
+        bridge.set_field(6, 6, 2.0, (0.0, 0.0))
+    assert bridge.field_geometry()[:2] == (10, 10)  # not adopted
+    bridge.set_field(12, 12, 2.0, (0.0, 0.0))
+    assert bridge.field_geometry()[:2] == (12, 12)
 
 
 class Poses:

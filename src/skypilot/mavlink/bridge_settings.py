@@ -15,7 +15,7 @@ import threading
 from dataclasses import replace
 
 from ..validation import ValidationError
-from .bridge_types import BridgeConfig
+from .bridge_types import BridgeConfig, check_start_cell
 from .frames import FieldFrame, GeoPoint, LocalFrameLink
 from .offboard import OffboardConfig, OffboardStreamer
 from .safety import BreachMonitor, SafetyLimits
@@ -64,6 +64,7 @@ class BridgeSettings:
         limits = replace(self.config.limits, field_width=int(width), field_height=int(height),
                          resolution=float(resolution), origin=(float(origin[0]), float(origin[1])))
         limits.validate()
+        check_start_cell(self.config.start_cell, limits)
         flying = self._fly_thread is not None and self._fly_thread.is_alive()
         if flying and self.field_geometry() != self._geometry_of(limits):
             raise ValidationError("the field cannot change while a plan is flying")

@@ -28,6 +28,13 @@ MISSION_TAKEOFFS = ("offboard", "auto")  # BridgeConfig.mission_takeoff
 HEALTH_OK, HEALTH_WARN, HEALTH_ERROR = 0, 1, 2
 
 
+def check_start_cell(cell: tuple[int, int] | None, limits: SafetyLimits) -> None:
+    """ValidationError unless ``cell`` (None: none configured) is a cell of the field ``limits``."""
+    if cell is not None and not (0 <= cell[0] < limits.field_width and 0 <= cell[1] < limits.field_height):
+        raise ValidationError(f"start_cell must be a cell X,Y of the field ({limits.field_width} x "
+                              f"{limits.field_height} cells), got {cell[0]},{cell[1]}")
+
+
 @dataclass(frozen=True)
 class Outcome:
     ok: bool
@@ -145,9 +152,9 @@ class BridgeConfig:
         if self.mission_turn_acceptance_m != 0.0:
             check_number("mission_turn_acceptance_m", self.mission_turn_acceptance_m, self.acceptance_radius_m,
                          self.limits.resolution / 2)
-        # (inside the field is checked at the arm: the node's field comes with the map)
-        if self.start_cell is not None and min(self.start_cell) < 0:
-            raise ValidationError(f"start_cell must be a cell X,Y of the field, got {self.start_cell}")
+        # against the field configured now; a field adopted later (the node's map) is checked
+        # again in ``set_field``: a start centre outside the field anchors every check on nothing
+        check_start_cell(self.start_cell, self.limits)
         if self.mission_takeoff not in MISSION_TAKEOFFS:
             raise RefusedInputError(f"mission_takeoff must be one of {MISSION_TAKEOFFS}, "
                                     f"got {self.mission_takeoff!r}")
