@@ -87,26 +87,8 @@ def parse_instruction(
     clean = sanitize(text)
     check_unsafe(clean)
     toks, notes = _correct_typos(clean, tokenize(clean))
-    toks, heard = fold_homophones(clean, toks)  # dictated: "row for", "the top write quarter"
-    notes += heard
-    toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
-    notes += chess
-    toks, axes = fold_axis_names(clean, toks)  # "X-ray four, Yankee six", "x equals three": x 4, y 6; x = 3
-    notes += axes
-    toks, spoken = fold_spoken_numbers(clean, toks, width, height)  # "column one five": 15
-    notes += spoken
-    toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."
-    notes += named
-    toks, defined = fold_defined_names(clean, toks, width, height)  # "call columns 0 to 3 'the Strip'"
-    notes += defined
-    toks, placed = fold_landmarks(clean, toks, width, height)  # "The pylon stands in column 9. West of the pylon"
-    notes += placed
-    toks, edged = fold_edge_things(clean, toks)  # "The river is the east edge. The two columns nearest the river"
-    notes += edged
-    toks, corrected = fold_corrections(clean, toks, width, height)  # "Skip columns 2 to 4 - wait, I mean 2 to 5"
-    notes += corrected
-    toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
-    notes += metres
+    toks, folded = _fold_phrasings(clean, toks, width, height)
+    notes += folded
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
     toks, aside_notes = fold_asides(clean, toks, width, height)
     notes += aside_notes
@@ -145,6 +127,32 @@ def parse_instruction(
         return spec.validate()
     except MissionSpecError as exc:
         raise ContradictionError(str(exc)) from None
+
+
+def _fold_phrasings(clean: str, toks: list[Token], width: int, height: int) -> tuple[list[Token], list[str]]:
+    """The token rewrites before lexing, in order (each names what it folded in a note)."""
+    notes: list[str] = []
+    toks, heard = fold_homophones(clean, toks)  # dictated: "row for", "the top write quarter"
+    notes += heard
+    toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
+    notes += chess
+    toks, axes = fold_axis_names(clean, toks)  # "X-ray four, Yankee six", "x equals three": x 4, y 6; x = 3
+    notes += axes
+    toks, spoken = fold_spoken_numbers(clean, toks, width, height)  # "column one five": 15
+    notes += spoken
+    toks, named = fold_named_areas(clean, toks, width, height)  # "Zone 4 is the NE quadrant. Avoid zone 4."
+    notes += named
+    toks, defined = fold_defined_names(clean, toks, width, height)  # "call columns 0 to 3 'the Strip'"
+    notes += defined
+    toks, placed = fold_landmarks(clean, toks, width, height)  # "The pylon stands in column 9. West of the pylon"
+    notes += placed
+    toks, edged = fold_edge_things(clean, toks)  # "The river is the east edge. The two columns nearest the river"
+    notes += edged
+    toks, corrected = fold_corrections(clean, toks, width, height)  # "Skip columns 2 to 4 - wait, I mean 2 to 5"
+    notes += corrected
+    toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
+    notes += metres
+    return toks, notes
 
 
 def _interjection(p: _Phrase, seq: list[_Phrase]) -> bool:

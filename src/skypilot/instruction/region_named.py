@@ -92,17 +92,7 @@ class _NamedForms(_CutForms):
         if a in ("remaining", "other") and t(j - 1) in ("the", "all") and t(j + 1) in _OTHER_LINES:
             return self._other_lines(j)
         if a in ("outside", "beyond", "past"):
-            k = j + 1 + (t(j + 1) == "of")
-            k += t(k) == "the"
-            if t(k) in ("geofence", "field", "boundary", "boundaries", "map", "grid", "limits", "fence", "edge", "edges"):
-                return Special.OUTSIDE, k + 1
-            if t(k) == "geo" and t(k + 1) == "fence":
-                return Special.OUTSIDE, k + 2
-            inner = self.read(k) if a == "outside" else None
-            if inner is not None and isinstance(inner[0], Region):  # "everything outside quadrant 1"
-                out = R.whole(w, h).cells - inner[0].cells
-                return R.Region(f"everything outside {inner[0].name}", out), inner[1]
-            return None
+            return self._read_outside(j)
         border = self._read_border(j)
         if border is not None:
             return border
@@ -116,6 +106,22 @@ class _NamedForms(_CutForms):
             return Special.OBSTACLES, j + 1
         return None
 
+
+    def _read_outside(self, j: int) -> _Result:
+        """"outside the field" (the geofence) and "everything outside quadrant 1"."""
+        w, h, t = self.w, self.h, self.tok
+        a = t(j)
+        k = j + 1 + (t(j + 1) == "of")
+        k += t(k) == "the"
+        if t(k) in ("geofence", "field", "boundary", "boundaries", "map", "grid", "limits", "fence", "edge", "edges"):
+            return Special.OUTSIDE, k + 1
+        if t(k) == "geo" and t(k + 1) == "fence":
+            return Special.OUTSIDE, k + 2
+        inner = self.read(k) if a == "outside" else None
+        if inner is not None and isinstance(inner[0], Region):  # "everything outside quadrant 1"
+            out = R.whole(w, h).cells - inner[0].cells
+            return R.Region(f"everything outside {inner[0].name}", out), inner[1]
+        return None
 
     def _other_lines(self, j: int) -> _Result:
         """"the other rows" after rows said before ("search rows 2 and 3 carefully, the other rows

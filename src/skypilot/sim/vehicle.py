@@ -124,7 +124,12 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self._rx_address: object = None  # where the datagram being handled came from
         self._rx_time: float | None = None  # when it arrived (monotonic); None: not from the link
         self._init_reports()
-        # streamed messages: id -> sender, and id -> interval in seconds (None: off), which
+        self._init_streams()
+        self._init_horizontal_source()
+        self.pos[2] = self._ground_z()  # standing on the ground, as the estimate has it
+
+    def _init_streams(self) -> None:
+        # Streamed messages: id -> sender, and id -> interval in seconds (None: off), which
         # SET_MESSAGE_INTERVAL changes as on PX4
         self._streams = {
             32: self._send_local_position, 30: self._send_attitude,
@@ -137,8 +142,6 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                                                      242: 1.0, 42: 1.0, 132: 0.1, 230: 1.0, 49: 1.0}
         self.intervals: dict[int, float | None] = dict(self._default_interval)
         self._next_due: dict[int, float] = {}
-        self._init_horizontal_source()
-        self.pos[2] = self._ground_z()  # standing on the ground, as the estimate has it
 
     # --- lifecycle ---
     def start(self) -> SimVehicle:
