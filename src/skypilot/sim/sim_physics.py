@@ -283,7 +283,9 @@ class PhysicsMixin:
         the nearest point of that line. It happens when a larger radius took the previous item
         early (a turn's: the vehicle up to that radius off the new leg; s19 m3 on SIH). None: on track."""
         start = self._leg_from
-        if start is None:
+        # The hold_short_m fault stops the vehicle short of every target, this line's point too,
+        # so it could never come back on track: with that fault, no off-track detour.
+        if start is None or self.faults.hold_short_m > 0:
             return None
         ux, uy = tgt[0] - start[0], tgt[1] - start[1]
         length = math.hypot(ux, uy)
