@@ -233,6 +233,18 @@ class _ReaderBase:
             break
         return out, j
 
+    def _lines_at(self, k: int) -> tuple[Region, int] | None:
+        """The lines the region reader reads at ``k``, its edge / half state left as it was."""
+        saved = self.edge_side, self.half_side, self.edge_lines
+        try:
+            got = self.read(k)
+        except RegionError:
+            got = None
+        finally:
+            self.edge_side, self.half_side, self.edge_lines = saved
+        region, end = got if got is not None else (None, k)
+        return (region, end) if isinstance(region, Region) else None
+
     def read(self, i: int) -> tuple[Region | Special, int] | None:
         """The region at ``i`` (the full reader's; the forms read nested regions through it)."""
         raise NotImplementedError

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from skypilot.instruction.region_base import _ReaderBase
 from skypilot.instruction.region_cuts import _lines_axis
-from skypilot.regions import Region, RegionError
+from skypilot.regions import Region
 
 _BOX_NOUNS = {"rectangle", "box", "block", "area", "zone", "square", "section", "region", "patch", "sector", "rect"}
 _LINE_WORDS = {"row", "rows", "column", "columns", "col", "cols"}
@@ -50,15 +50,3 @@ class _BoxForms(_ReaderBase):
             return None
         cells = lines.cells & second[0].cells
         return Region(f"rectangle {lines.name} by {second[0].name}", cells), second[1]
-
-    def _lines_at(self, k: int) -> tuple[Region, int] | None:
-        """The lines the region reader reads at ``k``, its edge / half state left as it was."""
-        saved = self.edge_side, self.half_side, self.edge_lines
-        try:
-            got = self.read(k)
-        except RegionError:
-            got = None
-        finally:
-            self.edge_side, self.half_side, self.edge_lines = saved
-        region, end = got if got is not None else (None, k)
-        return (region, end) if isinstance(region, Region) else None

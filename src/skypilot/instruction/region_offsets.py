@@ -81,16 +81,10 @@ class _OffsetForms(_ReaderBase):
         """The number of the edge line of ``axis`` said at ``j`` ("the bottom row", "the west edge",
         "the easternmost column") and the index after it, or None: the region reader reads it, and
         only a whole first or last line of that axis counts."""
-        saved = self.edge_side, self.half_side, self.edge_lines
-        try:
-            got = self.read(j)
-        except RegionError:
-            got = None
-        finally:
-            self.edge_side, self.half_side, self.edge_lines = saved
-        region, end = got if got is not None else (None, j)
-        if not isinstance(region, Region):
+        got = self._lines_at(j)
+        if got is None:
             return None
+        region, end = got
         size = self.h if axis == "y" else self.w
         for n in (0, size - 1):
             line = (R.rows if axis == "y" else R.columns)(n, n, self.w, self.h)
