@@ -74,12 +74,15 @@ def test_s7_the_autopilots_dead_reckoning_picks_the_true_alias(field):
         assert _sigma(best.covariance) < MAX_SIGMA_M
 
 
-def test_s8_seeded_from_the_last_fix_the_scan_fixes_metres_off_under_the_sigma_limit(field):
+def test_s8_seeded_from_the_last_fix_the_scan_fixes_metres_off_and_says_it_cannot_tell(field):
+    # s8's lock: until the valley probe (skypilot.localization.valley) its sigma was 0.25-0.27 m, under
+    # the limit, so the node published it and the bridge sent it; the fit lies in a stretch the scan
+    # leaves free, and now says so even without the alias probe
     grid, sdf = field
     for scan in _scans(grid, S8_TRUTH):
         fix = localize(sdf, scan, 0.0, S8_LAST_FIX, NODE)
         assert math.dist(fix.position, S8_TRUTH) > 5.0  # s8: 8.0 m off
-        assert _sigma(fix.covariance) < MAX_SIGMA_M  # published by the node, sent by the bridge
+        assert _sigma(fix.covariance) > MAX_SIGMA_M  # not published by the node
 
 
 def test_s8_seeded_from_the_last_fix_with_the_probe_the_fix_cannot_be_trusted(field):

@@ -36,6 +36,7 @@ from skypilot.errors import RefusedInputError
 from skypilot.localization.aliases import PROBE_COST_FACTOR, is_alias, probe_offsets, robust_cost
 from skypilot.localization.scan import Scan
 from skypilot.localization.sdf import SignedDistanceField
+from skypilot.localization.valley import probe as probe_valley
 
 UNOBSERVED_INFORMATION = 1.0 / 400.0  # m^-2: a direction no return constrains gets 400 m^2 (sigma 20 m)
 
@@ -136,7 +137,8 @@ def _fit(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Matcher
     )
 
 
-def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig) -> LocalizationResult:
+def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: MatcherConfig,
+           refit: bool = True) -> LocalizationResult:
     # Unmapped returns are told at the seed (a prior within capture range of the gradient, about
     # half a metre): fitted first, a cluster of them on one side drags the fix towards wherever
     # they fall on a face, and judged at that fix they no longer look unmapped.
@@ -171,6 +173,15 @@ def _solve(sdf: SignedDistanceField, pts: np.ndarray, x0: np.ndarray, cfg: Match
         # faces (seen in a mission: a fix in the bar of a 6 x 5 field, then false obstacles).
         raise LocalizationError(f"fix ({sol.x[0]:.2f}, {sol.x[1]:.2f}) is {depth:.2f} m inside an obstacle")
     covariance = fit_covariance(sdf, pts[inlier], residuals[inlier], sol.x, cfg)
+    # the fit may have stopped in a flat stretch (a face's end): refit from where the line's cost is
+    # clearly lower, and let the covariance cover the stretch (``valley``; PX4 SIH s19 s11)
+    valley = probe_valley(sdf, pts[keep], sol.x, covariance, beam_variance(residuals[inlier], cfg), cfg.inlier_m)
+    if valley.better is not None and refit:
+        try:
+            return _solve(sdf, pts, np.asarray(valley.better), cfg, refit=False)
+        except LocalizationError:
+            pass  # the better position fits no better once refitted: the fix stands, widened
+    covariance = valley.covariance
     aliases = find_aliases(sdf, pts, keep, sol.x, n_in, rmse, cfg) if cfg.alias_step_m > 0 else ()
     return LocalizationResult(
         x=float(sol.x[0]), y=float(sol.x[1]), covariance=covariance, rmse_m=rmse,
@@ -202,18 +213,24 @@ def find_aliases(sdf: SignedDistanceField, pts: np.ndarray, keep: np.ndarray, xy
     return tuple((float(a[0]), float(a[1])) for a in found)
 
 
+def beam_variance(residuals: np.ndarray, cfg: MatcherConfig) -> float:
+    """One beam's variance (m^2) in a fit with these inlier ``residuals``: the range noise plus N times
+    the misfit beyond it (noise averages over the beams; a systematic misfit does not)."""
+    n = len(residuals)
+    noise = cfg.range_sigma_m**2
+    misfit = max(0.0, float(np.sum(residuals**2)) / max(1, n - 3) - noise)
+    return noise + misfit * n
+
+
 def fit_covariance(sdf: SignedDistanceField, pts: np.ndarray, residuals: np.ndarray, xy: np.ndarray,
                    cfg: MatcherConfig) -> np.ndarray:
     """The x/y covariance (2 x 2, m^2) of a fit at ``xy`` of the inlier endpoints ``pts`` (rotated
     beams, N x 2) with their ``residuals``: Gauss-Newton in (x, y, yaw), the yaw's prior sigma
     ``cfg.yaw_sigma_deg``; per-beam variance the range noise plus N times the misfit beyond it."""
-    n = len(pts)
     grad = sdf.gradient(pts + xy)
     # an endpoint R(yaw) q + p moves by perp(R q) = (-y, x) of the rotated beam per radian of yaw
     jac = np.column_stack((grad, grad[:, 1] * pts[:, 0] - grad[:, 0] * pts[:, 1]))
-    noise = cfg.range_sigma_m**2
-    misfit = max(0.0, float(np.sum(residuals**2)) / max(1, n - 3) - noise)
-    per_beam = noise + misfit * n  # noise averages over the beams; a systematic misfit does not
+    per_beam = beam_variance(residuals, cfg)
     yaw_information = 1.0 / max(1e-9, math.radians(cfg.yaw_sigma_deg)) ** 2
     prior = np.diag([UNOBSERVED_INFORMATION, UNOBSERVED_INFORMATION, yaw_information])
     return np.asarray(np.linalg.inv(jac.T @ jac / per_beam + prior)[:2, :2])
