@@ -111,3 +111,37 @@ def test_the_parameter_check_advises_the_ekf2_settings_for_a_companion_localizer
     finally:
         bridge.close()
         sim.stop()
+
+
+def test_px4_gating_trusted_poses_is_told_by_its_ratio_and_reset_by_the_bridge_before_its_own_second() -> None:
+    # s19 s11 on PX4 SIH: the poses right, PX4's estimate 0.65-1.64 m off them and its EV test ratio
+    # over 1 for about 1 s, twice, until its own "fusion failing" reset. The bridge asks ESTIMATOR_STATUS
+    # at 10 Hz, sees the ratio, and steps reset_counter once three trusted poses agree
+    sim = _sim()
+    bridge = _bridge(sim)
+    poses = None
+    try:
+        assert wait_until(lambda: bridge.vision.decided and bridge.link.connected, 15.0)
+        poses = Poses(bridge)
+        assert wait_until(lambda: sim.vision_fused > 10 and bridge.position_enu() is not None, 15.0)
+        assert wait_until(lambda: abs((sim.intervals.get(230) or 0) - 0.1) < 1e-9, 5.0), sim.intervals.get(230)  # asked at 10 Hz
+        assert bridge.vision.resets.gate_resets == 0 and sim.vision_counter_resets == 0
+        with sim._lock:  # PX4's estimate 2.5 m north of the truth, its dead reckoning with it: its gate
+            # (5 sigma, the sigma growing 0.3 m/s since the last fused sample) opens that far only after its 1 s
+            sim.nav_error[0] += 2.5
+            sim.pos[0] += 2.5
+            sim._vision_target = (sim._vision_target[0] + 2.5, sim._vision_target[1])
+        t0 = time.monotonic()
+        assert wait_until(lambda: sim.vision_counter_resets >= 1, 5.0), (sim.vision_rejected, sim.ev_pos_ratio)
+        took = time.monotonic() - t0
+        assert sim.vision_resets - sim.vision_counter_resets <= 1  # the start's only: not PX4's own 1-s reset
+        assert bridge.vision.resets.gate_resets >= 1 and sim.vision_rejected >= 3
+        assert "resets while PX4 gated trusted poses" in bridge.status().vision
+        x, y, _ = bridge.position_enu() or (math.nan, math.nan, 0.0)
+        assert wait_until(lambda: math.dist(bridge.position_enu()[:2], HOME_ENU) < 0.2, 2.0), (x, y, took)
+    finally:
+        if poses is not None:
+            poses.close()
+        bridge.close()
+        sim.stop()
+

@@ -71,3 +71,22 @@ def test_a_gate_of_its_own_is_ekf2_evp_gate():
     run(v, 0.6)
     _drift(v, 3.0)
     assert _error_after(v, 0.3) < 0.2 and v.vision_rejected == 0  # fused (the EKF gain: tau 0.1 s)
+
+
+def _status_ratio(v) -> float:
+    v._send_estimator_status()
+    return float(v._send.__self__[-1].pos_horiz_ratio)  # the list the vehicle sends to
+
+
+def test_estimator_status_says_how_far_over_its_gate_the_last_sample_was():
+    # PX4 9ececfd: ESTIMATOR_STATUS pos_horiz_ratio is the square root of the EV position test ratio
+    # while vision fuses (ekf_helper.cpp 351-354): over 1 for a rejected sample. The bridge reads it
+    # to tell PX4 gating good poses (vision_reset)
+    v = _drifted()
+    _error_after(v, 0.1)
+    assert v.vision_rejected > 0 and _status_ratio(v) > 1.0
+    v2 = _drifted(drift_m=0.3)
+    _error_after(v2, 0.1)
+    assert 0.0 < _status_ratio(v2) < 1.0
+    _error_after(v, DT, counter=1)  # a stepped counter: reset, nothing over the gate
+    assert _status_ratio(v) == 0.0 and v.vision_counter_resets == 1

@@ -6,8 +6,9 @@ SET_GPS_GLOBAL_ORIGIN; PX4's GPS_GLOBAL_ORIGIN confirms it (real PX4 sends that 
 local position is valid, i.e. after the first vision samples are fused). Each pose offered is
 checked (``vision.check_pose``, ``vision.check_sigma``) and sent, or refused and counted; with
 ``vision_velocity`` each pose sent also feeds a velocity filter (``vision_velocity``) whose
-estimate goes in the same ODOMETRY, carried like the pose to the send instant. The first pose
-after a gap of ``RESET_AFTER_GAP_S`` steps ODOMETRY's ``reset_counter``, so PX4 resets to it. The
+estimate goes in the same ODOMETRY, carried like the pose to the send instant. ODOMETRY's
+``reset_counter`` steps, so PX4 resets to the pose, after a gap or where PX4 gates trusted poses
+(``vision_reset``: ESTIMATOR_STATUS's test ratio, asked of PX4 at 10 Hz with vision). The
 stream's state is one line for /diagnostics: an ERROR while the last pose was refused as
 malformed, a WARN while it is stale, a pose was dropped as too uncertain (``vision_max_sigma_m``)
 in the last ``UNCERTAIN_WARN_S``, no pose came for a second, or the origin is unconfirmed.
@@ -38,12 +39,14 @@ from .vision import (
     carry_velocity,
     check_pose,
     check_sigma,
+    horizontal_sigma,
     odometry_from_pose,
     origin_matches,
     origin_message,
     vision_wanted,
 )
 from .vision_cells import VisionCells
+from .vision_reset import ESTIMATOR_STATUS_INTERVAL_US, ResetRule
 from .vision_velocity import VelocityFilter
 
 log = logging.getLogger("skypilot.mavlink.bridge")
@@ -51,23 +54,11 @@ log = logging.getLogger("skypilot.mavlink.bridge")
 SILENT_AFTER_S = 1.0      # no pose for this long while streaming: WARN (PX4 drops vision after 1 s)
 ORIGIN_PATIENCE_S = 15.0  # the origin unconfirmed this long after it was sent: WARN
 UNCERTAIN_WARN_S = 2.0    # a pose dropped as too uncertain within this: WARN (seen at 1 Hz diagnostics)
+MAV_CMD_SET_MESSAGE_INTERVAL = 511
+ESTIMATOR_STATUS_ID = 230
 # a velocity older than this is not sent (the pose still is): carried further by PX4's own change of
 # velocity it would carry PX4's dead-reckoning error (s18 s6: 1.5 m/s^2 in a 1.4 s gap) back to it
 VELOCITY_MAX_AGE_S = 0.3
-# the first pose sent after a gap this long (the poses' own stamps) steps ODOMETRY's reset_counter:
-# EKF2 9ececfd then resets its horizontal position to it (ev_control.cpp 51, ev_pos_control.cpp 183,
-# 226-234) instead of gating it by its dead reckoning. s18 s6: after a 1.4 s stall PX4's estimate was
-# 3-4 m off, and its EVP / EVV gates rejected 3 s of accurate poses until its own 1-s "fusion failing"
-# resets; meanwhile the vehicle flew into the no-fly cell. The localizer's first fix after a gap is the
-# one it checks against PX4's dead reckoning (skypilot.localization.seeding: prior_after_gap_s 0.5 s)
-RESET_AFTER_GAP_S = 0.5
-# ... and so does the last of RESET_AFTER_DISAGREE poses in a row each farther than RESET_DISAGREE_M
-# from PX4's own position at the send instant. s19 s11: the poses flowed every 0.03 s within 0.05-0.19 m
-# of SIH's truth while PX4's estimate left them by 0.65-1.64 m; its EVP gate rejected them (test ratio
-# up to 5.9) for about 1 s twice until its own "fusion failing" resets, and the vehicle overshot the
-# west edge by 0.87 m. Three poses are 0.3 s at the localizer's 10 Hz instead of PX4's 1 s.
-RESET_AFTER_DISAGREE = 3
-RESET_DISAGREE_M = 0.5
 
 
 class VisionStream:
@@ -93,9 +84,8 @@ class VisionStream:
         self.cells = VisionCells()  # where the poses were good (monotonic clock): the landing spot
         self.velocity = VelocityFilter()  # the localizer's velocity, from the poses accepted
         self.with_velocity = 0  # poses sent with a velocity
-        self.reset_counter = 0  # ODOMETRY's, stepped on the first pose after a gap
-        self.sent_stamp_s: float | None = None  # the localizer's stamp of the last pose sent
-        self.disagreeing = 0  # poses in a row sent farther than RESET_DISAGREE_M from PX4's position
+        self.reset_counter = 0  # ODOMETRY's, stepped where PX4 must reset to the pose (``resets``)
+        self.resets = ResetRule()
 
     def age_words(self) -> str:
         if not self.ages:
@@ -109,7 +99,9 @@ class VisionStream:
         if not self.wanted:
             return HEALTH_OK, self.reason
         with_velocity = f", {self.with_velocity} with velocity" if self.with_velocity else ""
-        resets = f", {self.reset_counter} resets after a gap" if self.reset_counter else ""
+        r = self.resets
+        resets = f", {r.gap_resets} resets after a gap" if r.gap_resets else ""
+        resets += f", {r.gate_resets} resets while PX4 gated trusted poses" if r.gate_resets else ""
         counts = f"{self.sent} poses sent ({self.carried} carried{with_velocity}{resets}), {self.refused} refused"
         counts += f" ({self.uncertain} above vision_max_sigma_m)" if self.uncertain else ""
         if self.refusal_level:
@@ -147,6 +139,11 @@ class BridgeVision:
                 self.vision.origin, self.vision.origin_sent_at = origin, time.monotonic()
         if wanted:
             self.link.send(origin_message(self.link.mav, self.link.target_system, origin))
+            # PX4's EV position test ratio at 10 Hz (1 Hz by default): whether it gates the poses
+            self.link.add_handler(self._on_estimator_ratio)
+            self.link.send(self.link.mav.command_long_encode(
+                self.link.target_system, self.link.target_component, MAV_CMD_SET_MESSAGE_INTERVAL, 0,
+                ESTIMATOR_STATUS_ID, ESTIMATOR_STATUS_INTERVAL_US, 0, 0, 0, 0, 0))
             log.info("%s; global origin %.7f, %.7f, %.1f m sent", reason, origin.lat_deg,
                      origin.lon_deg, origin.alt_m)
         else:
@@ -175,6 +172,11 @@ class BridgeVision:
         else:
             log.warning("PX4's global origin %.7f, %.7f is not the one sent (%.7f, %.7f)",
                         msg.latitude / 1e7, msg.longitude / 1e7, origin.lat_deg, origin.lon_deg)
+
+    def _on_estimator_ratio(self, msg) -> None:  # link thread
+        if msg.get_type() == "ESTIMATOR_STATUS":
+            with self._lock:
+                self.vision.resets.on_ratio(float(msg.pos_horiz_ratio), time.monotonic())
 
     def _px4_fuses_position(self) -> bool:
         raise NotImplementedError  # VehicleBridge: its estimate watch says PX4 fuses a horizontal position
@@ -233,22 +235,22 @@ class BridgeVision:
                                      math.radians(cfg.yaw_sigma_deg) if cfg.yaw else None, velocity)
         except VisionRefused:
             return False  # carried out of the field or gone stale: the next pose decides
-        after_gap = v.sent_stamp_s is not None and pose.stamp_s - v.sent_stamp_s > RESET_AFTER_GAP_S
         latest = v.track.latest()
-        off = math.dist((sent.x, sent.y), latest[1]) if latest is not None else 0.0
-        disagreeing = v.disagreeing + 1 if off > RESET_DISAGREE_M else 0
-        reset = after_gap or disagreeing >= RESET_AFTER_DISAGREE
-        self.link.send(replace(odo, reset_counter=v.reset_counter + reset).encode(self.link.mav))
-        if after_gap:
+        gap_s = pose.stamp_s - v.resets.last_stamp_s if v.resets.last_stamp_s is not None else 0.0
+        with self._lock:
+            why = v.resets.decide(pose.stamp_s, (sent.x, sent.y), horizontal_sigma(sent.var_x, sent.var_y, sent.cov_xy),
+                                  latest[1] if latest is not None else None, time.monotonic())
+        reset = bool(why)
+        self.link.send(replace(odo, reset_counter=(v.reset_counter + reset) & 0xFF).encode(self.link.mav))
+        if why == "gap":
             log.info("vision: first pose after %.2f s without one: reset_counter %d, PX4 resets to it",
-                     pose.stamp_s - (v.sent_stamp_s or 0.0), v.reset_counter + 1)
-        elif reset:
-            log.info("vision: PX4's position %.2f m from %d poses in a row: reset_counter %d, PX4 resets to it",
-                     off, disagreeing, v.reset_counter + 1)
+                     gap_s, v.reset_counter + 1)
+        elif why == "gate":
+            off = math.dist((sent.x, sent.y), latest[1]) if latest is not None else math.nan
+            log.info("vision: PX4 gates trusted poses (its position %.2f m from them): reset_counter %d, "
+                     "PX4 resets to the pose", off, v.reset_counter + 1)
         with self._lock:
             v.reset_counter += reset
-            v.disagreeing = 0 if reset else disagreeing
-            v.sent_stamp_s = pose.stamp_s
             v.sent += 1
             v.last_sent_at = time.monotonic()
             v.carried += sent is not pose

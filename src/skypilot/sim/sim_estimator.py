@@ -65,7 +65,8 @@ class EstimatorMixin:
 
     def _send_estimator_status(self) -> None:
         flags = (FLAGS_AIDED if self.position_valid() else FLAGS_UNAIDED) if self.estimator_ready() else FLAGS_STARTING
-        self._send(self.mav.estimator_status_encode(int(self.sim_time * 1e6), flags, 0.0, 0.0, 0.0,
+        ratio = self.ev_pos_ratio if self.horizontal_source() == "vision" else 0.0
+        self._send(self.mav.estimator_status_encode(int(self.sim_time * 1e6), flags, 0.0, ratio, 0.0,
                                                     0.0, 0.0, 0.0, 0.3, 0.1))
 
     def range_is_height_reference(self) -> bool:

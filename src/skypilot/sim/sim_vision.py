@@ -24,7 +24,9 @@ the estimate, never the truth (an EKF correction), and the controllers then move
   sample) is rejected; after ``EV_FAIL_RESET_S`` of rejections PX4 resets to the sample ("fusion
   failing"); a sample whose ``reset_counter`` differs from the last one's resets at once, as does
   the first sample after vision timed out (fusion starts with a reset). s18 s6 on PX4 SIH: after a
-  1.4 s gap the estimate was 3-4 m off and 3 s of accurate samples were rejected.
+  1.4 s gap the estimate was 3-4 m off and 3 s of accurate samples were rejected. ESTIMATOR_STATUS
+  reports the last sample's innovation over its gate as ``pos_horiz_ratio`` while vision fuses (PX4:
+  the EV position test ratio's square root, ekf_helper.cpp 351-354; over 1: rejected).
 * Its truth as PX4 SIH streams it (``SimConfig.truth_url``, e.g. udpout:127.0.0.1:19410):
   HIL_STATE_QUATERNION at 25 Hz (``skypilot.sim.sih_truth`` decodes it), so the radar can see the
   world on the simulated PX4 as on SIH.
@@ -78,6 +80,10 @@ class HorizontalSourceMixin:
         self._truth_history: deque[tuple[float, float, float, float, float]] = deque()  # t, n, e, vn, ve
         self.vision_fused = self.vision_refused = self.vision_velocity_fused = 0
         self.vision_rejected = self.vision_resets = 0  # by the innovation gate; resets to a sample
+        self.vision_counter_resets = 0  # of the resets: a changed reset_counter
+        # the last sample's innovation over its gate (ESTIMATOR_STATUS pos_horiz_ratio, as PX4's sqrt of
+        # the EV position test ratio; over 1: rejected)
+        self.ev_pos_ratio = 0.0
         self._reset_counter: int | None = None  # the last sample's ODOMETRY reset_counter
         self._truth_socket: socket.socket | None = None
         self._truth_address: tuple[str, int] | None = None
@@ -207,11 +213,15 @@ class HorizontalSourceMixin:
         since = self.sim_time - self._vision_at
         if stepped or since > EV_FAIL_RESET_S:
             self.vision_resets += 1
+            self.vision_counter_resets += stepped
             self._vision_at = self.sim_time
+            self.ev_pos_ratio = 0.0
             return True
         var = msg.pose_covariance[0] if math.isfinite(msg.pose_covariance[0]) else 0.0
         var = max(var, self.param("EKF2_EVP_NOISE") ** 2) + (EV_STATE_SIGMA_M + EV_STATE_SIGMA_M_S * since) ** 2
-        if math.hypot(north - self.pos[0], east - self.pos[1]) > self.param("EKF2_EVP_GATE") * math.sqrt(var):
+        gate = self.param("EKF2_EVP_GATE") * math.sqrt(var)
+        self.ev_pos_ratio = math.hypot(north - self.pos[0], east - self.pos[1]) / gate if gate > 0 else 0.0
+        if self.ev_pos_ratio > 1.0:
             self.vision_rejected += 1
             return False
         return True
