@@ -21,23 +21,35 @@ def centres(cells):
 def test_right_angle_turns_get_the_turn_radius_and_nothing_else_does():
     # anchor (0, 0), east to (3, 0), north to (3, 2), west to (1, 2), back east to (2, 2) (a reversal)
     pts = centres([(0, 0), (3, 0), (3, 2), (1, 2), (2, 2)])
-    assert acceptance_radii(pts, 0.3, 0.8, 2.0) == [0.3, 0.8, 0.8, 0.3, 0.3]
+    # the reversal (1, 2) follows a turn: raised to it (else PX4 is off track, s19 m3); the last item
+    # follows the reversal, on its line: base
+    assert acceptance_radii(pts, 0.3, 0.8, 2.0) == [0.3, 0.8, 0.8, 0.8, 0.3]
     assert acceptance_radii(pts, 0.3, 0.0, 2.0) == [0.3] * 5  # off
-    # an item after a turn that flies on straight is raised to the turn's radius: PX4 would be "off
-    # track" there (farther off the new leg than its radius) and fly back to the corner first
+    # an item after a turn is raised to the turn's radius, the last one too: PX4 would be "off track"
+    # there (farther off the new leg than its radius) and fly for the corner first (s19 m3, m7)
     straight_on = centres([(0, 0), (1, 0), (3, 0), (3, 2), (3, 4), (5, 4)])
-    assert acceptance_radii(straight_on, 0.3, 0.8, 2.0) == [0.3, 0.3, 0.8, 0.8, 0.8, 0.3]
+    assert acceptance_radii(straight_on, 0.3, 0.8, 2.0) == [0.3, 0.3, 0.8, 0.8, 0.8, 0.8]
+    # where the next item cannot take the turn's radius (a 1 m step: 0.4 m), the turn is lowered to it,
+    # and the turn before that one too: PX4 is never farther off a leg than its item's radius
+    # (a 4 m grid: a point 1 m from a centre still has room in its cell)
+    chain = [(2.0, 2.0), (10.0, 2.0), (10.0, 10.0), (18.0, 10.0), (18.0, 11.0), (18.0, 14.0)]
+    assert acceptance_radii(chain, 0.3, 0.8, 4.0) == pytest.approx([0.3, 0.4, 0.4, 0.4, 0.4, 0.3])
+    # on a 2 m grid a point 1 m from a centre is on its cell's edge: no room at all, every turn
+    # before it back to the first keeps the base radius
+    edge = [(1.0, 1.0), (5.0, 1.0), (5.0, 5.0), (9.0, 5.0), (9.0, 6.0)]
+    assert acceptance_radii(edge, 0.3, 0.8, 2.0) == pytest.approx([0.3] * 5)
     assert turn_angle_deg(pts[0], pts[1], pts[2]) == pytest.approx(90.0)
     assert turn_angle_deg(pts[2], pts[3], pts[4]) == pytest.approx(180.0)
 
 
 def test_the_radius_stays_inside_the_corner_cell_and_short_legs_keep_theirs():
     # a corner 0.5 m from its cell's edge: 0.5 - 0.2 m of room
-    assert acceptance_radii([(0.0, 1.0), (3.5, 1.0), (3.5, 4.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.3)
-    assert acceptance_radii([(0.0, 1.0), (3.2, 1.0), (3.2, 4.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.6)
-    assert acceptance_radii([(0.0, 1.0), (3.6, 1.0), (3.6, 4.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.3)  # floor
-    # a 1 m leg (a sweep's step): 0.4 m at most
-    assert acceptance_radii([(0.0, 1.0), (1.0, 1.0), (1.0, 2.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.4)
+    # (the last points lie where the next item can take the turn's radius: 0.8 m of room)
+    assert acceptance_radii([(0.0, 1.0), (3.5, 1.0), (3.5, 5.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.3)
+    assert acceptance_radii([(0.0, 1.0), (3.2, 1.0), (3.2, 5.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.6)
+    assert acceptance_radii([(0.0, 1.0), (3.6, 1.0), (3.6, 5.0)], 0.3, 0.8, 2.0)[1] == pytest.approx(0.3)  # floor
+    # a 1 m leg (a sweep's step): 0.4 m at most (a 4 m grid, where the step's end has room)
+    assert acceptance_radii([(0.0, 2.0), (2.0, 2.0), (2.0, 3.0), (2.0, 6.0)], 0.3, 0.8, 4.0)[1] == pytest.approx(0.4)
     # the chord of the cut keeps sqrt(2) x 1 - r / sqrt(2) from the cell diagonally inside the turn
     r = max(acceptance_radii(centres([(0, 0), (2, 0), (2, 2)]), 0.3, 0.8, 2.0))
     assert math.sqrt(2.0) - r / math.sqrt(2.0) > 0.8
@@ -66,7 +78,7 @@ def test_a_mission_uploads_its_turns_with_the_turn_radius_and_flies_inside_the_p
         at = {frame.enu_to_cell(*frame.geo_to_enu(it.x / 1e7, it.y / 1e7)): round(it.param2, 3) for it in items}
         # the run ends: (3, 0), (3, 1), (0, 1), (0, 2) turn a right angle; the first two and the last do not
         assert at == {(0, 0): 0.3, (1, 0): 0.3, (3, 0): 0.8, (3, 1): 0.8, (0, 1): 0.8, (0, 2): 0.8,
-                      (1, 2): 0.3}, at
+                      (1, 2): 0.8}, at
         assert bridge.start().ok
 
         def watch() -> bool:
@@ -113,4 +125,42 @@ def test_the_simulated_px4_is_off_track_as_px4_after_a_turn_taken_early():
         assert min(math.dist(p, corner) for p in track) < 0.35, min(math.dist(p, corner) for p in track)
     finally:
         link.close()
+        sim.stop()
+
+
+# s19 m7's end: north along column 1, a turn west at (1, 4), a turn south at (0, 4) beside the west
+# edge, then the last leg south along column 0 to (0, 2)
+EDGE_END = [(0, 0), (1, 0), (1, 1), (1, 2), (1, 3), (1, 4), (0, 4), (0, 3), (0, 2)]
+
+
+def test_a_turn_before_the_last_item_leaves_px4_on_track():
+    """PX4 9ececfd (s19 m7): the 0.8 m turn at (0, 4) was taken 0.8 m early, the last item kept 0.3 m,
+    so PX4 was "off track" on the last leg (farther off it than the item's radius), flew for the
+    nearest point of the line with its westward speed and overshot it toward the field's west edge
+    (its setpoint 0.4 m past the line; by SIH's truth 0.14 m outside at the leg's end). The simulated
+    PX4 is off track by the same rule; the bridge's mission must give it no cause to be."""
+    sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=2.0)
+    bridge = start_bridge(sim, "mission", param_check="off", altitude_m=1.0, height_policy="off",
+                          limits={"max_speed_m_s": 2.0}, offboard_warmup_s=1.0)
+    outside: list[tuple[float, float]] = []
+    try:
+        assert bridge.submit_plan(EDGE_END).ok
+        frame = bridge._frame.field
+        items = [it for it in sim.snapshot()["mission"] if it.command == 16]  # NAV_WAYPOINT
+        radii = {frame.enu_to_cell(*frame.geo_to_enu(it.x / 1e7, it.y / 1e7)): round(it.param2, 3)
+                 for it in items}
+        assert radii[(1, 4)] == radii[(0, 4)] == 0.8, radii  # the two turns keep their speed
+        assert bridge.start().ok
+
+        def watch() -> bool:
+            n, e, _ = sim.snapshot()["truth_ned"]
+            if frame.enu_to_cell(e, n) not in EDGE_END and sim.snapshot()["pos_ned"][2] < -0.5:
+                outside.append((e, n))
+            return bool(sim.snapshot()["mission_done"])
+        assert wait_until(watch, 40.0), bridge.status()
+        assert sim.off_track_items == (), f"off track flying to (item, m off its leg): {sim.off_track_items}"
+        assert not outside, outside[:5]
+        assert bridge.status().cells_reached >= len(EDGE_END) - 1
+    finally:
+        bridge.close()
         sim.stop()

@@ -16,20 +16,25 @@ the cut of the corner lies in the triangle between the two points ``radius`` alo
   grid, the one the cut heads for (an obstacle there is no nearer than that);
 * only at right-angle turns (80-100 deg): straight on PX4 flies through at any radius, and a
   reversal has no speed to gain (tan 0) but would be accepted short of its cell's centre;
-* where it can, no larger than the next item's: when PX4 takes the next item the vehicle is up to the turn's
-  radius off the new leg's line, and farther off it than the new item's radius PX4 is "off track"
-  (``FlightTaskAuto::_getCurrentState``) and first flies to the nearest point of the line, the
-  corner itself (s19 m3: a 0.8 m turn before a 0.3 m reversal; PX4 went back to the corner, the
-  bridge saw no progress for 3 s and resumed). So an item after a turn that flies on (straight or
-  turning again) is raised to the turn's radius within its own bounds. The last item and a
-  reversal keep ``base_m`` (raised, PX4 would end the mission, or turn back, 0.8 m short of their
-  centres); a turn before one of them keeps its radius all the same: lowering it would only move
-  the same detour to the turn before (a chain of turns back to the first), and PX4's detour there
-  is back to the corner, inside its cell, the bridge's resume its cure (m3: on its first try).
+* no larger than the next item's, and the next item raised to it where it can: when PX4 takes a
+  turn item the vehicle is up to the turn's radius off the new leg's line (its radius x sin(angle)
+  in general), and farther off it than the new item's radius PX4 is "off track"
+  (``FlightTaskAuto::_getCurrentState``) and flies for the nearest point of the line first, the
+  corner itself: s19 m3 (a 0.8 m turn before a 0.3 m reversal) flew back to the corner and stood
+  until the bridge resumed; s19 m7 (a 0.8 m turn before the last item, 0.3 m, beside the west edge)
+  flew for that point at its turning speed, its setpoint 0.4 m past the new line toward the edge,
+  and by SIH's truth 0.14 m outside the field at the leg's end. So the item after a turn is raised
+  to the turn's radius within its own bounds, whatever it is: straight on, another turn, a
+  reversal (PX4 then turns back up to 0.8 m short of its centre, 0.2 m inside its cell, braking
+  toward the centre) or the last item (the mission ends up to 0.8 m short of its centre, inside
+  its cell; PX4 loiters where it was then). Where the next item's bounds keep it smaller (a 1 m
+  step, a point off its cell's centre), the turn is lowered to it, and so on backwards: a turn
+  never puts PX4 off track.
 
-Beyond the corner, along the incoming leg, nothing grows: PX4 starts the turn earlier, at 1.1 m/s
-with 0.8 m left to the corner, and stops that in 0.2 m at its 3 m/s^2. Pure logic
-(docs/px4_mission_mode.md, session 19).
+Beyond the corner, along the incoming leg: PX4 on track starts the turn earlier, at 1.1 m/s with
+0.8 m left to the corner, and stops that in 0.2 m at its 3 m/s^2 (its L1 point 5 m along the new
+leg, ``PositionSmoothing::_getL1Point``); off track (m7) it aimed at the corner itself and went
+0.4 m past the line. Pure logic (docs/px4_mission_mode.md, sessions 19 and 20).
 """
 
 from __future__ import annotations
@@ -58,21 +63,29 @@ def acceptance_radii(points: Sequence[Point], base_m: float, turn_m: float, reso
     """The acceptance radius of each mission item flying to ``points`` (field ENU, in order; the
     vehicle flies to ``points[0]`` from wherever it is): ``base_m``, or at a right-angle turn up to
     ``turn_m`` within the bounds above (never below ``base_m``). ``turn_m`` 0: ``base_m`` everywhere."""
-    radii = [base_m] * len(points)
+    n = len(points)
+    radii = [base_m] * n
     if turn_m <= base_m:
         return radii
-    bound = [0.0] * len(points)  # the largest radius an item that flies on may have
-    turn = [False] * len(points)
-    for i in range(1, len(points) - 1):
-        prev, corner, nxt = points[i - 1], points[i], points[i + 1]
-        angle = turn_angle_deg(prev, corner, nxt)
-        if angle is None or angle > 90.0 + RIGHT_ANGLE_TOL_DEG:
-            continue  # a reversal (or no leg): stays at base_m
-        room = room_in_cell(corner, resolution, origin) - margin_m
-        bound[i] = max(base_m, min(turn_m, room, 0.4 * min(math.dist(prev, corner), math.dist(corner, nxt))))
-        if abs(angle - 90.0) <= RIGHT_ANGLE_TOL_DEG:
-            turn[i], radii[i] = True, bound[i]
-    for i in range(1, len(points) - 1):  # the item after a turn that flies on: raised to it, within its bound
-        if turn[i] and bound[i + 1] > 0.0:
-            radii[i + 1] = max(radii[i + 1], min(radii[i], bound[i + 1]))
+    bound = [0.0] * n  # the largest radius each item may have (0: none above base_m)
+    offset = [0.0] * n  # how far off the next leg PX4 is per metre of radius when it takes the item
+    for i in range(1, n):
+        prev, here = points[i - 1], points[i]
+        legs = [math.dist(prev, here)] + ([math.dist(here, points[i + 1])] if i + 1 < n else [])
+        if min(legs) < 1e-9:
+            continue  # a point repeated: no leg, stays at base_m
+        room = room_in_cell(here, resolution, origin) - margin_m
+        bound[i] = max(base_m, min(turn_m, room, 0.4 * min(legs)))
+        angle = turn_angle_deg(prev, here, points[i + 1]) if i + 1 < n else None
+        if angle is not None:
+            offset[i] = math.sin(math.radians(angle))
+            if abs(angle - 90.0) <= RIGHT_ANGLE_TOL_DEG:
+                radii[i] = bound[i]
+    for i in range(1, n - 1):  # the item after one PX4 takes off its next leg: raised, within its bound
+        need = radii[i] * offset[i]
+        if need > radii[i + 1] and bound[i + 1] > 0.0:
+            radii[i + 1] = min(need, bound[i + 1])
+    for i in range(n - 2, 0, -1):  # where that was not enough, the item itself lowered (never below base_m)
+        if radii[i] * offset[i] > radii[i + 1] + 1e-9:
+            radii[i] = max(base_m, radii[i + 1] / offset[i])
     return radii

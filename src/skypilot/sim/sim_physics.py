@@ -27,6 +27,11 @@ class PhysicsMixin:
     collisions: int = 0
     collision_cells: tuple = ()
     _in_obstacle: bool = False
+    # PX4's "off track" episodes (``_off_track``): the item flown to (its seq) and how far off its
+    # leg the vehicle was when one began; on PX4 each was a detour (s19 m3) or an overshoot past
+    # the new leg (s19 m7), so the bridge's mission should cause none. Class defaults, as above.
+    off_track_items: tuple = ()
+    _was_off_track: bool = False
     # declared for the type checker (SimVehicle.__init__ sets it); no class default
     _upload: _Upload | None
 
@@ -294,12 +299,18 @@ class PhysicsMixin:
         ux, uy = ux / length, uy / length
         along = (self.pos[0] - start[0]) * ux + (self.pos[1] - start[1]) * uy
         closest = [start[0] + ux * along, start[1] + uy * along, tgt[2]]
-        if math.hypot(self.pos[0] - closest[0], self.pos[1] - closest[1]) <= acc:
+        off = math.hypot(self.pos[0] - closest[0], self.pos[1] - closest[1])
+        if off <= acc:
+            self._was_off_track = False
             return None
+        if not self._was_off_track:
+            self.off_track_items = (*self.off_track_items, (self.mission_current, round(off, 2)))
+            self._was_off_track = True
         return closest
 
     def _advance(self, reached: bool) -> None:
         seq = self.mission_current
+        self._was_off_track = False  # an episode is counted per item
         if reached:
             self._reached_queue.append([seq, max(1, self.config.reached_repeats)])
         # the leg to the next item starts at this one (PX4's triplet: previous, current); a
