@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 
+from skypilot.errors import RefusedInputError
 from skypilot.grid import load_map
 from skypilot.localization import MatcherConfig, SignedDistanceField, localize
 from skypilot.localization.aliases import is_alias, probe_offsets, resolve
@@ -144,3 +145,16 @@ def test_is_alias_and_the_probe_offsets():
     assert not is_alias(15, 0.02, 20, 0.015) and not is_alias(20, 0.05, 20, 0.015)
     offsets = {tuple(o) for o in probe_offsets(2.0)}
     assert offsets == {(dx, dy) for dx in (-2.0, 0.0, 2.0) for dy in (-2.0, 0.0, 2.0)} - {(0.0, 0.0)}
+
+
+@pytest.mark.parametrize("reference, sigma", [((math.nan, 1.0), 0.2), ((1.0, math.inf), 0.2), ((1e200, 1e200), 0.2),
+                                              ((1.0, 1.0), math.nan), ((1.0, 1.0), math.inf), ((1.0, 1.0), -1.0)])
+def test_resolve_refuses_a_reference_or_sigma_that_is_no_number_with_a_clear_error(reference, sigma):
+    # V1 (session 19): a NaN or overflowing reference or sigma gave an all-NaN covariance, no error
+    with pytest.raises(RefusedInputError, match="aliases.resolve: "):
+        resolve((1.0, 1.0), np.eye(2) * 1e-4, ((3.0, 1.0),), reference, sigma)
+
+
+def test_resolve_refuses_a_covariance_that_is_not_finite():
+    with pytest.raises(RefusedInputError, match="finite 2 x 2"):
+        resolve((1.0, 1.0), np.full((2, 2), math.nan), (), (1.0, 1.0), 0.2)

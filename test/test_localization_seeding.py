@@ -6,7 +6,7 @@ import pytest
 
 from skypilot.localization.motion import MotionPrior
 from skypilot.localization.scan_matcher import LocalizationError
-from skypilot.localization.seeding import DRIFT_M_S, DRIFT_SIGMA_M, SeedPolicy
+from skypilot.localization.seeding import DRIFT_M_S, DRIFT_SIGMA_M, GAP_S, SeedPolicy
 
 
 def _policy(after_gap_s: float = 0.5, wait_s: float = 0.5) -> SeedPolicy:
@@ -64,8 +64,21 @@ def test_with_the_estimate_seeding_every_scan_it_is_judged_against():
     assert policy.seed(1.0, (1.0, 1.0), None).xy == (1.0, 1.0)  # none: the initial pose
 
 
-def test_without_a_track_there_is_no_gap_rule():
+def test_without_a_track_a_gap_probes_the_scan_and_the_last_fix_weighs_it_at_the_top_speed():
+    # the localizer's YAML defaults (no prior_topic): the first fix after a gap was seeded and judged
+    # as if fixes flowed, no alias probe, and the bridge's after-gap reset forced it on PX4 (V1 item 6)
     motion = MotionPrior()
-    policy = SeedPolicy(motion, 0.5, with_track=False)
+    policy = SeedPolicy(motion, 0.0, with_track=False)
     motion.update(0.0, 3.0, 4.0)
-    assert policy.seed(9.0, (0.0, 0.0), None).xy == (3.0, 4.0)
+    assert not policy.seed(GAP_S - 0.1, (0.0, 0.0), None).after_gap
+    seed = policy.seed(9.0, (0.0, 0.0), None)
+    assert seed.xy == (3.0, 4.0) and seed.after_gap
+    assert seed.sigma_m == pytest.approx(DRIFT_SIGMA_M + motion.max_speed_m_s * 9.0)
+
+
+def test_with_the_estimate_seeding_every_scan_a_gap_weighs_the_aliases_by_it():
+    motion = MotionPrior()
+    policy = SeedPolicy(motion, 0.0, with_track=True)
+    motion.update(0.0, 3.0, 4.0)
+    seed = policy.seed(2.0, (0.0, 0.0), (3.5, 4.0))
+    assert seed.from_autopilot and seed.after_gap and seed.sigma_m == pytest.approx(DRIFT_SIGMA_M + DRIFT_M_S * 2.0)

@@ -14,6 +14,7 @@ radar_localizer:
     prior_topic: ""          # "" = seed from the last fix; vehicle_pose = from the autopilot's estimate at the scan's stamp
     prior_history_s: 2.0     # autopilot estimates kept for scans that waited in the queue
     prior_after_gap_s: 0.0   # with prior_topic: 0 = its estimate seeds every scan; > 0 = only a scan this long after the last fix
+                             # a gap (this, or 0.5 s) probes its first fix for aliases, with or without prior_topic: weighed by the estimate, else by the last fix at max_speed_m_s (an alias it cannot rule out: not published)
     altitude_m: 0.8          # z of the published pose (the field is planar)
     max_attitude_skew_s: 0.15 # use the attitude stamped nearest the scan; none this close: reject
     max_jump_m: 1.5          # reject fixes farther than this from the autopilot's estimate (radar only: + max_speed_m_s x elapsed from the last fix)

@@ -48,7 +48,7 @@ from skypilot_common.runner import run_node
 from skypilot_common.sources import SourceWatch, source_specs
 from skypilot_msgs.msg import CoverageMap
 
-from skypilot.errors import SkypilotError
+from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.grid import GridMap
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot.localization.aliases import resolve
@@ -320,13 +320,13 @@ class RadarLocalizerNode(Node):
             config = dataclasses.replace(self.config, alias_step_m=self.map_grid.resolution) \
                 if seed.after_gap and self.map_grid is not None else self.config
             fix, yaw = self._localize(scan, yaw, seed.xy, config)
-        except (ScanError, LocalizationError) as exc:
+            best = resolve(fix.position, fix.covariance, fix.aliases, seed.reference, seed.sigma_m)
+        except (ScanError, LocalizationError, RefusedInputError) as exc:
             self._reject(str(exc))
             return
         except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted; the node goes on
             self.faults.report(self, self.health, "scans", exc)
             return
-        best = resolve(fix.position, fix.covariance, fix.aliases, seed.reference, seed.sigma_m)
         x, y = best.position
         if seed.from_autopilot:
             off = math.hypot(x - seed.xy[0], y - seed.xy[1])

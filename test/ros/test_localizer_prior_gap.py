@@ -30,12 +30,15 @@ class Feed:
     """The map, the attitude, the autopilot's estimate (``estimate``) and scans of the truth (``truth``),
     all stamped now; ``fixes``: what the localizer published."""
 
-    def __init__(self, graph, sample_map, gap_s: float, start: tuple[float, float] = A, speed: float = 1.0) -> None:
+    def __init__(self, graph, sample_map, gap_s: float, start: tuple[float, float] = A, speed: float = 1.0,
+                 own_defaults: bool = False) -> None:
         self.grid = load_map(sample_map)
+        # own_defaults: the node as its YAML starts it (no prior_topic), only the start and speed given
+        tuned = [] if own_defaults else [Parameter("prior_topic", value="vehicle_pose"),
+                                         Parameter("prior_after_gap_s", value=gap_s)]
         self.localizer = RadarLocalizerNode(context=graph.context, parameter_overrides=[
             Parameter("initial_x", value=start[0]), Parameter("initial_y", value=start[1]),
-            Parameter("prior_topic", value="vehicle_pose"), Parameter("prior_after_gap_s", value=gap_s),
-            Parameter("max_speed_m_s", value=speed)])
+            *tuned, Parameter("max_speed_m_s", value=speed)])
         graph.add(self.localizer)
         self.node = graph.node(f"gap_feed_{int(gap_s * 10)}")
         self.node.create_publisher(OccupancyGrid, "/skypilot/map", LATCHED).publish(
@@ -144,3 +147,20 @@ def test_after_a_stall_with_no_estimate_at_all_an_aliased_scan_publishes_nothing
     feed.wait(graph, 1.5)
     assert all(math.dist(xy, truth) < 0.15 for xy in feed.after(seen)), feed.after(seen)
     assert feed.localizer.untrusted > untrusted  # the aliased fix was made, and held back
+
+
+def test_with_the_nodes_own_defaults_an_aliased_scan_after_a_stall_publishes_nothing(graph, sample_map):
+    # the YAML's prior_topic "" and prior_after_gap_s 0 (V1, session 19): the first fix after a gap was
+    # fitted as if fixes flowed, so s18 s7's scan locked one cell south at sigma 0.017 m and was
+    # published, and the bridge's after-gap reset would make PX4 take it. Now a gap probes the scan's
+    # aliases whatever seeds it, and the last fix, uncertain at the top speed, cannot pick one
+    last, truth = (19.2, 12.0), (19.2, 14.04)
+    feed = Feed(graph, sample_map, gap_s=0.0, start=last, speed=2.0, own_defaults=True)
+    assert feed.localizer.track is None and feed.localizer.prior_after_gap_s == 0.0
+    assert graph.wait_for(lambda: len(feed.fixes) >= 3, timeout_s=20.0, step=feed.step), "no fix"
+    _stall(graph, feed, 1.4, truth)
+    feed.scans_on, seen = True, len(feed.fixes)
+    untrusted = feed.localizer.untrusted
+    feed.wait(graph, 1.5)
+    assert all(math.dist(xy, truth) < 0.15 for xy in feed.after(seen)), feed.after(seen)
+    assert feed.localizer.untrusted > untrusted

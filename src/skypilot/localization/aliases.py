@@ -29,6 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from skypilot.errors import RefusedInputError
+
 ALIAS_INLIER_SLACK = 0.1    # an alias may hold this share fewer inliers than the fix (noise, dropouts)
 ALIAS_RMSE_FACTOR = 1.5     # ... and an rmse this many times the fix's
 ALIAS_RMSE_SLACK_M = 0.02   # ... or the fix's plus this (one range sigma): a fix at 0.01 m is not special
@@ -76,10 +78,22 @@ def resolve(position: tuple[float, float], covariance: np.ndarray, aliases: tupl
     normal error of ``sigma_m`` (the scan fits each as well, so the reference alone weighs them),
     and the mixture's covariance about it. Without aliases: the fix as it is."""
     cov = np.asarray(covariance, dtype=float)
+    if cov.shape != (2, 2) or not np.all(np.isfinite(cov)):
+        raise RefusedInputError(f"aliases.resolve: the covariance must be a finite 2 x 2 matrix, got {cov.tolist()}")
     if not aliases:
         return Resolved(position[0], position[1], cov, 1.0, False)
     cands = np.array([position, *aliases], dtype=float)
-    d2 = np.sum((cands - np.asarray(reference, dtype=float)) ** 2, axis=1)
+    ref = np.asarray(reference, dtype=float)
+    if cands.shape[1:] != (2,) or not np.all(np.isfinite(cands)) or ref.shape != (2,) or not np.all(np.isfinite(ref)):
+        raise RefusedInputError(f"aliases.resolve: the fix {position}, its aliases {aliases} and the reference "
+                                f"{reference} must be finite (x, y) positions")
+    if not (math.isfinite(sigma_m) and sigma_m >= 0.0):
+        raise RefusedInputError(f"aliases.resolve: the reference's sigma must be finite and >= 0 m, got {sigma_m}")
+    with np.errstate(over="ignore"):
+        d2 = np.sum((cands - ref) ** 2, axis=1)
+    if not np.all(np.isfinite(d2)):  # metres beyond float range: no field is that large
+        raise RefusedInputError(f"aliases.resolve: the reference {reference} is too far from the fix {position} "
+                                "to weigh anything")
     s2 = max(sigma_m, 1e-3) ** 2
     w = np.exp(-(d2 - d2.min()) / (2.0 * s2))
     w /= w.sum()

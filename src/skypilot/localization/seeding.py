@@ -20,6 +20,9 @@ fix seconds old:
   2.7 s gap (s18 s10) and 1.55 m in 3.6 s (s5): about 0.4 m/s at two sigma. Seeded from the last
   fix instead, the sigma grows at the top speed, so the scan's aliases carry equal weight and the
   fix's covariance says so.
+* **Without the autopilot's estimate** (no ``prior_topic``, or it seeds every scan) a gap is still a
+  gap: its first fix is probed for aliases, weighed by the estimate where there is one, else by the
+  last fix at the top speed (``GAP_S``).
 * **Judged against the last fix.** An estimate seeds only where the vehicle can have gone since the
   last fix, and the fix is judged against that fix at the top speed, not against the estimate.
   s17 s10: PX4's estimate went 20 m off at the landing, and every true fix was refused as far from it.
@@ -34,6 +37,11 @@ from skypilot.localization.motion import MotionPrior
 from skypilot.localization.scan_matcher import LocalizationError
 
 DRIFT_SIGMA_M = 0.2     # the autopilot's estimate at the start of a gap (PX4 on vision: p95 0.24-0.47 m)
+# a gap this long since the last fix is one whatever seeds the scans (``after_gap_s`` where set): the
+# first fix after it is probed for aliases. Without the autopilot's estimate (the node's own defaults,
+# prior_topic "") the last fix weighs them at the top speed, so an alias it cannot rule out makes the
+# fix untrusted rather than a lock the bridge's after-gap reset would force on PX4 (V1, session 19)
+GAP_S = 0.5
 DRIFT_M_S = 0.2         # its dead reckoning's sigma growth (s18: 1.15 m in 2.7 s, 1.55 m in 3.6 s at ~2 sigma)
 
 
@@ -64,14 +72,17 @@ class SeedPolicy:
         within the track's reach); ``prior``: the position in force before any fix. LocalizationError
         while, after a gap, the estimate of the scan's instant has not come yet."""
         m = self.motion
+        gap = m.known and m.since(t) > (self.after_gap_s if self.after_gap_s > 0 else GAP_S)
         if self.with_track and self.after_gap_s <= 0:
-            if estimate is not None:
-                return Seed(estimate, True, False, estimate, DRIFT_SIGMA_M)
-        elif self.with_track and m.known and m.since(t) > self.after_gap_s:
+            if estimate is not None:  # seeds every scan; after a gap it also weighs the scan's aliases
+                return Seed(estimate, True, gap, estimate, DRIFT_SIGMA_M + (DRIFT_M_S * m.since(t) if gap else 0.0))
+        elif self.with_track and gap:
             return self._after_gap(t, estimate)
         if not m.known:
             m.reset(*prior)
         at = m.predict(t)
+        if gap:  # nothing but the last fix to weigh the scan's aliases: uncertain at the top speed
+            return Seed(at, False, True, at, DRIFT_SIGMA_M + m.max_speed_m_s * m.since(t))
         return Seed(at, False, False, at, DRIFT_SIGMA_M)
 
     def _after_gap(self, t: float, estimate: tuple[float, float] | None) -> Seed:
