@@ -155,3 +155,35 @@ def test_an_id_whose_lock_file_cannot_be_opened_counts_as_held(monkeypatch, tmp_
     assert str(tmp_path) in line and "ROS_DOMAIN_ID" in line
     claim = domain.isolate(seed=3, environ={})
     assert claim.source == "shared" and "may meet another graph" in claim.describe("demo")
+
+
+# --- PX4 SITL's UDP ports (s19 s4: the demo in domain 48 took SIH's truth link) ---
+
+def test_domain_48s_discovery_reaches_sih_truth_link_and_no_claimable_domains_does():
+    # LOCALHOST discovery sends to participant ids 0-31's unicast ports, 7410 + 250 d + 2 i (measured:
+    # a participant's announcements reached ids 19, 20, 21 and 31's ports, not 32's or 40's)
+    assert 7410 + 250 * 48 + 2 * 20 == 19450 and 7410 + 250 * 48 == 19410  # SIH truth: PX4's port, sih_truth's
+    assert 48 in domain.PX4_DOMAINS and domain.px4_domain(48) and not domain.px4_domain(47)
+    px4 = set(domain.PX4_SITL_PORTS)
+    for d in range(domain.LOWEST, domain.HIGHEST + 1):
+        if d in domain.PX4_DOMAINS:
+            continue
+        probed = {7410 + 250 * d + k for k in range(0, 64)} | {7400 + 250 * d, 7401 + 250 * d}
+        assert not probed & px4, d
+
+
+@pytest.mark.parametrize("count", [1, 4])
+def test_no_claim_ever_falls_on_a_domain_of_px4s_ports(monkeypatch, count):
+    monkeypatch.setattr(domain, "_lock_block", lambda base, n: [])  # every block free
+    for seed in range(300):
+        base, free = domain.claim_free(count, seed=seed)
+        assert free and not any(map(domain.px4_domain, range(base, base + count))), (seed, base)
+
+
+def test_a_users_domain_on_px4s_ports_is_taken_with_a_warning():
+    env = {"ROS_DOMAIN_ID": "48"}
+    with logged("skypilot.domain") as messages:
+        claim = domain.isolate(environ=env)
+    assert claim.domain_id == 48 and claim.source == "ROS_DOMAIN_ID"
+    (line,) = messages
+    assert "PX4 SITL's UDP ports" in line and "19400-19649" in line

@@ -107,8 +107,11 @@ class SihTruthNode(Node):
         figures = {"poses": s.poses, "refused": s.refused, "other_messages": s.other,
                    "garbage": s.stats.rx_garbage, "bad_frames": s.stats.rx_bad_frames + s.stats.rx_truncated}
         if silent > self.silent_after_s:
+            # PX4's truth link streams to the first sender it heard on its own port (19450 + instance),
+            # for good: a stray datagram there (s19 s4: DDS discovery of domain 48) takes the truth
             self.health.set(WARN, f"no datagram on UDP {self.address[0]}:{self.address[1]} for {silent:.0f} s "
-                            "(is PX4 SIH running?)", **figures)
+                            "(is PX4 SIH running? PX4 streams its truth to whoever reached its truth port first)",
+                            **figures)
         elif s.refused and self.latest is None:
             self.health.set(WARN, f"truth refused: {s.last_refusal}", **figures)
         else:

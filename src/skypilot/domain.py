@@ -10,6 +10,14 @@ that domain (said so), e.g. to watch a demo from a second shell; the discovery r
 Ids 1-101 only: DDS's port of domain d is 7400 + 250 d, and past 101 the ports run into
 Linux's ephemeral range (32768 and up). Test runs claim blocks of ids (one per pytest-xdist
 worker); a demo or a replay claims one. The claim must come before ``rclpy.init``.
+
+Never a domain whose DDS ports (7400 + 250 d to 249 above it) hold a UDP port of PX4 SITL's
+(``PX4_SITL_PORTS``, instances 0-9): with LOCALHOST discovery each participant sends its announcement
+to 127.0.0.1 at the unicast port of participant ids 0-31 (7410 + 250 d + 2 i: measured here), and a
+PX4 UDP link streams to the first sender it hears from, for good (mavlink_receiver.cpp 3136-3151,
+"partner IP"). PX4 SIH, s19 s4: the demo's planner step ran in domain 48, whose participant 20's port
+is 19450, SIH's truth link; PX4 sent the truth to that participant from then on, the flight process's
+sih_truth (UDP 19410, also domain 48's participant 0) heard nothing, and the demo never armed.
 """
 
 from __future__ import annotations
@@ -27,6 +35,20 @@ from typing import IO
 from skypilot.errors import RefusedInputError
 
 LOWEST, HIGHEST = 1, 101
+DDS_PORT_BASE, DDS_DOMAIN_GAIN, DDS_PORTS_PER_DOMAIN = 7400, 250, 250
+# PX4 SITL's UDP ports for instances 0-9 (ROMFS px4-rc.mavlink): its links' own ports (a datagram to
+# one takes the link) and where they send (a participant bound there gets PX4's stream)
+PX4_SITL_PORTS = tuple(p + n for n in range(10) for p in (
+    18570, 14550, 14580, 14540, 14280, 14030, 13030, 13280, 19450, 19410))
+
+
+def px4_domain(domain_id: int) -> bool:
+    """Whether DDS domain ``domain_id``'s ports hold one of PX4 SITL's (48: 19410 and 19450, SIH's truth)."""
+    low = DDS_PORT_BASE + DDS_DOMAIN_GAIN * domain_id
+    return any(low <= p < low + DDS_PORTS_PER_DOMAIN for p in PX4_SITL_PORTS)
+
+
+PX4_DOMAINS = tuple(d for d in range(LOWEST, HIGHEST + 1) if px4_domain(d))
 _HELD: list[IO[bytes]] = []  # the claims of this process, held open while it lives
 
 
@@ -115,7 +137,10 @@ def claim_free(count: int = 1, seed: int | None = None) -> tuple[int, bool]:
     said in one logged warning (:func:`no_free_domain_line`). Never raises for the lock files."""
     if not 1 <= count <= HIGHEST - LOWEST + 1:
         raise RefusedInputError(f"count must be in [1, {HIGHEST - LOWEST + 1}], got {count}")
-    bases = list(range(LOWEST, HIGHEST - count + 2, count))
+    bases = [b for b in range(LOWEST, HIGHEST - count + 2, count) if not any(map(px4_domain, range(b, b + count)))]
+    if not bases:
+        raise RefusedInputError(f"no block of {count} ROS domain ids in {LOWEST}-{HIGHEST} misses PX4 SITL's ports "
+                                f"(domains {', '.join(map(str, PX4_DOMAINS))})")
     random.Random(os.getpid() if seed is None else seed).shuffle(bases)
     for base in bases:
         handles = _lock_block(base, count)
@@ -149,6 +174,11 @@ def isolate(count: int = 1, honour_env: bool = True, seed: int | None = None,
         if not given.isdigit() or int(given) > 232:
             raise RefusedInputError(f"ROS_DOMAIN_ID must be a number in [0, 232], got {given!r}")
         base, source = int(given), "ROS_DOMAIN_ID"
+        if px4_domain(base):
+            logging.getLogger(__name__).warning(
+                "ROS_DOMAIN_ID %d: its DDS ports (%d-%d) hold PX4 SITL's UDP ports; its discovery can take a PX4 "
+                "link (SIH's truth: domain 48)", base, DDS_PORT_BASE + DDS_DOMAIN_GAIN * base,
+                DDS_PORT_BASE + DDS_DOMAIN_GAIN * base + DDS_PORTS_PER_DOMAIN - 1)
     else:
         base, free = claim_free(count, seed)
         source = "claimed" if free else "shared"
