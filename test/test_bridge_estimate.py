@@ -53,7 +53,7 @@ def test_px4s_estimator_flags_before_and_after_a_horizontal_position():
 
 def test_settled_needs_a_still_estimate_over_the_whole_window():
     w = EstimateWatch(SettleConfig(window_s=2.0, tolerance_m=0.25))
-    assert w.valid() and not w.settled(now=0.0)  # no samples yet
+    assert not w.valid() and not w.settled(now=0.0)  # no samples, no ESTIMATOR_STATUS yet: unknown
     w.on_estimator_status(FLAGS_STARTING, now=0.0)
     assert not w.valid()
     w.on_estimator_status(FLAGS_AIDED, now=1.0)

@@ -5,6 +5,7 @@ take-off 1.3 m west, 0.27 m out of the field, correcting a move never made)."""
 from __future__ import annotations
 
 from skypilot.mavlink.estimate import EstimateWatch, SettleConfig
+from skypilot.sim.sim_estimator import FLAGS_AIDED
 
 
 def _feed(w: EstimateWatch, t0: float, t1: float, speed: float) -> None:
@@ -16,6 +17,7 @@ def _feed(w: EstimateWatch, t0: float, t1: float, speed: float) -> None:
 
 def test_a_still_position_with_a_reported_speed_is_not_settled_until_the_speed_drops():
     w = EstimateWatch(SettleConfig(window_s=2.0, tolerance_m=0.25, speed_m_s=0.3))
+    w.on_estimator_status(FLAGS_AIDED, now=0.0)  # aided from the start: the speed alone is judged
     _feed(w, 0.0, 3.0, 0.77)
     assert w.spread_m(now=3.0) < 0.25  # the position alone would pass (the old test)
     assert not w.settled(now=3.0)

@@ -87,6 +87,9 @@ def test_forged_autopilot_after_a_link_loss_is_refused_and_the_real_one_taken_ba
     forger = None
     try:
         assert bridge.wait_ready(5.0)
+        # the real autopilot's position known (its estimator has spoken: ESTIMATOR_STATUS, 1 Hz),
+        # so that the check below tells "ours" from "the forger's", not from unknown (NaN)
+        assert wait_until(lambda: bridge.position_enu() is not None, 3.0)
         real = bridge.link.autopilot_address
         sim.faults.link_cut = True  # the vehicle falls silent
         assert wait_until(lambda: not bridge.link.connected, 3.0)

@@ -94,6 +94,8 @@ def test_garbage_truncated_and_foreign_frames_ignored_and_counted(sim):
                           and stats.rx_bad_frames >= 1, 3.0), stats
         # the good stream keeps flowing and the foreign position never reached the state
         assert wait_until(lambda: stats.rx_messages > before_msgs + 20, 2.0)
+        # (the position is known once the sim's 1 Hz ESTIMATOR_STATUS has come: unknown before)
+        assert wait_until(lambda: bridge.position_enu() is not None, 3.0)
         st = bridge.status()
         assert st.connected and st.position_enu[0] < 50 and not st.armed
         assert st.flight_mode == "AUTO.LOITER"

@@ -255,6 +255,9 @@ def test_dense_waypoint_plan_flown_and_one_point_outside_rejects_it_whole():
         assert not jump.ok and "jump of 4.00 m" in jump.message
         assert sim.received["MISSION_COUNT"] == before and sim.snapshot()["mission"] == []
         # from cell (0, 0) PX4 would fly diagonally into cell (1, 1): refused, nothing uploaded
+        # (once the vehicle's cell is known: after the sim's first 1 Hz ESTIMATOR_STATUS; before
+        # it a plan is taken unanchored and checked at the start)
+        assert wait_until(lambda: bridge.position_enu() is not None, 3.0)
         diag = bridge.submit_points(pts)
         assert not diag.ok and "not at or next to the vehicle's cell (0, 0)" in diag.message
         assert sim.received["MISSION_COUNT"] == before

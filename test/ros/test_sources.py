@@ -273,7 +273,10 @@ def test_two_graphs_on_one_domain_each_report_the_other_and_neither_bridge_start
 def test_the_bridge_refuses_takeoff_while_another_node_of_its_drone_reports_a_conflict(graph, sample_map):
     """The bridge's own inputs are clean; the localizer's scan has a stray second source: the
     bridge reads that from /diagnostics and refuses, and takes off again once it is gone."""
-    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    # estimator settled (BOOTED): with the simulated PX4's 30 s start-up the bridge's configure
+    # (10 s) passed only on the second of an unaided position heard before PX4's first
+    # ESTIMATOR_STATUS, which the bridge no longer takes at its word (estimate.py)
+    sim = start_sim(max_speed_m_s=100.0, max_climb_m_s=50.0, **BOOTED)
     try:
         bridge = graph.add(MavlinkBridgeNode(context=graph.context, parameter_overrides=[
             Parameter("url", value=sim.url_for_client), Parameter("param_check", value="off")]))

@@ -8,8 +8,11 @@ still converges by 1-6 m over 5-8 s, and PX4 allows arming 2 s into that. A star
 or an offboard plan anchored, on such an estimate lands in the wrong cell or outside the field.
 
 ``EstimateWatch`` says the position is *valid* while disarmed once ESTIMATOR_STATUS reports a
-horizontal position (an autopilot that sends no ESTIMATOR_STATUS is taken at its word), and
-*settled* once it has been valid for ``window_s``, every disarmed position in the last
+horizontal position, and not before: until the estimator's first word the position is *unknown*,
+not taken at its word (PX4 streams LOCAL_POSITION_NED from boot and ESTIMATOR_STATUS at 1 Hz, so
+a bridge that connects mid-start-up hears up to a second of walking positions first; an autopilot
+that never sends ESTIMATOR_STATUS is never trusted on the ground and its start is refused with
+that reason). It is *settled* once it has been valid for ``window_s``, every disarmed position in the last
 ``window_s`` lies within ``tolerance_m`` of their mean and every velocity it reported there is
 under ``speed_m_s`` (``still_window``, the landing's test too): on PX4 SIH (s14 r3) the estimate said 0.5-0.8 m/s for the vehicle standing
 still while its position moved 0.15 m in 2 s, and at the take-off PX4 flew the vehicle 1.3 m
@@ -77,7 +80,9 @@ class EstimateWatch:
             self._still.add(time.monotonic() if now is None else now, north, east, speed_m_s)
 
     def valid(self) -> bool:
-        return not self.seen or self.aiding
+        """The disarmed position may be used: the estimator said it fuses a horizontal position
+        (not seen yet: unknown, so not valid)."""
+        return self.seen and self.aiding
 
     def spread_m(self, now: float | None = None) -> float:
         """Largest distance of a position of the last ``window_s`` from their mean; inf when
@@ -92,12 +97,14 @@ class EstimateWatch:
 
     def settled(self, now: float | None = None) -> bool:
         t = time.monotonic() if now is None else now
-        if self.seen and (not self.aiding or t - self.aiding_since < self.config.window_s):
+        if not self.valid() or t - self.aiding_since < self.config.window_s:
             return False
         return self.spread_m(t) <= self.config.tolerance_m and self.speed_m_s(t) < self.config.speed_m_s
 
     def describe(self) -> str:
-        if not self.valid():
+        if not self.seen:
+            return "no ESTIMATOR_STATUS from the autopilot yet (its position is unknown until its estimator reports one)"
+        if not self.aiding:
             return "no horizontal position fused yet (ESTIMATOR_STATUS)"
         spread = self.spread_m()
         if math.isinf(spread):
@@ -117,8 +124,10 @@ class EstimateWatch:
         while not self.settled():
             now = time.monotonic()
             if now >= deadline:
-                if self.valid() and math.isinf(self.spread_m(now)):
-                    # no evidence either way (a link just up, a wait of 0 s): not refused
+                if (self.valid() or not self.seen) and math.isinf(self.spread_m(now)):
+                    # no evidence either way (a link just up, a wait of 0 s: the terminal's one
+                    # arm, before PX4's 1 Hz ESTIMATOR_STATUS came round): not refused; the
+                    # position stays unknown (``valid``), so nothing is placed by it
                     log.warning("the position estimate could not be judged (%s); going on",
                                 self.describe())
                     return ""
