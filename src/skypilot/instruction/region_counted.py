@@ -7,6 +7,7 @@ from __future__ import annotations
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _EXTREME, _HORIZ, _VERT
 from skypilot.instruction.region_offsets import _OffsetForms
+from skypilot.instruction.region_thing_side import NEAR_THING, side_past_thing
 from skypilot.instruction.region_words import (
     _AXIS_WORDS,
     _BARE_RELATIVE,
@@ -19,6 +20,7 @@ from skypilot.instruction.region_words import (
 from skypilot.regions import Region, RegionError
 
 _SIDE_AFTER = ("from", "on", "at", "along", "of", "nearest", "closest", "in", "furthest", "farthest", "further", "farther")
+_SIDE_OR_THING = _SIDE_AFTER + NEAR_THING  # words after lines that may say their side ("... beside the east hedge")
 _MOST_SIDE = {"easterly": "east", "westerly": "west", "northerly": "north", "southerly": "south", "eastern": "east",
               "western": "west", "northern": "north", "southern": "south"}
 _PART_NOUNS = {"half", "halves", "quadrant", "quarter", "part", "portion", "section", "third", "area", "region", "zone"}
@@ -234,6 +236,9 @@ class _CountedForms(_OffsetForms):
         """A side said after lines ("... from the east", "... at the top (side)"): (side, next
         index), or ("", k) where none (or one of the other axis) is said."""
         t = self.tok
+        thing = side_past_thing(t, k, rows)  # "... closest to the river at the north"
+        if thing is not None:
+            return thing
         if t(k) not in _SIDE_AFTER:
             return "", k
         k2 = k + 1 + (t(k + 1) in ("the", "to"))
@@ -271,9 +276,10 @@ class _CountedForms(_OffsetForms):
         A line with a number of its own (", row 3") is a place of its own; lines of the other axis
         are refused."""
         t = self.tok
-        if t(k) != ",":
+        comma = t(k) == ","  # or none before a count: "the east edge 2 columns", "the w edge 3 cols"
+        if not comma and (k >= len(self.t) or _num(self.t[k]) is None or t(k + 1) not in _LINE_NOUNS):
             return None
-        j = k + 1
+        j = k + comma
         while t(j) in _APPOSED:
             j += 1
         n = _num(self.t[j]) if j < len(self.t) else None
@@ -281,7 +287,7 @@ class _CountedForms(_OffsetForms):
         while t(j) in _APPOSED:
             j += 1  # "the two outermost columns"
         noun = t(j)
-        if noun not in _LINE_NOUNS or j == k + 1 or (n is None and noun.endswith("s")) or (
+        if noun not in _LINE_NOUNS or j == k + comma or (n is None and noun.endswith("s")) or (
                 j + 1 < len(self.t) and _num(self.t[j + 1]) is not None) or t(j + 1) in ("deep", "wide", "thick"):
             return None  # ", two columns deep": the edge's depth, read as before
         if noun not in ("line", "lines") and noun.startswith("row") != (side in ("north", "south")):

@@ -16,7 +16,7 @@ from skypilot.instruction.lexicon import (
     _ROMAN,
     _VERT,
 )
-from skypilot.instruction.region_counted import _MOST_SIDE, _SIDE_AFTER, _CountedForms
+from skypilot.instruction.region_counted import _MOST_SIDE, _SIDE_OR_THING, _CountedForms
 from skypilot.instruction.region_words import (
     _BLOCK_NOUNS,
     _BOTH_EDGES,
@@ -139,7 +139,7 @@ class _SideForms(_CountedForms):
             return ordinal
         lead = _num(self.t[j]) if j < len(self.t) else None
         s2 = _VERT.get(t(j + 1)) or _HORIZ.get(t(j + 1)) or _EXTREME.get(t(j + 1))
-        if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in _SIDE_AFTER:
+        if lead is not None and t(j + 1) in ("rows", "columns", "cols", "row", "column") and t(j + 2) in _SIDE_OR_THING:
             # "the two columns on the west side", "the 3 rows at the top", "2 columns furthest east"
             said, k = self._side_after(j + 2, t(j + 1).startswith("row"))
             if said:
@@ -227,7 +227,7 @@ class _SideForms(_CountedForms):
 
     def _line_on_side(self, j: int) -> tuple[Region, int] | None:
         """"the column on the far left", "the row at the top": one line, its side said after it."""
-        if self.tok(j) not in ("row", "column", "col") or self.tok(j + 1) not in _SIDE_AFTER:
+        if self.tok(j) not in ("row", "column", "col") or self.tok(j + 1) not in _SIDE_OR_THING:
             return None
         said, k = self._side_after(j + 1, self.tok(j) == "row")
         if not said:

@@ -70,10 +70,13 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
             depth = self.depth(k + (self.tok(k) == ",")) or self._lines_count(k, edge)
             if depth is not None:
                 return R.edge_rows(edge, depth[0], self.w, self.h), depth[1]
-        unit = self.tok(k + 1)
-        if half and self.tok(k - 1) in ("side", "end", "edge") and (not unit.startswith(("row", "column")) or unit.startswith(
+        comma = self.tok(k) == ","
+        unit = self.tok(k + 1 + comma)
+        sided = self.tok(k - 1) in ("side", "end", "edge") or self.tok(i - 1) == "along"  # "along the bottom, 2 rows"
+        if half and sided and (not unit.startswith(("row", "column")) or unit.startswith(
                 "row") == (half in ("north", "south"))):
-            depth = self.depth(k)  # "the west side 2 columns deep"
+            # "the west side 2 columns deep", "on the west side, one column": how deep the side is, said after it
+            depth = self.depth(k + comma) or self._lines_count(k, half)
             if depth is not None:
                 return R.edge_rows(half, depth[0], self.w, self.h), depth[1]
         apposed = self.tok(k) in (",", ":", "-")
