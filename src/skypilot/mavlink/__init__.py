@@ -5,7 +5,8 @@ Modules: ``transport`` (UDP/serial URLs), ``codec`` (framing, counters, signing)
 matching and retries), ``px4`` (modes and MAVLink numbers), ``mission`` (upload/download/
 progress), ``offboard`` (setpoint stream), ``frames`` (cells/ENU/NED/lat-lon), ``safety``
 (geofence and plan checks), ``params`` (PX4 parameter check), ``bridge`` (all of it together:
-``bridge_types`` its config and status, ``bridge_plans`` plan acceptance and offboard flying,
+``bridge_types`` its config and status, ``bridge_plans`` plan acceptance, ``bridge_plan_start``
+starting a plan, ``bridge_offboard_walk`` offboard flying,
 ``bridge_state`` its state machine (the states, the allowed transitions, one place that changes
 state), ``bridge_settings`` what may change in flight: the speed limit, the map's geometry).
 """

@@ -18,10 +18,10 @@ Every action returns an ``Outcome`` (ok + a sentence saying what happened), whic
 turns into service responses and the CLI into exit codes.
 
 The code is split by responsibility: ``bridge_limits`` (the height source and the geofence), ``bridge_types`` (``Outcome``, ``BridgeConfig``,
-``VehicleStatus``, re-exported here), ``bridge_plans`` (plan acceptance and offboard flying,
-mixed into ``VehicleBridge``), ``bridge_state`` (the state machine: one ``BridgeState``, a table
-of allowed transitions, every change logged "state A -> B (reason)") and this module (link
-events, telemetry, status, commands).
+``VehicleStatus``, re-exported here), ``bridge_plans`` (plan acceptance; ``bridge_plan_start``
+its start, ``bridge_offboard_walk`` offboard flying; mixed into ``VehicleBridge``),
+``bridge_state`` (the state machine: one ``BridgeState``, a table of allowed transitions, every
+change logged "state A -> B (reason)") and this module (link events, telemetry, status, commands).
 """
 
 from __future__ import annotations
