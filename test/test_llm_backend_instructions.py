@@ -133,8 +133,9 @@ def test_server_faults_refuse_the_instruction_and_keep_the_old_one(srv):
 
 
 def test_reader_from_node_parameters(srv, tmp_path):
-    assert reader_from_parameters({}).mode == "rules"
-    rd = reader_from_parameters({"instruction_parser": "llm", "llm_base_url": srv.base_url, "llm_model": "reader",
+    assert reader_from_parameters({"instruction_parser": "rules"}).mode == "rules"
+    rd = reader_from_parameters({"instruction_parser": "llm", "llm_backend": "openai", "llm_base_url": srv.base_url,
+                                 "llm_model": "reader",
                                  "llm_extra_body": '{"chat_template_kwargs": {"enable_thinking": false}}',
                                  "llm_cache_dir": str(tmp_path / "cache")})
     rd(ODD, width=10, height=10)

@@ -25,9 +25,9 @@ planner:
     instruction: ""              # instruction in force at start (operators publish /skypilot/instruction)
     instruction_min_interval_s: 0.1 # a flood of instructions is coalesced: at most one parsed per interval, the latest wins
     background_planning: auto    # auto: slow planners (llm, mcts) plan on a worker thread, so inputs and /diagnostics keep flowing; on | off
-    instruction_parser: rules    # rules | llm | rules_then_llm (the model only when the rules leave words unread or fail); the model's JSON passes the same checks and hard limits
-    llm_backend: openai          # reader's backend: openai (GPT-4o, vLLM, llama-server, Ollama) | transformers (local directory)
-    llm_model: ""                # served model name (openai; "" = "default") or model directory (transformers)
+    instruction_parser: rules_then_llm # rules | llm | rules_then_llm (the best measured: the model reads only what the rules refuse softly, loaded at its first read); the model's reading passes the same checks and hard limits
+    llm_backend: local           # reader's backend: local (the built-in SmolLM2 reader; missing: the rules read, ERROR on /diagnostics) | openai (GPT-4o, vLLM, llama-server, Ollama) | transformers (local directory)
+    llm_model: ""                # served model name (openai; "" = "default"), model directory (transformers; local: "" = models/smollm2-135m-instruct)
     llm_base_url: http://127.0.0.1:8000/v1  # vLLM's default; llama-server :8080/v1, Ollama :11434/v1, OpenAI https://api.openai.com/v1
     llm_api_key_env: OPENAI_API_KEY  # environment variable holding the key (local servers need none)
     llm_timeout_s: 20.0          # per request; the instruction callback waits at most timeout x (retries + 1)

@@ -91,6 +91,19 @@ class ReadWorker:
                     self._cv.notify_all()
 
 
+def reads_on_worker(reading: ReadWorker | None, reader: object, grid: object, text: str) -> bool:
+    """Whether the planner node reads ``text`` on its ReadWorker: a model may read it (the
+    reader's ``rules_suffice`` is False, or the reader has none), or a read is queued or in
+    progress (instructions are adopted in the order they came). A text the rules alone decide
+    is read in the callback, as with the rule parser: milliseconds, and no model is loaded."""
+    if reading is None:
+        return False
+    suffice = getattr(reader, "rules_suffice", None)
+    if reading.busy or grid is None or not callable(suffice):
+        return True
+    return not suffice(text, grid.width, grid.height)  # type: ignore[attr-defined]
+
+
 def wait_for(fut: Future[T], stopping: Callable[[], bool], poll_s: float = 0.05) -> T:
     """``fut.result()``, but giving up (CancelledError) as soon as ``stopping()``: a service
     callback waiting on a read must not hold the executor when the node shuts down."""

@@ -54,8 +54,15 @@ from skypilot.plan_runner import PlanOrder, PlanRunner
 from skypilot.session import PlanCode, PlanResult, SessionError, code_of, parse_mission, spec_document
 from skypilot.tracker import settled_cell
 from skypilot_planner import conversions
-from skypilot_planner.plan_worker import ReadWorker, wait_for, wait_for_plan
-from skypilot_planner.planner_params import PARAMETERS, PLAN_SHAPING, new_session, planner_params, plans_in_background
+from skypilot_planner.plan_worker import ReadWorker, reads_on_worker, wait_for, wait_for_plan
+from skypilot_planner.planner_params import (
+    PARAMETERS,
+    PLAN_SHAPING,
+    ReaderHealth,
+    new_session,
+    planner_params,
+    plans_in_background,
+)
 
 
 class PlannerNode(Node):
@@ -64,7 +71,9 @@ class PlannerNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("planner", **node_kwargs(kwargs))  # namespace "skypilot" unless given
         v = self._values = P.declare(self, PARAMETERS)  # ValueError naming a bad setting stops the node
-        self.session = new_session(v, self.get_logger().error)  # a bad setting stops the node, as above
+        # a bad setting stops the node, as above; a model that cannot load leaves the rules, an ERROR
+        self.reader_health = ReaderHealth(v["instruction_parser"], self.get_logger().error)
+        self.session = new_session(v, self.reader_health.unavailable)
         no_fly, reader = self.session.hard_no_fly, self.session.instruction_reader
         self.horizon = v["horizon"] or None
         self.replan_on_cell_change = v["replan_on_cell_change"]
@@ -75,6 +84,7 @@ class PlannerNode(Node):
         self.instruction_interval_s = v["instruction_min_interval_s"]
         self.frame_id = v["frame_id"]
         self.health = Health(self)
+        self.health.add_check(self.reader_health.check)
         self.last_plan_msg: PathPlan | None = None  # the last plan published (the service answers with it)
         self.faults = FaultCounter()  # exceptions outside the error family: logged with tracebacks, counted
         self.runner = PlanRunner(self.session, self._publish_result, self._plan_fault,
@@ -188,16 +198,20 @@ class PlannerNode(Node):
         if text is None:
             return
         self._last_instruction_s = time.monotonic()
-        if self.reading is not None:
-            self._read_later(self.reading, text, replan=True)
-            return
         try:
+            if self._on_worker(text):
+                self._read_later(text, replan=True)
+                return
             if self.adopt_instruction(text) is None:
                 self.replan("new instruction")
         except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, node keeps running
             self._fault(exc, "instructions")
 
     # -- reading on the worker (a model reader) ---------------------------------------------
+    def _on_worker(self, text: str) -> bool:
+        """Under the lock: whether ``text`` is read on the ReadWorker (a model may read it)."""
+        return reads_on_worker(self.reading, self.session.instruction_reader, self.session.grid, text)
+
     def _read(self, text: str) -> tuple[Any, Any]:
         """The read itself, on the ReadWorker: the map snapshot is taken under the lock, the
         model reads without it. Returns (spec, the grid it was read for)."""
@@ -207,8 +221,9 @@ class PlannerNode(Node):
             raise SessionError("no map yet: an instruction names places on the map")
         return parse_mission(text, grid, hard, reader), grid
 
-    def _read_later(self, reading: ReadWorker, text: str, replan: bool) -> None:
-        fut = reading.submit(text, coalesce=True)
+    def _read_later(self, text: str, replan: bool) -> None:
+        assert self.reading is not None  # _on_worker: only with a reader thread
+        fut = self.reading.submit(text, coalesce=True)
         fut.add_done_callback(lambda f: self._adopt_read(text, f, replan))
 
     def _adopt_read(self, text: str, fut: Any, replan: bool) -> None:
@@ -274,8 +289,8 @@ class PlannerNode(Node):
                 raise
             if self._initial_instruction:
                 text, self._initial_instruction = self._initial_instruction, ""
-                if self.reading is not None:
-                    self._read_later(self.reading, text, replan=False)
+                if self._on_worker(text):
+                    self._read_later(text, replan=False)
                 else:
                     self.adopt_instruction(text)
             if msg.has_current_cell:
@@ -405,7 +420,9 @@ class PlannerNode(Node):
     def _request_instruction(self, text: str, adopt: bool) -> tuple[str | None, Any]:
         """A plan request's instruction, read (on the ReadWorker with a model reader) and
         adopted, or for a query returned as (text, spec, JSON). Returns (why refused, reading)."""
-        if self.reading is not None:
+        with self._lock:
+            on_worker = self._on_worker(text)
+        if on_worker and self.reading is not None:
             try:
                 spec, grid = wait_for(self.reading.submit(text), self._stopping.is_set)
             except CancelledError:
@@ -421,7 +438,7 @@ class PlannerNode(Node):
                 if grid is None:
                     return "no map yet: an instruction names places on the map", None
                 try:
-                    spec = parse_mission(text, grid, self.session.hard_no_fly)
+                    spec = parse_mission(text, grid, self.session.hard_no_fly, self.session.instruction_reader)
                 except SkypilotError as exc:
                     return str(exc), None
         if not adopt:

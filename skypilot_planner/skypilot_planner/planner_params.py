@@ -9,6 +9,7 @@ from collections.abc import Callable
 from typing import Any
 
 from skypilot_common import parameters as P
+from skypilot_common.diagnostics import ERROR
 from skypilot_common.sources import source_specs
 
 from skypilot.errors import RefusedInputError, UnavailableError
@@ -21,11 +22,13 @@ from skypilot.validation import WEIGHT_RANGES, check_cell
 
 SLOW_PLANNERS = frozenset({"llm", "mcts"})  # background_planning "auto" puts these on the worker
 READER_HELP = {  # the instruction reader's parameters (defaults and checks: skypilot.instruction.reader_factory)
-    "instruction_parser": "rules, llm, or rules_then_llm (the model only when the rules leave words unread or "
-                          "fail); the model's reading passes the same checks and hard limits",
+    "instruction_parser": "rules, llm, or rules_then_llm (default, the best measured: the built-in model reads "
+                          "only what the rules refuse softly); the model's reading passes the same checks and "
+                          "hard limits",
     "llm_backend": "the reader's backend: local (the built-in SmolLM2 reader, docs/instruction_reader.md), openai (GPT-4o, "
                    "vLLM, llama-server, Ollama) or transformers (a local directory)",
-    "llm_model": "served model name (openai; empty = default) or model directory (transformers)",
+    "llm_model": "served model name (openai; empty = default) or model directory (transformers; local: empty = "
+                 "models/smollm2-135m-instruct)",
     "llm_base_url": "the OpenAI-compatible server (vLLM's default; llama-server :8080/v1, Ollama :11434/v1)",
     "llm_api_key_env": "environment variable holding the key (local servers need none)",
     "llm_timeout_s": "per request; the instruction callback waits at most timeout x (retries + 1)",
@@ -126,7 +129,10 @@ def plans_in_background(mode: str, planner: str) -> bool:
 def instruction_reader(values: dict[str, Any], say_error: Callable[[str], object]) -> InstructionReader | None:
     """The LLM instruction reader from the node's values, or None (the rule parser). A bad mode
     or parameter stops the node at start (RefusedInputError); a backend that cannot be built (a
-    missing model directory) leaves the node on the rule parser, said loudly (``say_error``)."""
+    missing or corrupt model) leaves the node on the rule parser, said loudly (``say_error``,
+    and ReaderHealth on /diagnostics). Not a stop: the rules are the reading rules_then_llm
+    keeps, the model only reads what they refuse softly, so without it those stay refused,
+    which flies nothing (docs/instruction_reader.md, session 20)."""
     try:
         reader = reader_from_parameters({k: values[k] for k in READER_PARAMETERS})
     except UnavailableError as exc:  # LLMError, ReaderModelError: the server or the local model is missing
@@ -134,6 +140,25 @@ def instruction_reader(values: dict[str, Any], say_error: Callable[[str], object
                   "reading instructions with the rule parser")
         return None
     return None if reader.mode == "rules" else reader
+
+
+class ReaderHealth:
+    """The reader in use, on /diagnostics (``instruction_reader``, a Health check): the
+    configured mode, or ERROR with the reason while a model reader that could not be built
+    leaves the rules reading (until the node restarts with the model)."""
+
+    def __init__(self, mode: str, log_error: Callable[[str], object]) -> None:
+        self.mode, self.fault = mode, ""
+        self._log_error = log_error
+
+    def unavailable(self, message: str) -> None:
+        self.fault = message
+        self._log_error(message)
+
+    def check(self) -> tuple[bytes | None, str, dict[str, object]]:
+        if self.fault:
+            return ERROR, self.fault, {"instruction_reader": "rules (fallback)"}
+        return None, "", {"instruction_reader": self.mode}
 
 
 def new_session(values: dict[str, Any], say_error: Callable[[str], object]) -> PlanningSession:

@@ -45,7 +45,8 @@ def start(graph, sample_map, extra):
 
 def test_node_asks_the_model_only_for_what_the_rules_cannot_read(graph, sample_map, server):
     planner, client = start(graph, sample_map, [
-        Parameter("instruction_parser", value="rules_then_llm"), Parameter("llm_base_url", value=server.base_url),
+        Parameter("instruction_parser", value="rules_then_llm"), Parameter("llm_backend", value="openai"),
+        Parameter("llm_base_url", value=server.base_url),
         Parameter("llm_model", value="reader"), Parameter("llm_retries", value=0)])
     ok = graph.call(client, PlanPath.Request(instruction="cover the bottom half"))
     assert ok.success, ok.message

@@ -12,8 +12,9 @@ import sys
 from skypilot.errors import RefusedInputError
 from skypilot.instruction import InstructionError, parse_instruction
 from skypilot.instruction.echo import said_back
-from skypilot.instruction.llm_parser import DEFAULT_READER, PARSER_MODES
+from skypilot.instruction.llm_parser import DEFAULT_READER, PARSER_MODES, InstructionReader
 from skypilot.instruction.reader_factory import make_instruction_reader
+from skypilot.llm.reader_model import ReaderModelError
 from skypilot.mission import DEFAULT_FOCUS_FACTOR, MAX_FOCUS_FACTOR
 from skypilot.mission_limits import merge_with_hard_limits
 from skypilot.validation import SizeLimits, check_int, check_map_size
@@ -48,10 +49,24 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                        help=f"sub-cells per cell side for 'carefully' (default {DEFAULT_FOCUS_FACTOR})")
     parse.add_argument("--no-fly", default="", metavar="CELLS",
                        help="configured hard no-fly cells 'x,y;x,y' (never lifted by the text)")
-    parse.add_argument("--reader", choices=PARSER_MODES, default=DEFAULT_READER,
+    parse.add_argument("--reader", choices=PARSER_MODES, default=None,
                        help=f"who reads: the rules, the local model (llm), or the model when the rules need it "
-                            f"(default {DEFAULT_READER}, the best measured: docs/instruction_reader.md)")
+                            f"(default {DEFAULT_READER}, the best measured: docs/instruction_reader.md; without "
+                            "the model, `make reader-base`, the default reads with the rules and says so)")
     parse.set_defaults(func=_parse)
+
+
+def _reader(asked: str | None) -> InstructionReader:
+    """The reader asked for; by default DEFAULT_READER, or the rules (said on stderr) where its
+    model is missing, as the planner node does. An explicit --reader whose model is missing is
+    the one-line error naming the make target (exit 2)."""
+    try:
+        return make_instruction_reader(asked or DEFAULT_READER, "local")
+    except ReaderModelError as exc:
+        if asked:
+            raise
+        print(f"warning: reader {DEFAULT_READER} unavailable ({exc}); read by the rules alone", file=sys.stderr)
+        return make_instruction_reader("rules")
 
 
 def _parse(args: argparse.Namespace) -> int:
@@ -61,11 +76,11 @@ def _parse(args: argparse.Namespace) -> int:
     text: str | bytes = args.text
     if text == "-":
         text = sys.stdin.buffer.read(64 * 1024)
-    if args.strict and args.reader == "rules":  # the rules' own strict refusal, then the reader's guard below
+    if args.strict and (args.reader or DEFAULT_READER) == "rules":  # the rules' own strict refusal, then the reader's guard below
         parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=True)
     # every reader, the rules included, through InstructionReader: the node's path, with the same
     # prohibition guard (check_prohibition), so the CLI never prints a reading the node would refuse
-    reader = make_instruction_reader(args.reader, "local")
+    reader = _reader(args.reader)
     reader.focus_factor = args.focus_factor
     spec = reader(text, args.width, args.height)
     if args.strict and spec.unparsed:

@@ -302,6 +302,15 @@ FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|n['\u2019]t\b|\
                      r"|\bnor\b|\bban\w*|\bbar\b", re.IGNORECASE)
 
 
+# The soft refusals the built-in model reads: the rules' "which row / column / quadrant / corner?"
+# (a region word whose number or side they could not read), by refusal reason on the fix split (dev,
+# heldout .. heldout18: docs/instruction_reader.md, session 20 (D1)): there the model read 5 of 13
+# exactly (+4 over the rules, 1 missed refusal); on every other soft reason it gained nothing or lost:
+# a place off the field 0 of 40 and 5 read that had to be refused, "could not understand" -1 and 4,
+# a place with unread words and no action +1 for 10 wrong readings, "avoid what?" 0 for 4 wrong.
+MODEL_REFUSALS = re.compile(r"^(?:which |how wide )")
+
+
 def model_reasons(text: str, spec: MissionSpec | None) -> list[str]:
     """Why the model should read ``text`` after the rules read it as ``spec`` (None: refused):
     the rules refused it or left words unread. A hazard the rules read whole is not a reason:
@@ -338,9 +347,10 @@ def reconcile(base: MissionSpec, other: MissionSpec, names: tuple[str, str] = ("
 
 # --- wired to the backends and to the planner ---------------------------------------------------
 PARSER_MODES = ("rules", "llm", "rules_then_llm")
-# The CLI's and the planner node's reader, chosen by `skypilot bench instructions --reader`
-# on the held-out set (bench/results/instruction-reading/).
-DEFAULT_READER = "rules"
+# The CLI's and the planner node's reader, chosen by `skypilot bench instructions --reader` on the
+# unseen sets: rules_then_llm read as many or more than the rules on all four of sessions 18-19
+# (heldout17-20: 130 / 116 / 124 / 126 of 150 against 130 / 115 / 122 / 121), 0 safety errors.
+DEFAULT_READER = "rules_then_llm"
 # Reading an instruction is not creative: greedy, with room for a dozen directives.
 READ_PARAMS = GenerationParams(max_new_tokens=512, temperature=0.0, top_p=1.0, top_k=0, seed=0)
 
@@ -387,6 +397,9 @@ class InstructionReader:
     # built-in 135M reader: on heldout15 it turned 16 of the rules' exact readings into misses there
     # (docs/instruction_reader.md, session 18); it then reads only what the rules refused softly.
     model_on_unread: bool = True
+    # the soft refusals the model reads (their message); None = every one (a server's model). The
+    # built-in reader: MODEL_REFUSALS (measured)
+    model_refusals: re.Pattern[str] | None = None
     last_source: str = field(default="", init=False)
     llm_calls: int = field(default=0, init=False)
 
@@ -412,17 +425,19 @@ class InstructionReader:
             spec = self._rules_first(text, width, height)
         return check_prohibition(spec.text, spec)
 
-    def _rules_first(self, text: str | bytes, width: int, height: int) -> MissionSpec:
-        rules: MissionSpec | None = None
+    def _rules_stage(self, text: str | bytes, width: int, height: int) -> tuple[MissionSpec | None, str, list[str]]:
+        """The rules' reading, or (None) their refusal that the model may reconsider, and why the
+        model reads too ([]: it is not asked). A refusal never shown to a model is raised."""
         try:
-            rules = parse_instruction(text, width, height, focus_factor=self.focus_factor)
+            return self._rules_read(text, width, height)
         except (UnsafeInstructionError, ContradictionError, NotUnderstoodError, UnreadShapeError):
             # injection, contradiction, gibberish, a forbidden place whose extent was not read:
             # refused, not handed to a model to reconsider
             raise
         except InstructionError as rule_exc:
-            if self.mode == "rules":
-                raise
+            only = self.model_refusals
+            if self.mode == "rules" or only is not None and not only.search(str(rule_exc)):
+                raise  # a refusal the model is not asked about: the rules' own message
             try:
                 forbids = FORBIDS.search(prohibitions_respelled(sanitize(text)))  # "avoiid" forbids too
             except InstructionError:
@@ -432,12 +447,31 @@ class InstructionReader:
                 # y = 5, never fly there" as y > 5 (dev set), which flies over row 5
                 raise InstructionError(f"{rule_exc} ('{forbids.group(0)}' forbids a place the rules could not "
                                        "read; it is not left to the model alone)") from None
+            return None, str(rule_exc), ["the rules refused it"]
+
+    def _rules_read(self, text: str | bytes, width: int, height: int) -> tuple[MissionSpec | None, str, list[str]]:
+        rules = parse_instruction(text, width, height, focus_factor=self.focus_factor)
+        return rules, "", [] if self.mode == "rules" or not self.model_on_unread else model_reasons(rules.text, rules)
+
+    def rules_suffice(self, text: str | bytes, width: int, height: int) -> bool:
+        """Whether the rules alone decide ``text``: their reading with no reason to ask the model,
+        or a refusal never shown to one. One rule parse (milliseconds): the planner node reads such
+        a text in its callback and sends only the rest to its reader thread."""
+        if self.mode == "llm":
+            return False
+        try:
+            return not self._rules_stage(text, width, height)[2]
+        except Exception:  # noqa: BLE001 - refused by the rules alone; the read itself reports why
+            return True
+
+    def _rules_first(self, text: str | bytes, width: int, height: int) -> MissionSpec:
+        rules, refusal, why = self._rules_stage(text, width, height)
+        if rules is None:
             try:
                 return self._llm(text, width, height)
             except InstructionError as llm_exc:
-                raise InstructionError(f"{rule_exc} (the LLM could not read it either: {llm_exc})") from None
+                raise InstructionError(f"{refusal} (the LLM could not read it either: {llm_exc})") from None
         self.last_source = "rules"
-        why = [] if self.mode == "rules" or not self.model_on_unread else model_reasons(rules.text, rules)
         if not why:
             return rules
         try:
@@ -452,6 +486,6 @@ class InstructionReader:
         return replace(merged, notes=(*merged.notes, f"read by the model too: {'; '.join(why)}"))
 
 
-__all__ = ["DEFAULT_READER", "PARSER_MODES", "PROHIBITION", "SCHEMA", "Complete", "InstructionReader",
+__all__ = ["DEFAULT_READER", "MODEL_REFUSALS", "PARSER_MODES", "PROHIBITION", "SCHEMA", "Complete", "InstructionReader",
            "build_prompt", "check_prohibition", "complete_from_backend", "extract_json",
            "model_reasons", "parse_with_llm", "parse_with_reader", "reconcile", "region_from_json", "spec_from_json"]

@@ -144,10 +144,47 @@ def load_reader(base_dir: str | Path = BASE_DIR, adapter_dir: str | Path | None 
         return _CACHE[key]
 
 
-def _load(base_dir: Path, adapter_dir: Path | None) -> ConstrainedReader:
+def check_reader_files(base_dir: Path, adapter_dir: Path | None) -> None:
+    """The base model's weights (their recorded hash) and the adapter are there: a one-line
+    ReaderModelError naming the make target otherwise. Cheap once the weights are stamped."""
     check_model_dir(base_dir)
     if adapter_dir is not None and not (adapter_dir / "adapter_config.json").is_file():
         raise ReaderModelError(f"reader adapter not found at {adapter_dir}; run `make reader-model`")
+
+
+class LazyReader:
+    """The built-in reader, its files checked now and the model loaded on the first read
+    (:func:`load_reader`, cached per process). The load is seconds of CPU and 0.6-1 GB of memory
+    (docs/instruction_reader.md, session 20), and in ``rules_then_llm`` most instructions never
+    reach the model: a node or a CLI that is only ever given texts the rules read pays nothing.
+    ``cancel()`` during the load makes the read that waits for it stop before it starts."""
+
+    def __init__(self, base_dir: str | Path = BASE_DIR, adapter_dir: str | Path | None = ADAPTER_DIR) -> None:
+        self.base_dir, self.adapter_dir = Path(base_dir), None if adapter_dir is None else Path(adapter_dir)
+        check_reader_files(self.base_dir, self.adapter_dir)  # a missing / corrupt model is said at start
+        self._reader: ConstrainedReader | None = None
+        self._cancelled = threading.Event()
+
+    @property
+    def loaded(self) -> bool:
+        return self._reader is not None
+
+    def __call__(self, text: str) -> str:
+        self._cancelled.clear()
+        if self._reader is None:
+            self._reader = load_reader(self.base_dir, self.adapter_dir)
+        if self._cancelled.is_set():
+            raise ReaderCancelled("instruction read cancelled")
+        return self._reader(text)
+
+    def cancel(self) -> None:
+        self._cancelled.set()
+        if self._reader is not None:
+            self._reader.cancel()
+
+
+def _load(base_dir: Path, adapter_dir: Path | None) -> ConstrainedReader:
+    check_reader_files(base_dir, adapter_dir)
     import torch  # noqa: PLC0415
 
     tok = load_tokenizer(base_dir)
@@ -160,4 +197,4 @@ def _load(base_dir: Path, adapter_dir: Path | None) -> ConstrainedReader:
     return ConstrainedReader(model, tok)
 
 
-__all__ = ["ADAPTER_DIR", "ConstrainedReader", "ReaderCancelled", "load_reader"]
+__all__ = ["ADAPTER_DIR", "ConstrainedReader", "LazyReader", "ReaderCancelled", "check_reader_files", "load_reader"]

@@ -12,12 +12,19 @@ from dataclasses import replace
 from typing import Any
 
 from skypilot.instruction import InstructionError
-from skypilot.instruction.llm_parser import PARSER_MODES, READ_PARAMS, InstructionReader, complete_from_backend
+from skypilot.instruction.llm_parser import (
+    DEFAULT_READER,
+    MODEL_REFUSALS,
+    PARSER_MODES,
+    READ_PARAMS,
+    InstructionReader,
+    complete_from_backend,
+)
 from skypilot.llm import make_backend
 from skypilot.llm.reader_model import BASE_DIR
 
 
-def make_instruction_reader(mode: str = "rules", backend: str = "openai", *, cache_dir: str | None = None,
+def make_instruction_reader(mode: str = DEFAULT_READER, backend: str = "local", *, cache_dir: str | None = None,
                             max_tokens: int = 512, **backend_params: Any) -> InstructionReader:
     """An :class:`InstructionReader` from flat parameters (the planner node's): ``mode``, the
     backend's name and its parameters (``make_backend``'s). ``rules`` builds no backend."""
@@ -26,20 +33,24 @@ def make_instruction_reader(mode: str = "rules", backend: str = "openai", *, cac
     if mode == "rules":
         return InstructionReader("rules")
     if backend == "local":
-        from skypilot.instruction.reader import ADAPTER_DIR, load_reader  # noqa: PLC0415  (torch: only when asked)
+        from skypilot.instruction.reader import ADAPTER_DIR, LazyReader  # noqa: PLC0415
 
         base = backend_params.get("model_dir") or BASE_DIR
         adapter = backend_params.get("adapter_dir", ADAPTER_DIR)
-        # the built-in reader reads only what the rules refused softly (model_on_unread: measured)
-        return InstructionReader(mode, local=load_reader(base, adapter), model_on_unread=False)
+        # the files are checked now (a missing model: ReaderModelError naming `make reader-base`), the
+        # model loaded at its first read (torch then); it reads only the rules' "which row?" refusals
+        # (model_on_unread, model_refusals: measured, docs/instruction_reader.md)
+        return InstructionReader(mode, local=LazyReader(base, adapter), model_on_unread=False,
+                                 model_refusals=MODEL_REFUSALS)
     llm = make_backend(backend, cache_dir=cache_dir or None, **backend_params)
     return InstructionReader(mode, complete_from_backend(llm, replace(READ_PARAMS, max_new_tokens=int(max_tokens))))
 
 
 # The planner node's parameters for the reader, with their defaults (planner.yaml documents them).
 READER_PARAMETERS: dict[str, Any] = {
-    "instruction_parser": "rules",  # rules | llm | rules_then_llm
-    "llm_backend": "openai",  # local (the built-in SmolLM2 reader) | openai (GPT-4o, vLLM, llama-server, Ollama) | transformers
+    # rules_then_llm with the built-in model: the best measured (llm_parser.DEFAULT_READER)
+    "instruction_parser": "rules_then_llm",  # rules | llm | rules_then_llm
+    "llm_backend": "local",  # local (the built-in SmolLM2 reader) | openai (GPT-4o, vLLM, llama-server, Ollama) | transformers
     "llm_model": "",  # served model name (openai) or model directory (transformers)
     "llm_base_url": "http://127.0.0.1:8000/v1",
     "llm_api_key_env": "OPENAI_API_KEY",  # the variable holding the key; local servers need none
