@@ -4,10 +4,12 @@ through the real CLI entry point: outcomes printed with PX4's own reason on refu
 from __future__ import annotations
 
 import json
+import time
+
+import pytest
+from test_mavlink_support import BOOTED, EXACT_HEIGHT, RANGE_HEIGHT, lawnmower, start_sim, wait_until
 
 from skypilot.cli import main
-
-from test_mavlink_support import BOOTED, EXACT_HEIGHT, RANGE_HEIGHT, lawnmower, start_sim, wait_until
 
 ORIGIN = "47.397742,8.545594"
 
@@ -57,6 +59,27 @@ def test_takeoff_hold_land_from_the_terminal(capsys):
         out = capsys.readouterr().out
         assert "land: ACCEPTED" in out
         assert wait_until(lambda: not sim.snapshot()["armed"], 15.0)  # landed, disarmed
+    finally:
+        sim.stop()
+
+
+@pytest.mark.parametrize("link_mode", ["offboard", "mission"])
+def test_a_takeoff_from_the_terminal_is_left_in_px4s_own_hold_at_its_altitude(capsys, link_mode):
+    """The take-off climbs in OFFBOARD (either link mode), whose setpoints stream only while the
+    command runs: it exited at once and PX4 took their end for an offboard loss (here
+    COM_OBL_RC_ACT 4: land). Now the command waits for the altitude and hands PX4 AUTO.LOITER,
+    which PX4 keeps without any stream: still there, armed, no failsafe, well after the exit."""
+    sim = start_sim(**BOOTED, **EXACT_HEIGHT, time_scale=4.0, max_climb_m_s=10.0,
+                    params={"COM_OBL_RC_ACT": 4})
+    try:
+        rc = _run(sim, "takeoff", "--altitude", "3.0", "--link-mode", link_mode)
+        out = capsys.readouterr().out
+        assert rc == 0, out
+        time.sleep(sim.param("COM_OF_LOSS_T") + 1.5)  # past PX4's offboard-loss timeout
+        snap = sim.snapshot()
+        assert snap["mode"] == "AUTO.LOITER" and snap["armed"] and not snap["failsafe"], (snap, out)
+        assert snap["pos_ned"][2] < -2.7, snap["pos_ned"]
+        assert "PX4 holds there on its own" in out, out
     finally:
         sim.stop()
 

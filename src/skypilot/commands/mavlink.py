@@ -7,7 +7,8 @@
 * ``skypilot mavlink arm | takeoff | start | hold | land --url URL``: one command for a person at
   a terminal; the outcome is printed with PX4's own reason on refusal (its texts and events,
   docs/bridge_px4_texts.md). ``arm`` and ``takeoff`` go through the bridge's checks (offboard
-  with ``--link-mode offboard``: setpoints stream first); ``start`` flies the mission already on
+  with ``--link-mode offboard``: setpoints stream first; ``takeoff`` climbs in OFFBOARD and hands
+  PX4 its own hold, AUTO.LOITER, at the altitude); ``start`` flies the mission already on
   the vehicle (AUTO.MISSION, armed if needed); ``hold`` / ``land`` hand PX4 its own mode.
 * ``skypilot mavlink setup-signing --key FILE [--new]``: give the autopilot this MAVLink 2
   signing key (SETUP_SIGNING over the still unsigned link; ``--new`` writes a fresh key file
@@ -29,7 +30,7 @@ import time
 from pathlib import Path
 
 from skypilot.errors import RefusedInputError
-from skypilot.mavlink.bridge import BridgeConfig, VehicleBridge
+from skypilot.mavlink.bridge import BridgeConfig, Outcome, VehicleBridge
 from skypilot.mavlink.frames import parse_latlon
 from skypilot.mavlink.link import LinkConfig
 from skypilot.mavlink.mission import MissionTimeouts
@@ -295,11 +296,6 @@ def _single(args: argparse.Namespace) -> int:
     if hasattr(args, "link_mode"):
         check_number("--arm-timeout", args.arm_timeout, 0.0, 3600.0)
         kw = {"link_mode": args.link_mode, "arm_timeout_s": args.arm_timeout}
-        if args.link_mode == "mission":
-            # a take-off in OFFBOARD (the bridge's mission-mode default) lasts only while this
-            # process streams setpoints: once the command exits PX4 fails safe and the vehicle
-            # lands/disarms. AUTO.TAKEOFF climbs and then holds in AUTO.LOITER on PX4's own.
-            kw["mission_takeoff"] = "auto"
     if args.mavlink_command == "takeoff":
         check_number("--altitude", args.altitude, 0.0, 120.0, lo_open=True)
     bridge = _ready_bridge(args, **kw)
@@ -307,12 +303,30 @@ def _single(args: argparse.Namespace) -> int:
         return 1
     try:
         action = {"arm": bridge.arm, "hold": bridge.hold, "land": bridge.land,
-                  "takeoff": lambda: bridge.takeoff(args.altitude)}[args.mavlink_command]
+                  "takeoff": lambda: _takeoff_and_hold(bridge, args.altitude)}[args.mavlink_command]
         out = action()
         print(out.message)
         return 0 if out.ok else 1
     finally:
         bridge.close()
+
+
+def _takeoff_and_hold(bridge: VehicleBridge, altitude_m: float, climb_timeout_s: float = 60.0) -> Outcome:
+    """Take off (in OFFBOARD, either link mode: PX4's AUTO.TAKEOFF let its height estimate run
+    away on SIH with GPS off, docs/px4_mission_mode.md session 19), then, at the altitude, hand
+    PX4 its own hold (AUTO.LOITER): the OFFBOARD setpoints last only while this process streams
+    them, and once the command exited PX4 took their end for an offboard loss and landed the
+    vehicle (f0eedec). A take-off that does not climb in ``climb_timeout_s`` is landed."""
+    out = bridge.takeoff(altitude_m)
+    if not out.ok:
+        return out
+    if not bridge.wait_climbed(climb_timeout_s):
+        landed = bridge.land()
+        return Outcome(False, f"{out.message}: not at {bridge.takeoff_altitude_m:.2f} m within "
+                              f"{climb_timeout_s:g} s; {landed.message}")
+    held = bridge.hold()
+    return Outcome(held.ok, f"{out.message}; at {bridge.takeoff_altitude_m:.2f} m: {held.message} "
+                            "(PX4 holds there on its own)")
 
 
 def _start_mission(args: argparse.Namespace) -> int:

@@ -203,13 +203,18 @@ class BridgePlanStart(BridgeOffboardWalk):
         reason = reanchor_check(self._plan_cells, cell)
         return None if reason is None else self._refuse_at_cell(cell, reason, hold=False)
 
-    def _climbed(self, since: int, timeout_s: float = 30.0) -> bool:
+    def wait_climbed(self, timeout_s: float = 30.0) -> bool:
+        """After ``takeoff``: True once every height the vehicle reports is within 0.3 m of the
+        take-off's altitude (``_climbed``), False at ``timeout_s``, a stop or a link loss."""
+        return self._climbed(self._stops, timeout_s, self.takeoff_altitude_m)
+
+    def _climbed(self, since: int, timeout_s: float = 30.0, altitude_m: float | None = None) -> bool:
         """After a take-off: every height the vehicle reports (the estimate, and the range
-        finder when heard) is within 0.3 m of the flight altitude, before ``timeout_s`` and
-        before any stop. On PX4 SIH the estimate once rose to 0.72 m while the range finder read
-        0.20 m; the mission started on the estimate then flew at 0.2 m."""
+        finder when heard) is within 0.3 m of ``altitude_m`` (default: the flight altitude),
+        before ``timeout_s`` and before any stop. On PX4 SIH the estimate once rose to 0.72 m
+        while the range finder read 0.20 m; the mission started on the estimate then flew at 0.2 m."""
         deadline = time.monotonic() + timeout_s
-        alt = self.flight_altitude()
+        alt = self.flight_altitude() if altitude_m is None else altitude_m
         while time.monotonic() < deadline and self._stops == since and self.link.connected:
             heights = [h for h in self.heights().values() if math.isfinite(h)]
             if self.position_enu() is not None and heights and min(heights) >= alt - 0.3:

@@ -22,6 +22,9 @@ log = logging.getLogger("skypilot.mavlink.bridge")
 
 
 class BridgeFlightStart:
+    # the height above home the last take-off climbs to (after ``_altitude_decision``); NaN before
+    takeoff_altitude_m: float = math.nan
+
     def arm(self) -> Outcome:
         with self._command_lock:
             return self._arm()
@@ -177,6 +180,7 @@ class BridgeFlightStart:
         if decision.message:
             log.warning("takeoff to %.2f m %s", altitude_m, decision.message)
         altitude_m = decision.altitude_m
+        self.takeoff_altitude_m = altitude_m
         if (bad := self._need_link()) is not None:
             return bad
         if (why := self.field_problem or self.field_pending):
