@@ -6,21 +6,35 @@ A correction is a pause, one or more correction words ("sorry", "I mean(t)", "sc
 prohibition, "Actually, skip row 2 as well" adds a task), then a place read whole to its clause's end, or numbers alone that take the line word of the place
 before ("columns 2 to 4 - wait, I mean 2 to 5"). The place said right before the pause is replaced by the new one,
 and the correction's words are read past (a note says so). Where no place stands right before the pause, or the new
-place does not read whole, nothing changes (the reader reads or refuses it as before)."""
+place does not read whole, nothing changes (the reader reads or refuses it as before).
+
+Session 20 (R1), the same class said more ways: more correction words ("on second thought", "that should be",
+"oops, typo", "wait, it's ..."); a strong one with no pause before it ("search column 2 no sorry column 7
+carefully"); a manner word after the new place ("..., I mean column 7 carefully"); and a correction that says its
+verb again ("Skip quadrant 1... correction, skip quadrant 2"): the whole clause before the pause, verb and place, is
+replaced by the new one (it was read as a second task beside the first). A correction that starts with a negation
+or an "also" is no correction of a place."""
 
 from __future__ import annotations
 
 from dataclasses import replace
 
+from skypilot.instruction.lexicon import VOCABULARY
 from skypilot.instruction.lexicon_marks import PAUSES
 from skypilot.instruction.phrase_names import _one_place
 from skypilot.instruction.tokens import Token
 
+_STRONG = ("no sorry", "sorry", "i mean", "i meant", "i mean to say", "scratch that", "correction", "no wait",
+           "my mistake", "my bad", "oops", "whoops", "on second thought", "on second thoughts", "i should have said")
 _MARKS = [tuple(p.split()) for p in (
-    "no sorry", "sorry", "i mean", "i meant", "i mean to say", "scratch that", "correction", "wait", "no wait",
-    "hang on", "no hang on", "my mistake", "my bad", "make that", "or rather", "rather", "actually no")]
+    *_STRONG, "wait", "hang on", "no hang on", "make that", "make it", "or rather", "rather", "actually no",
+    "second thoughts", "that should be", "it should be", "should be", "i said", "change that to", "typo")]
+_STRONG_MARKS = [tuple(p.split()) for p in _STRONG]  # a correction even with no pause before it
 _LINES = {"row", "rows", "column", "columns", "col", "cols", "x", "y"}
-_OPENERS = {"no", "actually", "oh", "um", "uh", "er", "hmm", "sorry"}  # said around a correction word, none alone
+# said around a correction word, none alone: "no", "oh", "wait, it's (6,1)"
+_OPENERS = {"no", "actually", "oh", "um", "uh", "er", "hmm", "sorry", "it's", "its", "it", "is", "that's", "please"}
+_MANNER_AFTER = {"carefully", "quickly", "fast", "slowly", "thoroughly", "instead", "please", "too", "then", "again"}
+_NOT_A_FIX = {"not", "no", "don't", "dont", "never", "nor", "also", "and", "too", "plus", "without", "except"}
 
 
 def fold_corrections(clean: str, toks: list[Token], width: int, height: int) -> tuple[list[Token], list[str]]:
@@ -41,17 +55,16 @@ def fold_corrections(clean: str, toks: list[Token], width: int, height: int) -> 
 
 
 def _correction(toks: list[Token], i: int, width: int, height: int) -> tuple[tuple[int, int], list[Token], int] | None:
-    """At a pause ``i`` after a place (and its manner words): (the place's span, the new place's tokens, the end
-    of the correction)."""
-    if toks[i].text not in PAUSES:
+    """At a pause ``i`` after a place (and its manner words), or at a strong correction word right after it: (the
+    span replaced, the new tokens, the end of the correction)."""
+    if toks[i].text not in PAUSES and not _mark_len(toks, i, _STRONG_MARKS):
         return None
     old = _place_before(toks, i, width, height)
     if old is None:
         return None
-    k, marked = i, False
+    k, marked = i + (toks[i].text in PAUSES), False
     while k < len(toks):
-        m = next((len(p) for p in sorted(_MARKS, key=len, reverse=True)
-                  if tuple(t.text for t in toks[k:k + len(p)]) == p), 0)
+        m = _mark_len(toks, k, _MARKS)
         if m:
             k, marked = k + m, True
         elif toks[k].text in PAUSES or toks[k].text in _OPENERS:
@@ -69,9 +82,42 @@ def _correction(toks: list[Token], i: int, width: int, height: int) -> tuple[tup
             new = [replace(lead[0], start=toks[k].start, end=toks[k].start), *toks[k:end]]
             if _one_place(new, 0, width, height) != len(new):
                 return None
-    if new is None or end is None or end < len(toks) and toks[end].text not in PAUSES:
+    if end is None:
+        return _clause_said_again(toks, old, i, k, width, height)
+    if new is None or not _ends_clause(toks, end):
         return None
     return old, new, end
+
+
+def _mark_len(toks: list[Token], k: int, marks: list[tuple[str, ...]]) -> int:
+    """How many tokens the longest correction word of ``marks`` at ``k`` takes (0: none)."""
+    return next((len(p) for p in sorted(marks, key=len, reverse=True)
+                 if tuple(t.text for t in toks[k:k + len(p)]) == p), 0)
+
+
+def _ends_clause(toks: list[Token], end: int) -> bool:
+    """The new place ends its clause, a manner word or two after it at most ("column 7 carefully")."""
+    while end < len(toks) and toks[end].text in _MANNER_AFTER:
+        end += 1
+    return end >= len(toks) or toks[end].text in PAUSES
+
+
+def _clause_said_again(toks: list[Token], old: tuple[int, int], i: int, k: int, width: int,
+                       height: int) -> tuple[tuple[int, int], list[Token], int] | None:
+    """"Skip quadrant 1... correction, skip quadrant 2": the correction says a verb and a place; the clause
+    before the pause (from its start to ``i``) is replaced by it whole. Its verb words are known words, no
+    negation or "also" (that is a task of its own), three at most."""
+    p = next((p for p in range(k + 1, min(k + 4, len(toks))) if _one_place(toks, p, width, height) is not None), None)
+    if p is None or any(not toks[q].is_word or toks[q].text not in VOCABULARY or toks[q].text in _NOT_A_FIX
+                        for q in range(k, p)):
+        return None
+    end = _one_place(toks, p, width, height)
+    if end is None or not _ends_clause(toks, end):
+        return None
+    start = old[0]
+    while start > 0 and toks[start - 1].text not in PAUSES:
+        start -= 1
+    return (start, i), list(toks[k:end]), end
 
 
 def _place_before(toks: list[Token], i: int, width: int, height: int) -> tuple[int, int] | None:
