@@ -32,6 +32,7 @@ from skypilot.instruction import (
 )
 from skypilot.instruction.echo import said_back
 from skypilot.instruction.errors import NotUnderstoodError, UnreadShapeError
+from skypilot.instruction.model_binding import check_model_binding
 from skypilot.instruction.reader_dsl import to_schema
 from skypilot.instruction.safety_guard import PROHIBITION, check_prohibition
 from skypilot.instruction.safety_spelling import prohibitions_respelled
@@ -466,9 +467,9 @@ class InstructionReader:
 
     def _rules_first(self, text: str | bytes, width: int, height: int) -> MissionSpec:
         rules, refusal, why = self._rules_stage(text, width, height)
-        if rules is None:
+        if rules is None:  # the model's reading alone: its avoids must hold the places the text leaves alone
             try:
-                return self._llm(text, width, height)
+                return check_model_binding(self._llm(text, width, height))
             except InstructionError as llm_exc:
                 raise InstructionError(f"{refusal} (the LLM could not read it either: {llm_exc})") from None
         self.last_source = "rules"
