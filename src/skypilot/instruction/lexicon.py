@@ -6,6 +6,26 @@ from __future__ import annotations
 from enum import Enum
 
 from skypilot.instruction.lexicon_filler import FILLER as _FILLER  # words read past (a table kept apart)
+
+# the region words (numbers, sides, area nouns, shape words): a table kept apart, re-exported here
+from skypilot.instruction.lexicon_regions import (  # noqa: F401
+    _AREA_NOUNS,
+    _COMPASS2,
+    _EXTREME,
+    _HALF_NOUNS,
+    _HORIZ,
+    _NUM_WORDS,
+    _ORDINALS,
+    _QUAD_OF,
+    _QUAD_WORDS,
+    _REGION_WORDS,
+    _ROMAN,
+    _SIZE_WORDS,
+    _VERT,
+    _WHOLE_NOUNS,
+    SHAPE_WORDS,
+    TENS,
+)
 from skypilot.instruction.lexicon_wishes import ENTRIES
 
 
@@ -131,7 +151,9 @@ _add(It.CUE, Cat.AVOID, False, "plenty of room", "lots of room", "a lot of room"
      "keep well clear of", "keep a safe distance from", "keep your distance from", "stay far from",
      "stay far away from", "keep far away from")
 _add(It.CUE, Cat.AVOID, False, "no overflight", "no overflights", "no overflying", "no flyover", "no flyovers",
-     "no flights", "no flight", "no drones", "no drone", "a hard no", "hard no", "is a no", "a no", "no way",
+     "no flights", "no flight", "no drones", "no drone", *(f"no {d}" for d in (  # any aircraft word
+     "aircraft", "uav", "uavs", "uas", "rpas", "quadcopter", "quadcopters", "copter", "copters", "multirotor",
+     "multirotors", "unmanned aircraft", "drone flights", "drone flying")), "a hard no", "hard no", "is a no", "a no", "no way",
      "overflight prohibited", "overflight forbidden", "overflight is prohibited", "overflight is forbidden")
 _add(It.ONLY, True, False, "the search is limited to", "search is limited to", "the search is restricted to",
      "search is restricted to", "the search is confined to", "the mission is limited to", "the task is limited to")
@@ -267,6 +289,12 @@ _add(It.CUE, Cat.AVOID, False,
      "it is too dangerous to", "it's forbidden to", "it's prohibited to", "it's not allowed to",
      "it's dangerous to", "it's not safe to", "it's unsafe to", "it's not permitted to", "it's banned to",
      "it's too dangerous to")
+# the drone said in the third person ("the drone stays well clear of X", "the aircraft remains outside X"): an
+# avoid verb of any subject only adds an avoid; "stays in X" only of the drone ("the herd stays in row 3" is none)
+_add(It.CUE, Cat.AVOID, True, *(f"{v} {w}{p}" for v in ("stays", "keeps", "remains", "steers") for w in ("", "well ")
+                                for p in ("away from", "clear of", "out of", "off", "outside")))
+_add(It.CUE, Cat.STAY, True, *(f"{d} {v} {p}" for d in ("drone", "aircraft", "uav", "uas") for v in (
+    "stays", "remains", "keeps", "must stay", "must remain") for p in ("inside", "within", "in", "to")))
 _add(It.CUE, Cat.STAY, True,
      "stay inside", "stay within", "stay in", "remain in", "remain inside", "remain within",
      "keep within", "keep inside", "keep to", "stick to", "don't leave", "do not leave",
@@ -393,58 +421,6 @@ _add(It.CONN, "but", False, "but", "however", "though", "although", "while", "wh
 # words that carry no meaning for us (kept out of "unparsed"): lexicon_filler.FILLER
 _STOP_FILLER_IN_REGION = {"the", "a", "an", "this", "that", "of", "in", "at", "on", "to", "whole", "entire"}
 
-_NUM_WORDS = {w: i for i, w in enumerate(
-    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
-    "fifteen sixteen seventeen eighteen nineteen twenty".split())}
-# tens, joined to a unit by the tokenizer ("thirty-two", "forty five" -> 32, 45): numbers in words up to 99
-TENS = {w: 10 * i for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split(), 2)}
-_NUM_WORDS.update(TENS)
-_NUM_WORDS.update({"nought": 0, "naught": 0, "niner": 9})  # British zero, the radio nine
-_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4}
-_ROMAN = {"i": 1, "ii": 2, "iii": 3, "iv": 4, "v": 5, "vi": 6}
-_VERT = {"top": "north", "upper": "north", "north": "north", "northern": "north", "up": "north",
-         "bottom": "south", "lower": "south", "south": "south", "southern": "south"}
-_HORIZ = {"left": "west", "west": "west", "western": "west", "right": "east", "east": "east",
-          "eastern": "east"}
-_COMPASS2 = {"ne": (1,), "nw": (2,), "sw": (3,), "se": (4,), "northeast": (1,), "northwest": (2,),
-             "southwest": (3,), "southeast": (4,)}
-_QUAD_OF = {("north", "east"): 1, ("north", "west"): 2, ("south", "west"): 3, ("south", "east"): 4}
-_QUAD_WORDS = {"quadrant", "quadrants", "quad", "quads", "quarter", "quarters", "quadrent",
-               "quadrents"}
-_AREA_NOUNS = {"quadrant", "corner", "quarter", "part", "area", "section", "sector", "region",
-               "square", "block", "zone", "portion", "bit", "piece", "quad"}
-_HALF_NOUNS = {"half", "side", "part", "portion", "section", "area", "region", "end", "sector",
-               "halves"}
-_EXTREME = {"topmost": "north", "uppermost": "north", "northernmost": "north", "bottommost": "south",
-            "lowermost": "south", "southernmost": "south", "leftmost": "west", "westernmost": "west",
-            "rightmost": "east", "easternmost": "east"}
-_WHOLE_NOUNS = {"field", "area", "map", "grid", "region", "site", "zone", "thing", "search area",
-                "place", "lot"}
-_REGION_WORDS = (
-    set(_VERT) | set(_HORIZ) | set(_COMPASS2) | _QUAD_WORDS | _AREA_NOUNS | _HALF_NOUNS | set(_EXTREME)
-    | set(_ORDINALS) | set(_ROMAN) | set(_NUM_WORDS)
-    | {"row", "rows", "column", "columns", "col", "cols", "cell", "cells", "rectangle", "box", "from",
-       "between", "through", "thru", "until", "till", "centre", "center", "middle", "central",
-       "everything", "everywhere", "rest", "remaining", "remainder", "else", "elsewhere", "other",
-       "others", "edge", "edges", "border", "borders", "corners", "perimeter", "rim", "hand", "point", "position", "location", "spot", "obstacles",
-       "obstacle", "trees", "buildings", "walls", "geofence", "boundary", "factor", "times", "denser",
-       "finer", "x", "y", "all", "whole", "entire", "full", "field", "map", "grid", "q", "above",
-       "below", "under", "beneath", "beyond", "anything", "by", "greater", "less", "more", "than",
-       "least", "most", "inclusive", "included"}
-)
-# words that shape a region (how far, which side, how many): left unread beside a prohibition
-# they may mean a larger forbidden place than the one read (parser._check_shapes_read)
-_SIZE_WORDS = {"deep", "wide", "thick", "broad", "upwards", "upward", "onwards", "onward", "downwards",
-               "downward", "higher", "lower", "outermost", "innermost"}
-SHAPE_WORDS: frozenset[str] = frozenset(
-    set(_VERT) | set(_HORIZ) | set(_COMPASS2) | set(_EXTREME) | set(_NUM_WORDS) | (set(_ROMAN) - {"i"})
-    | _QUAD_WORDS | _SIZE_WORDS
-    | {"half", "halves", "row", "rows", "column", "columns", "col", "cols", "above", "below", "under",
-       "beneath", "beyond", "past", "x", "y", "edge", "border", "boundary", "perimeter", "corner", "corners",
-       "centre", "center", "middle", "inclusive", "included", "between", "greater", "less", "around",
-       "surrounding", "vicinity", "margin", "buffer", "near", "nearby", "adjacent", "beside", "alongside",
-       "next to", "neighbouring", "neighboring", "close"}
-)
 VOCABULARY: frozenset[str] = frozenset(
     {w for p in _LEX for w in p} | _FILLER | _REGION_WORDS | _SIZE_WORDS
 )

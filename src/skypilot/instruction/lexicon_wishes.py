@@ -35,6 +35,9 @@ ENTRIES: list[tuple[str, object, bool, tuple[str, ...]]] = [
     # a second pass said as a noun ("gets a double sweep", "double search there"): a denser search, as "twice"
     ("CUE", "FOCUS", False, tuple(f"{a}double {n}" for a in ("", "a ") for n in (
         "sweep", "search", "pass", "scan", "look", "coverage", "check", "sweeps", "passes"))),
+    # "a normal pass", "the usual pass": the usual search, not a quick one ("pass" alone is a transit)
+    ("CUE", "SEARCH", False, tuple(f"{a}{m} {n}" for a in ("", "a ", "the ") for m in (
+        "normal", "standard", "regular", "usual", "ordinary") for n in ("pass", "passes", "sweep", "run"))),
     # a place walked by people is done ("the south was walked by the line crew yesterday")
     ("CUE", "SKIP", False, ("was walked", "were walked", "been walked", "we walked", "they walked", "walked by")),
     # "Search each of those rows twice": every place of the list said before

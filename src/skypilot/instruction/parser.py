@@ -16,6 +16,7 @@ from skypilot.instruction.errors import (
 )
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.lexicon_homophones import fold_homophones
+from skypilot.instruction.lexicon_texting import fold_compass_letters
 from skypilot.instruction.phrase_chess import fold_chess
 from skypilot.instruction.phrase_edges import fold_edge_things
 from skypilot.instruction.phrase_landmarks import fold_landmarks
@@ -34,6 +35,7 @@ from skypilot.instruction.phrases import (
     _unknown_spans,
     check_counts,
 )
+from skypilot.instruction.reading_exceptions import settle_exceptions
 from skypilot.instruction.reading_state import (
     _check_shapes_read,
     _check_understood,
@@ -114,9 +116,10 @@ def parse_instruction(
             r.notes.append(f"'{r.src(p)}': an exception with no task of its own, read as a skip")
             _read_task(r, p)
     resolved = _resolve(r)
+    settle_exceptions(r, resolved, items)  # an exception's skip: a task said after it, or an obstacle said of it
     _drop_avoided_orphans(r, resolved, anchors_of([it.value for it in items]))
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
-    _check_shapes_read(r, resolved, unknown)
+    _check_shapes_read(r, resolved, unknown, items)
     _check_unread_predicates(r, resolved, items)
     spec = MissionSpec(
         width, height, tuple(resolved),
@@ -134,6 +137,8 @@ def _fold_phrasings(clean: str, toks: list[Token], width: int, height: int) -> t
     notes: list[str] = []
     toks, heard = fold_homophones(clean, toks)  # dictated: "row for", "the top write quarter"
     notes += heard
+    toks, texted = fold_compass_letters(clean, toks)  # "pls avoid e half": the east half
+    notes += texted
     toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
     notes += chess
     toks, axes = fold_axis_names(clean, toks)  # "X-ray four, Yankee six", "x equals three": x 4, y 6; x = 3
@@ -190,6 +195,19 @@ def _verb_then_not(p: _Phrase) -> bool:
             and all(c in _FLYING and not n for c, n, _ in p.cues))
 
 
+_NOT_A_SUBJECT = {"and", "or", "nor", "but", "so", "then", "no", "not", "yes", "oh", "um", "er", "well"}
+
+
+def _avoided_anyway(r: _Reading, p: _Phrase) -> bool:
+    """The phrase's own cues forbid its place (an avoid, none negated) and each "not" / "no" of it has a subject of
+    its own ("we don't", "the farmer's not", "flyrock is no joke"): a pending "not" cannot make the place flown. A
+    "no" that opens its clause ("Avoid row 3, no, row 4 is fine") may take the place back: still refused."""
+    negs = [x.start for x in p.items if x.kind is It.NEG]
+    return bool(negs) and all(k > 0 and r.toks[k - 1].is_word and r.toks[k - 1].text not in _NOT_A_SUBJECT
+                              for k in negs) and any(c is Cat.AVOID and not n for c, n, _ in p.cues) and not any(
+        n for _, n, _ in p.cues)
+
+
 def _read_task(r: _Reading, p: _Phrase) -> None:
     """One task phrase (cues and / or regions) into directives, or into ``unparsed`` / notes."""
     s = r.src(p)
@@ -199,6 +217,11 @@ def _read_task(r: _Reading, p: _Phrase) -> None:
         # "you fly not there" / "go not into row 2" (a verb, then its not: non-native order): avoid
         p.cues = [(c, True, v) if c in _FLYING else (c, n, v) for c, n, v in p.cues]
         p.neg_pending = False
+    if p.cues and p.neg_pending and (p.regions or p.pronoun) and _avoided_anyway(r, p):
+        # "columns 12-15: avoid, we have no permit", "stay off the farmyard, the farmer's not happy": the phrase
+        # forbids the place itself; a "not" left over there can only be the prohibition's reason (R2, s20)
+        p.neg_pending = False
+        r.notes.append(f"'{s}': a 'not' beside the prohibition read as its reason")
     if p.cues and p.neg_pending and (p.regions or p.pronoun):  # a pronoun's place too: "fly not there"
         # "do I have to say it: NOT row 8": a negation that met no verb of its own is never dropped
         raise InstructionError(f"'{s}': a 'not' / 'never' here has no verb of its own; say e.g. 'avoid ...' or 'skip ...'")
@@ -281,6 +304,7 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         before = len(r.tasks_at) if p.pronoun else 0
         r.orphans.append((f"{s} (no action given for {names})", cells, p.has_unknown, p.sentence, before))
         r.orphan_ends[f"{s} (no action given for {names})"] = p.items[-1].end if p.items else 0
+        r.orphan_starts[f"{s} (no action given for {names})"] = p.items[0].start if p.items else 0
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
 

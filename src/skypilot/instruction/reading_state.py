@@ -49,6 +49,7 @@ class _Reading:
     # a quick pass over the left half")
     task_starts: list[tuple[frozenset[tuple[int, int]], int]] = field(default_factory=list)
     orphan_ends: dict[str, int] = field(default_factory=dict)
+    orphan_starts: dict[str, int] = field(default_factory=dict)  # ... and its first token
     inside: frozenset[tuple[int, int]] = frozenset()  # "stay inside X": X is named (not "the rest")
     # the places an obstacle word is said after ("skip row 3, it is full of wires"): region item starts
     obstacle_after: dict[int, str] = field(default_factory=dict)
@@ -63,7 +64,7 @@ class _Reading:
         return self.clean[self.toks[a].start:self.toks[b - 1].end]
 
 
-def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Item]) -> None:
+def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Item], items: list[Item]) -> None:
     """In a sentence that forbids a place, every word that shapes a region must have been read: "y = 5 and
     above is off-limits" read as row 5 alone, or "two cells deep" dropped from an edge, leaves
     part of the forbidden place flyable. Unknown nouns ("a radio mast") do not count."""
@@ -72,7 +73,8 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
     seps = [i for i, t in enumerate(r.toks) if t.text in _SEPARATORS]
     shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS)
                and sum(i < it.start for i in seps) in r.avoid_sentences and not _compound_noun(r.toks, it)
-               and not _pronoun_one(r.toks, it)]
+               and not _pronoun_one(r.toks, it) and not _placed_identifier(r.toks, it, items)
+               and not _list_marker(r.toks, it)]
     if shaping:
         words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
         raise UnreadShapeError(
@@ -141,6 +143,42 @@ def _check_unread_subjects(r: _Reading, resolved: list[Directive], items: list[I
 # "avoid around (5, 5)": a verb, then "around" (not "anywhere near": the sets read that as the place)
 _AROUND_AFTER_VERB = {"avoid", "off", "clear", "out", "away", "from", "enter", "overfly", "cross", "over", "skip",
                       "go", "fly", "flying", "stay", "entering", "crossing", "of", "", ",", ":", "."}  # nothing said there
+
+
+# what a thing's name and number are said to do before the place that locates it ("Turbine 3 stands at x=14 y=6")
+_PLACING = {"at", "is", "are", "stands", "standing", "sits", "sitting", "lies", "covers", "covering", "occupies",
+            "spans", "of", "block", "area", "zone", "located", "situated", "runs"}
+_NAME_GLUE = {"the", "a", "an", "its", "which", "that", "is", "at", "from", "are", "now", "currently", "located",
+              "situated", "everything", "all", "of"}
+
+
+def _placed_identifier(toks: list[Token], it: Item, items: list[Item]) -> bool:
+    """"Turbine 3 stands at x=14 y=6", "Pier 3 of the viaduct is at (6, 2)", "Restricted area R-7 covers everything
+    west of column 4": a number right after a name we do not know, then a placing word and, in the same clause,
+    the place that locates the thing. The number names the thing; the place says its cells. Never before a unit
+    or an offset ("the tree 2 in from the edge": "in" is no placing word), nor across a comma or an "and"."""
+    k = it.start
+    if not str(it.value).isdigit() and str(it.value) not in _NUMBER_WORDS or k == 0 or it.end >= len(toks):
+        return False
+    name = toks[k - 2].text if toks[k - 1].text == "-" and k >= 2 and len(toks[k - 2].text) == 1 else toks[k - 1].text
+    if not name.isalpha() or name in VOCABULARY or name in SHAPE_WORDS or toks[it.end].text not in _PLACING:
+        return False
+    after = next((x for x in items if x.start >= it.end and x.kind is not It.UNKNOWN), None)
+    return after is not None and after.kind is It.REGION and after.start - it.end <= 6 and all(
+        t.text in _PLACING or t.text in _NAME_GLUE or t.text.isalpha() and t.text not in VOCABULARY
+        for t in toks[it.end:after.start])
+
+
+def _list_marker(toks: list[Token], it: Item) -> bool:
+    """"Mission orders: 1 - rapid transit over the east half. 2 - keep out of column 15": a number that opens a
+    clause, then a dash / bracket / stop and a word, numbers the orders; it counts no cells."""
+    k = it.start
+    opens = k == 0 or toks[k - 1].text in _SEPARATORS or toks[k - 1].text in (":", "\n")
+    return (str(it.value).isdigit() and opens and it.end + 1 < len(toks) and toks[it.end].text in (",", ")", ".", "-")
+            and toks[it.end + 1].text.isalpha())
+
+
+_NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
 
 
 _ONE_AFTER = {"another", "other", "this", "that", "each", "which", "every", "any", "same"}
@@ -224,12 +262,44 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
         elif cells in anchors and said in r.unparsed and not _listed_on(r, r.orphan_ends.get(said, -1)):
             r.unparsed.remove(said)
             r.notes.append(f"'{said.split(' (no action given for ')[0]}': the place the region after it is read from")
+        elif _listed_after_an_avoid(r, resolved, said) and said in r.unparsed:
+            r.unparsed.remove(said)
+            words, names = said.split(" (no action given for ", 1)
+            resolved.append(Directive(DirectiveKind.AVOID, Region(names.rstrip(")"), cells), None, 1, words))
+            r.notes.append(f"'{words}': listed after a place to avoid, avoided too")
         elif unread and resolved:
             # "cover the field; row 3 is toxic": a place said with words not read and no action may be
             # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed
             place = said.split(" (no action given for ")[0] or said.split(" (no action given for ")[-1].rstrip(")")
             raise InstructionError(f"'{place}' names a place with words not understood and "
                                    "no action; say what to do there, e.g. 'avoid row 3' or 'search row 3'")
+
+
+_THING_GLUE = {"the", "a", "an", "at", "in", "on", "by", "near", "of", "cell", "square", "its", "their", "our", "his", "her"}
+
+
+def _listed_after_an_avoid(r: _Reading, resolved: list[Directive], said: str) -> bool:
+    """"avoid the shed at 11,0 and the fuel tank at 10,0", "must not enter that cell, nor (7,6) beside it": the
+    place is listed (and / or / nor, then only words not read naming a thing) right after the place of the task
+    before it in its sentence, an avoid, and nothing not read follows it in its clause. It can only add an avoid:
+    the place is never flown by the change (read as a task, the list would have been a contradiction or a hazard
+    flown; a list after a search stays refused: "search (5,5) and the crane at (6,5)")."""
+    start, end = r.orphan_starts.get(said, -1), r.orphan_ends.get(said, -1)
+    if start <= 0 or end < 0:
+        return False
+    k = start - 1
+    while k >= 0 and (r.toks[k].text in _THING_GLUE or r.toks[k].is_word and r.toks[k].text not in VOCABULARY):
+        k -= 1
+    if k < 1 or r.toks[k].text not in ("and", "or", "nor"):
+        return False
+    before = [(c, at) for c, at in r.task_starts if at < k]
+    if not before or any(t.text in _SEPARATORS for t in r.toks[before[-1][1]:end]):
+        return False  # the task before it is in another sentence
+    cells = before[-1][0]
+    avoided = any(d.kind is DirectiveKind.AVOID and d.cells == cells for d in resolved)
+    tail = [t for t in r.toks[end:] if t.text not in ("\n",)]
+    stop = next((i for i, t in enumerate(tail) if t.text in _SEPARATORS or t.text == ","), len(tail))
+    return avoided and all(not t.is_word or t.text in VOCABULARY for t in tail[:stop])
 
 
 _EXCEPTING = {"except", "apart", "excluding", "bar", "besides", "but", "outside"}  # "everything except X" is no setting
