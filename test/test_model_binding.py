@@ -41,6 +41,14 @@ CLASS = [
      "today, we leave alone.", 10, 10, "the bottom half"),
     ("The left half with the stables is to be searched and the right half with the horses given a wide berth.",
      10, 10, "the right half"),
+    # lines, three places, a pronoun, two sentences
+    ("Rows 0 to 2 with the pond should be left alone because of the swans, and rows 3 to 9 searched normally.",
+     10, 10, "rows 0 to 2"),
+    ("Columns 0 to 3 have the stables and get a quick pass, columns 4 to 6 with the foals are to be left well alone, "
+     "and columns 7 to 9 are searched carefully.", 10, 10, "columns 4 to 6"),
+    ("Leave quadrant 2, where the hives are, alone, and search quadrants 1 and 4 normally.", 10, 10, "quadrant 2"),
+    ("The north half with the wedding marquee: leave it be, the guests are outside. The south half with the car "
+     "park: search it carefully.", 10, 10, "the north half"),
 ]
 
 
@@ -111,7 +119,6 @@ def test_left_as_a_side_or_leave_to_be_is_no_cue(text: str) -> None:
     assert left_alone(text, 10, 10) == []
 
 
-@pytest.mark.xfail(reason="needs the one call in llm_parser.InstructionReader._rules_first (D1's file; coordination.md)")
 def test_rules_then_llm_refuses_a_swapped_model_reading() -> None:
     """The wiring: a text the rules refuse softly, read by the model alone with its kinds swapped."""
     text = CLASS[4][0]  # the rules refuse it ('the south half' names a place with words not understood)
