@@ -478,7 +478,10 @@ def test_a_mission_item_px4_hovers_short_of_in_its_cell_is_moved_on(nudge_s, cap
         assert bridge.status().cells_reached == len(plan)
         nudged = [r.getMessage() for r in caplog.records if "PX4 stays" in r.getMessage()]
         assert nudged and all("inside its cell" in m for m in nudged), nudged
-        assert any("0.70 m from it" in m for m in nudged), nudged
+        # 0.7 m short as the fault holds it; with PX4's acceleration (the sim's 3 m/s^2) the
+        # braking vehicle settles a centimetre or two either side of the point
+        stays = [float(m.split("PX4 stays ")[1].split(" m from it")[0]) for m in nudged]
+        assert any(0.65 <= d <= 0.75 for d in stays), nudged
         x, y, _ = bridge.position_enu()
         end = bridge._frame.field.cell_to_enu((4, 2))
         assert 0.5 < math.hypot(x - end[0], y - end[1]) < 1.0  # it did stop short of the end

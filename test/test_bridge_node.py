@@ -281,7 +281,10 @@ def test_node_refuses_a_plan_away_from_the_vehicle_holds_and_asks_the_planner_fo
         assert requests[-1][0] - requests[0][0] >= 1.0, [t for t, _ in requests]
         cell = requests[-1][1]
         assert cell[1] == 0 and cell[0] >= 2  # held in its cell of row 0 all along
-        assert all(c == cell for _, c in requests)
+        # the first asks may come while the vehicle still brakes (PX4's 3 m/s^2, the sim's default,
+        # takes 2.7 m to stop from 4 m/s) in the cell before the one it stops in, or past it before
+        # it comes back: one cell either way along row 0, never farther
+        assert all(c[1] == 0 and abs(c[0] - cell[0]) <= 1 for _, c in requests), [c for _, c in requests]
         p = h.poses[-1].pose.position
         assert math.hypot(p.x - (2.0 * cell[0] + 1.0), p.y - 3.0) < 0.4
         time.sleep(1.0)

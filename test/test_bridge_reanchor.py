@@ -45,8 +45,13 @@ class Track:
 
 def fly_row0_until_mid_leg(**kw):
     """Sim (fast, tracks its setpoint within a physics tick) + offboard bridge flying row 0 at
-    4 m/s; returns when the vehicle is in cell (2, 0) between its centre and the next cell."""
-    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    4 m/s; returns when the vehicle is in cell (2, 0) between its centre and the next cell.
+
+    These tests check the geometry of the legs the bridge commands, so the vehicle has no
+    acceleration limit (max_acc_m_s2 0: PX4 SIH's 3 m/s^2 would carry it 2.7 m on from 4 m/s
+    before it turned back) and the bridge no stop bound; the same re-anchors flown with PX4's
+    acceleration and the bridge's defaults are ``test_..._with_px4s_acceleration`` below."""
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0, max_acc_m_s2=0.0)
     # the geometry of the legs, not PX4's braking: no stop bound (offboard_stop_decel_m_s2 0) and no
     # inset of the stops beside non-plan cells (offboard_edge_inset_m 0: the legs end on the points)
     bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=4.0), offboard_rate_hz=100.0,
@@ -240,7 +245,8 @@ def test_start_on_the_ground_refuses_a_plan_away_from_the_vehicle_and_arms_nothi
 def test_mission_mode_replacement_starts_at_the_vehicle_cell_centre_or_is_refused():
     # PX4 flies from wherever the vehicle is straight to a mission's first item: the bridge
     # makes that item the centre of the vehicle's cell, and refuses a plan that starts further
-    # than a 4-neighbour from it (the mission in flight carries on)
+    # than a 4-neighbour from it (the mission in flight carries on). The vehicle has PX4 SIH's
+    # acceleration (the sim's default, 3 m/s^2)
     sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
     bridge = start_bridge(sim, "mission", limits=dict(max_speed_m_s=2.0), acceptance_radius_m=0.2, param_check="off")
     track = Track(sim)
@@ -263,8 +269,68 @@ def test_mission_mode_replacement_starts_at_the_vehicle_cell_centre_or_is_refuse
         assert wait_until(lambda: bridge.status().cells_reached == 2, 20.0), bridge.status()
         mark = next(i for i, p in enumerate(track.points) if p[1] > 2.0)  # left row 0 northwards
         x_at_exit = track.points[mark][0]
-        assert abs(x_at_exit - 5.0) < 0.3, f"left cell (2, 0) at x = {x_at_exit:.2f}, not from its centre"
+        # into (2, 1) through the middle of its south face, not by a corner: at the 0.2 m item
+        # PX4's 3 m/s^2 turns a 1.1 m/s eastward run north in about 0.4 m (a vehicle without the
+        # limit left within 0.3 m of the centre; a corner cut would leave at x 6 or beyond)
+        assert abs(x_at_exit - 5.0) < 0.7, f"left cell (2, 0) at x = {x_at_exit:.2f}, not through the middle of its face"
     finally:
         track.stop()
         bridge.close()
         sim.stop()
+
+
+def fly_row0_with_px4s_acceleration():
+    """The bridge's defaults (the stop bound, the edge inset) at the demo's 2 m/s, the vehicle
+    with PX4 SIH's acceleration (the sim's default 3 m/s^2): flying row 0, it returns once it is
+    past the centre of cell (2, 0) and going east."""
+    sim = ready_sim(max_speed_m_s=100.0, max_climb_m_s=50.0)
+    bridge = start_bridge(sim, "offboard", limits=dict(max_speed_m_s=2.0), param_check="off")
+    track = Track(sim)
+    assert bridge.submit_plan(ROW0).ok
+    assert bridge.start().ok
+    assert wait_until(lambda: bool(track.points) and 5.3 <= track.points[-1][0] <= 5.7
+                      and abs(track.points[-1][1] - 1.0) < 0.1, 20.0, period_s=0.001), track.points[-1:]
+    return sim, bridge, track
+
+
+def test_a_plan_from_a_neighbour_with_px4s_acceleration_brakes_along_the_row_then_turns_at_the_centre():
+    # PX4 cannot stop on the spot: the vehicle runs on east along row 0 (cells of the plan in
+    # flight, which the stop bound lets it stop inside), comes back to the centre of (2, 0), and
+    # only then goes north: never a diagonal out of the row
+    sim, bridge, track = fly_row0_with_px4s_acceleration()
+    try:
+        at = track.mark()
+        speed = math.hypot(sim.vel[0], sim.vel[1])  # its horizontal speed as the plan arrives
+        out = bridge.submit_plan([(2, 1), (2, 2), (3, 2)])
+        assert out.ok, out.message
+        assert wait_until(lambda: "plan complete: 3 cells" in bridge.status().status_text, 20.0), \
+            bridge.status().status_text
+        flown = track.points[at:]
+        north = next(i for i, (_, y) in enumerate(flown) if y > 1.0 + TOL)  # first off the row
+        along_row, after = flown[:north], flown[north:]
+        overshoot = max(x for x, _ in along_row) - flown[0][0]
+        assert overshoot <= speed ** 2 / (2 * 3.0) + 0.3, (speed, overshoot)  # braking at 3 m/s^2, and its reaction
+        assert max(x for x, _ in along_row) < 8.0  # inside cell (3, 0), of the plan it was flying
+        assert min(math.dist(p, CENTRE) for p in along_row) <= 0.25  # back at the centre first
+        assert all(abs(x - 5.0) <= 0.5 for x, y in after if y < 5.0 - 0.5), \
+            max(after, key=lambda p: abs(p[0] - 5.0))  # up column 2, not across (3, 1)
+        assert math.dist(flown[-1], (7.0, 5.0)) <= 0.25
+    finally:
+        close(sim, bridge, track)
+
+
+def test_a_plan_two_cells_away_with_px4s_acceleration_holds_at_the_cell_centre():
+    sim, bridge, track = fly_row0_with_px4s_acceleration()
+    try:
+        at = track.mark()
+        out = bridge.submit_plan([(2, 2), (2, 3)])
+        assert not out.ok and "holding at the centre of cell (2, 0)" in out.message, out.message
+        assert wait_until(lambda: bool(track.points) and math.dist(track.points[-1], CENTRE) <= 0.15, 10.0), \
+            track.points[-1:]
+        time.sleep(1.0)
+        flown = track.points[at:]
+        assert all(abs(y - 1.0) <= TOL for _, y in flown)  # braked and came back along the row
+        assert max(x for x, _ in flown) < 8.0 and math.dist(flown[-1], CENTRE) <= 0.15
+        assert bridge.status().holding and sim.snapshot()["mode"] == "OFFBOARD"
+    finally:
+        close(sim, bridge, track)

@@ -49,7 +49,9 @@ from skypilot.validation import ValidationError
 ORIGIN = "47.397742,8.545594"
 # flights here test hostile input, not PX4's start-up: booted, and the range finder as height
 # reference (what the bridge asks for at its 0.8 m default)
-FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0, params=RANGE_HEIGHT, **BOOTED)
+# flights accelerated to seconds (100 m/s, no acceleration limit: at PX4's 3 m/s^2, the sim's
+# default, the 10 x 10 plan takes minutes): these tests are about the link, not the physics
+FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0, max_acc_m_s2=0.0, params=RANGE_HEIGHT, **BOOTED)
 
 
 # --- helpers ---------------------------------------------------------------------------------

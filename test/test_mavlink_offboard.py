@@ -12,8 +12,9 @@ from skypilot.mavlink.offboard import OffboardConfig, OffboardStreamer
 
 from test_mavlink_support import lawnmower, start_bridge, start_link, ready_sim, wait_until
 
-# accelerated: the sim may fly 100 m/s and the bridge lets setpoints move that fast
-FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0)
+# accelerated: the sim may fly 100 m/s, with no acceleration limit (PX4's 3 m/s^2, the sim's
+# default, would take minutes over these plans), and the bridge lets setpoints move that fast
+FAST_FLIGHT = dict(max_speed_m_s=100.0, max_climb_m_s=50.0, max_acc_m_s2=0.0)
 
 
 def fast_offboard_bridge(sim, **kw):

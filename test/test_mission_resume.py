@@ -86,7 +86,10 @@ def test_a_vehicle_left_short_of_an_item_outside_its_cell_is_held_and_resumed(cu
             assert not bridge.status().stalled, (bridge.status().stalled, said)
             assert bridge.status().cells_reached == len(ROW)
             assert len(resumed) == 1 and "resuming from item 2 (resume 1 of 2)" in resumed[0], said
-            assert "1.20 m from it" in resumed[0]
+            # 1.2 m short as the fault holds it, give or take the centimetre PX4's acceleration (the
+            # sim's 3 m/s^2) leaves as the vehicle brakes onto the point
+            stays = float(resumed[0].split("PX4 stays ")[1].split(" m from it")[0])
+            assert 1.05 <= stays <= 1.3, resumed[0]  # and outside its cell (over 1 m from its centre)
             assert any("stopped short (hold ACCEPTED), on to item 2" in m for m in said), said
             return
         assert len(resumed) == 2 and "resume 2 of 2" in resumed[1], said

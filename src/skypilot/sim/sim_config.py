@@ -81,10 +81,10 @@ class SimConfig:
     max_climb_m_s: float = 3.0
     # horizontal acceleration limit (m/s^2; 0: none, full speed in one physics step). PX4 SIH's
     # truth in OFFBOARD: p95 2.4-2.5, p99 2.9-3.0 m/s^2 (MPC_ACC_HOR 3); mission mode p99 1.9.
-    # Off by default: at 3 the sim and bridge test files went from 6 to 10 failures under load
-    # (test_bridge_reanchor 1 -> 5: the vehicle passes a cell centre by 0.5-1.7 m before it
-    # turns, which those tests take for no re-anchor), docs/px4.md section 12 session 18
-    max_acc_m_s2: float = 0.0
+    # On by default at PX4's OFFBOARD figure (session 20): a vehicle that stops on the spot hid
+    # what PX4 does (2.7 m of braking from 4 m/s); a test of the commanded geometry alone sets
+    # 0 and says so (test_bridge_reanchor), docs/px4.md section 12 session 20 (F1)
+    max_acc_m_s2: float = 3.0
     time_scale: float = 1.0
     mission_rerequest_s: float = 0.25
     mission_timeout_s: float = 5.0
