@@ -5,7 +5,7 @@ read by the built-in model too, scored by the rules' refusal reason.
 
 For each case the rules refuse, the reason is the class of the refusal (``reason_of``: the error's
 type, then its message) and whether the text has a word that may forbid a place
-(:data:`~skypilot.instruction.llm_parser.FORBIDS`: rules_then_llm never lets the model alone read
+(:data:`~skypilot.instruction.reader_policy.FORBIDS`: rules_then_llm never lets the model alone read
 those). The model then reads the text alone (:func:`~skypilot.instruction.llm_parser.parse_with_reader`
 and the prohibition guard, as ``rules_then_llm`` would use its reading) and the reading is scored
 with the bench's :func:`~skypilot.bench.reading.score_case`: ``exact``, ``wrong`` (read, not exact,
