@@ -54,6 +54,20 @@ def _line_dash_line(raw: list[Token], i: int) -> bool:
 _RANGE_NOUNS = {"cells", "squares", "from", "rectangle", "box", "block", "area", "between"}
 
 
+def _slash_between_places(raw: list[Token], i: int) -> bool:
+    """A spaced "/" at ``i`` between a cell or coordinate said before ("3,3", "(3, 3)", "x:7") and one after
+    ("7,3", "(7, 3)", "y:1"): operators list places so; a slash between words or glued numbers ("1/3")
+    is left as it is."""
+    before = [x.text for x in raw[max(0, i - 3):i]]
+    after = raw[i + 1:i + 4]
+    cell_before = before[-1:] == [")"] or (len(before) == 3 and raw[i - 1].is_num and (
+        before[1] in (",", ":", "=") and (raw[i - 3].is_num or before[0] in ("x", "y")) or before[1] in ("x", "y")))
+    cell_after = bool(after) and (after[0].text == "(" or len(after) >= 2 and after[0].text in ("x", "y") and (
+        after[1].is_num) or len(after) == 3 and after[2].is_num and (
+        after[1].text in (",", ":", "=") and (after[0].is_num or after[0].text in ("x", "y"))))
+    return cell_before and cell_after
+
+
 def _cells_range_before(raw: list[Token], i: int) -> bool:
     """``raw[i]`` is a dash after a cell that a plural cell word or a range word names ("cells (2,2)
     - (2,5)", "the rectangle (1,1) - (4,4)"); "focus on (8, 1) - (3, 4) is off limits" is a pause."""
@@ -99,6 +113,9 @@ def tokenize(text: str) -> list[Token]:
             continue
         if t.text == "-" and spaced and raw[i + 1].text in ("(", "[") and _cells_range_before(raw, i):
             out.append(t)  # "cells (2,2) - (2,5)": a range between two cells, never a list of its two ends
+            continue
+        if t.text == "/" and spaced and _slash_between_places(raw, i):
+            out.append(Token(",", t.start, t.end))  # "cells 3,3 / 7,3 / 11,3", "x:7 / y:1": a list, as a comma is
             continue
         if t.text == "-" and spaced and (raw[i + 1].is_word or raw[i + 1].text in ("(", "[")):
             out.append(Token(",", t.start, t.end))  # "search everything - quadrant II is off limits": a pause
