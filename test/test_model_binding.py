@@ -47,6 +47,9 @@ CLASS = [
     ("Columns 0 to 3 have the stables and get a quick pass, columns 4 to 6 with the foals are to be left well alone, "
      "and columns 7 to 9 are searched carefully.", 10, 10, "columns 4 to 6"),
     ("Leave quadrant 2, where the hives are, alone, and search quadrants 1 and 4 normally.", 10, 10, "quadrant 2"),
+    ("Hands off the west half, the bull is in there, and search the east half.", 10, 10, "the west half"),
+    ("Give the stables in the south half plenty of space, the horses spook, and sweep the north half.", 10, 10,
+     "the south half"),
     ("The north half with the wedding marquee: leave it be, the guests are outside. The south half with the car "
      "park: search it carefully.", 10, 10, "the north half"),
 ]
@@ -114,6 +117,7 @@ def test_a_text_without_a_leave_alone_cue_is_not_checked() -> None:
     "Search the left half carefully and the right half quickly.",  # "left" is a side
     "The top left quadrant has the barn, sweep it, then the left-hand column.",
     "Leave the search of row 3 to be done later.",  # "leave ... to be": no leave-alone
+    "Leave out row 3, it was searched yesterday.",  # a skip, which a model may read right
 ])
 def test_left_as_a_side_or_leave_to_be_is_no_cue(text: str) -> None:
     assert left_alone(text, 10, 10) == []

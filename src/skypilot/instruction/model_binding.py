@@ -33,7 +33,8 @@ from skypilot.mission import MissionSpec
 
 # verbs that take their place between them and a closing word: "leave the west half alone"
 _LEAVE = {"leave", "leaves", "left", "leaving", "let", "lets"}
-_LEAVE_END = {"alone", "be", "itself", "themselves"}  # "left to itself"
+# "left to itself"; not "leave X out": with no hazard that is a skip (the sets' convention), which the model may read right
+_LEAVE_END = {"alone", "be", "itself", "themselves"}
 _GIVE = {"give", "gives", "given", "giving", "gave"}
 # one word that leaves the place before it alone ("the west half spared"), or after it ("spare row 3")
 _SINGLE = {"spare", "spared", "spares", "sparing", "untouched", "exclude", "excluded", "excluding", "avoid", "avoided",
@@ -79,13 +80,14 @@ def cues(sent: list[Tok], said: Collection[int] = ()) -> list[Cue]:
         if w in _LEAVE and not _in_place(sent, i):
             k = _closing(sent, i, _LEAVE_END, said)
         elif w in _GIVE:
-            k = _closing(sent, i, {"miss", "berth"}, said)
+            k = _closing(sent, i, {"miss", "berth", "space", "room"}, said)
         elif w in _KEEP:
             k = _closing(sent, i, _KEEP_END, said)
-        elif w == "free" and i + 1 < len(sent) and sent[i + 1].text == "of":
+        elif (w == "free" and i + 1 < len(sent) and sent[i + 1].text == "of") or (
+                w == "hands" and i + 1 < len(sent) and sent[i + 1].text == "off"):
             k = i + 1
         if k is not None:
-            out.append(Cue(" ".join(t.text for t in sent[i:k + 1]), i, k + 1, leads=False,
+            out.append(Cue(" ".join(t.text for t in sent[i:k + 1]), i, k + 1, leads=w == "hands",
                            object_inside=_has_object(sent[i + 1:k], w in _GIVE)))
             i = k + 1
             continue
