@@ -86,8 +86,11 @@ def test_a_soft_refusal_is_read_by_the_model_off_the_callback_and_a_later_text_w
     pose = probe.create_publisher(PoseWithCovarianceStamped, "/skypilot/pose", RELIABLE)
     client = probe.create_client(PlanPath, "/skypilot/plan")
     assert graph.wait_for(lambda: planner.session.pose == (0, 0), step=lambda: pose.publish(cell_pose_msg(grid, (0, 0))))
-    assert graph.wait_for(lambda: bool(model.asked), timeout_s=10.0,
-                          step=lambda: instruction.publish(String(data=SOFT)))
+    # published once (RELIABLE, once matched): a text re-sent until read could arrive after READ below and
+    # replace it in the queue (the topic coalesces), a flake seen 1 in 3 runs
+    assert graph.wait_for(lambda: instruction.get_subscription_count() > 0)
+    instruction.publish(String(data=SOFT))
+    assert graph.wait_for(lambda: bool(model.asked), timeout_s=10.0)
     # the model is reading (it cannot end before `release`): the node keeps taking inputs
     n_diag = len(diags)
     assert graph.wait_for(lambda: planner.session.pose == (1, 0), timeout_s=10.0,
