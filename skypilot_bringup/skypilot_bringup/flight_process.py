@@ -195,7 +195,7 @@ def _nodes(spec: FlightSpec) -> dict[str, Any]:
         (the mission's bag reads the parameters in this process), and every wake-up of the
         executor rebuilds its wait set from every entity of its nodes in Python, which held the
         interpreter lock 47 % of a PX4 flight (py-spy, session 19 s7): 24 of the sensor
-        executor's 76 entities. The bridge keeps its own: operators and the executive call it."""
+        executor's 73 entities. The bridge keeps its own: operators and the executive call it."""
         return {"namespace": ns, "start_parameter_services": False,
                 "parameter_overrides": [Parameter(name, value=value) for name, value in overrides]}
     ns = spec.namespace
