@@ -18,6 +18,7 @@ from skypilot.validation import ValidationError  # noqa: E402
 from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode  # noqa: E402
 from test_bridge_node import Harness, wait_until  # noqa: E402
 from test_hostile_mavlink import Flooder, hostile_datagrams, sending_sim  # noqa: E402
+from test_mavlink_support import BOOTED  # noqa: E402
 from test_hostile_mavlink_relock import Forger  # noqa: E402
 
 pytestmark = pytest.mark.ros
@@ -31,7 +32,9 @@ def _values(status: DiagnosticStatus) -> dict[str, str]:
 def test_flooded_port_is_counted_on_diagnostics_and_the_link_stays_locked():
     h = Harness({"url": "udpin:127.0.0.1:0", "param_check": "off"})
     port = h.node.bridge.link.local_address[1]
-    sim = sending_sim(port)
+    # estimator settled (BOOTED): in the sim's 30 s start-up the node's configure (10 s) passed only
+    # on the second of unaided positions heard before PX4's first ESTIMATOR_STATUS (estimate.py)
+    sim = sending_sim(port, **BOOTED)
     flood = Flooder(port, hostile_datagrams(3), rate_hz=500.0)
     try:
         def latest():
@@ -59,7 +62,7 @@ def test_a_forger_after_a_link_loss_is_named_on_diagnostics_and_never_locks():
     """Issue 23 item 1 through the node: the refused peer is counted and named on /diagnostics."""
     h = Harness({"url": "udpin:127.0.0.1:0", "param_check": "off", "link_timeout_s": 0.5})
     port = h.node.bridge.link.local_address[1]
-    sim = sending_sim(port)
+    sim = sending_sim(port, **BOOTED)  # estimator settled, as above
     forger = None
     try:
         assert wait_until(lambda: h.states and h.states[-1].connected, 10.0)
