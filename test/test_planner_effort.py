@@ -7,13 +7,14 @@ import logging
 import os
 import subprocess
 import sys
+import time
 
 import pytest
 
 from skypilot.bench.episode import episode_map
 from skypilot.grid import GridMap, generate_map
 from skypilot.instruction import parse_instruction
-from skypilot.planners import large_grid, make_planner, run_receding_horizon
+from skypilot.planners import grid_tour, large_grid, make_planner, run_receding_horizon
 from skypilot.planners.closure import clear_cache
 
 BUSY = 3  # busy loops pinned to the planner's core while it plans the second time
@@ -63,6 +64,32 @@ def test_default_plans_are_the_same_with_the_cpu_starved():
     assert len(starved) == len(idle)
     for i, (a, b) in enumerate(zip(idle, starved)):
         assert a == b, f"plan {i} differs with the CPU starved"
+
+
+@pytest.mark.skipif(not grid_tour.available(), reason="needs the native grid kernel")
+def test_a_fixed_kick_count_is_searched_whole_well_inside_the_cap():
+    """The kernel's kick rounds once ended at equal shares of the budget, the first share
+    counted from before the set-up and the descents: a starved process lost kicks (another plan,
+    reported as cut at 2 s of a 5 s cap, clean clone cc36). A budget 6 x an unhurried search
+    leaves the first round's share under the descents' time: every kick must still run."""
+    grid = generate_map("scattered", "medium", 64, 64, seed=1)
+    start = grid.free_cells()[7]
+    handle = grid_tour.grid_handle(grid, frozenset())
+    need = grid.flyable(frozenset()).copy()
+    need[start[1], start[0]] = False
+    tried = 0
+    for _ in range(5):  # a try counts only if the hurried search ended well inside its budget
+        began = time.perf_counter()
+        whole = grid_tour.covering_walk(handle, need, start, 60.0, seed=0, restarts=1, kicks=100)
+        budget = 6 * (time.perf_counter() - began)
+        began = time.perf_counter()
+        hurried = grid_tour.covering_walk(handle, need, start, budget, seed=0, restarts=1, kicks=100)
+        if time.perf_counter() - began > 0.5 * budget:
+            continue
+        tried += 1
+        assert hurried.stats["kicks"] == whole.stats["kicks"] == 100
+        assert hurried.flat.tolist() == whole.flat.tolist()
+    assert tried > 0, "every try ran past half its budget (the machine too loaded to tell)"
 
 
 def test_default_effort_is_fixed_and_says_so():

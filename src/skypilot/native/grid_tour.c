@@ -54,6 +54,8 @@
 #ifndef ROUNDS
 #define ROUNDS 20
 #endif
+/* kicks from here on are no count: the clock ends the search (an anytime plan's budget) */
+#define KICKS_UNBOUNDED (1L << 40)
 #ifndef P_RUIN
 #define P_RUIN 0.4
 #define P_SWAP 0.75
@@ -1029,7 +1031,7 @@ static void tour_free(Tour *t) {
  *   warm       cells in walk order (a previous walk's first visits) to start from, or NULL:
  *              cells that are not to cover (or repeated) are skipped, missing ones appended
  *   restarts   Warnsdorff constructions descended (the first without random ties)
- *   kicks      iterated-local-search kicks after them (the budget usually ends them first)
+ *   kicks      iterated-local-search kicks after them; KICKS_UNBOUNDED or more: until the budget
  *   out        the flown cells (start excluded), out_cap at most
  *   stats      (if not NULL) 9 slots: constructed length, descended length, final length,
  *              kicks tried, kicks that shortened the walk, far BFS runs, nodes,
@@ -1150,11 +1152,15 @@ long sp_grid_plan(void *handle, const uint8_t *need, int start, const int32_t *w
      * visits: a transit's shortest path often flies over cells the order visits later, which
      * the search's distances do not see. Measured at a fixed 30 k kicks on 64 x 64 scattered
      * 30 %: +5.0 % over LKH-3 in one round, +2.1 % in 20. A warm replan's few milliseconds
-     * are one round. */
+     * are one round. A fixed number of kicks is split by count alone, the budget then only a
+     * cap on the whole search: a round ended at its share of the clock (the first share counted
+     * from before the set-up and the descents) made a starved process's plan another one well
+     * inside the cap (clean clone cc36: cut at 2.07 s of 5 s). */
     int rounds = warm != NULL ? 1 : ROUNDS;
+    int by_clock = kicks >= KICKS_UNBOUNDED;
     long cur = best_len, kk = 0;
     for (int rd = 0; rd < rounds; rd++) {
-        double dl = rd + 1 < rounds ? t0 + budget_s * (rd + 1) / rounds : deadline;
+        double dl = by_clock && rd + 1 < rounds ? t0 + budget_s * (rd + 1) / rounds : deadline;
         long kend = rd + 1 < rounds ? kicks / rounds * (rd + 1) : kicks;
         for (; kk < kend && cur > m - 1; kk++) {
             if ((kk & 31) == 0 && sp_now() > dl) break;

@@ -36,6 +36,7 @@ _I32P = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
 _I64P = np.ctypeslib.ndpointer(dtype=np.int64, flags="C_CONTIGUOUS")
 _PLAN_ARGS = [ctypes.c_void_p, _U8P, ctypes.c_int, ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_long, ctypes.c_double,
               ctypes.c_uint64, _I32P, ctypes.c_long, _I64P]
+KICKS_UNBOUNDED = 1 << 40  # grid_tour.c's: from here on kicks are no count, the clock ends the search (anytime)
 _STATS = ("constructed", "descended", "searched", "kicks", "kicks_improved", "far_bfs", "nodes", "setup_us", "descent_us")
 _HANDLES: OrderedDict[tuple[GridMap, frozenset[Cell]], GridHandle] = OrderedDict()
 _HANDLES_KEPT = 4  # the mission map and a few no-fly variants
@@ -129,11 +130,12 @@ class GridWalk:
 
 
 def covering_walk(handle: GridHandle, need: np.ndarray, start: Cell, budget_s: float, seed: int = 0, warm: np.ndarray | None = None,
-                  restarts: int = 1, kicks: int = 1 << 40, threads: int = 1) -> GridWalk:
+                  restarts: int = 1, kicks: int = KICKS_UNBOUNDED, threads: int = 1) -> GridWalk:
     """A short walk from ``start`` over every cell where ``need`` (H x W bool) is set; every
     such cell must be flyable and reachable from the start (the caller checks). ``warm``: a
     previous walk's cells in order as y * W + x (start first or not), descended first.
-    ``threads``: independent searches with seeds seed, seed + 1, ... run at once, each with the
+    ``kicks``: a count the search runs whole, ``budget_s`` then only a cap on all of it (the same
+    walk at any load); ``KICKS_UNBOUNDED``: the budget ends the search. ``threads``: independent searches with seeds seed, seed + 1, ... run at once, each with the
     whole budget and ``kicks``; the shortest walk is kept (ties: the lowest seed). Its stats say
     the seed that won (``seed``), ``threads`` and every search's length (``moves_worst``)."""
     threads = check_threads(threads)

@@ -206,7 +206,7 @@ class SearchEffort:
 
     budget_s: float
     threads: int
-    kicks: int = 1 << 40  # time budgets: the clock ends the search
+    kicks: int = grid_tour.KICKS_UNBOUNDED  # time budgets: the clock ends the search (a count: the clock only caps it)
 
 
 def _search_effort(planner: Any, warm: bool, cells_left: int, grid: GridMap, search_cells: int | None = None) -> SearchEffort:
