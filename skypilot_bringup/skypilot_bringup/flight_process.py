@@ -190,25 +190,18 @@ def _nodes(spec: FlightSpec) -> dict[str, Any]:
 
     from skypilot_bringup.vision_probe import VisionProbe
 
-    def quiet(overrides: Overrides) -> dict[str, Any]:
-        """A sensor-chain node without rclpy's six parameter services: nothing asks them here
-        (the mission's bag reads the parameters in this process), and every wake-up of the
-        executor rebuilds its wait set from every entity of its nodes in Python, which held the
-        interpreter lock 47 % of a PX4 flight (py-spy, session 19 s7): 24 of the sensor
-        executor's 73 entities. The bridge keeps its own: operators and the executive call it."""
-        return {"namespace": ns, "start_parameter_services": False,
-                "parameter_overrides": [Parameter(name, value=value) for name, value in overrides]}
+    def params(overrides: Overrides) -> list[Parameter]:
+        return [Parameter(name, value=value) for name, value in overrides]
     ns = spec.namespace
     nodes: dict[str, Any] = {
-        "radar_sim": RadarSimNode(**quiet(spec.radar_sim)),
-        "radar_localizer": RadarLocalizerNode(**quiet(spec.localizer)),
-        "vision_probe": VisionProbe(**quiet(()))}
+        "radar_sim": RadarSimNode(namespace=ns, parameter_overrides=params(spec.radar_sim)),
+        "radar_localizer": RadarLocalizerNode(namespace=ns, parameter_overrides=params(spec.localizer)),
+        "vision_probe": VisionProbe(namespace=ns)}
     if spec.truth is not None:
-        nodes["sih_truth"] = SihTruthNode(**quiet(spec.truth))
+        nodes["sih_truth"] = SihTruthNode(namespace=ns, parameter_overrides=params(spec.truth))
     if spec.bridge is not None:
         from skypilot_bridge.mavlink_bridge_node import MavlinkBridgeNode
-        nodes["mavlink_bridge"] = MavlinkBridgeNode(namespace=ns, parameter_overrides=[
-            Parameter(name, value=value) for name, value in spec.bridge])
+        nodes["mavlink_bridge"] = MavlinkBridgeNode(namespace=ns, parameter_overrides=params(spec.bridge))
     return nodes
 
 

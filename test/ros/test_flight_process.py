@@ -113,25 +113,3 @@ def test_every_thread_of_the_flight_process_runs_at_the_priority_it_asked_for(sa
             assert os.getsid(pid) == pid  # a session and so a CPU group of its own (nice counts only inside one)
     finally:
         sensors.stop()
-
-
-def test_the_sensor_nodes_serve_no_parameter_services(graph, sample_map):
-    # every wake-up of the child's executor rebuilds its wait set from every entity of its nodes
-    # (py-spy on a PX4 flight: 47 % of the interpreter lock); nothing calls the sensor nodes'
-    # parameter services (the bag takes the parameters in the child), so they have none: the
-    # type-description service, still there, shows the node's services were seen
-    sensors = FlightProcess.start(_spec(sample_map))
-    probe = graph.node("service_probe")
-    try:
-        def services(name: str) -> set[str]:
-            try:
-                return {s for s, _ in probe.get_service_names_and_types_by_node(name, "/skypilot")}
-            except Exception:  # noqa: BLE001 - rclpy raises until the node is discovered
-                return set()
-        for name in ("radar_localizer", "radar_sim", "vision_probe"):
-            assert graph.wait_for(lambda n=name: f"/skypilot/{n}/get_type_description" in services(n)), \
-                (name, services(name))
-            assert not {s for s in services(name) if "parameters" in s}, (name, services(name))
-        assert sensors.graph.parameters["radar_localizer"]["initial_x"] == X  # still recorded
-    finally:
-        sensors.stop()
