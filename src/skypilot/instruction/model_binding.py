@@ -27,8 +27,9 @@ from collections.abc import Collection
 from dataclasses import dataclass
 
 from skypilot.instruction.errors import InstructionError
+from skypilot.instruction.parser import parse_instruction
 from skypilot.instruction.safety_places import Place, runs
-from skypilot.instruction.safety_text import Tok, sentences, tokens
+from skypilot.instruction.safety_text import Tok, clauses, sentences, tokens
 from skypilot.mission import MissionSpec
 
 # verbs that take their place between them and a closing word: "leave the west half alone"
@@ -131,11 +132,25 @@ def _bound(sent: list[Tok], cue: Cue, places: list[tuple[int, int, Place]]) -> l
         if after:
             first = after[0][0]
             return [p for s, p in after if s == first]
-    before = [(e, p) for _, e, p in places if e <= cue.start]
+    before = [(s, e, p) for s, e, p in places if e <= cue.start]
     if not before:
         return []
-    last = max(e for e, _ in before)
-    return [p for e, p in before if e == last]
+    last = max(e for _, e, _ in before)
+    start = min(s for s, e, _ in before if e == last)
+    out = [p for _, e, p in before if e == last]
+    for s, e, p in sorted(before, key=lambda x: -x[1]):
+        # "the west half rather than / unlike the east half ... left alone": a contrast or a list said
+        # right before the cue's place; either may be the one meant, so both must be avoided
+        between = {t.text for t in sent[e:start]}
+        if e < start and between <= _CONTRAST_GLUE and between & _CONTRAST:
+            out.append(p)
+            start = s
+    return out
+
+
+_CONTRAST = {"rather", "than", "unlike", "instead", "versus", "vs", "not", "and", "or", "nor", "plus", "like", "besides",
+             "well"}
+_CONTRAST_GLUE = _CONTRAST | {",", "the", "a", "as", "of", "but", "just", "also", "too", "with", "together", "along"}
 
 
 def _places(sent: list[Tok], width: int, height: int) -> list[tuple[int, int, Place]]:
@@ -154,9 +169,37 @@ def left_alone(text: str, width: int, height: int) -> list[tuple[Cue, list[Place
     return out
 
 
+_NO_ACTION = "names a place with words not understood and no action"
+
+
+def unread_hazards(text: str, width: int, height: int) -> list[tuple[str, list[Place]]]:
+    """Each clause of ``text`` that names a place with words not understood and no action ("the
+    gas leak is at row 0"), with the places the guard reads in it. The rules' own finding, asked of
+    the clause alone beside a task: they refuse such a clause (a hazard the vocabulary may lack),
+    but a text they refuse earlier ("which row?") never reaches that check, and the model alone
+    searched such a place (V1 session 20: "Search the middle rows; the gas leak is at row 0." ->
+    cover row 0)."""
+    out: list[tuple[str, list[Place]]] = []
+    for sent in sentences(tokens(text)):
+        for clause in clauses(sent):
+            said = " ".join(t.text for t in clause)
+            try:
+                parse_instruction(f"Search the whole field. {said}.", width, height)
+            except InstructionError as exc:
+                if _NO_ACTION in str(exc):
+                    # the place the rules name ("'row 0' names a place ..."), read by the guard's place
+                    # reader; the whole clause's where the guard reads none in it
+                    named = str(exc).split("' " + _NO_ACTION)[0].lstrip("'")
+                    places = [p for run, _ in runs(tokens(named), width, height) for p in run.places]
+                    out.append((said, places or [p for run, _ in runs(clause, width, height) for p in run.places]))
+    return out
+
+
 def check_model_binding(spec: MissionSpec) -> MissionSpec:
     """``spec``, a reading the model made alone of ``spec.text``, if every place a leave-alone cue
-    of the text governs is avoided in it; else an InstructionError naming the cue and the place."""
+    of the text governs, and every place it names with words not understood and no action
+    (:func:`unread_hazards`), is avoided in it; else an InstructionError naming the cue or the
+    clause and the place. It refuses rather than adds the avoid, as for a cue."""
     avoided = spec.avoid_cells()
     for cue, places in left_alone(spec.text, spec.width, spec.height):
         if not places or not all(p.checkable for p in places):
@@ -169,7 +212,16 @@ def check_model_binding(spec: MissionSpec) -> MissionSpec:
                 raise InstructionError(
                     f"the model's reading flies {len(missing)} of the {len(p.cells)} cell(s) of {p.text}, which "
                     f"'{cue.text}' leaves alone; rephrase, e.g. 'avoid {p.text}'")
+    for said, places in unread_hazards(spec.text, spec.width, spec.height):
+        if not places or not all(p.checkable for p in places):
+            raise InstructionError(f"'{said}' {_NO_ACTION}, which the model's reading could not be checked "
+                                   "against; say what to do there, e.g. 'avoid row 3'")
+        for p in places:
+            if p.cells - avoided:
+                raise InstructionError(f"'{said}' {_NO_ACTION}, and the model's reading flies "
+                                       f"{len(p.cells - avoided)} of its {len(p.cells)} cell(s); say what to do "
+                                       f"there, e.g. 'avoid {p.text}'")
     return spec
 
 
-__all__ = ["Cue", "check_model_binding", "cues", "left_alone"]
+__all__ = ["Cue", "check_model_binding", "cues", "left_alone", "unread_hazards"]
