@@ -32,6 +32,8 @@ class ReadWorker:
         self._on_stop = on_stop
         self._cv = threading.Condition()
         self._queue: list[tuple[str, Future, bool]] = []
+        self._current: tuple[str, Future, bool] | None = None  # the read in progress
+        self._stale: set[Future] = set()  # topic reads an instruction adopted since made old
         self._stopped = False
         self.reads = 0  # instructions read (refused ones too)
         self.superseded = 0  # topic instructions replaced before they were read
@@ -60,6 +62,31 @@ class ReadWorker:
 
     _reading = False
 
+    def supersede(self) -> int:
+        """An instruction was just adopted without the worker (the rules alone decided it, while a
+        model read was queued or in progress): the topic reads said before it are old. The queued
+        ones are cancelled, the one in progress marked :meth:`stale` (its Future completes as
+        ever; its adopter drops it). Returns how many. Service reads are kept: a caller waits on
+        each."""
+        with self._cv:
+            old = [q for q in self._queue if q[2]]
+            for item in old:
+                self._queue.remove(item)
+                item[1].cancel()
+            if self._current is not None and self._current[2] and not self._current[1].done():
+                self._stale.add(self._current[1])
+                old.append(self._current)
+            self.superseded += len(old)
+            return len(old)
+
+    def stale(self, fut: Future) -> bool:
+        """Whether ``fut``'s read was superseded by an instruction adopted after it was said."""
+        with self._cv:
+            if fut in self._stale:
+                self._stale.discard(fut)
+                return True
+            return False
+
     def stop(self) -> None:
         with self._cv:
             self._stopped = True
@@ -76,7 +103,8 @@ class ReadWorker:
                 self._cv.wait_for(lambda: self._stopped or bool(self._queue))
                 if self._stopped:
                     return
-                text, fut, _ = self._queue.pop(0)
+                self._current = self._queue.pop(0)
+                text, fut, _ = self._current
                 self._reading = True
             try:
                 if fut.set_running_or_notify_cancel():
@@ -87,21 +115,31 @@ class ReadWorker:
                     self.reads += 1
             finally:
                 with self._cv:
-                    self._reading = False
+                    self._reading, self._current = False, None
                     self._cv.notify_all()
 
 
 def reads_on_worker(reading: ReadWorker | None, reader: object, grid: object, text: str) -> bool:
     """Whether the planner node reads ``text`` on its ReadWorker: a model may read it (the
-    reader's ``rules_suffice`` is False, or the reader has none), or a read is queued or in
-    progress (instructions are adopted in the order they came). A text the rules alone decide
-    is read in the callback, as with the rule parser: milliseconds, and no model is loaded."""
+    reader's ``rules_suffice`` is False, or the reader has none). A text the rules alone decide
+    is read in the callback, as with the rule parser: milliseconds, and no model is loaded; also
+    while the worker is busy (V1 session 20 item 4: an urgent "avoid row 3, fire there" waited
+    behind a model read, the first one loading the model, 225 s at load 10): once it is adopted
+    the topic reads said before it are superseded (:func:`superseded_note`), so the latest
+    instruction still wins."""
     if reading is None:
         return False
     suffice = getattr(reader, "rules_suffice", None)
-    if reading.busy or grid is None or not callable(suffice):
+    if grid is None or not callable(suffice):
         return True
     return not suffice(text, grid.width, grid.height)  # type: ignore[attr-defined]
+
+
+def superseded_note(reading: ReadWorker | None) -> str:
+    """After an instruction is adopted in the callback: drop the topic reads said before it
+    (:meth:`ReadWorker.supersede`); what the log line says of them ("" if none)."""
+    n = reading.supersede() if reading is not None else 0
+    return f" ({n} older instruction(s) still being read dropped)" if n else ""
 
 
 def wait_for(fut: Future[T], stopping: Callable[[], bool], poll_s: float = 0.05) -> T:

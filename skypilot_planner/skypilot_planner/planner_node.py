@@ -54,7 +54,7 @@ from skypilot.plan_runner import PlanOrder, PlanRunner
 from skypilot.session import PlanCode, PlanResult, SessionError, code_of, parse_mission, spec_document
 from skypilot.tracker import settled_cell
 from skypilot_planner import conversions
-from skypilot_planner.plan_worker import ReadWorker, reads_on_worker, wait_for, wait_for_plan
+from skypilot_planner.plan_worker import ReadWorker, reads_on_worker, superseded_note, wait_for, wait_for_plan
 from skypilot_planner.planner_params import (
     PARAMETERS,
     PLAN_SHAPING,
@@ -233,7 +233,7 @@ class PlannerNode(Node):
         try:
             spec, grid = fut.result()
             with self._lock:
-                refused = self._adopt_spec(text, spec, grid)
+                refused = "superseded" if self.reading and self.reading.stale(fut) else self._adopt_spec(text, spec, grid)
             if refused is None and replan:
                 self.replan("new instruction")
         except SkypilotError as exc:  # refused: the old instruction stays in force
@@ -268,7 +268,7 @@ class PlannerNode(Node):
             self._rejected("instructions", f"instruction refused: {exc}")
             return str(exc)
         self.spec_pub.publish(String(data=self.session.spec_json))
-        self.get_logger().info(f"instruction adopted: {text[:120]!r}")
+        self.get_logger().info(f"instruction adopted: {text[:120]!r}" + superseded_note(self.reading))
         return None
 
     def on_coverage(self, msg: CoverageMap) -> None:

@@ -1,7 +1,7 @@
 """The planner node's default reader (issue 22 item 5): rules_then_llm with the built-in model,
 loaded at its first read. A text the rules read is read in the callback and loads nothing; a
 soft refusal goes to the reader thread, where the model reads while poses, /diagnostics and plan
-requests flow, and a later text waits its turn; a missing model leaves the rules reading, an
+requests flow, and a later text the rules decide is adopted at once (the older read then dropped); a missing model leaves the rules reading, an
 ERROR on /diagnostics naming `make reader-base`."""
 
 from __future__ import annotations
@@ -73,7 +73,11 @@ def test_the_default_is_rules_then_llm_and_a_text_the_rules_read_loads_no_model(
                                       for s in diags for k in s.values))
 
 
-def test_a_soft_refusal_is_read_by_the_model_off_the_callback_and_a_later_text_waits_its_turn(graph, sample_map):
+def test_a_soft_refusal_is_read_by_the_model_off_the_callback_and_a_later_rules_text_is_adopted_at_once(
+        graph, sample_map):
+    """V1 session 20 item 4: the rules-decided text sent while the model reads (the first read also loads
+    it: 225 s at load 10) was queued behind it; now it is adopted at once and the older model read, when it
+    ends, is dropped (the latest instruction wins). Failed on ad1d51b (READ queued, nothing adopted)."""
     if not (BASE_DIR / "model.safetensors").is_file():
         pytest.skip("the reader's model comes with `make reader-base`")
     with pytest.raises(InstructionError):
@@ -97,13 +101,15 @@ def test_a_soft_refusal_is_read_by_the_model_off_the_callback_and_a_later_text_w
                           step=lambda: pose.publish(cell_pose_msg(grid, (1, 0))))
     assert graph.wait_for(lambda: len(diags) > n_diag, timeout_s=10.0)
     assert graph.call(client, PlanPath.Request(horizon=0), timeout_s=20.0).success
-    # a text the rules read, sent now, is queued behind the read: it must not be overtaken by it
+    # a text the rules read, sent now ("avoid row 3, fire there" may be urgent): adopted while the model reads
     instruction.publish(String(data=READ))
-    assert graph.wait_for(lambda: planner.reading.busy and len(planner.reading._queue) == 1, timeout_s=10.0)
-    assert not specs and planner.session.instruction == ""
+    assert graph.wait_for(lambda: planner.session.instruction == READ and len(specs) == 1, timeout_s=10.0)
+    assert planner.reading.busy and planner.reading.reads == 0  # the model still reading SOFT
+    assert specs[0]["said"].startswith("cover")
     model.release.set()
-    assert graph.wait_for(lambda: planner.session.instruction == READ and len(specs) == 2, timeout_s=20.0)
-    assert specs[0]["said"].startswith("focus") and specs[1]["said"].startswith("cover")
+    assert graph.wait_for(lambda: planner.reading.reads == 1 and not planner.reading.busy, timeout_s=20.0)
+    assert graph.wait_for(lambda: planner.reading.superseded == 1, timeout_s=5.0)
+    assert planner.session.instruction == READ and len(specs) == 1  # the older model read dropped
     assert model.asked == [SOFT]
 
 

@@ -119,6 +119,28 @@ def test_a_read_worker_keeps_order_coalesces_topic_texts_and_stops_without_waiti
     release.set()
 
 
+def test_an_instruction_adopted_without_the_worker_supersedes_the_topic_reads_said_before_it():
+    """ReadWorker.supersede (V1 session 20 item 4): the queued topic reads are cancelled, the one in
+    progress is marked stale (its Future completes; its adopter drops it), a service read is kept."""
+    started, release = threading.Event(), threading.Event()
+
+    def read(text):
+        started.set()
+        release.wait(10.0)
+        return text
+
+    w = ReadWorker(read)
+    reading = w.submit("a", coalesce=True)
+    assert started.wait(10.0)
+    queued, asked = w.submit("b", coalesce=True), w.submit("c")
+    assert w.supersede() == 2 and queued.cancelled() and not asked.cancelled()
+    release.set()
+    assert reading.result(10.0) == "a" and asked.result(10.0) == "c"
+    assert w.stale(reading) and not w.stale(reading) and not w.stale(asked)
+    assert w.supersede() == 0  # nothing left to supersede
+    w.stop()
+
+
 @pytest.fixture
 def silent_server():
     """A TCP port that accepts and never answers: an LLM endpoint that hangs."""
