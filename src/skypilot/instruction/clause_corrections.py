@@ -17,11 +17,14 @@ or an "also" is no correction of a place."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
+from skypilot.instruction.errors import InstructionError
 from skypilot.instruction.lexicon import VOCABULARY
 from skypilot.instruction.lexicon_marks import PAUSES
 from skypilot.instruction.phrase_names import _one_place
+from skypilot.instruction.safety_guard import PROHIBITION
 from skypilot.instruction.tokens import Token
 
 _STRONG = ("no sorry", "sorry", "i mean", "i meant", "i mean to say", "scratch that", "correction", "no wait",
@@ -33,7 +36,11 @@ _STRONG_MARKS = [tuple(p.split()) for p in _STRONG]  # a correction even with no
 _LINES = {"row", "rows", "column", "columns", "col", "cols", "x", "y"}
 # said around a correction word, none alone: "no", "oh", "wait, it's (6,1)"
 _OPENERS = {"no", "actually", "oh", "um", "uh", "er", "hmm", "sorry", "it's", "its", "it", "is", "that's", "please"}
-_MANNER_AFTER = {"carefully", "quickly", "fast", "slowly", "thoroughly", "instead", "please", "too", "then", "again"}
+# "too", "also", "as well" after the new place add it: never a manner word here ("avoid row 5 no sorry row 6 too")
+_MANNER_AFTER = {"carefully", "quickly", "fast", "slowly", "thoroughly", "instead", "please", "then", "again"}
+_JOINS = {"and", "or", "then", "&", "plus", "but"}  # a place's own verb starts after one of these
+# an avoid said in the corrected words (the guard's own PROHIBITION, plain "avoid", negations): it must stay one
+_FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|n't\b|\bno\b|\bnor\b", re.IGNORECASE)
 _NOT_A_FIX = {"not", "no", "don't", "dont", "never", "nor", "also", "and", "too", "plus", "without", "except"}
 
 
@@ -104,9 +111,10 @@ def _ends_clause(toks: list[Token], end: int) -> bool:
 
 def _clause_said_again(toks: list[Token], old: tuple[int, int], i: int, k: int, width: int,
                        height: int) -> tuple[tuple[int, int], list[Token], int] | None:
-    """"Skip quadrant 1... correction, skip quadrant 2": the correction says a verb and a place; the clause
-    before the pause (from its start to ``i``) is replaced by it whole. Its verb words are known words, no
-    negation or "also" (that is a task of its own), three at most."""
+    """"Skip quadrant 1... correction, skip quadrant 2": the correction says a verb and a place; the corrected
+    place's own clause, its verb and place, is replaced by it. Its verb words are known words, no negation or
+    "also" (that is a task of its own), three at most. Refused where what the operator still forbids cannot be
+    told: the replaced words hold another place, or an avoid would become a task."""
     p = next((p for p in range(k + 1, min(k + 4, len(toks))) if _one_place(toks, p, width, height) is not None), None)
     if p is None or any(not toks[q].is_word or toks[q].text not in VOCABULARY or toks[q].text in _NOT_A_FIX
                         for q in range(k, p)):
@@ -114,10 +122,39 @@ def _clause_said_again(toks: list[Token], old: tuple[int, int], i: int, k: int, 
     end = _one_place(toks, p, width, height)
     if end is None or not _ends_clause(toks, end):
         return None
+    start = _own_clause_start(toks, old, width, height)
+    if not _forbids(toks[start:i]) or _forbids(toks[k:end]):
+        return (start, i), list(toks[k:end]), end
+    raise InstructionError(f"'{_said(toks, k, end)}' corrects the prohibition '{_said(toks, start, i)}' with a task; what stays "
+                           "forbidden cannot be told: say the instruction again without the correction")
+
+
+def _own_clause_start(toks: list[Token], old: tuple[int, int], width: int, height: int) -> int:
+    """Where the corrected place's own clause starts: back from the place to its verb, stopping at a pause or a
+    joining word ("Never fly over row 2 and keep off row 5": "keep off row 5"). A verb shared with another place
+    ("Avoid row 5 and row 4"), or another place before it in the clause, is refused: replacing the clause would
+    drop that place, keeping it would read a correction of one place as a second task."""
     start = old[0]
-    while start > 0 and toks[start - 1].text not in PAUSES:
+    while start > 0 and toks[start - 1].text not in PAUSES and toks[start - 1].text not in _JOINS:
         start -= 1
-    return (start, i), list(toks[k:end]), end
+    clause = start
+    while clause > 0 and toks[clause - 1].text not in PAUSES:
+        clause -= 1
+    words = range(start, old[0])
+    if start == clause and not any(_one_place(toks, q, width, height) or toks[q].is_num for q in words):
+        return start  # the clause is the place and its verb alone ("Skip row 3")
+    if start > clause and words and not any(_one_place(toks, q, width, height) or toks[q].is_num for q in words):
+        return start  # its own verb after a joining word
+    raise InstructionError(f"'{_said(toks, clause, old[1])}' is corrected, but its words hold another place: "
+                           "which one is corrected cannot be told; say the instruction again without the correction")
+
+
+def _forbids(span: list[Token]) -> bool:
+    return bool(_FORBIDS.search(" ".join(t.text for t in span)))
+
+
+def _said(toks: list[Token], a: int, b: int) -> str:
+    return " ".join(t.text for t in toks[a:b])
 
 
 def _place_before(toks: list[Token], i: int, width: int, height: int) -> tuple[int, int] | None:
