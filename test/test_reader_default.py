@@ -143,6 +143,14 @@ def test_the_cli_defaults_to_rules_then_llm_and_without_the_model_reads_with_the
 
 
 @needs_model
+def test_cli_strict_with_the_default_reader_runs_the_rules_strict_refusal_before_any_model(capsys):
+    """V1 session 20 item 11: with the default rules_then_llm, --strict skipped the rules' strict parse, so
+    the model read "search row carefully" (exit 0 on ad1d51b); --strict guesses nothing: refused, exit 2."""
+    assert main(["instruction", "parse", SOFT, "--strict"]) == 2
+    assert "which row" in capsys.readouterr().err
+
+
+@needs_model
 def test_the_real_model_reads_a_soft_refusal_and_no_reading_flies_a_configured_no_fly_cell():
     """The default reader with the real converted model: "search row carefully" goes to the model;
     whatever it answers, the configured no-fly cells stay avoided and out of the plan, and a text

@@ -76,11 +76,14 @@ def _parse(args: argparse.Namespace) -> int:
     text: str | bytes = args.text
     if text == "-":
         text = sys.stdin.buffer.read(64 * 1024)
-    if args.strict and (args.reader or DEFAULT_READER) == "rules":  # the rules' own strict refusal, then the reader's guard below
-        parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=True)
     # every reader, the rules included, through InstructionReader: the node's path, with the same
     # prohibition guard (check_prohibition), so the CLI never prints a reading the node would refuse
     reader = _reader(args.reader)
+    if args.strict and reader.mode != "llm":
+        # the rules' own strict refusal first, for every reader that reads with the rules (the default
+        # rules_then_llm, and the rules it falls back to): --strict asks that nothing be guessed, so a
+        # text the rules refuse ("which row?") is not handed to the model (V1 session 20 item 11)
+        parse_instruction(text, args.width, args.height, focus_factor=args.focus_factor, strict=True)
     reader.focus_factor = args.focus_factor
     spec = reader(text, args.width, args.height)
     if args.strict and spec.unparsed:
