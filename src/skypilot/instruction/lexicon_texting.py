@@ -5,6 +5,13 @@ boundary, third, quarter, strip, part) is that side: the reader had "avoid what?
 letter before a number or a line word ("e 5, n 3" are coordinates; "row 9 n row 8" is texted "and") is left
 alone, and so is a letter joined to the word before it by an apostrophe ("it' s half"; the tokenizer
 drops a plain "'s").
+
+A letter listed before a folded one ("avoid w & e half", "w/e", "w, e", "w or e", "w + e edge") is a side too:
+left a word not read, the reading avoided the east half alone and flew the west (session 20 review, V1 item 8).
+Spelt out, the list reads as the spelt-out words do (both sides, or a refusal). A letter left lone
+("w n e halves": "n" may be texted "and" or the north) is no side here; :func:`listed_with_a_side` lets the shape
+check refuse it beside a prohibition rather than drop it (a letter before anything else, "avoid the centre n skip
+col 0", is texted "and" and no side).
 """
 
 from __future__ import annotations
@@ -12,21 +19,45 @@ from __future__ import annotations
 from skypilot.instruction.tokens import Token
 
 _LETTERS = {"n": "north", "s": "south", "e": "east", "w": "west"}
-_SIDE_WORDS = {"half", "halves", "edge", "side", "end", "border", "boundary", "third", "quarter", "strip", "part"}
+_SIDE_WORDS = {"half", "halves", "edge", "edges", "side", "sides", "end", "ends", "border", "boundary", "third", "quarter", "strip", "part"}
 _APOSTROPHES = ("'", "\u2019")
+# what lists one letter before another ("w & e", "w/e", "w, e", "w or e", "w + e"); not "n": it is texted "and"
+# as often as it is the north, so "w n e" stays unread (refused beside a prohibition)
+_LIST_JOINERS = {"&", "/", ",", "+", "and", "or"}
+_SIDES = set(_LETTERS.values())
 
 
 def fold_compass_letters(clean: str, toks: list[Token]) -> tuple[list[Token], list[str]]:
-    """The tokens with each texted compass letter before a side word spelt out, and a note for each."""
+    """The tokens with each texted compass letter before a side word, or listed before such a letter,
+    spelt out, and a note for each."""
+    folded: set[int] = set()
+    for i in range(len(toks) - 1, -1, -1):  # right to left: a listed letter looks at the letter after it
+        nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+        listed = nxt in _LIST_JOINERS and i + 2 in folded
+        if _is_letter(clean, toks[i]) and (nxt in _SIDE_WORDS or listed):
+            folded.add(i)
     out: list[Token] = []
     notes: list[str] = []
     for i, t in enumerate(toks):
-        nxt = toks[i + 1].text if i + 1 < len(toks) else ""
-        before = clean[max(t.start - 2, 0):t.start]
-        if t.text in _LETTERS and nxt in _SIDE_WORDS and t.end - t.start == 1 and not any(
-                a in before for a in _APOSTROPHES):
+        if i in folded:
             out.append(Token(_LETTERS[t.text], t.start, t.end))
-            notes.append(f"read '{clean[t.start:t.end]} {nxt}' as '{_LETTERS[t.text]} {nxt}'")
+            notes.append(f"read '{clean[t.start:t.end]}' as '{_LETTERS[t.text]}' (a texted side)")
         else:
             out.append(t)
     return out, notes
+
+
+def _is_letter(clean: str, t: Token) -> bool:
+    """One compass letter said alone: not one joined to the word before it by an apostrophe ("it' s")."""
+    before = clean[max(t.start - 2, 0):t.start]
+    return t.text in _LETTERS and t.end - t.start == 1 and not any(a in before for a in _APOSTROPHES)
+
+
+def listed_with_a_side(toks: list[Token], i: int) -> bool:
+    """Token ``i``, a lone compass letter not spelt out, stands in a list of sides: a side, a letter or a side word
+    comes next, or a joiner and then one ("w n e halves", "w & north half")."""
+    j = i + 1
+    if j < len(toks) and toks[j].text in _LIST_JOINERS:
+        j += 1
+    nxt = toks[j].text if j < len(toks) else ""
+    return toks[i].text in _LETTERS and (nxt in _LETTERS or nxt in _SIDES or nxt in _SIDE_WORDS)

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 
 from skypilot.instruction.errors import InstructionError, NotUnderstoodError, UnreadShapeError
 from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, It
+from skypilot.instruction.lexicon_texting import listed_with_a_side
 from skypilot.instruction.phrase_group import _Phrase
 from skypilot.instruction.phrase_lex import _SEPARATORS
 from skypilot.instruction.reading_unlocated import check_unlocated_things
@@ -67,13 +68,15 @@ class _Reading:
 def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Item], items: list[Item]) -> None:
     """In a sentence that forbids a place, every word that shapes a region must have been read: "y = 5 and
     above is off-limits" read as row 5 alone, or "two cells deep" dropped from an edge, leaves
-    part of the forbidden place flyable. Unknown nouns ("a radio mast") do not count."""
+    part of the forbidden place flyable. Unknown nouns ("a radio mast") do not count; a lone compass letter
+    listed with a side does ("avoid w n e halves": the west half dropped)."""
     if not any(d.kind is DirectiveKind.AVOID for d in resolved):
         return
     seps = [i for i, t in enumerate(r.toks) if t.text in _SEPARATORS]
-    shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS)
+    shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS
+                                        or listed_with_a_side(r.toks, it.start))
                and sum(i < it.start for i in seps) in r.avoid_sentences and not _compound_noun(r.toks, it)
-               and not _pronoun_one(r.toks, it) and not _placed_identifier(r.toks, it, items)
+               and not _pronoun_one(r.toks, it) and not _placed_identifier(r.clean, r.toks, it, items)
                and not _list_marker(r.toks, it)]
     if shaping:
         words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
@@ -152,21 +155,37 @@ _NAME_GLUE = {"the", "a", "an", "its", "which", "that", "is", "at", "from", "are
               "situated", "everything", "all", "of"}
 
 
-def _placed_identifier(toks: list[Token], it: Item, items: list[Item]) -> bool:
+def _placed_identifier(clean: str, toks: list[Token], it: Item, items: list[Item]) -> bool:
     """"Turbine 3 stands at x=14 y=6", "Pier 3 of the viaduct is at (6, 2)", "Restricted area R-7 covers everything
     west of column 4": a number right after a name we do not know, then a placing word and, in the same clause,
     the place that locates the thing. The number names the thing; the place says its cells. Never before a unit
-    or an offset ("the tree 2 in from the edge": "in" is no placing word), nor across a comma or an "and"."""
+    or an offset ("the tree 2 in from the edge": "in" is no placing word), nor across a comma or an "and".
+    A size has the same words ("the pylon at (5,5) with clearance 2 of (5,5)": read as a name, the size was
+    dropped; review V1 item 1), so the name must be one the operator capitalised, and the place it stands at
+    one not said before it (a size repeats its hazard's place; a name is where its thing is first placed)."""
     k = it.start
     if not str(it.value).isdigit() and str(it.value) not in _NUMBER_WORDS or k == 0 or it.end >= len(toks):
         return False
-    name = toks[k - 2].text if toks[k - 1].text == "-" and k >= 2 and len(toks[k - 2].text) == 1 else toks[k - 1].text
+    at = k - 2 if toks[k - 1].text == "-" and k >= 2 and len(toks[k - 2].text) == 1 else k - 1
+    name = toks[at].text
     if not name.isalpha() or name in VOCABULARY or name in SHAPE_WORDS or toks[it.end].text not in _PLACING:
         return False
+    if not clean[toks[at].start:toks[at].start + 1].isupper():  # "clearance 2", "setback 2": no name
+        return False
     after = next((x for x in items if x.start >= it.end and x.kind is not It.UNKNOWN), None)
-    return after is not None and after.kind is It.REGION and after.start - it.end <= 6 and all(
-        t.text in _PLACING or t.text in _NAME_GLUE or t.text.isalpha() and t.text not in VOCABULARY
-        for t in toks[it.end:after.start])
+    if after is None or after.kind is not It.REGION or after.start - it.end > 6 or _said_before(after, items, k):
+        return False
+    return all(t.text in _PLACING or t.text in _NAME_GLUE or t.text.isalpha() and t.text not in VOCABULARY
+               for t in toks[it.end:after.start])
+
+
+def _said_before(place: Item, items: list[Item], before: int) -> bool:
+    """Some cell of the place was named by a region said before token ``before``."""
+    if not isinstance(place.value, Region):
+        return False
+    cells = place.value.cells
+    return any(x.kind is It.REGION and isinstance(x.value, Region) and x.value.cells & cells
+               for x in items if x.start < before)
 
 
 def _list_marker(toks: list[Token], it: Item) -> bool:
