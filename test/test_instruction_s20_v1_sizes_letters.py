@@ -114,3 +114,27 @@ def test_a_texted_and_between_clauses_is_no_side() -> None:
     kinds = READ("pls avoid row 3 n skip col 0", 10, 10).effective_kinds()
     assert {kinds[c] for c in ROW[3]} == {A}
     assert {kinds[c] for c in COL[0] - ROW[3]} == {DirectiveKind.SKIP}
+
+
+# the same holes said another way (found by S4 after the first fix): a letter listed after a side, a size said
+# with a capital or first at its place
+MORE_LETTERS = [("avoid the e half and w", WEST | EAST), ("avoid e half, w too", WEST | EAST),
+                ("keep off the n edge & s pls", ROW[9] | ROW[0])]
+
+
+@pytest.mark.parametrize(("text", "forbidden"), MORE_LETTERS, ids=[t for t, _ in MORE_LETTERS])
+def test_a_letter_listed_after_a_side_is_never_dropped(text: str, forbidden: set[tuple[int, int]]) -> None:
+    avoided = _avoided_or_refused(text)
+    assert avoided is None or forbidden <= avoided, (text, sorted(forbidden - (avoided or set())))
+
+
+@pytest.mark.parametrize("text", ["Avoid the pylon, Clearance 2 at (5,5).", "Clearance 2 at (5,5), avoid it",
+                                  "Setback 1 of (4,4) - stay off"])
+def test_a_capitalised_size_at_its_place_is_never_dropped(text: str) -> None:
+    avoided = _avoided_or_refused(text)
+    assert avoided is None or len(avoided) > 1, text
+
+
+def test_a_texted_and_after_a_side_is_no_side() -> None:
+    kinds = READ("avoid the north half n skip col 0", 10, 10).effective_kinds()
+    assert {kinds[c] for c in NORTH} == {A}

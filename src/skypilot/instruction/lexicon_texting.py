@@ -55,9 +55,15 @@ def _is_letter(clean: str, t: Token) -> bool:
 
 def listed_with_a_side(toks: list[Token], i: int) -> bool:
     """Token ``i``, a lone compass letter not spelt out, stands in a list of sides: a side, a letter or a side word
-    comes next, or a joiner and then one ("w n e halves", "w & north half")."""
+    comes next, or a joiner and then one ("w n e halves", "w & north half"), or one comes before it across a
+    joiner ("avoid the e half and w", "e half, w too"; "the north half n skip" is texted "and")."""
+    if toks[i].text not in _LETTERS:
+        return False
     j = i + 1
     if j < len(toks) and toks[j].text in _LIST_JOINERS:
         j += 1
     nxt = toks[j].text if j < len(toks) else ""
-    return toks[i].text in _LETTERS and (nxt in _LETTERS or nxt in _SIDES or nxt in _SIDE_WORDS)
+    prev = toks[i - 2].text if i >= 2 and toks[i - 1].text in _LIST_JOINERS else toks[i - 1].text if i else ""
+    side_before = prev in _LETTERS or (i >= 2 and toks[i - 1].text in _LIST_JOINERS
+                                       and (prev in _SIDES or prev in _SIDE_WORDS))
+    return nxt in _LETTERS or nxt in _SIDES or nxt in _SIDE_WORDS or side_before

@@ -162,7 +162,9 @@ def _placed_identifier(clean: str, toks: list[Token], it: Item, items: list[Item
     or an offset ("the tree 2 in from the edge": "in" is no placing word), nor across a comma or an "and".
     A size has the same words ("the pylon at (5,5) with clearance 2 of (5,5)": read as a name, the size was
     dropped; review V1 item 1), so the name must be one the operator capitalised, and the place it stands at
-    one not said before it (a size repeats its hazard's place; a name is where its thing is first placed)."""
+    one not said before it (a size repeats its hazard's place; a name is where its thing is first placed), and never
+    with the place right after an "at" / "of" after the number ("Clearance 2 at (5,5), avoid it": a size; a name
+    stands, sits, covers or "is at" its place)."""
     k = it.start
     if not str(it.value).isdigit() and str(it.value) not in _NUMBER_WORDS or k == 0 or it.end >= len(toks):
         return False
@@ -174,6 +176,8 @@ def _placed_identifier(clean: str, toks: list[Token], it: Item, items: list[Item
         return False
     after = next((x for x in items if x.start >= it.end and x.kind is not It.UNKNOWN), None)
     if after is None or after.kind is not It.REGION or after.start - it.end > 6 or _said_before(after, items, k):
+        return False
+    if toks[it.end].text in ("at", "of") and after.start == it.end + 1:
         return False
     return all(t.text in _PLACING or t.text in _NAME_GLUE or t.text.isalpha() and t.text not in VOCABULARY
                for t in toks[it.end:after.start])
