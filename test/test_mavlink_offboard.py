@@ -2,6 +2,7 @@
 (at accelerated speed so the test takes seconds), link cut -> hold -> reconnect, missions."""
 
 import math
+import threading
 import time
 
 import pytest
@@ -178,19 +179,38 @@ def test_mission_mode_flies_plan_with_progress_from_item_reached():
         sim.stop()
 
 
+def _keep_outside(sim, pos: list[float], done: threading.Event) -> threading.Thread:
+    """Something outside the bridge (a GCS, a gust) keeps the vehicle at ``pos`` until ``done``.
+    One push is not a breach that persists: at 100 m/s the sim's OFFBOARD flies back inside
+    within a step, and a loaded machine's hold arrived after it had (clean clone cc36: held,
+    the breach over, rightly no land)."""
+    def push() -> None:
+        while not done.is_set():
+            sim.pos = list(pos)
+            done.wait(0.01)
+    thread = threading.Thread(target=push, daemon=True)
+    thread.start()
+    return thread
+
+
 def test_geofence_breach_holds_then_lands_if_it_persists():
     sim = ready_sim(**FAST_FLIGHT)
     bridge = start_bridge(sim, "offboard", limits=dict(land_after_breach_s=0.5))
+    done = threading.Event()
     try:
         assert bridge.arm().ok
-        # something outside the bridge (a GCS, a gust) puts the vehicle outside the field
-        sim.pos = [-5.0, -5.0, -1.0]
         t0 = time.monotonic()
+        pusher = _keep_outside(sim, [-5.0, -5.0, -1.0], done)
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LOITER", 1.0)
         assert time.monotonic() - t0 < 0.5
         assert "geofence breach" in bridge.status().status_text
         assert wait_until(lambda: sim.snapshot()["mode"] == "AUTO.LAND", 3.0)
+        done.set()
+        pusher.join()
+        changes = {name: t for t, name in sim.mode_changes if t >= t0}
+        assert changes["AUTO.LAND"] - changes["AUTO.LOITER"] >= 0.45  # the hold lasted land_after_breach_s
     finally:
+        done.set()
         bridge.close()
         sim.stop()
 
