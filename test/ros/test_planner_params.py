@@ -38,6 +38,11 @@ def test_background_planning_is_for_slow_planners_unless_said_and_a_bad_mode_is_
 
 def test_the_session_from_the_values_carries_the_planner_the_no_fly_cells_and_the_rule_reader():
     errors: list[str] = []
-    session = new_session({**DEFAULTS, "no_fly_cells": [6, 1], "edge_margin_m": 0.25}, errors.append)
+    # the rule reader named (the default is rules_then_llm since 36a94df: it has a reader thread)
+    values = {**DEFAULTS, "instruction_parser": "rules", "no_fly_cells": [6, 1], "edge_margin_m": 0.25}
+    session = new_session(values, errors.append)
     assert (session.planner_name, session.hard_no_fly, session.edge_margin_m) == ("mission", {(6, 1)}, 0.25)
     assert session.instruction_reader is None and errors == []  # rules: read in the callbacks, no reader thread
+    default = new_session({**DEFAULTS, "no_fly_cells": [6, 1]}, errors.append)
+    assert default.instruction_reader is not None and default.instruction_reader.mode == "rules_then_llm"
+    assert errors == []
