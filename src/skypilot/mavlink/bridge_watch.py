@@ -90,7 +90,9 @@ class BridgeWatch:
         if self.short_stop.update(now, seq, position, target) != RESUME:
             return
         self._guard_busy.set()
-        self.watchdog.restart_clock(now)
+        # no restart of the progress watchdog's clock: a resume that brings the vehicle no closer
+        # is still no progress (the PX4 tier's speed-limit-0 stop: two resumes, each restarting
+        # it, put the stall past the watchdog's time); one that works gets closer within it
         away = math.hypot(position[0] - target[0], position[1] - target[1])
         log.warning("mission item %d (%.2f, %.2f): PX4 stays %.2f m from it, outside its cell, "
                     "without getting closer: holding, then resuming from item %d (resume %d of %d)",
