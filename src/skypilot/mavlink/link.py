@@ -16,16 +16,11 @@ comes late (this process stalled: every thread queued for the GIL on a loaded ma
 most 0.5 s of its gap, so the link's own starvation is not the autopilot's silence; a loop
 starved for good still judges the link lost ``GRACE_S`` (3 s) after ``link_timeout_s``.
 
-Lock-on: a HEARTBEAT alone proves nothing (anyone can send one). A sender becomes the
-autopilot when, from one source address and sysid/compid, it has
-sent a HEARTBEAT of an autopilot (not MAV_AUTOPILOT_INVALID, and from ``target_system`` /
-``target_component`` when those are configured) and at least ``lock_telemetry_messages`` of
-the telemetry an autopilot streams (ATTITUDE, LOCAL_POSITION_NED, SYS_STATUS, HOME_POSITION,
-...), of at least two kinds, within ``lock_window_s``; PX4 streams those at 1-100 Hz on every
-link. That rule is easy to forge, so it is used once: for the first lock. Only frames whose MAVLink sequence number advances (by 1, or a few more after losses)
-count: replayed or pre-recorded frames, the usual flood, repeat or jump back. The choice, and
-who else was heard, is logged. From then on only datagrams from that address are decoded
-(the others are counted in ``rx_other_address``), only frames from that sysid/compid are
+Lock-on: a HEARTBEAT alone proves nothing; a sender becomes the autopilot by the rule in
+lock_on.py (a HEARTBEAT of an autopilot and telemetry of two kinds, in sequence, within
+``lock_window_s``). That rule is easy to forge, so it is used once: for the first lock. The
+choice, and who else was heard, is logged. From then on only datagrams from that address are
+decoded (the others are counted in ``rx_other_address``), only frames from that sysid/compid are
 delivered (``rx_foreign``; frames of a message id the dialect lacks are counted apart,
 ``rx_unknown_msgid``), and our frames go only to that address. After a link loss only
 that address (and sysid/compid) is taken back, at its first frame: a sender anywhere else is
@@ -41,9 +36,8 @@ import logging
 import queue
 import threading
 import time
-from collections import deque
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from skypilot.errors import SkypilotError
 
@@ -51,6 +45,7 @@ from ..silence import ServedClock, SilenceWatch
 from ..validation import check_int, check_number
 from .autopilot_reports import AutopilotReports
 from .codec import FrameCodec, LinkStats, MAVLinkMessage, load_signing_key, new_mavlink
+from .lock_on import Candidate, LockOnRule
 from .px4 import (
     MAV_AUTOPILOT_INVALID,
     MAV_COMP_ID_ONBOARD_COMPUTER,
@@ -64,14 +59,6 @@ log = logging.getLogger("skypilot.mavlink.link")
 
 Handler = Callable[[MAVLinkMessage], None]
 MAV_COMP_ID_MISSIONPLANNER = 190  # the component id ground stations (QGC, MAVSDK) use
-
-
-# what an autopilot streams on its own (PX4: every MAVLink instance, 1-100 Hz); one of these
-# together with a HEARTBEAT is what a lone spoofed HEARTBEAT lacks
-AUTOPILOT_TELEMETRY = frozenset({
-    "ATTITUDE", "ATTITUDE_QUATERNION", "LOCAL_POSITION_NED", "GLOBAL_POSITION_INT",
-    "SYS_STATUS", "HOME_POSITION", "EXTENDED_SYS_STATE", "ALTITUDE", "VFR_HUD", "GPS_RAW_INT",
-    "BATTERY_STATUS", "ESTIMATOR_STATUS", "HIGHRES_IMU", "SCALED_IMU", "ODOMETRY"})
 
 
 @dataclass
@@ -103,42 +90,6 @@ class LinkConfig:
         check_int("lock_telemetry_messages", self.lock_telemetry_messages, 0, 1000)
         check_number("lock_window_s", self.lock_window_s, 0.1, 60.0)
         check_int("gcs_compid", self.gcs_compid, 1, 255)
-
-
-@dataclass
-class _Candidate:
-    """A sender heard before lock-on: one source address and sysid/compid."""
-
-    source: tuple[str, int] | None
-    sysid: int
-    compid: int
-    heartbeat_at: float | None = None
-    autopilot: int = -1
-    heartbeat: object = None
-    telemetry: deque = field(default_factory=lambda: deque(maxlen=256))  # (time, type)
-    last_seq: int | None = None
-
-    def in_sequence(self, seq: int) -> bool | None:
-        """True: ``seq`` follows the last one (up to 31 frames lost); None: a duplicate or a
-        slightly late (reordered) frame, neither here nor there; False: a jump, the run restarts."""
-        if self.last_seq is None:
-            self.last_seq = seq
-            return True
-        delta = (seq - self.last_seq) % 256
-        if 1 <= delta <= 32:
-            self.last_seq = seq
-            return True
-        if delta == 0 or delta >= 224:
-            return None
-        self.last_seq = seq
-        return False
-
-    def describe(self) -> str:
-        where = f" at {self.source[0]}:{self.source[1]}" if self.source else ""
-        hb = "HEARTBEAT" if self.heartbeat_at is not None else "no HEARTBEAT"
-        if self.heartbeat_at is not None and self.autopilot == MAV_AUTOPILOT_INVALID:
-            hb = "HEARTBEAT of a non-autopilot"
-        return f"sysid {self.sysid} compid {self.compid}{where} ({hb}, {len(self.telemetry)} telemetry)"
 
 
 class Subscription:
@@ -188,7 +139,7 @@ class MavLink:
         self.autopilot_address: tuple[str, int] | None = None
         self.lock_reason = ""       # why this autopilot was chosen (logged, on /diagnostics)
         self._want = (config.target_system, config.target_component)  # 0: any
-        self._candidates: dict[tuple, _Candidate] = {}
+        self._lock_rule = LockOnRule(config.lock_telemetry_messages, config.lock_window_s)
         # after a loss only the address the link had is taken back, unless the operator says
         # otherwise (accept_new_address); who else tried is named here (bounded)
         self._new_address_allowed = False
@@ -277,10 +228,7 @@ class MavLink:
 
     def heard(self) -> list[str]:
         """Who was heard and not (yet) taken as the autopilot: for "no autopilot" messages."""
-        try:
-            return [c.describe() for c in list(self._candidates.values())]
-        except RuntimeError:  # changed under us by the link thread: ask again
-            return [c.describe() for c in list(self._candidates.values())]
+        return self._lock_rule.heard()
 
     # --- I/O ---
     def send(self, msg: MAVLinkMessage) -> None:
@@ -414,33 +362,9 @@ class MavLink:
         if self.locked and source != self.autopilot_address and not self._new_address_allowed:
             self._refuse(source, src_sys, src_comp, msg)
             return False
-        want_sys, want_comp = (self.target_system, self.target_component) if self.locked \
-            else self._want
-        if (want_sys and src_sys != want_sys) or (want_comp and src_comp != want_comp):
-            return False
-        key = (source, src_sys, src_comp)
-        cand = self._candidates.get(key)
+        want = (self.target_system, self.target_component) if self.locked else self._want
+        cand = self._lock_rule.judge(msg, source, want, time.monotonic())
         if cand is None:
-            if len(self._candidates) >= 64:  # a flood of made-up senders: forget the oldest
-                self._candidates.pop(next(iter(self._candidates)))
-            cand = self._candidates[key] = _Candidate(source, src_sys, src_comp)
-        now = time.monotonic()
-        mtype = msg.get_type()
-        order = cand.in_sequence(msg.get_seq())
-        if order is False:  # not a stream: start counting again
-            cand.telemetry.clear()
-        if mtype == "HEARTBEAT":
-            if order is not None:
-                cand.heartbeat_at, cand.autopilot, cand.heartbeat = now, msg.autopilot, msg
-        elif mtype in AUTOPILOT_TELEMETRY and order:
-            cand.telemetry.append((now, mtype))
-        window = self.config.lock_window_s
-        while cand.telemetry and now - cand.telemetry[0][0] > window:
-            cand.telemetry.popleft()
-        need = self.config.lock_telemetry_messages
-        if (cand.heartbeat_at is None or now - cand.heartbeat_at > window
-                or cand.autopilot == MAV_AUTOPILOT_INVALID or len(cand.telemetry) < need
-                or (need > 1 and len({t for _, t in cand.telemetry}) < 2)):
             return False
         self._lock_on(cand)
         return True
@@ -470,8 +394,8 @@ class MavLink:
                         name, self.target_system, self.target_component,
                         f"{had[0]}:{had[1]}" if had else "?")
 
-    def _lock_on(self, cand: _Candidate) -> None:
-        others = [c.describe() for c in self._candidates.values() if c is not cand]
+    def _lock_on(self, cand: Candidate) -> None:
+        others = self._lock_rule.others(cand)
         relock = self.locked
         self.target_system, self.target_component = cand.sysid, cand.compid
         self.autopilot_address = cand.source
@@ -482,7 +406,7 @@ class MavLink:
                             f"{self.config.lock_window_s:g} s")
         if self._transport is not None and cand.source is not None:
             self._transport.set_peer(cand.source)
-        self._candidates.clear()
+        self._lock_rule.clear()
         self._new_address_allowed = False
         where = f" at {cand.source[0]}:{cand.source[1]}" if cand.source else ""
         log.info("autopilot %s: sysid %d compid %d%s (%s)%s", "heard again" if relock else "locked",
