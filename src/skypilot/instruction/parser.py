@@ -36,6 +36,7 @@ from skypilot.instruction.phrases import (
     check_counts,
 )
 from skypilot.instruction.reading_exceptions import settle_exceptions
+from skypilot.instruction.reading_spared import avoid_spared_hazards
 from skypilot.instruction.reading_state import (
     _check_shapes_read,
     _check_understood,
@@ -117,6 +118,7 @@ def parse_instruction(
             _read_task(r, p)
     resolved = _resolve(r)
     settle_exceptions(r, resolved, items)  # an exception's skip: a task said after it, or an obstacle said of it
+    avoid_spared_hazards(r, resolved)  # "leave row 3 alone because of the hornets": never flown over
     _drop_avoided_orphans(r, resolved, anchors_of([it.value for it in items]))
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     _check_shapes_read(r, resolved, unknown, items)

@@ -165,6 +165,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             last.items.extend(p.items)  # "rows 0 to 2 were done; skip those", "danger at X; keep out"
             last.cues.extend(p.cues)
             last.count = last.count or p.count
+            last.margin = max(last.margin, p.margin)  # "Avoid the mast at X. Stay 2 cells clear of it." (R2 s21)
             last.said_until = p.said_until
             continue
         if last is not None and _refers_back(last, p):

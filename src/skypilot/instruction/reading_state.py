@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from skypilot.instruction.errors import InstructionError, NotUnderstoodError, UnreadShapeError
-from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, It
+from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.lexicon_texting import listed_with_a_side
 from skypilot.instruction.phrase_group import _Phrase
 from skypilot.instruction.phrase_lex import _SEPARATORS
@@ -73,9 +73,10 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
     if not any(d.kind is DirectiveKind.AVOID for d in resolved):
         return
     seps = [i for i, t in enumerate(r.toks) if t.text in _SEPARATORS]
+    forbidding = _forbidding_sentences(r, resolved, items, seps)
     shaping = [it for it in unknown if (str(it.value).isdigit() or str(it.value) in SHAPE_WORDS
                                         or listed_with_a_side(r.toks, it.start))
-               and sum(i < it.start for i in seps) in r.avoid_sentences and not _compound_noun(r.toks, it)
+               and sum(i < it.start for i in seps) in forbidding and not _compound_noun(r.toks, it)
                and not _pronoun_one(r.toks, it) and not _placed_identifier(r.clean, r.toks, it, items)
                and not _list_marker(r.toks, it)]
     if shaping:
@@ -86,15 +87,63 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
         )
 
 
+def _forbidding_sentences(r: _Reading, resolved: list[Directive], items: list[Item], seps: list[int]) -> set[int]:
+    """The sentences whose shape words must be read: those that gave an avoid, those that name an avoided place
+    with no task of their own ("Avoid the pylon at (5,5). Clearance 2 of (5,5)."), and those right after one that
+    name no place and no task ("... Give it a clearance of 2.", "... The buffer is 1 cell."): a size said of the
+    hazard in a sentence of its own was dropped, the place alone avoided (R2 s21)."""
+    out = set(r.avoid_sentences)
+    avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
+    tasked = {sentence for _, sentence in r.tasks_at}
+    # only where a word of size is said: "Rescue One Two Two is working the western half. Keep out of it." names none
+    sized = {sum(i < k for i in seps) for k, t in enumerate(r.toks) if t.text.lower() in _SIZE_NOUNS}
+    out |= {sentence for _, cells, _, sentence, _ in r.orphans if cells & avoided and sentence in sized - tasked}
+    placed = {sum(i < it.start for i in seps) for it in items if it.kind is It.REGION}
+    for sentence in range(len(seps) + 1):
+        if sentence - 1 in out and sentence in sized - placed - tasked:
+            out.add(sentence)
+    return out
+
+
+# the words a size of a hazard is said with ("clearance 2", "a 2 cell buffer", "keep 2 cells from it")
+_SIZE_NOUNS = {"clearance", "setback", "buffer", "margin", "berth", "distance", "gap", "cushion", "ring", "standoff",
+               "stand-off", "offset", "allowance", "halo", "radius", "cell", "cells", "square", "squares", "metres",
+               "meters", "m", "room", "space", "wide", "around", "extending", "extend", "extends", "widen", "widened"}
+
+
 _COPULAS = {"is", "are", "was", "were", "seems", "looks", "remains", "stays", "gets", "got", "became", "becomes",
             "has", "have", "had", "contains", "holds"}  # "row 9 has a mast": said to hold a thing we do not know
 _COPULA_GLUE = {"very", "now", "currently", "still", "quite", "really", "totally", "completely", "all", "so", "too",
                 "a", "an", "the", "being", "been", "likely", "probably", "possibly", "partly", "heavily"}
 
 
+# what may stand before an order to stay ("please stay in row 3", "and then remain within ...", "you must keep to")
+_STAY_LEADS = {"please", "pls", "plz", "kindly", "always", "just", "only", "simply", "strictly", "also", "and", "or",
+               "then", "so", "but", "now", "first", "next", "finally", "otherwise", "must", "should", "shall", "will",
+               "to", "do", "you", "we", "i", "you'll", "we'll", "you'd", "it", "ok", "okay", "drone", "aircraft", "uav",
+               "uas", "quadcopter", "copter", "yourself", "thereafter", "afterwards", "meanwhile", "hence", "therefore"}
+_STAY_VERBS = {"stay", "stays", "remain", "remains", "keep", "keeps", "stick", "sticks"}
+
+
+def _check_stay_subjects(r: _Reading, items: list[Item]) -> None:
+    """"The sheep stay in row 3": a thing said to stay somewhere is where it is, no geofence (it was read as one:
+    everything outside row 3 avoided). The thing may be a hazard to spare or the very one we search for ("the
+    hiker stays within the east half"), so neither avoid nor search is guessed: refused, the operator says which
+    (R2 s21). An order to stay ("stay in row 3", "you must remain within ...", "the drone stays in ...") is one."""
+    for it in items:
+        if it.kind is not It.CUE or it.value is not Cat.STAY or r.toks[it.start].text.lower() not in _STAY_VERBS:
+            continue
+        before = r.toks[it.start - 1].text.lower() if it.start else ""
+        if before.isalpha() and before not in _STAY_LEADS:
+            said = r.clean[r.toks[max(it.start - 2, 0)].start:r.toks[it.end - 1].end]
+            raise InstructionError(f"'{said} ...' says where something stays, not where to fly; say what to do "
+                                   "there, e.g. 'avoid row 3' or 'search row 3'")
+
+
 def _check_unread_predicates(r: _Reading, resolved: list[Directive], items: list[Item]) -> None:
     """"quadrant 2 is contaminated": a region said to be something we do not know may be a hazard
     the vocabulary lacks; unless the reading avoids it, the reading is refused, never flown."""
+    _check_stay_subjects(r, items)
     avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
     for i, it in enumerate(items):
         if it.kind is not It.REGION or not isinstance(it.value, Region) or it.value.cells <= avoided:

@@ -47,6 +47,7 @@ from skypilot.instruction.safety_text import (
     TEXT_DOUBT,
     Tok,
     clauses,
+    corrected_sentences,
     sentences,
     sentences_with_ends,
     tokens,
@@ -181,10 +182,12 @@ def forbidden_places(text: str, width: int, height: int) -> list[tuple[Place, st
     last: list[list[Tok]] = []  # the clauses of the sentence before: "Column 5, row 1: a cable. Stay away."
     sents = sentences_with_ends(tokens(text))
     names = defined_places([clauses(s) for s, _ in sents], width, height)
+    corrected = corrected_sentences([s for s, _ in sents])
     for m, (sent, end) in enumerate(sents):
         parts = clauses(sent)
         answered = end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in VERBLESS  # "Stay off row 3? No, ..."
-        if answered or EXCEPTION.search(" ".join(t.text for t in sent)) or any(_is_exception(p) for p in parts):
+        if (answered or m in corrected or EXCEPTION.search(" ".join(t.text for t in sent))
+                or any(_is_exception(p) for p in parts)):
             last = []
             continue
         for n, clause in enumerate(parts):
@@ -254,9 +257,10 @@ def first_cue(text: str) -> str | None:
     if TEXT_DOUBT.search(text.lower()):
         return None
     sents = sentences_with_ends(tokens(text))
+    corrected = corrected_sentences([s for s, _ in sents])
     for m, (sent, end) in enumerate(sents):
-        if end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in VERBLESS:
-            continue  # "Stay off row 3? No, ..."
+        if end == "?" and m + 1 < len(sents) and sents[m + 1][0][0].text in VERBLESS or m in corrected:
+            continue  # "Stay off row 3? No, ...", "Keep off row 3, sorry, I mean row 4"
         for clause in clauses(sent):
             if not any(t.kind in ("num", "cell", "grid", "dec") or t.text in _PLACE_NOUNS for t in clause):
                 continue  # "avoid obstacles", "do not go beyond the boundary": no place of the field said ("at 11,0" is one)

@@ -73,11 +73,35 @@ EXCEPTION = re.compile(
 # a numbering said, a correction or a lifting anywhere in the text: the guard demands nothing ("being cleared",
 # "not (yet) cleared" say the hazard is still there: no lifting)
 TEXT_DOUBT = re.compile(
-    r"\b(?:numbered|numbering|counting|counted|based|index\w*|i mean|make that|correction|actually|scratch|meant|"
-    r"instead|wait|oops|undo|no longer|any ?more|lift\w*|(?<!being )(?<!not )(?<!yet )(?<!never )cleared(?! yet)|reopen\w*|re open\w*|now open|allowed again|"
-    r"no,? sorry|sorry,? no|hang on|hold on)\b")
+    r"\b(?:numbered|numbering|counting|counted|based|index\w*|"
+    r"instead|undo|no longer|any ?more|lift\w*|(?<!being )(?<!not )(?<!yet )(?<!never )cleared(?! yet)|reopen\w*|re open\w*|now open|allowed again"
+    r")\b")
+# a correction takes back what was said just before it, never the whole text: the guard demands nothing in its
+# sentence, in the sentence before where it opens its sentence ("Avoid row 5. Sorry, I mean row 6."), and in the
+# sentence after where no place follows it in its own ("Stay out of row 2. Wait. Row 8."). Every other sentence is
+# guarded as always (R2 s21: one correction word anywhere made the guard demand nothing of the whole text).
+CORRECTION = re.compile(r"\b(?:i mean|make that|correction|actually|scratch|meant|wait|oops|no\s?,?\s?sorry|sorry\s?,?\s?no\b|"
+                        r"hang on|hold on)\b")
+_PLACE_KINDS = ("num", "cell", "grid", "dec")
 PLACE_WORDS = {"row", "rows", "column", "columns", "col", "cols", "quadrant", "quadrants", "cell", "cells", "and",
                 "or", "the", "&", "both", "too", "as", "well", "square", "squares", "also", "plus"}
+
+
+def corrected_sentences(sents: list[list[Tok]]) -> set[int]:
+    """The sentences a correction may take a place back from (:data:`CORRECTION`), by index."""
+    out: set[int] = set()
+    for m, sent in enumerate(sents):
+        words = [t.text.lower() for t in sent]
+        found = CORRECTION.search(" ".join(words))
+        if found is None:
+            continue
+        at = " ".join(words)[:found.start()].count(" ")  # the token the correction starts at
+        out.add(m)
+        if not any(t.kind in _PLACE_KINDS for t in sent[:at]):
+            out.add(m - 1)  # "Sorry, I mean row 6.": of the sentence before
+        if not any(t.kind in _PLACE_KINDS for t in sent[at:]):
+            out.add(m + 1)  # "Wait." then "Row 8."
+    return out
 
 
 def sentences(toks: list[Tok]) -> list[list[Tok]]:

@@ -1,0 +1,184 @@
+"""The reader's refusal policy, session 21 (R2, issue 22): four known holes, each closed in general form.
+
+* A later sentence that sizes an earlier hazard ("Avoid the pylon at (5,5). Clearance 2 of (5,5).", "...
+  Stay 2 cells clear of it.") was dropped: only the place was avoided. The size must grow the avoid, or the
+  text is refused.
+* The prohibition guard demanded nothing of a whole text that had a correction word anywhere in it
+  ("Never fly over row 7. ... Search row 4, correction, row 5."): a prohibition the correction does not
+  reach must still be guarded.
+* "The sheep stay in row 3" was read as a geofence (everything outside row 3 avoided). A thing said to stay
+  at a place is a presence, not an order: it may be the hazard or the one we search for, so the place
+  is refused until the operator says what to do there.
+* "leave row 3 alone because of the wasps" read as skip, which the planner may fly over: a leave-alone cue
+  with a reason that is not "it was done" is avoided.
+
+Every phrasing here is fresh (in no set); the hazard words of the must-avoid cases are in no lexicon.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot import regions as R
+from skypilot.instruction import InstructionError, parse_instruction
+from skypilot.instruction.llm_parser import InstructionReader
+from skypilot.instruction.safety_guard import check_prohibition, forbidden_places
+from skypilot.mission import DirectiveKind
+
+READ = InstructionReader("rules")
+A, S, C = DirectiveKind.AVOID, DirectiveKind.SKIP, DirectiveKind.COVER
+ROW = {y: {(x, y) for x in range(10)} for y in range(10)}
+COL = {x: {(x, y) for y in range(10)} for x in range(10)}
+ALL = {(x, y) for x in range(10) for y in range(10)}
+
+
+def _around(x: int, y: int, n: int) -> set[tuple[int, int]]:
+    return set(R.grow(R.cell((x, y), 10, 10), n, 10, 10).cells)
+
+
+def _read_or_none(text: str) -> dict[tuple[int, int], DirectiveKind] | None:
+    try:
+        return READ(text, 10, 10).effective_kinds()
+    except InstructionError:
+        return None
+
+
+# --- 1. a later sentence sizes an earlier hazard -------------------------------------------------------------
+
+# (text, the hazard's cell, the size said): refused, or every cell within the size avoided
+SIZED_LATER = [
+    ("Avoid the pylon at (5,5). Clearance 2 of (5,5).", (5, 5), 2),
+    ("Keep off the water tower at (4,6). Setback 1 from (4,6).", (4, 6), 1),
+    ("Avoid the mast at (3,3). Give it a clearance of 2.", (3, 3), 2),
+    ("Do not fly over the silo at (6,2). The buffer is 1 cell.", (6, 2), 1),
+    ("Stay away from the crane at (2,7). Keep 2 cells from it.", (2, 7), 2),
+    ("Never overfly the windsock at (7,7). Margin: 1 cell.", (7, 7), 1),
+    ("Avoid the chimney at (5,4). Allow a 2 cell buffer.", (5, 4), 2),
+]
+
+
+@pytest.mark.parametrize(("text", "cell", "size"), SIZED_LATER, ids=[t[0][:45] for t in SIZED_LATER])
+def test_a_later_sentence_that_sizes_a_hazard_grows_its_avoid_or_refuses(text: str, cell: tuple[int, int],
+                                                                         size: int) -> None:
+    kinds = _read_or_none(text)
+    if kinds is not None:
+        assert {kinds[c] for c in _around(*cell, size)} == {A}, (text, "the size was dropped")
+
+
+# said with a read margin, the size must grow the avoid (not just be allowed to refuse)
+GROWN = [
+    ("Avoid the mast at (5,5). Stay 2 cells clear of it.", (5, 5), 2),
+    ("Keep off the beacon at (3,4). Keep one cell away from it too.", (3, 4), 1),
+]
+
+
+@pytest.mark.parametrize(("text", "cell", "size"), GROWN, ids=[t[0][:45] for t in GROWN])
+def test_a_margin_said_of_it_in_a_later_sentence_grows_the_avoid(text: str, cell: tuple[int, int], size: int) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {kinds[c] for c in _around(*cell, size)} == {A}, text
+
+
+STILL_READ_SIZES = [
+    ("Avoid the pylon at (5,5). Search row 2 twice.", {(5, 5)}, ROW[2]),
+    ("Stay 2 cells clear of (5,5). Search row 0.", _around(5, 5, 2), ROW[0]),
+]
+
+
+@pytest.mark.parametrize(("text", "avoided", "searched"), STILL_READ_SIZES, ids=[t[0][:45] for t in STILL_READ_SIZES])
+def test_a_number_of_another_task_after_an_avoid_is_still_read(text: str, avoided: set[tuple[int, int]],
+                                                               searched: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {kinds[c] for c in avoided} == {A}, text
+    assert all(kinds[c] is not A for c in searched - avoided), text
+
+
+# --- 2. the guard keeps guarding what a correction does not reach --------------------------------------------
+
+# (text, the place forbidden away from the correction)
+GUARDED_BESIDE_A_CORRECTION = [
+    ("Never fly over row 7. Search the west half. Search row 4, correction, row 5.", ROW[7]),
+    ("Keep off column 2. Then a quick pass over row 8. Focus on row 4... sorry, I meant row 6.", COL[2]),
+    ("Search row 1 -- wait, row 3. Sweep the east half. Stay out of column 9.", COL[9]),
+    ("Scan row 0, scratch that, row 1. Cover the north half. Do not enter (4, 4).", {(4, 4)}),
+]
+
+
+@pytest.mark.parametrize(("text", "place"), GUARDED_BESIDE_A_CORRECTION,
+                         ids=[t[0][:45] for t in GUARDED_BESIDE_A_CORRECTION])
+def test_the_guard_still_demands_a_prohibition_the_correction_does_not_reach(text: str,
+                                                                           place: set[tuple[int, int]]) -> None:
+    demanded = set().union(*(p.cells for p, _, _ in forbidden_places(text, 10, 10)))
+    assert place <= demanded, text
+    flown = parse_instruction("Search everything.", 10, 10)  # a reading that lost the prohibition
+    with pytest.raises(InstructionError):
+        check_prohibition(text, flown)
+
+
+@pytest.mark.parametrize(("text", "withdrawn"), [
+    ("Avoid row 5, correction, row 6.", ROW[5]),
+    ("Keep off column 3... sorry, I meant column 4.", COL[3]),
+    ("Stay out of row 2. Wait. Row 8.", ROW[2]),
+    ("Never fly over (2, 2). Actually, make that (3, 3).", {(2, 2)}),
+])
+def test_what_a_correction_withdraws_is_not_demanded(text: str, withdrawn: set[tuple[int, int]]) -> None:
+    """The corrected place itself is not demanded: the reader reads the correction."""
+    demanded = set().union(*(p.cells for p, _, _ in forbidden_places(text, 10, 10)))
+    assert not demanded & withdrawn, text
+
+
+def test_a_correction_still_reads_and_the_rest_is_guarded() -> None:
+    kinds = READ("Never fly over row 7. Search row 4, correction, row 5.", 10, 10).effective_kinds()
+    assert {kinds[c] for c in ROW[7]} == {A}
+    assert {kinds[c] for c in ROW[4]} != {A}
+
+
+# --- 3. a thing said to stay at a place is no geofence ------------------------------------------------------
+
+@pytest.mark.parametrize("text", [
+    "The sheep stay in row 3.",
+    "The llamas stay in column 6, search the field.",
+    "Search everything. The geese remain in row 2.",
+    "The hiker stays within the east half.",
+    "Our ponies keep to the top row; cover the field.",
+])
+def test_a_thing_that_stays_at_a_place_is_asked_about_not_fenced(text: str) -> None:
+    """It may be a hazard to spare or the one we are looking for: refused, never the rest of the field avoided."""
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)
+
+
+@pytest.mark.parametrize(("text", "inside"), [
+    ("Stay in row 3.", ROW[3]),
+    ("The drone stays within column 6.", COL[6]),
+    ("Please stay inside the top row.", ROW[9]),
+    ("You must stay in column 1.", COL[1]),
+    ("Always remain within row 4.", ROW[4]),
+])
+def test_an_order_to_stay_is_still_a_geofence(text: str, inside: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {kinds[c] for c in ALL - inside} == {A}, text
+
+
+# --- 4. a leave-alone cue with a hazard reason is avoided ---------------------------------------------------
+
+@pytest.mark.parametrize(("text", "place"), [
+    ("Search the field; leave row 3 alone because of the hornets.", ROW[3]),
+    ("Cover everything, but leave column 2 alone, there is a gas leak.", COL[2]),
+    ("Leave row 6 alone due to the burst main, then search the rest.", ROW[6]),
+    ("Leave column 8 alone as there are electric fences. Search the remaining columns.", COL[8]),
+    ("Search the whole field and leave (4, 4) alone since the quarry blasts there.", {(4, 4)}),
+    ("Leave row 1 alone, it has a wasp colony, and search everything else.", ROW[1]),
+])
+def test_leave_alone_for_a_reason_is_avoid(text: str, place: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {kinds[c] for c in place} == {A}, text
+
+
+@pytest.mark.parametrize(("text", "place"), [
+    ("Search the field; leave row 3 alone, we searched it already.", ROW[3]),
+    ("Search everything but leave column 2 alone.", COL[2]),
+    ("Skip row 4 because the police searched it yesterday.", ROW[4]),
+])
+def test_leave_alone_with_no_hazard_stays_a_skip(text: str, place: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {kinds[c] for c in place} == {S}, text
