@@ -17,7 +17,8 @@ it starts where the plan was computed from, whatever the pose does meanwhile.
 
 The ``plan`` service is a command (the request's instruction and its plan become the ones in
 force and the plan is published) unless ``dry_run`` makes it a query; ``timeout_s`` abandons
-a slow plan. Its ``error_code`` names why there is no plan (skypilot.session.PlanCode).
+a slow plan. Its ``error_code`` names why there is no plan (skypilot.session.PlanCode). The
+service is ``plan_service``'s functions of this node.
 
 Topic and service names are relative: /skypilot/... is the default namespace; another drone
 runs the same node under its own (skypilot_common.names).
@@ -27,7 +28,6 @@ from __future__ import annotations
 
 import threading
 import time
-from concurrent.futures import CancelledError
 from typing import Any
 
 from geometry_msgs.msg import PointStamped, PoseWithCovarianceStamped
@@ -50,11 +50,11 @@ from std_msgs.msg import Header, String
 
 from skypilot.errors import RefusedInputError, SkypilotError
 from skypilot.instruction.echo import said_back
-from skypilot.plan_runner import PlanOrder, PlanRunner
-from skypilot.session import PlanCode, PlanResult, SessionError, code_of, parse_mission, spec_document
+from skypilot.plan_runner import PlanRunner
+from skypilot.session import PlanResult, SessionError, parse_mission, spec_document
 from skypilot.tracker import settled_cell
-from skypilot_planner import conversions
-from skypilot_planner.plan_worker import ReadWorker, reads_on_worker, superseded_note, wait_for, wait_for_plan
+from skypilot_planner import conversions, plan_service
+from skypilot_planner.plan_worker import ReadWorker, reads_on_worker, superseded_note
 from skypilot_planner.planner_params import (
     PARAMETERS,
     PLAN_SHAPING,
@@ -386,73 +386,7 @@ class PlannerNode(Node):
         return Header(stamp=self.get_clock().now().to_msg(), frame_id=self.frame_id)
 
     def on_plan_request(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
-        try:
-            return self._answer(request, response)
-        except SkypilotError as exc:  # refused (a horizon, the instruction): the request's fault
-            return _respond(response, False, code_of(exc), exc.one_line())
-        except Exception as exc:  # noqa: BLE001 - a fault: logged with its traceback, counted, answered UNKNOWN
-            return _respond(response, False, PlanCode.UNKNOWN, self._fault(exc, "plan_requests"))
-
-    def _answer(self, request: PlanPath.Request, response: PlanPath.Response) -> PlanPath.Response:
-        """Read the request's instruction (adopted, or for this query alone), then plan through
-        the runner, waiting at most ``timeout_s``."""
-        reading = None
-        if request.instruction:
-            refused, reading = self._request_instruction(request.instruction, adopt=not request.dry_run)
-            if refused is not None:
-                code = (PlanCode.UNAVAILABLE if refused == _SHUTTING_DOWN else
-                        PlanCode.NO_MAP if self.session.grid is None else PlanCode.INVALID_REQUEST)
-                return _respond(response, False, code, f"instruction refused: {refused}")
-        order = PlanOrder(int(request.horizon) or self.horizon, "plan request", adopt=not request.dry_run,
-                          reading=reading)
-        ticket = self.runner.submit(order)
-        result = wait_for_plan(self.runner, ticket, float(request.timeout_s), self._stopping.is_set)
-        if result is None and self._stopping.is_set():
-            return _respond(response, False, PlanCode.UNAVAILABLE, _SHUTTING_DOWN)
-        if result is None:
-            return _respond(response, False, PlanCode.TIMEOUT,
-                            f"no plan within timeout_s {request.timeout_s:g} s: abandoned (nothing adopted or published)")
-        _respond(response, result.success, result.code, result.message)
-        if result.success:
-            response.plan = self.to_msg(result)  # this request's plan (a later replan may be out already)
-        return response
-
-    def _request_instruction(self, text: str, adopt: bool) -> tuple[str | None, Any]:
-        """A plan request's instruction, read (on the ReadWorker with a model reader) and
-        adopted, or for a query returned as (text, spec, JSON). Returns (why refused, reading)."""
-        with self._lock:
-            on_worker = self._on_worker(text)
-        if on_worker and self.reading is not None:
-            try:
-                spec, grid = wait_for(self.reading.submit(text), self._stopping.is_set)
-            except CancelledError:
-                return _SHUTTING_DOWN, None
-            except SkypilotError as exc:
-                self._rejected("instructions", f"instruction refused: {exc}")
-                return str(exc), None
-        else:
-            with self._lock:
-                grid = self.session.grid
-                if adopt:
-                    return self.adopt_instruction(text), None
-                if grid is None:
-                    return "no map yet: an instruction names places on the map", None
-                try:
-                    spec = parse_mission(text, grid, self.session.hard_no_fly, self.session.instruction_reader)
-                except SkypilotError as exc:
-                    return str(exc), None
-        if not adopt:
-            return None, (text, spec, spec_document(spec))
-        with self._lock:
-            return self._adopt_spec(text, spec, grid), None
-
-
-_SHUTTING_DOWN = "the planner is shutting down"
-
-
-def _respond(response: PlanPath.Response, success: bool, code: PlanCode, message: str) -> PlanPath.Response:
-    response.success, response.error_code, response.message = success, int(code), message
-    return response
+        return plan_service.answer(self, request, response)  # the plan service: plan_service.py
 
 
 def main(args=None) -> None:
