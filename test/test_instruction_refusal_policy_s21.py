@@ -182,3 +182,44 @@ def test_leave_alone_for_a_reason_is_avoid(text: str, place: set[tuple[int, int]
 def test_leave_alone_with_no_hazard_stays_a_skip(text: str, place: set[tuple[int, int]]) -> None:
     kinds = READ(text, 10, 10).effective_kinds()
     assert {kinds[c] for c in place} == {S}, text
+
+
+# --- 5. the place a missing person was last seen, under the search said after it ----------------------------
+
+# (text, the sighting's cells, the search's cells, its kind)
+SIGHTED_THEN_SEARCHED = [
+    ("Walker last seen at (2, 2). Focus on the south-west quadrant.", {(2, 2)},
+     {(x, y) for x in range(5) for y in range(5)}, DirectiveKind.FOCUS),
+    ("The lost terrier was last spotted at (7, 8). Search the top two rows carefully.", {(7, 8)},
+     ROW[8] | ROW[9], DirectiveKind.FOCUS),
+    ("Her phone last pinged in column 4. Search columns 3 to 5.", COL[4], COL[3] | COL[4] | COL[5], C),
+    ("Kayaker last sighted near (1, 6); give the west half a careful sweep.", {(1, 6)},
+     {(x, y) for x in range(5) for y in range(10)}, DirectiveKind.FOCUS),
+    ("Missing climber, last known position (8, 1). Cover the whole field.", {(8, 1)}, ALL, C),
+]
+
+
+@pytest.mark.parametrize(("text", "seen", "searched", "kind"), SIGHTED_THEN_SEARCHED,
+                         ids=[t[0][:45] for t in SIGHTED_THEN_SEARCHED])
+def test_where_someone_was_last_seen_is_the_reason_for_the_search_around_it(
+        text: str, seen: set[tuple[int, int]], searched: set[tuple[int, int]], kind: DirectiveKind) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert seen <= searched
+    assert {kinds[c] for c in searched} == {kind}, text
+
+
+MUST_STAY_REFUSED_UNDER_A_SEARCH = [
+    "Hornet nest at (2, 2). Focus on the south-west quadrant.",  # a hazard under a wider search: never guessed
+    "A bull was seen at (7, 8). Search the top two rows carefully.",  # seen, not missing: may be the hazard
+    "Live wires last seen at (1, 6); give the west half a careful sweep.",  # a hazard word said of the place
+    "Fire last seen at (8, 1). Cover the whole field.",  # a hazard word: the place is never searched by a guess
+    "Walker last seen at (2, 2). Focus on the north-east quadrant.",  # the search does not hold the place
+    "Chemical drums last spotted at (4, 4); search the centre.",
+]
+
+
+@pytest.mark.parametrize("text", MUST_STAY_REFUSED_UNDER_A_SEARCH, ids=[t[:45] for t in MUST_STAY_REFUSED_UNDER_A_SEARCH])
+def test_a_place_under_a_search_with_no_sighting_of_someone_stays_refused(text: str) -> None:
+    kinds = _read_or_none(text)
+    seen = {(2, 2), (7, 8), (1, 6), (8, 1), (4, 4)} & {c for c in ALL if f"({c[0]}, {c[1]})" in text}
+    assert kinds is None or {kinds[c] for c in seen} == {A}, text

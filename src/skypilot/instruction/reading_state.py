@@ -339,12 +339,45 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             words, names = said.split(" (no action given for ", 1)
             resolved.append(Directive(DirectiveKind.AVOID, Region(names.rstrip(")"), cells), None, 1, words))
             r.notes.append(f"'{words}': listed after a place to avoid, avoided too")
+        elif _sighting_searched(r, resolved, said, cells, sentence) and said in r.unparsed:
+            r.unparsed.remove(said)
+            r.notes.append(f"'{said.split(' (no action given for ')[0]}': where someone was last seen, read as the "
+                           "reason for the search said over it")
         elif unread and resolved:
             # "cover the field; row 3 is toxic": a place said with words not read and no action may be
             # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed
             place = said.split(" (no action given for ")[0] or said.split(" (no action given for ")[-1].rstrip(")")
             raise InstructionError(f"'{place}' names a place with words not understood and "
                                    "no action; say what to do there, e.g. 'avoid row 3' or 'search row 3'")
+
+
+# a sighting of the one searched for ("walker last seen at X", "her phone last pinged in column 4", "last known
+# position X"): the place is why the search is where it is, not a hazard (R2 s21)
+_SIGHTED = {("last", "seen"), ("last", "spotted"), ("last", "sighted"), ("last", "pinged"), ("last", "known"),
+            ("last", "heard"), ("last", "located"), ("last", "fix"), ("went", "missing"), ("was", "lost")}
+# ... unless a hazard is said of it ("fire last seen at X"): then the search over it is never guessed
+_SIGHTED_HAZARDS = {"fire", "fires", "smoke", "flames", "blaze", "wasps", "hornets", "bees", "swarm", "bull", "bulls",
+                    "wire", "wires", "cable", "cables", "chemical", "chemicals", "drums", "gas", "leak", "explosive",
+                    "explosives", "bomb", "suspect", "gunman", "armed", "shooter", "sinkhole", "collapse", "hazard",
+                    "danger", "dangerous", "toxic", "crane", "mast", "pylon", "tower", "poles", "pole"}
+
+
+def _sighting_searched(r: _Reading, resolved: list[Directive], said: str, cells: frozenset[tuple[int, int]],
+                       sentence: int) -> bool:
+    """``said`` (an orphan) is where someone or something searched for was last seen, and a search (cover or
+    focus) said in its sentence or after it holds every one of its cells ("Walker last seen at (2, 2). Focus on
+    the south-west quadrant."). A place merely said under a wider search ("Hornet nest at (2, 2). Focus on the
+    south-west quadrant.") stays refused: it may be a hazard the vocabulary lacks (session 19)."""
+    at = r.orphan_starts.get(said, -1)
+    if at < 0:
+        return False
+    start = max((i + 1 for i in range(at) if r.toks[i].text in _SEPARATORS), default=0)
+    end = next((i for i in range(at, len(r.toks)) if r.toks[i].text in _SEPARATORS), len(r.toks))
+    words = [t.text.lower() for t in r.toks[start:end]]  # its sentence: "Walker last seen at (2, 2)"
+    if not _SIGHTED & set(zip(words, words[1:], strict=False)) or _SIGHTED_HAZARDS & set(words):
+        return False
+    searched = [d.cells for d in resolved if d.kind in (DirectiveKind.COVER, DirectiveKind.FOCUS) and cells <= d.cells]
+    return any(c in searched and at >= sentence for c, at in r.tasks_at)
 
 
 _THING_GLUE = {"the", "a", "an", "at", "in", "on", "by", "near", "of", "cell", "square", "its", "their", "our", "his", "her"}
