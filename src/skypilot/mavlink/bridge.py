@@ -21,7 +21,9 @@ The code is split by responsibility: ``bridge_limits`` (the height source and th
 ``VehicleStatus``, re-exported here), ``bridge_plans`` (plan acceptance; ``bridge_plan_start``
 its start, ``bridge_offboard_walk`` offboard flying; mixed into ``VehicleBridge``),
 ``bridge_state`` (the state machine: one ``BridgeState``, a table of allowed transitions, every
-change logged "state A -> B (reason)") and this module (link events, telemetry, status, commands).
+change logged "state A -> B (reason)"), ``bridge_telemetry`` (what PX4 says: the snapshot and
+``status()``), ``bridge_link_events`` (link lost / restored, PX4 leaving OFFBOARD) and this module
+(the bridge's own state, its lifecycle, and the commands: hold, land, RTL, clear, OFFBOARD).
 """
 
 from __future__ import annotations
@@ -34,28 +36,29 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 
 from ..silence import SilenceWatch
-from .autopilot_reports import AutopilotReports, log_report
+from .autopilot_reports import AutopilotReports
 from .bridge_landing import BridgeLanding
 from .bridge_limits import BridgeLimits
+from .bridge_link_events import BridgeLinkEvents
 from .bridge_plans import BridgePlans
 from .bridge_settings import BridgeSettings
-from .bridge_state import HOLDS, BridgeState, BridgeStateMachine, settle
+from .bridge_state import BridgeState, BridgeStateMachine, settle
 from .bridge_takeoff import BridgeFlightStart
+from .bridge_telemetry import BridgeTelemetry
 from .bridge_types import LINK_MODES, BridgeConfig, Outcome, VehicleStatus
 from .bridge_vision import BridgeVision, VisionStream
 from .bridge_watch import BridgeWatch
 from .commands import CommandClient, CommandResult
 from .estimate import EstimateWatch
-from .frames import GeoPoint, LocalFrameLink, attitude_enu_from_px4_euler, yaw_ned_to_enu
-from .height import HeightSource, range_height
+from .frames import GeoPoint, LocalFrameLink
+from .height import HeightSource
 from .link import MavLink
-from .mission import MissionClient, MissionItem, MissionProgress, missions_equal
+from .mission import MissionClient, MissionItem, MissionProgress
 from .mission_guard import LegGuard
 from .mission_legs import LegProgress
 from .mission_nudge import MissionNudge, NudgeConfig
 from .offboard import OffboardStreamer
-from .params import SAFETY_PARAMS, VISION_PARAMS, check_safety_params, check_vision_params, read_param
-from .px4 import MAV_MODE_FLAG_SAFETY_ARMED, MAV_RESULT_TEMPORARILY_REJECTED, mode_name
+from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .readiness import ArmReadiness
 from .safety import BreachMonitor, Cell
 from .watchdog import ProgressWatchdog
@@ -66,8 +69,8 @@ __all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridg
 S = BridgeState
 
 
-class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, BridgeSettings, BridgeVision,
-                    BridgeLimits):
+class VehicleBridge(BridgeTelemetry, BridgeLinkEvents, BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding,
+                    BridgeSettings, BridgeVision, BridgeLimits):
     def __init__(self, config: BridgeConfig) -> None:
         config.validate()
         self.config = config
@@ -224,223 +227,6 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
             time.sleep(0.02)
         return False
 
-    # --- telemetry ---
-    def _on_message(self, msg) -> None:  # link thread: keep short, never block
-        t = msg.get_type()
-        if t == "HEARTBEAT":
-            self._armed = bool(msg.base_mode & MAV_MODE_FLAG_SAFETY_ARMED)
-            was, self._custom_mode = self._custom_mode, msg.custom_mode
-            # a mode from before a link loss is history, not a transition seen now
-            if (self._mode_current and mode_name(was) == "OFFBOARD"
-                    and mode_name(msg.custom_mode) != "OFFBOARD"):
-                self._left_offboard(mode_name(msg.custom_mode))
-            self._mode_current = True
-        elif t == "LOCAL_POSITION_NED":
-            if not (math.isfinite(msg.x) and math.isfinite(msg.y)):
-                return  # no position: a NaN would pass every "farther than" check downstream
-            self._pos_ned = (msg.x, msg.y, msg.z)
-            self.vision.track.add(time.time(), msg.y, msg.x, msg.vy, msg.vx)  # ENU; the pose clock is wall-clock
-            self._vel_ned = (msg.vx, msg.vy, msg.vz)
-            if not self._armed:  # standing: every move is the estimator's own
-                self.estimate.on_position(msg.x, msg.y, speed_m_s=math.hypot(msg.vx, msg.vy))
-            self._check_breach()
-        elif t == "ATTITUDE":
-            self._yaw_ned = msg.yaw
-            self._att = attitude_enu_from_px4_euler(msg.roll, msg.pitch, msg.yaw)
-        elif t == "GLOBAL_POSITION_INT":
-            self._global_alt = msg.alt / 1000.0
-            self._global_heard.heard(time.monotonic())
-        elif t == "HOME_POSITION":
-            self._home_count += 1
-            self._home_heard_at = time.monotonic()
-            home = GeoPoint.from_e7(msg.latitude, msg.longitude, msg.altitude / 1000.0)
-            if home != self._home or (msg.x, msg.y, msg.z) != self._home_ned:
-                old_home = self._home
-                with self._lock:
-                    self._home, self._home_ned = home, (msg.x, msg.y, msg.z)
-                    self._frame = self._link_frame(home, self._home_ned)
-                origin = self._frame.field.geo_origin
-                # PX4 re-sends a home that wanders with its estimate before arming: log moves
-                moved = old_home is None or abs(home.alt_m - old_home.alt_m) > 0.3 \
-                    or abs(home.lat_deg - old_home.lat_deg) + abs(home.lon_deg - old_home.lon_deg) > 2e-6
-                (log.info if moved else log.debug)(
-                    "home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
-                    home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
-        elif t == "ESTIMATOR_STATUS":
-            self.estimate.on_estimator_status(msg.flags)
-        elif t == "GPS_GLOBAL_ORIGIN":
-            self._on_global_origin(msg)
-        elif t == "EXTENDED_SYS_STATE":
-            self._landed_state = msg.landed_state
-        elif t == "DISTANCE_SENSOR":
-            self._range = range_height(msg)
-            self._range_heard.heard(time.monotonic())
-        elif t == "SYS_STATUS":
-            self.readiness.on_sys_status(msg)
-            remaining = msg.battery_remaining / 100.0 if msg.battery_remaining >= 0 else math.nan
-            self._battery = (remaining, msg.voltage_battery / 1000.0
-                             if msg.voltage_battery != 65535 else math.nan)
-        elif t in ("MISSION_CURRENT", "MISSION_ITEM_REACHED"):
-            if self.progress.on_message(msg) and self.config.link_mode == "mission":
-                if t == "MISSION_ITEM_REACHED":
-                    self._item_reached(msg.seq)
-                if t == "MISSION_ITEM_REACHED":
-                    log.info("mission item %d reached (%d cells)", msg.seq, self._cells_reached)
-                    if self.progress.done and self._plan:
-                        self._status = f"plan complete: {self._cells_reached} cells reached"
-                self._emit_progress()
-        elif t in AutopilotReports.TYPES:  # PX4's texts joined from chunks, its events decoded
-            for report in self.autopilot_reports.feed(msg):
-                self._statustext = log_report(report, log)
-
-    def _left_offboard(self, mode: str) -> None:
-        """PX4 left OFFBOARD on its own (offboard-loss failsafe, a pilot, a GCS) while we were
-        flying a plan: say so (the node turns /diagnostics WARN), stop streaming, and hold
-        the plan until ``start()``; "flying ... in OFFBOARD" would be a lie from here on."""
-        flying = (self._fly_thread is not None and self._fly_thread.is_alive()
-                  and not self._fly_stop.is_set())
-        # every mode change of ours (hold, land, RTL, breach, plan complete) first stops the
-        # plan and the stream; one that finds either still running came from elsewhere
-        if self.config.link_mode != "offboard" or not (flying or self.offboard.streaming):
-            return
-        self._preempt(f"PX4 leaving OFFBOARD for {mode}")
-        self._pool.submit(self.offboard.stop)
-        if not self._go(S.FAILSAFE, f"PX4 left OFFBOARD for {mode}"):
-            return  # a breach's own hold: the breach stands
-        self._status = (f"PX4 left OFFBOARD for {mode} while the bridge was flying (failsafe, "
-                        "pilot or GCS): plan paused; call start to resume")
-        log.warning(self._status)
-        self._pool.submit(self._emit_progress)
-
-    def _emit_progress(self) -> None:
-        if self.on_progress:
-            st = self.status()
-            for cb in list(self.on_progress):
-                try:
-                    cb(st)
-                except Exception:
-                    log.exception("progress callback failed")
-
-    def _px4_fuses_position(self) -> bool:
-        return self.estimate.seen and self.estimate.aiding
-
-    @property
-    def attitude_heard(self) -> bool:
-        """An ATTITUDE came from the autopilot (``status().attitude_enu`` is its, not the default)."""
-        return math.isfinite(self._yaw_ned)
-
-    def position_enu(self) -> tuple[float, float, float] | None:
-        """The vehicle in field ENU; None without a home or a position, or while disarmed
-        before the autopilot fuses a horizontal position (PX4's estimate then walks off by
-        metres: ``estimate.py``)."""
-        frame, ned = self._frame, self._pos_ned
-        if frame is None or ned is None or (not self._armed and not self.estimate.valid()):
-            return None
-        return frame.local_ned_to_enu(*ned)
-
-    def status(self) -> VehicleStatus:
-        pos = self.position_enu()
-        v = self._vel_ned
-        vision = self.vision.report(time.monotonic())
-        with self._lock:
-            return VehicleStatus(
-                connected=self.link.connected, armed=self._armed,
-                flight_mode=mode_name(self._custom_mode) if self.link.connected or self._custom_mode else "",
-                link_mode=self.config.link_mode,
-                position_enu=pos if pos is not None else (math.nan,) * 3,
-                velocity_enu=(v[1], v[0], -v[2]),
-                heading_enu=yaw_ned_to_enu(self._yaw_ned) if math.isfinite(self._yaw_ned) else math.nan,
-                attitude_enu=self._att, battery_remaining=self._battery[0],
-                battery_voltage=self._battery[1],
-                mission_current=self.progress.current if self.config.link_mode == "mission" else self._next_cell,
-                mission_total=self.progress.total if self.config.link_mode == "mission" else len(self._plan),
-                cells_reached=self._cells_reached, plan_cells=len(self._plan),
-                # a plan told to stop is not active, though its thread may take a step to end
-                plan_active=self._fly_thread is not None and self._fly_thread.is_alive() and not self._fly_stop.is_set(),
-                holding=self.machine.holding or mode_name(self._custom_mode) == "AUTO.LOITER",
-                home_known=self._frame is not None, status_text=self._status,
-                replan_needed=self._replan_needed,
-                last_statustext=self._statustext, param_warnings=self._param_warnings,
-                stats=self.link.stats.as_dict(), state=self.machine.state.value,
-                link_lost=self.machine.state is S.LINK_LOST,
-                geofence_breach=self.machine.effective is S.BREACH,
-                failsafe=self.machine.effective is S.FAILSAFE, fault=self._fault,
-                field_problem=self.field_problem, field_pending=self.field_pending,
-                stalled=self._stalled, height_source=self._height_source.describe()
-                if self.height_checked.is_set() else "", flight_altitude_m=self.flight_altitude(),
-                vision=vision[1], vision_level=vision[0])
-
-    # --- link events ---
-    def _on_connection(self, up: bool) -> None:
-        if not up:
-            self._mode_current = False
-            if self.config.link_mode == "offboard":
-                # our setpoints cannot arrive: stop, and let PX4's offboard-loss failsafe hold;
-                # back on the link nothing flies until start()
-                with self._lock:
-                    flying = self._fly_thread is not None and self._fly_thread.is_alive()
-                held = self.machine.holding or flying or self.offboard.streaming
-                was = self.machine.effective
-                resume = was if was in (S.BREACH, S.FAILSAFE, S.STALLED, S.LANDING, S.RETURNING) \
-                    else settle(held, False)
-                self._preempt("the loss of the link")
-                self._pool.submit(self.offboard.stop)
-                self._status = "link lost: plan paused; PX4 holds on its offboard-loss failsafe"
-            else:
-                # the uploaded mission passed the geofence check; PX4 flies on, or acts per
-                # NAV_DLL_ACT: back on the link the bridge carries on as it was
-                resume = self.machine.effective
-                self._status = "link lost: PX4 continues the checked mission (or acts per NAV_DLL_ACT)"
-            self.machine.to(S.LINK_LOST, "no message from the autopilot", resume=resume)
-            log.warning(self._status)
-            self._emit_progress()
-        else:
-            self._pool.submit(self._after_connect)
-
-    def _after_connect(self) -> None:
-        if not self.height_checked.is_set() and not self._height_asked:
-            # its own thread: an autopilot without these parameters costs a timeout, and
-            # nothing but a take-off needs the answer (it waits for it)
-            self._height_asked = True
-            threading.Thread(target=self._check_height_source, name="bridge-height",
-                             daemon=True).start()
-        self.commands.request_message(242)  # HOME_POSITION (PX4 also streams it)
-        if self.config.param_check != "off" and not self._param_warnings:
-            vision = self.config.vision.mode
-            names = SAFETY_PARAMS + (VISION_PARAMS if vision != "off" else ())
-            values = {name: read_param(self.link, name) for name in names}
-            self._param_warnings = tuple(check_safety_params(values, self.link.config.gcs_heartbeat)
-                                         + check_vision_params(values, vision, self.config.vision.yaw,
-                                                              self.config.vision.velocity))
-            for w in self._param_warnings:
-                log.warning("PX4 parameter check: %s", w)
-            self.params_checked = True
-        self._vision_setup()
-        if self.machine.state is S.STARTING:
-            self._go(S.IDLE, "link up")
-            self._status = "connected"
-            return
-        if self.machine.state is S.LINK_LOST:
-            resume = self.machine.resume or S.IDLE
-            self.machine.to(resume, "link restored", link_up=True)
-            if resume in HOLDS and self._armed:
-                res = self.commands.set_mode("hold")
-                if res.ok:
-                    self._status = "link restored: holding; call start to resume"
-                else:
-                    self._fail(f"link restored; hold failed: {res.describe()}")
-            else:
-                self._status = "link restored"
-            if self._uploaded:  # the mission may have changed while we were away
-                result, items = self.missions.download()
-                if result.ok and not missions_equal(items, self._uploaded):
-                    self._status += "; mission on vehicle differs from ours"
-                    log.warning("mission on vehicle differs from the one uploaded")
-            log.warning(self._status)
-            self._emit_progress()
-        else:  # a second connect without a loss between them: nothing to restore
-            self._status = "connected"
-
     # --- commands ---
     def _cmd(self, res: CommandResult, what: str) -> Outcome:
         text = f"{what}: {res.result_name}"
@@ -540,14 +326,6 @@ class VehicleBridge(BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding, 
     def land(self) -> Outcome:
         """Land; in flight from a stop inside a cell (``bridge_landing``), then AUTO.LAND."""
         return self._stop_and_set_mode("land", "land", S.LANDING, stop_first=True)
-
-    def _item_reached(self, seq: int) -> None:
-        """Mission item ``seq`` reached (by PX4, or passed over by the bridge): every plan point
-        of its leg counts (item 0 is DO_CHANGE_SPEED, waypoint item k is ``seq`` k + 1)."""
-        with self._lock:
-            self.progress.reached.add(seq)
-            self.leg_progress.item_reached(seq - 1)
-            self._cells_reached = self.leg_progress.count
 
     def rtl(self) -> Outcome:
         return self._stop_and_set_mode("rtl", "RTL", S.RETURNING)
