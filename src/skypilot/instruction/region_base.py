@@ -34,6 +34,7 @@ _COMPASS_ENDS.update(dict.fromkeys(("east", "eastward", "eastwards"), ("x", True
 _COMPASS_ENDS.update(dict.fromkeys(("west", "westward", "westwards"), ("x", False)))
 _CELL_NOUNS = ("cell", "square", "point", "position", "spot")  # a noun of one cell before its coordinates
 _SIZE_UNITS = ("cell", "square")  # "a 3-cell by 3-cell block"
+_SIZE_PLURALS = ("cells", "squares")  # "3 cells by 3 cells", "four squares by four"
 _WAY_TO = ("up", "down", "right", "left", "over", "across", "all", "the", "way", "through", "on")
 _OFFSET_WAYS = {"across": "x", "along": "x", "east": "x", "right": "x", "over": "x", "up": "y", "north": "y"}
 _OFFSET_UNITS = {"cell", "cells", "square", "squares", "column", "columns", "row", "rows", "places", "steps"}
@@ -348,7 +349,8 @@ class _ReaderBase:
         if n1 is None:
             return None
         k = j + 1 + (t(j + 1) == "-")
-        k += t(k) in _SIZE_UNITS and t(k + 1) in ("by", "x")  # "3-cell by 3-cell"
+        unit = t(k) in _SIZE_UNITS + _SIZE_PLURALS and t(k + 1) in ("by", "x")  # "3-cell by 3-cell", "3 cells by 3"
+        k += unit
         if t(k) not in ("by", "x"):
             return None
         k += 1 + (t(k + 1) == "-")
@@ -358,6 +360,7 @@ class _ReaderBase:
         k += 1
         k += t(k) == "-" and t(k + 1) in _SIZE_UNITS
         k += t(k) in _SIZE_UNITS and t(k - 1) == "-"
+        k += unit and t(k) in _SIZE_UNITS + _SIZE_PLURALS  # "two squares by two squares": the unit said twice
         return n1, n2, k
 
     def offset_cell(self, j: int) -> tuple[tuple[int, int], int] | None:

@@ -43,7 +43,9 @@ class _BlockForms(_AnchorForms):
             blocks = [R.corner_block(q, nx, ny, self.w, self.h) for q in ("ne", "nw", "sw", "se")]
             return R.Region(f"the {nx} x {ny} block in each corner", R.union(blocks).cells), at_c + 1 + (t(at_c) == "four")
         if corner is None:
-            k += t(k) == "corner" and t(k + 1) in ("in", "at", "on")  # "the 6 by 6 corner in the south-west"
+            k += t(k) == "corner" and t(k + 1) in _BLOCK_NOUNS and t(k + 2) in ("in", "at", "on")  # "2x2 corner block in"
+            k += (t(k) == "corner" or t(k) in _BLOCK_NOUNS and t(k - 1) == "corner") and t(k + 1) in (
+                "in", "at", "on")  # "the 6 by 6 corner in the south-west"
             k2 = k + (t(k) in ("in", "at", "of", "on", "near"))
             k2 += t(k2) == "the"
             at = k2 + 1 + (t(k2 + 1) in ("at", "on", "of"))
@@ -68,13 +70,24 @@ class _BlockForms(_AnchorForms):
         """The corner a block at ``j`` (its words end at ``k``) is in when said before it: "in that
         corner", "in the same corner" (the corner said last): (corner, next index), or None."""
         t = self.tok
-        if not (k2 > k and t(k2) in ("that", "this", "same") and t(k2 + 1) == "corner"):
+        there = k2 == k and t(k) == "there"  # "... in the south-east corner; keep off the 2 by 2 block there"
+        if not there and not (k2 > k and t(k2) in ("that", "this", "same") and t(k2 + 1) == "corner"):
             return None
         for i in range(j - 1, -1, -1):
             corner = self.corner_at(i)
             if corner is not None and t(corner[1] - 1) in ("corner", "corners"):
-                return corner[0], k2 + 2
+                if there and not self._said_last(corner[0], j):
+                    return None  # "there" is the place said last, and that is no corner ("a mast at (5,5)")
+                return corner[0], k + 1 if there else k2 + 2
         return None
+
+    def _said_last(self, corner: str, j: int) -> bool:
+        """Whether the place said last before ``j`` holds the corner's own cell (the corner said alone
+        reads as its quarter)."""
+        said = self.places_before(j, strict=True)
+        x = 0 if corner in ("sw", "nw") else self.w - 1
+        y = 0 if corner in ("sw", "se") else self.h - 1
+        return bool(said) and (x, y) in said[-1].cells
 
     def _placed_block(self, nx: int, ny: int, j: int, k: int) -> tuple[Region, int] | None:
         """A block placed by a cell after its size at ``k``: "centred on (3, 3)", "around it",

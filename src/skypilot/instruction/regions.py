@@ -166,14 +166,16 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
         the field, the northern one", "all quadrants but the third"."""
         t = self.tok
         corner = self.corner_at(j)
-        if corner is not None and t(corner[1]) in (",", ":", "-", "has", "holds", "contains", "with"):
-            k = corner[1] + 1  # "in the top right corner, a 2 by 2 block", "the bottom-left corner has a 2 by 2 patch"
+        c_end = corner[1] + (t(corner[1]) in _BLOCK_NOUNS) if corner else 0  # "the south-east corner block, 3 by 3"
+        if corner is not None and t(c_end) in (",", ":", "-", "(", "has", "holds", "contains", "with"):
+            k = c_end + 1  # "in the top right corner, a 2 by 2 block", "the bottom-left corner has a 2 by 2 patch"
             k += t(k) in ("a", "an", "the", "that", "this")  # "the bottom left corner, that 3 by 3 bit"
             k += t(k) == "square" and self.block_size(k + 1) is not None  # "south-west, a square 4 by 4"
             size = self.block_size(k)
             if size is not None:
                 k2 = size[2] + (t(size[2]) in ("cell", "cells"))
                 k2 += t(k2) in _BLOCK_NOUNS or t(k2) == "bit"
+                k2 += t(c_end) == "(" and t(k2) == ")"  # "the NW corner (a 3 by 3)": the size in brackets
                 return R.corner_block(corner[0], size[0], size[1], self.w, self.h), k2
         if t(j) == "half" and t(j + 1) == "of":
             return self._half_of(j)
