@@ -223,3 +223,29 @@ def test_a_place_under_a_search_with_no_sighting_of_someone_stays_refused(text: 
     kinds = _read_or_none(text)
     seen = {(2, 2), (7, 8), (1, 6), (8, 1), (4, 4)} & {c for c in ALL if f"({c[0]}, {c[1]})" in text}
     assert kinds is None or {kinds[c] for c in seen} == {A}, text
+
+
+# --- 6. the guard reads a cell said by its axis letters, as the reader does (R1's fold_axis_letters) -----------
+
+@pytest.mark.parametrize(("text", "cell"), [
+    ("Fallen tree at E7 N2, keep away from it.", (7, 2)),
+    ("Keep off N6 E2.", (2, 6)),
+    ("Avoid E4/N5.", (4, 5)),
+    ("Stay away from E9,N0.", (9, 0)),
+    ("Never fly over e3 n8.", (3, 8)),
+])
+def test_the_guard_reads_an_easting_northing_pair_and_demands_that_cell(text: str, cell: tuple[int, int]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert kinds[cell] is A, text
+    assert {c for c, k in kinds.items() if k is A} == {cell}, text
+    demanded = set().union(*(p.cells for p, _, _ in forbidden_places(text, 10, 10)))
+    assert cell in demanded, text
+    other = parse_instruction(f"Avoid ({cell[1]}, {cell[0]}).", 10, 10)  # the pair read the other way round
+    with pytest.raises(InstructionError):
+        check_prohibition(text, other)
+
+
+def test_a_letter_digit_name_with_no_partner_stays_unchecked() -> None:
+    """A lone 'e7' (a chess square? a sector?) is still a place the guard cannot check: refused."""
+    with pytest.raises(InstructionError):
+        READ("Keep away from e7.", 10, 10)

@@ -29,9 +29,26 @@ class Tok:
     value: object = None
 
 
+# a cell said by its axis letters, each glued to its number, side by side ("E7 N2", "N6 E2", "E4/N5", "E9,N0"): the
+# cell (easting, northing), as the reader folds it (region_axis_names.fold_axis_letters, R1 s21). Read as the cell,
+# the guard demands it; as a letter-digit name it could not check it and refused every such avoid (R2 s21).
+_EASTING_NORTHING = re.compile(r"(?<![\w'])e(\d{1,2})\s*[,/]?\s*n(\d{1,2})(?![\w])")
+_NORTHING_EASTING = re.compile(r"(?<![\w'])n(\d{1,2})\s*[,/]?\s*e(\d{1,2})(?![\w])")
+
+
+def _axis_letter_cells(text: str) -> str:
+    """``text`` (lower-cased) with each easting-northing pair written as its cell; none where the message states
+    a letter-digit convention (safety_grid: "a1 is the south-west cell"), which names such cells its own way."""
+    if re.search(r"(?<![\w'])[a-pr-wz]-?\d{1,2}\s+(?:is|=|means|marks|being)\b", text):
+        return text
+    text = _EASTING_NORTHING.sub(lambda m: f"({m.group(1)}, {m.group(2)})", text)
+    return _NORTHING_EASTING.sub(lambda m: f"({m.group(2)}, {m.group(1)})", text)
+
+
 def tokens(text: str) -> list[Tok]:
     """Lower-cased tokens; a hyphen between letters is a space ("no-go" is "no go"), "4..6" is "4 to 6"."""
     text = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", text.lower().replace("\u2019", "'"))
+    text = _axis_letter_cells(text)
     text = re.sub(r"(?<=\d)\s*\.\.\.?\s*(?=\d)", " to ", text)  # "x=4..6": a range, not two full stops
     out = []
     for m in _TOKEN.finditer(text):
