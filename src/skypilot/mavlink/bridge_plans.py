@@ -16,6 +16,7 @@ from .bridge_plan_start import BridgePlanStart
 from .bridge_types import Outcome
 from .mission import TURN_HOLD_S, MissionItem, missions_equal, waypoint_mission
 from .mission_legs import LegProgress, mission_legs
+from .mission_setback import set_back_turns
 from .mission_turns import acceptance_radii
 from .safety import Cell, PlanCheck, check_cells, check_points, reanchor_check, vehicle_cell
 
@@ -109,9 +110,13 @@ class BridgePlans(BridgePlanStart):
             # one heading for the whole mission (param4): PX4's default yaw toward the next
             # waypoint swung the vehicle off 2 m legs as it turned
             lim = self.config.limits  # a larger radius at right-angle turns: PX4 turns faster there
-            radii = acceptance_radii([targets[i] for i in legs.ends], self.config.acceptance_radius_m,
+            # a turn after a long leg, short of room beyond it, moves back along the leg (PX4
+            # carries the vehicle on past it: mission_setback); the plan's points stay the centres
+            points = set_back_turns([targets[i] for i in legs.ends], set(cells), lim.resolution,
+                                    lim.origin, base_m=self.config.acceptance_radius_m)
+            radii = acceptance_radii(points, self.config.acceptance_radius_m,
                                      self.config.mission_turn_acceptance_m, lim.resolution, lim.origin)
-            items = waypoint_mission([frame.enu_to_geo(*targets[i]) for i in legs.ends],
+            items = waypoint_mission([frame.enu_to_geo(*p) for p in points],
                                      self.flight_altitude(), radii,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
                                      yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S,
