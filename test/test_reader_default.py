@@ -9,6 +9,7 @@ import threading
 
 import numpy as np
 import pytest
+from waiting import wait_until
 
 from skypilot.cli import main
 from skypilot.grid import GridMap
@@ -64,7 +65,7 @@ def test_the_lazy_reader_loads_once_at_its_first_read_and_a_cancel_during_the_lo
     errors: list[BaseException] = []
     t = threading.Thread(target=lambda: _call(lazy, errors))
     t.start()
-    assert _wait(lambda: bool(loads))
+    assert wait_until(lambda: bool(loads), 10.0)
     lazy.cancel()  # shutdown while the model loads
     gate.set()
     t.join(10.0)
@@ -78,15 +79,6 @@ def _call(lazy, errors):
         lazy("text")
     except BaseException as exc:  # noqa: BLE001 - the test inspects it
         errors.append(exc)
-
-
-def _wait(cond, timeout_s=10.0):
-    done = threading.Event()
-    for _ in range(int(timeout_s / 0.01)):
-        if cond():
-            return True
-        done.wait(0.01)
-    return cond()
 
 
 def test_rules_suffice_for_their_readings_and_hard_refusals_not_for_a_soft_one():

@@ -11,7 +11,7 @@ says no side, and the line next to the side's own edge stays the line inside it 
 from __future__ import annotations
 
 import pytest
-from region_kinds import kinds
+from region_kinds import Field
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError
@@ -19,19 +19,9 @@ from skypilot.instruction.reader_factory import make_instruction_reader
 from skypilot.mission import DirectiveKind as K
 
 W, H = 12, 10
-_READ = make_instruction_reader("rules", "local")
-
-
-def _cells(text: str) -> dict[K, frozenset]:
-    return kinds(text, W, H, _READ)
-
-
-def _rows(a: int, b: int) -> frozenset:
-    return R.rows(a, b, W, H).cells
-
-
-def _cols(a: int, b: int) -> frozenset:
-    return R.columns(a, b, W, H).cells
+_READ = make_instruction_reader("rules", "local")  # the default reader, its guard included
+FIELD = Field(W, H, _READ)
+_cells, _rows, _cols = FIELD.cells, FIELD.rows, FIELD.cols
 
 
 READ = [

@@ -12,6 +12,7 @@ rclpy = pytest.importorskip("rclpy", reason="ROS tests need rclpy: run them thro
 from rclpy.exceptions import InvalidHandle  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from skypilot_bringup.graph_executor import DrainingExecutor  # noqa: E402
+from waiting import wait_until  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -157,7 +158,7 @@ def test_a_callback_queued_behind_a_busy_one_at_shutdown_runs_without_an_invalid
     spinner.start()
     try:
         assert busy.wait(10.0), "the slow callback never ran"
-        assert _wait(lambda: executor.running() >= 2), "no callback queued behind the busy one"
+        assert wait_until(lambda: executor.running() >= 2, 10.0), "no callback queued behind the busy one"
         threading.Timer(0.3, release.set).start()
         with caplog.at_level("ERROR", logger="skypilot.graph_executor"):
             assert executor.shutdown(timeout_sec=10.0) is True
@@ -170,12 +171,3 @@ def test_a_callback_queued_behind_a_busy_one_at_shutdown_runs_without_an_invalid
         node.destroy_node()
         rclpy.try_shutdown(context=context)
         context.destroy()
-
-
-def _wait(cond, timeout_s: float = 10.0) -> bool:
-    done = threading.Event()
-    for _ in range(int(timeout_s / 0.01)):
-        if cond():
-            return True
-        done.wait(0.01)
-    return cond()
