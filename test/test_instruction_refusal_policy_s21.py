@@ -249,3 +249,27 @@ def test_a_letter_digit_name_with_no_partner_stays_unchecked() -> None:
     """A lone 'e7' (a chess square? a sector?) is still a place the guard cannot check: refused."""
     with pytest.raises(InstructionError):
         READ("Keep away from e7.", 10, 10)
+
+
+# --- 7. a radio call sign's number beside an avoid counts no cells ----------------------------------------------
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    ("Falcon Three to base: keep off column 4.", COL[4]),
+    ("Control, this is Kestrel One. Avoid row 2 and search the rest.", ROW[2]),
+    ("Avoid the top row. Osprey Two out.", ROW[9]),
+    ("Heron Four, Tower: stay out of column 7, a crane is up.", COL[7]),
+    ("Tower to Merlin Six, read back: never enter (3, 3).", {(3, 3)}),
+])
+def test_a_call_signs_number_is_a_name_not_a_size(text: str, avoided: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {c for c, k in kinds.items() if k is A} == avoided, text
+
+
+@pytest.mark.parametrize("text", [
+    "Avoid column 4, Two cells wide.",  # a size said with a capital
+    "Avoid the Two columns by the river.",  # a count, no name before it
+    "Stay clear of the pylon, Three cells around it.",  # a size after a comma
+])
+def test_a_capitalised_number_that_may_size_an_avoid_stays_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)

@@ -78,7 +78,7 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
                                         or listed_with_a_side(r.toks, it.start))
                and sum(i < it.start for i in seps) in forbidding and not _compound_noun(r.toks, it)
                and not _pronoun_one(r.toks, it) and not _placed_identifier(r.clean, r.toks, it, items)
-               and not _list_marker(r.toks, it)]
+               and not _list_marker(r.toks, it) and not _call_sign(r.clean, r.toks, it)]
     if shaping:
         words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
         raise UnreadShapeError(
@@ -251,6 +251,23 @@ def _list_marker(toks: list[Token], it: Item) -> bool:
 
 
 _NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
+# what follows a call sign in radio talk ("Hawk Two out", "Tower to Merlin Six, read back", "Kestrel One here")
+_AFTER_CALL_SIGN = {",", ".", ":", ";", "-", "!", "out", "over", "to", "here", "this", "calling", "read", "copy",
+                    "actual", "base", "tower", "control"}
+
+
+def _call_sign(clean: str, toks: list[Token], it: Item) -> bool:
+    """"Heron Four, Tower: stay out of column 7", "Tower to Merlin Six, read back: never enter (3, 3)": a number
+    word the operator capitalised right after a capitalised name we do not know, then a pause or a radio word, is
+    a call sign; it counts no cells. Not a side or a count before a place ("the North Two rows", "Two cells wide":
+    no name before it, or a place noun after it) (R2 s21)."""
+    k = it.start
+    if str(it.value).lower() not in _NUMBER_WORDS or k == 0 or it.end - k != 1:
+        return False
+    name, said = toks[k - 1].text, clean[toks[k].start:toks[k].end]
+    after = toks[it.end].text.lower() if it.end < len(toks) else "."
+    return (said[:1].isupper() and name.isalpha() and clean[toks[k - 1].start:toks[k - 1].start + 1].isupper()
+            and name.lower() not in VOCABULARY and name.lower() not in SHAPE_WORDS and after in _AFTER_CALL_SIGN)
 
 
 _ONE_AFTER = {"another", "other", "this", "that", "each", "which", "every", "any", "same"}
