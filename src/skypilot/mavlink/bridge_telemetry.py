@@ -40,6 +40,7 @@ class BridgeTelemetry:
     _landed_state: int
     _range: float
     _global_alt: float
+    _global_latlon: tuple[float, float] | None = None  # GLOBAL_POSITION_INT's (deg): the home's check
     _home: GeoPoint | None
     _home_ned: Ned
     _home_count: int
@@ -73,6 +74,8 @@ class BridgeTelemetry:
         elif t == "GLOBAL_POSITION_INT":
             self._global_alt = msg.alt / 1000.0
             self._global_heard.heard(time.monotonic())
+            self._global_latlon = (msg.lat * 1e-7, msg.lon * 1e-7)
+            self._check_home()
         elif t == "HOME_POSITION":
             self._home_count += 1
             self._home_heard_at = time.monotonic()
@@ -89,6 +92,7 @@ class BridgeTelemetry:
                 (log.info if moved else log.debug)(
                     "home %.7f, %.7f, %.1f m AMSL; field origin %.7f, %.7f",
                     home.lat_deg, home.lon_deg, home.alt_m, origin.lat_deg, origin.lon_deg)
+                self._check_home()
         elif t == "ESTIMATOR_STATUS":
             self.estimate.on_estimator_status(msg.flags)
         elif t == "GPS_GLOBAL_ORIGIN":
@@ -116,6 +120,22 @@ class BridgeTelemetry:
             for report in self.autopilot_reports.feed(msg):
                 self._statustext = log_report(report, log)
 
+
+    def _check_home(self) -> None:
+        """While disarmed: does the home place the vehicle where its own global position is?
+        (``estimate.py``: PX4's first home, from GNSS before its local position, does not.)
+        Armed, the home PX4 set at arming is its own and the vehicle's moves are real."""
+        frame, ned, g = self._frame, self._pos_ned, self._global_latlon
+        if frame is None or ned is None or g is None or self._armed:
+            return
+        x, y, _ = frame.local_ned_to_enu(*ned)
+        gx, gy = frame.field.geo_to_enu(*g)
+        was = self.estimate.home_agrees()
+        self.estimate.on_home_offset(math.hypot(x - gx, y - gy))
+        if was != self.estimate.home_agrees():
+            (log.info if was else log.warning)(
+                "the home places the vehicle %.2f m from its global position (%s)", self.estimate.home_offset_m,
+                "agrees" if not was else "PX4's home without a local part: its position is not used until it does")
 
     def _emit_progress(self) -> None:
         if self.on_progress:

@@ -7,6 +7,17 @@ with CONST_POS_MODE) the position walks off by metres to hundreds of metres; onc
 still converges by 1-6 m over 5-8 s, and PX4 allows arming 2 s into that. A start cell checked,
 or an offboard plan anchored, on such an estimate lands in the wrong cell or outside the field.
 
+The field is tied to PX4's local frame by HOME_POSITION (lat/lon and local NED). PX4 takes its first
+home from raw GNSS before it has a local position (commander HomePosition.cpp setHomePosition: x/y/z
+are filled only from a valid local position, and the MAVLink stream sends the zeroed fields with
+the lat/lon), and sends the home with its local part about 2 s after the estimator fuses one. With
+vision and GPS off (the local frame is the field's, the vehicle metres from its origin) that stale
+home put the vehicle 4.3 m off, settled and still, for 2.2 s: the PX4 tier's vision tests refused
+their plans "not next to the vehicle's cell (2, 3)" (sessions 20-21). So the home must also agree
+with the vehicle's own global position (GLOBAL_POSITION_INT, from the same estimator as its local
+one): ``home_offset_m`` is how far the vehicle's local position, placed by the home, lies from its
+global one; farther than ``HOME_AGREE_M`` the disarmed position is not valid either.
+
 ``EstimateWatch`` says the position is *valid* while disarmed once ESTIMATOR_STATUS reports a
 horizontal position, and not before: until the estimator's first word the position is *unknown*,
 not taken at its word (PX4 streams LOCAL_POSITION_NED from boot and ESTIMATOR_STATUS at 1 Hz, so
@@ -37,6 +48,10 @@ log = logging.getLogger("skypilot.mavlink.bridge")
 
 HORIZONTAL = mavlink2.ESTIMATOR_POS_HORIZ_REL | mavlink2.ESTIMATOR_POS_HORIZ_ABS
 CONST_POS_MODE = mavlink2.ESTIMATOR_CONST_POS_MODE
+# a home whose two parts place the vehicle farther apart than this is not PX4's home with a local part
+# (a consistent one: the same estimator's local and global position, a few cm apart; the stale one
+# was 4.3 m off on PX4 SIH, and 1.4 m at least at the demo's start cell)
+HOME_AGREE_M = 0.3
 
 
 def horizontal_aiding(flags: int) -> bool:
@@ -61,6 +76,7 @@ class EstimateWatch:
         self.seen = False                 # an ESTIMATOR_STATUS arrived
         self.aiding = False               # ... and it reported a horizontal position
         self.aiding_since = 0.0
+        self.home_offset_m = 0.0          # the home's local part against the global position (0: no evidence)
         self._still = StillWindow(self.config.window())  # the disarmed positions and speeds
 
     def on_estimator_status(self, flags: int, now: float | None = None) -> None:
@@ -79,10 +95,19 @@ class EstimateWatch:
         with self._lock:
             self._still.add(time.monotonic() if now is None else now, north, east, speed_m_s)
 
+    def on_home_offset(self, offset_m: float) -> None:
+        """How far the vehicle's local position, placed by the current home, lies from its own
+        global position (the bridge measures it while disarmed; non-finite: disagrees)."""
+        with self._lock:
+            self.home_offset_m = offset_m
+
+    def home_agrees(self) -> bool:
+        return math.isfinite(self.home_offset_m) and self.home_offset_m <= HOME_AGREE_M
+
     def valid(self) -> bool:
         """The disarmed position may be used: the estimator said it fuses a horizontal position
-        (not seen yet: unknown, so not valid)."""
-        return self.seen and self.aiding
+        (not seen yet: unknown, so not valid) and the home places it where its global position is."""
+        return self.seen and self.aiding and self.home_agrees()
 
     def spread_m(self, now: float | None = None) -> float:
         """Largest distance of a position of the last ``window_s`` from their mean; inf when
@@ -106,6 +131,10 @@ class EstimateWatch:
             return "no ESTIMATOR_STATUS from the autopilot yet (its position is unknown until its estimator reports one)"
         if not self.aiding:
             return "no horizontal position fused yet (ESTIMATOR_STATUS)"
+        if not self.home_agrees():
+            return (f"HOME_POSITION places the vehicle {self.home_offset_m:.2f} m from its own global "
+                    f"position (over {HOME_AGREE_M:g} m: PX4's first home from GNSS, before its local "
+                    "position; waiting for the home PX4 sets with one)")
         spread = self.spread_m()
         if math.isinf(spread):
             return "too few positions yet"
