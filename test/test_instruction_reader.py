@@ -214,8 +214,14 @@ def test_rules_then_llm_keeps_the_rules_reading_adds_the_models_avoids_and_never
         with pytest.raises(InstructionError):
             rd(refused, 10, 10)
     assert len(asked) == 1
-    # where the rules refuse for want of a region, the model's reading is used (and checked)
-    assert rd("search row carefully", 10, 10).kind_at((2, 7)) is K.RAPID and len(asked) == 2
+    # where the rules refuse for want of a region, the model's reading is used, and checked: this one reads
+    # a cell and a manner the text does not say (model_checks, session 21), so it is refused; one that
+    # accounts for the text is used
+    with pytest.raises(InstructionError, match="the text does not say"):
+        rd("search row carefully", 10, 10)
+    assert len(asked) == 2
+    fair = InstructionReader("rules_then_llm", local=lambda _: "focus rows 3 3")
+    assert fair("search row carefully", 10, 10).kind_at((2, 3)) is K.FOCUS and fair.last_source == "llm"
 
 
 def test_a_region_left_without_action_beside_a_prohibition_is_refused_not_flown():
@@ -250,4 +256,6 @@ def test_a_prohibition_the_rules_refuse_is_never_left_to_the_model_alone():
         with pytest.raises(InstructionError, match="not left to the model alone"):
             rd(text, 10, 10)
     assert asked == []
-    assert rd("search row carefully", 10, 10).avoid_cells() and len(asked) == 1  # no prohibition: asked
+    with pytest.raises(InstructionError, match="focus manner"):  # no prohibition: asked (its reading then checked)
+        rd("search row carefully", 10, 10)
+    assert len(asked) == 1

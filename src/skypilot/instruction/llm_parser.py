@@ -32,6 +32,7 @@ from skypilot.instruction import (
 )
 from skypilot.instruction.errors import NotUnderstoodError, UnreadShapeError
 from skypilot.instruction.model_binding import check_model_binding
+from skypilot.instruction.model_checks import check_model_reading
 from skypilot.instruction.reader_dsl import to_schema
 from skypilot.instruction.reader_policy import FORBIDS, MODEL_REFUSALS, model_reasons, reconcile
 from skypilot.instruction.safety_guard import PROHIBITION, check_prohibition
@@ -418,9 +419,9 @@ class InstructionReader:
 
     def _rules_first(self, text: str | bytes, width: int, height: int) -> MissionSpec:
         rules, refusal, why = self._rules_stage(text, width, height)
-        if rules is None:  # the model's reading alone: its avoids must hold the places the text leaves alone
-            try:
-                return check_model_binding(self._llm(text, width, height))
+        if rules is None:  # the model's reading alone: its avoids must hold the places the text leaves alone,
+            try:  # and it must account for the text's numbers and manners (model_checks)
+                return check_model_reading(check_model_binding(self._llm(text, width, height)))
             except InstructionError as llm_exc:
                 raise InstructionError(f"{refusal} (the LLM could not read it either: {llm_exc})") from None
         self.last_source = "rules"

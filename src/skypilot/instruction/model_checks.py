@@ -1,0 +1,221 @@
+"""A reading the model made alone must account for what the text says, and say no manner it does not.
+
+Where the rules refuse a text softly ("which row?"), ``rules_then_llm`` uses the built-in 135M model's
+reading alone. Its wrong readings there were of a few general kinds (the per-reason study,
+docs/instruction_reader.md session 21 (M1)): a number the text says left out ("Search row 5 and
+column 19" read as row 5 alone, "E7 N3" read as the east edge), a manner the text does not say
+("search it carefully" read as a skip), a manner it says dropped ("a thorough search" read as a
+normal one), one line read as several ("the column by the pump at x = 6" as columns 5 to 7). A
+reading that does any of these is refused, naming what it missed: a refusal tells the operator
+what was not understood and never flies, a wrong reading flies the wrong cells.
+
+Each check compares the model's answer (its region-language line, :mod:`skypilot.instruction.reader_dsl`,
+kept in the spec's notes by ``parse_with_reader``) with the text's own words, read here by the safety
+guard's tokens (:mod:`skypilot.instruction.safety_text`) and the rules' cue lexicon: no rule reading
+is involved. An avoid is never checked for a cue: an avoid the text did not ask for flies less, and
+a prohibition the model reads alone is refused before it gets here (``reader_policy.FORBIDS``).
+A reading from a server's model (JSON, no answer line) is not checked here.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from skypilot.instruction.errors import InstructionError
+from skypilot.instruction.lexicon import _LEX, VOCABULARY, Cat, It
+from skypilot.instruction.reader_dsl import to_schema
+from skypilot.instruction.safety_text import Tok, tokens
+from skypilot.instruction.spelling import correct_word
+from skypilot.mission import MissionSpec
+
+ANSWER_NOTE = "reader answer: "  # parse_with_reader's note
+# a number followed by one of these measures something else than a place ("4 metres deep", "at 10 am")
+_UNITS = {"m", "metre", "metres", "meter", "meters", "km", "ft", "feet", "foot", "minute", "minutes", "mins", "min",
+          "hour", "hours", "hrs", "second", "seconds", "am", "pm", "times", "percent", "degrees", "knots", "mph",
+          "kph", "days", "day", "weeks", "years", "year", "people", "persons", "kids", "children", "dogs", "o'clock"}
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
+             "ninth": 9, "tenth": 10}
+_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50}
+_SPOKEN = {w: i for i, w in enumerate("zero one two three four five six seven eight nine".split())} | {"niner": 9}
+# the kinds whose manner the text must say, by the lexicon's cue categories ("skip" also by an exception)
+_KIND_CUES = {"focus": {Cat.FOCUS}, "rapid": {Cat.RAPID, Cat.TRANSIT}, "skip": {Cat.SKIP}}
+_EXCEPTION_WORDS = {"except", "excepting", "but", "apart", "other", "besides", "excluding", "exclude", "minus"}
+_LINE_NOUNS = {"rows": ({"row"}, {"rows", "lines"}), "columns": ({"column", "col"}, {"columns", "cols"})}
+_RANGE_WORDS = {"to", "through", "thru", "till", "until", "-"}
+
+
+def model_answer(spec: MissionSpec) -> str | None:
+    """The built-in reader's answer line for ``spec`` (None: not a built-in reader's reading)."""
+    for note in spec.notes:
+        if note.startswith(ANSWER_NOTE):
+            return note[len(ANSWER_NOTE):]
+    return None
+
+
+def _dec_values(text: str) -> set[int]:
+    # "one five" (15), "three-zero" (30), "twenty one" (21): a number said in parts
+    parts = [int(p) if p.isdigit() else _SPOKEN.get(p, _TENS.get(p)) for p in re.split(r"[\s.,]+", text)]
+    vals = [v for v in parts if v is not None]
+    out = set(vals)
+    if vals and all(v < 10 for v in vals):
+        out.add(int("".join(map(str, vals))))
+    if len(vals) == 2 and vals[0] % 10 == 0 and vals[1] < 10:
+        out.add(sum(vals))
+    return out
+
+
+def said_numbers(toks: list[Tok]) -> set[int]:
+    """Every number the text says: digits, number words, ordinals, cells, a grid name's digits."""
+    out: set[int] = set()
+    for t in toks:
+        if t.kind == "num":
+            out.add(int(t.value))  # type: ignore[call-overload]
+        elif t.kind == "cell":
+            out.update(t.value)  # type: ignore[arg-type]
+        elif t.kind == "grid":
+            out.add(int(re.sub(r"\D", "", t.text)))
+        elif t.kind == "dec":
+            out |= _dec_values(t.text)
+        elif t.text in _ORDINALS or t.text in _TENS:
+            out.add(_ORDINALS.get(t.text) or _TENS[t.text])
+    return out
+
+
+def _region(item: dict[str, Any]) -> tuple[str, Any]:
+    (key, v), = item["region"].items()
+    if key == "except":
+        (key, v), = v.items()
+    return key, v
+
+
+def _used(items: list[dict[str, Any]], width: int, height: int) -> set[int]:
+    """The numbers an answer uses: its lines' and cells' coordinates, counts and quadrant numbers."""
+    out: set[int] = set()
+    for item in items:
+        key, v = _region(item)
+        if key == "quadrant":
+            out.add(v)
+        elif key in ("rows", "columns"):
+            out.update(range(min(v), max(v) + 1))
+        elif key == "rect":
+            out.update(range(min(v[0][0], v[1][0]), max(v[0][0], v[1][0]) + 1))
+            out.update(range(min(v[0][1], v[1][1]), max(v[0][1], v[1][1]) + 1))
+        elif key == "cells":
+            out.update(n for c in v for n in c)
+        elif key in ("edge", "corner"):
+            n = v[1]
+            size = height if v[0] in ("north", "south") else width
+            out.update({n, *range(n), *range(size - n, size)})  # its count and the lines it takes
+        elif key == "beyond":
+            out.update({v[1] - 1, v[1], v[1] + 1})
+    return out
+
+
+def unused_numbers(text: str, answer: str, width: int, height: int) -> list[str]:
+    """The numbers the text says that the answer does not use; not a unit's ("4 metres"), not the
+    field's size ("this 12 by 8 field"), not "one" (a pronoun as often: "the north one")."""
+    used = _used(to_schema(answer)["directives"], width, height)
+    toks = tokens(text)
+    out: list[str] = []
+    for i, t in enumerate(toks):
+        nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+        prev = toks[i - 1].text if i else ""
+        if t.kind == "num":
+            if nxt in _UNITS or t.text == "one" or (int(t.value) in (width, height) and "by" in (nxt, prev)):  # type: ignore[call-overload]
+                continue
+            if int(t.value) not in used:  # type: ignore[call-overload]
+                out.append(t.text)
+        elif t.kind in ("cell", "grid"):
+            nums = tuple(t.value) if t.kind == "cell" else (int(re.sub(r"\D", "", t.text)),)  # type: ignore[arg-type]
+            out.extend(t.text for n in nums if n not in used)
+    return list(dict.fromkeys(out))
+
+
+def unsaid_cells(text: str, answer: str) -> list[int]:
+    """The coordinates of the answer's cells that the text never says (a cell is said, not derived)."""
+    said = said_numbers(tokens(text))
+    items = to_schema(answer)["directives"]
+    return sorted({n for item in items if _region(item)[0] == "cells" for c in _region(item)[1] for n in c} - said)
+
+
+def cue_kinds(text: str) -> set[object]:
+    """The lexicon's cue categories said in ``text`` (longest phrase first; a misspelt word as the rules
+    correct it), with ``It.EXCEPT`` where an exception is said."""
+    words = [t.text for t in tokens(text) if t.kind == "word"]
+    words = [w if w in VOCABULARY else (correct_word(w) or w) for w in words]
+    found: set[object] = set()
+    i = 0
+    while i < len(words):
+        for size in range(min(6, len(words) - i), 0, -1):
+            entry = _LEX.get(tuple(words[i:i + size]))
+            if entry is not None and entry[0] in (It.CUE, It.EXCEPT):
+                found.add(entry[1] if entry[0] == It.CUE else It.EXCEPT)
+                i += size
+                break
+        else:
+            if words[i] in _EXCEPTION_WORDS:
+                found.add(It.EXCEPT)
+            i += 1
+    return found
+
+
+def uncued_kinds(text: str, answer: str) -> list[str]:
+    """The answer's focus / rapid / skip kinds that no word of the text asks for."""
+    cues = cue_kinds(text)
+    kinds = {d["kind"] for d in to_schema(answer)["directives"]}
+    return [k for k, cats in _KIND_CUES.items() if k in kinds and not cues & cats
+            and not (k == "skip" and It.EXCEPT in cues)]
+
+
+def unread_manners(text: str, answer: str) -> list[str]:
+    """The manners the text says (careful, quick, skip) that the answer has no directive of; an avoid
+    reads a skip cue too ("left alone" beside a hazard is an avoid: model_binding)."""
+    cues = cue_kinds(text)
+    kinds = {d["kind"] for d in to_schema(answer)["directives"]}
+    if "avoid" in kinds:
+        kinds.add("skip")
+    return [k for k, cats in _KIND_CUES.items() if cues & cats and k not in kinds]
+
+
+def wide_lines(text: str, answer: str) -> list[str]:
+    """The answer's spans of several rows (columns) where the text names no rows (columns), only a
+    row (column), and says neither "A to B" nor each end after its noun ("row 5 to row 6")."""
+    toks = tokens(text)
+    words = {t.text for t in toks}
+    out = []
+    for item in to_schema(answer)["directives"]:
+        key, v = _region(item)
+        if key not in _LINE_NOUNS or v[0] == v[1] or words & _LINE_NOUNS[key][1]:
+            continue
+        after_noun = {toks[i + 1].value for i in range(len(toks) - 1)
+                      if toks[i].text in _LINE_NOUNS[key][0] and toks[i + 1].kind == "num"}
+        ranged = any(toks[i].value == v[0] and toks[i + 1].text in _RANGE_WORDS and toks[i + 2].value == v[1]
+                     for i in range(len(toks) - 2) if toks[i].kind == toks[i + 2].kind == "num")
+        if not ranged and not {v[0], v[1]} <= after_noun:
+            out.append(f"{key} {v[0]} to {v[1]}")
+    return out
+
+
+def check_model_reading(spec: MissionSpec) -> MissionSpec:
+    """``spec``, a reading the built-in model made alone, if it accounts for the text (above); else an
+    InstructionError saying what it missed. A spec with no answer line is returned unchecked."""
+    answer = model_answer(spec)
+    if answer is None or answer.strip() == "none":
+        return spec
+    text = spec.text
+    problems = [
+        *(f"uses no '{n}' the text says" for n in unused_numbers(text, answer, spec.width, spec.height)),
+        *(f"reads coordinate {n}, which the text does not say" for n in unsaid_cells(text, answer)),
+        *(f"reads a {k} that no word of the text asks for" for k in uncued_kinds(text, answer)),
+        *(f"drops the text's {k} manner" for k in unread_manners(text, answer)),
+        *(f"reads {s} where the text names one line" for s in wide_lines(text, answer)),
+    ]
+    if problems:
+        raise InstructionError(f"the model's reading ({answer}) " + "; ".join(problems[:3])
+                               + "; rephrase with the place's number, e.g. 'search row 3 carefully'")
+    return spec
+
+
+__all__ = ["ANSWER_NOTE", "check_model_reading", "cue_kinds", "model_answer", "said_numbers", "uncued_kinds",
+           "unread_manners", "unsaid_cells", "unused_numbers", "wide_lines"]

@@ -1,0 +1,110 @@
+"""A reading the built-in model made alone must account for the text's numbers and manners, and read
+no more lines than the text names (issue 22, session 21 (M1): ``model_checks``).
+
+The class: the rules refuse a text softly ("which row?": "the middle rows"), so ``rules_then_llm``
+uses the model's reading alone. The 135M model's wrong readings there dropped a number the text says,
+read a manner the text does not say (a skip for "search it carefully"), dropped one it says, or read
+one line as several. Each is refused now; the right reading of the same text is kept. Fresh phrasings,
+a fake model answering each.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot.instruction import InstructionError
+from skypilot.instruction.lexicon import Cat
+from skypilot.instruction.llm_parser import InstructionReader
+from skypilot.instruction.model_checks import (
+    check_model_reading,
+    cue_kinds,
+    uncued_kinds,
+    unread_manners,
+    unsaid_cells,
+    unused_numbers,
+    wide_lines,
+)
+
+
+def _reader(answer: str) -> InstructionReader:
+    return InstructionReader("rules_then_llm", local=lambda _: answer, model_on_unread=False)
+
+
+# (text the rules refuse with "which row / column?", a wrong answer, what the refusal names, the right answer)
+CASES = [
+    ("Search the middle rows and cell (3, 7) carefully.", "focus rows 4 5", "'(3, 7)'",
+     "focus rows 4 5 ; focus cells 3 7"),
+    ("Search the middle rows, then the tractor at E3 N7.", "cover rows 4 5 ; cover edge east 1", "'e3'",
+     "cover rows 4 5 ; cover cells 3 7"),
+    ("Check the middle columns and column 8.", "cover cols 4 5", "'8'", "cover cols 4 5 ; cover cols 8 8"),
+    ("Search the middle rows, then cell (2, 6).", "cover rows 4 5 ; cover cells 2 1", "coordinate 1",
+     "cover rows 4 5 ; cover cells 2 6"),
+    ("Search the middle rows.", "skip rows 4 5", "a skip", "cover rows 4 5"),
+    ("Search the middle rows.", "focus rows 4 5", "a focus", "cover rows 4 5"),
+    ("Sweep the middle rows, they matter.", "rapid rows 4 5", "a rapid", "cover rows 4 5"),
+    ("Search the middle rows carefully.", "cover rows 4 5", "focus manner", "focus rows 4 5"),
+    ("Give the middle columns a quick pass.", "cover cols 4 5", "rapid manner", "rapid cols 4 5"),
+    ("Search the middle rows and the column by the pump at x = 6.", "cover rows 4 5 ; cover cols 5 7",
+     "columns 5 to 7", "cover rows 4 5 ; cover cols 6 6"),
+]
+
+
+@pytest.mark.parametrize(("text", "bad", "named", "good"), CASES)
+def test_a_model_only_reading_that_misses_what_the_text_says_is_refused_and_the_right_one_kept(
+        text: str, bad: str, named: str, good: str) -> None:
+    """Each bad answer was used on HEAD a5b226d (the model's reading alone, src=llm)."""
+    rd = _reader(bad)
+    with pytest.raises(InstructionError, match="model's reading") as exc:
+        rd(text, 10, 10)
+    assert named in str(exc.value) and rd.llm_calls == 1
+    rd = _reader(good)
+    spec = rd(text, 10, 10)
+    assert rd.last_source == "llm" and spec.directives
+
+
+def test_numbers_said_as_a_unit_a_field_size_or_one_need_no_place() -> None:
+    text = "This 12 by 8 field, one pass, the mast is 30 metres tall: search the middle rows."
+    assert unused_numbers(text, "cover rows 3 4", 12, 8) == []
+    assert unused_numbers("search rows 2 to 5", "cover rows 2 5", 10, 10) == []  # 3, 4 inside the span
+    assert unused_numbers("the top two rows", "cover edge north 2", 10, 10) == []
+    assert unused_numbers("row 9, the top one", "cover edge north 1", 10, 10) == []  # the edge's own line
+    assert unused_numbers("north of y = 6", "cover y> 6", 10, 10) == []
+    assert unused_numbers("rows 2 and 7", "cover rows 2 2", 10, 10) == ["7"]
+    assert unused_numbers("quadrant 3", "cover q 3", 10, 10) == []
+
+
+def test_cells_must_be_said_but_counts_and_quadrants_need_not() -> None:
+    assert unsaid_cells("cells (2, 6) and (4, 4)", "cover cells 2 6 4 4") == []
+    assert unsaid_cells("cell (2, 6)", "cover cells 2 5") == [5]
+    assert unsaid_cells("the south-west quadrant", "cover q 3") == []
+    assert unsaid_cells("the grid square e4 n7", "cover cells 4 7") == []
+
+
+def test_kinds_need_their_cue_and_said_manners_their_kind() -> None:
+    assert Cat.FOCUS in cue_kinds("look hard at the middle rows")
+    assert Cat.FOCUS in cue_kinds("search it carefuly")  # misspelt as the rules correct it
+    assert Cat.RAPID in cue_kinds("no need to be careful there")  # the longest phrase first
+    assert Cat.FOCUS not in cue_kinds("no need to be careful there")
+    assert uncued_kinds("everything except the east half", "skip half east") == []  # an exception is a skip
+    assert uncued_kinds("the middle rows", "avoid rows 4 5") == []  # an avoid is never refused for want of a cue
+    assert uncued_kinds("search the middle rows", "skip rows 4 5") == ["skip"]
+    assert unread_manners("check the middle rows thoroughly", "cover rows 4 5") == ["focus"]
+    assert unread_manners("check the middle rows thoroughly", "focus rows 4 5") == []
+    assert unread_manners("the south half must be left alone", "avoid half south") == []  # an avoid reads a skip cue
+
+
+def test_several_lines_need_a_plural_or_a_range() -> None:
+    assert wide_lines("rows 3 to 5", "cover rows 3 5") == []
+    assert wide_lines("row 3 to row 5", "cover rows 3 5") == []
+    assert wide_lines("from row 3 through 5", "cover rows 3 5") == []
+    assert wide_lines("the column by the shed at x = 4", "cover cols 3 5") == ["columns 3 to 5"]
+    assert wide_lines("row 3 and row 5", "cover rows 3 5") == []  # each end after its noun: the span is the reading's
+    assert wide_lines("the row at y = 3", "cover rows 3 3") == []
+
+
+def test_a_reading_without_an_answer_line_is_not_checked() -> None:
+    """A server's model answers JSON: no region-language line, nothing here to compare."""
+    from skypilot.instruction import parse_instruction  # noqa: PLC0415
+
+    spec = parse_instruction("search row 3", 10, 10)
+    assert check_model_reading(spec) is spec
