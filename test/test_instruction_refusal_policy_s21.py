@@ -273,3 +273,38 @@ def test_a_call_signs_number_is_a_name_not_a_size(text: str, avoided: set[tuple[
 def test_a_capitalised_number_that_may_size_an_avoid_stays_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         READ(text, 10, 10)
+
+
+# --- 8. an axis-order label, a hyphenated call sign, a count pronoun: no shape beside an avoid -----------------
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    ("Fuel drums at 3/4 (x/y), keep off that cell.", {(3, 4)}),
+    ("Keep out of 5,5 (x,y), the ground is soft.", {(5, 5)}),
+    ("Slurry lagoon at (2, 6) (x, y): never fly over it.", {(2, 6)}),
+    ("Rescue Four-Two, Base: keep off row 3.", ROW[3]),
+    ("Avoid column 6. Medic One-Zero out.", COL[6]),
+    ("Beehives at 3,3 and 4,4, please keep away from those two.", {(3, 3), (4, 4)}),
+    ("The pylons at (1, 1), (8, 8) and (5, 2): keep clear of those three.", {(1, 1), (8, 8), (5, 2)}),
+])
+def test_words_that_count_no_cells_beside_an_avoid_are_no_shape(text: str, avoided: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {c for c, k in kinds.items() if k is A} == avoided, text
+
+
+@pytest.mark.parametrize(("text", "swapped"), [
+    ("Keep out of 5,6 (y, x).", (6, 5)),
+    ("Fuel drums at 3/4 (y/x), keep off that cell.", (4, 3)),
+])
+def test_an_axis_order_the_reader_does_not_assume_is_never_dropped(text: str, swapped: tuple[int, int]) -> None:
+    kinds = _read_or_none(text)
+    assert kinds is None or kinds[swapped] is A, text
+
+
+@pytest.mark.parametrize("text", [
+    "Beehives at 3,3 and 4,4, please keep away from those two rows.",  # a count of rows: which two?
+    "Beehives at 3,3, please keep away from those two.",  # two, but one place said
+    "Avoid row 2 and the two next to it.",  # a count that adds places
+])
+def test_a_count_that_may_name_more_places_stays_refused(text: str) -> None:
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)

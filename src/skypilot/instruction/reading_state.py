@@ -78,7 +78,8 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
                                         or listed_with_a_side(r.toks, it.start))
                and sum(i < it.start for i in seps) in forbidding and not _compound_noun(r.toks, it)
                and not _pronoun_one(r.toks, it) and not _placed_identifier(r.clean, r.toks, it, items)
-               and not _list_marker(r.toks, it) and not _call_sign(r.clean, r.toks, it)]
+               and not _list_marker(r.toks, it) and not _call_sign(r.clean, r.toks, it)
+               and not _axis_order_label(r.toks, it)]
     if shaping:
         words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
         raise UnreadShapeError(
@@ -256,6 +257,18 @@ _AFTER_CALL_SIGN = {",", ".", ":", ";", "-", "!", "out", "over", "to", "here", "
                     "actual", "base", "tower", "control"}
 
 
+def _axis_order_label(toks: list[Token], it: Item) -> bool:
+    """"Fuel drums at 3/4 (x/y)", "Grid (x,y) = (19, 0)": "x" then "y", joined by a comma or a slash, says the
+    order the reader reads coordinates in anyway; it names no cells. "(y, x)" is never dropped: it says the
+    numbers are the other way round (R2 s21)."""
+    k, value = it.start, str(it.value).lower()
+    if it.end - k != 1 or value not in ("x", "y"):
+        return False
+    if value == "x":
+        return k + 2 < len(toks) and toks[k + 1].text in (",", "/") and toks[k + 2].text.lower() == "y"
+    return k >= 2 and toks[k - 1].text in (",", "/") and toks[k - 2].text.lower() == "x"
+
+
 def _call_sign(clean: str, toks: list[Token], it: Item) -> bool:
     """"Heron Four, Tower: stay out of column 7", "Tower to Merlin Six, read back: never enter (3, 3)": a number
     word the operator capitalised right after a capitalised name we do not know, then a pause or a radio word, is
@@ -264,8 +277,13 @@ def _call_sign(clean: str, toks: list[Token], it: Item) -> bool:
     k = it.start
     if str(it.value).lower() not in _NUMBER_WORDS or k == 0 or it.end - k != 1:
         return False
-    name, said = toks[k - 1].text, clean[toks[k].start:toks[k].end]
-    after = toks[it.end].text.lower() if it.end < len(toks) else "."
+    said, end = clean[toks[k].start:toks[k].end], it.end
+    while k >= 1 and toks[k - 1].text.lower() in _NUMBER_WORDS:
+        k -= 1  # "Coastguard Four-Two" (the hyphen is a space): the digits of a call sign said one by one
+    while end < len(toks) and toks[end].text.lower() in _NUMBER_WORDS:
+        end += 1
+    name = toks[k - 1].text
+    after = toks[end].text.lower() if end < len(toks) else "."
     return (said[:1].isupper() and name.isalpha() and clean[toks[k - 1].start:toks[k - 1].start + 1].isupper()
             and name.lower() not in VOCABULARY and name.lower() not in SHAPE_WORDS and after in _AFTER_CALL_SIGN)
 
