@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from skypilot import regions as R
 from skypilot.instruction.lexicon import _EXTREME, _HORIZ, _VERT
-from skypilot.instruction.region_offsets import _OffsetForms
+from skypilot.instruction.region_between import _BetweenForms
 from skypilot.instruction.region_thing_side import NEAR_THING, side_past_thing
 from skypilot.instruction.region_words import (
     _AXIS_WORDS,
@@ -33,7 +33,7 @@ _FIRST_LAST = {"first": "first", "last": "last", "final": "last"}  # columns cou
 _APPOSED = {"the", "outermost", "outer", "one", "single", "very", "edge", "last"}
 _LINE_NOUNS = {"row", "rows", "column", "columns", "col", "cols", "line", "lines"}
 
-class _CountedForms(_OffsetForms):
+class _CountedForms(_BetweenForms):
     """Lines counted from a side, by ordinal or by count, and plural lines with a range after them."""
 
     def _ordinal_lines(self, j: int) -> tuple[Region, int] | None:
@@ -136,6 +136,9 @@ class _CountedForms(_OffsetForms):
         t = self.tok
         far = (self.h if axis == "y" else self.w) - 1
         n = _num(self.t[k + 1]) if k + 1 < len(self.t) else None
+        between = self._lines_between(axis, k) if n is None else None  # "the row between the ditch at y=6 and ..."
+        if between is not None:
+            return between
         if t(k) in ("from", "between") and n is not None:
             way = self.way_to(k + 2)  # "rows from 5 up to 8", "from 2 all the way to 4": the far end, never "up"
             to = way - 1 if way > k + 2 else k + 2
