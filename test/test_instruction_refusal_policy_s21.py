@@ -308,3 +308,27 @@ def test_an_axis_order_the_reader_does_not_assume_is_never_dropped(text: str, sw
 def test_a_count_that_may_name_more_places_stays_refused(text: str) -> None:
     with pytest.raises(InstructionError):
         READ(text, 10, 10)
+
+
+# --- 9. a task word said as a noun ("my map", "the approach") under an avoid of its place -----------------------
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    ("On my map the top-left square is marked as a pond. Don't fly there.", {(x, y) for x in range(5) for y in range(5, 10)}),
+    ("The approach along column 3 is watched by the guards - avoid column 3.", COL[3]),
+    ("The scan of row 2 found a leak, so row 2 is now off limits.", ROW[2]),
+    ("Your search of column 6 can wait; column 6 is off limits today.", COL[6]),
+    ("The patrol route along row 7 is busy. Avoid row 7.", ROW[7]),
+])
+def test_a_task_word_said_as_a_noun_under_an_avoid_leaves_the_avoid(text: str, avoided: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {c for c, k in kinds.items() if k is A} == avoided, text
+
+
+@pytest.mark.parametrize("text", [
+    "Search row 3 carefully. Never fly over row 3.",  # an order and a prohibition of one place: asked
+    "Do a sweep of column 2, and keep off column 2.",  # 'a sweep' is an order
+    "Scan column 5, then avoid column 5.",
+])
+def test_an_order_and_a_prohibition_of_one_place_stay_a_contradiction(text: str) -> None:
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)

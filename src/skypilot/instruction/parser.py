@@ -36,6 +36,7 @@ from skypilot.instruction.phrases import (
     check_counts,
 )
 from skypilot.instruction.reading_exceptions import settle_exceptions
+from skypilot.instruction.reading_nouns import drop_noun_tasks
 from skypilot.instruction.reading_spared import avoid_spared_hazards
 from skypilot.instruction.reading_state import (
     _check_shapes_read,
@@ -119,6 +120,7 @@ def parse_instruction(
     resolved = _resolve(r)
     settle_exceptions(r, resolved, items)  # an exception's skip: a task said after it, or an obstacle said of it
     avoid_spared_hazards(r, resolved)  # "leave row 3 alone because of the hornets": never flown over
+    drop_noun_tasks(r, resolved)  # "On my map the top-left square is a pond. Don't fly there."
     _drop_avoided_orphans(r, resolved, anchors_of([it.value for it in items]))
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     _check_shapes_read(r, resolved, unknown, items)
