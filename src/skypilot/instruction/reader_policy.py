@@ -26,7 +26,9 @@ FORBIDS = re.compile(PROHIBITION.pattern + r"|\bavoid\w*|\bnot\b|n['\u2019]t\b|\
 # heldout .. heldout18: docs/instruction_reader.md, session 20 (D1)): there the model read 5 of 13
 # exactly (+4 over the rules, 1 missed refusal); on every other soft reason it gained nothing or lost:
 # a place off the field 0 of 40 and 5 read that had to be refused, "could not understand" -1 and 4,
-# a place with unread words and no action +1 for 10 wrong readings, "avoid what?" 0 for 4 wrong.
+# a place with unread words and no action +1 for 10 wrong readings, "avoid what?" 0 for 4 wrong. Session 21 (M1),
+# with model_checks on the solo readings: fix split (dev, heldout .. heldout20) 6 exact, 2 wrong, 0 missed; validation
+# (heldout21 + 22) all 6 refused, as by the rules; no other reason right clearly more often than wrong.
 MODEL_REFUSALS = re.compile(r"^(?:which |how wide )")
 
 
