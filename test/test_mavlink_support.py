@@ -3,10 +3,10 @@ loopback port, and clients connected to it. Everything waits with a deadline."""
 
 from __future__ import annotations
 
-import time
-from collections.abc import Callable
+from waiting import wait_until  # noqa: F401 - the MAVLink tests import it from here
 
 from skypilot.mavlink import BridgeConfig, LinkConfig, MavLink, SafetyLimits, VehicleBridge
+from skypilot.mavlink.estimate import EstimateWatch, SettleConfig
 from skypilot.sim.faults import FaultConfig
 from skypilot.sim.vehicle import SimConfig, SimVehicle
 
@@ -41,22 +41,35 @@ def start_link(sim: SimVehicle, timeout_s: float = 5.0, **kw) -> MavLink:
     return link
 
 
+# Before a take-off the bridge waits for the ground estimate to hold still for SettleConfig's
+# window (2 s, after the estimator's first ESTIMATOR_STATUS: up to 1 s more). A simulated vehicle
+# whose estimate is exact from the start (no estimator start-up, exact GNSS, no other horizontal
+# source set) reports one position and speed 0 on the ground, so every window says the same:
+# its bridges wait SHORT_SETTLE, 1.7 s less a take-off (session 21, F1: 15 take-offs were 40 s
+# of test_bridge_reanchor + test_bridge_races' 175 s). Where the estimate moves (a start-up, a
+# GNSS error) the bridge keeps the product's window, as does a test that passes settle=.
+SHORT_SETTLE = SettleConfig(window_s=0.3)
+
+
+def estimate_exact_from_the_start(sim: SimVehicle) -> bool:
+    c = sim.config
+    return (c.estimator_startup_s <= 0.0 and c.gps_error_m == 0.0 and c.gps_error_swing_m == 0.0
+            and not any(k.startswith(("EKF2_EV", "EKF2_GPS")) for k in c.params))
+
+
 def start_bridge(sim: SimVehicle, link_mode: str = "mission", timeout_s: float = 5.0,
-                 link: dict | None = None, limits: dict | None = None, **kw) -> VehicleBridge:
+                 link: dict | None = None, limits: dict | None = None,
+                 settle: SettleConfig | None = None, **kw) -> VehicleBridge:
     cfg = BridgeConfig(link=LinkConfig(url=sim.url_for_client, **(link or {})),
                        link_mode=link_mode, limits=SafetyLimits(**(limits or {})), **kw)
-    bridge = VehicleBridge(cfg).open()
+    bridge = VehicleBridge(cfg)
+    if settle is None and estimate_exact_from_the_start(sim):
+        settle = SHORT_SETTLE
+    if settle is not None:
+        bridge.estimate = EstimateWatch(settle)  # before open(): the link's first frames feed it
+    bridge.open()
     assert bridge.wait_ready(timeout_s), "bridge not ready (no link or no HOME_POSITION)"
     return bridge
-
-
-def wait_until(pred: Callable[[], bool], timeout_s: float, period_s: float = 0.01) -> bool:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if pred():
-            return True
-        time.sleep(period_s)
-    return pred()
 
 
 def lawnmower(width: int = 10, height: int = 10) -> list[tuple[int, int]]:
