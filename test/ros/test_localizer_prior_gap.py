@@ -135,11 +135,19 @@ def test_after_a_stall_the_scans_that_come_before_the_estimate_wait_for_it(graph
     assert all(math.dist(xy, S8_TRUTH) < 0.15 for xy in feed.after(seen)), feed.after(seen)
 
 
-def test_after_a_stall_with_no_estimate_at_all_an_aliased_scan_publishes_nothing(graph, sample_map):
-    # s18 s7's lock: on the east edge the scan at (19.2, 14.04) fits as well one cell south, where
-    # the last fix is; with no estimate to tell them apart the fix says so and is not published
+# s18 s7's lock: on the east edge the scan at (19.2, 14.04) fits as well one cell south, where the
+# last fix is; with no estimate to tell them apart the fix says so and is not published.
+# "own-defaults": the YAML's prior_topic "" and prior_after_gap_s 0 (V1, session 19): the first fix
+# after a gap was fitted as if fixes flowed, so s18 s7's scan locked one cell south at sigma 0.017 m
+# and was published, and the bridge's after-gap reset would make PX4 take it. Now a gap probes the
+# scan's aliases whatever seeds it, and the last fix, uncertain at the top speed, cannot pick one.
+@pytest.mark.parametrize("gap_s, own_defaults", [(0.5, False), (0.0, True)], ids=["no-estimate", "own-defaults"])
+def test_after_a_stall_with_no_estimate_at_all_an_aliased_scan_publishes_nothing(graph, sample_map, gap_s,
+                                                                                  own_defaults):
     last, truth = (19.2, 12.0), (19.2, 14.04)
-    feed = Feed(graph, sample_map, gap_s=0.5, start=last, speed=2.0)
+    feed = Feed(graph, sample_map, gap_s=gap_s, start=last, speed=2.0, own_defaults=own_defaults)
+    if own_defaults:
+        assert feed.localizer.track is None and feed.localizer.prior_after_gap_s == 0.0
     assert graph.wait_for(lambda: len(feed.fixes) >= 3, timeout_s=20.0, step=feed.step), "no fix"
     _stall(graph, feed, 1.4, truth)
     feed.scans_on, seen = True, len(feed.fixes)
@@ -147,20 +155,3 @@ def test_after_a_stall_with_no_estimate_at_all_an_aliased_scan_publishes_nothing
     feed.wait(graph, 1.5)
     assert all(math.dist(xy, truth) < 0.15 for xy in feed.after(seen)), feed.after(seen)
     assert feed.localizer.untrusted > untrusted  # the aliased fix was made, and held back
-
-
-def test_with_the_nodes_own_defaults_an_aliased_scan_after_a_stall_publishes_nothing(graph, sample_map):
-    # the YAML's prior_topic "" and prior_after_gap_s 0 (V1, session 19): the first fix after a gap was
-    # fitted as if fixes flowed, so s18 s7's scan locked one cell south at sigma 0.017 m and was
-    # published, and the bridge's after-gap reset would make PX4 take it. Now a gap probes the scan's
-    # aliases whatever seeds it, and the last fix, uncertain at the top speed, cannot pick one
-    last, truth = (19.2, 12.0), (19.2, 14.04)
-    feed = Feed(graph, sample_map, gap_s=0.0, start=last, speed=2.0, own_defaults=True)
-    assert feed.localizer.track is None and feed.localizer.prior_after_gap_s == 0.0
-    assert graph.wait_for(lambda: len(feed.fixes) >= 3, timeout_s=20.0, step=feed.step), "no fix"
-    _stall(graph, feed, 1.4, truth)
-    feed.scans_on, seen = True, len(feed.fixes)
-    untrusted = feed.localizer.untrusted
-    feed.wait(graph, 1.5)
-    assert all(math.dist(xy, truth) < 0.15 for xy in feed.after(seen)), feed.after(seen)
-    assert feed.localizer.untrusted > untrusted
