@@ -103,24 +103,24 @@ def _writable_ros_log_dir() -> None:
 _writable_ros_log_dir()
 
 # Seconds per file in the fast tier (the summary's "heaviest files" of the last clean clone,
-# session 19's cc35: `git clone` + `make test`, three workers on this 2-core machine, 12 min 19 s).
+# session 20's cc37: `git clone` + `make test`, three workers on this 2-core machine with the PX4
+# tier beside it, 15 min 22 s; cc35's list of session 19 before it).
 # pytest-xdist's loadfile hands out files in collection order, and alphabetically the heaviest
 # came last, so one worker ran them alone at the end; heaviest first evens the workers out (a
-# simulation of the 2026-12-21 run: 276 -> 238 s). The 2026-12-21 list had grown stale (its
-# heaviest, test_train.py, 70 s, is no longer in the top 30; test_bridge_flight.py, 243 s, was not
-# in it). Only the order matters; a file not listed keeps its place after these.
+# simulation of the 2026-12-21 run: 276 -> 238 s). Keep it current: a stale list (the 2026-12-21
+# one's heaviest, test_train.py, 70 s, had left the top 30; test_bridge_flight.py, 243 s, was not
+# in it) sends a long file out late. Only the order matters; a file not listed keeps its place after these.
 FILE_SECONDS = {
-    "test/test_bridge_flight.py": 243, "test/test_instruction_forms.py": 106, "test/ros/test_coverage_action.py": 96,
-    "test/test_bridge_reanchor.py": 74, "test/test_bridge_vision_landing.py": 71, "test/test_mavlink_offboard.py": 68,
-    "test/test_bridge_races.py": 65, "test/test_land_from_a_stop.py": 60, "test/test_bridge_node.py": 52,
-    "test/test_hostile_mavlink.py": 48, "test/test_instruction_safety_sweep.py": 48,
-    "test/ros/test_regress_replay.py": 44, "test/ros/test_bridge_lifecycle.py": 42,
-    "test/ros/test_mission_e2e.py": 41, "test/test_lint.py": 40, "test/ros/test_mission_unmapped.py": 38,
-    "test/test_bridge_estimate.py": 33, "test/test_sim_px4.py": 31, "test/test_bridge_state.py": 29,
-    "test/test_mission_resume.py": 28, "test/test_mission_legs.py": 26, "test/test_px4_recording.py": 26,
-    "test/ros/test_live_view_browser.py": 24, "test/test_hostile_cli.py": 23,
-    "test/ros/test_bag_record_process.py": 22, "test/test_mavlink_cli_fly.py": 21, "test/test_mavlink_mission.py": 21,
-    "test/ros/test_hostile_planner.py": 20, "test/test_collect.py": 18, "test/test_train_distributed.py": 18,
+    "test/test_bridge_flight.py": 257, "test/test_instruction_forms.py": 118, "test/test_bridge_reanchor.py": 108,
+    "test/ros/test_coverage_action.py": 99, "test/test_bridge_node.py": 73, "test/test_bridge_vision_landing.py": 71,
+    "test/test_mavlink_offboard.py": 68, "test/test_bridge_races.py": 66, "test/test_land_from_a_stop.py": 61,
+    "test/test_hostile_cli.py": 52, "test/test_instruction_safety_sweep.py": 51, "test/test_hostile_mavlink.py": 43,
+    "test/test_mavlink_cli_fly.py": 43, "test/ros/test_bridge_lifecycle.py": 43, "test/ros/test_mission_e2e.py": 42,
+    "test/test_bench_studies.py": 41, "test/test_train_distributed.py": 40, "test/ros/test_mission_unmapped.py": 39,
+    "test/ros/test_live_view_browser.py": 39, "test/test_lint.py": 38, "test/ros/test_regress_replay.py": 34,
+    "test/test_mission_turns.py": 34, "test/test_bridge_estimate.py": 34, "test/test_bench_table1.py": 33,
+    "test/test_sim_px4.py": 31, "test/ros/test_bag_record_process.py": 31, "test/test_bridge_state.py": 30,
+    "test/test_mission_resume.py": 29, "test/test_mission_legs.py": 29, "test/ros/test_planner_reading.py": 26,
 }
 
 
