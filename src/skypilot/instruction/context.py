@@ -80,6 +80,8 @@ def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) ->
     if k is None:
         return False
     rest = words[:k] + words[k + 3:]
+    if (int(words[k]), int(words[k + 2])) in ((width, height), (height, width)) and all(w in _DESCRIBING for w in rest):
+        return True  # "Ten by six paddock.", "the main field is 16 by 12", "twenty by twenty": a block the whole field's size
     whole = any(w in _WHOLE for w in rest)
     alone = bool(rest) and all(w in ("only", "just") or w in _SIZE_ADJECTIVES for w in rest)  # "Tiny shelf, only 5 by 5."
     if not (whole or alone or rest in (["cells"], ["squares"], ["it's"], ["it", "is"])) or not all(
@@ -95,6 +97,14 @@ def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) ->
 
 
 _SIZE_GLUE = {"cells", "squares", "size", "of"}
+# The words of a clause that says the field's own size and nothing else ("Ten by six paddock.", "it's a twenty
+# by twenty site today", "Big job today, twenty by twenty", "Our patch is 14 by 10"): a block the size of the
+# whole field lies in no corner, it is the field. Only words that describe: a word the reader does not know
+# ("Twelve by eight minefield") or any verb keeps the clause for the region readers (refused, or a block).
+_DESCRIBING = (_ARTICLES | _SIZE_ADJECTIVES | _FIELD_NOUNS | _COPULAS | _SIZE_GLUE | {"only", "just"}
+               | {"block", "pen", "patch", "plot", "yard", "lot", "enclosure", "rectangle", "square", "one", "job",
+                  "main", "whole", "entire", "total", "overall", "full", "search", "survey", "working", "today", "here",
+                  "now", "so", "our", "my", "your", "that's", "it's", "there's", "we're"})
 _LENGTHS = {"m", "metre", "metres", "meter", "meters", "ft", "feet", "km", "yards", "yd"}
 
 
