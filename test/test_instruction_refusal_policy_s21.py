@@ -332,3 +332,24 @@ def test_a_task_word_said_as_a_noun_under_an_avoid_leaves_the_avoid(text: str, a
 def test_an_order_and_a_prohibition_of_one_place_stay_a_contradiction(text: str) -> None:
     with pytest.raises(InstructionError):
         READ(text, 10, 10)
+
+
+# --- 10. a place listed after an avoid whose object is a pronoun for a place said before --------------------------
+
+@pytest.mark.parametrize(("text", "avoided"), [
+    ("Hornets at (3,3). Keep off that cell and (4,3) next to it.", {(3, 3), (4, 3)}),
+    ("Gunman reported at (3,3). Do not enter that cell, nor (4,3) beside it.", {(3, 3), (4, 3)}),
+    ("A bull is loose at (6,2). Stay away from it and the gate at (7,2).", {(6, 2), (7, 2)}),
+])
+def test_a_place_listed_after_an_avoid_of_a_pronoun_is_avoided_too(text: str, avoided: set[tuple[int, int]]) -> None:
+    kinds = READ(text, 10, 10).effective_kinds()
+    assert {c for c, k in kinds.items() if k is A} == avoided, text
+
+
+@pytest.mark.parametrize("text", [
+    "Walker seen at (5,5). Search that cell and the crane at (6,5).",  # a list after a search: the crane may be a hazard
+    "Hornets at (3,3). Keep off that cell. The silo at (4,3) and the barn at (5,3) matter too.",  # another sentence
+])
+def test_a_place_listed_after_a_search_or_in_another_sentence_stays_refused(text: str) -> None:
+    kinds = _read_or_none(text)
+    assert kinds is None or all(kinds[c] is A for c in [(6, 5), (4, 3), (5, 3)] if f"{c[0]},{c[1]}" in text), text

@@ -433,13 +433,24 @@ def _listed_after_an_avoid(r: _Reading, resolved: list[Directive], said: str) ->
     if k < 1 or r.toks[k].text not in ("and", "or", "nor"):
         return False
     before = [(c, at) for c, at in r.task_starts if at < k]
-    if not before or any(t.text in _SEPARATORS for t in r.toks[before[-1][1]:end]):
+    if not before or any(t.text in _SEPARATORS for t in r.toks[before[-1][1]:end]) and not _pronoun_object(r, k):
         return False  # the task before it is in another sentence
     cells = before[-1][0]
     avoided = any(d.kind is DirectiveKind.AVOID and d.cells == cells for d in resolved)
     tail = [t for t in r.toks[end:] if t.text not in ("\n",)]
     stop = next((i for i, t in enumerate(tail) if t.text in _SEPARATORS or t.text == ","), len(tail))
     return avoided and all(not t.is_word or t.text in VOCABULARY for t in tail[:stop])
+
+
+_OBJECT_PRONOUNS = {"it", "that", "this", "them", "those", "these", "there"}
+
+
+def _pronoun_object(r: _Reading, k: int) -> bool:
+    """The sentence of token ``k`` (an "and" / "nor") says, before it, a pronoun for a place said before: "Hornets at
+    (3,3). Keep off that cell and (4,3) next to it." (the avoid's task starts with its place, in the sentence before:
+    the pronoun merged it there) (R2 s21)."""
+    start = max((i + 1 for i in range(k) if r.toks[i].text in _SEPARATORS), default=0)
+    return any(t.text.lower() in _OBJECT_PRONOUNS for t in r.toks[start:k])
 
 
 _EXCEPTING = {"except", "apart", "excluding", "bar", "besides", "but", "outside"}  # "everything except X" is no setting
