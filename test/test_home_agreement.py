@@ -12,14 +12,20 @@ position (GLOBAL_POSITION_INT) is before the disarmed position is used (``estima
 from __future__ import annotations
 
 import math
+import time
+
+from test_mavlink_support import FAST, RANGE_HEIGHT, start_bridge
 
 from skypilot.mavlink import BridgeConfig, LinkConfig, SafetyLimits, VehicleBridge
 from skypilot.mavlink.estimate import HOME_AGREE_M, EstimateWatch
 from skypilot.mavlink.frames import GeoPoint, LocalProjection
 from skypilot.mavlink.safety import vehicle_cell
+from skypilot.sim.sim_config import SimConfig
 from skypilot.sim.sim_estimator import FLAGS_AIDED
+from skypilot.sim.vehicle import SimVehicle
 
 ORIGIN = (47.397742, 8.545594)  # the field origin the bridge sent PX4 as its global origin (vision)
+FIELD = {"field_width": 6, "field_height": 6, "origin": (-1.0, -1.0)}  # home: cell (0, 0)'s centre
 
 
 class _Msg:
@@ -94,3 +100,27 @@ def test_a_home_that_agrees_is_used_at_once_and_the_check_waits_while_armed():
     bridge._on_message(_home(lat, lon, 0.0, 0.0, 0.0))
     _vehicle(bridge, 5.0, 3.0)
     assert bridge.position_enu() is not None and bridge.estimate.home_agrees()
+
+
+def test_the_sim_sends_px4s_gnss_home_first_and_the_bridge_places_nothing_by_it():
+    """The simulated PX4 learnt it (sim_estimator.home_has_local): for home_local_delay_s after
+    its estimator's first position, HOME_POSITION is the GNSS fix (1 m off here) with local
+    (0, 0, 0). The old bridge placed the standing vehicle 1 m off PX4's own estimate in that
+    window (and took that home for the field's origin when none is configured, for good)."""
+    sim = SimVehicle(SimConfig(url="udpin:127.0.0.1:0", params=RANGE_HEIGHT, estimator_startup_s=1.0,
+                               position_wander_m=0.0, position_settle_error_m=0.0, gps_error_m=1.0,
+                               gps_error_swing_m=0.0, home_local_delay_s=2.0, **FAST)).start()
+    bridge = start_bridge(sim, "offboard", limits=FIELD, param_check="off")
+    try:
+        deadline, placed, off = time.monotonic() + 6.0, 0, []
+        while time.monotonic() < deadline:
+            pos, est = bridge.position_enu(), sim.pos  # est: PX4's estimate, NED from the sim's home
+            if pos is not None:  # the sim's home is the centre of cell (0, 0): field ENU (0, 0)
+                placed += 1
+                if math.hypot(pos[0] - est[1], pos[1] - est[0]) > 0.3:
+                    off.append((round(pos[0], 2), round(pos[1], 2), round(est[1], 2), round(est[0], 2)))
+            time.sleep(0.05)
+        assert placed > 20 and not off, (placed, off[:3], bridge.estimate.describe())
+    finally:
+        bridge.close()
+        sim.stop()

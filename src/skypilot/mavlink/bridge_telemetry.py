@@ -41,6 +41,8 @@ class BridgeTelemetry:
     _range: float
     _global_alt: float
     _global_latlon: tuple[float, float] | None = None  # GLOBAL_POSITION_INT's (deg): the home's check
+    _home_agreed = False  # a home has agreed with the global position (the field's origin may be fixed)
+    _first_home: GeoPoint | None
     _home: GeoPoint | None
     _home_ned: Ned
     _home_count: int
@@ -132,6 +134,10 @@ class BridgeTelemetry:
         gx, gy = frame.field.geo_to_enu(*g)
         was = self.estimate.home_agrees()
         self.estimate.on_home_offset(math.hypot(x - gx, y - gy))
+        if self.estimate.home_agrees():
+            self._home_agreed = True
+        elif not self._home_agreed:
+            self._first_home = None  # no field origin from it (none configured): the next home's
         if was != self.estimate.home_agrees():
             (log.info if was else log.warning)(
                 "the home places the vehicle %.2f m from its global position (%s)", self.estimate.home_offset_m,

@@ -104,6 +104,9 @@ class SimConfig:
     position_wander_m: float = 50.0     # horizontal estimate this far off at the start-up's end
     position_settle_error_m: float = 3.0  # ... and this far off once aided, converging
     position_settle_s: float = 6.0      # ... to 5 % of it in this time (sim seconds)
+    # with a start-up, HOME_POSITION is the GNSS fix with local (0, 0, 0) until this long after the
+    # estimator first has a position (PX4 SIH 9ececfd: 2.0-2.4 s, P2 s21; sim_estimator.py)
+    home_local_delay_s: float = 2.2
     range_finder: bool = True           # SIH has one: DISTANCE_SENSOR at 10 Hz
     # the estimate's horizontal error on GNSS, PX4 SIH against its truth: 0.4-1.2 m (sim_vision.py)
     gps_error_m: float = 0.8
@@ -159,6 +162,7 @@ class SimConfig:
         check_number("position_wander_m", self.position_wander_m, 0.0, 1e5)
         check_number("position_settle_error_m", self.position_settle_error_m, 0.0, 1e3)
         check_number("position_settle_s", self.position_settle_s, 0.0, 3600.0)
+        check_number("home_local_delay_s", self.home_local_delay_s, 0.0, 3600.0)
         check_number("land_brake_m_s2", self.land_brake_m_s2, 0.0, 100.0)
         check_number("ev_velocity_lag", self.ev_velocity_lag, 0.0, 1.0)
         check_number("gps_error_m", self.gps_error_m, 0.0, 100.0)

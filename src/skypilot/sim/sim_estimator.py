@@ -21,6 +21,13 @@ is ready ESTIMATOR_STATUS reports no horizontal position (CONST_POS_MODE) and th
 off, reaching ``position_wander_m`` at the start-up's end (SIH: 5-400 m); once ready it starts
 ``position_settle_error_m`` off and converges (an exponential of ``position_settle_s`` / 3; SIH:
 2.4-5.5 m off when aided, within 0.3 m 5-8 s later), while arming is already allowed.
+
+PX4's first home has no local part (commander HomePosition.cpp: before the estimator has a local
+position the home comes from raw GNSS, and x/y/z stay 0): with a start-up, until
+``home_local_delay_s`` after the estimator first has a position, HOME_POSITION carries the GNSS
+fix (the truth plus the GNSS error) with local (0, 0, 0) (``home_has_local``; PX4 SIH 9ececfd re-set
+it with the local part 2.0-2.4 s after, P2 s21: a bridge that tied the field to it placed the vehicle
+4.3 m off with vision, the GNSS error off here).
 """
 
 from __future__ import annotations
@@ -42,6 +49,27 @@ class EstimatorMixin:
     """Height estimate, start-up and home (mixed into ``SimVehicle``)."""
 
     _next_home_s: float = 0.0
+    _position_since: float | None = None  # sim time the estimator first had a position
+
+    def home_has_local(self) -> bool:
+        """PX4 has set its home with a local part (``home_local_delay_s`` after the estimator's
+        first position; at once without a start-up)."""
+        if self.config.estimator_startup_s <= 0.0:
+            return True
+        if self.armed:  # PX4 arms only with a local position, and re-sets home with it there
+            self._position_since = -math.inf
+        if self._position_since is None and self.position_valid():
+            self._position_since = self.sim_time
+        return (self._position_since is not None
+                and self.sim_time >= self._position_since + self.config.home_local_delay_s)
+
+    def gnss_home(self) -> GeoPoint:
+        """The home PX4 takes from raw GNSS before it has a local position: the fix (truth plus
+        the GNSS error) at the home's altitude."""
+        n, e, _ = self.truth_ned()
+        en, ee = self.gps_error_ne()
+        lat, lon = self.proj.reproject(n + en, e + ee)
+        return GeoPoint(lat, lon, self.home.alt_m)
 
     def estimator_ready(self) -> bool:
         return self.sim_time >= self.config.estimator_startup_s

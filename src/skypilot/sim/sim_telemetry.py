@@ -81,8 +81,9 @@ class TelemetryMixin:
             0x5350000000000000 | self.config.sysid))
 
     def _send_home(self) -> None:
-        h = self.home
-        x, y, z = self.home_ned
+        h, (x, y, z) = self.home, self.home_ned
+        if not self.home_has_local():  # PX4's first home: the GNSS fix, local 0 (sim_estimator.py)
+            h, (x, y, z) = self.gnss_home(), (0.0, 0.0, 0.0)
         self._send(self.mav.home_position_encode(h.lat_e7, h.lon_e7, int(round(h.alt_m * 1000)),
                                                  x, y, z, [1.0, 0.0, 0.0, 0.0],
                                                  0.0, 0.0, 0.0, self._boot_ms() * 1000))
