@@ -181,7 +181,17 @@ def mission_graph(tmp_path, request) -> Iterator[tuple[Graph, Client, SimVehicle
         sim.stop()
 
 
-def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
+# The stall (2 s, as measured on this machine: 1.9-2.6 s) is longer than state_timeout_s (1.2 s
+# here) and leaves a natural stall of up to 1 s before the bridge's MAVLink link_timeout_s (3 s:
+# the simulated PX4 stalls too, so nothing is queued for the link to read after it). PX4's offboard-loss failsafe
+# (COM_OF_LOSS_T, 1 s by default) would end the flight on it, rightly: the setpoint stream does
+# stop; allowed 5 s here, so that what is tested is the executive.
+# One whole mission serves both: the goal's result, feedback and landing are asserted on a run
+# that went through the stall (it was two 35 s flights of the same mission, one with the stall
+# asserting only the result's codes and coverage: F1, session 21, the suite's time).
+@pytest.mark.parametrize("mission_graph", [{"px4": {"COM_OF_LOSS_T": 5.0}, "executive": {"state_timeout_s": 1.2}}],
+                         indirect=True)
+def test_a_goal_runs_to_completion_through_a_stall_of_the_whole_process_with_feedback_and_lands(mission_graph):
     g, client, sim, grid = mission_graph
     feedback: list = []
     # altitude_m left at its default 0: the bridge's configured altitude (issue 23 item 15)
@@ -189,6 +199,9 @@ def test_a_goal_runs_to_completion_with_feedback_and_lands(mission_graph):
     # load of 25-33 failed on coverage, which is what the test checks, not its speed
     handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=MISSION_LIMIT_S)
     assert handle.accepted
+    assert wait(lambda: any(f.state == "COVERING" and f.cells_covered >= 3 for f in feedback), 60.0), \
+        "the vehicle never covered 3 cells"
+    hold_the_gil(2.0)  # the graph, the simulated PX4 and this thread: all stopped
     answer = client.result(handle, MISSION_LIMIT_S + 30.0)
     r = answer.result
     assert answer.status == GoalStatus.STATUS_SUCCEEDED, (r.error_code, r.error_msg)
@@ -396,23 +409,3 @@ def test_a_stall_of_the_whole_process_is_not_a_silent_bridge_but_a_bridge_that_s
         poller.join(timeout=5.0)
     finally:
         g.close()
-
-
-# The stall (2 s, as measured on this machine: 1.9-2.6 s) is longer than state_timeout_s (1.2 s
-# here) and leaves a natural stall of up to 1 s before the bridge's MAVLink link_timeout_s (3 s:
-# the simulated PX4 stalls too, so nothing is queued for the link to read after it). PX4's offboard-loss failsafe
-# (COM_OF_LOSS_T, 1 s by default) would end the flight on it, rightly: the setpoint stream does
-# stop; allowed 5 s here, so that what is tested is the executive.
-@pytest.mark.parametrize("mission_graph", [{"px4": {"COM_OF_LOSS_T": 5.0}, "executive": {"state_timeout_s": 1.2}}],
-                         indirect=True)
-def test_a_mission_through_a_stall_of_the_whole_process_completes(mission_graph):
-    g, client, sim, grid = mission_graph
-    feedback: list = []
-    handle = client.send(feedback, instruction="cover everything, never enter (5, 4)", timeout_s=MISSION_LIMIT_S)
-    assert handle.accepted
-    assert wait(lambda: any(f.state == "COVERING" and f.cells_covered >= 3 for f in feedback), 60.0), \
-        "the vehicle never covered 3 cells"
-    hold_the_gil(2.0)  # the graph, the simulated PX4 and this thread: all stopped
-    r = client.result(handle, MISSION_LIMIT_S + 30.0).result
-    assert r.error_code == CoverageSearch.Result.NONE, (r.error_code, r.error_msg)
-    assert r.coverage_rate == pytest.approx(1.0) and r.cells_required == 24 and sim.collisions == 0
