@@ -139,7 +139,7 @@ class BridgeTelemetry:
         elif not self._home_agreed:
             self._first_home = None  # no field origin from it (none configured): the next home's
         if was != self.estimate.home_agrees():
-            (log.info if was else log.warning)(
+            (log.warning if was else log.info)(
                 "the home places the vehicle %.2f m from its global position (%s)", self.estimate.home_offset_m,
                 "agrees" if not was else "PX4's home without a local part: its position is not used until it does")
 
