@@ -135,3 +135,36 @@ def test_rules_then_llm_refuses_a_swapped_model_reading() -> None:
     spec = good(text, 12, 8)
     assert good.last_source == "llm"
     assert all(spec.effective_kinds()[c] is DirectiveKind.AVOID for c in spec.avoid_cells())
+
+
+# Session 21 (M1): a leave-alone cue whose subject is a thing said after a break ("..., the roof left alone") is
+# not bound to the last place said before that break: the thing may stand on another place (said earlier, by
+# apposition), so the binding cannot tell which place is meant and the model's reading is refused.
+SUBJECT_AFTER_BREAK = [  # (text, a reading that avoids the last place said and flies the thing's)
+    ("The barn is on the north half, the paddock is the south half, and we want the paddock swept, the barn left "
+     "alone, the owls nest there.", "avoid half south ; cover half north"),
+    ("The kiln stands in the west half and the lawn is the east half; search the lawn, the kiln left alone, it is hot.",
+     "avoid half east ; cover half west"),
+    ("The pump house is the east half, the orchard the west half, sweep the orchard and the pump house left "
+     "alone entirely.", "avoid half west ; cover half east"),
+]
+
+
+@pytest.mark.parametrize(("text", "bad"), SUBJECT_AFTER_BREAK)
+def test_a_cue_whose_subject_is_a_thing_after_a_break_binds_no_place_and_is_refused(text: str, bad: str) -> None:
+    """On a5b226d each bound the cue to the last place said (the wrong half), so a reading that flew the thing's
+    half and avoided the other passed."""
+    w = h = 10
+    assert any(not places for _cue, places in left_alone(text, w, h))
+    spec = parse_with_reader(text, w, h, lambda _: bad)  # the model's reading, as rules_then_llm would check it
+    with pytest.raises(InstructionError, match="could not be checked"):
+        check_model_binding(spec)
+
+
+def test_a_thing_joined_to_its_place_without_a_break_still_binds_it() -> None:
+    text = "Search the east half carefully, the west half with the car park left alone, because of the crowds."
+    ((_cue, places),) = left_alone(text, 10, 10)
+    assert [p.text for p in places] == ["the west half"]
+    text = "Search the east half; the west half, it is to be left alone."
+    ((_cue, places),) = left_alone(text, 10, 10)
+    assert [p.text for p in places] == ["the west half"]

@@ -136,6 +136,8 @@ def _bound(sent: list[Tok], cue: Cue, places: list[tuple[int, int, Place]]) -> l
     if not before:
         return []
     last = max(e for _, e, _ in before)
+    if _subject_after_break(sent[last:cue.start]):
+        return []  # "..., the roof left alone": the roof may stand on a place said earlier; none can be told
     start = min(s for s, e, _ in before if e == last)
     out = [p for _, e, p in before if e == last]
     for s, e, p in sorted(before, key=lambda x: -x[1]):
@@ -146,6 +148,22 @@ def _bound(sent: list[Tok], cue: Cue, places: list[tuple[int, int, Place]]) -> l
             out.append(p)
             start = s
     return out
+
+
+_BREAKS = {",", ";", ":", "and", "but", "while", "whereas", "then"}
+
+
+def _subject_after_break(between: list[Tok]) -> bool:
+    """Whether the words from the last place to a trailing cue hold a clause break and, after it, a noun phrase
+    of its own ("the west half, and we want ... swept, the roof left alone"): the cue's subject is then that
+    thing, not the place (a thing joined to its place with no break, "the west half with the car park left
+    alone", still binds the place). Session 21 (M1): the kinds-swapped reading of two halves named by what
+    stands on them passed the binding this way."""
+    breaks = [k for k, t in enumerate(between) if t.text in _BREAKS]
+    if not breaks:
+        return False
+    tail = between[breaks[-1] + 1:]
+    return any(t.text in _DETERMINER and k + 1 < len(tail) and tail[k + 1].kind == "word" for k, t in enumerate(tail))
 
 
 _CONTRAST = {"rather", "than", "unlike", "instead", "versus", "vs", "not", "and", "or", "nor", "plus", "like", "besides",
