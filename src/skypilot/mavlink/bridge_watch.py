@@ -58,7 +58,7 @@ class BridgeWatch:
         (mission_nudge.py): the cell is covered, and the next item is set current (a WARN).
         Once per item, before the watchdog's deadline; outside the cell the watchdog decides."""
         target, position, seq = self._active_target(), self.position_enu(), self.progress.current
-        if target is None or position is None or seq in self.progress.reached:
+        if target is None or position is None or seq in self.progress.reached or self._guard_busy.is_set():
             self.nudge.reset()
             return
         if self.nudge.update(now, seq, position, target) == NONE:
@@ -163,7 +163,11 @@ class BridgeWatch:
             target = self.offboard.target if self.offboard.streaming else None
             return frame.local_ned_to_enu(*target) if target is not None else None
         seq, ends = self.progress.current, self.leg_progress.legs.ends
-        if (mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(ends)
+        # the bridge's own hold-and-resume (_back_to_leg: AUTO.LOITER up to 3 s) still flies the
+        # item: with None here the watchdog forgot it at each hold and restarted its clock when
+        # AUTO.MISSION came back (the PX4 tier's speed-limit-0 stop: two resumes, no stall in 18 s)
+        own_hold = self._guard_busy.is_set() and mode_name(self._custom_mode) == "AUTO.LOITER"
+        if ((mode_name(self._custom_mode) != "AUTO.MISSION" and not own_hold) or not 1 <= seq <= len(ends)
                 or ends[seq - 1] >= len(self._plan)):
             return None
         x, y = self._plan[ends[seq - 1]]  # item 0 is DO_CHANGE_SPEED; the legs' ends follow
