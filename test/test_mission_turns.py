@@ -66,27 +66,43 @@ def test_the_setting_is_checked():
 SNAKE = [(0, 0), (1, 0), (2, 0), (3, 0), (3, 1), (2, 1), (1, 1), (0, 1), (0, 2), (1, 2)]
 
 
-def test_a_mission_uploads_its_turns_with_the_turn_radius_and_flies_inside_the_plan_cells():
+def _mission_bridge():
+    """A ready vehicle and a mission-mode bridge to it, flying at 1 m and 2 m/s."""
     sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=2.0)
-    bridge = start_bridge(sim, "mission", param_check="off", altitude_m=1.0, height_policy="off",
-                          limits={"max_speed_m_s": 2.0}, offboard_warmup_s=1.0)
-    outside: list[tuple[float, float]] = []
+    return sim, start_bridge(sim, "mission", param_check="off", altitude_m=1.0, height_policy="off",
+                             limits={"max_speed_m_s": 2.0}, offboard_warmup_s=1.0)
+
+
+def _upload(sim, bridge, plan) -> dict:
+    """Submit ``plan``; the turn radius (param2) of each cell's NAV_WAYPOINT in the uploaded mission."""
+    assert bridge.submit_plan(plan).ok
+    frame = bridge._frame.field
+    items = [it for it in sim.snapshot()["mission"] if it.command == 16]  # NAV_WAYPOINT
+    return {frame.enu_to_cell(*frame.geo_to_enu(it.x / 1e7, it.y / 1e7)): round(it.param2, 3) for it in items}
+
+
+def _fly_watching_the_cells(sim, bridge, plan, done) -> list[tuple[float, float]]:
+    """Start the mission and wait for ``done()``; the true positions, once airborne, outside the plan's cells."""
+    frame, outside = bridge._frame.field, []
+    assert bridge.start().ok
+
+    def watch() -> bool:
+        n, e, _ = sim.snapshot()["truth_ned"]
+        if frame.enu_to_cell(e, n) not in plan and sim.snapshot()["pos_ned"][2] < -0.5:
+            outside.append((e, n))
+        return done()
+    assert wait_until(watch, 40.0), bridge.status()
+    return outside
+
+
+def test_a_mission_uploads_its_turns_with_the_turn_radius_and_flies_inside_the_plan_cells():
+    sim, bridge = _mission_bridge()
     try:
-        assert bridge.submit_plan(SNAKE).ok
-        frame = bridge._frame.field
-        items = [it for it in sim.snapshot()["mission"] if it.command == 16]  # NAV_WAYPOINT
-        at = {frame.enu_to_cell(*frame.geo_to_enu(it.x / 1e7, it.y / 1e7)): round(it.param2, 3) for it in items}
+        at = _upload(sim, bridge, SNAKE)
         # the run ends: (3, 0), (3, 1), (0, 1), (0, 2) turn a right angle; the first two and the last do not
         assert at == {(0, 0): 0.3, (1, 0): 0.3, (3, 0): 0.8, (3, 1): 0.8, (0, 1): 0.8, (0, 2): 0.8,
                       (1, 2): 0.8}, at
-        assert bridge.start().ok
-
-        def watch() -> bool:
-            n, e, _ = sim.snapshot()["truth_ned"]
-            if frame.enu_to_cell(e, n) not in SNAKE and sim.snapshot()["pos_ned"][2] < -0.5:
-                outside.append((e, n))
-            return bridge.status().cells_reached >= len(SNAKE) - 1
-        assert wait_until(watch, 40.0), bridge.status()
+        outside = _fly_watching_the_cells(sim, bridge, SNAKE, lambda: bridge.status().cells_reached >= len(SNAKE) - 1)
         assert not outside, outside[:5]
     finally:
         bridge.close()
@@ -139,28 +155,51 @@ def test_a_turn_before_the_last_item_leaves_px4_on_track():
     nearest point of the line with its westward speed and overshot it toward the field's west edge
     (its setpoint 0.4 m past the line; by SIH's truth 0.14 m outside at the leg's end). The simulated
     PX4 is off track by the same rule; the bridge's mission must give it no cause to be."""
-    sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=2.0)
-    bridge = start_bridge(sim, "mission", param_check="off", altitude_m=1.0, height_policy="off",
-                          limits={"max_speed_m_s": 2.0}, offboard_warmup_s=1.0)
-    outside: list[tuple[float, float]] = []
+    sim, bridge = _mission_bridge()
     try:
-        assert bridge.submit_plan(EDGE_END).ok
-        frame = bridge._frame.field
-        items = [it for it in sim.snapshot()["mission"] if it.command == 16]  # NAV_WAYPOINT
-        radii = {frame.enu_to_cell(*frame.geo_to_enu(it.x / 1e7, it.y / 1e7)): round(it.param2, 3)
-                 for it in items}
+        radii = _upload(sim, bridge, EDGE_END)
         assert radii[(1, 4)] == radii[(0, 4)] == 0.8, radii  # the two turns keep their speed
-        assert bridge.start().ok
-
-        def watch() -> bool:
-            n, e, _ = sim.snapshot()["truth_ned"]
-            if frame.enu_to_cell(e, n) not in EDGE_END and sim.snapshot()["pos_ned"][2] < -0.5:
-                outside.append((e, n))
-            return bool(sim.snapshot()["mission_done"])
-        assert wait_until(watch, 40.0), bridge.status()
+        outside = _fly_watching_the_cells(sim, bridge, EDGE_END, lambda: bool(sim.snapshot()["mission_done"]))
         assert sim.off_track_items == (), f"off track flying to (item, m off its leg): {sim.off_track_items}"
         assert not outside, outside[:5]
         assert bridge.status().cells_reached >= len(EDGE_END) - 1
+    finally:
+        bridge.close()
+        sim.stop()
+
+
+# north along column 0, the plan replaced in flight from the vehicle's cell (0, 2): east along row 2
+COLUMN = [(0, 0), (0, 1), (0, 2), (0, 3), (0, 4), (0, 5)]
+EAST = [(0, 2), (1, 2), (2, 2), (3, 2)]
+
+
+def test_a_plan_arriving_in_flight_leaves_px4_on_track_from_the_switch():
+    """PX4 9ececfd (s20 m1, s21 m3, both at (7, 3)): a mission uploaded in flight has no previous item,
+    so PX4's line to its first item starts where the vehicle is at the switch; the vehicle, still on
+    the old leg's speed, drifted 0.40 m off it within a second, farther than the item's 0.3 m: "off
+    track", PX4 stood 1.6-1.9 m short of the item until the bridge's resume. The simulated PX4 starts
+    that line at the switch too (it flew straight to the item before: no off-track at all); the first
+    item flown gets the turn's radius, within its bounds."""
+    sim = ready_sim(max_speed_m_s=4.0, max_climb_m_s=2.0)
+    bridge = start_bridge(sim, "mission", param_check="off", altitude_m=1.0, height_policy="off",
+                          limits={"max_speed_m_s": 2.0}, offboard_warmup_s=1.0)
+    try:
+        assert bridge.submit_plan(COLUMN).ok and bridge.start().ok
+        frame = bridge._frame.field
+
+        def fast_in_row_2() -> bool:  # north at speed, low in row 2 (its cell, 1 m short of the centre)
+            st = bridge.status()
+            return 4.2 <= st.position_enu[1] <= 4.7 and st.velocity_enu[1] > 1.5
+        assert wait_until(fast_in_row_2, 30.0), bridge.status()
+        assert sim.off_track_items == (), sim.off_track_items
+        out = bridge.submit_plan(EAST)
+        assert out.ok, out.message
+        items = [it for it in sim.snapshot()["mission"] if it.command == 16]  # NAV_WAYPOINT
+        radii = {frame.enu_to_cell(*frame.geo_to_enu(it.x / 1e7, it.y / 1e7)): round(it.param2, 3) for it in items}
+        assert radii[(1, 2)] == 0.8, radii  # item 2, flown first from the vehicle's cell (item 1)
+        assert wait_until(lambda: bool(sim.snapshot()["mission_done"]), 30.0), bridge.status()
+        assert sim.off_track_items == (), f"off track flying to (item, m off its leg): {sim.off_track_items}"
+        assert bridge.status().cells_reached >= len(EAST) - 1
     finally:
         bridge.close()
         sim.stop()

@@ -114,8 +114,11 @@ class BridgePlans(BridgePlanStart):
             # carries the vehicle on past it: mission_setback); the plan's points stay the centres
             points = set_back_turns([targets[i] for i in legs.ends], set(cells), lim.resolution,
                                     lim.origin, base_m=self.config.acceptance_radius_m)
+            # in flight the first item flown gets the turn's radius: PX4 starts its line where the
+            # vehicle is at the switch, with the old leg's speed still on (mission_turns)
             radii = acceptance_radii(points, self.config.acceptance_radius_m,
-                                     self.config.mission_turn_acceptance_m, lim.resolution, lim.origin)
+                                     self.config.mission_turn_acceptance_m, lim.resolution, lim.origin,
+                                     first_flown=first - 1 if self._flies_on_at_once() else None)
             items = waypoint_mission([frame.enu_to_geo(*p) for p in points],
                                      self.flight_altitude(), radii,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,

@@ -30,6 +30,11 @@ the cut of the corner lies in the triangle between the two points ``radius`` alo
   its cell; PX4 loiters where it was then). Where the next item's bounds keep it smaller (a 1 m
   step, a point off its cell's centre), the turn is lowered to it, and so on backwards: a turn
   never puts PX4 off track.
+* the first item of a mission uploaded in flight (``first_flown``) likewise, within its bounds: PX4
+  has no previous item then and takes the vehicle's position at the switch for the line's start
+  (``FlightTaskAuto::_evaluateTriplets``), while the vehicle still carries the old leg's speed across
+  it; with 0.3 m PX4 was off track within a second and stood 1.6-1.9 m short, its setpoint held, until
+  the bridge's resume (s20 m1 at (7, 3), s21 m3 at (7, 3): 0.40 m off the line at 98.0 s).
 
 Beyond the corner, along the incoming leg: PX4 on track starts the turn earlier, at 1.1 m/s with
 0.8 m left to the corner, and stops that in 0.2 m at its 3 m/s^2 (its L1 point 5 m along the new
@@ -59,10 +64,13 @@ def turn_angle_deg(prev: Point, corner: Point, nxt: Point) -> float | None:
 
 
 def acceptance_radii(points: Sequence[Point], base_m: float, turn_m: float, resolution: float,
-                     origin: Point = (0.0, 0.0), margin_m: float = 0.2) -> list[float]:
+                     origin: Point = (0.0, 0.0), margin_m: float = 0.2,
+                     first_flown: int | None = None) -> list[float]:
     """The acceptance radius of each mission item flying to ``points`` (field ENU, in order; the
     vehicle flies to ``points[0]`` from wherever it is): ``base_m``, or at a right-angle turn up to
-    ``turn_m`` within the bounds above (never below ``base_m``). ``turn_m`` 0: ``base_m`` everywhere."""
+    ``turn_m`` within the bounds above (never below ``base_m``); ``first_flown``: the index of the
+    point a mission uploaded in flight flies first, raised as a turn's follower is. ``turn_m`` 0:
+    ``base_m`` everywhere."""
     n = len(points)
     radii = [base_m] * n
     if turn_m <= base_m:
@@ -81,6 +89,8 @@ def acceptance_radii(points: Sequence[Point], base_m: float, turn_m: float, reso
             offset[i] = math.sin(math.radians(angle))
             if abs(angle - 90.0) <= RIGHT_ANGLE_TOL_DEG:
                 radii[i] = bound[i]
+    if first_flown is not None and 0 < first_flown < n and bound[first_flown] > 0.0:
+        radii[first_flown] = max(radii[first_flown], bound[first_flown])  # in flight: on track from the switch
     for i in range(1, n - 1):  # the item after one PX4 takes off its next leg: raised, within its bound
         need = radii[i] * offset[i]
         if need > radii[i + 1] and bound[i + 1] > 0.0:

@@ -141,7 +141,7 @@ class MissionProtocolMixin:
         self.mission = list(items)
         self.mission_current, self.mission_done = current, False
         self._wp_hold_until = None
-        self._leg_from = None
+        self._leg_from = self._switch_point()
         if not items and self.mode.name == "AUTO.MISSION":
             self._set_mode("AUTO.LOITER", "mission cleared")
         self._send_mission_current()
@@ -181,5 +181,13 @@ class MissionProtocolMixin:
     def _on_mission_set_current(self, msg, src) -> None:
         if 0 <= msg.seq < len(self.mission):
             self.mission_current, self.mission_done = msg.seq, False
-            self._leg_from = None
+            self._leg_from = self._switch_point()
             self._send_mission_current()
+
+    def _switch_point(self) -> list[float] | None:
+        """Where the line to an item starts when no item before it was reached (a new mission, a
+        set-current): PX4 9ececfd, with no valid previous item in its triplet, takes the vehicle's
+        position at the switch (``FlightTaskAuto::_evaluateTriplets``), and a vehicle still moving
+        with the old leg drifts off that line (s21 m3: 0.40 m within a second, off track at 0.3 m).
+        On the ground: none (the climb comes first)."""
+        return None if self.landed or not self.armed else list(self.pos)
