@@ -26,15 +26,16 @@ def test_the_demo_first_turn_moves_back_from_the_east_edge():
     # the demo's start: (1, 0) east along row 0 to (9, 0) (16 m), north to (9, 4), west to (8, 4)
     pts = centres([(1, 0), (9, 0), (9, 4), (8, 4)])
     out = set_back_turns(pts, FIELD, 2.0)
-    # 1.2 m expected past the line + 0.2 m margin, 1.0 m of room to the edge: 0.4 m back along the row
-    assert out[1] == pytest.approx((18.6, 1.0))
+    # 1.3 m expected past the line + 0.2 m margin, 1.0 m of room to the edge: 0.5 m back along the row,
+    # as far as it may go (0.3 m radius + 0.2 m margin inside its cell)
+    assert out[1] == pytest.approx((18.5, 1.0))
     # (9, 4) after an 8 m leg (not a long one; free cells beyond it too): nothing moves; nor do the
     # first and the last points
     assert out[0] == pts[0] and out[2] == pts[2] and out[3] == pts[3]
-    # the radius there follows the item's new place: 0.6 m to its cell's west edge, less 0.2
+    # the radius there follows the item's new place: 0.5 m to its cell's west edge, less 0.2
     radii = acceptance_radii(out, 0.3, 0.8, 2.0)
-    assert radii[1] == pytest.approx(0.4)
-    # PX4 taking it 0.4 m early is no farther off the next leg than that leg's radius (on track)
+    assert radii[1] == pytest.approx(0.3)
+    # PX4 taking it 0.3 m early is no farther off the next leg than that leg's radius (on track)
     assert radii[2] >= radii[1]
 
 
@@ -45,7 +46,7 @@ def test_only_where_the_room_beyond_is_short():
     assert set_back_turns(inner, FIELD, 2.0) == inner
     # beyond it an obstacle or a no-fly cell (not among the free cells): as at the edge
     blocked = centres([(1, 0), (8, 0), (8, 4)])
-    assert set_back_turns(blocked, FIELD - {(9, 0)}, 2.0)[1] == pytest.approx((16.6, 1.0))
+    assert set_back_turns(blocked, FIELD - {(9, 0)}, 2.0)[1] == pytest.approx((16.5, 1.0))
     # a short leg to the same edge keeps its place (0.6 + 0.2 m fits 1 m)
     short = centres([(7, 0), (9, 0), (9, 4)])
     assert set_back_turns(short, FIELD, 2.0) == short
@@ -63,10 +64,10 @@ def test_only_where_the_room_beyond_is_short():
 def test_the_move_is_bounded_inside_the_turn_cell():
     # a 4 m grid: 2 m of room to the edge (no move needed) ...
     assert set_back_turns([(2.0, 2.0), (38.0, 2.0), (38.0, 18.0)], {(x, 0) for x in range(10)}, 4.0)[1] == (38.0, 2.0)
-    # ... a corner 0.6 m from its cell's east edge (the field's): 1.4 - 0.6 = 0.8 m back
+    # ... a corner 0.6 m from its cell's east edge (the field's): 1.5 - 0.6 = 0.9 m back (1.4 - 0.5 allowed)
     out = set_back_turns([(3.4, 1.0), (19.4, 1.0), (19.4, 9.0)], FIELD, 2.0)
-    assert out[1] == pytest.approx((19.4 - 0.8, 1.0))
-    # on a 1 m grid a centre is 0.5 m from its cell's edges: it wants 1.4 - 0.5 = 0.9 m but may go
+    assert out[1] == pytest.approx((19.4 - 0.9, 1.0))
+    # on a 1 m grid a centre is 0.5 m from its cell's edges: it wants 1.5 - 0.5 = 1.0 m but may go
     # back only so far that it stays base + margin inside its cell: 0 with base 0.3, 0.2 with base 0.1
     small = [(0.5, 0.5), (15.5, 0.5), (15.5, 5.5)]
     grid = {(x, y) for x in range(16) for y in range(16)}
@@ -97,8 +98,8 @@ def test_the_bridge_uploads_the_turn_set_back_and_the_plan_flies_to_its_end():
         items = [it for it in sim.snapshot()["mission"] if it.command == 16]  # NAV_WAYPOINT
         places = [frame.geo_to_enu(it.x / 1e7, it.y / 1e7) for it in items]
         corner = min(places, key=lambda p: math.dist(p, (17.0, 1.0)))
-        # (8, 0): the cell beyond, (9, 0), is not the plan's: 0.4 m back along the row, in its cell
-        assert corner == pytest.approx((16.6, 1.0), abs=0.02), places
+        # (8, 0): the cell beyond, (9, 0), is not the plan's: 0.5 m back along the row, in its cell
+        assert corner == pytest.approx((16.5, 1.0), abs=0.02), places
         assert frame.enu_to_cell(*corner) == (8, 0)
         # the plan's own points stay the cells' centres
         assert (17.0, 1.0) in [tuple(round(v, 6) for v in p) for p in bridge._plan]

@@ -34,7 +34,7 @@ Point = tuple[float, float]
 Cell = tuple[int, int]
 
 LONG_LEG_M = 12.0             # 6 s or more at 2 m/s: s20's 16 m row; its legs of 2-10 m stayed p90 0.57 m
-LONG_LEG_OVERSHOOT_M = 1.2    # s20 m1-m8 after the 16 m row: at most 1.02 m
+LONG_LEG_OVERSHOOT_M = 1.3    # after the 16 m row: s20 m1-m8 at most 1.02 m; s21 m2-m4 0.85-1.17 m past the set-back line
 SHORT_LEG_OVERSHOOT_M = 0.6   # s20 m1-m8 after 2-10 m legs: p90 0.36-0.57 m (two of 150 turns 1.03, 1.18)
 MAX_ROOM_CELLS = 3            # counting free cells beyond stops here (more room than any overshoot)
 
