@@ -20,6 +20,14 @@ from .legs import inset_stop, overshoot_leaves, passed, run_end, stop_margin, tu
 from .safety import Cell, anchor_legs
 
 log = logging.getLogger("skypilot.mavlink.bridge")
+# At a turn where an overshoot leaves the plan's cells the next run starts only once the vehicle
+# moves slower than this along the old run (from its positions, over EDGE_SPEED_WINDOW_S), or
+# EDGE_SLOW_WAIT_S after it arrived: PX4 SIH (s21 o1) arrived within 0.3 m of such a stop at
+# 1.6 m/s, the next run's 1.5 m/s feed-forward took PX4's acceleration, and the vehicle braked
+# at ~1 m/s^2, 1.55 m past the stop and 0.02 m into the obstacle beyond the corner
+EDGE_TURN_SPEED_M_S = 0.5
+EDGE_SPEED_WINDOW_S = 0.25
+EDGE_SLOW_WAIT_S = 1.5
 
 
 class BridgeOffboardWalk:
@@ -109,14 +117,16 @@ class BridgeOffboardWalk:
                                  reaction_s=reaction)
         self.flying_run = (prev, j)  # for a land in flight: where the walk can stop (bridge_landing)
         test = ArrivalTest(self.config.arrival_config())
+        slow = _SlowAlong(prev, end) if edge and j + 1 < len(self._plan) else None  # an edge turn: slow first
         while not self._fly_stop.is_set():
             pos = self.position_enu()
             if pos is not None:
                 while (self._next_cell < j and passed(prev, end, self._plan[self._next_cell],
                                                       (pos[0], pos[1]), acc, cross_tol)):
                     self._reach_next()
-                if test.arrived(time.monotonic(), pos, (stop[0], stop[1], alt),
-                                self.offboard.setpoint == target_ned, turn):
+                now = time.monotonic()
+                if (test.arrived(now, pos, (stop[0], stop[1], alt), self.offboard.setpoint == target_ned, turn)
+                        and (slow is None or slow.ready(now, pos))):
                     self.accepted_target = target_ned
                     while self._next_cell <= j:
                         self._reach_next()
@@ -163,3 +173,27 @@ class BridgeOffboardWalk:
                 return True
             self._fly_stop.wait(0.005)
         return False
+
+
+class _SlowAlong:
+    """At an edge turn (``EDGE_TURN_SPEED_M_S``): has the vehicle, once arrived, slowed along the run
+    ``prev -> end``? Its speed from its own positions (PX4's reported velocity can be biased after
+    hard braking, ``arrival``), or enough time since it first arrived: it never waits for good."""
+
+    def __init__(self, prev: tuple[float, float], end: tuple[float, float]) -> None:
+        d = math.dist(prev, end)
+        self.u = ((end[0] - prev[0]) / d, (end[1] - prev[1]) / d) if d > 1e-9 else (0.0, 0.0)
+        self.track: list[tuple[float, float]] = []  # (time, position along the run)
+        self.arrived_at: float | None = None
+
+    def ready(self, now: float, pos: Sequence[float]) -> bool:
+        along = pos[0] * self.u[0] + pos[1] * self.u[1]
+        self.track = [(t, a) for t, a in self.track if now - t <= 2 * EDGE_SPEED_WINDOW_S] + [(now, along)]
+        if self.arrived_at is None:
+            self.arrived_at = now
+        if now - self.arrived_at >= EDGE_SLOW_WAIT_S:
+            return True
+        t0, a0 = self.track[0]
+        if now - t0 < EDGE_SPEED_WINDOW_S:
+            return False
+        return (along - a0) / (now - t0) <= EDGE_TURN_SPEED_M_S
