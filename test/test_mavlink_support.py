@@ -3,6 +3,8 @@ loopback port, and clients connected to it. Everything waits with a deadline."""
 
 from __future__ import annotations
 
+import time
+
 from waiting import wait_until  # noqa: F401 - the MAVLink tests import it from here
 
 from skypilot.mavlink import BridgeConfig, LinkConfig, MavLink, SafetyLimits, VehicleBridge
@@ -48,7 +50,13 @@ def start_link(sim: SimVehicle, timeout_s: float = 5.0, **kw) -> MavLink:
 # its bridges wait SHORT_SETTLE, 1.7 s less a take-off (session 21, F1: 15 take-offs were 40 s
 # of test_bridge_reanchor + test_bridge_races' 175 s). Where the estimate moves (a start-up, a
 # GNSS error) the bridge keeps the product's window, as does a test that passes settle=.
+# The simulated PX4 starts its 1 Hz ESTIMATOR_STATUS with its other streams, so the first one
+# reaches the bridge before it has locked on and is dropped: a bridge that connects at the sim's
+# start always heard the estimator 1 s late. For those same vehicles the next one is sent once the
+# bridge is ready (PX4's stream, in a phase that suits the test; ESTIMATOR_STATUS is read only for
+# its flags, which never change on such a vehicle): 0.9 s less again.
 SHORT_SETTLE = SettleConfig(window_s=0.3)
+ESTIMATOR_STATUS = 230
 
 
 def estimate_exact_from_the_start(sim: SimVehicle) -> bool:
@@ -63,12 +71,16 @@ def start_bridge(sim: SimVehicle, link_mode: str = "mission", timeout_s: float =
     cfg = BridgeConfig(link=LinkConfig(url=sim.url_for_client, **(link or {})),
                        link_mode=link_mode, limits=SafetyLimits(**(limits or {})), **kw)
     bridge = VehicleBridge(cfg)
-    if settle is None and estimate_exact_from_the_start(sim):
+    exact = settle is None and estimate_exact_from_the_start(sim)
+    if exact:
         settle = SHORT_SETTLE
     if settle is not None:
         bridge.estimate = EstimateWatch(settle)  # before open(): the link's first frames feed it
     bridge.open()
     assert bridge.wait_ready(timeout_s), "bridge not ready (no link or no HOME_POSITION)"
+    if exact:
+        with sim._lock:  # the stream's next one now (a stream turned off stays off)
+            sim._next_due[ESTIMATOR_STATUS] = time.monotonic()
     return bridge
 
 
