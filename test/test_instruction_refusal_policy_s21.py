@@ -215,6 +215,13 @@ MUST_STAY_REFUSED_UNDER_A_SEARCH = [
     "Fire last seen at (8, 1). Cover the whole field.",  # a hazard word: the place is never searched by a guess
     "Walker last seen at (2, 2). Focus on the north-east quadrant.",  # the search does not hold the place
     "Chemical drums last spotted at (4, 4); search the centre.",
+    # found attacking e6a87de: words after the sighting's place may say a hazard the vocabulary lacks
+    "The hiker was last seen at (2, 2) where the power line came down. Focus on the south-west quadrant.",
+    "Walker last seen at (2, 2), the slurry pit is right there. Focus on the south-west quadrant.",
+    "Walker last seen by the downed power line at (2, 2). Focus on the south-west quadrant.",
+    "Walker last seen at (2, 2) beside the hornets. Focus on the south-west quadrant.",
+    "Walker last seen at (2, 2) near the bonfire. Focus on the south-west quadrant.",
+    "Walker last seen by the bonfire at (2, 2). Focus on the south-west quadrant.",
 ]
 
 

@@ -397,6 +397,11 @@ _SIGHTED_HAZARDS = {"fire", "fires", "smoke", "flames", "blaze", "wasps", "horne
                     "danger", "dangerous", "toxic", "crane", "mast", "pylon", "tower", "poles", "pole"}
 
 
+_SIGHTING_GLUE = {"at", "in", "on", "near", "by", "around", "round", "beside", "next", "to", "close", "the", "a", "right",
+                  "just", "somewhere", "of", "inside", "within", "about", "roughly", "approximately", "cell", "square",
+                  "was", "were", "is", "position", "location", "known", "heading", "towards", "into"}
+
+
 def _sighting_searched(r: _Reading, resolved: list[Directive], said: str, cells: frozenset[tuple[int, int]],
                        sentence: int) -> bool:
     """``said`` (an orphan) is where someone or something searched for was last seen, and a search (cover or
@@ -409,7 +414,15 @@ def _sighting_searched(r: _Reading, resolved: list[Directive], said: str, cells:
     start = max((i + 1 for i in range(at) if r.toks[i].text in _SEPARATORS), default=0)
     end = next((i for i in range(at, len(r.toks)) if r.toks[i].text in _SEPARATORS), len(r.toks))
     words = [t.text.lower() for t in r.toks[start:end]]  # its sentence: "Walker last seen at (2, 2)"
-    if not _SIGHTED & set(zip(words, words[1:], strict=False)) or _SIGHTED_HAZARDS & set(words):
+    pair = next((i for i, p in enumerate(zip(words, words[1:], strict=False)) if p in _SIGHTED), None)
+    if pair is None or _SIGHTED_HAZARDS & set(words):
+        return False
+    # between the sighting and the place only words that place it, and nothing said after the place: any other
+    # word may be a hazard the vocabulary lacks ("... at (2, 2) where the power line came down", "last seen by the
+    # bonfire at (2, 2)"; found attacking this rule before it shipped its first form)
+    between = words[pair + 2:at - start]
+    after = [t.text.lower() for t in r.toks[r.orphan_ends.get(said, end):end]]
+    if any(w.isalpha() and w not in _SIGHTING_GLUE for w in between) or any(w.isalpha() for w in after):
         return False
     searched = [d.cells for d in resolved if d.kind in (DirectiveKind.COVER, DirectiveKind.FOCUS) and cells <= d.cells]
     return any(c in searched and at >= sentence for c, at in r.tasks_at)
