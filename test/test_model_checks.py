@@ -18,9 +18,12 @@ from skypilot.instruction.llm_parser import InstructionReader
 from skypilot.instruction.model_checks import (
     check_model_reading,
     cue_kinds,
+    narrow_lines,
     uncued_kinds,
+    unread_lines,
     unread_manners,
     unsaid_cells,
+    unsaid_thresholds,
     unused_numbers,
     wide_lines,
 )
@@ -46,6 +49,13 @@ CASES = [
     ("Give the middle columns a quick pass.", "cover cols 4 5", "rapid manner", "rapid cols 4 5"),
     ("Search the middle rows and the column by the pump at x = 6.", "cover rows 4 5 ; cover cols 5 7",
      "columns 5 to 7", "cover rows 4 5 ; cover cols 6 6"),
+    # the real model's readings of fresh phrasings (876152a, load 6): a line as a count, several lines as one,
+    # a threshold for a line
+    ("Search the middle columns and column 8.", "cover centre ; cover edge west 8", "'column 8'",
+     "cover cols 4 5 ; cover cols 8 8"),
+    ("Give the middle columns a quick pass.", "rapid cols 1 1", "one of the columns", "rapid cols 4 5"),
+    ("Skip the middle rows, they were flown yesterday.", "skip rows 1 1", "one of the rows", "skip rows 4 5"),
+    ("Search the row next to the hedge at y=4 quickly.", "rapid y> 4", "threshold", "rapid rows 4 4"),
 ]
 
 
@@ -108,3 +118,25 @@ def test_a_reading_without_an_answer_line_is_not_checked() -> None:
 
     spec = parse_instruction("search row 3", 10, 10)
     assert check_model_reading(spec) is spec
+
+
+def test_lines_said_by_number_are_read_as_lines_of_their_axis() -> None:
+    assert unread_lines("column 8 and rows 2 to 4", "cover cols 8 8 ; cover rows 2 4", 10, 10) == []
+    assert unread_lines("the east column, column 9", "cover edge east 1", 10, 10) == []  # the edge's own line
+    assert unread_lines("column 8", "cover edge west 8", 10, 10) == ["column 8"]
+    assert unread_lines("row 3", "cover cols 3 3", 10, 10) == ["row 3"]
+    assert unread_lines("rows 6 and up", "cover y>= 6", 10, 10) == []
+
+
+def test_lines_named_in_the_plural_are_read_as_several() -> None:
+    assert narrow_lines("the middle rows", "cover rows 4 5", 10, 10) == []
+    assert narrow_lines("the middle rows", "cover rows 4 4", 10, 10) == ["rows"]
+    assert narrow_lines("rows 3 and 5", "cover rows 3 3 ; cover rows 5 5", 10, 10) == []
+    assert narrow_lines("the row between the rows of trees", "cover rows 4 4", 10, 10) == []  # one said too
+
+
+def test_a_threshold_needs_a_word_of_comparison() -> None:
+    assert unsaid_thresholds("north of y = 6", "cover y> 6") == []
+    assert unsaid_thresholds("x 5 and up", "cover x>= 5") == []
+    assert unsaid_thresholds("y > 4", "cover y> 4") == []
+    assert unsaid_thresholds("the row at y = 4", "cover y> 4") == ["y> 4"]

@@ -5,7 +5,9 @@ reading alone. Its wrong readings there were of a few general kinds (the per-rea
 docs/instruction_reader.md session 21 (M1)): a number the text says left out ("Search row 5 and
 column 19" read as row 5 alone, "E7 N3" read as the east edge), a manner the text does not say
 ("search it carefully" read as a skip), a manner it says dropped ("a thorough search" read as a
-normal one), one line read as several ("the column by the pump at x = 6" as columns 5 to 7). A
+normal one), one line read as several ("the column by the pump at x = 6" as columns 5 to 7), a line
+said by number read as a count ("column 8" as the 8 west columns), several lines as one ("the middle
+columns" as column 1), a threshold no word of comparison says ("the row at y = 4" as y > 4). A
 reading that does any of these is refused, naming what it missed: a refusal tells the operator
 what was not understood and never flies, a wrong reading flies the wrong cells.
 
@@ -89,26 +91,48 @@ def _region(item: dict[str, Any]) -> tuple[str, Any]:
     return key, v
 
 
+def _edge_lines(side: str, n: int, width: int, height: int) -> tuple[str, range]:
+    size = height if side in ("north", "south") else width
+    return ("rows" if side in ("north", "south") else "columns"), (range(n) if side in ("south", "west")
+                                                                  else range(size - n, size))
+
+
+def lines_read(items: list[dict[str, Any]], width: int, height: int) -> dict[str, set[int]]:
+    """The rows and the columns the answer reads as lines: its row / column spans, edges and thresholds."""
+    out: dict[str, set[int]] = {"rows": set(), "columns": set()}
+    for item in items:
+        key, v = _region(item)
+        if key in ("rows", "columns"):
+            out[key].update(range(min(v), max(v) + 1))
+        elif key == "edge":
+            axis, lines = _edge_lines(v[0], v[1], width, height)
+            out[axis].update(lines)
+        elif key == "beyond":
+            axis, size = ("columns", width) if v[0][0] == "x" else ("rows", height)
+            n, op = v[1], v[0][1:]
+            out[axis].update(range(n + (op == ">"), size) if op.startswith(">") else range(0, n + (op == "<=")))
+    return out
+
+
 def _used(items: list[dict[str, Any]], width: int, height: int) -> set[int]:
     """The numbers an answer uses: its lines' and cells' coordinates, counts and quadrant numbers."""
-    out: set[int] = set()
+    lines = lines_read(items, width, height)
+    out: set[int] = lines["rows"] | lines["columns"]
     for item in items:
         key, v = _region(item)
         if key == "quadrant":
             out.add(v)
-        elif key in ("rows", "columns"):
-            out.update(range(min(v), max(v) + 1))
         elif key == "rect":
             out.update(range(min(v[0][0], v[1][0]), max(v[0][0], v[1][0]) + 1))
             out.update(range(min(v[0][1], v[1][1]), max(v[0][1], v[1][1]) + 1))
         elif key == "cells":
             out.update(n for c in v for n in c)
         elif key in ("edge", "corner"):
-            n = v[1]
-            size = height if v[0] in ("north", "south") else width
-            out.update({n, *range(n), *range(size - n, size)})  # its count and the lines it takes
+            out.add(v[1])  # its count ("the last 3 rows")
+            if key == "corner":
+                out.update({*range(v[1]), *range(width - v[1], width), *range(height - v[1], height)})
         elif key == "beyond":
-            out.update({v[1] - 1, v[1], v[1] + 1})
+            out.add(v[1])
     return out
 
 
@@ -197,6 +221,47 @@ def wide_lines(text: str, answer: str) -> list[str]:
     return out
 
 
+def unread_lines(text: str, answer: str, width: int, height: int) -> list[str]:
+    """The lines the text names by number ("column 8", "rows 3 to 5") that the answer reads as no line of
+    that axis: as a count ("column 8" read as the 8 west columns, "edge west 8") or not at all."""
+    toks = tokens(text)
+    lines = lines_read(to_schema(answer)["directives"], width, height)
+    out = []
+    for i in range(len(toks) - 1):
+        axis = next((a for a, (one, many) in _LINE_NOUNS.items() if toks[i].text in one | many), None)
+        if axis is None:
+            continue
+        k = i + 1
+        while k < len(toks) and (toks[k].kind == "num" or toks[k].text in _RANGE_WORDS | {",", "and", "&"}):
+            if toks[k].kind == "num" and int(toks[k].value) not in lines[axis]:  # type: ignore[call-overload]
+                out.append(f"{toks[i].text} {toks[k].text}")
+            k += 1
+    return out
+
+
+def narrow_lines(text: str, answer: str, width: int, height: int) -> list[str]:
+    """An axis the text names only in the plural ("the middle columns") read as one line of it."""
+    words = {t.text for t in tokens(text)}
+    lines = lines_read(to_schema(answer)["directives"], width, height)
+    return [axis for axis, (one, many) in _LINE_NOUNS.items()
+            if words & many and not words & one and len(lines[axis]) == 1]
+
+
+# a threshold ("y> 4") is said with a word of comparison: "north of y = 6", "x 5 and up", "below row 3"
+_COMPARE = {">", "<", "above", "below", "over", "under", "beyond", "past", "onwards", "onward", "upwards", "downwards",
+            "more", "less", "greater", "higher", "lower", "least", "most", "than", "up", "upward", "after", "before"}
+_COMPASS = {"north", "south", "east", "west", "left", "right"}
+
+
+def unsaid_thresholds(text: str, answer: str) -> list[str]:
+    """The answer's thresholds ("y> 4") where the text says no word of comparison (nor "north of")."""
+    toks = tokens(text)
+    said = any(t.text in _COMPARE for t in toks) or any(
+        toks[i].text in _COMPASS and toks[i + 1].text == "of" for i in range(len(toks) - 1))
+    items = to_schema(answer)["directives"]
+    return [] if said else [f"{v[0]} {v[1]}" for key, v in map(_region, items) if key == "beyond"]
+
+
 def check_model_reading(spec: MissionSpec) -> MissionSpec:
     """``spec``, a reading the built-in model made alone, if it accounts for the text (above); else an
     InstructionError saying what it missed. A spec with no answer line is returned unchecked."""
@@ -210,6 +275,9 @@ def check_model_reading(spec: MissionSpec) -> MissionSpec:
         *(f"reads a {k} that no word of the text asks for" for k in uncued_kinds(text, answer)),
         *(f"drops the text's {k} manner" for k in unread_manners(text, answer)),
         *(f"reads {s} where the text names one line" for s in wide_lines(text, answer)),
+        *(f"reads no line '{s}' the text names" for s in unread_lines(text, answer, spec.width, spec.height)),
+        *(f"reads one of the {a} the text names" for a in narrow_lines(text, answer, spec.width, spec.height)),
+        *(f"reads a threshold '{s}' the text does not say" for s in unsaid_thresholds(text, answer)),
     ]
     if problems:
         raise InstructionError(f"the model's reading ({answer}) " + "; ".join(problems[:3])
@@ -217,5 +285,6 @@ def check_model_reading(spec: MissionSpec) -> MissionSpec:
     return spec
 
 
-__all__ = ["ANSWER_NOTE", "check_model_reading", "cue_kinds", "model_answer", "said_numbers", "uncued_kinds",
-           "unread_manners", "unsaid_cells", "unused_numbers", "wide_lines"]
+__all__ = ["ANSWER_NOTE", "check_model_reading", "cue_kinds", "lines_read", "model_answer", "narrow_lines", "said_numbers",
+           "uncued_kinds", "unread_lines", "unread_manners", "unsaid_cells", "unsaid_thresholds", "unused_numbers",
+           "wide_lines"]
