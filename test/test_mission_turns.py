@@ -18,7 +18,7 @@ def centres(cells):
     return [(2.0 * x + 1.0, 2.0 * y + 1.0) for x, y in cells]
 
 
-def test_right_angle_turns_get_the_turn_radius_and_nothing_else_does():
+def test_right_angle_turns_and_straight_on_items_get_the_turn_radius_and_nothing_else_does():
     # anchor (0, 0), east to (3, 0), north to (3, 2), west to (1, 2), back east to (2, 2) (a reversal)
     pts = centres([(0, 0), (3, 0), (3, 2), (1, 2), (2, 2)])
     # the reversal (1, 2) follows a turn: raised to it (else PX4 is off track, s19 m3); the last item
@@ -27,8 +27,11 @@ def test_right_angle_turns_get_the_turn_radius_and_nothing_else_does():
     assert acceptance_radii(pts, 0.3, 0.0, 2.0) == [0.3] * 5  # off
     # an item after a turn is raised to the turn's radius, the last one too: PX4 would be "off track"
     # there (farther off the new leg than its radius) and fly for the corner first (s19 m3, m7)
+    # and a straight-on item gets it too (s21 m1, m5: with 0.3 m PX4 judged the vehicle 0.3-0.55 m behind
+    # the previous item "previous in front" and crawled back to it; passing 0.31 m beside it, never took it
+    # and turned back, "target behind", looping out of the field)
     straight_on = centres([(0, 0), (1, 0), (3, 0), (3, 2), (3, 4), (5, 4)])
-    assert acceptance_radii(straight_on, 0.3, 0.8, 2.0) == [0.3, 0.3, 0.8, 0.8, 0.8, 0.8]
+    assert acceptance_radii(straight_on, 0.3, 0.8, 2.0) == [0.3, 0.8, 0.8, 0.8, 0.8, 0.8]
     # where the next item cannot take the turn's radius (a 1 m step: 0.4 m), the turn is lowered to it,
     # and the turn before that one too: PX4 is never farther off a leg than its item's radius
     # (a 4 m grid: a point 1 m from a centre still has room in its cell)
@@ -99,8 +102,9 @@ def test_a_mission_uploads_its_turns_with_the_turn_radius_and_flies_inside_the_p
     sim, bridge = _mission_bridge()
     try:
         at = _upload(sim, bridge, SNAKE)
-        # the run ends: (3, 0), (3, 1), (0, 1), (0, 2) turn a right angle; the first two and the last do not
-        assert at == {(0, 0): 0.3, (1, 0): 0.3, (3, 0): 0.8, (3, 1): 0.8, (0, 1): 0.8, (0, 2): 0.8,
+        # the run ends: (3, 0), (3, 1), (0, 1), (0, 2) turn a right angle, (1, 0) flies straight on (the start's
+        # first step): the turn's radius; the first (the vehicle's cell) keeps the base, the last follows a turn
+        assert at == {(0, 0): 0.3, (1, 0): 0.8, (3, 0): 0.8, (3, 1): 0.8, (0, 1): 0.8, (0, 2): 0.8,
                       (1, 2): 0.8}, at
         outside = _fly_watching_the_cells(sim, bridge, SNAKE, lambda: bridge.status().cells_reached >= len(SNAKE) - 1)
         assert not outside, outside[:5]

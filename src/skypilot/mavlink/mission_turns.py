@@ -14,8 +14,14 @@ the cut of the corner lies in the triangle between the two points ``radius`` alo
 * the inside of the cut, the chord, stays radius / sqrt(2) from the corner, so at least
   sqrt(2) x (half a cell) - 0.8 / sqrt(2) = 0.85 m from the cell diagonally inside the turn on a 2 m
   grid, the one the cut heads for (an obstacle there is no nearer than that);
-* only at right-angle turns (80-100 deg): straight on PX4 flies through at any radius, and a
-  reversal has no speed to gain (tan 0) but would be accepted short of its cell's centre;
+* at right-angle turns (80-100 deg) and straight on (within 10 deg): a reversal has no speed to gain
+  (tan 0) but would be accepted short of its cell's centre. Straight on PX4 flies through at any
+  radius, but PX4 judges its line by the CURRENT item's radius (``_getCurrentState``): with 0.3 m
+  a vehicle 0.3-0.55 m behind the previous item (PX4's estimate drifting after take-off) is
+  "previous in front" and PX4 flies back to that item first, crawling (s21 m1, m5: 4-6 s stood
+  2.4 m short of item 2 until the bridge's resume), and one passing 0.31 m beside the item never
+  takes it: "target behind", PX4 turned back and looped 1.4 m south, out of the field (s21 m5,
+  truth 0.41 m outside). Raised, the item is passed and taken as a turn's is;
 * no larger than the next item's, and the next item raised to it where it can: when PX4 takes a
   turn item the vehicle is up to the turn's radius off the new leg's line (its radius x sin(angle)
   in general), and farther off it than the new item's radius PX4 is "off track"
@@ -51,6 +57,7 @@ from .legs import room_in_cell
 
 Point = tuple[float, float]
 RIGHT_ANGLE_TOL_DEG = 10.0
+STRAIGHT_TOL_DEG = 10.0  # straight on: the larger radius changes no path, only how near PX4 must pass
 
 
 def turn_angle_deg(prev: Point, corner: Point, nxt: Point) -> float | None:
@@ -87,7 +94,7 @@ def acceptance_radii(points: Sequence[Point], base_m: float, turn_m: float, reso
         angle = turn_angle_deg(prev, here, points[i + 1]) if i + 1 < n else None
         if angle is not None:
             offset[i] = math.sin(math.radians(angle))
-            if abs(angle - 90.0) <= RIGHT_ANGLE_TOL_DEG:
+            if abs(angle - 90.0) <= RIGHT_ANGLE_TOL_DEG or angle <= STRAIGHT_TOL_DEG:
                 radii[i] = bound[i]
     if first_flown is not None and 0 < first_flown < n and bound[first_flown] > 0.0:
         radii[first_flown] = max(radii[first_flown], bound[first_flown])  # in flight: on track from the switch
