@@ -360,3 +360,15 @@ def test_a_place_listed_after_an_avoid_of_a_pronoun_is_avoided_too(text: str, av
 def test_a_place_listed_after_a_search_or_in_another_sentence_stays_refused(text: str) -> None:
     kinds = _read_or_none(text)
     assert kinds is None or all(kinds[c] is A for c in [(6, 5), (4, 3), (5, 3)] if f"{c[0]},{c[1]}" in text), text
+
+
+@pytest.mark.parametrize(("text", "cell", "size"), [
+    ("Avoid (5,5), Radius Two.", (5, 5), 2),  # found attacking f0011f6: a size said like a call sign
+    ("Avoid the mast at (5,5). Clearance Two.", (5, 5), 2),
+    ("Never fly over (5,5), Setback Two, over.", (5, 5), 2),
+    ("Avoid the mast at (4,4), Width One.", (4, 4), 1),
+    ("Avoid (5,5), Spread Two, base will confirm.", (5, 5), 2),
+])
+def test_a_size_said_like_a_call_sign_is_never_dropped(text: str, cell: tuple[int, int], size: int) -> None:
+    kinds = _read_or_none(text)
+    assert kinds is None or {kinds[c] for c in _around(*cell, size)} == {A}, text

@@ -106,7 +106,7 @@ def _name_at(toks: list[Token], i: int) -> bool:
     t, lead = toks[i], _word(toks, i - 1)
     listed = lead == "and" and _word(toks, i - 2).isdigit() and _word(toks, i - 3).isalpha()
     if not (i == 0 or lead in _SENTENCE_ENDS or listed) or not t.is_word or t.text in _REGION_WORDS or (
-            t.text in SHAPE_WORDS or (t.text in VOCABULARY and t.text not in _FILLER)):
+            t.text in SHAPE_WORDS or t.text in SIZE_NAMES or (t.text in VOCABULARY and t.text not in _FILLER)):
         return False
     if i + 1 >= len(toks) or not toks[i + 1].is_num:
         return False
@@ -116,6 +116,12 @@ def _name_at(toks: list[Token], i: int) -> bool:
             or (after == "and" and then.isalpha() and then not in _REGION_WORDS and _word(toks, i + 4).isdigit()))
 
 
+# words a size is said with: never a call sign's name ("Never fly over (5,5), Setback Two, over." read 'Two' as a
+# name and dropped the size; R2 s21, found attacking its own call-sign rule in reading_state)
+SIZE_NAMES = {"radius", "width", "depth", "clearance", "setback", "diameter", "spread", "extent", "size", "range",
+              "plus", "times", "extra", "length", "breadth", "thickness", "zone", "area", "band", "belt", "circle",
+              "standoff", "offset", "margin", "buffer", "berth", "gap", "allowance", "halo", "ring", "cushion", "wide",
+              "distance", "border", "perimeter", "clear", "cells", "cell", "squares", "square", "rows", "columns"}
 _NUMBER_NOUNS = {"number", "no", "nr", "num", "the", "a", "an", "every", "each", "all", "only", "just", "first", "last"}
 _NATO = {"alpha", "alfa", "bravo", "charlie", "delta", "echo", "foxtrot", "golf", "hotel", "india", "juliet", "juliett",
          "kilo", "lima", "mike", "november", "oscar", "papa", "quebec", "romeo", "sierra", "tango", "uniform",
@@ -129,8 +135,8 @@ def _called(toks: list[Token], i: int) -> bool:
     or after "this is" + a word ("this is ranger two"), or an addressee that opens its sentence ("drone one
     this is ...")."""
     prev, after, then = _word(toks, i - 1), _word(toks, i + 1), _word(toks, i + 2)
-    if prev in _REGION_WORDS or prev in SHAPE_WORDS or not prev.isalpha() or prev in _NUMBER_NOUNS:
-        return False  # "row two to four", "the top two": a place
+    if prev in _REGION_WORDS or prev in SHAPE_WORDS or not prev.isalpha() or prev in _NUMBER_NOUNS or prev in SIZE_NAMES:
+        return False  # "row two to four", "the top two": a place; "Setback Two": a size
     said = (after == "to" and then in _ADDRESSEES) or after in _NAME_VERBS or after in _CALL_WORDS or (
         (after, then) == ("this", "is")) or (after == "," and then in ("over", "come", "this", "copy", "calling", "the"))
     named = prev in _NATO or prev in _NAMED_NOUNS or prev not in VOCABULARY

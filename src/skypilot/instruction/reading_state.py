@@ -4,8 +4,10 @@ something not read, nothing understood."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
+from skypilot.instruction.asides import SIZE_NAMES
 from skypilot.instruction.errors import InstructionError, NotUnderstoodError, UnreadShapeError
 from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.lexicon_texting import listed_with_a_side
@@ -284,8 +286,17 @@ def _call_sign(clean: str, toks: list[Token], it: Item) -> bool:
         end += 1
     name = toks[k - 1].text
     after = toks[end].text.lower() if end < len(toks) else "."
+    signed_off = after in ("out", "over") and (end + 1 >= len(toks) or toks[end + 1].text in _SEPARATORS)
+    # radio talk said somewhere, or the call sign signs off: "Avoid (5,5), Radius Two." is a size said with capitals
+    # (found attacking this rule's first form), and a size noun is never a call sign's name
+    radio = signed_off or bool(_RADIO_TALK.search(clean.lower()))
     return (said[:1].isupper() and name.isalpha() and clean[toks[k - 1].start:toks[k - 1].start + 1].isupper()
-            and name.lower() not in VOCABULARY and name.lower() not in SHAPE_WORDS and after in _AFTER_CALL_SIGN)
+            and name.lower() not in VOCABULARY | SHAPE_WORDS | _SIZE_NOUNS | SIZE_NAMES and after in _AFTER_CALL_SIGN
+            and radio)
+
+
+_RADIO_TALK = re.compile(r"\b(?:roger|wilco|copy|copied|base|tower|control|this is|read ?back|say again|calling|"
+                         r"over and out|come in|skypilot|affirm|negative,)\b")
 
 
 _ONE_AFTER = {"another", "other", "this", "that", "each", "which", "every", "any", "same"}
