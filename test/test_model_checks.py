@@ -56,6 +56,7 @@ CASES = [
     ("Give the middle columns a quick pass.", "rapid cols 1 1", "one of the columns", "rapid cols 4 5"),
     ("Skip the middle rows, they were flown yesterday.", "skip rows 1 1", "one of the rows", "skip rows 4 5"),
     ("Search the row next to the hedge at y=4 quickly.", "rapid y> 4", "threshold", "rapid rows 4 4"),
+    ("Search the middle rows, then cell (2, 6).", "cover rows 2 6", "'(2, 6)'", "cover rows 4 5 ; cover cells 2 6"),
 ]
 
 
@@ -81,6 +82,8 @@ def test_numbers_said_as_a_unit_a_field_size_or_one_need_no_place() -> None:
     assert unused_numbers("north of y = 6", "cover y> 6", 10, 10) == []
     assert unused_numbers("rows 2 and 7", "cover rows 2 2", 10, 10) == ["7"]
     assert unused_numbers("quadrant 3", "cover q 3", 10, 10) == []
+    assert unused_numbers("cell (2, 6)", "cover rows 2 6", 10, 10) == ["(2, 6)"]  # a cell's numbers read as lines
+    assert unused_numbers("the block from (2, 2) to (4, 4)", "cover rect 2 2 4 4", 10, 10) == []
 
 
 def test_cells_must_be_said_but_counts_and_quadrants_need_not() -> None:

@@ -139,7 +139,8 @@ def _used(items: list[dict[str, Any]], width: int, height: int) -> set[int]:
 def unused_numbers(text: str, answer: str, width: int, height: int) -> list[str]:
     """The numbers the text says that the answer does not use; not a unit's ("4 metres"), not the
     field's size ("this 12 by 8 field"), not "one" (a pronoun as often: "the north one")."""
-    used = _used(to_schema(answer)["directives"], width, height)
+    items = to_schema(answer)["directives"]
+    used = _used(items, width, height)
     toks = tokens(text)
     out: list[str] = []
     for i, t in enumerate(toks):
@@ -150,10 +151,29 @@ def unused_numbers(text: str, answer: str, width: int, height: int) -> list[str]
                 continue
             if int(t.value) not in used:  # type: ignore[call-overload]
                 out.append(t.text)
-        elif t.kind in ("cell", "grid"):
-            nums = tuple(t.value) if t.kind == "cell" else (int(re.sub(r"\D", "", t.text)),)  # type: ignore[arg-type]
-            out.extend(t.text for n in nums if n not in used)
+        elif t.kind == "cell":
+            if not _holds_cell(items, t.value):  # type: ignore[arg-type]
+                out.append(t.text)
+        elif t.kind == "grid" and int(re.sub(r"\D", "", t.text)) not in used:
+            out.append(t.text)
     return list(dict.fromkeys(out))
+
+
+def _holds_cell(items: list[dict[str, Any]], cell: tuple[int, int]) -> bool:
+    """Whether some item of the answer reads the cell the text names by its coordinates as part of an area
+    (its cells, a box, a corner block; a quadrant, half, the centre or the field, taken as holding it), not
+    as lines: "cell (2, 6)" read as rows 2 to 6 uses its numbers, not the cell."""
+    x, y = cell
+    for item in items:
+        key, v = _region(item)
+        if key in ("centre", "quadrant", "half", "all", "corner"):
+            return True
+        if key == "cells" and [x, y] in v:
+            return True
+        if key == "rect" and min(v[0][0], v[1][0]) <= x <= max(v[0][0], v[1][0]) and \
+                min(v[0][1], v[1][1]) <= y <= max(v[0][1], v[1][1]):
+            return True
+    return False
 
 
 def unsaid_cells(text: str, answer: str) -> list[int]:
