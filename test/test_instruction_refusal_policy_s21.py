@@ -368,6 +368,9 @@ def test_a_place_listed_after_a_search_or_in_another_sentence_stays_refused(text
     ("Never fly over (5,5), Setback Two, over.", (5, 5), 2),
     ("Avoid the mast at (4,4), Width One.", (4, 4), 1),
     ("Avoid (5,5), Spread Two, base will confirm.", (5, 5), 2),
+    ("Roger. Avoid (5,5), Extended Two.", (5, 5), 2),  # a participle is no name
+    ("Tower: avoid (5,5), Widening Two.", (5, 5), 2),
+    ("Copy. Avoid (5,5), Offsets Two.", (5, 5), 2),  # a plural size noun
 ])
 def test_a_size_said_like_a_call_sign_is_never_dropped(text: str, cell: tuple[int, int], size: int) -> None:
     kinds = _read_or_none(text)

@@ -290,6 +290,9 @@ def _call_sign(clean: str, toks: list[Token], it: Item) -> bool:
     # radio talk said somewhere, or the call sign signs off: "Avoid (5,5), Radius Two." is a size said with capitals
     # (found attacking this rule's first form), and a size noun is never a call sign's name
     radio = signed_off or bool(_RADIO_TALK.search(clean.lower()))
+    low = name.lower()
+    if low.endswith(("ing", "ied")) or low.endswith("ed") and len(low) > 4 or low.rstrip("s") in SIZE_NAMES:
+        return False  # "Extended Two", "Widening Two", "Offsets Two": how far, not who ("Red Two" is a name)
     return (said[:1].isupper() and name.isalpha() and clean[toks[k - 1].start:toks[k - 1].start + 1].isupper()
             and name.lower() not in VOCABULARY | SHAPE_WORDS | _SIZE_NOUNS | SIZE_NAMES and after in _AFTER_CALL_SIGN
             and radio)
