@@ -22,7 +22,10 @@ TIMEOUT_S = 5.0
 def test_resumes_that_bring_the_vehicle_no_closer_do_not_delay_the_stall(caplog):
     # 1.2 m short of every item, never cured: two resumes (mission_nudge_s 1 s windows), then the
     # watchdog. Old bridge: each resume's hold reset the clock, the stall 7-8 s after the first resume
-    sim = start_sim(FaultConfig(hold_short_m=1.2), max_speed_m_s=4.0, max_climb_m_s=10.0, **PRODUCT)
+    # and PX4's 1 Hz HEARTBEAT only (mode_heartbeat off): the hold shows up to 1 s after the resume
+    # (the tier at 39cf21c, without the hold's grace, failed so)
+    sim = start_sim(FaultConfig(hold_short_m=1.2), max_speed_m_s=4.0, max_climb_m_s=10.0, mode_heartbeat=False,
+                    **PRODUCT)
     bridge = start_bridge(sim, "mission", param_check="off", limits={"max_speed_m_s": 2.0},
                           mission_nudge_s=1.0, progress=WatchdogConfig(timeout_s=TIMEOUT_S, action="land"))
     caplog.set_level("WARNING", logger="skypilot.mavlink.bridge")

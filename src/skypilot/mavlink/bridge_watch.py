@@ -17,10 +17,14 @@ from .watchdog import Stall
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 S = BridgeState
+# the bridge's own hold still counts for this long after it handed back AUTO.MISSION: PX4 sends its
+# HEARTBEAT at 1 Hz, so the hold it took shows up to 1 s after the resume (the PX4 tier at 39cf21c)
+OWN_HOLD_GRACE_S = 2.5
 
 
 class BridgeWatch:
     short_stop: ShortStop  # set by _watch
+    _own_hold_until = 0.0  # monotonic: the end of the bridge's own hold's grace (_back_to_leg)
 
     def _watch(self) -> None:
         """10 Hz while the bridge flies (its own flight: flying, or holding between plans)."""
@@ -146,6 +150,7 @@ class BridgeWatch:
             log.warning("mission: %s (hold %s), on to item %d (AUTO.MISSION %s)", why,
                         held.result_name, self.progress.current, resumed.result_name)
         finally:
+            self._own_hold_until = time.monotonic() + OWN_HOLD_GRACE_S
             self._guard_busy.clear()
 
     def _set_mission_current(self, seq: int) -> None:
@@ -163,10 +168,12 @@ class BridgeWatch:
             target = self.offboard.target if self.offboard.streaming else None
             return frame.local_ned_to_enu(*target) if target is not None else None
         seq, ends = self.progress.current, self.leg_progress.legs.ends
-        # the bridge's own hold-and-resume (_back_to_leg: AUTO.LOITER up to 3 s) still flies the
-        # item: with None here the watchdog forgot it at each hold and restarted its clock when
-        # AUTO.MISSION came back (the PX4 tier's speed-limit-0 stop: two resumes, no stall in 18 s)
-        own_hold = self._guard_busy.is_set() and mode_name(self._custom_mode) == "AUTO.LOITER"
+        # the bridge's own hold-and-resume (_back_to_leg: AUTO.LOITER up to 3 s, and PX4's 1 Hz
+        # HEARTBEAT showing it up to 1 s later) still flies the item: with None here the watchdog
+        # forgot it at each hold and restarted its clock when AUTO.MISSION came back (the PX4
+        # tier's speed-limit-0 stop: two resumes, no stall in 18 s)
+        own_hold = ((self._guard_busy.is_set() or time.monotonic() < self._own_hold_until)
+                    and mode_name(self._custom_mode) == "AUTO.LOITER")
         if ((mode_name(self._custom_mode) != "AUTO.MISSION" and not own_hold) or not 1 <= seq <= len(ends)
                 or ends[seq - 1] >= len(self._plan)):
             return None

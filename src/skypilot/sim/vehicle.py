@@ -301,7 +301,8 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                 self.speed_override = self._speed_before(self.mission_current)
             elif name in ("AUTO.LOITER", "AUTO.LAND", "AUTO.RTL", "AUTO.TAKEOFF"):
                 self.speed_override = None
-            self._send_heartbeat()
+            if self.config.mode_heartbeat:  # PX4: its 1 Hz stream only (sim_config)
+                self._send_heartbeat()
 
     def _speed_before(self, seq: int) -> float | None:
         """The speed of the last DO_CHANGE_SPEED item before item ``seq`` (None: none)."""
