@@ -4,15 +4,15 @@ something not read, nothing understood."""
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 
-from skypilot.instruction.asides import SIZE_NAMES
 from skypilot.instruction.errors import InstructionError, NotUnderstoodError, UnreadShapeError
 from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.lexicon_texting import listed_with_a_side
 from skypilot.instruction.phrase_group import _Phrase
 from skypilot.instruction.phrase_lex import _SEPARATORS
+from skypilot.instruction.reading_no_shape import _SIZE_NOUNS, _axis_order_label, _call_sign
+from skypilot.instruction.reading_sightings import _sighting_searched
 from skypilot.instruction.reading_unlocated import check_unlocated_things
 from skypilot.instruction.regions import Item
 from skypilot.instruction.tokens import Token
@@ -106,12 +106,6 @@ def _forbidding_sentences(r: _Reading, resolved: list[Directive], items: list[It
         if sentence - 1 in out and sentence in sized - placed - tasked:
             out.add(sentence)
     return out
-
-
-# the words a size of a hazard is said with ("clearance 2", "a 2 cell buffer", "keep 2 cells from it")
-_SIZE_NOUNS = {"clearance", "setback", "buffer", "margin", "berth", "distance", "gap", "cushion", "ring", "standoff",
-               "stand-off", "offset", "allowance", "halo", "radius", "cell", "cells", "square", "squares", "metres",
-               "meters", "m", "room", "space", "wide", "around", "extending", "extend", "extends", "widen", "widened"}
 
 
 _COPULAS = {"is", "are", "was", "were", "seems", "looks", "remains", "stays", "gets", "got", "became", "becomes",
@@ -254,54 +248,6 @@ def _list_marker(toks: list[Token], it: Item) -> bool:
 
 
 _NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
-# what follows a call sign in radio talk ("Hawk Two out", "Tower to Merlin Six, read back", "Kestrel One here")
-_AFTER_CALL_SIGN = {",", ".", ":", ";", "-", "!", "out", "over", "to", "here", "this", "calling", "read", "copy",
-                    "actual", "base", "tower", "control"}
-
-
-def _axis_order_label(toks: list[Token], it: Item) -> bool:
-    """"Fuel drums at 3/4 (x/y)", "Grid (x,y) = (19, 0)": "x" then "y", joined by a comma or a slash, says the
-    order the reader reads coordinates in anyway; it names no cells. "(y, x)" is never dropped: it says the
-    numbers are the other way round (R2 s21)."""
-    k, value = it.start, str(it.value).lower()
-    if it.end - k != 1 or value not in ("x", "y"):
-        return False
-    if value == "x":
-        return k + 2 < len(toks) and toks[k + 1].text in (",", "/") and toks[k + 2].text.lower() == "y"
-    return k >= 2 and toks[k - 1].text in (",", "/") and toks[k - 2].text.lower() == "x"
-
-
-def _call_sign(clean: str, toks: list[Token], it: Item) -> bool:
-    """"Heron Four, Tower: stay out of column 7", "Tower to Merlin Six, read back: never enter (3, 3)": a number
-    word the operator capitalised right after a capitalised name we do not know, then a pause or a radio word, is
-    a call sign; it counts no cells. Not a side or a count before a place ("the North Two rows", "Two cells wide":
-    no name before it, or a place noun after it) (R2 s21)."""
-    k = it.start
-    if str(it.value).lower() not in _NUMBER_WORDS or k == 0 or it.end - k != 1:
-        return False
-    said, end = clean[toks[k].start:toks[k].end], it.end
-    while k >= 1 and toks[k - 1].text.lower() in _NUMBER_WORDS:
-        k -= 1  # "Coastguard Four-Two" (the hyphen is a space): the digits of a call sign said one by one
-    while end < len(toks) and toks[end].text.lower() in _NUMBER_WORDS:
-        end += 1
-    name = toks[k - 1].text
-    after = toks[end].text.lower() if end < len(toks) else "."
-    signed_off = after in ("out", "over") and (end + 1 >= len(toks) or toks[end + 1].text in _SEPARATORS)
-    # radio talk said somewhere, or the call sign signs off: "Avoid (5,5), Radius Two." is a size said with capitals
-    # (found attacking this rule's first form), and a size noun is never a call sign's name
-    radio = signed_off or bool(_RADIO_TALK.search(clean.lower()))
-    low = name.lower()
-    if low.endswith(("ing", "ied")) or low.endswith("ed") and len(low) > 4 or low.rstrip("s") in SIZE_NAMES:
-        return False  # "Extended Two", "Widening Two", "Offsets Two": how far, not who ("Red Two" is a name)
-    return (said[:1].isupper() and name.isalpha() and clean[toks[k - 1].start:toks[k - 1].start + 1].isupper()
-            and name.lower() not in VOCABULARY | SHAPE_WORDS | _SIZE_NOUNS | SIZE_NAMES and after in _AFTER_CALL_SIGN
-            and radio)
-
-
-_RADIO_TALK = re.compile(r"\b(?:roger|wilco|copy|copied|base|tower|control|this is|read ?back|say again|calling|"
-                         r"over and out|come in|skypilot|affirm|negative,)\b")
-
-
 _ONE_AFTER = {"another", "other", "this", "that", "each", "which", "every", "any", "same"}
 
 
@@ -398,48 +344,6 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             place = said.split(" (no action given for ")[0] or said.split(" (no action given for ")[-1].rstrip(")")
             raise InstructionError(f"'{place}' names a place with words not understood and "
                                    "no action; say what to do there, e.g. 'avoid row 3' or 'search row 3'")
-
-
-# a sighting of the one searched for ("walker last seen at X", "her phone last pinged in column 4", "last known
-# position X"): the place is why the search is where it is, not a hazard (R2 s21)
-_SIGHTED = {("last", "seen"), ("last", "spotted"), ("last", "sighted"), ("last", "pinged"), ("last", "known"),
-            ("last", "heard"), ("last", "located"), ("last", "fix"), ("went", "missing"), ("was", "lost")}
-# ... unless a hazard is said of it ("fire last seen at X"): then the search over it is never guessed
-_SIGHTED_HAZARDS = {"fire", "fires", "smoke", "flames", "blaze", "wasps", "hornets", "bees", "swarm", "bull", "bulls",
-                    "wire", "wires", "cable", "cables", "chemical", "chemicals", "drums", "gas", "leak", "explosive",
-                    "explosives", "bomb", "suspect", "gunman", "armed", "shooter", "sinkhole", "collapse", "hazard",
-                    "danger", "dangerous", "toxic", "crane", "mast", "pylon", "tower", "poles", "pole"}
-
-
-_SIGHTING_GLUE = {"at", "in", "on", "near", "by", "around", "round", "beside", "next", "to", "close", "the", "a", "right",
-                  "just", "somewhere", "of", "inside", "within", "about", "roughly", "approximately", "cell", "square",
-                  "was", "were", "is", "position", "location", "known", "heading", "towards", "into"}
-
-
-def _sighting_searched(r: _Reading, resolved: list[Directive], said: str, cells: frozenset[tuple[int, int]],
-                       sentence: int) -> bool:
-    """``said`` (an orphan) is where someone or something searched for was last seen, and a search (cover or
-    focus) said in its sentence or after it holds every one of its cells ("Walker last seen at (2, 2). Focus on
-    the south-west quadrant."). A place merely said under a wider search ("Hornet nest at (2, 2). Focus on the
-    south-west quadrant.") stays refused: it may be a hazard the vocabulary lacks (session 19)."""
-    at = r.orphan_starts.get(said, -1)
-    if at < 0:
-        return False
-    start = max((i + 1 for i in range(at) if r.toks[i].text in _SEPARATORS), default=0)
-    end = next((i for i in range(at, len(r.toks)) if r.toks[i].text in _SEPARATORS), len(r.toks))
-    words = [t.text.lower() for t in r.toks[start:end]]  # its sentence: "Walker last seen at (2, 2)"
-    pair = next((i for i, p in enumerate(zip(words, words[1:], strict=False)) if p in _SIGHTED), None)
-    if pair is None or _SIGHTED_HAZARDS & set(words):
-        return False
-    # between the sighting and the place only words that place it, and nothing said after the place: any other
-    # word may be a hazard the vocabulary lacks ("... at (2, 2) where the power line came down", "last seen by the
-    # bonfire at (2, 2)"; found attacking this rule before it shipped its first form)
-    between = words[pair + 2:at - start]
-    after = [t.text.lower() for t in r.toks[r.orphan_ends.get(said, end):end]]
-    if any(w.isalpha() and w not in _SIGHTING_GLUE for w in between) or any(w.isalpha() for w in after):
-        return False
-    searched = [d.cells for d in resolved if d.kind in (DirectiveKind.COVER, DirectiveKind.FOCUS) and cells <= d.cells]
-    return any(c in searched and at >= sentence for c, at in r.tasks_at)
 
 
 _THING_GLUE = {"the", "a", "an", "at", "in", "on", "by", "near", "of", "cell", "square", "its", "their", "our", "his", "her"}
