@@ -301,6 +301,7 @@ def test_words_that_count_no_cells_beside_an_avoid_are_no_shape(text: str, avoid
 @pytest.mark.parametrize(("text", "swapped"), [
     ("Keep out of 5,6 (y, x).", (6, 5)),
     ("Fuel drums at 3/4 (y/x), keep off that cell.", (4, 3)),
+    ("Avoid x, y 3.", (3, 0)),  # no label: maybe both lines x = 3 and y = 3 (found attacking 6b62b13)
 ])
 def test_an_axis_order_the_reader_does_not_assume_is_never_dropped(text: str, swapped: tuple[int, int]) -> None:
     kinds = _read_or_none(text)

@@ -29,13 +29,13 @@ _AFTER_CALL_SIGN = {",", ".", ":", ";", "-", "!", "out", "over", "to", "here", "
 def _axis_order_label(toks: list[Token], it: Item) -> bool:
     """"Fuel drums at 3/4 (x/y)", "Grid (x,y) = (19, 0)": "x" then "y", joined by a comma or a slash, says the
     order the reader reads coordinates in anyway; it names no cells. "(y, x)" is never dropped: it says the
-    numbers are the other way round (R2 s21)."""
+    numbers are the other way round (R2 s21). Only in brackets: "Avoid x, y 3" may be both lines x = 3 and y = 3."""
     k, value = it.start, str(it.value).lower()
     if it.end - k != 1 or value not in ("x", "y"):
         return False
-    if value == "x":
-        return k + 2 < len(toks) and toks[k + 1].text in (",", "/") and toks[k + 2].text.lower() == "y"
-    return k >= 2 and toks[k - 1].text in (",", "/") and toks[k - 2].text.lower() == "x"
+    x = k if value == "x" else k - 2  # where the label's "x" stands
+    return (x >= 1 and x + 3 < len(toks) and toks[x - 1].text == "(" and toks[x].text.lower() == "x"
+            and toks[x + 1].text in (",", "/") and toks[x + 2].text.lower() == "y" and toks[x + 3].text == ")")
 
 
 def _call_sign(clean: str, toks: list[Token], it: Item) -> bool:
