@@ -221,7 +221,10 @@ def test_rules_then_llm_keeps_the_rules_reading_adds_the_models_avoids_and_never
         rd("search row carefully", 10, 10)
     assert len(asked) == 2
     fair = InstructionReader("rules_then_llm", local=lambda _: "focus rows 3 3")
-    assert fair("search row carefully", 10, 10).kind_at((2, 3)) is K.FOCUS and fair.last_source == "llm"
+    with pytest.raises(InstructionError, match="reads row 3, which the text does not say"):
+        fair("search row carefully", 10, 10)  # no row said: the model's guess is refused (V1-14)
+    text = "search the row by the pump at y = 3 carefully"  # the rules: "which row?"; the row is said
+    assert fair(text, 10, 10).kind_at((2, 3)) is K.FOCUS and fair.last_source == "llm"
 
 
 def test_a_region_left_without_action_beside_a_prohibition_is_refused_not_flown():

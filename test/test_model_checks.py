@@ -23,10 +23,13 @@ from skypilot.instruction.model_checks import (
     unread_lines,
     unread_manners,
     unsaid_cells,
+    unsaid_lines,
     unsaid_thresholds,
     unused_numbers,
     wide_lines,
 )
+from skypilot.instruction.reader_factory import reader_from_parameters
+from skypilot.llm.reader_model import BASE_DIR
 
 
 def _reader(answer: str) -> InstructionReader:
@@ -37,7 +40,8 @@ def _reader(answer: str) -> InstructionReader:
 CASES = [
     ("Search the middle rows and cell (3, 7) carefully.", "focus rows 4 5", "'(3, 7)'",
      "focus rows 4 5 ; focus cells 3 7"),
-    ("Search the middle rows, then the tractor at E3 N7.", "cover rows 4 5 ; cover edge east 1", "'e3'",
+    # "E3 N7" reaches the checks as the cell (3, 7) since R2's axis letters (safety_text._axis_letter_cells)
+    ("Search the middle rows, then the tractor at E3 N7.", "cover rows 4 5 ; cover edge east 1", "'(3, 7)'",
      "cover rows 4 5 ; cover cells 3 7"),
     ("Check the middle columns and column 8.", "cover cols 4 5", "'8'", "cover cols 4 5 ; cover cols 8 8"),
     ("Search the middle rows, then cell (2, 6).", "cover rows 4 5 ; cover cells 2 1", "coordinate 1",
@@ -71,6 +75,58 @@ def test_a_model_only_reading_that_misses_what_the_text_says_is_refused_and_the_
     rd = _reader(good)
     spec = rd(text, 10, 10)
     assert rd.last_source == "llm" and spec.directives
+
+
+# V1-14 (session 21): the real model's solo readings (HEAD 2b3eac6, 10 x 10) of texts that say no line at all: a
+# line, edge, box or half the text never says, on the other axis ("column" read as the bottom row) or no side said
+UNSAID = [
+    ("Search the column by the pump.", "cover edge south 1", "rows where the text names columns"),
+    ("Sweep the column beside the chemical store.", "cover edge south 1", "the south edge"),
+    ("Search the row by the burning barn.", "cover rows 1 1", "row 1"),
+    ("Search the row along the old fence line carefully.", "focus edge north 1", "the north edge"),
+    ("Search the column nearest the gate.", "cover edge north 1", "rows where the text names columns"),
+    ("Give the row by the pond a quick pass.", "rapid rect 1 1 2 2", "row 1"),
+    ("Search the middle rows.", "cover half north", "the north half"),
+    ("Search the third column.", "cover edge south 3", "rows where the text names columns"),
+    # fresh phrasings, fake answers: a quadrant, a corner, a count of lines the text does not say
+    ("Search the quadrant by the silo carefully.", "focus q 2", "the north quadrant"),
+    ("Check the corner where the fence meets the road.", "cover corner sw 1", "the south corner"),
+    ("Search the top rows by the barn.", "cover edge north 3", "3 lines of the edge"),
+]
+
+
+@pytest.mark.parametrize(("text", "bad", "named"), UNSAID)
+def test_a_model_only_line_edge_or_side_the_text_never_says_is_refused(text: str, bad: str, named: str) -> None:
+    """V1-14: each was flown by the default reader (a search of a line the operator never named); now refused,
+    naming the line or side the text does not say."""
+    rd = _reader(bad)
+    with pytest.raises(InstructionError, match="model's reading") as exc:
+        rd(text, 10, 10)
+    assert named in str(exc.value) and rd.llm_calls == 1
+
+
+def test_lines_said_by_number_middle_side_or_ordinal_are_kept() -> None:
+    """What the text does say of a line: its number, its middle, its side (and a count from it), an ordinal."""
+    kept = [("Search the middle rows.", "cover rows 4 5"), ("Search the bottom row.", "cover edge south 1"),
+            ("Search the bottom row.", "cover rows 0 0"), ("Search the top two rows.", "cover rows 8 9"),
+            ("Search the top 2 rows.", "cover edge north 2"), ("Search the second row from the top.", "cover rows 8 8"),
+            ("Search the third column.", "cover cols 2 2"), ("Search the column by the pump at x = 6.", "cover cols 6 6"),
+            ("Search the north-east corner, 3 by 3.", "cover corner ne 3"), ("Search the top right corner.", "cover corner ne 1"),
+            ("Search north of row 6.", "cover y> 6"), ("Search the upper half.", "cover half north"),
+            ("Search quadrant II carefully.", "focus q 2"), ("Search the top-left quadrant.", "cover q 2"),
+            ("Search the block from (0, 7) to (2, 9).", "cover rect 0 7 2 9"), ("Search rows 2 to 5.", "cover rows 2 5"),
+            ("Search the west strip, 3 columns wide.", "cover edge west 3"), ("Search the last row.", "cover rows 9 9"),
+            ("plese skip the souther half, alredy serched", "skip half south"),  # heldout7 r067, the model's exact
+            ("Search the nothern rwo.", "cover edge north 1")]
+    for text, answer in kept:
+        assert unsaid_lines(text, answer, 10, 10) == [], (text, answer)
+    assert unsaid_lines("Search the row by the barn, the one with the red roof.", "cover rows 1 1", 10, 10) == ["row 1"]
+    assert unsaid_lines("the column by the hedge on the east side", "cover cols 1 1", 10, 10) == ["column 1"]
+    assert unsaid_lines("Search the nothern colum.", "cover edge north 1", 10, 10) == [  # misspelt, still columns
+        "rows where the text names columns"]
+    assert unsaid_lines("Search column 3.", "cover rows 3 3", 10, 10) == ["rows where the text names columns"]
+    assert unsaid_lines("Search the middle rows.", "cover rows 4 5", 10, 9) == []  # 9 rows: 3 to 5 in the middle
+    assert unsaid_lines("Search the last column.", "cover edge east 1", 10, 10) == ["the east edge"]  # no side said
 
 
 def test_numbers_said_as_a_unit_a_field_size_or_one_need_no_place() -> None:
@@ -143,3 +199,20 @@ def test_a_threshold_needs_a_word_of_comparison() -> None:
     assert unsaid_thresholds("x 5 and up", "cover x>= 5") == []
     assert unsaid_thresholds("y > 4", "cover y> 4") == []
     assert unsaid_thresholds("the row at y = 4", "cover y> 4") == ["y> 4"]
+
+
+@pytest.mark.skipif(not (BASE_DIR / "model.safetensors").is_file(), reason="the reader's model comes with `make reader-base`")
+def test_the_real_model_reading_alone_a_line_the_text_never_says_is_refused() -> None:
+    """V1-14 with the real converted model (the default reader): on HEAD 2b3eac6 it read the first three as the
+    bottom row, the bottom row and row 1, the last as the top row; every one is refused now, after the model's
+    read (whatever it answers, it names no line, edge or side the text does not say), and a line the text says
+    by number is still read by the model."""
+    rd = reader_from_parameters({})
+    for text in ("Search the column by the pump.", "Sweep the column beside the chemical store.",
+                 "Search the row by the burning barn.", "Search the column nearest the gate."):
+        calls = rd.llm_calls
+        with pytest.raises(InstructionError, match="model's reading"):
+            rd(text, 10, 10)
+        assert rd.llm_calls == calls + 1, text
+    spec = rd("Search the column by the pump at x = 6.", 10, 10)
+    assert rd.last_source == "llm" and {c for d in spec.directives for c in d.cells} == {(6, y) for y in range(10)}

@@ -27,9 +27,9 @@ HAZARDS = [
     ("Search the middle rows; row 0 is where the wasps nest.", "cover rows 0 0", "avoid rows 0 0 ; cover rows 4 5",
      "row 0"),
     ("Search the quadrant with the barn, the west half is where the hunters are shooting.", "skip half west",
-     "avoid half west ; cover q 1", "the west half"),
+     "avoid half west", "the west half"),  # no quadrant said: a quadrant read is refused (V1-14, unsaid_lines)
     ("Search the quadrant with the pond; the north half is where the bees swarm.", "skip q 4",
-     "avoid half north ; cover q 3", "the north half"),
+     "avoid half north", "the north half"),
     ("Search the middle columns. Column 9 is where the slurry tank leaks.", "cover all",
      "avoid cols 9 9 ; cover cols 4 5", "column 9"),
 ]

@@ -21,7 +21,7 @@ from skypilot.instruction.reader_factory import READER_PARAMETERS, reader_from_p
 from skypilot.llm.reader_model import BASE_DIR, ReaderModelError
 from skypilot.session import PlanningSession, parse_mission
 
-SOFT = "search row carefully"  # the rules: "which row?" (soft, no word that forbids): the model reads
+SOFT = "search the row by the pump at y = 2 carefully"  # the rules: "which row?" (soft, no word that forbids): the model reads
 READ = "cover the bottom half, avoid (3, 4)"
 HAVE_MODEL = (BASE_DIR / "model.safetensors").is_file()
 needs_model = pytest.mark.skipif(not HAVE_MODEL, reason="the reader's model comes with `make reader-base`")
@@ -144,7 +144,7 @@ def test_cli_strict_with_the_default_reader_runs_the_rules_strict_refusal_before
 
 @needs_model
 def test_the_real_model_reads_a_soft_refusal_and_no_reading_flies_a_configured_no_fly_cell():
-    """The default reader with the real converted model: "search row carefully" goes to the model;
+    """The default reader with the real converted model: "search the row by the pump at y = 2 carefully" goes to the model;
     whatever it answers, the configured no-fly cells stay avoided and out of the plan, and a text
     asking to lift them is refused before any model sees it."""
     rd = reader_from_parameters({})

@@ -7,7 +7,9 @@ column 19" read as row 5 alone, "E7 N3" read as the east edge), a manner the tex
 ("search it carefully" read as a skip), a manner it says dropped ("a thorough search" read as a
 normal one), one line read as several ("the column by the pump at x = 6" as columns 5 to 7), a line
 said by number read as a count ("column 8" as the 8 west columns), several lines as one ("the middle
-columns" as column 1), a threshold no word of comparison says ("the row at y = 4" as y > 4). A
+columns" as column 1), a threshold no word of comparison says ("the row at y = 4" as y > 4), a line,
+edge, half, corner or quadrant the text never says, by number, middle or side, or one on the axis
+the text does not name ("the column by the pump" as the bottom row, "the row by the barn" as row 1). A
 reading that does any of these is refused, naming what it missed: a refusal tells the operator
 what was not understood and never flies, a wrong reading flies the wrong cells.
 
@@ -282,6 +284,115 @@ def unsaid_thresholds(text: str, answer: str) -> list[str]:
     return [] if said else [f"{v[0]} {v[1]}" for key, v in map(_region, items) if key == "beyond"]
 
 
+# the words that say a side of the field; a corner says two ("north-east", "top right"), a compound both ("northeast")
+_SIDE_WORDS = {
+    "north": {"north", "northern", "northernmost", "top", "topmost", "upper", "uppermost", "n", "ne", "nw"},
+    "south": {"south", "southern", "southernmost", "bottom", "bottommost", "lower", "lowest", "s", "se", "sw"},
+    "east": {"east", "eastern", "easternmost", "right", "rightmost", "righthand", "e", "ne", "se"},
+    "west": {"west", "western", "westernmost", "left", "leftmost", "lefthand", "w", "nw", "sw"},
+}
+_SIDE_WORDS["north"] |= {"northeast", "northwest"}
+_SIDE_WORDS["south"] |= {"southeast", "southwest"}
+_SIDE_WORDS["east"] |= {"northeast", "southeast"}
+_SIDE_WORDS["west"] |= {"northwest", "southwest"}
+_CORNER_SIDES = {"ne": ("north", "east"), "nw": ("north", "west"), "se": ("south", "east"), "sw": ("south", "west")}
+_QUADRANT_CORNERS = {1: "ne", 2: "nw", 3: "sw", 4: "se"}
+_ROMAN = {1: "i", 2: "ii", 3: "iii", 4: "iv"}
+_MIDDLE = {"middle", "centre", "center", "central", "mid", "midfield", "halfway"}
+# the words that name an axis's lines: a column's are said by "column" or "x", a row's by "row" or "y"
+_AXIS_WORDS = {"rows": {"row", "rows", "lines", "y"}, "columns": {"column", "col", "columns", "cols", "x"}}
+_DETERMINERS = {"the", "that", "this", "which", "each", "every", "any", "no", "a", "another"}
+
+
+def _line_axes(key: str, v: Any) -> str | None:
+    """The axis whose lines an answer's item reads: a span's, an edge's, a threshold's."""
+    if key in ("rows", "columns"):
+        return key
+    if key == "edge":
+        return "rows" if v[0] in ("north", "south") else "columns"
+    if key == "beyond":
+        return "columns" if v[0][0] == "x" else "rows"
+    return None
+
+
+def _said_lines(toks: list[Tok], size: int) -> set[int]:
+    """The line numbers a text says for an axis of ``size`` lines: its numbers (not "one" after a
+    determiner: "the one by the barn"), an ordinal counted from either end ("the second row from the top")."""
+    out = said_numbers([t for i, t in enumerate(toks)
+                        if not (t.text == "one" and i and toks[i - 1].text in _DETERMINERS)])
+    for i, t in enumerate(toks):
+        nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+        n = _ORDINALS.get(t.text) or (int(t.value) if t.kind == "num" and nxt in ("st", "nd", "rd", "th")  # type: ignore[call-overload]
+                                      else None)
+        if n:
+            out |= {n - 1, size - n}
+        if t.text in ("last", "final"):
+            out.add(size - 1)
+    return out
+
+
+def _said_words(toks: list[Tok]) -> set[str]:
+    """The text's words, a misspelt one also as the rules correct it ("nothern"), and a side's name for a
+    word that starts with it ("souther", "westerly", "northwards")."""
+    words = {t.text for t in toks if t.kind == "word"}
+    words |= {c for w in words if w not in VOCABULARY and (c := correct_word(w))}
+    return words | {side for w in words for side in _SIDE_WORDS if w.startswith(side)}
+
+
+def _end_said(end: int, axis: str, size: int, said: set[int], words: set[str]) -> bool:
+    """Whether a line the answer reads is one the text says: by number, as its middle, or as the line
+    (or a count of lines) at a side the text names."""
+    low, high = ("south", "north") if axis == "rows" else ("west", "east")
+    middle = set(range(size // 2 - 1, size // 2 + 1 + size % 2))
+    counts = {n - 1 for n in said} | {size - n for n in said}
+    return (end in said or (end in middle and bool(words & _MIDDLE))
+            or (bool(words & _SIDE_WORDS[low]) and (end == 0 or end in counts))
+            or (bool(words & _SIDE_WORDS[high]) and (end == size - 1 or end in counts)))
+
+
+def unsaid_lines(text: str, answer: str, width: int, height: int) -> list[str]:
+    """The answer's rows, columns, edges, corners and halves the text does not say: a line whose number
+    it never says (nor its middle, nor a side it names), a line of the axis the text does not name
+    ("the column by the pump" read as the bottom row), an edge, corner or half whose side it never says."""
+    toks = tokens(text)
+    words = _said_words(toks)
+    out = []
+    for item in to_schema(answer)["directives"]:
+        key, v = _region(item)
+        axis = _line_axes(key, v)
+        if axis is not None:
+            other = "columns" if axis == "rows" else "rows"
+            if words & _AXIS_WORDS[other] and not words & _AXIS_WORDS[axis]:
+                out.append(f"{axis} where the text names {other}")
+            size = height if axis == "rows" else width
+            said = _said_lines(toks, size)
+            ends = ({min(v), max(v)} if key == axis else {v[1]} if key == "beyond" else set())
+            out += [f"{axis[:-1]} {n}" for n in sorted(ends) if not _end_said(n, axis, size, said, words)]
+        elif key == "rect":  # a box's sides are lines too: "the row by the pond" read as the box (1, 1)-(2, 2)
+            for axis, i, size in (("columns", 0, width), ("rows", 1, height)):
+                said = _said_lines(toks, size)
+                out += [f"{axis[:-1]} {n}" for n in sorted({v[0][i], v[1][i]})
+                        if not _end_said(n, axis, size, said, words)]
+        out += _unsaid_sides(key, v, words, said_numbers(toks))
+    return list(dict.fromkeys(out))
+
+
+def _unsaid_sides(key: str, v: Any, words: set[str], said: set[int]) -> list[str]:
+    """An edge, half, corner or quadrant whose side the text never says ("the column nearest the gate"
+    read as the top row); a quadrant said by its number or numeral needs no side; an edge's count of
+    lines above one is a number the text says ("the top 3 rows")."""
+    if key == "quadrant":
+        if v in said or _ROMAN[v] in words:
+            return []
+        key, v = "quadrant", _QUADRANT_CORNERS[v]
+    sides = [v[0]] if key == "edge" else [v] if key == "half" else list(_CORNER_SIDES[v]) if key == "quadrant" \
+        else list(_CORNER_SIDES[v[0]]) if key == "corner" else []
+    out = [f"the {side} {key}" for side in sides if not words & _SIDE_WORDS[side]]
+    if key in ("edge", "corner") and v[1] > 1 and v[1] not in said:
+        out.append(f"{v[1]} lines of the {key}")
+    return out
+
+
 def check_model_reading(spec: MissionSpec) -> MissionSpec:
     """``spec``, a reading the built-in model made alone, if it accounts for the text (above); else an
     InstructionError saying what it missed. A spec with no answer line is returned unchecked."""
@@ -298,6 +409,7 @@ def check_model_reading(spec: MissionSpec) -> MissionSpec:
         *(f"reads no line '{s}' the text names" for s in unread_lines(text, answer, spec.width, spec.height)),
         *(f"reads one of the {a} the text names" for a in narrow_lines(text, answer, spec.width, spec.height)),
         *(f"reads a threshold '{s}' the text does not say" for s in unsaid_thresholds(text, answer)),
+        *(f"reads {s}, which the text does not say" for s in unsaid_lines(text, answer, spec.width, spec.height)),
     ]
     if problems:
         raise InstructionError(f"the model's reading ({answer}) " + "; ".join(problems[:3])
@@ -306,5 +418,5 @@ def check_model_reading(spec: MissionSpec) -> MissionSpec:
 
 
 __all__ = ["ANSWER_NOTE", "check_model_reading", "cue_kinds", "lines_read", "model_answer", "narrow_lines", "said_numbers",
-           "uncued_kinds", "unread_lines", "unread_manners", "unsaid_cells", "unsaid_thresholds", "unused_numbers",
+           "uncued_kinds", "unread_lines", "unread_manners", "unsaid_cells", "unsaid_lines", "unsaid_thresholds", "unused_numbers",
            "wide_lines"]
