@@ -27,7 +27,7 @@ from skypilot.llm.reader_model import BASE_DIR
 
 pytestmark = pytest.mark.ros
 
-SOFT = "search row carefully"  # the rules: "which row?", a soft refusal with no word that forbids
+SOFT = "search the row by the pump at y = 2 carefully"  # the rules: "which row?", soft, no word that forbids
 READ = "cover the bottom half"  # the rules read it whole
 
 
