@@ -153,6 +153,9 @@ def test_plan_two_cells_away_is_refused_vehicle_holds_at_the_centre_then_a_repla
         assert not out.ok and why in out.message and "holding at the centre of cell (2, 0)" in out.message
         st = bridge.status()
         assert st.replan_needed == why and st.plan_cells == 0 and why in st.status_text
+        # no plan is active from the refusal on, while the vehicle still walks to its cell's
+        # centre (cc38: plan_active stayed True 1 s on at load 10, the walk's thread alive)
+        assert st.holding and not st.plan_active, st
         time.sleep(1.0)
         flown = track.points[at:]
         # held: back to the centre of its own cell and no further; nothing of the plan flown

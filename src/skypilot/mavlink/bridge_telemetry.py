@@ -186,8 +186,11 @@ class BridgeTelemetry:
                 mission_current=self.progress.current if self.config.link_mode == "mission" else self._next_cell,
                 mission_total=self.progress.total if self.config.link_mode == "mission" else len(self._plan),
                 cells_reached=self._cells_reached, plan_cells=len(self._plan),
-                # a plan told to stop is not active, though its thread may take a step to end
-                plan_active=self._fly_thread is not None and self._fly_thread.is_alive() and not self._fly_stop.is_set(),
+                # a plan told to stop is not active, though its thread may take a step to end;
+                # nor is the walk to the cell's centre after a refused plan (REPLAN_HOLD: the
+                # same thread, no plan; it said True for >1 s at load 10, cc38)
+                plan_active=(self._fly_thread is not None and self._fly_thread.is_alive()
+                             and not self._fly_stop.is_set() and self.machine.effective is not S.REPLAN_HOLD),
                 holding=self.machine.holding or mode_name(self._custom_mode) == "AUTO.LOITER",
                 home_known=self._frame is not None, status_text=self._status,
                 replan_needed=self._replan_needed,
