@@ -63,6 +63,21 @@ def test_takeoff_hold_land_from_the_terminal(capsys):
         sim.stop()
 
 
+def test_a_slow_takeoff_from_the_terminal_is_handed_to_px4s_hold_only_at_its_altitude(capsys):
+    """PX4's AUTO.LOITER holds where the switch finds the vehicle: the take-off's 0.3 m band
+    (the mission start's) handed over while still climbing, and the vehicle held 0.28 m low
+    (cc38, at load 10: z 2.72 m after "at 3.00 m"). A slow climb puts every poll in that band."""
+    sim = start_sim(**BOOTED, **EXACT_HEIGHT, time_scale=4.0, max_climb_m_s=0.5)
+    try:
+        assert _run(sim, "takeoff", "--altitude", "3.0") == 0, capsys.readouterr().out
+        snap = sim.snapshot()
+        assert snap["mode"] == "AUTO.LOITER" and abs(snap["pos_ned"][2] + 3.0) <= 0.1, snap
+        time.sleep(1.0)  # and PX4 holds it there
+        assert abs(sim.snapshot()["pos_ned"][2] + 3.0) <= 0.1, sim.snapshot()
+    finally:
+        sim.stop()
+
+
 @pytest.mark.parametrize("link_mode", ["offboard", "mission"])
 def test_a_takeoff_from_the_terminal_is_left_in_px4s_own_hold_at_its_altitude(capsys, link_mode):
     """The take-off climbs in OFFBOARD (either link mode), whose setpoints stream only while the

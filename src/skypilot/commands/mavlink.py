@@ -8,7 +8,7 @@
   a terminal; the outcome is printed with PX4's own reason on refusal (its texts and events,
   docs/bridge_px4_texts.md). ``arm`` and ``takeoff`` go through the bridge's checks (offboard
   with ``--link-mode offboard``: setpoints stream first; ``takeoff`` climbs in OFFBOARD and hands
-  PX4 its own hold, AUTO.LOITER, at the altitude); ``start`` flies the mission already on
+  PX4 its own hold, AUTO.LOITER, at the altitude, within 0.1 m); ``start`` flies the mission already on
   the vehicle (AUTO.MISSION, armed if needed); ``hold`` / ``land`` hand PX4 its own mode.
 * ``skypilot mavlink setup-signing --key FILE [--new]``: give the autopilot this MAVLink 2
   signing key (SETUP_SIGNING over the still unsigned link; ``--new`` writes a fresh key file
@@ -311,6 +311,10 @@ def _single(args: argparse.Namespace) -> int:
         bridge.close()
 
 
+HOLD_BAND_M = 0.1  # the terminal take-off hands PX4 its hold this close to the altitude
+HOLD_SETTLE_S = 10.0  # at most this long after the climb's 0.3 m band
+
+
 def _takeoff_and_hold(bridge: VehicleBridge, altitude_m: float, climb_timeout_s: float = 60.0) -> Outcome:
     """Take off (in OFFBOARD, either link mode: PX4's AUTO.TAKEOFF let its height estimate run
     away on SIH with GPS off, docs/px4_mission_mode.md session 19), then, at the altitude, hand
@@ -324,9 +328,27 @@ def _takeoff_and_hold(bridge: VehicleBridge, altitude_m: float, climb_timeout_s:
         landed = bridge.land()
         return Outcome(False, f"{out.message}: not at {bridge.takeoff_altitude_m:.2f} m within "
                               f"{climb_timeout_s:g} s; {landed.message}")
+    # wait_climbed's 0.3 m band is a climb that worked (the mission start's test), not the
+    # altitude: AUTO.LOITER holds where the switch finds the vehicle, and one handed over in
+    # that band held 0.28 m low (cc38, load 10). The setpoints still stream: let it arrive
+    at = _settled_height(bridge, bridge.takeoff_altitude_m, HOLD_BAND_M, HOLD_SETTLE_S)
     held = bridge.hold()
-    return Outcome(held.ok, f"{out.message}; at {bridge.takeoff_altitude_m:.2f} m: {held.message} "
-                            "(PX4 holds there on its own)")
+    return Outcome(held.ok, f"{out.message}; at {bridge.takeoff_altitude_m:.2f} m ({at}): "
+                            f"{held.message} (PX4 holds there on its own)")
+
+
+def _settled_height(bridge: VehicleBridge, altitude_m: float, band_m: float, timeout_s: float) -> str:
+    """Wait (bounded) until every height the vehicle reports is within ``band_m`` of
+    ``altitude_m``; say where it is (the hold still comes at the deadline: it has climbed)."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        heights = [h for h in bridge.heights().values() if math.isfinite(h)]
+        if heights and max(abs(h - altitude_m) for h in heights) <= band_m:
+            return f"height {min(heights):.2f} m"
+        if time.monotonic() >= deadline:
+            shown = f"{min(heights):.2f} m" if heights else "unknown"
+            return f"height {shown}: not within {band_m:g} m after {timeout_s:g} s"
+        time.sleep(0.02)
 
 
 def _start_mission(args: argparse.Namespace) -> int:
