@@ -216,7 +216,11 @@ def test_vehicle_stopped_mid_leg_in_mission_mode_is_detected_and_landed(px4_fact
         detected_s = time.monotonic() - stopped_at
         st = bridge.status()
         print(f"stalled reported {detected_s:.1f} s after the speed limit 0: {st.stalled}")
-        assert f"for {timeout:.1f} s" in st.stalled and st.cells_reached < len(plan)
+        # the watchdog reports how long it saw no progress: past the timeout by at most its polling
+        # slack (10 Hz; under load a few ticks), never less than the timeout
+        said = re.search(r"no progress toward .* for (\d+\.\d) s", st.stalled)
+        assert said and timeout <= float(said.group(1)) <= timeout + 1.0, st.stalled
+        assert st.cells_reached < len(plan)
         assert st.health[0] == 2, st.health  # an ERROR on /diagnostics
         px4.param("MPC_XY_VEL_MAX", 12.0)  # PX4's own landing holds position with this limit
         assert _landed_and_disarmed(bridge, 90.0), bridge.status()  # the default policy: land
