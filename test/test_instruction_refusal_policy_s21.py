@@ -201,11 +201,14 @@ SIGHTED_THEN_SEARCHED = [
 
 @pytest.mark.parametrize(("text", "seen", "searched", "kind"), SIGHTED_THEN_SEARCHED,
                          ids=[t[0][:45] for t in SIGHTED_THEN_SEARCHED])
-def test_where_someone_was_last_seen_is_the_reason_for_the_search_around_it(
+def test_where_someone_was_last_seen_under_a_search_is_refused_again(
         text: str, seen: set[tuple[int, int]], searched: set[tuple[int, int]], kind: DirectiveKind) -> None:
-    kinds = READ(text, 10, 10).effective_kinds()
+    """e6a87de read these (the sighting's place dropped as the search's reason); S3 removed the rule (V1-1: "A
+    hornet last seen at (2, 2). Focus on the south-west quadrant." flew the hornet: a deny-list of hazard words
+    cannot be complete), so each is refused again, as at a5b226d. Kept as expected refusals."""
     assert seen <= searched
-    assert {kinds[c] for c in searched} == {kind}, text
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)
 
 
 MUST_STAY_REFUSED_UNDER_A_SEARCH = [
@@ -262,14 +265,31 @@ def test_a_letter_digit_name_with_no_partner_stays_unchecked() -> None:
 
 @pytest.mark.parametrize(("text", "avoided"), [
     ("Falcon Three to base: keep off column 4.", COL[4]),
-    ("Control, this is Kestrel One. Avoid row 2 and search the rest.", ROW[2]),
     ("Avoid the top row. Osprey Two out.", ROW[9]),
-    ("Heron Four, Tower: stay out of column 7, a crane is up.", COL[7]),
-    ("Tower to Merlin Six, read back: never enter (3, 3).", {(3, 3)}),
 ])
 def test_a_call_signs_number_is_a_name_not_a_size(text: str, avoided: set[tuple[int, int]]) -> None:
     kinds = READ(text, 10, 10).effective_kinds()
     assert {c for c, k in kinds.items() if k is A} == avoided, text
+
+
+def test_a_call_sign_said_before_the_avoid_is_read_right_or_refused() -> None:
+    """f0011f6 read it; without that rule the rules at 987a2d6 refuse 'Control' as an orphan place (S3): either
+    is safe, a reading must avoid row 2 exactly."""
+    kinds = _read_or_none("Control, this is Kestrel One. Avoid row 2 and search the rest.")
+    assert kinds is None or {c for c, k in kinds.items() if k is A} == ROW[2]
+
+
+@pytest.mark.parametrize("text", [
+    "Heron Four, Tower: stay out of column 7, a crane is up.",
+    "Tower to Merlin Six, read back: never enter (3, 3).",
+    "Rescue Four-Two, Base: keep off row 3.",
+])
+def test_a_call_sign_beside_an_avoid_is_refused_again(text: str) -> None:
+    """f0011f6's call-sign exemption read these; S3 removed it (V1-3: "Roger. Avoid (3, 3) and Silo Two." and
+    "Avoid the tower at (5, 5) and Silo Two." dropped the named place Silo Two), so they are refused again, as at
+    a5b226d. Kept as expected refusals (the sign-offs asides reads, "Osprey Two out.", still read)."""
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)
 
 
 @pytest.mark.parametrize("text", [
@@ -285,10 +305,6 @@ def test_a_capitalised_number_that_may_size_an_avoid_stays_refused(text: str) ->
 # --- 8. an axis-order label, a hyphenated call sign, a count pronoun: no shape beside an avoid -----------------
 
 @pytest.mark.parametrize(("text", "avoided"), [
-    ("Fuel drums at 3/4 (x/y), keep off that cell.", {(3, 4)}),
-    ("Keep out of 5,5 (x,y), the ground is soft.", {(5, 5)}),
-    ("Slurry lagoon at (2, 6) (x, y): never fly over it.", {(2, 6)}),
-    ("Rescue Four-Two, Base: keep off row 3.", ROW[3]),
     ("Avoid column 6. Medic One-Zero out.", COL[6]),
     ("Beehives at 3,3 and 4,4, please keep away from those two.", {(3, 3), (4, 4)}),
     ("The pylons at (1, 1), (8, 8) and (5, 2): keep clear of those three.", {(1, 1), (8, 8), (5, 2)}),
@@ -296,6 +312,18 @@ def test_a_capitalised_number_that_may_size_an_avoid_stays_refused(text: str) ->
 def test_words_that_count_no_cells_beside_an_avoid_are_no_shape(text: str, avoided: set[tuple[int, int]]) -> None:
     kinds = READ(text, 10, 10).effective_kinds()
     assert {c for c, k in kinds.items() if k is A} == avoided, text
+
+
+@pytest.mark.parametrize("text", [
+    "Fuel drums at 3/4 (x/y), keep off that cell.",
+    "Keep out of 5,5 (x,y), the ground is soft.",
+    "Slurry lagoon at (2, 6) (x, y): never fly over it.",
+])
+def test_an_axis_order_label_beside_an_avoid_is_refused_again(text: str) -> None:
+    """6b62b13's label exemption read these; S3 removed it (V1-5: "Keep off 3/4 (x/y) and its neighbours." avoided
+    the one cell, its neighbours flown), so they are refused again, as at a5b226d. Kept as expected refusals."""
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)
 
 
 @pytest.mark.parametrize(("text", "swapped"), [

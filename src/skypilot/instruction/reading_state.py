@@ -11,8 +11,7 @@ from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.lexicon_texting import listed_with_a_side
 from skypilot.instruction.phrase_group import _Phrase
 from skypilot.instruction.phrase_lex import _SEPARATORS
-from skypilot.instruction.reading_no_shape import _SIZE_NOUNS, _axis_order_label, _call_sign
-from skypilot.instruction.reading_sightings import _sighting_searched
+from skypilot.instruction.reading_no_shape import _SIZE_NOUNS
 from skypilot.instruction.reading_unlocated import check_unlocated_things
 from skypilot.instruction.regions import Item
 from skypilot.instruction.tokens import Token
@@ -80,8 +79,7 @@ def _check_shapes_read(r: _Reading, resolved: list[Directive], unknown: list[Ite
                                         or listed_with_a_side(r.toks, it.start))
                and sum(i < it.start for i in seps) in forbidding and not _compound_noun(r.toks, it)
                and not _pronoun_one(r.toks, it) and not _placed_identifier(r.clean, r.toks, it, items)
-               and not _list_marker(r.toks, it) and not _call_sign(r.clean, r.toks, it)
-               and not _axis_order_label(r.toks, it)]
+               and not _list_marker(r.toks, it)]
     if shaping:
         words = ", ".join(f"'{r.clean[r.toks[it.start].start:r.toks[it.end - 1].end]}'" for it in shaping)
         raise UnreadShapeError(
@@ -334,10 +332,6 @@ def _drop_avoided_orphans(r: _Reading, resolved: list[Directive], anchors: set[f
             words, names = said.split(" (no action given for ", 1)
             resolved.append(Directive(DirectiveKind.AVOID, Region(names.rstrip(")"), cells), None, 1, words))
             r.notes.append(f"'{words}': listed after a place to avoid, avoided too")
-        elif _sighting_searched(r, resolved, said, cells, sentence) and said in r.unparsed:
-            r.unparsed.remove(said)
-            r.notes.append(f"'{said.split(' (no action given for ')[0]}': where someone was last seen, read as the "
-                           "reason for the search said over it")
         elif unread and resolved:
             # "cover the field; row 3 is toxic": a place said with words not read and no action may be
             # a hazard the vocabulary lacks; flying the rest of the reading over it is never guessed

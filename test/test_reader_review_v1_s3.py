@@ -1,0 +1,40 @@
+"""V1's review of session 21 (S3, fixer): each repro of a hazard flown or an avoided place dropped by the rules
+reader (10 x 10) must be refused, or read with every forbidden cell avoided. V1-1 / V1-3 / V1-5 were R2's
+relaxations (the sighting rule, the call sign, the axis-order label), removed in S3's first commit; V1-4, V1-9,
+V1-6 and V1-16 are older holes (S3's second commit). Every repro here reads the hazard as flown, the place as
+dropped or (V1-16) lets the guard pass a forged reading on 987a2d6 (each test fails there)."""
+
+from __future__ import annotations
+
+import pytest
+
+from skypilot.instruction import InstructionError
+from skypilot.instruction.llm_parser import InstructionReader
+
+READ = InstructionReader("rules")  # the rules alone: what the default reader reads first
+
+# (text, a cell the text forbids or names as a hazard): refused, or that cell avoided
+FLOWN_ON_987A2D6 = [
+    # V1-1: the sighting rule flew a hazard its deny-list did not name
+    ("A hornet last seen at (2, 2). Focus on the south-west quadrant.", (2, 2)),
+    ("Wildfire last seen at (2, 2). Focus on the south-west quadrant.", (2, 2)),
+    ("Downed power line last seen at (2, 2). Focus on the south-west quadrant.", (2, 2)),
+    ("Walker last seen at (2, 2). There is a gas leak there. Focus on the south-west quadrant.", (2, 2)),
+    # V1-3: a capitalised place name with a number word taken for a call sign: the named place dropped
+    ("Avoid the tower at (5, 5) and Silo Two.", (5, 5)),
+    ("Roger. Avoid (3, 3) and Silo Two.", (3, 3)),
+    ("Heron Four, Tower: never enter (3, 3) or Silo Two.", (3, 3)),
+    ("Base, this is Hawk One: avoid row 3 and Rank Two.", (0, 3)),
+    # V1-5: an '(x/y)' label between a cell and its neighbours: the neighbours dropped
+    ("Keep off 3/4 (x/y) and its neighbours.", (3, 4)),
+    ("Avoid (3, 4) (x/y) plus neighbours.", (3, 4)),
+    ("Avoid (3, 4) (x/y) with neighbours.", (3, 4)),
+]
+
+
+@pytest.mark.parametrize(("text", "cell"), FLOWN_ON_987A2D6, ids=[t[0][:50] for t in FLOWN_ON_987A2D6])
+def test_v1_relaxation_repros_are_refused(text: str, cell: tuple[int, int]) -> None:
+    """Refused as at a5b226d: the place (or its size, or its neighbours) cannot be dropped by a reading."""
+    with pytest.raises(InstructionError):
+        READ(text, 10, 10)
+
