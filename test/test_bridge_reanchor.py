@@ -61,7 +61,7 @@ def fly_row0_until_mid_leg(**kw):
     assert bridge.submit_plan(ROW0).ok
     assert bridge.start().ok
     assert wait_until(lambda: bool(track.points) and 5.5 <= track.points[-1][0] <= 5.85
-                      and abs(track.points[-1][1] - 1.0) < 0.05, 15.0, period_s=0.001), \
+                      and abs(track.points[-1][1] - 1.0) < 0.05, 30.0, period_s=0.001), \
         track.points[-1:]
     return sim, bridge, track
 
@@ -156,7 +156,9 @@ def test_plan_two_cells_away_is_refused_vehicle_holds_at_the_centre_then_a_repla
         # no plan is active from the refusal on, while the vehicle still walks to its cell's
         # centre (cc38: plan_active stayed True 1 s on at load 10, the walk's thread alive)
         assert st.holding and not st.plan_active, st
-        time.sleep(1.0)
+        # the walk back to the centre, bounded (at load 13 it had not begun 1 s on), then held
+        assert wait_until(lambda: math.dist(track.points[-1], CENTRE) <= TOL, 10.0), track.points[-1]
+        time.sleep(0.5)
         flown = track.points[at:]
         # held: back to the centre of its own cell and no further; nothing of the plan flown
         assert_track_follows(flown, [(6.0, 1.0), CENTRE])

@@ -69,9 +69,10 @@ def test_a_slow_takeoff_from_the_terminal_is_handed_to_px4s_hold_only_at_its_alt
     (cc38, at load 10: z 2.72 m after "at 3.00 m"). A slow climb puts every poll in that band."""
     sim = start_sim(**BOOTED, **EXACT_HEIGHT, time_scale=4.0, max_climb_m_s=0.5)
     try:
-        assert _run(sim, "takeoff", "--altitude", "3.0") == 0, capsys.readouterr().out
+        rc = _run(sim, "takeoff", "--altitude", "3.0")
+        out = capsys.readouterr().out
         snap = sim.snapshot()
-        assert snap["mode"] == "AUTO.LOITER" and abs(snap["pos_ned"][2] + 3.0) <= 0.1, snap
+        assert rc == 0 and snap["mode"] == "AUTO.LOITER" and abs(snap["pos_ned"][2] + 3.0) <= 0.1, (snap, out)
         time.sleep(1.0)  # and PX4 holds it there
         assert abs(sim.snapshot()["pos_ned"][2] + 3.0) <= 0.1, sim.snapshot()
     finally:
