@@ -80,7 +80,8 @@ def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) ->
     if k is None:
         return False
     rest = words[:k] + words[k + 3:]
-    if (int(words[k]), int(words[k + 2])) in ((width, height), (height, width)) and all(w in _DESCRIBING for w in rest):
+    if (int(words[k]), int(words[k + 2])) in ((width, height), (height, width)) and all(w in _DESCRIBING for w in rest) \
+            and (_opens(toks, i) or any(w in _WHOLE_SAID for w in rest)):
         return True  # "Ten by six paddock.", "the main field is 16 by 12", "twenty by twenty": a block the whole field's size
     whole = any(w in _WHOLE for w in rest)
     alone = bool(rest) and all(w in ("only", "just") or w in _SIZE_ADJECTIVES for w in rest)  # "Tiny shelf, only 5 by 5."
@@ -97,6 +98,22 @@ def _field_size(toks: list[Token], i: int, end: int, width: int, height: int) ->
 
 
 _SIZE_GLUE = {"cells", "squares", "size", "of"}
+# Nouns that make a bare size the field's wherever it is said ("..., it's a twenty by twenty site today"); a size
+# said after a place with no such noun is that place's ("Avoid the north-east corner, ten by six." on a 10 x 6
+# field: the corner block is the whole field, not a quarter of it), so it is context only where it opens the text.
+_WHOLE_SAID = _WHOLE | {"paddock", "meadow"}
+
+
+_PLACE_SAID = {"corner", "corners", "block", "blocks", "quadrant", "quarter", "half", "edge", "side", "row", "rows",
+               "column", "columns", "col", "cols", "cell", "cells", "square", "squares", "north", "south", "east",
+               "west", "ne", "nw", "se", "sw", "northeast", "northwest", "southeast", "southwest", "(", "[",
+               "it", "that", "this", "there", "hazard", "obstacle"}
+
+
+def _opens(toks: list[Token], i: int) -> bool:
+    """Whether no place (nor a word for one) is said before token ``i`` ("Big job today, twenty by twenty.",
+    "Right, listen up. Big one today, forty by forty."): after "the north-east corner" a size is the corner's."""
+    return not any(t.text in _PLACE_SAID for t in toks[:i])
 # The words of a clause that says the field's own size and nothing else ("Ten by six paddock.", "it's a twenty
 # by twenty site today", "Big job today, twenty by twenty", "Our patch is 14 by 10"): a block the size of the
 # whole field lies in no corner, it is the field. Only words that describe: a word the reader does not know

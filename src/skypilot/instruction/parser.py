@@ -52,6 +52,7 @@ from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.region_words import anchors_of
 from skypilot.instruction.regions import Item, Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
+from skypilot.instruction.single_bounds import check_single_bounds
 from skypilot.instruction.tokens import Token, tokenize
 from skypilot.mission import (
     DEFAULT_FOCUS_FACTOR,
@@ -96,6 +97,7 @@ def parse_instruction(
     check_unsafe(" ".join(t.text for t in toks))  # again, after typo fixes
     toks, aside_notes = fold_asides(clean, toks, width, height)
     notes += aside_notes
+    check_single_bounds(toks)  # "avoid up to column 2": one bound, which the readers would read as its line alone
     items = _lex(toks, width, height, clean)
     phrases, unknown = _phrases(items)
     seq = _apply_swaps(_apply_scopes(_merge_cue_pairs(phrases), toks))

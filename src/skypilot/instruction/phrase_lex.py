@@ -307,7 +307,12 @@ _MARGIN_NOUNS = {"margin", "buffer", "border", "ring", "cushion"}
 _AROUND = {"around", "round", "surrounding", "about"}
 # a cell's neighbours, diagonals included (for an avoid the larger reading is the safe one)
 _NEIGHBOUR_NOUNS = {"cells", "cell", "squares", "square", "neighbours", "neighbors"}
-_TOUCHING = {"next", "touching", "adjacent", "bordering", "neighbouring", "neighboring"}
+# "beside", "adjoining", "abutting" say touching as "next to" does: the 8 around (for an avoid the larger reading)
+_TOUCHING = {"next", "touching", "adjacent", "bordering", "neighbouring", "neighboring", "beside", "besides",
+             "adjoining", "abutting"}
+# Cells said by a word that gives no count or no side ("the cells by it", "the cells on each side", "near it"):
+# which cells is not said, and reading the place alone would fly them, so the text is refused
+_UNCLEAR_BY = {"by", "near", "on", "either", "each", "alongside", "flanking", "nearby", "close", "at", "along"}
 
 
 def _diagonals_after(toks: list[Token], e: int) -> int:
@@ -350,6 +355,9 @@ def _margin_after(toks: list[Token], i: int) -> tuple[int, int] | None:
         return _diagonals_after(toks, i + at + 3 + (w[at + 2] == "to" and w[at + 3] in ("it", "them"))), 1
     if at and w[at] in _TOUCHING | {"surrounding"} and w[at + 1] in _NEIGHBOUR_NOUNS:
         return _diagonals_after(toks, i + at + 2), 1  # "and the neighbouring cells", "and every adjacent cell"
+    if at and w[at] in ("cells", "squares", "neighbours", "neighbors") and w[at + 1] in _UNCLEAR_BY:
+        raise InstructionError(f"which {w[at]} {w[at + 1]} {w[at + 2]}? say e.g. '(3, 4) and the 8 cells around it' "
+                               "or '(3, 4) and one cell around it'")
     if w[0] == "give" and w[1] in ("it", "them", "that", "this") and w[2] in ("a", "an"):
         n = _num(toks[i + 3]) if i + 3 < len(toks) else None
         if n is not None and w[4] in _MARGIN_UNITS and w[5] in _MARGIN_NOUNS | {"berth"}:

@@ -17,6 +17,8 @@ from skypilot.instruction.region_words import (
     _CORNER_OF_QUAD,
     _DEPTH_UNITS,
     _DEPTH_WORDS,
+    _LENGTH_UNITS,
+    _OPEN_BOUNDS,
     _OPEN_END_WORDS,
     _OPEN_ENDS,
     Special,
@@ -361,7 +363,25 @@ class _ReaderBase:
         k += t(k) == "-" and t(k + 1) in _SIZE_UNITS
         k += t(k) in _SIZE_UNITS and t(k - 1) == "-"
         k += unit and t(k) in _SIZE_UNITS + _SIZE_PLURALS  # "two squares by two squares": the unit said twice
+        self._closed_cells(n1, n2, k)
         return n1, n2, k
+
+    def _closed_cells(self, n1: int, n2: int, k: int) -> None:
+        """Refuse a block size whose next words (in its clause) make it no exact count of cells:
+        a length unit ("3 by 3 km", "(3 by 3 metres)": the reader does not know the cell's size, and
+        reading it as cells would shrink or grow the hazard) or an open bound ("or bigger", "at least",
+        "maybe bigger": the size said is a lower bound, so the exact block is too small an avoid)."""
+        words = []
+        for i in range(k, k + 4):
+            if self.tok(i) in (".", ";", "!", "?", ")", "") or self.tok(i) == "and" and i > k:
+                break
+            words.append(self.tok(i))
+        if words[:1] and words[0] in _LENGTH_UNITS:
+            raise RegionError(f"'{n1} by {n2} {words[0]}': blocks are sized in cells here; say e.g. "
+                              f"'a {n1} by {n2} cell block'")
+        if any(w in _OPEN_BOUNDS for w in words) or words[:2] in (["at", "least"], ["or", "so"]):
+            raise RegionError(f"'{n1} by {n2} {' '.join(words)}' is no exact size; give the whole block to avoid, "
+                              f"e.g. 'the {n1 + 1} by {n2 + 1} block'")
 
     def offset_cell(self, j: int) -> tuple[tuple[int, int], int] | None:
         """"4 across and 13 up", "2 east, 5 north", "13 up 4 along": a cell counted from the

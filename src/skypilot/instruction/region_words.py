@@ -111,4 +111,9 @@ _Result = tuple[Region | Special, int] | None  # a region (or special) and the t
 class _Pass(Enum):
     NEXT = "not this reader's words"  # a sub-reader's "try the next one" (None is "no region here")
 
-
+# Words after a block's size that make it no count of cells: a length ("3 by 3 km") or an open bound
+# ("3 by 3 or bigger", "(3 by 3, maybe larger)", "3 by 3 at least", "3 by 3 plus").
+_LENGTH_UNITS = {"m", "metre", "metres", "meter", "meters", "ft", "foot", "feet", "km", "kilometres", "kilometers",
+                 "yards", "yard", "yd", "yds", "miles", "mile", "paces", "steps"}
+_OPEN_BOUNDS = {"bigger", "larger", "wider", "greater", "more", "plus", "+", "minimum", "min", "upwards", "approx",
+                "approximately", "roughly", "ish", "odd", "maybe", "possibly", "perhaps"}

@@ -79,6 +79,28 @@ def _cells_range_before(raw: list[Token], i: int) -> bool:
     return j > 0 and raw[j - 1].text.lower() in _RANGE_NOUNS
 
 
+_LETTERS = {"e", "n", "x", "y"}  # "E2 N3": a cell by its axis letters (folded into a cell later)
+
+
+def _cell_end(raw: list[Token], i: int) -> int | None:
+    """The index after a cell starting at ``i`` ("(5, 6)", "E5 N6"), or None."""
+    w = [x.text for x in raw[i:i + 5]] + [""] * 5
+    if w[0] in ("(", "[") and raw[i + 1].is_num and w[2] == "," and w[3].isdigit() and w[4] in (")", "]"):
+        return i + 5
+    if w[0] in _LETTERS and w[1].isdigit() and w[2] in _LETTERS and w[3].isdigit() and w[0] != w[2]:
+        return i + 4
+    return None
+
+
+def _cell_dash_cell(raw: list[Token], i: int) -> bool:
+    """``raw[i]`` is a spaced dash between two cells that end their clause ("avoid (2, 3) - (5, 6).",
+    "E2 N3 - E5 N6"): a range, as the glued "(2, 3)-(5, 6)" is. Read as a list of its two ends it
+    would shrink a 16-cell block to 2 cells; "(8, 1) - (3, 4) is off limits" (a clause after) stays a pause."""
+    before = next((j for j in (i - 5, i - 4) if j >= 0 and _cell_end(raw, j) == i), None)
+    end = _cell_end(raw, i + 1)
+    return before is not None and end is not None and (end >= len(raw) or raw[end].text in (".", ",", ";", "!", "and"))
+
+
 _DETERMINERS = {"the", "a", "an", "my", "our", "your", "this", "that", "his", "her", "their"}
 
 
@@ -111,7 +133,8 @@ def tokenize(text: str) -> list[Token]:
         if t.text == "-" and spaced and _line_dash_line(raw, i):
             out.append(t)  # "row 3 - row 5": the strip, never a list of its two ends
             continue
-        if t.text == "-" and spaced and raw[i + 1].text in ("(", "[") and _cells_range_before(raw, i):
+        if t.text == "-" and spaced and (raw[i + 1].text in ("(", "[") and _cells_range_before(raw, i) or _cell_dash_cell(
+                raw, i)):
             out.append(t)  # "cells (2,2) - (2,5)": a range between two cells, never a list of its two ends
             continue
         if t.text == "/" and spaced and _slash_between_places(raw, i):
