@@ -137,8 +137,13 @@ def _called(toks: list[Token], i: int) -> bool:
     prev, after, then = _word(toks, i - 1), _word(toks, i + 1), _word(toks, i + 2)
     if prev in _REGION_WORDS or prev in SHAPE_WORDS or not prev.isalpha() or prev in _NUMBER_NOUNS or prev in SIZE_NAMES:
         return False  # "row two to four", "the top two": a place; "Setback Two": a size
+    # ", over" after a name and a number is a sign-off only where the name opens its sentence ("Hawk Two, over."):
+    # mid-sentence it may be the avoided thing or its size ("Avoid the pylon at (4, 4), Expand Two, over.", "Avoid
+    # (3, 3) and Paddock Two, over." dropped the size / the place; V1-4, S3 s21)
+    signs_off = after == "," and then in ("over", "come", "this", "copy", "calling", "the") and (
+        i < 2 or _word(toks, i - 2) in _SENTENCE_ENDS)
     said = (after == "to" and then in _ADDRESSEES) or after in _NAME_VERBS or after in _CALL_WORDS or (
-        (after, then) == ("this", "is")) or (after == "," and then in ("over", "come", "this", "copy", "calling", "the"))
+        (after, then) == ("this", "is")) or signs_off
     named = prev in _NATO or prev in _NAMED_NOUNS or prev not in VOCABULARY
     if named and (said or prev in _NATO):
         return True

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from itertools import accumulate
 
 from skypilot.instruction.safety_words import _JOIN, _RANGE, AXIS, VERB_START, X_WORDS, Y_WORDS
 
@@ -109,10 +110,15 @@ def corrected_sentences(sents: list[list[Tok]]) -> set[int]:
     out: set[int] = set()
     for m, sent in enumerate(sents):
         words = [t.text.lower() for t in sent]
-        found = CORRECTION.search(" ".join(words))
+        joined = " ".join(words)
+        found = CORRECTION.search(joined)
         if found is None:
             continue
-        at = " ".join(words)[:found.start()].count(" ")  # the token the correction starts at
+        # the token the correction starts at, by each token's own span in the joined text: a token may hold
+        # spaces ("(1, 1)"), so counting spaces put ``at`` past the place said after the correction and exempted
+        # the next sentence ("Keep off (1, 1), (2, 2), (3, 3) and (4, 4), wait, (5, 5). Avoid row 8."; V1-16)
+        ends = list(accumulate(len(w) + 1 for w in words))  # where each token's span ends (with its space)
+        at = next(k for k, end in enumerate(ends) if end > found.start())
         out.add(m)
         if not any(t.kind in _PLACE_KINDS for t in sent[:at]):
             out.add(m - 1)  # "Sorry, I mean row 6.": of the sentence before
