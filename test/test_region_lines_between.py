@@ -11,7 +11,7 @@ read for their class only, none of their texts is here. Every phrasing in READ w
 from __future__ import annotations
 
 import pytest
-from region_kinds import kinds
+from region_kinds import Field
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError
@@ -22,9 +22,7 @@ W = H = 12
 _READ = make_instruction_reader("rules", "local")
 
 
-def _cells(text: str) -> dict[K, frozenset]:
-    """The cells of each kind but cover in the default reader's reading (its guard included)."""
-    return kinds(text, W, H, _READ)
+_cells = Field(W, H, _READ).cells  # the cells of each kind but cover (the guard included)
 
 
 READ = [
