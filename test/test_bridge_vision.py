@@ -61,9 +61,9 @@ def test_a_late_pose_goes_out_carried_to_now_and_a_fresh_one_as_made() -> None:
     odo = s.link.got[-1]
     assert (odo.x, odo.y) == pytest.approx((7.0, 3.3), abs=1e-5)  # north, east + PX4's 0.3 m since the stamp
     assert odo.time_usec == 100_500_000
-    s.fuses = False  # before PX4 fuses a position nothing is carried
-    assert s.send_vision(pose(stamp=100.2), now_s=100.5).ok
-    assert (s.link.got[-1].y, s.link.got[-1].time_usec) == (pytest.approx(3.0), 100_200_000)
+    s.fuses = False  # before PX4 fuses a position nothing is carried (and a pose over 0.25 s late is not sent)
+    assert s.send_vision(pose(stamp=100.35), now_s=100.5).ok
+    assert (s.link.got[-1].y, s.link.got[-1].time_usec) == (pytest.approx(3.0), 100_350_000)
 
 
 def test_a_pose_up_to_a_second_late_goes_out_by_default_carried_and_less_sure() -> None:

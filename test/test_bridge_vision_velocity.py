@@ -173,7 +173,9 @@ def test_the_bridge_feeds_the_filter_px4s_change_of_velocity_between_the_poses_s
 def test_a_velocity_older_than_its_limit_is_not_sent_but_the_pose_is() -> None:
     """A pose 0.5 s late goes out carried; its velocity does not (carried by PX4's own change of
     velocity that far it would hand PX4 its own dead-reckoning error)."""
-    s = Stream(fuses=False)
+    s = Stream()
+    for i in range(25):  # PX4's own positions east at 1 m/s to 101.2 s: the late poses are carried
+        s.vision.track.add(100.0 + 0.05 * i, 3.0 + 0.05 * i, 7.0)
     for i in range(6):  # east at 1 m/s, 10 Hz, sent at once
         s.send_vision(pose(x=3.0 + 0.1 * i, stamp=100.0 + 0.1 * i), now_s=100.0 + 0.1 * i)
     assert s.link.got[-1].child_frame_id == MAV_FRAME_LOCAL_NED

@@ -35,7 +35,6 @@ from .vision import (
     VisionRefused,
     VisionStale,
     VisionUncertain,
-    carry_forward,
     carry_velocity,
     check_pose,
     check_sigma,
@@ -46,6 +45,7 @@ from .vision import (
     vision_wanted,
 )
 from .vision_cells import VisionCells
+from .vision_late import to_send_instant
 from .vision_reset import ESTIMATOR_STATUS_INTERVAL_US, ResetRule
 from .vision_velocity import VelocityFilter
 
@@ -80,6 +80,7 @@ class VisionStream:
         self.ages: deque[float] = deque(maxlen=200)  # of the poses offered (s), before carry_forward
         self.track = Track()  # PX4's own position by wall-clock time (carry_forward)
         self.carried = 0      # poses moved to the send instant
+        self.late = 0         # of the refused: too much of their age past PX4's latest position
         self.last_pose: VisionPose | None = None  # the last pose accepted, as the localizer made it
         self.cells = VisionCells()  # where the poses were good (monotonic clock): the landing spot
         self.velocity = VelocityFilter()  # the localizer's velocity, from the poses accepted
@@ -103,7 +104,9 @@ class VisionStream:
         resets = f", {r.gap_resets} resets after a gap" if r.gap_resets else ""
         resets += f", {r.gate_resets} resets while PX4 gated trusted poses" if r.gate_resets else ""
         counts = f"{self.sent} poses sent ({self.carried} carried{with_velocity}{resets}), {self.refused} refused"
-        counts += f" ({self.uncertain} above vision_max_sigma_m)" if self.uncertain else ""
+        why = [f"{self.uncertain} above vision_max_sigma_m"] if self.uncertain else []
+        why += [f"{self.late} too late to carry"] if self.late else []
+        counts += f" ({', '.join(why)})" if why else ""
         if self.refusal_level:
             return self.refusal_level, f"vision pose not sent: {self.last_refusal} ({counts})"
         if now - self.last_uncertain_at < UNCERTAIN_WARN_S:
@@ -209,7 +212,8 @@ class BridgeVision:
             dv = v.track.velocity_change(prev, pose.stamp_s) if prev is not None else None
             v.velocity.add(pose.x, pose.y, pose.var_x, pose.var_y, pose.stamp_s, dv)
             v.refusal_level, v.last_refusal = HEALTH_OK, ""
-        self._send_pose(pose, now_s)
+        if not self._send_pose(pose, now_s):
+            return Outcome(False, v.last_refusal)
         return Outcome(True, "sent")
 
     def _pose_cell(self, pose: VisionPose) -> tuple[int, int]:
@@ -224,17 +228,24 @@ class BridgeVision:
     def _send_pose(self, pose: VisionPose, now_s: float) -> bool:
         """One ODOMETRY for a checked pose, carried to ``now_s`` where PX4 fuses a position."""
         v, cfg = self.vision, self.config.vision
-        sent, velocity = pose, v.velocity.estimate() if cfg.velocity else None
+        velocity = v.velocity.estimate() if cfg.velocity else None
         if velocity is not None and now_s - velocity.stamp_s > VELOCITY_MAX_AGE_S:
             velocity = None
-        if cfg.carry_forward and self._px4_fuses_position():
-            sent = carry_forward(pose, v.track, now_s, self.config.limits.max_speed_m_s * 1.5)
+        carry = cfg.carry_forward and self._px4_fuses_position()
+        if carry:
             velocity = velocity and carry_velocity(velocity, v.track, now_s)
         try:
+            # as of now: PX4 fuses it as the position of its arrival (vision_late: s21 m4)
+            sent = to_send_instant(pose, v.track, now_s, self.config.limits.max_speed_m_s * 1.5, carry)
             odo = odometry_from_pose(sent, now_s, cfg.max_age_s, self._field_bounds(),
                                      math.radians(cfg.yaw_sigma_deg) if cfg.yaw else None, velocity)
-        except VisionRefused:
-            return False  # carried out of the field or gone stale: the next pose decides
+        except VisionRefused as exc:  # carried out of the field or too late: the next pose decides
+            with self._lock:
+                v.refused += 1
+                v.late += isinstance(exc, VisionStale)
+                v.last_refusal, v.refusal_level = exc.one_line(), HEALTH_WARN
+            log.debug("vision pose not sent: %s", exc.one_line())
+            return False
         latest = v.track.latest()
         gap_s = pose.stamp_s - v.resets.last_stamp_s if v.resets.last_stamp_s is not None else 0.0
         with self._lock:
