@@ -58,6 +58,7 @@ from .mission_guard import LegGuard
 from .mission_legs import LegProgress
 from .mission_nudge import MissionNudge, NudgeConfig
 from .offboard import OffboardStreamer
+from .own_hold import OwnHold
 from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
 from .readiness import ArmReadiness
 from .safety import BreachMonitor, Cell
@@ -117,7 +118,7 @@ class VehicleBridge(BridgeTelemetry, BridgeLinkEvents, BridgeFlightStart, Bridge
         self.nudge = MissionNudge(NudgeConfig(config.limits.resolution, config.acceptance_radius_m,
                                               window_s=config.mission_nudge_s or 1.0))
         self.leg_guard = LegGuard(config.mission_leg_margin_m)  # off its leg: held, sent on
-        self._guard_busy = threading.Event()
+        self._guard_busy, self.own_hold = threading.Event(), OwnHold()  # a hold-and-resume runs; its hold
         self.accepted_target: tuple[float, float, float] | None = None  # arrived at (local NED)
         self._watch_stop = threading.Event()
         self._watch_thread: threading.Thread | None = None
@@ -145,6 +146,7 @@ class VehicleBridge(BridgeTelemetry, BridgeLinkEvents, BridgeFlightStart, Bridge
         self._stopped_by = ""  # the last stop, for the refusal of what it overtook
         self.on_progress: list[Callable[[VehicleStatus], None]] = []
         self.link.add_handler(self._on_message)
+        self.link.add_handler(self.own_hold.on_message)  # PX4's reported mode: an event, not a poll
         self.link.on_connection_change.append(self._on_connection)
         self._fed = time.monotonic()
         if config.watchdog_s > 0:

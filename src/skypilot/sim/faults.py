@@ -28,6 +28,12 @@ class FaultConfig:
     mission_nack: int | None = None   # answer the next upload's MISSION_COUNT with this result
     command_nack: dict[int, int] = field(default_factory=dict)          # command -> MAV_RESULT
     command_in_progress_s: dict[int, float] = field(default_factory=dict)  # command -> seconds
+    # a mode change asked for (DO_SET_MODE) answered with this MAV_RESULT, per PX4 mode name
+    # ("AUTO.MISSION": PX4 refusing a resume), the mode unchanged
+    mode_nack: dict[str, int] = field(default_factory=dict)
+    # command -> how many of its next COMMAND_ACKs are lost on the way (the command is carried
+    # out): a lossy link, or PX4 too busy to answer (the bridge must confirm by what PX4 reports)
+    ack_drop: dict[int, int] = field(default_factory=dict)
     preflight_fail: str = ""    # non-empty: arming denied with this reason
     # OFFBOARD and AUTO.MISSION: the vehicle stops this far short of the setpoint or item it
     # approaches, as PX4 did with its velocity estimate biased after a hard stop (0.4-0.9 m

@@ -297,6 +297,9 @@ class CommandsMixin:
         if name == "AUTO.MISSION" and not self.mission:
             self._text("Mission denied: no valid mission")
             return R.MAV_RESULT_TEMPORARILY_REJECTED
+        if name in self.faults.mode_nack:  # injected (FaultConfig.mode_nack)
+            self._text(f"sim: injected refusal of {name}")
+            return self.faults.mode_nack[name]
         if name == "OFFBOARD" and self.setpoint is None:
             self.setpoint = (self.pos[0], self.pos[1], self.pos[2])
         self.failsafe = ""

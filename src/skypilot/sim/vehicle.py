@@ -277,6 +277,10 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
             self.transport.send(self.codec.pack(msg))
 
     def _ack(self, command: int, result: int, to: tuple[int, int], progress: int = 0) -> None:
+        if self.faults.ack_drop.get(command, 0) > 0:  # lost on the way (FaultConfig.ack_drop)
+            self.faults.ack_drop[command] -= 1
+            self.events.append((time.monotonic(), f"ACK of command {command} dropped"))
+            return
         self._send(self.mav.command_ack_encode(command, result, progress, 0, to[0], to[1]))
 
     def _mission_ack(self, to: tuple[int, int], code: int, mission_type: int = 0) -> None:
