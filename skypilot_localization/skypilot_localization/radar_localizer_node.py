@@ -53,7 +53,8 @@ from skypilot.grid import GridMap
 from skypilot.localization import LocalizationError, MatcherConfig, Scan, ScanError, SignedDistanceField, localize
 from skypilot.localization.aliases import resolve
 from skypilot.localization.motion import MotionPrior, PriorTrack
-from skypilot.localization.seeding import Seed, SeedPolicy
+from skypilot.localization.relock import relock_radius, relock_search
+from skypilot.localization.seeding import GAP_S, Seed, SeedPolicy
 from skypilot.localization.stamped_history import StampedHistory
 from skypilot.validation import check_origin
 
@@ -319,7 +320,8 @@ class RadarLocalizerNode(Node):
             # after a gap the scan may fit as well a cell away (a straight wall): probe, let the seed's reference decide
             config = dataclasses.replace(self.config, alias_step_m=self.map_grid.resolution) \
                 if seed.after_gap and self.map_grid is not None else self.config
-            fix, yaw = self._localize(scan, yaw, seed.xy, config)
+            since = self.motion.since(t) if self.motion.known else 0.0  # no fix this long: relock (relock.py, s21 m7)
+            fix, yaw = self._localize(scan, yaw, seed.xy, config, since if self.fixes and since > GAP_S else 0.0)
             best = resolve(fix.position, fix.covariance, fix.aliases, seed.reference, seed.sigma_m)
         except (ScanError, LocalizationError, RefusedInputError) as exc:
             self._reject(str(exc))
@@ -366,14 +368,20 @@ class RadarLocalizerNode(Node):
                         rmse_m=f"{fix.rmse_m:.3f}", sigma_m=f"{sigma:.3f}", beams=fix.beams,
                         unmapped_returns=self.unmapped_returns)
 
-    def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float], config: MatcherConfig):
+    def _localize(self, scan: Scan, yaw: float, seed: tuple[float, float], config: MatcherConfig, lost_s: float = 0.0):
         """The fix and the heading it was fitted with: the autopilot's yaw, or (``yaw_search_deg``)
         the autopilot's yaw plus a tracked correction. The first fix scores the whole window every
         2 deg; each later one scores headings within 3 deg of the last correction (beams to the map's faces at the seed, every 0.5 deg; then within
         1 deg at the fix, every 0.25 deg) and fits at the best; the correction follows the
         autopilot's heading error (it drifts, 13-16 deg within seconds on PX4 SIH at arming) but
-        never jumps to a heading that only a symmetry of the field makes fit."""
+        never jumps to a heading that only a symmetry of the field makes fit. ``lost_s`` > 0 (no fix for
+        that long): relock, heading over the whole window and position over a radius growing with it."""
         assert self.sdf is not None
+        if lost_s > 0:
+            whole = [math.radians(d) for d in np.arange(-math.degrees(self.yaw_search), math.degrees(self.yaw_search)
+                                                        + 1e-9, 2.0)] if self.yaw_search > 0 else [0.0]
+            self.yaw_offset, seed = relock_search(self.sdf, scan, yaw, seed, whole,
+                                                  relock_radius(config.search_radius_m, lost_s), config.inlier_m)
         if self.yaw_search <= 0:
             return localize(self.sdf, scan, yaw, seed, config), yaw
 
@@ -384,7 +392,7 @@ class RadarLocalizerNode(Node):
         # the first fix searches the whole window; later ones track the correction
         first = self.fixes == 0
         coarse = self._best_offset(scan, yaw, seed, window(0.0, math.degrees(self.yaw_search), 2.0) if first
-                                   else window(self.yaw_offset, 3.0, 0.5))
+                                   else window(self.yaw_offset, 1.0 if lost_s else 3.0, 0.5))
         fix = localize(self.sdf, scan, yaw + coarse, seed, config)
         fine = self._best_offset(scan, yaw, fix.position, window(coarse, 1.0, 0.25))
         if fine != coarse:
