@@ -170,11 +170,12 @@ class BridgePlanStart(BridgeOffboardWalk):
         if not self._in_first_cell(self._plan_cells):
             return
         cell = self._plan_cells[0]
-        result = self.missions.set_current_item(2)  # (mission_legs: item 2 flies to cells[1])
+        numbers = self.progress.numbers  # (mission_legs: waypoint 1 flies to cells[1])
+        result = self.missions.set_current_item(numbers.seq(1))
         if result.ok:
-            self._item_reached(1)
-        log.info("mission in flight: the vehicle is in its first cell (%d, %d); from item 2 (%s)",
-                 cell[0], cell[1], result.message)
+            self._item_reached(numbers.seq(0))
+        log.info("mission in flight: the vehicle is in its first cell (%d, %d); from item %d (%s)",
+                 cell[0], cell[1], numbers.seq(1), result.message)
 
     def _in_first_cell(self, cells: Sequence[Cell]) -> bool:
         """The vehicle is in ``cells[0]`` (item 1's) and ``cells[1]`` is a 4-neighbour of it."""

@@ -16,6 +16,7 @@ from .bridge_plan_start import BridgePlanStart
 from .bridge_types import Outcome
 from .mission import TURN_HOLD_S, MissionItem, missions_equal, waypoint_mission
 from .mission_legs import LegProgress, mission_legs
+from .mission_numbers import MissionNumbers
 from .mission_setback import set_back_turns
 from .mission_turns import acceptance_radii
 from .safety import Cell, PlanCheck, check_cells, check_points, reanchor_check, vehicle_cell
@@ -105,8 +106,8 @@ class BridgePlans(BridgePlanStart):
             legs = mission_legs(targets, self.config.mission_straight_legs)
             # the item PX4 flies first: in flight PX4 kept its item's number across an upload
             # and flew the new mission's item of that number from where it was, 1.2 s until
-            # the bridge set another (s18 m2); from its own first cell straight on (item 2)
-            first = 2 if self._flies_on_at_once() and self._in_first_cell(cells) else 1
+            # the bridge set another (s18 m2); from its own first cell straight on (waypoint 1)
+            first = 1 if self._flies_on_at_once() and self._in_first_cell(cells) else 0  # a waypoint
             # one heading for the whole mission (param4): PX4's default yaw toward the next
             # waypoint swung the vehicle off 2 m legs as it turned
             lim = self.config.limits  # a larger radius at right-angle turns: PX4 turns faster there
@@ -118,12 +119,13 @@ class BridgePlans(BridgePlanStart):
             # vehicle is at the switch, with the old leg's speed still on (mission_turns)
             radii = acceptance_radii(points, self.config.acceptance_radius_m,
                                      self.config.mission_turn_acceptance_m, lim.resolution, lim.origin,
-                                     first_flown=first - 1 if self._flies_on_at_once() else None)
+                                     first_flown=first if self._flies_on_at_once() else None)
             items = waypoint_mission([frame.enu_to_geo(*p) for p in points],
                                      self.flight_altitude(), radii,
                                      self.config.hold_s, self.config.limits.max_speed_m_s,
                                      yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S,
-                                     current_seq=first)
+                                     current_waypoint=first)
+            numbers = MissionNumbers.of(items)
             # a start meanwhile waits for this plan (``_start``); a second upload at once is
             # the mission client's to refuse, as before
             held = self._uploading.acquire(blocking=False)
@@ -135,11 +137,12 @@ class BridgePlans(BridgePlanStart):
                     self._uploaded = items
                     self._plan, self._plan_cells = targets, cells
                     self._cells_reached = 0
-                    # DO_CHANGE_SPEED, then the anchor (the vehicle's cell centre), then the plan
-                    self.progress.reset(len(items), first_waypoint_seq=1 + n_anchor)
+                    # the anchor (the vehicle's cell centre) is waypoint 0 when there is one
+                    plan_from = numbers.seq(n_anchor) if n_anchor < numbers.waypoints else len(items)
+                    self.progress.reset(len(items), plan_from, numbers)
                     self.leg_progress = LegProgress(legs, first_point=n_anchor)
-                if first == 2:
-                    self._item_reached(1)  # the vehicle's own cell
+                if first == 1:
+                    self._item_reached(numbers.seq(0))  # the vehicle's own cell
             finally:
                 if held:
                     self._uploading.release()

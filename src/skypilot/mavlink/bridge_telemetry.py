@@ -206,9 +206,10 @@ class BridgeTelemetry:
 
     def _item_reached(self, seq: int) -> None:
         """Mission item ``seq`` reached (by PX4, or passed over by the bridge): every plan point
-        of its leg counts (item 0 is DO_CHANGE_SPEED, waypoint item k is ``seq`` k + 1)."""
+        of its leg counts, when it is a waypoint (``progress.numbers``; a DO item has none)."""
         with self._lock:
             self.progress.reached.add(seq)
-            self.leg_progress.item_reached(seq - 1)
+            if (k := self.progress.numbers.waypoint(seq)) is not None:
+                self.leg_progress.item_reached(k)
             self._cells_reached = self.leg_progress.count
 

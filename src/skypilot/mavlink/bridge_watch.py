@@ -12,19 +12,17 @@ from .bridge_state import BridgeState
 from .mission_guard import LEFT
 from .mission_nudge import NONE
 from .mission_resume import RESUME, ResumeConfig, ShortStop
+from .own_hold import OwnHold
 from .px4 import mode_name
 from .watchdog import Stall
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 S = BridgeState
-# the bridge's own hold still counts for this long after it handed back AUTO.MISSION: PX4 sends its
-# HEARTBEAT at 1 Hz, so the hold it took shows up to 1 s after the resume (the PX4 tier at 39cf21c)
-OWN_HOLD_GRACE_S = 2.5
 
 
 class BridgeWatch:
     short_stop: ShortStop  # set by _watch
-    _own_hold_until = 0.0  # monotonic: the end of the bridge's own hold's grace (_back_to_leg)
+    own_hold: OwnHold  # the hold-and-resume as commanded and as PX4 reports it (own_hold.py)
 
     def _watch(self) -> None:
         """10 Hz while the bridge flies (its own flight: flying, or holding between plans)."""
@@ -41,6 +39,8 @@ class BridgeWatch:
         if not (self.machine.state in (S.FLYING, S.AWAITING_PLAN, S.REPLAN_HOLD)
                 and self._armed and self.link.connected):
             self.watchdog.reset()
+            if not self._guard_busy.is_set():  # a hold-and-resume in progress ends its own phase
+                self.own_hold.reset()
             return
         target = self.offboard.target if self.config.link_mode == "offboard" else None
         if self.config.link_mode == "mission":
@@ -72,14 +72,15 @@ class BridgeWatch:
         # PX4's MISSION_CURRENT for the next item comes later: the watchdog must not fire on
         # the old item meanwhile (it did, 0.9 s after a nudge, on PX4 SIH)
         self.watchdog.restart_clock(now)
-        last = seq + 1 >= self.progress.total
+        # the item after it, a DO item included (PX4 runs it, then flies on: a speed change stays)
+        after = self.progress.numbers.after(seq)
         log.warning("mission item %d (%.2f, %.2f): PX4 stays %.2f m from it, inside its cell, "
                     "without accepting it; the cell is covered: %s", seq, target[0], target[1],
-                    away, "the plan's last item" if last else f"setting item {seq + 1} current")
-        if last:
+                    away, "the plan's last item" if after is None else f"setting item {after} current")
+        if after is None:
             self._status = f"plan complete: {self._cells_reached} cells reached"
         else:
-            self._pool.submit(self._set_mission_current, seq + 1)
+            self._pool.submit(self._set_mission_current, after)
         self._emit_progress()
 
     def _resume_short(self, now: float) -> None:
@@ -108,15 +109,15 @@ class BridgeWatch:
         """PX4's own trajectory takes the vehicle off the cells of its leg (mission_guard.py):
         hold at once, then send PX4 on to the item (AUTO.MISSION flies straight back to it)."""
         seq, position = self.progress.current, self.position_enu()
-        cells = self._plan_cells
+        k, cells = self.progress.current_waypoint, self._plan_cells
         if (position is None or self._guard_busy.is_set() or self.machine.state is not S.FLYING
-                or mode_name(self._custom_mode) != "AUTO.MISSION" or not 1 <= seq <= len(cells)):
+                or mode_name(self._custom_mode) != "AUTO.MISSION" or k is None or k >= len(cells)):
             return
-        # waypoint item k (seq k + 1) flies to cells[ends[k]] (mission_legs): the cells from the
-        # previous item's to the next item's, from the item PX4 reported current or the one
-        # after the last reached, whichever is later
-        ahead = max([seq, *(s + 1 for s in self.progress.reached)])
-        leg = [cells[i] for i in self.leg_progress.legs.span(seq - 2, ahead) if i < len(cells)]
+        # waypoint k flies to cells[ends[k]] (mission_legs): the cells from the previous
+        # waypoint's to the next one's, from the waypoint PX4 reported current or the one after
+        # the last reached, whichever is later
+        ahead = max([k + 1, *(r + 2 for r in self.progress.reached_waypoints)])
+        leg = [cells[i] for i in self.leg_progress.legs.span(k - 1, ahead) if i < len(cells)]
         limits = self.config.limits
         if self.leg_guard.update((position[0], position[1]), leg, limits.resolution,
                                  limits.origin) != LEFT:
@@ -133,6 +134,7 @@ class BridgeWatch:
         (PX4 flies the current item from where the vehicle is) unless a stop came meanwhile or
         the bridge no longer flies the mission; ``why`` starts the log lines."""
         try:
+            self.own_hold.hold_asked()  # before the command: PX4 may report the hold before its ACK
             held = self.commands.set_mode("hold")
             deadline, last = time.monotonic() + 3.0, self.position_enu()
             while time.monotonic() < deadline and self._stops == since:
@@ -145,12 +147,16 @@ class BridgeWatch:
                 if self._stops != since or self.machine.state is not S.FLYING:
                     log.info("mission: %s (hold %s); a stop came first, not resumed", why,
                              held.result_name)
+                    self.own_hold.reset()
                     return
                 resumed = self._set_mode_retrying("mission")
+                if resumed.ok:
+                    self.own_hold.resume_accepted()
+                # refused: the vehicle stays in the bridge's hold, the item its target, and the
+                # watchdog sees the stall (at 93e3b08 the item was no target 2.5 s on: no stall)
             log.warning("mission: %s (hold %s), on to item %d (AUTO.MISSION %s)", why,
                         held.result_name, self.progress.current, resumed.result_name)
         finally:
-            self._own_hold_until = time.monotonic() + OWN_HOLD_GRACE_S
             self._guard_busy.clear()
 
     def _set_mission_current(self, seq: int) -> None:
@@ -167,28 +173,27 @@ class BridgeWatch:
         if self.config.link_mode == "offboard":
             target = self.offboard.target if self.offboard.streaming else None
             return frame.local_ned_to_enu(*target) if target is not None else None
-        seq, ends = self.progress.current, self.leg_progress.legs.ends
+        k, ends = self.progress.current_waypoint, self.leg_progress.legs.ends
         # the bridge's own hold-and-resume (_back_to_leg: AUTO.LOITER up to 3 s, and PX4's 1 Hz
-        # HEARTBEAT showing it up to 1 s later) still flies the item: with None here the watchdog
-        # forgot it at each hold and restarted its clock when AUTO.MISSION came back (the PX4
-        # tier's speed-limit-0 stop: two resumes, no stall in 18 s)
-        own_hold = ((self._guard_busy.is_set() or time.monotonic() < self._own_hold_until)
-                    and mode_name(self._custom_mode) == "AUTO.LOITER")
-        if ((mode_name(self._custom_mode) != "AUTO.MISSION" and not own_hold) or not 1 <= seq <= len(ends)
-                or ends[seq - 1] >= len(self._plan)):
-            return None
-        x, y = self._plan[ends[seq - 1]]  # item 0 is DO_CHANGE_SPEED; the legs' ends follow
+        # HEARTBEAT showing it until PX4 reports AUTO.MISSION again) still flies the item: with
+        # None here the watchdog forgot it at each hold and restarted its clock when AUTO.MISSION
+        # came back (the PX4 tier's speed-limit-0 stop: two resumes, no stall in 18 s)
+        own_hold = self.own_hold.holds(mode_name(self._custom_mode))
+        if ((mode_name(self._custom_mode) != "AUTO.MISSION" and not own_hold) or k is None
+                or k >= len(ends) or ends[k] >= len(self._plan)):
+            return None  # (a DO item current: PX4 runs it at once and reports the next)
+        x, y = self._plan[ends[k]]
         return x, y, self.flight_altitude()
 
     def _count_passed(self) -> None:
         """Mission mode: the plan points of the current item's leg the vehicle has passed
         count as reached (mission_legs.LegProgress.passing)."""
-        pos, seq = self.position_enu(), self.progress.current
-        if pos is None or mode_name(self._custom_mode) != "AUTO.MISSION":
+        pos, k = self.position_enu(), self.progress.current_waypoint
+        if pos is None or k is None or mode_name(self._custom_mode) != "AUTO.MISSION":
             return
         limits = self.config.limits
         with self._lock:
-            more = self.leg_progress.passing(seq - 1, self._plan, (pos[0], pos[1]),
+            more = self.leg_progress.passing(k, self._plan, (pos[0], pos[1]),
                                              self.config.acceptance_radius_m, limits.resolution / 2)
             if more:
                 self._cells_reached = self.leg_progress.count

@@ -24,6 +24,7 @@ from skypilot.errors import RefusedInputError
 from ..validation import check_int, check_number
 from .commands import CommandClient, CommandResult
 from .link import MavLink
+from .mission_numbers import MissionNumbers
 from .px4 import (
     MAV_CMD_DO_CHANGE_SPEED,
     MAV_CMD_DO_SET_MISSION_CURRENT,
@@ -124,7 +125,8 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
                      speed_m_s: float | None = None,
                      yaw_deg: float | None = None,
                      turn_hold_s: float = 0.0,
-                     current_seq: int | None = None) -> list[MissionItem]:
+                     current_seq: int | None = None,
+                     current_waypoint: int | None = None) -> list[MissionItem]:
     """NAV_WAYPOINT items in GLOBAL_RELATIVE_ALT_INT (PX4 rejects LOCAL_NED mission items),
     optionally preceded by DO_CHANGE_SPEED so the speed limit travels with the mission.
     ``yaw_deg`` (NED, degrees) holds one heading on every item (param4); None leaves PX4's
@@ -132,7 +134,11 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
     (``turns``) at least ``turn_hold_s``, so that PX4 stops on it before it turns. The item
     ``current_seq`` is marked current: PX4 flies it first (with none marked, PX4 9ececfd keeps
     the number of the item it was flying, ``MissionBase`` in mission_base.cpp 100-101).
-    ``acceptance_radius_m``: one for every item, or one per point (``mission_turns``)."""
+    ``current_waypoint`` marks the ``current_waypoint``-th NAV_WAYPOINT instead (whatever its item
+    number: ``mission_numbers``). ``acceptance_radius_m``: one for every item, or one per point
+    (``mission_turns``)."""
+    if current_seq is not None and current_waypoint is not None:
+        raise ValueError("current_seq and current_waypoint: one or the other")
     radii = ([float(acceptance_radius_m)] * len(points_latlon) if isinstance(acceptance_radius_m, (int, float))
              else [float(r) for r in acceptance_radius_m])
     if len(radii) != len(points_latlon):
@@ -149,7 +155,8 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
                                  param1=float(hold), param2=radii[i],
                                  param3=0.0, param4=math.nan if yaw_deg is None else float(yaw_deg),
                                  x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
-                                 z=float(altitude_m), current=int(len(items) == current_seq)))
+                                 z=float(altitude_m),
+                                 current=int(len(items) == current_seq or i == current_waypoint)))
     return items
 
 
@@ -364,15 +371,19 @@ def _wait_for(sub, mtype: str, timeout_s: float, pred=None):
 @dataclass
 class MissionProgress:
     """Progress of the active mission from MISSION_CURRENT and MISSION_ITEM_REACHED.
-    PX4 repeats MISSION_ITEM_REACHED, so reached items are a set, not a count of messages."""
+    PX4 repeats MISSION_ITEM_REACHED, so reached items are a set, not a count of messages.
+    ``numbers``: which item is which waypoint (``mission_numbers``), set with the upload."""
 
     total: int = 0
     current: int = 0
     reached: set[int] = field(default_factory=set)
-    first_waypoint_seq: int = 0   # items before it (DO_CHANGE_SPEED) are not cells
+    numbers: MissionNumbers = field(default_factory=MissionNumbers)
+    first_waypoint_seq: int = 0  # items before it (DO_CHANGE_SPEED, the anchor) are not the plan's cells
 
-    def reset(self, total: int, first_waypoint_seq: int = 0) -> None:
+    def reset(self, total: int, first_waypoint_seq: int = 0, numbers: MissionNumbers | None = None) -> None:
+        """A new mission of ``total`` items; ``numbers`` None: every item a waypoint."""
         self.total, self.current, self.first_waypoint_seq = total, 0, first_waypoint_seq
+        self.numbers = numbers if numbers is not None else MissionNumbers(tuple(range(total)), total)
         self.reached = set()
 
     def on_message(self, msg) -> bool:
@@ -392,8 +403,17 @@ class MissionProgress:
         return False
 
     @property
+    def current_waypoint(self) -> int | None:
+        """The waypoint PX4 reports current, or None (a DO item current, or no mission)."""
+        return self.numbers.waypoint(self.current)
+
+    @property
+    def reached_waypoints(self) -> set[int]:
+        return {k for s in self.reached if (k := self.numbers.waypoint(s)) is not None}
+
+    @property
     def cells_reached(self) -> int:
-        return sum(1 for s in self.reached if s >= self.first_waypoint_seq)
+        return sum(1 for s in self.reached if s >= self.first_waypoint_seq and self.numbers.waypoint(s) is not None)
 
     @property
     def done(self) -> bool:
