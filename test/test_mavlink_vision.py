@@ -148,6 +148,7 @@ def test_the_stream_state_reads_as_health() -> None:
     v.ages.extend([0.04, 0.06, 0.3])
     assert v.report(20.0)[1].endswith("origin confirmed, age p50 60 ms, max 300 ms")
     assert v.report(21.0)[0] == HEALTH_WARN  # silent for 1.5 s
+    assert v.report(21.6)[0] == HEALTH_ERROR and v.report(21.6)[1].startswith("vision lost: no pose for 2.1 s")
     v.refused, v.refusal_level, v.last_refusal = 1, HEALTH_ERROR, "pose not finite: x nan"
     assert v.report(19.6) == (HEALTH_ERROR, "vision pose not sent: pose not finite: x nan (5 poses sent (0 carried), 1 refused)")
 

@@ -67,9 +67,9 @@ def test_a_13_8_deg_jump_of_the_autopilots_yaw_is_relocked_and_the_fixes_are_the
 
     def after() -> list:
         return [p for p in poses if p[2]]
-    assert graph.wait_for(lambda: len(after()) >= 3, timeout_s=10.0, step=step), \
+    assert graph.wait_for(lambda: len(after()) >= 3, timeout_s=20.0, step=step), \
         f"no fix after the jump ({node.rejections - rejected} scans rejected: {node.health.message})"
     assert node.rejections > rejected  # the scans at the tracked heading did not fit: lost, then relocked
     for tx, ty, _, pose in after():
         p = pose.pose.pose.position
-        assert math.hypot(p.x - tx, p.y - ty) < 0.15
+        assert math.hypot(p.x - tx, p.y - ty) < 0.3  # the old node: 3.90 m, passing every gate

@@ -19,8 +19,9 @@ correlative search over positions within ``radius_m`` of the seed, the radius gr
 since the last fix (the autopilot's dead reckoning drifts; PX4 on no vision: 1.15 m in 2.7 s, s18),
 bounded by ``RELOCK_MAX_RADIUS_M``. The best (heading, position) seeds the ordinary fit, which then
 passes every gate a fix passes (inliers, rmse, covariance, aliases after a gap, the jump from the
-last fix at the top speed). Each score is one vectorised evaluation of the distance field, so a
-relock costs a few milliseconds per scan.
+last fix at the top speed). Each heading's score is one vectorised evaluation of the distance field
+(at 2 m, 21 x 21 positions of 0.2 m x the scan's returns x 17 headings: about 0.2 M points), paid only
+while lost.
 """
 
 from __future__ import annotations
@@ -34,7 +35,9 @@ from skypilot.localization.sdf import SignedDistanceField
 
 RELOCK_MAX_RADIUS_M = 2.0   # the widest position search (m): beyond it a fix is too far to trust by its fit alone
 RELOCK_GROWTH_M_S = 0.5     # the search radius grows this much per second without a fix (PX4's drift, ~0.4 m/s)
-STEP_M = 0.1                # the position grid of the search
+STEP_M = 0.1                # the position grid of the search ...
+WIDE_STEP_M = 0.2           # ... beyond WIDE_FROM_M (the ordinary fit converges from ~0.5 m): 4x fewer points
+WIDE_FROM_M = 0.8
 
 
 def relock_radius(base_m: float, since_fix_s: float) -> float:
@@ -47,7 +50,8 @@ def relock_search(sdf: SignedDistanceField, scan: Scan, yaw: float, seed: tuple[
     """The heading offset (rad, added to ``yaw``) and the position within ``radius_m`` of ``seed``
     where the scan's endpoints lie nearest the map's faces (each beam counted at most ``band_m``, with
     a weak pull towards the seed so an unseen direction does not pick the window's edge)."""
-    steps = np.arange(-radius_m, radius_m + 1e-9, STEP_M)
+    step = WIDE_STEP_M if radius_m > WIDE_FROM_M else STEP_M
+    steps = np.arange(-radius_m, radius_m + 1e-9, step)
     grid = np.stack(np.meshgrid(steps, steps, indexing="ij"), axis=-1).reshape(-1, 2)
     best = (math.inf, 0.0, seed)
     for off in offsets_rad:

@@ -52,6 +52,9 @@ from .vision_velocity import VelocityFilter
 log = logging.getLogger("skypilot.mavlink.bridge")
 
 SILENT_AFTER_S = 1.0      # no pose for this long while streaming: WARN (PX4 drops vision after 1 s)
+# ... this long: ERROR. PX4 dead-reckons on its IMU (s21 m7: 4.6 s after the last pose it declared no local
+# position, its descend failsafe came down 1.59 m outside the field and refused the bridge's land)
+LOST_AFTER_S = 2.0
 ORIGIN_PATIENCE_S = 15.0  # the origin unconfirmed this long after it was sent: WARN
 UNCERTAIN_WARN_S = 2.0    # a pose dropped as too uncertain within this: WARN (seen at 1 Hz diagnostics)
 MAV_CMD_SET_MESSAGE_INTERVAL = 511
@@ -111,6 +114,9 @@ class VisionStream:
             return self.refusal_level, f"vision pose not sent: {self.last_refusal} ({counts})"
         if now - self.last_uncertain_at < UNCERTAIN_WARN_S:
             return HEALTH_WARN, f"vision: poses dropped as too uncertain ({counts})"
+        if self.sent and now - self.last_sent_at > LOST_AFTER_S:
+            return HEALTH_ERROR, (f"vision lost: no pose for {now - self.last_sent_at:.1f} s, PX4 dead-reckons "
+                                  f"({counts})")
         if self.sent and now - self.last_sent_at > SILENT_AFTER_S:
             return HEALTH_WARN, f"vision: no pose for {now - self.last_sent_at:.1f} s ({counts})"
         if not self.origin_confirmed and now - self.origin_sent_at > ORIGIN_PATIENCE_S:
