@@ -57,17 +57,19 @@ from .mission import MissionClient, MissionItem, MissionProgress
 from .mission_guard import LegGuard
 from .mission_legs import LegProgress
 from .mission_nudge import MissionNudge, NudgeConfig
+from .mode_confirm import set_mode_confirmed
 from .offboard import OffboardStreamer
 from .own_hold import OwnHold
-from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name
+from .px4 import MAV_RESULT_TEMPORARILY_REJECTED, mode_name, px4_mode
 from .readiness import ArmReadiness
 from .safety import BreachMonitor, Cell
-from .watchdog import ProgressWatchdog
+from .watchdog import MAV_LANDED_STATE_ON_GROUND, ProgressWatchdog
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 
 __all__ = ["LINK_MODES", "BridgeConfig", "BridgeState", "Outcome", "VehicleBridge", "VehicleStatus"]
 S = BridgeState
+LANDED_STATE_LANDING = 4  # MAV_LANDED_STATE_LANDING: PX4 is coming down
 
 
 class VehicleBridge(BridgeTelemetry, BridgeLinkEvents, BridgeFlightStart, BridgeWatch, BridgePlans, BridgeLanding,
@@ -293,7 +295,28 @@ class VehicleBridge(BridgeTelemetry, BridgeLinkEvents, BridgeFlightStart, Bridge
             if stop_first:
                 self._stop_before_land()
             self.offboard.stop()
-            return self._cmd(self.commands.set_mode(mode), label)
+            return self._stop_mode(mode, label)
+
+    def _stop_mode(self, mode: str, label: str) -> Outcome:
+        """A stop's mode, asked for until PX4 answers or reports it taken (``mode_confirm``: an
+        ACK lost on the way is no failed land; a command lost is asked for again, bounded)."""
+        want = px4_mode(mode).name
+
+        def taken() -> bool:
+            if not self._mode_current:  # a mode from before a link loss says nothing
+                return False
+            return mode_name(self._custom_mode) == want or (
+                want == "AUTO.LAND" and self._landed_state in (MAV_LANDED_STATE_ON_GROUND, LANDED_STATE_LANDING))
+
+        answer = set_mode_confirmed(lambda: self.commands.set_mode(mode), taken, lambda: self.link.connected)
+        text = f"{label}: {answer.describe(want, mode_name(self._custom_mode))}"
+        if answer.result.status_text:
+            text += f" ({' | '.join(answer.result.status_text)})"
+        (log.info if answer.result.ok else log.warning)("%s", text)
+        if not answer.ok:
+            return self._fail(text)
+        self._status = text
+        return Outcome(True, text)
 
     def leave(self, action: str = "land") -> Outcome:
         """The bridge is going away (deactivated, shut down) with the vehicle perhaps in the

@@ -34,6 +34,9 @@ class FaultConfig:
     # command -> how many of its next COMMAND_ACKs are lost on the way (the command is carried
     # out): a lossy link, or PX4 too busy to answer (the bridge must confirm by what PX4 reports)
     ack_drop: dict[int, int] = field(default_factory=dict)
+    # command -> how many of its next COMMAND_LONGs are lost on the way in (neither carried out
+    # nor answered: the sender's retries meet silence)
+    command_drop: dict[int, int] = field(default_factory=dict)
     preflight_fail: str = ""    # non-empty: arming denied with this reason
     # OFFBOARD and AUTO.MISSION: the vehicle stops this far short of the setpoint or item it
     # approaches, as PX4 did with its velocity estimate biased after a hard stop (0.4-0.9 m

@@ -64,6 +64,10 @@ class CommandsMixin:
 
     def _on_command_long(self, msg, src) -> None:
         cmd = msg.command
+        if self.faults.command_drop.get(cmd, 0) > 0:  # lost on the way in (FaultConfig.command_drop)
+            self.faults.command_drop[cmd] -= 1
+            self.events.append((time.monotonic(), f"command {cmd} dropped"))
+            return
         if cmd in self.faults.command_nack:
             self._text(f"sim: injected NACK for command {cmd}")
             self._ack(cmd, self.faults.command_nack[cmd], src)
