@@ -49,6 +49,8 @@ _TIME_WORDS = {"until", "till", "til", "by", "at", "from", "before", "after", "s
 _DISTANCE_WORDS = {"away", "from", "clear", "around", "round", "of", "off", "out", "beyond", "past", "radius",
                    "buffer", "margin", "distance", "either", "each", "wide", "deep", "thick", "broad", "across",
                    "in", "inside", "within", "outside", "into", "square", "squared", "x", "by"}
+# after a count, these make it a distance from a hazard, not a count of things ("Two either side.", "2 all round"; V1-9)
+_DISTANCE_NEXT = {"either", "each", "away", "clear", "off", "around", "round", "back", "all"}
 _ENDPOINT_VERBS = {"start", "begin", "starting", "beginning", "launch", "land", "end", "finish", "return", "off"}
 _SPAN_WORDS = {"next", "coming", "past", "last", "following"}
 _TIME_NOUNS = {"hour", "hours", "minute", "minutes", "day", "days", "week", "while", "half-hour", "fortnight"}
@@ -270,7 +272,7 @@ def aside_at(toks: list[Token], i: int) -> tuple[int, str] | None:
         if sized is not None and sized[1].startswith("a measure"):
             k = sized[0]  # "two 50 m masts": the count of things a measure describes
         noun = _word(toks, k)
-        if noun.isalpha() and _thing(noun) and not any(
+        if noun.isalpha() and _thing(noun) and noun not in _DISTANCE_NEXT and not any(
                 tuple(x.text for x in toks[i:i + L]) in _LEX for L in range(2, 5)):  # "two passes" is a manner
             return k, "a count, not a place"  # "there is one transformer", "two hikers", "two wind pumps"
     return None

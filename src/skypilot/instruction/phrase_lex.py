@@ -263,6 +263,7 @@ _KEEP_OBJECTS = {"the", "drone", "uav", "aircraft", "copter", "it", "well", "far
                  "our", "large", "wide", "big", "berth", "bird", "quadcopter", "craft"}  # "keep your bird well clear"
 _KEEP_PARTICLES = {"off", "away", "clear", "out", "distance", "buffer", "margin", "gap"}  # "keep your distance from"
 _MARGIN_UNITS = {"cell", "cells", "square", "squares"}
+_BARE_PARTICLES = {"away", "clear", "off"}  # a count said straight before one of these is a margin in cells
 _LENGTH_UNITS = {"m", "metre", "metres", "meter", "meters", "ft", "foot", "feet", "yard", "yards", "yd", "yds", "km"}
 
 
@@ -279,6 +280,10 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
         n = _num(toks[k])
         if n is not None and k + 1 < len(toks) and toks[k + 1].text in _MARGIN_UNITS:
             margin, k = n, k + 2  # "at least one cell", "two squares"
+        elif n is not None and k + 1 < len(toks) and toks[k + 1].text in _BARE_PARTICLES:
+            # "keep 2 away", "stay two clear": the field is counted in cells, and a bare count read as cells is
+            # never smaller than one in metres would be; dropped, the hazard's cell alone was avoided (V1-9)
+            margin, k = n, k + 1
         elif n is not None and k + 1 < len(toks) and toks[k + 1].text in _LENGTH_UNITS:
             # "keep 20 m away from (5, 5)": how many cells that is depends on the cell size, never guessed
             raise InstructionError(f"'{_span(toks, i, min(k + 4, len(toks)))}': a distance in "

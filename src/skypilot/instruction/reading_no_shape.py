@@ -10,3 +10,19 @@ from __future__ import annotations
 _SIZE_NOUNS = {"clearance", "setback", "buffer", "margin", "berth", "distance", "gap", "cushion", "ring", "standoff",
                "stand-off", "offset", "allowance", "halo", "radius", "cell", "cells", "square", "squares", "metres",
                "meters", "m", "room", "space", "wide", "around", "extending", "extend", "extends", "widen", "widened"}
+
+# a count said straight before one of these is a distance ("Keep 2 away.", "Two either side.", "2 all round.")
+_DISTANCE_AFTER = {"away", "clear", "off", "back", "either", "each", "all", "round", "around", "apart"}
+# ... or straight after one of these ("Keep back 2.", "Give it 2.", "by 2")
+_DISTANCE_BEFORE = {"back", "by", "it", "them"}
+
+
+def counted_distance(words: list[str], k: int, is_count: bool) -> bool:
+    """The word at ``k`` (a count when ``is_count``) says how far to keep from a hazard, with no size noun:
+    "Avoid the pylon at (5, 5). Keep 2 away." / "... Two either side." dropped the 2, the cell alone avoided
+    (V1-9). Only such a sentence counts, not every place-less one: "Keep off all three." names no distance."""
+    if not is_count:
+        return False
+    after = words[k + 1] if k + 1 < len(words) else ""
+    before = words[k - 1] if k > 0 else ""
+    return after in _DISTANCE_AFTER or (before in _DISTANCE_BEFORE and after in ("", ".", "!", ";", ","))

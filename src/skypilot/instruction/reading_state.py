@@ -11,9 +11,9 @@ from skypilot.instruction.lexicon import SHAPE_WORDS, VOCABULARY, Cat, It
 from skypilot.instruction.lexicon_texting import listed_with_a_side
 from skypilot.instruction.phrase_group import _Phrase
 from skypilot.instruction.phrase_lex import _SEPARATORS
-from skypilot.instruction.reading_no_shape import _SIZE_NOUNS
+from skypilot.instruction.reading_no_shape import _SIZE_NOUNS, counted_distance
 from skypilot.instruction.reading_unlocated import check_unlocated_things
-from skypilot.instruction.regions import Item
+from skypilot.instruction.regions import Item, _num
 from skypilot.instruction.tokens import Token
 from skypilot.mission import Directive, DirectiveKind
 from skypilot.regions import Region
@@ -97,11 +97,14 @@ def _forbidding_sentences(r: _Reading, resolved: list[Directive], items: list[It
     avoided = frozenset().union(*(d.cells for d in resolved if d.kind is DirectiveKind.AVOID))
     tasked = {sentence for _, sentence in r.tasks_at}
     # only where a word of size is said: "Rescue One Two Two is working the western half. Keep out of it." names none
-    sized = {sum(i < k for i in seps) for k, t in enumerate(r.toks) if t.text.lower() in _SIZE_NOUNS}
+    words = [t.text.lower() for t in r.toks]
+    sized = {sum(i < k for i in seps) for k, t in enumerate(r.toks) if words[k] in _SIZE_NOUNS}
+    # a count said as a distance ("Keep off it, 2 either side."): of the hazard even where its sentence has a task
+    distanced = {sum(i < k for i in seps) for k, t in enumerate(r.toks) if counted_distance(words, k, _num(t) is not None)}
     out |= {sentence for _, cells, _, sentence, _ in r.orphans if cells & avoided and sentence in sized - tasked}
     placed = {sum(i < it.start for i in seps) for it in items if it.kind is It.REGION}
     for sentence in range(len(seps) + 1):
-        if sentence - 1 in out and sentence in sized - placed - tasked:
+        if sentence - 1 in out and sentence in (sized - placed - tasked) | (distanced - placed):
             out.add(sentence)
     return out
 
