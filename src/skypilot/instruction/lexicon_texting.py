@@ -67,3 +67,29 @@ def listed_with_a_side(toks: list[Token], i: int) -> bool:
     side_before = prev in _LETTERS or (i >= 2 and toks[i - 1].text in _LIST_JOINERS
                                        and (prev in _SIDES or prev in _SIDE_WORDS))
     return nxt in _LETTERS or nxt in _SIDES or nxt in _SIDE_WORDS or side_before
+
+
+# "and" as texted ("row 0 n row 1", "col 3 n 4", "(1,1) n (2,2)", "rows 1 nd 2"); "an" only between two numbers
+_TEXTED_AND = {"n", "nd", "an", "'n'", "'n"}
+_PLACE_STARTS = {"(", "[", "row", "rows", "col", "cols", "column", "columns", "cell", "cells", "quadrant", "quadrants"}
+_AXIS_WORDS = {"e", "w", "x", "y", "east", "west", "easting", "eastings", "northing", "s", "south", "north"}
+
+
+def fold_texted_and(clean: str, toks: list[Token]) -> tuple[list[Token], list[str]]:
+    """The tokens with each "and" texted as "n" / "nd" / "an" between two places spelt as "and": the place after
+    it was a place with no action (refused beside a skip, "skip row 2 n row 5") or dropped ("skip rows 1 n 2"
+    skipped row 1 alone). Only after a number or a closing bracket and before a number or a place's first word;
+    never a compass letter of a coordinate ("e 5 n 3", "5 n 3 e": an axis word two tokens off is left alone)."""
+    out: list[Token] = []
+    notes: list[str] = []
+    for i, t in enumerate(toks):
+        prev = toks[i - 1].text if i else ""
+        nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+        far = {toks[k].text for k in (i - 2, i + 2) if 0 <= k < len(toks)}
+        between = (prev.isdigit() or prev in (")", "]")) and (nxt.isdigit() or (nxt in _PLACE_STARTS and t.text != "an"))
+        if t.text in _TEXTED_AND and between and not far & _AXIS_WORDS and not (t.text == "an" and not prev.isdigit()):
+            out.append(Token("and", t.start, t.end))
+            notes.append(f"read '{clean[t.start:t.end]}' as 'and' (texted)")
+        else:
+            out.append(t)
+    return out, notes

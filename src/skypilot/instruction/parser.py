@@ -16,8 +16,9 @@ from skypilot.instruction.errors import (
 )
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.lexicon_homophones import fold_homophones
-from skypilot.instruction.lexicon_texting import fold_compass_letters
+from skypilot.instruction.lexicon_texting import fold_compass_letters, fold_texted_and
 from skypilot.instruction.phrase_chess import fold_chess
+from skypilot.instruction.phrase_edge_bands import fold_edge_bands
 from skypilot.instruction.phrase_edges import fold_edge_things
 from skypilot.instruction.phrase_landmarks import fold_landmarks
 from skypilot.instruction.phrase_names import fold_defined_names
@@ -37,6 +38,7 @@ from skypilot.instruction.phrases import (
 )
 from skypilot.instruction.reading_exceptions import settle_exceptions
 from skypilot.instruction.reading_nouns import drop_noun_tasks
+from skypilot.instruction.reading_obstacles import obstacle_in_sentence, obstacles_after
 from skypilot.instruction.reading_spared import avoid_spared_hazards
 from skypilot.instruction.reading_state import (
     _check_shapes_read,
@@ -50,7 +52,7 @@ from skypilot.instruction.region_metres import fold_metres
 from skypilot.instruction.region_names import fold_named_areas
 from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.region_words import anchors_of
-from skypilot.instruction.regions import Item, Special
+from skypilot.instruction.regions import Special
 from skypilot.instruction.sanitise import check_unsafe, sanitize
 from skypilot.instruction.single_bounds import check_single_bounds
 from skypilot.instruction.tokens import Token, tokenize
@@ -104,7 +106,7 @@ def parse_instruction(
     check_counts(seq, width, height)
     r = _Reading(width, height, clean, toks, focus_factor, _unknown_spans(clean, toks, unknown), notes,
                  any(p.marker or p.ordered or p.swap_prev for p in seq))
-    r.obstacle_after = _obstacles_after(items, toks)
+    r.obstacle_after = obstacles_after(items, toks)
     for p in seq:
         if _interjection(p, seq):
             r.notes.append(f"'{r.src(p)}' read as a warning, not a task")
@@ -145,6 +147,8 @@ def _fold_phrasings(clean: str, toks: list[Token], width: int, height: int) -> t
     notes += heard
     toks, texted = fold_compass_letters(clean, toks)  # "pls avoid e half": the east half
     notes += texted
+    toks, anded = fold_texted_and(clean, toks)  # "skip row 0 n row 1": and
+    notes += anded
     toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
     notes += chess
     toks, axes = fold_axis_names(clean, toks)  # "X-ray four, Yankee six", "x equals three": x 4, y 6; x = 3
@@ -159,6 +163,8 @@ def _fold_phrasings(clean: str, toks: list[Token], width: int, height: int) -> t
     notes += placed
     toks, edged = fold_edge_things(clean, toks)  # "The river is the east edge. The two columns nearest the river"
     notes += edged
+    toks, banded = fold_edge_bands(clean, toks)  # "keep 2 columns off the east edge": the east 2 columns
+    notes += banded
     toks, corrected = fold_corrections(clean, toks, width, height)  # "Skip columns 2 to 4 - wait, I mean 2 to 5"
     notes += corrected
     toks, metres = fold_metres(clean, toks)  # "cells are 10 m, keep 20 m from X": 2 cells
@@ -300,7 +306,7 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         return None
     names = ", ".join(x.name if isinstance(x, Region) else x.value for x in p.regions)
     cells = frozenset().union(*(x.cells for x in p.regions if isinstance(x, Region)))
-    if p.pronoun and cells in r.avoid_excepts and not _obstacle_in_sentence(r, p):
+    if p.pronoun and cells in r.avoid_excepts and not obstacle_in_sentence(r.toks, p.sentence):
         # "avoid the south half except the corner, which is our landing pad": what the exception is, its
         # words unread (an obstacle said of it is refused as before: "..., which has power lines")
         r.notes.append(f"'{s or 'which ...'}': said of the exception to an avoid, read as its description")
@@ -313,61 +319,6 @@ def _implied_cues(r: _Reading, p: _Phrase, s: str) -> list[Cue] | None:
         r.orphan_starts[f"{s} (no action given for {names})"] = p.items[0].start if p.items else 0
     r.unparsed.append(f"{s} (no action given for {names})")
     return None
-
-
-# things that stand up into the flight level or carry current; said of a place to skip, it is avoided
-_OBSTACLES = {"wire", "wires", "cable", "cables", "power", "powerline", "powerlines", "mast", "masts", "pylon",
-              "pylons", "antenna", "antennas", "aerial", "aerials", "tower", "towers", "crane", "cranes", "turbine",
-              "turbines", "chimney", "chimneys", "transmitter", "transmitters", "pole", "poles"}
-
-
-def _obstacle_in_sentence(r: _Reading, p: _Phrase) -> bool:
-    """An obstacle word stands in the sentence of ``p``."""
-    sentence, ends = 0, (".", ";", "!", "?", "\n")
-    for i, t in enumerate(r.toks):
-        if t.text in ends:
-            sentence += i == 0 or r.toks[i - 1].text not in ends  # "!!!" ends one sentence (as the grouper counts)
-        elif sentence == p.sentence and t.text in _OBSTACLES:
-            return True
-    return False
-
-
-def _obstacles_after(items: list[Item], toks: list[Token]) -> dict[int, str]:
-    """The start of the region item said last before each unread obstacle word in its sentence (and of
-    the next one in its sentence), and the word; an obstacle said in a sentence with no place before it
-    is of the next place in its sentence ("Watch out for the weather mast at 2,7"), or, with none, of the
-    place said last in a sentence before ("Skip row 3. There are wires.")."""
-    out: dict[int, str] = {}
-    last: int | None = None
-    waiting: str | None = None  # "The tower at (3,8) - skip it.": said before its place, in its sentence
-    before: int | None = None  # the region of an earlier sentence, for an obstacle said first in a new one
-    placeless: str | None = None  # an obstacle with no place before it in its sentence, and none after yet
-    for it in items:
-        if it.kind is It.REGION:
-            last = it.start
-            if waiting is not None:
-                out.setdefault(last, waiting)
-            waiting, placeless = None, None
-        elif it.kind is It.SEP:
-            if placeless is not None and before is not None:
-                out.setdefault(before, placeless)  # "Skip row 3. There are wires.": no place of its own: row 3's
-            waiting, placeless = None, None
-            before, last = last if last is not None else before, None
-        elif it.kind is It.UNKNOWN and str(it.value) in _OBSTACLES and not _vantage(toks, it.start):
-            waiting = str(it.value)
-            if last is not None:
-                out.setdefault(last, str(it.value))
-            else:
-                placeless = str(it.value)
-    if placeless is not None and before is not None:
-        out.setdefault(before, placeless)
-    return out
-
-
-def _vantage(toks: list[Token], k: int) -> bool:
-    """The word at ``k`` is where someone looked or came from ("we could see nobody there from the tower")."""
-    before = [t.text for t in toks[max(0, k - 3):k]]
-    return "from" in before and not any(t in (",", ".", ";") for t in before[before.index("from"):])
 
 
 def _check_specials(r: _Reading, p: _Phrase, s: str, kind: DirectiveKind, specials: list[Special]) -> None:
