@@ -53,6 +53,7 @@ from __future__ import annotations
 
 from skypilot.instruction.asides import ASIDE_MARK
 from skypilot.instruction.lexicon import _FILLER, _NUM_WORDS, VOCABULARY, Cat, It
+from skypilot.instruction.phrase_sought import sought_thing
 from skypilot.instruction.phrase_spoken import _lexed
 from skypilot.instruction.phrase_wished import wished_done
 from skypilot.instruction.regions import Item, Special
@@ -395,7 +396,7 @@ def clause_form(toks: list[Token], i: int, items: list[Item]) -> int:
         return i + 1  # "the horses will be in the paddock": where they will be, not "fly in"
     found = (_otherwise(toks, i, items) or _leave_to_fly(toks, i, items) or _said_of_someone(toks, i, items)
              or _polite(toks, i) or _done_by_a_thing(toks, i, items) or _too_to(toks, i, items)
-             or wished_done(toks, i, items))  # "we need rows 1 to 3 done": a search asked for, no report
+             or wished_done(toks, i, items) or sought_thing(toks, i, items))  # "we need rows 1 to 3 done": a search asked for, no report
     if found:
         return found
     if toks[i].text == "close" and _word(toks, i - 1) in ("very", "really", "extra") and _word(toks, i + 1) in _ENDS:

@@ -4,6 +4,7 @@ the grouper in ``phrase_group``."""
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Iterable
 
 from skypilot import regions as R
@@ -146,7 +147,7 @@ def _merge_cue_pairs(phrases: list[_Phrase]) -> list[_Phrase]:
             last.factor = p.factor or last.factor
             last.margin = max(last.margin, p.margin)
             continue
-        if last is not None and _manner_of(last, p):
+        if last is not None and _manner_of(last, p, per_sentence):
             last.cues.extend(p.cues)  # "Go over it twice, slowly.": the manner of the task before
             last.items.extend(p.items)
             last.intens += p.intens
@@ -215,12 +216,15 @@ def _plural_after_own_place(last: _Phrase, p: _Phrase) -> bool:
             and last.sentence == p.sentence and last.marker is None and p.marker is None and not p.excepts)
 
 
-def _manner_of(last: _Phrase, p: _Phrase) -> bool:
+def _manner_of(last: _Phrase, p: _Phrase, per_sentence: Counter[int]) -> bool:
     """``p`` is a manner alone (adverbs, no verb, no place, no negation) said after a task of flying
-    in the same sentence: it is that task's manner, not a task over the whole field."""
+    in the same sentence, or as a sentence of its own right after it ("Search row 7. Carefully.", "Row 7.
+    Slow. Careful."; read before as a careful search of the whole field): it is that task's manner, not a
+    task over the whole field."""
     flying = bool(last.cues) and not any(c in (Cat.AVOID, Cat.SKIP, Cat.STAY) or n for c, n, _ in last.cues)
+    alone = last.said_until == p.sentence - 1 and per_sentence[p.sentence] == 1 and not p.has_unknown
     return (last.role == p.role == "task" and flying and (bool(last.regions) or last.pronoun)
-            and last.said_until == p.sentence and bool(p.cues) and not p.regions and not p.pronoun
+            and (last.said_until == p.sentence or alone) and bool(p.cues) and not p.regions and not p.pronoun
             and not p.neg_pending and p.marker is None and not p.only
             and all(c in (Cat.FOCUS, Cat.RAPID) and not n and not v for c, n, v in p.cues))
 

@@ -23,6 +23,9 @@ from skypilot.instruction.region_words import _CORNER_CELL, Special, _Result
 from skypilot.regions import Region, RegionError
 
 _LEX_WORDS = {w for key in _LEX for w in key}  # words of the phrase lexicon (verbs, adverbs, cues)
+_HOLDS = {"has", "have", "had", "with", "of"}  # "row 3 has trees", "lined with trees", "full of trees"
+_HOLDERS = {")", "]", "quadrant", "half", "corner", "edge", "side", "strip", "block", "centre", "center", "middle",
+            "third", "quarter", "border"}  # a place's last word, before what it holds
 _THING_NOUNS = {"fire", "wildfire", "blaze", "flood", "spill", "plume", "smoke", "crowd", "cordon", "exclusion", "blast",
                 "pond", "lake", "wood", "forest", "quarry", "pit", "building", "house", "barn", "yard", "village"}
 _OTHER_LINES = {"rows", "columns", "cols"}
@@ -103,9 +106,23 @@ class _NamedForms(_CutForms):
             if a in ("trees", "buildings", "walls") and t(j - 1) == "the" and t(j - 2) in ("in", "among", "up", "under") and (
                     t(j - 3).isalpha() and t(j - 3) not in _LEX_WORDS):
                 return None  # "a hornet nest in the trees": where a thing is, not the field's obstacles
+            if a in ("trees", "buildings", "walls") and self._said_to_hold(j):
+                return None  # "row 3 has tall trees, keep out": what the place holds; the place is the one meant
             return Special.OBSTACLES, j + 1
         return None
 
+
+    def _said_to_hold(self, j: int) -> bool:
+        """The word at ``j`` is what a place just said holds: "row 3 has (dead / tall) trees", "column 2 is lined
+        with old buildings", "quadrant 1 full of trees". Read as the field's obstacles, the place beside it was left
+        with no action ("..., skip it" skipped nothing; "..., keep out" was refused)."""
+        t = self.tok
+        k = j - 1
+        while k > j - 3 and t(k).isalpha() and t(k) not in _LEX_WORDS and t(k) not in _HOLDS:
+            k -= 1  # the thing's adjectives ("tall", "dead")
+        if t(k) not in _HOLDS:
+            return False
+        return any(t(m).isdigit() or t(m) in _HOLDERS for m in range(max(0, k - 4), k))
 
     def _read_outside(self, j: int) -> _Result:
         """"outside the field" (the geofence) and "everything outside quadrant 1"."""

@@ -181,10 +181,13 @@ class _RegionReader(_SideForms, _RangeForms, _RefForms, _NamedForms, _CutForms, 
             return self._half_of(j)
         a = t(j)
         nth = _NTH.get(a) or (int(a[:-2]) if a[:-2].isdigit() and a[-2:] in ("st", "nd", "rd", "th") else None)
-        f = j + 2 + (t(j + 2) in ("counting", "counted", "numbered"))  # "the fifth column (counting) from the left"
+        f = j + 2 + (t(j + 2) in ("counting", "counted", "numbered", "up", "down", "in"))  # "the fifth column (counting) from the left"
         if nth is not None and t(j + 1) in ("row", "column", "col") and t(f) == "from" and t(f + 1) == "the":
             side = _VERT.get(t(f + 2)) or _HORIZ.get(t(f + 2))  # "the third column from the left"
-            if side and (side in ("north", "south")) == (t(j + 1) == "row"):
+            # "the fifth row up from the bottom", "the second column in from the east edge": the way it is
+            # counted; "up from the top" says two edges, and is refused as before
+            way = {"up": ("south",), "down": ("north",)}.get(t(j + 2), (side,))
+            if side and side in way and (side in ("north", "south")) == (t(j + 1) == "row"):
                 n = self.h if side in ("north", "south") else self.w
                 if not 1 <= nth <= n:
                     raise RegionError(f"there is no {a} {t(j + 1)} from the {t(f + 2)} on a side of {n}")
