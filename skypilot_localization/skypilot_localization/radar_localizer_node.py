@@ -364,6 +364,9 @@ class RadarLocalizerNode(Node):
         cov[:2, :2] = best.covariance
         out.pose.covariance = cov.ravel().tolist()
         self.pose_pub.publish(out)
+        if self.fixes > 1 and since > GAP_S:  # a relock's fix (relock.py): in the flight's log
+            self.get_logger().info(f"relocked after {since:.2f} s without a fix at ({x:.2f}, {y:.2f}) m, heading "
+                                   f"correction {math.degrees(self.yaw_offset):.1f} deg")
         self.health.set(OK, "localizing", fixes=self.fixes, rejections=self.rejections, untrusted_fixes=self.untrusted,
                         rmse_m=f"{fix.rmse_m:.3f}", sigma_m=f"{sigma:.3f}", beams=fix.beams,
                         unmapped_returns=self.unmapped_returns)
