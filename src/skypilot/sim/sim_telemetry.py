@@ -12,6 +12,14 @@ from .sim_config import CAP, MAV_SYS_STATUS_PREARM_CHECK, SENSOR_BITS
 class TelemetryMixin:
     """HEARTBEAT, streamed telemetry and AUTOPILOT_VERSION (mixed into ``SimVehicle``)."""
 
+    # PX4's heading error in what it reports (ATTITUDE, GLOBAL_POSITION_INT's hdg), radians; the vehicle
+    # flies and the radar sees by its true heading. s21 m7 on PX4 SIH with GNSS off: PX4's yaw jumped
+    # 13.8 deg off SIH's truth within one scan and the localizer, fitting with it, lost its lock. 0: none
+    heading_error_rad: float = 0.0
+
+    def reported_yaw(self) -> float:
+        return self.yaw + self.heading_error_rad
+
     # --- telemetry ---
     def _base_mode(self) -> int:
         bm = px4.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED
@@ -35,7 +43,7 @@ class TelemetryMixin:
     def _send_attitude(self) -> None:
         if not self.estimator_ready():  # PX4 sends no attitude before EKF2 has one (~34 s)
             return
-        self._send(self.mav.attitude_encode(self._boot_ms(), 0.0, 0.0, self.yaw, 0.0, 0.0, 0.0))
+        self._send(self.mav.attitude_encode(self._boot_ms(), 0.0, 0.0, self.reported_yaw(), 0.0, 0.0, 0.0))
 
     def _send_global_position(self) -> None:
         if not self.estimator_ready():  # nor a global position
@@ -43,7 +51,7 @@ class TelemetryMixin:
         x, y, z = self.estimate_ned()
         vx, vy, vz = self.vel
         lat, lon = self.proj.reproject(x, y)
-        hdg = int(math.degrees(self.yaw) % 360 * 100)
+        hdg = int(math.degrees(self.reported_yaw()) % 360 * 100)
         self._send(self.mav.global_position_int_encode(
             self._boot_ms(), int(round(lat * 1e7)), int(round(lon * 1e7)),
             int((self.config.home.alt_m - z) * 1000), int((self.home_ned[2] - z) * 1000),
