@@ -16,6 +16,8 @@ from skypilot.instruction.errors import (
 )
 from skypilot.instruction.lexicon import Cat, It
 from skypilot.instruction.lexicon_homophones import fold_homophones
+from skypilot.instruction.lexicon_identifiers import fold_identifiers
+from skypilot.instruction.lexicon_intensifiers import fold_intensifiers
 from skypilot.instruction.lexicon_texting import fold_compass_letters, fold_texted_and
 from skypilot.instruction.phrase_chess import fold_chess
 from skypilot.instruction.phrase_edge_bands import fold_edge_bands
@@ -143,12 +145,16 @@ def parse_instruction(
 def _fold_phrasings(clean: str, toks: list[Token], width: int, height: int) -> tuple[list[Token], list[str]]:
     """The token rewrites before lexing, in order (each names what it folded in a note)."""
     notes: list[str] = []
+    toks, idents = fold_identifiers(clean, toks)  # "an H2S alarm": one word of a thing
+    notes += idents
     toks, heard = fold_homophones(clean, toks)  # dictated: "row for", "the top write quarter"
     notes += heard
     toks, texted = fold_compass_letters(clean, toks)  # "pls avoid e half": the east half
     notes += texted
     toks, anded = fold_texted_and(clean, toks)  # "skip row 0 n row 1": and
     notes += anded
+    toks, just = fold_intensifiers(clean, toks)  # "the zip line runs right along it": no side
+    notes += just
     toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
     notes += chess
     toks, axes = fold_axis_names(clean, toks)  # "X-ray four, Yankee six", "x equals three": x 4, y 6; x = 3

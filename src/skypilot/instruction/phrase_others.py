@@ -5,6 +5,8 @@
 * a task verb in -s / -ing right after a noun we do not read ("the crane jib sweeps over columns 9
   to 11", "a chemical spill covering the corner", "the radar beam scans column 8"): what that thing
   does there, read past (never after the drone's own name: "the drone sweeps quadrant 2");
+* "go for" after a thing or someone else ("the bees will go for the rotors", "a bull that goes for anyone"): an
+  attack, its words unread (the operator's "go for row 3 first" is a task as before);
 * a hazard "too steep / too rough ... for" someone named ("too steep for the walkers, so search it
   from the air"): why they cannot go, read past; "too steep for the drone", or with no one named,
   stays a prohibition (``lexicon``).
@@ -62,6 +64,24 @@ def _manner_of_a_thing(toks: list[Token], i: int) -> bool:
     return _thing_verb(toks, k)
 
 
+_GO = {"go", "goes", "went", "going"}
+_MODALS = {"will", "would", "might", "may", "can", "could", "'ll", "to", "tend", "tends", "always", "often", "usually",
+           "just", "do", "does", "did", "that", "which", "who"}
+_ANY_ONE = {"anything", "anyone", "anybody", "everything", "everyone", "everybody"}
+_ATTACKERS = {"they", "he", "she", "they'll", "he'll", "she'll"}
+
+
+def _attacker_before(toks: list[Token], i: int) -> bool:
+    """The subject of the "go for" at ``i`` is a thing or someone else (a word we do not read, "they", "he"),
+    past any modal ("will", "that", "tends to"): "go for" is then an attack, not a task ("go for row 3 first")."""
+    k = i - 1
+    while k >= 0 and _word(toks, k) in _MODALS:
+        k -= 1
+    who = _word(toks, k)
+    named = _unread(who) and (k < i - 1 or _word(toks, k - 1) in _DETERMINERS)  # "the bees go for ...", "bees will go"
+    return named or who in _ATTACKERS
+
+
 def others_do(toks: list[Token], i: int, items: list[Item]) -> int:
     """Where to go on after a task or hazard word at ``i`` that is no order to the drone (module
     docstring), its items appended; or 0."""
@@ -74,6 +94,10 @@ def others_do(toks: list[Token], i: int, items: list[Item]) -> int:
     if _manner_of_a_thing(toks, i):
         items.append(Item(It.UNKNOWN, t, i, i + 1))
         return i + 1  # "the water is rising fast": how the water moves
+    if t in _GO and nxt == "for" and _attacker_before(toks, i):
+        k = i + 2 + (_word(toks, i + 2) in _ANY_ONE)  # "go for anything that buzzes": no place, the field
+        items.extend(Item(It.UNKNOWN, _word(toks, j), j, j + 1) for j in range(i, k))
+        return k  # "the bees will go for the rotors", "a bull that goes for anyone": what the thing does
     if t == "too" and nxt in _TOO and _word(toks, i + 2) == "for":
         k = i + 3 + (_word(toks, i + 3) in _FOR_DETS)
         who = _word(toks, k)
