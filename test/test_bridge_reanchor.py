@@ -35,6 +35,10 @@ class Track:
             self.points.append((e, n))
             time.sleep(0.002)
 
+    def point_now(self) -> tuple[float, float]:
+        n, e, _ = self.sim.snapshot()["pos_ned"]
+        return e, n
+
     def mark(self) -> int:
         return len(self.points)
 
@@ -58,12 +62,28 @@ def fly_row0_until_mid_leg(**kw):
                           offboard_warmup_s=1.2, acceptance_radius_m=0.1, param_check="off",
                           **{"offboard_stop_decel_m_s2": 0.0, "offboard_edge_inset_m": 0.0, **kw})
     track = Track(sim)
+    # the sim pauses (sim time stands still) as the vehicle passes x = 5.5 m on row 0, and flies on
+    # once the test's next plan has been handed over: the plan arrives mid-leg at any load. (A wait
+    # for a 0.35 m window passed at 4 m/s, 90 ms, was missed at load 11-13: s21, T1's notes.)
     assert bridge.submit_plan(ROW0).ok
+    paused = sim.pause_when(lambda ned: ned[1] >= 5.5 and abs(ned[0] - 1.0) < 0.05)
+    for name in ("submit_plan", "submit_points"):
+        setattr(bridge, name, _then_resume(sim, getattr(bridge, name)))
     assert bridge.start().ok
-    assert wait_until(lambda: bool(track.points) and 5.5 <= track.points[-1][0] <= 5.85
-                      and abs(track.points[-1][1] - 1.0) < 0.05, 30.0, period_s=0.001), \
-        track.points[-1:]
+    assert paused.wait(60.0), (bridge.status(), track.points[-1:])
+    e, n = track.point_now()
+    assert 5.5 <= e <= 5.85 and abs(n - 1.0) < 0.05, (e, n)  # (the sim jumps toward its setpoint)
     return sim, bridge, track
+
+
+def _then_resume(sim, submit):
+    """``submit`` (the bridge's submit_plan / submit_points), then the paused sim flies on."""
+    def wrapped(*args, **kw):
+        try:
+            return submit(*args, **kw)
+        finally:
+            sim.resume()
+    return wrapped
 
 
 def close(sim, bridge, track) -> None:
@@ -257,14 +277,18 @@ def test_mission_mode_replacement_starts_at_the_vehicle_cell_centre_or_is_refuse
     track = Track(sim)
     try:
         assert bridge.submit_plan(ROW0).ok
+        # paused (sim time stands still) in cell (2, 0) past x 4.6 until both plans are handed over
+        paused = sim.pause_when(lambda ned: ned[1] >= 4.6 and abs(ned[0] - 1.0) < 0.3)
         assert bridge.start().ok
-        assert wait_until(lambda: bool(track.points) and 4.6 <= track.points[-1][0] <= 5.6, 20.0, period_s=0.002), track.points[-1:]
+        assert paused.wait(60.0), (bridge.status(), track.points[-1:])
+        assert 4.6 <= track.point_now()[0] <= 5.6, track.point_now()
         before = list(sim.snapshot()["mission"])
         far = bridge.submit_plan([(0, 1), (0, 2)])
         assert not far.ok and "plan starts at (0, 1), not at or next to the vehicle's cell (2, 0)" in far.message
         assert bridge.status().replan_needed.startswith("plan starts at (0, 1)")
         assert sim.snapshot()["mission"] == before  # nothing uploaded: row 0 flies on
         out = bridge.submit_plan([(2, 1), (2, 2)])
+        sim.resume()
         assert out.ok, out.message
         frame = bridge._frame.field
         pts = [frame.geo_to_enu(it.x / 1e7, it.y / 1e7) for it in sim.snapshot()["mission"][1:]]

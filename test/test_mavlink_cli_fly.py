@@ -66,8 +66,11 @@ def test_takeoff_hold_land_from_the_terminal(capsys):
 def test_a_slow_takeoff_from_the_terminal_is_handed_to_px4s_hold_only_at_its_altitude(capsys):
     """PX4's AUTO.LOITER holds where the switch finds the vehicle: the take-off's 0.3 m band
     (the mission start's) handed over while still climbing, and the vehicle held 0.28 m low
-    (cc38, at load 10: z 2.72 m after "at 3.00 m"). A slow climb puts every poll in that band."""
-    sim = start_sim(**BOOTED, **EXACT_HEIGHT, time_scale=4.0, max_climb_m_s=0.5)
+    (cc38, at load 10: z 2.72 m after "at 3.00 m"). A slow climb puts every poll in that band.
+    In sim time at wall speed (time_scale 1, 6 s of climb): at time_scale 4 a loaded machine's late
+    loop is 4 times the sim time (physics steps up to 0.8 s, 0.4 m of this climb; z 2.81 m once at
+    load 13, s21), so what it measured was the load, not the hand-over."""
+    sim = start_sim(**BOOTED, **EXACT_HEIGHT, time_scale=1.0, max_climb_m_s=0.5)
     try:
         rc = _run(sim, "takeoff", "--altitude", "3.0")
         out = capsys.readouterr().out

@@ -17,6 +17,7 @@ import math
 import threading
 import time
 from collections import Counter
+from collections.abc import Callable
 
 from skypilot.mavlink import px4
 from skypilot.mavlink.codec import FrameCodec, load_signing_key, new_mavlink
@@ -50,6 +51,8 @@ from .sim_physics import PhysicsMixin
 from .sim_reports import ReportsMixin
 from .sim_telemetry import TelemetryMixin
 from .sim_vision import HorizontalSourceMixin
+
+PAUSE_STEP_S = 0.005  # sim time per physics step while a pause is armed (2 cm at 4 m/s)
 
 log = logging.getLogger("skypilot.sim.vehicle")
 
@@ -121,6 +124,8 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
         self.received: Counter[str] = Counter()  # message types heard (tests: "nothing sent")
         self.rejected: Counter[str] = Counter()  # hostile input refused, by kind (tests)
         self.loop_errors = 0
+        self._pause_where: Callable[[list[float]], bool] | None = None  # pause_when
+        self.paused = threading.Event()
         self._rx_address: object = None  # where the datagram being handled came from
         self._rx_time: float | None = None  # when it arrived (monotonic); None: not from the link
         self._init_reports()
@@ -232,7 +237,7 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                     if now >= next_phys:
                         dt = (now - last_phys) * cfg.time_scale
                         last_phys = now
-                        self._physics(min(dt, 0.2 * cfg.time_scale), now)
+                        self._physics_paused(min(dt, 0.2 * cfg.time_scale), now)
                         next_phys = now + 1.0 / cfg.physics_hz
                     self._service_timers(now)
                     self._service_events(now)
@@ -246,6 +251,35 @@ class SimVehicle(CommandsMixin, MissionProtocolMixin, PhysicsMixin, TelemetryMix
                 if self.loop_errors <= 10 or self.loop_errors % 1000 == 0:
                     log.exception("sim loop error %d", self.loop_errors)
                 time.sleep(0.001)
+
+    # --- a test's pause: sim time stands still at a place, at any load ---
+    def pause_when(self, where: Callable[[list[float]], bool]) -> threading.Event:
+        """Stop the physics at the first step after which ``where(pos_ned)`` holds (sim time
+        stands still, the vehicle where it is with its velocity; streams, commands and setpoints go
+        on) until ``resume()``. Meanwhile each physics step is cut into ``PAUSE_STEP_S`` of sim
+        time, so a loop kept from running (a loaded machine: steps of up to 0.2 s, 0.8 m at 4 m/s)
+        cannot jump over the place. Returns ``paused``, set when it has paused."""
+        with self._lock:
+            self.paused.clear()
+            self._pause_where = where
+        return self.paused
+
+    def resume(self) -> None:
+        with self._lock:
+            self._pause_where = None
+            self.paused.clear()
+
+    def _physics_paused(self, dt: float, now: float) -> None:
+        where = self._pause_where
+        if where is None:
+            self._physics(dt, now)
+            return
+        while dt > 1e-9 and not self.paused.is_set():
+            h = min(dt, PAUSE_STEP_S * self.config.time_scale)
+            self._physics(h, now)
+            dt -= h
+            if where(self.pos):
+                self.paused.set()
 
     def _take(self, data: bytes) -> None:
         """Handle one datagram's messages (the lock held), stamped with where and when it came."""
