@@ -15,10 +15,12 @@ from collections.abc import Callable, Sequence
 from .bridge_plan_start import BridgePlanStart
 from .bridge_types import Outcome
 from .mission import TURN_HOLD_S, MissionItem, missions_equal, waypoint_mission
-from .mission_legs import LegProgress, mission_legs
+from .mission_legs import LegProgress, MissionLegs, mission_legs
 from .mission_numbers import MissionNumbers
 from .mission_setback import set_back_turns
+from .mission_speed import slow_edge_turns
 from .mission_turns import acceptance_radii
+from .px4 import MAV_CMD_DO_CHANGE_SPEED
 from .safety import Cell, PlanCheck, check_cells, check_points, reanchor_check, vehicle_cell
 
 log = logging.getLogger("skypilot.mavlink.bridge")
@@ -98,33 +100,15 @@ class BridgePlans(BridgePlanStart):
         was_flying = self._fly_thread is not None and self._fly_thread.is_alive()
         self._replan_needed = ""  # a new plan answers the last refusal (or is refused anew)
         if self.config.link_mode == "mission":
-            frame = self._frame.field
             anchored = self._mission_anchor(targets, cells)
             if isinstance(anchored, Outcome):
                 return anchored
             targets, cells, n_anchor = anchored
-            legs = mission_legs(targets, self.config.mission_straight_legs)
-            # the item PX4 flies first: in flight PX4 kept its item's number across an upload
+            # the waypoint PX4 flies first: in flight PX4 kept its item's number across an upload
             # and flew the new mission's item of that number from where it was, 1.2 s until
             # the bridge set another (s18 m2); from its own first cell straight on (waypoint 1)
-            first = 1 if self._flies_on_at_once() and self._in_first_cell(cells) else 0  # a waypoint
-            # one heading for the whole mission (param4): PX4's default yaw toward the next
-            # waypoint swung the vehicle off 2 m legs as it turned
-            lim = self.config.limits  # a larger radius at right-angle turns: PX4 turns faster there
-            # a turn after a long leg, short of room beyond it, moves back along the leg (PX4
-            # carries the vehicle on past it: mission_setback); the plan's points stay the centres
-            points = set_back_turns([targets[i] for i in legs.ends], set(cells), lim.resolution,
-                                    lim.origin, base_m=self.config.acceptance_radius_m)
-            # in flight the first item flown gets the turn's radius: PX4 starts its line where the
-            # vehicle is at the switch, with the old leg's speed still on (mission_turns)
-            radii = acceptance_radii(points, self.config.acceptance_radius_m,
-                                     self.config.mission_turn_acceptance_m, lim.resolution, lim.origin,
-                                     first_flown=first if self._flies_on_at_once() else None)
-            items = waypoint_mission([frame.enu_to_geo(*p) for p in points],
-                                     self.flight_altitude(), radii,
-                                     self.config.hold_s, self.config.limits.max_speed_m_s,
-                                     yaw_deg=self._mission_yaw_deg(), turn_hold_s=TURN_HOLD_S,
-                                     current_waypoint=first)
+            first = 1 if self._flies_on_at_once() and self._in_first_cell(cells) else 0
+            legs, items = self._mission_items(targets, cells, first)
             numbers = MissionNumbers.of(items)
             # a start meanwhile waits for this plan (``_start``); a second upload at once is
             # the mission client's to refuse, as before
@@ -164,6 +148,38 @@ class BridgePlans(BridgePlanStart):
         if was_flying or self.machine.flies_next_plan or (self.config.auto_start and self._armed):
             return self._fly_arrived_plan(since)
         return Outcome(True, self._status)
+
+    def _mission_items(self, targets: list[tuple[float, float]], cells: list[Cell],
+                       first: int) -> tuple[MissionLegs, list[MissionItem]]:
+        """The mission flying ``targets`` (anchored) from waypoint ``first``: its legs and items."""
+        assert self._frame is not None
+        frame, lim, cruise = self._frame.field, self.config.limits, self.config.limits.max_speed_m_s
+        legs = mission_legs(targets, self.config.mission_straight_legs)
+        # a turn after a long leg, short of room beyond it, moves back along the leg (PX4
+        # carries the vehicle on past it: mission_setback); the plan's points stay the centres
+        set_back = dict(zip(legs.ends, set_back_turns([targets[i] for i in legs.ends], set(cells), lim.resolution,
+                                                      lim.origin, base_m=self.config.acceptance_radius_m)))
+        # and its leg's last stretch is flown slower (mission_speed: PX4's integrator unwinds)
+        slowed = slow_edge_turns(targets, legs, set(cells), lim.resolution, lim.origin)
+        legs = slowed.legs
+        points = [set_back.get(i, targets[i]) for i in legs.ends]
+        # in flight the first item flown gets the turn's radius: PX4 starts its line where the
+        # vehicle is at the switch, with the old leg's speed still on (mission_turns)
+        in_flight = self._flies_on_at_once()
+        radii = acceptance_radii(points, self.config.acceptance_radius_m,  # larger at right-angle turns
+                                 self.config.mission_turn_acceptance_m, lim.resolution, lim.origin,
+                                 first_flown=first if in_flight else None)
+        # one heading for the whole mission (param4): PX4's default yaw toward the next
+        # waypoint swung the vehicle off 2 m legs as it turned; in flight after a mission with a
+        # slow stretch the speed is said again before the first waypoint flown (PX4 keeps the
+        # speed in force across an upload: a replan on the slow stretch would fly on slow)
+        slow_before = any(it.command == MAV_CMD_DO_CHANGE_SPEED and abs(it.param2 - cruise) > 1e-6
+                          for it in self._uploaded)
+        items = waypoint_mission([frame.enu_to_geo(*p) for p in points], self.flight_altitude(), radii,
+                                 self.config.hold_s, cruise, yaw_deg=self._mission_yaw_deg(),
+                                 turn_hold_s=TURN_HOLD_S, current_waypoint=first,
+                                 speeds=slowed.speeds(cruise), restate_speed=in_flight and slow_before)
+        return legs, items
 
     def _upload_verified(self, items: list[MissionItem]) -> float | Outcome:
         """Upload (and read back, ``verify_upload``) a mission: its upload time (s), or the failure."""

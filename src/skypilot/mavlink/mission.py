@@ -126,7 +126,9 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
                      yaw_deg: float | None = None,
                      turn_hold_s: float = 0.0,
                      current_seq: int | None = None,
-                     current_waypoint: int | None = None) -> list[MissionItem]:
+                     current_waypoint: int | None = None,
+                     speeds: Sequence[float] | None = None,
+                     restate_speed: bool = False) -> list[MissionItem]:
     """NAV_WAYPOINT items in GLOBAL_RELATIVE_ALT_INT (PX4 rejects LOCAL_NED mission items),
     optionally preceded by DO_CHANGE_SPEED so the speed limit travels with the mission.
     ``yaw_deg`` (NED, degrees) holds one heading on every item (param4); None leaves PX4's
@@ -136,27 +138,45 @@ def waypoint_mission(points_latlon: Sequence[tuple[float, float]], altitude_m: f
     the number of the item it was flying, ``MissionBase`` in mission_base.cpp 100-101).
     ``current_waypoint`` marks the ``current_waypoint``-th NAV_WAYPOINT instead (whatever its item
     number: ``mission_numbers``). ``acceptance_radius_m``: one for every item, or one per point
-    (``mission_turns``)."""
+    (``mission_turns``). ``speeds``: the ground speed of each point's leg (``mission_speed``): a
+    DO_CHANGE_SPEED before a point whose speed differs from the one in force (``speed_m_s``).
+    ``restate_speed``: the ``current_waypoint``'s speed is said again right before it and that
+    DO_CHANGE_SPEED is marked current instead: a mission uploaded while PX4 flies one is taken
+    from its current item on, and PX4 keeps the speed in force (``MissionBase::onMissionUpdate``
+    replays no speed item, as an activation does), which a slow stretch may have set."""
+    if speeds is not None and (len(speeds) != len(points_latlon) or speed_m_s is None):
+        raise ValueError(f"{len(speeds)} speeds for {len(points_latlon)} points (and a first speed needed)")
     if current_seq is not None and current_waypoint is not None:
         raise ValueError("current_seq and current_waypoint: one or the other")
+    if restate_speed and (speed_m_s is None or current_waypoint is None):
+        raise ValueError("restate_speed needs speed_m_s and current_waypoint")
     radii = ([float(acceptance_radius_m)] * len(points_latlon) if isinstance(acceptance_radius_m, (int, float))
              else [float(r) for r in acceptance_radius_m])
     if len(radii) != len(points_latlon):
         raise ValueError(f"{len(radii)} acceptance radii for {len(points_latlon)} points")
     items: list[MissionItem] = []
     at_turn = turns(points_latlon) if turn_hold_s > 0 else set()
-    if speed_m_s is not None:
+    def change_speed(speed: float, current: bool = False) -> MissionItem:
         # param1 1 = ground speed, param2 speed, param3 -1 = throttle unchanged
-        items.append(MissionItem(seq=0, command=MAV_CMD_DO_CHANGE_SPEED, frame=MAV_FRAME_MISSION,
-                                 param1=1.0, param2=float(speed_m_s), param3=-1.0, param4=0.0))
+        return MissionItem(seq=len(items), command=MAV_CMD_DO_CHANGE_SPEED, frame=MAV_FRAME_MISSION,
+                           param1=1.0, param2=float(speed), param3=-1.0, param4=0.0, current=int(current))
+    if speed_m_s is not None:
+        items.append(change_speed(speed_m_s, current=restate_speed and current_waypoint == 0))
+    in_force = speed_m_s
     for i, (lat, lon) in enumerate(points_latlon):
+        want = float(speeds[i]) if speeds is not None else in_force
+        restate = restate_speed and i == current_waypoint and i > 0 and want is not None
+        if want is not None and (restate or abs(want - float(in_force or 0.0)) > 1e-6):
+            items.append(change_speed(want, current=restate))
+            in_force = want
         hold = max(hold_s, turn_hold_s) if i in at_turn else hold_s
         items.append(MissionItem(seq=len(items), command=MAV_CMD_NAV_WAYPOINT,
                                  param1=float(hold), param2=radii[i],
                                  param3=0.0, param4=math.nan if yaw_deg is None else float(yaw_deg),
                                  x=int(round(lat * 1e7)), y=int(round(lon * 1e7)),
                                  z=float(altitude_m),
-                                 current=int(len(items) == current_seq or i == current_waypoint)))
+                                 current=int(len(items) == current_seq
+                                             or (i == current_waypoint and not restate_speed))))
     return items
 
 

@@ -10,6 +10,7 @@ from skypilot.mavlink import px4
 from skypilot.mavlink.mission import MissionItem
 
 from .sim_config import NAV_COMMANDS
+from .sim_velocity_loop import VelocityLoop
 
 if TYPE_CHECKING:
     from .sim_config import _Upload
@@ -32,6 +33,9 @@ class PhysicsMixin:
     # the new leg (s19 m7), so the bridge's mission should cause none. Class defaults, as above.
     off_track_items: tuple = ()
     _was_off_track: bool = False
+    # PX4's velocity loop with its integrator against SIH's drag (sim_velocity_loop); None: the
+    # vehicle flies the guidance's setpoint exactly. Set by the tests that need it.
+    velocity_loop: VelocityLoop | None = None
     # declared for the type checker (SimVehicle.__init__ sets it); no class default
     _upload: _Upload | None
 
@@ -118,6 +122,9 @@ class PhysicsMixin:
         if self.armed:
             self.battery_pct = max(0.0, self.battery_pct - self.config.battery_drain_pct_s * dt)
         ground = self._ground_z()
+        loop = self.velocity_loop
+        if loop is not None and (not self.armed or self.landed):
+            loop.reset()
         if not self.armed:
             self.vel = [0.0, 0.0, 0.0]
             if self.landed:  # on the ground the estimate wanders with the error
@@ -129,6 +136,9 @@ class PhysicsMixin:
         if target is None:
             target = self.pos
         new = self._step(target, speed, dt)
+        if loop is not None and dt > 0:  # the guidance's step is the setpoint; the loop flies it
+            vn, ve = loop.step(((new[0] - self.pos[0]) / dt, (new[1] - self.pos[1]) / dt), dt)
+            new[0], new[1] = self.pos[0] + vn * dt, self.pos[1] + ve * dt
         new[2] = min(new[2], ground)  # the ground is truth height 0
         self.vel = [(n - p) / dt if dt > 0 else 0.0 for n, p in zip(new, self.pos)]
         self.pos = new
@@ -191,7 +201,8 @@ class PhysicsMixin:
         d = math.hypot(dx, dy)
         want = min(speed, math.sqrt(2 * acc * d), d / dt)
         wx, wy = (dx / d * want, dy / d * want) if d > 1e-9 else (0.0, 0.0)
-        vx, vy = self.vel[0], self.vel[1]
+        # from the last setpoint with a velocity loop (PX4's trajectory has its own state)
+        vx, vy = (self.velocity_loop.setpoint if self.velocity_loop is not None else self.vel)[:2]
         cx, cy = wx - vx, wy - vy
         change = math.hypot(cx, cy)
         if change > acc * dt:
