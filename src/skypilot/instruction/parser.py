@@ -15,6 +15,7 @@ from skypilot.instruction.errors import (
     UnsafeInstructionError,
 )
 from skypilot.instruction.lexicon import Cat, It
+from skypilot.instruction.lexicon_abbreviations import fold_abbreviation_dots
 from skypilot.instruction.lexicon_homophones import fold_homophones
 from skypilot.instruction.lexicon_identifiers import fold_identifiers
 from skypilot.instruction.lexicon_intensifiers import fold_intensifiers
@@ -39,6 +40,7 @@ from skypilot.instruction.phrases import (
     check_counts,
 )
 from skypilot.instruction.reading_exceptions import settle_exceptions
+from skypilot.instruction.reading_no_shape import check_range_ends
 from skypilot.instruction.reading_nouns import drop_noun_tasks
 from skypilot.instruction.reading_obstacles import obstacle_in_sentence, obstacles_after
 from skypilot.instruction.reading_spared import avoid_spared_hazards
@@ -52,6 +54,7 @@ from skypilot.instruction.reading_state import (
 from skypilot.instruction.region_axis_names import fold_axis_names
 from skypilot.instruction.region_metres import fold_metres
 from skypilot.instruction.region_names import fold_named_areas
+from skypilot.instruction.region_range_words import fold_inclusive_ends
 from skypilot.instruction.region_spoken import fold_spoken_numbers
 from skypilot.instruction.region_words import anchors_of
 from skypilot.instruction.regions import Special
@@ -130,6 +133,7 @@ def parse_instruction(
     _drop_avoided_orphans(r, resolved, anchors_of([it.value for it in items]))
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     _check_shapes_read(r, resolved, unknown, items)
+    check_range_ends(toks, items)  # "Avoid rows 1 to the 4th.": the range's end unread
     _check_unread_predicates(r, resolved, items)
     spec = MissionSpec(
         width, height, tuple(resolved),
@@ -147,6 +151,8 @@ def _fold_phrasings(clean: str, toks: list[Token], width: int, height: int) -> t
     notes: list[str] = []
     toks, idents = fold_identifiers(clean, toks)  # "an H2S alarm": one word of a thing
     notes += idents
+    toks, dots = fold_abbreviation_dots(clean, toks)  # "rows 1 to approx. 4": the dot is no sentence end
+    notes += dots
     toks, heard = fold_homophones(clean, toks)  # dictated: "row for", "the top write quarter"
     notes += heard
     toks, texted = fold_compass_letters(clean, toks)  # "pls avoid e half": the east half
@@ -155,6 +161,8 @@ def _fold_phrasings(clean: str, toks: list[Token], width: int, height: int) -> t
     notes += anded
     toks, just = fold_intensifiers(clean, toks)  # "the zip line runs right along it": no side
     notes += just
+    toks, ends = fold_inclusive_ends(clean, toks)  # "columns 0 up to and including 3": 0 to 3
+    notes += ends
     toks, chess = fold_chess(clean, toks, width, height)  # "a1 is the south-west cell. Keep off the e-file"
     notes += chess
     toks, axes = fold_axis_names(clean, toks)  # "X-ray four, Yankee six", "x equals three": x 4, y 6; x = 3

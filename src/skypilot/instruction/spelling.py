@@ -73,7 +73,8 @@ NEVER_CORRECTED = frozenset(
     boat drone drones boulder boulders cliff cliffs crag crags walker walkers hiker hikers
     haste diligence thoroughness""".split()
 ) | frozenset(  # third persons of the start / end verbs describe ("the balloon lands in the middle"), never route
-    "lands starts finishes returns departs launches begins".split())
+    "lands starts finishes returns departs launches begins".split()) | frozenset(  # abbreviations of "including":
+    "incl inc".split())  # "rows 1 to incl. 4" read "inch" and dropped rows 2-4 of an avoid (region_range_words)
 
 
 @lru_cache(maxsize=1)
