@@ -33,6 +33,11 @@ class BridgeLinkEvents:
         # plan and the stream; one that finds either still running came from elsewhere
         if self.config.link_mode != "offboard" or not (flying or self.offboard.streaming):
             return
+        # PX4 reports its mode at 1 Hz: the bridge's own last mode (its plan-complete hold), first
+        # seen while it streams to take OFFBOARD again (a refused plan's walk to the cell centre),
+        # is no PX4 leaving OFFBOARD (the sim with PX4's 1 Hz HEARTBEAT: FAILSAFE, the replan refused)
+        if mode == self.commands.mode_accepted:
+            return
         self._preempt(f"PX4 leaving OFFBOARD for {mode}")
         self._pool.submit(self.offboard.stop)
         if not self._go(S.FAILSAFE, f"PX4 left OFFBOARD for {mode}"):

@@ -80,6 +80,9 @@ class CommandClient:
     link: MavLink
     timeouts: CommandTimeouts = field(default_factory=CommandTimeouts)
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+    # the PX4 mode (``AUTO.LOITER``) of the last set_mode PX4 accepted: what the caller last asked
+    # for, against which a late HEARTBEAT's mode can be told apart from PX4's own choice
+    mode_accepted: str = field(default="", init=False)
 
     def __post_init__(self) -> None:
         self.timeouts.validate()
@@ -154,7 +157,11 @@ class CommandClient:
 
     # --- the commands a PX4 user expects ---
     def set_mode(self, name: str) -> CommandResult:
-        return self.command_long(MAV_CMD_DO_SET_MODE, px4_mode(name).set_mode_params())
+        mode = px4_mode(name)
+        res = self.command_long(MAV_CMD_DO_SET_MODE, mode.set_mode_params())
+        if res.ok:
+            self.mode_accepted = mode.name
+        return res
 
     def arm(self, arm: bool = True) -> CommandResult:
         # param2 = 0: never the 21196 force magic; PX4's pre-arm checks stand

@@ -77,9 +77,10 @@ class SimConfig:
     physics_hz: float = 50.0
     telemetry_hz: float = 10.0
     heartbeat_hz: float = 1.0
-    # a HEARTBEAT at once on every mode change (kind: PX4 9ececfd sends its 1 Hz stream only, so a
-    # mode it took shows up to 1 s later; P2 s21's watch fix needed that; False: PX4's way)
-    mode_heartbeat: bool = True
+    # a HEARTBEAT at once on every mode change: kind, off by default (session 22). PX4 9ececfd
+    # sends its 1 Hz stream only, so a mode it took shows up to 1 s later (the tier at 39cf21c); a
+    # test about something else that needs the mode at once sets True and says why
+    mode_heartbeat: bool = False
     max_speed_m_s: float = 5.0
     max_climb_m_s: float = 3.0
     # horizontal acceleration limit (m/s^2; 0: none, full speed in one physics step). PX4 SIH's
