@@ -57,6 +57,24 @@ def test_a_mode_of_px4s_own_or_a_stop_ends_the_bridges_hold():
     assert h.phase is OwnHoldPhase.NONE
 
 
+def test_a_mission_reported_after_the_hold_or_a_resume_without_answer_ends_the_bridges_hold():
+    # V1-D (s22): a resume whose ACK was lost left HOLDING for the rest of the flight (every
+    # AUTO.MISSION 'a report from before the hold'): a later AUTO.LOITER of PX4's own was then the
+    # bridge's, a stall, a land. Now the bridge counts an unanswered resume as asked (RESUMING), and
+    # an AUTO.MISSION after the hold was reported ends it whoever asked
+    h = OwnHold()
+    h.hold_asked()
+    h.resume_accepted()  # NO_ACK (bridge_watch: 'no answer: PX4 may have taken it')
+    for _ in range(3):
+        h.reported(MISSION)
+    assert h.phase is OwnHoldPhase.NONE and not h.holds(LOITER)
+    h = OwnHold()
+    h.hold_asked()
+    h.reported(LOITER)
+    h.reported(MISSION)  # PX4 left the hold for the mission
+    assert h.phase is OwnHoldPhase.NONE and not h.holds(LOITER)
+
+
 def test_a_resume_px4_refuses_leaves_the_vehicle_in_the_bridges_hold_and_is_a_stall(caplog):
     # 1.2 m short of every item (outside its cell): the short-stop resume holds, then asks for
     # AUTO.MISSION, which PX4 refuses. At 93e3b08 the hold counted 2.5 s past the refusal, then the

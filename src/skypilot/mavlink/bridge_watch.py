@@ -12,6 +12,7 @@ from .bridge_state import BridgeState
 from .mission_guard import LEFT
 from .mission_nudge import NONE
 from .mission_resume import RESUME, ResumeConfig, ShortStop
+from .mode_confirm import NO_ACK
 from .own_hold import OwnHold
 from .px4 import mode_name
 from .watchdog import Stall
@@ -150,8 +151,10 @@ class BridgeWatch:
                     self.own_hold.reset()
                     return
                 resumed = self._set_mode_retrying("mission")
-                if resumed.ok:
+                if resumed.ok or resumed.result == NO_ACK:  # (no answer: PX4 may have taken it)
                     self.own_hold.resume_accepted()
+                elif not (held.ok or held.result == NO_ACK):
+                    self.own_hold.reset()  # the hold refused too: PX4 never held for the bridge
                 # refused: the vehicle stays in the bridge's hold, the item its target, and the
                 # watchdog sees the stall (at 93e3b08 the item was no target 2.5 s on: no stall)
             log.warning("mission: %s (hold %s), on to item %d (AUTO.MISSION %s)", why,

@@ -12,11 +12,13 @@ since, not a time:
 * ``HOLDING``: the bridge asked for AUTO.LOITER and has not (yet, or successfully) resumed:
   a reported AUTO.LOITER is its own hold, however long it lasts (a resume PX4 refused leaves
   the vehicle in the bridge's hold: the watchdog then sees the stall);
-* ``RESUMING``: PX4 accepted AUTO.MISSION; until a HEARTBEAT reports AUTO.MISSION the
-  AUTO.LOITER it still reports is the bridge's hold (or PX4 never took the resume: still no
-  progress, still a stall at the watchdog's time);
-* a reported AUTO.MISSION after the resume, or any mode but AUTO.LOITER / AUTO.MISSION (PX4
-  landing, returning, a pilot's mode), ends it: ``NONE``.
+* ``RESUMING``: PX4 accepted AUTO.MISSION, or its answer was lost (NO_ACK: it may have taken
+  it); until a HEARTBEAT reports AUTO.MISSION the AUTO.LOITER it still reports is the bridge's
+  hold (or PX4 never took the resume: still no progress, still a stall at the watchdog's time);
+* a reported AUTO.MISSION after the resume, or after the hold was reported (PX4 left the hold for
+  the mission, whoever asked), or any mode but AUTO.LOITER / AUTO.MISSION (PX4 landing,
+  returning, a pilot's mode), ends it: ``NONE``. Before the hold is reported, AUTO.MISSION is a
+  report from before it.
 
 Pure logic; thread-safe (the link thread reports modes, the bridge's pool commands them, the
 watchdog reads).
@@ -42,6 +44,7 @@ class OwnHold:
     def __init__(self) -> None:
         self._lock = threading.Lock()
         self._phase = OwnHoldPhase.NONE
+        self._hold_seen = False  # AUTO.LOITER reported since hold_asked
 
     @property
     def phase(self) -> OwnHoldPhase:
@@ -50,10 +53,10 @@ class OwnHold:
     def hold_asked(self) -> None:
         """The bridge is about to command its own hold (AUTO.LOITER)."""
         with self._lock:
-            self._phase = OwnHoldPhase.HOLDING
+            self._phase, self._hold_seen = OwnHoldPhase.HOLDING, False
 
     def resume_accepted(self) -> None:
-        """PX4 accepted the bridge's AUTO.MISSION after its hold."""
+        """PX4 accepted the bridge's AUTO.MISSION after its hold (or no answer came: it may have)."""
         with self._lock:
             if self._phase is OwnHoldPhase.HOLDING:
                 self._phase = OwnHoldPhase.RESUMING
@@ -70,9 +73,11 @@ class OwnHold:
                 return
             if mode not in (HOLD_MODE, RESUME_MODE):
                 self._phase = OwnHoldPhase.NONE  # PX4 (or someone) chose a mode of its own
-            elif mode == RESUME_MODE and self._phase is OwnHoldPhase.RESUMING:
-                self._phase = OwnHoldPhase.NONE  # the resume confirmed
-            # AUTO.MISSION while HOLDING: the report predates the hold; AUTO.LOITER: the hold
+            elif mode == HOLD_MODE:
+                self._hold_seen = True
+            elif self._phase is OwnHoldPhase.RESUMING or self._hold_seen:
+                self._phase = OwnHoldPhase.NONE  # the resume confirmed, or the hold left for the mission
+            # AUTO.MISSION while HOLDING and the hold not yet reported: a report from before it
 
     def on_message(self, msg) -> None:
         """A link handler (the link thread): every HEARTBEAT's mode is a report."""
