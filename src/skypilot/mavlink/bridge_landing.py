@@ -5,9 +5,13 @@ PX4's AUTO.LAND commanded while the vehicle moves brakes on its own and drifted 
 PX4 SIH (``stopping``). Before the land, in OFFBOARD, the walk is ended on the nearest stop of
 the run it flies that the vehicle can still make inside a cell of the plan (the stop bound of
 ``offboard.walk``; the vehicle's own cell when it is slow enough); in AUTO.MISSION PX4 is told
-to hold. Then the bridge waits, at most ``land_settle_s`` in all, for the vehicle to be still
+to hold. Then the bridge waits, at most ``land_settle_s`` (a pull starts it again), for the vehicle to be still
 (``still_window``: its positions within 0.05 m of their mean for 1 s, PX4's reported speed under
-0.5 m/s), logs how it went, and the caller commands the land. On vision, a stop in a cell
+0.5 m/s), logs how it went, and the caller commands the land. Still is not enough in OFFBOARD:
+PX4 can hold the vehicle still off its stop (its velocity estimate biased; PX4 SIH s22: 0.56 m off,
+the land's drift then 0.12 m into the obstacle beside the cell), so a land's stop more than
+``stopping.ON_STOP_M`` off is pulled beyond by that offset, inside the cell, and waited on again
+(``stopping.pull_beyond``, at most ``MAX_PULLS`` times; the wait's bound starts again). On vision, a stop in a cell
 where the localizer's poses were poor goes first, in OFFBOARD, back along the cells flown to the
 nearest good one (``vision_cells``), and stops there: PX4 lands on those poses. Only while the
 poses come: once they stop (none for ``VisionCells.gap_s``) the wait ends, as soon as the
@@ -32,7 +36,7 @@ from .link import MavLink
 from .offboard import OffboardStreamer, lag_behind
 from .px4 import mode_name
 from .still_window import StillWindow, WindowConfig
-from .stopping import StopCandidate, stop_choice
+from .stopping import MAX_PULLS, ON_STOP_M, StopCandidate, pull_beyond, stop_choice
 from .watchdog import MAV_LANDED_STATE_ON_GROUND
 
 log = logging.getLogger("skypilot.mavlink.bridge")
@@ -76,7 +80,7 @@ class BridgeLanding:
         elif mode == "AUTO.MISSION":
             res = self.commands.set_mode("hold")  # PX4 brakes and holds where it stops
             log.info("land: holding first to stop (%s)", res.describe())
-        self._wait_still(t0, stop)
+        self._wait_still(t0, stop, pull=stop is not None)
         self._retreat_for_vision()
 
     def _retreat_for_vision(self) -> None:
@@ -156,25 +160,40 @@ class BridgeLanding:
         engaged at 0.4 m/s braked on its own and, on a velocity estimate 0.6 m/s off, drifted the
         vehicle 0.22 m out of the field; in OFFBOARD PX4 holds the setpoint inside the cell."""
         if self.config.land_settle_s > 0 and self._airborne() and self.offboard.streaming:
-            self._wait_still(time.monotonic(), self.offboard.target, "plan complete", "holding")
+            self._wait_still(time.monotonic(), self.offboard.target, "plan complete", "holding",
+                             preempted="no hold: the stop that came sends its own mode")
 
     def _wait_still(self, t0: float, stop: Ned | None, what: str = "land", then: str = "landing",
                     clock: Callable[[], float] = time.monotonic,
-                    sleep: Callable[[float], None] = time.sleep) -> None:
+                    sleep: Callable[[float], None] = time.sleep, pull: bool = False,
+                    preempted: str = "") -> None:
         """Wait (bounded by ``land_settle_s`` from ``t0``, on ``clock``) until the vehicle is
-        still and, with a ``stop``, the setpoint is on it; log the outcome either way."""
+        still and, with a ``stop``, the setpoint is on it; log the outcome either way. ``pull``
+        (a land's stop, in OFFBOARD): still but more than ``ON_STOP_M`` off the stop, the
+        setpoint is pulled beyond it (``stopping.pull_beyond``) and the wait starts again, at
+        most ``MAX_PULLS`` times. ``preempted``: what follows when another stop ends the wait
+        (default: ``then``)."""
         since, deadline = self._stops, t0 + self.config.land_settle_s
         test = StillWindow(WindowConfig())
         streaming = self.offboard.streaming
-        ended = ""
+        aim, pulls, ended = stop, 0, ""
         while not ended:
             now, pos, speed = clock(), self._pos_ned, math.hypot(self._vel_ned[0], self._vel_ned[1])
             if pos is not None:
                 test.add(now, pos[0], pos[1], speed)
-            if pos is not None and test.still(now) and (stop is None or self.offboard.setpoint == stop):
-                log.info("%s: the vehicle is still after %.1f s (within %.2f m of its mean for %.1f s, "
-                         "PX4 says %.2f m/s); %s", what, now - t0, test.spread_m(now),
-                         test.config.window_s, test.speed_m_s(now), then)
+            if pos is not None and test.still(now) and (aim is None or self.offboard.setpoint == aim):
+                off = math.dist(pos[:2], stop[:2]) if stop is not None else 0.0
+                if pull and stop is not None and aim is not None and off > ON_STOP_M and pulls < MAX_PULLS:
+                    aim, pulls = self._pull(aim, stop, pos, test.speed_m_s(now), pulls + 1), pulls + 1
+                    test.clear()
+                    deadline = now + self.config.land_settle_s
+                    continue
+                off_stop = pull and (pulls > 0 or off > ON_STOP_M)  # a pull or one too many said
+                log.log(logging.WARNING if off_stop and off > ON_STOP_M else logging.INFO,
+                        "%s: the vehicle is still after %.1f s (within %.2f m of its mean for %.1f s, "
+                        "PX4 says %.2f m/s%s); %s", what, now - t0, test.spread_m(now), test.config.window_s,
+                        test.speed_m_s(now), f", {off:.2f} m off its stop after {pulls} pull(s)"
+                        if off_stop else "", then)
                 return
             ended = ("another stop came" if self._stops != since else
                      "the setpoint stream ended" if streaming and not self.offboard.streaming else
@@ -183,5 +202,23 @@ class BridgeLanding:
                      f"not still after {self.config.land_settle_s:g} s" if now >= deadline else "")
             if not ended:
                 sleep(0.05)
-        log.warning("%s: %s (%.2f m from its mean in the last %.1f s, PX4 says %.2f m/s); %s now",
-                    what, ended, test.spread_m(now), test.config.window_s, test.speed_m_s(now), then)
+        after = preempted if ended == "another stop came" and preempted else f"{then} now"
+        log.warning("%s: %s (%.2f m from its mean in the last %.1f s, PX4 says %.2f m/s); %s",
+                    what, ended, test.spread_m(now), test.config.window_s, test.speed_m_s(now), after)
+
+    def _pull(self, aim: Ned, stop: Ned, pos: Ned, speed_m_s: float, n: int) -> Ned:
+        """Pull the setpoint beyond ``stop`` by what PX4 holds the still vehicle off it, within
+        the room of the stop's cell less the stop clearance (``stopping``), and return it."""
+        room = self.config.offboard_stop_clearance_m
+        frame = self._frame
+        if frame is not None:
+            lim = self.config.limits
+            room = room_in_cell(frame.local_ned_to_enu(*stop)[:2], lim.resolution, lim.origin) - room
+        x, y = pull_beyond(aim[:2], stop[:2], pos[:2], room)
+        target = (x, y, aim[2])
+        self.offboard.set_target(target, margin_m=0.0, vehicle=lambda: self._pos_ned)
+        log.warning("land: still %.2f m off its stop (PX4 says %.2f m/s standing still: its velocity "
+                    "estimate is off); the setpoint pulled %.2f m beyond the stop to bring the vehicle on "
+                    "(pull %d of %d)", math.dist(pos[:2], stop[:2]), speed_m_s,
+                    math.dist(target[:2], stop[:2]), n, MAX_PULLS)
+        return target

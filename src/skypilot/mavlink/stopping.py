@@ -46,3 +46,26 @@ def stop_choice(vehicle: Point, setpoint: Point, speed_m_s: float,
         if speed_m_s <= stop_speed(d, c.margin_m, decel_m_s2, c.reaction_s):
             return i
     return len(candidates) - 1
+
+
+# PX4 SIH, session 22 (S1; test_offboard_flight_lands_and_disarms on GPS, ulog in docs/bridge.md):
+# told to stop on (7, 5) for a land, PX4 held the vehicle still 0.56 m off it for 6 s, its velocity
+# estimate 0.48 m/s off the vehicle's (its position loop is proportional only: a standing offset
+# of bias / MPC_XY_P); AUTO.LAND from there drifted 0.28 m on, 0.12 m into the obstacle beside the
+# cell. A land therefore starts within ON_STOP_M of its stop, the setpoint pulled beyond the stop
+# by what PX4 holds it off (the integral PX4's position loop lacks), at most MAX_PULLS times.
+ON_STOP_M = 0.25
+MAX_PULLS = 2
+
+
+def pull_beyond(aim: Point, stop: Point, vehicle: Point, bound_m: float) -> Point:
+    """The setpoint that brings a vehicle held still at ``vehicle`` (aimed at ``aim``) onto
+    ``stop``: ``aim`` moved by the offset still standing (``stop - vehicle``), kept within
+    ``bound_m`` of ``stop`` (the room its cell leaves: a vehicle that then follows the setpoint
+    exactly stays in the cell)."""
+    x = aim[0] + stop[0] - vehicle[0]
+    y = aim[1] + stop[1] - vehicle[1]
+    d, bound = math.hypot(x - stop[0], y - stop[1]), max(0.0, bound_m)
+    if d > bound:
+        x, y = stop[0] + (x - stop[0]) * bound / d, stop[1] + (y - stop[1]) * bound / d
+    return (x, y)
