@@ -147,14 +147,18 @@ class VehicleBridge(BridgeTelemetry, BridgeLinkEvents, BridgeFlightStart, Bridge
         self._stops = 0
         self._stopped_by = ""  # the last stop, for the refusal of what it overtook
         self.on_progress: list[Callable[[VehicleStatus], None]] = []
+        self._fed = time.monotonic()
+        self._wire_link(config.watchdog_s)
+
+    def _wire_link(self, watchdog_s: float) -> None:
+        """What the link tells the bridge, and what the bridge's HEARTBEAT says of its owner."""
         self.link.add_handler(self._on_message)
         self.link.add_handler(self.own_hold.on_message)  # PX4's reported mode: an event, not a poll
         self.link.on_connection_change.append(self._on_connection)
-        self._fed = time.monotonic()
-        if config.watchdog_s > 0:
+        if watchdog_s > 0:
             # our HEARTBEAT says "the companion is alive": only while its owner (the node's
             # executor) is, so a wedged ROS graph shows on the autopilot side as a lost companion
-            self.link.health_check = lambda: time.monotonic() - self._fed < config.watchdog_s
+            self.link.health_check = lambda: time.monotonic() - self._fed < watchdog_s
 
     # --- state and status text ---
     @property
