@@ -106,6 +106,8 @@ SOUGHT = [
     ("Sweep quadrant 1, looking for dropped cargo.", {}),
     ("Search row 3 for debris dropped from the plane.", {}),
     ("Comb column 5 thoroughly for any removed markers.", {K.FOCUS: _cols(5, 5)}),
+    ("Avoid rows 0-2. Focus on column 10, where the ring was dropped.", {K.AVOID: _rows(0, 2), K.FOCUS: _cols(10, 10) - _rows(0, 2)}),
+    ("Search column 4, the keys were dropped there.", {}),
 ]
 
 

@@ -58,6 +58,7 @@ ATTACKS = [
     ("The hives are in quadrant 2, the bees go for anything. Keep out.", {K.AVOID: R.quadrant(2, W, H).cells}),
     ("Row 3 has a bull that will go for you. Avoid it.", {K.AVOID: R.rows(3, 3, W, H).cells}),
     ("Avoid quadrant 2, the bees will go for the rotors.", {K.AVOID: R.quadrant(2, W, H).cells}),
+    ("Quadrant 2 has the hives in it. Keep well away, bees go for rotors.", {K.AVOID: R.quadrant(2, W, H).cells}),
 ]
 
 

@@ -78,7 +78,9 @@ def _attacker_before(toks: list[Token], i: int) -> bool:
     while k >= 0 and _word(toks, k) in _MODALS:
         k -= 1
     who = _word(toks, k)
-    named = _unread(who) and (k < i - 1 or _word(toks, k - 1) in _DETERMINERS)  # "the bees go for ...", "bees will go"
+    obj = i + 2 + (_word(toks, i + 2) in _FOR_DETS)
+    no_place = _unread(_word(toks, obj)) or _word(toks, obj) in _ANY_ONE  # "bees go for rotors": no place is gone for
+    named = _unread(who) and (k < i - 1 or _word(toks, k - 1) in _DETERMINERS or no_place)  # "the bees go for ..."
     return named or who in _ATTACKERS
 
 
