@@ -83,6 +83,7 @@ mavlink_bridge:
     progress_min_m: 0.25
     progress_landed_s: 1.0
     stall_action: "land"      # after the hold: hold | replan | rtl | land
+    vision_lost_action: "land"  # airborne on vision, no pose sent for 2 s: land | off
     # below safe_altitude_m without a range finder as PX4's height reference (EKF2_HGT_REF 2)
     height_policy: "refuse"   # refuse | raise | off
     safe_altitude_m: 2.5

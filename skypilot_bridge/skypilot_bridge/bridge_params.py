@@ -17,7 +17,7 @@ from typing import Any
 from skypilot_common.parameters import ParamSpec
 
 from skypilot.mavlink import BridgeConfig, LinkConfig, MissionTimeouts, SafetyLimits
-from skypilot.mavlink.bridge_types import LINK_MODES, MISSION_TAKEOFFS
+from skypilot.mavlink.bridge_types import LINK_MODES, MISSION_TAKEOFFS, VISION_LOST_ACTIONS
 from skypilot.mavlink.commands import CommandTimeouts
 from skypilot.mavlink.height import HEIGHT_POLICIES
 from skypilot.mavlink.safety import MAX_SPEED_LIMIT_M_S
@@ -187,6 +187,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "below half min_altitude_m this long while flying: ERROR, then land", lo=0.0, hi=600.0),
     ParamSpec("stall_action", _W.action, "after the hold of a stalled flight: hold, replan "
               "(from where it is), rtl or land", choices=STALL_ACTIONS),
+    ParamSpec("vision_lost_action", _B.vision_lost_action, "airborne on vision and no pose sent to "
+              "PX4 for 2 s: land now, while PX4 still has a position (ERROR), or off",
+              choices=VISION_LOST_ACTIONS),
     ParamSpec("height_policy", _B.height_policy, "a flight below safe_altitude_m without a "
               "range-finder height reference (EKF2_HGT_REF 2): refuse, raise (to it, WARN) or off",
               choices=HEIGHT_POLICIES),
@@ -358,7 +361,7 @@ def config_from_params(p: Callable[[str], Any]) -> BridgeConfig:
         offboard_ramp_s=f("offboard_ramp_s"), offboard_feedforward=b("offboard_feedforward"),
         progress=WatchdogConfig(f("progress_timeout_s"), f("progress_min_m"),
                                 f("progress_landed_s"), str(p("stall_action"))),
-        height_policy=str(p("height_policy")), safe_altitude_m=f("safe_altitude_m"),
+        vision_lost_action=str(p("vision_lost_action")), height_policy=str(p("height_policy")), safe_altitude_m=f("safe_altitude_m"),
         arm_timeout_s=f("arm_timeout_s"),
         vision=VisionConfig(str(p("vision")), f("vision_max_age_s"), f("vision_origin_alt_m"),
                             b("vision_carry_forward"), b("vision_yaw"), f("vision_yaw_sigma_deg"),

@@ -23,6 +23,7 @@ from .vision import VisionConfig
 from .watchdog import WatchdogConfig
 
 LINK_MODES = ("mission", "offboard")
+VISION_LOST_ACTIONS = ("land", "off")  # BridgeConfig.vision_lost_action
 MISSION_TAKEOFFS = ("offboard", "auto")  # BridgeConfig.mission_takeoff
 # VehicleStatus.health levels (diagnostic_msgs/DiagnosticStatus and VehicleState.health)
 HEALTH_OK, HEALTH_WARN, HEALTH_ERROR = 0, 1, 2
@@ -88,6 +89,9 @@ class BridgeConfig:
     land_settle_s: float = 8.0     # a land in flight first stops the vehicle in a cell and waits
                                    # up to this long for it to be still (stopping.py); 0: at once
     progress: WatchdogConfig = field(default_factory=WatchdogConfig)  # no progress: stalled
+    # airborne on vision and no pose sent to PX4 for bridge_vision.LOST_AFTER_S: "land" now, while
+    # PX4 still has a position (s21 m7: PX4 lost it 4.6 s on, its failsafe came down outside), "off"
+    vision_lost_action: str = "land"
     height_policy: str = "refuse"  # a flight below safe_altitude_m without a range-finder height
     safe_altitude_m: float = 2.5   # reference: refused, raised to it (WARN) or "off"
     arm_timeout_s: float = 60.0    # arming waits this long for the autopilot to allow it
@@ -131,6 +135,9 @@ class BridgeConfig:
         self.commands.validate()
         self.offboard_config().validate()
         self.progress.validate()
+        if self.vision_lost_action not in VISION_LOST_ACTIONS:
+            raise ValidationError(f"vision_lost_action must be one of {', '.join(VISION_LOST_ACTIONS)}, "
+                                  f"got {self.vision_lost_action!r}")
         if self.height_policy not in HEIGHT_POLICIES:
             raise ValidationError(f"height_policy must be one of {', '.join(HEIGHT_POLICIES)}, "
                                   f"got {self.height_policy!r}")

@@ -9,13 +9,14 @@ import math
 import time
 
 from .bridge_state import BridgeState
+from .bridge_vision import LOST_AFTER_S
 from .mission_guard import LEFT
 from .mission_nudge import NONE
 from .mission_resume import RESUME, ResumeConfig, ShortStop
 from .mode_confirm import NO_ACK
 from .own_hold import OwnHold
 from .px4 import mode_name
-from .watchdog import Stall
+from .watchdog import MAV_LANDED_STATE_ON_GROUND, VISION_LOST, Stall
 
 log = logging.getLogger("skypilot.mavlink.bridge")
 S = BridgeState
@@ -43,6 +44,11 @@ class BridgeWatch:
             if not self._guard_busy.is_set():  # a hold-and-resume in progress ends its own phase
                 self.own_hold.reset()
             return
+        lost = self._vision_lost(now)
+        if lost is not None:
+            self.watchdog.reset()
+            self._on_stall(lost)
+            return
         target = self.offboard.target if self.config.link_mode == "offboard" else None
         if self.config.link_mode == "mission":
             self._count_passed()
@@ -57,6 +63,18 @@ class BridgeWatch:
         if stall is not None:
             self.watchdog.reset()
             self._on_stall(stall)
+
+    def _vision_lost(self, now: float) -> Stall | None:
+        """In the air on vision and no pose sent to PX4 for LOST_AFTER_S (monotonic): land now, while
+        PX4 still dead-reckons a position (s21 m7: 4.6 s after the last pose PX4 had none, its descend
+        failsafe came down 1.59 m outside the field and refused the bridge's land). Keyed on the
+        poses SENT (a pose refused reaches PX4 no more than a missing one: V1-F)."""
+        v = self.vision
+        if (self.config.vision_lost_action != "land" or not v.wanted or not v.sent
+                or self._landed_state == MAV_LANDED_STATE_ON_GROUND or now - v.last_sent_at <= LOST_AFTER_S):
+            return None
+        return Stall(VISION_LOST, f"vision lost: no pose sent to PX4 for {now - v.last_sent_at:.1f} s "
+                                  "(PX4 dead-reckons); landing while it still has a position")
 
     def _nudge_mission(self, now: float) -> None:
         """PX4 stays short of the current item inside its cell without accepting it
@@ -208,7 +226,7 @@ class BridgeWatch:
         configured policy. A vehicle on the ground is landed whatever the policy: neither a
         hold nor a replan lifts it safely, and landing lets PX4 disarm it."""
         reason = stall.message
-        action = "land" if stall.grounded else self.config.progress.action
+        action = "land" if stall.grounded or stall.kind == VISION_LOST else self.config.progress.action
         log.error("flight stalled: %s; holding, then %s", reason, action)
         self._stalled = reason
         self._preempt("a stalled flight")

@@ -27,6 +27,7 @@ from ..validation import ValidationError, check_number
 
 STALL_ACTIONS = ("hold", "replan", "rtl", "land")
 NO_PROGRESS, ON_GROUND, TOO_LOW = "no_progress", "on_ground", "too_low"
+VISION_LOST = "vision_lost"  # the bridge's own check (bridge_watch): no pose sent to PX4 in flight
 MAV_LANDED_STATE_ON_GROUND, MAV_LANDED_STATE_IN_AIR = 1, 2
 
 Point = tuple[float, float, float]
@@ -50,7 +51,7 @@ class WatchdogConfig:
 
 @dataclass(frozen=True)
 class Stall:
-    kind: str      # NO_PROGRESS, ON_GROUND or TOO_LOW
+    kind: str      # NO_PROGRESS, ON_GROUND, TOO_LOW or VISION_LOST
     message: str
 
     @property
