@@ -35,10 +35,13 @@ def test_upload_plan_file_to_sim(tmp_path, capsys):
         out = capsys.readouterr().out
         assert rc == 0, out
         # DO_CHANGE_SPEED, the first two cells, then one item at each straight run's end:
-        # (9, 0), (9, 1), (0, 1) (mission_straight_legs, the default)
-        assert "uploaded (6 items" in out and "verified" in out
+        # (9, 0), (9, 1), (0, 1) (mission_straight_legs, the default); the 16 m run to (9, 0), the
+        # plan's edge, turns there: split at (6, 0), its last 6 m slowed (mission_speed: a
+        # DO_CHANGE_SPEED before (9, 0), one back to cruise after it)
+        assert "uploaded (9 items" in out and "verified" in out
         mission = sim.snapshot()["mission"]
-        assert len(mission) == 6 and all(isinstance(i, MissionItem) for i in mission)
+        assert len(mission) == 9 and all(isinstance(i, MissionItem) for i in mission)
+        assert [i.command for i in mission] == [178, 16, 16, 16, 178, 16, 178, 16, 16]
         # item 1 is cell (0, 0): its centre, 1 m east and 1 m north of the given origin
         lat, lon = FieldFrame(GeoPoint(47.397742, 8.545594)).cell_to_geo((0, 0))
         assert (mission[1].x, mission[1].y) == (round(lat * 1e7), round(lon * 1e7))
