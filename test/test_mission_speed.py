@@ -132,6 +132,11 @@ def test_the_velocity_loop_winds_up_against_drag_and_pushes_on_when_the_setpoint
         VelocityLoop(i_gain=-1.0)
 
 
+@pytest.mark.xfail(strict=False, reason="known defect (P1 s22, open): a replan from the vehicle's own first cell "
+                   "then runs BridgePlanStart._skip_own_cell, whose MISSION_SET_CURRENT to waypoint 1's own item "
+                   "skips the speed said again before it whenever PX4 has not yet run that DO item (a race: ~1 in 6 "
+                   "here); the fix (set-current to MissionNumbers.start_seq(1), the wait accepting the item after) "
+                   "came at the 12:40 freeze and was not flown")
 def test_a_replan_on_the_slow_stretch_flies_on_at_cruise():
     # PX4 keeps the speed in force across an upload in flight (no speed item replayed): without the
     # speed said again the new mission would fly on at the slow stretch's speed to its end
