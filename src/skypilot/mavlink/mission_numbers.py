@@ -16,12 +16,20 @@ from __future__ import annotations
 from bisect import bisect_left
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from .px4 import MAV_CMD_NAV_WAYPOINT
 
-if TYPE_CHECKING:  # (mission.py's MissionProgress holds one of these)
-    from .mission import MissionItem
+
+class NumberedItem(Protocol):
+    """What ``of`` reads of a mission item (``mission.MissionItem``; not imported: mission.py's
+    MissionProgress holds a MissionNumbers, and the two modules must not import each other)."""
+
+    @property
+    def seq(self) -> int: ...
+
+    @property
+    def command(self) -> int: ...
 
 
 @dataclass(frozen=True)
@@ -38,7 +46,7 @@ class MissionNumbers:
             raise ValueError(f"waypoint item numbers {seqs} are not increasing within 0..{self.total - 1}")
 
     @staticmethod
-    def of(items: Sequence[MissionItem]) -> MissionNumbers:
+    def of(items: Sequence[NumberedItem]) -> MissionNumbers:
         """The numbering of a mission as uploaded: its NAV_WAYPOINT items, in order."""
         return MissionNumbers(tuple(it.seq for it in items if it.command == MAV_CMD_NAV_WAYPOINT),
                               len(items))
