@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import bisect
 import math
+import threading
 from collections import deque
 from dataclasses import dataclass, replace
 
@@ -246,52 +247,60 @@ class Track:
         self._t: deque[float] = deque()
         self._xy: deque[tuple[float, float]] = deque()
         self._v: deque[tuple[float, float]] = deque()  # PX4's velocity (NaN where not given)
+        # The link's thread adds while the vision sender's thread reads: the three deques are
+        # seen together (cc40: _t one longer than _v mid-add, an IndexError killed the sender).
+        self._lock = threading.RLock()
 
     def add(self, t: float, x: float, y: float, vx: float = math.nan, vy: float = math.nan) -> None:
-        if not (math.isfinite(t) and math.isfinite(x) and math.isfinite(y)) or (self._t and t <= self._t[-1]):
-            return  # out of order or not a position: PX4's stream is in order, so nothing is lost
-        self._t.append(t)
-        self._xy.append((x, y))
-        self._v.append((vx, vy))
-        while self._t and self._t[0] < t - self.horizon_s:
-            self._t.popleft()
-            self._xy.popleft()
-            self._v.popleft()
+        with self._lock:
+            if not (math.isfinite(t) and math.isfinite(x) and math.isfinite(y)) or (self._t and t <= self._t[-1]):
+                return  # out of order or not a position: PX4's stream is in order, so nothing is lost
+            self._t.append(t)
+            self._xy.append((x, y))
+            self._v.append((vx, vy))
+            while self._t and self._t[0] < t - self.horizon_s:
+                self._t.popleft()
+                self._xy.popleft()
+                self._v.popleft()
 
     def velocity_at(self, t: float) -> tuple[float, float] | None:
         """PX4's own velocity at ``t`` (interpolated); None outside the history or where PX4's
         velocity was not given."""
-        if not self._t or not self._t[0] <= t <= self._t[-1]:
-            return None
-        i = bisect.bisect_left(self._t, t)
-        (ax, ay), (bx, by) = self._v[max(i - 1, 0)], self._v[i]
-        f = 1.0 if i == 0 or self._t[i] == t else (t - self._t[i - 1]) / (self._t[i] - self._t[i - 1])
-        v = (ax + f * (bx - ax), ay + f * (by - ay))
-        return v if math.isfinite(v[0]) and math.isfinite(v[1]) else None
+        with self._lock:
+            if not self._t or not self._t[0] <= t <= self._t[-1]:
+                return None
+            i = bisect.bisect_left(self._t, t)
+            (ax, ay), (bx, by) = self._v[max(i - 1, 0)], self._v[i]
+            f = 1.0 if i == 0 or self._t[i] == t else (t - self._t[i - 1]) / (self._t[i] - self._t[i - 1])
+            v = (ax + f * (bx - ax), ay + f * (by - ay))
+            return v if math.isfinite(v[0]) and math.isfinite(v[1]) else None
 
     def velocity_change(self, t0: float, t1: float | None = None) -> tuple[float, float] | None:
         """PX4's own velocity at ``t1`` (default: its latest sample) minus at ``t0``; None where
         either is not known."""
-        then = self.velocity_at(t0)
-        now = self.velocity_at(t1) if t1 is not None else (self.velocity_at(self._t[-1]) if self._t else None)
-        if then is None or now is None:
-            return None
-        return now[0] - then[0], now[1] - then[1]
+        with self._lock:
+            then = self.velocity_at(t0)
+            now = self.velocity_at(t1) if t1 is not None else (self.velocity_at(self._t[-1]) if self._t else None)
+            if then is None or now is None:
+                return None
+            return now[0] - then[0], now[1] - then[1]
 
     def latest(self) -> tuple[float, tuple[float, float]] | None:
-        return (self._t[-1], self._xy[-1]) if self._t else None
+        with self._lock:
+            return (self._t[-1], self._xy[-1]) if self._t else None
 
     def at(self, t: float) -> tuple[float, float] | None:
         """The position at ``t``; None outside the history."""
-        if not self._t or not self._t[0] <= t <= self._t[-1]:
-            return None
-        i = bisect.bisect_left(self._t, t)
-        if self._t[i] == t:
-            return self._xy[i]
-        t0, t1 = self._t[i - 1], self._t[i]
-        (x0, y0), (x1, y1) = self._xy[i - 1], self._xy[i]
-        f = (t - t0) / (t1 - t0)
-        return x0 + f * (x1 - x0), y0 + f * (y1 - y0)
+        with self._lock:
+            if not self._t or not self._t[0] <= t <= self._t[-1]:
+                return None
+            i = bisect.bisect_left(self._t, t)
+            if self._t[i] == t:
+                return self._xy[i]
+            t0, t1 = self._t[i - 1], self._t[i]
+            (x0, y0), (x1, y1) = self._xy[i - 1], self._xy[i]
+            f = (t - t0) / (t1 - t0)
+            return x0 + f * (x1 - x0), y0 + f * (y1 - y0)
 
 
 CARRY_SIGMA_M_S = 0.3  # PX4's velocity error with vision (s15: p50 0.14-0.17, p95 0.32-0.41 m/s)
