@@ -267,6 +267,22 @@ _BARE_PARTICLES = {"away", "clear", "off"}  # a count said straight before one o
 _LENGTH_UNITS = {"m", "metre", "metres", "meter", "meters", "ft", "foot", "feet", "yard", "yards", "yd", "yds", "km"}
 
 
+_VAGUE_COUNTS = {"couple", "few", "several", "handful"}
+
+
+def _refuse_odd_margin(toks: list[Token], i: int, k: int) -> None:
+    """A margin said as a fraction ("keep 2.5 away") or vaguely ("keep a couple away") is refused: read as
+    the whole count before the point, or skipped, it left the hazard's cell alone avoided (V1-B, session 22);
+    rounding a vague word up would be a guess. ("2.5 m": the "5 m" is taken as an aside before.)"""
+    def text(m: int) -> str:
+        return toks[m].text if m < len(toks) else ""
+    after = _KEEP_PARTICLES | _MARGIN_UNITS | _LENGTH_UNITS
+    fraction = text(k).isdigit() and text(k + 1) in (".", ",") and (text(k + 2).isdigit() or text(k + 2) == ASIDE_MARK)
+    if fraction and text(k + 3) in after or text(k) in _VAGUE_COUNTS and text(k + 1) in after | {"of"}:
+        raise InstructionError(f"'{_span(toks, i, min(k + 4, len(toks)))}': a margin said as a fraction or "
+                               "vaguely is not read; say a whole number of cells, e.g. 'keep 3 cells away'")
+
+
 def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
     """End of a "keep / stay ... off / away / clear / out [of / from]" prohibition starting at
     ``i`` (with up to four words between, "keep the drone well clear of"), or 0; and the margin
@@ -277,6 +293,7 @@ def _keep_away(toks: list[Token], i: int) -> tuple[int, int]:
         return i + 2, 0  # "stay of row 1": "off" with a letter dropped ("stay out of" is read before)
     k, margin = i + 1, 0
     while k < len(toks) and k - i <= 7 and toks[k].text not in _KEEP_PARTICLES:
+        _refuse_odd_margin(toks, i, k)
         n = _num(toks[k])
         if n is not None and k + 1 < len(toks) and toks[k + 1].text in _MARGIN_UNITS:
             margin, k = n, k + 2  # "at least one cell", "two squares"
