@@ -26,6 +26,12 @@ _LEX_WORDS = {w for key in _LEX for w in key}  # words of the phrase lexicon (ve
 _HOLDS = {"has", "have", "had", "with", "of"}  # "row 3 has trees", "lined with trees", "full of trees"
 _HOLDERS = {")", "]", "quadrant", "half", "corner", "edge", "side", "strip", "block", "centre", "center", "middle",
             "third", "quarter", "border"}  # a place's last word, before what it holds
+# the first of these after a place's stated hazard says whether the order keeps out of it or flies it (V1-A)
+_KEPT_OUT = {"skip", "avoid", "keep", "stay", "miss", "exclude", "leave", "ignore", "don't", "dont", "do not", "not",
+             "never", "no", "n't", "out", "clear", "off", "away", "omit", "bypass"}
+_FLOWN = {"search", "fly", "cover", "check", "sweep", "scan", "inspect", "look", "survey", "visit", "map", "examine",
+          "include", "carefully", "careful", "slowly", "slow", "low", "go", "focus", "prioritise", "prioritize", "over",
+          "through", "into", "photograph", "film", "hover", "descend", "drop"}
 _THING_NOUNS = {"fire", "wildfire", "blaze", "flood", "spill", "plume", "smoke", "crowd", "cordon", "exclusion", "blast",
                 "pond", "lake", "wood", "forest", "quarry", "pit", "building", "house", "barn", "yard", "village"}
 _OTHER_LINES = {"rows", "columns", "cols"}
@@ -122,7 +128,22 @@ class _NamedForms(_CutForms):
             k -= 1  # the thing's adjectives ("tall", "dead")
         if t(k) not in _HOLDS:
             return False
-        return any(t(m).isdigit() or t(m) in _HOLDERS for m in range(max(0, k - 4), k))
+        if not any(t(m).isdigit() or t(m) in _HOLDERS for m in range(max(0, k - 4), k)):
+            return False
+        return self._kept_out_after(j)
+
+    def _kept_out_after(self, j: int) -> bool:
+        """Whether the order after the place's hazard keeps the drone out of it ("..., skip it", "keep out").
+        With a task of flying it ("..., search it", "fly over it", "go carefully") the hazard stays the field's
+        obstacles and the order is refused, as before b800c50 (V1-A, session 22): read as what the place holds,
+        the stated trees were dropped and the place was flown."""
+        for m in range(j + 1, j + 12):
+            word = self.tok(m)
+            if word in _KEPT_OUT:
+                return True
+            if word in _FLOWN or word == "":
+                return False
+        return False
 
     def _read_outside(self, j: int) -> _Result:
         """"outside the field" (the geofence) and "everything outside quadrant 1"."""
