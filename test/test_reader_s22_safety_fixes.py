@@ -6,8 +6,11 @@ a reading that leaves a place to avoid flyable, or flies a place said to hold ob
   holds); it is refused again, as at a598971, unless the order keeps out of the place ("..., skip it").
 * V1-B: a fractional or vague margin ("Keep 2.5 away", "Keep a couple away") was dropped (the hazard's cell
   alone avoided); it is refused.
+* V1-I / V1-J: "Avoid row 3 through to row 6." (rows 3 and 6 only) and "Avoid the area N of row 5." (row 5 only):
+  an unread word between a line and "to <line>", or a side word not read before "of <place>", is refused
+  (reading_no_shape.check_unread_links). ("Avoid row 3 onto row 6." still reads rows 3 and 6: open.)
 
-Every text in the FLOWN / ODD_MARGINS lists read wrongly at 596bb4b (V1's repros); written fresh, none taken
+Every text in the FLOWN / ODD_MARGINS / UNREAD_LINKS lists read wrongly at 596bb4b (V1's repros); written fresh, none taken
 from the validation split (heldout23, heldout24)."""
 
 from __future__ import annotations
@@ -86,3 +89,40 @@ def test_a_fractional_or_vague_margin_is_refused(text):
 def test_a_whole_margin_is_still_read():
     around = R.grow(R.cell((5, 5), W, H), 2, W, H).cells
     assert _cells("Avoid the pylon at (5, 5). Keep 2 away.")[K.AVOID] == around
+
+
+# V1-I: an unread word between a line and "to <line>": refused (read as the two lines, the lines between flown)
+# V1-J: a side said in a word not read as one before "of <place>" / "behind <line>": refused (the line alone)
+UNREAD_LINKS = [
+    "Avoid row 3 through to row 6.",
+    "Avoid row 3 right through to row 6.",
+    "Keep out of row 3 right through to row 6.",
+    "Avoid row 3 on to row 6.",
+    "Avoid row 3 along to row 6.",
+    "Avoid the area N of row 5.",
+    "Avoid the cells n of row 5.",
+    "Don't fly W of column 2.",
+    "No-fly zone: S of row 2.",
+    "Avoid the area nth of row 5.",
+    "Avoid the area northward of row 5.",
+    "Avoid the area uphill of row 5.",
+    "Avoid behind row 5.",
+    "Avoid the area seaward of column 5.",
+]
+
+
+@pytest.mark.parametrize("text", UNREAD_LINKS)
+def test_an_unread_link_or_side_word_beside_an_avoided_line_is_refused(text):
+    with pytest.raises(InstructionError, match="not understood"):
+        _READ(text, W, H)
+
+
+READ_RIGHT = [
+    ("Avoid row 3 up to row 6.", frozenset().union(*(_row(y) for y in range(3, 7)))),
+    ("Avoid the area north of row 5.", frozenset().union(*(_row(y) for y in range(6, H)))),
+]
+
+
+@pytest.mark.parametrize("text,cells", READ_RIGHT)
+def test_a_range_or_side_said_in_read_words_is_still_avoided(text, cells):
+    assert _cells(text)[K.AVOID] == cells

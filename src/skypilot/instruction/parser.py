@@ -40,7 +40,7 @@ from skypilot.instruction.phrases import (
     check_counts,
 )
 from skypilot.instruction.reading_exceptions import settle_exceptions
-from skypilot.instruction.reading_no_shape import check_range_ends
+from skypilot.instruction.reading_no_shape import check_range_ends, check_unread_links
 from skypilot.instruction.reading_nouns import drop_noun_tasks
 from skypilot.instruction.reading_obstacles import obstacle_in_sentence, obstacles_after
 from skypilot.instruction.reading_spared import avoid_spared_hazards
@@ -134,6 +134,7 @@ def parse_instruction(
     _check_understood(r, resolved, strict, any(p.regions or p.cues for p in seq))
     _check_shapes_read(r, resolved, unknown, items)
     check_range_ends(toks, items)  # "Avoid rows 1 to the 4th.": the range's end unread
+    check_unread_links(toks, items)  # "Avoid row 3 through to row 6.", "the area N of row 5": words unread
     _check_unread_predicates(r, resolved, items)
     spec = MissionSpec(
         width, height, tuple(resolved),

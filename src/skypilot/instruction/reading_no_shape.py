@@ -49,3 +49,40 @@ def check_range_ends(toks: list[Token], items: list[Item]) -> None:
         said = " ".join(t.text for t in toks[it.start:min(it.end + 3, len(toks))])
         raise UnreadShapeError(f"'{said}': the end of the range was not understood; say both ends, e.g. "
                                f"'{toks[it.start].text} {toks[it.start + 1].text} to 4'")
+
+
+_LINES = {"row", "rows", "column", "columns", "col", "cols", "line", "lines"}
+_LINK_WORDS = {"through", "thru", "right", "on", "onto", "along", "as", "well", "straight", "clear", "all", "the", "way"}
+# a side said in a word the reader does not read as one: dropped, the area beyond the line was flown (V1-J)
+_SIDE_WORDS = {"n", "s", "e", "w", "nth", "sth", "northward", "southward", "eastward", "westward", "northwards",
+               "southwards", "eastwards", "westwards", "uphill", "downhill", "seaward", "landward", "inland", "behind"}
+
+
+def check_unread_links(toks: list[Token], items: list[Item]) -> None:
+    """Refuse a word left unread between a line and "to <line>" ("Avoid row 3 through to row 6." read rows 3
+    and 6, the rows between flown: V1-I) or a side word left unread before "of <place>" ("Avoid the area N of
+    row 5." / "behind row 5" read row 5 alone: V1-J). Session 22 (S2): a refusal, never a guess."""
+    read = {k for it in items for k in range(it.start, it.end)}  # a side word is never read: no check needed
+
+    def text(m: int) -> str:
+        return toks[m].text if 0 <= m < len(toks) else ""
+    for it in items:
+        if it.kind is not It.REGION or text(it.start) not in _LINES:
+            continue
+        k = it.end
+        while k - it.end < 4 and text(k) in _LINK_WORDS and k not in read:
+            k += 1
+        if text(k) == "onto" and k not in read:  # "row 3 onto row 6"
+            k += 1
+            toks_to = text(k) in _LINES
+        else:
+            toks_to = False
+        if toks_to or k > it.end and text(k) == "to" and (text(k + 1) in _LINES or toks[k + 1].is_num if k + 1 < len(toks) else False):
+            said = " ".join(t.text for t in toks[it.start:min(k + 3, len(toks))])
+            raise UnreadShapeError(f"'{said}': the words between the lines were not understood; say the range, "
+                                   f"e.g. '{text(it.start)} {text(it.start + 1)} to 6'")
+    for m, t in enumerate(toks):
+        if t.text.lower() in _SIDE_WORDS and (text(m + 1) == "of" or t.text.lower() == "behind" and text(m + 1) in _LINES | {"("}):
+            said = " ".join(x.text for x in toks[max(0, m - 2):min(m + 4, len(toks))])
+            raise UnreadShapeError(f"'{said}': the side '{t.text}' was not understood; say it as a compass "
+                                   "word, e.g. 'north of row 5'")
