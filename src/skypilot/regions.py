@@ -191,8 +191,11 @@ def grow(region: Region, margin: int, width: int, height: int) -> Region:
     check_field(width, height)
     if margin <= 0:
         return region
-    cells = frozenset((x + dx, y + dy) for x, y in region.cells for dx in range(-margin, margin + 1)
-                      for dy in range(-margin, margin + 1) if in_field((x + dx, y + dy), width, height))
+    # Beyond the field's size a margin reaches no further cell: bounded, so an operator's "keep
+    # 100000 away" costs what "keep 10 away" does (V1-K, s22: it held the reader for minutes).
+    m = min(margin, max(width, height))
+    cells = frozenset((x + dx, y + dy) for x, y in region.cells for dx in range(-m, m + 1)
+                      for dy in range(-m, m + 1) if in_field((x + dx, y + dy), width, height))
     return Region(f"{region.name} and {margin} cell{'s' if margin > 1 else ''} around it", cells)
 
 
