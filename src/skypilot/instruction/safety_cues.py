@@ -193,6 +193,7 @@ def _gerund(word: str) -> bool:
 VERBLESS = ("no", "not", "never", "nope")
 _HAS_OBJECT = {"has", "have", "had", "see", "saw", "found", "contains", "holds", "offers", "hold", "contain", "shows",
                "show", "find"}
+_OVER_PLACE = {"over", "above", "across", "overhead"}
 _NO_SUBJECT = {"one", "drone", "drones", "aircraft", "uav", "part", "flights", "flight", "cell", "square"}
 _MOTION_FINITE = {"flies", "enters", "goes", "crosses", "overflies", "passes", "flown", "overflown", "entered",
                   "crossed", "overflied", "visited", "touched"}
@@ -206,6 +207,12 @@ def negative_subject(c: list[Tok], i: int) -> Cue | None:
         return None
     if i and c[i - 1].text in _HAS_OBJECT:
         return None  # "the lower half has nothing worth seeing, just fly through it fast": an object
+    if w in ("nothing", "nobody", "noone") and i + 1 < len(c) and c[i + 1].text in _OVER_PLACE and (
+        i + 2 < len(c) and not c[i + 2].text[:1].isdigit()
+    ):
+        # "Most important: nothing over the VIP stand, rows 17 to 19" (s22 j007 class: read as focus):
+        # nothing over / above / across a place is nothing flying there; "nothing over 50 m" a height
+        return Cue(" ".join(x.text for x in c[i:i + 2]), i, len(c), False, whole=True)
     for k in range(i + 1, len(c)):
         w = c[k].text
         if w in _NEXT_ORDER or (w == "," and k + 1 < len(c) and c[k + 1].text in VERB_START | _NEXT_ORDER):
