@@ -6,7 +6,7 @@ import json
 import re
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from skypilot import regions as R
@@ -281,6 +281,8 @@ def test_word_salad_never_crashes_and_never_lifts_limits(words: list[str], w: in
 
 @settings(max_examples=200, deadline=None)
 @given(st.one_of(st.text(max_size=300), st.binary(max_size=300)))
+@example("HIGHE THA")  # s22: "higher than" at the end indexed past the last token (IndexError)
+@example("avoid row 3 higher than")
 def test_arbitrary_text_and_bytes_never_crash(raw) -> None:
     try:
         parse_instruction(raw, W, H)

@@ -211,7 +211,7 @@ def _ends_clock(toks: list[Token], i: int) -> bool:
 
 def _measure(toks: list[Token], i: int) -> tuple[int, str] | None:
     """A number with a unit at ``i`` (a measure or a duration)."""
-    if not _number(toks[i]):
+    if i >= len(toks) or not _number(toks[i]):  # "higher than" at the end: nothing measured
         return None
     k = i + 1 + (_word(toks, i + 1) == "-")  # "a thirty-metre mast"
     unit = _word(toks, k)
