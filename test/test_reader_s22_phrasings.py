@@ -26,7 +26,7 @@ split's texts, heldout23 / heldout24, is here; their misses were read for their 
 from __future__ import annotations
 
 import pytest
-from region_kinds import kinds
+from region_kinds import Field
 
 from skypilot import regions as R
 from skypilot.instruction import InstructionError
@@ -36,17 +36,8 @@ from skypilot.mission import DirectiveKind as K
 W = H = 12
 _READ = make_instruction_reader("rules", "local")
 
-
-def _cells(text: str) -> dict[K, frozenset]:
-    return kinds(text, W, H, _READ)
-
-
-def _rows(a: int, b: int) -> frozenset:
-    return R.rows(a, b, W, H).cells
-
-
-def _cols(a: int, b: int) -> frozenset:
-    return R.columns(a, b, W, H).cells
+_F = Field(W, H, _READ)  # the shared test field (region_kinds): cells(text), rows(a, b), cols(a, b)
+_cells, _rows, _cols = _F.cells, _F.rows, _F.cols
 
 
 COUNTED = [

@@ -14,9 +14,8 @@ Written fresh; none of the validation split's texts is here."""
 from __future__ import annotations
 
 import pytest
-from region_kinds import kinds
+from region_kinds import Field
 
-from skypilot import regions as R
 from skypilot.instruction import InstructionError
 from skypilot.instruction.reader_factory import make_instruction_reader
 from skypilot.mission import DirectiveKind as K
@@ -24,17 +23,8 @@ from skypilot.mission import DirectiveKind as K
 W = H = 12
 _READ = make_instruction_reader("rules", "local")
 
-
-def _cells(text: str) -> dict[K, frozenset]:
-    return kinds(text, W, H, _READ)
-
-
-def _rows(a: int, b: int) -> frozenset:
-    return R.rows(a, b, W, H).cells
-
-
-def _cols(a: int, b: int) -> frozenset:
-    return R.columns(a, b, W, H).cells
+_F = Field(W, H, _READ)  # the shared test field (region_kinds): cells(text), rows(a, b), cols(a, b)
+_cells, _rows, _cols = _F.cells, _F.rows, _F.cols
 
 
 READ = [
